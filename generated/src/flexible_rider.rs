@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 11usize;
+pub const NQ: usize = 11;
 /// Number of speeds.
-pub const NU: usize = 11usize;
+pub const NU: usize = 11;
 /// Number of inputs.
-pub const NR: usize = 6usize;
+pub const NR: usize = 6;
 /// Number of parameters.
-pub const NP: usize = 52usize;
+pub const NP: usize = 52;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "flexible_rider",
@@ -589,8 +589,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "bfr01",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -608,35 +608,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 1068usize),
-        ("forcing", 1951usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 3091usize),
-        ("outputs", 1230usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 13103usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 2755usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 3481usize),
-        ("upright_linear", 1218usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 1068),
+        ("forcing", 1951),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 3091),
+        ("outputs", 1230),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 13103),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 2755),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 3467),
+        ("upright_linear", 1218),
     ],
     components: &["whipple", "flexible_rider"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
         nominal_rates: &[],
-        reduced_coordinates: &[3usize, 6usize, 8usize, 9usize, 10usize],
-        reduced_inputs: &[0usize, 2usize, 3usize, 4usize, 5usize],
+        reduced_coordinates: &[3, 6, 8, 9, 10],
+        reduced_inputs: &[0, 2, 3, 4, 5],
         guesses: &[],
     },
 };
@@ -809,58 +809,58 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
-            lam_: p[26usize],
-            d4: p[27usize],
-            d5: p[28usize],
-            l5: p[29usize],
-            l6: p[30usize],
-            l7: p[31usize],
-            l8: p[32usize],
-            mh: p[33usize],
-            mj: p[34usize],
-            ih11: p[35usize],
-            ih22: p[36usize],
-            ih33: p[37usize],
-            ih31: p[38usize],
-            ij11: p[39usize],
-            ij22: p[40usize],
-            ij33: p[41usize],
-            ij31: p[42usize],
-            k9: p[43usize],
-            c9: p[44usize],
-            k10: p[45usize],
-            c10: p[46usize],
-            k11: p[47usize],
-            c11: p[48usize],
-            stiffness_factor: p[49usize],
-            damping_factor: p[50usize],
-            bfr01: p[51usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
+            lam_: p[26],
+            d4: p[27],
+            d5: p[28],
+            l5: p[29],
+            l6: p[30],
+            l7: p[31],
+            l8: p[32],
+            mh: p[33],
+            mj: p[34],
+            ih11: p[35],
+            ih22: p[36],
+            ih33: p[37],
+            ih31: p[38],
+            ij11: p[39],
+            ij22: p[40],
+            ij33: p[41],
+            ij31: p[42],
+            k9: p[43],
+            c9: p[44],
+            k10: p[45],
+            c10: p[46],
+            k11: p[47],
+            c11: p[48],
+            stiffness_factor: p[49],
+            damping_factor: p[50],
+            bfr01: p[51],
         }
     }
     /// A parameter by name.
@@ -983,34 +983,29 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 11usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let u9 = u[8usize];
-    let u10 = u[9usize];
-    let u11 = u[10usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
-    qdot[8usize] = u9;
-    qdot[9usize] = u10;
-    qdot[10usize] = u11;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 11]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    let u9 = u[8];
+    let u10 = u[9];
+    let u11 = u[10];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
+    qdot[8] = u9;
+    qdot[9] = u10;
+    qdot[10] = u11;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -1018,304 +1013,86 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 121usize],
-    du: &mut [f64; 121usize],
+    dq: &mut [f64; 121],
+    du: &mut [f64; 121],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = 0.0;
-    dq[69usize] = 0.0;
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    dq[81usize] = 0.0;
-    dq[82usize] = 0.0;
-    dq[83usize] = 0.0;
-    dq[84usize] = 0.0;
-    dq[85usize] = 0.0;
-    dq[86usize] = 0.0;
-    dq[87usize] = 0.0;
-    dq[88usize] = 0.0;
-    dq[89usize] = 0.0;
-    dq[90usize] = 0.0;
-    dq[91usize] = 0.0;
-    dq[92usize] = 0.0;
-    dq[93usize] = 0.0;
-    dq[94usize] = 0.0;
-    dq[95usize] = 0.0;
-    dq[96usize] = 0.0;
-    dq[97usize] = 0.0;
-    dq[98usize] = 0.0;
-    dq[99usize] = 0.0;
-    dq[100usize] = 0.0;
-    dq[101usize] = 0.0;
-    dq[102usize] = 0.0;
-    dq[103usize] = 0.0;
-    dq[104usize] = 0.0;
-    dq[105usize] = 0.0;
-    dq[106usize] = 0.0;
-    dq[107usize] = 0.0;
-    dq[108usize] = 0.0;
-    dq[109usize] = 0.0;
-    dq[110usize] = 0.0;
-    dq[111usize] = 0.0;
-    dq[112usize] = 0.0;
-    dq[113usize] = 0.0;
-    dq[114usize] = 0.0;
-    dq[115usize] = 0.0;
-    dq[116usize] = 0.0;
-    dq[117usize] = 0.0;
-    dq[118usize] = 0.0;
-    dq[119usize] = 0.0;
-    dq[120usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = 0.0;
-    du[12usize] = 1.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 1.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 0.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 1.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 0.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 1.0;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 1.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 0.0;
-    du[67usize] = 0.0;
-    du[68usize] = 0.0;
-    du[69usize] = 0.0;
-    du[70usize] = 0.0;
-    du[71usize] = 0.0;
-    du[72usize] = 1.0;
-    du[73usize] = 0.0;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = 0.0;
-    du[81usize] = 0.0;
-    du[82usize] = 0.0;
-    du[83usize] = 0.0;
-    du[84usize] = 1.0;
-    du[85usize] = 0.0;
-    du[86usize] = 0.0;
-    du[87usize] = 0.0;
-    du[88usize] = 0.0;
-    du[89usize] = 0.0;
-    du[90usize] = 0.0;
-    du[91usize] = 0.0;
-    du[92usize] = 0.0;
-    du[93usize] = 0.0;
-    du[94usize] = 0.0;
-    du[95usize] = 0.0;
-    du[96usize] = 1.0;
-    du[97usize] = 0.0;
-    du[98usize] = 0.0;
-    du[99usize] = 0.0;
-    du[100usize] = 0.0;
-    du[101usize] = 0.0;
-    du[102usize] = 0.0;
-    du[103usize] = 0.0;
-    du[104usize] = 0.0;
-    du[105usize] = 0.0;
-    du[106usize] = 0.0;
-    du[107usize] = 0.0;
-    du[108usize] = 1.0;
-    du[109usize] = 0.0;
-    du[110usize] = 0.0;
-    du[111usize] = 0.0;
-    du[112usize] = 0.0;
-    du[113usize] = 0.0;
-    du[114usize] = 0.0;
-    du[115usize] = 0.0;
-    du[116usize] = 0.0;
-    du[117usize] = 0.0;
-    du[118usize] = 0.0;
-    du[119usize] = 0.0;
-    du[120usize] = 1.0;
+    *dq = [0.0; 121];
+    *du = [0.0; 121];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[12] = 1.0;
+    // dk/du[2][2]
+    du[24] = 1.0;
+    // dk/du[3][3]
+    du[36] = 1.0;
+    // dk/du[4][4]
+    du[48] = 1.0;
+    // dk/du[5][5]
+    du[60] = 1.0;
+    // dk/du[6][6]
+    du[72] = 1.0;
+    // dk/du[7][7]
+    du[84] = 1.0;
+    // dk/du[8][8]
+    du[96] = 1.0;
+    // dk/du[9][9]
+    du[108] = 1.0;
+    // dk/du[10][10]
+    du[120] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 1068 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let q9 = q[8usize];
-    let q10 = q[9usize];
-    let q11 = q[10usize];
-    let lam_ = p[26usize];
-    let d4 = p[27usize];
-    let d5 = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let l7 = p[31usize];
-    let l8 = p[32usize];
-    let mh = p[33usize];
-    let mj = p[34usize];
-    let ih11 = p[35usize];
-    let ih22 = p[36usize];
-    let ih33 = p[37usize];
-    let ih31 = p[38usize];
-    let ij11 = p[39usize];
-    let ij22 = p[40usize];
-    let ij33 = p[41usize];
-    let ij31 = p[42usize];
-    let bfr01 = p[51usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let q9 = q[8];
+    let q10 = q[9];
+    let q11 = q[10];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih22 = p[36];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij22 = p[40];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let bfr01 = p[51];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1366,8 +1143,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x37 = l1 * x5;
     let x38 = x36 - x37;
     let x39 = rr - x36 + x37;
-    let x40 = x35.powi(2i32);
-    let x41 = rr.powi(2i32) * md;
+    let x40 = x35.powi(2);
+    let x41 = rr.powi(2) * md;
     let x42 = d2 + l4;
     let x43 = d3 + l3;
     let x44 = x4 * x42;
@@ -1375,7 +1152,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x46 = x5 * x45;
     let x47 = x14 - x46;
     let x48 = d2 * x5 + x4 * x45;
-    let x49 = x48.powi(2i32);
+    let x49 = x48.powi(2);
     let x50 = d5 + x20 * pr15 + l8 * x19;
     let x51 = x17 * x50 + x18 * x32;
     let x52 = l8 * x28;
@@ -1406,8 +1183,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x72 = ij33 * x29;
     let x73 = ij33 * x27;
     let x74 = ij31 * x21;
-    let x75 = ij11 * x21.powi(2i32);
-    let x76 = ij22 * x22.powi(2i32);
+    let x75 = ij11 * x21.powi(2);
+    let x76 = ij22 * x22.powi(2);
     let x77 = mc + md + me + mf + mh + mj;
     let x78 = x43 * pr12 - x43 * pr49;
     let x79 = x12 + l3 * x8 + x3 * (rr + x13 - x44);
@@ -1479,7 +1256,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x127 = x5 * x103 - x4 * x102;
     let pr0 = x21 * x28;
     let x128 = x2 * pr0 - x3 * x127;
-    let x129 = x106.powi(2i32);
+    let x129 = x106.powi(2);
     let x130 = x2 * (x54 - ic33 * x4);
     let x131 = x55 - ic11 * x5;
     let x132 = pr25 - x2 * pr16;
@@ -1506,9 +1283,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
         - pr7 * pr54 - x136 * pr1 - x139 * pr55;
     let pr42 = x3 * x107;
     let x144 = x3 * (ic22 + id22) + x6 * x142 + x7 * (x57 + x58 + if11 * x9)
-        + mc * (x3 * x35.powi(2i32) - x3 * x38 * x39)
-        + me * (x3 * x106.powi(2i32) - x79 * x91)
-        + mf * (x3 * x48.powi(2i32) - x47 * x80) + mj * (x121 * pr13 + x88 * x99)
+        + mc * (x3 * x35.powi(2) - x3 * x38 * x39) + me * (x3 * x106.powi(2) - x79 * x91)
+        + mf * (x3 * x48.powi(2) - x47 * x80) + mj * (x121 * pr13 + x88 * x99)
         + x17 * pr54 - x18 * x136 + x138 * pr2 + ij22 * x139 * pr0 - x27 * x141
         - mh * (x83 * x95 + x120 * pr42);
     let x145 = ie33 + if11;
@@ -1536,12 +1312,12 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x158 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x154 * pr2
         - x27 * x156 - pr17 * pr31 - mj * x117 * x121 - ih22 * x18 * pr1 - pr0 * pr55
         - x18 * (x70 - x153 - x120 * pr10);
-    let pr46 = x5 * x7.powi(2i32);
-    let x159 = x64 + x5 * x145 + me * (x110 * pr50 + x43.powi(2i32) * pr46)
+    let pr46 = x5 * x7.powi(2);
+    let x159 = x64 + x5 * x145 + me * (x110 * pr50 + x43.powi(2) * pr46)
         + (d3 * pr46 + x6 * x112) * pr9;
     let x160 = x21 * x154;
     let x161 = x104 * pr27;
-    let x162 = x69 - x152 + (l6 * x18.powi(2i32) * x23 - x17 * x114) * pr10 + x160
+    let x162 = x69 - x152 + (l6 * x18.powi(2) * x23 - x17 * x114) * pr10 + x160
         - mj * (x51 * x116 + x117 * x123) + x161;
     let x163 = x160 + x161 - mj * (x53 * x116 + x117 * x125);
     let x164 = x72 + x155 - (x116 * pr0 - x117 * x127) * pr8;
@@ -1589,155 +1365,202 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x187 = (x1 * pr7 - x0 * x122) * pr10 - mj * (x1 * x100 + x0 * x124);
     let x188 = mj * (x1 * x101 - x0 * x126);
     let x189 = -((x0 * x128 - x1 * x104) * pr8);
-    m[0usize] = x77;
-    m[1usize] = 0.0;
-    m[2usize] = x176;
-    m[3usize] = x177;
-    m[4usize] = x178;
-    m[5usize] = 0.0;
-    m[6usize] = x179;
-    m[7usize] = 0.0;
-    m[8usize] = x180;
-    m[9usize] = x181;
-    m[10usize] = x182;
-    m[11usize] = 0.0;
-    m[12usize] = x77;
-    m[13usize] = x183;
-    m[14usize] = x184;
-    m[15usize] = x185;
-    m[16usize] = 0.0;
-    m[17usize] = x186;
-    m[18usize] = 0.0;
-    m[19usize] = x187;
-    m[20usize] = x188;
-    m[21usize] = x189;
-    m[22usize] = x176;
-    m[23usize] = x183;
-    m[24usize] = x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
+    *m = [0.0; 121];
+    // M[0][0]
+    m[0] = x77;
+    // M[0][2]
+    m[2] = x176;
+    // M[0][3]
+    m[3] = x177;
+    // M[0][4]
+    m[4] = x178;
+    // M[0][6]
+    m[6] = x179;
+    // M[0][8]
+    m[8] = x180;
+    // M[0][9]
+    m[9] = x181;
+    // M[0][10]
+    m[10] = x182;
+    // M[1][1]
+    m[12] = x77;
+    // M[1][2]
+    m[13] = x183;
+    // M[1][3]
+    m[14] = x184;
+    // M[1][4]
+    m[15] = x185;
+    // M[1][6]
+    m[17] = x186;
+    // M[1][8]
+    m[19] = x187;
+    // M[1][9]
+    m[20] = x188;
+    // M[1][10]
+    m[21] = x189;
+    // M[2][0]
+    m[22] = x176;
+    // M[2][1]
+    m[23] = x183;
+    // M[2][2]
+    m[24] = x9 * x59 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
         + x2
             * (x4 * (x60 + x61 + if11 * pr18 - x130) - x131 * pr23 + id11 * x2
-                + x24 * x134) + x3.powi(2i32) * (ic22 + id22 + x41)
-        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x79.powi(2i32) + x129)
-        + mf * (x49 + x80.powi(2i32)) + mh * (x83.powi(2i32) + x107.powi(2i32))
-        + mj * (x88.powi(2i32) + x109.powi(2i32)) + ih22 * x135.powi(2i32) + x137 * x138
-        + ij22 * x139.powi(2i32) + x31 * x141 - x132 * x136;
-    m[25usize] = x143;
-    m[26usize] = x144;
-    m[27usize] = x56;
-    m[28usize] = x146;
-    m[29usize] = x65;
-    m[30usize] = x149;
-    m[31usize] = x150;
-    m[32usize] = x151;
-    m[33usize] = x177;
-    m[34usize] = x184;
-    m[35usize] = x143;
-    let pr56 = x18.powi(2i32) * x24.powi(2i32);
-    m[36usize] = id11 + mc * x39.powi(2i32) + x41
+                + x24 * x134) + x3.powi(2) * (ic22 + id22 + x41)
+        + mc * (x40 + x3.powi(2) * x39.powi(2)) + me * (x79.powi(2) + x129)
+        + mf * (x49 + x80.powi(2)) + mh * (x83.powi(2) + x107.powi(2))
+        + mj * (x88.powi(2) + x109.powi(2)) + ih22 * x135.powi(2) + x137 * x138
+        + ij22 * x139.powi(2) + x31 * x141 - x132 * x136;
+    // M[2][3]
+    m[25] = x143;
+    // M[2][4]
+    m[26] = x144;
+    // M[2][5]
+    m[27] = x56;
+    // M[2][6]
+    m[28] = x146;
+    // M[2][7]
+    m[29] = x65;
+    // M[2][8]
+    m[30] = x149;
+    // M[2][9]
+    m[31] = x150;
+    // M[2][10]
+    m[32] = x151;
+    // M[3][0]
+    m[33] = x177;
+    // M[3][1]
+    m[34] = x184;
+    // M[3][2]
+    m[35] = x143;
+    let pr56 = x18.powi(2) * x24.powi(2);
+    // M[3][3]
+    m[36] = id11 + mc * x39.powi(2) + x41
         + x4
-            * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x157)
+            * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x157)
                 + x6 * (x62 + x63))
         + x5 * (x55 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x43.powi(2i32) + x110.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x112.powi(2i32))
-        + mh * (l6.powi(2i32) * x18.powi(2i32) + x114.powi(2i32))
-        + mj * (x116.powi(2i32) + x117.powi(2i32)) + x23 * (x69 - x152) + ih22 * pr56
-        + x108 * x154 + ij22 * x104.powi(2i32) + x29 * x156 - (x70 - x153) * pr1;
-    m[37usize] = x158;
-    m[38usize] = 0.0;
-    m[39usize] = x159;
-    m[40usize] = x66;
-    m[41usize] = x162;
-    m[42usize] = x163;
-    m[43usize] = x164;
-    m[44usize] = x178;
-    m[45usize] = x185;
-    m[46usize] = x144;
-    m[47usize] = x158;
-    let pr57 = x21.powi(2i32) * x28.powi(2i32);
-    m[48usize] = ic22 + id22 + mc * (x40 + x38.powi(2i32)) + mf * (x47.powi(2i32) + x49)
-        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x157
-        + x7.powi(2i32) * (ie11 + if11) + me * (x129 + x91.powi(2i32))
-        + mh * (x95.powi(2i32) + x120.powi(2i32))
-        + mj * (x99.powi(2i32) + x121.powi(2i32)) + ij22 * pr57 - x165 * pr2
-        + x27 * (x73 - x166);
-    m[49usize] = id22;
-    m[50usize] = x167;
-    m[51usize] = x67;
-    m[52usize] = x170;
-    m[53usize] = x171;
-    m[54usize] = x172;
-    m[55usize] = 0.0;
-    m[56usize] = 0.0;
-    m[57usize] = x56;
-    m[58usize] = 0.0;
-    m[59usize] = id22;
-    m[60usize] = id22;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = 0.0;
-    m[66usize] = x179;
-    m[67usize] = x186;
-    m[68usize] = x146;
-    m[69usize] = x159;
-    m[70usize] = x167;
-    m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x43.powi(2i32) + d3.powi(2i32) * mf;
-    m[73usize] = 0.0;
-    m[74usize] = 0.0;
-    m[75usize] = 0.0;
-    m[76usize] = 0.0;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = x65;
-    m[80usize] = x66;
-    m[81usize] = x67;
-    m[82usize] = 0.0;
-    m[83usize] = 0.0;
-    m[84usize] = if22;
-    m[85usize] = 0.0;
-    m[86usize] = 0.0;
-    m[87usize] = 0.0;
-    m[88usize] = x180;
-    m[89usize] = x187;
-    m[90usize] = x149;
-    m[91usize] = x162;
-    m[92usize] = x170;
-    m[93usize] = 0.0;
-    m[94usize] = 0.0;
-    m[95usize] = 0.0;
-    m[96usize] = ih11 + x75 + x76
-        + l6.powi(2i32) * mh * (x17.powi(2i32) + pr56 + x18.powi(2i32) * x23.powi(2i32))
-        + mj * (x51.powi(2i32) + x100.powi(2i32) + x123.powi(2i32));
-    m[97usize] = x173;
-    m[98usize] = x174;
-    m[99usize] = x181;
-    m[100usize] = x188;
-    m[101usize] = x150;
-    m[102usize] = x163;
-    m[103usize] = x171;
-    m[104usize] = 0.0;
-    m[105usize] = 0.0;
-    m[106usize] = 0.0;
-    m[107usize] = x173;
-    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x101.powi(2i32) + x125.powi(2i32));
-    m[109usize] = x175;
-    m[110usize] = x182;
-    m[111usize] = x189;
-    m[112usize] = x151;
-    m[113usize] = x164;
-    m[114usize] = x172;
-    m[115usize] = 0.0;
-    m[116usize] = 0.0;
-    m[117usize] = 0.0;
-    m[118usize] = x174;
-    m[119usize] = x175;
-    m[120usize] = ij33
-        + l7.powi(2i32) * mj * x105.powi(2i32)
-            * (x104.powi(2i32) + pr57 + x127.powi(2i32));
+        + me * (x7.powi(2) * x43.powi(2) + x110.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x112.powi(2))
+        + mh * (l6.powi(2) * x18.powi(2) + x114.powi(2))
+        + mj * (x116.powi(2) + x117.powi(2)) + x23 * (x69 - x152) + ih22 * pr56
+        + x108 * x154 + ij22 * x104.powi(2) + x29 * x156 - (x70 - x153) * pr1;
+    // M[3][4]
+    m[37] = x158;
+    // M[3][6]
+    m[39] = x159;
+    // M[3][7]
+    m[40] = x66;
+    // M[3][8]
+    m[41] = x162;
+    // M[3][9]
+    m[42] = x163;
+    // M[3][10]
+    m[43] = x164;
+    // M[4][0]
+    m[44] = x178;
+    // M[4][1]
+    m[45] = x185;
+    // M[4][2]
+    m[46] = x144;
+    // M[4][3]
+    m[47] = x158;
+    let pr57 = x21.powi(2) * x28.powi(2);
+    // M[4][4]
+    m[48] = ic22 + id22 + mc * (x40 + x38.powi(2)) + mf * (x47.powi(2) + x49)
+        + ih22 * x17.powi(2) + ih33 * x18.powi(2) + x6.powi(2) * x157
+        + x7.powi(2) * (ie11 + if11) + me * (x129 + x91.powi(2))
+        + mh * (x95.powi(2) + x120.powi(2)) + mj * (x99.powi(2) + x121.powi(2))
+        + ij22 * pr57 - x165 * pr2 + x27 * (x73 - x166);
+    // M[4][5]
+    m[49] = id22;
+    // M[4][6]
+    m[50] = x167;
+    // M[4][7]
+    m[51] = x67;
+    // M[4][8]
+    m[52] = x170;
+    // M[4][9]
+    m[53] = x171;
+    // M[4][10]
+    m[54] = x172;
+    // M[5][2]
+    m[57] = x56;
+    // M[5][4]
+    m[59] = id22;
+    // M[5][5]
+    m[60] = id22;
+    // M[6][0]
+    m[66] = x179;
+    // M[6][1]
+    m[67] = x186;
+    // M[6][2]
+    m[68] = x146;
+    // M[6][3]
+    m[69] = x159;
+    // M[6][4]
+    m[70] = x167;
+    // M[6][6]
+    m[72] = ie33 + if11 + me * x43.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[79] = x65;
+    // M[7][3]
+    m[80] = x66;
+    // M[7][4]
+    m[81] = x67;
+    // M[7][7]
+    m[84] = if22;
+    // M[8][0]
+    m[88] = x180;
+    // M[8][1]
+    m[89] = x187;
+    // M[8][2]
+    m[90] = x149;
+    // M[8][3]
+    m[91] = x162;
+    // M[8][4]
+    m[92] = x170;
+    // M[8][8]
+    m[96] = ih11 + x75 + x76
+        + l6.powi(2) * mh * (x17.powi(2) + pr56 + x18.powi(2) * x23.powi(2))
+        + mj * (x51.powi(2) + x100.powi(2) + x123.powi(2));
+    // M[8][9]
+    m[97] = x173;
+    // M[8][10]
+    m[98] = x174;
+    // M[9][0]
+    m[99] = x181;
+    // M[9][1]
+    m[100] = x188;
+    // M[9][2]
+    m[101] = x150;
+    // M[9][3]
+    m[102] = x163;
+    // M[9][4]
+    m[103] = x171;
+    // M[9][8]
+    m[107] = x173;
+    // M[9][9]
+    m[108] = x75 + x76 + mj * (x53.powi(2) + x101.powi(2) + x125.powi(2));
+    // M[9][10]
+    m[109] = x175;
+    // M[10][0]
+    m[110] = x182;
+    // M[10][1]
+    m[111] = x189;
+    // M[10][2]
+    m[112] = x151;
+    // M[10][3]
+    m[113] = x164;
+    // M[10][4]
+    m[114] = x172;
+    // M[10][8]
+    m[118] = x174;
+    // M[10][9]
+    m[119] = x175;
+    // M[10][10]
+    m[120] = ij33
+        + l7.powi(2) * mj * x105.powi(2) * (x104.powi(2) + pr57 + x127.powi(2));
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 1951 operations.
 #[inline(never)]
@@ -1746,81 +1569,81 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 11usize],
+    f: &mut [f64; 11],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[26usize];
-    let d4 = p[27usize];
-    let d5 = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let l7 = p[31usize];
-    let l8 = p[32usize];
-    let mh = p[33usize];
-    let mj = p[34usize];
-    let ih11 = p[35usize];
-    let ih22 = p[36usize];
-    let ih33 = p[37usize];
-    let ih31 = p[38usize];
-    let ij11 = p[39usize];
-    let ij22 = p[40usize];
-    let ij33 = p[41usize];
-    let ij31 = p[42usize];
-    let k9 = p[43usize];
-    let c9 = p[44usize];
-    let k10 = p[45usize];
-    let c10 = p[46usize];
-    let k11 = p[47usize];
-    let c11 = p[48usize];
-    let stiffness_factor = p[49usize];
-    let damping_factor = p[50usize];
-    let bfr01 = p[51usize];
-    let t9 = r[3usize];
-    let t10 = r[4usize];
-    let t11 = r[5usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih22 = p[36];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij22 = p[40];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let k9 = p[43];
+    let c9 = p[44];
+    let k10 = p[45];
+    let c10 = p[46];
+    let k11 = p[47];
+    let c11 = p[48];
+    let stiffness_factor = p[49];
+    let damping_factor = p[50];
+    let bfr01 = p[51];
+    let t9 = r[3];
+    let t10 = r[4];
+    let t11 = r[5];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1852,590 +1675,581 @@ pub fn forcing(
     let x24 = x4 * x16 + x5 * x17;
     let x25 = x4 * x17 - x5 * x16;
     let pr86 = d4 * x25;
-    let x26 = pr86;
-    let x27 = d4 * x24;
-    let x28 = x18 * x21 + x19 * x20;
-    let x29 = x18 * x20 - x19 * x21;
-    let pr24 = x16 * x29;
-    let pr25 = x17 * x29;
-    let x30 = x5 * pr24 - x4 * pr25;
-    let x31 = x5 * pr25 + x4 * pr24;
-    let x32 = x2 * x28 + x3 * x31;
-    let x33 = x2 * x31 - x3 * x28;
-    let x34 = l8 * x32;
-    let x35 = l8 * x28;
+    let x26 = d4 * x24;
+    let x27 = x18 * x21 + x19 * x20;
+    let x28 = x18 * x20 - x19 * x21;
+    let pr24 = x16 * x28;
+    let pr25 = x17 * x28;
+    let x29 = x5 * pr24 - x4 * pr25;
+    let x30 = x5 * pr25 + x4 * pr24;
+    let x31 = x2 * x27 + x3 * x30;
+    let x32 = x2 * x30 - x3 * x27;
+    let x33 = l8 * x31;
+    let x34 = l8 * x27;
     let pr5 = l7 * x23;
-    let x36 = x20 * pr5 - l8 * x21;
-    let x37 = x21 * pr5;
-    let x38 = l8 * x20;
-    let x39 = l5 * x25;
-    let x40 = l5 * x16;
+    let x35 = x20 * pr5 - l8 * x21;
+    let x36 = x21 * pr5;
+    let x37 = l8 * x20;
+    let x38 = l5 * x25;
+    let x39 = l5 * x16;
     let pr47 = l6 * x18;
-    let x41 = x17 * pr47;
-    let x42 = l5 * x17;
-    let x43 = x16 * pr47;
-    let x44 = d5 - l6;
+    let x40 = x17 * pr47;
+    let x41 = l5 * x17;
+    let x42 = x16 * pr47;
+    let x43 = d5 - l6;
     let pr46 = d5 * x18;
-    let x45 = pr46;
-    let x46 = l1 * x4 + l2 * x5;
-    let x47 = l2 * x4;
-    let x48 = l1 * x5;
-    let x49 = x47 - x48;
-    let x50 = rr - x47 + x48;
-    let pr32 = x16 * x28;
-    let pr33 = x17 * x28;
-    let x51 = x5 * pr32 - x4 * pr33;
-    let x52 = x5 * pr33 + x4 * pr32;
+    let x44 = l1 * x4 + l2 * x5;
+    let x45 = l2 * x4;
+    let x46 = l1 * x5;
+    let x47 = x45 - x46;
+    let x48 = rr - x45 + x46;
+    let pr32 = x16 * x27;
+    let pr33 = x17 * x27;
+    let x49 = x5 * pr32 - x4 * pr33;
+    let x50 = x5 * pr33 + x4 * pr32;
     let pr64 = l3 * x6;
-    let x53 = x4 * pr64;
-    let x54 = l4 * x5;
-    let x55 = l3 * x8;
-    let x56 = l4 * x4;
-    let x57 = x5 * pr64;
-    let x58 = d2 + l4;
-    let x59 = d3 + l3;
-    let x60 = x4 * x58;
+    let x51 = x4 * pr64;
+    let x52 = l4 * x5;
+    let x53 = l3 * x8;
+    let x54 = l4 * x4;
+    let x55 = x5 * pr64;
+    let x56 = d2 + l4;
+    let x57 = d3 + l3;
+    let x58 = x4 * x56;
     let pr2 = u5 * x5;
-    let x61 = d2 * pr2;
+    let x59 = d2 * pr2;
     let pr38 = d3 * x6;
-    let x62 = d1 + pr38;
-    let x63 = x5 * x62;
-    let x64 = x15 - x63;
-    let x65 = x4 * x62;
-    let x66 = x12 + x65;
-    let x67 = d4 * x16 + x42 + x43;
-    let x68 = d4 * x17 - x40 + x41;
-    let x69 = d5 + x37 + x38;
-    let x70 = x30 * pr5;
-    let x71 = l8 * x51;
-    let x72 = l8 * x29;
-    let x73 = x28 * pr5;
-    let x74 = x31 * pr5;
-    let x75 = l8 * x52;
-    let x76 = x29 * pr5;
-    let x77 = x35 - x76;
+    let x60 = d1 + pr38;
+    let x61 = x5 * x60;
+    let x62 = x15 - x61;
+    let x63 = x4 * x60;
+    let x64 = x12 + x63;
+    let x65 = d4 * x16 + x41 + x42;
+    let x66 = d4 * x17 - x39 + x40;
+    let x67 = d5 + x36 + x37;
+    let x68 = x29 * pr5;
+    let x69 = l8 * x49;
+    let x70 = l8 * x28;
+    let x71 = x27 * pr5;
+    let x72 = x30 * pr5;
+    let x73 = l8 * x50;
+    let x74 = x28 * pr5;
+    let x75 = x34 - x74;
     let pr17 = u3 * x3;
-    let x78 = pr17;
     let pr6 = u3 * x2;
-    let x79 = x4 * pr6;
+    let x76 = x4 * pr6;
     let pr20 = u4 * x5;
-    let x80 = pr20;
     let pr14 = u4 * x4;
-    let x81 = x5 * pr6 - pr14;
-    let x82 = x79 + x80;
-    let x83 = u5 + x78;
-    let x84 = x5 * x81 + x4 * x82;
-    let x85 = u5 * x82;
-    let x86 = u5 * x81;
-    let x87 = ic31 * x82 - ic11 * x81;
-    let x88 = ic33 * x82 - ic31 * x81;
-    let x89 = x83 * x88;
-    let pr66 = ic22 * x83;
-    let x90 = x82 * pr66;
-    let x91 = x82 * x87;
-    let x92 = x81 * x88;
-    let x93 = u5 + u6 + x78;
-    let pr67 = id22 * x93;
-    let x94 = x82 * pr67;
-    let x95 = u3 * x11;
-    let x96 = x7 * pr14;
-    let x97 = u5 * x6;
-    let x98 = u3 * x9 + x6 * pr14 + u5 * x7;
-    let x99 = x95 - x96 + x97;
-    let x100 = u7 + x79 + x80;
-    let x101 = x5 * x100;
-    let x102 = x8 * x98;
-    let x103 = x10 * x99;
+    let x77 = x5 * pr6 - pr14;
+    let x78 = x76 + pr20;
+    let x79 = u5 + pr17;
+    let x80 = x5 * x77 + x4 * x78;
+    let x81 = u5 * x78;
+    let x82 = u5 * x77;
+    let x83 = ic31 * x78 - ic11 * x77;
+    let x84 = ic33 * x78 - ic31 * x77;
+    let x85 = x79 * x84;
+    let pr66 = ic22 * x79;
+    let x86 = x78 * pr66;
+    let x87 = x78 * x83;
+    let x88 = x77 * x84;
+    let x89 = u5 + u6 + pr17;
+    let pr67 = id22 * x89;
+    let x90 = x78 * pr67;
+    let x91 = u3 * x11;
+    let x92 = x7 * pr14;
+    let x93 = u5 * x6;
+    let x94 = u3 * x9 + x6 * pr14 + u5 * x7;
+    let x95 = x91 - x92 + x93;
+    let x96 = u7 + x76 + pr20;
+    let x97 = x5 * x96;
+    let x98 = x8 * x94;
+    let x99 = x10 * x95;
     let pr22 = x3 * x4;
-    let x104 = x100 * pr22;
-    let x105 = x7 * x98;
-    let x106 = x6 * x99;
-    let x107 = x4 * x100;
-    let x108 = x6 * x98;
-    let x109 = x108 - x7 * x99;
-    let x110 = u7 * x98;
-    let x111 = ie11 * x98 + ie31 * x100;
-    let x112 = ie31 * x98 + ie33 * x100;
-    let x113 = x99 * x112;
-    let pr68 = ie22 * x99;
-    let x114 = x100 * pr68;
-    let x115 = x100 * x111;
-    let x116 = x98 * x112;
-    let x117 = x98 * pr68;
-    let x118 = x99 * x111;
-    let x119 = u8 + x95 - x96 + x97;
-    let x120 = x10 * x119;
-    let x121 = x6 * x119;
-    let x122 = x108 - x7 * x119;
-    let pr69 = if22 * x119;
-    let x123 = x100 * pr69;
-    let x124 = x98 * pr69;
-    let x125 = u9 + x25 * pr6 + u4 * x24;
-    let x126 = u3 * x33;
-    let x127 = u4 * x30;
-    let x128 = u5 * x28;
-    let x129 = u11 + x126 + x127 - x128;
+    let x100 = x96 * pr22;
+    let x101 = x7 * x94;
+    let x102 = x6 * x95;
+    let x103 = x4 * x96;
+    let x104 = x6 * x94;
+    let x105 = x104 - x7 * x95;
+    let x106 = u7 * x94;
+    let x107 = ie11 * x94 + ie31 * x96;
+    let x108 = ie31 * x94 + ie33 * x96;
+    let x109 = x95 * x108;
+    let pr68 = ie22 * x95;
+    let x110 = x96 * pr68;
+    let x111 = x96 * x107;
+    let x112 = x94 * x108;
+    let x113 = x94 * pr68;
+    let x114 = x95 * x107;
+    let x115 = u8 + x91 - x92 + x93;
+    let x116 = x10 * x115;
+    let x117 = x6 * x115;
+    let x118 = x104 - x7 * x115;
+    let pr69 = if22 * x115;
+    let x119 = x96 * pr69;
+    let x120 = x94 * pr69;
+    let x121 = u9 + x25 * pr6 + u4 * x24;
+    let x122 = u3 * x32;
+    let x123 = u4 * x29;
+    let x124 = u5 * x27;
+    let x125 = u11 + x122 + x123 - x124;
     let pr8 = x18 * x25;
-    let x130 = d5 * pr8;
+    let x126 = d5 * pr8;
     let pr7 = x18 * x24;
-    let x131 = d5 * pr7;
-    let x132 = rr + x14 - x15;
-    let x133 = x3 * x132;
-    let x134 = x13 + x133;
-    let x135 = x2 * x19 + x3 * pr7;
-    let x136 = l6 * x135;
-    let x137 = x17 * x22 + x23 * pr32;
-    let x138 = x16 * x22 - x23 * pr33;
-    let x139 = x4 * x137 - x5 * x138;
-    let pr13 = x23 * x29;
-    let x140 = x2 * pr13 - x3 * x139;
-    let x141 = d5 * x135;
-    let x142 = x136 - x141 + x44 * x135;
-    let x143 = rr - x27;
-    let x144 = x3 * x143;
-    let x145 = l7 * x140;
-    let pr30 = x6 * x59;
-    let x146 = d1 + pr30;
-    let x147 = x5 * x146;
-    let x148 = d4 + pr47;
-    let x149 = x42 + x16 * x148;
-    let x150 = x40 - x17 * x148;
-    let x151 = d4 + x45 + x72;
-    let x152 = l7 * x137;
-    let x153 = x16 * x151 + x152;
-    let x154 = l7 * x138;
-    let x155 = x17 * x151 - x154;
-    let x156 = x17 * x23 - x22 * pr32;
-    let x157 = x16 * x23 + x22 * pr33;
-    let x158 = x4 * x157 + x5 * x156;
-    let x159 = bfr01 - 1.0;
-    let x160 = x5 * x58 + x4 * x146;
-    let x161 = l6 * pr8;
-    let x162 = x26 - l5 * x24 + x161;
-    let x163 = x4 * x138 + x5 * x137;
-    let x164 = x26 - l8 * x30 + x130 - l7 * x163;
-    let x165 = rr - x60 + x147;
-    let x166 = rr - x15 + x63;
-    let x167 = l6 * pr7;
-    let x168 = rr - x27 - x39 - x167;
-    let x169 = rr - x27 - l8 * x31 - x131 - l7 * x139;
-    let x170 = d5 * x19 + x35 - x76;
-    let x171 = x5 * x149 + x4 * x150;
-    let x172 = x4 * x155 - x5 * x153;
+    let x127 = d5 * pr7;
+    let x128 = rr + x14 - x15;
+    let x129 = x3 * x128;
+    let x130 = x13 + x129;
+    let x131 = x2 * x19 + x3 * pr7;
+    let x132 = l6 * x131;
+    let x133 = x17 * x22 + x23 * pr32;
+    let x134 = x16 * x22 - x23 * pr33;
+    let x135 = x4 * x133 - x5 * x134;
+    let pr13 = x23 * x28;
+    let x136 = x2 * pr13 - x3 * x135;
+    let x137 = d5 * x131;
+    let x138 = x132 - x137 + x43 * x131;
+    let x139 = rr - x26;
+    let x140 = x3 * x139;
+    let x141 = l7 * x136;
+    let pr30 = x6 * x57;
+    let x142 = d1 + pr30;
+    let x143 = x5 * x142;
+    let x144 = d4 + pr47;
+    let x145 = x41 + x16 * x144;
+    let x146 = x39 - x17 * x144;
+    let x147 = d4 + pr46 + x70;
+    let x148 = l7 * x133;
+    let x149 = x16 * x147 + x148;
+    let x150 = l7 * x134;
+    let x151 = x17 * x147 - x150;
+    let x152 = x17 * x23 - x22 * pr32;
+    let x153 = x16 * x23 + x22 * pr33;
+    let x154 = x4 * x153 + x5 * x152;
+    let x155 = bfr01 - 1.0;
+    let x156 = x5 * x56 + x4 * x142;
+    let x157 = l6 * pr8;
+    let x158 = pr86 - l5 * x24 + x157;
+    let x159 = x4 * x134 + x5 * x133;
+    let x160 = pr86 - l8 * x29 + x126 - l7 * x159;
+    let x161 = rr - x58 + x143;
+    let x162 = rr - x15 + x61;
+    let x163 = l6 * pr7;
+    let x164 = rr - x26 - x38 - x163;
+    let x165 = rr - x26 - l8 * x30 - x127 - l7 * x135;
+    let x166 = d5 * x19 + x34 - x74;
+    let x167 = x5 * x145 + x4 * x146;
+    let x168 = x4 * x151 - x5 * x149;
     let pr10 = x19 * x24;
-    let x173 = x2 * x18 - x3 * pr10;
-    let x174 = x5 * x157 - x4 * x156;
-    let pr16 = x22 * x29;
-    let x175 = x2 * pr16 - x3 * x174;
-    let x176 = x3 * x19 - x2 * pr7;
-    let x177 = x3 * x18 + x2 * pr10;
-    let x178 = x3 * pr13 + x2 * x139;
-    let x179 = x3 * pr16 + x2 * x174;
+    let x169 = x2 * x18 - x3 * pr10;
+    let x170 = x5 * x153 - x4 * x152;
+    let pr16 = x22 * x28;
+    let x171 = x2 * pr16 - x3 * x170;
+    let x172 = x3 * x19 - x2 * pr7;
+    let x173 = x3 * x18 + x2 * pr10;
+    let x174 = x3 * pr13 + x2 * x135;
+    let x175 = x3 * pr16 + x2 * x170;
     let pr4 = u9 * x19;
     let pr93 = x24 * pr4;
-    let x180 = pr93;
-    let x181 = u5 * pr8 - x180;
+    let x176 = u5 * pr8 - pr93;
     let pr3 = u9 * x18;
-    let x182 = x2 * pr3 + x3 * x181 - u4 * x176;
-    let x183 = l6 * x182;
-    let x184 = x67 * pr2;
+    let x177 = x2 * pr3 + x3 * x176 - u4 * x172;
+    let x178 = l6 * x177;
+    let x179 = x65 * pr2;
     let pr0 = u5 * x4;
-    let x185 = x68 * pr0;
+    let x180 = x66 * pr0;
     let pr48 = l6 * pr4;
-    let x186 = 2.0 * (x16 * pr48) - u5 * x68;
-    let x187 = 2.0 * (x17 * pr48) + u5 * x67;
+    let x181 = 2.0 * (x16 * pr48) - u5 * x66;
+    let x182 = 2.0 * (x17 * pr48) + u5 * x65;
     let pr12 = u4 * x2;
-    let x188 = x143 * pr12;
+    let x183 = x139 * pr12;
     let pr28 = u5 * x3;
-    let x189 = pr28 * pr86;
+    let x184 = pr28 * pr86;
     let pr27 = u4 * x3;
     let pr31 = l6 * x19;
-    let pr84 = u9.powi(2i32) * l6;
-    let x190 = u3
-        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x183 - u3 * x162 + x168 * pr12
-            + x3 * (x184 - x185) + x188 - u9 * l6 * x173 - x189) + x186 * pr0
-        + x187 * pr2 - pr8 * pr84;
-    let x191 = u9 * x28 + u10 * x28;
+    let pr84 = u9.powi(2) * l6;
+    let x185 = u3
+        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x178 - u3 * x158 + x164 * pr12
+            + x3 * (x179 - x180) + x183 - u9 * l6 * x169 - x184) + x181 * pr0
+        + x182 * pr2 - pr8 * pr84;
+    let x186 = u9 * x27 + u10 * x27;
     let pr9 = u11 * x22;
-    let x192 = x29 * pr9;
-    let x193 = x23 * x191;
-    let x194 = x192 - x193;
-    let x195 = u9 * x29;
-    let x196 = u10 * x29;
-    let x197 = x195 + x196;
-    let x198 = x23 * x197 + x28 * pr9;
+    let x187 = x28 * pr9;
+    let x188 = x23 * x186;
+    let x189 = x187 - x188;
+    let x190 = u9 * x28;
+    let x191 = u10 * x28;
+    let x192 = x190 + x191;
+    let x193 = x23 * x192 + x27 * pr9;
     let pr44 = u11 * x23;
-    let x199 = x17 * pr44 - x16 * x198;
-    let x200 = x16 * pr44 + x17 * x198;
-    let x201 = u5 * x163 + x4 * x199 - x5 * x200;
-    let pr50 = x17 * x191;
-    let pr49 = x16 * x191;
-    let x202 = x5 * pr50 + x4 * pr49 + u5 * x30;
-    let x203 = u4 * x169;
+    let x194 = x17 * pr44 - x16 * x193;
+    let x195 = x16 * pr44 + x17 * x193;
+    let x196 = u5 * x159 + x4 * x194 - x5 * x195;
+    let pr50 = x17 * x186;
+    let pr49 = x16 * x186;
+    let x197 = x5 * pr50 + x4 * pr49 + u5 * x29;
+    let x198 = u4 * x165;
     let pr58 = u4 * bfr01;
-    let x204 = (x131 - x167 - x44 * pr7) * pr58;
-    let x205 = d4 + x45;
-    let x206 = u5 * (l8 * pr24 + x152 + x16 * x205);
-    let pr92 = x18 * x44;
+    let x199 = (x127 - x163 - x43 * pr7) * pr58;
+    let x200 = d4 + pr46;
+    let x201 = u5 * (l8 * pr24 + x148 + x16 * x200);
+    let pr92 = x18 * x43;
     let pr59 = u5 * bfr01;
-    let x207 = (x16 * pr46 - x43 - x16 * pr92) * pr59;
-    let x208 = x206 - x207;
-    let x209 = u5 * (l8 * pr25 - x154 + x17 * x205);
-    let x210 = (x17 * pr46 - x41 - x17 * pr92) * pr59;
-    let x211 = x209 - x210;
-    let x212 = x5 * x208;
-    let x213 = x4 * x211;
-    let x214 = u9 * x69;
-    let pr23 = bfr01 * x44;
-    let x215 = u10 * pr23;
-    let x216 = x214 + x215;
-    let x217 = d5 * x182;
-    let x218 = x36 * pr3 - x19 * x216;
-    let pr85 = u10 * x77;
+    let x202 = (x16 * pr46 - x42 - x16 * pr92) * pr59;
+    let x203 = x201 - x202;
+    let x204 = u5 * (l8 * pr25 - x150 + x17 * x200);
+    let x205 = (x17 * pr46 - x40 - x17 * pr92) * pr59;
+    let x206 = x204 - x205;
+    let x207 = x5 * x203;
+    let x208 = x4 * x206;
+    let x209 = u9 * x67;
+    let pr23 = bfr01 * x43;
+    let x210 = u10 * pr23;
+    let x211 = x209 + x210;
+    let x212 = d5 * x177;
+    let x213 = x35 * pr3 - x19 * x211;
+    let pr85 = u10 * x75;
     let pr87 = d5 * pr4;
-    let pr1 = l7 * x159;
+    let pr1 = l7 * x155;
     let pr19 = u11 * pr1;
-    let x219 = x209 - x210 - l7 * x199 - l8 * pr49 + x16 * x218 - x16 * pr85 - x16 * pr87
-        + x156 * pr19;
-    let x220 = x206 - x207 - l7 * x200 + l8 * pr50 - x17 * x218 + x17 * pr85 + x17 * pr87
-        + x157 * pr19;
-    let pr83 = u9 * x36;
+    let x214 = x204 - x205 - l7 * x194 - l8 * pr49 + x16 * x213 - x16 * pr85 - x16 * pr87
+        + x152 * pr19;
+    let x215 = x201 - x202 - l7 * x195 + l8 * pr50 - x17 * x213 + x17 * pr85 + x17 * pr87
+        + x153 * pr19;
+    let pr83 = u9 * x35;
     let pr89 = l7 * pr9;
     let pr54 = pr1 * pr9;
-    let x221 = pr83 + x21 * pr89 + 2.0 * (u10 * x36) - x21 * pr54;
-    let x222 = x20 * pr89 - x214 - x215 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
-    let x223 = x22 * (u11 * l7 - pr19) - u10 * l8;
-    let pr43 = u10.powi(2i32) * pr5;
+    let x216 = pr83 + x21 * pr89 + 2.0 * (u10 * x35) - x21 * pr54;
+    let x217 = x20 * pr89 - x209 - x210 - 2.0 * (u10 * (x36 + x37)) - x20 * pr54;
+    let x218 = x22 * (u11 * l7 - pr19) - u10 * l8;
+    let pr43 = u10.powi(2) * pr5;
     let pr26 = u3 * bfr01;
     let pr52 = x25 * pr3;
-    let pr42 = u10 * x223;
+    let pr42 = u10 * x218;
     let pr94 = x25 * pr4;
-    let pr45 = u11.powi(2i32) * pr1;
-    let x224 = x51 * pr43
+    let pr45 = u11.powi(2) * pr1;
+    let x219 = x49 * pr43
         + u3
-            * (x188 - x189 + l7 * (x2 * x194 + x3 * x201 - u4 * x178)
-                - l8 * (u4 * x33 + x2 * x197 - x3 * x202) - u3 * x164
-                + (x130 - x161 - x44 * pr8) * pr26 + x2 * (x203 + x204) + x170 * pr27
-                + x3 * (x212 - x213) - x173 * x216 - x135 * pr83
-                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x217 - x175 * pr19)
-        - (x183 + x44 * x182 - x217) * pr26 + x220 * pr2 + x222 * pr52 - x30 * pr42
-        - x219 * pr0 - x221 * pr94 - x163 * pr45;
+            * (x183 - x184 + l7 * (x2 * x189 + x3 * x196 - u4 * x174)
+                - l8 * (u4 * x32 + x2 * x192 - x3 * x197) - u3 * x160
+                + (x126 - x157 - x43 * pr8) * pr26 + x2 * (x198 + x199) + x166 * pr27
+                + x3 * (x207 - x208) - x169 * x211 - x131 * pr83
+                - u10 * (l8 * (x2 * x28 - x3 * x50) + x31 * pr5) - x212 - x171 * pr19)
+        - (x178 + x43 * x177 - x212) * pr26 + x215 * pr2 + x217 * pr52 - x29 * pr42
+        - x214 * pr0 - x216 * pr94 - x159 * pr45;
     let pr34 = u4 * rr;
-    let x225 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
-        + u5.powi(2i32) * x46;
-    let x226 = u7 * x5;
-    let x227 = u4 + x226;
-    let x228 = x6 * pr0 - x7 * x227;
-    let x229 = x3 * x228;
-    let x230 = u7 + x80;
-    let x231 = x230 * pr40;
-    let x232 = x229 + x231;
-    let x233 = rr - x15 - x56 + x57 + x63;
-    let x234 = x58 * pr2;
-    let x235 = x146 * pr0;
-    let pr18 = x7 * x59;
-    let x236 = u5 * x58 - 2.0 * (u7 * pr18);
-    let x237 = x132 * pr12;
-    let x238 = (d1 * x4 + x12) * pr28;
-    let x239 = u5.powi(2i32) * x146 + u7.powi(2i32) * pr30;
+    let x220 = u3 * (u3 * x44 + 2.0 * (x44 * pr28) - x47 * pr12 + x2 * (pr34 + u4 * x48))
+        + u5.powi(2) * x44;
+    let x221 = u7 * x5;
+    let x222 = u4 + x221;
+    let x223 = x6 * pr0 - x7 * x222;
+    let x224 = x3 * x223;
+    let x225 = u7 + pr20;
+    let x226 = x225 * pr40;
+    let x227 = x224 + x226;
+    let x228 = rr - x15 - x54 + x55 + x61;
+    let x229 = x56 * pr2;
+    let x230 = x142 * pr0;
+    let pr18 = x7 * x57;
+    let x231 = u5 * x56 - 2.0 * (u7 * pr18);
+    let x232 = x128 * pr12;
+    let x233 = (d1 * x4 + x12) * pr28;
+    let x234 = u5.powi(2) * x142 + u7.powi(2) * pr30;
     let pr62 = u7 * x10;
-    let x240 = u3
-        * (l3 * x232 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
-            + x233 * pr12 - pr18 * pr27 + x3 * (x234 + x235) + x237 + x238 + d3 * x232
-            + x59 * pr62) + x4 * x239 + x236 * pr2;
-    let x241 = x62 * pr0;
+    let x235 = u3
+        * (l3 * x227 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x51 + x52 + x63)
+            + x228 * pr12 - pr18 * pr27 + x3 * (x229 + x230) + x232 + x233 + d3 * x227
+            + x57 * pr62) + x4 * x234 + x231 * pr2;
+    let x236 = x60 * pr0;
     let pr15 = d3 * x7;
-    let x242 = u5 * d2 - 2.0 * (u7 * pr15);
-    let x243 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
-    let x244 = x4 * x243 + x242 * pr2
+    let x237 = u5 * d2 - 2.0 * (u7 * pr15);
+    let x238 = u7.powi(2) * pr38 + u5.powi(2) * x60;
+    let x239 = x4 * x238 + x237 * pr2
         - u3
-            * (pr15 * pr27 - x237 - x238 - u3 * x66 - x166 * pr12 - x3 * (x61 + x241)
-                - d3 * (x229 + x231 + pr62));
+            * (pr15 * pr27 - x232 - x233 - u3 * x64 - x162 * pr12 - x3 * (x59 + x236)
+                - d3 * (x224 + x226 + pr62));
     let pr21 = rr * x3;
-    let x245 = u3 * (pr21 - x3 * x49) - 2.0 * (u5 * x49);
-    let x246 = 2.0 * (u4 * u5 * x46) - x245 * pr6;
-    let x247 = u4.powi(2i32) * x50 + x245 * pr17 - u5.powi(2i32) * x49;
-    let pr78 = x3 * x247;
-    let x248 = x2 * x246 - pr78;
-    let x249 = u3.powi(2i32) + u4.powi(2i32);
-    let x250 = u7 * d3 + u7 * x59;
-    let x251 = u5 * x64;
+    let x240 = u3 * (pr21 - x3 * x47) - 2.0 * (u5 * x47);
+    let x241 = 2.0 * (u4 * u5 * x44) - x240 * pr6;
+    let x242 = u4.powi(2) * x48 + x240 * pr17 - u5.powi(2) * x47;
+    let pr78 = x3 * x242;
+    let x243 = x2 * x241 - pr78;
+    let x244 = u3.powi(2) + u4.powi(2);
+    let x245 = u7 * d3 + u7 * x57;
+    let x246 = u5 * x62;
     let pr37 = u7 * x4;
-    let x252 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr22 + x133)
-        - x58 * pr0 + x146 * pr2 + x4 * x7 * x250 - x251;
-    let x253 = u5 * x66;
-    let x254 = x252 * pr6 + u7.powi(2i32) * pr18
+    let x247 = l3 * x7 * pr37 - u5 * (x54 - x55) + u3 * (x13 + x53 - l4 * pr22 + x129)
+        - x56 * pr0 + x142 * pr2 + x4 * x7 * x245 - x246;
+    let x248 = u5 * x64;
+    let x249 = x247 * pr6 + u7.powi(2) * pr18
         + u4
-            * (u7 * l3 * pr29 + u4 * pr18 - x234 - x235 - u5 * (x53 + x54) - x253
-                + x250 * pr29);
-    let x255 = u4 * (u4 * x233 + 2.0 * (u7 * pr30)) + x5 * x239 + x252 * pr17
-        - x236 * pr0;
-    let pr79 = x3 * x255;
-    let x256 = pr79 + x2 * x254;
-    let x257 = d2 * pr0 - 2.0 * (pr15 * pr37) + x251 - u3 * x134 - x62 * pr2;
-    let x258 = u7.powi(2i32) * pr15 - u4 * (x61 + x241 + x253 - (u4 + 2.0 * x226) * pr15)
-        - x257 * pr6;
-    let x259 = u4 * (2.0 * (u7 * pr38) + u4 * x166) + x5 * x243 - x257 * pr17
-        - x242 * pr0;
-    let pr80 = x3 * x259;
-    let x260 = pr80 + x2 * x258;
-    let x261 = l6 * x181;
-    let x262 = u5 * pr7;
-    let x263 = pr94;
-    let x264 = x262 + x263;
-    let x265 = l6 * x264;
+            * (u7 * l3 * pr29 + u4 * pr18 - x229 - x230 - u5 * (x51 + x52) - x248
+                + x245 * pr29);
+    let x250 = u4 * (u4 * x228 + 2.0 * (u7 * pr30)) + x5 * x234 + x247 * pr17
+        - x231 * pr0;
+    let pr79 = x3 * x250;
+    let x251 = pr79 + x2 * x249;
+    let x252 = d2 * pr0 - 2.0 * (pr15 * pr37) + x246 - u3 * x130 - x60 * pr2;
+    let x253 = u7.powi(2) * pr15 - u4 * (x59 + x236 + x248 - (u4 + 2.0 * x221) * pr15)
+        - x252 * pr6;
+    let x254 = u4 * (2.0 * (u7 * pr38) + u4 * x162) + x5 * x238 - x252 * pr17
+        - x237 * pr0;
+    let pr80 = x3 * x254;
+    let x255 = pr80 + x2 * x253;
+    let x256 = l6 * x176;
+    let x257 = u5 * pr7;
+    let x258 = x257 + pr94;
+    let x259 = l6 * x258;
     let pr35 = u5 * x24;
-    let x266 = d4 * pr35;
+    let x260 = d4 * pr35;
     let pr36 = u5 * x25;
     let pr77 = x3 * x25;
-    let x267 = x265 + l5 * pr36 + u3 * (l5 * pr77 + x136 - x144) + x67 * pr0 + x68 * pr2
-        + x266 + x25 * pr48;
-    let x268 = d4 * pr36;
-    let x269 = u9.powi(2i32) * pr31
-        + u4 * (x184 - x185 + l5 * pr35 - x261 + l6 * (x180 + u4 * x19) - x268)
-        + x267 * pr6;
-    let x270 = u4 * (2.0 * (l6 * pr3) - u4 * x168) + x267 * pr17 - x186 * pr2
-        + x187 * pr0 + pr7 * pr84;
-    let pr74 = x2 * x269;
-    let pr81 = x3 * x270;
-    let x271 = pr74 + pr81;
-    let x272 = d5 * x181;
-    let x273 = x4 * x200;
-    let x274 = x5 * x199;
-    let x275 = u5 * x139;
-    let x276 = u5 * x31;
-    let x277 = x5 * pr49;
-    let x278 = x4 * pr50;
-    let x279 = d5 * x264;
+    let x261 = x259 + l5 * pr36 + u3 * (l5 * pr77 + x132 - x140) + x65 * pr0 + x66 * pr2
+        + x260 + x25 * pr48;
+    let x262 = d4 * pr36;
+    let x263 = u9.powi(2) * pr31
+        + u4 * (x179 - x180 + l5 * pr35 - x256 + l6 * (pr93 + u4 * x19) - x262)
+        + x261 * pr6;
+    let x264 = u4 * (2.0 * (l6 * pr3) - u4 * x164) + x261 * pr17 - x181 * pr2
+        + x182 * pr0 + pr7 * pr84;
+    let pr74 = x2 * x263;
+    let pr81 = x3 * x264;
+    let x265 = pr74 + pr81;
+    let x266 = d5 * x176;
+    let x267 = x4 * x195;
+    let x268 = x5 * x194;
+    let x269 = u5 * x135;
+    let x270 = u5 * x30;
+    let x271 = x5 * pr49;
+    let x272 = x4 * pr50;
+    let x273 = d5 * x258;
     let pr11 = x19 * x25;
-    let x280 = u3
-        * (x266 - l7 * (x273 + x274 - x275) + l8 * (x276 - x277 + x278) + x142 * pr26
-            + u3 * (x34 + x141 - x144 - x145) + x4 * x208 + x5 * x211 - x36 * pr52
-            + x216 * pr11 + u10 * (x70 - x71) + x279 + x158 * pr19)
-        + (x265 + x44 * x264 - x279) * pr26;
+    let x274 = u3
+        * (x260 - l7 * (x267 + x268 - x269) + l8 * (x270 - x271 + x272) + x138 * pr26
+            + u3 * (x33 + x137 - x140 - x141) + x4 * x203 + x5 * x206 - x35 * pr52
+            + x211 * pr11 + u10 * (x68 - x69) + x273 + x154 * pr19)
+        + (x259 + x43 * x258 - x273) * pr26;
     let pr51 = x24 * pr3;
-    let x281 = x29 * pr43
+    let x275 = x28 * pr43
         - u4
-            * (u4 * x170 + x212 - x213 - x268 + l7 * x201 + l8 * x202 - x36 * pr51
-                + x216 * pr10 - u10 * (x74 - x75) - x272 + x174 * pr19) - x2 * x280
-        + x221 * pr3 + x28 * pr42 + (x261 + x44 * x181 - x272) * pr58 + x222 * pr4
+            * (u4 * x166 + x207 - x208 - x262 + l7 * x196 + l8 * x197 - x35 * pr51
+                + x211 * pr10 - u10 * (x72 - x73) - x266 + x170 * pr19) - x2 * x274
+        + x216 * pr3 + x27 * pr42 + (x256 + x43 * x176 - x266) * pr58 + x217 * pr4
         - pr13 * pr45;
-    let x282 = x52 * pr43
+    let x276 = x50 * pr43
         + u4
-            * (x36 * pr4 - x203 - x204 - l7 * x194 + l8 * x197 + x18 * x216
-                + u10 * (x72 + x73) + d5 * pr3 + x29 * pr54) + x3 * x280 + x220 * pr0
-        + x221 * pr93 - x31 * pr42 + x219 * pr2 - x222 * pr51 - x139 * pr45;
-    let pr82 = x3 * x282;
-    let pr75 = x2 * x281;
-    let x283 = pr82 - pr75;
-    let x284 = x3 * x84;
-    let x285 = u4 + x5 * x82 - x4 * x81;
-    let x286 = u5 * x2;
-    let x287 = x2 * x83 - x284 + x286;
-    let x288 = x3 * x5 * x285;
-    let x289 = 2.0 * u5 + x78;
-    let x290 = x85 - u3 * (x4 * x287 - x288) - x289 * pr20;
-    let x291 = x285 * pr22;
-    let x292 = x86 - u3 * (x291 + x5 * x287) + x289 * pr14;
-    let x293 = ic11 * x290;
-    let x294 = ic31 * x292;
-    let x295 = u4 * x84 - x285 * pr6;
-    let x296 = x2 * x93 - x284 + x286;
-    let x297 = 2.0 * u5 + u6 + x78;
-    let x298 = id11 * (x85 - x297 * pr20 + u3 * (x288 - x4 * x296) + x82 * x93);
-    let x299 = x230 * pr41;
-    let x300 = x2 * x228;
-    let x301 = x4 * x109;
-    let x302 = x101 + x301;
-    let x303 = u5 * (2.0 * u7 + x79);
+            * (x35 * pr4 - x198 - x199 - l7 * x189 + l8 * x192 + x18 * x211
+                + u10 * (x70 + x71) + d5 * pr3 + x28 * pr54) + x3 * x274 + x215 * pr0
+        + x216 * pr93 - x30 * pr42 + x214 * pr2 - x217 * pr51 - x135 * pr45;
+    let pr82 = x3 * x276;
+    let pr75 = x2 * x275;
+    let x277 = pr82 - pr75;
+    let x278 = x3 * x80;
+    let x279 = u4 + x5 * x78 - x4 * x77;
+    let x280 = u5 * x2;
+    let x281 = x2 * x79 - x278 + x280;
+    let x282 = x3 * x5 * x279;
+    let x283 = 2.0 * u5 + pr17;
+    let x284 = x81 - u3 * (x4 * x281 - x282) - x283 * pr20;
+    let x285 = x279 * pr22;
+    let x286 = x82 - u3 * (x285 + x5 * x281) + x283 * pr14;
+    let x287 = ic11 * x284;
+    let x288 = ic31 * x286;
+    let x289 = u4 * x80 - x279 * pr6;
+    let x290 = x2 * x89 - x278 + x280;
+    let x291 = 2.0 * u5 + u6 + pr17;
+    let x292 = id11 * (x81 - x291 * pr20 + u3 * (x282 - x4 * x290) + x78 * x89);
+    let x293 = x225 * pr41;
+    let x294 = x2 * x223;
+    let x295 = x4 * x105;
+    let x296 = x97 + x295;
+    let x297 = u5 * (2.0 * u7 + x76);
     let pr55 = u3 * x4;
-    let x304 = x303 - (x102 + x103 - x104) * pr55 - (x105 + x106) * pr20;
-    let x305 = pr37;
-    let x306 = x107 - x5 * x109 + x305;
+    let x298 = x297 - (x98 + x99 - x100) * pr55 - (x101 + x102) * pr20;
+    let x299 = x103 - x5 * x105 + pr37;
     let pr57 = u4 * x7;
-    let x307 = u7 * x99 - x6 * x304 - u3 * (x299 - x300 + x8 * x302) + x306 * pr57;
-    let x308 = u5 * x109
-        + u3 * ((u4 + x101 + x301) * pr22 + x5 * (x102 + x103 - x104 + x286))
-        - (u5 + x105 + x106) * pr14;
-    let x309 = ie31 * x308;
-    let x310 = ie11 * x307;
-    let x311 = x2 * (x6 * x227 + x7 * pr0);
-    let x312 = x230 * pr76;
+    let x300 = u7 * x95 - x6 * x298 - u3 * (x293 - x294 + x8 * x296) + x299 * pr57;
+    let x301 = u5 * x105
+        + u3 * ((u4 + x97 + x295) * pr22 + x5 * (x98 + x99 - x100 + x280))
+        - (u5 + x101 + x102) * pr14;
+    let x302 = ie31 * x301;
+    let x303 = ie11 * x300;
+    let x304 = x2 * (x6 * x222 + x7 * pr0);
+    let x305 = x225 * pr76;
     let pr56 = u4 * x6;
-    let x313 = ie22 * (x110 + u3 * (x311 - x312 + x10 * x302) - x306 * pr56 - x7 * x304);
-    let x314 = ie33 * x308;
-    let x315 = ie31 * x307;
-    let x316 = x4 * x122;
-    let x317 = x101 + x316;
-    let x318 = x303 - (x102 - x104 + x120) * pr55 - (x105 + x121) * pr20;
-    let x319 = x107 + x305 - x5 * x122;
-    let x320 = if11
-        * (u7 * x119 - x6 * x318 - u3 * (x299 - x300 + x8 * x317) + x319 * pr57
-            - x100 * x119);
-    let x321 = x110 + u3 * (x311 - x312 + x10 * x317) - x319 * pr56 - x7 * x318;
-    let x322 = if11
-        * (u5 * x122
-            + u3 * ((u4 + x101 + x316) * pr22 + x5 * (x102 - x104 + x120 + x286))
-            - (u5 + x105 + x121) * pr14 + x98 * x119);
+    let x306 = ie22 * (x106 + u3 * (x304 - x305 + x10 * x296) - x299 * pr56 - x7 * x298);
+    let x307 = ie33 * x301;
+    let x308 = ie31 * x300;
+    let x309 = x4 * x118;
+    let x310 = x97 + x309;
+    let x311 = x297 - (x98 - x100 + x116) * pr55 - (x101 + x117) * pr20;
+    let x312 = x103 + pr37 - x5 * x118;
+    let x313 = if11
+        * (u7 * x115 - x6 * x311 - u3 * (x293 - x294 + x8 * x310) + x312 * pr57
+            - x96 * x115);
+    let x314 = x106 + u3 * (x304 - x305 + x10 * x310) - x312 * pr56 - x7 * x311;
+    let x315 = if11
+        * (u5 * x118 + u3 * ((u4 + x97 + x309) * pr22 + x5 * (x98 - x100 + x116 + x280))
+            - (u5 + x101 + x117) * pr14 + x94 * x115);
     let pr60 = u5 * x18;
-    let x323 = pr60 + u3 * x177 - u4 * pr11;
+    let x316 = pr60 + u3 * x173 - u4 * pr11;
     let pr61 = u5 * x19;
-    let x324 = pr61 + u3 * x176 + u4 * pr8;
-    let x325 = x125 * pr77 - x173 * x323 - x135 * x324;
-    let x326 = x24 * x125 + x324 * pr8 - x323 * pr11;
-    let x327 = x25 * x125 + x323 * pr10 - x324 * pr7;
-    let x328 = x18 * x323 + x19 * x324;
-    let x329 = x19 * x323 - x18 * x324;
-    let x330 = x17 * x125 + x16 * x329;
-    let x331 = x16 * x125 - x17 * x329;
-    let x332 = u9 + x17 * x330 + x16 * x331;
-    let x333 = u4 * (x262 + x263 + x19 * x327 + x328 * pr7) + u9 * x323 - x332 * pr60
-        - u3 * (x3 * pr3 - x2 * x181 + u4 * x135 + x325 * pr8 + x135 * x326);
-    let x334 = u3 * (x3 * (u4 * x25 + x25 * x326) + x2 * pr35 - x24 * x325)
-        - u4 * (pr36 + x25 * x328) - u5 * (x16 * x330 - x17 * x331);
-    let x335 = ih31 * x125 - ih33 * x324;
-    let x336 = ih31 * x333;
-    let x337 = ih11 * x334;
-    let x338 = x323 * x335;
-    let pr90 = ih22 * x323;
-    let x339 = x324 * pr90;
-    let x340 = x336 - x337 + x338 + x339;
-    let x341 = ih11 * x125 - ih31 * x324;
-    let x342 = ih22
-        * (u4 * (u5 * pr10 - pr52 + x328 * pr10 - x18 * x327) + u9 * x324 - x332 * pr61
+    let x317 = pr61 + u3 * x172 + u4 * pr8;
+    let x318 = x121 * pr77 - x169 * x316 - x131 * x317;
+    let x319 = x24 * x121 + x317 * pr8 - x316 * pr11;
+    let x320 = x25 * x121 + x316 * pr10 - x317 * pr7;
+    let x321 = x18 * x316 + x19 * x317;
+    let x322 = x19 * x316 - x18 * x317;
+    let x323 = x17 * x121 + x16 * x322;
+    let x324 = x16 * x121 - x17 * x322;
+    let x325 = u9 + x17 * x323 + x16 * x324;
+    let x326 = u4 * (x257 + pr94 + x19 * x320 + x321 * pr7) + u9 * x316 - x325 * pr60
+        - u3 * (x3 * pr3 - x2 * x176 + u4 * x131 + x318 * pr8 + x131 * x319);
+    let x327 = u3 * (x3 * (u4 * x25 + x25 * x319) + x2 * pr35 - x24 * x318)
+        - u4 * (pr36 + x25 * x321) - u5 * (x16 * x323 - x17 * x324);
+    let x328 = ih31 * x121 - ih33 * x317;
+    let x329 = ih31 * x326;
+    let x330 = ih11 * x327;
+    let x331 = x316 * x328;
+    let pr90 = ih22 * x316;
+    let x332 = x317 * pr90;
+    let x333 = x329 - x330 + x331 + x332;
+    let x334 = ih11 * x121 - ih31 * x317;
+    let x335 = ih22
+        * (u4 * (u5 * pr10 - pr52 + x321 * pr10 - x18 * x320) + u9 * x317 - x325 * pr61
             - u3
-                * (x3 * pr4 - u4 * x173 - x2 * (u5 * pr11 + pr51) - x173 * x326
-                    + x325 * pr11)) - x125 * x335 - x324 * x341;
-    let x343 = ih33 * x333 - ih31 * x334 + x125 * pr90 - x323 * x341;
-    let x344 = u9 + u10;
-    let x345 = u3 * x179 + u5 * pr16 - u4 * x158 - x23 * x344;
-    let x346 = x22 * x344 + u3 * x178 + u4 * x163 + u5 * pr13;
-    let x347 = x30 * x129 + x163 * x346 - x158 * x345;
-    let x348 = x32 * x129 - x140 * x346 - x175 * x345;
-    let x349 = x28 * x129 - x346 * pr13 - x345 * pr16;
-    let x350 = x31 * x129 + x139 * x346 + x174 * x345;
-    let x351 = x129 * pr24 + x137 * x346 - x156 * x345;
-    let x352 = x129 * pr25 - x138 * x346 + x157 * x345;
-    let x353 = x23 * x346 + x22 * x345;
-    let x354 = x21 * x129 - x20 * x353;
-    let x355 = x20 * x129 + x21 * x353;
-    let x356 = u9 * (u11 + x20 * x355 + x21 * x354)
-        + u10 * (2.0 * u11 + x126 + x127 - x128);
-    let x357 = u3 * (u4 * x140 + x3 * x194 - x2 * x201 + x140 * x347 + x163 * x348)
-        + u5 * (x192 - x193 + x138 * x351 + x137 * x352) - u11 * x345
-        - u4 * (x273 + x274 - x275 + x350 * pr13 + x139 * x349) - x23 * x356;
-    let x358 = u4 * (x276 - x277 + x278 + x28 * x350 - x31 * x349)
-        + u9 * (x21 * x355 - x20 * x354) + u10 * x353
-        - u5 * (x195 + x196 + x351 * pr25 - x352 * pr24)
-        - u3 * (x3 * x197 + x2 * x202 + u4 * x32 + x32 * x347 - x30 * x348);
-    let x359 = ij33 * x129 + ij31 * x346;
-    let pr91 = ij22 * x345;
-    let x360 = ij11 * x357 + ij31 * x358 + x345 * x359 - x129 * pr91;
-    let x361 = x22 * x191;
-    let x362 = u11 * pr13;
-    let x363 = x22 * x197 - x28 * pr44;
-    let x364 = x16 * pr9 + x17 * x363;
-    let x365 = x17 * pr9 - x16 * x363;
-    let x366 = ij31 * x129 + ij11 * x346;
-    let x367 = ij22
+                * (x3 * pr4 - u4 * x169 - x2 * (u5 * pr11 + pr51) - x169 * x319
+                    + x318 * pr11)) - x121 * x328 - x317 * x334;
+    let x336 = ih33 * x326 - ih31 * x327 + x121 * pr90 - x316 * x334;
+    let x337 = u9 + u10;
+    let x338 = u3 * x175 + u5 * pr16 - u4 * x154 - x23 * x337;
+    let x339 = x22 * x337 + u3 * x174 + u4 * x159 + u5 * pr13;
+    let x340 = x29 * x125 + x159 * x339 - x154 * x338;
+    let x341 = x31 * x125 - x136 * x339 - x171 * x338;
+    let x342 = x27 * x125 - x339 * pr13 - x338 * pr16;
+    let x343 = x30 * x125 + x135 * x339 + x170 * x338;
+    let x344 = x125 * pr24 + x133 * x339 - x152 * x338;
+    let x345 = x125 * pr25 - x134 * x339 + x153 * x338;
+    let x346 = x23 * x339 + x22 * x338;
+    let x347 = x21 * x125 - x20 * x346;
+    let x348 = x20 * x125 + x21 * x346;
+    let x349 = u9 * (u11 + x20 * x348 + x21 * x347)
+        + u10 * (2.0 * u11 + x122 + x123 - x124);
+    let x350 = u3 * (u4 * x136 + x3 * x189 - x2 * x196 + x136 * x340 + x159 * x341)
+        + u5 * (x187 - x188 + x134 * x344 + x133 * x345) - u11 * x338
+        - u4 * (x267 + x268 - x269 + x343 * pr13 + x135 * x342) - x23 * x349;
+    let x351 = u4 * (x270 - x271 + x272 + x27 * x343 - x30 * x342)
+        + u9 * (x21 * x348 - x20 * x347) + u10 * x346
+        - u5 * (x190 + x191 + x344 * pr25 - x345 * pr24)
+        - u3 * (x3 * x192 + x2 * x197 + u4 * x31 + x31 * x340 - x29 * x341);
+    let x352 = ij33 * x125 + ij31 * x339;
+    let pr91 = ij22 * x338;
+    let x353 = ij11 * x350 + ij31 * x351 + x338 * x352 - x125 * pr91;
+    let x354 = x22 * x186;
+    let x355 = u11 * pr13;
+    let x356 = x22 * x192 - x27 * pr44;
+    let x357 = x16 * pr9 + x17 * x356;
+    let x358 = x17 * pr9 - x16 * x356;
+    let x359 = ij31 * x125 + ij11 * x339;
+    let x360 = ij22
         * (u3
-            * (u4 * x175 - x3 * (x361 + x362) + x2 * (u5 * x158 + x5 * x364 - x4 * x365)
-                + x175 * x347 - x158 * x348)
-            + u4 * (u5 * x174 - x4 * x364 - x5 * x365 - x350 * pr16 - x174 * x349)
-            + u11 * x346 - u5 * (x361 + x362 + x157 * x351 + x156 * x352) - x22 * x356)
-        + x129 * x366 - x346 * x359;
-    let x368 = ij31 * x357;
-    let x369 = ij33 * x358;
-    let x370 = x346 * pr91;
-    let x371 = x345 * x366;
-    let x372 = x368 + x369 + x370 - x371;
-    let x373 = x83 * x87 + x81 * pr66 + x81 * pr67 - x117 + x118 - x124 - ic31 * x290
-        - ic33 * x292 - id11 * (x86 - u3 * (x291 + x5 * x296) + x297 * pr14 + x81 * x93)
-        + x314 + x315 + x322;
-    let x374 = id22 * x295;
-    let x375 = x113 - x114 - x123 - x309 - x310 - x320;
-    let pr39 = if22 * x321;
-    let x376 = x115 - x116 + x313 + pr39;
-    let x377 = x22 * x360;
-    let x378 = x23 * x367;
+            * (u4 * x171 - x3 * (x354 + x355) + x2 * (u5 * x154 + x5 * x357 - x4 * x358)
+                + x171 * x340 - x154 * x341)
+            + u4 * (u5 * x170 - x4 * x357 - x5 * x358 - x343 * pr16 - x170 * x342)
+            + u11 * x339 - u5 * (x354 + x355 + x153 * x344 + x152 * x345) - x22 * x349)
+        + x125 * x359 - x339 * x352;
+    let x361 = ij31 * x350;
+    let x362 = ij33 * x351;
+    let x363 = x339 * pr91;
+    let x364 = x338 * x359;
+    let x365 = x361 + x362 + x363 - x364;
+    let x366 = x79 * x83 + x77 * pr66 + x77 * pr67 - x113 + x114 - x120 - ic31 * x284
+        - ic33 * x286 - id11 * (x82 - u3 * (x285 + x5 * x290) + x291 * pr14 + x77 * x89)
+        + x307 + x308 + x315;
+    let x367 = id22 * x289;
+    let x368 = x109 - x110 - x119 - x302 - x303 - x313;
+    let pr39 = if22 * x314;
+    let x369 = x111 - x112 + x306 + pr39;
+    let x370 = x22 * x353;
+    let x371 = x23 * x360;
     let pr95 = pr6 * pr34;
-    let pr53 = x249 * pr21;
-    f[0usize] = md * (2.0 * (x0 * pr95) - x1 * pr53) - me * (x1 * x256 - x0 * x240)
-        - mf * (x1 * x260 - x0 * x244) + mh * (x1 * x271 + x0 * x190)
-        + mj * (x1 * x283 + x0 * x224) + mc * (x0 * x225 + x1 * x248);
-    f[1usize] = -(mc * (x0 * x248 - x1 * x225) - md * (2.0 * (x1 * pr95) + x0 * pr53)
-        + mh * (x0 * x271 - x1 * x190) + mj * (x0 * x283 - x1 * x224)
-        - me * (x1 * x240 + x0 * x256) - mf * (x1 * x244 + x0 * x260));
-    let pr71 = x2 * x46;
-    let pr73 = x2 * x160;
-    let pr72 = x2 * x66;
-    f[2usize] = -(x2
-        * (x25 * x340 + 2.0 * (u4 * rr.powi(2i32) * md * pr17)
-            - x5 * (x89 - x90 - x94 + x293 + x294 + x298) - x4 * x373)
-        + x3 * (x91 + x92 - ic22 * x295 - x374)
-        + mc * (x3 * x50 * x225 + x246 * pr71 - x46 * pr78)
-        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x240 - x160 * pr79 - x254 * pr73)
-        + mf * (x134 * x244 - x66 * pr80 - x258 * pr72)
-        + mh * ((x3 * (rr - x27 - x39) - x136) * x190 - x162 * pr74 - x162 * pr81)
-        + x9 * (x113 - x114 - x309 - x310) + x11 * (x115 - x116 + x313) + x11 * pr39
-        + x177 * x342 + x178 * x360 + x179 * x367 + x33 * x372
+    let pr53 = x244 * pr21;
+    f[0] = md * (2.0 * (x0 * pr95) - x1 * pr53) - me * (x1 * x251 - x0 * x235)
+        - mf * (x1 * x255 - x0 * x239) + mh * (x1 * x265 + x0 * x185)
+        + mj * (x1 * x277 + x0 * x219) + mc * (x0 * x220 + x1 * x243);
+    f[1] = -(mc * (x0 * x243 - x1 * x220) - md * (2.0 * (x1 * pr95) + x0 * pr53)
+        + mh * (x0 * x265 - x1 * x185) + mj * (x0 * x277 - x1 * x219)
+        - me * (x1 * x235 + x0 * x251) - mf * (x1 * x239 + x0 * x255));
+    let pr71 = x2 * x44;
+    let pr73 = x2 * x156;
+    let pr72 = x2 * x64;
+    f[2] = -(x2
+        * (x25 * x333 + 2.0 * (u4 * rr.powi(2) * md * pr17)
+            - x5 * (x85 - x86 - x90 + x287 + x288 + x292) - x4 * x366)
+        + x3 * (x87 + x88 - ic22 * x289 - x367)
+        + mc * (x3 * x48 * x220 + x241 * pr71 - x44 * pr78)
+        + me * ((x13 + x53 + x3 * (rr + x14 - x58)) * x235 - x156 * pr79 - x249 * pr73)
+        + mf * (x130 * x239 - x64 * pr80 - x253 * pr72)
+        + mh * ((x3 * (rr - x26 - x38) - x132) * x185 - x158 * pr74 - x158 * pr81)
+        + x9 * (x109 - x110 - x302 - x303) + x11 * (x111 - x112 + x306) + x11 * pr39
+        + x173 * x335 + x174 * x353 + x175 * x360 + x32 * x365
         - mj
-            * (x164 * pr82 + (x34 + x141 - x144 - x145 + bfr01 * x142) * x224
-                - x164 * pr75) - x9 * (x123 + x320) - x176 * x343);
-    let pr65 = mc * x50;
+            * (x160 * pr82 + (x33 + x137 - x140 - x141 + bfr01 * x138) * x219
+                - x160 * pr75) - x9 * (x119 + x313) - x172 * x336);
+    let pr65 = mc * x48;
     let pr63 = rr * md;
-    f[3usize] = t4
+    f[3] = t4
         + g
-            * (x3 * (pr65 + pr63) + me * (x3 * x165 + x2 * pr18)
-                + mf * (x2 * pr15 + x3 * x166) + mj * (x3 * x169 - x2 * x170)
-                - mh * (x2 * pr31 - x3 * x168)) + x5 * x373 - x246 * pr65
-        - x2 * (u4.powi(2i32) * pr21 - pr53) * pr63 - me * (x255 * pr18 - x165 * x254)
-        - mf * (x259 * pr15 - x166 * x258) - mh * (x168 * x269 + x270 * pr31)
-        - mj * (x170 * x282 - x169 * x281) - x24 * x340 - x163 * x360 - x30 * x372
-        + x342 * pr11 + x343 * pr8 + x158 * x367
-        - x4 * (x89 - x90 - x94 + x293 + x294 + x298 - x7 * x376 + x6 * x375);
-    f[4usize] = -(x91 + x92 - (ic22 + id22) * x295 - mc * (x49 * x225 + x46 * x247)
-        - me * ((x60 - x147) * x240 + x160 * x255) - mf * (x64 * x244 + x66 * x259)
-        - mh * ((x4 * x149 - x5 * x150) * x190 - x171 * x270)
-        - mj * ((x4 * x153 + x5 * x155) * x224 + x172 * x282) + x18 * x342 - x19 * x343
-        + x360 * pr13 + x367 * pr16 - x28 * x372 + x7 * x375 + x6 * x376
-        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x172 + x2 * mh * x171));
-    f[5usize] = t6 + x374;
+            * (x3 * (pr65 + pr63) + me * (x3 * x161 + x2 * pr18)
+                + mf * (x2 * pr15 + x3 * x162) + mj * (x3 * x165 - x2 * x166)
+                - mh * (x2 * pr31 - x3 * x164)) + x5 * x366 - x241 * pr65
+        - x2 * (u4.powi(2) * pr21 - pr53) * pr63 - me * (x250 * pr18 - x161 * x249)
+        - mf * (x254 * pr15 - x162 * x253) - mh * (x164 * x263 + x264 * pr31)
+        - mj * (x166 * x276 - x165 * x275) - x24 * x333 - x159 * x353 - x29 * x365
+        + x335 * pr11 + x336 * pr8 + x154 * x360
+        - x4 * (x85 - x86 - x90 + x287 + x288 + x292 - x7 * x369 + x6 * x368);
+    f[4] = -(x87 + x88 - (ic22 + id22) * x289 - mc * (x47 * x220 + x44 * x242)
+        - me * ((x58 - x143) * x235 + x156 * x250) - mf * (x62 * x239 + x64 * x254)
+        - mh * ((x4 * x145 - x5 * x146) * x185 - x167 * x264)
+        - mj * ((x4 * x149 + x5 * x151) * x219 + x168 * x276) + x18 * x335 - x19 * x336
+        + x353 * pr13 + x360 * pr16 - x27 * x365 + x7 * x368 + x6 * x369
+        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x168 + x2 * mh * x167));
+    f[5] = t6 + x367;
     let pr70 = g * x11;
-    f[6usize] = t7 - x117 + x118 - x124 + x314 + x315 + x322
-        - mf * (d3 * (x7 * (x4 * x244 + x5 * x259) - x6 * x258) - d3 * pr70)
-        - me * (x7 * (x4 * x59 * x240 + x5 * x59 * x255) - x254 * pr30 - x59 * pr70);
-    f[7usize] = -pr39;
+    f[6] = t7 - x113 + x114 - x120 + x307 + x308 + x315
+        - mf * (d3 * (x7 * (x4 * x239 + x5 * x254) - x6 * x253) - d3 * pr70)
+        - me * (x7 * (x4 * x57 * x235 + x5 * x57 * x250) - x249 * pr30 - x57 * pr70);
+    f[7] = -pr39;
     let pr88 = l6 * mh;
-    f[8usize] = t9 - x336 + x337 - x338 - x339
-        - (x270 * pr10 - x18 * x269 - x190 * pr11) * pr88
+    f[8] = t9 - x329 + x330 - x331 - x332
+        - (x264 * pr10 - x18 * x263 - x185 * pr11) * pr88
         + mj
-            * ((x36 * pr7 - x69 * pr10) * x282 - (x36 * pr8 - x69 * pr11) * x224
-                - (x18 * x69 + x19 * x36) * x281) - x377 + x378
-        - d5.powi(2i32) * x18 * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
-        - g * (x177 * pr88 + mj * (x69 * x177 + x36 * x176));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x377
-        + x378
+            * ((x35 * pr7 - x67 * pr10) * x276 - (x35 * pr8 - x67 * pr11) * x219
+                - (x18 * x67 + x19 * x35) * x275) - x370 + x371
+        - d5.powi(2) * x18 * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
+        - g * (x173 * pr88 + mj * (x67 * x173 + x35 * x172));
+    f[9] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x370 + x371
         + mj
-            * ((x70 - x71 + pr11 * pr23) * x224 + (x74 - x75 - pr10 * pr23) * x282
-                - (x18 * pr23 + x72 + x73) * x281
-                + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x177 * pr23));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x368
-        - x369 - x370 + x371
-        - mj * ((x174 * x282 + x281 * pr16 - x158 * x224) * pr1 + g * x179 * pr1);
+            * ((x68 - x69 + pr11 * pr23) * x219 + (x72 - x73 - pr10 * pr23) * x276
+                - (x18 * pr23 + x70 + x71) * x275
+                + g * (x32 * pr5 - l8 * (x3 * x28 + x2 * x50) - x173 * pr23));
+    f[10] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x361 - x362
+        - x363 + x364
+        - mj * ((x170 * x276 + x275 * pr16 - x154 * x219) * pr1 + g * x175 * pr1);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -2451,7 +2265,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -2464,75 +2278,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 55];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = x0;
-    b[12usize] = x1;
-    b[13usize] = 0.0;
-    b[14usize] = 0.0;
-    b[15usize] = rr;
-    b[16usize] = rr;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = x2;
-    b[23usize] = x0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = x0;
-    b[34usize] = x1;
-    b[35usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[36usize] = 0.0;
-    b[37usize] = x16 + rf * x3 * ir0 - x20;
-    b[38usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[11] = x0;
+    // B[1][1]
+    b[12] = x1;
+    // B[1][4]
+    b[15] = rr;
+    // B[1][5]
+    b[16] = rr;
+    // B[2][0]
+    b[22] = x2;
+    // B[2][1]
+    b[23] = x0;
+    // B[3][0]
+    b[33] = x0;
+    // B[3][1]
+    b[34] = x1;
+    // B[3][2]
+    b[35] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[37] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[39usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[40usize] = rf * x11 * ir0;
-    b[41usize] = 0.0;
-    b[42usize] = 0.0;
-    b[43usize] = 0.0;
-    b[44usize] = x2;
-    b[45usize] = x0;
-    b[46usize] = x22;
-    b[47usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[48usize] = x4 * x22;
-    b[49usize] = 0.0;
-    b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = x5 * pr0 * ir0;
-    b[52usize] = 0.0;
-    b[53usize] = 0.0;
-    b[54usize] = 0.0;
+    // B[3][6]
+    b[39] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[40] = rf * x11 * ir0;
+    // B[4][0]
+    b[44] = x2;
+    // B[4][1]
+    b[45] = x0;
+    // B[4][2]
+    b[46] = x22;
+    // B[4][3]
+    b[47] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[48] = x4 * x22;
+    // B[4][6]
+    b[50] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[51] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -2540,24 +2340,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2573,7 +2373,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -2581,86 +2381,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3)) + x35 * pr5
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + x38 * pr0
+                + u4.powi(2) * (rr - x15 + x5 * x20) - u5 * (d2 * pr0 - x20 * pr1))
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3091 operations.
 #[inline(never)]
@@ -2669,87 +2467,87 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 121usize],
-    f: &mut [f64; 11usize],
-    b: &mut [f64; 55usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 121],
+    f: &mut [f64; 11],
+    b: &mut [f64; 55],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[26usize];
-    let d4 = p[27usize];
-    let d5 = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let l7 = p[31usize];
-    let l8 = p[32usize];
-    let mh = p[33usize];
-    let mj = p[34usize];
-    let ih11 = p[35usize];
-    let ih22 = p[36usize];
-    let ih33 = p[37usize];
-    let ih31 = p[38usize];
-    let ij11 = p[39usize];
-    let ij22 = p[40usize];
-    let ij33 = p[41usize];
-    let ij31 = p[42usize];
-    let k9 = p[43usize];
-    let c9 = p[44usize];
-    let k10 = p[45usize];
-    let c10 = p[46usize];
-    let k11 = p[47usize];
-    let c11 = p[48usize];
-    let stiffness_factor = p[49usize];
-    let damping_factor = p[50usize];
-    let bfr01 = p[51usize];
-    let t9 = r[3usize];
-    let t10 = r[4usize];
-    let t11 = r[5usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih22 = p[36];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij22 = p[40];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let k9 = p[43];
+    let c9 = p[44];
+    let k10 = p[45];
+    let c10 = p[46];
+    let k11 = p[47];
+    let c11 = p[48];
+    let stiffness_factor = p[49];
+    let damping_factor = p[50];
+    let bfr01 = p[51];
+    let t9 = r[3];
+    let t10 = r[4];
+    let t11 = r[5];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -2768,7 +2566,7 @@ pub fn state_terms(
     let x11 = pr12 - x8 * pr25;
     let pr99 = x4 * x7;
     let x12 = pr99 + x6 * pr24;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -2777,1105 +2575,1123 @@ pub fn state_terms(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr11 = d3 * x8;
-    let x19 = pr11;
-    let x20 = d3 * x7;
-    let x21 = lam_.cos();
-    let x22 = lam_.sin();
-    let x23 = q9.cos();
-    let x24 = q9.sin();
-    let x25 = q10.cos();
-    let x26 = q10.sin();
-    let x27 = q11.cos();
-    let x28 = q11.sin();
-    let x29 = x5 * x21 + x6 * x22;
-    let x30 = x5 * x22 - x6 * x21;
-    let pr119 = d4 * x30;
-    let x31 = pr119;
-    let x32 = d4 * x29;
-    let x33 = x23 * x26 + x24 * x25;
-    let x34 = x23 * x25 - x24 * x26;
-    let pr40 = x21 * x34;
-    let pr41 = x22 * x34;
-    let x35 = x6 * pr40 - x5 * pr41;
-    let x36 = x6 * pr41 + x5 * pr40;
-    let x37 = x3 * x33 + x4 * x36;
-    let x38 = x3 * x36 - x4 * x33;
-    let x39 = l8 * x37;
-    let x40 = l8 * x33;
-    let pr14 = l7 * x28;
-    let x41 = x25 * pr14 - l8 * x26;
-    let x42 = x26 * pr14;
-    let x43 = l8 * x25;
-    let x44 = l5 * x30;
+    let x19 = d3 * x7;
+    let x20 = lam_.cos();
+    let x21 = lam_.sin();
+    let x22 = q9.cos();
+    let x23 = q9.sin();
+    let x24 = q10.cos();
+    let x25 = q10.sin();
+    let x26 = q11.cos();
+    let x27 = q11.sin();
+    let x28 = x5 * x20 + x6 * x21;
+    let x29 = x5 * x21 - x6 * x20;
+    let pr119 = d4 * x29;
+    let x30 = d4 * x28;
+    let x31 = x22 * x25 + x23 * x24;
+    let x32 = x22 * x24 - x23 * x25;
+    let pr40 = x20 * x32;
+    let pr41 = x21 * x32;
+    let x33 = x6 * pr40 - x5 * pr41;
+    let x34 = x6 * pr41 + x5 * pr40;
+    let x35 = x3 * x31 + x4 * x34;
+    let x36 = x3 * x34 - x4 * x31;
+    let x37 = l8 * x35;
+    let x38 = l8 * x31;
+    let pr14 = l7 * x27;
+    let x39 = x24 * pr14 - l8 * x25;
+    let x40 = x25 * pr14;
+    let x41 = l8 * x24;
+    let x42 = l5 * x29;
+    let x43 = l5 * x20;
+    let pr68 = l6 * x22;
+    let x44 = x21 * pr68;
     let x45 = l5 * x21;
-    let pr68 = l6 * x23;
-    let x46 = x22 * pr68;
-    let x47 = l5 * x22;
-    let x48 = x21 * pr68;
-    let x49 = d5 - l6;
-    let pr67 = d5 * x23;
-    let x50 = pr67;
-    let x51 = u1 * x0;
-    let x52 = u2 * x1;
-    let x53 = u2 * x0;
-    let x54 = u1 * x1;
+    let x46 = x20 * pr68;
+    let x47 = d5 - l6;
+    let pr67 = d5 * x22;
+    let x48 = u1 * x0;
+    let x49 = u2 * x1;
+    let x50 = u2 * x0;
+    let x51 = u1 * x1;
     let pr1 = u5 * x5;
-    let x55 = d2 * pr1;
+    let x52 = d2 * pr1;
     let pr84 = u7 * x5;
-    let x56 = pr11 * pr84;
+    let x53 = pr11 * pr84;
     let pr53 = rf * x12;
-    let x57 = d1 + x20 + x8 * pr53 * ir0;
-    let x58 = x6 * x57;
-    let x59 = x19 - x7 * pr53 * ir0;
-    let x60 = l1 * x5 + l2 * x6;
-    let x61 = l2 * x5;
-    let x62 = l1 * x6;
-    let x63 = x61 - x62;
-    let x64 = rr - x61 + x62;
-    let pr47 = x21 * x33;
-    let pr48 = x22 * x33;
-    let x65 = x6 * pr47 - x5 * pr48;
-    let x66 = x6 * pr48 + x5 * pr47;
-    let x67 = x60.powi(2i32);
-    let pr88 = rr.powi(2i32) * md;
-    let x68 = pr88;
+    let x54 = d1 + x19 + x8 * pr53 * ir0;
+    let x55 = x6 * x54;
+    let x56 = pr11 - x7 * pr53 * ir0;
+    let x57 = l1 * x5 + l2 * x6;
+    let x58 = l2 * x5;
+    let x59 = l1 * x6;
+    let x60 = x58 - x59;
+    let x61 = rr - x58 + x59;
+    let pr47 = x20 * x31;
+    let pr48 = x21 * x31;
+    let x62 = x6 * pr47 - x5 * pr48;
+    let x63 = x6 * pr48 + x5 * pr47;
+    let x64 = x57.powi(2);
+    let pr88 = rr.powi(2) * md;
     let pr35 = x5 * x7;
-    let x69 = l3 * pr35;
-    let x70 = l4 * x6;
-    let x71 = l3 * x9;
-    let x72 = l4 * x5;
-    let x73 = l3 * x6 * x7;
-    let x74 = u5 * d2;
-    let x75 = d2 + l4;
-    let x76 = d3 + l3;
-    let x77 = x5 * x75;
+    let x65 = l3 * pr35;
+    let x66 = l4 * x6;
+    let x67 = l3 * x9;
+    let x68 = l4 * x5;
+    let x69 = l3 * x6 * x7;
+    let x70 = u5 * d2;
+    let x71 = d2 + l4;
+    let x72 = d3 + l3;
+    let x73 = x5 * x71;
     let pr2 = u5 * x6;
-    let x78 = d2 * pr2;
+    let x74 = d2 * pr2;
     let pr51 = u7 * d3;
-    let x79 = x7 * pr51;
-    let x80 = u7 * pr11;
-    let x81 = d1 + x20;
-    let x82 = x6 * x81;
-    let x83 = x18 - x82;
-    let x84 = x5 * x81;
-    let x85 = x15 + x84;
-    let x86 = x85.powi(2i32);
-    let x87 = d4 * x21 + x47 + x48;
-    let x88 = d4 * x22 - x45 + x46;
-    let x89 = d5 + x42 + x43;
-    let x90 = x35 * pr14;
-    let x91 = l8 * x65;
-    let x92 = x23 * x89 + x24 * x41;
-    let x93 = l8 * x34;
-    let x94 = x33 * pr14;
-    let x95 = x36 * pr14;
-    let x96 = l8 * x66;
-    let pr39 = bfr01 * x49;
-    let x97 = x23 * pr39 + x93 + x94;
-    let pr6 = x28 * x34;
+    let x75 = x7 * pr51;
+    let x76 = u7 * pr11;
+    let x77 = d1 + x19;
+    let x78 = x6 * x77;
+    let x79 = x18 - x78;
+    let x80 = x5 * x77;
+    let x81 = x15 + x80;
+    let x82 = x81.powi(2);
+    let x83 = d4 * x20 + x45 + x46;
+    let x84 = d4 * x21 - x43 + x44;
+    let x85 = d5 + x40 + x41;
+    let x86 = x33 * pr14;
+    let x87 = l8 * x62;
+    let x88 = x22 * x85 + x23 * x39;
+    let x89 = l8 * x32;
+    let x90 = x31 * pr14;
+    let x91 = x34 * pr14;
+    let x92 = l8 * x63;
+    let pr39 = bfr01 * x47;
+    let x93 = x22 * pr39 + x89 + x90;
+    let pr6 = x27 * x32;
     let pr121 = l7 * pr6;
-    let x98 = pr121;
-    let x99 = x40 - x98;
+    let x94 = x38 - pr121;
     let pr23 = u3 * x4;
-    let x100 = pr23;
     let pr15 = u3 * x3;
-    let x101 = x5 * pr15;
+    let x95 = x5 * pr15;
     let pr30 = u4 * x6;
-    let x102 = pr30;
     let pr20 = u4 * x5;
-    let x103 = x6 * pr15 - pr20;
-    let x104 = x101 + x102;
-    let x105 = u5 + x100;
-    let x106 = x6 * x103 + x5 * x104;
-    let x107 = u5 * x104;
-    let x108 = u5 * x103;
-    let x109 = ic31 * x104 - ic11 * x103;
-    let x110 = ic33 * x104 - ic31 * x103;
-    let x111 = x105 * x110;
-    let pr92 = ic22 * x105;
-    let x112 = x104 * pr92;
-    let x113 = x104 * x109;
-    let x114 = x103 * x110;
-    let x115 = ic31 * x6;
-    let x116 = ic31 * x5;
-    let x117 = u5 + u6 + x100;
-    let pr93 = id22 * x117;
-    let x118 = x104 * pr93;
-    let x119 = id22 * x4;
+    let x96 = x6 * pr15 - pr20;
+    let x97 = x95 + pr30;
+    let x98 = u5 + pr23;
+    let x99 = x6 * x96 + x5 * x97;
+    let x100 = u5 * x97;
+    let x101 = u5 * x96;
+    let x102 = ic31 * x97 - ic11 * x96;
+    let x103 = ic33 * x97 - ic31 * x96;
+    let x104 = x98 * x103;
+    let pr92 = ic22 * x98;
+    let x105 = x97 * pr92;
+    let x106 = x97 * x102;
+    let x107 = x96 * x103;
+    let x108 = ic31 * x6;
+    let x109 = ic31 * x5;
+    let x110 = u5 + u6 + pr23;
+    let pr93 = id22 * x110;
+    let x111 = x97 * pr93;
+    let x112 = id22 * x4;
     let pr75 = u3 * x12;
-    let x120 = pr75;
-    let x121 = x8 * pr20;
-    let x122 = u5 * x7;
-    let x123 = u3 * x10 + x7 * pr20 + u5 * x8;
-    let x124 = x120 - x121 + x122;
-    let x125 = u7 + x101 + x102;
-    let x126 = x6 * x125;
-    let x127 = x9 * x123;
-    let x128 = x11 * x124;
+    let x113 = x8 * pr20;
+    let x114 = u5 * x7;
+    let x115 = u3 * x10 + x7 * pr20 + u5 * x8;
+    let x116 = pr75 - x113 + x114;
+    let x117 = u7 + x95 + pr30;
+    let x118 = x6 * x117;
+    let x119 = x9 * x115;
+    let x120 = x11 * x116;
     let pr34 = x4 * x5;
-    let x129 = x125 * pr34;
-    let x130 = x8 * x123;
-    let x131 = x7 * x124;
-    let x132 = x5 * x125;
-    let x133 = x7 * x123;
-    let x134 = x133 - x8 * x124;
-    let x135 = u7 * x123;
-    let x136 = ie11 * x123 + ie31 * x125;
-    let x137 = ie31 * x123 + ie33 * x125;
-    let x138 = x124 * x137;
-    let pr94 = ie22 * x124;
-    let x139 = x125 * pr94;
-    let x140 = x125 * x136;
-    let x141 = x123 * x137;
-    let x142 = x123 * pr94;
-    let x143 = x124 * x136;
-    let x144 = ie11 * x10;
+    let x121 = x117 * pr34;
+    let x122 = x8 * x115;
+    let x123 = x7 * x116;
+    let x124 = x5 * x117;
+    let x125 = x7 * x115;
+    let x126 = x125 - x8 * x116;
+    let x127 = u7 * x115;
+    let x128 = ie11 * x115 + ie31 * x117;
+    let x129 = ie31 * x115 + ie33 * x117;
+    let x130 = x116 * x129;
+    let pr94 = ie22 * x116;
+    let x131 = x117 * pr94;
+    let x132 = x117 * x128;
+    let x133 = x115 * x129;
+    let x134 = x115 * pr94;
+    let x135 = x116 * x128;
+    let x136 = ie11 * x10;
     let pr44 = x3 * x5;
-    let x145 = ie31 * pr44;
-    let x146 = x144 + x145;
-    let x147 = ie31 * x10;
-    let x148 = ie33 * pr44;
-    let x149 = ie11 * pr35;
-    let x150 = ie31 * x6;
-    let x151 = ie31 * pr35;
-    let x152 = u8 + x120 - x121 + x122;
-    let x153 = x11 * x152;
-    let x154 = x7 * x152;
-    let x155 = x133 - x8 * x152;
-    let pr95 = if22 * x152;
-    let x156 = x125 * pr95;
-    let x157 = x123 * pr95;
-    let x158 = if22 * x12;
+    let x137 = ie31 * pr44;
+    let x138 = x136 + x137;
+    let x139 = ie31 * x10;
+    let x140 = ie33 * pr44;
+    let x141 = ie11 * pr35;
+    let x142 = ie31 * x6;
+    let x143 = ie31 * pr35;
+    let x144 = u8 + pr75 - x113 + x114;
+    let x145 = x11 * x144;
+    let x146 = x7 * x144;
+    let x147 = x125 - x8 * x144;
+    let pr95 = if22 * x144;
+    let x148 = x117 * pr95;
+    let x149 = x115 * pr95;
+    let x150 = if22 * x12;
     let pr27 = x5 * x8;
-    let x159 = -(if22 * pr27);
-    let x160 = if22 * x7;
-    let x161 = u9 + x30 * pr15 + u4 * x29;
-    let pr97 = x3 * x30;
-    let x162 = ih11 * pr97;
-    let x163 = ih11 * x29;
-    let x164 = ih31 * x29;
-    let x165 = u3 * x38;
-    let x166 = u4 * x35;
-    let x167 = u5 * x33;
-    let x168 = u11 + x165 + x166 - x167;
-    let x169 = ij33 * x38;
-    let x170 = ij33 * x35;
-    let x171 = ij33 * x33;
-    let x172 = ij31 * x27;
-    let x173 = ij11 * x27.powi(2i32);
-    let x174 = ij22 * x28.powi(2i32);
-    let pr3 = x23 * x30;
-    let x175 = d5 * pr3;
-    let pr7 = x23 * x29;
-    let x176 = d5 * pr7;
-    let x177 = mc + md + me + mf + mh + mj;
-    let pr9 = x8 * x76;
-    let x178 = x76 * pr12 - pr9 * pr25;
-    let x179 = x16 + x71 + x4 * (rr + x17 - x77);
-    let x180 = rr + x17 - x18;
-    let x181 = x4 * x180;
-    let x182 = x16 + x181;
-    let x183 = x3 * x24 + x4 * pr7;
-    let x184 = l6 * x183;
-    let x185 = x4 * (rr - x32 - x44) - x184;
-    let x186 = x22 * x27 + x28 * pr47;
-    let x187 = x21 * x27 - x28 * pr48;
-    let x188 = x5 * x186 - x6 * x187;
-    let x189 = x3 * pr6 - x4 * x188;
-    let x190 = d5 * x183;
-    let x191 = x184 - x190 + x49 * x183;
-    let x192 = rr - x32;
-    let x193 = x4 * x192;
-    let x194 = l7 * x189;
-    let x195 = x39 + x190 - x193 - x194 + bfr01 * x191;
-    let pr36 = x7 * x76;
-    let x196 = d1 + pr36;
-    let x197 = x6 * x196;
-    let x198 = x77 - x197;
-    let x199 = d4 + pr68;
-    let x200 = x47 + x21 * x199;
-    let x201 = x45 - x22 * x199;
-    let x202 = x5 * x200 - x6 * x201;
-    let x203 = d4 + x50 + x93;
-    let x204 = l7 * x186;
-    let x205 = x21 * x203 + x204;
-    let x206 = l7 * x187;
-    let x207 = x22 * x203 - x206;
-    let x208 = x5 * x205 + x6 * x207;
-    let pr4 = x24 * x30;
-    let x209 = x41 * pr3 - x89 * pr4;
-    let x210 = x90 - x91 + pr4 * pr39;
-    let x211 = x22 * x28 - x27 * pr47;
-    let x212 = x21 * x28 + x27 * pr48;
-    let x213 = x5 * x212 + x6 * x211;
-    let x214 = bfr01 - 1.0;
-    let x215 = x6 * x75 + x5 * x196;
-    let x216 = l6 * pr3;
-    let x217 = x31 - l5 * x29 + x216;
-    let x218 = x5 * x187 + x6 * x186;
-    let x219 = x31 - l8 * x35 + x175 - l7 * x218;
-    let x220 = rr - x77 + x197;
-    let x221 = x3 * x220 - x4 * pr9;
-    let x222 = rr - x18 + x82;
-    let x223 = x4 * pr11 - x3 * x222;
-    let x224 = l6 * pr7;
-    let x225 = rr - x32 - x44 - x224;
-    let pr19 = l6 * x24;
-    let x226 = x4 * pr19 + x3 * x225;
-    let x227 = rr - x32 - l8 * x36 - x176 - l7 * x188;
-    let x228 = d5 * x24 + x40 - x98;
-    let x229 = x3 * x227 + x4 * x228;
-    let pr55 = mc * x64;
+    let x151 = -(if22 * pr27);
+    let x152 = if22 * x7;
+    let x153 = u9 + x29 * pr15 + u4 * x28;
+    let pr97 = x3 * x29;
+    let x154 = ih11 * pr97;
+    let x155 = ih11 * x28;
+    let x156 = ih31 * x28;
+    let x157 = u3 * x36;
+    let x158 = u4 * x33;
+    let x159 = u5 * x31;
+    let x160 = u11 + x157 + x158 - x159;
+    let x161 = ij33 * x36;
+    let x162 = ij33 * x33;
+    let x163 = ij33 * x31;
+    let x164 = ij31 * x26;
+    let x165 = ij11 * x26.powi(2);
+    let x166 = ij22 * x27.powi(2);
+    let pr3 = x22 * x29;
+    let x167 = d5 * pr3;
+    let pr7 = x22 * x28;
+    let x168 = d5 * pr7;
+    let x169 = mc + md + me + mf + mh + mj;
+    let pr9 = x8 * x72;
+    let x170 = x72 * pr12 - pr9 * pr25;
+    let x171 = x16 + x67 + x4 * (rr + x17 - x73);
+    let x172 = rr + x17 - x18;
+    let x173 = x4 * x172;
+    let x174 = x16 + x173;
+    let x175 = x3 * x23 + x4 * pr7;
+    let x176 = l6 * x175;
+    let x177 = x4 * (rr - x30 - x42) - x176;
+    let x178 = x21 * x26 + x27 * pr47;
+    let x179 = x20 * x26 - x27 * pr48;
+    let x180 = x5 * x178 - x6 * x179;
+    let x181 = x3 * pr6 - x4 * x180;
+    let x182 = d5 * x175;
+    let x183 = x176 - x182 + x47 * x175;
+    let x184 = rr - x30;
+    let x185 = x4 * x184;
+    let x186 = l7 * x181;
+    let x187 = x37 + x182 - x185 - x186 + bfr01 * x183;
+    let pr36 = x7 * x72;
+    let x188 = d1 + pr36;
+    let x189 = x6 * x188;
+    let x190 = x73 - x189;
+    let x191 = d4 + pr68;
+    let x192 = x45 + x20 * x191;
+    let x193 = x43 - x21 * x191;
+    let x194 = x5 * x192 - x6 * x193;
+    let x195 = d4 + pr67 + x89;
+    let x196 = l7 * x178;
+    let x197 = x20 * x195 + x196;
+    let x198 = l7 * x179;
+    let x199 = x21 * x195 - x198;
+    let x200 = x5 * x197 + x6 * x199;
+    let pr4 = x23 * x29;
+    let x201 = x39 * pr3 - x85 * pr4;
+    let x202 = x86 - x87 + pr4 * pr39;
+    let x203 = x21 * x27 - x26 * pr47;
+    let x204 = x20 * x27 + x26 * pr48;
+    let x205 = x5 * x204 + x6 * x203;
+    let x206 = bfr01 - 1.0;
+    let x207 = x6 * x71 + x5 * x188;
+    let x208 = l6 * pr3;
+    let x209 = pr119 - l5 * x28 + x208;
+    let x210 = x5 * x179 + x6 * x178;
+    let x211 = pr119 - l8 * x33 + x167 - l7 * x210;
+    let x212 = rr - x73 + x189;
+    let x213 = x3 * x212 - x4 * pr9;
+    let x214 = rr - x18 + x78;
+    let x215 = x4 * pr11 - x3 * x214;
+    let x216 = l6 * pr7;
+    let x217 = rr - x30 - x42 - x216;
+    let pr19 = l6 * x23;
+    let x218 = x4 * pr19 + x3 * x217;
+    let x219 = rr - x30 - l8 * x34 - x168 - l7 * x180;
+    let x220 = d5 * x23 + x38 - pr121;
+    let x221 = x3 * x219 + x4 * x220;
+    let pr55 = mc * x61;
     let pr43 = rr * md;
-    let x230 = pr55 + pr43;
-    let x231 = x6 * x200 + x5 * x201;
-    let x232 = x5 * x207 - x6 * x205;
-    let pr8 = x24 * x29;
-    let x233 = x3 * x23 - x4 * pr8;
-    let x234 = x41 * pr7 - x89 * pr8;
-    let x235 = x3 * x92 + x4 * x234;
-    let x236 = x95 - x96 - pr8 * pr39;
-    let x237 = x3 * x97 + x4 * x236;
-    let x238 = x6 * x212 - x5 * x211;
-    let pr5 = x27 * x34;
-    let x239 = x3 * pr5 - x4 * x238;
-    let x240 = x215.powi(2i32);
-    let x241 = x3 * (x115 - ic33 * x5);
-    let x242 = x116 - ic11 * x6;
-    let x243 = x4 * x24 - x3 * pr7;
-    let x244 = ih31 * x243;
-    let x245 = x162 - x244;
-    let x246 = x4 * x23 + x3 * pr8;
-    let x247 = ih31 * pr97 - ih33 * x243;
-    let x248 = x4 * pr6 + x3 * x188;
-    let x249 = ij31 * x38 + ij11 * x248;
-    let x250 = x4 * pr5 + x3 * x238;
-    let x251 = ij31 * x248;
-    let x252 = x169 + x251;
-    let x253 = ie22 * x12 + x158;
-    let pr57 = x3 * x60;
+    let x222 = pr55 + pr43;
+    let x223 = x6 * x192 + x5 * x193;
+    let x224 = x5 * x199 - x6 * x197;
+    let pr8 = x23 * x28;
+    let x225 = x3 * x22 - x4 * pr8;
+    let x226 = x39 * pr7 - x85 * pr8;
+    let x227 = x3 * x88 + x4 * x226;
+    let x228 = x91 - x92 - pr8 * pr39;
+    let x229 = x3 * x93 + x4 * x228;
+    let x230 = x6 * x204 - x5 * x203;
+    let pr5 = x26 * x32;
+    let x231 = x3 * pr5 - x4 * x230;
+    let x232 = x207.powi(2);
+    let x233 = x3 * (x108 - ic33 * x5);
+    let x234 = x109 - ic11 * x6;
+    let x235 = x4 * x23 - x3 * pr7;
+    let x236 = ih31 * x235;
+    let x237 = x154 - x236;
+    let x238 = x4 * x22 + x3 * pr8;
+    let x239 = ih31 * pr97 - ih33 * x235;
+    let x240 = x4 * pr6 + x3 * x180;
+    let x241 = ij31 * x36 + ij11 * x240;
+    let x242 = x4 * pr5 + x3 * x230;
+    let x243 = ij31 * x240;
+    let x244 = x161 + x243;
+    let x245 = ie22 * x12 + x150;
+    let pr57 = x3 * x57;
     let pr96 = x3 * x6;
-    let pr59 = x3 * x215;
-    let pr104 = x4 * x215;
-    let pr58 = x3 * x85;
-    let pr103 = x4 * x85;
-    let pr60 = x3 * x217;
-    let pr45 = x4 * x217;
-    let pr33 = x3 * x219;
-    let pr26 = x4 * x219;
-    let pr126 = ih22 * x246;
-    let pr128 = ij22 * x213;
-    let x254 = pr55 * pr57
-        + x5 * (x3 * x242 + if11 * (pr96 + x7 * x10) + x7 * x146 - x8 * x253)
-        + x6 * (x147 + x148 - x241) + me * (x220 * pr59 - pr9 * pr104)
-        + mf * (x222 * pr58 - pr11 * pr103) + x29 * x245 + x218 * x249 + x35 * x252
-        - mh * (x225 * pr60 + pr19 * pr45) - mj * (x227 * pr33 + x228 * pr26)
-        - pr4 * pr126 - x247 * pr3 - x250 * pr128;
-    let x255 = ic22 + id22;
-    let pr102 = x4 * x63;
-    let x256 = x4 * x255 + x7 * x253 + x8 * (x144 + x145 + if11 * x10)
-        + mc * (x4 * x60.powi(2i32) - x64 * pr102)
-        + me * (x4 * x215.powi(2i32) - x179 * x198)
-        + mf * (x4 * x85.powi(2i32) - x83 * x182) + mj * (x232 * pr26 + x195 * x208)
-        + x23 * pr126 - x24 * x247 + x249 * pr6 + ij22 * x250 * pr5 - x33 * x252
-        - mh * (x185 * x202 + x231 * pr45);
-    let x257 = ie33 + if11;
-    let pr61 = x5 * x76;
-    let pr72 = x76 * x215;
+    let pr59 = x3 * x207;
+    let pr104 = x4 * x207;
+    let pr58 = x3 * x81;
+    let pr103 = x4 * x81;
+    let pr60 = x3 * x209;
+    let pr45 = x4 * x209;
+    let pr33 = x3 * x211;
+    let pr26 = x4 * x211;
+    let pr126 = ih22 * x238;
+    let pr128 = ij22 * x205;
+    let x246 = pr55 * pr57
+        + x5 * (x3 * x234 + if11 * (pr96 + x7 * x10) + x7 * x138 - x8 * x245)
+        + x6 * (x139 + x140 - x233) + me * (x212 * pr59 - pr9 * pr104)
+        + mf * (x214 * pr58 - pr11 * pr103) + x28 * x237 + x210 * x241 + x33 * x244
+        - mh * (x217 * pr60 + pr19 * pr45) - mj * (x219 * pr33 + x220 * pr26)
+        - pr4 * pr126 - x239 * pr3 - x242 * pr128;
+    let x247 = ic22 + id22;
+    let pr102 = x4 * x60;
+    let x248 = x4 * x247 + x7 * x245 + x8 * (x136 + x137 + if11 * x10)
+        + mc * (x4 * x57.powi(2) - x61 * pr102) + me * (x4 * x207.powi(2) - x171 * x190)
+        + mf * (x4 * x81.powi(2) - x79 * x174) + mj * (x224 * pr26 + x187 * x200)
+        + x22 * pr126 - x23 * x239 + x241 * pr6 + ij22 * x242 * pr5 - x31 * x244
+        - mh * (x177 * x194 + x223 * pr45);
+    let x249 = ie33 + if11;
+    let pr61 = x5 * x72;
+    let pr72 = x72 * x207;
     let pr32 = d3 * mf;
-    let x258 = x147 + x257 * pr44 + me * (x8 * (x179 * pr61 - pr25 * pr72) + pr12 * pr72)
-        + (x8 * (x5 * x182 - x85 * pr25) + x85 * pr12) * pr32;
-    let x259 = x27 * x249;
-    let pr69 = ij22 * x28;
-    let x260 = x250 * pr69;
+    let x250 = x139 + x249 * pr44 + me * (x8 * (x171 * pr61 - pr25 * pr72) + pr12 * pr72)
+        + (x8 * (x5 * x174 - x81 * pr25) + x81 * pr12) * pr32;
+    let x251 = x26 * x241;
+    let pr69 = ij22 * x27;
+    let x252 = x242 * pr69;
     let pr18 = l6 * mh;
-    let x261 = x162 - x244 + (x23 * pr60 - pr8 * pr45 - x185 * pr4) * pr18
-        + mj * (x92 * pr33 + x234 * pr26 - x195 * x209) + x259 - x260;
-    let x262 = x259 - x260 + mj * (x195 * x210 + x97 * pr33 + x236 * pr26);
-    let pr0 = l7 * x214;
+    let x253 = x154 - x236 + (x22 * pr60 - pr8 * pr45 - x177 * pr4) * pr18
+        + mj * (x88 * pr33 + x226 * pr26 - x187 * x201) + x251 - x252;
+    let x254 = x251 - x252 + mj * (x187 * x202 + x93 * pr33 + x228 * pr26);
+    let pr0 = l7 * x206;
     let pr22 = mj * pr0;
-    let x263 = x169 + x251 - (x238 * pr26 - x195 * x213 - pr5 * pr33) * pr22;
-    let x264 = ih31 * pr3;
-    let x265 = ih33 * pr3;
-    let x266 = ij31 * x35 + ij11 * x218;
-    let x267 = ij31 * x218;
-    let x268 = x170 + x267;
-    let x269 = ie22 + if22;
-    let pr125 = mj * x232;
-    let x270 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x266 * pr6
-        - x33 * x268 - me * x215 * pr9 - x228 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
-        - x24 * (x164 - x265 - x231 * pr18);
-    let pr108 = x6 * x8.powi(2i32);
-    let x271 = x151 + x6 * x257 + me * (x220 * pr36 + x76.powi(2i32) * pr108)
-        + (d3 * pr108 + x7 * x222) * pr32;
-    let x272 = x27 * x266;
-    let x273 = x213 * pr69;
-    let x274 = x163 - x264 + (l6 * x24.powi(2i32) * x29 - x23 * x225) * pr18 + x272
-        - mj * (x92 * x227 + x228 * x234) + x273;
-    let x275 = x272 + x273 - mj * (x97 * x227 + x228 * x236);
-    let x276 = x170 + x267 - (x227 * pr5 - x228 * x238) * pr22;
-    let x277 = ij31 * x33 - ij11 * pr6;
-    let x278 = ij31 * pr6;
-    let x279 = ie31 * x8 - me * x8 * (x198 * pr61 + x6 * pr72)
-        - mf * (x5 * x83 + x6 * x85) * pr11;
-    let x280 = pr5 * pr69;
-    let x281 = x27 * x277;
-    let x282 = -(ih31 * x24 - mj * (x232 * x234 - x208 * x209) + x280 + x281
-        - (x202 * pr4 + x231 * pr8) * pr18);
-    let x283 = -(x280 + x281 - mj * (x208 * x210 + x232 * x236));
-    let x284 = -(x171 - x278 + (x232 * x238 - x208 * x213) * pr22);
-    let x285 = x173 + x174 + mj * (x92 * x97 - x209 * x210 + x234 * x236);
-    let x286 = x172 - (x209 * x213 + x234 * x238 - x92 * pr5) * pr22;
-    let x287 = x172 + (x210 * x213 + x97 * pr5 - x236 * x238) * pr22;
+    let x255 = x161 + x243 - (x230 * pr26 - x187 * x205 - pr5 * pr33) * pr22;
+    let x256 = ih31 * pr3;
+    let x257 = ih33 * pr3;
+    let x258 = ij31 * x33 + ij11 * x210;
+    let x259 = ij31 * x210;
+    let x260 = x162 + x259;
+    let x261 = ie22 + if22;
+    let pr125 = mj * x224;
+    let x262 = x8 * (x141 + x142 - x81 * pr32 - (ie22 - if11 + if22) * pr35) + x258 * pr6
+        - x31 * x260 - me * x207 * pr9 - x220 * pr125 - ih22 * x23 * pr3 - pr5 * pr128
+        - x23 * (x156 - x257 - x223 * pr18);
+    let pr108 = x6 * x8.powi(2);
+    let x263 = x143 + x6 * x249 + me * (x212 * pr36 + x72.powi(2) * pr108)
+        + (d3 * pr108 + x7 * x214) * pr32;
+    let x264 = x26 * x258;
+    let x265 = x205 * pr69;
+    let x266 = x155 - x256 + (l6 * x23.powi(2) * x28 - x22 * x217) * pr18 + x264
+        - mj * (x88 * x219 + x220 * x226) + x265;
+    let x267 = x264 + x265 - mj * (x93 * x219 + x220 * x228);
+    let x268 = x162 + x259 - (x219 * pr5 - x220 * x230) * pr22;
+    let x269 = ij31 * x31 - ij11 * pr6;
+    let x270 = ij31 * pr6;
+    let x271 = ie31 * x8 - me * x8 * (x190 * pr61 + x6 * pr72)
+        - mf * (x5 * x79 + x6 * x81) * pr11;
+    let x272 = pr5 * pr69;
+    let x273 = x26 * x269;
+    let x274 = -(ih31 * x23 - mj * (x224 * x226 - x200 * x201) + x272 + x273
+        - (x194 * pr4 + x223 * pr8) * pr18);
+    let x275 = -(x272 + x273 - mj * (x200 * x202 + x224 * x228));
+    let x276 = -(x163 - x270 + (x224 * x230 - x200 * x205) * pr22);
+    let x277 = x165 + x166 + mj * (x88 * x93 - x201 * x202 + x226 * x228);
+    let x278 = x164 - (x201 * x205 + x226 * x230 - x88 * pr5) * pr22;
+    let x279 = x164 + (x202 * x205 + x93 * pr5 - x228 * x230) * pr22;
     let pr114 = u9 * pr8;
-    let x288 = pr114;
-    let x289 = u5 * pr3 - x288;
-    let pr21 = u9 * x23;
-    let x290 = x3 * pr21 + x4 * x289 - u4 * x243;
-    let x291 = l6 * x290;
-    let x292 = x87 * pr2;
-    let x293 = x88 * pr1;
+    let x280 = u5 * pr3 - pr114;
+    let pr21 = u9 * x22;
+    let x281 = x3 * pr21 + x4 * x280 - u4 * x235;
+    let x282 = l6 * x281;
+    let x283 = x83 * pr2;
+    let x284 = x84 * pr1;
     let pr115 = u9 * pr19;
-    let x294 = 2.0 * (x21 * pr115) - u5 * x88;
-    let x295 = 2.0 * (x22 * pr115) + u5 * x87;
+    let x285 = 2.0 * (x20 * pr115) - u5 * x84;
+    let x286 = 2.0 * (x21 * pr115) + u5 * x83;
     let pr10 = u4 * x3;
-    let x296 = x192 * pr10;
+    let x287 = x184 * pr10;
     let pr31 = u5 * x4;
-    let x297 = pr31 * pr119;
+    let x288 = pr31 * pr119;
     let pr29 = u4 * x4;
-    let pr116 = u9.powi(2i32) * l6;
-    let x298 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x291 - u3 * x217 + x225 * pr10
-            + x4 * (x292 - x293) + x296 - u9 * l6 * x233 - x297) + x294 * pr1
-        + x295 * pr2 - pr3 * pr116;
-    let x299 = u9 * x33 + u10 * x33;
-    let x300 = u11 * pr5;
-    let x301 = x28 * x299;
-    let x302 = x300 - x301;
-    let x303 = u9 * x34;
-    let x304 = u10 * x34;
-    let x305 = x303 + x304;
-    let pr38 = u11 * x27;
-    let x306 = x28 * x305 + x33 * pr38;
-    let pr65 = u11 * x28;
-    let x307 = x22 * pr65 - x21 * x306;
-    let x308 = x21 * pr65 + x22 * x306;
-    let x309 = u5 * x218 + x5 * x307 - x6 * x308;
-    let pr71 = x22 * x299;
-    let pr70 = x21 * x299;
-    let x310 = x6 * pr71 + x5 * pr70 + u5 * x35;
-    let x311 = u4 * x227;
+    let pr116 = u9.powi(2) * l6;
+    let x289 = u3
+        * (pr19 * pr29 - l5 * (x29 * pr10 - x28 * pr31) - x282 - u3 * x209 + x217 * pr10
+            + x4 * (x283 - x284) + x287 - u9 * l6 * x225 - x288) + x285 * pr1
+        + x286 * pr2 - pr3 * pr116;
+    let x290 = u9 * x31 + u10 * x31;
+    let x291 = u11 * pr5;
+    let x292 = x27 * x290;
+    let x293 = x291 - x292;
+    let x294 = u9 * x32;
+    let x295 = u10 * x32;
+    let x296 = x294 + x295;
+    let pr38 = u11 * x26;
+    let x297 = x27 * x296 + x31 * pr38;
+    let pr65 = u11 * x27;
+    let x298 = x21 * pr65 - x20 * x297;
+    let x299 = x20 * pr65 + x21 * x297;
+    let x300 = u5 * x210 + x5 * x298 - x6 * x299;
+    let pr71 = x21 * x290;
+    let pr70 = x20 * x290;
+    let x301 = x6 * pr71 + x5 * pr70 + u5 * x33;
+    let x302 = u4 * x219;
     let pr78 = u4 * bfr01;
-    let x312 = (x176 - x224 - x49 * pr7) * pr78;
-    let x313 = d4 + x50;
-    let x314 = u5 * (l8 * pr40 + x204 + x21 * x313);
-    let pr130 = x23 * x49;
+    let x303 = (x168 - x216 - x47 * pr7) * pr78;
+    let x304 = d4 + pr67;
+    let x305 = u5 * (l8 * pr40 + x196 + x20 * x304);
+    let pr130 = x22 * x47;
     let pr79 = u5 * bfr01;
-    let x315 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
-    let x316 = x314 - x315;
-    let x317 = u5 * (l8 * pr41 - x206 + x22 * x313);
-    let x318 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
-    let x319 = x317 - x318;
-    let x320 = x6 * x316;
-    let x321 = x5 * x319;
-    let x322 = u9 * x89;
-    let x323 = u10 * pr39;
-    let x324 = x322 + x323;
-    let x325 = d5 * x290;
-    let x326 = x41 * pr21 - x24 * x324;
-    let pr117 = u10 * x99;
-    let pr37 = u9 * x24;
+    let x306 = (x20 * pr67 - x46 - x20 * pr130) * pr79;
+    let x307 = x305 - x306;
+    let x308 = u5 * (l8 * pr41 - x198 + x21 * x304);
+    let x309 = (x21 * pr67 - x44 - x21 * pr130) * pr79;
+    let x310 = x308 - x309;
+    let x311 = x6 * x307;
+    let x312 = x5 * x310;
+    let x313 = u9 * x85;
+    let x314 = u10 * pr39;
+    let x315 = x313 + x314;
+    let x316 = d5 * x281;
+    let x317 = x39 * pr21 - x23 * x315;
+    let pr117 = u10 * x94;
+    let pr37 = u9 * x23;
     let pr120 = d5 * pr37;
     let pr13 = u11 * pr0;
-    let x327 = x317 - x318 - l7 * x307 - l8 * pr70 + x21 * x326 - x21 * pr117
-        - x21 * pr120 + x211 * pr13;
-    let x328 = x314 - x315 - l7 * x308 + l8 * pr71 - x22 * x326 + x22 * pr117
-        + x22 * pr120 + x212 * pr13;
-    let pr46 = u9 * x41;
+    let x318 = x308 - x309 - l7 * x298 - l8 * pr70 + x20 * x317 - x20 * pr117
+        - x20 * pr120 + x203 * pr13;
+    let x319 = x305 - x306 - l7 * x299 + l8 * pr71 - x21 * x317 + x21 * pr117
+        + x21 * pr120 + x204 * pr13;
+    let pr46 = u9 * x39;
     let pr122 = l7 * pr38;
-    let pr132 = x27 * pr13;
-    let x329 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
-    let x330 = x25 * pr122 - x322 - x323 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
-    let x331 = x27 * (u11 * l7 - pr13) - u10 * l8;
-    let pr118 = u10.powi(2i32) * pr14;
+    let pr132 = x26 * pr13;
+    let x320 = pr46 + x25 * pr122 + 2.0 * (u10 * x39) - x25 * pr132;
+    let x321 = x24 * pr122 - x313 - x314 - 2.0 * (u10 * (x40 + x41)) - x24 * pr132;
+    let x322 = x26 * (u11 * l7 - pr13) - u10 * l8;
+    let pr118 = u10.powi(2) * pr14;
     let pr42 = u3 * bfr01;
-    let pr113 = u9 * x330;
-    let pr64 = u10 * x331;
+    let pr113 = u9 * x321;
+    let pr64 = u10 * x322;
     let pr63 = u9 * pr4;
-    let pr66 = u11.powi(2i32) * pr0;
-    let x332 = x65 * pr118
+    let pr66 = u11.powi(2) * pr0;
+    let x323 = x62 * pr118
         + u3
-            * (x296 - x297 + l7 * (x3 * x302 + x4 * x309 - u4 * x248)
-                - l8 * (u4 * x38 + x3 * x305 - x4 * x310) - u3 * x219
-                + (x175 - x216 - x49 * pr3) * pr42 + x3 * (x311 + x312) + x228 * pr29
-                + x4 * (x320 - x321) - x233 * x324 - x183 * pr46
-                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr14) - x325 - x239 * pr13)
-        - (x291 + x49 * x290 - x325) * pr42 + x328 * pr2 + pr3 * pr113 - x35 * pr64
-        - x327 * pr1 - x329 * pr63 - x218 * pr66;
-    let x333 = u3
-        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
-        + u5.powi(2i32) * x60;
-    let x334 = u7 * x6;
-    let x335 = u4 + x334;
-    let x336 = x7 * pr1;
-    let x337 = x336 - x8 * x335;
-    let x338 = x4 * x337;
-    let x339 = u7 + x102;
-    let x340 = x339 * pr12;
-    let x341 = x338 + x340;
-    let x342 = rr - x18 - x72 + x73 + x82;
-    let x343 = x75 * pr2;
-    let x344 = x196 * pr1;
-    let x345 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x346 = x180 * pr10;
-    let x347 = (x14 + x15) * pr31;
-    let x348 = d3 * x341;
-    let x349 = u5.powi(2i32) * x196 + u7.powi(2i32) * pr36;
+            * (x287 - x288 + l7 * (x3 * x293 + x4 * x300 - u4 * x240)
+                - l8 * (u4 * x36 + x3 * x296 - x4 * x301) - u3 * x211
+                + (x167 - x208 - x47 * pr3) * pr42 + x3 * (x302 + x303) + x220 * pr29
+                + x4 * (x311 - x312) - x225 * x315 - x175 * pr46
+                - u10 * (l8 * (x3 * x32 - x4 * x63) + x35 * pr14) - x316 - x231 * pr13)
+        - (x282 + x47 * x281 - x316) * pr42 + x319 * pr2 + pr3 * pr113 - x33 * pr64
+        - x318 * pr1 - x320 * pr63 - x210 * pr66;
+    let x324 = u3
+        * (u3 * x57 + 2.0 * (x57 * pr31) - x60 * pr10 + x3 * (u4 * rr + u4 * x61))
+        + u5.powi(2) * x57;
+    let x325 = u7 * x6;
+    let x326 = u4 + x325;
+    let x327 = x7 * pr1;
+    let x328 = x327 - x8 * x326;
+    let x329 = x4 * x328;
+    let x330 = u7 + pr30;
+    let x331 = x330 * pr12;
+    let x332 = x329 + x331;
+    let x333 = rr - x18 - x68 + x69 + x78;
+    let x334 = x71 * pr2;
+    let x335 = x188 * pr1;
+    let x336 = u5 * x71 - 2.0 * (u7 * pr9);
+    let x337 = x172 * pr10;
+    let x338 = (x14 + x15) * pr31;
+    let x339 = d3 * x332;
+    let x340 = u5.powi(2) * x188 + u7.powi(2) * pr36;
     let pr85 = u7 * x11;
-    let x350 = u3
-        * (l3 * x341 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
-            + x342 * pr10 - pr9 * pr29 + x4 * (x343 + x344) + x346 + x347 + x348
-            + x76 * pr85) + x5 * x349 + x345 * pr2;
-    let x351 = x81 * pr1;
-    let x352 = x74 - 2.0 * x80;
-    let pr86 = u7.powi(2i32) * d3;
-    let x353 = x7 * pr86 + u5.powi(2i32) * x81;
-    let x354 = x5 * x353 + x352 * pr2
+    let x341 = u3
+        * (l3 * x332 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x65 + x66 + x80)
+            + x333 * pr10 - pr9 * pr29 + x4 * (x334 + x335) + x337 + x338 + x339
+            + x72 * pr85) + x5 * x340 + x336 * pr2;
+    let x342 = x77 * pr1;
+    let x343 = x70 - 2.0 * x76;
+    let pr86 = u7.powi(2) * d3;
+    let x344 = x7 * pr86 + u5.powi(2) * x77;
+    let x345 = x5 * x344 + x343 * pr2
         - u3
-            * (pr11 * pr29 - x346 - x347 - u3 * x85 - x222 * pr10 - x4 * (x78 + x351)
-                - d3 * (x338 + x340 + pr85));
+            * (pr11 * pr29 - x337 - x338 - u3 * x81 - x214 * pr10 - x4 * (x74 + x342)
+                - d3 * (x329 + x331 + pr85));
     let pr54 = rr * x4;
-    let x355 = u3 * (pr54 - pr102) - 2.0 * (u5 * x63);
-    let x356 = 2.0 * (u4 * u5 * x60) - x355 * pr15;
-    let x357 = u4.powi(2i32) * x64 + x355 * pr23 - u5.powi(2i32) * x63;
-    let pr105 = x4 * x357;
-    let x358 = x3 * x356 - pr105;
-    let x359 = u3.powi(2i32) + u4.powi(2i32);
-    let x360 = pr51 + u7 * x76;
-    let x361 = u5 * x83;
+    let x346 = u3 * (pr54 - pr102) - 2.0 * (u5 * x60);
+    let x347 = 2.0 * (u4 * u5 * x57) - x346 * pr15;
+    let x348 = u4.powi(2) * x61 + x346 * pr23 - u5.powi(2) * x60;
+    let pr105 = x4 * x348;
+    let x349 = x3 * x347 - pr105;
+    let x350 = u3.powi(2) + u4.powi(2);
+    let x351 = pr51 + u7 * x72;
+    let x352 = u5 * x79;
     let pr83 = u7 * l3;
-    let x362 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x181)
-        - x75 * pr1 + x196 * pr2 + x360 * pr27 - x361;
-    let x363 = u5 * x85;
+    let x353 = pr27 * pr83 - u5 * (x68 - x69) + u3 * (x16 + x67 - l4 * pr34 + x173)
+        - x71 * pr1 + x188 * pr2 + x351 * pr27 - x352;
+    let x354 = u5 * x81;
     let pr107 = x6 * x8;
-    let x364 = x362 * pr15 + u7.powi(2i32) * pr9
+    let x355 = x353 * pr15 + u7.powi(2) * pr9
         + u4
-            * (pr83 * pr107 + u4 * pr9 - x343 - x344 - u5 * (x69 + x70) - x363
-                + x360 * pr107);
-    let x365 = u4 * (u4 * x342 + 2.0 * (u7 * pr36)) + x6 * x349 + x362 * pr23
-        - x345 * pr1;
-    let x366 = x4 * x365 + x3 * x364;
-    let x367 = x55 - 2.0 * x56 + x361 - u3 * x182 - x81 * pr2;
-    let x368 = u4 + 2.0 * x334;
-    let x369 = u7.powi(2i32) * pr11 - u4 * (x78 + x351 + x363 - x368 * pr11)
-        - x367 * pr15;
-    let x370 = u4 * (2.0 * x79 + u4 * x222) + x6 * x353 - x367 * pr23 - x352 * pr1;
-    let x371 = x4 * x370 + x3 * x369;
-    let x372 = l6 * x289;
-    let x373 = u5 * pr7;
-    let x374 = pr63;
-    let x375 = x373 + x374;
-    let x376 = l6 * x375;
-    let pr49 = u5 * x29;
-    let x377 = d4 * pr49;
-    let pr50 = u5 * x30;
-    let pr101 = x4 * x30;
-    let x378 = x376 + l5 * pr50 + u3 * (l5 * pr101 + x184 - x193) + x87 * pr1 + x88 * pr2
-        + x377 + l6 * pr63;
-    let x379 = d4 * pr50;
-    let x380 = u9.powi(2i32) * pr19
-        + u4 * (x292 - x293 + l5 * pr49 - x372 + l6 * (x288 + u4 * x24) - x379)
-        + x378 * pr15;
-    let x381 = u4 * (2.0 * (l6 * pr21) - u4 * x225) + x378 * pr23 - x294 * pr2
-        + x295 * pr1 + pr7 * pr116;
-    let x382 = x3 * x380 + x4 * x381;
-    let x383 = d5 * x289;
-    let x384 = x5 * x308;
-    let x385 = x6 * x307;
-    let x386 = u5 * x188;
-    let x387 = u5 * x36;
-    let x388 = x6 * pr70;
-    let x389 = x5 * pr71;
-    let x390 = d5 * x375;
-    let x391 = u3
-        * (x377 - l7 * (x384 + x385 - x386) + l8 * (x387 - x388 + x389) + x191 * pr42
-            + u3 * (x39 + x190 - x193 - x194) + x5 * x316 + x6 * x319 - pr3 * pr46
-            + x324 * pr4 + u10 * (x90 - x91) + x390 + x213 * pr13)
-        + (x376 + x49 * x375 - x390) * pr42;
-    let x392 = u10.powi(2i32) * pr121
+            * (pr83 * pr107 + u4 * pr9 - x334 - x335 - u5 * (x65 + x66) - x354
+                + x351 * pr107);
+    let x356 = u4 * (u4 * x333 + 2.0 * (u7 * pr36)) + x6 * x340 + x353 * pr23
+        - x336 * pr1;
+    let x357 = x4 * x356 + x3 * x355;
+    let x358 = x52 - 2.0 * x53 + x352 - u3 * x174 - x77 * pr2;
+    let x359 = u4 + 2.0 * x325;
+    let x360 = u7.powi(2) * pr11 - u4 * (x74 + x342 + x354 - x359 * pr11) - x358 * pr15;
+    let x361 = u4 * (2.0 * x75 + u4 * x214) + x6 * x344 - x358 * pr23 - x343 * pr1;
+    let x362 = x4 * x361 + x3 * x360;
+    let x363 = l6 * x280;
+    let x364 = u5 * pr7;
+    let x365 = x364 + pr63;
+    let x366 = l6 * x365;
+    let pr49 = u5 * x28;
+    let x367 = d4 * pr49;
+    let pr50 = u5 * x29;
+    let pr101 = x4 * x29;
+    let x368 = x366 + l5 * pr50 + u3 * (l5 * pr101 + x176 - x185) + x83 * pr1 + x84 * pr2
+        + x367 + l6 * pr63;
+    let x369 = d4 * pr50;
+    let x370 = u9.powi(2) * pr19
+        + u4 * (x283 - x284 + l5 * pr49 - x363 + l6 * (pr114 + u4 * x23) - x369)
+        + x368 * pr15;
+    let x371 = u4 * (2.0 * (l6 * pr21) - u4 * x217) + x368 * pr23 - x285 * pr2
+        + x286 * pr1 + pr7 * pr116;
+    let x372 = x3 * x370 + x4 * x371;
+    let x373 = d5 * x280;
+    let x374 = x5 * x299;
+    let x375 = x6 * x298;
+    let x376 = u5 * x180;
+    let x377 = u5 * x34;
+    let x378 = x6 * pr70;
+    let x379 = x5 * pr71;
+    let x380 = d5 * x365;
+    let x381 = u3
+        * (x367 - l7 * (x374 + x375 - x376) + l8 * (x377 - x378 + x379) + x183 * pr42
+            + u3 * (x37 + x182 - x185 - x186) + x5 * x307 + x6 * x310 - pr3 * pr46
+            + x315 * pr4 + u10 * (x86 - x87) + x380 + x205 * pr13)
+        + (x366 + x47 * x365 - x380) * pr42;
+    let x382 = u10.powi(2) * pr121
         - u4
-            * (u4 * x228 + x320 - x321 - x379 + l7 * x309 + l8 * x310 - pr7 * pr46
-                + x324 * pr8 - u10 * (x95 - x96) - x383 + x238 * pr13) - x3 * x391
-        + x329 * pr21 + x33 * pr64 + (x372 + x49 * x289 - x383) * pr78 + x330 * pr37
+            * (u4 * x220 + x311 - x312 - x369 + l7 * x300 + l8 * x301 - pr7 * pr46
+                + x315 * pr8 - u10 * (x91 - x92) - x373 + x230 * pr13) - x3 * x381
+        + x320 * pr21 + x31 * pr64 + (x363 + x47 * x280 - x373) * pr78 + x321 * pr37
         - pr6 * pr66;
-    let x393 = x66 * pr118
+    let x383 = x63 * pr118
         + u4
-            * (x41 * pr37 - x311 - x312 - l7 * x302 + l8 * x305 + x23 * x324
-                + u10 * (x93 + x94) + d5 * pr21 + pr5 * pr13) + x4 * x391 + x328 * pr1
-        + x329 * pr114 - x36 * pr64 + x327 * pr2 - pr7 * pr113 - x188 * pr66;
-    let x394 = x4 * x393 - x3 * x392;
-    let x395 = x4 * x106;
-    let x396 = u4 + x6 * x104 - x5 * x103;
-    let x397 = u5 * x3;
-    let x398 = x3 * x105 - x395 + x397;
-    let x399 = x396 * pr25;
-    let x400 = 2.0 * u5 + x100;
-    let x401 = x107 - u3 * (x5 * x398 - x399) - x400 * pr30;
-    let x402 = x396 * pr34;
-    let x403 = x108 - u3 * (x402 + x6 * x398) + x400 * pr20;
-    let x404 = ic11 * x401;
-    let x405 = ic31 * x403;
-    let x406 = u4 * x106 - x396 * pr15;
-    let x407 = x3 * x117 - x395 + x397;
-    let x408 = 2.0 * u5 + u6 + x100;
-    let x409 = id11 * (x107 - x408 * pr30 + u3 * (x399 - x5 * x407) + x104 * x117);
-    let x410 = x339 * pr99;
-    let x411 = x3 * x337;
-    let x412 = x5 * x134;
-    let x413 = x126 + x412;
-    let x414 = u5 * (2.0 * u7 + x101);
+            * (x39 * pr37 - x302 - x303 - l7 * x293 + l8 * x296 + x22 * x315
+                + u10 * (x89 + x90) + d5 * pr21 + pr5 * pr13) + x4 * x381 + x319 * pr1
+        + x320 * pr114 - x34 * pr64 + x318 * pr2 - pr7 * pr113 - x180 * pr66;
+    let x384 = x4 * x383 - x3 * x382;
+    let x385 = x4 * x99;
+    let x386 = u4 + x6 * x97 - x5 * x96;
+    let x387 = u5 * x3;
+    let x388 = x3 * x98 - x385 + x387;
+    let x389 = x386 * pr25;
+    let x390 = 2.0 * u5 + pr23;
+    let x391 = x100 - u3 * (x5 * x388 - x389) - x390 * pr30;
+    let x392 = x386 * pr34;
+    let x393 = x101 - u3 * (x392 + x6 * x388) + x390 * pr20;
+    let x394 = ic11 * x391;
+    let x395 = ic31 * x393;
+    let x396 = u4 * x99 - x386 * pr15;
+    let x397 = x3 * x110 - x385 + x387;
+    let x398 = 2.0 * u5 + u6 + pr23;
+    let x399 = id11 * (x100 - x398 * pr30 + u3 * (x389 - x5 * x397) + x97 * x110);
+    let x400 = x330 * pr99;
+    let x401 = x3 * x328;
+    let x402 = x5 * x126;
+    let x403 = x118 + x402;
+    let x404 = u5 * (2.0 * u7 + x95);
     let pr74 = u3 * x5;
-    let x415 = x414 - (x127 + x128 - x129) * pr74 - (x130 + x131) * pr30;
-    let x416 = pr84;
-    let x417 = x132 - x6 * x134 + x416;
+    let x405 = x404 - (x119 + x120 - x121) * pr74 - (x122 + x123) * pr30;
+    let x406 = x124 - x6 * x126 + pr84;
     let pr77 = u4 * x8;
-    let x418 = u7 * x124 - x7 * x415 - u3 * (x410 - x411 + x9 * x413) + x417 * pr77;
-    let x419 = u5 * x134
-        + u3 * ((u4 + x126 + x412) * pr34 + x6 * (x127 + x128 - x129 + x397))
-        - (u5 + x130 + x131) * pr20;
-    let x420 = ie31 * x419;
-    let x421 = ie11 * x418;
-    let x422 = x8 * pr1;
-    let x423 = x7 * x335 + x422;
-    let x424 = x3 * x423;
-    let x425 = x339 * pr100;
-    let x426 = x424 - x425;
+    let x407 = u7 * x116 - x7 * x405 - u3 * (x400 - x401 + x9 * x403) + x406 * pr77;
+    let x408 = u5 * x126
+        + u3 * ((u4 + x118 + x402) * pr34 + x6 * (x119 + x120 - x121 + x387))
+        - (u5 + x122 + x123) * pr20;
+    let x409 = ie31 * x408;
+    let x410 = ie11 * x407;
+    let x411 = x8 * pr1;
+    let x412 = x7 * x326 + x411;
+    let x413 = x3 * x412;
+    let x414 = x330 * pr100;
+    let x415 = x413 - x414;
     let pr76 = u4 * x7;
-    let x427 = ie22 * (x135 + u3 * (x424 - x425 + x11 * x413) - x417 * pr76 - x8 * x415);
-    let x428 = ie33 * x419;
-    let x429 = ie31 * x418;
-    let x430 = x5 * x155;
-    let x431 = x126 + x430;
-    let x432 = x414 - (x127 - x129 + x153) * pr74 - (x130 + x154) * pr30;
-    let x433 = x132 + x416 - x6 * x155;
-    let x434 = if11
-        * (u7 * x152 - x7 * x432 - u3 * (x410 - x411 + x9 * x431) + x433 * pr77
-            - x125 * x152);
-    let x435 = x135 + u3 * (x424 - x425 + x11 * x431) - x433 * pr76 - x8 * x432;
-    let x436 = if11
-        * (u5 * x155
-            + u3 * ((u4 + x126 + x430) * pr34 + x6 * (x127 - x129 + x153 + x397))
-            - (u5 + x130 + x154) * pr20 + x123 * x152);
-    let pr80 = u5 * x23;
-    let x437 = pr80 + u3 * x246 - u4 * pr4;
-    let pr81 = u5 * x24;
-    let x438 = pr81 + u3 * x243 + u4 * pr3;
-    let x439 = x161 * pr101 - x233 * x437 - x183 * x438;
-    let x440 = x29 * x161 + x438 * pr3 - x437 * pr4;
-    let x441 = x30 * x161 + x437 * pr8 - x438 * pr7;
-    let x442 = x23 * x437 + x24 * x438;
-    let x443 = x24 * x437 - x23 * x438;
-    let x444 = x22 * x161 + x21 * x443;
-    let x445 = x21 * x161 - x22 * x443;
-    let x446 = u9 + x22 * x444 + x21 * x445;
-    let x447 = u4 * (x373 + x374 + x24 * x441 + x442 * pr7) + u9 * x437 - x446 * pr80
-        - u3 * (x4 * pr21 - x3 * x289 + u4 * x183 + x439 * pr3 + x183 * x440);
-    let x448 = u3 * (x4 * (u4 * x30 + x30 * x440) + x3 * pr49 - x29 * x439)
-        - u4 * (pr50 + x30 * x442) - u5 * (x21 * x444 - x22 * x445);
-    let x449 = ih31 * x161 - ih33 * x438;
-    let x450 = ih31 * x447;
-    let x451 = ih11 * x448;
-    let x452 = x437 * x449;
-    let pr127 = ih22 * x437;
-    let x453 = x438 * pr127;
-    let x454 = x450 - x451 + x452 + x453;
-    let x455 = ih11 * x161 - ih31 * x438;
-    let x456 = ih22
-        * (u4 * (u5 * pr8 - u9 * pr3 + x442 * pr8 - x23 * x441) + u9 * x438 - x446 * pr81
+    let x416 = ie22 * (x127 + u3 * (x413 - x414 + x11 * x403) - x406 * pr76 - x8 * x405);
+    let x417 = ie33 * x408;
+    let x418 = ie31 * x407;
+    let x419 = x5 * x147;
+    let x420 = x118 + x419;
+    let x421 = x404 - (x119 - x121 + x145) * pr74 - (x122 + x146) * pr30;
+    let x422 = x124 + pr84 - x6 * x147;
+    let x423 = if11
+        * (u7 * x144 - x7 * x421 - u3 * (x400 - x401 + x9 * x420) + x422 * pr77
+            - x117 * x144);
+    let x424 = x127 + u3 * (x413 - x414 + x11 * x420) - x422 * pr76 - x8 * x421;
+    let x425 = if11
+        * (u5 * x147
+            + u3 * ((u4 + x118 + x419) * pr34 + x6 * (x119 - x121 + x145 + x387))
+            - (u5 + x122 + x146) * pr20 + x115 * x144);
+    let pr80 = u5 * x22;
+    let x426 = pr80 + u3 * x238 - u4 * pr4;
+    let pr81 = u5 * x23;
+    let x427 = pr81 + u3 * x235 + u4 * pr3;
+    let x428 = x153 * pr101 - x225 * x426 - x175 * x427;
+    let x429 = x28 * x153 + x427 * pr3 - x426 * pr4;
+    let x430 = x29 * x153 + x426 * pr8 - x427 * pr7;
+    let x431 = x22 * x426 + x23 * x427;
+    let x432 = x23 * x426 - x22 * x427;
+    let x433 = x21 * x153 + x20 * x432;
+    let x434 = x20 * x153 - x21 * x432;
+    let x435 = u9 + x21 * x433 + x20 * x434;
+    let x436 = u4 * (x364 + pr63 + x23 * x430 + x431 * pr7) + u9 * x426 - x435 * pr80
+        - u3 * (x4 * pr21 - x3 * x280 + u4 * x175 + x428 * pr3 + x175 * x429);
+    let x437 = u3 * (x4 * (u4 * x29 + x29 * x429) + x3 * pr49 - x28 * x428)
+        - u4 * (pr50 + x29 * x431) - u5 * (x20 * x433 - x21 * x434);
+    let x438 = ih31 * x153 - ih33 * x427;
+    let x439 = ih31 * x436;
+    let x440 = ih11 * x437;
+    let x441 = x426 * x438;
+    let pr127 = ih22 * x426;
+    let x442 = x427 * pr127;
+    let x443 = x439 - x440 + x441 + x442;
+    let x444 = ih11 * x153 - ih31 * x427;
+    let x445 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x431 * pr8 - x22 * x430) + u9 * x427 - x435 * pr81
             - u3
-                * (x4 * pr37 - u4 * x233 - x3 * (u5 * pr4 + u9 * pr7) - x233 * x440
-                    + x439 * pr4)) - x161 * x449 - x438 * x455;
-    let x457 = ih33 * x447 - ih31 * x448 + x161 * pr127 - x437 * x455;
-    let x458 = u9 + u10;
-    let x459 = u3 * x250 + u5 * pr5 - u4 * x213 - x28 * x458;
-    let x460 = x27 * x458 + u3 * x248 + u4 * x218 + u5 * pr6;
-    let x461 = x35 * x168 + x218 * x460 - x213 * x459;
-    let x462 = x37 * x168 - x189 * x460 - x239 * x459;
-    let x463 = x33 * x168 - x460 * pr6 - x459 * pr5;
-    let x464 = x36 * x168 + x188 * x460 + x238 * x459;
-    let x465 = x168 * pr40 + x186 * x460 - x211 * x459;
-    let x466 = x168 * pr41 - x187 * x460 + x212 * x459;
-    let x467 = x28 * x460 + x27 * x459;
-    let x468 = x26 * x168 - x25 * x467;
-    let x469 = x25 * x168 + x26 * x467;
-    let x470 = u9 * (u11 + x25 * x469 + x26 * x468)
-        + u10 * (2.0 * u11 + x165 + x166 - x167);
-    let x471 = u3 * (u4 * x189 + x4 * x302 - x3 * x309 + x189 * x461 + x218 * x462)
-        + u5 * (x300 - x301 + x187 * x465 + x186 * x466) - u11 * x459
-        - u4 * (x384 + x385 - x386 + x464 * pr6 + x188 * x463) - x28 * x470;
-    let x472 = u4 * (x387 - x388 + x389 + x33 * x464 - x36 * x463)
-        + u9 * (x26 * x469 - x25 * x468) + u10 * x467
-        - u5 * (x303 + x304 + x465 * pr41 - x466 * pr40)
-        - u3 * (x4 * x305 + x3 * x310 + u4 * x37 + x37 * x461 - x35 * x462);
-    let x473 = ij33 * x168 + ij31 * x460;
-    let pr129 = ij22 * x459;
-    let x474 = ij11 * x471 + ij31 * x472 + x459 * x473 - x168 * pr129;
-    let x475 = x27 * x299;
-    let x476 = u11 * pr6;
-    let x477 = x27 * x305 - x33 * pr65;
-    let x478 = x21 * pr38 + x22 * x477;
-    let x479 = x22 * pr38 - x21 * x477;
-    let x480 = ij31 * x168 + ij11 * x460;
-    let x481 = ij22
+                * (x4 * pr37 - u4 * x225 - x3 * (u5 * pr4 + u9 * pr7) - x225 * x429
+                    + x428 * pr4)) - x153 * x438 - x427 * x444;
+    let x446 = ih33 * x436 - ih31 * x437 + x153 * pr127 - x426 * x444;
+    let x447 = u9 + u10;
+    let x448 = u3 * x242 + u5 * pr5 - u4 * x205 - x27 * x447;
+    let x449 = x26 * x447 + u3 * x240 + u4 * x210 + u5 * pr6;
+    let x450 = x33 * x160 + x210 * x449 - x205 * x448;
+    let x451 = x35 * x160 - x181 * x449 - x231 * x448;
+    let x452 = x31 * x160 - x449 * pr6 - x448 * pr5;
+    let x453 = x34 * x160 + x180 * x449 + x230 * x448;
+    let x454 = x160 * pr40 + x178 * x449 - x203 * x448;
+    let x455 = x160 * pr41 - x179 * x449 + x204 * x448;
+    let x456 = x27 * x449 + x26 * x448;
+    let x457 = x25 * x160 - x24 * x456;
+    let x458 = x24 * x160 + x25 * x456;
+    let x459 = u9 * (u11 + x24 * x458 + x25 * x457)
+        + u10 * (2.0 * u11 + x157 + x158 - x159);
+    let x460 = u3 * (u4 * x181 + x4 * x293 - x3 * x300 + x181 * x450 + x210 * x451)
+        + u5 * (x291 - x292 + x179 * x454 + x178 * x455) - u11 * x448
+        - u4 * (x374 + x375 - x376 + x453 * pr6 + x180 * x452) - x27 * x459;
+    let x461 = u4 * (x377 - x378 + x379 + x31 * x453 - x34 * x452)
+        + u9 * (x25 * x458 - x24 * x457) + u10 * x456
+        - u5 * (x294 + x295 + x454 * pr41 - x455 * pr40)
+        - u3 * (x4 * x296 + x3 * x301 + u4 * x35 + x35 * x450 - x33 * x451);
+    let x462 = ij33 * x160 + ij31 * x449;
+    let pr129 = ij22 * x448;
+    let x463 = ij11 * x460 + ij31 * x461 + x448 * x462 - x160 * pr129;
+    let x464 = x26 * x290;
+    let x465 = u11 * pr6;
+    let x466 = x26 * x296 - x31 * pr65;
+    let x467 = x20 * pr38 + x21 * x466;
+    let x468 = x21 * pr38 - x20 * x466;
+    let x469 = ij31 * x160 + ij11 * x449;
+    let x470 = ij22
         * (u3
-            * (u4 * x239 - x4 * (x475 + x476) + x3 * (u5 * x213 + x6 * x478 - x5 * x479)
-                + x239 * x461 - x213 * x462)
-            + u4 * (u5 * x238 - x5 * x478 - x6 * x479 - x464 * pr5 - x238 * x463)
-            + u11 * x460 - u5 * (x475 + x476 + x212 * x465 + x211 * x466) - x27 * x470)
-        + x168 * x480 - x460 * x473;
-    let x482 = ij31 * x471;
-    let x483 = ij33 * x472;
-    let x484 = x460 * pr129;
-    let x485 = x459 * x480;
-    let x486 = x482 + x483 + x484 - x485;
-    let x487 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x401
-        - ic33 * x403
-        - id11 * (x108 - u3 * (x402 + x6 * x407) + x408 * pr20 + x103 * x117) + x428
-        + x429 + x436;
-    let x488 = id22 * x406;
-    let x489 = x138 - x139 - x156 - x420 - x421 - x434;
-    let pr56 = if22 * x435;
-    let x490 = x140 - x141 + x427 + pr56;
-    let x491 = x27 * x474;
-    let x492 = x28 * x481;
-    let x493 = x4 * ir0 - x7 * x12 * ir0;
-    let x494 = x15 + x5 * x57;
-    let x495 = rr - x18 + x58;
-    let x496 = 2.0 * u7 + x102;
-    let pr82 = u5.powi(2i32) * x6;
+            * (u4 * x231 - x4 * (x464 + x465) + x3 * (u5 * x205 + x6 * x467 - x5 * x468)
+                + x231 * x450 - x205 * x451)
+            + u4 * (u5 * x230 - x5 * x467 - x6 * x468 - x453 * pr5 - x230 * x452)
+            + u11 * x449 - u5 * (x464 + x465 + x204 * x454 + x203 * x455) - x26 * x459)
+        + x160 * x469 - x449 * x462;
+    let x471 = ij31 * x460;
+    let x472 = ij33 * x461;
+    let x473 = x449 * pr129;
+    let x474 = x448 * x469;
+    let x475 = x471 + x472 + x473 - x474;
+    let x476 = x98 * x102 + x96 * pr92 + x96 * pr93 - x134 + x135 - x149 - ic31 * x391
+        - ic33 * x393
+        - id11 * (x101 - u3 * (x392 + x6 * x397) + x398 * pr20 + x96 * x110) + x417
+        + x418 + x425;
+    let x477 = id22 * x396;
+    let x478 = x130 - x131 - x148 - x409 - x410 - x423;
+    let pr56 = if22 * x424;
+    let x479 = x132 - x133 + x416 + pr56;
+    let x480 = x26 * x463;
+    let x481 = x27 * x470;
+    let x482 = x4 * ir0 - x7 * x12 * ir0;
+    let x483 = x15 + x5 * x54;
+    let x484 = rr - x18 + x55;
+    let x485 = 2.0 * u7 + pr30;
+    let pr82 = u5.powi(2) * x6;
     let pr52 = u7 * x12;
-    let x497 = pr24 * pr82 + u4 * (x4 * (2.0 * x422 + x7 * x368) + x496 * pr24)
+    let x486 = pr24 * pr82 + u4 * (x4 * (2.0 * x411 + x7 * x359) + x485 * pr24)
         - u7 * (2.0 * (pr1 * pr12) - pr52);
-    let x498 = x4 * x423 + x339 * pr24;
-    let pr62 = x12.powi(2i32) * x426;
-    let x499 = x426 * ir0 + pr62 * ir0.powi(3i32);
-    let x500 = rf * (x7 * pr52 * ir0 + x8 * x499);
-    let x501 = x80 - x500;
-    let x502 = x8 * pr52 * ir0;
-    let x503 = x7 * x499;
-    let x504 = x57 * pr1;
+    let x487 = x4 * x412 + x330 * pr24;
+    let pr62 = x12.powi(2) * x415;
+    let x488 = x415 * ir0 + pr62 * ir0.powi(3);
+    let x489 = rf * (x7 * pr52 * ir0 + x8 * x488);
+    let x490 = x76 - x489;
+    let x491 = x8 * pr52 * ir0;
+    let x492 = x7 * x488;
+    let x493 = x54 * pr1;
     let pr16 = x0 * x4;
-    let x505 = -(pr16 * pr43 - mh * (x1 * x217 - x0 * x185)
-        - mj * (x1 * x219 + x0 * x195) + mc * (x1 * x60 + x64 * pr16)
-        + me * (x0 * x179 + x1 * x215) + mf * (x1 * x85 + x0 * x182));
-    let pr91 = mf * x223;
-    let pr123 = mh * x226;
-    let pr124 = mj * x229;
-    let pr90 = me * x221;
-    let pr98 = x3 * x230;
-    let x506 = x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * pr90 - x1 * pr98;
+    let x494 = -(pr16 * pr43 - mh * (x1 * x209 - x0 * x177)
+        - mj * (x1 * x211 + x0 * x187) + mc * (x1 * x57 + x61 * pr16)
+        + me * (x0 * x171 + x1 * x207) + mf * (x1 * x81 + x0 * x174));
+    let pr91 = mf * x215;
+    let pr123 = mh * x218;
+    let pr124 = mj * x221;
+    let pr90 = me * x213;
+    let pr98 = x3 * x222;
+    let x495 = x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * pr90 - x1 * pr98;
     let pr17 = x1 * x4;
-    let x507 = mc * (x0 * x63 - x60 * pr17) + mf * (x0 * x83 - x85 * pr17)
-        + me * (x0 * x198 - x215 * pr17) + mh * (x0 * x202 - x231 * pr17)
-        + mj * (x0 * x208 + x232 * pr17);
+    let x496 = mc * (x0 * x60 - x57 * pr17) + mf * (x0 * x79 - x81 * pr17)
+        + me * (x0 * x190 - x207 * pr17) + mh * (x0 * x194 - x223 * pr17)
+        + mj * (x0 * x200 + x224 * pr17);
     let pr106 = x5 * pr9;
-    let x508 = -(me * (x0 * pr106 + x1 * x178) + (x0 * pr27 + x1 * x11) * pr32);
-    let x509 = (x1 * x233 + x0 * pr4) * pr18 + mj * (x1 * x235 - x0 * x209);
-    let x510 = mj * (x1 * x237 + x0 * x210);
-    let x511 = (x0 * x213 + x1 * x239) * pr22;
-    let x512 = -(pr17 * pr43 - mc * (x0 * x60 - x64 * pr17)
-        - me * (x0 * x215 - x1 * x179) - mf * (x0 * x85 - x1 * x182)
-        + mh * (x1 * x185 + x0 * x217) + mj * (x0 * x219 - x1 * x195));
-    let x513 = x0 * pr98 + x0 * pr90 + x0 * pr123 + x0 * pr124 - x0 * pr91;
-    let x514 = mc * (x1 * x63 + x60 * pr16) + mf * (x1 * x83 + x85 * pr16)
-        + me * (x1 * x198 + x215 * pr16) + mh * (x1 * x202 + x231 * pr16)
-        + mj * (x1 * x208 - x232 * pr16);
-    let x515 = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr106 - x0 * x178);
-    let x516 = (x1 * pr4 - x0 * x233) * pr18 - mj * (x1 * x209 + x0 * x235);
-    let x517 = mj * (x1 * x210 - x0 * x237);
-    let x518 = -((x0 * x239 - x1 * x213) * pr22);
-    m[0usize] = x177;
-    m[1usize] = 0.0;
-    m[2usize] = x505;
-    m[3usize] = x506;
-    m[4usize] = x507;
-    m[5usize] = 0.0;
-    m[6usize] = x508;
-    m[7usize] = 0.0;
-    m[8usize] = x509;
-    m[9usize] = x510;
-    m[10usize] = x511;
-    m[11usize] = 0.0;
-    m[12usize] = x177;
-    m[13usize] = x512;
-    m[14usize] = x513;
-    m[15usize] = x514;
-    m[16usize] = 0.0;
-    m[17usize] = x515;
-    m[18usize] = 0.0;
-    m[19usize] = x516;
-    m[20usize] = x517;
-    m[21usize] = x518;
-    m[22usize] = x505;
-    m[23usize] = x512;
-    m[24usize] = x10 * x146 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
+    let x497 = -(me * (x0 * pr106 + x1 * x170) + (x0 * pr27 + x1 * x11) * pr32);
+    let x498 = (x1 * x225 + x0 * pr4) * pr18 + mj * (x1 * x227 - x0 * x201);
+    let x499 = mj * (x1 * x229 + x0 * x202);
+    let x500 = (x0 * x205 + x1 * x231) * pr22;
+    let x501 = -(pr17 * pr43 - mc * (x0 * x57 - x61 * pr17)
+        - me * (x0 * x207 - x1 * x171) - mf * (x0 * x81 - x1 * x174)
+        + mh * (x1 * x177 + x0 * x209) + mj * (x0 * x211 - x1 * x187));
+    let x502 = x0 * pr98 + x0 * pr90 + x0 * pr123 + x0 * pr124 - x0 * pr91;
+    let x503 = mc * (x1 * x60 + x57 * pr16) + mf * (x1 * x79 + x81 * pr16)
+        + me * (x1 * x190 + x207 * pr16) + mh * (x1 * x194 + x223 * pr16)
+        + mj * (x1 * x200 - x224 * pr16);
+    let x504 = (x0 * x11 - x1 * pr27) * pr32 - me * (x1 * pr106 - x0 * x170);
+    let x505 = (x1 * pr4 - x0 * x225) * pr18 - mj * (x1 * x201 + x0 * x227);
+    let x506 = mj * (x1 * x202 - x0 * x229);
+    let x507 = -((x0 * x231 - x1 * x205) * pr22);
+    *m = [0.0; 121];
+    // M[0][0]
+    m[0] = x169;
+    // M[0][2]
+    m[2] = x494;
+    // M[0][3]
+    m[3] = x495;
+    // M[0][4]
+    m[4] = x496;
+    // M[0][6]
+    m[6] = x497;
+    // M[0][8]
+    m[8] = x498;
+    // M[0][9]
+    m[9] = x499;
+    // M[0][10]
+    m[10] = x500;
+    // M[1][1]
+    m[12] = x169;
+    // M[1][2]
+    m[13] = x501;
+    // M[1][3]
+    m[14] = x502;
+    // M[1][4]
+    m[15] = x503;
+    // M[1][6]
+    m[17] = x504;
+    // M[1][8]
+    m[19] = x505;
+    // M[1][9]
+    m[20] = x506;
+    // M[1][10]
+    m[21] = x507;
+    // M[2][0]
+    m[22] = x494;
+    // M[2][1]
+    m[23] = x501;
+    // M[2][2]
+    m[24] = x10 * x138 + ie22 * x12.powi(2) + if11 * x10.powi(2) + if22 * x12.powi(2)
         + x3
-            * (x5 * (x147 + x148 + if11 * pr44 - x241) - x242 * pr96 + id11 * x3
-                + x30 * x245) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x179.powi(2i32) + x240)
-        + mf * (x86 + x182.powi(2i32)) + mh * (x185.powi(2i32) + x217.powi(2i32))
-        + mj * (x195.powi(2i32) + x219.powi(2i32)) + ih22 * x246.powi(2i32) + x248 * x249
-        + ij22 * x250.powi(2i32) + x38 * x252 - x243 * x247;
-    m[25usize] = x254;
-    m[26usize] = x256;
-    m[27usize] = x119;
-    m[28usize] = x258;
-    m[29usize] = x158;
-    m[30usize] = x261;
-    m[31usize] = x262;
-    m[32usize] = x263;
-    m[33usize] = x506;
-    m[34usize] = x513;
-    m[35usize] = x254;
-    let pr131 = x24.powi(2i32) * x30.powi(2i32);
-    m[36usize] = id11 + mc * x64.powi(2i32) + x68
+            * (x5 * (x139 + x140 + if11 * pr44 - x233) - x234 * pr96 + id11 * x3
+                + x29 * x237) + x4.powi(2) * (ic22 + id22 + pr88)
+        + mc * (x64 + x4.powi(2) * x61.powi(2)) + me * (x171.powi(2) + x232)
+        + mf * (x82 + x174.powi(2)) + mh * (x177.powi(2) + x209.powi(2))
+        + mj * (x187.powi(2) + x211.powi(2)) + ih22 * x238.powi(2) + x240 * x241
+        + ij22 * x242.powi(2) + x36 * x244 - x235 * x239;
+    // M[2][3]
+    m[25] = x246;
+    // M[2][4]
+    m[26] = x248;
+    // M[2][5]
+    m[27] = x112;
+    // M[2][6]
+    m[28] = x250;
+    // M[2][7]
+    m[29] = x150;
+    // M[2][8]
+    m[30] = x253;
+    // M[2][9]
+    m[31] = x254;
+    // M[2][10]
+    m[32] = x255;
+    // M[3][0]
+    m[33] = x495;
+    // M[3][1]
+    m[34] = x502;
+    // M[3][2]
+    m[35] = x246;
+    let pr131 = x23.powi(2) * x29.powi(2);
+    // M[3][3]
+    m[36] = id11 + mc * x61.powi(2) + pr88
         + x5
-            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x269)
-                + x7 * (x149 + x150))
-        + x6 * (x116 + ic33 * x6 + x151 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x220.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x222.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x225.powi(2i32))
-        + mj * (x227.powi(2i32) + x228.powi(2i32)) + x29 * (x163 - x264) + ih22 * pr131
-        + x218 * x266 + ij22 * x213.powi(2i32) + x35 * x268 - (x164 - x265) * pr3;
-    m[37usize] = x270;
-    m[38usize] = 0.0;
-    m[39usize] = x271;
-    m[40usize] = x159;
-    m[41usize] = x274;
-    m[42usize] = x275;
-    m[43usize] = x276;
-    m[44usize] = x507;
-    m[45usize] = x514;
-    m[46usize] = x256;
-    m[47usize] = x270;
-    let pr133 = x27.powi(2i32) * x34.powi(2i32);
-    m[48usize] = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x269
-        + x8.powi(2i32) * (ie11 + if11) + me * (x240 + x198.powi(2i32))
-        + mh * (x202.powi(2i32) + x231.powi(2i32))
-        + mj * (x208.powi(2i32) + x232.powi(2i32)) + ij22 * pr133 - x277 * pr6
-        + x33 * (x171 - x278);
-    m[49usize] = id22;
-    m[50usize] = x279;
-    m[51usize] = x160;
-    m[52usize] = x282;
-    m[53usize] = x283;
-    m[54usize] = x284;
-    m[55usize] = 0.0;
-    m[56usize] = 0.0;
-    m[57usize] = x119;
-    m[58usize] = 0.0;
-    m[59usize] = id22;
-    m[60usize] = id22;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = 0.0;
-    m[66usize] = x508;
-    m[67usize] = x515;
-    m[68usize] = x258;
-    m[69usize] = x271;
-    m[70usize] = x279;
-    m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
-    m[73usize] = 0.0;
-    m[74usize] = 0.0;
-    m[75usize] = 0.0;
-    m[76usize] = 0.0;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = x158;
-    m[80usize] = x159;
-    m[81usize] = x160;
-    m[82usize] = 0.0;
-    m[83usize] = 0.0;
-    m[84usize] = if22;
-    m[85usize] = 0.0;
-    m[86usize] = 0.0;
-    m[87usize] = 0.0;
-    m[88usize] = x509;
-    m[89usize] = x516;
-    m[90usize] = x261;
-    m[91usize] = x274;
-    m[92usize] = x282;
-    m[93usize] = 0.0;
-    m[94usize] = 0.0;
-    m[95usize] = 0.0;
-    m[96usize] = ih11 + x173 + x174
-        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr131 + x24.powi(2i32) * x29.powi(2i32))
-        + mj * (x92.powi(2i32) + x209.powi(2i32) + x234.powi(2i32));
-    m[97usize] = x285;
-    m[98usize] = x286;
-    m[99usize] = x510;
-    m[100usize] = x517;
-    m[101usize] = x262;
-    m[102usize] = x275;
-    m[103usize] = x283;
-    m[104usize] = 0.0;
-    m[105usize] = 0.0;
-    m[106usize] = 0.0;
-    m[107usize] = x285;
-    m[108usize] = x173 + x174
-        + mj * (x97.powi(2i32) + x210.powi(2i32) + x236.powi(2i32));
-    m[109usize] = x287;
-    m[110usize] = x511;
-    m[111usize] = x518;
-    m[112usize] = x263;
-    m[113usize] = x276;
-    m[114usize] = x284;
-    m[115usize] = 0.0;
-    m[116usize] = 0.0;
-    m[117usize] = 0.0;
-    m[118usize] = x286;
-    m[119usize] = x287;
-    m[120usize] = ij33
-        + l7.powi(2i32) * mj * x214.powi(2i32)
-            * (x213.powi(2i32) + pr133 + x238.powi(2i32));
+            * (ic11 * x5 + x108 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x261)
+                + x7 * (x141 + x142))
+        + x6 * (x109 + ic33 * x6 + x143 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x72.powi(2) + x212.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x214.powi(2))
+        + mh * (l6.powi(2) * x23.powi(2) + x217.powi(2))
+        + mj * (x219.powi(2) + x220.powi(2)) + x28 * (x155 - x256) + ih22 * pr131
+        + x210 * x258 + ij22 * x205.powi(2) + x33 * x260 - (x156 - x257) * pr3;
+    // M[3][4]
+    m[37] = x262;
+    // M[3][6]
+    m[39] = x263;
+    // M[3][7]
+    m[40] = x151;
+    // M[3][8]
+    m[41] = x266;
+    // M[3][9]
+    m[42] = x267;
+    // M[3][10]
+    m[43] = x268;
+    // M[4][0]
+    m[44] = x496;
+    // M[4][1]
+    m[45] = x503;
+    // M[4][2]
+    m[46] = x248;
+    // M[4][3]
+    m[47] = x262;
+    let pr133 = x26.powi(2) * x32.powi(2);
+    // M[4][4]
+    m[48] = ic22 + id22 + mc * (x64 + x60.powi(2)) + mf * (x79.powi(2) + x82)
+        + ih22 * x22.powi(2) + ih33 * x23.powi(2) + x7.powi(2) * x261
+        + x8.powi(2) * (ie11 + if11) + me * (x232 + x190.powi(2))
+        + mh * (x194.powi(2) + x223.powi(2)) + mj * (x200.powi(2) + x224.powi(2))
+        + ij22 * pr133 - x269 * pr6 + x31 * (x163 - x270);
+    // M[4][5]
+    m[49] = id22;
+    // M[4][6]
+    m[50] = x271;
+    // M[4][7]
+    m[51] = x152;
+    // M[4][8]
+    m[52] = x274;
+    // M[4][9]
+    m[53] = x275;
+    // M[4][10]
+    m[54] = x276;
+    // M[5][2]
+    m[57] = x112;
+    // M[5][4]
+    m[59] = id22;
+    // M[5][5]
+    m[60] = id22;
+    // M[6][0]
+    m[66] = x497;
+    // M[6][1]
+    m[67] = x504;
+    // M[6][2]
+    m[68] = x250;
+    // M[6][3]
+    m[69] = x263;
+    // M[6][4]
+    m[70] = x271;
+    // M[6][6]
+    m[72] = ie33 + if11 + me * x72.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[79] = x150;
+    // M[7][3]
+    m[80] = x151;
+    // M[7][4]
+    m[81] = x152;
+    // M[7][7]
+    m[84] = if22;
+    // M[8][0]
+    m[88] = x498;
+    // M[8][1]
+    m[89] = x505;
+    // M[8][2]
+    m[90] = x253;
+    // M[8][3]
+    m[91] = x266;
+    // M[8][4]
+    m[92] = x274;
+    // M[8][8]
+    m[96] = ih11 + x165 + x166
+        + l6.powi(2) * mh * (x22.powi(2) + pr131 + x23.powi(2) * x28.powi(2))
+        + mj * (x88.powi(2) + x201.powi(2) + x226.powi(2));
+    // M[8][9]
+    m[97] = x277;
+    // M[8][10]
+    m[98] = x278;
+    // M[9][0]
+    m[99] = x499;
+    // M[9][1]
+    m[100] = x506;
+    // M[9][2]
+    m[101] = x254;
+    // M[9][3]
+    m[102] = x267;
+    // M[9][4]
+    m[103] = x275;
+    // M[9][8]
+    m[107] = x277;
+    // M[9][9]
+    m[108] = x165 + x166 + mj * (x93.powi(2) + x202.powi(2) + x228.powi(2));
+    // M[9][10]
+    m[109] = x279;
+    // M[10][0]
+    m[110] = x500;
+    // M[10][1]
+    m[111] = x507;
+    // M[10][2]
+    m[112] = x255;
+    // M[10][3]
+    m[113] = x268;
+    // M[10][4]
+    m[114] = x276;
+    // M[10][8]
+    m[118] = x278;
+    // M[10][9]
+    m[119] = x279;
+    // M[10][10]
+    m[120] = ij33
+        + l7.powi(2) * mj * x206.powi(2) * (x205.powi(2) + pr133 + x230.powi(2));
     let pr73 = u3 * rr;
     let pr134 = pr10 * pr73;
-    let pr87 = rr * x359;
-    f[0usize] = md * (2.0 * (x0 * pr134) - pr17 * pr87) - me * (x1 * x366 - x0 * x350)
-        - mf * (x1 * x371 - x0 * x354) + mh * (x1 * x382 + x0 * x298)
-        + mj * (x1 * x394 + x0 * x332) + mc * (x0 * x333 + x1 * x358);
-    f[1usize] = -(mc * (x0 * x358 - x1 * x333) - md * (2.0 * (x1 * pr134) + pr16 * pr87)
-        + mh * (x0 * x382 - x1 * x298) + mj * (x0 * x394 - x1 * x332)
-        - me * (x1 * x350 + x0 * x366) - mf * (x1 * x354 + x0 * x371));
-    f[2usize] = -(x3
-        * (x30 * x454 + 2.0 * (u4 * pr23 * pr88)
-            - x6 * (x111 - x112 - x118 + x404 + x405 + x409) - x5 * x487)
-        + x4 * (x113 + x114 - ic22 * x406 - x488)
-        + mc * (x4 * x64 * x333 + x356 * pr57 - x60 * pr105)
-        + me * (x179 * x350 - x365 * pr104 - x364 * pr59)
-        + mf * (x182 * x354 - x370 * pr103 - x369 * pr58)
-        + mh * (x185 * x298 - x380 * pr60 - x381 * pr45)
-        + x10 * (x138 - x139 - x420 - x421) + x12 * (x140 - x141 + x427) + x12 * pr56
-        + x246 * x456 + x248 * x474 + x250 * x481 + x38 * x486
-        - mj * (x393 * pr26 + x195 * x332 - x392 * pr33) - x10 * (x156 + x434)
-        - x243 * x457);
-    f[3usize] = t4
+    let pr87 = rr * x350;
+    f[0] = md * (2.0 * (x0 * pr134) - pr17 * pr87) - me * (x1 * x357 - x0 * x341)
+        - mf * (x1 * x362 - x0 * x345) + mh * (x1 * x372 + x0 * x289)
+        + mj * (x1 * x384 + x0 * x323) + mc * (x0 * x324 + x1 * x349);
+    f[1] = -(mc * (x0 * x349 - x1 * x324) - md * (2.0 * (x1 * pr134) + pr16 * pr87)
+        + mh * (x0 * x372 - x1 * x289) + mj * (x0 * x384 - x1 * x323)
+        - me * (x1 * x341 + x0 * x357) - mf * (x1 * x345 + x0 * x362));
+    f[2] = -(x3
+        * (x29 * x443 + 2.0 * (u4 * pr23 * pr88)
+            - x6 * (x104 - x105 - x111 + x394 + x395 + x399) - x5 * x476)
+        + x4 * (x106 + x107 - ic22 * x396 - x477)
+        + mc * (x4 * x61 * x324 + x347 * pr57 - x57 * pr105)
+        + me * (x171 * x341 - x356 * pr104 - x355 * pr59)
+        + mf * (x174 * x345 - x361 * pr103 - x360 * pr58)
+        + mh * (x177 * x289 - x370 * pr60 - x371 * pr45)
+        + x10 * (x130 - x131 - x409 - x410) + x12 * (x132 - x133 + x416) + x12 * pr56
+        + x238 * x445 + x240 * x463 + x242 * x470 + x36 * x475
+        - mj * (x383 * pr26 + x187 * x323 - x382 * pr33) - x10 * (x148 + x423)
+        - x235 * x446);
+    f[3] = t4
         + g
-            * (x4 * x230 + me * (x4 * x220 + x3 * pr9) + mf * (x3 * pr11 + x4 * x222)
-                + mj * (x4 * x227 - x3 * x228) - mh * (x3 * pr19 - x4 * x225))
-        + x6 * x487 - x356 * pr55 - x3 * (u4.powi(2i32) * pr54 - x359 * pr54) * pr43
-        - me * (x365 * pr9 - x220 * x364) - mf * (x370 * pr11 - x222 * x369)
-        - mh * (x225 * x380 + x381 * pr19) - mj * (x228 * x393 - x227 * x392)
-        - x29 * x454 - x218 * x474 - x35 * x486 + x456 * pr4 + x457 * pr3 + x213 * x481
-        - x5 * (x111 - x112 - x118 + x404 + x405 + x409 - x8 * x490 + x7 * x489);
-    f[4usize] = -(x113 + x114 - x255 * x406 - mc * (x63 * x333 + x60 * x357)
-        - me * (x198 * x350 + x215 * x365) - mf * (x83 * x354 + x85 * x370)
-        - mh * (x202 * x298 - x231 * x381) - mj * (x208 * x332 + x232 * x393)
-        + x23 * x456 - x24 * x457 + x474 * pr6 + x481 * pr5 - x33 * x486 + x8 * x489
-        + x7 * x490
-        + g * (mc * pr57 + me * pr59 + mf * pr58 - x3 * pr125 + x3 * mh * x231));
-    f[5usize] = t6 + x488;
+            * (x4 * x222 + me * (x4 * x212 + x3 * pr9) + mf * (x3 * pr11 + x4 * x214)
+                + mj * (x4 * x219 - x3 * x220) - mh * (x3 * pr19 - x4 * x217))
+        + x6 * x476 - x347 * pr55 - x3 * (u4.powi(2) * pr54 - x350 * pr54) * pr43
+        - me * (x356 * pr9 - x212 * x355) - mf * (x361 * pr11 - x214 * x360)
+        - mh * (x217 * x370 + x371 * pr19) - mj * (x220 * x383 - x219 * x382)
+        - x28 * x443 - x210 * x463 - x33 * x475 + x445 * pr4 + x446 * pr3 + x205 * x470
+        - x5 * (x104 - x105 - x111 + x394 + x395 + x399 - x8 * x479 + x7 * x478);
+    f[4] = -(x106 + x107 - x247 * x396 - mc * (x60 * x324 + x57 * x348)
+        - me * (x190 * x341 + x207 * x356) - mf * (x79 * x345 + x81 * x361)
+        - mh * (x194 * x289 - x223 * x371) - mj * (x200 * x323 + x224 * x383)
+        + x22 * x445 - x23 * x446 + x463 * pr6 + x470 * pr5 - x31 * x475 + x8 * x478
+        + x7 * x479
+        + g * (mc * pr57 + me * pr59 + mf * pr58 - x3 * pr125 + x3 * mh * x223));
+    f[5] = t6 + x477;
     let pr89 = d3 * x12;
-    f[6usize] = t7 - x142 + x143 - x157 + x428 + x429 + x436
-        - mf * (d3 * (x8 * (x5 * x354 + x6 * x370) - x7 * x369) - g * pr89)
-        - me * (x8 * (x350 * pr61 + x6 * x76 * x365) - x364 * pr36 - g * x12 * x76);
-    f[7usize] = -pr56;
-    f[8usize] = t9 - x450 + x451 - x452 - x453
-        - (x381 * pr8 - x23 * x380 - x298 * pr4) * pr18
-        + mj * (x234 * x393 - x209 * x332 - x92 * x392) - x491 + x492
-        - d5.powi(2i32) * x23
-            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
-        - g * (x246 * pr18 + mj * (x89 * x246 + x41 * x243));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x491
-        + x492
+    f[6] = t7 - x134 + x135 - x149 + x417 + x418 + x425
+        - mf * (d3 * (x8 * (x5 * x345 + x6 * x361) - x7 * x360) - g * pr89)
+        - me * (x8 * (x341 * pr61 + x6 * x72 * x356) - x355 * pr36 - g * x12 * x72);
+    f[7] = -pr56;
+    f[8] = t9 - x439 + x440 - x441 - x442 - (x371 * pr8 - x22 * x370 - x289 * pr4) * pr18
+        + mj * (x226 * x383 - x201 * x323 - x88 * x382) - x480 + x481
+        - d5.powi(2) * x22 * (k9 * stiffness_factor * x23 + c9 * damping_factor * pr21)
+        - g * (x238 * pr18 + mj * (x85 * x238 + x39 * x235));
+    f[9] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x480 + x481
         + mj
-            * (x210 * x332 + x236 * x393 - x97 * x392
-                + g * (x38 * pr14 - l8 * (x4 * x34 + x3 * x66) - x246 * pr39));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x482
-        - x483 - x484 + x485
-        - mj * ((x238 * x393 + x392 * pr5 - x213 * x332) * pr0 + g * x250 * pr0);
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+            * (x202 * x323 + x228 * x383 - x93 * x382
+                + g * (x36 * pr14 - l8 * (x4 * x32 + x3 * x63) - x238 * pr39));
+    f[10] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x471 - x472
+        - x473 + x474
+        - mj * ((x230 * x383 + x382 * pr5 - x205 * x323) * pr0 + g * x242 * pr0);
+    *b = [0.0; 55];
     let pr110 = x11 * x12;
-    b[3usize] = x16 + x181
+    // B[0][3]
+    b[3] = x16 + x173
         - rf
-            * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+            * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr109 = x10 * x12;
-    b[6usize] = pr89
+    // B[0][6]
+    b[6] = pr89
         - rf
-            * (pr109 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr109 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr109 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = x0;
-    b[12usize] = x1;
-    b[13usize] = 0.0;
-    b[14usize] = 0.0;
-    b[15usize] = rr;
-    b[16usize] = rr;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = x2;
-    b[23usize] = x0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = x0;
-    b[34usize] = x1;
-    b[35usize] = -(x16 - x11 * pr53 * ir0 + x181);
-    b[36usize] = 0.0;
-    b[37usize] = x18 + rf * x3 * ir0 - x58;
-    b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x19 + rf * x493));
-    b[40usize] = rf * x11 * ir0;
-    b[41usize] = 0.0;
-    b[42usize] = 0.0;
-    b[43usize] = 0.0;
-    b[44usize] = x2;
-    b[45usize] = x0;
-    b[46usize] = x494;
-    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x495);
-    b[48usize] = x4 * x494;
-    b[49usize] = 0.0;
-    b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = rf * pr27 * ir0;
-    b[52usize] = 0.0;
-    b[53usize] = 0.0;
-    b[54usize] = 0.0;
-    let pr112 = x12.powi(2i32) * x426.powi(2i32);
-    let pr111 = x12 * x497;
-    bias[0usize] = d3
-        * (pr12 * pr82 + u4 * (x4 * (2.0 * x336 - x8 * x368) + x496 * pr12)
-            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x346 + (2.0 * x14 + 2.0 * x15) * pr31)
+    // B[1][0]
+    b[11] = x0;
+    // B[1][1]
+    b[12] = x1;
+    // B[1][4]
+    b[15] = rr;
+    // B[1][5]
+    b[16] = rr;
+    // B[2][0]
+    b[22] = x2;
+    // B[2][1]
+    b[23] = x0;
+    // B[3][0]
+    b[33] = x0;
+    // B[3][1]
+    b[34] = x1;
+    // B[3][2]
+    b[35] = -(x16 - x11 * pr53 * ir0 + x173);
+    // B[3][4]
+    b[37] = x18 + rf * x3 * ir0 - x55;
+    // B[3][6]
+    b[39] = -(x5 * (pr11 + rf * x482));
+    // B[3][7]
+    b[40] = rf * x11 * ir0;
+    // B[4][0]
+    b[44] = x2;
+    // B[4][1]
+    b[45] = x0;
+    // B[4][2]
+    b[46] = x483;
+    // B[4][3]
+    b[47] = -(rf * ir0 + x4 * x56 - x3 * x484);
+    // B[4][4]
+    b[48] = x4 * x483;
+    // B[4][6]
+    b[50] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[51] = rf * pr27 * ir0;
+    let pr112 = x12.powi(2) * x415.powi(2);
+    let pr111 = x12 * x486;
+    bias[0] = d3
+        * (pr12 * pr82 + u4 * (x4 * (2.0 * x327 - x8 * x359) + x485 * pr12)
+            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x337 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x426.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
-                - 5.0 * (pr112 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x426.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x426.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
-                + x12.powi(3i32) * x497 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
-    bias[1usize] = u3 * (x53 - x54);
-    bias[2usize] = -(u3 * (x51 + x52));
-    let pr28 = x12 * x426;
-    bias[3usize] = -(pr35 * pr86
+            * (x415.powi(2) * ir0.powi(3) + 3.0 * (pr112 * ir0.powi(5))
+                - 5.0 * (pr112 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x415.powi(2) * ir0.powi(5))
+                - 2.0 * (x415.powi(2) * ir0) - pr111 * ir0.powi(3)
+                + x12.powi(3) * x486 * ir0.powi(3) + 2.0 * (pr111 * ir0));
+    bias[1] = u3 * (x50 - x51);
+    bias[2] = -(u3 * (x48 + x49));
+    let pr28 = x12 * x415;
+    bias[3] = -(pr35 * pr86
         + rf
             * (u7
-                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x502 - x503)
-                    - x493 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr28 * ir0.powi(3i32) - x498 * ir0)
-                - u3
-                    * (x11 * x426 * ir0 + x11 * pr62 * ir0.powi(3i32)
-                        - x12 * x498 * ir0)) + u5 * (x6 * (x74 - x80) + x504)
-        - x501 * pr2 - u3 * (x53 - x54 - x346 - x347 - x348));
-    bias[4usize] = -(rf
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3) + x491 - x492)
+                    - x482 * pr2) - u5 * (x3 * pr28 * ir0.powi(3) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3) - x487 * ir0)
+                - u3 * (x11 * x415 * ir0 + x11 * pr62 * ir0.powi(3) - x12 * x487 * ir0))
+        + u5 * (x6 * (x70 - x76) + x493) - x490 * pr2
+        - u3 * (x50 - x51 - x337 - x338 - x339));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0))
-                + x6 * pr28 * ir0.powi(3i32) - x12 * x341 * ir0 - x9 * x426 * ir0
-                - x9 * pr62 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0)) + x6 * pr28 * ir0.powi(3)
+                - x12 * x332 * ir0 - x9 * x415 * ir0 - x9 * pr62 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr2 * ir0 - x5 * x499)
-                    - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
-            + u4 * pr28 * ir0.powi(3i32)) + x498 * pr51 + u3 * (x51 + x52 + x56 - x361)
+                * (u3 * (x12 * pr2 * ir0 - x5 * x488)
+                    - u8 * (x5 * pr28 * ir0.powi(3) - pr2 * ir0))
+            + u4 * pr28 * ir0.powi(3)) + x487 * pr51 + u3 * (x48 + x49 + x53 - x352)
         + x4
-            * (u4 * (x79 + rf * (x502 - x503)) + x501 * pr1 + u4.powi(2i32) * x495
-                - u5 * (x55 - x57 * pr2))
-        - x3 * (u4 * (x504 + x6 * (x74 - x80 + x500)) + u4 * (x78 + x504 - u4 * x59)));
+            * (u4 * (x75 + rf * (x491 - x492)) + x490 * pr1 + u4.powi(2) * x484
+                - u5 * (x52 - x54 * pr2))
+        - x3 * (u4 * (x493 + x6 * (x70 - x76 + x489)) + u4 * (x74 + x493 - u4 * x56)));
 }
 /// The named outputs of `INFO.outputs` at a state. 1230 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[26usize];
-    let d4 = p[27usize];
-    let d5 = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let l7 = p[31usize];
-    let l8 = p[32usize];
-    let mh = p[33usize];
-    let mj = p[34usize];
-    let ih11 = p[35usize];
-    let ih22 = p[36usize];
-    let ih33 = p[37usize];
-    let ih31 = p[38usize];
-    let ij11 = p[39usize];
-    let ij22 = p[40usize];
-    let ij33 = p[41usize];
-    let ij31 = p[42usize];
-    let k9 = p[43usize];
-    let k10 = p[45usize];
-    let k11 = p[47usize];
-    let stiffness_factor = p[49usize];
-    let bfr01 = p[51usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih22 = p[36];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij22 = p[40];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let k9 = p[43];
+    let k10 = p[45];
+    let k11 = p[47];
+    let stiffness_factor = p[49];
+    let bfr01 = p[51];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -3927,8 +3743,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x38 = l1 * x5;
     let x39 = x37 - x38;
     let x40 = rr - x37 + x38;
-    let x41 = x36.powi(2i32);
-    let x42 = rr.powi(2i32) * md;
+    let x41 = x36.powi(2);
+    let x42 = rr.powi(2) * md;
     let x43 = d2 + l4;
     let x44 = d3 + l3;
     let x45 = x4 * x43;
@@ -3936,7 +3752,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x47 = x5 * x46;
     let x48 = x15 - x47;
     let x49 = d2 * x5 + x4 * x46;
-    let x50 = x49.powi(2i32);
+    let x50 = x49.powi(2);
     let x51 = d5 + x21 * pr15 + l8 * x20;
     let x52 = x18 * x51 + x19 * x33;
     let x53 = l8 * x29;
@@ -3962,8 +3778,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x69 = ij33 * x30;
     let x70 = ij33 * x28;
     let x71 = ij31 * x22;
-    let x72 = ij11 * x22.powi(2i32);
-    let x73 = ij22 * x23.powi(2i32);
+    let x72 = ij11 * x22.powi(2);
+    let x73 = ij22 * x23.powi(2);
     let x74 = mc + md + me + mf + mh + mj;
     let x75 = x44 * pr12 - x44 * pr51;
     let x76 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
@@ -4036,7 +3852,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x125 = x5 * x101 - x4 * x100;
     let pr0 = x22 * x29;
     let x126 = x2 * pr0 - x3 * x125;
-    let x127 = x104.powi(2i32);
+    let x127 = x104.powi(2);
     let x128 = x2 * (x55 - ic33 * x4);
     let x129 = x56 - ic11 * x5;
     let x130 = pr27 - x2 * pr17;
@@ -4084,38 +3900,36 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr3 = x0 * x3;
     let pr4 = x1 * x3;
     let pr34 = me * x7;
-    let pr60 = x22.powi(2i32) * x29.powi(2i32);
+    let pr60 = x22.powi(2) * x29.powi(2);
     let pr36 = mf * x111;
     let pr55 = mh * x113;
     let pr56 = mj * x116;
     let pr35 = me * x109;
     let pr43 = x2 * x117;
-    let pr59 = x19.powi(2i32) * x25.powi(2i32);
-    let pr48 = x5 * x7.powi(2i32);
+    let pr59 = x19.powi(2) * x25.powi(2);
+    let pr48 = x5 * x7.powi(2);
     let pr14 = x4 * x7;
     let pr53 = u11 * pr6;
     let pr37 = x0 * pr14;
     let pr38 = x1 * pr14;
-    out[0usize] = 0.5 * (u6.powi(2i32) * id22)
-        + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf))
-        + 0.5 * (u8.powi(2i32) * if22)
+    out[0] = 0.5 * (u6.powi(2) * id22)
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x44.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u8.powi(2) * if22)
         + u3
             * (x3 * pr31 + x11 * pr23
                 + 0.5
                     * (u3
-                        * (x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x11.powi(2i32)
+                        * (x9 * x59 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2)
                             + x2
                                 * (x4 * (x60 + x61 + if11 * pr11 - x128) - x129 * pr24
-                                    + id11 * x2 + x25 * x132)
-                            + x3.powi(2i32) * (ic22 + id22 + x42)
-                            + mc * (x41 + x3.powi(2i32) * x40.powi(2i32))
-                            + me * (x76.powi(2i32) + x127) + mf * (x50 + x77.powi(2i32))
-                            + mh * (x80.powi(2i32) + x105.powi(2i32))
-                            + mj * (x86.powi(2i32) + x107.powi(2i32))
-                            + ih22 * x133.powi(2i32) + x135 * x136
-                            + ij22 * x137.powi(2i32) + x32 * x139 - x130 * x134))
+                                    + id11 * x2 + x25 * x132) + x3.powi(2) * (ic22 + id22 + x42)
+                            + mc * (x41 + x3.powi(2) * x40.powi(2))
+                            + me * (x76.powi(2) + x127) + mf * (x50 + x77.powi(2))
+                            + mh * (x80.powi(2) + x105.powi(2))
+                            + mj * (x86.powi(2) + x107.powi(2)) + ih22 * x133.powi(2)
+                            + x135 * x136 + ij22 * x137.powi(2) + x32 * x139
+                            - x130 * x134))
                 + u4
                     * (x2 * x36 * pr33
                         + x4
@@ -4128,9 +3942,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         - x137 * pr58)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
-                        + mc * (x3 * x36.powi(2i32) - x3 * x39 * x40)
-                        + me * (x3 * x104.powi(2i32) - x76 * x89)
-                        + mf * (x3 * x49.powi(2i32) - x48 * x77)
+                        + mc * (x3 * x36.powi(2) - x3 * x39 * x40)
+                        + me * (x3 * x104.powi(2) - x76 * x89)
+                        + mf * (x3 * x49.powi(2) - x48 * x77)
                         + mj * (x119 * pr13 + x86 * x97) + x18 * pr57 - x19 * x134
                         + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
                         - mh * (x80 * x93 + x118 * pr44))
@@ -4168,13 +3982,12 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         - x19 * (x67 - x145 - x118 * pr9))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x41 + x39.powi(2i32))
-                            + mf * (x48.powi(2i32) + x50) + ih22 * x18.powi(2i32)
-                            + ih33 * x19.powi(2i32) + x6.powi(2i32) * x149
-                            + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x127 + x89.powi(2i32))
-                            + mh * (x93.powi(2i32) + x118.powi(2i32))
-                            + mj * (x97.powi(2i32) + x119.powi(2i32)) + ij22 * pr60
+                        * (ic22 + id22 + mc * (x41 + x39.powi(2))
+                            + mf * (x48.powi(2) + x50) + ih22 * x18.powi(2)
+                            + ih33 * x19.powi(2) + x6.powi(2) * x149
+                            + x7.powi(2) * (ie11 + if11) + me * (x127 + x89.powi(2))
+                            + mh * (x93.powi(2) + x118.powi(2))
+                            + mj * (x97.powi(2) + x119.powi(2)) + ij22 * pr60
                             - x152 * pr2 + x28 * (x70 - x153)))
                 + u7
                     * (ie31 * x7 - (x89 * pr47 + x5 * pr18) * pr34
@@ -4189,23 +4002,23 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                 + u2 * (x0 * pr43 + x0 * pr35 + x0 * pr55 + x0 * pr56 - x0 * pr36)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x40.powi(2i32) + x42
+                        * (id11 + mc * x40.powi(2) + x42
                             + x4
                                 * (ic11 * x4 + x55
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149)
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x149)
                                     + x6 * (x62 + x63))
                             + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x44.powi(2i32) + x108.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x110.powi(2i32))
-                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x112.powi(2i32))
-                            + mj * (x114.powi(2i32) + x115.powi(2i32))
-                            + x24 * (x66 - x144) + ih22 * pr59 + x106 * x146
-                            + ij22 * x102.powi(2i32) + x30 * x148 - (x67 - x145) * pr1))
+                            + me * (x7.powi(2) * x44.powi(2) + x108.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x110.powi(2))
+                            + mh * (l6.powi(2) * x19.powi(2) + x112.powi(2))
+                            + mj * (x114.powi(2) + x115.powi(2)) + x24 * (x66 - x144)
+                            + ih22 * pr59 + x106 * x146 + ij22 * x102.powi(2)
+                            + x30 * x148 - (x67 - x145) * pr1))
                 + u7
-                    * (x64 + x5 * x141 + me * (x108 * pr52 + x44.powi(2i32) * pr48)
+                    * (x64 + x5 * x141 + me * (x108 * pr52 + x44.powi(2) * pr48)
                         + (d3 * pr48 + x6 * x110) * pr8)
                 + u9
-                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x112) * pr9 + x150
+                    * (x66 - x144 + (l6 * x19.powi(2) * x24 - x18 * x112) * pr9 + x150
                         - mj * (x52 * x114 + x115 * x121) + x151)
                 + u10 * (x150 + x151 - mj * (x54 * x114 + x115 * x123))
                 + u11 * (x69 + x147 - (x114 * pr0 - x115 * x125) * pr16) - pr14 * pr23)
@@ -4223,41 +4036,39 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
             * (0.5
                 * (u9
                     * (ih11 + x72 + x73
-                        + l6.powi(2i32) * mh
-                            * (x18.powi(2i32) + pr59 + x19.powi(2i32) * x24.powi(2i32))
-                        + mj * (x52.powi(2i32) + x98.powi(2i32) + x121.powi(2i32))))
+                        + l6.powi(2) * mh
+                            * (x18.powi(2) + pr59 + x19.powi(2) * x24.powi(2))
+                        + mj * (x52.powi(2) + x98.powi(2) + x121.powi(2))))
                 + u10 * (x72 + x73 + mj * (x52 * x54 - x98 * x99 + x121 * x123))
                 + u11 * (x71 - (x98 * x102 + x121 * x125 - x52 * pr0) * pr16))
         + u10
             * (0.5
-                * (u10
-                    * (x72 + x73
-                        + mj * (x54.powi(2i32) + x99.powi(2i32) + x123.powi(2i32))))
+                * (u10 * (x72 + x73 + mj * (x54.powi(2) + x99.powi(2) + x123.powi(2))))
                 + u11 * (x71 + (x99 * x102 + x54 * pr0 - x123 * x125) * pr16))
         + 0.5
-            * (u11.powi(2i32)
+            * (u11.powi(2)
                 * (ij33
-                    + l7.powi(2i32) * mj * x103.powi(2i32)
-                        * (x102.powi(2i32) + pr60 + x125.powi(2i32))));
-    out[1usize] = g * x2 * pr19
+                    + l7.powi(2) * mj * x103.powi(2)
+                        * (x102.powi(2) + pr60 + x125.powi(2))));
+    out[1] = g * x2 * pr19
         + stiffness_factor
-            * (0.5 * (d5.powi(2i32) * k9 * x19.powi(2i32)) + 0.5 * (q10.powi(2i32) * k10)
-                + 0.5 * (q11.powi(2i32) * k11)) + mc * g * (x12 - x2 * x39)
+            * (0.5 * (d5.powi(2) * k9 * x19.powi(2)) + 0.5 * (q10.powi(2) * k10)
+                + 0.5 * (q11.powi(2) * k11)) + mc * g * (x12 - x2 * x39)
         + me * g * (x12 - l4 * pr11 - x9 * x44 + x157) + mf * g * (x12 - d3 * x9 + x157)
         - g * mh * (l5 * pr25 - x156 - l6 * x130)
         - g * mj * (l8 * x32 - x156 + l7 * x135 - d5 * x130);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -4265,23 +4076,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -4293,34 +4104,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 11];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
-    jac[9usize] = 0.0;
-    jac[10usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 13103 operations.
 #[inline(never)]
@@ -4331,94 +4134,94 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 121usize],
-    du: &mut [f64; 121usize],
-    dr: &mut [f64; 66usize],
+    dq: &mut [f64; 121],
+    du: &mut [f64; 121],
+    dr: &mut [f64; 66],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[26usize];
-    let d4 = p[27usize];
-    let d5 = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let l7 = p[31usize];
-    let l8 = p[32usize];
-    let mh = p[33usize];
-    let mj = p[34usize];
-    let ih11 = p[35usize];
-    let ih22 = p[36usize];
-    let ih33 = p[37usize];
-    let ih31 = p[38usize];
-    let ij11 = p[39usize];
-    let ij22 = p[40usize];
-    let ij33 = p[41usize];
-    let ij31 = p[42usize];
-    let k9 = p[43usize];
-    let c9 = p[44usize];
-    let k10 = p[45usize];
-    let c10 = p[46usize];
-    let k11 = p[47usize];
-    let c11 = p[48usize];
-    let stiffness_factor = p[49usize];
-    let damping_factor = p[50usize];
-    let bfr01 = p[51usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let u10d = a[9usize];
-    let u11d = a[10usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih22 = p[36];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij22 = p[40];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let k9 = p[43];
+    let c9 = p[44];
+    let k10 = p[45];
+    let c10 = p[46];
+    let k11 = p[47];
+    let c11 = p[48];
+    let stiffness_factor = p[49];
+    let damping_factor = p[50];
+    let bfr01 = p[51];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let u10d = a[9];
+    let u11d = a[10];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4428,4070 +4231,3940 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr71 = x2 * x7;
-    let x8 = pr71;
     let pr34 = x3 * x5;
-    let x9 = x6 * pr34;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr34;
+    let x9 = pr71 + x8;
     let pr297 = x3 * x7;
     let pr41 = x2 * x5;
-    let x11 = pr297 - x6 * pr41;
+    let x10 = pr297 - x6 * pr41;
     let pr91 = x2 * x6;
-    let x12 = pr91;
-    let x13 = x7 * pr34;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr34;
+    let x12 = pr91 - x11;
     let pr296 = x3 * x6;
     let pr314 = x7 * pr41;
-    let x15 = pr296 + pr314;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr296 + pr314;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = pr34;
-    let x20 = pr41;
-    let x21 = d1 * x4;
-    let x22 = d2 * x5;
-    let x23 = x21 + x22;
-    let x24 = d3 * x10;
-    let x25 = d3 * x11;
-    let x26 = d1 * x5;
-    let x27 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = d1 * x4;
+    let x17 = d2 * x5;
+    let x18 = x16 + x17;
+    let x19 = d3 * x9;
+    let x20 = d3 * x10;
+    let x21 = d1 * x5;
+    let x22 = d2 * x4;
     let pr14 = d3 * x7;
-    let x28 = pr14;
-    let x29 = d3 * x6;
+    let x23 = d3 * x6;
     let pr69 = rf * x7;
-    let pr321 = x15 * pr69;
-    let x30 = pr321 * ir0;
-    let x31 = lam_.cos();
-    let x32 = lam_.sin();
-    let x33 = q9.cos();
-    let x34 = q9.sin();
-    let x35 = q10.cos();
-    let x36 = q10.sin();
-    let x37 = q11.cos();
-    let x38 = q11.sin();
-    let pr73 = x4 * x31;
-    let x39 = pr73;
-    let pr76 = x5 * x32;
-    let x40 = pr76;
-    let x41 = x39 + x40;
-    let pr74 = x4 * x32;
-    let x42 = pr74;
-    let pr75 = x5 * x31;
-    let x43 = pr75;
-    let x44 = x42 - x43;
-    let pr335 = d4 * x44;
-    let x45 = pr335;
-    let x46 = d4 * x41;
-    let x47 = d4 * x32;
-    let x48 = d4 * x31;
-    let pr288 = x2 * x33;
-    let x49 = pr288;
-    let x50 = x2 * x34;
-    let pr146 = d5 * x34;
-    let x51 = pr146;
-    let x52 = x33 * x36 + x34 * x35;
-    let x53 = x33 * x35;
-    let x54 = x34 * x36;
-    let x55 = x53 - x54;
-    let pr31 = x31 * x55;
-    let pr32 = x32 * x55;
-    let x56 = x5 * pr31 - x4 * pr32;
-    let x57 = x5 * pr32;
-    let x58 = x4 * pr31;
-    let x59 = x57 + x58;
-    let x60 = x2 * x52;
-    let x61 = x3 * x59;
-    let x62 = x60 + x61;
-    let x63 = x2 * x59 - x3 * x52;
-    let x64 = l8 * x56;
-    let x65 = l8 * x62;
-    let x66 = l8 * x63;
-    let x67 = l8 * x52;
-    let x68 = l8 * x59;
-    let x69 = l8 * pr32;
-    let x70 = l8 * pr31;
-    let pr24 = l7 * x38;
-    let x71 = x35 * pr24 - l8 * x36;
-    let x72 = x36 * pr24;
-    let x73 = l8 * x35;
-    let x74 = x72 + x73;
-    let x75 = l5 * x41;
-    let pr58 = x3 * x44;
-    let x76 = l5 * pr58;
-    let pr35 = x2 * x44;
-    let x77 = l5 * pr35;
-    let x78 = l5 * x44;
-    let x79 = l5 * x31;
-    let pr114 = l6 * x33;
-    let x80 = x32 * pr114;
-    let x81 = l5 * x32;
-    let x82 = x31 * pr114;
-    let x83 = d5 - l6;
-    let pr145 = d5 * x33;
-    let x84 = pr145;
+    let pr321 = x13 * pr69;
+    let x24 = pr321 * ir0;
+    let x25 = lam_.cos();
+    let x26 = lam_.sin();
+    let x27 = q9.cos();
+    let x28 = q9.sin();
+    let x29 = q10.cos();
+    let x30 = q10.sin();
+    let x31 = q11.cos();
+    let x32 = q11.sin();
+    let pr73 = x4 * x25;
+    let pr76 = x5 * x26;
+    let x33 = pr73 + pr76;
+    let pr74 = x4 * x26;
+    let pr75 = x5 * x25;
+    let x34 = pr74 - pr75;
+    let pr335 = d4 * x34;
+    let x35 = d4 * x33;
+    let x36 = d4 * x26;
+    let x37 = d4 * x25;
+    let pr288 = x2 * x27;
+    let x38 = x2 * x28;
+    let pr146 = d5 * x28;
+    let x39 = x27 * x30 + x28 * x29;
+    let x40 = x27 * x29;
+    let x41 = x28 * x30;
+    let x42 = x40 - x41;
+    let pr31 = x25 * x42;
+    let pr32 = x26 * x42;
+    let x43 = x5 * pr31 - x4 * pr32;
+    let x44 = x5 * pr32;
+    let x45 = x4 * pr31;
+    let x46 = x44 + x45;
+    let x47 = x2 * x39;
+    let x48 = x3 * x46;
+    let x49 = x47 + x48;
+    let x50 = x2 * x46 - x3 * x39;
+    let x51 = l8 * x43;
+    let x52 = l8 * x49;
+    let x53 = l8 * x50;
+    let x54 = l8 * x39;
+    let x55 = l8 * x46;
+    let x56 = l8 * pr32;
+    let x57 = l8 * pr31;
+    let pr24 = l7 * x32;
+    let x58 = x29 * pr24 - l8 * x30;
+    let x59 = x30 * pr24;
+    let x60 = l8 * x29;
+    let x61 = x59 + x60;
+    let x62 = l5 * x33;
+    let pr58 = x3 * x34;
+    let x63 = l5 * pr58;
+    let pr35 = x2 * x34;
+    let x64 = l5 * pr35;
+    let x65 = l5 * x34;
+    let x66 = l5 * x25;
+    let pr114 = l6 * x27;
+    let x67 = x26 * pr114;
+    let x68 = l5 * x26;
+    let x69 = x25 * pr114;
+    let x70 = d5 - l6;
+    let pr145 = d5 * x27;
     let pr12 = u5 * x4;
-    let x85 = d2 * pr12;
+    let x71 = d2 * pr12;
     let pr6 = x4 * x7;
     let pr170 = u7 * d3;
-    let x86 = pr6 * pr170;
-    let x87 = d1 + x29 + x30;
-    let x88 = x5 * x87;
-    let x89 = d2 * pr34;
-    let x90 = d3 * x14;
-    let x91 = l1 * x4;
-    let x92 = l2 * x5;
-    let x93 = x91 + x92;
-    let x94 = l2 * x4;
-    let x95 = l1 * x5;
-    let x96 = x94 - x95;
-    let x97 = u3 * x93;
-    let x98 = rr - x94 + x95;
+    let x72 = pr6 * pr170;
+    let x73 = d1 + x23 + x24;
+    let x74 = x5 * x73;
+    let x75 = d2 * pr34;
+    let x76 = d3 * x12;
+    let x77 = l1 * x4;
+    let x78 = l2 * x5;
+    let x79 = x77 + x78;
+    let x80 = l2 * x4;
+    let x81 = l1 * x5;
+    let x82 = x80 - x81;
+    let x83 = u3 * x79;
+    let x84 = rr - x80 + x81;
     let pr16 = x1 * x3;
-    let x99 = x0 * x5 + x4 * pr16;
+    let x85 = x0 * x5 + x4 * pr16;
     let pr15 = x0 * x3;
-    let x100 = x1 * x5 - x4 * pr15;
-    let x101 = x1 * x93;
-    let x102 = x0 * x93;
-    let x103 = x52 * pr75;
-    let x104 = x52 * pr74;
-    let x105 = x103 - x104;
-    let x106 = x52 * pr76 + x52 * pr73;
-    let x107 = x2 * x55 - x3 * x106;
-    let x108 = x3 * x55;
-    let x109 = x2 * x106;
-    let x110 = x108 + x109;
-    let x111 = x0 * x56 + x1 * x62;
-    let x112 = x1 * x56 - x0 * x62;
-    let x113 = mc * (x0 * x96 - x93 * pr16);
-    let x114 = mc * (x1 * x96 + x93 * pr15);
+    let x86 = x1 * x5 - x4 * pr15;
+    let x87 = x1 * x79;
+    let x88 = x0 * x79;
+    let x89 = x39 * pr75;
+    let x90 = x39 * pr74;
+    let x91 = x89 - x90;
+    let x92 = x39 * pr76 + x39 * pr73;
+    let x93 = x2 * x42 - x3 * x92;
+    let x94 = x3 * x42;
+    let x95 = x2 * x92;
+    let x96 = x94 + x95;
+    let x97 = x0 * x43 + x1 * x49;
+    let x98 = x1 * x43 - x0 * x49;
+    let x99 = mc * (x0 * x82 - x79 * pr16);
+    let x100 = mc * (x1 * x82 + x79 * pr15);
     let pr29 = x4 * x6;
-    let x115 = l3 * pr29;
-    let x116 = l4 * x5;
-    let x117 = x115 + x116;
-    let x118 = l3 * x10;
+    let x101 = l3 * pr29;
+    let x102 = l4 * x5;
+    let x103 = x101 + x102;
+    let x104 = l3 * x9;
     let pr26 = x3 * x4;
-    let x119 = l4 * pr26;
-    let x120 = l3 * x11;
+    let x105 = l4 * pr26;
+    let x106 = l3 * x10;
     let pr28 = x2 * x4;
-    let x121 = l4 * pr28;
-    let x122 = l4 * x4;
+    let x107 = l4 * pr28;
+    let x108 = l4 * x4;
     let pr54 = x5 * x6;
-    let x123 = l3 * pr54;
-    let x124 = u5 * d2;
+    let x109 = l3 * pr54;
+    let x110 = u5 * d2;
     let pr251 = u7 * l3;
-    let x125 = pr6 * pr251;
+    let x111 = pr6 * pr251;
     let pr109 = x5 * x7;
-    let x126 = pr109 * pr251;
-    let x127 = d2 + l4;
-    let x128 = d3 + l3;
-    let x129 = x4 * x127;
-    let x130 = x5 * x127;
-    let pr52 = x128 * pr6;
-    let x131 = x0 * pr52;
-    let x132 = x1 * pr52;
+    let x112 = pr109 * pr251;
+    let x113 = d2 + l4;
+    let x114 = d3 + l3;
+    let x115 = x4 * x113;
+    let x116 = x5 * x113;
+    let pr52 = x114 * pr6;
+    let x117 = x0 * pr52;
+    let x118 = x1 * pr52;
     let pr11 = u5 * x5;
     let pr256 = d2 * pr11;
-    let x133 = pr256;
-    let x134 = x6 * pr170;
-    let x135 = u7 * pr14;
-    let x136 = d1 + x29;
+    let x119 = x6 * pr170;
+    let x120 = u7 * pr14;
+    let x121 = d1 + x23;
     let pr192 = x3 * pr14;
-    let x137 = pr192;
-    let x138 = x5 * x136;
-    let x139 = x27 - x138;
-    let x140 = u7.powi(2i32) * pr14;
-    let x141 = x4 * x136;
-    let x142 = x22 + x141;
-    let x143 = mf * (x0 * x139 - x142 * pr16);
-    let x144 = mf * (x1 * x139 + x142 * pr15);
-    let pr42 = u9 * x33;
-    let x145 = l6 * pr42;
-    let pr36 = u9 * x34;
+    let x122 = x5 * x121;
+    let x123 = x22 - x122;
+    let x124 = u7.powi(2) * pr14;
+    let x125 = x4 * x121;
+    let x126 = x17 + x125;
+    let x127 = mf * (x0 * x123 - x126 * pr16);
+    let x128 = mf * (x1 * x123 + x126 * pr15);
+    let pr42 = u9 * x27;
+    let x129 = l6 * pr42;
+    let pr36 = u9 * x28;
     let pr340 = l6 * pr36;
-    let x146 = x32 * pr340;
-    let x147 = x31 * pr340;
-    let x148 = x2 * pr42;
-    let x149 = x48 + x81 + x82;
-    let x150 = x47 - x79 + x80;
-    let pr43 = l6 * x34;
+    let x130 = x26 * pr340;
+    let x131 = x25 * pr340;
+    let x132 = x2 * pr42;
+    let x133 = x37 + x68 + x69;
+    let x134 = x36 - x66 + x67;
+    let pr43 = l6 * x28;
     let pr300 = x3 * pr43;
-    let x151 = pr300;
-    let x152 = u9.powi(2i32) * pr43;
-    let pr78 = u9 * x71;
-    let x153 = pr78;
-    let x154 = x71 * pr36;
-    let pr8 = l7 * x37;
+    let x135 = u9.powi(2) * pr43;
+    let pr78 = u9 * x58;
+    let x136 = x58 * pr36;
+    let pr8 = l7 * x31;
     let pr334 = u11 * pr8;
-    let x155 = x35 * pr334;
-    let x156 = d5 + x72 + x73;
-    let pr113 = u10.powi(2i32) * pr24;
-    let x157 = x105 * pr113;
-    let x158 = x56 * pr24;
-    let x159 = l8 * x105;
-    let x160 = x158 - x159;
-    let x161 = l8 * x107;
-    let x162 = x62 * pr24;
-    let pr3 = x38 * x55;
+    let x137 = x29 * pr334;
+    let x138 = d5 + x59 + x60;
+    let pr113 = u10.powi(2) * pr24;
+    let x139 = x91 * pr113;
+    let x140 = x43 * pr24;
+    let x141 = l8 * x91;
+    let x142 = x140 - x141;
+    let x143 = l8 * x93;
+    let x144 = x49 * pr24;
+    let pr3 = x32 * x42;
     let pr207 = l7 * pr3;
-    let x163 = u10.powi(2i32) * pr207;
-    let x164 = x106 * pr113;
-    let x165 = x33 * x156;
-    let x166 = x34 * x71;
-    let x167 = x165 + x166;
-    let pr44 = bfr01 * x83;
-    let x168 = x33 * pr44;
-    let x169 = l8 * x55;
-    let x170 = x52 * pr24;
-    let x171 = x169 + x170;
-    let x172 = x59 * pr24;
-    let x173 = l8 * x106;
-    let x174 = x168 + x169 + x170;
-    let x175 = x52 * pr113;
-    let x176 = x33 * x71;
-    let x177 = x176 - x34 * x156;
-    let x178 = pr207;
-    let x179 = x67 - x178;
-    let pr216 = x34 * pr44;
-    let x180 = x67 + pr216 - x178;
+    let x145 = u10.powi(2) * pr207;
+    let x146 = x92 * pr113;
+    let x147 = x27 * x138;
+    let x148 = x28 * x58;
+    let x149 = x147 + x148;
+    let pr44 = bfr01 * x70;
+    let x150 = x27 * pr44;
+    let x151 = l8 * x42;
+    let x152 = x39 * pr24;
+    let x153 = x151 + x152;
+    let x154 = x46 * pr24;
+    let x155 = l8 * x92;
+    let x156 = x150 + x151 + x152;
+    let x157 = x39 * pr113;
+    let x158 = x27 * x58;
+    let x159 = x158 - x28 * x138;
+    let x160 = x54 - pr207;
+    let pr216 = x28 * pr44;
+    let x161 = x54 + pr216 - pr207;
     let pr10 = u3 * x2;
-    let x181 = x5 * pr10;
+    let x162 = x5 * pr10;
     let pr7 = u3 * x3;
-    let x182 = pr7;
-    let x183 = x4 * pr10;
+    let x163 = x4 * pr10;
     let pr99 = u4 * x4;
-    let x184 = pr99;
     let pr57 = u4 * x5;
-    let x185 = pr57;
-    let x186 = x181 - x184;
-    let x187 = x183 + x185;
-    let x188 = u5 + x182;
-    let x189 = x5 * x187;
-    let x190 = x4 * x186;
-    let x191 = x189 - x190;
-    let pr184 = x2 * x188;
-    let x192 = pr184;
-    let x193 = x5 * x186;
-    let x194 = x4 * x187;
-    let x195 = x193 + x194;
-    let x196 = u5 * x187;
-    let x197 = u5 * x186;
-    let x198 = ic31 * x187;
-    let x199 = ic11 * x186;
-    let x200 = x198 - x199;
-    let x201 = ic33 * x187;
-    let x202 = ic31 * x186;
-    let x203 = x201 - x202;
-    let x204 = u4 * x195;
-    let x205 = x188 * x203;
-    let x206 = x188 * x200;
-    let x207 = ic11 * x4;
+    let x164 = x162 - pr99;
+    let x165 = x163 + pr57;
+    let x166 = u5 + pr7;
+    let x167 = x5 * x165;
+    let x168 = x4 * x164;
+    let x169 = x167 - x168;
+    let pr184 = x2 * x166;
+    let x170 = x5 * x164;
+    let x171 = x4 * x165;
+    let x172 = x170 + x171;
+    let x173 = u5 * x165;
+    let x174 = u5 * x164;
+    let x175 = ic31 * x165;
+    let x176 = ic11 * x164;
+    let x177 = x175 - x176;
+    let x178 = ic33 * x165;
+    let x179 = ic31 * x164;
+    let x180 = x178 - x179;
+    let x181 = u4 * x172;
+    let x182 = x166 * x180;
+    let x183 = x166 * x177;
+    let x184 = ic11 * x4;
     let pr268 = ic31 * x5;
-    let x208 = pr268;
-    let x209 = x207 + x208;
+    let x185 = x184 + pr268;
     let pr267 = ic31 * x4;
-    let x210 = pr267;
-    let x211 = ic33 * x5;
-    let x212 = x210 + x211;
-    let x213 = u5 + u6 + x182;
-    let x214 = x2 * x213;
-    let x215 = u3 * x11;
-    let pr226 = u3 * x15;
-    let x216 = pr226;
-    let x217 = u4 * pr29;
+    let x186 = ic33 * x5;
+    let x187 = pr267 + x186;
+    let x188 = u5 + u6 + pr7;
+    let x189 = x2 * x188;
+    let x190 = u3 * x10;
+    let pr226 = u3 * x13;
+    let x191 = u4 * pr29;
     let pr243 = u4 * pr6;
-    let x218 = pr243;
     let pr245 = u5 * x7;
-    let x219 = pr245;
     let pr168 = u5 * x6;
-    let x220 = pr168;
-    let x221 = x215 + x217 + x219;
-    let x222 = x216 - x218 + x220;
-    let x223 = u7 + x183 + x185;
-    let x224 = x5 * x223;
-    let x225 = x10 * x221;
-    let x226 = x14 * x222;
-    let x227 = x223 * pr26;
-    let x228 = x225 + x226 - x227;
-    let x229 = x11 * x221;
-    let x230 = x15 * x222;
-    let x231 = x223 * pr28;
-    let x232 = x7 * x221;
-    let x233 = x6 * x222;
-    let x234 = x232 + x233;
-    let x235 = x4 * x223;
-    let x236 = x6 * x221;
-    let x237 = x7 * x222;
-    let x238 = x236 - x237;
-    let x239 = u7 * x222;
-    let x240 = u7 * x221;
-    let x241 = ie11 * x221;
-    let x242 = ie31 * x223;
-    let x243 = x241 + x242;
-    let pr271 = ie22 * x222;
-    let x244 = pr271;
-    let pr272 = ie31 * x221;
-    let x245 = pr272;
-    let x246 = ie33 * x223;
-    let x247 = x245 + x246;
-    let x248 = x222 * x247;
-    let x249 = x223 * pr271;
-    let x250 = x223 * x243;
-    let x251 = x221 * x247;
-    let pr176 = ie22 * x221;
-    let x252 = x222 * pr176;
-    let x253 = x222 * x243;
-    let x254 = ie11 * x11;
+    let x192 = x190 + x191 + pr245;
+    let x193 = pr226 - pr243 + pr168;
+    let x194 = u7 + x163 + pr57;
+    let x195 = x5 * x194;
+    let x196 = x9 * x192;
+    let x197 = x12 * x193;
+    let x198 = x194 * pr26;
+    let x199 = x196 + x197 - x198;
+    let x200 = x10 * x192;
+    let x201 = x13 * x193;
+    let x202 = x194 * pr28;
+    let x203 = x7 * x192;
+    let x204 = x6 * x193;
+    let x205 = x203 + x204;
+    let x206 = x4 * x194;
+    let x207 = x6 * x192;
+    let x208 = x7 * x193;
+    let x209 = x207 - x208;
+    let x210 = u7 * x193;
+    let x211 = u7 * x192;
+    let x212 = ie11 * x192;
+    let x213 = ie31 * x194;
+    let x214 = x212 + x213;
+    let pr271 = ie22 * x193;
+    let pr272 = ie31 * x192;
+    let x215 = ie33 * x194;
+    let x216 = pr272 + x215;
+    let x217 = x193 * x216;
+    let x218 = x194 * pr271;
+    let x219 = x194 * x214;
+    let x220 = x192 * x216;
+    let pr176 = ie22 * x192;
+    let x221 = x193 * pr176;
+    let x222 = x193 * x214;
+    let x223 = ie11 * x10;
     let pr178 = ie31 * pr28;
-    let x255 = pr178;
-    let x256 = x254 + x255;
-    let x257 = ie22 * x15;
-    let x258 = ie31 * x11;
-    let x259 = ie33 * pr28;
-    let x260 = x258 + x259;
-    let x261 = ie11 * pr29;
+    let x224 = x223 + pr178;
+    let x225 = ie22 * x13;
+    let x226 = ie31 * x10;
+    let x227 = ie33 * pr28;
+    let x228 = x226 + x227;
+    let x229 = ie11 * pr29;
     let pr177 = ie31 * x5;
-    let x262 = pr177;
-    let x263 = x261 + x262;
-    let x264 = ie31 * pr29;
-    let x265 = ie33 * x5;
-    let x266 = x264 + x265;
-    let x267 = u8 + x216 - x218 + x220;
-    let x268 = x14 * x267;
-    let x269 = x225 - x227 + x268;
-    let x270 = x15 * x267;
-    let x271 = x6 * x267;
-    let x272 = x232 + x271;
-    let x273 = x7 * x267;
-    let x274 = x236 - x273;
-    let x275 = if22 * x267;
-    let pr133 = if22 * x223;
-    let x276 = x267 * pr133;
-    let pr273 = if22 * x221;
-    let x277 = x267 * pr273;
-    let x278 = if11 * x11;
-    let pr88 = if22 * x15;
-    let x279 = pr88;
-    let x280 = u4 * x41;
-    let pr101 = u5 * x33;
-    let x281 = pr101;
-    let pr61 = u5 * x34;
-    let x282 = pr61;
-    let x283 = u9 + x44 * pr10 + x280;
-    let x284 = x41 * x283;
-    let x285 = x44 * x283;
-    let x286 = x3 * pr42;
-    let x287 = ih11 * x283;
-    let x288 = ih31 * x283;
-    let x289 = ih11 * x41;
-    let pr212 = ih31 * x41;
-    let x290 = pr212;
-    let x291 = u3 * x63;
-    let x292 = u4 * x56;
-    let x293 = u5 * x52;
-    let x294 = u11 + x291 + x292 - x293;
-    let x295 = x56 * x294;
-    let x296 = x52 * x294;
-    let x297 = x59 * x294;
-    let x298 = x36 * x294;
-    let x299 = x35 * x294;
-    let pr333 = u11 * x37;
-    let x300 = x31 * pr333;
-    let x301 = x32 * pr333;
-    let x302 = ij31 * x294;
-    let x303 = ij33 * x294;
-    let x304 = ij31 * x56;
-    let x305 = ij31 * x52;
-    let pr4 = x33 * x44;
+    let x230 = x229 + pr177;
+    let x231 = ie31 * pr29;
+    let x232 = ie33 * x5;
+    let x233 = x231 + x232;
+    let x234 = u8 + pr226 - pr243 + pr168;
+    let x235 = x12 * x234;
+    let x236 = x196 - x198 + x235;
+    let x237 = x13 * x234;
+    let x238 = x6 * x234;
+    let x239 = x203 + x238;
+    let x240 = x7 * x234;
+    let x241 = x207 - x240;
+    let x242 = if22 * x234;
+    let pr133 = if22 * x194;
+    let x243 = x234 * pr133;
+    let pr273 = if22 * x192;
+    let x244 = x234 * pr273;
+    let x245 = if11 * x10;
+    let pr88 = if22 * x13;
+    let x246 = u4 * x33;
+    let pr101 = u5 * x27;
+    let pr61 = u5 * x28;
+    let x247 = u9 + x34 * pr10 + x246;
+    let x248 = x33 * x247;
+    let x249 = x34 * x247;
+    let x250 = x3 * pr42;
+    let x251 = ih11 * x247;
+    let x252 = ih31 * x247;
+    let x253 = ih11 * x33;
+    let pr212 = ih31 * x33;
+    let x254 = u3 * x50;
+    let x255 = u4 * x43;
+    let x256 = u5 * x39;
+    let x257 = u11 + x254 + x255 - x256;
+    let x258 = x43 * x257;
+    let x259 = x39 * x257;
+    let x260 = x46 * x257;
+    let x261 = x30 * x257;
+    let x262 = x29 * x257;
+    let pr333 = u11 * x31;
+    let x263 = x25 * pr333;
+    let x264 = x26 * pr333;
+    let x265 = ij31 * x257;
+    let x266 = ij33 * x257;
+    let x267 = ij31 * x43;
+    let x268 = ij31 * x39;
+    let pr4 = x27 * x34;
     let pr336 = d5 * pr4;
-    let x306 = pr336;
-    let pr9 = x33 * x41;
-    let x307 = d5 * pr9;
-    let x308 = mc * x93;
-    let pr47 = x3 * x142;
-    let x309 = pr47;
-    let pr19 = x6 * x128;
+    let pr9 = x27 * x33;
+    let x269 = d5 * pr9;
+    let x270 = mc * x79;
+    let pr47 = x3 * x126;
+    let pr19 = x6 * x114;
     let pr187 = x2 * pr19;
-    let pr13 = x7 * x128;
-    let x310 = pr187 - pr13 * pr34;
-    let x311 = rr + x26;
-    let x312 = rr + x26 - x129;
-    let x313 = x3 * x312;
-    let x314 = x24 + x118 + x313;
-    let x315 = rr + x26 - x27;
-    let x316 = x3 * x315;
-    let x317 = x24 + x316;
-    let x318 = x3 * pr9;
-    let x319 = x50 + x318;
-    let x320 = rr - x46 - x78;
-    let x321 = x3 * x320;
-    let x322 = l6 * x319;
+    let pr13 = x7 * x114;
+    let x271 = pr187 - pr13 * pr34;
+    let x272 = rr + x21;
+    let x273 = rr + x21 - x115;
+    let x274 = x3 * x273;
+    let x275 = x19 + x104 + x274;
+    let x276 = rr + x21 - x22;
+    let x277 = x3 * x276;
+    let x278 = x19 + x277;
+    let x279 = x3 * pr9;
+    let x280 = x38 + x279;
+    let x281 = rr - x35 - x65;
+    let x282 = x3 * x281;
+    let x283 = l6 * x280;
+    let x284 = x282 - x283;
+    let pr33 = x32 * x39;
+    let x285 = x26 * x31 + x25 * pr33;
+    let x286 = x25 * x31 - x26 * pr33;
+    let x287 = x4 * x285;
+    let x288 = x5 * x286;
+    let x289 = x287 - x288;
+    let x290 = x2 * pr3;
+    let x291 = x3 * x289;
+    let x292 = x290 - x291;
+    let x293 = d5 * x280;
+    let x294 = x283 - x293 + x70 * x280;
+    let x295 = rr - x35;
+    let x296 = x3 * x295;
+    let x297 = l7 * x292;
+    let x298 = bfr01 * x294;
+    let x299 = x52 + x293 - x296 - x297 + x298;
+    let x300 = d1 + pr19;
+    let x301 = x5 * x300;
+    let x302 = x115 - x301;
+    let x303 = d4 + pr114;
+    let x304 = x25 * x303;
+    let x305 = x68 + x304;
+    let x306 = x26 * x303;
+    let x307 = x66 - x306;
+    let x308 = x4 * x305;
+    let x309 = x5 * x307;
+    let x310 = x308 - x309;
+    let x311 = d4 + pr145 + x151;
+    let x312 = x25 * x311;
+    let x313 = l7 * x285;
+    let x314 = x312 + x313;
+    let x315 = x26 * x311;
+    let x316 = l7 * x286;
+    let x317 = x315 - x316;
+    let x318 = x4 * x314;
+    let x319 = x5 * x317;
+    let x320 = x318 + x319;
+    let x321 = x58 * pr4;
+    let pr2 = x28 * x34;
+    let x322 = x138 * pr2;
     let x323 = x321 - x322;
-    let pr33 = x38 * x52;
-    let x324 = x32 * x37 + x31 * pr33;
-    let x325 = x31 * x37 - x32 * pr33;
-    let x326 = x4 * x324;
-    let x327 = x5 * x325;
-    let x328 = x326 - x327;
-    let x329 = x2 * pr3;
-    let x330 = x3 * x328;
-    let x331 = x329 - x330;
-    let x332 = d5 * x319;
-    let x333 = x322 - x332 + x83 * x319;
-    let x334 = rr - x46;
-    let x335 = x3 * x334;
-    let x336 = l7 * x331;
-    let x337 = bfr01 * x333;
-    let x338 = x65 + x332 - x335 - x336 + x337;
-    let x339 = d1 + pr19;
-    let x340 = x5 * x339;
-    let x341 = x129 - x340;
-    let x342 = d4 + pr114;
-    let x343 = x31 * x342;
-    let x344 = x81 + x343;
-    let x345 = x32 * x342;
-    let x346 = x79 - x345;
-    let x347 = x4 * x344;
-    let x348 = x5 * x346;
-    let x349 = x347 - x348;
-    let x350 = d4 + x84 + x169;
-    let x351 = x31 * x350;
-    let x352 = l7 * x324;
-    let x353 = x351 + x352;
-    let x354 = x32 * x350;
-    let x355 = l7 * x325;
-    let x356 = x354 - x355;
-    let x357 = x4 * x353;
-    let x358 = x5 * x356;
-    let x359 = x357 + x358;
-    let x360 = x71 * pr4;
-    let pr2 = x34 * x44;
-    let x361 = x156 * pr2;
-    let x362 = x360 - x361;
-    let x363 = pr2 * pr44;
-    let x364 = x158 - x159 + x363;
-    let pr23 = x37 * x52;
-    let x365 = x32 * x38 - x31 * pr23;
-    let x366 = x31 * x38 + x32 * pr23;
-    let x367 = x4 * x366 + x5 * x365;
-    let x368 = bfr01 - 1.0;
-    let x369 = x4 * x339;
-    let x370 = x130 + x369;
-    let x371 = l6 * pr4;
-    let x372 = x45 - x75 + x371;
-    let x373 = x4 * x325 + x5 * x324;
-    let x374 = l7 * x373;
-    let x375 = x45 - x64 + x306 - x374;
-    let pr173 = me * x370;
-    let x376 = pr173;
-    let pr262 = mf * x142;
-    let x377 = pr262;
-    let pr344 = mh * x372;
-    let pr347 = mj * x375;
-    let x378 = x308 + x376 + x377 - pr344 - pr347;
-    let x379 = rr - x129 + x340;
-    let pr292 = x2 * x379;
-    let x380 = pr292;
+    let x324 = pr2 * pr44;
+    let x325 = x140 - x141 + x324;
+    let pr23 = x31 * x39;
+    let x326 = x26 * x32 - x25 * pr23;
+    let x327 = x25 * x32 + x26 * pr23;
+    let x328 = x4 * x327 + x5 * x326;
+    let x329 = bfr01 - 1.0;
+    let x330 = x4 * x300;
+    let x331 = x116 + x330;
+    let x332 = l6 * pr4;
+    let x333 = pr335 - x62 + x332;
+    let x334 = x4 * x286 + x5 * x285;
+    let x335 = l7 * x334;
+    let x336 = pr335 - x51 + pr336 - x335;
+    let pr173 = me * x331;
+    let pr262 = mf * x126;
+    let pr344 = mh * x333;
+    let pr347 = mj * x336;
+    let x337 = x270 + pr173 + pr262 - pr344 - pr347;
+    let x338 = rr - x115 + x301;
+    let pr292 = x2 * x338;
     let pr191 = x3 * pr13;
-    let x381 = pr191;
-    let x382 = x380 - x381;
-    let x383 = rr - x27 + x138;
-    let pr293 = x2 * x383;
-    let x384 = pr293;
-    let x385 = x137 - x384;
-    let x386 = l6 * pr9;
-    let x387 = rr - x46 - x78 - x386;
-    let x388 = x2 * x387;
-    let x389 = x151 + x388;
-    let x390 = l7 * x328;
-    let x391 = rr - x46 - x68 - x307 - x390;
-    let x392 = x51 + x67 - x178;
-    let x393 = x2 * x391;
-    let pr299 = x3 * x392;
-    let x394 = pr299;
-    let x395 = x393 + x394;
-    let pr70 = mc * x98;
+    let x339 = pr292 - pr191;
+    let x340 = rr - x22 + x122;
+    let pr293 = x2 * x340;
+    let x341 = pr192 - pr293;
+    let x342 = l6 * pr9;
+    let x343 = rr - x35 - x65 - x342;
+    let x344 = x2 * x343;
+    let x345 = pr300 + x344;
+    let x346 = l7 * x289;
+    let x347 = rr - x35 - x55 - x269 - x346;
+    let x348 = pr146 + x54 - pr207;
+    let x349 = x2 * x347;
+    let pr299 = x3 * x348;
+    let x350 = x349 + pr299;
+    let pr70 = mc * x84;
     let pr62 = rr * md;
-    let x396 = pr70 + pr62;
-    let x397 = x5 * x344;
-    let x398 = x4 * x346;
-    let x399 = x397 + x398;
-    let x400 = x4 * x356;
-    let x401 = x5 * x353;
-    let x402 = x400 - x401;
-    let x403 = x308 + x376 + x377 - mj * x402 + mh * x399;
-    let pr5 = x34 * x41;
-    let x404 = x3 * pr5;
-    let x405 = x49 - x404;
-    let x406 = x71 * pr9;
-    let x407 = x156 * pr5;
-    let x408 = x406 - x407;
-    let x409 = x2 * x167 + x3 * x408;
+    let x351 = pr70 + pr62;
+    let x352 = x5 * x305;
+    let x353 = x4 * x307;
+    let x354 = x352 + x353;
+    let x355 = x4 * x317;
+    let x356 = x5 * x314;
+    let x357 = x355 - x356;
+    let x358 = x270 + pr173 + pr262 - mj * x357 + mh * x354;
+    let pr5 = x28 * x33;
+    let x359 = x3 * pr5;
+    let x360 = pr288 - x359;
+    let x361 = x58 * pr9;
+    let x362 = x138 * pr5;
+    let x363 = x361 - x362;
+    let x364 = x2 * x149 + x3 * x363;
     let pr17 = l6 * mh;
-    let x410 = x405 * pr17;
-    let x411 = pr5 * pr44;
-    let x412 = x172 - x173 - x411;
-    let x413 = x2 * x174 + x3 * x412;
-    let x414 = x5 * x366;
-    let x415 = x4 * x365;
-    let x416 = x414 - x415;
-    let pr0 = x37 * x55;
-    let x417 = x2 * pr0;
-    let x418 = x3 * x416;
-    let x419 = x417 - x418;
+    let x365 = x360 * pr17;
+    let x366 = pr5 * pr44;
+    let x367 = x154 - x155 - x366;
+    let x368 = x2 * x156 + x3 * x367;
+    let x369 = x5 * x327;
+    let x370 = x4 * x326;
+    let x371 = x369 - x370;
+    let pr0 = x31 * x42;
+    let x372 = x2 * pr0;
+    let x373 = x3 * x371;
+    let x374 = x372 - x373;
     let pr266 = ic33 * x4;
-    let x420 = pr266;
-    let x421 = x208 - x420;
-    let x422 = x2 * x421;
+    let x375 = pr268 - pr266;
+    let x376 = x2 * x375;
     let pr265 = ic11 * x5;
-    let x423 = pr265;
-    let x424 = x210 - x423;
-    let x425 = x2 * x424;
-    let x426 = x3 * x34 - x2 * pr9;
-    let x427 = ih11 * pr35 - ih31 * x426;
-    let x428 = x3 * x33 + x2 * pr5;
+    let x377 = pr267 - pr265;
+    let x378 = x2 * x377;
+    let x379 = x3 * x28 - x2 * pr9;
+    let x380 = ih11 * pr35 - ih31 * x379;
+    let x381 = x3 * x27 + x2 * pr5;
     let pr213 = ih31 * pr35;
-    let x429 = pr213 - ih33 * x426;
-    let x430 = x3 * pr3 + x2 * x328;
-    let x431 = ij31 * x63 + ij11 * x430;
-    let x432 = x3 * pr0 + x2 * x416;
-    let x433 = ij33 * x63 + ij31 * x430;
-    let x434 = x44 * x427;
-    let x435 = x6 * x11;
-    let x436 = ie33 + if11;
-    let x437 = ih31 * pr4;
-    let x438 = x289 - x437;
-    let x439 = ih33 * pr4;
-    let x440 = x290 - x439;
-    let x441 = ij11 * x373;
-    let x442 = x304 + x441;
-    let x443 = ij33 * x56 + ij31 * x373;
-    let x444 = ie22 - if11 + if22;
-    let x445 = ij11 * pr3;
-    let x446 = x305 - x445;
-    let x447 = ij33 * x52 - ij31 * pr3;
-    let x448 = x5 * x142;
-    let x449 = u5 * x41;
-    let x450 = u5 * pr4;
+    let x382 = pr213 - ih33 * x379;
+    let x383 = x3 * pr3 + x2 * x289;
+    let x384 = ij31 * x50 + ij11 * x383;
+    let x385 = x3 * pr0 + x2 * x371;
+    let x386 = ij33 * x50 + ij31 * x383;
+    let x387 = x34 * x380;
+    let x388 = x6 * x10;
+    let x389 = ie33 + if11;
+    let x390 = ih31 * pr4;
+    let x391 = x253 - x390;
+    let x392 = ih33 * pr4;
+    let x393 = pr212 - x392;
+    let x394 = ij11 * x334;
+    let x395 = x267 + x394;
+    let x396 = ij33 * x43 + ij31 * x334;
+    let x397 = ie22 - if11 + if22;
+    let x398 = ij11 * pr3;
+    let x399 = x268 - x398;
+    let x400 = ij33 * x39 - ij31 * pr3;
+    let x401 = x5 * x126;
+    let x402 = u5 * x33;
+    let x403 = u5 * pr4;
     let pr94 = u9 * pr5;
-    let x451 = pr94;
-    let x452 = x450 - x451;
-    let x453 = x3 * x452;
-    let x454 = u4 * x426;
-    let x455 = x148 + x453 - x454;
-    let x456 = l6 * x455;
-    let x457 = u4 * x387;
-    let x458 = x149 * pr11;
-    let x459 = x150 * pr12;
-    let x460 = x458 - x459;
-    let x461 = 2.0 * x147 - u5 * x150;
-    let x462 = 2.0 * x146 + u5 * x149;
-    let x463 = x2 * x334;
+    let x404 = x403 - pr94;
+    let x405 = x3 * x404;
+    let x406 = u4 * x379;
+    let x407 = x132 + x405 - x406;
+    let x408 = l6 * x407;
+    let x409 = u4 * x343;
+    let x410 = x133 * pr11;
+    let x411 = x134 * pr12;
+    let x412 = x410 - x411;
+    let x413 = 2.0 * x131 - u5 * x134;
+    let x414 = 2.0 * x130 + u5 * x133;
+    let x415 = x2 * x295;
     let pr18 = u4 * x2;
-    let x464 = x334 * pr18;
+    let x416 = x295 * pr18;
     let pr46 = u5 * x3;
-    let x465 = pr46 * pr335;
+    let x417 = pr46 * pr335;
     let pr21 = u4 * x3;
-    let pr202 = l6 * x405;
-    let x466 = u3
-        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x456 - u3 * x372 + x387 * pr18
-            + x3 * x460 + x464 - u9 * pr202 - x465);
-    let x467 = x461 * pr12;
-    let x468 = x462 * pr11;
-    let pr328 = u9.powi(2i32) * l6;
-    let x469 = pr4 * pr328;
-    let x470 = x466 + x467 + x468 - x469;
-    let x471 = u9 * x52;
-    let x472 = u10 * x52;
-    let x473 = x471 + x472;
-    let x474 = u11 * pr0;
-    let x475 = x38 * x473;
-    let x476 = x474 - x475;
-    let x477 = u9 * x55;
-    let x478 = u10 * x55;
-    let x479 = x477 + x478;
-    let x480 = x38 * x479;
-    let x481 = u11 * pr23;
-    let x482 = x480 + x481;
-    let pr144 = u11 * x38;
-    let x483 = x32 * pr144 - x31 * x482;
-    let x484 = x31 * pr144 + x32 * x482;
-    let x485 = u5 * x373;
-    let x486 = x4 * x483;
-    let x487 = x5 * x484;
-    let x488 = x485 + x486 - x487;
-    let x489 = x2 * x476;
-    let x490 = x3 * x488;
-    let x491 = u4 * x430;
-    let x492 = x473 * pr76;
-    let x493 = x473 * pr73;
-    let x494 = u5 * x56;
-    let x495 = x492 + x493 + x494;
-    let x496 = u4 * x63;
-    let x497 = x2 * x479;
-    let x498 = x3 * x495;
-    let x499 = l7 * (x489 + x490 - x491);
-    let x500 = l8 * (x496 + x497 - x498);
-    let x501 = x83 * pr4;
-    let x502 = x306 - x371 - x501;
-    let x503 = x307 - x386 - x83 * pr9;
-    let x504 = u4 * x391;
+    let pr202 = l6 * x360;
+    let x418 = u3
+        * (pr21 * pr43 - l5 * (x34 * pr18 - x33 * pr46) - x408 - u3 * x333 + x343 * pr18
+            + x3 * x412 + x416 - u9 * pr202 - x417);
+    let x419 = x413 * pr12;
+    let x420 = x414 * pr11;
+    let pr328 = u9.powi(2) * l6;
+    let x421 = pr4 * pr328;
+    let x422 = x418 + x419 + x420 - x421;
+    let x423 = u9 * x39;
+    let x424 = u10 * x39;
+    let x425 = x423 + x424;
+    let x426 = u11 * pr0;
+    let x427 = x32 * x425;
+    let x428 = x426 - x427;
+    let x429 = u9 * x42;
+    let x430 = u10 * x42;
+    let x431 = x429 + x430;
+    let x432 = x32 * x431;
+    let x433 = u11 * pr23;
+    let x434 = x432 + x433;
+    let pr144 = u11 * x32;
+    let x435 = x26 * pr144 - x25 * x434;
+    let x436 = x25 * pr144 + x26 * x434;
+    let x437 = u5 * x334;
+    let x438 = x4 * x435;
+    let x439 = x5 * x436;
+    let x440 = x437 + x438 - x439;
+    let x441 = x2 * x428;
+    let x442 = x3 * x440;
+    let x443 = u4 * x383;
+    let x444 = x425 * pr76;
+    let x445 = x425 * pr73;
+    let x446 = u5 * x43;
+    let x447 = x444 + x445 + x446;
+    let x448 = u4 * x50;
+    let x449 = x2 * x431;
+    let x450 = x3 * x447;
+    let x451 = l7 * (x441 + x442 - x443);
+    let x452 = l8 * (x448 + x449 - x450);
+    let x453 = x70 * pr4;
+    let x454 = pr336 - x332 - x453;
+    let x455 = x269 - x342 - x70 * pr9;
+    let x456 = u4 * x347;
     let pr100 = u4 * bfr01;
-    let x505 = x503 * pr100;
-    let x506 = x504 + x505;
-    let x507 = u4 * x392;
-    let x508 = d4 + x84;
-    let x509 = x31 * x508;
-    let x510 = u5 * (x70 + x352 + x509);
-    let pr360 = x33 * x83;
+    let x457 = x455 * pr100;
+    let x458 = x456 + x457;
+    let x459 = u4 * x348;
+    let x460 = d4 + pr145;
+    let x461 = x25 * x460;
+    let x462 = u5 * (x57 + x313 + x461);
+    let pr360 = x27 * x70;
     let pr247 = u5 * bfr01;
-    let x511 = (x31 * pr145 - x82 - x31 * pr360) * pr247;
-    let x512 = x510 - x511;
-    let x513 = x32 * x508;
-    let x514 = u5 * (x69 - x355 + x513);
-    let x515 = (x32 * pr145 - x80 - x32 * pr360) * pr247;
-    let x516 = x514 - x515;
-    let x517 = x5 * x512;
-    let x518 = x4 * x516;
-    let x519 = x517 - x518;
-    let x520 = u9 * x156;
-    let x521 = u10 * pr44;
-    let x522 = x520 + x521;
-    let x523 = x405 * x522;
-    let x524 = x319 * pr78;
-    let x525 = u10 * (x161 + x162);
-    let x526 = x83 * x455;
-    let x527 = d5 * x455;
-    let x528 = l7 * x483;
-    let x529 = x71 * pr42;
-    let x530 = x34 * x522;
-    let x531 = x529 - x530;
-    let pr1 = l7 * x368;
+    let x463 = (x25 * pr145 - x69 - x25 * pr360) * pr247;
+    let x464 = x462 - x463;
+    let x465 = x26 * x460;
+    let x466 = u5 * (x56 - x316 + x465);
+    let x467 = (x26 * pr145 - x67 - x26 * pr360) * pr247;
+    let x468 = x466 - x467;
+    let x469 = x5 * x464;
+    let x470 = x4 * x468;
+    let x471 = x469 - x470;
+    let x472 = u9 * x138;
+    let x473 = u10 * pr44;
+    let x474 = x472 + x473;
+    let x475 = x360 * x474;
+    let x476 = x280 * pr78;
+    let x477 = u10 * (x143 + x144);
+    let x478 = x70 * x407;
+    let x479 = d5 * x407;
+    let x480 = l7 * x435;
+    let x481 = x58 * pr42;
+    let x482 = x28 * x474;
+    let x483 = x481 - x482;
+    let pr1 = l7 * x329;
     let pr20 = u11 * pr1;
-    let x532 = x365 * pr20;
-    let pr208 = l8 * x473;
-    let pr198 = u10 * x31;
+    let x484 = x326 * pr20;
+    let pr208 = l8 * x425;
+    let pr198 = u10 * x25;
     let pr201 = d5 * pr36;
-    let x533 = x514 - x515 - x528 - x31 * pr208 + x31 * x531 - x179 * pr198 - x31 * pr201
-        + x532;
-    let x534 = l7 * x484;
-    let x535 = x32 * x179;
-    let x536 = x366 * pr20;
-    let pr199 = u10 * x32;
-    let x537 = x510 - x511 - x534 + x32 * pr208 - x32 * x531 + x179 * pr199 + x32 * pr201
-        + x536;
-    let pr363 = x36 * pr20;
-    let x538 = x153 + x36 * pr334 + 2.0 * (u10 * x71) - x37 * pr363;
-    let x539 = u10 * x74;
-    let pr362 = x35 * pr20;
-    let x540 = x37 * pr362;
-    let x541 = x155 - x520 - x521 - 2.0 * x539 - x540;
-    let x542 = u11 * l7 - pr20;
-    let x543 = x37 * x542;
-    let x544 = u10 * l8;
-    let x545 = x543 - x544;
-    let x546 = x419 * pr20;
+    let x485 = x466 - x467 - x480 - x25 * pr208 + x25 * x483 - x160 * pr198 - x25 * pr201
+        + x484;
+    let x486 = l7 * x436;
+    let x487 = x26 * x160;
+    let x488 = x327 * pr20;
+    let pr199 = u10 * x26;
+    let x489 = x462 - x463 - x486 + x26 * pr208 - x26 * x483 + x160 * pr199 + x26 * pr201
+        + x488;
+    let pr363 = x30 * pr20;
+    let x490 = pr78 + x30 * pr334 + 2.0 * (u10 * x58) - x31 * pr363;
+    let x491 = u10 * x61;
+    let pr362 = x29 * pr20;
+    let x492 = x31 * pr362;
+    let x493 = x137 - x472 - x473 - 2.0 * x491 - x492;
+    let x494 = u11 * l7 - pr20;
+    let x495 = x31 * x494;
+    let x496 = u10 * l8;
+    let x497 = x495 - x496;
+    let x498 = x374 * pr20;
     let pr40 = u3 * bfr01;
-    let x547 = u3
-        * (x464 - x465 + x499 - x500 - u3 * x375 + x502 * pr40 + x2 * x506 + x392 * pr21
-            + x3 * x519 - x523 - x524 - x525 - x527 - x546);
-    let x548 = (x456 + x526 - x527) * pr40;
-    let x549 = x537 * pr11;
+    let x499 = u3
+        * (x416 - x417 + x451 - x452 - u3 * x336 + x454 * pr40 + x2 * x458 + x348 * pr21
+            + x3 * x471 - x475 - x476 - x477 - x479 - x498);
+    let x500 = (x408 + x478 - x479) * pr40;
+    let x501 = x489 * pr11;
     let pr93 = u9 * pr4;
-    let x550 = x541 * pr93;
-    let pr96 = u10 * x545;
-    let x551 = x56 * pr96;
-    let x552 = x533 * pr12;
+    let x502 = x493 * pr93;
+    let pr96 = u10 * x497;
+    let x503 = x43 * pr96;
+    let x504 = x485 * pr12;
     let pr92 = u9 * pr2;
-    let x553 = x538 * pr92;
-    let pr63 = u11.powi(2i32) * pr1;
-    let x554 = x373 * pr63;
-    let x555 = x157 + x547 - x548 + x549 + x550 - x551 - x552 - x553 - x554;
+    let x505 = x490 * pr92;
+    let pr63 = u11.powi(2) * pr1;
+    let x506 = x334 * pr63;
+    let x507 = x139 + x499 - x500 + x501 + x502 - x503 - x504 - x505 - x506;
     let pr98 = u4 * rr;
-    let x556 = pr98 + u4 * x98;
-    let x557 = u5.powi(2i32) * x93;
-    let x558 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x556) + x557;
+    let x508 = pr98 + u4 * x84;
+    let x509 = u5.powi(2) * x79;
+    let x510 = u3 * (x83 + 2.0 * (x79 * pr46) - x82 * pr18 + x2 * x508) + x509;
     let pr252 = u7 * x5;
-    let x559 = pr252;
-    let x560 = u4 + x559;
+    let x511 = u4 + pr252;
     let pr310 = x6 * pr12;
-    let x561 = pr310 - x7 * x560;
-    let x562 = x3 * x561;
-    let x563 = u7 + x185;
-    let x564 = x563 * pr91;
-    let x565 = x562 + x564;
-    let x566 = l3 * x565;
-    let x567 = x22 + x115 + x116 + x141;
-    let x568 = rr - x27 - x122 + x123 + x138;
-    let x569 = u4 * x568;
-    let x570 = u4 * pr13;
-    let x571 = u5 * x127;
-    let x572 = x127 * pr11;
-    let x573 = x339 * pr12;
-    let x574 = x572 + x573;
-    let pr126 = u7 * x128;
-    let x575 = pr126;
-    let x576 = u7 * pr13;
-    let x577 = x571 - 2.0 * x576;
-    let x578 = x2 * x315;
-    let x579 = x315 * pr18;
-    let x580 = x23 * pr46;
-    let x581 = d3 * x565;
-    let x582 = x14 * pr126;
-    let x583 = u7.powi(2i32) * pr19;
-    let x584 = u5.powi(2i32) * x339 + x583;
-    let x585 = x4 * x584;
-    let x586 = x577 * pr11;
-    let x587 = u3
-        * (x566 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x567 + x568 * pr18 - pr13 * pr21
-            + x3 * x574 + x579 + x580 + x581 + x582) + x585 + x586;
-    let x588 = x383 * pr18;
-    let x589 = x136 * pr12;
-    let x590 = x133 + x589;
-    let x591 = x124 - 2.0 * x135;
-    let x592 = u7 * x14;
-    let x593 = d3 * (x562 + x564 + x592);
-    let pr253 = u7.powi(2i32) * x6;
-    let x594 = d3 * pr253 + u5.powi(2i32) * x136;
-    let x595 = x4 * x594;
-    let x596 = x591 * pr11;
-    let x597 = u3 * (pr14 * pr21 - x579 - x580 - u3 * x142 - x588 - x3 * x590 - x593);
-    let x598 = x595 + x596 - x597;
-    let x599 = x3 * x96;
-    let pr248 = u5 * x96;
-    let x600 = u3 * (x18 - x599) - 2.0 * pr248;
-    let pr167 = u4 * x93;
-    let x601 = u5 * pr167;
-    let x602 = x600 * pr10;
-    let x603 = 2.0 * x601 - x602;
-    let x604 = u4.powi(2i32) * x98;
-    let x605 = x600 * pr7;
-    let x606 = u5.powi(2i32) * x96;
-    let x607 = x604 + x605 - x606;
-    let x608 = x2 * x603 - x3 * x607;
-    let x609 = u4.powi(2i32);
-    let x610 = u3.powi(2i32) + x609;
-    let x611 = u5 * x117;
-    let x612 = u5 * (x122 - x123);
-    let x613 = x127 * pr12;
-    let x614 = x339 * pr11;
-    let x615 = pr170 + x575;
-    let x616 = x615 * pr6;
-    let x617 = u5 * x139;
-    let x618 = x125 - x612 + u3 * (x24 + x118 - x119 + x316) - x613 + x614 + x616 - x617;
-    let x619 = u5 * x142;
-    let x620 = x615 * pr109;
-    let x621 = x618 * pr10;
-    let x622 = u7.powi(2i32) * pr13;
-    let x623 = u4 * (x126 + x570 - x572 - x573 - x611 - x619 + x620);
-    let x624 = x621 + x622 + x623;
+    let x512 = pr310 - x7 * x511;
+    let x513 = x3 * x512;
+    let x514 = u7 + pr57;
+    let x515 = x514 * pr91;
+    let x516 = x513 + x515;
+    let x517 = l3 * x516;
+    let x518 = x17 + x101 + x102 + x125;
+    let x519 = rr - x22 - x108 + x109 + x122;
+    let x520 = u4 * x519;
+    let x521 = u4 * pr13;
+    let x522 = u5 * x113;
+    let x523 = x113 * pr11;
+    let x524 = x300 * pr12;
+    let x525 = x523 + x524;
+    let pr126 = u7 * x114;
+    let x526 = u7 * pr13;
+    let x527 = x522 - 2.0 * x526;
+    let x528 = x2 * x276;
+    let x529 = x276 * pr18;
+    let x530 = x18 * pr46;
+    let x531 = d3 * x516;
+    let x532 = x12 * pr126;
+    let x533 = u7.powi(2) * pr19;
+    let x534 = u5.powi(2) * x300 + x533;
+    let x535 = x4 * x534;
+    let x536 = x527 * pr11;
+    let x537 = u3
+        * (x517 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x518 + x519 * pr18 - pr13 * pr21
+            + x3 * x525 + x529 + x530 + x531 + x532) + x535 + x536;
+    let x538 = x340 * pr18;
+    let x539 = x121 * pr12;
+    let x540 = pr256 + x539;
+    let x541 = x110 - 2.0 * x120;
+    let x542 = u7 * x12;
+    let x543 = d3 * (x513 + x515 + x542);
+    let pr253 = u7.powi(2) * x6;
+    let x544 = d3 * pr253 + u5.powi(2) * x121;
+    let x545 = x4 * x544;
+    let x546 = x541 * pr11;
+    let x547 = u3 * (pr14 * pr21 - x529 - x530 - u3 * x126 - x538 - x3 * x540 - x543);
+    let x548 = x545 + x546 - x547;
+    let x549 = x3 * x82;
+    let pr248 = u5 * x82;
+    let x550 = u3 * (x15 - x549) - 2.0 * pr248;
+    let pr167 = u4 * x79;
+    let x551 = u5 * pr167;
+    let x552 = x550 * pr10;
+    let x553 = 2.0 * x551 - x552;
+    let x554 = u4.powi(2) * x84;
+    let x555 = x550 * pr7;
+    let x556 = u5.powi(2) * x82;
+    let x557 = x554 + x555 - x556;
+    let x558 = x2 * x553 - x3 * x557;
+    let x559 = u4.powi(2);
+    let x560 = u3.powi(2) + x559;
+    let x561 = u5 * x103;
+    let x562 = u5 * (x108 - x109);
+    let x563 = x113 * pr12;
+    let x564 = x300 * pr11;
+    let x565 = pr170 + pr126;
+    let x566 = x565 * pr6;
+    let x567 = u5 * x123;
+    let x568 = x111 - x562 + u3 * (x19 + x104 - x105 + x277) - x563 + x564 + x566 - x567;
+    let x569 = u5 * x126;
+    let x570 = x565 * pr109;
+    let x571 = x568 * pr10;
+    let x572 = u7.powi(2) * pr13;
+    let x573 = u4 * (x112 + x521 - x523 - x524 - x561 - x569 + x570);
+    let x574 = x571 + x572 + x573;
     let pr102 = u7 * pr19;
-    let x625 = pr102;
-    let x626 = u4 * (x569 + 2.0 * x625);
-    let x627 = x5 * x584;
-    let x628 = x618 * pr7;
-    let x629 = x577 * pr12;
-    let x630 = x626 + x627 + x628 - x629;
-    let x631 = x3 * x630 + x2 * x624;
-    let x632 = x136 * pr11;
-    let pr159 = u3 * x317;
-    let x633 = x85 - 2.0 * x86 + x617 - pr159 - x632;
-    let x634 = u4 + 2.0 * x559;
-    let x635 = u4 * (x133 + x589 + x619 - x634 * pr14);
-    let x636 = x633 * pr10;
-    let x637 = x140 - x635 - x636;
-    let x638 = u4 * (2.0 * x134 + u4 * x383);
-    let x639 = x5 * x594;
-    let x640 = x633 * pr7;
-    let x641 = x591 * pr12;
-    let x642 = x638 + x639 - x640 - x641;
-    let x643 = x3 * x642 + x2 * x637;
+    let x575 = u4 * (x520 + 2.0 * pr102);
+    let x576 = x5 * x534;
+    let x577 = x568 * pr7;
+    let x578 = x527 * pr12;
+    let x579 = x575 + x576 + x577 - x578;
+    let x580 = x3 * x579 + x2 * x574;
+    let x581 = x121 * pr11;
+    let pr159 = u3 * x278;
+    let x582 = x71 - 2.0 * x72 + x567 - pr159 - x581;
+    let x583 = u4 + 2.0 * pr252;
+    let x584 = u4 * (pr256 + x539 + x569 - x583 * pr14);
+    let x585 = x582 * pr10;
+    let x586 = x124 - x584 - x585;
+    let x587 = u4 * (2.0 * x119 + u4 * x340);
+    let x588 = x5 * x544;
+    let x589 = x582 * pr7;
+    let x590 = x541 * pr12;
+    let x591 = x587 + x588 - x589 - x590;
+    let x592 = x3 * x591 + x2 * x586;
     let pr246 = u5 * l5;
-    let x644 = x41 * pr246;
-    let x645 = l6 * x452;
-    let x646 = u5 * pr9;
-    let x647 = pr92;
-    let x648 = x646 + x647;
-    let x649 = l6 * x648;
-    let x650 = x44 * pr246;
-    let x651 = x149 * pr12;
-    let x652 = x150 * pr11;
+    let x593 = x33 * pr246;
+    let x594 = l6 * x404;
+    let x595 = u5 * pr9;
+    let x596 = x595 + pr92;
+    let x597 = l6 * x596;
+    let x598 = x34 * pr246;
+    let x599 = x133 * pr12;
+    let x600 = x134 * pr11;
     let pr169 = u5 * d4;
-    let x653 = x41 * pr169;
+    let x601 = x33 * pr169;
     let pr60 = l6 * pr2;
-    let x654 = u9 * pr60;
-    let x655 = x649 + x650 + u3 * (x76 + x322 - x335) + x651 + x652 + x653 + x654;
-    let x656 = u4 * x34;
-    let x657 = x44 * pr169;
-    let x658 = u4 * (x458 - x459 + x644 - x645 + l6 * (x451 + x656) - x657);
-    let x659 = x655 * pr10;
-    let x660 = x152 + x658 + x659;
-    let x661 = u4 * (2.0 * x145 - x457);
-    let x662 = x655 * pr7;
-    let x663 = x461 * pr11;
-    let x664 = x462 * pr12;
-    let x665 = pr9 * pr328;
-    let x666 = x661 + x662 - x663 + x664 + x665;
-    let x667 = x2 * x660 + x3 * x666;
-    let x668 = l7 * x488;
-    let x669 = l8 * x495;
-    let x670 = pr9 * pr78;
-    let x671 = x522 * pr5;
-    let x672 = u10 * (x172 - x173);
-    let x673 = d5 * x452;
-    let x674 = x645 + x83 * x452 - x673;
-    let x675 = x4 * x484;
-    let x676 = x5 * x483;
-    let x677 = u5 * x328;
-    let x678 = x675 + x676 - x677;
-    let x679 = u5 * x59;
-    let x680 = x473 * pr75;
-    let x681 = x473 * pr74;
-    let x682 = x679 - x680 + x681;
-    let x683 = l7 * x678;
-    let x684 = l8 * x682;
-    let x685 = x4 * x512;
-    let x686 = x5 * x516;
-    let x687 = pr4 * pr78;
-    let x688 = x522 * pr2;
-    let pr330 = u10 * x160;
-    let x689 = pr330;
-    let x690 = x83 * x648;
-    let x691 = d5 * x648;
-    let x692 = x649 + x690 - x691;
-    let x693 = x367 * pr20;
-    let x694 = u3
-        * (x653 - x683 + x684 + x333 * pr40 + u3 * (x65 + x332 - x335 - x336) + x685
-            + x686 - x687 + x688 + x689 + x691 + x693) + x692 * pr40;
-    let x695 = x416 * pr20;
-    let x696 = u4
-        * (x507 + x517 - x518 - x657 + x668 + x669 - x670 + x671 - x672 - x673 + x695);
-    let x697 = x2 * x694;
-    let x698 = x538 * pr42;
-    let x699 = x52 * pr96;
-    let x700 = x674 * pr100;
-    let x701 = x541 * pr36;
-    let x702 = pr3 * pr63;
-    let x703 = x163 - x696 - x697 + x698 + x699 + x700 + x701 - x702;
-    let x704 = l7 * x476;
-    let x705 = l8 * x479;
-    let x706 = x704 - x705;
-    let x707 = x33 * x522;
-    let x708 = x154 + x707;
-    let x709 = u10 * x171;
-    let x710 = d5 * pr42;
+    let x602 = u9 * pr60;
+    let x603 = x597 + x598 + u3 * (x63 + x283 - x296) + x599 + x600 + x601 + x602;
+    let x604 = u4 * x28;
+    let x605 = x34 * pr169;
+    let x606 = u4 * (x410 - x411 + x593 - x594 + l6 * (pr94 + x604) - x605);
+    let x607 = x603 * pr10;
+    let x608 = x135 + x606 + x607;
+    let x609 = u4 * (2.0 * x129 - x409);
+    let x610 = x603 * pr7;
+    let x611 = x413 * pr11;
+    let x612 = x414 * pr12;
+    let x613 = pr9 * pr328;
+    let x614 = x609 + x610 - x611 + x612 + x613;
+    let x615 = x2 * x608 + x3 * x614;
+    let x616 = l7 * x440;
+    let x617 = l8 * x447;
+    let x618 = pr9 * pr78;
+    let x619 = x474 * pr5;
+    let x620 = u10 * (x154 - x155);
+    let x621 = d5 * x404;
+    let x622 = x594 + x70 * x404 - x621;
+    let x623 = x4 * x436;
+    let x624 = x5 * x435;
+    let x625 = u5 * x289;
+    let x626 = x623 + x624 - x625;
+    let x627 = u5 * x46;
+    let x628 = x425 * pr75;
+    let x629 = x425 * pr74;
+    let x630 = x627 - x628 + x629;
+    let x631 = l7 * x626;
+    let x632 = l8 * x630;
+    let x633 = x4 * x464;
+    let x634 = x5 * x468;
+    let x635 = pr4 * pr78;
+    let x636 = x474 * pr2;
+    let pr330 = u10 * x142;
+    let x637 = x70 * x596;
+    let x638 = d5 * x596;
+    let x639 = x597 + x637 - x638;
+    let x640 = x328 * pr20;
+    let x641 = u3
+        * (x601 - x631 + x632 + x294 * pr40 + u3 * (x52 + x293 - x296 - x297) + x633
+            + x634 - x635 + x636 + pr330 + x638 + x640) + x639 * pr40;
+    let x642 = x371 * pr20;
+    let x643 = u4
+        * (x459 + x469 - x470 - x605 + x616 + x617 - x618 + x619 - x620 - x621 + x642);
+    let x644 = x2 * x641;
+    let x645 = x490 * pr42;
+    let x646 = x39 * pr96;
+    let x647 = x622 * pr100;
+    let x648 = x493 * pr36;
+    let x649 = pr3 * pr63;
+    let x650 = x145 - x643 - x644 + x645 + x646 + x647 + x648 - x649;
+    let x651 = l7 * x428;
+    let x652 = l8 * x431;
+    let x653 = x651 - x652;
+    let x654 = x27 * x474;
+    let x655 = x136 + x654;
+    let x656 = u10 * x153;
+    let x657 = d5 * pr42;
     let pr223 = pr0 * pr20;
-    let x711 = pr223;
-    let x712 = u4 * (x154 - x504 - x505 - x704 + x705 + x707 + x709 + x710 + x711);
-    let x713 = x3 * x694;
-    let x714 = x537 * pr12;
-    let x715 = x538 * pr94;
-    let x716 = x59 * pr96;
-    let x717 = x533 * pr11;
+    let x658 = u4 * (x136 - x456 - x457 - x651 + x652 + x654 + x656 + x657 + pr223);
+    let x659 = x3 * x641;
+    let x660 = x489 * pr12;
+    let x661 = x490 * pr94;
+    let x662 = x46 * pr96;
+    let x663 = x485 * pr11;
     let pr95 = u9 * pr9;
-    let x718 = x541 * pr95;
-    let x719 = x328 * pr63;
-    let x720 = x164 + x712 + x713 + x714 + x715 - x716 + x717 - x718 - x719;
-    let x721 = x3 * x720 - x2 * x703;
-    let x722 = x3 * x195;
-    let x723 = x192 - x722;
-    let x724 = u4 + x189 - x190;
+    let x664 = x493 * pr95;
+    let x665 = x289 * pr63;
+    let x666 = x146 + x658 + x659 + x660 + x661 - x662 + x663 - x664 - x665;
+    let x667 = x3 * x666 - x2 * x650;
+    let x668 = x3 * x172;
+    let x669 = pr184 - x668;
+    let x670 = u4 + x167 - x168;
     let pr86 = u5 * x2;
-    let x725 = pr86;
-    let x726 = x192 - x722 + x725;
-    let x727 = x724 * pr34;
-    let x728 = 2.0 * u5 + x182;
-    let x729 = x196 - u3 * (x4 * x726 - x727) - x728 * pr57;
-    let x730 = x724 * pr26;
-    let x731 = x197 - u3 * (x730 + x5 * x726) + x728 * pr99;
-    let x732 = ic11 * x729;
-    let x733 = ic31 * x731;
-    let x734 = x724 * pr10;
-    let x735 = ic31 * x729;
-    let x736 = ic33 * x731;
-    let x737 = x214 - x722;
-    let x738 = x214 - x722 + x725;
-    let x739 = 2.0 * u5 + u6 + x182;
-    let x740 = x563 * pr296;
-    let x741 = x2 * x561;
-    let x742 = x740 - x741;
-    let x743 = x4 * x238;
-    let x744 = x224 + x743;
-    let x745 = x5 * x238;
-    let x746 = x235 - x745;
-    let x747 = u5 * (2.0 * u7 + x183);
+    let x671 = pr184 - x668 + pr86;
+    let x672 = x670 * pr34;
+    let x673 = 2.0 * u5 + pr7;
+    let x674 = x173 - u3 * (x4 * x671 - x672) - x673 * pr57;
+    let x675 = x670 * pr26;
+    let x676 = x174 - u3 * (x675 + x5 * x671) + x673 * pr99;
+    let x677 = ic11 * x674;
+    let x678 = ic31 * x676;
+    let x679 = x670 * pr10;
+    let x680 = ic31 * x674;
+    let x681 = ic33 * x676;
+    let x682 = x189 - x668;
+    let x683 = x189 - x668 + pr86;
+    let x684 = 2.0 * u5 + u6 + pr7;
+    let x685 = x514 * pr296;
+    let x686 = x2 * x512;
+    let x687 = x685 - x686;
+    let x688 = x4 * x209;
+    let x689 = x195 + x688;
+    let x690 = x5 * x209;
+    let x691 = x206 - x690;
+    let x692 = u5 * (2.0 * u7 + x163);
     let pr37 = u3 * x4;
-    let x748 = x747 - x228 * pr37 - x234 * pr57;
-    let x749 = x10 * x744;
-    let x750 = u7 * x4;
-    let x751 = x235 - x745 + x750;
+    let x693 = x692 - x199 * pr37 - x205 * pr57;
+    let x694 = x9 * x689;
+    let x695 = u7 * x4;
+    let x696 = x206 - x690 + x695;
     let pr124 = u4 * x7;
-    let x752 = x239 - x6 * x748 - u3 * (x740 - x741 + x749) + x751 * pr124;
-    let x753 = u4 + x224 + x743;
-    let x754 = x225 + x226 - x227 + x725;
-    let x755 = u5 + x232 + x233;
-    let x756 = u5 * x238 + u3 * (x753 * pr26 + x5 * x754) - x755 * pr99;
-    let x757 = ie31 * x756;
-    let x758 = ie11 * x752;
-    let x759 = x248 - x249 - x757 - x758;
-    let x760 = u5 * pr6;
-    let x761 = x6 * x560 + x760;
-    let x762 = x2 * x761;
-    let x763 = x563 * pr297;
-    let x764 = x14 * x744;
+    let x697 = x210 - x6 * x693 - u3 * (x685 - x686 + x694) + x696 * pr124;
+    let x698 = u4 + x195 + x688;
+    let x699 = x196 + x197 - x198 + pr86;
+    let x700 = u5 + x203 + x204;
+    let x701 = u5 * x209 + u3 * (x698 * pr26 + x5 * x699) - x700 * pr99;
+    let x702 = ie31 * x701;
+    let x703 = ie11 * x697;
+    let x704 = x217 - x218 - x702 - x703;
+    let x705 = u5 * pr6;
+    let x706 = x6 * x511 + x705;
+    let x707 = x2 * x706;
+    let x708 = x514 * pr297;
+    let x709 = x12 * x689;
     let pr123 = u4 * x6;
-    let x765 = x240 + u3 * (x762 - x763 + x764) - x751 * pr123 - x7 * x748;
-    let x766 = ie22 * x765;
-    let x767 = x250 - x251 + x766;
-    let x768 = ie33 * x756;
-    let x769 = ie31 * x752;
-    let x770 = x4 * x274;
-    let x771 = x224 + x770;
-    let x772 = x5 * x274;
-    let x773 = x235 - x772;
-    let x774 = x747 - x269 * pr37 - x272 * pr57;
-    let x775 = x10 * x771;
-    let x776 = x235 + x750 - x772;
-    let x777 = if11
-        * (u7 * x267 - x6 * x774 - u3 * (x740 - x741 + x775) + x776 * pr124
-            - x223 * x267);
-    let x778 = x276 + x777;
-    let x779 = x14 * x771;
-    let x780 = u3 * (x762 - x763 + x779);
-    let x781 = x776 * pr123;
-    let x782 = x7 * x774;
-    let x783 = x240 + x780 - x781 - x782;
-    let x784 = u4 + x224 + x770;
-    let x785 = x225 - x227 + x268 + x725;
-    let x786 = u5 + x232 + x271;
-    let x787 = if11
-        * (u5 * x274 + u3 * (x784 * pr26 + x5 * x785) - x786 * pr99 + x221 * x267);
-    let x788 = x2 * x452;
-    let x789 = u4 * x319;
-    let x790 = x286 - x788 + x789;
-    let x791 = u3 * x428;
-    let x792 = u4 * pr2;
-    let x793 = x281 + x791 - x792;
-    let x794 = u4 * pr4;
-    let x795 = x282 + u3 * x426 + x794;
-    let x796 = x283 * pr58 - x405 * x793 - x319 * x795;
-    let x797 = x795 * pr4;
-    let x798 = x793 * pr2;
-    let x799 = x284 + x797 - x798;
-    let x800 = x793 * pr5;
-    let x801 = x795 * pr9;
-    let x802 = x285 + x800 - x801;
-    let x803 = x33 * x793 + x34 * x795;
-    let pr361 = x34 * x793;
-    let x804 = pr361;
-    let x805 = x33 * x795;
-    let x806 = x804 - x805;
-    let x807 = x32 * x283 + x31 * x806;
-    let x808 = x31 * x283 - x32 * x806;
-    let x809 = x796 * pr4;
-    let x810 = x319 * x799;
-    let x811 = x803 * pr9;
-    let x812 = x32 * x807;
-    let x813 = x31 * x808;
-    let x814 = u9 + x812 + x813;
-    let x815 = u4 * (x646 + x647 + x34 * x802 + x811) + u9 * x793 - x814 * pr101
-        - u3 * (x286 - x788 + x789 + x809 + x810);
-    let pr125 = u4 * x44;
-    let x816 = pr125;
-    let x817 = x44 * x799;
-    let x818 = x816 + x817;
-    let x819 = x41 * pr86;
-    let x820 = x41 * x796;
-    let x821 = x44 * x803;
-    let x822 = x31 * x807;
-    let x823 = x32 * x808;
-    let x824 = u3 * (x3 * x818 + x819 - x820) - u4 * (u5 * x44 + x821)
-        - u5 * (x822 - x823);
-    let x825 = x288 - ih33 * x795;
-    let pr210 = ih22 * x793;
-    let x826 = ih31 * x815 - ih11 * x824 + x793 * x825 + x795 * pr210;
-    let x827 = u5 * pr2;
-    let x828 = pr95;
-    let x829 = x827 + x828;
-    let x830 = x2 * x829;
-    let x831 = u5 * pr5;
-    let x832 = pr93;
-    let x833 = x831 - x832;
-    let x834 = x405 * x799;
-    let x835 = x796 * pr2;
-    let x836 = x803 * pr5;
-    let x837 = u4 * (x831 - x832 + x836 - x33 * x802) + u9 * x795 - x814 * pr61
-        - u3 * (x3 * pr36 - u4 * x405 - x830 - x834 + x835);
-    let pr353 = ih31 * x795;
-    let x838 = pr353;
-    let x839 = x287 - x838;
-    let x840 = ih22 * x837;
-    let x841 = x283 * x825;
-    let x842 = x795 * x839;
-    let x843 = x840 - x841 - x842;
-    let x844 = ih33 * x815;
-    let x845 = ih31 * x824;
-    let x846 = x283 * pr210;
-    let x847 = x793 * x839;
-    let x848 = x844 - x845 + x846 - x847;
-    let x849 = u4 * x331;
-    let x850 = x3 * x476;
-    let x851 = x2 * x488;
-    let x852 = u9 + u10;
-    let x853 = u3 * x432;
-    let x854 = u5 * pr0;
-    let x855 = u4 * x367;
-    let x856 = x38 * x852;
-    let x857 = x853 + x854 - x855 - x856;
-    let x858 = x37 * x852;
-    let x859 = x858 + u3 * x430 + u4 * x373 + u5 * pr3;
-    let x860 = x373 * x859;
-    let x861 = x367 * x857;
-    let x862 = x295 + x860 - x861;
-    let x863 = x62 * x294 - x331 * x859 - x419 * x857;
-    let x864 = x859 * pr3;
-    let x865 = x857 * pr0;
-    let x866 = x296 - x864 - x865;
-    let x867 = x328 * x859;
-    let x868 = x416 * x857;
-    let x869 = x297 + x867 + x868;
-    let x870 = x294 * pr31 + x324 * x859 - x365 * x857;
-    let x871 = x294 * pr32 - x325 * x859 + x366 * x857;
-    let x872 = x38 * x859;
-    let x873 = x37 * x857;
-    let x874 = x872 + x873;
-    let x875 = x35 * x874;
-    let x876 = x298 - x875;
-    let x877 = x36 * x874;
-    let x878 = x299 + x877;
-    let x879 = x35 * x878;
-    let x880 = x36 * x876;
-    let x881 = u9 * (u11 + x879 + x880) + u10 * (2.0 * u11 + x291 + x292 - x293);
-    let x882 = x331 * x862;
-    let x883 = x373 * x863;
-    let x884 = x869 * pr3;
-    let x885 = x328 * x866;
-    let x886 = x325 * x870;
-    let x887 = x324 * x871;
-    let x888 = u3 * (x849 + x850 - x851 + x882 + x883) + u5 * (x474 - x475 + x886 + x887)
-        - u11 * x857 - u4 * (x675 + x676 - x677 + x884 + x885) - x38 * x881;
-    let x889 = x3 * x479;
-    let x890 = x2 * x495;
-    let x891 = u4 * x62;
-    let x892 = x62 * x862;
-    let x893 = x56 * x863;
-    let x894 = x52 * x869;
-    let x895 = x59 * x866;
-    let x896 = x870 * pr32;
-    let x897 = x871 * pr31;
-    let x898 = x36 * x878;
-    let x899 = x35 * x876;
-    let x900 = u4 * (x679 - x680 + x681 + x894 - x895) + u9 * (x898 - x899) + u10 * x874
-        - u5 * (x477 + x478 + x896 - x897) - u3 * (x889 + x890 + x891 + x892 - x893);
-    let pr358 = ij31 * x859;
-    let x901 = pr358;
-    let x902 = x303 + x901;
-    let x903 = ij11 * x888;
-    let x904 = ij31 * x900;
-    let x905 = x857 * x902;
-    let pr214 = ij22 * x294;
-    let x906 = x857 * pr214;
-    let x907 = x903 + x904 + x905 - x906;
-    let x908 = x37 * x473;
-    let x909 = u11 * pr3;
-    let x910 = x908 + x909;
-    let x911 = x37 * x479;
-    let x912 = u11 * pr33;
-    let x913 = x911 - x912;
-    let x914 = x32 * x913;
-    let x915 = x300 + x914;
-    let x916 = x31 * x913;
-    let x917 = x301 - x916;
-    let x918 = u5 * x367;
-    let x919 = x5 * x915;
-    let x920 = x4 * x917;
-    let x921 = x918 + x919 - x920;
-    let x922 = x3 * x910;
-    let x923 = x2 * x921;
-    let x924 = u5 * x416;
-    let x925 = x4 * x915;
-    let x926 = x5 * x917;
-    let x927 = x419 * x862;
-    let x928 = x367 * x863;
-    let x929 = x869 * pr0;
-    let x930 = x416 * x866;
-    let x931 = x366 * x870;
-    let x932 = x365 * x871;
-    let x933 = u3 * (u4 * x419 - x922 + x923 + x927 - x928)
-        + u4 * (x924 - x925 - x926 - x929 - x930) + u11 * x859
-        - u5 * (x908 + x909 + x931 + x932) - x37 * x881;
-    let x934 = ij11 * x859;
-    let x935 = x302 + x934;
-    let x936 = ij22 * x933;
-    let x937 = x294 * x935;
-    let x938 = x859 * x902;
-    let x939 = x936 + x937 - x938;
-    let pr356 = ij22 * x857;
-    let x940 = ij31 * x888 + ij33 * x900 + x859 * pr356 - x857 * x935;
-    let x941 = x44 * x826;
-    let x942 = x2 * pr13;
-    let x943 = x3 * x379 + x942;
-    let x944 = x2 * pr14 + x3 * x383;
-    let x945 = x2 * pr43 - x3 * x387;
-    let x946 = x3 * x391 - x2 * x392;
-    let x947 = x15 * ir0;
-    let x948 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x947;
-    let x949 = x3 * ir0;
-    let pr140 = x6 * x15;
-    let x950 = pr140 * ir0;
-    let pr316 = x10 * x15;
-    let x951 = pr316 * ir0;
-    let x952 = u7 * x11;
-    let x953 = u7 * x15;
-    let x954 = x3 * x761;
-    let x955 = x563 * pr71;
-    let x956 = x954 + x955;
-    let x957 = pr46;
-    let x958 = d4 * pr125;
-    let x959 = d4 * pr58;
-    let x960 = x0 * x142;
-    let x961 = l3 * x14;
-    let x962 = x90 + x961;
-    let x963 = x2 * pr36;
-    let x964 = x56 * pr113;
-    let x965 = x59 * pr113;
-    let x966 = x31 * pr146;
-    let x967 = x32 * pr146;
-    let x968 = x105 * pr24;
-    let x969 = x106 * pr24;
-    let x970 = x176 - x34 * x74;
-    let x971 = x64 + x968;
-    let x972 = x68 + x969;
-    let x973 = x1 * x142;
-    let x974 = u3 * x14;
-    let x975 = ie11 * x10;
-    let x976 = ie31 * pr26;
-    let x977 = x975 - x976;
-    let x978 = ie31 * x10;
-    let x979 = ie33 * pr26;
-    let x980 = x978 - x979;
-    let x981 = ih11 * pr58;
-    let x982 = ij33 * x62;
-    let x983 = ic33 * x186;
-    let x984 = x198 + x983;
-    let x985 = x188 * x984;
-    let x986 = ic11 * x187;
-    let x987 = x202 + x986;
-    let x988 = x186 * x200;
-    let x989 = x187 * x987;
-    let x990 = x187 * x203;
-    let x991 = x186 * x984;
-    let x992 = pr21 * pr29;
-    let x993 = pr6 * pr21;
-    let x994 = x186 * x243;
-    let x995 = x816 - x41 * pr10;
-    let x996 = x44 * x995;
-    let x997 = x56 * pr10 - u4 * x59;
-    let x998 = x62 * x997;
-    let x999 = x14 * x221;
-    let x1000 = x10 * x222;
-    let x1001 = ie31 * x222.powi(2i32);
-    let x1002 = x223 * pr176;
-    let pr175 = ie11 * x222;
-    let x1003 = x223 * pr175;
-    let x1004 = x222 * pr272;
-    let x1005 = ie11 * x222.powi(2i32);
-    let x1006 = x221 * x243;
-    let x1007 = x10 * x267;
-    let x1008 = x999 + x1007;
-    let x1009 = x1000 - x1007;
-    let x1010 = x221 * pr133;
-    let x1011 = x232 - x271;
-    let x1012 = u3 * x110;
-    let x1013 = u4 * x105;
-    let x1014 = u5 * x55;
-    let x1015 = x1012 + x1013 + x1014;
-    let x1016 = d5 * pr2;
-    let x1017 = ij33 * x110;
-    let x1018 = ie11 * pr54;
-    let x1019 = ie31 * x4;
-    let x1020 = ie31 * pr54;
-    let x1021 = ih11 * x44;
-    let x1022 = ih31 * x44;
-    let x1023 = ij33 * x59;
-    let x1024 = d5 * pr5;
-    let x1025 = ij33 * x105;
-    let x1026 = ij33 * x55;
-    let x1027 = ij31 * x38;
-    let x1028 = x110 * pr24;
-    let x1029 = 2.0 * pr167 + 2.0 * (x96 * pr10);
-    let x1030 = 2.0 * x124 - 2.0 * x135;
-    let x1031 = x4 * pr102;
-    let x1032 = x191 * pr34;
-    let x1033 = x191 * pr26;
-    let x1034 = x3 * x203;
-    let x1035 = x7 * x11;
-    let x1036 = pr140;
-    let pr312 = x7 * x15;
-    let x1037 = pr312;
-    let x1038 = x435 - x1037;
-    let x1039 = u5 * x1038;
-    let x1040 = x15 * x247;
-    let x1041 = x222 * x260;
-    let x1042 = x243 * pr28;
-    let x1043 = x223 * x256;
-    let x1044 = x11 * x247;
-    let x1045 = x221 * x260;
-    let x1046 = x15 * x243;
-    let x1047 = x222 * x256;
-    let x1048 = x59 * x63;
-    let x1049 = x188 * x212;
-    let pr131 = ic22 * x188;
-    let x1050 = x5 * pr131;
-    let x1051 = x193 + x194 - 2.0 * pr10;
-    let x1052 = ic22 * x1051;
-    let x1053 = x5 * x200;
-    let x1054 = x187 * x209;
-    let x1055 = x186 * x212;
-    let x1056 = x4 * x203;
-    let pr132 = id22 * x213;
-    let x1057 = x5 * pr132;
-    let x1058 = x222 * x266;
-    let x1059 = x247 * pr6;
-    let x1060 = u7 * pr29;
+    let x710 = x211 + u3 * (x707 - x708 + x709) - x696 * pr123 - x7 * x693;
+    let x711 = ie22 * x710;
+    let x712 = x219 - x220 + x711;
+    let x713 = ie33 * x701;
+    let x714 = ie31 * x697;
+    let x715 = x4 * x241;
+    let x716 = x195 + x715;
+    let x717 = x5 * x241;
+    let x718 = x206 - x717;
+    let x719 = x692 - x236 * pr37 - x239 * pr57;
+    let x720 = x9 * x716;
+    let x721 = x206 + x695 - x717;
+    let x722 = if11
+        * (u7 * x234 - x6 * x719 - u3 * (x685 - x686 + x720) + x721 * pr124
+            - x194 * x234);
+    let x723 = x243 + x722;
+    let x724 = x12 * x716;
+    let x725 = u3 * (x707 - x708 + x724);
+    let x726 = x721 * pr123;
+    let x727 = x7 * x719;
+    let x728 = x211 + x725 - x726 - x727;
+    let x729 = u4 + x195 + x715;
+    let x730 = x196 - x198 + x235 + pr86;
+    let x731 = u5 + x203 + x238;
+    let x732 = if11
+        * (u5 * x241 + u3 * (x729 * pr26 + x5 * x730) - x731 * pr99 + x192 * x234);
+    let x733 = x2 * x404;
+    let x734 = u4 * x280;
+    let x735 = x250 - x733 + x734;
+    let x736 = u3 * x381;
+    let x737 = u4 * pr2;
+    let x738 = pr101 + x736 - x737;
+    let x739 = u4 * pr4;
+    let x740 = pr61 + u3 * x379 + x739;
+    let x741 = x247 * pr58 - x360 * x738 - x280 * x740;
+    let x742 = x740 * pr4;
+    let x743 = x738 * pr2;
+    let x744 = x248 + x742 - x743;
+    let x745 = x738 * pr5;
+    let x746 = x740 * pr9;
+    let x747 = x249 + x745 - x746;
+    let x748 = x27 * x738 + x28 * x740;
+    let pr361 = x28 * x738;
+    let x749 = x27 * x740;
+    let x750 = pr361 - x749;
+    let x751 = x26 * x247 + x25 * x750;
+    let x752 = x25 * x247 - x26 * x750;
+    let x753 = x741 * pr4;
+    let x754 = x280 * x744;
+    let x755 = x748 * pr9;
+    let x756 = x26 * x751;
+    let x757 = x25 * x752;
+    let x758 = u9 + x756 + x757;
+    let x759 = u4 * (x595 + pr92 + x28 * x747 + x755) + u9 * x738 - x758 * pr101
+        - u3 * (x250 - x733 + x734 + x753 + x754);
+    let pr125 = u4 * x34;
+    let x760 = x34 * x744;
+    let x761 = pr125 + x760;
+    let x762 = x33 * pr86;
+    let x763 = x33 * x741;
+    let x764 = x34 * x748;
+    let x765 = x25 * x751;
+    let x766 = x26 * x752;
+    let x767 = u3 * (x3 * x761 + x762 - x763) - u4 * (u5 * x34 + x764)
+        - u5 * (x765 - x766);
+    let x768 = x252 - ih33 * x740;
+    let pr210 = ih22 * x738;
+    let x769 = ih31 * x759 - ih11 * x767 + x738 * x768 + x740 * pr210;
+    let x770 = u5 * pr2;
+    let x771 = x770 + pr95;
+    let x772 = x2 * x771;
+    let x773 = u5 * pr5;
+    let x774 = x773 - pr93;
+    let x775 = x360 * x744;
+    let x776 = x741 * pr2;
+    let x777 = x748 * pr5;
+    let x778 = u4 * (x773 - pr93 + x777 - x27 * x747) + u9 * x740 - x758 * pr61
+        - u3 * (x3 * pr36 - u4 * x360 - x772 - x775 + x776);
+    let pr353 = ih31 * x740;
+    let x779 = x251 - pr353;
+    let x780 = ih22 * x778;
+    let x781 = x247 * x768;
+    let x782 = x740 * x779;
+    let x783 = x780 - x781 - x782;
+    let x784 = ih33 * x759;
+    let x785 = ih31 * x767;
+    let x786 = x247 * pr210;
+    let x787 = x738 * x779;
+    let x788 = x784 - x785 + x786 - x787;
+    let x789 = u4 * x292;
+    let x790 = x3 * x428;
+    let x791 = x2 * x440;
+    let x792 = u9 + u10;
+    let x793 = u3 * x385;
+    let x794 = u5 * pr0;
+    let x795 = u4 * x328;
+    let x796 = x32 * x792;
+    let x797 = x793 + x794 - x795 - x796;
+    let x798 = x31 * x792;
+    let x799 = x798 + u3 * x383 + u4 * x334 + u5 * pr3;
+    let x800 = x334 * x799;
+    let x801 = x328 * x797;
+    let x802 = x258 + x800 - x801;
+    let x803 = x49 * x257 - x292 * x799 - x374 * x797;
+    let x804 = x799 * pr3;
+    let x805 = x797 * pr0;
+    let x806 = x259 - x804 - x805;
+    let x807 = x289 * x799;
+    let x808 = x371 * x797;
+    let x809 = x260 + x807 + x808;
+    let x810 = x257 * pr31 + x285 * x799 - x326 * x797;
+    let x811 = x257 * pr32 - x286 * x799 + x327 * x797;
+    let x812 = x32 * x799;
+    let x813 = x31 * x797;
+    let x814 = x812 + x813;
+    let x815 = x29 * x814;
+    let x816 = x261 - x815;
+    let x817 = x30 * x814;
+    let x818 = x262 + x817;
+    let x819 = x29 * x818;
+    let x820 = x30 * x816;
+    let x821 = u9 * (u11 + x819 + x820) + u10 * (2.0 * u11 + x254 + x255 - x256);
+    let x822 = x292 * x802;
+    let x823 = x334 * x803;
+    let x824 = x809 * pr3;
+    let x825 = x289 * x806;
+    let x826 = x286 * x810;
+    let x827 = x285 * x811;
+    let x828 = u3 * (x789 + x790 - x791 + x822 + x823) + u5 * (x426 - x427 + x826 + x827)
+        - u11 * x797 - u4 * (x623 + x624 - x625 + x824 + x825) - x32 * x821;
+    let x829 = x3 * x431;
+    let x830 = x2 * x447;
+    let x831 = u4 * x49;
+    let x832 = x49 * x802;
+    let x833 = x43 * x803;
+    let x834 = x39 * x809;
+    let x835 = x46 * x806;
+    let x836 = x810 * pr32;
+    let x837 = x811 * pr31;
+    let x838 = x30 * x818;
+    let x839 = x29 * x816;
+    let x840 = u4 * (x627 - x628 + x629 + x834 - x835) + u9 * (x838 - x839) + u10 * x814
+        - u5 * (x429 + x430 + x836 - x837) - u3 * (x829 + x830 + x831 + x832 - x833);
+    let pr358 = ij31 * x799;
+    let x841 = x266 + pr358;
+    let x842 = ij11 * x828;
+    let x843 = ij31 * x840;
+    let x844 = x797 * x841;
+    let pr214 = ij22 * x257;
+    let x845 = x797 * pr214;
+    let x846 = x842 + x843 + x844 - x845;
+    let x847 = x31 * x425;
+    let x848 = u11 * pr3;
+    let x849 = x847 + x848;
+    let x850 = x31 * x431;
+    let x851 = u11 * pr33;
+    let x852 = x850 - x851;
+    let x853 = x26 * x852;
+    let x854 = x263 + x853;
+    let x855 = x25 * x852;
+    let x856 = x264 - x855;
+    let x857 = u5 * x328;
+    let x858 = x5 * x854;
+    let x859 = x4 * x856;
+    let x860 = x857 + x858 - x859;
+    let x861 = x3 * x849;
+    let x862 = x2 * x860;
+    let x863 = u5 * x371;
+    let x864 = x4 * x854;
+    let x865 = x5 * x856;
+    let x866 = x374 * x802;
+    let x867 = x328 * x803;
+    let x868 = x809 * pr0;
+    let x869 = x371 * x806;
+    let x870 = x327 * x810;
+    let x871 = x326 * x811;
+    let x872 = u3 * (u4 * x374 - x861 + x862 + x866 - x867)
+        + u4 * (x863 - x864 - x865 - x868 - x869) + u11 * x799
+        - u5 * (x847 + x848 + x870 + x871) - x31 * x821;
+    let x873 = ij11 * x799;
+    let x874 = x265 + x873;
+    let x875 = ij22 * x872;
+    let x876 = x257 * x874;
+    let x877 = x799 * x841;
+    let x878 = x875 + x876 - x877;
+    let pr356 = ij22 * x797;
+    let x879 = ij31 * x828 + ij33 * x840 + x799 * pr356 - x797 * x874;
+    let x880 = x34 * x769;
+    let x881 = x2 * pr13;
+    let x882 = x3 * x338 + x881;
+    let x883 = x2 * pr14 + x3 * x340;
+    let x884 = x2 * pr43 - x3 * x343;
+    let x885 = x3 * x347 - x2 * x348;
+    let x886 = x13 * ir0;
+    let x887 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x886;
+    let x888 = x3 * ir0;
+    let pr140 = x6 * x13;
+    let x889 = pr140 * ir0;
+    let pr316 = x9 * x13;
+    let x890 = pr316 * ir0;
+    let x891 = u7 * x10;
+    let x892 = u7 * x13;
+    let x893 = x3 * x706;
+    let x894 = x514 * pr71;
+    let x895 = x893 + x894;
+    let x896 = d4 * pr125;
+    let x897 = d4 * pr58;
+    let x898 = x0 * x126;
+    let x899 = l3 * x12;
+    let x900 = x76 + x899;
+    let x901 = x2 * pr36;
+    let x902 = x43 * pr113;
+    let x903 = x46 * pr113;
+    let x904 = x25 * pr146;
+    let x905 = x26 * pr146;
+    let x906 = x91 * pr24;
+    let x907 = x92 * pr24;
+    let x908 = x158 - x28 * x61;
+    let x909 = x51 + x906;
+    let x910 = x55 + x907;
+    let x911 = x1 * x126;
+    let x912 = u3 * x12;
+    let x913 = ie11 * x9;
+    let x914 = ie31 * pr26;
+    let x915 = x913 - x914;
+    let x916 = ie31 * x9;
+    let x917 = ie33 * pr26;
+    let x918 = x916 - x917;
+    let x919 = ih11 * pr58;
+    let x920 = ij33 * x49;
+    let x921 = ic33 * x164;
+    let x922 = x175 + x921;
+    let x923 = x166 * x922;
+    let x924 = ic11 * x165;
+    let x925 = x179 + x924;
+    let x926 = x164 * x177;
+    let x927 = x165 * x925;
+    let x928 = x165 * x180;
+    let x929 = x164 * x922;
+    let x930 = pr21 * pr29;
+    let x931 = pr6 * pr21;
+    let x932 = x164 * x214;
+    let x933 = pr125 - x33 * pr10;
+    let x934 = x34 * x933;
+    let x935 = x43 * pr10 - u4 * x46;
+    let x936 = x49 * x935;
+    let x937 = x12 * x192;
+    let x938 = x9 * x193;
+    let x939 = ie31 * x193.powi(2);
+    let x940 = x194 * pr176;
+    let pr175 = ie11 * x193;
+    let x941 = x194 * pr175;
+    let x942 = x193 * pr272;
+    let x943 = ie11 * x193.powi(2);
+    let x944 = x192 * x214;
+    let x945 = x9 * x234;
+    let x946 = x937 + x945;
+    let x947 = x938 - x945;
+    let x948 = x192 * pr133;
+    let x949 = x203 - x238;
+    let x950 = u3 * x96;
+    let x951 = u4 * x91;
+    let x952 = u5 * x42;
+    let x953 = x950 + x951 + x952;
+    let x954 = d5 * pr2;
+    let x955 = ij33 * x96;
+    let x956 = ie11 * pr54;
+    let x957 = ie31 * x4;
+    let x958 = ie31 * pr54;
+    let x959 = ih11 * x34;
+    let x960 = ih31 * x34;
+    let x961 = ij33 * x46;
+    let x962 = d5 * pr5;
+    let x963 = ij33 * x91;
+    let x964 = ij33 * x42;
+    let x965 = ij31 * x32;
+    let x966 = x96 * pr24;
+    let x967 = 2.0 * pr167 + 2.0 * (x82 * pr10);
+    let x968 = 2.0 * x110 - 2.0 * x120;
+    let x969 = x4 * pr102;
+    let x970 = x169 * pr34;
+    let x971 = x169 * pr26;
+    let x972 = x3 * x180;
+    let x973 = x7 * x10;
+    let pr312 = x7 * x13;
+    let x974 = x388 - pr312;
+    let x975 = u5 * x974;
+    let x976 = x13 * x216;
+    let x977 = x193 * x228;
+    let x978 = x214 * pr28;
+    let x979 = x194 * x224;
+    let x980 = x10 * x216;
+    let x981 = x192 * x228;
+    let x982 = x13 * x214;
+    let x983 = x193 * x224;
+    let x984 = x46 * x50;
+    let x985 = x166 * x187;
+    let pr131 = ic22 * x166;
+    let x986 = x5 * pr131;
+    let x987 = x170 + x171 - 2.0 * pr10;
+    let x988 = ic22 * x987;
+    let x989 = x5 * x177;
+    let x990 = x165 * x185;
+    let x991 = x164 * x187;
+    let x992 = x4 * x180;
+    let pr132 = id22 * x188;
+    let x993 = x5 * pr132;
+    let x994 = x193 * x233;
+    let x995 = x216 * pr6;
+    let x996 = u7 * pr29;
     let pr313 = x7 * pr11;
-    let x1061 = pr313;
-    let x1062 = x5 * x243;
-    let x1063 = x223 * x263;
-    let x1064 = x247 * pr29;
-    let x1065 = x221 * x266;
-    let x1066 = x222 * x263;
-    let x1067 = x56 * pr32;
-    let x1068 = ic22 * x187;
-    let x1069 = id22 * x187;
-    let x1070 = x7 * x10;
-    let x1071 = x6 * x14;
-    let x1072 = x1070 + x1071;
-    let x1073 = x6.powi(2i32);
-    let x1074 = x6 * pr133;
-    let x1075 = pr36;
-    let x1076 = x52 * x62;
-    let x1077 = ie33 * x222;
-    let x1078 = ie33 * x221;
-    let x1079 = if11 * x267;
-    let x1080 = pr273;
-    let pr269 = id22 * x191;
-    let x1081 = x2 * pr269;
-    let pr270 = id22 * x1051;
-    let x1082 = pr270;
-    let x1083 = x44.powi(2i32) + x41.powi(2i32);
-    let x1084 = x1 * x370;
-    let x1085 = pr15 * pr62 - mh * (x1 * x372 - x0 * x323) - mj * (x1 * x375 + x0 * x338)
-        + mc * (x101 + x98 * pr15) + me * (x0 * x314 + x1084) + mf * (x973 + x0 * x317);
-    let pr174 = mf * x385;
-    let pr148 = mh * x389;
+    let x997 = x5 * x214;
+    let x998 = x194 * x230;
+    let x999 = x216 * pr29;
+    let x1000 = x192 * x233;
+    let x1001 = x193 * x230;
+    let x1002 = x43 * pr32;
+    let x1003 = ic22 * x165;
+    let x1004 = id22 * x165;
+    let x1005 = x7 * x9;
+    let x1006 = x6 * x12;
+    let x1007 = x1005 + x1006;
+    let x1008 = x6.powi(2);
+    let x1009 = x6 * pr133;
+    let x1010 = x39 * x49;
+    let x1011 = ie33 * x193;
+    let x1012 = ie33 * x192;
+    let x1013 = if11 * x234;
+    let pr269 = id22 * x169;
+    let x1014 = x2 * pr269;
+    let pr270 = id22 * x987;
+    let x1015 = x34.powi(2) + x33.powi(2);
+    let x1016 = x1 * x331;
+    let x1017 = pr15 * pr62 - mh * (x1 * x333 - x0 * x284) - mj * (x1 * x336 + x0 * x299)
+        + mc * (x87 + x84 * pr15) + me * (x0 * x275 + x1016) + mf * (x911 + x0 * x278);
+    let pr174 = mf * x341;
+    let pr148 = mh * x345;
     let pr135 = x1 * mj;
     let pr172 = me * x1;
     let pr90 = x1 * x2;
-    let x1086 = x1 * pr174 - x1 * pr148 - x395 * pr135 - x382 * pr172 - x396 * pr90;
-    let x1087 = me * (x0 * x341 - x370 * pr16);
-    let x1088 = x113 + x143 + x1087 + mh * (x0 * x349 - x399 * pr16)
-        + mj * (x0 * x359 + x402 * pr16);
+    let x1018 = x1 * pr174 - x1 * pr148 - x350 * pr135 - x339 * pr172 - x351 * pr90;
+    let x1019 = me * (x0 * x302 - x331 * pr16);
+    let x1020 = x99 + x127 + x1019 + mh * (x0 * x310 - x354 * pr16)
+        + mj * (x0 * x320 + x357 * pr16);
     let pr22 = d3 * mf;
-    let x1089 = (x0 * pr6 + x1 * x14) * pr22;
-    let x1090 = me * (x131 + x1 * x310) + x1089;
-    let x1091 = (x1 * x405 + x0 * pr2) * pr17;
-    let x1092 = x1091 + mj * (x1 * x409 - x0 * x362);
-    let x1093 = x1 * x413 + x0 * x364;
-    let x1094 = x0 * x367 + x1 * x419;
-    let x1095 = x0 * x370;
-    let x1096 = pr16 * pr62 - mc * (x102 - x98 * pr16) - me * (x1095 - x1 * x314)
-        - mf * (x960 - x1 * x317) + mh * (x1 * x323 + x0 * x372)
-        + mj * (x0 * x375 - x1 * x338);
+    let x1021 = (x0 * pr6 + x1 * x12) * pr22;
+    let x1022 = me * (x117 + x1 * x271) + x1021;
+    let x1023 = (x1 * x360 + x0 * pr2) * pr17;
+    let x1024 = x1023 + mj * (x1 * x364 - x0 * x323);
+    let x1025 = x1 * x368 + x0 * x325;
+    let x1026 = x0 * x328 + x1 * x374;
+    let x1027 = x0 * x331;
+    let x1028 = pr16 * pr62 - mc * (x88 - x84 * pr16) - me * (x1027 - x1 * x275)
+        - mf * (x898 - x1 * x278) + mh * (x1 * x284 + x0 * x333)
+        + mj * (x0 * x336 - x1 * x299);
     let pr89 = x0 * x2;
     let pr171 = me * x0;
     let pr134 = x0 * mj;
-    let x1097 = x396 * pr89 + x382 * pr171 + x0 * pr148 + x395 * pr134 - x0 * pr174;
-    let x1098 = me * (x1 * x341 + x370 * pr15);
-    let x1099 = x114 + x144 + x1098 + mh * (x1 * x349 + x399 * pr15)
-        + mj * (x1 * x359 - x402 * pr15);
-    let x1100 = (x0 * x14 - x1 * pr6) * pr22;
-    let x1101 = x1100 - me * (x132 - x0 * x310);
-    let x1102 = (x1 * pr2 - x0 * x405) * pr17;
-    let x1103 = x1102 - mj * (x1 * x362 + x0 * x409);
-    let x1104 = x1 * x364 - x0 * x413;
-    let x1105 = x0 * x419 - x1 * x367;
-    let pr183 = x2 * x96;
-    let x1106 = pr183;
-    let x1107 = rr * x2 - x1106;
-    let pr337 = l6 * x426;
-    let x1108 = pr337;
-    let x1109 = x77 - x463 - x1108;
-    let x1110 = l7 * x430;
-    let x1111 = d5 * x426;
-    let x1112 = x66 - x463 + x1110 - x1111;
-    let x1113 = x15.powi(2i32) * ir0;
-    let x1114 = lam_3 + lam_5;
-    let x1115 = lam_2 + lam_4;
-    let pr122 = u3.powi(2i32) * x3;
-    let x1116 = x1107 * pr122;
-    let pr373 = x93 * pr86;
-    let x1117 = x96 * pr21 + 2.0 * pr373 - x3 * x556;
-    let pr121 = u3.powi(2i32) * x2;
-    let x1118 = x1107 * pr121;
-    let x1119 = x605 - x1118;
-    let x1120 = x2 * (x604 - x606 + x1118) + x3 * (2.0 * x601 + x1116);
-    let x1121 = x25 + x120 + x121 - x578;
-    let x1122 = x1121 * pr122;
-    let x1123 = x621 - x1122;
-    let x1124 = x315 * pr21;
-    let x1125 = x23 * pr86;
-    let x1126 = l3 * x742 - l4 * (x4 * pr21 + x2 * pr11) + x568 * pr21 + pr13 * pr18
-        - x2 * x574 + x1124 + d3 * x742 + x15 * pr126 - x1125;
-    let x1127 = x1121 * pr121;
-    let x1128 = x628 + x1127;
-    let x1129 = x2 * (x626 + x627 - x629 - x1127) - x3 * (x622 + x623 + x1122);
-    let x1130 = x25 - x578;
-    let x1131 = x1130 * pr122;
-    let x1132 = x636 + x1131;
-    let x1133 = pr14 * pr18 + x1124 - x1125 + x383 * pr21 - x2 * x590
-        + d3 * (x740 - x741 + x953);
-    let x1134 = x1130 * pr121;
-    let x1135 = x640 - x1134;
-    let x1136 = x2 * (x638 + x639 - x641 - x1134) - x3 * (x140 - x635 + x1131);
-    let x1137 = l6 * x790;
-    let x1138 = x334 * pr21;
-    let x1139 = pr35 * pr169;
-    let pr327 = u9 * x428;
-    let x1140 = pr18 * pr43 + l5 * (x819 + x44 * pr21) + x1137 - x387 * pr21 + x2 * x460
-        - x1138 + l6 * pr327 - x1139;
-    let x1141 = x1109 * pr121;
-    let x1142 = x662 - x1141;
-    let x1143 = x1109 * pr122;
-    let x1144 = x659 + x1143;
-    let x1145 = x3 * (x152 + x658 - x1143) - x2 * (x661 - x663 + x664 + x665 + x1141);
-    let x1146 = d5 * x790;
-    let x1147 = u3
-        * (x1138 + x1139 + l7 * (x849 + x850 - x851) - l8 * (x889 + x890 + x891)
-            + x3 * x506 - x392 * pr18 - x2 * x519 - x428 * x522 - x426 * pr78
-            + u10 * (x63 * pr24 - l8 * x110) - x1146 - x432 * pr20)
-        - (x1137 + x83 * x790 - x1146) * pr40;
-    let x1148 = (x1108 - x1111 + x83 * x426) * pr40;
-    let x1149 = x1148 - u3 * x1112;
-    let x1150 = x1149 * pr10;
-    let x1151 = x713 + x1150;
-    let x1152 = x1149 * pr7;
-    let x1153 = x697 - x1152;
-    let x1154 = x2 * (x164 + x712 + x714 + x715 - x716 + x717 - x718 - x719 - x1150)
-        + x3 * (x163 - x696 + x698 + x699 + x700 + x701 - x702 - x1152);
-    let x1155 = x1108 + x2 * x320;
-    let x1156 = x25 + x120 - x2 * x312;
-    let pr346 = mh * x1155;
-    let pr350 = mj * x1112;
-    let pr261 = me * x1156;
-    let pr264 = mf * x1130;
-    let x1157 = x2 * pr70 + x2 * pr62 + pr346 - pr350 - pr261 - pr264;
-    let pr263 = mf * x944;
-    let pr345 = mh * x945;
-    let x1158 = x396 * pr16 + x943 * pr172 + x1 * pr263 + x946 * pr135 - x1 * pr345;
-    let x1159 = pr13 * pr41 + x3 * pr19;
-    let pr320 = x15 * pr22;
-    let x1160 = x1159 * pr172 + x1 * pr320;
-    let x1161 = x3 * x167 - x2 * x408;
-    let pr383 = x428 * pr17;
-    let x1162 = x1 * pr383;
-    let x1163 = x1162 + x1161 * pr135;
-    let x1164 = x3 * x174 - x2 * x412;
-    let x1165 = x93 * pr7;
-    let x1166 = 2.0 * (u5 * x93) + x1165;
-    let x1167 = x557 + u4.powi(2i32) * x93 + x1166 * pr7;
-    let pr157 = u3 * x96;
-    let x1168 = x606 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
-    let x1169 = 2.0 * (u4 * pr248) - x1166 * pr10;
-    let x1170 = x3 * x1167 - x2 * x1169;
-    let x1171 = x3 * x117;
-    let x1172 = x126 - x572 - x573 - x611 - x619 + x620 - u3 * (x309 + x1171);
-    let x1173 = x585 + x586 + u4.powi(2i32) * x567 - x1172 * pr7;
-    let x1174 = x6 * pr11 + u7 * pr6;
-    let x1175 = pr18 * pr29 - x3 * x1174;
-    let x1176 = u4 * x23;
-    let x1177 = u5 * (x26 - x27);
-    let x1178 = d3 * x1175;
-    let x1179 = x627 - x629
+    let x1029 = x351 * pr89 + x339 * pr171 + x0 * pr148 + x350 * pr134 - x0 * pr174;
+    let x1030 = me * (x1 * x302 + x331 * pr15);
+    let x1031 = x100 + x128 + x1030 + mh * (x1 * x310 + x354 * pr15)
+        + mj * (x1 * x320 - x357 * pr15);
+    let x1032 = (x0 * x12 - x1 * pr6) * pr22;
+    let x1033 = x1032 - me * (x118 - x0 * x271);
+    let x1034 = (x1 * pr2 - x0 * x360) * pr17;
+    let x1035 = x1034 - mj * (x1 * x323 + x0 * x364);
+    let x1036 = x1 * x325 - x0 * x368;
+    let x1037 = x0 * x374 - x1 * x328;
+    let pr183 = x2 * x82;
+    let x1038 = rr * x2 - pr183;
+    let pr337 = l6 * x379;
+    let x1039 = x64 - x415 - pr337;
+    let x1040 = l7 * x383;
+    let x1041 = d5 * x379;
+    let x1042 = x53 - x415 + x1040 - x1041;
+    let x1043 = x13.powi(2) * ir0;
+    let x1044 = lam_3 + lam_5;
+    let x1045 = lam_2 + lam_4;
+    let pr122 = u3.powi(2) * x3;
+    let x1046 = x1038 * pr122;
+    let pr373 = x79 * pr86;
+    let x1047 = x82 * pr21 + 2.0 * pr373 - x3 * x508;
+    let pr121 = u3.powi(2) * x2;
+    let x1048 = x1038 * pr121;
+    let x1049 = x555 - x1048;
+    let x1050 = x2 * (x554 - x556 + x1048) + x3 * (2.0 * x551 + x1046);
+    let x1051 = x20 + x106 + x107 - x528;
+    let x1052 = x1051 * pr122;
+    let x1053 = x571 - x1052;
+    let x1054 = x276 * pr21;
+    let x1055 = x18 * pr86;
+    let x1056 = l3 * x687 - l4 * (x4 * pr21 + x2 * pr11) + x519 * pr21 + pr13 * pr18
+        - x2 * x525 + x1054 + d3 * x687 + x13 * pr126 - x1055;
+    let x1057 = x1051 * pr121;
+    let x1058 = x577 + x1057;
+    let x1059 = x2 * (x575 + x576 - x578 - x1057) - x3 * (x572 + x573 + x1052);
+    let x1060 = x20 - x528;
+    let x1061 = x1060 * pr122;
+    let x1062 = x585 + x1061;
+    let x1063 = pr14 * pr18 + x1054 - x1055 + x340 * pr21 - x2 * x540
+        + d3 * (x685 - x686 + x892);
+    let x1064 = x1060 * pr121;
+    let x1065 = x589 - x1064;
+    let x1066 = x2 * (x587 + x588 - x590 - x1064) - x3 * (x124 - x584 + x1061);
+    let x1067 = l6 * x735;
+    let x1068 = x295 * pr21;
+    let x1069 = pr35 * pr169;
+    let pr327 = u9 * x381;
+    let x1070 = pr18 * pr43 + l5 * (x762 + x34 * pr21) + x1067 - x343 * pr21 + x2 * x412
+        - x1068 + l6 * pr327 - x1069;
+    let x1071 = x1039 * pr121;
+    let x1072 = x610 - x1071;
+    let x1073 = x1039 * pr122;
+    let x1074 = x607 + x1073;
+    let x1075 = x3 * (x135 + x606 - x1073) - x2 * (x609 - x611 + x612 + x613 + x1071);
+    let x1076 = d5 * x735;
+    let x1077 = u3
+        * (x1068 + x1069 + l7 * (x789 + x790 - x791) - l8 * (x829 + x830 + x831)
+            + x3 * x458 - x348 * pr18 - x2 * x471 - x381 * x474 - x379 * pr78
+            + u10 * (x50 * pr24 - l8 * x96) - x1076 - x385 * pr20)
+        - (x1067 + x70 * x735 - x1076) * pr40;
+    let x1078 = (pr337 - x1041 + x70 * x379) * pr40;
+    let x1079 = x1078 - u3 * x1042;
+    let x1080 = x1079 * pr10;
+    let x1081 = x659 + x1080;
+    let x1082 = x1079 * pr7;
+    let x1083 = x644 - x1082;
+    let x1084 = x2 * (x146 + x658 + x660 + x661 - x662 + x663 - x664 - x665 - x1080)
+        + x3 * (x145 - x643 + x645 + x646 + x647 + x648 - x649 - x1082);
+    let x1085 = pr337 + x2 * x281;
+    let x1086 = x20 + x106 - x2 * x273;
+    let pr346 = mh * x1085;
+    let pr350 = mj * x1042;
+    let pr261 = me * x1086;
+    let pr264 = mf * x1060;
+    let x1087 = x2 * pr70 + x2 * pr62 + pr346 - pr350 - pr261 - pr264;
+    let pr263 = mf * x883;
+    let pr345 = mh * x884;
+    let x1088 = x351 * pr16 + x882 * pr172 + x1 * pr263 + x885 * pr135 - x1 * pr345;
+    let x1089 = pr13 * pr41 + x3 * pr19;
+    let pr320 = x13 * pr22;
+    let x1090 = x1089 * pr172 + x1 * pr320;
+    let x1091 = x3 * x149 - x2 * x363;
+    let pr383 = x381 * pr17;
+    let x1092 = x1 * pr383;
+    let x1093 = x1092 + x1091 * pr135;
+    let x1094 = x3 * x156 - x2 * x367;
+    let x1095 = x79 * pr7;
+    let x1096 = 2.0 * (u5 * x79) + x1095;
+    let x1097 = x509 + u4.powi(2) * x79 + x1096 * pr7;
+    let pr157 = u3 * x82;
+    let x1098 = x556 + u3 * (pr157 + 2.0 * (x79 * pr18) + 2.0 * (x82 * pr46));
+    let x1099 = 2.0 * (u4 * pr248) - x1096 * pr10;
+    let x1100 = x3 * x1097 - x2 * x1099;
+    let x1101 = x3 * x103;
+    let x1102 = x112 - x523 - x524 - x561 - x569 + x570 - u3 * (pr47 + x1101);
+    let x1103 = x535 + x536 + u4.powi(2) * x518 - x1102 * pr7;
+    let x1104 = x6 * pr11 + u7 * pr6;
+    let x1105 = pr18 * pr29 - x3 * x1104;
+    let x1106 = u4 * x18;
+    let x1107 = u5 * (x21 - x22);
+    let x1108 = d3 * x1105;
+    let x1109 = x576 - x578
         - u3
-            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1175
-                + u3 * (x27 + x122 - x123 - x138) + x3 * (x613 - x614)
-                - x3 * (x1177 + u7 * pr52) + x1178 + x2 * (u4 * x567 + x1176));
-    let x1180 = u4 * (x125 - x612 - x613 + x614 + x616 - x617) - x1172 * pr10;
-    let x1181 = x2 * x1180 + x3 * x1173;
-    let x1182 = x142 * pr7;
-    let x1183 = x133 - 2.0 * (pr14 * pr252) + x589 + x619 + x1182;
-    let x1184 = u4.powi(2i32) * x142;
-    let x1185 = x1183 * pr7;
-    let x1186 = x595 + x596 + x1184 + x1185;
-    let pr158 = u3 * x139;
-    let x1187 = u3
-        * (pr158 + x1178 + x3 * (x85 - x632) - x3 * (x86 + x1177)
-            + x2 * (u4 * x142 + x1176));
-    let x1188 = x639 - x641 - x1187;
-    let x1189 = x1183 * pr10 - u4 * (x85 - 2.0 * x86 + x617 - x632);
-    let x1190 = x3 * x1186 + x2 * x1189;
-    let x1191 = x3 * x648 - pr4 * pr18;
-    let x1192 = l6 * x1191;
-    let x1193 = x46 + x78 + x386;
-    let x1194 = u3
-        * (l5 * (x41 * pr18 + x44 * pr46) + x1192 + u3 * x1193 + x3 * (x651 + x652)
-            - x2 * (x958 + u4 * x372) + x3 * (x653 + x654));
-    let x1195 = x663 - x664 - x665 - x1194;
-    let x1196 = x3 * (x75 - x371);
+            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1105
+                + u3 * (x22 + x108 - x109 - x122) + x3 * (x563 - x564)
+                - x3 * (x1107 + u7 * pr52) + x1108 + x2 * (u4 * x518 + x1106));
+    let x1110 = u4 * (x111 - x562 - x563 + x564 + x566 - x567) - x1102 * pr10;
+    let x1111 = x2 * x1110 + x3 * x1103;
+    let x1112 = x126 * pr7;
+    let x1113 = pr256 - 2.0 * (pr14 * pr252) + x539 + x569 + x1112;
+    let x1114 = u4.powi(2) * x126;
+    let x1115 = x1113 * pr7;
+    let x1116 = x545 + x546 + x1114 + x1115;
+    let pr158 = u3 * x123;
+    let x1117 = u3
+        * (pr158 + x1108 + x3 * (x71 - x581) - x3 * (x72 + x1107)
+            + x2 * (u4 * x126 + x1106));
+    let x1118 = x588 - x590 - x1117;
+    let x1119 = x1113 * pr10 - u4 * (x71 - 2.0 * x72 + x567 - x581);
+    let x1120 = x3 * x1116 + x2 * x1119;
+    let x1121 = x3 * x596 - pr4 * pr18;
+    let x1122 = l6 * x1121;
+    let x1123 = x35 + x65 + x342;
+    let x1124 = u3
+        * (l5 * (x33 * pr18 + x34 * pr46) + x1122 + u3 * x1123 + x3 * (x599 + x600)
+            - x2 * (x896 + u4 * x333) + x3 * (x601 + x602));
+    let x1125 = x611 - x612 - x613 - x1124;
+    let x1126 = x3 * (x62 - x332);
     let pr79 = l6 * pr5;
-    let x1197 = x458 - x459 + x644 - x645 - x657 - u3 * (x959 - x1196) + u9 * pr79;
-    let x1198 = u4 * (x649 + x650 + x651 + x652 + x653 + x654) - x1197 * pr10;
-    let x1199 = u4.powi(2i32) * x372;
-    let x1200 = x1197 * pr7;
-    let x1201 = x467 + x468 - x469 - x1199 + x1200;
-    let x1202 = x2 * x1198 - x3 * x1201;
-    let x1203 = x46 + x68 + x307 + x390;
-    let x1204 = x503 * pr40;
-    let x1205 = u4 * x375;
-    let x1206 = x502 * pr100;
-    let x1207 = d5 * x1191;
-    let x1208 = (x1192 + x83 * x1191 - x1207) * pr40;
-    let x1209 = u3
-        * (l7 * (x373 * pr18 - x3 * x678) + l8 * (x56 * pr18 + x3 * x682) + u3 * x1203
-            - x1204 + x3 * (x685 + x686) - x3 * (x687 - x688) + x3 * pr330 + x1207
-            - x2 * (x958 + x1205 - x1206) + x3 * (x653 + x693));
-    let x1210 = x164 + x714 + x715 - x716 + x717 - x718 - x719 + x1208 + x1209;
-    let x1211 = x3 * (x64 + x374);
-    let x1212 = x3 * (x45 + x306);
-    let x1213 = (x1196 - x3 * (x75 + x501) + x3 * pr336) * pr40;
-    let x1214 = u3
-        * (x517 - x518 - x657 + x668 + x669 - x670 + x671 - x672 - x673 + x695 + x1213
-            + u3 * (x1211 - x1212)) - x674 * pr40;
-    let x1215 = u4
-        * (x653 - x683 + x684 + x685 + x686 - x687 + x688 + x689 + x691 + x693)
-        - x2 * x1214 + x692 * pr100;
-    let x1216 = u4 * (x1205 - x1206);
-    let x1217 = x3 * x1214;
-    let x1218 = x157 + x549 + x550 - x551 - x552 - x553 - x554 - x1216 + x1217;
-    let x1219 = x2 * x1215 - x3 * x1218;
-    let x1220 = x114 + x144 + x1098 + mh * (x1 * x1193 - x372 * pr15)
-        + mj * (x1 * x1203 - x375 * pr15);
-    let x1221 = mc * (x102 + x96 * pr16) + mf * (x960 + x139 * pr16)
-        + me * (x1095 + x341 * pr16) - mj * (x0 * x402 - x359 * pr16)
-        + mh * (x349 * pr16 + x0 * x399);
+    let x1127 = x410 - x411 + x593 - x594 - x605 - u3 * (x897 - x1126) + u9 * pr79;
+    let x1128 = u4 * (x597 + x598 + x599 + x600 + x601 + x602) - x1127 * pr10;
+    let x1129 = u4.powi(2) * x333;
+    let x1130 = x1127 * pr7;
+    let x1131 = x419 + x420 - x421 - x1129 + x1130;
+    let x1132 = x2 * x1128 - x3 * x1131;
+    let x1133 = x35 + x55 + x269 + x346;
+    let x1134 = x455 * pr40;
+    let x1135 = u4 * x336;
+    let x1136 = x454 * pr100;
+    let x1137 = d5 * x1121;
+    let x1138 = (x1122 + x70 * x1121 - x1137) * pr40;
+    let x1139 = u3
+        * (l7 * (x334 * pr18 - x3 * x626) + l8 * (x43 * pr18 + x3 * x630) + u3 * x1133
+            - x1134 + x3 * (x633 + x634) - x3 * (x635 - x636) + x3 * pr330 + x1137
+            - x2 * (x896 + x1135 - x1136) + x3 * (x601 + x640));
+    let x1140 = x146 + x660 + x661 - x662 + x663 - x664 - x665 + x1138 + x1139;
+    let x1141 = x3 * (x51 + x335);
+    let x1142 = x3 * (pr335 + pr336);
+    let x1143 = (x1126 - x3 * (x62 + x453) + x3 * pr336) * pr40;
+    let x1144 = u3
+        * (x469 - x470 - x605 + x616 + x617 - x618 + x619 - x620 - x621 + x642 + x1143
+            + u3 * (x1141 - x1142)) - x622 * pr40;
+    let x1145 = u4
+        * (x601 - x631 + x632 + x633 + x634 - x635 + x636 + pr330 + x638 + x640)
+        - x2 * x1144 + x639 * pr100;
+    let x1146 = u4 * (x1135 - x1136);
+    let x1147 = x3 * x1144;
+    let x1148 = x139 + x501 + x502 - x503 - x504 - x505 - x506 - x1146 + x1147;
+    let x1149 = x2 * x1145 - x3 * x1148;
+    let x1150 = x100 + x128 + x1030 + mh * (x1 * x1123 - x333 * pr15)
+        + mj * (x1 * x1133 - x336 * pr15);
+    let x1151 = mc * (x88 + x82 * pr16) + mf * (x898 + x123 * pr16)
+        + me * (x1027 + x302 * pr16) - mj * (x0 * x357 - x320 * pr16)
+        + mh * (x310 * pr16 + x0 * x354);
     let pr104 = mf * pr14;
-    let x1222 = x99 * pr104;
-    let pr49 = x4 * x128;
-    let pr50 = x5 * x128;
+    let x1152 = x85 * pr104;
+    let pr49 = x4 * x114;
+    let pr50 = x5 * x114;
     let pr260 = me * x7;
-    let x1223 = (pr16 * pr49 + x0 * pr50) * pr260 + x1222;
-    let x1224 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x408 + x362 * pr16);
-    let x1225 = x0 * x412 - x364 * pr16;
-    let x1226 = x0 * x416 + x367 * pr16;
-    let x1227 = x1060 - x1061;
-    let x1228 = x1031 + l3 * x1227 + u3 * x962 - pr11 * pr13 + d3 * x1227;
-    let x1229 = x622 + u5.powi(2i32) * pr13;
-    let x1230 = u4 * (2.0 * x576 + pr13 * pr57) + x5 * x1229 - x1228 * pr7
+    let x1153 = (pr16 * pr49 + x0 * pr50) * pr260 + x1152;
+    let x1154 = (x0 * pr5 + pr2 * pr16) * pr17 - mj * (x0 * x363 + x323 * pr16);
+    let x1155 = x0 * x367 - x325 * pr16;
+    let x1156 = x0 * x371 + x328 * pr16;
+    let x1157 = x996 - pr313;
+    let x1158 = x969 + l3 * x1157 + u3 * x900 - pr11 * pr13 + d3 * x1157;
+    let x1159 = x572 + u5.powi(2) * pr13;
+    let x1160 = u4 * (2.0 * x526 + pr13 * pr57) + x5 * x1159 - x1158 * pr7
         - 2.0 * (pr12 * pr102);
     let pr110 = x5 * pr13;
-    let x1231 = u3
-        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x956 + l3 * x956 + pr46 * pr52
-            + x10 * pr126) + x4 * x1229 + 2.0 * (pr11 * pr102);
-    let x1232 = u7 * pr54;
-    let x1233 = x760 + x1232;
-    let x1234 = x583
-        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1233 + d3 * x1233 + u5 * pr52)
-        + x1228 * pr10;
-    let x1235 = x3 * x1230 - x2 * x1234;
-    let x1236 = x974 + 2.0 * x1060 - 2.0 * x1061;
-    let x1237 = d3
-        * (x7 * (x5 * (x609 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x1161 = u3
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x895 + l3 * x895 + pr46 * pr52
+            + x9 * pr126) + x4 * x1159 + 2.0 * (pr11 * pr102);
+    let x1162 = u7 * pr54;
+    let x1163 = x705 + x1162;
+    let x1164 = x533
+        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1163 + d3 * x1163 + u5 * pr52)
+        + x1158 * pr10;
+    let x1165 = x3 * x1160 - x2 * x1164;
+    let x1166 = x912 + 2.0 * x996 - 2.0 * pr313;
+    let x1167 = d3
+        * (x7 * (x5 * (x559 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr310));
-    let pr258 = d3 * x1236;
-    let x1238 = pr7 * pr258;
-    let x1239 = x1237 - x1238;
-    let x1240 = u7 * x10;
-    let x1241 = d3
-        * (u3 * (x954 + x955 + (u3 + x957) * pr6 + x1240) + u5 * (x760 + 2.0 * x1232)
-            + u7.powi(2i32) * pr6) + u4 * d3 * pr226;
-    let x1242 = d3 * (u4 * (2.0 * x760 + x6 * x634) + pr253);
-    let x1243 = pr10 * pr258;
-    let x1244 = x1242 + x1243;
-    let x1245 = x3 * x1239 - x2 * x1244;
-    let x1246 = x1100 - me * (x132 - x0 * x962);
+    let pr258 = d3 * x1166;
+    let x1168 = pr7 * pr258;
+    let x1169 = x1167 - x1168;
+    let x1170 = u7 * x9;
+    let x1171 = d3
+        * (u3 * (x893 + x894 + (u3 + pr46) * pr6 + x1170) + u5 * (x705 + 2.0 * x1162)
+            + u7.powi(2) * pr6) + u4 * d3 * pr226;
+    let x1172 = d3 * (u4 * (2.0 * x705 + x6 * x583) + pr253);
+    let x1173 = pr10 * pr258;
+    let x1174 = x1172 + x1173;
+    let x1175 = x3 * x1169 - x2 * x1174;
+    let x1176 = x1032 - me * (x118 - x0 * x900);
     let pr130 = me * pr13;
-    let x1247 = x1222 + x99 * pr130;
-    let x1248 = x942 + pr19 * pr34;
+    let x1177 = x1152 + x85 * pr130;
+    let x1178 = x881 + pr19 * pr34;
     let pr305 = x4 * pr19;
-    let x1249 = me * (x0 * pr305 - x1 * x1248) + (x0 * pr29 - x1 * x10) * pr22;
-    let pr241 = u4 * x428;
-    let x1250 = pr241;
-    let x1251 = x3 * x829;
-    let x1252 = x963 + x1250 + x1251;
-    let x1253 = 2.0 * (x31 * pr42) + x32 * pr61;
-    let x1254 = 2.0 * (x32 * pr42) - x31 * pr61;
-    let x1255 = u9 * x319;
+    let x1179 = me * (x0 * pr305 - x1 * x1178) + (x0 * pr29 - x1 * x9) * pr22;
+    let pr241 = u4 * x381;
+    let x1180 = x3 * x771;
+    let x1181 = x901 + pr241 + x1180;
+    let x1182 = 2.0 * (x25 * pr42) + x26 * pr61;
+    let x1183 = 2.0 * (x26 * pr42) - x25 * pr61;
+    let x1184 = u9 * x280;
     let pr120 = u3 * pr2;
-    let pr338 = l6 * x1253;
-    let pr339 = l6 * x1254;
-    let x1256 = u3
-        * (l6 * pr241 + pr46 * pr60 + l6 * (x963 + x1250 + x1251 + x1255 + pr120))
-        + pr12 * pr338 + pr11 * pr339 + u9.powi(2i32) * pr60;
-    let x1257 = u3 * x405;
-    let x1258 = u5 * pr79 + l6 * (x831 - 2.0 * x832 - x1257);
-    let x1259 = u4 * x33;
-    let x1260 = u9.powi(2i32) * pr114
-        + u4 * (u5 * pr60 + l6 * (x827 + 2.0 * x828 + x1259)) - x1258 * pr10;
-    let x1261 = u4 * pr5;
-    let x1262 = l6 * (u4 * (2.0 * x1075 + x1261) + u9.powi(2i32) * pr5) + x1258 * pr7
+    let pr338 = l6 * x1182;
+    let pr339 = l6 * x1183;
+    let x1185 = u3
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x901 + pr241 + x1180 + x1184 + pr120))
+        + pr12 * pr338 + pr11 * pr339 + u9.powi(2) * pr60;
+    let x1186 = u3 * x360;
+    let x1187 = u5 * pr79 + l6 * (x773 - 2.0 * pr93 - x1186);
+    let x1188 = u4 * x27;
+    let x1189 = u9.powi(2) * pr114 + u4 * (u5 * pr60 + l6 * (x770 + 2.0 * pr95 + x1188))
+        - x1187 * pr10;
+    let x1190 = u4 * pr5;
+    let x1191 = l6 * (u4 * (2.0 * pr36 + x1190) + u9.powi(2) * pr5) + x1187 * pr7
         + pr11 * pr338 - pr12 * pr339;
-    let x1263 = x2 * x1260 - x3 * x1262;
-    let pr51 = x44 * pr3;
-    let x1264 = x476 * pr73 + x476 * pr76 + u5 * pr51;
-    let x1265 = x3 * pr33;
-    let pr84 = x41 * pr3;
-    let x1266 = x2 * pr84;
-    let x1267 = x1265 - x1266;
-    let x1268 = x479 * pr76 + x479 * pr73 - u5 * x105;
-    let x1269 = l7 * (x2 * x482 + x3 * x1264 - u4 * x1267);
-    let x1270 = l8 * (u4 * x110 + x2 * x473 + x3 * x1268);
-    let x1271 = l7 * pr51;
-    let x1272 = x159 + x1271;
-    let x1273 = x159 - x1016 + x1271;
-    let x1274 = l7 * pr84;
-    let x1275 = x173 - x1274;
-    let x1276 = x173 + x1024 - x1274;
-    let x1277 = x84 + x169 + x170;
-    let x1278 = x31 * x179;
-    let x1279 = x966 + x1278;
-    let x1280 = x535 + x967;
-    let x1281 = x1279 * pr11;
-    let x1282 = x1280 * pr12;
-    let x1283 = u10 * (x65 - x107 * pr24);
-    let pr45 = x41 * pr0;
-    let x1284 = x2 * pr23 + x3 * pr45;
-    let x1285 = d5 * x1252;
-    let x1286 = x31 * x706;
-    let x1287 = x171 * pr198;
-    let x1288 = x710 + x711;
-    let x1289 = u5 * x1280 - x1286 + x31 * x708 + x1287 + x31 * x1288;
-    let x1290 = x32 * x706;
-    let x1291 = x171 * pr199;
-    let x1292 = u5 * x1279 + x1290 - x32 * x708 - x1291 - x32 * x1288;
-    let x1293 = x1284 * pr20;
-    let x1294 = x105 * pr96;
-    let x1295 = x538 * pr93;
-    let x1296 = pr51 * pr63;
-    let x1297 = x964 + (l6 * x1252 - x1285 + x83 * x1252) * pr40 + x1289 * pr12
-        - x541 * pr92 + x1294 - x1292 * pr11 - x1295 + x1296
+    let x1192 = x2 * x1189 - x3 * x1191;
+    let pr51 = x34 * pr3;
+    let x1193 = x428 * pr73 + x428 * pr76 + u5 * pr51;
+    let x1194 = x3 * pr33;
+    let pr84 = x33 * pr3;
+    let x1195 = x2 * pr84;
+    let x1196 = x1194 - x1195;
+    let x1197 = x431 * pr76 + x431 * pr73 - u5 * x91;
+    let x1198 = l7 * (x2 * x434 + x3 * x1193 - u4 * x1196);
+    let x1199 = l8 * (u4 * x96 + x2 * x425 + x3 * x1197);
+    let x1200 = l7 * pr51;
+    let x1201 = x141 + x1200;
+    let x1202 = x141 - x954 + x1200;
+    let x1203 = l7 * pr84;
+    let x1204 = x155 - x1203;
+    let x1205 = x155 + x962 - x1203;
+    let x1206 = pr145 + x151 + x152;
+    let x1207 = x25 * x160;
+    let x1208 = x904 + x1207;
+    let x1209 = x487 + x905;
+    let x1210 = x1208 * pr11;
+    let x1211 = x1209 * pr12;
+    let x1212 = u10 * (x52 - x93 * pr24);
+    let pr45 = x33 * pr0;
+    let x1213 = x2 * pr23 + x3 * pr45;
+    let x1214 = d5 * x1181;
+    let x1215 = x25 * x653;
+    let x1216 = x153 * pr198;
+    let x1217 = x657 + pr223;
+    let x1218 = u5 * x1209 - x1215 + x25 * x655 + x1216 + x25 * x1217;
+    let x1219 = x26 * x653;
+    let x1220 = x153 * pr199;
+    let x1221 = u5 * x1208 + x1219 - x26 * x655 - x1220 - x26 * x1217;
+    let x1222 = x1213 * pr20;
+    let x1223 = x91 * pr96;
+    let x1224 = x490 * pr93;
+    let x1225 = pr51 * pr63;
+    let x1226 = x902 + (l6 * x1181 - x1214 + x70 * x1181) * pr40 + x1218 * pr12
+        - x493 * pr92 + x1223 - x1221 * pr11 - x1224 + x1225
         - u3
-            * (x1269 - x1270 + u3 * x1273 - x1276 * pr18 - x1277 * pr21
-                + x3 * (x1281 - x1282) - x319 * x522 + x405 * pr78 - x1283 - x1285
-                - x1293);
-    let x1298 = l8 * x1268;
-    let x1299 = l7 * x1264;
-    let x1300 = pr5 * pr78;
-    let x1301 = u10 * x972;
-    let x1302 = d5 * x829;
-    let x1303 = u5 * pr84;
-    let x1304 = x476 * pr74;
-    let x1305 = x476 * pr75;
-    let x1306 = u5 * x106;
-    let x1307 = x479 * pr75;
-    let x1308 = x479 * pr74;
-    let x1309 = l7 * (x1303 - x1304 + x1305);
-    let x1310 = l8 * (x1306 + x1307 - x1308);
-    let x1311 = x2 * pr33 + x3 * pr84;
-    let x1312 = l7 * x1311;
-    let x1313 = x161 + x1312;
-    let x1314 = d5 * x405;
-    let x1315 = pr202 - x1314 + x83 * x405;
-    let x1316 = x1315 * pr40;
-    let x1317 = pr2 * pr78;
-    let x1318 = u10 * x971;
-    let x1319 = d5 * x833;
-    let pr30 = x44 * pr0;
-    let x1320 = pr20 * pr30;
-    let x1321 = (l6 * x833 - x1319 + x83 * x833) * pr40
+            * (x1198 - x1199 + u3 * x1202 - x1205 * pr18 - x1206 * pr21
+                + x3 * (x1210 - x1211) - x280 * x474 + x360 * pr78 - x1212 - x1214
+                - x1222);
+    let x1227 = l8 * x1197;
+    let x1228 = l7 * x1193;
+    let x1229 = pr5 * pr78;
+    let x1230 = u10 * x910;
+    let x1231 = d5 * x771;
+    let x1232 = u5 * pr84;
+    let x1233 = x428 * pr74;
+    let x1234 = x428 * pr75;
+    let x1235 = u5 * x92;
+    let x1236 = x431 * pr75;
+    let x1237 = x431 * pr74;
+    let x1238 = l7 * (x1232 - x1233 + x1234);
+    let x1239 = l8 * (x1235 + x1236 - x1237);
+    let x1240 = x2 * pr33 + x3 * pr84;
+    let x1241 = l7 * x1240;
+    let x1242 = x143 + x1241;
+    let x1243 = d5 * x360;
+    let x1244 = pr202 - x1243 + x70 * x360;
+    let x1245 = x1244 * pr40;
+    let x1246 = pr2 * pr78;
+    let x1247 = u10 * x909;
+    let x1248 = d5 * x774;
+    let pr30 = x34 * pr0;
+    let x1249 = pr20 * pr30;
+    let x1250 = (l6 * x774 - x1248 + x70 * x774) * pr40
         - u3
-            * (x1309 - x1310 + u3 * (x161 + x1312 + x1314) + x1316 - x1279 * pr12
-                - x1280 * pr11 + x1317 + x522 * pr4 - x1318 - x1319 + x1320);
-    let x1322 = pr20 * pr45;
-    let x1323 = x538 * pr36;
-    let x1324 = x55 * pr96;
-    let x1325 = pr33 * pr63;
-    let x1326 = x175
+            * (x1238 - x1239 + u3 * (x143 + x1241 + x1243) + x1245 - x1208 * pr12
+                - x1209 * pr11 + x1246 + x474 * pr4 - x1247 - x1248 + x1249);
+    let x1251 = pr20 * pr45;
+    let x1252 = x490 * pr36;
+    let x1253 = x42 * pr96;
+    let x1254 = pr33 * pr63;
+    let x1255 = x157
         + u4
-            * (u4 * x1277 - x1281 + x1282 + x1298 - x1299 + x1300 + x522 * pr9 + x1301
-                + x1302 + x1322) + x1323 - x1324
-        + (l6 * x829 - x1302 + x83 * x829) * pr100 - x2 * x1321 - x541 * pr42 - x1325;
-    let x1327 = l7 * x482;
-    let x1328 = pr208;
-    let x1329 = u10 * x179;
-    let x1330 = pr20 * pr23;
-    let x1331 = x538 * pr95;
-    let x1332 = x106 * pr96;
-    let x1333 = pr63 * pr84;
-    let x1334 = x965 - x3 * x1321 - x1289 * pr11 + x1331 + x1332 - x1292 * pr12
-        + x541 * pr94 - x1333
-        + u4 * (x529 - x530 - u4 * x1276 + x1327 - x1328 - x1329 - pr201 - x1330);
-    let x1335 = x2 * x1326 + x3 * x1334;
-    let x1336 = x161 + x1312 + x1314 + bfr01 * x1315;
-    let x1337 = x1102 - mj * (x1 * x1273 + x0 * x1336);
-    let x1338 = x2 * x1276 + x3 * x1277;
-    let x1339 = x1162 + x1338 * pr135;
-    let x1340 = x392 * pr73 + x392 * pr76;
-    let x1341 = x392 * pr74 - x392 * pr75;
-    let x1342 = mh * (x0 * pr79 + pr16 * pr60) + mj * (x0 * x1340 + x1341 * pr16);
-    let x1343 = x71 * pr2;
-    let x1344 = x1343 + x156 * pr4;
-    let x1345 = x71 * pr5;
-    let x1346 = x1345 + x156 * pr9;
-    let x1347 = x2 * x177 - x3 * x1346;
-    let x1348 = (x1 * x319 - x0 * pr4) * pr17 - mj * (x0 * x1344 + x1 * x1347);
-    let x1349 = x64 + x968 - pr4 * pr44;
-    let x1350 = x68 + x969 + pr9 * pr44;
-    let x1351 = x2 * x180 + x3 * x1350;
-    let x1352 = x1 * x1351 + x0 * x1349;
-    let x1353 = x1 * x1284 - x0 * pr30;
+            * (u4 * x1206 - x1210 + x1211 + x1227 - x1228 + x1229 + x474 * pr9 + x1230
+                + x1231 + x1251) + x1252 - x1253
+        + (l6 * x771 - x1231 + x70 * x771) * pr100 - x2 * x1250 - x493 * pr42 - x1254;
+    let x1256 = l7 * x434;
+    let x1257 = u10 * x160;
+    let x1258 = pr20 * pr23;
+    let x1259 = x490 * pr95;
+    let x1260 = x92 * pr96;
+    let x1261 = pr63 * pr84;
+    let x1262 = x903 - x3 * x1250 - x1218 * pr11 + x1259 + x1260 - x1221 * pr12
+        + x493 * pr94 - x1261
+        + u4 * (x481 - x482 - u4 * x1205 + x1256 - pr208 - x1257 - pr201 - x1258);
+    let x1263 = x2 * x1255 + x3 * x1262;
+    let x1264 = x143 + x1241 + x1243 + bfr01 * x1244;
+    let x1265 = x1034 - mj * (x1 * x1202 + x0 * x1264);
+    let x1266 = x2 * x1205 + x3 * x1206;
+    let x1267 = x1092 + x1266 * pr135;
+    let x1268 = x348 * pr73 + x348 * pr76;
+    let x1269 = x348 * pr74 - x348 * pr75;
+    let x1270 = mh * (x0 * pr79 + pr16 * pr60) + mj * (x0 * x1268 + x1269 * pr16);
+    let x1271 = x58 * pr2;
+    let x1272 = x1271 + x138 * pr4;
+    let x1273 = x58 * pr5;
+    let x1274 = x1273 + x138 * pr9;
+    let x1275 = x2 * x159 - x3 * x1274;
+    let x1276 = (x1 * x280 - x0 * pr4) * pr17 - mj * (x0 * x1272 + x1 * x1275);
+    let x1277 = x51 + x906 - pr4 * pr44;
+    let x1278 = x55 + x907 + pr9 * pr44;
+    let x1279 = x2 * x161 + x3 * x1278;
+    let x1280 = x1 * x1279 + x0 * x1277;
+    let x1281 = x1 * x1213 - x0 * pr30;
     let pr39 = u11d * pr1;
-    let x1354 = x1353 * pr39;
-    let x1355 = x2 * x1275 + x3 * x171;
-    let x1356 = x179 * pr75 - x179 * pr74;
-    let x1357 = x166 + x33 * x74;
-    let pr323 = u9 * x31;
-    let pr249 = u5 * x179;
-    let x1358 = x1286 - x1287 - x1357 * pr323 - x32 * pr249 - x31 * pr223;
-    let pr324 = u9 * x32;
-    let x1359 = x1290 - x1291 - x1357 * pr324 + x31 * pr249 - x32 * pr223;
-    let x1360 = u9 * x74 - x155 + 2.0 * x539 + x540;
-    let x1361 = x964 + x1294 - x1295 + x1296
+    let x1282 = x1281 * pr39;
+    let x1283 = x2 * x1204 + x3 * x153;
+    let x1284 = x160 * pr75 - x160 * pr74;
+    let x1285 = x148 + x27 * x61;
+    let pr323 = u9 * x25;
+    let pr249 = u5 * x160;
+    let x1286 = x1215 - x1216 - x1285 * pr323 - x26 * pr249 - x25 * pr223;
+    let pr324 = u9 * x26;
+    let x1287 = x1219 - x1220 - x1285 * pr324 + x25 * pr249 - x26 * pr223;
+    let x1288 = u9 * x61 - x137 + 2.0 * x491 + x492;
+    let x1289 = x902 + x1223 - x1224 + x1225
         - u3
-            * (x1269 - x1270 - x1283 - x1293 - u4 * x1355 + x1356 * pr46
-                + u9 * (x71 * x405 - x74 * x319) + u3 * x1272) - x1358 * pr12
-        - x1359 * pr11 + x1360 * pr92;
-    let x1362 = x1345 + x74 * pr9;
-    let x1363 = x179 * pr73 + x179 * pr76;
-    let x1364 = x1343 + x74 * pr4;
-    let x1365 = x1309 - x1310 - x1318 + x1320 - u5 * x1363 + u9 * x1364 + u3 * x1313;
-    let x1366 = x175 + x1323 - x1324 - x1325
-        + u4 * (u4 * x171 + x1298 - x1299 + x1301 + x1322 - u5 * x1356 + u9 * x1362)
-        + x1365 * pr10 + x1360 * pr42;
-    let x1367 = x965 + x1331 + x1332 - x1333
-        + u4 * (x1327 - x1328 - x1329 - x1330 + u9 * x970 - u4 * x1275) + x1365 * pr7
-        + x1358 * pr11 - x1359 * pr12 - x1360 * pr94;
-    let x1368 = x2 * x1366 + x3 * x1367;
-    let x1369 = x1 * x1272 + x0 * x1313;
-    let x1370 = x0 * x1363 - x1356 * pr16;
-    let x1371 = x2 * x970 - x3 * x1362;
-    let x1372 = x0 * x1364 + x1 * x1371;
-    let x1373 = x2 * x179 + x3 * x972;
-    let x1374 = x0 * x971 + x1 * x1373;
-    let x1375 = u4 * x432;
-    let x1376 = x2 * x910;
-    let x1377 = x3 * x921;
+            * (x1198 - x1199 - x1212 - x1222 - u4 * x1283 + x1284 * pr46
+                + u9 * (x58 * x360 - x61 * x280) + u3 * x1201) - x1286 * pr12
+        - x1287 * pr11 + x1288 * pr92;
+    let x1290 = x1273 + x61 * pr9;
+    let x1291 = x160 * pr73 + x160 * pr76;
+    let x1292 = x1271 + x61 * pr4;
+    let x1293 = x1238 - x1239 - x1247 + x1249 - u5 * x1291 + u9 * x1292 + u3 * x1242;
+    let x1294 = x157 + x1252 - x1253 - x1254
+        + u4 * (u4 * x153 + x1227 - x1228 + x1230 + x1251 - u5 * x1284 + u9 * x1290)
+        + x1293 * pr10 + x1288 * pr42;
+    let x1295 = x903 + x1259 + x1260 - x1261
+        + u4 * (x1256 - pr208 - x1257 - x1258 + u9 * x908 - u4 * x1204) + x1293 * pr7
+        + x1286 * pr11 - x1287 * pr12 - x1288 * pr94;
+    let x1296 = x2 * x1294 + x3 * x1295;
+    let x1297 = x1 * x1201 + x0 * x1242;
+    let x1298 = x0 * x1291 - x1284 * pr16;
+    let x1299 = x2 * x908 - x3 * x1290;
+    let x1300 = x0 * x1292 + x1 * x1299;
+    let x1301 = x2 * x160 + x3 * x910;
+    let x1302 = x0 * x909 + x1 * x1301;
+    let x1303 = u4 * x385;
+    let x1304 = x2 * x849;
+    let x1305 = x3 * x860;
     let pr206 = l7 * pr0;
-    let x1378 = pr206 * pr323 + x324 * pr20
-        - l7 * (x301 - x916 - u5 * x366 - pr0 * pr198);
-    let x1379 = pr206 * pr324 + l7 * (x300 + x914 + pr0 * pr199 + u5 * x365)
-        - x325 * pr20;
-    let pr112 = u10 * x37;
-    let pr385 = x852 * pr8;
-    let x1380 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr385 + x38 * pr363;
-    let x1381 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr385 - x38 * pr362;
-    let x1382 = x62 * pr112;
-    let pr332 = u10.powi(2i32) * pr8;
-    let pr115 = l7 * x432;
-    let pr56 = l7 * x367;
-    let pr200 = u10 * x38;
-    let pr384 = x542 * pr200;
-    let x1383 = x105 * pr332
+    let x1306 = pr206 * pr323 + x285 * pr20
+        - l7 * (x264 - x855 - u5 * x327 - pr0 * pr198);
+    let x1307 = pr206 * pr324 + l7 * (x263 + x853 + pr0 * pr199 + u5 * x326)
+        - x286 * pr20;
+    let pr112 = u10 * x31;
+    let pr385 = x792 * pr8;
+    let x1308 = l7 * (x29 * pr112 - x30 * pr144) + x29 * pr385 + x32 * pr363;
+    let x1309 = l7 * (x30 * pr112 + x29 * pr144) + x30 * pr385 - x32 * pr362;
+    let x1310 = x49 * pr112;
+    let pr332 = u10.powi(2) * pr8;
+    let pr115 = l7 * x385;
+    let pr56 = l7 * x328;
+    let pr200 = u10 * x32;
+    let pr384 = x494 * pr200;
+    let x1311 = x91 * pr332
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x405 + x35 * x319) * pr8
-                + l7 * (x1375 + x1376 + x1377 + x1382 + u3 * x367) - x331 * pr20)
-        - x1378 * pr12 - x1379 * pr11 + x56 * pr384 + x367 * pr63 - x1380 * pr92
-        - x1381 * pr93;
-    let x1384 = x35 * pr9 - x36 * pr5;
-    let x1385 = x35 * pr4 - x36 * pr2;
-    let x1386 = x373 * pr20;
-    let pr64 = l7 * x416;
-    let pr66 = x1385 * pr8;
-    let x1387 = u5 * pr64 - u9 * pr66
-        + l7 * (x924 - x925 - x926 + x56 * pr112 - u3 * x419) + x1386;
-    let x1388 = x328 * pr20;
-    let pr65 = x1384 * pr8;
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x30 * x360 + x29 * x280) * pr8
+                + l7 * (x1303 + x1304 + x1305 + x1310 + u3 * x328) - x292 * pr20)
+        - x1306 * pr12 - x1307 * pr11 + x43 * pr384 + x328 * pr63 - x1308 * pr92
+        - x1309 * pr93;
+    let x1312 = x29 * pr9 - x30 * pr5;
+    let x1313 = x29 * pr4 - x30 * pr2;
+    let x1314 = x334 * pr20;
+    let pr64 = l7 * x371;
+    let pr66 = x1313 * pr8;
+    let x1315 = u5 * pr64 - u9 * pr66
+        + l7 * (x863 - x864 - x865 + x43 * pr112 - u3 * x374) + x1314;
+    let x1316 = x289 * pr20;
+    let pr65 = x1312 * pr8;
     let pr242 = u4 * pr0;
-    let x1389 = u10.powi(2i32) * pr206
+    let x1317 = u10.powi(2) * pr206
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x918 + x919 - x920 + pr242 + x59 * pr112)
-                + x1388) - x1387 * pr10 - x1381 * pr36 + x1380 * pr42 - u10 * x542 * pr33
+            * (u5 * pr56 + u9 * pr65 + l7 * (x857 + x858 - x859 + pr242 + x46 * pr112)
+                + x1316) - x1315 * pr10 - x1309 * pr36 + x1308 * pr42 - u10 * x494 * pr33
         - pr0 * pr63;
-    let x1390 = u4 * x416;
-    let x1391 = pr3 * pr20;
-    let pr85 = x52 * pr8;
+    let x1318 = u4 * x371;
+    let x1319 = pr3 * pr20;
+    let pr85 = x39 * pr8;
     let pr331 = u10 * pr23;
-    let x1392 = x106 * pr332
-        + u4 * (u9 * pr85 + l7 * (x908 + x909 + pr331 + x1390) - x1391) + x1387 * pr7
-        + x1378 * pr11 - x1379 * pr12 + x1380 * pr94 + x1381 * pr95 + x59 * pr384
-        - x416 * pr63;
-    let x1393 = x2 * x1389 - x3 * x1392;
-    let x1394 = x0 * pr64 + pr16 * pr56;
-    let x1395 = x2 * pr85 + x3 * pr65;
-    let x1396 = x1 * x1395 - x0 * pr66;
-    let x1397 = x0 * x373 - x1 * x331;
-    let x1398 = x396 * pr15 + x943 * pr171 + x0 * pr263 + x946 * pr134 - x0 * pr345;
-    let x1399 = x1159 * pr171 + x0 * pr320;
-    let x1400 = x0 * pr383;
-    let x1401 = x1400 + x1161 * pr134;
-    let x1402 = x113 + x143 + x1087 + mh * (x0 * x1193 + x372 * pr16)
-        + mj * (x0 * x1203 + x375 * pr16);
-    let x1403 = mc * (x101 - x96 * pr15) + mf * (x973 - x139 * pr15)
-        + me * (x1084 - x341 * pr15) - mh * (x349 * pr15 - x1 * x399)
-        - mj * (x1 * x402 + x359 * pr15);
-    let x1404 = x100 * pr104;
-    let x1405 = (x1 * pr50 - pr15 * pr49) * pr260 + x1404;
-    let x1406 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x408 - x362 * pr15);
-    let x1407 = x364 * pr15 + x1 * x412;
-    let x1408 = x1 * x416 - x367 * pr15;
-    let x1409 = x1089 + me * (x131 + x1 * x962);
-    let x1410 = x1404 + x100 * pr130;
-    let x1411 = me * (x1 * pr305 + x0 * x1248) + (x1 * pr29 + x0 * x10) * pr22;
-    let x1412 = x1091 + mj * (x1 * x1336 - x0 * x1273);
-    let x1413 = x1400 + x1338 * pr134;
-    let x1414 = mh * (x1 * pr79 - pr15 * pr60) + mj * (x1 * x1340 - x1341 * pr15);
-    let x1415 = (x0 * x319 + x1 * pr4) * pr17 - mj * (x0 * x1347 - x1 * x1344);
-    let x1416 = x0 * x1351 - x1 * x1349;
-    let x1417 = x1 * pr30 + x0 * x1284;
-    let x1418 = x1417 * pr39;
-    let x1419 = x1 * x1313 - x0 * x1272;
-    let x1420 = x1 * x1363 + x1356 * pr15;
-    let x1421 = x0 * x1371 - x1 * x1364;
-    let x1422 = x1 * x971 - x0 * x1373;
-    let x1423 = x1 * pr64 - pr15 * pr56;
-    let x1424 = x1 * pr66 + x0 * x1395;
-    let x1425 = x0 * x331 + x1 * x373;
-    let x1426 = x93 * x603;
-    let x1427 = x93 * (x602 + x1116);
-    let x1428 = x370 * x1123;
-    let x1429 = x370 * x624;
-    let x1430 = x142 * x637;
-    let x1431 = x142 * x1132;
-    let x1432 = x372 * x660;
-    let x1433 = x375 * x703;
-    let x1434 = x2 * x195;
-    let x1435 = u3 - x3 * x188 - x1434;
-    let x1436 = x191 * pr41;
-    let x1437 = x1436 - x4 * x1435;
-    let x1438 = x191 * pr28;
-    let x1439 = x5 * x1435 + x1438;
-    let pr291 = x2 * x187;
-    let x1440 = pr291;
-    let x1441 = u3 * (x2 * x203 - ic22 * (x1440 - x188 * pr26));
-    let x1442 = u3 * ic11 * x1437;
+    let x1320 = x92 * pr332
+        + u4 * (u9 * pr85 + l7 * (x847 + x848 + pr331 + x1318) - x1319) + x1315 * pr7
+        + x1306 * pr11 - x1307 * pr12 + x1308 * pr94 + x1309 * pr95 + x46 * pr384
+        - x371 * pr63;
+    let x1321 = x2 * x1317 - x3 * x1320;
+    let x1322 = x0 * pr64 + pr16 * pr56;
+    let x1323 = x2 * pr85 + x3 * pr65;
+    let x1324 = x1 * x1323 - x0 * pr66;
+    let x1325 = x0 * x334 - x1 * x292;
+    let x1326 = x351 * pr15 + x882 * pr171 + x0 * pr263 + x885 * pr134 - x0 * pr345;
+    let x1327 = x1089 * pr171 + x0 * pr320;
+    let x1328 = x0 * pr383;
+    let x1329 = x1328 + x1091 * pr134;
+    let x1330 = x99 + x127 + x1019 + mh * (x0 * x1123 + x333 * pr16)
+        + mj * (x0 * x1133 + x336 * pr16);
+    let x1331 = mc * (x87 - x82 * pr15) + mf * (x911 - x123 * pr15)
+        + me * (x1016 - x302 * pr15) - mh * (x310 * pr15 - x1 * x354)
+        - mj * (x1 * x357 + x320 * pr15);
+    let x1332 = x86 * pr104;
+    let x1333 = (x1 * pr50 - pr15 * pr49) * pr260 + x1332;
+    let x1334 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x363 - x323 * pr15);
+    let x1335 = x325 * pr15 + x1 * x367;
+    let x1336 = x1 * x371 - x328 * pr15;
+    let x1337 = x1021 + me * (x117 + x1 * x900);
+    let x1338 = x1332 + x86 * pr130;
+    let x1339 = me * (x1 * pr305 + x0 * x1178) + (x1 * pr29 + x0 * x9) * pr22;
+    let x1340 = x1023 + mj * (x1 * x1264 - x0 * x1202);
+    let x1341 = x1328 + x1266 * pr134;
+    let x1342 = mh * (x1 * pr79 - pr15 * pr60) + mj * (x1 * x1268 - x1269 * pr15);
+    let x1343 = (x0 * x280 + x1 * pr4) * pr17 - mj * (x0 * x1275 - x1 * x1272);
+    let x1344 = x0 * x1279 - x1 * x1277;
+    let x1345 = x1 * pr30 + x0 * x1213;
+    let x1346 = x1345 * pr39;
+    let x1347 = x1 * x1242 - x0 * x1201;
+    let x1348 = x1 * x1291 + x1284 * pr15;
+    let x1349 = x0 * x1299 - x1 * x1292;
+    let x1350 = x1 * x909 - x0 * x1301;
+    let x1351 = x1 * pr64 - pr15 * pr56;
+    let x1352 = x1 * pr66 + x0 * x1323;
+    let x1353 = x0 * x292 + x1 * x334;
+    let x1354 = x79 * x553;
+    let x1355 = x79 * (x552 + x1046);
+    let x1356 = x331 * x1053;
+    let x1357 = x331 * x574;
+    let x1358 = x126 * x586;
+    let x1359 = x126 * x1062;
+    let x1360 = x333 * x608;
+    let x1361 = x336 * x650;
+    let x1362 = x2 * x172;
+    let x1363 = u3 - x3 * x166 - x1362;
+    let x1364 = x169 * pr41;
+    let x1365 = x1364 - x4 * x1363;
+    let x1366 = x169 * pr28;
+    let x1367 = x5 * x1363 + x1366;
+    let pr291 = x2 * x165;
+    let x1368 = u3 * (x2 * x180 - ic22 * (pr291 - x166 * pr26));
+    let x1369 = u3 * ic11 * x1365;
     let pr224 = u3 * ic31;
-    let x1443 = x1439 * pr224;
-    let pr377 = x188 * pr7;
-    let x1444 = x421 * pr377;
-    let x1445 = ic22 * x191;
-    let x1446 = x4 * x200;
-    let x1447 = x5 * x203;
-    let x1448 = x1445 + x1446 + x1447;
-    let x1449 = x187 * x424 * pr7;
-    let x1450 = x186 * x421 * pr7;
-    let pr290 = x2 * x186;
-    let x1451 = pr290;
-    let x1452 = u3 - x3 * x213 - x1434;
-    let x1453 = x1440 - x213 * pr26;
-    let x1454 = u3 * (id11 * x1453 - id22 * x1453);
+    let x1370 = x1367 * pr224;
+    let pr377 = x166 * pr7;
+    let x1371 = x375 * pr377;
+    let x1372 = ic22 * x169;
+    let x1373 = x4 * x177;
+    let x1374 = x5 * x180;
+    let x1375 = x1372 + x1373 + x1374;
+    let x1376 = x165 * x377 * pr7;
+    let x1377 = x164 * x375 * pr7;
+    let pr290 = x2 * x164;
+    let x1378 = u3 - x3 * x188 - x1362;
+    let x1379 = pr291 - x188 * pr26;
+    let x1380 = u3 * (id11 * x1379 - id22 * x1379);
     let pr225 = u3 * id11;
-    let x1455 = (x1436 - x4 * x1452) * pr225;
-    let x1456 = x1451 - x213 * pr34;
-    let x1457 = x6 * x10;
-    let x1458 = x7 * x14;
-    let x1459 = x19 - x1457 + x1458;
-    let x1460 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x1461 = x1457 - x1458;
-    let pr108 = x3 * x4.powi(2i32);
-    let x1462 = x5 * x1461 + pr108;
-    let x1463 = x229 + x230 + x231 - x957 - x1460;
-    let pr388 = x1459 * pr37;
-    let x1464 = x10 * pr388;
-    let pr239 = u3 * x1462;
-    let pr238 = u3 * x1072;
-    let x1465 = u4 * (x7 * pr239 - pr54 * pr238);
-    let x1466 = u3 * (x562 + x564 - x592 + x1463 * pr29 - x11 * x744 - x1464) + x1465;
-    let pr304 = x4 * x1459;
-    let x1467 = pr7 * pr304;
-    let pr387 = x1072 * pr37;
-    let x1468 = u4 * pr387;
-    let x1469 = u3 * u5 * x1461;
-    let x1470 = u3
-        * (x4 * (x2 * x753 - x1467) - x5 * (x229 + x230 + x231 + x957 - x1460)) - x1468
-        + x1469;
-    let x1471 = x14 * x223;
-    let x1472 = u3 * (x14 * x247 - ie22 * (x1471 - x222 * pr26));
-    let x1473 = ie11 * x1466;
-    let x1474 = ie31 * x1470;
-    let pr231 = u3 * x222;
-    let x1475 = x980 * pr231;
-    let x1476 = x14 * pr388;
-    let x1477 = u4 * (pr109 * pr238 + x6 * pr239);
-    let x1478 = u3 * (x243 * pr26 + x10 * x247);
-    let x1479 = ie22
-        * (u3 * (x954 + x955 - x1240 + x1463 * pr6 + x15 * x744 + x1476) - x1477);
-    let x1480 = u3 * x223 * x977;
-    let x1481 = u3 * x221 * x980;
-    let x1482 = ie22 * (x999 + x1000);
-    let x1483 = x14 * x243;
-    let x1484 = ie31 * x1466;
-    let x1485 = ie33 * x1470;
-    let x1486 = x977 * pr231;
-    let x1487 = x229 + x231 + x270 - x957 - x1460;
-    let x1488 = x1471 - x267 * pr26;
-    let x1489 = u3 * (if11 * x1488 - if22 * x1488);
-    let x1490 = if11
-        * (x1465 + u3 * (x562 + x564 - x592 - x1464 + x1487 * pr29 - x11 * x771));
-    let x1491 = u3 * (x954 + x955 - x1240 + x1476 + x1487 * pr6 + x15 * x771);
-    let x1492 = x1477 - x1491;
-    let x1493 = if11 * x1008;
-    let x1494 = if22 * x1008;
-    let x1495 = if11
-        * (x1468 - x1469
+    let x1381 = (x1364 - x4 * x1378) * pr225;
+    let x1382 = pr290 - x188 * pr34;
+    let x1383 = x6 * x9;
+    let x1384 = x7 * x12;
+    let x1385 = pr34 - x1383 + x1384;
+    let x1386 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x1387 = x1383 - x1384;
+    let pr108 = x3 * x4.powi(2);
+    let x1388 = x5 * x1387 + pr108;
+    let x1389 = x200 + x201 + x202 - pr46 - x1386;
+    let pr388 = x1385 * pr37;
+    let x1390 = x9 * pr388;
+    let pr239 = u3 * x1388;
+    let pr238 = u3 * x1007;
+    let x1391 = u4 * (x7 * pr239 - pr54 * pr238);
+    let x1392 = u3 * (x513 + x515 - x542 + x1389 * pr29 - x10 * x689 - x1390) + x1391;
+    let pr304 = x4 * x1385;
+    let x1393 = pr7 * pr304;
+    let pr387 = x1007 * pr37;
+    let x1394 = u4 * pr387;
+    let x1395 = u3 * u5 * x1387;
+    let x1396 = u3
+        * (x4 * (x2 * x698 - x1393) - x5 * (x200 + x201 + x202 + pr46 - x1386)) - x1394
+        + x1395;
+    let x1397 = x12 * x194;
+    let x1398 = u3 * (x12 * x216 - ie22 * (x1397 - x193 * pr26));
+    let x1399 = ie11 * x1392;
+    let x1400 = ie31 * x1396;
+    let pr231 = u3 * x193;
+    let x1401 = x918 * pr231;
+    let x1402 = x12 * pr388;
+    let x1403 = u4 * (pr109 * pr238 + x6 * pr239);
+    let x1404 = u3 * (x214 * pr26 + x9 * x216);
+    let x1405 = ie22
+        * (u3 * (x893 + x894 - x1170 + x1389 * pr6 + x13 * x689 + x1402) - x1403);
+    let x1406 = u3 * x194 * x915;
+    let x1407 = u3 * x192 * x918;
+    let x1408 = ie22 * (x937 + x938);
+    let x1409 = x12 * x214;
+    let x1410 = ie31 * x1392;
+    let x1411 = ie33 * x1396;
+    let x1412 = x915 * pr231;
+    let x1413 = x200 + x202 + x237 - pr46 - x1386;
+    let x1414 = x1397 - x234 * pr26;
+    let x1415 = u3 * (if11 * x1414 - if22 * x1414);
+    let x1416 = if11
+        * (x1391 + u3 * (x513 + x515 - x542 - x1390 + x1413 * pr29 - x10 * x716));
+    let x1417 = u3 * (x893 + x894 - x1170 + x1402 + x1413 * pr6 + x13 * x716);
+    let x1418 = x1403 - x1417;
+    let x1419 = if11 * x946;
+    let x1420 = if22 * x946;
+    let x1421 = if11
+        * (x1394 - x1395
             + u3
-                * (x4 * (x1467 - x2 * x784) + x5 * (x229 + x231 + x270 + x957 - x1460)));
-    let x1496 = x283 * pr35 + x428 * x793 + x426 * x795
-        - u3 * (x405.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x319.powi(2i32));
-    let pr382 = x405 * pr2;
-    let x1497 = x41 * pr58 + pr382 - x319 * pr4;
-    let pr138 = x3 * x44.powi(2i32);
-    let x1498 = pr138 - x405 * pr5 + x319 * pr9;
-    let x1499 = x33 * x405;
-    let x1500 = x34 * x319;
-    let x1501 = x1499 + x1500;
-    let x1502 = x34 * x405 - x33 * x319;
-    let x1503 = x32 * pr58 - x31 * x1502;
-    let x1504 = x32 * x1502 + x31 * pr58;
-    let x1505 = u9 * x405;
-    let pr228 = u3 * x32;
-    let pr227 = u3 * x31;
-    let x1506 = x1503 * pr228 + x1504 * pr227;
-    let pr160 = u3 * x1497;
-    let pr240 = u3 * x1498;
-    let pr161 = u3 * x1501;
-    let x1507 = u3
-        * (x148 + x453 - x454 - x1505 - x319 * pr160 + x1496 * pr4 - x426 * x799)
-        + u4 * (x34 * pr240 - pr9 * pr161) - x1506 * pr101;
-    let x1508 = u3 * (x2 * x818 - x41 * x1496 - x3 * (x449 + x44 * pr160))
-        + u5 * (x1503 * pr227 - x1504 * pr228) - pr125 * pr161;
-    let x1509 = ih31 * pr58 + ih33 * x319;
-    let x1510 = ih31 * x1507;
-    let x1511 = ih11 * x1508;
-    let pr236 = u3 * x793;
-    let x1512 = x1509 * pr236;
-    let x1513 = u3 * (x405 * x825 + ih22 * (x319 * x793 + x405 * x795));
-    let x1514 = x1510 + x1511 + x1512 - x1513;
-    let x1515 = ih31 * x319;
-    let x1516 = x981 + x1515;
-    let x1517 = u3 * (x319 * x839 - x825 * pr58)
+                * (x4 * (x1393 - x2 * x729) + x5 * (x200 + x202 + x237 + pr46 - x1386)));
+    let x1422 = x247 * pr35 + x381 * x738 + x379 * x740
+        - u3 * (x360.powi(2) + x3.powi(2) * x34.powi(2) + x280.powi(2));
+    let pr382 = x360 * pr2;
+    let x1423 = x33 * pr58 + pr382 - x280 * pr4;
+    let pr138 = x3 * x34.powi(2);
+    let x1424 = pr138 - x360 * pr5 + x280 * pr9;
+    let x1425 = x27 * x360;
+    let x1426 = x28 * x280;
+    let x1427 = x1425 + x1426;
+    let x1428 = x28 * x360 - x27 * x280;
+    let x1429 = x26 * pr58 - x25 * x1428;
+    let x1430 = x26 * x1428 + x25 * pr58;
+    let x1431 = u9 * x360;
+    let pr228 = u3 * x26;
+    let pr227 = u3 * x25;
+    let x1432 = x1429 * pr228 + x1430 * pr227;
+    let pr160 = u3 * x1423;
+    let pr240 = u3 * x1424;
+    let pr161 = u3 * x1427;
+    let x1433 = u3
+        * (x132 + x405 - x406 - x1431 - x280 * pr160 + x1422 * pr4 - x379 * x744)
+        + u4 * (x28 * pr240 - pr9 * pr161) - x1432 * pr101;
+    let x1434 = u3 * (x2 * x761 - x33 * x1422 - x3 * (x402 + x34 * pr160))
+        + u5 * (x1429 * pr227 - x1430 * pr228) - pr125 * pr161;
+    let x1435 = ih31 * pr58 + ih33 * x280;
+    let x1436 = ih31 * x1433;
+    let x1437 = ih11 * x1434;
+    let pr236 = u3 * x738;
+    let x1438 = x1435 * pr236;
+    let x1439 = u3 * (x360 * x768 + ih22 * (x280 * x738 + x360 * x740));
+    let x1440 = x1436 + x1437 + x1438 - x1439;
+    let x1441 = ih31 * x280;
+    let x1442 = x919 + x1441;
+    let x1443 = u3 * (x280 * x779 - x768 * pr58)
         + ih22
             * (u3
-                * (x963 + x1250 + x1251 - x1255 + x428 * x799 + x405 * pr160
-                    + x1496 * pr2) - u4 * (pr5 * pr161 + x33 * pr240) - x1506 * pr61)
-        - u3 * x283 * x1509 - u3 * x795 * x1516;
-    let x1518 = u3 * (x405 * x839 - ih22 * (x283 * x405 - x793 * pr58)) + ih33 * x1507
-        + ih31 * x1508 - x1516 * pr236;
-    let x1519 = x56 * x62 - x331 * x373 + x367 * x419;
-    let x1520 = x63 * x294 + x430 * x859 + x432 * x857
-        - u3 * (x331.powi(2i32) + x419.powi(2i32) + x62.powi(2i32));
-    let x1521 = x331 * pr3;
-    let x1522 = x419 * pr0;
-    let x1523 = x1076 + x1521 + x1522;
-    let x1524 = x328 * x331 + x416 * x419 - x59 * x62;
-    let x1525 = x324 * x331 - x62 * pr31 - x365 * x419;
-    let x1526 = x325 * x331 - x366 * x419 + x62 * pr32;
-    let x1527 = x38 * x331 + x37 * x419;
-    let x1528 = x35 * x1527 + x36 * x62;
-    let x1529 = x36 * x1527 - x35 * x62;
-    let pr230 = u3 * x36;
-    let pr229 = u3 * x35;
-    let x1530 = x1528 * pr230 - x1529 * pr229;
-    let pr162 = u3 * x1519;
-    let pr163 = u3 * x1523;
-    let pr164 = u3 * x1524;
-    let pr165 = u3 * x1525;
-    let pr166 = u3 * x1526;
-    let pr326 = u9 * x38;
-    let x1531 = u3
-        * (x489 + x490 - x491 - u11 * x419 - x430 * x862 + x373 * x1520 + x62 * pr200
-            - x331 * pr162) + u4 * (x328 * pr163 - pr3 * pr164)
-        + u5 * (x325 * pr165 - x324 * pr166) + x1530 * pr326;
-    let x1532 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1529 * pr230 + x1528 * pr229)
-        + u3 * u10 * x1527 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x496 + x497 - x498 - x56 * x1520 + x63 * x862 - x62 * pr162);
-    let x1533 = ij31 * x331;
-    let x1534 = x982 - x1533;
-    let pr237 = u3 * x857;
-    let x1535 = u3 * (x419 * x902 - ij22 * (x294 * x419 - x62 * x857)) + ij11 * x1531
-        + ij31 * x1532 - x1534 * pr237;
-    let x1536 = ij31 * x62 - ij11 * x331;
-    let pr325 = u9 * x37;
-    let x1537 = u3 * (x62 * x935 + x331 * x902)
+                * (x901 + pr241 + x1180 - x1184 + x381 * x744 + x360 * pr160
+                    + x1422 * pr2) - u4 * (pr5 * pr161 + x27 * pr240) - x1432 * pr61)
+        - u3 * x247 * x1435 - u3 * x740 * x1442;
+    let x1444 = u3 * (x360 * x779 - ih22 * (x247 * x360 - x738 * pr58)) + ih33 * x1433
+        + ih31 * x1434 - x1442 * pr236;
+    let x1445 = x43 * x49 - x292 * x334 + x328 * x374;
+    let x1446 = x50 * x257 + x383 * x799 + x385 * x797
+        - u3 * (x292.powi(2) + x374.powi(2) + x49.powi(2));
+    let x1447 = x292 * pr3;
+    let x1448 = x374 * pr0;
+    let x1449 = x1010 + x1447 + x1448;
+    let x1450 = x289 * x292 + x371 * x374 - x46 * x49;
+    let x1451 = x285 * x292 - x49 * pr31 - x326 * x374;
+    let x1452 = x286 * x292 - x327 * x374 + x49 * pr32;
+    let x1453 = x32 * x292 + x31 * x374;
+    let x1454 = x29 * x1453 + x30 * x49;
+    let x1455 = x30 * x1453 - x29 * x49;
+    let pr230 = u3 * x30;
+    let pr229 = u3 * x29;
+    let x1456 = x1454 * pr230 - x1455 * pr229;
+    let pr162 = u3 * x1445;
+    let pr163 = u3 * x1449;
+    let pr164 = u3 * x1450;
+    let pr165 = u3 * x1451;
+    let pr166 = u3 * x1452;
+    let pr326 = u9 * x32;
+    let x1457 = u3
+        * (x441 + x442 - x443 - u11 * x374 - x383 * x802 + x334 * x1446 + x49 * pr200
+            - x292 * pr162) + u4 * (x289 * pr163 - pr3 * pr164)
+        + u5 * (x286 * pr165 - x285 * pr166) + x1456 * pr326;
+    let x1458 = u4 * (x39 * pr164 + x46 * pr163) + u9 * (x1455 * pr230 + x1454 * pr229)
+        + u3 * u10 * x1453 - u5 * (pr32 * pr165 + pr31 * pr166)
+        - u3 * (x448 + x449 - x450 - x43 * x1446 + x50 * x802 - x49 * pr162);
+    let x1459 = ij31 * x292;
+    let x1460 = x920 - x1459;
+    let pr237 = u3 * x797;
+    let x1461 = u3 * (x374 * x841 - ij22 * (x257 * x374 - x49 * x797)) + ij11 * x1457
+        + ij31 * x1458 - x1460 * pr237;
+    let x1462 = ij31 * x49 - ij11 * x292;
+    let pr325 = u9 * x31;
+    let x1463 = u3 * (x49 * x874 + x292 * x841)
         + ij22
             * (u3
-                * (x1375 + x1376 + x1377 - x1382 - u11 * x331 + x432 * x862
-                    + x419 * pr162 + x367 * x1520) + u5 * (x366 * pr165 - x365 * pr166)
-                - x1530 * pr325 - u4 * (x416 * pr163 - pr0 * pr164)) + u3 * x294 * x1536
-        - u3 * x859 * x1534;
-    let x1538 = u3 * (ij22 * (x331 * x857 + x419 * x859) - x419 * x935);
-    let x1539 = ij31 * x1531;
-    let x1540 = ij33 * x1532;
-    let x1541 = x1536 * pr237;
-    let x1542 = x1538 + x1539 + x1540 + x1541;
-    let x1543 = x978 - x979 + x3 * x421;
-    let x1544 = ie22 * x14 + if22 * x14;
-    let pr81 = x3 * x93;
-    let pr48 = x3 * x370;
-    let pr107 = x2 * x370;
-    let pr106 = x2 * x142;
-    let pr53 = x3 * x372;
-    let pr72 = x2 * x372;
-    let pr27 = x3 * x375;
-    let pr38 = x2 * x375;
-    let pr116 = ij22 * x367;
-    let x1545 = pr70 * pr81
-        + x4 * (x3 * x424 + if11 * (x19 - x1457) + x7 * x1544 - x6 * x977)
-        + me * (x379 * pr48 + pr13 * pr107) + mf * (x383 * pr47 + pr14 * pr106)
-        + x41 * x1516 - mh * (x387 * pr53 - pr43 * pr72)
-        - mj * (x391 * pr27 - x392 * pr38) + ih22 * pr382 - x1509 * pr4 + x373 * x1536
-        + x419 * pr116 + x56 * x1534 - x5 * x1543;
-    let pr209 = ih22 * x33;
+                * (x1303 + x1304 + x1305 - x1310 - u11 * x292 + x385 * x802
+                    + x374 * pr162 + x328 * x1446) + u5 * (x327 * pr165 - x326 * pr166)
+                - x1456 * pr325 - u4 * (x371 * pr163 - pr0 * pr164)) + u3 * x257 * x1462
+        - u3 * x799 * x1460;
+    let x1464 = u3 * (ij22 * (x292 * x797 + x374 * x799) - x374 * x874);
+    let x1465 = ij31 * x1457;
+    let x1466 = ij33 * x1458;
+    let x1467 = x1462 * pr237;
+    let x1468 = x1464 + x1465 + x1466 + x1467;
+    let x1469 = x916 - x917 + x3 * x375;
+    let x1470 = ie22 * x12 + if22 * x12;
+    let pr81 = x3 * x79;
+    let pr48 = x3 * x331;
+    let pr107 = x2 * x331;
+    let pr106 = x2 * x126;
+    let pr53 = x3 * x333;
+    let pr72 = x2 * x333;
+    let pr27 = x3 * x336;
+    let pr38 = x2 * x336;
+    let pr116 = ij22 * x328;
+    let x1471 = pr70 * pr81
+        + x4 * (x3 * x377 + if11 * (pr34 - x1383) + x7 * x1470 - x6 * x915)
+        + me * (x338 * pr48 + pr13 * pr107) + mf * (x340 * pr47 + pr14 * pr106)
+        + x33 * x1442 - mh * (x343 * pr53 - pr43 * pr72)
+        - mj * (x347 * pr27 - x348 * pr38) + ih22 * pr382 - x1435 * pr4 + x334 * x1462
+        + x374 * pr116 + x43 * x1460 - x5 * x1469;
+    let pr209 = ih22 * x27;
     let pr357 = ij22 * pr0;
-    let x1546 = x2 * (ic22 + id22) + x6 * x1544 + x7 * (x975 - x976 + if11 * x10)
-        + mc * (x2 * x93.powi(2i32) - x98 * pr183)
-        + me * (x2 * x370.powi(2i32) + x341 * x1156)
-        + mf * (x2 * x142.powi(2i32) + x139 * x1130) + mj * (x402 * pr38 + x359 * x1112)
-        + x405 * pr209 + x34 * x1509 + x419 * pr357 - mh * (x349 * x1155 + x399 * pr72)
-        - x1536 * pr3 + x52 * x1534;
-    let x1547 = x6 * pr47;
-    let pr220 = x128 * x370;
-    let x1548 = x978 - me * (pr19 * pr48 + x7 * (pr41 * pr220 + x1156 * pr49))
-        - (x1547 + x7 * (x142 * pr41 + x4 * x1130)) * pr22 - x436 * pr26;
-    let pr83 = ij22 * x38;
-    let x1549 = x419 * pr83;
-    let x1550 = x37 * x1536;
-    let x1551 = x981 + x1515 + mj * (x167 * pr27 - x408 * pr38 + x362 * x1112) + x1549
-        + (x33 * pr53 + pr5 * pr72 + x1155 * pr2) * pr17 + x1550;
-    let x1552 = x1549 + x1550 - mj * (x364 * x1112 - x174 * pr27 + x412 * pr38);
+    let x1472 = x2 * (ic22 + id22) + x6 * x1470 + x7 * (x913 - x914 + if11 * x9)
+        + mc * (x2 * x79.powi(2) - x84 * pr183) + me * (x2 * x331.powi(2) + x302 * x1086)
+        + mf * (x2 * x126.powi(2) + x123 * x1060) + mj * (x357 * pr38 + x320 * x1042)
+        + x360 * pr209 + x28 * x1435 + x374 * pr357 - mh * (x310 * x1085 + x354 * pr72)
+        - x1462 * pr3 + x39 * x1460;
+    let x1473 = x6 * pr47;
+    let pr220 = x114 * x331;
+    let x1474 = x916 - me * (pr19 * pr48 + x7 * (pr41 * pr220 + x1086 * pr49))
+        - (x1473 + x7 * (x126 * pr41 + x4 * x1060)) * pr22 - x389 * pr26;
+    let pr83 = ij22 * x32;
+    let x1475 = x374 * pr83;
+    let x1476 = x31 * x1462;
+    let x1477 = x919 + x1441 + mj * (x149 * pr27 - x363 * pr38 + x323 * x1042) + x1475
+        + (x27 * pr53 + pr5 * pr72 + x1085 * pr2) * pr17 + x1476;
+    let x1478 = x1475 + x1476 - mj * (x325 * x1042 - x156 * pr27 + x367 * pr38);
     let pr25 = mj * pr1;
-    let x1553 = x982 - x1533 + (x416 * pr38 - x367 * x1112 + pr0 * pr27) * pr25;
-    let x1554 = x14.powi(2i32) * ir0;
-    let pr319 = x14.powi(2i32) * x15.powi(2i32);
-    let x1555 = pr319 * ir0.powi(3i32);
-    let x1556 = x14 * ir0;
-    let pr197 = x14 * x15.powi(2i32);
-    let x1557 = pr197 * ir0.powi(3i32);
-    let x1558 = x1556 + x1557;
-    let x1559 = pr269;
-    let pr128 = rr.powi(2i32) * md;
+    let x1479 = x920 - x1459 + (x371 * pr38 - x328 * x1042 + pr0 * pr27) * pr25;
+    let x1480 = x12.powi(2) * ir0;
+    let pr319 = x12.powi(2) * x13.powi(2);
+    let x1481 = pr319 * ir0.powi(3);
+    let x1482 = x12 * ir0;
+    let pr197 = x12 * x13.powi(2);
+    let x1483 = pr197 * ir0.powi(3);
+    let x1484 = x1482 + x1483;
+    let pr128 = rr.powi(2) * md;
     let pr244 = u4 * pr128;
-    let x1560 = x1559 + 2.0 * pr244;
-    let x1561 = x1437 * pr224 - u3 * ic33 * x1439 + x424 * pr377
-        - u3 * (x2 * x200 + ic22 * (x1451 - x188 * pr34))
-        - u3 * (id22 * x1456 - id11 * x1456) - (x1438 + x5 * x1452) * pr225
-        + u3 * (x1482 - x1483) + x1484 - x1485 - x1486 - u3 * (x1493 - x1494) + x1495;
-    let x1562 = x96 * x607;
-    let x1563 = x93 * x1167;
-    let x1564 = x341 * x630;
-    let x1565 = x370 * x1173;
-    let x1566 = x142 * x1186;
-    let x1567 = x139 * x642;
-    let x1568 = ic11 * x731;
-    let x1569 = x2 * x1174;
-    let x1570 = u7 + x183 + x185 - x187;
-    let x1571 = x181 - x184 + x236 - x237;
-    let x1572 = x4 * x1570;
-    let x1573 = x5 * x1571 - x1572;
-    let x1574 = x4 * x1571;
-    let x1575 = x3 * (x224 + x1574);
-    let pr77 = x6 * x187;
-    let x1576 = x10 * pr77;
-    let pr82 = x7 * x187;
-    let x1577 = x14 * pr82;
-    let x1578 = x5 * x1570;
+    let x1485 = pr269 + 2.0 * pr244;
+    let x1486 = x1365 * pr224 - u3 * ic33 * x1367 + x377 * pr377
+        - u3 * (x2 * x177 + ic22 * (pr290 - x166 * pr34))
+        - u3 * (id22 * x1382 - id11 * x1382) - (x1366 + x5 * x1378) * pr225
+        + u3 * (x1408 - x1409) + x1410 - x1411 - x1412 - u3 * (x1419 - x1420) + x1421;
+    let x1487 = x82 * x557;
+    let x1488 = x79 * x1097;
+    let x1489 = x302 * x579;
+    let x1490 = x331 * x1103;
+    let x1491 = x126 * x1116;
+    let x1492 = x123 * x591;
+    let x1493 = ic11 * x676;
+    let x1494 = x2 * x1104;
+    let x1495 = u7 + x163 + pr57 - x165;
+    let x1496 = x162 - pr99 + x207 - x208;
+    let x1497 = x4 * x1495;
+    let x1498 = x5 * x1496 - x1497;
+    let x1499 = x4 * x1496;
+    let x1500 = x3 * (x195 + x1499);
+    let pr77 = x6 * x165;
+    let x1501 = x9 * pr77;
+    let pr82 = x7 * x165;
+    let x1502 = x12 * pr82;
+    let x1503 = x5 * x1495;
     let pr156 = u3 * x5;
-    let x1579 = x197 - x228 * pr156
-        + x4 * (u3 * (x1575 - x1576 + x1577 - x3 * x744) + u4 * x755);
-    let x1580 = x559 + x1574 + x1578;
-    let x1581 = u7 * pr82;
-    let x1582 = u3 * (x992 + x1569 - x10 * x1573) + x1580 * pr124 - x1581 - x6 * x1579;
-    let x1583 = x196
-        - u3 * (x4 * x754 + x5 * (x1575 - x1576 + x1577) - x3 * (x4 * x1573 + x5 * x753))
-        - x755 * pr57;
-    let x1584 = ie33 * x186 + ie31 * pr77;
-    let x1585 = x223 * pr82;
-    let x1586 = ie11 * x1582;
-    let x1587 = x247 * pr82;
-    let x1588 = x222 * x1584;
-    let x1589 = ie31 * x1583;
-    let x1590 = ie22 * (x1585 - x186 * x222);
-    let x1591 = x2 * x1227;
-    let x1592 = u7 * pr77;
-    let x1593 = ie31 * x186 + ie11 * pr77;
-    let x1594 = ie22
-        * (u3 * (x993 - x1591 + x14 * x1573) + x1592 - x1580 * pr123 - x7 * x1579);
-    let x1595 = x223 * x1593;
-    let x1596 = x247 * pr77;
-    let x1597 = x221 * x1584;
-    let x1598 = x221 * pr82;
-    let x1599 = ie31 * x1582;
-    let x1600 = x222 * x1593;
-    let x1601 = ie33 * x1583;
-    let x1602 = x181 - x184 + x236 - x273;
-    let x1603 = x1572 - x5 * x1602;
-    let x1604 = x4 * x1602;
-    let x1605 = x3 * (x224 + x1604);
-    let x1606 = x197 - x269 * pr156
-        - x4 * (u3 * (x1576 - x1577 - x1605 + x3 * x771) - u4 * x786);
-    let x1607 = x559 + x1578 + x1604;
-    let x1608 = x186 * x267;
-    let x1609 = if11
-        * (x1581 - x1585 - u3 * (x992 + x1569 + x10 * x1603) - x1607 * pr124 + x6 * x1606
-            + x1608);
-    let x1610 = if22 * (x1585 - x1608);
-    let x1611 = x1592 + u3 * (x993 - x1591 - x14 * x1603) - x1607 * pr123 - x7 * x1606;
-    let x1612 = u3
-        * (x3 * (x4 * x1603 - x5 * x784) + x4 * x785 - x5 * (x1576 - x1577 - x1605));
-    let x1613 = x786 * pr57;
-    let x1614 = x267 * pr77;
-    let x1615 = pr2 * pr10;
-    let x1616 = x1261 + x1615;
-    let x1617 = u4 * pr9;
-    let x1618 = x1617 + pr4 * pr10;
-    let x1619 = x3 * (x284 + x797 - x798 - x996);
-    let x1620 = x405 * x1616;
-    let x1621 = x319 * x1618;
-    let x1622 = x285 + x800 - x801 + x41 * x995 - x1616 * pr2 - x1618 * pr4;
-    let x1623 = x284 + x797 - x798 - x996 - x1616 * pr5 - x1618 * pr9;
-    let x1624 = x33 * x1616 - x34 * x1618;
-    let x1625 = x34 * x1616 + x33 * x1618;
-    let x1626 = x32 * x995 + x31 * x1625;
-    let x1627 = x31 * x995 - x32 * x1625;
-    let x1628 = x1619 + x1620 - x1621 - x3 * x799;
-    let x1629 = x32 * x1626 + x31 * x1627;
-    let x1630 = u3 * (x2 * x648 + pr4 * pr21 + x319 * x1622 - x796 * pr9 - x1628 * pr4)
-        + x1629 * pr101 - u9 * x1616
-        - u4 * (x450 - x451 - x34 * x1623 + x803 * pr4 + x1624 * pr9);
-    let x1631 = u3
-        * (x3 * (x280 - x44 * x1622 + x41 * x799) - x41 * (x1619 + x1620 - x1621)
-            - u5 * pr35 + x44 * x796) + u5 * (x31 * x1626 - x32 * x1627)
-        - u4 * (x449 + x41 * x803 - x44 * x1624);
-    let x1632 = ih31 * x995 + ih33 * x1618;
-    let x1633 = ih31 * x1630;
-    let x1634 = ih11 * x1631;
-    let x1635 = x793 * x1632;
-    let x1636 = x825 * x1616;
-    let x1637 = ih22 * (x795 * x1616 - x793 * x1618);
-    let x1638 = x1633 - x1634 - x1635 - x1636 - x1637;
-    let x1639 = ih11 * x995 + ih31 * x1618;
-    let x1640 = ih22
-        * (u3 * (x2 * x833 + pr2 * pr21 - x405 * x1622 - x796 * pr5 - x1628 * pr2)
-            + x1629 * pr61 + u9 * x1618
-            - u4 * (x827 + x828 + x33 * x1623 + x803 * pr2 + x1624 * pr5)) + x825 * x995
-        + x283 * x1632 + x795 * x1639 - x839 * x1618;
-    let x1641 = ih33 * x1630 - ih31 * x1631 + x793 * x1639 + x839 * x1616
-        - ih22 * (x793 * x995 + x283 * x1616);
-    let x1642 = x1390 + x367 * pr10;
-    let x1643 = x373 * pr10 - u4 * x328;
-    let x1644 = x297 + x867 + x868 - x56 * x997 - x373 * x1643 - x367 * x1642;
-    let x1645 = x331 * x1643;
-    let x1646 = x419 * x1642;
-    let pr190 = x3 * x862;
-    let x1647 = x998 + pr190 - x1645 + x1646;
-    let x1648 = x52 * x997 - x1643 * pr3 + x1642 * pr0;
-    let x1649 = x295 + x860 - x861 + x59 * x997 + x328 * x1643 - x416 * x1642;
-    let x1650 = x997 * pr31 + x324 * x1643 + x365 * x1642;
-    let x1651 = x997 * pr32 - x325 * x1643 - x366 * x1642;
-    let x1652 = x38 * x1643 - x37 * x1642;
-    let x1653 = x36 * x997 - x35 * x1652;
-    let x1654 = x35 * x997 + x36 * x1652;
-    let x1655 = u9 * (x35 * x1654 + x36 * x1653) + u10 * x997;
-    let x1656 = u3
-        * (x373 * pr21 + x2 * x678 + x373 * pr190 + x331 * x1644 - x373 * x1647
-            + x328 * x863) + x38 * x1655 - u11 * x1642
-        - u5 * (x325 * x1650 + x324 * x1651)
-        - u4 * (x485 + x486 - x487 - x1649 * pr3 - x373 * x866 - x328 * x1648);
-    let x1657 = u4 * (x492 + x493 + x494 + x52 * x1649 - x56 * x866 - x59 * x1648)
-        + u9 * (x36 * x1654 - x35 * x1653) + u10 * x1652
-        - u5 * (x1650 * pr32 - x1651 * pr31)
+    let x1504 = x174 - x199 * pr156
+        + x4 * (u3 * (x1500 - x1501 + x1502 - x3 * x689) + u4 * x700);
+    let x1505 = pr252 + x1499 + x1503;
+    let x1506 = u7 * pr82;
+    let x1507 = u3 * (x930 + x1494 - x9 * x1498) + x1505 * pr124 - x1506 - x6 * x1504;
+    let x1508 = x173
+        - u3 * (x4 * x699 + x5 * (x1500 - x1501 + x1502) - x3 * (x4 * x1498 + x5 * x698))
+        - x700 * pr57;
+    let x1509 = ie33 * x164 + ie31 * pr77;
+    let x1510 = x194 * pr82;
+    let x1511 = ie11 * x1507;
+    let x1512 = x216 * pr82;
+    let x1513 = x193 * x1509;
+    let x1514 = ie31 * x1508;
+    let x1515 = ie22 * (x1510 - x164 * x193);
+    let x1516 = x2 * x1157;
+    let x1517 = u7 * pr77;
+    let x1518 = ie31 * x164 + ie11 * pr77;
+    let x1519 = ie22
+        * (u3 * (x931 - x1516 + x12 * x1498) + x1517 - x1505 * pr123 - x7 * x1504);
+    let x1520 = x194 * x1518;
+    let x1521 = x216 * pr77;
+    let x1522 = x192 * x1509;
+    let x1523 = x192 * pr82;
+    let x1524 = ie31 * x1507;
+    let x1525 = x193 * x1518;
+    let x1526 = ie33 * x1508;
+    let x1527 = x162 - pr99 + x207 - x240;
+    let x1528 = x1497 - x5 * x1527;
+    let x1529 = x4 * x1527;
+    let x1530 = x3 * (x195 + x1529);
+    let x1531 = x174 - x236 * pr156
+        - x4 * (u3 * (x1501 - x1502 - x1530 + x3 * x716) - u4 * x731);
+    let x1532 = pr252 + x1503 + x1529;
+    let x1533 = x164 * x234;
+    let x1534 = if11
+        * (x1506 - x1510 - u3 * (x930 + x1494 + x9 * x1528) - x1532 * pr124 + x6 * x1531
+            + x1533);
+    let x1535 = if22 * (x1510 - x1533);
+    let x1536 = x1517 + u3 * (x931 - x1516 - x12 * x1528) - x1532 * pr123 - x7 * x1531;
+    let x1537 = u3
+        * (x3 * (x4 * x1528 - x5 * x729) + x4 * x730 - x5 * (x1501 - x1502 - x1530));
+    let x1538 = x731 * pr57;
+    let x1539 = x234 * pr77;
+    let x1540 = pr2 * pr10;
+    let x1541 = x1190 + x1540;
+    let x1542 = u4 * pr9;
+    let x1543 = x1542 + pr4 * pr10;
+    let x1544 = x3 * (x248 + x742 - x743 - x934);
+    let x1545 = x360 * x1541;
+    let x1546 = x280 * x1543;
+    let x1547 = x249 + x745 - x746 + x33 * x933 - x1541 * pr2 - x1543 * pr4;
+    let x1548 = x248 + x742 - x743 - x934 - x1541 * pr5 - x1543 * pr9;
+    let x1549 = x27 * x1541 - x28 * x1543;
+    let x1550 = x28 * x1541 + x27 * x1543;
+    let x1551 = x26 * x933 + x25 * x1550;
+    let x1552 = x25 * x933 - x26 * x1550;
+    let x1553 = x1544 + x1545 - x1546 - x3 * x744;
+    let x1554 = x26 * x1551 + x25 * x1552;
+    let x1555 = u3 * (x2 * x596 + pr4 * pr21 + x280 * x1547 - x741 * pr9 - x1553 * pr4)
+        + x1554 * pr101 - u9 * x1541
+        - u4 * (x403 - pr94 - x28 * x1548 + x748 * pr4 + x1549 * pr9);
+    let x1556 = u3
+        * (x3 * (x246 - x34 * x1547 + x33 * x744) - x33 * (x1544 + x1545 - x1546)
+            - u5 * pr35 + x34 * x741) + u5 * (x25 * x1551 - x26 * x1552)
+        - u4 * (x402 + x33 * x748 - x34 * x1549);
+    let x1557 = ih31 * x933 + ih33 * x1543;
+    let x1558 = ih31 * x1555;
+    let x1559 = ih11 * x1556;
+    let x1560 = x738 * x1557;
+    let x1561 = x768 * x1541;
+    let x1562 = ih22 * (x740 * x1541 - x738 * x1543);
+    let x1563 = x1558 - x1559 - x1560 - x1561 - x1562;
+    let x1564 = ih11 * x933 + ih31 * x1543;
+    let x1565 = ih22
+        * (u3 * (x2 * x774 + pr2 * pr21 - x360 * x1547 - x741 * pr5 - x1553 * pr2)
+            + x1554 * pr61 + u9 * x1543
+            - u4 * (x770 + pr95 + x27 * x1548 + x748 * pr2 + x1549 * pr5)) + x768 * x933
+        + x247 * x1557 + x740 * x1564 - x779 * x1543;
+    let x1566 = ih33 * x1555 - ih31 * x1556 + x738 * x1564 + x779 * x1541
+        - ih22 * (x738 * x933 + x247 * x1541);
+    let x1567 = x1318 + x328 * pr10;
+    let x1568 = x334 * pr10 - u4 * x289;
+    let x1569 = x260 + x807 + x808 - x43 * x935 - x334 * x1568 - x328 * x1567;
+    let x1570 = x292 * x1568;
+    let x1571 = x374 * x1567;
+    let pr190 = x3 * x802;
+    let x1572 = x936 + pr190 - x1570 + x1571;
+    let x1573 = x39 * x935 - x1568 * pr3 + x1567 * pr0;
+    let x1574 = x258 + x800 - x801 + x46 * x935 + x289 * x1568 - x371 * x1567;
+    let x1575 = x935 * pr31 + x285 * x1568 + x326 * x1567;
+    let x1576 = x935 * pr32 - x286 * x1568 - x327 * x1567;
+    let x1577 = x32 * x1568 - x31 * x1567;
+    let x1578 = x30 * x935 - x29 * x1577;
+    let x1579 = x29 * x935 + x30 * x1577;
+    let x1580 = u9 * (x29 * x1579 + x30 * x1578) + u10 * x935;
+    let x1581 = u3
+        * (x334 * pr21 + x2 * x626 + x334 * pr190 + x292 * x1569 - x334 * x1572
+            + x289 * x803) + x32 * x1580 - u11 * x1567
+        - u5 * (x286 * x1575 + x285 * x1576)
+        - u4 * (x437 + x438 - x439 - x1574 * pr3 - x334 * x806 - x289 * x1573);
+    let x1582 = u4 * (x444 + x445 + x446 + x39 * x1574 - x43 * x806 - x46 * x1573)
+        + u9 * (x30 * x1579 - x29 * x1578) + u10 * x1577
+        - u5 * (x1575 * pr32 - x1576 * pr31)
         - u3
-            * (x56 * pr21 - x2 * x682 - x56 * x1647 - x62 * x1644 + x56 * pr190
-                + x59 * x863);
-    let x1658 = ij33 * x997 + ij31 * x1643;
-    let x1659 = ij22 * (x857 * x997 - x294 * x1642) + ij11 * x1656 - ij31 * x1657
-        - x857 * x1658 + x902 * x1642;
-    let x1660 = ij31 * x997 + ij11 * x1643;
-    let x1661 = ij22
+            * (x43 * pr21 - x2 * x630 - x43 * x1572 - x49 * x1569 + x43 * pr190
+                + x46 * x803);
+    let x1583 = ij33 * x935 + ij31 * x1568;
+    let x1584 = ij22 * (x797 * x935 - x257 * x1567) + ij11 * x1581 - ij31 * x1582
+        - x797 * x1583 + x841 * x1567;
+    let x1585 = ij31 * x935 + ij11 * x1568;
+    let x1586 = ij22
         * (u3
-            * (x2 * (x924 - x925 - x926) + x367 * pr21 - x419 * x1644 - x416 * x863
-                - x367 * (x998 - x1645 + x1646)) + u11 * x1643
-            - u5 * (x366 * x1650 + x365 * x1651) - x37 * x1655
-            - u4 * (x918 + x919 - x920 - x367 * x866 + x1649 * pr0 + x416 * x1648))
-        + x935 * x997 + x294 * x1660 - x902 * x1643 - x859 * x1658;
-    let x1662 = ij31 * x1656;
-    let x1663 = ij33 * x1657;
-    let x1664 = x857 * x1660;
-    let x1665 = x935 * x1642;
-    let x1666 = ij22 * (x857 * x1643 - x859 * x1642);
-    let x1667 = x1662 - x1663 + x1664 - x1665 - x1666;
-    let x1668 = x2 * x212;
-    let x1669 = x2 * x209;
-    let x1670 = x2 * x266;
-    let pr289 = x2 * x41;
-    let pr149 = ih22 * x428;
-    let pr136 = x2 * x442;
-    let pr151 = ij22 * x432;
-    let pr137 = x2 * x443;
-    let pr185 = x2 * x440;
-    let pr351 = ih22 * x34.powi(2i32);
-    let x1671 = x434 + x4 * (x258 + x259 - x422 - x1669 - x263 * pr91)
-        + me * (x2 * (x370.powi(2i32) + x341 * x379) - x341 * pr191)
-        + mf * (x2 * (x142.powi(2i32) + x139 * x383) - x139 * pr192) - x438 * pr289
-        + pr5 * pr149 + x429 * pr9 + x328 * x431 - x373 * pr136 + x416 * pr151
-        + x59 * x433 - x56 * pr137
-        + mh * (x2 * (x372.powi(2i32) + x387 * x1193) + x1193 * pr300)
-        + mj * (x2 * (x375.powi(2i32) + x391 * x1203) + x1203 * pr299) + pr4 * pr185
-        - x5 * (x425 - x7 * (x257 + x279) + x1668 + x1670 + x6 * (x254 + x255 + x278))
+            * (x2 * (x863 - x864 - x865) + x328 * pr21 - x374 * x1569 - x371 * x803
+                - x328 * (x936 - x1570 + x1571)) + u11 * x1568
+            - u5 * (x327 * x1575 + x326 * x1576) - x31 * x1580
+            - u4 * (x857 + x858 - x859 - x328 * x806 + x1574 * pr0 + x371 * x1573))
+        + x874 * x935 + x257 * x1585 - x841 * x1568 - x799 * x1583;
+    let x1587 = ij31 * x1581;
+    let x1588 = ij33 * x1582;
+    let x1589 = x797 * x1585;
+    let x1590 = x874 * x1567;
+    let x1591 = ij22 * (x797 * x1568 - x799 * x1567);
+    let x1592 = x1587 - x1588 + x1589 - x1590 - x1591;
+    let x1593 = x2 * x187;
+    let x1594 = x2 * x185;
+    let x1595 = x2 * x233;
+    let pr289 = x2 * x33;
+    let pr149 = ih22 * x381;
+    let pr136 = x2 * x395;
+    let pr151 = ij22 * x385;
+    let pr137 = x2 * x396;
+    let pr185 = x2 * x393;
+    let pr351 = ih22 * x28.powi(2);
+    let x1596 = x387 + x4 * (x226 + x227 - x376 - x1594 - x230 * pr91)
+        + me * (x2 * (x331.powi(2) + x302 * x338) - x302 * pr191)
+        + mf * (x2 * (x126.powi(2) + x123 * x340) - x123 * pr192) - x391 * pr289
+        + pr5 * pr149 + x382 * pr9 + x289 * x384 - x334 * pr136 + x371 * pr151
+        + x46 * x386 - x43 * pr137
+        + mh * (x2 * (x333.powi(2) + x343 * x1123) + x1123 * pr300)
+        + mj * (x2 * (x336.powi(2) + x347 * x1133) + x1133 * pr299) + pr4 * pr185
+        - x5 * (x378 - x7 * (x225 + pr88) + x1593 + x1595 + x6 * (x223 + pr178 + x245))
         - x2
-            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr351 + ij22 * x367.powi(2i32)
-                - mc * (x93.powi(2i32) + x96 * x98)
-                + x4.powi(2i32)
-                    * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1073 - 1.0)));
-    let x1672 = x2 * (pr2 * pr209 + pr0 * pr116 + x6 * x444 * pr6)
-        + mc * (x96 * pr81 + x98 * pr81) + me * (x341 * pr48 + x314 * x370)
-        + mf * (x139 * pr47 + x142 * x317)
-        - mh * (x3 * (x349 * x372 - x399 * x1193) - x349 * pr53 - x323 * x399)
-        - mj * (x3 * (x402 * x1203 + x359 * x375) - x359 * pr27 - x338 * x402)
-        - x263 * pr71 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
-    let x1673 = x4 * x142;
-    let x1674 = x5 * x139;
-    let x1675 = x5 * x317;
-    let x1676 = x2 * (x264 + x5 * x436)
+            * (if11 * x5.powi(2) + x34.powi(2) * pr351 + ij22 * x328.powi(2)
+                - mc * (x79.powi(2) + x82 * x84)
+                + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x1008 - 1.0)));
+    let x1597 = x2 * (pr2 * pr209 + pr0 * pr116 + x6 * x397 * pr6)
+        + mc * (x82 * pr81 + x84 * pr81) + me * (x302 * pr48 + x275 * x331)
+        + mf * (x123 * pr47 + x126 * x278)
+        - mh * (x3 * (x310 * x333 - x354 * x1123) - x310 * pr53 - x284 * x354)
+        - mj * (x3 * (x357 * x1133 + x320 * x336) - x320 * pr27 - x299 * x357)
+        - x230 * pr71 + x28 * pr185 - pr3 * pr136 + x39 * pr137;
+    let x1598 = x4 * x126;
+    let x1599 = x5 * x123;
+    let x1600 = x5 * x278;
+    let x1601 = x2 * (x231 + x5 * x389)
         - me
-            * (x7 * (pr26 * pr220 - x314 * pr50 - x3 * (x370 * pr49 + x341 * pr50))
-                + x341 * pr187)
-        - (x7 * (x142 * pr26 - x1675 - x3 * (x1673 + x1674)) + x139 * pr91) * pr22;
-    let x1677 = x372 * pr2;
-    let x1678 = x37 * pr136;
-    let pr380 = x367 * pr83;
-    let pr186 = x2 * x1203;
-    let x1679 = x2 * (x289 - x437 + pr380)
-        - (x3 * (x1193 * pr5 - x1677) + x323 * pr5 + pr2 * pr53 - x1193 * pr288) * pr17
+            * (x7 * (pr26 * pr220 - x275 * pr50 - x3 * (x331 * pr49 + x302 * pr50))
+                + x302 * pr187)
+        - (x7 * (x126 * pr26 - x1600 - x3 * (x1598 + x1599)) + x123 * pr91) * pr22;
+    let x1602 = x333 * pr2;
+    let x1603 = x31 * pr136;
+    let pr380 = x328 * pr83;
+    let pr186 = x2 * x1133;
+    let x1604 = x2 * (x253 - x390 + pr380)
+        - (x3 * (x1123 * pr5 - x1602) + x284 * pr5 + pr2 * pr53 - x1123 * pr288) * pr17
         + mj
-            * (x3 * (x408 * x1203 - x362 * x375) + x167 * pr186 + x362 * pr27
-                - x338 * x408) + x1678;
-    let x1680 = x1678
+            * (x3 * (x363 * x1133 - x323 * x336) + x149 * pr186 + x323 * pr27
+                - x299 * x363) + x1603;
+    let x1605 = x1603
         - mj
-            * (x364 * pr27 + x338 * x412 - x174 * pr186
-                - x3 * (x412 * x1203 + x364 * x375)) + x2 * pr380;
-    let x1681 = x367 * x375;
-    let x1682 = pr137
-        - (x3 * (x416 * x1203 - x1681) + x367 * pr27 - pr0 * pr186 - x338 * x416) * pr25;
-    let x1683 = x3 * x136;
-    let x1684 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1685 = x17 + x1684;
-    let x1686 = if22 * (u8d + x240 + x780 - x781 - x782);
-    let x1687 = x205 + x732 + 2.0 * x733 + x6 * (x248 - x249 - x276 - x757 - x758 - x777)
-        - x188 * x987 - ic33 * x729 - ie22 * (x1598 - x222 * pr77) - x1599 + x243 * pr82
-        - x1600 - x1601 - if11 * (x196 - x1598 - x1612 - x1613 + x1614)
-        - if22 * (x1598 - x1614) - x7 * (x250 - x251 + x766 + x1686);
-    let x1688 = x370 * x1230;
-    let x1689 = ie11 * x765;
-    let x1690 = ie22 * x752;
-    let x1691 = x221.powi(2i32);
-    let x1692 = ie22 * (x222.powi(2i32) - x1691);
-    let x1693 = ie31 * x765;
-    let x1694 = 2.0 * u7 + x183 + x185;
+            * (x325 * pr27 + x299 * x367 - x156 * pr186
+                - x3 * (x367 * x1133 + x325 * x336)) + x2 * pr380;
+    let x1606 = x328 * x336;
+    let x1607 = pr137
+        - (x3 * (x371 * x1133 - x1606) + x328 * pr27 - pr0 * pr186 - x299 * x371) * pr25;
+    let x1608 = x3 * x121;
+    let x1609 = x13.powi(2) * ir0.powi(3);
+    let x1610 = ir0 + x1609;
+    let x1611 = if22 * (u8d + x211 + x725 - x726 - x727);
+    let x1612 = x182 + x677 + 2.0 * x678 + x6 * (x217 - x218 - x243 - x702 - x703 - x722)
+        - x166 * x925 - ic33 * x674 - ie22 * (x1523 - x193 * pr77) - x1524 + x214 * pr82
+        - x1525 - x1526 - if11 * (x173 - x1523 - x1537 - x1538 + x1539)
+        - if22 * (x1523 - x1539) - x7 * (x219 - x220 + x711 + x1611);
+    let x1613 = x331 * x1160;
+    let x1614 = ie11 * x710;
+    let x1615 = ie22 * x697;
+    let x1616 = x192.powi(2);
+    let x1617 = ie22 * (x193.powi(2) - x1616);
+    let x1618 = ie31 * x710;
+    let x1619 = 2.0 * u7 + x163 + pr57;
     let pr195 = x6 * x7;
     let pr315 = x7 * pr54;
     let pr254 = u8 * pr29;
-    let x1695 = if11
-        * (x240 + u4 * (x5 * (x7 * x786 + u8 * pr195) - u8 * pr315 - x6 * x776)
-            + u3 * (x762 - x763 + x779 + x4 * (x7 * x269 - x6 * x1009) - x10 * pr254)
-            - x1694 * pr245 - x221 * x223);
-    let x1696 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x786) + u8 * x5 * x6.powi(2i32) - x7 * x776);
-    let x1697 = u3 * (x740 - x741 + x775 + x14 * pr254 - x4 * (x6 * x269 + x7 * x1009));
-    let x1698 = x1694 * pr168;
-    let x1699 = x239 - x1696 - x1697 - x1698;
-    let x1700 = x222 * x267;
-    let x1701 = if22 * (x1691 - x1700);
+    let x1620 = if11
+        * (x211 + u4 * (x5 * (x7 * x731 + u8 * pr195) - u8 * pr315 - x6 * x721)
+            + u3 * (x707 - x708 + x724 + x4 * (x7 * x236 - x6 * x947) - x9 * pr254)
+            - x1619 * pr245 - x192 * x194);
+    let x1621 = u4
+        * (x5 * (u8 * x7.powi(2) - x6 * x731) + u8 * x5 * x6.powi(2) - x7 * x721);
+    let x1622 = u3 * (x685 - x686 + x720 + x12 * pr254 - x4 * (x6 * x236 + x7 * x947));
+    let x1623 = x1619 * pr168;
+    let x1624 = x210 - x1621 - x1622 - x1623;
+    let x1625 = x193 * x234;
+    let x1626 = if22 * (x1616 - x1625);
     let pr311 = x6 * pr108;
-    let x1702 = if11
-        * (x1691 - u3 * (x5 * x1009 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1700);
-    let x1703 = x370 * pr19;
-    let pr302 = x4 * x7.powi(2i32);
-    let x1704 = x128.powi(2i32) * pr302;
-    let x1705 = x257 + x279 - ie11 * x15 - if11 * x15;
-    let x1706 = x254 + x255 + x278 - ie22 * x11 - if22 * x11;
+    let x1627 = if11
+        * (x1616 - u3 * (x5 * x947 - u8 * pr311) - u8 * pr243 + u8 * pr168 - x1625);
+    let x1628 = x331 * pr19;
+    let pr302 = x4 * x7.powi(2);
+    let x1629 = x114.powi(2) * pr302;
+    let x1630 = x225 + pr88 - ie11 * x13 - if11 * x13;
+    let x1631 = x223 + pr178 + x245 - ie22 * x10 - if22 * x10;
     let pr259 = d3 * pr6;
-    let x1707 = x15 * pr177 - x4 * (x6 * x1705 + x7 * x1706)
-        - me * (x2 * (x379 * pr52 + x370 * pr110) + x3 * (x1703 - x1704))
-        - (x1547 - x7 * (x3 * pr259 - x2 * (x448 + x4 * x383))) * pr22;
-    let x1708 = 2.0 * x22 + 2.0 * x141;
-    let x1709 = x6 * x1706 - me * (x341 * x962 + x314 * pr110 + 2.0 * (pr48 * pr52))
-        - (x7 * (x1675 + x1708 * pr26) + x14 * x139) * pr22 - x7 * x1705;
-    let pr376 = x128.powi(2i32) * pr6;
-    let pr308 = x6 * x142;
-    let x1710 = ie31 * x15
+    let x1632 = x13 * pr177 - x4 * (x6 * x1630 + x7 * x1631)
+        - me * (x2 * (x338 * pr52 + x331 * pr110) + x3 * (x1628 - x1629))
+        - (x1473 - x7 * (x3 * pr259 - x2 * (x401 + x4 * x340))) * pr22;
+    let x1633 = 2.0 * x17 + 2.0 * x125;
+    let x1634 = x6 * x1631 - me * (x302 * x900 + x275 * pr110 + 2.0 * (pr48 * pr52))
+        - (x7 * (x1600 + x1633 * pr26) + x12 * x123) * pr22 - x7 * x1630;
+    let pr376 = x114.powi(2) * pr6;
+    let pr308 = x6 * x126;
+    let x1635 = ie31 * x13
         + me
-            * (x6 * (x314 * pr49 - pr34 * pr220 - x2 * pr376)
-                + x7 * (x962 * pr49 - x128 * pr107 + pr34 * pr376))
-        - (x142 * pr71 + pr34 * pr308 - x317 * pr29) * pr22;
-    let pr111 = x11 * x14;
-    let x1711 = pr111 * ir0;
-    let pr322 = x15.powi(2i32) * pr111;
-    let x1712 = pr322 * ir0.powi(3i32);
-    let x1713 = x11 * ir0;
-    let pr317 = x11 * x15.powi(2i32);
-    let x1714 = pr317 * ir0.powi(3i32);
-    let x1715 = x1713 + x1714;
-    let x1716 = x28 - rf * (x950 - x7 * x1715);
-    let x1717 = x1005 - x1006 - x1692 - x1693 + x1701 - x1702;
-    let x1718 = ih22 * (x795.powi(2i32) - x793.powi(2i32));
-    let x1719 = ih31 * x837;
-    let x1720 = ih33 * x793.powi(2i32);
-    let x1721 = x795 * x825;
-    let x1722 = x1718 + x1719 + x1720 + x1721;
-    let x1723 = ih22 * x815;
-    let pr352 = ih33 * x283;
-    let x1724 = x793 * pr352;
-    let x1725 = x793 * pr353;
-    let x1726 = x287 - x838 - ih22 * x283;
-    let x1727 = x3 * pr23;
-    let x1728 = x2 * pr45;
-    let x1729 = x1727 - x1728;
-    let x1730 = u3 * x1729 + u5 * pr23 + u4 * pr30;
-    let x1731 = u3 * x1267 + u4 * pr51 + u5 * pr33;
-    let x1732 = x105 * x294 + x56 * x1015 + x859 * pr51 + x373 * x1731 + x857 * pr30
-        - x367 * x1730;
-    let x1733 = x107 * x294 - x62 * x1015 + x859 * x1311 + x331 * x1731 + x857 * x1284
-        + x419 * x1730;
-    let x1734 = x55 * x294 - x52 * x1015 + x859 * pr33 + x1731 * pr3 + x857 * pr23
-        + x1730 * pr0;
-    let x1735 = x106 * x294 + x59 * x1015 - x859 * pr84 + x328 * x1731 - x857 * pr45
-        + x416 * x1730;
-    let x1736 = x296 - x864 - x865 + x55 * x1015;
-    let x1737 = x324 * x1731 - x365 * x1730 + x31 * x1736;
-    let x1738 = x325 * x1731 - x366 * x1730 - x32 * x1736;
-    let x1739 = x38 * x1731;
-    let x1740 = x37 * x1730;
-    let x1741 = x1739 + x1740;
-    let x1742 = x36 * x1015 - x35 * x1741;
-    let x1743 = x35 * x1015 + x36 * x1741;
-    let x1744 = u3
-        * (u4 * x1311 + x3 * x482 - x2 * x1264 + x862 * x1311 + x331 * x1732
-            - x373 * x1733 + x863 * pr51);
-    let x1745 = x32 * x870 - x31 * x871;
-    let x1746 = u5 * (x480 + x481 + x1745 * pr3 - x324 * x1738 + x325 * x1737);
-    let x1747 = u10 * x1015;
-    let x1748 = x1747 + u9 * (x35 * x1743 + x36 * x1742);
-    let x1749 = u11 * x1730;
-    let x1750 = u4
-        * (x1303 - x1304 + x1305 - x328 * x1734 + x869 * pr33 - x866 * pr84
-            + x1735 * pr3);
-    let x1751 = x1744 + x1746 - x1749 - x38 * x1748 - x1750;
-    let x1752 = u3
-        * (u4 * x107 + x2 * x1268 - x3 * x473 - x56 * x1733 + x107 * x862 - x62 * x1732
-            + x105 * x863);
-    let x1753 = u4
-        * (x1306 + x1307 - x1308 - x55 * x869 + x59 * x1734 + x52 * x1735 - x106 * x866);
-    let x1754 = u10 * x1741;
-    let x1755 = u5
-        * (x471 + x472 + x32 * (x52 * x870 + x55 * x1737)
-            + x31 * (x55 * x1738 - x52 * x871));
-    let x1756 = x1752 + x1753 + u9 * (x36 * x1743 - x35 * x1742) + x1754 - x1755;
-    let x1757 = ij33 * x1015 + ij31 * x1731;
-    let x1758 = x902 * x1730;
-    let x1759 = x857 * x1757;
-    let x1760 = ij22 * (x294 * x1730 + x857 * x1015);
-    let x1761 = ij11 * x1751 + ij31 * x1756 + x1758 + x1759 - x1760;
-    let x1762 = u3
-        * (u4 * x1284 + x3 * x913 - x2 * (u5 * pr30 - x910 * pr76 - x910 * pr73)
-            + x862 * x1284 + x419 * x1732 + x863 * pr30 + x367 * x1733);
-    let x1763 = u5 * (x911 - x912 + x1745 * pr0 - x366 * x1737 + x365 * x1738);
-    let x1764 = u11 * x1731;
-    let x1765 = u4
-        * (u5 * pr45 - x910 * pr75 + x910 * pr74 - x416 * x1734 + x869 * pr23
-            - x866 * pr45 + x1735 * pr0);
-    let x1766 = ij31 * x1015 + ij11 * x1731;
-    let x1767 = x935 * x1015;
-    let x1768 = x294 * x1766;
-    let x1769 = x902 * x1731;
-    let x1770 = x859 * x1757;
-    let x1771 = ij22 * (x1762 + x1763 + x1764 - x37 * x1748 - x1765) + x1767 + x1768
-        - x1769 - x1770;
-    let x1772 = ij22 * (x857 * x1731 + x859 * x1730);
-    let x1773 = ij31 * x1751;
-    let x1774 = ij33 * x1756;
-    let x1775 = x935 * x1730;
-    let x1776 = x857 * x1766;
-    let x1777 = x1772 + x1773 + x1774 - x1775 - x1776;
-    let x1778 = ij31 * x110 + ij11 * x1267;
-    let x1779 = ij31 * x1267;
-    let x1780 = x1017 + x1779;
-    let x1781 = x431 * x1267;
-    let x1782 = x430 * x1778;
-    let x1783 = x1729 * pr151;
-    let x1784 = x110 * x433;
-    let x1785 = x63 * x1780;
-    let x1786 = x33 * x372;
-    let x1787 = l6 * x34.powi(2i32) * x44;
-    let x1788 = ij22 * (x432 * pr30 - x367 * x1729);
-    let x1789 = x431 * pr51;
-    let x1790 = x373 * x1778;
-    let x1791 = x105 * x433;
-    let x1792 = x56 * x1780;
-    let pr211 = ih33 * x428;
-    let x1793 = x1788 + x428 * pr212 + x1789 + x1790 + x1791 + x1792
-        + (x2 * (x372 * pr5 - x387 * pr2) + x3 * (x1786 - x1787)) * pr17
-        + mj * (x2 * (x391 * x1273 + x375 * x1276) + x3 * (x392 * x1273 + x375 * x1277))
-        - x429 * pr2 - pr4 * pr211 - ih22 * (x426 * pr2 - x428 * pr4);
-    let x1794 = x399 * pr60;
-    let x1795 = x34 * x428;
-    let x1796 = x33 * x426;
-    let x1797 = x431 * pr33;
-    let x1798 = x1778 * pr3;
-    let x1799 = x55 * x433;
-    let x1800 = x52 * x1780;
-    let x1801 = ij22 * (x432 * pr23 + x1729 * pr0);
-    let x1802 = mh * (x3 * (x1794 - x372 * pr60) + x349 * pr202 + x323 * pr79)
-        + mj * (x3 * (x402 * x1273 - x375 * x1341) + x359 * x1336 - x338 * x1340)
-        - x33 * x429 + x34 * pr211 - x1797 - x1798 - x1799 + x1800 - x1801
-        - ih22 * (x1795 + x1796);
-    let x1803 = x37 * x1778;
-    let x1804 = x1729 * pr83;
-    let x1805 = ih31 * x428 + (x34 * pr72 + pr9 * pr53 + x323 * pr4) * pr17
+            * (x6 * (x275 * pr49 - pr34 * pr220 - x2 * pr376)
+                + x7 * (x900 * pr49 - x114 * pr107 + pr34 * pr376))
+        - (x126 * pr71 + pr34 * pr308 - x278 * pr29) * pr22;
+    let pr111 = x10 * x12;
+    let x1636 = pr111 * ir0;
+    let pr322 = x13.powi(2) * pr111;
+    let x1637 = pr322 * ir0.powi(3);
+    let x1638 = x10 * ir0;
+    let pr317 = x10 * x13.powi(2);
+    let x1639 = pr317 * ir0.powi(3);
+    let x1640 = x1638 + x1639;
+    let x1641 = pr14 - rf * (x889 - x7 * x1640);
+    let x1642 = x943 - x944 - x1617 - x1618 + x1626 - x1627;
+    let x1643 = ih22 * (x740.powi(2) - x738.powi(2));
+    let x1644 = ih31 * x778;
+    let x1645 = ih33 * x738.powi(2);
+    let x1646 = x740 * x768;
+    let x1647 = x1643 + x1644 + x1645 + x1646;
+    let x1648 = ih22 * x759;
+    let pr352 = ih33 * x247;
+    let x1649 = x738 * pr352;
+    let x1650 = x738 * pr353;
+    let x1651 = x251 - pr353 - ih22 * x247;
+    let x1652 = x3 * pr23;
+    let x1653 = x2 * pr45;
+    let x1654 = x1652 - x1653;
+    let x1655 = u3 * x1654 + u5 * pr23 + u4 * pr30;
+    let x1656 = u3 * x1196 + u4 * pr51 + u5 * pr33;
+    let x1657 = x91 * x257 + x43 * x953 + x799 * pr51 + x334 * x1656 + x797 * pr30
+        - x328 * x1655;
+    let x1658 = x93 * x257 - x49 * x953 + x799 * x1240 + x292 * x1656 + x797 * x1213
+        + x374 * x1655;
+    let x1659 = x42 * x257 - x39 * x953 + x799 * pr33 + x1656 * pr3 + x797 * pr23
+        + x1655 * pr0;
+    let x1660 = x92 * x257 + x46 * x953 - x799 * pr84 + x289 * x1656 - x797 * pr45
+        + x371 * x1655;
+    let x1661 = x259 - x804 - x805 + x42 * x953;
+    let x1662 = x285 * x1656 - x326 * x1655 + x25 * x1661;
+    let x1663 = x286 * x1656 - x327 * x1655 - x26 * x1661;
+    let x1664 = x32 * x1656;
+    let x1665 = x31 * x1655;
+    let x1666 = x1664 + x1665;
+    let x1667 = x30 * x953 - x29 * x1666;
+    let x1668 = x29 * x953 + x30 * x1666;
+    let x1669 = u3
+        * (u4 * x1240 + x3 * x434 - x2 * x1193 + x802 * x1240 + x292 * x1657
+            - x334 * x1658 + x803 * pr51);
+    let x1670 = x26 * x810 - x25 * x811;
+    let x1671 = u5 * (x432 + x433 + x1670 * pr3 - x285 * x1663 + x286 * x1662);
+    let x1672 = u10 * x953;
+    let x1673 = x1672 + u9 * (x29 * x1668 + x30 * x1667);
+    let x1674 = u11 * x1655;
+    let x1675 = u4
+        * (x1232 - x1233 + x1234 - x289 * x1659 + x809 * pr33 - x806 * pr84
+            + x1660 * pr3);
+    let x1676 = x1669 + x1671 - x1674 - x32 * x1673 - x1675;
+    let x1677 = u3
+        * (u4 * x93 + x2 * x1197 - x3 * x425 - x43 * x1658 + x93 * x802 - x49 * x1657
+            + x91 * x803);
+    let x1678 = u4
+        * (x1235 + x1236 - x1237 - x42 * x809 + x46 * x1659 + x39 * x1660 - x92 * x806);
+    let x1679 = u10 * x1666;
+    let x1680 = u5
+        * (x423 + x424 + x26 * (x39 * x810 + x42 * x1662)
+            + x25 * (x42 * x1663 - x39 * x811));
+    let x1681 = x1677 + x1678 + u9 * (x30 * x1668 - x29 * x1667) + x1679 - x1680;
+    let x1682 = ij33 * x953 + ij31 * x1656;
+    let x1683 = x841 * x1655;
+    let x1684 = x797 * x1682;
+    let x1685 = ij22 * (x257 * x1655 + x797 * x953);
+    let x1686 = ij11 * x1676 + ij31 * x1681 + x1683 + x1684 - x1685;
+    let x1687 = u3
+        * (u4 * x1213 + x3 * x852 - x2 * (u5 * pr30 - x849 * pr76 - x849 * pr73)
+            + x802 * x1213 + x374 * x1657 + x803 * pr30 + x328 * x1658);
+    let x1688 = u5 * (x850 - x851 + x1670 * pr0 - x327 * x1662 + x326 * x1663);
+    let x1689 = u11 * x1656;
+    let x1690 = u4
+        * (u5 * pr45 - x849 * pr75 + x849 * pr74 - x371 * x1659 + x809 * pr23
+            - x806 * pr45 + x1660 * pr0);
+    let x1691 = ij31 * x953 + ij11 * x1656;
+    let x1692 = x874 * x953;
+    let x1693 = x257 * x1691;
+    let x1694 = x841 * x1656;
+    let x1695 = x799 * x1682;
+    let x1696 = ij22 * (x1687 + x1688 + x1689 - x31 * x1673 - x1690) + x1692 + x1693
+        - x1694 - x1695;
+    let x1697 = ij22 * (x797 * x1656 + x799 * x1655);
+    let x1698 = ij31 * x1676;
+    let x1699 = ij33 * x1681;
+    let x1700 = x874 * x1655;
+    let x1701 = x797 * x1691;
+    let x1702 = x1697 + x1698 + x1699 - x1700 - x1701;
+    let x1703 = ij31 * x96 + ij11 * x1196;
+    let x1704 = ij31 * x1196;
+    let x1705 = x955 + x1704;
+    let x1706 = x384 * x1196;
+    let x1707 = x383 * x1703;
+    let x1708 = x1654 * pr151;
+    let x1709 = x96 * x386;
+    let x1710 = x50 * x1705;
+    let x1711 = x27 * x333;
+    let x1712 = l6 * x28.powi(2) * x34;
+    let x1713 = ij22 * (x385 * pr30 - x328 * x1654);
+    let x1714 = x384 * pr51;
+    let x1715 = x334 * x1703;
+    let x1716 = x91 * x386;
+    let x1717 = x43 * x1705;
+    let pr211 = ih33 * x381;
+    let x1718 = x1713 + x381 * pr212 + x1714 + x1715 + x1716 + x1717
+        + (x2 * (x333 * pr5 - x343 * pr2) + x3 * (x1711 - x1712)) * pr17
+        + mj * (x2 * (x347 * x1202 + x336 * x1205) + x3 * (x348 * x1202 + x336 * x1206))
+        - x382 * pr2 - pr4 * pr211 - ih22 * (x379 * pr2 - x381 * pr4);
+    let x1719 = x354 * pr60;
+    let x1720 = x28 * x381;
+    let x1721 = x27 * x379;
+    let x1722 = x384 * pr33;
+    let x1723 = x1703 * pr3;
+    let x1724 = x42 * x386;
+    let x1725 = x39 * x1705;
+    let x1726 = ij22 * (x385 * pr23 + x1654 * pr0);
+    let x1727 = mh * (x3 * (x1719 - x333 * pr60) + x310 * pr202 + x284 * pr79)
+        + mj * (x3 * (x357 * x1202 - x336 * x1269) + x320 * x1264 - x299 * x1268)
+        - x27 * x382 + x28 * pr211 - x1722 - x1723 - x1724 + x1725 - x1726
+        - ih22 * (x1720 + x1721);
+    let x1728 = x31 * x1703;
+    let x1729 = x1654 * pr83;
+    let x1730 = ih31 * x381 + (x28 * pr72 + pr9 * pr53 + x284 * pr4) * pr17
         - mj
-            * (x2 * (x167 * x1273 + x177 * x375) + x3 * (x408 * x1273 - x375 * x1346)
-                + x338 * x1344 - x362 * x1336) + x1803 - x1804;
-    let x1806 = x1803 - x1804
+            * (x2 * (x149 * x1202 + x159 * x336) + x3 * (x363 * x1202 - x336 * x1274)
+                + x299 * x1272 - x323 * x1264) + x1728 - x1729;
+    let x1731 = x1728 - x1729
         - mj
-            * (x2 * (x174 * x1273 - x180 * x375) - x338 * x1349 + x364 * x1336
-                - x3 * (x375 * x1350 - x412 * x1273));
-    let x1807 = x375 * pr23;
-    let x1808 = x375 * pr45;
-    let x1809 = x338 * pr30;
-    let x1810 = x1017 + x1779
-        + (x3 * (x1808 + x416 * x1273) - x1809 - x367 * x1336
-            - x2 * (x1273 * pr0 - x1807)) * pr25;
-    let x1811 = x840 - x841 - x842 - ih33 * x837 + ih31 * x793.powi(2i32) + x795 * x1726;
-    let x1812 = x907 * x1267;
-    let x1813 = x939 * x1729;
-    let x1814 = x110 * x940;
-    let x1815 = u11 + x291 + x292 - x293 + x1739 + x1740;
-    let x1816 = x872 + x873 - x1012 - x1013 - x1014;
-    let x1817 = x298 - x875 + x35 * x1816 - x36 * x1815;
-    let x1818 = x299 + x877 - x35 * x1815 - x36 * x1816;
-    let x1819 = x1747 - u9 * (x35 * x1817 - x36 * x1818);
-    let x1820 = x1744 + x1746 - x1749 - x1750 - x38 * x1819;
-    let x1821 = x1752 + x1753 + x1754 - x1755 - u9 * (x35 * x1818 + x36 * x1817);
-    let x1822 = x1758 + x1759 - x1760 + ij11 * x1820 + ij31 * x1821;
-    let x1823 = x1767 + x1768 - x1769 - x1770
-        + ij22 * (x1762 + x1763 + x1764 - x1765 - x37 * x1819);
-    let x1824 = ij31 * x1820;
-    let x1825 = ij33 * x1821;
-    let x1826 = x1772 - x1775 - x1776 + x1824 + x1825;
-    let x1827 = x1788 + x1789 + x1790 + x1791 + x1792
-        + mj * (x2 * (x391 * x1272 + x375 * x1275) + x3 * (x392 * x1272 + x171 * x375));
-    let x1828 = x1797 + x1798 + x1799 - x1800 + x1801
-        - mj * (x3 * (x402 * x1272 + x375 * x1356) + x359 * x1313 - x338 * x1363);
-    let x1829 = x1803 - x1804
+            * (x2 * (x156 * x1202 - x161 * x336) - x299 * x1277 + x325 * x1264
+                - x3 * (x336 * x1278 - x367 * x1202));
+    let x1732 = x336 * pr23;
+    let x1733 = x336 * pr45;
+    let x1734 = x299 * pr30;
+    let x1735 = x955 + x1704
+        + (x3 * (x1733 + x371 * x1202) - x1734 - x328 * x1264
+            - x2 * (x1202 * pr0 - x1732)) * pr25;
+    let x1736 = x780 - x781 - x782 - ih33 * x778 + ih31 * x738.powi(2) + x740 * x1651;
+    let x1737 = x846 * x1196;
+    let x1738 = x878 * x1654;
+    let x1739 = x96 * x879;
+    let x1740 = u11 + x254 + x255 - x256 + x1664 + x1665;
+    let x1741 = x812 + x813 - x950 - x951 - x952;
+    let x1742 = x261 - x815 + x29 * x1741 - x30 * x1740;
+    let x1743 = x262 + x817 - x29 * x1740 - x30 * x1741;
+    let x1744 = x1672 - u9 * (x29 * x1742 - x30 * x1743);
+    let x1745 = x1669 + x1671 - x1674 - x1675 - x32 * x1744;
+    let x1746 = x1677 + x1678 + x1679 - x1680 - u9 * (x29 * x1743 + x30 * x1742);
+    let x1747 = x1683 + x1684 - x1685 + ij11 * x1745 + ij31 * x1746;
+    let x1748 = x1692 + x1693 - x1694 - x1695
+        + ij22 * (x1687 + x1688 + x1689 - x1690 - x31 * x1744);
+    let x1749 = ij31 * x1745;
+    let x1750 = ij33 * x1746;
+    let x1751 = x1697 - x1700 - x1701 + x1749 + x1750;
+    let x1752 = x1713 + x1714 + x1715 + x1716 + x1717
+        + mj * (x2 * (x347 * x1201 + x336 * x1204) + x3 * (x348 * x1201 + x153 * x336));
+    let x1753 = x1722 + x1723 + x1724 - x1725 + x1726
+        - mj * (x3 * (x357 * x1201 + x336 * x1284) + x320 * x1242 - x299 * x1291);
+    let x1754 = x1728 - x1729
         - mj
-            * (x2 * (x167 * x1272 + x375 * x970) + x3 * (x408 * x1272 - x375 * x1362)
-                + x338 * x1364 - x362 * x1313);
-    let x1830 = x1803 - x1804
+            * (x2 * (x149 * x1201 + x336 * x908) + x3 * (x363 * x1201 - x336 * x1290)
+                + x299 * x1292 - x323 * x1242);
+    let x1755 = x1728 - x1729
         - mj
-            * (x2 * (x174 * x1272 - x179 * x375) - x338 * x971 + x364 * x1313
-                - x3 * (x375 * x972 - x412 * x1272));
-    let x1831 = x1017 + x1779
-        - (x1809 - x2 * (x1807 - x1272 * pr0) - x3 * (x1808 + x416 * x1272)
-            + x367 * x1313) * pr25;
-    let x1832 = ij11 * x933;
-    let x1833 = ij31 * x857.powi(2i32);
-    let x1834 = x859 * pr214;
-    let x1835 = x938 - x1832 - x1833 - x1834;
-    let x1836 = ij22 * x888;
-    let pr355 = ij11 * x294;
-    let x1837 = x857 * pr355;
-    let x1838 = x857 * pr358;
-    let x1839 = ij22 * (x857.powi(2i32) - x859.powi(2i32));
-    let x1840 = ij31 * x933;
-    let x1841 = ij11 * x857.powi(2i32);
-    let x1842 = x859 * x935;
-    let x1843 = x1839 + x1840 - x1841 + x1842;
-    let x1844 = x375 * pr0;
-    let x1845 = x367 * x392;
-    let pr150 = ij11 * x432;
-    let pr152 = ij31 * x432;
+            * (x2 * (x156 * x1201 - x160 * x336) - x299 * x909 + x325 * x1242
+                - x3 * (x336 * x910 - x367 * x1201));
+    let x1756 = x955 + x1704
+        - (x1734 - x2 * (x1732 - x1201 * pr0) - x3 * (x1733 + x371 * x1201)
+            + x328 * x1242) * pr25;
+    let x1757 = ij11 * x872;
+    let x1758 = ij31 * x797.powi(2);
+    let x1759 = x799 * pr214;
+    let x1760 = x877 - x1757 - x1758 - x1759;
+    let x1761 = ij22 * x828;
+    let pr355 = ij11 * x257;
+    let x1762 = x797 * pr355;
+    let x1763 = x797 * pr358;
+    let x1764 = ij22 * (x797.powi(2) - x799.powi(2));
+    let x1765 = ij31 * x872;
+    let x1766 = ij11 * x797.powi(2);
+    let x1767 = x799 * x874;
+    let x1768 = x1764 + x1765 - x1766 + x1767;
+    let x1769 = x336 * pr0;
+    let x1770 = x328 * x348;
+    let pr150 = ij11 * x385;
+    let pr152 = ij31 * x385;
     let pr97 = l7 * mj;
-    let x1846 = x373 * pr150 + x56 * pr152
-        + (x2 * (x375 * x416 - x367 * x391) + x3 * (x1844 - x1845)) * pr97 - x367 * x431
-        - ij22 * (x373 * x432 - x367 * x430);
-    let x1847 = x402 * pr56;
-    let pr205 = l7 * x419;
-    let x1848 = mj * (x3 * (x375 * pr56 + x1847) - x359 * pr205 + x338 * pr64)
-        + x431 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x432 * pr3 + x430 * pr0);
-    let x1849 = x37 * x432;
-    let x1850 = x38 * x430;
-    let x1851 = x37 * pr150;
-    let x1852 = x38 * x431;
-    let x1853 = ij22 * (x1849 - x1850);
-    let x1854 = mj
-        * (l7 * (x367 * x409 + x362 * x419) + pr38 * pr85 + pr27 * pr65 - x338 * pr66)
-        + x1851 - x1852 - x1853;
-    let x1855 = x1851 - x1852 - x1853
-        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x338) + x367 * x413 - x364 * x419)
+    let x1771 = x334 * pr150 + x43 * pr152
+        + (x2 * (x336 * x371 - x328 * x347) + x3 * (x1769 - x1770)) * pr97 - x328 * x384
+        - ij22 * (x334 * x385 - x328 * x383);
+    let x1772 = x357 * pr56;
+    let pr205 = l7 * x374;
+    let x1773 = mj * (x3 * (x336 * pr56 + x1772) - x320 * pr205 + x299 * pr64)
+        + x384 * pr0 + pr3 * pr150 - x39 * pr152 - ij22 * (x385 * pr3 + x383 * pr0);
+    let x1774 = x31 * x385;
+    let x1775 = x32 * x383;
+    let x1776 = x31 * pr150;
+    let x1777 = x32 * x384;
+    let x1778 = ij22 * (x1774 - x1775);
+    let x1779 = mj
+        * (l7 * (x328 * x364 + x323 * x374) + pr38 * pr85 + pr27 * pr65 - x299 * pr66)
+        + x1776 - x1777 - x1778;
+    let x1780 = x1776 - x1777 - x1778
+        + (x31 * (x39 * pr38 + x46 * pr27 + x43 * x299) + x328 * x368 - x325 * x374)
             * pr97;
-    let x1856 = pr152 + (x328 * pr27 - pr3 * pr38 + x338 * x373) * pr25;
-    let x1857 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1858 = x5 * x1558 * pr69;
-    let x1859 = x1472 + x1473 - x1474 + x1475 + x1489 + x1490;
-    let x1860 = x1478 + x1479 - x1480 + x1481 - if22 * x1492;
-    let x1861 = ih31 * pr9;
-    let x1862 = ih33 * pr9;
-    let x1863 = ij31 * x59 + ij11 * x328;
-    let x1864 = ij31 * x328;
-    let x1865 = x1023 + x1864;
-    let pr348 = mj * x392;
-    let x1866 = x7 * (x1018 - x1019 + x139 * pr22 - x444 * pr54)
-        + x34 * (x1022 + x1862 - x349 * pr17) - pr5 * pr209 - x1863 * pr3 - x416 * pr357
-        + x52 * x1865 + x341 * pr130 - x359 * pr348;
-    let x1867 = x4 * x436 - x1020 + me * (x1703 + x1704) + (pr308 + d3 * pr302) * pr22;
-    let x1868 = x37 * x1863;
-    let x1869 = x416 * pr83;
-    let x1870 = x1021 + x1861 + x1868 - x1869 + mj * (x167 * x375 - x362 * x392)
-        + (x1786 + x1787) * pr17;
-    let x1871 = x1868 - x1869 + mj * (x174 * x375 + x364 * x392);
-    let x1872 = x1023 + x1864 + (x1844 + x1845) * pr25;
-    let x1873 = x1586 + x1587 - x1588 + x1589 - x1590 - x1609 - x1610;
-    let x1874 = if22 * x1611;
-    let x1875 = x994 + x1594 + x1595 - x1596 - x1597 + x1874;
-    let x1876 = lam_1
-        * (x89
+    let x1781 = pr152 + (x289 * pr27 - pr3 * pr38 + x299 * x334) * pr25;
+    let x1782 = x13.powi(4) * ir0.powi(3);
+    let x1783 = x5 * x1484 * pr69;
+    let x1784 = x1398 + x1399 - x1400 + x1401 + x1415 + x1416;
+    let x1785 = x1404 + x1405 - x1406 + x1407 - if22 * x1418;
+    let x1786 = ih31 * pr9;
+    let x1787 = ih33 * pr9;
+    let x1788 = ij31 * x46 + ij11 * x289;
+    let x1789 = ij31 * x289;
+    let x1790 = x961 + x1789;
+    let pr348 = mj * x348;
+    let x1791 = x7 * (x956 - x957 + x123 * pr22 - x397 * pr54)
+        + x28 * (x960 + x1787 - x310 * pr17) - pr5 * pr209 - x1788 * pr3 - x371 * pr357
+        + x39 * x1790 + x302 * pr130 - x320 * pr348;
+    let x1792 = x4 * x389 - x958 + me * (x1628 + x1629) + (pr308 + d3 * pr302) * pr22;
+    let x1793 = x31 * x1788;
+    let x1794 = x371 * pr83;
+    let x1795 = x959 + x1786 + x1793 - x1794 + mj * (x149 * x336 - x323 * x348)
+        + (x1711 + x1712) * pr17;
+    let x1796 = x1793 - x1794 + mj * (x156 * x336 + x325 * x348);
+    let x1797 = x961 + x1789 + (x1769 + x1770) * pr25;
+    let x1798 = x1511 + x1512 - x1513 + x1514 - x1515 - x1534 - x1535;
+    let x1799 = if22 * x1536;
+    let x1800 = x932 + x1519 + x1520 - x1521 - x1522 + x1799;
+    let x1801 = lam_1
+        * (x75
             + x4
-                * (x1683
+                * (x1608
                     - (x2
-                        * (2.0 * x1556 + 5.0 * x1557 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr197 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x948)
+                        * (2.0 * x1482 + 5.0 * x1483 - x12 * ir0.powi(3)
+                            - 3.0 * (pr197 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x887)
                         * pr69));
-    let x1877 = x4
-        * (me * x7.powi(2i32) * x128.powi(2i32) - x6.powi(2i32) * x444
-            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x261 + x262 - x142 * pr22) - pr19 * pr173;
-    let x1878 = ie31 * pr6 + me * (x379 * pr13 - x128.powi(2i32) * pr315)
-        + (rr - x27 - d3 * pr54 + x138) * pr104;
-    let x1879 = x6 * x1715;
-    let x1880 = pr312 * ir0;
-    let x1881 = x249 + x276 + x757 + x758 + x777 - x1003 + x1004 - x1690 - if22 * x1699;
+    let x1802 = x4
+        * (me * x7.powi(2) * x114.powi(2) - x6.powi(2) * x397
+            - x7.powi(2) * (ie11 - ie22 + if11 - if22 - d3.powi(2) * mf))
+        + x6 * (x229 + pr177 - x126 * pr22) - pr19 * pr173;
+    let x1803 = ie31 * pr6 + me * (x338 * pr13 - x114.powi(2) * pr315)
+        + (rr - x22 - d3 * pr54 + x122) * pr104;
+    let x1804 = x6 * x1640;
+    let x1805 = pr312 * ir0;
+    let x1806 = x218 + x243 + x702 + x703 + x722 - x941 + x942 - x1615 - if22 * x1624;
     let pr257 = d3 * g;
-    let x1882 = x14 * pr257;
-    let x1883 = u1d * x1160;
-    let x1884 = u2d * x1399;
-    let x1885 = lam_1
-        * (x90
+    let x1807 = x12 * pr257;
+    let x1808 = u1d * x1090;
+    let x1809 = u2d * x1327;
+    let x1810 = lam_1
+        * (x76
             + rf
-                * (2.0 * x951 + 2.0 * x1711 + 5.0 * x1712 - pr316 * ir0.powi(3i32)
-                    - pr111 * ir0.powi(3i32) - 3.0 * (pr322 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
-    let x1886 = ij31 * x105 + ij11 * pr51;
-    let x1887 = ij31 * pr51;
-    let x1888 = x1025 + x1887;
-    let x1889 = x442 * pr51;
-    let x1890 = x373 * x1886;
-    let x1891 = pr30 * pr116;
-    let x1892 = x105 * x443;
-    let x1893 = x56 * x1888;
-    let x1894 = x442 * pr33;
-    let x1895 = x1886 * pr3;
-    let x1896 = x55 * x443;
-    let x1897 = x52 * x1888;
-    let x1898 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x367 * pr23);
-    let pr341 = l6.powi(2i32) * mh;
-    let x1899 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1894 - x1895 - x1896 + x1897
-        - x1898 - mj * (x402 * x1277 - x392 * x1341)
-        - x33 * (x290 - x439 - x399 * pr17 + ih22 * pr4);
-    let x1900 = x37 * x1886;
-    let x1901 = pr30 * pr83;
-    let x1902 = x34 * x320 * pr17 - x1900
-        - mj * (x167 * x1276 + x177 * x391 + x408 * x1277 - x392 * x1346) + ih31 * pr2
-        + x1901;
-    let x1903 = x1900 - x1901
-        - mj * (x392 * x1350 - x174 * x1276 + x180 * x391 - x412 * x1277);
-    let x1904 = x391 * pr23;
-    let x1905 = x392 * pr45;
-    let x1906 = x1025 + x1887 + (x1276 * pr0 - x1904 - x1905 - x416 * x1277) * pr25;
-    let x1907 = x844 - x845 + x846 - x1723 - x1724 - x1725;
-    let x1908 = x907 * pr51;
-    let x1909 = x105 * x940;
-    let x1910 = x939 * pr30;
-    let x1911 = x1894 + x1895 + x1896 - x1897 + x1898
-        + mj * (x171 * x402 + x392 * x1356);
-    let x1912 = x1900 - x1901
-        + mj * (x167 * x1275 + x391 * x970 + x171 * x408 - x392 * x1362);
-    let x1913 = x1900 - x1901
-        - mj * (x392 * x972 - x174 * x1275 + x179 * x391 - x171 * x412);
-    let x1914 = x1025 + x1887 - (x1904 + x1905 - x1275 * pr0 + x171 * x416) * pr25;
-    let x1915 = ij22 * x373;
-    let x1916 = x367 * (x305 - (ij11 - ij22) * pr3)
-        + (x304 + x441 - x1915 + x402 * pr97) * pr0 - pr56 * pr348;
-    let x1917 = x38 * x373;
-    let x1918 = x37 * x367;
-    let x1919 = ij22 * (x1917 + x1918);
-    let x1920 = x38 * x442;
-    let pr354 = ij11 * x37;
-    let x1921 = x367 * pr354;
-    let x1922 = x1919 - x1920
-        - mj * (x391 * pr85 + x392 * pr65 - l7 * (x167 * x416 + x408 * pr0)) - x1921;
-    let x1923 = x1919 - x1920 - x1921
-        - (x37 * (x59 * x392 + x52 * x391) - x174 * x416 - x412 * pr0) * pr97;
-    let x1924 = ij31 * x367 - (x391 * pr3 - x328 * x392) * pr25;
-    let x1925 = x903 + x904 - x906 - x1836 + x1837 - x1838;
-    let x1926 = x1445 + x1446 + x1447 + x1559;
-    let x1927 = x466 + x1199 - x1200;
-    let x1928 = d2 + rf * x7.powi(2i32) * x1685 * pr28;
-    let x1929 = ie31 * x6 - me * x6 * (x341 * pr49 + x370 * pr50)
-        - x6 * (x4 * x139 + x448) * pr22;
+                * (2.0 * x890 + 2.0 * x1636 + 5.0 * x1637 - pr316 * ir0.powi(3)
+                    - pr111 * ir0.powi(3) - 3.0 * (pr322 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr111 * ir0.powi(5))));
+    let x1811 = ij31 * x91 + ij11 * pr51;
+    let x1812 = ij31 * pr51;
+    let x1813 = x963 + x1812;
+    let x1814 = x395 * pr51;
+    let x1815 = x334 * x1811;
+    let x1816 = pr30 * pr116;
+    let x1817 = x91 * x396;
+    let x1818 = x43 * x1813;
+    let x1819 = x395 * pr33;
+    let x1820 = x1811 * pr3;
+    let x1821 = x42 * x396;
+    let x1822 = x39 * x1813;
+    let x1823 = ij22 * (x31.powi(2) * x34 * x42.powi(2) - x328 * pr23);
+    let pr341 = l6.powi(2) * mh;
+    let x1824 = x28 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1819 - x1820 - x1821 + x1822
+        - x1823 - mj * (x357 * x1206 - x348 * x1269)
+        - x27 * (pr212 - x392 - x354 * pr17 + ih22 * pr4);
+    let x1825 = x31 * x1811;
+    let x1826 = pr30 * pr83;
+    let x1827 = x28 * x281 * pr17 - x1825
+        - mj * (x149 * x1205 + x159 * x347 + x363 * x1206 - x348 * x1274) + ih31 * pr2
+        + x1826;
+    let x1828 = x1825 - x1826
+        - mj * (x348 * x1278 - x156 * x1205 + x161 * x347 - x367 * x1206);
+    let x1829 = x347 * pr23;
+    let x1830 = x348 * pr45;
+    let x1831 = x963 + x1812 + (x1205 * pr0 - x1829 - x1830 - x371 * x1206) * pr25;
+    let x1832 = x784 - x785 + x786 - x1648 - x1649 - x1650;
+    let x1833 = x846 * pr51;
+    let x1834 = x91 * x879;
+    let x1835 = x878 * pr30;
+    let x1836 = x1819 + x1820 + x1821 - x1822 + x1823
+        + mj * (x153 * x357 + x348 * x1284);
+    let x1837 = x1825 - x1826
+        + mj * (x149 * x1204 + x347 * x908 + x153 * x363 - x348 * x1290);
+    let x1838 = x1825 - x1826
+        - mj * (x348 * x910 - x156 * x1204 + x160 * x347 - x153 * x367);
+    let x1839 = x963 + x1812 - (x1829 + x1830 - x1204 * pr0 + x153 * x371) * pr25;
+    let x1840 = ij22 * x334;
+    let x1841 = x328 * (x268 - (ij11 - ij22) * pr3)
+        + (x267 + x394 - x1840 + x357 * pr97) * pr0 - pr56 * pr348;
+    let x1842 = x32 * x334;
+    let x1843 = x31 * x328;
+    let x1844 = ij22 * (x1842 + x1843);
+    let x1845 = x32 * x395;
+    let pr354 = ij11 * x31;
+    let x1846 = x328 * pr354;
+    let x1847 = x1844 - x1845
+        - mj * (x347 * pr85 + x348 * pr65 - l7 * (x149 * x371 + x363 * pr0)) - x1846;
+    let x1848 = x1844 - x1845 - x1846
+        - (x31 * (x46 * x348 + x39 * x347) - x156 * x371 - x367 * pr0) * pr97;
+    let x1849 = ij31 * x328 - (x347 * pr3 - x289 * x348) * pr25;
+    let x1850 = x842 + x843 - x845 - x1761 + x1762 - x1763;
+    let x1851 = x1372 + x1373 + x1374 + pr269;
+    let x1852 = x418 + x1129 - x1130;
+    let x1853 = d2 + rf * x7.powi(2) * x1610 * pr28;
+    let x1854 = ie31 * x6 - me * x6 * (x302 * pr49 + x331 * pr50)
+        - x6 * (x4 * x123 + x401) * pr22;
     let pr105 = g * x2;
-    let x1930 = pr52 * pr105;
-    let x1931 = lam_1
-        * (x28
+    let x1855 = pr52 * pr105;
+    let x1856 = lam_1
+        * (pr14
             + rf
                 * (x7
-                    * (2.0 * x1713 + 5.0 * x1714 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr317 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x948))
-        * pr28;
-    let x1932 = ij31 * x55 + ij11 * pr33;
-    let x1933 = ij31 * pr33;
-    let x1934 = x1932 * pr3;
-    let pr117 = x37.powi(2i32) * x55;
-    let pr219 = x52 * pr117;
-    let x1935 = ij22 * pr219;
-    let x1936 = x52 * (x1026 + x1933);
-    let x1937 = x446 * pr33;
-    let x1938 = x55 * x447;
-    let x1939 = x37 * x1932;
-    let x1940 = pr23 * pr83;
-    let x1941 = ih31 * x33
-        + mj * (x408 * x1341 + x402 * x1346 - x362 * x1340 - x359 * x1344) + x1939
-        - x1940 - (x349 * pr4 + x399 * pr9) * pr17;
-    let x1942 = x1939 - x1940
-        + mj * (x359 * x1349 + x402 * x1350 + x364 * x1340 + x412 * x1341);
-    let x1943 = x402 * pr45;
-    let x1944 = x359 * pr30;
-    let x1945 = x1026 + x1933 + (x1943 - x416 * x1341 - x1944 + x367 * x1340) * pr25;
+                    * (2.0 * x1638 + 5.0 * x1639 - x10 * ir0.powi(3)
+                        - 3.0 * (pr317 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x887)) * pr28;
+    let x1857 = ij31 * x42 + ij11 * pr33;
+    let x1858 = ij31 * pr33;
+    let x1859 = x1857 * pr3;
+    let pr117 = x31.powi(2) * x42;
+    let pr219 = x39 * pr117;
+    let x1860 = ij22 * pr219;
+    let x1861 = x39 * (x964 + x1858);
+    let x1862 = x399 * pr33;
+    let x1863 = x42 * x400;
+    let x1864 = x31 * x1857;
+    let x1865 = pr23 * pr83;
+    let x1866 = ih31 * x27
+        + mj * (x363 * x1269 + x357 * x1274 - x323 * x1268 - x320 * x1272) + x1864
+        - x1865 - (x310 * pr4 + x354 * pr9) * pr17;
+    let x1867 = x1864 - x1865
+        + mj * (x320 * x1277 + x357 * x1278 + x325 * x1268 + x367 * x1269);
+    let x1868 = x357 * pr45;
+    let x1869 = x320 * pr30;
+    let x1870 = x964 + x1858 + (x1868 - x371 * x1269 - x1869 + x328 * x1268) * pr25;
     let pr295 = x2 * pr2;
-    let x1946 = pr17 * pr295;
-    let x1947 = x907 * pr33;
-    let x1948 = x939 * pr23;
-    let x1949 = x55 * x940;
-    let x1950 = x1939 - x1940
-        + mj * (x402 * x1362 - x362 * x1363 - x359 * x1364 - x408 * x1356);
-    let x1951 = x1939 - x1940
-        + mj * (x359 * x971 + x402 * x972 - x412 * x1356 + x364 * x1363);
-    let x1952 = x1026 + x1933 + (x1943 - x1944 + x367 * x1363 + x416 * x1356) * pr25;
-    let x1953 = ij11 * pr117;
-    let x1954 = x38 * x446;
-    let x1955 = ij22 * (pr117 - x38.powi(2i32) * x55);
-    let x1956 = mj * (x408 * pr56 + x402 * pr65 - x362 * pr64 - x359 * pr66) + x1953
-        + x1954 - x1955;
-    let x1957 = x1953 + x1954 - x1955
-        + mj * (x364 * pr64 + x412 * pr56 + (x56 * x359 + x59 * x402) * pr8);
-    let x1958 = ij31 * pr0 + (x359 * x373 + x328 * x402) * pr25;
-    let x1959 = x936 + x937 - x1832 - x1833 - x1834;
-    let x1960 = x10 * ir0;
-    let x1961 = x241 + x242 + if11 * x221 - x1080 - pr176;
-    let x1962 = x244 + x275 - x1079;
-    let x1963 = x156 * x405;
-    let x1964 = x71 * x319;
-    let x1965 = x37 * x1535;
-    let x1966 = x38 * x1537;
-    let x1967 = x712 + x713 - x1208 - x1209;
-    let x1968 = x37 * x1659;
-    let x1969 = x38 * x1661;
-    let x1970 = x71 * x428;
-    let x1971 = x174 * x177 - x167 * x180 + x364 * x1344 - x408 * x1350 + x362 * x1349
-        - x412 * x1346;
-    let x1972 = x362 * pr30;
-    let x1973 = x408 * pr45;
-    let x1974 = x167 * pr23;
-    let x1975 = x1972 - x367 * x1344 + x1973 - x416 * x1346 - x177 * pr0 + x1974;
-    let x1976 = x37 * x1761;
-    let x1977 = x38 * x1771;
-    let x1978 = x174 * x970 - x167 * x179 + x364 * x1364 - x408 * x972 + x362 * x971
-        - x412 * x1362;
-    let x1979 = x1972 + x1973 + x1974 - x367 * x1364 - x416 * x1362 - x970 * pr0;
-    let x1980 = x37 * x1822;
-    let x1981 = x38 * x1823;
-    let pr364 = x37 * x38;
-    let x1982 = (2.0 * ij11 - 2.0 * ij22) * pr364;
-    let x1983 = x1982
+    let x1871 = pr17 * pr295;
+    let x1872 = x846 * pr33;
+    let x1873 = x878 * pr23;
+    let x1874 = x42 * x879;
+    let x1875 = x1864 - x1865
+        + mj * (x357 * x1290 - x323 * x1291 - x320 * x1292 - x363 * x1284);
+    let x1876 = x1864 - x1865
+        + mj * (x320 * x909 + x357 * x910 - x367 * x1284 + x325 * x1291);
+    let x1877 = x964 + x1858 + (x1868 - x1869 + x328 * x1291 + x371 * x1284) * pr25;
+    let x1878 = ij11 * pr117;
+    let x1879 = x32 * x399;
+    let x1880 = ij22 * (pr117 - x32.powi(2) * x42);
+    let x1881 = mj * (x363 * pr56 + x357 * pr65 - x323 * pr64 - x320 * pr66) + x1878
+        + x1879 - x1880;
+    let x1882 = x1878 + x1879 - x1880
+        + mj * (x325 * pr64 + x367 * pr56 + (x43 * x320 + x46 * x357) * pr8);
+    let x1883 = ij31 * pr0 + (x320 * x334 + x289 * x357) * pr25;
+    let x1884 = x875 + x876 - x1757 - x1758 - x1759;
+    let x1885 = x9 * ir0;
+    let x1886 = x212 + x213 + if11 * x192 - pr273 - pr176;
+    let x1887 = pr271 + x242 - x1013;
+    let x1888 = x138 * x360;
+    let x1889 = x58 * x280;
+    let x1890 = x31 * x1461;
+    let x1891 = x32 * x1463;
+    let x1892 = x658 + x659 - x1138 - x1139;
+    let x1893 = x31 * x1584;
+    let x1894 = x32 * x1586;
+    let x1895 = x58 * x381;
+    let x1896 = x156 * x159 - x149 * x161 + x325 * x1272 - x363 * x1278 + x323 * x1277
+        - x367 * x1274;
+    let x1897 = x323 * pr30;
+    let x1898 = x363 * pr45;
+    let x1899 = x149 * pr23;
+    let x1900 = x1897 - x328 * x1272 + x1898 - x371 * x1274 - x159 * pr0 + x1899;
+    let x1901 = x31 * x1686;
+    let x1902 = x32 * x1696;
+    let x1903 = x156 * x908 - x149 * x160 + x325 * x1292 - x363 * x910 + x323 * x909
+        - x367 * x1290;
+    let x1904 = x1897 + x1898 + x1899 - x328 * x1292 - x371 * x1290 - x908 * pr0;
+    let x1905 = x31 * x1747;
+    let x1906 = x32 * x1748;
+    let pr364 = x31 * x32;
+    let x1907 = (2.0 * ij11 - 2.0 * ij22) * pr364;
+    let x1908 = x1907
         - mj
-            * (x174 * pr85 + (x52 * x167 + x59 * x408 - x56 * x362) * pr8 - x364 * pr66
-                + x412 * pr65);
-    let x1984 = x1027
-        + (x367 * pr66 + x416 * pr65 - x328 * x408 - l7 * pr219 + x167 * pr3
-            + x362 * x373) * pr25;
-    let x1985 = x37 * x1959;
-    let x1986 = x38 * x1925;
-    let x1987 = x405 * pr44;
-    let x1988 = x364 * pr30;
-    let x1989 = x174 * pr23;
-    let x1990 = x412 * pr45;
-    let x1991 = x1988 - x1989 - x180 * pr0 + x416 * x1350 - x367 * x1349 - x1990;
-    let x1992 = x1988 - x1989 - x1990 - x179 * pr0 + x416 * x972 - x367 * x971;
-    let x1993 = x1027
-        + (x174 * pr3 - x364 * x373 - x328 * x412
-            - (x52 * pr0 - x59 * x416 + x56 * x367) * pr8) * pr25;
-    let x1994 = x720 * pr45;
-    let x1995 = x703 * pr23;
-    let x1996 = x555 * pr30;
+            * (x156 * pr85 + (x39 * x149 + x46 * x363 - x43 * x323) * pr8 - x325 * pr66
+                + x367 * pr65);
+    let x1909 = x965
+        + (x328 * pr66 + x371 * pr65 - x289 * x363 - l7 * pr219 + x149 * pr3
+            + x323 * x334) * pr25;
+    let x1910 = x31 * x1884;
+    let x1911 = x32 * x1850;
+    let x1912 = x360 * pr44;
+    let x1913 = x325 * pr30;
+    let x1914 = x156 * pr23;
+    let x1915 = x367 * pr45;
+    let x1916 = x1913 - x1914 - x161 * pr0 + x371 * x1278 - x328 * x1277 - x1915;
+    let x1917 = x1913 - x1914 - x1915 - x160 * pr0 + x371 * x910 - x328 * x909;
+    let x1918 = x965
+        + (x156 * pr3 - x325 * x334 - x289 * x367
+            - (x39 * pr0 - x46 * x371 + x43 * x328) * pr8) * pr25;
+    let x1919 = x666 * pr45;
+    let x1920 = x650 * pr23;
+    let x1921 = x507 * pr30;
     let pr119 = u2d * pr1;
-    let x1997 = x1417 * pr119;
-    let pr343 = l7.powi(2i32) * u11d;
-    let pr381 = x368.powi(2i32) * pr343;
-    let x1998 = (2.0 * (x367 * pr30) - 2.0 * pr219 + 2.0 * (x416 * pr45)) * pr381;
+    let x1922 = x1345 * pr119;
+    let pr343 = l7.powi(2) * u11d;
+    let pr381 = x329.powi(2) * pr343;
+    let x1923 = (2.0 * (x328 * pr30) - 2.0 * pr219 + 2.0 * (x371 * pr45)) * pr381;
     let pr179 = g * pr1;
-    let x1999 = x1729 * pr179;
+    let x1924 = x1654 * pr179;
     let pr118 = u1d * pr1;
-    let x2000 = x1353 * pr118;
-    let x2001 = u5 * (2.0 * x94 - 2.0 * x95);
-    let pr139 = x3 * x98;
-    let x2002 = u3 * (x18 + pr139 - x599) - x2001;
-    let x2003 = 2.0 * x91 + 2.0 * x92;
-    let x2004 = 2.0 * x97 + x2003 * pr46 + 2.0 * (x98 * pr18);
-    let x2005 = 2.0 * x614 + u3 * (2.0 * x24 + 2.0 * x118 - x119 + x313 + x3 * x311)
-        - x4 * (2.0 * x571 - 2.0 * x576 + d2 * pr7);
-    let x2006 = x22 + x115 + x116 + x130 + x141 + x369;
-    let x2007 = x566 + x581 + x582 + u3 * x2006 + x2 * (x569 + u4 * x312)
-        - x3 * (x570 - x572 - x573 - u5 * (x21 + x130));
-    let x2008 = 2.0 * x86 + x632 + u3 * (2.0 * x24 + 2.0 * x316)
-        - u5 * (2.0 * x27 - x138);
-    let x2009 = 2.0 * x22 + x141;
-    let x2010 = 2.0 * (x3 * pr256) + x588 + x593
-        + x4 * (u3 * x136 - d2 * pr18 + x3 * (u5 * d1 + u5 * x136)) + u3 * x2009
-        - u4 * (x137 - x2 * x311);
-    let x2011 = x3 * (u4 * pr43 + x458 - x459 + x644 - x657) + x2 * (x457 + u4 * x320)
-        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x371) - l6 * (x148 + x453 - x454 + x1505);
-    let x2012 = x650 + x651 + x652 + x653 + l6 * (x646 + 2.0 * x647)
-        + u3 * (x76 - x321 + 2.0 * x322 - x335);
-    let x2013 = x499 - x500 - x523 - x524 - x525 - x527 - x546
-        + x3 * (x507 + x517 - x518 - x657) + x2 * (x504 + x505 + u4 * x334)
-        - bfr01 * (x456 - u3 * x502 + x526 - x527)
-        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x306 - 2.0 * x374);
-    let x2014 = x653 - x683 + x684 + x685 + x686 - x687 + x688 + x689 + x691 + x693
-        + bfr01 * (x649 + u3 * x333 + x690 - x691)
-        + u3 * (2.0 * x65 + 2.0 * x332 - 2.0 * x335 - 2.0 * x336 + x337);
-    let x2015 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
-    let x2016 = x1106 - x2 * (2.0 * rr - x94 + x95);
-    let pr389 = x2015 * pr21;
-    let x2017 = pr389 - x2003 * pr86;
-    let x2018 = 2.0 * x625 + u4 * (2.0 * rr - x27 - x122 + x123 - x129 + x138 + x340);
-    let x2019 = x25 + x120 + x121 - x380 + x381 - x578;
-    let x2020 = 2.0 * x570 - 2.0 * x573 - x5 * (2.0 * x571 - 2.0 * x576);
-    let x2021 = x3 * x2018 + x2 * x2020;
-    let x2022 = 2.0 * x134 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x138);
-    let x2023 = x25 + x137 - x384 - x578;
-    let x2024 = 2.0 * u4 + 2.0 * x559;
-    let x2025 = x589 - x2024 * pr14 + u5 * x2009;
-    let x2026 = x3 * x2022 - x2 * x2025;
-    let x2027 = x77 - x151 - x388 - x463 - x1108;
-    let x2028 = x458 - x459 + x644 - x657 - l6 * (x450 - 2.0 * x451 - 2.0 * x656);
-    let x2029 = 2.0 * x145 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x386);
-    let x2030 = x2 * x2028 + x3 * x2029;
-    let x2031 = x1148 - u3 * (x66 - x393 - x394 - x463 + x1110 - x1111);
-    let x2032 = x517 - x518 - x657 + x668 + x669 - x670 + x671 - x672 - x673 + x695
-        + u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x178) - bfr01 * x674;
-    let x2033 = x505 + x704 - x705 - x707 - x709 - x711
-        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x307 - 2.0 * x390)
-        - u9 * (x84 + x166);
-    let x2034 = x2 * x2032 - x3 * x2033;
-    let x2035 = 2.0 * (x96 * pr7) + x2001;
-    let pr250 = u5 * x2003;
-    let x2036 = 2.0 * x1165 + pr250;
-    let pr294 = x2 * x1029;
-    let x2037 = x3 * x2035 + pr294;
-    let x2038 = x27 + x122 - x123 + x129 - x138 - x340;
-    let x2039 = 2.0 * x576 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2040 = 2.0 * x614 - x2038 * pr7 + x4 * x2039;
-    let x2041 = 2.0 * x573 + u3 * (x309 + x1171 + pr48) - x5 * x2039;
-    let x2042 = u4 * x2006 + x2038 * pr10;
-    let x2043 = x3 * x2040 - x2 * x2042;
-    let x2044 = 2.0 * x27 - 2.0 * x138;
-    let x2045 = 2.0 * x632 - x4 * x1030 - x2044 * pr7;
-    let x2046 = 2.0 * x589 + x5 * x1030 + 2.0 * x1182;
-    let x2047 = u4 * x1708 + x2044 * pr10;
-    let x2048 = x3 * x2045 - x2 * x2047;
-    let x2049 = 2.0 * x147 - u5 * (x47 - 2.0 * x79 + x80 + x345);
-    let x2050 = 2.0 * x146 + u5 * (x48 + 2.0 * x81 + x82 + x343);
-    let pr188 = x3 * x399;
-    let x2051 = u3 * (x959 - x1196 - pr188) - x5 * x2050 - x4 * x2049;
-    let x2052 = x46 + x78 + x347 - x348 + x386;
-    let x2053 = u4 * (x45 - x75 + x371 - x397 - x398) - x2052 * pr10;
-    let x2054 = x2052 * pr7 + x4 * x2050 - x5 * x2049;
-    let x2055 = x2 * x2053 - x3 * x2054;
-    let x2056 = x530 + x1328 + x1329 + u9 * (x51 - x176);
-    let x2057 = x515 + x528 - x532 - u5 * (x69 + x354 - 2.0 * x355 + x513) + x31 * x2056;
-    let x2058 = x511 + x534 - x536 - x32 * x2056 - u5 * (x70 + x351 + 2.0 * x352 + x509);
-    let pr189 = x3 * x402;
-    let x2059 = x1213 + x4 * x2057 - x5 * x2058 + u3 * (x1211 - x1212 - pr189);
-    let x2060 = x1204 - u3 * (x46 + x68 + x307 + x357 + x358 + x390);
-    let x2061 = x1206 - u4 * (x45 - x64 + x306 - x374 + x400 - x401) - x2 * x2060;
-    let x2062 = x3 * x2060 + x5 * x2057 + x4 * x2058;
-    let x2063 = x2 * x2061 - x3 * x2062;
-    let x2064 = 2.0 * d3 + 2.0 * l3;
-    let pr221 = x2064 * pr6;
-    let x2065 = x6 * (u4 * x2064 + 2.0 * (u7 * pr50)) + pr7 * pr221 + u5 * pr221;
-    let x2066 = 2.0 * x1031 + u3 * (x90 + x14 * x128 + x961) - x2064 * pr313;
-    let x2067 = x7 * (2.0 * x575 + x2064 * pr57) + pr10 * pr221;
-    let x2068 = x3 * x2065 + x2 * x2067;
-    let x2069 = (2.0 * u5 + 2.0 * x182) * pr6 + x6 * x2024;
-    let x2070 = 2.0 * x974 + 2.0 * x1060 - 2.0 * x1061;
-    let x2071 = 2.0 * u7 + 2.0 * x183 + 2.0 * x185;
-    let pr129 = d3 * x2069;
-    let pr155 = x2071 * pr14;
-    let x2072 = x3 * pr129 + x2 * pr155;
-    let x2073 = 2.0 * x832 + 2.0 * x1257 - (2.0 * x39 + 2.0 * x40) * pr61;
-    let x2074 = 2.0 * x1075 + 2.0 * x1261 + 2.0 * x1615;
-    let x2075 = 2.0 * x828 + 2.0 * x1259 + (2.0 * x42 - 2.0 * x43) * pr61
+    let x1925 = x1281 * pr118;
+    let x1926 = u5 * (2.0 * x80 - 2.0 * x81);
+    let pr139 = x3 * x84;
+    let x1927 = u3 * (x15 + pr139 - x549) - x1926;
+    let x1928 = 2.0 * x77 + 2.0 * x78;
+    let x1929 = 2.0 * x83 + x1928 * pr46 + 2.0 * (x84 * pr18);
+    let x1930 = 2.0 * x564 + u3 * (2.0 * x19 + 2.0 * x104 - x105 + x274 + x3 * x272)
+        - x4 * (2.0 * x522 - 2.0 * x526 + d2 * pr7);
+    let x1931 = x17 + x101 + x102 + x116 + x125 + x330;
+    let x1932 = x517 + x531 + x532 + u3 * x1931 + x2 * (x520 + u4 * x273)
+        - x3 * (x521 - x523 - x524 - u5 * (x16 + x116));
+    let x1933 = 2.0 * x72 + x581 + u3 * (2.0 * x19 + 2.0 * x277)
+        - u5 * (2.0 * x22 - x122);
+    let x1934 = 2.0 * x17 + x125;
+    let x1935 = 2.0 * (x3 * pr256) + x538 + x543
+        + x4 * (u3 * x121 - d2 * pr18 + x3 * (u5 * d1 + u5 * x121)) + u3 * x1934
+        - u4 * (pr192 - x2 * x272);
+    let x1936 = x3 * (u4 * pr43 + x410 - x411 + x593 - x605) + x2 * (x409 + u4 * x281)
+        - u3 * (2.0 * pr335 - 2.0 * x62 + 2.0 * x332)
+        - l6 * (x132 + x405 - x406 + x1431);
+    let x1937 = x598 + x599 + x600 + x601 + l6 * (x595 + 2.0 * pr92)
+        + u3 * (x63 - x282 + 2.0 * x283 - x296);
+    let x1938 = x451 - x452 - x475 - x476 - x477 - x479 - x498
+        + x3 * (x459 + x469 - x470 - x605) + x2 * (x456 + x457 + u4 * x295)
+        - bfr01 * (x408 - u3 * x454 + x478 - x479)
+        - u3 * (2.0 * pr335 - 2.0 * x51 + 2.0 * pr336 - 2.0 * x335);
+    let x1939 = x601 - x631 + x632 + x633 + x634 - x635 + x636 + pr330 + x638 + x640
+        + bfr01 * (x597 + u3 * x294 + x637 - x638)
+        + u3 * (2.0 * x52 + 2.0 * x293 - 2.0 * x296 - 2.0 * x297 + x298);
+    let x1940 = 2.0 * rr - 2.0 * x80 + 2.0 * x81;
+    let x1941 = pr183 - x2 * (2.0 * rr - x80 + x81);
+    let pr389 = x1940 * pr21;
+    let x1942 = pr389 - x1928 * pr86;
+    let x1943 = 2.0 * pr102 + u4 * (2.0 * rr - x22 - x108 + x109 - x115 + x122 + x301);
+    let x1944 = x20 + x106 + x107 - pr292 + pr191 - x528;
+    let x1945 = 2.0 * x521 - 2.0 * x524 - x5 * (2.0 * x522 - 2.0 * x526);
+    let x1946 = x3 * x1943 + x2 * x1945;
+    let x1947 = 2.0 * x119 + u4 * (2.0 * rr - 2.0 * x22 + 2.0 * x122);
+    let x1948 = x20 + pr192 - pr293 - x528;
+    let x1949 = 2.0 * u4 + 2.0 * pr252;
+    let x1950 = x539 - x1949 * pr14 + u5 * x1934;
+    let x1951 = x3 * x1947 - x2 * x1950;
+    let x1952 = x64 - pr300 - x344 - x415 - pr337;
+    let x1953 = x410 - x411 + x593 - x605 - l6 * (x403 - 2.0 * pr94 - 2.0 * x604);
+    let x1954 = 2.0 * x129 - u4 * (2.0 * rr - 2.0 * x35 - 2.0 * x65 - 2.0 * x342);
+    let x1955 = x2 * x1953 + x3 * x1954;
+    let x1956 = x1078 - u3 * (x53 - x349 - pr299 - x415 + x1040 - x1041);
+    let x1957 = x469 - x470 - x605 + x616 + x617 - x618 + x619 - x620 - x621 + x642
+        + u4 * (2.0 * pr146 + 2.0 * x54 - 2.0 * pr207) - bfr01 * x622;
+    let x1958 = x457 + x651 - x652 - x654 - x656 - pr223
+        + u4 * (2.0 * rr - 2.0 * x35 - 2.0 * x55 - 2.0 * x269 - 2.0 * x346)
+        - u9 * (pr145 + x148);
+    let x1959 = x2 * x1957 - x3 * x1958;
+    let x1960 = 2.0 * (x82 * pr7) + x1926;
+    let pr250 = u5 * x1928;
+    let x1961 = 2.0 * x1095 + pr250;
+    let pr294 = x2 * x967;
+    let x1962 = x3 * x1960 + pr294;
+    let x1963 = x22 + x108 - x109 + x115 - x122 - x301;
+    let x1964 = 2.0 * x526 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1965 = 2.0 * x564 - x1963 * pr7 + x4 * x1964;
+    let x1966 = 2.0 * x524 + u3 * (pr47 + x1101 + pr48) - x5 * x1964;
+    let x1967 = u4 * x1931 + x1963 * pr10;
+    let x1968 = x3 * x1965 - x2 * x1967;
+    let x1969 = 2.0 * x22 - 2.0 * x122;
+    let x1970 = 2.0 * x581 - x4 * x968 - x1969 * pr7;
+    let x1971 = 2.0 * x539 + x5 * x968 + 2.0 * x1112;
+    let x1972 = u4 * x1633 + x1969 * pr10;
+    let x1973 = x3 * x1970 - x2 * x1972;
+    let x1974 = 2.0 * x131 - u5 * (x36 - 2.0 * x66 + x67 + x306);
+    let x1975 = 2.0 * x130 + u5 * (x37 + 2.0 * x68 + x69 + x304);
+    let pr188 = x3 * x354;
+    let x1976 = u3 * (x897 - x1126 - pr188) - x5 * x1975 - x4 * x1974;
+    let x1977 = x35 + x65 + x308 - x309 + x342;
+    let x1978 = u4 * (pr335 - x62 + x332 - x352 - x353) - x1977 * pr10;
+    let x1979 = x1977 * pr7 + x4 * x1975 - x5 * x1974;
+    let x1980 = x2 * x1978 - x3 * x1979;
+    let x1981 = x482 + pr208 + x1257 + u9 * (pr146 - x158);
+    let x1982 = x467 + x480 - x484 - u5 * (x56 + x315 - 2.0 * x316 + x465) + x25 * x1981;
+    let x1983 = x463 + x486 - x488 - x26 * x1981 - u5 * (x57 + x312 + 2.0 * x313 + x461);
+    let pr189 = x3 * x357;
+    let x1984 = x1143 + x4 * x1982 - x5 * x1983 + u3 * (x1141 - x1142 - pr189);
+    let x1985 = x1134 - u3 * (x35 + x55 + x269 + x318 + x319 + x346);
+    let x1986 = x1136 - u4 * (pr335 - x51 + pr336 - x335 + x355 - x356) - x2 * x1985;
+    let x1987 = x3 * x1985 + x5 * x1982 + x4 * x1983;
+    let x1988 = x2 * x1986 - x3 * x1987;
+    let x1989 = 2.0 * d3 + 2.0 * l3;
+    let pr221 = x1989 * pr6;
+    let x1990 = x6 * (u4 * x1989 + 2.0 * (u7 * pr50)) + pr7 * pr221 + u5 * pr221;
+    let x1991 = 2.0 * x969 + u3 * (x76 + x12 * x114 + x899) - x1989 * pr313;
+    let x1992 = x7 * (2.0 * pr126 + x1989 * pr57) + pr10 * pr221;
+    let x1993 = x3 * x1990 + x2 * x1992;
+    let x1994 = (2.0 * u5 + 2.0 * pr7) * pr6 + x6 * x1949;
+    let x1995 = 2.0 * x912 + 2.0 * x996 - 2.0 * pr313;
+    let x1996 = 2.0 * u7 + 2.0 * x163 + 2.0 * pr57;
+    let pr129 = d3 * x1994;
+    let pr155 = x1996 * pr14;
+    let x1997 = x3 * pr129 + x2 * pr155;
+    let x1998 = 2.0 * pr93 + 2.0 * x1186 - (2.0 * pr73 + 2.0 * pr76) * pr61;
+    let x1999 = 2.0 * pr36 + 2.0 * x1190 + 2.0 * x1540;
+    let x2000 = 2.0 * pr95 + 2.0 * x1188 + (2.0 * pr74 - 2.0 * pr75) * pr61
         + 2.0 * (pr2 * pr7);
-    let pr203 = l6 * x2074;
-    let pr204 = l6 * x2075;
-    let x2076 = x2 * pr203 + x3 * pr204;
-    let x2077 = x966 + x1278 - x31 * x177;
-    let x2078 = x535 + x967 - x32 * x177;
-    let x2079 = x543 - 2.0 * x544;
+    let pr203 = l6 * x1999;
+    let pr204 = l6 * x2000;
+    let x2001 = x2 * pr203 + x3 * pr204;
+    let x2002 = x904 + x1207 - x25 * x159;
+    let x2003 = x487 + x905 - x26 * x159;
+    let x2004 = x495 - 2.0 * x496;
     let pr143 = u10 * pr24;
-    let x2080 = 2.0 * x153 + 2.0 * (x35 * pr143) + x36 * x2079;
-    let x2081 = 2.0 * (x36 * pr143) + x521 + u9 * (2.0 * d5 + 2.0 * x72 + 2.0 * x73)
-        - x35 * x2079;
-    let x2082 = x1316 + u3 * (x161 + x1312 + x1314 + x1963 + x1964) - x2077 * pr12
-        - x2078 * pr11 + x2080 * pr2 + x2081 * pr4;
-    let x2083 = x159 + x360 - x361 - x1016 + x1271;
-    let x2084 = u4 * (x173 - x406 + x407 + x1024 - x1274) - x2083 * pr10 + x34 * x2081
-        - x33 * x2080;
-    let x2085 = u4 * (x84 + x165 + x166 + x169 + x170) - x2083 * pr7 - x2077 * pr11
-        + x2078 * pr12 + x2080 * pr5 + x2081 * pr9;
-    let x2086 = x2 * x2084 + x3 * x2085;
-    let x2087 = x31 * pr216 + 2.0 * x1278;
-    let x2088 = x32 * pr216 + 2.0 * x535;
-    let x2089 = 2.0 * x72 + 2.0 * x73 + pr44;
-    let x2090 = 2.0 * (x105 * pr143) - 2.0 * x1317
-        - u3 * (2.0 * x161 + x162 + x1312 + x1987) + x2087 * pr12 + x2088 * pr11
-        - x56 * x2079 - x2089 * pr93;
-    let x2091 = x158 - 2.0 * x159 + x363 - x1271;
-    let x2092 = 2.0 * x529 + 2.0 * (u10 * pr207)
-        + u4 * (x172 - 2.0 * x173 - x411 + x1274) - x2089 * pr36 + x52 * x2079
-        - x2091 * pr10;
-    let x2093 = 2.0 * (x106 * pr143) + 2.0 * x1300
-        + u4 * (x168 + 2.0 * x169 + 2.0 * x170) - x2087 * pr11 + x2088 * pr12
-        + x2089 * pr95 - x59 * x2079 + x2091 * pr7;
-    let x2094 = x2 * x2092 - x3 * x2093;
-    let x2095 = l7 - pr1;
-    let x2096 = l7 * x366 - x366 * pr1;
-    let pr80 = x37 * x2095;
-    let pr329 = u10 * x56;
-    let pr378 = x365 * x2095;
-    let pr218 = x36 * pr80;
-    let pr217 = x35 * pr80;
-    let x2097 = 2.0 * x1386 + x2096 * pr11 + pr80 * pr329 - pr12 * pr378 + pr92 * pr218
-        - pr93 * pr217 + u3 * (x419 * pr1 - pr205);
-    let pr379 = x367 * x2095;
-    let x2098 = 2.0 * x1391 - u4 * (pr64 - x416 * pr1) - pr36 * pr217 - pr42 * pr218
-        - x2095 * pr331 - pr10 * pr379;
-    let x2099 = 2.0 * x1388 + x2095 * pr242 + x2096 * pr12 - pr94 * pr218 + pr95 * pr217
-        + u10 * x59 * pr80 + pr7 * pr379 + pr11 * pr378;
-    let x2100 = x3 * x2099 - x2 * x2098;
-    let x2101 = x1032 - x4 * x723;
-    let x2102 = x1033 + x5 * x723;
-    let x2103 = x3 * x187;
-    let x2104 = ic11 * x2101;
-    let x2105 = ic31 * x2102;
-    let x2106 = x421 * pr184;
-    let x2107 = ic22 * (x188 * pr28 + x2103);
-    let x2108 = x424 * pr291;
-    let x2109 = x421 * pr290;
-    let x2110 = x3 * x186;
-    let x2111 = x213 * pr28;
-    let x2112 = id11 * (x1032 + x2103 - x4 * x737 + x2111);
-    let x2113 = id22 * (x2103 + x2111);
-    let x2114 = x213 * pr41;
-    let x2115 = x20 + x435 - x1037;
-    let x2116 = (x3 - x1035 - x1036) * pr57;
-    let pr59 = x14 * x15;
-    let pr142 = x10 * x11;
-    let x2117 = u3 * (pr59 - x2 * pr108 + pr142);
-    let x2118 = u7 * x3;
-    let x2119 = x2116 + x2118 - x4 * (x225 + x226 - x227 + x2117);
-    let x2120 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x1038) + u7 * pr41;
-    let x2121 = x7 * x2120;
-    let pr222 = x2115 * pr37;
-    let x2122 = x10 * pr222;
-    let x2123 = x749 - x953 + x6 * x2119 + x2121 + x2122;
-    let x2124 = pr222;
-    let x2125 = u4 * (x1035 + x1036);
-    let x2126 = x1039 + x4 * (x3 * (u4 + x224 + x743 + x2124) - x2125)
-        + x5 * (x225 + x226 - x227 + x725 + x2117);
-    let x2127 = x15 * x223;
-    let x2128 = ie11 * x2123;
-    let x2129 = ie31 * x2126;
-    let x2130 = ie22 * (x2127 + x222 * pr28);
-    let x2131 = x6 * x2120;
-    let x2132 = x14 * pr222;
-    let x2133 = ie22 * (x764 + x952 + x2131 + x2132 - x7 * x2119);
-    let x2134 = x15 * x221;
-    let x2135 = ie22 * (x11 * x222 + x2134);
-    let x2136 = ie31 * x2123;
-    let x2137 = ie33 * x2126;
-    let x2138 = x2116 + x2118 - x4 * (x225 - x227 + x268 + x2117);
-    let x2139 = x267 * pr28;
-    let x2140 = if11 * (x775 - x953 + x2121 + x2122 + x2127 + x6 * x2138 + x2139);
-    let x2141 = if22 * (x2127 + x2139);
-    let x2142 = x779 + x952 + x2131 + x2132 - x7 * x2138;
-    let x2143 = x11 * x267;
-    let x2144 = if11
-        * (x1039 + x2134 + x5 * (x225 - x227 + x268 + x725 + x2117)
-            - x4 * (x2125 - x3 * (u4 + x224 + x770 + x2124)) + x2143);
-    let x2145 = if22 * (x2134 + x2143);
-    let x2146 = x2 * pr138 - x405 * x428 - x319 * x426;
-    let x2147 = x41 * pr35 + x426 * pr4 - x428 * pr2;
-    let x2148 = x33 * x428;
-    let x2149 = x34 * x426;
-    let x2150 = x1795 - x1796;
-    let x2151 = x32 * pr35 + x31 * x2150;
-    let x2152 = x31 * pr35 - x32 * x2150;
-    let x2153 = x2 - x2 * x44.powi(2i32) - x428 * pr5 + x426 * pr9;
-    let x2154 = x3 - x2148 - x2149;
-    let x2155 = x3 * u9 + u5 * (x32 * x2151 + x31 * x2152);
-    let x2156 = x788 - x809 - x810 + pr327 - u3 * (x2146 * pr4 + x319 * x2147)
-        - x33 * x2155 - u4 * (x34 * x2153 + x2154 * pr9);
-    let x2157 = x819 - x820 + x3 * (x816 + x817 + u3 * x44 * x2147)
-        - (x2148 + x2149) * pr125 - u3 * x41 * x2146 - u5 * (x31 * x2151 - x32 * x2152);
-    let x2158 = ih22 * (x428 * x795 + x426 * x793);
-    let x2159 = ih31 * x2156;
-    let x2160 = ih11 * x2157;
-    let x2161 = x428 * x825;
-    let x2162 = x429 * x793;
-    let x2163 = x2158 + x2159 - x2160 + x2161 + x2162;
-    let x2164 = ih22
-        * (x830 + x834 - x835 + u4 * (x33 * x2153 - x2154 * pr5)
-            + u3 * (x405 * x2147 - x2146 * pr2) + u9 * x426 - x34 * x2155) - x825 * pr35
-        - x283 * x429 - x426 * x839 - x427 * x795;
-    let x2165 = ih22 * (x283 * x428 + x793 * pr35) + ih33 * x2156 - ih31 * x2157
-        - x428 * x839 - x427 * x793;
-    let x2166 = x56 * x63 + x373 * x430 - x367 * x432;
-    let x2167 = x62 * x63 - x331 * x430 - x419 * x432;
-    let x2168 = x52 * x63 - x430 * pr3 - x432 * pr0;
-    let x2169 = x328 * x430;
-    let x2170 = x416 * x432;
-    let x2171 = x63 * pr31 + x324 * x430 - x365 * x432;
-    let x2172 = x63 * pr32 - x325 * x430 + x366 * x432;
-    let x2173 = x1849 + x1850;
-    let x2174 = x36 * x63 - x35 * x2173;
-    let x2175 = x35 * x63 + x36 * x2173;
-    let x2176 = x2 - x1048 - x2169 - x2170;
-    let x2177 = u10 * x63 + u9 * (x35 * x2175 + x36 * x2174);
-    let x2178 = x850 - x851 + x882 + x883 + u3 * (x331 * x2166 + x373 * x2167)
-        + u5 * (x325 * x2171 + x324 * x2172) - u11 * x432 - x38 * x2177
-        - u4 * (x330 - x2176 * pr3 + x328 * x2168);
-    let x2179 = x889 + x890 + x892 - x893 - u9 * (x36 * x2175 - x35 * x2174)
-        - u10 * x2173 + u5 * (x2171 * pr32 - x2172 * pr31)
-        + u3 * (x62 * x2166 - x56 * x2167)
-        + u4 * (x60 + x61 - x52 * (x1048 + x2169 + x2170) + x59 * x2168);
-    let x2180 = ij11 * x2178 + x432 * x902 + x433 * x857 - ij31 * x2179
-        - ij22 * (x294 * x432 + x63 * x857);
-    let x2181 = x63 * x935 + x294 * x431 - x430 * x902 - x433 * x859
+    let x2005 = 2.0 * pr78 + 2.0 * (x29 * pr143) + x30 * x2004;
+    let x2006 = 2.0 * (x30 * pr143) + x473 + u9 * (2.0 * d5 + 2.0 * x59 + 2.0 * x60)
+        - x29 * x2004;
+    let x2007 = x1245 + u3 * (x143 + x1241 + x1243 + x1888 + x1889) - x2002 * pr12
+        - x2003 * pr11 + x2005 * pr2 + x2006 * pr4;
+    let x2008 = x141 + x321 - x322 - x954 + x1200;
+    let x2009 = u4 * (x155 - x361 + x362 + x962 - x1203) - x2008 * pr10 + x28 * x2006
+        - x27 * x2005;
+    let x2010 = u4 * (pr145 + x147 + x148 + x151 + x152) - x2008 * pr7 - x2002 * pr11
+        + x2003 * pr12 + x2005 * pr5 + x2006 * pr9;
+    let x2011 = x2 * x2009 + x3 * x2010;
+    let x2012 = x25 * pr216 + 2.0 * x1207;
+    let x2013 = x26 * pr216 + 2.0 * x487;
+    let x2014 = 2.0 * x59 + 2.0 * x60 + pr44;
+    let x2015 = 2.0 * (x91 * pr143) - 2.0 * x1246
+        - u3 * (2.0 * x143 + x144 + x1241 + x1912) + x2012 * pr12 + x2013 * pr11
+        - x43 * x2004 - x2014 * pr93;
+    let x2016 = x140 - 2.0 * x141 + x324 - x1200;
+    let x2017 = 2.0 * x481 + 2.0 * (u10 * pr207)
+        + u4 * (x154 - 2.0 * x155 - x366 + x1203) - x2014 * pr36 + x39 * x2004
+        - x2016 * pr10;
+    let x2018 = 2.0 * (x92 * pr143) + 2.0 * x1229 + u4 * (x150 + 2.0 * x151 + 2.0 * x152)
+        - x2012 * pr11 + x2013 * pr12 + x2014 * pr95 - x46 * x2004 + x2016 * pr7;
+    let x2019 = x2 * x2017 - x3 * x2018;
+    let x2020 = l7 - pr1;
+    let x2021 = l7 * x327 - x327 * pr1;
+    let pr80 = x31 * x2020;
+    let pr329 = u10 * x43;
+    let pr378 = x326 * x2020;
+    let pr218 = x30 * pr80;
+    let pr217 = x29 * pr80;
+    let x2022 = 2.0 * x1314 + x2021 * pr11 + pr80 * pr329 - pr12 * pr378 + pr92 * pr218
+        - pr93 * pr217 + u3 * (x374 * pr1 - pr205);
+    let pr379 = x328 * x2020;
+    let x2023 = 2.0 * x1319 - u4 * (pr64 - x371 * pr1) - pr36 * pr217 - pr42 * pr218
+        - x2020 * pr331 - pr10 * pr379;
+    let x2024 = 2.0 * x1316 + x2020 * pr242 + x2021 * pr12 - pr94 * pr218 + pr95 * pr217
+        + u10 * x46 * pr80 + pr7 * pr379 + pr11 * pr378;
+    let x2025 = x3 * x2024 - x2 * x2023;
+    let x2026 = x970 - x4 * x669;
+    let x2027 = x971 + x5 * x669;
+    let x2028 = x3 * x165;
+    let x2029 = ic11 * x2026;
+    let x2030 = ic31 * x2027;
+    let x2031 = x375 * pr184;
+    let x2032 = ic22 * (x166 * pr28 + x2028);
+    let x2033 = x377 * pr291;
+    let x2034 = x375 * pr290;
+    let x2035 = x3 * x164;
+    let x2036 = x188 * pr28;
+    let x2037 = id11 * (x970 + x2028 - x4 * x682 + x2036);
+    let x2038 = id22 * (x2028 + x2036);
+    let x2039 = x188 * pr41;
+    let x2040 = pr41 + x388 - pr312;
+    let x2041 = (x3 - x973 - pr140) * pr57;
+    let pr59 = x12 * x13;
+    let pr142 = x9 * x10;
+    let x2042 = u3 * (pr59 - x2 * pr108 + pr142);
+    let x2043 = u7 * x3;
+    let x2044 = x2041 + x2043 - x4 * (x196 + x197 - x198 + x2042);
+    let x2045 = u4 * (x2 - x2 * x4.powi(2) + x5 * x974) + u7 * pr41;
+    let x2046 = x7 * x2045;
+    let pr222 = x2040 * pr37;
+    let x2047 = x9 * pr222;
+    let x2048 = x694 - x892 + x6 * x2044 + x2046 + x2047;
+    let x2049 = u4 * (x973 + pr140);
+    let x2050 = x975 + x4 * (x3 * (u4 + x195 + x688 + pr222) - x2049)
+        + x5 * (x196 + x197 - x198 + pr86 + x2042);
+    let x2051 = x13 * x194;
+    let x2052 = ie11 * x2048;
+    let x2053 = ie31 * x2050;
+    let x2054 = ie22 * (x2051 + x193 * pr28);
+    let x2055 = x6 * x2045;
+    let x2056 = x12 * pr222;
+    let x2057 = ie22 * (x709 + x891 + x2055 + x2056 - x7 * x2044);
+    let x2058 = x13 * x192;
+    let x2059 = ie22 * (x10 * x193 + x2058);
+    let x2060 = ie31 * x2048;
+    let x2061 = ie33 * x2050;
+    let x2062 = x2041 + x2043 - x4 * (x196 - x198 + x235 + x2042);
+    let x2063 = x234 * pr28;
+    let x2064 = if11 * (x720 - x892 + x2046 + x2047 + x2051 + x6 * x2062 + x2063);
+    let x2065 = if22 * (x2051 + x2063);
+    let x2066 = x724 + x891 + x2055 + x2056 - x7 * x2062;
+    let x2067 = x10 * x234;
+    let x2068 = if11
+        * (x975 + x2058 + x5 * (x196 - x198 + x235 + pr86 + x2042)
+            - x4 * (x2049 - x3 * (u4 + x195 + x715 + pr222)) + x2067);
+    let x2069 = if22 * (x2058 + x2067);
+    let x2070 = x2 * pr138 - x360 * x381 - x280 * x379;
+    let x2071 = x33 * pr35 + x379 * pr4 - x381 * pr2;
+    let x2072 = x27 * x381;
+    let x2073 = x28 * x379;
+    let x2074 = x1720 - x1721;
+    let x2075 = x26 * pr35 + x25 * x2074;
+    let x2076 = x25 * pr35 - x26 * x2074;
+    let x2077 = x2 - x2 * x34.powi(2) - x381 * pr5 + x379 * pr9;
+    let x2078 = x3 - x2072 - x2073;
+    let x2079 = x3 * u9 + u5 * (x26 * x2075 + x25 * x2076);
+    let x2080 = x733 - x753 - x754 + pr327 - u3 * (x2070 * pr4 + x280 * x2071)
+        - x27 * x2079 - u4 * (x28 * x2077 + x2078 * pr9);
+    let x2081 = x762 - x763 + x3 * (pr125 + x760 + u3 * x34 * x2071)
+        - (x2072 + x2073) * pr125 - u3 * x33 * x2070 - u5 * (x25 * x2075 - x26 * x2076);
+    let x2082 = ih22 * (x381 * x740 + x379 * x738);
+    let x2083 = ih31 * x2080;
+    let x2084 = ih11 * x2081;
+    let x2085 = x381 * x768;
+    let x2086 = x382 * x738;
+    let x2087 = x2082 + x2083 - x2084 + x2085 + x2086;
+    let x2088 = ih22
+        * (x772 + x775 - x776 + u4 * (x27 * x2077 - x2078 * pr5)
+            + u3 * (x360 * x2071 - x2070 * pr2) + u9 * x379 - x28 * x2079) - x768 * pr35
+        - x247 * x382 - x379 * x779 - x380 * x740;
+    let x2089 = ih22 * (x247 * x381 + x738 * pr35) + ih33 * x2080 - ih31 * x2081
+        - x381 * x779 - x380 * x738;
+    let x2090 = x43 * x50 + x334 * x383 - x328 * x385;
+    let x2091 = x49 * x50 - x292 * x383 - x374 * x385;
+    let x2092 = x39 * x50 - x383 * pr3 - x385 * pr0;
+    let x2093 = x289 * x383;
+    let x2094 = x371 * x385;
+    let x2095 = x50 * pr31 + x285 * x383 - x326 * x385;
+    let x2096 = x50 * pr32 - x286 * x383 + x327 * x385;
+    let x2097 = x1774 + x1775;
+    let x2098 = x30 * x50 - x29 * x2097;
+    let x2099 = x29 * x50 + x30 * x2097;
+    let x2100 = x2 - x984 - x2093 - x2094;
+    let x2101 = u10 * x50 + u9 * (x29 * x2099 + x30 * x2098);
+    let x2102 = x790 - x791 + x822 + x823 + u3 * (x292 * x2090 + x334 * x2091)
+        + u5 * (x286 * x2095 + x285 * x2096) - u11 * x385 - x32 * x2101
+        - u4 * (x291 - x2100 * pr3 + x289 * x2092);
+    let x2103 = x829 + x830 + x832 - x833 - u9 * (x30 * x2099 - x29 * x2098)
+        - u10 * x2097 + u5 * (x2095 * pr32 - x2096 * pr31)
+        + u3 * (x49 * x2090 - x43 * x2091)
+        + u4 * (x47 + x48 - x39 * (x984 + x2093 + x2094) + x46 * x2092);
+    let x2104 = ij11 * x2102 + x385 * x841 + x386 * x797 - ij31 * x2103
+        - ij22 * (x257 * x385 + x50 * x797);
+    let x2105 = x50 * x874 + x257 * x384 - x383 * x841 - x386 * x799
         - ij22
-            * (x922 - x923 - x927 + x928 - u3 * (x419 * x2166 - x367 * x2167)
-                - u11 * x430 + u5 * (x366 * x2171 + x365 * x2172) + x37 * x2177
-                + u4 * (x418 - x2176 * pr0 + x416 * x2168));
-    let x2182 = ij22 * (x430 * x857 + x432 * x859);
-    let x2183 = ij31 * x2178;
-    let x2184 = x432 * x935;
-    let x2185 = x431 * x857;
-    let x2186 = ij33 * x2179;
-    let x2187 = x2182 + x2183 - x2184 - x2185 - x2186;
-    let x2188 = x3 * x200 + x1046 + x1047 - ic31 * x2101 + ic33 * x2102 + x424 * pr184
-        + ic22 * (x188 * pr41 + x2110) + id11 * (x1033 - x2110 + x5 * x737 - x2114)
-        + id22 * (x2110 + x2114) - x2135 - x2136 + x2137 + x2144 - x2145;
-    let x2189 = u5 - x182;
-    let x2190 = x2189 * pr265;
-    let x2191 = x2189 * pr267;
-    let x2192 = u5 + u6 - x182;
-    let x2193 = id11 * (x5 * x213 - x5 * x2192);
-    let pr306 = x4.powi(2i32) * x1459;
-    let x2194 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr306);
-    let x2195 = x234 * pr54 - x2194 + x7 * x746;
-    let x2196 = u3 * (2.0 * pr26 - x5 * pr304);
-    let x2197 = x4 * x234 - x2196;
-    let x2198 = x223 * pr6;
-    let x2199 = ie11 * x2195;
-    let x2200 = ie31 * x2197;
-    let x2201 = ie22 * (x5 * x222 - x2198);
-    let x2202 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr306);
-    let x2203 = ie22 * (x234 * pr109 + x2202 - x6 * x746);
-    let x2204 = ie31 * x2195;
-    let x2205 = ie33 * x2197;
-    let x2206 = x5 * x267;
-    let x2207 = if22 * (x2198 - x2206);
-    let x2208 = if11 * (x272 * pr54 - x2194 + x2198 + x7 * x773 - x2206);
-    let x2209 = x272 * pr109 + x2202 - x6 * x773;
-    let x2210 = if11 * (x4 * x272 - x2196);
-    let x2211 = x4 - x31 * x41 - x32 * x44;
-    let x2212 = x5 - x32 * x41 + x31 * x44;
-    let x2213 = x31 * x2211 + x32 * x2212;
-    let x2214 = x285 + x800 - x801 + u9 * x44;
-    let x2215 = x647 - x811 - x2213 * pr101 - x34 * x2214
-        + u3 * (x50 + x318 + x1497 * pr4 + x319 * x1083);
-    let x2216 = x821 - u5 * (x31 * x2212 - x32 * x2211)
-        - u3 * (x3 * (x42 - x43 + x44 * x1083) - x41 * x1497);
-    let x2217 = x440 * x793;
-    let x2218 = ih31 * x2215;
-    let x2219 = ih11 * x2216;
-    let x2220 = x825 * pr2;
-    let x2221 = ih22 * (x795 * pr2 - x793 * pr4);
-    let x2222 = x2217 - x2218 + x2219 - x2220 - x2221;
-    let x2223 = ih22
-        * (x832 + x836 + x2213 * pr61 + u3 * (x49 - x404 + x405 * x1083 - x1497 * pr2)
-            - x33 * x2214) - x41 * x825 - x283 * x440 - x839 * pr4 - x438 * x795;
-    let x2224 = ih22 * (x41 * x793 - x283 * pr2) - x438 * x793 - ih33 * x2215
-        + ih31 * x2216 + x839 * pr2;
-    let x2225 = x367.powi(2i32) + x56.powi(2i32) + x373.powi(2i32);
-    let x2226 = x52 * x56 - x373 * pr3 + x367 * pr0;
-    let x2227 = x56 * x59 + x328 * x373 - x367 * x416;
-    let x2228 = x56 * pr31 + x324 * x373 + x365 * x367;
-    let x2229 = x325 * x373;
-    let x2230 = x366 * x367;
-    let x2231 = x1067 - x2229 - x2230;
-    let x2232 = x1917 - x1918;
-    let x2233 = x36 * x56 - x35 * x2232;
-    let x2234 = x35 * x56 + x36 * x2232;
-    let x2235 = u9 * (x35 * x2234 + x36 * x2233) + pr329;
-    let x2236 = x675 + x676 + x884 + x885 + x38 * x2235
-        + u4 * (x2227 * pr3 + x328 * x2226) - u11 * x367
-        - u3 * (x329 - x330 + x331 * x2225 + x373 * x1519)
-        - u5 * (x326 - x327 + x325 * x2228 + x324 * x2231);
-    let x2237 = x680 - x681 - x894 + x895
-        - u5 * (x31 * (x4 * x55 + x55 * x2231) + x32 * (x5 * x55 - x55 * x2228))
-        - u4 * (x52 * x2227 - x59 * x2226) - u9 * (x36 * x2234 - x35 * x2233)
-        - u10 * x2232 + u3 * (x60 + x61 + x62 * x2225 - x56 * x1519);
-    let x2238 = ij22 * (x56 * x857 - x294 * x367) + ij11 * x2236 - x443 * x857
-        + ij31 * x2237 + x367 * x902;
-    let x2239 = x56 * x935 + x294 * x442 - x373 * x902 - x443 * x859
+            * (x861 - x862 - x866 + x867 - u3 * (x374 * x2090 - x328 * x2091)
+                - u11 * x383 + u5 * (x327 * x2095 + x326 * x2096) + x31 * x2101
+                + u4 * (x373 - x2100 * pr0 + x371 * x2092));
+    let x2106 = ij22 * (x383 * x797 + x385 * x799);
+    let x2107 = ij31 * x2102;
+    let x2108 = x385 * x874;
+    let x2109 = x384 * x797;
+    let x2110 = ij33 * x2103;
+    let x2111 = x2106 + x2107 - x2108 - x2109 - x2110;
+    let x2112 = x3 * x177 + x982 + x983 - ic31 * x2026 + ic33 * x2027 + x377 * pr184
+        + ic22 * (x166 * pr41 + x2035) + id11 * (x971 - x2035 + x5 * x682 - x2039)
+        + id22 * (x2035 + x2039) - x2059 - x2060 + x2061 + x2068 - x2069;
+    let x2113 = u5 - pr7;
+    let x2114 = x2113 * pr265;
+    let x2115 = x2113 * pr267;
+    let x2116 = u5 + u6 - pr7;
+    let x2117 = id11 * (x5 * x188 - x5 * x2116);
+    let pr306 = x4.powi(2) * x1385;
+    let x2118 = u3 * (2.0 * pr71 + 2.0 * x8 + x6 * pr306);
+    let x2119 = x205 * pr54 - x2118 + x7 * x691;
+    let x2120 = u3 * (2.0 * pr26 - x5 * pr304);
+    let x2121 = x4 * x205 - x2120;
+    let x2122 = x194 * pr6;
+    let x2123 = ie11 * x2119;
+    let x2124 = ie31 * x2121;
+    let x2125 = ie22 * (x5 * x193 - x2122);
+    let x2126 = u3 * (2.0 * pr91 - 2.0 * x11 - x7 * pr306);
+    let x2127 = ie22 * (x205 * pr109 + x2126 - x6 * x691);
+    let x2128 = ie31 * x2119;
+    let x2129 = ie33 * x2121;
+    let x2130 = x5 * x234;
+    let x2131 = if22 * (x2122 - x2130);
+    let x2132 = if11 * (x239 * pr54 - x2118 + x2122 + x7 * x718 - x2130);
+    let x2133 = x239 * pr109 + x2126 - x6 * x718;
+    let x2134 = if11 * (x4 * x239 - x2120);
+    let x2135 = x4 - x25 * x33 - x26 * x34;
+    let x2136 = x5 - x26 * x33 + x25 * x34;
+    let x2137 = x25 * x2135 + x26 * x2136;
+    let x2138 = x249 + x745 - x746 + u9 * x34;
+    let x2139 = pr92 - x755 - x2137 * pr101 - x28 * x2138
+        + u3 * (x38 + x279 + x1423 * pr4 + x280 * x1015);
+    let x2140 = x764 - u5 * (x25 * x2136 - x26 * x2135)
+        - u3 * (x3 * (pr74 - pr75 + x34 * x1015) - x33 * x1423);
+    let x2141 = x393 * x738;
+    let x2142 = ih31 * x2139;
+    let x2143 = ih11 * x2140;
+    let x2144 = x768 * pr2;
+    let x2145 = ih22 * (x740 * pr2 - x738 * pr4);
+    let x2146 = x2141 - x2142 + x2143 - x2144 - x2145;
+    let x2147 = ih22
+        * (pr93 + x777 + x2137 * pr61 + u3 * (pr288 - x359 + x360 * x1015 - x1423 * pr2)
+            - x27 * x2138) - x33 * x768 - x247 * x393 - x779 * pr4 - x391 * x740;
+    let x2148 = ih22 * (x33 * x738 - x247 * pr2) - x391 * x738 - ih33 * x2139
+        + ih31 * x2140 + x779 * pr2;
+    let x2149 = x328.powi(2) + x43.powi(2) + x334.powi(2);
+    let x2150 = x39 * x43 - x334 * pr3 + x328 * pr0;
+    let x2151 = x43 * x46 + x289 * x334 - x328 * x371;
+    let x2152 = x43 * pr31 + x285 * x334 + x326 * x328;
+    let x2153 = x286 * x334;
+    let x2154 = x327 * x328;
+    let x2155 = x1002 - x2153 - x2154;
+    let x2156 = x1842 - x1843;
+    let x2157 = x30 * x43 - x29 * x2156;
+    let x2158 = x29 * x43 + x30 * x2156;
+    let x2159 = u9 * (x29 * x2158 + x30 * x2157) + pr329;
+    let x2160 = x623 + x624 + x824 + x825 + x32 * x2159
+        + u4 * (x2151 * pr3 + x289 * x2150) - u11 * x328
+        - u3 * (x290 - x291 + x292 * x2149 + x334 * x1445)
+        - u5 * (x287 - x288 + x286 * x2152 + x285 * x2155);
+    let x2161 = x628 - x629 - x834 + x835
+        - u5 * (x25 * (x4 * x42 + x42 * x2155) + x26 * (x5 * x42 - x42 * x2152))
+        - u4 * (x39 * x2151 - x46 * x2150) - u9 * (x30 * x2158 - x29 * x2157)
+        - u10 * x2156 + u3 * (x47 + x48 + x49 * x2149 - x43 * x1445);
+    let x2162 = ij22 * (x43 * x797 - x257 * x328) + ij11 * x2160 - x396 * x797
+        + ij31 * x2161 + x328 * x841;
+    let x2163 = x43 * x874 + x257 * x395 - x334 * x841 - x396 * x799
         - ij22
-            * (x925 + x926 + x929 + x930
-                - u5 * (x414 - x366 * x2228 - x365 * (x4 + x1067 - x2229 - x2230))
-                - u3 * (x417 - x418 + x419 * x2225 - x367 * x1519) - u11 * x373
-                + u4 * (x2227 * pr0 + x416 * x2226) + x37 * x2235);
-    let x2240 = ij31 * x2236;
-    let x2241 = x442 * x857;
-    let x2242 = ij33 * x2237;
-    let x2243 = x367 * x935;
-    let x2244 = ij22 * (x373 * x857 - x367 * x859);
-    let x2245 = x2240 + x2241 + x2242 - x2243 - x2244;
-    let x2246 = x188 * x209 - x4 * pr131 - x4 * pr132 + x1066 + x2189 * pr268
-        - x2189 * pr266 + id11 * (x4 * x213 - x4 * x2192)
-        - x4 * (x7 * x243 - ie22 * (x232 - x233)) + x2204 - x2205
-        + x4 * (if22 * x1011 - if11 * x1011) - x2210;
-    let x2247 = pr7 * pr128;
-    let x2248 = x2 + x1070 + x1071;
-    let x2249 = u7 + x183 - x185 - x2248 * pr37;
-    let x2250 = x2248 * pr156;
-    let pr196 = x6 * x2249;
-    let x2251 = ie11 * pr196;
-    let x2252 = x6 * (x245 + x246 - ie22 * x223);
-    let x2253 = ie31 * (2.0 * x184 - x236 + 2.0 * x237 - x2250);
-    let pr141 = x7 * x2249;
-    let x2254 = ie22 * pr141;
-    let x2255 = x7 * (2.0 * x245 + x246 - ie11 * x223);
-    let x2256 = ie31 * pr196;
-    let x2257 = ie33 * (2.0 * x184 - x236 + x237 - x2250);
-    let x2258 = if11 * (x6 * x223 + pr196);
-    let x2259 = x2 + x1499 + x1500;
-    let x2260 = x812 + x813;
-    let x2261 = 2.0 * x1617 - x33 * x2260 + u3 * x2259 * pr4;
-    let x2262 = u3 * (pr289 + x41 * x1501);
-    let x2263 = ih11 * (2.0 * x816 + x822 - x823 - x2262);
-    let x2264 = x33 * x825;
-    let x2265 = ih33 * pr361;
-    let x2266 = ih31 * x2261;
-    let x2267 = ih22 * (x804 + x805);
-    let x2268 = x2263 + x2264 - x2265 + x2266 + x2267;
-    let x2269 = x34 * (x287 - 2.0 * x838 - pr352)
-        - ih22 * (2.0 * x1261 - x34 * x2260 + x2259 * pr120);
-    let x2270 = x33 * x1726 - ih33 * x2261
-        - ih31 * (x804 + 2.0 * x816 + x822 - x823 - x2262);
-    let x2271 = x52.powi(2i32) + x55.powi(2i32);
-    let x2272 = x52 * x59 - x328 * pr3 - x416 * pr0;
-    let x2273 = x52 * pr31 - x324 * pr3 + x365 * pr0;
-    let x2274 = x52 * pr32 + x325 * pr3 - x366 * pr0;
-    let x2275 = x34 - x35 * x52 + x36 * x55;
-    let x2276 = x33 - x36 * x52 - x35 * x55;
-    let x2277 = x35 * x2275 + x36 * x2276;
-    let x2278 = x886 + x887 + u4 * (x326 - x327 + x328 * x2271 + x2272 * pr3)
-        - u5 * (x324 * x2274 + x325 * x2273)
-        - u3 * (x2 * x373 + x373 * x1523 + x331 * x2226) - x2277 * pr326;
-    let x2279 = x896 - x897 + u9 * (x35 * x2276 - x36 * x2275)
-        + u3 * (x2 * x56 + x56 * x1523 - x62 * x2226)
-        + u5 * (x2274 * pr31 - x2273 * pr32)
-        - u4 * (x57 + x58 + x59 * x2271 - x52 * x2272);
-    let x2280 = ij11 * x2278 - ij31 * x2279 + x902 * pr0 - x447 * x857
-        - ij22 * (x294 * pr0 - x52 * x857);
-    let x2281 = ij22
-        * (x931 + x932 + x2277 * pr325
-            + u3 * (x419 * x2226 - x367 * (x2 + x1076 + x1521 + x1522))
-            - u5 * (x366 * x2273 + x365 * x2274)
-            - u4 * (x414 - x415 + x416 * x2271 + x2272 * pr0)) + x52 * x935 + x902 * pr3
-        + x294 * x446 - x447 * x859;
-    let x2282 = ij22 * (x857 * pr3 + x859 * pr0);
-    let x2283 = ij31 * x2278;
-    let x2284 = ij33 * x2279;
-    let x2285 = x935 * pr0;
-    let x2286 = x446 * x857;
-    let x2287 = x2282 + x2283 - x2284 - x2285 + x2286;
-    let x2288 = 2.0 * x198 - x199 + x983 + ic22 * x186 + id22 * x186 + x6 * x243
-        + x7 * pr175 - x2256 - x2257 - ie22 * (x236 + x237)
-        - if11 * (2.0 * x184 - 2.0 * x236 - x2250) - if22 * (x236 + x273);
-    let x2289 = u3 * (x5 * x10 + pr311);
-    let x2290 = ie11 * (x218 - x220 - x2289);
-    let x2291 = u3 * (x7 * pr108 - x5 * x14);
-    let x2292 = x217 + x219 + x2291;
-    let x2293 = ie22 * x2292;
-    let x2294 = x216 - x2289;
-    let x2295 = if11 * (x216 - 2.0 * x218 + 2.0 * x220 + x2289);
-    let x2296 = pr133 - if11 * (x183 - pr387);
-    let x2297 = x1080 - if11 * (x215 - x2291);
-    let x2298 = u3 * (x41 * x319 + x33 * pr138);
-    let x2299 = x791 - x2298;
-    let x2300 = 2.0 * x288 + x795 * (ih11 - ih33)
-        + ih22 * (x282 + x794 - u3 * (x41 * x405 - x34 * pr138));
-    let x2301 = pr210 - ih33 * (x281 - x792 + x2298) - ih11 * x793;
-    let x2302 = x37 * x373 + x38 * x367;
-    let x2303 = x37 * x331 - x38 * x419;
-    let x2304 = x37 * x328 - x38 * x416;
-    let x2305 = x37 * x324 + x38 * x365;
-    let x2306 = x37 * x325 + x38 * x366;
-    let x2307 = u3 * (x1265 - x1266 - x331 * x2302 + x373 * x2303);
-    let x2308 = u4 * (pr51 + x2304 * pr3);
-    let x2309 = u5 * (pr33 - x325 * x2305 + x324 * x2306);
-    let x2310 = x879 + x880;
-    let x2311 = x2307 + x2308 + x2309 + x38 * x2310;
-    let x2312 = u3 * (x108 + x109 + x56 * x2303 + x62 * x2302);
-    let x2313 = u4 * (x103 - x104 - x52 * x2304);
-    let x2314 = u5 * (x53 - x54 + x2305 * pr32 + x2306 * pr31);
-    let x2315 = x38 * (x303 + x901 - pr214);
-    let x2316 = x2315 + ij11 * x2311
-        - ij31 * (x873 + x898 - x899 - x2312 - x2313 - x2314);
-    let x2317 = u3 * (x1727 - x1728 - x419 * x2302 - x367 * x2303);
-    let x2318 = u4 * (pr30 + x2304 * pr0);
-    let x2319 = u5 * (pr23 + x366 * x2305 - x365 * x2306);
-    let x2320 = x37 * (x303 + 2.0 * x901 - pr355);
-    let x2321 = x2320 + ij22 * (x2317 + x2318 + x2319 + x37 * x2310);
-    let x2322 = ij22 * (x872 - x873);
-    let x2323 = ij31 * x2311;
-    let x2324 = x857 * pr354;
-    let x2325 = x38 * x935;
-    let x2326 = ij33 * (x898 - x899 - x2312 - x2313 - x2314);
-    let x2327 = x2322 + x2323 + x2324 - x2325 - x2326;
-    let x2328 = x38 * x294 + x2307 + x2308 + x2309;
-    let x2329 = x2315 - ij31 * (x872 + 2.0 * x873 - x2312 - x2313 - x2314)
-        + ij11 * x2328;
-    let x2330 = x2320 + ij22 * (x37 * x294 + x2317 + x2318 + x2319);
-    let x2331 = ij31 * x2328;
-    let x2332 = ij33 * (x872 + x873 - x2312 - x2313 - x2314);
-    let x2333 = x2322 + x2324 - x2325 + x2331 - x2332;
-    let x2334 = u4 * (x52 * x328 + x59 * pr3);
-    let x2335 = u5 * (x325 * pr31 + x324 * pr32);
-    let x2336 = u3 * (x56 * x331 + x62 * x373);
-    let x2337 = pr356 + ij11 * (x856 + x2334 - x2335 - x2336) - ij33 * x857;
-    let x2338 = 2.0 * x302 + x934
+            * (x864 + x865 + x868 + x869
+                - u5 * (x369 - x327 * x2152 - x326 * (x4 + x1002 - x2153 - x2154))
+                - u3 * (x372 - x373 + x374 * x2149 - x328 * x1445) - u11 * x334
+                + u4 * (x2151 * pr0 + x371 * x2150) + x31 * x2159);
+    let x2164 = ij31 * x2160;
+    let x2165 = x395 * x797;
+    let x2166 = ij33 * x2161;
+    let x2167 = x328 * x874;
+    let x2168 = ij22 * (x334 * x797 - x328 * x799);
+    let x2169 = x2164 + x2165 + x2166 - x2167 - x2168;
+    let x2170 = x166 * x185 - x4 * pr131 - x4 * pr132 + x1001 + x2113 * pr268
+        - x2113 * pr266 + id11 * (x4 * x188 - x4 * x2116)
+        - x4 * (x7 * x214 - ie22 * (x203 - x204)) + x2128 - x2129
+        + x4 * (if22 * x949 - if11 * x949) - x2134;
+    let x2171 = pr7 * pr128;
+    let x2172 = x2 + x1005 + x1006;
+    let x2173 = u7 + x163 - pr57 - x2172 * pr37;
+    let x2174 = x2172 * pr156;
+    let pr196 = x6 * x2173;
+    let x2175 = ie11 * pr196;
+    let x2176 = x6 * (pr272 + x215 - ie22 * x194);
+    let x2177 = ie31 * (2.0 * pr99 - x207 + 2.0 * x208 - x2174);
+    let pr141 = x7 * x2173;
+    let x2178 = ie22 * pr141;
+    let x2179 = x7 * (2.0 * pr272 + x215 - ie11 * x194);
+    let x2180 = ie31 * pr196;
+    let x2181 = ie33 * (2.0 * pr99 - x207 + x208 - x2174);
+    let x2182 = if11 * (x6 * x194 + pr196);
+    let x2183 = x2 + x1425 + x1426;
+    let x2184 = x756 + x757;
+    let x2185 = 2.0 * x1542 - x27 * x2184 + u3 * x2183 * pr4;
+    let x2186 = u3 * (pr289 + x33 * x1427);
+    let x2187 = ih11 * (2.0 * pr125 + x765 - x766 - x2186);
+    let x2188 = x27 * x768;
+    let x2189 = ih33 * pr361;
+    let x2190 = ih31 * x2185;
+    let x2191 = ih22 * (pr361 + x749);
+    let x2192 = x2187 + x2188 - x2189 + x2190 + x2191;
+    let x2193 = x28 * (x251 - 2.0 * pr353 - pr352)
+        - ih22 * (2.0 * x1190 - x28 * x2184 + x2183 * pr120);
+    let x2194 = x27 * x1651 - ih33 * x2185
+        - ih31 * (pr361 + 2.0 * pr125 + x765 - x766 - x2186);
+    let x2195 = x39.powi(2) + x42.powi(2);
+    let x2196 = x39 * x46 - x289 * pr3 - x371 * pr0;
+    let x2197 = x39 * pr31 - x285 * pr3 + x326 * pr0;
+    let x2198 = x39 * pr32 + x286 * pr3 - x327 * pr0;
+    let x2199 = x28 - x29 * x39 + x30 * x42;
+    let x2200 = x27 - x30 * x39 - x29 * x42;
+    let x2201 = x29 * x2199 + x30 * x2200;
+    let x2202 = x826 + x827 + u4 * (x287 - x288 + x289 * x2195 + x2196 * pr3)
+        - u5 * (x285 * x2198 + x286 * x2197)
+        - u3 * (x2 * x334 + x334 * x1449 + x292 * x2150) - x2201 * pr326;
+    let x2203 = x836 - x837 + u9 * (x29 * x2200 - x30 * x2199)
+        + u3 * (x2 * x43 + x43 * x1449 - x49 * x2150)
+        + u5 * (x2198 * pr31 - x2197 * pr32)
+        - u4 * (x44 + x45 + x46 * x2195 - x39 * x2196);
+    let x2204 = ij11 * x2202 - ij31 * x2203 + x841 * pr0 - x400 * x797
+        - ij22 * (x257 * pr0 - x39 * x797);
+    let x2205 = ij22
+        * (x870 + x871 + x2201 * pr325
+            + u3 * (x374 * x2150 - x328 * (x2 + x1010 + x1447 + x1448))
+            - u5 * (x327 * x2197 + x326 * x2198)
+            - u4 * (x369 - x370 + x371 * x2195 + x2196 * pr0)) + x39 * x874 + x841 * pr3
+        + x257 * x399 - x400 * x799;
+    let x2206 = ij22 * (x797 * pr3 + x799 * pr0);
+    let x2207 = ij31 * x2202;
+    let x2208 = ij33 * x2203;
+    let x2209 = x874 * pr0;
+    let x2210 = x399 * x797;
+    let x2211 = x2206 + x2207 - x2208 - x2209 + x2210;
+    let x2212 = 2.0 * x175 - x176 + x921 + ic22 * x164 + id22 * x164 + x6 * x214
+        + x7 * pr175 - x2180 - x2181 - ie22 * (x207 + x208)
+        - if11 * (2.0 * pr99 - 2.0 * x207 - x2174) - if22 * (x207 + x240);
+    let x2213 = u3 * (x5 * x9 + pr311);
+    let x2214 = ie11 * (pr243 - pr168 - x2213);
+    let x2215 = u3 * (x7 * pr108 - x5 * x12);
+    let x2216 = x191 + pr245 + x2215;
+    let x2217 = ie22 * x2216;
+    let x2218 = pr226 - x2213;
+    let x2219 = if11 * (pr226 - 2.0 * pr243 + 2.0 * pr168 + x2213);
+    let x2220 = pr133 - if11 * (x163 - pr387);
+    let x2221 = pr273 - if11 * (x190 - x2215);
+    let x2222 = u3 * (x33 * x280 + x27 * pr138);
+    let x2223 = x736 - x2222;
+    let x2224 = 2.0 * x252 + x740 * (ih11 - ih33)
+        + ih22 * (pr61 + x739 - u3 * (x33 * x360 - x28 * pr138));
+    let x2225 = pr210 - ih33 * (pr101 - x737 + x2222) - ih11 * x738;
+    let x2226 = x31 * x334 + x32 * x328;
+    let x2227 = x31 * x292 - x32 * x374;
+    let x2228 = x31 * x289 - x32 * x371;
+    let x2229 = x31 * x285 + x32 * x326;
+    let x2230 = x31 * x286 + x32 * x327;
+    let x2231 = u3 * (x1194 - x1195 - x292 * x2226 + x334 * x2227);
+    let x2232 = u4 * (pr51 + x2228 * pr3);
+    let x2233 = u5 * (pr33 - x286 * x2229 + x285 * x2230);
+    let x2234 = x819 + x820;
+    let x2235 = x2231 + x2232 + x2233 + x32 * x2234;
+    let x2236 = u3 * (x94 + x95 + x43 * x2227 + x49 * x2226);
+    let x2237 = u4 * (x89 - x90 - x39 * x2228);
+    let x2238 = u5 * (x40 - x41 + x2229 * pr32 + x2230 * pr31);
+    let x2239 = x32 * (x266 + pr358 - pr214);
+    let x2240 = x2239 + ij11 * x2235
+        - ij31 * (x813 + x838 - x839 - x2236 - x2237 - x2238);
+    let x2241 = u3 * (x1652 - x1653 - x374 * x2226 - x328 * x2227);
+    let x2242 = u4 * (pr30 + x2228 * pr0);
+    let x2243 = u5 * (pr23 + x327 * x2229 - x326 * x2230);
+    let x2244 = x31 * (x266 + 2.0 * pr358 - pr355);
+    let x2245 = x2244 + ij22 * (x2241 + x2242 + x2243 + x31 * x2234);
+    let x2246 = ij22 * (x812 - x813);
+    let x2247 = ij31 * x2235;
+    let x2248 = x797 * pr354;
+    let x2249 = x32 * x874;
+    let x2250 = ij33 * (x838 - x839 - x2236 - x2237 - x2238);
+    let x2251 = x2246 + x2247 + x2248 - x2249 - x2250;
+    let x2252 = x32 * x257 + x2231 + x2232 + x2233;
+    let x2253 = x2239 - ij31 * (x812 + 2.0 * x813 - x2236 - x2237 - x2238)
+        + ij11 * x2252;
+    let x2254 = x2244 + ij22 * (x31 * x257 + x2241 + x2242 + x2243);
+    let x2255 = ij31 * x2252;
+    let x2256 = ij33 * (x812 + x813 - x2236 - x2237 - x2238);
+    let x2257 = x2246 + x2248 - x2249 + x2255 - x2256;
+    let x2258 = u4 * (x39 * x289 + x46 * pr3);
+    let x2259 = u5 * (x286 * pr31 + x285 * pr32);
+    let x2260 = u3 * (x43 * x292 + x49 * x334);
+    let x2261 = pr356 + ij11 * (x796 + x2258 - x2259 - x2260) - ij33 * x797;
+    let x2262 = 2.0 * x265 + x873
         - ij22
-            * (x858 + u4 * (x52 * x416 + x59 * pr0) + u5 * (x366 * pr31 + x365 * pr32)
-                - u3 * (x56 * x419 - x62 * x367)) - ij33 * x859;
-    let x2339 = x853 + x854 - x855 + x2334 - x2335 - x2336;
-    let x2340 = x1040 + x1041 + x2128 - x2129 - x2130 + x2140 - x2141;
-    let x2341 = if22 * x2142;
-    let x2342 = x1042 + x1043 - x1044 - x1045 + x2133 + x2341;
-    let x2343 = x1058 - x1059 - x2199 + x2200 - x2201 + x2207 - x2208;
-    let x2344 = if22 * x2209;
-    let x2345 = x1062 + x1063 - x1064 - x1065 + x2203 + x2344;
-    let x2346 = x1074 - x2251 - x2252 - x2253 - x2258;
+            * (x798 + u4 * (x39 * x371 + x46 * pr0) + u5 * (x327 * pr31 + x326 * pr32)
+                - u3 * (x43 * x374 - x49 * x328)) - ij33 * x799;
+    let x2263 = x793 + x794 - x795 + x2258 - x2259 - x2260;
+    let x2264 = x976 + x977 + x2052 - x2053 - x2054 + x2064 - x2065;
+    let x2265 = if22 * x2066;
+    let x2266 = x978 + x979 - x980 - x981 + x2057 + x2265;
+    let x2267 = x994 - x995 - x2123 + x2124 - x2125 + x2131 - x2132;
+    let x2268 = if22 * x2133;
+    let x2269 = x997 + x998 - x999 - x1000 + x2127 + x2268;
+    let x2270 = x1009 - x2175 - x2176 - x2177 - x2182;
     let pr275 = if22 * pr141;
-    let x2347 = x2254 + x2255 + pr275;
-    let x2348 = x244 + x275 - x1077 + x2290 - x2295;
-    let pr274 = if22 * x2292;
-    let x2349 = x241 + 2.0 * x242 - x1078 - x2293 - pr274;
-    let x2350 = x37 * x2180;
-    let x2351 = x38 * x2181;
-    let x2352 = x37 * x2238;
-    let x2353 = x38 * x2239;
-    let x2354 = x37 * x2280;
-    let x2355 = x38 * x2281;
-    let x2356 = x37 * x2316;
-    let x2357 = x38 * x2321;
-    let x2358 = x37 * x2329;
-    let x2359 = x38 * x2330;
-    let x2360 = x37 * x2337;
-    let x2361 = x38 * x2338;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+    let x2271 = x2178 + x2179 + pr275;
+    let x2272 = pr271 + x242 - x1011 + x2214 - x2219;
+    let pr274 = if22 * x2216;
+    let x2273 = x212 + 2.0 * x213 - x1012 - x2217 - pr274;
+    let x2274 = x31 * x2104;
+    let x2275 = x32 * x2105;
+    let x2276 = x31 * x2162;
+    let x2277 = x32 * x2163;
+    let x2278 = x31 * x2204;
+    let x2279 = x32 * x2205;
+    let x2280 = x31 * x2240;
+    let x2281 = x32 * x2245;
+    let x2282 = x31 * x2253;
+    let x2283 = x32 * x2254;
+    let x2284 = x31 * x2261;
+    let x2285 = x32 * x2262;
+    *dq = [0.0; 121];
     let pr287 = x1 * pr10;
-    let pr87 = rr * x610;
-    dq[2usize] = -(mc * (x0 * x608 - x1 * x558)
-        - md * (2.0 * (pr98 * pr287) + pr15 * pr87) + mh * (x0 * x667 - x1 * x470)
-        - me * (x1 * x587 + x0 * x631) - mf * (x1 * x598 + x0 * x643)
-        + mj * (x0 * x721 - x1 * x555 + u10d * x1104 - x1105 * pr39) + u4d * x1097
-        + u5d * x1099 + u7d * x1101 + u9d * x1103 - u3d * x1096 - x1 * x1115
-        - x0 * x1114);
-    let pr370 = u10d * x1164;
-    let pr284 = x1 * x432;
+    let pr87 = rr * x560;
+    // dR/dq[0][2]
+    dq[2] = -(mc * (x0 * x558 - x1 * x510) - md * (2.0 * (pr98 * pr287) + pr15 * pr87)
+        + mh * (x0 * x615 - x1 * x422) - me * (x1 * x537 + x0 * x580)
+        - mf * (x1 * x548 + x0 * x592)
+        + mj * (x0 * x667 - x1 * x507 + u10d * x1036 - x1037 * pr39) + u4d * x1029
+        + u5d * x1031 + u7d * x1033 + u9d * x1035 - u3d * x1028 - x1 * x1045
+        - x0 * x1044);
+    let pr370 = u10d * x1094;
+    let pr284 = x1 * x385;
     let pr67 = u3 * x0;
     let pr281 = x0 * pr7;
-    let pr280 = x0 * x1157;
-    let pr368 = u5d * x403;
-    dq[3usize] = mj * (x0 * x1147 - x1 * x1154 - x1 * pr370 - pr39 * pr284)
-        + mc * (x1 * x1120 - x1117 * pr67) + md * (2.0 * (pr98 * pr281) + pr87 * pr90)
-        + me * (x1 * x1129 + x1126 * pr67) + mf * (x1 * x1136 + x1133 * pr67)
-        + mh * (x1 * x1145 - x1140 * pr67) - u3d * pr280 + u4d * x1158 - pr90 * pr368
-        + u7d * x1160 - u9d * x1163;
-    let pr367 = u4d * x378;
-    dq[4usize] = mc * (x1 * x1170 - x0 * x1168) + mf * (x1 * x1190 + x0 * x1188)
-        + mh * (x0 * x1195 - x1 * x1202) - u3d * x1220 - pr90 * pr367 - u5d * x1221
-        + u7d * x1223 - u9d * x1224 + me * (x0 * x1179 + x1 * x1181)
-        - mj * (x0 * x1210 + x1 * x1219 - u10d * x1225 + x1226 * pr39);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x1235 - x0 * x1231) + mf * (x1 * x1245 - x0 * x1241)
-        + u3d * x1246 - u4d * x1160 - u5d * x1247 + u7d * x1249);
-    dq[7usize] = 0.0;
-    dq[8usize] = -(mj * (x1 * x1335 + x0 * x1297 + u10d * x1352 + x1354)
-        + mh * (x1 * x1263 + x0 * x1256) + u4d * x1339 + u5d * x1342 + u9d * x1348
-        + u3d * x1337);
+    let pr280 = x0 * x1087;
+    let pr368 = u5d * x358;
+    // dR/dq[0][3]
+    dq[3] = mj * (x0 * x1077 - x1 * x1084 - x1 * pr370 - pr39 * pr284)
+        + mc * (x1 * x1050 - x1047 * pr67) + md * (2.0 * (pr98 * pr281) + pr87 * pr90)
+        + me * (x1 * x1059 + x1056 * pr67) + mf * (x1 * x1066 + x1063 * pr67)
+        + mh * (x1 * x1075 - x1070 * pr67) - u3d * pr280 + u4d * x1088 - pr90 * pr368
+        + u7d * x1090 - u9d * x1093;
+    let pr367 = u4d * x337;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x1100 - x0 * x1098) + mf * (x1 * x1120 + x0 * x1118)
+        + mh * (x0 * x1125 - x1 * x1132) - u3d * x1150 - pr90 * pr367 - u5d * x1151
+        + u7d * x1153 - u9d * x1154 + me * (x0 * x1109 + x1 * x1111)
+        - mj * (x0 * x1140 + x1 * x1149 - u10d * x1155 + x1156 * pr39);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x1165 - x0 * x1161) + mf * (x1 * x1175 - x0 * x1171)
+        + u3d * x1176 - u4d * x1090 - u5d * x1177 + u7d * x1179);
+    // dR/dq[0][8]
+    dq[8] = -(mj * (x1 * x1263 + x0 * x1226 + u10d * x1280 + x1282)
+        + mh * (x1 * x1192 + x0 * x1185) + u4d * x1267 + u5d * x1270 + u9d * x1276
+        + u3d * x1265);
     let pr283 = x1 * u4d;
-    dq[9usize] = -(mj
-        * (x1354 + x0 * x1361 + x1 * x1368 - u3d * x1369 + x1355 * pr283 + u5d * x1370
-            + u10d * x1374 - u9d * x1372));
+    // dR/dq[0][9]
+    dq[9] = -(mj
+        * (x1282 + x0 * x1289 + x1 * x1296 - u3d * x1297 + x1283 * pr283 + u5d * x1298
+            + u10d * x1302 - u9d * x1300));
     let pr342 = l7 * u3d;
     let pr372 = u10d * pr8;
-    dq[10usize] = mj
-        * (x1 * x1393 - x0 * x1383 - x1105 * pr342 + pr115 * pr283 + u5d * x1394
-            + u9d * x1396 + x111 * pr372 + x1397 * pr39);
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
+    // dR/dq[0][10]
+    dq[10] = mj
+        * (x1 * x1321 - x0 * x1311 - x1037 * pr342 + pr115 * pr283 + u5d * x1322
+            + u9d * x1324 + x97 * pr372 + x1325 * pr39);
     let pr282 = x0 * pr10;
-    dq[13usize] = -(md * (2.0 * (pr98 * pr282) - pr16 * pr87)
-        - me * (x1 * x631 - x0 * x587) - mf * (x1 * x643 - x0 * x598)
-        + mh * (x1 * x667 + x0 * x470) + mc * (x0 * x558 + x1 * x608) - x1 * x1114
-        - u4d * x1086 - u5d * x1088 - u9d * x1092 + u3d * x1085 + u7d * x1090
-        + x0 * x1115 + mj * (x1 * x721 + x0 * x555 - u10d * x1093 - x1094 * pr39));
-    let pr279 = x0 * x432;
+    // dR/dq[1][2]
+    dq[13] = -(md * (2.0 * (pr98 * pr282) - pr16 * pr87) - me * (x1 * x580 - x0 * x537)
+        - mf * (x1 * x592 - x0 * x548) + mh * (x1 * x615 + x0 * x422)
+        + mc * (x0 * x510 + x1 * x558) - x1 * x1044 - u4d * x1018 - u5d * x1020
+        - u9d * x1024 + u3d * x1017 + u7d * x1022 + x0 * x1045
+        + mj * (x1 * x667 + x0 * x507 - u10d * x1025 - x1026 * pr39));
+    let pr279 = x0 * x385;
     let pr286 = x1 * pr7;
     let pr68 = u3 * x1;
-    let pr285 = x1 * x1157;
-    dq[14usize] = mj * (x1 * x1147 + x0 * x1154 + x0 * pr370 + pr39 * pr279)
-        + md * (2.0 * (pr98 * pr286) - pr87 * pr89) + me * (x1126 * pr68 - x0 * x1129)
-        + mf * (x1133 * pr68 - x0 * x1136) - mh * (x0 * x1145 + x1140 * pr68)
-        - u3d * pr285 - u4d * x1398 + pr89 * pr368 - u7d * x1399 + u9d * x1401
-        - mc * (x1117 * pr68 + x0 * x1120);
-    dq[15usize] = mj * (x0 * x1219 - x1 * x1210 + u10d * x1407 - x1408 * pr39)
-        - me * (x0 * x1181 - x1 * x1179) - mf * (x0 * x1190 - x1 * x1188)
-        + mh * (x0 * x1202 + x1 * x1195) + u3d * x1402 + pr89 * pr367 - u5d * x1403
-        + u7d * x1405 - u9d * x1406 - mc * (x1 * x1168 + x0 * x1170);
-    dq[16usize] = 0.0;
-    dq[17usize] = -(u3d * x1409 + u4d * x1399 - u5d * x1410 + u7d * x1411
-        - me * (x1 * x1231 + x0 * x1235) - mf * (x1 * x1241 + x0 * x1245));
-    dq[18usize] = 0.0;
-    dq[19usize] = mj * (x0 * x1335 - x1 * x1297 + u10d * x1416 + x1418)
-        + mh * (x0 * x1263 - x1 * x1256) + u4d * x1413 - u5d * x1414 + u9d * x1415
-        + u3d * x1412;
+    let pr285 = x1 * x1087;
+    // dR/dq[1][3]
+    dq[14] = mj * (x1 * x1077 + x0 * x1084 + x0 * pr370 + pr39 * pr279)
+        + md * (2.0 * (pr98 * pr286) - pr87 * pr89) + me * (x1056 * pr68 - x0 * x1059)
+        + mf * (x1063 * pr68 - x0 * x1066) - mh * (x0 * x1075 + x1070 * pr68)
+        - u3d * pr285 - u4d * x1326 + pr89 * pr368 - u7d * x1327 + u9d * x1329
+        - mc * (x1047 * pr68 + x0 * x1050);
+    // dR/dq[1][4]
+    dq[15] = mj * (x0 * x1149 - x1 * x1140 + u10d * x1335 - x1336 * pr39)
+        - me * (x0 * x1111 - x1 * x1109) - mf * (x0 * x1120 - x1 * x1118)
+        + mh * (x0 * x1132 + x1 * x1125) + u3d * x1330 + pr89 * pr367 - u5d * x1331
+        + u7d * x1333 - u9d * x1334 - mc * (x1 * x1098 + x0 * x1100);
+    // dR/dq[1][6]
+    dq[17] = -(u3d * x1337 + u4d * x1327 - u5d * x1338 + u7d * x1339
+        - me * (x1 * x1161 + x0 * x1165) - mf * (x1 * x1171 + x0 * x1175));
+    // dR/dq[1][8]
+    dq[19] = mj * (x0 * x1263 - x1 * x1226 + u10d * x1344 + x1346)
+        + mh * (x0 * x1192 - x1 * x1185) + u4d * x1341 - u5d * x1342 + u9d * x1343
+        + u3d * x1340;
     let pr278 = x0 * u4d;
-    dq[20usize] = mj
-        * (x1418 + x0 * x1368 - x1 * x1361 + u3d * x1419 + x1355 * pr278 - u5d * x1420
-            - u9d * x1421 - u10d * x1422);
-    dq[21usize] = -(mj
-        * (x0 * x1393 + x1 * x1383 + x1094 * pr342 + pr115 * pr278 - u5d * x1423
-            + u9d * x1424 - x112 * pr372 - x1425 * pr39));
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = u1d * x1096 - u2d * x1085;
-    let pr374 = x98 * pr7;
-    let pr233 = u3 * x323;
+    // dR/dq[1][9]
+    dq[20] = mj
+        * (x1346 + x0 * x1296 - x1 * x1289 + u3d * x1347 + x1283 * pr278 - u5d * x1348
+            - u9d * x1349 - u10d * x1350);
+    // dR/dq[1][10]
+    dq[21] = -(mj
+        * (x0 * x1321 + x1 * x1311 + x1026 * pr342 + pr115 * pr278 - u5d * x1351
+            + u9d * x1352 - x98 * pr372 - x1353 * pr39));
+    // dR/dq[2][2]
+    dq[24] = u1d * x1028 - u2d * x1017;
+    let pr374 = x84 * pr7;
+    let pr233 = u3 * x284;
     let pr127 = rf * pr6;
-    let pr232 = u3 * x314;
-    dq[25usize] = x2
-        * (x187 * x200 + x186 * x203 - ic22 * (x204 - x734) + x4 * x1561
-            + id22 * (u6d - x204 + x734) - x44 * x1514 + 2.0 * (pr10 * pr244)
-            - x5 * (x1441 + x1442 - x1443 + x1444 + x1454 + x1455))
-        + if22 * (x14 * x783 + x14 * u8d + x15 * x1492)
+    let pr232 = u3 * x275;
+    // dR/dq[2][3]
+    dq[25] = x2
+        * (x165 * x177 + x164 * x180 - ic22 * (x181 - x679) + x4 * x1486
+            + id22 * (u6d - x181 + x679) - x34 * x1440 + 2.0 * (pr10 * pr244)
+            - x5 * (x1368 + x1369 - x1370 + x1371 + x1380 + x1381))
+        + if22 * (x12 * x728 + x12 * u8d + x13 * x1418)
         + mc
-            * (x2 * x98 * x558 + x1117 * pr374 - x3 * (x1426 + x1427)
-                - x2 * (x93 * x607 - x93 * x1119))
+            * (x2 * x84 * x510 + x1047 * pr374 - x3 * (x1354 + x1355)
+                - x2 * (x79 * x557 - x79 * x1049))
         + mf
-            * (x3 * (x1430 + x1431) - x1133 * pr159 - x598 * x1130
-                - x2 * (x142 * x642 + x142 * x1135))
+            * (x3 * (x1358 + x1359) - x1063 * pr159 - x548 * x1060
+                - x2 * (x126 * x591 + x126 * x1065))
         + mh
-            * (x2 * (x372 * x1142 - x372 * x666) + x3 * (x1432 - x372 * x1144)
-                + x470 * x1155 + x1140 * pr233)
+            * (x2 * (x333 * x1072 - x333 * x614) + x3 * (x1360 - x333 * x1074)
+                + x422 * x1085 + x1070 * pr233)
         + mj
-            * (x2 * (x375 * x1151 - x375 * x720) - x555 * x1112 + x338 * x1147
-                - x3 * (x375 * x1153 + x1433)) + x10 * x759
-        + x11 * (x1472 + x1473 - x1474 + x1475) + x14 * x767
-        - x15 * (x1478 + x1479 - x1480 + x1481) + x11 * (x1489 + x1490) + x405 * x843
-        - x428 * x1517 - x319 * x848 + x331 * x907 + x430 * x1535 + x419 * x939
-        - x432 * x1537 + x63 * x1542 - x62 * x940 - u1d * pr280 - u2d * pr285
+            * (x2 * (x336 * x1081 - x336 * x666) - x507 * x1042 + x299 * x1077
+                - x3 * (x336 * x1083 + x1361)) + x9 * x704
+        + x10 * (x1398 + x1399 - x1400 + x1401) + x12 * x712
+        - x13 * (x1404 + x1405 - x1406 + x1407) + x10 * (x1415 + x1416) + x360 * x783
+        - x381 * x1443 - x280 * x788 + x292 * x846 + x383 * x1461 + x374 * x878
+        - x385 * x1463 + x50 * x1468 - x49 * x879 - u1d * pr280 - u2d * pr285
         + u3d
-            * (x10 * x256 + x11 * x977 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
+            * (x9 * x224 + x10 * x915 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1543 + x424 * pr34
-                        - x44 * x1516)
-                + x3 * (x424 * pr41 - x434 - x4 * (x258 + x259 - x422))
-                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x323 * pr346)
-                + 2.0 * (x338 * pr350) + 2.0 * (x405 * pr149) - x319 * x429 + x331 * x431
-                + 2.0 * (x419 * pr151) - x62 * x433 - 2.0 * (x314 * pr261)
-                - 2.0 * (x317 * pr264) + x426 * x1509 - x430 * x1536 - x63 * x1534)
-        - u4d * x1545 + u5d * x1546 + u7d * x1548 - u9d * x1551 - lam_5 * x1558 * pr127
+                            - 2.0 * (if11 * x4.powi(2))) + x4 * x1469 + x377 * pr34
+                        - x34 * x1442)
+                + x3 * (x377 * pr41 - x387 - x4 * (x226 + x227 - x376))
+                + 2.0 * (mc * x2 * x3 * x84.powi(2)) + 2.0 * (x284 * pr346)
+                + 2.0 * (x299 * pr350) + 2.0 * (x360 * pr149) - x280 * x382 + x292 * x384
+                + 2.0 * (x374 * pr151) - x49 * x386 - 2.0 * (x275 * pr261)
+                - 2.0 * (x278 * pr264) + x379 * x1435 - x383 * x1462 - x50 * x1460)
+        - u4d * x1471 + u5d * x1472 + u7d * x1474 - u9d * x1477 - lam_5 * x1484 * pr127
         - me
-            * (x1126 * pr232 + x587 * x1156 + x3 * (x1428 - x1429)
-                + x2 * (x370 * x630 - x370 * x1128)) - x10 * x778 + x426 * x1518
-        - u10d * x1552 - u11d * x1553
-        - lam_4 * (x25 - x578 - rf * (x1113 - x1554 - x1555))
+            * (x1056 * pr232 + x537 * x1086 + x3 * (x1356 - x1357)
+                + x2 * (x331 * x579 - x331 * x1058)) - x9 * x723 + x379 * x1444
+        - u10d * x1478 - u11d * x1479
+        - lam_4 * (x20 - x528 - rf * (x1043 - x1480 - x1481))
         - x3
-            * (x941
+            * (x880
                 - x5
-                    * (x205 - x187 * pr131 - x187 * pr132 + x732 + x733
+                    * (x182 - x165 * pr131 - x165 * pr132 + x677 + x678
                         + id11
-                            * (x196 - x739 * pr57 + u3 * (x727 - x4 * x738)
-                                + x187 * x213))
+                            * (x173 - x684 * pr57 + u3 * (x672 - x4 * x683)
+                                + x165 * x188))
                 - x4
-                    * (x206 + x186 * pr131 + x186 * pr132 - x252 + x253 - x277 - x735
-                        - x736
+                    * (x183 + x164 * pr131 + x164 * pr132 - x221 + x222 - x244 - x680
+                        - x681
                         - id11
-                            * (x197 - u3 * (x730 + x5 * x738) + x739 * pr99
-                                + x186 * x213) + x768 + x769 + x787) + x1448 * pr7 + x1449
-                - x1450 + x1560 * pr7);
-    let pr298 = x3 * x15;
-    let pr307 = x5 * x15;
-    let pr194 = x4.powi(2i32) * pr71;
-    dq[26usize] = -(x3 * (x988 + x989 - x990 + x991)
+                            * (x174 - u3 * (x675 + x5 * x683) + x684 * pr99
+                                + x164 * x188) + x713 + x714 + x732) + x1375 * pr7 + x1376
+                - x1377 + x1485 * pr7);
+    let pr298 = x3 * x13;
+    let pr307 = x5 * x13;
+    let pr194 = x4.powi(2) * pr71;
+    // dR/dq[2][4]
+    dq[26] = -(x3 * (x926 + x927 - x928 + x929)
         - mc
-            * (x2 * (x96 * x603 + x93 * x1169) + x558 * pr81 + x1168 * pr139
-                - x3 * (x1562 + x1563))
+            * (x2 * (x82 * x553 + x79 * x1099) + x510 * pr81 + x1098 * pr139
+                - x3 * (x1487 + x1488))
         - me
-            * (x587 * pr48 - x314 * x1179 - x3 * (x1564 + x1565)
-                - x2 * (x341 * x624 + x370 * x1180))
+            * (x537 * pr48 - x275 * x1109 - x3 * (x1489 + x1490)
+                - x2 * (x302 * x574 + x331 * x1110))
         - mf
-            * (x598 * pr47 - x317 * x1188 - x3 * (x1566 + x1567)
-                - x2 * (x139 * x637 + x142 * x1189))
+            * (x548 * pr47 - x278 * x1118 - x3 * (x1491 + x1492)
+                - x2 * (x123 * x586 + x126 * x1119))
         - mh
-            * (x3 * (x666 * x1193 + x372 * x1201) - x323 * x1195 - x470 * pr53
-                - x2 * (x372 * x1198 - x660 * x1193))
+            * (x3 * (x614 * x1123 + x333 * x1131) - x284 * x1125 - x422 * pr53
+                - x2 * (x333 * x1128 - x608 * x1123))
         - mj
-            * (x3 * (x720 * x1203 + x375 * x1218) - x338 * x1210 - x555 * pr27
-                - x2 * (x375 * x1215 + x703 * x1203))
-        - x11 * (x1586 + x1587 - x1588 + x1589 - x1590)
-        + x15 * (x994 + x1594 + x1595 - x1596 - x1597) + x1611 * pr88 + x428 * x1640
-        - x430 * x1659 + x432 * x1661 - x63 * x1667 + u1d * x1220 - u2d * x1402
+            * (x3 * (x666 * x1133 + x336 * x1148) - x299 * x1140 - x507 * pr27
+                - x2 * (x336 * x1145 + x650 * x1133))
+        - x10 * (x1511 + x1512 - x1513 + x1514 - x1515)
+        + x13 * (x932 + x1519 + x1520 - x1521 - x1522) + x1536 * pr88 + x381 * x1565
+        - x383 * x1584 + x385 * x1586 - x50 * x1592 + u1d * x1150 - u2d * x1330
         - u3d
-            * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
-                + me * (2.0 * (x314 * pr48) + 2.0 * (x341 * x370))
-                + mf * (2.0 * (x139 * x142) + 2.0 * (x317 * pr47))
-                + mj * (2.0 * (x338 * pr27) - 2.0 * (x375 * x1203)) - x2 * x11 * x263
-                - x430 * pr136 - x63 * pr137
-                - mh * (2.0 * (x372 * x1193) + 2.0 * (x323 * pr53)) + x426 * pr185
+            * (mc * (2.0 * (x79 * x82) + 2.0 * (x3.powi(2) * x79 * x84))
+                + me * (2.0 * (x275 * pr48) + 2.0 * (x302 * x331))
+                + mf * (2.0 * (x123 * x126) + 2.0 * (x278 * pr47))
+                + mj * (2.0 * (x299 * pr27) - 2.0 * (x336 * x1133)) - x2 * x10 * x230
+                - x383 * pr136 - x50 * pr137
+                - mh * (2.0 * (x333 * x1123) + 2.0 * (x284 * pr53)) + x379 * pr185
                 - x2
-                    * (x41 * x427 + x373 * x431 + x56 * x433 - 2.0 * (pr2 * pr149)
-                        - x429 * pr4 - 2.0 * (x432 * pr116) + x438 * pr35
-                        + x5 * (x258 + x259 - x422 - x1669)
+                    * (x33 * x380 + x334 * x384 + x43 * x386 - 2.0 * (pr2 * pr149)
+                        - x382 * pr4 - 2.0 * (x385 * pr116) + x391 * pr35
+                        + x5 * (x226 + x227 - x376 - x1594)
                         + x4
-                            * (x425 + x6 * x256 + x1668 + x1670
-                                - x7 * (2.0 * x257 + 2.0 * x279)
-                                + if11 * (2.0 * x20 + 2.0 * x435)))) - u4d * x1671
-        - u5d * x1672 + u7d * x1676 + u9d * x1679 + u10d * x1680 + u11d * x1682
-        - lam_4 * (x89 + x4 * ((pr298 * ir0 - x2 * x1558) * pr69 + x1683))
-        + x11 * (x1609 + x1610) - x426 * x1641
-        + lam_5 * (x27 - x138 - (pr307 * ir0 - x1685 * pr194) * pr69)
+                            * (x378 + x6 * x224 + x1593 + x1595
+                                - x7 * (2.0 * x225 + 2.0 * pr88)
+                                + if11 * (2.0 * pr41 + 2.0 * x388)))) - u4d * x1596
+        - u5d * x1597 + u7d * x1601 + u9d * x1604 + u10d * x1605 + u11d * x1607
+        - lam_4 * (x75 + x4 * ((pr298 * ir0 - x2 * x1484) * pr69 + x1608))
+        + x10 * (x1534 + x1535) - x379 * x1566
+        + lam_5 * (x22 - x122 - (pr307 * ir0 - x1610 * pr194) * pr69)
         + x2
-            * (x41 * x826 + x373 * x907 + x56 * x940 - x843 * pr2 - x848 * pr4
-                - x367 * x939
+            * (x33 * x769 + x334 * x846 + x43 * x879 - x783 * pr2 - x788 * pr4
+                - x328 * x878
                 - x5
-                    * (x206 - x252 + x253 - x277 - 2.0 * x735 - x736 + x768 + x769 + x787
-                        + x985 + x1568) + x44 * x1638 + x4 * x1687));
-    dq[27usize] = 0.0;
-    let pr55 = x11 * x15;
+                    * (x183 - x221 + x222 - x244 - 2.0 * x680 - x681 + x713 + x714 + x732
+                        + x923 + x1493) + x34 * x1563 + x4 * x1612));
+    let pr55 = x10 * x13;
     let pr193 = x4 * lam_5;
-    dq[28usize] = me
-        * (x3 * (x630 * pr52 + x1688) + x587 * x962 - x314 * x1231
-            - x2 * (x370 * x1234 - x624 * pr52))
+    // dR/dq[2][6]
+    dq[28] = me
+        * (x3 * (x579 * pr52 + x1613) + x537 * x900 - x275 * x1161
+            - x2 * (x331 * x1164 - x574 * pr52))
         + mf
-            * (d3 * (x643 * pr6 + x14 * x598) - x317 * x1241 - x1244 * pr106
-                + x1239 * pr47) + x15 * x759 - x11 * (x251 - x1001 - x1002 - x1689)
-        - x11 * x767 - x15 * (x248 - x1003 + x1004 - x1690) - u1d * x1246 - u2d * x1409
+            * (d3 * (x592 * pr6 + x12 * x548) - x278 * x1171 - x1174 * pr106
+                + x1169 * pr47) + x13 * x704 - x10 * (x220 - x939 - x940 - x1614)
+        - x10 * x712 - x13 * (x217 - x941 + x942 - x1615) - u1d * x1176 - u2d * x1337
         + u3d
-            * (x15 * x256 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
+            * (x13 * x224 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x13 * pr178
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
-                + me * (2.0 * (x314 * x962) - 2.0 * (x370 * pr52))
-                + (2.0 * (x14 * x317) - 2.0 * (x142 * pr6)) * pr22) + u5d * x1709
-        + u7d * x1710 + lam_4 * (x90 + rf * (x951 + x1711 + x1712)) - x15 * x778
-        + x11 * (x1010 + x1695) + u4d * x1707 + x1716 * pr193 - x1717 * pr28
-        - if22 * (x11 * x783 + x11 * u8d - x15 * x1699);
-    dq[29usize] = 0.0;
-    dq[30usize] = mh
-        * (l6 * (x667 * pr2 - x405 * x470) + x323 * x1256 - x1260 * pr72 + x1262 * pr53)
-        - x428 * (x847 - x1723 - x1724 - x1725) - x428 * x848 - x1812 - x430 * x1761
-        - x1813 - x432 * x1771 - x1814 - x63 * x1777
+                + me * (2.0 * (x275 * x900) - 2.0 * (x331 * pr52))
+                + (2.0 * (x12 * x278) - 2.0 * (x126 * pr6)) * pr22) + u5d * x1634
+        + u7d * x1635 + lam_4 * (x76 + rf * (x890 + x1636 + x1637)) - x13 * x723
+        + x10 * (x948 + x1620) + u4d * x1632 + x1641 * pr193 - x1642 * pr28
+        - if22 * (x10 * x728 + x10 * u8d - x13 * x1624);
+    // dR/dq[2][8]
+    dq[30] = mh
+        * (l6 * (x615 * pr2 - x360 * x422) + x284 * x1185 - x1189 * pr72 + x1191 * pr53)
+        - x381 * (x787 - x1648 - x1649 - x1650) - x381 * x788 - x1737 - x383 * x1686
+        - x1738 - x385 * x1696 - x1739 - x50 * x1702
         - u3d
-            * (x426 * (2.0 * pr149 - pr211) + (2.0 * x1677 + 2.0 * (x323 * x405)) * pr17
-                + x428 * pr213 + x428 * x429 + x1781 + x1782 + 2.0 * x1783 + x1784
-                + x1785 - mj * (2.0 * (x375 * x1273) + 2.0 * (x338 * x1336)))
-        - u4d * x1793 + u5d * x1802 - u9d * x1805 - u10d * x1806 - u11d * x1810
+            * (x379 * (2.0 * pr149 - pr211) + (2.0 * x1602 + 2.0 * (x284 * x360)) * pr17
+                + x381 * pr213 + x381 * x382 + x1706 + x1707 + 2.0 * x1708 + x1709
+                + x1710 - mj * (2.0 * (x336 * x1202) + 2.0 * (x299 * x1264)))
+        - u4d * x1718 + u5d * x1727 - u9d * x1730 - u10d * x1731 - u11d * x1735
         - mj
-            * (x555 * x1336 + x338 * x1297 + x3 * (x720 * x1273 + x375 * x1334)
-                + x2 * (x375 * x1326 - x703 * x1273)) - u1d * x1337 + u2d * x1412
-        - x426 * x1811 - x1722 * pr35;
-    dq[31usize] = -(x1812 + x1813 + x1814
+            * (x507 * x1264 + x299 * x1226 + x3 * (x666 * x1202 + x336 * x1262)
+                + x2 * (x336 * x1255 - x650 * x1202)) - u1d * x1265 + u2d * x1340
+        - x379 * x1736 - x1647 * pr35;
+    // dR/dq[2][9]
+    dq[31] = -(x1737 + x1738 + x1739
         + mj
-            * (x2 * (x375 * x1366 - x703 * x1272) + x3 * (x720 * x1272 + x375 * x1367)
-                + x555 * x1313 + x338 * x1361 - u1d * x1369 - u2d * x1419) + x430 * x1822
-        + x432 * x1823 + x63 * x1826
+            * (x2 * (x336 * x1294 - x650 * x1201) + x3 * (x666 * x1201 + x336 * x1295)
+                + x507 * x1242 + x299 * x1289 - u1d * x1297 - u2d * x1347) + x383 * x1747
+        + x385 * x1748 + x50 * x1751
         + u3d
-            * (x1781 + x1782 + 2.0 * x1783 + x1784 + x1785
-                - mj * (2.0 * (x375 * x1272) + 2.0 * (x338 * x1313))) + u4d * x1827
-        + u5d * x1828 + u9d * x1829 + u10d * x1830 + u11d * x1831);
-    dq[32usize] = mj
-        * (l7 * (x419 * x555 - x367 * x721) - x338 * x1383 + x1389 * pr38 - x1392 * pr27
-            - l7 * u1d * x1105 - l7 * u2d * x1094) + x432 * x907 - x430 * x1835
-        - x430 * x939 - x432 * (x905 + x1836 - x1837 + x1838) + x63 * x1843
+            * (x1706 + x1707 + 2.0 * x1708 + x1709 + x1710
+                - mj * (2.0 * (x336 * x1201) + 2.0 * (x299 * x1242))) + u4d * x1752
+        + u5d * x1753 + u9d * x1754 + u10d * x1755 + u11d * x1756);
+    // dR/dq[2][10]
+    dq[32] = mj
+        * (l7 * (x374 * x507 - x328 * x667) - x299 * x1311 + x1317 * pr38 - x1320 * pr27
+            - l7 * u1d * x1037 - l7 * u2d * x1026) + x385 * x846 - x383 * x1760
+        - x383 * x878 - x385 * (x844 + x1761 - x1762 + x1763) + x50 * x1768
         + u3d
-            * ((2.0 * x1681 - 2.0 * (x338 * x419)) * pr97 + x431 * x432 + x430 * pr150
-                - 2.0 * (x430 * pr151) + x63 * pr152) + u4d * x1846 + u5d * x1848
-        + u9d * x1854 + u10d * x1855 + u11d * x1856;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = -(u1d * x1097 - u2d * x1086);
-    let pr349 = mj * x395;
-    let pr309 = x6 * x1558;
-    dq[36usize] = -(g * (x2 * x396 + me * x382 + pr148 + pr349 - pr174) - x1119 * pr70
-        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr87
-            + x3.powi(2i32) * pr87) * pr62 - me * (x379 * x1128 + x1123 * pr13)
-        + mh * (x387 * x1142 - x1144 * pr43) + mj * (x391 * x1151 - x392 * x1153)
-        + x41 * x1514 - x373 * x1535 - x56 * x1542 - u1d * x1158 + u2d * x1398
-        + u3d * x1545
+            * ((2.0 * x1606 - 2.0 * (x299 * x374)) * pr97 + x384 * x385 + x383 * pr150
+                - 2.0 * (x383 * pr151) + x50 * pr152) + u4d * x1771 + u5d * x1773
+        + u9d * x1779 + u10d * x1780 + u11d * x1781;
+    // dR/dq[3][2]
+    dq[35] = -(u1d * x1029 - u2d * x1018);
+    let pr349 = mj * x350;
+    let pr309 = x6 * x1484;
+    // dR/dq[3][3]
+    dq[36] = -(g * (x2 * x351 + me * x339 + pr148 + pr349 - pr174) - x1049 * pr70
+        - (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr87
+            + x3.powi(2) * pr87) * pr62 - me * (x338 * x1058 + x1053 * pr13)
+        + mh * (x343 * x1072 - x1074 * pr43) + mj * (x347 * x1081 - x348 * x1083)
+        + x33 * x1440 - x334 * x1461 - x43 * x1468 - u1d * x1088 + u2d * x1326
+        + u3d * x1471
         - lam_5
-            * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1858)
-                + x3 * (rr - x27 + x88 - rf * pr309))
-        + mf * (x383 * x1135 + x1132 * pr14) - x1517 * pr2 - x1518 * pr4 - x367 * x1537
+            * (rf * pr59 * ir0.powi(3) + x2 * (pr14 - rf * pr140 * ir0 - x1783)
+                + x3 * (rr - x22 + x74 - rf * pr309))
+        + mf * (x340 * x1065 + x1062 * pr14) - x1443 * pr2 - x1444 * pr4 - x328 * x1463
         - lam_1
-            * (x25 - x578
+            * (x20 - x528
                 - rf
-                    * (2.0 * x1113 - 2.0 * x1554 - 5.0 * x1555 - x1684
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr319 * ir0.powi(5i32)) + x1857
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x1561
+                    * (2.0 * x1043 - 2.0 * x1480 - 5.0 * x1481 - x1609
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr319 * ir0.powi(5)) + x1782
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) - x5 * x1486
         - x4
-            * (x1441 + x1442 - x1443 + x1444 + x1454 + x1455 + x7 * x1860 + x6 * x1859));
+            * (x1368 + x1369 - x1370 + x1371 + x1380 + x1381 + x7 * x1785 + x6 * x1784));
     let pr365 = u1d * pr90;
     let pr366 = u2d * pr89;
     let pr301 = x3 * pr127;
-    dq[37usize] = x941 + mc * (x1426 + x98 * x1169)
-        + mj * (x1433 + x391 * x1215 - x392 * x1218) - x41 * x1638 + x843 * pr5
-        + x848 * pr9 + x328 * x907 + x373 * x1659 + x416 * x939 + x59 * x940
-        + x56 * x1667 - x378 * pr365 + x378 * pr366 + u3d * x1671
+    // dR/dq[3][4]
+    dq[37] = x880 + mc * (x1354 + x84 * x1099)
+        + mj * (x1361 + x347 * x1145 - x348 * x1148) - x33 * x1563 + x783 * pr5
+        + x788 * pr9 + x289 * x846 + x334 * x1584 + x371 * x878 + x46 * x879
+        + x43 * x1592 - x337 * pr365 + x337 * pr366 + u3d * x1596
         + u4d
-            * (2.0 * (x93 * pr70)
+            * (2.0 * (x79 * pr70)
                 + x4
-                    * (2.0 * x210 + x211 + x264 + x265 - x423 - x6 * (x1018 - x1019)
+                    * (2.0 * pr267 + x186 + x231 + x232 - pr265 - x6 * (x956 - x957)
                         - x5
-                            * (if11 * (2.0 * x1073 - 2.0)
-                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x379 * pr173) + 2.0 * (x383 * pr262) - 2.0 * (x387 * pr344)
-                - 2.0 * (x391 * pr347) + x44 * x438 + x41 * (x1021 + x1861) + x440 * pr9
-                + x328 * x442 + x373 * x1863 + x59 * x443 + x56 * x1865
-                - 2.0 * (x41 * x44 * pr351) - (x1022 + x1862) * pr4
-                - 2.0 * (x416 * pr116)
-                - x5 * (x207 + 2.0 * x208 - x420 + x6 * x263 + x1020 - ie33 * x4))
-        - u5d * x1866 + u9d * x1870 + u10d * x1871 + u11d * x1872 - x1876
-        - me * (x1429 + x379 * x1180 - x1173 * pr13)
-        - mf * (x1430 + x383 * x1189 - x1186 * pr14)
-        - mh * (x1432 - x387 * x1198 + x1201 * pr43) + x1640 * pr2 + x1641 * pr4
-        + x367 * x1661 + u7d * x1867
+                            * (if11 * (2.0 * x1008 - 2.0)
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (x338 * pr173) + 2.0 * (x340 * pr262) - 2.0 * (x343 * pr344)
+                - 2.0 * (x347 * pr347) + x34 * x391 + x33 * (x959 + x1786) + x393 * pr9
+                + x289 * x395 + x334 * x1788 + x46 * x396 + x43 * x1790
+                - 2.0 * (x33 * x34 * pr351) - (x960 + x1787) * pr4 - 2.0 * (x371 * pr116)
+                - x5 * (x184 + 2.0 * pr268 - pr266 + x6 * x230 + x958 - ie33 * x4))
+        - u5d * x1791 + u9d * x1795 + u10d * x1796 + u11d * x1797 - x1801
+        - me * (x1357 + x338 * x1110 - x1103 * pr13)
+        - mf * (x1358 + x340 * x1119 - x1116 * pr14)
+        - mh * (x1360 - x343 * x1128 + x1131 * pr43) + x1565 * pr2 + x1566 * pr4
+        + x328 * x1586 + u7d * x1792
         - lam_5
-            * (x1685 * pr91 * pr301
+            * (x1610 * pr91 * pr301
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x947 + x1685 * pr314) * pr69)
-                        - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x378
+                    * (x17 + x4 * (d1 + x23 + (x886 + x1610 * pr314) * pr69)
+                        - x13 * pr127 * ir0.powi(3))) - g * x3 * x337
         - x4
-            * (x206 - x252 + x253 - x277 - 2.0 * x735 - x736 + x768 + x769 + x787 + x985
-                + x1568 - x6 * x1873 - x7 * x1875) - x5 * x1687;
-    dq[38usize] = 0.0;
+            * (x183 - x221 + x222 - x244 - 2.0 * x680 - x681 + x713 + x714 + x732 + x923
+                + x1493 - x6 * x1798 - x7 * x1800) - x5 * x1612;
     let pr255 = rf * pr55;
-    dq[39usize] = -(x4
-        * (x6 * (x250 + x766 - x1001 - x1002 - x1010 + x1686 - x1689 - x1695)
-            - x7 * x1881)
-        + me * (x379 * x1234 - x630 * pr19 + x1230 * pr13 - x624 * pr110 + g * x310)
+    // dR/dq[3][6]
+    dq[39] = -(x4
+        * (x6 * (x219 + x711 - x939 - x940 - x948 + x1611 - x1614 - x1620) - x7 * x1806)
+        + me * (x338 * x1164 - x579 * pr19 + x1160 * pr13 - x574 * pr110 + g * x271)
         + mf
-            * (d3 * (x7 * (x1237 - x1238 - x5 * x637) - x6 * x642) + x383 * x1244
-                + x1882) + x5 * x1717 - x1883 + x1884
+            * (d3 * (x7 * (x1167 - x1168 - x5 * x586) - x6 * x591) + x340 * x1174
+                + x1807) + x5 * x1642 - x1808 + x1809
         + u4d
-            * ((x261 + 2.0 * x262 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
-                * pr6 + me * (2.0 * (x379 * pr110) - 2.0 * (x128.powi(2i32) * pr195))
-                - (2.0 * x29 - 2.0 * (x5 * x383)) * pr104) - u5d * x1877 + u7d * x1878
-        + x1885
+            * ((x229 + 2.0 * pr177
+                + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29) * pr6
+                + me * (2.0 * (x338 * pr110) - 2.0 * (x114.powi(2) * pr195))
+                - (2.0 * x23 - 2.0 * (x5 * x340)) * pr104) - u5d * x1802 + u7d * x1803
+        + x1810
         + lam_5
-            * (pr255 * ir0.powi(3i32) - x1716 * pr41 - x3 * (x29 + rf * (x1879 + x1880)))
-        - u3d * x1707);
-    dq[40usize] = 0.0;
-    dq[41usize] = g * (x410 - mj * (x3 * x1276 - x2 * x1277)) + x1907 * pr2
-        + mh * (l6 * (x660 * pr5 + x33 * x666 - x34 * x1262) + x387 * x1260)
-        + mj * (x391 * x1326 + x720 * x1277 - x703 * x1276 + x392 * x1334) - x41 * x1722
-        - x1908 - x373 * x1761 - x1909 - x56 * x1777 - u1d * x1339 + u2d * x1413
-        - u3d * x1793
+            * (pr255 * ir0.powi(3) - x1641 * pr41 - x3 * (x23 + rf * (x1804 + x1805)))
+        - u3d * x1632);
+    // dR/dq[3][8]
+    dq[41] = g * (x365 - mj * (x3 * x1205 - x2 * x1206)) + x1832 * pr2
+        + mh * (l6 * (x608 * pr5 + x27 * x614 - x28 * x1191) + x343 * x1189)
+        + mj * (x347 * x1255 + x666 * x1206 - x650 * x1205 + x348 * x1262) - x33 * x1647
+        - x1833 - x334 * x1686 - x1834 - x43 * x1702 - u1d * x1267 + u2d * x1341
+        - u3d * x1718
         + u4d
-            * ((2.0 * x290 - x439 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x387 * pr5) + 2.0 * (x33 * pr43)) * pr17
-                + mj * (2.0 * (x391 * x1276) + 2.0 * (x392 * x1277)) - x1889 - x1890
-                + 2.0 * x1891 - x1892 - x1893) + u5d * x1899 - u10d * x1903
-        - u11d * x1906 - x1910 + x367 * x1771 + u9d * x1902 - x1811 * pr4;
+            * ((2.0 * pr212 - x392 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x343 * pr5) + 2.0 * (x27 * pr43)) * pr17
+                + mj * (2.0 * (x347 * x1205) + 2.0 * (x348 * x1206)) - x1814 - x1815
+                + 2.0 * x1816 - x1817 - x1818) + u5d * x1824 - u10d * x1828
+        - u11d * x1831 - x1835 + x328 * x1696 + u9d * x1827 - x1736 * pr4;
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
-    dq[42usize] = -(x1908 + x1909 + x1910 + x373 * x1822 + x56 * x1826 + u3d * x1827
+    // dR/dq[3][9]
+    dq[42] = -(x1833 + x1834 + x1835 + x334 * x1747 + x43 * x1751 + u3d * x1752
         + u4d
-            * (x1889 + x1890 - 2.0 * x1891 + x1892 + x1893
-                - mj * (2.0 * (x391 * x1275) + 2.0 * (x171 * x392))) + u5d * x1911
-        + u9d * x1912 + u10d * x1913 + u11d * x1914 - x367 * x1823
+            * (x1814 + x1815 - 2.0 * x1816 + x1817 + x1818
+                - mj * (2.0 * (x347 * x1204) + 2.0 * (x153 * x348))) + u5d * x1836
+        + u9d * x1837 + u10d * x1838 + u11d * x1839 - x328 * x1748
         - mj
-            * (x391 * x1366 + x171 * x720 + x392 * x1367 - x703 * x1275
-                - g * (x3 * x1275 - x2 * x171) - x1355 * pr181 + x1355 * pr180));
-    dq[43usize] = -(mj
-        * (l7 * (x720 * pr0 - x416 * x703) + x391 * x1389 - x392 * x1392 - pr115 * pr181
-            + pr115 * pr180 + g * pr205) + x367 * x1925 + x373 * x1835 + x373 * x939
-        - x56 * x1843 - u3d * x1846
+            * (x347 * x1294 + x153 * x666 + x348 * x1295 - x650 * x1204
+                - g * (x3 * x1204 - x2 * x153) - x1283 * pr181 + x1283 * pr180));
+    // dR/dq[3][10]
+    dq[43] = -(mj
+        * (l7 * (x666 * pr0 - x371 * x650) + x347 * x1317 - x348 * x1320 - pr115 * pr181
+            + pr115 * pr180 + g * pr205) + x328 * x1850 + x334 * x1760 + x334 * x878
+        - x43 * x1768 - u3d * x1771
         + u4d
-            * (x367 * (2.0 * x304 + 2.0 * x441 - 2.0 * x1915)
-                + (2.0 * (x391 * x416) + 2.0 * (x392 * pr0)) * pr97) - u5d * x1916
-        - u9d * x1922 - u10d * x1923 + u11d * x1924);
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = -(u1d * x1099 - u2d * x1088);
-    let pr234 = u3 * x341;
-    let pr235 = u3 * x349;
-    dq[47usize] = -(x1449 - x1450 + x1876
-        + g * (mc * pr81 + mf * pr47 + me * pr48 + mh * pr188 - mj * pr189) + x1926 * pr7
-        + x6 * x1860 - mf * (x1431 + x1133 * pr158) - mj * (x359 * x1147 - x402 * x1153)
-        + x33 * x1517 - x34 * x1518 - x1535 * pr3 + x1537 * pr0 + x52 * x1542
-        + x403 * pr365 - x403 * pr366 - u3d * x1546
-        + lam_5 * (x2 * (x22 + x4 * x87) + x1558 * pr301) + mc * (x1427 + x1117 * pr157)
-        + me * (x1428 - x1126 * pr234) + mh * (x1140 * pr235 - x399 * x1144)
-        - lam_4 * (x1858 + rf * (x949 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1859);
+            * (x328 * (2.0 * x267 + 2.0 * x394 - 2.0 * x1840)
+                + (2.0 * (x347 * x371) + 2.0 * (x348 * pr0)) * pr97) - u5d * x1841
+        - u9d * x1847 - u10d * x1848 + u11d * x1849);
+    // dR/dq[4][2]
+    dq[46] = -(u1d * x1031 - u2d * x1020);
+    let pr234 = u3 * x302;
+    let pr235 = u3 * x310;
+    // dR/dq[4][3]
+    dq[47] = -(x1376 - x1377 + x1801
+        + g * (mc * pr81 + mf * pr47 + me * pr48 + mh * pr188 - mj * pr189) + x1851 * pr7
+        + x6 * x1785 - mf * (x1359 + x1063 * pr158) - mj * (x320 * x1077 - x357 * x1083)
+        + x27 * x1443 - x28 * x1444 - x1461 * pr3 + x1463 * pr0 + x39 * x1468
+        + x358 * pr365 - x358 * pr366 - u3d * x1472
+        + lam_5 * (x2 * (x17 + x4 * x73) + x1484 * pr301) + mc * (x1355 + x1047 * pr157)
+        + me * (x1356 - x1056 * pr234) + mh * (x1070 * pr235 - x354 * x1074)
+        - lam_4 * (x1783 + rf * (x888 - x2 * pr59 * ir0.powi(3))) - x7 * x1784);
     let pr182 = x2 * mj;
-    dq[48usize] = -(x988 + x989 - x990 + x991 + x6 * x1875
-        + mj * (x402 * x555 - x402 * x1218 - x359 * x720 + x359 * x1210) + x33 * x1640
-        - x34 * x1641 - x1659 * pr3 + x1661 * pr0 + x52 * x1667 + u1d * x1221
-        + u2d * x1403 - u3d * x1672 + u4d * x1866
+    // dR/dq[4][4]
+    dq[48] = -(x926 + x927 - x928 + x929 + x6 * x1800
+        + mj * (x357 * x507 - x357 * x1148 - x320 * x666 + x320 * x1140) + x27 * x1565
+        - x28 * x1566 - x1584 * pr3 + x1586 * pr0 + x39 * x1592 + u1d * x1151
+        + u2d * x1331 - u3d * x1597 + u4d * x1791
         - x2 * lam_1
-            * (x27 - x138
-                + ((2.0 * x17 + 5.0 * x1684 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x948)
-                    * pr69)
-        - lam_4
-            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr321 * ir0.powi(3i32))
-                + x5 * x1928) + mc * (x1562 + x1563 - x93 * x558 + x96 * x1168)
-        + me * (x1564 + x1565 - x341 * x1179 - x370 * x587)
-        + mf * (x1566 + x1567 - x139 * x1188 - x142 * x598)
-        - mh * (x349 * x1195 + x349 * x666 + x399 * x1927)
-        - x3 * lam_5 * (x88 - x4 * x1928) - x7 * x1873
+            * (x22 - x122
+                + ((2.0 * ir0 + 5.0 * x1609 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr194 + x5 * x887) * pr69)
+        - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr321 * ir0.powi(3)) + x5 * x1853)
+        + mc * (x1487 + x1488 - x79 * x510 + x82 * x1098)
+        + me * (x1489 + x1490 - x302 * x1109 - x331 * x537)
+        + mf * (x1491 + x1492 - x123 * x1118 - x126 * x548)
+        - mh * (x310 * x1125 + x310 * x614 + x354 * x1852)
+        - x3 * lam_5 * (x74 - x4 * x1853) - x7 * x1798
         - g
-            * (mc * pr183 + me * x2 * x341 + mf * x2 * x139 + x2 * mh * x349
-                + x359 * pr182));
-    dq[49usize] = 0.0;
-    dq[50usize] = -(x7
-        * (x250 + x766 - x1001 - x1002 - x1010 + x1686 - x1689 - x1695 + g * pr22 * pr28)
-        + x6 * x1881
-        + mf * ((x5 * x598 - x4 * x642) * pr14 - x139 * x1241 - x142 * x1239)
-        - u1d * x1247 - u2d * x1410 - u3d * x1709 - u4d * x1877
+            * (mc * pr183 + me * x2 * x302 + mf * x2 * x123 + x2 * mh * x310
+                + x320 * pr182));
+    // dR/dq[4][6]
+    dq[50] = -(x7
+        * (x219 + x711 - x939 - x940 - x948 + x1611 - x1614 - x1620 + g * pr22 * pr28)
+        + x6 * x1806
+        + mf * ((x5 * x548 - x4 * x591) * pr14 - x123 * x1171 - x126 * x1169)
+        - u1d * x1177 - u2d * x1338 - u3d * x1634 - u4d * x1802
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
-                + (2.0 * (x5 * x341) - 2.0 * (x4 * x370)) * pr130
-                - (2.0 * x1673 - 2.0 * x1674) * pr104) - u7d * x1929 + x1931
-        - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1716) - lam_5 * x1716 * pr26
-        - me * (x1688 - (x5 * x587 - x4 * x630) * pr13 + x341 * x1231 - x1930));
-    dq[51usize] = 0.0;
-    let pr154 = x33 * x34;
-    dq[52usize] = -(x33 * x1907 + x34 * x1811
-        + mh * (x349 * x1256 - x470 * pr79 - x666 * pr60 + x399 * x1262)
-        + mj * (x359 * x1297 - x555 * x1340 - x720 * x1341 + x402 * x1334) + x1947
-        + x1761 * pr3 + x1948 + x1771 * pr0 + x1949 - x52 * x1777 + u1d * x1342
-        + u2d * x1414 - u3d * x1802 - u4d * x1899
+                + (2.0 * (x5 * x302) - 2.0 * (x4 * x331)) * pr130
+                - (2.0 * x1598 - 2.0 * x1599) * pr104) - u7d * x1854 + x1856
+        - lam_4 * (x2 * pr255 * ir0.powi(3) - x5 * x1641) - lam_5 * x1641 * pr26
+        - me * (x1613 - (x5 * x537 - x4 * x579) * pr13 + x302 * x1161 - x1855));
+    let pr154 = x27 * x28;
+    // dR/dq[4][8]
+    dq[52] = -(x27 * x1832 + x28 * x1736
+        + mh * (x310 * x1185 - x422 * pr79 - x614 * pr60 + x354 * x1191)
+        + mj * (x320 * x1226 - x507 * x1268 - x666 * x1269 + x357 * x1262) + x1872
+        + x1686 * pr3 + x1873 + x1696 * pr0 + x1874 - x39 * x1702 + u1d * x1270
+        + u2d * x1342 - u3d * x1727 - u4d * x1824
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
-                + mj * (2.0 * (x359 * x1340) + 2.0 * (x402 * x1341)) + x1934
-                + 2.0 * x1935 - x1936 - mh * (2.0 * x1794 - 2.0 * (x349 * pr79)) - x1937
-                - x1938) + u9d * x1941 + u10d * x1942 + u11d * x1945
-        - g * (x1946 + x1341 * pr182));
-    dq[53usize] = -(x1947 + x1948 + x1949 + x1822 * pr3 + x1823 * pr0 - x52 * x1826
-        + u3d * x1828 + u4d * x1911
+                + mj * (2.0 * (x320 * x1268) + 2.0 * (x357 * x1269)) + x1859
+                + 2.0 * x1860 - x1861 - mh * (2.0 * x1719 - 2.0 * (x310 * pr79)) - x1862
+                - x1863) + u9d * x1866 + u10d * x1867 + u11d * x1870
+        - g * (x1871 + x1269 * pr182));
+    // dR/dq[4][9]
+    dq[53] = -(x1872 + x1873 + x1874 + x1747 * pr3 + x1748 * pr0 - x39 * x1751
+        + u3d * x1753 + u4d * x1836
         + u5d
-            * (x1934 + 2.0 * x1935 - x1936 - x1937 - x1938
-                + mj * (2.0 * (x359 * x1363) - 2.0 * (x402 * x1356))) + u9d * x1950
-        + u10d * x1951 + u11d * x1952
+            * (x1859 + 2.0 * x1860 - x1861 - x1862 - x1863
+                + mj * (2.0 * (x320 * x1291) - 2.0 * (x357 * x1284))) + u9d * x1875
+        + u10d * x1876 + u11d * x1877
         - mj
-            * (x555 * x1363 - x402 * x1367 - x359 * x1361 - x720 * x1356 - u1d * x1370
-                - u2d * x1420 - x1356 * pr105));
-    dq[54usize] = -(mj
-        * (x555 * pr64 + x402 * x1392 + x720 * pr56 + x359 * x1383 + pr56 * pr105
-            - u1d * x1394 - u2d * x1423) + x1959 * pr3 + x52 * x1843 - u3d * x1848
-        - u4d * x1916
+            * (x507 * x1291 - x357 * x1295 - x320 * x1289 - x666 * x1284 - u1d * x1298
+                - u2d * x1348 - x1284 * pr105));
+    // dR/dq[4][10]
+    dq[54] = -(mj
+        * (x507 * pr64 + x357 * x1320 + x666 * pr56 + x320 * x1311 + pr56 * pr105
+            - u1d * x1322 - u2d * x1351) + x1884 * pr3 + x39 * x1768 - u3d * x1773
+        - u4d * x1841
         - u5d
-            * (mj * (2.0 * x1847 + 2.0 * (x359 * pr64))
-                - (2.0 * x305 - x445 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1956
-        - u10d * x1957 - u11d * x1958 - x1925 * pr0);
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = -(id22 * (x191 * pr7 - x2 * u3d));
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x1101 + u2d * x1090);
+            * (mj * (2.0 * x1772 + 2.0 * (x320 * pr64))
+                - (2.0 * x268 - x398 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1881
+        - u10d * x1882 - u11d * x1883 - x1850 * pr0);
+    // dR/dq[5][3]
+    dq[58] = -(id22 * (x169 * pr7 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[68] = -(u1d * x1033 + u2d * x1022);
     let pr303 = x4 * lam_4;
-    let pr375 = x128 * pr37;
-    let pr276 = g * x128;
-    dq[69usize] = x1484 - x1485 - x1486 + x1495 + x1883 - x1884 - x1885
-        + u3 * (x1482 - x1483 - x1493 + x1494) + u3d * x1548
+    let pr375 = x114 * pr37;
+    let pr276 = g * x114;
+    // dR/dq[6][3]
+    dq[69] = x1410 - x1411 - x1412 + x1421 + x1808 - x1809 - x1810
+        + u3 * (x1408 - x1409 - x1419 + x1420) + u3d * x1474
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr55 * ir0 + x5 * pr59 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr197 * ir0.powi(3i32)))
-        - rf * (pr309 - x2 * ir0 - x3 * pr59 * ir0.powi(3i32)) * pr303
-        - mf * (x1882 + d3 * (x7 * (x1133 * pr37 + x5 * x1132) + x6 * x1135))
-        - me * (x7 * (x1126 * pr375 - x1123 * pr50) - x1128 * pr19 + x14 * pr276);
-    dq[70usize] = x1599 + x1600 + x1601 - x1931 + u1d * x1223 + u2d * x1405 - u3d * x1676
+                    * (pr55 * ir0 + x5 * pr59 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr197 * ir0.powi(3)))
+        - rf * (pr309 - x2 * ir0 - x3 * pr59 * ir0.powi(3)) * pr303
+        - mf * (x1807 + d3 * (x7 * (x1063 * pr37 + x5 * x1062) + x6 * x1065))
+        - me * (x7 * (x1056 * pr375 - x1053 * pr50) - x1058 * pr19 + x12 * pr276);
+    // dR/dq[6][4]
+    dq[70] = x1524 + x1525 + x1526 - x1856 + u1d * x1153 + u2d * x1333 - u3d * x1601
         - lam_4
             * (x5 * pr14
-                + rf
-                    * ((x6 * x1685 - pr298 * ir0.powi(3i32)) * pr194
-                        + x5 * (x949 - x950)))
-        + (x137
+                + rf * ((x6 * x1610 - pr298 * ir0.powi(3)) * pr194 + x5 * (x888 - x889)))
+        + (pr192
             + rf
-                * (x17
-                    + (pr307 * ir0.powi(3i32) - x1960
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr71
-                    - x3 * pr140 * ir0)) * pr193 + if11 * (x196 - x1612 - x1613)
-        + u4d * x1867
+                * (ir0
+                    + (pr307 * ir0.powi(3) - x1885 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr71 - x3 * pr140 * ir0)) * pr193
+        + if11 * (x173 - x1537 - x1538) + u4d * x1792
         - mf
             * (d3
-                * (x6 * x1189
-                    - x7 * (x4 * (x638 - x640 + x1187) + x5 * (x597 + x1184 + x1185)))
+                * (x6 * x1119
+                    - x7 * (x4 * (x587 - x589 + x1117) + x5 * (x547 + x1114 + x1115)))
                 + pr105 * pr259)
         - me
-            * (x1930
+            * (x1855
                 + x7
-                    * (x4 * (x128 * x1179 - x128 * x630)
-                        + x5 * (x128 * x587 - x128 * x1173)) + x1180 * pr19)
-        - x1962 * pr77 - x1961 * pr82;
-    dq[71usize] = 0.0;
-    let pr318 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x1005 - x1006 - x1692 - x1693 + x1701 - x1702
+                    * (x4 * (x114 * x1109 - x114 * x579)
+                        + x5 * (x114 * x537 - x114 * x1103)) + x1110 * pr19)
+        - x1887 * pr77 - x1886 * pr82;
+    let pr318 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[72] = -(x943 - x944 - x1617 - x1618 + x1626 - x1627
         - me
-            * (x6 * (x587 * pr49 + x630 * pr50 - x128 * x1234)
-                - x7 * (x1231 * pr49 + x1230 * pr50 - x128 * x624) + x11 * pr276)
+            * (x6 * (x537 * pr49 + x579 * pr50 - x114 * x1164)
+                - x7 * (x1161 * pr49 + x1160 * pr50 - x114 * x574) + x10 * pr276)
         - mf
-            * (x11 * pr257
+            * (x10 * pr257
                 + d3
-                    * (x6 * (x4 * x598 + x5 * x642 - x1242 - x1243)
-                        + x7 * (x140 - x635 - x636 - x4 * x1241 - x5 * x1239)))
-        + u2d * x1411 - u3d * x1710 + u4d * x1878 - u5d * x1929
+                    * (x6 * (x4 * x548 + x5 * x591 - x1172 - x1173)
+                        + x7 * (x124 - x584 - x585 - x4 * x1171 - x5 * x1169)))
+        + u2d * x1339 - u3d * x1635 + u4d * x1803 - u5d * x1854
         - lam_1
-            * (x25
+            * (x20
                 - rf
-                    * (2.0 * x1113 - x1684 + x1857 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr318 * ir0.powi(5i32)) - 5.0 * (pr318 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x29 + rf * (x1879 + x1880 - x3 * pr55 * ir0.powi(3i32))) * pr303
+                    * (2.0 * x1043 - x1609 + x1782 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr318 * ir0.powi(5)) - 5.0 * (pr318 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x23 + rf * (x1804 + x1805 - x3 * pr55 * ir0.powi(3))) * pr303
         - lam_5
-            * (x24
+            * (x19
                 - rf
-                    * (pr59 * ir0 + x5 * pr55 * ir0.powi(3i32) - pr142 * ir0
-                        - x15.powi(2i32) * pr142 * ir0.powi(3i32))) + u1d * x1249);
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
+                    * (pr59 * ir0 + x5 * pr55 * ir0.powi(3) - pr142 * ir0
+                        - x13.powi(2) * pr142 * ir0.powi(3))) + u1d * x1179);
     let pr386 = lam_5 * pr6;
-    dq[80usize] = -(rf
-        * (pr59 * pr386 * ir0.powi(3i32)
-            - lam_4 * (x947 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x1477 - x1491 + x14 * u3d));
-    dq[81usize] = -(x1874
+    // dR/dq[7][3]
+    dq[80] = -(rf
+        * (pr59 * pr386 * ir0.powi(3) - lam_4 * (x886 - x12.powi(2) * x13 * ir0.powi(3)))
+        - if22 * (x1403 - x1417 + x12 * u3d));
+    // dR/dq[7][4]
+    dq[81] = -(x1799
         + x7
             * (rf
                 * (x4
-                    * (x2
-                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr386 * ir0.powi(3i32))
+                    * (x2 * (lam_4 * pr59 * ir0.powi(3) + x13 * pr386 * ir0.powi(3))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr28 + x5 * u4d)));
-    dq[82usize] = 0.0;
-    dq[83usize] = -(rf
-        * ((x6 * ir0 - x7 * pr55 * ir0.powi(3i32)) * pr193
-            - lam_4 * (x1960 + x14 * pr55 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x239 + x1696 + x1697 + x1698));
-    dq[84usize] = 0.0;
-    dq[85usize] = 0.0;
-    dq[86usize] = 0.0;
-    dq[87usize] = 0.0;
-    dq[88usize] = 0.0;
-    dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x1103 - u2d * x1092);
-    dq[91usize] = -(x1510 + x1511 + x1512 - x1513
-        + (x1140 * pr120 - x1144 * pr5 - x33 * x1142) * pr17
-        - mj * (x167 * x1151 - x408 * x1153 - x362 * x1147) - x1965 - x1966 + u1d * x1163
-        - u2d * x1401 + u3d * x1551 - g * (x410 + mj * (x1963 + x1964)));
-    dq[92usize] = -(x1633 - x1634 - x1635 - x1636 - x1637
-        - ((x661 + x662 - x1194) * pr2 + x1927 * pr5 - x33 * x1198) * pr17
-        + mj * (x362 * x1967 + x408 * x555 + x167 * x1215 - x408 * x1218) - x1968 - x1969
-        + u1d * x1224 + u2d * x1406 + u3d * x1679 - u4d * x1870
-        - g * (x1946 - x362 * pr182));
-    dq[93usize] = 0.0;
-    dq[94usize] = 0.0;
-    dq[95usize] = 0.0;
+    // dR/dq[7][6]
+    dq[83] = -(rf
+        * ((x6 * ir0 - x7 * pr55 * ir0.powi(3)) * pr193
+            - lam_4 * (x1885 + x12 * pr55 * ir0.powi(3)))
+        + if22 * (x10 * u3d + u4d * pr29 + x7 * u5d - x210 + x1621 + x1622 + x1623));
+    // dR/dq[8][2]
+    dq[90] = -(u1d * x1035 - u2d * x1024);
+    // dR/dq[8][3]
+    dq[91] = -(x1436 + x1437 + x1438 - x1439
+        + (x1070 * pr120 - x1074 * pr5 - x27 * x1072) * pr17
+        - mj * (x149 * x1081 - x363 * x1083 - x323 * x1077) - x1890 - x1891 + u1d * x1093
+        - u2d * x1329 + u3d * x1477 - g * (x365 + mj * (x1888 + x1889)));
+    // dR/dq[8][4]
+    dq[92] = -(x1558 - x1559 - x1560 - x1561 - x1562
+        - ((x609 + x610 - x1124) * pr2 + x1852 * pr5 - x27 * x1128) * pr17
+        + mj * (x323 * x1892 + x363 * x507 + x149 * x1145 - x363 * x1148) - x1893 - x1894
+        + u1d * x1154 + u2d * x1334 + u3d * x1604 - u4d * x1795
+        - g * (x1871 - x323 * pr182));
     let pr359 = k9 * stiffness_factor;
     let pr215 = c9 * damping_factor;
-    dq[96usize] = -(x1718 + x1719 + x1720 + x1721
+    // dR/dq[8][8]
+    dq[96] = -(x1643 + x1644 + x1645 + x1646
         + mj
-            * (x167 * x1326 - x720 * x1346 - x362 * x1297 + x555 * x1344 - x177 * x703
-                + x408 * x1334 - g * (x1970 - x156 * x426) - u10d * x1971 + x1975 * pr39)
-        + x1976 - x1977 + u1d * x1348 - u2d * x1415 + u3d * x1805 + u5d * x1941
+            * (x149 * x1255 - x666 * x1274 - x323 * x1226 + x507 * x1272 - x159 * x650
+                + x363 * x1262 - g * (x1895 - x138 * x379) - u10d * x1896 + x1900 * pr39)
+        + x1901 - x1902 + u1d * x1276 - u2d * x1343 + u3d * x1730 + u5d * x1866
         + u9d
-            * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
-                - 2.0 * (x41.powi(2i32) * pr154)) * pr341
+            * ((2.0 * pr154 - 2.0 * (x34.powi(2) * pr154) - 2.0 * (x33.powi(2) * pr154))
+                * pr341
                 - mj
-                    * (2.0 * (x167 * x177) - 2.0 * (x362 * x1344)
-                        - 2.0 * (x408 * x1346))) - u4d * x1902
+                    * (2.0 * (x149 * x159) - 2.0 * (x323 * x1272)
+                        - 2.0 * (x363 * x1274))) - u4d * x1827
         - mh
             * (l6
-                * (x666 * pr9 - x1262 * pr5 - x33 * x1260 + x34 * x660 - x470 * pr4
-                    - x1256 * pr2) - g * pr337)
+                * (x614 * pr9 - x1191 * pr5 - x27 * x1189 + x28 * x608 - x422 * pr4
+                    - x1185 * pr2) - g * pr337)
         - d5
-            * ((x33 * pr359 - pr36 * pr215) * pr145
-                - (x34 * pr359 + pr42 * pr215) * pr146));
-    dq[97usize] = mj
-        * (x362 * x1361 - x167 * x1366 - x408 * x1367 + x720 * x1362 - x555 * x1364
-            + x703 * x970 + g * (x1970 - x74 * x426) - u2d * x1421 + u10d * x1978
-            + u1d * x1372
-            + u9d * (2.0 * (x167 * x970) - 2.0 * (x362 * x1364) - 2.0 * (x408 * x1362))
-            - x1979 * pr39) - x1980 + x1981 - u3d * x1829 - u4d * x1912 - u5d * x1950;
+            * ((x27 * pr359 - pr36 * pr215) * pr145
+                - (x28 * pr359 + pr42 * pr215) * pr146));
+    // dR/dq[8][9]
+    dq[97] = mj
+        * (x323 * x1289 - x149 * x1294 - x363 * x1295 + x666 * x1290 - x507 * x1292
+            + x650 * x908 + g * (x1895 - x61 * x379) - u2d * x1349 + u10d * x1903
+            + u1d * x1300
+            + u9d * (2.0 * (x149 * x908) - 2.0 * (x323 * x1292) - 2.0 * (x363 * x1290))
+            - x1904 * pr39) - x1905 + x1906 - u3d * x1754 - u4d * x1837 - u5d * x1875;
     let pr277 = g * pr8;
-    dq[98usize] = -(x1985 + x1986 - u3d * x1854 - u4d * x1922 - u5d * x1956
+    // dR/dq[8][10]
+    dq[98] = -(x1910 + x1911 - u3d * x1779 - u4d * x1847 - u5d * x1881
         - u9d
-            * (mj * (2.0 * (x167 * pr85) + 2.0 * (x362 * pr66) + 2.0 * (x408 * pr65))
-                - x1982) + u10d * x1983 + u11d * x1984
+            * (mj * (2.0 * (x149 * pr85) + 2.0 * (x323 * pr66) + 2.0 * (x363 * pr65))
+                - x1907) + u10d * x1908 + u11d * x1909
         - mj
-            * (x362 * x1383 + x167 * x1389 - x408 * x1392 - x720 * pr65 + x555 * pr66
-                + x703 * pr85 + u1d * x1396 + (x36 * x428 + x35 * x426) * pr277
-                - u2d * x1424));
-    dq[99usize] = 0.0;
-    dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x1104 - u2d * x1093));
-    dq[102usize] = x1965 + x1966
+            * (x323 * x1311 + x149 * x1317 - x363 * x1320 - x666 * pr65 + x507 * pr66
+                + x650 * pr85 + u1d * x1324 + (x30 * x381 + x29 * x379) * pr277
+                - u2d * x1352));
+    // dR/dq[9][2]
+    dq[101] = -(mj * (u1d * x1036 - u2d * x1025));
+    // dR/dq[9][3]
+    dq[102] = x1890 + x1891
         + mj
-            * (x174 * x1151 + x364 * x1147 - x412 * x1153 + g * (x161 + x162 + x1987)
-                - x1164 * pr181 + x1164 * pr180) - u3d * x1552;
-    dq[103usize] = x1968 + x1969
+            * (x156 * x1081 + x325 * x1077 - x367 * x1083 + g * (x143 + x144 + x1912)
+                - x1094 * pr181 + x1094 * pr180) - u3d * x1478;
+    // dR/dq[9][4]
+    dq[103] = x1893 + x1894
         + mj
-            * (x364 * x1967 - x174 * x1215 - x412 * (x547 - x548 + x1216 - x1217)
-                + g * (x2 * x160 + pr44 * pr295) + u1d * x1225 + u2d * x1407)
-        - u3d * x1680 + u4d * x1871;
-    dq[104usize] = 0.0;
-    dq[105usize] = 0.0;
-    dq[106usize] = 0.0;
-    dq[107usize] = -(x1976 - x1977 + u3d * x1806 + u4d * x1903 + u5d * x1942
+            * (x325 * x1892 - x156 * x1145 - x367 * (x499 - x500 + x1146 - x1147)
+                + g * (x2 * x142 + pr44 * pr295) + u1d * x1155 + u2d * x1335)
+        - u3d * x1605 + u4d * x1796;
+    // dR/dq[9][8]
+    dq[107] = -(x1901 - x1902 + u3d * x1731 + u4d * x1828 + u5d * x1867
         - mj
-            * (x555 * x1349 + x720 * x1350 - x412 * x1334 - x174 * x1326 - x364 * x1297
-                - x180 * x703 - u1d * x1352 + u2d * x1416 + u9d * x1971
+            * (x507 * x1277 + x666 * x1278 - x367 * x1262 - x156 * x1255 - x325 * x1226
+                - x161 * x650 - u1d * x1280 + u2d * x1344 + u9d * x1896
                 - u10d
-                    * (2.0 * (x174 * x180) + 2.0 * (x364 * x1349) + 2.0 * (x412 * x1350))
-                + x1991 * pr39 + g * (x66 + x1028 - x426 * pr44)));
-    dq[108usize] = k10 * stiffness_factor - x1980 + x1981
+                    * (2.0 * (x156 * x161) + 2.0 * (x325 * x1277) + 2.0 * (x367 * x1278))
+                + x1916 * pr39 + g * (x53 + x966 - x379 * pr44)));
+    // dR/dq[9][9]
+    dq[108] = k10 * stiffness_factor - x1905 + x1906
         + mj
-            * (x555 * x971 - x364 * x1361 + x720 * x972 - x174 * x1366 - x412 * x1367
-                - x179 * x703 + g * (x66 + x1028) - u1d * x1374 + u9d * x1978
-                - u2d * x1422
+            * (x507 * x909 - x325 * x1289 + x666 * x910 - x156 * x1294 - x367 * x1295
+                - x160 * x650 + g * (x53 + x966) - u1d * x1302 + u9d * x1903
+                - u2d * x1350
                 - u10d
-                    * (2.0 * (x174 * x179) + 2.0 * (x364 * x971) + 2.0 * (x412 * x972))
-                + x1992 * pr39) - u3d * x1830 - u4d * x1913 - u5d * x1951;
-    dq[109usize] = -(x1985 + x1986
+                    * (2.0 * (x156 * x160) + 2.0 * (x325 * x909) + 2.0 * (x367 * x910))
+                + x1917 * pr39) - u3d * x1755 - u4d * x1838 - u5d * x1876;
+    // dR/dq[9][10]
+    dq[109] = -(x1910 + x1911
         + mj
-            * ((x56 * x555 + x59 * x720 - x52 * x703) * pr8 + x364 * x1383 - x174 * x1389
-                + x412 * x1392 + x63 * pr277 - u1d * x111 * pr8 - u2d * x112 * pr8)
-        - u3d * x1855 - u4d * x1923 - u5d * x1957 + u9d * x1983
+            * ((x43 * x507 + x46 * x666 - x39 * x650) * pr8 + x325 * x1311 - x156 * x1317
+                + x367 * x1320 + x50 * pr277 - u1d * x97 * pr8 - u2d * x98 * pr8)
+        - u3d * x1780 - u4d * x1848 - u5d * x1882 + u9d * x1908
         + u10d
-            * (x1982
-                - mj * (2.0 * (x52 * x174) + 2.0 * (x56 * x364) + 2.0 * (x59 * x412))
-                    * pr8) + u11d * x1993);
-    dq[110usize] = 0.0;
-    dq[111usize] = 0.0;
-    dq[112usize] = mj * (x1094 * pr119 + x1105 * pr118);
-    dq[113usize] = x1538 + x1539 + x1540 + x1541
+            * (x1907
+                - mj * (2.0 * (x39 * x156) + 2.0 * (x43 * x325) + 2.0 * (x46 * x367))
+                    * pr8) + u11d * x1918);
+    // dR/dq[10][2]
+    dq[112] = mj * (x1026 * pr119 + x1037 * pr118);
+    // dR/dq[10][3]
+    dq[113] = x1464 + x1465 + x1466 + x1467
         + mj
-            * ((x1151 * pr0 + x416 * x1153 + x367 * x1147) * pr1 + x419 * pr179
-                - pr118 * pr284 + pr119 * pr279) - u3d * x1553;
-    dq[114usize] = x1662 - x1663 + x1664 - x1665 - x1666 - u3d * x1682 + u4d * x1872
+            * ((x1081 * pr0 + x371 * x1083 + x328 * x1077) * pr1 + x374 * pr179
+                - pr118 * pr284 + pr119 * pr279) - u3d * x1479;
+    // dR/dq[10][4]
+    dq[114] = x1587 - x1588 + x1589 - x1590 - x1591 - u3d * x1607 + u4d * x1797
         - mj
-            * ((x1215 * pr0 - x416 * x555 + x416 * x1218 - x367 * x1967) * pr1
-                - x367 * pr1 * pr105 + x1226 * pr118 + x1408 * pr119);
-    dq[115usize] = 0.0;
-    dq[116usize] = 0.0;
-    dq[117usize] = 0.0;
+            * ((x1145 * pr0 - x371 * x507 + x371 * x1148 - x328 * x1892) * pr1
+                - x328 * pr1 * pr105 + x1156 * pr118 + x1336 * pr119);
     let pr369 = u9d * pr1;
     let pr371 = u10d * pr1;
-    dq[118usize] = -(x1772 + x1773 + x1774 - x1775 - x1776
+    // dR/dq[10][8]
+    dq[118] = -(x1697 + x1698 + x1699 - x1700 - x1701
         + mj
-            * ((x1326 * pr0 - x1994 + x1995 + x1996 + x367 * x1297 - x416 * x1334) * pr1
-                - x1997 - x1998 + x1999 + x2000 + x1975 * pr369 - x1991 * pr371)
-        + u3d * x1810 + u4d * x1906 + u5d * x1945);
-    dq[119usize] = -(x1772 - x1775 - x1776 + x1824 + x1825 + u3d * x1831 + u4d * x1914
-        + u5d * x1952
+            * ((x1255 * pr0 - x1919 + x1920 + x1921 + x328 * x1226 - x371 * x1262) * pr1
+                - x1922 - x1923 + x1924 + x1925 + x1900 * pr369 - x1916 * pr371)
+        + u3d * x1735 + u4d * x1831 + u5d * x1870);
+    // dR/dq[10][9]
+    dq[119] = -(x1697 - x1700 - x1701 + x1749 + x1750 + u3d * x1756 + u4d * x1839
+        + u5d * x1877
         - mj
-            * (x1997 + x1998 - x1999 - x2000
-                + (x1994 - x1995 - x1996 - x1366 * pr0 - x367 * x1361 + x416 * x1367)
-                    * pr1 - x1979 * pr369 + x1992 * pr371));
-    dq[120usize] = k11 * stiffness_factor + x1839 + x1840 - x1841 + x1842
+            * (x1922 + x1923 - x1924 - x1925
+                + (x1919 - x1920 - x1921 - x1294 * pr0 - x328 * x1289 + x371 * x1295)
+                    * pr1 - x1904 * pr369 + x1917 * pr371));
+    // dR/dq[10][10]
+    dq[120] = k11 * stiffness_factor + x1764 + x1765 - x1766 + x1767
         + mj
-            * ((x1389 * pr0 - x373 * x555 - x367 * x1383 + x416 * x1392 - x328 * x720
-                - x703 * pr3) * pr1
-                - (2.0 * (x55.powi(2i32) * pr364) + 2.0 * (x328 * x416)
-                    - 2.0 * (x367 * x373)) * pr381 - x430 * pr179 + x1397 * pr118
-                + x1425 * pr119) + u3d * x1856 + u5d * x1958 - u10d * x1993 - u4d * x1924
-        - u9d * x1984;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x2002 - x0 * x2004)
-        - (2.0 * (x0 * pr18) - 2.0 * pr286) * pr62 + me * (x1 * x2005 - x0 * x2007)
-        + mf * (x1 * x2008 - x0 * x2010) - mh * (x0 * x2011 + x1 * x2012)
-        - mj * (x0 * x2013 + x1 * x2014);
-    du[3usize] = mc * (x1 * x2017 + x2016 * pr67)
-        - (2.0 * pr282 - 2.0 * (u4 * pr16)) * pr62 + me * (x1 * x2021 + x2019 * pr67)
-        + mf * (x1 * x2026 + x2023 * pr67) - mh * (x1 * x2030 - x2027 * pr67)
-        - mj * (x1 * x2034 + x0 * x2031);
-    du[4usize] = -(mc * (x1 * x2037 + x0 * x2036) - me * (x1 * x2043 - x0 * x2041)
-        - mf * (x1 * x2048 - x0 * x2046) - mh * (x1 * x2055 + x0 * x2051)
-        + mj * (x0 * x2059 + x1 * x2063));
-    du[5usize] = 0.0;
-    let pr103 = d3 * x2070;
-    du[6usize] = me * (x1 * x2068 - x0 * x2066) + mf * (x1 * x2072 - x0 * pr103);
-    du[7usize] = 0.0;
-    let pr147 = l6 * x2073;
-    du[8usize] = mh * (x0 * pr147 - x1 * x2076) + mj * (x0 * x2082 - x1 * x2086);
-    du[9usize] = mj * (x1 * x2094 - x0 * x2090);
-    du[10usize] = mj * (x0 * x2097 + x1 * x2100);
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = -(mc * (x1 * x2004 + x0 * x2002)
-        + (2.0 * (x1 * pr18) + 2.0 * pr281) * pr62 + me * (x1 * x2007 + x0 * x2005)
-        + mf * (x1 * x2010 + x0 * x2008) + mh * (x1 * x2011 - x0 * x2012)
-        + mj * (x1 * x2013 - x0 * x2014));
-    du[14usize] = mc * (x2016 * pr68 - x0 * x2017)
-        - (2.0 * pr287 + 2.0 * (u4 * pr15)) * pr62 - me * (x0 * x2021 - x2019 * pr68)
-        - mf * (x0 * x2026 - x2023 * pr68) + mj * (x0 * x2034 - x1 * x2031)
-        + mh * (x2027 * pr68 + x0 * x2030);
-    du[15usize] = mc * (x0 * x2037 - x1 * x2036) - mh * (x0 * x2055 - x1 * x2051)
-        - mj * (x1 * x2059 - x0 * x2063) - me * (x1 * x2041 + x0 * x2043)
-        - mf * (x1 * x2046 + x0 * x2048);
-    du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2068 + x1 * x2066) + mf * (x0 * x2072 + x1 * pr103));
-    du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2076 + x1 * pr147) + mj * (x0 * x2086 + x1 * x2082);
-    du[20usize] = -(mj * (x0 * x2094 + x1 * x2090));
-    du[21usize] = -(mj * (x0 * x2100 - x1 * x2097));
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = x2
-        * (x3 * x1560 + x44 * x2163
-            - x5 * (x1034 + x2104 - x2105 - x2106 - x2107 + x2112 - x2113) - x4 * x2188)
-        + mc * (x2004 * pr139 - x93 * x2002) + me * (x314 * x2007 - x370 * x2005)
-        + mf * (x317 * x2010 - x142 * x2008) + mh * (x323 * x2011 - x372 * x2012)
-        + x3 * (x2 * x1448 + x2108 - x2109)
-        + x11 * (x1040 + x1041 + x2128 - x2129 - x2130)
-        + x15 * (x1042 + x1043 - x1044 - x1045 + x2133) + x11 * (x2140 - x2141)
-        + x2142 * pr88 + x428 * x2164 + x430 * x2180 + x432 * x2181 + x63 * x2187
-        - mj * (x338 * x2013 + x375 * x2014) - x426 * x2165;
-    du[25usize] = x2
-        * (x44 * x2222 + 2.0 * x2247
-            - x5 * (x1049 - x1050 - x1057 - x2190 + x2191 + x2193) - x4 * x2246)
-        + mc * (x2003 * pr373 - x93 * pr389 - x2016 * pr374)
-        + x11 * (x1058 - x1059 - x2199 + x2200 - x2201)
-        + x15 * (x1062 + x1063 - x1064 - x1065 + x2203) + x11 * (x2207 - x2208)
-        + x2209 * pr88 + x428 * x2223 - x430 * x2238 + x432 * x2239 - x63 * x2245
-        - me * (x2020 * pr107 + x2018 * pr48 + x2019 * pr232)
-        - mf * (x2022 * pr47 + x2023 * pr159 - x2025 * pr106)
-        - mh * (x2027 * pr233 + x2028 * pr72 + x2029 * pr53)
-        - mj * (x2032 * pr38 - x2033 * pr27 + x338 * x2031) - x426 * x2224
-        - x3 * (x1052 - x1053 - x1054 - x1055 + x1056 + x1082);
-    du[26usize] = x2
-        * (x44 * x2268 - x5 * (x201 - 2.0 * x202 - x986 - x1068 - x1069) - x4 * x2288)
-        + mc * (x93 * pr294 + x2036 * pr139 + x2035 * pr81)
-        + me * (x314 * x2041 + x2042 * pr107 - x2040 * pr48)
-        + mf * (x317 * x2046 + x2047 * pr106 - x2045 * pr47)
-        - mh * (x323 * x2051 - x2053 * pr72 + x2054 * pr53)
-        - mj * (x338 * x2059 + x2061 * pr38 - x2062 * pr27) - x11 * (x1074 - x2258)
-        - x428 * x2269 + x430 * x2280 - x432 * x2281 + x63 * x2287
-        + x11 * (x2251 + x2252 + x2253) - x15 * (x2254 + x2255) - pr88 * pr141
-        + x426 * x2270;
-    du[27usize] = x1081;
-    du[28usize] = me * (x314 * x2066 - x2067 * pr107 - x2065 * pr48)
-        + mf * (x317 * pr103 - pr106 * pr155 - pr47 * pr129)
-        - x11 * (x244 - x1077 + x2290) + x15 * (x241 + 2.0 * x242 - x1078 - x2293)
-        - x2294 * pr178 - x11 * (x275 - x2295) - x2292 * pr88;
-    du[29usize] = -(x11 * x2296 - x2297 * pr28);
-    du[30usize] = -(mh * (x323 * pr147 + pr72 * pr203 + pr53 * pr204)
-        + mj * (x2084 * pr38 + x2085 * pr27 - x338 * x2082) + x428 * x2300 + x430 * x2316
-        + x432 * x2321 + x63 * x2327 + x426 * x2301 - x2299 * pr213);
-    du[31usize] = -(mj * (x338 * x2090 - x2092 * pr38 + x2093 * pr27) + x430 * x2329
-        + x432 * x2330 + x63 * x2333);
-    let pr153 = ij31 * x2339;
-    du[32usize] = mj * (x338 * x2097 + x2099 * pr27 - x2098 * pr38) - x430 * x2337
-        + x432 * x2338 - x63 * pr153;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2188 + x2 * (2.0 * x2247 + x2002 * pr70)
-        + me * (x2005 * pr292 - x2005 * pr191) + mf * (x2008 * pr293 - x2008 * pr192)
-        - x41 * x2163 - x373 * x2180 - x56 * x2187 - x2012 * pr148 - x2014 * pr349
-        + x2164 * pr2 + x2165 * pr4 + x367 * x2181
+            * ((x1317 * pr0 - x334 * x507 - x328 * x1311 + x371 * x1320 - x289 * x666
+                - x650 * pr3) * pr1
+                - (2.0 * (x42.powi(2) * pr364) + 2.0 * (x289 * x371)
+                    - 2.0 * (x328 * x334)) * pr381 - x383 * pr179 + x1325 * pr118
+                + x1353 * pr119) + u3d * x1781 + u5d * x1883 - u10d * x1918 - u4d * x1849
+        - u9d * x1909;
+    *du = [0.0; 121];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x1927 - x0 * x1929) - (2.0 * (x0 * pr18) - 2.0 * pr286) * pr62
+        + me * (x1 * x1930 - x0 * x1932) + mf * (x1 * x1933 - x0 * x1935)
+        - mh * (x0 * x1936 + x1 * x1937) - mj * (x0 * x1938 + x1 * x1939);
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x1942 + x1941 * pr67) - (2.0 * pr282 - 2.0 * (u4 * pr16)) * pr62
+        + me * (x1 * x1946 + x1944 * pr67) + mf * (x1 * x1951 + x1948 * pr67)
+        - mh * (x1 * x1955 - x1952 * pr67) - mj * (x1 * x1959 + x0 * x1956);
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x1962 + x0 * x1961) - me * (x1 * x1968 - x0 * x1966)
+        - mf * (x1 * x1973 - x0 * x1971) - mh * (x1 * x1980 + x0 * x1976)
+        + mj * (x0 * x1984 + x1 * x1988));
+    let pr103 = d3 * x1995;
+    // dR/du[0][6]
+    du[6] = me * (x1 * x1993 - x0 * x1991) + mf * (x1 * x1997 - x0 * pr103);
+    let pr147 = l6 * x1998;
+    // dR/du[0][8]
+    du[8] = mh * (x0 * pr147 - x1 * x2001) + mj * (x0 * x2007 - x1 * x2011);
+    // dR/du[0][9]
+    du[9] = mj * (x1 * x2019 - x0 * x2015);
+    // dR/du[0][10]
+    du[10] = mj * (x0 * x2022 + x1 * x2025);
+    // dR/du[1][2]
+    du[13] = -(mc * (x1 * x1929 + x0 * x1927) + (2.0 * (x1 * pr18) + 2.0 * pr281) * pr62
+        + me * (x1 * x1932 + x0 * x1930) + mf * (x1 * x1935 + x0 * x1933)
+        + mh * (x1 * x1936 - x0 * x1937) + mj * (x1 * x1938 - x0 * x1939));
+    // dR/du[1][3]
+    du[14] = mc * (x1941 * pr68 - x0 * x1942) - (2.0 * pr287 + 2.0 * (u4 * pr15)) * pr62
+        - me * (x0 * x1946 - x1944 * pr68) - mf * (x0 * x1951 - x1948 * pr68)
+        + mj * (x0 * x1959 - x1 * x1956) + mh * (x1952 * pr68 + x0 * x1955);
+    // dR/du[1][4]
+    du[15] = mc * (x0 * x1962 - x1 * x1961) - mh * (x0 * x1980 - x1 * x1976)
+        - mj * (x1 * x1984 - x0 * x1988) - me * (x1 * x1966 + x0 * x1968)
+        - mf * (x1 * x1971 + x0 * x1973);
+    // dR/du[1][6]
+    du[17] = -(me * (x0 * x1993 + x1 * x1991) + mf * (x0 * x1997 + x1 * pr103));
+    // dR/du[1][8]
+    du[19] = mh * (x0 * x2001 + x1 * pr147) + mj * (x0 * x2011 + x1 * x2007);
+    // dR/du[1][9]
+    du[20] = -(mj * (x0 * x2019 + x1 * x2015));
+    // dR/du[1][10]
+    du[21] = -(mj * (x0 * x2025 - x1 * x2022));
+    // dR/du[2][2]
+    du[24] = x2
+        * (x3 * x1485 + x34 * x2087
+            - x5 * (x972 + x2029 - x2030 - x2031 - x2032 + x2037 - x2038) - x4 * x2112)
+        + mc * (x1929 * pr139 - x79 * x1927) + me * (x275 * x1932 - x331 * x1930)
+        + mf * (x278 * x1935 - x126 * x1933) + mh * (x284 * x1936 - x333 * x1937)
+        + x3 * (x2 * x1375 + x2033 - x2034) + x10 * (x976 + x977 + x2052 - x2053 - x2054)
+        + x13 * (x978 + x979 - x980 - x981 + x2057) + x10 * (x2064 - x2065)
+        + x2066 * pr88 + x381 * x2088 + x383 * x2104 + x385 * x2105 + x50 * x2111
+        - mj * (x299 * x1938 + x336 * x1939) - x379 * x2089;
+    // dR/du[2][3]
+    du[25] = x2
+        * (x34 * x2146 + 2.0 * x2171 - x5 * (x985 - x986 - x993 - x2114 + x2115 + x2117)
+            - x4 * x2170) + mc * (x1928 * pr373 - x79 * pr389 - x1941 * pr374)
+        + x10 * (x994 - x995 - x2123 + x2124 - x2125)
+        + x13 * (x997 + x998 - x999 - x1000 + x2127) + x10 * (x2131 - x2132)
+        + x2133 * pr88 + x381 * x2147 - x383 * x2162 + x385 * x2163 - x50 * x2169
+        - me * (x1945 * pr107 + x1943 * pr48 + x1944 * pr232)
+        - mf * (x1947 * pr47 + x1948 * pr159 - x1950 * pr106)
+        - mh * (x1952 * pr233 + x1953 * pr72 + x1954 * pr53)
+        - mj * (x1957 * pr38 - x1958 * pr27 + x299 * x1956) - x379 * x2148
+        - x3 * (x988 - x989 - x990 - x991 + x992 + pr270);
+    // dR/du[2][4]
+    du[26] = x2
+        * (x34 * x2192 - x5 * (x178 - 2.0 * x179 - x924 - x1003 - x1004) - x4 * x2212)
+        + mc * (x79 * pr294 + x1961 * pr139 + x1960 * pr81)
+        + me * (x275 * x1966 + x1967 * pr107 - x1965 * pr48)
+        + mf * (x278 * x1971 + x1972 * pr106 - x1970 * pr47)
+        - mh * (x284 * x1976 - x1978 * pr72 + x1979 * pr53)
+        - mj * (x299 * x1984 + x1986 * pr38 - x1987 * pr27) - x10 * (x1009 - x2182)
+        - x381 * x2193 + x383 * x2204 - x385 * x2205 + x50 * x2211
+        + x10 * (x2175 + x2176 + x2177) - x13 * (x2178 + x2179) - pr88 * pr141
+        + x379 * x2194;
+    // dR/du[2][5]
+    du[27] = x1014;
+    // dR/du[2][6]
+    du[28] = me * (x275 * x1991 - x1992 * pr107 - x1990 * pr48)
+        + mf * (x278 * pr103 - pr106 * pr155 - pr47 * pr129)
+        - x10 * (pr271 - x1011 + x2214) + x13 * (x212 + 2.0 * x213 - x1012 - x2217)
+        - x2218 * pr178 - x10 * (x242 - x2219) - x2216 * pr88;
+    // dR/du[2][7]
+    du[29] = -(x10 * x2220 - x2221 * pr28);
+    // dR/du[2][8]
+    du[30] = -(mh * (x284 * pr147 + pr72 * pr203 + pr53 * pr204)
+        + mj * (x2009 * pr38 + x2010 * pr27 - x299 * x2007) + x381 * x2224 + x383 * x2240
+        + x385 * x2245 + x50 * x2251 + x379 * x2225 - x2223 * pr213);
+    // dR/du[2][9]
+    du[31] = -(mj * (x299 * x2015 - x2017 * pr38 + x2018 * pr27) + x383 * x2253
+        + x385 * x2254 + x50 * x2257);
+    let pr153 = ij31 * x2263;
+    // dR/du[2][10]
+    du[32] = mj * (x299 * x2022 + x2024 * pr27 - x2023 * pr38) - x383 * x2261
+        + x385 * x2262 - x50 * pr153;
+    // dR/du[3][2]
+    du[35] = -(x5 * x2112 + x2 * (2.0 * x2171 + x1927 * pr70)
+        + me * (x1930 * pr292 - x1930 * pr191) + mf * (x1933 * pr293 - x1933 * pr192)
+        - x33 * x2087 - x334 * x2104 - x43 * x2111 - x1937 * pr148 - x1939 * pr349
+        + x2088 * pr2 + x2089 * pr4 + x328 * x2105
         - x4
-            * (x1034 + x2104 - x2105 - x2106 - x2107 + x2112 - x2113 - x7 * x2342
-                + x6 * x2340));
-    du[36usize] = x4
-        * (x1049 - x1050 - x1057 - x2190 + x2191 + x2193 + x6 * x2343 - x7 * x2345)
-        + pr70 * pr250 - me * (x379 * x2020 - x2018 * pr13)
-        + mj * (x391 * x2032 - x392 * x2033) + x41 * x2222 - x373 * x2238 - x56 * x2245
-        + mf * (x2022 * pr14 + x383 * x2025) + mh * (x387 * x2028 + x2029 * pr43)
-        - x2223 * pr2 - x2224 * pr4 - x367 * x2239 - x5 * x2246;
-    du[37usize] = x1029 * pr70
-        + x4 * (x201 - 2.0 * x202 - x986 - x1068 - x1069 + x7 * x2347 - x6 * x2346)
-        + me * (x379 * x2042 + x2040 * pr13) + mf * (x383 * x2047 + x2045 * pr14)
-        - mh * (x387 * x2053 - x2054 * pr43) + x373 * x2280 + x56 * x2287
-        + mj * (x391 * x2061 - x392 * x2062) + x41 * x2268 + x2269 * pr2 + x2270 * pr4
-        + x367 * x2281 - x5 * x2288;
-    du[38usize] = -(id22 * x195);
-    du[39usize] = -(x4 * (x6 * x2348 + x7 * x2349) + me * (x379 * x2067 - x2065 * pr13)
-        + mf * (x383 * pr155 - d3.powi(2i32) * x7 * x2069) + x2294 * pr177);
-    du[40usize] = -(x2296 * pr29 - x5 * x2297);
-    du[41usize] = mh * (x387 * pr203 + l6.powi(2i32) * x34 * x2075)
-        + mj * (x391 * x2084 + x392 * x2085) + x2299 * pr212 - x373 * x2316 - x56 * x2327
-        + x2300 * pr2 - x2301 * pr4 + x367 * x2321;
-    du[42usize] = -(mj * (x391 * x2092 - x392 * x2093) - x367 * x2330 + x373 * x2329
-        + x56 * x2333);
-    du[43usize] = -(mj * (x392 * x2099 - x391 * x2098) + x373 * x2337 + x56 * pr153
-        + x367 * x2338);
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = x2108 - x2109 + x2 * x1926 + x6 * x2342 + x7 * x2340
-        - mc * (x96 * x2004 + x2002 * pr81) - me * (x341 * x2007 + x2005 * pr48)
-        - mf * (x139 * x2010 + x2008 * pr47) - mh * (x349 * x2011 - x2012 * pr188)
-        - mj * (x359 * x2013 + x2014 * pr189) + x33 * x2164 - x34 * x2165 + x2180 * pr3
-        + x2181 * pr0 - x52 * x2187;
-    du[47usize] = -(x1052 - x1053 - x1054 - x1055 + x1056 + x1082
-        + mc * (x2015 * pr167 - x2016 * pr157) + me * (x370 * x2018 - x2019 * pr234)
-        + mf * (x142 * x2022 - x2023 * pr158) + mj * (x359 * x2031 - x402 * x2033)
-        - x33 * x2223 + x34 * x2224 + x2238 * pr3 - x2239 * pr0 - x52 * x2245
-        - mh * (x399 * x2029 + x2027 * pr235) - x7 * x2343 - x6 * x2345);
-    du[48usize] = -(x6 * x2347 + x7 * x2346 + mc * (x96 * x2036 - x93 * x2035)
-        + me * (x341 * x2041 + x370 * x2040) + mf * (x139 * x2046 + x142 * x2045)
-        - mh * (x349 * x2051 + x399 * x2054) + x33 * x2269 - x34 * x2270 - x2280 * pr3
-        + x2281 * pr0 + x52 * x2287 + mj * (x359 * x2059 - x402 * x2062));
-    du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2348 + me * (x341 * x2066 + x370 * x2065)
-        + mf * (x139 * pr103 + x142 * pr129) - x6 * x2349);
-    du[51usize] = -(x7 * x2296);
-    du[52usize] = mh * (x349 * pr147 + x399 * pr204) + mj * (x359 * x2082 - x402 * x2085)
-        - x33 * x2300 - x34 * x2301 - x2316 * pr3 - x2321 * pr0 + x52 * x2327;
-    du[53usize] = -(mj * (x402 * x2093 + x359 * x2090) + x2329 * pr3 + x2330 * pr0
-        - x52 * x2333);
-    du[54usize] = -(x2337 * pr3 - x2338 * pr0 - x52 * pr153
-        - mj * (x402 * x2099 + x359 * x2097));
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = x1081;
-    du[58usize] = -pr270;
-    du[59usize] = 0.0;
-    du[60usize] = 0.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 0.0;
-    du[67usize] = 0.0;
-    du[68usize] = -(x1046 + x1047 - x2135 - x2136 + x2137 + x2144 - x2145
-        - me * (x7 * (x2007 * pr49 + x128 * x2005 * pr34) - x2005 * pr187)
-        - (x7 * (x4 * x2010 + x2008 * pr34) - x2008 * pr91) * pr22);
-    du[69usize] = -(x1066 + x2204 - x2205 - x2210 - x4 * (x7 * x1961 + x6 * x1962)
-        - me * (x7 * (x2018 * pr50 - x2019 * pr375) - x2020 * pr19)
-        - (x7 * (x5 * x2022 - x2023 * pr37) + x6 * x2025) * pr22);
-    du[70usize] = x2256 + x2257 - x6 * x1961
-        + me * (x7 * (x2041 * pr49 + x2040 * pr50) + x2042 * pr19)
-        + (x7 * (x4 * x2046 + x5 * x2045) + x6 * x2047) * pr22
-        + if11 * (2.0 * x184 - x236 + x273 - x2250) + x7 * (x244 + x275 - pr175 - x1079);
-    du[71usize] = 0.0;
-    du[72usize] = -(ie31 * x2294
-        - me * (x7 * (x2066 * pr49 + x2065 * pr50) - x2067 * pr19)
+            * (x972 + x2029 - x2030 - x2031 - x2032 + x2037 - x2038 - x7 * x2266
+                + x6 * x2264));
+    // dR/du[3][3]
+    du[36] = x4 * (x985 - x986 - x993 - x2114 + x2115 + x2117 + x6 * x2267 - x7 * x2269)
+        + pr70 * pr250 - me * (x338 * x1945 - x1943 * pr13)
+        + mj * (x347 * x1957 - x348 * x1958) + x33 * x2146 - x334 * x2162 - x43 * x2169
+        + mf * (x1947 * pr14 + x340 * x1950) + mh * (x343 * x1953 + x1954 * pr43)
+        - x2147 * pr2 - x2148 * pr4 - x328 * x2163 - x5 * x2170;
+    // dR/du[3][4]
+    du[37] = x967 * pr70
+        + x4 * (x178 - 2.0 * x179 - x924 - x1003 - x1004 + x7 * x2271 - x6 * x2270)
+        + me * (x338 * x1967 + x1965 * pr13) + mf * (x340 * x1972 + x1970 * pr14)
+        - mh * (x343 * x1978 - x1979 * pr43) + x334 * x2204 + x43 * x2211
+        + mj * (x347 * x1986 - x348 * x1987) + x33 * x2192 + x2193 * pr2 + x2194 * pr4
+        + x328 * x2205 - x5 * x2212;
+    // dR/du[3][5]
+    du[38] = -(id22 * x172);
+    // dR/du[3][6]
+    du[39] = -(x4 * (x6 * x2272 + x7 * x2273) + me * (x338 * x1992 - x1990 * pr13)
+        + mf * (x340 * pr155 - d3.powi(2) * x7 * x1994) + x2218 * pr177);
+    // dR/du[3][7]
+    du[40] = -(x2220 * pr29 - x5 * x2221);
+    // dR/du[3][8]
+    du[41] = mh * (x343 * pr203 + l6.powi(2) * x28 * x2000)
+        + mj * (x347 * x2009 + x348 * x2010) + x2223 * pr212 - x334 * x2240 - x43 * x2251
+        + x2224 * pr2 - x2225 * pr4 + x328 * x2245;
+    // dR/du[3][9]
+    du[42] = -(mj * (x347 * x2017 - x348 * x2018) - x328 * x2254 + x334 * x2253
+        + x43 * x2257);
+    // dR/du[3][10]
+    du[43] = -(mj * (x348 * x2024 - x347 * x2023) + x334 * x2261 + x43 * pr153
+        + x328 * x2262);
+    // dR/du[4][2]
+    du[46] = x2033 - x2034 + x2 * x1851 + x6 * x2266 + x7 * x2264
+        - mc * (x82 * x1929 + x1927 * pr81) - me * (x302 * x1932 + x1930 * pr48)
+        - mf * (x123 * x1935 + x1933 * pr47) - mh * (x310 * x1936 - x1937 * pr188)
+        - mj * (x320 * x1938 + x1939 * pr189) + x27 * x2088 - x28 * x2089 + x2104 * pr3
+        + x2105 * pr0 - x39 * x2111;
+    // dR/du[4][3]
+    du[47] = -(x988 - x989 - x990 - x991 + x992 + pr270
+        + mc * (x1940 * pr167 - x1941 * pr157) + me * (x331 * x1943 - x1944 * pr234)
+        + mf * (x126 * x1947 - x1948 * pr158) + mj * (x320 * x1956 - x357 * x1958)
+        - x27 * x2147 + x28 * x2148 + x2162 * pr3 - x2163 * pr0 - x39 * x2169
+        - mh * (x354 * x1954 + x1952 * pr235) - x7 * x2267 - x6 * x2269);
+    // dR/du[4][4]
+    du[48] = -(x6 * x2271 + x7 * x2270 + mc * (x82 * x1961 - x79 * x1960)
+        + me * (x302 * x1966 + x331 * x1965) + mf * (x123 * x1971 + x126 * x1970)
+        - mh * (x310 * x1976 + x354 * x1979) + x27 * x2193 - x28 * x2194 - x2204 * pr3
+        + x2205 * pr0 + x39 * x2211 + mj * (x320 * x1984 - x357 * x1987));
+    // dR/du[4][6]
+    du[50] = -(x7 * x2272 + me * (x302 * x1991 + x331 * x1990)
+        + mf * (x123 * pr103 + x126 * pr129) - x6 * x2273);
+    // dR/du[4][7]
+    du[51] = -(x7 * x2220);
+    // dR/du[4][8]
+    du[52] = mh * (x310 * pr147 + x354 * pr204) + mj * (x320 * x2007 - x357 * x2010)
+        - x27 * x2224 - x28 * x2225 - x2240 * pr3 - x2245 * pr0 + x39 * x2251;
+    // dR/du[4][9]
+    du[53] = -(mj * (x357 * x2018 + x320 * x2015) + x2253 * pr3 + x2254 * pr0
+        - x39 * x2257);
+    // dR/du[4][10]
+    du[54] = -(x2261 * pr3 - x2262 * pr0 - x39 * pr153
+        - mj * (x357 * x2024 + x320 * x2022));
+    // dR/du[5][2]
+    du[57] = x1014;
+    // dR/du[5][3]
+    du[58] = -pr270;
+    // dR/du[6][2]
+    du[68] = -(x982 + x983 - x2059 - x2060 + x2061 + x2068 - x2069
+        - me * (x7 * (x1932 * pr49 + x114 * x1930 * pr34) - x1930 * pr187)
+        - (x7 * (x4 * x1935 + x1933 * pr34) - x1933 * pr91) * pr22);
+    // dR/du[6][3]
+    du[69] = -(x1001 + x2128 - x2129 - x2134 - x4 * (x7 * x1886 + x6 * x1887)
+        - me * (x7 * (x1943 * pr50 - x1944 * pr375) - x1945 * pr19)
+        - (x7 * (x5 * x1947 - x1948 * pr37) + x6 * x1950) * pr22);
+    // dR/du[6][4]
+    du[70] = x2180 + x2181 - x6 * x1886
+        + me * (x7 * (x1966 * pr49 + x1965 * pr50) + x1967 * pr19)
+        + (x7 * (x4 * x1971 + x5 * x1970) + x6 * x1972) * pr22
+        + if11 * (2.0 * pr99 - x207 + x240 - x2174)
+        + x7 * (pr271 + x242 - pr175 - x1013);
+    // dR/du[6][6]
+    du[72] = -(ie31 * x2218 - me * (x7 * (x1991 * pr49 + x1990 * pr50) - x1992 * pr19)
         - (x7 * (x4 * pr103 + x5 * pr129) - x6 * pr155) * pr22);
-    du[73usize] = x2297;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = x2341;
-    du[80usize] = x2344;
-    du[81usize] = -pr275;
-    du[82usize] = 0.0;
-    du[83usize] = -pr274;
-    du[84usize] = 0.0;
-    du[85usize] = 0.0;
-    du[86usize] = 0.0;
-    du[87usize] = 0.0;
-    du[88usize] = 0.0;
-    du[89usize] = 0.0;
-    du[90usize] = x2158 + x2159 - x2160 + x2161 + x2162
-        - mj * (x409 * x2014 - x362 * x2013) + x2350 - x2351
-        - (x2011 * pr2 + x405 * x2012) * pr17;
-    du[91usize] = x2217 - x2218 + x2219 - x2220 - x2221
-        + (x2027 * pr120 + x2029 * pr5 - x33 * x2028) * pr17
-        - mj * (x167 * x2032 - x408 * x2033 - x362 * x2031) - x2352 - x2353;
-    du[92usize] = x2263 + x2264 - x2265 + x2266 + x2267
-        + mj * (x362 * x2059 - x167 * x2061 + x408 * x2062) + x2354 + x2355
-        + (x2054 * pr5 + x33 * x2053 + x2051 * pr2) * pr17;
-    du[93usize] = 0.0;
-    du[94usize] = 0.0;
-    du[95usize] = 0.0;
-    du[96usize] = d5.powi(2i32) * x33.powi(2i32) * pr215 + ih31 * x2299 - x2356 + x2357
-        + (x2075 * pr79 - x2074 * pr114 + x2073 * pr60) * pr17
-        - mj * (x167 * x2084 + x408 * x2085 + x362 * x2082);
-    du[97usize] = mj * (x362 * x2090 + x167 * x2092 - x408 * x2093) - x2358 + x2359;
-    du[98usize] = -(mj * (x362 * x2097 - x408 * x2099 + x167 * x2098) + x2360 + x2361);
-    du[99usize] = 0.0;
-    du[100usize] = 0.0;
-    du[101usize] = x2350 - x2351 - mj * (x364 * x2013 + x413 * x2014);
-    du[102usize] = -(x2352 + x2353 + mj * (x174 * x2032 + x364 * x2031 - x412 * x2033));
-    du[103usize] = x2354 + x2355 - mj * (x364 * x2059 - x412 * x2062 + x174 * x2061);
-    du[104usize] = 0.0;
-    du[105usize] = 0.0;
-    du[106usize] = 0.0;
-    du[107usize] = -(x2356 - x2357 + mj * (x174 * x2084 - x364 * x2082 + x412 * x2085));
-    du[108usize] = c10 * damping_factor - x2358 + x2359
-        - mj * (x364 * x2090 - x174 * x2092 + x412 * x2093);
-    du[109usize] = -(x2360 + x2361 - mj * (x364 * x2097 + x412 * x2099 - x174 * x2098));
-    du[110usize] = 0.0;
-    du[111usize] = 0.0;
-    du[112usize] = x2182 + x2183 - x2184 - x2185 - x2186
-        - (x367 * x2013 + x419 * x2014) * pr25;
-    du[113usize] = -(x2240 + x2241 + x2242 - x2243 - x2244
-        + (x2032 * pr0 + x416 * x2033 + x367 * x2031) * pr25);
-    du[114usize] = x2282 + x2283 - x2284 - x2285 + x2286
-        - (x367 * x2059 + x2061 * pr0 + x416 * x2062) * pr25;
-    du[115usize] = 0.0;
-    du[116usize] = 0.0;
-    du[117usize] = 0.0;
-    du[118usize] = -(x2322 + x2323 + x2324 - x2325 - x2326
-        + (x2084 * pr0 - x416 * x2085 - x367 * x2082) * pr25);
-    du[119usize] = -(x2322 + x2324 - x2325 + x2331 - x2332
-        - (x2092 * pr0 - x367 * x2090 + x416 * x2093) * pr25);
-    du[120usize] = c11 * damping_factor - pr153
-        + (x367 * x2097 - x416 * x2099 - x2098 * pr0) * pr25;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = 0.0;
-    dr[8usize] = 0.0;
-    dr[9usize] = 0.0;
-    dr[10usize] = 0.0;
-    dr[11usize] = 0.0;
-    dr[12usize] = 0.0;
-    dr[13usize] = 0.0;
-    dr[14usize] = 0.0;
-    dr[15usize] = 0.0;
-    dr[16usize] = 0.0;
-    dr[17usize] = 0.0;
-    dr[18usize] = -1.0;
-    dr[19usize] = 0.0;
-    dr[20usize] = 0.0;
-    dr[21usize] = 0.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = 0.0;
-    dr[24usize] = 0.0;
-    dr[25usize] = 0.0;
-    dr[26usize] = 0.0;
-    dr[27usize] = 0.0;
-    dr[28usize] = 0.0;
-    dr[29usize] = 0.0;
-    dr[30usize] = 0.0;
-    dr[31usize] = -1.0;
-    dr[32usize] = 0.0;
-    dr[33usize] = 0.0;
-    dr[34usize] = 0.0;
-    dr[35usize] = 0.0;
-    dr[36usize] = 0.0;
-    dr[37usize] = 0.0;
-    dr[38usize] = -1.0;
-    dr[39usize] = 0.0;
-    dr[40usize] = 0.0;
-    dr[41usize] = 0.0;
-    dr[42usize] = 0.0;
-    dr[43usize] = 0.0;
-    dr[44usize] = 0.0;
-    dr[45usize] = 0.0;
-    dr[46usize] = 0.0;
-    dr[47usize] = 0.0;
-    dr[48usize] = 0.0;
-    dr[49usize] = 0.0;
-    dr[50usize] = 0.0;
-    dr[51usize] = -1.0;
-    dr[52usize] = 0.0;
-    dr[53usize] = 0.0;
-    dr[54usize] = 0.0;
-    dr[55usize] = 0.0;
-    dr[56usize] = 0.0;
-    dr[57usize] = 0.0;
-    dr[58usize] = -1.0;
-    dr[59usize] = 0.0;
-    dr[60usize] = 0.0;
-    dr[61usize] = 0.0;
-    dr[62usize] = 0.0;
-    dr[63usize] = 0.0;
-    dr[64usize] = 0.0;
-    dr[65usize] = -1.0;
+    // dR/du[6][7]
+    du[73] = x2221;
+    // dR/du[7][2]
+    du[79] = x2265;
+    // dR/du[7][3]
+    du[80] = x2268;
+    // dR/du[7][4]
+    du[81] = -pr275;
+    // dR/du[7][6]
+    du[83] = -pr274;
+    // dR/du[8][2]
+    du[90] = x2082 + x2083 - x2084 + x2085 + x2086 - mj * (x364 * x1939 - x323 * x1938)
+        + x2274 - x2275 - (x1936 * pr2 + x360 * x1937) * pr17;
+    // dR/du[8][3]
+    du[91] = x2141 - x2142 + x2143 - x2144 - x2145
+        + (x1952 * pr120 + x1954 * pr5 - x27 * x1953) * pr17
+        - mj * (x149 * x1957 - x363 * x1958 - x323 * x1956) - x2276 - x2277;
+    // dR/du[8][4]
+    du[92] = x2187 + x2188 - x2189 + x2190 + x2191
+        + mj * (x323 * x1984 - x149 * x1986 + x363 * x1987) + x2278 + x2279
+        + (x1979 * pr5 + x27 * x1978 + x1976 * pr2) * pr17;
+    // dR/du[8][8]
+    du[96] = d5.powi(2) * x27.powi(2) * pr215 + ih31 * x2223 - x2280 + x2281
+        + (x2000 * pr79 - x1999 * pr114 + x1998 * pr60) * pr17
+        - mj * (x149 * x2009 + x363 * x2010 + x323 * x2007);
+    // dR/du[8][9]
+    du[97] = mj * (x323 * x2015 + x149 * x2017 - x363 * x2018) - x2282 + x2283;
+    // dR/du[8][10]
+    du[98] = -(mj * (x323 * x2022 - x363 * x2024 + x149 * x2023) + x2284 + x2285);
+    // dR/du[9][2]
+    du[101] = x2274 - x2275 - mj * (x325 * x1938 + x368 * x1939);
+    // dR/du[9][3]
+    du[102] = -(x2276 + x2277 + mj * (x156 * x1957 + x325 * x1956 - x367 * x1958));
+    // dR/du[9][4]
+    du[103] = x2278 + x2279 - mj * (x325 * x1984 - x367 * x1987 + x156 * x1986);
+    // dR/du[9][8]
+    du[107] = -(x2280 - x2281 + mj * (x156 * x2009 - x325 * x2007 + x367 * x2010));
+    // dR/du[9][9]
+    du[108] = c10 * damping_factor - x2282 + x2283
+        - mj * (x325 * x2015 - x156 * x2017 + x367 * x2018);
+    // dR/du[9][10]
+    du[109] = -(x2284 + x2285 - mj * (x325 * x2022 + x367 * x2024 - x156 * x2023));
+    // dR/du[10][2]
+    du[112] = x2106 + x2107 - x2108 - x2109 - x2110
+        - (x328 * x1938 + x374 * x1939) * pr25;
+    // dR/du[10][3]
+    du[113] = -(x2164 + x2165 + x2166 - x2167 - x2168
+        + (x1957 * pr0 + x371 * x1958 + x328 * x1956) * pr25);
+    // dR/du[10][4]
+    du[114] = x2206 + x2207 - x2208 - x2209 + x2210
+        - (x328 * x1984 + x1986 * pr0 + x371 * x1987) * pr25;
+    // dR/du[10][8]
+    du[118] = -(x2246 + x2247 + x2248 - x2249 - x2250
+        + (x2009 * pr0 - x371 * x2010 - x328 * x2007) * pr25);
+    // dR/du[10][9]
+    du[119] = -(x2246 + x2248 - x2249 + x2255 - x2256
+        - (x2017 * pr0 - x328 * x2015 + x371 * x2018) * pr25);
+    // dR/du[10][10]
+    du[120] = c11 * damping_factor - pr153
+        + (x328 * x2022 - x371 * x2024 - x2023 * pr0) * pr25;
+    *dr = [0.0; 66];
+    // dR/dr[3][0]
+    dr[18] = -1.0;
+    // dR/dr[5][1]
+    dr[31] = -1.0;
+    // dR/dr[6][2]
+    dr[38] = -1.0;
+    // dR/dr[8][3]
+    dr[51] = -1.0;
+    // dR/dr[9][4]
+    dr[58] = -1.0;
+    // dR/dr[10][5]
+    dr[65] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -8499,24 +8172,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 55usize],
+    dq: &mut [f64; 55],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -8534,208 +8207,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 55];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = x20;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = x33;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[13] = x17;
+    // d(Bu)/dq[2][2]
+    dq[24] = x30;
+    // d(Bu)/dq[3][2]
+    dq[35] = x17;
     let pr9 = u8 * rf;
-    dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[36] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[37usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[37] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[38usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[39usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[39] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[46] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[47usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[47] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[48usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[48] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[49usize] = 0.0;
-    dq[50usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[50] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -8744,32 +8380,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 55usize],
-    du: &mut [f64; 55usize],
+    dq: &mut [f64; 55],
+    du: &mut [f64; 55],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -8787,661 +8423,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = d2 * pr4;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = d2 * pr4;
     let pr19 = u5 * x3;
-    let x96 = x29 * pr19;
-    let x97 = x76 * pr16;
+    let x88 = x25 * pr19;
+    let x89 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x98 = pr0 * pr11;
-    let x99 = x6 * pr2;
-    let x100 = u7 * pr0;
+    let x90 = pr0 * pr11;
+    let x91 = x6 * pr2;
+    let x92 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x102 = pr69;
-    let x103 = pr0 * pr4;
-    let x104 = -(u3 * x1);
+    let x93 = pr0 * pr4;
+    let x94 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x105 = pr51;
-    let x106 = -pr51;
-    let x107 = x29 * pr2;
-    let x108 = x11.powi(2i32) * ir0;
-    let x109 = x42 * pr11;
-    let x110 = x99 + x100;
-    let x111 = pr4 * pr39 - x3 * x110;
-    let x112 = x101 - x102;
-    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x114 = u7 * x8;
-    let x115 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x116 = pr78 * ir0.powi(3i32);
-    let x117 = x108 - x115 - x116;
-    let x118 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x119 = pr10 * ir0.powi(3i32);
-    let x120 = x118 + x119;
-    let x121 = x98 - x2 * x112;
-    let x122 = x3 * x37;
-    let x123 = x11.powi(2i32) * ir0.powi(3i32);
-    let x124 = x13 + x123;
+    let x95 = -pr51;
+    let x96 = x25 * pr2;
+    let x97 = x11.powi(2) * ir0;
+    let x98 = x36 * pr11;
+    let x99 = x91 + x92;
+    let x100 = pr4 * pr39 - x3 * x99;
+    let x101 = pr65 - pr69;
+    let x102 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x103 = u7 * x8;
+    let x104 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x105 = pr78 * ir0.powi(3);
+    let x106 = x97 - x104 - x105;
+    let x107 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x108 = pr10 * ir0.powi(3);
+    let x109 = x107 + x108;
+    let x110 = x90 - x2 * x101;
+    let x111 = x3 * x33;
+    let x112 = x11.powi(2) * ir0.powi(3);
+    let x113 = ir0 + x112;
     let pr22 = x9 * x10;
-    let x125 = pr22 * ir0;
+    let x114 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x126 = pr73 * ir0.powi(3i32);
-    let x127 = x60 + x125 + x126;
-    let x128 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x129 = pr18 * ir0.powi(3i32);
-    let x130 = x128 + x129;
-    let x131 = x58 - x7 * x130;
-    let x132 = x20 - rf * x131;
-    let x133 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x120 * pr6;
-    let x134 = x5 * pr32;
-    let x135 = x31
+    let x115 = pr73 * ir0.powi(3);
+    let x116 = x52 + x114 + x115;
+    let x117 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x118 = pr18 * ir0.powi(3);
+    let x119 = x117 + x118;
+    let x120 = x50 - x7 * x119;
+    let x121 = pr61 - rf * x120;
+    let x122 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x109 * pr6;
+    let x123 = x5 * pr32;
+    let x124 = x27
         + x4
-            * (x122
+            * (x111
                 - (x2
-                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
-    let x137 = x15 + x136;
-    let x138 = x32
+                    * (2.0 * x107 + 5.0 * x108 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x125 = x4 * (d1 + pr60 + (x47 + x113 * pr67) * pr6);
+    let x126 = pr59 + x125;
+    let x127 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x139 = x6 * x130;
-    let x140 = x7 * x11 * ir0;
-    let x141 = x139 + x140;
-    let x142 = x21 + rf * x141;
-    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x114 + 5.0 * x115 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x128 = x6 * x119;
+    let x129 = x7 * x11 * ir0;
+    let x130 = x128 + x129;
+    let x131 = pr60 + rf * x130;
+    let x132 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x124;
-    let x144 = d2 + x2 * pr28 * pr30;
-    let x145 = x20
+    let pr30 = x7.powi(2) * x113;
+    let x133 = d2 + x2 * pr28 * pr30;
+    let x134 = pr61
         + rf
             * (x7
-                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x120;
-    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x117 + 5.0 * x118 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x109;
+    let x135 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x136 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
-    let x149 = x5 * x59;
-    let x150 = x8 * ir0;
+    let x137 = x6 * x113 - pr62 * ir0.powi(3);
+    let x138 = x5 * x51;
+    let x139 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
-    let x152 = x11 * pr8 * ir0;
-    let x153 = x3 * pr1 * ir0.powi(3i32);
-    let x154 = x139 + x140 - x153;
-    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
-    let x158 = 2.0 * u4 + 2.0 * x43;
-    let x159 = 2.0 * x99 + 2.0 * x100;
-    let x160 = 2.0 * x101 - 2.0 * x102;
-    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
-    let x162 = x16 * pr4;
-    let x163 = 2.0 * x18 - 2.0 * x19;
-    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x167 = x7 * x166 + x120 * pr12;
-    let x168 = pr45 * ir0.powi(3i32);
-    let x169 = pr76 * ir0.powi(5i32);
-    let x170 = pr82 * ir0.powi(3i32);
-    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
-    let x172 = x6 * x166;
-    let x173 = u4 * pr3 * ir0.powi(3i32);
-    let x174 = pr14 * ir0.powi(3i32);
-    let x175 = x173 + x174;
-    let x176 = x120 * pr27;
-    let x177 = x3 * x112;
-    let x178 = x103 + x177;
-    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x180 = x124 * pr12 + x7 * x179;
-    let x181 = x121 * ir0;
-    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x140 = pr66 * ir0.powi(3) - x139 - pr31 * ir0.powi(3);
+    let x141 = x11 * pr8 * ir0;
+    let x142 = x3 * pr1 * ir0.powi(3);
+    let x143 = x128 + x129 - x142;
+    let x144 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x145 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x146 = x139 + x10 * pr1 * ir0.powi(3);
+    let x147 = 2.0 * u4 + 2.0 * pr36;
+    let x148 = 2.0 * x91 + 2.0 * x92;
+    let x149 = 2.0 * pr65 - 2.0 * pr69;
+    let x150 = x2 * (x102 * pr0 + 2.0 * (pr2 * pr12)) + x149 * pr11;
+    let x151 = x14 * pr4;
+    let x152 = 2.0 * x16 - 2.0 * x17;
+    let x153 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x154 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x155 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x156 = x7 * x155 + x109 * pr12;
+    let x157 = pr45 * ir0.powi(3);
+    let x158 = pr76 * ir0.powi(5);
+    let x159 = pr82 * ir0.powi(3);
+    let x160 = u4 * ir0 - x157 - 3.0 * x158 + x159;
+    let x161 = x6 * x155;
+    let x162 = u4 * pr3 * ir0.powi(3);
+    let x163 = pr14 * ir0.powi(3);
+    let x164 = x162 + x163;
+    let x165 = x109 * pr27;
+    let x166 = x3 * x101;
+    let x167 = x93 + x166;
+    let x168 = 3.0 * x163 + 3.0 * (pr15 * ir0.powi(5));
+    let x169 = x113 * pr12 + x7 * x168;
+    let x170 = x110 * ir0;
+    let x171 = x11.powi(2) * x110 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x183 = x180 * pr37 - x181 - x182;
-    let x184 = x54 * ir0.powi(3i32);
-    let x185 = pr5 * ir0.powi(5i32);
-    let x186 = x184 + 3.0 * x185;
-    let x187 = x6 * x179;
-    let x188 = x124 * pr27;
-    let x189 = u3 * x166;
-    let x190 = x168 + 3.0 * x169 - x170;
-    let x191 = u8 * x190;
-    let x192 = u8d * pr3 * ir0.powi(3i32);
-    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x172 = x169 * pr37 - x170 - x171;
+    let x173 = x46 * ir0.powi(3);
+    let x174 = pr5 * ir0.powi(5);
+    let x175 = x173 + 3.0 * x174;
+    let x176 = x6 * x168;
+    let x177 = x113 * pr27;
+    let x178 = u3 * x155;
+    let x179 = x157 + 3.0 * x158 - x159;
+    let x180 = u8 * x179;
+    let x181 = u8d * pr3 * ir0.powi(3);
+    let x182 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x194 = x181 + x182 + pr53 * ir0;
-    let pr47 = x11 * x121;
-    let x195 = pr47 * ir0.powi(3i32);
-    let x196 = x91 + x195;
-    let x197 = x54 * pr1 * ir0.powi(3i32);
-    let x198 = x51 * ir0;
-    let x199 = x9 * pr15 * ir0.powi(5i32);
-    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
-    let x202 = x71 + x72 - u7 * x130;
-    let x203 = x7 * x201 - x6 * x202;
-    let x204 = x35 + rf * x203;
-    let pr71 = x9 * x54;
-    let x205 = pr71 * ir0.powi(3i32);
+    let x183 = x170 + x171 + pr53 * ir0;
+    let pr47 = x11 * x110;
+    let x184 = pr47 * ir0.powi(3);
+    let x185 = x83 + x184;
+    let x186 = x46 * pr1 * ir0.powi(3);
+    let x187 = x44 * ir0;
+    let x188 = x9 * pr15 * ir0.powi(5);
+    let x189 = x11.powi(2) * x44 * ir0.powi(3);
+    let x190 = pr56 * ir0 + 3.0 * x186 + x187 + 3.0 * x188 + x189;
+    let x191 = x63 + x64 - u7 * x119;
+    let x192 = x7 * x190 - x6 * x191;
+    let x193 = x31 + rf * x192;
+    let pr71 = x9 * x46;
+    let x194 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x206 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
-    let x208 = x7 * x202;
-    let x209 = x6 * x201;
-    let x210 = x8 * pr14 * ir0.powi(3i32);
-    let x211 = x48 * ir0;
-    let x212 = u3 * x120;
-    let x213 = u8 * pr3 * ir0.powi(3i32);
-    let x214 = x212 + x213;
-    let x215 = pr71 * ir0;
-    let x216 = pr72 * ir0.powi(3i32);
+    let x195 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x196 = x194 + 3.0 * x195 + pr79 * ir0.powi(3);
+    let x197 = x7 * x191;
+    let x198 = x6 * x190;
+    let x199 = x8 * pr14 * ir0.powi(3);
+    let x200 = x41 * ir0;
+    let x201 = u3 * x109;
+    let x202 = u8 * pr3 * ir0.powi(3);
+    let x203 = x201 + x202;
+    let x204 = pr71 * ir0;
+    let x205 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x120 * pr13;
-    let x217 = u5 * pr33;
-    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
-    let x219 = u3 * x131;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x142 + x132 * pr16;
-    let x222 = 2.0 * x45 - x7 * x158;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x158;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x98 - x2 * x160;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
-    let x229 = x71 + x72 + u4 * x120;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let pr33 = x109 * pr13;
+    let x206 = u5 * pr33;
+    let x207 = u8 * x11 * ir0.powi(3) + u3 * x113;
+    let x208 = u3 * x120;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x131 + x121 * pr16;
+    let x211 = 2.0 * x38 - x7 * x147;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x147;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x90 - x2 * x149;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x113 * pr100));
+    let x218 = x63 + x64 + u4 * x109;
+    *dq = [0.0; 55];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x103)) + u5d * x124 + u7d * x127
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x133
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x97 - 2.0 * x104 - 5.0 * x105 - x112
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x122
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x98 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x121;
-    let pr98 = x121 * pr5;
-    let pr83 = x11 * x161;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x145 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
+    let pr92 = x46 * x110;
+    let pr98 = x110 * pr5;
+    let pr83 = x11 * x150;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x134 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x110 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x150 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x151 - x152 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x102 * pr39) + x148 * pr11) + u4d * x124
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x112 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x127 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = x164;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = x165;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = x164;
-    let pr57 = rf * x167;
-    dq[36usize] = rf
-        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
+                    * (2.0 * x97 - x112 + x122 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[13] = x153;
+    // d(Ba+b)/dq[2][2]
+    dq[24] = x154;
+    // d(Ba+b)/dq[3][2]
+    dq[35] = x153;
+    let pr57 = rf * x156;
+    // d(Ba+b)/dq[3][3]
+    dq[36] = rf
+        * (u7 * (x4 * (x3 * x160 + x161 - x165 - x2 * x164) - x135 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
-            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
-        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x145
+            - u5 * (x2 * x160 + x3 * x164)) + u3 * (x98 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x123 + rf * x132)
+        + u3d * (x15 - x42 - rf * x106) + u7d * x135 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x183;
-    dq[37usize] = x97
+    let pr54 = u5 * x172;
+    // d(Ba+b)/dq[3][4]
+    dq[37] = x89
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
-                                - x148 * pr2) + x189
-                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
-                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
-                - u3
-                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
-                        + x11 * x178 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
-        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
-    dq[38usize] = 0.0;
-    let pr64 = x4 * x132;
+                            * (x4 * (x176 - x11 * pr4 * ir0.powi(3) - x3 * x175 - x177)
+                                - x137 * pr2) + x178
+                            + u5 * (x2 * x175 - x11 * pr11 * ir0.powi(3)) + x180 + x181)
+                        - x3 * x182) + u7 * (x3 * x185 - x6 * x183))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x110 * pr3 * ir0.powi(3) + x167 * ir0)
+                - u3 * (x10 * x110 * ir0 + x110 * pr10 * ir0.powi(3) + x11 * x167 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x133)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x109) * pr6 + x111))
+        + u7d * (x5 * pr61 + rf * (x137 * pr40 + x138)) - u3 * (d3 * x100 + x151);
+    let pr64 = x4 * x121;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x132;
+    let pr29 = x5 * x121;
     let pr63 = x4 * u7d;
-    dq[39usize] = rf
-        * (u7
-            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
+    // d(Ba+b)/dq[3][6]
+    dq[39] = rf
+        * (u7 * (x4 * (x3 * x196 + pr1 * pr4 * ir0.powi(3) - x197 - x198) + x143 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x196) - u8d * x146
             - u8
-                * (x210 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x211 - x69 * pr1 * ir0.powi(3i32))
+                * (x199 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x200 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = x165;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x99 + u3 * x61) + u5.powi(2) * pr64 + x193 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x116)
+        - (pr60 + rf * x143) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[46] = x154;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[47usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[47] = rf
         * (u7
-            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x203 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x204 - x8 * x61 * ir0 - x205
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x179) + x7 * (x4 * (x178 + x180 + x181) - x203 * pr2) - u4 * x179)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x123)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x136)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x161 - x165) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
-                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
-    let pr49 = x124 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x89 - u5 * (d2 * pr16 - x96)
+                - (x5 * x156 + x109 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x206));
+    let pr49 = x113 * pr13;
     let pr101 = pr4 * pr49;
-    dq[48usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[48] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x218 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
-                        + u4 * x186
+                        * (x207 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x175 + u3 * x168))
+                        + u4 * x175
                         - u7
-                            * (3.0 * x210 + x211
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
-                + x5 * x193)
+                            * (3.0 * x199 + x200 - x4 * (pr53 * ir0.powi(3) - x6 * x207)
+                                - x5 * x175 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x183 + u8 * x185)
+                + x5 * x182)
             + u7
-                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
-                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
-        + (x103 + x177 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x163 - x65 * pr8) - x11 * x100 * ir0 + x8 * x110 * ir0
+                    + x110 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x184))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x87 + x88) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x96 - x6 * pr101 - rf * x4.powi(2) * pr50) + x126 * pr11)
+        + (x93 + x166 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
+                * (x7 * (x5 * x183 - x4 * (x63 + x64 + x2 * (x5 * x169 + x113 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x144)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x140 * pr7 - x141)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x113 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x133)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x125 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
+            * (x68 * pr2 + ((x176 - x177) * pr38 - x6 * (x170 + x171)) * pr26
                 + pr13 * pr54));
-    dq[49usize] = 0.0;
-    dq[50usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[50] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
-                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x130) + x5 * x196 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x193
+                * (x6 * x182
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
-                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x196
+                            + u3 * (3.0 * x186 + x187 + 3.0 * x188 + x189))) + u4 * x196
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
-                - x4 * (u5 * x204 + u5d * x132))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
-        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
+            * (u4 * (x32 - rf * (x197 + x198)) + u4.powi(2) * pr29 + x121 * pr20
+                - x4 * (u5 * x193 + u5d * x121))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x131)
+        - u7d * (d3 * x8 - rf * x144) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x192 - x120 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x101);
+    *du = [0.0; 55];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = x104;
-    du[12usize] = x105;
-    du[13usize] = x28;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = x106;
-    du[23usize] = x104;
-    du[24usize] = -x41;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 0.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = x104;
-    du[34usize] = x105;
-    du[35usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x157 - 6.0 * x158
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x173 - 6.0 * x174
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x148) - x152 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x194 + 6.0 * x195 - 4.0 * x204 - 10.0 * x205
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[11] = x94;
+    // d(Ba+b)/du[1][1]
+    du[12] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[13] = x24;
+    // d(Ba+b)/du[2][0]
+    du[22] = x95;
+    // d(Ba+b)/du[2][1]
+    du[23] = x94;
+    // d(Ba+b)/du[2][2]
+    du[24] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[33] = x94;
+    // d(Ba+b)/du[3][1]
+    du[34] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[35] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[36usize] = u3 * (x17 - x49)
-        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
-    du[37usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[36] = u3 * (x15 - x42) - rf * (u3 * x106 + u5 * x132 + u8 * x145 - x135 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[37] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
-                    * pr0 + x59 * pr36));
-    du[38usize] = 0.0;
-    du[39usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
-            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
-    du[40usize] = rf * (x84 - x85);
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = x106;
-    du[45usize] = x104;
-    du[46usize] = -(x24 + x25 + x107 - x4 * x89);
-    du[47usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
-        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
-    du[48usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x201 + x202 + x11 * pr9 * ir0.powi(3) + x137 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[39] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x128 + 2.0 * x129 - x142)) + u3 * x116
+            + u8 * x146 - u5 * (x138 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x121 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[40] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[44] = x95;
+    // d(Ba+b)/du[4][1]
+    du[45] = x94;
+    // d(Ba+b)/du[4][2]
+    du[46] = -(x20 + x21 + x96 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[47] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x206 + rf * (x71 - x6 * x218))
+        + rf * (x162 + x163 - x203 * pr0 + u7 * x136));
+    // d(Ba+b)/du[4][4]
+    du[48] = -(x4
         * (rf
-            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
-                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
-        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
-    du[49usize] = 0.0;
-    du[50usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[51usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
+            * ((u7 * x140 + u4 * x11 * ir0.powi(3) - x207 * pr0) * pr7
+                + u7 * (ir0 - x141)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x126 * pr4 - pr8 * pr101
+        - x5 * (x87 - 2.0 * x88 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[50] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x144) + d3 * (x59 + x60 + x103 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[51] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 2755 operations.
 #[inline(never)]
@@ -9452,90 +9029,90 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 121usize],
-    k_u: &mut [f64; 121usize],
-    r_q: &mut [f64; 121usize],
-    r_u: &mut [f64; 121usize],
-    r_r: &mut [f64; 66usize],
-    g_q: &mut [f64; 55usize],
-    c_q: &mut [f64; 55usize],
-    c_u: &mut [f64; 55usize],
+    k_q: &mut [f64; 121],
+    k_u: &mut [f64; 121],
+    r_q: &mut [f64; 121],
+    r_u: &mut [f64; 121],
+    r_r: &mut [f64; 66],
+    g_q: &mut [f64; 55],
+    c_q: &mut [f64; 55],
+    c_u: &mut [f64; 55],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let lam_ = p[26usize];
-    let d4 = p[27usize];
-    let d5 = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let l7 = p[31usize];
-    let l8 = p[32usize];
-    let mh = p[33usize];
-    let mj = p[34usize];
-    let ih11 = p[35usize];
-    let ih22 = p[36usize];
-    let ih33 = p[37usize];
-    let ih31 = p[38usize];
-    let ij11 = p[39usize];
-    let ij22 = p[40usize];
-    let ij33 = p[41usize];
-    let ij31 = p[42usize];
-    let k9 = p[43usize];
-    let c9 = p[44usize];
-    let k10 = p[45usize];
-    let c10 = p[46usize];
-    let k11 = p[47usize];
-    let c11 = p[48usize];
-    let stiffness_factor = p[49usize];
-    let damping_factor = p[50usize];
-    let bfr01 = p[51usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let u10d = a[9usize];
-    let u11d = a[10usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih22 = p[36];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij22 = p[40];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let k9 = p[43];
+    let c9 = p[44];
+    let k10 = p[45];
+    let c10 = p[46];
+    let k11 = p[47];
+    let c11 = p[48];
+    let stiffness_factor = p[49];
+    let damping_factor = p[50];
+    let bfr01 = p[51];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let u10d = a[9];
+    let u11d = a[10];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -9566,7 +9143,7 @@ pub fn upright_jacobians(
     let x26 = l1 * x1;
     let x27 = x25 - x26;
     let x28 = rr - x25 + x26;
-    let x29 = x24.powi(2i32);
+    let x29 = x24.powi(2);
     let x30 = l4 * x1;
     let x31 = l4 * x0;
     let x32 = d2 + l4;
@@ -9576,1567 +9153,1165 @@ pub fn upright_jacobians(
     let pr9 = u5 * x1;
     let x36 = d2 * pr9;
     let pr59 = bfr01 * x20;
-    let x37 = pr59;
-    let x38 = ic11 * x0;
-    let x39 = ic31 * x1;
-    let x40 = ic31 * x0;
-    let x41 = ic33 * x1;
-    let x42 = ie31 * x1;
-    let x43 = ie33 * x1;
-    let x44 = ih11 * x8;
-    let x45 = ih31 * x8;
+    let x37 = ic11 * x0;
+    let x38 = ic31 * x1;
+    let x39 = ic31 * x0;
+    let x40 = ic33 * x1;
+    let x41 = ie31 * x1;
+    let x42 = ie33 * x1;
+    let x43 = ih11 * x8;
+    let x44 = ih31 * x8;
     let pr89 = mc * x27;
-    let x46 = pr89;
     let pr52 = mc * x24;
-    let x47 = pr52;
     let pr39 = me * x33;
     let pr18 = d3 * mf;
-    let x48 = pr39 + pr18;
-    let x49 = bfr01 - 1.0;
-    let x50 = ic33 * x0;
-    let x51 = ic11 * x1;
-    let x52 = ie33 + if11;
-    let x53 = l6 * x8;
-    let x54 = x32 * pr9;
-    let x55 = u5.powi(2i32) * x27;
-    let x56 = x32 * pr13;
+    let x45 = pr39 + pr18;
+    let x46 = bfr01 - 1.0;
+    let x47 = ic33 * x0;
+    let x48 = ic11 * x1;
+    let x49 = ie33 + if11;
+    let x50 = l6 * x8;
+    let x51 = x32 * pr9;
+    let x52 = u5.powi(2) * x27;
+    let x53 = x32 * pr13;
     let pr5 = u5 * x8;
-    let x57 = l5 * pr5;
+    let x54 = l5 * pr5;
     let pr7 = u5 * x11;
-    let x58 = l5 * pr7;
-    let x59 = if22 * u8d;
-    let x60 = ie31 * x0;
-    let x61 = ie33 * x0;
-    let x62 = ih11 * x11;
-    let x63 = ih31 * x11;
-    let x64 = ie11 * x0;
-    let x65 = x5 * x8;
-    let x66 = x4 * x8;
-    let x67 = l3 * x0;
-    let x68 = l3 * x1;
-    let x69 = l6 * x5;
-    let x70 = l6 * x4;
-    let x71 = l6 * x11;
-    let x72 = l7 * x4;
-    let x73 = l8 * x5;
-    let x74 = l7 * x5;
-    let x75 = l8 * x4;
-    let x76 = l7 * x11;
-    let x77 = l8 * x8;
-    let x78 = l7 * x8;
-    let x79 = l8 * x11;
-    let x80 = x12 - x16 + x71;
-    let x81 = d5 * x11;
-    let x82 = x71 + x11 * x20 - x81;
-    let x83 = bfr01 * x82;
-    let x84 = x12 - x78 + x79 + x81 + x83;
-    let x85 = rr - x13 - x17 - x53;
-    let x86 = d5 * x8;
-    let x87 = x53 + x8 * x20 - x86;
-    let x88 = bfr01 * x87;
-    let x89 = rr - x13 - x76 - x77 - x86 - x88;
-    let x90 = d1 + d3 + l3;
-    let x91 = x1 * x90;
-    let x92 = x34 - x91;
-    let x93 = x0 * x90;
-    let x94 = x35 + x93;
-    let x95 = d1 + d3;
-    let x96 = x1 * x95;
-    let x97 = x3 - x96;
-    let x98 = x0 * x95;
-    let x99 = x2 + x98;
-    let x100 = x15 + x19 + x70;
-    let x101 = x14 - x18 + x69;
-    let x102 = d5 + l8;
+    let x55 = l5 * pr7;
+    let x56 = if22 * u8d;
+    let x57 = ie31 * x0;
+    let x58 = ie33 * x0;
+    let x59 = ih11 * x11;
+    let x60 = ih31 * x11;
+    let x61 = ie11 * x0;
+    let x62 = x5 * x8;
+    let x63 = x4 * x8;
+    let x64 = l3 * x0;
+    let x65 = l3 * x1;
+    let x66 = l6 * x5;
+    let x67 = l6 * x4;
+    let x68 = l6 * x11;
+    let x69 = l7 * x4;
+    let x70 = l8 * x5;
+    let x71 = l7 * x5;
+    let x72 = l8 * x4;
+    let x73 = l7 * x11;
+    let x74 = l8 * x8;
+    let x75 = l7 * x8;
+    let x76 = l8 * x11;
+    let x77 = x12 - x16 + x68;
+    let x78 = d5 * x11;
+    let x79 = x68 + x11 * x20 - x78;
+    let x80 = bfr01 * x79;
+    let x81 = x12 - x75 + x76 + x78 + x80;
+    let x82 = rr - x13 - x17 - x50;
+    let x83 = d5 * x8;
+    let x84 = x50 + x8 * x20 - x83;
+    let x85 = bfr01 * x84;
+    let x86 = rr - x13 - x73 - x74 - x83 - x85;
+    let x87 = d1 + d3 + l3;
+    let x88 = x1 * x87;
+    let x89 = x34 - x88;
+    let x90 = x0 * x87;
+    let x91 = x35 + x90;
+    let x92 = d1 + d3;
+    let x93 = x1 * x92;
+    let x94 = x3 - x93;
+    let x95 = x0 * x92;
+    let x96 = x2 + x95;
+    let x97 = x15 + x19 + x67;
+    let x98 = x14 - x18 + x66;
+    let x99 = d5 + l8;
     let pr2 = l6 * mh;
-    let pr8 = mj * x102;
-    let x103 = pr2 + pr8;
-    let x104 = l8 + x37;
-    let x105 = x13 + x17 + x53;
-    let x106 = x13 + x76 + x77 + x86 + x88;
-    let pr21 = me * x94;
-    let x107 = pr21;
-    let pr26 = mf * x99;
-    let x108 = pr26;
-    let x109 = x11 * pr2 + x11 * pr8;
-    let x110 = x79 + x11 * pr59;
-    let x111 = x77 + x8 * pr59;
-    let x112 = me * x92;
-    let x113 = mf * x97;
-    let x114 = u5 + u8;
+    let pr8 = mj * x99;
+    let x100 = pr2 + pr8;
+    let x101 = l8 + pr59;
+    let x102 = x13 + x17 + x50;
+    let x103 = x13 + x73 + x74 + x83 + x85;
+    let pr21 = me * x91;
+    let pr26 = mf * x96;
+    let x104 = x11 * pr2 + x11 * pr8;
+    let x105 = x76 + x11 * pr59;
+    let x106 = x74 + x8 * pr59;
+    let x107 = me * x89;
+    let x108 = mf * x94;
+    let x109 = u5 + u8;
     let pr4 = u3 * x11;
-    let x115 = pr4;
     let pr1 = u3 * x8;
-    let x116 = pr1;
-    let x117 = ie11 * x1;
-    let x118 = x60 - x117;
-    let x119 = x42 - x61;
-    let x120 = x45 + x62;
-    let x121 = ih33 * x8;
-    let x122 = x63 + x121;
-    let x123 = ij11 * x11;
-    let x124 = ij31 * x8;
-    let x125 = x123 + x124;
-    let x126 = ij31 * x11;
-    let x127 = ij33 * x8;
-    let x128 = x126 + x127;
-    let x129 = x27 * x28;
-    let x130 = x42 + x64;
-    let x131 = x8 * x120;
-    let x132 = x44 - x63;
-    let x133 = x11 * x132;
-    let x134 = ih33 * x11;
-    let x135 = x45 - x134;
-    let x136 = x8 * x135;
-    let x137 = x8 * x125;
-    let x138 = ij11 * x8;
-    let x139 = x126 - x138;
-    let x140 = ij33 * x11;
-    let x141 = x124 - x140;
-    let x142 = x8 * x141;
-    let x143 = x27 * pr52;
-    let x144 = x11 * x122;
-    let x145 = x11 * x139;
-    let x146 = x11 * x128;
-    let x147 = x8 * x132;
-    let x148 = x11 * x135;
-    let x149 = x8 * x139;
-    let x150 = x11 * x141;
-    let x151 = x44 - x63 - x126 + x138 + x106 * pr8 + x105 * pr2;
-    let pr14 = mj * x104;
-    let x152 = x126 - x138 - x106 * pr14;
-    let x153 = x92 * pr39;
-    let x154 = x97 * pr18;
-    let x155 = d3 - rf * x1;
-    let x156 = u5.powi(2i32) * ij31;
-    let x157 = u1d * x103;
-    let x158 = ih22 * x8;
-    let x159 = ij22 * x8;
+    let x110 = ie11 * x1;
+    let x111 = x57 - x110;
+    let x112 = x41 - x58;
+    let x113 = x44 + x59;
+    let x114 = ih33 * x8;
+    let x115 = x60 + x114;
+    let x116 = ij11 * x11;
+    let x117 = ij31 * x8;
+    let x118 = x116 + x117;
+    let x119 = ij31 * x11;
+    let x120 = ij33 * x8;
+    let x121 = x119 + x120;
+    let x122 = x27 * x28;
+    let x123 = x41 + x61;
+    let x124 = x8 * x113;
+    let x125 = x43 - x60;
+    let x126 = x11 * x125;
+    let x127 = ih33 * x11;
+    let x128 = x44 - x127;
+    let x129 = x8 * x128;
+    let x130 = x8 * x118;
+    let x131 = ij11 * x8;
+    let x132 = x119 - x131;
+    let x133 = ij33 * x11;
+    let x134 = x117 - x133;
+    let x135 = x8 * x134;
+    let x136 = x27 * pr52;
+    let x137 = x11 * x115;
+    let x138 = x11 * x132;
+    let x139 = x11 * x121;
+    let x140 = x8 * x125;
+    let x141 = x11 * x128;
+    let x142 = x8 * x132;
+    let x143 = x11 * x134;
+    let x144 = x43 - x60 - x119 + x131 + x103 * pr8 + x102 * pr2;
+    let pr14 = mj * x101;
+    let x145 = x119 - x131 - x103 * pr14;
+    let x146 = x89 * pr39;
+    let x147 = x94 * pr18;
+    let x148 = d3 - rf * x1;
+    let x149 = u5.powi(2) * ij31;
+    let x150 = u1d * x100;
+    let x151 = ih22 * x8;
+    let x152 = ij22 * x8;
     let pr95 = ij22 * x11;
-    let x160 = pr95;
-    let x161 = x45 + x62 + x123 + x124 + x84 * pr8 + x80 * pr2;
-    let x162 = x123 + x124 + x84 * pr14;
-    let x163 = x33 * pr21;
-    let x164 = x99 * pr18;
-    let pr100 = lam_1 * x155;
-    let x165 = pr100;
+    let x153 = x44 + x59 + x116 + x117 + x81 * pr8 + x77 * pr2;
+    let x154 = x116 + x117 + x81 * pr14;
+    let x155 = x33 * pr21;
+    let x156 = x96 * pr18;
+    let pr100 = lam_1 * x148;
     let pr94 = ih22 * x11;
-    let x166 = pr94;
-    let x167 = lam_5 * x99;
+    let x157 = lam_5 * x96;
     let pr37 = rf * x0;
-    let x168 = lam_5 * pr37;
-    let x169 = x90 * pr9;
-    let x170 = x90 * pr13;
-    let x171 = x95 * pr9;
-    let pr43 = u3 * x97;
-    let x172 = pr43;
-    let x173 = x95 * pr13;
+    let x158 = lam_5 * pr37;
+    let x159 = x87 * pr9;
+    let x160 = x87 * pr13;
+    let x161 = x92 * pr9;
+    let pr43 = u3 * x94;
+    let x162 = x92 * pr13;
     let pr6 = u3 * mf;
     let pr38 = d3 * pr6;
-    let x174 = pr38;
     let pr46 = u3 * pr2;
-    let x175 = pr46;
-    let pr55 = if22 * x114;
-    let x176 = x0 * pr55;
-    let x177 = x5 * x11;
-    let x178 = x66 + x177;
-    let x179 = x4 * x11;
-    let x180 = x65 - x179;
-    let x181 = x120 * pr1;
-    let x182 = x122 * pr4;
-    let x183 = x125 * pr1;
-    let x184 = x128 * pr4;
-    let x185 = -u3;
-    let x186 = pr55;
-    let x187 = id22 * (u5 + u6);
-    let x188 = ih22 * pr1;
-    let x189 = ih22 * pr4;
-    let x190 = ij22 * pr1;
-    let x191 = ij22 * pr4;
-    let x192 = -u1;
-    let pr35 = u5 * x99;
-    let x193 = pr35;
-    let x194 = -(u3 * x155);
-    let x195 = u2d - u1 * u3;
-    let x196 = -(u1d + u2 * u3);
-    let x197 = 2.0 * x25 - 2.0 * x26;
-    let x198 = 2.0 * x22 + 2.0 * x23;
-    let x199 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
-    let x200 = 2.0 * d2 + 2.0 * l4;
-    let x201 = 2.0 * d3 + 2.0 * l3;
-    let pr0 = l7 * x49;
-    let x202 = l7 - pr0;
-    let x203 = x0 - x66 - x177;
-    let x204 = x1 - x65 + x179;
-    let x205 = l6 * pr5;
-    let x206 = x100 * pr13;
-    let x207 = x101 * pr9;
-    let x208 = x206 + x207;
-    let x209 = x58 + d4 * pr5 + x205 + x206 + x207;
-    let x210 = l7 * pr7;
-    let x211 = d4 + d5;
-    let x212 = x4 * x211;
+    let pr55 = if22 * x109;
+    let x163 = x0 * pr55;
+    let x164 = x5 * x11;
+    let x165 = x63 + x164;
+    let x166 = x4 * x11;
+    let x167 = x62 - x166;
+    let x168 = x113 * pr1;
+    let x169 = x115 * pr4;
+    let x170 = x118 * pr1;
+    let x171 = x121 * pr4;
+    let x172 = -u3;
+    let x173 = id22 * (u5 + u6);
+    let x174 = ih22 * pr1;
+    let x175 = ih22 * pr4;
+    let x176 = ij22 * pr1;
+    let x177 = ij22 * pr4;
+    let x178 = -u1;
+    let pr35 = u5 * x96;
+    let x179 = -(u3 * x148);
+    let x180 = u2d - u1 * u3;
+    let x181 = -(u1d + u2 * u3);
+    let x182 = 2.0 * x25 - 2.0 * x26;
+    let x183 = 2.0 * x22 + 2.0 * x23;
+    let x184 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
+    let x185 = 2.0 * d2 + 2.0 * l4;
+    let x186 = 2.0 * d3 + 2.0 * l3;
+    let pr0 = l7 * x46;
+    let x187 = l7 - pr0;
+    let x188 = x0 - x63 - x164;
+    let x189 = x1 - x62 + x166;
+    let x190 = l6 * pr5;
+    let x191 = x97 * pr13;
+    let x192 = x98 * pr9;
+    let x193 = x191 + x192;
+    let x194 = x55 + d4 * pr5 + x190 + x191 + x192;
+    let x195 = l7 * pr7;
+    let x196 = d4 + d5;
+    let x197 = x4 * x196;
     let pr83 = u5 * bfr01;
-    let x213 = (x70 + x4 * x20 - d5 * x4) * pr83;
-    let x214 = u5 * (x74 + x75 + x212) + x213;
-    let x215 = x5 * x211;
-    let x216 = (x69 + x5 * x20 - d5 * x5) * pr83;
-    let x217 = x216 - u5 * (x72 - x73 - x215);
-    let x218 = x0 * x214;
-    let x219 = x1 * x217;
-    let x220 = x218 + x219;
-    let x221 = u3 * (l8 * pr5 + x210 + x218 + x219 + x211 * pr5);
+    let x198 = (x67 + x4 * x20 - d5 * x4) * pr83;
+    let x199 = u5 * (x71 + x72 + x197) + x198;
+    let x200 = x5 * x196;
+    let x201 = (x66 + x5 * x20 - d5 * x5) * pr83;
+    let x202 = x201 - u5 * (x69 - x70 - x200);
+    let x203 = x0 * x199;
+    let x204 = x1 * x202;
+    let x205 = x203 + x204;
+    let x206 = u3 * (l8 * pr5 + x195 + x203 + x204 + x196 * pr5);
     let pr30 = u3 * bfr01;
-    let x222 = (x205 + x20 * pr5 - d5 * pr5) * pr30;
-    let x223 = x221 + x222;
-    let pr27 = mh * x80;
-    let pr22 = mj * x84;
-    let x224 = x47 - pr27 - pr22 + x107 + x108;
-    let x225 = rr - x34 + x91;
-    let x226 = rr - x3 + x96;
+    let x207 = (x190 + x20 * pr5 - d5 * pr5) * pr30;
+    let x208 = x206 + x207;
+    let pr27 = mh * x77;
+    let pr22 = mj * x81;
+    let x209 = pr52 - pr27 - pr22 + pr21 + pr26;
+    let x210 = rr - x34 + x88;
+    let x211 = rr - x3 + x93;
     let pr51 = rr * md;
-    let pr58 = mh * x85;
-    let pr28 = mj * x89;
-    let pr53 = me * x225;
-    let pr54 = mf * x226;
-    let x227 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
-    let x228 = x56 - x169;
-    let pr49 = u5 * x97;
-    let x229 = pr49;
-    let x230 = x56 - x169 + u5 * (x31 - x68) + x229;
-    let x231 = x21 - x171;
-    let x232 = x21 - x171 + x229;
-    let x233 = x54 + x170;
-    let x234 = x54 + x170 + x193 + u5 * (x30 + x67);
-    let x235 = x36 + x173;
-    let x236 = x36 + x173 + x193;
-    let x237 = l6 * pr7;
-    let x238 = x101 * pr13;
-    let x239 = x100 * pr9;
-    let x240 = x238 - x239;
-    let x241 = x57 - d4 * pr7 - x237 - x238 + x239;
-    let x242 = x0 * x217;
-    let x243 = x1 * x214;
-    let x244 = l7 * pr5;
-    let x245 = (x237 + x20 * pr7 - d5 * pr7) * pr30
-        + u3 * (x242 - x243 - x244 + l8 * pr7 + x211 * pr7);
+    let pr58 = mh * x82;
+    let pr28 = mj * x86;
+    let pr53 = me * x210;
+    let pr54 = mf * x211;
+    let x212 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
+    let x213 = x53 - x159;
+    let pr49 = u5 * x94;
+    let x214 = x53 - x159 + u5 * (x31 - x65) + pr49;
+    let x215 = x21 - x161;
+    let x216 = x21 - x161 + pr49;
+    let x217 = x51 + x160;
+    let x218 = x51 + x160 + pr35 + u5 * (x30 + x64);
+    let x219 = x36 + x162;
+    let x220 = x36 + x162 + pr35;
+    let x221 = l6 * pr7;
+    let x222 = x98 * pr13;
+    let x223 = x97 * pr9;
+    let x224 = x222 - x223;
+    let x225 = x54 - d4 * pr7 - x221 - x222 + x223;
+    let x226 = x0 * x202;
+    let x227 = x1 * x199;
+    let x228 = l7 * pr5;
+    let x229 = (x221 + x20 * pr7 - d5 * pr7) * pr30
+        + u3 * (x226 - x227 - x228 + l8 * pr7 + x196 * pr7);
     let pr11 = u3 * mc;
     let pr34 = u5 * x24;
-    let x246 = pr11 * pr34;
+    let x230 = pr11 * pr34;
     let pr3 = u3 * me;
-    let x247 = x234 * pr3;
-    let x248 = x236 * pr6;
+    let x231 = x218 * pr3;
+    let x232 = x220 * pr6;
     let pr12 = u3 * mh;
-    let x249 = x241 * pr12;
-    let x250 = mj * x245;
-    let x251 = x55 + u3.powi(2i32) * x27;
-    let x252 = d4 + l6;
-    let x253 = x5 * x252;
-    let x254 = x18 - x253;
-    let x255 = x4 * x252;
-    let x256 = x19 + x255;
-    let x257 = x1 * x256 + x0 * x254;
-    let x258 = d4 + d5 + l8;
-    let x259 = x5 * x258;
-    let x260 = x72 - x259;
-    let x261 = x4 * x258;
-    let x262 = x74 + x261;
-    let x263 = x1 * x262 + x0 * x260;
-    let x264 = x47 + x107 + x108 + mh * x257 + mj * x263;
-    let pr36 = u5 * x228;
-    let x265 = pr36;
-    let x266 = u3.powi(2i32) * (x3 + x31 - x68 - x96) + x265;
-    let x267 = u5 * x231;
-    let x268 = x267 + u3.powi(2i32) * x97;
-    let pr50 = u5 * x208;
-    let x269 = pr50;
-    let x270 = x269 + u3.powi(2i32) * x105;
-    let x271 = x87 * pr30;
-    let pr25 = u5 * x220;
-    let x272 = pr25;
-    let x273 = x272 + u3 * (u3 * (x13 + x76 + x77 + x86) + x271);
-    let x274 = u5d * x264;
+    let x233 = x225 * pr12;
+    let x234 = mj * x229;
+    let x235 = x52 + u3.powi(2) * x27;
+    let x236 = d4 + l6;
+    let x237 = x5 * x236;
+    let x238 = x18 - x237;
+    let x239 = x4 * x236;
+    let x240 = x19 + x239;
+    let x241 = x1 * x240 + x0 * x238;
+    let x242 = d4 + d5 + l8;
+    let x243 = x5 * x242;
+    let x244 = x69 - x243;
+    let x245 = x4 * x242;
+    let x246 = x71 + x245;
+    let x247 = x1 * x246 + x0 * x244;
+    let x248 = pr52 + pr21 + pr26 + mh * x241 + mj * x247;
+    let pr36 = u5 * x213;
+    let x249 = u3.powi(2) * (x3 + x31 - x65 - x93) + pr36;
+    let x250 = u5 * x215;
+    let x251 = x250 + u3.powi(2) * x94;
+    let pr50 = u5 * x193;
+    let x252 = pr50 + u3.powi(2) * x102;
+    let x253 = x84 * pr30;
+    let pr25 = u5 * x205;
+    let x254 = pr25 + u3 * (u3 * (x13 + x73 + x74 + x83) + x253);
+    let x255 = u5d * x248;
     let pr62 = u11d * pr0;
-    let x275 = x11 * pr62;
-    let x276 = u3d + x11 * u9d + x11 * u10d;
-    let x277 = x0 * x256;
-    let x278 = x1 * x254;
-    let x279 = x277 - x278;
-    let x280 = x0 * x262;
-    let x281 = x1 * x260;
-    let x282 = x280 - x281;
-    let pr19 = mj * x282;
-    let x283 = x46 + x112 + x113 + mh * x279 + pr19;
-    let pr78 = u3.powi(2i32) * x24;
-    let pr88 = u5.powi(2i32) * x24;
-    let x284 = pr78 + pr88;
-    let x285 = u5 * x233 + u3.powi(2i32) * (x2 + x30 + x67 + x98);
-    let pr85 = u5 * x235;
-    let pr80 = u3.powi(2i32) * x99;
-    let x286 = pr85 + pr80;
-    let pr86 = u5 * x240;
-    let pr48 = u3.powi(2i32) * x80;
-    let x287 = pr86 + pr48;
-    let x288 = x82 * pr30;
-    let x289 = u3 * (x12 - x78 + x79 + x81) + x288;
-    let x290 = u5 * (x242 - x243);
-    let pr76 = u3 * x289;
-    let x291 = pr76;
-    let x292 = x290 + x291;
-    let x293 = u3.powi(2i32) * x226;
-    let x294 = rr - x3 - x31 + x68 + x96;
-    let x295 = u3.powi(2i32) * x85;
-    let x296 = x271 - u3 * (rr - x13 - x76 - x77 - x86);
-    let x297 = x46 + x112 + x113 + mh * x105 + mj * x106;
-    let x298 = u3 * (x39 - x50);
-    let x299 = u3 * (x40 - x51);
-    let x300 = id11 - id22;
-    let x301 = u3 * x118;
-    let x302 = u3 * x119;
-    let x303 = if11 - if22;
-    let x304 = x11.powi(2i32) - 1.0 + x8.powi(2i32);
-    let x305 = u3 * x122;
-    let pr24 = u3 * x304;
-    let x306 = x188 - x305 - x132 * pr24;
-    let x307 = u3 * x120;
-    let x308 = x189 - x307 + x135 * pr24;
-    let x309 = u3 * x128;
-    let x310 = x139 * pr24;
-    let x311 = x190 - x309 + x310;
-    let x312 = u3 * x125;
-    let x313 = x141 * pr24;
-    let x314 = x191 - x312 + x313;
-    let x315 = x94.powi(2i32);
-    let x316 = x92 * x225;
-    let x317 = x99.powi(2i32);
-    let x318 = x97 * x226;
-    let x319 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x129)
-        + me * (x315 - x316) + mf * (x317 - x318) - mh * (x85 * x279 + x80 * x257)
-        - mj * (x89 * x282 + x84 * x263);
+    let x256 = x11 * pr62;
+    let x257 = u3d + x11 * u9d + x11 * u10d;
+    let x258 = x0 * x240;
+    let x259 = x1 * x238;
+    let x260 = x258 - x259;
+    let x261 = x0 * x246;
+    let x262 = x1 * x244;
+    let x263 = x261 - x262;
+    let pr19 = mj * x263;
+    let x264 = pr89 + x107 + x108 + mh * x260 + pr19;
+    let pr78 = u3.powi(2) * x24;
+    let pr88 = u5.powi(2) * x24;
+    let x265 = pr78 + pr88;
+    let x266 = u5 * x217 + u3.powi(2) * (x2 + x30 + x64 + x95);
+    let pr85 = u5 * x219;
+    let pr80 = u3.powi(2) * x96;
+    let x267 = pr85 + pr80;
+    let pr86 = u5 * x224;
+    let pr48 = u3.powi(2) * x77;
+    let x268 = pr86 + pr48;
+    let x269 = x79 * pr30;
+    let x270 = u3 * (x12 - x75 + x76 + x78) + x269;
+    let x271 = u5 * (x226 - x227);
+    let pr76 = u3 * x270;
+    let x272 = x271 + pr76;
+    let x273 = u3.powi(2) * x211;
+    let x274 = rr - x3 - x31 + x65 + x93;
+    let x275 = u3.powi(2) * x82;
+    let x276 = x253 - u3 * (rr - x13 - x73 - x74 - x83);
+    let x277 = pr89 + x107 + x108 + mh * x102 + mj * x103;
+    let x278 = u3 * (x38 - x47);
+    let x279 = u3 * (x39 - x48);
+    let x280 = id11 - id22;
+    let x281 = u3 * x111;
+    let x282 = u3 * x112;
+    let x283 = if11 - if22;
+    let x284 = x11.powi(2) - 1.0 + x8.powi(2);
+    let x285 = u3 * x115;
+    let pr24 = u3 * x284;
+    let x286 = x174 - x285 - x125 * pr24;
+    let x287 = u3 * x113;
+    let x288 = x175 - x287 + x128 * pr24;
+    let x289 = u3 * x121;
+    let x290 = x132 * pr24;
+    let x291 = x176 - x289 + x290;
+    let x292 = u3 * x118;
+    let x293 = x134 * pr24;
+    let x294 = x177 - x292 + x293;
+    let x295 = x91.powi(2);
+    let x296 = x89 * x210;
+    let x297 = x96.powi(2);
+    let x298 = x94 * x211;
+    let x299 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x122)
+        + me * (x295 - x296) + mf * (x297 - x298) - mh * (x82 * x260 + x77 * x241)
+        - mj * (x86 * x263 + x81 * x247);
     let pr29 = u3 * x0;
-    let x320 = ie22 * pr29 + x302;
+    let x300 = ie22 * pr29 + x282;
     let pr15 = u3 * x1;
-    let x321 = ie22 * pr15 + x301;
-    let x322 = rf - rr + x3 - x96;
-    let x323 = x299 + x301;
-    let x324 = x0 * x323;
-    let x325 = x298 + x302;
-    let x326 = x1 * x325;
-    let pr82 = u3.powi(2i32) * x300;
-    let pr33 = u3.powi(2i32) * x303;
-    let x327 = x1 * pr82 + x1 * pr33 - u3 * (ic22 * pr15 + x299) - u3 * x321;
+    let x301 = ie22 * pr15 + x281;
+    let x302 = rf - rr + x3 - x93;
+    let x303 = x279 + x281;
+    let x304 = x0 * x303;
+    let x305 = x278 + x282;
+    let x306 = x1 * x305;
+    let pr82 = u3.powi(2) * x280;
+    let pr33 = u3.powi(2) * x283;
+    let x307 = x1 * pr82 + x1 * pr33 - u3 * (ic22 * pr15 + x279) - u3 * x301;
     let pr92 = x0 * pr33;
-    let x328 = u3 * (ic22 * pr29 + x298) - x0 * pr82 + u3 * x320 - pr92;
-    let x329 = ic11 + ic22;
-    let x330 = x0 * x329;
-    let x331 = u3 * (x40 + x41);
-    let x332 = x1 * x329;
-    let x333 = ic22 + ic33;
-    let x334 = x1 * x333;
-    let x335 = u3 * (x38 + x39);
-    let x336 = x0 * x333;
-    let x337 = u3 * (x43 + x60);
-    let x338 = ie11 + ie22;
-    let x339 = x1 * x338;
-    let x340 = u3 * x130;
-    let x341 = ie22 + ie33;
-    let x342 = x0 * x341;
-    let x343 = x42 - x342;
+    let x308 = u3 * (ic22 * pr29 + x278) - x0 * pr82 + u3 * x300 - pr92;
+    let x309 = ic11 + ic22;
+    let x310 = x0 * x309;
+    let x311 = u3 * (x39 + x40);
+    let x312 = x1 * x309;
+    let x313 = ic22 + ic33;
+    let x314 = x1 * x313;
+    let x315 = u3 * (x37 + x38);
+    let x316 = x0 * x313;
+    let x317 = u3 * (x42 + x57);
+    let x318 = ie11 + ie22;
+    let x319 = x1 * x318;
+    let x320 = u3 * x123;
+    let x321 = ie22 + ie33;
+    let x322 = x0 * x321;
+    let x323 = x41 - x322;
     let pr72 = u3 * x4;
-    let x344 = x178 * pr72;
+    let x324 = x165 * pr72;
     let pr73 = u3 * x5;
-    let x345 = x180 * pr73;
-    let x346 = u5 * pr1 + u5 * (x116 - x344 - x345);
-    let x347 = x178 * pr73;
-    let x348 = x180 * pr72;
-    let x349 = u5 * pr4 + u5 * (x115 - x347 + x348);
-    let x350 = u3 * x135;
-    let x351 = ih31 * x346;
-    let x352 = u5 * (x189 + x350) + x351 + ih11 * x349;
-    let x353 = x351 - ih33 * x349 - u5 * (x189 - x307);
-    let x354 = ih31 * x349;
-    let x355 = u5 * (x188 - u3 * x132) + ih33 * x346 + x354;
-    let x356 = ij11 * x346;
-    let x357 = ij31 * x349;
-    let x358 = x356 - x357 + u5 * (x190 - x309);
-    let x359 = x1 * x52 + x60 - x153 - x154;
+    let x325 = x167 * pr73;
+    let x326 = u5 * pr1 + u5 * (pr1 - x324 - x325);
+    let x327 = x165 * pr73;
+    let x328 = x167 * pr72;
+    let x329 = u5 * pr4 + u5 * (pr4 - x327 + x328);
+    let x330 = u3 * x128;
+    let x331 = ih31 * x326;
+    let x332 = u5 * (x175 + x330) + x331 + ih11 * x329;
+    let x333 = x331 - ih33 * x329 - u5 * (x175 - x287);
+    let x334 = ih31 * x329;
+    let x335 = u5 * (x174 - u3 * x125) + ih33 * x326 + x334;
+    let x336 = ij11 * x326;
+    let x337 = ij31 * x329;
+    let x338 = x336 - x337 + u5 * (x176 - x289);
+    let x339 = x1 * x49 + x57 - x146 - x147;
     let pr10 = mj * pr0;
-    let x360 = x124 - x140 + x106 * pr10;
-    let x361 = x0 * x338;
-    let x362 = x1 * x341;
-    let x363 = x354 - u5 * (x188 - x305) - ih11 * x346;
-    let x364 = u3 * x141;
-    let x365 = u5 * (x191 + x364);
-    let x366 = ij31 * x346;
-    let x367 = ij11 * x349;
-    let x368 = x365 + x366 + x367;
-    let x369 = u5 * (x190 + u3 * x139);
-    let x370 = ij33 * x346;
-    let x371 = x357 + x369 + x370;
-    let x372 = x366 - u5 * (x191 - x312) - ij33 * x349;
-    let x373 = 2.0 * x40 + x41 + x43 - x51 + 2.0 * x60 - x117;
-    let x374 = x0 * x373;
-    let x375 = x38 + 2.0 * x39 + 2.0 * x42 - x50 - x61 + x64;
-    let x376 = x1 * x375;
-    let x377 = x11 * x120 - x147 + x8 * x122 + x11 * x125 + x8 * x128
-        + mh * (x85 * x105 + x80.powi(2i32)) + mj * (x89 * x106 + x84.powi(2i32)) + x148
-        + x149 + x150 + mc * (x29 + x129) - x0 * x375 - x1 * x373 + me * (x315 + x316)
-        + mf * (x317 + x318);
-    let x378 = u5 * (x298 + u3 * (x39 + x330)) + u5 * (x335 + u3 * (x39 - x336))
-        + u5 * (x340 + u3 * x343) + u5 * (x302 + u3 * (x42 + x361));
-    let x379 = u5 * (x331 + u3 * (x40 - x332)) + u5 * (x299 + u3 * (x40 + x334))
-        + u5 * (x337 + u3 * (x60 - x339)) + u5 * (x301 + u3 * (x60 + x362));
-    let x380 = ie11 - ie22;
-    let x381 = u5 * if11;
-    let x382 = ie11 - ie22 + if11 - if22;
-    let x383 = x60 - x153 - x154 - x1 * x382;
-    let x384 = x59 - u5.powi(2i32) * ie31 + x320 * pr15 - x1 * pr92
-        + u3 * (x118 * pr29 - x119 * pr15);
-    let x385 = x321 * pr15 + u5.powi(2i32) * x380 - u5 * (x186 - x381)
-        - x1.powi(2i32) * pr33;
-    let x386 = x181 - x182;
-    let x387 = u5.powi(2i32) * ih31 - u3 * (x181 - pr1 * pr94);
-    let x388 = pr1 * pr95;
-    let x389 = u3 * (x183 - x388);
-    let x390 = x156 - x389;
-    let x391 = x122 * pr1;
-    let pr93 = ih22 * x8.powi(2i32);
-    let x392 = u3 * (x391 - u3 * pr93) + u5.powi(2i32) * (ih22 - ih33);
-    let x393 = x128 * pr1;
+    let x340 = x117 - x133 + x103 * pr10;
+    let x341 = x0 * x318;
+    let x342 = x1 * x321;
+    let x343 = x334 - u5 * (x174 - x285) - ih11 * x326;
+    let x344 = u3 * x134;
+    let x345 = u5 * (x177 + x344);
+    let x346 = ij31 * x326;
+    let x347 = ij11 * x329;
+    let x348 = x345 + x346 + x347;
+    let x349 = u5 * (x176 + u3 * x132);
+    let x350 = ij33 * x326;
+    let x351 = x337 + x349 + x350;
+    let x352 = x346 - u5 * (x177 - x292) - ij33 * x329;
+    let x353 = 2.0 * x39 + x40 + x42 - x48 + 2.0 * x57 - x110;
+    let x354 = x0 * x353;
+    let x355 = x37 + 2.0 * x38 + 2.0 * x41 - x47 - x58 + x61;
+    let x356 = x1 * x355;
+    let x357 = x11 * x113 - x140 + x8 * x115 + x11 * x118 + x8 * x121
+        + mh * (x82 * x102 + x77.powi(2)) + mj * (x86 * x103 + x81.powi(2)) + x141 + x142
+        + x143 + mc * (x29 + x122) - x0 * x355 - x1 * x353 + me * (x295 + x296)
+        + mf * (x297 + x298);
+    let x358 = u5 * (x278 + u3 * (x38 + x310)) + u5 * (x315 + u3 * (x38 - x316))
+        + u5 * (x320 + u3 * x323) + u5 * (x282 + u3 * (x41 + x341));
+    let x359 = u5 * (x311 + u3 * (x39 - x312)) + u5 * (x279 + u3 * (x39 + x314))
+        + u5 * (x317 + u3 * (x57 - x319)) + u5 * (x281 + u3 * (x57 + x342));
+    let x360 = ie11 - ie22;
+    let x361 = u5 * if11;
+    let x362 = ie11 - ie22 + if11 - if22;
+    let x363 = x57 - x146 - x147 - x1 * x362;
+    let x364 = x56 - u5.powi(2) * ie31 + x300 * pr15 - x1 * pr92
+        + u3 * (x111 * pr29 - x112 * pr15);
+    let x365 = x301 * pr15 + u5.powi(2) * x360 - u5 * (pr55 - x361) - x1.powi(2) * pr33;
+    let x366 = x168 - x169;
+    let x367 = u5.powi(2) * ih31 - u3 * (x168 - pr1 * pr94);
+    let x368 = pr1 * pr95;
+    let x369 = u3 * (x170 - x368);
+    let x370 = x149 - x369;
+    let x371 = x115 * pr1;
+    let pr93 = ih22 * x8.powi(2);
+    let x372 = u3 * (x371 - u3 * pr93) + u5.powi(2) * (ih22 - ih33);
+    let x373 = x121 * pr1;
     let pr71 = u3 * ij22;
-    let x394 = u3 * (x393 - x8.powi(2i32) * pr71);
-    let x395 = ij22 - ij33;
-    let x396 = u5.powi(2i32) * x395;
-    let x397 = x394 + x396;
-    let x398 = x183 - x184;
-    let x399 = x279 * pr2;
-    let x400 = x63 + x121 + x126 + x127 - x158 - x159 - x399 - x282 * pr8;
-    let x401 = x11 * x397;
-    let x402 = x398 * pr1;
-    let x403 = x8 * x390;
-    let x404 = x290 + x291 - u3.powi(2i32) * x84;
-    let x405 = x126 + x127 - x159 - l8 * pr19;
-    let x406 = x156 - u3 * (x184 - x388);
-    let x407 = x125 * pr4;
-    let x408 = u3 * (x407 - x11.powi(2i32) * pr71);
-    let x409 = u5.powi(2i32) * (ij11 - ij22);
-    let x410 = x408 - x409;
-    let x411 = x123 + x124 - x160 - l7 * pr19;
-    let x412 = x398 * pr4;
-    let x413 = x42 - x0 * x52 - x163 - x164;
-    let x414 = x126 + x127 + x84 * pr10;
-    let pr75 = u3 * x230;
-    let x415 = x94 * pr75;
-    let pr74 = u3 * x99;
-    let x416 = x232 * pr74;
-    let x417 = x42 - x163 - x164 + x0 * x382;
-    let x418 = x45 + x124 - x134 - x140 + x160 + x166 - x257 * pr2 - x263 * pr8;
-    let x419 = x8 * x397;
-    let x420 = x11 * x390;
-    let x421 = g * x103;
-    let x422 = x272 + u3.powi(2i32) * x89;
+    let x374 = u3 * (x373 - x8.powi(2) * pr71);
+    let x375 = ij22 - ij33;
+    let x376 = u5.powi(2) * x375;
+    let x377 = x374 + x376;
+    let x378 = x170 - x171;
+    let x379 = x260 * pr2;
+    let x380 = x60 + x114 + x119 + x120 - x151 - x152 - x379 - x263 * pr8;
+    let x381 = x11 * x377;
+    let x382 = x378 * pr1;
+    let x383 = x8 * x370;
+    let x384 = x271 + pr76 - u3.powi(2) * x81;
+    let x385 = x119 + x120 - x152 - l8 * pr19;
+    let x386 = x149 - u3 * (x171 - x368);
+    let x387 = x118 * pr4;
+    let x388 = u3 * (x387 - x11.powi(2) * pr71);
+    let x389 = u5.powi(2) * (ij11 - ij22);
+    let x390 = x388 - x389;
+    let x391 = x116 + x117 - pr95 - l7 * pr19;
+    let x392 = x378 * pr4;
+    let x393 = x41 - x0 * x49 - x155 - x156;
+    let x394 = x119 + x120 + x81 * pr10;
+    let pr75 = u3 * x214;
+    let x395 = x91 * pr75;
+    let pr74 = u3 * x96;
+    let x396 = x216 * pr74;
+    let x397 = x41 - x155 - x156 + x0 * x362;
+    let x398 = x44 + x117 - x127 - x133 + pr95 + pr94 - x241 * pr2 - x247 * pr8;
+    let x399 = x8 * x377;
+    let x400 = x11 * x370;
+    let x401 = g * x100;
+    let x402 = pr25 + u3.powi(2) * x86;
     let pr57 = l8 * mj;
-    let x423 = x124 - x140 + x160 - x263 * pr57;
+    let x403 = x117 - x133 + pr95 - x247 * pr57;
     let pr56 = l7 * mj;
-    let x424 = x126 - x138 + x159 + x263 * pr56;
-    let x425 = x120 * pr4;
+    let x404 = x119 - x131 + x152 + x247 * pr56;
+    let x405 = x113 * pr4;
     let pr91 = x0 * x33;
-    let x426 = ie31 - me * (x92 * pr91 + x1 * x33 * x94) - (x0 * x97 + x1 * x99) * pr18;
-    let x427 = u3 * (x0 * x114 - u8 * x0);
-    let pr97 = x11 * x102;
-    let pr96 = x8 * x263;
-    let x428 = ih31 + ij31 - mj * (x282 * pr97 + x102 * pr96)
-        - (x11 * x279 + x8 * x257) * pr2;
-    let x429 = ij31 - mj * (x110 * x282 + x111 * x263);
-    let x430 = x11 * x282 + pr96;
-    let x431 = ij33 - x430 * pr10;
-    let x432 = x45 + x124 - x134 - x140 + x160 + x166;
-    let x433 = ih22 - ih33 + ij22 - ij33;
-    let x434 = u11d * x431;
-    let x435 = ij31 - x430 * pr57;
-    let x436 = x124 - x140 + x160;
-    let x437 = u5 * x436;
-    let x438 = ij11 - ij22 - x430 * pr56;
-    let x439 = ij31 + (x8 * x282 - x11 * x263) * pr10;
-    let x440 = x126 - x138 + x159;
-    let x441 = u5 * x440;
-    let x442 = (ie22 - if11 + if22) * pr15;
-    let x443 = g * x48;
-    let x444 = ih11 + ij11;
-    let x445 = x11 * x292;
-    let pr103 = x220 * pr5;
-    let x446 = pr103;
-    let pr32 = u3.powi(2i32) * x102;
-    let x447 = x445 - pr32 + x446;
-    let x448 = g * x8 + x11 * u1d;
-    let x449 = l8 * x448;
-    let x450 = u5d * x435;
-    let x451 = l7 * x448;
-    let x452 = u5d * x438;
-    let x453 = x445 + x446 - u3.powi(2i32) * x104;
-    let x454 = x448 * pr0;
-    let x455 = u5d * x431;
-    let x456 = x2 + x30 + x35 + x67 + x93 + x98;
-    let x457 = 2.0 * x2 + 2.0 * x98;
-    let x458 = 2.0 * x12 - 2.0 * x16 + 2.0 * x71;
-    let x459 = x288 + u3 * (2.0 * x12 - 2.0 * x78 + 2.0 * x79 + 2.0 * x81 + x83);
-    let x460 = 2.0 * rr - x3 - x31 - x34 + x68 + x91 + x96;
-    let x461 = 2.0 * rr - 2.0 * x3 + 2.0 * x96;
-    let x462 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x53;
-    let x463 = x271
-        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x76 - 2.0 * x77 - 2.0 * x86 - x88);
-    let x464 = x14 - 2.0 * x18 + x69 + x253;
-    let x465 = x15 + 2.0 * x19 + x70 + x255;
-    let x466 = x464 * pr13 - x465 * pr9;
-    let x467 = x216 - u5 * (2.0 * x72 - x73 - x215 - x259);
-    let x468 = x213 + u5 * (2.0 * x74 + x75 + x212 + x261);
-    let x469 = x0 * x467 - x1 * x468;
-    let x470 = 2.0 * x170 + x200 * pr9;
-    let x471 = x173 + u5 * (2.0 * x2 + x98);
+    let x406 = ie31 - me * (x89 * pr91 + x1 * x33 * x91) - (x0 * x94 + x1 * x96) * pr18;
+    let x407 = u3 * (x0 * x109 - u8 * x0);
+    let pr97 = x11 * x99;
+    let pr96 = x8 * x247;
+    let x408 = ih31 + ij31 - mj * (x263 * pr97 + x99 * pr96)
+        - (x11 * x260 + x8 * x241) * pr2;
+    let x409 = ij31 - mj * (x105 * x263 + x106 * x247);
+    let x410 = x11 * x263 + pr96;
+    let x411 = ij33 - x410 * pr10;
+    let x412 = x44 + x117 - x127 - x133 + pr95 + pr94;
+    let x413 = ih22 - ih33 + ij22 - ij33;
+    let x414 = u11d * x411;
+    let x415 = ij31 - x410 * pr57;
+    let x416 = x117 - x133 + pr95;
+    let x417 = u5 * x416;
+    let x418 = ij11 - ij22 - x410 * pr56;
+    let x419 = ij31 + (x8 * x263 - x11 * x247) * pr10;
+    let x420 = x119 - x131 + x152;
+    let x421 = u5 * x420;
+    let x422 = (ie22 - if11 + if22) * pr15;
+    let x423 = g * x45;
+    let x424 = ih11 + ij11;
+    let x425 = x11 * x272;
+    let pr103 = x205 * pr5;
+    let pr32 = u3.powi(2) * x99;
+    let x426 = x425 - pr32 + pr103;
+    let x427 = g * x8 + x11 * u1d;
+    let x428 = l8 * x427;
+    let x429 = u5d * x415;
+    let x430 = l7 * x427;
+    let x431 = u5d * x418;
+    let x432 = x425 + pr103 - u3.powi(2) * x101;
+    let x433 = x427 * pr0;
+    let x434 = u5d * x411;
+    let x435 = x2 + x30 + x35 + x64 + x90 + x95;
+    let x436 = 2.0 * x2 + 2.0 * x95;
+    let x437 = 2.0 * x12 - 2.0 * x16 + 2.0 * x68;
+    let x438 = x269 + u3 * (2.0 * x12 - 2.0 * x75 + 2.0 * x76 + 2.0 * x78 + x80);
+    let x439 = 2.0 * rr - x3 - x31 - x34 + x65 + x88 + x93;
+    let x440 = 2.0 * rr - 2.0 * x3 + 2.0 * x93;
+    let x441 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x50;
+    let x442 = x253
+        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x73 - 2.0 * x74 - 2.0 * x83 - x85);
+    let x443 = x14 - 2.0 * x18 + x66 + x237;
+    let x444 = x15 + 2.0 * x19 + x67 + x239;
+    let x445 = x443 * pr13 - x444 * pr9;
+    let x446 = x201 - u5 * (2.0 * x69 - x70 - x200 - x243);
+    let x447 = x198 + u5 * (2.0 * x71 + x72 + x197 + x245);
+    let x448 = x0 * x446 - x1 * x447;
+    let x449 = 2.0 * x160 + x185 * pr9;
+    let x450 = x162 + u5 * (2.0 * x2 + x95);
     let pr20 = u5 * mc;
-    let pr65 = x198 * pr20;
-    let x472 = pr65;
-    let x473 = mf * x471;
-    let x474 = 2.0 * d5 + 2.0 * l8;
-    let x475 = 2.0 * l8 + x37;
-    let x476 = x58 + x206 + x207 + x252 * pr5;
-    let x477 = x56 - x169 + u5 * x92;
-    let x478 = x171 - u5 * (2.0 * x3 - x96);
-    let x479 = x210 + x218 + x219 + x258 * pr5;
-    let x480 = x242 - x243 - x244 + x258 * pr7;
-    let pr84 = u5 * x94;
-    let x481 = x54 + x170 + pr84;
-    let x482 = x57 - x238 + x239 - x252 * pr7;
-    let x483 = x3 + x31 + x34 - x68 - x91 - x96;
-    let x484 = 2.0 * x3 - 2.0 * x96;
-    let x485 = x13 + x17 + x53 + x277 - x278;
-    let x486 = x271 + u3 * (x13 + x76 + x77 + x86 + x280 - x281);
-    let x487 = x6 + x7 + x4 * x203 + x5 * x204;
-    let x488 = x9 - x10 - x4 * x204 + x5 * x203;
-    let x489 = x126 + x127 - x159;
-    let x490 = u5 * x489;
-    let pr16 = u5 * x487;
-    let x491 = ij11 * pr16;
-    let pr17 = u5 * x488;
-    let x492 = ij31 * pr17;
-    let x493 = x490 - x491 + x492;
-    let x494 = x123 + x124 - x160;
-    let x495 = ij31 * pr16;
-    let x496 = ij33 * pr17;
-    let x497 = u5 * x494;
-    let x498 = x495 - x496 + x497;
-    let x499 = u5 * (2.0 * x60 - x117 + x362);
-    let x500 = x63 + x121 - x158;
-    let x501 = ih31 * pr17;
-    let x502 = ih11 * pr16 - x501 - u5 * x500;
-    let x503 = x45 + x62 - x166;
-    let x504 = ih31 * pr16;
-    let x505 = u5 * x503 + x504 - ih33 * pr17;
-    let x506 = u5 * (2.0 * x40 - x51 + x334) + x499;
-    let x507 = u5 * (2.0 * x42 - x61 + x361) + u5 * (2.0 * x39 - x50 + x330);
-    let x508 = x504 + u5 * (x45 - x134 + x166) + ih11 * pr17;
-    let x509 = x501 + ih33 * pr16 - u5 * (x44 - x63 - x158);
-    let x510 = u5 * (2.0 * x42 + x64 - x342);
-    let x511 = ij11 * pr17;
-    let x512 = x437 + x495 + x511;
-    let x513 = ij33 * pr16;
-    let x514 = x441 + x492 + x513;
-    let x515 = u5 * (x38 + 2.0 * x39 - x336) + x510;
-    let x516 = u5 * (2.0 * x40 + x41 - x332) + u5 * (x43 + 2.0 * x60 - x339);
-    let x517 = 2.0 * x115 - x347 + x348;
-    let x518 = 2.0 * x116 - x344 - x345;
-    let x519 = u3 * x503 - ih33 * x517 + ih31 * x518;
-    let x520 = u3 * x489;
-    let x521 = ij11 * x518;
-    let x522 = ij31 * x517;
-    let x523 = x520 - x521 + x522;
-    let x524 = ih31 * x517;
-    let x525 = ih11 * x518;
-    let x526 = u3 * x500 + x524 - x525;
-    let x527 = u3 * x494;
-    let x528 = ij31 * x518;
-    let x529 = ij33 * x517;
-    let x530 = x527 + x528 - x529;
-    let x531 = u3 * (2.0 * x40 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x60 - x1 * (ie11 - ie22 - ie33));
-    let x532 = u3 * (2.0 * x39 + x0 * (ic11 + ic22 - ic33))
-        + u3 * (2.0 * x42 + x0 * (ie11 + ie22 - ie33));
-    let x533 = x186 - 2.0 * x381 - u5 * (ie11 - ie22 + ie33);
-    let x534 = ih11 - ih22 + ih33;
-    let x535 = ij11 - ij22 + ij33;
-    let pr87 = u5 * x535;
-    let x536 = pr87;
-    let pr105 = x535 * pr5;
-    let x537 = pr105;
-    let x538 = x535 * pr7;
-    let x539 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x540 = x63 + x121 + x126 + x127 - x158 - x159;
-    let x541 = ih31 + ij31;
-    let x542 = -pr87;
-    let x543 = u3 * x322;
+    let pr65 = x183 * pr20;
+    let x451 = mf * x450;
+    let x452 = 2.0 * d5 + 2.0 * l8;
+    let x453 = 2.0 * l8 + pr59;
+    let x454 = x55 + x191 + x192 + x236 * pr5;
+    let x455 = x53 - x159 + u5 * x89;
+    let x456 = x161 - u5 * (2.0 * x3 - x93);
+    let x457 = x195 + x203 + x204 + x242 * pr5;
+    let x458 = x226 - x227 - x228 + x242 * pr7;
+    let pr84 = u5 * x91;
+    let x459 = x51 + x160 + pr84;
+    let x460 = x54 - x222 + x223 - x236 * pr7;
+    let x461 = x3 + x31 + x34 - x65 - x88 - x93;
+    let x462 = 2.0 * x3 - 2.0 * x93;
+    let x463 = x13 + x17 + x50 + x258 - x259;
+    let x464 = x253 + u3 * (x13 + x73 + x74 + x83 + x261 - x262);
+    let x465 = x6 + x7 + x4 * x188 + x5 * x189;
+    let x466 = x9 - x10 - x4 * x189 + x5 * x188;
+    let x467 = x119 + x120 - x152;
+    let x468 = u5 * x467;
+    let pr16 = u5 * x465;
+    let x469 = ij11 * pr16;
+    let pr17 = u5 * x466;
+    let x470 = ij31 * pr17;
+    let x471 = x468 - x469 + x470;
+    let x472 = x116 + x117 - pr95;
+    let x473 = ij31 * pr16;
+    let x474 = ij33 * pr17;
+    let x475 = u5 * x472;
+    let x476 = x473 - x474 + x475;
+    let x477 = u5 * (2.0 * x57 - x110 + x342);
+    let x478 = x60 + x114 - x151;
+    let x479 = ih31 * pr17;
+    let x480 = ih11 * pr16 - x479 - u5 * x478;
+    let x481 = x44 + x59 - pr94;
+    let x482 = ih31 * pr16;
+    let x483 = u5 * x481 + x482 - ih33 * pr17;
+    let x484 = u5 * (2.0 * x39 - x48 + x314) + x477;
+    let x485 = u5 * (2.0 * x41 - x58 + x341) + u5 * (2.0 * x38 - x47 + x310);
+    let x486 = x482 + u5 * (x44 - x127 + pr94) + ih11 * pr17;
+    let x487 = x479 + ih33 * pr16 - u5 * (x43 - x60 - x151);
+    let x488 = u5 * (2.0 * x41 + x61 - x322);
+    let x489 = ij11 * pr17;
+    let x490 = x417 + x473 + x489;
+    let x491 = ij33 * pr16;
+    let x492 = x421 + x470 + x491;
+    let x493 = u5 * (x37 + 2.0 * x38 - x316) + x488;
+    let x494 = u5 * (2.0 * x39 + x40 - x312) + u5 * (x42 + 2.0 * x57 - x319);
+    let x495 = 2.0 * pr4 - x327 + x328;
+    let x496 = 2.0 * pr1 - x324 - x325;
+    let x497 = u3 * x481 - ih33 * x495 + ih31 * x496;
+    let x498 = u3 * x467;
+    let x499 = ij11 * x496;
+    let x500 = ij31 * x495;
+    let x501 = x498 - x499 + x500;
+    let x502 = ih31 * x495;
+    let x503 = ih11 * x496;
+    let x504 = u3 * x478 + x502 - x503;
+    let x505 = u3 * x472;
+    let x506 = ij31 * x496;
+    let x507 = ij33 * x495;
+    let x508 = x505 + x506 - x507;
+    let x509 = u3 * (2.0 * x39 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x57 - x1 * (ie11 - ie22 - ie33));
+    let x510 = u3 * (2.0 * x38 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x41 + x0 * (ie11 + ie22 - ie33));
+    let x511 = pr55 - 2.0 * x361 - u5 * (ie11 - ie22 + ie33);
+    let x512 = ih11 - ih22 + ih33;
+    let x513 = ij11 - ij22 + ij33;
+    let pr87 = u5 * x513;
+    let pr105 = x513 * pr5;
+    let x514 = x513 * pr7;
+    let x515 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x516 = x60 + x114 + x119 + x120 - x151 - x152;
+    let x517 = ih31 + ij31;
+    let x518 = -pr87;
+    let x519 = u3 * x302;
     let pr23 = u3 * u5;
-    let x544 = x99 * pr23;
-    let x545 = u5d * x99 + x267;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_q[64usize] = 0.0;
-    k_q[65usize] = 0.0;
-    k_q[66usize] = 0.0;
-    k_q[67usize] = 0.0;
-    k_q[68usize] = 0.0;
-    k_q[69usize] = 0.0;
-    k_q[70usize] = 0.0;
-    k_q[71usize] = 0.0;
-    k_q[72usize] = 0.0;
-    k_q[73usize] = 0.0;
-    k_q[74usize] = 0.0;
-    k_q[75usize] = 0.0;
-    k_q[76usize] = 0.0;
-    k_q[77usize] = 0.0;
-    k_q[78usize] = 0.0;
-    k_q[79usize] = 0.0;
-    k_q[80usize] = 0.0;
-    k_q[81usize] = 0.0;
-    k_q[82usize] = 0.0;
-    k_q[83usize] = 0.0;
-    k_q[84usize] = 0.0;
-    k_q[85usize] = 0.0;
-    k_q[86usize] = 0.0;
-    k_q[87usize] = 0.0;
-    k_q[88usize] = 0.0;
-    k_q[89usize] = 0.0;
-    k_q[90usize] = 0.0;
-    k_q[91usize] = 0.0;
-    k_q[92usize] = 0.0;
-    k_q[93usize] = 0.0;
-    k_q[94usize] = 0.0;
-    k_q[95usize] = 0.0;
-    k_q[96usize] = 0.0;
-    k_q[97usize] = 0.0;
-    k_q[98usize] = 0.0;
-    k_q[99usize] = 0.0;
-    k_q[100usize] = 0.0;
-    k_q[101usize] = 0.0;
-    k_q[102usize] = 0.0;
-    k_q[103usize] = 0.0;
-    k_q[104usize] = 0.0;
-    k_q[105usize] = 0.0;
-    k_q[106usize] = 0.0;
-    k_q[107usize] = 0.0;
-    k_q[108usize] = 0.0;
-    k_q[109usize] = 0.0;
-    k_q[110usize] = 0.0;
-    k_q[111usize] = 0.0;
-    k_q[112usize] = 0.0;
-    k_q[113usize] = 0.0;
-    k_q[114usize] = 0.0;
-    k_q[115usize] = 0.0;
-    k_q[116usize] = 0.0;
-    k_q[117usize] = 0.0;
-    k_q[118usize] = 0.0;
-    k_q[119usize] = 0.0;
-    k_q[120usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 0.0;
-    k_u[10usize] = 0.0;
-    k_u[11usize] = 0.0;
-    k_u[12usize] = 1.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 0.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 0.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 0.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 1.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 0.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 0.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 0.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 1.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 0.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 0.0;
-    k_u[45usize] = 0.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 1.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 0.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 0.0;
-    k_u[55usize] = 0.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 1.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 0.0;
-    k_u[64usize] = 0.0;
-    k_u[65usize] = 0.0;
-    k_u[66usize] = 0.0;
-    k_u[67usize] = 0.0;
-    k_u[68usize] = 0.0;
-    k_u[69usize] = 0.0;
-    k_u[70usize] = 0.0;
-    k_u[71usize] = 0.0;
-    k_u[72usize] = 1.0;
-    k_u[73usize] = 0.0;
-    k_u[74usize] = 0.0;
-    k_u[75usize] = 0.0;
-    k_u[76usize] = 0.0;
-    k_u[77usize] = 0.0;
-    k_u[78usize] = 0.0;
-    k_u[79usize] = 0.0;
-    k_u[80usize] = 0.0;
-    k_u[81usize] = 0.0;
-    k_u[82usize] = 0.0;
-    k_u[83usize] = 0.0;
-    k_u[84usize] = 1.0;
-    k_u[85usize] = 0.0;
-    k_u[86usize] = 0.0;
-    k_u[87usize] = 0.0;
-    k_u[88usize] = 0.0;
-    k_u[89usize] = 0.0;
-    k_u[90usize] = 0.0;
-    k_u[91usize] = 0.0;
-    k_u[92usize] = 0.0;
-    k_u[93usize] = 0.0;
-    k_u[94usize] = 0.0;
-    k_u[95usize] = 0.0;
-    k_u[96usize] = 1.0;
-    k_u[97usize] = 0.0;
-    k_u[98usize] = 0.0;
-    k_u[99usize] = 0.0;
-    k_u[100usize] = 0.0;
-    k_u[101usize] = 0.0;
-    k_u[102usize] = 0.0;
-    k_u[103usize] = 0.0;
-    k_u[104usize] = 0.0;
-    k_u[105usize] = 0.0;
-    k_u[106usize] = 0.0;
-    k_u[107usize] = 0.0;
-    k_u[108usize] = 1.0;
-    k_u[109usize] = 0.0;
-    k_u[110usize] = 0.0;
-    k_u[111usize] = 0.0;
-    k_u[112usize] = 0.0;
-    k_u[113usize] = 0.0;
-    k_u[114usize] = 0.0;
-    k_u[115usize] = 0.0;
-    k_u[116usize] = 0.0;
-    k_u[117usize] = 0.0;
-    k_u[118usize] = 0.0;
-    k_u[119usize] = 0.0;
-    k_u[120usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
-    let pr99 = u7d * x48;
+    let x520 = x96 * pr23;
+    let x521 = u5d * x96 + x250;
+    *k_q = [0.0; 121];
+    *k_u = [0.0; 121];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[12] = 1.0;
+    // dk/du[2][2]
+    k_u[24] = 1.0;
+    // dk/du[3][3]
+    k_u[36] = 1.0;
+    // dk/du[4][4]
+    k_u[48] = 1.0;
+    // dk/du[5][5]
+    k_u[60] = 1.0;
+    // dk/du[6][6]
+    k_u[72] = 1.0;
+    // dk/du[7][7]
+    k_u[84] = 1.0;
+    // dk/du[8][8]
+    k_u[96] = 1.0;
+    // dk/du[9][9]
+    k_u[108] = 1.0;
+    // dk/du[10][10]
+    k_u[120] = 1.0;
+    *r_q = [0.0; 121];
+    let pr99 = u7d * x45;
     let pr40 = x27 * pr11;
-    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x103 - x209 * pr12 - u3d * x224
-        - u4d * x227 - 2.0 * (u5 * pr40) - x230 * pr3 - x232 * pr6
-        - mj * (x221 + x222 - u10d * x104 - pr62);
-    r_q[3usize] = -(u3d * x227 + 2.0 * x246 + x247 + x248 + x249 - x250);
-    r_q[4usize] = -(x274 + mf * x268 + mh * x270 + mj * x273 + mc * x251 + me * x266);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x48 + x0 * pr99);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = u3d * x103 + u9d * x109 + mj * (u10d * x110 + x275);
-    r_q[9usize] = mj * (x275 + l8 * x276);
-    r_q[10usize] = -(mj * (l7 * x276 - x8 * pr62));
-    r_q[11usize] = 0.0;
-    r_q[12usize] = 0.0;
-    r_q[13usize] = -(lam_2 + lam_4 - u5d * x283 + mc * x284 + me * x285 + mf * x286
-        - mh * x287 - mj * x292);
-    let pr77 = u3 * x296;
-    let pr81 = u3.powi(2i32) * x294;
-    r_q[14usize] = -(u3.powi(2i32) * pr51 - x274 - mf * (x267 - x293)
-        - mh * (x269 - x295) - mj * (x272 + pr77) - mc * (x55 - u3.powi(2i32) * x28)
-        - me * (x265 - pr81));
-    r_q[15usize] = -(2.0 * x246 + x247 + x248 + x249 - x250 - u3d * x297 - u4d * x224);
-    r_q[16usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 - pr99 + u9d * x100 - x194 * pr12 - u3d * x209 - u4d * x212
+        - 2.0 * (u5 * pr40) - x214 * pr3 - x216 * pr6
+        - mj * (x206 + x207 - u10d * x101 - pr62);
+    // dR/dq[0][3]
+    r_q[3] = -(u3d * x212 + 2.0 * x230 + x231 + x232 + x233 - x234);
+    // dR/dq[0][4]
+    r_q[4] = -(x255 + mf * x251 + mh * x252 + mj * x254 + mc * x235 + me * x249);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x45 + x0 * pr99);
+    // dR/dq[0][8]
+    r_q[8] = u3d * x100 + u9d * x104 + mj * (u10d * x105 + x256);
+    // dR/dq[0][9]
+    r_q[9] = mj * (x256 + l8 * x257);
+    // dR/dq[0][10]
+    r_q[10] = -(mj * (l7 * x257 - x8 * pr62));
+    // dR/dq[1][2]
+    r_q[13] = -(lam_2 + lam_4 - u5d * x264 + mc * x265 + me * x266 + mf * x267
+        - mh * x268 - mj * x272);
+    let pr77 = u3 * x276;
+    let pr81 = u3.powi(2) * x274;
+    // dR/dq[1][3]
+    r_q[14] = -(u3.powi(2) * pr51 - x255 - mf * (x250 - x273) - mh * (pr50 - x275)
+        - mj * (pr25 + pr77) - mc * (x52 - u3.powi(2) * x28) - me * (pr36 - pr81));
+    // dR/dq[1][4]
+    r_q[15] = -(2.0 * x230 + x231 + x232 + x233 - x234 - u3d * x277 - u4d * x209);
     let pr41 = x33 * pr3;
-    r_q[17usize] = -(u3 * (x174 + pr41));
-    r_q[18usize] = 0.0;
-    r_q[19usize] = u3 * (x175 + u3 * pr8);
-    r_q[20usize] = u3.powi(2i32) * pr57;
-    r_q[21usize] = -(u3.powi(2i32) * pr56);
-    r_q[22usize] = 0.0;
-    r_q[23usize] = 0.0;
-    r_q[24usize] = -(u1d * x224);
-    let pr98 = u1d * x227;
-    r_q[25usize] = id22 * u6d + x59 + u3 * (x181 - x182 + x183 - x184 + x324 - x326)
-        + x0 * x327 + x1 * x328 + mc * (x28 * x284 - x28 * pr78 + x27 * pr88)
-        + me * (x225 * x285 - x94 * pr81 + x94 * pr36)
-        + mf * (x226 * x286 - x226 * pr80 + x231 * pr35) - x306 * pr4 + x314 * pr1 - pr98
-        + u5d * x319 - mh * (x80 * pr50 + x85 * x287 - x85 * pr48)
-        - mj * (x84 * pr25 + x89 * x292 + x84 * pr77) - lam_4 * x322 + x308 * pr1
-        - x311 * pr4;
-    let pr44 = u3 * x209;
-    let pr31 = u3 * x241;
-    let pr45 = u3 * x234;
-    r_q[26usize] = -(u9d * x151 - u10d * x152 - x0 * x378 - x1 * x379
-        - (2.0 * (u5 * x27.powi(2i32)) - 2.0 * (u5 * x24.powi(2i32))) * pr11
-        - mh * (x105 * pr44 + x80 * pr31) - mj * (x106 * x223 - x84 * x245) + x11 * x352
-        + x11 * x353 + x8 * x355 - u2d * x297 + u7d * x359 + u11d * x360
-        + me * (x94 * pr45 - x92 * pr75) + mf * (x236 * pr74 - x232 * pr43) + x11 * x368
-        + x8 * x371
+    // dR/dq[1][6]
+    r_q[17] = -(u3 * (pr38 + pr41));
+    // dR/dq[1][8]
+    r_q[19] = u3 * (pr46 + u3 * pr8);
+    // dR/dq[1][9]
+    r_q[20] = u3.powi(2) * pr57;
+    // dR/dq[1][10]
+    r_q[21] = -(u3.powi(2) * pr56);
+    // dR/dq[2][2]
+    r_q[24] = -(u1d * x209);
+    let pr98 = u1d * x212;
+    // dR/dq[2][3]
+    r_q[25] = id22 * u6d + x56 + u3 * (x168 - x169 + x170 - x171 + x304 - x306)
+        + x0 * x307 + x1 * x308 + mc * (x28 * x265 - x28 * pr78 + x27 * pr88)
+        + me * (x210 * x266 - x91 * pr81 + x91 * pr36)
+        + mf * (x211 * x267 - x211 * pr80 + x215 * pr35) - x286 * pr4 + x294 * pr1 - pr98
+        + u5d * x299 - mh * (x77 * pr50 + x82 * x268 - x82 * pr48)
+        - mj * (x81 * pr25 + x86 * x272 + x81 * pr77) - lam_4 * x302 + x288 * pr1
+        - x291 * pr4;
+    let pr44 = u3 * x194;
+    let pr31 = u3 * x225;
+    let pr45 = u3 * x218;
+    // dR/dq[2][4]
+    r_q[26] = -(u9d * x144 - u10d * x145 - x0 * x358 - x1 * x359
+        - (2.0 * (u5 * x27.powi(2)) - 2.0 * (u5 * x24.powi(2))) * pr11
+        - mh * (x102 * pr44 + x77 * pr31) - mj * (x103 * x208 - x81 * x229) + x11 * x332
+        + x11 * x333 + x8 * x335 - u2d * x277 + u7d * x339 + u11d * x340
+        + me * (x91 * pr45 - x89 * pr75) + mf * (x220 * pr74 - x216 * pr43) + x11 * x348
+        + x8 * x351
         + u3d
-            * (x131 + x133 + x136 + x137 + x142 - 2.0 * x143 + 2.0 * (x105 * pr27)
-                + 2.0 * (x106 * pr22) - x144 - x145 - x146 + x374 - 2.0 * (x92 * pr21)
-                - 2.0 * (x97 * pr26) - x376) - x8 * x358 + lam_5 * x97 + x8 * x363
-        + x11 * x372 - u4d * x377);
-    r_q[27usize] = 0.0;
-    let pr60 = u1d * x48;
-    let pr101 = lam_4 * x155;
-    let pr79 = u3.powi(2i32) * x33;
-    r_q[28usize] = -(pr60 - pr101 - x1 * x384 - me * (x33 * x285 - x94 * pr79)
-        - pr18 * pr85 - u5d * x383 + x0 * x385);
-    r_q[29usize] = 0.0;
-    r_q[30usize] = x157 + x386 * pr1 - mj * (x84 * pr32 - x102 * x292) + x11 * x392
-        + x401 + x402 - u5d * x400 + x8 * x387 + x403 + pr2 * pr86;
-    r_q[31usize] = x401 + x402 + x403 - u5d * x405 + mj * (l8 * x404 + l8 * u1d);
-    r_q[32usize] = -(x412 - x8 * x410 - u5d * x411 - x11 * x406
-        + mj * (l7 * x404 + l7 * u1d));
-    r_q[33usize] = 0.0;
-    r_q[34usize] = 0.0;
-    r_q[35usize] = -pr98;
-    r_q[36usize] = -(u3
-        * (u3 * rr.powi(2i32) * md + x225 * x294 * pr3 + x226.powi(2i32) * pr6
-            - x296 * pr28 + x28.powi(2i32) * pr11 + x85.powi(2i32) * pr12) + g * x227
-        + x0 * x328 + x306 * pr1 + x314 * pr4 - lam_1 * x322 + x311 * pr1 + x308 * pr4
-        - x1 * x327);
-    r_q[37usize] = u9d * x161 + u10d * x162 - x167 - x0 * x379 - x8 * x352 + x11 * x371
-        + u2d * x224
+            * (x124 + x126 + x129 + x130 + x135 - 2.0 * x136 + 2.0 * (x102 * pr27)
+                + 2.0 * (x103 * pr22) - x137 - x138 - x139 + x354 - 2.0 * (x89 * pr21)
+                - 2.0 * (x94 * pr26) - x356) - x8 * x338 + lam_5 * x94 + x8 * x343
+        + x11 * x352 - u4d * x357);
+    let pr60 = u1d * x45;
+    let pr101 = lam_4 * x148;
+    let pr79 = u3.powi(2) * x33;
+    // dR/dq[2][6]
+    r_q[28] = -(pr60 - pr101 - x1 * x364 - me * (x33 * x266 - x91 * pr79) - pr18 * pr85
+        - u5d * x363 + x0 * x365);
+    // dR/dq[2][8]
+    r_q[30] = x150 + x366 * pr1 - mj * (x81 * pr32 - x99 * x272) + x11 * x372 + x381
+        + x382 - u5d * x380 + x8 * x367 + x383 + pr2 * pr86;
+    // dR/dq[2][9]
+    r_q[31] = x381 + x382 + x383 - u5d * x385 + mj * (l8 * x384 + l8 * u1d);
+    // dR/dq[2][10]
+    r_q[32] = -(x392 - x8 * x390 - u5d * x391 - x11 * x386
+        + mj * (l7 * x384 + l7 * u1d));
+    // dR/dq[3][2]
+    r_q[35] = -pr98;
+    // dR/dq[3][3]
+    r_q[36] = -(u3
+        * (u3 * rr.powi(2) * md + x210 * x274 * pr3 + x211.powi(2) * pr6 - x276 * pr28
+            + x28.powi(2) * pr11 + x82.powi(2) * pr12) + g * x212 + x0 * x308
+        + x286 * pr1 + x294 * pr4 - lam_1 * x302 + x291 * pr1 + x288 * pr4 - x1 * x307);
+    // dR/dq[3][4]
+    r_q[37] = u9d * x153 + u10d * x154 - x157 - x0 * x359 - x8 * x332 + x11 * x351
+        + u2d * x209
         + u4d
-            * (2.0 * (x28 * pr52) + x131 + x133 + x136 + x137 + x142 - x144 - x145 - x146
-                - 2.0 * (x85 * pr27) - 2.0 * (x89 * pr22) + x374 - x376
-                + 2.0 * (x225 * pr21) + 2.0 * (x226 * pr26)) - u7d * x413 + u11d * x414
-        - me * (x225 * pr45 - x415) - mf * (u3 * x226 * x236 - x416)
-        - mh * (x80 * pr44 + x85 * pr31) - mj * (x84 * x223 - x89 * x245) - x8 * x353
-        + x11 * x355 - x8 * x368 - x11 * x358 - x8 * x372 + x11 * x363 + u3d * x377
-        + (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 + x1 * x378;
-    r_q[38usize] = 0.0;
-    r_q[39usize] = -(x165 + x0 * x384 + me * (x225 * pr79 + x33 * pr36 + g * x33)
-        + mf * (d3 * (x267 + x293) + d3 * g) + x1 * x385 - u5d * x417);
-    r_q[40usize] = 0.0;
-    r_q[41usize] = -(x412 - (x269 + x295) * pr2 - mj * (x89 * pr32 + x102 * pr25)
-        - x8 * x392 + x386 * pr4 - x419 + u5d * x418 + x11 * x387 + x420 - x421);
-    r_q[42usize] = -(x412 - x419 + x420 + u5d * x423 - mj * (l8 * x422 + g * l8));
-    r_q[43usize] = -(x402 + mj * (l7 * x422 + g * l7) + x11 * x410 + u5d * x424
-        - x8 * x406);
-    r_q[44usize] = 0.0;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = u2d * x283;
-    r_q[47usize] = -(x167 - u2d * x264 - u3d * x319 + mh * (x279 * pr31 - x257 * pr44)
-        - me * (x415 - x92 * pr45) - mf * (x416 - x236 * pr43)
-        - mj * (x223 * x263 + x245 * x282));
-    r_q[48usize] = lam_4 * x99
+            * (2.0 * (x28 * pr52) + x124 + x126 + x129 + x130 + x135 - x137 - x138 - x139
+                - 2.0 * (x82 * pr27) - 2.0 * (x86 * pr22) + x354 - x356
+                + 2.0 * (x210 * pr21) + 2.0 * (x211 * pr26)) - u7d * x393 + u11d * x394
+        - me * (x210 * pr45 - x395) - mf * (u3 * x211 * x220 - x396)
+        - mh * (x77 * pr44 + x82 * pr31) - mj * (x81 * x208 - x86 * x229) - x8 * x333
+        + x11 * x335 - x8 * x348 - x11 * x338 - x8 * x352 + x11 * x343 + u3d * x357
+        + (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 + x1 * x358;
+    // dR/dq[3][6]
+    r_q[39] = -(pr100 + x0 * x364 + me * (x210 * pr79 + x33 * pr36 + g * x33)
+        + mf * (d3 * (x250 + x273) + d3 * g) + x1 * x365 - u5d * x397);
+    // dR/dq[3][8]
+    r_q[41] = -(x392 - (pr50 + x275) * pr2 - mj * (x86 * pr32 + x99 * pr25) - x8 * x372
+        + x366 * pr4 - x399 + u5d * x398 + x11 * x367 + x400 - x401);
+    // dR/dq[3][9]
+    r_q[42] = -(x392 - x399 + x400 + u5d * x403 - mj * (l8 * x402 + g * l8));
+    // dR/dq[3][10]
+    r_q[43] = -(x382 + mj * (l7 * x402 + g * l7) + x11 * x390 + u5d * x404 - x8 * x386);
+    // dR/dq[4][2]
+    r_q[46] = u2d * x264;
+    // dR/dq[4][3]
+    r_q[47] = -(x157 - u2d * x248 - u3d * x299 + mh * (x260 * pr31 - x241 * pr44)
+        - me * (x395 - x89 * pr45) - mf * (x396 - x220 * pr43)
+        - mj * (x208 * x247 + x229 * x263));
+    // dR/dq[4][4]
+    r_q[48] = lam_4 * x96
         - u3
-            * (x132 * pr1 - x135 * pr4 - x141 * pr4 - x139 * pr1 - x391 - x393 - x407
-                + x0 * (x298 + x302 + x335 + x340) + x1 * (x299 + x301 + x331 + x337)
-                - x425)
+            * (x125 * pr1 - x128 * pr4 - x134 * pr4 - x132 * pr1 - x371 - x373 - x387
+                + x0 * (x278 + x282 + x315 + x320) + x1 * (x279 + x281 + x311 + x317)
+                - x405)
         + mc
-            * (x24 * x284 - u5.powi(2i32) * x24.powi(2i32) - x27 * x251
-                + u5.powi(2i32) * x27.powi(2i32))
-        + me * (x94 * x285 - x233 * pr84 - x92 * x266 + x92 * pr36)
-        + mf * (x99 * x286 - x235 * pr35 - x97 * x268 + x231 * pr49) - u1d * x264
-        + mh * (x279 * pr50 - x270 * x279 - x257 * pr48)
-        + mj * (x282 * pr25 - x273 * x282 - x263 * pr76) + lam_1 * x97 + g * x283;
-    r_q[49usize] = 0.0;
-    r_q[50usize] = -(if22 * (x114 * pr29 - x427) - u4d * x417 - u7d * x426 - u3d * x383);
-    r_q[51usize] = 0.0;
-    r_q[52usize] = x351 + x366 + x349 * x433 - u9d * x428 - u10d * x429 - x434
-        - u3d * x400 - u4d * x418 - x432 * pr23;
-    r_q[53usize] = x366 - x434 - x436 * pr23 - u3d * x405 - u4d * x423 - u9d * x435
-        - u10d * x435 + x349 * x395;
-    r_q[54usize] = -(x356 - x357 + x440 * pr23 - ij22 * x346 - u3d * x411 - u9d * x438
-        - u10d * x438 - u11d * x439 + u4d * x424);
-    r_q[55usize] = 0.0;
-    r_q[56usize] = 0.0;
-    r_q[57usize] = 0.0;
-    r_q[58usize] = id22 * u3d;
-    r_q[59usize] = 0.0;
-    r_q[60usize] = 0.0;
-    r_q[61usize] = 0.0;
-    r_q[62usize] = 0.0;
-    r_q[63usize] = 0.0;
-    r_q[64usize] = 0.0;
-    r_q[65usize] = 0.0;
-    r_q[66usize] = 0.0;
-    r_q[67usize] = 0.0;
-    r_q[68usize] = -pr60;
-    r_q[69usize] = -(x165 + u3 * (x301 + x442 + x294 * pr41 + x226 * pr38) + x443);
-    r_q[70usize] = x168 + x130 * pr23 - x234 * pr41 - x236 * pr38 - u3d * x359
-        - u4d * x413 - u3 * (x176 - u5 * x343);
-    r_q[71usize] = 0.0;
-    r_q[72usize] = -(x1 * (x443 + u3 * (x301 + x442))
-        - me * (x285 * pr91 - u3.powi(2i32) * x33.powi(2i32) - x33 * x228 * pr9)
-        - u5d * x426 - x0 * pr101 + x0 * pr60 + x1 * pr100
-        + (u3.powi(2i32) * d3 - x0 * x286 + x231 * pr9) * pr18
-        - u5 * (x186 - u5 * x380 - x381));
-    r_q[73usize] = 0.0;
-    r_q[74usize] = 0.0;
-    r_q[75usize] = 0.0;
-    r_q[76usize] = 0.0;
-    r_q[77usize] = 0.0;
-    r_q[78usize] = 0.0;
-    r_q[79usize] = 0.0;
-    r_q[80usize] = if22 * u3d;
-    r_q[81usize] = 0.0;
-    r_q[82usize] = 0.0;
-    r_q[83usize] = -(x168 + if22 * (x0 * u4d - x427 - x1 * u3d));
-    r_q[84usize] = 0.0;
-    r_q[85usize] = 0.0;
-    r_q[86usize] = 0.0;
-    r_q[87usize] = 0.0;
-    r_q[88usize] = 0.0;
-    r_q[89usize] = 0.0;
-    r_q[90usize] = x157;
-    r_q[91usize] = x421
+            * (x24 * x265 - u5.powi(2) * x24.powi(2) - x27 * x235
+                + u5.powi(2) * x27.powi(2))
+        + me * (x91 * x266 - x217 * pr84 - x89 * x249 + x89 * pr36)
+        + mf * (x96 * x267 - x219 * pr35 - x94 * x251 + x215 * pr49) - u1d * x248
+        + mh * (x260 * pr50 - x252 * x260 - x241 * pr48)
+        + mj * (x263 * pr25 - x254 * x263 - x247 * pr76) + lam_1 * x94 + g * x264;
+    // dR/dq[4][6]
+    r_q[50] = -(if22 * (x109 * pr29 - x407) - u4d * x397 - u7d * x406 - u3d * x363);
+    // dR/dq[4][8]
+    r_q[52] = x331 + x346 + x329 * x413 - u9d * x408 - u10d * x409 - x414 - u3d * x380
+        - u4d * x398 - x412 * pr23;
+    // dR/dq[4][9]
+    r_q[53] = x346 - x414 - x416 * pr23 - u3d * x385 - u4d * x403 - u9d * x415
+        - u10d * x415 + x329 * x375;
+    // dR/dq[4][10]
+    r_q[54] = -(x336 - x337 + x420 * pr23 - ij22 * x326 - u3d * x391 - u9d * x418
+        - u10d * x418 - u11d * x419 + u4d * x404);
+    // dR/dq[5][3]
+    r_q[58] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[68] = -pr60;
+    // dR/dq[6][3]
+    r_q[69] = -(pr100 + u3 * (x281 + x422 + x274 * pr41 + x211 * pr38) + x423);
+    // dR/dq[6][4]
+    r_q[70] = x158 + x123 * pr23 - x218 * pr41 - x220 * pr38 - u3d * x339 - u4d * x393
+        - u3 * (x163 - u5 * x323);
+    // dR/dq[6][6]
+    r_q[72] = -(x1 * (x423 + u3 * (x281 + x422))
+        - me * (x266 * pr91 - u3.powi(2) * x33.powi(2) - x33 * x213 * pr9) - u5d * x406
+        - x0 * pr101 + x0 * pr60 + x1 * pr100
+        + (u3.powi(2) * d3 - x0 * x267 + x215 * pr9) * pr18
+        - u5 * (pr55 - u5 * x360 - x361));
+    // dR/dq[7][3]
+    r_q[80] = if22 * u3d;
+    // dR/dq[7][6]
+    r_q[83] = -(x158 + if22 * (x0 * u4d - x407 - x1 * u3d));
+    // dR/dq[8][2]
+    r_q[90] = x150;
+    // dR/dq[8][3]
+    r_q[91] = x401
         + u3
-            * (x305 + x309 - u3 * (x158 + x159) - x296 * pr8 + x85 * pr46
-                + (x44 - x63 - x126 + x138) * pr24);
-    r_q[92usize] = -(u3d * x151 - u4d * x161 + x351 + x366
-        + u5 * (x350 + x364 + u3 * (x160 + x166)) + x349 * x444 - pr2 * pr31
-        + x245 * pr8);
-    r_q[93usize] = 0.0;
-    r_q[94usize] = 0.0;
-    r_q[95usize] = 0.0;
-    r_q[96usize] = d5.powi(2i32) * k9 * stiffness_factor + u1d * x109
-        + u3 * (x391 + x393 - u3 * (pr93 + ij22 * x8.powi(2i32))) + u5.powi(2i32) * x433
-        + g * (x8 * pr2 + x8 * pr8) - u5d * x428
-        + mj * (x292 * pr97 - u3.powi(2i32) * x102.powi(2i32) + x102 * pr103)
-        - (u3.powi(2i32) * l6 - x11 * x287 - x208 * pr5) * pr2;
-    r_q[97usize] = x394 + x396 + mj * (l8 * x447 + x449) - x450;
-    r_q[98usize] = x156 - x389 - mj * (l7 * x447 + x451) + x452;
-    r_q[99usize] = 0.0;
-    r_q[100usize] = 0.0;
-    r_q[101usize] = u1d * pr14;
-    r_q[102usize] = g * pr14 - u3 * (x190 - x309 + x310 + x296 * pr14);
-    r_q[103usize] = u4d * x162 + u3d * x152 - x365 - x366 - x367 - x245 * pr14;
-    r_q[104usize] = 0.0;
-    r_q[105usize] = 0.0;
-    r_q[106usize] = 0.0;
-    r_q[107usize] = x394 + x396
-        + mj * (x110 * x292 + x111 * pr25 - x104 * pr32 + g * x111 + u1d * x110)
-        - u5d * x429;
-    r_q[108usize] = k10 * stiffness_factor + x394 + x396 - x450
-        + mj * (x449 + l8 * x453);
-    r_q[109usize] = x156 - x389 + x452 - mj * (x451 + l7 * x453);
-    r_q[110usize] = 0.0;
-    r_q[111usize] = 0.0;
-    r_q[112usize] = u1d * pr10;
-    r_q[113usize] = u3 * (x191 - x312 + x313 - x296 * pr10) + g * pr10;
-    r_q[114usize] = -(x357 + x369 + x370 + u3d * x360 - u4d * x414 + x245 * pr10);
-    r_q[115usize] = 0.0;
-    r_q[116usize] = 0.0;
-    r_q[117usize] = 0.0;
-    r_q[118usize] = x156 - x389 - x455 + mj * (x447 * pr0 + x454);
-    r_q[119usize] = x156 - x389 - x455
-        + mj * (x454 - (u3.powi(2i32) * l8 - x445 - x446) * pr0);
-    r_q[120usize] = k11 * stiffness_factor + x408 - x409
+            * (x285 + x289 - u3 * (x151 + x152) - x276 * pr8 + x82 * pr46
+                + (x43 - x60 - x119 + x131) * pr24);
+    // dR/dq[8][4]
+    r_q[92] = -(u3d * x144 - u4d * x153 + x331 + x346
+        + u5 * (x330 + x344 + u3 * (pr95 + pr94)) + x329 * x424 - pr2 * pr31
+        + x229 * pr8);
+    // dR/dq[8][8]
+    r_q[96] = d5.powi(2) * k9 * stiffness_factor + u1d * x104
+        + u3 * (x371 + x373 - u3 * (pr93 + ij22 * x8.powi(2))) + u5.powi(2) * x413
+        + g * (x8 * pr2 + x8 * pr8) - u5d * x408
+        + mj * (x272 * pr97 - u3.powi(2) * x99.powi(2) + x99 * pr103)
+        - (u3.powi(2) * l6 - x11 * x268 - x193 * pr5) * pr2;
+    // dR/dq[8][9]
+    r_q[97] = x374 + x376 + mj * (l8 * x426 + x428) - x429;
+    // dR/dq[8][10]
+    r_q[98] = x149 - x369 - mj * (l7 * x426 + x430) + x431;
+    // dR/dq[9][2]
+    r_q[101] = u1d * pr14;
+    // dR/dq[9][3]
+    r_q[102] = g * pr14 - u3 * (x176 - x289 + x290 + x276 * pr14);
+    // dR/dq[9][4]
+    r_q[103] = u4d * x154 + u3d * x145 - x345 - x346 - x347 - x229 * pr14;
+    // dR/dq[9][8]
+    r_q[107] = x374 + x376
+        + mj * (x105 * x272 + x106 * pr25 - x101 * pr32 + g * x106 + u1d * x105)
+        - u5d * x409;
+    // dR/dq[9][9]
+    r_q[108] = k10 * stiffness_factor + x374 + x376 - x429 + mj * (x428 + l8 * x432);
+    // dR/dq[9][10]
+    r_q[109] = x149 - x369 + x431 - mj * (x430 + l7 * x432);
+    // dR/dq[10][2]
+    r_q[112] = u1d * pr10;
+    // dR/dq[10][3]
+    r_q[113] = u3 * (x177 - x292 + x293 - x276 * pr10) + g * pr10;
+    // dR/dq[10][4]
+    r_q[114] = -(x337 + x349 + x350 + u3d * x340 - u4d * x394 + x229 * pr10);
+    // dR/dq[10][8]
+    r_q[118] = x149 - x369 - x434 + mj * (x426 * pr0 + x433);
+    // dR/dq[10][9]
+    r_q[119] = x149 - x369 - x434 + mj * (x433 - (u3.powi(2) * l8 - x425 - pr103) * pr0);
+    // dR/dq[10][10]
+    r_q[120] = k11 * stiffness_factor + x388 - x389
         + mj
-            * ((u3.powi(2i32) * l7 - x220 * pr7 + x8 * x292) * pr0
-                - (g * x11 - x8 * u1d) * pr0) + u5d * x439;
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x24 * pr11) + x456 * pr3 + x457 * pr6 - x458 * pr12
-        - mj * x459);
-    r_u[3usize] = -(2.0 * (u3 * pr51) + x460 * pr3 + x461 * pr6 - mj * x463 + x199 * pr11
-        + x462 * pr12);
-    r_u[4usize] = -(x472 - mh * x466 - mj * x469 + me * x470 + x473);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x174 + x201 * pr3);
-    r_u[7usize] = 0.0;
+            * ((u3.powi(2) * l7 - x205 * pr7 + x8 * x272) * pr0
+                - (g * x11 - x8 * u1d) * pr0) + u5d * x419;
+    *r_u = [0.0; 121];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x24 * pr11) + x435 * pr3 + x436 * pr6 - x437 * pr12 - mj * x438);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr51) + x439 * pr3 + x440 * pr6 - mj * x442 + x184 * pr11
+        + x441 * pr12);
+    // dR/du[0][4]
+    r_u[4] = -(pr65 - mh * x445 - mj * x448 + me * x449 + x451);
+    // dR/du[0][6]
+    r_u[6] = -(2.0 * pr38 + x186 * pr3);
     let pr42 = u3 * mj;
-    r_u[8usize] = 2.0 * x175 + x474 * pr42;
-    r_u[9usize] = x475 * pr42;
-    r_u[10usize] = -(x202 * pr42);
-    r_u[11usize] = 0.0;
-    r_u[12usize] = 0.0;
-    let pr64 = x197 * pr20;
-    r_u[13usize] = pr64 + me * x477 + mj * x479 + mh * x476 - mf * x478;
-    r_u[14usize] = x472 + x473 + me * x481 + mh * x482 - mj * x480;
-    let pr68 = x485 * pr12;
-    let pr66 = x483 * pr3;
-    let pr67 = x484 * pr6;
-    r_u[15usize] = 2.0 * pr40 + pr68 + mj * x486 + pr66 + pr67;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = 0.0;
-    r_u[19usize] = 0.0;
-    r_u[20usize] = 0.0;
-    r_u[21usize] = 0.0;
-    r_u[22usize] = 0.0;
-    r_u[23usize] = 0.0;
-    r_u[24usize] = x1 * x507 + x24 * pr64 + x477 * pr21 + x11 * x493 - x479 * pr22
-        - x11 * x502 - x8 * x505 - x478 * pr26 - x476 * pr27 - x8 * x498 - x0 * x506;
-    r_u[25usize] = x186 + x187 + x24 * pr65 + x481 * pr21 + x471 * pr26 + x11 * x508
-        + x8 * x509 - x482 * pr27 + x11 * x512 + x8 * x514 + x480 * pr22 - x1 * x516
-        - x0 * x515;
-    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x531 - x80 * pr68 - x486 * pr22 - x8 * x519
-        + x11 * x523 + x11 * x526 - x8 * x530 + x94 * pr66 + x99 * pr67 + x1 * x532;
-    r_u[27usize] = 0.0;
-    r_u[28usize] = x1 * x533;
-    r_u[29usize] = 0.0;
-    r_u[30usize] = -(x537 + x534 * pr5);
-    r_u[31usize] = -pr105;
-    r_u[32usize] = x538;
-    r_u[33usize] = 0.0;
-    r_u[34usize] = 0.0;
-    r_u[35usize] = -(x186 + x187 + x0 * x507 + x1 * x506 - x11 * x505 - x8 * x493
-        - x28 * pr64 - x477 * pr53 - x479 * pr28 + x8 * x502 - x476 * pr58 + x478 * pr54
-        - x11 * x498);
-    r_u[36usize] = x28 * pr65 + x0 * x516 + x8 * x508 - x11 * x514 + x481 * pr53
-        + x471 * pr54 + x482 * pr58 - x11 * x509 + x8 * x512 - x480 * pr28 - x1 * x515;
-    r_u[37usize] = x8 * x523 + x11 * x530 + x85 * pr68 + x486 * pr28 + x8 * x526
-        + x11 * x519 + x225 * pr66 + x226 * pr67 - x1 * x531 - x0 * x532
+    // dR/du[0][8]
+    r_u[8] = 2.0 * pr46 + x452 * pr42;
+    // dR/du[0][9]
+    r_u[9] = x453 * pr42;
+    // dR/du[0][10]
+    r_u[10] = -(x187 * pr42);
+    let pr64 = x182 * pr20;
+    // dR/du[1][2]
+    r_u[13] = pr64 + me * x455 + mj * x457 + mh * x454 - mf * x456;
+    // dR/du[1][3]
+    r_u[14] = pr65 + x451 + me * x459 + mh * x460 - mj * x458;
+    let pr68 = x463 * pr12;
+    let pr66 = x461 * pr3;
+    let pr67 = x462 * pr6;
+    // dR/du[1][4]
+    r_u[15] = 2.0 * pr40 + pr68 + mj * x464 + pr66 + pr67;
+    // dR/du[2][2]
+    r_u[24] = x1 * x485 + x24 * pr64 + x455 * pr21 + x11 * x471 - x457 * pr22
+        - x11 * x480 - x8 * x483 - x456 * pr26 - x454 * pr27 - x8 * x476 - x0 * x484;
+    // dR/du[2][3]
+    r_u[25] = pr55 + x173 + x24 * pr65 + x459 * pr21 + x450 * pr26 + x11 * x486
+        + x8 * x487 - x460 * pr27 + x11 * x490 + x8 * x492 + x458 * pr22 - x1 * x494
+        - x0 * x493;
+    // dR/du[2][4]
+    r_u[26] = 2.0 * (x24 * pr40) - x0 * x509 - x77 * pr68 - x464 * pr22 - x8 * x497
+        + x11 * x501 + x11 * x504 - x8 * x508 + x91 * pr66 + x96 * pr67 + x1 * x510;
+    // dR/du[2][6]
+    r_u[28] = x1 * x511;
+    // dR/du[2][8]
+    r_u[30] = -(pr105 + x512 * pr5);
+    // dR/du[2][9]
+    r_u[31] = -pr105;
+    // dR/du[2][10]
+    r_u[32] = x514;
+    // dR/du[3][2]
+    r_u[35] = -(pr55 + x173 + x0 * x485 + x1 * x484 - x11 * x483 - x8 * x471 - x28 * pr64
+        - x455 * pr53 - x457 * pr28 + x8 * x480 - x454 * pr58 + x456 * pr54
+        - x11 * x476);
+    // dR/du[3][3]
+    r_u[36] = x28 * pr65 + x0 * x494 + x8 * x486 - x11 * x492 + x459 * pr53 + x450 * pr54
+        + x460 * pr58 - x11 * x487 + x8 * x490 - x458 * pr28 - x1 * x493;
+    // dR/du[3][4]
+    r_u[37] = x8 * x501 + x11 * x508 + x82 * pr68 + x464 * pr28 + x8 * x504 + x11 * x497
+        + x210 * pr66 + x211 * pr67 - x1 * x509 - x0 * x510
         - u3 * (id22 + if22 - 2.0 * (x28 * pr89));
     let pr69 = u3 * id22;
-    r_u[38usize] = -pr69;
-    r_u[39usize] = -(x0 * x533);
+    // dR/du[3][5]
+    r_u[38] = -pr69;
+    // dR/du[3][6]
+    r_u[39] = -(x0 * x511);
     let pr70 = u3 * if22;
-    r_u[40usize] = -pr70;
-    r_u[41usize] = x538 + x534 * pr7;
-    r_u[42usize] = x538;
-    r_u[43usize] = x537;
-    r_u[44usize] = 0.0;
-    r_u[45usize] = 0.0;
-    let pr63 = x92 * pr3;
-    let pr102 = x97 * pr6;
-    let pr104 = x279 * pr12;
-    r_u[46usize] = x181 - x182 + x183 - x184 + x324 - x326
+    // dR/du[3][7]
+    r_u[40] = -pr70;
+    // dR/du[3][8]
+    r_u[41] = x514 + x512 * pr7;
+    // dR/du[3][9]
+    r_u[42] = x514;
+    // dR/du[3][10]
+    r_u[43] = pr105;
+    let pr63 = x89 * pr3;
+    let pr102 = x94 * pr6;
+    let pr104 = x260 * pr12;
+    // dR/du[4][2]
+    r_u[46] = x168 - x169 + x170 - x171 + x304 - x306
         + u3
-            * (x131 + x137 - 2.0 * x143 - x144 - x146 + x0 * (x40 - x51 + x60 - x117)
-                - x1 * (x39 + x42 - x50 - x61)) - x456 * pr63 - x457 * pr102
-        + x458 * pr104 + x459 * pr19;
-    r_u[47usize] = -(x391 + x393 + x407 + x425
+            * (x124 + x130 - 2.0 * x136 - x137 - x139 + x0 * (x39 - x48 + x57 - x110)
+                - x1 * (x38 + x41 - x47 - x58)) - x435 * pr63 - x436 * pr102
+        + x437 * pr104 + x438 * pr19;
+    // dR/du[4][3]
+    r_u[47] = -(x371 + x373 + x387 + x405
         - u3
-            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x147 - x148 - x149 - x150
-                + x0 * (x38 + x39 + x42 + x64) + x1 * (x40 + x41 + x43 + x60))
-        - x0 * x325 - x1 * x323 + x460 * pr63 + x461 * pr102 - x463 * pr19 + x199 * pr40
-        + x462 * pr104);
-    r_u[48usize] = -(me * (x92 * x470 + x94 * (2.0 * x169 - x200 * pr13))
-        + mf * (x97 * x471 + x99 * x478)
-        - mh * (x279 * x466 + x257 * (x464 * pr9 + x465 * pr13))
-        - mj * (x282 * x469 + x263 * (x1 * x467 + x0 * x468))
-        - mc * (x197 * pr34 - u5 * x27 * x198));
-    r_u[49usize] = 0.0;
-    r_u[50usize] = u3 * (2.0 * x60 - 2.0 * x154 - x539) - x201 * pr63;
-    r_u[51usize] = 0.0;
+            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x140 - x141 - x142 - x143
+                + x0 * (x37 + x38 + x41 + x61) + x1 * (x39 + x40 + x42 + x57))
+        - x0 * x305 - x1 * x303 + x439 * pr63 + x440 * pr102 - x442 * pr19 + x184 * pr40
+        + x441 * pr104);
+    // dR/du[4][4]
+    r_u[48] = -(me * (x89 * x449 + x91 * (2.0 * x159 - x185 * pr13))
+        + mf * (x94 * x450 + x96 * x456)
+        - mh * (x260 * x445 + x241 * (x443 * pr9 + x444 * pr13))
+        - mj * (x263 * x448 + x247 * (x1 * x446 + x0 * x447))
+        - mc * (x182 * pr34 - u5 * x27 * x183));
+    // dR/du[4][6]
+    r_u[50] = u3 * (2.0 * x57 - 2.0 * x147 - x515) - x186 * pr63;
     let pr47 = u3 * pr19;
-    r_u[52usize] = x474 * pr47
+    // dR/du[4][8]
+    r_u[52] = x452 * pr47
         + u3
-            * (x44 - 2.0 * x63 - x121 - 2.0 * x126 - x127 + x138 + x158 + x159
-                + 2.0 * x399);
-    r_u[53usize] = -(u3 * (2.0 * x126 + x127 - x138 - x159) - x475 * pr47);
-    r_u[54usize] = u3 * (x123 + 2.0 * x124 - x140 - x160) - x202 * pr47;
-    r_u[55usize] = 0.0;
-    r_u[56usize] = 0.0;
-    r_u[57usize] = 0.0;
-    r_u[58usize] = pr69;
-    r_u[59usize] = 0.0;
-    r_u[60usize] = 0.0;
-    r_u[61usize] = 0.0;
-    r_u[62usize] = 0.0;
-    r_u[63usize] = 0.0;
-    r_u[64usize] = 0.0;
-    r_u[65usize] = 0.0;
-    r_u[66usize] = 0.0;
-    r_u[67usize] = 0.0;
-    r_u[68usize] = -(x1 * pr55 + x499 - x477 * pr39 + x478 * pr18);
-    r_u[69usize] = x176 - x510 + x481 * pr39 + x471 * pr18;
-    r_u[70usize] = -(u3 * (2.0 * x60 - x539) - x483 * pr41 - x484 * pr38);
-    r_u[71usize] = 0.0;
-    r_u[72usize] = 0.0;
+            * (x43 - 2.0 * x60 - x114 - 2.0 * x119 - x120 + x131 + x151 + x152
+                + 2.0 * x379);
+    // dR/du[4][9]
+    r_u[53] = -(u3 * (2.0 * x119 + x120 - x131 - x152) - x453 * pr47);
+    // dR/du[4][10]
+    r_u[54] = u3 * (x116 + 2.0 * x117 - x133 - pr95) - x187 * pr47;
+    // dR/du[5][3]
+    r_u[58] = pr69;
+    // dR/du[6][2]
+    r_u[68] = -(x1 * pr55 + x477 - x455 * pr39 + x456 * pr18);
+    // dR/du[6][3]
+    r_u[69] = x163 - x488 + x459 * pr39 + x450 * pr18;
+    // dR/du[6][4]
+    r_u[70] = -(u3 * (2.0 * x57 - x515) - x461 * pr41 - x462 * pr38);
     let pr90 = if22 * pr15;
-    r_u[73usize] = -pr90;
-    r_u[74usize] = 0.0;
-    r_u[75usize] = 0.0;
-    r_u[76usize] = 0.0;
-    r_u[77usize] = 0.0;
-    r_u[78usize] = 0.0;
-    r_u[79usize] = 0.0;
-    r_u[80usize] = pr70;
-    r_u[81usize] = 0.0;
-    r_u[82usize] = 0.0;
-    r_u[83usize] = pr90;
-    r_u[84usize] = 0.0;
-    r_u[85usize] = 0.0;
-    r_u[86usize] = 0.0;
-    r_u[87usize] = 0.0;
-    r_u[88usize] = 0.0;
-    r_u[89usize] = 0.0;
-    r_u[90usize] = -(x444 * pr16 + x479 * pr8 + x476 * pr2 - x541 * pr17 - u5 * x540);
-    r_u[91usize] = u5 * x432 + x541 * pr16 + x444 * pr17 - x482 * pr2 + x480 * pr8;
-    r_u[92usize] = -(x521 - x522 - x524 + x525 - u3 * x540 + x485 * pr46 + x486 * pr8);
-    r_u[93usize] = 0.0;
-    r_u[94usize] = 0.0;
-    r_u[95usize] = 0.0;
-    r_u[96usize] = d5.powi(2i32) * c9 * damping_factor;
-    r_u[97usize] = 0.0;
-    r_u[98usize] = x536;
-    r_u[99usize] = 0.0;
-    r_u[100usize] = 0.0;
-    r_u[101usize] = x490 - x491 + x492 - x479 * pr14;
-    r_u[102usize] = x437 + x495 + x511 + x480 * pr14;
-    r_u[103usize] = x520 - x521 + x522 - x486 * pr14;
-    r_u[104usize] = 0.0;
-    r_u[105usize] = 0.0;
-    r_u[106usize] = 0.0;
-    r_u[107usize] = 0.0;
-    r_u[108usize] = c10 * damping_factor;
-    r_u[109usize] = x536;
-    r_u[110usize] = 0.0;
-    r_u[111usize] = 0.0;
-    r_u[112usize] = -(x495 - x496 + x497 + x479 * pr10);
-    r_u[113usize] = x441 + x492 + x513 + x480 * pr10;
-    r_u[114usize] = -(x527 + x528 - x529 + x486 * pr10);
-    r_u[115usize] = 0.0;
-    r_u[116usize] = 0.0;
-    r_u[117usize] = 0.0;
-    r_u[118usize] = x542;
-    r_u[119usize] = x542;
-    r_u[120usize] = c11 * damping_factor;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = 0.0;
-    r_r[8usize] = 0.0;
-    r_r[9usize] = 0.0;
-    r_r[10usize] = 0.0;
-    r_r[11usize] = 0.0;
-    r_r[12usize] = 0.0;
-    r_r[13usize] = 0.0;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = 0.0;
-    r_r[16usize] = 0.0;
-    r_r[17usize] = 0.0;
-    r_r[18usize] = -1.0;
-    r_r[19usize] = 0.0;
-    r_r[20usize] = 0.0;
-    r_r[21usize] = 0.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    r_r[24usize] = 0.0;
-    r_r[25usize] = 0.0;
-    r_r[26usize] = 0.0;
-    r_r[27usize] = 0.0;
-    r_r[28usize] = 0.0;
-    r_r[29usize] = 0.0;
-    r_r[30usize] = 0.0;
-    r_r[31usize] = -1.0;
-    r_r[32usize] = 0.0;
-    r_r[33usize] = 0.0;
-    r_r[34usize] = 0.0;
-    r_r[35usize] = 0.0;
-    r_r[36usize] = 0.0;
-    r_r[37usize] = 0.0;
-    r_r[38usize] = -1.0;
-    r_r[39usize] = 0.0;
-    r_r[40usize] = 0.0;
-    r_r[41usize] = 0.0;
-    r_r[42usize] = 0.0;
-    r_r[43usize] = 0.0;
-    r_r[44usize] = 0.0;
-    r_r[45usize] = 0.0;
-    r_r[46usize] = 0.0;
-    r_r[47usize] = 0.0;
-    r_r[48usize] = 0.0;
-    r_r[49usize] = 0.0;
-    r_r[50usize] = 0.0;
-    r_r[51usize] = -1.0;
-    r_r[52usize] = 0.0;
-    r_r[53usize] = 0.0;
-    r_r[54usize] = 0.0;
-    r_r[55usize] = 0.0;
-    r_r[56usize] = 0.0;
-    r_r[57usize] = 0.0;
-    r_r[58usize] = -1.0;
-    r_r[59usize] = 0.0;
-    r_r[60usize] = 0.0;
-    r_r[61usize] = 0.0;
-    r_r[62usize] = 0.0;
-    r_r[63usize] = 0.0;
-    r_r[64usize] = 0.0;
-    r_r[65usize] = -1.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr49;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = 0.0;
-    g_q[11usize] = 0.0;
-    g_q[12usize] = 0.0;
-    g_q[13usize] = u2;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = 0.0;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = 0.0;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = 0.0;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = x192;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = 0.0;
-    g_q[27usize] = 0.0;
-    g_q[28usize] = 0.0;
-    g_q[29usize] = 0.0;
-    g_q[30usize] = 0.0;
-    g_q[31usize] = 0.0;
-    g_q[32usize] = 0.0;
-    g_q[33usize] = 0.0;
-    g_q[34usize] = 0.0;
-    g_q[35usize] = u2;
-    g_q[36usize] = x543;
-    g_q[37usize] = -pr35;
-    g_q[38usize] = 0.0;
-    g_q[39usize] = x194;
-    g_q[40usize] = 0.0;
-    g_q[41usize] = 0.0;
-    g_q[42usize] = 0.0;
-    g_q[43usize] = 0.0;
-    g_q[44usize] = 0.0;
-    g_q[45usize] = 0.0;
-    g_q[46usize] = x192;
-    g_q[47usize] = x193;
-    g_q[48usize] = x172;
-    g_q[49usize] = 0.0;
-    g_q[50usize] = u8 * pr37;
-    g_q[51usize] = 0.0;
-    g_q[52usize] = 0.0;
-    g_q[53usize] = 0.0;
-    g_q[54usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
-    let pr61 = u7d * x155;
-    c_q[3usize] = pr61 - u4d * x322;
-    c_q[4usize] = u5.powi(2i32) * x99 - u5d * x97;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x155 + x1 * pr61;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = 0.0;
-    c_q[11usize] = 0.0;
-    c_q[12usize] = 0.0;
-    c_q[13usize] = x195;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = 0.0;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = 0.0;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = 0.0;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = x196;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = 0.0;
-    c_q[27usize] = 0.0;
-    c_q[28usize] = 0.0;
-    c_q[29usize] = 0.0;
-    c_q[30usize] = 0.0;
-    c_q[31usize] = 0.0;
-    c_q[32usize] = 0.0;
-    c_q[33usize] = 0.0;
-    c_q[34usize] = 0.0;
-    c_q[35usize] = x195;
-    c_q[36usize] = -(x544 - u3d * x322);
-    c_q[37usize] = -x545;
-    c_q[38usize] = 0.0;
-    c_q[39usize] = -(u3d * x155 - u3 * rf * pr13 + x0 * pr61);
-    c_q[40usize] = 0.0;
-    c_q[41usize] = 0.0;
-    c_q[42usize] = 0.0;
-    c_q[43usize] = 0.0;
-    c_q[44usize] = 0.0;
-    c_q[45usize] = 0.0;
-    c_q[46usize] = x196;
-    c_q[47usize] = x545;
-    c_q[48usize] = -(u7d * pr37 + x544 - u4d * x99 - u3d * x97);
-    c_q[49usize] = 0.0;
-    c_q[50usize] = rf * (x0 * u8d - u8 * pr9);
-    c_q[51usize] = 0.0;
-    c_q[52usize] = 0.0;
-    c_q[53usize] = 0.0;
-    c_q[54usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = 0.0;
-    c_u[10usize] = 0.0;
-    c_u[11usize] = 0.0;
-    c_u[12usize] = u3;
-    c_u[13usize] = u2;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = 0.0;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = 0.0;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = 0.0;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = x185;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = x192;
-    c_u[25usize] = 0.0;
-    c_u[26usize] = 0.0;
-    c_u[27usize] = 0.0;
-    c_u[28usize] = 0.0;
-    c_u[29usize] = 0.0;
-    c_u[30usize] = 0.0;
-    c_u[31usize] = 0.0;
-    c_u[32usize] = 0.0;
-    c_u[33usize] = 0.0;
-    c_u[34usize] = u3;
-    c_u[35usize] = u2;
-    c_u[36usize] = x543;
-    c_u[37usize] = -x471;
-    c_u[38usize] = 0.0;
-    c_u[39usize] = x194;
-    c_u[40usize] = 0.0;
-    c_u[41usize] = 0.0;
-    c_u[42usize] = 0.0;
-    c_u[43usize] = 0.0;
-    c_u[44usize] = x185;
-    c_u[45usize] = 0.0;
-    c_u[46usize] = -(u1 - x229);
-    c_u[47usize] = x471;
-    c_u[48usize] = x172;
-    c_u[49usize] = 0.0;
-    c_u[50usize] = -((u5 - u8) * pr37);
-    c_u[51usize] = 0.0;
-    c_u[52usize] = 0.0;
-    c_u[53usize] = 0.0;
-    c_u[54usize] = 0.0;
+    // dR/du[6][7]
+    r_u[73] = -pr90;
+    // dR/du[7][3]
+    r_u[80] = pr70;
+    // dR/du[7][6]
+    r_u[83] = pr90;
+    // dR/du[8][2]
+    r_u[90] = -(x424 * pr16 + x457 * pr8 + x454 * pr2 - x517 * pr17 - u5 * x516);
+    // dR/du[8][3]
+    r_u[91] = u5 * x412 + x517 * pr16 + x424 * pr17 - x460 * pr2 + x458 * pr8;
+    // dR/du[8][4]
+    r_u[92] = -(x499 - x500 - x502 + x503 - u3 * x516 + x463 * pr46 + x464 * pr8);
+    // dR/du[8][8]
+    r_u[96] = d5.powi(2) * c9 * damping_factor;
+    // dR/du[8][10]
+    r_u[98] = pr87;
+    // dR/du[9][2]
+    r_u[101] = x468 - x469 + x470 - x457 * pr14;
+    // dR/du[9][3]
+    r_u[102] = x417 + x473 + x489 + x458 * pr14;
+    // dR/du[9][4]
+    r_u[103] = x498 - x499 + x500 - x464 * pr14;
+    // dR/du[9][9]
+    r_u[108] = c10 * damping_factor;
+    // dR/du[9][10]
+    r_u[109] = pr87;
+    // dR/du[10][2]
+    r_u[112] = -(x473 - x474 + x475 + x457 * pr10);
+    // dR/du[10][3]
+    r_u[113] = x421 + x470 + x491 + x458 * pr10;
+    // dR/du[10][4]
+    r_u[114] = -(x505 + x506 - x507 + x464 * pr10);
+    // dR/du[10][8]
+    r_u[118] = x518;
+    // dR/du[10][9]
+    r_u[119] = x518;
+    // dR/du[10][10]
+    r_u[120] = c11 * damping_factor;
+    *r_r = [0.0; 66];
+    // dR/dr[3][0]
+    r_r[18] = -1.0;
+    // dR/dr[5][1]
+    r_r[31] = -1.0;
+    // dR/dr[6][2]
+    r_r[38] = -1.0;
+    // dR/dr[8][3]
+    r_r[51] = -1.0;
+    // dR/dr[9][4]
+    r_r[58] = -1.0;
+    // dR/dr[10][5]
+    r_r[65] = -1.0;
+    *g_q = [0.0; 55];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr49;
+    // d(Bu)/dq[1][2]
+    g_q[13] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[24] = x178;
+    // d(Bu)/dq[3][2]
+    g_q[35] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[36] = x519;
+    // d(Bu)/dq[3][4]
+    g_q[37] = -pr35;
+    // d(Bu)/dq[3][6]
+    g_q[39] = x179;
+    // d(Bu)/dq[4][2]
+    g_q[46] = x178;
+    // d(Bu)/dq[4][3]
+    g_q[47] = pr35;
+    // d(Bu)/dq[4][4]
+    g_q[48] = pr43;
+    // d(Bu)/dq[4][6]
+    g_q[50] = u8 * pr37;
+    *c_q = [0.0; 55];
+    let pr61 = u7d * x148;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr61 - u4d * x302;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x96 - u5d * x94;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x148 + x1 * pr61;
+    // d(Ba+b)/dq[1][2]
+    c_q[13] = x180;
+    // d(Ba+b)/dq[2][2]
+    c_q[24] = x181;
+    // d(Ba+b)/dq[3][2]
+    c_q[35] = x180;
+    // d(Ba+b)/dq[3][3]
+    c_q[36] = -(x520 - u3d * x302);
+    // d(Ba+b)/dq[3][4]
+    c_q[37] = -x521;
+    // d(Ba+b)/dq[3][6]
+    c_q[39] = -(u3d * x148 - u3 * rf * pr13 + x0 * pr61);
+    // d(Ba+b)/dq[4][2]
+    c_q[46] = x181;
+    // d(Ba+b)/dq[4][3]
+    c_q[47] = x521;
+    // d(Ba+b)/dq[4][4]
+    c_q[48] = -(u7d * pr37 + x520 - u4d * x96 - u3d * x94);
+    // d(Ba+b)/dq[4][6]
+    c_q[50] = rf * (x0 * u8d - u8 * pr9);
+    *c_u = [0.0; 55];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[12] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[13] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[22] = x172;
+    // d(Ba+b)/du[2][2]
+    c_u[24] = x178;
+    // d(Ba+b)/du[3][1]
+    c_u[34] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[35] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[36] = x519;
+    // d(Ba+b)/du[3][4]
+    c_u[37] = -x450;
+    // d(Ba+b)/du[3][6]
+    c_u[39] = x179;
+    // d(Ba+b)/du[4][0]
+    c_u[44] = x172;
+    // d(Ba+b)/du[4][2]
+    c_u[46] = -(u1 - pr49);
+    // d(Ba+b)/du[4][3]
+    c_u[47] = x450;
+    // d(Ba+b)/du[4][4]
+    c_u[48] = pr43;
+    // d(Ba+b)/du[4][6]
+    c_u[50] = -((u5 - u8) * pr37);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 11usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 11],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
-    jac[9usize] = 0.0;
-    jac[10usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 11];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 3481 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 3467 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 11usize],
+    acc: &mut [f64; 11],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[26usize];
-    let d4 = p[27usize];
-    let d5 = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let l7 = p[31usize];
-    let l8 = p[32usize];
-    let mh = p[33usize];
-    let mj = p[34usize];
-    let ih11 = p[35usize];
-    let ih22 = p[36usize];
-    let ih33 = p[37usize];
-    let ih31 = p[38usize];
-    let ij11 = p[39usize];
-    let ij22 = p[40usize];
-    let ij33 = p[41usize];
-    let ij31 = p[42usize];
-    let k9 = p[43usize];
-    let c9 = p[44usize];
-    let k10 = p[45usize];
-    let c10 = p[46usize];
-    let k11 = p[47usize];
-    let c11 = p[48usize];
-    let stiffness_factor = p[49usize];
-    let damping_factor = p[50usize];
-    let bfr01 = p[51usize];
-    let t9 = r[3usize];
-    let t10 = r[4usize];
-    let t11 = r[5usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih22 = p[36];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij22 = p[40];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let k9 = p[43];
+    let c9 = p[44];
+    let k10 = p[45];
+    let c10 = p[46];
+    let k11 = p[47];
+    let c11 = p[48];
+    let stiffness_factor = p[49];
+    let damping_factor = p[50];
+    let bfr01 = p[51];
+    let t9 = r[3];
+    let t10 = r[4];
+    let t11 = r[5];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -11154,7 +10329,7 @@ pub fn state_accelerations(
     let x10 = pr12 - x7 * pr24;
     let pr98 = x3 * x6;
     let x11 = pr98 + x5 * pr23;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = d1 * x4;
@@ -11162,1047 +10337,989 @@ pub fn state_accelerations(
     let x15 = d3 * x8;
     let x16 = d1 * x5;
     let pr89 = d2 * x4;
-    let x17 = pr89;
     let pr10 = d3 * x7;
-    let x18 = pr10;
-    let x19 = d3 * x6;
-    let x20 = lam_.cos();
-    let x21 = lam_.sin();
-    let x22 = q9.cos();
-    let x23 = q9.sin();
-    let x24 = q10.cos();
-    let x25 = q10.sin();
-    let x26 = q11.cos();
-    let x27 = q11.sin();
-    let x28 = x4 * x20 + x5 * x21;
-    let x29 = x4 * x21 - x5 * x20;
-    let pr118 = d4 * x29;
-    let x30 = pr118;
-    let x31 = d4 * x28;
-    let x32 = x22 * x25 + x23 * x24;
-    let x33 = x22 * x24 - x23 * x25;
-    let pr39 = x20 * x33;
-    let pr40 = x21 * x33;
-    let x34 = x5 * pr39 - x4 * pr40;
-    let x35 = x5 * pr40 + x4 * pr39;
-    let x36 = x2 * x32 + x3 * x35;
-    let x37 = x2 * x35 - x3 * x32;
-    let x38 = l8 * x36;
-    let x39 = l8 * x32;
-    let pr14 = l7 * x27;
-    let x40 = x24 * pr14 - l8 * x25;
-    let x41 = x25 * pr14;
-    let x42 = l8 * x24;
-    let x43 = l5 * x29;
-    let x44 = l5 * x20;
-    let pr67 = l6 * x22;
-    let x45 = x21 * pr67;
-    let x46 = l5 * x21;
-    let x47 = x20 * pr67;
-    let x48 = d5 - l6;
-    let pr66 = d5 * x22;
-    let x49 = pr66;
+    let x17 = d3 * x6;
+    let x18 = lam_.cos();
+    let x19 = lam_.sin();
+    let x20 = q9.cos();
+    let x21 = q9.sin();
+    let x22 = q10.cos();
+    let x23 = q10.sin();
+    let x24 = q11.cos();
+    let x25 = q11.sin();
+    let x26 = x4 * x18 + x5 * x19;
+    let x27 = x4 * x19 - x5 * x18;
+    let pr118 = d4 * x27;
+    let x28 = d4 * x26;
+    let x29 = x20 * x23 + x21 * x22;
+    let x30 = x20 * x22 - x21 * x23;
+    let pr39 = x18 * x30;
+    let pr40 = x19 * x30;
+    let x31 = x5 * pr39 - x4 * pr40;
+    let x32 = x5 * pr40 + x4 * pr39;
+    let x33 = x2 * x29 + x3 * x32;
+    let x34 = x2 * x32 - x3 * x29;
+    let x35 = l8 * x33;
+    let x36 = l8 * x29;
+    let pr14 = l7 * x25;
+    let x37 = x22 * pr14 - l8 * x23;
+    let x38 = x23 * pr14;
+    let x39 = l8 * x22;
+    let x40 = l5 * x27;
+    let x41 = l5 * x18;
+    let pr67 = l6 * x20;
+    let x42 = x19 * pr67;
+    let x43 = l5 * x19;
+    let x44 = x18 * pr67;
+    let x45 = d5 - l6;
+    let pr66 = d5 * x20;
     let pr85 = u7 * x4;
-    let x50 = pr10 * pr85;
+    let x46 = pr10 * pr85;
     let pr53 = rf * x11;
-    let x51 = d1 + x19 + x7 * pr53 * ir0;
-    let x52 = x5 * x51;
-    let x53 = x18 - x6 * pr53 * ir0;
-    let x54 = l1 * x4 + l2 * x5;
-    let x55 = l2 * x4;
-    let x56 = l1 * x5;
-    let x57 = x55 - x56;
-    let x58 = rr - x55 + x56;
-    let pr46 = x20 * x32;
-    let pr47 = x21 * x32;
-    let x59 = x5 * pr46 - x4 * pr47;
-    let x60 = x5 * pr47 + x4 * pr46;
-    let x61 = x54.powi(2i32);
-    let pr88 = rr.powi(2i32) * md;
-    let x62 = pr88;
+    let x47 = d1 + x17 + x7 * pr53 * ir0;
+    let x48 = x5 * x47;
+    let x49 = pr10 - x6 * pr53 * ir0;
+    let x50 = l1 * x4 + l2 * x5;
+    let x51 = l2 * x4;
+    let x52 = l1 * x5;
+    let x53 = x51 - x52;
+    let x54 = rr - x51 + x52;
+    let pr46 = x18 * x29;
+    let pr47 = x19 * x29;
+    let x55 = x5 * pr46 - x4 * pr47;
+    let x56 = x5 * pr47 + x4 * pr46;
+    let x57 = x50.powi(2);
+    let pr88 = rr.powi(2) * md;
     let pr33 = x4 * x6;
-    let x63 = l3 * pr33;
-    let x64 = l4 * x5;
-    let x65 = l3 * x8;
-    let x66 = l4 * x4;
-    let x67 = l3 * x5 * x6;
-    let x68 = u5 * d2;
-    let x69 = d2 + l4;
-    let x70 = d3 + l3;
-    let x71 = x4 * x69;
+    let x58 = l3 * pr33;
+    let x59 = l4 * x5;
+    let x60 = l3 * x8;
+    let x61 = l4 * x4;
+    let x62 = l3 * x5 * x6;
+    let x63 = u5 * d2;
+    let x64 = d2 + l4;
+    let x65 = d3 + l3;
+    let x66 = x4 * x64;
     let pr3 = u5 * x5;
-    let x72 = d2 * pr3;
+    let x67 = d2 * pr3;
     let pr51 = u7 * d3;
-    let x73 = x6 * pr51;
-    let x74 = u7 * pr10;
-    let x75 = d1 + x19;
-    let x76 = x5 * x75;
-    let x77 = x17 - x76;
-    let x78 = x4 * x75;
-    let x79 = x14 + x78;
-    let x80 = x79.powi(2i32);
-    let x81 = d4 * x20 + x46 + x47;
-    let x82 = d4 * x21 - x44 + x45;
-    let x83 = d5 + x41 + x42;
-    let x84 = x34 * pr14;
-    let x85 = l8 * x59;
-    let x86 = x22 * x83 + x23 * x40;
-    let x87 = l8 * x33;
-    let x88 = x32 * pr14;
-    let x89 = x35 * pr14;
-    let x90 = l8 * x60;
-    let pr38 = bfr01 * x48;
-    let x91 = x22 * pr38 + x87 + x88;
-    let pr6 = x27 * x33;
+    let x68 = x6 * pr51;
+    let x69 = u7 * pr10;
+    let x70 = d1 + x17;
+    let x71 = x5 * x70;
+    let x72 = pr89 - x71;
+    let x73 = x4 * x70;
+    let x74 = x14 + x73;
+    let x75 = x74.powi(2);
+    let x76 = d4 * x18 + x43 + x44;
+    let x77 = d4 * x19 - x41 + x42;
+    let x78 = d5 + x38 + x39;
+    let x79 = x31 * pr14;
+    let x80 = l8 * x55;
+    let x81 = x20 * x78 + x21 * x37;
+    let x82 = l8 * x30;
+    let x83 = x29 * pr14;
+    let x84 = x32 * pr14;
+    let x85 = l8 * x56;
+    let pr38 = bfr01 * x45;
+    let x86 = x20 * pr38 + x82 + x83;
+    let pr6 = x25 * x30;
     let pr120 = l7 * pr6;
-    let x92 = pr120;
-    let x93 = x39 - x92;
+    let x87 = x36 - pr120;
     let pr27 = u3 * x3;
-    let x94 = pr27;
     let pr15 = u3 * x2;
-    let x95 = x4 * pr15;
+    let x88 = x4 * pr15;
     let pr28 = u4 * x5;
-    let x96 = pr28;
     let pr19 = u4 * x4;
-    let x97 = x5 * pr15 - pr19;
-    let x98 = x95 + x96;
-    let x99 = u5 + x94;
-    let x100 = x5 * x97 + x4 * x98;
-    let x101 = u5 * x98;
-    let x102 = u5 * x97;
-    let x103 = ic31 * x98 - ic11 * x97;
-    let x104 = ic33 * x98 - ic31 * x97;
-    let x105 = x99 * x104;
-    let pr91 = ic22 * x99;
-    let x106 = x98 * pr91;
-    let x107 = x98 * x103;
-    let x108 = x97 * x104;
-    let x109 = ic31 * x5;
-    let x110 = ic31 * x4;
-    let x111 = u5 + u6 + x94;
-    let pr92 = id22 * x111;
-    let x112 = x98 * pr92;
+    let x89 = x5 * pr15 - pr19;
+    let x90 = x88 + pr28;
+    let x91 = u5 + pr27;
+    let x92 = x5 * x89 + x4 * x90;
+    let x93 = u5 * x90;
+    let x94 = u5 * x89;
+    let x95 = ic31 * x90 - ic11 * x89;
+    let x96 = ic33 * x90 - ic31 * x89;
+    let x97 = x91 * x96;
+    let pr91 = ic22 * x91;
+    let x98 = x90 * pr91;
+    let x99 = x90 * x95;
+    let x100 = x89 * x96;
+    let x101 = ic31 * x5;
+    let x102 = ic31 * x4;
+    let x103 = u5 + u6 + pr27;
+    let pr92 = id22 * x103;
+    let x104 = x90 * pr92;
     let pr76 = u3 * x11;
-    let x113 = pr76;
-    let x114 = x7 * pr19;
-    let x115 = u5 * x6;
-    let x116 = u3 * x9 + x6 * pr19 + u5 * x7;
-    let x117 = x113 - x114 + x115;
-    let x118 = u7 + x95 + x96;
-    let x119 = x5 * x118;
-    let x120 = x8 * x116;
-    let x121 = x10 * x117;
+    let x105 = x7 * pr19;
+    let x106 = u5 * x6;
+    let x107 = u3 * x9 + x6 * pr19 + u5 * x7;
+    let x108 = pr76 - x105 + x106;
+    let x109 = u7 + x88 + pr28;
+    let x110 = x5 * x109;
+    let x111 = x8 * x107;
+    let x112 = x10 * x108;
     let pr32 = x3 * x4;
-    let x122 = x118 * pr32;
-    let x123 = x7 * x116;
-    let x124 = x6 * x117;
-    let x125 = x4 * x118;
-    let x126 = x6 * x116;
-    let x127 = x126 - x7 * x117;
-    let x128 = u7 * x116;
-    let x129 = ie11 * x116 + ie31 * x118;
-    let x130 = ie31 * x116 + ie33 * x118;
-    let x131 = x117 * x130;
-    let pr93 = ie22 * x117;
-    let x132 = x118 * pr93;
-    let x133 = x118 * x129;
-    let x134 = x116 * x130;
-    let x135 = x116 * pr93;
-    let x136 = x117 * x129;
-    let x137 = ie11 * x9;
+    let x113 = x109 * pr32;
+    let x114 = x7 * x107;
+    let x115 = x6 * x108;
+    let x116 = x4 * x109;
+    let x117 = x6 * x107;
+    let x118 = x117 - x7 * x108;
+    let x119 = u7 * x107;
+    let x120 = ie11 * x107 + ie31 * x109;
+    let x121 = ie31 * x107 + ie33 * x109;
+    let x122 = x108 * x121;
+    let pr93 = ie22 * x108;
+    let x123 = x109 * pr93;
+    let x124 = x109 * x120;
+    let x125 = x107 * x121;
+    let x126 = x107 * pr93;
+    let x127 = x108 * x120;
+    let x128 = ie11 * x9;
     let pr43 = x2 * x4;
-    let x138 = ie31 * pr43;
-    let x139 = x137 + x138;
-    let x140 = ie31 * x9;
-    let x141 = ie33 * pr43;
-    let x142 = ie11 * pr33;
-    let x143 = ie31 * x5;
-    let x144 = ie31 * pr33;
-    let x145 = u8 + x113 - x114 + x115;
-    let x146 = x10 * x145;
-    let x147 = x6 * x145;
-    let x148 = x126 - x7 * x145;
-    let pr94 = if22 * x145;
-    let x149 = x118 * pr94;
-    let x150 = x116 * pr94;
-    let x151 = if22 * x11;
-    let x152 = u9 + x29 * pr15 + u4 * x28;
-    let pr96 = x2 * x29;
-    let x153 = ih11 * pr96;
-    let x154 = ih11 * x28;
-    let x155 = ih31 * x28;
-    let x156 = u3 * x37;
-    let x157 = u4 * x34;
-    let x158 = u5 * x32;
-    let x159 = u11 + x156 + x157 - x158;
-    let x160 = ij33 * x37;
-    let x161 = ij33 * x34;
-    let x162 = ij33 * x32;
-    let x163 = ij31 * x26;
-    let x164 = ij11 * x26.powi(2i32);
-    let x165 = ij22 * x27.powi(2i32);
-    let pr2 = x22 * x29;
-    let x166 = d5 * pr2;
-    let pr7 = x22 * x28;
-    let x167 = d5 * pr7;
-    let x168 = mc + md + me + mf + mh + mj;
+    let x129 = ie31 * pr43;
+    let x130 = x128 + x129;
+    let x131 = ie31 * x9;
+    let x132 = ie33 * pr43;
+    let x133 = ie11 * pr33;
+    let x134 = ie31 * x5;
+    let x135 = ie31 * pr33;
+    let x136 = u8 + pr76 - x105 + x106;
+    let x137 = x10 * x136;
+    let x138 = x6 * x136;
+    let x139 = x117 - x7 * x136;
+    let pr94 = if22 * x136;
+    let x140 = x109 * pr94;
+    let x141 = x107 * pr94;
+    let x142 = if22 * x11;
+    let x143 = u9 + x27 * pr15 + u4 * x26;
+    let pr96 = x2 * x27;
+    let x144 = ih11 * pr96;
+    let x145 = ih11 * x26;
+    let x146 = ih31 * x26;
+    let x147 = u3 * x34;
+    let x148 = u4 * x31;
+    let x149 = u5 * x29;
+    let x150 = u11 + x147 + x148 - x149;
+    let x151 = ij33 * x34;
+    let x152 = ij33 * x31;
+    let x153 = ij33 * x29;
+    let x154 = ij31 * x24;
+    let x155 = ij11 * x24.powi(2);
+    let x156 = ij22 * x25.powi(2);
+    let pr2 = x20 * x27;
+    let x157 = d5 * pr2;
+    let pr7 = x20 * x26;
+    let x158 = d5 * pr7;
+    let x159 = mc + md + me + mf + mh + mj;
     let heading_ux = u1 * x0 + u2 * x1;
     let heading_uy = u2 * x0 - u1 * x1;
-    let x169 = mc * x54;
-    let x170 = x15 + x65 + x3 * (rr + x16 - x71);
-    let x171 = rr + x16 - x17;
-    let x172 = x3 * x171;
-    let x173 = x15 + x172;
-    let x174 = x2 * x23 + x3 * pr7;
-    let x175 = l6 * x174;
-    let x176 = x3 * (rr - x31 - x43) - x175;
-    let x177 = x21 * x26 + x27 * pr46;
-    let x178 = x20 * x26 - x27 * pr47;
-    let x179 = x4 * x177 - x5 * x178;
-    let x180 = x2 * pr6 - x3 * x179;
-    let x181 = d5 * x174;
-    let x182 = x175 - x181 + x48 * x174;
-    let x183 = rr - x31;
-    let x184 = x3 * x183;
-    let x185 = l7 * x180;
-    let x186 = x38 + x181 - x184 - x185 + bfr01 * x182;
-    let pr35 = x6 * x70;
-    let x187 = d1 + pr35;
-    let x188 = x5 * x187;
-    let x189 = x71 - x188;
-    let x190 = d4 + pr67;
-    let x191 = x46 + x20 * x190;
-    let x192 = x44 - x21 * x190;
-    let x193 = x4 * x191 - x5 * x192;
-    let x194 = d4 + x49 + x87;
-    let x195 = l7 * x177;
-    let x196 = x20 * x194 + x195;
-    let x197 = l7 * x178;
-    let x198 = x21 * x194 - x197;
-    let x199 = x4 * x196 + x5 * x198;
-    let pr4 = x23 * x29;
-    let x200 = x40 * pr2 - x83 * pr4;
-    let x201 = x84 - x85 + pr4 * pr38;
-    let x202 = x21 * x27 - x26 * pr46;
-    let x203 = x20 * x27 + x26 * pr47;
-    let x204 = x4 * x203 + x5 * x202;
-    let x205 = bfr01 - 1.0;
-    let x206 = x5 * x69 + x4 * x187;
-    let x207 = l6 * pr2;
-    let x208 = x30 - l5 * x28 + x207;
-    let x209 = x4 * x178 + x5 * x177;
-    let x210 = x30 - l8 * x34 + x166 - l7 * x209;
-    let pr55 = me * x206;
-    let x211 = pr55;
-    let x212 = mf * x79;
-    let x213 = rr - x71 + x188;
-    let x214 = rr - x17 + x76;
-    let x215 = l6 * pr7;
-    let x216 = rr - x31 - x43 - x215;
-    let x217 = rr - x31 - l8 * x35 - x167 - l7 * x179;
-    let x218 = d5 * x23 + x39 - x92;
-    let pr42 = mc * x58;
+    let x160 = mc * x50;
+    let x161 = x15 + x60 + x3 * (rr + x16 - x66);
+    let x162 = rr + x16 - pr89;
+    let x163 = x3 * x162;
+    let x164 = x15 + x163;
+    let x165 = x2 * x21 + x3 * pr7;
+    let x166 = l6 * x165;
+    let x167 = x3 * (rr - x28 - x40) - x166;
+    let x168 = x19 * x24 + x25 * pr46;
+    let x169 = x18 * x24 - x25 * pr47;
+    let x170 = x4 * x168 - x5 * x169;
+    let x171 = x2 * pr6 - x3 * x170;
+    let x172 = d5 * x165;
+    let x173 = x166 - x172 + x45 * x165;
+    let x174 = rr - x28;
+    let x175 = x3 * x174;
+    let x176 = l7 * x171;
+    let x177 = x35 + x172 - x175 - x176 + bfr01 * x173;
+    let pr35 = x6 * x65;
+    let x178 = d1 + pr35;
+    let x179 = x5 * x178;
+    let x180 = x66 - x179;
+    let x181 = d4 + pr67;
+    let x182 = x43 + x18 * x181;
+    let x183 = x41 - x19 * x181;
+    let x184 = x4 * x182 - x5 * x183;
+    let x185 = d4 + pr66 + x82;
+    let x186 = l7 * x168;
+    let x187 = x18 * x185 + x186;
+    let x188 = l7 * x169;
+    let x189 = x19 * x185 - x188;
+    let x190 = x4 * x187 + x5 * x189;
+    let pr4 = x21 * x27;
+    let x191 = x37 * pr2 - x78 * pr4;
+    let x192 = x79 - x80 + pr4 * pr38;
+    let x193 = x19 * x25 - x24 * pr46;
+    let x194 = x18 * x25 + x24 * pr47;
+    let x195 = x4 * x194 + x5 * x193;
+    let x196 = bfr01 - 1.0;
+    let x197 = x5 * x64 + x4 * x178;
+    let x198 = l6 * pr2;
+    let x199 = pr118 - l5 * x26 + x198;
+    let x200 = x4 * x169 + x5 * x168;
+    let x201 = pr118 - l8 * x31 + x157 - l7 * x200;
+    let pr55 = me * x197;
+    let x202 = mf * x74;
+    let x203 = rr - x66 + x179;
+    let x204 = rr - pr89 + x71;
+    let x205 = l6 * pr7;
+    let x206 = rr - x28 - x40 - x205;
+    let x207 = rr - x28 - l8 * x32 - x158 - l7 * x170;
+    let x208 = d5 * x21 + x36 - pr120;
+    let pr42 = mc * x54;
     let pr29 = rr * md;
-    let x219 = pr42 + pr29;
-    let x220 = x5 * x191 + x4 * x192;
-    let x221 = x4 * x198 - x5 * x196;
-    let pr8 = x23 * x28;
-    let x222 = x2 * x22 - x3 * pr8;
-    let x223 = x40 * pr7 - x83 * pr8;
-    let x224 = x89 - x90 - pr8 * pr38;
-    let x225 = x5 * x203 - x4 * x202;
-    let pr5 = x26 * x33;
-    let x226 = x2 * pr5 - x3 * x225;
-    let x227 = x206.powi(2i32);
-    let x228 = x2 * (x109 - ic33 * x4);
-    let x229 = x110 - ic11 * x5;
-    let x230 = x3 * x23 - x2 * pr7;
-    let x231 = ih31 * x230;
-    let x232 = x153 - x231;
-    let x233 = x3 * x22 + x2 * pr8;
-    let x234 = ih31 * pr96 - ih33 * x230;
-    let x235 = x3 * pr6 + x2 * x179;
-    let x236 = ij31 * x37 + ij11 * x235;
-    let x237 = x3 * pr5 + x2 * x225;
-    let x238 = ij31 * x235;
-    let x239 = x160 + x238;
-    let x240 = ie22 * x11 + x151;
-    let x241 = ic22 + id22;
-    let x242 = ie33 + if11;
-    let x243 = x26 * x236;
-    let pr69 = ij22 * x27;
-    let x244 = x237 * pr69;
-    let x245 = ih31 * pr2;
-    let x246 = ih33 * pr2;
-    let x247 = ij31 * x34 + ij11 * x209;
-    let x248 = ij31 * x209;
-    let x249 = x161 + x248;
-    let x250 = ie22 + if22;
-    let x251 = x26 * x247;
-    let x252 = x204 * pr69;
-    let x253 = ij31 * x32 - ij11 * pr6;
-    let x254 = ij31 * pr6;
-    let x255 = pr5 * pr69;
-    let x256 = x26 * x253;
+    let x209 = pr42 + pr29;
+    let x210 = x5 * x182 + x4 * x183;
+    let x211 = x4 * x189 - x5 * x187;
+    let pr8 = x21 * x26;
+    let x212 = x2 * x20 - x3 * pr8;
+    let x213 = x37 * pr7 - x78 * pr8;
+    let x214 = x84 - x85 - pr8 * pr38;
+    let x215 = x5 * x194 - x4 * x193;
+    let pr5 = x24 * x30;
+    let x216 = x2 * pr5 - x3 * x215;
+    let x217 = x197.powi(2);
+    let x218 = x2 * (x101 - ic33 * x4);
+    let x219 = x102 - ic11 * x5;
+    let x220 = x3 * x21 - x2 * pr7;
+    let x221 = ih31 * x220;
+    let x222 = x144 - x221;
+    let x223 = x3 * x20 + x2 * pr8;
+    let x224 = ih31 * pr96 - ih33 * x220;
+    let x225 = x3 * pr6 + x2 * x170;
+    let x226 = ij31 * x34 + ij11 * x225;
+    let x227 = x3 * pr5 + x2 * x215;
+    let x228 = ij31 * x225;
+    let x229 = x151 + x228;
+    let x230 = ie22 * x11 + x142;
+    let x231 = ic22 + id22;
+    let x232 = ie33 + if11;
+    let x233 = x24 * x226;
+    let pr69 = ij22 * x25;
+    let x234 = x227 * pr69;
+    let x235 = ih31 * pr2;
+    let x236 = ih33 * pr2;
+    let x237 = ij31 * x31 + ij11 * x200;
+    let x238 = ij31 * x200;
+    let x239 = x152 + x238;
+    let x240 = ie22 + if22;
+    let x241 = x24 * x237;
+    let x242 = x195 * pr69;
+    let x243 = ij31 * x29 - ij11 * pr6;
+    let x244 = ij31 * pr6;
+    let x245 = pr5 * pr69;
+    let x246 = x24 * x243;
     let pr113 = u9 * pr8;
-    let x257 = pr113;
-    let x258 = u5 * pr2 - x257;
-    let pr21 = u9 * x22;
-    let x259 = x2 * pr21 + x3 * x258 - u4 * x230;
-    let x260 = l6 * x259;
-    let x261 = x81 * pr3;
+    let x247 = u5 * pr2 - pr113;
+    let pr21 = u9 * x20;
+    let x248 = x2 * pr21 + x3 * x247 - u4 * x220;
+    let x249 = l6 * x248;
+    let x250 = x76 * pr3;
     let pr1 = u5 * x4;
-    let x262 = x82 * pr1;
-    let pr17 = l6 * x23;
+    let x251 = x77 * pr1;
+    let pr17 = l6 * x21;
     let pr114 = u9 * pr17;
-    let x263 = 2.0 * (x20 * pr114) - u5 * x82;
-    let x264 = 2.0 * (x21 * pr114) + u5 * x81;
+    let x252 = 2.0 * (x18 * pr114) - u5 * x77;
+    let x253 = 2.0 * (x19 * pr114) + u5 * x76;
     let pr9 = u4 * x2;
-    let x265 = x183 * pr9;
+    let x254 = x174 * pr9;
     let pr20 = u5 * x3;
-    let x266 = pr20 * pr118;
+    let x255 = pr20 * pr118;
     let pr18 = u4 * x3;
-    let pr115 = u9.powi(2i32) * l6;
-    let x267 = u3
-        * (pr17 * pr18 - l5 * (x29 * pr9 - x28 * pr20) - x260 - u3 * x208 + x216 * pr9
-            + x3 * (x261 - x262) + x265 - u9 * l6 * x222 - x266) + x263 * pr1
-        + x264 * pr3 - pr2 * pr115;
-    let x268 = u9 * x32 + u10 * x32;
-    let x269 = u11 * pr5;
-    let x270 = x27 * x268;
-    let x271 = x269 - x270;
-    let x272 = u9 * x33;
-    let x273 = u10 * x33;
-    let x274 = x272 + x273;
-    let pr37 = u11 * x26;
-    let x275 = x27 * x274 + x32 * pr37;
-    let pr64 = u11 * x27;
-    let x276 = x21 * pr64 - x20 * x275;
-    let x277 = x20 * pr64 + x21 * x275;
-    let x278 = u5 * x209 + x4 * x276 - x5 * x277;
-    let pr71 = x21 * x268;
-    let pr70 = x20 * x268;
-    let x279 = x5 * pr71 + x4 * pr70 + u5 * x34;
-    let x280 = u4 * x217;
+    let pr115 = u9.powi(2) * l6;
+    let x256 = u3
+        * (pr17 * pr18 - l5 * (x27 * pr9 - x26 * pr20) - x249 - u3 * x199 + x206 * pr9
+            + x3 * (x250 - x251) + x254 - u9 * l6 * x212 - x255) + x252 * pr1
+        + x253 * pr3 - pr2 * pr115;
+    let x257 = u9 * x29 + u10 * x29;
+    let x258 = u11 * pr5;
+    let x259 = x25 * x257;
+    let x260 = x258 - x259;
+    let x261 = u9 * x30;
+    let x262 = u10 * x30;
+    let x263 = x261 + x262;
+    let pr37 = u11 * x24;
+    let x264 = x25 * x263 + x29 * pr37;
+    let pr64 = u11 * x25;
+    let x265 = x19 * pr64 - x18 * x264;
+    let x266 = x18 * pr64 + x19 * x264;
+    let x267 = u5 * x200 + x4 * x265 - x5 * x266;
+    let pr71 = x19 * x257;
+    let pr70 = x18 * x257;
+    let x268 = x5 * pr71 + x4 * pr70 + u5 * x31;
+    let x269 = u4 * x207;
     let pr79 = u4 * bfr01;
-    let x281 = (x167 - x215 - x48 * pr7) * pr79;
-    let x282 = d4 + x49;
-    let x283 = u5 * (l8 * pr39 + x195 + x20 * x282);
-    let pr127 = x22 * x48;
+    let x270 = (x158 - x205 - x45 * pr7) * pr79;
+    let x271 = d4 + pr66;
+    let x272 = u5 * (l8 * pr39 + x186 + x18 * x271);
+    let pr127 = x20 * x45;
     let pr80 = u5 * bfr01;
-    let x284 = (x20 * pr66 - x47 - x20 * pr127) * pr80;
-    let x285 = x283 - x284;
-    let x286 = u5 * (l8 * pr40 - x197 + x21 * x282);
-    let x287 = (x21 * pr66 - x45 - x21 * pr127) * pr80;
-    let x288 = x286 - x287;
-    let x289 = x5 * x285;
-    let x290 = x4 * x288;
-    let x291 = u9 * x83;
-    let x292 = u10 * pr38;
-    let x293 = x291 + x292;
-    let x294 = d5 * x259;
-    let x295 = x40 * pr21 - x23 * x293;
-    let pr116 = u10 * x93;
-    let pr36 = u9 * x23;
+    let x273 = (x18 * pr66 - x44 - x18 * pr127) * pr80;
+    let x274 = x272 - x273;
+    let x275 = u5 * (l8 * pr40 - x188 + x19 * x271);
+    let x276 = (x19 * pr66 - x42 - x19 * pr127) * pr80;
+    let x277 = x275 - x276;
+    let x278 = x5 * x274;
+    let x279 = x4 * x277;
+    let x280 = u9 * x78;
+    let x281 = u10 * pr38;
+    let x282 = x280 + x281;
+    let x283 = d5 * x248;
+    let x284 = x37 * pr21 - x21 * x282;
+    let pr116 = u10 * x87;
+    let pr36 = u9 * x21;
     let pr119 = d5 * pr36;
-    let pr0 = l7 * x205;
+    let pr0 = l7 * x196;
     let pr13 = u11 * pr0;
-    let x296 = x286 - x287 - l7 * x276 - l8 * pr70 + x20 * x295 - x20 * pr116
-        - x20 * pr119 + x202 * pr13;
-    let x297 = x283 - x284 - l7 * x277 + l8 * pr71 - x21 * x295 + x21 * pr116
-        + x21 * pr119 + x203 * pr13;
-    let pr45 = u9 * x40;
+    let x285 = x275 - x276 - l7 * x265 - l8 * pr70 + x18 * x284 - x18 * pr116
+        - x18 * pr119 + x193 * pr13;
+    let x286 = x272 - x273 - l7 * x266 + l8 * pr71 - x19 * x284 + x19 * pr116
+        + x19 * pr119 + x194 * pr13;
+    let pr45 = u9 * x37;
     let pr121 = l7 * pr37;
-    let pr129 = x26 * pr13;
-    let x298 = pr45 + x25 * pr121 + 2.0 * (u10 * x40) - x25 * pr129;
-    let x299 = x24 * pr121 - x291 - x292 - 2.0 * (u10 * (x41 + x42)) - x24 * pr129;
-    let x300 = x26 * (u11 * l7 - pr13) - u10 * l8;
-    let pr117 = u10.powi(2i32) * pr14;
+    let pr129 = x24 * pr13;
+    let x287 = pr45 + x23 * pr121 + 2.0 * (u10 * x37) - x23 * pr129;
+    let x288 = x22 * pr121 - x280 - x281 - 2.0 * (u10 * (x38 + x39)) - x22 * pr129;
+    let x289 = x24 * (u11 * l7 - pr13) - u10 * l8;
+    let pr117 = u10.powi(2) * pr14;
     let pr41 = u3 * bfr01;
-    let pr112 = u9 * x299;
-    let pr63 = u10 * x300;
+    let pr112 = u9 * x288;
+    let pr63 = u10 * x289;
     let pr62 = u9 * pr4;
-    let pr65 = u11.powi(2i32) * pr0;
-    let x301 = x59 * pr117
+    let pr65 = u11.powi(2) * pr0;
+    let x290 = x55 * pr117
         + u3
-            * (x265 - x266 + l7 * (x2 * x271 + x3 * x278 - u4 * x235)
-                - l8 * (u4 * x37 + x2 * x274 - x3 * x279) - u3 * x210
-                + (x166 - x207 - x48 * pr2) * pr41 + x2 * (x280 + x281) + x218 * pr18
-                + x3 * (x289 - x290) - x222 * x293 - x174 * pr45
-                - u10 * (l8 * (x2 * x33 - x3 * x60) + x36 * pr14) - x294 - x226 * pr13)
-        - (x260 + x48 * x259 - x294) * pr41 + x297 * pr3 + pr2 * pr112 - x34 * pr63
-        - x296 * pr1 - x298 * pr62 - x209 * pr65;
-    let x302 = u3
-        * (u3 * x54 + 2.0 * (x54 * pr20) - x57 * pr9 + x2 * (u4 * rr + u4 * x58))
-        + u5.powi(2i32) * x54;
-    let x303 = u7 * x5;
-    let x304 = u4 + x303;
-    let x305 = x6 * pr1;
-    let x306 = x305 - x7 * x304;
-    let x307 = x3 * x306;
-    let x308 = u7 + x96;
-    let x309 = x308 * pr12;
-    let x310 = x307 + x309;
-    let x311 = rr - x17 - x66 + x67 + x76;
-    let x312 = x69 * pr3;
-    let x313 = x187 * pr1;
-    let pr11 = x7 * x70;
-    let x314 = u5 * x69 - 2.0 * (u7 * pr11);
-    let x315 = x171 * pr9;
-    let x316 = (x13 + x14) * pr20;
-    let x317 = d3 * x310;
-    let x318 = u5.powi(2i32) * x187 + u7.powi(2i32) * pr35;
+            * (x254 - x255 + l7 * (x2 * x260 + x3 * x267 - u4 * x225)
+                - l8 * (u4 * x34 + x2 * x263 - x3 * x268) - u3 * x201
+                + (x157 - x198 - x45 * pr2) * pr41 + x2 * (x269 + x270) + x208 * pr18
+                + x3 * (x278 - x279) - x212 * x282 - x165 * pr45
+                - u10 * (l8 * (x2 * x30 - x3 * x56) + x33 * pr14) - x283 - x216 * pr13)
+        - (x249 + x45 * x248 - x283) * pr41 + x286 * pr3 + pr2 * pr112 - x31 * pr63
+        - x285 * pr1 - x287 * pr62 - x200 * pr65;
+    let x291 = u3
+        * (u3 * x50 + 2.0 * (x50 * pr20) - x53 * pr9 + x2 * (u4 * rr + u4 * x54))
+        + u5.powi(2) * x50;
+    let x292 = u7 * x5;
+    let x293 = u4 + x292;
+    let x294 = x6 * pr1;
+    let x295 = x294 - x7 * x293;
+    let x296 = x3 * x295;
+    let x297 = u7 + pr28;
+    let x298 = x297 * pr12;
+    let x299 = x296 + x298;
+    let x300 = rr - pr89 - x61 + x62 + x71;
+    let x301 = x64 * pr3;
+    let x302 = x178 * pr1;
+    let pr11 = x7 * x65;
+    let x303 = u5 * x64 - 2.0 * (u7 * pr11);
+    let x304 = x162 * pr9;
+    let x305 = (x13 + x14) * pr20;
+    let x306 = d3 * x299;
+    let x307 = u5.powi(2) * x178 + u7.powi(2) * pr35;
     let pr86 = u7 * x10;
-    let x319 = u3
-        * (l3 * x310 - l4 * (x4 * pr9 - x3 * pr3) + u3 * (x14 + x63 + x64 + x78)
-            + x311 * pr9 - pr11 * pr18 + x3 * (x312 + x313) + x315 + x316 + x317
-            + x70 * pr86) + x4 * x318 + x314 * pr3;
-    let x320 = x75 * pr1;
-    let x321 = x68 - 2.0 * x74;
-    let pr87 = u7.powi(2i32) * d3;
-    let x322 = x6 * pr87 + u5.powi(2i32) * x75;
-    let x323 = x4 * x322 + x321 * pr3
+    let x308 = u3
+        * (l3 * x299 - l4 * (x4 * pr9 - x3 * pr3) + u3 * (x14 + x58 + x59 + x73)
+            + x300 * pr9 - pr11 * pr18 + x3 * (x301 + x302) + x304 + x305 + x306
+            + x65 * pr86) + x4 * x307 + x303 * pr3;
+    let x309 = x70 * pr1;
+    let x310 = x63 - 2.0 * x69;
+    let pr87 = u7.powi(2) * d3;
+    let x311 = x6 * pr87 + u5.powi(2) * x70;
+    let x312 = x4 * x311 + x310 * pr3
         - u3
-            * (pr10 * pr18 - x315 - x316 - u3 * x79 - x214 * pr9 - x3 * (x72 + x320)
-                - d3 * (x307 + x309 + pr86));
+            * (pr10 * pr18 - x304 - x305 - u3 * x74 - x204 * pr9 - x3 * (x67 + x309)
+                - d3 * (x296 + x298 + pr86));
     let pr54 = rr * x3;
-    let pr101 = x3 * x57;
-    let x324 = u3 * (pr54 - pr101) - 2.0 * (u5 * x57);
-    let x325 = 2.0 * (u4 * u5 * x54) - x324 * pr15;
-    let x326 = u4.powi(2i32) * x58 + x324 * pr27 - u5.powi(2i32) * x57;
-    let x327 = u3.powi(2i32) + u4.powi(2i32);
-    let x328 = pr51 + u7 * x70;
-    let x329 = u5 * x77;
+    let pr101 = x3 * x53;
+    let x313 = u3 * (pr54 - pr101) - 2.0 * (u5 * x53);
+    let x314 = 2.0 * (u4 * u5 * x50) - x313 * pr15;
+    let x315 = u4.powi(2) * x54 + x313 * pr27 - u5.powi(2) * x53;
+    let x316 = u3.powi(2) + u4.powi(2);
+    let x317 = pr51 + u7 * x65;
+    let x318 = u5 * x72;
     let pr34 = x4 * x7;
     let pr84 = u7 * l3;
-    let x330 = pr34 * pr84 - u5 * (x66 - x67) + u3 * (x15 + x65 - l4 * pr32 + x172)
-        - x69 * pr1 + x187 * pr3 + x328 * pr34 - x329;
-    let x331 = u5 * x79;
+    let x319 = pr34 * pr84 - u5 * (x61 - x62) + u3 * (x15 + x60 - l4 * pr32 + x163)
+        - x64 * pr1 + x178 * pr3 + x317 * pr34 - x318;
+    let x320 = u5 * x74;
     let pr106 = x5 * x7;
-    let x332 = x330 * pr15 + u7.powi(2i32) * pr11
+    let x321 = x319 * pr15 + u7.powi(2) * pr11
         + u4
-            * (pr84 * pr106 + u4 * pr11 - x312 - x313 - u5 * (x63 + x64) - x331
-                + x328 * pr106);
-    let x333 = u4 * (u4 * x311 + 2.0 * (u7 * pr35)) + x5 * x318 + x330 * pr27
-        - x314 * pr1;
-    let x334 = d2 * pr1 - 2.0 * x50 + x329 - u3 * x173 - x75 * pr3;
-    let x335 = u4 + 2.0 * x303;
-    let x336 = u7.powi(2i32) * pr10 - u4 * (x72 + x320 + x331 - x335 * pr10)
-        - x334 * pr15;
-    let x337 = u4 * (2.0 * x73 + u4 * x214) + x5 * x322 - x334 * pr27 - x321 * pr1;
-    let x338 = l6 * x258;
-    let x339 = u5 * pr7;
-    let x340 = pr62;
-    let x341 = x339 + x340;
-    let x342 = l6 * x341;
-    let pr49 = u5 * x28;
-    let x343 = d4 * pr49;
-    let pr50 = u5 * x29;
-    let pr100 = x3 * x29;
-    let x344 = x342 + l5 * pr50 + u3 * (l5 * pr100 + x175 - x184) + x81 * pr1 + x82 * pr3
-        + x343 + l6 * pr62;
-    let x345 = d4 * pr50;
-    let x346 = u9.powi(2i32) * pr17
-        + u4 * (x261 - x262 + l5 * pr49 - x338 + l6 * (x257 + u4 * x23) - x345)
-        + x344 * pr15;
-    let x347 = u4 * (2.0 * (l6 * pr21) - u4 * x216) + x344 * pr27 - x263 * pr3
-        + x264 * pr1 + pr7 * pr115;
-    let x348 = d5 * x258;
-    let x349 = x4 * x277;
-    let x350 = x5 * x276;
-    let x351 = u5 * x179;
-    let x352 = u5 * x35;
-    let x353 = x5 * pr70;
-    let x354 = x4 * pr71;
-    let x355 = d5 * x341;
-    let x356 = u3
-        * (x343 - l7 * (x349 + x350 - x351) + l8 * (x352 - x353 + x354) + x182 * pr41
-            + u3 * (x38 + x181 - x184 - x185) + x4 * x285 + x5 * x288 - pr2 * pr45
-            + x293 * pr4 + u10 * (x84 - x85) + x355 + x204 * pr13)
-        + (x342 + x48 * x341 - x355) * pr41;
-    let x357 = u10.powi(2i32) * pr120
+            * (pr84 * pr106 + u4 * pr11 - x301 - x302 - u5 * (x58 + x59) - x320
+                + x317 * pr106);
+    let x322 = u4 * (u4 * x300 + 2.0 * (u7 * pr35)) + x5 * x307 + x319 * pr27
+        - x303 * pr1;
+    let x323 = d2 * pr1 - 2.0 * x46 + x318 - u3 * x164 - x70 * pr3;
+    let x324 = u4 + 2.0 * x292;
+    let x325 = u7.powi(2) * pr10 - u4 * (x67 + x309 + x320 - x324 * pr10) - x323 * pr15;
+    let x326 = u4 * (2.0 * x68 + u4 * x204) + x5 * x311 - x323 * pr27 - x310 * pr1;
+    let x327 = l6 * x247;
+    let x328 = u5 * pr7;
+    let x329 = x328 + pr62;
+    let x330 = l6 * x329;
+    let pr49 = u5 * x26;
+    let x331 = d4 * pr49;
+    let pr50 = u5 * x27;
+    let pr100 = x3 * x27;
+    let x332 = x330 + l5 * pr50 + u3 * (l5 * pr100 + x166 - x175) + x76 * pr1 + x77 * pr3
+        + x331 + l6 * pr62;
+    let x333 = d4 * pr50;
+    let x334 = u9.powi(2) * pr17
+        + u4 * (x250 - x251 + l5 * pr49 - x327 + l6 * (pr113 + u4 * x21) - x333)
+        + x332 * pr15;
+    let x335 = u4 * (2.0 * (l6 * pr21) - u4 * x206) + x332 * pr27 - x252 * pr3
+        + x253 * pr1 + pr7 * pr115;
+    let x336 = d5 * x247;
+    let x337 = x4 * x266;
+    let x338 = x5 * x265;
+    let x339 = u5 * x170;
+    let x340 = u5 * x32;
+    let x341 = x5 * pr70;
+    let x342 = x4 * pr71;
+    let x343 = d5 * x329;
+    let x344 = u3
+        * (x331 - l7 * (x337 + x338 - x339) + l8 * (x340 - x341 + x342) + x173 * pr41
+            + u3 * (x35 + x172 - x175 - x176) + x4 * x274 + x5 * x277 - pr2 * pr45
+            + x282 * pr4 + u10 * (x79 - x80) + x343 + x195 * pr13)
+        + (x330 + x45 * x329 - x343) * pr41;
+    let x345 = u10.powi(2) * pr120
         - u4
-            * (u4 * x218 + x289 - x290 - x345 + l7 * x278 + l8 * x279 - pr7 * pr45
-                + x293 * pr8 - u10 * (x89 - x90) - x348 + x225 * pr13) - x2 * x356
-        + x298 * pr21 + x32 * pr63 + (x338 + x48 * x258 - x348) * pr79 + x299 * pr36
+            * (u4 * x208 + x278 - x279 - x333 + l7 * x267 + l8 * x268 - pr7 * pr45
+                + x282 * pr8 - u10 * (x84 - x85) - x336 + x215 * pr13) - x2 * x344
+        + x287 * pr21 + x29 * pr63 + (x327 + x45 * x247 - x336) * pr79 + x288 * pr36
         - pr6 * pr65;
-    let x358 = x60 * pr117
+    let x346 = x56 * pr117
         + u4
-            * (x40 * pr36 - x280 - x281 - l7 * x271 + l8 * x274 + x22 * x293
-                + u10 * (x87 + x88) + d5 * pr21 + pr5 * pr13) + x3 * x356 + x297 * pr1
-        + x298 * pr113 - x35 * pr63 + x296 * pr3 - pr7 * pr112 - x179 * pr65;
-    let x359 = x3 * x100;
-    let x360 = u4 + x5 * x98 - x4 * x97;
-    let x361 = u5 * x2;
-    let x362 = x2 * x99 - x359 + x361;
-    let x363 = x360 * pr24;
-    let x364 = 2.0 * u5 + x94;
-    let x365 = x101 - u3 * (x4 * x362 - x363) - x364 * pr28;
-    let x366 = x360 * pr32;
-    let x367 = x102 - u3 * (x366 + x5 * x362) + x364 * pr19;
-    let x368 = ic11 * x365;
-    let x369 = ic31 * x367;
-    let x370 = u4 * x100 - x360 * pr15;
-    let x371 = x2 * x111 - x359 + x361;
-    let x372 = 2.0 * u5 + u6 + x94;
-    let x373 = id11 * (x101 - x372 * pr28 + u3 * (x363 - x4 * x371) + x98 * x111);
-    let x374 = x308 * pr98;
-    let x375 = x2 * x306;
-    let x376 = x4 * x127;
-    let x377 = x119 + x376;
-    let x378 = u5 * (2.0 * u7 + x95);
+            * (x37 * pr36 - x269 - x270 - l7 * x260 + l8 * x263 + x20 * x282
+                + u10 * (x82 + x83) + d5 * pr21 + pr5 * pr13) + x3 * x344 + x286 * pr1
+        + x287 * pr113 - x32 * pr63 + x285 * pr3 - pr7 * pr112 - x170 * pr65;
+    let x347 = x3 * x92;
+    let x348 = u4 + x5 * x90 - x4 * x89;
+    let x349 = u5 * x2;
+    let x350 = x2 * x91 - x347 + x349;
+    let x351 = x348 * pr24;
+    let x352 = 2.0 * u5 + pr27;
+    let x353 = x93 - u3 * (x4 * x350 - x351) - x352 * pr28;
+    let x354 = x348 * pr32;
+    let x355 = x94 - u3 * (x354 + x5 * x350) + x352 * pr19;
+    let x356 = ic11 * x353;
+    let x357 = ic31 * x355;
+    let x358 = u4 * x92 - x348 * pr15;
+    let x359 = x2 * x103 - x347 + x349;
+    let x360 = 2.0 * u5 + u6 + pr27;
+    let x361 = id11 * (x93 - x360 * pr28 + u3 * (x351 - x4 * x359) + x90 * x103);
+    let x362 = x297 * pr98;
+    let x363 = x2 * x295;
+    let x364 = x4 * x118;
+    let x365 = x110 + x364;
+    let x366 = u5 * (2.0 * u7 + x88);
     let pr75 = u3 * x4;
-    let x379 = x378 - (x120 + x121 - x122) * pr75 - (x123 + x124) * pr28;
-    let x380 = pr85;
-    let x381 = x125 - x5 * x127 + x380;
+    let x367 = x366 - (x111 + x112 - x113) * pr75 - (x114 + x115) * pr28;
+    let x368 = x116 - x5 * x118 + pr85;
     let pr78 = u4 * x7;
-    let x382 = u7 * x117 - x6 * x379 - u3 * (x374 - x375 + x8 * x377) + x381 * pr78;
-    let x383 = u5 * x127
-        + u3 * ((u4 + x119 + x376) * pr32 + x5 * (x120 + x121 - x122 + x361))
-        - (u5 + x123 + x124) * pr19;
-    let x384 = ie31 * x383;
-    let x385 = ie11 * x382;
-    let x386 = x7 * pr1;
-    let x387 = x6 * x304 + x386;
-    let x388 = x2 * x387;
-    let x389 = x308 * pr99;
-    let x390 = x388 - x389;
+    let x369 = u7 * x108 - x6 * x367 - u3 * (x362 - x363 + x8 * x365) + x368 * pr78;
+    let x370 = u5 * x118
+        + u3 * ((u4 + x110 + x364) * pr32 + x5 * (x111 + x112 - x113 + x349))
+        - (u5 + x114 + x115) * pr19;
+    let x371 = ie31 * x370;
+    let x372 = ie11 * x369;
+    let x373 = x7 * pr1;
+    let x374 = x6 * x293 + x373;
+    let x375 = x2 * x374;
+    let x376 = x297 * pr99;
+    let x377 = x375 - x376;
     let pr77 = u4 * x6;
-    let x391 = ie22 * (x128 + u3 * (x388 - x389 + x10 * x377) - x381 * pr77 - x7 * x379);
-    let x392 = ie33 * x383;
-    let x393 = ie31 * x382;
-    let x394 = x4 * x148;
-    let x395 = x119 + x394;
-    let x396 = x378 - (x120 - x122 + x146) * pr75 - (x123 + x147) * pr28;
-    let x397 = x125 + x380 - x5 * x148;
-    let x398 = if11
-        * (u7 * x145 - x6 * x396 - u3 * (x374 - x375 + x8 * x395) + x397 * pr78
-            - x118 * x145);
-    let x399 = x128 + u3 * (x388 - x389 + x10 * x395) - x397 * pr77 - x7 * x396;
-    let x400 = if11
-        * (u5 * x148
-            + u3 * ((u4 + x119 + x394) * pr32 + x5 * (x120 - x122 + x146 + x361))
-            - (u5 + x123 + x147) * pr19 + x116 * x145);
-    let pr81 = u5 * x22;
-    let x401 = pr81 + u3 * x233 - u4 * pr4;
-    let pr82 = u5 * x23;
-    let x402 = pr82 + u3 * x230 + u4 * pr2;
-    let x403 = x152 * pr100 - x222 * x401 - x174 * x402;
-    let x404 = x28 * x152 + x402 * pr2 - x401 * pr4;
-    let x405 = x29 * x152 + x401 * pr8 - x402 * pr7;
-    let x406 = x22 * x401 + x23 * x402;
-    let x407 = x23 * x401 - x22 * x402;
-    let x408 = x21 * x152 + x20 * x407;
-    let x409 = x20 * x152 - x21 * x407;
-    let x410 = u9 + x21 * x408 + x20 * x409;
-    let x411 = u4 * (x339 + x340 + x23 * x405 + x406 * pr7) + u9 * x401 - x410 * pr81
-        - u3 * (x3 * pr21 - x2 * x258 + u4 * x174 + x403 * pr2 + x174 * x404);
-    let x412 = u3 * (x3 * (u4 * x29 + x29 * x404) + x2 * pr49 - x28 * x403)
-        - u4 * (pr50 + x29 * x406) - u5 * (x20 * x408 - x21 * x409);
-    let x413 = ih31 * x152 - ih33 * x402;
-    let x414 = ih31 * x411;
-    let x415 = ih11 * x412;
-    let x416 = x401 * x413;
-    let pr124 = ih22 * x401;
-    let x417 = x402 * pr124;
-    let x418 = x414 - x415 + x416 + x417;
-    let x419 = ih11 * x152 - ih31 * x402;
-    let x420 = ih22
-        * (u4 * (u5 * pr8 - u9 * pr2 + x406 * pr8 - x22 * x405) + u9 * x402 - x410 * pr82
+    let x378 = ie22 * (x119 + u3 * (x375 - x376 + x10 * x365) - x368 * pr77 - x7 * x367);
+    let x379 = ie33 * x370;
+    let x380 = ie31 * x369;
+    let x381 = x4 * x139;
+    let x382 = x110 + x381;
+    let x383 = x366 - (x111 - x113 + x137) * pr75 - (x114 + x138) * pr28;
+    let x384 = x116 + pr85 - x5 * x139;
+    let x385 = if11
+        * (u7 * x136 - x6 * x383 - u3 * (x362 - x363 + x8 * x382) + x384 * pr78
+            - x109 * x136);
+    let x386 = x119 + u3 * (x375 - x376 + x10 * x382) - x384 * pr77 - x7 * x383;
+    let x387 = if11
+        * (u5 * x139
+            + u3 * ((u4 + x110 + x381) * pr32 + x5 * (x111 - x113 + x137 + x349))
+            - (u5 + x114 + x138) * pr19 + x107 * x136);
+    let pr81 = u5 * x20;
+    let x388 = pr81 + u3 * x223 - u4 * pr4;
+    let pr82 = u5 * x21;
+    let x389 = pr82 + u3 * x220 + u4 * pr2;
+    let x390 = x143 * pr100 - x212 * x388 - x165 * x389;
+    let x391 = x26 * x143 + x389 * pr2 - x388 * pr4;
+    let x392 = x27 * x143 + x388 * pr8 - x389 * pr7;
+    let x393 = x20 * x388 + x21 * x389;
+    let x394 = x21 * x388 - x20 * x389;
+    let x395 = x19 * x143 + x18 * x394;
+    let x396 = x18 * x143 - x19 * x394;
+    let x397 = u9 + x19 * x395 + x18 * x396;
+    let x398 = u4 * (x328 + pr62 + x21 * x392 + x393 * pr7) + u9 * x388 - x397 * pr81
+        - u3 * (x3 * pr21 - x2 * x247 + u4 * x165 + x390 * pr2 + x165 * x391);
+    let x399 = u3 * (x3 * (u4 * x27 + x27 * x391) + x2 * pr49 - x26 * x390)
+        - u4 * (pr50 + x27 * x393) - u5 * (x18 * x395 - x19 * x396);
+    let x400 = ih31 * x143 - ih33 * x389;
+    let x401 = ih31 * x398;
+    let x402 = ih11 * x399;
+    let x403 = x388 * x400;
+    let pr124 = ih22 * x388;
+    let x404 = x389 * pr124;
+    let x405 = x401 - x402 + x403 + x404;
+    let x406 = ih11 * x143 - ih31 * x389;
+    let x407 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr2 + x393 * pr8 - x20 * x392) + u9 * x389 - x397 * pr82
             - u3
-                * (x3 * pr36 - u4 * x222 - x2 * (u5 * pr4 + u9 * pr7) - x222 * x404
-                    + x403 * pr4)) - x152 * x413 - x402 * x419;
-    let x421 = ih33 * x411 - ih31 * x412 + x152 * pr124 - x401 * x419;
-    let x422 = u9 + u10;
-    let x423 = u3 * x237 + u5 * pr5 - u4 * x204 - x27 * x422;
-    let x424 = x26 * x422 + u3 * x235 + u4 * x209 + u5 * pr6;
-    let x425 = x34 * x159 + x209 * x424 - x204 * x423;
-    let x426 = x36 * x159 - x180 * x424 - x226 * x423;
-    let x427 = x32 * x159 - x424 * pr6 - x423 * pr5;
-    let x428 = x35 * x159 + x179 * x424 + x225 * x423;
-    let x429 = x159 * pr39 + x177 * x424 - x202 * x423;
-    let x430 = x159 * pr40 - x178 * x424 + x203 * x423;
-    let x431 = x27 * x424 + x26 * x423;
-    let x432 = x25 * x159 - x24 * x431;
-    let x433 = x24 * x159 + x25 * x431;
-    let x434 = u9 * (u11 + x24 * x433 + x25 * x432)
-        + u10 * (2.0 * u11 + x156 + x157 - x158);
-    let x435 = u3 * (u4 * x180 + x3 * x271 - x2 * x278 + x180 * x425 + x209 * x426)
-        + u5 * (x269 - x270 + x178 * x429 + x177 * x430) - u11 * x423
-        - u4 * (x349 + x350 - x351 + x428 * pr6 + x179 * x427) - x27 * x434;
-    let x436 = u4 * (x352 - x353 + x354 + x32 * x428 - x35 * x427)
-        + u9 * (x25 * x433 - x24 * x432) + u10 * x431
-        - u5 * (x272 + x273 + x429 * pr40 - x430 * pr39)
-        - u3 * (x3 * x274 + x2 * x279 + u4 * x36 + x36 * x425 - x34 * x426);
-    let x437 = ij33 * x159 + ij31 * x424;
-    let pr126 = ij22 * x423;
-    let x438 = ij11 * x435 + ij31 * x436 + x423 * x437 - x159 * pr126;
-    let x439 = x26 * x268;
-    let x440 = u11 * pr6;
-    let x441 = x26 * x274 - x32 * pr64;
-    let x442 = x20 * pr37 + x21 * x441;
-    let x443 = x21 * pr37 - x20 * x441;
-    let x444 = ij31 * x159 + ij11 * x424;
-    let x445 = ij22
+                * (x3 * pr36 - u4 * x212 - x2 * (u5 * pr4 + u9 * pr7) - x212 * x391
+                    + x390 * pr4)) - x143 * x400 - x389 * x406;
+    let x408 = ih33 * x398 - ih31 * x399 + x143 * pr124 - x388 * x406;
+    let x409 = u9 + u10;
+    let x410 = u3 * x227 + u5 * pr5 - u4 * x195 - x25 * x409;
+    let x411 = x24 * x409 + u3 * x225 + u4 * x200 + u5 * pr6;
+    let x412 = x31 * x150 + x200 * x411 - x195 * x410;
+    let x413 = x33 * x150 - x171 * x411 - x216 * x410;
+    let x414 = x29 * x150 - x411 * pr6 - x410 * pr5;
+    let x415 = x32 * x150 + x170 * x411 + x215 * x410;
+    let x416 = x150 * pr39 + x168 * x411 - x193 * x410;
+    let x417 = x150 * pr40 - x169 * x411 + x194 * x410;
+    let x418 = x25 * x411 + x24 * x410;
+    let x419 = x23 * x150 - x22 * x418;
+    let x420 = x22 * x150 + x23 * x418;
+    let x421 = u9 * (u11 + x22 * x420 + x23 * x419)
+        + u10 * (2.0 * u11 + x147 + x148 - x149);
+    let x422 = u3 * (u4 * x171 + x3 * x260 - x2 * x267 + x171 * x412 + x200 * x413)
+        + u5 * (x258 - x259 + x169 * x416 + x168 * x417) - u11 * x410
+        - u4 * (x337 + x338 - x339 + x415 * pr6 + x170 * x414) - x25 * x421;
+    let x423 = u4 * (x340 - x341 + x342 + x29 * x415 - x32 * x414)
+        + u9 * (x23 * x420 - x22 * x419) + u10 * x418
+        - u5 * (x261 + x262 + x416 * pr40 - x417 * pr39)
+        - u3 * (x3 * x263 + x2 * x268 + u4 * x33 + x33 * x412 - x31 * x413);
+    let x424 = ij33 * x150 + ij31 * x411;
+    let pr126 = ij22 * x410;
+    let x425 = ij11 * x422 + ij31 * x423 + x410 * x424 - x150 * pr126;
+    let x426 = x24 * x257;
+    let x427 = u11 * pr6;
+    let x428 = x24 * x263 - x29 * pr64;
+    let x429 = x18 * pr37 + x19 * x428;
+    let x430 = x19 * pr37 - x18 * x428;
+    let x431 = ij31 * x150 + ij11 * x411;
+    let x432 = ij22
         * (u3
-            * (u4 * x226 - x3 * (x439 + x440) + x2 * (u5 * x204 + x5 * x442 - x4 * x443)
-                + x226 * x425 - x204 * x426)
-            + u4 * (u5 * x225 - x4 * x442 - x5 * x443 - x428 * pr5 - x225 * x427)
-            + u11 * x424 - u5 * (x439 + x440 + x203 * x429 + x202 * x430) - x26 * x434)
-        + x159 * x444 - x424 * x437;
-    let x446 = ij31 * x435;
-    let x447 = ij33 * x436;
-    let x448 = x424 * pr126;
-    let x449 = x423 * x444;
-    let x450 = x446 + x447 + x448 - x449;
-    let x451 = x99 * x103 + x97 * pr91 + x97 * pr92 - x135 + x136 - x150 - ic31 * x365
-        - ic33 * x367
-        - id11 * (x102 - u3 * (x366 + x5 * x371) + x372 * pr19 + x97 * x111) + x392
-        + x393 + x400;
-    let x452 = id22 * x370;
-    let x453 = x131 - x132 - x149 - x384 - x385 - x398;
-    let pr56 = if22 * x399;
-    let x454 = x133 - x134 + x391 + pr56;
-    let x455 = x26 * x438;
-    let x456 = x27 * x445;
-    let x457 = x3 * ir0 - x6 * x11 * ir0;
-    let x458 = x14 + x4 * x51;
-    let x459 = rr - x17 + x52;
-    let x460 = 2.0 * u7 + x96;
-    let pr83 = u5.powi(2i32) * x5;
+            * (u4 * x216 - x3 * (x426 + x427) + x2 * (u5 * x195 + x5 * x429 - x4 * x430)
+                + x216 * x412 - x195 * x413)
+            + u4 * (u5 * x215 - x4 * x429 - x5 * x430 - x415 * pr5 - x215 * x414)
+            + u11 * x411 - u5 * (x426 + x427 + x194 * x416 + x193 * x417) - x24 * x421)
+        + x150 * x431 - x411 * x424;
+    let x433 = ij31 * x422;
+    let x434 = ij33 * x423;
+    let x435 = x411 * pr126;
+    let x436 = x410 * x431;
+    let x437 = x433 + x434 + x435 - x436;
+    let x438 = x91 * x95 + x89 * pr91 + x89 * pr92 - x126 + x127 - x141 - ic31 * x353
+        - ic33 * x355 - id11 * (x94 - u3 * (x354 + x5 * x359) + x360 * pr19 + x89 * x103)
+        + x379 + x380 + x387;
+    let x439 = id22 * x358;
+    let x440 = x122 - x123 - x140 - x371 - x372 - x385;
+    let pr56 = if22 * x386;
+    let x441 = x124 - x125 + x378 + pr56;
+    let x442 = x24 * x425;
+    let x443 = x25 * x432;
+    let x444 = x3 * ir0 - x6 * x11 * ir0;
+    let x445 = x14 + x4 * x47;
+    let x446 = rr - pr89 + x48;
+    let x447 = 2.0 * u7 + pr28;
+    let pr83 = u5.powi(2) * x5;
     let pr52 = u7 * x11;
-    let x461 = pr23 * pr83 + u4 * (x3 * (2.0 * x386 + x6 * x335) + x460 * pr23)
+    let x448 = pr23 * pr83 + u4 * (x3 * (2.0 * x373 + x6 * x324) + x447 * pr23)
         - u7 * (2.0 * (pr1 * pr12) - pr52);
-    let x462 = x3 * x387 + x308 * pr23;
-    let pr61 = x11.powi(2i32) * x390;
-    let x463 = x390 * ir0 + pr61 * ir0.powi(3i32);
-    let x464 = rf * (x6 * pr52 * ir0 + x7 * x463);
-    let x465 = x74 - x464;
-    let x466 = x7 * pr52 * ir0;
-    let x467 = x6 * x463;
-    let x468 = x51 * pr1;
-    let m_0_0_ = x168;
+    let x449 = x3 * x374 + x297 * pr23;
+    let pr61 = x11.powi(2) * x377;
+    let x450 = x377 * ir0 + pr61 * ir0.powi(3);
+    let x451 = rf * (x6 * pr52 * ir0 + x7 * x450);
+    let x452 = x69 - x451;
+    let x453 = x7 * pr52 * ir0;
+    let x454 = x6 * x450;
+    let x455 = x47 * pr1;
     let pr105 = x3 * pr29;
-    let m_0_2_ = -(pr105 + x3 * pr42 + me * x170 + mf * x173 + mh * x176 - mj * x186);
-    let m_0_4_ = mc * x57 + mf * x77 + me * x189 + mh * x193 + mj * x199;
+    let m_0_2_ = -(pr105 + x3 * pr42 + me * x161 + mf * x164 + mh * x167 - mj * x177);
+    let m_0_4_ = mc * x53 + mf * x72 + me * x180 + mh * x184 + mj * x190;
     let pr30 = d3 * mf;
-    let m_0_6_ = -((me * x70 + pr30) * pr34);
+    let m_0_6_ = -((me * x65 + pr30) * pr34);
     let pr16 = l6 * mh;
-    let m_0_8_ = -(mj * x200 - pr4 * pr16);
-    let m_0_9_ = mj * x201;
+    let m_0_8_ = -(mj * x191 - pr4 * pr16);
+    let m_0_9_ = mj * x192;
     let pr22 = mj * pr0;
-    let m_0_10_ = x204 * pr22;
-    let m_1_2_ = x169 + x211 + x212 - mh * x208 - mj * x210;
-    let m_1_3_ = x2 * x219 + me * (x2 * x213 - x3 * pr11) + mh * (x3 * pr17 + x2 * x216)
-        + mj * (x2 * x217 + x3 * x218) - mf * (x3 * pr10 - x2 * x214);
-    let pr68 = mj * x221;
-    let pr122 = mh * x220;
-    let m_1_4_ = x3 * (x169 + x211 + x212 - pr68 + pr122);
-    let m_1_6_ = me * (x70 * pr12 - pr11 * pr24) + x10 * pr30;
-    let m_1_8_ = -(mj * (x2 * x86 + x3 * x223) + x222 * pr16);
-    let m_1_9_ = -(mj * (x2 * x91 + x3 * x224));
-    let m_1_10_ = -(x226 * pr22);
+    let m_0_10_ = x195 * pr22;
+    let m_1_2_ = x160 + pr55 + x202 - mh * x199 - mj * x201;
+    let m_1_3_ = x2 * x209 + me * (x2 * x203 - x3 * pr11) + mh * (x3 * pr17 + x2 * x206)
+        + mj * (x2 * x207 + x3 * x208) - mf * (x3 * pr10 - x2 * x204);
+    let pr68 = mj * x211;
+    let pr122 = mh * x210;
+    let m_1_4_ = x3 * (x160 + pr55 + x202 - pr68 + pr122);
+    let m_1_6_ = me * (x65 * pr12 - pr11 * pr24) + x10 * pr30;
+    let m_1_8_ = -(mj * (x2 * x81 + x3 * x213) + x212 * pr16);
+    let m_1_9_ = -(mj * (x2 * x86 + x3 * x214));
+    let m_1_10_ = -(x216 * pr22);
     let pr95 = x2 * x5;
-    let m_2_2_ = x9 * x139 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
+    let m_2_2_ = x9 * x130 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
         + x2
-            * (x4 * (x140 + x141 + if11 * pr43 - x228) - x229 * pr95 + id11 * x2
-                + x29 * x232) + x3.powi(2i32) * (ic22 + id22 + x62)
-        + mc * (x61 + x3.powi(2i32) * x58.powi(2i32)) + me * (x170.powi(2i32) + x227)
-        + mf * (x80 + x173.powi(2i32)) + mh * (x176.powi(2i32) + x208.powi(2i32))
-        + mj * (x186.powi(2i32) + x210.powi(2i32)) + ih22 * x233.powi(2i32) + x235 * x236
-        + ij22 * x237.powi(2i32) + x37 * x239 - x230 * x234;
-    let pr57 = x2 * x54;
-    let pr97 = x2 * x206;
-    let pr103 = x3 * x206;
-    let pr58 = x2 * x79;
-    let pr102 = x3 * x79;
-    let pr59 = x2 * x208;
-    let pr44 = x3 * x208;
-    let pr31 = x2 * x210;
-    let pr25 = x3 * x210;
-    let pr123 = ih22 * x233;
-    let pr125 = ij22 * x204;
+            * (x4 * (x131 + x132 + if11 * pr43 - x218) - x219 * pr95 + id11 * x2
+                + x27 * x222) + x3.powi(2) * (ic22 + id22 + pr88)
+        + mc * (x57 + x3.powi(2) * x54.powi(2)) + me * (x161.powi(2) + x217)
+        + mf * (x75 + x164.powi(2)) + mh * (x167.powi(2) + x199.powi(2))
+        + mj * (x177.powi(2) + x201.powi(2)) + ih22 * x223.powi(2) + x225 * x226
+        + ij22 * x227.powi(2) + x34 * x229 - x220 * x224;
+    let pr57 = x2 * x50;
+    let pr97 = x2 * x197;
+    let pr103 = x3 * x197;
+    let pr58 = x2 * x74;
+    let pr102 = x3 * x74;
+    let pr59 = x2 * x199;
+    let pr44 = x3 * x199;
+    let pr31 = x2 * x201;
+    let pr25 = x3 * x201;
+    let pr123 = ih22 * x223;
+    let pr125 = ij22 * x195;
     let m_2_3_ = pr42 * pr57
-        + x4 * (x2 * x229 + if11 * (pr95 + x6 * x9) + x6 * x139 - x7 * x240)
-        + x5 * (x140 + x141 - x228) + me * (x213 * pr97 - pr11 * pr103)
-        + mf * (x214 * pr58 - pr10 * pr102) + x28 * x232 + x209 * x236 + x34 * x239
-        - mh * (x216 * pr59 + pr17 * pr44) - mj * (x217 * pr31 + x218 * pr25)
-        - pr4 * pr123 - x234 * pr2 - x237 * pr125;
-    let m_2_4_ = x3 * x241 + x6 * x240 + x7 * (x137 + x138 + if11 * x9)
-        + mc * (x3 * x54.powi(2i32) - x58 * pr101)
-        + me * (x3 * x206.powi(2i32) - x170 * x189)
-        + mf * (x3 * x79.powi(2i32) - x77 * x173) + mj * (x221 * pr25 + x186 * x199)
-        + x22 * pr123 - x23 * x234 + x236 * pr6 + ij22 * x237 * pr5 - x32 * x239
-        - mh * (x176 * x193 + x220 * pr44);
+        + x4 * (x2 * x219 + if11 * (pr95 + x6 * x9) + x6 * x130 - x7 * x230)
+        + x5 * (x131 + x132 - x218) + me * (x203 * pr97 - pr11 * pr103)
+        + mf * (x204 * pr58 - pr10 * pr102) + x26 * x222 + x200 * x226 + x31 * x229
+        - mh * (x206 * pr59 + pr17 * pr44) - mj * (x207 * pr31 + x208 * pr25)
+        - pr4 * pr123 - x224 * pr2 - x227 * pr125;
+    let m_2_4_ = x3 * x231 + x6 * x230 + x7 * (x128 + x129 + if11 * x9)
+        + mc * (x3 * x50.powi(2) - x54 * pr101) + me * (x3 * x197.powi(2) - x161 * x180)
+        + mf * (x3 * x74.powi(2) - x72 * x164) + mj * (x211 * pr25 + x177 * x190)
+        + x20 * pr123 - x21 * x224 + x226 * pr6 + ij22 * x227 * pr5 - x29 * x229
+        - mh * (x167 * x184 + x210 * pr44);
     let m_2_5_ = id22 * x3;
-    let pr60 = x4 * x70;
-    let pr72 = x70 * x206;
-    let m_2_6_ = x140 + x242 * pr43
-        + me * (x7 * (x170 * pr60 - pr24 * pr72) + pr12 * pr72)
-        + (x7 * (x4 * x173 - x79 * pr24) + x79 * pr12) * pr30;
-    let m_2_7_ = x151;
-    let m_2_8_ = x153 - x231 + (x22 * pr59 - pr8 * pr44 - x176 * pr4) * pr16
-        + mj * (x86 * pr31 + x223 * pr25 - x186 * x200) + x243 - x244;
-    let m_2_9_ = x243 - x244 + mj * (x186 * x201 + x91 * pr31 + x224 * pr25);
-    let m_2_10_ = x160 + x238 - (x225 * pr25 - x186 * x204 - pr5 * pr31) * pr22;
-    let pr128 = x23.powi(2i32) * x29.powi(2i32);
-    let m_3_3_ = id11 + mc * x58.powi(2i32) + x62
+    let pr60 = x4 * x65;
+    let pr72 = x65 * x197;
+    let m_2_6_ = x131 + x232 * pr43
+        + me * (x7 * (x161 * pr60 - pr24 * pr72) + pr12 * pr72)
+        + (x7 * (x4 * x164 - x74 * pr24) + x74 * pr12) * pr30;
+    let m_2_8_ = x144 - x221 + (x20 * pr59 - pr8 * pr44 - x167 * pr4) * pr16
+        + mj * (x81 * pr31 + x213 * pr25 - x177 * x191) + x233 - x234;
+    let m_2_9_ = x233 - x234 + mj * (x177 * x192 + x86 * pr31 + x214 * pr25);
+    let m_2_10_ = x151 + x228 - (x215 * pr25 - x177 * x195 - pr5 * pr31) * pr22;
+    let pr128 = x21.powi(2) * x27.powi(2);
+    let m_3_3_ = id11 + mc * x54.powi(2) + pr88
         + x4
-            * (ic11 * x4 + x109 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x250)
-                + x6 * (x142 + x143))
-        + x5 * (x110 + ic33 * x5 + x144 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x70.powi(2i32) + x213.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x214.powi(2i32))
-        + mh * (l6.powi(2i32) * x23.powi(2i32) + x216.powi(2i32))
-        + mj * (x217.powi(2i32) + x218.powi(2i32)) + x28 * (x154 - x245) + ih22 * pr128
-        + x209 * x247 + ij22 * x204.powi(2i32) + x34 * x249 - (x155 - x246) * pr2;
-    let m_3_4_ = x7 * (x142 + x143 - x79 * pr30 - (ie22 - if11 + if22) * pr33)
-        + x247 * pr6 - x32 * x249 - pr11 * pr55 - x218 * pr68 - ih22 * x23 * pr2
-        - pr5 * pr125 - x23 * (x155 - x246 - x220 * pr16);
-    let pr107 = x5 * x7.powi(2i32);
-    let m_3_6_ = x144 + x5 * x242 + me * (x213 * pr35 + x70.powi(2i32) * pr107)
-        + (d3 * pr107 + x6 * x214) * pr30;
+            * (ic11 * x4 + x101 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x240)
+                + x6 * (x133 + x134))
+        + x5 * (x102 + ic33 * x5 + x135 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2) * x65.powi(2) + x203.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x204.powi(2))
+        + mh * (l6.powi(2) * x21.powi(2) + x206.powi(2))
+        + mj * (x207.powi(2) + x208.powi(2)) + x26 * (x145 - x235) + ih22 * pr128
+        + x200 * x237 + ij22 * x195.powi(2) + x31 * x239 - (x146 - x236) * pr2;
+    let m_3_4_ = x7 * (x133 + x134 - x74 * pr30 - (ie22 - if11 + if22) * pr33)
+        + x237 * pr6 - x29 * x239 - pr11 * pr55 - x208 * pr68 - ih22 * x21 * pr2
+        - pr5 * pr125 - x21 * (x146 - x236 - x210 * pr16);
+    let pr107 = x5 * x7.powi(2);
+    let m_3_6_ = x135 + x5 * x232 + me * (x203 * pr35 + x65.powi(2) * pr107)
+        + (d3 * pr107 + x6 * x204) * pr30;
     let m_3_7_ = -(if22 * pr34);
-    let m_3_8_ = x154 - x245 + (l6 * x23.powi(2i32) * x28 - x22 * x216) * pr16 + x251
-        - mj * (x86 * x217 + x218 * x223) + x252;
-    let m_3_9_ = x251 + x252 - mj * (x91 * x217 + x218 * x224);
-    let m_3_10_ = x161 + x248 - (x217 * pr5 - x218 * x225) * pr22;
-    let pr130 = x26.powi(2i32) * x33.powi(2i32);
-    let m_4_4_ = ic22 + id22 + mc * (x61 + x57.powi(2i32)) + mf * (x77.powi(2i32) + x80)
-        + ih22 * x22.powi(2i32) + ih33 * x23.powi(2i32) + x6.powi(2i32) * x250
-        + x7.powi(2i32) * (ie11 + if11) + me * (x227 + x189.powi(2i32))
-        + mh * (x193.powi(2i32) + x220.powi(2i32))
-        + mj * (x199.powi(2i32) + x221.powi(2i32)) + ij22 * pr130 - x253 * pr6
-        + x32 * (x162 - x254);
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x7 - me * x7 * (x189 * pr60 + x5 * pr72)
-        - mf * (x4 * x77 + x5 * x79) * pr10;
+    let m_3_8_ = x145 - x235 + (l6 * x21.powi(2) * x26 - x20 * x206) * pr16 + x241
+        - mj * (x81 * x207 + x208 * x213) + x242;
+    let m_3_9_ = x241 + x242 - mj * (x86 * x207 + x208 * x214);
+    let m_3_10_ = x152 + x238 - (x207 * pr5 - x208 * x215) * pr22;
+    let pr130 = x24.powi(2) * x30.powi(2);
+    let m_4_4_ = ic22 + id22 + mc * (x57 + x53.powi(2)) + mf * (x72.powi(2) + x75)
+        + ih22 * x20.powi(2) + ih33 * x21.powi(2) + x6.powi(2) * x240
+        + x7.powi(2) * (ie11 + if11) + me * (x217 + x180.powi(2))
+        + mh * (x184.powi(2) + x210.powi(2)) + mj * (x190.powi(2) + x211.powi(2))
+        + ij22 * pr130 - x243 * pr6 + x29 * (x153 - x244);
+    let m_4_6_ = ie31 * x7 - me * x7 * (x180 * pr60 + x5 * pr72)
+        - mf * (x4 * x72 + x5 * x74) * pr10;
     let m_4_7_ = if22 * x6;
-    let m_4_8_ = -(ih31 * x23 - mj * (x221 * x223 - x199 * x200) + x255 + x256
-        - (x193 * pr4 + x220 * pr8) * pr16);
-    let m_4_9_ = -(x255 + x256 - mj * (x199 * x201 + x221 * x224));
-    let m_4_10_ = -(x162 - x254 + (x221 * x225 - x199 * x204) * pr22);
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x70.powi(2i32) + d3.powi(2i32) * mf;
-    let m_7_7_ = if22;
-    let m_8_8_ = ih11 + x164 + x165
-        + l6.powi(2i32) * mh * (x22.powi(2i32) + pr128 + x23.powi(2i32) * x28.powi(2i32))
-        + mj * (x86.powi(2i32) + x200.powi(2i32) + x223.powi(2i32));
-    let m_8_9_ = x164 + x165 + mj * (x86 * x91 - x200 * x201 + x223 * x224);
-    let m_8_10_ = x163 - (x200 * x204 + x223 * x225 - x86 * pr5) * pr22;
-    let m_9_9_ = x164 + x165 + mj * (x91.powi(2i32) + x201.powi(2i32) + x224.powi(2i32));
-    let m_9_10_ = x163 + (x201 * x204 + x91 * pr5 - x224 * x225) * pr22;
+    let m_4_8_ = -(ih31 * x21 - mj * (x211 * x213 - x190 * x191) + x245 + x246
+        - (x184 * pr4 + x210 * pr8) * pr16);
+    let m_4_9_ = -(x245 + x246 - mj * (x190 * x192 + x211 * x214));
+    let m_4_10_ = -(x153 - x244 + (x211 * x215 - x190 * x195) * pr22);
+    let m_6_6_ = ie33 + if11 + me * x65.powi(2) + d3.powi(2) * mf;
+    let m_8_8_ = ih11 + x155 + x156
+        + l6.powi(2) * mh * (x20.powi(2) + pr128 + x21.powi(2) * x26.powi(2))
+        + mj * (x81.powi(2) + x191.powi(2) + x213.powi(2));
+    let m_8_9_ = x155 + x156 + mj * (x81 * x86 - x191 * x192 + x213 * x214);
+    let m_8_10_ = x154 - (x191 * x195 + x213 * x215 - x81 * pr5) * pr22;
+    let m_9_9_ = x155 + x156 + mj * (x86.powi(2) + x192.powi(2) + x214.powi(2));
+    let m_9_10_ = x154 + (x192 * x195 + x86 * pr5 - x214 * x215) * pr22;
     let m_10_10_ = ij33
-        + l7.powi(2i32) * mj * x205.powi(2i32)
-            * (x204.powi(2i32) + pr130 + x225.powi(2i32));
-    let f_0_ = 2.0 * (u3 * pr9 * pr29) + mh * x267 + mj * x301 + mc * x302 + me * x319
-        + mf * x323;
-    let pr104 = x3 * x326;
+        + l7.powi(2) * mj * x196.powi(2) * (x195.powi(2) + pr130 + x215.powi(2));
+    let f_0_ = 2.0 * (u3 * pr9 * pr29) + mh * x256 + mj * x290 + mc * x291 + me * x308
+        + mf * x312;
+    let pr104 = x3 * x315;
     let f_2_ = -(x2
-        * (x29 * x418 + 2.0 * (u3 * pr18 * pr88)
-            - x5 * (x105 - x106 - x112 + x368 + x369 + x373) - x4 * x451)
-        + x3 * (x107 + x108 - ic22 * x370 - x452)
-        + mc * (x3 * x58 * x302 + x325 * pr57 - x54 * pr104)
-        + me * (x170 * x319 - x333 * pr103 - x332 * pr97)
-        + mf * (x173 * x323 - x337 * pr102 - x336 * pr58)
-        + mh * (x176 * x267 - x346 * pr59 - x347 * pr44)
-        + x9 * (x131 - x132 - x384 - x385) + x11 * (x133 - x134 + x391) + x11 * pr56
-        + x233 * x420 + x235 * x438 + x237 * x445 + x37 * x450
-        - mj * (x358 * pr25 + x186 * x301 - x357 * pr31) - x9 * (x149 + x398)
-        - x230 * x421);
+        * (x27 * x405 + 2.0 * (u3 * pr18 * pr88)
+            - x5 * (x97 - x98 - x104 + x356 + x357 + x361) - x4 * x438)
+        + x3 * (x99 + x100 - ic22 * x358 - x439)
+        + mc * (x3 * x54 * x291 + x314 * pr57 - x50 * pr104)
+        + me * (x161 * x308 - x322 * pr103 - x321 * pr97)
+        + mf * (x164 * x312 - x326 * pr102 - x325 * pr58)
+        + mh * (x167 * x256 - x334 * pr59 - x335 * pr44)
+        + x9 * (x122 - x123 - x371 - x372) + x11 * (x124 - x125 + x378) + x11 * pr56
+        + x223 * x407 + x225 * x425 + x227 * x432 + x34 * x437
+        - mj * (x346 * pr25 + x177 * x290 - x345 * pr31) - x9 * (x140 + x385)
+        - x220 * x408);
     let f_3_ = t4
         + g
-            * (x3 * x219 + me * (x3 * x213 + x2 * pr11) + mf * (x2 * pr10 + x3 * x214)
-                + mj * (x3 * x217 - x2 * x218) - mh * (x2 * pr17 - x3 * x216))
-        + x5 * x451 - x325 * pr42 - x2 * (u4.powi(2i32) * pr54 - x327 * pr54) * pr29
-        - me * (x333 * pr11 - x213 * x332) - mf * (x337 * pr10 - x214 * x336)
-        - mh * (x216 * x346 + x347 * pr17) - mj * (x218 * x358 - x217 * x357)
-        - x28 * x418 - x209 * x438 - x34 * x450 + x420 * pr4 + x421 * pr2 + x204 * x445
-        - x4 * (x105 - x106 - x112 + x368 + x369 + x373 - x7 * x454 + x6 * x453);
-    let f_4_ = -(x107 + x108 - x241 * x370 - mc * (x57 * x302 + x54 * x326)
-        - me * (x189 * x319 + x206 * x333) - mf * (x77 * x323 + x79 * x337)
-        - mh * (x193 * x267 - x220 * x347) - mj * (x199 * x301 + x221 * x358)
-        + x22 * x420 - x23 * x421 + x438 * pr6 + x445 * pr5 - x32 * x450 + x7 * x453
-        + x6 * x454 + g * (mc * pr57 + x2 * pr55 + mf * pr58 - x2 * pr68 + x2 * pr122));
-    let f_5_ = t6 + x452;
+            * (x3 * x209 + me * (x3 * x203 + x2 * pr11) + mf * (x2 * pr10 + x3 * x204)
+                + mj * (x3 * x207 - x2 * x208) - mh * (x2 * pr17 - x3 * x206))
+        + x5 * x438 - x314 * pr42 - x2 * (u4.powi(2) * pr54 - x316 * pr54) * pr29
+        - me * (x322 * pr11 - x203 * x321) - mf * (x326 * pr10 - x204 * x325)
+        - mh * (x206 * x334 + x335 * pr17) - mj * (x208 * x346 - x207 * x345)
+        - x26 * x405 - x200 * x425 - x31 * x437 + x407 * pr4 + x408 * pr2 + x195 * x432
+        - x4 * (x97 - x98 - x104 + x356 + x357 + x361 - x7 * x441 + x6 * x440);
+    let f_4_ = -(x99 + x100 - x231 * x358 - mc * (x53 * x291 + x50 * x315)
+        - me * (x180 * x308 + x197 * x322) - mf * (x72 * x312 + x74 * x326)
+        - mh * (x184 * x256 - x210 * x335) - mj * (x190 * x290 + x211 * x346)
+        + x20 * x407 - x21 * x408 + x425 * pr6 + x432 * pr5 - x29 * x437 + x7 * x440
+        + x6 * x441 + g * (mc * pr57 + x2 * pr55 + mf * pr58 - x2 * pr68 + x2 * pr122));
+    let f_5_ = t6 + x439;
     let pr90 = d3 * x11;
-    let f_6_ = t7 - x135 + x136 - x150 + x392 + x393 + x400
-        - mf * (d3 * (x7 * (x4 * x323 + x5 * x337) - x6 * x336) - g * pr90)
-        - me * (x7 * (x319 * pr60 + x5 * x70 * x333) - x332 * pr35 - g * x11 * x70);
+    let f_6_ = t7 - x126 + x127 - x141 + x379 + x380 + x387
+        - mf * (d3 * (x7 * (x4 * x312 + x5 * x326) - x6 * x325) - g * pr90)
+        - me * (x7 * (x308 * pr60 + x5 * x65 * x322) - x321 * pr35 - g * x11 * x65);
     let f_7_ = -pr56;
-    let f_8_ = t9 - x414 + x415 - x416 - x417
-        - (x347 * pr8 - x22 * x346 - x267 * pr4) * pr16
-        + mj * (x223 * x358 - x200 * x301 - x86 * x357) - x455 + x456
-        - d5.powi(2i32) * x22
-            * (k9 * stiffness_factor * x23 + c9 * damping_factor * pr21)
-        - g * (x233 * pr16 + mj * (x83 * x233 + x40 * x230));
-    let f_9_ = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x455
-        + x456
+    let f_8_ = t9 - x401 + x402 - x403 - x404
+        - (x335 * pr8 - x20 * x334 - x256 * pr4) * pr16
+        + mj * (x213 * x346 - x191 * x290 - x81 * x345) - x442 + x443
+        - d5.powi(2) * x20 * (k9 * stiffness_factor * x21 + c9 * damping_factor * pr21)
+        - g * (x223 * pr16 + mj * (x78 * x223 + x37 * x220));
+    let f_9_ = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x442
+        + x443
         + mj
-            * (x201 * x301 + x224 * x358 - x91 * x357
-                + g * (x37 * pr14 - l8 * (x3 * x33 + x2 * x60) - x233 * pr38));
-    let f_10_ = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x446
-        - x447 - x448 + x449
-        - mj * ((x225 * x358 + x357 * pr5 - x204 * x301) * pr0 + g * x237 * pr0);
+            * (x192 * x290 + x214 * x346 - x86 * x345
+                + g * (x34 * pr14 - l8 * (x3 * x30 + x2 * x56) - x223 * pr38));
+    let f_10_ = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x433
+        - x434 - x435 + x436
+        - mj * ((x215 * x346 + x345 * pr5 - x195 * x290) * pr0 + g * x227 * pr0);
     let pr109 = x10 * x11;
-    let b_0_3_ = x15 + x172
+    let b_0_3_ = x15 + x163
         - rf
-            * (2.0 * (pr109 * ir0) - pr109 * ir0.powi(3i32)
-                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr109 * ir0) - pr109 * ir0.powi(3)
+                + x10 * x11.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x2
         * (x14
             + x4
-                * (d1 + x19
+                * (d1 + x17
                     - rf * x7
-                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                        * (x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3)
                             - 2.0 * (x11 * ir0)))));
     let pr108 = x9 * x11;
     let b_0_6_ = pr90
         - rf
-            * (pr108 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
+            * (pr108 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3)
                 - 2.0 * (pr108 * ir0));
-    let b_1_0_ = 1.0;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_1_ = 1.0;
-    let b_3_0_ = 1.0;
-    let b_3_2_ = -(x15 - x10 * pr53 * ir0 + x172);
-    let b_3_4_ = x17 + rf * x2 * ir0 - x52;
-    let b_3_6_ = -(x4 * (x18 + rf * x457));
+    let b_3_2_ = -(x15 - x10 * pr53 * ir0 + x163);
+    let b_3_4_ = pr89 + rf * x2 * ir0 - x48;
+    let b_3_6_ = -(x4 * (pr10 + rf * x444));
     let b_3_7_ = rf * x10 * ir0;
-    let b_4_1_ = 1.0;
-    let b_4_2_ = x458;
-    let b_4_3_ = -(rf * ir0 + x3 * x53 - x2 * x459);
-    let b_4_4_ = x3 * x458;
+    let b_4_3_ = -(rf * ir0 + x3 * x49 - x2 * x446);
+    let b_4_4_ = x3 * x445;
     let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
     let b_4_7_ = rf * pr34 * ir0;
-    let pr111 = x11.powi(2i32) * x390.powi(2i32);
-    let pr110 = x11 * x461;
+    let pr111 = x11.powi(2) * x377.powi(2);
+    let pr110 = x11 * x448;
     let b_0_ = d3
-        * (pr12 * pr83 + u4 * (x3 * (2.0 * x305 - x7 * x335) + x460 * pr12)
-            + u7 * (2.0 * (pr1 * pr23) - u7 * x9)) + u5.powi(2i32) * x2 * (x16 - x17)
-        + u4 * (x315 + (2.0 * x13 + 2.0 * x14) * pr20)
+        * (pr12 * pr83 + u4 * (x3 * (2.0 * x294 - x7 * x324) + x447 * pr12)
+            + u7 * (2.0 * (pr1 * pr23) - u7 * x9)) + u5.powi(2) * x2 * (x16 - pr89)
+        + u4 * (x304 + (2.0 * x13 + 2.0 * x14) * pr20)
         + rf
-            * (x390.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr111 * ir0.powi(5i32))
-                - 5.0 * (pr111 * ir0.powi(3i32))
-                - 3.0 * (x11.powi(4i32) * x390.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x390.powi(2i32) * ir0) - pr110 * ir0.powi(3i32)
-                + x11.powi(3i32) * x461 * ir0.powi(3i32) + 2.0 * (pr110 * ir0));
+            * (x377.powi(2) * ir0.powi(3) + 3.0 * (pr111 * ir0.powi(5))
+                - 5.0 * (pr111 * ir0.powi(3))
+                - 3.0 * (x11.powi(4) * x377.powi(2) * ir0.powi(5))
+                - 2.0 * (x377.powi(2) * ir0) - pr110 * ir0.powi(3)
+                + x11.powi(3) * x448 * ir0.powi(3) + 2.0 * (pr110 * ir0));
     let b_1_ = u3 * heading_uy;
     let b_2_ = -(u3 * heading_ux);
-    let pr26 = x11 * x390;
+    let pr26 = x11 * x377;
     let b_3_ = -(pr33 * pr87
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr26 * ir0.powi(3i32) + x466 - x467)
-                    - x457 * pr3) - u5 * (x2 * pr26 * ir0.powi(3i32) - pr18 * ir0)
-                - u8 * (x10 * pr26 * ir0.powi(3i32) - x462 * ir0)
-                - u3
-                    * (x10 * x390 * ir0 + x10 * pr61 * ir0.powi(3i32)
-                        - x11 * x462 * ir0)) + u5 * (x5 * (x68 - x74) + x468)
-        - x465 * pr3 - u3 * (heading_uy - x315 - x316 - x317));
+                * (x4 * (pr9 * ir0 + x3 * pr26 * ir0.powi(3) + x453 - x454) - x444 * pr3)
+                - u5 * (x2 * pr26 * ir0.powi(3) - pr18 * ir0)
+                - u8 * (x10 * pr26 * ir0.powi(3) - x449 * ir0)
+                - u3 * (x10 * x377 * ir0 + x10 * pr61 * ir0.powi(3) - x11 * x449 * ir0))
+        + u5 * (x5 * (x63 - x69) + x455) - x452 * pr3
+        - u3 * (heading_uy - x304 - x305 - x306));
     let b_4_ = -(rf
         * (u7
-            * (x4 * (u5 * ir0 - x6 * (pr76 * ir0 + u8 * ir0))
-                + x5 * pr26 * ir0.powi(3i32) - x11 * x310 * ir0 - x8 * x390 * ir0
-                - x8 * pr61 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (pr76 * ir0 + u8 * ir0)) + x5 * pr26 * ir0.powi(3)
+                - x11 * x299 * ir0 - x8 * x377 * ir0 - x8 * pr61 * ir0.powi(3))
             + x7
-                * (u3 * (x11 * pr3 * ir0 - x4 * x463)
-                    - u8 * (x4 * pr26 * ir0.powi(3i32) - pr3 * ir0))
-            + u4 * pr26 * ir0.powi(3i32))
-        + u5 * (x5 * (u3 * x75 - d2 * pr9 + x51 * pr20) - (u3 + pr20) * pr89)
-        + u4 * (x459 * pr18 - x2 * (x468 - u4 * x53)) + u3 * (x50 + heading_ux)
-        + x3 * (u4 * (x73 + rf * (x466 - x467)) + x465 * pr1) + x462 * pr51
-        - (x468 + x5 * (x68 - x74 + x464)) * pr9);
-    let x469 = 1.0 / b_0_4_;
-    let elimination_0 = x469;
-    let elimination_1 = b_1_4_ * elimination_0;
+                * (u3 * (x11 * pr3 * ir0 - x4 * x450)
+                    - u8 * (x4 * pr26 * ir0.powi(3) - pr3 * ir0))
+            + u4 * pr26 * ir0.powi(3))
+        + u5 * (x5 * (u3 * x70 - d2 * pr9 + x47 * pr20) - (u3 + pr20) * pr89)
+        + u4 * (x446 * pr18 - x2 * (x455 - u4 * x49)) + u3 * (x46 + heading_ux)
+        + x3 * (u4 * (x68 + rf * (x453 - x454)) + x452 * pr1) + x449 * pr51
+        - (x455 + x5 * (x63 - x69 + x451)) * pr9);
+    let x456 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x456;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x456;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x456;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x470 = 1.0 / b_1_0_;
-    let elimination_13 = x470;
-    let elimination_14 = b_3_0_ * elimination_13;
-    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
-    let elimination_16 = b_1_5_ * elimination_14;
-    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
-    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
-    let x471 = 1.0 / b_2_1_;
-    let elimination_19 = x471;
-    let elimination_20 = b_4_1_ * elimination_19;
-    let elimination_21 = elimination_12 + b_2_ * elimination_20;
-    let x472 = 1.0 / b_3_7_;
-    let elimination_22 = x472;
-    let elimination_23 = b_4_7_ * elimination_22;
-    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_15 = elimination_6 - elimination_2;
+    let elimination_17 = elimination_7 - elimination_3;
+    let elimination_18 = elimination_8 - elimination_4;
+    let elimination_21 = elimination_12 + b_2_;
+    let x457 = 1.0 / b_3_7_;
+    let elimination_23 = b_4_7_ * x457;
+    let elimination_24 = x445 - b_3_2_ * elimination_23;
     let elimination_25 = elimination_10 - elimination_15 * elimination_23;
-    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_26 = -(rr * elimination_23);
     let elimination_27 = elimination_11 - elimination_17 * elimination_23;
     let elimination_28 = elimination_21 - elimination_18 * elimination_23;
-    let x473 = 1.0 / elimination_24;
-    let elimination_30 = x473;
-    let elimination_31 = elimination_25 * elimination_30;
-    let elimination_32 = elimination_26 * elimination_30;
-    let elimination_33 = elimination_27 * elimination_30;
-    let elimination_34 = elimination_28 * elimination_30;
-    let elimination_35 = x472;
-    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
-    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
-    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
-    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
-    let elimination_40 = x471;
-    let elimination_41 = -(b_2_ * elimination_40);
-    let elimination_42 = x470;
-    let elimination_43 = elimination_2 * elimination_42;
-    let elimination_44 = -(b_1_5_ * elimination_42);
-    let elimination_45 = elimination_3 * elimination_42;
-    let elimination_46 = elimination_4 * elimination_42;
-    let elimination_47 = x469;
-    let elimination_48 = -(b_0_3_ * elimination_47);
-    let elimination_49 = -(b_0_6_ * elimination_47);
-    let elimination_50 = -(b_0_ * elimination_47);
-    let x474 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
-    let x475 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+    let x458 = 1.0 / elimination_24;
+    let elimination_31 = elimination_25 * x458;
+    let elimination_32 = elimination_26 * x458;
+    let elimination_33 = elimination_27 * x458;
+    let elimination_34 = elimination_28 * x458;
+    let elimination_36 = x457 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = x457 * (rr - b_3_2_ * elimination_32);
+    let elimination_38 = x457 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = x457 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_41 = -b_2_;
+    let elimination_44 = -rr;
+    let elimination_48 = -(b_0_3_ * x456);
+    let elimination_49 = -(b_0_6_ * x456);
+    let elimination_50 = -(b_0_ * x456);
+    let x459 = x159 * elimination_44 + m_0_2_ * elimination_32;
+    let x460 = m_0_6_ + x159 * elimination_3 + m_0_2_ * elimination_33
         + m_0_4_ * elimination_49;
-    let x476 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
-        + m_2_7_ * elimination_37;
-    let x477 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
-        + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
-    let x478 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+    let x461 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+        + x142 * elimination_37;
+    let x462 = m_2_6_ + m_0_2_ * elimination_3 + m_2_2_ * elimination_33
+        + m_2_4_ * elimination_49 + x142 * elimination_38;
+    let x463 = m_4_6_ + m_0_4_ * elimination_3 + m_2_4_ * elimination_33
         + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
-    let x479 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
-    let x480 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
-        + m_7_7_ * elimination_38;
-    let x481 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+    let x464 = x142 * elimination_32 + if22 * elimination_37;
+    let x465 = x142 * elimination_33 + m_4_7_ * elimination_49 + if22 * elimination_38;
+    let x466 = f_0_ - x159 * elimination_4 - m_0_2_ * elimination_34
         - m_0_4_ * elimination_50;
-    let x482 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
-        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
-    let x483 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+    let x467 = f_2_ - m_0_2_ * elimination_4 - m_1_2_ * elimination_41
+        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - x142 * elimination_39;
+    let x468 = f_4_ - m_0_4_ * elimination_4 - m_1_4_ * elimination_41
         - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
-    let x484 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
-        - m_7_7_ * elimination_39;
+    let x469 = f_7_ - x142 * elimination_34 - m_4_7_ * elimination_50
+        - if22 * elimination_39;
     let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
         + m_3_7_ * elimination_36
-        + elimination_43
-            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
-                + m_0_4_ * elimination_48)
+        + elimination_2
+            * (x159 * elimination_2 + m_0_2_ * elimination_31 + m_0_4_ * elimination_48)
         + elimination_31
-            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
-                + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
+            * (m_2_3_ + m_0_2_ * elimination_2 + m_2_2_ * elimination_31
+                + m_2_4_ * elimination_48 + x142 * elimination_36)
         + elimination_48
-            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+            * (m_3_4_ + m_0_4_ * elimination_2 + m_2_4_ * elimination_31
                 + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
         + elimination_36
-            * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
-                + m_7_7_ * elimination_36);
+            * (m_3_7_ + x142 * elimination_31 + m_4_7_ * elimination_48
+                + if22 * elimination_36);
     let i0 = 1.0 / elimination_51;
-    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x474
-        + elimination_32 * x476 + elimination_37 * x479;
-    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
-        + m_4_6_ * elimination_49 + elimination_45 * x475 + elimination_33 * x477
-        + elimination_49 * x478 + elimination_38 * x480;
-    let elimination_54 = i0;
+    let elimination_52 = id22 + m_2_5_ * elimination_32 + elimination_44 * x459
+        + elimination_32 * x461 + elimination_37 * x464;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_3 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_3 * x460 + elimination_33 * x462
+        + elimination_49 * x463 + elimination_38 * x465;
     let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
-        + elimination_43 * x474 + elimination_31 * x476
+        + elimination_2 * x459 + elimination_31 * x461
         + elimination_48
-            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
-                + m_4_7_ * elimination_37) + elimination_36 * x479) * elimination_54;
+            * (id22 + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x464) * i0;
     let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
-        + m_3_7_ * elimination_38 + elimination_43 * x475 + elimination_31 * x477
-        + elimination_48 * x478 + elimination_36 * x480) * elimination_54;
-    let elimination_57 = (m_3_8_ + m_0_8_ * elimination_43 + m_2_8_ * elimination_31
-        + m_4_8_ * elimination_48) * elimination_54;
-    let elimination_58 = (m_3_9_ + m_0_9_ * elimination_43 + m_2_9_ * elimination_31
-        + m_4_9_ * elimination_48) * elimination_54;
-    let elimination_59 = (m_3_10_ + m_0_10_ * elimination_43 + m_2_10_ * elimination_31
-        + m_4_10_ * elimination_48) * elimination_54;
-    let elimination_60 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+        + m_3_7_ * elimination_38 + elimination_2 * x460 + elimination_31 * x462
+        + elimination_48 * x463 + elimination_36 * x465) * i0;
+    let elimination_57 = (m_3_8_ + m_0_8_ * elimination_2 + m_2_8_ * elimination_31
+        + m_4_8_ * elimination_48) * i0;
+    let elimination_58 = (m_3_9_ + m_0_9_ * elimination_2 + m_2_9_ * elimination_31
+        + m_4_9_ * elimination_48) * i0;
+    let elimination_59 = (m_3_10_ + m_0_10_ * elimination_2 + m_2_10_ * elimination_31
+        + m_4_10_ * elimination_48) * i0;
+    let elimination_60 = elimination_52 - elimination_51 * elimination_55.powi(2);
     let i1 = 1.0 / elimination_60;
-    let elimination_61 = i1;
     let pr48 = elimination_51 * elimination_55;
-    let elimination_62 = elimination_61
-        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x475
-            + elimination_32 * x477 + elimination_37 * x480 - elimination_56 * pr48);
-    let elimination_63 = elimination_61
+    let elimination_62 = i1
+        * (m_2_5_ * elimination_33 + id22 * elimination_49 + elimination_44 * x460
+            + elimination_32 * x462 + elimination_37 * x465 - elimination_56 * pr48);
+    let elimination_63 = i1
         * (m_0_8_ * elimination_44 + m_2_8_ * elimination_32 - elimination_57 * pr48);
-    let elimination_64 = elimination_61
+    let elimination_64 = i1
         * (m_0_9_ * elimination_44 + m_2_9_ * elimination_32 - elimination_58 * pr48);
-    let elimination_65 = elimination_61
+    let elimination_65 = i1
         * (m_0_10_ * elimination_44 + m_2_10_ * elimination_32 - elimination_59 * pr48);
-    let elimination_66 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
-        - elimination_60 * elimination_62.powi(2i32);
+    let elimination_66 = elimination_53 - elimination_51 * elimination_56.powi(2)
+        - elimination_60 * elimination_62.powi(2);
     let i2 = 1.0 / elimination_66;
-    let elimination_67 = i2;
     let pr73 = elimination_51 * elimination_56;
     let pr74 = elimination_60 * elimination_62;
-    let elimination_68 = elimination_67
-        * (m_0_8_ * elimination_45 + m_2_8_ * elimination_33 + m_4_8_ * elimination_49
+    let elimination_68 = i2
+        * (m_0_8_ * elimination_3 + m_2_8_ * elimination_33 + m_4_8_ * elimination_49
             - elimination_57 * pr73 - elimination_63 * pr74);
-    let elimination_69 = elimination_67
-        * (m_0_9_ * elimination_45 + m_2_9_ * elimination_33 + m_4_9_ * elimination_49
+    let elimination_69 = i2
+        * (m_0_9_ * elimination_3 + m_2_9_ * elimination_33 + m_4_9_ * elimination_49
             - elimination_58 * pr73 - elimination_64 * pr74);
-    let elimination_70 = elimination_67
-        * (m_0_10_ * elimination_45 + m_2_10_ * elimination_33 + m_4_10_ * elimination_49
+    let elimination_70 = i2
+        * (m_0_10_ * elimination_3 + m_2_10_ * elimination_33 + m_4_10_ * elimination_49
             - elimination_59 * pr73 - elimination_65 * pr74);
-    let elimination_71 = m_8_8_ - elimination_51 * elimination_57.powi(2i32)
-        - elimination_60 * elimination_63.powi(2i32)
-        - elimination_66 * elimination_68.powi(2i32);
+    let elimination_71 = m_8_8_ - elimination_51 * elimination_57.powi(2)
+        - elimination_60 * elimination_63.powi(2)
+        - elimination_66 * elimination_68.powi(2);
     let i3 = 1.0 / elimination_71;
-    let elimination_72 = i3;
     let pr131 = elimination_51 * elimination_57;
     let pr132 = elimination_60 * elimination_63;
     let pr133 = elimination_66 * elimination_68;
-    let elimination_73 = elimination_72
+    let elimination_73 = i3
         * (m_8_9_ - elimination_58 * pr131 - elimination_64 * pr132
             - elimination_69 * pr133);
-    let elimination_74 = elimination_72
+    let elimination_74 = i3
         * (m_8_10_ - elimination_59 * pr131 - elimination_65 * pr132
             - elimination_70 * pr133);
-    let elimination_75 = m_9_9_ - elimination_51 * elimination_58.powi(2i32)
-        - elimination_60 * elimination_64.powi(2i32)
-        - elimination_66 * elimination_69.powi(2i32)
-        - elimination_71 * elimination_73.powi(2i32);
+    let elimination_75 = m_9_9_ - elimination_51 * elimination_58.powi(2)
+        - elimination_60 * elimination_64.powi(2)
+        - elimination_66 * elimination_69.powi(2)
+        - elimination_71 * elimination_73.powi(2);
     let i4 = 1.0 / elimination_75;
-    let elimination_76 = i4;
-    let elimination_77 = elimination_76
+    let elimination_77 = i4
         * (m_9_10_ - elimination_51 * elimination_58 * elimination_59
             - elimination_60 * elimination_64 * elimination_65
             - elimination_66 * elimination_69 * elimination_70
             - elimination_71 * elimination_73 * elimination_74);
-    let elimination_78 = m_10_10_ - elimination_51 * elimination_59.powi(2i32)
-        - elimination_60 * elimination_65.powi(2i32)
-        - elimination_66 * elimination_70.powi(2i32)
-        - elimination_71 * elimination_74.powi(2i32)
-        - elimination_75 * elimination_77.powi(2i32);
+    let elimination_78 = m_10_10_ - elimination_51 * elimination_59.powi(2)
+        - elimination_60 * elimination_65.powi(2)
+        - elimination_66 * elimination_70.powi(2)
+        - elimination_71 * elimination_74.powi(2)
+        - elimination_75 * elimination_77.powi(2);
     let i5 = 1.0 / elimination_78;
     let elimination_80 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
-        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x481
-        + elimination_31 * x482 + elimination_48 * x483 + elimination_36 * x484;
-    let elimination_81 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
-        + elimination_44 * x481 + elimination_32 * x482 + elimination_37 * x484
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_2 * x466
+        + elimination_31 * x467 + elimination_48 * x468 + elimination_36 * x469;
+    let elimination_81 = f_5_ - m_2_5_ * elimination_34 - id22 * elimination_50
+        + elimination_44 * x466 + elimination_32 * x467 + elimination_37 * x469
         - elimination_55 * elimination_80;
-    let elimination_82 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
-        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x481
-        + elimination_33 * x482 + elimination_49 * x483 + elimination_38 * x484
+    let elimination_82 = f_6_ - m_0_6_ * elimination_4 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_3 * x466
+        + elimination_33 * x467 + elimination_49 * x468 + elimination_38 * x469
         - elimination_56 * elimination_80 - elimination_62 * elimination_81;
-    let elimination_83 = f_8_ - m_0_8_ * elimination_46 - m_1_8_ * elimination_41
+    let elimination_83 = f_8_ - m_0_8_ * elimination_4 - m_1_8_ * elimination_41
         - m_2_8_ * elimination_34 - m_4_8_ * elimination_50
         - elimination_57 * elimination_80 - elimination_63 * elimination_81
         - elimination_68 * elimination_82;
-    let elimination_84 = f_9_ - m_0_9_ * elimination_46 - m_1_9_ * elimination_41
+    let elimination_84 = f_9_ - m_0_9_ * elimination_4 - m_1_9_ * elimination_41
         - m_2_9_ * elimination_34 - m_4_9_ * elimination_50
         - elimination_58 * elimination_80 - elimination_64 * elimination_81
         - elimination_69 * elimination_82 - elimination_73 * elimination_83;
-    let elimination_85 = f_10_ - m_0_10_ * elimination_46 - m_1_10_ * elimination_41
+    let elimination_85 = f_10_ - m_0_10_ * elimination_4 - m_1_10_ * elimination_41
         - m_2_10_ * elimination_34 - m_4_10_ * elimination_50
         - elimination_59 * elimination_80 - elimination_65 * elimination_81
         - elimination_70 * elimination_82 - elimination_74 * elimination_83
@@ -12219,33 +11336,32 @@ pub fn state_accelerations(
     let elimination_91 = elimination_80 * i0 - elimination_55 * elimination_90
         - elimination_56 * elimination_89 - elimination_57 * elimination_88
         - elimination_58 * elimination_87 - elimination_59 * elimination_86;
-    let x485 = elimination_46 + elimination_43 * elimination_91
-        + elimination_44 * elimination_90 + elimination_45 * elimination_89;
-    acc[0usize] = x0 * x485 - x1 * elimination_41;
-    acc[1usize] = x1 * x485 + x0 * elimination_41;
-    acc[2usize] = elimination_34 + elimination_31 * elimination_91
+    let x470 = elimination_4 + elimination_2 * elimination_91
+        + elimination_44 * elimination_90 + elimination_3 * elimination_89;
+    acc[0] = x0 * x470 - x1 * elimination_41;
+    acc[1] = x1 * x470 + x0 * elimination_41;
+    acc[2] = elimination_34 + elimination_31 * elimination_91
         + elimination_32 * elimination_90 + elimination_33 * elimination_89;
-    acc[3usize] = elimination_91;
-    acc[4usize] = elimination_50 + elimination_48 * elimination_91
+    acc[3] = elimination_91;
+    acc[4] = elimination_50 + elimination_48 * elimination_91
         + elimination_49 * elimination_89;
-    acc[5usize] = elimination_90;
-    acc[6usize] = elimination_89;
-    acc[7usize] = elimination_39 + elimination_36 * elimination_91
+    acc[5] = elimination_90;
+    acc[6] = elimination_89;
+    acc[7] = elimination_39 + elimination_36 * elimination_91
         + elimination_37 * elimination_90 + elimination_38 * elimination_89;
-    acc[8usize] = elimination_88;
-    acc[9usize] = elimination_87;
-    acc[10usize] = elimination_86;
+    acc[8] = elimination_88;
+    acc[9] = elimination_87;
+    acc[10] = elimination_86;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+            [1.0, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_24,
-            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [1.0, x445, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [
@@ -12266,59 +11382,59 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 100usize],
-    b_r: &mut [f64; 50usize],
+    a_r: &mut [f64; 100],
+    b_r: &mut [f64; 50],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let lam_ = p[26usize];
-    let d4 = p[27usize];
-    let d5 = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let l7 = p[31usize];
-    let l8 = p[32usize];
-    let mh = p[33usize];
-    let mj = p[34usize];
-    let ih11 = p[35usize];
-    let ih33 = p[37usize];
-    let ih31 = p[38usize];
-    let ij11 = p[39usize];
-    let ij33 = p[41usize];
-    let ij31 = p[42usize];
-    let k9 = p[43usize];
-    let c9 = p[44usize];
-    let k10 = p[45usize];
-    let c10 = p[46usize];
-    let k11 = p[47usize];
-    let c11 = p[48usize];
-    let stiffness_factor = p[49usize];
-    let damping_factor = p[50usize];
-    let bfr01 = p[51usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let k9 = p[43];
+    let c9 = p[44];
+    let k10 = p[45];
+    let c10 = p[46];
+    let k11 = p[47];
+    let c11 = p[48];
+    let stiffness_factor = p[49];
+    let damping_factor = p[50];
+    let bfr01 = p[51];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -12341,177 +11457,157 @@ pub fn upright_linear(
     let x19 = ih11 * x6;
     let x20 = ih31 * x6;
     let pr14 = mc * x11;
-    let x21 = pr14;
     let pr5 = me * x14;
     let pr4 = d3 * mf;
-    let x22 = pr5 + pr4;
-    let x23 = bfr01 - 1.0;
-    let x24 = ic33 * x0;
-    let x25 = ic11 * x1;
-    let x26 = ie33 + if11;
-    let x27 = ie31 * x0;
-    let x28 = ie33 * x0;
-    let x29 = ih11 * x7;
-    let x30 = ih31 * x7;
-    let x31 = if11 * x0;
-    let x32 = l8 * x6;
-    let x33 = x8 - l5 * x6 + l6 * x7;
-    let x34 = rr - x9 - l5 * x7 - l6 * x6;
-    let x35 = d1 + d3 + l3;
-    let x36 = x1 * x13 + x0 * x35;
-    let x37 = d1 + d3;
-    let x38 = x1 * x37;
-    let x39 = x2 + x0 * x37;
-    let x40 = d5 + l8;
+    let x21 = pr5 + pr4;
+    let x22 = bfr01 - 1.0;
+    let x23 = ic33 * x0;
+    let x24 = ic11 * x1;
+    let x25 = ie33 + if11;
+    let x26 = ie31 * x0;
+    let x27 = ie33 * x0;
+    let x28 = ih11 * x7;
+    let x29 = ih31 * x7;
+    let x30 = if11 * x0;
+    let x31 = l8 * x6;
+    let x32 = x8 - l5 * x6 + l6 * x7;
+    let x33 = rr - x9 - l5 * x7 - l6 * x6;
+    let x34 = d1 + d3 + l3;
+    let x35 = x1 * x13 + x0 * x34;
+    let x36 = d1 + d3;
+    let x37 = x1 * x36;
+    let x38 = x2 + x0 * x36;
+    let x39 = d5 + l8;
     let pr8 = l6 * mh;
-    let pr3 = mj * x40;
-    let x41 = pr8 + pr3;
+    let pr3 = mj * x39;
+    let x40 = pr8 + pr3;
     let pr22 = bfr01 * x10;
-    let x42 = l8 + pr22;
-    let pr15 = me * x36;
-    let x43 = pr15;
-    let pr16 = mf * x39;
-    let x44 = pr16;
-    let x45 = ie11 * x1;
-    let x46 = x20 + x29;
-    let x47 = x30 + ih33 * x6;
-    let x48 = ij11 * x7;
-    let x49 = ij31 * x6;
+    let x41 = l8 + pr22;
+    let pr15 = me * x35;
+    let pr16 = mf * x38;
+    let x42 = ie11 * x1;
+    let x43 = x20 + x28;
+    let x44 = x29 + ih33 * x6;
+    let x45 = ij11 * x7;
+    let x46 = ij31 * x6;
+    let x47 = x45 + x46;
+    let x48 = ij31 * x7;
+    let x49 = ij33 * x6;
     let x50 = x48 + x49;
-    let x51 = ij31 * x7;
-    let x52 = ij33 * x6;
-    let x53 = x51 + x52;
-    let x54 = ij11 * x6;
-    let x55 = ij33 * x7;
-    let x56 = d3 - rf * x1;
+    let x51 = ij11 * x6;
+    let x52 = ij33 * x7;
+    let x53 = d3 - rf * x1;
     let pr0 = g * mj;
     let pr10 = x6 * pr0;
-    let x57 = l7 * pr10;
-    let x58 = rr - x0 * x13 + x1 * x35;
-    let x59 = rr - x3 + x38;
-    let x60 = d4 + l6;
-    let x61 = d4 + d5 + l8;
-    let x62 = x8 - l7 * x6 + l8 * x7 + d5 * x7;
-    let x63 = rr - x9 - l7 * x7 - x32 - d5 * x6;
-    let x64 = -(g * x41);
+    let x54 = l7 * pr10;
+    let x55 = rr - x0 * x13 + x1 * x34;
+    let x56 = rr - x3 + x37;
+    let x57 = d4 + l6;
+    let x58 = d4 + d5 + l8;
+    let x59 = x8 - l7 * x6 + l8 * x7 + d5 * x7;
+    let x60 = rr - x9 - l7 * x7 - x31 - d5 * x6;
+    let x61 = -(g * x40);
     let upright_1 = mc + md + me + mf + mh + mj;
-    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x11.powi(2i32) - x1 * (x17 - x25)
-        - x1 * (x27 - x45) + x7 * x46 + x6 * x47 + x7 * x50 + x6 * x53
-        - x0 * (x16 + x18 - x24 - x28 - x31) + me * x36.powi(2i32) + mf * x39.powi(2i32)
-        + mh * x33.powi(2i32) + mj * x62.powi(2i32);
-    let pr20 = mh * x33;
-    let pr11 = mj * x62;
-    let upright_4 = x12 * pr14 + x6 * x46 + x6 * x50 - x7 * x47 - x7 * x53 - x34 * pr20
-        + x58 * pr15 + x59 * pr16 + x0 * (x17 - x25 + x27 - x45)
-        - x1 * (x16 + x18 - x24 - x28) - x63 * pr11;
-    let upright_5 = id11 + mc * x12.powi(2i32) + rr.powi(2i32) * md + x6 * (x19 - x30)
-        - x7 * (x20 - ih33 * x7) - x6 * (x51 - x54) - x7 * (x49 - x55)
-        + x0 * (ic11 * x0 + x16 + x18 + x31 + ie11 * x0)
-        + x1 * (x17 + ic33 * x1 + ie33 * x1 + if11 * x1 + x27) + me * x58.powi(2i32)
-        + mf * x59.powi(2i32) + mh * x34.powi(2i32) + mj * x63.powi(2i32);
-    let upright_7 = -(rf - rr + x3 - x38);
-    let upright_8 = -x39;
+    let upright_3 = id11 + if11 * x1.powi(2) + mc * x11.powi(2) - x1 * (x17 - x24)
+        - x1 * (x26 - x42) + x7 * x43 + x6 * x44 + x7 * x47 + x6 * x50
+        - x0 * (x16 + x18 - x23 - x27 - x30) + me * x35.powi(2) + mf * x38.powi(2)
+        + mh * x32.powi(2) + mj * x59.powi(2);
+    let pr20 = mh * x32;
+    let pr11 = mj * x59;
+    let upright_4 = x12 * pr14 + x6 * x43 + x6 * x47 - x7 * x44 - x7 * x50 - x33 * pr20
+        + x55 * pr15 + x56 * pr16 + x0 * (x17 - x24 + x26 - x42)
+        - x1 * (x16 + x18 - x23 - x27) - x60 * pr11;
+    let upright_5 = id11 + mc * x12.powi(2) + rr.powi(2) * md + x6 * (x19 - x29)
+        - x7 * (x20 - ih33 * x7) - x6 * (x48 - x51) - x7 * (x46 - x52)
+        + x0 * (ic11 * x0 + x16 + x18 + x30 + ie11 * x0)
+        + x1 * (x17 + ic33 * x1 + ie33 * x1 + if11 * x1 + x26) + me * x55.powi(2)
+        + mf * x56.powi(2) + mh * x33.powi(2) + mj * x60.powi(2);
+    let upright_7 = -(rf - rr + x3 - x37);
+    let upright_8 = -x38;
     let upright_10 = -upright_7;
-    let upright_12 = rf + x3 - x38;
-    let x65 = 1.0 / rf;
-    let upright_14 = x65;
-    let upright_15 = x39;
-    let upright_16 = 1.0 / upright_15;
+    let upright_12 = rf + x3 - x37;
+    let x62 = 1.0 / rf;
+    let upright_16 = 1.0 / x38;
     let upright_17 = upright_10 * upright_16;
-    let upright_18 = x65;
     let upright_19 = 1.0 / upright_8;
-    let x66 = upright_4 + upright_3 * upright_17;
-    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x66;
+    let x63 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x63;
     let i0 = 1.0 / upright_20;
-    let upright_21 = rr * upright_18;
+    let upright_21 = rr * x62;
     let upright_22 = -rr;
-    let x67 = i0;
-    let upright_23 = x67;
-    let upright_24 = -(x18 - x0 * x26 - x36 * pr5 - x39 * pr4);
-    let upright_25 = x1 * x26 + x27 + x58 * pr5 + x59 * pr4;
-    let upright_26 = x56;
-    let upright_27 = -upright_26;
+    let upright_24 = -(x18 - x0 * x25 - x35 * pr5 - x38 * pr4);
+    let upright_25 = x1 * x25 + x26 + x55 * pr5 + x56 * pr4;
+    let upright_27 = -x53;
     let upright_28 = upright_16 * upright_27;
-    let x68 = upright_24 + upright_3 * upright_28;
-    let upright_29 = upright_23
-        * (upright_25 + upright_4 * upright_28 + upright_17 * x68);
-    let upright_30 = x20 + x29 + x48 + x49 + x33 * pr8 + x62 * pr3;
-    let upright_31 = x19 - x30 - x51 + x54 - x63 * pr3 - x34 * pr8;
-    let upright_32 = upright_23 * (upright_31 + upright_17 * upright_30);
-    let pr9 = mj * x42;
-    let upright_33 = x48 + x49 + x62 * pr9;
-    let upright_34 = -(x51 - x54 + x63 * pr9);
-    let upright_35 = upright_23 * (upright_34 + upright_17 * upright_33);
-    let pr1 = l7 * x23;
-    let upright_36 = x51 + x52 + pr1 * pr11;
-    let pr21 = mj * x63;
-    let upright_37 = x49 - x55 - pr1 * pr21;
-    let upright_38 = upright_23 * (upright_37 + upright_17 * upright_36);
-    let upright_39 = x21 - pr20 + x43 + x44 - pr11;
-    let x69 = mc * x12 + rr * md + mh * x34 + me * x58 + mf * x59 + pr21;
-    let upright_40 = x69;
+    let x64 = upright_24 + upright_3 * upright_28;
+    let upright_29 = i0 * (upright_25 + upright_4 * upright_28 + upright_17 * x64);
+    let upright_30 = x20 + x28 + x45 + x46 + x32 * pr8 + x59 * pr3;
+    let upright_31 = x19 - x29 - x48 + x51 - x60 * pr3 - x33 * pr8;
+    let upright_32 = i0 * (upright_31 + upright_17 * upright_30);
+    let pr9 = mj * x41;
+    let upright_33 = x45 + x46 + x59 * pr9;
+    let upright_34 = -(x48 - x51 + x60 * pr9);
+    let upright_35 = i0 * (upright_34 + upright_17 * upright_33);
+    let pr1 = l7 * x22;
+    let upright_36 = x48 + x49 + pr1 * pr11;
+    let pr21 = mj * x60;
+    let upright_37 = x46 - x52 - pr1 * pr21;
+    let upright_38 = i0 * (upright_37 + upright_17 * upright_36);
+    let upright_39 = pr14 - pr20 + pr15 + pr16 - pr11;
+    let x65 = mc * x12 + rr * md + mh * x33 + me * x55 + mf * x56 + pr21;
     let upright_41 = u6 * upright_21;
     let upright_42 = -(g
-        * (x21 + x43 + x44 + mh * (x1 * (l5 * x5 + x4 * x60) + x0 * (l5 * x4 - x5 * x60))
-            + mj * (x1 * (l7 * x5 + x4 * x61) + x0 * (l7 * x4 - x5 * x61))));
+        * (pr14 + pr15 + pr16
+            + mh * (x1 * (l5 * x5 + x4 * x57) + x0 * (l5 * x4 - x5 * x57))
+            + mj * (x1 * (l7 * x5 + x4 * x58) + x0 * (l7 * x4 - x5 * x58))));
     let upright_43 = u6 * upright_22;
-    let upright_44 = ij33 + l7.powi(2i32) * mj * x23.powi(2i32);
-    let upright_45 = id22 + upright_1 * upright_22.powi(2i32)
-        + if22 * upright_21.powi(2i32);
-    let upright_47 = ie33 + if11 + me * x14.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_48 = upright_47 + upright_24 * upright_28 + upright_28 * x68;
-    let upright_49 = upright_48 - upright_20 * upright_29.powi(2i32);
+    let upright_44 = ij33 + l7.powi(2) * mj * x22.powi(2);
+    let upright_45 = id22 + upright_1 * upright_22.powi(2) + if22 * upright_21.powi(2);
+    let upright_47 = ie33 + if11 + me * x14.powi(2) + d3.powi(2) * mf;
+    let upright_48 = upright_47 + upright_24 * upright_28 + upright_28 * x64;
+    let upright_49 = upright_48 - upright_20 * upright_29.powi(2);
     let i1 = 1.0 / upright_49;
-    let x70 = i1;
-    let upright_50 = x70;
     let pr12 = upright_20 * upright_29;
-    let upright_51 = upright_50 * (upright_28 * upright_36 - upright_38 * pr12);
-    let upright_52 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x40.powi(2i32);
-    let upright_53 = upright_50 * (upright_28 * upright_30 - upright_32 * pr12);
-    let upright_54 = upright_52 - upright_20 * upright_32.powi(2i32)
-        - upright_49 * upright_53.powi(2i32);
+    let upright_51 = i1 * (upright_28 * upright_36 - upright_38 * pr12);
+    let upright_52 = ih11 + ij11 + l6.powi(2) * mh + mj * x39.powi(2);
+    let upright_53 = i1 * (upright_28 * upright_30 - upright_32 * pr12);
+    let upright_54 = upright_52 - upright_20 * upright_32.powi(2)
+        - upright_49 * upright_53.powi(2);
     let i2 = 1.0 / upright_54;
     let upright_55 = ij31 + pr1 * pr3;
-    let x71 = i2;
-    let upright_56 = x71;
     let pr23 = upright_20 * upright_32;
     let pr25 = upright_49 * upright_51;
-    let upright_57 = upright_56 * (upright_55 - upright_38 * pr23 - upright_53 * pr25);
-    let upright_58 = ij11 + mj * x42.powi(2i32);
-    let upright_59 = upright_50 * (upright_28 * upright_33 - upright_35 * pr12);
-    let upright_60 = ij11 + x42 * pr3;
-    let upright_61 = upright_56
+    let upright_57 = i2 * (upright_55 - upright_38 * pr23 - upright_53 * pr25);
+    let upright_58 = ij11 + mj * x41.powi(2);
+    let upright_59 = i1 * (upright_28 * upright_33 - upright_35 * pr12);
+    let upright_60 = ij11 + x41 * pr3;
+    let upright_61 = i2
         * (upright_60 - upright_35 * pr23 - upright_49 * upright_53 * upright_59);
-    let upright_62 = upright_58 - upright_20 * upright_35.powi(2i32)
-        - upright_49 * upright_59.powi(2i32) - upright_54 * upright_61.powi(2i32);
+    let upright_62 = upright_58 - upright_20 * upright_35.powi(2)
+        - upright_49 * upright_59.powi(2) - upright_54 * upright_61.powi(2);
     let i3 = 1.0 / upright_62;
     let upright_63 = ij31 + pr1 * pr9;
-    let x72 = i3;
-    let upright_64 = x72;
-    let upright_65 = upright_64
+    let upright_65 = i3
         * (upright_63 - upright_20 * upright_35 * upright_38 - upright_59 * pr25
             - upright_54 * upright_57 * upright_61);
-    let upright_66 = upright_44 - upright_20 * upright_38.powi(2i32)
-        - upright_49 * upright_51.powi(2i32) - upright_54 * upright_57.powi(2i32)
-        - upright_62 * upright_65.powi(2i32);
+    let upright_66 = upright_44 - upright_20 * upright_38.powi(2)
+        - upright_49 * upright_51.powi(2) - upright_54 * upright_57.powi(2)
+        - upright_62 * upright_65.powi(2);
     let i4 = 1.0 / upright_66;
     let upright_67 = -(mj * pr1);
-    let upright_68 = x22;
-    let upright_69 = -x41;
+    let upright_69 = -x40;
     let upright_70 = -pr9;
     let upright_73 = -(rf - rr - d1 * x1 + x3 - x15);
     let upright_81 = -(upright_19 * upright_73);
-    let upright_83 = x56;
-    let upright_88 = -(upright_19 * upright_83);
-    let upright_90 = g * x69;
+    let upright_88 = -(upright_19 * x53);
+    let upright_90 = g * x65;
     let upright_91 = upright_90 + upright_42 * upright_81;
     let pr26 = pr0 * pr1;
     let upright_96 = -pr26;
     let upright_97 = g * pr4 + g * pr5;
     let upright_98 = upright_97 + upright_42 * upright_88 - upright_29 * upright_91;
-    let upright_99 = x64;
-    let upright_100 = upright_99 - upright_32 * upright_91 - upright_53 * upright_98;
-    let upright_101 = -(x42 * pr0);
+    let upright_100 = x61 - upright_32 * upright_91 - upright_53 * upright_98;
+    let upright_101 = -(x41 * pr0);
     let upright_102 = upright_101 - upright_35 * upright_91 - upright_59 * upright_98
         - upright_61 * upright_100;
     let upright_103 = upright_96 - upright_38 * upright_91 - upright_51 * upright_98
@@ -12524,45 +11620,40 @@ pub fn upright_linear(
         - upright_59 * upright_105 - upright_53 * upright_106;
     let upright_108 = upright_91 * i0 - upright_38 * upright_104
         - upright_35 * upright_105 - upright_32 * upright_106 - upright_29 * upright_107;
-    let upright_114 = x56;
     let pr13 = rf * x0;
-    let upright_118 = pr13;
-    let upright_119 = upright_14 * upright_118;
-    let upright_122 = -(upright_19 * upright_114);
+    let upright_119 = x62 * pr13;
+    let upright_122 = -(upright_19 * x53);
     let upright_123 = -(rr * upright_119);
     let upright_124 = upright_16 * upright_123;
-    let upright_128 = x15 - rf * x1.powi(2i32);
+    let upright_128 = x15 - rf * x1.powi(2);
     let upright_134 = -(upright_19 * upright_128);
     let upright_135 = u6 * upright_124;
     let pr2 = if22 * upright_41;
     let pr6 = x1 * pr2;
-    let x73 = pr6;
     let pr7 = u6 * id22;
-    let x74 = x1 * pr7 + x73;
-    let x75 = x0 * x74;
-    let x76 = x0 * pr2;
+    let x66 = x1 * pr7 + pr6;
+    let x67 = x0 * x66;
+    let x68 = x0 * pr2;
     let pr18 = x0 * pr7;
-    let x77 = x75 - x1 * pr18 - x0 * pr6;
-    let upright_136 = upright_135 * x77;
-    let x78 = pr18 + x76;
-    let x79 = x0 * x78;
-    let x80 = x1 * x74 + x79;
-    let upright_137 = g * x22 + upright_135 * x80;
-    let x81 = -(upright_43 * upright_135);
-    let upright_138 = x81;
-    let upright_139 = x81;
-    let upright_140 = -upright_139;
-    let upright_141 = upright_138 + upright_140;
+    let x69 = x67 - x1 * pr18 - x0 * pr6;
+    let upright_136 = upright_135 * x69;
+    let x70 = pr18 + x68;
+    let x71 = x0 * x70;
+    let x72 = x1 * x66 + x71;
+    let upright_137 = g * x21 + upright_135 * x72;
+    let x73 = -(upright_43 * upright_135);
+    let upright_140 = -x73;
+    let upright_141 = x73 + upright_140;
     let upright_142 = upright_16 * upright_141;
-    let upright_143 = -upright_138;
-    let x82 = upright_40 + upright_17 * upright_39;
+    let upright_143 = -x73;
+    let x74 = x65 + upright_17 * upright_39;
     let upright_144 = upright_17 * upright_136 + upright_137 + upright_42 * upright_122
-        - x66 * upright_142 - upright_143 * x82;
+        - x63 * upright_142 - upright_143 * x74;
     let pr17 = g * x1;
     let upright_149 = pr5 * pr17 + pr4 * pr17 + upright_135 * pr6;
-    let x83 = upright_68 + upright_28 * upright_39;
+    let x75 = x21 + upright_28 * upright_39;
     let upright_150 = upright_28 * upright_136 + upright_149 + upright_42 * upright_134
-        - x68 * upright_142 - upright_143 * x83 - upright_29 * upright_144;
+        - x64 * upright_142 - upright_143 * x75 - upright_29 * upright_144;
     let upright_151 = -(upright_30 * upright_142 + upright_69 * upright_143
         + upright_32 * upright_144 + upright_53 * upright_150);
     let upright_152 = -(upright_33 * upright_142 + upright_70 * upright_143
@@ -12579,17 +11670,14 @@ pub fn upright_linear(
         - upright_59 * upright_155 - upright_53 * upright_156;
     let upright_158 = upright_144 * i0 - upright_38 * upright_154
         - upright_35 * upright_155 - upright_32 * upright_156 - upright_29 * upright_157;
-    let upright_169 = x64;
-    let x84 = -(pr1 * pr10);
-    let upright_174 = x84;
-    let upright_175 = -(upright_29 * upright_169);
-    let upright_176 = -(d5.powi(2i32) * k9 * stiffness_factor
-        + g * (x6 * pr8 + x6 * pr3));
-    let upright_177 = upright_176 - upright_32 * upright_169 - upright_53 * upright_175;
-    let upright_178 = -((x32 + x6 * pr22) * pr0);
-    let upright_179 = upright_178 - upright_35 * upright_169 - upright_59 * upright_175
+    let x76 = -(pr1 * pr10);
+    let upright_175 = -(upright_29 * x61);
+    let upright_176 = -(d5.powi(2) * k9 * stiffness_factor + g * (x6 * pr8 + x6 * pr3));
+    let upright_177 = upright_176 - upright_32 * x61 - upright_53 * upright_175;
+    let upright_178 = -((x31 + x6 * pr22) * pr0);
+    let upright_179 = upright_178 - upright_35 * x61 - upright_59 * upright_175
         - upright_61 * upright_177;
-    let upright_180 = upright_174 - upright_38 * upright_169 - upright_51 * upright_175
+    let upright_180 = x76 - upright_38 * x61 - upright_51 * upright_175
         - upright_57 * upright_177 - upright_65 * upright_179;
     let upright_181 = upright_180 * i4;
     let upright_182 = upright_179 * i3 - upright_65 * upright_181;
@@ -12597,10 +11685,9 @@ pub fn upright_linear(
         - upright_61 * upright_182;
     let upright_184 = upright_175 * i1 - upright_51 * upright_181
         - upright_59 * upright_182 - upright_53 * upright_183;
-    let upright_185 = upright_169 * i0 - upright_38 * upright_181
-        - upright_35 * upright_182 - upright_32 * upright_183 - upright_29 * upright_184;
+    let upright_185 = x61 * i0 - upright_38 * upright_181 - upright_35 * upright_182
+        - upright_32 * upright_183 - upright_29 * upright_184;
     let upright_196 = -(l8 * pr0);
-    let upright_201 = x84;
     let upright_202 = -(upright_29 * upright_196);
     let pr19 = l8 * pr10;
     let upright_203 = -pr19;
@@ -12608,7 +11695,7 @@ pub fn upright_linear(
     let upright_205 = -(k10 * stiffness_factor + pr19);
     let upright_206 = upright_205 - upright_35 * upright_196 - upright_59 * upright_202
         - upright_61 * upright_204;
-    let upright_207 = upright_201 - upright_38 * upright_196 - upright_51 * upright_202
+    let upright_207 = x76 - upright_38 * upright_196 - upright_51 * upright_202
         - upright_57 * upright_204 - upright_65 * upright_206;
     let upright_208 = upright_207 * i4;
     let upright_209 = upright_206 * i3 - upright_65 * upright_208;
@@ -12621,10 +11708,8 @@ pub fn upright_linear(
     let upright_223 = l7 * pr0;
     let upright_228 = -(k11 * stiffness_factor - x7 * pr26);
     let upright_229 = -(upright_29 * upright_223);
-    let upright_230 = x57;
-    let upright_231 = upright_230 - upright_32 * upright_223 - upright_53 * upright_229;
-    let upright_232 = x57;
-    let upright_233 = upright_232 - upright_35 * upright_223 - upright_59 * upright_229
+    let upright_231 = x54 - upright_32 * upright_223 - upright_53 * upright_229;
+    let upright_233 = x54 - upright_35 * upright_223 - upright_59 * upright_229
         - upright_61 * upright_231;
     let upright_234 = upright_228 - upright_38 * upright_223 - upright_51 * upright_229
         - upright_57 * upright_231 - upright_65 * upright_233;
@@ -12636,21 +11721,18 @@ pub fn upright_linear(
         - upright_59 * upright_236 - upright_53 * upright_237;
     let upright_239 = upright_223 * i0 - upright_38 * upright_235
         - upright_35 * upright_236 - upright_32 * upright_237 - upright_29 * upright_238;
-    let upright_240 = -(x79 - upright_17 * x77 + x1.powi(2i32) * pr7
-        + x1.powi(2i32) * pr2);
-    let upright_241 = x75 + upright_17 * x80 - x1 * x78;
-    let x85 = -(upright_17 * upright_43);
-    let upright_242 = x85;
-    let upright_243 = x85;
-    let upright_244 = -upright_243;
-    let upright_245 = upright_242 + upright_244;
+    let upright_240 = -(x71 - upright_17 * x69 + x1.powi(2) * pr7 + x1.powi(2) * pr2);
+    let upright_241 = x67 + upright_17 * x72 - x1 * x70;
+    let x77 = -(upright_17 * upright_43);
+    let upright_244 = -x77;
+    let upright_245 = x77 + upright_244;
     let upright_246 = upright_16 * upright_245;
-    let upright_247 = -upright_242;
-    let upright_248 = upright_17 * upright_240 + upright_241 - x66 * upright_246
-        - x82 * upright_247;
-    let upright_249 = -(x76 - upright_17 * pr6);
-    let upright_250 = upright_28 * upright_240 + upright_249 - x68 * upright_246
-        - x83 * upright_247 - upright_29 * upright_248;
+    let upright_247 = -x77;
+    let upright_248 = upright_17 * upright_240 + upright_241 - x63 * upright_246
+        - x74 * upright_247;
+    let upright_249 = -(x68 - upright_17 * pr6);
+    let upright_250 = upright_28 * upright_240 + upright_249 - x64 * upright_246
+        - x75 * upright_247 - upright_29 * upright_248;
     let upright_251 = -(upright_30 * upright_246 + upright_69 * upright_247
         + upright_32 * upright_248 + upright_53 * upright_250);
     let upright_252 = -(upright_33 * upright_246 + upright_70 * upright_247
@@ -12667,8 +11749,8 @@ pub fn upright_linear(
         - upright_59 * upright_255 - upright_53 * upright_256;
     let upright_258 = upright_248 * i0 - upright_38 * upright_254
         - upright_35 * upright_255 - upright_32 * upright_256 - upright_29 * upright_257;
-    let upright_259 = -(x73 - upright_28 * x77);
-    let upright_260 = x76 + upright_28 * x80;
+    let upright_259 = -(pr6 - upright_28 * x69);
+    let upright_260 = x68 + upright_28 * x72;
     let pr24 = upright_28 * upright_43;
     let upright_261 = -pr24;
     let upright_262 = -(pr24 - upright_41 * pr13);
@@ -12676,11 +11758,11 @@ pub fn upright_linear(
     let upright_264 = upright_261 + upright_263;
     let upright_265 = upright_16 * upright_264;
     let upright_266 = -upright_261;
-    let upright_267 = upright_17 * upright_259 + upright_260 - x66 * upright_265
-        - x82 * upright_266;
+    let upright_267 = upright_17 * upright_259 + upright_260 - x63 * upright_265
+        - x74 * upright_266;
     let upright_268 = upright_28 * pr6;
-    let upright_269 = upright_28 * upright_259 + upright_268 - x68 * upright_265
-        - x83 * upright_266 - upright_29 * upright_267;
+    let upright_269 = upright_28 * upright_259 + upright_268 - x64 * upright_265
+        - x75 * upright_266 - upright_29 * upright_267;
     let upright_270 = -(upright_30 * upright_265 + upright_69 * upright_266
         + upright_32 * upright_267 + upright_53 * upright_269);
     let upright_271 = -(upright_33 * upright_265 + upright_70 * upright_266
@@ -12697,7 +11779,7 @@ pub fn upright_linear(
         - upright_59 * upright_274 - upright_53 * upright_275;
     let upright_277 = upright_267 * i0 - upright_38 * upright_273
         - upright_35 * upright_274 - upright_32 * upright_275 - upright_29 * upright_276;
-    let upright_278 = -(d5.powi(2i32) * c9 * damping_factor);
+    let upright_278 = -(d5.powi(2) * c9 * damping_factor);
     let upright_279 = -(upright_61 * upright_278);
     let upright_280 = -(upright_57 * upright_278 + upright_65 * upright_279);
     let upright_281 = upright_280 * i4;
@@ -12737,7 +11819,7 @@ pub fn upright_linear(
         - upright_61 * upright_304;
     let upright_306 = upright_299 * i1 - upright_51 * upright_303
         - upright_59 * upright_304 - upright_53 * upright_305;
-    let upright_307 = x67 - upright_38 * upright_303 - upright_35 * upright_304
+    let upright_307 = i0 - upright_38 * upright_303 - upright_35 * upright_304
         - upright_32 * upright_305 - upright_29 * upright_306;
     let upright_308 = -upright_53;
     let upright_309 = -(upright_59 + upright_61 * upright_308);
@@ -12747,7 +11829,7 @@ pub fn upright_linear(
     let upright_312 = upright_309 * i3 - upright_65 * upright_311;
     let upright_313 = upright_308 * i2 - upright_57 * upright_311
         - upright_61 * upright_312;
-    let upright_314 = x70 - upright_51 * upright_311 - upright_59 * upright_312
+    let upright_314 = i1 - upright_51 * upright_311 - upright_59 * upright_312
         - upright_53 * upright_313;
     let upright_315 = -(upright_38 * upright_311 + upright_35 * upright_312
         + upright_32 * upright_313 + upright_29 * upright_314);
@@ -12755,185 +11837,192 @@ pub fn upright_linear(
     let upright_317 = -(upright_57 + upright_65 * upright_316);
     let upright_318 = upright_317 * i4;
     let upright_319 = upright_316 * i3 - upright_65 * upright_318;
-    let upright_320 = x71 - upright_57 * upright_318 - upright_61 * upright_319;
+    let upright_320 = i2 - upright_57 * upright_318 - upright_61 * upright_319;
     let upright_321 = -(upright_51 * upright_318 + upright_59 * upright_319
         + upright_53 * upright_320);
     let upright_322 = -(upright_38 * upright_318 + upright_35 * upright_319
         + upright_32 * upright_320 + upright_29 * upright_321);
     let upright_323 = -upright_65;
     let upright_324 = upright_323 * i4;
-    let upright_325 = x72 - upright_65 * upright_324;
+    let upright_325 = i3 - upright_65 * upright_324;
     let upright_326 = -(upright_57 * upright_324 + upright_61 * upright_325);
     let upright_327 = -(upright_51 * upright_324 + upright_59 * upright_325
         + upright_53 * upright_326);
     let upright_328 = -(upright_38 * upright_324 + upright_35 * upright_325
         + upright_32 * upright_326 + upright_29 * upright_327);
-    let upright_329 = i4;
-    let upright_330 = -(upright_65 * upright_329);
-    let upright_331 = -(upright_57 * upright_329 + upright_61 * upright_330);
-    let upright_332 = -(upright_51 * upright_329 + upright_59 * upright_330
+    let upright_330 = -(upright_65 * i4);
+    let upright_331 = -(upright_57 * i4 + upright_61 * upright_330);
+    let upright_332 = -(upright_51 * i4 + upright_59 * upright_330
         + upright_53 * upright_331);
-    let upright_333 = -(upright_38 * upright_329 + upright_35 * upright_330
+    let upright_333 = -(upright_38 * i4 + upright_35 * upright_330
         + upright_32 * upright_331 + upright_29 * upright_332);
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 0.0;
-    a_r[3usize] = 0.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 1.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 0.0;
-    a_r[8usize] = 0.0;
-    a_r[9usize] = 0.0;
-    a_r[10usize] = 0.0;
-    a_r[11usize] = 0.0;
-    a_r[12usize] = 0.0;
-    a_r[13usize] = 0.0;
-    a_r[14usize] = 0.0;
-    a_r[15usize] = 0.0;
-    a_r[16usize] = 1.0;
-    a_r[17usize] = 0.0;
-    a_r[18usize] = 0.0;
-    a_r[19usize] = 0.0;
-    a_r[20usize] = 0.0;
-    a_r[21usize] = 0.0;
-    a_r[22usize] = 0.0;
-    a_r[23usize] = 0.0;
-    a_r[24usize] = 0.0;
-    a_r[25usize] = 0.0;
-    a_r[26usize] = 0.0;
-    a_r[27usize] = 1.0;
-    a_r[28usize] = 0.0;
-    a_r[29usize] = 0.0;
-    a_r[30usize] = 0.0;
-    a_r[31usize] = 0.0;
-    a_r[32usize] = 0.0;
-    a_r[33usize] = 0.0;
-    a_r[34usize] = 0.0;
-    a_r[35usize] = 0.0;
-    a_r[36usize] = 0.0;
-    a_r[37usize] = 0.0;
-    a_r[38usize] = 1.0;
-    a_r[39usize] = 0.0;
-    a_r[40usize] = 0.0;
-    a_r[41usize] = 0.0;
-    a_r[42usize] = 0.0;
-    a_r[43usize] = 0.0;
-    a_r[44usize] = 0.0;
-    a_r[45usize] = 0.0;
-    a_r[46usize] = 0.0;
-    a_r[47usize] = 0.0;
-    a_r[48usize] = 0.0;
-    a_r[49usize] = 1.0;
-    a_r[50usize] = upright_108;
-    a_r[51usize] = upright_158;
-    a_r[52usize] = upright_185;
-    a_r[53usize] = upright_212;
-    a_r[54usize] = upright_239;
-    a_r[55usize] = upright_258;
-    a_r[56usize] = upright_277;
-    a_r[57usize] = upright_285;
-    a_r[58usize] = upright_292;
-    a_r[59usize] = upright_298;
-    a_r[60usize] = upright_107;
-    a_r[61usize] = upright_157;
-    a_r[62usize] = upright_184;
-    a_r[63usize] = upright_211;
-    a_r[64usize] = upright_238;
-    a_r[65usize] = upright_257;
-    a_r[66usize] = upright_276;
-    a_r[67usize] = upright_284;
-    a_r[68usize] = upright_291;
-    a_r[69usize] = upright_297;
-    a_r[70usize] = upright_106;
-    a_r[71usize] = upright_156;
-    a_r[72usize] = upright_183;
-    a_r[73usize] = upright_210;
-    a_r[74usize] = upright_237;
-    a_r[75usize] = upright_256;
-    a_r[76usize] = upright_275;
-    a_r[77usize] = upright_283;
-    a_r[78usize] = upright_290;
-    a_r[79usize] = upright_296;
-    a_r[80usize] = upright_105;
-    a_r[81usize] = upright_155;
-    a_r[82usize] = upright_182;
-    a_r[83usize] = upright_209;
-    a_r[84usize] = upright_236;
-    a_r[85usize] = upright_255;
-    a_r[86usize] = upright_274;
-    a_r[87usize] = upright_282;
-    a_r[88usize] = upright_289;
-    a_r[89usize] = upright_295;
-    a_r[90usize] = upright_104;
-    a_r[91usize] = upright_154;
-    a_r[92usize] = upright_181;
-    a_r[93usize] = upright_208;
-    a_r[94usize] = upright_235;
-    a_r[95usize] = upright_254;
-    a_r[96usize] = upright_273;
-    a_r[97usize] = upright_281;
-    a_r[98usize] = upright_288;
-    a_r[99usize] = upright_294;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = 0.0;
-    b_r[5usize] = 0.0;
-    b_r[6usize] = 0.0;
-    b_r[7usize] = 0.0;
-    b_r[8usize] = 0.0;
-    b_r[9usize] = 0.0;
-    b_r[10usize] = 0.0;
-    b_r[11usize] = 0.0;
-    b_r[12usize] = 0.0;
-    b_r[13usize] = 0.0;
-    b_r[14usize] = 0.0;
-    b_r[15usize] = 0.0;
-    b_r[16usize] = 0.0;
-    b_r[17usize] = 0.0;
-    b_r[18usize] = 0.0;
-    b_r[19usize] = 0.0;
-    b_r[20usize] = 0.0;
-    b_r[21usize] = 0.0;
-    b_r[22usize] = 0.0;
-    b_r[23usize] = 0.0;
-    b_r[24usize] = 0.0;
-    b_r[25usize] = upright_307;
-    b_r[26usize] = upright_315;
-    b_r[27usize] = upright_322;
-    b_r[28usize] = upright_328;
-    b_r[29usize] = upright_333;
-    b_r[30usize] = upright_306;
-    b_r[31usize] = upright_314;
-    b_r[32usize] = upright_321;
-    b_r[33usize] = upright_327;
-    b_r[34usize] = upright_332;
-    b_r[35usize] = upright_305;
-    b_r[36usize] = upright_313;
-    b_r[37usize] = upright_320;
-    b_r[38usize] = upright_326;
-    b_r[39usize] = upright_331;
-    b_r[40usize] = upright_304;
-    b_r[41usize] = upright_312;
-    b_r[42usize] = upright_319;
-    b_r[43usize] = upright_325;
-    b_r[44usize] = upright_330;
-    b_r[45usize] = upright_303;
-    b_r[46usize] = upright_311;
-    b_r[47usize] = upright_318;
-    b_r[48usize] = upright_324;
-    b_r[49usize] = upright_329;
+    *a_r = [0.0; 100];
+    // A[0][5]
+    a_r[5] = 1.0;
+    // A[1][6]
+    a_r[16] = 1.0;
+    // A[2][7]
+    a_r[27] = 1.0;
+    // A[3][8]
+    a_r[38] = 1.0;
+    // A[4][9]
+    a_r[49] = 1.0;
+    // A[5][0]
+    a_r[50] = upright_108;
+    // A[5][1]
+    a_r[51] = upright_158;
+    // A[5][2]
+    a_r[52] = upright_185;
+    // A[5][3]
+    a_r[53] = upright_212;
+    // A[5][4]
+    a_r[54] = upright_239;
+    // A[5][5]
+    a_r[55] = upright_258;
+    // A[5][6]
+    a_r[56] = upright_277;
+    // A[5][7]
+    a_r[57] = upright_285;
+    // A[5][8]
+    a_r[58] = upright_292;
+    // A[5][9]
+    a_r[59] = upright_298;
+    // A[6][0]
+    a_r[60] = upright_107;
+    // A[6][1]
+    a_r[61] = upright_157;
+    // A[6][2]
+    a_r[62] = upright_184;
+    // A[6][3]
+    a_r[63] = upright_211;
+    // A[6][4]
+    a_r[64] = upright_238;
+    // A[6][5]
+    a_r[65] = upright_257;
+    // A[6][6]
+    a_r[66] = upright_276;
+    // A[6][7]
+    a_r[67] = upright_284;
+    // A[6][8]
+    a_r[68] = upright_291;
+    // A[6][9]
+    a_r[69] = upright_297;
+    // A[7][0]
+    a_r[70] = upright_106;
+    // A[7][1]
+    a_r[71] = upright_156;
+    // A[7][2]
+    a_r[72] = upright_183;
+    // A[7][3]
+    a_r[73] = upright_210;
+    // A[7][4]
+    a_r[74] = upright_237;
+    // A[7][5]
+    a_r[75] = upright_256;
+    // A[7][6]
+    a_r[76] = upright_275;
+    // A[7][7]
+    a_r[77] = upright_283;
+    // A[7][8]
+    a_r[78] = upright_290;
+    // A[7][9]
+    a_r[79] = upright_296;
+    // A[8][0]
+    a_r[80] = upright_105;
+    // A[8][1]
+    a_r[81] = upright_155;
+    // A[8][2]
+    a_r[82] = upright_182;
+    // A[8][3]
+    a_r[83] = upright_209;
+    // A[8][4]
+    a_r[84] = upright_236;
+    // A[8][5]
+    a_r[85] = upright_255;
+    // A[8][6]
+    a_r[86] = upright_274;
+    // A[8][7]
+    a_r[87] = upright_282;
+    // A[8][8]
+    a_r[88] = upright_289;
+    // A[8][9]
+    a_r[89] = upright_295;
+    // A[9][0]
+    a_r[90] = upright_104;
+    // A[9][1]
+    a_r[91] = upright_154;
+    // A[9][2]
+    a_r[92] = upright_181;
+    // A[9][3]
+    a_r[93] = upright_208;
+    // A[9][4]
+    a_r[94] = upright_235;
+    // A[9][5]
+    a_r[95] = upright_254;
+    // A[9][6]
+    a_r[96] = upright_273;
+    // A[9][7]
+    a_r[97] = upright_281;
+    // A[9][8]
+    a_r[98] = upright_288;
+    // A[9][9]
+    a_r[99] = upright_294;
+    *b_r = [0.0; 50];
+    // B[5][0]
+    b_r[25] = upright_307;
+    // B[5][1]
+    b_r[26] = upright_315;
+    // B[5][2]
+    b_r[27] = upright_322;
+    // B[5][3]
+    b_r[28] = upright_328;
+    // B[5][4]
+    b_r[29] = upright_333;
+    // B[6][0]
+    b_r[30] = upright_306;
+    // B[6][1]
+    b_r[31] = upright_314;
+    // B[6][2]
+    b_r[32] = upright_321;
+    // B[6][3]
+    b_r[33] = upright_327;
+    // B[6][4]
+    b_r[34] = upright_332;
+    // B[7][0]
+    b_r[35] = upright_305;
+    // B[7][1]
+    b_r[36] = upright_313;
+    // B[7][2]
+    b_r[37] = upright_320;
+    // B[7][3]
+    b_r[38] = upright_326;
+    // B[7][4]
+    b_r[39] = upright_331;
+    // B[8][0]
+    b_r[40] = upright_304;
+    // B[8][1]
+    b_r[41] = upright_312;
+    // B[8][2]
+    b_r[42] = upright_319;
+    // B[8][3]
+    b_r[43] = upright_325;
+    // B[8][4]
+    b_r[44] = upright_330;
+    // B[9][0]
+    b_r[45] = upright_303;
+    // B[9][1]
+    b_r[46] = upright_311;
+    // B[9][2]
+    b_r[47] = upright_318;
+    // B[9][3]
+    b_r[48] = upright_324;
+    // B[9][4]
+    b_r[49] = i4;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_8, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_12]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_15,
-            [1.0, upright_7, upright_26],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x38, [1.0, upright_7, x53]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_20, upright_45, upright_49, upright_54, upright_62, upright_66],
@@ -13212,7 +12301,7 @@ impl Model for FlexibleRider {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 100usize], &mut [f64; 50usize]) = (
+        let (a_r, b_r): (&mut [f64; 100], &mut [f64; 50]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 9usize;
+pub const NQ: usize = 9;
 /// Number of speeds.
-pub const NU: usize = 9usize;
+pub const NU: usize = 9;
 /// Number of inputs.
-pub const NR: usize = 4usize;
+pub const NR: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 29usize;
+pub const NP: usize = 29;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "gyro",
@@ -386,8 +386,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "ig22",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -405,35 +405,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 472usize),
-        ("forcing", 875usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 1620usize),
-        ("outputs", 567usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 5700usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 1296usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 1919usize),
-        ("upright_linear", 435usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 472),
+        ("forcing", 875),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 1620),
+        ("outputs", 567),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 5700),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 1296),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 1905),
+        ("upright_linear", 435),
     ],
     components: &["whipple", "gyro"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
-        nominal_rates: &[8usize],
-        reduced_coordinates: &[3usize, 6usize],
-        reduced_inputs: &[0usize, 2usize],
+        nominal_rates: &[8],
+        reduced_coordinates: &[3, 6],
+        reduced_inputs: &[0, 2],
         guesses: &[],
     },
 };
@@ -537,35 +537,35 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
-            mg: p[26usize],
-            ig11: p[27usize],
-            ig22: p[28usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
+            mg: p[26],
+            ig11: p[27],
+            ig22: p[28],
         }
     }
     /// A parameter by name.
@@ -642,30 +642,25 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 9usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let u9 = u[8usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
-    qdot[8usize] = u9;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 9]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    let u9 = u[8];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
+    qdot[8] = u9;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -673,206 +668,64 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 81usize],
-    du: &mut [f64; 81usize],
+    dq: &mut [f64; 81],
+    du: &mut [f64; 81],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = 0.0;
-    dq[69usize] = 0.0;
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 1.0;
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 1.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 1.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 1.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = 1.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 1.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 0.0;
-    du[67usize] = 0.0;
-    du[68usize] = 0.0;
-    du[69usize] = 0.0;
-    du[70usize] = 1.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = 1.0;
+    *dq = [0.0; 81];
+    *du = [0.0; 81];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[10] = 1.0;
+    // dk/du[2][2]
+    du[20] = 1.0;
+    // dk/du[3][3]
+    du[30] = 1.0;
+    // dk/du[4][4]
+    du[40] = 1.0;
+    // dk/du[5][5]
+    du[50] = 1.0;
+    // dk/du[6][6]
+    du[60] = 1.0;
+    // dk/du[7][7]
+    du[70] = 1.0;
+    // dk/du[8][8]
+    du[80] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 472 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let mg = p[26usize];
-    let ig11 = p[27usize];
-    let ig22 = p[28usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -898,8 +751,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x17 = l1 * x5;
     let x18 = x16 - x17;
     let x19 = rr - x16 + x17;
-    let x20 = x15.powi(2i32);
-    let x21 = rr.powi(2i32) * md;
+    let x20 = x15.powi(2);
+    let x21 = rr.powi(2) * md;
     let x22 = d2 + l4;
     let x23 = d3 + l3;
     let x24 = x4 * x22;
@@ -911,8 +764,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x29 = x0 * x27 - x28 * pr4;
     let pr3 = x0 * x3;
     let x30 = x1 * x27 + x28 * pr3;
-    let x31 = x28.powi(2i32);
-    let x32 = x27.powi(2i32) + x31;
+    let x31 = x28.powi(2);
+    let x32 = x27.powi(2) + x31;
     let x33 = ic31 * x5;
     let x34 = ic31 * x4;
     let x35 = id22 * x3;
@@ -952,8 +805,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let pr13 = mc * x19;
     let pr8 = rr * md;
     let x62 = pr13 + pr8;
-    let x63 = x57.powi(2i32);
-    let x64 = x31 + x52.powi(2i32);
+    let x63 = x57.powi(2);
+    let x64 = x31 + x52.powi(2);
     let x65 = x2 * (x33 - ic33 * x4);
     let x66 = x34 - ic11 * x5;
     let x67 = if11 + ig11;
@@ -963,24 +816,24 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let pr6 = x23 * x57;
     let x71 = x2 * x15 * pr13 + x4 * (x2 * x66 + x6 * x69 + x67 * pr9 - x7 * x70)
         + x5 * (x38 + x39 - x65) + me * (x57 * pr18 - pr0 * pr6) + mf * x68 + mg * x68;
-    let x72 = x3 * x28.powi(2i32) - x27 * x52;
+    let x72 = x3 * x28.powi(2) - x27 * x52;
     let x73 = x6 * x70 + x7 * x69 + x3 * (ic22 + id22)
-        + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x57.powi(2i32) - x51 * x55) + mf * x72 + mg * x72;
+        + mc * (x3 * x15.powi(2) - x3 * x18 * x19) + me * (x3 * x57.powi(2) - x51 * x55)
+        + mf * x72 + mg * x72;
     let x74 = ie33 + if11 + ig11;
     let pr2 = d3 * x56;
     let pr21 = x4 * x23;
     let x75 = x38 + x74 * pr7 + (x7 * (x4 * x52 - x28 * pr10) + x28 * pr5) * pr2
         + me * (x7 * (x51 * pr21 - pr6 * pr10) + pr5 * pr6);
-    let x76 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
+    let x76 = d3.powi(2) * x7.powi(2) + x60.powi(2);
     let x77 = ie22 + if22 + ig22;
     let pr14 = me * x7;
     let x78 = x7
         * (x40 + x41 - d3 * (mf * x28 + mg * x28)
             - (ie22 - if11 + if22 - ig11 + ig22) * pr11) - pr6 * pr14;
-    let pr22 = x5 * x7.powi(2i32);
+    let pr22 = x5 * x7.powi(2);
     let x79 = x42 + x5 * x74 + (d3 * pr22 + x6 * x60) * pr2
-        + me * (x58 * pr24 + x23.powi(2i32) * pr22);
+        + me * (x58 * pr24 + x23.powi(2) * pr22);
     let x80 = -(x49 * pr1);
     let x81 = ie31 * x7 - (x55 * pr21 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr2;
@@ -1004,98 +857,127 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
         + me * (x1 * x55 + x57 * pr3);
     let pr17 = x1 * pr1;
     let x92 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 - x0 * x50);
-    m[0usize] = x47;
-    m[1usize] = 0.0;
-    m[2usize] = x84;
-    m[3usize] = x85;
-    m[4usize] = x86;
-    m[5usize] = 0.0;
-    m[6usize] = x87;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = 0.0;
-    m[10usize] = x47;
-    m[11usize] = x89;
-    m[12usize] = x90;
-    m[13usize] = x91;
-    m[14usize] = 0.0;
-    m[15usize] = x92;
-    m[16usize] = 0.0;
-    m[17usize] = 0.0;
-    m[18usize] = x84;
-    m[19usize] = x89;
-    m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
+    *m = [0.0; 81];
+    // M[0][0]
+    m[0] = x47;
+    // M[0][2]
+    m[2] = x84;
+    // M[0][3]
+    m[3] = x85;
+    // M[0][4]
+    m[4] = x86;
+    // M[0][6]
+    m[6] = x87;
+    // M[1][1]
+    m[10] = x47;
+    // M[1][2]
+    m[11] = x89;
+    // M[1][3]
+    m[12] = x90;
+    // M[1][4]
+    m[13] = x91;
+    // M[1][6]
+    m[15] = x92;
+    // M[2][0]
+    m[18] = x84;
+    // M[2][1]
+    m[19] = x89;
+    // M[2][2]
+    m[20] = x9 * (x36 + x37) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+        + if22 * x11.powi(2) + x9.powi(2) * ig11 + x11.powi(2) * ig22
         + x2 * (x4 * (x38 + x39 - x65 + x67 * pr7) - x66 * pr9 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x63)
-        + mf * x64 + mg * x64;
-    m[21usize] = x71;
-    m[22usize] = x73;
-    m[23usize] = x35;
-    m[24usize] = x75;
-    m[25usize] = x48;
-    m[26usize] = x44;
-    m[27usize] = x85;
-    m[28usize] = x90;
-    m[29usize] = x71;
-    m[30usize] = id11 + mc * x19.powi(2i32) + x21
+        + x3.powi(2) * (ic22 + id22 + x21) + mc * (x20 + x3.powi(2) * x19.powi(2))
+        + me * (x51.powi(2) + x63) + mf * x64 + mg * x64;
+    // M[2][3]
+    m[21] = x71;
+    // M[2][4]
+    m[22] = x73;
+    // M[2][5]
+    m[23] = x35;
+    // M[2][6]
+    m[24] = x75;
+    // M[2][7]
+    m[25] = x48;
+    // M[2][8]
+    m[26] = x44;
+    // M[3][0]
+    m[27] = x85;
+    // M[3][1]
+    m[28] = x90;
+    // M[3][2]
+    m[29] = x71;
+    // M[3][3]
+    m[30] = id11 + mc * x19.powi(2) + x21
         + x4
-            * (ic11 * x4 + x33 + x4 * (x7.powi(2i32) * x77 + x6.powi(2i32) * x67)
+            * (ic11 * x4 + x33 + x4 * (x7.powi(2) * x77 + x6.powi(2) * x67)
                 + x6 * (x40 + x41)) + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x67)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x58.powi(2i32)) + mf * x76 + mg * x76;
-    m[31usize] = x78;
-    m[32usize] = 0.0;
-    m[33usize] = x79;
-    m[34usize] = x80;
-    m[35usize] = x45;
-    m[36usize] = x86;
-    m[37usize] = x91;
-    m[38usize] = x73;
-    m[39usize] = x78;
-    m[40usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * x32 + mg * x32
-        + x6.powi(2i32) * x77 + x7.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x63 + x55.powi(2i32));
-    m[41usize] = id22;
-    m[42usize] = x81;
-    m[43usize] = x82;
-    m[44usize] = x46;
-    m[45usize] = 0.0;
-    m[46usize] = 0.0;
-    m[47usize] = x35;
-    m[48usize] = 0.0;
-    m[49usize] = id22;
-    m[50usize] = id22;
-    m[51usize] = 0.0;
-    m[52usize] = 0.0;
-    m[53usize] = 0.0;
-    m[54usize] = x87;
-    m[55usize] = x92;
-    m[56usize] = x75;
-    m[57usize] = x79;
-    m[58usize] = x81;
-    m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x56;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = x48;
-    m[66usize] = x80;
-    m[67usize] = x82;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = x49;
-    m[71usize] = ig22;
-    m[72usize] = 0.0;
-    m[73usize] = 0.0;
-    m[74usize] = x44;
-    m[75usize] = x45;
-    m[76usize] = x46;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = ig22;
-    m[80usize] = ig22;
+        + me * (x7.powi(2) * x23.powi(2) + x58.powi(2)) + mf * x76 + mg * x76;
+    // M[3][4]
+    m[31] = x78;
+    // M[3][6]
+    m[33] = x79;
+    // M[3][7]
+    m[34] = x80;
+    // M[3][8]
+    m[35] = x45;
+    // M[4][0]
+    m[36] = x86;
+    // M[4][1]
+    m[37] = x91;
+    // M[4][2]
+    m[38] = x73;
+    // M[4][3]
+    m[39] = x78;
+    // M[4][4]
+    m[40] = ic22 + id22 + mc * (x20 + x18.powi(2)) + mf * x32 + mg * x32
+        + x6.powi(2) * x77 + x7.powi(2) * (ie11 + if11 + ig11)
+        + me * (x63 + x55.powi(2));
+    // M[4][5]
+    m[41] = id22;
+    // M[4][6]
+    m[42] = x81;
+    // M[4][7]
+    m[43] = x82;
+    // M[4][8]
+    m[44] = x46;
+    // M[5][2]
+    m[47] = x35;
+    // M[5][4]
+    m[49] = id22;
+    // M[5][5]
+    m[50] = id22;
+    // M[6][0]
+    m[54] = x87;
+    // M[6][1]
+    m[55] = x92;
+    // M[6][2]
+    m[56] = x75;
+    // M[6][3]
+    m[57] = x79;
+    // M[6][4]
+    m[58] = x81;
+    // M[6][6]
+    m[60] = ie33 + if11 + ig11 + me * x23.powi(2) + d3.powi(2) * x56;
+    // M[7][2]
+    m[65] = x48;
+    // M[7][3]
+    m[66] = x80;
+    // M[7][4]
+    m[67] = x82;
+    // M[7][7]
+    m[70] = x49;
+    // M[7][8]
+    m[71] = ig22;
+    // M[8][2]
+    m[74] = x44;
+    // M[8][3]
+    m[75] = x45;
+    // M[8][4]
+    m[76] = x46;
+    // M[8][7]
+    m[79] = ig22;
+    // M[8][8]
+    m[80] = ig22;
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 875 operations.
 #[inline(never)]
@@ -1104,51 +986,51 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 9usize],
+    f: &mut [f64; 9],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg = p[26usize];
-    let ig11 = p[27usize];
-    let ig22 = p[28usize];
-    let t9 = r[3usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
+    let t9 = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1192,261 +1074,256 @@ pub fn forcing(
     let x33 = x4 * x30;
     let x34 = x12 + x33;
     let pr8 = u3 * x3;
-    let x35 = pr8;
     let pr1 = u3 * x2;
-    let x36 = x4 * pr1;
+    let x35 = x4 * pr1;
     let pr5 = u4 * x5;
-    let x37 = pr5;
     let pr0 = u4 * x4;
-    let x38 = x5 * pr1 - pr0;
-    let x39 = x36 + x37;
-    let x40 = u5 + x35;
-    let x41 = x5 * x38 + x4 * x39;
-    let x42 = u5 * x39;
-    let x43 = u5 * x38;
-    let x44 = ic31 * x39 - ic11 * x38;
-    let x45 = ic33 * x39 - ic31 * x38;
-    let x46 = x40 * x45;
-    let pr28 = ic22 * x40;
-    let x47 = x39 * pr28;
-    let x48 = x39 * x44;
-    let x49 = x38 * x45;
-    let x50 = u5 + u6 + x35;
-    let pr29 = id22 * x50;
-    let x51 = x39 * pr29;
-    let x52 = u3 * x11;
-    let x53 = x7 * pr0;
-    let x54 = u5 * x6;
-    let x55 = u3 * x9 + x6 * pr0 + u5 * x7;
-    let x56 = x52 - x53 + x54;
-    let x57 = u7 + x36 + x37;
-    let x58 = x5 * x57;
-    let x59 = x8 * x55;
-    let x60 = x10 * x56;
+    let x36 = x5 * pr1 - pr0;
+    let x37 = x35 + pr5;
+    let x38 = u5 + pr8;
+    let x39 = x5 * x36 + x4 * x37;
+    let x40 = u5 * x37;
+    let x41 = u5 * x36;
+    let x42 = ic31 * x37 - ic11 * x36;
+    let x43 = ic33 * x37 - ic31 * x36;
+    let x44 = x38 * x43;
+    let pr28 = ic22 * x38;
+    let x45 = x37 * pr28;
+    let x46 = x37 * x42;
+    let x47 = x36 * x43;
+    let x48 = u5 + u6 + pr8;
+    let pr29 = id22 * x48;
+    let x49 = x37 * pr29;
+    let x50 = u3 * x11;
+    let x51 = x7 * pr0;
+    let x52 = u5 * x6;
+    let x53 = u3 * x9 + x6 * pr0 + u5 * x7;
+    let x54 = x50 - x51 + x52;
+    let x55 = u7 + x35 + pr5;
+    let x56 = x5 * x55;
+    let x57 = x8 * x53;
+    let x58 = x10 * x54;
     let pr6 = x3 * x4;
-    let x61 = x57 * pr6;
-    let x62 = x7 * x55;
-    let x63 = x6 * x56;
-    let x64 = x4 * x57;
-    let x65 = x6 * x55;
-    let x66 = x65 - x7 * x56;
-    let x67 = u7 * x55;
-    let x68 = ie11 * x55 + ie31 * x57;
-    let x69 = ie31 * x55 + ie33 * x57;
-    let x70 = x56 * x69;
-    let pr30 = ie22 * x56;
-    let x71 = x57 * pr30;
-    let x72 = x57 * x68;
-    let x73 = x55 * x69;
-    let x74 = x55 * pr30;
-    let x75 = x56 * x68;
-    let x76 = u8 + x52 - x53 + x54;
-    let x77 = x10 * x76;
-    let x78 = x6 * x76;
-    let x79 = x65 - x7 * x76;
-    let pr31 = if22 * x76;
-    let x80 = x57 * pr31;
-    let x81 = x55 * pr31;
-    let x82 = u8 + u9 + x52 - x53 + x54;
-    let x83 = x10 * x82;
-    let x84 = x6 * x82;
-    let x85 = x65 - x7 * x82;
-    let pr40 = ig22 * x82;
-    let x86 = x57 * pr40;
-    let x87 = x55 * pr40;
-    let x88 = rr + x14 - x15;
-    let x89 = x3 * x88;
-    let x90 = x13 + x89;
+    let x59 = x55 * pr6;
+    let x60 = x7 * x53;
+    let x61 = x6 * x54;
+    let x62 = x4 * x55;
+    let x63 = x6 * x53;
+    let x64 = x63 - x7 * x54;
+    let x65 = u7 * x53;
+    let x66 = ie11 * x53 + ie31 * x55;
+    let x67 = ie31 * x53 + ie33 * x55;
+    let x68 = x54 * x67;
+    let pr30 = ie22 * x54;
+    let x69 = x55 * pr30;
+    let x70 = x55 * x66;
+    let x71 = x53 * x67;
+    let x72 = x53 * pr30;
+    let x73 = x54 * x66;
+    let x74 = u8 + x50 - x51 + x52;
+    let x75 = x10 * x74;
+    let x76 = x6 * x74;
+    let x77 = x63 - x7 * x74;
+    let pr31 = if22 * x74;
+    let x78 = x55 * pr31;
+    let x79 = x53 * pr31;
+    let x80 = u8 + u9 + x50 - x51 + x52;
+    let x81 = x10 * x80;
+    let x82 = x6 * x80;
+    let x83 = x63 - x7 * x80;
+    let pr40 = ig22 * x80;
+    let x84 = x55 * pr40;
+    let x85 = x53 * pr40;
+    let x86 = rr + x14 - x15;
+    let x87 = x3 * x86;
+    let x88 = x13 + x87;
     let pr12 = x6 * x27;
-    let x91 = d1 + pr12;
-    let x92 = x5 * x91;
-    let x93 = mf + mg;
-    let x94 = x5 * x26 + x4 * x91;
-    let x95 = rr - x28 + x92;
-    let x96 = rr - x15 + x31;
+    let x89 = d1 + pr12;
+    let x90 = x5 * x89;
+    let x91 = mf + mg;
+    let x92 = x5 * x26 + x4 * x89;
+    let x93 = rr - x28 + x90;
+    let x94 = rr - x15 + x31;
     let pr23 = u5 * x3;
     let pr10 = u4 * x2;
     let pr14 = u4 * rr;
-    let x97 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
-        + u5.powi(2i32) * x16;
-    let x98 = u7 * x5;
-    let x99 = u4 + x98;
+    let x95 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
+        + u5.powi(2) * x16;
+    let x96 = u7 * x5;
+    let x97 = u4 + x96;
     let pr2 = u5 * x4;
-    let x100 = x6 * pr2 - x7 * x99;
-    let x101 = x3 * x100;
-    let x102 = u7 + x37;
-    let x103 = x102 * pr19;
-    let x104 = x101 + x103;
-    let x105 = rr - x15 - x24 + x25 + x31;
-    let x106 = x26 * pr3;
-    let x107 = x91 * pr2;
+    let x98 = x6 * pr2 - x7 * x97;
+    let x99 = x3 * x98;
+    let x100 = u7 + pr5;
+    let x101 = x100 * pr19;
+    let x102 = x99 + x101;
+    let x103 = rr - x15 - x24 + x25 + x31;
+    let x104 = x26 * pr3;
+    let x105 = x89 * pr2;
     let pr7 = x7 * x27;
-    let x108 = u5 * x26 - 2.0 * (u7 * pr7);
-    let x109 = x88 * pr10;
-    let x110 = (d1 * x4 + x12) * pr23;
-    let x111 = u5.powi(2i32) * x91 + u7.powi(2i32) * pr12;
+    let x106 = u5 * x26 - 2.0 * (u7 * pr7);
+    let x107 = x86 * pr10;
+    let x108 = (d1 * x4 + x12) * pr23;
+    let x109 = u5.powi(2) * x89 + u7.powi(2) * pr12;
     let pr22 = u4 * x3;
     let pr24 = u7 * x10;
-    let x112 = u3
-        * (l3 * x104 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
-            + x105 * pr10 - pr7 * pr22 + x3 * (x106 + x107) + x109 + x110 + d3 * x104
-            + x27 * pr24) + x4 * x111 + x108 * pr3;
-    let x113 = x30 * pr2;
+    let x110 = u3
+        * (l3 * x102 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x103 * pr10 - pr7 * pr22 + x3 * (x104 + x105) + x107 + x108 + d3 * x102
+            + x27 * pr24) + x4 * x109 + x106 * pr3;
+    let x111 = x30 * pr2;
     let pr4 = d3 * x7;
-    let x114 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x115 = u7.powi(2i32) * pr18 + u5.powi(2i32) * x30;
-    let x116 = x4 * x115 + x114 * pr3
+    let x112 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x113 = u7.powi(2) * pr18 + u5.powi(2) * x30;
+    let x114 = x4 * x113 + x112 * pr3
         - u3
-            * (pr4 * pr22 - x109 - x110 - u3 * x34 - x96 * pr10 - x3 * (x29 + x113)
-                - d3 * (x101 + x103 + pr24));
+            * (pr4 * pr22 - x107 - x108 - u3 * x34 - x94 * pr10 - x3 * (x29 + x111)
+                - d3 * (x99 + x101 + pr24));
     let pr9 = rr * x3;
-    let x117 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
-    let x118 = 2.0 * (u4 * u5 * x16) - x117 * pr1;
-    let x119 = u4.powi(2i32) * x20 + x117 * pr8 - u5.powi(2i32) * x19;
-    let pr37 = x3 * x119;
-    let x120 = x2 * x118 - pr37;
-    let x121 = u3.powi(2i32) + u4.powi(2i32);
-    let x122 = u7 * d3 + u7 * x27;
-    let x123 = u5 * x32;
+    let x115 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x116 = 2.0 * (u4 * u5 * x16) - x115 * pr1;
+    let x117 = u4.powi(2) * x20 + x115 * pr8 - u5.powi(2) * x19;
+    let pr37 = x3 * x117;
+    let x118 = x2 * x116 - pr37;
+    let x119 = u3.powi(2) + u4.powi(2);
+    let x120 = u7 * d3 + u7 * x27;
+    let x121 = u5 * x32;
     let pr17 = u7 * x4;
-    let x124 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr6 + x89)
-        - x26 * pr2 + x91 * pr3 + x4 * x7 * x122 - x123;
-    let x125 = u5 * x34;
-    let x126 = x124 * pr1 + u7.powi(2i32) * pr7
+    let x122 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr6 + x87)
+        - x26 * pr2 + x89 * pr3 + x4 * x7 * x120 - x121;
+    let x123 = u5 * x34;
+    let x124 = x122 * pr1 + u7.powi(2) * pr7
         + u4
-            * (u7 * l3 * pr11 + u4 * pr7 - x106 - x107 - u5 * (x21 + x22) - x125
-                + x122 * pr11);
-    let x127 = u4 * (u4 * x105 + 2.0 * (u7 * pr12)) + x5 * x111 + x124 * pr8
-        - x108 * pr2;
-    let pr38 = x3 * x127;
-    let x128 = pr38 + x2 * x126;
-    let x129 = d2 * pr2 - 2.0 * (pr4 * pr17) + x123 - u3 * x90 - x30 * pr3;
-    let x130 = u7.powi(2i32) * pr4 - u4 * (x29 + x113 + x125 - (u4 + 2.0 * x98) * pr4)
-        - x129 * pr1;
-    let x131 = u4 * (2.0 * (u7 * pr18) + u4 * x96) + x5 * x115 - x129 * pr8 - x114 * pr2;
-    let pr39 = x3 * x131;
-    let x132 = pr39 + x2 * x130;
+            * (u7 * l3 * pr11 + u4 * pr7 - x104 - x105 - u5 * (x21 + x22) - x123
+                + x120 * pr11);
+    let x125 = u4 * (u4 * x103 + 2.0 * (u7 * pr12)) + x5 * x109 + x122 * pr8
+        - x106 * pr2;
+    let pr38 = x3 * x125;
+    let x126 = pr38 + x2 * x124;
+    let x127 = d2 * pr2 - 2.0 * (pr4 * pr17) + x121 - u3 * x88 - x30 * pr3;
+    let x128 = u7.powi(2) * pr4 - u4 * (x29 + x111 + x123 - (u4 + 2.0 * x96) * pr4)
+        - x127 * pr1;
+    let x129 = u4 * (2.0 * (u7 * pr18) + u4 * x94) + x5 * x113 - x127 * pr8 - x112 * pr2;
+    let pr39 = x3 * x129;
+    let x130 = pr39 + x2 * x128;
     let pr34 = x2 * x34;
-    let x133 = x90 * x116 - x34 * pr39 - x130 * pr34;
-    let x134 = x3 * x41;
-    let x135 = u4 + x5 * x39 - x4 * x38;
-    let x136 = u5 * x2;
-    let x137 = x2 * x40 - x134 + x136;
-    let x138 = x3 * x5 * x135;
-    let x139 = 2.0 * u5 + x35;
-    let x140 = x42 - u3 * (x4 * x137 - x138) - x139 * pr5;
-    let x141 = x135 * pr6;
-    let x142 = x43 - u3 * (x141 + x5 * x137) + x139 * pr0;
-    let x143 = ic11 * x140;
-    let x144 = ic31 * x142;
-    let x145 = u4 * x41 - x135 * pr1;
-    let x146 = x2 * x50 - x134 + x136;
-    let x147 = 2.0 * u5 + u6 + x35;
-    let x148 = id11 * (x42 - x147 * pr5 + u3 * (x138 - x4 * x146) + x39 * x50);
-    let x149 = x102 * pr20;
-    let x150 = x2 * x100;
-    let x151 = x4 * x66;
-    let x152 = x58 + x151;
-    let x153 = u5 * (2.0 * u7 + x36);
+    let x131 = x88 * x114 - x34 * pr39 - x128 * pr34;
+    let x132 = x3 * x39;
+    let x133 = u4 + x5 * x37 - x4 * x36;
+    let x134 = u5 * x2;
+    let x135 = x2 * x38 - x132 + x134;
+    let x136 = x3 * x5 * x133;
+    let x137 = 2.0 * u5 + pr8;
+    let x138 = x40 - u3 * (x4 * x135 - x136) - x137 * pr5;
+    let x139 = x133 * pr6;
+    let x140 = x41 - u3 * (x139 + x5 * x135) + x137 * pr0;
+    let x141 = ic11 * x138;
+    let x142 = ic31 * x140;
+    let x143 = u4 * x39 - x133 * pr1;
+    let x144 = x2 * x48 - x132 + x134;
+    let x145 = 2.0 * u5 + u6 + pr8;
+    let x146 = id11 * (x40 - x145 * pr5 + u3 * (x136 - x4 * x144) + x37 * x48);
+    let x147 = x100 * pr20;
+    let x148 = x2 * x98;
+    let x149 = x4 * x64;
+    let x150 = x56 + x149;
+    let x151 = u5 * (2.0 * u7 + x35);
     let pr13 = u3 * x4;
-    let x154 = x153 - (x59 + x60 - x61) * pr13 - (x62 + x63) * pr5;
-    let x155 = pr17;
-    let x156 = x64 - x5 * x66 + x155;
+    let x152 = x151 - (x57 + x58 - x59) * pr13 - (x60 + x61) * pr5;
+    let x153 = x62 - x5 * x64 + pr17;
     let pr16 = u4 * x7;
-    let x157 = u7 * x56 - x6 * x154 - u3 * (x149 - x150 + x8 * x152) + x156 * pr16;
-    let x158 = u5 * x66 + u3 * ((u4 + x58 + x151) * pr6 + x5 * (x59 + x60 - x61 + x136))
-        - (u5 + x62 + x63) * pr0;
-    let x159 = ie31 * x158;
-    let x160 = ie11 * x157;
-    let x161 = x2 * (x6 * x99 + x7 * pr2);
-    let x162 = x102 * pr36;
+    let x154 = u7 * x54 - x6 * x152 - u3 * (x147 - x148 + x8 * x150) + x153 * pr16;
+    let x155 = u5 * x64 + u3 * ((u4 + x56 + x149) * pr6 + x5 * (x57 + x58 - x59 + x134))
+        - (u5 + x60 + x61) * pr0;
+    let x156 = ie31 * x155;
+    let x157 = ie11 * x154;
+    let x158 = x2 * (x6 * x97 + x7 * pr2);
+    let x159 = x100 * pr36;
     let pr15 = u4 * x6;
-    let x163 = ie22 * (x67 + u3 * (x161 - x162 + x10 * x152) - x156 * pr15 - x7 * x154);
-    let x164 = ie33 * x158;
-    let x165 = ie31 * x157;
-    let x166 = x4 * x79;
-    let x167 = x58 + x166;
-    let x168 = x153 - (x59 - x61 + x77) * pr13 - (x62 + x78) * pr5;
-    let x169 = x64 + x155 - x5 * x79;
-    let x170 = if11
-        * (u7 * x76 - x6 * x168 - u3 * (x149 - x150 + x8 * x167) + x169 * pr16
-            - x57 * x76);
-    let x171 = x67 + u3 * (x161 - x162 + x10 * x167) - x169 * pr15 - x7 * x168;
-    let x172 = if11
-        * (u5 * x79 + u3 * ((u4 + x58 + x166) * pr6 + x5 * (x59 - x61 + x77 + x136))
-            - (u5 + x62 + x78) * pr0 + x55 * x76);
-    let x173 = x4 * x85;
-    let x174 = x58 + x173;
-    let x175 = x153 - (x59 - x61 + x83) * pr13 - (x62 + x84) * pr5;
-    let x176 = x64 + x155 - x5 * x85;
-    let x177 = ig11
-        * (u7 * x82 - x6 * x175 - u3 * (x149 - x150 + x8 * x174) + x176 * pr16
-            - x57 * x82);
-    let x178 = x67 + u3 * (x161 - x162 + x10 * x174) - x176 * pr15 - x7 * x175;
-    let x179 = ig11
-        * (u5 * x85 + u3 * ((u4 + x58 + x173) * pr6 + x5 * (x59 - x61 + x83 + x136))
-            - (u5 + x62 + x84) * pr0 + x55 * x82);
-    let x180 = x40 * x44 + x38 * pr28 + x38 * pr29 - x74 + x75 - x81 - x87 - ic31 * x140
-        - ic33 * x142 - id11 * (x43 - u3 * (x141 + x5 * x146) + x147 * pr0 + x38 * x50)
-        + x164 + x165 + x172 + x179;
-    let x181 = id22 * x145;
-    let x182 = x131 * pr4 - x96 * x130;
-    let x183 = x2 * pr4 + x3 * x96;
-    let x184 = x70 - x71 - x80 - x86 - x159 - x160 - x170 - x177;
-    let pr32 = if22 * x171;
-    let x185 = pr32;
-    let pr41 = ig22 * x178;
-    let x186 = pr41;
-    let x187 = x72 - x73 + x163 + x185 + x186;
-    let x188 = x32 * x116 + x34 * x131;
-    let x189 = x1 * x132 - x0 * x116;
+    let x160 = ie22 * (x65 + u3 * (x158 - x159 + x10 * x150) - x153 * pr15 - x7 * x152);
+    let x161 = ie33 * x155;
+    let x162 = ie31 * x154;
+    let x163 = x4 * x77;
+    let x164 = x56 + x163;
+    let x165 = x151 - (x57 - x59 + x75) * pr13 - (x60 + x76) * pr5;
+    let x166 = x62 + pr17 - x5 * x77;
+    let x167 = if11
+        * (u7 * x74 - x6 * x165 - u3 * (x147 - x148 + x8 * x164) + x166 * pr16
+            - x55 * x74);
+    let x168 = x65 + u3 * (x158 - x159 + x10 * x164) - x166 * pr15 - x7 * x165;
+    let x169 = if11
+        * (u5 * x77 + u3 * ((u4 + x56 + x163) * pr6 + x5 * (x57 - x59 + x75 + x134))
+            - (u5 + x60 + x76) * pr0 + x53 * x74);
+    let x170 = x4 * x83;
+    let x171 = x56 + x170;
+    let x172 = x151 - (x57 - x59 + x81) * pr13 - (x60 + x82) * pr5;
+    let x173 = x62 + pr17 - x5 * x83;
+    let x174 = ig11
+        * (u7 * x80 - x6 * x172 - u3 * (x147 - x148 + x8 * x171) + x173 * pr16
+            - x55 * x80);
+    let x175 = x65 + u3 * (x158 - x159 + x10 * x171) - x173 * pr15 - x7 * x172;
+    let x176 = ig11
+        * (u5 * x83 + u3 * ((u4 + x56 + x170) * pr6 + x5 * (x57 - x59 + x81 + x134))
+            - (u5 + x60 + x82) * pr0 + x53 * x80);
+    let x177 = x38 * x42 + x36 * pr28 + x36 * pr29 - x72 + x73 - x79 - x85 - ic31 * x138
+        - ic33 * x140 - id11 * (x41 - u3 * (x139 + x5 * x144) + x145 * pr0 + x36 * x48)
+        + x161 + x162 + x169 + x176;
+    let x178 = id22 * x143;
+    let x179 = x129 * pr4 - x94 * x128;
+    let x180 = x2 * pr4 + x3 * x94;
+    let x181 = x68 - x69 - x78 - x84 - x156 - x157 - x167 - x174;
+    let pr32 = if22 * x168;
+    let pr41 = ig22 * x175;
+    let x182 = x70 - x71 + x160 + pr32 + pr41;
+    let x183 = x32 * x114 + x34 * x129;
+    let x184 = x1 * x130 - x0 * x114;
     let pr42 = pr1 * pr14;
-    let pr21 = x121 * pr9;
-    f[0usize] = md * (2.0 * (x0 * pr42) - x1 * pr21) - me * (x1 * x128 - x0 * x112)
-        - mf * x189 - mg * x189 + mc * (x0 * x97 + x1 * x120);
-    f[1usize] = -(mc * (x0 * x120 - x1 * x97) - md * (2.0 * (x1 * pr42) + x0 * pr21)
-        - me * (x1 * x112 + x0 * x128) - x93 * (x1 * x116 + x0 * x132));
+    let pr21 = x119 * pr9;
+    f[0] = md * (2.0 * (x0 * pr42) - x1 * pr21) - me * (x1 * x126 - x0 * x110)
+        - mf * x184 - mg * x184 + mc * (x0 * x95 + x1 * x118);
+    f[1] = -(mc * (x0 * x118 - x1 * x95) - md * (2.0 * (x1 * pr42) + x0 * pr21)
+        - me * (x1 * x110 + x0 * x126) - x91 * (x1 * x114 + x0 * x130));
     let pr33 = x2 * x16;
-    let pr35 = x2 * x94;
-    f[2usize] = -(x2
-        * (2.0 * (u4 * rr.powi(2i32) * md * pr8)
-            - x5 * (x46 - x47 - x51 + x143 + x144 + x148) - x4 * x180)
-        + x3 * (x48 + x49 - ic22 * x145 - x181)
-        + mc * (x3 * x20 * x97 + x118 * pr33 - x16 * pr37)
-        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x112 - x94 * pr38 - x126 * pr35)
-        + mf * x133 + mg * x133 + x9 * (x70 - x71 - x159 - x160)
-        + x11 * (x72 - x73 + x163) + x11 * pr32 + x11 * pr41 - x9 * (x80 + x170)
-        - x9 * (x86 + x177));
+    let pr35 = x2 * x92;
+    f[2] = -(x2
+        * (2.0 * (u4 * rr.powi(2) * md * pr8)
+            - x5 * (x44 - x45 - x49 + x141 + x142 + x146) - x4 * x177)
+        + x3 * (x46 + x47 - ic22 * x143 - x178)
+        + mc * (x3 * x20 * x95 + x116 * pr33 - x16 * pr37)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x110 - x92 * pr38 - x124 * pr35)
+        + mf * x131 + mg * x131 + x9 * (x68 - x69 - x156 - x157)
+        + x11 * (x70 - x71 + x160) + x11 * pr32 + x11 * pr41 - x9 * (x78 + x167)
+        - x9 * (x84 + x174));
     let pr27 = mc * x20;
     let pr25 = rr * md;
-    f[3usize] = t4
-        + g * (x3 * (pr27 + pr25) + me * (x3 * x95 + x2 * pr7) + mf * x183 + mg * x183)
-        + x5 * x180 - x118 * pr27 - x2 * (u4.powi(2i32) * pr9 - pr21) * pr25
-        - me * (x127 * pr7 - x95 * x126) - mf * x182 - mg * x182
-        - x4 * (x46 - x47 - x51 + x143 + x144 + x148 - x7 * x187 + x6 * x184);
-    f[4usize] = -(x48 + x49 - (ic22 + id22) * x145 - mc * (x19 * x97 + x16 * x119)
-        - me * ((x28 - x92) * x112 + x94 * x127) - mf * x188 - mg * x188 + x7 * x184
-        + x6 * x187 + g * (mc * pr33 + me * pr35 + x93 * pr34));
-    f[5usize] = t6 + x181;
-    f[6usize] = t7 - x74 + x75 - x81 - x87 + x164 + x165 + x172 + x179
+    f[3] = t4
+        + g * (x3 * (pr27 + pr25) + me * (x3 * x93 + x2 * pr7) + mf * x180 + mg * x180)
+        + x5 * x177 - x116 * pr27 - x2 * (u4.powi(2) * pr9 - pr21) * pr25
+        - me * (x125 * pr7 - x93 * x124) - mf * x179 - mg * x179
+        - x4 * (x44 - x45 - x49 + x141 + x142 + x146 - x7 * x182 + x6 * x181);
+    f[4] = -(x46 + x47 - (ic22 + id22) * x143 - mc * (x19 * x95 + x16 * x117)
+        - me * ((x28 - x90) * x110 + x92 * x125) - mf * x183 - mg * x183 + x7 * x181
+        + x6 * x182 + g * (mc * pr33 + me * pr35 + x91 * pr34));
+    f[5] = t6 + x178;
+    f[6] = t7 - x72 + x73 - x79 - x85 + x161 + x162 + x169 + x176
         + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x27)
-        - me * (x7 * (x4 * x27 * x112 + x5 * x27 * x127) - x126 * pr12)
-        - d3 * x93 * (x7 * (x4 * x116 + x5 * x131) - x6 * x130);
-    f[7usize] = -(x185 + x186);
-    f[8usize] = t9 - x186;
+        - me * (x7 * (x4 * x27 * x110 + x5 * x27 * x125) - x124 * pr12)
+        - d3 * x91 * (x7 * (x4 * x114 + x5 * x129) - x6 * x128);
+    f[7] = -(pr32 + pr41);
+    f[8] = t9 - pr41;
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1462,7 +1339,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -1475,65 +1352,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 45];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = x0;
-    b[10usize] = x1;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = x2;
-    b[19usize] = x0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = x0;
-    b[28usize] = x1;
-    b[29usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[30usize] = 0.0;
-    b[31usize] = x16 + rf * x3 * ir0 - x20;
-    b[32usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[9] = x0;
+    // B[1][1]
+    b[10] = x1;
+    // B[1][4]
+    b[13] = rr;
+    // B[1][5]
+    b[14] = rr;
+    // B[2][0]
+    b[18] = x2;
+    // B[2][1]
+    b[19] = x0;
+    // B[3][0]
+    b[27] = x0;
+    // B[3][1]
+    b[28] = x1;
+    // B[3][2]
+    b[29] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[31] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[34usize] = rf * x11 * ir0;
-    b[35usize] = 0.0;
-    b[36usize] = x2;
-    b[37usize] = x0;
-    b[38usize] = x22;
-    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[40usize] = x4 * x22;
-    b[41usize] = 0.0;
-    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = x5 * pr0 * ir0;
-    b[44usize] = 0.0;
+    // B[3][6]
+    b[33] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[34] = rf * x11 * ir0;
+    // B[4][0]
+    b[36] = x2;
+    // B[4][1]
+    b[37] = x0;
+    // B[4][2]
+    b[38] = x22;
+    // B[4][3]
+    b[39] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[40] = x4 * x22;
+    // B[4][6]
+    b[42] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[43] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -1541,24 +1414,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1574,7 +1447,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -1582,86 +1455,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3)) + x35 * pr5
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + x38 * pr0
+                + u4.powi(2) * (rr - x15 + x5 * x20) - u5 * (d2 * pr0 - x20 * pr1))
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1620 operations.
 #[inline(never)]
@@ -1670,57 +1541,57 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 81usize],
-    f: &mut [f64; 9usize],
-    b: &mut [f64; 45usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 81],
+    f: &mut [f64; 9],
+    b: &mut [f64; 45],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg = p[26usize];
-    let ig11 = p[27usize];
-    let ig22 = p[28usize];
-    let t9 = r[3usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
+    let t9 = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1739,7 +1610,7 @@ pub fn state_terms(
     let x11 = pr5 - x8 * pr11;
     let pr58 = x4 * x7;
     let x12 = pr58 + x6 * pr16;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -1748,635 +1619,651 @@ pub fn state_terms(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr3 = d3 * x8;
-    let x19 = pr3;
-    let x20 = d3 * x7;
-    let x21 = u1 * x0;
-    let x22 = u2 * x1;
-    let x23 = u2 * x0;
-    let x24 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
     let pr2 = u5 * x5;
-    let x25 = d2 * pr2;
+    let x24 = d2 * pr2;
     let pr0 = x5 * x8;
     let pr19 = u7 * d3;
-    let x26 = pr0 * pr19;
+    let x25 = pr0 * pr19;
     let pr30 = rf * x12;
-    let x27 = d1 + x20 + x8 * pr30 * ir0;
-    let x28 = x6 * x27;
-    let x29 = x19 - x7 * pr30 * ir0;
-    let x30 = l1 * x5 + l2 * x6;
-    let x31 = l2 * x5;
-    let x32 = l1 * x6;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = x30.powi(2i32);
-    let pr46 = rr.powi(2i32) * md;
-    let x36 = pr46;
+    let x26 = d1 + x19 + x8 * pr30 * ir0;
+    let x27 = x6 * x26;
+    let x28 = pr3 - x7 * pr30 * ir0;
+    let x29 = l1 * x5 + l2 * x6;
+    let x30 = l2 * x5;
+    let x31 = l1 * x6;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x29.powi(2);
+    let pr46 = rr.powi(2) * md;
     let pr17 = x5 * x7;
-    let x37 = l3 * pr17;
-    let x38 = l4 * x6;
-    let x39 = l3 * x9;
-    let x40 = l4 * x5;
-    let x41 = l3 * x6 * x7;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x5 * x43;
+    let x35 = l3 * pr17;
+    let x36 = l4 * x6;
+    let x37 = l3 * x9;
+    let x38 = l4 * x5;
+    let x39 = l3 * x6 * x7;
+    let x40 = u5 * d2;
+    let x41 = d2 + l4;
+    let x42 = d3 + l3;
+    let x43 = x5 * x41;
     let pr1 = u5 * x6;
-    let x46 = d2 * pr1;
-    let x47 = x7 * pr19;
-    let x48 = u7 * pr3;
-    let x49 = d1 + x20;
-    let x50 = x6 * x49;
-    let x51 = x18 - x50;
-    let x52 = x5 * x49;
-    let x53 = x15 + x52;
+    let x44 = d2 * pr1;
+    let x45 = x7 * pr19;
+    let x46 = u7 * pr3;
+    let x47 = d1 + x19;
+    let x48 = x6 * x47;
+    let x49 = x18 - x48;
+    let x50 = x5 * x47;
+    let x51 = x15 + x50;
     let pr21 = x1 * x4;
-    let x54 = x0 * x51 - x53 * pr21;
+    let x52 = x0 * x49 - x51 * pr21;
     let pr20 = x0 * x4;
-    let x55 = x1 * x51 + x53 * pr20;
-    let x56 = x53.powi(2i32);
-    let x57 = x51.powi(2i32) + x56;
+    let x53 = x1 * x49 + x51 * pr20;
+    let x54 = x51.powi(2);
+    let x55 = x49.powi(2) + x54;
     let pr13 = u3 * x4;
-    let x58 = pr13;
     let pr6 = u3 * x3;
-    let x59 = x5 * pr6;
+    let x56 = x5 * pr6;
     let pr9 = u4 * x6;
-    let x60 = pr9;
     let pr7 = u4 * x5;
-    let x61 = x6 * pr6 - pr7;
-    let x62 = x59 + x60;
-    let x63 = u5 + x58;
-    let x64 = x6 * x61 + x5 * x62;
-    let x65 = u5 * x62;
-    let x66 = u5 * x61;
-    let x67 = ic31 * x62 - ic11 * x61;
-    let x68 = ic33 * x62 - ic31 * x61;
-    let x69 = x63 * x68;
-    let pr49 = ic22 * x63;
-    let x70 = x62 * pr49;
-    let x71 = x62 * x67;
-    let x72 = x61 * x68;
-    let x73 = ic31 * x6;
-    let x74 = ic31 * x5;
-    let x75 = u5 + u6 + x58;
-    let pr50 = id22 * x75;
-    let x76 = x62 * pr50;
-    let x77 = id22 * x4;
+    let x57 = x6 * pr6 - pr7;
+    let x58 = x56 + pr9;
+    let x59 = u5 + pr13;
+    let x60 = x6 * x57 + x5 * x58;
+    let x61 = u5 * x58;
+    let x62 = u5 * x57;
+    let x63 = ic31 * x58 - ic11 * x57;
+    let x64 = ic33 * x58 - ic31 * x57;
+    let x65 = x59 * x64;
+    let pr49 = ic22 * x59;
+    let x66 = x58 * pr49;
+    let x67 = x58 * x63;
+    let x68 = x57 * x64;
+    let x69 = ic31 * x6;
+    let x70 = ic31 * x5;
+    let x71 = u5 + u6 + pr13;
+    let pr50 = id22 * x71;
+    let x72 = x58 * pr50;
+    let x73 = id22 * x4;
     let pr39 = u3 * x12;
-    let x78 = pr39;
-    let x79 = u4 * pr0;
-    let x80 = u5 * x7;
-    let x81 = u3 * x10 + x7 * pr7 + u5 * x8;
-    let x82 = x78 - x79 + x80;
-    let x83 = u7 + x59 + x60;
-    let x84 = x6 * x83;
-    let x85 = x9 * x81;
-    let x86 = x11 * x82;
+    let x74 = u4 * pr0;
+    let x75 = u5 * x7;
+    let x76 = u3 * x10 + x7 * pr7 + u5 * x8;
+    let x77 = pr39 - x74 + x75;
+    let x78 = u7 + x56 + pr9;
+    let x79 = x6 * x78;
+    let x80 = x9 * x76;
+    let x81 = x11 * x77;
     let pr10 = x4 * x5;
-    let x87 = x83 * pr10;
-    let x88 = x8 * x81;
-    let x89 = x7 * x82;
-    let x90 = x5 * x83;
-    let x91 = x7 * x81;
-    let x92 = x91 - x8 * x82;
-    let x93 = u7 * x81;
-    let x94 = ie11 * x81 + ie31 * x83;
-    let x95 = ie31 * x81 + ie33 * x83;
-    let x96 = x82 * x95;
-    let pr51 = ie22 * x82;
-    let x97 = x83 * pr51;
-    let x98 = x83 * x94;
-    let x99 = x81 * x95;
-    let x100 = x81 * pr51;
-    let x101 = x82 * x94;
-    let x102 = ie11 * x10;
+    let x82 = x78 * pr10;
+    let x83 = x8 * x76;
+    let x84 = x7 * x77;
+    let x85 = x5 * x78;
+    let x86 = x7 * x76;
+    let x87 = x86 - x8 * x77;
+    let x88 = u7 * x76;
+    let x89 = ie11 * x76 + ie31 * x78;
+    let x90 = ie31 * x76 + ie33 * x78;
+    let x91 = x77 * x90;
+    let pr51 = ie22 * x77;
+    let x92 = x78 * pr51;
+    let x93 = x78 * x89;
+    let x94 = x76 * x90;
+    let x95 = x76 * pr51;
+    let x96 = x77 * x89;
+    let x97 = ie11 * x10;
     let pr22 = x3 * x5;
-    let x103 = ie31 * pr22;
-    let x104 = ie31 * x10;
-    let x105 = ie33 * pr22;
-    let x106 = ie11 * pr17;
-    let x107 = ie31 * x6;
-    let x108 = ie31 * pr17;
-    let x109 = u8 + x78 - x79 + x80;
-    let x110 = x11 * x109;
-    let x111 = x7 * x109;
-    let x112 = x91 - x8 * x109;
-    let pr53 = if22 * x109;
-    let x113 = x83 * pr53;
-    let x114 = x81 * pr53;
+    let x98 = ie31 * pr22;
+    let x99 = ie31 * x10;
+    let x100 = ie33 * pr22;
+    let x101 = ie11 * pr17;
+    let x102 = ie31 * x6;
+    let x103 = ie31 * pr17;
+    let x104 = u8 + pr39 - x74 + x75;
+    let x105 = x11 * x104;
+    let x106 = x7 * x104;
+    let x107 = x86 - x8 * x104;
+    let pr53 = if22 * x104;
+    let x108 = x78 * pr53;
+    let x109 = x76 * pr53;
     let pr52 = if22 * x12;
-    let x115 = pr52;
-    let x116 = u8 + u9 + x78 - x79 + x80;
-    let x117 = x11 * x116;
-    let x118 = x7 * x116;
-    let x119 = x91 - x8 * x116;
-    let pr71 = ig22 * x116;
-    let x120 = x83 * pr71;
-    let x121 = x81 * pr71;
+    let x110 = u8 + u9 + pr39 - x74 + x75;
+    let x111 = x11 * x110;
+    let x112 = x7 * x110;
+    let x113 = x86 - x8 * x110;
+    let pr71 = ig22 * x110;
+    let x114 = x78 * pr71;
+    let x115 = x76 * pr71;
     let pr68 = x12 * ig22;
-    let x122 = pr68;
-    let x123 = -(ig22 * pr0);
-    let x124 = x7 * ig22;
-    let x125 = mc + md + me + mf + mg;
-    let x126 = x115 + x122;
-    let x127 = if22 + ig22;
-    let pr4 = x8 * x44;
-    let x128 = x44 * pr5 - pr4 * pr11;
-    let x129 = x16 + x39 + x4 * (rr + x17 - x45);
-    let x130 = rr + x17 - x18;
-    let x131 = x4 * x130;
-    let x132 = x16 + x131;
-    let pr18 = x7 * x44;
-    let x133 = d1 + pr18;
-    let x134 = x6 * x133;
-    let x135 = x45 - x134;
-    let x136 = mf + mg;
-    let x137 = x6 * x43 + x5 * x133;
-    let x138 = rr - x45 + x134;
-    let x139 = x3 * x138 - x4 * pr4;
-    let x140 = rr - x18 + x50;
-    let x141 = x4 * pr3 - x3 * x140;
-    let pr31 = mc * x34;
+    let x116 = -(ig22 * pr0);
+    let x117 = x7 * ig22;
+    let x118 = mc + md + me + mf + mg;
+    let x119 = pr52 + pr68;
+    let x120 = if22 + ig22;
+    let pr4 = x8 * x42;
+    let x121 = x42 * pr5 - pr4 * pr11;
+    let x122 = x16 + x37 + x4 * (rr + x17 - x43);
+    let x123 = rr + x17 - x18;
+    let x124 = x4 * x123;
+    let x125 = x16 + x124;
+    let pr18 = x7 * x42;
+    let x126 = d1 + pr18;
+    let x127 = x6 * x126;
+    let x128 = x43 - x127;
+    let x129 = mf + mg;
+    let x130 = x6 * x41 + x5 * x126;
+    let x131 = rr - x43 + x127;
+    let x132 = x3 * x131 - x4 * pr4;
+    let x133 = rr - x18 + x48;
+    let x134 = x4 * pr3 - x3 * x133;
+    let pr31 = mc * x33;
     let pr45 = rr * md;
-    let x142 = pr31 + pr45;
-    let x143 = x137.powi(2i32);
-    let x144 = x56 + x132.powi(2i32);
-    let x145 = x3 * (x73 - ic33 * x5);
-    let x146 = x74 - ic11 * x6;
-    let x147 = if11 + ig11;
-    let pr33 = x3 * x53;
-    let pr61 = x4 * x53;
-    let x148 = x140 * pr33 - pr3 * pr61;
-    let x149 = x102 + x103 + if11 * x10 + x10 * ig11;
-    let x150 = ie22 * x12 + x115 + x122;
-    let pr32 = x3 * x30;
+    let x135 = pr31 + pr45;
+    let x136 = x130.powi(2);
+    let x137 = x54 + x125.powi(2);
+    let x138 = x3 * (x69 - ic33 * x5);
+    let x139 = x70 - ic11 * x6;
+    let x140 = if11 + ig11;
+    let pr33 = x3 * x51;
+    let pr61 = x4 * x51;
+    let x141 = x133 * pr33 - pr3 * pr61;
+    let x142 = x97 + x98 + if11 * x10 + x10 * ig11;
+    let x143 = ie22 * x12 + pr52 + pr68;
+    let pr32 = x3 * x29;
     let pr56 = x3 * x6;
-    let pr34 = x3 * x137;
-    let pr62 = x4 * x137;
-    let x151 = pr31 * pr32 + x5 * (x3 * x146 + x7 * x149 + x147 * pr56 - x8 * x150)
-        + x6 * (x104 + x105 - x145) + me * (x138 * pr34 - pr4 * pr62) + mf * x148
-        + mg * x148;
-    let x152 = x4 * x53.powi(2i32) - x51 * x132;
-    let x153 = ic22 + id22;
-    let pr60 = x4 * x33;
-    let x154 = x7 * x150 + x8 * x149 + x4 * x153
-        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x137.powi(2i32) - x129 * x135) + mf * x152 + mg * x152;
-    let x155 = ie33 + if11 + ig11;
-    let pr15 = d3 * x136;
-    let pr35 = x5 * x44;
-    let pr37 = x44 * x137;
-    let x156 = x104 + x155 * pr22 + (x8 * (x5 * x132 - x53 * pr11) + x53 * pr5) * pr15
-        + me * (x8 * (x129 * pr35 - pr11 * pr37) + pr5 * pr37);
-    let x157 = d3.powi(2i32) * x8.powi(2i32) + x140.powi(2i32);
-    let x158 = ie22 + if22 + ig22;
-    let x159 = x8
-        * (x106 + x107 - d3 * (mf * x53 + mg * x53)
-            - (ie22 - if11 + if22 - ig11 + ig22) * pr17) - me * x137 * pr4;
-    let pr65 = x6 * x8.powi(2i32);
-    let x160 = x108 + x6 * x155 + (d3 * pr65 + x7 * x140) * pr15
-        + me * (x138 * pr18 + x44.powi(2i32) * pr65);
-    let x161 = -(x127 * pr0);
-    let x162 = ie31 * x8 - me * x8 * (x135 * pr35 + x6 * pr37)
-        - x136 * (x5 * x51 + x6 * x53) * pr3;
-    let x163 = x7 * x127;
+    let pr34 = x3 * x130;
+    let pr62 = x4 * x130;
+    let x144 = pr31 * pr32 + x5 * (x3 * x139 + x7 * x142 + x140 * pr56 - x8 * x143)
+        + x6 * (x99 + x100 - x138) + me * (x131 * pr34 - pr4 * pr62) + mf * x141
+        + mg * x141;
+    let x145 = x4 * x51.powi(2) - x49 * x125;
+    let x146 = ic22 + id22;
+    let pr60 = x4 * x32;
+    let x147 = x7 * x143 + x8 * x142 + x4 * x146 + mc * (x4 * x29.powi(2) - x33 * pr60)
+        + me * (x4 * x130.powi(2) - x122 * x128) + mf * x145 + mg * x145;
+    let x148 = ie33 + if11 + ig11;
+    let pr15 = d3 * x129;
+    let pr35 = x5 * x42;
+    let pr37 = x42 * x130;
+    let x149 = x99 + x148 * pr22 + (x8 * (x5 * x125 - x51 * pr11) + x51 * pr5) * pr15
+        + me * (x8 * (x122 * pr35 - pr11 * pr37) + pr5 * pr37);
+    let x150 = d3.powi(2) * x8.powi(2) + x133.powi(2);
+    let x151 = ie22 + if22 + ig22;
+    let x152 = x8
+        * (x101 + x102 - d3 * (mf * x51 + mg * x51)
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr17) - me * x130 * pr4;
+    let pr65 = x6 * x8.powi(2);
+    let x153 = x103 + x6 * x148 + (d3 * pr65 + x7 * x133) * pr15
+        + me * (x131 * pr18 + x42.powi(2) * pr65);
+    let x154 = -(x120 * pr0);
+    let x155 = ie31 * x8 - me * x8 * (x128 * pr35 + x6 * pr37)
+        - x129 * (x5 * x49 + x6 * x51) * pr3;
+    let x156 = x7 * x120;
     let pr28 = u5 * x4;
     let pr14 = u4 * x3;
     let pr24 = u4 * rr;
-    let x164 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr14 + x3 * (pr24 + u4 * x34))
-        + u5.powi(2i32) * x30;
-    let x165 = u7 * x6;
-    let x166 = u4 + x165;
-    let x167 = x7 * pr2;
-    let x168 = x167 - x8 * x166;
-    let x169 = x4 * x168;
-    let x170 = u7 + x60;
-    let x171 = x170 * pr5;
-    let x172 = x169 + x171;
-    let x173 = rr - x18 - x40 + x41 + x50;
-    let x174 = x43 * pr1;
-    let x175 = x133 * pr2;
-    let x176 = u5 * x43 - 2.0 * (u7 * pr4);
-    let x177 = x130 * pr14;
-    let x178 = (x14 + x15) * pr28;
-    let x179 = d3 * x172;
-    let x180 = u5.powi(2i32) * x133 + u7.powi(2i32) * pr18;
+    let x157 = u3 * (u3 * x29 + 2.0 * (x29 * pr28) - x32 * pr14 + x3 * (pr24 + u4 * x33))
+        + u5.powi(2) * x29;
+    let x158 = u7 * x6;
+    let x159 = u4 + x158;
+    let x160 = x7 * pr2;
+    let x161 = x160 - x8 * x159;
+    let x162 = x4 * x161;
+    let x163 = u7 + pr9;
+    let x164 = x163 * pr5;
+    let x165 = x162 + x164;
+    let x166 = rr - x18 - x38 + x39 + x48;
+    let x167 = x41 * pr1;
+    let x168 = x126 * pr2;
+    let x169 = u5 * x41 - 2.0 * (u7 * pr4);
+    let x170 = x123 * pr14;
+    let x171 = (x14 + x15) * pr28;
+    let x172 = d3 * x165;
+    let x173 = u5.powi(2) * x126 + u7.powi(2) * pr18;
     let pr25 = u4 * x4;
     let pr43 = u7 * x11;
-    let x181 = u3
-        * (l3 * x172 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x173 * pr14 - pr4 * pr25 + x4 * (x174 + x175) + x177 + x178 + x179
-            + x44 * pr43) + x5 * x180 + x176 * pr1;
-    let x182 = x49 * pr2;
-    let x183 = x42 - 2.0 * x48;
-    let pr44 = u7.powi(2i32) * d3;
-    let x184 = x7 * pr44 + u5.powi(2i32) * x49;
-    let x185 = x5 * x184 + x183 * pr1
+    let x174 = u3
+        * (l3 * x165 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x35 + x36 + x50)
+            + x166 * pr14 - pr4 * pr25 + x4 * (x167 + x168) + x170 + x171 + x172
+            + x42 * pr43) + x5 * x173 + x169 * pr1;
+    let x175 = x47 * pr2;
+    let x176 = x40 - 2.0 * x46;
+    let pr44 = u7.powi(2) * d3;
+    let x177 = x7 * pr44 + u5.powi(2) * x47;
+    let x178 = x5 * x177 + x176 * pr1
         - u3
-            * (pr3 * pr25 - x177 - x178 - u3 * x53 - x140 * pr14 - x4 * (x46 + x182)
-                - d3 * (x169 + x171 + pr43));
+            * (pr3 * pr25 - x170 - x171 - u3 * x51 - x133 * pr14 - x4 * (x44 + x175)
+                - d3 * (x162 + x164 + pr43));
     let pr8 = rr * x4;
-    let x186 = u3 * (pr8 - pr60) - 2.0 * (u5 * x33);
-    let x187 = 2.0 * (u4 * u5 * x30) - x186 * pr6;
-    let x188 = u4.powi(2i32) * x34 + x186 * pr13 - u5.powi(2i32) * x33;
-    let pr63 = x4 * x188;
-    let x189 = x3 * x187 - pr63;
-    let x190 = u3.powi(2i32) + u4.powi(2i32);
-    let x191 = pr19 + u7 * x44;
-    let x192 = u5 * x51;
+    let x179 = u3 * (pr8 - pr60) - 2.0 * (u5 * x32);
+    let x180 = 2.0 * (u4 * u5 * x29) - x179 * pr6;
+    let x181 = u4.powi(2) * x33 + x179 * pr13 - u5.powi(2) * x32;
+    let pr63 = x4 * x181;
+    let x182 = x3 * x180 - pr63;
+    let x183 = u3.powi(2) + u4.powi(2);
+    let x184 = pr19 + u7 * x42;
+    let x185 = u5 * x49;
     let pr42 = u7 * l3;
-    let x193 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr10 + x131)
-        - x43 * pr2 + x133 * pr1 + x191 * pr0 - x192;
-    let x194 = u5 * x53;
+    let x186 = pr0 * pr42 - u5 * (x38 - x39) + u3 * (x16 + x37 - l4 * pr10 + x124)
+        - x41 * pr2 + x126 * pr1 + x184 * pr0 - x185;
+    let x187 = u5 * x51;
     let pr64 = x6 * x8;
-    let x195 = x193 * pr6 + u7.powi(2i32) * pr4
+    let x188 = x186 * pr6 + u7.powi(2) * pr4
         + u4
-            * (pr42 * pr64 + u4 * pr4 - x174 - x175 - u5 * (x37 + x38) - x194
-                + x191 * pr64);
-    let x196 = u4 * (u4 * x173 + 2.0 * (u7 * pr18)) + x6 * x180 + x193 * pr13
-        - x176 * pr2;
-    let x197 = x4 * x196 + x3 * x195;
-    let x198 = x25 - 2.0 * x26 + x192 - u3 * x132 - x49 * pr1;
-    let x199 = u4 + 2.0 * x165;
-    let x200 = u7.powi(2i32) * pr3 - u4 * (x46 + x182 + x194 - x199 * pr3) - x198 * pr6;
-    let x201 = u4 * (2.0 * x47 + u4 * x140) + x6 * x184 - x198 * pr13 - x183 * pr2;
-    let x202 = x4 * x201 + x3 * x200;
-    let x203 = x132 * x185 - x201 * pr61 - x200 * pr33;
-    let x204 = x4 * x64;
-    let x205 = u4 + x6 * x62 - x5 * x61;
+            * (pr42 * pr64 + u4 * pr4 - x167 - x168 - u5 * (x35 + x36) - x187
+                + x184 * pr64);
+    let x189 = u4 * (u4 * x166 + 2.0 * (u7 * pr18)) + x6 * x173 + x186 * pr13
+        - x169 * pr2;
+    let x190 = x4 * x189 + x3 * x188;
+    let x191 = x24 - 2.0 * x25 + x185 - u3 * x125 - x47 * pr1;
+    let x192 = u4 + 2.0 * x158;
+    let x193 = u7.powi(2) * pr3 - u4 * (x44 + x175 + x187 - x192 * pr3) - x191 * pr6;
+    let x194 = u4 * (2.0 * x45 + u4 * x133) + x6 * x177 - x191 * pr13 - x176 * pr2;
+    let x195 = x4 * x194 + x3 * x193;
+    let x196 = x125 * x178 - x194 * pr61 - x193 * pr33;
+    let x197 = x4 * x60;
+    let x198 = u4 + x6 * x58 - x5 * x57;
     let pr40 = u5 * x3;
-    let x206 = pr40;
-    let x207 = x3 * x63 - x204 + x206;
-    let x208 = x205 * pr11;
-    let x209 = 2.0 * u5 + x58;
-    let x210 = x65 - u3 * (x5 * x207 - x208) - x209 * pr9;
-    let x211 = x205 * pr10;
-    let x212 = x66 - u3 * (x211 + x6 * x207) + x209 * pr7;
-    let x213 = ic11 * x210;
-    let x214 = ic31 * x212;
-    let x215 = u4 * x64 - x205 * pr6;
-    let x216 = x3 * x75 - x204 + x206;
-    let x217 = 2.0 * u5 + u6 + x58;
-    let x218 = id11 * (x65 - x217 * pr9 + u3 * (x208 - x5 * x216) + x62 * x75);
-    let x219 = x170 * pr58;
-    let x220 = x3 * x168;
-    let x221 = x5 * x92;
-    let x222 = x84 + x221;
-    let x223 = u5 * (2.0 * u7 + x59);
+    let x199 = x3 * x59 - x197 + pr40;
+    let x200 = x198 * pr11;
+    let x201 = 2.0 * u5 + pr13;
+    let x202 = x61 - u3 * (x5 * x199 - x200) - x201 * pr9;
+    let x203 = x198 * pr10;
+    let x204 = x62 - u3 * (x203 + x6 * x199) + x201 * pr7;
+    let x205 = ic11 * x202;
+    let x206 = ic31 * x204;
+    let x207 = u4 * x60 - x198 * pr6;
+    let x208 = x3 * x71 - x197 + pr40;
+    let x209 = 2.0 * u5 + u6 + pr13;
+    let x210 = id11 * (x61 - x209 * pr9 + u3 * (x200 - x5 * x208) + x58 * x71);
+    let x211 = x163 * pr58;
+    let x212 = x3 * x161;
+    let x213 = x5 * x87;
+    let x214 = x79 + x213;
+    let x215 = u5 * (2.0 * u7 + x56);
     let pr23 = u3 * x5;
-    let x224 = x223 - (x85 + x86 - x87) * pr23 - (x88 + x89) * pr9;
-    let x225 = u7 * x5;
-    let x226 = x90 - x6 * x92 + x225;
+    let x216 = x215 - (x80 + x81 - x82) * pr23 - (x83 + x84) * pr9;
+    let x217 = u7 * x5;
+    let x218 = x85 - x6 * x87 + x217;
     let pr27 = u4 * x8;
-    let x227 = u7 * x82 - x7 * x224 - u3 * (x219 - x220 + x9 * x222) + x226 * pr27;
-    let x228 = u5 * x92 + u3 * ((u4 + x84 + x221) * pr10 + x6 * (x85 + x86 - x87 + x206))
-        - (u5 + x88 + x89) * pr7;
-    let x229 = ie31 * x228;
-    let x230 = ie11 * x227;
-    let x231 = u5 * pr0;
-    let x232 = x7 * x166 + x231;
-    let x233 = x3 * x232;
-    let x234 = x170 * pr59;
-    let x235 = x233 - x234;
+    let x219 = u7 * x77 - x7 * x216 - u3 * (x211 - x212 + x9 * x214) + x218 * pr27;
+    let x220 = u5 * x87 + u3 * ((u4 + x79 + x213) * pr10 + x6 * (x80 + x81 - x82 + pr40))
+        - (u5 + x83 + x84) * pr7;
+    let x221 = ie31 * x220;
+    let x222 = ie11 * x219;
+    let x223 = u5 * pr0;
+    let x224 = x7 * x159 + x223;
+    let x225 = x3 * x224;
+    let x226 = x163 * pr59;
+    let x227 = x225 - x226;
     let pr26 = u4 * x7;
-    let x236 = ie22 * (x93 + u3 * (x233 - x234 + x11 * x222) - x226 * pr26 - x8 * x224);
-    let x237 = ie33 * x228;
-    let x238 = ie31 * x227;
-    let x239 = x5 * x112;
-    let x240 = x84 + x239;
-    let x241 = x223 - (x85 - x87 + x110) * pr23 - (x88 + x111) * pr9;
-    let x242 = x90 + x225 - x6 * x112;
-    let x243 = if11
-        * (u7 * x109 - x7 * x241 - u3 * (x219 - x220 + x9 * x240) + x242 * pr27
-            - x83 * x109);
-    let x244 = x93 + u3 * (x233 - x234 + x11 * x240) - x242 * pr26 - x8 * x241;
-    let x245 = if11
-        * (u5 * x112 + u3 * ((u4 + x84 + x239) * pr10 + x6 * (x85 - x87 + x110 + x206))
-            - (u5 + x88 + x111) * pr7 + x81 * x109);
-    let x246 = x5 * x119;
-    let x247 = x84 + x246;
-    let x248 = x223 - (x85 - x87 + x117) * pr23 - (x88 + x118) * pr9;
-    let x249 = x90 + x225 - x6 * x119;
-    let x250 = ig11
-        * (u7 * x116 - x7 * x248 - u3 * (x219 - x220 + x9 * x247) + x249 * pr27
-            - x83 * x116);
-    let x251 = x93 + u3 * (x233 - x234 + x11 * x247) - x249 * pr26 - x8 * x248;
-    let x252 = ig11
-        * (u5 * x119 + u3 * ((u4 + x84 + x246) * pr10 + x6 * (x85 - x87 + x117 + x206))
-            - (u5 + x88 + x118) * pr7 + x81 * x116);
-    let x253 = x63 * x67 + x61 * pr49 + x61 * pr50 - x100 + x101 - x114 - x121
-        - ic31 * x210 - ic33 * x212
-        - id11 * (x66 - u3 * (x211 + x6 * x216) + x217 * pr7 + x61 * x75) + x237 + x238
-        + x245 + x252;
-    let x254 = id22 * x215;
-    let x255 = x201 * pr3 - x140 * x200;
-    let x256 = x3 * pr3 + x4 * x140;
-    let x257 = x96 - x97 - x113 - x120 - x229 - x230 - x243 - x250;
-    let x258 = if22 * x244;
-    let x259 = ig22 * x251;
-    let x260 = x98 - x99 + x236 + x258 + x259;
-    let x261 = x51 * x185 + x53 * x201;
-    let x262 = x4 * ir0 - x7 * x12 * ir0;
-    let x263 = x15 + x5 * x27;
-    let x264 = rr - x18 + x28;
-    let x265 = 2.0 * u7 + x60;
-    let pr41 = u5.powi(2i32) * x6;
+    let x228 = ie22 * (x88 + u3 * (x225 - x226 + x11 * x214) - x218 * pr26 - x8 * x216);
+    let x229 = ie33 * x220;
+    let x230 = ie31 * x219;
+    let x231 = x5 * x107;
+    let x232 = x79 + x231;
+    let x233 = x215 - (x80 - x82 + x105) * pr23 - (x83 + x106) * pr9;
+    let x234 = x85 + x217 - x6 * x107;
+    let x235 = if11
+        * (u7 * x104 - x7 * x233 - u3 * (x211 - x212 + x9 * x232) + x234 * pr27
+            - x78 * x104);
+    let x236 = x88 + u3 * (x225 - x226 + x11 * x232) - x234 * pr26 - x8 * x233;
+    let x237 = if11
+        * (u5 * x107 + u3 * ((u4 + x79 + x231) * pr10 + x6 * (x80 - x82 + x105 + pr40))
+            - (u5 + x83 + x106) * pr7 + x76 * x104);
+    let x238 = x5 * x113;
+    let x239 = x79 + x238;
+    let x240 = x215 - (x80 - x82 + x111) * pr23 - (x83 + x112) * pr9;
+    let x241 = x85 + x217 - x6 * x113;
+    let x242 = ig11
+        * (u7 * x110 - x7 * x240 - u3 * (x211 - x212 + x9 * x239) + x241 * pr27
+            - x78 * x110);
+    let x243 = x88 + u3 * (x225 - x226 + x11 * x239) - x241 * pr26 - x8 * x240;
+    let x244 = ig11
+        * (u5 * x113 + u3 * ((u4 + x79 + x238) * pr10 + x6 * (x80 - x82 + x111 + pr40))
+            - (u5 + x83 + x112) * pr7 + x76 * x110);
+    let x245 = x59 * x63 + x57 * pr49 + x57 * pr50 - x95 + x96 - x109 - x115
+        - ic31 * x202 - ic33 * x204
+        - id11 * (x62 - u3 * (x203 + x6 * x208) + x209 * pr7 + x57 * x71) + x229 + x230
+        + x237 + x244;
+    let x246 = id22 * x207;
+    let x247 = x194 * pr3 - x133 * x193;
+    let x248 = x3 * pr3 + x4 * x133;
+    let x249 = x91 - x92 - x108 - x114 - x221 - x222 - x235 - x242;
+    let x250 = if22 * x236;
+    let x251 = ig22 * x243;
+    let x252 = x93 - x94 + x228 + x250 + x251;
+    let x253 = x49 * x178 + x51 * x194;
+    let x254 = x4 * ir0 - x7 * x12 * ir0;
+    let x255 = x15 + x5 * x26;
+    let x256 = rr - x18 + x27;
+    let x257 = 2.0 * u7 + pr9;
+    let pr41 = u5.powi(2) * x6;
     let pr29 = u7 * x12;
-    let x266 = pr16 * pr41 + u4 * (x4 * (2.0 * x231 + x7 * x199) + x265 * pr16)
+    let x258 = pr16 * pr41 + u4 * (x4 * (2.0 * x223 + x7 * x192) + x257 * pr16)
         - u7 * (2.0 * (pr2 * pr5) - pr29);
-    let x267 = x4 * x232 + x170 * pr16;
-    let pr36 = x12.powi(2i32) * x235;
-    let x268 = x235 * ir0 + pr36 * ir0.powi(3i32);
-    let x269 = rf * (x7 * pr29 * ir0 + x8 * x268);
-    let x270 = x48 - x269;
-    let x271 = x8 * pr29 * ir0;
-    let x272 = x7 * x268;
-    let x273 = x27 * pr2;
-    let x274 = x1 * x53 + x0 * x132;
+    let x259 = x4 * x224 + x163 * pr16;
+    let pr36 = x12.powi(2) * x227;
+    let x260 = x227 * ir0 + pr36 * ir0.powi(3);
+    let x261 = rf * (x7 * pr29 * ir0 + x8 * x260);
+    let x262 = x46 - x261;
+    let x263 = x8 * pr29 * ir0;
+    let x264 = x7 * x260;
+    let x265 = x26 * pr2;
+    let x266 = x1 * x51 + x0 * x125;
     let pr47 = md * pr8;
-    let x275 = -(x0 * pr47 + mc * (x1 * x30 + x34 * pr20) + me * (x0 * x129 + x1 * x137)
-        + mf * x274 + mg * x274);
-    let pr72 = x136 * x141;
-    let pr48 = me * x139;
-    let pr57 = x3 * x142;
-    let x276 = x1 * pr72 - x1 * pr48 - x1 * pr57;
-    let x277 = mc * (x0 * x33 - x30 * pr21) + mf * x54 + mg * x54
-        + me * (x0 * x135 - x137 * pr21);
+    let x267 = -(x0 * pr47 + mc * (x1 * x29 + x33 * pr20) + me * (x0 * x122 + x1 * x130)
+        + mf * x266 + mg * x266);
+    let pr72 = x129 * x134;
+    let pr48 = me * x132;
+    let pr57 = x3 * x135;
+    let x268 = x1 * pr72 - x1 * pr48 - x1 * pr57;
+    let x269 = mc * (x0 * x32 - x29 * pr21) + mf * x52 + mg * x52
+        + me * (x0 * x128 - x130 * pr21);
     let pr54 = x0 * pr0;
-    let x278 = -(me * (x44 * pr54 + x1 * x128) + (pr54 + x1 * x11) * pr15);
-    let x279 = x0 * x53 - x1 * x132;
-    let x280 = -(x1 * pr47 - mc * (x0 * x30 - x34 * pr21) - me * (x0 * x137 - x1 * x129)
-        - mf * x279 - mg * x279);
-    let x281 = x0 * pr57 + x0 * pr48 - x0 * pr72;
-    let x282 = mc * (x1 * x33 + x30 * pr20) + mf * x55 + mg * x55
-        + me * (x1 * x135 + x137 * pr20);
+    let x270 = -(me * (x42 * pr54 + x1 * x121) + (pr54 + x1 * x11) * pr15);
+    let x271 = x0 * x51 - x1 * x125;
+    let x272 = -(x1 * pr47 - mc * (x0 * x29 - x33 * pr21) - me * (x0 * x130 - x1 * x122)
+        - mf * x271 - mg * x271);
+    let x273 = x0 * pr57 + x0 * pr48 - x0 * pr72;
+    let x274 = mc * (x1 * x32 + x29 * pr20) + mf * x53 + mg * x53
+        + me * (x1 * x128 + x130 * pr20);
     let pr55 = x1 * pr0;
-    let x283 = (x0 * x11 - pr55) * pr15 - me * (x44 * pr55 - x0 * x128);
-    let x284 = x1 * x202 - x0 * x185;
-    m[0usize] = x125;
-    m[1usize] = 0.0;
-    m[2usize] = x275;
-    m[3usize] = x276;
-    m[4usize] = x277;
-    m[5usize] = 0.0;
-    m[6usize] = x278;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = 0.0;
-    m[10usize] = x125;
-    m[11usize] = x280;
-    m[12usize] = x281;
-    m[13usize] = x282;
-    m[14usize] = 0.0;
-    m[15usize] = x283;
-    m[16usize] = 0.0;
-    m[17usize] = 0.0;
-    m[18usize] = x275;
-    m[19usize] = x280;
-    m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x3 * (x5 * (x104 + x105 - x145 + x147 * pr22) - x146 * pr56 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x129.powi(2i32) + x143)
-        + mf * x144 + mg * x144;
-    m[21usize] = x151;
-    m[22usize] = x154;
-    m[23usize] = x77;
-    m[24usize] = x156;
-    m[25usize] = x126;
-    m[26usize] = x122;
-    m[27usize] = x276;
-    m[28usize] = x281;
-    m[29usize] = x151;
-    m[30usize] = id11 + mc * x34.powi(2i32) + x36
+    let x275 = (x0 * x11 - pr55) * pr15 - me * (x42 * pr55 - x0 * x121);
+    let x276 = x1 * x195 - x0 * x178;
+    *m = [0.0; 81];
+    // M[0][0]
+    m[0] = x118;
+    // M[0][2]
+    m[2] = x267;
+    // M[0][3]
+    m[3] = x268;
+    // M[0][4]
+    m[4] = x269;
+    // M[0][6]
+    m[6] = x270;
+    // M[1][1]
+    m[10] = x118;
+    // M[1][2]
+    m[11] = x272;
+    // M[1][3]
+    m[12] = x273;
+    // M[1][4]
+    m[13] = x274;
+    // M[1][6]
+    m[15] = x275;
+    // M[2][0]
+    m[18] = x267;
+    // M[2][1]
+    m[19] = x272;
+    // M[2][2]
+    m[20] = x10 * (x97 + x98) + ie22 * x12.powi(2) + if11 * x10.powi(2)
+        + if22 * x12.powi(2) + x10.powi(2) * ig11 + x12.powi(2) * ig22
+        + x3 * (x5 * (x99 + x100 - x138 + x140 * pr22) - x139 * pr56 + id11 * x3)
+        + x4.powi(2) * (ic22 + id22 + pr46) + mc * (x34 + x4.powi(2) * x33.powi(2))
+        + me * (x122.powi(2) + x136) + mf * x137 + mg * x137;
+    // M[2][3]
+    m[21] = x144;
+    // M[2][4]
+    m[22] = x147;
+    // M[2][5]
+    m[23] = x73;
+    // M[2][6]
+    m[24] = x149;
+    // M[2][7]
+    m[25] = x119;
+    // M[2][8]
+    m[26] = pr68;
+    // M[3][0]
+    m[27] = x268;
+    // M[3][1]
+    m[28] = x273;
+    // M[3][2]
+    m[29] = x144;
+    // M[3][3]
+    m[30] = id11 + mc * x33.powi(2) + pr46
         + x5
-            * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x158 + x7.powi(2i32) * x147)
-                + x7 * (x106 + x107))
-        + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x147)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x138.powi(2i32)) + mf * x157
-        + mg * x157;
-    m[31usize] = x159;
-    m[32usize] = 0.0;
-    m[33usize] = x160;
-    m[34usize] = x161;
-    m[35usize] = x123;
-    m[36usize] = x277;
-    m[37usize] = x282;
-    m[38usize] = x154;
-    m[39usize] = x159;
-    m[40usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
-        + x7.powi(2i32) * x158 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x143 + x135.powi(2i32));
-    m[41usize] = id22;
-    m[42usize] = x162;
-    m[43usize] = x163;
-    m[44usize] = x124;
-    m[45usize] = 0.0;
-    m[46usize] = 0.0;
-    m[47usize] = x77;
-    m[48usize] = 0.0;
-    m[49usize] = id22;
-    m[50usize] = id22;
-    m[51usize] = 0.0;
-    m[52usize] = 0.0;
-    m[53usize] = 0.0;
-    m[54usize] = x278;
-    m[55usize] = x283;
-    m[56usize] = x156;
-    m[57usize] = x160;
-    m[58usize] = x162;
-    m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x136;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = x126;
-    m[66usize] = x161;
-    m[67usize] = x163;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = x127;
-    m[71usize] = ig22;
-    m[72usize] = 0.0;
-    m[73usize] = 0.0;
-    m[74usize] = x122;
-    m[75usize] = x123;
-    m[76usize] = x124;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = ig22;
-    m[80usize] = ig22;
+            * (ic11 * x5 + x69 + x5 * (x8.powi(2) * x151 + x7.powi(2) * x140)
+                + x7 * (x101 + x102))
+        + x6 * (x70 + ic33 * x6 + x103 + ie33 * x6 + x6 * x140)
+        + me * (x8.powi(2) * x42.powi(2) + x131.powi(2)) + mf * x150 + mg * x150;
+    // M[3][4]
+    m[31] = x152;
+    // M[3][6]
+    m[33] = x153;
+    // M[3][7]
+    m[34] = x154;
+    // M[3][8]
+    m[35] = x116;
+    // M[4][0]
+    m[36] = x269;
+    // M[4][1]
+    m[37] = x274;
+    // M[4][2]
+    m[38] = x147;
+    // M[4][3]
+    m[39] = x152;
+    // M[4][4]
+    m[40] = ic22 + id22 + mc * (x34 + x32.powi(2)) + mf * x55 + mg * x55
+        + x7.powi(2) * x151 + x8.powi(2) * (ie11 + if11 + ig11)
+        + me * (x136 + x128.powi(2));
+    // M[4][5]
+    m[41] = id22;
+    // M[4][6]
+    m[42] = x155;
+    // M[4][7]
+    m[43] = x156;
+    // M[4][8]
+    m[44] = x117;
+    // M[5][2]
+    m[47] = x73;
+    // M[5][4]
+    m[49] = id22;
+    // M[5][5]
+    m[50] = id22;
+    // M[6][0]
+    m[54] = x270;
+    // M[6][1]
+    m[55] = x275;
+    // M[6][2]
+    m[56] = x149;
+    // M[6][3]
+    m[57] = x153;
+    // M[6][4]
+    m[58] = x155;
+    // M[6][6]
+    m[60] = ie33 + if11 + ig11 + me * x42.powi(2) + d3.powi(2) * x129;
+    // M[7][2]
+    m[65] = x119;
+    // M[7][3]
+    m[66] = x154;
+    // M[7][4]
+    m[67] = x156;
+    // M[7][7]
+    m[70] = x120;
+    // M[7][8]
+    m[71] = ig22;
+    // M[8][2]
+    m[74] = pr68;
+    // M[8][3]
+    m[75] = x116;
+    // M[8][4]
+    m[76] = x117;
+    // M[8][7]
+    m[79] = ig22;
+    // M[8][8]
+    m[80] = ig22;
     let pr73 = pr6 * pr24;
-    let pr38 = x190 * pr8;
-    f[0usize] = md * (2.0 * (x0 * pr73) - x1 * pr38) - me * (x1 * x197 - x0 * x181)
-        - mf * x284 - mg * x284 + mc * (x0 * x164 + x1 * x189);
-    f[1usize] = -(mc * (x0 * x189 - x1 * x164) - md * (2.0 * (x1 * pr73) + x0 * pr38)
-        - me * (x1 * x181 + x0 * x197) - x136 * (x1 * x185 + x0 * x202));
-    f[2usize] = -(x3
-        * (2.0 * (u4 * pr13 * pr46) - x6 * (x69 - x70 - x76 + x213 + x214 + x218)
-            - x5 * x253) + x4 * (x71 + x72 - ic22 * x215 - x254)
-        + mc * (x4 * x34 * x164 + x187 * pr32 - x30 * pr63)
-        + me * (x129 * x181 - x196 * pr62 - x195 * pr34) + mf * x203 + mg * x203
-        + x10 * (x96 - x97 - x229 - x230) + x12 * (x98 - x99 + x236) + x244 * pr52
-        + x251 * pr68 - x10 * (x113 + x243) - x10 * (x120 + x250));
-    f[3usize] = t4
-        + g * (x4 * x142 + me * (x4 * x138 + x3 * pr4) + mf * x256 + mg * x256)
-        + x6 * x253 - x187 * pr31 - x3 * (u4.powi(2i32) * pr8 - pr38) * pr45
-        - me * (x196 * pr4 - x138 * x195) - mf * x255 - mg * x255
-        - x5 * (x69 - x70 - x76 + x213 + x214 + x218 - x8 * x260 + x7 * x257);
-    f[4usize] = -(x71 + x72 - x153 * x215 - mc * (x33 * x164 + x30 * x188)
-        - me * (x135 * x181 + x137 * x196) - mf * x261 - mg * x261 + x8 * x257
-        + x7 * x260 + g * (mc * pr32 + me * pr34 + x136 * pr33));
-    f[5usize] = t6 + x254;
-    f[6usize] = t7 - x100 + x101 - x114 - x121 + x237 + x238 + x245 + x252
-        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
-        - me * (x8 * (x181 * pr35 + x6 * x44 * x196) - x195 * pr18)
-        - (x8 * (x5 * x185 + x6 * x201) - x7 * x200) * pr15;
-    f[7usize] = -(x258 + x259);
-    f[8usize] = t9 - x259;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    let pr38 = x183 * pr8;
+    f[0] = md * (2.0 * (x0 * pr73) - x1 * pr38) - me * (x1 * x190 - x0 * x174)
+        - mf * x276 - mg * x276 + mc * (x0 * x157 + x1 * x182);
+    f[1] = -(mc * (x0 * x182 - x1 * x157) - md * (2.0 * (x1 * pr73) + x0 * pr38)
+        - me * (x1 * x174 + x0 * x190) - x129 * (x1 * x178 + x0 * x195));
+    f[2] = -(x3
+        * (2.0 * (u4 * pr13 * pr46) - x6 * (x65 - x66 - x72 + x205 + x206 + x210)
+            - x5 * x245) + x4 * (x67 + x68 - ic22 * x207 - x246)
+        + mc * (x4 * x33 * x157 + x180 * pr32 - x29 * pr63)
+        + me * (x122 * x174 - x189 * pr62 - x188 * pr34) + mf * x196 + mg * x196
+        + x10 * (x91 - x92 - x221 - x222) + x12 * (x93 - x94 + x228) + x236 * pr52
+        + x243 * pr68 - x10 * (x108 + x235) - x10 * (x114 + x242));
+    f[3] = t4 + g * (x4 * x135 + me * (x4 * x131 + x3 * pr4) + mf * x248 + mg * x248)
+        + x6 * x245 - x180 * pr31 - x3 * (u4.powi(2) * pr8 - pr38) * pr45
+        - me * (x189 * pr4 - x131 * x188) - mf * x247 - mg * x247
+        - x5 * (x65 - x66 - x72 + x205 + x206 + x210 - x8 * x252 + x7 * x249);
+    f[4] = -(x67 + x68 - x146 * x207 - mc * (x32 * x157 + x29 * x181)
+        - me * (x128 * x174 + x130 * x189) - mf * x253 - mg * x253 + x8 * x249
+        + x7 * x252 + g * (mc * pr32 + me * pr34 + x129 * pr33));
+    f[5] = t6 + x246;
+    f[6] = t7 - x95 + x96 - x109 - x115 + x229 + x230 + x237 + x244
+        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x42)
+        - me * (x8 * (x174 * pr35 + x6 * x42 * x189) - x188 * pr18)
+        - (x8 * (x5 * x178 + x6 * x194) - x7 * x193) * pr15;
+    f[7] = -(x250 + x251);
+    f[8] = t9 - x251;
+    *b = [0.0; 45];
     let pr67 = x11 * x12;
-    b[3usize] = x16 + x131
+    // B[0][3]
+    b[3] = x16 + x124
         - rf
-            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr66 = x10 * x12;
-    b[6usize] = d3 * x12
+    // B[0][6]
+    b[6] = d3 * x12
         - rf
-            * (pr66 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr66 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr66 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = x0;
-    b[10usize] = x1;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = x2;
-    b[19usize] = x0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = x0;
-    b[28usize] = x1;
-    b[29usize] = -(x16 - x11 * pr30 * ir0 + x131);
-    b[30usize] = 0.0;
-    b[31usize] = x18 + rf * x3 * ir0 - x28;
-    b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x19 + rf * x262));
-    b[34usize] = rf * x11 * ir0;
-    b[35usize] = 0.0;
-    b[36usize] = x2;
-    b[37usize] = x0;
-    b[38usize] = x263;
-    b[39usize] = -(rf * ir0 + x4 * x29 - x3 * x264);
-    b[40usize] = x4 * x263;
-    b[41usize] = 0.0;
-    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * pr0 * ir0;
-    b[44usize] = 0.0;
-    let pr70 = x12.powi(2i32) * x235.powi(2i32);
-    let pr69 = x12 * x266;
-    bias[0usize] = d3
-        * (pr5 * pr41 + u4 * (x4 * (2.0 * x167 - x8 * x199) + x265 * pr5)
-            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x177 + (2.0 * x14 + 2.0 * x15) * pr28)
+    // B[1][0]
+    b[9] = x0;
+    // B[1][1]
+    b[10] = x1;
+    // B[1][4]
+    b[13] = rr;
+    // B[1][5]
+    b[14] = rr;
+    // B[2][0]
+    b[18] = x2;
+    // B[2][1]
+    b[19] = x0;
+    // B[3][0]
+    b[27] = x0;
+    // B[3][1]
+    b[28] = x1;
+    // B[3][2]
+    b[29] = -(x16 - x11 * pr30 * ir0 + x124);
+    // B[3][4]
+    b[31] = x18 + rf * x3 * ir0 - x27;
+    // B[3][6]
+    b[33] = -(x5 * (pr3 + rf * x254));
+    // B[3][7]
+    b[34] = rf * x11 * ir0;
+    // B[4][0]
+    b[36] = x2;
+    // B[4][1]
+    b[37] = x0;
+    // B[4][2]
+    b[38] = x255;
+    // B[4][3]
+    b[39] = -(rf * ir0 + x4 * x28 - x3 * x256);
+    // B[4][4]
+    b[40] = x4 * x255;
+    // B[4][6]
+    b[42] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[43] = rf * pr0 * ir0;
+    let pr70 = x12.powi(2) * x227.powi(2);
+    let pr69 = x12 * x258;
+    bias[0] = d3
+        * (pr5 * pr41 + u4 * (x4 * (2.0 * x160 - x8 * x192) + x257 * pr5)
+            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x170 + (2.0 * x14 + 2.0 * x15) * pr28)
         + rf
-            * (x235.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
-                - 5.0 * (pr70 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x235.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x235.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
-                + x12.powi(3i32) * x266 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
-    bias[1usize] = u3 * (x23 - x24);
-    bias[2usize] = -(u3 * (x21 + x22));
-    let pr12 = x12 * x235;
-    bias[3usize] = -(pr17 * pr44
+            * (x227.powi(2) * ir0.powi(3) + 3.0 * (pr70 * ir0.powi(5))
+                - 5.0 * (pr70 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x227.powi(2) * ir0.powi(5))
+                - 2.0 * (x227.powi(2) * ir0) - pr69 * ir0.powi(3)
+                + x12.powi(3) * x258 * ir0.powi(3) + 2.0 * (pr69 * ir0));
+    bias[1] = u3 * (x22 - x23);
+    bias[2] = -(u3 * (x20 + x21));
+    let pr12 = x12 * x227;
+    bias[3] = -(pr17 * pr44
         + rf
             * (u7
-                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x271 - x272)
-                    - x262 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr25 * ir0)
-                - u8 * (x11 * pr12 * ir0.powi(3i32) - x267 * ir0)
-                - u3
-                    * (x11 * x235 * ir0 + x11 * pr36 * ir0.powi(3i32)
-                        - x12 * x267 * ir0)) + u5 * (x6 * (x42 - x48) + x273)
-        - x270 * pr1 - u3 * (x23 - x24 - x177 - x178 - x179));
-    bias[4usize] = -(rf
+                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3) + x263 - x264)
+                    - x254 * pr1) - u5 * (x3 * pr12 * ir0.powi(3) - pr25 * ir0)
+                - u8 * (x11 * pr12 * ir0.powi(3) - x259 * ir0)
+                - u3 * (x11 * x227 * ir0 + x11 * pr36 * ir0.powi(3) - x12 * x259 * ir0))
+        + u5 * (x6 * (x40 - x46) + x265) - x262 * pr1
+        - u3 * (x22 - x23 - x170 - x171 - x172));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
-                + x6 * pr12 * ir0.powi(3i32) - x12 * x172 * ir0 - x9 * x235 * ir0
-                - x9 * pr36 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0)) + x6 * pr12 * ir0.powi(3)
+                - x12 * x165 * ir0 - x9 * x227 * ir0 - x9 * pr36 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x268)
-                    - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr12 * ir0.powi(3i32)) + x267 * pr19 + u3 * (x21 + x22 + x26 - x192)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x260)
+                    - u8 * (x5 * pr12 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr12 * ir0.powi(3)) + x259 * pr19 + u3 * (x20 + x21 + x25 - x185)
         + x4
-            * (u4 * (x47 + rf * (x271 - x272)) + x270 * pr2 + u4.powi(2i32) * x264
-                - u5 * (x25 - x27 * pr1))
-        - x3 * (u4 * (x273 + x6 * (x42 - x48 + x269)) + u4 * (x46 + x273 - u4 * x29)));
+            * (u4 * (x45 + rf * (x263 - x264)) + x262 * pr2 + u4.powi(2) * x256
+                - u5 * (x24 - x26 * pr1))
+        - x3 * (u4 * (x265 + x6 * (x40 - x46 + x261)) + u4 * (x44 + x265 - u4 * x28)));
 }
 /// The named outputs of `INFO.outputs` at a state. 567 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg = p[26usize];
-    let ig11 = p[27usize];
-    let ig22 = p[28usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2403,8 +2290,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x18 = l1 * x5;
     let x19 = x17 - x18;
     let x20 = rr - x17 + x18;
-    let x21 = x16.powi(2i32);
-    let x22 = rr.powi(2i32) * md;
+    let x21 = x16.powi(2);
+    let x22 = rr.powi(2) * md;
     let x23 = d2 + l4;
     let x24 = d3 + l3;
     let x25 = x4 * x23;
@@ -2416,8 +2303,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x30 = x0 * x28 - x29 * pr4;
     let pr3 = x0 * x3;
     let x31 = x1 * x28 + x29 * pr3;
-    let x32 = x29.powi(2i32);
-    let x33 = x28.powi(2i32) + x32;
+    let x32 = x29.powi(2);
+    let x33 = x28.powi(2) + x32;
     let x34 = ic31 * x5;
     let x35 = ic31 * x4;
     let x36 = ie11 * x9;
@@ -2452,17 +2339,17 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr16 = mc * x20;
     let pr8 = rr * md;
     let x59 = pr16 + pr8;
-    let x60 = x54.powi(2i32);
-    let x61 = x32 + x49.powi(2i32);
+    let x60 = x54.powi(2);
+    let x61 = x32 + x49.powi(2);
     let x62 = x2 * (x34 - ic33 * x4);
     let x63 = x35 - ic11 * x5;
     let x64 = if11 + ig11;
     let x65 = x29 * pr22 - x29 * pr15;
     let x66 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x67 = ie22 * x11 + x43 + x44;
-    let x68 = x3 * x29.powi(2i32) - x28 * x49;
+    let x68 = x3 * x29.powi(2) - x28 * x49;
     let x69 = ie33 + if11 + ig11;
-    let x70 = d3.powi(2i32) * x7.powi(2i32) + x57.powi(2i32);
+    let x70 = d3.powi(2) * x7.powi(2) + x57.powi(2);
     let x71 = ie22 + if22 + ig22;
     let x72 = x1 * x29 + x0 * x49;
     let x73 = x0 * x29 - x1 * x49;
@@ -2477,24 +2364,23 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr28 = x53 * x58;
     let pr18 = me * x56;
     let pr23 = x2 * x59;
-    let pr25 = x5 * x7.powi(2i32);
+    let pr25 = x5 * x7.powi(2);
     let pr1 = x4 * x7;
     let pr20 = x1 * pr1;
     let pr19 = x0 * pr1;
-    out[0usize] = 0.5 * (u1.powi(2i32) * x45) + 0.5 * (u2.powi(2i32) * x45)
-        + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22)
+    out[0] = 0.5 * (u1.powi(2) * x45) + 0.5 * (u2.powi(2) * x45)
+        + 0.5 * (u6.powi(2) * id22) + 0.5 * (u9.powi(2) * ig22)
         + u3
             * (x3 * pr14 + u8 * (x43 + x44) + x11 * pr9
                 + 0.5
                     * (u3
-                        * (x9 * (x36 + x37) + ie22 * x11.powi(2i32)
-                            + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
-                            + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
+                        * (x9 * (x36 + x37) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2) + x9.powi(2) * ig11 + x11.powi(2) * ig22
                             + x2
                                 * (x4 * (x38 + x39 - x62 + x64 * pr5) - x63 * pr11
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
-                            + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x48.powi(2i32) + x60) + mf * x61 + mg * x61))
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x22)
+                            + mc * (x21 + x3.powi(2) * x20.powi(2))
+                            + me * (x48.powi(2) + x60) + mf * x61 + mg * x61))
                 + u4
                     * (x2 * x16 * pr16
                         + x4 * (x2 * x63 + x6 * x66 + x64 * pr11 - x7 * x67)
@@ -2502,8 +2388,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         + mf * x65 + mg * x65)
                 + u5
                     * (x6 * x67 + x7 * x66 + x3 * (ic22 + id22)
-                        + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x54.powi(2i32) - x48 * x52) + mf * x68 + mg * x68)
+                        + mc * (x3 * x16.powi(2) - x3 * x19 * x20)
+                        + me * (x3 * x54.powi(2) - x48 * x52) + mf * x68 + mg * x68)
                 + u7
                     * (x38 + x69 * pr5 + (x7 * (x4 * x49 - x29 * pr12) + x29 * pr6) * pr2
                         + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
@@ -2527,10 +2413,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             - (ie22 - if11 + if22 - ig11 + ig22) * pr13) - pr7 * pr17)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
-                            + mg * x33 + x6.powi(2i32) * x71
-                            + x7.powi(2i32) * (ie11 + if11 + ig11)
-                            + me * (x60 + x52.powi(2i32))))
+                        * (ic22 + id22 + mc * (x21 + x19.powi(2)) + mf * x33 + mg * x33
+                            + x6.powi(2) * x71 + x7.powi(2) * (ie11 + if11 + ig11)
+                            + me * (x60 + x52.powi(2))))
                 + u7
                     * (ie31 * x7 - (x52 * pr24 + x5 * pr7) * pr17
                         - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
@@ -2539,40 +2424,37 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                 + u2 * (x0 * pr23 + x0 * pr18 - x0 * pr28)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x20.powi(2i32) + x22
+                        * (id11 + mc * x20.powi(2) + x22
                             + x4
                                 * (ic11 * x4 + x34
-                                    + x4 * (x7.powi(2i32) * x71 + x6.powi(2i32) * x64)
+                                    + x4 * (x7.powi(2) * x71 + x6.powi(2) * x64)
                                     + x6 * (x40 + x41))
                             + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x64)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x55.powi(2i32))
-                            + mf * x70 + mg * x70))
+                            + me * (x7.powi(2) * x24.powi(2) + x55.powi(2)) + mf * x70
+                            + mg * x70))
                 + u7
                     * (x42 + x5 * x69 + (d3 * pr25 + x6 * x57) * pr2
-                        + me * (x55 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
+                        + me * (x55 * pr27 + x24.powi(2) * pr25)) - pr1 * pr10
                 - pr1 * pr9)
         + u7
             * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 - x0 * x47))
-                + 0.5
-                    * (u7
-                        * (ie33 + if11 + ig11 + me * x24.powi(2i32)
-                            + d3.powi(2i32) * x53))
+                + 0.5 * (u7 * (ie33 + if11 + ig11 + me * x24.powi(2) + d3.powi(2) * x53))
                 - u1 * (me * (x24 * pr19 + x1 * x47) + (pr19 + x1 * x10) * pr2))
         + u8 * (0.5 * pr10 + pr9);
-    out[1usize] = g * x2 * pr8 + g * x53 * (x12 - d3 * x9 + x74)
-        + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
+    out[1] = g * x2 * pr8 + g * x53 * (x12 - d3 * x9 + x74) + mc * g * (x12 - x2 * x19)
+        + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -2580,23 +2462,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -2608,32 +2490,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 9];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5700 operations.
 #[inline(never)]
@@ -2644,64 +2520,64 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 81usize],
-    du: &mut [f64; 81usize],
-    dr: &mut [f64; 36usize],
+    dq: &mut [f64; 81],
+    du: &mut [f64; 81],
+    dr: &mut [f64; 36],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg = p[26usize];
-    let ig11 = p[27usize];
-    let ig22 = p[28usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2711,1897 +2587,1792 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr33 = x2 * x7;
-    let x8 = pr33;
     let pr10 = x3 * x5;
-    let x9 = x6 * pr10;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr10;
+    let x9 = pr33 + x8;
     let pr162 = x3 * x7;
     let pr11 = x2 * x5;
-    let x11 = pr162 - x6 * pr11;
+    let x10 = pr162 - x6 * pr11;
     let pr50 = x2 * x6;
-    let x12 = pr50;
-    let x13 = x7 * pr10;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr10;
+    let x12 = pr50 - x11;
     let pr34 = x3 * x6;
     let pr174 = x7 * pr11;
-    let x15 = pr34 + pr174;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr34 + pr174;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = d1 * x4;
-    let x20 = d2 * x5;
-    let x21 = x19 + x20;
-    let x22 = d3 * x10;
-    let x23 = d3 * x11;
-    let x24 = d1 * x5;
-    let x25 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = d1 * x4;
+    let x17 = d2 * x5;
+    let x18 = x16 + x17;
+    let x19 = d3 * x9;
+    let x20 = d3 * x10;
+    let x21 = d1 * x5;
+    let x22 = d2 * x4;
     let pr6 = d3 * x7;
-    let x26 = pr6;
-    let x27 = d3 * x6;
+    let x23 = d3 * x6;
     let pr29 = rf * x7;
-    let pr181 = x15 * pr29;
-    let x28 = pr181 * ir0;
+    let pr181 = x13 * pr29;
+    let x24 = pr181 * ir0;
     let pr41 = u5 * x4;
-    let x29 = d2 * pr41;
+    let x25 = d2 * pr41;
     let pr0 = x4 * x7;
     let pr83 = u7 * d3;
-    let x30 = pr0 * pr83;
-    let x31 = d1 + x27 + x28;
-    let x32 = x5 * x31;
-    let x33 = d2 * pr10;
-    let x34 = d3 * x14;
-    let x35 = l1 * x4;
-    let x36 = l2 * x5;
-    let x37 = x35 + x36;
-    let x38 = l2 * x4;
-    let x39 = l1 * x5;
-    let x40 = x38 - x39;
-    let x41 = u3 * x37;
-    let x42 = rr - x38 + x39;
+    let x26 = pr0 * pr83;
+    let x27 = d1 + x23 + x24;
+    let x28 = x5 * x27;
+    let x29 = d2 * pr10;
+    let x30 = d3 * x12;
+    let x31 = l1 * x4;
+    let x32 = l2 * x5;
+    let x33 = x31 + x32;
+    let x34 = l2 * x4;
+    let x35 = l1 * x5;
+    let x36 = x34 - x35;
+    let x37 = u3 * x33;
+    let x38 = rr - x34 + x35;
     let pr5 = x3 * x4;
-    let x43 = x0 * x5 + x1 * pr5;
-    let x44 = x1 * x5 - x0 * pr5;
-    let x45 = x1 * x37;
-    let x46 = x0 * x37;
-    let pr24 = x3 * x37;
-    let x47 = mc * (x0 * x40 - x1 * pr24);
+    let x39 = x0 * x5 + x1 * pr5;
+    let x40 = x1 * x5 - x0 * pr5;
+    let x41 = x1 * x33;
+    let x42 = x0 * x33;
+    let pr24 = x3 * x33;
+    let x43 = mc * (x0 * x36 - x1 * pr24);
     let pr3 = x4 * x6;
-    let x48 = l3 * pr3;
-    let x49 = l4 * x5;
-    let x50 = x48 + x49;
-    let x51 = l3 * x10;
-    let x52 = l4 * pr5;
-    let x53 = l3 * x11;
+    let x44 = l3 * pr3;
+    let x45 = l4 * x5;
+    let x46 = x44 + x45;
+    let x47 = l3 * x9;
+    let x48 = l4 * pr5;
+    let x49 = l3 * x10;
     let pr7 = x2 * x4;
-    let x54 = l4 * pr7;
-    let x55 = l4 * x4;
+    let x50 = l4 * pr7;
+    let x51 = l4 * x4;
     let pr15 = x5 * x6;
-    let x56 = l3 * pr15;
+    let x52 = l3 * pr15;
     let pr123 = u5 * d2;
-    let x57 = pr123;
     let pr128 = u7 * l3;
-    let x58 = pr0 * pr128;
+    let x53 = pr0 * pr128;
     let pr22 = x5 * x7;
-    let x59 = pr22 * pr128;
-    let x60 = d2 + l4;
-    let x61 = d3 + l3;
-    let x62 = x4 * x60;
-    let x63 = x5 * x60;
-    let pr21 = x61 * pr0;
-    let x64 = x0 * pr21;
-    let x65 = x1 * pr21;
+    let x54 = pr22 * pr128;
+    let x55 = d2 + l4;
+    let x56 = d3 + l3;
+    let x57 = x4 * x55;
+    let x58 = x5 * x55;
+    let pr21 = x56 * pr0;
+    let x59 = x0 * pr21;
+    let x60 = x1 * pr21;
     let pr28 = u5 * x5;
-    let x66 = d2 * pr28;
-    let x67 = x6 * pr83;
-    let x68 = u7 * pr6;
-    let x69 = d1 + x27;
+    let x61 = d2 * pr28;
+    let x62 = x6 * pr83;
+    let x63 = u7 * pr6;
+    let x64 = d1 + x23;
     let pr101 = x3 * pr6;
-    let x70 = pr101;
-    let x71 = x5 * x69;
-    let x72 = x25 - x71;
-    let x73 = u7.powi(2i32) * pr6;
-    let x74 = x4 * x69;
-    let x75 = x20 + x74;
-    let pr13 = x3 * x75;
-    let x76 = x0 * x72 - x1 * pr13;
-    let x77 = x1 * x72 + x0 * pr13;
+    let x65 = x5 * x64;
+    let x66 = x22 - x65;
+    let x67 = u7.powi(2) * pr6;
+    let x68 = x4 * x64;
+    let x69 = x17 + x68;
+    let pr13 = x3 * x69;
+    let x70 = x0 * x66 - x1 * pr13;
+    let x71 = x1 * x66 + x0 * pr13;
     let pr9 = u3 * x2;
-    let x78 = x5 * pr9;
+    let x72 = x5 * pr9;
     let pr1 = u3 * x3;
-    let x79 = pr1;
-    let x80 = u3 * pr7;
+    let x73 = u3 * pr7;
     let pr38 = u4 * x4;
-    let x81 = pr38;
     let pr19 = u4 * x5;
-    let x82 = pr19;
-    let x83 = x78 - x81;
-    let x84 = x80 + x82;
-    let x85 = u5 + x79;
-    let x86 = x5 * x84;
-    let x87 = x4 * x83;
-    let x88 = x86 - x87;
-    let pr96 = x2 * x85;
-    let x89 = pr96;
-    let x90 = x5 * x83;
-    let x91 = x4 * x84;
-    let x92 = x90 + x91;
-    let x93 = u5 * x84;
-    let x94 = u5 * x83;
-    let x95 = ic31 * x84;
-    let x96 = ic11 * x83;
-    let x97 = x95 - x96;
-    let x98 = ic33 * x84;
-    let x99 = ic31 * x83;
-    let x100 = x98 - x99;
-    let x101 = u4 * x92;
-    let x102 = x85 * x100;
-    let x103 = x85 * x97;
-    let x104 = ic11 * x4;
+    let x74 = x72 - pr38;
+    let x75 = x73 + pr19;
+    let x76 = u5 + pr1;
+    let x77 = x5 * x75;
+    let x78 = x4 * x74;
+    let x79 = x77 - x78;
+    let pr96 = x2 * x76;
+    let x80 = x5 * x74;
+    let x81 = x4 * x75;
+    let x82 = x80 + x81;
+    let x83 = u5 * x75;
+    let x84 = u5 * x74;
+    let x85 = ic31 * x75;
+    let x86 = ic11 * x74;
+    let x87 = x85 - x86;
+    let x88 = ic33 * x75;
+    let x89 = ic31 * x74;
+    let x90 = x88 - x89;
+    let x91 = u4 * x82;
+    let x92 = x76 * x90;
+    let x93 = x76 * x87;
+    let x94 = ic11 * x4;
     let pr141 = ic31 * x5;
-    let x105 = pr141;
-    let x106 = x104 + x105;
+    let x95 = x94 + pr141;
     let pr140 = ic31 * x4;
-    let x107 = pr140;
-    let x108 = ic33 * x5;
-    let x109 = x107 + x108;
-    let x110 = u5 + u6 + x79;
-    let x111 = x2 * x110;
-    let x112 = u3 * x11;
-    let pr115 = u3 * x15;
-    let x113 = pr115;
-    let x114 = u4 * pr3;
+    let x96 = ic33 * x5;
+    let x97 = pr140 + x96;
+    let x98 = u5 + u6 + pr1;
+    let x99 = x2 * x98;
+    let x100 = u3 * x10;
+    let pr115 = u3 * x13;
+    let x101 = u4 * pr3;
     let pr81 = u4 * pr0;
-    let x115 = pr81;
     let pr124 = u5 * x7;
-    let x116 = pr124;
     let pr60 = u5 * x6;
-    let x117 = pr60;
-    let x118 = x112 + x114 + x116;
-    let x119 = x113 - x115 + x117;
-    let x120 = u7 + x80 + x82;
-    let x121 = x5 * x120;
-    let x122 = x10 * x118;
-    let x123 = x14 * x119;
-    let x124 = x120 * pr5;
-    let x125 = x122 + x123 - x124;
-    let x126 = x11 * x118;
-    let x127 = x15 * x119;
-    let x128 = x120 * pr7;
-    let x129 = x7 * x118;
-    let x130 = x6 * x119;
-    let x131 = x129 + x130;
-    let x132 = x4 * x120;
-    let x133 = x6 * x118;
-    let x134 = x7 * x119;
-    let x135 = x133 - x134;
-    let x136 = u7 * x119;
-    let x137 = u7 * x118;
-    let x138 = ie11 * x118;
-    let x139 = ie31 * x120;
-    let x140 = x138 + x139;
-    let pr144 = ie22 * x119;
-    let x141 = pr144;
-    let pr145 = ie31 * x118;
-    let x142 = pr145;
-    let x143 = ie33 * x120;
-    let x144 = x142 + x143;
-    let x145 = x119 * x144;
-    let x146 = x120 * pr144;
-    let x147 = x120 * x140;
-    let x148 = x118 * x144;
-    let pr90 = ie22 * x118;
-    let x149 = x119 * pr90;
-    let x150 = x119 * x140;
-    let x151 = ie11 * x11;
+    let x102 = x100 + x101 + pr124;
+    let x103 = pr115 - pr81 + pr60;
+    let x104 = u7 + x73 + pr19;
+    let x105 = x5 * x104;
+    let x106 = x9 * x102;
+    let x107 = x12 * x103;
+    let x108 = x104 * pr5;
+    let x109 = x106 + x107 - x108;
+    let x110 = x10 * x102;
+    let x111 = x13 * x103;
+    let x112 = x104 * pr7;
+    let x113 = x7 * x102;
+    let x114 = x6 * x103;
+    let x115 = x113 + x114;
+    let x116 = x4 * x104;
+    let x117 = x6 * x102;
+    let x118 = x7 * x103;
+    let x119 = x117 - x118;
+    let x120 = u7 * x103;
+    let x121 = u7 * x102;
+    let x122 = ie11 * x102;
+    let x123 = ie31 * x104;
+    let x124 = x122 + x123;
+    let pr144 = ie22 * x103;
+    let pr145 = ie31 * x102;
+    let x125 = ie33 * x104;
+    let x126 = pr145 + x125;
+    let x127 = x103 * x126;
+    let x128 = x104 * pr144;
+    let x129 = x104 * x124;
+    let x130 = x102 * x126;
+    let pr90 = ie22 * x102;
+    let x131 = x103 * pr90;
+    let x132 = x103 * x124;
+    let x133 = ie11 * x10;
     let pr92 = ie31 * pr7;
-    let x152 = pr92;
-    let x153 = x151 + x152;
-    let x154 = ie22 * x15;
-    let x155 = ie31 * x11;
-    let x156 = ie33 * pr7;
-    let x157 = x155 + x156;
-    let x158 = ie11 * pr3;
+    let x134 = x133 + pr92;
+    let x135 = ie22 * x13;
+    let x136 = ie31 * x10;
+    let x137 = ie33 * pr7;
+    let x138 = x136 + x137;
+    let x139 = ie11 * pr3;
     let pr91 = ie31 * x5;
-    let x159 = pr91;
-    let x160 = x158 + x159;
-    let x161 = ie31 * pr3;
-    let x162 = ie33 * x5;
-    let x163 = x161 + x162;
-    let x164 = u8 + x113 - x115 + x117;
-    let x165 = x14 * x164;
-    let x166 = x122 - x124 + x165;
-    let x167 = x15 * x164;
-    let x168 = x6 * x164;
-    let x169 = x129 + x168;
-    let x170 = x7 * x164;
-    let x171 = x133 - x170;
-    let x172 = if22 * x164;
-    let pr67 = if22 * x120;
-    let x173 = x164 * pr67;
-    let pr146 = if22 * x118;
-    let x174 = x164 * pr146;
-    let x175 = if11 * x11;
-    let pr49 = if22 * x15;
-    let x176 = pr49;
-    let x177 = u8 + u9 + x113 - x115 + x117;
-    let x178 = x14 * x177;
-    let x179 = x122 - x124 + x178;
-    let x180 = x15 * x177;
-    let x181 = x6 * x177;
-    let x182 = x129 + x181;
-    let x183 = x7 * x177;
-    let x184 = x133 - x183;
-    let x185 = ig11 * x118;
-    let x186 = ig22 * x177;
-    let pr72 = ig22 * x120;
-    let x187 = x177 * pr72;
-    let pr184 = ig22 * x118;
-    let x188 = x177 * pr184;
-    let x189 = x11 * ig11;
-    let pr58 = x15 * ig22;
-    let x190 = pr58;
-    let x191 = if22 + ig22;
-    let x192 = pr13;
-    let pr8 = x6 * x61;
+    let x140 = x139 + pr91;
+    let x141 = ie31 * pr3;
+    let x142 = ie33 * x5;
+    let x143 = x141 + x142;
+    let x144 = u8 + pr115 - pr81 + pr60;
+    let x145 = x12 * x144;
+    let x146 = x106 - x108 + x145;
+    let x147 = x13 * x144;
+    let x148 = x6 * x144;
+    let x149 = x113 + x148;
+    let x150 = x7 * x144;
+    let x151 = x117 - x150;
+    let x152 = if22 * x144;
+    let pr67 = if22 * x104;
+    let x153 = x144 * pr67;
+    let pr146 = if22 * x102;
+    let x154 = x144 * pr146;
+    let x155 = if11 * x10;
+    let pr49 = if22 * x13;
+    let x156 = u8 + u9 + pr115 - pr81 + pr60;
+    let x157 = x12 * x156;
+    let x158 = x106 - x108 + x157;
+    let x159 = x13 * x156;
+    let x160 = x6 * x156;
+    let x161 = x113 + x160;
+    let x162 = x7 * x156;
+    let x163 = x117 - x162;
+    let x164 = ig11 * x102;
+    let x165 = ig22 * x156;
+    let pr72 = ig22 * x104;
+    let x166 = x156 * pr72;
+    let pr184 = ig22 * x102;
+    let x167 = x156 * pr184;
+    let x168 = x10 * ig11;
+    let pr58 = x13 * ig22;
+    let x169 = if22 + ig22;
+    let pr8 = x6 * x56;
     let pr98 = x2 * pr8;
-    let pr2 = x7 * x61;
-    let x193 = pr98 - pr2 * pr10;
-    let x194 = rr + x24;
-    let x195 = rr + x24 - x62;
-    let x196 = x3 * x195;
-    let x197 = x22 + x51 + x196;
-    let x198 = rr + x24 - x25;
-    let x199 = x3 * x198;
-    let x200 = x22 + x199;
-    let x201 = d1 + pr8;
-    let x202 = x5 * x201;
-    let x203 = x62 - x202;
-    let x204 = mf + mg;
-    let x205 = x4 * x201;
-    let x206 = x63 + x205;
-    let pr137 = mf * x75;
-    let x207 = pr137;
-    let pr183 = mg * x75;
-    let x208 = pr183;
-    let pr88 = me * x206;
-    let x209 = mc * x37 + pr88 + x207 + x208;
-    let x210 = rr - x62 + x202;
-    let pr158 = x2 * x210;
-    let x211 = pr158;
+    let pr2 = x7 * x56;
+    let x170 = pr98 - pr2 * pr10;
+    let x171 = rr + x21;
+    let x172 = rr + x21 - x57;
+    let x173 = x3 * x172;
+    let x174 = x19 + x47 + x173;
+    let x175 = rr + x21 - x22;
+    let x176 = x3 * x175;
+    let x177 = x19 + x176;
+    let x178 = d1 + pr8;
+    let x179 = x5 * x178;
+    let x180 = x57 - x179;
+    let x181 = mf + mg;
+    let x182 = x4 * x178;
+    let x183 = x58 + x182;
+    let pr137 = mf * x69;
+    let pr183 = mg * x69;
+    let pr88 = me * x183;
+    let x184 = mc * x33 + pr88 + pr137 + pr183;
+    let x185 = rr - x57 + x179;
+    let pr158 = x2 * x185;
     let pr100 = x3 * pr2;
-    let x212 = pr100;
-    let x213 = x211 - x212;
-    let x214 = rr - x25 + x71;
-    let pr159 = x2 * x214;
-    let x215 = pr159;
-    let x216 = x70 - x215;
-    let pr30 = mc * x42;
+    let x186 = pr158 - pr100;
+    let x187 = rr - x22 + x65;
+    let pr159 = x2 * x187;
+    let x188 = pr101 - pr159;
+    let pr30 = mc * x38;
     let pr26 = rr * md;
-    let x217 = pr30 + pr26;
+    let x189 = pr30 + pr26;
     let pr139 = ic33 * x4;
-    let x218 = pr139;
-    let x219 = x105 - x218;
-    let x220 = x2 * x219;
+    let x190 = pr141 - pr139;
+    let x191 = x2 * x190;
     let pr138 = ic11 * x5;
-    let x221 = pr138;
-    let x222 = x107 - x221;
-    let x223 = x2 * x222;
-    let x224 = if11 + ig11;
-    let x225 = ie33 + if11 + ig11;
-    let x226 = ie22 - if11 + if22 - ig11 + ig22;
-    let x227 = x5 * x75;
+    let x192 = pr140 - pr138;
+    let x193 = x2 * x192;
+    let x194 = if11 + ig11;
+    let x195 = ie33 + if11 + ig11;
+    let x196 = ie22 - if11 + if22 - ig11 + ig22;
+    let x197 = x5 * x69;
     let pr45 = u4 * rr;
-    let x228 = pr45 + u4 * x42;
-    let x229 = u5.powi(2i32) * x37;
+    let x198 = pr45 + u4 * x38;
+    let x199 = u5.powi(2) * x33;
     let pr18 = u4 * x2;
-    let x230 = u3 * (x41 + 2.0 * (u5 * pr24) - x40 * pr18 + x2 * x228) + x229;
+    let x200 = u3 * (x37 + 2.0 * (u5 * pr24) - x36 * pr18 + x2 * x198) + x199;
     let pr84 = u7 * x5;
-    let x231 = pr84;
-    let x232 = u4 + x231;
+    let x201 = u4 + pr84;
     let pr82 = u5 * pr3;
-    let x233 = pr82 - x7 * x232;
-    let x234 = x3 * x233;
-    let x235 = u7 + x82;
-    let x236 = x235 * pr50;
-    let x237 = x234 + x236;
-    let x238 = l3 * x237;
-    let x239 = x20 + x48 + x49 + x74;
-    let x240 = rr - x25 - x55 + x56 + x71;
-    let x241 = u4 * x240;
+    let x202 = pr82 - x7 * x201;
+    let x203 = x3 * x202;
+    let x204 = u7 + pr19;
+    let x205 = x204 * pr50;
+    let x206 = x203 + x205;
+    let x207 = l3 * x206;
+    let x208 = x17 + x44 + x45 + x68;
+    let x209 = rr - x22 - x51 + x52 + x65;
+    let x210 = u4 * x209;
     let pr121 = u4 * pr2;
-    let x242 = pr121;
-    let x243 = u5 * x60;
-    let x244 = x60 * pr28;
-    let x245 = x201 * pr41;
-    let x246 = x244 + x245;
-    let pr42 = u7 * x61;
-    let x247 = pr42;
-    let x248 = u7 * pr2;
-    let x249 = x243 - 2.0 * x248;
-    let x250 = x2 * x198;
-    let x251 = x198 * pr18;
+    let x211 = u5 * x55;
+    let x212 = x55 * pr28;
+    let x213 = x178 * pr41;
+    let x214 = x212 + x213;
+    let pr42 = u7 * x56;
+    let x215 = u7 * pr2;
+    let x216 = x211 - 2.0 * x215;
+    let x217 = x2 * x175;
+    let x218 = x175 * pr18;
     let pr47 = u5 * x3;
-    let x252 = x21 * pr47;
-    let x253 = d3 * x237;
-    let x254 = x14 * pr42;
-    let x255 = u7.powi(2i32) * pr8;
-    let x256 = u5.powi(2i32) * x201 + x255;
-    let x257 = x4 * x256;
-    let x258 = x249 * pr28;
+    let x219 = x18 * pr47;
+    let x220 = d3 * x206;
+    let x221 = x12 * pr42;
+    let x222 = u7.powi(2) * pr8;
+    let x223 = u5.powi(2) * x178 + x222;
+    let x224 = x4 * x223;
+    let x225 = x216 * pr28;
     let pr16 = u4 * x3;
-    let x259 = u3
-        * (x238 - l4 * (u4 * pr7 - u5 * pr10) + u3 * x239 + x240 * pr18 - pr2 * pr16
-            + x3 * x246 + x251 + x252 + x253 + x254) + x257 + x258;
-    let x260 = x214 * pr18;
-    let x261 = x69 * pr41;
-    let x262 = x66 + x261;
-    let x263 = x57 - 2.0 * x68;
-    let x264 = u7 * x14;
-    let x265 = d3 * (x234 + x236 + x264);
-    let pr130 = u7.powi(2i32) * x6;
-    let x266 = d3 * pr130 + u5.powi(2i32) * x69;
-    let x267 = x4 * x266;
-    let x268 = x263 * pr28;
-    let x269 = u3 * (pr6 * pr16 - x251 - x252 - u3 * x75 - x260 - x3 * x262 - x265);
-    let x270 = x267 + x268 - x269;
-    let x271 = x3 * x40;
-    let pr125 = u5 * x40;
-    let x272 = u3 * (x18 - x271) - 2.0 * pr125;
-    let pr80 = u4 * x37;
-    let x273 = u5 * pr80;
-    let x274 = x272 * pr9;
-    let x275 = 2.0 * x273 - x274;
-    let x276 = u4.powi(2i32) * x42;
-    let x277 = x272 * pr1;
-    let x278 = u5.powi(2i32) * x40;
-    let x279 = x276 + x277 - x278;
-    let x280 = x2 * x275 - x3 * x279;
-    let x281 = u4.powi(2i32);
-    let x282 = u3.powi(2i32) + x281;
-    let x283 = u5 * x50;
-    let x284 = u5 * (x55 - x56);
-    let x285 = x60 * pr41;
-    let x286 = x201 * pr28;
-    let x287 = pr83 + x247;
-    let x288 = x287 * pr0;
-    let x289 = u5 * x72;
-    let x290 = x58 - x284 + u3 * (x22 + x51 - x52 + x199) - x285 + x286 + x288 - x289;
-    let x291 = u5 * x75;
-    let x292 = x287 * pr22;
-    let x293 = x290 * pr9;
-    let x294 = u7.powi(2i32) * pr2;
-    let x295 = u4 * (x59 + x242 - x244 - x245 - x283 - x291 + x292);
-    let x296 = x293 + x294 + x295;
+    let x226 = u3
+        * (x207 - l4 * (u4 * pr7 - u5 * pr10) + u3 * x208 + x209 * pr18 - pr2 * pr16
+            + x3 * x214 + x218 + x219 + x220 + x221) + x224 + x225;
+    let x227 = x187 * pr18;
+    let x228 = x64 * pr41;
+    let x229 = x61 + x228;
+    let x230 = pr123 - 2.0 * x63;
+    let x231 = u7 * x12;
+    let x232 = d3 * (x203 + x205 + x231);
+    let pr130 = u7.powi(2) * x6;
+    let x233 = d3 * pr130 + u5.powi(2) * x64;
+    let x234 = x4 * x233;
+    let x235 = x230 * pr28;
+    let x236 = u3 * (pr6 * pr16 - x218 - x219 - u3 * x69 - x227 - x3 * x229 - x232);
+    let x237 = x234 + x235 - x236;
+    let x238 = x3 * x36;
+    let pr125 = u5 * x36;
+    let x239 = u3 * (x15 - x238) - 2.0 * pr125;
+    let pr80 = u4 * x33;
+    let x240 = u5 * pr80;
+    let x241 = x239 * pr9;
+    let x242 = 2.0 * x240 - x241;
+    let x243 = u4.powi(2) * x38;
+    let x244 = x239 * pr1;
+    let x245 = u5.powi(2) * x36;
+    let x246 = x243 + x244 - x245;
+    let x247 = x2 * x242 - x3 * x246;
+    let x248 = u4.powi(2);
+    let x249 = u3.powi(2) + x248;
+    let x250 = u5 * x46;
+    let x251 = u5 * (x51 - x52);
+    let x252 = x55 * pr41;
+    let x253 = x178 * pr28;
+    let x254 = pr83 + pr42;
+    let x255 = x254 * pr0;
+    let x256 = u5 * x66;
+    let x257 = x53 - x251 + u3 * (x19 + x47 - x48 + x176) - x252 + x253 + x255 - x256;
+    let x258 = u5 * x69;
+    let x259 = x254 * pr22;
+    let x260 = x257 * pr9;
+    let x261 = u7.powi(2) * pr2;
+    let x262 = u4 * (x54 + pr121 - x212 - x213 - x250 - x258 + x259);
+    let x263 = x260 + x261 + x262;
     let pr129 = u7 * pr8;
-    let x297 = pr129;
-    let x298 = u4 * (x241 + 2.0 * x297);
-    let x299 = x5 * x256;
-    let x300 = x290 * pr1;
-    let x301 = x249 * pr41;
-    let x302 = x298 + x299 + x300 - x301;
-    let x303 = x3 * x302 + x2 * x296;
-    let x304 = x69 * pr28;
-    let pr77 = u3 * x200;
-    let x305 = x29 - 2.0 * x30 + x289 - pr77 - x304;
-    let x306 = u4 + 2.0 * x231;
-    let x307 = u4 * (x66 + x261 + x291 - x306 * pr6);
-    let x308 = x305 * pr9;
-    let x309 = x73 - x307 - x308;
-    let x310 = u4 * (2.0 * x67 + u4 * x214);
-    let x311 = x5 * x266;
-    let x312 = x305 * pr1;
-    let x313 = x263 * pr41;
-    let x314 = x310 + x311 - x312 - x313;
-    let x315 = x3 * x314 + x2 * x309;
-    let x316 = x3 * x92;
-    let x317 = x89 - x316;
-    let x318 = u4 + x86 - x87;
+    let x264 = u4 * (x210 + 2.0 * pr129);
+    let x265 = x5 * x223;
+    let x266 = x257 * pr1;
+    let x267 = x216 * pr41;
+    let x268 = x264 + x265 + x266 - x267;
+    let x269 = x3 * x268 + x2 * x263;
+    let x270 = x64 * pr28;
+    let pr77 = u3 * x177;
+    let x271 = x25 - 2.0 * x26 + x256 - pr77 - x270;
+    let x272 = u4 + 2.0 * pr84;
+    let x273 = u4 * (x61 + x228 + x258 - x272 * pr6);
+    let x274 = x271 * pr9;
+    let x275 = x67 - x273 - x274;
+    let x276 = u4 * (2.0 * x62 + u4 * x187);
+    let x277 = x5 * x233;
+    let x278 = x271 * pr1;
+    let x279 = x230 * pr41;
+    let x280 = x276 + x277 - x278 - x279;
+    let x281 = x3 * x280 + x2 * x275;
+    let x282 = x3 * x82;
+    let x283 = pr96 - x282;
+    let x284 = u4 + x77 - x78;
     let pr46 = u5 * x2;
-    let x319 = pr46;
-    let x320 = x89 - x316 + x319;
-    let x321 = x318 * pr10;
-    let x322 = 2.0 * u5 + x79;
-    let x323 = x93 - u3 * (x4 * x320 - x321) - x322 * pr19;
-    let x324 = x318 * pr5;
-    let x325 = x94 - u3 * (x324 + x5 * x320) + x322 * pr38;
-    let x326 = ic11 * x323;
-    let x327 = ic31 * x325;
-    let x328 = x318 * pr9;
-    let x329 = ic31 * x323;
-    let x330 = ic33 * x325;
-    let x331 = x111 - x316;
-    let x332 = x111 - x316 + x319;
-    let x333 = 2.0 * u5 + u6 + x79;
-    let x334 = x235 * pr34;
-    let x335 = x2 * x233;
-    let x336 = x334 - x335;
-    let x337 = x4 * x135;
-    let x338 = x121 + x337;
-    let x339 = x5 * x135;
-    let x340 = x132 - x339;
-    let x341 = u5 * (2.0 * u7 + x80);
+    let x285 = pr96 - x282 + pr46;
+    let x286 = x284 * pr10;
+    let x287 = 2.0 * u5 + pr1;
+    let x288 = x83 - u3 * (x4 * x285 - x286) - x287 * pr19;
+    let x289 = x284 * pr5;
+    let x290 = x84 - u3 * (x289 + x5 * x285) + x287 * pr38;
+    let x291 = ic11 * x288;
+    let x292 = ic31 * x290;
+    let x293 = x284 * pr9;
+    let x294 = ic31 * x288;
+    let x295 = ic33 * x290;
+    let x296 = x99 - x282;
+    let x297 = x99 - x282 + pr46;
+    let x298 = 2.0 * u5 + u6 + pr1;
+    let x299 = x204 * pr34;
+    let x300 = x2 * x202;
+    let x301 = x299 - x300;
+    let x302 = x4 * x119;
+    let x303 = x105 + x302;
+    let x304 = x5 * x119;
+    let x305 = x116 - x304;
+    let x306 = u5 * (2.0 * u7 + x73);
     let pr12 = u3 * x4;
-    let x342 = x341 - x125 * pr12 - x131 * pr19;
-    let x343 = x10 * x338;
-    let x344 = u7 * x4;
-    let x345 = x132 - x339 + x344;
+    let x307 = x306 - x109 * pr12 - x115 * pr19;
+    let x308 = x9 * x303;
+    let x309 = u7 * x4;
+    let x310 = x116 - x304 + x309;
     let pr40 = u4 * x7;
-    let x346 = x136 - x6 * x342 - u3 * (x334 - x335 + x343) + x345 * pr40;
-    let x347 = u4 + x121 + x337;
-    let x348 = x122 + x123 - x124 + x319;
-    let x349 = u5 + x129 + x130;
-    let x350 = u5 * x135 + u3 * (x347 * pr5 + x5 * x348) - x349 * pr38;
-    let x351 = ie31 * x350;
-    let x352 = ie11 * x346;
-    let x353 = x145 - x146 - x351 - x352;
-    let x354 = u5 * pr0;
-    let x355 = x6 * x232 + x354;
-    let x356 = x2 * x355;
-    let x357 = x235 * pr162;
-    let x358 = x14 * x338;
+    let x311 = x120 - x6 * x307 - u3 * (x299 - x300 + x308) + x310 * pr40;
+    let x312 = u4 + x105 + x302;
+    let x313 = x106 + x107 - x108 + pr46;
+    let x314 = u5 + x113 + x114;
+    let x315 = u5 * x119 + u3 * (x312 * pr5 + x5 * x313) - x314 * pr38;
+    let x316 = ie31 * x315;
+    let x317 = ie11 * x311;
+    let x318 = x127 - x128 - x316 - x317;
+    let x319 = u5 * pr0;
+    let x320 = x6 * x201 + x319;
+    let x321 = x2 * x320;
+    let x322 = x204 * pr162;
+    let x323 = x12 * x303;
     let pr39 = u4 * x6;
-    let x359 = x137 + u3 * (x356 - x357 + x358) - x345 * pr39 - x7 * x342;
-    let x360 = ie22 * x359;
-    let x361 = x147 - x148 + x360;
-    let x362 = ie33 * x350;
-    let x363 = ie31 * x346;
-    let x364 = x4 * x171;
-    let x365 = x121 + x364;
-    let x366 = x5 * x171;
-    let x367 = x132 - x366;
-    let x368 = x341 - x166 * pr12 - x169 * pr19;
-    let x369 = x10 * x365;
-    let x370 = x132 + x344 - x366;
-    let x371 = if11
-        * (u7 * x164 - x6 * x368 - u3 * (x334 - x335 + x369) + x370 * pr40
-            - x120 * x164);
-    let x372 = x173 + x371;
-    let x373 = x14 * x365;
-    let x374 = x137 + u3 * (x356 - x357 + x373) - x370 * pr39 - x7 * x368;
-    let x375 = u4 + x121 + x364;
-    let x376 = x122 - x124 + x165 + x319;
-    let x377 = u5 + x129 + x168;
-    let x378 = if11
-        * (u5 * x171 + u3 * (x375 * pr5 + x5 * x376) - x377 * pr38 + x118 * x164);
-    let x379 = x4 * x184;
-    let x380 = x121 + x379;
-    let x381 = x5 * x184;
-    let x382 = x132 - x381;
-    let x383 = x341 - x179 * pr12 - x182 * pr19;
-    let x384 = x10 * x380;
-    let x385 = x132 + x344 - x381;
-    let x386 = ig11
-        * (u7 * x177 - x6 * x383 - u3 * (x334 - x335 + x384) + x385 * pr40
-            - x120 * x177);
-    let x387 = x187 + x386;
-    let x388 = x14 * x380;
-    let x389 = u3 * (x356 - x357 + x388);
-    let x390 = x385 * pr39;
-    let x391 = x7 * x383;
-    let x392 = x137 + x389 - x390 - x391;
-    let x393 = u4 + x121 + x379;
-    let x394 = x122 - x124 + x178 + x319;
-    let x395 = u5 + x129 + x181;
-    let x396 = ig11
-        * (u5 * x184 + u3 * (x393 * pr5 + x5 * x394) - x395 * pr38 + x118 * x177);
-    let x397 = x2 * pr2;
-    let x398 = x3 * x210 + x397;
-    let x399 = x2 * pr6 + x3 * x214;
-    let x400 = if22 * x374;
-    let x401 = x15 * ir0;
-    let x402 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x401;
-    let x403 = x3 * ir0;
-    let pr105 = x6 * x15;
-    let x404 = pr105 * ir0;
-    let pr175 = x10 * x15;
-    let x405 = pr175 * ir0;
-    let x406 = u7 * x11;
-    let x407 = u7 * x15;
-    let x408 = x3 * x355;
-    let x409 = x235 * pr33;
-    let x410 = x408 + x409;
-    let x411 = pr47;
-    let x412 = x0 * x75;
+    let x324 = x121 + u3 * (x321 - x322 + x323) - x310 * pr39 - x7 * x307;
+    let x325 = ie22 * x324;
+    let x326 = x129 - x130 + x325;
+    let x327 = ie33 * x315;
+    let x328 = ie31 * x311;
+    let x329 = x4 * x151;
+    let x330 = x105 + x329;
+    let x331 = x5 * x151;
+    let x332 = x116 - x331;
+    let x333 = x306 - x146 * pr12 - x149 * pr19;
+    let x334 = x9 * x330;
+    let x335 = x116 + x309 - x331;
+    let x336 = if11
+        * (u7 * x144 - x6 * x333 - u3 * (x299 - x300 + x334) + x335 * pr40
+            - x104 * x144);
+    let x337 = x153 + x336;
+    let x338 = x12 * x330;
+    let x339 = x121 + u3 * (x321 - x322 + x338) - x335 * pr39 - x7 * x333;
+    let x340 = u4 + x105 + x329;
+    let x341 = x106 - x108 + x145 + pr46;
+    let x342 = u5 + x113 + x148;
+    let x343 = if11
+        * (u5 * x151 + u3 * (x340 * pr5 + x5 * x341) - x342 * pr38 + x102 * x144);
+    let x344 = x4 * x163;
+    let x345 = x105 + x344;
+    let x346 = x5 * x163;
+    let x347 = x116 - x346;
+    let x348 = x306 - x158 * pr12 - x161 * pr19;
+    let x349 = x9 * x345;
+    let x350 = x116 + x309 - x346;
+    let x351 = ig11
+        * (u7 * x156 - x6 * x348 - u3 * (x299 - x300 + x349) + x350 * pr40
+            - x104 * x156);
+    let x352 = x166 + x351;
+    let x353 = x12 * x345;
+    let x354 = u3 * (x321 - x322 + x353);
+    let x355 = x350 * pr39;
+    let x356 = x7 * x348;
+    let x357 = x121 + x354 - x355 - x356;
+    let x358 = u4 + x105 + x344;
+    let x359 = x106 - x108 + x157 + pr46;
+    let x360 = u5 + x113 + x160;
+    let x361 = ig11
+        * (u5 * x163 + u3 * (x358 * pr5 + x5 * x359) - x360 * pr38 + x102 * x156);
+    let x362 = x2 * pr2;
+    let x363 = x3 * x185 + x362;
+    let x364 = x2 * pr6 + x3 * x187;
+    let x365 = if22 * x339;
+    let x366 = x13 * ir0;
+    let x367 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x366;
+    let x368 = x3 * ir0;
+    let pr105 = x6 * x13;
+    let x369 = pr105 * ir0;
+    let pr175 = x9 * x13;
+    let x370 = pr175 * ir0;
+    let x371 = u7 * x10;
+    let x372 = u7 * x13;
+    let x373 = x3 * x320;
+    let x374 = x204 * pr33;
+    let x375 = x373 + x374;
+    let x376 = x0 * x69;
     let pr32 = x1 * x3;
-    let x413 = x412 + x72 * pr32;
-    let x414 = l3 * x14;
-    let x415 = x34 + x414;
-    let x416 = x1 * x75;
+    let x377 = x376 + x66 * pr32;
+    let x378 = l3 * x12;
+    let x379 = x30 + x378;
+    let x380 = x1 * x69;
     let pr31 = x0 * x3;
-    let x417 = x416 - x72 * pr31;
-    let x418 = u3 * x14;
-    let x419 = ie11 * x10;
-    let x420 = ie31 * pr5;
-    let x421 = x419 - x420;
-    let x422 = ie31 * x10;
-    let x423 = ie33 * pr5;
-    let x424 = x422 - x423;
-    let x425 = if22 * x14;
-    let x426 = x14 * ig22;
-    let x427 = x425 + x426;
-    let x428 = ic33 * x83;
-    let x429 = x95 + x428;
-    let x430 = x85 * x429;
-    let x431 = ic11 * x84;
-    let x432 = x99 + x431;
-    let x433 = x83 * x97;
-    let x434 = x84 * x432;
-    let x435 = x84 * x100;
-    let x436 = x83 * x429;
-    let x437 = pr3 * pr16;
-    let x438 = pr0 * pr16;
-    let x439 = x83 * x140;
-    let x440 = x14 * x118;
-    let x441 = x10 * x119;
-    let x442 = ie31 * x119.powi(2i32);
-    let x443 = x120 * pr90;
-    let pr89 = ie11 * x119;
-    let x444 = x120 * pr89;
-    let x445 = x119 * pr145;
-    let x446 = ie11 * x119.powi(2i32);
-    let x447 = x118 * x140;
-    let x448 = x10 * x164;
-    let x449 = x440 + x448;
-    let x450 = x441 - x448;
-    let x451 = x118 * pr67;
-    let x452 = x129 - x168;
-    let x453 = x10 * x177;
-    let x454 = x440 + x453;
-    let x455 = x441 - x453;
-    let x456 = x118 * pr72;
-    let x457 = if22 * x11;
-    let x458 = x11 * ig22;
-    let x459 = x457 + x458;
-    let x460 = ie11 * pr15;
-    let x461 = ie31 * x4;
-    let x462 = ie31 * pr15;
-    let x463 = 2.0 * pr80 + 2.0 * (x40 * pr9);
-    let x464 = 2.0 * x57 - 2.0 * x68;
-    let x465 = pr3 * pr42;
-    let x466 = x88 * pr10;
-    let x467 = x88 * pr5;
-    let x468 = x3 * x100;
-    let x469 = x7 * x11;
-    let x470 = pr105;
-    let x471 = x6 * x11;
-    let pr172 = x7 * x15;
-    let x472 = pr172;
-    let x473 = x471 - x472;
-    let x474 = u5 * x473;
-    let x475 = x15 * x144;
-    let x476 = x119 * x157;
-    let x477 = x140 * pr7;
-    let x478 = x120 * x153;
-    let x479 = x11 * x144;
-    let x480 = x118 * x157;
-    let x481 = x15 * x140;
-    let x482 = x119 * x153;
-    let x483 = x85 * x109;
-    let pr65 = ic22 * x85;
-    let x484 = x5 * pr65;
-    let x485 = x90 + x91 - 2.0 * pr9;
-    let x486 = ic22 * x485;
-    let x487 = x5 * x97;
-    let x488 = x84 * x106;
-    let x489 = x83 * x109;
-    let x490 = x4 * x100;
-    let pr66 = id22 * x110;
-    let x491 = x5 * pr66;
-    let x492 = x119 * x163;
-    let x493 = x144 * pr0;
-    let x494 = u7 * pr3;
+    let x381 = x380 - x66 * pr31;
+    let x382 = u3 * x12;
+    let x383 = ie11 * x9;
+    let x384 = ie31 * pr5;
+    let x385 = x383 - x384;
+    let x386 = ie31 * x9;
+    let x387 = ie33 * pr5;
+    let x388 = x386 - x387;
+    let x389 = if22 * x12;
+    let x390 = x12 * ig22;
+    let x391 = x389 + x390;
+    let x392 = ic33 * x74;
+    let x393 = x85 + x392;
+    let x394 = x76 * x393;
+    let x395 = ic11 * x75;
+    let x396 = x89 + x395;
+    let x397 = x74 * x87;
+    let x398 = x75 * x396;
+    let x399 = x75 * x90;
+    let x400 = x74 * x393;
+    let x401 = pr3 * pr16;
+    let x402 = pr0 * pr16;
+    let x403 = x74 * x124;
+    let x404 = x12 * x102;
+    let x405 = x9 * x103;
+    let x406 = ie31 * x103.powi(2);
+    let x407 = x104 * pr90;
+    let pr89 = ie11 * x103;
+    let x408 = x104 * pr89;
+    let x409 = x103 * pr145;
+    let x410 = ie11 * x103.powi(2);
+    let x411 = x102 * x124;
+    let x412 = x9 * x144;
+    let x413 = x404 + x412;
+    let x414 = x405 - x412;
+    let x415 = x102 * pr67;
+    let x416 = x113 - x148;
+    let x417 = x9 * x156;
+    let x418 = x404 + x417;
+    let x419 = x405 - x417;
+    let x420 = x102 * pr72;
+    let x421 = if22 * x10;
+    let x422 = x10 * ig22;
+    let x423 = x421 + x422;
+    let x424 = ie11 * pr15;
+    let x425 = ie31 * x4;
+    let x426 = ie31 * pr15;
+    let x427 = 2.0 * pr80 + 2.0 * (x36 * pr9);
+    let x428 = 2.0 * pr123 - 2.0 * x63;
+    let x429 = pr3 * pr42;
+    let x430 = x79 * pr10;
+    let x431 = x79 * pr5;
+    let x432 = x3 * x90;
+    let x433 = x7 * x10;
+    let x434 = x6 * x10;
+    let pr172 = x7 * x13;
+    let x435 = x434 - pr172;
+    let x436 = u5 * x435;
+    let x437 = x13 * x126;
+    let x438 = x103 * x138;
+    let x439 = x124 * pr7;
+    let x440 = x104 * x134;
+    let x441 = x10 * x126;
+    let x442 = x102 * x138;
+    let x443 = x13 * x124;
+    let x444 = x103 * x134;
+    let x445 = x76 * x97;
+    let pr65 = ic22 * x76;
+    let x446 = x5 * pr65;
+    let x447 = x80 + x81 - 2.0 * pr9;
+    let x448 = ic22 * x447;
+    let x449 = x5 * x87;
+    let x450 = x75 * x95;
+    let x451 = x74 * x97;
+    let x452 = x4 * x90;
+    let pr66 = id22 * x98;
+    let x453 = x5 * pr66;
+    let x454 = x103 * x143;
+    let x455 = x126 * pr0;
+    let x456 = u7 * pr3;
     let pr127 = u5 * pr22;
-    let x495 = pr127;
-    let x496 = x5 * x140;
-    let x497 = x120 * x160;
-    let x498 = x144 * pr3;
-    let x499 = x118 * x163;
-    let x500 = x119 * x160;
-    let x501 = ic22 * x84;
-    let x502 = id22 * x84;
-    let x503 = x7 * x10;
-    let x504 = x6 * x14;
-    let x505 = x503 + x504;
-    let x506 = x6.powi(2i32);
-    let x507 = x6 * pr67;
-    let x508 = ie33 * x119;
-    let x509 = ie33 * x118;
-    let x510 = if11 * x164;
-    let x511 = ig11 * x177;
-    let x512 = pr67;
-    let x513 = pr146;
-    let x514 = pr72;
-    let x515 = pr184;
-    let pr142 = id22 * x88;
-    let x516 = x2 * pr142;
-    let pr143 = id22 * x485;
-    let x517 = pr143;
-    let x518 = u8 + u9;
-    let x519 = x1 * x206;
-    let x520 = x416 + x0 * x200;
-    let x521 = pr26 * pr31 + mc * (x45 + x42 * pr31) + me * (x0 * x197 + x519)
-        + mf * x520 + mg * x520;
-    let pr109 = x204 * x216;
+    let x457 = x5 * x124;
+    let x458 = x104 * x140;
+    let x459 = x126 * pr3;
+    let x460 = x102 * x143;
+    let x461 = x103 * x140;
+    let x462 = ic22 * x75;
+    let x463 = id22 * x75;
+    let x464 = x7 * x9;
+    let x465 = x6 * x12;
+    let x466 = x464 + x465;
+    let x467 = x6.powi(2);
+    let x468 = x6 * pr67;
+    let x469 = ie33 * x103;
+    let x470 = ie33 * x102;
+    let x471 = if11 * x144;
+    let x472 = ig11 * x156;
+    let pr142 = id22 * x79;
+    let x473 = x2 * pr142;
+    let pr143 = id22 * x447;
+    let x474 = u8 + u9;
+    let x475 = x1 * x183;
+    let x476 = x380 + x0 * x177;
+    let x477 = pr26 * pr31 + mc * (x41 + x38 * pr31) + me * (x0 * x174 + x475)
+        + mf * x476 + mg * x476;
+    let pr109 = x181 * x188;
     let pr86 = me * x1;
-    let pr97 = x2 * x217;
-    let x522 = x1 * pr109 - x213 * pr86 - x1 * pr97;
-    let pr14 = x3 * x206;
-    let x523 = me * (x0 * x203 - x1 * pr14);
-    let x524 = x47 + mf * x76 + mg * x76 + x523;
-    let pr4 = d3 * x204;
-    let x525 = (x0 * pr0 + x1 * x14) * pr4;
-    let x526 = me * (x64 + x1 * x193) + x525;
-    let x527 = x0 * x206;
-    let x528 = x412 - x1 * x200;
-    let x529 = pr26 * pr32 - mc * (x46 - x42 * pr32) - me * (x527 - x1 * x197)
-        - mf * x528 - mg * x528;
+    let pr97 = x2 * x189;
+    let x478 = x1 * pr109 - x186 * pr86 - x1 * pr97;
+    let pr14 = x3 * x183;
+    let x479 = me * (x0 * x180 - x1 * pr14);
+    let x480 = x43 + mf * x70 + mg * x70 + x479;
+    let pr4 = d3 * x181;
+    let x481 = (x0 * pr0 + x1 * x12) * pr4;
+    let x482 = me * (x59 + x1 * x170) + x481;
+    let x483 = x0 * x183;
+    let x484 = x376 - x1 * x177;
+    let x485 = pr26 * pr32 - mc * (x42 - x38 * pr32) - me * (x483 - x1 * x174)
+        - mf * x484 - mg * x484;
     let pr85 = me * x0;
-    let x530 = x0 * pr97 + x213 * pr85 - x0 * pr109;
-    let x531 = mc * (x1 * x40 + x0 * pr24) + mf * x77 + mg * x77
-        + me * (x1 * x203 + x0 * pr14);
-    let x532 = (x0 * x14 - x1 * pr0) * pr4;
-    let x533 = x532 - me * (x65 - x0 * x193);
-    let x534 = x1 * x315 - x0 * x270;
-    let pr95 = x2 * x40;
-    let x535 = pr95;
-    let x536 = rr * x2 - x535;
-    let x537 = x15.powi(2i32) * ir0;
-    let x538 = lam_3 + lam_5;
-    let x539 = lam_2 + lam_4;
-    let pr79 = u3.powi(2i32) * x3;
-    let x540 = x536 * pr79;
-    let pr187 = x37 * pr46;
-    let x541 = x40 * pr16 + 2.0 * pr187 - x3 * x228;
-    let pr78 = u3.powi(2i32) * x2;
-    let x542 = x536 * pr78;
-    let x543 = x277 - x542;
-    let x544 = x2 * (x276 - x278 + x542) + x3 * (2.0 * x273 + x540);
-    let x545 = x23 + x53 + x54 - x250;
-    let x546 = x545 * pr79;
-    let x547 = x293 - x546;
-    let x548 = x198 * pr16;
-    let x549 = x21 * pr46;
-    let x550 = l3 * x336 - l4 * (u4 * pr5 + u5 * pr11) + x240 * pr16 + pr2 * pr18
-        - x2 * x246 + x548 + d3 * x336 + x15 * pr42 - x549;
-    let x551 = x545 * pr78;
-    let x552 = x300 + x551;
-    let x553 = x2 * (x298 + x299 - x301 - x551) - x3 * (x294 + x295 + x546);
-    let x554 = x23 - x250;
-    let x555 = x554 * pr79;
-    let x556 = x308 + x555;
-    let x557 = pr6 * pr18 + x548 - x549 + x214 * pr16 - x2 * x262
-        + d3 * (x334 - x335 + x407);
-    let x558 = x554 * pr78;
-    let x559 = x312 - x558;
-    let x560 = x2 * (x310 + x311 - x313 - x558) - x3 * (x73 - x307 + x555);
+    let x486 = x0 * pr97 + x186 * pr85 - x0 * pr109;
+    let x487 = mc * (x1 * x36 + x0 * pr24) + mf * x71 + mg * x71
+        + me * (x1 * x180 + x0 * pr14);
+    let x488 = (x0 * x12 - x1 * pr0) * pr4;
+    let x489 = x488 - me * (x60 - x0 * x170);
+    let x490 = x1 * x281 - x0 * x237;
+    let pr95 = x2 * x36;
+    let x491 = rr * x2 - pr95;
+    let x492 = x13.powi(2) * ir0;
+    let x493 = lam_3 + lam_5;
+    let x494 = lam_2 + lam_4;
+    let pr79 = u3.powi(2) * x3;
+    let x495 = x491 * pr79;
+    let pr187 = x33 * pr46;
+    let x496 = x36 * pr16 + 2.0 * pr187 - x3 * x198;
+    let pr78 = u3.powi(2) * x2;
+    let x497 = x491 * pr78;
+    let x498 = x244 - x497;
+    let x499 = x2 * (x243 - x245 + x497) + x3 * (2.0 * x240 + x495);
+    let x500 = x20 + x49 + x50 - x217;
+    let x501 = x500 * pr79;
+    let x502 = x260 - x501;
+    let x503 = x175 * pr16;
+    let x504 = x18 * pr46;
+    let x505 = l3 * x301 - l4 * (u4 * pr5 + u5 * pr11) + x209 * pr16 + pr2 * pr18
+        - x2 * x214 + x503 + d3 * x301 + x13 * pr42 - x504;
+    let x506 = x500 * pr78;
+    let x507 = x266 + x506;
+    let x508 = x2 * (x264 + x265 - x267 - x506) - x3 * (x261 + x262 + x501);
+    let x509 = x20 - x217;
+    let x510 = x509 * pr79;
+    let x511 = x274 + x510;
+    let x512 = pr6 * pr18 + x503 - x504 + x187 * pr16 - x2 * x229
+        + d3 * (x299 - x300 + x372);
+    let x513 = x509 * pr78;
+    let x514 = x278 - x513;
+    let x515 = x2 * (x276 + x277 - x279 - x513) - x3 * (x67 - x273 + x510);
     let pr36 = u3 * x0;
-    let x561 = x1 * x560 + x557 * pr36;
-    let pr192 = x204 * x399;
-    let x562 = x217 * pr32 + x1 * pr192 + x398 * pr86;
-    let x563 = pr2 * pr11 + x3 * pr8;
-    let pr180 = x15 * pr4;
-    let x564 = x1 * pr180 + x563 * pr86;
-    let x565 = x23 + x53 - x2 * x195;
-    let pr136 = me * x565;
-    let x566 = x2 * pr30 + x2 * pr26 - pr136 - x204 * x554;
-    let x567 = x37 * pr1;
-    let x568 = 2.0 * (u5 * x37) + x567;
-    let x569 = x229 + u4.powi(2i32) * x37 + x568 * pr1;
-    let pr75 = u3 * x40;
-    let x570 = x278 + u3 * (pr75 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr47));
-    let x571 = 2.0 * (u4 * pr125) - x568 * pr9;
-    let x572 = x3 * x569 - x2 * x571;
-    let x573 = x3 * x50;
-    let x574 = x59 - x244 - x245 - x283 - x291 + x292 - u3 * (x192 + x573);
-    let x575 = x257 + x258 + u4.powi(2i32) * x239 - x574 * pr1;
-    let x576 = u5 * pr15 + u7 * pr0;
-    let x577 = pr3 * pr18 - x3 * x576;
-    let x578 = u4 * x21;
-    let x579 = u5 * (x24 - x25);
-    let x580 = d3 * x577;
-    let x581 = x299 - x301
+    let x516 = x1 * x515 + x512 * pr36;
+    let pr192 = x181 * x364;
+    let x517 = x189 * pr32 + x1 * pr192 + x363 * pr86;
+    let x518 = pr2 * pr11 + x3 * pr8;
+    let pr180 = x13 * pr4;
+    let x519 = x1 * pr180 + x518 * pr86;
+    let x520 = x20 + x49 - x2 * x172;
+    let pr136 = me * x520;
+    let x521 = x2 * pr30 + x2 * pr26 - pr136 - x181 * x509;
+    let x522 = x33 * pr1;
+    let x523 = 2.0 * (u5 * x33) + x522;
+    let x524 = x199 + u4.powi(2) * x33 + x523 * pr1;
+    let pr75 = u3 * x36;
+    let x525 = x245 + u3 * (pr75 + 2.0 * (x33 * pr18) + 2.0 * (x36 * pr47));
+    let x526 = 2.0 * (u4 * pr125) - x523 * pr9;
+    let x527 = x3 * x524 - x2 * x526;
+    let x528 = x3 * x46;
+    let x529 = x54 - x212 - x213 - x250 - x258 + x259 - u3 * (pr13 + x528);
+    let x530 = x224 + x225 + u4.powi(2) * x208 - x529 * pr1;
+    let x531 = u5 * pr15 + u7 * pr0;
+    let x532 = pr3 * pr18 - x3 * x531;
+    let x533 = u4 * x18;
+    let x534 = u5 * (x21 - x22);
+    let x535 = d3 * x532;
+    let x536 = x265 - x267
         - u3
-            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x577 + u3 * (x25 + x55 - x56 - x71)
-                + x3 * (x285 - x286) - x3 * (x579 + u7 * pr21) + x580
-                + x2 * (u4 * x239 + x578));
-    let x582 = u4 * (x58 - x284 - x285 + x286 + x288 - x289) - x574 * pr9;
-    let x583 = x2 * x582 + x3 * x575;
-    let x584 = x75 * pr1;
-    let x585 = x66 - 2.0 * (pr6 * pr84) + x261 + x291 + x584;
-    let x586 = u4.powi(2i32) * x75;
-    let x587 = x585 * pr1;
-    let x588 = x267 + x268 + x586 + x587;
-    let pr76 = u3 * x72;
-    let x589 = u3
-        * (pr76 + x580 + x3 * (x29 - x304) - x3 * (x30 + x579) + x2 * (u4 * x75 + x578));
-    let x590 = x311 - x313 - x589;
-    let x591 = x585 * pr9 - u4 * (x29 - 2.0 * x30 + x289 - x304);
-    let x592 = x3 * x588 + x2 * x591;
-    let x593 = x1 * x592 + x0 * x590;
-    let x594 = mc * (x46 + x40 * pr32) + mf * x413 + mg * x413
-        + me * (x527 + x203 * pr32);
+            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x532 + u3 * (x22 + x51 - x52 - x65)
+                + x3 * (x252 - x253) - x3 * (x534 + u7 * pr21) + x535
+                + x2 * (u4 * x208 + x533));
+    let x537 = u4 * (x53 - x251 - x252 + x253 + x255 - x256) - x529 * pr9;
+    let x538 = x2 * x537 + x3 * x530;
+    let x539 = x69 * pr1;
+    let x540 = x61 - 2.0 * (pr6 * pr84) + x228 + x258 + x539;
+    let x541 = u4.powi(2) * x69;
+    let x542 = x540 * pr1;
+    let x543 = x234 + x235 + x541 + x542;
+    let pr76 = u3 * x66;
+    let x544 = u3
+        * (pr76 + x535 + x3 * (x25 - x270) - x3 * (x26 + x534) + x2 * (u4 * x69 + x533));
+    let x545 = x277 - x279 - x544;
+    let x546 = x540 * pr9 - u4 * (x25 - 2.0 * x26 + x256 - x270);
+    let x547 = x3 * x543 + x2 * x546;
+    let x548 = x1 * x547 + x0 * x545;
+    let x549 = mc * (x42 + x36 * pr32) + mf * x377 + mg * x377
+        + me * (x483 + x180 * pr32);
     let pr55 = x7 * pr4;
-    let x595 = x43 * pr55;
-    let pr151 = x1 * x61;
-    let pr20 = x5 * x61;
+    let x550 = x39 * pr55;
+    let pr151 = x1 * x56;
+    let pr20 = x5 * x56;
     let pr135 = me * x7;
-    let x596 = x595 + (pr5 * pr151 + x0 * pr20) * pr135;
-    let x597 = x494 - x495;
-    let x598 = x465 + l3 * x597 + u3 * x415 - pr2 * pr28 + d3 * x597;
-    let x599 = x294 + u5.powi(2i32) * pr2;
-    let x600 = u4 * (2.0 * x248 + pr2 * pr19) + x5 * x599 - x598 * pr1
+    let x551 = x550 + (pr5 * pr151 + x0 * pr20) * pr135;
+    let x552 = x456 - pr127;
+    let x553 = x429 + l3 * x552 + u3 * x379 - pr2 * pr28 + d3 * x552;
+    let x554 = x261 + u5.powi(2) * pr2;
+    let x555 = u4 * (2.0 * x215 + pr2 * pr19) + x5 * x554 - x553 * pr1
         - 2.0 * (pr42 * pr82);
-    let x601 = u3
-        * (u3 * pr21 + pr11 * pr121 + pr8 * pr16 + d3 * x410 + l3 * x410 + pr21 * pr47
-            + x10 * pr42) + x4 * x599 + 2.0 * (pr28 * pr129);
-    let x602 = u7 * pr15;
-    let x603 = x354 + x602;
-    let x604 = x255 + u4 * (u4 * pr8 + pr8 * pr84 + l3 * x603 + d3 * x603 + u5 * pr21)
-        + x598 * pr9;
-    let x605 = x3 * x600 - x2 * x604;
-    let x606 = x418 + 2.0 * x494 - 2.0 * x495;
-    let x607 = d3
-        * (x7 * (x5 * (x281 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x556 = u3
+        * (u3 * pr21 + pr11 * pr121 + pr8 * pr16 + d3 * x375 + l3 * x375 + pr21 * pr47
+            + x9 * pr42) + x4 * x554 + 2.0 * (pr28 * pr129);
+    let x557 = u7 * pr15;
+    let x558 = x319 + x557;
+    let x559 = x222 + u4 * (u4 * pr8 + pr8 * pr84 + l3 * x558 + d3 * x558 + u5 * pr21)
+        + x553 * pr9;
+    let x560 = x3 * x555 - x2 * x559;
+    let x561 = x382 + 2.0 * x456 - 2.0 * pr127;
+    let x562 = d3
+        * (x7 * (x5 * (x248 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr82));
-    let pr134 = d3 * x606;
-    let x608 = pr1 * pr134;
-    let x609 = x607 - x608;
-    let x610 = u7 * x10;
-    let x611 = d3
-        * (u3 * (x408 + x409 + (u3 + x411) * pr0 + x610) + u5 * (x354 + 2.0 * x602)
-            + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
-    let x612 = d3 * (u4 * (2.0 * x354 + x6 * x306) + pr130);
-    let x613 = pr9 * pr134;
-    let x614 = x612 + x613;
-    let x615 = x3 * x609 - x2 * x614;
-    let x616 = x1 * x615 - x0 * x611;
+    let pr134 = d3 * x561;
+    let x563 = pr1 * pr134;
+    let x564 = x562 - x563;
+    let x565 = u7 * x9;
+    let x566 = d3
+        * (u3 * (x373 + x374 + (u3 + pr47) * pr0 + x565) + u5 * (x319 + 2.0 * x557)
+            + u7.powi(2) * pr0) + u4 * d3 * pr115;
+    let x567 = d3 * (u4 * (2.0 * x319 + x6 * x272) + pr130);
+    let x568 = pr9 * pr134;
+    let x569 = x567 + x568;
+    let x570 = x3 * x564 - x2 * x569;
+    let x571 = x1 * x570 - x0 * x566;
     let pr64 = me * pr2;
-    let x617 = x595 + x43 * pr64;
-    let x618 = x397 + pr8 * pr10;
-    let pr147 = x0 * x61;
-    let x619 = me * (pr3 * pr147 - x1 * x618) + (x0 * pr3 - x1 * x10) * pr4;
-    let x620 = x532 - me * (x65 - x0 * x415);
+    let x572 = x550 + x39 * pr64;
+    let x573 = x362 + pr8 * pr10;
+    let pr147 = x0 * x56;
+    let x574 = me * (pr3 * pr147 - x1 * x573) + (x0 * pr3 - x1 * x9) * pr4;
+    let x575 = x488 - me * (x60 - x0 * x379);
     let pr37 = u3 * x1;
-    let x621 = x557 * pr37 - x0 * x560;
-    let x622 = x217 * pr31 + x0 * pr192 + x398 * pr85;
-    let x623 = x0 * pr180 + x563 * pr85;
-    let x624 = x0 * x592 - x1 * x590;
-    let x625 = x47 + x523 + x76 * x204;
-    let x626 = mc * (x45 - x40 * pr31) + mf * x417 + mg * x417
-        + me * (x519 - x203 * pr31);
-    let x627 = x44 * pr55;
-    let x628 = x627 + (x1 * pr20 - pr5 * pr147) * pr135;
-    let x629 = x525 + me * (x64 + x1 * x415);
-    let x630 = x627 + x44 * pr64;
-    let x631 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x618);
-    let x632 = x37 * x275;
-    let x633 = x37 * (x274 + x540);
-    let x634 = x206 * x547;
-    let x635 = x206 * x296;
-    let x636 = x75 * x309;
-    let x637 = x75 * x556;
-    let x638 = x3 * (x636 + x637) - x557 * pr77 - x270 * x554
-        - x2 * (x75 * x314 + x75 * x559);
-    let x639 = x2 * x92;
-    let x640 = u3 - x3 * x85 - x639;
-    let x641 = x88 * pr11;
-    let x642 = x641 - x4 * x640;
-    let x643 = x88 * pr7;
-    let x644 = x5 * x640 + x643;
-    let pr156 = x2 * x84;
-    let x645 = pr156;
-    let x646 = u3 * (x2 * x100 - ic22 * (x645 - x85 * pr5));
-    let x647 = u3 * ic11 * x642;
+    let x576 = x512 * pr37 - x0 * x515;
+    let x577 = x189 * pr31 + x0 * pr192 + x363 * pr85;
+    let x578 = x0 * pr180 + x518 * pr85;
+    let x579 = x0 * x547 - x1 * x545;
+    let x580 = x43 + x479 + x70 * x181;
+    let x581 = mc * (x41 - x36 * pr31) + mf * x381 + mg * x381
+        + me * (x475 - x180 * pr31);
+    let x582 = x40 * pr55;
+    let x583 = x582 + (x1 * pr20 - pr5 * pr147) * pr135;
+    let x584 = x481 + me * (x59 + x1 * x379);
+    let x585 = x582 + x40 * pr64;
+    let x586 = (x1 * pr3 + x0 * x9) * pr4 + me * (pr3 * pr151 + x0 * x573);
+    let x587 = x33 * x242;
+    let x588 = x33 * (x241 + x495);
+    let x589 = x183 * x502;
+    let x590 = x183 * x263;
+    let x591 = x69 * x275;
+    let x592 = x69 * x511;
+    let x593 = x3 * (x591 + x592) - x512 * pr77 - x237 * x509
+        - x2 * (x69 * x280 + x69 * x514);
+    let x594 = x2 * x82;
+    let x595 = u3 - x3 * x76 - x594;
+    let x596 = x79 * pr11;
+    let x597 = x596 - x4 * x595;
+    let x598 = x79 * pr7;
+    let x599 = x5 * x595 + x598;
+    let pr156 = x2 * x75;
+    let x600 = u3 * (x2 * x90 - ic22 * (pr156 - x76 * pr5));
+    let x601 = u3 * ic11 * x597;
     let pr113 = u3 * ic31;
-    let x648 = x644 * pr113;
-    let pr190 = x85 * pr1;
-    let x649 = x219 * pr190;
-    let x650 = ic22 * x88;
-    let x651 = x4 * x97;
-    let x652 = x5 * x100;
-    let x653 = x650 + x651 + x652;
-    let x654 = x84 * x222 * pr1;
-    let x655 = x83 * x219 * pr1;
-    let pr155 = x2 * x83;
-    let x656 = pr155;
-    let x657 = u3 - x3 * x110 - x639;
-    let x658 = x645 - x110 * pr5;
-    let x659 = u3 * (id11 * x658 - id22 * x658);
+    let x602 = x599 * pr113;
+    let pr190 = x76 * pr1;
+    let x603 = x190 * pr190;
+    let x604 = ic22 * x79;
+    let x605 = x4 * x87;
+    let x606 = x5 * x90;
+    let x607 = x604 + x605 + x606;
+    let x608 = x75 * x192 * pr1;
+    let x609 = x74 * x190 * pr1;
+    let pr155 = x2 * x74;
+    let x610 = u3 - x3 * x98 - x594;
+    let x611 = pr156 - x98 * pr5;
+    let x612 = u3 * (id11 * x611 - id22 * x611);
     let pr114 = u3 * id11;
-    let x660 = (x641 - x4 * x657) * pr114;
-    let x661 = x656 - x110 * pr10;
-    let x662 = x6 * x10;
-    let x663 = x7 * x14;
-    let x664 = pr10 - x662 + x663;
-    let x665 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x666 = x662 - x663;
-    let pr99 = x3 * x4.powi(2i32);
-    let x667 = x5 * x666 + pr99;
-    let x668 = x126 + x127 + x128 - x411 - x665;
-    let pr195 = x664 * pr12;
-    let x669 = x10 * pr195;
-    let pr120 = u3 * x667;
-    let pr119 = u3 * x505;
-    let x670 = u4 * (x7 * pr120 - pr15 * pr119);
-    let x671 = u3 * (x234 + x236 - x264 + x668 * pr3 - x11 * x338 - x669) + x670;
-    let pr167 = x4 * x664;
-    let x672 = pr1 * pr167;
-    let pr193 = x505 * pr12;
-    let x673 = u4 * pr193;
-    let x674 = u3 * u5 * x666;
-    let x675 = u3 * (x4 * (x2 * x347 - x672) - x5 * (x126 + x127 + x128 + x411 - x665))
-        - x673 + x674;
-    let pr178 = x14 * x120;
-    let x676 = pr178;
-    let x677 = u3 * (x14 * x144 - ie22 * (x676 - x119 * pr5));
-    let x678 = ie11 * x671;
-    let x679 = ie31 * x675;
-    let pr116 = u3 * x119;
-    let x680 = x424 * pr116;
-    let x681 = x14 * pr195;
-    let x682 = u4 * (pr22 * pr119 + x6 * pr120);
-    let x683 = u3 * (x140 * pr5 + x10 * x144);
-    let x684 = ie22
-        * (u3 * (x408 + x409 - x610 + x668 * pr0 + x15 * x338 + x681) - x682);
-    let x685 = u3 * x120 * x421;
-    let x686 = u3 * x118 * x424;
-    let x687 = ie22 * (x440 + x441);
-    let x688 = x14 * x140;
-    let x689 = ie31 * x671;
-    let x690 = ie33 * x675;
-    let x691 = x421 * pr116;
-    let x692 = x126 + x128 + x167 - x411 - x665;
-    let x693 = x676 - x164 * pr5;
-    let x694 = u3 * (if11 * x693 - if22 * x693);
-    let x695 = if11
-        * (x670 + u3 * (x234 + x236 - x264 - x669 + x692 * pr3 - x11 * x365));
-    let x696 = x682 - u3 * (x408 + x409 - x610 + x681 + x692 * pr0 + x15 * x365);
-    let x697 = if11 * x449;
-    let x698 = if22 * x449;
-    let x699 = if11
-        * (x673 - x674
-            + u3 * (x4 * (x672 - x2 * x375) + x5 * (x126 + x128 + x167 + x411 - x665)));
-    let x700 = x126 + x128 + x180 - x411 - x665;
-    let x701 = x186 - x511;
-    let x702 = u3 * (x701 * pr5 + ig11 * pr178 - x14 * pr72);
-    let x703 = ig11
-        * (x670 + u3 * (x234 + x236 - x264 - x669 + x700 * pr3 - x11 * x380));
-    let x704 = u3 * (x408 + x409 - x610 + x681 + x700 * pr0 + x15 * x380);
-    let x705 = x682 - x704;
-    let x706 = ig11 * x454;
-    let x707 = ig22 * x454;
-    let x708 = ig11
-        * (x673 - x674
-            + u3 * (x4 * (x672 - x2 * x393) + x5 * (x126 + x128 + x180 + x411 - x665)));
-    let x709 = 2.0 * if11 + 2.0 * ig11;
-    let x710 = x422 - x423 + x3 * x219;
-    let pr51 = x2 * x75;
-    let x711 = x214 * pr13 + pr6 * pr51;
-    let x712 = x419 - x420 + if11 * x10 + x10 * ig11;
-    let x713 = x425 + x426 + ie22 * x14;
-    let pr52 = x2 * x206;
-    let x714 = pr24 * pr30 + x4 * (x3 * x222 + x7 * x713 + x224 * pr10 - x6 * x712)
-        + me * (x210 * pr14 + pr2 * pr52) + mf * x711 + mg * x711 - x5 * x710;
-    let x715 = x2 * x75.powi(2i32) + x72 * x554;
-    let x716 = x6 * x713 + x7 * x712 + x2 * (ic22 + id22)
-        + mc * (x2 * x37.powi(2i32) - x42 * pr95)
-        + me * (x2 * x206.powi(2i32) + x203 * x565) + mf * x715 + mg * x715;
-    let x717 = x6 * pr13;
-    let pr108 = x61 * x206;
-    let pr25 = x4 * x61;
-    let x718 = x422 - me * (pr8 * pr14 + x7 * (pr11 * pr108 + x565 * pr25))
-        - (x717 + x7 * (x75 * pr11 + x4 * x554)) * pr4 - x225 * pr5;
-    let x719 = x14.powi(2i32) * ir0;
-    let pr179 = x14.powi(2i32) * x15.powi(2i32);
-    let x720 = pr179 * ir0.powi(3i32);
-    let x721 = x14 * ir0;
-    let pr107 = x14 * x15.powi(2i32);
-    let x722 = pr107 * ir0.powi(3i32);
-    let x723 = x721 + x722;
-    let x724 = x642 * pr113 - u3 * ic33 * x644 + x222 * pr190
-        - u3 * (x2 * x97 + ic22 * (x656 - x85 * pr10)) - u3 * (id22 * x661 - id11 * x661)
-        - (x643 + x5 * x657) * pr114 + u3 * (x687 - x688) + x689 - x690 - x691
-        - u3 * (x697 - x698) + x699 - u3 * (x706 - x707) + x708;
-    let x725 = pr142;
-    let pr62 = rr.powi(2i32) * md;
+    let x613 = (x596 - x4 * x610) * pr114;
+    let x614 = pr155 - x98 * pr10;
+    let x615 = x6 * x9;
+    let x616 = x7 * x12;
+    let x617 = pr10 - x615 + x616;
+    let x618 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x619 = x615 - x616;
+    let pr99 = x3 * x4.powi(2);
+    let x620 = x5 * x619 + pr99;
+    let x621 = x110 + x111 + x112 - pr47 - x618;
+    let pr195 = x617 * pr12;
+    let x622 = x9 * pr195;
+    let pr120 = u3 * x620;
+    let pr119 = u3 * x466;
+    let x623 = u4 * (x7 * pr120 - pr15 * pr119);
+    let x624 = u3 * (x203 + x205 - x231 + x621 * pr3 - x10 * x303 - x622) + x623;
+    let pr167 = x4 * x617;
+    let x625 = pr1 * pr167;
+    let pr193 = x466 * pr12;
+    let x626 = u4 * pr193;
+    let x627 = u3 * u5 * x619;
+    let x628 = u3 * (x4 * (x2 * x312 - x625) - x5 * (x110 + x111 + x112 + pr47 - x618))
+        - x626 + x627;
+    let pr178 = x12 * x104;
+    let x629 = u3 * (x12 * x126 - ie22 * (pr178 - x103 * pr5));
+    let x630 = ie11 * x624;
+    let x631 = ie31 * x628;
+    let pr116 = u3 * x103;
+    let x632 = x388 * pr116;
+    let x633 = x12 * pr195;
+    let x634 = u4 * (pr22 * pr119 + x6 * pr120);
+    let x635 = u3 * (x124 * pr5 + x9 * x126);
+    let x636 = ie22
+        * (u3 * (x373 + x374 - x565 + x621 * pr0 + x13 * x303 + x633) - x634);
+    let x637 = u3 * x104 * x385;
+    let x638 = u3 * x102 * x388;
+    let x639 = ie22 * (x404 + x405);
+    let x640 = x12 * x124;
+    let x641 = ie31 * x624;
+    let x642 = ie33 * x628;
+    let x643 = x385 * pr116;
+    let x644 = x110 + x112 + x147 - pr47 - x618;
+    let x645 = pr178 - x144 * pr5;
+    let x646 = u3 * (if11 * x645 - if22 * x645);
+    let x647 = if11
+        * (x623 + u3 * (x203 + x205 - x231 - x622 + x644 * pr3 - x10 * x330));
+    let x648 = x634 - u3 * (x373 + x374 - x565 + x633 + x644 * pr0 + x13 * x330);
+    let x649 = if11 * x413;
+    let x650 = if22 * x413;
+    let x651 = if11
+        * (x626 - x627
+            + u3 * (x4 * (x625 - x2 * x340) + x5 * (x110 + x112 + x147 + pr47 - x618)));
+    let x652 = x110 + x112 + x159 - pr47 - x618;
+    let x653 = x165 - x472;
+    let x654 = u3 * (x653 * pr5 + ig11 * pr178 - x12 * pr72);
+    let x655 = ig11
+        * (x623 + u3 * (x203 + x205 - x231 - x622 + x652 * pr3 - x10 * x345));
+    let x656 = u3 * (x373 + x374 - x565 + x633 + x652 * pr0 + x13 * x345);
+    let x657 = x634 - x656;
+    let x658 = ig11 * x418;
+    let x659 = ig22 * x418;
+    let x660 = ig11
+        * (x626 - x627
+            + u3 * (x4 * (x625 - x2 * x358) + x5 * (x110 + x112 + x159 + pr47 - x618)));
+    let x661 = 2.0 * if11 + 2.0 * ig11;
+    let x662 = x386 - x387 + x3 * x190;
+    let pr51 = x2 * x69;
+    let x663 = x187 * pr13 + pr6 * pr51;
+    let x664 = x383 - x384 + if11 * x9 + x9 * ig11;
+    let x665 = x389 + x390 + ie22 * x12;
+    let pr52 = x2 * x183;
+    let x666 = pr24 * pr30 + x4 * (x3 * x192 + x7 * x665 + x194 * pr10 - x6 * x664)
+        + me * (x185 * pr14 + pr2 * pr52) + mf * x663 + mg * x663 - x5 * x662;
+    let x667 = x2 * x69.powi(2) + x66 * x509;
+    let x668 = x6 * x665 + x7 * x664 + x2 * (ic22 + id22)
+        + mc * (x2 * x33.powi(2) - x38 * pr95) + me * (x2 * x183.powi(2) + x180 * x520)
+        + mf * x667 + mg * x667;
+    let x669 = x6 * pr13;
+    let pr108 = x56 * x183;
+    let pr25 = x4 * x56;
+    let x670 = x386 - me * (pr8 * pr14 + x7 * (pr11 * pr108 + x520 * pr25))
+        - (x669 + x7 * (x69 * pr11 + x4 * x509)) * pr4 - x195 * pr5;
+    let x671 = x12.powi(2) * ir0;
+    let pr179 = x12.powi(2) * x13.powi(2);
+    let x672 = pr179 * ir0.powi(3);
+    let x673 = x12 * ir0;
+    let pr107 = x12 * x13.powi(2);
+    let x674 = pr107 * ir0.powi(3);
+    let x675 = x673 + x674;
+    let x676 = x597 * pr113 - u3 * ic33 * x599 + x192 * pr190
+        - u3 * (x2 * x87 + ic22 * (pr155 - x76 * pr10))
+        - u3 * (id22 * x614 - id11 * x614) - (x598 + x5 * x610) * pr114
+        + u3 * (x639 - x640) + x641 - x642 - x643 - u3 * (x649 - x650) + x651
+        - u3 * (x658 - x659) + x660;
+    let pr62 = rr.powi(2) * md;
     let pr122 = u4 * pr62;
-    let x726 = x725 + 2.0 * pr122;
-    let x727 = x40 * x279;
-    let x728 = x37 * x569;
-    let x729 = x203 * x302;
-    let x730 = x206 * x575;
-    let x731 = x75 * x588;
-    let x732 = x72 * x314;
-    let x733 = x270 * pr13 - x200 * x590 - x3 * (x731 + x732)
-        - x2 * (x72 * x309 + x75 * x591);
-    let x734 = ic11 * x325;
-    let x735 = x2 * x576;
-    let x736 = u7 + x80 + x82 - x84;
-    let x737 = x78 - x81 + x133 - x134;
-    let x738 = x4 * x736;
-    let x739 = x5 * x737 - x738;
-    let x740 = x4 * x737;
-    let x741 = x3 * (x121 + x740);
-    let pr27 = x6 * x84;
-    let x742 = x10 * pr27;
-    let pr35 = x7 * x84;
-    let x743 = x14 * pr35;
-    let x744 = x5 * x736;
+    let x677 = pr142 + 2.0 * pr122;
+    let x678 = x36 * x246;
+    let x679 = x33 * x524;
+    let x680 = x180 * x268;
+    let x681 = x183 * x530;
+    let x682 = x69 * x543;
+    let x683 = x66 * x280;
+    let x684 = x237 * pr13 - x177 * x545 - x3 * (x682 + x683)
+        - x2 * (x66 * x275 + x69 * x546);
+    let x685 = ic11 * x290;
+    let x686 = x2 * x531;
+    let x687 = u7 + x73 + pr19 - x75;
+    let x688 = x72 - pr38 + x117 - x118;
+    let x689 = x4 * x687;
+    let x690 = x5 * x688 - x689;
+    let x691 = x4 * x688;
+    let x692 = x3 * (x105 + x691);
+    let pr27 = x6 * x75;
+    let x693 = x9 * pr27;
+    let pr35 = x7 * x75;
+    let x694 = x12 * pr35;
+    let x695 = x5 * x687;
     let pr59 = u3 * x5;
-    let x745 = x94 - x125 * pr59
-        + x4 * (u3 * (x741 - x742 + x743 - x3 * x338) + u4 * x349);
-    let x746 = x231 + x740 + x744;
-    let x747 = u7 * pr35;
-    let x748 = u3 * (x437 + x735 - x10 * x739) + x746 * pr40 - x747 - x6 * x745;
-    let x749 = x93
-        - u3 * (x4 * x348 + x5 * (x741 - x742 + x743) - x3 * (x4 * x739 + x5 * x347))
-        - x349 * pr19;
-    let x750 = ie33 * x83 + ie31 * pr27;
-    let x751 = x120 * pr35;
-    let x752 = ie11 * x748;
-    let x753 = x144 * pr35;
-    let x754 = x119 * x750;
-    let x755 = ie31 * x749;
-    let x756 = ie22 * (x751 - x83 * x119);
-    let x757 = x2 * x597;
-    let x758 = u7 * pr27;
-    let x759 = ie31 * x83 + ie11 * pr27;
-    let x760 = ie22 * (u3 * (x438 - x757 + x14 * x739) + x758 - x746 * pr39 - x7 * x745);
-    let x761 = x120 * x759;
-    let x762 = x144 * pr27;
-    let x763 = x118 * x750;
-    let x764 = x118 * pr35;
-    let x765 = ie31 * x748;
-    let x766 = x119 * x759;
-    let x767 = ie33 * x749;
-    let x768 = x78 - x81 + x133 - x170;
-    let x769 = x738 - x5 * x768;
-    let x770 = x4 * x768;
-    let x771 = x3 * (x121 + x770);
-    let x772 = x94 - x166 * pr59
-        - x4 * (u3 * (x742 - x743 - x771 + x3 * x365) - u4 * x377);
-    let x773 = x231 + x744 + x770;
-    let x774 = x83 * x164;
-    let x775 = if11
-        * (x747 - x751 - u3 * (x437 + x735 + x10 * x769) - x773 * pr40 + x6 * x772
-            + x774);
-    let x776 = if22 * (x751 - x774);
-    let x777 = x758 + u3 * (x438 - x757 - x14 * x769) - x773 * pr39 - x7 * x772;
-    let x778 = u3
-        * (x3 * (x4 * x769 - x5 * x375) + x4 * x376 - x5 * (x742 - x743 - x771));
-    let x779 = x377 * pr19;
-    let x780 = x164 * pr27;
-    let x781 = x78 - x81 + x133 - x183;
-    let x782 = x738 - x5 * x781;
-    let x783 = x4 * x781;
-    let x784 = x3 * (x121 + x783);
-    let x785 = x94 - x179 * pr59
-        - x4 * (u3 * (x742 - x743 - x784 + x3 * x380) - u4 * x395);
-    let x786 = x231 + x744 + x783;
-    let x787 = x83 * x177;
-    let x788 = ig11
-        * (x747 - x751 - u3 * (x437 + x735 + x10 * x782) - x786 * pr40 + x6 * x785
-            + x787);
-    let x789 = ig22 * (x751 - x787);
-    let x790 = u3 * (x438 - x757 - x14 * x782);
-    let x791 = x786 * pr39;
-    let x792 = x7 * x785;
-    let x793 = x758 + x790 - x791 - x792;
-    let x794 = u3
-        * (x3 * (x4 * x782 - x5 * x393) + x4 * x394 - x5 * (x742 - x743 - x784));
-    let x795 = x395 * pr19;
-    let x796 = x177 * pr27;
-    let x797 = 2.0 * (x72 * x75) + 2.0 * (x200 * pr13);
-    let x798 = x2 * x109;
-    let x799 = x2 * x106;
-    let x800 = x2 * x163;
-    let x801 = x2 * (x75.powi(2i32) + x72 * x214) - x72 * pr101;
-    let x802 = x506 - 1.0;
-    let x803 = x2
-        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x224
-            - x4.powi(2i32)
-                * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x802 + ig11 * x802))
-        + x4 * (x155 + x156 - x220 - x799 - x160 * pr50)
-        + me * (x2 * (x206.powi(2i32) + x203 * x210) - x203 * pr100) + mf * x801
-        + mg * x801
+    let x696 = x84 - x109 * pr59
+        + x4 * (u3 * (x692 - x693 + x694 - x3 * x303) + u4 * x314);
+    let x697 = pr84 + x691 + x695;
+    let x698 = u7 * pr35;
+    let x699 = u3 * (x401 + x686 - x9 * x690) + x697 * pr40 - x698 - x6 * x696;
+    let x700 = x83
+        - u3 * (x4 * x313 + x5 * (x692 - x693 + x694) - x3 * (x4 * x690 + x5 * x312))
+        - x314 * pr19;
+    let x701 = ie33 * x74 + ie31 * pr27;
+    let x702 = x104 * pr35;
+    let x703 = ie11 * x699;
+    let x704 = x126 * pr35;
+    let x705 = x103 * x701;
+    let x706 = ie31 * x700;
+    let x707 = ie22 * (x702 - x74 * x103);
+    let x708 = x2 * x552;
+    let x709 = u7 * pr27;
+    let x710 = ie31 * x74 + ie11 * pr27;
+    let x711 = ie22 * (u3 * (x402 - x708 + x12 * x690) + x709 - x697 * pr39 - x7 * x696);
+    let x712 = x104 * x710;
+    let x713 = x126 * pr27;
+    let x714 = x102 * x701;
+    let x715 = x102 * pr35;
+    let x716 = ie31 * x699;
+    let x717 = x103 * x710;
+    let x718 = ie33 * x700;
+    let x719 = x72 - pr38 + x117 - x150;
+    let x720 = x689 - x5 * x719;
+    let x721 = x4 * x719;
+    let x722 = x3 * (x105 + x721);
+    let x723 = x84 - x146 * pr59
+        - x4 * (u3 * (x693 - x694 - x722 + x3 * x330) - u4 * x342);
+    let x724 = pr84 + x695 + x721;
+    let x725 = x74 * x144;
+    let x726 = if11
+        * (x698 - x702 - u3 * (x401 + x686 + x9 * x720) - x724 * pr40 + x6 * x723
+            + x725);
+    let x727 = if22 * (x702 - x725);
+    let x728 = x709 + u3 * (x402 - x708 - x12 * x720) - x724 * pr39 - x7 * x723;
+    let x729 = u3
+        * (x3 * (x4 * x720 - x5 * x340) + x4 * x341 - x5 * (x693 - x694 - x722));
+    let x730 = x342 * pr19;
+    let x731 = x144 * pr27;
+    let x732 = x72 - pr38 + x117 - x162;
+    let x733 = x689 - x5 * x732;
+    let x734 = x4 * x732;
+    let x735 = x3 * (x105 + x734);
+    let x736 = x84 - x158 * pr59
+        - x4 * (u3 * (x693 - x694 - x735 + x3 * x345) - u4 * x360);
+    let x737 = pr84 + x695 + x734;
+    let x738 = x74 * x156;
+    let x739 = ig11
+        * (x698 - x702 - u3 * (x401 + x686 + x9 * x733) - x737 * pr40 + x6 * x736
+            + x738);
+    let x740 = ig22 * (x702 - x738);
+    let x741 = u3 * (x402 - x708 - x12 * x733);
+    let x742 = x737 * pr39;
+    let x743 = x7 * x736;
+    let x744 = x709 + x741 - x742 - x743;
+    let x745 = u3
+        * (x3 * (x4 * x733 - x5 * x358) + x4 * x359 - x5 * (x693 - x694 - x735));
+    let x746 = x360 * pr19;
+    let x747 = x156 * pr27;
+    let x748 = 2.0 * (x66 * x69) + 2.0 * (x177 * pr13);
+    let x749 = x2 * x97;
+    let x750 = x2 * x95;
+    let x751 = x2 * x143;
+    let x752 = x2 * (x69.powi(2) + x66 * x187) - x66 * pr101;
+    let x753 = x467 - 1.0;
+    let x754 = x2
+        * (mc * (x33.powi(2) + x36 * x38) - x5.powi(2) * x194
+            - x4.powi(2)
+                * (x7.powi(2) * (ie22 + if22 + ig22) + if11 * x753 + ig11 * x753))
+        + x4 * (x136 + x137 - x191 - x750 - x140 * pr50)
+        + me * (x2 * (x183.powi(2) + x180 * x185) - x180 * pr100) + mf * x752 + mg * x752
         - x5
-            * (x223 + x6 * (x151 + x152 + x175 + x189) - x7 * (x154 + x176 + x190) + x798
-                + x800);
-    let x804 = x72 * pr13 + x75 * x200;
-    let pr157 = x2 * x160;
-    let x805 = mc * (x40 * pr24 + x42 * pr24) + me * (x203 * pr14 + x197 * x206)
-        + mf * x804 + mg * x804 - x7 * (pr157 - x2 * x226 * pr3);
-    let x806 = x4 * x75;
-    let x807 = x5 * x72;
-    let x808 = x5 * x200;
-    let x809 = x2 * (x161 + x5 * x225)
+            * (x193 + x6 * (x133 + pr92 + x155 + x168) - x7 * (x135 + pr49 + pr58) + x749
+                + x751);
+    let x755 = x66 * pr13 + x69 * x177;
+    let pr157 = x2 * x140;
+    let x756 = mc * (x36 * pr24 + x38 * pr24) + me * (x180 * pr14 + x174 * x183)
+        + mf * x755 + mg * x755 - x7 * (pr157 - x2 * x196 * pr3);
+    let x757 = x4 * x69;
+    let x758 = x5 * x66;
+    let x759 = x5 * x177;
+    let x760 = x2 * (x141 + x5 * x195)
         - me
-            * (x7 * (pr5 * pr108 - x197 * pr20 - x3 * (x206 * pr25 + x203 * pr20))
-                + x203 * pr98)
-        - (x7 * (x75 * pr5 - x808 - x3 * (x806 + x807)) + x72 * pr50) * pr4;
-    let x810 = x3 * x69;
-    let x811 = x15.powi(2i32) * ir0.powi(3i32);
-    let x812 = x17 + x811;
-    let x813 = ig22 * (u9d + x137 + x389 - x390 - x391);
-    let x814 = x102 + x326 + 2.0 * x327
-        + x6 * (x145 - x146 - x173 - x187 - x351 - x352 - x371 - x386) - x85 * x432
-        - ic33 * x323 - ie22 * (x764 - x119 * pr27) - x765 + x140 * pr35 - x766 - x767
-        - if11 * (x93 - x764 - x778 - x779 + x780) - if22 * (x764 - x780)
-        - ig11 * (x93 - x764 - x794 - x795 + x796) - ig22 * (x764 - x796)
-        - x7 * (x147 - x148 + x360 + x400 + x813);
-    let x815 = u1d * x531;
-    let x816 = x206 * x600;
-    let x817 = d3 * (x315 * pr0 + x14 * x270) - x200 * x611 - x614 * pr51 + x609 * pr13;
-    let x818 = ie11 * x359;
-    let x819 = ie22 * x346;
-    let x820 = x118.powi(2i32);
-    let x821 = ie22 * (x119.powi(2i32) - x820);
-    let x822 = ie31 * x359;
-    let x823 = 2.0 * u7 + x80 + x82;
-    let x824 = x823 * pr124;
-    let x825 = x118 * x120;
+            * (x7 * (pr5 * pr108 - x174 * pr20 - x3 * (x183 * pr25 + x180 * pr20))
+                + x180 * pr98)
+        - (x7 * (x69 * pr5 - x759 - x3 * (x757 + x758)) + x66 * pr50) * pr4;
+    let x761 = x3 * x64;
+    let x762 = x13.powi(2) * ir0.powi(3);
+    let x763 = ir0 + x762;
+    let x764 = ig22 * (u9d + x121 + x354 - x355 - x356);
+    let x765 = x92 + x291 + 2.0 * x292
+        + x6 * (x127 - x128 - x153 - x166 - x316 - x317 - x336 - x351) - x76 * x396
+        - ic33 * x288 - ie22 * (x715 - x103 * pr27) - x716 + x124 * pr35 - x717 - x718
+        - if11 * (x83 - x715 - x729 - x730 + x731) - if22 * (x715 - x731)
+        - ig11 * (x83 - x715 - x745 - x746 + x747) - ig22 * (x715 - x747)
+        - x7 * (x129 - x130 + x325 + x365 + x764);
+    let x766 = u1d * x487;
+    let x767 = x183 * x555;
+    let x768 = d3 * (x281 * pr0 + x12 * x237) - x177 * x566 - x569 * pr51 + x564 * pr13;
+    let x769 = ie11 * x324;
+    let x770 = ie22 * x311;
+    let x771 = x102.powi(2);
+    let x772 = ie22 * (x103.powi(2) - x771);
+    let x773 = ie31 * x324;
+    let x774 = 2.0 * u7 + x73 + pr19;
+    let x775 = x774 * pr124;
+    let x776 = x102 * x104;
     let pr70 = x6 * x7;
     let pr106 = x7 * pr15;
     let pr131 = u8 * pr3;
-    let x826 = if11
-        * (x137 + u4 * (x5 * (x7 * x377 + u8 * pr70) - u8 * pr106 - x6 * x370)
-            + u3 * (x356 - x357 + x373 + x4 * (x7 * x166 - x6 * x450) - x10 * pr131)
-            - x824 - x825);
-    let x827 = x823 * pr60;
-    let pr169 = x5 * x6.powi(2i32);
-    let x828 = x136
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x377) + u8 * pr169 - x7 * x370)
-        - u3 * (x334 - x335 + x369 + x14 * pr131 - x4 * (x6 * x166 + x7 * x450)) - x827;
-    let x829 = x119 * x164;
-    let x830 = if22 * (x820 - x829);
-    let pr104 = x4.powi(2i32) * pr34;
-    let x831 = if11
-        * (x820 - u3 * (x5 * x450 - u8 * pr104) - u8 * pr81 + u8 * pr60 - x829);
-    let pr194 = x518 * pr3;
-    let x832 = ig11
-        * (x137 - x824 - x825
-            + u4 * (x5 * (x7 * x395 + x518 * pr70) - x518 * pr106 - x6 * x385)
-            + u3 * (x356 - x357 + x388 + x4 * (x7 * x179 - x6 * x455) - x10 * pr194));
-    let x833 = u4 * (x5 * (x7.powi(2i32) * x518 - x6 * x395) + x518 * pr169 - x7 * x385);
-    let x834 = u3 * (x334 - x335 + x384 + x14 * pr194 - x4 * (x6 * x179 + x7 * x455));
-    let x835 = x136 - x827 - x833 - x834;
-    let x836 = x119 * x177;
-    let x837 = ig22 * (x820 - x836);
-    let x838 = ig11
-        * (x820 - u3 * (x5 * x455 - x518 * pr104) - x518 * pr81 + x518 * pr60 - x836);
-    let x839 = x206 * pr8;
-    let pr165 = x4 * x7.powi(2i32);
-    let x840 = x61.powi(2i32) * pr165;
-    let x841 = x154 + x176 + x190 - ie11 * x15 - if11 * x15 - x15 * ig11;
-    let x842 = x151 + x152 + x175 + x189 - x457 - x458 - ie22 * x11;
+    let x777 = if11
+        * (x121 + u4 * (x5 * (x7 * x342 + u8 * pr70) - u8 * pr106 - x6 * x335)
+            + u3 * (x321 - x322 + x338 + x4 * (x7 * x146 - x6 * x414) - x9 * pr131)
+            - x775 - x776);
+    let x778 = x774 * pr60;
+    let pr169 = x5 * x6.powi(2);
+    let x779 = x120 - u4 * (x5 * (u8 * x7.powi(2) - x6 * x342) + u8 * pr169 - x7 * x335)
+        - u3 * (x299 - x300 + x334 + x12 * pr131 - x4 * (x6 * x146 + x7 * x414)) - x778;
+    let x780 = x103 * x144;
+    let x781 = if22 * (x771 - x780);
+    let pr104 = x4.powi(2) * pr34;
+    let x782 = if11
+        * (x771 - u3 * (x5 * x414 - u8 * pr104) - u8 * pr81 + u8 * pr60 - x780);
+    let pr194 = x474 * pr3;
+    let x783 = ig11
+        * (x121 - x775 - x776
+            + u4 * (x5 * (x7 * x360 + x474 * pr70) - x474 * pr106 - x6 * x350)
+            + u3 * (x321 - x322 + x353 + x4 * (x7 * x158 - x6 * x419) - x9 * pr194));
+    let x784 = u4 * (x5 * (x7.powi(2) * x474 - x6 * x360) + x474 * pr169 - x7 * x350);
+    let x785 = u3 * (x299 - x300 + x349 + x12 * pr194 - x4 * (x6 * x158 + x7 * x419));
+    let x786 = x120 - x778 - x784 - x785;
+    let x787 = x103 * x156;
+    let x788 = ig22 * (x771 - x787);
+    let x789 = ig11
+        * (x771 - u3 * (x5 * x419 - x474 * pr104) - x474 * pr81 + x474 * pr60 - x787);
+    let x790 = x183 * pr8;
+    let pr165 = x4 * x7.powi(2);
+    let x791 = x56.powi(2) * pr165;
+    let x792 = x135 + pr49 + pr58 - ie11 * x13 - if11 * x13 - x13 * ig11;
+    let x793 = x133 + pr92 + x155 + x168 - x421 - x422 - ie22 * x10;
     let pr164 = x3 * pr0;
     let pr69 = x5 * pr2;
-    let x843 = x15 * pr91 - x4 * (x6 * x841 + x7 * x842)
-        - (x717 - x7 * (d3 * pr164 - x2 * (x227 + x4 * x214))) * pr4
-        - me * (x2 * (x210 * pr21 + x206 * pr69) + x3 * (x839 - x840));
-    let x844 = 2.0 * x20 + 2.0 * x74;
-    let x845 = x7 * x841 + (x7 * (x808 + x844 * pr5) + x14 * x72) * pr4
-        + me * (x203 * x415 + x197 * pr69 + 2.0 * (pr14 * pr21)) - x6 * x842;
+    let x794 = x13 * pr91 - x4 * (x6 * x792 + x7 * x793)
+        - (x669 - x7 * (d3 * pr164 - x2 * (x197 + x4 * x187))) * pr4
+        - me * (x2 * (x185 * pr21 + x183 * pr69) + x3 * (x790 - x791));
+    let x795 = 2.0 * x17 + 2.0 * x68;
+    let x796 = x7 * x792 + (x7 * (x759 + x795 * pr5) + x12 * x66) * pr4
+        + me * (x180 * x379 + x174 * pr69 + 2.0 * (pr14 * pr21)) - x6 * x793;
     let pr53 = x2 * pr0;
-    let pr171 = x6 * x75;
-    let x846 = ie31 * x15
+    let pr171 = x6 * x69;
+    let x797 = ie31 * x13
         + me
-            * (x6 * (x197 * pr25 - pr10 * pr108 - x61.powi(2i32) * pr53)
-                + x7 * (x415 * pr25 - x61 * pr52 + x61.powi(2i32) * pr0 * pr10))
-        - (x75 * pr33 + pr10 * pr171 - x200 * pr3) * pr4;
-    let pr57 = x11 * x14;
-    let x847 = pr57 * ir0;
-    let pr182 = x15.powi(2i32) * pr57;
-    let x848 = pr182 * ir0.powi(3i32);
-    let x849 = x11 * ir0;
-    let pr176 = x11 * x15.powi(2i32);
-    let x850 = pr176 * ir0.powi(3i32);
-    let x851 = x849 + x850;
-    let x852 = x26 - rf * (x404 - x7 * x851);
-    let x853 = x446 - x447 - x821 - x822 + x830 - x831 + x837 - x838;
-    let x854 = x15.powi(4i32) * ir0.powi(3i32);
-    let pr61 = rf * x723;
-    let x855 = pr22 * pr61;
-    let x856 = x677 + x678 - x679 + x680 + x694 + x695 + x702 + x703;
-    let x857 = if22 * x696;
-    let x858 = ig22 * x705;
-    let x859 = x683 + x684 - x685 + x686 - x857 - x858;
-    let x860 = 2.0 * x506 - 2.0;
-    let x861 = x7 * (x460 - x461 + d3 * (mf * x72 + mg * x72) - x226 * pr15)
-        + x203 * pr64;
-    let x862 = x4 * x225 - x462 + me * (x839 + x840) + (pr171 + d3 * pr165) * pr4;
-    let x863 = x752 + x753 - x754 + x755 - x756 - x775 - x776 - x788 - x789;
-    let x864 = if22 * x777;
-    let x865 = ig22 * x793;
-    let x866 = x439 + x760 + x761 - x762 - x763 + x864 + x865;
-    let pr44 = x2 * x209;
+            * (x6 * (x174 * pr25 - pr10 * pr108 - x56.powi(2) * pr53)
+                + x7 * (x379 * pr25 - x56 * pr52 + x56.powi(2) * pr0 * pr10))
+        - (x69 * pr33 + pr10 * pr171 - x177 * pr3) * pr4;
+    let pr57 = x10 * x12;
+    let x798 = pr57 * ir0;
+    let pr182 = x13.powi(2) * pr57;
+    let x799 = pr182 * ir0.powi(3);
+    let x800 = x10 * ir0;
+    let pr176 = x10 * x13.powi(2);
+    let x801 = pr176 * ir0.powi(3);
+    let x802 = x800 + x801;
+    let x803 = pr6 - rf * (x369 - x7 * x802);
+    let x804 = x410 - x411 - x772 - x773 + x781 - x782 + x788 - x789;
+    let x805 = x13.powi(4) * ir0.powi(3);
+    let pr61 = rf * x675;
+    let x806 = pr22 * pr61;
+    let x807 = x629 + x630 - x631 + x632 + x646 + x647 + x654 + x655;
+    let x808 = if22 * x648;
+    let x809 = ig22 * x657;
+    let x810 = x635 + x636 - x637 + x638 - x808 - x809;
+    let x811 = 2.0 * x467 - 2.0;
+    let x812 = x7 * (x424 - x425 + d3 * (mf * x66 + mg * x66) - x196 * pr15)
+        + x180 * pr64;
+    let x813 = x4 * x195 - x426 + me * (x790 + x791) + (pr171 + d3 * pr165) * pr4;
+    let x814 = x703 + x704 - x705 + x706 - x707 - x726 - x727 - x739 - x740;
+    let x815 = if22 * x728;
+    let x816 = ig22 * x744;
+    let x817 = x403 + x711 + x712 - x713 - x714 + x815 + x816;
+    let pr44 = x2 * x184;
     let pr94 = x1 * pr44;
-    let x867 = u1d * pr94;
+    let x818 = u1d * pr94;
     let pr93 = x0 * pr44;
-    let x868 = u2d * pr93;
-    let x869 = lam_1
-        * (x33
+    let x819 = u2d * pr93;
+    let x820 = lam_1
+        * (x29
             + x4
-                * (x810
+                * (x761
                     - (x2
-                        * (2.0 * x721 + 5.0 * x722 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr107 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x402)
+                        * (2.0 * x673 + 5.0 * x674 - x12 * ir0.powi(3)
+                            - 3.0 * (pr107 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x367)
                         * pr29));
-    let x870 = d3 * (x7 * (x607 - x608 - x5 * x309) - x6 * x314) + x214 * x614;
-    let x871 = x4
-        * (me * x7.powi(2i32) * x61.powi(2i32) - x6.powi(2i32) * x226
-            - x7.powi(2i32)
-                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x204))
-        + x6 * (x158 + x159 - d3 * (x207 + x208)) - pr8 * pr88;
-    let x872 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x71) * pr55
-        + me * (x210 * pr2 - x61.powi(2i32) * pr106);
-    let x873 = x6 * x851;
-    let x874 = pr172 * ir0;
-    let x875 = if22 * x828;
-    let x876 = ig22 * x835;
-    let x877 = x146 + x173 + x187 + x351 + x352 + x371 + x386 - x444 + x445 - x819 - x875
-        - x876;
-    let x878 = u1d * x564;
-    let x879 = u2d * x623;
-    let x880 = lam_1
-        * (x34
+    let x821 = d3 * (x7 * (x562 - x563 - x5 * x275) - x6 * x280) + x187 * x569;
+    let x822 = x4
+        * (me * x7.powi(2) * x56.powi(2) - x6.powi(2) * x196
+            - x7.powi(2) * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2) * x181))
+        + x6 * (x139 + pr91 - d3 * (pr137 + pr183)) - pr8 * pr88;
+    let x823 = ie31 * pr0 + (rr - x22 - d3 * pr15 + x65) * pr55
+        + me * (x185 * pr2 - x56.powi(2) * pr106);
+    let x824 = x6 * x802;
+    let x825 = pr172 * ir0;
+    let x826 = if22 * x779;
+    let x827 = ig22 * x786;
+    let x828 = x128 + x153 + x166 + x316 + x317 + x336 + x351 - x408 + x409 - x770 - x826
+        - x827;
+    let x829 = u1d * x519;
+    let x830 = u2d * x578;
+    let x831 = lam_1
+        * (x30
             + rf
-                * (2.0 * x405 + 2.0 * x847 + 5.0 * x848 - pr175 * ir0.powi(3i32)
-                    - pr57 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr57 * ir0.powi(5i32))));
-    let x881 = x637 + x557 * pr76;
-    let x882 = x650 + x651 + x652 + x725;
-    let pr132 = rf * x812;
-    let x883 = d2 + x7.powi(2i32) * pr7 * pr132;
-    let x884 = (x5 * x270 - x4 * x314) * pr6 - x72 * x611 - x75 * x609;
-    let x885 = ie31 * x6 - me * x6 * (x203 * pr25 + x206 * pr20)
-        - x6 * (x4 * x72 + x227) * pr4;
-    let x886 = lam_1
-        * (x26
+                * (2.0 * x370 + 2.0 * x798 + 5.0 * x799 - pr175 * ir0.powi(3)
+                    - pr57 * ir0.powi(3) - 3.0 * (pr182 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr57 * ir0.powi(5))));
+    let x832 = x592 + x512 * pr76;
+    let x833 = x604 + x605 + x606 + pr142;
+    let pr132 = rf * x763;
+    let x834 = d2 + x7.powi(2) * pr7 * pr132;
+    let x835 = (x5 * x237 - x4 * x280) * pr6 - x66 * x566 - x69 * x564;
+    let x836 = ie31 * x6 - me * x6 * (x180 * pr25 + x183 * pr20)
+        - x6 * (x4 * x66 + x197) * pr4;
+    let x837 = lam_1
+        * (pr6
             + rf
                 * (x7
-                    * (2.0 * x849 + 5.0 * x850 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr176 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x402))
-        * pr7;
-    let x887 = x10 * ir0;
-    let x888 = x138 + x139 + if11 * x118 + x185 - x513 - x515 - pr90;
-    let x889 = x141 + x172 + x186 - x510 - x511;
-    let x890 = u5 * (2.0 * x38 - 2.0 * x39);
-    let pr68 = x3 * x42;
-    let x891 = u3 * (x18 + pr68 - x271) - x890;
-    let x892 = 2.0 * x35 + 2.0 * x36;
-    let x893 = 2.0 * x41 + x892 * pr47 + 2.0 * (x42 * pr18);
-    let x894 = 2.0 * x286 + u3 * (2.0 * x22 + 2.0 * x51 - x52 + x196 + x3 * x194)
-        - x4 * (2.0 * x243 - 2.0 * x248 + d2 * pr1);
-    let x895 = x20 + x48 + x49 + x63 + x74 + x205;
-    let x896 = x238 + x253 + x254 + u3 * x895 + x2 * (x241 + u4 * x195)
-        - x3 * (x242 - x244 - x245 - u5 * (x19 + x63));
-    let x897 = 2.0 * x30 + x304 + u3 * (2.0 * x22 + 2.0 * x199) - u5 * (2.0 * x25 - x71);
-    let x898 = 2.0 * x20 + x74;
-    let x899 = 2.0 * (pr10 * pr123) + x260 + x265
-        + x4 * (u3 * x69 - d2 * pr18 + x3 * (u5 * d1 + u5 * x69)) + u3 * x898
-        - u4 * (x70 - x2 * x194);
-    let x900 = x1 * x897 - x0 * x899;
-    let x901 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
-    let x902 = x535 - x2 * (2.0 * rr - x38 + x39);
-    let pr196 = x901 * pr16;
-    let x903 = pr196 - x892 * pr46;
-    let x904 = 2.0 * x297 + u4 * (2.0 * rr - x25 - x55 + x56 - x62 + x71 + x202);
-    let x905 = x23 + x53 + x54 - x211 + x212 - x250;
-    let x906 = 2.0 * x242 - 2.0 * x245 - x5 * (2.0 * x243 - 2.0 * x248);
-    let x907 = x3 * x904 + x2 * x906;
-    let x908 = 2.0 * x67 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x71);
-    let x909 = x23 + x70 - x215 - x250;
-    let x910 = 2.0 * u4 + 2.0 * x231;
-    let x911 = x261 - x910 * pr6 + u5 * x898;
-    let x912 = x3 * x908 - x2 * x911;
-    let x913 = x1 * x912 + x909 * pr36;
-    let x914 = 2.0 * (x40 * pr1) + x890;
-    let pr126 = u5 * x892;
-    let x915 = 2.0 * x567 + pr126;
-    let pr160 = x2 * x463;
-    let x916 = x3 * x914 + pr160;
-    let x917 = x25 + x55 - x56 + x62 - x71 - x202;
-    let x918 = 2.0 * x248 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x919 = 2.0 * x286 - x917 * pr1 + x4 * x918;
-    let x920 = 2.0 * x245 + u3 * (x192 + x573 + pr14) - x5 * x918;
-    let x921 = u4 * x895 + x917 * pr9;
-    let x922 = x3 * x919 - x2 * x921;
-    let x923 = 2.0 * x25 - 2.0 * x71;
-    let x924 = 2.0 * x304 - x4 * x464 - x923 * pr1;
-    let x925 = 2.0 * x261 + x5 * x464 + 2.0 * x584;
-    let x926 = u4 * x844 + x923 * pr9;
-    let x927 = x3 * x924 - x2 * x926;
-    let x928 = x1 * x927 - x0 * x925;
-    let x929 = 2.0 * d3 + 2.0 * l3;
-    let pr111 = x929 * pr0;
-    let x930 = x6 * (u4 * x929 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
-    let x931 = 2.0 * x465 + u3 * (x34 + x14 * x61 + x414) - x929 * pr127;
-    let x932 = x7 * (2.0 * x247 + x929 * pr19) + pr9 * pr111;
-    let x933 = x3 * x930 + x2 * x932;
-    let x934 = (2.0 * u5 + 2.0 * x79) * pr0 + x6 * x910;
-    let x935 = 2.0 * x418 + 2.0 * x494 - 2.0 * x495;
-    let x936 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
-    let pr63 = d3 * x934;
-    let pr74 = x936 * pr6;
-    let x937 = x3 * pr63 + x2 * pr74;
-    let pr48 = d3 * x935;
-    let x938 = x1 * x937 - x0 * pr48;
-    let x939 = x1 * x899 + x0 * x897;
-    let x940 = x0 * x912 - x909 * pr37;
-    let x941 = x0 * x937 + x1 * pr48;
-    let x942 = x200 * x899 - x75 * x897;
-    let x943 = x466 - x4 * x317;
-    let x944 = x467 + x5 * x317;
-    let x945 = x3 * x84;
-    let x946 = ic11 * x943;
-    let x947 = ic31 * x944;
-    let x948 = x219 * pr96;
-    let x949 = ic22 * (x85 * pr7 + x945);
-    let x950 = x222 * pr156;
-    let x951 = x219 * pr155;
-    let x952 = x3 * x83;
-    let x953 = x110 * pr7;
-    let x954 = id11 * (x466 + x945 - x4 * x331 + x953);
-    let x955 = id22 * (x945 + x953);
-    let x956 = x110 * pr11;
-    let x957 = pr11 + x471 - x472;
-    let x958 = (x3 - x469 - x470) * pr19;
-    let pr23 = x14 * x15;
-    let pr56 = x10 * x11;
-    let x959 = u3 * (pr23 - x2 * pr99 + pr56);
-    let x960 = u7 * x3;
-    let x961 = x958 + x960 - x4 * (x122 + x123 - x124 + x959);
-    let x962 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x473) + u7 * pr11;
-    let x963 = x7 * x962;
-    let pr112 = x957 * pr12;
-    let x964 = x10 * pr112;
-    let x965 = x343 - x407 + x6 * x961 + x963 + x964;
-    let x966 = pr112;
-    let x967 = u4 * (x469 + x470);
-    let x968 = x474 + x4 * (x3 * (u4 + x121 + x337 + x966) - x967)
-        + x5 * (x122 + x123 - x124 + x319 + x959);
-    let x969 = x15 * x120;
-    let x970 = ie11 * x965;
-    let x971 = ie31 * x968;
-    let x972 = ie22 * (x969 + x119 * pr7);
-    let x973 = x6 * x962;
-    let x974 = x14 * pr112;
-    let x975 = ie22 * (x358 + x406 + x973 + x974 - x7 * x961);
-    let x976 = x15 * x118;
-    let x977 = ie22 * (x11 * x119 + x976);
-    let x978 = ie31 * x965;
-    let x979 = ie33 * x968;
-    let x980 = x958 + x960 - x4 * (x122 - x124 + x165 + x959);
-    let x981 = x164 * pr7;
-    let x982 = if11 * (x369 - x407 + x963 + x964 + x969 + x6 * x980 + x981);
-    let x983 = if22 * (x969 + x981);
-    let x984 = x373 + x406 + x973 + x974 - x7 * x980;
-    let x985 = x11 * x164;
-    let x986 = if11
-        * (x474 + x976 + x5 * (x122 - x124 + x165 + x319 + x959)
-            - x4 * (x967 - x3 * (u4 + x121 + x364 + x966)) + x985);
-    let x987 = if22 * (x976 + x985);
-    let x988 = x958 + x960 - x4 * (x122 - x124 + x178 + x959);
-    let x989 = x177 * pr7;
-    let x990 = ig11 * (x384 - x407 + x963 + x964 + x969 + x6 * x988 + x989);
-    let x991 = ig22 * (x969 + x989);
-    let x992 = x388 + x406 + x973 + x974 - x7 * x988;
-    let x993 = x11 * x177;
-    let x994 = ig11
-        * (x474 + x976 + x5 * (x122 - x124 + x178 + x319 + x959)
-            - x4 * (x967 - x3 * (u4 + x121 + x379 + x966)) + x993);
-    let x995 = ig22 * (x976 + x993);
-    let x996 = x3 * x97 + x481 + x482 - ic31 * x943 + ic33 * x944 + x222 * pr96
-        + ic22 * (x85 * pr11 + x952) + id11 * (x467 - x952 + x5 * x331 - x956)
-        + id22 * (x952 + x956) - x977 - x978 + x979 + x986 - x987 + x994 - x995;
-    let x997 = u5 - x79;
-    let x998 = x997 * pr138;
-    let x999 = x997 * pr140;
-    let x1000 = u5 + u6 - x79;
-    let x1001 = id11 * (x5 * x110 - x5 * x1000);
-    let pr168 = x4.powi(2i32) * x664;
-    let x1002 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr168);
-    let x1003 = x131 * pr15 - x1002 + x7 * x340;
-    let x1004 = u3 * (2.0 * pr5 - x5 * pr167);
-    let x1005 = x4 * x131 - x1004;
-    let x1006 = x120 * pr0;
-    let x1007 = ie11 * x1003;
-    let x1008 = ie31 * x1005;
-    let x1009 = ie22 * (x5 * x119 - x1006);
-    let x1010 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr168);
-    let x1011 = ie22 * (x131 * pr22 + x1010 - x6 * x340);
-    let x1012 = ie31 * x1003;
-    let x1013 = ie33 * x1005;
-    let x1014 = x5 * x164;
-    let x1015 = if22 * (x1006 - x1014);
-    let x1016 = if11 * (x169 * pr15 - x1002 + x1006 + x7 * x367 - x1014);
-    let x1017 = x169 * pr22 + x1010 - x6 * x367;
-    let x1018 = if11 * (x4 * x169 - x1004);
-    let x1019 = x5 * x177;
-    let x1020 = ig22 * (x1006 - x1019);
-    let x1021 = ig11 * (x182 * pr15 - x1002 + x1006 + x7 * x382 - x1019);
-    let x1022 = x182 * pr22 + x1010 - x6 * x382;
-    let x1023 = ig11 * (x4 * x182 - x1004);
-    let x1024 = x85 * x106 - x4 * pr65 - x4 * pr66 + x500 + x997 * pr141 - x997 * pr139
-        + id11 * (x4 * x110 - x4 * x1000) - x4 * (x7 * x140 - ie22 * (x129 - x130))
-        + x1012 - x1013 + x4 * (if22 * x452 - if11 * x452) - x1018 - x1023
-        - x4 * (x6 * x701 + x7 * (x185 - x515));
-    let x1025 = pr1 * pr62;
-    let x1026 = x200 * x925 + x926 * pr51 - x924 * pr13;
-    let x1027 = x2 + x503 + x504;
-    let x1028 = u7 + x80 - x82 - x1027 * pr12;
-    let x1029 = x1027 * pr59;
-    let pr71 = x6 * x1028;
-    let x1030 = ie11 * pr71;
-    let x1031 = x6 * (x142 + x143 - ie22 * x120);
-    let x1032 = ie31 * (2.0 * x81 - x133 + 2.0 * x134 - x1029);
-    let pr54 = x7 * x1028;
-    let x1033 = ie22 * pr54;
-    let x1034 = x7 * (2.0 * x142 + x143 - ie11 * x120);
-    let x1035 = ie31 * pr71;
-    let x1036 = ie33 * (2.0 * x81 - x133 + x134 - x1029);
-    let x1037 = if11 * (x6 * x120 + pr71);
-    let x1038 = 2.0 * x81 - 2.0 * x133 - x1029;
-    let x1039 = ig11 * pr71;
-    let x1040 = x6 * (ig11 * x120 - x514);
-    let x1041 = 2.0 * x95 - x96 + x428 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr89
-        - x1035 - x1036 - ie22 * (x133 + x134) - if11 * x1038 - if22 * (x133 + x170)
-        - ig11 * x1038 - ig22 * (x133 + x183);
-    let x1042 = x200 * pr48 - pr51 * pr74 - pr13 * pr63;
-    let x1043 = u3 * (x5 * x10 + pr104);
-    let x1044 = ie11 * (x115 - x117 - x1043);
-    let x1045 = u3 * (x7 * pr99 - x5 * x14);
-    let x1046 = x114 + x116 + x1045;
-    let x1047 = ie22 * x1046;
-    let x1048 = x113 - x1043;
-    let x1049 = x113 - 2.0 * x115 + 2.0 * x117 + x1043;
-    let x1050 = if11 * x1049;
-    let x1051 = ig11 * x1049;
-    let x1052 = x80 - pr193;
-    let x1053 = if11 * x1052;
-    let x1054 = x112 - x1045;
-    let x1055 = ig11 * x1052;
-    let x1056 = x514 - x1055;
-    let x1057 = ig11 * x1054;
-    let x1058 = x515 - x1057;
-    let x1059 = x513 + x515 - if11 * x1054 - x1057;
-    let x1060 = x11 * x1056;
-    let x1061 = x897 * pr159 - x897 * pr101;
-    let x1062 = x475 + x476 + x970 - x971 - x972 + x982 - x983 + x990 - x991;
-    let x1063 = if22 * x984;
-    let x1064 = ig22 * x992;
-    let x1065 = x477 + x478 - x479 - x480 + x975 + x1063 + x1064;
-    let x1066 = x492 - x493 - x1007 + x1008 - x1009 + x1015 - x1016 + x1020 - x1021;
-    let x1067 = if22 * x1017;
-    let x1068 = ig22 * x1022;
-    let x1069 = x496 + x497 - x498 - x499 + x1011 + x1067 + x1068;
-    let x1070 = x214 * x926 + x924 * pr6;
-    let x1071 = x507 - x1030 - x1031 - x1032 - x1037 - x1039 - x1040;
-    let pr191 = x191 * pr54;
-    let x1072 = x1033 + x1034 + pr191;
-    let x1073 = x214 * pr74 - d3.powi(2i32) * x7 * x934;
-    let x1074 = x141 + x172 + x186 - x508 + x1044 - x1050 - x1051;
-    let x1075 = if22 * x1046;
-    let pr185 = ig22 * x1046;
-    let x1076 = pr185;
-    let x1077 = x138 + 2.0 * x139 - x509 - x1047 - x1075 - x1076;
-    let x1078 = x512 + x514 - x1053 - x1055;
-    let x1079 = x72 * x899 + x897 * pr13;
-    let x1080 = x75 * x908 - x909 * pr76;
-    let x1081 = x72 * x925 + x75 * x924;
-    let x1082 = x72 * pr48 + x75 * pr63;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+                    * (2.0 * x800 + 5.0 * x801 - x10 * ir0.powi(3)
+                        - 3.0 * (pr176 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x367)) * pr7;
+    let x838 = x9 * ir0;
+    let x839 = x122 + x123 + if11 * x102 + x164 - pr146 - pr184 - pr90;
+    let x840 = pr144 + x152 + x165 - x471 - x472;
+    let x841 = u5 * (2.0 * x34 - 2.0 * x35);
+    let pr68 = x3 * x38;
+    let x842 = u3 * (x15 + pr68 - x238) - x841;
+    let x843 = 2.0 * x31 + 2.0 * x32;
+    let x844 = 2.0 * x37 + x843 * pr47 + 2.0 * (x38 * pr18);
+    let x845 = 2.0 * x253 + u3 * (2.0 * x19 + 2.0 * x47 - x48 + x173 + x3 * x171)
+        - x4 * (2.0 * x211 - 2.0 * x215 + d2 * pr1);
+    let x846 = x17 + x44 + x45 + x58 + x68 + x182;
+    let x847 = x207 + x220 + x221 + u3 * x846 + x2 * (x210 + u4 * x172)
+        - x3 * (pr121 - x212 - x213 - u5 * (x16 + x58));
+    let x848 = 2.0 * x26 + x270 + u3 * (2.0 * x19 + 2.0 * x176) - u5 * (2.0 * x22 - x65);
+    let x849 = 2.0 * x17 + x68;
+    let x850 = 2.0 * (pr10 * pr123) + x227 + x232
+        + x4 * (u3 * x64 - d2 * pr18 + x3 * (u5 * d1 + u5 * x64)) + u3 * x849
+        - u4 * (pr101 - x2 * x171);
+    let x851 = x1 * x848 - x0 * x850;
+    let x852 = 2.0 * rr - 2.0 * x34 + 2.0 * x35;
+    let x853 = pr95 - x2 * (2.0 * rr - x34 + x35);
+    let pr196 = x852 * pr16;
+    let x854 = pr196 - x843 * pr46;
+    let x855 = 2.0 * pr129 + u4 * (2.0 * rr - x22 - x51 + x52 - x57 + x65 + x179);
+    let x856 = x20 + x49 + x50 - pr158 + pr100 - x217;
+    let x857 = 2.0 * pr121 - 2.0 * x213 - x5 * (2.0 * x211 - 2.0 * x215);
+    let x858 = x3 * x855 + x2 * x857;
+    let x859 = 2.0 * x62 + u4 * (2.0 * rr - 2.0 * x22 + 2.0 * x65);
+    let x860 = x20 + pr101 - pr159 - x217;
+    let x861 = 2.0 * u4 + 2.0 * pr84;
+    let x862 = x228 - x861 * pr6 + u5 * x849;
+    let x863 = x3 * x859 - x2 * x862;
+    let x864 = x1 * x863 + x860 * pr36;
+    let x865 = 2.0 * (x36 * pr1) + x841;
+    let pr126 = u5 * x843;
+    let x866 = 2.0 * x522 + pr126;
+    let pr160 = x2 * x427;
+    let x867 = x3 * x865 + pr160;
+    let x868 = x22 + x51 - x52 + x57 - x65 - x179;
+    let x869 = 2.0 * x215 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x870 = 2.0 * x253 - x868 * pr1 + x4 * x869;
+    let x871 = 2.0 * x213 + u3 * (pr13 + x528 + pr14) - x5 * x869;
+    let x872 = u4 * x846 + x868 * pr9;
+    let x873 = x3 * x870 - x2 * x872;
+    let x874 = 2.0 * x22 - 2.0 * x65;
+    let x875 = 2.0 * x270 - x4 * x428 - x874 * pr1;
+    let x876 = 2.0 * x228 + x5 * x428 + 2.0 * x539;
+    let x877 = u4 * x795 + x874 * pr9;
+    let x878 = x3 * x875 - x2 * x877;
+    let x879 = x1 * x878 - x0 * x876;
+    let x880 = 2.0 * d3 + 2.0 * l3;
+    let pr111 = x880 * pr0;
+    let x881 = x6 * (u4 * x880 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
+    let x882 = 2.0 * x429 + u3 * (x30 + x12 * x56 + x378) - x880 * pr127;
+    let x883 = x7 * (2.0 * pr42 + x880 * pr19) + pr9 * pr111;
+    let x884 = x3 * x881 + x2 * x883;
+    let x885 = (2.0 * u5 + 2.0 * pr1) * pr0 + x6 * x861;
+    let x886 = 2.0 * x382 + 2.0 * x456 - 2.0 * pr127;
+    let x887 = 2.0 * u7 + 2.0 * x73 + 2.0 * pr19;
+    let pr63 = d3 * x885;
+    let pr74 = x887 * pr6;
+    let x888 = x3 * pr63 + x2 * pr74;
+    let pr48 = d3 * x886;
+    let x889 = x1 * x888 - x0 * pr48;
+    let x890 = x1 * x850 + x0 * x848;
+    let x891 = x0 * x863 - x860 * pr37;
+    let x892 = x0 * x888 + x1 * pr48;
+    let x893 = x177 * x850 - x69 * x848;
+    let x894 = x430 - x4 * x283;
+    let x895 = x431 + x5 * x283;
+    let x896 = x3 * x75;
+    let x897 = ic11 * x894;
+    let x898 = ic31 * x895;
+    let x899 = x190 * pr96;
+    let x900 = ic22 * (x76 * pr7 + x896);
+    let x901 = x192 * pr156;
+    let x902 = x190 * pr155;
+    let x903 = x3 * x74;
+    let x904 = x98 * pr7;
+    let x905 = id11 * (x430 + x896 - x4 * x296 + x904);
+    let x906 = id22 * (x896 + x904);
+    let x907 = x98 * pr11;
+    let x908 = pr11 + x434 - pr172;
+    let x909 = (x3 - x433 - pr105) * pr19;
+    let pr23 = x12 * x13;
+    let pr56 = x9 * x10;
+    let x910 = u3 * (pr23 - x2 * pr99 + pr56);
+    let x911 = u7 * x3;
+    let x912 = x909 + x911 - x4 * (x106 + x107 - x108 + x910);
+    let x913 = u4 * (x2 - x2 * x4.powi(2) + x5 * x435) + u7 * pr11;
+    let x914 = x7 * x913;
+    let pr112 = x908 * pr12;
+    let x915 = x9 * pr112;
+    let x916 = x308 - x372 + x6 * x912 + x914 + x915;
+    let x917 = u4 * (x433 + pr105);
+    let x918 = x436 + x4 * (x3 * (u4 + x105 + x302 + pr112) - x917)
+        + x5 * (x106 + x107 - x108 + pr46 + x910);
+    let x919 = x13 * x104;
+    let x920 = ie11 * x916;
+    let x921 = ie31 * x918;
+    let x922 = ie22 * (x919 + x103 * pr7);
+    let x923 = x6 * x913;
+    let x924 = x12 * pr112;
+    let x925 = ie22 * (x323 + x371 + x923 + x924 - x7 * x912);
+    let x926 = x13 * x102;
+    let x927 = ie22 * (x10 * x103 + x926);
+    let x928 = ie31 * x916;
+    let x929 = ie33 * x918;
+    let x930 = x909 + x911 - x4 * (x106 - x108 + x145 + x910);
+    let x931 = x144 * pr7;
+    let x932 = if11 * (x334 - x372 + x914 + x915 + x919 + x6 * x930 + x931);
+    let x933 = if22 * (x919 + x931);
+    let x934 = x338 + x371 + x923 + x924 - x7 * x930;
+    let x935 = x10 * x144;
+    let x936 = if11
+        * (x436 + x926 + x5 * (x106 - x108 + x145 + pr46 + x910)
+            - x4 * (x917 - x3 * (u4 + x105 + x329 + pr112)) + x935);
+    let x937 = if22 * (x926 + x935);
+    let x938 = x909 + x911 - x4 * (x106 - x108 + x157 + x910);
+    let x939 = x156 * pr7;
+    let x940 = ig11 * (x349 - x372 + x914 + x915 + x919 + x6 * x938 + x939);
+    let x941 = ig22 * (x919 + x939);
+    let x942 = x353 + x371 + x923 + x924 - x7 * x938;
+    let x943 = x10 * x156;
+    let x944 = ig11
+        * (x436 + x926 + x5 * (x106 - x108 + x157 + pr46 + x910)
+            - x4 * (x917 - x3 * (u4 + x105 + x344 + pr112)) + x943);
+    let x945 = ig22 * (x926 + x943);
+    let x946 = x3 * x87 + x443 + x444 - ic31 * x894 + ic33 * x895 + x192 * pr96
+        + ic22 * (x76 * pr11 + x903) + id11 * (x431 - x903 + x5 * x296 - x907)
+        + id22 * (x903 + x907) - x927 - x928 + x929 + x936 - x937 + x944 - x945;
+    let x947 = u5 - pr1;
+    let x948 = x947 * pr138;
+    let x949 = x947 * pr140;
+    let x950 = u5 + u6 - pr1;
+    let x951 = id11 * (x5 * x98 - x5 * x950);
+    let pr168 = x4.powi(2) * x617;
+    let x952 = u3 * (2.0 * pr33 + 2.0 * x8 + x6 * pr168);
+    let x953 = x115 * pr15 - x952 + x7 * x305;
+    let x954 = u3 * (2.0 * pr5 - x5 * pr167);
+    let x955 = x4 * x115 - x954;
+    let x956 = x104 * pr0;
+    let x957 = ie11 * x953;
+    let x958 = ie31 * x955;
+    let x959 = ie22 * (x5 * x103 - x956);
+    let x960 = u3 * (2.0 * pr50 - 2.0 * x11 - x7 * pr168);
+    let x961 = ie22 * (x115 * pr22 + x960 - x6 * x305);
+    let x962 = ie31 * x953;
+    let x963 = ie33 * x955;
+    let x964 = x5 * x144;
+    let x965 = if22 * (x956 - x964);
+    let x966 = if11 * (x149 * pr15 - x952 + x956 + x7 * x332 - x964);
+    let x967 = x149 * pr22 + x960 - x6 * x332;
+    let x968 = if11 * (x4 * x149 - x954);
+    let x969 = x5 * x156;
+    let x970 = ig22 * (x956 - x969);
+    let x971 = ig11 * (x161 * pr15 - x952 + x956 + x7 * x347 - x969);
+    let x972 = x161 * pr22 + x960 - x6 * x347;
+    let x973 = ig11 * (x4 * x161 - x954);
+    let x974 = x76 * x95 - x4 * pr65 - x4 * pr66 + x461 + x947 * pr141 - x947 * pr139
+        + id11 * (x4 * x98 - x4 * x950) - x4 * (x7 * x124 - ie22 * (x113 - x114)) + x962
+        - x963 + x4 * (if22 * x416 - if11 * x416) - x968 - x973
+        - x4 * (x6 * x653 + x7 * (x164 - pr184));
+    let x975 = pr1 * pr62;
+    let x976 = x177 * x876 + x877 * pr51 - x875 * pr13;
+    let x977 = x2 + x464 + x465;
+    let x978 = u7 + x73 - pr19 - x977 * pr12;
+    let x979 = x977 * pr59;
+    let pr71 = x6 * x978;
+    let x980 = ie11 * pr71;
+    let x981 = x6 * (pr145 + x125 - ie22 * x104);
+    let x982 = ie31 * (2.0 * pr38 - x117 + 2.0 * x118 - x979);
+    let pr54 = x7 * x978;
+    let x983 = ie22 * pr54;
+    let x984 = x7 * (2.0 * pr145 + x125 - ie11 * x104);
+    let x985 = ie31 * pr71;
+    let x986 = ie33 * (2.0 * pr38 - x117 + x118 - x979);
+    let x987 = if11 * (x6 * x104 + pr71);
+    let x988 = 2.0 * pr38 - 2.0 * x117 - x979;
+    let x989 = ig11 * pr71;
+    let x990 = x6 * (ig11 * x104 - pr72);
+    let x991 = 2.0 * x85 - x86 + x392 + ic22 * x74 + id22 * x74 + x6 * x124 + x7 * pr89
+        - x985 - x986 - ie22 * (x117 + x118) - if11 * x988 - if22 * (x117 + x150)
+        - ig11 * x988 - ig22 * (x117 + x162);
+    let x992 = x177 * pr48 - pr51 * pr74 - pr13 * pr63;
+    let x993 = u3 * (x5 * x9 + pr104);
+    let x994 = ie11 * (pr81 - pr60 - x993);
+    let x995 = u3 * (x7 * pr99 - x5 * x12);
+    let x996 = x101 + pr124 + x995;
+    let x997 = ie22 * x996;
+    let x998 = pr115 - x993;
+    let x999 = pr115 - 2.0 * pr81 + 2.0 * pr60 + x993;
+    let x1000 = if11 * x999;
+    let x1001 = ig11 * x999;
+    let x1002 = x73 - pr193;
+    let x1003 = if11 * x1002;
+    let x1004 = x100 - x995;
+    let x1005 = ig11 * x1002;
+    let x1006 = pr72 - x1005;
+    let x1007 = ig11 * x1004;
+    let x1008 = pr184 - x1007;
+    let x1009 = pr146 + pr184 - if11 * x1004 - x1007;
+    let x1010 = x10 * x1006;
+    let x1011 = x848 * pr159 - x848 * pr101;
+    let x1012 = x437 + x438 + x920 - x921 - x922 + x932 - x933 + x940 - x941;
+    let x1013 = if22 * x934;
+    let x1014 = ig22 * x942;
+    let x1015 = x439 + x440 - x441 - x442 + x925 + x1013 + x1014;
+    let x1016 = x454 - x455 - x957 + x958 - x959 + x965 - x966 + x970 - x971;
+    let x1017 = if22 * x967;
+    let x1018 = ig22 * x972;
+    let x1019 = x457 + x458 - x459 - x460 + x961 + x1017 + x1018;
+    let x1020 = x187 * x877 + x875 * pr6;
+    let x1021 = x468 - x980 - x981 - x982 - x987 - x989 - x990;
+    let pr191 = x169 * pr54;
+    let x1022 = x983 + x984 + pr191;
+    let x1023 = x187 * pr74 - d3.powi(2) * x7 * x885;
+    let x1024 = pr144 + x152 + x165 - x469 + x994 - x1000 - x1001;
+    let x1025 = if22 * x996;
+    let pr185 = ig22 * x996;
+    let x1026 = x122 + 2.0 * x123 - x470 - x997 - x1025 - pr185;
+    let x1027 = pr67 + pr72 - x1003 - x1005;
+    let x1028 = x66 * x850 + x848 * pr13;
+    let x1029 = x69 * x859 - x860 * pr76;
+    let x1030 = x66 * x876 + x69 * x875;
+    let x1031 = x66 * pr48 + x69 * pr63;
+    *dq = [0.0; 81];
     let pr154 = x1 * pr9;
-    let pr43 = rr * x282;
-    dq[2usize] = -(mc * (x0 * x280 - x1 * x230)
-        - md * (2.0 * (pr45 * pr154) + pr31 * pr43) - me * (x1 * x259 + x0 * x303)
-        - x204 * (x1 * x270 + x0 * x315) + u4d * x530 + u5d * x531 + u7d * x533
-        - u3d * x529 - x1 * x539 - x0 * x538);
+    let pr43 = rr * x249;
+    // dR/dq[0][2]
+    dq[2] = -(mc * (x0 * x247 - x1 * x200) - md * (2.0 * (pr45 * pr154) + pr31 * pr43)
+        - me * (x1 * x226 + x0 * x269) - x181 * (x1 * x237 + x0 * x281) + u4d * x486
+        + u5d * x487 + u7d * x489 - u3d * x485 - x1 * x494 - x0 * x493);
     let pr149 = x0 * pr1;
     let pr161 = x2 * pr43;
-    let pr148 = x0 * x566;
-    dq[3usize] = mc * (x1 * x544 - x541 * pr36)
-        + md * (2.0 * (pr45 * pr149) + x1 * pr161) + me * (x1 * x553 + x550 * pr36)
-        + mf * x561 + mg * x561 + u4d * x562 - u5d * pr94 + u7d * x564 - u3d * pr148;
-    dq[4usize] = mc * (x1 * x572 - x0 * x570) + mf * x593 + mg * x593 - u4d * pr94
-        - u5d * x594 + u7d * x596 - u3d * x531 + me * (x0 * x581 + x1 * x583);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x605 - x0 * x601) + mf * x616 + mg * x616 - u4d * x564
-        - u5d * x617 + u3d * x620 + u7d * x619);
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
+    let pr148 = x0 * x521;
+    // dR/dq[0][3]
+    dq[3] = mc * (x1 * x499 - x496 * pr36) + md * (2.0 * (pr45 * pr149) + x1 * pr161)
+        + me * (x1 * x508 + x505 * pr36) + mf * x516 + mg * x516 + u4d * x517
+        - u5d * pr94 + u7d * x519 - u3d * pr148;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x527 - x0 * x525) + mf * x548 + mg * x548 - u4d * pr94
+        - u5d * x549 + u7d * x551 - u3d * x487 + me * (x0 * x536 + x1 * x538);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x560 - x0 * x556) + mf * x571 + mg * x571 - u4d * x519
+        - u5d * x572 + u3d * x575 + u7d * x574);
     let pr150 = x0 * pr9;
-    dq[11usize] = -(md * (2.0 * (pr45 * pr150) - pr32 * pr43)
-        - me * (x1 * x303 - x0 * x259) - mf * x534 - mg * x534
-        + mc * (x0 * x230 + x1 * x280) - x1 * x538 - u4d * x522 - u5d * x524 + u3d * x521
-        + u7d * x526 + x0 * x539);
+    // dR/dq[1][2]
+    dq[11] = -(md * (2.0 * (pr45 * pr150) - pr32 * pr43) - me * (x1 * x269 - x0 * x226)
+        - mf * x490 - mg * x490 + mc * (x0 * x200 + x1 * x247) - x1 * x493 - u4d * x478
+        - u5d * x480 + u3d * x477 + u7d * x482 + x0 * x494);
     let pr153 = x1 * pr1;
-    let pr152 = x1 * x566;
-    dq[12usize] = md * (2.0 * (pr45 * pr153) - x0 * pr161)
-        + me * (x550 * pr37 - x0 * x553) + mf * x621 + mg * x621 - u3d * pr152
-        - u4d * x622 + u5d * pr93 - u7d * x623 - mc * (x541 * pr37 + x0 * x544);
-    dq[13usize] = -(me * (x0 * x583 - x1 * x581) + mf * x624 + mg * x624 - u3d * x625
-        - u4d * pr93 + u5d * x626 - u7d * x628 + mc * (x1 * x570 + x0 * x572));
-    dq[14usize] = 0.0;
-    dq[15usize] = -(u3d * x629 + u4d * x623 - u5d * x630 + u7d * x631
-        - me * (x1 * x601 + x0 * x605) - x204 * (x1 * x611 + x0 * x615));
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = -(u2d * x521 - u1d * x529);
-    let pr188 = x42 * pr1;
+    let pr152 = x1 * x521;
+    // dR/dq[1][3]
+    dq[12] = md * (2.0 * (pr45 * pr153) - x0 * pr161) + me * (x505 * pr37 - x0 * x508)
+        + mf * x576 + mg * x576 - u3d * pr152 - u4d * x577 + u5d * pr93 - u7d * x578
+        - mc * (x496 * pr37 + x0 * x499);
+    // dR/dq[1][4]
+    dq[13] = -(me * (x0 * x538 - x1 * x536) + mf * x579 + mg * x579 - u3d * x580
+        - u4d * pr93 + u5d * x581 - u7d * x583 + mc * (x1 * x525 + x0 * x527));
+    // dR/dq[1][6]
+    dq[15] = -(u3d * x584 + u4d * x578 - u5d * x585 + u7d * x586
+        - me * (x1 * x556 + x0 * x560) - x181 * (x1 * x566 + x0 * x570));
+    // dR/dq[2][2]
+    dq[20] = -(u2d * x477 - u1d * x485);
+    let pr188 = x38 * pr1;
     let pr110 = lam_5 * pr0;
-    let pr117 = u3 * x197;
-    dq[21usize] = u8d * x427
+    let pr117 = u3 * x174;
+    // dR/dq[2][3]
+    dq[21] = u8d * x391
         + x2
-            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x328) + x4 * x724
-                + id22 * (u6d - x101 + x328) + 2.0 * (pr9 * pr122)
-                - x5 * (x646 + x647 - x648 + x649 + x659 + x660))
+            * (x75 * x87 + x74 * x90 - ic22 * (x91 - x293) + x4 * x676
+                + id22 * (u6d - x91 + x293) + 2.0 * (pr9 * pr122)
+                - x5 * (x600 + x601 - x602 + x603 + x612 + x613))
         + x3
             * (x5
-                * (x102 - x84 * pr65 - x84 * pr66 + x326 + x327
-                    + id11 * (x93 - x333 * pr19 + u3 * (x321 - x4 * x332) + x84 * x110))
+                * (x92 - x75 * pr65 - x75 * pr66 + x291 + x292
+                    + id11 * (x83 - x298 * pr19 + u3 * (x286 - x4 * x297) + x75 * x98))
                 + x4
-                    * (x103 + x83 * pr65 + x83 * pr66 - x149 + x150 - x174 - x188 - x329
-                        - x330
+                    * (x93 + x74 * pr65 + x74 * pr66 - x131 + x132 - x154 - x167 - x294
+                        - x295
                         - id11
-                            * (x94 - u3 * (x324 + x5 * x332) + x333 * pr38 + x83 * x110)
-                        + x362 + x363 + x378 + x396) - x653 * pr1 - x654 + x655
-                - x726 * pr1) + ig22 * (x14 * x392 + x14 * u9d + x15 * x705)
-        + if22 * (x14 * x374 + x15 * x696)
+                            * (x84 - u3 * (x289 + x5 * x297) + x298 * pr38 + x74 * x98)
+                        + x327 + x328 + x343 + x361) - x607 * pr1 - x608 + x609
+                - x677 * pr1) + ig22 * (x12 * x357 + x12 * u9d + x13 * x657)
+        + if22 * (x12 * x339 + x13 * x648)
         + mc
-            * (x2 * x42 * x230 + x541 * pr188 - x3 * (x632 + x633)
-                - x2 * (x37 * x279 - x37 * x543)) + mf * x638 + mg * x638 + x10 * x353
-        + x11 * (x677 + x678 - x679 + x680) + x14 * x361
-        - x15 * (x683 + x684 - x685 + x686) + x11 * (x694 + x695) + x11 * (x702 + x703)
+            * (x2 * x38 * x200 + x496 * pr188 - x3 * (x587 + x588)
+                - x2 * (x33 * x246 - x33 * x498)) + mf * x593 + mg * x593 + x9 * x318
+        + x10 * (x629 + x630 - x631 + x632) + x12 * x326
+        - x13 * (x635 + x636 - x637 + x638) + x10 * (x646 + x647) + x10 * (x654 + x655)
         - u2d * pr152
         + u3d
-            * (x10 * x153 + x11 * x421 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr56)
+            * (x9 * x134 + x10 * x385 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr56)
                 + 2.0 * (if22 * pr23) + 2.0 * (ig11 * pr56) + 2.0 * (ig22 * pr23)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr62
-                            - x4.powi(2i32) * x709) + x4 * x710 + x222 * pr10)
-                + x3 * (x222 * pr11 - x4 * (x155 + x156 - x220))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x197 * pr136)
-                - x554 * (2.0 * (mf * x200) + 2.0 * (mg * x200))) - u4d * x714
-        + u5d * x716 + u7d * x718 - pr61 * pr110 - u1d * pr148
+                            - x4.powi(2) * x661) + x4 * x662 + x192 * pr10)
+                + x3 * (x192 * pr11 - x4 * (x136 + x137 - x191))
+                + 2.0 * (mc * x2 * x3 * x38.powi(2)) - 2.0 * (x174 * pr136)
+                - x509 * (2.0 * (mf * x177) + 2.0 * (mg * x177))) - u4d * x666
+        + u5d * x668 + u7d * x670 - pr61 * pr110 - u1d * pr148
         - me
-            * (x550 * pr117 + x259 * x565 + x3 * (x634 - x635)
-                + x2 * (x206 * x302 - x206 * x552)) - x10 * x372 - x10 * x387
-        - lam_4 * (x23 - x250 - rf * (x537 - x719 - x720));
-    let pr73 = u8d * x191;
-    let pr163 = x3 * x15;
-    let pr170 = x5 * x15;
-    let pr103 = x4.powi(2i32) * pr33;
-    dq[22usize] = -(x3 * (x433 + x434 - x435 + x436)
+            * (x505 * pr117 + x226 * x520 + x3 * (x589 - x590)
+                + x2 * (x183 * x268 - x183 * x507)) - x9 * x337 - x9 * x352
+        - lam_4 * (x20 - x217 - rf * (x492 - x671 - x672));
+    let pr73 = u8d * x169;
+    let pr163 = x3 * x13;
+    let pr170 = x5 * x13;
+    let pr103 = x4.powi(2) * pr33;
+    // dR/dq[2][4]
+    dq[22] = -(x3 * (x397 + x398 - x399 + x400)
         - x2
             * (x5
-                * (x103 - x149 + x150 - x174 - x188 - 2.0 * x329 - x330 + x362 + x363
-                    + x378 + x396 + x430 + x734) - x4 * x814)
+                * (x93 - x131 + x132 - x154 - x167 - 2.0 * x294 - x295 + x327 + x328
+                    + x343 + x361 + x394 + x685) - x4 * x765)
         - mc
-            * (x2 * (x40 * x275 + x37 * x571) + x230 * pr24 + x570 * pr68
-                - x3 * (x727 + x728))
+            * (x2 * (x36 * x242 + x33 * x526) + x200 * pr24 + x525 * pr68
+                - x3 * (x678 + x679))
         - me
-            * (x259 * pr14 - x197 * x581 - x3 * (x729 + x730)
-                - x2 * (x203 * x296 + x206 * x582)) - mf * x733 - mg * x733
-        - x11 * (x752 + x753 - x754 + x755 - x756)
-        + x15 * (x439 + x760 + x761 - x762 - x763) + x777 * pr49 + x793 * pr58
-        - u2d * x625
+            * (x226 * pr14 - x174 * x536 - x3 * (x680 + x681)
+                - x2 * (x180 * x263 + x183 * x537)) - mf * x684 - mg * x684
+        - x10 * (x703 + x704 - x705 + x706 - x707)
+        + x13 * (x403 + x711 + x712 - x713 - x714) + x728 * pr49 + x744 * pr58
+        - u2d * x580
         - u3d
-            * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x197 * pr14) + 2.0 * (x203 * x206)) + mf * x797
-                + mg * x797 - x11 * pr157
+            * (mc * (2.0 * (x33 * x36) + 2.0 * (x3.powi(2) * x33 * x38))
+                + me * (2.0 * (x174 * pr14) + 2.0 * (x180 * x183)) + mf * x748
+                + mg * x748 - x10 * pr157
                 - x2
                     * (x4
-                        * (x223 + x798 + x800
-                            - x7 * (2.0 * x154 + 2.0 * x176 + 2.0 * x190) + x709 * pr11
-                            + x6 * (x151 + x152 + 2.0 * x175 + 2.0 * x189))
-                        + x5 * (x155 + x156 - x220 - x799))) - u4d * x803 - u5d * x805
-        + u7d * x809 - pr53 * pr73
-        - lam_4 * (x33 + x4 * ((pr163 * ir0 - x2 * x723) * pr29 + x810)) + x815
-        + x11 * (x775 + x776) + x11 * (x788 + x789)
-        + lam_5 * (x25 - x71 - (pr170 * ir0 - x812 * pr103) * pr29));
-    dq[23usize] = 0.0;
-    let pr17 = x11 * x15;
+                        * (x193 + x749 + x751
+                            - x7 * (2.0 * x135 + 2.0 * pr49 + 2.0 * pr58) + x661 * pr11
+                            + x6 * (x133 + pr92 + 2.0 * x155 + 2.0 * x168))
+                        + x5 * (x136 + x137 - x191 - x750))) - u4d * x754 - u5d * x756
+        + u7d * x760 - pr53 * pr73
+        - lam_4 * (x29 + x4 * ((pr163 * ir0 - x2 * x675) * pr29 + x761)) + x766
+        + x10 * (x726 + x727) + x10 * (x739 + x740)
+        + lam_5 * (x22 - x65 - (pr170 * ir0 - x763 * pr103) * pr29));
+    let pr17 = x10 * x13;
     let pr102 = x4 * lam_5;
-    dq[24usize] = -(u8d * x459
+    // dR/dq[2][6]
+    dq[24] = -(u8d * x423
         - me
-            * (x3 * (x302 * pr21 + x816) + x259 * x415 - x197 * x601
-                - x2 * (x206 * x604 - x296 * pr21)) - mf * x817 - mg * x817 - x15 * x353
-        + x11 * (x148 - x442 - x443 - x818) + x11 * x361
-        + x15 * (x145 - x444 + x445 - x819) + u2d * x629
+            * (x3 * (x268 * pr21 + x767) + x226 * x379 - x174 * x556
+                - x2 * (x183 * x559 - x263 * pr21)) - mf * x768 - mg * x768 - x13 * x318
+        + x10 * (x130 - x406 - x407 - x769) + x10 * x326
+        + x13 * (x127 - x408 + x409 - x770) + u2d * x584
         - u3d
-            * (x15 * x153 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr92
+            * (x13 * x134 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x13 * pr92
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
-                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x200) - 2.0 * (x75 * pr0)) * pr4
-                + me * (2.0 * (x197 * x415) - 2.0 * (x206 * pr21))) + u5d * x845
-        - u7d * x846 - lam_4 * (x34 + rf * (x405 + x847 + x848)) + u1d * x620
-        + x15 * x372 - x11 * (x451 + x826) + x15 * x387 - x11 * (x456 + x832)
-        - u4d * x843 - x852 * pr102 + if22 * (x11 * x374 - x15 * x828)
-        + ig22 * (x11 * x392 + x11 * u9d - x15 * x835) + x853 * pr7);
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = -(u1d * x530 - u2d * x522);
-    dq[30usize] = -(g * (pr97 + me * x213 - pr109) + x204 * (x214 * x559 + x556 * pr6)
-        - x543 * pr30
-        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr43
-            + x3.powi(2i32) * pr43) * pr26 - me * (x210 * x552 + x547 * pr2) - u1d * x562
-        + u2d * x622 + u3d * x714
+                - 2.0 * (ig22 * pr17) + (2.0 * (x12 * x177) - 2.0 * (x69 * pr0)) * pr4
+                + me * (2.0 * (x174 * x379) - 2.0 * (x183 * pr21))) + u5d * x796
+        - u7d * x797 - lam_4 * (x30 + rf * (x370 + x798 + x799)) + u1d * x575
+        + x13 * x337 - x10 * (x415 + x777) + x13 * x352 - x10 * (x420 + x783)
+        - u4d * x794 - x803 * pr102 + if22 * (x10 * x339 - x13 * x779)
+        + ig22 * (x10 * x357 + x10 * u9d - x13 * x786) + x804 * pr7);
+    // dR/dq[3][2]
+    dq[29] = -(u1d * x486 - u2d * x478);
+    // dR/dq[3][3]
+    dq[30] = -(g * (pr97 + me * x186 - pr109) + x181 * (x187 * x514 + x511 * pr6)
+        - x498 * pr30
+        - (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr43
+            + x3.powi(2) * pr43) * pr26 - me * (x185 * x507 + x502 * pr2) - u1d * x517
+        + u2d * x577 + u3d * x666
         - lam_5
-            * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr105 * ir0 - x855)
-                + x3 * (rr - x25 + x32 - x6 * pr61))
+            * (rf * pr23 * ir0.powi(3) + x2 * (pr6 - rf * pr105 * ir0 - x806)
+                + x3 * (rr - x22 + x28 - x6 * pr61))
         - lam_1
-            * (x23 - x250
+            * (x20 - x217
                 - rf
-                    * (2.0 * x537 - 2.0 * x719 - 5.0 * x720 - x811
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr179 * ir0.powi(5i32)) + x854
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x724
-        - x4 * (x646 + x647 - x648 + x649 + x659 + x660 + x7 * x859 + x6 * x856));
-    dq[31usize] = mc * (x632 + x42 * x571) - x867 + x868 + u3d * x803
+                    * (2.0 * x492 - 2.0 * x671 - 5.0 * x672 - x762
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr179 * ir0.powi(5)) + x805
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) - x5 * x676
+        - x4 * (x600 + x601 - x602 + x603 + x612 + x613 + x7 * x810 + x6 * x807));
+    // dR/dq[3][4]
+    dq[31] = mc * (x587 + x38 * x526) - x818 + x819 + u3d * x754
         + u4d
-            * (2.0 * (x37 * pr30)
+            * (2.0 * (x33 * pr30)
                 + x4
-                    * (2.0 * x107 + x108 + x161 + x162 - x221 - x6 * (x460 - x461)
+                    * (2.0 * pr140 + x96 + x141 + x142 - pr138 - x6 * (x424 - x425)
                         - x5
-                            * (if11 * x860 + ig11 * x860
-                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (x210 * pr88) + 2.0 * (x214 * pr137) + 2.0 * (x214 * pr183)
-                - x5 * (x104 + 2.0 * x105 - x218 + x6 * x160 + x462 - ie33 * x4))
-        - u5d * x861 - x869 + pr22 * pr73 - me * (x635 + x210 * x582 - x575 * pr2)
-        + u7d * x862
+                            * (if11 * x811 + ig11 * x811
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
+                + 2.0 * (x185 * pr88) + 2.0 * (x187 * pr137) + 2.0 * (x187 * pr183)
+                - x5 * (x94 + 2.0 * pr141 - pr139 + x6 * x140 + x426 - ie33 * x4))
+        - u5d * x812 - x820 + pr22 * pr73 - me * (x590 + x185 * x537 - x530 * pr2)
+        + u7d * x813
         - lam_5
             * (pr34 * pr53 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + (x401 + x812 * pr174) * pr29)
-                        - rf * x15 * pr0 * ir0.powi(3i32)))
-        - x204 * (x636 + x214 * x591 - x588 * pr6) - g * x3 * x209
+                    * (x17 + x4 * (d1 + x23 + (x366 + x763 * pr174) * pr29)
+                        - rf * x13 * pr0 * ir0.powi(3)))
+        - x181 * (x591 + x187 * x546 - x543 * pr6) - g * x3 * x184
         - x4
-            * (x103 - x149 + x150 - x174 - x188 - 2.0 * x329 - x330 + x362 + x363 + x378
-                + x396 + x430 + x734 - x6 * x863 - x7 * x866) - x5 * x814;
-    dq[32usize] = 0.0;
+            * (x93 - x131 + x132 - x154 - x167 - 2.0 * x294 - x295 + x327 + x328 + x343
+                + x361 + x394 + x685 - x6 * x814 - x7 * x817) - x5 * x765;
     let pr133 = rf * pr17;
-    dq[33usize] = -(x4
+    // dR/dq[3][6]
+    dq[33] = -(x4
         * (x6
-            * (x147 + x360 + x400 - x442 - x443 - x451 - x456 + x813 - x818 - x826
-                - x832) - x7 * x877) + g * (me * x193 + x14 * pr4) + x5 * x853
-        + me * (x210 * x604 - x302 * pr8 + x600 * pr2 - x296 * pr69) + mf * x870
-        + mg * x870 - x878 + x879
+            * (x129 + x325 + x365 - x406 - x407 - x415 - x420 + x764 - x769 - x777
+                - x783) - x7 * x828) + g * (me * x170 + x12 * pr4) + x5 * x804
+        + me * (x185 * x559 - x268 * pr8 + x555 * pr2 - x263 * pr69) + mf * x821
+        + mg * x821 - x829 + x830
         + u4d
-            * ((x158 + 2.0 * x159
+            * ((x139 + 2.0 * pr91
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
                     * pr3) * pr0
-                + me * (2.0 * (x210 * pr69) - 2.0 * (x61.powi(2i32) * pr70))
-                - (2.0 * x27 - 2.0 * (x5 * x214)) * pr55) - u5d * x871 + u7d * x872
-        + x880
-        + lam_5
-            * (pr133 * ir0.powi(3i32) - x852 * pr11 - x3 * (x27 + rf * (x873 + x874)))
-        + pr3 * pr73 - u3d * x843);
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = -(x815 - u2d * x524);
-    let pr118 = u3 * x203;
-    dq[39usize] = -(x654 - x655 + x867 - x868 + x869 + x882 * pr1
-        + g * (mc * pr24 + x204 * pr13 + me * pr14) + x6 * x859 - mf * x881 - mg * x881
-        - u3d * x716 + lam_5 * (x2 * (x20 + x4 * x31) + pr61 * pr164)
-        + mc * (x633 + x541 * pr75) + me * (x634 - x550 * pr118)
-        - lam_4 * (x855 + rf * (x403 - x2 * pr23 * ir0.powi(3i32))) - x7 * x856);
-    dq[40usize] = -(x433 + x434 - x435 + x436 + x6 * x866
-        + x204 * (x731 + x732 - x72 * x590 - x75 * x270) + u1d * x594 + u2d * x626
-        - u3d * x805 + u4d * x861
+                + me * (2.0 * (x185 * pr69) - 2.0 * (x56.powi(2) * pr70))
+                - (2.0 * x23 - 2.0 * (x5 * x187)) * pr55) - u5d * x822 + u7d * x823
+        + x831
+        + lam_5 * (pr133 * ir0.powi(3) - x803 * pr11 - x3 * (x23 + rf * (x824 + x825)))
+        + pr3 * pr73 - u3d * x794);
+    // dR/dq[4][2]
+    dq[38] = -(x766 - u2d * x480);
+    let pr118 = u3 * x180;
+    // dR/dq[4][3]
+    dq[39] = -(x608 - x609 + x818 - x819 + x820 + x833 * pr1
+        + g * (mc * pr24 + x181 * pr13 + me * pr14) + x6 * x810 - mf * x832 - mg * x832
+        - u3d * x668 + lam_5 * (x2 * (x17 + x4 * x27) + pr61 * pr164)
+        + mc * (x588 + x496 * pr75) + me * (x589 - x505 * pr118)
+        - lam_4 * (x806 + rf * (x368 - x2 * pr23 * ir0.powi(3))) - x7 * x807);
+    // dR/dq[4][4]
+    dq[40] = -(x397 + x398 - x399 + x400 + x6 * x817
+        + x181 * (x682 + x683 - x66 * x545 - x69 * x237) + u1d * x549 + u2d * x581
+        - u3d * x756 + u4d * x812
         - x2 * lam_1
-            * (x25 - x71
-                + ((2.0 * x17 + 5.0 * x811 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr103 + x5 * x402)
-                    * pr29)
-        - lam_4
-            * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
-                + x5 * x883) + mc * (x727 + x728 - x37 * x230 + x40 * x570)
-        + me * (x729 + x730 - x203 * x581 - x206 * x259) - x3 * lam_5 * (x32 - x4 * x883)
-        - x7 * x863 - g * (mc * pr95 + me * x2 * x203 + x2 * x72 * x204));
-    dq[41usize] = 0.0;
-    dq[42usize] = -(x7
-        * (x147 + x360 + x400 - x442 - x443 - x451 - x456 + x813 - x818 - x826 - x832
-            + g * pr4 * pr7) + x6 * x877 + mf * x884 + mg * x884 - u1d * x617
-        - u2d * x630 + u3d * x845 - u4d * x871
+            * (x22 - x65
+                + ((2.0 * ir0 + 5.0 * x762 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr103 + x5 * x367) * pr29)
+        - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr181 * ir0.powi(3)) + x5 * x834)
+        + mc * (x678 + x679 - x33 * x200 + x36 * x525)
+        + me * (x680 + x681 - x180 * x536 - x183 * x226) - x3 * lam_5 * (x28 - x4 * x834)
+        - x7 * x814 - g * (mc * pr95 + me * x2 * x180 + x2 * x66 * x181));
+    // dR/dq[4][6]
+    dq[42] = -(x7
+        * (x129 + x325 + x365 - x406 - x407 - x415 - x420 + x764 - x769 - x777 - x783
+            + g * pr4 * pr7) + x6 * x828 + mf * x835 + mg * x835 - u1d * x572
+        - u2d * x585 + u3d * x796 - u4d * x822
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                - 2.0 * ig22) * pr70 + (2.0 * (x5 * x203) - 2.0 * (x4 * x206)) * pr64
-                - (2.0 * x806 - 2.0 * x807) * pr55) - u7d * x885 + x7 * pr73 + x886
-        - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x852) - lam_5 * x852 * pr5
-        - me * (x816 - (x5 * x259 - x4 * x302) * pr2 + x203 * x601 - g * x2 * pr21));
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = -(id22 * (x88 * pr1 - x2 * u3d));
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x533 + u2d * x526);
-    let pr189 = x61 * pr12;
+                - 2.0 * ig22) * pr70 + (2.0 * (x5 * x180) - 2.0 * (x4 * x183)) * pr64
+                - (2.0 * x757 - 2.0 * x758) * pr55) - u7d * x836 + x7 * pr73 + x837
+        - lam_4 * (x2 * pr133 * ir0.powi(3) - x5 * x803) - lam_5 * x803 * pr5
+        - me * (x767 - (x5 * x226 - x4 * x268) * pr2 + x180 * x556 - g * x2 * pr21));
+    // dR/dq[5][3]
+    dq[48] = -(id22 * (x79 * pr1 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[56] = -(u1d * x489 + u2d * x482);
+    let pr189 = x56 * pr12;
     let pr166 = x4 * lam_4;
-    let pr87 = me * x61;
-    dq[57usize] = x689 - x690 - x691 + x699 + x708 + x878 - x879 - x880
-        + u3 * (x687 - x688 - x697 + x698 - x706 + x707)
-        - me * (x7 * (x550 * pr189 - x547 * pr20) - x552 * pr8) + u3d * x718
+    let pr87 = me * x56;
+    // dR/dq[6][3]
+    dq[57] = x641 - x642 - x643 + x651 + x660 + x829 - x830 - x831
+        + u3 * (x639 - x640 - x649 + x650 - x658 + x659)
+        - me * (x7 * (x505 * pr189 - x502 * pr20) - x507 * pr8) + u3d * x670
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr17 * ir0 + x5 * pr23 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr107 * ir0.powi(3i32)))
-        - rf * (x6 * x723 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr166
-        - (x7 * (x557 * pr12 + x5 * x556) + x6 * x559) * pr4
-        - g * (x14 * pr87 + d3 * (mf * x14 + x14 * mg));
-    dq[58usize] = x765 + x766 + x767 - x886
+                    * (pr17 * ir0 + x5 * pr23 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr107 * ir0.powi(3)))
+        - rf * (x6 * x675 - x2 * ir0 - x3 * pr23 * ir0.powi(3)) * pr166
+        - (x7 * (x512 * pr12 + x5 * x511) + x6 * x514) * pr4
+        - g * (x12 * pr87 + d3 * (mf * x12 + x12 * mg));
+    // dR/dq[6][4]
+    dq[58] = x716 + x717 + x718 - x837
         - me
-            * (x7 * (x4 * (x61 * x581 - x61 * x302) + x5 * (x61 * x259 - x61 * x575))
-                + x582 * pr8) + u1d * x596 + u2d * x628 - u3d * x809
+            * (x7 * (x4 * (x56 * x536 - x56 * x268) + x5 * (x56 * x226 - x56 * x530))
+                + x537 * pr8) + u1d * x551 + u2d * x583 - u3d * x760
         - lam_4
             * (x5 * pr6
-                + rf
-                    * ((x6 * x812 - pr163 * ir0.powi(3i32)) * pr103
-                        + x5 * (x403 - x404)))
-        + (x70
+                + rf * ((x6 * x763 - pr163 * ir0.powi(3)) * pr103 + x5 * (x368 - x369)))
+        + (pr101
             + rf
-                * (x17
-                    + (pr170 * ir0.powi(3i32) - x887
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr33
-                    - x15 * pr34 * ir0)) * pr102 + if11 * (x93 - x778 - x779)
-        + ig11 * (x93 - x794 - x795) + u4d * x862
-        - (x6 * x591 - x7 * (x4 * (x310 - x312 + x589) + x5 * (x269 + x586 + x587)))
-            * pr4 - g * (pr4 + pr87) * pr53 - x889 * pr27 - x888 * pr35;
-    dq[59usize] = 0.0;
-    let pr177 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x446 - x447 - x821 - x822 + x830 - x831 + x837 - x838
-        - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr87)
-        - (x6 * (x4 * x270 + x5 * x314 - x612 - x613)
-            + x7 * (x73 - x307 - x308 - x4 * x611 - x5 * x609)) * pr4
+                * (ir0
+                    + (pr170 * ir0.powi(3) - x838 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr33 - x13 * pr34 * ir0)) * pr102 + if11 * (x83 - x729 - x730)
+        + ig11 * (x83 - x745 - x746) + u4d * x813
+        - (x6 * x546 - x7 * (x4 * (x276 - x278 + x544) + x5 * (x236 + x541 + x542)))
+            * pr4 - g * (pr4 + pr87) * pr53 - x840 * pr27 - x839 * pr35;
+    let pr177 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[60] = -(x410 - x411 - x772 - x773 + x781 - x782 + x788 - x789
+        - g * (d3 * (mf * x10 + x10 * mg) + x10 * pr87)
+        - (x6 * (x4 * x237 + x5 * x280 - x567 - x568)
+            + x7 * (x67 - x273 - x274 - x4 * x566 - x5 * x564)) * pr4
         - me
-            * (x6 * (x259 * pr25 + x302 * pr20 - x61 * x604)
-                - x7 * (x601 * pr25 + x600 * pr20 - x61 * x296)) + u2d * x631
-        - u3d * x846 + u4d * x872 - u5d * x885
+            * (x6 * (x226 * pr25 + x268 * pr20 - x56 * x559)
+                - x7 * (x556 * pr25 + x555 * pr20 - x56 * x263)) + u2d * x586
+        - u3d * x797 + u4d * x823 - u5d * x836
         - lam_1
-            * (x23
+            * (x20
                 - rf
-                    * (2.0 * x537 - x811 + x854 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr177 * ir0.powi(5i32)) - 5.0 * (pr177 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x27 + rf * (x873 + x874 - x3 * pr17 * ir0.powi(3i32))) * pr166
+                    * (2.0 * x492 - x762 + x805 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr177 * ir0.powi(5)) - 5.0 * (pr177 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x23 + rf * (x824 + x825 - x3 * pr17 * ir0.powi(3))) * pr166
         - lam_5
-            * (x22
+            * (x19
                 - rf
-                    * (pr23 * ir0 + x5 * pr17 * ir0.powi(3i32) - pr56 * ir0
-                        - x15.powi(2i32) * pr56 * ir0.powi(3i32))) + u1d * x619);
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = u3d * x427 + x857 + x858
+                    * (pr23 * ir0 + x5 * pr17 * ir0.powi(3) - pr56 * ir0
+                        - x13.powi(2) * pr56 * ir0.powi(3))) + u1d * x574);
+    // dR/dq[7][3]
+    dq[66] = u3d * x391 + x808 + x809
         - rf
-            * (pr23 * pr110 * ir0.powi(3i32)
-                - lam_4 * (x401 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
-    let pr186 = u4d * x191;
-    dq[67usize] = -(x864 + x865
+            * (pr23 * pr110 * ir0.powi(3)
+                - lam_4 * (x366 - x12.powi(2) * x13 * ir0.powi(3)));
+    let pr186 = u4d * x169;
+    // dR/dq[7][4]
+    dq[67] = -(x815 + x816
         + (x4
-            * (x2 * (lam_4 * pr23 * ir0.powi(3i32) + x15 * pr110 * ir0.powi(3i32))
-                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr29 - u3d * x191 * pr53
+            * (x2 * (lam_4 * pr23 * ir0.powi(3) + x13 * pr110 * ir0.powi(3))
+                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr29 - u3d * x169 * pr53
         - pr22 * pr186);
-    dq[68usize] = 0.0;
     let pr173 = x7 * u5d;
-    dq[69usize] = -(u3d * x459 - x875 - x876
+    // dR/dq[7][6]
+    dq[69] = -(u3d * x423 - x826 - x827
         + rf
-            * ((x6 * ir0 - x7 * pr17 * ir0.powi(3i32)) * pr102
-                - lam_4 * (x887 + x14 * pr17 * ir0.powi(3i32))) + x191 * pr173
+            * ((x6 * ir0 - x7 * pr17 * ir0.powi(3)) * pr102
+                - lam_4 * (x838 + x12 * pr17 * ir0.powi(3))) + x169 * pr173
         + pr3 * pr186);
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = ig22 * (x682 - x704 + x14 * u3d);
-    dq[76usize] = -(ig22 * (x758 + x790 - x791 - x792 - x7 * (u3d * pr7 + x5 * u4d)));
-    dq[77usize] = 0.0;
-    dq[78usize] = -(ig22 * (x11 * u3d + u4d * pr3 + pr173 - x136 + x827 + x833 + x834));
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x891 - x0 * x893) - (2.0 * (x0 * pr18) - 2.0 * pr153) * pr26
-        + me * (x1 * x894 - x0 * x896) + mf * x900 + mg * x900;
-    du[3usize] = mc * (x1 * x903 + x902 * pr36)
-        - (2.0 * pr150 - 2.0 * (x1 * pr16)) * pr26 + me * (x1 * x907 + x905 * pr36)
-        + mf * x913 + mg * x913;
-    du[4usize] = -(mc * (x1 * x916 + x0 * x915) - me * (x1 * x922 - x0 * x920)
-        - mf * x928 - mg * x928);
-    du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x933 - x0 * x931) + mf * x938 + mg * x938;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = -(mc * (x1 * x893 + x0 * x891)
-        + (2.0 * (x1 * pr18) + 2.0 * pr149) * pr26 + me * (x1 * x896 + x0 * x894)
-        + mf * x939 + mg * x939);
-    du[12usize] = mc * (x902 * pr37 - x0 * x903)
-        - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr26 - me * (x0 * x907 - x905 * pr37)
-        - mf * x940 - mg * x940;
-    du[13usize] = mc * (x0 * x916 - x1 * x915) - me * (x1 * x920 + x0 * x922)
-        - x204 * (x1 * x925 + x0 * x927);
-    du[14usize] = 0.0;
-    du[15usize] = -(me * (x0 * x933 + x1 * x931) + mf * x941 + mg * x941);
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = x2
-        * (x3 * x726 - x5 * (x468 + x946 - x947 - x948 - x949 + x954 - x955) - x4 * x996)
-        + mc * (x893 * pr68 - x37 * x891) + me * (x197 * x896 - x206 * x894) + mf * x942
-        + mg * x942 + x3 * (x2 * x653 + x950 - x951)
-        + x11 * (x475 + x476 + x970 - x971 - x972)
-        + x15 * (x477 + x478 - x479 - x480 + x975) + x11 * (x982 - x983) + x984 * pr49
-        + x11 * (x990 - x991) + x992 * pr58;
-    du[21usize] = x2
-        * (2.0 * x1025 - x5 * (x483 - x484 - x491 - x998 + x999 + x1001) - x4 * x1024)
-        + mc * (x892 * pr187 - x37 * pr196 - x902 * pr188)
-        + x11 * (x492 - x493 - x1007 + x1008 - x1009)
-        + x15 * (x496 + x497 - x498 - x499 + x1011) + x11 * (x1015 - x1016)
-        + x1017 * pr49 + x11 * (x1020 - x1021) + x1022 * pr58
-        - me * (x906 * pr52 + x904 * pr14 + x905 * pr117)
-        - x204 * (x908 * pr13 + x909 * pr77 - x911 * pr51)
-        - x3 * (x486 - x487 - x488 - x489 + x490 + x517);
-    du[22usize] = mc * (x37 * pr160 + x915 * pr68 + x914 * pr24)
-        + me * (x197 * x920 + x921 * pr52 - x919 * pr14) + mf * x1026 + mg * x1026
-        - x11 * (x507 - x1037) + x11 * (x1030 + x1031 + x1032) - x15 * (x1033 + x1034)
-        + x11 * (x1039 + x1040) - (x176 + x190) * pr54
-        - x2 * (x4 * x1041 + x5 * (x98 - 2.0 * x99 - x431 - x501 - x502));
-    du[23usize] = x516;
-    du[24usize] = me * (x197 * x931 - x932 * pr52 - x930 * pr14) + mf * x1042
-        + mg * x1042 - x11 * (x141 - x508 + x1044)
-        + x15 * (x138 + 2.0 * x139 - x509 - x1047) - x1048 * pr92 - x11 * (x172 - x1050)
-        - x1046 * pr49 - x11 * (x186 - x1051) - x1046 * pr58;
-    du[25usize] = x1059 * pr7 - x11 * (x512 - x1053) - x1060;
-    du[26usize] = -(x1060 - x1058 * pr7);
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = -(x5 * x996 + x2 * (2.0 * x1025 + x891 * pr30)
-        + me * (x894 * pr158 - x894 * pr100) + mf * x1061 + mg * x1061
+    // dR/dq[8][3]
+    dq[75] = ig22 * (x634 - x656 + x12 * u3d);
+    // dR/dq[8][4]
+    dq[76] = -(ig22 * (x709 + x741 - x742 - x743 - x7 * (u3d * pr7 + x5 * u4d)));
+    // dR/dq[8][6]
+    dq[78] = -(ig22 * (x10 * u3d + u4d * pr3 + pr173 - x120 + x778 + x784 + x785));
+    *du = [0.0; 81];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x842 - x0 * x844) - (2.0 * (x0 * pr18) - 2.0 * pr153) * pr26
+        + me * (x1 * x845 - x0 * x847) + mf * x851 + mg * x851;
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x854 + x853 * pr36) - (2.0 * pr150 - 2.0 * (x1 * pr16)) * pr26
+        + me * (x1 * x858 + x856 * pr36) + mf * x864 + mg * x864;
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x867 + x0 * x866) - me * (x1 * x873 - x0 * x871) - mf * x879
+        - mg * x879);
+    // dR/du[0][6]
+    du[6] = me * (x1 * x884 - x0 * x882) + mf * x889 + mg * x889;
+    // dR/du[1][2]
+    du[11] = -(mc * (x1 * x844 + x0 * x842) + (2.0 * (x1 * pr18) + 2.0 * pr149) * pr26
+        + me * (x1 * x847 + x0 * x845) + mf * x890 + mg * x890);
+    // dR/du[1][3]
+    du[12] = mc * (x853 * pr37 - x0 * x854) - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr26
+        - me * (x0 * x858 - x856 * pr37) - mf * x891 - mg * x891;
+    // dR/du[1][4]
+    du[13] = mc * (x0 * x867 - x1 * x866) - me * (x1 * x871 + x0 * x873)
+        - x181 * (x1 * x876 + x0 * x878);
+    // dR/du[1][6]
+    du[15] = -(me * (x0 * x884 + x1 * x882) + mf * x892 + mg * x892);
+    // dR/du[2][2]
+    du[20] = x2
+        * (x3 * x677 - x5 * (x432 + x897 - x898 - x899 - x900 + x905 - x906) - x4 * x946)
+        + mc * (x844 * pr68 - x33 * x842) + me * (x174 * x847 - x183 * x845) + mf * x893
+        + mg * x893 + x3 * (x2 * x607 + x901 - x902)
+        + x10 * (x437 + x438 + x920 - x921 - x922)
+        + x13 * (x439 + x440 - x441 - x442 + x925) + x10 * (x932 - x933) + x934 * pr49
+        + x10 * (x940 - x941) + x942 * pr58;
+    // dR/du[2][3]
+    du[21] = x2
+        * (2.0 * x975 - x5 * (x445 - x446 - x453 - x948 + x949 + x951) - x4 * x974)
+        + mc * (x843 * pr187 - x33 * pr196 - x853 * pr188)
+        + x10 * (x454 - x455 - x957 + x958 - x959)
+        + x13 * (x457 + x458 - x459 - x460 + x961) + x10 * (x965 - x966) + x967 * pr49
+        + x10 * (x970 - x971) + x972 * pr58
+        - me * (x857 * pr52 + x855 * pr14 + x856 * pr117)
+        - x181 * (x859 * pr13 + x860 * pr77 - x862 * pr51)
+        - x3 * (x448 - x449 - x450 - x451 + x452 + pr143);
+    // dR/du[2][4]
+    du[22] = mc * (x33 * pr160 + x866 * pr68 + x865 * pr24)
+        + me * (x174 * x871 + x872 * pr52 - x870 * pr14) + mf * x976 + mg * x976
+        - x10 * (x468 - x987) + x10 * (x980 + x981 + x982) - x13 * (x983 + x984)
+        + x10 * (x989 + x990) - (pr49 + pr58) * pr54
+        - x2 * (x4 * x991 + x5 * (x88 - 2.0 * x89 - x395 - x462 - x463));
+    // dR/du[2][5]
+    du[23] = x473;
+    // dR/du[2][6]
+    du[24] = me * (x174 * x882 - x883 * pr52 - x881 * pr14) + mf * x992 + mg * x992
+        - x10 * (pr144 - x469 + x994) + x13 * (x122 + 2.0 * x123 - x470 - x997)
+        - x998 * pr92 - x10 * (x152 - x1000) - x996 * pr49 - x10 * (x165 - x1001)
+        - x996 * pr58;
+    // dR/du[2][7]
+    du[25] = x1009 * pr7 - x10 * (pr67 - x1003) - x1010;
+    // dR/du[2][8]
+    du[26] = -(x1010 - x1008 * pr7);
+    // dR/du[3][2]
+    du[29] = -(x5 * x946 + x2 * (2.0 * x975 + x842 * pr30)
+        + me * (x845 * pr158 - x845 * pr100) + mf * x1011 + mg * x1011
         - x4
-            * (x468 + x946 - x947 - x948 - x949 + x954 - x955 - x7 * x1065
-                + x6 * x1062));
-    du[30usize] = x4
-        * (x483 - x484 - x491 - x998 + x999 + x1001 + x6 * x1066 - x7 * x1069)
-        + x204 * (x908 * pr6 + x214 * x911) + pr30 * pr126
-        - me * (x210 * x906 - x904 * pr2) - x5 * x1024;
-    du[31usize] = x463 * pr30
-        + x4 * (x98 - 2.0 * x99 - x431 - x501 - x502 + x7 * x1072 - x6 * x1071)
-        + me * (x210 * x921 + x919 * pr2) + mf * x1070 + mg * x1070 - x5 * x1041;
-    du[32usize] = -(id22 * x92);
-    du[33usize] = -(x4 * (x6 * x1074 + x7 * x1077) + me * (x210 * x932 - x930 * pr2)
-        + mf * x1073 + mg * x1073 + x1048 * pr91);
-    du[34usize] = x5 * x1059 - x1078 * pr3;
-    du[35usize] = -(x1056 * pr3 - x5 * x1058);
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = x950 - x951 + x2 * x882 + x6 * x1065 + x7 * x1062
-        - mc * (x40 * x893 + x891 * pr24) - me * (x203 * x896 + x894 * pr14) - mf * x1079
-        - mg * x1079;
-    du[39usize] = -(x486 - x487 - x488 - x489 + x490 + x517
-        + mc * (x901 * pr80 - x902 * pr75) + me * (x206 * x904 - x905 * pr118)
-        + mf * x1080 + mg * x1080 - x7 * x1066 - x6 * x1069);
-    du[40usize] = -(x6 * x1072 + x7 * x1071 + mc * (x40 * x915 - x37 * x914)
-        + me * (x203 * x920 + x206 * x919) + mf * x1081 + mg * x1081);
-    du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1074 + me * (x203 * x931 + x206 * x930) + mf * x1082
-        + mg * x1082 - x6 * x1077);
-    du[43usize] = -(x7 * x1078);
-    du[44usize] = -(x7 * x1056);
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = x516;
-    du[48usize] = -pr143;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = -(x481 + x482 - x977 - x978 + x979 + x986 - x987 + x994 - x995
-        - (x7 * (x4 * x899 + x897 * pr10) - x897 * pr50) * pr4
-        - me * (x7 * (x896 * pr25 + x61 * x894 * pr10) - x894 * pr98));
-    du[57usize] = -(x500 + x1012 - x1013 - x1018 - x1023 - x4 * (x7 * x888 + x6 * x889)
-        - (x7 * (x5 * x908 - x909 * pr12) + x6 * x911) * pr4
-        - me * (x7 * (x904 * pr20 - x905 * pr189) - x906 * pr8));
-    du[58usize] = x1035 + x1036 - x6 * x888
-        + me * (x7 * (x920 * pr25 + x919 * pr20) + x921 * pr8)
-        + if11 * (2.0 * x81 - x133 + x170 - x1029)
-        + ig11 * (2.0 * x81 - x133 + x183 - x1029)
-        + (x7 * (x4 * x925 + x5 * x924) + x6 * x926) * pr4
-        + x7 * (x141 + x172 + x186 - pr89 - x510 - x511);
-    du[59usize] = 0.0;
-    du[60usize] = -(ie31 * x1048 - me * (x7 * (x931 * pr25 + x930 * pr20) - x932 * pr8)
+            * (x432 + x897 - x898 - x899 - x900 + x905 - x906 - x7 * x1015
+                + x6 * x1012));
+    // dR/du[3][3]
+    du[30] = x4 * (x445 - x446 - x453 - x948 + x949 + x951 + x6 * x1016 - x7 * x1019)
+        + x181 * (x859 * pr6 + x187 * x862) + pr30 * pr126
+        - me * (x185 * x857 - x855 * pr2) - x5 * x974;
+    // dR/du[3][4]
+    du[31] = x427 * pr30
+        + x4 * (x88 - 2.0 * x89 - x395 - x462 - x463 + x7 * x1022 - x6 * x1021)
+        + me * (x185 * x872 + x870 * pr2) + mf * x1020 + mg * x1020 - x5 * x991;
+    // dR/du[3][5]
+    du[32] = -(id22 * x82);
+    // dR/du[3][6]
+    du[33] = -(x4 * (x6 * x1024 + x7 * x1026) + me * (x185 * x883 - x881 * pr2)
+        + mf * x1023 + mg * x1023 + x998 * pr91);
+    // dR/du[3][7]
+    du[34] = x5 * x1009 - x1027 * pr3;
+    // dR/du[3][8]
+    du[35] = -(x1006 * pr3 - x5 * x1008);
+    // dR/du[4][2]
+    du[38] = x901 - x902 + x2 * x833 + x6 * x1015 + x7 * x1012
+        - mc * (x36 * x844 + x842 * pr24) - me * (x180 * x847 + x845 * pr14) - mf * x1028
+        - mg * x1028;
+    // dR/du[4][3]
+    du[39] = -(x448 - x449 - x450 - x451 + x452 + pr143
+        + mc * (x852 * pr80 - x853 * pr75) + me * (x183 * x855 - x856 * pr118)
+        + mf * x1029 + mg * x1029 - x7 * x1016 - x6 * x1019);
+    // dR/du[4][4]
+    du[40] = -(x6 * x1022 + x7 * x1021 + mc * (x36 * x866 - x33 * x865)
+        + me * (x180 * x871 + x183 * x870) + mf * x1030 + mg * x1030);
+    // dR/du[4][6]
+    du[42] = -(x7 * x1024 + me * (x180 * x882 + x183 * x881) + mf * x1031 + mg * x1031
+        - x6 * x1026);
+    // dR/du[4][7]
+    du[43] = -(x7 * x1027);
+    // dR/du[4][8]
+    du[44] = -(x7 * x1006);
+    // dR/du[5][2]
+    du[47] = x473;
+    // dR/du[5][3]
+    du[48] = -pr143;
+    // dR/du[6][2]
+    du[56] = -(x443 + x444 - x927 - x928 + x929 + x936 - x937 + x944 - x945
+        - (x7 * (x4 * x850 + x848 * pr10) - x848 * pr50) * pr4
+        - me * (x7 * (x847 * pr25 + x56 * x845 * pr10) - x845 * pr98));
+    // dR/du[6][3]
+    du[57] = -(x461 + x962 - x963 - x968 - x973 - x4 * (x7 * x839 + x6 * x840)
+        - (x7 * (x5 * x859 - x860 * pr12) + x6 * x862) * pr4
+        - me * (x7 * (x855 * pr20 - x856 * pr189) - x857 * pr8));
+    // dR/du[6][4]
+    du[58] = x985 + x986 - x6 * x839
+        + me * (x7 * (x871 * pr25 + x870 * pr20) + x872 * pr8)
+        + if11 * (2.0 * pr38 - x117 + x150 - x979)
+        + ig11 * (2.0 * pr38 - x117 + x162 - x979)
+        + (x7 * (x4 * x876 + x5 * x875) + x6 * x877) * pr4
+        + x7 * (pr144 + x152 + x165 - pr89 - x471 - x472);
+    // dR/du[6][6]
+    du[60] = -(ie31 * x998 - me * (x7 * (x882 * pr25 + x881 * pr20) - x883 * pr8)
         - (x7 * (x4 * pr48 + x5 * pr63) - x6 * pr74) * pr4);
-    du[61usize] = x1059;
-    du[62usize] = x1058;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = x1063 + x1064;
-    du[66usize] = x1067 + x1068;
-    du[67usize] = -pr191;
-    du[68usize] = 0.0;
-    du[69usize] = -(x1075 + x1076);
-    du[70usize] = 0.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = x1064;
-    du[75usize] = x1068;
-    du[76usize] = -(ig22 * pr54);
-    du[77usize] = 0.0;
-    du[78usize] = -pr185;
-    du[79usize] = 0.0;
-    du[80usize] = 0.0;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = 0.0;
-    dr[8usize] = 0.0;
-    dr[9usize] = 0.0;
-    dr[10usize] = 0.0;
-    dr[11usize] = 0.0;
-    dr[12usize] = -1.0;
-    dr[13usize] = 0.0;
-    dr[14usize] = 0.0;
-    dr[15usize] = 0.0;
-    dr[16usize] = 0.0;
-    dr[17usize] = 0.0;
-    dr[18usize] = 0.0;
-    dr[19usize] = 0.0;
-    dr[20usize] = 0.0;
-    dr[21usize] = -1.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = 0.0;
-    dr[24usize] = 0.0;
-    dr[25usize] = 0.0;
-    dr[26usize] = -1.0;
-    dr[27usize] = 0.0;
-    dr[28usize] = 0.0;
-    dr[29usize] = 0.0;
-    dr[30usize] = 0.0;
-    dr[31usize] = 0.0;
-    dr[32usize] = 0.0;
-    dr[33usize] = 0.0;
-    dr[34usize] = 0.0;
-    dr[35usize] = -1.0;
+    // dR/du[6][7]
+    du[61] = x1009;
+    // dR/du[6][8]
+    du[62] = x1008;
+    // dR/du[7][2]
+    du[65] = x1013 + x1014;
+    // dR/du[7][3]
+    du[66] = x1017 + x1018;
+    // dR/du[7][4]
+    du[67] = -pr191;
+    // dR/du[7][6]
+    du[69] = -(x1025 + pr185);
+    // dR/du[8][2]
+    du[74] = x1014;
+    // dR/du[8][3]
+    du[75] = x1018;
+    // dR/du[8][4]
+    du[76] = -(ig22 * pr54);
+    // dR/du[8][6]
+    du[78] = -pr185;
+    *dr = [0.0; 36];
+    // dR/dr[3][0]
+    dr[12] = -1.0;
+    // dR/dr[5][1]
+    dr[21] = -1.0;
+    // dR/dr[6][2]
+    dr[26] = -1.0;
+    // dR/dr[8][3]
+    dr[35] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -4609,24 +4380,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 45usize],
+    dq: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4644,198 +4415,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 45];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = x20;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = x33;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[11] = x17;
+    // d(Bu)/dq[2][2]
+    dq[20] = x30;
+    // d(Bu)/dq[3][2]
+    dq[29] = x17;
     let pr9 = u8 * rf;
-    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[30] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[31usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[31] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[32usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[33] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[38] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[39usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[39] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[40usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[40] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[41usize] = 0.0;
-    dq[42usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[42] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -4844,32 +4588,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 45usize],
-    du: &mut [f64; 45usize],
+    dq: &mut [f64; 45],
+    du: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4887,641 +4631,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = d2 * pr4;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = d2 * pr4;
     let pr19 = u5 * x3;
-    let x96 = x29 * pr19;
-    let x97 = x76 * pr16;
+    let x88 = x25 * pr19;
+    let x89 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x98 = pr0 * pr11;
-    let x99 = x6 * pr2;
-    let x100 = u7 * pr0;
+    let x90 = pr0 * pr11;
+    let x91 = x6 * pr2;
+    let x92 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x102 = pr69;
-    let x103 = pr0 * pr4;
-    let x104 = -(u3 * x1);
+    let x93 = pr0 * pr4;
+    let x94 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x105 = pr51;
-    let x106 = -pr51;
-    let x107 = x29 * pr2;
-    let x108 = x11.powi(2i32) * ir0;
-    let x109 = x42 * pr11;
-    let x110 = x99 + x100;
-    let x111 = pr4 * pr39 - x3 * x110;
-    let x112 = x101 - x102;
-    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x114 = u7 * x8;
-    let x115 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x116 = pr78 * ir0.powi(3i32);
-    let x117 = x108 - x115 - x116;
-    let x118 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x119 = pr10 * ir0.powi(3i32);
-    let x120 = x118 + x119;
-    let x121 = x98 - x2 * x112;
-    let x122 = x3 * x37;
-    let x123 = x11.powi(2i32) * ir0.powi(3i32);
-    let x124 = x13 + x123;
+    let x95 = -pr51;
+    let x96 = x25 * pr2;
+    let x97 = x11.powi(2) * ir0;
+    let x98 = x36 * pr11;
+    let x99 = x91 + x92;
+    let x100 = pr4 * pr39 - x3 * x99;
+    let x101 = pr65 - pr69;
+    let x102 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x103 = u7 * x8;
+    let x104 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x105 = pr78 * ir0.powi(3);
+    let x106 = x97 - x104 - x105;
+    let x107 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x108 = pr10 * ir0.powi(3);
+    let x109 = x107 + x108;
+    let x110 = x90 - x2 * x101;
+    let x111 = x3 * x33;
+    let x112 = x11.powi(2) * ir0.powi(3);
+    let x113 = ir0 + x112;
     let pr22 = x9 * x10;
-    let x125 = pr22 * ir0;
+    let x114 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x126 = pr73 * ir0.powi(3i32);
-    let x127 = x60 + x125 + x126;
-    let x128 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x129 = pr18 * ir0.powi(3i32);
-    let x130 = x128 + x129;
-    let x131 = x58 - x7 * x130;
-    let x132 = x20 - rf * x131;
-    let x133 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x120 * pr6;
-    let x134 = x5 * pr32;
-    let x135 = x31
+    let x115 = pr73 * ir0.powi(3);
+    let x116 = x52 + x114 + x115;
+    let x117 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x118 = pr18 * ir0.powi(3);
+    let x119 = x117 + x118;
+    let x120 = x50 - x7 * x119;
+    let x121 = pr61 - rf * x120;
+    let x122 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x109 * pr6;
+    let x123 = x5 * pr32;
+    let x124 = x27
         + x4
-            * (x122
+            * (x111
                 - (x2
-                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
-    let x137 = x15 + x136;
-    let x138 = x32
+                    * (2.0 * x107 + 5.0 * x108 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x125 = x4 * (d1 + pr60 + (x47 + x113 * pr67) * pr6);
+    let x126 = pr59 + x125;
+    let x127 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x139 = x6 * x130;
-    let x140 = x7 * x11 * ir0;
-    let x141 = x139 + x140;
-    let x142 = x21 + rf * x141;
-    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x114 + 5.0 * x115 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x128 = x6 * x119;
+    let x129 = x7 * x11 * ir0;
+    let x130 = x128 + x129;
+    let x131 = pr60 + rf * x130;
+    let x132 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x124;
-    let x144 = d2 + x2 * pr28 * pr30;
-    let x145 = x20
+    let pr30 = x7.powi(2) * x113;
+    let x133 = d2 + x2 * pr28 * pr30;
+    let x134 = pr61
         + rf
             * (x7
-                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x120;
-    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x117 + 5.0 * x118 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x109;
+    let x135 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x136 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
-    let x149 = x5 * x59;
-    let x150 = x8 * ir0;
+    let x137 = x6 * x113 - pr62 * ir0.powi(3);
+    let x138 = x5 * x51;
+    let x139 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
-    let x152 = x11 * pr8 * ir0;
-    let x153 = x3 * pr1 * ir0.powi(3i32);
-    let x154 = x139 + x140 - x153;
-    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
-    let x158 = 2.0 * u4 + 2.0 * x43;
-    let x159 = 2.0 * x99 + 2.0 * x100;
-    let x160 = 2.0 * x101 - 2.0 * x102;
-    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
-    let x162 = x16 * pr4;
-    let x163 = 2.0 * x18 - 2.0 * x19;
-    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x167 = x7 * x166 + x120 * pr12;
-    let x168 = pr45 * ir0.powi(3i32);
-    let x169 = pr76 * ir0.powi(5i32);
-    let x170 = pr82 * ir0.powi(3i32);
-    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
-    let x172 = x6 * x166;
-    let x173 = u4 * pr3 * ir0.powi(3i32);
-    let x174 = pr14 * ir0.powi(3i32);
-    let x175 = x173 + x174;
-    let x176 = x120 * pr27;
-    let x177 = x3 * x112;
-    let x178 = x103 + x177;
-    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x180 = x124 * pr12 + x7 * x179;
-    let x181 = x121 * ir0;
-    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x140 = pr66 * ir0.powi(3) - x139 - pr31 * ir0.powi(3);
+    let x141 = x11 * pr8 * ir0;
+    let x142 = x3 * pr1 * ir0.powi(3);
+    let x143 = x128 + x129 - x142;
+    let x144 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x145 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x146 = x139 + x10 * pr1 * ir0.powi(3);
+    let x147 = 2.0 * u4 + 2.0 * pr36;
+    let x148 = 2.0 * x91 + 2.0 * x92;
+    let x149 = 2.0 * pr65 - 2.0 * pr69;
+    let x150 = x2 * (x102 * pr0 + 2.0 * (pr2 * pr12)) + x149 * pr11;
+    let x151 = x14 * pr4;
+    let x152 = 2.0 * x16 - 2.0 * x17;
+    let x153 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x154 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x155 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x156 = x7 * x155 + x109 * pr12;
+    let x157 = pr45 * ir0.powi(3);
+    let x158 = pr76 * ir0.powi(5);
+    let x159 = pr82 * ir0.powi(3);
+    let x160 = u4 * ir0 - x157 - 3.0 * x158 + x159;
+    let x161 = x6 * x155;
+    let x162 = u4 * pr3 * ir0.powi(3);
+    let x163 = pr14 * ir0.powi(3);
+    let x164 = x162 + x163;
+    let x165 = x109 * pr27;
+    let x166 = x3 * x101;
+    let x167 = x93 + x166;
+    let x168 = 3.0 * x163 + 3.0 * (pr15 * ir0.powi(5));
+    let x169 = x113 * pr12 + x7 * x168;
+    let x170 = x110 * ir0;
+    let x171 = x11.powi(2) * x110 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x183 = x180 * pr37 - x181 - x182;
-    let x184 = x54 * ir0.powi(3i32);
-    let x185 = pr5 * ir0.powi(5i32);
-    let x186 = x184 + 3.0 * x185;
-    let x187 = x6 * x179;
-    let x188 = x124 * pr27;
-    let x189 = u3 * x166;
-    let x190 = x168 + 3.0 * x169 - x170;
-    let x191 = u8 * x190;
-    let x192 = u8d * pr3 * ir0.powi(3i32);
-    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x172 = x169 * pr37 - x170 - x171;
+    let x173 = x46 * ir0.powi(3);
+    let x174 = pr5 * ir0.powi(5);
+    let x175 = x173 + 3.0 * x174;
+    let x176 = x6 * x168;
+    let x177 = x113 * pr27;
+    let x178 = u3 * x155;
+    let x179 = x157 + 3.0 * x158 - x159;
+    let x180 = u8 * x179;
+    let x181 = u8d * pr3 * ir0.powi(3);
+    let x182 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x194 = x181 + x182 + pr53 * ir0;
-    let pr47 = x11 * x121;
-    let x195 = pr47 * ir0.powi(3i32);
-    let x196 = x91 + x195;
-    let x197 = x54 * pr1 * ir0.powi(3i32);
-    let x198 = x51 * ir0;
-    let x199 = x9 * pr15 * ir0.powi(5i32);
-    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
-    let x202 = x71 + x72 - u7 * x130;
-    let x203 = x7 * x201 - x6 * x202;
-    let x204 = x35 + rf * x203;
-    let pr71 = x9 * x54;
-    let x205 = pr71 * ir0.powi(3i32);
+    let x183 = x170 + x171 + pr53 * ir0;
+    let pr47 = x11 * x110;
+    let x184 = pr47 * ir0.powi(3);
+    let x185 = x83 + x184;
+    let x186 = x46 * pr1 * ir0.powi(3);
+    let x187 = x44 * ir0;
+    let x188 = x9 * pr15 * ir0.powi(5);
+    let x189 = x11.powi(2) * x44 * ir0.powi(3);
+    let x190 = pr56 * ir0 + 3.0 * x186 + x187 + 3.0 * x188 + x189;
+    let x191 = x63 + x64 - u7 * x119;
+    let x192 = x7 * x190 - x6 * x191;
+    let x193 = x31 + rf * x192;
+    let pr71 = x9 * x46;
+    let x194 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x206 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
-    let x208 = x7 * x202;
-    let x209 = x6 * x201;
-    let x210 = x8 * pr14 * ir0.powi(3i32);
-    let x211 = x48 * ir0;
-    let x212 = u3 * x120;
-    let x213 = u8 * pr3 * ir0.powi(3i32);
-    let x214 = x212 + x213;
-    let x215 = pr71 * ir0;
-    let x216 = pr72 * ir0.powi(3i32);
+    let x195 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x196 = x194 + 3.0 * x195 + pr79 * ir0.powi(3);
+    let x197 = x7 * x191;
+    let x198 = x6 * x190;
+    let x199 = x8 * pr14 * ir0.powi(3);
+    let x200 = x41 * ir0;
+    let x201 = u3 * x109;
+    let x202 = u8 * pr3 * ir0.powi(3);
+    let x203 = x201 + x202;
+    let x204 = pr71 * ir0;
+    let x205 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x120 * pr13;
-    let x217 = u5 * pr33;
-    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
-    let x219 = u3 * x131;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x142 + x132 * pr16;
-    let x222 = 2.0 * x45 - x7 * x158;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x158;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x98 - x2 * x160;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
-    let x229 = x71 + x72 + u4 * x120;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let pr33 = x109 * pr13;
+    let x206 = u5 * pr33;
+    let x207 = u8 * x11 * ir0.powi(3) + u3 * x113;
+    let x208 = u3 * x120;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x131 + x121 * pr16;
+    let x211 = 2.0 * x38 - x7 * x147;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x147;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x90 - x2 * x149;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x113 * pr100));
+    let x218 = x63 + x64 + u4 * x109;
+    *dq = [0.0; 45];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x103)) + u5d * x124 + u7d * x127
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x133
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x97 - 2.0 * x104 - 5.0 * x105 - x112
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x122
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x98 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x121;
-    let pr98 = x121 * pr5;
-    let pr83 = x11 * x161;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x145 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
+    let pr92 = x46 * x110;
+    let pr98 = x110 * pr5;
+    let pr83 = x11 * x150;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x134 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x110 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x150 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x151 - x152 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x102 * pr39) + x148 * pr11) + u4d * x124
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x112 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x127 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = x164;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = x165;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x164;
-    let pr57 = rf * x167;
-    dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
+                    * (2.0 * x97 - x112 + x122 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[11] = x153;
+    // d(Ba+b)/dq[2][2]
+    dq[20] = x154;
+    // d(Ba+b)/dq[3][2]
+    dq[29] = x153;
+    let pr57 = rf * x156;
+    // d(Ba+b)/dq[3][3]
+    dq[30] = rf
+        * (u7 * (x4 * (x3 * x160 + x161 - x165 - x2 * x164) - x135 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
-            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
-        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x145
+            - u5 * (x2 * x160 + x3 * x164)) + u3 * (x98 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x123 + rf * x132)
+        + u3d * (x15 - x42 - rf * x106) + u7d * x135 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x183;
-    dq[31usize] = x97
+    let pr54 = u5 * x172;
+    // d(Ba+b)/dq[3][4]
+    dq[31] = x89
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
-                                - x148 * pr2) + x189
-                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
-                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
-                - u3
-                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
-                        + x11 * x178 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
-        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
-    dq[32usize] = 0.0;
-    let pr64 = x4 * x132;
+                            * (x4 * (x176 - x11 * pr4 * ir0.powi(3) - x3 * x175 - x177)
+                                - x137 * pr2) + x178
+                            + u5 * (x2 * x175 - x11 * pr11 * ir0.powi(3)) + x180 + x181)
+                        - x3 * x182) + u7 * (x3 * x185 - x6 * x183))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x110 * pr3 * ir0.powi(3) + x167 * ir0)
+                - u3 * (x10 * x110 * ir0 + x110 * pr10 * ir0.powi(3) + x11 * x167 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x133)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x109) * pr6 + x111))
+        + u7d * (x5 * pr61 + rf * (x137 * pr40 + x138)) - u3 * (d3 * x100 + x151);
+    let pr64 = x4 * x121;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x132;
+    let pr29 = x5 * x121;
     let pr63 = x4 * u7d;
-    dq[33usize] = rf
-        * (u7
-            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
+    // d(Ba+b)/dq[3][6]
+    dq[33] = rf
+        * (u7 * (x4 * (x3 * x196 + pr1 * pr4 * ir0.powi(3) - x197 - x198) + x143 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x196) - u8d * x146
             - u8
-                * (x210 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x211 - x69 * pr1 * ir0.powi(3i32))
+                * (x199 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x200 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = x165;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x99 + u3 * x61) + u5.powi(2) * pr64 + x193 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x116)
+        - (pr60 + rf * x143) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[38] = x154;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[39usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[39] = rf
         * (u7
-            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x203 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x204 - x8 * x61 * ir0 - x205
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x179) + x7 * (x4 * (x178 + x180 + x181) - x203 * pr2) - u4 * x179)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x123)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x136)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x161 - x165) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
-                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
-    let pr49 = x124 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x89 - u5 * (d2 * pr16 - x96)
+                - (x5 * x156 + x109 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x206));
+    let pr49 = x113 * pr13;
     let pr101 = pr4 * pr49;
-    dq[40usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[40] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x218 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
-                        + u4 * x186
+                        * (x207 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x175 + u3 * x168))
+                        + u4 * x175
                         - u7
-                            * (3.0 * x210 + x211
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
-                + x5 * x193)
+                            * (3.0 * x199 + x200 - x4 * (pr53 * ir0.powi(3) - x6 * x207)
+                                - x5 * x175 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x183 + u8 * x185)
+                + x5 * x182)
             + u7
-                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
-                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
-        + (x103 + x177 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x163 - x65 * pr8) - x11 * x100 * ir0 + x8 * x110 * ir0
+                    + x110 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x184))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x87 + x88) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x96 - x6 * pr101 - rf * x4.powi(2) * pr50) + x126 * pr11)
+        + (x93 + x166 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
+                * (x7 * (x5 * x183 - x4 * (x63 + x64 + x2 * (x5 * x169 + x113 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x144)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x140 * pr7 - x141)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x113 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x133)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x125 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
+            * (x68 * pr2 + ((x176 - x177) * pr38 - x6 * (x170 + x171)) * pr26
                 + pr13 * pr54));
-    dq[41usize] = 0.0;
-    dq[42usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[42] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
-                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x130) + x5 * x196 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x193
+                * (x6 * x182
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
-                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x196
+                            + u3 * (3.0 * x186 + x187 + 3.0 * x188 + x189))) + u4 * x196
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
-                - x4 * (u5 * x204 + u5d * x132))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
-        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
+            * (u4 * (x32 - rf * (x197 + x198)) + u4.powi(2) * pr29 + x121 * pr20
+                - x4 * (u5 * x193 + u5d * x121))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x131)
+        - u7d * (d3 * x8 - rf * x144) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x192 - x120 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x101);
+    *du = [0.0; 45];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = x104;
-    du[10usize] = x105;
-    du[11usize] = x28;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = x106;
-    du[19usize] = x104;
-    du[20usize] = -x41;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = x104;
-    du[28usize] = x105;
-    du[29usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x157 - 6.0 * x158
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x173 - 6.0 * x174
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x148) - x152 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x194 + 6.0 * x195 - 4.0 * x204 - 10.0 * x205
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[9] = x94;
+    // d(Ba+b)/du[1][1]
+    du[10] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[11] = x24;
+    // d(Ba+b)/du[2][0]
+    du[18] = x95;
+    // d(Ba+b)/du[2][1]
+    du[19] = x94;
+    // d(Ba+b)/du[2][2]
+    du[20] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[27] = x94;
+    // d(Ba+b)/du[3][1]
+    du[28] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[29] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x49)
-        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
-    du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[30] = u3 * (x15 - x42) - rf * (u3 * x106 + u5 * x132 + u8 * x145 - x135 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[31] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
-                    * pr0 + x59 * pr36));
-    du[32usize] = 0.0;
-    du[33usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
-            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
-    du[34usize] = rf * (x84 - x85);
-    du[35usize] = 0.0;
-    du[36usize] = x106;
-    du[37usize] = x104;
-    du[38usize] = -(x24 + x25 + x107 - x4 * x89);
-    du[39usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
-        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
-    du[40usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x201 + x202 + x11 * pr9 * ir0.powi(3) + x137 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[33] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x128 + 2.0 * x129 - x142)) + u3 * x116
+            + u8 * x146 - u5 * (x138 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x121 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[34] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[36] = x95;
+    // d(Ba+b)/du[4][1]
+    du[37] = x94;
+    // d(Ba+b)/du[4][2]
+    du[38] = -(x20 + x21 + x96 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[39] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x206 + rf * (x71 - x6 * x218))
+        + rf * (x162 + x163 - x203 * pr0 + u7 * x136));
+    // d(Ba+b)/du[4][4]
+    du[40] = -(x4
         * (rf
-            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
-                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
-        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
-    du[41usize] = 0.0;
-    du[42usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
-    du[44usize] = 0.0;
+            * ((u7 * x140 + u4 * x11 * ir0.powi(3) - x207 * pr0) * pr7
+                + u7 * (ir0 - x141)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x126 * pr4 - pr8 * pr101
+        - x5 * (x87 - 2.0 * x88 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[42] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x144) + d3 * (x59 + x60 + x103 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[43] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1296 operations.
 #[inline(never)]
@@ -5532,66 +5237,66 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 81usize],
-    k_u: &mut [f64; 81usize],
-    r_q: &mut [f64; 81usize],
-    r_u: &mut [f64; 81usize],
-    r_r: &mut [f64; 36usize],
-    g_q: &mut [f64; 45usize],
-    c_q: &mut [f64; 45usize],
-    c_u: &mut [f64; 45usize],
+    k_q: &mut [f64; 81],
+    k_u: &mut [f64; 81],
+    r_q: &mut [f64; 81],
+    r_u: &mut [f64; 81],
+    r_r: &mut [f64; 36],
+    g_q: &mut [f64; 45],
+    c_q: &mut [f64; 45],
+    c_u: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg = p[26usize];
-    let ig11 = p[27usize];
-    let ig22 = p[28usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -5605,7 +5310,7 @@ pub fn upright_jacobians(
     let x9 = l1 * x1;
     let x10 = x8 - x9;
     let x11 = rr - x8 + x9;
-    let x12 = x7.powi(2i32);
+    let x12 = x7.powi(2);
     let x13 = l4 * x1;
     let x14 = l4 * x0;
     let x15 = d2 + l4;
@@ -5622,903 +5327,624 @@ pub fn upright_jacobians(
     let x25 = ie33 * x1;
     let x26 = if22 + ig22;
     let pr51 = mc * x10;
-    let x27 = pr51;
-    let x28 = mf + mg;
-    let pr1 = d3 * x28;
+    let x27 = mf + mg;
+    let pr1 = d3 * x27;
     let pr16 = me * x16;
-    let x29 = pr1 + pr16;
-    let x30 = ic33 * x0;
-    let x31 = ic11 * x1;
-    let x32 = ie33 + if11 + ig11;
-    let x33 = x15 * pr4;
-    let x34 = u5.powi(2i32) * x10;
-    let x35 = x15 * pr6;
-    let x36 = ig22 * u9d;
-    let x37 = ie31 * x0;
-    let x38 = ie33 * x0;
-    let x39 = ie11 * x0;
-    let x40 = l3 * x0;
-    let x41 = l3 * x1;
-    let x42 = d1 + d3 + l3;
-    let x43 = x1 * x42;
-    let x44 = x17 - x43;
-    let x45 = x0 * x42;
-    let x46 = x18 + x45;
-    let x47 = d1 + d3;
-    let x48 = x1 * x47;
-    let x49 = x3 - x48;
-    let x50 = x0 * x47;
-    let x51 = x2 + x50;
-    let pr27 = mf * x51;
-    let x52 = pr27;
-    let pr28 = mg * x51;
-    let x53 = pr28;
+    let x28 = pr1 + pr16;
+    let x29 = ic33 * x0;
+    let x30 = ic11 * x1;
+    let x31 = ie33 + if11 + ig11;
+    let x32 = x15 * pr4;
+    let x33 = u5.powi(2) * x10;
+    let x34 = x15 * pr6;
+    let x35 = ig22 * u9d;
+    let x36 = ie31 * x0;
+    let x37 = ie33 * x0;
+    let x38 = ie11 * x0;
+    let x39 = l3 * x0;
+    let x40 = l3 * x1;
+    let x41 = d1 + d3 + l3;
+    let x42 = x1 * x41;
+    let x43 = x17 - x42;
+    let x44 = x0 * x41;
+    let x45 = x18 + x44;
+    let x46 = d1 + d3;
+    let x47 = x1 * x46;
+    let x48 = x3 - x47;
+    let x49 = x0 * x46;
+    let x50 = x2 + x49;
+    let pr27 = mf * x50;
+    let pr28 = mg * x50;
     let pr25 = mc * x7;
-    let pr7 = me * x46;
-    let x54 = pr25 + pr7 + x52 + x53;
-    let x55 = u5d * x54;
-    let x56 = me * x44;
-    let x57 = mf * x49;
-    let x58 = mg * x49;
-    let x59 = x27 + x56 + x57 + x58;
-    let x60 = u5 + u8;
-    let x61 = u5 + u8 + u9;
-    let x62 = ie11 * x1;
-    let x63 = x37 - x62;
-    let x64 = x24 - x38;
-    let x65 = x10 * x11;
-    let x66 = x24 + x39;
-    let x67 = x10 * pr25;
-    let x68 = x44 * pr16;
-    let x69 = d3 - rf * x1;
-    let x70 = x16 * pr7;
-    let pr63 = lam_1 * x69;
-    let x71 = pr63;
-    let x72 = u2d * x54;
-    let x73 = lam_5 * x51;
+    let pr7 = me * x45;
+    let x51 = pr25 + pr7 + pr27 + pr28;
+    let x52 = u5d * x51;
+    let x53 = me * x43;
+    let x54 = mf * x48;
+    let x55 = mg * x48;
+    let x56 = pr51 + x53 + x54 + x55;
+    let x57 = u5 + u8;
+    let x58 = u5 + u8 + u9;
+    let x59 = ie11 * x1;
+    let x60 = x36 - x59;
+    let x61 = x24 - x37;
+    let x62 = x10 * x11;
+    let x63 = x24 + x38;
+    let x64 = x10 * pr25;
+    let x65 = x43 * pr16;
+    let x66 = d3 - rf * x1;
+    let x67 = x16 * pr7;
+    let pr63 = lam_1 * x66;
+    let x68 = u2d * x51;
+    let x69 = lam_5 * x50;
     let pr15 = rf * x0;
-    let x74 = lam_5 * pr15;
-    let x75 = x42 * pr4;
-    let x76 = x42 * pr6;
-    let x77 = x47 * pr4;
-    let pr38 = u3 * x49;
-    let x78 = pr38;
-    let x79 = x47 * pr6;
-    let x80 = -u3;
-    let x81 = if22 * x60;
-    let x82 = ig22 * x61;
-    let x83 = id22 * (u5 + u6);
-    let x84 = -u1;
-    let pr10 = u5 * x51;
-    let x85 = pr10;
-    let x86 = -(u3 * x69);
-    let x87 = u2d - u1 * u3;
-    let x88 = -(u1d + u2 * u3);
-    let x89 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
-    let x90 = 2.0 * x8 - 2.0 * x9;
-    let x91 = 2.0 * x5 + 2.0 * x6;
-    let x92 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
-    let x93 = 2.0 * d2 + 2.0 * l4;
-    let x94 = 2.0 * d3 + 2.0 * l3;
-    let x95 = rr - x17 + x43;
-    let x96 = rr - x3 + x48;
-    let pr52 = mf * x96;
-    let x97 = pr52;
-    let pr57 = mg * x96;
-    let x98 = pr57;
+    let x70 = lam_5 * pr15;
+    let x71 = x41 * pr4;
+    let x72 = x41 * pr6;
+    let x73 = x46 * pr4;
+    let pr38 = u3 * x48;
+    let x74 = x46 * pr6;
+    let x75 = -u3;
+    let x76 = if22 * x57;
+    let x77 = ig22 * x58;
+    let x78 = id22 * (u5 + u6);
+    let x79 = -u1;
+    let pr10 = u5 * x50;
+    let x80 = -(u3 * x66);
+    let x81 = u2d - u1 * u3;
+    let x82 = -(u1d + u2 * u3);
+    let x83 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
+    let x84 = 2.0 * x8 - 2.0 * x9;
+    let x85 = 2.0 * x5 + 2.0 * x6;
+    let x86 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
+    let x87 = 2.0 * d2 + 2.0 * l4;
+    let x88 = 2.0 * d3 + 2.0 * l3;
+    let x89 = rr - x17 + x42;
+    let x90 = rr - x3 + x47;
+    let pr52 = mf * x90;
+    let pr57 = mg * x90;
     let pr24 = rr * md;
-    let pr26 = me * x95;
-    let x99 = mc * x11 + pr24 + pr26 + x97 + x98;
-    let x100 = x35 - x75;
-    let pr23 = u5 * x49;
-    let x101 = pr23;
-    let x102 = x35 - x75 + u5 * (x14 - x41) + x101;
-    let x103 = x4 - x77;
-    let x104 = x4 - x77 + x101;
-    let x105 = x33 + x76;
-    let x106 = x33 + x76 + x85 + u5 * (x13 + x40);
-    let x107 = x19 + x79;
-    let x108 = x19 + x79 + x85;
-    let pr8 = u3 * x28;
-    let x109 = x108 * pr8;
+    let pr26 = me * x89;
+    let x91 = mc * x11 + pr24 + pr26 + pr52 + pr57;
+    let x92 = x34 - x71;
+    let pr23 = u5 * x48;
+    let x93 = x34 - x71 + u5 * (x14 - x40) + pr23;
+    let x94 = x4 - x73;
+    let x95 = x4 - x73 + pr23;
+    let x96 = x32 + x72;
+    let x97 = x32 + x72 + pr10 + u5 * (x13 + x39);
+    let x98 = x19 + x74;
+    let x99 = x19 + x74 + pr10;
+    let pr8 = u3 * x27;
+    let x100 = x99 * pr8;
     let pr2 = u3 * mc;
     let pr13 = u5 * x7;
-    let x110 = pr2 * pr13;
+    let x101 = pr2 * pr13;
     let pr0 = u3 * me;
-    let x111 = x106 * pr0;
-    let x112 = x34 + u3.powi(2i32) * x10;
-    let pr14 = u5 * x100;
-    let x113 = pr14;
-    let x114 = u3.powi(2i32) * (x3 + x14 - x41 - x48) + x113;
-    let x115 = u5 * x103;
-    let x116 = x115 + u3.powi(2i32) * x49;
-    let pr44 = u3.powi(2i32) * x7;
-    let pr50 = u5.powi(2i32) * x7;
-    let x117 = pr44 + pr50;
-    let x118 = u5 * x105 + u3.powi(2i32) * (x2 + x13 + x40 + x50);
-    let pr49 = u5 * x107;
-    let pr46 = u3.powi(2i32) * x51;
-    let x119 = pr49 + pr46;
-    let x120 = u3.powi(2i32) * x96;
-    let x121 = x115 - x120;
-    let x122 = rr - x3 - x14 + x41 + x48;
-    let x123 = x27 + x56 + x28 * x49;
-    let x124 = x96 * x119 - x96 * pr46 + x103 * pr10;
-    let x125 = u3 * (x21 - x30);
+    let x102 = x97 * pr0;
+    let x103 = x33 + u3.powi(2) * x10;
+    let pr14 = u5 * x92;
+    let x104 = u3.powi(2) * (x3 + x14 - x40 - x47) + pr14;
+    let x105 = u5 * x94;
+    let x106 = x105 + u3.powi(2) * x48;
+    let pr44 = u3.powi(2) * x7;
+    let pr50 = u5.powi(2) * x7;
+    let x107 = pr44 + pr50;
+    let x108 = u5 * x96 + u3.powi(2) * (x2 + x13 + x39 + x49);
+    let pr49 = u5 * x98;
+    let pr46 = u3.powi(2) * x50;
+    let x109 = pr49 + pr46;
+    let x110 = u3.powi(2) * x90;
+    let x111 = x105 - x110;
+    let x112 = rr - x3 - x14 + x40 + x47;
+    let x113 = pr51 + x53 + x27 * x48;
+    let x114 = x90 * x109 - x90 * pr46 + x94 * pr10;
+    let x115 = u3 * (x21 - x29);
     let pr11 = u3 * x0;
-    let x126 = u3 * (ic22 * pr11 + x125);
-    let x127 = u3 * (x22 - x31);
-    let x128 = id11 - id22;
-    let pr9 = u3.powi(2i32) * x0;
-    let x129 = x128 * pr9;
-    let pr22 = u3.powi(2i32) * x1;
-    let x130 = x128 * pr22;
-    let x131 = u3 * x63;
-    let x132 = u3 * x64;
-    let x133 = if11 - if22;
-    let x134 = x133 * pr22;
-    let x135 = ig11 - ig22;
-    let x136 = x135 * pr22;
-    let x137 = x46.powi(2i32);
-    let x138 = x44 * x95;
-    let x139 = x51.powi(2i32);
-    let x140 = x49 * x96;
-    let x141 = x139 - x140;
-    let x142 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x65) + me * (x137 - x138)
-        + mf * x141 + mg * x141;
+    let x116 = u3 * (ic22 * pr11 + x115);
+    let x117 = u3 * (x22 - x30);
+    let x118 = id11 - id22;
+    let pr9 = u3.powi(2) * x0;
+    let x119 = x118 * pr9;
+    let pr22 = u3.powi(2) * x1;
+    let x120 = x118 * pr22;
+    let x121 = u3 * x60;
+    let x122 = u3 * x61;
+    let x123 = if11 - if22;
+    let x124 = x123 * pr22;
+    let x125 = ig11 - ig22;
+    let x126 = x125 * pr22;
+    let x127 = x45.powi(2);
+    let x128 = x43 * x89;
+    let x129 = x50.powi(2);
+    let x130 = x48 * x90;
+    let x131 = x129 - x130;
+    let x132 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x62) + me * (x127 - x128)
+        + mf * x131 + mg * x131;
     let pr3 = u3 * x1;
-    let x143 = u3 * (ic22 * pr3 + x127);
-    let x144 = ie22 * pr11 + x132;
-    let x145 = u3 * x144;
-    let x146 = ie22 * pr3 + x131;
-    let x147 = u3 * x146;
-    let x148 = x133 * pr9;
-    let x149 = x135 * pr9;
-    let x150 = rf - rr + x3 - x48;
-    let x151 = x127 + x131;
-    let x152 = x125 + x132;
-    let x153 = ic11 + ic22;
-    let x154 = x0 * x153;
-    let x155 = u3 * (x22 + x23);
-    let x156 = x1 * x153;
-    let x157 = ic22 + ic33;
-    let x158 = x1 * x157;
-    let x159 = u3 * (x20 + x21);
-    let x160 = x0 * x157;
-    let x161 = u3 * (x25 + x37);
-    let x162 = ie11 + ie22;
+    let x133 = u3 * (ic22 * pr3 + x117);
+    let x134 = ie22 * pr11 + x122;
+    let x135 = u3 * x134;
+    let x136 = ie22 * pr3 + x121;
+    let x137 = u3 * x136;
+    let x138 = x123 * pr9;
+    let x139 = x125 * pr9;
+    let x140 = rf - rr + x3 - x47;
+    let x141 = x117 + x121;
+    let x142 = x115 + x122;
+    let x143 = ic11 + ic22;
+    let x144 = x0 * x143;
+    let x145 = u3 * (x22 + x23);
+    let x146 = x1 * x143;
+    let x147 = ic22 + ic33;
+    let x148 = x1 * x147;
+    let x149 = u3 * (x20 + x21);
+    let x150 = x0 * x147;
+    let x151 = u3 * (x25 + x36);
+    let x152 = ie11 + ie22;
+    let x153 = x1 * x152;
+    let pr39 = u3 * x63;
+    let x154 = ie22 + ie33;
+    let x155 = x0 * x154;
+    let x156 = x1 * x31 + x36 - x65 - x48 * pr1;
+    let pr12 = u3 * x99;
+    let x157 = x50 * pr12 - x95 * pr38;
+    let x158 = x0 * x152;
+    let x159 = x1 * x154;
+    let x160 = 2.0 * x22 + x23 + x25 - x30 + 2.0 * x36 - x59;
+    let x161 = x0 * x160;
+    let x162 = x20 + 2.0 * x21 + 2.0 * x24 - x29 - x37 + x38;
     let x163 = x1 * x162;
-    let pr39 = u3 * x66;
-    let x164 = pr39;
-    let x165 = ie22 + ie33;
-    let x166 = x0 * x165;
-    let x167 = x1 * x32 + x37 - x68 - x49 * pr1;
-    let pr12 = u3 * x108;
-    let x168 = x51 * pr12 - x104 * pr38;
-    let x169 = x0 * x162;
-    let x170 = x1 * x165;
-    let x171 = 2.0 * x22 + x23 + x25 - x31 + 2.0 * x37 - x62;
-    let x172 = x0 * x171;
-    let x173 = x20 + 2.0 * x21 + 2.0 * x24 - x30 - x38 + x39;
-    let x174 = x1 * x173;
-    let x175 = x139 + x140;
-    let x176 = mc * (x12 + x65) - x0 * x173 - x1 * x171 + me * (x137 + x138) + mf * x175
-        + mg * x175;
-    let x177 = u5 * (x125 + u3 * (x21 + x154)) + u5 * (x159 + u3 * (x21 - x160))
-        + u5 * (x164 + u3 * (x24 - x166)) + u5 * (x132 + u3 * (x24 + x169));
-    let x178 = u5 * (x155 + u3 * (x22 - x156)) + u5 * (x127 + u3 * (x22 + x158))
-        + u5 * (x161 + u3 * (x37 - x163)) + u5 * (x131 + u3 * (x37 + x170));
-    let x179 = x57 + x58;
-    let x180 = x37 - x68 - x1 * x89 - d3 * x179;
-    let x181 = ie11 - ie22;
-    let x182 = u5 * if11;
-    let x183 = u5 * ig11;
+    let x164 = x129 + x130;
+    let x165 = mc * (x12 + x62) - x0 * x162 - x1 * x160 + me * (x127 + x128) + mf * x164
+        + mg * x164;
+    let x166 = u5 * (x115 + u3 * (x21 + x144)) + u5 * (x149 + u3 * (x21 - x150))
+        + u5 * (pr39 + u3 * (x24 - x155)) + u5 * (x122 + u3 * (x24 + x158));
+    let x167 = u5 * (x145 + u3 * (x22 - x146)) + u5 * (x117 + u3 * (x22 + x148))
+        + u5 * (x151 + u3 * (x36 - x153)) + u5 * (x121 + u3 * (x36 + x159));
+    let x168 = x54 + x55;
+    let x169 = x36 - x65 - x1 * x83 - d3 * x168;
+    let x170 = ie11 - ie22;
+    let x171 = u5 * if11;
+    let x172 = u5 * ig11;
     let pr56 = x1 * pr9;
-    let x184 = x36 - u5.powi(2i32) * ie31 + x144 * pr3 - x133 * pr56 - x135 * pr56
-        + u3 * (x63 * pr11 - x64 * pr3);
-    let pr43 = u3.powi(2i32) * x1.powi(2i32);
-    let x185 = x146 * pr3 + u5.powi(2i32) * x181 - u5 * (x81 - x182) - x133 * pr43
-        - u5 * (x82 - x183) - x135 * pr43;
-    let x186 = x97 + x98;
-    let x187 = x52 + x53;
-    let x188 = d3 * x187;
-    let x189 = x24 - x0 * x32 - x70 - x188;
-    let pr41 = u3 * x102;
-    let x190 = x46 * pr41;
-    let x191 = u3 * x51 * x104;
-    let x192 = x96 * pr12 - x191;
-    let x193 = x24 - x70 - x188 + x0 * x89;
-    let x194 = g * x29;
-    let x195 = x51 * x119 - x107 * pr10 - x49 * x116 + x103 * pr23;
+    let x173 = x35 - u5.powi(2) * ie31 + x134 * pr3 - x123 * pr56 - x125 * pr56
+        + u3 * (x60 * pr11 - x61 * pr3);
+    let pr43 = u3.powi(2) * x1.powi(2);
+    let x174 = x136 * pr3 + u5.powi(2) * x170 - u5 * (x76 - x171) - x123 * pr43
+        - u5 * (x77 - x172) - x125 * pr43;
+    let x175 = pr52 + pr57;
+    let x176 = pr27 + pr28;
+    let x177 = d3 * x176;
+    let x178 = x24 - x0 * x31 - x67 - x177;
+    let pr41 = u3 * x93;
+    let x179 = x45 * pr41;
+    let x180 = u3 * x50 * x95;
+    let x181 = x90 * pr12 - x180;
+    let x182 = x24 - x67 - x177 + x0 * x83;
+    let x183 = g * x28;
+    let x184 = x50 * x109 - x98 * pr10 - x48 * x106 + x94 * pr23;
     let pr54 = x0 * x16;
-    let x196 = ie31 - me * (x44 * pr54 + x1 * x16 * x46) - (x0 * x49 + x1 * x51) * pr1;
-    let x197 = x0 * x61 - x0 * (u8 + u9);
-    let x198 = x81 + x82;
-    let x199 = u3 * if22 * (x0 * x60 - u8 * x0);
+    let x185 = ie31 - me * (x43 * pr54 + x1 * x16 * x45) - (x0 * x48 + x1 * x50) * pr1;
+    let x186 = x0 * x58 - x0 * (u8 + u9);
+    let x187 = x76 + x77;
+    let x188 = u3 * if22 * (x0 * x57 - u8 * x0);
     let pr19 = u3 * ig22;
-    let x200 = x197 * pr19;
-    let x201 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
-    let x202 = x2 + x13 + x18 + x40 + x45 + x50;
-    let x203 = 2.0 * x2 + 2.0 * x50;
-    let x204 = 2.0 * rr - x3 - x14 - x17 + x41 + x43 + x48;
-    let x205 = 2.0 * rr - 2.0 * x3 + 2.0 * x48;
-    let x206 = 2.0 * x76 + x93 * pr4;
-    let x207 = x79 + u5 * (2.0 * x2 + x50);
+    let x189 = x186 * pr19;
+    let x190 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
+    let x191 = x2 + x13 + x18 + x39 + x44 + x49;
+    let x192 = 2.0 * x2 + 2.0 * x49;
+    let x193 = 2.0 * rr - x3 - x14 - x17 + x40 + x42 + x47;
+    let x194 = 2.0 * rr - 2.0 * x3 + 2.0 * x47;
+    let x195 = 2.0 * x72 + x87 * pr4;
+    let x196 = x74 + u5 * (2.0 * x2 + x49);
     let pr5 = u5 * mc;
-    let pr34 = x91 * pr5;
-    let x208 = pr34;
-    let x209 = mf * x207;
-    let x210 = mg * x207;
-    let x211 = x35 - x75 + u5 * x44;
-    let x212 = x77 - u5 * (2.0 * x3 - x48);
-    let pr48 = u5 * x46;
-    let x213 = x33 + x76 + pr48;
-    let x214 = x3 + x14 + x17 - x41 - x43 - x48;
-    let x215 = 2.0 * x3 - 2.0 * x48;
-    let x216 = u5 * (2.0 * x37 - x62 + x170);
-    let x217 = u5 * (2.0 * x22 - x31 + x158) + x216;
-    let x218 = u5 * (2.0 * x24 - x38 + x169) + u5 * (2.0 * x21 - x30 + x154);
-    let x219 = u5 * (2.0 * x24 + x39 - x166);
-    let x220 = u5 * (x20 + 2.0 * x21 - x160) + x219;
-    let x221 = u5 * (2.0 * x22 + x23 - x156) + u5 * (x25 + 2.0 * x37 - x163);
-    let x222 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x37 - x1 * (ie11 - ie22 - ie33));
-    let x223 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
+    let pr34 = x85 * pr5;
+    let x197 = mf * x196;
+    let x198 = mg * x196;
+    let x199 = x34 - x71 + u5 * x43;
+    let x200 = x73 - u5 * (2.0 * x3 - x47);
+    let pr48 = u5 * x45;
+    let x201 = x32 + x72 + pr48;
+    let x202 = x3 + x14 + x17 - x40 - x42 - x47;
+    let x203 = 2.0 * x3 - 2.0 * x47;
+    let x204 = u5 * (2.0 * x36 - x59 + x159);
+    let x205 = u5 * (2.0 * x22 - x30 + x148) + x204;
+    let x206 = u5 * (2.0 * x24 - x37 + x158) + u5 * (2.0 * x21 - x29 + x144);
+    let x207 = u5 * (2.0 * x24 + x38 - x155);
+    let x208 = u5 * (x20 + 2.0 * x21 - x150) + x207;
+    let x209 = u5 * (2.0 * x22 + x23 - x146) + u5 * (x25 + 2.0 * x36 - x153);
+    let x210 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x36 - x1 * (ie11 - ie22 - ie33));
+    let x211 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
-    let x224 = x81 + x82 - 2.0 * x182 - 2.0 * x183 - u5 * (ie11 - ie22 + ie33);
-    let x225 = x49 * x207 + x51 * x212;
-    let x226 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
-    let x227 = u3 * x150;
-    let x228 = u3 * pr10;
-    let x229 = u5d * x51 + x115;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_q[64usize] = 0.0;
-    k_q[65usize] = 0.0;
-    k_q[66usize] = 0.0;
-    k_q[67usize] = 0.0;
-    k_q[68usize] = 0.0;
-    k_q[69usize] = 0.0;
-    k_q[70usize] = 0.0;
-    k_q[71usize] = 0.0;
-    k_q[72usize] = 0.0;
-    k_q[73usize] = 0.0;
-    k_q[74usize] = 0.0;
-    k_q[75usize] = 0.0;
-    k_q[76usize] = 0.0;
-    k_q[77usize] = 0.0;
-    k_q[78usize] = 0.0;
-    k_q[79usize] = 0.0;
-    k_q[80usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 0.0;
-    k_u[10usize] = 1.0;
-    k_u[11usize] = 0.0;
-    k_u[12usize] = 0.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 0.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 1.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 0.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 0.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 0.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 1.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 0.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 0.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 1.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 0.0;
-    k_u[45usize] = 0.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 0.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 1.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 0.0;
-    k_u[55usize] = 0.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 1.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 0.0;
-    k_u[64usize] = 0.0;
-    k_u[65usize] = 0.0;
-    k_u[66usize] = 0.0;
-    k_u[67usize] = 0.0;
-    k_u[68usize] = 0.0;
-    k_u[69usize] = 0.0;
-    k_u[70usize] = 1.0;
-    k_u[71usize] = 0.0;
-    k_u[72usize] = 0.0;
-    k_u[73usize] = 0.0;
-    k_u[74usize] = 0.0;
-    k_u[75usize] = 0.0;
-    k_u[76usize] = 0.0;
-    k_u[77usize] = 0.0;
-    k_u[78usize] = 0.0;
-    k_u[79usize] = 0.0;
-    k_u[80usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
-    let pr61 = u7d * x29;
+    let x212 = x76 + x77 - 2.0 * x171 - 2.0 * x172 - u5 * (ie11 - ie22 + ie33);
+    let x213 = x48 * x196 + x50 * x200;
+    let x214 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
+    let x215 = u3 * x140;
+    let x216 = u3 * pr10;
+    let x217 = u5d * x50 + x105;
+    *k_q = [0.0; 81];
+    *k_u = [0.0; 81];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[10] = 1.0;
+    // dk/du[2][2]
+    k_u[20] = 1.0;
+    // dk/du[3][3]
+    k_u[30] = 1.0;
+    // dk/du[4][4]
+    k_u[40] = 1.0;
+    // dk/du[5][5]
+    k_u[50] = 1.0;
+    // dk/du[6][6]
+    k_u[60] = 1.0;
+    // dk/du[7][7]
+    k_u[70] = 1.0;
+    // dk/du[8][8]
+    k_u[80] = 1.0;
+    *r_q = [0.0; 81];
+    let pr61 = u7d * x28;
     let pr17 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - u3d * x54 - u4d * x99 - pr61 - 2.0 * (u5 * pr17)
-        - x102 * pr0 - x104 * pr8;
-    r_q[3usize] = -(x109 + u3d * x99 + 2.0 * x110 + x111);
-    r_q[4usize] = -(x55 + mf * x116 + mg * x116 + mc * x112 + me * x114);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x29 + x0 * pr61);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = 0.0;
-    r_q[9usize] = 0.0;
-    r_q[10usize] = 0.0;
-    r_q[11usize] = -(lam_2 + lam_4 - u5d * x59 + mc * x117 + me * x118 + mf * x119
-        + mg * x119);
-    let pr47 = u3.powi(2i32) * x122;
-    r_q[12usize] = x55 - u3.powi(2i32) * pr24 + mf * x121 + mg * x121
-        + mc * (x34 - u3.powi(2i32) * x11) + me * (x113 - pr47);
-    r_q[13usize] = -(x109 + 2.0 * x110 + x111 - u3d * x123 - u4d * x54);
-    r_q[14usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 - u3d * x51 - u4d * x91 - pr61 - 2.0 * (u5 * pr17) - x93 * pr0
+        - x95 * pr8;
+    // dR/dq[0][3]
+    r_q[3] = -(x100 + u3d * x91 + 2.0 * x101 + x102);
+    // dR/dq[0][4]
+    r_q[4] = -(x52 + mf * x106 + mg * x106 + mc * x103 + me * x104);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x28 + x0 * pr61);
+    // dR/dq[1][2]
+    r_q[11] = -(lam_2 + lam_4 - u5d * x56 + mc * x107 + me * x108 + mf * x109
+        + mg * x109);
+    let pr47 = u3.powi(2) * x112;
+    // dR/dq[1][3]
+    r_q[12] = x52 - u3.powi(2) * pr24 + mf * x111 + mg * x111
+        + mc * (x33 - u3.powi(2) * x11) + me * (pr14 - pr47);
+    // dR/dq[1][4]
+    r_q[13] = -(x100 + 2.0 * x101 + x102 - u3d * x113 - u4d * x51);
     let pr18 = x16 * pr0;
-    r_q[15usize] = -(u3 * (u3 * pr1 + pr18));
-    r_q[16usize] = 0.0;
-    r_q[17usize] = 0.0;
-    r_q[18usize] = 0.0;
-    r_q[19usize] = 0.0;
-    let pr59 = u1d * x54;
-    r_q[20usize] = -pr59;
+    // dR/dq[1][6]
+    r_q[15] = -(u3 * (u3 * pr1 + pr18));
+    let pr59 = u1d * x51;
+    // dR/dq[2][2]
+    r_q[20] = -pr59;
     let pr31 = u8d * x26;
-    let pr60 = u1d * x99;
-    r_q[21usize] = id22 * u6d + pr31 + x36
-        + x0 * (x130 + x134 + x136 - x143 - x147 + u3 * x151)
-        + x1 * (x126 - x129 + x145 - x148 - x149 - u3 * x152)
-        + mc * (x11 * x117 - x11 * pr44 + x10 * pr50)
-        + me * (x95 * x118 - x46 * pr47 + x46 * pr14) + mf * x124 + mg * x124
-        + u5d * x142 - pr60 - lam_4 * x150;
-    let pr20 = u3 * x106;
-    r_q[22usize] = x0 * x177 + x1 * x178
-        + (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 + u2d * x123
-        - u7d * x167 - me * (x46 * pr20 - x44 * pr41) - mf * x168 - mg * x168
-        - lam_5 * x49
+    let pr60 = u1d * x91;
+    // dR/dq[2][3]
+    r_q[21] = id22 * u6d + pr31 + x35
+        + x0 * (x120 + x124 + x126 - x133 - x137 + u3 * x141)
+        + x1 * (x116 - x119 + x135 - x138 - x139 - u3 * x142)
+        + mc * (x11 * x107 - x11 * pr44 + x10 * pr50)
+        + me * (x89 * x108 - x45 * pr47 + x45 * pr14) + mf * x114 + mg * x114
+        + u5d * x132 - pr60 - lam_4 * x140;
+    let pr20 = u3 * x97;
+    // dR/dq[2][4]
+    r_q[22] = x0 * x166 + x1 * x167
+        + (2.0 * (u5 * x10.powi(2)) - 2.0 * (u5 * x7.powi(2))) * pr2 + u2d * x113
+        - u7d * x156 - me * (x45 * pr20 - x43 * pr41) - mf * x157 - mg * x157
+        - lam_5 * x48
         + u3d
-            * (2.0 * x67 - x172 + 2.0 * (x44 * pr7) + x49 * (2.0 * x52 + 2.0 * x53)
-                + x174) + u4d * x176;
-    r_q[23usize] = 0.0;
-    let pr64 = lam_4 * x69;
-    let pr45 = u3.powi(2i32) * x16;
-    let pr29 = u1d * x29;
-    r_q[24usize] = pr64 + x1 * x184 + pr1 * pr49 + me * (x16 * x118 - x46 * pr45) - pr29
-        + x1 * pr31 + u5d * x180 - x0 * x185;
-    r_q[25usize] = 0.0;
-    r_q[26usize] = 0.0;
-    r_q[27usize] = 0.0;
-    r_q[28usize] = 0.0;
-    r_q[29usize] = -pr60;
-    let pr40 = u3 * x96;
-    r_q[30usize] = -(u3
-        * (x186 * pr40 + u3 * rr.powi(2i32) * md + x95 * x122 * pr0
-            + x11.powi(2i32) * pr2) + g * x99 + x0 * (x126 - x129 + x145 - x148 - x149)
-        - lam_1 * x150 - x1 * (x130 + x134 + x136 - x143 - x147));
-    r_q[31usize] = x72 - x73 - x0 * x178
+            * (2.0 * x64 - x161 + 2.0 * (x43 * pr7) + x48 * (2.0 * pr27 + 2.0 * pr28)
+                + x163) + u4d * x165;
+    let pr64 = lam_4 * x66;
+    let pr45 = u3.powi(2) * x16;
+    let pr29 = u1d * x28;
+    // dR/dq[2][6]
+    r_q[24] = pr64 + x1 * x173 + pr1 * pr49 + me * (x16 * x108 - x45 * pr45) - pr29
+        + x1 * pr31 + u5d * x169 - x0 * x174;
+    // dR/dq[3][2]
+    r_q[29] = -pr60;
+    let pr40 = u3 * x90;
+    // dR/dq[3][3]
+    r_q[30] = -(u3
+        * (x175 * pr40 + u3 * rr.powi(2) * md + x89 * x112 * pr0 + x11.powi(2) * pr2)
+        + g * x91 + x0 * (x116 - x119 + x135 - x138 - x139) - lam_1 * x140
+        - x1 * (x120 + x124 + x126 - x133 - x137));
+    // dR/dq[3][4]
+    r_q[31] = x68 - x69 - x0 * x167
         + u4d
-            * (2.0 * (x11 * pr25) + x172 - x174 + 2.0 * (x95 * pr7) + 2.0 * (x96 * pr27)
-                + 2.0 * (x96 * pr28)) - u7d * x189 - me * (x95 * pr20 - x190) - mf * x192
-        - mg * x192 + u3d * x176 + (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2
-        + x1 * x177;
-    r_q[32usize] = 0.0;
-    r_q[33usize] = -(x71 + x0 * x184 + x194 + x1 * x185 + (x115 + x120) * pr1
-        + me * (x95 * pr45 + x16 * pr14) - u5d * x193 + x0 * pr31);
-    r_q[34usize] = 0.0;
-    r_q[35usize] = 0.0;
-    r_q[36usize] = 0.0;
-    r_q[37usize] = 0.0;
-    r_q[38usize] = u2d * x59;
-    r_q[39usize] = x72 - x73 + x28 * (x191 - x49 * pr12) + u3d * x142
-        + me * (x190 - x44 * pr20);
-    r_q[40usize] = -(pr59 - lam_4 * x51
-        + u3 * (x0 * (x125 + x132 + x159 + x164) + x1 * (x127 + x131 + x155 + x161))
+            * (2.0 * (x11 * pr25) + x161 - x163 + 2.0 * (x89 * pr7) + 2.0 * (x90 * pr27)
+                + 2.0 * (x90 * pr28)) - u7d * x178 - me * (x89 * pr20 - x179) - mf * x181
+        - mg * x181 + u3d * x165 + (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2
+        + x1 * x166;
+    // dR/dq[3][6]
+    r_q[33] = -(pr63 + x0 * x173 + x183 + x1 * x174 + (x105 + x110) * pr1
+        + me * (x89 * pr45 + x16 * pr14) - u5d * x182 + x0 * pr31);
+    // dR/dq[4][2]
+    r_q[38] = u2d * x56;
+    // dR/dq[4][3]
+    r_q[39] = x68 - x69 + x27 * (x180 - x48 * pr12) + u3d * x132
+        + me * (x179 - x43 * pr20);
+    // dR/dq[4][4]
+    r_q[40] = -(pr59 - lam_4 * x50
+        + u3 * (x0 * (x115 + x122 + x149 + pr39) + x1 * (x117 + x121 + x145 + x151))
         - mc
-            * (x7 * x117 - u5.powi(2i32) * x7.powi(2i32) - x10 * x112
-                + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x46 * x118 - x105 * pr48 - x44 * x114 + x44 * pr14) - mf * x195
-        - mg * x195 - lam_1 * x49 - g * x59);
-    r_q[41usize] = 0.0;
-    r_q[42usize] = -(x198 * pr11 - u4d * x193 - u7d * x196 - x199 - x200 - u3d * x180);
-    r_q[43usize] = 0.0;
-    r_q[44usize] = 0.0;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = 0.0;
-    r_q[47usize] = 0.0;
-    r_q[48usize] = id22 * u3d;
-    r_q[49usize] = 0.0;
-    r_q[50usize] = 0.0;
-    r_q[51usize] = 0.0;
-    r_q[52usize] = 0.0;
-    r_q[53usize] = 0.0;
-    r_q[54usize] = 0.0;
-    r_q[55usize] = 0.0;
-    r_q[56usize] = -pr29;
-    r_q[57usize] = -(x71 + x194 + u3 * (x131 + x201 + pr1 * pr40 + x122 * pr18));
-    r_q[58usize] = x74 + u3 * (ie31 * pr4 - x0 * (x81 + x82 + u5 * x165)) + u5 * pr39
-        - x106 * pr18 - u3d * x167 - u4d * x189 - pr1 * pr12;
-    r_q[59usize] = 0.0;
-    r_q[60usize] = -(x1 * (x194 + u3 * (x131 + x201))
-        + (u3.powi(2i32) * d3 - x0 * x119 + x103 * pr4) * pr1
-        - me * (x118 * pr54 - u3.powi(2i32) * x16.powi(2i32) - x16 * x100 * pr4)
-        - u5d * x196 - x0 * pr64 + x0 * pr29 + x1 * pr63
-        - u5 * (x81 + x82 - u5 * x181 - x182 - x183));
-    r_q[61usize] = 0.0;
-    r_q[62usize] = 0.0;
-    r_q[63usize] = 0.0;
-    r_q[64usize] = 0.0;
-    r_q[65usize] = 0.0;
-    r_q[66usize] = u3d * x26;
-    r_q[67usize] = 0.0;
-    r_q[68usize] = 0.0;
+            * (x7 * x107 - u5.powi(2) * x7.powi(2) - x10 * x103
+                + u5.powi(2) * x10.powi(2))
+        - me * (x45 * x108 - x96 * pr48 - x43 * x104 + x43 * pr14) - mf * x184
+        - mg * x184 - lam_1 * x48 - g * x56);
+    // dR/dq[4][6]
+    r_q[42] = -(x187 * pr11 - u4d * x182 - u7d * x185 - x188 - x189 - u3d * x169);
+    // dR/dq[5][3]
+    r_q[48] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[56] = -pr29;
+    // dR/dq[6][3]
+    r_q[57] = -(pr63 + x183 + u3 * (x121 + x190 + pr1 * pr40 + x112 * pr18));
+    // dR/dq[6][4]
+    r_q[58] = x70 + u3 * (ie31 * pr4 - x0 * (x76 + x77 + u5 * x154)) + u5 * pr39
+        - x97 * pr18 - u3d * x156 - u4d * x178 - pr1 * pr12;
+    // dR/dq[6][6]
+    r_q[60] = -(x1 * (x183 + u3 * (x121 + x190))
+        + (u3.powi(2) * d3 - x0 * x109 + x94 * pr4) * pr1
+        - me * (x108 * pr54 - u3.powi(2) * x16.powi(2) - x16 * x92 * pr4) - u5d * x185
+        - x0 * pr64 + x0 * pr29 + x1 * pr63
+        - u5 * (x76 + x77 - u5 * x170 - x171 - x172));
+    // dR/dq[7][3]
+    r_q[66] = u3d * x26;
     let pr53 = x0 * u4d;
     let pr55 = x1 * u3d;
-    r_q[69usize] = -(x74 - x199 - x200 + x26 * pr53 - x26 * pr55);
-    r_q[70usize] = 0.0;
-    r_q[71usize] = 0.0;
-    r_q[72usize] = 0.0;
-    r_q[73usize] = 0.0;
-    r_q[74usize] = 0.0;
-    r_q[75usize] = ig22 * u3d;
-    r_q[76usize] = 0.0;
-    r_q[77usize] = 0.0;
-    r_q[78usize] = -(ig22 * (pr53 - u3 * x197 - pr55));
-    r_q[79usize] = 0.0;
-    r_q[80usize] = 0.0;
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x7 * pr2) + x203 * pr8 + x202 * pr0);
-    r_u[3usize] = -(2.0 * (u3 * pr24) + x204 * pr0 + x92 * pr2 + x205 * pr8);
-    r_u[4usize] = -(x208 + me * x206 + x209 + x210);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(u3 * d3 * (2.0 * mf + 2.0 * mg) + x94 * pr0);
-    r_u[7usize] = 0.0;
-    r_u[8usize] = 0.0;
-    r_u[9usize] = 0.0;
-    r_u[10usize] = 0.0;
-    let pr33 = x90 * pr5;
-    r_u[11usize] = pr33 + me * x211 - x28 * x212;
-    r_u[12usize] = x208 + x209 + x210 + me * x213;
-    let pr35 = x214 * pr0;
-    r_u[13usize] = 2.0 * pr17 + x215 * pr8 + pr35;
-    r_u[14usize] = 0.0;
-    r_u[15usize] = 0.0;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = 0.0;
-    r_u[19usize] = 0.0;
-    r_u[20usize] = x1 * x218 + x7 * pr33 + x211 * pr7 - x187 * x212 - x0 * x217;
-    r_u[21usize] = x81 + x82 + x83 + x7 * pr34 + x213 * pr7 + x207 * pr27 + x207 * pr28
-        - x1 * x221 - x0 * x220;
-    let pr21 = u3 * x215;
-    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x222 + x46 * pr35 + x187 * pr21 + x1 * x223;
-    r_u[23usize] = 0.0;
-    r_u[24usize] = x1 * x224;
-    r_u[25usize] = 0.0;
-    r_u[26usize] = 0.0;
-    r_u[27usize] = 0.0;
-    r_u[28usize] = 0.0;
-    r_u[29usize] = -(x81 + x82 + x83 + x0 * x218 + x1 * x217 + x186 * x212 - x11 * pr33
-        - x211 * pr26);
-    r_u[30usize] = x11 * pr34 + x0 * x221 + x213 * pr26 + x207 * pr52 + x207 * pr57
-        - x1 * x220;
-    r_u[31usize] = x186 * pr21 + x95 * pr35 - x1 * x222 - x0 * x223
+    // dR/dq[7][6]
+    r_q[69] = -(x70 - x188 - x189 + x26 * pr53 - x26 * pr55);
+    // dR/dq[8][3]
+    r_q[75] = ig22 * u3d;
+    // dR/dq[8][6]
+    r_q[78] = -(ig22 * (pr53 - u3 * x186 - pr55));
+    *r_u = [0.0; 81];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x7 * pr2) + x192 * pr8 + x191 * pr0);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr24) + x193 * pr0 + x86 * pr2 + x194 * pr8);
+    // dR/du[0][4]
+    r_u[4] = -(pr34 + me * x195 + x197 + x198);
+    // dR/du[0][6]
+    r_u[6] = -(u3 * d3 * (2.0 * mf + 2.0 * mg) + x88 * pr0);
+    let pr33 = x84 * pr5;
+    // dR/du[1][2]
+    r_u[11] = pr33 + me * x199 - x27 * x200;
+    // dR/du[1][3]
+    r_u[12] = pr34 + x197 + x198 + me * x201;
+    let pr35 = x202 * pr0;
+    // dR/du[1][4]
+    r_u[13] = 2.0 * pr17 + x203 * pr8 + pr35;
+    // dR/du[2][2]
+    r_u[20] = x1 * x206 + x7 * pr33 + x199 * pr7 - x176 * x200 - x0 * x205;
+    // dR/du[2][3]
+    r_u[21] = x76 + x77 + x78 + x7 * pr34 + x201 * pr7 + x196 * pr27 + x196 * pr28
+        - x1 * x209 - x0 * x208;
+    let pr21 = u3 * x203;
+    // dR/du[2][4]
+    r_u[22] = 2.0 * (x7 * pr17) - x0 * x210 + x45 * pr35 + x176 * pr21 + x1 * x211;
+    // dR/du[2][6]
+    r_u[24] = x1 * x212;
+    // dR/du[3][2]
+    r_u[29] = -(x76 + x77 + x78 + x0 * x206 + x1 * x205 + x175 * x200 - x11 * pr33
+        - x199 * pr26);
+    // dR/du[3][3]
+    r_u[30] = x11 * pr34 + x0 * x209 + x201 * pr26 + x196 * pr52 + x196 * pr57
+        - x1 * x208;
+    // dR/du[3][4]
+    r_u[31] = x175 * pr21 + x89 * pr35 - x1 * x210 - x0 * x211
         - u3 * (id22 + if22 + ig22 - 2.0 * (x11 * pr51));
     let pr36 = u3 * id22;
-    r_u[32usize] = -pr36;
-    r_u[33usize] = -(x0 * x224);
+    // dR/du[3][5]
+    r_u[32] = -pr36;
+    // dR/du[3][6]
+    r_u[33] = -(x0 * x212);
     let pr37 = u3 * x26;
-    r_u[34usize] = -pr37;
-    r_u[35usize] = -pr19;
-    r_u[36usize] = 0.0;
-    r_u[37usize] = 0.0;
-    let pr32 = x44 * pr0;
-    let pr42 = u3 * x179;
-    r_u[38usize] = x0 * x151 - x202 * pr32 - x203 * pr42 - x1 * x152
-        - u3 * (2.0 * x67 - x0 * (x22 - x31 + x37 - x62) + x1 * (x21 + x24 - x30 - x38));
-    r_u[39usize] = u3
-        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x39)
-            + x1 * (x22 + x23 + x25 + x37)) + x0 * x152 + x1 * x151 - x204 * pr32
-        - x92 * pr17 - x205 * pr42;
-    r_u[40usize] = -(me * (x44 * x206 + x46 * (2.0 * x75 - x93 * pr6)) + mf * x225
-        + mg * x225 - mc * (x90 * pr13 - u5 * x10 * x91));
-    r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x37 - d3 * (2.0 * x57 + 2.0 * x58) - x226) - x94 * pr32;
-    r_u[43usize] = 0.0;
-    r_u[44usize] = 0.0;
-    r_u[45usize] = 0.0;
-    r_u[46usize] = 0.0;
-    r_u[47usize] = 0.0;
-    r_u[48usize] = pr36;
-    r_u[49usize] = 0.0;
-    r_u[50usize] = 0.0;
-    r_u[51usize] = 0.0;
-    r_u[52usize] = 0.0;
-    r_u[53usize] = 0.0;
-    r_u[54usize] = 0.0;
-    r_u[55usize] = 0.0;
-    r_u[56usize] = -(x216 + x212 * pr1 + x1 * x198 - x211 * pr16);
-    r_u[57usize] = x0 * x198 - x219 + x213 * pr16 + d3 * (x209 + x210);
-    r_u[58usize] = -(u3 * (2.0 * x37 - x226) - x214 * pr18 - pr1 * pr21);
-    r_u[59usize] = 0.0;
-    r_u[60usize] = 0.0;
+    // dR/du[3][7]
+    r_u[34] = -pr37;
+    // dR/du[3][8]
+    r_u[35] = -pr19;
+    let pr32 = x43 * pr0;
+    let pr42 = u3 * x168;
+    // dR/du[4][2]
+    r_u[38] = x0 * x141 - x191 * pr32 - x192 * pr42 - x1 * x142
+        - u3 * (2.0 * x64 - x0 * (x22 - x30 + x36 - x59) + x1 * (x21 + x24 - x29 - x37));
+    // dR/du[4][3]
+    r_u[39] = u3
+        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x38)
+            + x1 * (x22 + x23 + x25 + x36)) + x0 * x142 + x1 * x141 - x193 * pr32
+        - x86 * pr17 - x194 * pr42;
+    // dR/du[4][4]
+    r_u[40] = -(me * (x43 * x195 + x45 * (2.0 * x71 - x87 * pr6)) + mf * x213 + mg * x213
+        - mc * (x84 * pr13 - u5 * x10 * x85));
+    // dR/du[4][6]
+    r_u[42] = u3 * (2.0 * x36 - d3 * (2.0 * x54 + 2.0 * x55) - x214) - x88 * pr32;
+    // dR/du[5][3]
+    r_u[48] = pr36;
+    // dR/du[6][2]
+    r_u[56] = -(x204 + x200 * pr1 + x1 * x187 - x199 * pr16);
+    // dR/du[6][3]
+    r_u[57] = x0 * x187 - x207 + x201 * pr16 + d3 * (x197 + x198);
+    // dR/du[6][4]
+    r_u[58] = -(u3 * (2.0 * x36 - x214) - x202 * pr18 - pr1 * pr21);
     let pr62 = x26 * pr3;
-    r_u[61usize] = -pr62;
+    // dR/du[6][7]
+    r_u[61] = -pr62;
     let pr58 = ig22 * pr3;
-    r_u[62usize] = -pr58;
-    r_u[63usize] = 0.0;
-    r_u[64usize] = 0.0;
-    r_u[65usize] = 0.0;
-    r_u[66usize] = pr37;
-    r_u[67usize] = 0.0;
-    r_u[68usize] = 0.0;
-    r_u[69usize] = pr62;
-    r_u[70usize] = 0.0;
-    r_u[71usize] = 0.0;
-    r_u[72usize] = 0.0;
-    r_u[73usize] = 0.0;
-    r_u[74usize] = 0.0;
-    r_u[75usize] = pr19;
-    r_u[76usize] = 0.0;
-    r_u[77usize] = 0.0;
-    r_u[78usize] = pr58;
-    r_u[79usize] = 0.0;
-    r_u[80usize] = 0.0;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = 0.0;
-    r_r[8usize] = 0.0;
-    r_r[9usize] = 0.0;
-    r_r[10usize] = 0.0;
-    r_r[11usize] = 0.0;
-    r_r[12usize] = -1.0;
-    r_r[13usize] = 0.0;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = 0.0;
-    r_r[16usize] = 0.0;
-    r_r[17usize] = 0.0;
-    r_r[18usize] = 0.0;
-    r_r[19usize] = 0.0;
-    r_r[20usize] = 0.0;
-    r_r[21usize] = -1.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    r_r[24usize] = 0.0;
-    r_r[25usize] = 0.0;
-    r_r[26usize] = -1.0;
-    r_r[27usize] = 0.0;
-    r_r[28usize] = 0.0;
-    r_r[29usize] = 0.0;
-    r_r[30usize] = 0.0;
-    r_r[31usize] = 0.0;
-    r_r[32usize] = 0.0;
-    r_r[33usize] = 0.0;
-    r_r[34usize] = 0.0;
-    r_r[35usize] = -1.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr23;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = 0.0;
-    g_q[11usize] = u2;
-    g_q[12usize] = 0.0;
-    g_q[13usize] = 0.0;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = 0.0;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = x84;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = 0.0;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = 0.0;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = 0.0;
-    g_q[27usize] = 0.0;
-    g_q[28usize] = 0.0;
-    g_q[29usize] = u2;
-    g_q[30usize] = x227;
-    g_q[31usize] = -pr10;
-    g_q[32usize] = 0.0;
-    g_q[33usize] = x86;
-    g_q[34usize] = 0.0;
-    g_q[35usize] = 0.0;
-    g_q[36usize] = 0.0;
-    g_q[37usize] = 0.0;
-    g_q[38usize] = x84;
-    g_q[39usize] = x85;
-    g_q[40usize] = x78;
-    g_q[41usize] = 0.0;
-    g_q[42usize] = u8 * pr15;
-    g_q[43usize] = 0.0;
-    g_q[44usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
-    let pr30 = u7d * x69;
-    c_q[3usize] = pr30 - u4d * x150;
-    c_q[4usize] = u5.powi(2i32) * x51 - u5d * x49;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x69 + x1 * pr30;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = 0.0;
-    c_q[11usize] = x87;
-    c_q[12usize] = 0.0;
-    c_q[13usize] = 0.0;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = 0.0;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = x88;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = 0.0;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = 0.0;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = 0.0;
-    c_q[27usize] = 0.0;
-    c_q[28usize] = 0.0;
-    c_q[29usize] = x87;
-    c_q[30usize] = -(x228 - u3d * x150);
-    c_q[31usize] = -x229;
-    c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x69 - u3 * rf * pr6 + x0 * pr30);
-    c_q[34usize] = 0.0;
-    c_q[35usize] = 0.0;
-    c_q[36usize] = 0.0;
-    c_q[37usize] = 0.0;
-    c_q[38usize] = x88;
-    c_q[39usize] = x229;
-    c_q[40usize] = -(u7d * pr15 + x228 - u4d * x51 - u3d * x49);
-    c_q[41usize] = 0.0;
-    c_q[42usize] = rf * (x0 * u8d - u8 * pr4);
-    c_q[43usize] = 0.0;
-    c_q[44usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = 0.0;
-    c_u[10usize] = u3;
-    c_u[11usize] = u2;
-    c_u[12usize] = 0.0;
-    c_u[13usize] = 0.0;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = 0.0;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = x80;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = x84;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = 0.0;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = 0.0;
-    c_u[25usize] = 0.0;
-    c_u[26usize] = 0.0;
-    c_u[27usize] = 0.0;
-    c_u[28usize] = u3;
-    c_u[29usize] = u2;
-    c_u[30usize] = x227;
-    c_u[31usize] = -x207;
-    c_u[32usize] = 0.0;
-    c_u[33usize] = x86;
-    c_u[34usize] = 0.0;
-    c_u[35usize] = 0.0;
-    c_u[36usize] = x80;
-    c_u[37usize] = 0.0;
-    c_u[38usize] = -(u1 - x101);
-    c_u[39usize] = x207;
-    c_u[40usize] = x78;
-    c_u[41usize] = 0.0;
-    c_u[42usize] = -((u5 - u8) * pr15);
-    c_u[43usize] = 0.0;
-    c_u[44usize] = 0.0;
+    // dR/du[6][8]
+    r_u[62] = -pr58;
+    // dR/du[7][3]
+    r_u[66] = pr37;
+    // dR/du[7][6]
+    r_u[69] = pr62;
+    // dR/du[8][3]
+    r_u[75] = pr19;
+    // dR/du[8][6]
+    r_u[78] = pr58;
+    *r_r = [0.0; 36];
+    // dR/dr[3][0]
+    r_r[12] = -1.0;
+    // dR/dr[5][1]
+    r_r[21] = -1.0;
+    // dR/dr[6][2]
+    r_r[26] = -1.0;
+    // dR/dr[8][3]
+    r_r[35] = -1.0;
+    *g_q = [0.0; 45];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr23;
+    // d(Bu)/dq[1][2]
+    g_q[11] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[20] = x79;
+    // d(Bu)/dq[3][2]
+    g_q[29] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[30] = x215;
+    // d(Bu)/dq[3][4]
+    g_q[31] = -pr10;
+    // d(Bu)/dq[3][6]
+    g_q[33] = x80;
+    // d(Bu)/dq[4][2]
+    g_q[38] = x79;
+    // d(Bu)/dq[4][3]
+    g_q[39] = pr10;
+    // d(Bu)/dq[4][4]
+    g_q[40] = pr38;
+    // d(Bu)/dq[4][6]
+    g_q[42] = u8 * pr15;
+    *c_q = [0.0; 45];
+    let pr30 = u7d * x66;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr30 - u4d * x140;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x50 - u5d * x48;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x66 + x1 * pr30;
+    // d(Ba+b)/dq[1][2]
+    c_q[11] = x81;
+    // d(Ba+b)/dq[2][2]
+    c_q[20] = x82;
+    // d(Ba+b)/dq[3][2]
+    c_q[29] = x81;
+    // d(Ba+b)/dq[3][3]
+    c_q[30] = -(x216 - u3d * x140);
+    // d(Ba+b)/dq[3][4]
+    c_q[31] = -x217;
+    // d(Ba+b)/dq[3][6]
+    c_q[33] = -(u3d * x66 - u3 * rf * pr6 + x0 * pr30);
+    // d(Ba+b)/dq[4][2]
+    c_q[38] = x82;
+    // d(Ba+b)/dq[4][3]
+    c_q[39] = x217;
+    // d(Ba+b)/dq[4][4]
+    c_q[40] = -(u7d * pr15 + x216 - u4d * x50 - u3d * x48);
+    // d(Ba+b)/dq[4][6]
+    c_q[42] = rf * (x0 * u8d - u8 * pr4);
+    *c_u = [0.0; 45];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[10] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[11] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[18] = x75;
+    // d(Ba+b)/du[2][2]
+    c_u[20] = x79;
+    // d(Ba+b)/du[3][1]
+    c_u[28] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[29] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[30] = x215;
+    // d(Ba+b)/du[3][4]
+    c_u[31] = -x196;
+    // d(Ba+b)/du[3][6]
+    c_u[33] = x80;
+    // d(Ba+b)/du[4][0]
+    c_u[36] = x75;
+    // d(Ba+b)/du[4][2]
+    c_u[38] = -(u1 - pr23);
+    // d(Ba+b)/du[4][3]
+    c_u[39] = x196;
+    // d(Ba+b)/du[4][4]
+    c_u[40] = pr38;
+    // d(Ba+b)/du[4][6]
+    c_u[42] = -((u5 - u8) * pr15);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 9usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 9],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 9];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 1919 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 1905 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 9usize],
+    acc: &mut [f64; 9],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg = p[26usize];
-    let ig11 = p[27usize];
-    let ig22 = p[28usize];
-    let t9 = r[3usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
+    let t9 = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -6536,7 +5962,7 @@ pub fn state_accelerations(
     let x10 = pr5 - x7 * pr11;
     let pr52 = x3 * x6;
     let x11 = pr52 + x5 * pr9;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = d1 * x4;
@@ -6544,607 +5970,554 @@ pub fn state_accelerations(
     let x15 = d3 * x8;
     let x16 = d1 * x5;
     let pr43 = d2 * x4;
-    let x17 = pr43;
     let pr2 = d3 * x7;
-    let x18 = pr2;
-    let x19 = d3 * x6;
+    let x17 = d3 * x6;
     let pr39 = u7 * x4;
-    let x20 = pr2 * pr39;
+    let x18 = pr2 * pr39;
     let pr28 = rf * x11;
-    let x21 = d1 + x19 + x7 * pr28 * ir0;
-    let x22 = x5 * x21;
-    let x23 = x18 - x6 * pr28 * ir0;
-    let x24 = l1 * x4 + l2 * x5;
-    let x25 = l2 * x4;
-    let x26 = l1 * x5;
-    let x27 = x25 - x26;
-    let x28 = rr - x25 + x26;
-    let x29 = x24.powi(2i32);
-    let pr42 = rr.powi(2i32) * md;
-    let x30 = pr42;
+    let x19 = d1 + x17 + x7 * pr28 * ir0;
+    let x20 = x5 * x19;
+    let x21 = pr2 - x6 * pr28 * ir0;
+    let x22 = l1 * x4 + l2 * x5;
+    let x23 = l2 * x4;
+    let x24 = l1 * x5;
+    let x25 = x23 - x24;
+    let x26 = rr - x23 + x24;
+    let x27 = x22.powi(2);
+    let pr42 = rr.powi(2) * md;
     let pr18 = x4 * x6;
-    let x31 = l3 * pr18;
-    let x32 = l4 * x5;
-    let x33 = l3 * x8;
-    let x34 = l4 * x4;
-    let x35 = l3 * x5 * x6;
-    let x36 = u5 * d2;
-    let x37 = d2 + l4;
-    let x38 = d3 + l3;
-    let x39 = x4 * x37;
+    let x28 = l3 * pr18;
+    let x29 = l4 * x5;
+    let x30 = l3 * x8;
+    let x31 = l4 * x4;
+    let x32 = l3 * x5 * x6;
+    let x33 = u5 * d2;
+    let x34 = d2 + l4;
+    let x35 = d3 + l3;
+    let x36 = x4 * x34;
     let pr1 = u5 * x5;
-    let x40 = d2 * pr1;
+    let x37 = d2 * pr1;
     let pr26 = u7 * d3;
-    let x41 = x6 * pr26;
-    let x42 = u7 * pr2;
-    let x43 = d1 + x19;
-    let x44 = x5 * x43;
-    let x45 = x17 - x44;
-    let x46 = x4 * x43;
-    let x47 = x14 + x46;
-    let x48 = x47.powi(2i32);
-    let x49 = x45.powi(2i32) + x48;
+    let x38 = x6 * pr26;
+    let x39 = u7 * pr2;
+    let x40 = d1 + x17;
+    let x41 = x5 * x40;
+    let x42 = pr43 - x41;
+    let x43 = x4 * x40;
+    let x44 = x14 + x43;
+    let x45 = x44.powi(2);
+    let x46 = x42.powi(2) + x45;
     let pr14 = u3 * x3;
-    let x50 = pr14;
     let pr7 = u3 * x2;
-    let x51 = x4 * pr7;
+    let x47 = x4 * pr7;
     let pr8 = u4 * x5;
-    let x52 = pr8;
     let pr6 = u4 * x4;
-    let x53 = x5 * pr7 - pr6;
-    let x54 = x51 + x52;
-    let x55 = u5 + x50;
-    let x56 = x5 * x53 + x4 * x54;
-    let x57 = u5 * x54;
-    let x58 = u5 * x53;
-    let x59 = ic31 * x54 - ic11 * x53;
-    let x60 = ic33 * x54 - ic31 * x53;
-    let x61 = x55 * x60;
-    let pr45 = ic22 * x55;
-    let x62 = x54 * pr45;
-    let x63 = x54 * x59;
-    let x64 = x53 * x60;
-    let x65 = ic31 * x5;
-    let x66 = ic31 * x4;
-    let x67 = u5 + u6 + x50;
-    let pr46 = id22 * x67;
-    let x68 = x54 * pr46;
+    let x48 = x5 * pr7 - pr6;
+    let x49 = x47 + pr8;
+    let x50 = u5 + pr14;
+    let x51 = x5 * x48 + x4 * x49;
+    let x52 = u5 * x49;
+    let x53 = u5 * x48;
+    let x54 = ic31 * x49 - ic11 * x48;
+    let x55 = ic33 * x49 - ic31 * x48;
+    let x56 = x50 * x55;
+    let pr45 = ic22 * x50;
+    let x57 = x49 * pr45;
+    let x58 = x49 * x54;
+    let x59 = x48 * x55;
+    let x60 = ic31 * x5;
+    let x61 = ic31 * x4;
+    let x62 = u5 + u6 + pr14;
+    let pr46 = id22 * x62;
+    let x63 = x49 * pr46;
     let pr36 = u3 * x11;
-    let x69 = pr36;
-    let x70 = x7 * pr6;
-    let x71 = u5 * x6;
-    let x72 = u3 * x9 + x6 * pr6 + u5 * x7;
-    let x73 = x69 - x70 + x71;
-    let x74 = u7 + x51 + x52;
-    let x75 = x5 * x74;
-    let x76 = x8 * x72;
-    let x77 = x10 * x73;
+    let x64 = x7 * pr6;
+    let x65 = u5 * x6;
+    let x66 = u3 * x9 + x6 * pr6 + u5 * x7;
+    let x67 = pr36 - x64 + x65;
+    let x68 = u7 + x47 + pr8;
+    let x69 = x5 * x68;
+    let x70 = x8 * x66;
+    let x71 = x10 * x67;
     let pr10 = x3 * x4;
-    let x78 = x74 * pr10;
-    let x79 = x7 * x72;
-    let x80 = x6 * x73;
-    let x81 = x4 * x74;
-    let x82 = x6 * x72;
-    let x83 = x82 - x7 * x73;
-    let x84 = u7 * x72;
-    let x85 = ie11 * x72 + ie31 * x74;
-    let x86 = ie31 * x72 + ie33 * x74;
-    let x87 = x73 * x86;
-    let pr47 = ie22 * x73;
-    let x88 = x74 * pr47;
-    let x89 = x74 * x85;
-    let x90 = x72 * x86;
-    let x91 = x72 * pr47;
-    let x92 = x73 * x85;
-    let x93 = ie11 * x9;
+    let x72 = x68 * pr10;
+    let x73 = x7 * x66;
+    let x74 = x6 * x67;
+    let x75 = x4 * x68;
+    let x76 = x6 * x66;
+    let x77 = x76 - x7 * x67;
+    let x78 = u7 * x66;
+    let x79 = ie11 * x66 + ie31 * x68;
+    let x80 = ie31 * x66 + ie33 * x68;
+    let x81 = x67 * x80;
+    let pr47 = ie22 * x67;
+    let x82 = x68 * pr47;
+    let x83 = x68 * x79;
+    let x84 = x66 * x80;
+    let x85 = x66 * pr47;
+    let x86 = x67 * x79;
+    let x87 = ie11 * x9;
     let pr22 = x2 * x4;
-    let x94 = ie31 * pr22;
-    let x95 = ie31 * x9;
-    let x96 = ie33 * pr22;
-    let x97 = ie11 * pr18;
-    let x98 = ie31 * x5;
-    let x99 = ie31 * pr18;
-    let x100 = u8 + x69 - x70 + x71;
+    let x88 = ie31 * pr22;
+    let x89 = ie31 * x9;
+    let x90 = ie33 * pr22;
+    let x91 = ie11 * pr18;
+    let x92 = ie31 * x5;
+    let x93 = ie31 * pr18;
+    let x94 = u8 + pr36 - x64 + x65;
+    let x95 = x10 * x94;
+    let x96 = x6 * x94;
+    let x97 = x76 - x7 * x94;
+    let pr49 = if22 * x94;
+    let x98 = x68 * pr49;
+    let x99 = x66 * pr49;
+    let pr48 = if22 * x11;
+    let x100 = u8 + u9 + pr36 - x64 + x65;
     let x101 = x10 * x100;
     let x102 = x6 * x100;
-    let x103 = x82 - x7 * x100;
-    let pr49 = if22 * x100;
-    let x104 = x74 * pr49;
-    let x105 = x72 * pr49;
-    let pr48 = if22 * x11;
-    let x106 = pr48;
-    let x107 = u8 + u9 + x69 - x70 + x71;
-    let x108 = x10 * x107;
-    let x109 = x6 * x107;
-    let x110 = x82 - x7 * x107;
-    let pr66 = ig22 * x107;
-    let x111 = x74 * pr66;
-    let x112 = x72 * pr66;
+    let x103 = x76 - x7 * x100;
+    let pr66 = ig22 * x100;
+    let x104 = x68 * pr66;
+    let x105 = x66 * pr66;
     let pr63 = x11 * ig22;
-    let x113 = pr63;
-    let x114 = mc + md + me + mf + mg;
-    let x115 = if22 + ig22;
+    let x106 = mc + md + me + mf + mg;
+    let x107 = if22 + ig22;
     let heading_ux = u1 * x0 + u2 * x1;
     let heading_uy = u2 * x0 - u1 * x1;
-    let x116 = x15 + x33 + x3 * (rr + x16 - x39);
-    let x117 = rr + x16 - x17;
-    let x118 = x3 * x117;
-    let x119 = x15 + x118;
-    let pr19 = x6 * x38;
-    let x120 = d1 + pr19;
-    let x121 = x5 * x120;
-    let x122 = x39 - x121;
-    let x123 = mf + mg;
-    let x124 = x5 * x37 + x4 * x120;
-    let x125 = mf * x47;
-    let x126 = mg * x47;
-    let pr30 = me * x124;
-    let x127 = mc * x24 + pr30 + x125 + x126;
-    let x128 = rr - x39 + x121;
-    let x129 = rr - x17 + x44;
-    let pr21 = mc * x28;
+    let x108 = x15 + x30 + x3 * (rr + x16 - x36);
+    let x109 = rr + x16 - pr43;
+    let x110 = x3 * x109;
+    let x111 = x15 + x110;
+    let pr19 = x6 * x35;
+    let x112 = d1 + pr19;
+    let x113 = x5 * x112;
+    let x114 = x36 - x113;
+    let x115 = mf + mg;
+    let x116 = x5 * x34 + x4 * x112;
+    let x117 = mf * x44;
+    let x118 = mg * x44;
+    let pr30 = me * x116;
+    let x119 = mc * x22 + pr30 + x117 + x118;
+    let x120 = rr - x36 + x113;
+    let x121 = rr - pr43 + x41;
+    let pr21 = mc * x26;
     let pr16 = rr * md;
-    let x130 = pr21 + pr16;
-    let x131 = x124.powi(2i32);
-    let x132 = x48 + x119.powi(2i32);
-    let x133 = x2 * (x65 - ic33 * x4);
-    let x134 = x66 - ic11 * x5;
-    let x135 = if11 + ig11;
-    let pr32 = x2 * x47;
-    let pr55 = x3 * x47;
-    let x136 = x129 * pr32 - pr2 * pr55;
-    let x137 = x93 + x94 + if11 * x9 + x9 * ig11;
-    let x138 = ie22 * x11 + x106 + x113;
-    let x139 = x3 * x47.powi(2i32) - x45 * x119;
-    let x140 = ic22 + id22;
-    let x141 = ie33 + if11 + ig11;
-    let x142 = d3.powi(2i32) * x7.powi(2i32) + x129.powi(2i32);
-    let x143 = ie22 + if22 + ig22;
+    let x122 = pr21 + pr16;
+    let x123 = x116.powi(2);
+    let x124 = x45 + x111.powi(2);
+    let x125 = x2 * (x60 - ic33 * x4);
+    let x126 = x61 - ic11 * x5;
+    let x127 = if11 + ig11;
+    let pr32 = x2 * x44;
+    let pr55 = x3 * x44;
+    let x128 = x121 * pr32 - pr2 * pr55;
+    let x129 = x87 + x88 + if11 * x9 + x9 * ig11;
+    let x130 = ie22 * x11 + pr48 + pr63;
+    let x131 = x3 * x44.powi(2) - x42 * x111;
+    let x132 = ic22 + id22;
+    let x133 = ie33 + if11 + ig11;
+    let x134 = d3.powi(2) * x7.powi(2) + x121.powi(2);
+    let x135 = ie22 + if22 + ig22;
     let pr15 = u5 * x3;
     let pr4 = u4 * x2;
-    let x144 = u3
-        * (u3 * x24 + 2.0 * (x24 * pr15) - x27 * pr4 + x2 * (u4 * rr + u4 * x28))
-        + u5.powi(2i32) * x24;
-    let x145 = u7 * x5;
-    let x146 = u4 + x145;
+    let x136 = u3
+        * (u3 * x22 + 2.0 * (x22 * pr15) - x25 * pr4 + x2 * (u4 * rr + u4 * x26))
+        + u5.powi(2) * x22;
+    let x137 = u7 * x5;
+    let x138 = u4 + x137;
     let pr0 = u5 * x4;
-    let x147 = x6 * pr0;
-    let x148 = x147 - x7 * x146;
-    let x149 = x3 * x148;
-    let x150 = u7 + x52;
-    let x151 = x150 * pr5;
-    let x152 = x149 + x151;
-    let x153 = rr - x17 - x34 + x35 + x44;
-    let x154 = x37 * pr1;
-    let x155 = x120 * pr0;
-    let pr3 = x7 * x38;
-    let x156 = u5 * x37 - 2.0 * (u7 * pr3);
-    let x157 = x117 * pr4;
-    let x158 = (x13 + x14) * pr15;
-    let x159 = d3 * x152;
-    let x160 = u5.powi(2i32) * x120 + u7.powi(2i32) * pr19;
+    let x139 = x6 * pr0;
+    let x140 = x139 - x7 * x138;
+    let x141 = x3 * x140;
+    let x142 = u7 + pr8;
+    let x143 = x142 * pr5;
+    let x144 = x141 + x143;
+    let x145 = rr - pr43 - x31 + x32 + x41;
+    let x146 = x34 * pr1;
+    let x147 = x112 * pr0;
+    let pr3 = x7 * x35;
+    let x148 = u5 * x34 - 2.0 * (u7 * pr3);
+    let x149 = x109 * pr4;
+    let x150 = (x13 + x14) * pr15;
+    let x151 = d3 * x144;
+    let x152 = u5.powi(2) * x112 + u7.powi(2) * pr19;
     let pr20 = u4 * x3;
     let pr40 = u7 * x10;
-    let x161 = u3
-        * (l3 * x152 - l4 * (x4 * pr4 - x3 * pr1) + u3 * (x14 + x31 + x32 + x46)
-            + x153 * pr4 - pr3 * pr20 + x3 * (x154 + x155) + x157 + x158 + x159
-            + x38 * pr40) + x4 * x160 + x156 * pr1;
-    let x162 = x43 * pr0;
-    let x163 = x36 - 2.0 * x42;
-    let pr41 = u7.powi(2i32) * d3;
-    let x164 = x6 * pr41 + u5.powi(2i32) * x43;
-    let x165 = x4 * x164 + x163 * pr1
+    let x153 = u3
+        * (l3 * x144 - l4 * (x4 * pr4 - x3 * pr1) + u3 * (x14 + x28 + x29 + x43)
+            + x145 * pr4 - pr3 * pr20 + x3 * (x146 + x147) + x149 + x150 + x151
+            + x35 * pr40) + x4 * x152 + x148 * pr1;
+    let x154 = x40 * pr0;
+    let x155 = x33 - 2.0 * x39;
+    let pr41 = u7.powi(2) * d3;
+    let x156 = x6 * pr41 + u5.powi(2) * x40;
+    let x157 = x4 * x156 + x155 * pr1
         - u3
-            * (pr2 * pr20 - x157 - x158 - u3 * x47 - x129 * pr4 - x3 * (x40 + x162)
-                - d3 * (x149 + x151 + pr40));
+            * (pr2 * pr20 - x149 - x150 - u3 * x44 - x121 * pr4 - x3 * (x37 + x154)
+                - d3 * (x141 + x143 + pr40));
     let pr29 = rr * x3;
-    let pr54 = x3 * x27;
-    let x166 = u3 * (pr29 - pr54) - 2.0 * (u5 * x27);
-    let x167 = 2.0 * (u4 * u5 * x24) - x166 * pr7;
-    let x168 = u4.powi(2i32) * x28 + x166 * pr14 - u5.powi(2i32) * x27;
-    let x169 = u3.powi(2i32) + u4.powi(2i32);
-    let x170 = pr26 + u7 * x38;
-    let x171 = u5 * x45;
+    let pr54 = x3 * x25;
+    let x158 = u3 * (pr29 - pr54) - 2.0 * (u5 * x25);
+    let x159 = 2.0 * (u4 * u5 * x22) - x158 * pr7;
+    let x160 = u4.powi(2) * x26 + x158 * pr14 - u5.powi(2) * x25;
+    let x161 = u3.powi(2) + u4.powi(2);
+    let x162 = pr26 + u7 * x35;
+    let x163 = u5 * x42;
     let pr12 = x4 * x7;
     let pr38 = u7 * l3;
-    let x172 = pr12 * pr38 - u5 * (x34 - x35) + u3 * (x15 + x33 - l4 * pr10 + x118)
-        - x37 * pr0 + x120 * pr1 + x170 * pr12 - x171;
-    let x173 = u5 * x47;
+    let x164 = pr12 * pr38 - u5 * (x31 - x32) + u3 * (x15 + x30 - l4 * pr10 + x110)
+        - x34 * pr0 + x112 * pr1 + x162 * pr12 - x163;
+    let x165 = u5 * x44;
     let pr59 = x5 * x7;
-    let x174 = x172 * pr7 + u7.powi(2i32) * pr3
+    let x166 = x164 * pr7 + u7.powi(2) * pr3
         + u4
-            * (pr38 * pr59 + u4 * pr3 - x154 - x155 - u5 * (x31 + x32) - x173
-                + x170 * pr59);
-    let x175 = u4 * (u4 * x153 + 2.0 * (u7 * pr19)) + x5 * x160 + x172 * pr14
-        - x156 * pr0;
-    let x176 = d2 * pr0 - 2.0 * x20 + x171 - u3 * x119 - x43 * pr1;
-    let x177 = u4 + 2.0 * x145;
-    let x178 = u7.powi(2i32) * pr2 - u4 * (x40 + x162 + x173 - x177 * pr2) - x176 * pr7;
-    let x179 = u4 * (2.0 * x41 + u4 * x129) + x5 * x164 - x176 * pr14 - x163 * pr0;
-    let x180 = x119 * x165 - x179 * pr55 - x178 * pr32;
-    let x181 = x3 * x56;
-    let x182 = u4 + x5 * x54 - x4 * x53;
-    let x183 = u5 * x2;
-    let x184 = x2 * x55 - x181 + x183;
-    let x185 = x182 * pr11;
-    let x186 = 2.0 * u5 + x50;
-    let x187 = x57 - u3 * (x4 * x184 - x185) - x186 * pr8;
-    let x188 = x182 * pr10;
-    let x189 = x58 - u3 * (x188 + x5 * x184) + x186 * pr6;
-    let x190 = ic11 * x187;
-    let x191 = ic31 * x189;
-    let x192 = u4 * x56 - x182 * pr7;
-    let x193 = x2 * x67 - x181 + x183;
-    let x194 = 2.0 * u5 + u6 + x50;
-    let x195 = id11 * (x57 - x194 * pr8 + u3 * (x185 - x4 * x193) + x54 * x67);
-    let x196 = x150 * pr52;
-    let x197 = x2 * x148;
-    let x198 = x4 * x83;
-    let x199 = x75 + x198;
-    let x200 = u5 * (2.0 * u7 + x51);
+            * (pr38 * pr59 + u4 * pr3 - x146 - x147 - u5 * (x28 + x29) - x165
+                + x162 * pr59);
+    let x167 = u4 * (u4 * x145 + 2.0 * (u7 * pr19)) + x5 * x152 + x164 * pr14
+        - x148 * pr0;
+    let x168 = d2 * pr0 - 2.0 * x18 + x163 - u3 * x111 - x40 * pr1;
+    let x169 = u4 + 2.0 * x137;
+    let x170 = u7.powi(2) * pr2 - u4 * (x37 + x154 + x165 - x169 * pr2) - x168 * pr7;
+    let x171 = u4 * (2.0 * x38 + u4 * x121) + x5 * x156 - x168 * pr14 - x155 * pr0;
+    let x172 = x111 * x157 - x171 * pr55 - x170 * pr32;
+    let x173 = x3 * x51;
+    let x174 = u4 + x5 * x49 - x4 * x48;
+    let x175 = u5 * x2;
+    let x176 = x2 * x50 - x173 + x175;
+    let x177 = x174 * pr11;
+    let x178 = 2.0 * u5 + pr14;
+    let x179 = x52 - u3 * (x4 * x176 - x177) - x178 * pr8;
+    let x180 = x174 * pr10;
+    let x181 = x53 - u3 * (x180 + x5 * x176) + x178 * pr6;
+    let x182 = ic11 * x179;
+    let x183 = ic31 * x181;
+    let x184 = u4 * x51 - x174 * pr7;
+    let x185 = x2 * x62 - x173 + x175;
+    let x186 = 2.0 * u5 + u6 + pr14;
+    let x187 = id11 * (x52 - x186 * pr8 + u3 * (x177 - x4 * x185) + x49 * x62);
+    let x188 = x142 * pr52;
+    let x189 = x2 * x140;
+    let x190 = x4 * x77;
+    let x191 = x69 + x190;
+    let x192 = u5 * (2.0 * u7 + x47);
     let pr23 = u3 * x4;
-    let x201 = x200 - (x76 + x77 - x78) * pr23 - (x79 + x80) * pr8;
-    let x202 = pr39;
-    let x203 = x81 - x5 * x83 + x202;
+    let x193 = x192 - (x70 + x71 - x72) * pr23 - (x73 + x74) * pr8;
+    let x194 = x75 - x5 * x77 + pr39;
     let pr25 = u4 * x7;
-    let x204 = u7 * x73 - x6 * x201 - u3 * (x196 - x197 + x8 * x199) + x203 * pr25;
-    let x205 = u5 * x83 + u3 * ((u4 + x75 + x198) * pr10 + x5 * (x76 + x77 - x78 + x183))
-        - (u5 + x79 + x80) * pr6;
-    let x206 = ie31 * x205;
-    let x207 = ie11 * x204;
-    let x208 = x7 * pr0;
-    let x209 = x6 * x146 + x208;
-    let x210 = x2 * x209;
-    let x211 = x150 * pr53;
-    let x212 = x210 - x211;
+    let x195 = u7 * x67 - x6 * x193 - u3 * (x188 - x189 + x8 * x191) + x194 * pr25;
+    let x196 = u5 * x77 + u3 * ((u4 + x69 + x190) * pr10 + x5 * (x70 + x71 - x72 + x175))
+        - (u5 + x73 + x74) * pr6;
+    let x197 = ie31 * x196;
+    let x198 = ie11 * x195;
+    let x199 = x7 * pr0;
+    let x200 = x6 * x138 + x199;
+    let x201 = x2 * x200;
+    let x202 = x142 * pr53;
+    let x203 = x201 - x202;
     let pr24 = u4 * x6;
-    let x213 = ie22 * (x84 + u3 * (x210 - x211 + x10 * x199) - x203 * pr24 - x7 * x201);
-    let x214 = ie33 * x205;
-    let x215 = ie31 * x204;
-    let x216 = x4 * x103;
-    let x217 = x75 + x216;
-    let x218 = x200 - (x76 - x78 + x101) * pr23 - (x79 + x102) * pr8;
-    let x219 = x81 + x202 - x5 * x103;
-    let x220 = if11
-        * (u7 * x100 - x6 * x218 - u3 * (x196 - x197 + x8 * x217) + x219 * pr25
-            - x74 * x100);
-    let x221 = x84 + u3 * (x210 - x211 + x10 * x217) - x219 * pr24 - x7 * x218;
-    let x222 = if11
-        * (u5 * x103 + u3 * ((u4 + x75 + x216) * pr10 + x5 * (x76 - x78 + x101 + x183))
-            - (u5 + x79 + x102) * pr6 + x72 * x100);
-    let x223 = x4 * x110;
-    let x224 = x75 + x223;
-    let x225 = x200 - (x76 - x78 + x108) * pr23 - (x79 + x109) * pr8;
-    let x226 = x81 + x202 - x5 * x110;
-    let x227 = ig11
-        * (u7 * x107 - x6 * x225 - u3 * (x196 - x197 + x8 * x224) + x226 * pr25
-            - x74 * x107);
-    let x228 = x84 + u3 * (x210 - x211 + x10 * x224) - x226 * pr24 - x7 * x225;
-    let x229 = ig11
-        * (u5 * x110 + u3 * ((u4 + x75 + x223) * pr10 + x5 * (x76 - x78 + x108 + x183))
-            - (u5 + x79 + x109) * pr6 + x72 * x107);
-    let x230 = x55 * x59 + x53 * pr45 + x53 * pr46 - x91 + x92 - x105 - x112
-        - ic31 * x187 - ic33 * x189
-        - id11 * (x58 - u3 * (x188 + x5 * x193) + x194 * pr6 + x53 * x67) + x214 + x215
-        + x222 + x229;
-    let x231 = id22 * x192;
-    let x232 = x179 * pr2 - x129 * x178;
-    let x233 = x2 * pr2 + x3 * x129;
-    let x234 = x87 - x88 - x104 - x111 - x206 - x207 - x220 - x227;
-    let x235 = if22 * x221;
-    let x236 = ig22 * x228;
-    let x237 = x89 - x90 + x213 + x235 + x236;
-    let x238 = x45 * x165 + x47 * x179;
-    let x239 = x3 * ir0 - x6 * x11 * ir0;
-    let x240 = x14 + x4 * x21;
-    let x241 = rr - x17 + x22;
-    let x242 = 2.0 * u7 + x52;
-    let pr37 = u5.powi(2i32) * x5;
+    let x204 = ie22 * (x78 + u3 * (x201 - x202 + x10 * x191) - x194 * pr24 - x7 * x193);
+    let x205 = ie33 * x196;
+    let x206 = ie31 * x195;
+    let x207 = x4 * x97;
+    let x208 = x69 + x207;
+    let x209 = x192 - (x70 - x72 + x95) * pr23 - (x73 + x96) * pr8;
+    let x210 = x75 + pr39 - x5 * x97;
+    let x211 = if11
+        * (u7 * x94 - x6 * x209 - u3 * (x188 - x189 + x8 * x208) + x210 * pr25
+            - x68 * x94);
+    let x212 = x78 + u3 * (x201 - x202 + x10 * x208) - x210 * pr24 - x7 * x209;
+    let x213 = if11
+        * (u5 * x97 + u3 * ((u4 + x69 + x207) * pr10 + x5 * (x70 - x72 + x95 + x175))
+            - (u5 + x73 + x96) * pr6 + x66 * x94);
+    let x214 = x4 * x103;
+    let x215 = x69 + x214;
+    let x216 = x192 - (x70 - x72 + x101) * pr23 - (x73 + x102) * pr8;
+    let x217 = x75 + pr39 - x5 * x103;
+    let x218 = ig11
+        * (u7 * x100 - x6 * x216 - u3 * (x188 - x189 + x8 * x215) + x217 * pr25
+            - x68 * x100);
+    let x219 = x78 + u3 * (x201 - x202 + x10 * x215) - x217 * pr24 - x7 * x216;
+    let x220 = ig11
+        * (u5 * x103 + u3 * ((u4 + x69 + x214) * pr10 + x5 * (x70 - x72 + x101 + x175))
+            - (u5 + x73 + x102) * pr6 + x66 * x100);
+    let x221 = x50 * x54 + x48 * pr45 + x48 * pr46 - x85 + x86 - x99 - x105 - ic31 * x179
+        - ic33 * x181 - id11 * (x53 - u3 * (x180 + x5 * x185) + x186 * pr6 + x48 * x62)
+        + x205 + x206 + x213 + x220;
+    let x222 = id22 * x184;
+    let x223 = x171 * pr2 - x121 * x170;
+    let x224 = x2 * pr2 + x3 * x121;
+    let x225 = x81 - x82 - x98 - x104 - x197 - x198 - x211 - x218;
+    let x226 = if22 * x212;
+    let x227 = ig22 * x219;
+    let x228 = x83 - x84 + x204 + x226 + x227;
+    let x229 = x42 * x157 + x44 * x171;
+    let x230 = x3 * ir0 - x6 * x11 * ir0;
+    let x231 = x14 + x4 * x19;
+    let x232 = rr - pr43 + x20;
+    let x233 = 2.0 * u7 + pr8;
+    let pr37 = u5.powi(2) * x5;
     let pr27 = u7 * x11;
-    let x243 = pr9 * pr37 + u4 * (x3 * (2.0 * x208 + x6 * x177) + x242 * pr9)
+    let x234 = pr9 * pr37 + u4 * (x3 * (2.0 * x199 + x6 * x169) + x233 * pr9)
         - u7 * (2.0 * (pr0 * pr5) - pr27);
-    let x244 = x3 * x209 + x150 * pr9;
-    let pr34 = x11.powi(2i32) * x212;
-    let x245 = x212 * ir0 + pr34 * ir0.powi(3i32);
-    let x246 = rf * (x6 * pr27 * ir0 + x7 * x245);
-    let x247 = x42 - x246;
-    let x248 = x7 * pr27 * ir0;
-    let x249 = x6 * x245;
-    let x250 = x21 * pr0;
-    let m_0_0_ = x114;
+    let x235 = x3 * x200 + x142 * pr9;
+    let pr34 = x11.powi(2) * x203;
+    let x236 = x203 * ir0 + pr34 * ir0.powi(3);
+    let x237 = rf * (x6 * pr27 * ir0 + x7 * x236);
+    let x238 = x39 - x237;
+    let x239 = x7 * pr27 * ir0;
+    let x240 = x6 * x236;
+    let x241 = x19 * pr0;
     let pr58 = x3 * pr16;
-    let m_0_2_ = -(pr58 + x3 * pr21 + me * x116 + mf * x119 + mg * x119);
-    let m_0_4_ = mc * x27 + mf * x45 + mg * x45 + me * x122;
-    let pr17 = d3 * x123;
-    let pr44 = me * x38;
+    let m_0_2_ = -(pr58 + x3 * pr21 + me * x108 + mf * x111 + mg * x111);
+    let m_0_4_ = mc * x25 + mf * x42 + mg * x42 + me * x114;
+    let pr17 = d3 * x115;
+    let pr44 = me * x35;
     let m_0_6_ = -((pr17 + pr44) * pr12);
-    let m_1_2_ = x127;
-    let m_1_3_ = x2 * x130 + me * (x2 * x128 - x3 * pr3) - x123 * (x3 * pr2 - x2 * x129);
-    let m_1_4_ = x3 * x127;
-    let m_1_6_ = me * (x38 * pr5 - pr3 * pr11) + x10 * pr17;
+    let m_1_3_ = x2 * x122 + me * (x2 * x120 - x3 * pr3) - x115 * (x3 * pr2 - x2 * x121);
+    let m_1_4_ = x3 * x119;
+    let m_1_6_ = me * (x35 * pr5 - pr3 * pr11) + x10 * pr17;
     let pr50 = x2 * x5;
-    let m_2_2_ = x9 * (x93 + x94) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
-        + x2 * (x4 * (x95 + x96 - x133 + x135 * pr22) - x134 * pr50 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x30)
-        + mc * (x29 + x3.powi(2i32) * x28.powi(2i32)) + me * (x116.powi(2i32) + x131)
-        + mf * x132 + mg * x132;
-    let pr31 = x2 * x24;
-    let pr51 = x2 * x124;
-    let pr56 = x3 * x124;
-    let m_2_3_ = pr21 * pr31 + x4 * (x2 * x134 + x6 * x137 + x135 * pr50 - x7 * x138)
-        + x5 * (x95 + x96 - x133) + me * (x128 * pr51 - pr3 * pr56) + mf * x136
-        + mg * x136;
-    let m_2_4_ = x6 * x138 + x7 * x137 + x3 * x140
-        + mc * (x3 * x24.powi(2i32) - x28 * pr54)
-        + me * (x3 * x124.powi(2i32) - x116 * x122) + mf * x139 + mg * x139;
+    let m_2_2_ = x9 * (x87 + x88) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+        + if22 * x11.powi(2) + x9.powi(2) * ig11 + x11.powi(2) * ig22
+        + x2 * (x4 * (x89 + x90 - x125 + x127 * pr22) - x126 * pr50 + id11 * x2)
+        + x3.powi(2) * (ic22 + id22 + pr42) + mc * (x27 + x3.powi(2) * x26.powi(2))
+        + me * (x108.powi(2) + x123) + mf * x124 + mg * x124;
+    let pr31 = x2 * x22;
+    let pr51 = x2 * x116;
+    let pr56 = x3 * x116;
+    let m_2_3_ = pr21 * pr31 + x4 * (x2 * x126 + x6 * x129 + x127 * pr50 - x7 * x130)
+        + x5 * (x89 + x90 - x125) + me * (x120 * pr51 - pr3 * pr56) + mf * x128
+        + mg * x128;
+    let m_2_4_ = x6 * x130 + x7 * x129 + x3 * x132 + mc * (x3 * x22.powi(2) - x26 * pr54)
+        + me * (x3 * x116.powi(2) - x108 * x114) + mf * x131 + mg * x131;
     let m_2_5_ = id22 * x3;
-    let pr33 = x4 * x38;
-    let pr35 = x38 * x124;
-    let m_2_6_ = x95 + x141 * pr22 + (x7 * (x4 * x119 - x47 * pr11) + x47 * pr5) * pr17
-        + me * (x7 * (x116 * pr33 - pr11 * pr35) + pr5 * pr35);
-    let m_2_7_ = x106 + x113;
-    let m_2_8_ = x113;
-    let m_3_3_ = id11 + mc * x28.powi(2i32) + x30
+    let pr33 = x4 * x35;
+    let pr35 = x35 * x116;
+    let m_2_6_ = x89 + x133 * pr22 + (x7 * (x4 * x111 - x44 * pr11) + x44 * pr5) * pr17
+        + me * (x7 * (x108 * pr33 - pr11 * pr35) + pr5 * pr35);
+    let m_2_7_ = pr48 + pr63;
+    let m_3_3_ = id11 + mc * x26.powi(2) + pr42
         + x4
-            * (ic11 * x4 + x65 + x4 * (x7.powi(2i32) * x143 + x6.powi(2i32) * x135)
-                + x6 * (x97 + x98))
-        + x5 * (x66 + ic33 * x5 + x99 + ie33 * x5 + x5 * x135)
-        + me * (x7.powi(2i32) * x38.powi(2i32) + x128.powi(2i32)) + mf * x142
-        + mg * x142;
+            * (ic11 * x4 + x60 + x4 * (x7.powi(2) * x135 + x6.powi(2) * x127)
+                + x6 * (x91 + x92))
+        + x5 * (x61 + ic33 * x5 + x93 + ie33 * x5 + x5 * x127)
+        + me * (x7.powi(2) * x35.powi(2) + x120.powi(2)) + mf * x134 + mg * x134;
     let m_3_4_ = x7
-        * (x97 + x98 - d3 * (x125 + x126) - (ie22 - if11 + if22 - ig11 + ig22) * pr18)
+        * (x91 + x92 - d3 * (x117 + x118) - (ie22 - if11 + if22 - ig11 + ig22) * pr18)
         - pr3 * pr30;
-    let pr60 = x5 * x7.powi(2i32);
-    let m_3_6_ = x99 + x5 * x141 + (d3 * pr60 + x6 * x129) * pr17
-        + me * (x128 * pr19 + x38.powi(2i32) * pr60);
-    let m_3_7_ = -(x115 * pr12);
+    let pr60 = x5 * x7.powi(2);
+    let m_3_6_ = x93 + x5 * x133 + (d3 * pr60 + x6 * x121) * pr17
+        + me * (x120 * pr19 + x35.powi(2) * pr60);
+    let m_3_7_ = -(x107 * pr12);
     let m_3_8_ = -(ig22 * pr12);
-    let m_4_4_ = ic22 + id22 + mc * (x29 + x27.powi(2i32)) + mf * x49 + mg * x49
-        + x6.powi(2i32) * x143 + x7.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x131 + x122.powi(2i32));
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x7 - me * x7 * (x122 * pr33 + x5 * pr35)
-        - x123 * (x4 * x45 + x5 * x47) * pr2;
-    let m_4_7_ = x6 * x115;
+    let m_4_4_ = ic22 + id22 + mc * (x27 + x25.powi(2)) + mf * x46 + mg * x46
+        + x6.powi(2) * x135 + x7.powi(2) * (ie11 + if11 + ig11)
+        + me * (x123 + x114.powi(2));
+    let m_4_6_ = ie31 * x7 - me * x7 * (x114 * pr33 + x5 * pr35)
+        - x115 * (x4 * x42 + x5 * x44) * pr2;
+    let m_4_7_ = x6 * x107;
     let m_4_8_ = x6 * ig22;
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + ig11 + me * x38.powi(2i32) + d3.powi(2i32) * x123;
-    let m_7_7_ = x115;
-    let m_7_8_ = ig22;
-    let m_8_8_ = ig22;
-    let f_0_ = 2.0 * (u3 * pr4 * pr16) + mc * x144 + me * x161 + mf * x165 + mg * x165;
-    let pr57 = x3 * x168;
+    let m_6_6_ = ie33 + if11 + ig11 + me * x35.powi(2) + d3.powi(2) * x115;
+    let f_0_ = 2.0 * (u3 * pr4 * pr16) + mc * x136 + me * x153 + mf * x157 + mg * x157;
+    let pr57 = x3 * x160;
     let f_2_ = -(x2
-        * (2.0 * (u4 * pr14 * pr42) - x5 * (x61 - x62 - x68 + x190 + x191 + x195)
-            - x4 * x230) + x3 * (x63 + x64 - ic22 * x192 - x231)
-        + mc * (x3 * x28 * x144 + x167 * pr31 - x24 * pr57)
-        + me * (x116 * x161 - x175 * pr56 - x174 * pr51) + mf * x180 + mg * x180
-        + x9 * (x87 - x88 - x206 - x207) + x11 * (x89 - x90 + x213) + x221 * pr48
-        + x228 * pr63 - x9 * (x104 + x220) - x9 * (x111 + x227));
-    let f_3_ = t4 + g * (x3 * x130 + me * (x3 * x128 + x2 * pr3) + mf * x233 + mg * x233)
-        + x5 * x230 - x167 * pr21 - x2 * (u4.powi(2i32) * pr29 - x169 * pr29) * pr16
-        - me * (x175 * pr3 - x128 * x174) - mf * x232 - mg * x232
-        - x4 * (x61 - x62 - x68 + x190 + x191 + x195 - x7 * x237 + x6 * x234);
-    let f_4_ = -(x63 + x64 - x140 * x192 - mc * (x27 * x144 + x24 * x168)
-        - me * (x122 * x161 + x124 * x175) - mf * x238 - mg * x238 + x7 * x234
-        + x6 * x237 + g * (mc * pr31 + x2 * pr30 + x123 * pr32));
-    let f_5_ = t6 + x231;
-    let f_6_ = t7 - x91 + x92 - x105 - x112 + x214 + x215 + x222 + x229
+        * (2.0 * (u4 * pr14 * pr42) - x5 * (x56 - x57 - x63 + x182 + x183 + x187)
+            - x4 * x221) + x3 * (x58 + x59 - ic22 * x184 - x222)
+        + mc * (x3 * x26 * x136 + x159 * pr31 - x22 * pr57)
+        + me * (x108 * x153 - x167 * pr56 - x166 * pr51) + mf * x172 + mg * x172
+        + x9 * (x81 - x82 - x197 - x198) + x11 * (x83 - x84 + x204) + x212 * pr48
+        + x219 * pr63 - x9 * (x98 + x211) - x9 * (x104 + x218));
+    let f_3_ = t4 + g * (x3 * x122 + me * (x3 * x120 + x2 * pr3) + mf * x224 + mg * x224)
+        + x5 * x221 - x159 * pr21 - x2 * (u4.powi(2) * pr29 - x161 * pr29) * pr16
+        - me * (x167 * pr3 - x120 * x166) - mf * x223 - mg * x223
+        - x4 * (x56 - x57 - x63 + x182 + x183 + x187 - x7 * x228 + x6 * x225);
+    let f_4_ = -(x58 + x59 - x132 * x184 - mc * (x25 * x136 + x22 * x160)
+        - me * (x114 * x153 + x116 * x167) - mf * x229 - mg * x229 + x7 * x225
+        + x6 * x228 + g * (mc * pr31 + x2 * pr30 + x115 * pr32));
+    let f_5_ = t6 + x222;
+    let f_6_ = t7 - x85 + x86 - x99 - x105 + x205 + x206 + x213 + x220
         + g * (d3 * (mf * x11 + x11 * mg) + x11 * pr44)
-        - me * (x7 * (x161 * pr33 + x5 * x38 * x175) - x174 * pr19)
-        - (x7 * (x4 * x165 + x5 * x179) - x6 * x178) * pr17;
-    let f_7_ = -(x235 + x236);
-    let f_8_ = t9 - x236;
+        - me * (x7 * (x153 * pr33 + x5 * x35 * x167) - x166 * pr19)
+        - (x7 * (x4 * x157 + x5 * x171) - x6 * x170) * pr17;
+    let f_7_ = -(x226 + x227);
+    let f_8_ = t9 - x227;
     let pr62 = x10 * x11;
-    let b_0_3_ = x15 + x118
+    let b_0_3_ = x15 + x110
         - rf
-            * (2.0 * (pr62 * ir0) - pr62 * ir0.powi(3i32)
-                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr62 * ir0) - pr62 * ir0.powi(3)
+                + x10 * x11.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x2
         * (x14
             + x4
-                * (d1 + x19
+                * (d1 + x17
                     - rf * x7
-                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                        * (x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3)
                             - 2.0 * (x11 * ir0)))));
     let pr61 = x9 * x11;
     let b_0_6_ = d3 * x11
         - rf
-            * (pr61 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr61 * ir0));
-    let b_1_0_ = 1.0;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_1_ = 1.0;
-    let b_3_0_ = 1.0;
-    let b_3_2_ = -(x15 - x10 * pr28 * ir0 + x118);
-    let b_3_4_ = x17 + rf * x2 * ir0 - x22;
-    let b_3_6_ = -(x4 * (x18 + rf * x239));
+            * (pr61 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3) - 2.0 * (pr61 * ir0));
+    let b_3_2_ = -(x15 - x10 * pr28 * ir0 + x110);
+    let b_3_4_ = pr43 + rf * x2 * ir0 - x20;
+    let b_3_6_ = -(x4 * (pr2 + rf * x230));
     let b_3_7_ = rf * x10 * ir0;
-    let b_4_1_ = 1.0;
-    let b_4_2_ = x240;
-    let b_4_3_ = -(rf * ir0 + x3 * x23 - x2 * x241);
-    let b_4_4_ = x3 * x240;
+    let b_4_3_ = -(rf * ir0 + x3 * x21 - x2 * x232);
+    let b_4_4_ = x3 * x231;
     let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
     let b_4_7_ = rf * pr12 * ir0;
-    let pr65 = x11.powi(2i32) * x212.powi(2i32);
-    let pr64 = x11 * x243;
+    let pr65 = x11.powi(2) * x203.powi(2);
+    let pr64 = x11 * x234;
     let b_0_ = d3
-        * (pr5 * pr37 + u4 * (x3 * (2.0 * x147 - x7 * x177) + x242 * pr5)
-            + u7 * (2.0 * (pr0 * pr9) - u7 * x9)) + u5.powi(2i32) * x2 * (x16 - x17)
-        + u4 * (x157 + (2.0 * x13 + 2.0 * x14) * pr15)
+        * (pr5 * pr37 + u4 * (x3 * (2.0 * x139 - x7 * x169) + x233 * pr5)
+            + u7 * (2.0 * (pr0 * pr9) - u7 * x9)) + u5.powi(2) * x2 * (x16 - pr43)
+        + u4 * (x149 + (2.0 * x13 + 2.0 * x14) * pr15)
         + rf
-            * (x212.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr65 * ir0.powi(5i32))
-                - 5.0 * (pr65 * ir0.powi(3i32))
-                - 3.0 * (x11.powi(4i32) * x212.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x212.powi(2i32) * ir0) - pr64 * ir0.powi(3i32)
-                + x11.powi(3i32) * x243 * ir0.powi(3i32) + 2.0 * (pr64 * ir0));
+            * (x203.powi(2) * ir0.powi(3) + 3.0 * (pr65 * ir0.powi(5))
+                - 5.0 * (pr65 * ir0.powi(3))
+                - 3.0 * (x11.powi(4) * x203.powi(2) * ir0.powi(5))
+                - 2.0 * (x203.powi(2) * ir0) - pr64 * ir0.powi(3)
+                + x11.powi(3) * x234 * ir0.powi(3) + 2.0 * (pr64 * ir0));
     let b_1_ = u3 * heading_uy;
     let b_2_ = -(u3 * heading_ux);
-    let pr13 = x11 * x212;
+    let pr13 = x11 * x203;
     let b_3_ = -(pr18 * pr41
         + rf
             * (u7
-                * (x4 * (pr4 * ir0 + x3 * pr13 * ir0.powi(3i32) + x248 - x249)
-                    - x239 * pr1) - u5 * (x2 * pr13 * ir0.powi(3i32) - pr20 * ir0)
-                - u8 * (x10 * pr13 * ir0.powi(3i32) - x244 * ir0)
-                - u3
-                    * (x10 * x212 * ir0 + x10 * pr34 * ir0.powi(3i32)
-                        - x11 * x244 * ir0)) + u5 * (x5 * (x36 - x42) + x250)
-        - x247 * pr1 - u3 * (heading_uy - x157 - x158 - x159));
+                * (x4 * (pr4 * ir0 + x3 * pr13 * ir0.powi(3) + x239 - x240) - x230 * pr1)
+                - u5 * (x2 * pr13 * ir0.powi(3) - pr20 * ir0)
+                - u8 * (x10 * pr13 * ir0.powi(3) - x235 * ir0)
+                - u3 * (x10 * x203 * ir0 + x10 * pr34 * ir0.powi(3) - x11 * x235 * ir0))
+        + u5 * (x5 * (x33 - x39) + x241) - x238 * pr1
+        - u3 * (heading_uy - x149 - x150 - x151));
     let b_4_ = -(rf
         * (u7
-            * (x4 * (u5 * ir0 - x6 * (pr36 * ir0 + u8 * ir0))
-                + x5 * pr13 * ir0.powi(3i32) - x11 * x152 * ir0 - x8 * x212 * ir0
-                - x8 * pr34 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (pr36 * ir0 + u8 * ir0)) + x5 * pr13 * ir0.powi(3)
+                - x11 * x144 * ir0 - x8 * x203 * ir0 - x8 * pr34 * ir0.powi(3))
             + x7
-                * (u3 * (x11 * pr1 * ir0 - x4 * x245)
-                    - u8 * (x4 * pr13 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr13 * ir0.powi(3i32))
-        + u5 * (x5 * (u3 * x43 - d2 * pr4 + x21 * pr15) - (u3 + pr15) * pr43)
-        + u4 * (x241 * pr20 - x2 * (x250 - u4 * x23)) + u3 * (x20 + heading_ux)
-        + x3 * (u4 * (x41 + rf * (x248 - x249)) + x247 * pr0) + x244 * pr26
-        - (x250 + x5 * (x36 - x42 + x246)) * pr4);
-    let x251 = 1.0 / b_0_4_;
-    let elimination_0 = x251;
-    let elimination_1 = b_1_4_ * elimination_0;
+                * (u3 * (x11 * pr1 * ir0 - x4 * x236)
+                    - u8 * (x4 * pr13 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr13 * ir0.powi(3))
+        + u5 * (x5 * (u3 * x40 - d2 * pr4 + x19 * pr15) - (u3 + pr15) * pr43)
+        + u4 * (x232 * pr20 - x2 * (x241 - u4 * x21)) + u3 * (x18 + heading_ux)
+        + x3 * (u4 * (x38 + rf * (x239 - x240)) + x238 * pr0) + x235 * pr26
+        - (x241 + x5 * (x33 - x39 + x237)) * pr4);
+    let x242 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x242;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x242;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x242;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x252 = 1.0 / b_1_0_;
-    let elimination_13 = x252;
-    let elimination_14 = b_3_0_ * elimination_13;
-    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
-    let elimination_16 = b_1_5_ * elimination_14;
-    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
-    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
-    let x253 = 1.0 / b_2_1_;
-    let elimination_19 = x253;
-    let elimination_20 = b_4_1_ * elimination_19;
-    let elimination_21 = elimination_12 + b_2_ * elimination_20;
-    let x254 = 1.0 / b_3_7_;
-    let elimination_22 = x254;
-    let elimination_23 = b_4_7_ * elimination_22;
-    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_15 = elimination_6 - elimination_2;
+    let elimination_17 = elimination_7 - elimination_3;
+    let elimination_18 = elimination_8 - elimination_4;
+    let elimination_21 = elimination_12 + b_2_;
+    let x243 = 1.0 / b_3_7_;
+    let elimination_23 = b_4_7_ * x243;
+    let elimination_24 = x231 - b_3_2_ * elimination_23;
     let elimination_25 = elimination_10 - elimination_15 * elimination_23;
-    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_26 = -(rr * elimination_23);
     let elimination_27 = elimination_11 - elimination_17 * elimination_23;
     let elimination_28 = elimination_21 - elimination_18 * elimination_23;
-    let x255 = 1.0 / elimination_24;
-    let elimination_30 = x255;
-    let elimination_31 = elimination_25 * elimination_30;
-    let elimination_32 = elimination_26 * elimination_30;
-    let elimination_33 = elimination_27 * elimination_30;
-    let elimination_34 = elimination_28 * elimination_30;
-    let elimination_35 = x254;
-    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
-    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
-    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
-    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
-    let elimination_40 = x253;
-    let elimination_41 = -(b_2_ * elimination_40);
-    let elimination_42 = x252;
-    let elimination_43 = elimination_2 * elimination_42;
-    let elimination_44 = -(b_1_5_ * elimination_42);
-    let elimination_45 = elimination_3 * elimination_42;
-    let elimination_46 = elimination_4 * elimination_42;
-    let elimination_47 = x251;
-    let elimination_48 = -(b_0_3_ * elimination_47);
-    let elimination_49 = -(b_0_6_ * elimination_47);
-    let elimination_50 = -(b_0_ * elimination_47);
-    let x256 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
-    let x257 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+    let x244 = 1.0 / elimination_24;
+    let elimination_31 = elimination_25 * x244;
+    let elimination_32 = elimination_26 * x244;
+    let elimination_33 = elimination_27 * x244;
+    let elimination_34 = elimination_28 * x244;
+    let elimination_36 = x243 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = x243 * (rr - b_3_2_ * elimination_32);
+    let elimination_38 = x243 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = x243 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_41 = -b_2_;
+    let elimination_44 = -rr;
+    let elimination_48 = -(b_0_3_ * x242);
+    let elimination_49 = -(b_0_6_ * x242);
+    let elimination_50 = -(b_0_ * x242);
+    let x245 = x106 * elimination_44 + m_0_2_ * elimination_32;
+    let x246 = m_0_6_ + x106 * elimination_3 + m_0_2_ * elimination_33
         + m_0_4_ * elimination_49;
-    let x258 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+    let x247 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
         + m_2_7_ * elimination_37;
-    let x259 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
+    let x248 = m_2_6_ + m_0_2_ * elimination_3 + m_2_2_ * elimination_33
         + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
-    let x260 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+    let x249 = m_4_6_ + m_0_4_ * elimination_3 + m_2_4_ * elimination_33
         + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
-    let x261 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
-    let x262 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
-        + m_7_7_ * elimination_38;
-    let x263 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+    let x250 = m_2_7_ * elimination_32 + x107 * elimination_37;
+    let x251 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49 + x107 * elimination_38;
+    let x252 = f_0_ - x106 * elimination_4 - m_0_2_ * elimination_34
         - m_0_4_ * elimination_50;
-    let x264 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
+    let x253 = f_2_ - m_0_2_ * elimination_4 - x119 * elimination_41
         - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
-    let x265 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+    let x254 = f_4_ - m_0_4_ * elimination_4 - m_1_4_ * elimination_41
         - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
-    let x266 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
-        - m_7_7_ * elimination_39;
+    let x255 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
+        - x107 * elimination_39;
     let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
         + m_3_7_ * elimination_36
-        + elimination_43
-            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
-                + m_0_4_ * elimination_48)
+        + elimination_2
+            * (x106 * elimination_2 + m_0_2_ * elimination_31 + m_0_4_ * elimination_48)
         + elimination_31
-            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
+            * (m_2_3_ + m_0_2_ * elimination_2 + m_2_2_ * elimination_31
                 + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
         + elimination_48
-            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+            * (m_3_4_ + m_0_4_ * elimination_2 + m_2_4_ * elimination_31
                 + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
         + elimination_36
             * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
-                + m_7_7_ * elimination_36);
+                + x107 * elimination_36);
     let i0 = 1.0 / elimination_51;
-    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x256
-        + elimination_32 * x258 + elimination_37 * x261;
-    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
-        + m_4_6_ * elimination_49 + elimination_45 * x257 + elimination_33 * x259
-        + elimination_49 * x260 + elimination_38 * x262;
-    let elimination_54 = i0;
+    let elimination_52 = id22 + m_2_5_ * elimination_32 + elimination_44 * x245
+        + elimination_32 * x247 + elimination_37 * x250;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_3 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_3 * x246 + elimination_33 * x248
+        + elimination_49 * x249 + elimination_38 * x251;
     let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
-        + elimination_43 * x256 + elimination_31 * x258
+        + elimination_2 * x245 + elimination_31 * x247
         + elimination_48
-            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
-                + m_4_7_ * elimination_37) + elimination_36 * x261) * elimination_54;
+            * (id22 + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x250) * i0;
     let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
-        + m_3_7_ * elimination_38 + elimination_43 * x257 + elimination_31 * x259
-        + elimination_48 * x260 + elimination_36 * x262) * elimination_54;
-    let elimination_57 = (m_3_8_ + m_2_8_ * elimination_31 + m_4_8_ * elimination_48
-        + m_7_8_ * elimination_36) * elimination_54;
-    let elimination_58 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+        + m_3_7_ * elimination_38 + elimination_2 * x246 + elimination_31 * x248
+        + elimination_48 * x249 + elimination_36 * x251) * i0;
+    let elimination_57 = (m_3_8_ + pr63 * elimination_31 + m_4_8_ * elimination_48
+        + ig22 * elimination_36) * i0;
+    let elimination_58 = elimination_52 - elimination_51 * elimination_55.powi(2);
     let i1 = 1.0 / elimination_58;
-    let elimination_59 = i1;
     let pr67 = elimination_51 * elimination_55;
-    let elimination_60 = elimination_59
-        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x257
-            + elimination_32 * x259 + elimination_37 * x262 - elimination_56 * pr67);
-    let elimination_61 = elimination_59
-        * (m_2_8_ * elimination_32 + m_7_8_ * elimination_37 - elimination_57 * pr67);
-    let elimination_62 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
-        - elimination_58 * elimination_60.powi(2i32);
+    let elimination_60 = i1
+        * (m_2_5_ * elimination_33 + id22 * elimination_49 + elimination_44 * x246
+            + elimination_32 * x248 + elimination_37 * x251 - elimination_56 * pr67);
+    let elimination_61 = i1
+        * (pr63 * elimination_32 + ig22 * elimination_37 - elimination_57 * pr67);
+    let elimination_62 = elimination_53 - elimination_51 * elimination_56.powi(2)
+        - elimination_58 * elimination_60.powi(2);
     let i2 = 1.0 / elimination_62;
-    let elimination_63 = i2;
-    let elimination_64 = elimination_63
-        * (m_2_8_ * elimination_33 + m_4_8_ * elimination_49 + m_7_8_ * elimination_38
+    let elimination_64 = i2
+        * (pr63 * elimination_33 + m_4_8_ * elimination_49 + ig22 * elimination_38
             - elimination_51 * elimination_56 * elimination_57
             - elimination_58 * elimination_60 * elimination_61);
-    let elimination_65 = m_8_8_ - elimination_51 * elimination_57.powi(2i32)
-        - elimination_58 * elimination_61.powi(2i32)
-        - elimination_62 * elimination_64.powi(2i32);
+    let elimination_65 = ig22 - elimination_51 * elimination_57.powi(2)
+        - elimination_58 * elimination_61.powi(2)
+        - elimination_62 * elimination_64.powi(2);
     let i3 = 1.0 / elimination_65;
     let elimination_67 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
-        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x263
-        + elimination_31 * x264 + elimination_48 * x265 + elimination_36 * x266;
-    let elimination_68 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
-        + elimination_44 * x263 + elimination_32 * x264 + elimination_37 * x266
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_2 * x252
+        + elimination_31 * x253 + elimination_48 * x254 + elimination_36 * x255;
+    let elimination_68 = f_5_ - m_2_5_ * elimination_34 - id22 * elimination_50
+        + elimination_44 * x252 + elimination_32 * x253 + elimination_37 * x255
         - elimination_55 * elimination_67;
-    let elimination_69 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
-        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x263
-        + elimination_33 * x264 + elimination_49 * x265 + elimination_38 * x266
+    let elimination_69 = f_6_ - m_0_6_ * elimination_4 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_3 * x252
+        + elimination_33 * x253 + elimination_49 * x254 + elimination_38 * x255
         - elimination_56 * elimination_67 - elimination_60 * elimination_68;
-    let elimination_70 = f_8_ - m_2_8_ * elimination_34 - m_4_8_ * elimination_50
-        - m_7_8_ * elimination_39 - elimination_57 * elimination_67
+    let elimination_70 = f_8_ - pr63 * elimination_34 - m_4_8_ * elimination_50
+        - ig22 * elimination_39 - elimination_57 * elimination_67
         - elimination_61 * elimination_68 - elimination_64 * elimination_69;
     let elimination_71 = elimination_70 * i3;
     let elimination_72 = elimination_69 * i2 - elimination_64 * elimination_71;
@@ -7152,35 +6525,34 @@ pub fn state_accelerations(
         - elimination_61 * elimination_71;
     let elimination_74 = elimination_67 * i0 - elimination_55 * elimination_73
         - elimination_56 * elimination_72 - elimination_57 * elimination_71;
-    let x267 = elimination_46 + elimination_43 * elimination_74
-        + elimination_44 * elimination_73 + elimination_45 * elimination_72;
-    acc[0usize] = x0 * x267 - x1 * elimination_41;
-    acc[1usize] = x1 * x267 + x0 * elimination_41;
-    acc[2usize] = elimination_34 + elimination_31 * elimination_74
+    let x256 = elimination_4 + elimination_2 * elimination_74
+        + elimination_44 * elimination_73 + elimination_3 * elimination_72;
+    acc[0] = x0 * x256 - x1 * elimination_41;
+    acc[1] = x1 * x256 + x0 * elimination_41;
+    acc[2] = elimination_34 + elimination_31 * elimination_74
         + elimination_32 * elimination_73 + elimination_33 * elimination_72;
-    acc[3usize] = elimination_74;
-    acc[4usize] = elimination_50 + elimination_48 * elimination_74
+    acc[3] = elimination_74;
+    acc[4] = elimination_50 + elimination_48 * elimination_74
         + elimination_49 * elimination_72;
-    acc[5usize] = elimination_73;
-    acc[6usize] = elimination_72;
-    acc[7usize] = elimination_39 + elimination_36 * elimination_74
+    acc[5] = elimination_73;
+    acc[6] = elimination_72;
+    acc[7] = elimination_39 + elimination_36 * elimination_74
         + elimination_37 * elimination_73 + elimination_38 * elimination_72;
-    acc[8usize] = elimination_71;
+    acc[8] = elimination_71;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+            [1.0, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_24,
-            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [1.0, x231, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [elimination_51, elimination_58, elimination_62, elimination_65],
-            [elimination_51, elimination_52, elimination_53, m_8_8_],
+            [elimination_51, elimination_52, elimination_53, ig22],
         ),
     ])
 }
@@ -7190,39 +6562,39 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 16usize],
-    b_r: &mut [f64; 8usize],
+    a_r: &mut [f64; 16],
+    b_r: &mut [f64; 8],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg = p[26usize];
-    let ig11 = p[27usize];
-    let ig22 = p[28usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -7236,163 +6608,144 @@ pub fn upright_linear(
     let x10 = ic31 * x0;
     let x11 = ie31 * x1;
     let pr7 = mc * x4;
-    let x12 = pr7;
-    let x13 = mf + mg;
+    let x12 = mf + mg;
     let pr3 = me * x7;
-    let x14 = pr3;
-    let pr4 = d3 * x13;
-    let x15 = pr4 + x14;
-    let x16 = mc * x5;
-    let x17 = rr * md;
-    let x18 = ic33 * x0;
-    let x19 = ic11 * x1;
-    let x20 = if11 + ig11;
-    let x21 = x0 * x20;
-    let x22 = x1 * x20;
-    let x23 = ie33 + if11 + ig11;
-    let x24 = ie31 * x0;
-    let x25 = ie33 * x0;
-    let x26 = d1 + d3 + l3;
-    let x27 = x1 * x6 + x0 * x26;
-    let x28 = d1 + d3;
-    let x29 = x1 * x28;
-    let x30 = x2 + x0 * x28;
-    let pr8 = me * x27;
-    let x31 = pr8;
-    let x32 = ie11 * x1;
-    let x33 = d3 - rf * x1;
-    let x34 = rr - x0 * x6 + x1 * x26;
-    let x35 = rr - x3 + x29;
-    let x36 = me * x34;
+    let pr4 = d3 * x12;
+    let x13 = pr4 + pr3;
+    let x14 = mc * x5;
+    let x15 = rr * md;
+    let x16 = ic33 * x0;
+    let x17 = ic11 * x1;
+    let x18 = if11 + ig11;
+    let x19 = x0 * x18;
+    let x20 = x1 * x18;
+    let x21 = ie33 + if11 + ig11;
+    let x22 = ie31 * x0;
+    let x23 = ie33 * x0;
+    let x24 = d1 + d3 + l3;
+    let x25 = x1 * x6 + x0 * x24;
+    let x26 = d1 + d3;
+    let x27 = x1 * x26;
+    let x28 = x2 + x0 * x26;
+    let pr8 = me * x25;
+    let x29 = ie11 * x1;
+    let x30 = d3 - rf * x1;
+    let x31 = rr - x0 * x6 + x1 * x24;
+    let x32 = rr - x3 + x27;
+    let x33 = me * x31;
     let upright_1 = mc + md + me + mf + mg;
-    let upright_3 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11
-        + mc * x4.powi(2i32) - x1 * (x10 - x19) - x1 * (x24 - x32)
-        - x0 * (x9 + x11 - x18 - x21 - x25) + me * x27.powi(2i32) + mf * x30.powi(2i32)
-        + mg * x30.powi(2i32);
-    let pr9 = mf * x30;
-    let pr10 = mg * x30;
-    let upright_4 = x5 * pr7 + x34 * pr8 + x35 * pr9 + x35 * pr10
-        - x1 * (x9 + x11 - x18 - x25)
-        + x0 * (x10 - if11 * x1 - x1 * ig11 - x19 + x22 + x24 - x32);
-    let upright_5 = id11 + mc * x5.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x9 + x11 + x21 + ie11 * x0)
-        + x1 * (x10 + ic33 * x1 + ie33 * x1 + x22 + x24) + me * x34.powi(2i32)
-        + mf * x35.powi(2i32) + mg * x35.powi(2i32);
+    let upright_3 = id11 + if11 * x1.powi(2) + x1.powi(2) * ig11 + mc * x4.powi(2)
+        - x1 * (x10 - x17) - x1 * (x22 - x29) - x0 * (x9 + x11 - x16 - x19 - x23)
+        + me * x25.powi(2) + mf * x28.powi(2) + mg * x28.powi(2);
+    let pr9 = mf * x28;
+    let pr10 = mg * x28;
+    let upright_4 = x5 * pr7 + x31 * pr8 + x32 * pr9 + x32 * pr10
+        - x1 * (x9 + x11 - x16 - x23)
+        + x0 * (x10 - if11 * x1 - x1 * ig11 - x17 + x20 + x22 - x29);
+    let upright_5 = id11 + mc * x5.powi(2) + rr.powi(2) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x19 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + x20 + x22) + me * x31.powi(2)
+        + mf * x32.powi(2) + mg * x32.powi(2);
     let upright_8 = if22 + ig22;
-    let upright_9 = -(rf - rr + x3 - x29);
-    let upright_10 = -x30;
+    let upright_9 = -(rf - rr + x3 - x27);
+    let upright_10 = -x28;
     let upright_12 = -upright_9;
-    let upright_14 = rf + x3 - x29;
-    let x37 = 1.0 / rf;
-    let upright_16 = x37;
-    let upright_17 = x30;
-    let upright_18 = 1.0 / upright_17;
+    let upright_14 = rf + x3 - x27;
+    let x34 = 1.0 / rf;
+    let upright_18 = 1.0 / x28;
     let upright_19 = upright_12 * upright_18;
-    let upright_20 = x37;
     let upright_21 = 1.0 / upright_10;
-    let x38 = upright_4 + upright_3 * upright_19;
-    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x38;
+    let x35 = upright_4 + upright_3 * upright_19;
+    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x35;
     let i0 = 1.0 / upright_22;
-    let upright_23 = rr * upright_20;
+    let upright_23 = rr * x34;
     let upright_24 = -rr;
-    let x39 = i0;
-    let upright_25 = x39;
-    let upright_26 = -(x11 - x0 * x23 - x27 * pr3 - x30 * pr4);
-    let upright_27 = x1 * x23 + x24 + x35 * pr4 + x34 * pr3;
-    let upright_28 = x33;
-    let upright_29 = -upright_28;
+    let upright_26 = -(x11 - x0 * x21 - x25 * pr3 - x28 * pr4);
+    let upright_27 = x1 * x21 + x22 + x32 * pr4 + x31 * pr3;
+    let upright_29 = -x30;
     let upright_30 = upright_18 * upright_29;
-    let x40 = upright_26 + upright_3 * upright_30;
-    let upright_31 = upright_25
-        * (upright_27 + upright_4 * upright_30 + upright_19 * x40);
-    let upright_32 = x12 + x31 + pr9 + pr10;
-    let upright_33 = x16 + x17 + x36 + x13 * x35;
+    let x36 = upright_26 + upright_3 * upright_30;
+    let upright_31 = i0 * (upright_27 + upright_4 * upright_30 + upright_19 * x36);
+    let upright_32 = pr7 + pr8 + pr9 + pr10;
+    let upright_33 = x14 + x15 + x33 + x12 * x32;
     let upright_34 = u6 * upright_23;
-    let x41 = u9 + upright_34;
-    let upright_35 = -(g * (x12 + x31 + x13 * x30));
+    let x37 = u9 + upright_34;
+    let upright_35 = -(g * (pr7 + pr8 + x12 * x28));
     let upright_36 = u6 * upright_24;
-    let upright_37 = id22 + upright_1 * upright_24.powi(2i32)
-        + upright_8 * upright_23.powi(2i32);
+    let upright_37 = id22 + upright_1 * upright_24.powi(2)
+        + upright_8 * upright_23.powi(2);
     let upright_38 = 1.0 / upright_37;
     let upright_39 = ig22 * upright_23 * upright_38;
-    let upright_40 = ie33 + if11 + ig11 + me * x7.powi(2i32) + d3.powi(2i32) * x13;
-    let upright_41 = upright_40 + upright_26 * upright_30 + upright_30 * x40;
-    let upright_42 = upright_41 - upright_22 * upright_31.powi(2i32);
+    let upright_40 = ie33 + if11 + ig11 + me * x7.powi(2) + d3.powi(2) * x12;
+    let upright_41 = upright_40 + upright_26 * upright_30 + upright_30 * x36;
+    let upright_42 = upright_41 - upright_22 * upright_31.powi(2);
     let i1 = 1.0 / upright_42;
-    let upright_44 = ig22 - upright_37 * upright_39.powi(2i32);
-    let upright_45 = x15;
+    let upright_44 = ig22 - upright_37 * upright_39.powi(2);
     let upright_49 = -(rf - rr - d1 * x1 + x3 - x8);
     let upright_57 = -(upright_21 * upright_49);
-    let upright_59 = x33;
-    let upright_64 = -(upright_21 * upright_59);
-    let upright_67 = g * (x16 + x17 + x36 + mf * x35 + mg * x35);
+    let upright_64 = -(upright_21 * x30);
+    let upright_67 = g * (x14 + x15 + x33 + mf * x32 + mg * x32);
     let upright_68 = upright_67 + upright_35 * upright_57;
-    let upright_71 = g * x15;
+    let upright_71 = g * x13;
     let upright_72 = upright_71 + upright_35 * upright_64 - upright_31 * upright_68;
     let upright_73 = upright_72 * i1;
     let upright_74 = upright_68 * i0 - upright_31 * upright_73;
-    let upright_80 = x33;
     let pr6 = rf * x0;
-    let upright_84 = pr6;
-    let upright_85 = upright_16 * upright_84;
-    let upright_88 = -(upright_21 * upright_80);
+    let upright_85 = x34 * pr6;
+    let upright_88 = -(upright_21 * x30);
     let upright_89 = -(rr * upright_85);
     let upright_90 = upright_18 * upright_89;
-    let upright_94 = x8 - rf * x1.powi(2i32);
+    let upright_94 = x8 - rf * x1.powi(2);
     let upright_100 = -(upright_21 * upright_94);
     let upright_104 = u6 * upright_90;
     let pr0 = if22 * upright_34;
-    let x42 = x1 * pr0;
-    let pr1 = ig22 * x41;
-    let x43 = x1 * pr1;
+    let x38 = x1 * pr0;
+    let pr1 = ig22 * x37;
+    let x39 = x1 * pr1;
     let pr2 = u6 * id22;
-    let x44 = x1 * pr2 + x42 + x43;
-    let x45 = x0 * x44;
-    let x46 = x0 * pr0;
-    let x47 = x0 * pr1;
+    let x40 = x1 * pr2 + x38 + x39;
+    let x41 = x0 * x40;
+    let x42 = x0 * pr0;
+    let x43 = x0 * pr1;
     let pr5 = x0 * x1;
-    let x48 = x45 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
-    let upright_105 = upright_104 * x48;
-    let x49 = x0 * pr2 + x46 + x47;
-    let x50 = x0 * x49;
-    let x51 = x1 * x44 + x50;
-    let upright_106 = upright_104 * x51 + g * (x14 + d3 * mf + d3 * mg);
-    let x52 = -(upright_36 * upright_104);
-    let upright_107 = x52;
-    let upright_108 = x52;
-    let upright_109 = -upright_108;
-    let upright_110 = upright_107 + upright_109;
+    let x44 = x41 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_105 = upright_104 * x44;
+    let x45 = x0 * pr2 + x42 + x43;
+    let x46 = x0 * x45;
+    let x47 = x1 * x40 + x46;
+    let upright_106 = upright_104 * x47 + g * (pr3 + d3 * mf + d3 * mg);
+    let x48 = -(upright_36 * upright_104);
+    let upright_109 = -x48;
+    let upright_110 = x48 + upright_109;
     let upright_111 = upright_18 * upright_110;
-    let upright_112 = -upright_107;
-    let x53 = upright_33 + upright_19 * upright_32;
+    let upright_112 = -x48;
+    let x49 = upright_33 + upright_19 * upright_32;
     let upright_113 = upright_19 * upright_105 + upright_106 + upright_35 * upright_88
-        - x38 * upright_111 - upright_112 * x53;
-    let x54 = x42 + x43;
-    let upright_116 = upright_104 * x54 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
-    let x55 = upright_45 + upright_30 * upright_32;
+        - x35 * upright_111 - upright_112 * x49;
+    let x50 = x38 + x39;
+    let upright_116 = upright_104 * x50 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+    let x51 = x13 + upright_30 * upright_32;
     let upright_117 = upright_30 * upright_105 + upright_116 + upright_35 * upright_100
-        - x40 * upright_111 - upright_112 * x55 - upright_31 * upright_113;
+        - x36 * upright_111 - upright_112 * x51 - upright_31 * upright_113;
     let upright_118 = upright_117 * i1;
     let upright_119 = upright_113 * i0 - upright_31 * upright_118;
-    let upright_120 = -(x50 - upright_19 * x48 + x1.powi(2i32) * pr2
-        + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_121 = x45 + upright_19 * x51 - x1 * x49;
-    let x56 = -(upright_19 * upright_36);
-    let upright_122 = x56;
-    let upright_123 = x56;
-    let upright_124 = -upright_123;
-    let upright_125 = upright_122 + upright_124;
+    let upright_120 = -(x46 - upright_19 * x44 + x1.powi(2) * pr2 + x1.powi(2) * pr0
+        + x1.powi(2) * pr1);
+    let upright_121 = x41 + upright_19 * x47 - x1 * x45;
+    let x52 = -(upright_19 * upright_36);
+    let upright_124 = -x52;
+    let upright_125 = x52 + upright_124;
     let upright_126 = upright_18 * upright_125;
-    let upright_127 = -upright_122;
-    let upright_128 = upright_19 * upright_120 + upright_121 - x38 * upright_126
-        - x53 * upright_127;
-    let upright_129 = -(x46 + x47 - upright_19 * x54);
-    let upright_130 = upright_30 * upright_120 + upright_129 - x40 * upright_126
-        - x55 * upright_127 - upright_31 * upright_128;
+    let upright_127 = -x52;
+    let upright_128 = upright_19 * upright_120 + upright_121 - x35 * upright_126
+        - x49 * upright_127;
+    let upright_129 = -(x42 + x43 - upright_19 * x50);
+    let upright_130 = upright_30 * upright_120 + upright_129 - x36 * upright_126
+        - x51 * upright_127 - upright_31 * upright_128;
     let upright_131 = upright_130 * i1;
     let upright_132 = upright_128 * i0 - upright_31 * upright_131;
-    let upright_133 = -(x42 + x43 - upright_30 * x48);
-    let upright_134 = upright_30 * x51 + x0 * (pr0 + pr1);
+    let upright_133 = -(x38 + x39 - upright_30 * x44);
+    let upright_134 = upright_30 * x47 + x0 * (pr0 + pr1);
     let pr11 = upright_30 * upright_36;
     let upright_135 = -pr11;
     let upright_136 = -(pr11 - upright_34 * pr6);
@@ -7400,51 +6753,52 @@ pub fn upright_linear(
     let upright_138 = upright_135 + upright_137;
     let upright_139 = upright_18 * upright_138;
     let upright_140 = -upright_135;
-    let upright_141 = upright_19 * upright_133 + upright_134 - x38 * upright_139
-        - x53 * upright_140;
-    let upright_142 = upright_30 * x54;
-    let upright_143 = upright_30 * upright_133 + upright_142 - x40 * upright_139
-        - x55 * upright_140 - upright_31 * upright_141;
+    let upright_141 = upright_19 * upright_133 + upright_134 - x35 * upright_139
+        - x49 * upright_140;
+    let upright_142 = upright_30 * x50;
+    let upright_143 = upright_30 * upright_133 + upright_142 - x36 * upright_139
+        - x51 * upright_140 - upright_31 * upright_141;
     let upright_144 = upright_143 * i1;
     let upright_145 = upright_141 * i0 - upright_31 * upright_144;
     let upright_146 = -upright_31;
     let upright_147 = upright_146 * i1;
-    let upright_148 = x39 - upright_31 * upright_147;
-    let upright_149 = i1;
-    let upright_150 = -(upright_31 * upright_149);
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 1.0;
-    a_r[3usize] = 0.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 0.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 1.0;
-    a_r[8usize] = upright_74;
-    a_r[9usize] = upright_119;
-    a_r[10usize] = upright_132;
-    a_r[11usize] = upright_145;
-    a_r[12usize] = upright_73;
-    a_r[13usize] = upright_118;
-    a_r[14usize] = upright_131;
-    a_r[15usize] = upright_144;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = upright_148;
-    b_r[5usize] = upright_150;
-    b_r[6usize] = upright_147;
-    b_r[7usize] = upright_149;
+    let upright_148 = i0 - upright_31 * upright_147;
+    let upright_150 = -(upright_31 * i1);
+    *a_r = [0.0; 16];
+    // A[0][2]
+    a_r[2] = 1.0;
+    // A[1][3]
+    a_r[7] = 1.0;
+    // A[2][0]
+    a_r[8] = upright_74;
+    // A[2][1]
+    a_r[9] = upright_119;
+    // A[2][2]
+    a_r[10] = upright_132;
+    // A[2][3]
+    a_r[11] = upright_145;
+    // A[3][0]
+    a_r[12] = upright_73;
+    // A[3][1]
+    a_r[13] = upright_118;
+    // A[3][2]
+    a_r[14] = upright_131;
+    // A[3][3]
+    a_r[15] = upright_144;
+    *b_r = [0.0; 8];
+    // B[2][0]
+    b_r[4] = upright_148;
+    // B[2][1]
+    b_r[5] = upright_150;
+    // B[3][0]
+    b_r[6] = upright_147;
+    // B[3][1]
+    b_r[7] = i1;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_14]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_17,
-            [1.0, upright_9, upright_28],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x28, [1.0, upright_9, x30]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_22, upright_37, upright_42, upright_44],
@@ -7723,7 +7077,7 @@ impl Model for Gyro {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 16usize], &mut [f64; 8usize]) = (
+        let (a_r, b_r): (&mut [f64; 16], &mut [f64; 8]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

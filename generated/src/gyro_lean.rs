@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 10usize;
+pub const NQ: usize = 10;
 /// Number of speeds.
-pub const NU: usize = 10usize;
+pub const NU: usize = 10;
 /// Number of inputs.
-pub const NR: usize = 5usize;
+pub const NR: usize = 5;
 /// Number of parameters.
-pub const NP: usize = 40usize;
+pub const NP: usize = 40;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "gyro+lean",
@@ -484,8 +484,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "c9",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -503,35 +503,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 680usize),
-        ("forcing", 1257usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 2157usize),
-        ("outputs", 800usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 7868usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 1881usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 2497usize),
-        ("upright_linear", 624usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 680),
+        ("forcing", 1257),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 2157),
+        ("outputs", 800),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 7868),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 1881),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 2483),
+        ("upright_linear", 624),
     ],
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
-        nominal_rates: &[8usize],
-        reduced_coordinates: &[3usize, 6usize, 9usize],
-        reduced_inputs: &[0usize, 2usize, 4usize],
+        nominal_rates: &[8],
+        reduced_coordinates: &[3, 6, 9],
+        reduced_inputs: &[0, 2, 4],
         guesses: &[],
     },
 };
@@ -668,46 +668,46 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
-            mg_gyro: p[26usize],
-            ig11_gyro: p[27usize],
-            ig22_gyro: p[28usize],
-            d4: p[29usize],
-            l5: p[30usize],
-            l6: p[31usize],
-            lam_: p[32usize],
-            mg_lean: p[33usize],
-            ig11_lean: p[34usize],
-            ig22_lean: p[35usize],
-            ig33: p[36usize],
-            ig31: p[37usize],
-            k9: p[38usize],
-            c9: p[39usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
+            mg_gyro: p[26],
+            ig11_gyro: p[27],
+            ig22_gyro: p[28],
+            d4: p[29],
+            l5: p[30],
+            l6: p[31],
+            lam_: p[32],
+            mg_lean: p[33],
+            ig11_lean: p[34],
+            ig22_lean: p[35],
+            ig33: p[36],
+            ig31: p[37],
+            k9: p[38],
+            c9: p[39],
         }
     }
     /// A parameter by name.
@@ -806,32 +806,27 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 10usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let u9 = u[8usize];
-    let u10 = u[9usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
-    qdot[8usize] = u9;
-    qdot[9usize] = u10;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 10]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    let u9 = u[8];
+    let u10 = u[9];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
+    qdot[8] = u9;
+    qdot[9] = u10;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -839,254 +834,76 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 100usize],
-    du: &mut [f64; 100usize],
+    dq: &mut [f64; 100],
+    du: &mut [f64; 100],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = 0.0;
-    dq[69usize] = 0.0;
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    dq[81usize] = 0.0;
-    dq[82usize] = 0.0;
-    dq[83usize] = 0.0;
-    dq[84usize] = 0.0;
-    dq[85usize] = 0.0;
-    dq[86usize] = 0.0;
-    dq[87usize] = 0.0;
-    dq[88usize] = 0.0;
-    dq[89usize] = 0.0;
-    dq[90usize] = 0.0;
-    dq[91usize] = 0.0;
-    dq[92usize] = 0.0;
-    dq[93usize] = 0.0;
-    dq[94usize] = 0.0;
-    dq[95usize] = 0.0;
-    dq[96usize] = 0.0;
-    dq[97usize] = 0.0;
-    dq[98usize] = 0.0;
-    dq[99usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = 1.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = 1.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 0.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 1.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 0.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 1.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 1.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 0.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 1.0;
-    du[67usize] = 0.0;
-    du[68usize] = 0.0;
-    du[69usize] = 0.0;
-    du[70usize] = 0.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 1.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = 0.0;
-    du[81usize] = 0.0;
-    du[82usize] = 0.0;
-    du[83usize] = 0.0;
-    du[84usize] = 0.0;
-    du[85usize] = 0.0;
-    du[86usize] = 0.0;
-    du[87usize] = 0.0;
-    du[88usize] = 1.0;
-    du[89usize] = 0.0;
-    du[90usize] = 0.0;
-    du[91usize] = 0.0;
-    du[92usize] = 0.0;
-    du[93usize] = 0.0;
-    du[94usize] = 0.0;
-    du[95usize] = 0.0;
-    du[96usize] = 0.0;
-    du[97usize] = 0.0;
-    du[98usize] = 0.0;
-    du[99usize] = 1.0;
+    *dq = [0.0; 100];
+    *du = [0.0; 100];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[11] = 1.0;
+    // dk/du[2][2]
+    du[22] = 1.0;
+    // dk/du[3][3]
+    du[33] = 1.0;
+    // dk/du[4][4]
+    du[44] = 1.0;
+    // dk/du[5][5]
+    du[55] = 1.0;
+    // dk/du[6][6]
+    du[66] = 1.0;
+    // dk/du[7][7]
+    du[77] = 1.0;
+    // dk/du[8][8]
+    du[88] = 1.0;
+    // dk/du[9][9]
+    du[99] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 680 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let mg_gyro = p[26usize];
-    let ig11_gyro = p[27usize];
-    let ig22_gyro = p[28usize];
-    let q10 = q[9usize];
-    let d4 = p[29usize];
-    let l5 = p[30usize];
-    let l6 = p[31usize];
-    let lam_ = p[32usize];
-    let mg_lean = p[33usize];
-    let ig11_lean = p[34usize];
-    let ig22_lean = p[35usize];
-    let ig33 = p[36usize];
-    let ig31 = p[37usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let q10 = q[9];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig22_lean = p[35];
+    let ig33 = p[36];
+    let ig31 = p[37];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1118,8 +935,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x23 = rr - x20 + x21;
     let x24 = x4 * x15 + x5 * x16;
     let x25 = x4 * x16 - x5 * x15;
-    let x26 = x19.powi(2i32);
-    let x27 = rr.powi(2i32) * md;
+    let x26 = x19.powi(2);
+    let x27 = rr.powi(2) * md;
     let x28 = d2 + l4;
     let x29 = d3 + l3;
     let x30 = x4 * x28;
@@ -1131,8 +948,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let x35 = x0 * x33 - x34 * pr2;
     let pr1 = x0 * x3;
     let x36 = x1 * x33 + x34 * pr1;
-    let x37 = x34.powi(2i32);
-    let x38 = x33.powi(2i32) + x37;
+    let x37 = x34.powi(2);
+    let x38 = x33.powi(2) + x37;
     let x39 = l5 * x25;
     let x40 = ic31 * x5;
     let x41 = ic31 * x4;
@@ -1197,8 +1014,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let pr14 = x2 * x17;
     let pr39 = x24 * pr8;
     let x83 = pr14 - pr39;
-    let x84 = x73.powi(2i32);
-    let x85 = x37 + x62.powi(2i32);
+    let x84 = x73.powi(2);
+    let x85 = x37 + x62.powi(2);
     let x86 = x2 * (x40 - ic33 * x4);
     let x87 = x41 - ic11 * x5;
     let x88 = pr8 - x24 * pr14;
@@ -1217,11 +1034,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
         + x5 * (x45 + x46 - x86) + me * (x73 * pr25 - pr0 * pr10) + mf * x94
         + mg_gyro * x94 + mg_lean * (x74 * pr27 + x74 * pr35) + x24 * x90 - pr9 * pr37
         - x92 * pr5;
-    let x98 = x3 * x34.powi(2i32) - x33 * x62;
+    let x98 = x3 * x34.powi(2) - x33 * x62;
     let x99 = x6 * x96 + x7 * x95 + x3 * (ic22 + id22)
-        + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x73.powi(2i32) - x61 * x67) + mf * x98 + mg_gyro * x98 + x17 * pr37
-        - x18 * x92 - mg_lean * (x64 * x71 - x3 * x74 * x82);
+        + mc * (x3 * x19.powi(2) - x3 * x22 * x23) + me * (x3 * x73.powi(2) - x61 * x67)
+        + mf * x98 + mg_gyro * x98 + x17 * pr37 - x18 * x92
+        - mg_lean * (x64 * x71 - x3 * x74 * x82);
     let x100 = ie33 + if11 + ig11_gyro;
     let pr6 = d3 * x72;
     let pr30 = x4 * x29;
@@ -1229,7 +1046,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
         + me * (x7 * (x61 * pr30 - pr10 * pr15) + pr7 * pr10);
     let pr4 = l6 * mg_lean;
     let x102 = x54 - x89 + (x74 * pr39 - x74 * pr14 - x64 * pr9) * pr4;
-    let x103 = d3.powi(2i32) * x7.powi(2i32) + x77.powi(2i32);
+    let x103 = d3.powi(2) * x7.powi(2) + x77.powi(2);
     let x104 = ig31 * pr5;
     let x105 = ig33 * pr5;
     let x106 = ie22 + if22 + ig22_gyro;
@@ -1238,11 +1055,11 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
         * (x47 + x48 - d3 * (mf * x34 + mg_gyro * x34)
             - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr16) - pr10 * pr19
         - ig22_lean * x18 * pr5 - x18 * (x56 - x105 - x82 * pr4);
-    let pr31 = x5 * x7.powi(2i32);
+    let pr31 = x5 * x7.powi(2);
     let x108 = x49 + x5 * x100 + (d3 * pr31 + x6 * x77) * pr6
-        + me * (x75 * pr33 + x29.powi(2i32) * pr31);
+        + me * (x75 * pr33 + x29.powi(2) * pr31);
     let x109 = -(x59 * pr3);
-    let x110 = x55 - x104 + (l6 * x18.powi(2i32) * x24 - x17 * x79) * pr4;
+    let x110 = x55 - x104 + (l6 * x18.powi(2) * x24 - x17 * x79) * pr4;
     let x111 = ie31 * x7 - (x67 * pr30 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr6;
     let x112 = x6 * x59;
@@ -1269,124 +1086,155 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 100usize]) {
     let pr22 = x1 * pr3;
     let x124 = (x0 * x10 - pr22) * pr6 - me * (x29 * pr22 - x0 * x60);
     let x125 = (x1 * pr9 - x0 * x83) * pr4;
-    m[0usize] = x57;
-    m[1usize] = 0.0;
-    m[2usize] = x115;
-    m[3usize] = x116;
-    m[4usize] = x117;
-    m[5usize] = 0.0;
-    m[6usize] = x118;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = x119;
-    m[10usize] = 0.0;
-    m[11usize] = x57;
-    m[12usize] = x121;
-    m[13usize] = x122;
-    m[14usize] = x123;
-    m[15usize] = 0.0;
-    m[16usize] = x124;
-    m[17usize] = 0.0;
-    m[18usize] = 0.0;
-    m[19usize] = x125;
-    m[20usize] = x115;
-    m[21usize] = x121;
-    m[22usize] = x9 * (x43 + x44) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
+    *m = [0.0; 100];
+    // M[0][0]
+    m[0] = x57;
+    // M[0][2]
+    m[2] = x115;
+    // M[0][3]
+    m[3] = x116;
+    // M[0][4]
+    m[4] = x117;
+    // M[0][6]
+    m[6] = x118;
+    // M[0][9]
+    m[9] = x119;
+    // M[1][1]
+    m[11] = x57;
+    // M[1][2]
+    m[12] = x121;
+    // M[1][3]
+    m[13] = x122;
+    // M[1][4]
+    m[14] = x123;
+    // M[1][6]
+    m[16] = x124;
+    // M[1][9]
+    m[19] = x125;
+    // M[2][0]
+    m[20] = x115;
+    // M[2][1]
+    m[21] = x121;
+    // M[2][2]
+    m[22] = x9 * (x43 + x44) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+        + if22 * x11.powi(2) + x9.powi(2) * ig11_gyro + x11.powi(2) * ig22_gyro
         + x2 * (x4 * (x45 + x46 - x86 + x93 * pr11) - x87 * pr13 + id11 * x2 + x25 * x90)
-        + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x61.powi(2i32) + x84)
-        + mf * x85 + mg_gyro * x85 + mg_lean * (x64.powi(2i32) + x74.powi(2i32))
-        + ig22_lean * x91.powi(2i32) - x88 * x92;
-    m[23usize] = x97;
-    m[24usize] = x99;
-    m[25usize] = x42;
-    m[26usize] = x101;
-    m[27usize] = x58;
-    m[28usize] = x51;
-    m[29usize] = x102;
-    m[30usize] = x116;
-    m[31usize] = x122;
-    m[32usize] = x97;
-    let pr38 = x18.powi(2i32) * x25.powi(2i32);
-    m[33usize] = id11 + mc * x23.powi(2i32) + x27
+        + x3.powi(2) * (ic22 + id22 + x27) + mc * (x26 + x3.powi(2) * x23.powi(2))
+        + me * (x61.powi(2) + x84) + mf * x85 + mg_gyro * x85
+        + mg_lean * (x64.powi(2) + x74.powi(2)) + ig22_lean * x91.powi(2) - x88 * x92;
+    // M[2][3]
+    m[23] = x97;
+    // M[2][4]
+    m[24] = x99;
+    // M[2][5]
+    m[25] = x42;
+    // M[2][6]
+    m[26] = x101;
+    // M[2][7]
+    m[27] = x58;
+    // M[2][8]
+    m[28] = x51;
+    // M[2][9]
+    m[29] = x102;
+    // M[3][0]
+    m[30] = x116;
+    // M[3][1]
+    m[31] = x122;
+    // M[3][2]
+    m[32] = x97;
+    let pr38 = x18.powi(2) * x25.powi(2);
+    // M[3][3]
+    m[33] = id11 + mc * x23.powi(2) + x27
         + x4
-            * (ic11 * x4 + x40 + x4 * (x7.powi(2i32) * x106 + x6.powi(2i32) * x93)
+            * (ic11 * x4 + x40 + x4 * (x7.powi(2) * x106 + x6.powi(2) * x93)
                 + x6 * (x47 + x48)) + x5 * (x41 + ic33 * x5 + x49 + ie33 * x5 + x5 * x93)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x75.powi(2i32)) + mf * x103
-        + mg_gyro * x103 + mg_lean * (l6.powi(2i32) * x18.powi(2i32) + x79.powi(2i32))
-        + x24 * (x55 - x104) + ig22_lean * pr38 - (x56 - x105) * pr5;
-    m[34usize] = x107;
-    m[35usize] = 0.0;
-    m[36usize] = x108;
-    m[37usize] = x109;
-    m[38usize] = x52;
-    m[39usize] = x110;
-    m[40usize] = x117;
-    m[41usize] = x123;
-    m[42usize] = x99;
-    m[43usize] = x107;
-    m[44usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * x38 + mg_gyro * x38
-        + ig22_lean * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x106
-        + x7.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x84 + x67.powi(2i32))
-        + mg_lean * (x71.powi(2i32) + x82.powi(2i32));
-    m[45usize] = id22;
-    m[46usize] = x111;
-    m[47usize] = x112;
-    m[48usize] = x53;
-    m[49usize] = x113;
-    m[50usize] = 0.0;
-    m[51usize] = 0.0;
-    m[52usize] = x42;
-    m[53usize] = 0.0;
-    m[54usize] = id22;
-    m[55usize] = id22;
-    m[56usize] = 0.0;
-    m[57usize] = 0.0;
-    m[58usize] = 0.0;
-    m[59usize] = 0.0;
-    m[60usize] = x118;
-    m[61usize] = x124;
-    m[62usize] = x101;
-    m[63usize] = x108;
-    m[64usize] = x111;
-    m[65usize] = 0.0;
-    m[66usize] = ie33 + if11 + ig11_gyro + me * x29.powi(2i32) + d3.powi(2i32) * x72;
-    m[67usize] = 0.0;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = 0.0;
-    m[71usize] = 0.0;
-    m[72usize] = x58;
-    m[73usize] = x109;
-    m[74usize] = x112;
-    m[75usize] = 0.0;
-    m[76usize] = 0.0;
-    m[77usize] = x59;
-    m[78usize] = ig22_gyro;
-    m[79usize] = 0.0;
-    m[80usize] = 0.0;
-    m[81usize] = 0.0;
-    m[82usize] = x51;
-    m[83usize] = x52;
-    m[84usize] = x53;
-    m[85usize] = 0.0;
-    m[86usize] = 0.0;
-    m[87usize] = ig22_gyro;
-    m[88usize] = ig22_gyro;
-    m[89usize] = 0.0;
-    m[90usize] = x119;
-    m[91usize] = x125;
-    m[92usize] = x102;
-    m[93usize] = x110;
-    m[94usize] = x113;
-    m[95usize] = 0.0;
-    m[96usize] = 0.0;
-    m[97usize] = 0.0;
-    m[98usize] = 0.0;
-    m[99usize] = ig11_lean
-        + l6.powi(2i32) * mg_lean
-            * (x17.powi(2i32) + pr38 + x18.powi(2i32) * x24.powi(2i32));
+        + me * (x7.powi(2) * x29.powi(2) + x75.powi(2)) + mf * x103 + mg_gyro * x103
+        + mg_lean * (l6.powi(2) * x18.powi(2) + x79.powi(2)) + x24 * (x55 - x104)
+        + ig22_lean * pr38 - (x56 - x105) * pr5;
+    // M[3][4]
+    m[34] = x107;
+    // M[3][6]
+    m[36] = x108;
+    // M[3][7]
+    m[37] = x109;
+    // M[3][8]
+    m[38] = x52;
+    // M[3][9]
+    m[39] = x110;
+    // M[4][0]
+    m[40] = x117;
+    // M[4][1]
+    m[41] = x123;
+    // M[4][2]
+    m[42] = x99;
+    // M[4][3]
+    m[43] = x107;
+    // M[4][4]
+    m[44] = ic22 + id22 + mc * (x26 + x22.powi(2)) + mf * x38 + mg_gyro * x38
+        + ig22_lean * x17.powi(2) + ig33 * x18.powi(2) + x6.powi(2) * x106
+        + x7.powi(2) * (ie11 + if11 + ig11_gyro) + me * (x84 + x67.powi(2))
+        + mg_lean * (x71.powi(2) + x82.powi(2));
+    // M[4][5]
+    m[45] = id22;
+    // M[4][6]
+    m[46] = x111;
+    // M[4][7]
+    m[47] = x112;
+    // M[4][8]
+    m[48] = x53;
+    // M[4][9]
+    m[49] = x113;
+    // M[5][2]
+    m[52] = x42;
+    // M[5][4]
+    m[54] = id22;
+    // M[5][5]
+    m[55] = id22;
+    // M[6][0]
+    m[60] = x118;
+    // M[6][1]
+    m[61] = x124;
+    // M[6][2]
+    m[62] = x101;
+    // M[6][3]
+    m[63] = x108;
+    // M[6][4]
+    m[64] = x111;
+    // M[6][6]
+    m[66] = ie33 + if11 + ig11_gyro + me * x29.powi(2) + d3.powi(2) * x72;
+    // M[7][2]
+    m[72] = x58;
+    // M[7][3]
+    m[73] = x109;
+    // M[7][4]
+    m[74] = x112;
+    // M[7][7]
+    m[77] = x59;
+    // M[7][8]
+    m[78] = ig22_gyro;
+    // M[8][2]
+    m[82] = x51;
+    // M[8][3]
+    m[83] = x52;
+    // M[8][4]
+    m[84] = x53;
+    // M[8][7]
+    m[87] = ig22_gyro;
+    // M[8][8]
+    m[88] = ig22_gyro;
+    // M[9][0]
+    m[90] = x119;
+    // M[9][1]
+    m[91] = x125;
+    // M[9][2]
+    m[92] = x102;
+    // M[9][3]
+    m[93] = x110;
+    // M[9][4]
+    m[94] = x113;
+    // M[9][9]
+    m[99] = ig11_lean
+        + l6.powi(2) * mg_lean * (x17.powi(2) + pr38 + x18.powi(2) * x24.powi(2));
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 1257 operations.
 #[inline(never)]
@@ -1395,65 +1243,65 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 10usize],
+    f: &mut [f64; 10],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg_gyro = p[26usize];
-    let ig11_gyro = p[27usize];
-    let ig22_gyro = p[28usize];
-    let t9 = r[3usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let d4 = p[29usize];
-    let l5 = p[30usize];
-    let l6 = p[31usize];
-    let lam_ = p[32usize];
-    let mg_lean = p[33usize];
-    let ig11_lean = p[34usize];
-    let ig22_lean = p[35usize];
-    let ig33 = p[36usize];
-    let ig31 = p[37usize];
-    let k9 = p[38usize];
-    let c9 = p[39usize];
-    let t10 = r[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let t9 = r[3];
+    let q10 = q[9];
+    let u10 = u[9];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig22_lean = p[35];
+    let ig33 = p[36];
+    let ig31 = p[37];
+    let k9 = p[38];
+    let c9 = p[39];
+    let t10 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1471,394 +1319,388 @@ pub fn forcing(
     let x10 = pr29 - x3 * pr18;
     let x11 = pr30 + x2 * pr18;
     let pr16 = rr * x3;
-    let x12 = pr16;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = lam_.cos();
-    let x18 = lam_.sin();
-    let x19 = q10.cos();
-    let x20 = q10.sin();
-    let x21 = l1 * x4 + l2 * x5;
-    let x22 = l2 * x4;
-    let x23 = l1 * x5;
-    let x24 = x22 - x23;
-    let x25 = rr - x22 + x23;
-    let x26 = x4 * x17 + x5 * x18;
-    let x27 = x4 * x18 - x5 * x17;
+    let x12 = d2 * x5;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q10.cos();
+    let x19 = q10.sin();
+    let x20 = l1 * x4 + l2 * x5;
+    let x21 = l2 * x4;
+    let x22 = l1 * x5;
+    let x23 = x21 - x22;
+    let x24 = rr - x21 + x22;
+    let x25 = x4 * x16 + x5 * x17;
+    let x26 = x4 * x17 - x5 * x16;
     let pr37 = l3 * x6;
-    let x28 = x4 * pr37;
-    let x29 = l4 * x5;
-    let x30 = l3 * x8;
-    let x31 = l4 * x4;
-    let x32 = x5 * pr37;
-    let x33 = d2 + l4;
-    let x34 = d3 + l3;
-    let x35 = x4 * x33;
+    let x27 = x4 * pr37;
+    let x28 = l4 * x5;
+    let x29 = l3 * x8;
+    let x30 = l4 * x4;
+    let x31 = x5 * pr37;
+    let x32 = d2 + l4;
+    let x33 = d3 + l3;
+    let x34 = x4 * x32;
     let pr2 = u5 * x5;
-    let x36 = d2 * pr2;
+    let x35 = d2 * pr2;
     let pr28 = d3 * x6;
-    let x37 = d1 + pr28;
-    let x38 = x5 * x37;
-    let x39 = x16 - x38;
-    let x40 = x4 * x37;
-    let x41 = x13 + x40;
-    let x42 = l5 * x27;
+    let x36 = d1 + pr28;
+    let x37 = x5 * x36;
+    let x38 = x15 - x37;
+    let x39 = x4 * x36;
+    let x40 = x12 + x39;
+    let x41 = l5 * x26;
+    let x42 = l5 * x16;
     let x43 = l5 * x17;
-    let x44 = l5 * x18;
-    let pr5 = l6 * x19;
-    let x45 = d4 * x17 + x44 + x17 * pr5;
-    let x46 = d4 * x18 - x43 + x18 * pr5;
+    let pr5 = l6 * x18;
+    let x44 = d4 * x16 + x43 + x16 * pr5;
+    let x45 = d4 * x17 - x42 + x17 * pr5;
     let pr9 = u3 * x3;
-    let x47 = pr9;
     let pr3 = u3 * x2;
-    let x48 = x4 * pr3;
+    let x46 = x4 * pr3;
     let pr10 = u4 * x5;
-    let x49 = pr10;
     let pr4 = u4 * x4;
-    let x50 = x5 * pr3 - pr4;
-    let x51 = x48 + x49;
-    let x52 = u5 + x47;
-    let x53 = x5 * x50 + x4 * x51;
-    let x54 = u5 * x51;
-    let x55 = u5 * x50;
-    let x56 = ic31 * x51 - ic11 * x50;
-    let x57 = ic33 * x51 - ic31 * x50;
-    let x58 = x52 * x57;
-    let pr39 = ic22 * x52;
-    let x59 = x51 * pr39;
-    let x60 = x51 * x56;
-    let x61 = x50 * x57;
-    let x62 = u5 + u6 + x47;
-    let pr40 = id22 * x62;
-    let x63 = x51 * pr40;
-    let x64 = u3 * x11;
-    let x65 = x7 * pr4;
-    let x66 = u5 * x6;
-    let x67 = u3 * x9 + x6 * pr4 + u5 * x7;
-    let x68 = x64 - x65 + x66;
-    let x69 = u7 + x48 + x49;
-    let x70 = x5 * x69;
-    let x71 = x8 * x67;
-    let x72 = x10 * x68;
+    let x47 = x5 * pr3 - pr4;
+    let x48 = x46 + pr10;
+    let x49 = u5 + pr9;
+    let x50 = x5 * x47 + x4 * x48;
+    let x51 = u5 * x48;
+    let x52 = u5 * x47;
+    let x53 = ic31 * x48 - ic11 * x47;
+    let x54 = ic33 * x48 - ic31 * x47;
+    let x55 = x49 * x54;
+    let pr39 = ic22 * x49;
+    let x56 = x48 * pr39;
+    let x57 = x48 * x53;
+    let x58 = x47 * x54;
+    let x59 = u5 + u6 + pr9;
+    let pr40 = id22 * x59;
+    let x60 = x48 * pr40;
+    let x61 = u3 * x11;
+    let x62 = x7 * pr4;
+    let x63 = u5 * x6;
+    let x64 = u3 * x9 + x6 * pr4 + u5 * x7;
+    let x65 = x61 - x62 + x63;
+    let x66 = u7 + x46 + pr10;
+    let x67 = x5 * x66;
+    let x68 = x8 * x64;
+    let x69 = x10 * x65;
     let pr11 = x3 * x4;
-    let x73 = x69 * pr11;
-    let x74 = x7 * x67;
-    let x75 = x6 * x68;
-    let x76 = x4 * x69;
-    let x77 = x6 * x67;
-    let x78 = x77 - x7 * x68;
-    let x79 = u7 * x67;
-    let x80 = ie11 * x67 + ie31 * x69;
-    let x81 = ie31 * x67 + ie33 * x69;
-    let x82 = x68 * x81;
-    let pr41 = ie22 * x68;
-    let x83 = x69 * pr41;
-    let x84 = x69 * x80;
-    let x85 = x67 * x81;
-    let x86 = x67 * pr41;
-    let x87 = x68 * x80;
-    let x88 = u8 + x64 - x65 + x66;
-    let x89 = x10 * x88;
-    let x90 = x6 * x88;
-    let x91 = x77 - x7 * x88;
-    let pr42 = if22 * x88;
-    let x92 = x69 * pr42;
-    let x93 = x67 * pr42;
-    let x94 = u8 + u9 + x64 - x65 + x66;
-    let x95 = x10 * x94;
-    let x96 = x6 * x94;
-    let x97 = x77 - x7 * x94;
-    let pr56 = ig22_gyro * x94;
-    let x98 = x69 * pr56;
-    let x99 = x67 * pr56;
-    let x100 = u10 + x27 * pr3 + u4 * x26;
-    let x101 = rr + x15 - x16;
-    let x102 = x3 * x101;
-    let x103 = x14 + x102;
-    let pr14 = x19 * x26;
-    let x104 = x2 * x20 + x3 * pr14;
-    let pr61 = d4 * x26;
-    let x105 = pr61;
-    let x106 = l6 * x104;
-    let pr19 = x6 * x34;
-    let x107 = d1 + pr19;
-    let x108 = x5 * x107;
-    let x109 = d4 + pr5;
-    let x110 = x44 + x17 * x109;
-    let x111 = x43 - x18 * x109;
-    let x112 = mf + mg_gyro;
-    let x113 = x5 * x33 + x4 * x107;
-    let x114 = l5 * x26 - x27 * pr5 - d4 * x27;
-    let x115 = rr - x35 + x108;
-    let x116 = rr - x16 + x38;
-    let x117 = rr - x42 - x105 - x26 * pr5;
-    let x118 = x5 * x110 + x4 * x111;
-    let pr44 = x2 * x19;
-    let pr8 = x20 * x26;
-    let x119 = pr44 - x3 * pr8;
-    let x120 = x3 * x20 - x2 * pr14;
-    let x121 = x3 * x19 + x2 * pr8;
+    let x70 = x66 * pr11;
+    let x71 = x7 * x64;
+    let x72 = x6 * x65;
+    let x73 = x4 * x66;
+    let x74 = x6 * x64;
+    let x75 = x74 - x7 * x65;
+    let x76 = u7 * x64;
+    let x77 = ie11 * x64 + ie31 * x66;
+    let x78 = ie31 * x64 + ie33 * x66;
+    let x79 = x65 * x78;
+    let pr41 = ie22 * x65;
+    let x80 = x66 * pr41;
+    let x81 = x66 * x77;
+    let x82 = x64 * x78;
+    let x83 = x64 * pr41;
+    let x84 = x65 * x77;
+    let x85 = u8 + x61 - x62 + x63;
+    let x86 = x10 * x85;
+    let x87 = x6 * x85;
+    let x88 = x74 - x7 * x85;
+    let pr42 = if22 * x85;
+    let x89 = x66 * pr42;
+    let x90 = x64 * pr42;
+    let x91 = u8 + u9 + x61 - x62 + x63;
+    let x92 = x10 * x91;
+    let x93 = x6 * x91;
+    let x94 = x74 - x7 * x91;
+    let pr56 = ig22_gyro * x91;
+    let x95 = x66 * pr56;
+    let x96 = x64 * pr56;
+    let x97 = u10 + x26 * pr3 + u4 * x25;
+    let x98 = rr + x14 - x15;
+    let x99 = x3 * x98;
+    let x100 = x13 + x99;
+    let pr14 = x18 * x25;
+    let x101 = x2 * x19 + x3 * pr14;
+    let pr61 = d4 * x25;
+    let x102 = l6 * x101;
+    let pr19 = x6 * x33;
+    let x103 = d1 + pr19;
+    let x104 = x5 * x103;
+    let x105 = d4 + pr5;
+    let x106 = x43 + x16 * x105;
+    let x107 = x42 - x17 * x105;
+    let x108 = mf + mg_gyro;
+    let x109 = x5 * x32 + x4 * x103;
+    let x110 = l5 * x25 - x26 * pr5 - d4 * x26;
+    let x111 = rr - x34 + x104;
+    let x112 = rr - x15 + x37;
+    let x113 = rr - x41 - pr61 - x25 * pr5;
+    let x114 = x5 * x106 + x4 * x107;
+    let pr44 = x2 * x18;
+    let pr8 = x19 * x25;
+    let x115 = pr44 - x3 * pr8;
+    let x116 = x3 * x19 - x2 * pr14;
+    let x117 = x3 * x18 + x2 * pr8;
     let pr17 = u5 * x3;
     let pr1 = u4 * x2;
-    let x122 = u3
-        * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
-        + u5.powi(2i32) * x21;
-    let x123 = u7 * x5;
-    let x124 = u4 + x123;
+    let x118 = u3
+        * (u3 * x20 + 2.0 * (x20 * pr17) - x23 * pr1 + x2 * (u4 * rr + u4 * x24))
+        + u5.powi(2) * x20;
+    let x119 = u7 * x5;
+    let x120 = u4 + x119;
     let pr0 = u5 * x4;
-    let x125 = x6 * pr0 - x7 * x124;
-    let x126 = x3 * x125;
-    let x127 = u7 + x49;
-    let x128 = x127 * pr29;
-    let x129 = x126 + x128;
-    let x130 = rr - x16 - x31 + x32 + x38;
-    let x131 = x33 * pr2;
-    let x132 = x107 * pr0;
-    let pr12 = x7 * x34;
-    let x133 = u5 * x33 - 2.0 * (u7 * pr12);
-    let x134 = x101 * pr1;
-    let x135 = (d1 * x4 + x13) * pr17;
-    let x136 = u5.powi(2i32) * x107 + u7.powi(2i32) * pr19;
+    let x121 = x6 * pr0 - x7 * x120;
+    let x122 = x3 * x121;
+    let x123 = u7 + pr10;
+    let x124 = x123 * pr29;
+    let x125 = x122 + x124;
+    let x126 = rr - x15 - x30 + x31 + x37;
+    let x127 = x32 * pr2;
+    let x128 = x103 * pr0;
+    let pr12 = x7 * x33;
+    let x129 = u5 * x32 - 2.0 * (u7 * pr12);
+    let x130 = x98 * pr1;
+    let x131 = (d1 * x4 + x12) * pr17;
+    let x132 = u5.powi(2) * x103 + u7.powi(2) * pr19;
     let pr21 = u4 * x3;
     let pr35 = u7 * x10;
-    let x137 = u3
-        * (l3 * x129 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
-            + x130 * pr1 - pr12 * pr21 + x3 * (x131 + x132) + x134 + x135 + d3 * x129
-            + x34 * pr35) + x4 * x136 + x133 * pr2;
-    let x138 = x37 * pr0;
+    let x133 = u3
+        * (l3 * x125 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x12 + x27 + x28 + x39)
+            + x126 * pr1 - pr12 * pr21 + x3 * (x127 + x128) + x130 + x131 + d3 * x125
+            + x33 * pr35) + x4 * x132 + x129 * pr2;
+    let x134 = x36 * pr0;
     let pr7 = d3 * x7;
-    let x139 = u5 * d2 - 2.0 * (u7 * pr7);
-    let x140 = u7.powi(2i32) * pr28 + u5.powi(2i32) * x37;
-    let x141 = x4 * x140 + x139 * pr2
+    let x135 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x136 = u7.powi(2) * pr28 + u5.powi(2) * x36;
+    let x137 = x4 * x136 + x135 * pr2
         - u3
-            * (pr7 * pr21 - x134 - x135 - u3 * x41 - x116 * pr1 - x3 * (x36 + x138)
-                - d3 * (x126 + x128 + pr35));
-    let x142 = u10 * pr8;
-    let pr15 = x19 * x27;
-    let x143 = u5 * pr15 - x142;
-    let x144 = x45 * pr2;
-    let x145 = x46 * pr0;
-    let pr13 = l6 * x20;
+            * (pr7 * pr21 - x130 - x131 - u3 * x40 - x112 * pr1 - x3 * (x35 + x134)
+                - d3 * (x122 + x124 + pr35));
+    let x138 = u10 * pr8;
+    let pr15 = x18 * x26;
+    let x139 = u5 * pr15 - x138;
+    let x140 = x44 * pr2;
+    let x141 = x45 * pr0;
+    let pr13 = l6 * x19;
     let pr59 = u10 * pr13;
-    let x146 = 2.0 * (x17 * pr59) - u5 * x46;
-    let x147 = 2.0 * (x18 * pr59) + u5 * x45;
+    let x142 = 2.0 * (x16 * pr59) - u5 * x45;
+    let x143 = 2.0 * (x17 * pr59) + u5 * x44;
     let pr27 = rr * pr1;
     let pr58 = u10 * l6;
-    let pr60 = u10.powi(2i32) * pr5;
-    let x148 = u3
-        * (pr27 + pr13 * pr21 - d4 * (x26 * pr1 + x27 * pr17)
-            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u10 * pr44 + x3 * x143 - u4 * x120)
-            + u3 * x114 + x117 * pr1 + x3 * (x144 - x145) - x119 * pr58) + x146 * pr0
-        + x147 * pr2 - x27 * pr60;
-    let x149 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x150 = 2.0 * (u4 * u5 * x21) - x149 * pr3;
-    let x151 = u4.powi(2i32) * x25 + x149 * pr9 - u5.powi(2i32) * x24;
-    let pr52 = x3 * x151;
-    let x152 = x2 * x150 - pr52;
-    let x153 = u3.powi(2i32) + u4.powi(2i32);
-    let x154 = u7 * d3 + u7 * x34;
-    let x155 = u5 * x39;
+    let pr60 = u10.powi(2) * pr5;
+    let x144 = u3
+        * (pr27 + pr13 * pr21 - d4 * (x25 * pr1 + x26 * pr17)
+            - l5 * (x26 * pr1 - x25 * pr17) - l6 * (u10 * pr44 + x3 * x139 - u4 * x116)
+            + u3 * x110 + x113 * pr1 + x3 * (x140 - x141) - x115 * pr58) + x142 * pr0
+        + x143 * pr2 - x26 * pr60;
+    let x145 = u3 * (pr16 - x3 * x23) - 2.0 * (u5 * x23);
+    let x146 = 2.0 * (u4 * u5 * x20) - x145 * pr3;
+    let x147 = u4.powi(2) * x24 + x145 * pr9 - u5.powi(2) * x23;
+    let pr52 = x3 * x147;
+    let x148 = x2 * x146 - pr52;
+    let x149 = u3.powi(2) + u4.powi(2);
+    let x150 = u7 * d3 + u7 * x33;
+    let x151 = u5 * x38;
     let pr26 = u7 * x4;
-    let x156 = l3 * x7 * pr26 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr11 + x102)
-        - x33 * pr0 + x107 * pr2 + x4 * x7 * x154 - x155;
-    let x157 = u5 * x41;
-    let x158 = x156 * pr3 + u7.powi(2i32) * pr12
+    let x152 = l3 * x7 * pr26 - u5 * (x30 - x31) + u3 * (x13 + x29 - l4 * pr11 + x99)
+        - x32 * pr0 + x103 * pr2 + x4 * x7 * x150 - x151;
+    let x153 = u5 * x40;
+    let x154 = x152 * pr3 + u7.powi(2) * pr12
         + u4
-            * (u7 * l3 * pr18 + u4 * pr12 - x131 - x132 - u5 * (x28 + x29) - x157
-                + x154 * pr18);
-    let x159 = u4 * (u4 * x130 + 2.0 * (u7 * pr19)) + x5 * x136 + x156 * pr9
-        - x133 * pr0;
-    let pr53 = x3 * x159;
-    let x160 = pr53 + x2 * x158;
-    let x161 = d2 * pr0 - 2.0 * (pr7 * pr26) + x155 - u3 * x103 - x37 * pr2;
-    let x162 = u7.powi(2i32) * pr7 - u4 * (x36 + x138 + x157 - (u4 + 2.0 * x123) * pr7)
-        - x161 * pr3;
-    let x163 = u4 * (2.0 * (u7 * pr28) + u4 * x116) + x5 * x140 - x161 * pr9
-        - x139 * pr0;
-    let pr54 = x3 * x163;
-    let x164 = pr54 + x2 * x162;
-    let x165 = u5 * pr14;
-    let pr6 = x20 * x27;
-    let x166 = u10 * pr6;
-    let pr24 = u5 * x26;
-    let pr25 = u5 * x27;
-    let pr51 = x3 * x27;
-    let x167 = d4 * pr24 + l6 * (x165 + x166) + l5 * pr25
-        - u3 * (x12 - l5 * pr51 - x106 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr6 * pr58;
-    let x168 = u4 * (2.0 * (u10 * pr5) - u4 * x117) + x167 * pr9 - x146 * pr2
-        + x147 * pr0 + x26 * pr60;
-    let x169 = u10.powi(2i32) * pr13 + x167 * pr3
+            * (u7 * l3 * pr18 + u4 * pr12 - x127 - x128 - u5 * (x27 + x28) - x153
+                + x150 * pr18);
+    let x155 = u4 * (u4 * x126 + 2.0 * (u7 * pr19)) + x5 * x132 + x152 * pr9
+        - x129 * pr0;
+    let pr53 = x3 * x155;
+    let x156 = pr53 + x2 * x154;
+    let x157 = d2 * pr0 - 2.0 * (pr7 * pr26) + x151 - u3 * x100 - x36 * pr2;
+    let x158 = u7.powi(2) * pr7 - u4 * (x35 + x134 + x153 - (u4 + 2.0 * x119) * pr7)
+        - x157 * pr3;
+    let x159 = u4 * (2.0 * (u7 * pr28) + u4 * x112) + x5 * x136 - x157 * pr9
+        - x135 * pr0;
+    let pr54 = x3 * x159;
+    let x160 = pr54 + x2 * x158;
+    let x161 = u5 * pr14;
+    let pr6 = x19 * x26;
+    let x162 = u10 * pr6;
+    let pr24 = u5 * x25;
+    let pr25 = u5 * x26;
+    let pr51 = x3 * x26;
+    let x163 = d4 * pr24 + l6 * (x161 + x162) + l5 * pr25
+        - u3 * (pr16 - l5 * pr51 - x102 - x3 * pr61) + x44 * pr0 + x45 * pr2
+        + pr6 * pr58;
+    let x164 = u4 * (2.0 * (u10 * pr5) - u4 * x113) + x163 * pr9 - x142 * pr2
+        + x143 * pr0 + x25 * pr60;
+    let x165 = u10.powi(2) * pr13 + x163 * pr3
         + u4
-            * (x144 - x145 - d4 * pr25 + l5 * pr24 - l6 * x143 + l6 * (x142 + u4 * x20));
-    let pr55 = x3 * x168;
-    let pr48 = x2 * x169;
-    let x170 = pr55 + pr48;
-    let pr46 = x2 * x41;
-    let x171 = x103 * x141 - x41 * pr54 - x162 * pr46;
-    let x172 = x3 * x53;
-    let x173 = u4 + x5 * x51 - x4 * x50;
-    let x174 = u5 * x2;
-    let x175 = x2 * x52 - x172 + x174;
-    let x176 = x3 * x5 * x173;
-    let x177 = 2.0 * u5 + x47;
-    let x178 = x54 - u3 * (x4 * x175 - x176) - x177 * pr10;
-    let x179 = x173 * pr11;
-    let x180 = x55 - u3 * (x179 + x5 * x175) + x177 * pr4;
-    let x181 = ic11 * x178;
-    let x182 = ic31 * x180;
-    let x183 = u4 * x53 - x173 * pr3;
-    let x184 = x2 * x62 - x172 + x174;
-    let x185 = 2.0 * u5 + u6 + x47;
-    let x186 = id11 * (x54 - x185 * pr10 + u3 * (x176 - x4 * x184) + x51 * x62);
-    let x187 = x127 * pr30;
-    let x188 = x2 * x125;
-    let x189 = x4 * x78;
-    let x190 = x70 + x189;
-    let x191 = u5 * (2.0 * u7 + x48);
+            * (x140 - x141 - d4 * pr25 + l5 * pr24 - l6 * x139 + l6 * (x138 + u4 * x19));
+    let pr55 = x3 * x164;
+    let pr48 = x2 * x165;
+    let x166 = pr55 + pr48;
+    let pr46 = x2 * x40;
+    let x167 = x100 * x137 - x40 * pr54 - x158 * pr46;
+    let x168 = x3 * x50;
+    let x169 = u4 + x5 * x48 - x4 * x47;
+    let x170 = u5 * x2;
+    let x171 = x2 * x49 - x168 + x170;
+    let x172 = x3 * x5 * x169;
+    let x173 = 2.0 * u5 + pr9;
+    let x174 = x51 - u3 * (x4 * x171 - x172) - x173 * pr10;
+    let x175 = x169 * pr11;
+    let x176 = x52 - u3 * (x175 + x5 * x171) + x173 * pr4;
+    let x177 = ic11 * x174;
+    let x178 = ic31 * x176;
+    let x179 = u4 * x50 - x169 * pr3;
+    let x180 = x2 * x59 - x168 + x170;
+    let x181 = 2.0 * u5 + u6 + pr9;
+    let x182 = id11 * (x51 - x181 * pr10 + u3 * (x172 - x4 * x180) + x48 * x59);
+    let x183 = x123 * pr30;
+    let x184 = x2 * x121;
+    let x185 = x4 * x75;
+    let x186 = x67 + x185;
+    let x187 = u5 * (2.0 * u7 + x46);
     let pr20 = u3 * x4;
-    let x192 = x191 - (x71 + x72 - x73) * pr20 - (x74 + x75) * pr10;
-    let x193 = pr26;
-    let x194 = x76 - x5 * x78 + x193;
+    let x188 = x187 - (x68 + x69 - x70) * pr20 - (x71 + x72) * pr10;
+    let x189 = x73 - x5 * x75 + pr26;
     let pr23 = u4 * x7;
-    let x195 = u7 * x68 - x6 * x192 - u3 * (x187 - x188 + x8 * x190) + x194 * pr23;
-    let x196 = u5 * x78 + u3 * ((u4 + x70 + x189) * pr11 + x5 * (x71 + x72 - x73 + x174))
-        - (u5 + x74 + x75) * pr4;
-    let x197 = ie31 * x196;
-    let x198 = ie11 * x195;
-    let x199 = x2 * (x6 * x124 + x7 * pr0);
-    let x200 = x127 * pr49;
+    let x190 = u7 * x65 - x6 * x188 - u3 * (x183 - x184 + x8 * x186) + x189 * pr23;
+    let x191 = u5 * x75 + u3 * ((u4 + x67 + x185) * pr11 + x5 * (x68 + x69 - x70 + x170))
+        - (u5 + x71 + x72) * pr4;
+    let x192 = ie31 * x191;
+    let x193 = ie11 * x190;
+    let x194 = x2 * (x6 * x120 + x7 * pr0);
+    let x195 = x123 * pr49;
     let pr22 = u4 * x6;
-    let x201 = ie22 * (x79 + u3 * (x199 - x200 + x10 * x190) - x194 * pr22 - x7 * x192);
-    let x202 = ie33 * x196;
-    let x203 = ie31 * x195;
-    let x204 = x4 * x91;
-    let x205 = x70 + x204;
-    let x206 = x191 - (x71 - x73 + x89) * pr20 - (x74 + x90) * pr10;
-    let x207 = x76 + x193 - x5 * x91;
-    let x208 = if11
-        * (u7 * x88 - x6 * x206 - u3 * (x187 - x188 + x8 * x205) + x207 * pr23
-            - x69 * x88);
-    let x209 = x79 + u3 * (x199 - x200 + x10 * x205) - x207 * pr22 - x7 * x206;
-    let x210 = if11
-        * (u5 * x91 + u3 * ((u4 + x70 + x204) * pr11 + x5 * (x71 - x73 + x89 + x174))
-            - (u5 + x74 + x90) * pr4 + x67 * x88);
-    let x211 = x4 * x97;
-    let x212 = x70 + x211;
-    let x213 = x191 - (x71 - x73 + x95) * pr20 - (x74 + x96) * pr10;
-    let x214 = x76 + x193 - x5 * x97;
-    let x215 = ig11_gyro
-        * (u7 * x94 - x6 * x213 - u3 * (x187 - x188 + x8 * x212) + x214 * pr23
-            - x69 * x94);
-    let x216 = x79 + u3 * (x199 - x200 + x10 * x212) - x214 * pr22 - x7 * x213;
-    let x217 = ig11_gyro
-        * (u5 * x97 + u3 * ((u4 + x70 + x211) * pr11 + x5 * (x71 - x73 + x95 + x174))
-            - (u5 + x74 + x96) * pr4 + x67 * x94);
-    let pr33 = u5 * x19;
-    let x218 = pr33 + u3 * x121 - u4 * pr6;
-    let pr34 = u5 * x20;
-    let x219 = pr34 + u3 * x120 + u4 * pr15;
-    let x220 = x100 * pr51 - x119 * x218 - x104 * x219;
-    let x221 = x26 * x100 + x219 * pr15 - x218 * pr6;
-    let x222 = x27 * x100 + x218 * pr8 - x219 * pr14;
-    let x223 = x19 * x218 + x20 * x219;
-    let x224 = x20 * x218 - x19 * x219;
-    let x225 = x18 * x100 + x17 * x224;
-    let x226 = x17 * x100 - x18 * x224;
-    let x227 = u10 + x18 * x225 + x17 * x226;
+    let x196 = ie22 * (x76 + u3 * (x194 - x195 + x10 * x186) - x189 * pr22 - x7 * x188);
+    let x197 = ie33 * x191;
+    let x198 = ie31 * x190;
+    let x199 = x4 * x88;
+    let x200 = x67 + x199;
+    let x201 = x187 - (x68 - x70 + x86) * pr20 - (x71 + x87) * pr10;
+    let x202 = x73 + pr26 - x5 * x88;
+    let x203 = if11
+        * (u7 * x85 - x6 * x201 - u3 * (x183 - x184 + x8 * x200) + x202 * pr23
+            - x66 * x85);
+    let x204 = x76 + u3 * (x194 - x195 + x10 * x200) - x202 * pr22 - x7 * x201;
+    let x205 = if11
+        * (u5 * x88 + u3 * ((u4 + x67 + x199) * pr11 + x5 * (x68 - x70 + x86 + x170))
+            - (u5 + x71 + x87) * pr4 + x64 * x85);
+    let x206 = x4 * x94;
+    let x207 = x67 + x206;
+    let x208 = x187 - (x68 - x70 + x92) * pr20 - (x71 + x93) * pr10;
+    let x209 = x73 + pr26 - x5 * x94;
+    let x210 = ig11_gyro
+        * (u7 * x91 - x6 * x208 - u3 * (x183 - x184 + x8 * x207) + x209 * pr23
+            - x66 * x91);
+    let x211 = x76 + u3 * (x194 - x195 + x10 * x207) - x209 * pr22 - x7 * x208;
+    let x212 = ig11_gyro
+        * (u5 * x94 + u3 * ((u4 + x67 + x206) * pr11 + x5 * (x68 - x70 + x92 + x170))
+            - (u5 + x71 + x93) * pr4 + x64 * x91);
+    let pr33 = u5 * x18;
+    let x213 = pr33 + u3 * x117 - u4 * pr6;
+    let pr34 = u5 * x19;
+    let x214 = pr34 + u3 * x116 + u4 * pr15;
+    let x215 = x97 * pr51 - x115 * x213 - x101 * x214;
+    let x216 = x25 * x97 + x214 * pr15 - x213 * pr6;
+    let x217 = x26 * x97 + x213 * pr8 - x214 * pr14;
+    let x218 = x18 * x213 + x19 * x214;
+    let x219 = x19 * x213 - x18 * x214;
+    let x220 = x17 * x97 + x16 * x219;
+    let x221 = x16 * x97 - x17 * x219;
+    let x222 = u10 + x17 * x220 + x16 * x221;
     let pr50 = x3 * u10;
-    let x228 = u4 * (x165 + x166 + x20 * x222 + x223 * pr14) + u10 * x218 - x227 * pr33
-        - u3 * (x19 * pr50 - x2 * x143 + u4 * x104 + x220 * pr15 + x104 * x221);
-    let x229 = u3 * (x3 * (u4 * x27 + x27 * x221) + x2 * pr24 - x26 * x220)
-        - u4 * (pr25 + x27 * x223) - u5 * (x17 * x225 - x18 * x226);
-    let x230 = ig31 * x100 - ig33 * x219;
-    let x231 = ig31 * x228;
-    let x232 = ig11_lean * x229;
-    let x233 = x218 * x230;
-    let pr62 = ig22_lean * x218;
-    let x234 = x219 * pr62;
-    let x235 = x231 - x232 + x233 + x234;
-    let x236 = ig11_lean * x100 - ig31 * x219;
-    let x237 = ig22_lean
-        * (u4 * (u5 * pr8 - u10 * pr15 + x223 * pr8 - x19 * x222) + u10 * x219
-            - x227 * pr34
+    let x223 = u4 * (x161 + x162 + x19 * x217 + x218 * pr14) + u10 * x213 - x222 * pr33
+        - u3 * (x18 * pr50 - x2 * x139 + u4 * x101 + x215 * pr15 + x101 * x216);
+    let x224 = u3 * (x3 * (u4 * x26 + x26 * x216) + x2 * pr24 - x25 * x215)
+        - u4 * (pr25 + x26 * x218) - u5 * (x16 * x220 - x17 * x221);
+    let x225 = ig31 * x97 - ig33 * x214;
+    let x226 = ig31 * x223;
+    let x227 = ig11_lean * x224;
+    let x228 = x213 * x225;
+    let pr62 = ig22_lean * x213;
+    let x229 = x214 * pr62;
+    let x230 = x226 - x227 + x228 + x229;
+    let x231 = ig11_lean * x97 - ig31 * x214;
+    let x232 = ig22_lean
+        * (u4 * (u5 * pr8 - u10 * pr15 + x218 * pr8 - x18 * x217) + u10 * x214
+            - x222 * pr34
             - u3
-                * (x20 * pr50 - u4 * x119 - x2 * (u5 * pr6 + u10 * pr14) - x119 * x221
-                    + x220 * pr6)) - x100 * x230 - x219 * x236;
-    let x238 = ig33 * x228 - ig31 * x229 + x100 * pr62 - x218 * x236;
-    let x239 = x52 * x56 + x50 * pr39 + x50 * pr40 - x86 + x87 - x93 - x99 - ic31 * x178
-        - ic33 * x180 - id11 * (x55 - u3 * (x179 + x5 * x184) + x185 * pr4 + x50 * x62)
-        + x202 + x203 + x210 + x217;
-    let x240 = id22 * x183;
-    let x241 = x163 * pr7 - x116 * x162;
-    let x242 = x2 * pr7 + x3 * x116;
-    let x243 = x82 - x83 - x92 - x98 - x197 - x198 - x208 - x215;
-    let pr43 = if22 * x209;
-    let x244 = pr43;
-    let pr57 = ig22_gyro * x216;
-    let x245 = pr57;
-    let x246 = x84 - x85 + x201 + x244 + x245;
-    let x247 = x39 * x141 + x41 * x163;
-    let x248 = x1 * x164 - x0 * x141;
+                * (x19 * pr50 - u4 * x115 - x2 * (u5 * pr6 + u10 * pr14) - x115 * x216
+                    + x215 * pr6)) - x97 * x225 - x214 * x231;
+    let x233 = ig33 * x223 - ig31 * x224 + x97 * pr62 - x213 * x231;
+    let x234 = x49 * x53 + x47 * pr39 + x47 * pr40 - x83 + x84 - x90 - x96 - ic31 * x174
+        - ic33 * x176 - id11 * (x52 - u3 * (x175 + x5 * x180) + x181 * pr4 + x47 * x59)
+        + x197 + x198 + x205 + x212;
+    let x235 = id22 * x179;
+    let x236 = x159 * pr7 - x112 * x158;
+    let x237 = x2 * pr7 + x3 * x112;
+    let x238 = x79 - x80 - x89 - x95 - x192 - x193 - x203 - x210;
+    let pr43 = if22 * x204;
+    let pr57 = ig22_gyro * x211;
+    let x239 = x81 - x82 + x196 + pr43 + pr57;
+    let x240 = x38 * x137 + x40 * x159;
+    let x241 = x1 * x160 - x0 * x137;
     let pr32 = u3 * pr27;
-    let pr31 = x153 * pr16;
-    f[0usize] = md * (2.0 * (x0 * pr32) - x1 * pr31) - me * (x1 * x160 - x0 * x137)
-        - mf * x248 - mg_gyro * x248 + mc * (x0 * x122 + x1 * x152)
-        + mg_lean * (x0 * x148 + x1 * x170);
-    f[1usize] = -(mc * (x0 * x152 - x1 * x122) - md * (2.0 * (x1 * pr32) + x0 * pr31)
-        + mg_lean * (x0 * x170 - x1 * x148) - me * (x1 * x137 + x0 * x160)
-        - x112 * (x1 * x141 + x0 * x164));
-    let pr45 = x2 * x21;
-    let pr47 = x2 * x113;
-    f[2usize] = -(x2
-        * (x27 * x235 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
-            - x5 * (x58 - x59 - x63 + x181 + x182 + x186) - x4 * x239)
-        + x3 * (x60 + x61 - ic22 * x183 - x240)
-        + mc * (x3 * x25 * x122 + x150 * pr45 - x21 * pr52)
-        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x137 - x113 * pr53 - x158 * pr47)
-        + mf * x171 + mg_gyro * x171
-        + mg_lean * ((x3 * (rr - x42 - x105) - x106) * x148 + x114 * pr55 + x114 * pr48)
-        + x9 * (x82 - x83 - x197 - x198) + x11 * (x84 - x85 + x201) + x11 * pr43
-        + x11 * pr57 + x121 * x237 - x9 * (x92 + x208) - x9 * (x98 + x215)
-        - x120 * x238);
-    let pr38 = mc * x25;
+    let pr31 = x149 * pr16;
+    f[0] = md * (2.0 * (x0 * pr32) - x1 * pr31) - me * (x1 * x156 - x0 * x133)
+        - mf * x241 - mg_gyro * x241 + mc * (x0 * x118 + x1 * x148)
+        + mg_lean * (x0 * x144 + x1 * x166);
+    f[1] = -(mc * (x0 * x148 - x1 * x118) - md * (2.0 * (x1 * pr32) + x0 * pr31)
+        + mg_lean * (x0 * x166 - x1 * x144) - me * (x1 * x133 + x0 * x156)
+        - x108 * (x1 * x137 + x0 * x160));
+    let pr45 = x2 * x20;
+    let pr47 = x2 * x109;
+    f[2] = -(x2
+        * (x26 * x230 + 2.0 * (u4 * rr.powi(2) * md * pr9)
+            - x5 * (x55 - x56 - x60 + x177 + x178 + x182) - x4 * x234)
+        + x3 * (x57 + x58 - ic22 * x179 - x235)
+        + mc * (x3 * x24 * x118 + x146 * pr45 - x20 * pr52)
+        + me * ((x13 + x29 + x3 * (rr + x14 - x34)) * x133 - x109 * pr53 - x154 * pr47)
+        + mf * x167 + mg_gyro * x167
+        + mg_lean * ((x3 * (rr - x41 - pr61) - x102) * x144 + x110 * pr55 + x110 * pr48)
+        + x9 * (x79 - x80 - x192 - x193) + x11 * (x81 - x82 + x196) + x11 * pr43
+        + x11 * pr57 + x117 * x232 - x9 * (x89 + x203) - x9 * (x95 + x210)
+        - x116 * x233);
+    let pr38 = mc * x24;
     let pr36 = rr * md;
-    f[3usize] = t4
+    f[3] = t4
         + g
-            * (x3 * (pr38 + pr36) + me * (x3 * x115 + x2 * pr12) + mf * x242
-                + mg_gyro * x242 - mg_lean * (x2 * pr13 - x3 * x117)) + x5 * x239
-        - x150 * pr38 - x2 * (u4.powi(2i32) * pr16 - pr31) * pr36
-        - me * (x159 * pr12 - x115 * x158) - mf * x241 - mg_gyro * x241
-        - mg_lean * (x168 * pr13 + x117 * x169) - x26 * x235 + x237 * pr6 + x238 * pr15
-        - x4 * (x58 - x59 - x63 + x181 + x182 + x186 - x7 * x246 + x6 * x243);
-    f[4usize] = -(x60 + x61 - (ic22 + id22) * x183 - mc * (x24 * x122 + x21 * x151)
-        - me * ((x35 - x108) * x137 + x113 * x159) - mf * x247 - mg_gyro * x247
-        - mg_lean * ((x4 * x110 - x5 * x111) * x148 - x118 * x168) + x19 * x237
-        - x20 * x238 + x7 * x243 + x6 * x246
-        + g * (mc * pr45 + me * pr47 + x2 * mg_lean * x118 + x112 * pr46));
-    f[5usize] = t6 + x240;
-    f[6usize] = t7 - x86 + x87 - x93 - x99 + x202 + x203 + x210 + x217
-        + g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x34)
-        - me * (x7 * (x4 * x34 * x137 + x5 * x34 * x159) - x158 * pr19)
-        - d3 * x112 * (x7 * (x4 * x141 + x5 * x163) - x6 * x162);
-    f[7usize] = -(x244 + x245);
-    f[8usize] = t9 - x245;
-    f[9usize] = t10 - q10 * k9 - u10 * c9 - x231 + x232 - x233 - x234
-        - mg_lean * (l6 * (x168 * pr8 - x148 * pr6 - x19 * x169) + g * l6 * x121);
+            * (x3 * (pr38 + pr36) + me * (x3 * x111 + x2 * pr12) + mf * x237
+                + mg_gyro * x237 - mg_lean * (x2 * pr13 - x3 * x113)) + x5 * x234
+        - x146 * pr38 - x2 * (u4.powi(2) * pr16 - pr31) * pr36
+        - me * (x155 * pr12 - x111 * x154) - mf * x236 - mg_gyro * x236
+        - mg_lean * (x164 * pr13 + x113 * x165) - x25 * x230 + x232 * pr6 + x233 * pr15
+        - x4 * (x55 - x56 - x60 + x177 + x178 + x182 - x7 * x239 + x6 * x238);
+    f[4] = -(x57 + x58 - (ic22 + id22) * x179 - mc * (x23 * x118 + x20 * x147)
+        - me * ((x34 - x104) * x133 + x109 * x155) - mf * x240 - mg_gyro * x240
+        - mg_lean * ((x4 * x106 - x5 * x107) * x144 - x114 * x164) + x18 * x232
+        - x19 * x233 + x7 * x238 + x6 * x239
+        + g * (mc * pr45 + me * pr47 + x2 * mg_lean * x114 + x108 * pr46));
+    f[5] = t6 + x235;
+    f[6] = t7 - x83 + x84 - x90 - x96 + x197 + x198 + x205 + x212
+        + g * (d3 * (mf * x11 + x11 * mg_gyro) + me * x11 * x33)
+        - me * (x7 * (x4 * x33 * x133 + x5 * x33 * x155) - x154 * pr19)
+        - d3 * x108 * (x7 * (x4 * x137 + x5 * x159) - x6 * x158);
+    f[7] = -(pr43 + pr57);
+    f[8] = t9 - pr57;
+    f[9] = t10 - q10 * k9 - u10 * c9 - x226 + x227 - x228 - x229
+        - mg_lean * (l6 * (x164 * pr8 - x144 * pr6 - x18 * x165) + g * l6 * x117);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1874,7 +1716,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -1887,70 +1729,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 50usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 50];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = x0;
-    b[11usize] = x1;
-    b[12usize] = 0.0;
-    b[13usize] = 0.0;
-    b[14usize] = rr;
-    b[15usize] = rr;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = x2;
-    b[21usize] = x0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = x0;
-    b[31usize] = x1;
-    b[32usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[33usize] = 0.0;
-    b[34usize] = x16 + rf * x3 * ir0 - x20;
-    b[35usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[10] = x0;
+    // B[1][1]
+    b[11] = x1;
+    // B[1][4]
+    b[14] = rr;
+    // B[1][5]
+    b[15] = rr;
+    // B[2][0]
+    b[20] = x2;
+    // B[2][1]
+    b[21] = x0;
+    // B[3][0]
+    b[30] = x0;
+    // B[3][1]
+    b[31] = x1;
+    // B[3][2]
+    b[32] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[34] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[36usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[37usize] = rf * x11 * ir0;
-    b[38usize] = 0.0;
-    b[39usize] = 0.0;
-    b[40usize] = x2;
-    b[41usize] = x0;
-    b[42usize] = x22;
-    b[43usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[44usize] = x4 * x22;
-    b[45usize] = 0.0;
-    b[46usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[47usize] = x5 * pr0 * ir0;
-    b[48usize] = 0.0;
-    b[49usize] = 0.0;
+    // B[3][6]
+    b[36] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[37] = rf * x11 * ir0;
+    // B[4][0]
+    b[40] = x2;
+    // B[4][1]
+    b[41] = x0;
+    // B[4][2]
+    b[42] = x22;
+    // B[4][3]
+    b[43] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[44] = x4 * x22;
+    // B[4][6]
+    b[46] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[47] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -1958,24 +1791,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1991,7 +1824,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -1999,86 +1832,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3)) + x35 * pr5
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + x38 * pr0
+                + u4.powi(2) * (rr - x15 + x5 * x20) - u5 * (d2 * pr0 - x20 * pr1))
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2157 operations.
 #[inline(never)]
@@ -2087,71 +1918,71 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 100usize],
-    f: &mut [f64; 10usize],
-    b: &mut [f64; 50usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 100],
+    f: &mut [f64; 10],
+    b: &mut [f64; 50],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg_gyro = p[26usize];
-    let ig11_gyro = p[27usize];
-    let ig22_gyro = p[28usize];
-    let t9 = r[3usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let d4 = p[29usize];
-    let l5 = p[30usize];
-    let l6 = p[31usize];
-    let lam_ = p[32usize];
-    let mg_lean = p[33usize];
-    let ig11_lean = p[34usize];
-    let ig22_lean = p[35usize];
-    let ig33 = p[36usize];
-    let ig31 = p[37usize];
-    let k9 = p[38usize];
-    let c9 = p[39usize];
-    let t10 = r[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let t9 = r[3];
+    let q10 = q[9];
+    let u10 = u[9];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig22_lean = p[35];
+    let ig33 = p[36];
+    let ig31 = p[37];
+    let k9 = p[38];
+    let c9 = p[39];
+    let t10 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -2170,816 +2001,830 @@ pub fn state_terms(
     let x11 = pr7 - x8 * pr19;
     let pr72 = x4 * x7;
     let x12 = pr72 + x6 * pr17;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let pr13 = rr * x4;
-    let x14 = pr13;
-    let x15 = d1 * x5;
-    let x16 = d2 * x6;
-    let x17 = d3 * x9;
-    let x18 = d1 * x6;
-    let x19 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
     let pr6 = d3 * x8;
-    let x20 = pr6;
-    let x21 = d3 * x7;
-    let x22 = lam_.cos();
-    let x23 = lam_.sin();
-    let x24 = q10.cos();
-    let x25 = q10.sin();
-    let x26 = u1 * x0;
-    let x27 = u2 * x1;
-    let x28 = u2 * x0;
-    let x29 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = lam_.cos();
+    let x21 = lam_.sin();
+    let x22 = q10.cos();
+    let x23 = q10.sin();
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
     let pr0 = u5 * x5;
-    let x30 = d2 * pr0;
+    let x28 = d2 * pr0;
     let pr56 = u7 * x5;
-    let x31 = pr6 * pr56;
+    let x29 = pr6 * pr56;
     let pr39 = rf * x12;
-    let x32 = d1 + x21 + x8 * pr39 * ir0;
-    let x33 = x6 * x32;
-    let x34 = x20 - x7 * pr39 * ir0;
-    let x35 = l1 * x5 + l2 * x6;
-    let x36 = l2 * x5;
-    let x37 = l1 * x6;
-    let x38 = x36 - x37;
-    let x39 = rr - x36 + x37;
-    let x40 = x5 * x22 + x6 * x23;
-    let x41 = x5 * x23 - x6 * x22;
-    let x42 = x35.powi(2i32);
-    let pr60 = rr.powi(2i32) * md;
-    let x43 = pr60;
+    let x30 = d1 + x19 + x8 * pr39 * ir0;
+    let x31 = x6 * x30;
+    let x32 = pr6 - x7 * pr39 * ir0;
+    let x33 = l1 * x5 + l2 * x6;
+    let x34 = l2 * x5;
+    let x35 = l1 * x6;
+    let x36 = x34 - x35;
+    let x37 = rr - x34 + x35;
+    let x38 = x5 * x20 + x6 * x21;
+    let x39 = x5 * x21 - x6 * x20;
+    let x40 = x33.powi(2);
+    let pr60 = rr.powi(2) * md;
     let pr26 = x5 * x7;
-    let x44 = l3 * pr26;
-    let x45 = l4 * x6;
-    let x46 = l3 * x9;
-    let x47 = l4 * x5;
-    let x48 = l3 * x6 * x7;
-    let x49 = u5 * d2;
-    let x50 = d2 + l4;
-    let x51 = d3 + l3;
-    let x52 = x5 * x50;
+    let x41 = l3 * pr26;
+    let x42 = l4 * x6;
+    let x43 = l3 * x9;
+    let x44 = l4 * x5;
+    let x45 = l3 * x6 * x7;
+    let x46 = u5 * d2;
+    let x47 = d2 + l4;
+    let x48 = d3 + l3;
+    let x49 = x5 * x47;
     let pr1 = u5 * x6;
-    let x53 = d2 * pr1;
+    let x50 = d2 * pr1;
     let pr37 = u7 * d3;
-    let x54 = x7 * pr37;
-    let x55 = u7 * pr6;
-    let x56 = d1 + x21;
-    let x57 = x6 * x56;
-    let x58 = x19 - x57;
-    let x59 = x5 * x56;
-    let x60 = x16 + x59;
+    let x51 = x7 * pr37;
+    let x52 = u7 * pr6;
+    let x53 = d1 + x19;
+    let x54 = x6 * x53;
+    let x55 = x18 - x54;
+    let x56 = x5 * x53;
+    let x57 = x15 + x56;
     let pr25 = x1 * x4;
-    let x61 = x0 * x58 - x60 * pr25;
+    let x58 = x0 * x55 - x57 * pr25;
     let pr24 = x0 * x4;
-    let x62 = x1 * x58 + x60 * pr24;
-    let x63 = x60.powi(2i32);
-    let x64 = x58.powi(2i32) + x63;
-    let x65 = l5 * x41;
-    let x66 = l5 * x22;
-    let x67 = l5 * x23;
-    let pr31 = l6 * x24;
-    let x68 = d4 * x22 + x67 + x22 * pr31;
-    let x69 = d4 * x23 - x66 + x23 * pr31;
+    let x59 = x1 * x55 + x57 * pr24;
+    let x60 = x57.powi(2);
+    let x61 = x55.powi(2) + x60;
+    let x62 = l5 * x39;
+    let x63 = l5 * x20;
+    let x64 = l5 * x21;
+    let pr31 = l6 * x22;
+    let x65 = d4 * x20 + x64 + x20 * pr31;
+    let x66 = d4 * x21 - x63 + x21 * pr31;
     let pr15 = u3 * x4;
-    let x70 = pr15;
     let pr9 = u3 * x3;
-    let x71 = x5 * pr9;
+    let x67 = x5 * pr9;
     let pr16 = u4 * x6;
-    let x72 = pr16;
     let pr10 = u4 * x5;
-    let x73 = x6 * pr9 - pr10;
-    let x74 = x71 + x72;
-    let x75 = u5 + x70;
-    let x76 = x6 * x73 + x5 * x74;
-    let x77 = u5 * x74;
-    let x78 = u5 * x73;
-    let x79 = ic31 * x74 - ic11 * x73;
-    let x80 = ic33 * x74 - ic31 * x73;
-    let x81 = x75 * x80;
-    let pr63 = ic22 * x75;
-    let x82 = x74 * pr63;
-    let x83 = x74 * x79;
-    let x84 = x73 * x80;
-    let x85 = ic31 * x6;
-    let x86 = ic31 * x5;
-    let x87 = u5 + u6 + x70;
-    let pr64 = id22 * x87;
-    let x88 = x74 * pr64;
-    let x89 = id22 * x4;
+    let x68 = x6 * pr9 - pr10;
+    let x69 = x67 + pr16;
+    let x70 = u5 + pr15;
+    let x71 = x6 * x68 + x5 * x69;
+    let x72 = u5 * x69;
+    let x73 = u5 * x68;
+    let x74 = ic31 * x69 - ic11 * x68;
+    let x75 = ic33 * x69 - ic31 * x68;
+    let x76 = x70 * x75;
+    let pr63 = ic22 * x70;
+    let x77 = x69 * pr63;
+    let x78 = x69 * x74;
+    let x79 = x68 * x75;
+    let x80 = ic31 * x6;
+    let x81 = ic31 * x5;
+    let x82 = u5 + u6 + pr15;
+    let pr64 = id22 * x82;
+    let x83 = x69 * pr64;
+    let x84 = id22 * x4;
     let pr50 = u3 * x12;
-    let x90 = pr50;
-    let x91 = x8 * pr10;
-    let x92 = u5 * x7;
-    let x93 = u3 * x10 + x7 * pr10 + u5 * x8;
-    let x94 = x90 - x91 + x92;
-    let x95 = u7 + x71 + x72;
-    let x96 = x6 * x95;
-    let x97 = x9 * x93;
-    let x98 = x11 * x94;
+    let x85 = x8 * pr10;
+    let x86 = u5 * x7;
+    let x87 = u3 * x10 + x7 * pr10 + u5 * x8;
+    let x88 = pr50 - x85 + x86;
+    let x89 = u7 + x67 + pr16;
+    let x90 = x6 * x89;
+    let x91 = x9 * x87;
+    let x92 = x11 * x88;
     let pr18 = x4 * x5;
-    let x99 = x95 * pr18;
-    let x100 = x8 * x93;
-    let x101 = x7 * x94;
-    let x102 = x5 * x95;
-    let x103 = x7 * x93;
-    let x104 = x103 - x8 * x94;
-    let x105 = u7 * x93;
-    let x106 = ie11 * x93 + ie31 * x95;
-    let x107 = ie31 * x93 + ie33 * x95;
-    let x108 = x94 * x107;
-    let pr65 = ie22 * x94;
-    let x109 = x95 * pr65;
-    let x110 = x95 * x106;
-    let x111 = x93 * x107;
-    let x112 = x93 * pr65;
-    let x113 = x94 * x106;
-    let x114 = ie11 * x10;
+    let x93 = x89 * pr18;
+    let x94 = x8 * x87;
+    let x95 = x7 * x88;
+    let x96 = x5 * x89;
+    let x97 = x7 * x87;
+    let x98 = x97 - x8 * x88;
+    let x99 = u7 * x87;
+    let x100 = ie11 * x87 + ie31 * x89;
+    let x101 = ie31 * x87 + ie33 * x89;
+    let x102 = x88 * x101;
+    let pr65 = ie22 * x88;
+    let x103 = x89 * pr65;
+    let x104 = x89 * x100;
+    let x105 = x87 * x101;
+    let x106 = x87 * pr65;
+    let x107 = x88 * x100;
+    let x108 = ie11 * x10;
     let pr29 = x3 * x5;
-    let x115 = ie31 * pr29;
-    let x116 = ie31 * x10;
-    let x117 = ie33 * pr29;
-    let x118 = ie11 * pr26;
-    let x119 = ie31 * x6;
-    let x120 = ie31 * pr26;
-    let x121 = u8 + x90 - x91 + x92;
+    let x109 = ie31 * pr29;
+    let x110 = ie31 * x10;
+    let x111 = ie33 * pr29;
+    let x112 = ie11 * pr26;
+    let x113 = ie31 * x6;
+    let x114 = ie31 * pr26;
+    let x115 = u8 + pr50 - x85 + x86;
+    let x116 = x11 * x115;
+    let x117 = x7 * x115;
+    let x118 = x97 - x8 * x115;
+    let pr67 = if22 * x115;
+    let x119 = x89 * pr67;
+    let x120 = x87 * pr67;
+    let pr66 = if22 * x12;
+    let x121 = u8 + u9 + pr50 - x85 + x86;
     let x122 = x11 * x121;
     let x123 = x7 * x121;
-    let x124 = x103 - x8 * x121;
-    let pr67 = if22 * x121;
-    let x125 = x95 * pr67;
-    let x126 = x93 * pr67;
-    let pr66 = if22 * x12;
-    let x127 = pr66;
-    let x128 = u8 + u9 + x90 - x91 + x92;
-    let x129 = x11 * x128;
-    let x130 = x7 * x128;
-    let x131 = x103 - x8 * x128;
-    let pr88 = ig22_gyro * x128;
-    let x132 = x95 * pr88;
-    let x133 = x93 * pr88;
+    let x124 = x97 - x8 * x121;
+    let pr88 = ig22_gyro * x121;
+    let x125 = x89 * pr88;
+    let x126 = x87 * pr88;
     let pr85 = x12 * ig22_gyro;
-    let x134 = pr85;
     let pr14 = x5 * x8;
-    let x135 = -(ig22_gyro * pr14);
-    let x136 = x7 * ig22_gyro;
-    let x137 = u10 + x41 * pr9 + u4 * x40;
-    let pr69 = x3 * x41;
-    let x138 = ig11_lean * pr69;
-    let x139 = ig11_lean * x40;
-    let x140 = ig31 * x40;
-    let x141 = mc + md + me + mf + mg_gyro + mg_lean;
-    let x142 = x127 + x134;
-    let x143 = if22 + ig22_gyro;
-    let pr4 = x8 * x51;
-    let x144 = x51 * pr7 - pr4 * pr19;
-    let x145 = x17 + x46 + x4 * (rr + x18 - x52);
-    let x146 = rr + x18 - x19;
-    let x147 = x4 * x146;
-    let x148 = x17 + x147;
-    let pr12 = x24 * x40;
-    let x149 = x3 * x25 + x4 * pr12;
-    let pr92 = d4 * x40;
-    let x150 = pr92;
-    let x151 = l6 * x149;
-    let x152 = x4 * (rr - x65 - x150) - x151;
-    let pr27 = x7 * x51;
-    let x153 = d1 + pr27;
-    let x154 = x6 * x153;
-    let x155 = x52 - x154;
-    let x156 = d4 + pr31;
-    let x157 = x67 + x22 * x156;
-    let x158 = x66 - x23 * x156;
-    let x159 = x5 * x157 - x6 * x158;
-    let x160 = mf + mg_gyro;
-    let x161 = x6 * x50 + x5 * x153;
-    let pr5 = x24 * x41;
-    let x162 = l5 * x40 - l6 * pr5 - d4 * x41;
-    let x163 = rr - x52 + x154;
-    let x164 = x3 * x163 - x4 * pr4;
-    let x165 = rr - x19 + x57;
-    let x166 = x4 * pr6 - x3 * x165;
-    let x167 = rr - x65 - x150 - l6 * pr12;
-    let pr11 = l6 * x25;
-    let x168 = x4 * pr11 + x3 * x167;
-    let pr41 = mc * x39;
+    let x127 = -(ig22_gyro * pr14);
+    let x128 = x7 * ig22_gyro;
+    let x129 = u10 + x39 * pr9 + u4 * x38;
+    let pr69 = x3 * x39;
+    let x130 = ig11_lean * pr69;
+    let x131 = ig11_lean * x38;
+    let x132 = ig31 * x38;
+    let x133 = mc + md + me + mf + mg_gyro + mg_lean;
+    let x134 = pr66 + pr85;
+    let x135 = if22 + ig22_gyro;
+    let pr4 = x8 * x48;
+    let x136 = x48 * pr7 - pr4 * pr19;
+    let x137 = x16 + x43 + x4 * (rr + x17 - x49);
+    let x138 = rr + x17 - x18;
+    let x139 = x4 * x138;
+    let x140 = x16 + x139;
+    let pr12 = x22 * x38;
+    let x141 = x3 * x23 + x4 * pr12;
+    let pr92 = d4 * x38;
+    let x142 = l6 * x141;
+    let x143 = x4 * (rr - x62 - pr92) - x142;
+    let pr27 = x7 * x48;
+    let x144 = d1 + pr27;
+    let x145 = x6 * x144;
+    let x146 = x49 - x145;
+    let x147 = d4 + pr31;
+    let x148 = x64 + x20 * x147;
+    let x149 = x63 - x21 * x147;
+    let x150 = x5 * x148 - x6 * x149;
+    let x151 = mf + mg_gyro;
+    let x152 = x6 * x47 + x5 * x144;
+    let pr5 = x22 * x39;
+    let x153 = l5 * x38 - l6 * pr5 - d4 * x39;
+    let x154 = rr - x49 + x145;
+    let x155 = x3 * x154 - x4 * pr4;
+    let x156 = rr - x18 + x54;
+    let x157 = x4 * pr6 - x3 * x156;
+    let x158 = rr - x62 - pr92 - l6 * pr12;
+    let pr11 = l6 * x23;
+    let x159 = x4 * pr11 + x3 * x158;
+    let pr41 = mc * x37;
     let pr59 = rr * md;
-    let x169 = pr41 + pr59;
-    let x170 = x6 * x157 + x5 * x158;
-    let pr42 = x3 * x24;
-    let pr8 = x25 * x40;
-    let x171 = pr42 - x4 * pr8;
-    let x172 = x161.powi(2i32);
-    let x173 = x63 + x148.powi(2i32);
-    let x174 = x3 * (x85 - ic33 * x5);
-    let x175 = x86 - ic11 * x6;
-    let x176 = x4 * x25 - x3 * pr12;
-    let x177 = ig31 * x176;
-    let x178 = x138 - x177;
-    let x179 = x4 * x24 + x3 * pr8;
-    let x180 = ig31 * pr69 - ig33 * x176;
-    let x181 = if11 + ig11_gyro;
-    let pr44 = x3 * x60;
-    let pr77 = x4 * x60;
-    let x182 = x165 * pr44 - pr6 * pr77;
-    let x183 = x114 + x115 + if11 * x10 + x10 * ig11_gyro;
-    let x184 = ie22 * x12 + x127 + x134;
-    let pr43 = x3 * x35;
+    let x160 = pr41 + pr59;
+    let x161 = x6 * x148 + x5 * x149;
+    let pr42 = x3 * x22;
+    let pr8 = x23 * x38;
+    let x162 = pr42 - x4 * pr8;
+    let x163 = x152.powi(2);
+    let x164 = x60 + x140.powi(2);
+    let x165 = x3 * (x80 - ic33 * x5);
+    let x166 = x81 - ic11 * x6;
+    let x167 = x4 * x23 - x3 * pr12;
+    let x168 = ig31 * x167;
+    let x169 = x130 - x168;
+    let x170 = x4 * x22 + x3 * pr8;
+    let x171 = ig31 * pr69 - ig33 * x167;
+    let x172 = if11 + ig11_gyro;
+    let pr44 = x3 * x57;
+    let pr77 = x4 * x57;
+    let x173 = x156 * pr44 - pr6 * pr77;
+    let x174 = x108 + x109 + if11 * x10 + x10 * ig11_gyro;
+    let x175 = ie22 * x12 + pr66 + pr85;
+    let pr43 = x3 * x33;
     let pr68 = x3 * x6;
-    let pr45 = x3 * x161;
-    let pr78 = x4 * x161;
-    let pr70 = x3 * x162;
-    let pr30 = x4 * x162;
-    let pr2 = x25 * x41;
-    let x185 = pr41 * pr43 + x5 * (x3 * x175 + x7 * x183 + x181 * pr68 - x8 * x184)
-        + x6 * (x116 + x117 - x174) + me * (x163 * pr45 - pr4 * pr78) + mf * x182
-        + mg_gyro * x182 + mg_lean * (x167 * pr70 + pr11 * pr30) + x40 * x178
-        - ig22_lean * x179 * pr2 - x180 * pr5;
-    let x186 = x4 * x60.powi(2i32) - x58 * x148;
-    let x187 = ic22 + id22;
-    let pr75 = x4 * x38;
-    let pr94 = ig22_lean * x24;
-    let x188 = x7 * x184 + x8 * x183 + x4 * x187
-        + mc * (x4 * x35.powi(2i32) - x39 * pr75)
-        + me * (x4 * x161.powi(2i32) - x145 * x155) + mf * x186 + mg_gyro * x186
-        + x179 * pr94 - x25 * x180 - mg_lean * (x152 * x159 - x170 * pr30);
-    let x189 = ie33 + if11 + ig11_gyro;
-    let pr23 = d3 * x160;
-    let pr46 = x5 * x51;
-    let pr48 = x51 * x161;
-    let x190 = x116 + x189 * pr29 + (x8 * (x5 * x148 - x60 * pr19) + x60 * pr7) * pr23
-        + me * (x8 * (x145 * pr46 - pr19 * pr48) + pr7 * pr48);
+    let pr45 = x3 * x152;
+    let pr78 = x4 * x152;
+    let pr70 = x3 * x153;
+    let pr30 = x4 * x153;
+    let pr2 = x23 * x39;
+    let x176 = pr41 * pr43 + x5 * (x3 * x166 + x7 * x174 + x172 * pr68 - x8 * x175)
+        + x6 * (x110 + x111 - x165) + me * (x154 * pr45 - pr4 * pr78) + mf * x173
+        + mg_gyro * x173 + mg_lean * (x158 * pr70 + pr11 * pr30) + x38 * x169
+        - ig22_lean * x170 * pr2 - x171 * pr5;
+    let x177 = x4 * x57.powi(2) - x55 * x140;
+    let x178 = ic22 + id22;
+    let pr75 = x4 * x36;
+    let pr94 = ig22_lean * x22;
+    let x179 = x7 * x175 + x8 * x174 + x4 * x178 + mc * (x4 * x33.powi(2) - x37 * pr75)
+        + me * (x4 * x152.powi(2) - x137 * x146) + mf * x177 + mg_gyro * x177
+        + x170 * pr94 - x23 * x171 - mg_lean * (x143 * x150 - x161 * pr30);
+    let x180 = ie33 + if11 + ig11_gyro;
+    let pr23 = d3 * x151;
+    let pr46 = x5 * x48;
+    let pr48 = x48 * x152;
+    let x181 = x110 + x180 * pr29 + (x8 * (x5 * x140 - x57 * pr19) + x57 * pr7) * pr23
+        + me * (x8 * (x137 * pr46 - pr19 * pr48) + pr7 * pr48);
     let pr21 = l6 * mg_lean;
-    let x191 = x138 - x177 + (pr8 * pr30 - x162 * pr42 - x152 * pr2) * pr21;
-    let x192 = d3.powi(2i32) * x8.powi(2i32) + x165.powi(2i32);
-    let x193 = ig31 * pr5;
-    let x194 = ig33 * pr5;
-    let x195 = ie22 + if22 + ig22_gyro;
-    let x196 = x8
-        * (x118 + x119 - d3 * (mf * x60 + mg_gyro * x60)
-            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x161 * pr4
-        - pr2 * pr94 - x25 * (x140 - x194 - x170 * pr21);
-    let pr82 = x6 * x8.powi(2i32);
-    let x197 = x120 + x6 * x189 + (d3 * pr82 + x7 * x165) * pr23
-        + me * (x163 * pr27 + x51.powi(2i32) * pr82);
-    let x198 = -(x143 * pr14);
-    let x199 = x139 - x193 + (l6 * x25.powi(2i32) * x40 - x24 * x167) * pr21;
-    let x200 = ie31 * x8 - me * x8 * (x155 * pr46 + x6 * pr48)
-        - x160 * (x5 * x58 + x6 * x60) * pr6;
-    let x201 = x7 * x143;
-    let x202 = -(ig31 * x25 - (x159 * pr2 + x170 * pr8) * pr21);
+    let x182 = x130 - x168 + (pr8 * pr30 - x153 * pr42 - x143 * pr2) * pr21;
+    let x183 = d3.powi(2) * x8.powi(2) + x156.powi(2);
+    let x184 = ig31 * pr5;
+    let x185 = ig33 * pr5;
+    let x186 = ie22 + if22 + ig22_gyro;
+    let x187 = x8
+        * (x112 + x113 - d3 * (mf * x57 + mg_gyro * x57)
+            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr26) - me * x152 * pr4
+        - pr2 * pr94 - x23 * (x132 - x185 - x161 * pr21);
+    let pr82 = x6 * x8.powi(2);
+    let x188 = x114 + x6 * x180 + (d3 * pr82 + x7 * x156) * pr23
+        + me * (x154 * pr27 + x48.powi(2) * pr82);
+    let x189 = -(x135 * pr14);
+    let x190 = x131 - x184 + (l6 * x23.powi(2) * x38 - x22 * x158) * pr21;
+    let x191 = ie31 * x8 - me * x8 * (x146 * pr46 + x6 * pr48)
+        - x151 * (x5 * x55 + x6 * x57) * pr6;
+    let x192 = x7 * x135;
+    let x193 = -(ig31 * x23 - (x150 * pr2 + x161 * pr8) * pr21);
     let pr22 = u5 * x4;
     let pr3 = u4 * x3;
-    let x203 = u3
-        * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
-        + u5.powi(2i32) * x35;
-    let x204 = u7 * x6;
-    let x205 = u4 + x204;
-    let x206 = x7 * pr0;
-    let x207 = x206 - x8 * x205;
-    let x208 = x4 * x207;
-    let x209 = u7 + x72;
-    let x210 = x209 * pr7;
-    let x211 = x208 + x210;
-    let x212 = rr - x19 - x47 + x48 + x57;
-    let x213 = x50 * pr1;
-    let x214 = x153 * pr0;
-    let x215 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x216 = x146 * pr3;
-    let x217 = (x15 + x16) * pr22;
-    let x218 = d3 * x211;
-    let x219 = u5.powi(2i32) * x153 + u7.powi(2i32) * pr27;
+    let x194 = u3
+        * (u3 * x33 + 2.0 * (x33 * pr22) - x36 * pr3 + x3 * (u4 * rr + u4 * x37))
+        + u5.powi(2) * x33;
+    let x195 = u7 * x6;
+    let x196 = u4 + x195;
+    let x197 = x7 * pr0;
+    let x198 = x197 - x8 * x196;
+    let x199 = x4 * x198;
+    let x200 = u7 + pr16;
+    let x201 = x200 * pr7;
+    let x202 = x199 + x201;
+    let x203 = rr - x18 - x44 + x45 + x54;
+    let x204 = x47 * pr1;
+    let x205 = x144 * pr0;
+    let x206 = u5 * x47 - 2.0 * (u7 * pr4);
+    let x207 = x138 * pr3;
+    let x208 = (x14 + x15) * pr22;
+    let x209 = d3 * x202;
+    let x210 = u5.powi(2) * x144 + u7.powi(2) * pr27;
     let pr28 = u4 * x4;
     let pr57 = u7 * x11;
-    let x220 = u3
-        * (l3 * x211 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x212 * pr3 - pr4 * pr28 + x4 * (x213 + x214) + x216 + x217 + x218
-            + x51 * pr57) + x5 * x219 + x215 * pr1;
-    let x221 = x56 * pr0;
-    let x222 = x49 - 2.0 * x55;
-    let pr58 = u7.powi(2i32) * d3;
-    let x223 = x7 * pr58 + u5.powi(2i32) * x56;
-    let x224 = x5 * x223 + x222 * pr1
+    let x211 = u3
+        * (l3 * x202 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x15 + x41 + x42 + x56)
+            + x203 * pr3 - pr4 * pr28 + x4 * (x204 + x205) + x207 + x208 + x209
+            + x48 * pr57) + x5 * x210 + x206 * pr1;
+    let x212 = x53 * pr0;
+    let x213 = x46 - 2.0 * x52;
+    let pr58 = u7.powi(2) * d3;
+    let x214 = x7 * pr58 + u5.powi(2) * x53;
+    let x215 = x5 * x214 + x213 * pr1
         - u3
-            * (pr6 * pr28 - x216 - x217 - u3 * x60 - x165 * pr3 - x4 * (x53 + x221)
-                - d3 * (x208 + x210 + pr57));
-    let x225 = u10 * pr8;
-    let x226 = u5 * pr5 - x225;
-    let x227 = x68 * pr1;
-    let x228 = x69 * pr0;
+            * (pr6 * pr28 - x207 - x208 - u3 * x57 - x156 * pr3 - x4 * (x50 + x212)
+                - d3 * (x199 + x201 + pr57));
+    let x216 = u10 * pr8;
+    let x217 = u5 * pr5 - x216;
+    let x218 = x65 * pr1;
+    let x219 = x66 * pr0;
     let pr90 = u10 * pr11;
-    let x229 = 2.0 * (x22 * pr90) - u5 * x69;
-    let x230 = 2.0 * (x23 * pr90) + u5 * x68;
+    let x220 = 2.0 * (x20 * pr90) - u5 * x66;
+    let x221 = 2.0 * (x21 * pr90) + u5 * x65;
     let pr40 = rr * pr3;
     let pr89 = u10 * l6;
-    let pr91 = u10.powi(2i32) * l6;
-    let x231 = u3
-        * (pr40 + pr11 * pr28 - d4 * (x40 * pr3 + x41 * pr22)
-            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u10 * pr42 + x4 * x226 - u4 * x176)
-            + u3 * x162 + x167 * pr3 + x4 * (x227 - x228) - x171 * pr89) + x229 * pr0
-        + x230 * pr1 - pr5 * pr91;
-    let x232 = u3 * (x14 - pr75) - 2.0 * (u5 * x38);
-    let x233 = 2.0 * (u4 * u5 * x35) - x232 * pr9;
-    let x234 = u4.powi(2i32) * x39 + x232 * pr15 - u5.powi(2i32) * x38;
-    let pr79 = x4 * x234;
-    let x235 = x3 * x233 - pr79;
-    let x236 = u3.powi(2i32) + u4.powi(2i32);
-    let x237 = pr37 + u7 * x51;
-    let x238 = u5 * x58;
+    let pr91 = u10.powi(2) * l6;
+    let x222 = u3
+        * (pr40 + pr11 * pr28 - d4 * (x38 * pr3 + x39 * pr22)
+            - l5 * (x39 * pr3 - x38 * pr22) - l6 * (u10 * pr42 + x4 * x217 - u4 * x167)
+            + u3 * x153 + x158 * pr3 + x4 * (x218 - x219) - x162 * pr89) + x220 * pr0
+        + x221 * pr1 - pr5 * pr91;
+    let x223 = u3 * (pr13 - pr75) - 2.0 * (u5 * x36);
+    let x224 = 2.0 * (u4 * u5 * x33) - x223 * pr9;
+    let x225 = u4.powi(2) * x37 + x223 * pr15 - u5.powi(2) * x36;
+    let pr79 = x4 * x225;
+    let x226 = x3 * x224 - pr79;
+    let x227 = u3.powi(2) + u4.powi(2);
+    let x228 = pr37 + u7 * x48;
+    let x229 = u5 * x55;
     let pr55 = u7 * l3;
-    let x239 = pr14 * pr55 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr18 + x147)
-        - x50 * pr0 + x153 * pr1 + x237 * pr14 - x238;
-    let x240 = u5 * x60;
+    let x230 = pr14 * pr55 - u5 * (x44 - x45) + u3 * (x16 + x43 - l4 * pr18 + x139)
+        - x47 * pr0 + x144 * pr1 + x228 * pr14 - x229;
+    let x231 = u5 * x57;
     let pr81 = x6 * x8;
-    let x241 = x239 * pr9 + u7.powi(2i32) * pr4
+    let x232 = x230 * pr9 + u7.powi(2) * pr4
         + u4
-            * (pr55 * pr81 + u4 * pr4 - x213 - x214 - u5 * (x44 + x45) - x240
-                + x237 * pr81);
-    let x242 = u4 * (u4 * x212 + 2.0 * (u7 * pr27)) + x6 * x219 + x239 * pr15
-        - x215 * pr0;
-    let x243 = x4 * x242 + x3 * x241;
-    let x244 = x30 - 2.0 * x31 + x238 - u3 * x148 - x56 * pr1;
-    let x245 = u4 + 2.0 * x204;
-    let x246 = u7.powi(2i32) * pr6 - u4 * (x53 + x221 + x240 - x245 * pr6) - x244 * pr9;
-    let x247 = u4 * (2.0 * x54 + u4 * x165) + x6 * x223 - x244 * pr15 - x222 * pr0;
-    let x248 = x4 * x247 + x3 * x246;
-    let x249 = u5 * pr12;
-    let x250 = u10 * pr2;
-    let pr35 = u5 * x40;
-    let pr36 = u5 * x41;
-    let pr76 = x4 * x41;
-    let x251 = d4 * pr35 + l6 * (x249 + x250) + l5 * pr36
-        - u3 * (x14 - l5 * pr76 - x151 - x4 * pr92) + x68 * pr0 + x69 * pr1 + pr2 * pr89;
-    let x252 = u4 * (2.0 * (u10 * pr31) - u4 * x167) + x251 * pr15 - x229 * pr1
-        + x230 * pr0 + pr12 * pr91;
-    let x253 = u10.powi(2i32) * pr11 + x251 * pr9
+            * (pr55 * pr81 + u4 * pr4 - x204 - x205 - u5 * (x41 + x42) - x231
+                + x228 * pr81);
+    let x233 = u4 * (u4 * x203 + 2.0 * (u7 * pr27)) + x6 * x210 + x230 * pr15
+        - x206 * pr0;
+    let x234 = x4 * x233 + x3 * x232;
+    let x235 = x28 - 2.0 * x29 + x229 - u3 * x140 - x53 * pr1;
+    let x236 = u4 + 2.0 * x195;
+    let x237 = u7.powi(2) * pr6 - u4 * (x50 + x212 + x231 - x236 * pr6) - x235 * pr9;
+    let x238 = u4 * (2.0 * x51 + u4 * x156) + x6 * x214 - x235 * pr15 - x213 * pr0;
+    let x239 = x4 * x238 + x3 * x237;
+    let x240 = u5 * pr12;
+    let x241 = u10 * pr2;
+    let pr35 = u5 * x38;
+    let pr36 = u5 * x39;
+    let pr76 = x4 * x39;
+    let x242 = d4 * pr35 + l6 * (x240 + x241) + l5 * pr36
+        - u3 * (pr13 - l5 * pr76 - x142 - x4 * pr92) + x65 * pr0 + x66 * pr1
+        + pr2 * pr89;
+    let x243 = u4 * (2.0 * (u10 * pr31) - u4 * x158) + x242 * pr15 - x220 * pr1
+        + x221 * pr0 + pr12 * pr91;
+    let x244 = u10.powi(2) * pr11 + x242 * pr9
         + u4
-            * (x227 - x228 - d4 * pr36 + l5 * pr35 - l6 * x226 + l6 * (x225 + u4 * x25));
-    let x254 = x4 * x252 + x3 * x253;
-    let x255 = x148 * x224 - x247 * pr77 - x246 * pr44;
-    let x256 = x4 * x76;
-    let x257 = u4 + x6 * x74 - x5 * x73;
-    let x258 = u5 * x3;
-    let x259 = x3 * x75 - x256 + x258;
-    let x260 = x257 * pr19;
-    let x261 = 2.0 * u5 + x70;
-    let x262 = x77 - u3 * (x5 * x259 - x260) - x261 * pr16;
-    let x263 = x257 * pr18;
-    let x264 = x78 - u3 * (x263 + x6 * x259) + x261 * pr10;
-    let x265 = ic11 * x262;
-    let x266 = ic31 * x264;
-    let x267 = u4 * x76 - x257 * pr9;
-    let x268 = x3 * x87 - x256 + x258;
-    let x269 = 2.0 * u5 + u6 + x70;
-    let x270 = id11 * (x77 - x269 * pr16 + u3 * (x260 - x5 * x268) + x74 * x87);
-    let x271 = x209 * pr72;
-    let x272 = x3 * x207;
-    let x273 = x5 * x104;
-    let x274 = x96 + x273;
-    let x275 = u5 * (2.0 * u7 + x71);
+            * (x218 - x219 - d4 * pr36 + l5 * pr35 - l6 * x217 + l6 * (x216 + u4 * x23));
+    let x245 = x4 * x243 + x3 * x244;
+    let x246 = x140 * x215 - x238 * pr77 - x237 * pr44;
+    let x247 = x4 * x71;
+    let x248 = u4 + x6 * x69 - x5 * x68;
+    let x249 = u5 * x3;
+    let x250 = x3 * x70 - x247 + x249;
+    let x251 = x248 * pr19;
+    let x252 = 2.0 * u5 + pr15;
+    let x253 = x72 - u3 * (x5 * x250 - x251) - x252 * pr16;
+    let x254 = x248 * pr18;
+    let x255 = x73 - u3 * (x254 + x6 * x250) + x252 * pr10;
+    let x256 = ic11 * x253;
+    let x257 = ic31 * x255;
+    let x258 = u4 * x71 - x248 * pr9;
+    let x259 = x3 * x82 - x247 + x249;
+    let x260 = 2.0 * u5 + u6 + pr15;
+    let x261 = id11 * (x72 - x260 * pr16 + u3 * (x251 - x5 * x259) + x69 * x82);
+    let x262 = x200 * pr72;
+    let x263 = x3 * x198;
+    let x264 = x5 * x98;
+    let x265 = x90 + x264;
+    let x266 = u5 * (2.0 * u7 + x67);
     let pr32 = u3 * x5;
-    let x276 = x275 - (x97 + x98 - x99) * pr32 - (x100 + x101) * pr16;
-    let x277 = pr56;
-    let x278 = x102 - x6 * x104 + x277;
+    let x267 = x266 - (x91 + x92 - x93) * pr32 - (x94 + x95) * pr16;
+    let x268 = x96 - x6 * x98 + pr56;
     let pr34 = u4 * x8;
-    let x279 = u7 * x94 - x7 * x276 - u3 * (x271 - x272 + x9 * x274) + x278 * pr34;
-    let x280 = u5 * x104
-        + u3 * ((u4 + x96 + x273) * pr18 + x6 * (x97 + x98 - x99 + x258))
-        - (u5 + x100 + x101) * pr10;
-    let x281 = ie31 * x280;
-    let x282 = ie11 * x279;
-    let x283 = x8 * pr0;
-    let x284 = x7 * x205 + x283;
-    let x285 = x3 * x284;
-    let x286 = x209 * pr73;
-    let x287 = x285 - x286;
+    let x269 = u7 * x88 - x7 * x267 - u3 * (x262 - x263 + x9 * x265) + x268 * pr34;
+    let x270 = u5 * x98 + u3 * ((u4 + x90 + x264) * pr18 + x6 * (x91 + x92 - x93 + x249))
+        - (u5 + x94 + x95) * pr10;
+    let x271 = ie31 * x270;
+    let x272 = ie11 * x269;
+    let x273 = x8 * pr0;
+    let x274 = x7 * x196 + x273;
+    let x275 = x3 * x274;
+    let x276 = x200 * pr73;
+    let x277 = x275 - x276;
     let pr33 = u4 * x7;
-    let x288 = ie22 * (x105 + u3 * (x285 - x286 + x11 * x274) - x278 * pr33 - x8 * x276);
-    let x289 = ie33 * x280;
-    let x290 = ie31 * x279;
-    let x291 = x5 * x124;
-    let x292 = x96 + x291;
-    let x293 = x275 - (x97 - x99 + x122) * pr32 - (x100 + x123) * pr16;
-    let x294 = x102 + x277 - x6 * x124;
-    let x295 = if11
-        * (u7 * x121 - x7 * x293 - u3 * (x271 - x272 + x9 * x292) + x294 * pr34
-            - x95 * x121);
-    let x296 = x105 + u3 * (x285 - x286 + x11 * x292) - x294 * pr33 - x8 * x293;
-    let x297 = if11
-        * (u5 * x124 + u3 * ((u4 + x96 + x291) * pr18 + x6 * (x97 - x99 + x122 + x258))
-            - (u5 + x100 + x123) * pr10 + x93 * x121);
-    let x298 = x5 * x131;
-    let x299 = x96 + x298;
-    let x300 = x275 - (x97 - x99 + x129) * pr32 - (x100 + x130) * pr16;
-    let x301 = x102 + x277 - x6 * x131;
-    let x302 = ig11_gyro
-        * (u7 * x128 - x7 * x300 - u3 * (x271 - x272 + x9 * x299) + x301 * pr34
-            - x95 * x128);
-    let x303 = x105 + u3 * (x285 - x286 + x11 * x299) - x301 * pr33 - x8 * x300;
-    let x304 = ig11_gyro
-        * (u5 * x131 + u3 * ((u4 + x96 + x298) * pr18 + x6 * (x97 - x99 + x129 + x258))
-            - (u5 + x100 + x130) * pr10 + x93 * x128);
-    let pr52 = u5 * x24;
-    let x305 = pr52 + u3 * x179 - u4 * pr2;
-    let pr53 = u5 * x25;
-    let x306 = pr53 + u3 * x176 + u4 * pr5;
-    let x307 = x137 * pr76 - x171 * x305 - x149 * x306;
-    let x308 = x40 * x137 + x306 * pr5 - x305 * pr2;
-    let x309 = x41 * x137 + x305 * pr8 - x306 * pr12;
-    let x310 = x24 * x305 + x25 * x306;
-    let x311 = x25 * x305 - x24 * x306;
-    let x312 = x23 * x137 + x22 * x311;
-    let x313 = x22 * x137 - x23 * x311;
-    let x314 = u10 + x23 * x312 + x22 * x313;
+    let x278 = ie22 * (x99 + u3 * (x275 - x276 + x11 * x265) - x268 * pr33 - x8 * x267);
+    let x279 = ie33 * x270;
+    let x280 = ie31 * x269;
+    let x281 = x5 * x118;
+    let x282 = x90 + x281;
+    let x283 = x266 - (x91 - x93 + x116) * pr32 - (x94 + x117) * pr16;
+    let x284 = x96 + pr56 - x6 * x118;
+    let x285 = if11
+        * (u7 * x115 - x7 * x283 - u3 * (x262 - x263 + x9 * x282) + x284 * pr34
+            - x89 * x115);
+    let x286 = x99 + u3 * (x275 - x276 + x11 * x282) - x284 * pr33 - x8 * x283;
+    let x287 = if11
+        * (u5 * x118 + u3 * ((u4 + x90 + x281) * pr18 + x6 * (x91 - x93 + x116 + x249))
+            - (u5 + x94 + x117) * pr10 + x87 * x115);
+    let x288 = x5 * x124;
+    let x289 = x90 + x288;
+    let x290 = x266 - (x91 - x93 + x122) * pr32 - (x94 + x123) * pr16;
+    let x291 = x96 + pr56 - x6 * x124;
+    let x292 = ig11_gyro
+        * (u7 * x121 - x7 * x290 - u3 * (x262 - x263 + x9 * x289) + x291 * pr34
+            - x89 * x121);
+    let x293 = x99 + u3 * (x275 - x276 + x11 * x289) - x291 * pr33 - x8 * x290;
+    let x294 = ig11_gyro
+        * (u5 * x124 + u3 * ((u4 + x90 + x288) * pr18 + x6 * (x91 - x93 + x122 + x249))
+            - (u5 + x94 + x123) * pr10 + x87 * x121);
+    let pr52 = u5 * x22;
+    let x295 = pr52 + u3 * x170 - u4 * pr2;
+    let pr53 = u5 * x23;
+    let x296 = pr53 + u3 * x167 + u4 * pr5;
+    let x297 = x129 * pr76 - x162 * x295 - x141 * x296;
+    let x298 = x38 * x129 + x296 * pr5 - x295 * pr2;
+    let x299 = x39 * x129 + x295 * pr8 - x296 * pr12;
+    let x300 = x22 * x295 + x23 * x296;
+    let x301 = x23 * x295 - x22 * x296;
+    let x302 = x21 * x129 + x20 * x301;
+    let x303 = x20 * x129 - x21 * x301;
+    let x304 = u10 + x21 * x302 + x20 * x303;
     let pr74 = x4 * u10;
-    let x315 = u4 * (x249 + x250 + x25 * x309 + x310 * pr12) + u10 * x305 - x314 * pr52
-        - u3 * (x24 * pr74 - x3 * x226 + u4 * x149 + x307 * pr5 + x149 * x308);
-    let x316 = u3 * (x4 * (u4 * x41 + x41 * x308) + x3 * pr35 - x40 * x307)
-        - u4 * (pr36 + x41 * x310) - u5 * (x22 * x312 - x23 * x313);
-    let x317 = ig31 * x137 - ig33 * x306;
-    let x318 = ig31 * x315;
-    let x319 = ig11_lean * x316;
-    let x320 = x305 * x317;
-    let pr95 = ig22_lean * x305;
-    let x321 = x306 * pr95;
-    let x322 = x318 - x319 + x320 + x321;
-    let x323 = ig11_lean * x137 - ig31 * x306;
-    let x324 = ig22_lean
-        * (u4 * (u5 * pr8 - u10 * pr5 + x310 * pr8 - x24 * x309) + u10 * x306
-            - x314 * pr53
+    let x305 = u4 * (x240 + x241 + x23 * x299 + x300 * pr12) + u10 * x295 - x304 * pr52
+        - u3 * (x22 * pr74 - x3 * x217 + u4 * x141 + x297 * pr5 + x141 * x298);
+    let x306 = u3 * (x4 * (u4 * x39 + x39 * x298) + x3 * pr35 - x38 * x297)
+        - u4 * (pr36 + x39 * x300) - u5 * (x20 * x302 - x21 * x303);
+    let x307 = ig31 * x129 - ig33 * x296;
+    let x308 = ig31 * x305;
+    let x309 = ig11_lean * x306;
+    let x310 = x295 * x307;
+    let pr95 = ig22_lean * x295;
+    let x311 = x296 * pr95;
+    let x312 = x308 - x309 + x310 + x311;
+    let x313 = ig11_lean * x129 - ig31 * x296;
+    let x314 = ig22_lean
+        * (u4 * (u5 * pr8 - u10 * pr5 + x300 * pr8 - x22 * x299) + u10 * x296
+            - x304 * pr53
             - u3
-                * (x25 * pr74 - u4 * x171 - x3 * (u5 * pr2 + u10 * pr12) - x171 * x308
-                    + x307 * pr2)) - x137 * x317 - x306 * x323;
-    let x325 = ig33 * x315 - ig31 * x316 + x137 * pr95 - x305 * x323;
-    let x326 = x75 * x79 + x73 * pr63 + x73 * pr64 - x112 + x113 - x126 - x133
-        - ic31 * x262 - ic33 * x264
-        - id11 * (x78 - u3 * (x263 + x6 * x268) + x269 * pr10 + x73 * x87) + x289 + x290
-        + x297 + x304;
-    let x327 = id22 * x267;
-    let x328 = x247 * pr6 - x165 * x246;
-    let x329 = x3 * pr6 + x4 * x165;
-    let x330 = x108 - x109 - x125 - x132 - x281 - x282 - x295 - x302;
-    let x331 = if22 * x296;
-    let x332 = ig22_gyro * x303;
-    let x333 = x110 - x111 + x288 + x331 + x332;
-    let x334 = x58 * x224 + x60 * x247;
-    let x335 = x4 * ir0 - x7 * x12 * ir0;
-    let x336 = x16 + x5 * x32;
-    let x337 = rr - x19 + x33;
-    let x338 = 2.0 * u7 + x72;
-    let pr54 = u5.powi(2i32) * x6;
+                * (x23 * pr74 - u4 * x162 - x3 * (u5 * pr2 + u10 * pr12) - x162 * x298
+                    + x297 * pr2)) - x129 * x307 - x296 * x313;
+    let x315 = ig33 * x305 - ig31 * x306 + x129 * pr95 - x295 * x313;
+    let x316 = x70 * x74 + x68 * pr63 + x68 * pr64 - x106 + x107 - x120 - x126
+        - ic31 * x253 - ic33 * x255
+        - id11 * (x73 - u3 * (x254 + x6 * x259) + x260 * pr10 + x68 * x82) + x279 + x280
+        + x287 + x294;
+    let x317 = id22 * x258;
+    let x318 = x238 * pr6 - x156 * x237;
+    let x319 = x3 * pr6 + x4 * x156;
+    let x320 = x102 - x103 - x119 - x125 - x271 - x272 - x285 - x292;
+    let x321 = if22 * x286;
+    let x322 = ig22_gyro * x293;
+    let x323 = x104 - x105 + x278 + x321 + x322;
+    let x324 = x55 * x215 + x57 * x238;
+    let x325 = x4 * ir0 - x7 * x12 * ir0;
+    let x326 = x15 + x5 * x30;
+    let x327 = rr - x18 + x31;
+    let x328 = 2.0 * u7 + pr16;
+    let pr54 = u5.powi(2) * x6;
     let pr38 = u7 * x12;
-    let x339 = pr17 * pr54 + u4 * (x4 * (2.0 * x283 + x7 * x245) + x338 * pr17)
+    let x329 = pr17 * pr54 + u4 * (x4 * (2.0 * x273 + x7 * x236) + x328 * pr17)
         - u7 * (2.0 * (pr0 * pr7) - pr38);
-    let x340 = x4 * x284 + x209 * pr17;
-    let pr47 = x12.powi(2i32) * x287;
-    let x341 = x287 * ir0 + pr47 * ir0.powi(3i32);
-    let x342 = rf * (x7 * pr38 * ir0 + x8 * x341);
-    let x343 = x55 - x342;
-    let x344 = x8 * pr38 * ir0;
-    let x345 = x7 * x341;
-    let x346 = x32 * pr0;
-    let x347 = x1 * x60 + x0 * x148;
+    let x330 = x4 * x274 + x200 * pr17;
+    let pr47 = x12.powi(2) * x277;
+    let x331 = x277 * ir0 + pr47 * ir0.powi(3);
+    let x332 = rf * (x7 * pr38 * ir0 + x8 * x331);
+    let x333 = x52 - x332;
+    let x334 = x8 * pr38 * ir0;
+    let x335 = x7 * x331;
+    let x336 = x30 * pr0;
+    let x337 = x1 * x57 + x0 * x140;
     let pr61 = md * pr13;
-    let x348 = -(x0 * pr61 + mc * (x1 * x35 + x39 * pr24) + me * (x0 * x145 + x1 * x161)
-        + mf * x347 + mg_gyro * x347 + mg_lean * (x0 * x152 + x1 * x162));
-    let pr97 = x160 * x166;
-    let pr93 = mg_lean * x168;
-    let pr62 = me * x164;
-    let pr71 = x3 * x169;
-    let x349 = x1 * pr97 - x1 * pr93 - x1 * pr62 - x1 * pr71;
-    let x350 = mc * (x0 * x38 - x35 * pr25) + mf * x61 + mg_gyro * x61
-        + me * (x0 * x155 - x161 * pr25) + mg_lean * (x0 * x159 - x170 * pr25);
+    let x338 = -(x0 * pr61 + mc * (x1 * x33 + x37 * pr24) + me * (x0 * x137 + x1 * x152)
+        + mf * x337 + mg_gyro * x337 + mg_lean * (x0 * x143 + x1 * x153));
+    let pr97 = x151 * x157;
+    let pr93 = mg_lean * x159;
+    let pr62 = me * x155;
+    let pr71 = x3 * x160;
+    let x339 = x1 * pr97 - x1 * pr93 - x1 * pr62 - x1 * pr71;
+    let x340 = mc * (x0 * x36 - x33 * pr25) + mf * x58 + mg_gyro * x58
+        + me * (x0 * x146 - x152 * pr25) + mg_lean * (x0 * x150 - x161 * pr25);
     let pr80 = x5 * pr4;
-    let x351 = -(me * (x0 * pr80 + x1 * x144) + (x0 * pr14 + x1 * x11) * pr23);
-    let x352 = (x1 * x171 + x0 * pr2) * pr21;
-    let x353 = x0 * x60 - x1 * x148;
-    let x354 = -(x1 * pr61 - mc * (x0 * x35 - x39 * pr25) - me * (x0 * x161 - x1 * x145)
-        - mf * x353 - mg_gyro * x353 - mg_lean * (x0 * x162 - x1 * x152));
-    let x355 = x0 * pr71 + x0 * pr62 + x0 * pr93 - x0 * pr97;
-    let x356 = mc * (x1 * x38 + x35 * pr24) + mf * x62 + mg_gyro * x62
-        + me * (x1 * x155 + x161 * pr24) + mg_lean * (x1 * x159 + x170 * pr24);
-    let x357 = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr80 - x0 * x144);
-    let x358 = (x1 * pr2 - x0 * x171) * pr21;
-    let x359 = x1 * x248 - x0 * x224;
-    m[0usize] = x141;
-    m[1usize] = 0.0;
-    m[2usize] = x348;
-    m[3usize] = x349;
-    m[4usize] = x350;
-    m[5usize] = 0.0;
-    m[6usize] = x351;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = x352;
-    m[10usize] = 0.0;
-    m[11usize] = x141;
-    m[12usize] = x354;
-    m[13usize] = x355;
-    m[14usize] = x356;
-    m[15usize] = 0.0;
-    m[16usize] = x357;
-    m[17usize] = 0.0;
-    m[18usize] = 0.0;
-    m[19usize] = x358;
-    m[20usize] = x348;
-    m[21usize] = x354;
-    m[22usize] = x10 * (x114 + x115) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11_gyro + x12.powi(2i32) * ig22_gyro
+    let x341 = -(me * (x0 * pr80 + x1 * x136) + (x0 * pr14 + x1 * x11) * pr23);
+    let x342 = (x1 * x162 + x0 * pr2) * pr21;
+    let x343 = x0 * x57 - x1 * x140;
+    let x344 = -(x1 * pr61 - mc * (x0 * x33 - x37 * pr25) - me * (x0 * x152 - x1 * x137)
+        - mf * x343 - mg_gyro * x343 - mg_lean * (x0 * x153 - x1 * x143));
+    let x345 = x0 * pr71 + x0 * pr62 + x0 * pr93 - x0 * pr97;
+    let x346 = mc * (x1 * x36 + x33 * pr24) + mf * x59 + mg_gyro * x59
+        + me * (x1 * x146 + x152 * pr24) + mg_lean * (x1 * x150 + x161 * pr24);
+    let x347 = (x0 * x11 - x1 * pr14) * pr23 - me * (x1 * pr80 - x0 * x136);
+    let x348 = (x1 * pr2 - x0 * x162) * pr21;
+    let x349 = x1 * x239 - x0 * x215;
+    *m = [0.0; 100];
+    // M[0][0]
+    m[0] = x133;
+    // M[0][2]
+    m[2] = x338;
+    // M[0][3]
+    m[3] = x339;
+    // M[0][4]
+    m[4] = x340;
+    // M[0][6]
+    m[6] = x341;
+    // M[0][9]
+    m[9] = x342;
+    // M[1][1]
+    m[11] = x133;
+    // M[1][2]
+    m[12] = x344;
+    // M[1][3]
+    m[13] = x345;
+    // M[1][4]
+    m[14] = x346;
+    // M[1][6]
+    m[16] = x347;
+    // M[1][9]
+    m[19] = x348;
+    // M[2][0]
+    m[20] = x338;
+    // M[2][1]
+    m[21] = x344;
+    // M[2][2]
+    m[22] = x10 * (x108 + x109) + ie22 * x12.powi(2) + if11 * x10.powi(2)
+        + if22 * x12.powi(2) + x10.powi(2) * ig11_gyro + x12.powi(2) * ig22_gyro
         + x3
-            * (x5 * (x116 + x117 - x174 + x181 * pr29) - x175 * pr68 + id11 * x3
-                + x41 * x178) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x145.powi(2i32) + x172)
-        + mf * x173 + mg_gyro * x173 + mg_lean * (x152.powi(2i32) + x162.powi(2i32))
-        + ig22_lean * x179.powi(2i32) - x176 * x180;
-    m[23usize] = x185;
-    m[24usize] = x188;
-    m[25usize] = x89;
-    m[26usize] = x190;
-    m[27usize] = x142;
-    m[28usize] = x134;
-    m[29usize] = x191;
-    m[30usize] = x349;
-    m[31usize] = x355;
-    m[32usize] = x185;
-    let pr96 = x25.powi(2i32) * x41.powi(2i32);
-    m[33usize] = id11 + mc * x39.powi(2i32) + x43
+            * (x5 * (x110 + x111 - x165 + x172 * pr29) - x166 * pr68 + id11 * x3
+                + x39 * x169) + x4.powi(2) * (ic22 + id22 + pr60)
+        + mc * (x40 + x4.powi(2) * x37.powi(2)) + me * (x137.powi(2) + x163) + mf * x164
+        + mg_gyro * x164 + mg_lean * (x143.powi(2) + x153.powi(2))
+        + ig22_lean * x170.powi(2) - x167 * x171;
+    // M[2][3]
+    m[23] = x176;
+    // M[2][4]
+    m[24] = x179;
+    // M[2][5]
+    m[25] = x84;
+    // M[2][6]
+    m[26] = x181;
+    // M[2][7]
+    m[27] = x134;
+    // M[2][8]
+    m[28] = pr85;
+    // M[2][9]
+    m[29] = x182;
+    // M[3][0]
+    m[30] = x339;
+    // M[3][1]
+    m[31] = x345;
+    // M[3][2]
+    m[32] = x176;
+    let pr96 = x23.powi(2) * x39.powi(2);
+    // M[3][3]
+    m[33] = id11 + mc * x37.powi(2) + pr60
         + x5
-            * (ic11 * x5 + x85 + x5 * (x8.powi(2i32) * x195 + x7.powi(2i32) * x181)
-                + x7 * (x118 + x119))
-        + x6 * (x86 + ic33 * x6 + x120 + ie33 * x6 + x6 * x181)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x163.powi(2i32)) + mf * x192
-        + mg_gyro * x192 + mg_lean * (l6.powi(2i32) * x25.powi(2i32) + x167.powi(2i32))
-        + x40 * (x139 - x193) + ig22_lean * pr96 - (x140 - x194) * pr5;
-    m[34usize] = x196;
-    m[35usize] = 0.0;
-    m[36usize] = x197;
-    m[37usize] = x198;
-    m[38usize] = x135;
-    m[39usize] = x199;
-    m[40usize] = x350;
-    m[41usize] = x356;
-    m[42usize] = x188;
-    m[43usize] = x196;
-    m[44usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * x64 + mg_gyro * x64
-        + ig22_lean * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x195
-        + x8.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x172 + x155.powi(2i32))
-        + mg_lean * (x159.powi(2i32) + x170.powi(2i32));
-    m[45usize] = id22;
-    m[46usize] = x200;
-    m[47usize] = x201;
-    m[48usize] = x136;
-    m[49usize] = x202;
-    m[50usize] = 0.0;
-    m[51usize] = 0.0;
-    m[52usize] = x89;
-    m[53usize] = 0.0;
-    m[54usize] = id22;
-    m[55usize] = id22;
-    m[56usize] = 0.0;
-    m[57usize] = 0.0;
-    m[58usize] = 0.0;
-    m[59usize] = 0.0;
-    m[60usize] = x351;
-    m[61usize] = x357;
-    m[62usize] = x190;
-    m[63usize] = x197;
-    m[64usize] = x200;
-    m[65usize] = 0.0;
-    m[66usize] = ie33 + if11 + ig11_gyro + me * x51.powi(2i32) + d3.powi(2i32) * x160;
-    m[67usize] = 0.0;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = 0.0;
-    m[71usize] = 0.0;
-    m[72usize] = x142;
-    m[73usize] = x198;
-    m[74usize] = x201;
-    m[75usize] = 0.0;
-    m[76usize] = 0.0;
-    m[77usize] = x143;
-    m[78usize] = ig22_gyro;
-    m[79usize] = 0.0;
-    m[80usize] = 0.0;
-    m[81usize] = 0.0;
-    m[82usize] = x134;
-    m[83usize] = x135;
-    m[84usize] = x136;
-    m[85usize] = 0.0;
-    m[86usize] = 0.0;
-    m[87usize] = ig22_gyro;
-    m[88usize] = ig22_gyro;
-    m[89usize] = 0.0;
-    m[90usize] = x352;
-    m[91usize] = x358;
-    m[92usize] = x191;
-    m[93usize] = x199;
-    m[94usize] = x202;
-    m[95usize] = 0.0;
-    m[96usize] = 0.0;
-    m[97usize] = 0.0;
-    m[98usize] = 0.0;
-    m[99usize] = ig11_lean
-        + l6.powi(2i32) * mg_lean
-            * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
+            * (ic11 * x5 + x80 + x5 * (x8.powi(2) * x186 + x7.powi(2) * x172)
+                + x7 * (x112 + x113))
+        + x6 * (x81 + ic33 * x6 + x114 + ie33 * x6 + x6 * x172)
+        + me * (x8.powi(2) * x48.powi(2) + x154.powi(2)) + mf * x183 + mg_gyro * x183
+        + mg_lean * (l6.powi(2) * x23.powi(2) + x158.powi(2)) + x38 * (x131 - x184)
+        + ig22_lean * pr96 - (x132 - x185) * pr5;
+    // M[3][4]
+    m[34] = x187;
+    // M[3][6]
+    m[36] = x188;
+    // M[3][7]
+    m[37] = x189;
+    // M[3][8]
+    m[38] = x127;
+    // M[3][9]
+    m[39] = x190;
+    // M[4][0]
+    m[40] = x340;
+    // M[4][1]
+    m[41] = x346;
+    // M[4][2]
+    m[42] = x179;
+    // M[4][3]
+    m[43] = x187;
+    // M[4][4]
+    m[44] = ic22 + id22 + mc * (x40 + x36.powi(2)) + mf * x61 + mg_gyro * x61
+        + ig22_lean * x22.powi(2) + ig33 * x23.powi(2) + x7.powi(2) * x186
+        + x8.powi(2) * (ie11 + if11 + ig11_gyro) + me * (x163 + x146.powi(2))
+        + mg_lean * (x150.powi(2) + x161.powi(2));
+    // M[4][5]
+    m[45] = id22;
+    // M[4][6]
+    m[46] = x191;
+    // M[4][7]
+    m[47] = x192;
+    // M[4][8]
+    m[48] = x128;
+    // M[4][9]
+    m[49] = x193;
+    // M[5][2]
+    m[52] = x84;
+    // M[5][4]
+    m[54] = id22;
+    // M[5][5]
+    m[55] = id22;
+    // M[6][0]
+    m[60] = x341;
+    // M[6][1]
+    m[61] = x347;
+    // M[6][2]
+    m[62] = x181;
+    // M[6][3]
+    m[63] = x188;
+    // M[6][4]
+    m[64] = x191;
+    // M[6][6]
+    m[66] = ie33 + if11 + ig11_gyro + me * x48.powi(2) + d3.powi(2) * x151;
+    // M[7][2]
+    m[72] = x134;
+    // M[7][3]
+    m[73] = x189;
+    // M[7][4]
+    m[74] = x192;
+    // M[7][7]
+    m[77] = x135;
+    // M[7][8]
+    m[78] = ig22_gyro;
+    // M[8][2]
+    m[82] = pr85;
+    // M[8][3]
+    m[83] = x127;
+    // M[8][4]
+    m[84] = x128;
+    // M[8][7]
+    m[87] = ig22_gyro;
+    // M[8][8]
+    m[88] = ig22_gyro;
+    // M[9][0]
+    m[90] = x342;
+    // M[9][1]
+    m[91] = x348;
+    // M[9][2]
+    m[92] = x182;
+    // M[9][3]
+    m[93] = x190;
+    // M[9][4]
+    m[94] = x193;
+    // M[9][9]
+    m[99] = ig11_lean
+        + l6.powi(2) * mg_lean * (x22.powi(2) + pr96 + x23.powi(2) * x38.powi(2));
     let pr51 = u3 * pr40;
-    let pr49 = x236 * pr13;
-    f[0usize] = md * (2.0 * (x0 * pr51) - x1 * pr49) - me * (x1 * x243 - x0 * x220)
-        - mf * x359 - mg_gyro * x359 + mc * (x0 * x203 + x1 * x235)
-        + mg_lean * (x0 * x231 + x1 * x254);
-    f[1usize] = -(mc * (x0 * x235 - x1 * x203) - md * (2.0 * (x1 * pr51) + x0 * pr49)
-        + mg_lean * (x0 * x254 - x1 * x231) - me * (x1 * x220 + x0 * x243)
-        - x160 * (x1 * x224 + x0 * x248));
-    f[2usize] = -(x3
-        * (x41 * x322 + 2.0 * (u4 * pr15 * pr60)
-            - x6 * (x81 - x82 - x88 + x265 + x266 + x270) - x5 * x326)
-        + x4 * (x83 + x84 - ic22 * x267 - x327)
-        + mc * (x4 * x39 * x203 + x233 * pr43 - x35 * pr79)
-        + me * (x145 * x220 - x242 * pr78 - x241 * pr45) + mf * x255 + mg_gyro * x255
-        + mg_lean * (x152 * x231 + x252 * pr30 + x253 * pr70)
-        + x10 * (x108 - x109 - x281 - x282) + x12 * (x110 - x111 + x288) + x296 * pr66
-        + x303 * pr85 + x179 * x324 - x10 * (x125 + x295) - x10 * (x132 + x302)
-        - x176 * x325);
-    f[3usize] = t4
+    let pr49 = x227 * pr13;
+    f[0] = md * (2.0 * (x0 * pr51) - x1 * pr49) - me * (x1 * x234 - x0 * x211)
+        - mf * x349 - mg_gyro * x349 + mc * (x0 * x194 + x1 * x226)
+        + mg_lean * (x0 * x222 + x1 * x245);
+    f[1] = -(mc * (x0 * x226 - x1 * x194) - md * (2.0 * (x1 * pr51) + x0 * pr49)
+        + mg_lean * (x0 * x245 - x1 * x222) - me * (x1 * x211 + x0 * x234)
+        - x151 * (x1 * x215 + x0 * x239));
+    f[2] = -(x3
+        * (x39 * x312 + 2.0 * (u4 * pr15 * pr60)
+            - x6 * (x76 - x77 - x83 + x256 + x257 + x261) - x5 * x316)
+        + x4 * (x78 + x79 - ic22 * x258 - x317)
+        + mc * (x4 * x37 * x194 + x224 * pr43 - x33 * pr79)
+        + me * (x137 * x211 - x233 * pr78 - x232 * pr45) + mf * x246 + mg_gyro * x246
+        + mg_lean * (x143 * x222 + x243 * pr30 + x244 * pr70)
+        + x10 * (x102 - x103 - x271 - x272) + x12 * (x104 - x105 + x278) + x286 * pr66
+        + x293 * pr85 + x170 * x314 - x10 * (x119 + x285) - x10 * (x125 + x292)
+        - x167 * x315);
+    f[3] = t4
         + g
-            * (x4 * x169 + me * (x4 * x163 + x3 * pr4) + mf * x329 + mg_gyro * x329
-                - mg_lean * (x3 * pr11 - x4 * x167)) + x6 * x326 - x233 * pr41
-        - x3 * (u4.powi(2i32) * pr13 - pr49) * pr59 - me * (x242 * pr4 - x163 * x241)
-        - mf * x328 - mg_gyro * x328 - mg_lean * (x252 * pr11 + x167 * x253) - x40 * x322
-        + x324 * pr2 + x325 * pr5
-        - x5 * (x81 - x82 - x88 + x265 + x266 + x270 - x8 * x333 + x7 * x330);
-    f[4usize] = -(x83 + x84 - x187 * x267 - mc * (x38 * x203 + x35 * x234)
-        - me * (x155 * x220 + x161 * x242) - mf * x334 - mg_gyro * x334
-        - mg_lean * (x159 * x231 - x170 * x252) + x24 * x324 - x25 * x325 + x8 * x330
-        + x7 * x333 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x170 + x160 * pr44));
-    f[5usize] = t6 + x327;
-    f[6usize] = t7 - x112 + x113 - x126 - x133 + x289 + x290 + x297 + x304
-        + g * (d3 * (mf * x12 + x12 * mg_gyro) + me * x12 * x51)
-        - me * (x8 * (x220 * pr46 + x6 * x51 * x242) - x241 * pr27)
-        - (x8 * (x5 * x224 + x6 * x247) - x7 * x246) * pr23;
-    f[7usize] = -(x331 + x332);
-    f[8usize] = t9 - x332;
-    f[9usize] = t10 - q10 * k9 - u10 * c9 - x318 + x319 - x320 - x321
-        - mg_lean * (l6 * (x252 * pr8 - x231 * pr2 - x24 * x253) + g * l6 * x179);
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+            * (x4 * x160 + me * (x4 * x154 + x3 * pr4) + mf * x319 + mg_gyro * x319
+                - mg_lean * (x3 * pr11 - x4 * x158)) + x6 * x316 - x224 * pr41
+        - x3 * (u4.powi(2) * pr13 - pr49) * pr59 - me * (x233 * pr4 - x154 * x232)
+        - mf * x318 - mg_gyro * x318 - mg_lean * (x243 * pr11 + x158 * x244) - x38 * x312
+        + x314 * pr2 + x315 * pr5
+        - x5 * (x76 - x77 - x83 + x256 + x257 + x261 - x8 * x323 + x7 * x320);
+    f[4] = -(x78 + x79 - x178 * x258 - mc * (x36 * x194 + x33 * x225)
+        - me * (x146 * x211 + x152 * x233) - mf * x324 - mg_gyro * x324
+        - mg_lean * (x150 * x222 - x161 * x243) + x22 * x314 - x23 * x315 + x8 * x320
+        + x7 * x323 + g * (mc * pr43 + me * pr45 + x3 * mg_lean * x161 + x151 * pr44));
+    f[5] = t6 + x317;
+    f[6] = t7 - x106 + x107 - x120 - x126 + x279 + x280 + x287 + x294
+        + g * (d3 * (mf * x12 + x12 * mg_gyro) + me * x12 * x48)
+        - me * (x8 * (x211 * pr46 + x6 * x48 * x233) - x232 * pr27)
+        - (x8 * (x5 * x215 + x6 * x238) - x7 * x237) * pr23;
+    f[7] = -(x321 + x322);
+    f[8] = t9 - x322;
+    f[9] = t10 - q10 * k9 - u10 * c9 - x308 + x309 - x310 - x311
+        - mg_lean * (l6 * (x243 * pr8 - x222 * pr2 - x22 * x244) + g * l6 * x170);
+    *b = [0.0; 50];
     let pr84 = x11 * x12;
-    b[3usize] = x17 + x147
+    // B[0][3]
+    b[3] = x16 + x139
         - rf
-            * (2.0 * (pr84 * ir0) - pr84 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
-        * (x16
+            * (2.0 * (pr84 * ir0) - pr84 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
+        * (x15
             + x5
-                * (d1 + x21
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr83 = x10 * x12;
-    b[6usize] = d3 * x12
+    // B[0][6]
+    b[6] = d3 * x12
         - rf
-            * (pr83 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr83 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr83 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = x0;
-    b[11usize] = x1;
-    b[12usize] = 0.0;
-    b[13usize] = 0.0;
-    b[14usize] = rr;
-    b[15usize] = rr;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = x2;
-    b[21usize] = x0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = x0;
-    b[31usize] = x1;
-    b[32usize] = -(x17 - x11 * pr39 * ir0 + x147);
-    b[33usize] = 0.0;
-    b[34usize] = x19 + rf * x3 * ir0 - x33;
-    b[35usize] = 0.0;
-    b[36usize] = -(x5 * (x20 + rf * x335));
-    b[37usize] = rf * x11 * ir0;
-    b[38usize] = 0.0;
-    b[39usize] = 0.0;
-    b[40usize] = x2;
-    b[41usize] = x0;
-    b[42usize] = x336;
-    b[43usize] = -(rf * ir0 + x4 * x34 - x3 * x337);
-    b[44usize] = x4 * x336;
-    b[45usize] = 0.0;
-    b[46usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[47usize] = rf * pr14 * ir0;
-    b[48usize] = 0.0;
-    b[49usize] = 0.0;
-    let pr87 = x12.powi(2i32) * x287.powi(2i32);
-    let pr86 = x12 * x339;
-    bias[0usize] = d3
-        * (pr7 * pr54 + u4 * (x4 * (2.0 * x206 - x8 * x245) + x338 * pr7)
-            + u7 * (2.0 * (pr0 * pr17) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x216 + (2.0 * x15 + 2.0 * x16) * pr22)
+    // B[1][0]
+    b[10] = x0;
+    // B[1][1]
+    b[11] = x1;
+    // B[1][4]
+    b[14] = rr;
+    // B[1][5]
+    b[15] = rr;
+    // B[2][0]
+    b[20] = x2;
+    // B[2][1]
+    b[21] = x0;
+    // B[3][0]
+    b[30] = x0;
+    // B[3][1]
+    b[31] = x1;
+    // B[3][2]
+    b[32] = -(x16 - x11 * pr39 * ir0 + x139);
+    // B[3][4]
+    b[34] = x18 + rf * x3 * ir0 - x31;
+    // B[3][6]
+    b[36] = -(x5 * (pr6 + rf * x325));
+    // B[3][7]
+    b[37] = rf * x11 * ir0;
+    // B[4][0]
+    b[40] = x2;
+    // B[4][1]
+    b[41] = x0;
+    // B[4][2]
+    b[42] = x326;
+    // B[4][3]
+    b[43] = -(rf * ir0 + x4 * x32 - x3 * x327);
+    // B[4][4]
+    b[44] = x4 * x326;
+    // B[4][6]
+    b[46] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[47] = rf * pr14 * ir0;
+    let pr87 = x12.powi(2) * x277.powi(2);
+    let pr86 = x12 * x329;
+    bias[0] = d3
+        * (pr7 * pr54 + u4 * (x4 * (2.0 * x197 - x8 * x236) + x328 * pr7)
+            + u7 * (2.0 * (pr0 * pr17) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x207 + (2.0 * x14 + 2.0 * x15) * pr22)
         + rf
-            * (x287.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
-                - 5.0 * (pr87 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x287.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x287.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
-                + x12.powi(3i32) * x339 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
-    bias[1usize] = u3 * (x28 - x29);
-    bias[2usize] = -(u3 * (x26 + x27));
-    let pr20 = x12 * x287;
-    bias[3usize] = -(pr26 * pr58
+            * (x277.powi(2) * ir0.powi(3) + 3.0 * (pr87 * ir0.powi(5))
+                - 5.0 * (pr87 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x277.powi(2) * ir0.powi(5))
+                - 2.0 * (x277.powi(2) * ir0) - pr86 * ir0.powi(3)
+                + x12.powi(3) * x329 * ir0.powi(3) + 2.0 * (pr86 * ir0));
+    bias[1] = u3 * (x26 - x27);
+    bias[2] = -(u3 * (x24 + x25));
+    let pr20 = x12 * x277;
+    bias[3] = -(pr26 * pr58
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3i32) + x344 - x345)
-                    - x335 * pr1) - u5 * (x3 * pr20 * ir0.powi(3i32) - pr28 * ir0)
-                - u8 * (x11 * pr20 * ir0.powi(3i32) - x340 * ir0)
-                - u3
-                    * (x11 * x287 * ir0 + x11 * pr47 * ir0.powi(3i32)
-                        - x12 * x340 * ir0)) + u5 * (x6 * (x49 - x55) + x346)
-        - x343 * pr1 - u3 * (x28 - x29 - x216 - x217 - x218));
-    bias[4usize] = -(rf
+                * (x5 * (pr3 * ir0 + x4 * pr20 * ir0.powi(3) + x334 - x335) - x325 * pr1)
+                - u5 * (x3 * pr20 * ir0.powi(3) - pr28 * ir0)
+                - u8 * (x11 * pr20 * ir0.powi(3) - x330 * ir0)
+                - u3 * (x11 * x277 * ir0 + x11 * pr47 * ir0.powi(3) - x12 * x330 * ir0))
+        + u5 * (x6 * (x46 - x52) + x336) - x333 * pr1
+        - u3 * (x26 - x27 - x207 - x208 - x209));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr50 * ir0 + u8 * ir0))
-                + x6 * pr20 * ir0.powi(3i32) - x12 * x211 * ir0 - x9 * x287 * ir0
-                - x9 * pr47 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr50 * ir0 + u8 * ir0)) + x6 * pr20 * ir0.powi(3)
+                - x12 * x202 * ir0 - x9 * x277 * ir0 - x9 * pr47 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x341)
-                    - u8 * (x5 * pr20 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr20 * ir0.powi(3i32)) + x340 * pr37 + u3 * (x26 + x27 + x31 - x238)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x331)
+                    - u8 * (x5 * pr20 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr20 * ir0.powi(3)) + x330 * pr37 + u3 * (x24 + x25 + x29 - x229)
         + x4
-            * (u4 * (x54 + rf * (x344 - x345)) + x343 * pr0 + u4.powi(2i32) * x337
-                - u5 * (x30 - x32 * pr1))
-        - x3 * (u4 * (x346 + x6 * (x49 - x55 + x342)) + u4 * (x53 + x346 - u4 * x34)));
+            * (u4 * (x51 + rf * (x334 - x335)) + x333 * pr0 + u4.powi(2) * x327
+                - u5 * (x28 - x30 * pr1))
+        - x3 * (u4 * (x336 + x6 * (x46 - x52 + x332)) + u4 * (x50 + x336 - u4 * x32)));
 }
 /// The named outputs of `INFO.outputs` at a state. 800 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg_gyro = p[26usize];
-    let ig11_gyro = p[27usize];
-    let ig22_gyro = p[28usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let d4 = p[29usize];
-    let l5 = p[30usize];
-    let l6 = p[31usize];
-    let lam_ = p[32usize];
-    let mg_lean = p[33usize];
-    let ig11_lean = p[34usize];
-    let ig22_lean = p[35usize];
-    let ig33 = p[36usize];
-    let ig31 = p[37usize];
-    let k9 = p[38usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let q10 = q[9];
+    let u10 = u[9];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig22_lean = p[35];
+    let ig33 = p[36];
+    let ig31 = p[37];
+    let k9 = p[38];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -3012,8 +2857,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x24 = rr - x21 + x22;
     let x25 = x4 * x16 + x5 * x17;
     let x26 = x4 * x17 - x5 * x16;
-    let x27 = x20.powi(2i32);
-    let x28 = rr.powi(2i32) * md;
+    let x27 = x20.powi(2);
+    let x28 = rr.powi(2) * md;
     let x29 = d2 + l4;
     let x30 = d3 + l3;
     let x31 = x4 * x29;
@@ -3025,8 +2870,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x36 = x0 * x34 - x35 * pr2;
     let pr1 = x0 * x3;
     let x37 = x1 * x34 + x35 * pr1;
-    let x38 = x35.powi(2i32);
-    let x39 = x34.powi(2i32) + x38;
+    let x38 = x35.powi(2);
+    let x39 = x34.powi(2) + x38;
     let x40 = l5 * x26;
     let x41 = ic31 * x5;
     let x42 = ic31 * x4;
@@ -3051,201 +2896,198 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x58 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
     let x59 = x13 + x3 * (rr + x14 - x15);
     let pr38 = d4 * x25;
-    let x60 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x61 = x3 * (rr - x40 - x60) - l6 * (pr27 + x25 * pr32);
+    let x60 = x3 * (rr - x40 - pr38) - l6 * (pr27 + x25 * pr32);
     let pr36 = x6 * x30;
-    let x62 = d1 + pr36;
-    let x63 = x5 * x62;
-    let x64 = x31 - x63;
+    let x61 = d1 + pr36;
+    let x62 = x5 * x61;
+    let x63 = x31 - x62;
     let pr39 = l6 * x18;
-    let x65 = d4 + pr39;
-    let x66 = l5 * x17 + x16 * x65;
-    let x67 = l5 * x16 - x17 * x65;
-    let x68 = x4 * x66 - x5 * x67;
-    let x69 = mf + mg_gyro;
-    let x70 = x5 * x29 + x4 * x62;
+    let x64 = d4 + pr39;
+    let x65 = l5 * x17 + x16 * x64;
+    let x66 = l5 * x16 - x17 * x64;
+    let x67 = x4 * x65 - x5 * x66;
+    let x68 = mf + mg_gyro;
+    let x69 = x5 * x29 + x4 * x61;
     let pr5 = x18 * x26;
-    let x71 = l5 * x25 - l6 * pr5 - d4 * x26;
-    let x72 = rr - x31 + x63;
-    let pr28 = x2 * x72;
-    let x73 = pr28 - x30 * pr0;
-    let x74 = rr - x15 + x33;
+    let x70 = l5 * x25 - l6 * pr5 - d4 * x26;
+    let x71 = rr - x31 + x62;
+    let pr28 = x2 * x71;
+    let x72 = pr28 - x30 * pr0;
+    let x73 = rr - x15 + x33;
     let pr21 = d3 * pr0;
-    let pr29 = x2 * x74;
-    let x75 = pr21 - pr29;
-    let x76 = rr - x40 - x60 - x25 * pr39;
+    let pr29 = x2 * x73;
+    let x74 = pr21 - pr29;
+    let x75 = rr - x40 - pr38 - x25 * pr39;
     let pr9 = x3 * x19;
     let pr40 = l6 * pr9;
-    let pr30 = x2 * x76;
-    let x77 = pr40 + pr30;
+    let pr30 = x2 * x75;
+    let x76 = pr40 + pr30;
     let pr22 = mc * x24;
     let pr12 = rr * md;
-    let x78 = pr22 + pr12;
-    let x79 = x5 * x66 + x4 * x67;
+    let x77 = pr22 + pr12;
+    let x78 = x5 * x65 + x4 * x66;
     let pr16 = x2 * x18;
     let pr44 = x25 * pr9;
-    let x80 = pr16 - pr44;
-    let x81 = x70.powi(2i32);
-    let x82 = x38 + x59.powi(2i32);
-    let x83 = x2 * (x41 - ic33 * x4);
-    let x84 = x42 - ic11 * x5;
-    let x85 = pr9 - x25 * pr16;
-    let x86 = ig31 * x85;
-    let x87 = x52 - x86;
-    let x88 = pr32 + x25 * pr27;
-    let x89 = ig31 * pr17 - ig33 * x85;
-    let x90 = if11 + ig11_gyro;
-    let x91 = x35 * pr29 - x35 * pr21;
-    let x92 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
-    let x93 = ie22 * x11 + x50 + x51;
-    let x94 = x3 * x35.powi(2i32) - x34 * x59;
-    let x95 = ie33 + if11 + ig11_gyro;
-    let x96 = d3.powi(2i32) * x7.powi(2i32) + x74.powi(2i32);
-    let x97 = ig31 * pr5;
-    let x98 = ig33 * pr5;
-    let x99 = ie22 + if22 + ig22_gyro;
-    let x100 = x1 * x35 + x0 * x59;
-    let x101 = x0 * x35 - x1 * x59;
-    let x102 = x2 * (x14 - x15);
+    let x79 = pr16 - pr44;
+    let x80 = x69.powi(2);
+    let x81 = x38 + x59.powi(2);
+    let x82 = x2 * (x41 - ic33 * x4);
+    let x83 = x42 - ic11 * x5;
+    let x84 = pr9 - x25 * pr16;
+    let x85 = ig31 * x84;
+    let x86 = x52 - x85;
+    let x87 = pr32 + x25 * pr27;
+    let x88 = ig31 * pr17 - ig33 * x84;
+    let x89 = if11 + ig11_gyro;
+    let x90 = x35 * pr29 - x35 * pr21;
+    let x91 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
+    let x92 = ie22 * x11 + x50 + x51;
+    let x93 = x3 * x35.powi(2) - x34 * x59;
+    let x94 = ie33 + if11 + ig11_gyro;
+    let x95 = d3.powi(2) * x7.powi(2) + x73.powi(2);
+    let x96 = ig31 * pr5;
+    let x97 = ig33 * pr5;
+    let x98 = ie22 + if22 + ig22_gyro;
+    let x99 = x1 * x35 + x0 * x59;
+    let x100 = x0 * x35 - x1 * x59;
+    let x101 = x2 * (x14 - x15);
     let pr20 = u6 * id22;
     let pr13 = u9 * ig22_gyro;
-    let pr11 = x30 * x70;
+    let pr11 = x30 * x69;
     let pr10 = x19 * x26;
-    let pr42 = ig22_lean * x88;
-    let pr6 = d3 * x69;
+    let pr42 = ig22_lean * x87;
+    let pr6 = d3 * x68;
     let pr33 = x4 * x30;
     let pr4 = l6 * mg_lean;
     let pr23 = me * x7;
     let pr14 = u8 * x56;
-    let pr45 = x69 * x75;
-    let pr41 = mg_lean * x77;
-    let pr24 = me * x73;
-    let pr31 = x2 * x78;
-    let pr43 = x19.powi(2i32) * x26.powi(2i32);
-    let pr34 = x5 * x7.powi(2i32);
+    let pr45 = x68 * x74;
+    let pr41 = mg_lean * x76;
+    let pr24 = me * x72;
+    let pr31 = x2 * x77;
+    let pr43 = x19.powi(2) * x26.powi(2);
+    let pr34 = x5 * x7.powi(2);
     let pr3 = x4 * x7;
     let pr37 = u10 * pr4;
     let pr25 = x0 * pr3;
     let pr26 = x1 * pr3;
-    out[0usize] = 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22_gyro)
+    out[0] = 0.5 * (u6.powi(2) * id22) + 0.5 * (u9.powi(2) * ig22_gyro)
         + u3
             * (x3 * pr20 + u8 * (x50 + x51) + x11 * pr13
                 + 0.5
                     * (u3
-                        * (x9 * (x43 + x44) + ie22 * x11.powi(2i32)
-                            + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
-                            + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
+                        * (x9 * (x43 + x44) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2) + x9.powi(2) * ig11_gyro
+                            + x11.powi(2) * ig22_gyro
                             + x2
-                                * (x4 * (x45 + x46 - x83 + x90 * pr7) - x84 * pr15
-                                    + id11 * x2 + x26 * x87)
-                            + x3.powi(2i32) * (ic22 + id22 + x28)
-                            + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x58.powi(2i32) + x81) + mf * x82 + mg_gyro * x82
-                            + mg_lean * (x61.powi(2i32) + x71.powi(2i32))
-                            + ig22_lean * x88.powi(2i32) - x85 * x89))
+                                * (x4 * (x45 + x46 - x82 + x89 * pr7) - x83 * pr15
+                                    + id11 * x2 + x26 * x86) + x3.powi(2) * (ic22 + id22 + x28)
+                            + mc * (x27 + x3.powi(2) * x24.powi(2))
+                            + me * (x58.powi(2) + x80) + mf * x81 + mg_gyro * x81
+                            + mg_lean * (x60.powi(2) + x70.powi(2))
+                            + ig22_lean * x87.powi(2) - x84 * x88))
                 + u4
                     * (x2 * x20 * pr22
-                        + x4 * (x2 * x84 + x6 * x92 + x90 * pr15 - x7 * x93)
-                        + x5 * (x45 + x46 - x83) + me * (x70 * pr28 - pr0 * pr11)
-                        + mf * x91 + mg_gyro * x91 + mg_lean * (x71 * pr30 + x71 * pr40)
-                        + x25 * x87 - pr10 * pr42 - x89 * pr5)
+                        + x4 * (x2 * x83 + x6 * x91 + x89 * pr15 - x7 * x92)
+                        + x5 * (x45 + x46 - x82) + me * (x69 * pr28 - pr0 * pr11)
+                        + mf * x90 + mg_gyro * x90 + mg_lean * (x70 * pr30 + x70 * pr40)
+                        + x25 * x86 - pr10 * pr42 - x88 * pr5)
                 + u5
-                    * (x6 * x93 + x7 * x92 + x3 * (ic22 + id22)
-                        + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x70.powi(2i32) - x58 * x64) + mf * x94
-                        + mg_gyro * x94 + x18 * pr42 - x19 * x89
-                        - mg_lean * (x61 * x68 - x3 * x71 * x79))
+                    * (x6 * x92 + x7 * x91 + x3 * (ic22 + id22)
+                        + mc * (x3 * x20.powi(2) - x3 * x23 * x24)
+                        + me * (x3 * x69.powi(2) - x58 * x63) + mf * x93 + mg_gyro * x93
+                        + x18 * pr42 - x19 * x88
+                        - mg_lean * (x60 * x67 - x3 * x70 * x78))
                 + u7
-                    * (x45 + x95 * pr7 + (x7 * (x4 * x59 - x35 * pr18) + x35 * pr8) * pr6
+                    * (x45 + x94 * pr7 + (x7 * (x4 * x59 - x35 * pr18) + x35 * pr8) * pr6
                         + me * (x7 * (x58 * pr33 - pr11 * pr18) + pr8 * pr11))
-                + u10 * (x52 - x86 + (x71 * pr44 - x71 * pr16 - x61 * pr10) * pr4)
+                + u10 * (x52 - x85 + (x70 * pr44 - x70 * pr16 - x60 * pr10) * pr4)
                 - u1
                     * (pr1 * pr12 + mc * (x1 * x20 + x24 * pr1)
-                        + me * (x0 * x58 + x1 * x70) + mf * x100 + mg_gyro * x100
-                        + mg_lean * (x0 * x61 + x1 * x71))
+                        + me * (x0 * x58 + x1 * x69) + mf * x99 + mg_gyro * x99
+                        + mg_lean * (x0 * x60 + x1 * x70))
                 - u2
                     * (pr2 * pr12 - mc * (x0 * x20 - x24 * pr2)
-                        - me * (x0 * x70 - x1 * x58) - mf * x101 - mg_gyro * x101
-                        - mg_lean * (x0 * x71 - x1 * x61)))
+                        - me * (x0 * x69 - x1 * x58) - mf * x100 - mg_gyro * x100
+                        - mg_lean * (x0 * x70 - x1 * x60)))
         + u5
             * (pr20 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr2) + mf * x36 + mg_gyro * x36
-                        + me * (x0 * x64 - x70 * pr2) + mg_lean * (x0 * x68 - x79 * pr2))
+                        + me * (x0 * x63 - x69 * pr2) + mg_lean * (x0 * x67 - x78 * pr2))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr1) + mf * x37 + mg_gyro * x37
-                        + me * (x1 * x64 + x70 * pr1) + mg_lean * (x1 * x68 + x79 * pr1))
+                        + me * (x1 * x63 + x69 * pr1) + mg_lean * (x1 * x67 + x78 * pr1))
                 + u4
                     * (x7
                         * (x47 + x48 - d3 * (mf * x35 + mg_gyro * x35)
                             - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr19)
                         - pr11 * pr23 - ig22_lean * x19 * pr5
-                        - x19 * (x54 - x98 - x79 * pr4))
+                        - x19 * (x54 - x97 - x78 * pr4))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x27 + x23.powi(2i32)) + mf * x39
-                            + mg_gyro * x39 + ig22_lean * x18.powi(2i32)
-                            + ig33 * x19.powi(2i32) + x6.powi(2i32) * x99
-                            + x7.powi(2i32) * (ie11 + if11 + ig11_gyro)
-                            + me * (x81 + x64.powi(2i32))
-                            + mg_lean * (x68.powi(2i32) + x79.powi(2i32))))
+                        * (ic22 + id22 + mc * (x27 + x23.powi(2)) + mf * x39
+                            + mg_gyro * x39 + ig22_lean * x18.powi(2)
+                            + ig33 * x19.powi(2) + x6.powi(2) * x98
+                            + x7.powi(2) * (ie11 + if11 + ig11_gyro)
+                            + me * (x80 + x63.powi(2))
+                            + mg_lean * (x67.powi(2) + x78.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x64 * pr33 + x5 * pr11) * pr23
+                    * (ie31 * x7 - (x63 * pr33 + x5 * pr11) * pr23
                         - x7 * (x4 * x34 + x5 * x35) * pr6) + x6 * pr14
-                - u10 * (ig31 * x19 - (x68 * pr10 + x19 * x25 * x79) * pr4))
+                - u10 * (ig31 * x19 - (x67 * pr10 + x19 * x25 * x78) * pr4))
         + u4
             * (u1 * (x1 * pr45 - x1 * pr41 - x1 * pr24 - x1 * pr31)
                 + u2 * (x0 * pr31 + x0 * pr24 + x0 * pr41 - x0 * pr45)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x24.powi(2i32) + x28
+                        * (id11 + mc * x24.powi(2) + x28
                             + x4
                                 * (ic11 * x4 + x41
-                                    + x4 * (x7.powi(2i32) * x99 + x6.powi(2i32) * x90)
+                                    + x4 * (x7.powi(2) * x98 + x6.powi(2) * x89)
                                     + x6 * (x47 + x48))
-                            + x5 * (x42 + ic33 * x5 + x49 + ie33 * x5 + x5 * x90)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x72.powi(2i32))
-                            + mf * x96 + mg_gyro * x96
-                            + mg_lean * (l6.powi(2i32) * x19.powi(2i32) + x76.powi(2i32))
-                            + x25 * (x53 - x97) + ig22_lean * pr43 - (x54 - x98) * pr5))
+                            + x5 * (x42 + ic33 * x5 + x49 + ie33 * x5 + x5 * x89)
+                            + me * (x7.powi(2) * x30.powi(2) + x71.powi(2)) + mf * x95
+                            + mg_gyro * x95
+                            + mg_lean * (l6.powi(2) * x19.powi(2) + x75.powi(2))
+                            + x25 * (x53 - x96) + ig22_lean * pr43 - (x54 - x97) * pr5))
                 + u7
-                    * (x49 + x5 * x95 + (d3 * pr34 + x6 * x74) * pr6
-                        + me * (x72 * pr36 + x30.powi(2i32) * pr34))
-                + u10 * (x53 - x97 + (l6 * x19.powi(2i32) * x25 - x18 * x76) * pr4)
+                    * (x49 + x5 * x94 + (d3 * pr34 + x6 * x73) * pr6
+                        + me * (x71 * pr36 + x30.powi(2) * pr34))
+                + u10 * (x53 - x96 + (l6 * x19.powi(2) * x25 - x18 * x75) * pr4)
                 - pr3 * pr14 - pr3 * pr13)
         + u1
-            * (0.5 * (u1 * x55) + (x1 * x80 + x0 * pr10) * pr37
+            * (0.5 * (u1 * x55) + (x1 * x79 + x0 * pr10) * pr37
                 - u7 * (me * (x30 * pr25 + x1 * x57) + (pr25 + x1 * x10) * pr6))
         + u2
             * (0.5 * (u2 * x55)
                 + u7 * ((x0 * x10 - pr26) * pr6 - me * (x30 * pr26 - x0 * x57))
-                + (x1 * pr10 - x0 * x80) * pr37) + u8 * (0.5 * pr14 + pr13)
+                + (x1 * pr10 - x0 * x79) * pr37) + u8 * (0.5 * pr14 + pr13)
         + 0.5
-            * (u7.powi(2i32)
-                * (ie33 + if11 + ig11_gyro + me * x30.powi(2i32) + d3.powi(2i32) * x69))
+            * (u7.powi(2)
+                * (ie33 + if11 + ig11_gyro + me * x30.powi(2) + d3.powi(2) * x68))
         + 0.5
-            * (u10.powi(2i32)
+            * (u10.powi(2)
                 * (ig11_lean
-                    + l6.powi(2i32) * mg_lean
-                        * (x18.powi(2i32) + pr43 + x19.powi(2i32) * x25.powi(2i32))));
-    out[1usize] = g * x2 * pr12 + 0.5 * (q10.powi(2i32) * k9)
-        + g * x69 * (x12 - d3 * x9 + x102) + mc * g * (x12 - x2 * x23)
-        + me * g * (x12 - l4 * pr7 - x9 * x30 + x102)
-        + g * mg_lean * (x12 - l5 * pr17 - x2 * pr38 + l6 * x85);
+                    + l6.powi(2) * mg_lean
+                        * (x18.powi(2) + pr43 + x19.powi(2) * x25.powi(2))));
+    out[1] = g * x2 * pr12 + 0.5 * (q10.powi(2) * k9) + g * x68 * (x12 - d3 * x9 + x101)
+        + mc * g * (x12 - x2 * x23) + me * g * (x12 - l4 * pr7 - x9 * x30 + x101)
+        + g * mg_lean * (x12 - l5 * pr17 - x2 * pr38 + l6 * x84);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -3253,23 +3095,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -3281,33 +3123,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 10usize]
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 10];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
-    jac[9usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7868 operations.
 #[inline(never)]
@@ -3318,78 +3153,78 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 100usize],
-    du: &mut [f64; 100usize],
-    dr: &mut [f64; 50usize],
+    dq: &mut [f64; 100],
+    du: &mut [f64; 100],
+    dr: &mut [f64; 50],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg_gyro = p[26usize];
-    let ig11_gyro = p[27usize];
-    let ig22_gyro = p[28usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let d4 = p[29usize];
-    let l5 = p[30usize];
-    let l6 = p[31usize];
-    let lam_ = p[32usize];
-    let mg_lean = p[33usize];
-    let ig11_lean = p[34usize];
-    let ig22_lean = p[35usize];
-    let ig33 = p[36usize];
-    let ig31 = p[37usize];
-    let k9 = p[38usize];
-    let c9 = p[39usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let u10d = a[9usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let q10 = q[9];
+    let u10 = u[9];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig22_lean = p[35];
+    let ig33 = p[36];
+    let ig31 = p[37];
+    let k9 = p[38];
+    let c9 = p[39];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let u10d = a[9];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -3399,2574 +3234,2438 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr46 = x2 * x7;
-    let x8 = pr46;
     let pr17 = x3 * x5;
-    let x9 = x6 * pr17;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr17;
+    let x9 = pr46 + x8;
     let pr211 = x3 * x7;
     let pr22 = x2 * x5;
-    let x11 = pr211 - x6 * pr22;
+    let x10 = pr211 - x6 * pr22;
     let pr68 = x2 * x6;
-    let x12 = pr68;
-    let x13 = x7 * pr17;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr17;
+    let x12 = pr68 - x11;
     let pr51 = x3 * x6;
     let pr225 = x7 * pr22;
-    let x15 = pr51 + pr225;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr51 + pr225;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = rr * x2;
-    let x20 = d1 * x4;
-    let x21 = d2 * x5;
-    let x22 = x20 + x21;
-    let x23 = d3 * x10;
-    let x24 = d3 * x11;
-    let x25 = d1 * x5;
-    let x26 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = rr * x2;
+    let x17 = d1 * x4;
+    let x18 = d2 * x5;
+    let x19 = x17 + x18;
+    let x20 = d3 * x9;
+    let x21 = d3 * x10;
+    let x22 = d1 * x5;
+    let x23 = d2 * x4;
     let pr11 = d3 * x7;
-    let x27 = pr11;
-    let x28 = d3 * x6;
+    let x24 = d3 * x6;
     let pr39 = rf * x7;
-    let pr232 = x15 * pr39;
-    let x29 = pr232 * ir0;
-    let x30 = lam_.cos();
-    let x31 = lam_.sin();
-    let x32 = q10.cos();
-    let x33 = q10.sin();
-    let x34 = d4 * x31;
-    let x35 = d4 * x30;
+    let pr232 = x13 * pr39;
+    let x25 = pr232 * ir0;
+    let x26 = lam_.cos();
+    let x27 = lam_.sin();
+    let x28 = q10.cos();
+    let x29 = q10.sin();
+    let x30 = d4 * x27;
+    let x31 = d4 * x26;
     let pr28 = u5 * x4;
-    let x36 = d2 * pr28;
+    let x32 = d2 * pr28;
     let pr1 = x4 * x7;
     let pr110 = u7 * d3;
-    let x37 = pr1 * pr110;
-    let x38 = d1 + x28 + x29;
-    let x39 = x5 * x38;
-    let x40 = d2 * pr17;
-    let x41 = d3 * x14;
-    let x42 = l1 * x4;
-    let x43 = l2 * x5;
-    let x44 = x42 + x43;
-    let x45 = l2 * x4;
-    let x46 = l1 * x5;
-    let x47 = x45 - x46;
-    let x48 = u3 * x44;
-    let x49 = rr - x45 + x46;
+    let x33 = pr1 * pr110;
+    let x34 = d1 + x24 + x25;
+    let x35 = x5 * x34;
+    let x36 = d2 * pr17;
+    let x37 = d3 * x12;
+    let x38 = l1 * x4;
+    let x39 = l2 * x5;
+    let x40 = x38 + x39;
+    let x41 = l2 * x4;
+    let x42 = l1 * x5;
+    let x43 = x41 - x42;
+    let x44 = u3 * x40;
+    let x45 = rr - x41 + x42;
     let pr9 = x3 * x4;
-    let x50 = x0 * x5 + x1 * pr9;
-    let x51 = x1 * x5 - x0 * pr9;
-    let x52 = x1 * x44;
-    let x53 = x0 * x44;
-    let x54 = x4 * x30;
-    let x55 = x5 * x31;
-    let x56 = x54 + x55;
-    let x57 = x4 * x31;
-    let x58 = x5 * x30;
-    let x59 = x57 - x58;
-    let pr121 = x2 * x32;
-    let x60 = pr121;
-    let pr122 = x2 * x33;
-    let x61 = pr122;
+    let x46 = x0 * x5 + x1 * pr9;
+    let x47 = x1 * x5 - x0 * pr9;
+    let x48 = x1 * x40;
+    let x49 = x0 * x40;
+    let x50 = x4 * x26;
+    let x51 = x5 * x27;
+    let x52 = x50 + x51;
+    let x53 = x4 * x27;
+    let x54 = x5 * x26;
+    let x55 = x53 - x54;
+    let pr121 = x2 * x28;
+    let pr122 = x2 * x29;
     let pr21 = x1 * x3;
-    let x62 = mc * (x0 * x47 - x44 * pr21);
+    let x56 = mc * (x0 * x43 - x40 * pr21);
     let pr20 = x0 * x3;
-    let x63 = mc * (x1 * x47 + x44 * pr20);
+    let x57 = mc * (x1 * x43 + x40 * pr20);
     let pr6 = x4 * x6;
-    let x64 = l3 * pr6;
-    let x65 = l4 * x5;
-    let x66 = x64 + x65;
-    let x67 = l3 * x10;
-    let x68 = l4 * pr9;
-    let x69 = l3 * x11;
+    let x58 = l3 * pr6;
+    let x59 = l4 * x5;
+    let x60 = x58 + x59;
+    let x61 = l3 * x9;
+    let x62 = l4 * pr9;
+    let x63 = l3 * x10;
     let pr16 = x2 * x4;
-    let x70 = l4 * pr16;
-    let x71 = l4 * x4;
+    let x64 = l4 * pr16;
+    let x65 = l4 * x4;
     let pr25 = x5 * x6;
-    let x72 = l3 * pr25;
-    let x73 = u5 * d2;
+    let x66 = l3 * pr25;
+    let x67 = u5 * d2;
     let pr173 = u7 * l3;
-    let x74 = pr1 * pr173;
+    let x68 = pr1 * pr173;
     let pr48 = x5 * x7;
-    let x75 = pr48 * pr173;
-    let x76 = d2 + l4;
-    let x77 = d3 + l3;
-    let x78 = x4 * x76;
-    let x79 = x5 * x76;
-    let pr33 = x77 * pr1;
-    let x80 = x0 * pr33;
-    let x81 = x1 * pr33;
+    let x69 = pr48 * pr173;
+    let x70 = d2 + l4;
+    let x71 = d3 + l3;
+    let x72 = x4 * x70;
+    let x73 = x5 * x70;
+    let pr33 = x71 * pr1;
+    let x74 = x0 * pr33;
+    let x75 = x1 * pr33;
     let pr15 = u5 * x5;
     let pr179 = d2 * pr15;
-    let x82 = pr179;
-    let x83 = x6 * pr110;
-    let x84 = u7 * pr11;
-    let x85 = d1 + x28;
+    let x76 = x6 * pr110;
+    let x77 = u7 * pr11;
+    let x78 = d1 + x24;
     let pr129 = x3 * pr11;
-    let x86 = pr129;
-    let x87 = x5 * x85;
-    let x88 = x26 - x87;
-    let x89 = u7.powi(2i32) * pr11;
-    let x90 = x4 * x85;
-    let x91 = x21 + x90;
-    let x92 = x0 * x88 - x91 * pr21;
-    let x93 = x1 * x88 + x91 * pr20;
-    let x94 = mf * x93;
-    let x95 = mg_gyro * x93;
-    let x96 = l5 * x56;
-    let pr34 = x3 * x59;
-    let x97 = l5 * pr34;
-    let pr23 = x2 * x59;
-    let x98 = l5 * pr23;
-    let x99 = l5 * x59;
-    let x100 = l5 * x30;
-    let pr62 = l6 * x32;
-    let x101 = x31 * pr62;
-    let x102 = l5 * x31;
-    let x103 = x30 * pr62;
-    let x104 = u10 * pr62;
-    let pr18 = l6 * x33;
-    let pr238 = u10 * x31;
-    let x105 = pr18 * pr238;
-    let pr237 = u10 * x30;
-    let x106 = pr18 * pr237;
-    let x107 = u10 * pr121;
-    let x108 = x35 + x102 + x103;
-    let x109 = x34 - x100 + x101;
+    let x79 = x5 * x78;
+    let x80 = x23 - x79;
+    let x81 = u7.powi(2) * pr11;
+    let x82 = x4 * x78;
+    let x83 = x18 + x82;
+    let x84 = x0 * x80 - x83 * pr21;
+    let x85 = x1 * x80 + x83 * pr20;
+    let x86 = mf * x85;
+    let x87 = mg_gyro * x85;
+    let x88 = l5 * x52;
+    let pr34 = x3 * x55;
+    let x89 = l5 * pr34;
+    let pr23 = x2 * x55;
+    let x90 = l5 * pr23;
+    let x91 = l5 * x55;
+    let x92 = l5 * x26;
+    let pr62 = l6 * x28;
+    let x93 = x27 * pr62;
+    let x94 = l5 * x27;
+    let x95 = x26 * pr62;
+    let x96 = u10 * pr62;
+    let pr18 = l6 * x29;
+    let pr238 = u10 * x27;
+    let x97 = pr18 * pr238;
+    let pr237 = u10 * x26;
+    let x98 = pr18 * pr237;
+    let x99 = u10 * pr121;
+    let x100 = x31 + x94 + x95;
+    let x101 = x30 - x92 + x93;
     let pr214 = x3 * pr18;
-    let x110 = pr214;
-    let x111 = u10.powi(2i32) * pr18;
+    let x102 = u10.powi(2) * pr18;
     let pr7 = u3 * x2;
-    let x112 = x5 * pr7;
+    let x103 = x5 * pr7;
     let pr4 = u3 * x3;
-    let x113 = pr4;
-    let x114 = x4 * pr7;
+    let x104 = x4 * pr7;
     let pr54 = u4 * x4;
-    let x115 = pr54;
     let pr27 = u4 * x5;
-    let x116 = pr27;
-    let x117 = x112 - x115;
-    let x118 = x114 + x116;
-    let x119 = u5 + x113;
-    let x120 = x5 * x118;
-    let x121 = x4 * x117;
-    let x122 = x120 - x121;
-    let pr124 = x2 * x119;
-    let x123 = pr124;
-    let x124 = x5 * x117;
-    let x125 = x4 * x118;
-    let x126 = x124 + x125;
-    let x127 = u5 * x118;
-    let x128 = u5 * x117;
-    let x129 = ic31 * x118;
-    let x130 = ic11 * x117;
-    let x131 = x129 - x130;
-    let x132 = ic33 * x118;
-    let x133 = ic31 * x117;
-    let x134 = x132 - x133;
-    let x135 = u4 * x126;
-    let x136 = x119 * x134;
-    let x137 = x119 * x131;
-    let x138 = ic11 * x4;
+    let x105 = x103 - pr54;
+    let x106 = x104 + pr27;
+    let x107 = u5 + pr4;
+    let x108 = x5 * x106;
+    let x109 = x4 * x105;
+    let x110 = x108 - x109;
+    let pr124 = x2 * x107;
+    let x111 = x5 * x105;
+    let x112 = x4 * x106;
+    let x113 = x111 + x112;
+    let x114 = u5 * x106;
+    let x115 = u5 * x105;
+    let x116 = ic31 * x106;
+    let x117 = ic11 * x105;
+    let x118 = x116 - x117;
+    let x119 = ic33 * x106;
+    let x120 = ic31 * x105;
+    let x121 = x119 - x120;
+    let x122 = u4 * x113;
+    let x123 = x107 * x121;
+    let x124 = x107 * x118;
+    let x125 = ic11 * x4;
     let pr187 = ic31 * x5;
-    let x139 = pr187;
-    let x140 = x138 + x139;
+    let x126 = x125 + pr187;
     let pr186 = ic31 * x4;
-    let x141 = pr186;
-    let x142 = ic33 * x5;
-    let x143 = x141 + x142;
-    let x144 = u5 + u6 + x113;
-    let x145 = x2 * x144;
-    let x146 = u3 * x11;
-    let pr153 = u3 * x15;
-    let x147 = pr153;
-    let x148 = u4 * pr6;
+    let x127 = ic33 * x5;
+    let x128 = pr186 + x127;
+    let x129 = u5 + u6 + pr4;
+    let x130 = x2 * x129;
+    let x131 = u3 * x10;
+    let pr153 = u3 * x13;
+    let x132 = u4 * pr6;
     let pr107 = u4 * pr1;
-    let x149 = pr107;
     let pr169 = u5 * x7;
-    let x150 = pr169;
     let pr82 = u5 * x6;
-    let x151 = pr82;
-    let x152 = x146 + x148 + x150;
-    let x153 = x147 - x149 + x151;
-    let x154 = u7 + x114 + x116;
-    let x155 = x5 * x154;
-    let x156 = x10 * x152;
-    let x157 = x14 * x153;
-    let x158 = x154 * pr9;
-    let x159 = x156 + x157 - x158;
-    let x160 = x11 * x152;
-    let x161 = x15 * x153;
-    let x162 = x154 * pr16;
-    let x163 = x7 * x152;
-    let x164 = x6 * x153;
-    let x165 = x163 + x164;
-    let x166 = x4 * x154;
-    let x167 = x6 * x152;
-    let x168 = x7 * x153;
-    let x169 = x167 - x168;
-    let x170 = u7 * x153;
-    let x171 = u7 * x152;
-    let x172 = ie11 * x152;
-    let x173 = ie31 * x154;
-    let x174 = x172 + x173;
-    let pr190 = ie22 * x153;
-    let x175 = pr190;
-    let pr191 = ie31 * x152;
-    let x176 = pr191;
-    let x177 = ie33 * x154;
-    let x178 = x176 + x177;
-    let x179 = x153 * x178;
-    let x180 = x154 * pr190;
-    let x181 = x154 * x174;
-    let x182 = x152 * x178;
-    let pr118 = ie22 * x152;
-    let x183 = x153 * pr118;
-    let x184 = x153 * x174;
-    let x185 = ie11 * x11;
+    let x133 = x131 + x132 + pr169;
+    let x134 = pr153 - pr107 + pr82;
+    let x135 = u7 + x104 + pr27;
+    let x136 = x5 * x135;
+    let x137 = x9 * x133;
+    let x138 = x12 * x134;
+    let x139 = x135 * pr9;
+    let x140 = x137 + x138 - x139;
+    let x141 = x10 * x133;
+    let x142 = x13 * x134;
+    let x143 = x135 * pr16;
+    let x144 = x7 * x133;
+    let x145 = x6 * x134;
+    let x146 = x144 + x145;
+    let x147 = x4 * x135;
+    let x148 = x6 * x133;
+    let x149 = x7 * x134;
+    let x150 = x148 - x149;
+    let x151 = u7 * x134;
+    let x152 = u7 * x133;
+    let x153 = ie11 * x133;
+    let x154 = ie31 * x135;
+    let x155 = x153 + x154;
+    let pr190 = ie22 * x134;
+    let pr191 = ie31 * x133;
+    let x156 = ie33 * x135;
+    let x157 = pr191 + x156;
+    let x158 = x134 * x157;
+    let x159 = x135 * pr190;
+    let x160 = x135 * x155;
+    let x161 = x133 * x157;
+    let pr118 = ie22 * x133;
+    let x162 = x134 * pr118;
+    let x163 = x134 * x155;
+    let x164 = ie11 * x10;
     let pr120 = ie31 * pr16;
-    let x186 = pr120;
-    let x187 = x185 + x186;
-    let x188 = ie22 * x15;
-    let x189 = ie31 * x11;
-    let x190 = ie33 * pr16;
-    let x191 = x189 + x190;
-    let x192 = ie11 * pr6;
+    let x165 = x164 + pr120;
+    let x166 = ie22 * x13;
+    let x167 = ie31 * x10;
+    let x168 = ie33 * pr16;
+    let x169 = x167 + x168;
+    let x170 = ie11 * pr6;
     let pr119 = ie31 * x5;
-    let x193 = pr119;
-    let x194 = x192 + x193;
-    let x195 = ie31 * pr6;
-    let x196 = ie33 * x5;
-    let x197 = x195 + x196;
-    let x198 = u8 + x147 - x149 + x151;
-    let x199 = x14 * x198;
-    let x200 = x156 - x158 + x199;
-    let x201 = x15 * x198;
-    let x202 = x6 * x198;
-    let x203 = x163 + x202;
-    let x204 = x7 * x198;
-    let x205 = x167 - x204;
-    let x206 = if22 * x198;
-    let pr88 = if22 * x154;
-    let x207 = x198 * pr88;
-    let pr192 = if22 * x152;
-    let x208 = x198 * pr192;
-    let x209 = if11 * x11;
-    let pr67 = if22 * x15;
-    let x210 = pr67;
-    let x211 = u8 + u9 + x147 - x149 + x151;
-    let x212 = x14 * x211;
-    let x213 = x156 - x158 + x212;
-    let x214 = x15 * x211;
-    let x215 = x6 * x211;
-    let x216 = x163 + x215;
-    let x217 = x7 * x211;
-    let x218 = x167 - x217;
-    let x219 = ig11_gyro * x152;
-    let x220 = ig22_gyro * x211;
-    let pr94 = ig22_gyro * x154;
-    let x221 = x211 * pr94;
-    let pr235 = ig22_gyro * x152;
-    let x222 = x211 * pr235;
-    let x223 = x11 * ig11_gyro;
-    let pr77 = x15 * ig22_gyro;
-    let x224 = pr77;
-    let x225 = u4 * x56;
-    let pr65 = u5 * x32;
-    let x226 = pr65;
-    let pr38 = u5 * x33;
-    let x227 = pr38;
-    let x228 = u10 + x59 * pr7 + x225;
-    let x229 = x56 * x228;
-    let x230 = x59 * x228;
+    let x171 = x170 + pr119;
+    let x172 = ie31 * pr6;
+    let x173 = ie33 * x5;
+    let x174 = x172 + x173;
+    let x175 = u8 + pr153 - pr107 + pr82;
+    let x176 = x12 * x175;
+    let x177 = x137 - x139 + x176;
+    let x178 = x13 * x175;
+    let x179 = x6 * x175;
+    let x180 = x144 + x179;
+    let x181 = x7 * x175;
+    let x182 = x148 - x181;
+    let x183 = if22 * x175;
+    let pr88 = if22 * x135;
+    let x184 = x175 * pr88;
+    let pr192 = if22 * x133;
+    let x185 = x175 * pr192;
+    let x186 = if11 * x10;
+    let pr67 = if22 * x13;
+    let x187 = u8 + u9 + pr153 - pr107 + pr82;
+    let x188 = x12 * x187;
+    let x189 = x137 - x139 + x188;
+    let x190 = x13 * x187;
+    let x191 = x6 * x187;
+    let x192 = x144 + x191;
+    let x193 = x7 * x187;
+    let x194 = x148 - x193;
+    let x195 = ig11_gyro * x133;
+    let x196 = ig22_gyro * x187;
+    let pr94 = ig22_gyro * x135;
+    let x197 = x187 * pr94;
+    let pr235 = ig22_gyro * x133;
+    let x198 = x187 * pr235;
+    let x199 = x10 * ig11_gyro;
+    let pr77 = x13 * ig22_gyro;
+    let x200 = u4 * x52;
+    let pr65 = u5 * x28;
+    let pr38 = u5 * x29;
+    let x201 = u10 + x55 * pr7 + x200;
+    let x202 = x52 * x201;
+    let x203 = x55 * x201;
     let pr89 = x3 * u10;
-    let x231 = x32 * pr89;
-    let x232 = ig11_lean * x228;
-    let x233 = ig31 * x228;
-    let pr144 = ig31 * x56;
-    let x234 = pr144;
-    let x235 = if22 + ig22_gyro;
-    let x236 = mc * x44;
-    let pr29 = x3 * x91;
-    let x237 = pr29;
-    let pr13 = x6 * x77;
+    let x204 = x28 * pr89;
+    let x205 = ig11_lean * x201;
+    let x206 = ig31 * x201;
+    let pr144 = ig31 * x52;
+    let x207 = if22 + ig22_gyro;
+    let x208 = mc * x40;
+    let pr29 = x3 * x83;
+    let pr13 = x6 * x71;
     let pr125 = x2 * pr13;
-    let pr5 = x7 * x77;
-    let x238 = pr125 - pr5 * pr17;
-    let x239 = rr + x25;
-    let x240 = rr + x25 - x78;
-    let x241 = x3 * x240;
-    let x242 = x23 + x67 + x241;
-    let x243 = rr + x25 - x26;
-    let x244 = x3 * x243;
-    let x245 = x23 + x244;
-    let pr10 = x32 * x56;
-    let x246 = x3 * pr10;
-    let x247 = x61 + x246;
-    let pr95 = d4 * x56;
-    let x248 = pr95;
-    let x249 = rr - x99 - x248;
-    let x250 = x3 * x249;
-    let x251 = l6 * x247;
-    let x252 = x250 - x251;
-    let x253 = d1 + pr13;
-    let x254 = x5 * x253;
-    let x255 = x78 - x254;
-    let x256 = d4 + pr62;
-    let x257 = x30 * x256;
-    let x258 = x102 + x257;
-    let x259 = x31 * x256;
-    let x260 = x100 - x259;
-    let x261 = x4 * x258;
-    let x262 = x5 * x260;
-    let x263 = x261 - x262;
-    let x264 = mf + mg_gyro;
-    let x265 = x4 * x253;
-    let x266 = x79 + x265;
-    let pr2 = x32 * x59;
-    let x267 = l6 * pr2;
-    let x268 = d4 * x59;
-    let x269 = x96 - x267 - x268;
-    let pr116 = me * x266;
-    let x270 = pr116;
-    let pr183 = mf * x91;
-    let x271 = pr183;
-    let pr234 = mg_gyro * x91;
-    let x272 = pr234;
-    let pr244 = mg_lean * x269;
-    let x273 = x236 + x270 + x271 + x272 + pr244;
-    let x274 = rr - x78 + x254;
-    let pr207 = x2 * x274;
-    let x275 = pr207;
+    let pr5 = x7 * x71;
+    let x209 = pr125 - pr5 * pr17;
+    let x210 = rr + x22;
+    let x211 = rr + x22 - x72;
+    let x212 = x3 * x211;
+    let x213 = x20 + x61 + x212;
+    let x214 = rr + x22 - x23;
+    let x215 = x3 * x214;
+    let x216 = x20 + x215;
+    let pr10 = x28 * x52;
+    let x217 = x3 * pr10;
+    let x218 = pr122 + x217;
+    let pr95 = d4 * x52;
+    let x219 = rr - x91 - pr95;
+    let x220 = x3 * x219;
+    let x221 = l6 * x218;
+    let x222 = x220 - x221;
+    let x223 = d1 + pr13;
+    let x224 = x5 * x223;
+    let x225 = x72 - x224;
+    let x226 = d4 + pr62;
+    let x227 = x26 * x226;
+    let x228 = x94 + x227;
+    let x229 = x27 * x226;
+    let x230 = x92 - x229;
+    let x231 = x4 * x228;
+    let x232 = x5 * x230;
+    let x233 = x231 - x232;
+    let x234 = mf + mg_gyro;
+    let x235 = x4 * x223;
+    let x236 = x73 + x235;
+    let pr2 = x28 * x55;
+    let x237 = l6 * pr2;
+    let x238 = d4 * x55;
+    let x239 = x88 - x237 - x238;
+    let pr116 = me * x236;
+    let pr183 = mf * x83;
+    let pr234 = mg_gyro * x83;
+    let pr244 = mg_lean * x239;
+    let x240 = x208 + pr116 + pr183 + pr234 + pr244;
+    let x241 = rr - x72 + x224;
+    let pr207 = x2 * x241;
     let pr128 = x3 * pr5;
-    let x276 = pr128;
-    let x277 = x275 - x276;
-    let x278 = rr - x26 + x87;
-    let pr208 = x2 * x278;
-    let x279 = pr208;
-    let x280 = x86 - x279;
-    let x281 = l6 * pr10;
-    let x282 = rr - x99 - x248 - x281;
-    let x283 = x2 * x282;
-    let x284 = x110 + x283;
-    let pr45 = mc * x49;
+    let x242 = pr207 - pr128;
+    let x243 = rr - x23 + x79;
+    let pr208 = x2 * x243;
+    let x244 = pr129 - pr208;
+    let x245 = l6 * pr10;
+    let x246 = rr - x91 - pr95 - x245;
+    let x247 = x2 * x246;
+    let x248 = pr214 + x247;
+    let pr45 = mc * x45;
     let pr40 = rr * md;
-    let x285 = pr45 + pr40;
-    let x286 = x5 * x258;
-    let x287 = x4 * x260;
-    let x288 = x286 + x287;
-    let x289 = x236 + x270 + x271 + x272 + mg_lean * x288;
-    let pr3 = x33 * x56;
-    let x290 = x3 * pr3;
-    let x291 = x60 - x290;
+    let x249 = pr45 + pr40;
+    let x250 = x5 * x228;
+    let x251 = x4 * x230;
+    let x252 = x250 + x251;
+    let x253 = x208 + pr116 + pr183 + pr234 + mg_lean * x252;
+    let pr3 = x29 * x52;
+    let x254 = x3 * pr3;
+    let x255 = pr121 - x254;
     let pr185 = ic33 * x4;
-    let x292 = pr185;
-    let x293 = x139 - x292;
-    let x294 = x2 * x293;
+    let x256 = pr187 - pr185;
+    let x257 = x2 * x256;
     let pr184 = ic11 * x5;
-    let x295 = pr184;
-    let x296 = x141 - x295;
-    let x297 = x2 * x296;
-    let x298 = x3 * x33 - x2 * pr10;
-    let x299 = ig11_lean * pr23 - ig31 * x298;
-    let x300 = x3 * x32 + x2 * pr3;
+    let x258 = pr186 - pr184;
+    let x259 = x2 * x258;
+    let x260 = x3 * x29 - x2 * pr10;
+    let x261 = ig11_lean * pr23 - ig31 * x260;
+    let x262 = x3 * x28 + x2 * pr3;
     let pr145 = ig31 * pr23;
-    let x301 = pr145 - ig33 * x298;
-    let x302 = if11 + ig11_gyro;
-    let x303 = x59 * x299;
-    let x304 = ie33 + if11 + ig11_gyro;
-    let x305 = ig11_lean * x56 - ig31 * pr2;
-    let x306 = ig33 * pr2;
-    let x307 = x234 - x306;
-    let x308 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
-    let x309 = x5 * x91;
+    let x263 = pr145 - ig33 * x260;
+    let x264 = if11 + ig11_gyro;
+    let x265 = x55 * x261;
+    let x266 = ie33 + if11 + ig11_gyro;
+    let x267 = ig11_lean * x52 - ig31 * pr2;
+    let x268 = ig33 * pr2;
+    let x269 = pr144 - x268;
+    let x270 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
+    let x271 = x5 * x83;
     let pr64 = u4 * rr;
-    let x310 = pr64 + u4 * x49;
-    let x311 = u5.powi(2i32) * x44;
+    let x272 = pr64 + u4 * x45;
+    let x273 = u5.powi(2) * x40;
     let pr44 = u5 * x3;
     let pr12 = u4 * x2;
-    let x312 = u3 * (x48 + 2.0 * (x44 * pr44) - x47 * pr12 + x2 * x310) + x311;
+    let x274 = u3 * (x44 + 2.0 * (x40 * pr44) - x43 * pr12 + x2 * x272) + x273;
     let pr111 = u7 * x5;
-    let x313 = pr111;
-    let x314 = u4 + x313;
+    let x275 = u4 + pr111;
     let pr109 = u5 * pr6;
-    let x315 = pr109 - x7 * x314;
-    let x316 = x3 * x315;
-    let x317 = u7 + x116;
-    let x318 = x317 * pr68;
-    let x319 = x316 + x318;
-    let x320 = l3 * x319;
-    let x321 = x21 + x64 + x65 + x90;
-    let x322 = rr - x26 - x71 + x72 + x87;
-    let x323 = u4 * x322;
-    let x324 = u4 * pr5;
-    let x325 = u5 * x76;
-    let x326 = x76 * pr15;
-    let x327 = x253 * pr28;
-    let x328 = x326 + x327;
-    let pr58 = u7 * x77;
-    let x329 = pr58;
-    let x330 = u7 * pr5;
-    let x331 = x325 - 2.0 * x330;
-    let x332 = x2 * x243;
-    let x333 = x243 * pr12;
-    let x334 = x22 * pr44;
-    let x335 = d3 * x319;
-    let x336 = x14 * pr58;
-    let x337 = u7.powi(2i32) * pr13;
-    let x338 = u5.powi(2i32) * x253 + x337;
-    let x339 = x4 * x338;
-    let x340 = x331 * pr15;
+    let x276 = pr109 - x7 * x275;
+    let x277 = x3 * x276;
+    let x278 = u7 + pr27;
+    let x279 = x278 * pr68;
+    let x280 = x277 + x279;
+    let x281 = l3 * x280;
+    let x282 = x18 + x58 + x59 + x82;
+    let x283 = rr - x23 - x65 + x66 + x79;
+    let x284 = u4 * x283;
+    let x285 = u4 * pr5;
+    let x286 = u5 * x70;
+    let x287 = x70 * pr15;
+    let x288 = x223 * pr28;
+    let x289 = x287 + x288;
+    let pr58 = u7 * x71;
+    let x290 = u7 * pr5;
+    let x291 = x286 - 2.0 * x290;
+    let x292 = x2 * x214;
+    let x293 = x214 * pr12;
+    let x294 = x19 * pr44;
+    let x295 = d3 * x280;
+    let x296 = x12 * pr58;
+    let x297 = u7.powi(2) * pr13;
+    let x298 = u5.powi(2) * x223 + x297;
+    let x299 = x4 * x298;
+    let x300 = x291 * pr15;
     let pr14 = u4 * x3;
-    let x341 = u3
-        * (x320 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x321 + x322 * pr12 - pr5 * pr14
-            + x3 * x328 + x333 + x334 + x335 + x336) + x339 + x340;
-    let x342 = x278 * pr12;
-    let x343 = x85 * pr28;
-    let x344 = x82 + x343;
-    let x345 = x73 - 2.0 * x84;
-    let x346 = u7 * x14;
-    let x347 = d3 * (x316 + x318 + x346);
-    let pr175 = u7.powi(2i32) * x6;
-    let x348 = d3 * pr175 + u5.powi(2i32) * x85;
-    let x349 = x4 * x348;
-    let x350 = x345 * pr15;
-    let x351 = u3 * (pr11 * pr14 - x333 - x334 - u3 * x91 - x342 - x3 * x344 - x347);
-    let x352 = x349 + x350 - x351;
-    let x353 = x56 * pr12 + u5 * pr34;
-    let pr171 = u5 * x56;
-    let x354 = pr171;
-    let x355 = u5 * pr2;
-    let x356 = u10 * pr3;
-    let x357 = x355 - x356;
-    let x358 = x3 * x357;
-    let x359 = u4 * x298;
-    let x360 = x59 * pr12 - x56 * pr44;
-    let x361 = u4 * x282;
-    let x362 = x108 * pr15;
-    let x363 = x109 * pr28;
-    let x364 = x362 - x363;
-    let x365 = 2.0 * x106 - u5 * x109;
-    let x366 = 2.0 * x105 + u5 * x108;
-    let pr138 = l6 * x291;
-    let x367 = u3
-        * (rr * pr12 + pr14 * pr18 - d4 * x353 - l5 * x360 - l6 * (x107 + x358 - x359)
-            + u3 * x269 + x282 * pr12 + x3 * x364 - u10 * pr138);
-    let x368 = x365 * pr28;
-    let x369 = x366 * pr15;
-    let pr239 = u10.powi(2i32) * l6;
-    let x370 = pr2 * pr239;
-    let x371 = x367 + x368 + x369 - x370;
-    let x372 = x3 * x47;
-    let pr170 = u5 * x47;
-    let x373 = u3 * (x18 - x372) - 2.0 * pr170;
-    let pr106 = u4 * x44;
-    let x374 = u5 * pr106;
-    let x375 = x373 * pr7;
-    let x376 = 2.0 * x374 - x375;
-    let x377 = u4.powi(2i32) * x49;
-    let x378 = x373 * pr4;
-    let x379 = u5.powi(2i32) * x47;
-    let x380 = x377 + x378 - x379;
-    let x381 = x2 * x376 - x3 * x380;
-    let x382 = u4.powi(2i32);
-    let x383 = u3.powi(2i32) + x382;
-    let x384 = u5 * x66;
-    let x385 = u5 * (x71 - x72);
-    let x386 = x76 * pr28;
-    let x387 = x253 * pr15;
-    let x388 = pr110 + x329;
-    let x389 = x388 * pr1;
-    let x390 = u5 * x88;
-    let x391 = x74 - x385 + u3 * (x23 + x67 - x68 + x244) - x386 + x387 + x389 - x390;
-    let x392 = u5 * x91;
-    let x393 = x388 * pr48;
-    let x394 = x391 * pr7;
-    let x395 = u7.powi(2i32) * pr5;
-    let x396 = u4 * (x75 + x324 - x326 - x327 - x384 - x392 + x393);
-    let x397 = x394 + x395 + x396;
+    let x301 = u3
+        * (x281 - l4 * (x4 * pr12 - x3 * pr15) + u3 * x282 + x283 * pr12 - pr5 * pr14
+            + x3 * x289 + x293 + x294 + x295 + x296) + x299 + x300;
+    let x302 = x243 * pr12;
+    let x303 = x78 * pr28;
+    let x304 = pr179 + x303;
+    let x305 = x67 - 2.0 * x77;
+    let x306 = u7 * x12;
+    let x307 = d3 * (x277 + x279 + x306);
+    let pr175 = u7.powi(2) * x6;
+    let x308 = d3 * pr175 + u5.powi(2) * x78;
+    let x309 = x4 * x308;
+    let x310 = x305 * pr15;
+    let x311 = u3 * (pr11 * pr14 - x293 - x294 - u3 * x83 - x302 - x3 * x304 - x307);
+    let x312 = x309 + x310 - x311;
+    let x313 = x52 * pr12 + u5 * pr34;
+    let pr171 = u5 * x52;
+    let x314 = u5 * pr2;
+    let x315 = u10 * pr3;
+    let x316 = x314 - x315;
+    let x317 = x3 * x316;
+    let x318 = u4 * x260;
+    let x319 = x55 * pr12 - x52 * pr44;
+    let x320 = u4 * x246;
+    let x321 = x100 * pr15;
+    let x322 = x101 * pr28;
+    let x323 = x321 - x322;
+    let x324 = 2.0 * x98 - u5 * x101;
+    let x325 = 2.0 * x97 + u5 * x100;
+    let pr138 = l6 * x255;
+    let x326 = u3
+        * (rr * pr12 + pr14 * pr18 - d4 * x313 - l5 * x319 - l6 * (x99 + x317 - x318)
+            + u3 * x239 + x246 * pr12 + x3 * x323 - u10 * pr138);
+    let x327 = x324 * pr28;
+    let x328 = x325 * pr15;
+    let pr239 = u10.powi(2) * l6;
+    let x329 = pr2 * pr239;
+    let x330 = x326 + x327 + x328 - x329;
+    let x331 = x3 * x43;
+    let pr170 = u5 * x43;
+    let x332 = u3 * (x15 - x331) - 2.0 * pr170;
+    let pr106 = u4 * x40;
+    let x333 = u5 * pr106;
+    let x334 = x332 * pr7;
+    let x335 = 2.0 * x333 - x334;
+    let x336 = u4.powi(2) * x45;
+    let x337 = x332 * pr4;
+    let x338 = u5.powi(2) * x43;
+    let x339 = x336 + x337 - x338;
+    let x340 = x2 * x335 - x3 * x339;
+    let x341 = u4.powi(2);
+    let x342 = u3.powi(2) + x341;
+    let x343 = u5 * x60;
+    let x344 = u5 * (x65 - x66);
+    let x345 = x70 * pr28;
+    let x346 = x223 * pr15;
+    let x347 = pr110 + pr58;
+    let x348 = x347 * pr1;
+    let x349 = u5 * x80;
+    let x350 = x68 - x344 + u3 * (x20 + x61 - x62 + x215) - x345 + x346 + x348 - x349;
+    let x351 = u5 * x83;
+    let x352 = x347 * pr48;
+    let x353 = x350 * pr7;
+    let x354 = u7.powi(2) * pr5;
+    let x355 = u4 * (x69 + x285 - x287 - x288 - x343 - x351 + x352);
+    let x356 = x353 + x354 + x355;
     let pr174 = u7 * pr13;
-    let x398 = pr174;
-    let x399 = u4 * (x323 + 2.0 * x398);
-    let x400 = x5 * x338;
-    let x401 = x391 * pr4;
-    let x402 = x331 * pr28;
-    let x403 = x399 + x400 + x401 - x402;
-    let x404 = x3 * x403 + x2 * x397;
-    let x405 = x85 * pr15;
-    let pr105 = u3 * x245;
-    let x406 = x36 - 2.0 * x37 + x390 - pr105 - x405;
-    let x407 = u4 + 2.0 * x313;
-    let x408 = u4 * (x82 + x343 + x392 - x407 * pr11);
-    let x409 = x406 * pr7;
-    let x410 = x89 - x408 - x409;
-    let x411 = u4 * (2.0 * x83 + u4 * x278);
-    let x412 = x5 * x348;
-    let x413 = x406 * pr4;
-    let x414 = x345 * pr28;
-    let x415 = x411 + x412 - x413 - x414;
-    let x416 = x3 * x415 + x2 * x410;
-    let x417 = u5 * pr95;
-    let x418 = u5 * pr10;
-    let pr0 = x33 * x59;
-    let x419 = u10 * pr0;
-    let x420 = x418 + x419;
-    let x421 = l6 * x420;
-    let pr108 = u5 * x59;
-    let x422 = l5 * pr108;
-    let x423 = x3 * pr95;
-    let x424 = x108 * pr28;
-    let x425 = x109 * pr15;
+    let x357 = u4 * (x284 + 2.0 * pr174);
+    let x358 = x5 * x298;
+    let x359 = x350 * pr4;
+    let x360 = x291 * pr28;
+    let x361 = x357 + x358 + x359 - x360;
+    let x362 = x3 * x361 + x2 * x356;
+    let x363 = x78 * pr15;
+    let pr105 = u3 * x216;
+    let x364 = x32 - 2.0 * x33 + x349 - pr105 - x363;
+    let x365 = u4 + 2.0 * pr111;
+    let x366 = u4 * (pr179 + x303 + x351 - x365 * pr11);
+    let x367 = x364 * pr7;
+    let x368 = x81 - x366 - x367;
+    let x369 = u4 * (2.0 * x76 + u4 * x243);
+    let x370 = x5 * x308;
+    let x371 = x364 * pr4;
+    let x372 = x305 * pr28;
+    let x373 = x369 + x370 - x371 - x372;
+    let x374 = x3 * x373 + x2 * x368;
+    let x375 = u5 * pr95;
+    let x376 = u5 * pr10;
+    let pr0 = x29 * x55;
+    let x377 = u10 * pr0;
+    let x378 = x376 + x377;
+    let x379 = l6 * x378;
+    let pr108 = u5 * x55;
+    let x380 = l5 * pr108;
+    let x381 = x3 * pr95;
+    let x382 = x100 * pr28;
+    let x383 = x101 * pr15;
     let pr32 = l6 * pr0;
-    let x426 = u10 * pr32;
-    let x427 = x417 + x421 + x422 - u3 * (x18 - x97 - x251 - x423) + x424 + x425 + x426;
-    let x428 = u4 * (2.0 * x104 - x361);
-    let x429 = x427 * pr4;
-    let x430 = x365 * pr15;
-    let x431 = x366 * pr28;
-    let x432 = pr10 * pr239;
-    let x433 = x428 + x429 - x430 + x431 + x432;
-    let x434 = d4 * pr108;
-    let x435 = l5 * pr171;
-    let x436 = l6 * x357;
-    let x437 = u4 * x33;
-    let x438 = x427 * pr7;
-    let x439 = u4 * (x362 - x363 - x434 + x435 - x436 + l6 * (x356 + x437));
-    let x440 = x111 + x438 + x439;
-    let x441 = x3 * x433 + x2 * x440;
-    let x442 = x3 * x126;
-    let x443 = x123 - x442;
-    let x444 = u4 + x120 - x121;
+    let x384 = u10 * pr32;
+    let x385 = x375 + x379 + x380 - u3 * (x15 - x89 - x221 - x381) + x382 + x383 + x384;
+    let x386 = u4 * (2.0 * x96 - x320);
+    let x387 = x385 * pr4;
+    let x388 = x324 * pr15;
+    let x389 = x325 * pr28;
+    let x390 = pr10 * pr239;
+    let x391 = x386 + x387 - x388 + x389 + x390;
+    let x392 = d4 * pr108;
+    let x393 = l5 * pr171;
+    let x394 = l6 * x316;
+    let x395 = u4 * x29;
+    let x396 = x385 * pr7;
+    let x397 = u4 * (x321 - x322 - x392 + x393 - x394 + l6 * (x315 + x395));
+    let x398 = x102 + x396 + x397;
+    let x399 = x3 * x391 + x2 * x398;
+    let x400 = x3 * x113;
+    let x401 = pr124 - x400;
+    let x402 = u4 + x108 - x109;
     let pr57 = u5 * x2;
-    let x445 = pr57;
-    let x446 = x123 - x442 + x445;
-    let x447 = x444 * pr17;
-    let x448 = 2.0 * u5 + x113;
-    let x449 = x127 - u3 * (x4 * x446 - x447) - x448 * pr27;
-    let x450 = x444 * pr9;
-    let x451 = x128 - u3 * (x450 + x5 * x446) + x448 * pr54;
-    let x452 = ic11 * x449;
-    let x453 = ic31 * x451;
-    let x454 = x444 * pr7;
-    let x455 = ic31 * x449;
-    let x456 = ic33 * x451;
-    let x457 = x145 - x442;
-    let x458 = x145 - x442 + x445;
-    let x459 = 2.0 * u5 + u6 + x113;
-    let x460 = x317 * pr51;
-    let x461 = x2 * x315;
-    let x462 = x460 - x461;
-    let x463 = x4 * x169;
-    let x464 = x155 + x463;
-    let x465 = x5 * x169;
-    let x466 = x166 - x465;
-    let x467 = u5 * (2.0 * u7 + x114);
+    let x403 = pr124 - x400 + pr57;
+    let x404 = x402 * pr17;
+    let x405 = 2.0 * u5 + pr4;
+    let x406 = x114 - u3 * (x4 * x403 - x404) - x405 * pr27;
+    let x407 = x402 * pr9;
+    let x408 = x115 - u3 * (x407 + x5 * x403) + x405 * pr54;
+    let x409 = ic11 * x406;
+    let x410 = ic31 * x408;
+    let x411 = x402 * pr7;
+    let x412 = ic31 * x406;
+    let x413 = ic33 * x408;
+    let x414 = x130 - x400;
+    let x415 = x130 - x400 + pr57;
+    let x416 = 2.0 * u5 + u6 + pr4;
+    let x417 = x278 * pr51;
+    let x418 = x2 * x276;
+    let x419 = x417 - x418;
+    let x420 = x4 * x150;
+    let x421 = x136 + x420;
+    let x422 = x5 * x150;
+    let x423 = x147 - x422;
+    let x424 = u5 * (2.0 * u7 + x104);
     let pr19 = u3 * x4;
-    let x468 = x467 - x159 * pr19 - x165 * pr27;
-    let x469 = x10 * x464;
-    let x470 = u7 * x4;
-    let x471 = x166 - x465 + x470;
+    let x425 = x424 - x140 * pr19 - x146 * pr27;
+    let x426 = x9 * x421;
+    let x427 = u7 * x4;
+    let x428 = x147 - x422 + x427;
     let pr56 = u4 * x7;
-    let x472 = x170 - x6 * x468 - u3 * (x460 - x461 + x469) + x471 * pr56;
-    let x473 = u4 + x155 + x463;
-    let x474 = x156 + x157 - x158 + x445;
-    let x475 = u5 + x163 + x164;
-    let x476 = u5 * x169 + u3 * (x473 * pr9 + x5 * x474) - x475 * pr54;
-    let x477 = ie31 * x476;
-    let x478 = ie11 * x472;
-    let x479 = x179 - x180 - x477 - x478;
-    let x480 = u5 * pr1;
-    let x481 = x6 * x314 + x480;
-    let x482 = x2 * x481;
-    let x483 = x317 * pr211;
-    let x484 = x14 * x464;
+    let x429 = x151 - x6 * x425 - u3 * (x417 - x418 + x426) + x428 * pr56;
+    let x430 = u4 + x136 + x420;
+    let x431 = x137 + x138 - x139 + pr57;
+    let x432 = u5 + x144 + x145;
+    let x433 = u5 * x150 + u3 * (x430 * pr9 + x5 * x431) - x432 * pr54;
+    let x434 = ie31 * x433;
+    let x435 = ie11 * x429;
+    let x436 = x158 - x159 - x434 - x435;
+    let x437 = u5 * pr1;
+    let x438 = x6 * x275 + x437;
+    let x439 = x2 * x438;
+    let x440 = x278 * pr211;
+    let x441 = x12 * x421;
     let pr55 = u4 * x6;
-    let x485 = x171 + u3 * (x482 - x483 + x484) - x471 * pr55 - x7 * x468;
-    let x486 = ie22 * x485;
-    let x487 = x181 - x182 + x486;
-    let x488 = ie33 * x476;
-    let x489 = ie31 * x472;
-    let x490 = x4 * x205;
-    let x491 = x155 + x490;
-    let x492 = x5 * x205;
-    let x493 = x166 - x492;
-    let x494 = x467 - x200 * pr19 - x203 * pr27;
-    let x495 = x10 * x491;
-    let x496 = x166 + x470 - x492;
-    let x497 = if11
-        * (u7 * x198 - x6 * x494 - u3 * (x460 - x461 + x495) + x496 * pr56
-            - x154 * x198);
-    let x498 = x207 + x497;
-    let x499 = x14 * x491;
-    let x500 = x171 + u3 * (x482 - x483 + x499) - x496 * pr55 - x7 * x494;
-    let x501 = u4 + x155 + x490;
-    let x502 = x156 - x158 + x199 + x445;
-    let x503 = u5 + x163 + x202;
-    let x504 = if11
-        * (u5 * x205 + u3 * (x501 * pr9 + x5 * x502) - x503 * pr54 + x152 * x198);
-    let x505 = x4 * x218;
-    let x506 = x155 + x505;
-    let x507 = x5 * x218;
-    let x508 = x166 - x507;
-    let x509 = x467 - x213 * pr19 - x216 * pr27;
-    let x510 = x10 * x506;
-    let x511 = x166 + x470 - x507;
-    let x512 = ig11_gyro
-        * (u7 * x211 - x6 * x509 - u3 * (x460 - x461 + x510) + x511 * pr56
-            - x154 * x211);
-    let x513 = x221 + x512;
-    let x514 = x14 * x506;
-    let x515 = u3 * (x482 - x483 + x514);
-    let x516 = x511 * pr55;
-    let x517 = x7 * x509;
-    let x518 = x171 + x515 - x516 - x517;
-    let x519 = u4 + x155 + x505;
-    let x520 = x156 - x158 + x212 + x445;
-    let x521 = u5 + x163 + x215;
-    let x522 = ig11_gyro
-        * (u5 * x218 + u3 * (x519 * pr9 + x5 * x520) - x521 * pr54 + x152 * x211);
-    let x523 = x2 * x357;
-    let x524 = u4 * x247;
-    let x525 = u3 * x300;
-    let x526 = u4 * pr0;
-    let x527 = x226 + x525 - x526;
-    let x528 = u4 * pr2;
-    let x529 = x227 + u3 * x298 + x528;
-    let x530 = x228 * pr34 - x291 * x527 - x247 * x529;
-    let x531 = x529 * pr2;
-    let x532 = x527 * pr0;
-    let x533 = x229 + x531 - x532;
-    let x534 = x527 * pr3;
-    let x535 = x529 * pr10;
-    let x536 = x230 + x534 - x535;
-    let x537 = x32 * x527 + x33 * x529;
-    let pr250 = x33 * x527;
-    let x538 = pr250;
-    let x539 = x32 * x529;
-    let x540 = x538 - x539;
-    let x541 = x31 * x228 + x30 * x540;
-    let x542 = x30 * x228 - x31 * x540;
-    let x543 = x530 * pr2;
-    let x544 = x247 * x533;
-    let x545 = x537 * pr10;
-    let x546 = x31 * x541;
-    let x547 = x30 * x542;
-    let x548 = u10 + x546 + x547;
-    let x549 = u4 * (x418 + x419 + x33 * x536 + x545) + u10 * x527 - x548 * pr65
-        - u3 * (x231 - x523 + x524 + x543 + x544);
-    let pr167 = u4 * x59;
-    let x550 = pr167;
-    let x551 = x59 * x533;
-    let x552 = x550 + x551;
-    let x553 = x56 * pr57;
-    let x554 = x56 * x530;
-    let x555 = x59 * x537;
-    let x556 = x30 * x541;
-    let x557 = x31 * x542;
-    let x558 = u3 * (x3 * x552 + x553 - x554) - u4 * (pr108 + x555) - u5 * (x556 - x557);
-    let x559 = x233 - ig33 * x529;
-    let pr142 = ig22_lean * x527;
-    let x560 = ig31 * x549 - ig11_lean * x558 + x527 * x559 + x529 * pr142;
-    let x561 = u5 * pr0;
-    let x562 = u10 * pr10;
-    let x563 = x561 + x562;
-    let x564 = x2 * x563;
-    let x565 = u5 * pr3;
-    let x566 = u10 * pr2;
-    let x567 = x291 * x533;
-    let x568 = x530 * pr0;
-    let x569 = x537 * pr3;
-    let x570 = u4 * (x565 - x566 + x569 - x32 * x536) + u10 * x529 - x548 * pr38
-        - u3 * (x33 * pr89 - u4 * x291 - x564 - x567 + x568);
-    let pr249 = ig31 * x529;
-    let x571 = pr249;
-    let x572 = x232 - x571;
-    let x573 = ig22_lean * x570;
-    let x574 = x228 * x559;
-    let x575 = x529 * x572;
-    let x576 = x573 - x574 - x575;
-    let x577 = ig33 * x549;
-    let x578 = ig31 * x558;
-    let x579 = x228 * pr142;
-    let x580 = x527 * x572;
-    let x581 = x577 - x578 + x579 - x580;
-    let x582 = x59 * x560;
-    let x583 = x2 * pr5;
-    let x584 = x3 * x274 + x583;
-    let x585 = x2 * pr11 + x3 * x278;
-    let x586 = x2 * pr18 - x3 * x282;
-    let x587 = if22 * x500;
-    let x588 = x15 * ir0;
-    let x589 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x588;
-    let x590 = x3 * ir0;
-    let pr133 = x6 * x15;
-    let x591 = pr133 * ir0;
-    let pr226 = x10 * x15;
-    let x592 = pr226 * ir0;
-    let x593 = u7 * x11;
-    let x594 = u7 * x15;
-    let x595 = x3 * x481;
-    let x596 = x317 * pr46;
-    let x597 = x595 + x596;
-    let x598 = pr44;
-    let x599 = x0 * x91;
-    let x600 = x599 + x88 * pr21;
-    let x601 = l3 * x14;
-    let x602 = x41 + x601;
-    let x603 = u10 * pr122;
-    let x604 = x1 * x91;
-    let x605 = x604 - x88 * pr20;
-    let x606 = u3 * x14;
-    let x607 = ie11 * x10;
-    let x608 = ie31 * pr9;
-    let x609 = x607 - x608;
-    let x610 = ie31 * x10;
-    let x611 = ie33 * pr9;
-    let x612 = x610 - x611;
-    let x613 = ig11_lean * pr34;
-    let x614 = if22 * x14;
-    let x615 = x14 * ig22_gyro;
-    let x616 = x614 + x615;
-    let x617 = ic33 * x117;
-    let x618 = x129 + x617;
-    let x619 = x119 * x618;
-    let x620 = ic11 * x118;
-    let x621 = x133 + x620;
-    let x622 = x117 * x131;
-    let x623 = x118 * x621;
-    let x624 = x118 * x134;
-    let x625 = x117 * x618;
-    let x626 = pr6 * pr14;
-    let x627 = pr1 * pr14;
-    let x628 = x117 * x174;
-    let x629 = x550 - x56 * pr7;
-    let x630 = x59 * x629;
-    let x631 = x14 * x152;
-    let x632 = x10 * x153;
-    let x633 = ie31 * x153.powi(2i32);
-    let x634 = x154 * pr118;
-    let pr117 = ie11 * x153;
-    let x635 = x154 * pr117;
-    let x636 = x153 * pr191;
-    let x637 = ie11 * x153.powi(2i32);
-    let x638 = x152 * x174;
-    let x639 = x10 * x198;
-    let x640 = x631 + x639;
-    let x641 = x632 - x639;
-    let x642 = x152 * pr88;
-    let x643 = x163 - x202;
-    let x644 = x10 * x211;
-    let x645 = x631 + x644;
-    let x646 = x632 - x644;
-    let x647 = x152 * pr94;
-    let x648 = if22 * x11;
-    let x649 = x11 * ig22_gyro;
-    let x650 = x648 + x649;
-    let x651 = ie11 * pr25;
-    let x652 = ie31 * x4;
-    let x653 = ie31 * pr25;
-    let x654 = ig11_lean * x59;
-    let x655 = ig31 * x59;
-    let x656 = 2.0 * pr106 + 2.0 * (x47 * pr7);
-    let x657 = 2.0 * x73 - 2.0 * x84;
-    let x658 = pr6 * pr58;
-    let x659 = x122 * pr17;
-    let x660 = x122 * pr9;
-    let x661 = x3 * x134;
-    let x662 = x7 * x11;
-    let x663 = pr133;
-    let x664 = x6 * x11;
-    let pr222 = x7 * x15;
-    let x665 = pr222;
-    let x666 = x664 - x665;
-    let x667 = u5 * x666;
-    let x668 = x15 * x178;
-    let x669 = x153 * x191;
-    let x670 = x174 * pr16;
-    let x671 = x154 * x187;
-    let x672 = x11 * x178;
-    let x673 = x152 * x191;
-    let x674 = x15 * x174;
-    let x675 = x153 * x187;
-    let x676 = x119 * x143;
-    let pr86 = ic22 * x119;
-    let x677 = x5 * pr86;
-    let x678 = x124 + x125 - 2.0 * pr7;
-    let x679 = ic22 * x678;
-    let x680 = x5 * x131;
-    let x681 = x118 * x140;
-    let x682 = x117 * x143;
-    let x683 = x4 * x134;
-    let pr87 = id22 * x144;
-    let x684 = x5 * pr87;
-    let x685 = x153 * x197;
-    let x686 = x178 * pr1;
-    let x687 = u7 * pr6;
+    let x442 = x152 + u3 * (x439 - x440 + x441) - x428 * pr55 - x7 * x425;
+    let x443 = ie22 * x442;
+    let x444 = x160 - x161 + x443;
+    let x445 = ie33 * x433;
+    let x446 = ie31 * x429;
+    let x447 = x4 * x182;
+    let x448 = x136 + x447;
+    let x449 = x5 * x182;
+    let x450 = x147 - x449;
+    let x451 = x424 - x177 * pr19 - x180 * pr27;
+    let x452 = x9 * x448;
+    let x453 = x147 + x427 - x449;
+    let x454 = if11
+        * (u7 * x175 - x6 * x451 - u3 * (x417 - x418 + x452) + x453 * pr56
+            - x135 * x175);
+    let x455 = x184 + x454;
+    let x456 = x12 * x448;
+    let x457 = x152 + u3 * (x439 - x440 + x456) - x453 * pr55 - x7 * x451;
+    let x458 = u4 + x136 + x447;
+    let x459 = x137 - x139 + x176 + pr57;
+    let x460 = u5 + x144 + x179;
+    let x461 = if11
+        * (u5 * x182 + u3 * (x458 * pr9 + x5 * x459) - x460 * pr54 + x133 * x175);
+    let x462 = x4 * x194;
+    let x463 = x136 + x462;
+    let x464 = x5 * x194;
+    let x465 = x147 - x464;
+    let x466 = x424 - x189 * pr19 - x192 * pr27;
+    let x467 = x9 * x463;
+    let x468 = x147 + x427 - x464;
+    let x469 = ig11_gyro
+        * (u7 * x187 - x6 * x466 - u3 * (x417 - x418 + x467) + x468 * pr56
+            - x135 * x187);
+    let x470 = x197 + x469;
+    let x471 = x12 * x463;
+    let x472 = u3 * (x439 - x440 + x471);
+    let x473 = x468 * pr55;
+    let x474 = x7 * x466;
+    let x475 = x152 + x472 - x473 - x474;
+    let x476 = u4 + x136 + x462;
+    let x477 = x137 - x139 + x188 + pr57;
+    let x478 = u5 + x144 + x191;
+    let x479 = ig11_gyro
+        * (u5 * x194 + u3 * (x476 * pr9 + x5 * x477) - x478 * pr54 + x133 * x187);
+    let x480 = x2 * x316;
+    let x481 = u4 * x218;
+    let x482 = u3 * x262;
+    let x483 = u4 * pr0;
+    let x484 = pr65 + x482 - x483;
+    let x485 = u4 * pr2;
+    let x486 = pr38 + u3 * x260 + x485;
+    let x487 = x201 * pr34 - x255 * x484 - x218 * x486;
+    let x488 = x486 * pr2;
+    let x489 = x484 * pr0;
+    let x490 = x202 + x488 - x489;
+    let x491 = x484 * pr3;
+    let x492 = x486 * pr10;
+    let x493 = x203 + x491 - x492;
+    let x494 = x28 * x484 + x29 * x486;
+    let pr250 = x29 * x484;
+    let x495 = x28 * x486;
+    let x496 = pr250 - x495;
+    let x497 = x27 * x201 + x26 * x496;
+    let x498 = x26 * x201 - x27 * x496;
+    let x499 = x487 * pr2;
+    let x500 = x218 * x490;
+    let x501 = x494 * pr10;
+    let x502 = x27 * x497;
+    let x503 = x26 * x498;
+    let x504 = u10 + x502 + x503;
+    let x505 = u4 * (x376 + x377 + x29 * x493 + x501) + u10 * x484 - x504 * pr65
+        - u3 * (x204 - x480 + x481 + x499 + x500);
+    let pr167 = u4 * x55;
+    let x506 = x55 * x490;
+    let x507 = pr167 + x506;
+    let x508 = x52 * pr57;
+    let x509 = x52 * x487;
+    let x510 = x55 * x494;
+    let x511 = x26 * x497;
+    let x512 = x27 * x498;
+    let x513 = u3 * (x3 * x507 + x508 - x509) - u4 * (pr108 + x510) - u5 * (x511 - x512);
+    let x514 = x206 - ig33 * x486;
+    let pr142 = ig22_lean * x484;
+    let x515 = ig31 * x505 - ig11_lean * x513 + x484 * x514 + x486 * pr142;
+    let x516 = u5 * pr0;
+    let x517 = u10 * pr10;
+    let x518 = x516 + x517;
+    let x519 = x2 * x518;
+    let x520 = u5 * pr3;
+    let x521 = u10 * pr2;
+    let x522 = x255 * x490;
+    let x523 = x487 * pr0;
+    let x524 = x494 * pr3;
+    let x525 = u4 * (x520 - x521 + x524 - x28 * x493) + u10 * x486 - x504 * pr38
+        - u3 * (x29 * pr89 - u4 * x255 - x519 - x522 + x523);
+    let pr249 = ig31 * x486;
+    let x526 = x205 - pr249;
+    let x527 = ig22_lean * x525;
+    let x528 = x201 * x514;
+    let x529 = x486 * x526;
+    let x530 = x527 - x528 - x529;
+    let x531 = ig33 * x505;
+    let x532 = ig31 * x513;
+    let x533 = x201 * pr142;
+    let x534 = x484 * x526;
+    let x535 = x531 - x532 + x533 - x534;
+    let x536 = x55 * x515;
+    let x537 = x2 * pr5;
+    let x538 = x3 * x241 + x537;
+    let x539 = x2 * pr11 + x3 * x243;
+    let x540 = x2 * pr18 - x3 * x246;
+    let x541 = if22 * x457;
+    let x542 = x13 * ir0;
+    let x543 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x542;
+    let x544 = x3 * ir0;
+    let pr133 = x6 * x13;
+    let x545 = pr133 * ir0;
+    let pr226 = x9 * x13;
+    let x546 = pr226 * ir0;
+    let x547 = u7 * x10;
+    let x548 = u7 * x13;
+    let x549 = x3 * x438;
+    let x550 = x278 * pr46;
+    let x551 = x549 + x550;
+    let x552 = x0 * x83;
+    let x553 = x552 + x80 * pr21;
+    let x554 = l3 * x12;
+    let x555 = x37 + x554;
+    let x556 = u10 * pr122;
+    let x557 = x1 * x83;
+    let x558 = x557 - x80 * pr20;
+    let x559 = u3 * x12;
+    let x560 = ie11 * x9;
+    let x561 = ie31 * pr9;
+    let x562 = x560 - x561;
+    let x563 = ie31 * x9;
+    let x564 = ie33 * pr9;
+    let x565 = x563 - x564;
+    let x566 = ig11_lean * pr34;
+    let x567 = if22 * x12;
+    let x568 = x12 * ig22_gyro;
+    let x569 = x567 + x568;
+    let x570 = ic33 * x105;
+    let x571 = x116 + x570;
+    let x572 = x107 * x571;
+    let x573 = ic11 * x106;
+    let x574 = x120 + x573;
+    let x575 = x105 * x118;
+    let x576 = x106 * x574;
+    let x577 = x106 * x121;
+    let x578 = x105 * x571;
+    let x579 = pr6 * pr14;
+    let x580 = pr1 * pr14;
+    let x581 = x105 * x155;
+    let x582 = pr167 - x52 * pr7;
+    let x583 = x55 * x582;
+    let x584 = x12 * x133;
+    let x585 = x9 * x134;
+    let x586 = ie31 * x134.powi(2);
+    let x587 = x135 * pr118;
+    let pr117 = ie11 * x134;
+    let x588 = x135 * pr117;
+    let x589 = x134 * pr191;
+    let x590 = ie11 * x134.powi(2);
+    let x591 = x133 * x155;
+    let x592 = x9 * x175;
+    let x593 = x584 + x592;
+    let x594 = x585 - x592;
+    let x595 = x133 * pr88;
+    let x596 = x144 - x179;
+    let x597 = x9 * x187;
+    let x598 = x584 + x597;
+    let x599 = x585 - x597;
+    let x600 = x133 * pr94;
+    let x601 = if22 * x10;
+    let x602 = x10 * ig22_gyro;
+    let x603 = x601 + x602;
+    let x604 = ie11 * pr25;
+    let x605 = ie31 * x4;
+    let x606 = ie31 * pr25;
+    let x607 = ig11_lean * x55;
+    let x608 = ig31 * x55;
+    let x609 = 2.0 * pr106 + 2.0 * (x43 * pr7);
+    let x610 = 2.0 * x67 - 2.0 * x77;
+    let x611 = pr6 * pr58;
+    let x612 = x110 * pr17;
+    let x613 = x110 * pr9;
+    let x614 = x3 * x121;
+    let x615 = x7 * x10;
+    let x616 = x6 * x10;
+    let pr222 = x7 * x13;
+    let x617 = x616 - pr222;
+    let x618 = u5 * x617;
+    let x619 = x13 * x157;
+    let x620 = x134 * x169;
+    let x621 = x155 * pr16;
+    let x622 = x135 * x165;
+    let x623 = x10 * x157;
+    let x624 = x133 * x169;
+    let x625 = x13 * x155;
+    let x626 = x134 * x165;
+    let x627 = x107 * x128;
+    let pr86 = ic22 * x107;
+    let x628 = x5 * pr86;
+    let x629 = x111 + x112 - 2.0 * pr7;
+    let x630 = ic22 * x629;
+    let x631 = x5 * x118;
+    let x632 = x106 * x126;
+    let x633 = x105 * x128;
+    let x634 = x4 * x121;
+    let pr87 = id22 * x129;
+    let x635 = x5 * pr87;
+    let x636 = x134 * x174;
+    let x637 = x157 * pr1;
+    let x638 = u7 * pr6;
     let pr224 = x7 * pr15;
-    let x688 = pr224;
-    let x689 = x5 * x174;
-    let x690 = x154 * x194;
-    let x691 = x178 * pr6;
-    let x692 = x152 * x197;
-    let x693 = x153 * x194;
-    let x694 = ic22 * x118;
-    let x695 = id22 * x118;
-    let x696 = x7 * x10;
-    let x697 = x6 * x14;
-    let x698 = x696 + x697;
-    let x699 = x6.powi(2i32);
-    let x700 = x6 * pr88;
-    let x701 = u10 * x33;
-    let x702 = ie33 * x153;
-    let x703 = ie33 * x152;
-    let x704 = if11 * x198;
-    let x705 = ig11_gyro * x211;
-    let x706 = pr88;
-    let x707 = pr192;
-    let x708 = pr94;
-    let x709 = pr235;
-    let pr188 = id22 * x122;
-    let x710 = x2 * pr188;
-    let pr189 = id22 * x678;
-    let x711 = pr189;
-    let x712 = u8 + u9;
-    let x713 = x59.powi(2i32) + x56.powi(2i32);
-    let x714 = x1 * x266;
-    let x715 = x604 + x0 * x245;
-    let x716 = pr20 * pr40 + mc * (x52 + x49 * pr20) + me * (x0 * x242 + x714)
-        + mf * x715 + mg_gyro * x715 + mg_lean * (x0 * x252 + x1 * x269);
-    let pr147 = x264 * x280;
-    let pr97 = mg_lean * x284;
+    let x639 = x5 * x155;
+    let x640 = x135 * x171;
+    let x641 = x157 * pr6;
+    let x642 = x133 * x174;
+    let x643 = x134 * x171;
+    let x644 = ic22 * x106;
+    let x645 = id22 * x106;
+    let x646 = x7 * x9;
+    let x647 = x6 * x12;
+    let x648 = x646 + x647;
+    let x649 = x6.powi(2);
+    let x650 = x6 * pr88;
+    let x651 = u10 * x29;
+    let x652 = ie33 * x134;
+    let x653 = ie33 * x133;
+    let x654 = if11 * x175;
+    let x655 = ig11_gyro * x187;
+    let pr188 = id22 * x110;
+    let x656 = x2 * pr188;
+    let pr189 = id22 * x629;
+    let x657 = u8 + u9;
+    let x658 = x55.powi(2) + x52.powi(2);
+    let x659 = x1 * x236;
+    let x660 = x557 + x0 * x216;
+    let x661 = pr20 * pr40 + mc * (x48 + x45 * pr20) + me * (x0 * x213 + x659)
+        + mf * x660 + mg_gyro * x660 + mg_lean * (x0 * x222 + x1 * x239);
+    let pr147 = x234 * x244;
+    let pr97 = mg_lean * x248;
     let pr114 = me * x1;
     let pr61 = x1 * x2;
-    let x717 = x1 * pr147 - x1 * pr97 - x277 * pr114 - x285 * pr61;
-    let x718 = me * (x0 * x255 - x266 * pr21);
-    let x719 = x62 + mf * x92 + mg_gyro * x92 + x718
-        + mg_lean * (x0 * x263 - x288 * pr21);
-    let pr8 = d3 * x264;
-    let x720 = (x0 * pr1 + x1 * x14) * pr8;
-    let x721 = me * (x80 + x1 * x238) + x720;
-    let x722 = x1 * x291 + x0 * pr0;
-    let x723 = x0 * x266;
-    let x724 = x599 - x1 * x245;
-    let x725 = pr21 * pr40 - mc * (x53 - x49 * pr21) - me * (x723 - x1 * x242)
-        - mf * x724 - mg_gyro * x724 - mg_lean * (x0 * x269 - x1 * x252);
+    let x662 = x1 * pr147 - x1 * pr97 - x242 * pr114 - x249 * pr61;
+    let x663 = me * (x0 * x225 - x236 * pr21);
+    let x664 = x56 + mf * x84 + mg_gyro * x84 + x663
+        + mg_lean * (x0 * x233 - x252 * pr21);
+    let pr8 = d3 * x234;
+    let x665 = (x0 * pr1 + x1 * x12) * pr8;
+    let x666 = me * (x74 + x1 * x209) + x665;
+    let x667 = x1 * x255 + x0 * pr0;
+    let x668 = x0 * x236;
+    let x669 = x552 - x1 * x216;
+    let x670 = pr21 * pr40 - mc * (x49 - x45 * pr21) - me * (x668 - x1 * x213)
+        - mf * x669 - mg_gyro * x669 - mg_lean * (x0 * x239 - x1 * x222);
     let pr60 = x0 * x2;
     let pr113 = me * x0;
-    let x726 = x285 * pr60 + x277 * pr113 + x0 * pr97 - x0 * pr147;
-    let x727 = me * (x1 * x255 + x266 * pr20);
-    let x728 = x63 + x94 + x95 + x727 + mg_lean * (x1 * x263 + x288 * pr20);
-    let x729 = (x0 * x14 - x1 * pr1) * pr8;
-    let x730 = x729 - me * (x81 - x0 * x238);
-    let x731 = x1 * pr0 - x0 * x291;
-    let x732 = x1 * x416 - x0 * x352;
-    let pr123 = x2 * x47;
-    let x733 = pr123;
-    let x734 = x19 - x733;
-    let x735 = x2 * pr95;
-    let pr241 = l6 * x298;
-    let x736 = pr241;
-    let x737 = x19 - x98 - x735 + x736;
-    let x738 = x15.powi(2i32) * ir0;
-    let x739 = lam_3 + lam_5;
-    let x740 = lam_2 + lam_4;
-    let pr81 = u3.powi(2i32) * x3;
-    let x741 = x734 * pr81;
-    let pr256 = x44 * pr57;
-    let x742 = x47 * pr14 + 2.0 * pr256 - x3 * x310;
-    let pr80 = u3.powi(2i32) * x2;
-    let x743 = x734 * pr80;
-    let x744 = x378 - x743;
-    let x745 = x2 * (x377 - x379 + x743) + x3 * (2.0 * x374 + x741);
-    let x746 = x24 + x69 + x70 - x332;
-    let x747 = x746 * pr81;
-    let x748 = x394 - x747;
-    let x749 = x243 * pr14;
-    let x750 = x22 * pr57;
-    let x751 = l3 * x462 - l4 * (u4 * pr9 + x2 * pr15) + x322 * pr14 + pr5 * pr12
-        - x2 * x328 + x749 + d3 * x462 + x15 * pr58 - x750;
-    let x752 = x746 * pr80;
-    let x753 = x401 + x752;
-    let x754 = x2 * (x399 + x400 - x402 - x752) - x3 * (x395 + x396 + x747);
-    let x755 = x24 - x332;
-    let x756 = x755 * pr81;
-    let x757 = x409 + x756;
-    let x758 = pr11 * pr12 + x749 - x750 + x278 * pr14 - x2 * x344
-        + d3 * (x460 - x461 + x594);
-    let x759 = x755 * pr80;
-    let x760 = x413 - x759;
-    let x761 = x2 * (x411 + x412 - x414 - x759) - x3 * (x89 - x408 + x756);
+    let x671 = x249 * pr60 + x242 * pr113 + x0 * pr97 - x0 * pr147;
+    let x672 = me * (x1 * x225 + x236 * pr20);
+    let x673 = x57 + x86 + x87 + x672 + mg_lean * (x1 * x233 + x252 * pr20);
+    let x674 = (x0 * x12 - x1 * pr1) * pr8;
+    let x675 = x674 - me * (x75 - x0 * x209);
+    let x676 = x1 * pr0 - x0 * x255;
+    let x677 = x1 * x374 - x0 * x312;
+    let pr123 = x2 * x43;
+    let x678 = x16 - pr123;
+    let x679 = x2 * pr95;
+    let pr241 = l6 * x260;
+    let x680 = x16 - x90 - x679 + pr241;
+    let x681 = x13.powi(2) * ir0;
+    let x682 = lam_3 + lam_5;
+    let x683 = lam_2 + lam_4;
+    let pr81 = u3.powi(2) * x3;
+    let x684 = x678 * pr81;
+    let pr256 = x40 * pr57;
+    let x685 = x43 * pr14 + 2.0 * pr256 - x3 * x272;
+    let pr80 = u3.powi(2) * x2;
+    let x686 = x678 * pr80;
+    let x687 = x337 - x686;
+    let x688 = x2 * (x336 - x338 + x686) + x3 * (2.0 * x333 + x684);
+    let x689 = x21 + x63 + x64 - x292;
+    let x690 = x689 * pr81;
+    let x691 = x353 - x690;
+    let x692 = x214 * pr14;
+    let x693 = x19 * pr57;
+    let x694 = l3 * x419 - l4 * (u4 * pr9 + x2 * pr15) + x283 * pr14 + pr5 * pr12
+        - x2 * x289 + x692 + d3 * x419 + x13 * pr58 - x693;
+    let x695 = x689 * pr80;
+    let x696 = x359 + x695;
+    let x697 = x2 * (x357 + x358 - x360 - x695) - x3 * (x354 + x355 + x690);
+    let x698 = x21 - x292;
+    let x699 = x698 * pr81;
+    let x700 = x367 + x699;
+    let x701 = pr11 * pr12 + x692 - x693 + x243 * pr14 - x2 * x304
+        + d3 * (x417 - x418 + x548);
+    let x702 = x698 * pr80;
+    let x703 = x371 - x702;
+    let x704 = x2 * (x369 + x370 - x372 - x702) - x3 * (x81 - x366 + x699);
     let pr42 = u3 * x0;
-    let x762 = x1 * x761 + x758 * pr42;
-    let x763 = x737 * pr80;
-    let x764 = x429 + x763;
-    let x765 = u5 * pr23;
-    let pr63 = l6 * x300;
-    let x766 = rr * pr14 - pr12 * pr18 - d4 * (x56 * pr14 - x765)
-        - l5 * (x553 + x59 * pr14) - l6 * (x231 - x523 + x524) + x282 * pr14 - x2 * x364
+    let x705 = x1 * x704 + x701 * pr42;
+    let x706 = x680 * pr80;
+    let x707 = x387 + x706;
+    let x708 = u5 * pr23;
+    let pr63 = l6 * x262;
+    let x709 = rr * pr14 - pr12 * pr18 - d4 * (x52 * pr14 - x708)
+        - l5 * (x508 + x55 * pr14) - l6 * (x204 - x480 + x481) + x246 * pr14 - x2 * x323
         - u10 * pr63;
-    let x767 = x737 * pr81;
-    let x768 = x438 - x767;
-    let x769 = x3 * (x111 + x439 + x767) - x2 * (x428 - x430 + x431 + x432 - x763);
-    let pr261 = x264 * x585;
-    let pr245 = mg_lean * x586;
-    let x770 = x285 * pr21 + x1 * pr261 + x584 * pr114 - x1 * pr245;
-    let x771 = pr5 * pr22 + x3 * pr13;
-    let pr231 = x15 * pr8;
-    let x772 = x1 * pr231 + x771 * pr114;
-    let x773 = x24 + x69 - x2 * x240;
-    let x774 = x736 + x2 * x249;
-    let pr246 = mg_lean * x774;
-    let pr182 = me * x773;
-    let x775 = x2 * pr45 + x2 * pr40 + pr246 - pr182 - x264 * x755;
-    let x776 = x44 * pr4;
-    let x777 = 2.0 * (u5 * x44) + x776;
-    let x778 = x311 + u4.powi(2i32) * x44 + x777 * pr4;
-    let pr102 = u3 * x47;
-    let x779 = x379 + u3 * (pr102 + 2.0 * (x44 * pr12) + 2.0 * (x47 * pr44));
-    let x780 = 2.0 * (u4 * pr170) - x777 * pr7;
-    let x781 = x3 * x778 - x2 * x780;
-    let x782 = x3 * x66;
-    let x783 = x75 - x326 - x327 - x384 - x392 + x393 - u3 * (x237 + x782);
-    let x784 = x339 + x340 + u4.powi(2i32) * x321 - x783 * pr4;
-    let x785 = x6 * pr15 + u7 * pr1;
-    let x786 = pr6 * pr12 - x3 * x785;
-    let x787 = u4 * x22;
-    let x788 = u5 * (x25 - x26);
-    let x789 = d3 * x786;
-    let x790 = x400 - x402
+    let x710 = x680 * pr81;
+    let x711 = x396 - x710;
+    let x712 = x3 * (x102 + x397 + x710) - x2 * (x386 - x388 + x389 + x390 - x706);
+    let pr261 = x234 * x539;
+    let pr245 = mg_lean * x540;
+    let x713 = x249 * pr21 + x1 * pr261 + x538 * pr114 - x1 * pr245;
+    let x714 = pr5 * pr22 + x3 * pr13;
+    let pr231 = x13 * pr8;
+    let x715 = x1 * pr231 + x714 * pr114;
+    let x716 = x21 + x63 - x2 * x211;
+    let x717 = pr241 + x2 * x219;
+    let pr246 = mg_lean * x717;
+    let pr182 = me * x716;
+    let x718 = x2 * pr45 + x2 * pr40 + pr246 - pr182 - x234 * x698;
+    let x719 = x40 * pr4;
+    let x720 = 2.0 * (u5 * x40) + x719;
+    let x721 = x273 + u4.powi(2) * x40 + x720 * pr4;
+    let pr102 = u3 * x43;
+    let x722 = x338 + u3 * (pr102 + 2.0 * (x40 * pr12) + 2.0 * (x43 * pr44));
+    let x723 = 2.0 * (u4 * pr170) - x720 * pr7;
+    let x724 = x3 * x721 - x2 * x723;
+    let x725 = x3 * x60;
+    let x726 = x69 - x287 - x288 - x343 - x351 + x352 - u3 * (pr29 + x725);
+    let x727 = x299 + x300 + u4.powi(2) * x282 - x726 * pr4;
+    let x728 = x6 * pr15 + u7 * pr1;
+    let x729 = pr6 * pr12 - x3 * x728;
+    let x730 = u4 * x19;
+    let x731 = u5 * (x22 - x23);
+    let x732 = d3 * x729;
+    let x733 = x358 - x360
         - u3
-            * (l4 * (x5 * pr12 + u5 * pr9) + l3 * x786 + u3 * (x26 + x71 - x72 - x87)
-                + x3 * (x386 - x387) - x3 * (x788 + u7 * pr33) + x789
-                + x2 * (u4 * x321 + x787));
-    let x791 = u4 * (x74 - x385 - x386 + x387 + x389 - x390) - x783 * pr7;
-    let x792 = x2 * x791 + x3 * x784;
-    let x793 = x91 * pr4;
-    let x794 = x82 - 2.0 * (pr11 * pr111) + x343 + x392 + x793;
-    let x795 = u4.powi(2i32) * x91;
-    let x796 = x794 * pr4;
-    let x797 = x349 + x350 + x795 + x796;
-    let pr104 = u3 * x88;
-    let x798 = u3
-        * (pr104 + x789 + x3 * (x36 - x405) - x3 * (x37 + x788)
-            + x2 * (u4 * x91 + x787));
-    let x799 = x412 - x414 - x798;
-    let x800 = x794 * pr7 - u4 * (x36 - 2.0 * x37 + x390 - x405);
-    let x801 = x3 * x797 + x2 * x800;
-    let x802 = x1 * x801 + x0 * x799;
-    let x803 = d4 * pr34;
-    let x804 = x3 * (x96 - x267);
+            * (l4 * (x5 * pr12 + u5 * pr9) + l3 * x729 + u3 * (x23 + x65 - x66 - x79)
+                + x3 * (x345 - x346) - x3 * (x731 + u7 * pr33) + x732
+                + x2 * (u4 * x282 + x730));
+    let x734 = u4 * (x68 - x344 - x345 + x346 + x348 - x349) - x726 * pr7;
+    let x735 = x2 * x734 + x3 * x727;
+    let x736 = x83 * pr4;
+    let x737 = pr179 - 2.0 * (pr11 * pr111) + x303 + x351 + x736;
+    let x738 = u4.powi(2) * x83;
+    let x739 = x737 * pr4;
+    let x740 = x309 + x310 + x738 + x739;
+    let pr104 = u3 * x80;
+    let x741 = u3
+        * (pr104 + x732 + x3 * (x32 - x363) - x3 * (x33 + x731)
+            + x2 * (u4 * x83 + x730));
+    let x742 = x370 - x372 - x741;
+    let x743 = x737 * pr7 - u4 * (x32 - 2.0 * x33 + x349 - x363);
+    let x744 = x3 * x740 + x2 * x743;
+    let x745 = x1 * x744 + x0 * x742;
+    let x746 = d4 * pr34;
+    let x747 = x3 * (x88 - x237);
     let pr50 = l6 * pr3;
-    let x805 = x362 - x363 - x434 + x435 - x436 - u3 * (x803 - x804) + u10 * pr50;
-    let x806 = u4 * (x417 + x421 + x422 + x424 + x425 + x426) - x805 * pr7;
-    let x807 = x99 + x248 + x281;
-    let x808 = u3
-        * (d4 * x360 - l5 * x353 - l6 * (x3 * x420 - pr2 * pr12) - u3 * x807
-            - x3 * (x424 + x425) - x269 * pr12 - pr32 * pr89);
-    let x809 = x430 - x431 - x432 + x808;
-    let x810 = u4.powi(2i32) * x269;
-    let x811 = x805 * pr4;
-    let x812 = x368 + x369 - x370 + x810 + x811;
-    let x813 = x2 * x806 - x3 * x812;
-    let x814 = mc * (x53 + x47 * pr21) + mf * x600 + mg_gyro * x600
-        + me * (x723 + x255 * pr21) + mg_lean * (x263 * pr21 + x0 * x288);
+    let x748 = x321 - x322 - x392 + x393 - x394 - u3 * (x746 - x747) + u10 * pr50;
+    let x749 = u4 * (x375 + x379 + x380 + x382 + x383 + x384) - x748 * pr7;
+    let x750 = x91 + pr95 + x245;
+    let x751 = u3
+        * (d4 * x319 - l5 * x313 - l6 * (x3 * x378 - pr2 * pr12) - u3 * x750
+            - x3 * (x382 + x383) - x239 * pr12 - pr32 * pr89);
+    let x752 = x388 - x389 - x390 + x751;
+    let x753 = u4.powi(2) * x239;
+    let x754 = x748 * pr4;
+    let x755 = x327 + x328 - x329 + x753 + x754;
+    let x756 = x2 * x749 - x3 * x755;
+    let x757 = mc * (x49 + x43 * pr21) + mf * x553 + mg_gyro * x553
+        + me * (x668 + x225 * pr21) + mg_lean * (x233 * pr21 + x0 * x252);
     let pr74 = x7 * pr8;
-    let x815 = x50 * pr74;
-    let pr199 = x1 * x77;
-    let pr31 = x5 * x77;
+    let x758 = x46 * pr74;
+    let pr199 = x1 * x71;
+    let pr31 = x5 * x71;
     let pr181 = me * x7;
-    let x816 = x815 + (pr9 * pr199 + x0 * pr31) * pr181;
-    let x817 = x0 * pr3 + pr0 * pr21;
-    let x818 = x63 + x94 + x95 + x727 + mg_lean * (x1 * x807 + x269 * pr20);
-    let x819 = x687 - x688;
-    let x820 = x658 + l3 * x819 + u3 * x602 - pr5 * pr15 + d3 * x819;
-    let x821 = x395 + u5.powi(2i32) * pr5;
-    let x822 = u4 * (2.0 * x330 + pr5 * pr27) + x5 * x821 - x820 * pr4
+    let x759 = x758 + (pr9 * pr199 + x0 * pr31) * pr181;
+    let x760 = x0 * pr3 + pr0 * pr21;
+    let x761 = x57 + x86 + x87 + x672 + mg_lean * (x1 * x750 + x239 * pr20);
+    let x762 = x638 - pr224;
+    let x763 = x611 + l3 * x762 + u3 * x555 - pr5 * pr15 + d3 * x762;
+    let x764 = x354 + u5.powi(2) * pr5;
+    let x765 = u4 * (2.0 * x290 + pr5 * pr27) + x5 * x764 - x763 * pr4
         - 2.0 * (pr58 * pr109);
     let pr72 = x5 * pr5;
-    let x823 = u3
-        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x597 + l3 * x597 + pr33 * pr44
-            + x10 * pr58) + x4 * x821 + 2.0 * (pr15 * pr174);
-    let x824 = u7 * pr25;
-    let x825 = x480 + x824;
-    let x826 = x337 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x825 + d3 * x825 + u5 * pr33)
-        + x820 * pr7;
-    let x827 = x3 * x822 - x2 * x826;
-    let x828 = x606 + 2.0 * x687 - 2.0 * x688;
-    let x829 = d3
-        * (x7 * (x5 * (x382 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x766 = u3
+        * (u3 * pr33 + pr12 * pr72 + pr13 * pr14 + d3 * x551 + l3 * x551 + pr33 * pr44
+            + x9 * pr58) + x4 * x764 + 2.0 * (pr15 * pr174);
+    let x767 = u7 * pr25;
+    let x768 = x437 + x767;
+    let x769 = x297 + u4 * (u4 * pr13 + pr13 * pr111 + l3 * x768 + d3 * x768 + u5 * pr33)
+        + x763 * pr7;
+    let x770 = x3 * x765 - x2 * x769;
+    let x771 = x559 + 2.0 * x638 - 2.0 * pr224;
+    let x772 = d3
+        * (x7 * (x5 * (x341 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr109));
-    let pr180 = d3 * x828;
-    let x830 = pr4 * pr180;
-    let x831 = x829 - x830;
-    let x832 = u7 * x10;
-    let x833 = d3
-        * (u3 * (x595 + x596 + (u3 + x598) * pr1 + x832) + u5 * (x480 + 2.0 * x824)
-            + u7.powi(2i32) * pr1) + u4 * d3 * pr153;
-    let x834 = d3 * (u4 * (2.0 * x480 + x6 * x407) + pr175);
-    let x835 = pr7 * pr180;
-    let x836 = x834 + x835;
-    let x837 = x3 * x831 - x2 * x836;
-    let x838 = x1 * x837 - x0 * x833;
+    let pr180 = d3 * x771;
+    let x773 = pr4 * pr180;
+    let x774 = x772 - x773;
+    let x775 = u7 * x9;
+    let x776 = d3
+        * (u3 * (x549 + x550 + (u3 + pr44) * pr1 + x775) + u5 * (x437 + 2.0 * x767)
+            + u7.powi(2) * pr1) + u4 * d3 * pr153;
+    let x777 = d3 * (u4 * (2.0 * x437 + x6 * x365) + pr175);
+    let x778 = pr7 * pr180;
+    let x779 = x777 + x778;
+    let x780 = x3 * x774 - x2 * x779;
+    let x781 = x1 * x780 - x0 * x776;
     let pr85 = me * pr5;
-    let x839 = x815 + x50 * pr85;
-    let x840 = x583 + pr13 * pr17;
-    let pr194 = x0 * x77;
-    let x841 = me * (pr6 * pr194 - x1 * x840) + (x0 * pr6 - x1 * x10) * pr8;
-    let x842 = x729 - me * (x81 - x0 * x602);
-    let pr161 = u3 * x291;
-    let x843 = pr161;
-    let x844 = u5 * pr50 + l6 * (x565 - 2.0 * x566 - x843);
-    let x845 = u4 * x32;
-    let x846 = u10.powi(2i32) * pr62 + u4 * (u5 * pr32 + l6 * (x561 + 2.0 * x562 + x845))
-        - x844 * pr7;
-    let x847 = u4 * x300;
-    let x848 = x3 * x563;
-    let x849 = 2.0 * (x32 * pr237) + x31 * pr38;
-    let x850 = 2.0 * (x32 * pr238) - x30 * pr38;
-    let x851 = u10 * x247;
+    let x782 = x758 + x46 * pr85;
+    let x783 = x537 + pr13 * pr17;
+    let pr194 = x0 * x71;
+    let x784 = me * (pr6 * pr194 - x1 * x783) + (x0 * pr6 - x1 * x9) * pr8;
+    let x785 = x674 - me * (x75 - x0 * x555);
+    let pr161 = u3 * x255;
+    let x786 = u5 * pr50 + l6 * (x520 - 2.0 * x521 - pr161);
+    let x787 = u4 * x28;
+    let x788 = u10.powi(2) * pr62 + u4 * (u5 * pr32 + l6 * (x516 + 2.0 * x517 + x787))
+        - x786 * pr7;
+    let x789 = u4 * x262;
+    let x790 = x3 * x518;
+    let x791 = 2.0 * (x28 * pr237) + x27 * pr38;
+    let x792 = 2.0 * (x28 * pr238) - x26 * pr38;
+    let x793 = u10 * x218;
     let pr79 = u3 * pr0;
-    let pr242 = l6 * x849;
-    let pr243 = l6 * x850;
-    let x852 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x603 + x847 + x848 + x851 + pr79))
-        + pr28 * pr242 + pr15 * pr243 + u10.powi(2i32) * pr32;
-    let x853 = u4 * pr3;
-    let x854 = l6 * (u4 * (2.0 * x701 + x853) + u10.powi(2i32) * pr3) + x844 * pr4
+    let pr242 = l6 * x791;
+    let pr243 = l6 * x792;
+    let x794 = u3 * (u4 * pr63 + pr32 * pr44 + l6 * (x556 + x789 + x790 + x793 + pr79))
+        + pr28 * pr242 + pr15 * pr243 + u10.powi(2) * pr32;
+    let x795 = u4 * pr3;
+    let x796 = l6 * (u4 * (2.0 * x651 + x795) + u10.powi(2) * pr3) + x786 * pr4
         + pr15 * pr242 - pr28 * pr243;
-    let x855 = x2 * x846 - x3 * x854;
-    let x856 = x0 * pr50 + pr21 * pr32;
-    let x857 = x1 * x247 - x0 * pr2;
+    let x797 = x2 * x788 - x3 * x796;
+    let x798 = x0 * pr50 + pr21 * pr32;
+    let x799 = x1 * x218 - x0 * pr2;
     let pr43 = u3 * x1;
-    let x858 = x758 * pr43 - x0 * x761;
-    let x859 = x285 * pr20 + x0 * pr261 + x584 * pr113 - x0 * pr245;
-    let x860 = x0 * pr231 + x771 * pr113;
-    let x861 = x0 * x801 - x1 * x799;
-    let x862 = x62 + x718 + x92 * x264 + mg_lean * (x0 * x807 - x269 * pr21);
-    let x863 = mc * (x52 - x47 * pr20) + mf * x605 + mg_gyro * x605
-        + me * (x714 - x255 * pr20) - mg_lean * (x263 * pr20 - x1 * x288);
-    let x864 = x51 * pr74;
-    let x865 = x864 + (x1 * pr31 - pr9 * pr194) * pr181;
-    let x866 = x1 * pr3 - pr0 * pr20;
-    let x867 = x720 + me * (x80 + x1 * x602);
-    let x868 = x864 + x51 * pr85;
-    let x869 = (x1 * pr6 + x0 * x10) * pr8 + me * (pr6 * pr199 + x0 * x840);
-    let x870 = x1 * pr50 - pr20 * pr32;
-    let x871 = x0 * x247 + x1 * pr2;
-    let x872 = x44 * x376;
-    let x873 = x44 * (x375 + x741);
-    let x874 = x266 * x748;
-    let x875 = x266 * x397;
-    let x876 = x91 * x410;
-    let x877 = x91 * x757;
-    let x878 = x3 * (x876 + x877) - x758 * pr105 - x352 * x755
-        - x2 * (x91 * x415 + x91 * x760);
-    let x879 = x269 * x440;
-    let x880 = x2 * x126;
-    let x881 = u3 - x3 * x119 - x880;
-    let x882 = x122 * pr22;
-    let x883 = x882 - x4 * x881;
-    let x884 = x122 * pr16;
-    let x885 = x5 * x881 + x884;
-    let pr206 = x2 * x118;
-    let x886 = pr206;
-    let x887 = u3 * (x2 * x134 - ic22 * (x886 - x119 * pr9));
-    let x888 = u3 * ic11 * x883;
+    let x800 = x701 * pr43 - x0 * x704;
+    let x801 = x249 * pr20 + x0 * pr261 + x538 * pr113 - x0 * pr245;
+    let x802 = x0 * pr231 + x714 * pr113;
+    let x803 = x0 * x744 - x1 * x742;
+    let x804 = x56 + x663 + x84 * x234 + mg_lean * (x0 * x750 - x239 * pr21);
+    let x805 = mc * (x48 - x43 * pr20) + mf * x558 + mg_gyro * x558
+        + me * (x659 - x225 * pr20) - mg_lean * (x233 * pr20 - x1 * x252);
+    let x806 = x47 * pr74;
+    let x807 = x806 + (x1 * pr31 - pr9 * pr194) * pr181;
+    let x808 = x1 * pr3 - pr0 * pr20;
+    let x809 = x665 + me * (x74 + x1 * x555);
+    let x810 = x806 + x47 * pr85;
+    let x811 = (x1 * pr6 + x0 * x9) * pr8 + me * (pr6 * pr199 + x0 * x783);
+    let x812 = x1 * pr50 - pr20 * pr32;
+    let x813 = x0 * x218 + x1 * pr2;
+    let x814 = x40 * x335;
+    let x815 = x40 * (x334 + x684);
+    let x816 = x236 * x691;
+    let x817 = x236 * x356;
+    let x818 = x83 * x368;
+    let x819 = x83 * x700;
+    let x820 = x3 * (x818 + x819) - x701 * pr105 - x312 * x698
+        - x2 * (x83 * x373 + x83 * x703);
+    let x821 = x239 * x398;
+    let x822 = x2 * x113;
+    let x823 = u3 - x3 * x107 - x822;
+    let x824 = x110 * pr22;
+    let x825 = x824 - x4 * x823;
+    let x826 = x110 * pr16;
+    let x827 = x5 * x823 + x826;
+    let pr206 = x2 * x106;
+    let x828 = u3 * (x2 * x121 - ic22 * (pr206 - x107 * pr9));
+    let x829 = u3 * ic11 * x825;
     let pr151 = u3 * ic31;
-    let x889 = x885 * pr151;
-    let pr259 = x119 * pr4;
-    let x890 = x293 * pr259;
-    let x891 = ic22 * x122;
-    let x892 = x4 * x131;
-    let x893 = x5 * x134;
-    let x894 = x891 + x892 + x893;
-    let x895 = x118 * x296 * pr4;
-    let x896 = x117 * x293 * pr4;
-    let pr205 = x2 * x117;
-    let x897 = pr205;
-    let x898 = u3 - x3 * x144 - x880;
-    let x899 = x886 - x144 * pr9;
-    let x900 = u3 * (id11 * x899 - id22 * x899);
+    let x830 = x827 * pr151;
+    let pr259 = x107 * pr4;
+    let x831 = x256 * pr259;
+    let x832 = ic22 * x110;
+    let x833 = x4 * x118;
+    let x834 = x5 * x121;
+    let x835 = x832 + x833 + x834;
+    let x836 = x106 * x258 * pr4;
+    let x837 = x105 * x256 * pr4;
+    let pr205 = x2 * x105;
+    let x838 = u3 - x3 * x129 - x822;
+    let x839 = pr206 - x129 * pr9;
+    let x840 = u3 * (id11 * x839 - id22 * x839);
     let pr152 = u3 * id11;
-    let x901 = (x882 - x4 * x898) * pr152;
-    let x902 = x897 - x144 * pr17;
-    let x903 = x6 * x10;
-    let x904 = x7 * x14;
-    let x905 = pr17 - x903 + x904;
-    let x906 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x907 = x903 - x904;
-    let pr126 = x3 * x4.powi(2i32);
-    let x908 = x5 * x907 + pr126;
-    let x909 = x160 + x161 + x162 - x598 - x906;
-    let pr266 = x905 * pr19;
-    let x910 = x10 * pr266;
-    let pr164 = u3 * x908;
-    let pr163 = u3 * x698;
-    let x911 = u4 * (x7 * pr164 - pr25 * pr163);
-    let x912 = u3 * (x316 + x318 - x346 + x909 * pr6 - x11 * x464 - x910) + x911;
-    let pr217 = x4 * x905;
-    let x913 = pr4 * pr217;
-    let pr264 = x698 * pr19;
-    let x914 = u4 * pr264;
-    let x915 = u3 * u5 * x907;
-    let x916 = u3 * (x4 * (x2 * x473 - x913) - x5 * (x160 + x161 + x162 + x598 - x906))
-        - x914 + x915;
-    let pr229 = x14 * x154;
-    let x917 = pr229;
-    let x918 = u3 * (x14 * x178 - ie22 * (x917 - x153 * pr9));
-    let x919 = ie11 * x912;
-    let x920 = ie31 * x916;
-    let pr156 = u3 * x153;
-    let x921 = x612 * pr156;
-    let x922 = x14 * pr266;
-    let x923 = u4 * (pr48 * pr163 + x6 * pr164);
-    let x924 = u3 * (x174 * pr9 + x10 * x178);
-    let x925 = ie22
-        * (u3 * (x595 + x596 - x832 + x909 * pr1 + x15 * x464 + x922) - x923);
-    let x926 = u3 * x154 * x609;
-    let x927 = u3 * x152 * x612;
-    let x928 = ie22 * (x631 + x632);
-    let x929 = x14 * x174;
-    let x930 = ie31 * x912;
-    let x931 = ie33 * x916;
-    let x932 = x609 * pr156;
-    let x933 = x160 + x162 + x201 - x598 - x906;
-    let x934 = x917 - x198 * pr9;
-    let x935 = u3 * (if11 * x934 - if22 * x934);
-    let x936 = if11
-        * (x911 + u3 * (x316 + x318 - x346 - x910 + x933 * pr6 - x11 * x491));
-    let x937 = x923 - u3 * (x595 + x596 - x832 + x922 + x933 * pr1 + x15 * x491);
-    let x938 = if11 * x640;
-    let x939 = if22 * x640;
-    let x940 = if11
-        * (x914 - x915
-            + u3 * (x4 * (x913 - x2 * x501) + x5 * (x160 + x162 + x201 + x598 - x906)));
-    let x941 = x160 + x162 + x214 - x598 - x906;
-    let x942 = x220 - x705;
-    let x943 = u3 * (x942 * pr9 + ig11_gyro * pr229 - x14 * pr94);
-    let x944 = ig11_gyro
-        * (x911 + u3 * (x316 + x318 - x346 - x910 + x941 * pr6 - x11 * x506));
-    let x945 = u3 * (x595 + x596 - x832 + x922 + x941 * pr1 + x15 * x506);
-    let x946 = x923 - x945;
-    let x947 = ig11_gyro * x645;
-    let x948 = ig22_gyro * x645;
-    let x949 = ig11_gyro
-        * (x914 - x915
-            + u3 * (x4 * (x913 - x2 * x519) + x5 * (x160 + x162 + x214 + x598 - x906)));
-    let x950 = x228 * pr23 + x300 * x527 + x298 * x529
-        - u3 * (x291.powi(2i32) + x3.powi(2i32) * x59.powi(2i32) + x247.powi(2i32));
-    let pr262 = x291 * pr0;
-    let x951 = x56 * pr34 + pr262 - x247 * pr2;
-    let pr91 = x3 * x59.powi(2i32);
-    let x952 = pr91 - x291 * pr3 + x247 * pr10;
-    let x953 = x32 * x291;
-    let x954 = x33 * x247;
-    let x955 = x953 + x954;
-    let x956 = x33 * x291 - x32 * x247;
-    let x957 = x31 * pr34 - x30 * x956;
-    let x958 = x31 * x956 + x30 * pr34;
-    let x959 = u10 * x291;
-    let pr155 = u3 * x31;
-    let pr154 = u3 * x30;
-    let x960 = x957 * pr155 + x958 * pr154;
-    let pr165 = u3 * x952;
-    let pr166 = u3 * x955;
-    let x961 = u3
-        * (x107 + x358 - x359 - x959 - u3 * x247 * x951 + x950 * pr2 - x298 * x533)
-        + u4 * (x33 * pr165 - pr10 * pr166) - x960 * pr65;
-    let pr103 = u3 * x59;
-    let x962 = u3 * (x2 * x552 - x56 * x950 - x3 * (x354 + x951 * pr103))
-        + u5 * (x957 * pr154 - x958 * pr155) - u4 * x955 * pr103;
-    let x963 = ig31 * pr34 + ig33 * x247;
-    let x964 = ig31 * x961;
-    let x965 = ig11_lean * x962;
-    let pr162 = u3 * x527;
-    let x966 = x963 * pr162;
-    let x967 = u3 * (x291 * x559 + ig22_lean * (x247 * x527 + x291 * x529));
-    let x968 = x964 + x965 + x966 - x967;
-    let x969 = ig31 * x247;
-    let x970 = x613 + x969;
-    let x971 = u3 * (x247 * x572 - x559 * pr34)
+    let x841 = (x824 - x4 * x838) * pr152;
+    let x842 = pr205 - x129 * pr17;
+    let x843 = x6 * x9;
+    let x844 = x7 * x12;
+    let x845 = pr17 - x843 + x844;
+    let x846 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x847 = x843 - x844;
+    let pr126 = x3 * x4.powi(2);
+    let x848 = x5 * x847 + pr126;
+    let x849 = x141 + x142 + x143 - pr44 - x846;
+    let pr266 = x845 * pr19;
+    let x850 = x9 * pr266;
+    let pr164 = u3 * x848;
+    let pr163 = u3 * x648;
+    let x851 = u4 * (x7 * pr164 - pr25 * pr163);
+    let x852 = u3 * (x277 + x279 - x306 + x849 * pr6 - x10 * x421 - x850) + x851;
+    let pr217 = x4 * x845;
+    let x853 = pr4 * pr217;
+    let pr264 = x648 * pr19;
+    let x854 = u4 * pr264;
+    let x855 = u3 * u5 * x847;
+    let x856 = u3 * (x4 * (x2 * x430 - x853) - x5 * (x141 + x142 + x143 + pr44 - x846))
+        - x854 + x855;
+    let pr229 = x12 * x135;
+    let x857 = u3 * (x12 * x157 - ie22 * (pr229 - x134 * pr9));
+    let x858 = ie11 * x852;
+    let x859 = ie31 * x856;
+    let pr156 = u3 * x134;
+    let x860 = x565 * pr156;
+    let x861 = x12 * pr266;
+    let x862 = u4 * (pr48 * pr163 + x6 * pr164);
+    let x863 = u3 * (x155 * pr9 + x9 * x157);
+    let x864 = ie22
+        * (u3 * (x549 + x550 - x775 + x849 * pr1 + x13 * x421 + x861) - x862);
+    let x865 = u3 * x135 * x562;
+    let x866 = u3 * x133 * x565;
+    let x867 = ie22 * (x584 + x585);
+    let x868 = x12 * x155;
+    let x869 = ie31 * x852;
+    let x870 = ie33 * x856;
+    let x871 = x562 * pr156;
+    let x872 = x141 + x143 + x178 - pr44 - x846;
+    let x873 = pr229 - x175 * pr9;
+    let x874 = u3 * (if11 * x873 - if22 * x873);
+    let x875 = if11
+        * (x851 + u3 * (x277 + x279 - x306 - x850 + x872 * pr6 - x10 * x448));
+    let x876 = x862 - u3 * (x549 + x550 - x775 + x861 + x872 * pr1 + x13 * x448);
+    let x877 = if11 * x593;
+    let x878 = if22 * x593;
+    let x879 = if11
+        * (x854 - x855
+            + u3 * (x4 * (x853 - x2 * x458) + x5 * (x141 + x143 + x178 + pr44 - x846)));
+    let x880 = x141 + x143 + x190 - pr44 - x846;
+    let x881 = x196 - x655;
+    let x882 = u3 * (x881 * pr9 + ig11_gyro * pr229 - x12 * pr94);
+    let x883 = ig11_gyro
+        * (x851 + u3 * (x277 + x279 - x306 - x850 + x880 * pr6 - x10 * x463));
+    let x884 = u3 * (x549 + x550 - x775 + x861 + x880 * pr1 + x13 * x463);
+    let x885 = x862 - x884;
+    let x886 = ig11_gyro * x598;
+    let x887 = ig22_gyro * x598;
+    let x888 = ig11_gyro
+        * (x854 - x855
+            + u3 * (x4 * (x853 - x2 * x476) + x5 * (x141 + x143 + x190 + pr44 - x846)));
+    let x889 = x201 * pr23 + x262 * x484 + x260 * x486
+        - u3 * (x255.powi(2) + x3.powi(2) * x55.powi(2) + x218.powi(2));
+    let pr262 = x255 * pr0;
+    let x890 = x52 * pr34 + pr262 - x218 * pr2;
+    let pr91 = x3 * x55.powi(2);
+    let x891 = pr91 - x255 * pr3 + x218 * pr10;
+    let x892 = x28 * x255;
+    let x893 = x29 * x218;
+    let x894 = x892 + x893;
+    let x895 = x29 * x255 - x28 * x218;
+    let x896 = x27 * pr34 - x26 * x895;
+    let x897 = x27 * x895 + x26 * pr34;
+    let x898 = u10 * x255;
+    let pr155 = u3 * x27;
+    let pr154 = u3 * x26;
+    let x899 = x896 * pr155 + x897 * pr154;
+    let pr165 = u3 * x891;
+    let pr166 = u3 * x894;
+    let x900 = u3
+        * (x99 + x317 - x318 - x898 - u3 * x218 * x890 + x889 * pr2 - x260 * x490)
+        + u4 * (x29 * pr165 - pr10 * pr166) - x899 * pr65;
+    let pr103 = u3 * x55;
+    let x901 = u3 * (x2 * x507 - x52 * x889 - x3 * (pr171 + x890 * pr103))
+        + u5 * (x896 * pr154 - x897 * pr155) - u4 * x894 * pr103;
+    let x902 = ig31 * pr34 + ig33 * x218;
+    let x903 = ig31 * x900;
+    let x904 = ig11_lean * x901;
+    let pr162 = u3 * x484;
+    let x905 = x902 * pr162;
+    let x906 = u3 * (x255 * x514 + ig22_lean * (x218 * x484 + x255 * x486));
+    let x907 = x903 + x904 + x905 - x906;
+    let x908 = ig31 * x218;
+    let x909 = x566 + x908;
+    let x910 = u3 * (x218 * x526 - x514 * pr34)
         + ig22_lean
-            * (u3 * (x603 + x847 + x848 - x851 + x300 * x533 + x951 * pr161 + x950 * pr0)
-                - u4 * (pr3 * pr166 + x32 * pr165) - x960 * pr38) - u3 * x228 * x963
-        - u3 * x529 * x970;
-    let x972 = u3 * (x291 * x572 - ig22_lean * (x228 * x291 - x527 * pr34)) + ig33 * x961
-        + ig31 * x962 - x970 * pr162;
-    let x973 = 2.0 * if11 + 2.0 * ig11_gyro;
-    let x974 = x610 - x611 + x3 * x293;
-    let pr69 = x2 * x91;
-    let x975 = x278 * pr29 + pr11 * pr69;
-    let x976 = x607 - x608 + if11 * x10 + x10 * ig11_gyro;
-    let x977 = x614 + x615 + ie22 * x14;
-    let pr52 = x3 * x44;
-    let pr30 = x3 * x266;
-    let pr70 = x2 * x266;
-    let pr35 = x3 * x269;
-    let pr47 = x2 * x269;
-    let x978 = pr45 * pr52 + x4 * (x3 * x296 + x7 * x977 + x302 * pr17 - x6 * x976)
-        + me * (x274 * pr30 + pr5 * pr70) + mf * x975 + mg_gyro * x975
-        + mg_lean * (x282 * pr35 - pr18 * pr47) + x56 * x970 + ig22_lean * pr262
-        - x963 * pr2 - x5 * x974;
-    let x979 = x2 * x91.powi(2i32) + x88 * x755;
-    let pr141 = ig22_lean * x32;
-    let x980 = x6 * x977 + x7 * x976 + x2 * (ic22 + id22)
-        + mc * (x2 * x44.powi(2i32) - x49 * pr123)
-        + me * (x2 * x266.powi(2i32) + x255 * x773) + mf * x979 + mg_gyro * x979
-        + x291 * pr141 + x33 * x963 - mg_lean * (x263 * x774 - x288 * pr47);
-    let x981 = x6 * pr29;
-    let pr146 = x77 * x266;
-    let pr37 = x4 * x77;
-    let x982 = x610 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x773 * pr37))
-        - (x981 + x7 * (x91 * pr22 + x4 * x755)) * pr8 - x304 * pr9;
+            * (u3 * (x556 + x789 + x790 - x793 + x262 * x490 + x890 * pr161 + x889 * pr0)
+                - u4 * (pr3 * pr166 + x28 * pr165) - x899 * pr38) - u3 * x201 * x902
+        - u3 * x486 * x909;
+    let x911 = u3 * (x255 * x526 - ig22_lean * (x201 * x255 - x484 * pr34)) + ig33 * x900
+        + ig31 * x901 - x909 * pr162;
+    let x912 = 2.0 * if11 + 2.0 * ig11_gyro;
+    let x913 = x563 - x564 + x3 * x256;
+    let pr69 = x2 * x83;
+    let x914 = x243 * pr29 + pr11 * pr69;
+    let x915 = x560 - x561 + if11 * x9 + x9 * ig11_gyro;
+    let x916 = x567 + x568 + ie22 * x12;
+    let pr52 = x3 * x40;
+    let pr30 = x3 * x236;
+    let pr70 = x2 * x236;
+    let pr35 = x3 * x239;
+    let pr47 = x2 * x239;
+    let x917 = pr45 * pr52 + x4 * (x3 * x258 + x7 * x916 + x264 * pr17 - x6 * x915)
+        + me * (x241 * pr30 + pr5 * pr70) + mf * x914 + mg_gyro * x914
+        + mg_lean * (x246 * pr35 - pr18 * pr47) + x52 * x909 + ig22_lean * pr262
+        - x902 * pr2 - x5 * x913;
+    let x918 = x2 * x83.powi(2) + x80 * x698;
+    let pr141 = ig22_lean * x28;
+    let x919 = x6 * x916 + x7 * x915 + x2 * (ic22 + id22)
+        + mc * (x2 * x40.powi(2) - x45 * pr123) + me * (x2 * x236.powi(2) + x225 * x716)
+        + mf * x918 + mg_gyro * x918 + x255 * pr141 + x29 * x902
+        - mg_lean * (x233 * x717 - x252 * pr47);
+    let x920 = x6 * pr29;
+    let pr146 = x71 * x236;
+    let pr37 = x4 * x71;
+    let x921 = x563 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x716 * pr37))
+        - (x920 + x7 * (x83 * pr22 + x4 * x698)) * pr8 - x266 * pr9;
     let pr24 = l6 * mg_lean;
-    let x983 = x613 + x969 - (pr3 * pr47 + x32 * pr35 - x774 * pr0) * pr24;
-    let x984 = x14.powi(2i32) * ir0;
-    let pr230 = x14.powi(2i32) * x15.powi(2i32);
-    let x985 = pr230 * ir0.powi(3i32);
-    let x986 = x14 * ir0;
-    let pr135 = x14 * x15.powi(2i32);
-    let x987 = pr135 * ir0.powi(3i32);
-    let x988 = x986 + x987;
-    let x989 = x883 * pr151 - u3 * ic33 * x885 + x296 * pr259
-        - u3 * (x2 * x131 + ic22 * (x897 - x119 * pr17))
-        - u3 * (id22 * x902 - id11 * x902) - (x884 + x5 * x898) * pr152
-        + u3 * (x928 - x929) + x930 - x931 - x932 - u3 * (x938 - x939) + x940
-        - u3 * (x947 - x948) + x949;
-    let x990 = pr188;
-    let pr83 = rr.powi(2i32) * md;
+    let x922 = x566 + x908 - (pr3 * pr47 + x28 * pr35 - x717 * pr0) * pr24;
+    let x923 = x12.powi(2) * ir0;
+    let pr230 = x12.powi(2) * x13.powi(2);
+    let x924 = pr230 * ir0.powi(3);
+    let x925 = x12 * ir0;
+    let pr135 = x12 * x13.powi(2);
+    let x926 = pr135 * ir0.powi(3);
+    let x927 = x925 + x926;
+    let x928 = x825 * pr151 - u3 * ic33 * x827 + x258 * pr259
+        - u3 * (x2 * x118 + ic22 * (pr205 - x107 * pr17))
+        - u3 * (id22 * x842 - id11 * x842) - (x826 + x5 * x838) * pr152
+        + u3 * (x867 - x868) + x869 - x870 - x871 - u3 * (x877 - x878) + x879
+        - u3 * (x886 - x887) + x888;
+    let pr83 = rr.powi(2) * md;
     let pr168 = u4 * pr83;
-    let x991 = x990 + 2.0 * pr168;
-    let x992 = x47 * x380;
-    let x993 = x44 * x778;
-    let x994 = x255 * x403;
-    let x995 = x266 * x784;
-    let x996 = x91 * x797;
-    let x997 = x88 * x415;
-    let x998 = x352 * pr29 - x245 * x799 - x3 * (x996 + x997)
-        - x2 * (x88 * x410 + x91 * x800);
-    let x999 = ic11 * x451;
-    let x1000 = x2 * x785;
-    let x1001 = u7 + x114 + x116 - x118;
-    let x1002 = x112 - x115 + x167 - x168;
-    let x1003 = x4 * x1001;
-    let x1004 = x5 * x1002 - x1003;
-    let x1005 = x4 * x1002;
-    let x1006 = x3 * (x155 + x1005);
-    let pr41 = x6 * x118;
-    let x1007 = x10 * pr41;
-    let pr53 = x7 * x118;
-    let x1008 = x14 * pr53;
-    let x1009 = x5 * x1001;
+    let x929 = pr188 + 2.0 * pr168;
+    let x930 = x43 * x339;
+    let x931 = x40 * x721;
+    let x932 = x225 * x361;
+    let x933 = x236 * x727;
+    let x934 = x83 * x740;
+    let x935 = x80 * x373;
+    let x936 = x312 * pr29 - x216 * x742 - x3 * (x934 + x935)
+        - x2 * (x80 * x368 + x83 * x743);
+    let x937 = ic11 * x408;
+    let x938 = x2 * x728;
+    let x939 = u7 + x104 + pr27 - x106;
+    let x940 = x103 - pr54 + x148 - x149;
+    let x941 = x4 * x939;
+    let x942 = x5 * x940 - x941;
+    let x943 = x4 * x940;
+    let x944 = x3 * (x136 + x943);
+    let pr41 = x6 * x106;
+    let x945 = x9 * pr41;
+    let pr53 = x7 * x106;
+    let x946 = x12 * pr53;
+    let x947 = x5 * x939;
     let pr78 = u3 * x5;
-    let x1010 = x128 - x159 * pr78
-        + x4 * (u3 * (x1006 - x1007 + x1008 - x3 * x464) + u4 * x475);
-    let x1011 = x313 + x1005 + x1009;
-    let x1012 = u7 * pr53;
-    let x1013 = u3 * (x626 + x1000 - x10 * x1004) + x1011 * pr56 - x1012 - x6 * x1010;
-    let x1014 = x127
-        - u3 * (x4 * x474 + x5 * (x1006 - x1007 + x1008) - x3 * (x4 * x1004 + x5 * x473))
-        - x475 * pr27;
-    let x1015 = ie33 * x117 + ie31 * pr41;
-    let x1016 = x154 * pr53;
-    let x1017 = ie11 * x1013;
-    let x1018 = x178 * pr53;
-    let x1019 = x153 * x1015;
-    let x1020 = ie31 * x1014;
-    let x1021 = ie22 * (x1016 - x117 * x153);
-    let x1022 = x2 * x819;
-    let x1023 = u7 * pr41;
-    let x1024 = ie31 * x117 + ie11 * pr41;
-    let x1025 = ie22
-        * (u3 * (x627 - x1022 + x14 * x1004) + x1023 - x1011 * pr55 - x7 * x1010);
-    let x1026 = x154 * x1024;
-    let x1027 = x178 * pr41;
-    let x1028 = x152 * x1015;
-    let x1029 = x152 * pr53;
-    let x1030 = ie31 * x1013;
-    let x1031 = x153 * x1024;
-    let x1032 = ie33 * x1014;
-    let x1033 = x112 - x115 + x167 - x204;
-    let x1034 = x1003 - x5 * x1033;
-    let x1035 = x4 * x1033;
-    let x1036 = x3 * (x155 + x1035);
-    let x1037 = x128 - x200 * pr78
-        - x4 * (u3 * (x1007 - x1008 - x1036 + x3 * x491) - u4 * x503);
-    let x1038 = x313 + x1009 + x1035;
-    let x1039 = x117 * x198;
-    let x1040 = if11
-        * (x1012 - x1016 - u3 * (x626 + x1000 + x10 * x1034) - x1038 * pr56 + x6 * x1037
-            + x1039);
-    let x1041 = if22 * (x1016 - x1039);
-    let x1042 = x1023 + u3 * (x627 - x1022 - x14 * x1034) - x1038 * pr55 - x7 * x1037;
-    let x1043 = u3
-        * (x3 * (x4 * x1034 - x5 * x501) + x4 * x502 - x5 * (x1007 - x1008 - x1036));
-    let x1044 = x503 * pr27;
-    let x1045 = x198 * pr41;
-    let x1046 = x112 - x115 + x167 - x217;
-    let x1047 = x1003 - x5 * x1046;
-    let x1048 = x4 * x1046;
-    let x1049 = x3 * (x155 + x1048);
-    let x1050 = x128 - x213 * pr78
-        - x4 * (u3 * (x1007 - x1008 - x1049 + x3 * x506) - u4 * x521);
-    let x1051 = x313 + x1009 + x1048;
-    let x1052 = x117 * x211;
-    let x1053 = ig11_gyro
-        * (x1012 - x1016 - u3 * (x626 + x1000 + x10 * x1047) - x1051 * pr56 + x6 * x1050
-            + x1052);
-    let x1054 = ig22_gyro * (x1016 - x1052);
-    let x1055 = u3 * (x627 - x1022 - x14 * x1047);
-    let x1056 = x1051 * pr55;
-    let x1057 = x7 * x1050;
-    let x1058 = x1023 + x1055 - x1056 - x1057;
-    let x1059 = u3
-        * (x3 * (x4 * x1047 - x5 * x519) + x4 * x520 - x5 * (x1007 - x1008 - x1049));
-    let x1060 = x521 * pr27;
-    let x1061 = x211 * pr41;
-    let x1062 = pr0 * pr7;
-    let x1063 = x853 + x1062;
-    let x1064 = u4 * pr10;
-    let x1065 = x1064 + pr2 * pr7;
-    let x1066 = x3 * (x229 + x531 - x532 - x630);
-    let x1067 = x291 * x1063;
-    let x1068 = x247 * x1065;
-    let x1069 = x230 + x534 - x535 + x56 * x629 - x1063 * pr0 - x1065 * pr2;
-    let x1070 = x229 + x531 - x532 - x630 - x1063 * pr3 - x1065 * pr10;
-    let x1071 = x32 * x1063 - x33 * x1065;
-    let x1072 = x33 * x1063 + x32 * x1065;
-    let x1073 = x31 * x629 + x30 * x1072;
-    let x1074 = x30 * x629 - x31 * x1072;
-    let x1075 = x1066 + x1067 - x1068 - x3 * x533;
-    let x1076 = x31 * x1073 + x30 * x1074;
-    let x1077 = u3 * (x2 * x420 + pr2 * pr14 + x247 * x1069 - x530 * pr10 - x1075 * pr2)
-        + x1076 * pr65 - u10 * x1063
-        - u4 * (x355 - x356 - x33 * x1070 + x537 * pr2 + x1071 * pr10);
-    let x1078 = u5 * (x30 * x1073 - x31 * x1074) - u4 * (x354 + x56 * x537 - x59 * x1071)
+    let x948 = x115 - x140 * pr78
+        + x4 * (u3 * (x944 - x945 + x946 - x3 * x421) + u4 * x432);
+    let x949 = pr111 + x943 + x947;
+    let x950 = u7 * pr53;
+    let x951 = u3 * (x579 + x938 - x9 * x942) + x949 * pr56 - x950 - x6 * x948;
+    let x952 = x114
+        - u3 * (x4 * x431 + x5 * (x944 - x945 + x946) - x3 * (x4 * x942 + x5 * x430))
+        - x432 * pr27;
+    let x953 = ie33 * x105 + ie31 * pr41;
+    let x954 = x135 * pr53;
+    let x955 = ie11 * x951;
+    let x956 = x157 * pr53;
+    let x957 = x134 * x953;
+    let x958 = ie31 * x952;
+    let x959 = ie22 * (x954 - x105 * x134);
+    let x960 = x2 * x762;
+    let x961 = u7 * pr41;
+    let x962 = ie31 * x105 + ie11 * pr41;
+    let x963 = ie22 * (u3 * (x580 - x960 + x12 * x942) + x961 - x949 * pr55 - x7 * x948);
+    let x964 = x135 * x962;
+    let x965 = x157 * pr41;
+    let x966 = x133 * x953;
+    let x967 = x133 * pr53;
+    let x968 = ie31 * x951;
+    let x969 = x134 * x962;
+    let x970 = ie33 * x952;
+    let x971 = x103 - pr54 + x148 - x181;
+    let x972 = x941 - x5 * x971;
+    let x973 = x4 * x971;
+    let x974 = x3 * (x136 + x973);
+    let x975 = x115 - x177 * pr78
+        - x4 * (u3 * (x945 - x946 - x974 + x3 * x448) - u4 * x460);
+    let x976 = pr111 + x947 + x973;
+    let x977 = x105 * x175;
+    let x978 = if11
+        * (x950 - x954 - u3 * (x579 + x938 + x9 * x972) - x976 * pr56 + x6 * x975
+            + x977);
+    let x979 = if22 * (x954 - x977);
+    let x980 = x961 + u3 * (x580 - x960 - x12 * x972) - x976 * pr55 - x7 * x975;
+    let x981 = u3
+        * (x3 * (x4 * x972 - x5 * x458) + x4 * x459 - x5 * (x945 - x946 - x974));
+    let x982 = x460 * pr27;
+    let x983 = x175 * pr41;
+    let x984 = x103 - pr54 + x148 - x193;
+    let x985 = x941 - x5 * x984;
+    let x986 = x4 * x984;
+    let x987 = x3 * (x136 + x986);
+    let x988 = x115 - x189 * pr78
+        - x4 * (u3 * (x945 - x946 - x987 + x3 * x463) - u4 * x478);
+    let x989 = pr111 + x947 + x986;
+    let x990 = x105 * x187;
+    let x991 = ig11_gyro
+        * (x950 - x954 - u3 * (x579 + x938 + x9 * x985) - x989 * pr56 + x6 * x988
+            + x990);
+    let x992 = ig22_gyro * (x954 - x990);
+    let x993 = u3 * (x580 - x960 - x12 * x985);
+    let x994 = x989 * pr55;
+    let x995 = x7 * x988;
+    let x996 = x961 + x993 - x994 - x995;
+    let x997 = u3
+        * (x3 * (x4 * x985 - x5 * x476) + x4 * x477 - x5 * (x945 - x946 - x987));
+    let x998 = x478 * pr27;
+    let x999 = x187 * pr41;
+    let x1000 = pr0 * pr7;
+    let x1001 = x795 + x1000;
+    let x1002 = u4 * pr10;
+    let x1003 = x1002 + pr2 * pr7;
+    let x1004 = x3 * (x202 + x488 - x489 - x583);
+    let x1005 = x255 * x1001;
+    let x1006 = x218 * x1003;
+    let x1007 = x203 + x491 - x492 + x52 * x582 - x1001 * pr0 - x1003 * pr2;
+    let x1008 = x202 + x488 - x489 - x583 - x1001 * pr3 - x1003 * pr10;
+    let x1009 = x28 * x1001 - x29 * x1003;
+    let x1010 = x29 * x1001 + x28 * x1003;
+    let x1011 = x27 * x582 + x26 * x1010;
+    let x1012 = x26 * x582 - x27 * x1010;
+    let x1013 = x1004 + x1005 - x1006 - x3 * x490;
+    let x1014 = x27 * x1011 + x26 * x1012;
+    let x1015 = u3 * (x2 * x378 + pr2 * pr14 + x218 * x1007 - x487 * pr10 - x1013 * pr2)
+        + x1014 * pr65 - u10 * x1001
+        - u4 * (x314 - x315 - x29 * x1008 + x494 * pr2 + x1009 * pr10);
+    let x1016 = u5 * (x26 * x1011 - x27 * x1012)
+        - u4 * (pr171 + x52 * x494 - x55 * x1009)
         - u3
-            * (x765 - x3 * (x225 - x59 * x1069 + x56 * x533)
-                + x56 * (x1066 + x1067 - x1068) - x59 * x530);
-    let x1079 = ig31 * x629 + ig33 * x1065;
-    let x1080 = ig31 * x1077;
-    let x1081 = ig11_lean * x1078;
-    let x1082 = x527 * x1079;
-    let x1083 = x559 * x1063;
-    let x1084 = ig22_lean * (x529 * x1063 - x527 * x1065);
-    let x1085 = x1080 - x1081 - x1082 - x1083 - x1084;
-    let x1086 = ig11_lean * x629 + ig31 * x1065;
-    let x1087 = ig22_lean
+            * (x708 - x3 * (x200 - x55 * x1007 + x52 * x490)
+                + x52 * (x1004 + x1005 - x1006) - x55 * x487);
+    let x1017 = ig31 * x582 + ig33 * x1003;
+    let x1018 = ig31 * x1015;
+    let x1019 = ig11_lean * x1016;
+    let x1020 = x484 * x1017;
+    let x1021 = x514 * x1001;
+    let x1022 = ig22_lean * (x486 * x1001 - x484 * x1003);
+    let x1023 = x1018 - x1019 - x1020 - x1021 - x1022;
+    let x1024 = ig11_lean * x582 + ig31 * x1003;
+    let x1025 = ig22_lean
         * (u3
-            * (x2 * (x565 - x566) + pr0 * pr14 - x291 * x1069 - x530 * pr3 - x1075 * pr0)
-            + x1076 * pr38 + u10 * x1065
-            - u4 * (x561 + x562 + x32 * x1070 + x537 * pr0 + x1071 * pr3)) + x559 * x629
-        + x228 * x1079 + x529 * x1086 - x572 * x1065;
-    let x1088 = ig33 * x1077 - ig31 * x1078 + x527 * x1086 + x572 * x1063
-        - ig22_lean * (x527 * x629 + x228 * x1063);
-    let x1089 = 2.0 * (x88 * x91) + 2.0 * (x245 * pr29);
-    let x1090 = x2 * x143;
-    let x1091 = x2 * x140;
-    let x1092 = x2 * x197;
-    let x1093 = x2 * (x91.powi(2i32) + x88 * x278) - x88 * pr129;
-    let x1094 = x699 - 1.0;
-    let pr204 = x2 * x56;
-    let pr98 = ig22_lean * x300;
-    let pr209 = x2 * x307;
-    let pr247 = ig22_lean * x33.powi(2i32);
-    let x1095 = x303 + x4 * (x189 + x190 - x294 - x1091 - x194 * pr68)
-        + me * (x2 * (x266.powi(2i32) + x255 * x274) - x255 * pr128) + mf * x1093
-        + mg_gyro * x1093
-        + mg_lean * (x2 * (x269.powi(2i32) + x282 * x807) + x807 * pr214) - x305 * pr204
-        + pr3 * pr98 + x301 * pr10 + pr2 * pr209
+            * (x2 * (x520 - x521) + pr0 * pr14 - x255 * x1007 - x487 * pr3 - x1013 * pr0)
+            + x1014 * pr38 + u10 * x1003
+            - u4 * (x516 + x517 + x28 * x1008 + x494 * pr0 + x1009 * pr3)) + x514 * x582
+        + x201 * x1017 + x486 * x1024 - x526 * x1003;
+    let x1026 = ig33 * x1015 - ig31 * x1016 + x484 * x1024 + x526 * x1001
+        - ig22_lean * (x484 * x582 + x201 * x1001);
+    let x1027 = 2.0 * (x80 * x83) + 2.0 * (x216 * pr29);
+    let x1028 = x2 * x128;
+    let x1029 = x2 * x126;
+    let x1030 = x2 * x174;
+    let x1031 = x2 * (x83.powi(2) + x80 * x243) - x80 * pr129;
+    let x1032 = x649 - 1.0;
+    let pr204 = x2 * x52;
+    let pr98 = ig22_lean * x262;
+    let pr209 = x2 * x269;
+    let pr247 = ig22_lean * x29.powi(2);
+    let x1033 = x265 + x4 * (x167 + x168 - x257 - x1029 - x171 * pr68)
+        + me * (x2 * (x236.powi(2) + x225 * x241) - x225 * pr128) + mf * x1031
+        + mg_gyro * x1031 + mg_lean * (x2 * (x239.powi(2) + x246 * x750) + x750 * pr214)
+        - x267 * pr204 + pr3 * pr98 + x263 * pr10 + pr2 * pr209
         - x5
-            * (x297 + x6 * (x185 + x186 + x209 + x223) - x7 * (x188 + x210 + x224)
-                + x1090 + x1092)
+            * (x259 + x6 * (x164 + pr120 + x186 + x199) - x7 * (x166 + pr67 + pr77)
+                + x1028 + x1030)
         - x2
-            * (x59.powi(2i32) * pr247 - mc * (x44.powi(2i32) + x47 * x49)
-                + x5.powi(2i32) * x302
-                + x4.powi(2i32)
-                    * (x7.powi(2i32) * (ie22 + if22 + ig22_gyro) + if11 * x1094
-                        + ig11_gyro * x1094));
-    let x1096 = x88 * pr29 + x91 * x245;
-    let x1097 = x2 * (pr0 * pr141 + x6 * x308 * pr1) + mc * (x47 * pr52 + x49 * pr52)
-        + me * (x255 * pr30 + x242 * x266) + mf * x1096 + mg_gyro * x1096 - x194 * pr46
-        + x307 * pr122
-        + mg_lean * (x252 * x288 - x263 * pr35 + x3 * (x263 * x269 + x288 * x807));
-    let x1098 = x4 * x91;
-    let x1099 = x5 * x88;
-    let x1100 = x5 * x245;
-    let x1101 = x2 * (x195 + x5 * x304)
+            * (x55.powi(2) * pr247 - mc * (x40.powi(2) + x43 * x45) + x5.powi(2) * x264
+                + x4.powi(2)
+                    * (x7.powi(2) * (ie22 + if22 + ig22_gyro) + if11 * x1032
+                        + ig11_gyro * x1032));
+    let x1034 = x80 * pr29 + x83 * x216;
+    let x1035 = x2 * (pr0 * pr141 + x6 * x270 * pr1) + mc * (x43 * pr52 + x45 * pr52)
+        + me * (x225 * pr30 + x213 * x236) + mf * x1034 + mg_gyro * x1034 - x171 * pr46
+        + x269 * pr122
+        + mg_lean * (x222 * x252 - x233 * pr35 + x3 * (x233 * x239 + x252 * x750));
+    let x1036 = x4 * x83;
+    let x1037 = x5 * x80;
+    let x1038 = x5 * x216;
+    let x1039 = x2 * (x172 + x5 * x266)
         - me
-            * (x7 * (pr9 * pr146 - x242 * pr31 - x3 * (x266 * pr37 + x255 * pr31))
-                + x255 * pr125)
-        - (x7 * (x91 * pr9 - x1100 - x3 * (x1098 + x1099)) + x88 * pr68) * pr8;
-    let x1102 = x269 * pr0;
-    let x1103 = x2 * x305
-        - (x3 * (x807 * pr3 + x1102) + x252 * pr3 - pr0 * pr35 - x807 * pr121) * pr24;
-    let x1104 = x3 * x85;
-    let x1105 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1106 = x17 + x1105;
-    let x1107 = ig22_gyro * (u9d + x171 + x515 - x516 - x517);
-    let x1108 = x136 + x452 + 2.0 * x453
-        + x6 * (x179 - x180 - x207 - x221 - x477 - x478 - x497 - x512) - x119 * x621
-        - ic33 * x449 - ie22 * (x1029 - x153 * pr41) - x1030 + x174 * pr53 - x1031
-        - x1032 - if11 * (x127 - x1029 - x1043 - x1044 + x1045) - if22 * (x1029 - x1045)
-        - ig11_gyro * (x127 - x1029 - x1059 - x1060 + x1061)
-        - ig22_gyro * (x1029 - x1061) - x7 * (x181 - x182 + x486 + x587 + x1107);
-    let x1109 = x266 * x822;
-    let x1110 = d3 * (x416 * pr1 + x14 * x352) - x245 * x833 - x836 * pr69 + x831 * pr29;
-    let x1111 = ie11 * x485;
-    let x1112 = ie22 * x472;
-    let x1113 = x152.powi(2i32);
-    let x1114 = ie22 * (x153.powi(2i32) - x1113);
-    let x1115 = ie31 * x485;
-    let x1116 = 2.0 * u7 + x114 + x116;
-    let x1117 = x1116 * pr169;
-    let x1118 = x152 * x154;
+            * (x7 * (pr9 * pr146 - x213 * pr31 - x3 * (x236 * pr37 + x225 * pr31))
+                + x225 * pr125)
+        - (x7 * (x83 * pr9 - x1038 - x3 * (x1036 + x1037)) + x80 * pr68) * pr8;
+    let x1040 = x239 * pr0;
+    let x1041 = x2 * x267
+        - (x3 * (x750 * pr3 + x1040) + x222 * pr3 - pr0 * pr35 - x750 * pr121) * pr24;
+    let x1042 = x3 * x78;
+    let x1043 = x13.powi(2) * ir0.powi(3);
+    let x1044 = ir0 + x1043;
+    let x1045 = ig22_gyro * (u9d + x152 + x472 - x473 - x474);
+    let x1046 = x123 + x409 + 2.0 * x410
+        + x6 * (x158 - x159 - x184 - x197 - x434 - x435 - x454 - x469) - x107 * x574
+        - ic33 * x406 - ie22 * (x967 - x134 * pr41) - x968 + x155 * pr53 - x969 - x970
+        - if11 * (x114 - x967 - x981 - x982 + x983) - if22 * (x967 - x983)
+        - ig11_gyro * (x114 - x967 - x997 - x998 + x999) - ig22_gyro * (x967 - x999)
+        - x7 * (x160 - x161 + x443 + x541 + x1045);
+    let x1047 = x236 * x765;
+    let x1048 = d3 * (x374 * pr1 + x12 * x312) - x216 * x776 - x779 * pr69 + x774 * pr29;
+    let x1049 = ie11 * x442;
+    let x1050 = ie22 * x429;
+    let x1051 = x133.powi(2);
+    let x1052 = ie22 * (x134.powi(2) - x1051);
+    let x1053 = ie31 * x442;
+    let x1054 = 2.0 * u7 + x104 + pr27;
+    let x1055 = x1054 * pr169;
+    let x1056 = x133 * x135;
     let pr92 = x6 * x7;
     let pr134 = x7 * pr25;
     let pr176 = u8 * pr6;
-    let x1119 = if11
-        * (x171 + u4 * (x5 * (x7 * x503 + u8 * pr92) - u8 * pr134 - x6 * x496)
-            + u3 * (x482 - x483 + x499 + x4 * (x7 * x200 - x6 * x641) - x10 * pr176)
-            - x1117 - x1118);
-    let x1120 = x1116 * pr82;
-    let pr219 = x5 * x6.powi(2i32);
-    let x1121 = x170
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x503) + u8 * pr219 - x7 * x496)
-        - u3 * (x460 - x461 + x495 + x14 * pr176 - x4 * (x6 * x200 + x7 * x641)) - x1120;
-    let x1122 = x153 * x198;
-    let x1123 = if22 * (x1113 - x1122);
-    let pr132 = x4.powi(2i32) * pr51;
-    let x1124 = if11
-        * (x1113 - u3 * (x5 * x641 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1122);
-    let pr265 = x712 * pr6;
-    let x1125 = ig11_gyro
-        * (x171 - x1117 - x1118
-            + u4 * (x5 * (x7 * x521 + x712 * pr92) - x712 * pr134 - x6 * x511)
-            + u3 * (x482 - x483 + x514 + x4 * (x7 * x213 - x6 * x646) - x10 * pr265));
-    let x1126 = u4
-        * (x5 * (x7.powi(2i32) * x712 - x6 * x521) + x712 * pr219 - x7 * x511);
-    let x1127 = u3 * (x460 - x461 + x510 + x14 * pr265 - x4 * (x6 * x213 + x7 * x646));
-    let x1128 = x170 - x1120 - x1126 - x1127;
-    let x1129 = x153 * x211;
-    let x1130 = ig22_gyro * (x1113 - x1129);
-    let x1131 = ig11_gyro
-        * (x1113 - u3 * (x5 * x646 - x712 * pr132) - x712 * pr107 + x712 * pr82 - x1129);
-    let x1132 = x266 * pr13;
-    let pr215 = x4 * x7.powi(2i32);
-    let x1133 = x77.powi(2i32) * pr215;
-    let x1134 = x188 + x210 + x224 - ie11 * x15 - if11 * x15 - x15 * ig11_gyro;
-    let x1135 = x185 + x186 + x209 + x223 - x648 - x649 - ie22 * x11;
+    let x1057 = if11
+        * (x152 + u4 * (x5 * (x7 * x460 + u8 * pr92) - u8 * pr134 - x6 * x453)
+            + u3 * (x439 - x440 + x456 + x4 * (x7 * x177 - x6 * x594) - x9 * pr176)
+            - x1055 - x1056);
+    let x1058 = x1054 * pr82;
+    let pr219 = x5 * x6.powi(2);
+    let x1059 = x151 - u4 * (x5 * (u8 * x7.powi(2) - x6 * x460) + u8 * pr219 - x7 * x453)
+        - u3 * (x417 - x418 + x452 + x12 * pr176 - x4 * (x6 * x177 + x7 * x594)) - x1058;
+    let x1060 = x134 * x175;
+    let x1061 = if22 * (x1051 - x1060);
+    let pr132 = x4.powi(2) * pr51;
+    let x1062 = if11
+        * (x1051 - u3 * (x5 * x594 - u8 * pr132) - u8 * pr107 + u8 * pr82 - x1060);
+    let pr265 = x657 * pr6;
+    let x1063 = ig11_gyro
+        * (x152 - x1055 - x1056
+            + u4 * (x5 * (x7 * x478 + x657 * pr92) - x657 * pr134 - x6 * x468)
+            + u3 * (x439 - x440 + x471 + x4 * (x7 * x189 - x6 * x599) - x9 * pr265));
+    let x1064 = u4 * (x5 * (x7.powi(2) * x657 - x6 * x478) + x657 * pr219 - x7 * x468);
+    let x1065 = u3 * (x417 - x418 + x467 + x12 * pr265 - x4 * (x6 * x189 + x7 * x599));
+    let x1066 = x151 - x1058 - x1064 - x1065;
+    let x1067 = x134 * x187;
+    let x1068 = ig22_gyro * (x1051 - x1067);
+    let x1069 = ig11_gyro
+        * (x1051 - u3 * (x5 * x599 - x657 * pr132) - x657 * pr107 + x657 * pr82 - x1067);
+    let x1070 = x236 * pr13;
+    let pr215 = x4 * x7.powi(2);
+    let x1071 = x71.powi(2) * pr215;
+    let x1072 = x166 + pr67 + pr77 - ie11 * x13 - if11 * x13 - x13 * ig11_gyro;
+    let x1073 = x164 + pr120 + x186 + x199 - x601 - x602 - ie22 * x10;
     let pr213 = x3 * pr1;
-    let x1136 = x15 * pr119 - x4 * (x6 * x1134 + x7 * x1135)
-        - (x981 - x7 * (d3 * pr213 - x2 * (x309 + x4 * x278))) * pr8
-        - me * (x2 * (x274 * pr33 + x266 * pr72) + x3 * (x1132 - x1133));
-    let x1137 = 2.0 * x21 + 2.0 * x90;
-    let x1138 = x7 * x1134 + (x7 * (x1100 + x1137 * pr9) + x14 * x88) * pr8
-        + me * (x255 * x602 + x242 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1135;
+    let x1074 = x13 * pr119 - x4 * (x6 * x1072 + x7 * x1073)
+        - (x920 - x7 * (d3 * pr213 - x2 * (x271 + x4 * x243))) * pr8
+        - me * (x2 * (x241 * pr33 + x236 * pr72) + x3 * (x1070 - x1071));
+    let x1075 = 2.0 * x18 + 2.0 * x82;
+    let x1076 = x7 * x1072 + (x7 * (x1038 + x1075 * pr9) + x12 * x80) * pr8
+        + me * (x225 * x555 + x213 * pr72 + 2.0 * (pr30 * pr33)) - x6 * x1073;
     let pr71 = x2 * pr1;
-    let pr221 = x6 * x91;
-    let x1139 = ie31 * x15
+    let pr221 = x6 * x83;
+    let x1077 = ie31 * x13
         + me
-            * (x6 * (x242 * pr37 - pr17 * pr146 - x77.powi(2i32) * pr71)
-                + x7 * (x602 * pr37 - x77 * pr70 + x77.powi(2i32) * pr1 * pr17))
-        - (x91 * pr46 + pr17 * pr221 - x245 * pr6) * pr8;
-    let pr76 = x11 * x14;
-    let x1140 = pr76 * ir0;
-    let pr233 = x15.powi(2i32) * pr76;
-    let x1141 = pr233 * ir0.powi(3i32);
-    let x1142 = x11 * ir0;
-    let pr227 = x11 * x15.powi(2i32);
-    let x1143 = pr227 * ir0.powi(3i32);
-    let x1144 = x1142 + x1143;
-    let x1145 = x27 - rf * (x591 - x7 * x1144);
-    let x1146 = x637 - x638 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131;
-    let x1147 = ig22_lean * (x529.powi(2i32) - x527.powi(2i32));
-    let x1148 = ig31 * x570;
-    let x1149 = ig33 * x527.powi(2i32);
-    let x1150 = x529 * x559;
-    let x1151 = x1147 + x1148 + x1149 + x1150;
-    let x1152 = ig22_lean * x549;
-    let pr248 = ig33 * x228;
-    let x1153 = x527 * pr248;
-    let x1154 = x527 * pr249;
-    let x1155 = x232 - x571 - ig22_lean * x228;
-    let x1156 = x32 * x269;
-    let x1157 = l6 * x33.powi(2i32) * x59;
-    let pr143 = ig33 * x300;
-    let x1158 = ig22_lean * (x298 * pr0 - x300 * pr2)
-        + (x2 * (x269 * pr3 + x282 * pr0) + x3 * (x1156 + x1157)) * pr24 - x300 * pr144
-        + x301 * pr0 + pr2 * pr143;
-    let x1159 = x288 * pr32;
-    let x1160 = x33 * x300;
-    let x1161 = x32 * x298;
-    let x1162 = x32 * x301 - x33 * pr143
-        - mg_lean * (x3 * (x1159 + x269 * pr32) + x263 * pr138 + x252 * pr50)
-        + ig22_lean * (x1160 + x1161);
-    let x1163 = ig31 * x300 - (x33 * pr47 + pr10 * pr35 - x252 * pr2) * pr24;
+            * (x6 * (x213 * pr37 - pr17 * pr146 - x71.powi(2) * pr71)
+                + x7 * (x555 * pr37 - x71 * pr70 + x71.powi(2) * pr1 * pr17))
+        - (x83 * pr46 + pr17 * pr221 - x216 * pr6) * pr8;
+    let pr76 = x10 * x12;
+    let x1078 = pr76 * ir0;
+    let pr233 = x13.powi(2) * pr76;
+    let x1079 = pr233 * ir0.powi(3);
+    let x1080 = x10 * ir0;
+    let pr227 = x10 * x13.powi(2);
+    let x1081 = pr227 * ir0.powi(3);
+    let x1082 = x1080 + x1081;
+    let x1083 = pr11 - rf * (x545 - x7 * x1082);
+    let x1084 = x590 - x591 - x1052 - x1053 + x1061 - x1062 + x1068 - x1069;
+    let x1085 = ig22_lean * (x486.powi(2) - x484.powi(2));
+    let x1086 = ig31 * x525;
+    let x1087 = ig33 * x484.powi(2);
+    let x1088 = x486 * x514;
+    let x1089 = x1085 + x1086 + x1087 + x1088;
+    let x1090 = ig22_lean * x505;
+    let pr248 = ig33 * x201;
+    let x1091 = x484 * pr248;
+    let x1092 = x484 * pr249;
+    let x1093 = x205 - pr249 - ig22_lean * x201;
+    let x1094 = x28 * x239;
+    let x1095 = l6 * x29.powi(2) * x55;
+    let pr143 = ig33 * x262;
+    let x1096 = ig22_lean * (x260 * pr0 - x262 * pr2)
+        + (x2 * (x239 * pr3 + x246 * pr0) + x3 * (x1094 + x1095)) * pr24 - x262 * pr144
+        + x263 * pr0 + pr2 * pr143;
+    let x1097 = x252 * pr32;
+    let x1098 = x29 * x262;
+    let x1099 = x28 * x260;
+    let x1100 = x28 * x263 - x29 * pr143
+        - mg_lean * (x3 * (x1097 + x239 * pr32) + x233 * pr138 + x222 * pr50)
+        + ig22_lean * (x1098 + x1099);
+    let x1101 = ig31 * x262 - (x29 * pr47 + pr10 * pr35 - x222 * pr2) * pr24;
     let pr137 = l6 * u2d;
-    let x1164 = x722 * pr137;
+    let x1102 = x667 * pr137;
     let pr136 = l6 * u1d;
-    let x1165 = x731 * pr136;
-    let x1166 = x573 - x574 - x575 - ig33 * x570 + ig31 * x527.powi(2i32) + x529 * x1155;
-    let x1167 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1168 = x5 * x988 * pr39;
-    let x1169 = x918 + x919 - x920 + x921 + x935 + x936 + x943 + x944;
-    let x1170 = if22 * x937;
-    let x1171 = ig22_gyro * x946;
-    let x1172 = x924 + x925 - x926 + x927 - x1170 - x1171;
-    let x1173 = ig31 * pr10;
-    let x1174 = ig33 * pr10;
-    let x1175 = 2.0 * x699 - 2.0;
-    let x1176 = x7 * (x651 - x652 + d3 * (mf * x88 + mg_gyro * x88) - x308 * pr25)
-        + x33 * (x655 + x1174 - x263 * pr24) - pr3 * pr141 + x255 * pr85;
-    let x1177 = x4 * x304 - x653 + me * (x1132 + x1133) + (pr221 + d3 * pr215) * pr8;
-    let x1178 = x654 + x1173 - (x1156 - x1157) * pr24;
-    let x1179 = x1017 + x1018 - x1019 + x1020 - x1021 - x1040 - x1041 - x1053 - x1054;
-    let x1180 = if22 * x1042;
-    let x1181 = ig22_gyro * x1058;
-    let x1182 = x628 + x1025 + x1026 - x1027 - x1028 + x1180 + x1181;
-    let x1183 = lam_1
-        * (x40
+    let x1103 = x676 * pr136;
+    let x1104 = x527 - x528 - x529 - ig33 * x525 + ig31 * x484.powi(2) + x486 * x1093;
+    let x1105 = x13.powi(4) * ir0.powi(3);
+    let x1106 = x5 * x927 * pr39;
+    let x1107 = x857 + x858 - x859 + x860 + x874 + x875 + x882 + x883;
+    let x1108 = if22 * x876;
+    let x1109 = ig22_gyro * x885;
+    let x1110 = x863 + x864 - x865 + x866 - x1108 - x1109;
+    let x1111 = ig31 * pr10;
+    let x1112 = ig33 * pr10;
+    let x1113 = 2.0 * x649 - 2.0;
+    let x1114 = x7 * (x604 - x605 + d3 * (mf * x80 + mg_gyro * x80) - x270 * pr25)
+        + x29 * (x608 + x1112 - x233 * pr24) - pr3 * pr141 + x225 * pr85;
+    let x1115 = x4 * x266 - x606 + me * (x1070 + x1071) + (pr221 + d3 * pr215) * pr8;
+    let x1116 = x607 + x1111 - (x1094 - x1095) * pr24;
+    let x1117 = x955 + x956 - x957 + x958 - x959 - x978 - x979 - x991 - x992;
+    let x1118 = if22 * x980;
+    let x1119 = ig22_gyro * x996;
+    let x1120 = x581 + x963 + x964 - x965 - x966 + x1118 + x1119;
+    let x1121 = lam_1
+        * (x36
             + x4
-                * (x1104
+                * (x1042
                     - (x2
-                        * (2.0 * x986 + 5.0 * x987 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr135 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x589)
+                        * (2.0 * x925 + 5.0 * x926 - x12 * ir0.powi(3)
+                            - 3.0 * (pr135 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x543)
                         * pr39));
-    let x1184 = d3 * (x7 * (x829 - x830 - x5 * x410) - x6 * x415) + x278 * x836;
-    let x1185 = x4
-        * (me * x7.powi(2i32) * x77.powi(2i32) - x6.powi(2i32) * x308
-            - x7.powi(2i32)
+    let x1122 = d3 * (x7 * (x772 - x773 - x5 * x368) - x6 * x373) + x243 * x779;
+    let x1123 = x4
+        * (me * x7.powi(2) * x71.powi(2) - x6.powi(2) * x270
+            - x7.powi(2)
                 * (ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro
-                    - d3.powi(2i32) * x264)) + x6 * (x192 + x193 - d3 * (x271 + x272))
+                    - d3.powi(2) * x234)) + x6 * (x170 + pr119 - d3 * (pr183 + pr234))
         - pr13 * pr116;
-    let x1186 = ie31 * pr1 + (rr - x26 - d3 * pr25 + x87) * pr74
-        + me * (x274 * pr5 - x77.powi(2i32) * pr134);
-    let x1187 = x6 * x1144;
-    let x1188 = pr222 * ir0;
-    let x1189 = if22 * x1121;
-    let x1190 = ig22_gyro * x1128;
-    let x1191 = x180 + x207 + x221 + x477 + x478 + x497 + x512 - x635 + x636 - x1112
-        - x1189 - x1190;
-    let x1192 = u1d * x772;
-    let x1193 = u2d * x860;
-    let x1194 = lam_1
-        * (x41
+    let x1124 = ie31 * pr1 + (rr - x23 - d3 * pr25 + x79) * pr74
+        + me * (x241 * pr5 - x71.powi(2) * pr134);
+    let x1125 = x6 * x1082;
+    let x1126 = pr222 * ir0;
+    let x1127 = if22 * x1059;
+    let x1128 = ig22_gyro * x1066;
+    let x1129 = x159 + x184 + x197 + x434 + x435 + x454 + x469 - x588 + x589 - x1050
+        - x1127 - x1128;
+    let x1130 = u1d * x715;
+    let x1131 = u2d * x802;
+    let x1132 = lam_1
+        * (x37
             + rf
-                * (2.0 * x592 + 2.0 * x1140 + 5.0 * x1141 - pr226 * ir0.powi(3i32)
-                    - pr76 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr76 * ir0.powi(5i32))));
-    let x1195 = x33 * ((ig22_lean - ig33) * pr0 + l6.powi(2i32) * mg_lean * pr0)
-        - x32 * (x234 - x306 - x288 * pr24 + ig22_lean * pr2);
-    let x1196 = mg_lean * x249 * pr18 + ig31 * pr0;
+                * (2.0 * x546 + 2.0 * x1078 + 5.0 * x1079 - pr226 * ir0.powi(3)
+                    - pr76 * ir0.powi(3) - 3.0 * (pr233 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr76 * ir0.powi(5))));
+    let x1133 = x29 * ((ig22_lean - ig33) * pr0 + l6.powi(2) * mg_lean * pr0)
+        - x28 * (pr144 - x268 - x252 * pr24 + ig22_lean * pr2);
+    let x1134 = mg_lean * x219 * pr18 + ig31 * pr0;
     let pr203 = x1 * pr63;
-    let x1197 = u1d * pr203;
+    let x1135 = u1d * pr203;
     let pr198 = x0 * pr63;
-    let x1198 = u2d * pr198;
-    let x1199 = g * pr138;
-    let x1200 = x577 - x578 + x579 - x1152 - x1153 - x1154;
-    let x1201 = x877 + x758 * pr104;
-    let x1202 = x891 + x892 + x893 + x990;
-    let x1203 = x367 - x810 - x811;
-    let pr177 = rf * x1106;
-    let x1204 = d2 + x7.powi(2i32) * pr16 * pr177;
-    let x1205 = (x5 * x352 - x4 * x415) * pr11 - x88 * x833 - x91 * x831;
-    let x1206 = ie31 * x6 - me * x6 * (x255 * pr37 + x266 * pr31)
-        - x6 * (x4 * x88 + x309) * pr8;
-    let x1207 = lam_1
-        * (x27
+    let x1136 = u2d * pr198;
+    let x1137 = g * pr138;
+    let x1138 = x531 - x532 + x533 - x1090 - x1091 - x1092;
+    let x1139 = x819 + x701 * pr104;
+    let x1140 = x832 + x833 + x834 + pr188;
+    let x1141 = x326 - x753 - x754;
+    let pr177 = rf * x1044;
+    let x1142 = d2 + x7.powi(2) * pr16 * pr177;
+    let x1143 = (x5 * x312 - x4 * x373) * pr11 - x80 * x776 - x83 * x774;
+    let x1144 = ie31 * x6 - me * x6 * (x225 * pr37 + x236 * pr31)
+        - x6 * (x4 * x80 + x271) * pr8;
+    let x1145 = lam_1
+        * (pr11
             + rf
                 * (x7
-                    * (2.0 * x1142 + 5.0 * x1143 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr227 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x589))
-        * pr16;
-    let x1208 = ig31 * x32 - (x263 * pr2 + x288 * pr10) * pr24;
+                    * (2.0 * x1080 + 5.0 * x1081 - x10 * ir0.powi(3)
+                        - 3.0 * (pr227 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x543)) * pr16;
+    let x1146 = ig31 * x28 - (x233 * pr2 + x252 * pr10) * pr24;
     let pr193 = g * x2;
-    let x1209 = pr32 * pr193;
-    let x1210 = x10 * ir0;
-    let x1211 = x172 + x173 + if11 * x152 + x219 - x707 - x709 - pr118;
-    let x1212 = x175 + x206 + x220 - x704 - x705;
-    let x1213 = u5 * (2.0 * x45 - 2.0 * x46);
-    let pr90 = x3 * x49;
-    let x1214 = u3 * (x18 + pr90 - x372) - x1213;
-    let x1215 = 2.0 * x42 + 2.0 * x43;
-    let x1216 = 2.0 * x48 + x1215 * pr44 + 2.0 * (x49 * pr12);
-    let x1217 = 2.0 * x387 + u3 * (2.0 * x23 + 2.0 * x67 - x68 + x241 + x3 * x239)
-        - x4 * (2.0 * x325 - 2.0 * x330 + d2 * pr4);
-    let x1218 = x21 + x64 + x65 + x79 + x90 + x265;
-    let x1219 = x320 + x335 + x336 + u3 * x1218 + x2 * (x323 + u4 * x240)
-        - x3 * (x324 - x326 - x327 - u5 * (x20 + x79));
-    let x1220 = 2.0 * x37 + x405 + u3 * (2.0 * x23 + 2.0 * x244)
-        - u5 * (2.0 * x26 - x87);
-    let x1221 = 2.0 * x21 + x90;
-    let x1222 = 2.0 * (x3 * pr179) + x342 + x347
-        + x4 * (u3 * x85 - d2 * pr12 + x3 * (u5 * d1 + u5 * x85)) + u3 * x1221
-        - u4 * (x86 - x2 * x239);
-    let x1223 = x1 * x1220 - x0 * x1222;
-    let x1224 = x3 * (x362 - x363 - x434 + x435 + u4 * pr18) + x2 * (x361 + u4 * x249)
-        + u3 * (2.0 * x96 - 2.0 * x267 - 2.0 * x268) - l6 * (x107 + x358 - x359 + x959);
-    let x1225 = x417 + x422 + x424 + x425 - u3 * (x18 - x97 + x250 - 2.0 * x251 - x423)
-        + l6 * (x418 + 2.0 * x419);
-    let x1226 = 2.0 * rr - 2.0 * x45 + 2.0 * x46;
-    let x1227 = x733 - x2 * (2.0 * rr - x45 + x46);
-    let pr267 = x1226 * pr14;
-    let x1228 = pr267 - x1215 * pr57;
-    let x1229 = 2.0 * x398 + u4 * (2.0 * rr - x26 - x71 + x72 - x78 + x87 + x254);
-    let x1230 = x24 + x69 + x70 - x275 + x276 - x332;
-    let x1231 = 2.0 * x324 - 2.0 * x327 - x5 * (2.0 * x325 - 2.0 * x330);
-    let x1232 = x3 * x1229 + x2 * x1231;
-    let x1233 = 2.0 * x83 + u4 * (2.0 * rr - 2.0 * x26 + 2.0 * x87);
-    let x1234 = x24 + x86 - x279 - x332;
-    let x1235 = 2.0 * u4 + 2.0 * x313;
-    let x1236 = x343 - x1235 * pr11 + u5 * x1221;
-    let x1237 = x3 * x1233 - x2 * x1236;
-    let x1238 = x1 * x1237 + x1234 * pr42;
-    let x1239 = x362 - x363 - x434 + x435 - l6 * (x355 - 2.0 * x356 - 2.0 * x437);
-    let x1240 = x19 - x98 + x110 + x283 - x735 + x736;
-    let x1241 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x248 - 2.0 * x281);
-    let x1242 = x2 * x1239 + x3 * x1241;
-    let x1243 = 2.0 * (x47 * pr4) + x1213;
-    let pr172 = u5 * x1215;
-    let x1244 = 2.0 * x776 + pr172;
-    let pr210 = x2 * x656;
-    let x1245 = x3 * x1243 + pr210;
-    let x1246 = x26 + x71 - x72 + x78 - x87 - x254;
-    let x1247 = 2.0 * x330 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1248 = 2.0 * x387 - x1246 * pr4 + x4 * x1247;
-    let x1249 = 2.0 * x327 + u3 * (x237 + x782 + pr30) - x5 * x1247;
-    let x1250 = u4 * x1218 + x1246 * pr7;
-    let x1251 = x3 * x1248 - x2 * x1250;
-    let x1252 = 2.0 * x26 - 2.0 * x87;
-    let x1253 = 2.0 * x405 - x4 * x657 - x1252 * pr4;
-    let x1254 = 2.0 * x343 + x5 * x657 + 2.0 * x793;
-    let x1255 = u4 * x1137 + x1252 * pr7;
-    let x1256 = x3 * x1253 - x2 * x1255;
-    let x1257 = x1 * x1256 - x0 * x1254;
-    let x1258 = x99 + x248 + x261 - x262 + x281;
-    let x1259 = u4 * (x96 - x267 - x268 + x286 + x287) + x1258 * pr7;
-    let x1260 = 2.0 * x106 - u5 * (x34 - 2.0 * x100 + x101 + x259);
-    let x1261 = 2.0 * x105 + u5 * (x35 + 2.0 * x102 + x103 + x257);
-    let pr127 = x3 * x288;
-    let x1262 = u3 * (x803 - x804 - pr127) - x5 * x1261 - x4 * x1260;
-    let x1263 = x1258 * pr4 + x4 * x1261 - x5 * x1260;
-    let x1264 = x2 * x1259 + x3 * x1263;
-    let x1265 = 2.0 * d3 + 2.0 * l3;
-    let pr149 = x1265 * pr1;
-    let x1266 = x6 * (u4 * x1265 + 2.0 * (u7 * pr31)) + pr4 * pr149 + u5 * pr149;
-    let x1267 = 2.0 * x658 + u3 * (x41 + x14 * x77 + x601) - x1265 * pr224;
-    let x1268 = x7 * (2.0 * x329 + x1265 * pr27) + pr7 * pr149;
-    let x1269 = x3 * x1266 + x2 * x1268;
-    let x1270 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1235;
-    let x1271 = 2.0 * x606 + 2.0 * x687 - 2.0 * x688;
-    let x1272 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
-    let pr84 = d3 * x1270;
-    let pr101 = x1272 * pr11;
-    let x1273 = x3 * pr84 + x2 * pr101;
-    let pr66 = d3 * x1271;
-    let x1274 = x1 * x1273 - x0 * pr66;
-    let x1275 = 2.0 * x701 + 2.0 * x853 + 2.0 * x1062;
-    let x1276 = 2.0 * x566 + 2.0 * x843 - (2.0 * x54 + 2.0 * x55) * pr38;
-    let x1277 = 2.0 * x562 + 2.0 * x845 + (2.0 * x57 - 2.0 * x58) * pr38
+    let x1147 = pr32 * pr193;
+    let x1148 = x9 * ir0;
+    let x1149 = x153 + x154 + if11 * x133 + x195 - pr192 - pr235 - pr118;
+    let x1150 = pr190 + x183 + x196 - x654 - x655;
+    let x1151 = u5 * (2.0 * x41 - 2.0 * x42);
+    let pr90 = x3 * x45;
+    let x1152 = u3 * (x15 + pr90 - x331) - x1151;
+    let x1153 = 2.0 * x38 + 2.0 * x39;
+    let x1154 = 2.0 * x44 + x1153 * pr44 + 2.0 * (x45 * pr12);
+    let x1155 = 2.0 * x346 + u3 * (2.0 * x20 + 2.0 * x61 - x62 + x212 + x3 * x210)
+        - x4 * (2.0 * x286 - 2.0 * x290 + d2 * pr4);
+    let x1156 = x18 + x58 + x59 + x73 + x82 + x235;
+    let x1157 = x281 + x295 + x296 + u3 * x1156 + x2 * (x284 + u4 * x211)
+        - x3 * (x285 - x287 - x288 - u5 * (x17 + x73));
+    let x1158 = 2.0 * x33 + x363 + u3 * (2.0 * x20 + 2.0 * x215)
+        - u5 * (2.0 * x23 - x79);
+    let x1159 = 2.0 * x18 + x82;
+    let x1160 = 2.0 * (x3 * pr179) + x302 + x307
+        + x4 * (u3 * x78 - d2 * pr12 + x3 * (u5 * d1 + u5 * x78)) + u3 * x1159
+        - u4 * (pr129 - x2 * x210);
+    let x1161 = x1 * x1158 - x0 * x1160;
+    let x1162 = x3 * (x321 - x322 - x392 + x393 + u4 * pr18) + x2 * (x320 + u4 * x219)
+        + u3 * (2.0 * x88 - 2.0 * x237 - 2.0 * x238) - l6 * (x99 + x317 - x318 + x898);
+    let x1163 = x375 + x380 + x382 + x383 - u3 * (x15 - x89 + x220 - 2.0 * x221 - x381)
+        + l6 * (x376 + 2.0 * x377);
+    let x1164 = 2.0 * rr - 2.0 * x41 + 2.0 * x42;
+    let x1165 = pr123 - x2 * (2.0 * rr - x41 + x42);
+    let pr267 = x1164 * pr14;
+    let x1166 = pr267 - x1153 * pr57;
+    let x1167 = 2.0 * pr174 + u4 * (2.0 * rr - x23 - x65 + x66 - x72 + x79 + x224);
+    let x1168 = x21 + x63 + x64 - pr207 + pr128 - x292;
+    let x1169 = 2.0 * x285 - 2.0 * x288 - x5 * (2.0 * x286 - 2.0 * x290);
+    let x1170 = x3 * x1167 + x2 * x1169;
+    let x1171 = 2.0 * x76 + u4 * (2.0 * rr - 2.0 * x23 + 2.0 * x79);
+    let x1172 = x21 + pr129 - pr208 - x292;
+    let x1173 = 2.0 * u4 + 2.0 * pr111;
+    let x1174 = x303 - x1173 * pr11 + u5 * x1159;
+    let x1175 = x3 * x1171 - x2 * x1174;
+    let x1176 = x1 * x1175 + x1172 * pr42;
+    let x1177 = x321 - x322 - x392 + x393 - l6 * (x314 - 2.0 * x315 - 2.0 * x395);
+    let x1178 = x16 - x90 + pr214 + x247 - x679 + pr241;
+    let x1179 = 2.0 * x96 - u4 * (2.0 * rr - 2.0 * x91 - 2.0 * pr95 - 2.0 * x245);
+    let x1180 = x2 * x1177 + x3 * x1179;
+    let x1181 = 2.0 * (x43 * pr4) + x1151;
+    let pr172 = u5 * x1153;
+    let x1182 = 2.0 * x719 + pr172;
+    let pr210 = x2 * x609;
+    let x1183 = x3 * x1181 + pr210;
+    let x1184 = x23 + x65 - x66 + x72 - x79 - x224;
+    let x1185 = 2.0 * x290 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1186 = 2.0 * x346 - x1184 * pr4 + x4 * x1185;
+    let x1187 = 2.0 * x288 + u3 * (pr29 + x725 + pr30) - x5 * x1185;
+    let x1188 = u4 * x1156 + x1184 * pr7;
+    let x1189 = x3 * x1186 - x2 * x1188;
+    let x1190 = 2.0 * x23 - 2.0 * x79;
+    let x1191 = 2.0 * x363 - x4 * x610 - x1190 * pr4;
+    let x1192 = 2.0 * x303 + x5 * x610 + 2.0 * x736;
+    let x1193 = u4 * x1075 + x1190 * pr7;
+    let x1194 = x3 * x1191 - x2 * x1193;
+    let x1195 = x1 * x1194 - x0 * x1192;
+    let x1196 = x91 + pr95 + x231 - x232 + x245;
+    let x1197 = u4 * (x88 - x237 - x238 + x250 + x251) + x1196 * pr7;
+    let x1198 = 2.0 * x98 - u5 * (x30 - 2.0 * x92 + x93 + x229);
+    let x1199 = 2.0 * x97 + u5 * (x31 + 2.0 * x94 + x95 + x227);
+    let pr127 = x3 * x252;
+    let x1200 = u3 * (x746 - x747 - pr127) - x5 * x1199 - x4 * x1198;
+    let x1201 = x1196 * pr4 + x4 * x1199 - x5 * x1198;
+    let x1202 = x2 * x1197 + x3 * x1201;
+    let x1203 = 2.0 * d3 + 2.0 * l3;
+    let pr149 = x1203 * pr1;
+    let x1204 = x6 * (u4 * x1203 + 2.0 * (u7 * pr31)) + pr4 * pr149 + u5 * pr149;
+    let x1205 = 2.0 * x611 + u3 * (x37 + x12 * x71 + x554) - x1203 * pr224;
+    let x1206 = x7 * (2.0 * pr58 + x1203 * pr27) + pr7 * pr149;
+    let x1207 = x3 * x1204 + x2 * x1206;
+    let x1208 = (2.0 * u5 + 2.0 * pr4) * pr1 + x6 * x1173;
+    let x1209 = 2.0 * x559 + 2.0 * x638 - 2.0 * pr224;
+    let x1210 = 2.0 * u7 + 2.0 * x104 + 2.0 * pr27;
+    let pr84 = d3 * x1208;
+    let pr101 = x1210 * pr11;
+    let x1211 = x3 * pr84 + x2 * pr101;
+    let pr66 = d3 * x1209;
+    let x1212 = x1 * x1211 - x0 * pr66;
+    let x1213 = 2.0 * x651 + 2.0 * x795 + 2.0 * x1000;
+    let x1214 = 2.0 * x521 + 2.0 * pr161 - (2.0 * x50 + 2.0 * x51) * pr38;
+    let x1215 = 2.0 * x517 + 2.0 * x787 + (2.0 * x53 - 2.0 * x54) * pr38
         + 2.0 * (pr0 * pr4);
-    let pr139 = l6 * x1275;
-    let pr140 = l6 * x1277;
-    let x1278 = x2 * pr139 + x3 * pr140;
-    let x1279 = x1 * x1222 + x0 * x1220;
-    let x1280 = x0 * x1237 - x1234 * pr43;
-    let x1281 = x0 * x1273 + x1 * pr66;
-    let x1282 = x245 * x1222 - x91 * x1220;
-    let x1283 = x659 - x4 * x443;
-    let x1284 = x660 + x5 * x443;
-    let x1285 = x3 * x118;
-    let x1286 = ic11 * x1283;
-    let x1287 = ic31 * x1284;
-    let x1288 = x293 * pr124;
-    let x1289 = ic22 * (x119 * pr16 + x1285);
-    let x1290 = x296 * pr206;
-    let x1291 = x293 * pr205;
-    let x1292 = x3 * x117;
-    let x1293 = x144 * pr16;
-    let x1294 = id11 * (x659 + x1285 - x4 * x457 + x1293);
-    let x1295 = id22 * (x1285 + x1293);
-    let x1296 = x144 * pr22;
-    let x1297 = pr22 + x664 - x665;
-    let x1298 = (x3 - x662 - x663) * pr27;
-    let pr36 = x14 * x15;
-    let pr75 = x10 * x11;
-    let x1299 = u3 * (pr36 - x2 * pr126 + pr75);
-    let x1300 = u7 * x3;
-    let x1301 = x1298 + x1300 - x4 * (x156 + x157 - x158 + x1299);
-    let x1302 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x666) + u7 * pr22;
-    let x1303 = x7 * x1302;
-    let pr150 = x1297 * pr19;
-    let x1304 = x10 * pr150;
-    let x1305 = x469 - x594 + x6 * x1301 + x1303 + x1304;
-    let x1306 = pr150;
-    let x1307 = u4 * (x662 + x663);
-    let x1308 = x667 + x4 * (x3 * (u4 + x155 + x463 + x1306) - x1307)
-        + x5 * (x156 + x157 - x158 + x445 + x1299);
-    let x1309 = x15 * x154;
-    let x1310 = ie11 * x1305;
-    let x1311 = ie31 * x1308;
-    let x1312 = ie22 * (x1309 + x153 * pr16);
-    let x1313 = x6 * x1302;
-    let x1314 = x14 * pr150;
-    let x1315 = ie22 * (x484 + x593 + x1313 + x1314 - x7 * x1301);
-    let x1316 = x15 * x152;
-    let x1317 = ie22 * (x11 * x153 + x1316);
-    let x1318 = ie31 * x1305;
-    let x1319 = ie33 * x1308;
-    let x1320 = x1298 + x1300 - x4 * (x156 - x158 + x199 + x1299);
-    let x1321 = x198 * pr16;
-    let x1322 = if11 * (x495 - x594 + x1303 + x1304 + x1309 + x6 * x1320 + x1321);
-    let x1323 = if22 * (x1309 + x1321);
-    let x1324 = x499 + x593 + x1313 + x1314 - x7 * x1320;
-    let x1325 = x11 * x198;
-    let x1326 = if11
-        * (x667 + x1316 + x5 * (x156 - x158 + x199 + x445 + x1299)
-            - x4 * (x1307 - x3 * (u4 + x155 + x490 + x1306)) + x1325);
-    let x1327 = if22 * (x1316 + x1325);
-    let x1328 = x1298 + x1300 - x4 * (x156 - x158 + x212 + x1299);
-    let x1329 = x211 * pr16;
-    let x1330 = ig11_gyro * (x510 - x594 + x1303 + x1304 + x1309 + x6 * x1328 + x1329);
-    let x1331 = ig22_gyro * (x1309 + x1329);
-    let x1332 = x514 + x593 + x1313 + x1314 - x7 * x1328;
-    let x1333 = x11 * x211;
-    let x1334 = ig11_gyro
-        * (x667 + x1316 + x5 * (x156 - x158 + x212 + x445 + x1299)
-            - x4 * (x1307 - x3 * (u4 + x155 + x505 + x1306)) + x1333);
-    let x1335 = ig22_gyro * (x1316 + x1333);
-    let x1336 = x2 * pr91 - x291 * x300 - x247 * x298;
-    let x1337 = x56 * pr23 + x298 * pr2 - x300 * pr0;
-    let x1338 = x32 * x300;
-    let x1339 = x33 * x298;
-    let x1340 = x1160 - x1161;
-    let x1341 = x31 * pr23 + x30 * x1340;
-    let x1342 = x30 * pr23 - x31 * x1340;
-    let x1343 = x2 - x2 * x59.powi(2i32) - x300 * pr3 + x298 * pr10;
-    let x1344 = x3 - x1338 - x1339;
-    let x1345 = pr89 + u5 * (x31 * x1341 + x30 * x1342);
-    let x1346 = x523 - x543 - x544 + u10 * x300 - u3 * (x1336 * pr2 + x247 * x1337)
-        - x32 * x1345 - u4 * (x33 * x1343 + x1344 * pr10);
-    let x1347 = x553 - x554 + x3 * (x550 + x551 + x1337 * pr103)
-        - (x1338 + x1339) * pr167 - u3 * x56 * x1336 - u5 * (x30 * x1341 - x31 * x1342);
-    let x1348 = ig22_lean * (x300 * x529 + x298 * x527);
-    let x1349 = ig31 * x1346;
-    let x1350 = ig11_lean * x1347;
-    let x1351 = x300 * x559;
-    let x1352 = x301 * x527;
-    let x1353 = x1348 + x1349 - x1350 + x1351 + x1352;
-    let x1354 = ig22_lean
-        * (x564 + x567 - x568 + u4 * (x32 * x1343 - x1344 * pr3)
-            + u3 * (x291 * x1337 - x1336 * pr0) + u10 * x298 - x33 * x1345) - x559 * pr23
-        - x228 * x301 - x298 * x572 - x299 * x529;
-    let x1355 = ig22_lean * (x228 * x300 + x527 * pr23) + ig33 * x1346 - ig31 * x1347
-        - x300 * x572 - x299 * x527;
-    let x1356 = x3 * x131 + x674 + x675 - ic31 * x1283 + ic33 * x1284 + x296 * pr124
-        + ic22 * (x119 * pr22 + x1292) + id11 * (x660 - x1292 + x5 * x457 - x1296)
-        + id22 * (x1292 + x1296) - x1317 - x1318 + x1319 + x1326 - x1327 + x1334 - x1335;
-    let x1357 = u5 - x113;
-    let x1358 = x1357 * pr184;
-    let x1359 = x1357 * pr186;
-    let x1360 = u5 + u6 - x113;
-    let x1361 = id11 * (x5 * x144 - x5 * x1360);
-    let pr218 = x4.powi(2i32) * x905;
-    let x1362 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
-    let x1363 = x165 * pr25 - x1362 + x7 * x466;
-    let x1364 = u3 * (2.0 * pr9 - x5 * pr217);
-    let x1365 = x4 * x165 - x1364;
-    let x1366 = x154 * pr1;
-    let x1367 = ie11 * x1363;
-    let x1368 = ie31 * x1365;
-    let x1369 = ie22 * (x5 * x153 - x1366);
-    let x1370 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
-    let x1371 = ie22 * (x165 * pr48 + x1370 - x6 * x466);
-    let x1372 = ie31 * x1363;
-    let x1373 = ie33 * x1365;
-    let x1374 = x5 * x198;
-    let x1375 = if22 * (x1366 - x1374);
-    let x1376 = if11 * (x203 * pr25 - x1362 + x1366 + x7 * x493 - x1374);
-    let x1377 = x203 * pr48 + x1370 - x6 * x493;
-    let x1378 = if11 * (x4 * x203 - x1364);
-    let x1379 = x5 * x211;
-    let x1380 = ig22_gyro * (x1366 - x1379);
-    let x1381 = ig11_gyro * (x216 * pr25 - x1362 + x1366 + x7 * x508 - x1379);
-    let x1382 = x216 * pr48 + x1370 - x6 * x508;
-    let x1383 = ig11_gyro * (x4 * x216 - x1364);
-    let x1384 = x4 - x30 * x56 - x31 * x59;
-    let x1385 = x5 - x31 * x56 + x30 * x59;
-    let x1386 = x30 * x1384 + x31 * x1385;
-    let x1387 = x230 + x534 - x535 + u10 * x59;
-    let x1388 = x419 - x545 - x1386 * pr65 - x33 * x1387
-        + u3 * (x61 + x246 + x951 * pr2 + x247 * x713);
-    let x1389 = x555 - u5 * (x30 * x1385 - x31 * x1384)
-        - u3 * (x3 * (x57 - x58 + x59 * x713) - x56 * x951);
-    let x1390 = x307 * x527;
-    let x1391 = ig31 * x1388;
-    let x1392 = ig11_lean * x1389;
-    let x1393 = x559 * pr0;
-    let x1394 = ig22_lean * (x529 * pr0 - x527 * pr2);
-    let x1395 = x1390 - x1391 + x1392 - x1393 - x1394;
-    let x1396 = ig22_lean
-        * (x566 + x569 + x1386 * pr38 + u3 * (x60 - x290 + x291 * x713 - x951 * pr0)
-            - x32 * x1387) - x56 * x559 - x228 * x307 - x572 * pr2 - x305 * x529;
-    let x1397 = ig22_lean * (x56 * x527 - x228 * pr0) - x305 * x527 - ig33 * x1388
-        + ig31 * x1389 + x572 * pr0;
-    let x1398 = x119 * x140 - x4 * pr86 - x4 * pr87 + x693 + x1357 * pr187
-        - x1357 * pr185 + id11 * (x4 * x144 - x4 * x1360)
-        - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1372 - x1373
-        + x4 * (if22 * x643 - if11 * x643) - x1378 - x1383
-        - x4 * (x6 * x942 + x7 * (x219 - x709));
-    let x1399 = pr4 * pr83;
-    let x1400 = x245 * x1254 + x1255 * pr69 - x1253 * pr29;
-    let x1401 = x2 + x696 + x697;
-    let x1402 = u7 + x114 - x116 - x1401 * pr19;
-    let x1403 = x1401 * pr78;
-    let pr93 = x6 * x1402;
-    let x1404 = ie11 * pr93;
-    let x1405 = x6 * (x176 + x177 - ie22 * x154);
-    let x1406 = ie31 * (2.0 * x115 - x167 + 2.0 * x168 - x1403);
-    let pr73 = x7 * x1402;
-    let x1407 = ie22 * pr73;
-    let x1408 = x7 * (2.0 * x176 + x177 - ie11 * x154);
-    let x1409 = ie31 * pr93;
-    let x1410 = ie33 * (2.0 * x115 - x167 + x168 - x1403);
-    let x1411 = if11 * (x6 * x154 + pr93);
-    let x1412 = 2.0 * x115 - 2.0 * x167 - x1403;
-    let x1413 = ig11_gyro * pr93;
-    let x1414 = x6 * (ig11_gyro * x154 - x708);
-    let x1415 = x2 + x953 + x954;
-    let x1416 = x546 + x547;
-    let x1417 = 2.0 * x1064 - x32 * x1416 + u3 * x1415 * pr2;
-    let x1418 = u3 * (pr204 + x56 * x955);
-    let x1419 = ig11_lean * (2.0 * x550 + x556 - x557 - x1418);
-    let x1420 = x32 * x559;
-    let x1421 = ig33 * pr250;
-    let x1422 = ig31 * x1417;
-    let x1423 = ig22_lean * (x538 + x539);
-    let x1424 = x1419 + x1420 - x1421 + x1422 + x1423;
-    let x1425 = x33 * (x232 - 2.0 * x571 - pr248)
-        - ig22_lean * (2.0 * x853 - x33 * x1416 + x1415 * pr79);
-    let x1426 = x32 * x1155 - ig33 * x1417
-        - ig31 * (x538 + 2.0 * x550 + x556 - x557 - x1418);
-    let x1427 = 2.0 * x129 - x130 + x617 + ic22 * x117 + id22 * x117 + x6 * x174
-        + x7 * pr117 - x1409 - x1410 - ie22 * (x167 + x168) - if11 * x1412
-        - if22 * (x167 + x204) - ig11_gyro * x1412 - ig22_gyro * (x167 + x217);
-    let x1428 = x245 * pr66 - pr69 * pr101 - pr29 * pr84;
-    let x1429 = u3 * (x5 * x10 + pr132);
-    let x1430 = ie11 * (x149 - x151 - x1429);
-    let x1431 = u3 * (x7 * pr126 - x5 * x14);
-    let x1432 = x148 + x150 + x1431;
-    let x1433 = ie22 * x1432;
-    let x1434 = x147 - x1429;
-    let x1435 = x147 - 2.0 * x149 + 2.0 * x151 + x1429;
-    let x1436 = if11 * x1435;
-    let x1437 = ig11_gyro * x1435;
-    let x1438 = x114 - pr264;
-    let x1439 = if11 * x1438;
-    let x1440 = x146 - x1431;
-    let x1441 = ig11_gyro * x1438;
-    let x1442 = x708 - x1441;
-    let x1443 = ig11_gyro * x1440;
-    let x1444 = x709 - x1443;
-    let x1445 = x707 + x709 - if11 * x1440 - x1443;
-    let x1446 = x11 * x1442;
-    let x1447 = u3 * (x56 * x247 + x32 * pr91);
-    let x1448 = x525 - x1447;
-    let x1449 = 2.0 * x233 + x529 * (ig11_lean - ig33)
-        + ig22_lean * (x227 + x528 - u3 * (x56 * x291 - x33 * pr91));
-    let x1450 = pr142 - ig33 * (x226 - x526 + x1447) - ig11_lean * x527;
-    let x1451 = x1220 * pr208 - x1220 * pr129;
-    let x1452 = x668 + x669 + x1310 - x1311 - x1312 + x1322 - x1323 + x1330 - x1331;
-    let x1453 = if22 * x1324;
-    let x1454 = ig22_gyro * x1332;
-    let x1455 = x670 + x671 - x672 - x673 + x1315 + x1453 + x1454;
-    let x1456 = x685 - x686 - x1367 + x1368 - x1369 + x1375 - x1376 + x1380 - x1381;
-    let x1457 = if22 * x1377;
-    let x1458 = ig22_gyro * x1382;
-    let x1459 = x689 + x690 - x691 - x692 + x1371 + x1457 + x1458;
-    let x1460 = x278 * x1255 + x1253 * pr11;
-    let x1461 = x700 - x1404 - x1405 - x1406 - x1411 - x1413 - x1414;
-    let pr260 = x235 * pr73;
-    let x1462 = x1407 + x1408 + pr260;
-    let x1463 = x278 * pr101 - d3.powi(2i32) * x7 * x1270;
-    let x1464 = x175 + x206 + x220 - x702 + x1430 - x1436 - x1437;
-    let x1465 = if22 * x1432;
-    let pr236 = ig22_gyro * x1432;
-    let x1466 = pr236;
-    let x1467 = x172 + 2.0 * x173 - x703 - x1433 - x1465 - x1466;
-    let x1468 = x706 + x708 - x1439 - x1441;
-    let x1469 = x88 * x1222 + x1220 * pr29;
-    let x1470 = x91 * x1233 - x1234 * pr104;
-    let x1471 = x88 * x1254 + x91 * x1253;
-    let x1472 = x88 * pr66 + x91 * pr84;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+    let pr139 = l6 * x1213;
+    let pr140 = l6 * x1215;
+    let x1216 = x2 * pr139 + x3 * pr140;
+    let x1217 = x1 * x1160 + x0 * x1158;
+    let x1218 = x0 * x1175 - x1172 * pr43;
+    let x1219 = x0 * x1211 + x1 * pr66;
+    let x1220 = x216 * x1160 - x83 * x1158;
+    let x1221 = x612 - x4 * x401;
+    let x1222 = x613 + x5 * x401;
+    let x1223 = x3 * x106;
+    let x1224 = ic11 * x1221;
+    let x1225 = ic31 * x1222;
+    let x1226 = x256 * pr124;
+    let x1227 = ic22 * (x107 * pr16 + x1223);
+    let x1228 = x258 * pr206;
+    let x1229 = x256 * pr205;
+    let x1230 = x3 * x105;
+    let x1231 = x129 * pr16;
+    let x1232 = id11 * (x612 + x1223 - x4 * x414 + x1231);
+    let x1233 = id22 * (x1223 + x1231);
+    let x1234 = x129 * pr22;
+    let x1235 = pr22 + x616 - pr222;
+    let x1236 = (x3 - x615 - pr133) * pr27;
+    let pr36 = x12 * x13;
+    let pr75 = x9 * x10;
+    let x1237 = u3 * (pr36 - x2 * pr126 + pr75);
+    let x1238 = u7 * x3;
+    let x1239 = x1236 + x1238 - x4 * (x137 + x138 - x139 + x1237);
+    let x1240 = u4 * (x2 - x2 * x4.powi(2) + x5 * x617) + u7 * pr22;
+    let x1241 = x7 * x1240;
+    let pr150 = x1235 * pr19;
+    let x1242 = x9 * pr150;
+    let x1243 = x426 - x548 + x6 * x1239 + x1241 + x1242;
+    let x1244 = u4 * (x615 + pr133);
+    let x1245 = x618 + x4 * (x3 * (u4 + x136 + x420 + pr150) - x1244)
+        + x5 * (x137 + x138 - x139 + pr57 + x1237);
+    let x1246 = x13 * x135;
+    let x1247 = ie11 * x1243;
+    let x1248 = ie31 * x1245;
+    let x1249 = ie22 * (x1246 + x134 * pr16);
+    let x1250 = x6 * x1240;
+    let x1251 = x12 * pr150;
+    let x1252 = ie22 * (x441 + x547 + x1250 + x1251 - x7 * x1239);
+    let x1253 = x13 * x133;
+    let x1254 = ie22 * (x10 * x134 + x1253);
+    let x1255 = ie31 * x1243;
+    let x1256 = ie33 * x1245;
+    let x1257 = x1236 + x1238 - x4 * (x137 - x139 + x176 + x1237);
+    let x1258 = x175 * pr16;
+    let x1259 = if11 * (x452 - x548 + x1241 + x1242 + x1246 + x6 * x1257 + x1258);
+    let x1260 = if22 * (x1246 + x1258);
+    let x1261 = x456 + x547 + x1250 + x1251 - x7 * x1257;
+    let x1262 = x10 * x175;
+    let x1263 = if11
+        * (x618 + x1253 + x5 * (x137 - x139 + x176 + pr57 + x1237)
+            - x4 * (x1244 - x3 * (u4 + x136 + x447 + pr150)) + x1262);
+    let x1264 = if22 * (x1253 + x1262);
+    let x1265 = x1236 + x1238 - x4 * (x137 - x139 + x188 + x1237);
+    let x1266 = x187 * pr16;
+    let x1267 = ig11_gyro * (x467 - x548 + x1241 + x1242 + x1246 + x6 * x1265 + x1266);
+    let x1268 = ig22_gyro * (x1246 + x1266);
+    let x1269 = x471 + x547 + x1250 + x1251 - x7 * x1265;
+    let x1270 = x10 * x187;
+    let x1271 = ig11_gyro
+        * (x618 + x1253 + x5 * (x137 - x139 + x188 + pr57 + x1237)
+            - x4 * (x1244 - x3 * (u4 + x136 + x462 + pr150)) + x1270);
+    let x1272 = ig22_gyro * (x1253 + x1270);
+    let x1273 = x2 * pr91 - x255 * x262 - x218 * x260;
+    let x1274 = x52 * pr23 + x260 * pr2 - x262 * pr0;
+    let x1275 = x28 * x262;
+    let x1276 = x29 * x260;
+    let x1277 = x1098 - x1099;
+    let x1278 = x27 * pr23 + x26 * x1277;
+    let x1279 = x26 * pr23 - x27 * x1277;
+    let x1280 = x2 - x2 * x55.powi(2) - x262 * pr3 + x260 * pr10;
+    let x1281 = x3 - x1275 - x1276;
+    let x1282 = pr89 + u5 * (x27 * x1278 + x26 * x1279);
+    let x1283 = x480 - x499 - x500 + u10 * x262 - u3 * (x1273 * pr2 + x218 * x1274)
+        - x28 * x1282 - u4 * (x29 * x1280 + x1281 * pr10);
+    let x1284 = x508 - x509 + x3 * (pr167 + x506 + x1274 * pr103)
+        - (x1275 + x1276) * pr167 - u3 * x52 * x1273 - u5 * (x26 * x1278 - x27 * x1279);
+    let x1285 = ig22_lean * (x262 * x486 + x260 * x484);
+    let x1286 = ig31 * x1283;
+    let x1287 = ig11_lean * x1284;
+    let x1288 = x262 * x514;
+    let x1289 = x263 * x484;
+    let x1290 = x1285 + x1286 - x1287 + x1288 + x1289;
+    let x1291 = ig22_lean
+        * (x519 + x522 - x523 + u4 * (x28 * x1280 - x1281 * pr3)
+            + u3 * (x255 * x1274 - x1273 * pr0) + u10 * x260 - x29 * x1282) - x514 * pr23
+        - x201 * x263 - x260 * x526 - x261 * x486;
+    let x1292 = ig22_lean * (x201 * x262 + x484 * pr23) + ig33 * x1283 - ig31 * x1284
+        - x262 * x526 - x261 * x484;
+    let x1293 = x3 * x118 + x625 + x626 - ic31 * x1221 + ic33 * x1222 + x258 * pr124
+        + ic22 * (x107 * pr22 + x1230) + id11 * (x613 - x1230 + x5 * x414 - x1234)
+        + id22 * (x1230 + x1234) - x1254 - x1255 + x1256 + x1263 - x1264 + x1271 - x1272;
+    let x1294 = u5 - pr4;
+    let x1295 = x1294 * pr184;
+    let x1296 = x1294 * pr186;
+    let x1297 = u5 + u6 - pr4;
+    let x1298 = id11 * (x5 * x129 - x5 * x1297);
+    let pr218 = x4.powi(2) * x845;
+    let x1299 = u3 * (2.0 * pr46 + 2.0 * x8 + x6 * pr218);
+    let x1300 = x146 * pr25 - x1299 + x7 * x423;
+    let x1301 = u3 * (2.0 * pr9 - x5 * pr217);
+    let x1302 = x4 * x146 - x1301;
+    let x1303 = x135 * pr1;
+    let x1304 = ie11 * x1300;
+    let x1305 = ie31 * x1302;
+    let x1306 = ie22 * (x5 * x134 - x1303);
+    let x1307 = u3 * (2.0 * pr68 - 2.0 * x11 - x7 * pr218);
+    let x1308 = ie22 * (x146 * pr48 + x1307 - x6 * x423);
+    let x1309 = ie31 * x1300;
+    let x1310 = ie33 * x1302;
+    let x1311 = x5 * x175;
+    let x1312 = if22 * (x1303 - x1311);
+    let x1313 = if11 * (x180 * pr25 - x1299 + x1303 + x7 * x450 - x1311);
+    let x1314 = x180 * pr48 + x1307 - x6 * x450;
+    let x1315 = if11 * (x4 * x180 - x1301);
+    let x1316 = x5 * x187;
+    let x1317 = ig22_gyro * (x1303 - x1316);
+    let x1318 = ig11_gyro * (x192 * pr25 - x1299 + x1303 + x7 * x465 - x1316);
+    let x1319 = x192 * pr48 + x1307 - x6 * x465;
+    let x1320 = ig11_gyro * (x4 * x192 - x1301);
+    let x1321 = x4 - x26 * x52 - x27 * x55;
+    let x1322 = x5 - x27 * x52 + x26 * x55;
+    let x1323 = x26 * x1321 + x27 * x1322;
+    let x1324 = x203 + x491 - x492 + u10 * x55;
+    let x1325 = x377 - x501 - x1323 * pr65 - x29 * x1324
+        + u3 * (pr122 + x217 + x890 * pr2 + x218 * x658);
+    let x1326 = x510 - u5 * (x26 * x1322 - x27 * x1321)
+        - u3 * (x3 * (x53 - x54 + x55 * x658) - x52 * x890);
+    let x1327 = x269 * x484;
+    let x1328 = ig31 * x1325;
+    let x1329 = ig11_lean * x1326;
+    let x1330 = x514 * pr0;
+    let x1331 = ig22_lean * (x486 * pr0 - x484 * pr2);
+    let x1332 = x1327 - x1328 + x1329 - x1330 - x1331;
+    let x1333 = ig22_lean
+        * (x521 + x524 + x1323 * pr38 + u3 * (pr121 - x254 + x255 * x658 - x890 * pr0)
+            - x28 * x1324) - x52 * x514 - x201 * x269 - x526 * pr2 - x267 * x486;
+    let x1334 = ig22_lean * (x52 * x484 - x201 * pr0) - x267 * x484 - ig33 * x1325
+        + ig31 * x1326 + x526 * pr0;
+    let x1335 = x107 * x126 - x4 * pr86 - x4 * pr87 + x643 + x1294 * pr187
+        - x1294 * pr185 + id11 * (x4 * x129 - x4 * x1297)
+        - x4 * (x7 * x155 - ie22 * (x144 - x145)) + x1309 - x1310
+        + x4 * (if22 * x596 - if11 * x596) - x1315 - x1320
+        - x4 * (x6 * x881 + x7 * (x195 - pr235));
+    let x1336 = pr4 * pr83;
+    let x1337 = x216 * x1192 + x1193 * pr69 - x1191 * pr29;
+    let x1338 = x2 + x646 + x647;
+    let x1339 = u7 + x104 - pr27 - x1338 * pr19;
+    let x1340 = x1338 * pr78;
+    let pr93 = x6 * x1339;
+    let x1341 = ie11 * pr93;
+    let x1342 = x6 * (pr191 + x156 - ie22 * x135);
+    let x1343 = ie31 * (2.0 * pr54 - x148 + 2.0 * x149 - x1340);
+    let pr73 = x7 * x1339;
+    let x1344 = ie22 * pr73;
+    let x1345 = x7 * (2.0 * pr191 + x156 - ie11 * x135);
+    let x1346 = ie31 * pr93;
+    let x1347 = ie33 * (2.0 * pr54 - x148 + x149 - x1340);
+    let x1348 = if11 * (x6 * x135 + pr93);
+    let x1349 = 2.0 * pr54 - 2.0 * x148 - x1340;
+    let x1350 = ig11_gyro * pr93;
+    let x1351 = x6 * (ig11_gyro * x135 - pr94);
+    let x1352 = x2 + x892 + x893;
+    let x1353 = x502 + x503;
+    let x1354 = 2.0 * x1002 - x28 * x1353 + u3 * x1352 * pr2;
+    let x1355 = u3 * (pr204 + x52 * x894);
+    let x1356 = ig11_lean * (2.0 * pr167 + x511 - x512 - x1355);
+    let x1357 = x28 * x514;
+    let x1358 = ig33 * pr250;
+    let x1359 = ig31 * x1354;
+    let x1360 = ig22_lean * (pr250 + x495);
+    let x1361 = x1356 + x1357 - x1358 + x1359 + x1360;
+    let x1362 = x29 * (x205 - 2.0 * pr249 - pr248)
+        - ig22_lean * (2.0 * x795 - x29 * x1353 + x1352 * pr79);
+    let x1363 = x28 * x1093 - ig33 * x1354
+        - ig31 * (pr250 + 2.0 * pr167 + x511 - x512 - x1355);
+    let x1364 = 2.0 * x116 - x117 + x570 + ic22 * x105 + id22 * x105 + x6 * x155
+        + x7 * pr117 - x1346 - x1347 - ie22 * (x148 + x149) - if11 * x1349
+        - if22 * (x148 + x181) - ig11_gyro * x1349 - ig22_gyro * (x148 + x193);
+    let x1365 = x216 * pr66 - pr69 * pr101 - pr29 * pr84;
+    let x1366 = u3 * (x5 * x9 + pr132);
+    let x1367 = ie11 * (pr107 - pr82 - x1366);
+    let x1368 = u3 * (x7 * pr126 - x5 * x12);
+    let x1369 = x132 + pr169 + x1368;
+    let x1370 = ie22 * x1369;
+    let x1371 = pr153 - x1366;
+    let x1372 = pr153 - 2.0 * pr107 + 2.0 * pr82 + x1366;
+    let x1373 = if11 * x1372;
+    let x1374 = ig11_gyro * x1372;
+    let x1375 = x104 - pr264;
+    let x1376 = if11 * x1375;
+    let x1377 = x131 - x1368;
+    let x1378 = ig11_gyro * x1375;
+    let x1379 = pr94 - x1378;
+    let x1380 = ig11_gyro * x1377;
+    let x1381 = pr235 - x1380;
+    let x1382 = pr192 + pr235 - if11 * x1377 - x1380;
+    let x1383 = x10 * x1379;
+    let x1384 = u3 * (x52 * x218 + x28 * pr91);
+    let x1385 = x482 - x1384;
+    let x1386 = 2.0 * x206 + x486 * (ig11_lean - ig33)
+        + ig22_lean * (pr38 + x485 - u3 * (x52 * x255 - x29 * pr91));
+    let x1387 = pr142 - ig33 * (pr65 - x483 + x1384) - ig11_lean * x484;
+    let x1388 = x1158 * pr208 - x1158 * pr129;
+    let x1389 = x619 + x620 + x1247 - x1248 - x1249 + x1259 - x1260 + x1267 - x1268;
+    let x1390 = if22 * x1261;
+    let x1391 = ig22_gyro * x1269;
+    let x1392 = x621 + x622 - x623 - x624 + x1252 + x1390 + x1391;
+    let x1393 = x636 - x637 - x1304 + x1305 - x1306 + x1312 - x1313 + x1317 - x1318;
+    let x1394 = if22 * x1314;
+    let x1395 = ig22_gyro * x1319;
+    let x1396 = x639 + x640 - x641 - x642 + x1308 + x1394 + x1395;
+    let x1397 = x243 * x1193 + x1191 * pr11;
+    let x1398 = x650 - x1341 - x1342 - x1343 - x1348 - x1350 - x1351;
+    let pr260 = x207 * pr73;
+    let x1399 = x1344 + x1345 + pr260;
+    let x1400 = x243 * pr101 - d3.powi(2) * x7 * x1208;
+    let x1401 = pr190 + x183 + x196 - x652 + x1367 - x1373 - x1374;
+    let x1402 = if22 * x1369;
+    let pr236 = ig22_gyro * x1369;
+    let x1403 = x153 + 2.0 * x154 - x653 - x1370 - x1402 - pr236;
+    let x1404 = pr88 + pr94 - x1376 - x1378;
+    let x1405 = x80 * x1160 + x1158 * pr29;
+    let x1406 = x83 * x1171 - x1172 * pr104;
+    let x1407 = x80 * x1192 + x83 * x1191;
+    let x1408 = x80 * pr66 + x83 * pr84;
+    *dq = [0.0; 100];
     let pr202 = x1 * pr7;
-    let pr59 = rr * x383;
+    let pr59 = rr * x342;
     let pr49 = l6 * u10d;
-    dq[2usize] = -(mc * (x0 * x381 - x1 * x312)
-        - md * (2.0 * (pr64 * pr202) + pr20 * pr59) - me * (x1 * x341 + x0 * x404)
-        - x264 * (x1 * x352 + x0 * x416)
-        + mg_lean * (x0 * x441 - x1 * x371 + x731 * pr49) + u4d * x726 + u5d * x728
-        + u7d * x730 - u3d * x725 - x1 * x740 - x0 * x739);
-    let pr263 = x300 * pr49;
+    // dR/dq[0][2]
+    dq[2] = -(mc * (x0 * x340 - x1 * x274) - md * (2.0 * (pr64 * pr202) + pr20 * pr59)
+        - me * (x1 * x301 + x0 * x362) - x234 * (x1 * x312 + x0 * x374)
+        + mg_lean * (x0 * x399 - x1 * x330 + x676 * pr49) + u4d * x671 + u5d * x673
+        + u7d * x675 - u3d * x670 - x1 * x683 - x0 * x682);
+    let pr263 = x262 * pr49;
     let pr196 = x0 * pr4;
-    let pr255 = u5d * x289;
-    let pr195 = x0 * x775;
-    dq[3usize] = mg_lean * (x1 * x769 + x766 * pr42 - x1 * pr263)
-        + mc * (x1 * x745 - x742 * pr42) + md * (2.0 * (pr64 * pr196) + pr59 * pr61)
-        + me * (x1 * x754 + x751 * pr42) + mf * x762 + mg_gyro * x762 + u4d * x770
-        - pr61 * pr255 + u7d * x772 - u3d * pr195;
-    let pr254 = u4d * x273;
-    dq[4usize] = mc * (x1 * x781 - x0 * x779) + mf * x802 + mg_gyro * x802 - pr61 * pr254
-        - u5d * x814 + u7d * x816 - u3d * x818 + me * (x0 * x790 + x1 * x792)
-        - mg_lean * (x1 * x813 - x0 * x809 + x817 * pr49);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x827 - x0 * x823) + mf * x838 + mg_gyro * x838 - u4d * x772
-        - u5d * x839 + u3d * x842 + u7d * x841);
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
+    let pr255 = u5d * x253;
+    let pr195 = x0 * x718;
+    // dR/dq[0][3]
+    dq[3] = mg_lean * (x1 * x712 + x709 * pr42 - x1 * pr263)
+        + mc * (x1 * x688 - x685 * pr42) + md * (2.0 * (pr64 * pr196) + pr59 * pr61)
+        + me * (x1 * x697 + x694 * pr42) + mf * x705 + mg_gyro * x705 + u4d * x713
+        - pr61 * pr255 + u7d * x715 - u3d * pr195;
+    let pr254 = u4d * x240;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x724 - x0 * x722) + mf * x745 + mg_gyro * x745 - pr61 * pr254
+        - u5d * x757 + u7d * x759 - u3d * x761 + me * (x0 * x733 + x1 * x735)
+        - mg_lean * (x1 * x756 - x0 * x752 + x760 * pr49);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x770 - x0 * x766) + mf * x781 + mg_gyro * x781 - u4d * x715
+        - u5d * x782 + u3d * x785 + u7d * x784);
     let pr240 = l6 * u3d;
-    dq[9usize] = -(mg_lean
-        * (x1 * x855 + x0 * x852 + u4d * pr203 + u5d * x856 + x857 * pr49
-            + x731 * pr240));
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
+    // dR/dq[0][9]
+    dq[9] = -(mg_lean
+        * (x1 * x797 + x0 * x794 + u4d * pr203 + u5d * x798 + x799 * pr49
+            + x676 * pr240));
     let pr197 = x0 * pr7;
-    dq[12usize] = -(md * (2.0 * (pr64 * pr197) - pr21 * pr59)
-        - me * (x1 * x404 - x0 * x341) - mf * x732 - mg_gyro * x732
-        + mc * (x0 * x312 + x1 * x381) - x1 * x739 - u4d * x717 - u5d * x719 + u3d * x716
-        + u7d * x721 + mg_lean * (x0 * x371 + x1 * x441 - x722 * pr49) + x0 * x740);
+    // dR/dq[1][2]
+    dq[12] = -(md * (2.0 * (pr64 * pr197) - pr21 * pr59) - me * (x1 * x362 - x0 * x301)
+        - mf * x677 - mg_gyro * x677 + mc * (x0 * x274 + x1 * x340) - x1 * x682
+        - u4d * x662 - u5d * x664 + u3d * x661 + u7d * x666
+        + mg_lean * (x0 * x330 + x1 * x399 - x667 * pr49) + x0 * x683);
     let pr201 = x1 * pr4;
-    let pr200 = x1 * x775;
-    dq[13usize] = mg_lean * (x766 * pr43 - x0 * x769 + x0 * pr263)
-        + md * (2.0 * (pr64 * pr201) - pr59 * pr60) + me * (x751 * pr43 - x0 * x754)
-        + mf * x858 + mg_gyro * x858 - u3d * pr200 - u4d * x859 + pr60 * pr255
-        - u7d * x860 - mc * (x742 * pr43 + x0 * x745);
-    dq[14usize] = mg_lean * (x1 * x809 + x0 * x813 - x866 * pr49)
-        - me * (x0 * x792 - x1 * x790) - mf * x861 - mg_gyro * x861 + u3d * x862
-        + pr60 * pr254 - u5d * x863 + u7d * x865 - mc * (x1 * x779 + x0 * x781);
-    dq[15usize] = 0.0;
-    dq[16usize] = -(u3d * x867 + u4d * x860 - u5d * x868 + u7d * x869
-        - me * (x1 * x823 + x0 * x827) - x264 * (x1 * x833 + x0 * x837));
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = -(mg_lean
-        * (x1 * x852 - x0 * x855 - u4d * pr198 + u5d * x870 - x871 * pr49
-            - x722 * pr240));
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = -(u2d * x716 - u1d * x725);
-    let pr257 = x49 * pr4;
-    let pr158 = u3 * x252;
-    let pr112 = rf * x988;
+    let pr200 = x1 * x718;
+    // dR/dq[1][3]
+    dq[13] = mg_lean * (x709 * pr43 - x0 * x712 + x0 * pr263)
+        + md * (2.0 * (pr64 * pr201) - pr59 * pr60) + me * (x694 * pr43 - x0 * x697)
+        + mf * x800 + mg_gyro * x800 - u3d * pr200 - u4d * x801 + pr60 * pr255
+        - u7d * x802 - mc * (x685 * pr43 + x0 * x688);
+    // dR/dq[1][4]
+    dq[14] = mg_lean * (x1 * x752 + x0 * x756 - x808 * pr49)
+        - me * (x0 * x735 - x1 * x733) - mf * x803 - mg_gyro * x803 + u3d * x804
+        + pr60 * pr254 - u5d * x805 + u7d * x807 - mc * (x1 * x722 + x0 * x724);
+    // dR/dq[1][6]
+    dq[16] = -(u3d * x809 + u4d * x802 - u5d * x810 + u7d * x811
+        - me * (x1 * x766 + x0 * x770) - x234 * (x1 * x776 + x0 * x780));
+    // dR/dq[1][9]
+    dq[19] = -(mg_lean
+        * (x1 * x794 - x0 * x797 - u4d * pr198 + u5d * x812 - x813 * pr49
+            - x667 * pr240));
+    // dR/dq[2][2]
+    dq[22] = -(u2d * x661 - u1d * x670);
+    let pr257 = x45 * pr4;
+    let pr158 = u3 * x222;
+    let pr112 = rf * x927;
     let pr148 = lam_5 * pr1;
-    let pr157 = u3 * x242;
-    dq[23usize] = u8d * x616
+    let pr157 = u3 * x213;
+    // dR/dq[2][3]
+    dq[23] = u8d * x569
         + x2
-            * (x118 * x131 + x117 * x134 - ic22 * (x135 - x454) + x4 * x989
-                + id22 * (u6d - x135 + x454) - x59 * x968 + 2.0 * (pr7 * pr168)
-                - x5 * (x887 + x888 - x889 + x890 + x900 + x901))
-        + ig22_gyro * (x14 * x518 + x14 * u9d + x15 * x946)
-        + if22 * (x14 * x500 + x15 * x937)
+            * (x106 * x118 + x105 * x121 - ic22 * (x122 - x411) + x4 * x928
+                + id22 * (u6d - x122 + x411) - x55 * x907 + 2.0 * (pr7 * pr168)
+                - x5 * (x828 + x829 - x830 + x831 + x840 + x841))
+        + ig22_gyro * (x12 * x475 + x12 * u9d + x13 * x885)
+        + if22 * (x12 * x457 + x13 * x876)
         + mc
-            * (x2 * x49 * x312 + x742 * pr257 - x3 * (x872 + x873)
-                - x2 * (x44 * x380 - x44 * x744)) + mf * x878 + mg_gyro * x878
+            * (x2 * x45 * x274 + x685 * pr257 - x3 * (x814 + x815)
+                - x2 * (x40 * x339 - x40 * x687)) + mf * x820 + mg_gyro * x820
         + mg_lean
-            * (x2 * (x269 * x433 - x269 * x764) + x3 * (x269 * x768 - x879) + x371 * x774
-                - x766 * pr158) + x10 * x479 + x11 * (x918 + x919 - x920 + x921)
-        + x14 * x487 - x15 * (x924 + x925 - x926 + x927) + x11 * (x935 + x936)
-        + x11 * (x943 + x944) + x291 * x576 - x300 * x971 - x247 * x581 - u2d * pr200
+            * (x2 * (x239 * x391 - x239 * x707) + x3 * (x239 * x711 - x821) + x330 * x717
+                - x709 * pr158) + x9 * x436 + x10 * (x857 + x858 - x859 + x860)
+        + x12 * x444 - x13 * (x863 + x864 - x865 + x866) + x10 * (x874 + x875)
+        + x10 * (x882 + x883) + x255 * x530 - x262 * x910 - x218 * x535 - u2d * pr200
         + u3d
-            * (x10 * x187 + x11 * x609 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr75)
+            * (x9 * x165 + x10 * x562 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr75)
                 + 2.0 * (if22 * pr36) + 2.0 * (ig11_gyro * pr75)
                 + 2.0 * (ig22_gyro * pr36)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr83
-                            - x4.powi(2i32) * x973) + x4 * x974 + x296 * pr17
-                        - x59 * x970)
-                + x3 * (x296 * pr22 - x303 - x4 * (x189 + x190 - x294))
-                + 2.0 * (mc * x2 * x3 * x49.powi(2i32)) + 2.0 * (x252 * pr246)
-                + 2.0 * (x291 * pr98) - x247 * x301 - 2.0 * (x242 * pr182) + x298 * x963
-                - x755 * (2.0 * (mf * x245) + 2.0 * (mg_gyro * x245))) - u4d * x978
-        + u5d * x980 + u7d * x982 - u10d * x983 - pr112 * pr148 - u1d * pr195
+                            - x4.powi(2) * x912) + x4 * x913 + x258 * pr17 - x55 * x909)
+                + x3 * (x258 * pr22 - x265 - x4 * (x167 + x168 - x257))
+                + 2.0 * (mc * x2 * x3 * x45.powi(2)) + 2.0 * (x222 * pr246)
+                + 2.0 * (x255 * pr98) - x218 * x263 - 2.0 * (x213 * pr182) + x260 * x902
+                - x698 * (2.0 * (mf * x216) + 2.0 * (mg_gyro * x216))) - u4d * x917
+        + u5d * x919 + u7d * x921 - u10d * x922 - pr112 * pr148 - u1d * pr195
         - me
-            * (x751 * pr157 + x341 * x773 + x3 * (x874 - x875)
-                + x2 * (x266 * x403 - x266 * x753)) - x10 * x498 - x10 * x513
-        + x298 * x972 - lam_4 * (x24 - x332 - rf * (x738 - x984 - x985))
+            * (x694 * pr157 + x301 * x716 + x3 * (x816 - x817)
+                + x2 * (x236 * x361 - x236 * x696)) - x9 * x455 - x9 * x470 + x260 * x911
+        - lam_4 * (x21 - x292 - rf * (x681 - x923 - x924))
         - x3
-            * (x582
+            * (x536
                 - x5
-                    * (x136 - x118 * pr86 - x118 * pr87 + x452 + x453
+                    * (x123 - x106 * pr86 - x106 * pr87 + x409 + x410
                         + id11
-                            * (x127 - x459 * pr27 + u3 * (x447 - x4 * x458)
-                                + x118 * x144))
+                            * (x114 - x416 * pr27 + u3 * (x404 - x4 * x415)
+                                + x106 * x129))
                 - x4
-                    * (x137 + x117 * pr86 + x117 * pr87 - x183 + x184 - x208 - x222
-                        - x455 - x456
+                    * (x124 + x105 * pr86 + x105 * pr87 - x162 + x163 - x185 - x198
+                        - x412 - x413
                         - id11
-                            * (x128 - u3 * (x450 + x5 * x458) + x459 * pr54
-                                + x117 * x144) + x488 + x489 + x504 + x522) + x894 * pr4
-                + x895 - x896 + x991 * pr4);
-    let pr100 = u8d * x235;
-    let pr212 = x3 * x15;
-    let pr220 = x5 * x15;
-    let pr131 = x4.powi(2i32) * pr46;
-    dq[24usize] = -(x3 * (x622 + x623 - x624 + x625)
+                            * (x115 - u3 * (x407 + x5 * x415) + x416 * pr54
+                                + x105 * x129) + x445 + x446 + x461 + x479) + x835 * pr4
+                + x836 - x837 + x929 * pr4);
+    let pr100 = u8d * x207;
+    let pr212 = x3 * x13;
+    let pr220 = x5 * x13;
+    let pr131 = x4.powi(2) * pr46;
+    // dR/dq[2][4]
+    dq[24] = -(x3 * (x575 + x576 - x577 + x578)
         - mc
-            * (x2 * (x47 * x376 + x44 * x780) + x312 * pr52 + x779 * pr90
-                - x3 * (x992 + x993))
+            * (x2 * (x43 * x335 + x40 * x723) + x274 * pr52 + x722 * pr90
+                - x3 * (x930 + x931))
         - me
-            * (x341 * pr30 - x242 * x790 - x3 * (x994 + x995)
-                - x2 * (x255 * x397 + x266 * x791)) - mf * x998 - mg_gyro * x998
+            * (x301 * pr30 - x213 * x733 - x3 * (x932 + x933)
+                - x2 * (x225 * x356 + x236 * x734)) - mf * x936 - mg_gyro * x936
         + mg_lean
-            * (x252 * x809 - x371 * pr35 - x3 * (x433 * x807 - x269 * x812)
-                - x2 * (x269 * x806 + x440 * x807))
-        - x11 * (x1017 + x1018 - x1019 + x1020 - x1021)
-        + x15 * (x628 + x1025 + x1026 - x1027 - x1028) + x1042 * pr67 + x1058 * pr77
-        + x300 * x1087 - u2d * x862
+            * (x222 * x752 - x330 * pr35 - x3 * (x391 * x750 - x239 * x755)
+                - x2 * (x239 * x749 + x398 * x750))
+        - x10 * (x955 + x956 - x957 + x958 - x959)
+        + x13 * (x581 + x963 + x964 - x965 - x966) + x980 * pr67 + x996 * pr77
+        + x262 * x1025 - u2d * x804
         - u3d
-            * (mc * (2.0 * (x44 * x47) + 2.0 * (x3.powi(2i32) * x44 * x49))
-                + me * (2.0 * (x242 * pr30) + 2.0 * (x255 * x266)) + mf * x1089
-                + mg_gyro * x1089 - x2 * x11 * x194
-                + mg_lean * (2.0 * (x269 * x807) + 2.0 * (x252 * pr35)) + x298 * pr209
+            * (mc * (2.0 * (x40 * x43) + 2.0 * (x3.powi(2) * x40 * x45))
+                + me * (2.0 * (x213 * pr30) + 2.0 * (x225 * x236)) + mf * x1027
+                + mg_gyro * x1027 - x2 * x10 * x171
+                + mg_lean * (2.0 * (x239 * x750) + 2.0 * (x222 * pr35)) + x260 * pr209
                 - x2
-                    * (x56 * x299 - 2.0 * (pr0 * pr98) - x301 * pr2 + x305 * pr23
-                        + x5 * (x189 + x190 - x294 - x1091)
+                    * (x52 * x261 - 2.0 * (pr0 * pr98) - x263 * pr2 + x267 * pr23
+                        + x5 * (x167 + x168 - x257 - x1029)
                         + x4
-                            * (x297 + x1090 + x1092
-                                - x7 * (2.0 * x188 + 2.0 * x210 + 2.0 * x224) + x973 * pr22
-                                + x6 * (x185 + x186 + 2.0 * x209 + 2.0 * x223))))
-        - u4d * x1095 - u5d * x1097 + u7d * x1101 - pr71 * pr100 + u10d * x1103
-        - lam_4 * (x40 + x4 * ((pr212 * ir0 - x2 * x988) * pr39 + x1104)) + u1d * x818
-        + x11 * (x1040 + x1041) + x11 * (x1053 + x1054) - x298 * x1088
-        + lam_5 * (x26 - x87 - (pr220 * ir0 - x1106 * pr131) * pr39)
+                            * (x259 + x1028 + x1030
+                                - x7 * (2.0 * x166 + 2.0 * pr67 + 2.0 * pr77) + x912 * pr22
+                                + x6 * (x164 + pr120 + 2.0 * x186 + 2.0 * x199))))
+        - u4d * x1033 - u5d * x1035 + u7d * x1039 - pr71 * pr100 + u10d * x1041
+        - lam_4 * (x36 + x4 * ((pr212 * ir0 - x2 * x927) * pr39 + x1042)) + u1d * x761
+        + x10 * (x978 + x979) + x10 * (x991 + x992) - x260 * x1026
+        + lam_5 * (x23 - x79 - (pr220 * ir0 - x1044 * pr131) * pr39)
         + x2
-            * (x56 * x560 - x576 * pr0 - x581 * pr2
+            * (x52 * x515 - x530 * pr0 - x535 * pr2
                 - x5
-                    * (x137 - x183 + x184 - x208 - x222 - 2.0 * x455 - x456 + x488 + x489
-                        + x504 + x522 + x619 + x999) + x59 * x1085 + x4 * x1108));
-    dq[25usize] = 0.0;
-    let pr26 = x11 * x15;
+                    * (x124 - x162 + x163 - x185 - x198 - 2.0 * x412 - x413 + x445 + x446
+                        + x461 + x479 + x572 + x937) + x55 * x1023 + x4 * x1046));
+    let pr26 = x10 * x13;
     let pr130 = x4 * lam_5;
-    dq[26usize] = -(u8d * x650
+    // dR/dq[2][6]
+    dq[26] = -(u8d * x603
         - me
-            * (x3 * (x403 * pr33 + x1109) + x341 * x602 - x242 * x823
-                - x2 * (x266 * x826 - x397 * pr33)) - mf * x1110 - mg_gyro * x1110
-        - x15 * x479 + x11 * (x182 - x633 - x634 - x1111) + x11 * x487
-        + x15 * (x179 - x635 + x636 - x1112) + u2d * x867
+            * (x3 * (x361 * pr33 + x1047) + x301 * x555 - x213 * x766
+                - x2 * (x236 * x769 - x356 * pr33)) - mf * x1048 - mg_gyro * x1048
+        - x13 * x436 + x10 * (x161 - x586 - x587 - x1049) + x10 * x444
+        + x13 * (x158 - x588 + x589 - x1050) + u2d * x809
         - u3d
-            * (x15 * x187 + ie11 * pr26 - 2.0 * (ie22 * pr26) + x15 * pr120
+            * (x13 * x165 + ie11 * pr26 - 2.0 * (ie22 * pr26) + x13 * pr120
                 + 2.0 * (if11 * pr26) - 2.0 * (if22 * pr26) + 2.0 * (ig11_gyro * pr26)
                 - 2.0 * (ig22_gyro * pr26)
-                + (2.0 * (x14 * x245) - 2.0 * (x91 * pr1)) * pr8
-                + me * (2.0 * (x242 * x602) - 2.0 * (x266 * pr33))) + u5d * x1138
-        - u7d * x1139 - lam_4 * (x41 + rf * (x592 + x1140 + x1141)) + u1d * x842
-        + x15 * x498 - x11 * (x642 + x1119) + x15 * x513 - x11 * (x647 + x1125)
-        - u4d * x1136 - x1145 * pr130 + if22 * (x11 * x500 - x15 * x1121)
-        + ig22_gyro * (x11 * x518 + x11 * u9d - x15 * x1128) + x1146 * pr16);
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = mg_lean
-        * (l6 * (x441 * pr0 - x291 * x371) + x252 * x852 - x854 * pr35 + x846 * pr47
-            + x1164 - x1165) - x1151 * pr23 - x300 * (x580 - x1152 - x1153 - x1154)
-        - x300 * x581
+                + (2.0 * (x12 * x216) - 2.0 * (x83 * pr1)) * pr8
+                + me * (2.0 * (x213 * x555) - 2.0 * (x236 * pr33))) + u5d * x1076
+        - u7d * x1077 - lam_4 * (x37 + rf * (x546 + x1078 + x1079)) + u1d * x785
+        + x13 * x455 - x10 * (x595 + x1057) + x13 * x470 - x10 * (x600 + x1063)
+        - u4d * x1074 - x1083 * pr130 + if22 * (x10 * x457 - x13 * x1059)
+        + ig22_gyro * (x10 * x475 + x10 * u9d - x13 * x1066) + x1084 * pr16);
+    // dR/dq[2][9]
+    dq[29] = mg_lean
+        * (l6 * (x399 * pr0 - x255 * x330) + x222 * x794 - x796 * pr35 + x788 * pr47
+            + x1102 - x1103) - x1089 * pr23 - x262 * (x534 - x1090 - x1091 - x1092)
+        - x262 * x535
         - u3d
-            * (x298 * (2.0 * pr98 - pr143) + x300 * pr145 + x300 * x301
-                - (2.0 * x1102 - 2.0 * (x252 * x291)) * pr24) + u4d * x1158
-        - u10d * x1163 - u5d * x1162 - x298 * x1166;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = -(u1d * x726 - u2d * x717);
-    dq[33usize] = -(g * (x2 * x285 + me * x277 + pr97 - pr147)
-        + x264 * (x278 * x760 + x757 * pr11) - x744 * pr45
-        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr59
-            + x3.powi(2i32) * pr59) * pr40 - me * (x274 * x753 + x748 * pr5)
-        - mg_lean * (x768 * pr18 - x282 * x764) + x56 * x968 - u1d * x770 + u2d * x859
-        + u3d * x978
+            * (x260 * (2.0 * pr98 - pr143) + x262 * pr145 + x262 * x263
+                - (2.0 * x1040 - 2.0 * (x222 * x255)) * pr24) + u4d * x1096
+        - u10d * x1101 - u5d * x1100 - x260 * x1104;
+    // dR/dq[3][2]
+    dq[32] = -(u1d * x671 - u2d * x662);
+    // dR/dq[3][3]
+    dq[33] = -(g * (x2 * x249 + me * x242 + pr97 - pr147)
+        + x234 * (x243 * x703 + x700 * pr11) - x687 * pr45
+        - (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr59
+            + x3.powi(2) * pr59) * pr40 - me * (x241 * x696 + x691 * pr5)
+        - mg_lean * (x711 * pr18 - x246 * x707) + x52 * x907 - u1d * x713 + u2d * x801
+        + u3d * x917
         - lam_5
-            * (rf * pr36 * ir0.powi(3i32) + x2 * (x27 - rf * pr133 * ir0 - x1168)
-                + x3 * (rr - x26 + x39 - x6 * pr112)) - x971 * pr0 - x972 * pr2
+            * (rf * pr36 * ir0.powi(3) + x2 * (pr11 - rf * pr133 * ir0 - x1106)
+                + x3 * (rr - x23 + x35 - x6 * pr112)) - x910 * pr0 - x911 * pr2
         - lam_1
-            * (x24 - x332
+            * (x21 - x292
                 - rf
-                    * (2.0 * x738 - 2.0 * x984 - 5.0 * x985 - x1105
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr230 * ir0.powi(5i32)) + x1167
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x989
-        - x4 * (x887 + x888 - x889 + x890 + x900 + x901 + x7 * x1172 + x6 * x1169));
+                    * (2.0 * x681 - 2.0 * x923 - 5.0 * x924 - x1043
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr230 * ir0.powi(5)) + x1105
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) - x5 * x928
+        - x4 * (x828 + x829 - x830 + x831 + x840 + x841 + x7 * x1110 + x6 * x1107));
     let pr251 = u1d * pr61;
     let pr252 = u2d * pr60;
-    dq[34usize] = x582 + mc * (x872 + x49 * x780) - x56 * x1085 + x576 * pr3
-        + x581 * pr10 - x273 * pr251 + x273 * pr252 + u3d * x1095
+    // dR/dq[3][4]
+    dq[34] = x536 + mc * (x814 + x45 * x723) - x52 * x1023 + x530 * pr3 + x535 * pr10
+        - x240 * pr251 + x240 * pr252 + u3d * x1033
         + u4d
-            * (2.0 * (x44 * pr45)
+            * (2.0 * (x40 * pr45)
                 + x4
-                    * (2.0 * x141 + x142 + x195 + x196 - x295 - x6 * (x651 - x652)
+                    * (2.0 * pr186 + x127 + x172 + x173 - pr184 - x6 * (x604 - x605)
                         - x5
-                            * (if11 * x1175 + ig11_gyro * x1175
-                                + x7.powi(2i32)
-                                    * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22_gyro)))
-                + 2.0 * (x274 * pr116) + 2.0 * (x278 * pr183) + 2.0 * (x278 * pr234)
-                + 2.0 * (x282 * pr244) + x59 * x305 + x56 * (x654 + x1173) + x307 * pr10
-                - 2.0 * (x56 * x59 * pr247) - (x655 + x1174) * pr2
-                - x5 * (x138 + 2.0 * x139 - x292 + x6 * x194 + x653 - ie33 * x4))
-        - u5d * x1176 + u10d * x1178 - x1183 + pr48 * pr100
-        - me * (x875 + x274 * x791 - x784 * pr5)
-        + mg_lean * (x879 - x812 * pr18 + x282 * x806) + x1087 * pr0 + x1088 * pr2
-        + u7d * x1177
+                            * (if11 * x1113 + ig11_gyro * x1113
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22_gyro)))
+                + 2.0 * (x241 * pr116) + 2.0 * (x243 * pr183) + 2.0 * (x243 * pr234)
+                + 2.0 * (x246 * pr244) + x55 * x267 + x52 * (x607 + x1111) + x269 * pr10
+                - 2.0 * (x52 * x55 * pr247) - (x608 + x1112) * pr2
+                - x5 * (x125 + 2.0 * pr187 - pr185 + x6 * x171 + x606 - ie33 * x4))
+        - u5d * x1114 + u10d * x1116 - x1121 + pr48 * pr100
+        - me * (x817 + x241 * x734 - x727 * pr5)
+        + mg_lean * (x821 - x755 * pr18 + x246 * x749) + x1025 * pr0 + x1026 * pr2
+        + u7d * x1115
         - lam_5
             * (pr51 * pr71 * pr177
                 + x2
-                    * (x21 + x4 * (d1 + x28 + (x588 + x1106 * pr225) * pr39)
-                        - rf * x15 * pr1 * ir0.powi(3i32)))
-        - x264 * (x876 + x278 * x800 - x797 * pr11) - g * x3 * x273
+                    * (x18 + x4 * (d1 + x24 + (x542 + x1044 * pr225) * pr39)
+                        - rf * x13 * pr1 * ir0.powi(3)))
+        - x234 * (x818 + x243 * x743 - x740 * pr11) - g * x3 * x240
         - x4
-            * (x137 - x183 + x184 - x208 - x222 - 2.0 * x455 - x456 + x488 + x489 + x504
-                + x522 + x619 + x999 - x6 * x1179 - x7 * x1182) - x5 * x1108;
-    dq[35usize] = 0.0;
+            * (x124 - x162 + x163 - x185 - x198 - 2.0 * x412 - x413 + x445 + x446 + x461
+                + x479 + x572 + x937 - x6 * x1117 - x7 * x1120) - x5 * x1046;
     let pr178 = rf * pr26;
-    dq[36usize] = -(x4
+    // dR/dq[3][6]
+    dq[36] = -(x4
         * (x6
-            * (x181 + x486 + x587 - x633 - x634 - x642 - x647 + x1107 - x1111 - x1119
-                - x1125) - x7 * x1191) + g * (me * x238 + x14 * pr8) + x5 * x1146
-        + me * (x274 * x826 - x403 * pr13 + x822 * pr5 - x397 * pr72) + mf * x1184
-        + mg_gyro * x1184 - x1192 + x1193
+            * (x160 + x443 + x541 - x586 - x587 - x595 - x600 + x1045 - x1049 - x1057
+                - x1063) - x7 * x1129) + g * (me * x209 + x12 * pr8) + x5 * x1084
+        + me * (x241 * x769 - x361 * pr13 + x765 * pr5 - x356 * pr72) + mf * x1122
+        + mg_gyro * x1122 - x1130 + x1131
         + u4d
-            * ((x192 + 2.0 * x193
+            * ((x170 + 2.0 * pr119
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                     - 2.0 * ig22_gyro) * pr6) * pr1
-                + me * (2.0 * (x274 * pr72) - 2.0 * (x77.powi(2i32) * pr92))
-                - (2.0 * x28 - 2.0 * (x5 * x278)) * pr74) - u5d * x1185 + u7d * x1186
-        + x1194
+                + me * (2.0 * (x241 * pr72) - 2.0 * (x71.powi(2) * pr92))
+                - (2.0 * x24 - 2.0 * (x5 * x243)) * pr74) - u5d * x1123 + u7d * x1124
+        + x1132
         + lam_5
-            * (pr178 * ir0.powi(3i32) - x1145 * pr22 - x3 * (x28 + rf * (x1187 + x1188)))
-        + pr6 * pr100 - u3d * x1136);
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = mg_lean
-        * (l6 * (x32 * x433 - x33 * x854 + x440 * pr3) + x282 * x846 - x1197 + x1198
-            + x1199) + x1200 * pr0 - x56 * x1151 + u3d * x1158
+            * (pr178 * ir0.powi(3) - x1083 * pr22 - x3 * (x24 + rf * (x1125 + x1126)))
+        + pr6 * pr100 - u3d * x1074);
+    // dR/dq[3][9]
+    dq[39] = mg_lean
+        * (l6 * (x28 * x391 - x29 * x796 + x398 * pr3) + x246 * x788 - x1135 + x1136
+            + x1137) + x1138 * pr0 - x52 * x1089 + u3d * x1096
         + u4d
-            * ((2.0 * x234 - x306 + (2.0 * ig22_lean - ig33) * pr2) * pr0
-                + (2.0 * (x282 * pr3) + 2.0 * (x32 * pr18)) * pr24) + u5d * x1195
-        + u10d * x1196 - x1166 * pr2;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = -(u1d * x728 - u2d * x719);
-    let pr160 = u3 * x263;
-    let pr159 = u3 * x255;
-    dq[43usize] = -(x895 - x896 + x1183
-        + g * (mc * pr52 + x264 * pr29 + me * pr30 + mg_lean * pr127) + x1202 * pr4
-        + x6 * x1172 - mf * x1201 - mg_gyro * x1201
-        - mg_lean * (x766 * pr160 + x288 * x768) + x32 * x971 - x33 * x972 + x289 * pr251
-        - x289 * pr252 - u3d * x980 + lam_5 * (x2 * (x21 + x4 * x38) + pr112 * pr213)
-        + mc * (x873 + x742 * pr102) + me * (x874 - x751 * pr159)
-        - lam_4 * (x1168 + rf * (x590 - x2 * pr36 * ir0.powi(3i32))) - x7 * x1169);
-    dq[44usize] = -(x622 + x623 - x624 + x625 + x6 * x1182
-        + x264 * (x996 + x997 - x88 * x799 - x91 * x352) + x32 * x1087 - x33 * x1088
-        + u1d * x814 + u2d * x863 - u3d * x1097 + u4d * x1176
+            * ((2.0 * pr144 - x268 + (2.0 * ig22_lean - ig33) * pr2) * pr0
+                + (2.0 * (x246 * pr3) + 2.0 * (x28 * pr18)) * pr24) + u5d * x1133
+        + u10d * x1134 - x1104 * pr2;
+    // dR/dq[4][2]
+    dq[42] = -(u1d * x673 - u2d * x664);
+    let pr160 = u3 * x233;
+    let pr159 = u3 * x225;
+    // dR/dq[4][3]
+    dq[43] = -(x836 - x837 + x1121
+        + g * (mc * pr52 + x234 * pr29 + me * pr30 + mg_lean * pr127) + x1140 * pr4
+        + x6 * x1110 - mf * x1139 - mg_gyro * x1139
+        - mg_lean * (x709 * pr160 + x252 * x711) + x28 * x910 - x29 * x911 + x253 * pr251
+        - x253 * pr252 - u3d * x919 + lam_5 * (x2 * (x18 + x4 * x34) + pr112 * pr213)
+        + mc * (x815 + x685 * pr102) + me * (x816 - x694 * pr159)
+        - lam_4 * (x1106 + rf * (x544 - x2 * pr36 * ir0.powi(3))) - x7 * x1107);
+    // dR/dq[4][4]
+    dq[44] = -(x575 + x576 - x577 + x578 + x6 * x1120
+        + x234 * (x934 + x935 - x80 * x742 - x83 * x312) + x28 * x1025 - x29 * x1026
+        + u1d * x757 + u2d * x805 - u3d * x1035 + u4d * x1114
         - x2 * lam_1
-            * (x26 - x87
-                + ((2.0 * x17 + 5.0 * x1105 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr131 + x5 * x589)
-                    * pr39)
-        - lam_4
-            * (x4 * (d1 + x28 + x29 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
-                + x5 * x1204) + mc * (x992 + x993 - x44 * x312 + x47 * x779)
-        + me * (x994 + x995 - x255 * x790 - x266 * x341)
-        - mg_lean * (x263 * x809 + x263 * x433 + x288 * x1203)
-        - x3 * lam_5 * (x39 - x4 * x1204) - x7 * x1179
-        - g * (mc * pr123 + me * x2 * x255 + x2 * mg_lean * x263 + x2 * x88 * x264));
-    dq[45usize] = 0.0;
-    dq[46usize] = -(x7
-        * (x181 + x486 + x587 - x633 - x634 - x642 - x647 + x1107 - x1111 - x1119 - x1125
-            + g * pr8 * pr16) + x6 * x1191 + mf * x1205 + mg_gyro * x1205 - u1d * x839
-        - u2d * x868 + u3d * x1138 - u4d * x1185
+            * (x23 - x79
+                + ((2.0 * ir0 + 5.0 * x1043 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr131 + x5 * x543) * pr39)
+        - lam_4 * (x4 * (d1 + x24 + x25 - x2.powi(2) * pr232 * ir0.powi(3)) + x5 * x1142)
+        + mc * (x930 + x931 - x40 * x274 + x43 * x722)
+        + me * (x932 + x933 - x225 * x733 - x236 * x301)
+        - mg_lean * (x233 * x752 + x233 * x391 + x252 * x1141)
+        - x3 * lam_5 * (x35 - x4 * x1142) - x7 * x1117
+        - g * (mc * pr123 + me * x2 * x225 + x2 * mg_lean * x233 + x2 * x80 * x234));
+    // dR/dq[4][6]
+    dq[46] = -(x7
+        * (x160 + x443 + x541 - x586 - x587 - x595 - x600 + x1045 - x1049 - x1057 - x1063
+            + g * pr8 * pr16) + x6 * x1129 + mf * x1143 + mg_gyro * x1143 - u1d * x782
+        - u2d * x810 + u3d * x1076 - u4d * x1123
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11_gyro
                 - 2.0 * ig22_gyro) * pr92
-                + (2.0 * (x5 * x255) - 2.0 * (x4 * x266)) * pr85
-                - (2.0 * x1098 - 2.0 * x1099) * pr74) - u7d * x1206 + x7 * pr100 + x1207
-        - lam_4 * (x2 * pr178 * ir0.powi(3i32) - x5 * x1145) - lam_5 * x1145 * pr9
-        - me * (x1109 - (x5 * x341 - x4 * x403) * pr5 + x255 * x823 - pr33 * pr193));
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    let pr99 = x32 * x33;
-    dq[49usize] = -(mg_lean
-        * (x263 * x852 - x371 * pr50 - x433 * pr32 + x288 * x854 - x1209 + u1d * x856
-            + u2d * x870) + x32 * x1200 + x33 * x1166 - u4d * x1195
+                + (2.0 * (x5 * x225) - 2.0 * (x4 * x236)) * pr85
+                - (2.0 * x1036 - 2.0 * x1037) * pr74) - u7d * x1144 + x7 * pr100 + x1145
+        - lam_4 * (x2 * pr178 * ir0.powi(3) - x5 * x1083) - lam_5 * x1083 * pr9
+        - me * (x1047 - (x5 * x301 - x4 * x361) * pr5 + x225 * x766 - pr33 * pr193));
+    let pr99 = x28 * x29;
+    // dR/dq[4][9]
+    dq[49] = -(mg_lean
+        * (x233 * x794 - x330 * pr50 - x391 * pr32 + x252 * x796 - x1147 + u1d * x798
+            + u2d * x812) + x28 * x1138 + x29 * x1104 - u4d * x1133
         + u5d
             * ((2.0 * ig22_lean - 2.0 * ig33) * pr99
-                - mg_lean * (2.0 * x1159 - 2.0 * (x263 * pr50))) + u10d * x1208
-        + u3d * x1162);
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = -(id22 * (x122 * pr4 - x2 * u3d));
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = -(u1d * x730 + u2d * x721);
-    let pr258 = x77 * pr19;
+                - mg_lean * (2.0 * x1097 - 2.0 * (x233 * pr50))) + u10d * x1146
+        + u3d * x1100);
+    // dR/dq[5][3]
+    dq[53] = -(id22 * (x110 * pr4 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[62] = -(u1d * x675 + u2d * x666);
+    let pr258 = x71 * pr19;
     let pr216 = x4 * lam_4;
-    let pr115 = me * x77;
-    dq[63usize] = x930 - x931 - x932 + x940 + x949 + x1192 - x1193 - x1194
-        + u3 * (x928 - x929 - x938 + x939 - x947 + x948)
-        - me * (x7 * (x751 * pr258 - x748 * pr31) - x753 * pr13) + u3d * x982
+    let pr115 = me * x71;
+    // dR/dq[6][3]
+    dq[63] = x869 - x870 - x871 + x879 + x888 + x1130 - x1131 - x1132
+        + u3 * (x867 - x868 - x877 + x878 - x886 + x887)
+        - me * (x7 * (x694 * pr258 - x691 * pr31) - x696 * pr13) + u3d * x921
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr26 * ir0 + x5 * pr36 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr135 * ir0.powi(3i32)))
-        - rf * (x6 * x988 - x2 * ir0 - x3 * pr36 * ir0.powi(3i32)) * pr216
-        - (x7 * (x758 * pr19 + x5 * x757) + x6 * x760) * pr8
-        - g * (x14 * pr115 + d3 * (mf * x14 + x14 * mg_gyro));
-    dq[64usize] = x1030 + x1031 + x1032 - x1207
+                    * (pr26 * ir0 + x5 * pr36 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr135 * ir0.powi(3)))
+        - rf * (x6 * x927 - x2 * ir0 - x3 * pr36 * ir0.powi(3)) * pr216
+        - (x7 * (x701 * pr19 + x5 * x700) + x6 * x703) * pr8
+        - g * (x12 * pr115 + d3 * (mf * x12 + x12 * mg_gyro));
+    // dR/dq[6][4]
+    dq[64] = x968 + x969 + x970 - x1145
         - me
-            * (x7 * (x4 * (x77 * x790 - x77 * x403) + x5 * (x77 * x341 - x77 * x784))
-                + x791 * pr13) + u1d * x816 + u2d * x865 - u3d * x1101
+            * (x7 * (x4 * (x71 * x733 - x71 * x361) + x5 * (x71 * x301 - x71 * x727))
+                + x734 * pr13) + u1d * x759 + u2d * x807 - u3d * x1039
         - lam_4
             * (x5 * pr11
-                + rf
-                    * ((x6 * x1106 - pr212 * ir0.powi(3i32)) * pr131
-                        + x5 * (x590 - x591)))
-        + (x86
+                + rf * ((x6 * x1044 - pr212 * ir0.powi(3)) * pr131 + x5 * (x544 - x545)))
+        + (pr129
             + rf
-                * (x17
-                    + (pr220 * ir0.powi(3i32) - x1210
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
-                    - x15 * pr51 * ir0)) * pr130 + if11 * (x127 - x1043 - x1044)
-        + ig11_gyro * (x127 - x1059 - x1060) + u4d * x1177
-        - (x6 * x800 - x7 * (x4 * (x411 - x413 + x798) + x5 * (x351 + x795 + x796)))
-            * pr8 - g * (pr8 + pr115) * pr71 - x1212 * pr41 - x1211 * pr53;
-    dq[65usize] = 0.0;
-    let pr228 = x11.powi(2i32) * x15.powi(2i32);
-    dq[66usize] = -(x637 - x638 - x1114 - x1115 + x1123 - x1124 + x1130 - x1131
-        - g * (d3 * (mf * x11 + x11 * mg_gyro) + x11 * pr115)
-        - (x6 * (x4 * x352 + x5 * x415 - x834 - x835)
-            + x7 * (x89 - x408 - x409 - x4 * x833 - x5 * x831)) * pr8
+                * (ir0
+                    + (pr220 * ir0.powi(3) - x1148 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr46 - x13 * pr51 * ir0)) * pr130 + if11 * (x114 - x981 - x982)
+        + ig11_gyro * (x114 - x997 - x998) + u4d * x1115
+        - (x6 * x743 - x7 * (x4 * (x369 - x371 + x741) + x5 * (x311 + x738 + x739)))
+            * pr8 - g * (pr8 + pr115) * pr71 - x1150 * pr41 - x1149 * pr53;
+    let pr228 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[66] = -(x590 - x591 - x1052 - x1053 + x1061 - x1062 + x1068 - x1069
+        - g * (d3 * (mf * x10 + x10 * mg_gyro) + x10 * pr115)
+        - (x6 * (x4 * x312 + x5 * x373 - x777 - x778)
+            + x7 * (x81 - x366 - x367 - x4 * x776 - x5 * x774)) * pr8
         - me
-            * (x6 * (x341 * pr37 + x403 * pr31 - x77 * x826)
-                - x7 * (x823 * pr37 + x822 * pr31 - x77 * x397)) + u2d * x869
-        - u3d * x1139 + u4d * x1186 - u5d * x1206
+            * (x6 * (x301 * pr37 + x361 * pr31 - x71 * x769)
+                - x7 * (x766 * pr37 + x765 * pr31 - x71 * x356)) + u2d * x811
+        - u3d * x1077 + u4d * x1124 - u5d * x1144
         - lam_1
-            * (x24
+            * (x21
                 - rf
-                    * (2.0 * x738 - x1105 + x1167 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr228 * ir0.powi(5i32)) - 5.0 * (pr228 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x28 + rf * (x1187 + x1188 - x3 * pr26 * ir0.powi(3i32))) * pr216
+                    * (2.0 * x681 - x1043 + x1105 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr228 * ir0.powi(5)) - 5.0 * (pr228 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x24 + rf * (x1125 + x1126 - x3 * pr26 * ir0.powi(3))) * pr216
         - lam_5
-            * (x23
+            * (x20
                 - rf
-                    * (pr36 * ir0 + x5 * pr26 * ir0.powi(3i32) - pr75 * ir0
-                        - x15.powi(2i32) * pr75 * ir0.powi(3i32))) + u1d * x841);
-    dq[67usize] = 0.0;
-    dq[68usize] = 0.0;
-    dq[69usize] = 0.0;
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = u3d * x616 + x1170 + x1171
+                    * (pr36 * ir0 + x5 * pr26 * ir0.powi(3) - pr75 * ir0
+                        - x13.powi(2) * pr75 * ir0.powi(3))) + u1d * x784);
+    // dR/dq[7][3]
+    dq[73] = u3d * x569 + x1108 + x1109
         - rf
-            * (pr36 * pr148 * ir0.powi(3i32)
-                - lam_4 * (x588 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
-    let pr253 = u4d * x235;
-    dq[74usize] = -(x1180 + x1181
+            * (pr36 * pr148 * ir0.powi(3)
+                - lam_4 * (x542 - x12.powi(2) * x13 * ir0.powi(3)));
+    let pr253 = u4d * x207;
+    // dR/dq[7][4]
+    dq[74] = -(x1118 + x1119
         + (x4
-            * (x2 * (lam_4 * pr36 * ir0.powi(3i32) + x15 * pr148 * ir0.powi(3i32))
-                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr39 - u3d * x235 * pr71
+            * (x2 * (lam_4 * pr36 * ir0.powi(3) + x13 * pr148 * ir0.powi(3))
+                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr39 - u3d * x207 * pr71
         - pr48 * pr253);
-    dq[75usize] = 0.0;
     let pr223 = x7 * u5d;
-    dq[76usize] = -(u3d * x650 - x1189 - x1190
+    // dR/dq[7][6]
+    dq[76] = -(u3d * x603 - x1127 - x1128
         + rf
-            * ((x6 * ir0 - x7 * pr26 * ir0.powi(3i32)) * pr130
-                - lam_4 * (x1210 + x14 * pr26 * ir0.powi(3i32))) + x235 * pr223
+            * ((x6 * ir0 - x7 * pr26 * ir0.powi(3)) * pr130
+                - lam_4 * (x1148 + x12 * pr26 * ir0.powi(3))) + x207 * pr223
         + pr6 * pr253);
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    dq[81usize] = 0.0;
-    dq[82usize] = 0.0;
-    dq[83usize] = ig22_gyro * (x923 - x945 + x14 * u3d);
-    dq[84usize] = -(ig22_gyro
-        * (x1023 + x1055 - x1056 - x1057 - x7 * (u3d * pr16 + x5 * u4d)));
-    dq[85usize] = 0.0;
-    dq[86usize] = -(ig22_gyro
-        * (x11 * u3d + u4d * pr6 + pr223 - x170 + x1120 + x1126 + x1127));
-    dq[87usize] = 0.0;
-    dq[88usize] = 0.0;
-    dq[89usize] = 0.0;
-    dq[90usize] = 0.0;
-    dq[91usize] = 0.0;
-    dq[92usize] = mg_lean * (x1164 - x1165);
-    dq[93usize] = -(x964 + x965 + x966 - x967
+    // dR/dq[8][3]
+    dq[83] = ig22_gyro * (x862 - x884 + x12 * u3d);
+    // dR/dq[8][4]
+    dq[84] = -(ig22_gyro * (x961 + x993 - x994 - x995 - x7 * (u3d * pr16 + x5 * u4d)));
+    // dR/dq[8][6]
+    dq[86] = -(ig22_gyro
+        * (x10 * u3d + u4d * pr6 + pr223 - x151 + x1058 + x1064 + x1065));
+    // dR/dq[9][2]
+    dq[92] = mg_lean * (x1102 - x1103);
+    // dR/dq[9][3]
+    dq[93] = -(x903 + x904 + x905 - x906
         + mg_lean
-            * (x1197 - x1198 - x1199 - l6 * (x32 * x764 + x768 * pr3 + x766 * pr79))
-        + u3d * x983);
-    dq[94usize] = -(x1080 - x1081 - x1082 - x1083 - x1084 + u3d * x1103 - u4d * x1178
+            * (x1135 - x1136 - x1137 - l6 * (x28 * x707 + x711 * pr3 + x709 * pr79))
+        + u3d * x922);
+    // dR/dq[9][4]
+    dq[94] = -(x1018 - x1019 - x1020 - x1021 - x1022 + u3d * x1041 - u4d * x1116
         - mg_lean
-            * (x1209 + l6 * ((x428 + x429 + x808) * pr0 + x1203 * pr3 - x32 * x806)
-                - x817 * pr136 - x866 * pr137));
-    dq[95usize] = 0.0;
-    dq[96usize] = 0.0;
-    dq[97usize] = 0.0;
-    dq[98usize] = 0.0;
-    dq[99usize] = k9 - x1147 - x1148 - x1149 - x1150 - u3d * x1163 - u5d * x1208
-        + u4d * x1196
+            * (x1147 + l6 * ((x386 + x387 + x751) * pr0 + x1141 * pr3 - x28 * x749)
+                - x760 * pr136 - x808 * pr137));
+    // dR/dq[9][9]
+    dq[99] = k9 - x1085 - x1086 - x1087 - x1088 - u3d * x1101 - u5d * x1146 + u4d * x1134
         - mg_lean
             * (l6
-                * (x32 * x846 - x433 * pr10 + x854 * pr3 + x371 * pr2 + x852 * pr0
-                    - x33 * x440) + x857 * pr136 - x871 * pr137
-                + l6.powi(2i32) * u10d
-                    * (2.0 * pr99 - 2.0 * (x59.powi(2i32) * pr99)
-                        - 2.0 * (x56.powi(2i32) * pr99)) + g * pr241);
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x1214 - x0 * x1216)
-        - (2.0 * (x0 * pr12) - 2.0 * pr201) * pr40 + me * (x1 * x1217 - x0 * x1219)
-        + mf * x1223 + mg_gyro * x1223 - mg_lean * (x0 * x1224 + x1 * x1225);
-    du[3usize] = mc * (x1 * x1228 + x1227 * pr42)
-        - (2.0 * pr197 - 2.0 * (x1 * pr14)) * pr40 + me * (x1 * x1232 + x1230 * pr42)
-        + mf * x1238 + mg_gyro * x1238 - mg_lean * (x1240 * pr42 + x1 * x1242);
-    du[4usize] = -(mc * (x1 * x1245 + x0 * x1244) - me * (x1 * x1251 - x0 * x1249)
-        - mf * x1257 - mg_gyro * x1257 + mg_lean * (x1 * x1264 - x0 * x1262));
-    du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x1269 - x0 * x1267) + mf * x1274 + mg_gyro * x1274;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    let pr96 = l6 * x1276;
-    du[9usize] = -(mg_lean * (x1 * x1278 - x0 * pr96));
-    du[10usize] = 0.0;
-    du[11usize] = 0.0;
-    du[12usize] = -(mc * (x1 * x1216 + x0 * x1214)
-        + (2.0 * (x1 * pr12) + 2.0 * pr196) * pr40 + me * (x1 * x1219 + x0 * x1217)
-        + mf * x1279 + mg_gyro * x1279 + mg_lean * (x1 * x1224 - x0 * x1225));
-    du[13usize] = mc * (x1227 * pr43 - x0 * x1228)
-        - (2.0 * pr202 + 2.0 * (x0 * pr14)) * pr40 - me * (x0 * x1232 - x1230 * pr43)
-        - mf * x1280 - mg_gyro * x1280 - mg_lean * (x1240 * pr43 - x0 * x1242);
-    du[14usize] = mc * (x0 * x1245 - x1 * x1244) + mg_lean * (x0 * x1264 + x1 * x1262)
-        - me * (x1 * x1249 + x0 * x1251) - x264 * (x1 * x1254 + x0 * x1256);
-    du[15usize] = 0.0;
-    du[16usize] = -(me * (x0 * x1269 + x1 * x1267) + mf * x1281 + mg_gyro * x1281);
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = mg_lean * (x0 * x1278 + x1 * pr96);
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = x2
-        * (x3 * x991 + x59 * x1353
-            - x5 * (x661 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295) - x4 * x1356)
-        + mc * (x1216 * pr90 - x44 * x1214) + me * (x242 * x1219 - x266 * x1217)
-        + mf * x1282 + mg_gyro * x1282 + mg_lean * (x252 * x1224 + x269 * x1225)
-        + x3 * (x2 * x894 + x1290 - x1291) + x11 * (x668 + x669 + x1310 - x1311 - x1312)
-        + x15 * (x670 + x671 - x672 - x673 + x1315) + x11 * (x1322 - x1323)
-        + x1324 * pr67 + x11 * (x1330 - x1331) + x1332 * pr77 + x300 * x1354
-        - x298 * x1355;
-    du[23usize] = x2
-        * (x59 * x1395 + 2.0 * x1399 - x5 * (x676 - x677 - x684 - x1358 + x1359 + x1361)
-            - x4 * x1398) + mc * (x1215 * pr256 - x44 * pr267 - x1227 * pr257)
-        + mg_lean * (x1240 * pr158 + x1241 * pr35 + x1239 * pr47)
-        + x11 * (x685 - x686 - x1367 + x1368 - x1369)
-        + x15 * (x689 + x690 - x691 - x692 + x1371) + x11 * (x1375 - x1376)
-        + x1377 * pr67 + x11 * (x1380 - x1381) + x1382 * pr77 + x300 * x1396
-        - me * (x1231 * pr70 + x1229 * pr30 + x1230 * pr157) - x298 * x1397
-        - x264 * (x1233 * pr29 + x1234 * pr105 - x1236 * pr69)
-        - x3 * (x679 - x680 - x681 - x682 + x683 + x711);
-    du[24usize] = x2
-        * (x59 * x1424 - x5 * (x132 - 2.0 * x133 - x620 - x694 - x695) - x4 * x1427)
-        + mc * (x44 * pr210 + x1244 * pr90 + x1243 * pr52)
-        + me * (x242 * x1249 + x1250 * pr70 - x1248 * pr30) + mf * x1400
-        + mg_gyro * x1400 - mg_lean * (x252 * x1262 - x1263 * pr35 - x1259 * pr47)
-        - x11 * (x700 - x1411) - x300 * x1425 + x11 * (x1404 + x1405 + x1406)
-        - x15 * (x1407 + x1408) + x11 * (x1413 + x1414) + x298 * x1426
-        - (x210 + x224) * pr73;
-    du[25usize] = x710;
-    du[26usize] = me * (x242 * x1267 - x1268 * pr70 - x1266 * pr30) + mf * x1428
-        + mg_gyro * x1428 - x11 * (x175 - x702 + x1430)
-        + x15 * (x172 + 2.0 * x173 - x703 - x1433) - x1434 * pr120 - x11 * (x206 - x1436)
-        - x1432 * pr67 - x11 * (x220 - x1437) - x1432 * pr77;
-    du[27usize] = x1445 * pr16 - x11 * (x706 - x1439) - x1446;
-    du[28usize] = -(x1446 - x1444 * pr16);
-    du[29usize] = -(mg_lean * (x252 * pr96 - pr35 * pr140 - pr47 * pr139) - x1448 * pr145
-        + x300 * x1449 + x298 * x1450);
-    du[30usize] = 0.0;
-    du[31usize] = 0.0;
-    du[32usize] = -(x5 * x1356 + x2 * (2.0 * x1399 + x1214 * pr45)
-        + me * (x1217 * pr207 - x1217 * pr128) + mf * x1451 + mg_gyro * x1451
-        - x56 * x1353 - x1225 * pr97 + x1354 * pr0 + x1355 * pr2
+                * (x28 * x788 - x391 * pr10 + x796 * pr3 + x330 * pr2 + x794 * pr0
+                    - x29 * x398) + x799 * pr136 - x813 * pr137
+                + l6.powi(2) * u10d
+                    * (2.0 * pr99 - 2.0 * (x55.powi(2) * pr99)
+                        - 2.0 * (x52.powi(2) * pr99)) + g * pr241);
+    *du = [0.0; 100];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x1152 - x0 * x1154) - (2.0 * (x0 * pr12) - 2.0 * pr201) * pr40
+        + me * (x1 * x1155 - x0 * x1157) + mf * x1161 + mg_gyro * x1161
+        - mg_lean * (x0 * x1162 + x1 * x1163);
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x1166 + x1165 * pr42) - (2.0 * pr197 - 2.0 * (x1 * pr14)) * pr40
+        + me * (x1 * x1170 + x1168 * pr42) + mf * x1176 + mg_gyro * x1176
+        - mg_lean * (x1178 * pr42 + x1 * x1180);
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x1183 + x0 * x1182) - me * (x1 * x1189 - x0 * x1187)
+        - mf * x1195 - mg_gyro * x1195 + mg_lean * (x1 * x1202 - x0 * x1200));
+    // dR/du[0][6]
+    du[6] = me * (x1 * x1207 - x0 * x1205) + mf * x1212 + mg_gyro * x1212;
+    let pr96 = l6 * x1214;
+    // dR/du[0][9]
+    du[9] = -(mg_lean * (x1 * x1216 - x0 * pr96));
+    // dR/du[1][2]
+    du[12] = -(mc * (x1 * x1154 + x0 * x1152) + (2.0 * (x1 * pr12) + 2.0 * pr196) * pr40
+        + me * (x1 * x1157 + x0 * x1155) + mf * x1217 + mg_gyro * x1217
+        + mg_lean * (x1 * x1162 - x0 * x1163));
+    // dR/du[1][3]
+    du[13] = mc * (x1165 * pr43 - x0 * x1166) - (2.0 * pr202 + 2.0 * (x0 * pr14)) * pr40
+        - me * (x0 * x1170 - x1168 * pr43) - mf * x1218 - mg_gyro * x1218
+        - mg_lean * (x1178 * pr43 - x0 * x1180);
+    // dR/du[1][4]
+    du[14] = mc * (x0 * x1183 - x1 * x1182) + mg_lean * (x0 * x1202 + x1 * x1200)
+        - me * (x1 * x1187 + x0 * x1189) - x234 * (x1 * x1192 + x0 * x1194);
+    // dR/du[1][6]
+    du[16] = -(me * (x0 * x1207 + x1 * x1205) + mf * x1219 + mg_gyro * x1219);
+    // dR/du[1][9]
+    du[19] = mg_lean * (x0 * x1216 + x1 * pr96);
+    // dR/du[2][2]
+    du[22] = x2
+        * (x3 * x929 + x55 * x1290
+            - x5 * (x614 + x1224 - x1225 - x1226 - x1227 + x1232 - x1233) - x4 * x1293)
+        + mc * (x1154 * pr90 - x40 * x1152) + me * (x213 * x1157 - x236 * x1155)
+        + mf * x1220 + mg_gyro * x1220 + mg_lean * (x222 * x1162 + x239 * x1163)
+        + x3 * (x2 * x835 + x1228 - x1229) + x10 * (x619 + x620 + x1247 - x1248 - x1249)
+        + x13 * (x621 + x622 - x623 - x624 + x1252) + x10 * (x1259 - x1260)
+        + x1261 * pr67 + x10 * (x1267 - x1268) + x1269 * pr77 + x262 * x1291
+        - x260 * x1292;
+    // dR/du[2][3]
+    du[23] = x2
+        * (x55 * x1332 + 2.0 * x1336 - x5 * (x627 - x628 - x635 - x1295 + x1296 + x1298)
+            - x4 * x1335) + mc * (x1153 * pr256 - x40 * pr267 - x1165 * pr257)
+        + mg_lean * (x1178 * pr158 + x1179 * pr35 + x1177 * pr47)
+        + x10 * (x636 - x637 - x1304 + x1305 - x1306)
+        + x13 * (x639 + x640 - x641 - x642 + x1308) + x10 * (x1312 - x1313)
+        + x1314 * pr67 + x10 * (x1317 - x1318) + x1319 * pr77 + x262 * x1333
+        - me * (x1169 * pr70 + x1167 * pr30 + x1168 * pr157) - x260 * x1334
+        - x234 * (x1171 * pr29 + x1172 * pr105 - x1174 * pr69)
+        - x3 * (x630 - x631 - x632 - x633 + x634 + pr189);
+    // dR/du[2][4]
+    du[24] = x2
+        * (x55 * x1361 - x5 * (x119 - 2.0 * x120 - x573 - x644 - x645) - x4 * x1364)
+        + mc * (x40 * pr210 + x1182 * pr90 + x1181 * pr52)
+        + me * (x213 * x1187 + x1188 * pr70 - x1186 * pr30) + mf * x1337
+        + mg_gyro * x1337 - mg_lean * (x222 * x1200 - x1201 * pr35 - x1197 * pr47)
+        - x10 * (x650 - x1348) - x262 * x1362 + x10 * (x1341 + x1342 + x1343)
+        - x13 * (x1344 + x1345) + x10 * (x1350 + x1351) + x260 * x1363
+        - (pr67 + pr77) * pr73;
+    // dR/du[2][5]
+    du[25] = x656;
+    // dR/du[2][6]
+    du[26] = me * (x213 * x1205 - x1206 * pr70 - x1204 * pr30) + mf * x1365
+        + mg_gyro * x1365 - x10 * (pr190 - x652 + x1367)
+        + x13 * (x153 + 2.0 * x154 - x653 - x1370) - x1371 * pr120 - x10 * (x183 - x1373)
+        - x1369 * pr67 - x10 * (x196 - x1374) - x1369 * pr77;
+    // dR/du[2][7]
+    du[27] = x1382 * pr16 - x10 * (pr88 - x1376) - x1383;
+    // dR/du[2][8]
+    du[28] = -(x1383 - x1381 * pr16);
+    // dR/du[2][9]
+    du[29] = -(mg_lean * (x222 * pr96 - pr35 * pr140 - pr47 * pr139) - x1385 * pr145
+        + x262 * x1386 + x260 * x1387);
+    // dR/du[3][2]
+    du[32] = -(x5 * x1293 + x2 * (2.0 * x1336 + x1152 * pr45)
+        + me * (x1155 * pr207 - x1155 * pr128) + mf * x1388 + mg_gyro * x1388
+        - x52 * x1290 - x1163 * pr97 + x1291 * pr0 + x1292 * pr2
         - x4
-            * (x661 + x1286 - x1287 - x1288 - x1289 + x1294 - x1295 - x7 * x1455
-                + x6 * x1452));
-    du[33usize] = x4
-        * (x676 - x677 - x684 - x1358 + x1359 + x1361 + x6 * x1456 - x7 * x1459)
-        + x264 * (x1233 * pr11 + x278 * x1236) + pr45 * pr172
-        - me * (x274 * x1231 - x1229 * pr5) + x56 * x1395
-        + mg_lean * (x1241 * pr18 + x282 * x1239) - x1396 * pr0 - x1397 * pr2
-        - x5 * x1398;
-    du[34usize] = x656 * pr45
-        + x4 * (x132 - 2.0 * x133 - x620 - x694 - x695 + x7 * x1462 - x6 * x1461)
-        + me * (x274 * x1250 + x1248 * pr5) + mf * x1460 + mg_gyro * x1460
-        + mg_lean * (x1263 * pr18 + x282 * x1259) + x56 * x1424 + x1425 * pr0
-        + x1426 * pr2 - x5 * x1427;
-    du[35usize] = -(id22 * x126);
-    du[36usize] = -(x4 * (x6 * x1464 + x7 * x1467) + me * (x274 * x1268 - x1266 * pr5)
-        + mf * x1463 + mg_gyro * x1463 + x1434 * pr119);
-    du[37usize] = x5 * x1445 - x1468 * pr6;
-    du[38usize] = -(x1442 * pr6 - x5 * x1444);
-    du[39usize] = mg_lean * (l6.powi(2i32) * x33 * x1277 + x282 * pr139) + x1448 * pr144
-        + x1449 * pr0 - x1450 * pr2;
-    du[40usize] = 0.0;
-    du[41usize] = 0.0;
-    du[42usize] = x1290 - x1291 + x2 * x1202 + x6 * x1455 + x7 * x1452
-        - mc * (x47 * x1216 + x1214 * pr52) - me * (x255 * x1219 + x1217 * pr30)
-        - mf * x1469 - mg_gyro * x1469 - mg_lean * (x263 * x1224 - x1225 * pr127)
-        + x32 * x1354 - x33 * x1355;
-    du[43usize] = -(x679 - x680 - x681 - x682 + x683 + x711
-        + mc * (x1226 * pr106 - x1227 * pr102) + me * (x266 * x1229 - x1230 * pr159)
-        + mf * x1470 + mg_gyro * x1470 + mg_lean * (x1240 * pr160 - x288 * x1241)
-        - x32 * x1396 + x33 * x1397 - x7 * x1456 - x6 * x1459);
-    du[44usize] = -(x6 * x1462 + x7 * x1461 + mc * (x47 * x1244 - x44 * x1243)
-        + me * (x255 * x1249 + x266 * x1248) + mf * x1471 + mg_gyro * x1471
-        - mg_lean * (x263 * x1262 + x288 * x1263) + x32 * x1425 - x33 * x1426);
-    du[45usize] = 0.0;
-    du[46usize] = -(x7 * x1464 + me * (x255 * x1267 + x266 * x1266) + mf * x1472
-        + mg_gyro * x1472 - x6 * x1467);
-    du[47usize] = -(x7 * x1468);
-    du[48usize] = -(x7 * x1442);
-    du[49usize] = mg_lean * (x263 * pr96 + x288 * pr140) - x32 * x1449 - x33 * x1450;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = x710;
-    du[53usize] = -pr189;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 0.0;
-    du[61usize] = 0.0;
-    du[62usize] = -(x674 + x675 - x1317 - x1318 + x1319 + x1326 - x1327 + x1334 - x1335
-        - (x7 * (x4 * x1222 + x1220 * pr17) - x1220 * pr68) * pr8
-        - me * (x7 * (x1219 * pr37 + x77 * x1217 * pr17) - x1217 * pr125));
-    du[63usize] = -(x693 + x1372 - x1373 - x1378 - x1383 - x4 * (x7 * x1211 + x6 * x1212)
-        - (x7 * (x5 * x1233 - x1234 * pr19) + x6 * x1236) * pr8
-        - me * (x7 * (x1229 * pr31 - x1230 * pr258) - x1231 * pr13));
-    du[64usize] = x1409 + x1410 - x6 * x1211
-        + me * (x7 * (x1249 * pr37 + x1248 * pr31) + x1250 * pr13)
-        + if11 * (2.0 * x115 - x167 + x204 - x1403)
-        + ig11_gyro * (2.0 * x115 - x167 + x217 - x1403)
-        + (x7 * (x4 * x1254 + x5 * x1253) + x6 * x1255) * pr8
-        + x7 * (x175 + x206 + x220 - pr117 - x704 - x705);
-    du[65usize] = 0.0;
-    du[66usize] = -(ie31 * x1434
-        - me * (x7 * (x1267 * pr37 + x1266 * pr31) - x1268 * pr13)
+            * (x614 + x1224 - x1225 - x1226 - x1227 + x1232 - x1233 - x7 * x1392
+                + x6 * x1389));
+    // dR/du[3][3]
+    du[33] = x4 * (x627 - x628 - x635 - x1295 + x1296 + x1298 + x6 * x1393 - x7 * x1396)
+        + x234 * (x1171 * pr11 + x243 * x1174) + pr45 * pr172
+        - me * (x241 * x1169 - x1167 * pr5) + x52 * x1332
+        + mg_lean * (x1179 * pr18 + x246 * x1177) - x1333 * pr0 - x1334 * pr2
+        - x5 * x1335;
+    // dR/du[3][4]
+    du[34] = x609 * pr45
+        + x4 * (x119 - 2.0 * x120 - x573 - x644 - x645 + x7 * x1399 - x6 * x1398)
+        + me * (x241 * x1188 + x1186 * pr5) + mf * x1397 + mg_gyro * x1397
+        + mg_lean * (x1201 * pr18 + x246 * x1197) + x52 * x1361 + x1362 * pr0
+        + x1363 * pr2 - x5 * x1364;
+    // dR/du[3][5]
+    du[35] = -(id22 * x113);
+    // dR/du[3][6]
+    du[36] = -(x4 * (x6 * x1401 + x7 * x1403) + me * (x241 * x1206 - x1204 * pr5)
+        + mf * x1400 + mg_gyro * x1400 + x1371 * pr119);
+    // dR/du[3][7]
+    du[37] = x5 * x1382 - x1404 * pr6;
+    // dR/du[3][8]
+    du[38] = -(x1379 * pr6 - x5 * x1381);
+    // dR/du[3][9]
+    du[39] = mg_lean * (l6.powi(2) * x29 * x1215 + x246 * pr139) + x1385 * pr144
+        + x1386 * pr0 - x1387 * pr2;
+    // dR/du[4][2]
+    du[42] = x1228 - x1229 + x2 * x1140 + x6 * x1392 + x7 * x1389
+        - mc * (x43 * x1154 + x1152 * pr52) - me * (x225 * x1157 + x1155 * pr30)
+        - mf * x1405 - mg_gyro * x1405 - mg_lean * (x233 * x1162 - x1163 * pr127)
+        + x28 * x1291 - x29 * x1292;
+    // dR/du[4][3]
+    du[43] = -(x630 - x631 - x632 - x633 + x634 + pr189
+        + mc * (x1164 * pr106 - x1165 * pr102) + me * (x236 * x1167 - x1168 * pr159)
+        + mf * x1406 + mg_gyro * x1406 + mg_lean * (x1178 * pr160 - x252 * x1179)
+        - x28 * x1333 + x29 * x1334 - x7 * x1393 - x6 * x1396);
+    // dR/du[4][4]
+    du[44] = -(x6 * x1399 + x7 * x1398 + mc * (x43 * x1182 - x40 * x1181)
+        + me * (x225 * x1187 + x236 * x1186) + mf * x1407 + mg_gyro * x1407
+        - mg_lean * (x233 * x1200 + x252 * x1201) + x28 * x1362 - x29 * x1363);
+    // dR/du[4][6]
+    du[46] = -(x7 * x1401 + me * (x225 * x1205 + x236 * x1204) + mf * x1408
+        + mg_gyro * x1408 - x6 * x1403);
+    // dR/du[4][7]
+    du[47] = -(x7 * x1404);
+    // dR/du[4][8]
+    du[48] = -(x7 * x1379);
+    // dR/du[4][9]
+    du[49] = mg_lean * (x233 * pr96 + x252 * pr140) - x28 * x1386 - x29 * x1387;
+    // dR/du[5][2]
+    du[52] = x656;
+    // dR/du[5][3]
+    du[53] = -pr189;
+    // dR/du[6][2]
+    du[62] = -(x625 + x626 - x1254 - x1255 + x1256 + x1263 - x1264 + x1271 - x1272
+        - (x7 * (x4 * x1160 + x1158 * pr17) - x1158 * pr68) * pr8
+        - me * (x7 * (x1157 * pr37 + x71 * x1155 * pr17) - x1155 * pr125));
+    // dR/du[6][3]
+    du[63] = -(x643 + x1309 - x1310 - x1315 - x1320 - x4 * (x7 * x1149 + x6 * x1150)
+        - (x7 * (x5 * x1171 - x1172 * pr19) + x6 * x1174) * pr8
+        - me * (x7 * (x1167 * pr31 - x1168 * pr258) - x1169 * pr13));
+    // dR/du[6][4]
+    du[64] = x1346 + x1347 - x6 * x1149
+        + me * (x7 * (x1187 * pr37 + x1186 * pr31) + x1188 * pr13)
+        + if11 * (2.0 * pr54 - x148 + x181 - x1340)
+        + ig11_gyro * (2.0 * pr54 - x148 + x193 - x1340)
+        + (x7 * (x4 * x1192 + x5 * x1191) + x6 * x1193) * pr8
+        + x7 * (pr190 + x183 + x196 - pr117 - x654 - x655);
+    // dR/du[6][6]
+    du[66] = -(ie31 * x1371 - me * (x7 * (x1205 * pr37 + x1204 * pr31) - x1206 * pr13)
         - (x7 * (x4 * pr66 + x5 * pr84) - x6 * pr101) * pr8);
-    du[67usize] = x1445;
-    du[68usize] = x1444;
-    du[69usize] = 0.0;
-    du[70usize] = 0.0;
-    du[71usize] = 0.0;
-    du[72usize] = x1453 + x1454;
-    du[73usize] = x1457 + x1458;
-    du[74usize] = -pr260;
-    du[75usize] = 0.0;
-    du[76usize] = -(x1465 + x1466);
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = 0.0;
-    du[81usize] = 0.0;
-    du[82usize] = x1454;
-    du[83usize] = x1458;
-    du[84usize] = -(ig22_gyro * pr73);
-    du[85usize] = 0.0;
-    du[86usize] = -pr236;
-    du[87usize] = 0.0;
-    du[88usize] = 0.0;
-    du[89usize] = 0.0;
-    du[90usize] = 0.0;
-    du[91usize] = 0.0;
-    du[92usize] = x1348 + x1349 - x1350 + x1351 + x1352
-        - (x1224 * pr0 + x291 * x1225) * pr24;
-    du[93usize] = x1390 - x1391 + x1392 - x1393 - x1394
-        - (x1240 * pr79 + x32 * x1239 - x1241 * pr3) * pr24;
-    du[94usize] = x1419 + x1420 - x1421 + x1422 + x1423
-        - (x32 * x1259 - x1263 * pr3 - x1262 * pr0) * pr24;
-    du[95usize] = 0.0;
-    du[96usize] = 0.0;
-    du[97usize] = 0.0;
-    du[98usize] = 0.0;
-    du[99usize] = c9 + ig31 * x1448
-        - (x1275 * pr62 - x1277 * pr50 - x1276 * pr32) * pr24;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = 0.0;
-    dr[8usize] = 0.0;
-    dr[9usize] = 0.0;
-    dr[10usize] = 0.0;
-    dr[11usize] = 0.0;
-    dr[12usize] = 0.0;
-    dr[13usize] = 0.0;
-    dr[14usize] = 0.0;
-    dr[15usize] = -1.0;
-    dr[16usize] = 0.0;
-    dr[17usize] = 0.0;
-    dr[18usize] = 0.0;
-    dr[19usize] = 0.0;
-    dr[20usize] = 0.0;
-    dr[21usize] = 0.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = 0.0;
-    dr[24usize] = 0.0;
-    dr[25usize] = 0.0;
-    dr[26usize] = -1.0;
-    dr[27usize] = 0.0;
-    dr[28usize] = 0.0;
-    dr[29usize] = 0.0;
-    dr[30usize] = 0.0;
-    dr[31usize] = 0.0;
-    dr[32usize] = -1.0;
-    dr[33usize] = 0.0;
-    dr[34usize] = 0.0;
-    dr[35usize] = 0.0;
-    dr[36usize] = 0.0;
-    dr[37usize] = 0.0;
-    dr[38usize] = 0.0;
-    dr[39usize] = 0.0;
-    dr[40usize] = 0.0;
-    dr[41usize] = 0.0;
-    dr[42usize] = 0.0;
-    dr[43usize] = -1.0;
-    dr[44usize] = 0.0;
-    dr[45usize] = 0.0;
-    dr[46usize] = 0.0;
-    dr[47usize] = 0.0;
-    dr[48usize] = 0.0;
-    dr[49usize] = -1.0;
+    // dR/du[6][7]
+    du[67] = x1382;
+    // dR/du[6][8]
+    du[68] = x1381;
+    // dR/du[7][2]
+    du[72] = x1390 + x1391;
+    // dR/du[7][3]
+    du[73] = x1394 + x1395;
+    // dR/du[7][4]
+    du[74] = -pr260;
+    // dR/du[7][6]
+    du[76] = -(x1402 + pr236);
+    // dR/du[8][2]
+    du[82] = x1391;
+    // dR/du[8][3]
+    du[83] = x1395;
+    // dR/du[8][4]
+    du[84] = -(ig22_gyro * pr73);
+    // dR/du[8][6]
+    du[86] = -pr236;
+    // dR/du[9][2]
+    du[92] = x1285 + x1286 - x1287 + x1288 + x1289 - (x1162 * pr0 + x255 * x1163) * pr24;
+    // dR/du[9][3]
+    du[93] = x1327 - x1328 + x1329 - x1330 - x1331
+        - (x1178 * pr79 + x28 * x1177 - x1179 * pr3) * pr24;
+    // dR/du[9][4]
+    du[94] = x1356 + x1357 - x1358 + x1359 + x1360
+        - (x28 * x1197 - x1201 * pr3 - x1200 * pr0) * pr24;
+    // dR/du[9][9]
+    du[99] = c9 + ig31 * x1385 - (x1213 * pr62 - x1215 * pr50 - x1214 * pr32) * pr24;
+    *dr = [0.0; 50];
+    // dR/dr[3][0]
+    dr[15] = -1.0;
+    // dR/dr[5][1]
+    dr[26] = -1.0;
+    // dR/dr[6][2]
+    dr[32] = -1.0;
+    // dR/dr[8][3]
+    dr[43] = -1.0;
+    // dR/dr[9][4]
+    dr[49] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -5974,24 +5673,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 50usize],
+    dq: &mut [f64; 50],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -6009,203 +5708,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 50];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = x20;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = x33;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[12] = x17;
+    // d(Bu)/dq[2][2]
+    dq[22] = x30;
+    // d(Bu)/dq[3][2]
+    dq[32] = x17;
     let pr9 = u8 * rf;
-    dq[33usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[33] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[34usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[34] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[35usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[36usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[36] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[42] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[43usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[43] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[44usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[44] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[45usize] = 0.0;
-    dq[46usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[46] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -6214,32 +5881,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 50usize],
-    du: &mut [f64; 50usize],
+    dq: &mut [f64; 50],
+    du: &mut [f64; 50],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -6257,651 +5924,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = d2 * pr4;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = d2 * pr4;
     let pr19 = u5 * x3;
-    let x96 = x29 * pr19;
-    let x97 = x76 * pr16;
+    let x88 = x25 * pr19;
+    let x89 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x98 = pr0 * pr11;
-    let x99 = x6 * pr2;
-    let x100 = u7 * pr0;
+    let x90 = pr0 * pr11;
+    let x91 = x6 * pr2;
+    let x92 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x102 = pr69;
-    let x103 = pr0 * pr4;
-    let x104 = -(u3 * x1);
+    let x93 = pr0 * pr4;
+    let x94 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x105 = pr51;
-    let x106 = -pr51;
-    let x107 = x29 * pr2;
-    let x108 = x11.powi(2i32) * ir0;
-    let x109 = x42 * pr11;
-    let x110 = x99 + x100;
-    let x111 = pr4 * pr39 - x3 * x110;
-    let x112 = x101 - x102;
-    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x114 = u7 * x8;
-    let x115 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x116 = pr78 * ir0.powi(3i32);
-    let x117 = x108 - x115 - x116;
-    let x118 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x119 = pr10 * ir0.powi(3i32);
-    let x120 = x118 + x119;
-    let x121 = x98 - x2 * x112;
-    let x122 = x3 * x37;
-    let x123 = x11.powi(2i32) * ir0.powi(3i32);
-    let x124 = x13 + x123;
+    let x95 = -pr51;
+    let x96 = x25 * pr2;
+    let x97 = x11.powi(2) * ir0;
+    let x98 = x36 * pr11;
+    let x99 = x91 + x92;
+    let x100 = pr4 * pr39 - x3 * x99;
+    let x101 = pr65 - pr69;
+    let x102 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x103 = u7 * x8;
+    let x104 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x105 = pr78 * ir0.powi(3);
+    let x106 = x97 - x104 - x105;
+    let x107 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x108 = pr10 * ir0.powi(3);
+    let x109 = x107 + x108;
+    let x110 = x90 - x2 * x101;
+    let x111 = x3 * x33;
+    let x112 = x11.powi(2) * ir0.powi(3);
+    let x113 = ir0 + x112;
     let pr22 = x9 * x10;
-    let x125 = pr22 * ir0;
+    let x114 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x126 = pr73 * ir0.powi(3i32);
-    let x127 = x60 + x125 + x126;
-    let x128 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x129 = pr18 * ir0.powi(3i32);
-    let x130 = x128 + x129;
-    let x131 = x58 - x7 * x130;
-    let x132 = x20 - rf * x131;
-    let x133 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x120 * pr6;
-    let x134 = x5 * pr32;
-    let x135 = x31
+    let x115 = pr73 * ir0.powi(3);
+    let x116 = x52 + x114 + x115;
+    let x117 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x118 = pr18 * ir0.powi(3);
+    let x119 = x117 + x118;
+    let x120 = x50 - x7 * x119;
+    let x121 = pr61 - rf * x120;
+    let x122 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x109 * pr6;
+    let x123 = x5 * pr32;
+    let x124 = x27
         + x4
-            * (x122
+            * (x111
                 - (x2
-                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
-    let x137 = x15 + x136;
-    let x138 = x32
+                    * (2.0 * x107 + 5.0 * x108 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x125 = x4 * (d1 + pr60 + (x47 + x113 * pr67) * pr6);
+    let x126 = pr59 + x125;
+    let x127 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x139 = x6 * x130;
-    let x140 = x7 * x11 * ir0;
-    let x141 = x139 + x140;
-    let x142 = x21 + rf * x141;
-    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x114 + 5.0 * x115 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x128 = x6 * x119;
+    let x129 = x7 * x11 * ir0;
+    let x130 = x128 + x129;
+    let x131 = pr60 + rf * x130;
+    let x132 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x124;
-    let x144 = d2 + x2 * pr28 * pr30;
-    let x145 = x20
+    let pr30 = x7.powi(2) * x113;
+    let x133 = d2 + x2 * pr28 * pr30;
+    let x134 = pr61
         + rf
             * (x7
-                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x120;
-    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x117 + 5.0 * x118 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x109;
+    let x135 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x136 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
-    let x149 = x5 * x59;
-    let x150 = x8 * ir0;
+    let x137 = x6 * x113 - pr62 * ir0.powi(3);
+    let x138 = x5 * x51;
+    let x139 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
-    let x152 = x11 * pr8 * ir0;
-    let x153 = x3 * pr1 * ir0.powi(3i32);
-    let x154 = x139 + x140 - x153;
-    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
-    let x158 = 2.0 * u4 + 2.0 * x43;
-    let x159 = 2.0 * x99 + 2.0 * x100;
-    let x160 = 2.0 * x101 - 2.0 * x102;
-    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
-    let x162 = x16 * pr4;
-    let x163 = 2.0 * x18 - 2.0 * x19;
-    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x167 = x7 * x166 + x120 * pr12;
-    let x168 = pr45 * ir0.powi(3i32);
-    let x169 = pr76 * ir0.powi(5i32);
-    let x170 = pr82 * ir0.powi(3i32);
-    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
-    let x172 = x6 * x166;
-    let x173 = u4 * pr3 * ir0.powi(3i32);
-    let x174 = pr14 * ir0.powi(3i32);
-    let x175 = x173 + x174;
-    let x176 = x120 * pr27;
-    let x177 = x3 * x112;
-    let x178 = x103 + x177;
-    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x180 = x124 * pr12 + x7 * x179;
-    let x181 = x121 * ir0;
-    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x140 = pr66 * ir0.powi(3) - x139 - pr31 * ir0.powi(3);
+    let x141 = x11 * pr8 * ir0;
+    let x142 = x3 * pr1 * ir0.powi(3);
+    let x143 = x128 + x129 - x142;
+    let x144 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x145 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x146 = x139 + x10 * pr1 * ir0.powi(3);
+    let x147 = 2.0 * u4 + 2.0 * pr36;
+    let x148 = 2.0 * x91 + 2.0 * x92;
+    let x149 = 2.0 * pr65 - 2.0 * pr69;
+    let x150 = x2 * (x102 * pr0 + 2.0 * (pr2 * pr12)) + x149 * pr11;
+    let x151 = x14 * pr4;
+    let x152 = 2.0 * x16 - 2.0 * x17;
+    let x153 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x154 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x155 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x156 = x7 * x155 + x109 * pr12;
+    let x157 = pr45 * ir0.powi(3);
+    let x158 = pr76 * ir0.powi(5);
+    let x159 = pr82 * ir0.powi(3);
+    let x160 = u4 * ir0 - x157 - 3.0 * x158 + x159;
+    let x161 = x6 * x155;
+    let x162 = u4 * pr3 * ir0.powi(3);
+    let x163 = pr14 * ir0.powi(3);
+    let x164 = x162 + x163;
+    let x165 = x109 * pr27;
+    let x166 = x3 * x101;
+    let x167 = x93 + x166;
+    let x168 = 3.0 * x163 + 3.0 * (pr15 * ir0.powi(5));
+    let x169 = x113 * pr12 + x7 * x168;
+    let x170 = x110 * ir0;
+    let x171 = x11.powi(2) * x110 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x183 = x180 * pr37 - x181 - x182;
-    let x184 = x54 * ir0.powi(3i32);
-    let x185 = pr5 * ir0.powi(5i32);
-    let x186 = x184 + 3.0 * x185;
-    let x187 = x6 * x179;
-    let x188 = x124 * pr27;
-    let x189 = u3 * x166;
-    let x190 = x168 + 3.0 * x169 - x170;
-    let x191 = u8 * x190;
-    let x192 = u8d * pr3 * ir0.powi(3i32);
-    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x172 = x169 * pr37 - x170 - x171;
+    let x173 = x46 * ir0.powi(3);
+    let x174 = pr5 * ir0.powi(5);
+    let x175 = x173 + 3.0 * x174;
+    let x176 = x6 * x168;
+    let x177 = x113 * pr27;
+    let x178 = u3 * x155;
+    let x179 = x157 + 3.0 * x158 - x159;
+    let x180 = u8 * x179;
+    let x181 = u8d * pr3 * ir0.powi(3);
+    let x182 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x194 = x181 + x182 + pr53 * ir0;
-    let pr47 = x11 * x121;
-    let x195 = pr47 * ir0.powi(3i32);
-    let x196 = x91 + x195;
-    let x197 = x54 * pr1 * ir0.powi(3i32);
-    let x198 = x51 * ir0;
-    let x199 = x9 * pr15 * ir0.powi(5i32);
-    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
-    let x202 = x71 + x72 - u7 * x130;
-    let x203 = x7 * x201 - x6 * x202;
-    let x204 = x35 + rf * x203;
-    let pr71 = x9 * x54;
-    let x205 = pr71 * ir0.powi(3i32);
+    let x183 = x170 + x171 + pr53 * ir0;
+    let pr47 = x11 * x110;
+    let x184 = pr47 * ir0.powi(3);
+    let x185 = x83 + x184;
+    let x186 = x46 * pr1 * ir0.powi(3);
+    let x187 = x44 * ir0;
+    let x188 = x9 * pr15 * ir0.powi(5);
+    let x189 = x11.powi(2) * x44 * ir0.powi(3);
+    let x190 = pr56 * ir0 + 3.0 * x186 + x187 + 3.0 * x188 + x189;
+    let x191 = x63 + x64 - u7 * x119;
+    let x192 = x7 * x190 - x6 * x191;
+    let x193 = x31 + rf * x192;
+    let pr71 = x9 * x46;
+    let x194 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x206 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
-    let x208 = x7 * x202;
-    let x209 = x6 * x201;
-    let x210 = x8 * pr14 * ir0.powi(3i32);
-    let x211 = x48 * ir0;
-    let x212 = u3 * x120;
-    let x213 = u8 * pr3 * ir0.powi(3i32);
-    let x214 = x212 + x213;
-    let x215 = pr71 * ir0;
-    let x216 = pr72 * ir0.powi(3i32);
+    let x195 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x196 = x194 + 3.0 * x195 + pr79 * ir0.powi(3);
+    let x197 = x7 * x191;
+    let x198 = x6 * x190;
+    let x199 = x8 * pr14 * ir0.powi(3);
+    let x200 = x41 * ir0;
+    let x201 = u3 * x109;
+    let x202 = u8 * pr3 * ir0.powi(3);
+    let x203 = x201 + x202;
+    let x204 = pr71 * ir0;
+    let x205 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x120 * pr13;
-    let x217 = u5 * pr33;
-    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
-    let x219 = u3 * x131;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x142 + x132 * pr16;
-    let x222 = 2.0 * x45 - x7 * x158;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x158;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x98 - x2 * x160;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
-    let x229 = x71 + x72 + u4 * x120;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let pr33 = x109 * pr13;
+    let x206 = u5 * pr33;
+    let x207 = u8 * x11 * ir0.powi(3) + u3 * x113;
+    let x208 = u3 * x120;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x131 + x121 * pr16;
+    let x211 = 2.0 * x38 - x7 * x147;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x147;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x90 - x2 * x149;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x113 * pr100));
+    let x218 = x63 + x64 + u4 * x109;
+    *dq = [0.0; 50];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x103)) + u5d * x124 + u7d * x127
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x133
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x97 - 2.0 * x104 - 5.0 * x105 - x112
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x122
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x98 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x121;
-    let pr98 = x121 * pr5;
-    let pr83 = x11 * x161;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x145 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
+    let pr92 = x46 * x110;
+    let pr98 = x110 * pr5;
+    let pr83 = x11 * x150;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x134 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x110 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x150 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x151 - x152 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x102 * pr39) + x148 * pr11) + u4d * x124
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x112 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x127 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = x164;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = x165;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = x164;
-    let pr57 = rf * x167;
-    dq[33usize] = rf
-        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
+                    * (2.0 * x97 - x112 + x122 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[12] = x153;
+    // d(Ba+b)/dq[2][2]
+    dq[22] = x154;
+    // d(Ba+b)/dq[3][2]
+    dq[32] = x153;
+    let pr57 = rf * x156;
+    // d(Ba+b)/dq[3][3]
+    dq[33] = rf
+        * (u7 * (x4 * (x3 * x160 + x161 - x165 - x2 * x164) - x135 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
-            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
-        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x145
+            - u5 * (x2 * x160 + x3 * x164)) + u3 * (x98 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x123 + rf * x132)
+        + u3d * (x15 - x42 - rf * x106) + u7d * x135 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x183;
-    dq[34usize] = x97
+    let pr54 = u5 * x172;
+    // d(Ba+b)/dq[3][4]
+    dq[34] = x89
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
-                                - x148 * pr2) + x189
-                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
-                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
-                - u3
-                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
-                        + x11 * x178 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
-        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
-    dq[35usize] = 0.0;
-    let pr64 = x4 * x132;
+                            * (x4 * (x176 - x11 * pr4 * ir0.powi(3) - x3 * x175 - x177)
+                                - x137 * pr2) + x178
+                            + u5 * (x2 * x175 - x11 * pr11 * ir0.powi(3)) + x180 + x181)
+                        - x3 * x182) + u7 * (x3 * x185 - x6 * x183))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x110 * pr3 * ir0.powi(3) + x167 * ir0)
+                - u3 * (x10 * x110 * ir0 + x110 * pr10 * ir0.powi(3) + x11 * x167 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x133)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x109) * pr6 + x111))
+        + u7d * (x5 * pr61 + rf * (x137 * pr40 + x138)) - u3 * (d3 * x100 + x151);
+    let pr64 = x4 * x121;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x132;
+    let pr29 = x5 * x121;
     let pr63 = x4 * u7d;
-    dq[36usize] = rf
-        * (u7
-            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
+    // d(Ba+b)/dq[3][6]
+    dq[36] = rf
+        * (u7 * (x4 * (x3 * x196 + pr1 * pr4 * ir0.powi(3) - x197 - x198) + x143 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x196) - u8d * x146
             - u8
-                * (x210 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x211 - x69 * pr1 * ir0.powi(3i32))
+                * (x199 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x200 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = x165;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x99 + u3 * x61) + u5.powi(2) * pr64 + x193 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x116)
+        - (pr60 + rf * x143) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[42] = x154;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[43usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[43] = rf
         * (u7
-            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x203 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x204 - x8 * x61 * ir0 - x205
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x179) + x7 * (x4 * (x178 + x180 + x181) - x203 * pr2) - u4 * x179)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x123)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x136)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x161 - x165) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
-                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
-    let pr49 = x124 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x89 - u5 * (d2 * pr16 - x96)
+                - (x5 * x156 + x109 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x206));
+    let pr49 = x113 * pr13;
     let pr101 = pr4 * pr49;
-    dq[44usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[44] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x218 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
-                        + u4 * x186
+                        * (x207 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x175 + u3 * x168))
+                        + u4 * x175
                         - u7
-                            * (3.0 * x210 + x211
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
-                + x5 * x193)
+                            * (3.0 * x199 + x200 - x4 * (pr53 * ir0.powi(3) - x6 * x207)
+                                - x5 * x175 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x183 + u8 * x185)
+                + x5 * x182)
             + u7
-                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
-                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
-        + (x103 + x177 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x163 - x65 * pr8) - x11 * x100 * ir0 + x8 * x110 * ir0
+                    + x110 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x184))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x87 + x88) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x96 - x6 * pr101 - rf * x4.powi(2) * pr50) + x126 * pr11)
+        + (x93 + x166 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
+                * (x7 * (x5 * x183 - x4 * (x63 + x64 + x2 * (x5 * x169 + x113 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x144)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x140 * pr7 - x141)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x113 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x133)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x125 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
+            * (x68 * pr2 + ((x176 - x177) * pr38 - x6 * (x170 + x171)) * pr26
                 + pr13 * pr54));
-    dq[45usize] = 0.0;
-    dq[46usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[46] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
-                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x130) + x5 * x196 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x193
+                * (x6 * x182
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
-                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x196
+                            + u3 * (3.0 * x186 + x187 + 3.0 * x188 + x189))) + u4 * x196
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
-                - x4 * (u5 * x204 + u5d * x132))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
-        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
+            * (u4 * (x32 - rf * (x197 + x198)) + u4.powi(2) * pr29 + x121 * pr20
+                - x4 * (u5 * x193 + u5d * x121))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x131)
+        - u7d * (d3 * x8 - rf * x144) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x192 - x120 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x101);
+    *du = [0.0; 50];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = x104;
-    du[11usize] = x105;
-    du[12usize] = x28;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = x106;
-    du[21usize] = x104;
-    du[22usize] = -x41;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = x104;
-    du[31usize] = x105;
-    du[32usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x157 - 6.0 * x158
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x173 - 6.0 * x174
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x148) - x152 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x194 + 6.0 * x195 - 4.0 * x204 - 10.0 * x205
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[10] = x94;
+    // d(Ba+b)/du[1][1]
+    du[11] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[12] = x24;
+    // d(Ba+b)/du[2][0]
+    du[20] = x95;
+    // d(Ba+b)/du[2][1]
+    du[21] = x94;
+    // d(Ba+b)/du[2][2]
+    du[22] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[30] = x94;
+    // d(Ba+b)/du[3][1]
+    du[31] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[32] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[33usize] = u3 * (x17 - x49)
-        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
-    du[34usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[33] = u3 * (x15 - x42) - rf * (u3 * x106 + u5 * x132 + u8 * x145 - x135 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[34] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
-                    * pr0 + x59 * pr36));
-    du[35usize] = 0.0;
-    du[36usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
-            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
-    du[37usize] = rf * (x84 - x85);
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = x106;
-    du[41usize] = x104;
-    du[42usize] = -(x24 + x25 + x107 - x4 * x89);
-    du[43usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
-        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
-    du[44usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x201 + x202 + x11 * pr9 * ir0.powi(3) + x137 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[36] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x128 + 2.0 * x129 - x142)) + u3 * x116
+            + u8 * x146 - u5 * (x138 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x121 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[37] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[40] = x95;
+    // d(Ba+b)/du[4][1]
+    du[41] = x94;
+    // d(Ba+b)/du[4][2]
+    du[42] = -(x20 + x21 + x96 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[43] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x206 + rf * (x71 - x6 * x218))
+        + rf * (x162 + x163 - x203 * pr0 + u7 * x136));
+    // d(Ba+b)/du[4][4]
+    du[44] = -(x4
         * (rf
-            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
-                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
-        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
-    du[45usize] = 0.0;
-    du[46usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[47usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
+            * ((u7 * x140 + u4 * x11 * ir0.powi(3) - x207 * pr0) * pr7
+                + u7 * (ir0 - x141)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x126 * pr4 - pr8 * pr101
+        - x5 * (x87 - 2.0 * x88 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[46] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x144) + d3 * (x59 + x60 + x103 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[47] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1881 operations.
 #[inline(never)]
@@ -6912,78 +6530,78 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 100usize],
-    k_u: &mut [f64; 100usize],
-    r_q: &mut [f64; 100usize],
-    r_u: &mut [f64; 100usize],
-    r_r: &mut [f64; 50usize],
-    g_q: &mut [f64; 50usize],
-    c_q: &mut [f64; 50usize],
-    c_u: &mut [f64; 50usize],
+    k_q: &mut [f64; 100],
+    k_u: &mut [f64; 100],
+    r_q: &mut [f64; 100],
+    r_u: &mut [f64; 100],
+    r_r: &mut [f64; 50],
+    g_q: &mut [f64; 50],
+    c_q: &mut [f64; 50],
+    c_u: &mut [f64; 50],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg_gyro = p[26usize];
-    let ig11_gyro = p[27usize];
-    let ig22_gyro = p[28usize];
-    let d4 = p[29usize];
-    let l5 = p[30usize];
-    let l6 = p[31usize];
-    let lam_ = p[32usize];
-    let mg_lean = p[33usize];
-    let ig11_lean = p[34usize];
-    let ig22_lean = p[35usize];
-    let ig33 = p[36usize];
-    let ig31 = p[37usize];
-    let k9 = p[38usize];
-    let c9 = p[39usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let u10d = a[9usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig22_lean = p[35];
+    let ig33 = p[36];
+    let ig31 = p[37];
+    let k9 = p[38];
+    let c9 = p[39];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let u10d = a[9];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -7007,7 +6625,7 @@ pub fn upright_jacobians(
     let x19 = x0 * x5;
     let x20 = x1 * x4;
     let x21 = x19 - x20;
-    let x22 = x11.powi(2i32);
+    let x22 = x11.powi(2);
     let x23 = l4 * x1;
     let x24 = l4 * x0;
     let x25 = d2 + l4;
@@ -7030,1201 +6648,845 @@ pub fn upright_jacobians(
     let x41 = ig31 * x18;
     let x42 = if22 + ig22_gyro;
     let pr72 = mc * x14;
-    let x43 = pr72;
     let pr39 = mc * x11;
-    let x44 = pr39;
-    let x45 = d4 * x18;
-    let x46 = mf + mg_gyro;
-    let pr3 = d3 * x46;
+    let x43 = d4 * x18;
+    let x44 = mf + mg_gyro;
+    let pr3 = d3 * x44;
     let pr25 = me * x26;
-    let x47 = pr3 + pr25;
-    let x48 = d4 * x21;
-    let x49 = ic33 * x0;
-    let x50 = ic11 * x1;
-    let x51 = ie33 + if11 + ig11_gyro;
-    let x52 = l6 * x18;
-    let x53 = x25 * pr2;
-    let x54 = u5.powi(2i32) * x14;
-    let x55 = x25 * pr7;
-    let x56 = ig22_gyro * u9d;
-    let x57 = ie31 * x0;
-    let x58 = ie33 * x0;
-    let x59 = ig11_lean * x21;
-    let x60 = ig31 * x21;
-    let x61 = ie11 * x0;
-    let x62 = x5 * x18;
-    let x63 = x4 * x18;
-    let x64 = l3 * x0;
-    let x65 = l3 * x1;
-    let x66 = l6 * x4;
-    let x67 = l6 * x5;
-    let x68 = l6 * x21;
-    let x69 = d1 + d3 + l3;
-    let x70 = x1 * x69;
-    let x71 = x27 - x70;
-    let x72 = x0 * x69;
-    let x73 = x28 + x72;
-    let x74 = d1 + d3;
-    let x75 = x1 * x74;
-    let x76 = x3 - x75;
-    let x77 = x0 * x74;
-    let x78 = x2 + x77;
-    let x79 = x7 + x33 + x66;
-    let x80 = x6 - x32 + x67;
-    let pr11 = me * x73;
-    let x81 = pr11;
-    let pr41 = mf * x78;
-    let x82 = pr41;
-    let pr42 = mg_gyro * x78;
-    let x83 = pr42;
-    let x84 = me * x71;
-    let x85 = mf * x76;
-    let x86 = mg_gyro * x76;
-    let x87 = u5 + u8;
-    let x88 = u5 + u8 + u9;
+    let x45 = pr3 + pr25;
+    let x46 = d4 * x21;
+    let x47 = ic33 * x0;
+    let x48 = ic11 * x1;
+    let x49 = ie33 + if11 + ig11_gyro;
+    let x50 = l6 * x18;
+    let x51 = x25 * pr2;
+    let x52 = u5.powi(2) * x14;
+    let x53 = x25 * pr7;
+    let x54 = ig22_gyro * u9d;
+    let x55 = ie31 * x0;
+    let x56 = ie33 * x0;
+    let x57 = ig11_lean * x21;
+    let x58 = ig31 * x21;
+    let x59 = ie11 * x0;
+    let x60 = x5 * x18;
+    let x61 = x4 * x18;
+    let x62 = l3 * x0;
+    let x63 = l3 * x1;
+    let x64 = l6 * x4;
+    let x65 = l6 * x5;
+    let x66 = l6 * x21;
+    let x67 = d1 + d3 + l3;
+    let x68 = x1 * x67;
+    let x69 = x27 - x68;
+    let x70 = x0 * x67;
+    let x71 = x28 + x70;
+    let x72 = d1 + d3;
+    let x73 = x1 * x72;
+    let x74 = x3 - x73;
+    let x75 = x0 * x72;
+    let x76 = x2 + x75;
+    let x77 = x7 + x33 + x64;
+    let x78 = x6 - x32 + x65;
+    let pr11 = me * x71;
+    let pr41 = mf * x76;
+    let pr42 = mg_gyro * x76;
+    let x79 = me * x69;
+    let x80 = mf * x74;
+    let x81 = mg_gyro * x74;
+    let x82 = u5 + u8;
+    let x83 = u5 + u8 + u9;
     let pr9 = u3 * x21;
-    let x89 = pr9;
     let pr6 = u3 * x18;
-    let x90 = pr6;
-    let x91 = ie11 * x1;
-    let x92 = x57 - x91;
-    let x93 = x38 - x58;
-    let x94 = x41 + x59;
-    let x95 = ig33 * x18;
-    let x96 = x60 + x95;
-    let x97 = x14 * x15;
-    let x98 = x38 + x61;
-    let x99 = x18 * x94;
-    let x100 = x40 - x60;
-    let x101 = x21 * x100;
-    let x102 = ig33 * x21;
-    let x103 = x41 - x102;
-    let x104 = x18 * x103;
-    let x105 = x14 * pr39;
-    let x106 = x21 * x96;
-    let x107 = x18 * x100;
-    let x108 = x21 * x103;
-    let x109 = x71 * pr25;
-    let x110 = d3 - rf * x1;
-    let x111 = ig22_lean * x18;
-    let x112 = x26 * pr11;
-    let pr84 = lam_1 * x110;
-    let x113 = pr84;
+    let x84 = ie11 * x1;
+    let x85 = x55 - x84;
+    let x86 = x38 - x56;
+    let x87 = x41 + x57;
+    let x88 = ig33 * x18;
+    let x89 = x58 + x88;
+    let x90 = x14 * x15;
+    let x91 = x38 + x59;
+    let x92 = x18 * x87;
+    let x93 = x40 - x58;
+    let x94 = x21 * x93;
+    let x95 = ig33 * x21;
+    let x96 = x41 - x95;
+    let x97 = x18 * x96;
+    let x98 = x14 * pr39;
+    let x99 = x21 * x89;
+    let x100 = x18 * x93;
+    let x101 = x21 * x96;
+    let x102 = x69 * pr25;
+    let x103 = d3 - rf * x1;
+    let x104 = ig22_lean * x18;
+    let x105 = x26 * pr11;
+    let pr84 = lam_1 * x103;
     let pr80 = ig22_lean * x21;
-    let x114 = pr80;
-    let x115 = lam_5 * x78;
+    let x106 = lam_5 * x76;
     let pr24 = rf * x0;
-    let x116 = lam_5 * pr24;
-    let x117 = x69 * pr2;
-    let x118 = x69 * pr7;
-    let x119 = x74 * pr2;
-    let pr57 = u3 * x76;
-    let x120 = pr57;
-    let x121 = x74 * pr7;
-    let x122 = x5 * x21;
-    let x123 = x63 + x122;
-    let x124 = x4 * x21;
-    let x125 = x62 - x124;
-    let x126 = x94 * pr6;
-    let x127 = x96 * pr9;
-    let x128 = -u3;
-    let x129 = if22 * x87;
-    let x130 = ig22_gyro * x88;
-    let x131 = id22 * (u5 + u6);
-    let x132 = ig22_lean * pr6;
-    let x133 = ig22_lean * pr9;
-    let x134 = -u1;
-    let pr15 = u5 * x78;
-    let x135 = pr15;
-    let x136 = -(u3 * x110);
-    let x137 = u2d - u1 * u3;
-    let x138 = -(u1d + u2 * u3);
-    let x139 = ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro;
-    let x140 = ig22_lean - ig33;
-    let x141 = 2.0 * x12 - 2.0 * x13;
-    let x142 = 2.0 * x9 + 2.0 * x10;
-    let x143 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
-    let x144 = 2.0 * d2 + 2.0 * l4;
-    let x145 = 2.0 * d3 + 2.0 * l3;
-    let x146 = x0 - x63 - x122;
-    let x147 = x1 - x62 + x124;
-    let x148 = x79 * pr7;
-    let x149 = x80 * pr2;
-    let x150 = x148 + x149;
+    let x107 = lam_5 * pr24;
+    let x108 = x67 * pr2;
+    let x109 = x67 * pr7;
+    let x110 = x72 * pr2;
+    let pr57 = u3 * x74;
+    let x111 = x72 * pr7;
+    let x112 = x5 * x21;
+    let x113 = x61 + x112;
+    let x114 = x4 * x21;
+    let x115 = x60 - x114;
+    let x116 = x87 * pr6;
+    let x117 = x89 * pr9;
+    let x118 = -u3;
+    let x119 = if22 * x82;
+    let x120 = ig22_gyro * x83;
+    let x121 = id22 * (u5 + u6);
+    let x122 = ig22_lean * pr6;
+    let x123 = ig22_lean * pr9;
+    let x124 = -u1;
+    let pr15 = u5 * x76;
+    let x125 = -(u3 * x103);
+    let x126 = u2d - u1 * u3;
+    let x127 = -(u1d + u2 * u3);
+    let x128 = ie11 - ie22 + if11 - if22 + ig11_gyro - ig22_gyro;
+    let x129 = ig22_lean - ig33;
+    let x130 = 2.0 * x12 - 2.0 * x13;
+    let x131 = 2.0 * x9 + 2.0 * x10;
+    let x132 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
+    let x133 = 2.0 * d2 + 2.0 * l4;
+    let x134 = 2.0 * d3 + 2.0 * l3;
+    let x135 = x0 - x61 - x112;
+    let x136 = x1 - x60 + x114;
+    let x137 = x77 * pr7;
+    let x138 = x78 * pr2;
+    let x139 = x137 + x138;
     let pr14 = u5 * x18;
     let pr22 = u5 * x21;
-    let x151 = d4 * pr14 + l5 * pr22 + l6 * pr14 + x148 + x149;
-    let x152 = x30 - x48 - x68;
-    let pr16 = mg_lean * x152;
-    let x153 = x44 + x81 + x82 + x83 + pr16;
-    let x154 = rr - x27 + x70;
-    let x155 = rr - x3 + x75;
-    let x156 = rr - x31 - x45 - x52;
-    let pr73 = mf * x155;
-    let x157 = pr73;
-    let pr78 = mg_gyro * x155;
-    let x158 = pr78;
+    let x140 = d4 * pr14 + l5 * pr22 + l6 * pr14 + x137 + x138;
+    let x141 = x30 - x46 - x66;
+    let pr16 = mg_lean * x141;
+    let x142 = pr39 + pr11 + pr41 + pr42 + pr16;
+    let x143 = rr - x27 + x68;
+    let x144 = rr - x3 + x73;
+    let x145 = rr - x31 - x43 - x50;
+    let pr73 = mf * x144;
+    let pr78 = mg_gyro * x144;
     let pr38 = rr * md;
-    let pr40 = me * x154;
-    let pr43 = mg_lean * x156;
-    let x159 = mc * x15 + pr38 + pr40 + x157 + x158 + pr43;
-    let x160 = x55 - x117;
-    let pr34 = u5 * x76;
-    let x161 = pr34;
-    let x162 = x55 - x117 + u5 * (x24 - x65) + x161;
-    let x163 = x8 - x119;
-    let x164 = x8 - x119 + x161;
-    let x165 = x80 * pr7;
-    let x166 = x79 * pr2;
-    let x167 = x165 - x166;
-    let x168 = d4 * pr22 - l5 * pr14 + l6 * pr22 + x165 - x166;
-    let x169 = x53 + x118;
-    let x170 = x53 + x118 + x135 + u5 * (x23 + x64);
-    let x171 = x29 + x121;
-    let x172 = x29 + x121 + x135;
+    let pr40 = me * x143;
+    let pr43 = mg_lean * x145;
+    let x146 = mc * x15 + pr38 + pr40 + pr73 + pr78 + pr43;
+    let x147 = x53 - x108;
+    let pr34 = u5 * x74;
+    let x148 = x53 - x108 + u5 * (x24 - x63) + pr34;
+    let x149 = x8 - x110;
+    let x150 = x8 - x110 + pr34;
+    let x151 = x78 * pr7;
+    let x152 = x77 * pr2;
+    let x153 = x151 - x152;
+    let x154 = d4 * pr22 - l5 * pr14 + l6 * pr22 + x151 - x152;
+    let x155 = x51 + x109;
+    let x156 = x51 + x109 + pr15 + u5 * (x23 + x62);
+    let x157 = x29 + x111;
+    let x158 = x29 + x111 + pr15;
     let pr8 = u3 * mg_lean;
-    let x173 = x168 * pr8;
+    let x159 = x154 * pr8;
     let pr4 = u3 * mc;
     let pr21 = u5 * x11;
-    let x174 = pr4 * pr21;
+    let x160 = pr4 * pr21;
     let pr0 = u3 * me;
-    let x175 = x170 * pr0;
-    let pr12 = u3 * x46;
-    let x176 = x172 * pr12;
-    let x177 = x54 + u3.powi(2i32) * x14;
-    let x178 = x31 + x45 + x52;
-    let pr35 = u5 * x150;
-    let x179 = pr35;
-    let x180 = x179 + u3.powi(2i32) * x178;
-    let x181 = d4 + l6;
-    let x182 = x5 * x181;
-    let x183 = x32 - x182;
-    let x184 = x4 * x181;
-    let x185 = x33 + x184;
-    let x186 = x1 * x185 + x0 * x183;
-    let x187 = x44 + x81 + x82 + x83 + mg_lean * x186;
-    let pr23 = u5 * x160;
-    let x188 = pr23;
-    let x189 = u3.powi(2i32) * (x3 + x24 - x65 - x75) + x188;
-    let x190 = u5 * x163;
-    let x191 = x190 + u3.powi(2i32) * x76;
-    let x192 = u5d * x187;
-    let x193 = x0 * x185;
-    let x194 = x1 * x183;
-    let x195 = x193 - x194;
-    let x196 = x43 + x84 + x85 + x86 + mg_lean * x195;
-    let pr64 = u3.powi(2i32) * x11;
-    let pr71 = u5.powi(2i32) * x11;
-    let x197 = pr64 + pr71;
-    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x64 + x77);
-    let pr70 = u5 * x171;
-    let pr66 = u3.powi(2i32) * x78;
-    let x199 = pr70 + pr66;
-    let pr33 = u3.powi(2i32) * x152;
-    let pr69 = u5 * x167;
-    let x200 = pr33 - pr69;
-    let x201 = u3.powi(2i32) * x155;
-    let x202 = x190 - x201;
-    let x203 = u3.powi(2i32) * x156;
-    let x204 = rr - x3 - x24 + x65 + x75;
-    let x205 = x43 + x84 + x46 * x76 + mg_lean * x178;
-    let x206 = x155 * x199 - x155 * pr66 + x163 * pr15;
-    let x207 = u3 * (x35 - x49);
+    let x161 = x156 * pr0;
+    let pr12 = u3 * x44;
+    let x162 = x158 * pr12;
+    let x163 = x52 + u3.powi(2) * x14;
+    let x164 = x31 + x43 + x50;
+    let pr35 = u5 * x139;
+    let x165 = pr35 + u3.powi(2) * x164;
+    let x166 = d4 + l6;
+    let x167 = x5 * x166;
+    let x168 = x32 - x167;
+    let x169 = x4 * x166;
+    let x170 = x33 + x169;
+    let x171 = x1 * x170 + x0 * x168;
+    let x172 = pr39 + pr11 + pr41 + pr42 + mg_lean * x171;
+    let pr23 = u5 * x147;
+    let x173 = u3.powi(2) * (x3 + x24 - x63 - x73) + pr23;
+    let x174 = u5 * x149;
+    let x175 = x174 + u3.powi(2) * x74;
+    let x176 = u5d * x172;
+    let x177 = x0 * x170;
+    let x178 = x1 * x168;
+    let x179 = x177 - x178;
+    let x180 = pr72 + x79 + x80 + x81 + mg_lean * x179;
+    let pr64 = u3.powi(2) * x11;
+    let pr71 = u5.powi(2) * x11;
+    let x181 = pr64 + pr71;
+    let x182 = u5 * x155 + u3.powi(2) * (x2 + x23 + x62 + x75);
+    let pr70 = u5 * x157;
+    let pr66 = u3.powi(2) * x76;
+    let x183 = pr70 + pr66;
+    let pr33 = u3.powi(2) * x141;
+    let pr69 = u5 * x153;
+    let x184 = pr33 - pr69;
+    let x185 = u3.powi(2) * x144;
+    let x186 = x174 - x185;
+    let x187 = u3.powi(2) * x145;
+    let x188 = rr - x3 - x24 + x63 + x73;
+    let x189 = pr72 + x79 + x44 * x74 + mg_lean * x164;
+    let x190 = x144 * x183 - x144 * pr66 + x149 * pr15;
+    let x191 = u3 * (x35 - x47);
     let pr17 = u3 * x0;
-    let x208 = u3 * (ic22 * pr17 + x207);
-    let x209 = u3 * (x36 - x50);
-    let x210 = id11 - id22;
-    let pr13 = u3.powi(2i32) * x0;
-    let x211 = x210 * pr13;
-    let pr32 = u3.powi(2i32) * x1;
-    let x212 = x210 * pr32;
-    let x213 = u3 * x92;
-    let x214 = u3 * x93;
-    let x215 = if11 - if22;
-    let x216 = x215 * pr32;
-    let x217 = ig11_gyro - ig22_gyro;
-    let x218 = x217 * pr32;
-    let x219 = x21.powi(2i32) - 1.0 + x18.powi(2i32);
-    let x220 = u3 * x96;
-    let pr58 = u3 * x100;
-    let x221 = x219 * pr58;
-    let x222 = x132 - x220 - x221;
-    let x223 = u3 * x94;
-    let pr59 = u3 * x103;
-    let x224 = x133 - x223 + x219 * pr59;
-    let x225 = x73.powi(2i32);
-    let x226 = x71 * x154;
-    let x227 = x78.powi(2i32);
-    let x228 = x76 * x155;
-    let x229 = x227 - x228;
-    let x230 = ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + mc * (x22 - x97)
-        + me * (x225 - x226) + mf * x229 + mg_gyro * x229
-        - mg_lean * (x156 * x195 - x152 * x186);
+    let x192 = u3 * (ic22 * pr17 + x191);
+    let x193 = u3 * (x36 - x48);
+    let x194 = id11 - id22;
+    let pr13 = u3.powi(2) * x0;
+    let x195 = x194 * pr13;
+    let pr32 = u3.powi(2) * x1;
+    let x196 = x194 * pr32;
+    let x197 = u3 * x85;
+    let x198 = u3 * x86;
+    let x199 = if11 - if22;
+    let x200 = x199 * pr32;
+    let x201 = ig11_gyro - ig22_gyro;
+    let x202 = x201 * pr32;
+    let x203 = x21.powi(2) - 1.0 + x18.powi(2);
+    let x204 = u3 * x89;
+    let pr58 = u3 * x93;
+    let x205 = x203 * pr58;
+    let x206 = x122 - x204 - x205;
+    let x207 = u3 * x87;
+    let pr59 = u3 * x96;
+    let x208 = x123 - x207 + x203 * pr59;
+    let x209 = x71.powi(2);
+    let x210 = x69 * x143;
+    let x211 = x76.powi(2);
+    let x212 = x74 * x144;
+    let x213 = x211 - x212;
+    let x214 = ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + mc * (x22 - x90)
+        + me * (x209 - x210) + mf * x213 + mg_gyro * x213
+        - mg_lean * (x145 * x179 - x141 * x171);
     let pr5 = u3 * x1;
-    let x231 = u3 * (ic22 * pr5 + x209);
-    let x232 = ie22 * pr17 + x214;
-    let x233 = u3 * x232;
-    let x234 = ie22 * pr5 + x213;
-    let x235 = u3 * x234;
-    let x236 = x215 * pr13;
-    let x237 = x217 * pr13;
-    let x238 = rf - rr + x3 - x75;
-    let x239 = x209 + x213;
-    let x240 = x207 + x214;
-    let x241 = x126 - x127;
-    let x242 = ic11 + ic22;
-    let x243 = x0 * x242;
-    let x244 = u3 * (x36 + x37);
-    let x245 = x1 * x242;
-    let x246 = ic22 + ic33;
-    let x247 = x1 * x246;
-    let x248 = u3 * (x34 + x35);
-    let x249 = x0 * x246;
-    let x250 = u3 * (x39 + x57);
-    let x251 = ie11 + ie22;
-    let x252 = x1 * x251;
-    let x253 = u3 * x98;
-    let x254 = ie22 + ie33;
-    let x255 = x0 * x254;
+    let x215 = u3 * (ic22 * pr5 + x193);
+    let x216 = ie22 * pr17 + x198;
+    let x217 = u3 * x216;
+    let x218 = ie22 * pr5 + x197;
+    let x219 = u3 * x218;
+    let x220 = x199 * pr13;
+    let x221 = x201 * pr13;
+    let x222 = rf - rr + x3 - x73;
+    let x223 = x193 + x197;
+    let x224 = x191 + x198;
+    let x225 = x116 - x117;
+    let x226 = ic11 + ic22;
+    let x227 = x0 * x226;
+    let x228 = u3 * (x36 + x37);
+    let x229 = x1 * x226;
+    let x230 = ic22 + ic33;
+    let x231 = x1 * x230;
+    let x232 = u3 * (x34 + x35);
+    let x233 = x0 * x230;
+    let x234 = u3 * (x39 + x55);
+    let x235 = ie11 + ie22;
+    let x236 = x1 * x235;
+    let x237 = u3 * x91;
+    let x238 = ie22 + ie33;
+    let x239 = x0 * x238;
     let pr54 = u3 * x4;
-    let x256 = x123 * pr54;
+    let x240 = x113 * pr54;
     let pr55 = u3 * x5;
-    let x257 = x125 * pr55;
-    let x258 = u5 * pr6 + u5 * (x90 - x256 - x257);
-    let x259 = x123 * pr55;
-    let x260 = x125 * pr54;
-    let x261 = u5 * pr9 + u5 * (x89 - x259 + x260);
-    let x262 = u5 * (x133 + pr59);
-    let x263 = ig31 * x258;
-    let x264 = ig11_lean * x261;
-    let x265 = x262 + x263 + x264;
-    let x266 = x263 - ig33 * x261 - u5 * (x133 - x223);
-    let x267 = ig31 * x261;
-    let x268 = u5 * (x132 - pr58) + ig33 * x258 + x267;
-    let x269 = x1 * x51 + x57 - x109 - x76 * pr3;
+    let x241 = x115 * pr55;
+    let x242 = u5 * pr6 + u5 * (pr6 - x240 - x241);
+    let x243 = x113 * pr55;
+    let x244 = x115 * pr54;
+    let x245 = u5 * pr9 + u5 * (pr9 - x243 + x244);
+    let x246 = u5 * (x123 + pr59);
+    let x247 = ig31 * x242;
+    let x248 = ig11_lean * x245;
+    let x249 = x246 + x247 + x248;
+    let x250 = x247 - ig33 * x245 - u5 * (x123 - x207);
+    let x251 = ig31 * x245;
+    let x252 = u5 * (x122 - pr58) + ig33 * x242 + x251;
+    let x253 = x1 * x49 + x55 - x102 - x74 * pr3;
     let pr1 = l6 * mg_lean;
-    let x270 = x40 - x60 + x178 * pr1;
-    let pr20 = u3 * x172;
-    let x271 = x78 * pr20 - x164 * pr57;
-    let x272 = x0 * x251;
-    let x273 = x1 * x254;
-    let x274 = x267 - u5 * (x132 - x220) - ig11_lean * x258;
-    let x275 = 2.0 * x36 + x37 + x39 - x50 + 2.0 * x57 - x91;
-    let x276 = x0 * x275;
-    let x277 = x34 + 2.0 * x35 + 2.0 * x38 - x49 - x58 + x61;
-    let x278 = x1 * x277;
-    let x279 = x227 + x228;
-    let x280 = x21 * x94 - x107 + x18 * x96 + x108 + mc * (x22 + x97) - x0 * x277
-        - x1 * x275 + me * (x225 + x226) + mf * x279 + mg_gyro * x279
-        + mg_lean * (x156 * x178 + x152.powi(2i32));
-    let x281 = u5 * (x207 + u3 * (x35 + x243)) + u5 * (x248 + u3 * (x35 - x249))
-        + u5 * (x253 + u3 * (x38 - x255)) + u5 * (x214 + u3 * (x38 + x272));
-    let x282 = u5 * (x244 + u3 * (x36 - x245)) + u5 * (x209 + u3 * (x36 + x247))
-        + u5 * (x250 + u3 * (x57 - x252)) + u5 * (x213 + u3 * (x57 + x273));
-    let x283 = x85 + x86;
-    let x284 = x57 - x109 - x1 * x139 - d3 * x283;
-    let x285 = ie11 - ie22;
-    let x286 = u5 * if11;
-    let x287 = u5 * ig11_gyro;
+    let x254 = x40 - x58 + x164 * pr1;
+    let pr20 = u3 * x158;
+    let x255 = x76 * pr20 - x150 * pr57;
+    let x256 = x0 * x235;
+    let x257 = x1 * x238;
+    let x258 = x251 - u5 * (x122 - x204) - ig11_lean * x242;
+    let x259 = 2.0 * x36 + x37 + x39 - x48 + 2.0 * x55 - x84;
+    let x260 = x0 * x259;
+    let x261 = x34 + 2.0 * x35 + 2.0 * x38 - x47 - x56 + x59;
+    let x262 = x1 * x261;
+    let x263 = x211 + x212;
+    let x264 = x21 * x87 - x100 + x18 * x89 + x101 + mc * (x22 + x90) - x0 * x261
+        - x1 * x259 + me * (x209 + x210) + mf * x263 + mg_gyro * x263
+        + mg_lean * (x145 * x164 + x141.powi(2));
+    let x265 = u5 * (x191 + u3 * (x35 + x227)) + u5 * (x232 + u3 * (x35 - x233))
+        + u5 * (x237 + u3 * (x38 - x239)) + u5 * (x198 + u3 * (x38 + x256));
+    let x266 = u5 * (x228 + u3 * (x36 - x229)) + u5 * (x193 + u3 * (x36 + x231))
+        + u5 * (x234 + u3 * (x55 - x236)) + u5 * (x197 + u3 * (x55 + x257));
+    let x267 = x80 + x81;
+    let x268 = x55 - x102 - x1 * x128 - d3 * x267;
+    let x269 = ie11 - ie22;
+    let x270 = u5 * if11;
+    let x271 = u5 * ig11_gyro;
     let pr77 = x1 * pr13;
-    let x288 = x56 - u5.powi(2i32) * ie31 + x232 * pr5 - x215 * pr77 - x217 * pr77
-        + u3 * (x92 * pr17 - x93 * pr5);
-    let pr63 = u3.powi(2i32) * x1.powi(2i32);
-    let x289 = x234 * pr5 + u5.powi(2i32) * x285 - u5 * (x129 - x286) - x215 * pr63
-        - u5 * (x130 - x287) - x217 * pr63;
-    let x290 = u5.powi(2i32) * ig31 - u3 * (x126 - pr6 * pr80);
-    let x291 = x96 * pr6;
-    let x292 = u3 * (x291 - u3 * ig22_lean * x18.powi(2i32));
-    let x293 = u5.powi(2i32) * x140;
-    let x294 = x292 + x293;
-    let x295 = x195 * pr1;
-    let x296 = x60 + x95 - x111 - x295;
-    let x297 = x157 + x158;
-    let x298 = x82 + x83;
-    let x299 = d3 * x298;
-    let x300 = x38 - x0 * x51 - x112 - x299;
-    let x301 = x41 + x59 - x152 * pr1;
-    let pr61 = u3 * x162;
-    let x302 = x73 * pr61;
-    let x303 = u3 * x78 * x164;
-    let x304 = x155 * pr20 - x303;
-    let x305 = x38 - x112 - x299 + x0 * x139;
-    let x306 = g * x47;
-    let x307 = x41 - x102 + x114 - x186 * pr1;
-    let x308 = x78 * x199 - x171 * pr15 - x76 * x191 + x163 * pr34;
-    let x309 = x94 * pr9;
+    let x272 = x54 - u5.powi(2) * ie31 + x216 * pr5 - x199 * pr77 - x201 * pr77
+        + u3 * (x85 * pr17 - x86 * pr5);
+    let pr63 = u3.powi(2) * x1.powi(2);
+    let x273 = x218 * pr5 + u5.powi(2) * x269 - u5 * (x119 - x270) - x199 * pr63
+        - u5 * (x120 - x271) - x201 * pr63;
+    let x274 = u5.powi(2) * ig31 - u3 * (x116 - pr6 * pr80);
+    let x275 = x89 * pr6;
+    let x276 = u3 * (x275 - u3 * ig22_lean * x18.powi(2));
+    let x277 = u5.powi(2) * x129;
+    let x278 = x276 + x277;
+    let x279 = x179 * pr1;
+    let x280 = x58 + x88 - x104 - x279;
+    let x281 = pr73 + pr78;
+    let x282 = pr41 + pr42;
+    let x283 = d3 * x282;
+    let x284 = x38 - x0 * x49 - x105 - x283;
+    let x285 = x41 + x57 - x141 * pr1;
+    let pr61 = u3 * x148;
+    let x286 = x71 * pr61;
+    let x287 = u3 * x76 * x150;
+    let x288 = x144 * pr20 - x287;
+    let x289 = x38 - x105 - x283 + x0 * x128;
+    let x290 = g * x45;
+    let x291 = x41 - x95 + pr80 - x171 * pr1;
+    let x292 = x76 * x183 - x157 * pr15 - x74 * x175 + x149 * pr34;
+    let x293 = x87 * pr9;
     let pr75 = x0 * x26;
-    let x310 = ie31 - me * (x71 * pr75 + x1 * x26 * x73) - (x0 * x76 + x1 * x78) * pr3;
-    let x311 = x0 * x88 - x0 * (u8 + u9);
-    let x312 = x129 + x130;
-    let x313 = u3 * if22 * (x0 * x87 - u8 * x0);
+    let x294 = ie31 - me * (x69 * pr75 + x1 * x26 * x71) - (x0 * x74 + x1 * x76) * pr3;
+    let x295 = x0 * x83 - x0 * (u8 + u9);
+    let x296 = x119 + x120;
+    let x297 = u3 * if22 * (x0 * x82 - u8 * x0);
     let pr28 = u3 * ig22_gyro;
-    let x314 = x311 * pr28;
-    let x315 = ig31 - (x21 * x195 + x18 * x186) * pr1;
-    let x316 = x41 - x102 + x114;
-    let x317 = (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr5;
-    let x318 = 2.0 * x30 - 2.0 * x48 - 2.0 * x68;
-    let x319 = x2 + x23 + x28 + x64 + x72 + x77;
-    let x320 = 2.0 * x2 + 2.0 * x77;
-    let x321 = 2.0 * rr - 2.0 * x31 - 2.0 * x45 - 2.0 * x52;
-    let x322 = 2.0 * rr - x3 - x24 - x27 + x65 + x70 + x75;
-    let x323 = 2.0 * rr - 2.0 * x3 + 2.0 * x75;
-    let x324 = 2.0 * x118 + x144 * pr2;
-    let x325 = x121 + u5 * (2.0 * x2 + x77);
-    let x326 = x6 - 2.0 * x32 + x67 + x182;
-    let x327 = x7 + 2.0 * x33 + x66 + x184;
-    let x328 = x326 * pr7 - x327 * pr2;
+    let x298 = x295 * pr28;
+    let x299 = ig31 - (x21 * x179 + x18 * x171) * pr1;
+    let x300 = x41 - x95 + pr80;
+    let x301 = (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr5;
+    let x302 = 2.0 * x30 - 2.0 * x46 - 2.0 * x66;
+    let x303 = x2 + x23 + x28 + x62 + x70 + x75;
+    let x304 = 2.0 * x2 + 2.0 * x75;
+    let x305 = 2.0 * rr - 2.0 * x31 - 2.0 * x43 - 2.0 * x50;
+    let x306 = 2.0 * rr - x3 - x24 - x27 + x63 + x68 + x73;
+    let x307 = 2.0 * rr - 2.0 * x3 + 2.0 * x73;
+    let x308 = 2.0 * x109 + x133 * pr2;
+    let x309 = x111 + u5 * (2.0 * x2 + x75);
+    let x310 = x6 - 2.0 * x32 + x65 + x167;
+    let x311 = x7 + 2.0 * x33 + x64 + x169;
+    let x312 = x310 * pr7 - x311 * pr2;
     let pr10 = u5 * mc;
-    let pr49 = x142 * pr10;
-    let x329 = pr49;
-    let x330 = mf * x325;
-    let x331 = mg_gyro * x325;
-    let x332 = x55 - x117 + u5 * x71;
-    let x333 = x119 - u5 * (2.0 * x3 - x75);
-    let pr68 = u5 * x73;
-    let x334 = x53 + x118 + pr68;
-    let x335 = x31 + x45 + x52 + x193 - x194;
-    let x336 = x3 + x24 + x27 - x65 - x70 - x75;
-    let x337 = 2.0 * x3 - 2.0 * x75;
-    let x338 = u5 * (2.0 * x57 - x91 + x273);
-    let x339 = x16 + x17 + x4 * x146 + x5 * x147;
-    let x340 = x19 - x20 - x4 * x147 + x5 * x146;
-    let x341 = x60 + x95 - x111;
-    let pr36 = u5 * x339;
-    let x342 = ig11_lean * pr36;
-    let pr37 = u5 * x340;
-    let x343 = ig31 * pr37;
-    let x344 = u5 * x341;
-    let x345 = x342 - x343 - x344;
-    let x346 = x41 + x59 - x114;
-    let x347 = ig31 * pr36;
-    let x348 = u5 * x346 + x347 - ig33 * pr37;
-    let x349 = u5 * (2.0 * x36 - x50 + x247) + x338;
-    let x350 = u5 * (2.0 * x38 - x58 + x272) + u5 * (2.0 * x35 - x49 + x243);
-    let x351 = u5 * x316;
-    let x352 = ig11_lean * pr37;
-    let x353 = x347 + x351 + x352;
-    let x354 = x343 + ig33 * pr36 - u5 * (x40 - x60 - x111);
-    let x355 = u5 * (2.0 * x38 + x61 - x255);
-    let x356 = u5 * (x34 + 2.0 * x35 - x249) + x355;
-    let x357 = u5 * (2.0 * x36 + x37 - x245) + u5 * (x39 + 2.0 * x57 - x252);
-    let x358 = 2.0 * x89 - x259 + x260;
-    let x359 = 2.0 * x90 - x256 - x257;
-    let x360 = u3 * x346 - ig33 * x358 + ig31 * x359;
-    let x361 = u3 * x341;
-    let x362 = ig31 * x358;
-    let x363 = ig11_lean * x359;
-    let x364 = x361 + x362 - x363;
-    let x365 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x57 - x1 * (ie11 - ie22 - ie33));
-    let x366 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
+    let pr49 = x131 * pr10;
+    let x313 = mf * x309;
+    let x314 = mg_gyro * x309;
+    let x315 = x53 - x108 + u5 * x69;
+    let x316 = x110 - u5 * (2.0 * x3 - x73);
+    let pr68 = u5 * x71;
+    let x317 = x51 + x109 + pr68;
+    let x318 = x31 + x43 + x50 + x177 - x178;
+    let x319 = x3 + x24 + x27 - x63 - x68 - x73;
+    let x320 = 2.0 * x3 - 2.0 * x73;
+    let x321 = u5 * (2.0 * x55 - x84 + x257);
+    let x322 = x16 + x17 + x4 * x135 + x5 * x136;
+    let x323 = x19 - x20 - x4 * x136 + x5 * x135;
+    let x324 = x58 + x88 - x104;
+    let pr36 = u5 * x322;
+    let x325 = ig11_lean * pr36;
+    let pr37 = u5 * x323;
+    let x326 = ig31 * pr37;
+    let x327 = u5 * x324;
+    let x328 = x325 - x326 - x327;
+    let x329 = x41 + x57 - pr80;
+    let x330 = ig31 * pr36;
+    let x331 = u5 * x329 + x330 - ig33 * pr37;
+    let x332 = u5 * (2.0 * x36 - x48 + x231) + x321;
+    let x333 = u5 * (2.0 * x38 - x56 + x256) + u5 * (2.0 * x35 - x47 + x227);
+    let x334 = u5 * x300;
+    let x335 = ig11_lean * pr37;
+    let x336 = x330 + x334 + x335;
+    let x337 = x326 + ig33 * pr36 - u5 * (x40 - x58 - x104);
+    let x338 = u5 * (2.0 * x38 + x59 - x239);
+    let x339 = u5 * (x34 + 2.0 * x35 - x233) + x338;
+    let x340 = u5 * (2.0 * x36 + x37 - x229) + u5 * (x39 + 2.0 * x55 - x236);
+    let x341 = 2.0 * pr9 - x243 + x244;
+    let x342 = 2.0 * pr6 - x240 - x241;
+    let x343 = u3 * x329 - ig33 * x341 + ig31 * x342;
+    let x344 = u3 * x324;
+    let x345 = ig31 * x341;
+    let x346 = ig11_lean * x342;
+    let x347 = x344 + x345 - x346;
+    let x348 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x55 - x1 * (ie11 - ie22 - ie33));
+    let x349 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
-    let x367 = x129 + x130 - 2.0 * x286 - 2.0 * x287 - u5 * (ie11 - ie22 + ie33);
-    let x368 = ig11_lean - ig22_lean + ig33;
-    let x369 = x76 * x325 + x78 * x333;
-    let x370 = x1 * (ie11 - ie22 - ie33 - if22 - ig22_gyro);
-    let x371 = u3 * x238;
-    let x372 = u3 * pr15;
-    let x373 = u5d * x78 + x190;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_q[64usize] = 0.0;
-    k_q[65usize] = 0.0;
-    k_q[66usize] = 0.0;
-    k_q[67usize] = 0.0;
-    k_q[68usize] = 0.0;
-    k_q[69usize] = 0.0;
-    k_q[70usize] = 0.0;
-    k_q[71usize] = 0.0;
-    k_q[72usize] = 0.0;
-    k_q[73usize] = 0.0;
-    k_q[74usize] = 0.0;
-    k_q[75usize] = 0.0;
-    k_q[76usize] = 0.0;
-    k_q[77usize] = 0.0;
-    k_q[78usize] = 0.0;
-    k_q[79usize] = 0.0;
-    k_q[80usize] = 0.0;
-    k_q[81usize] = 0.0;
-    k_q[82usize] = 0.0;
-    k_q[83usize] = 0.0;
-    k_q[84usize] = 0.0;
-    k_q[85usize] = 0.0;
-    k_q[86usize] = 0.0;
-    k_q[87usize] = 0.0;
-    k_q[88usize] = 0.0;
-    k_q[89usize] = 0.0;
-    k_q[90usize] = 0.0;
-    k_q[91usize] = 0.0;
-    k_q[92usize] = 0.0;
-    k_q[93usize] = 0.0;
-    k_q[94usize] = 0.0;
-    k_q[95usize] = 0.0;
-    k_q[96usize] = 0.0;
-    k_q[97usize] = 0.0;
-    k_q[98usize] = 0.0;
-    k_q[99usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 0.0;
-    k_u[10usize] = 0.0;
-    k_u[11usize] = 1.0;
-    k_u[12usize] = 0.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 0.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 0.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 1.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 0.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 0.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 0.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 1.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 0.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 0.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 1.0;
-    k_u[45usize] = 0.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 0.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 0.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 0.0;
-    k_u[55usize] = 1.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 0.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 0.0;
-    k_u[64usize] = 0.0;
-    k_u[65usize] = 0.0;
-    k_u[66usize] = 1.0;
-    k_u[67usize] = 0.0;
-    k_u[68usize] = 0.0;
-    k_u[69usize] = 0.0;
-    k_u[70usize] = 0.0;
-    k_u[71usize] = 0.0;
-    k_u[72usize] = 0.0;
-    k_u[73usize] = 0.0;
-    k_u[74usize] = 0.0;
-    k_u[75usize] = 0.0;
-    k_u[76usize] = 0.0;
-    k_u[77usize] = 1.0;
-    k_u[78usize] = 0.0;
-    k_u[79usize] = 0.0;
-    k_u[80usize] = 0.0;
-    k_u[81usize] = 0.0;
-    k_u[82usize] = 0.0;
-    k_u[83usize] = 0.0;
-    k_u[84usize] = 0.0;
-    k_u[85usize] = 0.0;
-    k_u[86usize] = 0.0;
-    k_u[87usize] = 0.0;
-    k_u[88usize] = 1.0;
-    k_u[89usize] = 0.0;
-    k_u[90usize] = 0.0;
-    k_u[91usize] = 0.0;
-    k_u[92usize] = 0.0;
-    k_u[93usize] = 0.0;
-    k_u[94usize] = 0.0;
-    k_u[95usize] = 0.0;
-    k_u[96usize] = 0.0;
-    k_u[97usize] = 0.0;
-    k_u[98usize] = 0.0;
-    k_u[99usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
-    let pr18 = u3 * x151;
-    let pr82 = u7d * x47;
+    let x350 = x119 + x120 - 2.0 * x270 - 2.0 * x271 - u5 * (ie11 - ie22 + ie33);
+    let x351 = ig11_lean - ig22_lean + ig33;
+    let x352 = x74 * x309 + x76 * x316;
+    let x353 = x1 * (ie11 - ie22 - ie33 - if22 - ig22_gyro);
+    let x354 = u3 * x222;
+    let x355 = u3 * pr15;
+    let x356 = u5d * x76 + x174;
+    *k_q = [0.0; 100];
+    *k_u = [0.0; 100];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[11] = 1.0;
+    // dk/du[2][2]
+    k_u[22] = 1.0;
+    // dk/du[3][3]
+    k_u[33] = 1.0;
+    // dk/du[4][4]
+    k_u[44] = 1.0;
+    // dk/du[5][5]
+    k_u[55] = 1.0;
+    // dk/du[6][6]
+    k_u[66] = 1.0;
+    // dk/du[7][7]
+    k_u[77] = 1.0;
+    // dk/du[8][8]
+    k_u[88] = 1.0;
+    // dk/du[9][9]
+    k_u[99] = 1.0;
+    *r_q = [0.0; 100];
+    let pr18 = u3 * x140;
+    let pr82 = u7d * x45;
     let pr26 = x14 * pr4;
-    r_q[2usize] = lam_3 + lam_5 + mg_lean * (l6 * u10d - pr18) - u3d * x153 - u4d * x159
-        - pr82 - 2.0 * (u5 * pr26) - x162 * pr0 - x164 * pr12;
-    r_q[3usize] = x173 - u3d * x159 - 2.0 * x174 - x175 - x176;
-    r_q[4usize] = -(mg_lean * x180 + x192 + mf * x191 + mg_gyro * x191 + mc * x177
-        + me * x189);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x47 + x0 * pr82);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = 0.0;
-    r_q[9usize] = (u3d + u10d * x21) * pr1;
-    r_q[10usize] = 0.0;
-    r_q[11usize] = 0.0;
-    r_q[12usize] = -(lam_2 + lam_4 - u5d * x196 + mc * x197 + me * x198 + mf * x199
-        + mg_gyro * x199 + mg_lean * x200);
-    let pr67 = u3.powi(2i32) * x204;
-    r_q[13usize] = -(u3.powi(2i32) * pr38 - x192 - mf * x202 - mg_gyro * x202
-        - mg_lean * (x179 - x203) - mc * (x54 - u3.powi(2i32) * x15)
-        - me * (x188 - pr67));
-    r_q[14usize] = x173 - 2.0 * x174 - x175 - x176 + u3d * x205 + u4d * x153;
-    r_q[15usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 + mg_lean * (l6 * u10d - pr18) - u3d * x142 - u4d * x146
+        - pr82 - 2.0 * (u5 * pr26) - x148 * pr0 - x150 * pr12;
+    // dR/dq[0][3]
+    r_q[3] = x159 - u3d * x146 - 2.0 * x160 - x161 - x162;
+    // dR/dq[0][4]
+    r_q[4] = -(mg_lean * x165 + x176 + mf * x175 + mg_gyro * x175 + mc * x163
+        + me * x173);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x45 + x0 * pr82);
+    // dR/dq[0][9]
+    r_q[9] = (u3d + u10d * x21) * pr1;
+    // dR/dq[1][2]
+    r_q[12] = -(lam_2 + lam_4 - u5d * x180 + mc * x181 + me * x182 + mf * x183
+        + mg_gyro * x183 + mg_lean * x184);
+    let pr67 = u3.powi(2) * x188;
+    // dR/dq[1][3]
+    r_q[13] = -(u3.powi(2) * pr38 - x176 - mf * x186 - mg_gyro * x186
+        - mg_lean * (pr35 - x187) - mc * (x52 - u3.powi(2) * x15) - me * (pr23 - pr67));
+    // dR/dq[1][4]
+    r_q[14] = x159 - 2.0 * x160 - x161 - x162 + u3d * x189 + u4d * x142;
     let pr27 = x26 * pr0;
-    r_q[16usize] = -(u3 * (u3 * pr3 + pr27));
-    r_q[17usize] = 0.0;
-    r_q[18usize] = 0.0;
-    r_q[19usize] = u3.powi(2i32) * pr1;
-    r_q[20usize] = 0.0;
-    r_q[21usize] = 0.0;
-    r_q[22usize] = -(u1d * x153);
+    // dR/dq[1][6]
+    r_q[16] = -(u3 * (u3 * pr3 + pr27));
+    // dR/dq[1][9]
+    r_q[19] = u3.powi(2) * pr1;
+    // dR/dq[2][2]
+    r_q[22] = -(u1d * x142);
     let pr46 = u8d * x42;
-    let pr81 = u1d * x159;
-    r_q[23usize] = id22 * u6d + pr46 + x56
-        + x0 * (x212 + x216 + x218 - x231 - x235 + u3 * x239)
-        + x1 * (x208 - x211 + x233 - x236 - x237 - u3 * x240) + u3 * x241
-        + mc * (x15 * x197 - x15 * pr64 + x14 * pr71)
-        + me * (x154 * x198 - x73 * pr67 + x73 * pr23) + mf * x206 + mg_gyro * x206
-        + mg_lean * (x156 * x200 + x152 * pr35 - x156 * pr33) - x222 * pr9 + u5d * x230
-        - pr81 - lam_4 * x238 + x224 * pr6;
-    let pr29 = u3 * x170;
-    let pr19 = u3 * x168;
-    r_q[24usize] = x0 * x281 + x1 * x282
-        + (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 - x21 * x265
-        - x21 * x266 - x18 * x268 + u2d * x205 - u7d * x269 - u10d * x270
-        - me * (x73 * pr29 - x71 * pr61) - mf * x271 - mg_gyro * x271
-        + mg_lean * (x152 * pr19 + x178 * pr18)
+    let pr81 = u1d * x146;
+    // dR/dq[2][3]
+    r_q[23] = id22 * u6d + pr46 + x54
+        + x0 * (x196 + x200 + x202 - x215 - x219 + u3 * x223)
+        + x1 * (x192 - x195 + x217 - x220 - x221 - u3 * x224) + u3 * x225
+        + mc * (x15 * x181 - x15 * pr64 + x14 * pr71)
+        + me * (x143 * x182 - x71 * pr67 + x71 * pr23) + mf * x190 + mg_gyro * x190
+        + mg_lean * (x145 * x184 + x141 * pr35 - x145 * pr33) - x206 * pr9 + u5d * x214
+        - pr81 - lam_4 * x222 + x208 * pr6;
+    let pr29 = u3 * x156;
+    let pr19 = u3 * x154;
+    // dR/dq[2][4]
+    r_q[24] = x0 * x265 + x1 * x266
+        + (2.0 * (u5 * x14.powi(2)) - 2.0 * (u5 * x11.powi(2))) * pr4 - x21 * x249
+        - x21 * x250 - x18 * x252 + u2d * x189 - u7d * x253 - u10d * x254
+        - me * (x71 * pr29 - x69 * pr61) - mf * x255 - mg_gyro * x255
+        + mg_lean * (x141 * pr19 + x164 * pr18)
         - u3d
-            * (x99 + x101 + x104 - 2.0 * x105 - x106 + x276 - 2.0 * (x178 * pr16)
-                - 2.0 * (x71 * pr11) - x76 * (2.0 * x82 + 2.0 * x83) - x278)
-        - lam_5 * x76 - x18 * x274 + u4d * x280;
-    r_q[25usize] = 0.0;
-    let pr85 = lam_4 * x110;
-    let pr65 = u3.powi(2i32) * x26;
-    let pr44 = u1d * x47;
-    r_q[26usize] = pr85 + x1 * x288 + pr3 * pr70 + me * (x26 * x198 - x73 * pr65) - pr44
-        + x1 * pr46 + u5d * x284 - x0 * x289;
-    r_q[27usize] = 0.0;
-    r_q[28usize] = 0.0;
-    r_q[29usize] = mg_lean * (l6 * pr69 + l6 * u1d) + x241 * pr6 + x21 * x294
-        - u5d * x296 + x18 * x290;
-    r_q[30usize] = 0.0;
-    r_q[31usize] = 0.0;
-    r_q[32usize] = -pr81;
-    let pr60 = u3 * x155;
-    r_q[33usize] = -(u3
-        * (x297 * pr60 + u3 * rr.powi(2i32) * md + x154 * x204 * pr0
-            + x15.powi(2i32) * pr4 + x156.powi(2i32) * pr8) + g * x159
-        + x0 * (x208 - x211 + x233 - x236 - x237) + x222 * pr6 - lam_1 * x238
-        + x224 * pr9 - x1 * (x212 + x216 + x218 - x231 - x235));
-    r_q[34usize] = -(x115 + x0 * x282 + x18 * x265 - u2d * x153
+            * (x92 + x94 + x97 - 2.0 * x98 - x99 + x260 - 2.0 * (x164 * pr16)
+                - 2.0 * (x69 * pr11) - x74 * (2.0 * pr41 + 2.0 * pr42) - x262)
+        - lam_5 * x74 - x18 * x258 + u4d * x264;
+    let pr85 = lam_4 * x103;
+    let pr65 = u3.powi(2) * x26;
+    let pr44 = u1d * x45;
+    // dR/dq[2][6]
+    r_q[26] = pr85 + x1 * x272 + pr3 * pr70 + me * (x26 * x182 - x71 * pr65) - pr44
+        + x1 * pr46 + u5d * x268 - x0 * x273;
+    // dR/dq[2][9]
+    r_q[29] = mg_lean * (l6 * pr69 + l6 * u1d) + x225 * pr6 + x21 * x278 - u5d * x280
+        + x18 * x274;
+    // dR/dq[3][2]
+    r_q[32] = -pr81;
+    let pr60 = u3 * x144;
+    // dR/dq[3][3]
+    r_q[33] = -(u3
+        * (x281 * pr60 + u3 * rr.powi(2) * md + x143 * x188 * pr0 + x15.powi(2) * pr4
+            + x145.powi(2) * pr8) + g * x146 + x0 * (x192 - x195 + x217 - x220 - x221)
+        + x206 * pr6 - lam_1 * x222 + x208 * pr9
+        - x1 * (x196 + x200 + x202 - x215 - x219));
+    // dR/dq[3][4]
+    r_q[34] = -(x106 + x0 * x266 + x18 * x249 - u2d * x142
         - u4d
-            * (2.0 * (x15 * pr39) + x99 + x101 + x104 - x106 + x276 - x278
-                + 2.0 * (x154 * pr11) + 2.0 * (x155 * pr41) + 2.0 * (x155 * pr42)
-                + 2.0 * (x156 * pr16)) + u7d * x300 - u10d * x301
-        + me * (x154 * pr29 - x302) + mf * x304 + mg_gyro * x304
-        - mg_lean * (x156 * pr19 + x152 * pr18) + x18 * x266 - x21 * x268 - x21 * x274
-        - u3d * x280 - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x281);
-    r_q[35usize] = 0.0;
-    r_q[36usize] = -(x113 + x0 * x288 + x306 + x1 * x289 + (x190 + x201) * pr3
-        + me * (x154 * pr65 + x26 * pr23) - u5d * x305 + x0 * pr46);
-    r_q[37usize] = 0.0;
-    r_q[38usize] = 0.0;
-    r_q[39usize] = mg_lean * (l6 * (x179 + x203) + g * l6) + x18 * x294 - x241 * pr9
-        - u5d * x307 - x21 * x290;
-    r_q[40usize] = 0.0;
-    r_q[41usize] = 0.0;
-    r_q[42usize] = u2d * x196;
-    r_q[43usize] = -(x115 - x46 * (x303 - x76 * pr20)
-        - mg_lean * (x195 * pr19 + x186 * pr18) - u2d * x187 - u3d * x230
-        - me * (x302 - x71 * pr29));
-    r_q[44usize] = lam_4 * x78
+            * (2.0 * (x15 * pr39) + x92 + x94 + x97 - x99 + x260 - x262
+                + 2.0 * (x143 * pr11) + 2.0 * (x144 * pr41) + 2.0 * (x144 * pr42)
+                + 2.0 * (x145 * pr16)) + u7d * x284 - u10d * x285
+        + me * (x143 * pr29 - x286) + mf * x288 + mg_gyro * x288
+        - mg_lean * (x145 * pr19 + x141 * pr18) + x18 * x250 - x21 * x252 - x21 * x258
+        - u3d * x264 - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x265);
+    // dR/dq[3][6]
+    r_q[36] = -(pr84 + x0 * x272 + x290 + x1 * x273 + (x174 + x185) * pr3
+        + me * (x143 * pr65 + x26 * pr23) - u5d * x289 + x0 * pr46);
+    // dR/dq[3][9]
+    r_q[39] = mg_lean * (l6 * (pr35 + x187) + g * l6) + x18 * x278 - x225 * pr9
+        - u5d * x291 - x21 * x274;
+    // dR/dq[4][2]
+    r_q[42] = u2d * x180;
+    // dR/dq[4][3]
+    r_q[43] = -(x106 - x44 * (x287 - x74 * pr20) - mg_lean * (x179 * pr19 + x171 * pr18)
+        - u2d * x172 - u3d * x214 - me * (x286 - x69 * pr29));
+    // dR/dq[4][4]
+    r_q[44] = lam_4 * x76
         - u3
-            * (x100 * pr6 - x103 * pr9 - x291 + x0 * (x207 + x214 + x248 + x253)
-                + x1 * (x209 + x213 + x244 + x250) - x309)
+            * (x93 * pr6 - x96 * pr9 - x275 + x0 * (x191 + x198 + x232 + x237)
+                + x1 * (x193 + x197 + x228 + x234) - x293)
         + mc
-            * (x11 * x197 - u5.powi(2i32) * x11.powi(2i32) - x14 * x177
-                + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x73 * x198 - x169 * pr68 - x71 * x189 + x71 * pr23) + mf * x308
-        + mg_gyro * x308 - u1d * x187
-        + mg_lean * (x195 * pr35 - x180 * x195 + x186 * pr33) + lam_1 * x76 + g * x196;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = -(x312 * pr17 - u4d * x305 - u7d * x310 - x313 - x314 - u3d * x284);
-    r_q[47usize] = 0.0;
-    r_q[48usize] = 0.0;
+            * (x11 * x181 - u5.powi(2) * x11.powi(2) - x14 * x163
+                + u5.powi(2) * x14.powi(2))
+        + me * (x71 * x182 - x155 * pr68 - x69 * x173 + x69 * pr23) + mf * x292
+        + mg_gyro * x292 - u1d * x172
+        + mg_lean * (x179 * pr35 - x165 * x179 + x171 * pr33) + lam_1 * x74 + g * x180;
+    // dR/dq[4][6]
+    r_q[46] = -(x296 * pr17 - u4d * x289 - u7d * x294 - x297 - x298 - u3d * x268);
     let pr52 = u3 * u5;
-    r_q[49usize] = x263 + x140 * x261 - u10d * x315 - u3d * x296 - u4d * x307
-        - x316 * pr52;
-    r_q[50usize] = 0.0;
-    r_q[51usize] = 0.0;
-    r_q[52usize] = 0.0;
-    r_q[53usize] = id22 * u3d;
-    r_q[54usize] = 0.0;
-    r_q[55usize] = 0.0;
-    r_q[56usize] = 0.0;
-    r_q[57usize] = 0.0;
-    r_q[58usize] = 0.0;
-    r_q[59usize] = 0.0;
-    r_q[60usize] = 0.0;
-    r_q[61usize] = 0.0;
-    r_q[62usize] = -pr44;
-    r_q[63usize] = -(x113 + x306 + u3 * (x213 + x317 + pr3 * pr60 + x204 * pr27));
-    r_q[64usize] = x116 + u3 * (ie31 * pr2 - x0 * (x129 + x130 + u5 * x254)) + x98 * pr52
-        - x170 * pr27 - u3d * x269 - u4d * x300 - pr3 * pr20;
-    r_q[65usize] = 0.0;
-    r_q[66usize] = -(x1 * (x306 + u3 * (x213 + x317))
-        + (u3.powi(2i32) * d3 - x0 * x199 + x163 * pr2) * pr3
-        - me * (x198 * pr75 - u3.powi(2i32) * x26.powi(2i32) - x26 * x160 * pr2)
-        - u5d * x310 - x0 * pr85 + x0 * pr44 + x1 * pr84
-        - u5 * (x129 + x130 - u5 * x285 - x286 - x287));
-    r_q[67usize] = 0.0;
-    r_q[68usize] = 0.0;
-    r_q[69usize] = 0.0;
-    r_q[70usize] = 0.0;
-    r_q[71usize] = 0.0;
-    r_q[72usize] = 0.0;
-    r_q[73usize] = u3d * x42;
-    r_q[74usize] = 0.0;
-    r_q[75usize] = 0.0;
+    // dR/dq[4][9]
+    r_q[49] = x247 + x129 * x245 - u10d * x299 - u3d * x280 - u4d * x291 - x300 * pr52;
+    // dR/dq[5][3]
+    r_q[53] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[62] = -pr44;
+    // dR/dq[6][3]
+    r_q[63] = -(pr84 + x290 + u3 * (x197 + x301 + pr3 * pr60 + x188 * pr27));
+    // dR/dq[6][4]
+    r_q[64] = x107 + u3 * (ie31 * pr2 - x0 * (x119 + x120 + u5 * x238)) + x91 * pr52
+        - x156 * pr27 - u3d * x253 - u4d * x284 - pr3 * pr20;
+    // dR/dq[6][6]
+    r_q[66] = -(x1 * (x290 + u3 * (x197 + x301))
+        + (u3.powi(2) * d3 - x0 * x183 + x149 * pr2) * pr3
+        - me * (x182 * pr75 - u3.powi(2) * x26.powi(2) - x26 * x147 * pr2) - u5d * x294
+        - x0 * pr85 + x0 * pr44 + x1 * pr84
+        - u5 * (x119 + x120 - u5 * x269 - x270 - x271));
+    // dR/dq[7][3]
+    r_q[73] = u3d * x42;
     let pr74 = x0 * u4d;
     let pr76 = x1 * u3d;
-    r_q[76usize] = -(x116 - x313 - x314 + x42 * pr74 - x42 * pr76);
-    r_q[77usize] = 0.0;
-    r_q[78usize] = 0.0;
-    r_q[79usize] = 0.0;
-    r_q[80usize] = 0.0;
-    r_q[81usize] = 0.0;
-    r_q[82usize] = 0.0;
-    r_q[83usize] = ig22_gyro * u3d;
-    r_q[84usize] = 0.0;
-    r_q[85usize] = 0.0;
-    r_q[86usize] = -(ig22_gyro * (pr74 - u3 * x311 - pr76));
-    r_q[87usize] = 0.0;
-    r_q[88usize] = 0.0;
-    r_q[89usize] = 0.0;
-    r_q[90usize] = 0.0;
-    r_q[91usize] = 0.0;
-    r_q[92usize] = u1d * pr1;
+    // dR/dq[7][6]
+    r_q[76] = -(x107 - x297 - x298 + x42 * pr74 - x42 * pr76);
+    // dR/dq[8][3]
+    r_q[83] = ig22_gyro * u3d;
+    // dR/dq[8][6]
+    r_q[86] = -(ig22_gyro * (pr74 - u3 * x295 - pr76));
+    // dR/dq[9][2]
+    r_q[92] = u1d * pr1;
     let pr31 = u3 * pr1;
-    r_q[93usize] = g * pr1 - u3 * (x132 - x220 - x221 - x156 * pr31);
-    r_q[94usize] = -(x262 + x263 + x264 + u3d * x270 - u4d * x301 + pr1 * pr19);
-    r_q[95usize] = 0.0;
-    r_q[96usize] = 0.0;
-    r_q[97usize] = 0.0;
-    r_q[98usize] = 0.0;
-    r_q[99usize] = k9 + x292 + x293 - u5d * x315
+    // dR/dq[9][3]
+    r_q[93] = g * pr1 - u3 * (x122 - x204 - x205 - x145 * pr31);
+    // dR/dq[9][4]
+    r_q[94] = -(x246 + x247 + x248 + u3d * x254 - u4d * x285 + pr1 * pr19);
+    // dR/dq[9][9]
+    r_q[99] = k9 + x276 + x277 - u5d * x299
         - mg_lean
-            * (l6 * (u3.powi(2i32) * l6 - x150 * pr14 + x21 * x200)
+            * (l6 * (u3.powi(2) * l6 - x139 * pr14 + x21 * x184)
                 - l6 * (g * x18 + u1d * x21));
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x11 * pr4) + x320 * pr12 + x318 * pr8 + x319 * pr0);
-    r_u[3usize] = -(2.0 * (u3 * pr38) + x322 * pr0 + x143 * pr4 + x321 * pr8
-        + x323 * pr12);
-    r_u[4usize] = -(x329 + me * x324 + x330 + x331 - mg_lean * x328);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(u3 * d3 * (2.0 * mf + 2.0 * mg_gyro) + x145 * pr0);
-    r_u[7usize] = 0.0;
-    r_u[8usize] = 0.0;
-    r_u[9usize] = 2.0 * pr31;
-    r_u[10usize] = 0.0;
-    r_u[11usize] = 0.0;
-    let pr48 = x141 * pr10;
-    r_u[12usize] = pr48 + me * x332 + mg_lean * x151 - x46 * x333;
-    r_u[13usize] = x329 + x330 + x331 - mg_lean * x168 + me * x334;
-    let pr50 = x335 * pr8;
-    let pr51 = x336 * pr0;
-    r_u[14usize] = 2.0 * pr26 + x337 * pr12 + pr50 + pr51;
-    r_u[15usize] = 0.0;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = 0.0;
-    r_u[19usize] = 0.0;
-    r_u[20usize] = 0.0;
-    r_u[21usize] = 0.0;
-    r_u[22usize] = x1 * x350 + x11 * pr48 + x332 * pr11 + x151 * pr16 - x21 * x345
-        - x18 * x348 - x298 * x333 - x0 * x349;
-    r_u[23usize] = x129 + x130 + x131 + x11 * pr49 + x334 * pr11 + x325 * pr41
-        + x325 * pr42 + x21 * x353 + x18 * x354 - x168 * pr16 - x1 * x357 - x0 * x356;
-    let pr30 = u3 * x337;
-    r_u[24usize] = 2.0 * (x11 * pr26) - x0 * x365 - x18 * x360 + x152 * pr50 + x21 * x364
-        + x73 * pr51 + x298 * pr30 + x1 * x366;
-    r_u[25usize] = 0.0;
-    r_u[26usize] = x1 * x367;
-    r_u[27usize] = 0.0;
-    r_u[28usize] = 0.0;
-    r_u[29usize] = -(x368 * pr14);
-    r_u[30usize] = 0.0;
-    r_u[31usize] = 0.0;
-    r_u[32usize] = -(x129 + x130 + x131 + x0 * x350 + x1 * x349 + x297 * x333
-        - x21 * x348 - x15 * pr48 - x332 * pr40 - x151 * pr43 + x18 * x345);
-    r_u[33usize] = x15 * pr49 + x0 * x357 - x168 * pr43 + x18 * x353 + x334 * pr40
-        + x325 * pr73 + x325 * pr78 - x21 * x354 - x1 * x356;
-    r_u[34usize] = x297 * pr30 + x156 * pr50 + x18 * x364 + x21 * x360 + x154 * pr51
-        - x1 * x365 - x0 * x366 - u3 * (id22 + if22 + ig22_gyro - 2.0 * (x15 * pr72));
+    *r_u = [0.0; 100];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x11 * pr4) + x304 * pr12 + x302 * pr8 + x303 * pr0);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr38) + x306 * pr0 + x132 * pr4 + x305 * pr8 + x307 * pr12);
+    // dR/du[0][4]
+    r_u[4] = -(pr49 + me * x308 + x313 + x314 - mg_lean * x312);
+    // dR/du[0][6]
+    r_u[6] = -(u3 * d3 * (2.0 * mf + 2.0 * mg_gyro) + x134 * pr0);
+    // dR/du[0][9]
+    r_u[9] = 2.0 * pr31;
+    let pr48 = x130 * pr10;
+    // dR/du[1][2]
+    r_u[12] = pr48 + me * x315 + mg_lean * x140 - x44 * x316;
+    // dR/du[1][3]
+    r_u[13] = pr49 + x313 + x314 - mg_lean * x154 + me * x317;
+    let pr50 = x318 * pr8;
+    let pr51 = x319 * pr0;
+    // dR/du[1][4]
+    r_u[14] = 2.0 * pr26 + x320 * pr12 + pr50 + pr51;
+    // dR/du[2][2]
+    r_u[22] = x1 * x333 + x11 * pr48 + x315 * pr11 + x140 * pr16 - x21 * x328
+        - x18 * x331 - x282 * x316 - x0 * x332;
+    // dR/du[2][3]
+    r_u[23] = x119 + x120 + x121 + x11 * pr49 + x317 * pr11 + x309 * pr41 + x309 * pr42
+        + x21 * x336 + x18 * x337 - x154 * pr16 - x1 * x340 - x0 * x339;
+    let pr30 = u3 * x320;
+    // dR/du[2][4]
+    r_u[24] = 2.0 * (x11 * pr26) - x0 * x348 - x18 * x343 + x141 * pr50 + x21 * x347
+        + x71 * pr51 + x282 * pr30 + x1 * x349;
+    // dR/du[2][6]
+    r_u[26] = x1 * x350;
+    // dR/du[2][9]
+    r_u[29] = -(x351 * pr14);
+    // dR/du[3][2]
+    r_u[32] = -(x119 + x120 + x121 + x0 * x333 + x1 * x332 + x281 * x316 - x21 * x331
+        - x15 * pr48 - x315 * pr40 - x140 * pr43 + x18 * x328);
+    // dR/du[3][3]
+    r_u[33] = x15 * pr49 + x0 * x340 - x154 * pr43 + x18 * x336 + x317 * pr40
+        + x309 * pr73 + x309 * pr78 - x21 * x337 - x1 * x339;
+    // dR/du[3][4]
+    r_u[34] = x281 * pr30 + x145 * pr50 + x18 * x347 + x21 * x343 + x143 * pr51
+        - x1 * x348 - x0 * x349 - u3 * (id22 + if22 + ig22_gyro - 2.0 * (x15 * pr72));
     let pr53 = u3 * id22;
-    r_u[35usize] = -pr53;
-    r_u[36usize] = -(x0 * x367);
+    // dR/du[3][5]
+    r_u[35] = -pr53;
+    // dR/du[3][6]
+    r_u[36] = -(x0 * x350);
     let pr56 = u3 * x42;
-    r_u[37usize] = -pr56;
-    r_u[38usize] = -pr28;
-    r_u[39usize] = x368 * pr22;
-    r_u[40usize] = 0.0;
-    r_u[41usize] = 0.0;
-    let pr47 = x71 * pr0;
-    let pr86 = x195 * pr8;
-    let pr62 = u3 * x283;
-    r_u[42usize] = x126 - x127
+    // dR/du[3][7]
+    r_u[37] = -pr56;
+    // dR/du[3][8]
+    r_u[38] = -pr28;
+    // dR/du[3][9]
+    r_u[39] = x351 * pr22;
+    let pr47 = x69 * pr0;
+    let pr86 = x179 * pr8;
+    let pr62 = u3 * x267;
+    // dR/du[4][2]
+    r_u[42] = x116 - x117
         + u3
-            * (x99 - 2.0 * x105 - x106 + x0 * (x36 - x50 + x57 - x91)
-                - x1 * (x35 + x38 - x49 - x58)) + x0 * x239 - x319 * pr47 - x318 * pr86
-        - x320 * pr62 - x1 * x240;
-    r_u[43usize] = -(x291 + x309
+            * (x92 - 2.0 * x98 - x99 + x0 * (x36 - x48 + x55 - x84)
+                - x1 * (x35 + x38 - x47 - x56)) + x0 * x223 - x303 * pr47 - x302 * pr86
+        - x304 * pr62 - x1 * x224;
+    // dR/du[4][3]
+    r_u[43] = -(x275 + x293
         - u3
-            * (ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + x107 - x108
-                + x0 * (x34 + x35 + x38 + x61) + x1 * (x36 + x37 + x39 + x57))
-        - x0 * x240 - x1 * x239 + x322 * pr47 + x143 * pr26 + x321 * pr86 + x323 * pr62);
-    r_u[44usize] = -(me * (x71 * x324 + x73 * (2.0 * x117 - x144 * pr7)) + mf * x369
-        + mg_gyro * x369 - mg_lean * (x195 * x328 + x186 * (x326 * pr2 + x327 * pr7))
-        - mc * (x141 * pr21 - u5 * x14 * x142));
-    r_u[45usize] = 0.0;
-    r_u[46usize] = u3 * (2.0 * x57 - d3 * (2.0 * x85 + 2.0 * x86) - x370) - x145 * pr47;
-    r_u[47usize] = 0.0;
-    r_u[48usize] = 0.0;
-    r_u[49usize] = u3 * (x40 - 2.0 * x60 - x95 + x111 + 2.0 * x295);
-    r_u[50usize] = 0.0;
-    r_u[51usize] = 0.0;
-    r_u[52usize] = 0.0;
-    r_u[53usize] = pr53;
-    r_u[54usize] = 0.0;
-    r_u[55usize] = 0.0;
-    r_u[56usize] = 0.0;
-    r_u[57usize] = 0.0;
-    r_u[58usize] = 0.0;
-    r_u[59usize] = 0.0;
-    r_u[60usize] = 0.0;
-    r_u[61usize] = 0.0;
-    r_u[62usize] = -(x338 + x333 * pr3 + x1 * x312 - x332 * pr25);
-    r_u[63usize] = x0 * x312 - x355 + x334 * pr25 + d3 * (x330 + x331);
-    r_u[64usize] = -(u3 * (2.0 * x57 - x370) - x336 * pr27 - pr3 * pr30);
-    r_u[65usize] = 0.0;
-    r_u[66usize] = 0.0;
+            * (ic22 + id22 + ie22 + if22 + ig22_gyro + ig22_lean + x100 - x101
+                + x0 * (x34 + x35 + x38 + x59) + x1 * (x36 + x37 + x39 + x55))
+        - x0 * x224 - x1 * x223 + x306 * pr47 + x132 * pr26 + x305 * pr86 + x307 * pr62);
+    // dR/du[4][4]
+    r_u[44] = -(me * (x69 * x308 + x71 * (2.0 * x108 - x133 * pr7)) + mf * x352
+        + mg_gyro * x352 - mg_lean * (x179 * x312 + x171 * (x310 * pr2 + x311 * pr7))
+        - mc * (x130 * pr21 - u5 * x14 * x131));
+    // dR/du[4][6]
+    r_u[46] = u3 * (2.0 * x55 - d3 * (2.0 * x80 + 2.0 * x81) - x353) - x134 * pr47;
+    // dR/du[4][9]
+    r_u[49] = u3 * (x40 - 2.0 * x58 - x88 + x104 + 2.0 * x279);
+    // dR/du[5][3]
+    r_u[53] = pr53;
+    // dR/du[6][2]
+    r_u[62] = -(x321 + x316 * pr3 + x1 * x296 - x315 * pr25);
+    // dR/du[6][3]
+    r_u[63] = x0 * x296 - x338 + x317 * pr25 + d3 * (x313 + x314);
+    // dR/du[6][4]
+    r_u[64] = -(u3 * (2.0 * x55 - x353) - x319 * pr27 - pr3 * pr30);
     let pr83 = x42 * pr5;
-    r_u[67usize] = -pr83;
+    // dR/du[6][7]
+    r_u[67] = -pr83;
     let pr79 = ig22_gyro * pr5;
-    r_u[68usize] = -pr79;
-    r_u[69usize] = 0.0;
-    r_u[70usize] = 0.0;
-    r_u[71usize] = 0.0;
-    r_u[72usize] = 0.0;
-    r_u[73usize] = pr56;
-    r_u[74usize] = 0.0;
-    r_u[75usize] = 0.0;
-    r_u[76usize] = pr83;
-    r_u[77usize] = 0.0;
-    r_u[78usize] = 0.0;
-    r_u[79usize] = 0.0;
-    r_u[80usize] = 0.0;
-    r_u[81usize] = 0.0;
-    r_u[82usize] = 0.0;
-    r_u[83usize] = pr28;
-    r_u[84usize] = 0.0;
-    r_u[85usize] = 0.0;
-    r_u[86usize] = pr79;
-    r_u[87usize] = 0.0;
-    r_u[88usize] = 0.0;
-    r_u[89usize] = 0.0;
-    r_u[90usize] = 0.0;
-    r_u[91usize] = 0.0;
-    r_u[92usize] = -(x342 - x343 - x344 + x151 * pr1);
-    r_u[93usize] = x347 + x351 + x352 + x168 * pr1;
-    r_u[94usize] = x361 + x362 - x363 - x335 * pr31;
-    r_u[95usize] = 0.0;
-    r_u[96usize] = 0.0;
-    r_u[97usize] = 0.0;
-    r_u[98usize] = 0.0;
-    r_u[99usize] = c9;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = 0.0;
-    r_r[8usize] = 0.0;
-    r_r[9usize] = 0.0;
-    r_r[10usize] = 0.0;
-    r_r[11usize] = 0.0;
-    r_r[12usize] = 0.0;
-    r_r[13usize] = 0.0;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = -1.0;
-    r_r[16usize] = 0.0;
-    r_r[17usize] = 0.0;
-    r_r[18usize] = 0.0;
-    r_r[19usize] = 0.0;
-    r_r[20usize] = 0.0;
-    r_r[21usize] = 0.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    r_r[24usize] = 0.0;
-    r_r[25usize] = 0.0;
-    r_r[26usize] = -1.0;
-    r_r[27usize] = 0.0;
-    r_r[28usize] = 0.0;
-    r_r[29usize] = 0.0;
-    r_r[30usize] = 0.0;
-    r_r[31usize] = 0.0;
-    r_r[32usize] = -1.0;
-    r_r[33usize] = 0.0;
-    r_r[34usize] = 0.0;
-    r_r[35usize] = 0.0;
-    r_r[36usize] = 0.0;
-    r_r[37usize] = 0.0;
-    r_r[38usize] = 0.0;
-    r_r[39usize] = 0.0;
-    r_r[40usize] = 0.0;
-    r_r[41usize] = 0.0;
-    r_r[42usize] = 0.0;
-    r_r[43usize] = -1.0;
-    r_r[44usize] = 0.0;
-    r_r[45usize] = 0.0;
-    r_r[46usize] = 0.0;
-    r_r[47usize] = 0.0;
-    r_r[48usize] = 0.0;
-    r_r[49usize] = -1.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr34;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = 0.0;
-    g_q[11usize] = 0.0;
-    g_q[12usize] = u2;
-    g_q[13usize] = 0.0;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = 0.0;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = 0.0;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = x134;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = 0.0;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = 0.0;
-    g_q[27usize] = 0.0;
-    g_q[28usize] = 0.0;
-    g_q[29usize] = 0.0;
-    g_q[30usize] = 0.0;
-    g_q[31usize] = 0.0;
-    g_q[32usize] = u2;
-    g_q[33usize] = x371;
-    g_q[34usize] = -pr15;
-    g_q[35usize] = 0.0;
-    g_q[36usize] = x136;
-    g_q[37usize] = 0.0;
-    g_q[38usize] = 0.0;
-    g_q[39usize] = 0.0;
-    g_q[40usize] = 0.0;
-    g_q[41usize] = 0.0;
-    g_q[42usize] = x134;
-    g_q[43usize] = x135;
-    g_q[44usize] = x120;
-    g_q[45usize] = 0.0;
-    g_q[46usize] = u8 * pr24;
-    g_q[47usize] = 0.0;
-    g_q[48usize] = 0.0;
-    g_q[49usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
-    let pr45 = u7d * x110;
-    c_q[3usize] = pr45 - u4d * x238;
-    c_q[4usize] = u5.powi(2i32) * x78 - u5d * x76;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x110 + x1 * pr45;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = 0.0;
-    c_q[11usize] = 0.0;
-    c_q[12usize] = x137;
-    c_q[13usize] = 0.0;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = 0.0;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = 0.0;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = x138;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = 0.0;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = 0.0;
-    c_q[27usize] = 0.0;
-    c_q[28usize] = 0.0;
-    c_q[29usize] = 0.0;
-    c_q[30usize] = 0.0;
-    c_q[31usize] = 0.0;
-    c_q[32usize] = x137;
-    c_q[33usize] = -(x372 - u3d * x238);
-    c_q[34usize] = -x373;
-    c_q[35usize] = 0.0;
-    c_q[36usize] = -(u3d * x110 - u3 * rf * pr7 + x0 * pr45);
-    c_q[37usize] = 0.0;
-    c_q[38usize] = 0.0;
-    c_q[39usize] = 0.0;
-    c_q[40usize] = 0.0;
-    c_q[41usize] = 0.0;
-    c_q[42usize] = x138;
-    c_q[43usize] = x373;
-    c_q[44usize] = -(u7d * pr24 + x372 - u4d * x78 - u3d * x76);
-    c_q[45usize] = 0.0;
-    c_q[46usize] = rf * (x0 * u8d - u8 * pr2);
-    c_q[47usize] = 0.0;
-    c_q[48usize] = 0.0;
-    c_q[49usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = 0.0;
-    c_u[10usize] = 0.0;
-    c_u[11usize] = u3;
-    c_u[12usize] = u2;
-    c_u[13usize] = 0.0;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = 0.0;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = 0.0;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = x128;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = x134;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = 0.0;
-    c_u[25usize] = 0.0;
-    c_u[26usize] = 0.0;
-    c_u[27usize] = 0.0;
-    c_u[28usize] = 0.0;
-    c_u[29usize] = 0.0;
-    c_u[30usize] = 0.0;
-    c_u[31usize] = u3;
-    c_u[32usize] = u2;
-    c_u[33usize] = x371;
-    c_u[34usize] = -x325;
-    c_u[35usize] = 0.0;
-    c_u[36usize] = x136;
-    c_u[37usize] = 0.0;
-    c_u[38usize] = 0.0;
-    c_u[39usize] = 0.0;
-    c_u[40usize] = x128;
-    c_u[41usize] = 0.0;
-    c_u[42usize] = -(u1 - x161);
-    c_u[43usize] = x325;
-    c_u[44usize] = x120;
-    c_u[45usize] = 0.0;
-    c_u[46usize] = -((u5 - u8) * pr24);
-    c_u[47usize] = 0.0;
-    c_u[48usize] = 0.0;
-    c_u[49usize] = 0.0;
+    // dR/du[6][8]
+    r_u[68] = -pr79;
+    // dR/du[7][3]
+    r_u[73] = pr56;
+    // dR/du[7][6]
+    r_u[76] = pr83;
+    // dR/du[8][3]
+    r_u[83] = pr28;
+    // dR/du[8][6]
+    r_u[86] = pr79;
+    // dR/du[9][2]
+    r_u[92] = -(x325 - x326 - x327 + x140 * pr1);
+    // dR/du[9][3]
+    r_u[93] = x330 + x334 + x335 + x154 * pr1;
+    // dR/du[9][4]
+    r_u[94] = x344 + x345 - x346 - x318 * pr31;
+    // dR/du[9][9]
+    r_u[99] = c9;
+    *r_r = [0.0; 50];
+    // dR/dr[3][0]
+    r_r[15] = -1.0;
+    // dR/dr[5][1]
+    r_r[26] = -1.0;
+    // dR/dr[6][2]
+    r_r[32] = -1.0;
+    // dR/dr[8][3]
+    r_r[43] = -1.0;
+    // dR/dr[9][4]
+    r_r[49] = -1.0;
+    *g_q = [0.0; 50];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr34;
+    // d(Bu)/dq[1][2]
+    g_q[12] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[22] = x124;
+    // d(Bu)/dq[3][2]
+    g_q[32] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[33] = x354;
+    // d(Bu)/dq[3][4]
+    g_q[34] = -pr15;
+    // d(Bu)/dq[3][6]
+    g_q[36] = x125;
+    // d(Bu)/dq[4][2]
+    g_q[42] = x124;
+    // d(Bu)/dq[4][3]
+    g_q[43] = pr15;
+    // d(Bu)/dq[4][4]
+    g_q[44] = pr57;
+    // d(Bu)/dq[4][6]
+    g_q[46] = u8 * pr24;
+    *c_q = [0.0; 50];
+    let pr45 = u7d * x103;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr45 - u4d * x222;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x76 - u5d * x74;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x103 + x1 * pr45;
+    // d(Ba+b)/dq[1][2]
+    c_q[12] = x126;
+    // d(Ba+b)/dq[2][2]
+    c_q[22] = x127;
+    // d(Ba+b)/dq[3][2]
+    c_q[32] = x126;
+    // d(Ba+b)/dq[3][3]
+    c_q[33] = -(x355 - u3d * x222);
+    // d(Ba+b)/dq[3][4]
+    c_q[34] = -x356;
+    // d(Ba+b)/dq[3][6]
+    c_q[36] = -(u3d * x103 - u3 * rf * pr7 + x0 * pr45);
+    // d(Ba+b)/dq[4][2]
+    c_q[42] = x127;
+    // d(Ba+b)/dq[4][3]
+    c_q[43] = x356;
+    // d(Ba+b)/dq[4][4]
+    c_q[44] = -(u7d * pr24 + x355 - u4d * x76 - u3d * x74);
+    // d(Ba+b)/dq[4][6]
+    c_q[46] = rf * (x0 * u8d - u8 * pr2);
+    *c_u = [0.0; 50];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[11] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[12] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[20] = x118;
+    // d(Ba+b)/du[2][2]
+    c_u[22] = x124;
+    // d(Ba+b)/du[3][1]
+    c_u[31] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[32] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[33] = x354;
+    // d(Ba+b)/du[3][4]
+    c_u[34] = -x309;
+    // d(Ba+b)/du[3][6]
+    c_u[36] = x125;
+    // d(Ba+b)/du[4][0]
+    c_u[40] = x118;
+    // d(Ba+b)/du[4][2]
+    c_u[42] = -(u1 - pr34);
+    // d(Ba+b)/du[4][3]
+    c_u[43] = x309;
+    // d(Ba+b)/du[4][4]
+    c_u[44] = pr57;
+    // d(Ba+b)/du[4][6]
+    c_u[46] = -((u5 - u8) * pr24);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 10usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 10],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
-    jac[9usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 10];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 2497 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 2483 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 10usize],
+    acc: &mut [f64; 10],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg_gyro = p[26usize];
-    let ig11_gyro = p[27usize];
-    let ig22_gyro = p[28usize];
-    let t9 = r[3usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let d4 = p[29usize];
-    let l5 = p[30usize];
-    let l6 = p[31usize];
-    let lam_ = p[32usize];
-    let mg_lean = p[33usize];
-    let ig11_lean = p[34usize];
-    let ig22_lean = p[35usize];
-    let ig33 = p[36usize];
-    let ig31 = p[37usize];
-    let k9 = p[38usize];
-    let c9 = p[39usize];
-    let t10 = r[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let t9 = r[3];
+    let q10 = q[9];
+    let u10 = u[9];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig22_lean = p[35];
+    let ig33 = p[36];
+    let ig31 = p[37];
+    let k9 = p[38];
+    let c9 = p[39];
+    let t10 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -8242,772 +7504,719 @@ pub fn state_accelerations(
     let x10 = pr7 - x7 * pr18;
     let pr68 = x3 * x6;
     let x11 = pr68 + x5 * pr16;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let pr39 = rr * x3;
-    let x13 = pr39;
-    let x14 = d1 * x4;
-    let x15 = d2 * x5;
-    let x16 = d3 * x8;
-    let x17 = d1 * x5;
+    let x13 = d1 * x4;
+    let x14 = d2 * x5;
+    let x15 = d3 * x8;
+    let x16 = d1 * x5;
     let pr57 = d2 * x4;
-    let x18 = pr57;
     let pr5 = d3 * x7;
-    let x19 = pr5;
-    let x20 = d3 * x6;
-    let x21 = lam_.cos();
-    let x22 = lam_.sin();
-    let x23 = q10.cos();
-    let x24 = q10.sin();
+    let x17 = d3 * x6;
+    let x18 = lam_.cos();
+    let x19 = lam_.sin();
+    let x20 = q10.cos();
+    let x21 = q10.sin();
     let pr53 = u7 * x4;
-    let x25 = pr5 * pr53;
+    let x22 = pr5 * pr53;
     let pr38 = rf * x11;
-    let x26 = d1 + x20 + x7 * pr38 * ir0;
-    let x27 = x5 * x26;
-    let x28 = x19 - x6 * pr38 * ir0;
-    let x29 = l1 * x4 + l2 * x5;
-    let x30 = l2 * x4;
-    let x31 = l1 * x5;
-    let x32 = x30 - x31;
-    let x33 = rr - x30 + x31;
-    let x34 = x4 * x21 + x5 * x22;
-    let x35 = x4 * x22 - x5 * x21;
-    let x36 = x29.powi(2i32);
-    let pr56 = rr.powi(2i32) * md;
-    let x37 = pr56;
+    let x23 = d1 + x17 + x7 * pr38 * ir0;
+    let x24 = x5 * x23;
+    let x25 = pr5 - x6 * pr38 * ir0;
+    let x26 = l1 * x4 + l2 * x5;
+    let x27 = l2 * x4;
+    let x28 = l1 * x5;
+    let x29 = x27 - x28;
+    let x30 = rr - x27 + x28;
+    let x31 = x4 * x18 + x5 * x19;
+    let x32 = x4 * x19 - x5 * x18;
+    let x33 = x26.powi(2);
+    let pr56 = rr.powi(2) * md;
     let pr25 = x4 * x6;
-    let x38 = l3 * pr25;
-    let x39 = l4 * x5;
-    let x40 = l3 * x8;
-    let x41 = l4 * x4;
-    let x42 = l3 * x5 * x6;
-    let x43 = u5 * d2;
-    let x44 = d2 + l4;
-    let x45 = d3 + l3;
-    let x46 = x4 * x44;
+    let x34 = l3 * pr25;
+    let x35 = l4 * x5;
+    let x36 = l3 * x8;
+    let x37 = l4 * x4;
+    let x38 = l3 * x5 * x6;
+    let x39 = u5 * d2;
+    let x40 = d2 + l4;
+    let x41 = d3 + l3;
+    let x42 = x4 * x40;
     let pr1 = u5 * x5;
-    let x47 = d2 * pr1;
+    let x43 = d2 * pr1;
     let pr36 = u7 * d3;
-    let x48 = x6 * pr36;
-    let x49 = u7 * pr5;
-    let x50 = d1 + x20;
-    let x51 = x5 * x50;
-    let x52 = x18 - x51;
-    let x53 = x4 * x50;
-    let x54 = x15 + x53;
-    let x55 = x54.powi(2i32);
-    let x56 = x52.powi(2i32) + x55;
-    let x57 = l5 * x35;
-    let x58 = l5 * x21;
-    let x59 = l5 * x22;
-    let pr30 = l6 * x23;
-    let x60 = d4 * x21 + x59 + x21 * pr30;
-    let x61 = d4 * x22 - x58 + x22 * pr30;
+    let x44 = x6 * pr36;
+    let x45 = u7 * pr5;
+    let x46 = d1 + x17;
+    let x47 = x5 * x46;
+    let x48 = pr57 - x47;
+    let x49 = x4 * x46;
+    let x50 = x14 + x49;
+    let x51 = x50.powi(2);
+    let x52 = x48.powi(2) + x51;
+    let x53 = l5 * x32;
+    let x54 = l5 * x18;
+    let x55 = l5 * x19;
+    let pr30 = l6 * x20;
+    let x56 = d4 * x18 + x55 + x18 * pr30;
+    let x57 = d4 * x19 - x54 + x19 * pr30;
     let pr14 = u3 * x3;
-    let x62 = pr14;
     let pr9 = u3 * x2;
-    let x63 = x4 * pr9;
+    let x58 = x4 * pr9;
     let pr15 = u4 * x5;
-    let x64 = pr15;
     let pr10 = u4 * x4;
-    let x65 = x5 * pr9 - pr10;
-    let x66 = x63 + x64;
-    let x67 = u5 + x62;
-    let x68 = x5 * x65 + x4 * x66;
-    let x69 = u5 * x66;
-    let x70 = u5 * x65;
-    let x71 = ic31 * x66 - ic11 * x65;
-    let x72 = ic33 * x66 - ic31 * x65;
-    let x73 = x67 * x72;
-    let pr59 = ic22 * x67;
-    let x74 = x66 * pr59;
-    let x75 = x66 * x71;
-    let x76 = x65 * x72;
-    let x77 = ic31 * x5;
-    let x78 = ic31 * x4;
-    let x79 = u5 + u6 + x62;
-    let pr60 = id22 * x79;
-    let x80 = x66 * pr60;
+    let x59 = x5 * pr9 - pr10;
+    let x60 = x58 + pr15;
+    let x61 = u5 + pr14;
+    let x62 = x5 * x59 + x4 * x60;
+    let x63 = u5 * x60;
+    let x64 = u5 * x59;
+    let x65 = ic31 * x60 - ic11 * x59;
+    let x66 = ic33 * x60 - ic31 * x59;
+    let x67 = x61 * x66;
+    let pr59 = ic22 * x61;
+    let x68 = x60 * pr59;
+    let x69 = x60 * x65;
+    let x70 = x59 * x66;
+    let x71 = ic31 * x5;
+    let x72 = ic31 * x4;
+    let x73 = u5 + u6 + pr14;
+    let pr60 = id22 * x73;
+    let x74 = x60 * pr60;
     let pr48 = u3 * x11;
-    let x81 = pr48;
-    let x82 = x7 * pr10;
-    let x83 = u5 * x6;
-    let x84 = u3 * x9 + x6 * pr10 + u5 * x7;
-    let x85 = x81 - x82 + x83;
-    let x86 = u7 + x63 + x64;
-    let x87 = x5 * x86;
-    let x88 = x8 * x84;
-    let x89 = x10 * x85;
+    let x75 = x7 * pr10;
+    let x76 = u5 * x6;
+    let x77 = u3 * x9 + x6 * pr10 + u5 * x7;
+    let x78 = pr48 - x75 + x76;
+    let x79 = u7 + x58 + pr15;
+    let x80 = x5 * x79;
+    let x81 = x8 * x77;
+    let x82 = x10 * x78;
     let pr17 = x3 * x4;
-    let x90 = x86 * pr17;
-    let x91 = x7 * x84;
-    let x92 = x6 * x85;
-    let x93 = x4 * x86;
-    let x94 = x6 * x84;
-    let x95 = x94 - x7 * x85;
-    let x96 = u7 * x84;
-    let x97 = ie11 * x84 + ie31 * x86;
-    let x98 = ie31 * x84 + ie33 * x86;
-    let x99 = x85 * x98;
-    let pr61 = ie22 * x85;
-    let x100 = x86 * pr61;
-    let x101 = x86 * x97;
-    let x102 = x84 * x98;
-    let x103 = x84 * pr61;
-    let x104 = x85 * x97;
-    let x105 = ie11 * x9;
+    let x83 = x79 * pr17;
+    let x84 = x7 * x77;
+    let x85 = x6 * x78;
+    let x86 = x4 * x79;
+    let x87 = x6 * x77;
+    let x88 = x87 - x7 * x78;
+    let x89 = u7 * x77;
+    let x90 = ie11 * x77 + ie31 * x79;
+    let x91 = ie31 * x77 + ie33 * x79;
+    let x92 = x78 * x91;
+    let pr61 = ie22 * x78;
+    let x93 = x79 * pr61;
+    let x94 = x79 * x90;
+    let x95 = x77 * x91;
+    let x96 = x77 * pr61;
+    let x97 = x78 * x90;
+    let x98 = ie11 * x9;
     let pr28 = x2 * x4;
-    let x106 = ie31 * pr28;
-    let x107 = ie31 * x9;
-    let x108 = ie33 * pr28;
-    let x109 = ie11 * pr25;
-    let x110 = ie31 * x5;
-    let x111 = ie31 * pr25;
-    let x112 = u8 + x81 - x82 + x83;
-    let x113 = x10 * x112;
-    let x114 = x6 * x112;
-    let x115 = x94 - x7 * x112;
-    let pr63 = if22 * x112;
-    let x116 = x86 * pr63;
-    let x117 = x84 * pr63;
+    let x99 = ie31 * pr28;
+    let x100 = ie31 * x9;
+    let x101 = ie33 * pr28;
+    let x102 = ie11 * pr25;
+    let x103 = ie31 * x5;
+    let x104 = ie31 * pr25;
+    let x105 = u8 + pr48 - x75 + x76;
+    let x106 = x10 * x105;
+    let x107 = x6 * x105;
+    let x108 = x87 - x7 * x105;
+    let pr63 = if22 * x105;
+    let x109 = x79 * pr63;
+    let x110 = x77 * pr63;
     let pr62 = if22 * x11;
-    let x118 = pr62;
-    let x119 = u8 + u9 + x81 - x82 + x83;
-    let x120 = x10 * x119;
-    let x121 = x6 * x119;
-    let x122 = x94 - x7 * x119;
-    let pr84 = ig22_gyro * x119;
-    let x123 = x86 * pr84;
-    let x124 = x84 * pr84;
+    let x111 = u8 + u9 + pr48 - x75 + x76;
+    let x112 = x10 * x111;
+    let x113 = x6 * x111;
+    let x114 = x87 - x7 * x111;
+    let pr84 = ig22_gyro * x111;
+    let x115 = x79 * pr84;
+    let x116 = x77 * pr84;
     let pr81 = x11 * ig22_gyro;
-    let x125 = pr81;
-    let x126 = u10 + x35 * pr9 + u4 * x34;
-    let pr65 = x2 * x35;
-    let x127 = ig11_lean * pr65;
-    let x128 = ig11_lean * x34;
-    let x129 = ig31 * x34;
-    let x130 = mc + md + me + mf + mg_gyro + mg_lean;
-    let x131 = if22 + ig22_gyro;
+    let x117 = u10 + x32 * pr9 + u4 * x31;
+    let pr65 = x2 * x32;
+    let x118 = ig11_lean * pr65;
+    let x119 = ig11_lean * x31;
+    let x120 = ig31 * x31;
+    let x121 = mc + md + me + mf + mg_gyro + mg_lean;
+    let x122 = if22 + ig22_gyro;
     let heading_ux = u1 * x0 + u2 * x1;
     let heading_uy = u2 * x0 - u1 * x1;
-    let x132 = mc * x29;
-    let x133 = x16 + x40 + x3 * (rr + x17 - x46);
-    let x134 = rr + x17 - x18;
-    let x135 = x3 * x134;
-    let x136 = x16 + x135;
-    let pr12 = x23 * x34;
-    let x137 = x2 * x24 + x3 * pr12;
-    let pr88 = d4 * x34;
-    let x138 = pr88;
-    let x139 = l6 * x137;
-    let x140 = x3 * (rr - x57 - x138) - x139;
-    let pr26 = x6 * x45;
-    let x141 = d1 + pr26;
-    let x142 = x5 * x141;
-    let x143 = x46 - x142;
-    let x144 = d4 + pr30;
-    let x145 = x59 + x21 * x144;
-    let x146 = x58 - x22 * x144;
-    let x147 = x4 * x145 - x5 * x146;
-    let x148 = mf + mg_gyro;
-    let x149 = x5 * x44 + x4 * x141;
-    let pr3 = x23 * x35;
-    let x150 = l5 * x34 - l6 * pr3 - d4 * x35;
-    let pr40 = me * x149;
-    let x151 = pr40;
-    let x152 = mf * x54;
-    let x153 = mg_gyro * x54;
-    let x154 = rr - x46 + x142;
-    let x155 = rr - x18 + x51;
-    let x156 = rr - x57 - x138 - l6 * pr12;
-    let pr27 = mc * x33;
+    let x123 = mc * x26;
+    let x124 = x15 + x36 + x3 * (rr + x16 - x42);
+    let x125 = rr + x16 - pr57;
+    let x126 = x3 * x125;
+    let x127 = x15 + x126;
+    let pr12 = x20 * x31;
+    let x128 = x2 * x21 + x3 * pr12;
+    let pr88 = d4 * x31;
+    let x129 = l6 * x128;
+    let x130 = x3 * (rr - x53 - pr88) - x129;
+    let pr26 = x6 * x41;
+    let x131 = d1 + pr26;
+    let x132 = x5 * x131;
+    let x133 = x42 - x132;
+    let x134 = d4 + pr30;
+    let x135 = x55 + x18 * x134;
+    let x136 = x54 - x19 * x134;
+    let x137 = x4 * x135 - x5 * x136;
+    let x138 = mf + mg_gyro;
+    let x139 = x5 * x40 + x4 * x131;
+    let pr3 = x20 * x32;
+    let x140 = l5 * x31 - l6 * pr3 - d4 * x32;
+    let pr40 = me * x139;
+    let x141 = mf * x50;
+    let x142 = mg_gyro * x50;
+    let x143 = rr - x42 + x132;
+    let x144 = rr - pr57 + x47;
+    let x145 = rr - x53 - pr88 - l6 * pr12;
+    let pr27 = mc * x30;
     let pr23 = rr * md;
-    let x157 = pr27 + pr23;
-    let x158 = x5 * x145 + x4 * x146;
-    let pr41 = x2 * x23;
-    let pr8 = x24 * x34;
-    let x159 = pr41 - x3 * pr8;
-    let x160 = x149.powi(2i32);
-    let x161 = x55 + x136.powi(2i32);
-    let x162 = x2 * (x77 - ic33 * x4);
-    let x163 = x78 - ic11 * x5;
-    let x164 = x3 * x24 - x2 * pr12;
-    let x165 = ig31 * x164;
-    let x166 = x127 - x165;
-    let x167 = x3 * x23 + x2 * pr8;
-    let x168 = ig31 * pr65 - ig33 * x164;
-    let x169 = if11 + ig11_gyro;
-    let pr43 = x2 * x54;
-    let pr73 = x3 * x54;
-    let x170 = x155 * pr43 - pr5 * pr73;
-    let x171 = x105 + x106 + if11 * x9 + x9 * ig11_gyro;
-    let x172 = ie22 * x11 + x118 + x125;
-    let x173 = x3 * x54.powi(2i32) - x52 * x136;
-    let x174 = ic22 + id22;
-    let x175 = ie33 + if11 + ig11_gyro;
-    let x176 = d3.powi(2i32) * x7.powi(2i32) + x155.powi(2i32);
-    let x177 = ig31 * pr3;
-    let x178 = ig33 * pr3;
-    let x179 = ie22 + if22 + ig22_gyro;
+    let x146 = pr27 + pr23;
+    let x147 = x5 * x135 + x4 * x136;
+    let pr41 = x2 * x20;
+    let pr8 = x21 * x31;
+    let x148 = pr41 - x3 * pr8;
+    let x149 = x139.powi(2);
+    let x150 = x51 + x127.powi(2);
+    let x151 = x2 * (x71 - ic33 * x4);
+    let x152 = x72 - ic11 * x5;
+    let x153 = x3 * x21 - x2 * pr12;
+    let x154 = ig31 * x153;
+    let x155 = x118 - x154;
+    let x156 = x3 * x20 + x2 * pr8;
+    let x157 = ig31 * pr65 - ig33 * x153;
+    let x158 = if11 + ig11_gyro;
+    let pr43 = x2 * x50;
+    let pr73 = x3 * x50;
+    let x159 = x144 * pr43 - pr5 * pr73;
+    let x160 = x98 + x99 + if11 * x9 + x9 * ig11_gyro;
+    let x161 = ie22 * x11 + pr62 + pr81;
+    let x162 = x3 * x50.powi(2) - x48 * x127;
+    let x163 = ic22 + id22;
+    let x164 = ie33 + if11 + ig11_gyro;
+    let x165 = d3.powi(2) * x7.powi(2) + x144.powi(2);
+    let x166 = ig31 * pr3;
+    let x167 = ig33 * pr3;
+    let x168 = ie22 + if22 + ig22_gyro;
     let pr13 = u5 * x3;
     let pr2 = u4 * x2;
-    let x180 = u3
-        * (u3 * x29 + 2.0 * (x29 * pr13) - x32 * pr2 + x2 * (u4 * rr + u4 * x33))
-        + u5.powi(2i32) * x29;
-    let x181 = u7 * x5;
-    let x182 = u4 + x181;
+    let x169 = u3
+        * (u3 * x26 + 2.0 * (x26 * pr13) - x29 * pr2 + x2 * (u4 * rr + u4 * x30))
+        + u5.powi(2) * x26;
+    let x170 = u7 * x5;
+    let x171 = u4 + x170;
     let pr0 = u5 * x4;
-    let x183 = x6 * pr0;
-    let x184 = x183 - x7 * x182;
-    let x185 = x3 * x184;
-    let x186 = u7 + x64;
-    let x187 = x186 * pr7;
-    let x188 = x185 + x187;
-    let x189 = rr - x18 - x41 + x42 + x51;
-    let x190 = x44 * pr1;
-    let x191 = x141 * pr0;
-    let pr6 = x7 * x45;
-    let x192 = u5 * x44 - 2.0 * (u7 * pr6);
-    let x193 = x134 * pr2;
-    let x194 = (x14 + x15) * pr13;
-    let x195 = d3 * x188;
-    let x196 = u5.powi(2i32) * x141 + u7.powi(2i32) * pr26;
+    let x172 = x6 * pr0;
+    let x173 = x172 - x7 * x171;
+    let x174 = x3 * x173;
+    let x175 = u7 + pr15;
+    let x176 = x175 * pr7;
+    let x177 = x174 + x176;
+    let x178 = rr - pr57 - x37 + x38 + x47;
+    let x179 = x40 * pr1;
+    let x180 = x131 * pr0;
+    let pr6 = x7 * x41;
+    let x181 = u5 * x40 - 2.0 * (u7 * pr6);
+    let x182 = x125 * pr2;
+    let x183 = (x13 + x14) * pr13;
+    let x184 = d3 * x177;
+    let x185 = u5.powi(2) * x131 + u7.powi(2) * pr26;
     let pr22 = u4 * x3;
     let pr54 = u7 * x10;
-    let x197 = u3
-        * (l3 * x188 - l4 * (x4 * pr2 - x3 * pr1) + u3 * (x15 + x38 + x39 + x53)
-            + x189 * pr2 - pr6 * pr22 + x3 * (x190 + x191) + x193 + x194 + x195
-            + x45 * pr54) + x4 * x196 + x192 * pr1;
-    let x198 = x50 * pr0;
-    let x199 = x43 - 2.0 * x49;
-    let pr55 = u7.powi(2i32) * d3;
-    let x200 = x6 * pr55 + u5.powi(2i32) * x50;
-    let x201 = x4 * x200 + x199 * pr1
+    let x186 = u3
+        * (l3 * x177 - l4 * (x4 * pr2 - x3 * pr1) + u3 * (x14 + x34 + x35 + x49)
+            + x178 * pr2 - pr6 * pr22 + x3 * (x179 + x180) + x182 + x183 + x184
+            + x41 * pr54) + x4 * x185 + x181 * pr1;
+    let x187 = x46 * pr0;
+    let x188 = x39 - 2.0 * x45;
+    let pr55 = u7.powi(2) * d3;
+    let x189 = x6 * pr55 + u5.powi(2) * x46;
+    let x190 = x4 * x189 + x188 * pr1
         - u3
-            * (pr5 * pr22 - x193 - x194 - u3 * x54 - x155 * pr2 - x3 * (x47 + x198)
-                - d3 * (x185 + x187 + pr54));
-    let x202 = u10 * pr8;
-    let x203 = u5 * pr3 - x202;
-    let x204 = x60 * pr1;
-    let x205 = x61 * pr0;
-    let pr11 = l6 * x24;
+            * (pr5 * pr22 - x182 - x183 - u3 * x50 - x144 * pr2 - x3 * (x43 + x187)
+                - d3 * (x174 + x176 + pr54));
+    let x191 = u10 * pr8;
+    let x192 = u5 * pr3 - x191;
+    let x193 = x56 * pr1;
+    let x194 = x57 * pr0;
+    let pr11 = l6 * x21;
     let pr86 = u10 * pr11;
-    let x206 = 2.0 * (x21 * pr86) - u5 * x61;
-    let x207 = 2.0 * (x22 * pr86) + u5 * x60;
+    let x195 = 2.0 * (x18 * pr86) - u5 * x57;
+    let x196 = 2.0 * (x19 * pr86) + u5 * x56;
     let pr85 = u10 * l6;
-    let pr87 = u10.powi(2i32) * l6;
-    let x208 = u3
-        * (rr * pr2 + pr11 * pr22 - d4 * (x34 * pr2 + x35 * pr13)
-            - l5 * (x35 * pr2 - x34 * pr13) - l6 * (u10 * pr41 + x3 * x203 - u4 * x164)
-            + u3 * x150 + x156 * pr2 + x3 * (x204 - x205) - x159 * pr85) + x206 * pr0
-        + x207 * pr1 - pr3 * pr87;
-    let pr71 = x3 * x32;
-    let x209 = u3 * (x13 - pr71) - 2.0 * (u5 * x32);
-    let x210 = 2.0 * (u4 * u5 * x29) - x209 * pr9;
-    let x211 = u4.powi(2i32) * x33 + x209 * pr14 - u5.powi(2i32) * x32;
-    let x212 = u3.powi(2i32) + u4.powi(2i32);
-    let x213 = pr36 + u7 * x45;
-    let x214 = u5 * x52;
+    let pr87 = u10.powi(2) * l6;
+    let x197 = u3
+        * (rr * pr2 + pr11 * pr22 - d4 * (x31 * pr2 + x32 * pr13)
+            - l5 * (x32 * pr2 - x31 * pr13) - l6 * (u10 * pr41 + x3 * x192 - u4 * x153)
+            + u3 * x140 + x145 * pr2 + x3 * (x193 - x194) - x148 * pr85) + x195 * pr0
+        + x196 * pr1 - pr3 * pr87;
+    let pr71 = x3 * x29;
+    let x198 = u3 * (pr39 - pr71) - 2.0 * (u5 * x29);
+    let x199 = 2.0 * (u4 * u5 * x26) - x198 * pr9;
+    let x200 = u4.powi(2) * x30 + x198 * pr14 - u5.powi(2) * x29;
+    let x201 = u3.powi(2) + u4.powi(2);
+    let x202 = pr36 + u7 * x41;
+    let x203 = u5 * x48;
     let pr19 = x4 * x7;
     let pr52 = u7 * l3;
-    let x215 = pr19 * pr52 - u5 * (x41 - x42) + u3 * (x16 + x40 - l4 * pr17 + x135)
-        - x44 * pr0 + x141 * pr1 + x213 * pr19 - x214;
-    let x216 = u5 * x54;
+    let x204 = pr19 * pr52 - u5 * (x37 - x38) + u3 * (x15 + x36 - l4 * pr17 + x126)
+        - x40 * pr0 + x131 * pr1 + x202 * pr19 - x203;
+    let x205 = u5 * x50;
     let pr77 = x5 * x7;
-    let x217 = x215 * pr9 + u7.powi(2i32) * pr6
+    let x206 = x204 * pr9 + u7.powi(2) * pr6
         + u4
-            * (pr52 * pr77 + u4 * pr6 - x190 - x191 - u5 * (x38 + x39) - x216
-                + x213 * pr77);
-    let x218 = u4 * (u4 * x189 + 2.0 * (u7 * pr26)) + x5 * x196 + x215 * pr14
-        - x192 * pr0;
-    let x219 = d2 * pr0 - 2.0 * x25 + x214 - u3 * x136 - x50 * pr1;
-    let x220 = u4 + 2.0 * x181;
-    let x221 = u7.powi(2i32) * pr5 - u4 * (x47 + x198 + x216 - x220 * pr5) - x219 * pr9;
-    let x222 = u4 * (2.0 * x48 + u4 * x155) + x5 * x200 - x219 * pr14 - x199 * pr0;
-    let x223 = u5 * pr12;
-    let pr4 = x24 * x35;
-    let x224 = u10 * pr4;
-    let pr34 = u5 * x34;
-    let pr35 = u5 * x35;
-    let pr72 = x3 * x35;
-    let x225 = d4 * pr34 + l6 * (x223 + x224) + l5 * pr35
-        - u3 * (x13 - l5 * pr72 - x139 - x3 * pr88) + x60 * pr0 + x61 * pr1 + pr4 * pr85;
-    let x226 = u4 * (2.0 * (u10 * pr30) - u4 * x156) + x225 * pr14 - x206 * pr1
-        + x207 * pr0 + pr12 * pr87;
-    let x227 = u10.powi(2i32) * pr11 + x225 * pr9
+            * (pr52 * pr77 + u4 * pr6 - x179 - x180 - u5 * (x34 + x35) - x205
+                + x202 * pr77);
+    let x207 = u4 * (u4 * x178 + 2.0 * (u7 * pr26)) + x5 * x185 + x204 * pr14
+        - x181 * pr0;
+    let x208 = d2 * pr0 - 2.0 * x22 + x203 - u3 * x127 - x46 * pr1;
+    let x209 = u4 + 2.0 * x170;
+    let x210 = u7.powi(2) * pr5 - u4 * (x43 + x187 + x205 - x209 * pr5) - x208 * pr9;
+    let x211 = u4 * (2.0 * x44 + u4 * x144) + x5 * x189 - x208 * pr14 - x188 * pr0;
+    let x212 = u5 * pr12;
+    let pr4 = x21 * x32;
+    let x213 = u10 * pr4;
+    let pr34 = u5 * x31;
+    let pr35 = u5 * x32;
+    let pr72 = x3 * x32;
+    let x214 = d4 * pr34 + l6 * (x212 + x213) + l5 * pr35
+        - u3 * (pr39 - l5 * pr72 - x129 - x3 * pr88) + x56 * pr0 + x57 * pr1
+        + pr4 * pr85;
+    let x215 = u4 * (2.0 * (u10 * pr30) - u4 * x145) + x214 * pr14 - x195 * pr1
+        + x196 * pr0 + pr12 * pr87;
+    let x216 = u10.powi(2) * pr11 + x214 * pr9
         + u4
-            * (x204 - x205 - d4 * pr35 + l5 * pr34 - l6 * x203 + l6 * (x202 + u4 * x24));
-    let x228 = x136 * x201 - x222 * pr73 - x221 * pr43;
-    let x229 = x3 * x68;
-    let x230 = u4 + x5 * x66 - x4 * x65;
-    let x231 = u5 * x2;
-    let x232 = x2 * x67 - x229 + x231;
-    let x233 = x230 * pr18;
-    let x234 = 2.0 * u5 + x62;
-    let x235 = x69 - u3 * (x4 * x232 - x233) - x234 * pr15;
-    let x236 = x230 * pr17;
-    let x237 = x70 - u3 * (x236 + x5 * x232) + x234 * pr10;
-    let x238 = ic11 * x235;
-    let x239 = ic31 * x237;
-    let x240 = u4 * x68 - x230 * pr9;
-    let x241 = x2 * x79 - x229 + x231;
-    let x242 = 2.0 * u5 + u6 + x62;
-    let x243 = id11 * (x69 - x242 * pr15 + u3 * (x233 - x4 * x241) + x66 * x79);
-    let x244 = x186 * pr68;
-    let x245 = x2 * x184;
-    let x246 = x4 * x95;
-    let x247 = x87 + x246;
-    let x248 = u5 * (2.0 * u7 + x63);
+            * (x193 - x194 - d4 * pr35 + l5 * pr34 - l6 * x192 + l6 * (x191 + u4 * x21));
+    let x217 = x127 * x190 - x211 * pr73 - x210 * pr43;
+    let x218 = x3 * x62;
+    let x219 = u4 + x5 * x60 - x4 * x59;
+    let x220 = u5 * x2;
+    let x221 = x2 * x61 - x218 + x220;
+    let x222 = x219 * pr18;
+    let x223 = 2.0 * u5 + pr14;
+    let x224 = x63 - u3 * (x4 * x221 - x222) - x223 * pr15;
+    let x225 = x219 * pr17;
+    let x226 = x64 - u3 * (x225 + x5 * x221) + x223 * pr10;
+    let x227 = ic11 * x224;
+    let x228 = ic31 * x226;
+    let x229 = u4 * x62 - x219 * pr9;
+    let x230 = x2 * x73 - x218 + x220;
+    let x231 = 2.0 * u5 + u6 + pr14;
+    let x232 = id11 * (x63 - x231 * pr15 + u3 * (x222 - x4 * x230) + x60 * x73);
+    let x233 = x175 * pr68;
+    let x234 = x2 * x173;
+    let x235 = x4 * x88;
+    let x236 = x80 + x235;
+    let x237 = u5 * (2.0 * u7 + x58);
     let pr31 = u3 * x4;
-    let x249 = x248 - (x88 + x89 - x90) * pr31 - (x91 + x92) * pr15;
-    let x250 = pr53;
-    let x251 = x93 - x5 * x95 + x250;
+    let x238 = x237 - (x81 + x82 - x83) * pr31 - (x84 + x85) * pr15;
+    let x239 = x86 - x5 * x88 + pr53;
     let pr33 = u4 * x7;
-    let x252 = u7 * x85 - x6 * x249 - u3 * (x244 - x245 + x8 * x247) + x251 * pr33;
-    let x253 = u5 * x95 + u3 * ((u4 + x87 + x246) * pr17 + x5 * (x88 + x89 - x90 + x231))
-        - (u5 + x91 + x92) * pr10;
-    let x254 = ie31 * x253;
-    let x255 = ie11 * x252;
-    let x256 = x7 * pr0;
-    let x257 = x6 * x182 + x256;
-    let x258 = x2 * x257;
-    let x259 = x186 * pr69;
-    let x260 = x258 - x259;
+    let x240 = u7 * x78 - x6 * x238 - u3 * (x233 - x234 + x8 * x236) + x239 * pr33;
+    let x241 = u5 * x88 + u3 * ((u4 + x80 + x235) * pr17 + x5 * (x81 + x82 - x83 + x220))
+        - (u5 + x84 + x85) * pr10;
+    let x242 = ie31 * x241;
+    let x243 = ie11 * x240;
+    let x244 = x7 * pr0;
+    let x245 = x6 * x171 + x244;
+    let x246 = x2 * x245;
+    let x247 = x175 * pr69;
+    let x248 = x246 - x247;
     let pr32 = u4 * x6;
-    let x261 = ie22 * (x96 + u3 * (x258 - x259 + x10 * x247) - x251 * pr32 - x7 * x249);
-    let x262 = ie33 * x253;
-    let x263 = ie31 * x252;
-    let x264 = x4 * x115;
-    let x265 = x87 + x264;
-    let x266 = x248 - (x88 - x90 + x113) * pr31 - (x91 + x114) * pr15;
-    let x267 = x93 + x250 - x5 * x115;
-    let x268 = if11
-        * (u7 * x112 - x6 * x266 - u3 * (x244 - x245 + x8 * x265) + x267 * pr33
-            - x86 * x112);
-    let x269 = x96 + u3 * (x258 - x259 + x10 * x265) - x267 * pr32 - x7 * x266;
-    let x270 = if11
-        * (u5 * x115 + u3 * ((u4 + x87 + x264) * pr17 + x5 * (x88 - x90 + x113 + x231))
-            - (u5 + x91 + x114) * pr10 + x84 * x112);
-    let x271 = x4 * x122;
-    let x272 = x87 + x271;
-    let x273 = x248 - (x88 - x90 + x120) * pr31 - (x91 + x121) * pr15;
-    let x274 = x93 + x250 - x5 * x122;
-    let x275 = ig11_gyro
-        * (u7 * x119 - x6 * x273 - u3 * (x244 - x245 + x8 * x272) + x274 * pr33
-            - x86 * x119);
-    let x276 = x96 + u3 * (x258 - x259 + x10 * x272) - x274 * pr32 - x7 * x273;
-    let x277 = ig11_gyro
-        * (u5 * x122 + u3 * ((u4 + x87 + x271) * pr17 + x5 * (x88 - x90 + x120 + x231))
-            - (u5 + x91 + x121) * pr10 + x84 * x119);
-    let pr49 = u5 * x23;
-    let x278 = pr49 + u3 * x167 - u4 * pr4;
-    let pr50 = u5 * x24;
-    let x279 = pr50 + u3 * x164 + u4 * pr3;
-    let x280 = x126 * pr72 - x159 * x278 - x137 * x279;
-    let x281 = x34 * x126 + x279 * pr3 - x278 * pr4;
-    let x282 = x35 * x126 + x278 * pr8 - x279 * pr12;
-    let x283 = x23 * x278 + x24 * x279;
-    let x284 = x24 * x278 - x23 * x279;
-    let x285 = x22 * x126 + x21 * x284;
-    let x286 = x21 * x126 - x22 * x284;
-    let x287 = u10 + x22 * x285 + x21 * x286;
+    let x249 = ie22 * (x89 + u3 * (x246 - x247 + x10 * x236) - x239 * pr32 - x7 * x238);
+    let x250 = ie33 * x241;
+    let x251 = ie31 * x240;
+    let x252 = x4 * x108;
+    let x253 = x80 + x252;
+    let x254 = x237 - (x81 - x83 + x106) * pr31 - (x84 + x107) * pr15;
+    let x255 = x86 + pr53 - x5 * x108;
+    let x256 = if11
+        * (u7 * x105 - x6 * x254 - u3 * (x233 - x234 + x8 * x253) + x255 * pr33
+            - x79 * x105);
+    let x257 = x89 + u3 * (x246 - x247 + x10 * x253) - x255 * pr32 - x7 * x254;
+    let x258 = if11
+        * (u5 * x108 + u3 * ((u4 + x80 + x252) * pr17 + x5 * (x81 - x83 + x106 + x220))
+            - (u5 + x84 + x107) * pr10 + x77 * x105);
+    let x259 = x4 * x114;
+    let x260 = x80 + x259;
+    let x261 = x237 - (x81 - x83 + x112) * pr31 - (x84 + x113) * pr15;
+    let x262 = x86 + pr53 - x5 * x114;
+    let x263 = ig11_gyro
+        * (u7 * x111 - x6 * x261 - u3 * (x233 - x234 + x8 * x260) + x262 * pr33
+            - x79 * x111);
+    let x264 = x89 + u3 * (x246 - x247 + x10 * x260) - x262 * pr32 - x7 * x261;
+    let x265 = ig11_gyro
+        * (u5 * x114 + u3 * ((u4 + x80 + x259) * pr17 + x5 * (x81 - x83 + x112 + x220))
+            - (u5 + x84 + x113) * pr10 + x77 * x111);
+    let pr49 = u5 * x20;
+    let x266 = pr49 + u3 * x156 - u4 * pr4;
+    let pr50 = u5 * x21;
+    let x267 = pr50 + u3 * x153 + u4 * pr3;
+    let x268 = x117 * pr72 - x148 * x266 - x128 * x267;
+    let x269 = x31 * x117 + x267 * pr3 - x266 * pr4;
+    let x270 = x32 * x117 + x266 * pr8 - x267 * pr12;
+    let x271 = x20 * x266 + x21 * x267;
+    let x272 = x21 * x266 - x20 * x267;
+    let x273 = x19 * x117 + x18 * x272;
+    let x274 = x18 * x117 - x19 * x272;
+    let x275 = u10 + x19 * x273 + x18 * x274;
     let pr70 = x3 * u10;
-    let x288 = u4 * (x223 + x224 + x24 * x282 + x283 * pr12) + u10 * x278 - x287 * pr49
-        - u3 * (x23 * pr70 - x2 * x203 + u4 * x137 + x280 * pr3 + x137 * x281);
-    let x289 = u3 * (x3 * (u4 * x35 + x35 * x281) + x2 * pr34 - x34 * x280)
-        - u4 * (pr35 + x35 * x283) - u5 * (x21 * x285 - x22 * x286);
-    let x290 = ig31 * x126 - ig33 * x279;
-    let x291 = ig31 * x288;
-    let x292 = ig11_lean * x289;
-    let x293 = x278 * x290;
-    let pr91 = ig22_lean * x278;
-    let x294 = x279 * pr91;
-    let x295 = x291 - x292 + x293 + x294;
-    let x296 = ig11_lean * x126 - ig31 * x279;
-    let x297 = ig22_lean
-        * (u4 * (u5 * pr8 - u10 * pr3 + x283 * pr8 - x23 * x282) + u10 * x279
-            - x287 * pr50
+    let x276 = u4 * (x212 + x213 + x21 * x270 + x271 * pr12) + u10 * x266 - x275 * pr49
+        - u3 * (x20 * pr70 - x2 * x192 + u4 * x128 + x268 * pr3 + x128 * x269);
+    let x277 = u3 * (x3 * (u4 * x32 + x32 * x269) + x2 * pr34 - x31 * x268)
+        - u4 * (pr35 + x32 * x271) - u5 * (x18 * x273 - x19 * x274);
+    let x278 = ig31 * x117 - ig33 * x267;
+    let x279 = ig31 * x276;
+    let x280 = ig11_lean * x277;
+    let x281 = x266 * x278;
+    let pr91 = ig22_lean * x266;
+    let x282 = x267 * pr91;
+    let x283 = x279 - x280 + x281 + x282;
+    let x284 = ig11_lean * x117 - ig31 * x267;
+    let x285 = ig22_lean
+        * (u4 * (u5 * pr8 - u10 * pr3 + x271 * pr8 - x20 * x270) + u10 * x267
+            - x275 * pr50
             - u3
-                * (x24 * pr70 - u4 * x159 - x2 * (u5 * pr4 + u10 * pr12) - x159 * x281
-                    + x280 * pr4)) - x126 * x290 - x279 * x296;
-    let x298 = ig33 * x288 - ig31 * x289 + x126 * pr91 - x278 * x296;
-    let x299 = x67 * x71 + x65 * pr59 + x65 * pr60 - x103 + x104 - x117 - x124
-        - ic31 * x235 - ic33 * x237
-        - id11 * (x70 - u3 * (x236 + x5 * x241) + x242 * pr10 + x65 * x79) + x262 + x263
-        + x270 + x277;
-    let x300 = id22 * x240;
-    let x301 = x222 * pr5 - x155 * x221;
-    let x302 = x2 * pr5 + x3 * x155;
-    let x303 = x99 - x100 - x116 - x123 - x254 - x255 - x268 - x275;
-    let x304 = if22 * x269;
-    let x305 = ig22_gyro * x276;
-    let x306 = x101 - x102 + x261 + x304 + x305;
-    let x307 = x52 * x201 + x54 * x222;
-    let x308 = x3 * ir0 - x6 * x11 * ir0;
-    let x309 = x15 + x4 * x26;
-    let x310 = rr - x18 + x27;
-    let x311 = 2.0 * u7 + x64;
-    let pr51 = u5.powi(2i32) * x5;
+                * (x21 * pr70 - u4 * x148 - x2 * (u5 * pr4 + u10 * pr12) - x148 * x269
+                    + x268 * pr4)) - x117 * x278 - x267 * x284;
+    let x286 = ig33 * x276 - ig31 * x277 + x117 * pr91 - x266 * x284;
+    let x287 = x61 * x65 + x59 * pr59 + x59 * pr60 - x96 + x97 - x110 - x116
+        - ic31 * x224 - ic33 * x226
+        - id11 * (x64 - u3 * (x225 + x5 * x230) + x231 * pr10 + x59 * x73) + x250 + x251
+        + x258 + x265;
+    let x288 = id22 * x229;
+    let x289 = x211 * pr5 - x144 * x210;
+    let x290 = x2 * pr5 + x3 * x144;
+    let x291 = x92 - x93 - x109 - x115 - x242 - x243 - x256 - x263;
+    let x292 = if22 * x257;
+    let x293 = ig22_gyro * x264;
+    let x294 = x94 - x95 + x249 + x292 + x293;
+    let x295 = x48 * x190 + x50 * x211;
+    let x296 = x3 * ir0 - x6 * x11 * ir0;
+    let x297 = x14 + x4 * x23;
+    let x298 = rr - pr57 + x24;
+    let x299 = 2.0 * u7 + pr15;
+    let pr51 = u5.powi(2) * x5;
     let pr37 = u7 * x11;
-    let x312 = pr16 * pr51 + u4 * (x3 * (2.0 * x256 + x6 * x220) + x311 * pr16)
+    let x300 = pr16 * pr51 + u4 * (x3 * (2.0 * x244 + x6 * x209) + x299 * pr16)
         - u7 * (2.0 * (pr0 * pr7) - pr37);
-    let x313 = x3 * x257 + x186 * pr16;
-    let pr45 = x11.powi(2i32) * x260;
-    let x314 = x260 * ir0 + pr45 * ir0.powi(3i32);
-    let x315 = rf * (x6 * pr37 * ir0 + x7 * x314);
-    let x316 = x49 - x315;
-    let x317 = x7 * pr37 * ir0;
-    let x318 = x6 * x314;
-    let x319 = x26 * pr0;
-    let m_0_0_ = x130;
+    let x301 = x3 * x245 + x175 * pr16;
+    let pr45 = x11.powi(2) * x248;
+    let x302 = x248 * ir0 + pr45 * ir0.powi(3);
+    let x303 = rf * (x6 * pr37 * ir0 + x7 * x302);
+    let x304 = x45 - x303;
+    let x305 = x7 * pr37 * ir0;
+    let x306 = x6 * x302;
+    let x307 = x23 * pr0;
     let pr76 = x3 * pr23;
-    let m_0_2_ = -(pr76 + x3 * pr27 + me * x133 + mf * x136 + mg_gyro * x136
-        + mg_lean * x140);
-    let m_0_4_ = mc * x32 + mf * x52 + mg_gyro * x52 + me * x143 + mg_lean * x147;
-    let pr24 = d3 * x148;
-    let pr58 = me * x45;
+    let m_0_2_ = -(pr76 + x3 * pr27 + me * x124 + mf * x127 + mg_gyro * x127
+        + mg_lean * x130);
+    let m_0_4_ = mc * x29 + mf * x48 + mg_gyro * x48 + me * x133 + mg_lean * x137;
+    let pr24 = d3 * x138;
+    let pr58 = me * x41;
     let m_0_6_ = -((pr24 + pr58) * pr19);
     let pr21 = l6 * mg_lean;
     let m_0_9_ = pr4 * pr21;
-    let m_1_2_ = x132 + x151 + x152 + x153 + mg_lean * x150;
-    let m_1_3_ = x2 * x157 + me * (x2 * x154 - x3 * pr6)
-        + mg_lean * (x3 * pr11 + x2 * x156) - x148 * (x3 * pr5 - x2 * x155);
-    let pr89 = mg_lean * x158;
-    let m_1_4_ = x3 * (x132 + x151 + x152 + x153 + pr89);
-    let m_1_6_ = me * (x45 * pr7 - pr6 * pr18) + x10 * pr24;
-    let m_1_9_ = -(x159 * pr21);
+    let m_1_2_ = x123 + pr40 + x141 + x142 + mg_lean * x140;
+    let m_1_3_ = x2 * x146 + me * (x2 * x143 - x3 * pr6)
+        + mg_lean * (x3 * pr11 + x2 * x145) - x138 * (x3 * pr5 - x2 * x144);
+    let pr89 = mg_lean * x147;
+    let m_1_4_ = x3 * (x123 + pr40 + x141 + x142 + pr89);
+    let m_1_6_ = me * (x41 * pr7 - pr6 * pr18) + x10 * pr24;
+    let m_1_9_ = -(x148 * pr21);
     let pr64 = x2 * x5;
-    let m_2_2_ = x9 * (x105 + x106) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11_gyro + x11.powi(2i32) * ig22_gyro
+    let m_2_2_ = x9 * (x98 + x99) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+        + if22 * x11.powi(2) + x9.powi(2) * ig11_gyro + x11.powi(2) * ig22_gyro
         + x2
-            * (x4 * (x107 + x108 - x162 + x169 * pr28) - x163 * pr64 + id11 * x2
-                + x35 * x166) + x3.powi(2i32) * (ic22 + id22 + x37)
-        + mc * (x36 + x3.powi(2i32) * x33.powi(2i32)) + me * (x133.powi(2i32) + x160)
-        + mf * x161 + mg_gyro * x161 + mg_lean * (x140.powi(2i32) + x150.powi(2i32))
-        + ig22_lean * x167.powi(2i32) - x164 * x168;
-    let pr42 = x2 * x29;
-    let pr66 = x2 * x149;
-    let pr74 = x3 * x149;
-    let pr67 = x2 * x150;
-    let pr29 = x3 * x150;
-    let pr90 = ig22_lean * x167;
-    let m_2_3_ = pr27 * pr42 + x4 * (x2 * x163 + x6 * x171 + x169 * pr64 - x7 * x172)
-        + x5 * (x107 + x108 - x162) + me * (x154 * pr66 - pr6 * pr74) + mf * x170
-        + mg_gyro * x170 + mg_lean * (x156 * pr67 + pr11 * pr29) + x34 * x166
-        - pr4 * pr90 - x168 * pr3;
-    let m_2_4_ = x6 * x172 + x7 * x171 + x3 * x174
-        + mc * (x3 * x29.powi(2i32) - x33 * pr71)
-        + me * (x3 * x149.powi(2i32) - x133 * x143) + mf * x173 + mg_gyro * x173
-        + x23 * pr90 - x24 * x168 - mg_lean * (x140 * x147 - x158 * pr29);
+            * (x4 * (x100 + x101 - x151 + x158 * pr28) - x152 * pr64 + id11 * x2
+                + x32 * x155) + x3.powi(2) * (ic22 + id22 + pr56)
+        + mc * (x33 + x3.powi(2) * x30.powi(2)) + me * (x124.powi(2) + x149) + mf * x150
+        + mg_gyro * x150 + mg_lean * (x130.powi(2) + x140.powi(2))
+        + ig22_lean * x156.powi(2) - x153 * x157;
+    let pr42 = x2 * x26;
+    let pr66 = x2 * x139;
+    let pr74 = x3 * x139;
+    let pr67 = x2 * x140;
+    let pr29 = x3 * x140;
+    let pr90 = ig22_lean * x156;
+    let m_2_3_ = pr27 * pr42 + x4 * (x2 * x152 + x6 * x160 + x158 * pr64 - x7 * x161)
+        + x5 * (x100 + x101 - x151) + me * (x143 * pr66 - pr6 * pr74) + mf * x159
+        + mg_gyro * x159 + mg_lean * (x145 * pr67 + pr11 * pr29) + x31 * x155
+        - pr4 * pr90 - x157 * pr3;
+    let m_2_4_ = x6 * x161 + x7 * x160 + x3 * x163 + mc * (x3 * x26.powi(2) - x30 * pr71)
+        + me * (x3 * x139.powi(2) - x124 * x133) + mf * x162 + mg_gyro * x162
+        + x20 * pr90 - x21 * x157 - mg_lean * (x130 * x137 - x147 * pr29);
     let m_2_5_ = id22 * x3;
-    let pr44 = x4 * x45;
-    let pr46 = x45 * x149;
-    let m_2_6_ = x107 + x175 * pr28 + (x7 * (x4 * x136 - x54 * pr18) + x54 * pr7) * pr24
-        + me * (x7 * (x133 * pr44 - pr18 * pr46) + pr7 * pr46);
-    let m_2_7_ = x118 + x125;
-    let m_2_8_ = x125;
-    let m_2_9_ = x127 - x165 + (pr8 * pr29 - x150 * pr41 - x140 * pr4) * pr21;
-    let pr92 = x24.powi(2i32) * x35.powi(2i32);
-    let m_3_3_ = id11 + mc * x33.powi(2i32) + x37
+    let pr44 = x4 * x41;
+    let pr46 = x41 * x139;
+    let m_2_6_ = x100 + x164 * pr28 + (x7 * (x4 * x127 - x50 * pr18) + x50 * pr7) * pr24
+        + me * (x7 * (x124 * pr44 - pr18 * pr46) + pr7 * pr46);
+    let m_2_7_ = pr62 + pr81;
+    let m_2_9_ = x118 - x154 + (pr8 * pr29 - x140 * pr41 - x130 * pr4) * pr21;
+    let pr92 = x21.powi(2) * x32.powi(2);
+    let m_3_3_ = id11 + mc * x30.powi(2) + pr56
         + x4
-            * (ic11 * x4 + x77 + x4 * (x7.powi(2i32) * x179 + x6.powi(2i32) * x169)
-                + x6 * (x109 + x110))
-        + x5 * (x78 + ic33 * x5 + x111 + ie33 * x5 + x5 * x169)
-        + me * (x7.powi(2i32) * x45.powi(2i32) + x154.powi(2i32)) + mf * x176
-        + mg_gyro * x176 + mg_lean * (l6.powi(2i32) * x24.powi(2i32) + x156.powi(2i32))
-        + x34 * (x128 - x177) + ig22_lean * pr92 - (x129 - x178) * pr3;
+            * (ic11 * x4 + x71 + x4 * (x7.powi(2) * x168 + x6.powi(2) * x158)
+                + x6 * (x102 + x103))
+        + x5 * (x72 + ic33 * x5 + x104 + ie33 * x5 + x5 * x158)
+        + me * (x7.powi(2) * x41.powi(2) + x143.powi(2)) + mf * x165 + mg_gyro * x165
+        + mg_lean * (l6.powi(2) * x21.powi(2) + x145.powi(2)) + x31 * (x119 - x166)
+        + ig22_lean * pr92 - (x120 - x167) * pr3;
     let m_3_4_ = x7
-        * (x109 + x110 - d3 * (x152 + x153)
+        * (x102 + x103 - d3 * (x141 + x142)
             - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr25) - pr6 * pr40
-        - ig22_lean * x24 * pr3 - x24 * (x129 - x178 - x158 * pr21);
-    let pr78 = x5 * x7.powi(2i32);
-    let m_3_6_ = x111 + x5 * x175 + (d3 * pr78 + x6 * x155) * pr24
-        + me * (x154 * pr26 + x45.powi(2i32) * pr78);
-    let m_3_7_ = -(x131 * pr19);
+        - ig22_lean * x21 * pr3 - x21 * (x120 - x167 - x147 * pr21);
+    let pr78 = x5 * x7.powi(2);
+    let m_3_6_ = x104 + x5 * x164 + (d3 * pr78 + x6 * x144) * pr24
+        + me * (x143 * pr26 + x41.powi(2) * pr78);
+    let m_3_7_ = -(x122 * pr19);
     let m_3_8_ = -(ig22_gyro * pr19);
-    let m_3_9_ = x128 - x177 + (l6 * x24.powi(2i32) * x34 - x23 * x156) * pr21;
-    let m_4_4_ = ic22 + id22 + mc * (x36 + x32.powi(2i32)) + mf * x56 + mg_gyro * x56
-        + ig22_lean * x23.powi(2i32) + ig33 * x24.powi(2i32) + x6.powi(2i32) * x179
-        + x7.powi(2i32) * (ie11 + if11 + ig11_gyro) + me * (x160 + x143.powi(2i32))
-        + mg_lean * (x147.powi(2i32) + x158.powi(2i32));
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x7 - me * x7 * (x143 * pr44 + x5 * pr46)
-        - x148 * (x4 * x52 + x5 * x54) * pr5;
-    let m_4_7_ = x6 * x131;
+    let m_3_9_ = x119 - x166 + (l6 * x21.powi(2) * x31 - x20 * x145) * pr21;
+    let m_4_4_ = ic22 + id22 + mc * (x33 + x29.powi(2)) + mf * x52 + mg_gyro * x52
+        + ig22_lean * x20.powi(2) + ig33 * x21.powi(2) + x6.powi(2) * x168
+        + x7.powi(2) * (ie11 + if11 + ig11_gyro) + me * (x149 + x133.powi(2))
+        + mg_lean * (x137.powi(2) + x147.powi(2));
+    let m_4_6_ = ie31 * x7 - me * x7 * (x133 * pr44 + x5 * pr46)
+        - x138 * (x4 * x48 + x5 * x50) * pr5;
+    let m_4_7_ = x6 * x122;
     let m_4_8_ = x6 * ig22_gyro;
-    let m_4_9_ = -(ig31 * x24 - (x147 * pr4 + x158 * pr8) * pr21);
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + ig11_gyro + me * x45.powi(2i32) + d3.powi(2i32) * x148;
-    let m_7_7_ = x131;
-    let m_7_8_ = ig22_gyro;
-    let m_8_8_ = ig22_gyro;
+    let m_4_9_ = -(ig31 * x21 - (x137 * pr4 + x147 * pr8) * pr21);
+    let m_6_6_ = ie33 + if11 + ig11_gyro + me * x41.powi(2) + d3.powi(2) * x138;
     let m_9_9_ = ig11_lean
-        + l6.powi(2i32) * mg_lean
-            * (x23.powi(2i32) + pr92 + x24.powi(2i32) * x34.powi(2i32));
-    let f_0_ = 2.0 * (u3 * pr2 * pr23) + mc * x180 + me * x197 + mf * x201
-        + mg_gyro * x201 + mg_lean * x208;
-    let pr75 = x3 * x211;
+        + l6.powi(2) * mg_lean * (x20.powi(2) + pr92 + x21.powi(2) * x31.powi(2));
+    let f_0_ = 2.0 * (u3 * pr2 * pr23) + mc * x169 + me * x186 + mf * x190
+        + mg_gyro * x190 + mg_lean * x197;
+    let pr75 = x3 * x200;
     let f_2_ = -(x2
-        * (x35 * x295 + 2.0 * (u4 * pr14 * pr56)
-            - x5 * (x73 - x74 - x80 + x238 + x239 + x243) - x4 * x299)
-        + x3 * (x75 + x76 - ic22 * x240 - x300)
-        + mc * (x3 * x33 * x180 + x210 * pr42 - x29 * pr75)
-        + me * (x133 * x197 - x218 * pr74 - x217 * pr66) + mf * x228 + mg_gyro * x228
-        + mg_lean * (x140 * x208 + x226 * pr29 + x227 * pr67)
-        + x9 * (x99 - x100 - x254 - x255) + x11 * (x101 - x102 + x261) + x269 * pr62
-        + x276 * pr81 + x167 * x297 - x9 * (x116 + x268) - x9 * (x123 + x275)
-        - x164 * x298);
+        * (x32 * x283 + 2.0 * (u4 * pr14 * pr56)
+            - x5 * (x67 - x68 - x74 + x227 + x228 + x232) - x4 * x287)
+        + x3 * (x69 + x70 - ic22 * x229 - x288)
+        + mc * (x3 * x30 * x169 + x199 * pr42 - x26 * pr75)
+        + me * (x124 * x186 - x207 * pr74 - x206 * pr66) + mf * x217 + mg_gyro * x217
+        + mg_lean * (x130 * x197 + x215 * pr29 + x216 * pr67)
+        + x9 * (x92 - x93 - x242 - x243) + x11 * (x94 - x95 + x249) + x257 * pr62
+        + x264 * pr81 + x156 * x285 - x9 * (x109 + x256) - x9 * (x115 + x263)
+        - x153 * x286);
     let f_3_ = t4
         + g
-            * (x3 * x157 + me * (x3 * x154 + x2 * pr6) + mf * x302 + mg_gyro * x302
-                - mg_lean * (x2 * pr11 - x3 * x156)) + x5 * x299 - x210 * pr27
-        - x2 * (u4.powi(2i32) * pr39 - x212 * pr39) * pr23
-        - me * (x218 * pr6 - x154 * x217) - mf * x301 - mg_gyro * x301
-        - mg_lean * (x226 * pr11 + x156 * x227) - x34 * x295 + x297 * pr4 + x298 * pr3
-        - x4 * (x73 - x74 - x80 + x238 + x239 + x243 - x7 * x306 + x6 * x303);
-    let f_4_ = -(x75 + x76 - x174 * x240 - mc * (x32 * x180 + x29 * x211)
-        - me * (x143 * x197 + x149 * x218) - mf * x307 - mg_gyro * x307
-        - mg_lean * (x147 * x208 - x158 * x226) + x23 * x297 - x24 * x298 + x7 * x303
-        + x6 * x306 + g * (mc * pr42 + x2 * pr40 + x2 * pr89 + x148 * pr43));
-    let f_5_ = t6 + x300;
-    let f_6_ = t7 - x103 + x104 - x117 - x124 + x262 + x263 + x270 + x277
+            * (x3 * x146 + me * (x3 * x143 + x2 * pr6) + mf * x290 + mg_gyro * x290
+                - mg_lean * (x2 * pr11 - x3 * x145)) + x5 * x287 - x199 * pr27
+        - x2 * (u4.powi(2) * pr39 - x201 * pr39) * pr23 - me * (x207 * pr6 - x143 * x206)
+        - mf * x289 - mg_gyro * x289 - mg_lean * (x215 * pr11 + x145 * x216) - x31 * x283
+        + x285 * pr4 + x286 * pr3
+        - x4 * (x67 - x68 - x74 + x227 + x228 + x232 - x7 * x294 + x6 * x291);
+    let f_4_ = -(x69 + x70 - x163 * x229 - mc * (x29 * x169 + x26 * x200)
+        - me * (x133 * x186 + x139 * x207) - mf * x295 - mg_gyro * x295
+        - mg_lean * (x137 * x197 - x147 * x215) + x20 * x285 - x21 * x286 + x7 * x291
+        + x6 * x294 + g * (mc * pr42 + x2 * pr40 + x2 * pr89 + x138 * pr43));
+    let f_5_ = t6 + x288;
+    let f_6_ = t7 - x96 + x97 - x110 - x116 + x250 + x251 + x258 + x265
         + g * (d3 * (mf * x11 + x11 * mg_gyro) + x11 * pr58)
-        - me * (x7 * (x197 * pr44 + x5 * x45 * x218) - x217 * pr26)
-        - (x7 * (x4 * x201 + x5 * x222) - x6 * x221) * pr24;
-    let f_7_ = -(x304 + x305);
-    let f_8_ = t9 - x305;
-    let f_9_ = t10 - q10 * k9 - u10 * c9 - x291 + x292 - x293 - x294
-        - mg_lean * (l6 * (x226 * pr8 - x208 * pr4 - x23 * x227) + g * l6 * x167);
+        - me * (x7 * (x186 * pr44 + x5 * x41 * x207) - x206 * pr26)
+        - (x7 * (x4 * x190 + x5 * x211) - x6 * x210) * pr24;
+    let f_7_ = -(x292 + x293);
+    let f_8_ = t9 - x293;
+    let f_9_ = t10 - q10 * k9 - u10 * c9 - x279 + x280 - x281 - x282
+        - mg_lean * (l6 * (x215 * pr8 - x197 * pr4 - x20 * x216) + g * l6 * x156);
     let pr80 = x10 * x11;
-    let b_0_3_ = x16 + x135
+    let b_0_3_ = x15 + x126
         - rf
-            * (2.0 * (pr80 * ir0) - pr80 * ir0.powi(3i32)
-                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr80 * ir0) - pr80 * ir0.powi(3)
+                + x10 * x11.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x2
-        * (x15
+        * (x14
             + x4
-                * (d1 + x20
+                * (d1 + x17
                     - rf * x7
-                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                        * (x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3)
                             - 2.0 * (x11 * ir0)))));
     let pr79 = x9 * x11;
     let b_0_6_ = d3 * x11
         - rf
-            * (pr79 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr79 * ir0));
-    let b_1_0_ = 1.0;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_1_ = 1.0;
-    let b_3_0_ = 1.0;
-    let b_3_2_ = -(x16 - x10 * pr38 * ir0 + x135);
-    let b_3_4_ = x18 + rf * x2 * ir0 - x27;
-    let b_3_6_ = -(x4 * (x19 + rf * x308));
+            * (pr79 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3) - 2.0 * (pr79 * ir0));
+    let b_3_2_ = -(x15 - x10 * pr38 * ir0 + x126);
+    let b_3_4_ = pr57 + rf * x2 * ir0 - x24;
+    let b_3_6_ = -(x4 * (pr5 + rf * x296));
     let b_3_7_ = rf * x10 * ir0;
-    let b_4_1_ = 1.0;
-    let b_4_2_ = x309;
-    let b_4_3_ = -(rf * ir0 + x3 * x28 - x2 * x310);
-    let b_4_4_ = x3 * x309;
+    let b_4_3_ = -(rf * ir0 + x3 * x25 - x2 * x298);
+    let b_4_4_ = x3 * x297;
     let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
     let b_4_7_ = rf * pr19 * ir0;
-    let pr83 = x11.powi(2i32) * x260.powi(2i32);
-    let pr82 = x11 * x312;
+    let pr83 = x11.powi(2) * x248.powi(2);
+    let pr82 = x11 * x300;
     let b_0_ = d3
-        * (pr7 * pr51 + u4 * (x3 * (2.0 * x183 - x7 * x220) + x311 * pr7)
-            + u7 * (2.0 * (pr0 * pr16) - u7 * x9)) + u5.powi(2i32) * x2 * (x17 - x18)
-        + u4 * (x193 + (2.0 * x14 + 2.0 * x15) * pr13)
+        * (pr7 * pr51 + u4 * (x3 * (2.0 * x172 - x7 * x209) + x299 * pr7)
+            + u7 * (2.0 * (pr0 * pr16) - u7 * x9)) + u5.powi(2) * x2 * (x16 - pr57)
+        + u4 * (x182 + (2.0 * x13 + 2.0 * x14) * pr13)
         + rf
-            * (x260.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr83 * ir0.powi(5i32))
-                - 5.0 * (pr83 * ir0.powi(3i32))
-                - 3.0 * (x11.powi(4i32) * x260.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x260.powi(2i32) * ir0) - pr82 * ir0.powi(3i32)
-                + x11.powi(3i32) * x312 * ir0.powi(3i32) + 2.0 * (pr82 * ir0));
+            * (x248.powi(2) * ir0.powi(3) + 3.0 * (pr83 * ir0.powi(5))
+                - 5.0 * (pr83 * ir0.powi(3))
+                - 3.0 * (x11.powi(4) * x248.powi(2) * ir0.powi(5))
+                - 2.0 * (x248.powi(2) * ir0) - pr82 * ir0.powi(3)
+                + x11.powi(3) * x300 * ir0.powi(3) + 2.0 * (pr82 * ir0));
     let b_1_ = u3 * heading_uy;
     let b_2_ = -(u3 * heading_ux);
-    let pr20 = x11 * x260;
+    let pr20 = x11 * x248;
     let b_3_ = -(pr25 * pr55
         + rf
             * (u7
-                * (x4 * (pr2 * ir0 + x3 * pr20 * ir0.powi(3i32) + x317 - x318)
-                    - x308 * pr1) - u5 * (x2 * pr20 * ir0.powi(3i32) - pr22 * ir0)
-                - u8 * (x10 * pr20 * ir0.powi(3i32) - x313 * ir0)
-                - u3
-                    * (x10 * x260 * ir0 + x10 * pr45 * ir0.powi(3i32)
-                        - x11 * x313 * ir0)) + u5 * (x5 * (x43 - x49) + x319)
-        - x316 * pr1 - u3 * (heading_uy - x193 - x194 - x195));
+                * (x4 * (pr2 * ir0 + x3 * pr20 * ir0.powi(3) + x305 - x306) - x296 * pr1)
+                - u5 * (x2 * pr20 * ir0.powi(3) - pr22 * ir0)
+                - u8 * (x10 * pr20 * ir0.powi(3) - x301 * ir0)
+                - u3 * (x10 * x248 * ir0 + x10 * pr45 * ir0.powi(3) - x11 * x301 * ir0))
+        + u5 * (x5 * (x39 - x45) + x307) - x304 * pr1
+        - u3 * (heading_uy - x182 - x183 - x184));
     let b_4_ = -(rf
         * (u7
-            * (x4 * (u5 * ir0 - x6 * (pr48 * ir0 + u8 * ir0))
-                + x5 * pr20 * ir0.powi(3i32) - x11 * x188 * ir0 - x8 * x260 * ir0
-                - x8 * pr45 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (pr48 * ir0 + u8 * ir0)) + x5 * pr20 * ir0.powi(3)
+                - x11 * x177 * ir0 - x8 * x248 * ir0 - x8 * pr45 * ir0.powi(3))
             + x7
-                * (u3 * (x11 * pr1 * ir0 - x4 * x314)
-                    - u8 * (x4 * pr20 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr20 * ir0.powi(3i32))
-        + u5 * (x5 * (u3 * x50 - d2 * pr2 + x26 * pr13) - (u3 + pr13) * pr57)
-        + u4 * (x310 * pr22 - x2 * (x319 - u4 * x28)) + u3 * (x25 + heading_ux)
-        + x3 * (u4 * (x48 + rf * (x317 - x318)) + x316 * pr0) + x313 * pr36
-        - (x319 + x5 * (x43 - x49 + x315)) * pr2);
-    let x320 = 1.0 / b_0_4_;
-    let elimination_0 = x320;
-    let elimination_1 = b_1_4_ * elimination_0;
+                * (u3 * (x11 * pr1 * ir0 - x4 * x302)
+                    - u8 * (x4 * pr20 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr20 * ir0.powi(3))
+        + u5 * (x5 * (u3 * x46 - d2 * pr2 + x23 * pr13) - (u3 + pr13) * pr57)
+        + u4 * (x298 * pr22 - x2 * (x307 - u4 * x25)) + u3 * (x22 + heading_ux)
+        + x3 * (u4 * (x44 + rf * (x305 - x306)) + x304 * pr0) + x301 * pr36
+        - (x307 + x5 * (x39 - x45 + x303)) * pr2);
+    let x308 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x308;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x308;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x308;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x321 = 1.0 / b_1_0_;
-    let elimination_13 = x321;
-    let elimination_14 = b_3_0_ * elimination_13;
-    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
-    let elimination_16 = b_1_5_ * elimination_14;
-    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
-    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
-    let x322 = 1.0 / b_2_1_;
-    let elimination_19 = x322;
-    let elimination_20 = b_4_1_ * elimination_19;
-    let elimination_21 = elimination_12 + b_2_ * elimination_20;
-    let x323 = 1.0 / b_3_7_;
-    let elimination_22 = x323;
-    let elimination_23 = b_4_7_ * elimination_22;
-    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_15 = elimination_6 - elimination_2;
+    let elimination_17 = elimination_7 - elimination_3;
+    let elimination_18 = elimination_8 - elimination_4;
+    let elimination_21 = elimination_12 + b_2_;
+    let x309 = 1.0 / b_3_7_;
+    let elimination_23 = b_4_7_ * x309;
+    let elimination_24 = x297 - b_3_2_ * elimination_23;
     let elimination_25 = elimination_10 - elimination_15 * elimination_23;
-    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_26 = -(rr * elimination_23);
     let elimination_27 = elimination_11 - elimination_17 * elimination_23;
     let elimination_28 = elimination_21 - elimination_18 * elimination_23;
-    let x324 = 1.0 / elimination_24;
-    let elimination_30 = x324;
-    let elimination_31 = elimination_25 * elimination_30;
-    let elimination_32 = elimination_26 * elimination_30;
-    let elimination_33 = elimination_27 * elimination_30;
-    let elimination_34 = elimination_28 * elimination_30;
-    let elimination_35 = x323;
-    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
-    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
-    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
-    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
-    let elimination_40 = x322;
-    let elimination_41 = -(b_2_ * elimination_40);
-    let elimination_42 = x321;
-    let elimination_43 = elimination_2 * elimination_42;
-    let elimination_44 = -(b_1_5_ * elimination_42);
-    let elimination_45 = elimination_3 * elimination_42;
-    let elimination_46 = elimination_4 * elimination_42;
-    let elimination_47 = x320;
-    let elimination_48 = -(b_0_3_ * elimination_47);
-    let elimination_49 = -(b_0_6_ * elimination_47);
-    let elimination_50 = -(b_0_ * elimination_47);
-    let x325 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
-    let x326 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+    let x310 = 1.0 / elimination_24;
+    let elimination_31 = elimination_25 * x310;
+    let elimination_32 = elimination_26 * x310;
+    let elimination_33 = elimination_27 * x310;
+    let elimination_34 = elimination_28 * x310;
+    let elimination_36 = x309 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = x309 * (rr - b_3_2_ * elimination_32);
+    let elimination_38 = x309 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = x309 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_41 = -b_2_;
+    let elimination_44 = -rr;
+    let elimination_48 = -(b_0_3_ * x308);
+    let elimination_49 = -(b_0_6_ * x308);
+    let elimination_50 = -(b_0_ * x308);
+    let x311 = x121 * elimination_44 + m_0_2_ * elimination_32;
+    let x312 = m_0_6_ + x121 * elimination_3 + m_0_2_ * elimination_33
         + m_0_4_ * elimination_49;
-    let x327 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+    let x313 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
         + m_2_7_ * elimination_37;
-    let x328 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
+    let x314 = m_2_6_ + m_0_2_ * elimination_3 + m_2_2_ * elimination_33
         + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
-    let x329 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+    let x315 = m_4_6_ + m_0_4_ * elimination_3 + m_2_4_ * elimination_33
         + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
-    let x330 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
-    let x331 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
-        + m_7_7_ * elimination_38;
-    let x332 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+    let x316 = m_2_7_ * elimination_32 + x122 * elimination_37;
+    let x317 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49 + x122 * elimination_38;
+    let x318 = f_0_ - x121 * elimination_4 - m_0_2_ * elimination_34
         - m_0_4_ * elimination_50;
-    let x333 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
+    let x319 = f_2_ - m_0_2_ * elimination_4 - m_1_2_ * elimination_41
         - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
-    let x334 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+    let x320 = f_4_ - m_0_4_ * elimination_4 - m_1_4_ * elimination_41
         - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
-    let x335 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
-        - m_7_7_ * elimination_39;
+    let x321 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
+        - x122 * elimination_39;
     let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
         + m_3_7_ * elimination_36
-        + elimination_43
-            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
-                + m_0_4_ * elimination_48)
+        + elimination_2
+            * (x121 * elimination_2 + m_0_2_ * elimination_31 + m_0_4_ * elimination_48)
         + elimination_31
-            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
+            * (m_2_3_ + m_0_2_ * elimination_2 + m_2_2_ * elimination_31
                 + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
         + elimination_48
-            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+            * (m_3_4_ + m_0_4_ * elimination_2 + m_2_4_ * elimination_31
                 + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
         + elimination_36
             * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
-                + m_7_7_ * elimination_36);
+                + x122 * elimination_36);
     let i0 = 1.0 / elimination_51;
-    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x325
-        + elimination_32 * x327 + elimination_37 * x330;
-    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
-        + m_4_6_ * elimination_49 + elimination_45 * x326 + elimination_33 * x328
-        + elimination_49 * x329 + elimination_38 * x331;
-    let elimination_54 = i0;
+    let elimination_52 = id22 + m_2_5_ * elimination_32 + elimination_44 * x311
+        + elimination_32 * x313 + elimination_37 * x316;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_3 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_3 * x312 + elimination_33 * x314
+        + elimination_49 * x315 + elimination_38 * x317;
     let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
-        + elimination_43 * x325 + elimination_31 * x327
+        + elimination_2 * x311 + elimination_31 * x313
         + elimination_48
-            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
-                + m_4_7_ * elimination_37) + elimination_36 * x330) * elimination_54;
+            * (id22 + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x316) * i0;
     let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
-        + m_3_7_ * elimination_38 + elimination_43 * x326 + elimination_31 * x328
-        + elimination_48 * x329 + elimination_36 * x331) * elimination_54;
-    let elimination_57 = (m_3_8_ + m_2_8_ * elimination_31 + m_4_8_ * elimination_48
-        + m_7_8_ * elimination_36) * elimination_54;
-    let elimination_58 = (m_3_9_ + m_0_9_ * elimination_43 + m_2_9_ * elimination_31
-        + m_4_9_ * elimination_48) * elimination_54;
-    let elimination_59 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+        + m_3_7_ * elimination_38 + elimination_2 * x312 + elimination_31 * x314
+        + elimination_48 * x315 + elimination_36 * x317) * i0;
+    let elimination_57 = (m_3_8_ + pr81 * elimination_31 + m_4_8_ * elimination_48
+        + ig22_gyro * elimination_36) * i0;
+    let elimination_58 = (m_3_9_ + m_0_9_ * elimination_2 + m_2_9_ * elimination_31
+        + m_4_9_ * elimination_48) * i0;
+    let elimination_59 = elimination_52 - elimination_51 * elimination_55.powi(2);
     let i1 = 1.0 / elimination_59;
-    let elimination_60 = i1;
     let pr47 = elimination_51 * elimination_55;
-    let elimination_61 = elimination_60
-        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x326
-            + elimination_32 * x328 + elimination_37 * x331 - elimination_56 * pr47);
-    let elimination_62 = elimination_60
-        * (m_2_8_ * elimination_32 + m_7_8_ * elimination_37 - elimination_57 * pr47);
-    let elimination_63 = elimination_60
+    let elimination_61 = i1
+        * (m_2_5_ * elimination_33 + id22 * elimination_49 + elimination_44 * x312
+            + elimination_32 * x314 + elimination_37 * x317 - elimination_56 * pr47);
+    let elimination_62 = i1
+        * (pr81 * elimination_32 + ig22_gyro * elimination_37 - elimination_57 * pr47);
+    let elimination_63 = i1
         * (m_0_9_ * elimination_44 + m_2_9_ * elimination_32 - elimination_58 * pr47);
-    let elimination_64 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
-        - elimination_59 * elimination_61.powi(2i32);
+    let elimination_64 = elimination_53 - elimination_51 * elimination_56.powi(2)
+        - elimination_59 * elimination_61.powi(2);
     let i2 = 1.0 / elimination_64;
-    let elimination_65 = i2;
     let pr93 = elimination_51 * elimination_56;
     let pr94 = elimination_59 * elimination_61;
-    let elimination_66 = elimination_65
-        * (m_2_8_ * elimination_33 + m_4_8_ * elimination_49 + m_7_8_ * elimination_38
+    let elimination_66 = i2
+        * (pr81 * elimination_33 + m_4_8_ * elimination_49 + ig22_gyro * elimination_38
             - elimination_57 * pr93 - elimination_62 * pr94);
-    let elimination_67 = elimination_65
-        * (m_0_9_ * elimination_45 + m_2_9_ * elimination_33 + m_4_9_ * elimination_49
+    let elimination_67 = i2
+        * (m_0_9_ * elimination_3 + m_2_9_ * elimination_33 + m_4_9_ * elimination_49
             - elimination_58 * pr93 - elimination_63 * pr94);
-    let elimination_68 = m_8_8_ - elimination_51 * elimination_57.powi(2i32)
-        - elimination_59 * elimination_62.powi(2i32)
-        - elimination_64 * elimination_66.powi(2i32);
+    let elimination_68 = ig22_gyro - elimination_51 * elimination_57.powi(2)
+        - elimination_59 * elimination_62.powi(2)
+        - elimination_64 * elimination_66.powi(2);
     let i3 = 1.0 / elimination_68;
-    let elimination_69 = i3;
-    let elimination_70 = -(elimination_69
+    let elimination_70 = -(i3
         * (elimination_51 * elimination_57 * elimination_58
             + elimination_59 * elimination_62 * elimination_63
             + elimination_64 * elimination_66 * elimination_67));
-    let elimination_71 = m_9_9_ - elimination_51 * elimination_58.powi(2i32)
-        - elimination_59 * elimination_63.powi(2i32)
-        - elimination_64 * elimination_67.powi(2i32)
-        - elimination_68 * elimination_70.powi(2i32);
+    let elimination_71 = m_9_9_ - elimination_51 * elimination_58.powi(2)
+        - elimination_59 * elimination_63.powi(2)
+        - elimination_64 * elimination_67.powi(2)
+        - elimination_68 * elimination_70.powi(2);
     let i4 = 1.0 / elimination_71;
     let elimination_73 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
-        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x332
-        + elimination_31 * x333 + elimination_48 * x334 + elimination_36 * x335;
-    let elimination_74 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
-        + elimination_44 * x332 + elimination_32 * x333 + elimination_37 * x335
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_2 * x318
+        + elimination_31 * x319 + elimination_48 * x320 + elimination_36 * x321;
+    let elimination_74 = f_5_ - m_2_5_ * elimination_34 - id22 * elimination_50
+        + elimination_44 * x318 + elimination_32 * x319 + elimination_37 * x321
         - elimination_55 * elimination_73;
-    let elimination_75 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
-        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x332
-        + elimination_33 * x333 + elimination_49 * x334 + elimination_38 * x335
+    let elimination_75 = f_6_ - m_0_6_ * elimination_4 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_3 * x318
+        + elimination_33 * x319 + elimination_49 * x320 + elimination_38 * x321
         - elimination_56 * elimination_73 - elimination_61 * elimination_74;
-    let elimination_76 = f_8_ - m_2_8_ * elimination_34 - m_4_8_ * elimination_50
-        - m_7_8_ * elimination_39 - elimination_57 * elimination_73
+    let elimination_76 = f_8_ - pr81 * elimination_34 - m_4_8_ * elimination_50
+        - ig22_gyro * elimination_39 - elimination_57 * elimination_73
         - elimination_62 * elimination_74 - elimination_66 * elimination_75;
-    let elimination_77 = f_9_ - m_0_9_ * elimination_46 - m_1_9_ * elimination_41
+    let elimination_77 = f_9_ - m_0_9_ * elimination_4 - m_1_9_ * elimination_41
         - m_2_9_ * elimination_34 - m_4_9_ * elimination_50
         - elimination_58 * elimination_73 - elimination_63 * elimination_74
         - elimination_67 * elimination_75 - elimination_70 * elimination_76;
@@ -9020,32 +8229,31 @@ pub fn state_accelerations(
     let elimination_82 = elimination_73 * i0 - elimination_55 * elimination_81
         - elimination_56 * elimination_80 - elimination_57 * elimination_79
         - elimination_58 * elimination_78;
-    let x336 = elimination_46 + elimination_43 * elimination_82
-        + elimination_44 * elimination_81 + elimination_45 * elimination_80;
-    acc[0usize] = x0 * x336 - x1 * elimination_41;
-    acc[1usize] = x1 * x336 + x0 * elimination_41;
-    acc[2usize] = elimination_34 + elimination_31 * elimination_82
+    let x322 = elimination_4 + elimination_2 * elimination_82
+        + elimination_44 * elimination_81 + elimination_3 * elimination_80;
+    acc[0] = x0 * x322 - x1 * elimination_41;
+    acc[1] = x1 * x322 + x0 * elimination_41;
+    acc[2] = elimination_34 + elimination_31 * elimination_82
         + elimination_32 * elimination_81 + elimination_33 * elimination_80;
-    acc[3usize] = elimination_82;
-    acc[4usize] = elimination_50 + elimination_48 * elimination_82
+    acc[3] = elimination_82;
+    acc[4] = elimination_50 + elimination_48 * elimination_82
         + elimination_49 * elimination_80;
-    acc[5usize] = elimination_81;
-    acc[6usize] = elimination_80;
-    acc[7usize] = elimination_39 + elimination_36 * elimination_82
+    acc[5] = elimination_81;
+    acc[6] = elimination_80;
+    acc[7] = elimination_39 + elimination_36 * elimination_82
         + elimination_37 * elimination_81 + elimination_38 * elimination_80;
-    acc[8usize] = elimination_79;
-    acc[9usize] = elimination_78;
+    acc[8] = elimination_79;
+    acc[9] = elimination_78;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+            [1.0, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_24,
-            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [1.0, x297, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [
@@ -9055,7 +8263,7 @@ pub fn state_accelerations(
                 elimination_68,
                 elimination_71,
             ],
-            [elimination_51, elimination_52, elimination_53, m_8_8_, m_9_9_],
+            [elimination_51, elimination_52, elimination_53, ig22_gyro, m_9_9_],
         ),
     ])
 }
@@ -9065,49 +8273,49 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 36usize],
-    b_r: &mut [f64; 18usize],
+    a_r: &mut [f64; 36],
+    b_r: &mut [f64; 18],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg_gyro = p[26usize];
-    let ig11_gyro = p[27usize];
-    let ig22_gyro = p[28usize];
-    let d4 = p[29usize];
-    let l5 = p[30usize];
-    let l6 = p[31usize];
-    let lam_ = p[32usize];
-    let mg_lean = p[33usize];
-    let ig11_lean = p[34usize];
-    let ig33 = p[36usize];
-    let ig31 = p[37usize];
-    let k9 = p[38usize];
-    let c9 = p[39usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig33 = p[36];
+    let ig31 = p[37];
+    let k9 = p[38];
+    let c9 = p[39];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -9127,208 +8335,185 @@ pub fn upright_linear(
     let x16 = ig11_lean * x8;
     let x17 = ig31 * x8;
     let pr8 = mc * x6;
-    let x18 = pr8;
-    let x19 = mf + mg_gyro;
+    let x18 = mf + mg_gyro;
     let pr4 = me * x11;
-    let x20 = pr4;
-    let pr5 = d3 * x19;
-    let x21 = pr5 + x20;
-    let x22 = mc * x7;
-    let x23 = rr * md;
-    let x24 = ic33 * x0;
-    let x25 = ic11 * x1;
-    let x26 = if11 + ig11_gyro;
-    let x27 = x0 * x26;
-    let x28 = x1 * x26;
-    let x29 = ie33 + if11 + ig11_gyro;
-    let x30 = ie31 * x0;
-    let x31 = ie33 * x0;
-    let x32 = ig11_lean * x9;
-    let x33 = ig31 * x9;
-    let x34 = d1 + d3 + l3;
-    let x35 = x1 * x10 + x0 * x34;
-    let x36 = d1 + d3;
-    let x37 = x1 * x36;
-    let x38 = x2 + x0 * x36;
-    let pr9 = me * x35;
-    let x39 = pr9;
-    let x40 = ie11 * x1;
-    let x41 = x17 + x32;
-    let x42 = x33 + ig33 * x8;
-    let x43 = d3 - rf * x1;
+    let pr5 = d3 * x18;
+    let x19 = pr5 + pr4;
+    let x20 = mc * x7;
+    let x21 = rr * md;
+    let x22 = ic33 * x0;
+    let x23 = ic11 * x1;
+    let x24 = if11 + ig11_gyro;
+    let x25 = x0 * x24;
+    let x26 = x1 * x24;
+    let x27 = ie33 + if11 + ig11_gyro;
+    let x28 = ie31 * x0;
+    let x29 = ie33 * x0;
+    let x30 = ig11_lean * x9;
+    let x31 = ig31 * x9;
+    let x32 = d1 + d3 + l3;
+    let x33 = x1 * x10 + x0 * x32;
+    let x34 = d1 + d3;
+    let x35 = x1 * x34;
+    let x36 = x2 + x0 * x34;
+    let pr9 = me * x33;
+    let x37 = ie11 * x1;
+    let x38 = x17 + x30;
+    let x39 = x31 + ig33 * x8;
+    let x40 = d3 - rf * x1;
     let pr2 = l6 * mg_lean;
     let pr11 = g * pr2;
-    let x44 = -pr11;
-    let x45 = l5 * x8 - d4 * x9 - l6 * x9;
-    let x46 = rr - x0 * x10 + x1 * x34;
-    let x47 = rr - x3 + x37;
-    let x48 = rr - l5 * x9 - d4 * x8 - l6 * x8;
-    let x49 = me * x46;
-    let x50 = mg_lean * x48;
-    let x51 = d4 + l6;
+    let x41 = -pr11;
+    let x42 = l5 * x8 - d4 * x9 - l6 * x9;
+    let x43 = rr - x0 * x10 + x1 * x32;
+    let x44 = rr - x3 + x35;
+    let x45 = rr - l5 * x9 - d4 * x8 - l6 * x8;
+    let x46 = me * x43;
+    let x47 = mg_lean * x45;
+    let x48 = d4 + l6;
     let upright_1 = mc + md + me + mf + mg_gyro + mg_lean;
-    let upright_3 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11_gyro
-        + mc * x6.powi(2i32) - x1 * (x14 - x25) - x1 * (x30 - x40) + x9 * x41 + x8 * x42
-        - x0 * (x13 + x15 - x24 - x27 - x31) + me * x35.powi(2i32) + mf * x38.powi(2i32)
-        + mg_gyro * x38.powi(2i32) + mg_lean * x45.powi(2i32);
-    let pr10 = mf * x38;
-    let pr12 = mg_gyro * x38;
-    let pr13 = mg_lean * x45;
-    let upright_4 = x7 * pr8 + x8 * x41 - x9 * x42 + x46 * pr9 + x47 * pr10 + x47 * pr12
-        + x48 * pr13 - x1 * (x13 + x15 - x24 - x31)
-        + x0 * (x14 - if11 * x1 - x1 * ig11_gyro - x25 + x28 + x30 - x40);
-    let upright_5 = id11 + mc * x7.powi(2i32) + rr.powi(2i32) * md + x8 * (x16 - x33)
-        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x27 + ie11 * x0)
-        + x1 * (x14 + ic33 * x1 + ie33 * x1 + x28 + x30) + me * x46.powi(2i32)
-        + mf * x47.powi(2i32) + mg_gyro * x47.powi(2i32) + mg_lean * x48.powi(2i32);
+    let upright_3 = id11 + if11 * x1.powi(2) + x1.powi(2) * ig11_gyro + mc * x6.powi(2)
+        - x1 * (x14 - x23) - x1 * (x28 - x37) + x9 * x38 + x8 * x39
+        - x0 * (x13 + x15 - x22 - x25 - x29) + me * x33.powi(2) + mf * x36.powi(2)
+        + mg_gyro * x36.powi(2) + mg_lean * x42.powi(2);
+    let pr10 = mf * x36;
+    let pr12 = mg_gyro * x36;
+    let pr13 = mg_lean * x42;
+    let upright_4 = x7 * pr8 + x8 * x38 - x9 * x39 + x43 * pr9 + x44 * pr10 + x44 * pr12
+        + x45 * pr13 - x1 * (x13 + x15 - x22 - x29)
+        + x0 * (x14 - if11 * x1 - x1 * ig11_gyro - x23 + x26 + x28 - x37);
+    let upright_5 = id11 + mc * x7.powi(2) + rr.powi(2) * md + x8 * (x16 - x31)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x25 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + x26 + x28) + me * x43.powi(2)
+        + mf * x44.powi(2) + mg_gyro * x44.powi(2) + mg_lean * x45.powi(2);
     let upright_8 = if22 + ig22_gyro;
-    let upright_9 = -(rf - rr + x3 - x37);
-    let upright_10 = -x38;
+    let upright_9 = -(rf - rr + x3 - x35);
+    let upright_10 = -x36;
     let upright_12 = -upright_9;
-    let upright_14 = rf + x3 - x37;
-    let x52 = 1.0 / rf;
-    let upright_16 = x52;
-    let upright_17 = x38;
-    let upright_18 = 1.0 / upright_17;
+    let upright_14 = rf + x3 - x35;
+    let x49 = 1.0 / rf;
+    let upright_18 = 1.0 / x36;
     let upright_19 = upright_12 * upright_18;
-    let upright_20 = x52;
     let upright_21 = 1.0 / upright_10;
-    let x53 = upright_4 + upright_3 * upright_19;
-    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x53;
+    let x50 = upright_4 + upright_3 * upright_19;
+    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x50;
     let i0 = 1.0 / upright_22;
-    let upright_23 = rr * upright_20;
+    let upright_23 = rr * x49;
     let upright_24 = -rr;
-    let x54 = i0;
-    let upright_25 = x54;
-    let upright_26 = -(x15 - x0 * x29 - x35 * pr4 - x38 * pr5);
-    let upright_27 = x1 * x29 + x30 + x47 * pr5 + x46 * pr4;
-    let upright_28 = x43;
-    let upright_29 = -upright_28;
+    let upright_26 = -(x15 - x0 * x27 - x33 * pr4 - x36 * pr5);
+    let upright_27 = x1 * x27 + x28 + x44 * pr5 + x43 * pr4;
+    let upright_29 = -x40;
     let upright_30 = upright_18 * upright_29;
-    let x55 = upright_26 + upright_3 * upright_30;
-    let upright_31 = upright_25
-        * (upright_27 + upright_4 * upright_30 + upright_19 * x55);
-    let upright_32 = x17 + x32 - x45 * pr2;
-    let upright_33 = x16 - x33 - x48 * pr2;
-    let upright_34 = upright_25 * (upright_33 + upright_19 * upright_32);
-    let upright_35 = x18 + x39 + pr10 + pr12 + pr13;
-    let upright_36 = x22 + x23 + x49 + x50 + x19 * x47;
+    let x51 = upright_26 + upright_3 * upright_30;
+    let upright_31 = i0 * (upright_27 + upright_4 * upright_30 + upright_19 * x51);
+    let upright_32 = x17 + x30 - x42 * pr2;
+    let upright_33 = x16 - x31 - x45 * pr2;
+    let upright_34 = i0 * (upright_33 + upright_19 * upright_32);
+    let upright_35 = pr8 + pr9 + pr10 + pr12 + pr13;
+    let upright_36 = x20 + x21 + x46 + x47 + x18 * x44;
     let upright_37 = u6 * upright_23;
-    let x56 = u9 + upright_37;
+    let x52 = u9 + upright_37;
     let upright_38 = -(g
-        * (x18 + x39 + mg_lean * (x1 * (l5 * x5 + x4 * x51) + x0 * (l5 * x4 - x5 * x51))
-            + x19 * x38));
+        * (pr8 + pr9 + mg_lean * (x1 * (l5 * x5 + x4 * x48) + x0 * (l5 * x4 - x5 * x48))
+            + x18 * x36));
     let upright_39 = u6 * upright_24;
-    let upright_40 = ig11_lean + l6.powi(2i32) * mg_lean;
-    let upright_41 = id22 + upright_1 * upright_24.powi(2i32)
-        + upright_8 * upright_23.powi(2i32);
+    let upright_40 = ig11_lean + l6.powi(2) * mg_lean;
+    let upright_41 = id22 + upright_1 * upright_24.powi(2)
+        + upright_8 * upright_23.powi(2);
     let upright_42 = 1.0 / upright_41;
-    let upright_43 = ie33 + if11 + ig11_gyro + me * x11.powi(2i32) + d3.powi(2i32) * x19;
-    let upright_44 = upright_43 + upright_26 * upright_30 + upright_30 * x55;
-    let upright_45 = upright_44 - upright_22 * upright_31.powi(2i32);
+    let upright_43 = ie33 + if11 + ig11_gyro + me * x11.powi(2) + d3.powi(2) * x18;
+    let upright_44 = upright_43 + upright_26 * upright_30 + upright_30 * x51;
+    let upright_45 = upright_44 - upright_22 * upright_31.powi(2);
     let i1 = 1.0 / upright_45;
-    let x57 = i1;
-    let upright_46 = x57;
-    let upright_47 = upright_46
+    let upright_47 = i1
         * (upright_30 * upright_32 - upright_22 * upright_31 * upright_34);
     let upright_48 = ig22_gyro * upright_23 * upright_42;
-    let upright_49 = ig22_gyro - upright_41 * upright_48.powi(2i32);
-    let upright_51 = upright_40 - upright_22 * upright_34.powi(2i32)
-        - upright_45 * upright_47.powi(2i32);
+    let upright_49 = ig22_gyro - upright_41 * upright_48.powi(2);
+    let upright_51 = upright_40 - upright_22 * upright_34.powi(2)
+        - upright_45 * upright_47.powi(2);
     let i2 = 1.0 / upright_51;
     let upright_52 = -pr2;
-    let upright_53 = x21;
     let upright_57 = -(rf - rr - d1 * x1 + x3 - x12);
     let upright_65 = -(upright_21 * upright_57);
-    let upright_67 = x43;
-    let upright_72 = -(upright_21 * upright_67);
-    let upright_75 = g * (x22 + x23 + x49 + mf * x47 + mg_gyro * x47 + x50);
+    let upright_72 = -(upright_21 * x40);
+    let upright_75 = g * (x20 + x21 + x46 + mf * x44 + mg_gyro * x44 + x47);
     let upright_76 = upright_75 + upright_38 * upright_65;
-    let upright_81 = x44;
-    let upright_82 = g * x21;
+    let upright_82 = g * x19;
     let upright_83 = upright_82 + upright_38 * upright_72 - upright_31 * upright_76;
-    let upright_84 = upright_81 - upright_34 * upright_76 - upright_47 * upright_83;
+    let upright_84 = x41 - upright_34 * upright_76 - upright_47 * upright_83;
     let upright_85 = upright_84 * i2;
     let upright_86 = upright_83 * i1 - upright_47 * upright_85;
     let upright_87 = upright_76 * i0 - upright_34 * upright_85 - upright_31 * upright_86;
-    let upright_93 = x43;
     let pr7 = rf * x0;
-    let upright_97 = pr7;
-    let upright_98 = upright_16 * upright_97;
-    let upright_101 = -(upright_21 * upright_93);
+    let upright_98 = x49 * pr7;
+    let upright_101 = -(upright_21 * x40);
     let upright_102 = -(rr * upright_98);
     let upright_103 = upright_18 * upright_102;
-    let upright_107 = x12 - rf * x1.powi(2i32);
+    let upright_107 = x12 - rf * x1.powi(2);
     let upright_113 = -(upright_21 * upright_107);
     let upright_117 = u6 * upright_103;
     let pr0 = if22 * upright_37;
-    let x58 = x1 * pr0;
-    let pr1 = ig22_gyro * x56;
-    let x59 = x1 * pr1;
+    let x53 = x1 * pr0;
+    let pr1 = ig22_gyro * x52;
+    let x54 = x1 * pr1;
     let pr3 = u6 * id22;
-    let x60 = x1 * pr3 + x58 + x59;
-    let x61 = x0 * x60;
-    let x62 = x0 * pr0;
-    let x63 = x0 * pr1;
+    let x55 = x1 * pr3 + x53 + x54;
+    let x56 = x0 * x55;
+    let x57 = x0 * pr0;
+    let x58 = x0 * pr1;
     let pr6 = x0 * x1;
-    let x64 = x61 - pr3 * pr6 - pr0 * pr6 - pr1 * pr6;
-    let upright_118 = upright_117 * x64;
-    let x65 = x0 * pr3 + x62 + x63;
-    let x66 = x0 * x65;
-    let x67 = x1 * x60 + x66;
-    let upright_119 = upright_117 * x67 + g * (x20 + d3 * mf + d3 * mg_gyro);
-    let x68 = -(upright_39 * upright_117);
-    let upright_120 = x68;
-    let upright_121 = x68;
-    let upright_122 = -upright_121;
-    let upright_123 = upright_120 + upright_122;
+    let x59 = x56 - pr3 * pr6 - pr0 * pr6 - pr1 * pr6;
+    let upright_118 = upright_117 * x59;
+    let x60 = x0 * pr3 + x57 + x58;
+    let x61 = x0 * x60;
+    let x62 = x1 * x55 + x61;
+    let upright_119 = upright_117 * x62 + g * (pr4 + d3 * mf + d3 * mg_gyro);
+    let x63 = -(upright_39 * upright_117);
+    let upright_122 = -x63;
+    let upright_123 = x63 + upright_122;
     let upright_124 = upright_18 * upright_123;
-    let upright_125 = -upright_120;
-    let x69 = upright_36 + upright_19 * upright_35;
+    let upright_125 = -x63;
+    let x64 = upright_36 + upright_19 * upright_35;
     let upright_126 = upright_19 * upright_118 + upright_119 + upright_38 * upright_101
-        - x53 * upright_124 - upright_125 * x69;
-    let x70 = x58 + x59;
-    let upright_131 = upright_117 * x70 + g * (d3 * (mf * x1 + x1 * mg_gyro) + x1 * pr4);
-    let x71 = upright_53 + upright_30 * upright_35;
+        - x50 * upright_124 - upright_125 * x64;
+    let x65 = x53 + x54;
+    let upright_131 = upright_117 * x65 + g * (d3 * (mf * x1 + x1 * mg_gyro) + x1 * pr4);
+    let x66 = x19 + upright_30 * upright_35;
     let upright_132 = upright_30 * upright_118 + upright_131 + upright_38 * upright_113
-        - x55 * upright_124 - upright_125 * x71 - upright_31 * upright_126;
+        - x51 * upright_124 - upright_125 * x66 - upright_31 * upright_126;
     let upright_133 = -(upright_32 * upright_124 + upright_52 * upright_125
         + upright_34 * upright_126 + upright_47 * upright_132);
     let upright_134 = upright_133 * i2;
     let upright_135 = upright_132 * i1 - upright_47 * upright_134;
     let upright_136 = upright_126 * i0 - upright_34 * upright_134
         - upright_31 * upright_135;
-    let upright_143 = x44;
     let upright_148 = -(k9 + x8 * pr11);
-    let upright_149 = -(upright_31 * upright_143);
-    let upright_150 = upright_148 - upright_34 * upright_143 - upright_47 * upright_149;
+    let upright_149 = -(upright_31 * x41);
+    let upright_150 = upright_148 - upright_34 * x41 - upright_47 * upright_149;
     let upright_151 = upright_150 * i2;
     let upright_152 = upright_149 * i1 - upright_47 * upright_151;
-    let upright_153 = upright_143 * i0 - upright_34 * upright_151
-        - upright_31 * upright_152;
-    let upright_154 = -(x66 - upright_19 * x64 + x1.powi(2i32) * pr3
-        + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_155 = x61 + upright_19 * x67 - x1 * x65;
-    let x72 = -(upright_19 * upright_39);
-    let upright_156 = x72;
-    let upright_157 = x72;
-    let upright_158 = -upright_157;
-    let upright_159 = upright_156 + upright_158;
+    let upright_153 = x41 * i0 - upright_34 * upright_151 - upright_31 * upright_152;
+    let upright_154 = -(x61 - upright_19 * x59 + x1.powi(2) * pr3 + x1.powi(2) * pr0
+        + x1.powi(2) * pr1);
+    let upright_155 = x56 + upright_19 * x62 - x1 * x60;
+    let x67 = -(upright_19 * upright_39);
+    let upright_158 = -x67;
+    let upright_159 = x67 + upright_158;
     let upright_160 = upright_18 * upright_159;
-    let upright_161 = -upright_156;
-    let upright_162 = upright_19 * upright_154 + upright_155 - x53 * upright_160
-        - x69 * upright_161;
-    let upright_163 = -(x62 + x63 - upright_19 * x70);
-    let upright_164 = upright_30 * upright_154 + upright_163 - x55 * upright_160
-        - x71 * upright_161 - upright_31 * upright_162;
+    let upright_161 = -x67;
+    let upright_162 = upright_19 * upright_154 + upright_155 - x50 * upright_160
+        - x64 * upright_161;
+    let upright_163 = -(x57 + x58 - upright_19 * x65);
+    let upright_164 = upright_30 * upright_154 + upright_163 - x51 * upright_160
+        - x66 * upright_161 - upright_31 * upright_162;
     let upright_165 = -(upright_32 * upright_160 + upright_52 * upright_161
         + upright_34 * upright_162 + upright_47 * upright_164);
     let upright_166 = upright_165 * i2;
     let upright_167 = upright_164 * i1 - upright_47 * upright_166;
     let upright_168 = upright_162 * i0 - upright_34 * upright_166
         - upright_31 * upright_167;
-    let upright_169 = -(x58 + x59 - upright_30 * x64);
-    let upright_170 = upright_30 * x67 + x0 * (pr0 + pr1);
+    let upright_169 = -(x53 + x54 - upright_30 * x59);
+    let upright_170 = upright_30 * x62 + x0 * (pr0 + pr1);
     let pr14 = upright_30 * upright_39;
     let upright_171 = -pr14;
     let upright_172 = -(pr14 - upright_37 * pr7);
@@ -9336,11 +8521,11 @@ pub fn upright_linear(
     let upright_174 = upright_171 + upright_173;
     let upright_175 = upright_18 * upright_174;
     let upright_176 = -upright_171;
-    let upright_177 = upright_19 * upright_169 + upright_170 - x53 * upright_175
-        - x69 * upright_176;
-    let upright_178 = upright_30 * x70;
-    let upright_179 = upright_30 * upright_169 + upright_178 - x55 * upright_175
-        - x71 * upright_176 - upright_31 * upright_177;
+    let upright_177 = upright_19 * upright_169 + upright_170 - x50 * upright_175
+        - x64 * upright_176;
+    let upright_178 = upright_30 * x65;
+    let upright_179 = upright_30 * upright_169 + upright_178 - x51 * upright_175
+        - x66 * upright_176 - upright_31 * upright_177;
     let upright_180 = -(upright_32 * upright_175 + upright_52 * upright_176
         + upright_34 * upright_177 + upright_47 * upright_179);
     let upright_181 = upright_180 * i2;
@@ -9355,77 +8540,80 @@ pub fn upright_linear(
     let upright_189 = -(upright_34 + upright_47 * upright_188);
     let upright_190 = upright_189 * i2;
     let upright_191 = upright_188 * i1 - upright_47 * upright_190;
-    let upright_192 = x54 - upright_34 * upright_190 - upright_31 * upright_191;
+    let upright_192 = i0 - upright_34 * upright_190 - upright_31 * upright_191;
     let upright_193 = -upright_47;
     let upright_194 = upright_193 * i2;
-    let upright_195 = x57 - upright_47 * upright_194;
+    let upright_195 = i1 - upright_47 * upright_194;
     let upright_196 = -(upright_34 * upright_194 + upright_31 * upright_195);
-    let upright_197 = i2;
-    let upright_198 = -(upright_47 * upright_197);
-    let upright_199 = -(upright_34 * upright_197 + upright_31 * upright_198);
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 0.0;
-    a_r[3usize] = 1.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 0.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 0.0;
-    a_r[8usize] = 0.0;
-    a_r[9usize] = 0.0;
-    a_r[10usize] = 1.0;
-    a_r[11usize] = 0.0;
-    a_r[12usize] = 0.0;
-    a_r[13usize] = 0.0;
-    a_r[14usize] = 0.0;
-    a_r[15usize] = 0.0;
-    a_r[16usize] = 0.0;
-    a_r[17usize] = 1.0;
-    a_r[18usize] = upright_87;
-    a_r[19usize] = upright_136;
-    a_r[20usize] = upright_153;
-    a_r[21usize] = upright_168;
-    a_r[22usize] = upright_183;
-    a_r[23usize] = upright_187;
-    a_r[24usize] = upright_86;
-    a_r[25usize] = upright_135;
-    a_r[26usize] = upright_152;
-    a_r[27usize] = upright_167;
-    a_r[28usize] = upright_182;
-    a_r[29usize] = upright_186;
-    a_r[30usize] = upright_85;
-    a_r[31usize] = upright_134;
-    a_r[32usize] = upright_151;
-    a_r[33usize] = upright_166;
-    a_r[34usize] = upright_181;
-    a_r[35usize] = upright_185;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = 0.0;
-    b_r[5usize] = 0.0;
-    b_r[6usize] = 0.0;
-    b_r[7usize] = 0.0;
-    b_r[8usize] = 0.0;
-    b_r[9usize] = upright_192;
-    b_r[10usize] = upright_196;
-    b_r[11usize] = upright_199;
-    b_r[12usize] = upright_191;
-    b_r[13usize] = upright_195;
-    b_r[14usize] = upright_198;
-    b_r[15usize] = upright_190;
-    b_r[16usize] = upright_194;
-    b_r[17usize] = upright_197;
+    let upright_198 = -(upright_47 * i2);
+    let upright_199 = -(upright_34 * i2 + upright_31 * upright_198);
+    *a_r = [0.0; 36];
+    // A[0][3]
+    a_r[3] = 1.0;
+    // A[1][4]
+    a_r[10] = 1.0;
+    // A[2][5]
+    a_r[17] = 1.0;
+    // A[3][0]
+    a_r[18] = upright_87;
+    // A[3][1]
+    a_r[19] = upright_136;
+    // A[3][2]
+    a_r[20] = upright_153;
+    // A[3][3]
+    a_r[21] = upright_168;
+    // A[3][4]
+    a_r[22] = upright_183;
+    // A[3][5]
+    a_r[23] = upright_187;
+    // A[4][0]
+    a_r[24] = upright_86;
+    // A[4][1]
+    a_r[25] = upright_135;
+    // A[4][2]
+    a_r[26] = upright_152;
+    // A[4][3]
+    a_r[27] = upright_167;
+    // A[4][4]
+    a_r[28] = upright_182;
+    // A[4][5]
+    a_r[29] = upright_186;
+    // A[5][0]
+    a_r[30] = upright_85;
+    // A[5][1]
+    a_r[31] = upright_134;
+    // A[5][2]
+    a_r[32] = upright_151;
+    // A[5][3]
+    a_r[33] = upright_166;
+    // A[5][4]
+    a_r[34] = upright_181;
+    // A[5][5]
+    a_r[35] = upright_185;
+    *b_r = [0.0; 18];
+    // B[3][0]
+    b_r[9] = upright_192;
+    // B[3][1]
+    b_r[10] = upright_196;
+    // B[3][2]
+    b_r[11] = upright_199;
+    // B[4][0]
+    b_r[12] = upright_191;
+    // B[4][1]
+    b_r[13] = upright_195;
+    // B[4][2]
+    b_r[14] = upright_198;
+    // B[5][0]
+    b_r[15] = upright_190;
+    // B[5][1]
+    b_r[16] = upright_194;
+    // B[5][2]
+    b_r[17] = i2;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_14]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_17,
-            [1.0, upright_9, upright_28],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x36, [1.0, upright_9, x40]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_22, upright_41, upright_45, upright_49, upright_51],
@@ -9704,7 +8892,7 @@ impl Model for GyroLean {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 36usize], &mut [f64; 18usize]) = (
+        let (a_r, b_r): (&mut [f64; 36], &mut [f64; 18]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 8usize;
+pub const NQ: usize = 8;
 /// Number of speeds.
-pub const NU: usize = 8usize;
+pub const NU: usize = 8;
 /// Number of inputs.
-pub const NR: usize = 4usize;
+pub const NR: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 28usize;
+pub const NP: usize = 28;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral",
@@ -365,8 +365,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "d5",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -384,35 +384,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 429usize),
-        ("forcing", 811usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 1515usize),
-        ("outputs", 516usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 5086usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 1197usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 1988usize),
-        ("upright_linear", 393usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 429),
+        ("forcing", 811),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 1515),
+        ("outputs", 516),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 5086),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 1197),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 1988),
+        ("upright_linear", 393),
     ],
     components: &["whipple", "lateral"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
         nominal_rates: &[],
-        reduced_coordinates: &[3usize, 6usize],
-        reduced_inputs: &[0usize, 2usize, 3usize],
+        reduced_coordinates: &[3, 6],
+        reduced_inputs: &[0, 2, 3],
         guesses: &[],
     },
 };
@@ -513,34 +513,34 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
-            d4: p[26usize],
-            d5: p[27usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
+            d4: p[26],
+            d5: p[27],
         }
     }
     /// A parameter by name.
@@ -615,28 +615,23 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 8usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 8]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -644,169 +639,59 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 64usize],
-    du: &mut [f64; 64usize],
+    dq: &mut [f64; 64],
+    du: &mut [f64; 64],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 1.0;
-    du[10usize] = 0.0;
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 1.0;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 1.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 0.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 1.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 0.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 0.0;
-    du[45usize] = 1.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 1.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 0.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 1.0;
+    *dq = [0.0; 64];
+    *du = [0.0; 64];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[9] = 1.0;
+    // dk/du[2][2]
+    du[18] = 1.0;
+    // dk/du[3][3]
+    du[27] = 1.0;
+    // dk/du[4][4]
+    du[36] = 1.0;
+    // dk/du[5][5]
+    du[45] = 1.0;
+    // dk/du[6][6]
+    du[54] = 1.0;
+    // dk/du[7][7]
+    du[63] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 429 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -832,8 +717,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x17 = l1 * x5;
     let x18 = x16 - x17;
     let x19 = rr - x16 + x17;
-    let x20 = x15.powi(2i32);
-    let x21 = rr.powi(2i32) * md;
+    let x20 = x15.powi(2);
+    let x21 = rr.powi(2) * md;
     let x22 = d2 + l4;
     let x23 = d3 + l3;
     let x24 = x4 * x22;
@@ -841,7 +726,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x26 = x5 * x25;
     let x27 = x14 - x26;
     let x28 = d2 * x5 + x4 * x25;
-    let x29 = x28.powi(2i32);
+    let x29 = x28.powi(2);
     let x30 = ic31 * x5;
     let x31 = ic31 * x4;
     let x32 = id22 * x3;
@@ -898,7 +783,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
         + me * (x1 * x58 + x48 * pr2);
     let pr18 = x1 * pr5;
     let x64 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 - x0 * x45);
-    let x65 = x48.powi(2i32);
+    let x65 = x48.powi(2);
     let x66 = x2 * (x30 - ic33 * x4);
     let x67 = x31 - ic11 * x5;
     let x68 = ie22 * x11 + x41;
@@ -908,9 +793,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
         + x5 * (x36 + x37 - x66) + me * (x48 * pr19 - pr0 * pr6)
         + mf * (x28 * pr20 - x28 * pr12);
     let x70 = x3 * (ic22 + id22) + x6 * x68 + x7 * (x33 + x34 + if11 * x9)
-        + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x48.powi(2i32) - x46 * x58)
-        + mf * (x3 * x28.powi(2i32) - x27 * x49);
+        + mc * (x3 * x15.powi(2) - x3 * x18 * x19) + me * (x3 * x48.powi(2) - x46 * x58)
+        + mf * (x3 * x28.powi(2) - x27 * x49);
     let x71 = ie33 + if11;
     let pr22 = x4 * x23;
     let x72 = x36 + x71 * pr7 + me * (x7 * (x46 * pr22 - pr6 * pr10) + pr4 * pr6)
@@ -918,88 +802,114 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x73 = ie22 + if22;
     let pr14 = me * x7;
     let x74 = x7 * (x38 + x39 - x28 * pr1 - (ie22 - if11 + if22) * pr11) - pr6 * pr14;
-    let pr23 = x5 * x7.powi(2i32);
-    let x75 = x40 + x5 * x71 + me * (x52 * pr25 + x23.powi(2i32) * pr23)
+    let pr23 = x5 * x7.powi(2);
+    let x75 = x40 + x5 * x71 + me * (x52 * pr25 + x23.powi(2) * pr23)
         + (d3 * pr23 + x6 * x54) * pr1;
     let x76 = ie31 * x7 - (x58 * pr22 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr1;
-    m[0usize] = x44;
-    m[1usize] = 0.0;
-    m[2usize] = x50;
-    m[3usize] = x57;
-    m[4usize] = x59;
-    m[5usize] = 0.0;
-    m[6usize] = x60;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = x44;
-    m[10usize] = x61;
-    m[11usize] = x62;
-    m[12usize] = x63;
-    m[13usize] = 0.0;
-    m[14usize] = x64;
-    m[15usize] = 0.0;
-    m[16usize] = x50;
-    m[17usize] = x61;
-    m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
+    *m = [0.0; 64];
+    // M[0][0]
+    m[0] = x44;
+    // M[0][2]
+    m[2] = x50;
+    // M[0][3]
+    m[3] = x57;
+    // M[0][4]
+    m[4] = x59;
+    // M[0][6]
+    m[6] = x60;
+    // M[1][1]
+    m[9] = x44;
+    // M[1][2]
+    m[10] = x61;
+    // M[1][3]
+    m[11] = x62;
+    // M[1][4]
+    m[12] = x63;
+    // M[1][6]
+    m[14] = x64;
+    // M[2][0]
+    m[16] = x50;
+    // M[2][1]
+    m[17] = x61;
+    // M[2][2]
+    m[18] = x9 * x35 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
         + x2 * (x4 * (x36 + x37 + if11 * pr7 - x66) - x67 * pr9 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x65)
-        + mf * (x29 + x49.powi(2i32));
-    m[19usize] = x69;
-    m[20usize] = x70;
-    m[21usize] = x32;
-    m[22usize] = x72;
-    m[23usize] = x41;
-    m[24usize] = x57;
-    m[25usize] = x62;
-    m[26usize] = x69;
-    m[27usize] = id11 + mc * x19.powi(2i32) + x21
+        + x3.powi(2) * (ic22 + id22 + x21) + mc * (x20 + x3.powi(2) * x19.powi(2))
+        + me * (x46.powi(2) + x65) + mf * (x29 + x49.powi(2));
+    // M[2][3]
+    m[19] = x69;
+    // M[2][4]
+    m[20] = x70;
+    // M[2][5]
+    m[21] = x32;
+    // M[2][6]
+    m[22] = x72;
+    // M[2][7]
+    m[23] = x41;
+    // M[3][0]
+    m[24] = x57;
+    // M[3][1]
+    m[25] = x62;
+    // M[3][2]
+    m[26] = x69;
+    // M[3][3]
+    m[27] = id11 + mc * x19.powi(2) + x21
         + x4
-            * (ic11 * x4 + x30 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x73)
+            * (ic11 * x4 + x30 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x73)
                 + x6 * (x38 + x39))
         + x5 * (x31 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x52.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x54.powi(2i32));
-    m[28usize] = x74;
-    m[29usize] = 0.0;
-    m[30usize] = x75;
-    m[31usize] = x42;
-    m[32usize] = x59;
-    m[33usize] = x63;
-    m[34usize] = x70;
-    m[35usize] = x74;
-    m[36usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * (x27.powi(2i32) + x29)
-        + x6.powi(2i32) * x73 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x65 + x58.powi(2i32));
-    m[37usize] = id22;
-    m[38usize] = x76;
-    m[39usize] = x43;
-    m[40usize] = 0.0;
-    m[41usize] = 0.0;
-    m[42usize] = x32;
-    m[43usize] = 0.0;
-    m[44usize] = id22;
-    m[45usize] = id22;
-    m[46usize] = 0.0;
-    m[47usize] = 0.0;
-    m[48usize] = x60;
-    m[49usize] = x64;
-    m[50usize] = x72;
-    m[51usize] = x75;
-    m[52usize] = x76;
-    m[53usize] = 0.0;
-    m[54usize] = ie33 + if11 + me * x23.powi(2i32) + d3.powi(2i32) * mf;
-    m[55usize] = 0.0;
-    m[56usize] = 0.0;
-    m[57usize] = 0.0;
-    m[58usize] = x41;
-    m[59usize] = x42;
-    m[60usize] = x43;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = if22;
+        + me * (x7.powi(2) * x23.powi(2) + x52.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x54.powi(2));
+    // M[3][4]
+    m[28] = x74;
+    // M[3][6]
+    m[30] = x75;
+    // M[3][7]
+    m[31] = x42;
+    // M[4][0]
+    m[32] = x59;
+    // M[4][1]
+    m[33] = x63;
+    // M[4][2]
+    m[34] = x70;
+    // M[4][3]
+    m[35] = x74;
+    // M[4][4]
+    m[36] = ic22 + id22 + mc * (x20 + x18.powi(2)) + mf * (x27.powi(2) + x29)
+        + x6.powi(2) * x73 + x7.powi(2) * (ie11 + if11) + me * (x65 + x58.powi(2));
+    // M[4][5]
+    m[37] = id22;
+    // M[4][6]
+    m[38] = x76;
+    // M[4][7]
+    m[39] = x43;
+    // M[5][2]
+    m[42] = x32;
+    // M[5][4]
+    m[44] = id22;
+    // M[5][5]
+    m[45] = id22;
+    // M[6][0]
+    m[48] = x60;
+    // M[6][1]
+    m[49] = x64;
+    // M[6][2]
+    m[50] = x72;
+    // M[6][3]
+    m[51] = x75;
+    // M[6][4]
+    m[52] = x76;
+    // M[6][6]
+    m[54] = ie33 + if11 + me * x23.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[58] = x41;
+    // M[7][3]
+    m[59] = x42;
+    // M[7][4]
+    m[60] = x43;
+    // M[7][7]
+    m[63] = if22;
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 811 operations.
 #[inline(never)]
@@ -1008,49 +918,49 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 8usize],
+    f: &mut [f64; 8],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1095,237 +1005,233 @@ pub fn forcing(
     let x33 = x4 * x30;
     let x34 = x12 + x33;
     let pr7 = u3 * x3;
-    let x35 = pr7;
     let pr0 = u3 * x2;
-    let x36 = x4 * pr0;
+    let x35 = x4 * pr0;
     let pr8 = u4 * x5;
-    let x37 = pr8;
     let pr1 = u4 * x4;
-    let x38 = x5 * pr0 - pr1;
-    let x39 = x36 + x37;
-    let x40 = u5 + x35;
-    let x41 = x5 * x38 + x4 * x39;
-    let x42 = u5 * x39;
-    let x43 = u5 * x38;
-    let x44 = ic31 * x39 - ic11 * x38;
-    let x45 = ic33 * x39 - ic31 * x38;
-    let x46 = x40 * x45;
-    let pr29 = ic22 * x40;
-    let x47 = x39 * pr29;
-    let x48 = x39 * x44;
-    let x49 = x38 * x45;
-    let x50 = u5 + u6 + x35;
-    let pr30 = id22 * x50;
-    let x51 = x39 * pr30;
-    let x52 = u3 * x11;
-    let x53 = x7 * pr1;
-    let x54 = u5 * x6;
-    let x55 = u3 * x9 + x6 * pr1 + u5 * x7;
-    let x56 = x52 - x53 + x54;
-    let x57 = u7 + x36 + x37;
-    let x58 = x5 * x57;
-    let x59 = x8 * x55;
-    let x60 = x10 * x56;
+    let x36 = x5 * pr0 - pr1;
+    let x37 = x35 + pr8;
+    let x38 = u5 + pr7;
+    let x39 = x5 * x36 + x4 * x37;
+    let x40 = u5 * x37;
+    let x41 = u5 * x36;
+    let x42 = ic31 * x37 - ic11 * x36;
+    let x43 = ic33 * x37 - ic31 * x36;
+    let x44 = x38 * x43;
+    let pr29 = ic22 * x38;
+    let x45 = x37 * pr29;
+    let x46 = x37 * x42;
+    let x47 = x36 * x43;
+    let x48 = u5 + u6 + pr7;
+    let pr30 = id22 * x48;
+    let x49 = x37 * pr30;
+    let x50 = u3 * x11;
+    let x51 = x7 * pr1;
+    let x52 = u5 * x6;
+    let x53 = u3 * x9 + x6 * pr1 + u5 * x7;
+    let x54 = x50 - x51 + x52;
+    let x55 = u7 + x35 + pr8;
+    let x56 = x5 * x55;
+    let x57 = x8 * x53;
+    let x58 = x10 * x54;
     let pr5 = x3 * x4;
-    let x61 = x57 * pr5;
-    let x62 = x7 * x55;
-    let x63 = x6 * x56;
-    let x64 = x4 * x57;
-    let x65 = x6 * x55;
-    let x66 = x65 - x7 * x56;
-    let x67 = u7 * x55;
-    let x68 = ie11 * x55 + ie31 * x57;
-    let x69 = ie31 * x55 + ie33 * x57;
-    let x70 = x56 * x69;
-    let pr31 = ie22 * x56;
-    let x71 = x57 * pr31;
-    let x72 = x57 * x68;
-    let x73 = x55 * x69;
-    let x74 = x55 * pr31;
-    let x75 = x56 * x68;
-    let x76 = u8 + x52 - x53 + x54;
-    let x77 = x10 * x76;
-    let x78 = x6 * x76;
-    let x79 = x65 - x7 * x76;
-    let pr32 = if22 * x76;
-    let x80 = x57 * pr32;
-    let x81 = x55 * pr32;
-    let x82 = rr - x4 * d5 + x5 * d4;
+    let x59 = x55 * pr5;
+    let x60 = x7 * x53;
+    let x61 = x6 * x54;
+    let x62 = x4 * x55;
+    let x63 = x6 * x53;
+    let x64 = x63 - x7 * x54;
+    let x65 = u7 * x53;
+    let x66 = ie11 * x53 + ie31 * x55;
+    let x67 = ie31 * x53 + ie33 * x55;
+    let x68 = x54 * x67;
+    let pr31 = ie22 * x54;
+    let x69 = x55 * pr31;
+    let x70 = x55 * x66;
+    let x71 = x53 * x67;
+    let x72 = x53 * pr31;
+    let x73 = x54 * x66;
+    let x74 = u8 + x50 - x51 + x52;
+    let x75 = x10 * x74;
+    let x76 = x6 * x74;
+    let x77 = x63 - x7 * x74;
+    let pr32 = if22 * x74;
+    let x78 = x55 * pr32;
+    let x79 = x53 * pr32;
+    let x80 = rr - x4 * d5 + x5 * d4;
     let pr12 = x6 * x27;
-    let x83 = d1 + pr12;
-    let x84 = x5 * x26 + x4 * x83;
-    let x85 = rr + x14 - x15;
-    let x86 = x3 * x85;
-    let x87 = x13 + x86;
-    let x88 = x5 * x83;
-    let x89 = rr - x28 + x88;
-    let x90 = rr - x15 + x31;
+    let x81 = d1 + pr12;
+    let x82 = x5 * x26 + x4 * x81;
+    let x83 = rr + x14 - x15;
+    let x84 = x3 * x83;
+    let x85 = x13 + x84;
+    let x86 = x5 * x81;
+    let x87 = rr - x28 + x86;
+    let x88 = rr - x15 + x31;
     let pr9 = rr * x3;
-    let x91 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
-    let x92 = u4.powi(2i32) * x20 + x91 * pr7 - u5.powi(2i32) * x19;
+    let x89 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x90 = u4.powi(2) * x20 + x89 * pr7 - u5.powi(2) * x19;
     let pr24 = u5 * x3;
     let pr10 = u4 * x2;
     let pr13 = u4 * rr;
-    let x93 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
-        + u5.powi(2i32) * x16;
-    let x94 = 2.0 * (u4 * u5 * x16) - x91 * pr0;
-    let pr39 = x3 * x92;
-    let x95 = pr39 - x2 * x94;
-    let x96 = u3.powi(2i32) + u4.powi(2i32);
-    let x97 = rr - x15 - x24 + x25 + x31;
-    let x98 = u7 * d3 + u7 * x27;
-    let x99 = u5 * x32;
+    let x91 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
+        + u5.powi(2) * x16;
+    let x92 = 2.0 * (u4 * u5 * x16) - x89 * pr0;
+    let pr39 = x3 * x90;
+    let x93 = pr39 - x2 * x92;
+    let x94 = u3.powi(2) + u4.powi(2);
+    let x95 = rr - x15 - x24 + x25 + x31;
+    let x96 = u7 * d3 + u7 * x27;
+    let x97 = u5 * x32;
     let pr14 = u7 * x4;
     let pr2 = u5 * x4;
-    let x100 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x86)
-        - x26 * pr2 + x83 * pr3 + x4 * x7 * x98 - x99;
+    let x98 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x84)
+        - x26 * pr2 + x81 * pr3 + x4 * x7 * x96 - x97;
     let pr6 = x7 * x27;
-    let x101 = u5 * x26 - 2.0 * (u7 * pr6);
-    let x102 = u5.powi(2i32) * x83 + u7.powi(2i32) * pr12;
-    let x103 = u4 * (u4 * x97 + 2.0 * (u7 * pr12)) + x5 * x102 + x100 * pr7 - x101 * pr2;
-    let x104 = u7 * x5;
-    let x105 = u4 + x104;
-    let x106 = x6 * pr2 - x7 * x105;
-    let x107 = x3 * x106;
-    let x108 = u7 + x37;
-    let x109 = x108 * pr17;
-    let x110 = x107 + x109;
-    let x111 = x26 * pr3;
-    let x112 = x83 * pr2;
-    let x113 = x85 * pr10;
-    let x114 = (d1 * x4 + x12) * pr24;
+    let x99 = u5 * x26 - 2.0 * (u7 * pr6);
+    let x100 = u5.powi(2) * x81 + u7.powi(2) * pr12;
+    let x101 = u4 * (u4 * x95 + 2.0 * (u7 * pr12)) + x5 * x100 + x98 * pr7 - x99 * pr2;
+    let x102 = u7 * x5;
+    let x103 = u4 + x102;
+    let x104 = x6 * pr2 - x7 * x103;
+    let x105 = x3 * x104;
+    let x106 = u7 + pr8;
+    let x107 = x106 * pr17;
+    let x108 = x105 + x107;
+    let x109 = x26 * pr3;
+    let x110 = x81 * pr2;
+    let x111 = x83 * pr10;
+    let x112 = (d1 * x4 + x12) * pr24;
     let pr21 = u4 * x3;
     let pr25 = u7 * x10;
-    let x115 = u3
-        * (l3 * x110 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
-            + x97 * pr10 - pr6 * pr21 + x3 * (x111 + x112) + x113 + x114 + d3 * x110
-            + x27 * pr25) + x4 * x102 + x101 * pr3;
-    let x116 = u5 * x34;
-    let x117 = x100 * pr0 + u7.powi(2i32) * pr6
+    let x113 = u3
+        * (l3 * x108 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x95 * pr10 - pr6 * pr21 + x3 * (x109 + x110) + x111 + x112 + d3 * x108
+            + x27 * pr25) + x4 * x100 + x99 * pr3;
+    let x114 = u5 * x34;
+    let x115 = x98 * pr0 + u7.powi(2) * pr6
         + u4
-            * (u7 * l3 * pr18 + u4 * pr6 - x111 - x112 - u5 * (x21 + x22) - x116
-                + x98 * pr18);
-    let pr40 = x3 * x103;
-    let x118 = pr40 + x2 * x117;
+            * (u7 * l3 * pr18 + u4 * pr6 - x109 - x110 - u5 * (x21 + x22) - x114
+                + x96 * pr18);
+    let pr40 = x3 * x101;
+    let x116 = pr40 + x2 * x115;
     let pr4 = d3 * x7;
-    let x119 = d2 * pr2 - 2.0 * (pr4 * pr14) + x99 - u3 * x87 - x30 * pr3;
-    let x120 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x121 = u7.powi(2i32) * pr15 + u5.powi(2i32) * x30;
-    let x122 = u4 * (2.0 * (u7 * pr15) + u4 * x90) + x5 * x121 - x119 * pr7 - x120 * pr2;
-    let x123 = x30 * pr2;
-    let x124 = x4 * x121 + x120 * pr3
+    let x117 = d2 * pr2 - 2.0 * (pr4 * pr14) + x97 - u3 * x85 - x30 * pr3;
+    let x118 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x119 = u7.powi(2) * pr15 + u5.powi(2) * x30;
+    let x120 = u4 * (2.0 * (u7 * pr15) + u4 * x88) + x5 * x119 - x117 * pr7 - x118 * pr2;
+    let x121 = x30 * pr2;
+    let x122 = x4 * x119 + x118 * pr3
         - u3
-            * (pr4 * pr21 - x113 - x114 - u3 * x34 - x90 * pr10 - x3 * (x29 + x123)
-                - d3 * (x107 + x109 + pr25));
-    let x125 = u7.powi(2i32) * pr4 - u4 * (x29 + x116 + x123 - (u4 + 2.0 * x104) * pr4)
-        - x119 * pr0;
-    let pr41 = x3 * x122;
-    let x126 = pr41 + x2 * x125;
-    let x127 = x3 * x41;
-    let x128 = u4 + x5 * x39 - x4 * x38;
-    let x129 = u5 * x2;
-    let x130 = x2 * x40 - x127 + x129;
-    let x131 = x128 * pr11;
-    let x132 = 2.0 * u5 + x35;
-    let x133 = x42 - u3 * (x4 * x130 - x131) - x132 * pr8;
-    let x134 = x128 * pr5;
-    let x135 = x43 - u3 * (x134 + x5 * x130) + x132 * pr1;
-    let x136 = ic11 * x133;
-    let x137 = ic31 * x135;
-    let x138 = u4 * x41 - x128 * pr0;
-    let x139 = x2 * x50 - x127 + x129;
-    let x140 = 2.0 * u5 + u6 + x35;
-    let x141 = id11 * (x42 - x140 * pr8 + u3 * (x131 - x4 * x139) + x39 * x50);
-    let x142 = x108 * pr37;
-    let x143 = x2 * x106;
-    let x144 = x4 * x66;
-    let x145 = x58 + x144;
-    let x146 = u5 * (2.0 * u7 + x36);
+            * (pr4 * pr21 - x111 - x112 - u3 * x34 - x88 * pr10 - x3 * (x29 + x121)
+                - d3 * (x105 + x107 + pr25));
+    let x123 = u7.powi(2) * pr4 - u4 * (x29 + x114 + x121 - (u4 + 2.0 * x102) * pr4)
+        - x117 * pr0;
+    let pr41 = x3 * x120;
+    let x124 = pr41 + x2 * x123;
+    let x125 = x3 * x39;
+    let x126 = u4 + x5 * x37 - x4 * x36;
+    let x127 = u5 * x2;
+    let x128 = x2 * x38 - x125 + x127;
+    let x129 = x126 * pr11;
+    let x130 = 2.0 * u5 + pr7;
+    let x131 = x40 - u3 * (x4 * x128 - x129) - x130 * pr8;
+    let x132 = x126 * pr5;
+    let x133 = x41 - u3 * (x132 + x5 * x128) + x130 * pr1;
+    let x134 = ic11 * x131;
+    let x135 = ic31 * x133;
+    let x136 = u4 * x39 - x126 * pr0;
+    let x137 = x2 * x48 - x125 + x127;
+    let x138 = 2.0 * u5 + u6 + pr7;
+    let x139 = id11 * (x40 - x138 * pr8 + u3 * (x129 - x4 * x137) + x37 * x48);
+    let x140 = x106 * pr37;
+    let x141 = x2 * x104;
+    let x142 = x4 * x64;
+    let x143 = x56 + x142;
+    let x144 = u5 * (2.0 * u7 + x35);
     let pr20 = u3 * x4;
-    let x147 = x146 - (x59 + x60 - x61) * pr20 - (x62 + x63) * pr8;
-    let x148 = pr14;
-    let x149 = x64 - x5 * x66 + x148;
+    let x145 = x144 - (x57 + x58 - x59) * pr20 - (x60 + x61) * pr8;
+    let x146 = x62 - x5 * x64 + pr14;
     let pr23 = u4 * x7;
-    let x150 = u7 * x56 - x6 * x147 - u3 * (x142 - x143 + x8 * x145) + x149 * pr23;
-    let x151 = u5 * x66 + u3 * ((u4 + x58 + x144) * pr5 + x5 * (x59 + x60 - x61 + x129))
-        - (u5 + x62 + x63) * pr1;
-    let x152 = ie31 * x151;
-    let x153 = ie11 * x150;
-    let x154 = x2 * (x6 * x105 + x7 * pr2);
-    let x155 = x108 * pr38;
+    let x147 = u7 * x54 - x6 * x145 - u3 * (x140 - x141 + x8 * x143) + x146 * pr23;
+    let x148 = u5 * x64 + u3 * ((u4 + x56 + x142) * pr5 + x5 * (x57 + x58 - x59 + x127))
+        - (u5 + x60 + x61) * pr1;
+    let x149 = ie31 * x148;
+    let x150 = ie11 * x147;
+    let x151 = x2 * (x6 * x103 + x7 * pr2);
+    let x152 = x106 * pr38;
     let pr22 = u4 * x6;
-    let x156 = ie22 * (x67 + u3 * (x154 - x155 + x10 * x145) - x149 * pr22 - x7 * x147);
-    let x157 = ie33 * x151;
-    let x158 = ie31 * x150;
-    let x159 = x4 * x79;
-    let x160 = x58 + x159;
-    let x161 = x146 - (x59 - x61 + x77) * pr20 - (x62 + x78) * pr8;
-    let x162 = x64 + x148 - x5 * x79;
-    let x163 = if11
-        * (u7 * x76 - x6 * x161 - u3 * (x142 - x143 + x8 * x160) + x162 * pr23
-            - x57 * x76);
-    let x164 = x67 + u3 * (x154 - x155 + x10 * x160) - x162 * pr22 - x7 * x161;
-    let x165 = if11
-        * (u5 * x79 + u3 * ((u4 + x58 + x159) * pr5 + x5 * (x59 - x61 + x77 + x129))
-            - (u5 + x62 + x78) * pr1 + x55 * x76);
-    let x166 = x40 * x44 + x38 * pr29 + x38 * pr30 - x74 + x75 - x81 - ic31 * x133
-        - ic33 * x135 - id11 * (x43 - u3 * (x134 + x5 * x139) + x140 * pr1 + x38 * x50)
-        + x157 + x158 + x165;
-    let x167 = id22 * x138;
-    let x168 = x70 - x71 - x80 - x152 - x153 - x163;
-    let pr16 = if22 * x164;
-    let x169 = x72 - x73 + x156 + pr16;
+    let x153 = ie22 * (x65 + u3 * (x151 - x152 + x10 * x143) - x146 * pr22 - x7 * x145);
+    let x154 = ie33 * x148;
+    let x155 = ie31 * x147;
+    let x156 = x4 * x77;
+    let x157 = x56 + x156;
+    let x158 = x144 - (x57 - x59 + x75) * pr20 - (x60 + x76) * pr8;
+    let x159 = x62 + pr14 - x5 * x77;
+    let x160 = if11
+        * (u7 * x74 - x6 * x158 - u3 * (x140 - x141 + x8 * x157) + x159 * pr23
+            - x55 * x74);
+    let x161 = x65 + u3 * (x151 - x152 + x10 * x157) - x159 * pr22 - x7 * x158;
+    let x162 = if11
+        * (u5 * x77 + u3 * ((u4 + x56 + x156) * pr5 + x5 * (x57 - x59 + x75 + x127))
+            - (u5 + x60 + x76) * pr1 + x53 * x74);
+    let x163 = x38 * x42 + x36 * pr29 + x36 * pr30 - x72 + x73 - x79 - ic31 * x131
+        - ic33 * x133 - id11 * (x41 - u3 * (x132 + x5 * x137) + x138 * pr1 + x36 * x48)
+        + x154 + x155 + x162;
+    let x164 = id22 * x136;
+    let x165 = x68 - x69 - x78 - x149 - x150 - x160;
+    let pr16 = if22 * x161;
+    let x166 = x70 - x71 + x153 + pr16;
     let pr42 = pr0 * pr13;
-    let pr19 = x96 * pr9;
-    f[0usize] = -(mc * (x1 * x95 - x0 * x93) - md * (2.0 * (x0 * pr42) - x1 * pr19)
-        + me * (x1 * x118 - x0 * x115) + mf * (x1 * x126 - x0 * x124));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr42) + x0 * pr19) + mc * (x1 * x93 + x0 * x95)
-        + me * (x1 * x115 + x0 * x118) + mf * (x1 * x124 + x0 * x126);
+    let pr19 = x94 * pr9;
+    f[0] = -(mc * (x1 * x93 - x0 * x91) - md * (2.0 * (x0 * pr42) - x1 * pr19)
+        + me * (x1 * x116 - x0 * x113) + mf * (x1 * x124 - x0 * x122));
+    f[1] = fcl + md * (2.0 * (x1 * pr42) + x0 * pr19) + mc * (x1 * x91 + x0 * x93)
+        + me * (x1 * x113 + x0 * x116) + mf * (x1 * x122 + x0 * x124);
     let pr34 = x2 * x16;
-    let pr36 = x2 * x84;
+    let pr36 = x2 * x82;
     let pr35 = x2 * x34;
-    f[2usize] = -(x2
-        * (2.0 * (u4 * rr.powi(2i32) * md * pr7)
-            - x5 * (x46 - x47 - x51 + x136 + x137 + x141) - x4 * x166)
-        + x3 * (x48 + x49 - ic22 * x138 - x167)
-        + mc * (x3 * x20 * x93 + x94 * pr34 - x16 * pr39)
-        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x115 - x84 * pr40 - x117 * pr36)
-        + mf * (x87 * x124 - x34 * pr41 - x125 * pr35) + x9 * (x70 - x71 - x152 - x153)
-        + x11 * (x72 - x73 + x156) + x11 * pr16
-        - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x82) - x9 * (x80 + x163));
+    f[2] = -(x2
+        * (2.0 * (u4 * rr.powi(2) * md * pr7)
+            - x5 * (x44 - x45 - x49 + x134 + x135 + x139) - x4 * x163)
+        + x3 * (x46 + x47 - ic22 * x136 - x164)
+        + mc * (x3 * x20 * x91 + x92 * pr34 - x16 * pr39)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x113 - x82 * pr40 - x115 * pr36)
+        + mf * (x85 * x122 - x34 * pr41 - x123 * pr35) + x9 * (x68 - x69 - x149 - x150)
+        + x11 * (x70 - x71 + x153) + x11 * pr16
+        - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x80) - x9 * (x78 + x160));
     let pr28 = mc * x20;
     let pr26 = rr * md;
-    f[3usize] = t4 + x0 * x2 * fcl * x82
+    f[3] = t4 + x0 * x2 * fcl * x80
         + g
-            * (x3 * (pr28 + pr26) + me * (x3 * x89 + x2 * pr6)
-                + mf * (x2 * pr4 + x3 * x90)) + x5 * x166 - x94 * pr28
-        - x2 * (u4.powi(2i32) * pr9 - pr19) * pr26 - me * (x103 * pr6 - x89 * x117)
-        - mf * (x122 * pr4 - x90 * x125)
-        - x4 * (x46 - x47 - x51 + x136 + x137 + x141 - x7 * x169 + x6 * x168);
-    f[4usize] = -(x48 + x49
-        - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
-        - (ic22 + id22) * x138 - mc * (x19 * x93 + x16 * x92)
-        - me * ((x28 - x88) * x115 + x84 * x103) - mf * (x32 * x124 + x34 * x122)
-        + x7 * x168 + x6 * x169 + g * (mc * pr34 + me * pr36 + mf * pr35));
-    f[5usize] = t6 + x167;
+            * (x3 * (pr28 + pr26) + me * (x3 * x87 + x2 * pr6)
+                + mf * (x2 * pr4 + x3 * x88)) + x5 * x163 - x92 * pr28
+        - x2 * (u4.powi(2) * pr9 - pr19) * pr26 - me * (x101 * pr6 - x87 * x115)
+        - mf * (x120 * pr4 - x88 * x123)
+        - x4 * (x44 - x45 - x49 + x134 + x135 + x139 - x7 * x166 + x6 * x165);
+    f[4] = -(x46 + x47 - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
+        - (ic22 + id22) * x136 - mc * (x19 * x91 + x16 * x90)
+        - me * ((x28 - x86) * x113 + x82 * x101) - mf * (x32 * x122 + x34 * x120)
+        + x7 * x165 + x6 * x166 + g * (mc * pr34 + me * pr36 + mf * pr35));
+    f[5] = t6 + x164;
     let pr33 = g * x11;
-    f[6usize] = t7 - x74 + x75 - x81 + x157 + x158 + x165
-        - mf * (d3 * (x7 * (x4 * x124 + x5 * x122) - x6 * x125) - d3 * pr33)
-        - me * (x7 * (x4 * x27 * x115 + x5 * x27 * x103) - x117 * pr12 - x27 * pr33);
-    f[7usize] = -pr16;
+    f[6] = t7 - x72 + x73 - x79 + x154 + x155 + x162
+        - mf * (d3 * (x7 * (x4 * x122 + x5 * x120) - x6 * x123) - d3 * pr33)
+        - me * (x7 * (x4 * x27 * x113 + x5 * x27 * x101) - x115 * pr12 - x27 * pr33);
+    f[7] = -pr16;
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1341,7 +1247,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -1354,60 +1260,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 40];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = x0;
-    b[9usize] = x1;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = rr;
-    b[13usize] = rr;
-    b[14usize] = 0.0;
-    b[15usize] = 0.0;
-    b[16usize] = x2;
-    b[17usize] = x0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = x0;
-    b[25usize] = x1;
-    b[26usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[27usize] = 0.0;
-    b[28usize] = x16 + rf * x3 * ir0 - x20;
-    b[29usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[8] = x0;
+    // B[1][1]
+    b[9] = x1;
+    // B[1][4]
+    b[12] = rr;
+    // B[1][5]
+    b[13] = rr;
+    // B[2][0]
+    b[16] = x2;
+    // B[2][1]
+    b[17] = x0;
+    // B[3][0]
+    b[24] = x0;
+    // B[3][1]
+    b[25] = x1;
+    // B[3][2]
+    b[26] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[28] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[30usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[31usize] = rf * x11 * ir0;
-    b[32usize] = x2;
-    b[33usize] = x0;
-    b[34usize] = x22;
-    b[35usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[36usize] = x4 * x22;
-    b[37usize] = 0.0;
-    b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[39usize] = x5 * pr0 * ir0;
+    // B[3][6]
+    b[30] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[31] = rf * x11 * ir0;
+    // B[4][0]
+    b[32] = x2;
+    // B[4][1]
+    b[33] = x0;
+    // B[4][2]
+    b[34] = x22;
+    // B[4][3]
+    b[35] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[36] = x4 * x22;
+    // B[4][6]
+    b[38] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[39] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -1415,24 +1322,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1448,7 +1355,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -1456,86 +1363,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3))
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + u4.powi(2) * (rr - x15 + x5 * x20)
+                + x38 * pr0 - u5 * (d2 * pr0 - x20 * pr1)) + x35 * pr5
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1515 operations.
 #[inline(never)]
@@ -1544,55 +1449,55 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 64usize],
-    f: &mut [f64; 8usize],
-    b: &mut [f64; 40usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 64],
+    f: &mut [f64; 8],
+    b: &mut [f64; 40],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1611,7 +1516,7 @@ pub fn state_terms(
     let x11 = pr4 - x8 * pr10;
     let pr58 = x4 * x7;
     let x12 = pr58 + x6 * pr9;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -1620,568 +1525,589 @@ pub fn state_terms(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr3 = d3 * x8;
-    let x19 = pr3;
-    let x20 = d3 * x7;
-    let x21 = u1 * x0;
-    let x22 = u2 * x1;
-    let x23 = u2 * x0;
-    let x24 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
     let pr0 = u5 * x5;
-    let x25 = d2 * pr0;
+    let x24 = d2 * pr0;
     let pr43 = u7 * x5;
-    let x26 = pr3 * pr43;
+    let x25 = pr3 * pr43;
     let pr27 = rf * x12;
-    let x27 = d1 + x20 + x8 * pr27 * ir0;
-    let x28 = x6 * x27;
-    let x29 = x19 - x7 * pr27 * ir0;
-    let x30 = l1 * x5 + l2 * x6;
-    let x31 = l2 * x5;
-    let x32 = l1 * x6;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = x30.powi(2i32);
-    let pr47 = rr.powi(2i32) * md;
-    let x36 = pr47;
+    let x26 = d1 + x19 + x8 * pr27 * ir0;
+    let x27 = x6 * x26;
+    let x28 = pr3 - x7 * pr27 * ir0;
+    let x29 = l1 * x5 + l2 * x6;
+    let x30 = l2 * x5;
+    let x31 = l1 * x6;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x29.powi(2);
+    let pr47 = rr.powi(2) * md;
     let pr18 = x5 * x7;
-    let x37 = l3 * pr18;
-    let x38 = l4 * x6;
-    let x39 = l3 * x9;
-    let x40 = l4 * x5;
-    let x41 = l3 * x6 * x7;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x5 * x43;
+    let x35 = l3 * pr18;
+    let x36 = l4 * x6;
+    let x37 = l3 * x9;
+    let x38 = l4 * x5;
+    let x39 = l3 * x6 * x7;
+    let x40 = u5 * d2;
+    let x41 = d2 + l4;
+    let x42 = d3 + l3;
+    let x43 = x5 * x41;
     let pr1 = u5 * x6;
-    let x46 = d2 * pr1;
+    let x44 = d2 * pr1;
     let pr25 = u7 * d3;
-    let x47 = x7 * pr25;
-    let x48 = u7 * pr3;
-    let x49 = d1 + x20;
-    let x50 = x6 * x49;
-    let x51 = x18 - x50;
-    let x52 = x5 * x49;
-    let x53 = x15 + x52;
-    let x54 = x53.powi(2i32);
+    let x45 = x7 * pr25;
+    let x46 = u7 * pr3;
+    let x47 = d1 + x19;
+    let x48 = x6 * x47;
+    let x49 = x18 - x48;
+    let x50 = x5 * x47;
+    let x51 = x15 + x50;
+    let x52 = x51.powi(2);
     let pr13 = u3 * x4;
-    let x55 = pr13;
     let pr5 = u3 * x3;
-    let x56 = x5 * pr5;
+    let x53 = x5 * pr5;
     let pr15 = u4 * x6;
-    let x57 = pr15;
     let pr6 = u4 * x5;
-    let x58 = x6 * pr5 - pr6;
-    let x59 = x56 + x57;
-    let x60 = u5 + x55;
-    let x61 = x6 * x58 + x5 * x59;
-    let x62 = u5 * x59;
-    let x63 = u5 * x58;
-    let x64 = ic31 * x59 - ic11 * x58;
-    let x65 = ic33 * x59 - ic31 * x58;
-    let x66 = x60 * x65;
-    let pr51 = ic22 * x60;
-    let x67 = x59 * pr51;
-    let x68 = x59 * x64;
-    let x69 = x58 * x65;
-    let x70 = ic31 * x6;
-    let x71 = ic31 * x5;
-    let x72 = u5 + u6 + x55;
-    let pr52 = id22 * x72;
-    let x73 = x59 * pr52;
-    let x74 = id22 * x4;
+    let x54 = x6 * pr5 - pr6;
+    let x55 = x53 + pr15;
+    let x56 = u5 + pr13;
+    let x57 = x6 * x54 + x5 * x55;
+    let x58 = u5 * x55;
+    let x59 = u5 * x54;
+    let x60 = ic31 * x55 - ic11 * x54;
+    let x61 = ic33 * x55 - ic31 * x54;
+    let x62 = x56 * x61;
+    let pr51 = ic22 * x56;
+    let x63 = x55 * pr51;
+    let x64 = x55 * x60;
+    let x65 = x54 * x61;
+    let x66 = ic31 * x6;
+    let x67 = ic31 * x5;
+    let x68 = u5 + u6 + pr13;
+    let pr52 = id22 * x68;
+    let x69 = x55 * pr52;
+    let x70 = id22 * x4;
     let pr38 = u3 * x12;
-    let x75 = pr38;
-    let x76 = x8 * pr6;
-    let x77 = u5 * x7;
-    let x78 = u3 * x10 + x7 * pr6 + u5 * x8;
-    let x79 = x75 - x76 + x77;
-    let x80 = u7 + x56 + x57;
-    let x81 = x6 * x80;
-    let x82 = x9 * x78;
-    let x83 = x11 * x79;
+    let x71 = x8 * pr6;
+    let x72 = u5 * x7;
+    let x73 = u3 * x10 + x7 * pr6 + u5 * x8;
+    let x74 = pr38 - x71 + x72;
+    let x75 = u7 + x53 + pr15;
+    let x76 = x6 * x75;
+    let x77 = x9 * x73;
+    let x78 = x11 * x74;
     let pr17 = x4 * x5;
-    let x84 = x80 * pr17;
-    let x85 = x8 * x78;
-    let x86 = x7 * x79;
-    let x87 = x5 * x80;
-    let x88 = x7 * x78;
-    let x89 = x88 - x8 * x79;
-    let x90 = u7 * x78;
-    let x91 = ie11 * x78 + ie31 * x80;
-    let x92 = ie31 * x78 + ie33 * x80;
-    let x93 = x79 * x92;
-    let pr53 = ie22 * x79;
-    let x94 = x80 * pr53;
-    let x95 = x80 * x91;
-    let x96 = x78 * x92;
-    let x97 = x78 * pr53;
-    let x98 = x79 * x91;
-    let x99 = ie11 * x10;
+    let x79 = x75 * pr17;
+    let x80 = x8 * x73;
+    let x81 = x7 * x74;
+    let x82 = x5 * x75;
+    let x83 = x7 * x73;
+    let x84 = x83 - x8 * x74;
+    let x85 = u7 * x73;
+    let x86 = ie11 * x73 + ie31 * x75;
+    let x87 = ie31 * x73 + ie33 * x75;
+    let x88 = x74 * x87;
+    let pr53 = ie22 * x74;
+    let x89 = x75 * pr53;
+    let x90 = x75 * x86;
+    let x91 = x73 * x87;
+    let x92 = x73 * pr53;
+    let x93 = x74 * x86;
+    let x94 = ie11 * x10;
     let pr21 = x3 * x5;
-    let x100 = ie31 * pr21;
-    let x101 = x99 + x100;
-    let x102 = ie31 * x10;
-    let x103 = ie33 * pr21;
-    let x104 = ie11 * pr18;
-    let x105 = ie31 * x6;
-    let x106 = ie31 * pr18;
-    let x107 = u8 + x75 - x76 + x77;
-    let x108 = x11 * x107;
-    let x109 = x7 * x107;
-    let x110 = x88 - x8 * x107;
-    let pr54 = if22 * x107;
-    let x111 = x80 * pr54;
-    let x112 = x78 * pr54;
-    let x113 = if22 * x12;
+    let x95 = ie31 * pr21;
+    let x96 = x94 + x95;
+    let x97 = ie31 * x10;
+    let x98 = ie33 * pr21;
+    let x99 = ie11 * pr18;
+    let x100 = ie31 * x6;
+    let x101 = ie31 * pr18;
+    let x102 = u8 + pr38 - x71 + x72;
+    let x103 = x11 * x102;
+    let x104 = x7 * x102;
+    let x105 = x83 - x8 * x102;
+    let pr54 = if22 * x102;
+    let x106 = x75 * pr54;
+    let x107 = x73 * pr54;
+    let x108 = if22 * x12;
     let pr11 = x5 * x8;
-    let x114 = -(if22 * pr11);
-    let x115 = if22 * x7;
-    let x116 = rr - x5 * d5 + x6 * d4;
-    let x117 = mc + md + me + mf;
-    let pr2 = x8 * x44;
-    let x118 = x44 * pr4 - pr2 * pr10;
-    let x119 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr19 = x7 * x44;
-    let x120 = d1 + pr19;
-    let x121 = x6 * x43 + x5 * x120;
-    let x122 = rr + x17 - x18;
-    let x123 = x4 * x122;
-    let x124 = x16 + x123;
+    let x109 = -(if22 * pr11);
+    let x110 = if22 * x7;
+    let x111 = rr - x5 * d5 + x6 * d4;
+    let x112 = mc + md + me + mf;
+    let pr2 = x8 * x42;
+    let x113 = x42 * pr4 - pr2 * pr10;
+    let x114 = x16 + x37 + x4 * (rr + x17 - x43);
+    let pr19 = x7 * x42;
+    let x115 = d1 + pr19;
+    let x116 = x6 * x41 + x5 * x115;
+    let x117 = rr + x17 - x18;
+    let x118 = x4 * x117;
+    let x119 = x16 + x118;
     let pr7 = x0 * x4;
     let pr20 = rr * md;
-    let x125 = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7) + me * (x0 * x119 + x1 * x121)
-        + mf * (x0 * x124 + x1 * x53));
-    let x126 = x6 * x120;
-    let x127 = rr - x45 + x126;
-    let x128 = x4 * pr2 - x3 * x127;
-    let x129 = rr - x18 + x50;
-    let x130 = x4 * pr3 - x3 * x129;
-    let pr29 = mc * x34;
-    let x131 = pr29 + pr20;
-    let pr49 = me * x128;
-    let pr50 = mf * x130;
-    let x132 = x1 * pr49 + x1 * pr50 - x1 * x3 * x131;
-    let x133 = x45 - x126;
+    let x120 = -(pr7 * pr20 + mc * (x1 * x29 + x33 * pr7) + me * (x0 * x114 + x1 * x116)
+        + mf * (x0 * x119 + x1 * x51));
+    let x121 = x6 * x115;
+    let x122 = rr - x43 + x121;
+    let x123 = x4 * pr2 - x3 * x122;
+    let x124 = rr - x18 + x48;
+    let x125 = x4 * pr3 - x3 * x124;
+    let pr29 = mc * x33;
+    let x126 = pr29 + pr20;
+    let pr49 = me * x123;
+    let pr50 = mf * x125;
+    let x127 = x1 * pr49 + x1 * pr50 - x1 * x3 * x126;
+    let x128 = x43 - x121;
     let pr8 = x1 * x4;
-    let x134 = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
-        + me * (x0 * x133 - x121 * pr8);
+    let x129 = mc * (x0 * x32 - x29 * pr8) + mf * (x0 * x49 - x51 * pr8)
+        + me * (x0 * x128 - x116 * pr8);
     let pr16 = d3 * mf;
-    let x135 = -(me * (x0 * x5 * pr2 + x1 * x118) + (x0 * pr11 + x1 * x11) * pr16);
-    let x136 = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8) - me * (x0 * x121 - x1 * x119)
-        - mf * (x0 * x53 - x1 * x124));
+    let x130 = -(me * (x0 * x5 * pr2 + x1 * x113) + (x0 * pr11 + x1 * x11) * pr16);
+    let x131 = -(pr8 * pr20 - mc * (x0 * x29 - x33 * pr8) - me * (x0 * x116 - x1 * x114)
+        - mf * (x0 * x51 - x1 * x119));
     let pr55 = x0 * x3;
-    let x137 = x131 * pr55 - x0 * pr49 - x0 * pr50;
-    let x138 = mc * (x1 * x33 + x30 * pr7) + mf * (x1 * x51 + x53 * pr7)
-        + me * (x1 * x133 + x121 * pr7);
+    let x132 = x126 * pr55 - x0 * pr49 - x0 * pr50;
+    let x133 = mc * (x1 * x32 + x29 * pr7) + mf * (x1 * x49 + x51 * pr7)
+        + me * (x1 * x128 + x116 * pr7);
     let pr56 = x1 * x5;
-    let x139 = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 - x0 * x118);
-    let x140 = x121.powi(2i32);
-    let x141 = x3 * (x70 - ic33 * x5);
-    let x142 = x71 - ic11 * x6;
-    let x143 = ie22 * x12 + x113;
-    let pr31 = x3 * x30;
+    let x134 = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 - x0 * x113);
+    let x135 = x116.powi(2);
+    let x136 = x3 * (x66 - ic33 * x5);
+    let x137 = x67 - ic11 * x6;
+    let x138 = ie22 * x12 + x108;
+    let pr31 = x3 * x29;
     let pr57 = x3 * x6;
-    let pr33 = x3 * x121;
-    let pr62 = x4 * x121;
-    let pr32 = x3 * x53;
-    let pr61 = x4 * x53;
-    let x144 = pr29 * pr31
-        + x5 * (x3 * x142 + if11 * (pr57 + x7 * x10) + x7 * x101 - x8 * x143)
-        + x6 * (x102 + x103 - x141) + me * (x127 * pr33 - pr2 * pr62)
-        + mf * (x129 * pr32 - pr3 * pr61);
-    let x145 = ic22 + id22;
-    let pr60 = x4 * x33;
-    let x146 = x4 * x145 + x7 * x143 + x8 * (x99 + x100 + if11 * x10)
-        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x121.powi(2i32) - x119 * x133)
-        + mf * (x4 * x53.powi(2i32) - x51 * x124);
-    let x147 = ie33 + if11;
-    let pr34 = x5 * x44;
-    let pr36 = x44 * x121;
-    let x148 = x102 + x147 * pr21 + me * (x8 * (x119 * pr34 - pr10 * pr36) + pr4 * pr36)
-        + (x8 * (x5 * x124 - x53 * pr10) + x53 * pr4) * pr16;
-    let x149 = ie22 + if22;
-    let x150 = x8 * (x104 + x105 - x53 * pr16 - (ie22 - if11 + if22) * pr18)
-        - me * x121 * pr2;
-    let pr65 = x6 * x8.powi(2i32);
-    let x151 = x106 + x6 * x147 + me * (x127 * pr19 + x44.powi(2i32) * pr65)
-        + (d3 * pr65 + x7 * x129) * pr16;
-    let x152 = ie31 * x8 - me * x8 * (x133 * pr34 + x6 * pr36)
-        - mf * (x5 * x51 + x6 * x53) * pr3;
+    let pr33 = x3 * x116;
+    let pr62 = x4 * x116;
+    let pr32 = x3 * x51;
+    let pr61 = x4 * x51;
+    let x139 = pr29 * pr31
+        + x5 * (x3 * x137 + if11 * (pr57 + x7 * x10) + x7 * x96 - x8 * x138)
+        + x6 * (x97 + x98 - x136) + me * (x122 * pr33 - pr2 * pr62)
+        + mf * (x124 * pr32 - pr3 * pr61);
+    let x140 = ic22 + id22;
+    let pr60 = x4 * x32;
+    let x141 = x4 * x140 + x7 * x138 + x8 * (x94 + x95 + if11 * x10)
+        + mc * (x4 * x29.powi(2) - x33 * pr60) + me * (x4 * x116.powi(2) - x114 * x128)
+        + mf * (x4 * x51.powi(2) - x49 * x119);
+    let x142 = ie33 + if11;
+    let pr34 = x5 * x42;
+    let pr36 = x42 * x116;
+    let x143 = x97 + x142 * pr21 + me * (x8 * (x114 * pr34 - pr10 * pr36) + pr4 * pr36)
+        + (x8 * (x5 * x119 - x51 * pr10) + x51 * pr4) * pr16;
+    let x144 = ie22 + if22;
+    let x145 = x8 * (x99 + x100 - x51 * pr16 - (ie22 - if11 + if22) * pr18)
+        - me * x116 * pr2;
+    let pr65 = x6 * x8.powi(2);
+    let x146 = x101 + x6 * x142 + me * (x122 * pr19 + x42.powi(2) * pr65)
+        + (d3 * pr65 + x7 * x124) * pr16;
+    let x147 = ie31 * x8 - me * x8 * (x128 * pr34 + x6 * pr36)
+        - mf * (x5 * x49 + x6 * x51) * pr3;
     let pr28 = rr * x4;
-    let x153 = u3 * (pr28 - pr60) - 2.0 * (u5 * x33);
-    let x154 = u4.powi(2i32) * x34 + x153 * pr13 - u5.powi(2i32) * x33;
+    let x148 = u3 * (pr28 - pr60) - 2.0 * (u5 * x32);
+    let x149 = u4.powi(2) * x33 + x148 * pr13 - u5.powi(2) * x32;
     let pr24 = u5 * x4;
     let pr14 = u4 * x3;
     let pr22 = u4 * rr;
-    let x155 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr14 + x3 * (pr22 + u4 * x34))
-        + u5.powi(2i32) * x30;
-    let x156 = 2.0 * (u4 * u5 * x30) - x153 * pr5;
-    let pr63 = x4 * x154;
-    let x157 = pr63 - x3 * x156;
-    let x158 = u3.powi(2i32) + u4.powi(2i32);
-    let x159 = rr - x18 - x40 + x41 + x50;
-    let x160 = pr25 + u7 * x44;
-    let x161 = u5 * x51;
+    let x150 = u3 * (u3 * x29 + 2.0 * (x29 * pr24) - x32 * pr14 + x3 * (pr22 + u4 * x33))
+        + u5.powi(2) * x29;
+    let x151 = 2.0 * (u4 * u5 * x29) - x148 * pr5;
+    let pr63 = x4 * x149;
+    let x152 = pr63 - x3 * x151;
+    let x153 = u3.powi(2) + u4.powi(2);
+    let x154 = rr - x18 - x38 + x39 + x48;
+    let x155 = pr25 + u7 * x42;
+    let x156 = u5 * x49;
     let pr42 = u7 * l3;
-    let x162 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x123)
-        - x43 * pr0 + x120 * pr1 + x160 * pr11 - x161;
-    let x163 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x164 = u5.powi(2i32) * x120 + u7.powi(2i32) * pr19;
-    let x165 = u4 * (u4 * x159 + 2.0 * (u7 * pr19)) + x6 * x164 + x162 * pr13
-        - x163 * pr0;
-    let x166 = u7 * x6;
-    let x167 = u4 + x166;
-    let x168 = x7 * pr0;
-    let x169 = x168 - x8 * x167;
-    let x170 = x4 * x169;
-    let x171 = u7 + x57;
-    let x172 = x171 * pr4;
-    let x173 = x170 + x172;
-    let x174 = x43 * pr1;
-    let x175 = x120 * pr0;
-    let x176 = x122 * pr14;
-    let x177 = (x14 + x15) * pr24;
-    let x178 = d3 * x173;
+    let x157 = pr11 * pr42 - u5 * (x38 - x39) + u3 * (x16 + x37 - l4 * pr17 + x118)
+        - x41 * pr0 + x115 * pr1 + x155 * pr11 - x156;
+    let x158 = u5 * x41 - 2.0 * (u7 * pr2);
+    let x159 = u5.powi(2) * x115 + u7.powi(2) * pr19;
+    let x160 = u4 * (u4 * x154 + 2.0 * (u7 * pr19)) + x6 * x159 + x157 * pr13
+        - x158 * pr0;
+    let x161 = u7 * x6;
+    let x162 = u4 + x161;
+    let x163 = x7 * pr0;
+    let x164 = x163 - x8 * x162;
+    let x165 = x4 * x164;
+    let x166 = u7 + pr15;
+    let x167 = x166 * pr4;
+    let x168 = x165 + x167;
+    let x169 = x41 * pr1;
+    let x170 = x115 * pr0;
+    let x171 = x117 * pr14;
+    let x172 = (x14 + x15) * pr24;
+    let x173 = d3 * x168;
     let pr23 = u4 * x4;
     let pr44 = u7 * x11;
-    let x179 = u3
-        * (l3 * x173 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x159 * pr14 - pr2 * pr23 + x4 * (x174 + x175) + x176 + x177 + x178
-            + x44 * pr44) + x5 * x164 + x163 * pr1;
-    let x180 = u5 * x53;
+    let x174 = u3
+        * (l3 * x168 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x35 + x36 + x50)
+            + x154 * pr14 - pr2 * pr23 + x4 * (x169 + x170) + x171 + x172 + x173
+            + x42 * pr44) + x5 * x159 + x158 * pr1;
+    let x175 = u5 * x51;
     let pr64 = x6 * x8;
-    let x181 = x162 * pr5 + u7.powi(2i32) * pr2
+    let x176 = x157 * pr5 + u7.powi(2) * pr2
         + u4
-            * (pr42 * pr64 + u4 * pr2 - x174 - x175 - u5 * (x37 + x38) - x180
-                + x160 * pr64);
-    let x182 = x4 * x165 + x3 * x181;
-    let x183 = x25 - 2.0 * x26 + x161 - u3 * x124 - x49 * pr1;
-    let x184 = x42 - 2.0 * x48;
-    let pr45 = u7.powi(2i32) * d3;
-    let x185 = x7 * pr45 + u5.powi(2i32) * x49;
-    let x186 = u4 * (2.0 * x47 + u4 * x129) + x6 * x185 - x183 * pr13 - x184 * pr0;
-    let x187 = x49 * pr0;
-    let x188 = x5 * x185 + x184 * pr1
+            * (pr42 * pr64 + u4 * pr2 - x169 - x170 - u5 * (x35 + x36) - x175
+                + x155 * pr64);
+    let x177 = x4 * x160 + x3 * x176;
+    let x178 = x24 - 2.0 * x25 + x156 - u3 * x119 - x47 * pr1;
+    let x179 = x40 - 2.0 * x46;
+    let pr45 = u7.powi(2) * d3;
+    let x180 = x7 * pr45 + u5.powi(2) * x47;
+    let x181 = u4 * (2.0 * x45 + u4 * x124) + x6 * x180 - x178 * pr13 - x179 * pr0;
+    let x182 = x47 * pr0;
+    let x183 = x5 * x180 + x179 * pr1
         - u3
-            * (pr3 * pr23 - x176 - x177 - u3 * x53 - x129 * pr14 - x4 * (x46 + x187)
-                - d3 * (x170 + x172 + pr44));
-    let x189 = u4 + 2.0 * x166;
-    let x190 = u7.powi(2i32) * pr3 - u4 * (x46 + x180 + x187 - x189 * pr3) - x183 * pr5;
-    let x191 = x4 * x186 + x3 * x190;
-    let x192 = x4 * x61;
-    let x193 = u4 + x6 * x59 - x5 * x58;
-    let x194 = u5 * x3;
-    let x195 = x3 * x60 - x192 + x194;
-    let x196 = x193 * pr10;
-    let x197 = 2.0 * u5 + x55;
-    let x198 = x62 - u3 * (x5 * x195 - x196) - x197 * pr15;
-    let x199 = x193 * pr17;
-    let x200 = x63 - u3 * (x199 + x6 * x195) + x197 * pr6;
-    let x201 = ic11 * x198;
-    let x202 = ic31 * x200;
-    let x203 = u4 * x61 - x193 * pr5;
-    let x204 = x3 * x72 - x192 + x194;
-    let x205 = 2.0 * u5 + u6 + x55;
-    let x206 = id11 * (x62 - x205 * pr15 + u3 * (x196 - x5 * x204) + x59 * x72);
-    let x207 = x171 * pr58;
-    let x208 = x3 * x169;
-    let x209 = x5 * x89;
-    let x210 = x81 + x209;
-    let x211 = u5 * (2.0 * u7 + x56);
+            * (pr3 * pr23 - x171 - x172 - u3 * x51 - x124 * pr14 - x4 * (x44 + x182)
+                - d3 * (x165 + x167 + pr44));
+    let x184 = u4 + 2.0 * x161;
+    let x185 = u7.powi(2) * pr3 - u4 * (x44 + x175 + x182 - x184 * pr3) - x178 * pr5;
+    let x186 = x4 * x181 + x3 * x185;
+    let x187 = x4 * x57;
+    let x188 = u4 + x6 * x55 - x5 * x54;
+    let x189 = u5 * x3;
+    let x190 = x3 * x56 - x187 + x189;
+    let x191 = x188 * pr10;
+    let x192 = 2.0 * u5 + pr13;
+    let x193 = x58 - u3 * (x5 * x190 - x191) - x192 * pr15;
+    let x194 = x188 * pr17;
+    let x195 = x59 - u3 * (x194 + x6 * x190) + x192 * pr6;
+    let x196 = ic11 * x193;
+    let x197 = ic31 * x195;
+    let x198 = u4 * x57 - x188 * pr5;
+    let x199 = x3 * x68 - x187 + x189;
+    let x200 = 2.0 * u5 + u6 + pr13;
+    let x201 = id11 * (x58 - x200 * pr15 + u3 * (x191 - x5 * x199) + x55 * x68);
+    let x202 = x166 * pr58;
+    let x203 = x3 * x164;
+    let x204 = x5 * x84;
+    let x205 = x76 + x204;
+    let x206 = u5 * (2.0 * u7 + x53);
     let pr37 = u3 * x5;
-    let x212 = x211 - (x82 + x83 - x84) * pr37 - (x85 + x86) * pr15;
-    let x213 = pr43;
-    let x214 = x87 - x6 * x89 + x213;
+    let x207 = x206 - (x77 + x78 - x79) * pr37 - (x80 + x81) * pr15;
+    let x208 = x82 - x6 * x84 + pr43;
     let pr40 = u4 * x8;
-    let x215 = u7 * x79 - x7 * x212 - u3 * (x207 - x208 + x9 * x210) + x214 * pr40;
-    let x216 = u5 * x89 + u3 * ((u4 + x81 + x209) * pr17 + x6 * (x82 + x83 - x84 + x194))
-        - (u5 + x85 + x86) * pr6;
-    let x217 = ie31 * x216;
-    let x218 = ie11 * x215;
-    let x219 = x8 * pr0;
-    let x220 = x7 * x167 + x219;
-    let x221 = x3 * x220;
-    let x222 = x171 * pr59;
-    let x223 = x221 - x222;
+    let x209 = u7 * x74 - x7 * x207 - u3 * (x202 - x203 + x9 * x205) + x208 * pr40;
+    let x210 = u5 * x84 + u3 * ((u4 + x76 + x204) * pr17 + x6 * (x77 + x78 - x79 + x189))
+        - (u5 + x80 + x81) * pr6;
+    let x211 = ie31 * x210;
+    let x212 = ie11 * x209;
+    let x213 = x8 * pr0;
+    let x214 = x7 * x162 + x213;
+    let x215 = x3 * x214;
+    let x216 = x166 * pr59;
+    let x217 = x215 - x216;
     let pr39 = u4 * x7;
-    let x224 = ie22 * (x90 + u3 * (x221 - x222 + x11 * x210) - x214 * pr39 - x8 * x212);
-    let x225 = ie33 * x216;
-    let x226 = ie31 * x215;
-    let x227 = x5 * x110;
-    let x228 = x81 + x227;
-    let x229 = x211 - (x82 - x84 + x108) * pr37 - (x85 + x109) * pr15;
-    let x230 = x87 + x213 - x6 * x110;
-    let x231 = if11
-        * (u7 * x107 - x7 * x229 - u3 * (x207 - x208 + x9 * x228) + x230 * pr40
-            - x80 * x107);
-    let x232 = x90 + u3 * (x221 - x222 + x11 * x228) - x230 * pr39 - x8 * x229;
-    let x233 = if11
-        * (u5 * x110 + u3 * ((u4 + x81 + x227) * pr17 + x6 * (x82 - x84 + x108 + x194))
-            - (u5 + x85 + x109) * pr6 + x78 * x107);
-    let x234 = x60 * x64 + x58 * pr51 + x58 * pr52 - x97 + x98 - x112 - ic31 * x198
-        - ic33 * x200 - id11 * (x63 - u3 * (x199 + x6 * x204) + x205 * pr6 + x58 * x72)
-        + x225 + x226 + x233;
-    let x235 = id22 * x203;
-    let x236 = x93 - x94 - x111 - x217 - x218 - x231;
-    let pr30 = if22 * x232;
-    let x237 = x95 - x96 + x224 + pr30;
-    let x238 = x4 * ir0 - x7 * x12 * ir0;
-    let x239 = x15 + x5 * x27;
-    let x240 = rr - x18 + x28;
-    let x241 = 2.0 * u7 + x57;
-    let pr41 = u5.powi(2i32) * x6;
+    let x218 = ie22 * (x85 + u3 * (x215 - x216 + x11 * x205) - x208 * pr39 - x8 * x207);
+    let x219 = ie33 * x210;
+    let x220 = ie31 * x209;
+    let x221 = x5 * x105;
+    let x222 = x76 + x221;
+    let x223 = x206 - (x77 - x79 + x103) * pr37 - (x80 + x104) * pr15;
+    let x224 = x82 + pr43 - x6 * x105;
+    let x225 = if11
+        * (u7 * x102 - x7 * x223 - u3 * (x202 - x203 + x9 * x222) + x224 * pr40
+            - x75 * x102);
+    let x226 = x85 + u3 * (x215 - x216 + x11 * x222) - x224 * pr39 - x8 * x223;
+    let x227 = if11
+        * (u5 * x105 + u3 * ((u4 + x76 + x221) * pr17 + x6 * (x77 - x79 + x103 + x189))
+            - (u5 + x80 + x104) * pr6 + x73 * x102);
+    let x228 = x56 * x60 + x54 * pr51 + x54 * pr52 - x92 + x93 - x107 - ic31 * x193
+        - ic33 * x195 - id11 * (x59 - u3 * (x194 + x6 * x199) + x200 * pr6 + x54 * x68)
+        + x219 + x220 + x227;
+    let x229 = id22 * x198;
+    let x230 = x88 - x89 - x106 - x211 - x212 - x225;
+    let pr30 = if22 * x226;
+    let x231 = x90 - x91 + x218 + pr30;
+    let x232 = x4 * ir0 - x7 * x12 * ir0;
+    let x233 = x15 + x5 * x26;
+    let x234 = rr - x18 + x27;
+    let x235 = 2.0 * u7 + pr15;
+    let pr41 = u5.powi(2) * x6;
     let pr26 = u7 * x12;
-    let x242 = pr9 * pr41 + u4 * (x4 * (2.0 * x219 + x7 * x189) + x241 * pr9)
+    let x236 = pr9 * pr41 + u4 * (x4 * (2.0 * x213 + x7 * x184) + x235 * pr9)
         - u7 * (2.0 * (pr0 * pr4) - pr26);
-    let x243 = x4 * x220 + x171 * pr9;
-    let pr35 = x12.powi(2i32) * x223;
-    let x244 = x223 * ir0 + pr35 * ir0.powi(3i32);
-    let x245 = rf * (x7 * pr26 * ir0 + x8 * x244);
-    let x246 = x48 - x245;
-    let x247 = x8 * pr26 * ir0;
-    let x248 = x7 * x244;
-    let x249 = x27 * pr0;
-    m[0usize] = x117;
-    m[1usize] = 0.0;
-    m[2usize] = x125;
-    m[3usize] = x132;
-    m[4usize] = x134;
-    m[5usize] = 0.0;
-    m[6usize] = x135;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = x117;
-    m[10usize] = x136;
-    m[11usize] = x137;
-    m[12usize] = x138;
-    m[13usize] = 0.0;
-    m[14usize] = x139;
-    m[15usize] = 0.0;
-    m[16usize] = x125;
-    m[17usize] = x136;
-    m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
-        + x3 * (x5 * (x102 + x103 + if11 * pr21 - x141) - x142 * pr57 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x119.powi(2i32) + x140)
-        + mf * (x54 + x124.powi(2i32));
-    m[19usize] = x144;
-    m[20usize] = x146;
-    m[21usize] = x74;
-    m[22usize] = x148;
-    m[23usize] = x113;
-    m[24usize] = x132;
-    m[25usize] = x137;
-    m[26usize] = x144;
-    m[27usize] = id11 + mc * x34.powi(2i32) + x36
+    let x237 = x4 * x214 + x166 * pr9;
+    let pr35 = x12.powi(2) * x217;
+    let x238 = x217 * ir0 + pr35 * ir0.powi(3);
+    let x239 = rf * (x7 * pr26 * ir0 + x8 * x238);
+    let x240 = x46 - x239;
+    let x241 = x8 * pr26 * ir0;
+    let x242 = x7 * x238;
+    let x243 = x26 * pr0;
+    *m = [0.0; 64];
+    // M[0][0]
+    m[0] = x112;
+    // M[0][2]
+    m[2] = x120;
+    // M[0][3]
+    m[3] = x127;
+    // M[0][4]
+    m[4] = x129;
+    // M[0][6]
+    m[6] = x130;
+    // M[1][1]
+    m[9] = x112;
+    // M[1][2]
+    m[10] = x131;
+    // M[1][3]
+    m[11] = x132;
+    // M[1][4]
+    m[12] = x133;
+    // M[1][6]
+    m[14] = x134;
+    // M[2][0]
+    m[16] = x120;
+    // M[2][1]
+    m[17] = x131;
+    // M[2][2]
+    m[18] = x10 * x96 + ie22 * x12.powi(2) + if11 * x10.powi(2) + if22 * x12.powi(2)
+        + x3 * (x5 * (x97 + x98 + if11 * pr21 - x136) - x137 * pr57 + id11 * x3)
+        + x4.powi(2) * (ic22 + id22 + pr47) + mc * (x34 + x4.powi(2) * x33.powi(2))
+        + me * (x114.powi(2) + x135) + mf * (x52 + x119.powi(2));
+    // M[2][3]
+    m[19] = x139;
+    // M[2][4]
+    m[20] = x141;
+    // M[2][5]
+    m[21] = x70;
+    // M[2][6]
+    m[22] = x143;
+    // M[2][7]
+    m[23] = x108;
+    // M[3][0]
+    m[24] = x127;
+    // M[3][1]
+    m[25] = x132;
+    // M[3][2]
+    m[26] = x139;
+    // M[3][3]
+    m[27] = id11 + mc * x33.powi(2) + pr47
         + x5
-            * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x149)
-                + x7 * (x104 + x105))
-        + x6 * (x71 + ic33 * x6 + x106 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x127.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x129.powi(2i32));
-    m[28usize] = x150;
-    m[29usize] = 0.0;
-    m[30usize] = x151;
-    m[31usize] = x114;
-    m[32usize] = x134;
-    m[33usize] = x138;
-    m[34usize] = x146;
-    m[35usize] = x150;
-    m[36usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
-        + x7.powi(2i32) * x149 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x140 + x133.powi(2i32));
-    m[37usize] = id22;
-    m[38usize] = x152;
-    m[39usize] = x115;
-    m[40usize] = 0.0;
-    m[41usize] = 0.0;
-    m[42usize] = x74;
-    m[43usize] = 0.0;
-    m[44usize] = id22;
-    m[45usize] = id22;
-    m[46usize] = 0.0;
-    m[47usize] = 0.0;
-    m[48usize] = x135;
-    m[49usize] = x139;
-    m[50usize] = x148;
-    m[51usize] = x151;
-    m[52usize] = x152;
-    m[53usize] = 0.0;
-    m[54usize] = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
-    m[55usize] = 0.0;
-    m[56usize] = 0.0;
-    m[57usize] = 0.0;
-    m[58usize] = x113;
-    m[59usize] = x114;
-    m[60usize] = x115;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = if22;
+            * (ic11 * x5 + x66 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x144)
+                + x7 * (x99 + x100))
+        + x6 * (x67 + ic33 * x6 + x101 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x42.powi(2) + x122.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x124.powi(2));
+    // M[3][4]
+    m[28] = x145;
+    // M[3][6]
+    m[30] = x146;
+    // M[3][7]
+    m[31] = x109;
+    // M[4][0]
+    m[32] = x129;
+    // M[4][1]
+    m[33] = x133;
+    // M[4][2]
+    m[34] = x141;
+    // M[4][3]
+    m[35] = x145;
+    // M[4][4]
+    m[36] = ic22 + id22 + mc * (x34 + x32.powi(2)) + mf * (x49.powi(2) + x52)
+        + x7.powi(2) * x144 + x8.powi(2) * (ie11 + if11) + me * (x135 + x128.powi(2));
+    // M[4][5]
+    m[37] = id22;
+    // M[4][6]
+    m[38] = x147;
+    // M[4][7]
+    m[39] = x110;
+    // M[5][2]
+    m[42] = x70;
+    // M[5][4]
+    m[44] = id22;
+    // M[5][5]
+    m[45] = id22;
+    // M[6][0]
+    m[48] = x130;
+    // M[6][1]
+    m[49] = x134;
+    // M[6][2]
+    m[50] = x143;
+    // M[6][3]
+    m[51] = x146;
+    // M[6][4]
+    m[52] = x147;
+    // M[6][6]
+    m[54] = ie33 + if11 + me * x42.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[58] = x108;
+    // M[7][3]
+    m[59] = x109;
+    // M[7][4]
+    m[60] = x110;
+    // M[7][7]
+    m[63] = if22;
     let pr70 = pr5 * pr22;
-    let pr46 = rr * x158;
-    f[0usize] = -(mc * (x1 * x157 - x0 * x155) - md * (2.0 * (x0 * pr70) - pr8 * pr46)
-        + me * (x1 * x182 - x0 * x179) + mf * (x1 * x191 - x0 * x188));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr70) + pr7 * pr46)
-        + mc * (x1 * x155 + x0 * x157) + me * (x1 * x179 + x0 * x182)
-        + mf * (x1 * x188 + x0 * x191);
-    f[2usize] = -(x3
-        * (2.0 * (u4 * pr13 * pr47) - x6 * (x66 - x67 - x73 + x201 + x202 + x206)
-            - x5 * x234) + x4 * (x68 + x69 - ic22 * x203 - x235)
-        + mc * (x4 * x34 * x155 + x156 * pr31 - x30 * pr63)
-        + me * (x119 * x179 - x165 * pr62 - x181 * pr33)
-        + mf * (x124 * x188 - x186 * pr61 - x190 * pr32)
-        + x10 * (x93 - x94 - x217 - x218) + x12 * (x95 - x96 + x224) + x12 * pr30
-        - fcl * (x0 * (x5 * d4 + x6 * d5) - x116 * pr8) - x10 * (x111 + x231));
-    f[3usize] = t4 + fcl * x116 * pr55
-        + g * (x4 * x131 + me * (x4 * x127 + x3 * pr2) + mf * (x3 * pr3 + x4 * x129))
-        + x6 * x234 - x156 * pr29 - x3 * (u4.powi(2i32) * pr28 - x158 * pr28) * pr20
-        - me * (x165 * pr2 - x127 * x181) - mf * (x186 * pr3 - x129 * x190)
-        - x5 * (x66 - x67 - x73 + x201 + x202 + x206 - x8 * x237 + x7 * x236);
-    f[4usize] = -(x68 + x69 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
-        - x145 * x203 - mc * (x33 * x155 + x30 * x154) - me * (x133 * x179 + x121 * x165)
-        - mf * (x51 * x188 + x53 * x186) + x8 * x236 + x7 * x237
+    let pr46 = rr * x153;
+    f[0] = -(mc * (x1 * x152 - x0 * x150) - md * (2.0 * (x0 * pr70) - pr8 * pr46)
+        + me * (x1 * x177 - x0 * x174) + mf * (x1 * x186 - x0 * x183));
+    f[1] = fcl + md * (2.0 * (x1 * pr70) + pr7 * pr46) + mc * (x1 * x150 + x0 * x152)
+        + me * (x1 * x174 + x0 * x177) + mf * (x1 * x183 + x0 * x186);
+    f[2] = -(x3
+        * (2.0 * (u4 * pr13 * pr47) - x6 * (x62 - x63 - x69 + x196 + x197 + x201)
+            - x5 * x228) + x4 * (x64 + x65 - ic22 * x198 - x229)
+        + mc * (x4 * x33 * x150 + x151 * pr31 - x29 * pr63)
+        + me * (x114 * x174 - x160 * pr62 - x176 * pr33)
+        + mf * (x119 * x183 - x181 * pr61 - x185 * pr32)
+        + x10 * (x88 - x89 - x211 - x212) + x12 * (x90 - x91 + x218) + x12 * pr30
+        - fcl * (x0 * (x5 * d4 + x6 * d5) - x111 * pr8) - x10 * (x106 + x225));
+    f[3] = t4 + fcl * x111 * pr55
+        + g * (x4 * x126 + me * (x4 * x122 + x3 * pr2) + mf * (x3 * pr3 + x4 * x124))
+        + x6 * x228 - x151 * pr29 - x3 * (u4.powi(2) * pr28 - x153 * pr28) * pr20
+        - me * (x160 * pr2 - x122 * x176) - mf * (x181 * pr3 - x124 * x185)
+        - x5 * (x62 - x63 - x69 + x196 + x197 + x201 - x8 * x231 + x7 * x230);
+    f[4] = -(x64 + x65 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
+        - x140 * x198 - mc * (x32 * x150 + x29 * x149) - me * (x128 * x174 + x116 * x160)
+        - mf * (x49 * x183 + x51 * x181) + x8 * x230 + x7 * x231
         + g * (mc * pr31 + me * pr33 + mf * pr32));
-    f[5usize] = t6 + x235;
+    f[5] = t6 + x229;
     let pr48 = d3 * x12;
-    f[6usize] = t7 - x97 + x98 - x112 + x225 + x226 + x233
-        - mf * (d3 * (x8 * (x5 * x188 + x6 * x186) - x7 * x190) - g * pr48)
-        - me * (x8 * (x179 * pr34 + x6 * x44 * x165) - x181 * pr19 - g * x12 * x44);
-    f[7usize] = -pr30;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    f[6] = t7 - x92 + x93 - x107 + x219 + x220 + x227
+        - mf * (d3 * (x8 * (x5 * x183 + x6 * x181) - x7 * x185) - g * pr48)
+        - me * (x8 * (x174 * pr34 + x6 * x42 * x160) - x176 * pr19 - g * x12 * x42);
+    f[7] = -pr30;
+    *b = [0.0; 40];
     let pr67 = x11 * x12;
-    b[3usize] = x16 + x123
+    // B[0][3]
+    b[3] = x16 + x118
         - rf
-            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr66 = x10 * x12;
-    b[6usize] = pr48
+    // B[0][6]
+    b[6] = pr48
         - rf
-            * (pr66 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr66 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr66 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = x0;
-    b[9usize] = x1;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = rr;
-    b[13usize] = rr;
-    b[14usize] = 0.0;
-    b[15usize] = 0.0;
-    b[16usize] = x2;
-    b[17usize] = x0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = x0;
-    b[25usize] = x1;
-    b[26usize] = -(x16 - x11 * pr27 * ir0 + x123);
-    b[27usize] = 0.0;
-    b[28usize] = x18 + rf * x3 * ir0 - x28;
-    b[29usize] = 0.0;
-    b[30usize] = -(x5 * (x19 + rf * x238));
-    b[31usize] = rf * x11 * ir0;
-    b[32usize] = x2;
-    b[33usize] = x0;
-    b[34usize] = x239;
-    b[35usize] = -(rf * ir0 + x4 * x29 - x3 * x240);
-    b[36usize] = x4 * x239;
-    b[37usize] = 0.0;
-    b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[39usize] = rf * pr11 * ir0;
-    let pr69 = x12.powi(2i32) * x223.powi(2i32);
-    let pr68 = x12 * x242;
-    bias[0usize] = d3
-        * (pr4 * pr41 + u4 * (x4 * (2.0 * x168 - x8 * x189) + x241 * pr4)
-            + u7 * (2.0 * (pr0 * pr9) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x176 + (2.0 * x14 + 2.0 * x15) * pr24)
+    // B[1][0]
+    b[8] = x0;
+    // B[1][1]
+    b[9] = x1;
+    // B[1][4]
+    b[12] = rr;
+    // B[1][5]
+    b[13] = rr;
+    // B[2][0]
+    b[16] = x2;
+    // B[2][1]
+    b[17] = x0;
+    // B[3][0]
+    b[24] = x0;
+    // B[3][1]
+    b[25] = x1;
+    // B[3][2]
+    b[26] = -(x16 - x11 * pr27 * ir0 + x118);
+    // B[3][4]
+    b[28] = x18 + rf * x3 * ir0 - x27;
+    // B[3][6]
+    b[30] = -(x5 * (pr3 + rf * x232));
+    // B[3][7]
+    b[31] = rf * x11 * ir0;
+    // B[4][0]
+    b[32] = x2;
+    // B[4][1]
+    b[33] = x0;
+    // B[4][2]
+    b[34] = x233;
+    // B[4][3]
+    b[35] = -(rf * ir0 + x4 * x28 - x3 * x234);
+    // B[4][4]
+    b[36] = x4 * x233;
+    // B[4][6]
+    b[38] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[39] = rf * pr11 * ir0;
+    let pr69 = x12.powi(2) * x217.powi(2);
+    let pr68 = x12 * x236;
+    bias[0] = d3
+        * (pr4 * pr41 + u4 * (x4 * (2.0 * x163 - x8 * x184) + x235 * pr4)
+            + u7 * (2.0 * (pr0 * pr9) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x171 + (2.0 * x14 + 2.0 * x15) * pr24)
         + rf
-            * (x223.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
-                - 5.0 * (pr69 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x223.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x223.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
-                + x12.powi(3i32) * x242 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
-    bias[1usize] = u3 * (x23 - x24);
-    bias[2usize] = -(u3 * (x21 + x22));
-    let pr12 = x12 * x223;
-    bias[3usize] = -(pr18 * pr45
+            * (x217.powi(2) * ir0.powi(3) + 3.0 * (pr69 * ir0.powi(5))
+                - 5.0 * (pr69 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x217.powi(2) * ir0.powi(5))
+                - 2.0 * (x217.powi(2) * ir0) - pr68 * ir0.powi(3)
+                + x12.powi(3) * x236 * ir0.powi(3) + 2.0 * (pr68 * ir0));
+    bias[1] = u3 * (x22 - x23);
+    bias[2] = -(u3 * (x20 + x21));
+    let pr12 = x12 * x217;
+    bias[3] = -(pr18 * pr45
         + rf
             * (u7
-                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x247 - x248)
-                    - x238 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr23 * ir0)
-                - u8 * (x11 * pr12 * ir0.powi(3i32) - x243 * ir0)
-                - u3
-                    * (x11 * x223 * ir0 + x11 * pr35 * ir0.powi(3i32)
-                        - x12 * x243 * ir0)) + u5 * (x6 * (x42 - x48) + x249)
-        - x246 * pr1 - u3 * (x23 - x24 - x176 - x177 - x178));
-    bias[4usize] = -(rf
+                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3) + x241 - x242)
+                    - x232 * pr1) - u5 * (x3 * pr12 * ir0.powi(3) - pr23 * ir0)
+                - u8 * (x11 * pr12 * ir0.powi(3) - x237 * ir0)
+                - u3 * (x11 * x217 * ir0 + x11 * pr35 * ir0.powi(3) - x12 * x237 * ir0))
+        + u5 * (x6 * (x40 - x46) + x243) - x240 * pr1
+        - u3 * (x22 - x23 - x171 - x172 - x173));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
-                + x6 * pr12 * ir0.powi(3i32) - x12 * x173 * ir0 - x9 * x223 * ir0
-                - x9 * pr35 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0)) + x6 * pr12 * ir0.powi(3)
+                - x12 * x168 * ir0 - x9 * x217 * ir0 - x9 * pr35 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x244)
-                    - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x161)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x238)
+                    - u8 * (x5 * pr12 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr12 * ir0.powi(3)) + u3 * (x20 + x21 + x25 - x156)
         + x4
-            * (u4 * (x47 + rf * (x247 - x248)) + u4.powi(2i32) * x240 + x246 * pr0
-                - u5 * (x25 - x27 * pr1)) + x243 * pr25
-        - x3 * (u4 * (x249 + x6 * (x42 - x48 + x245)) + u4 * (x46 + x249 - u4 * x29)));
+            * (u4 * (x45 + rf * (x241 - x242)) + u4.powi(2) * x234 + x240 * pr0
+                - u5 * (x24 - x26 * pr1)) + x237 * pr25
+        - x3 * (u4 * (x243 + x6 * (x40 - x46 + x239)) + u4 * (x44 + x243 - u4 * x28)));
 }
 /// The named outputs of `INFO.outputs` at a state. 516 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2208,8 +2134,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x18 = l1 * x5;
     let x19 = x17 - x18;
     let x20 = rr - x17 + x18;
-    let x21 = x16.powi(2i32);
-    let x22 = rr.powi(2i32) * md;
+    let x21 = x16.powi(2);
+    let x22 = rr.powi(2) * md;
     let x23 = d2 + l4;
     let x24 = d3 + l3;
     let x25 = x4 * x23;
@@ -2217,7 +2143,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x27 = x5 * x26;
     let x28 = x15 - x27;
     let x29 = d2 * x5 + x4 * x26;
-    let x30 = x29.powi(2i32);
+    let x30 = x29.powi(2);
     let x31 = ic31 * x5;
     let x32 = ic31 * x4;
     let x33 = ie11 * x9;
@@ -2249,7 +2175,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr8 = rr * md;
     let x52 = pr15 + pr8;
     let x53 = x25 - x47;
-    let x54 = x45.powi(2i32);
+    let x54 = x45.powi(2);
     let x55 = x2 * (x31 - ic33 * x4);
     let x56 = x32 - ic11 * x5;
     let x57 = ie22 * x11 + if22 * x11;
@@ -2267,23 +2193,23 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr17 = me * x49;
     let pr18 = mf * x51;
     let pr23 = x2 * x52;
-    let pr25 = x5 * x7.powi(2i32);
+    let pr25 = x5 * x7.powi(2);
     let pr6 = x4 * x7;
     let pr20 = x1 * pr6;
     let pr19 = x0 * pr6;
-    out[0usize] = 0.5 * (u1.powi(2i32) * x41) + 0.5 * (u2.powi(2i32) * x41)
-        + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u8.powi(2i32) * if22)
+    out[0] = 0.5 * (u1.powi(2) * x41) + 0.5 * (u2.powi(2) * x41)
+        + 0.5 * (u6.powi(2) * id22) + 0.5 * (u8.powi(2) * if22)
         + u3
             * (x3 * pr13 + x11 * pr9
                 + 0.5
                     * (u3
-                        * (x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x11.powi(2i32)
+                        * (x9 * x35 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2)
                             + x2
                                 * (x4 * (x36 + x37 + if11 * pr4 - x55) - x56 * pr10
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
-                            + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x43.powi(2i32) + x54) + mf * (x30 + x46.powi(2i32))))
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x22)
+                            + mc * (x21 + x3.powi(2) * x20.powi(2))
+                            + me * (x43.powi(2) + x54) + mf * (x30 + x46.powi(2))))
                 + u4
                     * (x2 * x16 * pr15
                         + x4 * (x2 * x56 + if11 * (pr10 + x6 * x9) + x6 * x35 - x7 * x57)
@@ -2291,9 +2217,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         + mf * (x29 * pr22 - x29 * pr14))
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
-                        + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x45.powi(2i32) - x43 * x53)
-                        + mf * (x3 * x29.powi(2i32) - x28 * x46))
+                        + mc * (x3 * x16.powi(2) - x3 * x19 * x20)
+                        + me * (x3 * x45.powi(2) - x43 * x53)
+                        + mf * (x3 * x29.powi(2) - x28 * x46))
                 + u7
                     * (x36 + x58 * pr4
                         + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
@@ -2317,10 +2243,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         - pr7 * pr16)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
-                            + mf * (x28.powi(2i32) + x30) + x6.powi(2i32) * x59
-                            + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x54 + x53.powi(2i32))))
+                        * (ic22 + id22 + mc * (x21 + x19.powi(2))
+                            + mf * (x28.powi(2) + x30) + x6.powi(2) * x59
+                            + x7.powi(2) * (ie11 + if11) + me * (x54 + x53.powi(2))))
                 + u7
                     * (ie31 * x7 - (x53 * pr24 + x5 * pr7) * pr16
                         - x7 * (x4 * x28 + x5 * x29) * pr1))
@@ -2329,35 +2254,35 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                 + u2 * (x0 * pr23 - x0 * pr17 - x0 * pr18)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x20.powi(2i32) + x22
+                        * (id11 + mc * x20.powi(2) + x22
                             + x4
                                 * (ic11 * x4 + x31
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x59)
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x59)
                                     + x6 * (x38 + x39))
                             + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x48.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x50.powi(2i32))))
+                            + me * (x7.powi(2) * x24.powi(2) + x48.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x50.powi(2))))
                 + u7
-                    * (x40 + x5 * x58 + me * (x48 * pr27 + x24.powi(2i32) * pr25)
+                    * (x40 + x5 * x58 + me * (x48 * pr27 + x24.powi(2) * pr25)
                         + (d3 * pr25 + x6 * x50) * pr1) - pr6 * pr9)
         + u7
-            * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
+            * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2) + d3.powi(2) * mf))
                 + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 - x0 * x42))
                 - u1 * (me * (x24 * pr19 + x1 * x42) + (pr19 + x1 * x10) * pr1));
-    out[1usize] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
+    out[1] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
         + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -2365,23 +2290,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -2393,31 +2318,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 8];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5086 operations.
 #[inline(never)]
@@ -2428,62 +2348,62 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 64usize],
-    du: &mut [f64; 64usize],
-    dr: &mut [f64; 32usize],
+    dq: &mut [f64; 64],
+    du: &mut [f64; 64],
+    dr: &mut [f64; 32],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2493,1674 +2413,1597 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr34 = x2 * x7;
-    let x8 = pr34;
     let pr9 = x3 * x5;
-    let x9 = x6 * pr9;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr9;
+    let x9 = pr34 + x8;
     let pr161 = x3 * x7;
     let pr11 = x2 * x5;
-    let x11 = pr161 - x6 * pr11;
+    let x10 = pr161 - x6 * pr11;
     let pr42 = x2 * x6;
-    let x12 = pr42;
-    let x13 = x7 * pr9;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr9;
+    let x12 = pr42 - x11;
     let pr160 = x3 * x6;
     let pr173 = x7 * pr11;
-    let x15 = pr160 + pr173;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr160 + pr173;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = pr9;
-    let x20 = pr11;
-    let x21 = d1 * x4;
-    let x22 = d2 * x5;
-    let x23 = x21 + x22;
-    let x24 = d3 * x10;
-    let x25 = d3 * x11;
-    let x26 = d1 * x5;
-    let x27 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = d1 * x4;
+    let x17 = d2 * x5;
+    let x18 = x16 + x17;
+    let x19 = d3 * x9;
+    let x20 = d3 * x10;
+    let x21 = d1 * x5;
+    let x22 = d2 * x4;
     let pr3 = d3 * x7;
-    let x28 = pr3;
-    let x29 = d3 * x6;
+    let x23 = d3 * x6;
     let pr29 = rf * x7;
-    let pr181 = x15 * pr29;
-    let x30 = pr181 * ir0;
+    let pr181 = x13 * pr29;
+    let x24 = pr181 * ir0;
     let pr32 = u5 * x4;
-    let x31 = d2 * pr32;
+    let x25 = d2 * pr32;
     let pr0 = x4 * x7;
     let pr78 = u7 * d3;
-    let x32 = pr0 * pr78;
-    let x33 = d1 + x29 + x30;
-    let x34 = x5 * x33;
-    let x35 = d2 * pr9;
-    let x36 = d3 * x14;
-    let x37 = l1 * x4;
-    let x38 = l2 * x5;
-    let x39 = x37 + x38;
-    let x40 = l2 * x4;
-    let x41 = l1 * x5;
-    let x42 = x40 - x41;
-    let x43 = u3 * x39;
-    let x44 = rr - x40 + x41;
+    let x26 = pr0 * pr78;
+    let x27 = d1 + x23 + x24;
+    let x28 = x5 * x27;
+    let x29 = d2 * pr9;
+    let x30 = d3 * x12;
+    let x31 = l1 * x4;
+    let x32 = l2 * x5;
+    let x33 = x31 + x32;
+    let x34 = l2 * x4;
+    let x35 = l1 * x5;
+    let x36 = x34 - x35;
+    let x37 = u3 * x33;
+    let x38 = rr - x34 + x35;
     let pr147 = x1 * x4;
-    let x45 = pr147 + x0 * pr9;
+    let x39 = pr147 + x0 * pr9;
     let pr4 = x3 * x4;
     let pr150 = x1 * pr4;
-    let x46 = x0 * x5 + pr150;
+    let x40 = x0 * x5 + pr150;
     let pr145 = x0 * pr4;
-    let x47 = x1 * x5 - pr145;
-    let x48 = x1 * x39;
-    let x49 = x0 * x39;
+    let x41 = x1 * x5 - pr145;
+    let x42 = x1 * x33;
+    let x43 = x0 * x33;
     let pr10 = x4 * x6;
-    let x50 = l3 * pr10;
-    let x51 = l4 * x5;
-    let x52 = x50 + x51;
-    let x53 = l3 * x10;
-    let x54 = l4 * pr4;
-    let x55 = l3 * x11;
+    let x44 = l3 * pr10;
+    let x45 = l4 * x5;
+    let x46 = x44 + x45;
+    let x47 = l3 * x9;
+    let x48 = l4 * pr4;
+    let x49 = l3 * x10;
     let pr6 = x2 * x4;
-    let x56 = l4 * pr6;
-    let x57 = l4 * x4;
+    let x50 = l4 * pr6;
+    let x51 = l4 * x4;
     let pr16 = x5 * x6;
-    let x58 = l3 * pr16;
+    let x52 = l3 * pr16;
     let pr114 = u5 * d2;
-    let x59 = pr114;
     let pr119 = u7 * l3;
-    let x60 = pr0 * pr119;
+    let x53 = pr0 * pr119;
     let pr53 = x5 * x7;
-    let x61 = pr53 * pr119;
-    let x62 = d2 + l4;
-    let x63 = d3 + l3;
-    let x64 = x4 * x62;
-    let x65 = x5 * x62;
-    let pr18 = x63 * pr0;
-    let x66 = x0 * pr18;
-    let x67 = x1 * pr18;
+    let x54 = pr53 * pr119;
+    let x55 = d2 + l4;
+    let x56 = d3 + l3;
+    let x57 = x4 * x55;
+    let x58 = x5 * x55;
+    let pr18 = x56 * pr0;
+    let x59 = x0 * pr18;
+    let x60 = x1 * pr18;
     let pr23 = u5 * x5;
-    let x68 = d2 * pr23;
-    let x69 = x6 * pr78;
-    let x70 = u7 * pr3;
-    let x71 = d1 + x29;
+    let x61 = d2 * pr23;
+    let x62 = x6 * pr78;
+    let x63 = u7 * pr3;
+    let x64 = d1 + x23;
     let pr92 = x3 * pr3;
-    let x72 = pr92;
-    let x73 = x5 * x71;
-    let x74 = x27 - x73;
-    let x75 = u7.powi(2i32) * pr3;
-    let x76 = x4 * x71;
-    let x77 = x22 + x76;
+    let x65 = x5 * x64;
+    let x66 = x22 - x65;
+    let x67 = u7.powi(2) * pr3;
+    let x68 = x4 * x64;
+    let x69 = x17 + x68;
     let pr8 = u3 * x2;
-    let x78 = x5 * pr8;
+    let x70 = x5 * pr8;
     let pr1 = u3 * x3;
-    let x79 = pr1;
-    let x80 = u3 * pr6;
+    let x71 = u3 * pr6;
     let pr44 = u4 * x4;
-    let x81 = pr44;
     let pr22 = u4 * x5;
-    let x82 = pr22;
-    let x83 = x78 - x81;
-    let x84 = x80 + x82;
-    let x85 = u5 + x79;
-    let x86 = x5 * x84;
-    let x87 = x4 * x83;
+    let x72 = x70 - pr44;
+    let x73 = x71 + pr22;
+    let x74 = u5 + pr1;
+    let x75 = x5 * x73;
+    let x76 = x4 * x72;
+    let x77 = x75 - x76;
+    let pr89 = x2 * x74;
+    let x78 = x5 * x72;
+    let x79 = x4 * x73;
+    let x80 = x78 + x79;
+    let x81 = u5 * x73;
+    let x82 = u5 * x72;
+    let x83 = ic31 * x73;
+    let x84 = ic11 * x72;
+    let x85 = x83 - x84;
+    let x86 = ic33 * x73;
+    let x87 = ic31 * x72;
     let x88 = x86 - x87;
-    let pr89 = x2 * x85;
-    let x89 = pr89;
-    let x90 = x5 * x83;
-    let x91 = x4 * x84;
-    let x92 = x90 + x91;
-    let x93 = u5 * x84;
-    let x94 = u5 * x83;
-    let x95 = ic31 * x84;
-    let x96 = ic11 * x83;
-    let x97 = x95 - x96;
-    let x98 = ic33 * x84;
-    let x99 = ic31 * x83;
-    let x100 = x98 - x99;
-    let x101 = u4 * x92;
-    let x102 = x85 * x100;
-    let x103 = x85 * x97;
-    let x104 = ic11 * x4;
+    let x89 = u4 * x80;
+    let x90 = x74 * x88;
+    let x91 = x74 * x85;
+    let x92 = ic11 * x4;
     let pr133 = ic31 * x5;
-    let x105 = pr133;
-    let x106 = x104 + x105;
+    let x93 = x92 + pr133;
     let pr132 = ic31 * x4;
-    let x107 = pr132;
-    let x108 = ic33 * x5;
-    let x109 = x107 + x108;
-    let x110 = u5 + u6 + x79;
-    let x111 = x2 * x110;
-    let x112 = u3 * x11;
-    let pr105 = u3 * x15;
-    let x113 = pr105;
-    let x114 = u4 * pr10;
+    let x94 = ic33 * x5;
+    let x95 = pr132 + x94;
+    let x96 = u5 + u6 + pr1;
+    let x97 = x2 * x96;
+    let x98 = u3 * x10;
+    let pr105 = u3 * x13;
+    let x99 = u4 * pr10;
     let pr111 = u4 * pr0;
-    let x115 = pr111;
     let pr115 = u5 * x7;
-    let x116 = pr115;
     let pr77 = u5 * x6;
-    let x117 = pr77;
-    let x118 = x112 + x114 + x116;
-    let x119 = x113 - x115 + x117;
-    let x120 = u7 + x80 + x82;
-    let x121 = x5 * x120;
-    let x122 = x10 * x118;
-    let x123 = x14 * x119;
-    let x124 = x120 * pr4;
-    let x125 = x122 + x123 - x124;
-    let x126 = x11 * x118;
-    let x127 = x15 * x119;
-    let x128 = x120 * pr6;
-    let x129 = x7 * x118;
-    let x130 = x6 * x119;
-    let x131 = x129 + x130;
-    let x132 = x4 * x120;
-    let x133 = x6 * x118;
-    let x134 = x7 * x119;
-    let x135 = x133 - x134;
-    let x136 = u7 * x119;
-    let x137 = u7 * x118;
-    let x138 = ie11 * x118;
-    let x139 = ie31 * x120;
-    let x140 = x138 + x139;
-    let pr136 = ie22 * x119;
-    let x141 = pr136;
-    let pr137 = ie31 * x118;
-    let x142 = pr137;
-    let x143 = ie33 * x120;
-    let x144 = x142 + x143;
-    let x145 = x119 * x144;
-    let x146 = x120 * pr136;
-    let x147 = x120 * x140;
-    let x148 = x118 * x144;
-    let pr86 = ie22 * x118;
-    let x149 = x119 * pr86;
-    let x150 = x119 * x140;
-    let x151 = ie11 * x11;
+    let x100 = x98 + x99 + pr115;
+    let x101 = pr105 - pr111 + pr77;
+    let x102 = u7 + x71 + pr22;
+    let x103 = x5 * x102;
+    let x104 = x9 * x100;
+    let x105 = x12 * x101;
+    let x106 = x102 * pr4;
+    let x107 = x104 + x105 - x106;
+    let x108 = x10 * x100;
+    let x109 = x13 * x101;
+    let x110 = x102 * pr6;
+    let x111 = x7 * x100;
+    let x112 = x6 * x101;
+    let x113 = x111 + x112;
+    let x114 = x4 * x102;
+    let x115 = x6 * x100;
+    let x116 = x7 * x101;
+    let x117 = x115 - x116;
+    let x118 = u7 * x101;
+    let x119 = u7 * x100;
+    let x120 = ie11 * x100;
+    let x121 = ie31 * x102;
+    let x122 = x120 + x121;
+    let pr136 = ie22 * x101;
+    let pr137 = ie31 * x100;
+    let x123 = ie33 * x102;
+    let x124 = pr137 + x123;
+    let x125 = x101 * x124;
+    let x126 = x102 * pr136;
+    let x127 = x102 * x122;
+    let x128 = x100 * x124;
+    let pr86 = ie22 * x100;
+    let x129 = x101 * pr86;
+    let x130 = x101 * x122;
+    let x131 = ie11 * x10;
     let pr88 = ie31 * pr6;
-    let x152 = pr88;
-    let x153 = x151 + x152;
-    let x154 = ie22 * x15;
-    let x155 = ie31 * x11;
-    let x156 = ie33 * pr6;
-    let x157 = x155 + x156;
-    let x158 = ie11 * pr10;
+    let x132 = x131 + pr88;
+    let x133 = ie22 * x13;
+    let x134 = ie31 * x10;
+    let x135 = ie33 * pr6;
+    let x136 = x134 + x135;
+    let x137 = ie11 * pr10;
     let pr87 = ie31 * x5;
-    let x159 = pr87;
-    let x160 = x158 + x159;
-    let x161 = ie31 * pr10;
-    let x162 = ie33 * x5;
-    let x163 = x161 + x162;
-    let x164 = u8 + x113 - x115 + x117;
-    let x165 = x14 * x164;
-    let x166 = x122 - x124 + x165;
-    let x167 = x15 * x164;
-    let x168 = x6 * x164;
-    let x169 = x129 + x168;
-    let x170 = x7 * x164;
-    let x171 = x133 - x170;
-    let x172 = if22 * x164;
-    let pr63 = if22 * x120;
-    let x173 = x164 * pr63;
-    let pr138 = if22 * x118;
-    let x174 = x164 * pr138;
-    let pr40 = if22 * x15;
-    let x175 = pr40;
-    let x176 = x4 * d4 + x5 * d5;
-    let x177 = x4 * d5;
-    let x178 = x5 * d4;
-    let x179 = rr - x177 + x178;
-    let pr12 = x3 * x77;
-    let x180 = pr12;
-    let pr5 = x6 * x63;
+    let x138 = x137 + pr87;
+    let x139 = ie31 * pr10;
+    let x140 = ie33 * x5;
+    let x141 = x139 + x140;
+    let x142 = u8 + pr105 - pr111 + pr77;
+    let x143 = x12 * x142;
+    let x144 = x104 - x106 + x143;
+    let x145 = x13 * x142;
+    let x146 = x6 * x142;
+    let x147 = x111 + x146;
+    let x148 = x7 * x142;
+    let x149 = x115 - x148;
+    let x150 = if22 * x142;
+    let pr63 = if22 * x102;
+    let x151 = x142 * pr63;
+    let pr138 = if22 * x100;
+    let x152 = x142 * pr138;
+    let pr40 = if22 * x13;
+    let x153 = x4 * d4 + x5 * d5;
+    let x154 = x4 * d5;
+    let x155 = x5 * d4;
+    let x156 = rr - x154 + x155;
+    let pr12 = x3 * x69;
+    let pr5 = x6 * x56;
     let pr90 = x2 * pr5;
-    let pr2 = x7 * x63;
-    let x181 = pr90 - pr2 * pr9;
-    let x182 = rr + x26;
-    let x183 = rr + x26 - x64;
-    let x184 = x3 * x183;
-    let x185 = x24 + x53 + x184;
-    let x186 = d1 + pr5;
-    let x187 = x4 * x186;
-    let x188 = x65 + x187;
-    let x189 = x1 * x188;
-    let x190 = rr + x26 - x27;
-    let x191 = x3 * x190;
-    let x192 = x24 + x191;
-    let x193 = x1 * x77;
+    let pr2 = x7 * x56;
+    let x157 = pr90 - pr2 * pr9;
+    let x158 = rr + x21;
+    let x159 = rr + x21 - x57;
+    let x160 = x3 * x159;
+    let x161 = x19 + x47 + x160;
+    let x162 = d1 + pr5;
+    let x163 = x4 * x162;
+    let x164 = x58 + x163;
+    let x165 = x1 * x164;
+    let x166 = rr + x21 - x22;
+    let x167 = x3 * x166;
+    let x168 = x19 + x167;
+    let x169 = x1 * x69;
     let pr26 = rr * md;
     let pr27 = x0 * x3;
-    let x194 = pr26 * pr27 + mc * (x48 + x44 * pr27) + me * (x0 * x185 + x189)
-        + mf * (x0 * x192 + x193);
-    let x195 = x5 * x186;
-    let x196 = rr - x64 + x195;
+    let x170 = pr26 * pr27 + mc * (x42 + x38 * pr27) + me * (x0 * x161 + x165)
+        + mf * (x0 * x168 + x169);
+    let x171 = x5 * x162;
+    let x172 = rr - x57 + x171;
     let pr91 = x3 * pr2;
-    let x197 = pr91;
-    let pr156 = x2 * x196;
-    let x198 = pr156;
-    let x199 = x197 - x198;
-    let x200 = rr - x27 + x73;
-    let pr157 = x2 * x200;
-    let x201 = pr157;
-    let x202 = x72 - x201;
-    let pr30 = mc * x44;
-    let x203 = pr30 + pr26;
+    let pr156 = x2 * x172;
+    let x173 = pr91 - pr156;
+    let x174 = rr - x22 + x65;
+    let pr157 = x2 * x174;
+    let x175 = pr92 - pr157;
+    let pr30 = mc * x38;
+    let x176 = pr30 + pr26;
     let pr82 = me * x1;
-    let pr84 = mf * x202;
+    let pr84 = mf * x175;
     let pr41 = x1 * x2;
-    let x204 = x199 * pr82 + x1 * pr84 - x203 * pr41;
-    let x205 = x64 - x195;
-    let pr20 = x3 * x39;
-    let pr13 = x3 * x188;
-    let x206 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x74 - x1 * pr12)
-        + me * (x0 * x205 - x1 * pr13);
+    let x177 = x173 * pr82 + x1 * pr84 - x176 * pr41;
+    let x178 = x57 - x171;
+    let pr20 = x3 * x33;
+    let pr13 = x3 * x164;
+    let x179 = mc * (x0 * x36 - x1 * pr20) + mf * (x0 * x66 - x1 * pr12)
+        + me * (x0 * x178 - x1 * pr13);
     let pr7 = d3 * mf;
-    let x207 = (x0 * pr0 + x1 * x14) * pr7;
-    let x208 = me * (x66 + x1 * x181) + x207;
-    let x209 = x0 * x188;
-    let x210 = x0 * x77;
+    let x180 = (x0 * pr0 + x1 * x12) * pr7;
+    let x181 = me * (x59 + x1 * x157) + x180;
+    let x182 = x0 * x164;
+    let x183 = x0 * x69;
     let pr28 = x1 * x3;
-    let x211 = pr26 * pr28 - mc * (x49 - x44 * pr28) - me * (x209 - x1 * x185)
-        - mf * (x210 - x1 * x192);
+    let x184 = pr26 * pr28 - mc * (x43 - x38 * pr28) - me * (x182 - x1 * x161)
+        - mf * (x183 - x1 * x168);
     let pr33 = x0 * x2;
     let pr81 = me * x0;
-    let x212 = x203 * pr33 - x199 * pr81 - x0 * pr84;
-    let x213 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x74 + x0 * pr12)
-        + me * (x1 * x205 + x0 * pr13);
-    let x214 = (x0 * x14 - x1 * pr0) * pr7;
-    let x215 = x214 - me * (x67 - x0 * x181);
+    let x185 = x176 * pr33 - x173 * pr81 - x0 * pr84;
+    let x186 = mc * (x1 * x36 + x0 * pr20) + mf * (x1 * x66 + x0 * pr12)
+        + me * (x1 * x178 + x0 * pr13);
+    let x187 = (x0 * x12 - x1 * pr0) * pr7;
+    let x188 = x187 - me * (x60 - x0 * x157);
     let pr131 = ic33 * x4;
-    let x216 = pr131;
-    let x217 = x105 - x216;
-    let x218 = x2 * x217;
+    let x189 = pr133 - pr131;
+    let x190 = x2 * x189;
     let pr130 = ic11 * x5;
-    let x219 = pr130;
-    let x220 = x107 - x219;
-    let x221 = x2 * x220;
-    let x222 = x6 * x11;
-    let x223 = x6 * x153;
-    let x224 = ie33 + if11;
-    let x225 = ie22 - if11 + if22;
-    let x226 = x5 * x77;
-    let x227 = x3 * x42;
-    let pr116 = u5 * x42;
-    let x228 = u3 * (x18 - x227) - 2.0 * pr116;
-    let x229 = u4.powi(2i32) * x44;
-    let x230 = x228 * pr1;
-    let x231 = u5.powi(2i32) * x42;
-    let x232 = x229 + x230 - x231;
+    let x191 = pr132 - pr130;
+    let x192 = x2 * x191;
+    let x193 = x6 * x10;
+    let x194 = x6 * x132;
+    let x195 = ie33 + if11;
+    let x196 = ie22 - if11 + if22;
+    let x197 = x5 * x69;
+    let x198 = x3 * x36;
+    let pr116 = u5 * x36;
+    let x199 = u3 * (x15 - x198) - 2.0 * pr116;
+    let x200 = u4.powi(2) * x38;
+    let x201 = x199 * pr1;
+    let x202 = u5.powi(2) * x36;
+    let x203 = x200 + x201 - x202;
     let pr43 = u4 * rr;
-    let x233 = pr43 + u4 * x44;
-    let x234 = u5.powi(2i32) * x39;
+    let x204 = pr43 + u4 * x38;
+    let x205 = u5.powi(2) * x33;
     let pr19 = u4 * x2;
-    let x235 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x233) + x234;
-    let pr76 = u4 * x39;
-    let x236 = u5 * pr76;
-    let x237 = x228 * pr8;
-    let x238 = 2.0 * x236 - x237;
-    let x239 = x3 * x232 - x2 * x238;
-    let x240 = u4.powi(2i32);
-    let x241 = u3.powi(2i32) + x240;
-    let x242 = rr - x27 - x57 + x58 + x73;
-    let x243 = u4 * x242;
-    let pr56 = u7 * x63;
-    let x244 = pr56;
-    let x245 = u5 * (x57 - x58);
-    let x246 = u5 * x62;
-    let x247 = x62 * pr32;
-    let x248 = x186 * pr23;
-    let x249 = pr78 + x244;
-    let x250 = x249 * pr0;
-    let x251 = u5 * x74;
-    let x252 = x60 - x245 + u3 * (x24 + x53 - x54 + x191) - x247 + x248 + x250 - x251;
-    let x253 = u7 * pr2;
-    let x254 = x246 - 2.0 * x253;
+    let x206 = u3 * (x37 + 2.0 * (u5 * pr20) - x36 * pr19 + x2 * x204) + x205;
+    let pr76 = u4 * x33;
+    let x207 = u5 * pr76;
+    let x208 = x199 * pr8;
+    let x209 = 2.0 * x207 - x208;
+    let x210 = x3 * x203 - x2 * x209;
+    let x211 = u4.powi(2);
+    let x212 = u3.powi(2) + x211;
+    let x213 = rr - x22 - x51 + x52 + x65;
+    let x214 = u4 * x213;
+    let pr56 = u7 * x56;
+    let x215 = u5 * (x51 - x52);
+    let x216 = u5 * x55;
+    let x217 = x55 * pr32;
+    let x218 = x162 * pr23;
+    let x219 = pr78 + pr56;
+    let x220 = x219 * pr0;
+    let x221 = u5 * x66;
+    let x222 = x53 - x215 + u3 * (x19 + x47 - x48 + x167) - x217 + x218 + x220 - x221;
+    let x223 = u7 * pr2;
+    let x224 = x216 - 2.0 * x223;
     let pr47 = u7 * pr5;
-    let x255 = pr47;
-    let x256 = u4 * (x243 + 2.0 * x255);
-    let x257 = u7.powi(2i32) * pr5;
-    let x258 = u5.powi(2i32) * x186 + x257;
-    let x259 = x5 * x258;
-    let x260 = x252 * pr1;
-    let x261 = x254 * pr32;
-    let x262 = x256 + x259 + x260 - x261;
+    let x225 = u4 * (x214 + 2.0 * pr47);
+    let x226 = u7.powi(2) * pr5;
+    let x227 = u5.powi(2) * x162 + x226;
+    let x228 = x5 * x227;
+    let x229 = x222 * pr1;
+    let x230 = x224 * pr32;
+    let x231 = x225 + x228 + x229 - x230;
     let pr120 = u7 * x5;
-    let x263 = pr120;
-    let x264 = u4 + x263;
+    let x232 = u4 + pr120;
     let pr118 = u5 * pr10;
-    let x265 = pr118 - x7 * x264;
-    let x266 = x3 * x265;
-    let x267 = u7 + x82;
-    let x268 = x267 * pr42;
-    let x269 = x266 + x268;
-    let x270 = l3 * x269;
-    let x271 = x22 + x50 + x51 + x76;
+    let x233 = pr118 - x7 * x232;
+    let x234 = x3 * x233;
+    let x235 = u7 + pr22;
+    let x236 = x235 * pr42;
+    let x237 = x234 + x236;
+    let x238 = l3 * x237;
+    let x239 = x17 + x44 + x45 + x68;
     let pr112 = u4 * pr2;
-    let x272 = pr112;
-    let x273 = x62 * pr23;
-    let x274 = x186 * pr32;
-    let x275 = x273 + x274;
-    let x276 = x2 * x190;
-    let x277 = x190 * pr19;
+    let x240 = x55 * pr23;
+    let x241 = x162 * pr32;
+    let x242 = x240 + x241;
+    let x243 = x2 * x166;
+    let x244 = x166 * pr19;
     let pr46 = u5 * x3;
-    let x278 = x23 * pr46;
-    let x279 = d3 * x269;
-    let x280 = x14 * pr56;
-    let x281 = x4 * x258;
-    let x282 = x254 * pr23;
+    let x245 = x18 * pr46;
+    let x246 = d3 * x237;
+    let x247 = x12 * pr56;
+    let x248 = x4 * x227;
+    let x249 = x224 * pr23;
     let pr15 = u4 * x3;
-    let x283 = u3
-        * (x270 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x271 + x242 * pr19 - pr2 * pr15
-            + x3 * x275 + x277 + x278 + x279 + x280) + x281 + x282;
-    let x284 = u5 * x52;
-    let x285 = u5 * x77;
-    let x286 = x249 * pr53;
-    let x287 = x252 * pr8;
-    let x288 = u7.powi(2i32) * pr2;
-    let x289 = u4 * (x61 + x272 - x273 - x274 - x284 - x285 + x286);
-    let x290 = x287 + x288 + x289;
-    let x291 = x3 * x262 + x2 * x290;
-    let x292 = x71 * pr23;
-    let pr73 = u3 * x192;
-    let x293 = x31 - 2.0 * x32 + x251 - pr73 - x292;
-    let x294 = x59 - 2.0 * x70;
-    let x295 = u4 * (2.0 * x69 + u4 * x200);
-    let pr121 = u7.powi(2i32) * x6;
-    let x296 = d3 * pr121 + u5.powi(2i32) * x71;
-    let x297 = x5 * x296;
-    let x298 = x293 * pr1;
-    let x299 = x294 * pr32;
-    let x300 = x295 + x297 - x298 - x299;
-    let x301 = x200 * pr19;
-    let x302 = x71 * pr32;
-    let x303 = x68 + x302;
-    let x304 = u7 * x14;
-    let x305 = d3 * (x266 + x268 + x304);
-    let x306 = x4 * x296;
-    let x307 = x294 * pr23;
-    let x308 = u3 * (pr3 * pr15 - x277 - x278 - u3 * x77 - x301 - x3 * x303 - x305);
-    let x309 = x306 + x307 - x308;
-    let x310 = u4 + 2.0 * x263;
-    let x311 = u4 * (x68 + x285 + x302 - x310 * pr3);
-    let x312 = x293 * pr8;
-    let x313 = x75 - x311 - x312;
-    let x314 = x3 * x300 + x2 * x313;
-    let x315 = x3 * x92;
-    let x316 = x89 - x315;
-    let x317 = u4 + x86 - x87;
+    let x250 = u3
+        * (x238 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x239 + x213 * pr19 - pr2 * pr15
+            + x3 * x242 + x244 + x245 + x246 + x247) + x248 + x249;
+    let x251 = u5 * x46;
+    let x252 = u5 * x69;
+    let x253 = x219 * pr53;
+    let x254 = x222 * pr8;
+    let x255 = u7.powi(2) * pr2;
+    let x256 = u4 * (x54 + pr112 - x240 - x241 - x251 - x252 + x253);
+    let x257 = x254 + x255 + x256;
+    let x258 = x3 * x231 + x2 * x257;
+    let x259 = x64 * pr23;
+    let pr73 = u3 * x168;
+    let x260 = x25 - 2.0 * x26 + x221 - pr73 - x259;
+    let x261 = pr114 - 2.0 * x63;
+    let x262 = u4 * (2.0 * x62 + u4 * x174);
+    let pr121 = u7.powi(2) * x6;
+    let x263 = d3 * pr121 + u5.powi(2) * x64;
+    let x264 = x5 * x263;
+    let x265 = x260 * pr1;
+    let x266 = x261 * pr32;
+    let x267 = x262 + x264 - x265 - x266;
+    let x268 = x174 * pr19;
+    let x269 = x64 * pr32;
+    let x270 = x61 + x269;
+    let x271 = u7 * x12;
+    let x272 = d3 * (x234 + x236 + x271);
+    let x273 = x4 * x263;
+    let x274 = x261 * pr23;
+    let x275 = u3 * (pr3 * pr15 - x244 - x245 - u3 * x69 - x268 - x3 * x270 - x272);
+    let x276 = x273 + x274 - x275;
+    let x277 = u4 + 2.0 * pr120;
+    let x278 = u4 * (x61 + x252 + x269 - x277 * pr3);
+    let x279 = x260 * pr8;
+    let x280 = x67 - x278 - x279;
+    let x281 = x3 * x267 + x2 * x280;
+    let x282 = x3 * x80;
+    let x283 = pr89 - x282;
+    let x284 = u4 + x75 - x76;
     let pr45 = u5 * x2;
-    let x318 = pr45;
-    let x319 = x89 - x315 + x318;
-    let x320 = x317 * pr9;
-    let x321 = 2.0 * u5 + x79;
-    let x322 = x93 - u3 * (x4 * x319 - x320) - x321 * pr22;
-    let x323 = x317 * pr4;
-    let x324 = x94 - u3 * (x323 + x5 * x319) + x321 * pr44;
-    let x325 = ic11 * x322;
-    let x326 = ic31 * x324;
-    let x327 = x317 * pr8;
-    let x328 = ic31 * x322;
-    let x329 = ic33 * x324;
-    let x330 = x111 - x315;
-    let x331 = x111 - x315 + x318;
-    let x332 = 2.0 * u5 + u6 + x79;
-    let x333 = x267 * pr160;
-    let x334 = x2 * x265;
-    let x335 = x333 - x334;
-    let x336 = x4 * x135;
-    let x337 = x121 + x336;
-    let x338 = x5 * x135;
-    let x339 = x132 - x338;
-    let x340 = u5 * (2.0 * u7 + x80);
+    let x285 = pr89 - x282 + pr45;
+    let x286 = x284 * pr9;
+    let x287 = 2.0 * u5 + pr1;
+    let x288 = x81 - u3 * (x4 * x285 - x286) - x287 * pr22;
+    let x289 = x284 * pr4;
+    let x290 = x82 - u3 * (x289 + x5 * x285) + x287 * pr44;
+    let x291 = ic11 * x288;
+    let x292 = ic31 * x290;
+    let x293 = x284 * pr8;
+    let x294 = ic31 * x288;
+    let x295 = ic33 * x290;
+    let x296 = x97 - x282;
+    let x297 = x97 - x282 + pr45;
+    let x298 = 2.0 * u5 + u6 + pr1;
+    let x299 = x235 * pr160;
+    let x300 = x2 * x233;
+    let x301 = x299 - x300;
+    let x302 = x4 * x117;
+    let x303 = x103 + x302;
+    let x304 = x5 * x117;
+    let x305 = x114 - x304;
+    let x306 = u5 * (2.0 * u7 + x71);
     let pr14 = u3 * x4;
-    let x341 = x340 - x125 * pr14 - x131 * pr22;
-    let x342 = x10 * x337;
-    let x343 = u7 * x4;
-    let x344 = x132 - x338 + x343;
+    let x307 = x306 - x107 * pr14 - x113 * pr22;
+    let x308 = x9 * x303;
+    let x309 = u7 * x4;
+    let x310 = x114 - x304 + x309;
     let pr55 = u4 * x7;
-    let x345 = x136 - x6 * x341 - u3 * (x333 - x334 + x342) + x344 * pr55;
-    let x346 = u4 + x121 + x336;
-    let x347 = x122 + x123 - x124 + x318;
-    let x348 = u5 + x129 + x130;
-    let x349 = u5 * x135 + u3 * (x346 * pr4 + x5 * x347) - x348 * pr44;
-    let x350 = ie31 * x349;
-    let x351 = ie11 * x345;
-    let x352 = x145 - x146 - x350 - x351;
-    let x353 = u5 * pr0;
-    let x354 = x6 * x264 + x353;
-    let x355 = x2 * x354;
-    let x356 = x267 * pr161;
-    let x357 = x14 * x337;
+    let x311 = x118 - x6 * x307 - u3 * (x299 - x300 + x308) + x310 * pr55;
+    let x312 = u4 + x103 + x302;
+    let x313 = x104 + x105 - x106 + pr45;
+    let x314 = u5 + x111 + x112;
+    let x315 = u5 * x117 + u3 * (x312 * pr4 + x5 * x313) - x314 * pr44;
+    let x316 = ie31 * x315;
+    let x317 = ie11 * x311;
+    let x318 = x125 - x126 - x316 - x317;
+    let x319 = u5 * pr0;
+    let x320 = x6 * x232 + x319;
+    let x321 = x2 * x320;
+    let x322 = x235 * pr161;
+    let x323 = x12 * x303;
     let pr38 = u4 * x6;
-    let x358 = x137 + u3 * (x355 - x356 + x357) - x344 * pr38 - x7 * x341;
-    let x359 = ie22 * x358;
-    let x360 = x147 - x148 + x359;
-    let x361 = ie33 * x349;
-    let x362 = ie31 * x345;
-    let x363 = x4 * x171;
-    let x364 = x121 + x363;
-    let x365 = x5 * x171;
-    let x366 = x132 - x365;
-    let x367 = x340 - x166 * pr14 - x169 * pr22;
-    let x368 = x10 * x364;
-    let x369 = x132 + x343 - x365;
-    let x370 = if11
-        * (u7 * x164 - x6 * x367 - u3 * (x333 - x334 + x368) + x369 * pr55
-            - x120 * x164);
-    let x371 = x173 + x370;
-    let x372 = x14 * x364;
-    let x373 = u3 * (x355 - x356 + x372);
-    let x374 = x369 * pr38;
-    let x375 = x7 * x367;
-    let x376 = x137 + x373 - x374 - x375;
-    let x377 = u4 + x121 + x363;
-    let x378 = x122 - x124 + x165 + x318;
-    let x379 = u5 + x129 + x168;
-    let x380 = if11
-        * (u5 * x171 + u3 * (x377 * pr4 + x5 * x378) - x379 * pr44 + x118 * x164);
-    let x381 = x2 * pr2;
-    let x382 = x3 * x196 + x381;
-    let x383 = x2 * pr3 + x3 * x200;
-    let x384 = x15 * ir0;
-    let x385 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x384;
-    let x386 = x3 * ir0;
-    let pr66 = x6 * x15;
-    let x387 = pr66 * ir0;
-    let pr176 = x10 * x15;
-    let x388 = pr176 * ir0;
-    let x389 = u7 * x11;
-    let x390 = u7 * x15;
-    let x391 = x3 * x354;
-    let x392 = x267 * pr34;
-    let x393 = x391 + x392;
-    let x394 = l3 * x14;
-    let x395 = x36 + x394;
-    let x396 = u3 * x14;
-    let x397 = ie11 * x10;
-    let x398 = ie31 * pr4;
-    let x399 = x397 - x398;
-    let x400 = ie31 * x10;
-    let x401 = ie33 * pr4;
-    let x402 = x400 - x401;
-    let x403 = ic33 * x83;
-    let x404 = x95 + x403;
-    let x405 = x85 * x404;
-    let x406 = ic11 * x84;
-    let x407 = x99 + x406;
-    let x408 = x83 * x97;
-    let x409 = x84 * x407;
-    let x410 = x84 * x100;
-    let x411 = x83 * x404;
-    let x412 = pr4 * pr38;
-    let x413 = pr0 * pr15;
-    let x414 = x83 * x140;
-    let x415 = x14 * x118;
-    let x416 = x10 * x119;
-    let x417 = ie31 * x119.powi(2i32);
-    let x418 = x120 * pr86;
-    let pr85 = ie11 * x119;
-    let x419 = x120 * pr85;
-    let x420 = x119 * pr137;
-    let x421 = ie11 * x119.powi(2i32);
-    let x422 = x118 * x140;
-    let x423 = x10 * x164;
-    let x424 = x415 + x423;
-    let x425 = x416 - x423;
-    let x426 = x118 * pr63;
-    let x427 = x129 - x168;
-    let pr183 = fcl * x179;
-    let x428 = pr41 * pr183;
-    let x429 = fcl * x176 * pr33;
-    let x430 = ie11 * pr16;
-    let x431 = ie31 * x4;
-    let x432 = ie31 * pr16;
-    let x433 = 2.0 * pr76 + 2.0 * (x42 * pr8);
-    let x434 = 2.0 * x59 - 2.0 * x70;
-    let x435 = x4 * pr47;
-    let x436 = x88 * pr9;
-    let x437 = x88 * pr4;
-    let x438 = x3 * x100;
-    let x439 = x7 * x11;
-    let x440 = pr66;
-    let pr172 = x7 * x15;
-    let x441 = pr172;
-    let x442 = x222 - x441;
-    let x443 = u5 * x442;
-    let x444 = x15 * x144;
-    let x445 = x119 * x157;
-    let x446 = x140 * pr6;
-    let x447 = x120 * x153;
-    let x448 = x11 * x144;
-    let x449 = x118 * x157;
-    let x450 = x15 * x140;
-    let x451 = x119 * x153;
-    let x452 = x85 * x109;
-    let pr61 = ic22 * x85;
-    let x453 = x5 * pr61;
-    let x454 = x90 + x91 - 2.0 * pr8;
-    let x455 = ic22 * x454;
-    let x456 = x5 * x97;
-    let x457 = x84 * x106;
-    let x458 = x83 * x109;
-    let x459 = x4 * x100;
-    let pr62 = id22 * x110;
-    let x460 = x5 * pr62;
-    let x461 = x119 * x163;
-    let x462 = x144 * pr0;
-    let x463 = u7 * pr10;
+    let x324 = x119 + u3 * (x321 - x322 + x323) - x310 * pr38 - x7 * x307;
+    let x325 = ie22 * x324;
+    let x326 = x127 - x128 + x325;
+    let x327 = ie33 * x315;
+    let x328 = ie31 * x311;
+    let x329 = x4 * x149;
+    let x330 = x103 + x329;
+    let x331 = x5 * x149;
+    let x332 = x114 - x331;
+    let x333 = x306 - x144 * pr14 - x147 * pr22;
+    let x334 = x9 * x330;
+    let x335 = x114 + x309 - x331;
+    let x336 = if11
+        * (u7 * x142 - x6 * x333 - u3 * (x299 - x300 + x334) + x335 * pr55
+            - x102 * x142);
+    let x337 = x151 + x336;
+    let x338 = x12 * x330;
+    let x339 = u3 * (x321 - x322 + x338);
+    let x340 = x335 * pr38;
+    let x341 = x7 * x333;
+    let x342 = x119 + x339 - x340 - x341;
+    let x343 = u4 + x103 + x329;
+    let x344 = x104 - x106 + x143 + pr45;
+    let x345 = u5 + x111 + x146;
+    let x346 = if11
+        * (u5 * x149 + u3 * (x343 * pr4 + x5 * x344) - x345 * pr44 + x100 * x142);
+    let x347 = x2 * pr2;
+    let x348 = x3 * x172 + x347;
+    let x349 = x2 * pr3 + x3 * x174;
+    let x350 = x13 * ir0;
+    let x351 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x350;
+    let x352 = x3 * ir0;
+    let pr66 = x6 * x13;
+    let x353 = pr66 * ir0;
+    let pr176 = x9 * x13;
+    let x354 = pr176 * ir0;
+    let x355 = u7 * x10;
+    let x356 = u7 * x13;
+    let x357 = x3 * x320;
+    let x358 = x235 * pr34;
+    let x359 = x357 + x358;
+    let x360 = l3 * x12;
+    let x361 = x30 + x360;
+    let x362 = u3 * x12;
+    let x363 = ie11 * x9;
+    let x364 = ie31 * pr4;
+    let x365 = x363 - x364;
+    let x366 = ie31 * x9;
+    let x367 = ie33 * pr4;
+    let x368 = x366 - x367;
+    let x369 = ic33 * x72;
+    let x370 = x83 + x369;
+    let x371 = x74 * x370;
+    let x372 = ic11 * x73;
+    let x373 = x87 + x372;
+    let x374 = x72 * x85;
+    let x375 = x73 * x373;
+    let x376 = x73 * x88;
+    let x377 = x72 * x370;
+    let x378 = pr4 * pr38;
+    let x379 = pr0 * pr15;
+    let x380 = x72 * x122;
+    let x381 = x12 * x100;
+    let x382 = x9 * x101;
+    let x383 = ie31 * x101.powi(2);
+    let x384 = x102 * pr86;
+    let pr85 = ie11 * x101;
+    let x385 = x102 * pr85;
+    let x386 = x101 * pr137;
+    let x387 = ie11 * x101.powi(2);
+    let x388 = x100 * x122;
+    let x389 = x9 * x142;
+    let x390 = x381 + x389;
+    let x391 = x382 - x389;
+    let x392 = x100 * pr63;
+    let x393 = x111 - x146;
+    let pr183 = fcl * x156;
+    let x394 = pr41 * pr183;
+    let x395 = fcl * x153 * pr33;
+    let x396 = ie11 * pr16;
+    let x397 = ie31 * x4;
+    let x398 = ie31 * pr16;
+    let x399 = 2.0 * pr76 + 2.0 * (x36 * pr8);
+    let x400 = 2.0 * pr114 - 2.0 * x63;
+    let x401 = x4 * pr47;
+    let x402 = x77 * pr9;
+    let x403 = x77 * pr4;
+    let x404 = x3 * x88;
+    let x405 = x7 * x10;
+    let pr172 = x7 * x13;
+    let x406 = x193 - pr172;
+    let x407 = u5 * x406;
+    let x408 = x13 * x124;
+    let x409 = x101 * x136;
+    let x410 = x122 * pr6;
+    let x411 = x102 * x132;
+    let x412 = x10 * x124;
+    let x413 = x100 * x136;
+    let x414 = x13 * x122;
+    let x415 = x101 * x132;
+    let x416 = x74 * x95;
+    let pr61 = ic22 * x74;
+    let x417 = x5 * pr61;
+    let x418 = x78 + x79 - 2.0 * pr8;
+    let x419 = ic22 * x418;
+    let x420 = x5 * x85;
+    let x421 = x73 * x93;
+    let x422 = x72 * x95;
+    let x423 = x4 * x88;
+    let pr62 = id22 * x96;
+    let x424 = x5 * pr62;
+    let x425 = x101 * x141;
+    let x426 = x124 * pr0;
+    let x427 = u7 * pr10;
     let pr175 = x7 * pr23;
-    let x464 = pr175;
-    let x465 = x5 * x140;
-    let x466 = x120 * x160;
-    let x467 = x144 * pr10;
-    let x468 = x118 * x163;
-    let x469 = x119 * x160;
-    let x470 = ic22 * x84;
-    let x471 = id22 * x84;
-    let x472 = x7 * x10;
-    let x473 = x6 * x14;
-    let x474 = x472 + x473;
-    let x475 = x6.powi(2i32);
-    let x476 = x6 * pr63;
-    let x477 = ie33 * x119;
-    let x478 = ie33 * x118;
-    let x479 = if11 * x164;
-    let x480 = pr138;
-    let pr134 = id22 * x88;
-    let x481 = x2 * pr134;
-    let pr135 = id22 * x454;
-    let x482 = pr135;
-    let pr152 = x2 * x42;
-    let x483 = pr152;
-    let x484 = rr * x2 - x483;
-    let x485 = x15.powi(2i32) * ir0;
-    let x486 = lam_3 + lam_5;
-    let x487 = lam_2 + lam_4;
-    let pr75 = u3.powi(2i32) * x3;
-    let x488 = x484 * pr75;
-    let pr184 = x39 * pr45;
-    let x489 = x42 * pr15 + 2.0 * pr184 - x3 * x233;
-    let pr74 = u3.powi(2i32) * x2;
-    let x490 = x484 * pr74;
-    let x491 = x230 - x490;
-    let x492 = x2 * (x229 - x231 + x490) + x3 * (2.0 * x236 + x488);
-    let x493 = x25 + x55 + x56 - x276;
-    let x494 = x493 * pr75;
-    let x495 = x287 - x494;
-    let x496 = x190 * pr15;
-    let x497 = x23 * pr45;
-    let x498 = l3 * x335 - l4 * (u4 * pr4 + u5 * pr11) + x242 * pr15 + pr2 * pr19
-        - x2 * x275 + x496 + d3 * x335 + x15 * pr56 - x497;
-    let x499 = x493 * pr74;
-    let x500 = x260 + x499;
-    let x501 = x2 * (x256 + x259 - x261 - x499) - x3 * (x288 + x289 + x494);
-    let x502 = x25 - x276;
-    let x503 = x502 * pr75;
-    let x504 = x312 + x503;
-    let x505 = pr3 * pr19 + x496 - x497 + x200 * pr15 - x2 * x303
-        + d3 * (x333 - x334 + x390);
-    let x506 = x502 * pr74;
-    let x507 = x298 - x506;
-    let x508 = x2 * (x295 + x297 - x299 - x506) - x3 * (x75 - x311 + x503);
-    let pr128 = mf * x383;
-    let x509 = x203 * pr28 + x382 * pr82 + x1 * pr128;
-    let pr83 = me * x188;
-    let pr127 = mf * x77;
-    let x510 = mc * x39 + pr83 + pr127;
-    let x511 = pr2 * pr11 + x3 * pr5;
-    let pr180 = x15 * pr7;
-    let x512 = x511 * pr82 + x1 * pr180;
-    let x513 = x25 + x55 - x2 * x183;
-    let pr126 = me * x513;
-    let pr129 = mf * x502;
-    let x514 = x2 * pr30 + x2 * pr26 - pr126 - pr129;
-    let x515 = x39 * pr1;
-    let x516 = 2.0 * (u5 * x39) + x515;
-    let x517 = x234 + u4.powi(2i32) * x39 + x516 * pr1;
-    let pr71 = u3 * x42;
-    let x518 = x231 + u3 * (pr71 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr46));
-    let x519 = 2.0 * (u4 * pr116) - x516 * pr8;
-    let x520 = x3 * x517 - x2 * x519;
-    let x521 = x3 * x52;
-    let x522 = x61 - x273 - x274 - x284 - x285 + x286 - u3 * (x180 + x521);
-    let x523 = x281 + x282 + u4.powi(2i32) * x271 - x522 * pr1;
-    let x524 = u5 * pr16 + u7 * pr0;
-    let x525 = pr6 * pr38 - x3 * x524;
-    let x526 = u4 * x23;
-    let x527 = u5 * (x26 - x27);
-    let x528 = d3 * x525;
-    let x529 = x259 - x261
+    let x428 = x5 * x122;
+    let x429 = x102 * x138;
+    let x430 = x124 * pr10;
+    let x431 = x100 * x141;
+    let x432 = x101 * x138;
+    let x433 = ic22 * x73;
+    let x434 = id22 * x73;
+    let x435 = x7 * x9;
+    let x436 = x6 * x12;
+    let x437 = x435 + x436;
+    let x438 = x6.powi(2);
+    let x439 = x6 * pr63;
+    let x440 = ie33 * x101;
+    let x441 = ie33 * x100;
+    let x442 = if11 * x142;
+    let pr134 = id22 * x77;
+    let x443 = x2 * pr134;
+    let pr135 = id22 * x418;
+    let pr152 = x2 * x36;
+    let x444 = rr * x2 - pr152;
+    let x445 = x13.powi(2) * ir0;
+    let x446 = lam_3 + lam_5;
+    let x447 = lam_2 + lam_4;
+    let pr75 = u3.powi(2) * x3;
+    let x448 = x444 * pr75;
+    let pr184 = x33 * pr45;
+    let x449 = x36 * pr15 + 2.0 * pr184 - x3 * x204;
+    let pr74 = u3.powi(2) * x2;
+    let x450 = x444 * pr74;
+    let x451 = x201 - x450;
+    let x452 = x2 * (x200 - x202 + x450) + x3 * (2.0 * x207 + x448);
+    let x453 = x20 + x49 + x50 - x243;
+    let x454 = x453 * pr75;
+    let x455 = x254 - x454;
+    let x456 = x166 * pr15;
+    let x457 = x18 * pr45;
+    let x458 = l3 * x301 - l4 * (u4 * pr4 + u5 * pr11) + x213 * pr15 + pr2 * pr19
+        - x2 * x242 + x456 + d3 * x301 + x13 * pr56 - x457;
+    let x459 = x453 * pr74;
+    let x460 = x229 + x459;
+    let x461 = x2 * (x225 + x228 - x230 - x459) - x3 * (x255 + x256 + x454);
+    let x462 = x20 - x243;
+    let x463 = x462 * pr75;
+    let x464 = x279 + x463;
+    let x465 = pr3 * pr19 + x456 - x457 + x174 * pr15 - x2 * x270
+        + d3 * (x299 - x300 + x356);
+    let x466 = x462 * pr74;
+    let x467 = x265 - x466;
+    let x468 = x2 * (x262 + x264 - x266 - x466) - x3 * (x67 - x278 + x463);
+    let pr128 = mf * x349;
+    let x469 = x176 * pr28 + x348 * pr82 + x1 * pr128;
+    let pr83 = me * x164;
+    let pr127 = mf * x69;
+    let x470 = mc * x33 + pr83 + pr127;
+    let x471 = pr2 * pr11 + x3 * pr5;
+    let pr180 = x13 * pr7;
+    let x472 = x471 * pr82 + x1 * pr180;
+    let x473 = x20 + x49 - x2 * x159;
+    let pr126 = me * x473;
+    let pr129 = mf * x462;
+    let x474 = x2 * pr30 + x2 * pr26 - pr126 - pr129;
+    let x475 = x33 * pr1;
+    let x476 = 2.0 * (u5 * x33) + x475;
+    let x477 = x205 + u4.powi(2) * x33 + x476 * pr1;
+    let pr71 = u3 * x36;
+    let x478 = x202 + u3 * (pr71 + 2.0 * (x33 * pr19) + 2.0 * (x36 * pr46));
+    let x479 = 2.0 * (u4 * pr116) - x476 * pr8;
+    let x480 = x3 * x477 - x2 * x479;
+    let x481 = x3 * x46;
+    let x482 = x54 - x240 - x241 - x251 - x252 + x253 - u3 * (pr12 + x481);
+    let x483 = x248 + x249 + u4.powi(2) * x239 - x482 * pr1;
+    let x484 = u5 * pr16 + u7 * pr0;
+    let x485 = pr6 * pr38 - x3 * x484;
+    let x486 = u4 * x18;
+    let x487 = u5 * (x21 - x22);
+    let x488 = d3 * x485;
+    let x489 = x228 - x230
         - u3
-            * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x525 + u3 * (x27 + x57 - x58 - x73)
-                + x3 * (x247 - x248) - x3 * (x527 + u7 * pr18) + x528
-                + x2 * (u4 * x271 + x526));
-    let x530 = u4 * (x60 - x245 - x247 + x248 + x250 - x251) - x522 * pr8;
-    let x531 = x2 * x530 + x3 * x523;
-    let x532 = x77 * pr1;
-    let x533 = x68 - 2.0 * (pr3 * pr120) + x285 + x302 + x532;
-    let x534 = u4.powi(2i32) * x77;
-    let x535 = x533 * pr1;
-    let x536 = x306 + x307 + x534 + x535;
-    let pr72 = u3 * x74;
-    let x537 = u3
-        * (pr72 + x528 + x3 * (x31 - x292) - x3 * (x32 + x527) + x2 * (u4 * x77 + x526));
-    let x538 = x297 - x299 - x537;
-    let x539 = x533 * pr8 - u4 * (x31 - 2.0 * x32 + x251 - x292);
-    let x540 = x3 * x536 + x2 * x539;
-    let x541 = mc * (x49 + x42 * pr28) + mf * (x210 + x74 * pr28)
-        + me * (x209 + x205 * pr28);
+            * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x485 + u3 * (x22 + x51 - x52 - x65)
+                + x3 * (x217 - x218) - x3 * (x487 + u7 * pr18) + x488
+                + x2 * (u4 * x239 + x486));
+    let x490 = u4 * (x53 - x215 - x217 + x218 + x220 - x221) - x482 * pr8;
+    let x491 = x2 * x490 + x3 * x483;
+    let x492 = x69 * pr1;
+    let x493 = x61 - 2.0 * (pr3 * pr120) + x252 + x269 + x492;
+    let x494 = u4.powi(2) * x69;
+    let x495 = x493 * pr1;
+    let x496 = x273 + x274 + x494 + x495;
+    let pr72 = u3 * x66;
+    let x497 = u3
+        * (pr72 + x488 + x3 * (x25 - x259) - x3 * (x26 + x487) + x2 * (u4 * x69 + x486));
+    let x498 = x264 - x266 - x497;
+    let x499 = x493 * pr8 - u4 * (x25 - 2.0 * x26 + x221 - x259);
+    let x500 = x3 * x496 + x2 * x499;
+    let x501 = mc * (x43 + x36 * pr28) + mf * (x183 + x66 * pr28)
+        + me * (x182 + x178 * pr28);
     let pr49 = mf * pr3;
-    let x542 = x46 * pr49;
-    let pr17 = x5 * x63;
+    let x502 = x40 * pr49;
+    let pr17 = x5 * x56;
     let pr125 = me * x7;
-    let x543 = (x63 * pr150 + x0 * pr17) * pr125 + x542;
-    let x544 = x463 - x464;
-    let x545 = x435 + l3 * x544 + u3 * x395 - pr2 * pr23 + d3 * x544;
-    let x546 = x288 + u5.powi(2i32) * pr2;
-    let x547 = u4 * (2.0 * x253 + pr2 * pr22) + x5 * x546 - x545 * pr1
+    let x503 = (x56 * pr150 + x0 * pr17) * pr125 + x502;
+    let x504 = x427 - pr175;
+    let x505 = x401 + l3 * x504 + u3 * x361 - pr2 * pr23 + d3 * x504;
+    let x506 = x255 + u5.powi(2) * pr2;
+    let x507 = u4 * (2.0 * x223 + pr2 * pr22) + x5 * x506 - x505 * pr1
         - 2.0 * (pr32 * pr47);
-    let x548 = u3
-        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x393 + l3 * x393 + pr18 * pr46
-            + x10 * pr56) + x4 * x546 + 2.0 * (pr23 * pr47);
-    let x549 = u7 * pr16;
-    let x550 = x353 + x549;
-    let x551 = x257 + u4 * (u4 * pr5 + x5 * pr47 + l3 * x550 + d3 * x550 + u5 * pr18)
-        + x545 * pr8;
-    let x552 = x3 * x547 - x2 * x551;
-    let x553 = x396 + 2.0 * x463 - 2.0 * x464;
-    let x554 = d3
-        * (x7 * (x5 * (x240 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x508 = u3
+        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x359 + l3 * x359 + pr18 * pr46
+            + x9 * pr56) + x4 * x506 + 2.0 * (pr23 * pr47);
+    let x509 = u7 * pr16;
+    let x510 = x319 + x509;
+    let x511 = x226 + u4 * (u4 * pr5 + x5 * pr47 + l3 * x510 + d3 * x510 + u5 * pr18)
+        + x505 * pr8;
+    let x512 = x3 * x507 - x2 * x511;
+    let x513 = x362 + 2.0 * x427 - 2.0 * pr175;
+    let x514 = d3
+        * (x7 * (x5 * (x211 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr118));
-    let pr124 = d3 * x553;
-    let x555 = pr1 * pr124;
-    let x556 = x554 - x555;
-    let x557 = pr46;
-    let x558 = u7 * x10;
-    let x559 = d3
-        * (u3 * (x391 + x392 + (u3 + x557) * pr0 + x558) + u5 * (x353 + 2.0 * x549)
-            + u7.powi(2i32) * pr0) + u4 * d3 * pr105;
-    let x560 = d3 * (u4 * (2.0 * x353 + x6 * x310) + pr121);
-    let x561 = pr8 * pr124;
-    let x562 = x560 + x561;
-    let x563 = x3 * x556 - x2 * x562;
+    let pr124 = d3 * x513;
+    let x515 = pr1 * pr124;
+    let x516 = x514 - x515;
+    let x517 = u7 * x9;
+    let x518 = d3
+        * (u3 * (x357 + x358 + (u3 + pr46) * pr0 + x517) + u5 * (x319 + 2.0 * x509)
+            + u7.powi(2) * pr0) + u4 * d3 * pr105;
+    let x519 = d3 * (u4 * (2.0 * x319 + x6 * x277) + pr121);
+    let x520 = pr8 * pr124;
+    let x521 = x519 + x520;
+    let x522 = x3 * x516 - x2 * x521;
     let pr60 = me * pr2;
-    let x564 = x542 + x46 * pr60;
-    let x565 = x381 + pr5 * pr9;
+    let x523 = x502 + x40 * pr60;
+    let x524 = x347 + pr5 * pr9;
     let pr142 = x0 * x4;
-    let x566 = me * (pr5 * pr142 - x1 * x565) + (x0 * pr10 - x1 * x10) * pr7;
-    let x567 = x214 - me * (x67 - x0 * x395);
-    let x568 = x203 * pr27 + x382 * pr81 + x0 * pr128;
-    let x569 = x511 * pr81 + x0 * pr180;
-    let x570 = mc * (x48 - x42 * pr27) + mf * (x193 - x74 * pr27)
-        + me * (x189 - x205 * pr27);
-    let x571 = x47 * pr49;
-    let x572 = (x1 * pr17 - x63 * pr145) * pr125 + x571;
-    let x573 = x207 + me * (x66 + x1 * x395);
-    let x574 = x571 + x47 * pr60;
-    let x575 = me * (pr5 * pr147 + x0 * x565) + (x1 * pr10 + x0 * x10) * pr7;
-    let x576 = x39 * x238;
-    let x577 = x39 * (x237 + x488);
-    let x578 = x188 * x495;
-    let x579 = x188 * x290;
-    let x580 = x77 * x313;
-    let x581 = x77 * x504;
-    let x582 = x2 * x92;
-    let x583 = u3 - x3 * x85 - x582;
-    let x584 = x88 * pr11;
-    let x585 = x584 - x4 * x583;
-    let x586 = x88 * pr6;
-    let x587 = x5 * x583 + x586;
-    let pr154 = x2 * x84;
-    let x588 = pr154;
-    let x589 = u3 * (x2 * x100 - ic22 * (x588 - x85 * pr4));
-    let x590 = u3 * ic11 * x585;
+    let x525 = me * (pr5 * pr142 - x1 * x524) + (x0 * pr10 - x1 * x9) * pr7;
+    let x526 = x187 - me * (x60 - x0 * x361);
+    let x527 = x176 * pr27 + x348 * pr81 + x0 * pr128;
+    let x528 = x471 * pr81 + x0 * pr180;
+    let x529 = mc * (x42 - x36 * pr27) + mf * (x169 - x66 * pr27)
+        + me * (x165 - x178 * pr27);
+    let x530 = x41 * pr49;
+    let x531 = (x1 * pr17 - x56 * pr145) * pr125 + x530;
+    let x532 = x180 + me * (x59 + x1 * x361);
+    let x533 = x530 + x41 * pr60;
+    let x534 = me * (pr5 * pr147 + x0 * x524) + (x1 * pr10 + x0 * x9) * pr7;
+    let x535 = x33 * x209;
+    let x536 = x33 * (x208 + x448);
+    let x537 = x164 * x455;
+    let x538 = x164 * x257;
+    let x539 = x69 * x280;
+    let x540 = x69 * x464;
+    let x541 = x2 * x80;
+    let x542 = u3 - x3 * x74 - x541;
+    let x543 = x77 * pr11;
+    let x544 = x543 - x4 * x542;
+    let x545 = x77 * pr6;
+    let x546 = x5 * x542 + x545;
+    let pr154 = x2 * x73;
+    let x547 = u3 * (x2 * x88 - ic22 * (pr154 - x74 * pr4));
+    let x548 = u3 * ic11 * x544;
     let pr103 = u3 * ic31;
-    let x591 = x587 * pr103;
-    let pr187 = x85 * pr1;
-    let x592 = x217 * pr187;
-    let x593 = ic22 * x88;
-    let x594 = x4 * x97;
-    let x595 = x5 * x100;
-    let x596 = x593 + x594 + x595;
-    let x597 = x84 * x220 * pr1;
-    let x598 = x83 * x217 * pr1;
-    let pr153 = x2 * x83;
-    let x599 = pr153;
-    let x600 = u3 - x3 * x110 - x582;
-    let x601 = x588 - x110 * pr4;
-    let x602 = u3 * (id11 * x601 - id22 * x601);
+    let x549 = x546 * pr103;
+    let pr187 = x74 * pr1;
+    let x550 = x189 * pr187;
+    let x551 = ic22 * x77;
+    let x552 = x4 * x85;
+    let x553 = x5 * x88;
+    let x554 = x551 + x552 + x553;
+    let x555 = x73 * x191 * pr1;
+    let x556 = x72 * x189 * pr1;
+    let pr153 = x2 * x72;
+    let x557 = u3 - x3 * x96 - x541;
+    let x558 = pr154 - x96 * pr4;
+    let x559 = u3 * (id11 * x558 - id22 * x558);
     let pr104 = u3 * id11;
-    let x603 = (x584 - x4 * x600) * pr104;
-    let x604 = x599 - x110 * pr9;
-    let x605 = x6 * x10;
-    let x606 = x7 * x14;
-    let x607 = x19 - x605 + x606;
-    let x608 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x609 = x605 - x606;
-    let pr52 = x3 * x4.powi(2i32);
-    let x610 = x5 * x609 + pr52;
-    let x611 = x126 + x127 + x128 - x557 - x608;
-    let pr190 = x607 * pr14;
-    let x612 = x10 * pr190;
-    let pr110 = u3 * x610;
-    let pr109 = u3 * x474;
-    let x613 = u4 * (x7 * pr110 - pr16 * pr109);
-    let x614 = u3 * (x266 + x268 - x304 + x611 * pr10 - x11 * x337 - x612) + x613;
-    let pr166 = x4 * x607;
-    let x615 = pr1 * pr166;
-    let pr189 = x474 * pr14;
-    let x616 = u4 * pr189;
-    let x617 = u3 * u5 * x609;
-    let x618 = u3 * (x4 * (x2 * x346 - x615) - x5 * (x126 + x127 + x128 + x557 - x608))
-        - x616 + x617;
-    let x619 = x14 * x120;
-    let x620 = u3 * (x14 * x144 - ie22 * (x619 - x119 * pr4));
-    let x621 = ie11 * x614;
-    let x622 = ie31 * x618;
-    let pr106 = u3 * x119;
-    let x623 = x402 * pr106;
-    let x624 = x14 * pr190;
-    let x625 = u4 * (pr53 * pr109 + x6 * pr110);
-    let x626 = u3 * (x140 * pr4 + x10 * x144);
-    let x627 = ie22
-        * (u3 * (x391 + x392 - x558 + x611 * pr0 + x15 * x337 + x624) - x625);
-    let x628 = u3 * x120 * x399;
-    let x629 = u3 * x118 * x402;
-    let x630 = ie22 * (x415 + x416);
-    let x631 = x14 * x140;
-    let x632 = ie31 * x614;
-    let x633 = ie33 * x618;
-    let x634 = x399 * pr106;
-    let x635 = x126 + x128 + x167 - x557 - x608;
-    let x636 = x619 - x164 * pr4;
-    let x637 = u3 * (if11 * x636 - if22 * x636);
-    let x638 = if11
-        * (x613 + u3 * (x266 + x268 - x304 - x612 + x635 * pr10 - x11 * x364));
-    let x639 = u3 * (x391 + x392 - x558 + x624 + x635 * pr0 + x15 * x364);
-    let x640 = x625 - x639;
-    let x641 = if11 * x424;
-    let x642 = if22 * x424;
-    let x643 = if11
-        * (x616 - x617
-            + u3 * (x4 * (x615 - x2 * x377) + x5 * (x126 + x128 + x167 + x557 - x608)));
-    let x644 = x400 - x401 + x3 * x217;
-    let x645 = ie22 * x14 + if22 * x14;
-    let pr51 = x2 * x188;
-    let pr50 = x2 * x77;
-    let x646 = pr20 * pr30
-        + x4 * (x3 * x220 + if11 * (x19 - x605) + x7 * x645 - x6 * x399)
-        + me * (x196 * pr13 + pr2 * pr51) + mf * (x200 * pr12 + pr3 * pr50) - x5 * x644;
-    let x647 = x2 * (ic22 + id22) + x6 * x645 + x7 * (x397 - x398 + if11 * x10)
-        + mc * (x2 * x39.powi(2i32) - x44 * pr152)
-        + me * (x2 * x188.powi(2i32) + x205 * x513)
-        + mf * (x2 * x77.powi(2i32) + x74 * x502);
-    let x648 = x6 * pr12;
-    let pr98 = x63 * x188;
-    let pr24 = x4 * x63;
-    let x649 = x400 - me * (pr5 * pr13 + x7 * (pr11 * pr98 + x513 * pr24))
-        - (x648 + x7 * (x77 * pr11 + x4 * x502)) * pr7 - x224 * pr4;
-    let x650 = x14.powi(2i32) * ir0;
-    let pr179 = x14.powi(2i32) * x15.powi(2i32);
-    let x651 = pr179 * ir0.powi(3i32);
-    let x652 = x14 * ir0;
-    let pr97 = x14 * x15.powi(2i32);
-    let x653 = pr97 * ir0.powi(3i32);
-    let x654 = x652 + x653;
-    let x655 = x585 * pr103 - u3 * ic33 * x587 + x220 * pr187
-        - u3 * (x2 * x97 + ic22 * (x599 - x85 * pr9)) - u3 * (id22 * x604 - id11 * x604)
-        - (x586 + x5 * x600) * pr104 + u3 * (x630 - x631) + x632 - x633 - x634
-        - u3 * (x641 - x642) + x643;
-    let x656 = pr134;
-    let pr58 = rr.powi(2i32) * md;
+    let x560 = (x543 - x4 * x557) * pr104;
+    let x561 = pr153 - x96 * pr9;
+    let x562 = x6 * x9;
+    let x563 = x7 * x12;
+    let x564 = pr9 - x562 + x563;
+    let x565 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x566 = x562 - x563;
+    let pr52 = x3 * x4.powi(2);
+    let x567 = x5 * x566 + pr52;
+    let x568 = x108 + x109 + x110 - pr46 - x565;
+    let pr190 = x564 * pr14;
+    let x569 = x9 * pr190;
+    let pr110 = u3 * x567;
+    let pr109 = u3 * x437;
+    let x570 = u4 * (x7 * pr110 - pr16 * pr109);
+    let x571 = u3 * (x234 + x236 - x271 + x568 * pr10 - x10 * x303 - x569) + x570;
+    let pr166 = x4 * x564;
+    let x572 = pr1 * pr166;
+    let pr189 = x437 * pr14;
+    let x573 = u4 * pr189;
+    let x574 = u3 * u5 * x566;
+    let x575 = u3 * (x4 * (x2 * x312 - x572) - x5 * (x108 + x109 + x110 + pr46 - x565))
+        - x573 + x574;
+    let x576 = x12 * x102;
+    let x577 = u3 * (x12 * x124 - ie22 * (x576 - x101 * pr4));
+    let x578 = ie11 * x571;
+    let x579 = ie31 * x575;
+    let pr106 = u3 * x101;
+    let x580 = x368 * pr106;
+    let x581 = x12 * pr190;
+    let x582 = u4 * (pr53 * pr109 + x6 * pr110);
+    let x583 = u3 * (x122 * pr4 + x9 * x124);
+    let x584 = ie22
+        * (u3 * (x357 + x358 - x517 + x568 * pr0 + x13 * x303 + x581) - x582);
+    let x585 = u3 * x102 * x365;
+    let x586 = u3 * x100 * x368;
+    let x587 = ie22 * (x381 + x382);
+    let x588 = x12 * x122;
+    let x589 = ie31 * x571;
+    let x590 = ie33 * x575;
+    let x591 = x365 * pr106;
+    let x592 = x108 + x110 + x145 - pr46 - x565;
+    let x593 = x576 - x142 * pr4;
+    let x594 = u3 * (if11 * x593 - if22 * x593);
+    let x595 = if11
+        * (x570 + u3 * (x234 + x236 - x271 - x569 + x592 * pr10 - x10 * x330));
+    let x596 = u3 * (x357 + x358 - x517 + x581 + x592 * pr0 + x13 * x330);
+    let x597 = x582 - x596;
+    let x598 = if11 * x390;
+    let x599 = if22 * x390;
+    let x600 = if11
+        * (x573 - x574
+            + u3 * (x4 * (x572 - x2 * x343) + x5 * (x108 + x110 + x145 + pr46 - x565)));
+    let x601 = x366 - x367 + x3 * x189;
+    let x602 = ie22 * x12 + if22 * x12;
+    let pr51 = x2 * x164;
+    let pr50 = x2 * x69;
+    let x603 = pr20 * pr30
+        + x4 * (x3 * x191 + if11 * (pr9 - x562) + x7 * x602 - x6 * x365)
+        + me * (x172 * pr13 + pr2 * pr51) + mf * (x174 * pr12 + pr3 * pr50) - x5 * x601;
+    let x604 = x2 * (ic22 + id22) + x6 * x602 + x7 * (x363 - x364 + if11 * x9)
+        + mc * (x2 * x33.powi(2) - x38 * pr152) + me * (x2 * x164.powi(2) + x178 * x473)
+        + mf * (x2 * x69.powi(2) + x66 * x462);
+    let x605 = x6 * pr12;
+    let pr98 = x56 * x164;
+    let pr24 = x4 * x56;
+    let x606 = x366 - me * (pr5 * pr13 + x7 * (pr11 * pr98 + x473 * pr24))
+        - (x605 + x7 * (x69 * pr11 + x4 * x462)) * pr7 - x195 * pr4;
+    let x607 = x12.powi(2) * ir0;
+    let pr179 = x12.powi(2) * x13.powi(2);
+    let x608 = pr179 * ir0.powi(3);
+    let x609 = x12 * ir0;
+    let pr97 = x12 * x13.powi(2);
+    let x610 = pr97 * ir0.powi(3);
+    let x611 = x609 + x610;
+    let x612 = x544 * pr103 - u3 * ic33 * x546 + x191 * pr187
+        - u3 * (x2 * x85 + ic22 * (pr153 - x74 * pr9)) - u3 * (id22 * x561 - id11 * x561)
+        - (x545 + x5 * x557) * pr104 + u3 * (x587 - x588) + x589 - x590 - x591
+        - u3 * (x598 - x599) + x600;
+    let pr58 = rr.powi(2) * md;
     let pr113 = u4 * pr58;
-    let x657 = x656 + 2.0 * pr113;
-    let x658 = x42 * x232;
-    let x659 = x39 * x517;
-    let x660 = x205 * x262;
-    let x661 = x188 * x523;
-    let x662 = x77 * x536;
-    let x663 = x74 * x300;
-    let x664 = ic11 * x324;
-    let x665 = x2 * x524;
-    let x666 = u7 + x80 + x82 - x84;
-    let x667 = x78 - x81 + x133 - x134;
-    let x668 = x4 * x666;
-    let x669 = x5 * x667 - x668;
-    let x670 = x4 * x667;
-    let x671 = x3 * (x121 + x670);
-    let pr31 = x6 * x84;
-    let x672 = x10 * pr31;
-    let pr35 = x7 * x84;
-    let x673 = x14 * pr35;
-    let x674 = x5 * x666;
+    let x613 = pr134 + 2.0 * pr113;
+    let x614 = x36 * x203;
+    let x615 = x33 * x477;
+    let x616 = x178 * x231;
+    let x617 = x164 * x483;
+    let x618 = x69 * x496;
+    let x619 = x66 * x267;
+    let x620 = ic11 * x290;
+    let x621 = x2 * x484;
+    let x622 = u7 + x71 + pr22 - x73;
+    let x623 = x70 - pr44 + x115 - x116;
+    let x624 = x4 * x622;
+    let x625 = x5 * x623 - x624;
+    let x626 = x4 * x623;
+    let x627 = x3 * (x103 + x626);
+    let pr31 = x6 * x73;
+    let x628 = x9 * pr31;
+    let pr35 = x7 * x73;
+    let x629 = x12 * pr35;
+    let x630 = x5 * x622;
     let pr70 = u3 * x5;
-    let x675 = x94 - x125 * pr70
-        + x4 * (u3 * (x671 - x672 + x673 - x3 * x337) + u4 * x348);
-    let x676 = x263 + x670 + x674;
-    let x677 = u7 * pr35;
-    let x678 = u3 * (x412 + x665 - x10 * x669) + x676 * pr55 - x677 - x6 * x675;
-    let x679 = x93
-        - u3 * (x4 * x347 + x5 * (x671 - x672 + x673) - x3 * (x4 * x669 + x5 * x346))
-        - x348 * pr22;
-    let x680 = ie33 * x83 + ie31 * pr31;
-    let x681 = x120 * pr35;
-    let x682 = ie11 * x678;
-    let x683 = x144 * pr35;
-    let x684 = x119 * x680;
-    let x685 = ie31 * x679;
-    let x686 = ie22 * (x681 - x83 * x119);
-    let x687 = x2 * x544;
-    let x688 = u7 * pr31;
-    let x689 = ie31 * x83 + ie11 * pr31;
-    let x690 = ie22 * (u3 * (x413 - x687 + x14 * x669) + x688 - x676 * pr38 - x7 * x675);
-    let x691 = x120 * x689;
-    let x692 = x144 * pr31;
-    let x693 = x118 * x680;
-    let x694 = x118 * pr35;
-    let x695 = ie31 * x678;
-    let x696 = x119 * x689;
-    let x697 = ie33 * x679;
-    let x698 = x78 - x81 + x133 - x170;
-    let x699 = x668 - x5 * x698;
-    let x700 = x4 * x698;
-    let x701 = x3 * (x121 + x700);
-    let x702 = x94 - x166 * pr70
-        - x4 * (u3 * (x672 - x673 - x701 + x3 * x364) - u4 * x379);
-    let x703 = x263 + x674 + x700;
-    let x704 = x83 * x164;
-    let x705 = if11
-        * (x677 - x681 - u3 * (x412 + x665 + x10 * x699) - x703 * pr55 + x6 * x702
-            + x704);
-    let x706 = if22 * (x681 - x704);
-    let x707 = x688 + u3 * (x413 - x687 - x14 * x699) - x703 * pr38 - x7 * x702;
-    let x708 = u3
-        * (x3 * (x4 * x699 - x5 * x377) + x4 * x378 - x5 * (x672 - x673 - x701));
-    let x709 = x379 * pr22;
-    let x710 = x164 * pr31;
-    let x711 = x2 * x109;
-    let x712 = x2 * x106;
-    let x713 = x2 * x163;
+    let x631 = x82 - x107 * pr70
+        + x4 * (u3 * (x627 - x628 + x629 - x3 * x303) + u4 * x314);
+    let x632 = pr120 + x626 + x630;
+    let x633 = u7 * pr35;
+    let x634 = u3 * (x378 + x621 - x9 * x625) + x632 * pr55 - x633 - x6 * x631;
+    let x635 = x81
+        - u3 * (x4 * x313 + x5 * (x627 - x628 + x629) - x3 * (x4 * x625 + x5 * x312))
+        - x314 * pr22;
+    let x636 = ie33 * x72 + ie31 * pr31;
+    let x637 = x102 * pr35;
+    let x638 = ie11 * x634;
+    let x639 = x124 * pr35;
+    let x640 = x101 * x636;
+    let x641 = ie31 * x635;
+    let x642 = ie22 * (x637 - x72 * x101);
+    let x643 = x2 * x504;
+    let x644 = u7 * pr31;
+    let x645 = ie31 * x72 + ie11 * pr31;
+    let x646 = ie22 * (u3 * (x379 - x643 + x12 * x625) + x644 - x632 * pr38 - x7 * x631);
+    let x647 = x102 * x645;
+    let x648 = x124 * pr31;
+    let x649 = x100 * x636;
+    let x650 = x100 * pr35;
+    let x651 = ie31 * x634;
+    let x652 = x101 * x645;
+    let x653 = ie33 * x635;
+    let x654 = x70 - pr44 + x115 - x148;
+    let x655 = x624 - x5 * x654;
+    let x656 = x4 * x654;
+    let x657 = x3 * (x103 + x656);
+    let x658 = x82 - x144 * pr70
+        - x4 * (u3 * (x628 - x629 - x657 + x3 * x330) - u4 * x345);
+    let x659 = pr120 + x630 + x656;
+    let x660 = x72 * x142;
+    let x661 = if11
+        * (x633 - x637 - u3 * (x378 + x621 + x9 * x655) - x659 * pr55 + x6 * x658
+            + x660);
+    let x662 = if22 * (x637 - x660);
+    let x663 = x644 + u3 * (x379 - x643 - x12 * x655) - x659 * pr38 - x7 * x658;
+    let x664 = u3
+        * (x3 * (x4 * x655 - x5 * x343) + x4 * x344 - x5 * (x628 - x629 - x657));
+    let x665 = x345 * pr22;
+    let x666 = x142 * pr31;
+    let x667 = x2 * x95;
+    let x668 = x2 * x93;
+    let x669 = x2 * x141;
     let pr80 = mc * x2;
-    let x714 = x4
-        * (x155 + x156 - x218 - x712 - x160 * pr42
-            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x475 - 1.0)) * pr6)
-        + (x39.powi(2i32) + x42 * x44) * pr80
-        + me * (x2 * (x188.powi(2i32) + x196 * x205) - x205 * pr91)
-        + mf * (x2 * (x77.powi(2i32) + x74 * x200) - x74 * pr92)
-        - x5 * (x221 + if11 * (x20 + x222) + x223 - x7 * (x154 + x175) + x711 + x713);
-    let pr155 = x2 * x160;
-    let x715 = mc * (x42 * pr20 + x44 * pr20) + me * (x205 * pr13 + x185 * x188)
-        + mf * (x74 * pr12 + x77 * x192) - x7 * (pr155 - x6 * x225 * pr6);
-    let x716 = x4 * x77;
-    let x717 = x5 * x74;
-    let x718 = x5 * x192;
-    let x719 = x2 * (x161 + x5 * x224)
+    let x670 = x4
+        * (x134 + x135 - x190 - x668 - x138 * pr42
+            - (x7.powi(2) * (ie22 + if22) + if11 * (x438 - 1.0)) * pr6)
+        + (x33.powi(2) + x36 * x38) * pr80
+        + me * (x2 * (x164.powi(2) + x172 * x178) - x178 * pr91)
+        + mf * (x2 * (x69.powi(2) + x66 * x174) - x66 * pr92)
+        - x5 * (x192 + if11 * (pr11 + x193) + x194 - x7 * (x133 + pr40) + x667 + x669);
+    let pr155 = x2 * x138;
+    let x671 = mc * (x36 * pr20 + x38 * pr20) + me * (x178 * pr13 + x161 * x164)
+        + mf * (x66 * pr12 + x69 * x168) - x7 * (pr155 - x6 * x196 * pr6);
+    let x672 = x4 * x69;
+    let x673 = x5 * x66;
+    let x674 = x5 * x168;
+    let x675 = x2 * (x139 + x5 * x195)
         - me
-            * (x7 * (pr4 * pr98 - x185 * pr17 - x3 * (x188 * pr24 + x205 * pr17))
-                + x205 * pr90)
-        - (x7 * (x77 * pr4 - x718 - x3 * (x716 + x717)) + x74 * pr42) * pr7;
-    let x720 = x3 * x71;
-    let x721 = x15.powi(2i32) * ir0.powi(3i32);
-    let x722 = x17 + x721;
-    let x723 = if22 * (u8d + x137 + x373 - x374 - x375);
-    let x724 = x102 + x325 + 2.0 * x326 + x6 * (x145 - x146 - x173 - x350 - x351 - x370)
-        - x85 * x407 - ic33 * x322 - ie22 * (x694 - x119 * pr31) - x695 + x140 * pr35
-        - x696 - x697 - if11 * (x93 - x694 - x708 - x709 + x710) - if22 * (x694 - x710)
-        - x7 * (x147 - x148 + x359 + x723);
-    let x725 = u2d * x206;
-    let x726 = u1d * x213;
-    let x727 = x188 * x547;
-    let x728 = ie11 * x358;
-    let x729 = ie22 * x345;
-    let x730 = x118.powi(2i32);
-    let x731 = ie22 * (x119.powi(2i32) - x730);
-    let x732 = ie31 * x358;
-    let x733 = 2.0 * u7 + x80 + x82;
+            * (x7 * (pr4 * pr98 - x161 * pr17 - x3 * (x164 * pr24 + x178 * pr17))
+                + x178 * pr90)
+        - (x7 * (x69 * pr4 - x674 - x3 * (x672 + x673)) + x66 * pr42) * pr7;
+    let x676 = x3 * x64;
+    let x677 = x13.powi(2) * ir0.powi(3);
+    let x678 = ir0 + x677;
+    let x679 = if22 * (u8d + x119 + x339 - x340 - x341);
+    let x680 = x90 + x291 + 2.0 * x292 + x6 * (x125 - x126 - x151 - x316 - x317 - x336)
+        - x74 * x373 - ic33 * x288 - ie22 * (x650 - x101 * pr31) - x651 + x122 * pr35
+        - x652 - x653 - if11 * (x81 - x650 - x664 - x665 + x666) - if22 * (x650 - x666)
+        - x7 * (x127 - x128 + x325 + x679);
+    let x681 = u2d * x179;
+    let x682 = u1d * x186;
+    let x683 = x164 * x507;
+    let x684 = ie11 * x324;
+    let x685 = ie22 * x311;
+    let x686 = x100.powi(2);
+    let x687 = ie22 * (x101.powi(2) - x686);
+    let x688 = ie31 * x324;
+    let x689 = 2.0 * u7 + x71 + pr22;
     let pr95 = x6 * x7;
     let pr174 = x7 * pr16;
     let pr122 = u8 * pr10;
-    let x734 = if11
-        * (x137 + u4 * (x5 * (x7 * x379 + u8 * pr95) - u8 * pr174 - x6 * x369)
-            + u3 * (x355 - x356 + x372 + x4 * (x7 * x166 - x6 * x425) - x10 * pr122)
-            - x733 * pr115 - x118 * x120);
-    let x735 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x379) + u8 * x5 * x6.powi(2i32) - x7 * x369);
-    let x736 = u3 * (x333 - x334 + x368 + x14 * pr122 - x4 * (x6 * x166 + x7 * x425));
-    let x737 = x733 * pr77;
-    let x738 = x136 - x735 - x736 - x737;
-    let x739 = x119 * x164;
-    let x740 = if22 * (x730 - x739);
+    let x690 = if11
+        * (x119 + u4 * (x5 * (x7 * x345 + u8 * pr95) - u8 * pr174 - x6 * x335)
+            + u3 * (x321 - x322 + x338 + x4 * (x7 * x144 - x6 * x391) - x9 * pr122)
+            - x689 * pr115 - x100 * x102);
+    let x691 = u4
+        * (x5 * (u8 * x7.powi(2) - x6 * x345) + u8 * x5 * x6.powi(2) - x7 * x335);
+    let x692 = u3 * (x299 - x300 + x334 + x12 * pr122 - x4 * (x6 * x144 + x7 * x391));
+    let x693 = x689 * pr77;
+    let x694 = x118 - x691 - x692 - x693;
+    let x695 = x101 * x142;
+    let x696 = if22 * (x686 - x695);
     let pr171 = x6 * pr52;
-    let x741 = if11
-        * (x730 - u3 * (x5 * x425 - u8 * pr171) - u8 * pr111 + u8 * pr77 - x739);
-    let x742 = x188 * pr5;
-    let pr164 = x4 * x7.powi(2i32);
-    let x743 = x63.powi(2i32) * pr164;
-    let x744 = x154 + x175 - ie11 * x15 - if11 * x15;
-    let x745 = x151 + x152 + if11 * x11 - ie22 * x11 - if22 * x11;
+    let x697 = if11
+        * (x686 - u3 * (x5 * x391 - u8 * pr171) - u8 * pr111 + u8 * pr77 - x695);
+    let x698 = x164 * pr5;
+    let pr164 = x4 * x7.powi(2);
+    let x699 = x56.powi(2) * pr164;
+    let x700 = x133 + pr40 - ie11 * x13 - if11 * x13;
+    let x701 = x131 + pr88 + if11 * x10 - ie22 * x10 - if22 * x10;
     let pr65 = x5 * pr2;
-    let x746 = x15 * pr87 - x4 * (x6 * x744 + x7 * x745)
-        - me * (x2 * (x196 * pr18 + x188 * pr65) + x3 * (x742 - x743))
-        - (x648 - x7 * (d3 * x3 * pr0 - x2 * (x226 + x4 * x200))) * pr7;
-    let x747 = 2.0 * x22 + 2.0 * x76;
-    let x748 = x6 * x745 - me * (x205 * x395 + x185 * pr65 + 2.0 * (pr13 * pr18))
-        - (x7 * (x718 + x747 * pr4) + x14 * x74) * pr7 - x7 * x744;
+    let x702 = x13 * pr87 - x4 * (x6 * x700 + x7 * x701)
+        - me * (x2 * (x172 * pr18 + x164 * pr65) + x3 * (x698 - x699))
+        - (x605 - x7 * (d3 * x3 * pr0 - x2 * (x197 + x4 * x174))) * pr7;
+    let x703 = 2.0 * x17 + 2.0 * x68;
+    let x704 = x6 * x701 - me * (x178 * x361 + x161 * pr65 + 2.0 * (pr13 * pr18))
+        - (x7 * (x674 + x703 * pr4) + x12 * x66) * pr7 - x7 * x700;
     let pr159 = x2 * pr0;
-    let pr169 = x6 * x77;
-    let x749 = ie31 * x15
+    let pr169 = x6 * x69;
+    let x705 = ie31 * x13
         + me
-            * (x6 * (x185 * pr24 - pr9 * pr98 - x63.powi(2i32) * pr159)
-                + x7 * (x395 * pr24 - x63 * pr51 + x63.powi(2i32) * pr0 * pr9))
-        - (x77 * pr34 + pr9 * pr169 - x192 * pr10) * pr7;
-    let pr54 = x11 * x14;
-    let x750 = pr54 * ir0;
-    let pr182 = x15.powi(2i32) * pr54;
-    let x751 = pr182 * ir0.powi(3i32);
-    let x752 = x11 * ir0;
-    let pr177 = x11 * x15.powi(2i32);
-    let x753 = pr177 * ir0.powi(3i32);
-    let x754 = x752 + x753;
-    let x755 = x28 - rf * (x387 - x7 * x754);
-    let x756 = x421 - x422 - x731 - x732 + x740 - x741;
-    let x757 = x15.powi(4i32) * ir0.powi(3i32);
-    let x758 = x5 * x654 * pr29;
-    let x759 = x620 + x621 - x622 + x623 + x637 + x638;
-    let x760 = x626 + x627 - x628 + x629 - if22 * x640;
-    let x761 = x7 * (x430 - x431 + x74 * pr7 - x225 * pr16) + x205 * pr60;
-    let x762 = x4 * x224 - x432 + me * (x742 + x743) + (pr169 + d3 * pr164) * pr7;
-    let x763 = x682 + x683 - x684 + x685 - x686 - x705 - x706;
-    let x764 = if22 * x707;
-    let x765 = x414 + x690 + x691 - x692 - x693 + x764;
-    let pr100 = x510 * pr41;
-    let x766 = u1d * pr100;
-    let pr99 = x510 * pr33;
-    let x767 = u2d * pr99;
-    let x768 = lam_1
-        * (x35
+            * (x6 * (x161 * pr24 - pr9 * pr98 - x56.powi(2) * pr159)
+                + x7 * (x361 * pr24 - x56 * pr51 + x56.powi(2) * pr0 * pr9))
+        - (x69 * pr34 + pr9 * pr169 - x168 * pr10) * pr7;
+    let pr54 = x10 * x12;
+    let x706 = pr54 * ir0;
+    let pr182 = x13.powi(2) * pr54;
+    let x707 = pr182 * ir0.powi(3);
+    let x708 = x10 * ir0;
+    let pr177 = x10 * x13.powi(2);
+    let x709 = pr177 * ir0.powi(3);
+    let x710 = x708 + x709;
+    let x711 = pr3 - rf * (x353 - x7 * x710);
+    let x712 = x387 - x388 - x687 - x688 + x696 - x697;
+    let x713 = x13.powi(4) * ir0.powi(3);
+    let x714 = x5 * x611 * pr29;
+    let x715 = x577 + x578 - x579 + x580 + x594 + x595;
+    let x716 = x583 + x584 - x585 + x586 - if22 * x597;
+    let x717 = x7 * (x396 - x397 + x66 * pr7 - x196 * pr16) + x178 * pr60;
+    let x718 = x4 * x195 - x398 + me * (x698 + x699) + (pr169 + d3 * pr164) * pr7;
+    let x719 = x638 + x639 - x640 + x641 - x642 - x661 - x662;
+    let x720 = if22 * x663;
+    let x721 = x380 + x646 + x647 - x648 - x649 + x720;
+    let pr100 = x470 * pr41;
+    let x722 = u1d * pr100;
+    let pr99 = x470 * pr33;
+    let x723 = u2d * pr99;
+    let x724 = lam_1
+        * (x29
             + x4
-                * (x720
+                * (x676
                     - (x2
-                        * (2.0 * x652 + 5.0 * x653 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr97 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x385)
+                        * (2.0 * x609 + 5.0 * x610 - x12 * ir0.powi(3)
+                            - 3.0 * (pr97 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x351)
                         * pr29));
-    let x769 = x4
-        * (me * x7.powi(2i32) * x63.powi(2i32) - x6.powi(2i32) * x225
-            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x158 + x159 - x77 * pr7) - pr5 * pr83;
-    let x770 = ie31 * pr0 + me * (x196 * pr2 - x63.powi(2i32) * pr174)
-        + (rr - x27 - d3 * pr16 + x73) * pr49;
-    let x771 = x6 * x754;
-    let x772 = pr172 * ir0;
-    let x773 = x146 + x173 + x350 + x351 + x370 - x419 + x420 - x729 - if22 * x738;
+    let x725 = x4
+        * (me * x7.powi(2) * x56.powi(2) - x6.powi(2) * x196
+            - x7.powi(2) * (ie11 - ie22 + if11 - if22 - d3.powi(2) * mf))
+        + x6 * (x137 + pr87 - x69 * pr7) - pr5 * pr83;
+    let x726 = ie31 * pr0 + me * (x172 * pr2 - x56.powi(2) * pr174)
+        + (rr - x22 - d3 * pr16 + x65) * pr49;
+    let x727 = x6 * x710;
+    let x728 = pr172 * ir0;
+    let x729 = x126 + x151 + x316 + x317 + x336 - x385 + x386 - x685 - if22 * x694;
     let pr79 = d3 * g;
-    let x774 = x14 * pr79;
-    let x775 = u1d * x512;
-    let x776 = u2d * x569;
-    let x777 = lam_1
-        * (x36
+    let x730 = x12 * pr79;
+    let x731 = u1d * x472;
+    let x732 = u2d * x528;
+    let x733 = lam_1
+        * (x30
             + rf
-                * (2.0 * x388 + 2.0 * x750 + 5.0 * x751 - pr176 * ir0.powi(3i32)
-                    - pr54 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr54 * ir0.powi(5i32))));
-    let x778 = x593 + x594 + x595 + x656;
-    let x779 = d2 + rf * x7.powi(2i32) * x722 * pr6;
-    let x780 = ie31 * x6 - me * x6 * (x205 * pr24 + x188 * pr17)
-        - x6 * (x4 * x74 + x226) * pr7;
-    let x781 = g * x2 * pr18;
-    let x782 = lam_1
-        * (x28
+                * (2.0 * x354 + 2.0 * x706 + 5.0 * x707 - pr176 * ir0.powi(3)
+                    - pr54 * ir0.powi(3) - 3.0 * (pr182 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr54 * ir0.powi(5))));
+    let x734 = x551 + x552 + x553 + pr134;
+    let x735 = d2 + rf * x7.powi(2) * x678 * pr6;
+    let x736 = ie31 * x6 - me * x6 * (x178 * pr24 + x164 * pr17)
+        - x6 * (x4 * x66 + x197) * pr7;
+    let x737 = g * x2 * pr18;
+    let x738 = lam_1
+        * (pr3
             + rf
                 * (x7
-                    * (2.0 * x752 + 5.0 * x753 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr177 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x385))
-        * pr6;
-    let x783 = x10 * ir0;
-    let x784 = x138 + x139 + if11 * x118 - x480 - pr86;
-    let x785 = x141 + x172 - x479;
-    let x786 = u5 * (2.0 * x40 - 2.0 * x41);
-    let pr64 = x3 * x44;
-    let x787 = u3 * (x18 + pr64 - x227) - x786;
-    let x788 = 2.0 * x37 + 2.0 * x38;
-    let x789 = 2.0 * x43 + x788 * pr46 + 2.0 * (x44 * pr19);
-    let x790 = 2.0 * x248 + u3 * (2.0 * x24 + 2.0 * x53 - x54 + x184 + x3 * x182)
-        - x4 * (2.0 * x246 - 2.0 * x253 + d2 * pr1);
-    let x791 = x22 + x50 + x51 + x65 + x76 + x187;
-    let x792 = x270 + x279 + x280 + u3 * x791 + x2 * (x243 + u4 * x183)
-        - x3 * (x272 - x273 - x274 - u5 * (x21 + x65));
-    let x793 = 2.0 * x32 + x292 + u3 * (2.0 * x24 + 2.0 * x191) - u5 * (2.0 * x27 - x73);
-    let x794 = 2.0 * x22 + x76;
-    let x795 = 2.0 * (pr9 * pr114) + x301 + x305
-        + x4 * (u3 * x71 + x3 * (u5 * d1 + u5 * x71) - d2 * pr19) + u3 * x794
-        - u4 * (x72 - x2 * x182);
-    let x796 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
-    let x797 = x483 - x2 * (2.0 * rr - x40 + x41);
-    let pr191 = x796 * pr15;
-    let x798 = pr191 - x788 * pr45;
-    let x799 = 2.0 * x255 + u4 * (2.0 * rr - x27 - x57 + x58 - x64 + x73 + x195);
-    let x800 = x25 + x55 + x56 + x197 - x198 - x276;
-    let x801 = 2.0 * x272 - 2.0 * x274 - x5 * (2.0 * x246 - 2.0 * x253);
-    let x802 = x3 * x799 + x2 * x801;
-    let x803 = 2.0 * x69 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x73);
-    let x804 = x25 + x72 - x201 - x276;
-    let x805 = 2.0 * u4 + 2.0 * x263;
-    let x806 = x302 - x805 * pr3 + u5 * x794;
-    let x807 = x3 * x803 - x2 * x806;
-    let x808 = 2.0 * (x42 * pr1) + x786;
-    let pr117 = u5 * x788;
-    let x809 = 2.0 * x515 + pr117;
-    let pr158 = x2 * x433;
-    let x810 = x3 * x808 + pr158;
-    let x811 = x27 + x57 - x58 + x64 - x73 - x195;
-    let x812 = 2.0 * x253 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x813 = 2.0 * x248 - x811 * pr1 + x4 * x812;
-    let x814 = 2.0 * x274 + u3 * (x180 + x521 + pr13) - x5 * x812;
-    let x815 = u4 * x791 + x811 * pr8;
-    let x816 = x3 * x813 - x2 * x815;
-    let x817 = 2.0 * x27 - 2.0 * x73;
-    let x818 = 2.0 * x292 - x4 * x434 - x817 * pr1;
-    let x819 = 2.0 * x302 + x5 * x434 + 2.0 * x532;
-    let x820 = u4 * x747 + x817 * pr8;
-    let x821 = x3 * x818 - x2 * x820;
-    let x822 = 2.0 * d3 + 2.0 * l3;
-    let pr101 = x822 * pr0;
-    let x823 = x6 * (u4 * x822 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
-    let x824 = 2.0 * x435 + u3 * (x36 + x14 * x63 + x394) - x822 * pr175;
-    let x825 = x7 * (2.0 * x244 + x822 * pr22) + pr8 * pr101;
-    let x826 = x3 * x823 + x2 * x825;
-    let x827 = (2.0 * u5 + 2.0 * x79) * pr0 + x6 * x805;
-    let x828 = 2.0 * x396 + 2.0 * x463 - 2.0 * x464;
-    let x829 = 2.0 * u7 + 2.0 * x80 + 2.0 * x82;
-    let pr59 = d3 * x827;
-    let pr69 = x829 * pr3;
-    let x830 = x3 * pr59 + x2 * pr69;
-    let x831 = x436 - x4 * x316;
-    let x832 = x437 + x5 * x316;
-    let x833 = x3 * x84;
-    let x834 = ic11 * x831;
-    let x835 = ic31 * x832;
-    let x836 = x217 * pr89;
-    let x837 = ic22 * (x85 * pr6 + x833);
-    let x838 = x220 * pr154;
-    let x839 = x217 * pr153;
-    let x840 = x3 * x83;
-    let x841 = x110 * pr6;
-    let x842 = id11 * (x436 + x833 - x4 * x330 + x841);
-    let x843 = id22 * (x833 + x841);
-    let x844 = x110 * pr11;
-    let x845 = x20 + x222 - x441;
-    let x846 = (x3 - x439 - x440) * pr22;
-    let pr25 = x14 * x15;
-    let pr68 = x10 * x11;
-    let x847 = u3 * (pr25 - x2 * pr52 + pr68);
-    let x848 = u7 * x3;
-    let x849 = x846 + x848 - x4 * (x122 + x123 - x124 + x847);
-    let x850 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x442) + u7 * pr11;
-    let x851 = x7 * x850;
-    let pr102 = x845 * pr14;
-    let x852 = x10 * pr102;
-    let x853 = x342 - x390 + x6 * x849 + x851 + x852;
-    let x854 = pr102;
-    let x855 = u4 * (x439 + x440);
-    let x856 = x443 + x4 * (x3 * (u4 + x121 + x336 + x854) - x855)
-        + x5 * (x122 + x123 - x124 + x318 + x847);
-    let x857 = x15 * x120;
-    let x858 = ie11 * x853;
-    let x859 = ie31 * x856;
-    let x860 = ie22 * (x857 + x119 * pr6);
-    let x861 = x6 * x850;
-    let x862 = x14 * pr102;
-    let x863 = ie22 * (x357 + x389 + x861 + x862 - x7 * x849);
-    let x864 = x15 * x118;
-    let x865 = ie22 * (x11 * x119 + x864);
-    let x866 = ie31 * x853;
-    let x867 = ie33 * x856;
-    let x868 = x846 + x848 - x4 * (x122 - x124 + x165 + x847);
-    let x869 = x164 * pr6;
-    let x870 = if11 * (x368 - x390 + x851 + x852 + x857 + x6 * x868 + x869);
-    let x871 = if22 * (x857 + x869);
-    let x872 = x372 + x389 + x861 + x862 - x7 * x868;
-    let x873 = x11 * x164;
-    let x874 = if11
-        * (x443 + x864 + x5 * (x122 - x124 + x165 + x318 + x847)
-            - x4 * (x855 - x3 * (u4 + x121 + x363 + x854)) + x873);
-    let x875 = if22 * (x864 + x873);
-    let x876 = x3 * x97 + x450 + x451 - ic31 * x831 + ic33 * x832 + x220 * pr89
-        + ic22 * (x85 * pr11 + x840) + id11 * (x437 - x840 + x5 * x330 - x844)
-        + id22 * (x840 + x844) - x865 - x866 + x867 + x874 - x875;
-    let x877 = u5 - x79;
-    let x878 = x877 * pr130;
-    let x879 = x877 * pr132;
-    let x880 = u5 + u6 - x79;
-    let x881 = id11 * (x5 * x110 - x5 * x880);
-    let pr167 = x4.powi(2i32) * x607;
-    let x882 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x883 = x131 * pr16 - x882 + x7 * x339;
-    let x884 = u3 * (2.0 * pr4 - x5 * pr166);
-    let x885 = x4 * x131 - x884;
-    let x886 = x120 * pr0;
-    let x887 = ie11 * x883;
-    let x888 = ie31 * x885;
-    let x889 = ie22 * (x5 * x119 - x886);
-    let x890 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x891 = ie22 * (x131 * pr53 + x890 - x6 * x339);
-    let x892 = ie31 * x883;
-    let x893 = ie33 * x885;
-    let x894 = x5 * x164;
-    let x895 = if22 * (x886 - x894);
-    let x896 = if11 * (x169 * pr16 - x882 + x886 + x7 * x366 - x894);
-    let x897 = x169 * pr53 + x890 - x6 * x366;
-    let x898 = if11 * (x4 * x169 - x884);
-    let x899 = x85 * x106 - x4 * pr61 - x4 * pr62 + x469 + x877 * pr133 - x877 * pr131
-        + id11 * (x4 * x110 - x4 * x880) - x4 * (x7 * x140 - ie22 * (x129 - x130)) + x892
-        - x893 + x4 * (if22 * x427 - if11 * x427) - x898;
-    let x900 = pr1 * pr58;
-    let x901 = x2 + x472 + x473;
-    let x902 = u7 + x80 - x82 - x901 * pr14;
-    let x903 = x901 * pr70;
-    let pr96 = x6 * x902;
-    let x904 = ie11 * pr96;
-    let x905 = x6 * (x142 + x143 - ie22 * x120);
-    let x906 = ie31 * (2.0 * x81 - x133 + 2.0 * x134 - x903);
-    let pr67 = x7 * x902;
-    let x907 = ie22 * pr67;
-    let x908 = x7 * (2.0 * x142 + x143 - ie11 * x120);
-    let x909 = ie31 * pr96;
-    let x910 = ie33 * (2.0 * x81 - x133 + x134 - x903);
-    let x911 = if11 * (x6 * x120 + pr96);
-    let x912 = 2.0 * x95 - x96 + x403 + ic22 * x83 + id22 * x83 + x6 * x140 + x7 * pr85
-        - x909 - x910 - ie22 * (x133 + x134) - if11 * (2.0 * x81 - 2.0 * x133 - x903)
-        - if22 * (x133 + x170);
-    let x913 = u3 * (x5 * x10 + pr171);
-    let x914 = ie11 * (x115 - x117 - x913);
-    let x915 = u3 * (x7 * pr52 - x5 * x14);
-    let x916 = x114 + x116 + x915;
-    let x917 = ie22 * x916;
-    let x918 = x113 - x913;
-    let x919 = if11 * (x113 - 2.0 * x115 + 2.0 * x117 + x913);
-    let x920 = pr63 - if11 * (x80 - pr189);
-    let x921 = x480 - if11 * (x112 - x915);
-    let x922 = x444 + x445 + x858 - x859 - x860 + x870 - x871;
-    let x923 = if22 * x872;
-    let x924 = x446 + x447 - x448 - x449 + x863 + x923;
-    let x925 = x461 - x462 - x887 + x888 - x889 + x895 - x896;
-    let x926 = if22 * x897;
-    let x927 = x465 + x466 - x467 - x468 + x891 + x926;
-    let x928 = x476 - x904 - x905 - x906 - x911;
+                    * (2.0 * x708 + 5.0 * x709 - x10 * ir0.powi(3)
+                        - 3.0 * (pr177 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x351)) * pr6;
+    let x739 = x9 * ir0;
+    let x740 = x120 + x121 + if11 * x100 - pr138 - pr86;
+    let x741 = pr136 + x150 - x442;
+    let x742 = u5 * (2.0 * x34 - 2.0 * x35);
+    let pr64 = x3 * x38;
+    let x743 = u3 * (x15 + pr64 - x198) - x742;
+    let x744 = 2.0 * x31 + 2.0 * x32;
+    let x745 = 2.0 * x37 + x744 * pr46 + 2.0 * (x38 * pr19);
+    let x746 = 2.0 * x218 + u3 * (2.0 * x19 + 2.0 * x47 - x48 + x160 + x3 * x158)
+        - x4 * (2.0 * x216 - 2.0 * x223 + d2 * pr1);
+    let x747 = x17 + x44 + x45 + x58 + x68 + x163;
+    let x748 = x238 + x246 + x247 + u3 * x747 + x2 * (x214 + u4 * x159)
+        - x3 * (pr112 - x240 - x241 - u5 * (x16 + x58));
+    let x749 = 2.0 * x26 + x259 + u3 * (2.0 * x19 + 2.0 * x167) - u5 * (2.0 * x22 - x65);
+    let x750 = 2.0 * x17 + x68;
+    let x751 = 2.0 * (pr9 * pr114) + x268 + x272
+        + x4 * (u3 * x64 + x3 * (u5 * d1 + u5 * x64) - d2 * pr19) + u3 * x750
+        - u4 * (pr92 - x2 * x158);
+    let x752 = 2.0 * rr - 2.0 * x34 + 2.0 * x35;
+    let x753 = pr152 - x2 * (2.0 * rr - x34 + x35);
+    let pr191 = x752 * pr15;
+    let x754 = pr191 - x744 * pr45;
+    let x755 = 2.0 * pr47 + u4 * (2.0 * rr - x22 - x51 + x52 - x57 + x65 + x171);
+    let x756 = x20 + x49 + x50 + pr91 - pr156 - x243;
+    let x757 = 2.0 * pr112 - 2.0 * x241 - x5 * (2.0 * x216 - 2.0 * x223);
+    let x758 = x3 * x755 + x2 * x757;
+    let x759 = 2.0 * x62 + u4 * (2.0 * rr - 2.0 * x22 + 2.0 * x65);
+    let x760 = x20 + pr92 - pr157 - x243;
+    let x761 = 2.0 * u4 + 2.0 * pr120;
+    let x762 = x269 - x761 * pr3 + u5 * x750;
+    let x763 = x3 * x759 - x2 * x762;
+    let x764 = 2.0 * (x36 * pr1) + x742;
+    let pr117 = u5 * x744;
+    let x765 = 2.0 * x475 + pr117;
+    let pr158 = x2 * x399;
+    let x766 = x3 * x764 + pr158;
+    let x767 = x22 + x51 - x52 + x57 - x65 - x171;
+    let x768 = 2.0 * x223 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x769 = 2.0 * x218 - x767 * pr1 + x4 * x768;
+    let x770 = 2.0 * x241 + u3 * (pr12 + x481 + pr13) - x5 * x768;
+    let x771 = u4 * x747 + x767 * pr8;
+    let x772 = x3 * x769 - x2 * x771;
+    let x773 = 2.0 * x22 - 2.0 * x65;
+    let x774 = 2.0 * x259 - x4 * x400 - x773 * pr1;
+    let x775 = 2.0 * x269 + x5 * x400 + 2.0 * x492;
+    let x776 = u4 * x703 + x773 * pr8;
+    let x777 = x3 * x774 - x2 * x776;
+    let x778 = 2.0 * d3 + 2.0 * l3;
+    let pr101 = x778 * pr0;
+    let x779 = x6 * (u4 * x778 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
+    let x780 = 2.0 * x401 + u3 * (x30 + x12 * x56 + x360) - x778 * pr175;
+    let x781 = x7 * (2.0 * pr56 + x778 * pr22) + pr8 * pr101;
+    let x782 = x3 * x779 + x2 * x781;
+    let x783 = (2.0 * u5 + 2.0 * pr1) * pr0 + x6 * x761;
+    let x784 = 2.0 * x362 + 2.0 * x427 - 2.0 * pr175;
+    let x785 = 2.0 * u7 + 2.0 * x71 + 2.0 * pr22;
+    let pr59 = d3 * x783;
+    let pr69 = x785 * pr3;
+    let x786 = x3 * pr59 + x2 * pr69;
+    let x787 = x402 - x4 * x283;
+    let x788 = x403 + x5 * x283;
+    let x789 = x3 * x73;
+    let x790 = ic11 * x787;
+    let x791 = ic31 * x788;
+    let x792 = x189 * pr89;
+    let x793 = ic22 * (x74 * pr6 + x789);
+    let x794 = x191 * pr154;
+    let x795 = x189 * pr153;
+    let x796 = x3 * x72;
+    let x797 = x96 * pr6;
+    let x798 = id11 * (x402 + x789 - x4 * x296 + x797);
+    let x799 = id22 * (x789 + x797);
+    let x800 = x96 * pr11;
+    let x801 = pr11 + x193 - pr172;
+    let x802 = (x3 - x405 - pr66) * pr22;
+    let pr25 = x12 * x13;
+    let pr68 = x9 * x10;
+    let x803 = u3 * (pr25 - x2 * pr52 + pr68);
+    let x804 = u7 * x3;
+    let x805 = x802 + x804 - x4 * (x104 + x105 - x106 + x803);
+    let x806 = u4 * (x2 - x2 * x4.powi(2) + x5 * x406) + u7 * pr11;
+    let x807 = x7 * x806;
+    let pr102 = x801 * pr14;
+    let x808 = x9 * pr102;
+    let x809 = x308 - x356 + x6 * x805 + x807 + x808;
+    let x810 = u4 * (x405 + pr66);
+    let x811 = x407 + x4 * (x3 * (u4 + x103 + x302 + pr102) - x810)
+        + x5 * (x104 + x105 - x106 + pr45 + x803);
+    let x812 = x13 * x102;
+    let x813 = ie11 * x809;
+    let x814 = ie31 * x811;
+    let x815 = ie22 * (x812 + x101 * pr6);
+    let x816 = x6 * x806;
+    let x817 = x12 * pr102;
+    let x818 = ie22 * (x323 + x355 + x816 + x817 - x7 * x805);
+    let x819 = x13 * x100;
+    let x820 = ie22 * (x10 * x101 + x819);
+    let x821 = ie31 * x809;
+    let x822 = ie33 * x811;
+    let x823 = x802 + x804 - x4 * (x104 - x106 + x143 + x803);
+    let x824 = x142 * pr6;
+    let x825 = if11 * (x334 - x356 + x807 + x808 + x812 + x6 * x823 + x824);
+    let x826 = if22 * (x812 + x824);
+    let x827 = x338 + x355 + x816 + x817 - x7 * x823;
+    let x828 = x10 * x142;
+    let x829 = if11
+        * (x407 + x819 + x5 * (x104 - x106 + x143 + pr45 + x803)
+            - x4 * (x810 - x3 * (u4 + x103 + x329 + pr102)) + x828);
+    let x830 = if22 * (x819 + x828);
+    let x831 = x3 * x85 + x414 + x415 - ic31 * x787 + ic33 * x788 + x191 * pr89
+        + ic22 * (x74 * pr11 + x796) + id11 * (x403 - x796 + x5 * x296 - x800)
+        + id22 * (x796 + x800) - x820 - x821 + x822 + x829 - x830;
+    let x832 = u5 - pr1;
+    let x833 = x832 * pr130;
+    let x834 = x832 * pr132;
+    let x835 = u5 + u6 - pr1;
+    let x836 = id11 * (x5 * x96 - x5 * x835);
+    let pr167 = x4.powi(2) * x564;
+    let x837 = u3 * (2.0 * pr34 + 2.0 * x8 + x6 * pr167);
+    let x838 = x113 * pr16 - x837 + x7 * x305;
+    let x839 = u3 * (2.0 * pr4 - x5 * pr166);
+    let x840 = x4 * x113 - x839;
+    let x841 = x102 * pr0;
+    let x842 = ie11 * x838;
+    let x843 = ie31 * x840;
+    let x844 = ie22 * (x5 * x101 - x841);
+    let x845 = u3 * (2.0 * pr42 - 2.0 * x11 - x7 * pr167);
+    let x846 = ie22 * (x113 * pr53 + x845 - x6 * x305);
+    let x847 = ie31 * x838;
+    let x848 = ie33 * x840;
+    let x849 = x5 * x142;
+    let x850 = if22 * (x841 - x849);
+    let x851 = if11 * (x147 * pr16 - x837 + x841 + x7 * x332 - x849);
+    let x852 = x147 * pr53 + x845 - x6 * x332;
+    let x853 = if11 * (x4 * x147 - x839);
+    let x854 = x74 * x93 - x4 * pr61 - x4 * pr62 + x432 + x832 * pr133 - x832 * pr131
+        + id11 * (x4 * x96 - x4 * x835) - x4 * (x7 * x122 - ie22 * (x111 - x112)) + x847
+        - x848 + x4 * (if22 * x393 - if11 * x393) - x853;
+    let x855 = pr1 * pr58;
+    let x856 = x2 + x435 + x436;
+    let x857 = u7 + x71 - pr22 - x856 * pr14;
+    let x858 = x856 * pr70;
+    let pr96 = x6 * x857;
+    let x859 = ie11 * pr96;
+    let x860 = x6 * (pr137 + x123 - ie22 * x102);
+    let x861 = ie31 * (2.0 * pr44 - x115 + 2.0 * x116 - x858);
+    let pr67 = x7 * x857;
+    let x862 = ie22 * pr67;
+    let x863 = x7 * (2.0 * pr137 + x123 - ie11 * x102);
+    let x864 = ie31 * pr96;
+    let x865 = ie33 * (2.0 * pr44 - x115 + x116 - x858);
+    let x866 = if11 * (x6 * x102 + pr96);
+    let x867 = 2.0 * x83 - x84 + x369 + ic22 * x72 + id22 * x72 + x6 * x122 + x7 * pr85
+        - x864 - x865 - ie22 * (x115 + x116) - if11 * (2.0 * pr44 - 2.0 * x115 - x858)
+        - if22 * (x115 + x148);
+    let x868 = u3 * (x5 * x9 + pr171);
+    let x869 = ie11 * (pr111 - pr77 - x868);
+    let x870 = u3 * (x7 * pr52 - x5 * x12);
+    let x871 = x99 + pr115 + x870;
+    let x872 = ie22 * x871;
+    let x873 = pr105 - x868;
+    let x874 = if11 * (pr105 - 2.0 * pr111 + 2.0 * pr77 + x868);
+    let x875 = pr63 - if11 * (x71 - pr189);
+    let x876 = pr138 - if11 * (x98 - x870);
+    let x877 = x408 + x409 + x813 - x814 - x815 + x825 - x826;
+    let x878 = if22 * x827;
+    let x879 = x410 + x411 - x412 - x413 + x818 + x878;
+    let x880 = x425 - x426 - x842 + x843 - x844 + x850 - x851;
+    let x881 = if22 * x852;
+    let x882 = x428 + x429 - x430 - x431 + x846 + x881;
+    let x883 = x439 - x859 - x860 - x861 - x866;
     let pr140 = if22 * pr67;
-    let x929 = x907 + x908 + pr140;
-    let x930 = x141 + x172 - x477 + x914 - x919;
-    let pr139 = if22 * x916;
-    let x931 = x138 + 2.0 * x139 - x478 - x917 - pr139;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+    let x884 = x862 + x863 + pr140;
+    let x885 = pr136 + x150 - x440 + x869 - x874;
+    let pr139 = if22 * x871;
+    let x886 = x120 + 2.0 * x121 - x441 - x872 - pr139;
+    *dq = [0.0; 64];
     let pr151 = x1 * pr8;
-    let pr39 = rr * x241;
-    dq[2usize] = md * (2.0 * (pr43 * pr151) + pr27 * pr39) + mc * (x1 * x235 + x0 * x239)
-        + me * (x1 * x283 + x0 * x291) + mf * (x1 * x309 + x0 * x314) - u4d * x212
-        - u5d * x213 - u7d * x215 + u3d * x211 + x1 * x487 + x0 * x486;
+    let pr39 = rr * x212;
+    // dR/dq[0][2]
+    dq[2] = md * (2.0 * (pr43 * pr151) + pr27 * pr39) + mc * (x1 * x206 + x0 * x210)
+        + me * (x1 * x250 + x0 * x258) + mf * (x1 * x276 + x0 * x281) - u4d * x185
+        - u5d * x186 - u7d * x188 + u3d * x184 + x1 * x447 + x0 * x446;
     let pr36 = u3 * x0;
     let pr144 = x0 * pr1;
-    let pr143 = x0 * x514;
-    dq[3usize] = mc * (x1 * x492 - x489 * pr36)
-        + md * (2.0 * (pr43 * pr144) + pr39 * pr41) + me * (x1 * x501 + x498 * pr36)
-        + mf * (x1 * x508 + x505 * pr36) + u4d * x509 - u5d * pr100 + u7d * x512
-        - u3d * pr143;
-    dq[4usize] = mc * (x1 * x520 - x0 * x518) + mf * (x1 * x540 + x0 * x538)
-        - u4d * pr100 - u5d * x541 + u7d * x543 - u3d * x213
-        + me * (x0 * x529 + x1 * x531);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x552 - x0 * x548) + mf * (x1 * x563 - x0 * x559)
-        - u4d * x512 - u5d * x564 + u3d * x567 + u7d * x566);
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
+    let pr143 = x0 * x474;
+    // dR/dq[0][3]
+    dq[3] = mc * (x1 * x452 - x449 * pr36) + md * (2.0 * (pr43 * pr144) + pr39 * pr41)
+        + me * (x1 * x461 + x458 * pr36) + mf * (x1 * x468 + x465 * pr36) + u4d * x469
+        - u5d * pr100 + u7d * x472 - u3d * pr143;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x480 - x0 * x478) + mf * (x1 * x500 + x0 * x498) - u4d * pr100
+        - u5d * x501 + u7d * x503 - u3d * x186 + me * (x0 * x489 + x1 * x491);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x512 - x0 * x508) + mf * (x1 * x522 - x0 * x518) - u4d * x472
+        - u5d * x523 + u3d * x526 + u7d * x525);
     let pr146 = x0 * pr8;
-    dq[10usize] = mc * (x1 * x239 - x0 * x235)
-        - md * (2.0 * (pr43 * pr146) - pr28 * pr39) + me * (x1 * x291 - x0 * x283)
-        + mf * (x1 * x314 - x0 * x309) + x1 * x486 + u4d * x204 + u5d * x206 - u3d * x194
-        - u7d * x208 - x0 * x487;
+    // dR/dq[1][2]
+    dq[10] = mc * (x1 * x210 - x0 * x206) - md * (2.0 * (pr43 * pr146) - pr28 * pr39)
+        + me * (x1 * x258 - x0 * x250) + mf * (x1 * x281 - x0 * x276) + x1 * x446
+        + u4d * x177 + u5d * x179 - u3d * x170 - u7d * x181 - x0 * x447;
     let pr149 = x1 * pr1;
     let pr37 = u3 * x1;
-    let pr148 = x1 * x514;
-    dq[11usize] = md * (2.0 * (pr43 * pr149) - pr33 * pr39)
-        + me * (x498 * pr37 - x0 * x501) + mf * (x505 * pr37 - x0 * x508) - u3d * pr148
-        - u4d * x568 + u5d * pr99 - u7d * x569 - mc * (x489 * pr37 + x0 * x492);
-    dq[12usize] = -(me * (x0 * x531 - x1 * x529) + mf * (x0 * x540 - x1 * x538)
-        - u3d * x206 - u4d * pr99 + u5d * x570 - u7d * x572
-        + mc * (x1 * x518 + x0 * x520));
-    dq[13usize] = 0.0;
-    dq[14usize] = -(u3d * x573 + u4d * x569 - u5d * x574 + u7d * x575
-        - me * (x1 * x548 + x0 * x552) - mf * (x1 * x559 + x0 * x563));
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = fcl * (x1 * x176 + x179 * pr27) - u2d * x194 + u1d * x211;
-    let pr185 = x44 * pr1;
+    let pr148 = x1 * x474;
+    // dR/dq[1][3]
+    dq[11] = md * (2.0 * (pr43 * pr149) - pr33 * pr39) + me * (x458 * pr37 - x0 * x461)
+        + mf * (x465 * pr37 - x0 * x468) - u3d * pr148 - u4d * x527 + u5d * pr99
+        - u7d * x528 - mc * (x449 * pr37 + x0 * x452);
+    // dR/dq[1][4]
+    dq[12] = -(me * (x0 * x491 - x1 * x489) + mf * (x0 * x500 - x1 * x498) - u3d * x179
+        - u4d * pr99 + u5d * x529 - u7d * x531 + mc * (x1 * x478 + x0 * x480));
+    // dR/dq[1][6]
+    dq[14] = -(u3d * x532 + u4d * x528 - u5d * x533 + u7d * x534
+        - me * (x1 * x508 + x0 * x512) - mf * (x1 * x518 + x0 * x522));
+    // dR/dq[2][2]
+    dq[18] = fcl * (x1 * x153 + x156 * pr27) - u2d * x170 + u1d * x184;
+    let pr185 = x38 * pr1;
     let pr57 = rf * pr0;
-    let pr107 = u3 * x185;
-    dq[19usize] = x428
+    let pr107 = u3 * x161;
+    // dR/dq[2][3]
+    dq[19] = x394
         + x2
-            * (x84 * x97 + x83 * x100 - ic22 * (x101 - x327) + x4 * x655
-                + id22 * (u6d - x101 + x327) + 2.0 * (pr8 * pr113)
-                - x5 * (x589 + x590 - x591 + x592 + x602 + x603))
+            * (x73 * x85 + x72 * x88 - ic22 * (x89 - x293) + x4 * x612
+                + id22 * (u6d - x89 + x293) + 2.0 * (pr8 * pr113)
+                - x5 * (x547 + x548 - x549 + x550 + x559 + x560))
         + x3
             * (x5
-                * (x102 - x84 * pr61 - x84 * pr62 + x325 + x326
-                    + id11 * (x93 - x332 * pr22 + u3 * (x320 - x4 * x331) + x84 * x110))
+                * (x90 - x73 * pr61 - x73 * pr62 + x291 + x292
+                    + id11 * (x81 - x298 * pr22 + u3 * (x286 - x4 * x297) + x73 * x96))
                 + x4
-                    * (x103 + x83 * pr61 + x83 * pr62 - x149 + x150 - x174 - x328 - x329
+                    * (x91 + x72 * pr61 + x72 * pr62 - x129 + x130 - x152 - x294 - x295
                         - id11
-                            * (x94 - u3 * (x323 + x5 * x331) + x332 * pr44 + x83 * x110)
-                        + x361 + x362 + x380) - x596 * pr1 - x597 + x598 - x657 * pr1)
-        + if22 * (x14 * x376 + x14 * u8d + x15 * x640)
+                            * (x82 - u3 * (x289 + x5 * x297) + x298 * pr44 + x72 * x96)
+                        + x327 + x328 + x346) - x554 * pr1 - x555 + x556 - x613 * pr1)
+        + if22 * (x12 * x342 + x12 * u8d + x13 * x597)
         + mc
-            * (x2 * x44 * x235 + x489 * pr185 - x3 * (x576 + x577)
-                - x2 * (x39 * x232 - x39 * x491))
+            * (x2 * x38 * x206 + x449 * pr185 - x3 * (x535 + x536)
+                - x2 * (x33 * x203 - x33 * x451))
         + mf
-            * (x3 * (x580 + x581) - x505 * pr73 - x309 * x502
-                - x2 * (x77 * x300 + x77 * x507)) + x10 * x352
-        + x11 * (x620 + x621 - x622 + x623) + x14 * x360
-        - x15 * (x626 + x627 - x628 + x629) + x11 * (x637 + x638) - u2d * pr148
+            * (x3 * (x539 + x540) - x465 * pr73 - x276 * x462
+                - x2 * (x69 * x267 + x69 * x467)) + x9 * x318
+        + x10 * (x577 + x578 - x579 + x580) + x12 * x326
+        - x13 * (x583 + x584 - x585 + x586) + x10 * (x594 + x595) - u2d * pr148
         + u3d
-            * (x10 * x153 + x11 * x399 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr68)
+            * (x9 * x132 + x10 * x365 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr68)
                 + 2.0 * (if22 * pr25)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr58
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x644 + x220 * pr9)
-                + x3 * (x220 * pr11 - x4 * (x155 + x156 - x218))
-                + 2.0 * (x3 * x44.powi(2i32) * pr80) - 2.0 * (x185 * pr126)
-                - 2.0 * (x192 * pr129)) - u4d * x646 + u5d * x647 + u7d * x649
-        - lam_5 * x654 * pr57 - u1d * pr143
+                            - 2.0 * (if11 * x4.powi(2))) + x4 * x601 + x191 * pr9)
+                + x3 * (x191 * pr11 - x4 * (x134 + x135 - x190))
+                + 2.0 * (x3 * x38.powi(2) * pr80) - 2.0 * (x161 * pr126)
+                - 2.0 * (x168 * pr129)) - u4d * x603 + u5d * x604 + u7d * x606
+        - lam_5 * x611 * pr57 - u1d * pr143
         - me
-            * (x498 * pr107 + x283 * x513 + x3 * (x578 - x579)
-                + x2 * (x188 * x262 - x188 * x500)) - x10 * x371
-        - lam_4 * (x25 - x276 - rf * (x485 - x650 - x651));
-    let pr162 = x3 * x15;
-    let pr168 = x5 * x15;
-    let pr94 = x4.powi(2i32) * pr34;
-    dq[20usize] = -(x3 * (x408 + x409 - x410 + x411)
+            * (x458 * pr107 + x250 * x473 + x3 * (x537 - x538)
+                + x2 * (x164 * x231 - x164 * x460)) - x9 * x337
+        - lam_4 * (x20 - x243 - rf * (x445 - x607 - x608));
+    let pr162 = x3 * x13;
+    let pr168 = x5 * x13;
+    let pr94 = x4.powi(2) * pr34;
+    // dR/dq[2][4]
+    dq[20] = -(x3 * (x374 + x375 - x376 + x377)
         - x2
             * (x5
-                * (x103 - x149 + x150 - x174 - 2.0 * x328 - x329 + x361 + x362 + x380
-                    + x405 + x664) - x4 * x724)
+                * (x91 - x129 + x130 - x152 - 2.0 * x294 - x295 + x327 + x328 + x346
+                    + x371 + x620) - x4 * x680)
         - mc
-            * (x2 * (x42 * x238 + x39 * x519) + x235 * pr20 + x518 * pr64
-                - x3 * (x658 + x659))
+            * (x2 * (x36 * x209 + x33 * x479) + x206 * pr20 + x478 * pr64
+                - x3 * (x614 + x615))
         - me
-            * (x283 * pr13 - x185 * x529 - x3 * (x660 + x661)
-                - x2 * (x205 * x290 + x188 * x530))
+            * (x250 * pr13 - x161 * x489 - x3 * (x616 + x617)
+                - x2 * (x178 * x257 + x164 * x490))
         - mf
-            * (x309 * pr12 - x192 * x538 - x3 * (x662 + x663)
-                - x2 * (x74 * x313 + x77 * x539))
-        - x11 * (x682 + x683 - x684 + x685 - x686)
-        + x15 * (x414 + x690 + x691 - x692 - x693) + x707 * pr40
-        + fcl * (x0 * (x177 - x178) - x176 * pr28) - x725
+            * (x276 * pr12 - x168 * x498 - x3 * (x618 + x619)
+                - x2 * (x66 * x280 + x69 * x499))
+        - x10 * (x638 + x639 - x640 + x641 - x642)
+        + x13 * (x380 + x646 + x647 - x648 - x649) + x663 * pr40
+        + fcl * (x0 * (x154 - x155) - x153 * pr28) - x681
         - u3d
-            * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
-                + me * (2.0 * (x185 * pr13) + 2.0 * (x188 * x205))
-                + mf * (2.0 * (x74 * x77) + 2.0 * (x192 * pr12)) - x11 * pr155
+            * (mc * (2.0 * (x33 * x36) + 2.0 * (x3.powi(2) * x33 * x38))
+                + me * (2.0 * (x161 * pr13) + 2.0 * (x164 * x178))
+                + mf * (2.0 * (x66 * x69) + 2.0 * (x168 * pr12)) - x10 * pr155
                 - x2
                     * (x4
-                        * (x221 + x223 + x711 + x713 - x7 * (2.0 * x154 + 2.0 * x175)
-                            + if11 * (2.0 * x20 + 2.0 * x222))
-                        + x5 * (x155 + x156 - x218 - x712))) - u4d * x714 - u5d * x715
-        + u7d * x719 - lam_4 * (x35 + x4 * ((pr162 * ir0 - x2 * x654) * pr29 + x720))
-        + x726 + x11 * (x705 + x706)
-        + lam_5 * (x27 - x73 - (pr168 * ir0 - x722 * pr94) * pr29));
-    dq[21usize] = 0.0;
-    let pr21 = x11 * x15;
+                        * (x192 + x194 + x667 + x669 - x7 * (2.0 * x133 + 2.0 * pr40)
+                            + if11 * (2.0 * pr11 + 2.0 * x193))
+                        + x5 * (x134 + x135 - x190 - x668))) - u4d * x670 - u5d * x671
+        + u7d * x675 - lam_4 * (x29 + x4 * ((pr162 * ir0 - x2 * x611) * pr29 + x676))
+        + x682 + x10 * (x661 + x662)
+        + lam_5 * (x22 - x65 - (pr168 * ir0 - x678 * pr94) * pr29));
+    let pr21 = x10 * x13;
     let pr93 = x4 * lam_5;
-    dq[22usize] = me
-        * (x3 * (x262 * pr18 + x727) + x283 * x395 - x185 * x548
-            - x2 * (x188 * x551 - x290 * pr18))
-        + mf * (d3 * (x314 * pr0 + x14 * x309) - x192 * x559 - x562 * pr50 + x556 * pr12)
-        + x15 * x352 - x11 * (x148 - x417 - x418 - x728) - x11 * x360
-        - x15 * (x145 - x419 + x420 - x729) - u2d * x573
+    // dR/dq[2][6]
+    dq[22] = me
+        * (x3 * (x231 * pr18 + x683) + x250 * x361 - x161 * x508
+            - x2 * (x164 * x511 - x257 * pr18))
+        + mf * (d3 * (x281 * pr0 + x12 * x276) - x168 * x518 - x521 * pr50 + x516 * pr12)
+        + x13 * x318 - x10 * (x128 - x383 - x384 - x684) - x10 * x326
+        - x13 * (x125 - x385 + x386 - x685) - u2d * x532
         + u3d
-            * (x15 * x153 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x15 * pr88
+            * (x13 * x132 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x13 * pr88
                 + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
-                + me * (2.0 * (x185 * x395) - 2.0 * (x188 * pr18))
-                + (2.0 * (x14 * x192) - 2.0 * (x77 * pr0)) * pr7) + u5d * x748
-        + u7d * x749 + lam_4 * (x36 + rf * (x388 + x750 + x751)) - u1d * x567
-        - x15 * x371 + x11 * (x426 + x734) + u4d * x746 + x755 * pr93 - x756 * pr6
-        - if22 * (x11 * x376 + x11 * u8d - x15 * x738);
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = x428 - u1d * x212 + u2d * x204;
-    let pr170 = x6 * x654;
-    dq[27usize] = pr27 * pr183 - g * (x2 * x203 - me * x199 - pr84) + x491 * pr30
-        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr39
-            + x3.powi(2i32) * pr39) * pr26 + me * (x196 * x500 + x495 * pr2) + u1d * x509
-        - u2d * x568 - u3d * x646
+                + me * (2.0 * (x161 * x361) - 2.0 * (x164 * pr18))
+                + (2.0 * (x12 * x168) - 2.0 * (x69 * pr0)) * pr7) + u5d * x704
+        + u7d * x705 + lam_4 * (x30 + rf * (x354 + x706 + x707)) - u1d * x526
+        - x13 * x337 + x10 * (x392 + x690) + u4d * x702 + x711 * pr93 - x712 * pr6
+        - if22 * (x10 * x342 + x10 * u8d - x13 * x694);
+    // dR/dq[3][2]
+    dq[26] = x394 - u1d * x185 + u2d * x177;
+    let pr170 = x6 * x611;
+    // dR/dq[3][3]
+    dq[27] = pr27 * pr183 - g * (x2 * x176 - me * x173 - pr84) + x451 * pr30
+        + (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr39
+            + x3.powi(2) * pr39) * pr26 + me * (x172 * x460 + x455 * pr2) + u1d * x469
+        - u2d * x527 - u3d * x603
         + lam_5
-            * (rf * pr25 * ir0.powi(3i32) + x2 * (x28 - rf * pr66 * ir0 - x758)
-                + x3 * (rr - x27 + x34 - rf * pr170)) - mf * (x200 * x507 + x504 * pr3)
+            * (rf * pr25 * ir0.powi(3) + x2 * (pr3 - rf * pr66 * ir0 - x714)
+                + x3 * (rr - x22 + x28 - rf * pr170)) - mf * (x174 * x467 + x464 * pr3)
         + lam_1
-            * (x25 - x276
+            * (x20 - x243
                 - rf
-                    * (2.0 * x485 - 2.0 * x650 - 5.0 * x651 - x721
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr179 * ir0.powi(5i32)) + x757
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        + x5 * x655
-        + x4 * (x589 + x590 - x591 + x592 + x602 + x603 + x7 * x760 + x6 * x759);
+                    * (2.0 * x445 - 2.0 * x607 - 5.0 * x608 - x677
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr179 * ir0.powi(5)) + x713
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) + x5 * x612
+        + x4 * (x547 + x548 - x549 + x550 + x559 + x560 + x7 * x716 + x6 * x715);
     let pr163 = x3 * pr57;
-    dq[28usize] = -(x429 - mc * (x576 + x44 * x519 - g * pr20) + x766 - x767 - u3d * x714
+    // dR/dq[3][4]
+    dq[28] = -(x395 - mc * (x535 + x38 * x479 - g * pr20) + x722 - x723 - u3d * x670
         - u4d
-            * (2.0 * (x39 * pr30)
+            * (2.0 * (x33 * pr30)
                 + x4
-                    * (2.0 * x107 + x108 + x161 + x162 - x219 - x6 * (x430 - x431)
+                    * (2.0 * pr132 + x94 + x139 + x140 - pr130 - x6 * (x396 - x397)
                         - x5
-                            * (if11 * (2.0 * x475 - 2.0)
-                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x196 * pr83) + 2.0 * (x200 * pr127)
-                - x5 * (x104 + 2.0 * x105 - x216 + x6 * x160 + x432 - ie33 * x4))
-        + u5d * x761 + x768 - u7d * x762
+                            * (if11 * (2.0 * x438 - 2.0)
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (x172 * pr83) + 2.0 * (x174 * pr127)
+                - x5 * (x92 + 2.0 * pr133 - pr131 + x6 * x138 + x398 - ie33 * x4))
+        + u5d * x717 + x724 - u7d * x718
         + lam_5
-            * (x722 * pr42 * pr163
+            * (x678 * pr42 * pr163
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x384 + x722 * pr173) * pr29)
-                        - x15 * pr57 * ir0.powi(3i32)))
-        + mf * (x580 + x200 * x539 - x536 * pr3 + g * pr12)
-        + me * (x579 + x196 * x530 - x523 * pr2 + g * pr13)
+                    * (x17 + x4 * (d1 + x23 + (x350 + x678 * pr173) * pr29)
+                        - x13 * pr57 * ir0.powi(3)))
+        + mf * (x539 + x174 * x499 - x496 * pr3 + g * pr12)
+        + me * (x538 + x172 * x490 - x483 * pr2 + g * pr13)
         + x4
-            * (x103 - x149 + x150 - x174 - 2.0 * x328 - x329 + x361 + x362 + x380 + x405
-                + x664 - x6 * x763 - x7 * x765) + x5 * x724);
-    dq[29usize] = 0.0;
+            * (x91 - x129 + x130 - x152 - 2.0 * x294 - x295 + x327 + x328 + x346 + x371
+                + x620 - x6 * x719 - x7 * x721) + x5 * x680);
     let pr123 = rf * pr21;
-    dq[30usize] = -(x4
-        * (x6 * (x147 + x359 - x417 - x418 - x426 + x723 - x728 - x734) - x7 * x773)
-        + me * (x196 * x551 - x262 * pr5 + x547 * pr2 - x290 * pr65 + g * x181)
-        + mf * (d3 * (x7 * (x554 - x555 - x5 * x313) - x6 * x300) + x200 * x562 + x774)
-        + x5 * x756 - x775 + x776
+    // dR/dq[3][6]
+    dq[30] = -(x4
+        * (x6 * (x127 + x325 - x383 - x384 - x392 + x679 - x684 - x690) - x7 * x729)
+        + me * (x172 * x511 - x231 * pr5 + x507 * pr2 - x257 * pr65 + g * x157)
+        + mf * (d3 * (x7 * (x514 - x515 - x5 * x280) - x6 * x267) + x174 * x521 + x730)
+        + x5 * x712 - x731 + x732
         + u4d
-            * ((x158 + 2.0 * x159 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
-                * pr0 + me * (2.0 * (x196 * pr65) - 2.0 * (x63.powi(2i32) * pr95))
-                - (2.0 * x29 - 2.0 * (x5 * x200)) * pr49) - u5d * x769 + u7d * x770
-        + x777
-        + lam_5
-            * (pr123 * ir0.powi(3i32) - x755 * pr11 - x3 * (x29 + rf * (x771 + x772)))
-        - u3d * x746);
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = -(fcl * (d5 * (pr142 - x1 * pr9) - d4 * x46) - x725 + x726);
-    let pr108 = u3 * x205;
-    dq[35usize] = -(x429 + x597 - x598 + x766 - x767 + x768 + x778 * pr1
-        + g * (mc * pr20 + mf * pr12 + me * pr13) + x6 * x760 - mf * (x581 + x505 * pr72)
-        - u3d * x647 + lam_5 * (x2 * (x22 + x4 * x33) + x654 * pr163)
-        + mc * (x577 + x489 * pr71) + me * (x578 - x498 * pr108)
-        - lam_4 * (x758 + rf * (x386 - x2 * pr25 * ir0.powi(3i32))) - x7 * x759);
-    dq[36usize] = -(x408 + x409 - x410 + x411 - fcl * (d5 * x47 + d4 * x45) + x6 * x765
-        + u1d * x541 + u2d * x570 - u3d * x715 + u4d * x761
+            * ((x137 + 2.0 * pr87 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
+                * pr0 + me * (2.0 * (x172 * pr65) - 2.0 * (x56.powi(2) * pr95))
+                - (2.0 * x23 - 2.0 * (x5 * x174)) * pr49) - u5d * x725 + u7d * x726
+        + x733
+        + lam_5 * (pr123 * ir0.powi(3) - x711 * pr11 - x3 * (x23 + rf * (x727 + x728)))
+        - u3d * x702);
+    // dR/dq[4][2]
+    dq[34] = -(fcl * (d5 * (pr142 - x1 * pr9) - d4 * x40) - x681 + x682);
+    let pr108 = u3 * x178;
+    // dR/dq[4][3]
+    dq[35] = -(x395 + x555 - x556 + x722 - x723 + x724 + x734 * pr1
+        + g * (mc * pr20 + mf * pr12 + me * pr13) + x6 * x716 - mf * (x540 + x465 * pr72)
+        - u3d * x604 + lam_5 * (x2 * (x17 + x4 * x27) + x611 * pr163)
+        + mc * (x536 + x449 * pr71) + me * (x537 - x458 * pr108)
+        - lam_4 * (x714 + rf * (x352 - x2 * pr25 * ir0.powi(3))) - x7 * x715);
+    // dR/dq[4][4]
+    dq[36] = -(x374 + x375 - x376 + x377 - fcl * (d5 * x41 + d4 * x39) + x6 * x721
+        + u1d * x501 + u2d * x529 - u3d * x671 + u4d * x717
         - x2 * lam_1
-            * (x27 - x73
-                + ((2.0 * x17 + 5.0 * x721 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr94 + x5 * x385)
-                    * pr29)
-        - lam_4
-            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
-                + x5 * x779) + mc * (x658 + x659 - x39 * x235 + x42 * x518)
-        + me * (x660 + x661 - x205 * x529 - x188 * x283)
-        + mf * (x662 + x663 - x74 * x538 - x77 * x309) - x3 * lam_5 * (x34 - x4 * x779)
-        - x7 * x763 - g * (x42 * pr80 + me * x2 * x205 + mf * x2 * x74));
-    dq[37usize] = 0.0;
-    dq[38usize] = -(x7
-        * (x147 + x359 - x417 - x418 - x426 + x723 - x728 - x734 + g * pr6 * pr7)
-        + x6 * x773 + mf * ((x5 * x309 - x4 * x300) * pr3 - x74 * x559 - x77 * x556)
-        - u1d * x564 - u2d * x574 - u3d * x748 - u4d * x769
+            * (x22 - x65
+                + ((2.0 * ir0 + 5.0 * x677 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr94 + x5 * x351) * pr29)
+        - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr181 * ir0.powi(3)) + x5 * x735)
+        + mc * (x614 + x615 - x33 * x206 + x36 * x478)
+        + me * (x616 + x617 - x178 * x489 - x164 * x250)
+        + mf * (x618 + x619 - x66 * x498 - x69 * x276) - x3 * lam_5 * (x28 - x4 * x735)
+        - x7 * x719 - g * (x36 * pr80 + me * x2 * x178 + mf * x2 * x66));
+    // dR/dq[4][6]
+    dq[38] = -(x7
+        * (x127 + x325 - x383 - x384 - x392 + x679 - x684 - x690 + g * pr6 * pr7)
+        + x6 * x729 + mf * ((x5 * x276 - x4 * x267) * pr3 - x66 * x518 - x69 * x516)
+        - u1d * x523 - u2d * x533 - u3d * x704 - u4d * x725
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr95
-                + (2.0 * (x5 * x205) - 2.0 * (x4 * x188)) * pr60
-                - (2.0 * x716 - 2.0 * x717) * pr49) - u7d * x780 + x782
-        - lam_4 * (x2 * pr123 * ir0.powi(3i32) - x5 * x755) - lam_5 * x755 * pr4
-        - me * (x727 - (x5 * x283 - x4 * x262) * pr2 + x205 * x548 - x781));
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = -(id22 * (x88 * pr1 - x2 * u3d));
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = -(u1d * x215 + u2d * x208);
+                + (2.0 * (x5 * x178) - 2.0 * (x4 * x164)) * pr60
+                - (2.0 * x672 - 2.0 * x673) * pr49) - u7d * x736 + x738
+        - lam_4 * (x2 * pr123 * ir0.powi(3) - x5 * x711) - lam_5 * x711 * pr4
+        - me * (x683 - (x5 * x250 - x4 * x231) * pr2 + x178 * x508 - x737));
+    // dR/dq[5][3]
+    dq[43] = -(id22 * (x77 * pr1 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[50] = -(u1d * x188 + u2d * x181);
     let pr165 = x4 * lam_4;
-    let pr186 = x63 * pr14;
-    let pr141 = g * x63;
-    dq[51usize] = x632 - x633 - x634 + x643 + x775 - x776 - x777
-        + u3 * (x630 - x631 - x641 + x642) + u3d * x649
+    let pr186 = x56 * pr14;
+    let pr141 = g * x56;
+    // dR/dq[6][3]
+    dq[51] = x589 - x590 - x591 + x600 + x731 - x732 - x733
+        + u3 * (x587 - x588 - x598 + x599) + u3d * x606
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr21 * ir0 + x5 * pr25 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr97 * ir0.powi(3i32)))
-        - rf * (pr170 - x2 * ir0 - x3 * pr25 * ir0.powi(3i32)) * pr165
-        - mf * (x774 + d3 * (x7 * (x505 * pr14 + x5 * x504) + x6 * x507))
-        - me * (x7 * (x498 * pr186 - x495 * pr17) - x500 * pr5 + x14 * pr141);
-    dq[52usize] = x695 + x696 + x697 - x782 + u1d * x543 + u2d * x572 - u3d * x719
+                    * (pr21 * ir0 + x5 * pr25 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr97 * ir0.powi(3)))
+        - rf * (pr170 - x2 * ir0 - x3 * pr25 * ir0.powi(3)) * pr165
+        - mf * (x730 + d3 * (x7 * (x465 * pr14 + x5 * x464) + x6 * x467))
+        - me * (x7 * (x458 * pr186 - x455 * pr17) - x460 * pr5 + x12 * pr141);
+    // dR/dq[6][4]
+    dq[52] = x651 + x652 + x653 - x738 + u1d * x503 + u2d * x531 - u3d * x675
         - lam_4
             * (x5 * pr3
-                + rf
-                    * ((x6 * x722 - pr162 * ir0.powi(3i32)) * pr94 + x5 * (x386 - x387)))
-        + (x72
+                + rf * ((x6 * x678 - pr162 * ir0.powi(3)) * pr94 + x5 * (x352 - x353)))
+        + (pr92
             + rf
-                * (x17
-                    + (pr168 * ir0.powi(3i32) - x783
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr34
-                    - x3 * pr66 * ir0)) * pr93 + if11 * (x93 - x708 - x709) + u4d * x762
+                * (ir0
+                    + (pr168 * ir0.powi(3) - x739 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr34 - x3 * pr66 * ir0)) * pr93 + if11 * (x81 - x664 - x665)
+        + u4d * x718
         - mf
             * (d3
-                * (x6 * x539
-                    - x7 * (x4 * (x295 - x298 + x537) + x5 * (x308 + x534 + x535)))
+                * (x6 * x499
+                    - x7 * (x4 * (x262 - x265 + x497) + x5 * (x275 + x494 + x495)))
                 + pr79 * pr159)
         - me
-            * (x781
-                + x7 * (x4 * (x63 * x529 - x63 * x262) + x5 * (x63 * x283 - x63 * x523))
-                + x530 * pr5) - x785 * pr31 - x784 * pr35;
-    dq[53usize] = 0.0;
-    let pr178 = x11.powi(2i32) * x15.powi(2i32);
-    dq[54usize] = -(x421 - x422 - x731 - x732 + x740 - x741
+            * (x737
+                + x7 * (x4 * (x56 * x489 - x56 * x231) + x5 * (x56 * x250 - x56 * x483))
+                + x490 * pr5) - x741 * pr31 - x740 * pr35;
+    let pr178 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[54] = -(x387 - x388 - x687 - x688 + x696 - x697
         - me
-            * (x6 * (x283 * pr24 + x262 * pr17 - x63 * x551)
-                - x7 * (x548 * pr24 + x547 * pr17 - x63 * x290) + x11 * pr141)
+            * (x6 * (x250 * pr24 + x231 * pr17 - x56 * x511)
+                - x7 * (x508 * pr24 + x507 * pr17 - x56 * x257) + x10 * pr141)
         - mf
-            * (x11 * pr79
+            * (x10 * pr79
                 + d3
-                    * (x6 * (x4 * x309 + x5 * x300 - x560 - x561)
-                        + x7 * (x75 - x311 - x312 - x4 * x559 - x5 * x556))) + u2d * x575
-        - u3d * x749 + u4d * x770 - u5d * x780
+                    * (x6 * (x4 * x276 + x5 * x267 - x519 - x520)
+                        + x7 * (x67 - x278 - x279 - x4 * x518 - x5 * x516))) + u2d * x534
+        - u3d * x705 + u4d * x726 - u5d * x736
         - lam_1
-            * (x25
+            * (x20
                 - rf
-                    * (2.0 * x485 - x721 + x757 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr178 * ir0.powi(5i32)) - 5.0 * (pr178 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x29 + rf * (x771 + x772 - x3 * pr21 * ir0.powi(3i32))) * pr165
+                    * (2.0 * x445 - x677 + x713 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr178 * ir0.powi(5)) - 5.0 * (pr178 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x23 + rf * (x727 + x728 - x3 * pr21 * ir0.powi(3))) * pr165
         - lam_5
-            * (x24
+            * (x19
                 - rf
-                    * (pr25 * ir0 + x5 * pr21 * ir0.powi(3i32) - pr68 * ir0
-                        - x15.powi(2i32) * pr68 * ir0.powi(3i32))) + u1d * x566);
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
+                    * (pr25 * ir0 + x5 * pr21 * ir0.powi(3) - pr68 * ir0
+                        - x13.powi(2) * pr68 * ir0.powi(3))) + u1d * x525);
     let pr188 = lam_5 * pr0;
-    dq[59usize] = -(rf
-        * (pr25 * pr188 * ir0.powi(3i32)
-            - lam_4 * (x384 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x625 - x639 + x14 * u3d));
-    dq[60usize] = -(x764
+    // dR/dq[7][3]
+    dq[59] = -(rf
+        * (pr25 * pr188 * ir0.powi(3) - lam_4 * (x350 - x12.powi(2) * x13 * ir0.powi(3)))
+        - if22 * (x582 - x596 + x12 * u3d));
+    // dR/dq[7][4]
+    dq[60] = -(x720
         + x7
             * (rf
                 * (x4
-                    * (x2
-                        * (lam_4 * pr25 * ir0.powi(3i32) + x15 * pr188 * ir0.powi(3i32))
+                    * (x2 * (lam_4 * pr25 * ir0.powi(3) + x13 * pr188 * ir0.powi(3))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr6 + x5 * u4d)));
-    dq[61usize] = 0.0;
-    dq[62usize] = -(rf
-        * ((x6 * ir0 - x7 * pr21 * ir0.powi(3i32)) * pr93
-            - lam_4 * (x783 + x14 * pr21 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr10 + x7 * u5d - x136 + x735 + x736 + x737));
-    dq[63usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x787 - x0 * x789) - (2.0 * (x0 * pr19) - 2.0 * pr149) * pr26
-        + me * (x1 * x790 - x0 * x792) + mf * (x1 * x793 - x0 * x795);
-    du[3usize] = mc * (x1 * x798 + x797 * pr36)
-        - (2.0 * pr146 - 2.0 * (x1 * pr15)) * pr26 + me * (x1 * x802 + x800 * pr36)
-        + mf * (x1 * x807 + x804 * pr36);
-    du[4usize] = -(mc * (x1 * x810 + x0 * x809) - me * (x1 * x816 - x0 * x814)
-        - mf * (x1 * x821 - x0 * x819));
-    du[5usize] = 0.0;
-    let pr48 = d3 * x828;
-    du[6usize] = me * (x1 * x826 - x0 * x824) + mf * (x1 * x830 - x0 * pr48);
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = -(mc * (x1 * x789 + x0 * x787)
-        + (2.0 * (x1 * pr19) + 2.0 * pr144) * pr26 + me * (x1 * x792 + x0 * x790)
-        + mf * (x1 * x795 + x0 * x793));
-    du[11usize] = mc * (x797 * pr37 - x0 * x798)
-        - (2.0 * pr151 + 2.0 * (x0 * pr15)) * pr26 - me * (x0 * x802 - x800 * pr37)
-        - mf * (x0 * x807 - x804 * pr37);
-    du[12usize] = mc * (x0 * x810 - x1 * x809) - me * (x1 * x814 + x0 * x816)
-        - mf * (x1 * x819 + x0 * x821);
-    du[13usize] = 0.0;
-    du[14usize] = -(me * (x0 * x826 + x1 * x824) + mf * (x0 * x830 + x1 * pr48));
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = x2
-        * (x3 * x657 - x5 * (x438 + x834 - x835 - x836 - x837 + x842 - x843) - x4 * x876)
-        + mc * (x789 * pr64 - x39 * x787) + me * (x185 * x792 - x188 * x790)
-        + mf * (x192 * x795 - x77 * x793) + x3 * (x2 * x596 + x838 - x839)
-        + x11 * (x444 + x445 + x858 - x859 - x860)
-        + x15 * (x446 + x447 - x448 - x449 + x863) + x11 * (x870 - x871) + x872 * pr40;
-    du[19usize] = x2
-        * (2.0 * x900 - x5 * (x452 - x453 - x460 - x878 + x879 + x881) - x4 * x899)
-        + mc * (x788 * pr184 - x39 * pr191 - x797 * pr185)
-        + x11 * (x461 - x462 - x887 + x888 - x889)
-        + x15 * (x465 + x466 - x467 - x468 + x891) + x11 * (x895 - x896) + x897 * pr40
-        - me * (x801 * pr51 + x799 * pr13 + x800 * pr107)
-        - mf * (x803 * pr12 + x804 * pr73 - x806 * pr50)
-        - x3 * (x455 - x456 - x457 - x458 + x459 + x482);
-    du[20usize] = mc * (x39 * pr158 + x809 * pr64 + x808 * pr20)
-        + me * (x185 * x814 + x815 * pr51 - x813 * pr13)
-        + mf * (x192 * x819 + x820 * pr50 - x818 * pr12) - x11 * (x476 - x911)
-        + x11 * (x904 + x905 + x906) - x15 * (x907 + x908) - pr40 * pr67
-        - x2 * (x4 * x912 + x5 * (x98 - 2.0 * x99 - x406 - x470 - x471));
-    du[21usize] = x481;
-    du[22usize] = me * (x185 * x824 - x825 * pr51 - x823 * pr13)
-        + mf * (x192 * pr48 - pr50 * pr69 - pr12 * pr59) - x11 * (x141 - x477 + x914)
-        + x15 * (x138 + 2.0 * x139 - x478 - x917) - x918 * pr88 - x11 * (x172 - x919)
-        - x916 * pr40;
-    du[23usize] = -(x11 * x920 - x921 * pr6);
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = -(x5 * x876 + x2 * (2.0 * x900 + x787 * pr30)
-        + me * (x790 * pr156 - x790 * pr91) + mf * (x793 * pr157 - x793 * pr92)
-        - x4 * (x438 + x834 - x835 - x836 - x837 + x842 - x843 - x7 * x924 + x6 * x922));
-    du[27usize] = x4 * (x452 - x453 - x460 - x878 + x879 + x881 + x6 * x925 - x7 * x927)
-        + pr30 * pr117 - me * (x196 * x801 - x799 * pr2)
-        + mf * (x803 * pr3 + x200 * x806) - x5 * x899;
-    du[28usize] = x433 * pr30
-        + x4 * (x98 - 2.0 * x99 - x406 - x470 - x471 + x7 * x929 - x6 * x928)
-        + me * (x196 * x815 + x813 * pr2) + mf * (x200 * x820 + x818 * pr3) - x5 * x912;
-    du[29usize] = -(id22 * x92);
-    du[30usize] = -(x4 * (x6 * x930 + x7 * x931) + me * (x196 * x825 - x823 * pr2)
-        + mf * (x200 * pr69 - d3.powi(2i32) * x7 * x827) + x918 * pr87);
-    du[31usize] = -(x920 * pr10 - x5 * x921);
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = x838 - x839 + x2 * x778 + x6 * x924 + x7 * x922
-        - mc * (x42 * x789 + x787 * pr20) - me * (x205 * x792 + x790 * pr13)
-        - mf * (x74 * x795 + x793 * pr12);
-    du[35usize] = -(x455 - x456 - x457 - x458 + x459 + x482
-        + mc * (x796 * pr76 - x797 * pr71) + me * (x188 * x799 - x800 * pr108)
-        + mf * (x77 * x803 - x804 * pr72) - x7 * x925 - x6 * x927);
-    du[36usize] = -(x6 * x929 + x7 * x928 + mc * (x42 * x809 - x39 * x808)
-        + me * (x205 * x814 + x188 * x813) + mf * (x74 * x819 + x77 * x818));
-    du[37usize] = 0.0;
-    du[38usize] = -(x7 * x930 + me * (x205 * x824 + x188 * x823)
-        + mf * (x74 * pr48 + x77 * pr59) - x6 * x931);
-    du[39usize] = -(x7 * x920);
-    du[40usize] = 0.0;
-    du[41usize] = 0.0;
-    du[42usize] = x481;
-    du[43usize] = -pr135;
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = -(x450 + x451 - x865 - x866 + x867 + x874 - x875
-        - me * (x7 * (x792 * pr24 + x63 * x790 * pr9) - x790 * pr90)
-        - (x7 * (x4 * x795 + x793 * pr9) - x793 * pr42) * pr7);
-    du[51usize] = -(x469 + x892 - x893 - x898 - x4 * (x7 * x784 + x6 * x785)
-        - me * (x7 * (x799 * pr17 - x800 * pr186) - x801 * pr5)
-        - (x7 * (x5 * x803 - x804 * pr14) + x6 * x806) * pr7);
-    du[52usize] = x909 + x910 - x6 * x784
-        + me * (x7 * (x814 * pr24 + x813 * pr17) + x815 * pr5)
-        + (x7 * (x4 * x819 + x5 * x818) + x6 * x820) * pr7
-        + if11 * (2.0 * x81 - x133 + x170 - x903) + x7 * (x141 + x172 - pr85 - x479);
-    du[53usize] = 0.0;
-    du[54usize] = -(ie31 * x918 - me * (x7 * (x824 * pr24 + x823 * pr17) - x825 * pr5)
+    // dR/dq[7][6]
+    dq[62] = -(rf
+        * ((x6 * ir0 - x7 * pr21 * ir0.powi(3)) * pr93
+            - lam_4 * (x739 + x12 * pr21 * ir0.powi(3)))
+        + if22 * (x10 * u3d + u4d * pr10 + x7 * u5d - x118 + x691 + x692 + x693));
+    *du = [0.0; 64];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x743 - x0 * x745) - (2.0 * (x0 * pr19) - 2.0 * pr149) * pr26
+        + me * (x1 * x746 - x0 * x748) + mf * (x1 * x749 - x0 * x751);
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x754 + x753 * pr36) - (2.0 * pr146 - 2.0 * (x1 * pr15)) * pr26
+        + me * (x1 * x758 + x756 * pr36) + mf * (x1 * x763 + x760 * pr36);
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x766 + x0 * x765) - me * (x1 * x772 - x0 * x770)
+        - mf * (x1 * x777 - x0 * x775));
+    let pr48 = d3 * x784;
+    // dR/du[0][6]
+    du[6] = me * (x1 * x782 - x0 * x780) + mf * (x1 * x786 - x0 * pr48);
+    // dR/du[1][2]
+    du[10] = -(mc * (x1 * x745 + x0 * x743) + (2.0 * (x1 * pr19) + 2.0 * pr144) * pr26
+        + me * (x1 * x748 + x0 * x746) + mf * (x1 * x751 + x0 * x749));
+    // dR/du[1][3]
+    du[11] = mc * (x753 * pr37 - x0 * x754) - (2.0 * pr151 + 2.0 * (x0 * pr15)) * pr26
+        - me * (x0 * x758 - x756 * pr37) - mf * (x0 * x763 - x760 * pr37);
+    // dR/du[1][4]
+    du[12] = mc * (x0 * x766 - x1 * x765) - me * (x1 * x770 + x0 * x772)
+        - mf * (x1 * x775 + x0 * x777);
+    // dR/du[1][6]
+    du[14] = -(me * (x0 * x782 + x1 * x780) + mf * (x0 * x786 + x1 * pr48));
+    // dR/du[2][2]
+    du[18] = x2
+        * (x3 * x613 - x5 * (x404 + x790 - x791 - x792 - x793 + x798 - x799) - x4 * x831)
+        + mc * (x745 * pr64 - x33 * x743) + me * (x161 * x748 - x164 * x746)
+        + mf * (x168 * x751 - x69 * x749) + x3 * (x2 * x554 + x794 - x795)
+        + x10 * (x408 + x409 + x813 - x814 - x815)
+        + x13 * (x410 + x411 - x412 - x413 + x818) + x10 * (x825 - x826) + x827 * pr40;
+    // dR/du[2][3]
+    du[19] = x2
+        * (2.0 * x855 - x5 * (x416 - x417 - x424 - x833 + x834 + x836) - x4 * x854)
+        + mc * (x744 * pr184 - x33 * pr191 - x753 * pr185)
+        + x10 * (x425 - x426 - x842 + x843 - x844)
+        + x13 * (x428 + x429 - x430 - x431 + x846) + x10 * (x850 - x851) + x852 * pr40
+        - me * (x757 * pr51 + x755 * pr13 + x756 * pr107)
+        - mf * (x759 * pr12 + x760 * pr73 - x762 * pr50)
+        - x3 * (x419 - x420 - x421 - x422 + x423 + pr135);
+    // dR/du[2][4]
+    du[20] = mc * (x33 * pr158 + x765 * pr64 + x764 * pr20)
+        + me * (x161 * x770 + x771 * pr51 - x769 * pr13)
+        + mf * (x168 * x775 + x776 * pr50 - x774 * pr12) - x10 * (x439 - x866)
+        + x10 * (x859 + x860 + x861) - x13 * (x862 + x863) - pr40 * pr67
+        - x2 * (x4 * x867 + x5 * (x86 - 2.0 * x87 - x372 - x433 - x434));
+    // dR/du[2][5]
+    du[21] = x443;
+    // dR/du[2][6]
+    du[22] = me * (x161 * x780 - x781 * pr51 - x779 * pr13)
+        + mf * (x168 * pr48 - pr50 * pr69 - pr12 * pr59) - x10 * (pr136 - x440 + x869)
+        + x13 * (x120 + 2.0 * x121 - x441 - x872) - x873 * pr88 - x10 * (x150 - x874)
+        - x871 * pr40;
+    // dR/du[2][7]
+    du[23] = -(x10 * x875 - x876 * pr6);
+    // dR/du[3][2]
+    du[26] = -(x5 * x831 + x2 * (2.0 * x855 + x743 * pr30)
+        + me * (x746 * pr156 - x746 * pr91) + mf * (x749 * pr157 - x749 * pr92)
+        - x4 * (x404 + x790 - x791 - x792 - x793 + x798 - x799 - x7 * x879 + x6 * x877));
+    // dR/du[3][3]
+    du[27] = x4 * (x416 - x417 - x424 - x833 + x834 + x836 + x6 * x880 - x7 * x882)
+        + pr30 * pr117 - me * (x172 * x757 - x755 * pr2)
+        + mf * (x759 * pr3 + x174 * x762) - x5 * x854;
+    // dR/du[3][4]
+    du[28] = x399 * pr30
+        + x4 * (x86 - 2.0 * x87 - x372 - x433 - x434 + x7 * x884 - x6 * x883)
+        + me * (x172 * x771 + x769 * pr2) + mf * (x174 * x776 + x774 * pr3) - x5 * x867;
+    // dR/du[3][5]
+    du[29] = -(id22 * x80);
+    // dR/du[3][6]
+    du[30] = -(x4 * (x6 * x885 + x7 * x886) + me * (x172 * x781 - x779 * pr2)
+        + mf * (x174 * pr69 - d3.powi(2) * x7 * x783) + x873 * pr87);
+    // dR/du[3][7]
+    du[31] = -(x875 * pr10 - x5 * x876);
+    // dR/du[4][2]
+    du[34] = x794 - x795 + x2 * x734 + x6 * x879 + x7 * x877
+        - mc * (x36 * x745 + x743 * pr20) - me * (x178 * x748 + x746 * pr13)
+        - mf * (x66 * x751 + x749 * pr12);
+    // dR/du[4][3]
+    du[35] = -(x419 - x420 - x421 - x422 + x423 + pr135
+        + mc * (x752 * pr76 - x753 * pr71) + me * (x164 * x755 - x756 * pr108)
+        + mf * (x69 * x759 - x760 * pr72) - x7 * x880 - x6 * x882);
+    // dR/du[4][4]
+    du[36] = -(x6 * x884 + x7 * x883 + mc * (x36 * x765 - x33 * x764)
+        + me * (x178 * x770 + x164 * x769) + mf * (x66 * x775 + x69 * x774));
+    // dR/du[4][6]
+    du[38] = -(x7 * x885 + me * (x178 * x780 + x164 * x779)
+        + mf * (x66 * pr48 + x69 * pr59) - x6 * x886);
+    // dR/du[4][7]
+    du[39] = -(x7 * x875);
+    // dR/du[5][2]
+    du[42] = x443;
+    // dR/du[5][3]
+    du[43] = -pr135;
+    // dR/du[6][2]
+    du[50] = -(x414 + x415 - x820 - x821 + x822 + x829 - x830
+        - me * (x7 * (x748 * pr24 + x56 * x746 * pr9) - x746 * pr90)
+        - (x7 * (x4 * x751 + x749 * pr9) - x749 * pr42) * pr7);
+    // dR/du[6][3]
+    du[51] = -(x432 + x847 - x848 - x853 - x4 * (x7 * x740 + x6 * x741)
+        - me * (x7 * (x755 * pr17 - x756 * pr186) - x757 * pr5)
+        - (x7 * (x5 * x759 - x760 * pr14) + x6 * x762) * pr7);
+    // dR/du[6][4]
+    du[52] = x864 + x865 - x6 * x740
+        + me * (x7 * (x770 * pr24 + x769 * pr17) + x771 * pr5)
+        + (x7 * (x4 * x775 + x5 * x774) + x6 * x776) * pr7
+        + if11 * (2.0 * pr44 - x115 + x148 - x858) + x7 * (pr136 + x150 - pr85 - x442);
+    // dR/du[6][6]
+    du[54] = -(ie31 * x873 - me * (x7 * (x780 * pr24 + x779 * pr17) - x781 * pr5)
         - (x7 * (x4 * pr48 + x5 * pr59) - x6 * pr69) * pr7);
-    du[55usize] = x921;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = x923;
-    du[59usize] = x926;
-    du[60usize] = -pr140;
-    du[61usize] = 0.0;
-    du[62usize] = -pr139;
-    du[63usize] = 0.0;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = -1.0;
-    dr[8usize] = 0.0;
-    dr[9usize] = 0.0;
-    dr[10usize] = 0.0;
-    dr[11usize] = -(x0 * x176 - x179 * pr28);
-    dr[12usize] = -1.0;
-    dr[13usize] = 0.0;
-    dr[14usize] = 0.0;
-    dr[15usize] = -(x179 * pr33);
-    dr[16usize] = 0.0;
-    dr[17usize] = 0.0;
-    dr[18usize] = 0.0;
-    dr[19usize] = -(d5 * x45 - d4 * x47);
-    dr[20usize] = 0.0;
-    dr[21usize] = -1.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = 0.0;
-    dr[24usize] = 0.0;
-    dr[25usize] = 0.0;
-    dr[26usize] = -1.0;
-    dr[27usize] = 0.0;
-    dr[28usize] = 0.0;
-    dr[29usize] = 0.0;
-    dr[30usize] = 0.0;
-    dr[31usize] = 0.0;
+    // dR/du[6][7]
+    du[55] = x876;
+    // dR/du[7][2]
+    du[58] = x878;
+    // dR/du[7][3]
+    du[59] = x881;
+    // dR/du[7][4]
+    du[60] = -pr140;
+    // dR/du[7][6]
+    du[62] = -pr139;
+    *dr = [0.0; 32];
+    // dR/dr[1][3]
+    dr[7] = -1.0;
+    // dR/dr[2][3]
+    dr[11] = -(x0 * x153 - x156 * pr28);
+    // dR/dr[3][0]
+    dr[12] = -1.0;
+    // dR/dr[3][3]
+    dr[15] = -(x156 * pr33);
+    // dR/dr[4][3]
+    dr[19] = -(d5 * x39 - d4 * x41);
+    // dR/dr[5][1]
+    dr[21] = -1.0;
+    // dR/dr[6][2]
+    dr[26] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -4168,24 +4011,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 40usize],
+    dq: &mut [f64; 40],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4203,193 +4046,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 40];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = x20;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = x33;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[10] = x17;
+    // d(Bu)/dq[2][2]
+    dq[18] = x30;
+    // d(Bu)/dq[3][2]
+    dq[26] = x17;
     let pr9 = u8 * rf;
-    dq[27usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[27] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[28usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[28] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[29usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[30usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[30] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[34] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[35usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[35] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[36usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[36] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[37usize] = 0.0;
-    dq[38usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[38] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[39usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -4398,32 +4219,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 40usize],
-    du: &mut [f64; 40usize],
+    dq: &mut [f64; 40],
+    du: &mut [f64; 40],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4441,631 +4262,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = x25 * pr2;
+    let x88 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x89 = pr0 * pr11;
+    let x90 = x6 * pr2;
+    let x91 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x92 = pr0 * pr4;
+    let x93 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x42 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x94 = -pr51;
+    let x95 = x11.powi(2) * ir0;
+    let x96 = x36 * pr11;
+    let x97 = x90 + x91;
+    let x98 = pr4 * pr39 - x3 * x97;
+    let x99 = pr65 - pr69;
+    let x100 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x101 = u7 * x8;
+    let x102 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x103 = pr78 * ir0.powi(3);
+    let x104 = x95 - x102 - x103;
+    let x105 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x106 = pr10 * ir0.powi(3);
+    let x107 = x105 + x106;
+    let x108 = x89 - x2 * x99;
+    let x109 = x3 * x33;
+    let x110 = x11.powi(2) * ir0.powi(3);
+    let x111 = ir0 + x110;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x112 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x60 + x123 + x124;
-    let x126 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x58 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x113 = pr73 * ir0.powi(3);
+    let x114 = x52 + x112 + x113;
+    let x115 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x116 = pr18 * ir0.powi(3);
+    let x117 = x115 + x116;
+    let x118 = x50 - x7 * x117;
+    let x119 = pr61 - rf * x118;
+    let x120 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x107 * pr6;
+    let x121 = x5 * pr32;
+    let x122 = x27
         + x4
-            * (x120
+            * (x109
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x134 = x4 * (d1 + x21 + (x55 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+                    * (2.0 * x105 + 5.0 * x106 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x123 = x4 * (d1 + pr60 + (x47 + x111 * pr67) * pr6);
+    let x124 = pr59 + x123;
+    let x125 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x112 + 5.0 * x113 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x126 = x6 * x117;
+    let x127 = x7 * x11 * ir0;
+    let x128 = x126 + x127;
+    let x129 = pr60 + rf * x128;
+    let x130 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2) * x111;
+    let x131 = d2 + x2 * pr28 * pr30;
+    let x132 = pr61
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x115 + 5.0 * x116 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x107;
+    let x133 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x134 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x59;
-    let x148 = x8 * ir0;
+    let x135 = x6 * x111 - pr62 * ir0.powi(3);
+    let x136 = x5 * x51;
+    let x137 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x43;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x138 = pr66 * ir0.powi(3) - x137 - pr31 * ir0.powi(3);
+    let x139 = x11 * pr8 * ir0;
+    let x140 = x3 * pr1 * ir0.powi(3);
+    let x141 = x126 + x127 - x140;
+    let x142 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x143 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x144 = x137 + x10 * pr1 * ir0.powi(3);
+    let x145 = d2 * pr4;
+    let x146 = 2.0 * u4 + 2.0 * pr36;
+    let x147 = 2.0 * x90 + 2.0 * x91;
+    let x148 = 2.0 * pr65 - 2.0 * pr69;
+    let x149 = x2 * (x100 * pr0 + 2.0 * (pr2 * pr12)) + x148 * pr11;
+    let x150 = x14 * pr4;
+    let x151 = 2.0 * x16 - 2.0 * x17;
+    let x152 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x153 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x154 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x155 = x7 * x154 + x107 * pr12;
+    let x156 = pr45 * ir0.powi(3);
+    let x157 = pr76 * ir0.powi(5);
+    let x158 = pr82 * ir0.powi(3);
+    let x159 = u4 * ir0 - x156 - 3.0 * x157 + x158;
+    let x160 = x6 * x154;
+    let x161 = u4 * pr3 * ir0.powi(3);
+    let x162 = pr14 * ir0.powi(3);
+    let x163 = x161 + x162;
+    let x164 = x107 * pr27;
+    let x165 = x3 * x99;
+    let x166 = x92 + x165;
+    let x167 = 3.0 * x162 + 3.0 * (pr15 * ir0.powi(5));
+    let x168 = x111 * pr12 + x7 * x167;
+    let x169 = x108 * ir0;
+    let x170 = x11.powi(2) * x108 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x54 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x171 = x168 * pr37 - x169 - x170;
+    let x172 = x46 * ir0.powi(3);
+    let x173 = pr5 * ir0.powi(5);
+    let x174 = x172 + 3.0 * x173;
+    let x175 = x6 * x167;
+    let x176 = x111 * pr27;
+    let x177 = u3 * x154;
+    let x178 = x156 + 3.0 * x157 - x158;
+    let x179 = u8 * x178;
+    let x180 = u8d * pr3 * ir0.powi(3);
+    let x181 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x54 * pr1 * ir0.powi(3i32);
-    let x197 = x51 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x54;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x182 = x169 + x170 + pr53 * ir0;
+    let pr47 = x11 * x108;
+    let x183 = pr47 * ir0.powi(3);
+    let x184 = x83 + x183;
+    let x185 = x46 * pr1 * ir0.powi(3);
+    let x186 = x44 * ir0;
+    let x187 = x9 * pr15 * ir0.powi(5);
+    let x188 = x11.powi(2) * x44 * ir0.powi(3);
+    let x189 = pr56 * ir0 + 3.0 * x185 + x186 + 3.0 * x187 + x188;
+    let x190 = x63 + x64 - u7 * x117;
+    let x191 = x7 * x189 - x6 * x190;
+    let x192 = x31 + rf * x191;
+    let pr71 = x9 * x46;
+    let x193 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x48 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x194 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x195 = x193 + 3.0 * x194 + pr79 * ir0.powi(3);
+    let x196 = x7 * x190;
+    let x197 = x6 * x189;
+    let x198 = x8 * pr14 * ir0.powi(3);
+    let x199 = x41 * ir0;
+    let x200 = u3 * x107;
+    let x201 = u8 * pr3 * ir0.powi(3);
+    let x202 = x200 + x201;
+    let x203 = pr71 * ir0;
+    let x204 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let pr33 = x107 * pr13;
+    let x205 = u5 * pr33;
+    let x206 = u8 * x11 * ir0.powi(3) + u3 * x111;
     let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x45 - x7 * x157;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x157;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let x207 = x25 * pr19;
+    let x208 = u3 * x118;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x129 + x119 * pr16;
+    let x211 = 2.0 * x38 - x7 * x146;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x146;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x89 - x2 * x148;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x111 * pr100));
+    let x218 = x63 + x64 + u4 * x107;
+    *dq = [0.0; 40];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x101)) + u5d * x122 + u7d * x125
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x95 - 2.0 * x102 - 5.0 * x103 - x110
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x120
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x96 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+    let pr92 = x46 * x108;
+    let pr98 = x108 * pr5;
+    let pr83 = x11 * x149;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x132 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x108 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x149 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x150 - x151 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x100 * pr39) + x147 * pr11) + u4d * x122
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x110 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x136 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x125 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = x163;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = x164;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = x163;
-    let pr57 = rf * x166;
-    dq[27usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+                    * (2.0 * x95 - x110 + x120 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[10] = x152;
+    // d(Ba+b)/dq[2][2]
+    dq[18] = x153;
+    // d(Ba+b)/dq[3][2]
+    dq[26] = x152;
+    let pr57 = rf * x155;
+    // d(Ba+b)/dq[3][3]
+    dq[27] = rf
+        * (u7 * (x4 * (x3 * x159 + x160 - x164 - x2 * x163) - x133 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x49 - rf * x115) + u7d * x144 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x143
+            - u5 * (x2 * x159 + x3 * x163)) + u3 * (x96 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x121 + rf * x130)
+        + u3d * (x15 - x42 - rf * x104) + u7d * x133 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[28usize] = x96
+    let pr54 = u5 * x171;
+    // d(Ba+b)/dq[3][4]
+    dq[28] = x88
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
-                - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
-    dq[29usize] = 0.0;
-    let pr64 = x4 * x130;
+                            * (x4 * (x175 - x11 * pr4 * ir0.powi(3) - x3 * x174 - x176)
+                                - x135 * pr2) + x177
+                            + u5 * (x2 * x174 - x11 * pr11 * ir0.powi(3)) + x179 + x180)
+                        - x3 * x181) + u7 * (x3 * x184 - x6 * x182))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x108 * pr3 * ir0.powi(3) + x166 * ir0)
+                - u3 * (x10 * x108 * ir0 + x108 * pr10 * ir0.powi(3) + x11 * x166 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x131)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x107) * pr6 + x109))
+        + u7d * (x5 * pr61 + rf * (x135 * pr40 + x136)) - u3 * (d3 * x98 + x150);
+    let pr64 = x4 * x119;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x119;
     let pr63 = x4 * u7d;
-    dq[30usize] = rf
-        * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+    // d(Ba+b)/dq[3][6]
+    dq[30] = rf
+        * (u7 * (x4 * (x3 * x195 + pr1 * pr4 * ir0.powi(3) - x196 - x197) + x141 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x195) - u8d * x144
             - u8
-                * (x209 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x198 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x199 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = x164;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x97 + u3 * x61) + u5.powi(2) * pr64 + x192 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x114)
+        - (pr60 + rf * x141) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[34] = x153;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[35usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[35] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x202 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x203 - x8 * x61 * ir0 - x204
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x178) + x7 * (x4 * (x177 + x179 + x180) - x202 * pr2) - u4 * x178)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x121)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x134)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x160 - x164) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x88 - u5 * (d2 * pr16 - x87)
+                - (x5 * x155 + x107 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x205));
+    let pr49 = x111 * pr13;
     let pr101 = pr4 * pr49;
-    dq[36usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[36] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x206 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x174 + u3 * x167))
+                        + u4 * x174
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x198 + x199 - x4 * (pr53 * ir0.powi(3) - x6 * x206)
+                                - x5 * x174 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x182 + u8 * x184)
+                + x5 * x181)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x162 - x65 * pr8) - x11 * x98 * ir0 + x8 * x108 * ir0
+                    + x108 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x183))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x145 + x207) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x87 - x6 * pr101 - rf * x4.powi(2) * pr50) + x124 * pr11)
+        + (x92 + x165 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x182 - x4 * (x63 + x64 + x2 * (x5 * x168 + x111 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x138 * pr7 - x139)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x111 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x131)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x123 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x68 * pr2 + ((x175 - x176) * pr38 - x6 * (x169 + x170)) * pr26
                 + pr13 * pr54));
-    dq[37usize] = 0.0;
-    dq[38usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[38] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x128) + x5 * x195 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x192
+                * (x6 * x181
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x195
+                            + u3 * (3.0 * x185 + x186 + 3.0 * x187 + x188))) + u4 * x195
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x32 - rf * (x196 + x197)) + u4.powi(2) * pr29 + x119 * pr20
+                - x4 * (u5 * x192 + u5d * x119))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x129)
+        - u7d * (d3 * x8 - rf * x142) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x110);
-    dq[39usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x191 - x118 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x99);
+    *du = [0.0; 40];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = x103;
-    du[9usize] = x104;
-    du[10usize] = x28;
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = x105;
-    du[17usize] = x103;
-    du[18usize] = -x41;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = x103;
-    du[25usize] = x104;
-    du[26usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x156 - 6.0 * x157
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x172 - 6.0 * x173
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x147) - x151 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x193 + 6.0 * x194 - 4.0 * x203 - 10.0 * x204
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[8] = x93;
+    // d(Ba+b)/du[1][1]
+    du[9] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[10] = x24;
+    // d(Ba+b)/du[2][0]
+    du[16] = x94;
+    // d(Ba+b)/du[2][1]
+    du[17] = x93;
+    // d(Ba+b)/du[2][2]
+    du[18] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[24] = x93;
+    // d(Ba+b)/du[3][1]
+    du[25] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[26] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[27usize] = u3 * (x17 - x49)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[28usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[27] = u3 * (x15 - x42) - rf * (u3 * x104 + u5 * x130 + u8 * x143 - x133 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[28] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x59 * pr36));
-    du[29usize] = 0.0;
-    du[30usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
-    du[31usize] = rf * (x84 - x85);
-    du[32usize] = x105;
-    du[33usize] = x103;
-    du[34usize] = -(x24 + x25 + x95 - x4 * x89);
-    du[35usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
-    du[36usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x200 + x201 + x11 * pr9 * ir0.powi(3) + x135 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[30] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x126 + 2.0 * x127 - x140)) + u3 * x114
+            + u8 * x144 - u5 * (x136 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x119 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[31] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[32] = x94;
+    // d(Ba+b)/du[4][1]
+    du[33] = x93;
+    // d(Ba+b)/du[4][2]
+    du[34] = -(x20 + x21 + x87 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[35] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x205 + rf * (x71 - x6 * x218))
+        + rf * (x161 + x162 - x202 * pr0 + u7 * x134));
+    // d(Ba+b)/du[4][4]
+    du[36] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
-    du[37usize] = 0.0;
-    du[38usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[39usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
+            * ((u7 * x138 + u4 * x11 * ir0.powi(3) - x206 * pr0) * pr7
+                + u7 * (ir0 - x139)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x124 * pr4 - pr8 * pr101
+        - x5 * (x145 - 2.0 * x207 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[38] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x142) + d3 * (x59 + x60 + x101 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[39] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1197 operations.
 #[inline(never)]
@@ -5076,64 +4868,64 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 64usize],
-    k_u: &mut [f64; 64usize],
-    r_q: &mut [f64; 64usize],
-    r_u: &mut [f64; 64usize],
-    r_r: &mut [f64; 32usize],
-    g_q: &mut [f64; 40usize],
-    c_q: &mut [f64; 40usize],
-    c_u: &mut [f64; 40usize],
+    k_q: &mut [f64; 64],
+    k_u: &mut [f64; 64],
+    r_q: &mut [f64; 64],
+    r_u: &mut [f64; 64],
+    r_r: &mut [f64; 32],
+    g_q: &mut [f64; 40],
+    c_q: &mut [f64; 40],
+    c_u: &mut [f64; 40],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -5147,7 +4939,7 @@ pub fn upright_jacobians(
     let x9 = l1 * x1;
     let x10 = x8 - x9;
     let x11 = rr - x8 + x9;
-    let x12 = x7.powi(2i32);
+    let x12 = x7.powi(2);
     let x13 = l4 * x1;
     let x14 = l4 * x0;
     let x15 = d2 + l4;
@@ -5169,7 +4961,7 @@ pub fn upright_jacobians(
     let x30 = ic33 * x0;
     let x31 = ic11 * x1;
     let x32 = ie33 + if11;
-    let x33 = u5.powi(2i32) * x10;
+    let x33 = u5.powi(2) * x10;
     let x34 = x15 * pr7;
     let x35 = x15 * pr4;
     let x36 = if22 * u8d;
@@ -5212,677 +5004,476 @@ pub fn upright_jacobians(
     let x67 = x16 * pr8;
     let x68 = x51 * pr5;
     let pr55 = lam_1 * x66;
-    let x69 = pr55;
-    let x70 = u2d * x55;
-    let x71 = u2d * x53;
-    let x72 = lam_5 * x51;
+    let x69 = u2d * x55;
+    let x70 = u2d * x53;
+    let x71 = lam_5 * x51;
     let pr15 = rf * x0;
-    let x73 = lam_5 * pr15;
-    let x74 = x42 * pr4;
-    let x75 = x42 * pr7;
-    let x76 = x47 * pr4;
+    let x72 = lam_5 * pr15;
+    let x73 = x42 * pr4;
+    let x74 = x42 * pr7;
+    let x75 = x47 * pr4;
     let pr20 = u3 * x49;
-    let x77 = pr20;
-    let x78 = x47 * pr7;
+    let x76 = x47 * pr7;
     let pr1 = u3 * mf;
     let pr16 = d3 * pr1;
-    let x79 = pr16;
     let pr27 = if22 * x56;
-    let x80 = x0 * pr27;
-    let x81 = -u3;
-    let x82 = pr27;
-    let x83 = id22 * (u5 + u6);
-    let x84 = -u1;
+    let x77 = x0 * pr27;
+    let x78 = -u3;
+    let x79 = id22 * (u5 + u6);
+    let x80 = -u1;
     let pr9 = u5 * x51;
-    let x85 = pr9;
-    let x86 = -(u3 * x66);
-    let x87 = u2d - u1 * u3;
-    let x88 = -(u1d + u2 * u3);
-    let x89 = 2.0 * x8 - 2.0 * x9;
-    let x90 = 2.0 * x5 + 2.0 * x6;
-    let x91 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
-    let x92 = 2.0 * d2 + 2.0 * l4;
-    let x93 = 2.0 * d3 + 2.0 * l3;
-    let x94 = rr - x17 + x43;
-    let x95 = rr - x3 + x48;
+    let x81 = -(u3 * x66);
+    let x82 = u2d - u1 * u3;
+    let x83 = -(u1d + u2 * u3);
+    let x84 = 2.0 * x8 - 2.0 * x9;
+    let x85 = 2.0 * x5 + 2.0 * x6;
+    let x86 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
+    let x87 = 2.0 * d2 + 2.0 * l4;
+    let x88 = 2.0 * d3 + 2.0 * l3;
+    let x89 = rr - x17 + x43;
+    let x90 = rr - x3 + x48;
     let pr23 = rr * md;
-    let pr25 = me * x94;
-    let pr26 = mf * x95;
-    let x96 = mc * x11 + pr23 + pr25 + pr26;
-    let x97 = x34 - x74;
+    let pr25 = me * x89;
+    let pr26 = mf * x90;
+    let x91 = mc * x11 + pr23 + pr25 + pr26;
+    let x92 = x34 - x73;
     let pr22 = u5 * x49;
-    let x98 = pr22;
-    let x99 = x34 - x74 + u5 * (x14 - x41) + x98;
-    let x100 = x4 - x76;
-    let x101 = x4 - x76 + x98;
-    let x102 = x35 + x75;
-    let x103 = x35 + x75 + x85 + u5 * (x13 + x40);
-    let x104 = x19 + x78;
-    let x105 = x19 + x78 + x85;
+    let x93 = x34 - x73 + u5 * (x14 - x41) + pr22;
+    let x94 = x4 - x75;
+    let x95 = x4 - x75 + pr22;
+    let x96 = x35 + x74;
+    let x97 = x35 + x74 + pr9 + u5 * (x13 + x40);
+    let x98 = x19 + x76;
+    let x99 = x19 + x76 + pr9;
     let pr2 = u3 * mc;
     let pr13 = u5 * x7;
-    let x106 = pr2 * pr13;
+    let x100 = pr2 * pr13;
     let pr0 = u3 * me;
-    let x107 = x103 * pr0;
-    let x108 = x105 * pr1;
-    let x109 = x33 + u3.powi(2i32) * x10;
-    let pr14 = u5 * x97;
-    let x110 = pr14;
-    let x111 = u3.powi(2i32) * (x3 + x14 - x41 - x48) + x110;
-    let x112 = u5 * x100;
-    let x113 = x112 + u3.powi(2i32) * x49;
-    let pr40 = u3.powi(2i32) * x7;
-    let pr47 = u5.powi(2i32) * x7;
-    let x114 = pr40 + pr47;
-    let x115 = u5 * x102 + u3.powi(2i32) * (x2 + x13 + x40 + x50);
-    let pr46 = u5 * x104;
-    let pr42 = u3.powi(2i32) * x51;
-    let x116 = pr46 + pr42;
-    let x117 = u3.powi(2i32) * x95;
-    let x118 = rr - x3 - x14 + x41 + x48;
-    let x119 = u3 * (x21 - x30);
+    let x101 = x97 * pr0;
+    let x102 = x99 * pr1;
+    let x103 = x33 + u3.powi(2) * x10;
+    let pr14 = u5 * x92;
+    let x104 = u3.powi(2) * (x3 + x14 - x41 - x48) + pr14;
+    let x105 = u5 * x94;
+    let x106 = x105 + u3.powi(2) * x49;
+    let pr40 = u3.powi(2) * x7;
+    let pr47 = u5.powi(2) * x7;
+    let x107 = pr40 + pr47;
+    let x108 = u5 * x96 + u3.powi(2) * (x2 + x13 + x40 + x50);
+    let pr46 = u5 * x98;
+    let pr42 = u3.powi(2) * x51;
+    let x109 = pr46 + pr42;
+    let x110 = u3.powi(2) * x90;
+    let x111 = rr - x3 - x14 + x41 + x48;
+    let x112 = u3 * (x21 - x30);
     let pr11 = u3 * x0;
-    let x120 = u3 * (ic22 * pr11 + x119);
-    let x121 = u3 * (x22 - x31);
-    let x122 = id11 - id22;
-    let pr44 = u3.powi(2i32) * x122;
-    let x123 = x0 * pr44;
-    let x124 = x1 * pr44;
-    let x125 = u3 * x58;
-    let x126 = u3 * x59;
-    let x127 = if11 - if22;
-    let pr12 = u3.powi(2i32) * x127;
-    let x128 = x1 * pr12;
-    let x129 = x46.powi(2i32);
-    let x130 = x44 * x94;
-    let x131 = x51.powi(2i32);
-    let x132 = x49 * x95;
-    let x133 = ic22 + id22 + ie22 + if22 + mc * (x12 - x60) + me * (x129 - x130)
-        + mf * (x131 - x132);
+    let x113 = u3 * (ic22 * pr11 + x112);
+    let x114 = u3 * (x22 - x31);
+    let x115 = id11 - id22;
+    let pr44 = u3.powi(2) * x115;
+    let x116 = x0 * pr44;
+    let x117 = x1 * pr44;
+    let x118 = u3 * x58;
+    let x119 = u3 * x59;
+    let x120 = if11 - if22;
+    let pr12 = u3.powi(2) * x120;
+    let x121 = x1 * pr12;
+    let x122 = x46.powi(2);
+    let x123 = x44 * x89;
+    let x124 = x51.powi(2);
+    let x125 = x49 * x90;
+    let x126 = ic22 + id22 + ie22 + if22 + mc * (x12 - x60) + me * (x122 - x123)
+        + mf * (x124 - x125);
     let pr3 = u3 * x1;
-    let x134 = u3 * (ic22 * pr3 + x121);
-    let x135 = ie22 * pr11 + x126;
-    let x136 = u3 * x135;
-    let x137 = ie22 * pr3 + x125;
-    let x138 = u3 * x137;
+    let x127 = u3 * (ic22 * pr3 + x114);
+    let x128 = ie22 * pr11 + x119;
+    let x129 = u3 * x128;
+    let x130 = ie22 * pr3 + x118;
+    let x131 = u3 * x130;
     let pr51 = x0 * pr12;
-    let x139 = pr51;
-    let x140 = rf - rr + x3 - x48;
-    let x141 = x121 + x125;
-    let x142 = x119 + x126;
-    let x143 = ic11 + ic22;
-    let x144 = x0 * x143;
-    let x145 = u3 * (x22 + x23);
-    let x146 = x1 * x143;
-    let x147 = ic22 + ic33;
-    let x148 = x1 * x147;
-    let x149 = u3 * (x20 + x21);
-    let x150 = x0 * x147;
-    let x151 = u3 * (x25 + x37);
-    let x152 = ie11 + ie22;
-    let x153 = x1 * x152;
+    let x132 = rf - rr + x3 - x48;
+    let x133 = x114 + x118;
+    let x134 = x112 + x119;
+    let x135 = ic11 + ic22;
+    let x136 = x0 * x135;
+    let x137 = u3 * (x22 + x23);
+    let x138 = x1 * x135;
+    let x139 = ic22 + ic33;
+    let x140 = x1 * x139;
+    let x141 = u3 * (x20 + x21);
+    let x142 = x0 * x139;
+    let x143 = u3 * (x25 + x37);
+    let x144 = ie11 + ie22;
+    let x145 = x1 * x144;
     let pr38 = u3 * x62;
-    let x154 = pr38;
-    let x155 = ie22 + ie33;
-    let x156 = x0 * x155;
-    let x157 = x24 - x156;
-    let x158 = x1 * x32 + x37 - x64 - x65;
-    let x159 = x0 * x152;
-    let x160 = x1 * x155;
-    let x161 = 2.0 * x22 + x23 + x25 - x31 + 2.0 * x37 - x57;
-    let x162 = x0 * x161;
-    let x163 = x20 + 2.0 * x21 + 2.0 * x24 - x30 - x38 + x39;
-    let x164 = x1 * x163;
-    let x165 = x0 * x163 + x1 * x161 - me * (x129 + x130) - mf * (x131 + x132)
+    let x146 = ie22 + ie33;
+    let x147 = x0 * x146;
+    let x148 = x24 - x147;
+    let x149 = x1 * x32 + x37 - x64 - x65;
+    let x150 = x0 * x144;
+    let x151 = x1 * x146;
+    let x152 = 2.0 * x22 + x23 + x25 - x31 + 2.0 * x37 - x57;
+    let x153 = x0 * x152;
+    let x154 = x20 + 2.0 * x21 + 2.0 * x24 - x30 - x38 + x39;
+    let x155 = x1 * x154;
+    let x156 = x0 * x154 + x1 * x152 - me * (x122 + x123) - mf * (x124 + x125)
         - mc * (x12 + x60);
-    let x166 = u5 * (x119 + u3 * (x21 + x144)) + u5 * (x149 + u3 * (x21 - x150))
-        + u5 * (x154 + u3 * x157) + u5 * (x126 + u3 * (x24 + x159));
-    let x167 = u5 * (x145 + u3 * (x22 - x146)) + u5 * (x121 + u3 * (x22 + x148))
-        + u5 * (x151 + u3 * (x37 - x153)) + u5 * (x125 + u3 * (x37 + x160));
-    let x168 = ie11 - ie22;
-    let x169 = u5 * if11;
-    let x170 = ie11 - ie22 + if11 - if22;
-    let x171 = x37 - x64 - x65 - x1 * x170;
-    let x172 = x36 - u5.powi(2i32) * ie31 + x135 * pr3 - x1 * pr51
+    let x157 = u5 * (x112 + u3 * (x21 + x136)) + u5 * (x141 + u3 * (x21 - x142))
+        + u5 * (pr38 + u3 * x148) + u5 * (x119 + u3 * (x24 + x150));
+    let x158 = u5 * (x137 + u3 * (x22 - x138)) + u5 * (x114 + u3 * (x22 + x140))
+        + u5 * (x143 + u3 * (x37 - x145)) + u5 * (x118 + u3 * (x37 + x151));
+    let x159 = ie11 - ie22;
+    let x160 = u5 * if11;
+    let x161 = ie11 - ie22 + if11 - if22;
+    let x162 = x37 - x64 - x65 - x1 * x161;
+    let x163 = x36 - u5.powi(2) * ie31 + x128 * pr3 - x1 * pr51
         + u3 * (x58 * pr11 - x59 * pr3);
-    let x173 = x137 * pr3 + u5.powi(2i32) * x168 - u5 * (x82 - x169)
-        - x1.powi(2i32) * pr12;
-    let x174 = x24 - x0 * x32 - x67 - x68;
-    let pr39 = u3 * x99;
-    let x175 = x46 * pr39;
+    let x164 = x130 * pr3 + u5.powi(2) * x159 - u5 * (pr27 - x160) - x1.powi(2) * pr12;
+    let x165 = x24 - x0 * x32 - x67 - x68;
+    let pr39 = u3 * x93;
+    let x166 = x46 * pr39;
     let pr37 = u3 * x51;
-    let x176 = x101 * pr37;
-    let x177 = x24 - x67 - x68 + x0 * x170;
+    let x167 = x95 * pr37;
+    let x168 = x24 - x67 - x68 + x0 * x161;
     let pr50 = x0 * x16;
-    let x178 = ie31 - me * (x44 * pr50 + x1 * x16 * x46) - (x0 * x49 + x1 * x51) * pr5;
-    let x179 = u3 * (x0 * x56 - u8 * x0);
-    let x180 = (ie22 - if11 + if22) * pr3;
-    let x181 = g * x52;
-    let x182 = x2 + x13 + x18 + x40 + x45 + x50;
-    let x183 = 2.0 * x2 + 2.0 * x50;
-    let x184 = 2.0 * rr - x3 - x14 - x17 + x41 + x43 + x48;
-    let x185 = 2.0 * rr - 2.0 * x3 + 2.0 * x48;
-    let x186 = 2.0 * x75 + x92 * pr4;
-    let x187 = x78 + u5 * (2.0 * x2 + x50);
+    let x169 = ie31 - me * (x44 * pr50 + x1 * x16 * x46) - (x0 * x49 + x1 * x51) * pr5;
+    let x170 = u3 * (x0 * x56 - u8 * x0);
+    let x171 = (ie22 - if11 + if22) * pr3;
+    let x172 = g * x52;
+    let x173 = x2 + x13 + x18 + x40 + x45 + x50;
+    let x174 = 2.0 * x2 + 2.0 * x50;
+    let x175 = 2.0 * rr - x3 - x14 - x17 + x41 + x43 + x48;
+    let x176 = 2.0 * rr - 2.0 * x3 + 2.0 * x48;
+    let x177 = 2.0 * x74 + x87 * pr4;
+    let x178 = x76 + u5 * (2.0 * x2 + x50);
     let pr6 = u5 * mc;
-    let pr32 = x90 * pr6;
-    let x188 = pr32;
-    let x189 = mf * x187;
-    let x190 = x34 - x74 + u5 * x44;
-    let x191 = x76 - u5 * (2.0 * x3 - x48);
+    let pr32 = x85 * pr6;
+    let x179 = mf * x178;
+    let x180 = x34 - x73 + u5 * x44;
+    let x181 = x75 - u5 * (2.0 * x3 - x48);
     let pr45 = u5 * x46;
-    let x192 = x35 + x75 + pr45;
-    let x193 = x3 + x14 + x17 - x41 - x43 - x48;
-    let x194 = 2.0 * x3 - 2.0 * x48;
-    let x195 = u5 * (2.0 * x37 - x57 + x160);
-    let x196 = u5 * (2.0 * x22 - x31 + x148) + x195;
-    let x197 = u5 * (2.0 * x24 - x38 + x159) + u5 * (2.0 * x21 - x30 + x144);
-    let x198 = u5 * (2.0 * x24 + x39 - x156);
-    let x199 = u5 * (x20 + 2.0 * x21 - x150) + x198;
-    let x200 = u5 * (2.0 * x22 + x23 - x146) + u5 * (x25 + 2.0 * x37 - x153);
-    let x201 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
+    let x182 = x35 + x74 + pr45;
+    let x183 = x3 + x14 + x17 - x41 - x43 - x48;
+    let x184 = 2.0 * x3 - 2.0 * x48;
+    let x185 = u5 * (2.0 * x37 - x57 + x151);
+    let x186 = u5 * (2.0 * x22 - x31 + x140) + x185;
+    let x187 = u5 * (2.0 * x24 - x38 + x150) + u5 * (2.0 * x21 - x30 + x136);
+    let x188 = u5 * (2.0 * x24 + x39 - x147);
+    let x189 = u5 * (x20 + 2.0 * x21 - x142) + x188;
+    let x190 = u5 * (2.0 * x22 + x23 - x138) + u5 * (x25 + 2.0 * x37 - x145);
+    let x191 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
         + u3 * (2.0 * x37 - x1 * (ie11 - ie22 - ie33));
-    let x202 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
+    let x192 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
-    let x203 = x82 - 2.0 * x169 - u5 * (ie11 - ie22 + ie33);
-    let x204 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x205 = u3 * x140;
-    let x206 = u3 * pr9;
-    let x207 = u5d * x51 + x112;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 1.0;
-    k_u[10usize] = 0.0;
-    k_u[11usize] = 0.0;
-    k_u[12usize] = 0.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 1.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 0.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 0.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 0.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 1.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 0.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 0.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 1.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 0.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 0.0;
-    k_u[45usize] = 1.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 0.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 0.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 1.0;
-    k_u[55usize] = 0.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 0.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
+    let x193 = pr27 - 2.0 * x160 - u5 * (ie11 - ie22 + ie33);
+    let x194 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x195 = u3 * x132;
+    let x196 = u3 * pr9;
+    let x197 = u5d * x51 + x105;
+    *k_q = [0.0; 64];
+    *k_u = [0.0; 64];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[9] = 1.0;
+    // dk/du[2][2]
+    k_u[18] = 1.0;
+    // dk/du[3][3]
+    k_u[27] = 1.0;
+    // dk/du[4][4]
+    k_u[36] = 1.0;
+    // dk/du[5][5]
+    k_u[45] = 1.0;
+    // dk/du[6][6]
+    k_u[54] = 1.0;
+    // dk/du[7][7]
+    k_u[63] = 1.0;
+    *r_q = [0.0; 64];
     let pr54 = u7d * x52;
     let pr18 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x53 - u4d * x96 - 2.0 * (u5 * pr18)
-        - x99 * pr0 - x101 * pr1;
-    r_q[3usize] = -(u3d * x96 + 2.0 * x106 + x107 + x108);
-    r_q[4usize] = -(x54 + mf * x113 + mc * x109 + me * x111);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x52 + x0 * pr54);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = 0.0;
-    r_q[9usize] = 0.0;
-    r_q[10usize] = -(lam_2 + lam_4 - u5d * x55 + mc * x114 + me * x115 + mf * x116);
-    let pr43 = u3.powi(2i32) * x118;
-    r_q[11usize] = x54 - u3.powi(2i32) * pr23 + mf * (x112 - x117)
-        + mc * (x33 - u3.powi(2i32) * x11) + me * (x110 - pr43);
-    r_q[12usize] = -(2.0 * x106 + x107 + x108 - u3d * x55 - u4d * x53);
-    r_q[13usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 - pr54 - u3d * x53 - u4d * x91 - 2.0 * (u5 * pr18) - x93 * pr0
+        - x95 * pr1;
+    // dR/dq[0][3]
+    r_q[3] = -(u3d * x91 + 2.0 * x100 + x101 + x102);
+    // dR/dq[0][4]
+    r_q[4] = -(x54 + mf * x106 + mc * x103 + me * x104);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x52 + x0 * pr54);
+    // dR/dq[1][2]
+    r_q[10] = -(lam_2 + lam_4 - u5d * x55 + mc * x107 + me * x108 + mf * x109);
+    let pr43 = u3.powi(2) * x111;
+    // dR/dq[1][3]
+    r_q[11] = x54 - u3.powi(2) * pr23 + mf * (x105 - x110)
+        + mc * (x33 - u3.powi(2) * x11) + me * (pr14 - pr43);
+    // dR/dq[1][4]
+    r_q[12] = -(2.0 * x100 + x101 + x102 - u3d * x55 - u4d * x53);
     let pr19 = x16 * pr0;
-    r_q[14usize] = -(u3 * (x79 + pr19));
-    r_q[15usize] = 0.0;
-    r_q[16usize] = 0.0;
-    r_q[17usize] = 0.0;
+    // dR/dq[1][6]
+    r_q[14] = -(u3 * (pr16 + pr19));
     let pr52 = u1d * x53;
-    r_q[18usize] = -pr52;
-    let pr53 = u1d * x96;
-    r_q[19usize] = id22 * u6d + x36 + x0 * (x124 + x128 - x134 - x138 + u3 * x141)
-        + x1 * (x120 - x123 + x136 - x139 - u3 * x142)
-        + mc * (x11 * x114 - x11 * pr40 + x10 * pr47)
-        + me * (x94 * x115 - x46 * pr43 + x46 * pr14)
-        + mf * (x95 * x116 - x95 * pr42 + x100 * pr9) + u5d * x133 - pr53 - lam_4 * x140;
-    let pr21 = u3 * x103;
-    r_q[20usize] = -(x61 - x70 - x0 * x166 - x1 * x167
-        - (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 + u7d * x158
-        + me * (x46 * pr21 - x44 * pr39) + mf * (x105 * pr37 - x101 * pr20) + u4d * x165
+    // dR/dq[2][2]
+    r_q[18] = -pr52;
+    let pr53 = u1d * x91;
+    // dR/dq[2][3]
+    r_q[19] = id22 * u6d + x36 + x0 * (x117 + x121 - x127 - x131 + u3 * x133)
+        + x1 * (x113 - x116 + x129 - pr51 - u3 * x134)
+        + mc * (x11 * x107 - x11 * pr40 + x10 * pr47)
+        + me * (x89 * x108 - x46 * pr43 + x46 * pr14)
+        + mf * (x90 * x109 - x90 * pr42 + x94 * pr9) + u5d * x126 - pr53 - lam_4 * x132;
+    let pr21 = u3 * x97;
+    // dR/dq[2][4]
+    r_q[20] = -(x61 - x69 - x0 * x157 - x1 * x158
+        - (2.0 * (u5 * x10.powi(2)) - 2.0 * (u5 * x7.powi(2))) * pr2 + u7d * x149
+        + me * (x46 * pr21 - x44 * pr39) + mf * (x99 * pr37 - x95 * pr20) + u4d * x156
         + lam_5 * x49
-        - u3d * (2.0 * x63 - x162 + 2.0 * (x44 * pr8) + 2.0 * (x49 * pr10) + x164));
-    r_q[21usize] = 0.0;
+        - u3d * (2.0 * x63 - x153 + 2.0 * (x44 * pr8) + 2.0 * (x49 * pr10) + x155));
     let pr56 = lam_4 * x66;
     let pr28 = u1d * x52;
-    let pr41 = u3.powi(2i32) * x16;
-    r_q[22usize] = pr56 - pr28 + x1 * x172 + me * (x16 * x115 - x46 * pr41) + pr5 * pr46
-        + u5d * x171 - x0 * x173;
-    r_q[23usize] = 0.0;
-    r_q[24usize] = 0.0;
-    r_q[25usize] = 0.0;
-    r_q[26usize] = -pr53;
-    r_q[27usize] = -(u3
-        * (u3 * rr.powi(2i32) * md + x94 * x118 * pr0 + x95.powi(2i32) * pr1
-            + x11.powi(2i32) * pr2) + g * x96 + x0 * (x120 - x123 + x136 - x139)
-        - lam_1 * x140 - x1 * (x124 + x128 - x134 - x138));
-    r_q[28usize] = -(x29 - x71 + x72 + x0 * x167
+    let pr41 = u3.powi(2) * x16;
+    // dR/dq[2][6]
+    r_q[22] = pr56 - pr28 + x1 * x163 + me * (x16 * x108 - x46 * pr41) + pr5 * pr46
+        + u5d * x162 - x0 * x164;
+    // dR/dq[3][2]
+    r_q[26] = -pr53;
+    // dR/dq[3][3]
+    r_q[27] = -(u3
+        * (u3 * rr.powi(2) * md + x89 * x111 * pr0 + x90.powi(2) * pr1
+            + x11.powi(2) * pr2) + g * x91 + x0 * (x113 - x116 + x129 - pr51)
+        - lam_1 * x132 - x1 * (x117 + x121 - x127 - x131));
+    // dR/dq[3][4]
+    r_q[28] = -(x29 - x70 + x71 + x0 * x158
         - u4d
-            * (2.0 * (x11 * pr24) + x162 - x164 + 2.0 * (x94 * pr8) + 2.0 * (x95 * pr10))
-        + u7d * x174 + me * (x94 * pr21 - x175) + mf * (u3 * x95 * x105 - x176)
-        + u3d * x165 - (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 - x1 * x166);
-    r_q[29usize] = 0.0;
-    r_q[30usize] = -(x69 + x0 * x172 + me * (x94 * pr41 + x16 * pr14 + g * x16)
-        + mf * (d3 * (x112 + x117) + d3 * g) + x1 * x173 - u5d * x177);
-    r_q[31usize] = 0.0;
-    r_q[32usize] = 0.0;
-    r_q[33usize] = 0.0;
-    r_q[34usize] = -(x61 - x70);
-    r_q[35usize] = -(x29 - x71 + x72 - u3d * x133 - me * (x175 - x44 * pr21)
-        - mf * (x176 - x105 * pr20));
-    r_q[36usize] = -(pr52 - lam_4 * x51
-        + u3 * (x0 * (x119 + x126 + x149 + x154) + x1 * (x121 + x125 + x145 + x151))
+            * (2.0 * (x11 * pr24) + x153 - x155 + 2.0 * (x89 * pr8) + 2.0 * (x90 * pr10))
+        + u7d * x165 + me * (x89 * pr21 - x166) + mf * (u3 * x90 * x99 - x167)
+        + u3d * x156 - (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 - x1 * x157);
+    // dR/dq[3][6]
+    r_q[30] = -(pr55 + x0 * x163 + me * (x89 * pr41 + x16 * pr14 + g * x16)
+        + mf * (d3 * (x105 + x110) + d3 * g) + x1 * x164 - u5d * x168);
+    // dR/dq[4][2]
+    r_q[34] = -(x61 - x69);
+    // dR/dq[4][3]
+    r_q[35] = -(x29 - x70 + x71 - u3d * x126 - me * (x166 - x44 * pr21)
+        - mf * (x167 - x99 * pr20));
+    // dR/dq[4][4]
+    r_q[36] = -(pr52 - lam_4 * x51
+        + u3 * (x0 * (x112 + x119 + x141 + pr38) + x1 * (x114 + x118 + x137 + x143))
         - mc
-            * (x7 * x114 - u5.powi(2i32) * x7.powi(2i32) - x10 * x109
-                + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x46 * x115 - x102 * pr45 - x44 * x111 + x44 * pr14)
-        - mf * (x51 * x116 - x104 * pr9 - x49 * x113 + x100 * pr22) - lam_1 * x49
+            * (x7 * x107 - u5.powi(2) * x7.powi(2) - x10 * x103
+                + u5.powi(2) * x10.powi(2))
+        - me * (x46 * x108 - x96 * pr45 - x44 * x104 + x44 * pr14)
+        - mf * (x51 * x109 - x98 * pr9 - x49 * x106 + x94 * pr22) - lam_1 * x49
         - g * x55);
-    r_q[37usize] = 0.0;
-    r_q[38usize] = -(if22 * (x56 * pr11 - x179) - u4d * x177 - u7d * x178 - u3d * x171);
-    r_q[39usize] = 0.0;
-    r_q[40usize] = 0.0;
-    r_q[41usize] = 0.0;
-    r_q[42usize] = 0.0;
-    r_q[43usize] = id22 * u3d;
-    r_q[44usize] = 0.0;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = 0.0;
-    r_q[47usize] = 0.0;
-    r_q[48usize] = 0.0;
-    r_q[49usize] = 0.0;
-    r_q[50usize] = -pr28;
-    r_q[51usize] = -(x69 + u3 * (x125 + x180 + x118 * pr19 + x95 * pr16) + x181);
-    r_q[52usize] = x73 + u5 * pr38 - x103 * pr19 - x105 * pr16 - u3d * x158 - u4d * x174
-        - u3 * (x80 - u5 * x157);
-    r_q[53usize] = 0.0;
-    r_q[54usize] = -(x1 * (x181 + u3 * (x125 + x180))
-        - me * (x115 * pr50 - u3.powi(2i32) * x16.powi(2i32) - x16 * x97 * pr4)
-        - u5d * x178 - x0 * pr56 + x0 * pr28 + x1 * pr55
-        + (u3.powi(2i32) * d3 - x0 * x116 + x100 * pr4) * pr5
-        - u5 * (x82 - u5 * x168 - x169));
-    r_q[55usize] = 0.0;
-    r_q[56usize] = 0.0;
-    r_q[57usize] = 0.0;
-    r_q[58usize] = 0.0;
-    r_q[59usize] = if22 * u3d;
-    r_q[60usize] = 0.0;
-    r_q[61usize] = 0.0;
-    r_q[62usize] = -(x73 + if22 * (x0 * u4d - x179 - x1 * u3d));
-    r_q[63usize] = 0.0;
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x7 * pr2) + x182 * pr0 + x183 * pr1);
-    r_u[3usize] = -(2.0 * (u3 * pr23) + x184 * pr0 + x185 * pr1 + x91 * pr2);
-    r_u[4usize] = -(x188 + me * x186 + x189);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x79 + x93 * pr0);
-    r_u[7usize] = 0.0;
-    r_u[8usize] = 0.0;
-    r_u[9usize] = 0.0;
-    let pr31 = x89 * pr6;
-    r_u[10usize] = pr31 + me * x190 - mf * x191;
-    r_u[11usize] = x188 + x189 + me * x192;
-    let pr33 = x193 * pr0;
-    let pr34 = x194 * pr1;
-    r_u[12usize] = 2.0 * pr18 + pr33 + pr34;
-    r_u[13usize] = 0.0;
-    r_u[14usize] = 0.0;
-    r_u[15usize] = 0.0;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = x1 * x197 + x7 * pr31 + x190 * pr8 - x191 * pr10 - x0 * x196;
-    r_u[19usize] = x82 + x83 + x7 * pr32 + x192 * pr8 + x187 * pr10 - x1 * x200
-        - x0 * x199;
-    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x201 + x46 * pr33 + x51 * pr34 + x1 * x202;
-    r_u[21usize] = 0.0;
-    r_u[22usize] = x1 * x203;
-    r_u[23usize] = 0.0;
-    r_u[24usize] = 0.0;
-    r_u[25usize] = 0.0;
-    r_u[26usize] = -(x82 + x83 + x0 * x197 + x1 * x196 - x11 * pr31 - x190 * pr25
-        + x191 * pr26);
-    r_u[27usize] = x11 * pr32 + x0 * x200 + x192 * pr25 + x187 * pr26 - x1 * x199;
-    r_u[28usize] = x94 * pr33 + x95 * pr34 - x1 * x201 - x0 * x202
+    // dR/dq[4][6]
+    r_q[38] = -(if22 * (x56 * pr11 - x170) - u4d * x168 - u7d * x169 - u3d * x162);
+    // dR/dq[5][3]
+    r_q[43] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[50] = -pr28;
+    // dR/dq[6][3]
+    r_q[51] = -(pr55 + u3 * (x118 + x171 + x111 * pr19 + x90 * pr16) + x172);
+    // dR/dq[6][4]
+    r_q[52] = x72 + u5 * pr38 - x97 * pr19 - x99 * pr16 - u3d * x149 - u4d * x165
+        - u3 * (x77 - u5 * x148);
+    // dR/dq[6][6]
+    r_q[54] = -(x1 * (x172 + u3 * (x118 + x171))
+        - me * (x108 * pr50 - u3.powi(2) * x16.powi(2) - x16 * x92 * pr4) - u5d * x169
+        - x0 * pr56 + x0 * pr28 + x1 * pr55
+        + (u3.powi(2) * d3 - x0 * x109 + x94 * pr4) * pr5
+        - u5 * (pr27 - u5 * x159 - x160));
+    // dR/dq[7][3]
+    r_q[59] = if22 * u3d;
+    // dR/dq[7][6]
+    r_q[62] = -(x72 + if22 * (x0 * u4d - x170 - x1 * u3d));
+    *r_u = [0.0; 64];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x7 * pr2) + x173 * pr0 + x174 * pr1);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr23) + x175 * pr0 + x176 * pr1 + x86 * pr2);
+    // dR/du[0][4]
+    r_u[4] = -(pr32 + me * x177 + x179);
+    // dR/du[0][6]
+    r_u[6] = -(2.0 * pr16 + x88 * pr0);
+    let pr31 = x84 * pr6;
+    // dR/du[1][2]
+    r_u[10] = pr31 + me * x180 - mf * x181;
+    // dR/du[1][3]
+    r_u[11] = pr32 + x179 + me * x182;
+    let pr33 = x183 * pr0;
+    let pr34 = x184 * pr1;
+    // dR/du[1][4]
+    r_u[12] = 2.0 * pr18 + pr33 + pr34;
+    // dR/du[2][2]
+    r_u[18] = x1 * x187 + x7 * pr31 + x180 * pr8 - x181 * pr10 - x0 * x186;
+    // dR/du[2][3]
+    r_u[19] = pr27 + x79 + x7 * pr32 + x182 * pr8 + x178 * pr10 - x1 * x190 - x0 * x189;
+    // dR/du[2][4]
+    r_u[20] = 2.0 * (x7 * pr18) - x0 * x191 + x46 * pr33 + x51 * pr34 + x1 * x192;
+    // dR/du[2][6]
+    r_u[22] = x1 * x193;
+    // dR/du[3][2]
+    r_u[26] = -(pr27 + x79 + x0 * x187 + x1 * x186 - x11 * pr31 - x180 * pr25
+        + x181 * pr26);
+    // dR/du[3][3]
+    r_u[27] = x11 * pr32 + x0 * x190 + x182 * pr25 + x178 * pr26 - x1 * x189;
+    // dR/du[3][4]
+    r_u[28] = x89 * pr33 + x90 * pr34 - x1 * x191 - x0 * x192
         - u3 * (id22 + if22 - 2.0 * (x11 * pr48));
     let pr35 = u3 * id22;
-    r_u[29usize] = -pr35;
-    r_u[30usize] = -(x0 * x203);
+    // dR/du[3][5]
+    r_u[29] = -pr35;
+    // dR/du[3][6]
+    r_u[30] = -(x0 * x193);
     let pr36 = u3 * if22;
-    r_u[31usize] = -pr36;
-    r_u[32usize] = 0.0;
-    r_u[33usize] = 0.0;
+    // dR/du[3][7]
+    r_u[31] = -pr36;
     let pr30 = x44 * pr0;
     let pr57 = x49 * pr1;
-    r_u[34usize] = x0 * x141 - x182 * pr30 - x183 * pr57 - x1 * x142
+    // dR/du[4][2]
+    r_u[34] = x0 * x133 - x173 * pr30 - x174 * pr57 - x1 * x134
         - u3 * (2.0 * x63 - x0 * (x22 - x31 + x37 - x57) + x1 * (x21 + x24 - x30 - x38));
-    r_u[35usize] = u3
+    // dR/du[4][3]
+    r_u[35] = u3
         * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x39)
-            + x1 * (x22 + x23 + x25 + x37)) + x0 * x142 + x1 * x141 - x184 * pr30
-        - x185 * pr57 - x91 * pr18;
-    r_u[36usize] = -(me * (x44 * x186 + x46 * (2.0 * x74 - x92 * pr7))
-        + mf * (x49 * x187 + x51 * x191) - mc * (x89 * pr13 - u5 * x10 * x90));
-    r_u[37usize] = 0.0;
-    r_u[38usize] = u3 * (2.0 * x37 - 2.0 * x65 - x204) - x93 * pr30;
-    r_u[39usize] = 0.0;
-    r_u[40usize] = 0.0;
-    r_u[41usize] = 0.0;
-    r_u[42usize] = 0.0;
-    r_u[43usize] = pr35;
-    r_u[44usize] = 0.0;
-    r_u[45usize] = 0.0;
-    r_u[46usize] = 0.0;
-    r_u[47usize] = 0.0;
-    r_u[48usize] = 0.0;
-    r_u[49usize] = 0.0;
-    r_u[50usize] = -(x1 * pr27 + x195 - x190 * pr17 + x191 * pr5);
-    r_u[51usize] = x80 - x198 + x192 * pr17 + x187 * pr5;
-    r_u[52usize] = -(u3 * (2.0 * x37 - x204) - x193 * pr19 - x194 * pr16);
-    r_u[53usize] = 0.0;
-    r_u[54usize] = 0.0;
+            + x1 * (x22 + x23 + x25 + x37)) + x0 * x134 + x1 * x133 - x175 * pr30
+        - x176 * pr57 - x86 * pr18;
+    // dR/du[4][4]
+    r_u[36] = -(me * (x44 * x177 + x46 * (2.0 * x73 - x87 * pr7))
+        + mf * (x49 * x178 + x51 * x181) - mc * (x84 * pr13 - u5 * x10 * x85));
+    // dR/du[4][6]
+    r_u[38] = u3 * (2.0 * x37 - 2.0 * x65 - x194) - x88 * pr30;
+    // dR/du[5][3]
+    r_u[43] = pr35;
+    // dR/du[6][2]
+    r_u[50] = -(x1 * pr27 + x185 - x180 * pr17 + x181 * pr5);
+    // dR/du[6][3]
+    r_u[51] = x77 - x188 + x182 * pr17 + x178 * pr5;
+    // dR/du[6][4]
+    r_u[52] = -(u3 * (2.0 * x37 - x194) - x183 * pr19 - x184 * pr16);
     let pr49 = if22 * pr3;
-    r_u[55usize] = -pr49;
-    r_u[56usize] = 0.0;
-    r_u[57usize] = 0.0;
-    r_u[58usize] = 0.0;
-    r_u[59usize] = pr36;
-    r_u[60usize] = 0.0;
-    r_u[61usize] = 0.0;
-    r_u[62usize] = pr49;
-    r_u[63usize] = 0.0;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = -1.0;
-    r_r[8usize] = 0.0;
-    r_r[9usize] = 0.0;
-    r_r[10usize] = 0.0;
-    r_r[11usize] = -x26;
-    r_r[12usize] = -1.0;
-    r_r[13usize] = 0.0;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = -(rr - x27 + x28);
-    r_r[16usize] = 0.0;
-    r_r[17usize] = 0.0;
-    r_r[18usize] = 0.0;
-    r_r[19usize] = 0.0;
-    r_r[20usize] = 0.0;
-    r_r[21usize] = -1.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    r_r[24usize] = 0.0;
-    r_r[25usize] = 0.0;
-    r_r[26usize] = -1.0;
-    r_r[27usize] = 0.0;
-    r_r[28usize] = 0.0;
-    r_r[29usize] = 0.0;
-    r_r[30usize] = 0.0;
-    r_r[31usize] = 0.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr22;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = u2;
-    g_q[11usize] = 0.0;
-    g_q[12usize] = 0.0;
-    g_q[13usize] = 0.0;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = x84;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = 0.0;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = 0.0;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = 0.0;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = u2;
-    g_q[27usize] = x205;
-    g_q[28usize] = -pr9;
-    g_q[29usize] = 0.0;
-    g_q[30usize] = x86;
-    g_q[31usize] = 0.0;
-    g_q[32usize] = 0.0;
-    g_q[33usize] = 0.0;
-    g_q[34usize] = x84;
-    g_q[35usize] = x85;
-    g_q[36usize] = x77;
-    g_q[37usize] = 0.0;
-    g_q[38usize] = u8 * pr15;
-    g_q[39usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
+    // dR/du[6][7]
+    r_u[55] = -pr49;
+    // dR/du[7][3]
+    r_u[59] = pr36;
+    // dR/du[7][6]
+    r_u[62] = pr49;
+    *r_r = [0.0; 32];
+    // dR/dr[1][3]
+    r_r[7] = -1.0;
+    // dR/dr[2][3]
+    r_r[11] = -x26;
+    // dR/dr[3][0]
+    r_r[12] = -1.0;
+    // dR/dr[3][3]
+    r_r[15] = -(rr - x27 + x28);
+    // dR/dr[5][1]
+    r_r[21] = -1.0;
+    // dR/dr[6][2]
+    r_r[26] = -1.0;
+    *g_q = [0.0; 40];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr22;
+    // d(Bu)/dq[1][2]
+    g_q[10] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[18] = x80;
+    // d(Bu)/dq[3][2]
+    g_q[26] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[27] = x195;
+    // d(Bu)/dq[3][4]
+    g_q[28] = -pr9;
+    // d(Bu)/dq[3][6]
+    g_q[30] = x81;
+    // d(Bu)/dq[4][2]
+    g_q[34] = x80;
+    // d(Bu)/dq[4][3]
+    g_q[35] = pr9;
+    // d(Bu)/dq[4][4]
+    g_q[36] = pr20;
+    // d(Bu)/dq[4][6]
+    g_q[38] = u8 * pr15;
+    *c_q = [0.0; 40];
     let pr29 = u7d * x66;
-    c_q[3usize] = pr29 - u4d * x140;
-    c_q[4usize] = u5.powi(2i32) * x51 - u5d * x49;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x66 + x1 * pr29;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = x87;
-    c_q[11usize] = 0.0;
-    c_q[12usize] = 0.0;
-    c_q[13usize] = 0.0;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = x88;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = 0.0;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = 0.0;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = 0.0;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = x87;
-    c_q[27usize] = -(x206 - u3d * x140);
-    c_q[28usize] = -x207;
-    c_q[29usize] = 0.0;
-    c_q[30usize] = -(u3d * x66 - u3 * rf * pr7 + x0 * pr29);
-    c_q[31usize] = 0.0;
-    c_q[32usize] = 0.0;
-    c_q[33usize] = 0.0;
-    c_q[34usize] = x88;
-    c_q[35usize] = x207;
-    c_q[36usize] = -(u7d * pr15 + x206 - u4d * x51 - u3d * x49);
-    c_q[37usize] = 0.0;
-    c_q[38usize] = rf * (x0 * u8d - u8 * pr4);
-    c_q[39usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = u3;
-    c_u[10usize] = u2;
-    c_u[11usize] = 0.0;
-    c_u[12usize] = 0.0;
-    c_u[13usize] = 0.0;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = x81;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = x84;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = 0.0;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = 0.0;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = 0.0;
-    c_u[25usize] = u3;
-    c_u[26usize] = u2;
-    c_u[27usize] = x205;
-    c_u[28usize] = -x187;
-    c_u[29usize] = 0.0;
-    c_u[30usize] = x86;
-    c_u[31usize] = 0.0;
-    c_u[32usize] = x81;
-    c_u[33usize] = 0.0;
-    c_u[34usize] = -(u1 - x98);
-    c_u[35usize] = x187;
-    c_u[36usize] = x77;
-    c_u[37usize] = 0.0;
-    c_u[38usize] = -((u5 - u8) * pr15);
-    c_u[39usize] = 0.0;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr29 - u4d * x132;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x51 - u5d * x49;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x66 + x1 * pr29;
+    // d(Ba+b)/dq[1][2]
+    c_q[10] = x82;
+    // d(Ba+b)/dq[2][2]
+    c_q[18] = x83;
+    // d(Ba+b)/dq[3][2]
+    c_q[26] = x82;
+    // d(Ba+b)/dq[3][3]
+    c_q[27] = -(x196 - u3d * x132);
+    // d(Ba+b)/dq[3][4]
+    c_q[28] = -x197;
+    // d(Ba+b)/dq[3][6]
+    c_q[30] = -(u3d * x66 - u3 * rf * pr7 + x0 * pr29);
+    // d(Ba+b)/dq[4][2]
+    c_q[34] = x83;
+    // d(Ba+b)/dq[4][3]
+    c_q[35] = x197;
+    // d(Ba+b)/dq[4][4]
+    c_q[36] = -(u7d * pr15 + x196 - u4d * x51 - u3d * x49);
+    // d(Ba+b)/dq[4][6]
+    c_q[38] = rf * (x0 * u8d - u8 * pr4);
+    *c_u = [0.0; 40];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[9] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[10] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[16] = x78;
+    // d(Ba+b)/du[2][2]
+    c_u[18] = x80;
+    // d(Ba+b)/du[3][1]
+    c_u[25] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[26] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[27] = x195;
+    // d(Ba+b)/du[3][4]
+    c_u[28] = -x178;
+    // d(Ba+b)/du[3][6]
+    c_u[30] = x81;
+    // d(Ba+b)/du[4][0]
+    c_u[32] = x78;
+    // d(Ba+b)/du[4][2]
+    c_u[34] = -(u1 - pr22);
+    // d(Ba+b)/du[4][3]
+    c_u[35] = x178;
+    // d(Ba+b)/du[4][4]
+    c_u[36] = pr20;
+    // d(Ba+b)/du[4][6]
+    c_u[38] = -((u5 - u8) * pr15);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 8usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 8],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 8];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
 /// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 1988 operations.
 #[inline(never)]
@@ -5891,52 +5482,52 @@ pub fn state_accelerations(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 8usize],
+    acc: &mut [f64; 8],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -5955,7 +5546,7 @@ pub fn state_accelerations(
     let x11 = pr4 - x8 * pr10;
     let pr58 = x4 * x7;
     let x12 = pr58 + x6 * pr9;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -5964,647 +5555,605 @@ pub fn state_accelerations(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr3 = d3 * x8;
-    let x19 = pr3;
-    let x20 = d3 * x7;
-    let x21 = u1 * x0;
-    let x22 = u2 * x1;
-    let x23 = u2 * x0;
-    let x24 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
     let pr0 = u5 * x5;
-    let x25 = d2 * pr0;
+    let x24 = d2 * pr0;
     let pr43 = u7 * x5;
-    let x26 = pr3 * pr43;
+    let x25 = pr3 * pr43;
     let pr27 = rf * x12;
-    let x27 = d1 + x20 + x8 * pr27 * ir0;
-    let x28 = x6 * x27;
-    let x29 = x19 - x7 * pr27 * ir0;
-    let x30 = l1 * x5 + l2 * x6;
-    let x31 = l2 * x5;
-    let x32 = l1 * x6;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = x30.powi(2i32);
-    let pr47 = rr.powi(2i32) * md;
-    let x36 = pr47;
+    let x26 = d1 + x19 + x8 * pr27 * ir0;
+    let x27 = x6 * x26;
+    let x28 = pr3 - x7 * pr27 * ir0;
+    let x29 = l1 * x5 + l2 * x6;
+    let x30 = l2 * x5;
+    let x31 = l1 * x6;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x29.powi(2);
+    let pr47 = rr.powi(2) * md;
     let pr18 = x5 * x7;
-    let x37 = l3 * pr18;
-    let x38 = l4 * x6;
-    let x39 = l3 * x9;
-    let x40 = l4 * x5;
-    let x41 = l3 * x6 * x7;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x5 * x43;
+    let x35 = l3 * pr18;
+    let x36 = l4 * x6;
+    let x37 = l3 * x9;
+    let x38 = l4 * x5;
+    let x39 = l3 * x6 * x7;
+    let x40 = u5 * d2;
+    let x41 = d2 + l4;
+    let x42 = d3 + l3;
+    let x43 = x5 * x41;
     let pr1 = u5 * x6;
-    let x46 = d2 * pr1;
+    let x44 = d2 * pr1;
     let pr25 = u7 * d3;
-    let x47 = x7 * pr25;
-    let x48 = u7 * pr3;
-    let x49 = d1 + x20;
-    let x50 = x6 * x49;
-    let x51 = x18 - x50;
-    let x52 = x5 * x49;
-    let x53 = x15 + x52;
-    let x54 = x53.powi(2i32);
+    let x45 = x7 * pr25;
+    let x46 = u7 * pr3;
+    let x47 = d1 + x19;
+    let x48 = x6 * x47;
+    let x49 = x18 - x48;
+    let x50 = x5 * x47;
+    let x51 = x15 + x50;
+    let x52 = x51.powi(2);
     let pr13 = u3 * x4;
-    let x55 = pr13;
     let pr5 = u3 * x3;
-    let x56 = x5 * pr5;
+    let x53 = x5 * pr5;
     let pr15 = u4 * x6;
-    let x57 = pr15;
     let pr6 = u4 * x5;
-    let x58 = x6 * pr5 - pr6;
-    let x59 = x56 + x57;
-    let x60 = u5 + x55;
-    let x61 = x6 * x58 + x5 * x59;
-    let x62 = u5 * x59;
-    let x63 = u5 * x58;
-    let x64 = ic31 * x59 - ic11 * x58;
-    let x65 = ic33 * x59 - ic31 * x58;
-    let x66 = x60 * x65;
-    let pr51 = ic22 * x60;
-    let x67 = x59 * pr51;
-    let x68 = x59 * x64;
-    let x69 = x58 * x65;
-    let x70 = ic31 * x6;
-    let x71 = ic31 * x5;
-    let x72 = u5 + u6 + x55;
-    let pr52 = id22 * x72;
-    let x73 = x59 * pr52;
+    let x54 = x6 * pr5 - pr6;
+    let x55 = x53 + pr15;
+    let x56 = u5 + pr13;
+    let x57 = x6 * x54 + x5 * x55;
+    let x58 = u5 * x55;
+    let x59 = u5 * x54;
+    let x60 = ic31 * x55 - ic11 * x54;
+    let x61 = ic33 * x55 - ic31 * x54;
+    let x62 = x56 * x61;
+    let pr51 = ic22 * x56;
+    let x63 = x55 * pr51;
+    let x64 = x55 * x60;
+    let x65 = x54 * x61;
+    let x66 = ic31 * x6;
+    let x67 = ic31 * x5;
+    let x68 = u5 + u6 + pr13;
+    let pr52 = id22 * x68;
+    let x69 = x55 * pr52;
     let pr38 = u3 * x12;
-    let x74 = pr38;
-    let x75 = x8 * pr6;
-    let x76 = u5 * x7;
-    let x77 = u3 * x10 + x7 * pr6 + u5 * x8;
-    let x78 = x74 - x75 + x76;
-    let x79 = u7 + x56 + x57;
-    let x80 = x6 * x79;
-    let x81 = x9 * x77;
-    let x82 = x11 * x78;
+    let x70 = x8 * pr6;
+    let x71 = u5 * x7;
+    let x72 = u3 * x10 + x7 * pr6 + u5 * x8;
+    let x73 = pr38 - x70 + x71;
+    let x74 = u7 + x53 + pr15;
+    let x75 = x6 * x74;
+    let x76 = x9 * x72;
+    let x77 = x11 * x73;
     let pr17 = x4 * x5;
-    let x83 = x79 * pr17;
-    let x84 = x8 * x77;
-    let x85 = x7 * x78;
-    let x86 = x5 * x79;
-    let x87 = x7 * x77;
-    let x88 = x87 - x8 * x78;
-    let x89 = u7 * x77;
-    let x90 = ie11 * x77 + ie31 * x79;
-    let x91 = ie31 * x77 + ie33 * x79;
-    let x92 = x78 * x91;
-    let pr53 = ie22 * x78;
-    let x93 = x79 * pr53;
-    let x94 = x79 * x90;
-    let x95 = x77 * x91;
-    let x96 = x77 * pr53;
-    let x97 = x78 * x90;
-    let x98 = ie11 * x10;
+    let x78 = x74 * pr17;
+    let x79 = x8 * x72;
+    let x80 = x7 * x73;
+    let x81 = x5 * x74;
+    let x82 = x7 * x72;
+    let x83 = x82 - x8 * x73;
+    let x84 = u7 * x72;
+    let x85 = ie11 * x72 + ie31 * x74;
+    let x86 = ie31 * x72 + ie33 * x74;
+    let x87 = x73 * x86;
+    let pr53 = ie22 * x73;
+    let x88 = x74 * pr53;
+    let x89 = x74 * x85;
+    let x90 = x72 * x86;
+    let x91 = x72 * pr53;
+    let x92 = x73 * x85;
+    let x93 = ie11 * x10;
     let pr21 = x3 * x5;
-    let x99 = ie31 * pr21;
-    let x100 = x98 + x99;
-    let x101 = ie31 * x10;
-    let x102 = ie33 * pr21;
-    let x103 = ie11 * pr18;
-    let x104 = ie31 * x6;
-    let x105 = ie31 * pr18;
-    let x106 = u8 + x74 - x75 + x76;
-    let x107 = x11 * x106;
-    let x108 = x7 * x106;
-    let x109 = x87 - x8 * x106;
-    let pr54 = if22 * x106;
-    let x110 = x79 * pr54;
-    let x111 = x77 * pr54;
-    let x112 = if22 * x12;
-    let x113 = rr - x5 * d5 + x6 * d4;
-    let x114 = mc + md + me + mf;
-    let pr2 = x8 * x44;
-    let x115 = x44 * pr4 - pr2 * pr10;
-    let x116 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr19 = x7 * x44;
-    let x117 = d1 + pr19;
-    let x118 = x6 * x43 + x5 * x117;
-    let x119 = rr + x17 - x18;
-    let x120 = x4 * x119;
-    let x121 = x16 + x120;
-    let x122 = x6 * x117;
-    let x123 = rr - x45 + x122;
-    let x124 = x4 * pr2 - x3 * x123;
-    let x125 = rr - x18 + x50;
-    let x126 = x4 * pr3 - x3 * x125;
-    let pr29 = mc * x34;
+    let x94 = ie31 * pr21;
+    let x95 = x93 + x94;
+    let x96 = ie31 * x10;
+    let x97 = ie33 * pr21;
+    let x98 = ie11 * pr18;
+    let x99 = ie31 * x6;
+    let x100 = ie31 * pr18;
+    let x101 = u8 + pr38 - x70 + x71;
+    let x102 = x11 * x101;
+    let x103 = x7 * x101;
+    let x104 = x82 - x8 * x101;
+    let pr54 = if22 * x101;
+    let x105 = x74 * pr54;
+    let x106 = x72 * pr54;
+    let x107 = if22 * x12;
+    let x108 = rr - x5 * d5 + x6 * d4;
+    let x109 = mc + md + me + mf;
+    let pr2 = x8 * x42;
+    let x110 = x42 * pr4 - pr2 * pr10;
+    let x111 = x16 + x37 + x4 * (rr + x17 - x43);
+    let pr19 = x7 * x42;
+    let x112 = d1 + pr19;
+    let x113 = x6 * x41 + x5 * x112;
+    let x114 = rr + x17 - x18;
+    let x115 = x4 * x114;
+    let x116 = x16 + x115;
+    let x117 = x6 * x112;
+    let x118 = rr - x43 + x117;
+    let x119 = x4 * pr2 - x3 * x118;
+    let x120 = rr - x18 + x48;
+    let x121 = x4 * pr3 - x3 * x120;
+    let pr29 = mc * x33;
     let pr20 = rr * md;
-    let x127 = pr29 + pr20;
-    let x128 = x45 - x122;
-    let x129 = x118.powi(2i32);
-    let x130 = x3 * (x70 - ic33 * x5);
-    let x131 = x71 - ic11 * x6;
-    let x132 = ie22 * x12 + x112;
-    let x133 = ic22 + id22;
-    let x134 = ie33 + if11;
-    let x135 = ie22 + if22;
+    let x122 = pr29 + pr20;
+    let x123 = x43 - x117;
+    let x124 = x113.powi(2);
+    let x125 = x3 * (x66 - ic33 * x5);
+    let x126 = x67 - ic11 * x6;
+    let x127 = ie22 * x12 + x107;
+    let x128 = ic22 + id22;
+    let x129 = ie33 + if11;
+    let x130 = ie22 + if22;
     let pr28 = rr * x4;
-    let pr60 = x4 * x33;
-    let x136 = u3 * (pr28 - pr60) - 2.0 * (u5 * x33);
-    let x137 = u4.powi(2i32) * x34 + x136 * pr13 - u5.powi(2i32) * x33;
+    let pr60 = x4 * x32;
+    let x131 = u3 * (pr28 - pr60) - 2.0 * (u5 * x32);
+    let x132 = u4.powi(2) * x33 + x131 * pr13 - u5.powi(2) * x32;
     let pr24 = u5 * x4;
     let pr14 = u4 * x3;
     let pr22 = u4 * rr;
-    let x138 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr14 + x3 * (pr22 + u4 * x34))
-        + u5.powi(2i32) * x30;
-    let x139 = 2.0 * (u4 * u5 * x30) - x136 * pr5;
-    let pr63 = x4 * x137;
-    let x140 = pr63 - x3 * x139;
-    let x141 = u3.powi(2i32) + u4.powi(2i32);
-    let x142 = rr - x18 - x40 + x41 + x50;
-    let x143 = pr25 + u7 * x44;
-    let x144 = u5 * x51;
+    let x133 = u3 * (u3 * x29 + 2.0 * (x29 * pr24) - x32 * pr14 + x3 * (pr22 + u4 * x33))
+        + u5.powi(2) * x29;
+    let x134 = 2.0 * (u4 * u5 * x29) - x131 * pr5;
+    let pr63 = x4 * x132;
+    let x135 = pr63 - x3 * x134;
+    let x136 = u3.powi(2) + u4.powi(2);
+    let x137 = rr - x18 - x38 + x39 + x48;
+    let x138 = pr25 + u7 * x42;
+    let x139 = u5 * x49;
     let pr11 = x5 * x8;
     let pr42 = u7 * l3;
-    let x145 = pr11 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr17 + x120)
-        - x43 * pr0 + x117 * pr1 + x143 * pr11 - x144;
-    let x146 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x147 = u5.powi(2i32) * x117 + u7.powi(2i32) * pr19;
-    let x148 = u4 * (u4 * x142 + 2.0 * (u7 * pr19)) + x6 * x147 + x145 * pr13
-        - x146 * pr0;
-    let x149 = u7 * x6;
-    let x150 = u4 + x149;
-    let x151 = x7 * pr0;
-    let x152 = x151 - x8 * x150;
-    let x153 = x4 * x152;
-    let x154 = u7 + x57;
-    let x155 = x154 * pr4;
-    let x156 = x153 + x155;
-    let x157 = x43 * pr1;
-    let x158 = x117 * pr0;
-    let x159 = x119 * pr14;
-    let x160 = (x14 + x15) * pr24;
-    let x161 = d3 * x156;
+    let x140 = pr11 * pr42 - u5 * (x38 - x39) + u3 * (x16 + x37 - l4 * pr17 + x115)
+        - x41 * pr0 + x112 * pr1 + x138 * pr11 - x139;
+    let x141 = u5 * x41 - 2.0 * (u7 * pr2);
+    let x142 = u5.powi(2) * x112 + u7.powi(2) * pr19;
+    let x143 = u4 * (u4 * x137 + 2.0 * (u7 * pr19)) + x6 * x142 + x140 * pr13
+        - x141 * pr0;
+    let x144 = u7 * x6;
+    let x145 = u4 + x144;
+    let x146 = x7 * pr0;
+    let x147 = x146 - x8 * x145;
+    let x148 = x4 * x147;
+    let x149 = u7 + pr15;
+    let x150 = x149 * pr4;
+    let x151 = x148 + x150;
+    let x152 = x41 * pr1;
+    let x153 = x112 * pr0;
+    let x154 = x114 * pr14;
+    let x155 = (x14 + x15) * pr24;
+    let x156 = d3 * x151;
     let pr23 = u4 * x4;
     let pr44 = u7 * x11;
-    let x162 = u3
-        * (l3 * x156 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x142 * pr14 - pr2 * pr23 + x4 * (x157 + x158) + x159 + x160 + x161
-            + x44 * pr44) + x5 * x147 + x146 * pr1;
-    let x163 = u5 * x53;
+    let x157 = u3
+        * (l3 * x151 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x35 + x36 + x50)
+            + x137 * pr14 - pr2 * pr23 + x4 * (x152 + x153) + x154 + x155 + x156
+            + x42 * pr44) + x5 * x142 + x141 * pr1;
+    let x158 = u5 * x51;
     let pr64 = x6 * x8;
-    let x164 = x145 * pr5 + u7.powi(2i32) * pr2
+    let x159 = x140 * pr5 + u7.powi(2) * pr2
         + u4
-            * (pr42 * pr64 + u4 * pr2 - x157 - x158 - u5 * (x37 + x38) - x163
-                + x143 * pr64);
-    let x165 = x4 * x148 + x3 * x164;
-    let x166 = x25 - 2.0 * x26 + x144 - u3 * x121 - x49 * pr1;
-    let x167 = x42 - 2.0 * x48;
-    let pr45 = u7.powi(2i32) * d3;
-    let x168 = x7 * pr45 + u5.powi(2i32) * x49;
-    let x169 = u4 * (2.0 * x47 + u4 * x125) + x6 * x168 - x166 * pr13 - x167 * pr0;
-    let x170 = x49 * pr0;
-    let x171 = x5 * x168 + x167 * pr1
+            * (pr42 * pr64 + u4 * pr2 - x152 - x153 - u5 * (x35 + x36) - x158
+                + x138 * pr64);
+    let x160 = x4 * x143 + x3 * x159;
+    let x161 = x24 - 2.0 * x25 + x139 - u3 * x116 - x47 * pr1;
+    let x162 = x40 - 2.0 * x46;
+    let pr45 = u7.powi(2) * d3;
+    let x163 = x7 * pr45 + u5.powi(2) * x47;
+    let x164 = u4 * (2.0 * x45 + u4 * x120) + x6 * x163 - x161 * pr13 - x162 * pr0;
+    let x165 = x47 * pr0;
+    let x166 = x5 * x163 + x162 * pr1
         - u3
-            * (pr3 * pr23 - x159 - x160 - u3 * x53 - x125 * pr14 - x4 * (x46 + x170)
-                - d3 * (x153 + x155 + pr44));
-    let x172 = u4 + 2.0 * x149;
-    let x173 = u7.powi(2i32) * pr3 - u4 * (x46 + x163 + x170 - x172 * pr3) - x166 * pr5;
-    let x174 = x4 * x169 + x3 * x173;
-    let x175 = x4 * x61;
-    let x176 = u4 + x6 * x59 - x5 * x58;
-    let x177 = u5 * x3;
-    let x178 = x3 * x60 - x175 + x177;
-    let x179 = x176 * pr10;
-    let x180 = 2.0 * u5 + x55;
-    let x181 = x62 - u3 * (x5 * x178 - x179) - x180 * pr15;
-    let x182 = x176 * pr17;
-    let x183 = x63 - u3 * (x182 + x6 * x178) + x180 * pr6;
-    let x184 = ic11 * x181;
-    let x185 = ic31 * x183;
-    let x186 = u4 * x61 - x176 * pr5;
-    let x187 = x3 * x72 - x175 + x177;
-    let x188 = 2.0 * u5 + u6 + x55;
-    let x189 = id11 * (x62 - x188 * pr15 + u3 * (x179 - x5 * x187) + x59 * x72);
-    let x190 = x154 * pr58;
-    let x191 = x3 * x152;
-    let x192 = x5 * x88;
-    let x193 = x80 + x192;
-    let x194 = u5 * (2.0 * u7 + x56);
+            * (pr3 * pr23 - x154 - x155 - u3 * x51 - x120 * pr14 - x4 * (x44 + x165)
+                - d3 * (x148 + x150 + pr44));
+    let x167 = u4 + 2.0 * x144;
+    let x168 = u7.powi(2) * pr3 - u4 * (x44 + x158 + x165 - x167 * pr3) - x161 * pr5;
+    let x169 = x4 * x164 + x3 * x168;
+    let x170 = x4 * x57;
+    let x171 = u4 + x6 * x55 - x5 * x54;
+    let x172 = u5 * x3;
+    let x173 = x3 * x56 - x170 + x172;
+    let x174 = x171 * pr10;
+    let x175 = 2.0 * u5 + pr13;
+    let x176 = x58 - u3 * (x5 * x173 - x174) - x175 * pr15;
+    let x177 = x171 * pr17;
+    let x178 = x59 - u3 * (x177 + x6 * x173) + x175 * pr6;
+    let x179 = ic11 * x176;
+    let x180 = ic31 * x178;
+    let x181 = u4 * x57 - x171 * pr5;
+    let x182 = x3 * x68 - x170 + x172;
+    let x183 = 2.0 * u5 + u6 + pr13;
+    let x184 = id11 * (x58 - x183 * pr15 + u3 * (x174 - x5 * x182) + x55 * x68);
+    let x185 = x149 * pr58;
+    let x186 = x3 * x147;
+    let x187 = x5 * x83;
+    let x188 = x75 + x187;
+    let x189 = u5 * (2.0 * u7 + x53);
     let pr37 = u3 * x5;
-    let x195 = x194 - (x81 + x82 - x83) * pr37 - (x84 + x85) * pr15;
-    let x196 = pr43;
-    let x197 = x86 - x6 * x88 + x196;
+    let x190 = x189 - (x76 + x77 - x78) * pr37 - (x79 + x80) * pr15;
+    let x191 = x81 - x6 * x83 + pr43;
     let pr40 = u4 * x8;
-    let x198 = u7 * x78 - x7 * x195 - u3 * (x190 - x191 + x9 * x193) + x197 * pr40;
-    let x199 = u5 * x88 + u3 * ((u4 + x80 + x192) * pr17 + x6 * (x81 + x82 - x83 + x177))
-        - (u5 + x84 + x85) * pr6;
-    let x200 = ie31 * x199;
-    let x201 = ie11 * x198;
-    let x202 = x8 * pr0;
-    let x203 = x7 * x150 + x202;
-    let x204 = x3 * x203;
-    let x205 = x154 * pr59;
-    let x206 = x204 - x205;
+    let x192 = u7 * x73 - x7 * x190 - u3 * (x185 - x186 + x9 * x188) + x191 * pr40;
+    let x193 = u5 * x83 + u3 * ((u4 + x75 + x187) * pr17 + x6 * (x76 + x77 - x78 + x172))
+        - (u5 + x79 + x80) * pr6;
+    let x194 = ie31 * x193;
+    let x195 = ie11 * x192;
+    let x196 = x8 * pr0;
+    let x197 = x7 * x145 + x196;
+    let x198 = x3 * x197;
+    let x199 = x149 * pr59;
+    let x200 = x198 - x199;
     let pr39 = u4 * x7;
-    let x207 = ie22 * (x89 + u3 * (x204 - x205 + x11 * x193) - x197 * pr39 - x8 * x195);
-    let x208 = ie33 * x199;
-    let x209 = ie31 * x198;
-    let x210 = x5 * x109;
-    let x211 = x80 + x210;
-    let x212 = x194 - (x81 - x83 + x107) * pr37 - (x84 + x108) * pr15;
-    let x213 = x86 + x196 - x6 * x109;
-    let x214 = if11
-        * (u7 * x106 - x7 * x212 - u3 * (x190 - x191 + x9 * x211) + x213 * pr40
-            - x79 * x106);
-    let x215 = x89 + u3 * (x204 - x205 + x11 * x211) - x213 * pr39 - x8 * x212;
-    let x216 = if11
-        * (u5 * x109 + u3 * ((u4 + x80 + x210) * pr17 + x6 * (x81 - x83 + x107 + x177))
-            - (u5 + x84 + x108) * pr6 + x77 * x106);
-    let x217 = x60 * x64 + x58 * pr51 + x58 * pr52 - x96 + x97 - x111 - ic31 * x181
-        - ic33 * x183 - id11 * (x63 - u3 * (x182 + x6 * x187) + x188 * pr6 + x58 * x72)
-        + x208 + x209 + x216;
-    let x218 = id22 * x186;
-    let x219 = x92 - x93 - x110 - x200 - x201 - x214;
-    let pr30 = if22 * x215;
-    let x220 = x94 - x95 + x207 + pr30;
-    let x221 = x4 * ir0 - x7 * x12 * ir0;
-    let x222 = x15 + x5 * x27;
-    let x223 = rr - x18 + x28;
-    let x224 = 2.0 * u7 + x57;
-    let pr41 = u5.powi(2i32) * x6;
+    let x201 = ie22 * (x84 + u3 * (x198 - x199 + x11 * x188) - x191 * pr39 - x8 * x190);
+    let x202 = ie33 * x193;
+    let x203 = ie31 * x192;
+    let x204 = x5 * x104;
+    let x205 = x75 + x204;
+    let x206 = x189 - (x76 - x78 + x102) * pr37 - (x79 + x103) * pr15;
+    let x207 = x81 + pr43 - x6 * x104;
+    let x208 = if11
+        * (u7 * x101 - x7 * x206 - u3 * (x185 - x186 + x9 * x205) + x207 * pr40
+            - x74 * x101);
+    let x209 = x84 + u3 * (x198 - x199 + x11 * x205) - x207 * pr39 - x8 * x206;
+    let x210 = if11
+        * (u5 * x104 + u3 * ((u4 + x75 + x204) * pr17 + x6 * (x76 - x78 + x102 + x172))
+            - (u5 + x79 + x103) * pr6 + x72 * x101);
+    let x211 = x56 * x60 + x54 * pr51 + x54 * pr52 - x91 + x92 - x106 - ic31 * x176
+        - ic33 * x178 - id11 * (x59 - u3 * (x177 + x6 * x182) + x183 * pr6 + x54 * x68)
+        + x202 + x203 + x210;
+    let x212 = id22 * x181;
+    let x213 = x87 - x88 - x105 - x194 - x195 - x208;
+    let pr30 = if22 * x209;
+    let x214 = x89 - x90 + x201 + pr30;
+    let x215 = x4 * ir0 - x7 * x12 * ir0;
+    let x216 = x15 + x5 * x26;
+    let x217 = rr - x18 + x27;
+    let x218 = 2.0 * u7 + pr15;
+    let pr41 = u5.powi(2) * x6;
     let pr26 = u7 * x12;
-    let x225 = pr9 * pr41 + u4 * (x4 * (2.0 * x202 + x7 * x172) + x224 * pr9)
+    let x219 = pr9 * pr41 + u4 * (x4 * (2.0 * x196 + x7 * x167) + x218 * pr9)
         - u7 * (2.0 * (pr0 * pr4) - pr26);
-    let x226 = x4 * x203 + x154 * pr9;
-    let pr35 = x12.powi(2i32) * x206;
-    let x227 = x206 * ir0 + pr35 * ir0.powi(3i32);
-    let x228 = rf * (x7 * pr26 * ir0 + x8 * x227);
-    let x229 = x48 - x228;
-    let x230 = x8 * pr26 * ir0;
-    let x231 = x7 * x227;
-    let x232 = x27 * pr0;
-    let m_0_0_ = x114;
+    let x220 = x4 * x197 + x149 * pr9;
+    let pr35 = x12.powi(2) * x200;
+    let x221 = x200 * ir0 + pr35 * ir0.powi(3);
+    let x222 = rf * (x7 * pr26 * ir0 + x8 * x221);
+    let x223 = x46 - x222;
+    let x224 = x8 * pr26 * ir0;
+    let x225 = x7 * x221;
+    let x226 = x26 * pr0;
     let pr7 = x0 * x4;
-    let m_0_2_ = -(pr7 * pr20 + mc * (x1 * x30 + x34 * pr7)
-        + me * (x0 * x116 + x1 * x118) + mf * (x0 * x121 + x1 * x53));
-    let pr49 = me * x124;
-    let pr50 = mf * x126;
-    let m_0_3_ = x1 * pr49 + x1 * pr50 - x1 * x3 * x127;
+    let m_0_2_ = -(pr7 * pr20 + mc * (x1 * x29 + x33 * pr7)
+        + me * (x0 * x111 + x1 * x113) + mf * (x0 * x116 + x1 * x51));
+    let pr49 = me * x119;
+    let pr50 = mf * x121;
+    let m_0_3_ = x1 * pr49 + x1 * pr50 - x1 * x3 * x122;
     let pr8 = x1 * x4;
-    let m_0_4_ = mc * (x0 * x33 - x30 * pr8) + mf * (x0 * x51 - x53 * pr8)
-        + me * (x0 * x128 - x118 * pr8);
+    let m_0_4_ = mc * (x0 * x32 - x29 * pr8) + mf * (x0 * x49 - x51 * pr8)
+        + me * (x0 * x123 - x113 * pr8);
     let pr16 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * x5 * pr2 + x1 * x115) + (x0 * pr11 + x1 * x11) * pr16);
-    let m_1_1_ = x114;
-    let m_1_2_ = -(pr8 * pr20 - mc * (x0 * x30 - x34 * pr8)
-        - me * (x0 * x118 - x1 * x116) - mf * (x0 * x53 - x1 * x121));
+    let m_0_6_ = -(me * (x0 * x5 * pr2 + x1 * x110) + (x0 * pr11 + x1 * x11) * pr16);
+    let m_1_2_ = -(pr8 * pr20 - mc * (x0 * x29 - x33 * pr8)
+        - me * (x0 * x113 - x1 * x111) - mf * (x0 * x51 - x1 * x116));
     let pr55 = x0 * x3;
-    let m_1_3_ = x127 * pr55 - x0 * pr49 - x0 * pr50;
-    let m_1_4_ = mc * (x1 * x33 + x30 * pr7) + mf * (x1 * x51 + x53 * pr7)
-        + me * (x1 * x128 + x118 * pr7);
+    let m_1_3_ = x122 * pr55 - x0 * pr49 - x0 * pr50;
+    let m_1_4_ = mc * (x1 * x32 + x29 * pr7) + mf * (x1 * x49 + x51 * pr7)
+        + me * (x1 * x123 + x113 * pr7);
     let pr56 = x1 * x5;
-    let m_1_6_ = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 - x0 * x115);
+    let m_1_6_ = (x0 * x11 - x1 * pr11) * pr16 - me * (pr2 * pr56 - x0 * x110);
     let pr57 = x3 * x6;
-    let m_2_2_ = x10 * x100 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
-        + x3 * (x5 * (x101 + x102 + if11 * pr21 - x130) - x131 * pr57 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x116.powi(2i32) + x129)
-        + mf * (x54 + x121.powi(2i32));
-    let pr31 = x3 * x30;
-    let pr33 = x3 * x118;
-    let pr62 = x4 * x118;
-    let pr32 = x3 * x53;
-    let pr61 = x4 * x53;
+    let m_2_2_ = x10 * x95 + ie22 * x12.powi(2) + if11 * x10.powi(2) + if22 * x12.powi(2)
+        + x3 * (x5 * (x96 + x97 + if11 * pr21 - x125) - x126 * pr57 + id11 * x3)
+        + x4.powi(2) * (ic22 + id22 + pr47) + mc * (x34 + x4.powi(2) * x33.powi(2))
+        + me * (x111.powi(2) + x124) + mf * (x52 + x116.powi(2));
+    let pr31 = x3 * x29;
+    let pr33 = x3 * x113;
+    let pr62 = x4 * x113;
+    let pr32 = x3 * x51;
+    let pr61 = x4 * x51;
     let m_2_3_ = pr29 * pr31
-        + x5 * (x3 * x131 + if11 * (pr57 + x7 * x10) + x7 * x100 - x8 * x132)
-        + x6 * (x101 + x102 - x130) + me * (x123 * pr33 - pr2 * pr62)
-        + mf * (x125 * pr32 - pr3 * pr61);
-    let m_2_4_ = x4 * x133 + x7 * x132 + x8 * (x98 + x99 + if11 * x10)
-        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x118.powi(2i32) - x116 * x128)
-        + mf * (x4 * x53.powi(2i32) - x51 * x121);
+        + x5 * (x3 * x126 + if11 * (pr57 + x7 * x10) + x7 * x95 - x8 * x127)
+        + x6 * (x96 + x97 - x125) + me * (x118 * pr33 - pr2 * pr62)
+        + mf * (x120 * pr32 - pr3 * pr61);
+    let m_2_4_ = x4 * x128 + x7 * x127 + x8 * (x93 + x94 + if11 * x10)
+        + mc * (x4 * x29.powi(2) - x33 * pr60) + me * (x4 * x113.powi(2) - x111 * x123)
+        + mf * (x4 * x51.powi(2) - x49 * x116);
     let m_2_5_ = id22 * x4;
-    let pr34 = x5 * x44;
-    let pr36 = x44 * x118;
-    let m_2_6_ = x101 + x134 * pr21
-        + me * (x8 * (x116 * pr34 - pr10 * pr36) + pr4 * pr36)
-        + (x8 * (x5 * x121 - x53 * pr10) + x53 * pr4) * pr16;
-    let m_2_7_ = x112;
-    let m_3_3_ = id11 + mc * x34.powi(2i32) + x36
+    let pr34 = x5 * x42;
+    let pr36 = x42 * x113;
+    let m_2_6_ = x96 + x129 * pr21 + me * (x8 * (x111 * pr34 - pr10 * pr36) + pr4 * pr36)
+        + (x8 * (x5 * x116 - x51 * pr10) + x51 * pr4) * pr16;
+    let m_3_3_ = id11 + mc * x33.powi(2) + pr47
         + x5
-            * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x135)
-                + x7 * (x103 + x104))
-        + x6 * (x71 + ic33 * x6 + x105 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x123.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x125.powi(2i32));
-    let m_3_4_ = x8 * (x103 + x104 - x53 * pr16 - (ie22 - if11 + if22) * pr18)
-        - me * x118 * pr2;
-    let pr65 = x6 * x8.powi(2i32);
-    let m_3_6_ = x105 + x6 * x134 + me * (x123 * pr19 + x44.powi(2i32) * pr65)
-        + (d3 * pr65 + x7 * x125) * pr16;
+            * (ic11 * x5 + x66 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x130)
+                + x7 * (x98 + x99))
+        + x6 * (x67 + ic33 * x6 + x100 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x42.powi(2) + x118.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x120.powi(2));
+    let m_3_4_ = x8 * (x98 + x99 - x51 * pr16 - (ie22 - if11 + if22) * pr18)
+        - me * x113 * pr2;
+    let pr65 = x6 * x8.powi(2);
+    let m_3_6_ = x100 + x6 * x129 + me * (x118 * pr19 + x42.powi(2) * pr65)
+        + (d3 * pr65 + x7 * x120) * pr16;
     let m_3_7_ = -(if22 * pr11);
-    let m_4_4_ = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
-        + x7.powi(2i32) * x135 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x129 + x128.powi(2i32));
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x128 * pr34 + x6 * pr36)
-        - mf * (x5 * x51 + x6 * x53) * pr3;
+    let m_4_4_ = ic22 + id22 + mc * (x34 + x32.powi(2)) + mf * (x49.powi(2) + x52)
+        + x7.powi(2) * x130 + x8.powi(2) * (ie11 + if11) + me * (x124 + x123.powi(2));
+    let m_4_6_ = ie31 * x8 - me * x8 * (x123 * pr34 + x6 * pr36)
+        - mf * (x5 * x49 + x6 * x51) * pr3;
     let m_4_7_ = if22 * x7;
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
-    let m_7_7_ = if22;
+    let m_6_6_ = ie33 + if11 + me * x42.powi(2) + d3.powi(2) * mf;
     let pr70 = pr5 * pr22;
-    let pr46 = rr * x141;
-    let f_0_ = -(mc * (x1 * x140 - x0 * x138) - md * (2.0 * (x0 * pr70) - pr8 * pr46)
-        + me * (x1 * x165 - x0 * x162) + mf * (x1 * x174 - x0 * x171));
-    let f_1_ = fcl + md * (2.0 * (x1 * pr70) + pr7 * pr46) + mc * (x1 * x138 + x0 * x140)
-        + me * (x1 * x162 + x0 * x165) + mf * (x1 * x171 + x0 * x174);
+    let pr46 = rr * x136;
+    let f_0_ = -(mc * (x1 * x135 - x0 * x133) - md * (2.0 * (x0 * pr70) - pr8 * pr46)
+        + me * (x1 * x160 - x0 * x157) + mf * (x1 * x169 - x0 * x166));
+    let f_1_ = fcl + md * (2.0 * (x1 * pr70) + pr7 * pr46) + mc * (x1 * x133 + x0 * x135)
+        + me * (x1 * x157 + x0 * x160) + mf * (x1 * x166 + x0 * x169);
     let f_2_ = -(x3
-        * (2.0 * (u4 * pr13 * pr47) - x6 * (x66 - x67 - x73 + x184 + x185 + x189)
-            - x5 * x217) + x4 * (x68 + x69 - ic22 * x186 - x218)
-        + mc * (x4 * x34 * x138 + x139 * pr31 - x30 * pr63)
-        + me * (x116 * x162 - x148 * pr62 - x164 * pr33)
-        + mf * (x121 * x171 - x169 * pr61 - x173 * pr32)
-        + x10 * (x92 - x93 - x200 - x201) + x12 * (x94 - x95 + x207) + x12 * pr30
-        - fcl * (x0 * (x5 * d4 + x6 * d5) - x113 * pr8) - x10 * (x110 + x214));
-    let f_3_ = t4 + fcl * x113 * pr55
-        + g * (x4 * x127 + me * (x4 * x123 + x3 * pr2) + mf * (x3 * pr3 + x4 * x125))
-        + x6 * x217 - x139 * pr29 - x3 * (u4.powi(2i32) * pr28 - x141 * pr28) * pr20
-        - me * (x148 * pr2 - x123 * x164) - mf * (x169 * pr3 - x125 * x173)
-        - x5 * (x66 - x67 - x73 + x184 + x185 + x189 - x8 * x220 + x7 * x219);
-    let f_4_ = -(x68 + x69 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
-        - x133 * x186 - mc * (x33 * x138 + x30 * x137) - me * (x128 * x162 + x118 * x148)
-        - mf * (x51 * x171 + x53 * x169) + x8 * x219 + x7 * x220
+        * (2.0 * (u4 * pr13 * pr47) - x6 * (x62 - x63 - x69 + x179 + x180 + x184)
+            - x5 * x211) + x4 * (x64 + x65 - ic22 * x181 - x212)
+        + mc * (x4 * x33 * x133 + x134 * pr31 - x29 * pr63)
+        + me * (x111 * x157 - x143 * pr62 - x159 * pr33)
+        + mf * (x116 * x166 - x164 * pr61 - x168 * pr32)
+        + x10 * (x87 - x88 - x194 - x195) + x12 * (x89 - x90 + x201) + x12 * pr30
+        - fcl * (x0 * (x5 * d4 + x6 * d5) - x108 * pr8) - x10 * (x105 + x208));
+    let f_3_ = t4 + fcl * x108 * pr55
+        + g * (x4 * x122 + me * (x4 * x118 + x3 * pr2) + mf * (x3 * pr3 + x4 * x120))
+        + x6 * x211 - x134 * pr29 - x3 * (u4.powi(2) * pr28 - x136 * pr28) * pr20
+        - me * (x143 * pr2 - x118 * x159) - mf * (x164 * pr3 - x120 * x168)
+        - x5 * (x62 - x63 - x69 + x179 + x180 + x184 - x8 * x214 + x7 * x213);
+    let f_4_ = -(x64 + x65 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
+        - x128 * x181 - mc * (x32 * x133 + x29 * x132) - me * (x123 * x157 + x113 * x143)
+        - mf * (x49 * x166 + x51 * x164) + x8 * x213 + x7 * x214
         + g * (mc * pr31 + me * pr33 + mf * pr32));
-    let f_5_ = t6 + x218;
+    let f_5_ = t6 + x212;
     let pr48 = d3 * x12;
-    let f_6_ = t7 - x96 + x97 - x111 + x208 + x209 + x216
-        - mf * (d3 * (x8 * (x5 * x171 + x6 * x169) - x7 * x173) - g * pr48)
-        - me * (x8 * (x162 * pr34 + x6 * x44 * x148) - x164 * pr19 - g * x12 * x44);
+    let f_6_ = t7 - x91 + x92 - x106 + x202 + x203 + x210
+        - mf * (d3 * (x8 * (x5 * x166 + x6 * x164) - x7 * x168) - g * pr48)
+        - me * (x8 * (x157 * pr34 + x6 * x42 * x143) - x159 * pr19 - g * x12 * x42);
     let f_7_ = -pr30;
     let pr67 = x11 * x12;
-    let b_0_3_ = x16 + x120
+    let b_0_3_ = x16 + x115
         - rf
-            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr67 * ir0) - pr67 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
     let pr66 = x10 * x12;
     let b_0_6_ = pr48
         - rf
-            * (pr66 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr66 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr66 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr27 * ir0 + x120);
-    let b_3_4_ = x18 + rf * x3 * ir0 - x28;
-    let b_3_6_ = -(x5 * (x19 + rf * x221));
+    let b_3_2_ = -(x16 - x11 * pr27 * ir0 + x115);
+    let b_3_4_ = x18 + rf * x3 * ir0 - x27;
+    let b_3_6_ = -(x5 * (pr3 + rf * x215));
     let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x222;
-    let b_4_3_ = -(rf * ir0 + x4 * x29 - x3 * x223);
-    let b_4_4_ = x4 * x222;
+    let b_4_3_ = -(rf * ir0 + x4 * x28 - x3 * x217);
+    let b_4_4_ = x4 * x216;
     let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     let b_4_7_ = rf * pr11 * ir0;
-    let pr69 = x12.powi(2i32) * x206.powi(2i32);
-    let pr68 = x12 * x225;
+    let pr69 = x12.powi(2) * x200.powi(2);
+    let pr68 = x12 * x219;
     let b_0_ = d3
-        * (pr4 * pr41 + u4 * (x4 * (2.0 * x151 - x8 * x172) + x224 * pr4)
-            + u7 * (2.0 * (pr0 * pr9) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x159 + (2.0 * x14 + 2.0 * x15) * pr24)
+        * (pr4 * pr41 + u4 * (x4 * (2.0 * x146 - x8 * x167) + x218 * pr4)
+            + u7 * (2.0 * (pr0 * pr9) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x154 + (2.0 * x14 + 2.0 * x15) * pr24)
         + rf
-            * (x206.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
-                - 5.0 * (pr69 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x206.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x206.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
-                + x12.powi(3i32) * x225 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
-    let b_1_ = u3 * (x23 - x24);
-    let b_2_ = -(u3 * (x21 + x22));
-    let pr12 = x12 * x206;
+            * (x200.powi(2) * ir0.powi(3) + 3.0 * (pr69 * ir0.powi(5))
+                - 5.0 * (pr69 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x200.powi(2) * ir0.powi(5))
+                - 2.0 * (x200.powi(2) * ir0) - pr68 * ir0.powi(3)
+                + x12.powi(3) * x219 * ir0.powi(3) + 2.0 * (pr68 * ir0));
+    let b_1_ = u3 * (x22 - x23);
+    let b_2_ = -(u3 * (x20 + x21));
+    let pr12 = x12 * x200;
     let b_3_ = -(pr18 * pr45
         + rf
             * (u7
-                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3i32) + x230 - x231)
-                    - x221 * pr1) - u5 * (x3 * pr12 * ir0.powi(3i32) - pr23 * ir0)
-                - u8 * (x11 * pr12 * ir0.powi(3i32) - x226 * ir0)
-                - u3
-                    * (x11 * x206 * ir0 + x11 * pr35 * ir0.powi(3i32)
-                        - x12 * x226 * ir0)) + u5 * (x6 * (x42 - x48) + x232)
-        - x229 * pr1 - u3 * (x23 - x24 - x159 - x160 - x161));
+                * (x5 * (pr14 * ir0 + x4 * pr12 * ir0.powi(3) + x224 - x225)
+                    - x215 * pr1) - u5 * (x3 * pr12 * ir0.powi(3) - pr23 * ir0)
+                - u8 * (x11 * pr12 * ir0.powi(3) - x220 * ir0)
+                - u3 * (x11 * x200 * ir0 + x11 * pr35 * ir0.powi(3) - x12 * x220 * ir0))
+        + u5 * (x6 * (x40 - x46) + x226) - x223 * pr1
+        - u3 * (x22 - x23 - x154 - x155 - x156));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
-                + x6 * pr12 * ir0.powi(3i32) - x12 * x156 * ir0 - x9 * x206 * ir0
-                - x9 * pr35 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0)) + x6 * pr12 * ir0.powi(3)
+                - x12 * x151 * ir0 - x9 * x200 * ir0 - x9 * pr35 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x227)
-                    - u8 * (x5 * pr12 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr12 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x144)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x221)
+                    - u8 * (x5 * pr12 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr12 * ir0.powi(3)) + u3 * (x20 + x21 + x25 - x139)
         + x4
-            * (u4 * (x47 + rf * (x230 - x231)) + u4.powi(2i32) * x223 + x229 * pr0
-                - u5 * (x25 - x27 * pr1)) + x226 * pr25
-        - x3 * (u4 * (x232 + x6 * (x42 - x48 + x228)) + u4 * (x46 + x232 - u4 * x29)));
-    let x233 = 1.0 / b_0_4_;
-    let elimination_0 = x233;
-    let elimination_1 = b_1_4_ * elimination_0;
+            * (u4 * (x45 + rf * (x224 - x225)) + u4.powi(2) * x217 + x223 * pr0
+                - u5 * (x24 - x26 * pr1)) + x220 * pr25
+        - x3 * (u4 * (x226 + x6 * (x40 - x46 + x222)) + u4 * (x44 + x226 - u4 * x28)));
+    let x227 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x227;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x227;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x227;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x234 = 1.0 / b_1_0_;
-    let elimination_13 = x234;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
+    let x228 = 1.0 / x0;
+    let elimination_14 = x2 * x228;
+    let elimination_15 = x0 - x1 * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
+    let elimination_17 = rr * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
     let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
+    let elimination_20 = x0 * x228;
+    let elimination_21 = x1 - x1 * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
+    let elimination_23 = rr * elimination_20;
     let elimination_24 = elimination_7 - elimination_3 * elimination_20;
     let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
+    let elimination_26 = x2 * x228;
+    let elimination_27 = x0 - x1 * elimination_26;
     let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
+    let elimination_29 = rr * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x235 = 1.0 / elimination_15;
-    let elimination_32 = x235;
-    let elimination_33 = elimination_21 * elimination_32;
+    let x229 = 1.0 / elimination_15;
+    let elimination_33 = elimination_21 * x229;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
     let elimination_36 = elimination_24 - elimination_18 * elimination_33;
     let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
+    let elimination_38 = elimination_27 * x229;
     let elimination_39 = elimination_28 - elimination_16 * elimination_38;
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x236 = 1.0 / b_3_7_;
-    let elimination_43 = x236;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
+    let x230 = 1.0 / b_3_7_;
+    let elimination_44 = b_4_7_ * x230;
+    let elimination_45 = x216 - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x237 = 1.0 / elimination_45;
-    let elimination_51 = x237;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x236;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x235;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x234;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x233;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x238 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x239 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x231 = 1.0 / elimination_45;
+    let elimination_52 = elimination_46 * x231;
+    let elimination_53 = elimination_47 * x231;
+    let elimination_54 = elimination_48 * x231;
+    let elimination_55 = elimination_49 * x231;
+    let elimination_57 = x230 * (elimination_34 - b_3_2_ * elimination_52);
+    let elimination_58 = x230 * (elimination_35 - b_3_2_ * elimination_53);
+    let elimination_59 = x230 * (elimination_36 - b_3_2_ * elimination_54);
+    let elimination_60 = x230 * (elimination_37 - b_3_2_ * elimination_55);
+    let elimination_62 = elimination_16 * x229;
+    let elimination_63 = elimination_17 * x229;
+    let elimination_64 = elimination_18 * x229;
+    let elimination_65 = elimination_19 * x229;
+    let elimination_67 = x228 * (elimination_2 - x1 * elimination_62);
+    let elimination_68 = -(x228 * (rr + x1 * elimination_63));
+    let elimination_69 = x228 * (elimination_3 - x1 * elimination_64);
+    let elimination_70 = x228 * (elimination_4 - x1 * elimination_65);
+    let elimination_72 = -(b_0_3_ * x227);
+    let elimination_73 = -(b_0_6_ * x227);
+    let elimination_74 = -(b_0_ * x227);
+    let x232 = x109 * elimination_68 + m_0_2_ * elimination_53;
+    let x233 = m_0_6_ + x109 * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x240 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x241 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x234 = x109 * elimination_63 + m_1_2_ * elimination_53;
+    let x235 = m_1_6_ + x109 * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x242 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
-        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x243 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
-        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x244 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x236 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+        + m_2_2_ * elimination_53 + x107 * elimination_58;
+    let x237 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + x107 * elimination_59;
+    let x238 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x245 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x246 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x247 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x239 = x107 * elimination_53 + if22 * elimination_58;
+    let x240 = x107 * elimination_54 + m_4_7_ * elimination_73 + if22 * elimination_59;
+    let x241 = f_0_ - x109 * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x248 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x242 = f_1_ - x109 * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x249 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
-        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x250 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x243 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - x107 * elimination_60;
+    let x244 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x251 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
+    let x245 = f_7_ - x107 * elimination_55 - m_4_7_ * elimination_74
+        - if22 * elimination_60;
     let elimination_75 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
+            * (m_0_3_ + x109 * elimination_67 + m_0_2_ * elimination_52
                 + m_0_4_ * elimination_72)
         + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
+            * (m_1_3_ + x109 * elimination_62 + m_1_2_ * elimination_52
                 + m_1_4_ * elimination_72)
         + elimination_52
             * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
                 + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
-                + m_2_7_ * elimination_57)
+                + x107 * elimination_57)
         + elimination_72
             * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
                 + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
                 + m_4_7_ * elimination_57)
         + elimination_57
-            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
+            * (m_3_7_ + x107 * elimination_52 + m_4_7_ * elimination_72
+                + if22 * elimination_57);
     let i0 = 1.0 / elimination_75;
-    let elimination_76 = m_5_5_ + m_2_5_ * elimination_53 + elimination_68 * x238
-        + elimination_63 * x240 + elimination_53 * x242 + elimination_58 * x245;
+    let elimination_76 = id22 + m_2_5_ * elimination_53 + elimination_68 * x232
+        + elimination_63 * x234 + elimination_53 * x236 + elimination_58 * x239;
     let elimination_77 = m_6_6_ + m_0_6_ * elimination_69 + m_1_6_ * elimination_64
-        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x239
-        + elimination_64 * x241 + elimination_54 * x243 + elimination_73 * x244
-        + elimination_59 * x246;
-    let elimination_78 = i0;
+        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x233
+        + elimination_64 * x235 + elimination_54 * x237 + elimination_73 * x238
+        + elimination_59 * x240;
     let elimination_79 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x238
-        + elimination_62 * x240 + elimination_52 * x242
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x232
+        + elimination_62 * x234 + elimination_52 * x236
         + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
+            * (id22 + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x245) * elimination_78;
+        + elimination_57 * x239) * i0;
     let elimination_80 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x239 + elimination_62 * x241 + elimination_52 * x243
-        + elimination_72 * x244 + elimination_57 * x246) * elimination_78;
-    let elimination_81 = elimination_76 - elimination_75 * elimination_79.powi(2i32);
+        + elimination_67 * x233 + elimination_62 * x235 + elimination_52 * x237
+        + elimination_72 * x238 + elimination_57 * x240) * i0;
+    let elimination_81 = elimination_76 - elimination_75 * elimination_79.powi(2);
     let i1 = 1.0 / elimination_81;
-    let elimination_82 = i1;
-    let elimination_83 = elimination_82
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x239
-            + elimination_63 * x241 + elimination_53 * x243 + elimination_58 * x246
+    let elimination_83 = i1
+        * (m_2_5_ * elimination_54 + id22 * elimination_73 + elimination_68 * x233
+            + elimination_63 * x235 + elimination_53 * x237 + elimination_58 * x240
             - elimination_75 * elimination_79 * elimination_80);
-    let elimination_84 = elimination_77 - elimination_75 * elimination_80.powi(2i32)
-        - elimination_81 * elimination_83.powi(2i32);
+    let elimination_84 = elimination_77 - elimination_75 * elimination_80.powi(2)
+        - elimination_81 * elimination_83.powi(2);
     let i2 = 1.0 / elimination_84;
     let elimination_86 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x247 + elimination_62 * x248 + elimination_52 * x249
-        + elimination_72 * x250 + elimination_57 * x251;
-    let elimination_87 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x247 + elimination_63 * x248 + elimination_53 * x249
-        + elimination_58 * x251 - elimination_79 * elimination_86;
+        + elimination_67 * x241 + elimination_62 * x242 + elimination_52 * x243
+        + elimination_72 * x244 + elimination_57 * x245;
+    let elimination_87 = f_5_ - m_2_5_ * elimination_55 - id22 * elimination_74
+        + elimination_68 * x241 + elimination_63 * x242 + elimination_53 * x243
+        + elimination_58 * x245 - elimination_79 * elimination_86;
     let elimination_88 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x247
-        + elimination_64 * x248 + elimination_54 * x249 + elimination_73 * x250
-        + elimination_59 * x251 - elimination_80 * elimination_86
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x241
+        + elimination_64 * x242 + elimination_54 * x243 + elimination_73 * x244
+        + elimination_59 * x245 - elimination_80 * elimination_86
         - elimination_83 * elimination_87;
     let elimination_89 = elimination_88 * i2;
     let elimination_90 = elimination_87 * i1 - elimination_83 * elimination_89;
     let elimination_91 = elimination_86 * i0 - elimination_79 * elimination_90
         - elimination_80 * elimination_89;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_91
+    acc[0] = elimination_70 + elimination_67 * elimination_91
         + elimination_68 * elimination_90 + elimination_69 * elimination_89;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_91
+    acc[1] = elimination_65 + elimination_62 * elimination_91
         + elimination_63 * elimination_90 + elimination_64 * elimination_89;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_91
+    acc[2] = elimination_55 + elimination_52 * elimination_91
         + elimination_53 * elimination_90 + elimination_54 * elimination_89;
-    acc[3usize] = elimination_91;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_91
+    acc[3] = elimination_91;
+    acc[4] = elimination_74 + elimination_72 * elimination_91
         + elimination_73 * elimination_89;
-    acc[5usize] = elimination_90;
-    acc[6usize] = elimination_89;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_91
+    acc[5] = elimination_90;
+    acc[6] = elimination_89;
+    acc[7] = elimination_60 + elimination_57 * elimination_91
         + elimination_58 * elimination_90 + elimination_59 * elimination_89;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_1_, b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [b_2_0_, b_2_1_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(x0, [x1, rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [x2, x0]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_1_, b_3_2_, b_3_4_, b_3_6_],
+            [x0, x1, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_45,
-            [b_4_0_, b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [x2, x0, x216, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [elimination_75, elimination_81, elimination_84],
@@ -6618,37 +6167,37 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 16usize],
-    b_r: &mut [f64; 12usize],
+    a_r: &mut [f64; 16],
+    b_r: &mut [f64; 12],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -6685,94 +6234,77 @@ pub fn upright_linear(
     let x28 = rr - x3 + x21;
     let x29 = mc * x5 + rr * md + me * x27 + mf * x28;
     let upright_1 = mc + md + me + mf;
-    let upright_4 = x24;
-    let upright_5 = x29;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x4.powi(2i32) - x1 * (x10 - x13)
-        - x1 * (x15 - x25) - x0 * (x9 + x11 - x12 - x16 - x17) + me * x19.powi(2i32)
-        + mf * x22.powi(2i32);
+    let upright_6 = id11 + if11 * x1.powi(2) + mc * x4.powi(2) - x1 * (x10 - x13)
+        - x1 * (x15 - x25) - x0 * (x9 + x11 - x12 - x16 - x17) + me * x19.powi(2)
+        + mf * x22.powi(2);
     let upright_7 = x5 * pr6 + x27 * pr7 + x28 * pr8 + x0 * (x10 - x13 + x15 - x25)
         - x1 * (x9 + x11 - x12 - x16);
-    let upright_8 = id11 + mc * x5.powi(2i32) + rr.powi(2i32) * md
+    let upright_8 = id11 + mc * x5.powi(2) + rr.powi(2) * md
         + x0 * (ic11 * x0 + x9 + x11 + x17 + ie11 * x0)
-        + x1 * (x10 + ic33 * x1 + ie33 * x1 + if11 * x1 + x15) + me * x27.powi(2i32)
-        + mf * x28.powi(2i32);
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + if11 * x1 + x15) + me * x27.powi(2)
+        + mf * x28.powi(2);
     let upright_10 = -x22;
     let upright_13 = rf + x3 - x21;
     let upright_15 = -(rf - rr + x3 - x21);
     let upright_16 = -upright_15;
     let x30 = 1.0 / rf;
-    let upright_17 = x30;
-    let upright_18 = x22;
-    let upright_19 = 1.0 / upright_18;
+    let upright_19 = 1.0 / x22;
     let upright_20 = upright_16 * upright_19;
-    let upright_21 = x30;
     let upright_22 = 1.0 / upright_10;
-    let x31 = upright_5 + upright_4 * upright_20;
+    let x31 = x29 + x24 * upright_20;
     let x32 = upright_7 + upright_6 * upright_20;
     let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x32;
     let i0 = 1.0 / upright_23;
-    let upright_24 = rr * upright_21;
+    let upright_24 = rr * x30;
     let upright_25 = -rr;
-    let x33 = i0;
-    let upright_26 = x33;
-    let upright_27 = x23;
     let upright_28 = -(x11 - x0 * x14 - x19 * pr2 - x22 * pr1);
     let upright_29 = x1 * x14 + x15 + x27 * pr2 + x28 * pr1;
-    let upright_30 = x26;
-    let upright_31 = -upright_30;
+    let upright_31 = -x26;
     let upright_32 = upright_19 * upright_31;
-    let x34 = upright_27 + upright_4 * upright_32;
-    let x35 = upright_28 + upright_6 * upright_32;
-    let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x35);
+    let x33 = x23 + x24 * upright_32;
+    let x34 = upright_28 + upright_6 * upright_32;
+    let upright_33 = i0 * (upright_29 + upright_7 * upright_32 + upright_20 * x34);
     let upright_34 = u6 * upright_24;
     let upright_35 = -(g * x24);
     let upright_36 = u6 * upright_25;
-    let upright_37 = ie33 + if11 + me * x7.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_38 = upright_37 + upright_28 * upright_32 + upright_32 * x35;
-    let upright_39 = id22 + upright_1 * upright_25.powi(2i32)
-        + if22 * upright_24.powi(2i32);
-    let upright_41 = upright_38 - upright_23 * upright_33.powi(2i32);
+    let upright_37 = ie33 + if11 + me * x7.powi(2) + d3.powi(2) * mf;
+    let upright_38 = upright_37 + upright_28 * upright_32 + upright_32 * x34;
+    let upright_39 = id22 + upright_1 * upright_25.powi(2) + if22 * upright_24.powi(2);
+    let upright_41 = upright_38 - upright_23 * upright_33.powi(2);
     let i1 = 1.0 / upright_41;
     let upright_45 = -(rf - rr - d1 * x1 + x3 - x8);
     let upright_53 = -(upright_22 * upright_45);
-    let upright_55 = x26;
-    let upright_60 = -(upright_22 * upright_55);
+    let upright_60 = -(upright_22 * x26);
     let upright_61 = g * x29;
     let upright_62 = upright_61 + upright_35 * upright_53;
     let upright_64 = g * pr1 + g * pr2;
     let upright_65 = upright_64 + upright_35 * upright_60 - upright_33 * upright_62;
     let upright_66 = upright_65 * i1;
     let upright_67 = upright_62 * i0 - upright_33 * upright_66;
-    let upright_73 = x26;
     let pr5 = rf * x0;
-    let upright_77 = pr5;
-    let upright_78 = upright_17 * upright_77;
-    let upright_81 = -(upright_22 * upright_73);
+    let upright_78 = x30 * pr5;
+    let upright_81 = -(upright_22 * x26);
     let upright_82 = -(rr * upright_78);
     let upright_83 = upright_19 * upright_82;
-    let upright_87 = x8 - rf * x1.powi(2i32);
+    let upright_87 = x8 - rf * x1.powi(2);
     let upright_93 = -(upright_22 * upright_87);
     let upright_94 = u6 * upright_83;
     let pr0 = if22 * upright_34;
     let pr3 = x1 * pr0;
-    let x36 = pr3;
     let pr4 = u6 * id22;
-    let x37 = x1 * pr4 + x36;
-    let x38 = x0 * x37;
-    let x39 = x0 * pr0;
+    let x35 = x1 * pr4 + pr3;
+    let x36 = x0 * x35;
+    let x37 = x0 * pr0;
     let pr10 = x0 * pr4;
-    let x40 = x38 - x1 * pr10 - x0 * pr3;
-    let upright_95 = upright_94 * x40;
-    let x41 = pr10 + x39;
-    let x42 = x0 * x41;
-    let x43 = x1 * x37 + x42;
-    let upright_96 = g * x23 + upright_94 * x43;
-    let x44 = -(upright_36 * upright_94);
-    let upright_97 = x44;
-    let upright_98 = -upright_97;
-    let upright_99 = x44;
-    let upright_100 = -upright_99;
+    let x38 = x36 - x1 * pr10 - x0 * pr3;
+    let upright_95 = upright_94 * x38;
+    let x39 = pr10 + x37;
+    let x40 = x0 * x39;
+    let x41 = x1 * x35 + x40;
+    let upright_96 = g * x23 + upright_94 * x41;
+    let x42 = -(upright_36 * upright_94);
+    let upright_98 = -x42;
+    let upright_100 = -x42;
     let upright_101 = -(upright_98 - upright_100);
     let upright_102 = upright_19 * upright_101;
     let upright_103 = upright_20 * upright_95 + upright_96 + upright_35 * upright_81
@@ -6780,28 +6312,25 @@ pub fn upright_linear(
     let pr9 = g * x1;
     let upright_105 = pr2 * pr9 + pr1 * pr9 + upright_94 * pr3;
     let upright_106 = upright_32 * upright_95 + upright_105 + upright_35 * upright_93
-        - x35 * upright_102 - x34 * upright_98 - upright_33 * upright_103;
+        - x34 * upright_102 - x33 * upright_98 - upright_33 * upright_103;
     let upright_107 = upright_106 * i1;
     let upright_108 = upright_103 * i0 - upright_33 * upright_107;
-    let upright_109 = -(x42 - upright_20 * x40 + x1.powi(2i32) * pr4
-        + x1.powi(2i32) * pr0);
-    let upright_110 = x38 + upright_20 * x43 - x1 * x41;
-    let x45 = -(upright_20 * upright_36);
-    let upright_111 = x45;
-    let upright_112 = -upright_111;
-    let upright_113 = x45;
-    let upright_114 = -upright_113;
+    let upright_109 = -(x40 - upright_20 * x38 + x1.powi(2) * pr4 + x1.powi(2) * pr0);
+    let upright_110 = x36 + upright_20 * x41 - x1 * x39;
+    let x43 = -(upright_20 * upright_36);
+    let upright_112 = -x43;
+    let upright_114 = -x43;
     let upright_115 = -(upright_112 - upright_114);
     let upright_116 = upright_19 * upright_115;
     let upright_117 = upright_20 * upright_109 + upright_110 - x32 * upright_116
         - x31 * upright_112;
-    let upright_118 = -(x39 - upright_20 * pr3);
-    let upright_119 = upright_32 * upright_109 + upright_118 - x35 * upright_116
-        - x34 * upright_112 - upright_33 * upright_117;
+    let upright_118 = -(x37 - upright_20 * pr3);
+    let upright_119 = upright_32 * upright_109 + upright_118 - x34 * upright_116
+        - x33 * upright_112 - upright_33 * upright_117;
     let upright_120 = upright_119 * i1;
     let upright_121 = upright_117 * i0 - upright_33 * upright_120;
-    let upright_122 = -(x36 - upright_32 * x40);
-    let upright_123 = x39 + upright_32 * x43;
+    let upright_122 = -(pr3 - upright_32 * x38);
+    let upright_123 = x37 + upright_32 * x41;
     let pr11 = upright_32 * upright_36;
     let upright_124 = -pr11;
     let upright_125 = -upright_124;
@@ -6812,58 +6341,59 @@ pub fn upright_linear(
     let upright_130 = upright_20 * upright_122 + upright_123 - x32 * upright_129
         - x31 * upright_125;
     let upright_131 = upright_32 * pr3;
-    let upright_132 = upright_32 * upright_122 + upright_131 - x35 * upright_129
-        - x34 * upright_125 - upright_33 * upright_130;
+    let upright_132 = upright_32 * upright_122 + upright_131 - x34 * upright_129
+        - x33 * upright_125 - upright_33 * upright_130;
     let upright_133 = upright_132 * i1;
     let upright_134 = upright_130 * i0 - upright_33 * upright_133;
     let upright_135 = -upright_33;
     let upright_136 = upright_135 * i1;
-    let upright_137 = x33 - upright_33 * upright_136;
-    let upright_138 = i1;
-    let upright_139 = -(upright_33 * upright_138);
+    let upright_137 = i0 - upright_33 * upright_136;
+    let upright_139 = -(upright_33 * i1);
     let upright_140 = x0 * d4 + x1 * d5;
     let upright_141 = rr - x0 * d5 + x1 * d4;
     let upright_142 = upright_20 * upright_140 + upright_141;
     let upright_143 = upright_32 * upright_140 - upright_33 * upright_142;
     let upright_144 = upright_143 * i1;
     let upright_145 = upright_142 * i0 - upright_33 * upright_144;
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 1.0;
-    a_r[3usize] = 0.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 0.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 1.0;
-    a_r[8usize] = upright_67;
-    a_r[9usize] = upright_108;
-    a_r[10usize] = upright_121;
-    a_r[11usize] = upright_134;
-    a_r[12usize] = upright_66;
-    a_r[13usize] = upright_107;
-    a_r[14usize] = upright_120;
-    a_r[15usize] = upright_133;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = 0.0;
-    b_r[5usize] = 0.0;
-    b_r[6usize] = upright_137;
-    b_r[7usize] = upright_139;
-    b_r[8usize] = upright_145;
-    b_r[9usize] = upright_136;
-    b_r[10usize] = upright_138;
-    b_r[11usize] = upright_144;
+    *a_r = [0.0; 16];
+    // A[0][2]
+    a_r[2] = 1.0;
+    // A[1][3]
+    a_r[7] = 1.0;
+    // A[2][0]
+    a_r[8] = upright_67;
+    // A[2][1]
+    a_r[9] = upright_108;
+    // A[2][2]
+    a_r[10] = upright_121;
+    // A[2][3]
+    a_r[11] = upright_134;
+    // A[3][0]
+    a_r[12] = upright_66;
+    // A[3][1]
+    a_r[13] = upright_107;
+    // A[3][2]
+    a_r[14] = upright_120;
+    // A[3][3]
+    a_r[15] = upright_133;
+    *b_r = [0.0; 12];
+    // B[2][0]
+    b_r[6] = upright_137;
+    // B[2][1]
+    b_r[7] = upright_139;
+    // B[2][2]
+    b_r[8] = upright_145;
+    // B[3][0]
+    b_r[9] = upright_136;
+    // B[3][1]
+    b_r[10] = i1;
+    // B[3][2]
+    b_r[11] = upright_144;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_13]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_18,
-            [1.0, upright_15, upright_30],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x22, [1.0, upright_15, x26]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_23, upright_39, upright_41],
@@ -7142,7 +6672,7 @@ impl Model for Lateral {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 16usize], &mut [f64; 12usize]) = (
+        let (a_r, b_r): (&mut [f64; 16], &mut [f64; 12]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

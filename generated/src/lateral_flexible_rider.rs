@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 11usize;
+pub const NQ: usize = 11;
 /// Number of speeds.
-pub const NU: usize = 11usize;
+pub const NU: usize = 11;
 /// Number of inputs.
-pub const NR: usize = 7usize;
+pub const NR: usize = 7;
 /// Number of parameters.
-pub const NP: usize = 54usize;
+pub const NP: usize = 54;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral+flexible_rider",
@@ -610,8 +610,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "bfr01",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -629,35 +629,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 1068usize),
-        ("forcing", 1980usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 3119usize),
-        ("outputs", 1230usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 13153usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 2774usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 3825usize),
-        ("upright_linear", 1276usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 1068),
+        ("forcing", 1980),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 3119),
+        ("outputs", 1230),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 13153),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 2774),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 3825),
+        ("upright_linear", 1276),
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
         nominal_rates: &[],
-        reduced_coordinates: &[3usize, 6usize, 8usize, 9usize, 10usize],
-        reduced_inputs: &[0usize, 2usize, 3usize, 4usize, 5usize, 6usize],
+        reduced_coordinates: &[3, 6, 8, 9, 10],
+        reduced_inputs: &[0, 2, 3, 4, 5, 6],
         guesses: &[],
     },
 };
@@ -836,60 +836,60 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
-            d4_lateral: p[26usize],
-            d5_lateral: p[27usize],
-            lam_: p[28usize],
-            d4_flexible_rider: p[29usize],
-            d5_flexible_rider: p[30usize],
-            l5: p[31usize],
-            l6: p[32usize],
-            l7: p[33usize],
-            l8: p[34usize],
-            mh: p[35usize],
-            mj: p[36usize],
-            ih11: p[37usize],
-            ih22: p[38usize],
-            ih33: p[39usize],
-            ih31: p[40usize],
-            ij11: p[41usize],
-            ij22: p[42usize],
-            ij33: p[43usize],
-            ij31: p[44usize],
-            k9: p[45usize],
-            c9: p[46usize],
-            k10: p[47usize],
-            c10: p[48usize],
-            k11: p[49usize],
-            c11: p[50usize],
-            stiffness_factor: p[51usize],
-            damping_factor: p[52usize],
-            bfr01: p[53usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
+            d4_lateral: p[26],
+            d5_lateral: p[27],
+            lam_: p[28],
+            d4_flexible_rider: p[29],
+            d5_flexible_rider: p[30],
+            l5: p[31],
+            l6: p[32],
+            l7: p[33],
+            l8: p[34],
+            mh: p[35],
+            mj: p[36],
+            ih11: p[37],
+            ih22: p[38],
+            ih33: p[39],
+            ih31: p[40],
+            ij11: p[41],
+            ij22: p[42],
+            ij33: p[43],
+            ij31: p[44],
+            k9: p[45],
+            c9: p[46],
+            k10: p[47],
+            c10: p[48],
+            k11: p[49],
+            c11: p[50],
+            stiffness_factor: p[51],
+            damping_factor: p[52],
+            bfr01: p[53],
         }
     }
     /// A parameter by name.
@@ -1016,34 +1016,29 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 11usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let u9 = u[8usize];
-    let u10 = u[9usize];
-    let u11 = u[10usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
-    qdot[8usize] = u9;
-    qdot[9usize] = u10;
-    qdot[10usize] = u11;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 11]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    let u9 = u[8];
+    let u10 = u[9];
+    let u11 = u[10];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
+    qdot[8] = u9;
+    qdot[9] = u10;
+    qdot[10] = u11;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -1051,304 +1046,86 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 121usize],
-    du: &mut [f64; 121usize],
+    dq: &mut [f64; 121],
+    du: &mut [f64; 121],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = 0.0;
-    dq[69usize] = 0.0;
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    dq[81usize] = 0.0;
-    dq[82usize] = 0.0;
-    dq[83usize] = 0.0;
-    dq[84usize] = 0.0;
-    dq[85usize] = 0.0;
-    dq[86usize] = 0.0;
-    dq[87usize] = 0.0;
-    dq[88usize] = 0.0;
-    dq[89usize] = 0.0;
-    dq[90usize] = 0.0;
-    dq[91usize] = 0.0;
-    dq[92usize] = 0.0;
-    dq[93usize] = 0.0;
-    dq[94usize] = 0.0;
-    dq[95usize] = 0.0;
-    dq[96usize] = 0.0;
-    dq[97usize] = 0.0;
-    dq[98usize] = 0.0;
-    dq[99usize] = 0.0;
-    dq[100usize] = 0.0;
-    dq[101usize] = 0.0;
-    dq[102usize] = 0.0;
-    dq[103usize] = 0.0;
-    dq[104usize] = 0.0;
-    dq[105usize] = 0.0;
-    dq[106usize] = 0.0;
-    dq[107usize] = 0.0;
-    dq[108usize] = 0.0;
-    dq[109usize] = 0.0;
-    dq[110usize] = 0.0;
-    dq[111usize] = 0.0;
-    dq[112usize] = 0.0;
-    dq[113usize] = 0.0;
-    dq[114usize] = 0.0;
-    dq[115usize] = 0.0;
-    dq[116usize] = 0.0;
-    dq[117usize] = 0.0;
-    dq[118usize] = 0.0;
-    dq[119usize] = 0.0;
-    dq[120usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = 0.0;
-    du[12usize] = 1.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 1.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 0.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 1.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 0.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 1.0;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 1.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 0.0;
-    du[67usize] = 0.0;
-    du[68usize] = 0.0;
-    du[69usize] = 0.0;
-    du[70usize] = 0.0;
-    du[71usize] = 0.0;
-    du[72usize] = 1.0;
-    du[73usize] = 0.0;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = 0.0;
-    du[81usize] = 0.0;
-    du[82usize] = 0.0;
-    du[83usize] = 0.0;
-    du[84usize] = 1.0;
-    du[85usize] = 0.0;
-    du[86usize] = 0.0;
-    du[87usize] = 0.0;
-    du[88usize] = 0.0;
-    du[89usize] = 0.0;
-    du[90usize] = 0.0;
-    du[91usize] = 0.0;
-    du[92usize] = 0.0;
-    du[93usize] = 0.0;
-    du[94usize] = 0.0;
-    du[95usize] = 0.0;
-    du[96usize] = 1.0;
-    du[97usize] = 0.0;
-    du[98usize] = 0.0;
-    du[99usize] = 0.0;
-    du[100usize] = 0.0;
-    du[101usize] = 0.0;
-    du[102usize] = 0.0;
-    du[103usize] = 0.0;
-    du[104usize] = 0.0;
-    du[105usize] = 0.0;
-    du[106usize] = 0.0;
-    du[107usize] = 0.0;
-    du[108usize] = 1.0;
-    du[109usize] = 0.0;
-    du[110usize] = 0.0;
-    du[111usize] = 0.0;
-    du[112usize] = 0.0;
-    du[113usize] = 0.0;
-    du[114usize] = 0.0;
-    du[115usize] = 0.0;
-    du[116usize] = 0.0;
-    du[117usize] = 0.0;
-    du[118usize] = 0.0;
-    du[119usize] = 0.0;
-    du[120usize] = 1.0;
+    *dq = [0.0; 121];
+    *du = [0.0; 121];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[12] = 1.0;
+    // dk/du[2][2]
+    du[24] = 1.0;
+    // dk/du[3][3]
+    du[36] = 1.0;
+    // dk/du[4][4]
+    du[48] = 1.0;
+    // dk/du[5][5]
+    du[60] = 1.0;
+    // dk/du[6][6]
+    du[72] = 1.0;
+    // dk/du[7][7]
+    du[84] = 1.0;
+    // dk/du[8][8]
+    du[96] = 1.0;
+    // dk/du[9][9]
+    du[108] = 1.0;
+    // dk/du[10][10]
+    du[120] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 1068 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let q9 = q[8usize];
-    let q10 = q[9usize];
-    let q11 = q[10usize];
-    let lam_ = p[28usize];
-    let d4_flexible_rider = p[29usize];
-    let d5_flexible_rider = p[30usize];
-    let l5 = p[31usize];
-    let l6 = p[32usize];
-    let l7 = p[33usize];
-    let l8 = p[34usize];
-    let mh = p[35usize];
-    let mj = p[36usize];
-    let ih11 = p[37usize];
-    let ih22 = p[38usize];
-    let ih33 = p[39usize];
-    let ih31 = p[40usize];
-    let ij11 = p[41usize];
-    let ij22 = p[42usize];
-    let ij33 = p[43usize];
-    let ij31 = p[44usize];
-    let bfr01 = p[53usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let q9 = q[8];
+    let q10 = q[9];
+    let q11 = q[10];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih22 = p[38];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij22 = p[42];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let bfr01 = p[53];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1399,8 +1176,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x37 = l1 * x5;
     let x38 = x36 - x37;
     let x39 = rr - x36 + x37;
-    let x40 = x35.powi(2i32);
-    let x41 = rr.powi(2i32) * md;
+    let x40 = x35.powi(2);
+    let x41 = rr.powi(2) * md;
     let x42 = d2 + l4;
     let x43 = d3 + l3;
     let x44 = x4 * x42;
@@ -1408,7 +1185,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x46 = x5 * x45;
     let x47 = x14 - x46;
     let x48 = d2 * x5 + x4 * x45;
-    let x49 = x48.powi(2i32);
+    let x49 = x48.powi(2);
     let x50 = d5_flexible_rider + x20 * pr15 + l8 * x19;
     let x51 = x17 * x50 + x18 * x32;
     let x52 = l8 * x28;
@@ -1439,8 +1216,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x72 = ij33 * x29;
     let x73 = ij33 * x27;
     let x74 = ij31 * x21;
-    let x75 = ij11 * x21.powi(2i32);
-    let x76 = ij22 * x22.powi(2i32);
+    let x75 = ij11 * x21.powi(2);
+    let x76 = ij22 * x22.powi(2);
     let x77 = mc + md + me + mf + mh + mj;
     let x78 = x43 * pr12 - x43 * pr49;
     let pr1 = x17 * x24;
@@ -1547,7 +1324,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x140 = (x1 * pr7 - x0 * x120) * pr10 - mj * (x1 * x121 + x0 * x123);
     let x141 = mj * (x1 * x125 - x0 * x127);
     let x142 = (x1 * x131 + x0 * x134) * pr8;
-    let x143 = x92.powi(2i32);
+    let x143 = x92.powi(2);
     let x144 = x2 * (x54 - ic33 * x4);
     let x145 = x55 - ic11 * x5;
     let x146 = pr25 - x2 * pr16;
@@ -1574,9 +1351,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
         - x150 * pr1 - x153 * pr55;
     let pr42 = x3 * x79;
     let x158 = x3 * (ic22 + id22) + x6 * x156 + x7 * (x57 + x58 + if11 * x9)
-        + mc * (x3 * x35.powi(2i32) - x3 * x38 * x39)
-        + me * (x3 * x92.powi(2i32) - x90 * x107)
-        + mf * (x3 * x48.powi(2i32) - x47 * x93) + mj * (x117 * pr13 + x89 * x116)
+        + mc * (x3 * x35.powi(2) - x3 * x38 * x39) + me * (x3 * x92.powi(2) - x90 * x107)
+        + mf * (x3 * x48.powi(2) - x47 * x93) + mj * (x117 * pr13 + x89 * x116)
         + x17 * pr54 - x18 * x150 + x152 * pr2 + ij22 * x153 * pr0 - x27 * x155
         - mh * (x82 * x111 + x112 * pr42);
     let x159 = ie33 + if11;
@@ -1600,12 +1376,12 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x172 = x7 * (x62 + x63 - x48 * pr9 - (ie22 - if11 + if22) * pr26) + x168 * pr2
         - x27 * x170 - pr17 * pr31 - mj * x103 * x117 - ih22 * x18 * pr1 - pr0 * pr55
         - x18 * (x70 - x167 - x112 * pr10);
-    let pr46 = x5 * x7.powi(2i32);
-    let x173 = x64 + x5 * x159 + me * (x96 * pr50 + x43.powi(2i32) * pr46)
+    let pr46 = x5 * x7.powi(2);
+    let x173 = x64 + x5 * x159 + me * (x96 * pr50 + x43.powi(2) * pr46)
         + (d3 * pr46 + x6 * x98) * pr9;
     let x174 = x21 * x168;
     let x175 = x131 * pr27;
-    let x176 = x69 - x166 + (l6 * x18.powi(2i32) * x23 - x17 * x100) * pr10 + x174
+    let x176 = x69 - x166 + (l6 * x18.powi(2) * x23 - x17 * x100) * pr10 + x174
         - mj * (x51 * x102 + x103 * x122) + x175;
     let x177 = x174 + x175 - mj * (x53 * x102 + x103 * x126);
     let x178 = x72 + x169 - (x102 * pr0 - x103 * x133) * pr8;
@@ -1622,155 +1398,202 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 121usize]) {
     let x187 = x75 + x76 + mj * (x51 * x53 - x121 * x125 + x122 * x126);
     let x188 = x74 - (x121 * x131 + x122 * x133 - x51 * pr0) * pr8;
     let x189 = x74 + (x125 * x131 + x53 * pr0 - x126 * x133) * pr8;
-    m[0usize] = x77;
-    m[1usize] = 0.0;
-    m[2usize] = x94;
-    m[3usize] = x106;
-    m[4usize] = x118;
-    m[5usize] = 0.0;
-    m[6usize] = x119;
-    m[7usize] = 0.0;
-    m[8usize] = x124;
-    m[9usize] = x128;
-    m[10usize] = x135;
-    m[11usize] = 0.0;
-    m[12usize] = x77;
-    m[13usize] = x136;
-    m[14usize] = x137;
-    m[15usize] = x138;
-    m[16usize] = 0.0;
-    m[17usize] = x139;
-    m[18usize] = 0.0;
-    m[19usize] = x140;
-    m[20usize] = x141;
-    m[21usize] = x142;
-    m[22usize] = x94;
-    m[23usize] = x136;
-    m[24usize] = x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
+    *m = [0.0; 121];
+    // M[0][0]
+    m[0] = x77;
+    // M[0][2]
+    m[2] = x94;
+    // M[0][3]
+    m[3] = x106;
+    // M[0][4]
+    m[4] = x118;
+    // M[0][6]
+    m[6] = x119;
+    // M[0][8]
+    m[8] = x124;
+    // M[0][9]
+    m[9] = x128;
+    // M[0][10]
+    m[10] = x135;
+    // M[1][1]
+    m[12] = x77;
+    // M[1][2]
+    m[13] = x136;
+    // M[1][3]
+    m[14] = x137;
+    // M[1][4]
+    m[15] = x138;
+    // M[1][6]
+    m[17] = x139;
+    // M[1][8]
+    m[19] = x140;
+    // M[1][9]
+    m[20] = x141;
+    // M[1][10]
+    m[21] = x142;
+    // M[2][0]
+    m[22] = x94;
+    // M[2][1]
+    m[23] = x136;
+    // M[2][2]
+    m[24] = x9 * x59 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
         + x2
             * (x4 * (x60 + x61 + if11 * pr18 - x144) - x145 * pr23 + id11 * x2
-                + x24 * x148) + x3.powi(2i32) * (ic22 + id22 + x41)
-        + mc * (x40 + x3.powi(2i32) * x39.powi(2i32)) + me * (x90.powi(2i32) + x143)
-        + mf * (x49 + x93.powi(2i32)) + mh * (x82.powi(2i32) + x79.powi(2i32))
-        + mj * (x89.powi(2i32) + x86.powi(2i32)) + ih22 * x149.powi(2i32) + x151 * x152
-        + ij22 * x153.powi(2i32) + x31 * x155 - x146 * x150;
-    m[25usize] = x157;
-    m[26usize] = x158;
-    m[27usize] = x56;
-    m[28usize] = x160;
-    m[29usize] = x65;
-    m[30usize] = x163;
-    m[31usize] = x164;
-    m[32usize] = x165;
-    m[33usize] = x106;
-    m[34usize] = x137;
-    m[35usize] = x157;
-    let pr56 = x18.powi(2i32) * x24.powi(2i32);
-    m[36usize] = id11 + mc * x39.powi(2i32) + x41
+                + x24 * x148) + x3.powi(2) * (ic22 + id22 + x41)
+        + mc * (x40 + x3.powi(2) * x39.powi(2)) + me * (x90.powi(2) + x143)
+        + mf * (x49 + x93.powi(2)) + mh * (x82.powi(2) + x79.powi(2))
+        + mj * (x89.powi(2) + x86.powi(2)) + ih22 * x149.powi(2) + x151 * x152
+        + ij22 * x153.powi(2) + x31 * x155 - x146 * x150;
+    // M[2][3]
+    m[25] = x157;
+    // M[2][4]
+    m[26] = x158;
+    // M[2][5]
+    m[27] = x56;
+    // M[2][6]
+    m[28] = x160;
+    // M[2][7]
+    m[29] = x65;
+    // M[2][8]
+    m[30] = x163;
+    // M[2][9]
+    m[31] = x164;
+    // M[2][10]
+    m[32] = x165;
+    // M[3][0]
+    m[33] = x106;
+    // M[3][1]
+    m[34] = x137;
+    // M[3][2]
+    m[35] = x157;
+    let pr56 = x18.powi(2) * x24.powi(2);
+    // M[3][3]
+    m[36] = id11 + mc * x39.powi(2) + x41
         + x4
-            * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x171)
+            * (ic11 * x4 + x54 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x171)
                 + x6 * (x62 + x63))
         + x5 * (x55 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x43.powi(2i32) + x96.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x98.powi(2i32))
-        + mh * (l6.powi(2i32) * x18.powi(2i32) + x100.powi(2i32))
-        + mj * (x102.powi(2i32) + x103.powi(2i32)) + x23 * (x69 - x166) + ih22 * pr56
-        + x85 * x168 + ij22 * x131.powi(2i32) + x29 * x170 - (x70 - x167) * pr1;
-    m[37usize] = x172;
-    m[38usize] = 0.0;
-    m[39usize] = x173;
-    m[40usize] = x66;
-    m[41usize] = x176;
-    m[42usize] = x177;
-    m[43usize] = x178;
-    m[44usize] = x118;
-    m[45usize] = x138;
-    m[46usize] = x158;
-    m[47usize] = x172;
-    let pr57 = x21.powi(2i32) * x28.powi(2i32);
-    m[48usize] = ic22 + id22 + mc * (x40 + x38.powi(2i32)) + mf * (x47.powi(2i32) + x49)
-        + ih22 * x17.powi(2i32) + ih33 * x18.powi(2i32) + x6.powi(2i32) * x171
-        + x7.powi(2i32) * (ie11 + if11) + me * (x143 + x107.powi(2i32))
-        + mh * (x111.powi(2i32) + x112.powi(2i32))
-        + mj * (x116.powi(2i32) + x117.powi(2i32)) + ij22 * pr57 - x179 * pr2
-        + x27 * (x73 - x180);
-    m[49usize] = id22;
-    m[50usize] = x181;
-    m[51usize] = x67;
-    m[52usize] = x184;
-    m[53usize] = x185;
-    m[54usize] = x186;
-    m[55usize] = 0.0;
-    m[56usize] = 0.0;
-    m[57usize] = x56;
-    m[58usize] = 0.0;
-    m[59usize] = id22;
-    m[60usize] = id22;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = 0.0;
-    m[66usize] = x119;
-    m[67usize] = x139;
-    m[68usize] = x160;
-    m[69usize] = x173;
-    m[70usize] = x181;
-    m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x43.powi(2i32) + d3.powi(2i32) * mf;
-    m[73usize] = 0.0;
-    m[74usize] = 0.0;
-    m[75usize] = 0.0;
-    m[76usize] = 0.0;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = x65;
-    m[80usize] = x66;
-    m[81usize] = x67;
-    m[82usize] = 0.0;
-    m[83usize] = 0.0;
-    m[84usize] = if22;
-    m[85usize] = 0.0;
-    m[86usize] = 0.0;
-    m[87usize] = 0.0;
-    m[88usize] = x124;
-    m[89usize] = x140;
-    m[90usize] = x163;
-    m[91usize] = x176;
-    m[92usize] = x184;
-    m[93usize] = 0.0;
-    m[94usize] = 0.0;
-    m[95usize] = 0.0;
-    m[96usize] = ih11 + x75 + x76
-        + l6.powi(2i32) * mh * (x17.powi(2i32) + pr56 + x18.powi(2i32) * x23.powi(2i32))
-        + mj * (x51.powi(2i32) + x121.powi(2i32) + x122.powi(2i32));
-    m[97usize] = x187;
-    m[98usize] = x188;
-    m[99usize] = x128;
-    m[100usize] = x141;
-    m[101usize] = x164;
-    m[102usize] = x177;
-    m[103usize] = x185;
-    m[104usize] = 0.0;
-    m[105usize] = 0.0;
-    m[106usize] = 0.0;
-    m[107usize] = x187;
-    m[108usize] = x75 + x76 + mj * (x53.powi(2i32) + x125.powi(2i32) + x126.powi(2i32));
-    m[109usize] = x189;
-    m[110usize] = x135;
-    m[111usize] = x142;
-    m[112usize] = x165;
-    m[113usize] = x178;
-    m[114usize] = x186;
-    m[115usize] = 0.0;
-    m[116usize] = 0.0;
-    m[117usize] = 0.0;
-    m[118usize] = x188;
-    m[119usize] = x189;
-    m[120usize] = ij33
-        + l7.powi(2i32) * mj * x132.powi(2i32)
-            * (x131.powi(2i32) + pr57 + x133.powi(2i32));
+        + me * (x7.powi(2) * x43.powi(2) + x96.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x98.powi(2))
+        + mh * (l6.powi(2) * x18.powi(2) + x100.powi(2))
+        + mj * (x102.powi(2) + x103.powi(2)) + x23 * (x69 - x166) + ih22 * pr56
+        + x85 * x168 + ij22 * x131.powi(2) + x29 * x170 - (x70 - x167) * pr1;
+    // M[3][4]
+    m[37] = x172;
+    // M[3][6]
+    m[39] = x173;
+    // M[3][7]
+    m[40] = x66;
+    // M[3][8]
+    m[41] = x176;
+    // M[3][9]
+    m[42] = x177;
+    // M[3][10]
+    m[43] = x178;
+    // M[4][0]
+    m[44] = x118;
+    // M[4][1]
+    m[45] = x138;
+    // M[4][2]
+    m[46] = x158;
+    // M[4][3]
+    m[47] = x172;
+    let pr57 = x21.powi(2) * x28.powi(2);
+    // M[4][4]
+    m[48] = ic22 + id22 + mc * (x40 + x38.powi(2)) + mf * (x47.powi(2) + x49)
+        + ih22 * x17.powi(2) + ih33 * x18.powi(2) + x6.powi(2) * x171
+        + x7.powi(2) * (ie11 + if11) + me * (x143 + x107.powi(2))
+        + mh * (x111.powi(2) + x112.powi(2)) + mj * (x116.powi(2) + x117.powi(2))
+        + ij22 * pr57 - x179 * pr2 + x27 * (x73 - x180);
+    // M[4][5]
+    m[49] = id22;
+    // M[4][6]
+    m[50] = x181;
+    // M[4][7]
+    m[51] = x67;
+    // M[4][8]
+    m[52] = x184;
+    // M[4][9]
+    m[53] = x185;
+    // M[4][10]
+    m[54] = x186;
+    // M[5][2]
+    m[57] = x56;
+    // M[5][4]
+    m[59] = id22;
+    // M[5][5]
+    m[60] = id22;
+    // M[6][0]
+    m[66] = x119;
+    // M[6][1]
+    m[67] = x139;
+    // M[6][2]
+    m[68] = x160;
+    // M[6][3]
+    m[69] = x173;
+    // M[6][4]
+    m[70] = x181;
+    // M[6][6]
+    m[72] = ie33 + if11 + me * x43.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[79] = x65;
+    // M[7][3]
+    m[80] = x66;
+    // M[7][4]
+    m[81] = x67;
+    // M[7][7]
+    m[84] = if22;
+    // M[8][0]
+    m[88] = x124;
+    // M[8][1]
+    m[89] = x140;
+    // M[8][2]
+    m[90] = x163;
+    // M[8][3]
+    m[91] = x176;
+    // M[8][4]
+    m[92] = x184;
+    // M[8][8]
+    m[96] = ih11 + x75 + x76
+        + l6.powi(2) * mh * (x17.powi(2) + pr56 + x18.powi(2) * x23.powi(2))
+        + mj * (x51.powi(2) + x121.powi(2) + x122.powi(2));
+    // M[8][9]
+    m[97] = x187;
+    // M[8][10]
+    m[98] = x188;
+    // M[9][0]
+    m[99] = x128;
+    // M[9][1]
+    m[100] = x141;
+    // M[9][2]
+    m[101] = x164;
+    // M[9][3]
+    m[102] = x177;
+    // M[9][4]
+    m[103] = x185;
+    // M[9][8]
+    m[107] = x187;
+    // M[9][9]
+    m[108] = x75 + x76 + mj * (x53.powi(2) + x125.powi(2) + x126.powi(2));
+    // M[9][10]
+    m[109] = x189;
+    // M[10][0]
+    m[110] = x135;
+    // M[10][1]
+    m[111] = x142;
+    // M[10][2]
+    m[112] = x165;
+    // M[10][3]
+    m[113] = x178;
+    // M[10][4]
+    m[114] = x186;
+    // M[10][8]
+    m[118] = x188;
+    // M[10][9]
+    m[119] = x189;
+    // M[10][10]
+    m[120] = ij33
+        + l7.powi(2) * mj * x132.powi(2) * (x131.powi(2) + pr57 + x133.powi(2));
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 1980 operations.
 #[inline(never)]
@@ -1779,84 +1602,84 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 11usize],
+    f: &mut [f64; 11],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5_lateral = p[27usize];
-    let fcl = r[3usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[28usize];
-    let d4_flexible_rider = p[29usize];
-    let d5_flexible_rider = p[30usize];
-    let l5 = p[31usize];
-    let l6 = p[32usize];
-    let l7 = p[33usize];
-    let l8 = p[34usize];
-    let mh = p[35usize];
-    let mj = p[36usize];
-    let ih11 = p[37usize];
-    let ih22 = p[38usize];
-    let ih33 = p[39usize];
-    let ih31 = p[40usize];
-    let ij11 = p[41usize];
-    let ij22 = p[42usize];
-    let ij33 = p[43usize];
-    let ij31 = p[44usize];
-    let k9 = p[45usize];
-    let c9 = p[46usize];
-    let k10 = p[47usize];
-    let c10 = p[48usize];
-    let k11 = p[49usize];
-    let c11 = p[50usize];
-    let stiffness_factor = p[51usize];
-    let damping_factor = p[52usize];
-    let bfr01 = p[53usize];
-    let t9 = r[4usize];
-    let t10 = r[5usize];
-    let t11 = r[6usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5_lateral = p[27];
+    let fcl = r[3];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih22 = p[38];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij22 = p[42];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let k9 = p[45];
+    let c9 = p[46];
+    let k10 = p[47];
+    let c10 = p[48];
+    let k11 = p[49];
+    let c11 = p[50];
+    let stiffness_factor = p[51];
+    let damping_factor = p[52];
+    let bfr01 = p[53];
+    let t9 = r[4];
+    let t10 = r[5];
+    let t11 = r[6];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1889,594 +1712,585 @@ pub fn forcing(
     let x24 = x4 * x16 + x5 * x17;
     let x25 = x4 * x17 - x5 * x16;
     let pr87 = d4_flexible_rider * x25;
-    let x26 = pr87;
-    let x27 = d4_flexible_rider * x24;
-    let x28 = x18 * x21 + x19 * x20;
-    let x29 = x18 * x20 - x19 * x21;
-    let pr24 = x16 * x29;
-    let pr25 = x17 * x29;
-    let x30 = x5 * pr24 - x4 * pr25;
-    let x31 = x5 * pr25 + x4 * pr24;
-    let x32 = x2 * x28 + x3 * x31;
-    let x33 = x2 * x31 - x3 * x28;
-    let x34 = l8 * x32;
-    let x35 = l8 * x28;
+    let x26 = d4_flexible_rider * x24;
+    let x27 = x18 * x21 + x19 * x20;
+    let x28 = x18 * x20 - x19 * x21;
+    let pr24 = x16 * x28;
+    let pr25 = x17 * x28;
+    let x29 = x5 * pr24 - x4 * pr25;
+    let x30 = x5 * pr25 + x4 * pr24;
+    let x31 = x2 * x27 + x3 * x30;
+    let x32 = x2 * x30 - x3 * x27;
+    let x33 = l8 * x31;
+    let x34 = l8 * x27;
     let pr5 = l7 * x23;
-    let x36 = x20 * pr5 - l8 * x21;
-    let x37 = x21 * pr5;
-    let x38 = l8 * x20;
-    let x39 = l5 * x25;
-    let x40 = l5 * x16;
+    let x35 = x20 * pr5 - l8 * x21;
+    let x36 = x21 * pr5;
+    let x37 = l8 * x20;
+    let x38 = l5 * x25;
+    let x39 = l5 * x16;
     let pr47 = l6 * x18;
-    let x41 = x17 * pr47;
-    let x42 = l5 * x17;
-    let x43 = x16 * pr47;
-    let x44 = d5_flexible_rider - l6;
+    let x40 = x17 * pr47;
+    let x41 = l5 * x17;
+    let x42 = x16 * pr47;
+    let x43 = d5_flexible_rider - l6;
     let pr46 = d5_flexible_rider * x18;
-    let x45 = pr46;
-    let x46 = l1 * x4 + l2 * x5;
-    let x47 = l2 * x4;
-    let x48 = l1 * x5;
-    let x49 = x47 - x48;
-    let x50 = rr - x47 + x48;
-    let pr32 = x16 * x28;
-    let pr33 = x17 * x28;
-    let x51 = x5 * pr32 - x4 * pr33;
-    let x52 = x5 * pr33 + x4 * pr32;
+    let x44 = l1 * x4 + l2 * x5;
+    let x45 = l2 * x4;
+    let x46 = l1 * x5;
+    let x47 = x45 - x46;
+    let x48 = rr - x45 + x46;
+    let pr32 = x16 * x27;
+    let pr33 = x17 * x27;
+    let x49 = x5 * pr32 - x4 * pr33;
+    let x50 = x5 * pr33 + x4 * pr32;
     let pr64 = l3 * x6;
-    let x53 = x4 * pr64;
-    let x54 = l4 * x5;
-    let x55 = l3 * x8;
-    let x56 = l4 * x4;
-    let x57 = x5 * pr64;
-    let x58 = d2 + l4;
-    let x59 = d3 + l3;
-    let x60 = x4 * x58;
+    let x51 = x4 * pr64;
+    let x52 = l4 * x5;
+    let x53 = l3 * x8;
+    let x54 = l4 * x4;
+    let x55 = x5 * pr64;
+    let x56 = d2 + l4;
+    let x57 = d3 + l3;
+    let x58 = x4 * x56;
     let pr2 = u5 * x5;
-    let x61 = d2 * pr2;
+    let x59 = d2 * pr2;
     let pr38 = d3 * x6;
-    let x62 = d1 + pr38;
-    let x63 = x5 * x62;
-    let x64 = x15 - x63;
-    let x65 = x4 * x62;
-    let x66 = x12 + x65;
-    let x67 = d4_flexible_rider * x16 + x42 + x43;
-    let x68 = d4_flexible_rider * x17 - x40 + x41;
-    let x69 = d5_flexible_rider + x37 + x38;
-    let x70 = x30 * pr5;
-    let x71 = l8 * x51;
-    let x72 = l8 * x29;
-    let x73 = x28 * pr5;
-    let x74 = x31 * pr5;
-    let x75 = l8 * x52;
-    let x76 = x29 * pr5;
-    let x77 = x35 - x76;
+    let x60 = d1 + pr38;
+    let x61 = x5 * x60;
+    let x62 = x15 - x61;
+    let x63 = x4 * x60;
+    let x64 = x12 + x63;
+    let x65 = d4_flexible_rider * x16 + x41 + x42;
+    let x66 = d4_flexible_rider * x17 - x39 + x40;
+    let x67 = d5_flexible_rider + x36 + x37;
+    let x68 = x29 * pr5;
+    let x69 = l8 * x49;
+    let x70 = l8 * x28;
+    let x71 = x27 * pr5;
+    let x72 = x30 * pr5;
+    let x73 = l8 * x50;
+    let x74 = x28 * pr5;
+    let x75 = x34 - x74;
     let pr17 = u3 * x3;
-    let x78 = pr17;
     let pr6 = u3 * x2;
-    let x79 = x4 * pr6;
+    let x76 = x4 * pr6;
     let pr21 = u4 * x5;
-    let x80 = pr21;
     let pr14 = u4 * x4;
-    let x81 = x5 * pr6 - pr14;
-    let x82 = x79 + x80;
-    let x83 = u5 + x78;
-    let x84 = x5 * x81 + x4 * x82;
-    let x85 = u5 * x82;
-    let x86 = u5 * x81;
-    let x87 = ic31 * x82 - ic11 * x81;
-    let x88 = ic33 * x82 - ic31 * x81;
-    let x89 = x83 * x88;
-    let pr66 = ic22 * x83;
-    let x90 = x82 * pr66;
-    let x91 = x82 * x87;
-    let x92 = x81 * x88;
-    let x93 = u5 + u6 + x78;
-    let pr67 = id22 * x93;
-    let x94 = x82 * pr67;
-    let x95 = u3 * x11;
-    let x96 = x7 * pr14;
-    let x97 = u5 * x6;
-    let x98 = u3 * x9 + x6 * pr14 + u5 * x7;
-    let x99 = x95 - x96 + x97;
-    let x100 = u7 + x79 + x80;
-    let x101 = x5 * x100;
-    let x102 = x8 * x98;
-    let x103 = x10 * x99;
+    let x77 = x5 * pr6 - pr14;
+    let x78 = x76 + pr21;
+    let x79 = u5 + pr17;
+    let x80 = x5 * x77 + x4 * x78;
+    let x81 = u5 * x78;
+    let x82 = u5 * x77;
+    let x83 = ic31 * x78 - ic11 * x77;
+    let x84 = ic33 * x78 - ic31 * x77;
+    let x85 = x79 * x84;
+    let pr66 = ic22 * x79;
+    let x86 = x78 * pr66;
+    let x87 = x78 * x83;
+    let x88 = x77 * x84;
+    let x89 = u5 + u6 + pr17;
+    let pr67 = id22 * x89;
+    let x90 = x78 * pr67;
+    let x91 = u3 * x11;
+    let x92 = x7 * pr14;
+    let x93 = u5 * x6;
+    let x94 = u3 * x9 + x6 * pr14 + u5 * x7;
+    let x95 = x91 - x92 + x93;
+    let x96 = u7 + x76 + pr21;
+    let x97 = x5 * x96;
+    let x98 = x8 * x94;
+    let x99 = x10 * x95;
     let pr18 = x3 * x4;
-    let x104 = x100 * pr18;
-    let x105 = x7 * x98;
-    let x106 = x6 * x99;
-    let x107 = x4 * x100;
-    let x108 = x6 * x98;
-    let x109 = x108 - x7 * x99;
-    let x110 = u7 * x98;
-    let x111 = ie11 * x98 + ie31 * x100;
-    let x112 = ie31 * x98 + ie33 * x100;
-    let x113 = x99 * x112;
-    let pr68 = ie22 * x99;
-    let x114 = x100 * pr68;
-    let x115 = x100 * x111;
-    let x116 = x98 * x112;
-    let x117 = x98 * pr68;
-    let x118 = x99 * x111;
-    let x119 = u8 + x95 - x96 + x97;
-    let x120 = x10 * x119;
-    let x121 = x6 * x119;
-    let x122 = x108 - x7 * x119;
-    let pr69 = if22 * x119;
-    let x123 = x100 * pr69;
-    let x124 = x98 * pr69;
-    let x125 = u9 + x25 * pr6 + u4 * x24;
-    let x126 = u3 * x33;
-    let x127 = u4 * x30;
-    let x128 = u5 * x28;
-    let x129 = u11 + x126 + x127 - x128;
-    let x130 = rr - x4 * d5_lateral + x5 * d4_lateral;
+    let x100 = x96 * pr18;
+    let x101 = x7 * x94;
+    let x102 = x6 * x95;
+    let x103 = x4 * x96;
+    let x104 = x6 * x94;
+    let x105 = x104 - x7 * x95;
+    let x106 = u7 * x94;
+    let x107 = ie11 * x94 + ie31 * x96;
+    let x108 = ie31 * x94 + ie33 * x96;
+    let x109 = x95 * x108;
+    let pr68 = ie22 * x95;
+    let x110 = x96 * pr68;
+    let x111 = x96 * x107;
+    let x112 = x94 * x108;
+    let x113 = x94 * pr68;
+    let x114 = x95 * x107;
+    let x115 = u8 + x91 - x92 + x93;
+    let x116 = x10 * x115;
+    let x117 = x6 * x115;
+    let x118 = x104 - x7 * x115;
+    let pr69 = if22 * x115;
+    let x119 = x96 * pr69;
+    let x120 = x94 * pr69;
+    let x121 = u9 + x25 * pr6 + u4 * x24;
+    let x122 = u3 * x32;
+    let x123 = u4 * x29;
+    let x124 = u5 * x27;
+    let x125 = u11 + x122 + x123 - x124;
+    let x126 = rr - x4 * d5_lateral + x5 * d4_lateral;
     let pr8 = x18 * x25;
-    let x131 = d5_flexible_rider * pr8;
+    let x127 = d5_flexible_rider * pr8;
     let pr7 = x18 * x24;
-    let x132 = d5_flexible_rider * pr7;
-    let x133 = l6 * pr8;
-    let x134 = x26 - l5 * x24 + x133;
-    let x135 = x2 * x19 + x3 * pr7;
-    let x136 = l6 * x135;
-    let x137 = x16 * x22 - x23 * pr33;
-    let x138 = x17 * x22 + x23 * pr32;
-    let x139 = x4 * x137 + x5 * x138;
-    let x140 = x26 - l8 * x30 + x131 - l7 * x139;
-    let x141 = x4 * x138 - x5 * x137;
-    let pr13 = x23 * x29;
-    let x142 = x2 * pr13 - x3 * x141;
-    let x143 = d5_flexible_rider * x135;
-    let x144 = x136 - x143 + x44 * x135;
-    let x145 = rr - x27;
-    let x146 = x3 * x145;
-    let x147 = l7 * x142;
-    let pr30 = x6 * x59;
-    let x148 = d1 + pr30;
-    let x149 = x5 * x58 + x4 * x148;
-    let x150 = rr + x14 - x15;
-    let x151 = x3 * x150;
-    let x152 = x13 + x151;
-    let x153 = x5 * x148;
-    let x154 = rr - x60 + x153;
-    let x155 = rr - x15 + x63;
-    let x156 = l6 * pr7;
-    let x157 = rr - x27 - x39 - x156;
-    let x158 = rr - x27 - l8 * x31 - x132 - l7 * x141;
-    let x159 = d5_flexible_rider * x19 + x35 - x76;
-    let x160 = d4_flexible_rider + pr47;
-    let x161 = x42 + x16 * x160;
-    let x162 = x40 - x17 * x160;
-    let x163 = x5 * x161 + x4 * x162;
-    let x164 = d4_flexible_rider + x45 + x72;
-    let x165 = l7 * x138;
-    let x166 = x16 * x164 + x165;
-    let x167 = l7 * x137;
-    let x168 = x17 * x164 - x167;
-    let x169 = x4 * x168 - x5 * x166;
+    let x128 = d5_flexible_rider * pr7;
+    let x129 = l6 * pr8;
+    let x130 = pr87 - l5 * x24 + x129;
+    let x131 = x2 * x19 + x3 * pr7;
+    let x132 = l6 * x131;
+    let x133 = x16 * x22 - x23 * pr33;
+    let x134 = x17 * x22 + x23 * pr32;
+    let x135 = x4 * x133 + x5 * x134;
+    let x136 = pr87 - l8 * x29 + x127 - l7 * x135;
+    let x137 = x4 * x134 - x5 * x133;
+    let pr13 = x23 * x28;
+    let x138 = x2 * pr13 - x3 * x137;
+    let x139 = d5_flexible_rider * x131;
+    let x140 = x132 - x139 + x43 * x131;
+    let x141 = rr - x26;
+    let x142 = x3 * x141;
+    let x143 = l7 * x138;
+    let pr30 = x6 * x57;
+    let x144 = d1 + pr30;
+    let x145 = x5 * x56 + x4 * x144;
+    let x146 = rr + x14 - x15;
+    let x147 = x3 * x146;
+    let x148 = x13 + x147;
+    let x149 = x5 * x144;
+    let x150 = rr - x58 + x149;
+    let x151 = rr - x15 + x61;
+    let x152 = l6 * pr7;
+    let x153 = rr - x26 - x38 - x152;
+    let x154 = rr - x26 - l8 * x30 - x128 - l7 * x137;
+    let x155 = d5_flexible_rider * x19 + x34 - x74;
+    let x156 = d4_flexible_rider + pr47;
+    let x157 = x41 + x16 * x156;
+    let x158 = x39 - x17 * x156;
+    let x159 = x5 * x157 + x4 * x158;
+    let x160 = d4_flexible_rider + pr46 + x70;
+    let x161 = l7 * x134;
+    let x162 = x16 * x160 + x161;
+    let x163 = l7 * x133;
+    let x164 = x17 * x160 - x163;
+    let x165 = x4 * x164 - x5 * x162;
     let pr10 = x19 * x24;
-    let x170 = x2 * x18 - x3 * pr10;
-    let x171 = x17 * x23 - x22 * pr32;
-    let x172 = x16 * x23 + x22 * pr33;
-    let x173 = x4 * x172 + x5 * x171;
-    let x174 = bfr01 - 1.0;
-    let x175 = x5 * x172 - x4 * x171;
-    let pr16 = x22 * x29;
-    let x176 = x3 * x175 - x2 * pr16;
-    let x177 = x3 * x19 - x2 * pr7;
-    let x178 = x3 * x18 + x2 * pr10;
-    let x179 = x3 * pr13 + x2 * x141;
-    let x180 = x3 * pr16 + x2 * x175;
+    let x166 = x2 * x18 - x3 * pr10;
+    let x167 = x17 * x23 - x22 * pr32;
+    let x168 = x16 * x23 + x22 * pr33;
+    let x169 = x4 * x168 + x5 * x167;
+    let x170 = bfr01 - 1.0;
+    let x171 = x5 * x168 - x4 * x167;
+    let pr16 = x22 * x28;
+    let x172 = x3 * x171 - x2 * pr16;
+    let x173 = x3 * x19 - x2 * pr7;
+    let x174 = x3 * x18 + x2 * pr10;
+    let x175 = x3 * pr13 + x2 * x137;
+    let x176 = x3 * pr16 + x2 * x171;
     let pr22 = rr * x3;
-    let x181 = u3 * (pr22 - x3 * x49) - 2.0 * (u5 * x49);
-    let x182 = u4.powi(2i32) * x50 + x181 * pr17 - u5.powi(2i32) * x49;
+    let x177 = u3 * (pr22 - x3 * x47) - 2.0 * (u5 * x47);
+    let x178 = u4.powi(2) * x48 + x177 * pr17 - u5.powi(2) * x47;
     let pr28 = u5 * x3;
     let pr12 = u4 * x2;
     let pr34 = u4 * rr;
-    let x183 = u3 * (u3 * x46 + 2.0 * (x46 * pr28) - x49 * pr12 + x2 * (pr34 + u4 * x50))
-        + u5.powi(2i32) * x46;
-    let x184 = 2.0 * (u4 * u5 * x46) - x181 * pr6;
-    let pr79 = x3 * x182;
-    let x185 = pr79 - x2 * x184;
-    let x186 = u3.powi(2i32) + u4.powi(2i32);
-    let x187 = rr - x15 - x56 + x57 + x63;
-    let x188 = u7 * d3 + u7 * x59;
-    let x189 = u5 * x64;
+    let x179 = u3 * (u3 * x44 + 2.0 * (x44 * pr28) - x47 * pr12 + x2 * (pr34 + u4 * x48))
+        + u5.powi(2) * x44;
+    let x180 = 2.0 * (u4 * u5 * x44) - x177 * pr6;
+    let pr79 = x3 * x178;
+    let x181 = pr79 - x2 * x180;
+    let x182 = u3.powi(2) + u4.powi(2);
+    let x183 = rr - x15 - x54 + x55 + x61;
+    let x184 = u7 * d3 + u7 * x57;
+    let x185 = u5 * x62;
     let pr37 = u7 * x4;
     let pr0 = u5 * x4;
-    let x190 = l3 * x7 * pr37 - u5 * (x56 - x57) + u3 * (x13 + x55 - l4 * pr18 + x151)
-        - x58 * pr0 + x148 * pr2 + x4 * x7 * x188 - x189;
-    let pr19 = x7 * x59;
-    let x191 = u5 * x58 - 2.0 * (u7 * pr19);
-    let x192 = u5.powi(2i32) * x148 + u7.powi(2i32) * pr30;
-    let x193 = u4 * (u4 * x187 + 2.0 * (u7 * pr30)) + x5 * x192 + x190 * pr17
-        - x191 * pr0;
-    let x194 = u7 * x5;
-    let x195 = u4 + x194;
-    let x196 = x6 * pr0 - x7 * x195;
-    let x197 = x3 * x196;
-    let x198 = u7 + x80;
-    let x199 = x198 * pr40;
-    let x200 = x197 + x199;
-    let x201 = x58 * pr2;
-    let x202 = x148 * pr0;
-    let x203 = x150 * pr12;
-    let x204 = (d1 * x4 + x12) * pr28;
+    let x186 = l3 * x7 * pr37 - u5 * (x54 - x55) + u3 * (x13 + x53 - l4 * pr18 + x147)
+        - x56 * pr0 + x144 * pr2 + x4 * x7 * x184 - x185;
+    let pr19 = x7 * x57;
+    let x187 = u5 * x56 - 2.0 * (u7 * pr19);
+    let x188 = u5.powi(2) * x144 + u7.powi(2) * pr30;
+    let x189 = u4 * (u4 * x183 + 2.0 * (u7 * pr30)) + x5 * x188 + x186 * pr17
+        - x187 * pr0;
+    let x190 = u7 * x5;
+    let x191 = u4 + x190;
+    let x192 = x6 * pr0 - x7 * x191;
+    let x193 = x3 * x192;
+    let x194 = u7 + pr21;
+    let x195 = x194 * pr40;
+    let x196 = x193 + x195;
+    let x197 = x56 * pr2;
+    let x198 = x144 * pr0;
+    let x199 = x146 * pr12;
+    let x200 = (d1 * x4 + x12) * pr28;
     let pr27 = u4 * x3;
     let pr62 = u7 * x10;
-    let x205 = u3
-        * (l3 * x200 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x53 + x54 + x65)
-            + x187 * pr12 - pr19 * pr27 + x3 * (x201 + x202) + x203 + x204 + d3 * x200
-            + x59 * pr62) + x4 * x192 + x191 * pr2;
-    let x206 = u5 * x66;
-    let x207 = x190 * pr6 + u7.powi(2i32) * pr19
+    let x201 = u3
+        * (l3 * x196 - l4 * (x4 * pr12 - x3 * pr2) + u3 * (x12 + x51 + x52 + x63)
+            + x183 * pr12 - pr19 * pr27 + x3 * (x197 + x198) + x199 + x200 + d3 * x196
+            + x57 * pr62) + x4 * x188 + x187 * pr2;
+    let x202 = u5 * x64;
+    let x203 = x186 * pr6 + u7.powi(2) * pr19
         + u4
-            * (u7 * l3 * pr41 + u4 * pr19 - x201 - x202 - u5 * (x53 + x54) - x206
-                + x188 * pr41);
-    let pr80 = x3 * x193;
-    let x208 = pr80 + x2 * x207;
+            * (u7 * l3 * pr41 + u4 * pr19 - x197 - x198 - u5 * (x51 + x52) - x202
+                + x184 * pr41);
+    let pr80 = x3 * x189;
+    let x204 = pr80 + x2 * x203;
     let pr15 = d3 * x7;
-    let x209 = d2 * pr0 - 2.0 * (pr15 * pr37) + x189 - u3 * x152 - x62 * pr2;
-    let x210 = u5 * d2 - 2.0 * (u7 * pr15);
-    let x211 = u7.powi(2i32) * pr38 + u5.powi(2i32) * x62;
-    let x212 = u4 * (2.0 * (u7 * pr38) + u4 * x155) + x5 * x211 - x209 * pr17
-        - x210 * pr0;
-    let x213 = x62 * pr0;
-    let x214 = x4 * x211 + x210 * pr2
+    let x205 = d2 * pr0 - 2.0 * (pr15 * pr37) + x185 - u3 * x148 - x60 * pr2;
+    let x206 = u5 * d2 - 2.0 * (u7 * pr15);
+    let x207 = u7.powi(2) * pr38 + u5.powi(2) * x60;
+    let x208 = u4 * (2.0 * (u7 * pr38) + u4 * x151) + x5 * x207 - x205 * pr17
+        - x206 * pr0;
+    let x209 = x60 * pr0;
+    let x210 = x4 * x207 + x206 * pr2
         - u3
-            * (pr15 * pr27 - x203 - x204 - u3 * x66 - x155 * pr12 - x3 * (x61 + x213)
-                - d3 * (x197 + x199 + pr62));
-    let x215 = u7.powi(2i32) * pr15 - u4 * (x61 + x206 + x213 - (u4 + 2.0 * x194) * pr15)
-        - x209 * pr6;
-    let pr81 = x3 * x212;
-    let x216 = pr81 + x2 * x215;
+            * (pr15 * pr27 - x199 - x200 - u3 * x64 - x151 * pr12 - x3 * (x59 + x209)
+                - d3 * (x193 + x195 + pr62));
+    let x211 = u7.powi(2) * pr15 - u4 * (x59 + x202 + x209 - (u4 + 2.0 * x190) * pr15)
+        - x205 * pr6;
+    let pr81 = x3 * x208;
+    let x212 = pr81 + x2 * x211;
     let pr4 = u9 * x19;
     let pr94 = x24 * pr4;
-    let x217 = pr94;
-    let x218 = u5 * pr8 - x217;
+    let x213 = u5 * pr8 - pr94;
     let pr3 = u9 * x18;
-    let x219 = x2 * pr3 + x3 * x218 - u4 * x177;
-    let x220 = l6 * x219;
-    let x221 = x67 * pr2;
-    let x222 = x68 * pr0;
+    let x214 = x2 * pr3 + x3 * x213 - u4 * x173;
+    let x215 = l6 * x214;
+    let x216 = x65 * pr2;
+    let x217 = x66 * pr0;
     let pr48 = l6 * pr4;
-    let x223 = 2.0 * (x16 * pr48) - u5 * x68;
-    let x224 = 2.0 * (x17 * pr48) + u5 * x67;
-    let x225 = x145 * pr12;
-    let x226 = pr28 * pr87;
+    let x218 = 2.0 * (x16 * pr48) - u5 * x66;
+    let x219 = 2.0 * (x17 * pr48) + u5 * x65;
+    let x220 = x141 * pr12;
+    let x221 = pr28 * pr87;
     let pr31 = l6 * x19;
-    let pr85 = u9.powi(2i32) * l6;
-    let x227 = u3
-        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x220 - u3 * x134 + x157 * pr12
-            + x3 * (x221 - x222) + x225 - u9 * l6 * x170 - x226) + x223 * pr0
-        + x224 * pr2 - pr8 * pr85;
-    let x228 = l6 * x218;
-    let x229 = u5 * pr7;
+    let pr85 = u9.powi(2) * l6;
+    let x222 = u3
+        * (pr27 * pr31 - l5 * (x25 * pr12 - x24 * pr28) - x215 - u3 * x130 + x153 * pr12
+            + x3 * (x216 - x217) + x220 - u9 * l6 * x166 - x221) + x218 * pr0
+        + x219 * pr2 - pr8 * pr85;
+    let x223 = l6 * x213;
+    let x224 = u5 * pr7;
     let pr95 = x25 * pr4;
-    let x230 = pr95;
-    let x231 = x229 + x230;
-    let x232 = l6 * x231;
+    let x225 = x224 + pr95;
+    let x226 = l6 * x225;
     let pr35 = u5 * x24;
-    let x233 = d4_flexible_rider * pr35;
+    let x227 = d4_flexible_rider * pr35;
     let pr36 = u5 * x25;
     let pr78 = x3 * x25;
-    let x234 = x232 + l5 * pr36 + u3 * (l5 * pr78 + x136 - x146) + x67 * pr0 + x68 * pr2
-        + x233 + x25 * pr48;
-    let x235 = d4_flexible_rider * pr36;
-    let x236 = u9.powi(2i32) * pr31
-        + u4 * (x221 - x222 + l5 * pr35 - x228 + l6 * (x217 + u4 * x19) - x235)
-        + x234 * pr6;
-    let x237 = u4 * (2.0 * (l6 * pr3) - u4 * x157) + x234 * pr17 - x223 * pr2
-        + x224 * pr0 + pr7 * pr85;
-    let pr74 = x2 * x236;
-    let pr82 = x3 * x237;
-    let x238 = pr74 + pr82;
-    let x239 = u9 * x28 + u10 * x28;
+    let x228 = x226 + l5 * pr36 + u3 * (l5 * pr78 + x132 - x142) + x65 * pr0 + x66 * pr2
+        + x227 + x25 * pr48;
+    let x229 = d4_flexible_rider * pr36;
+    let x230 = u9.powi(2) * pr31
+        + u4 * (x216 - x217 + l5 * pr35 - x223 + l6 * (pr94 + u4 * x19) - x229)
+        + x228 * pr6;
+    let x231 = u4 * (2.0 * (l6 * pr3) - u4 * x153) + x228 * pr17 - x218 * pr2
+        + x219 * pr0 + pr7 * pr85;
+    let pr74 = x2 * x230;
+    let pr82 = x3 * x231;
+    let x232 = pr74 + pr82;
+    let x233 = u9 * x27 + u10 * x27;
     let pr9 = u11 * x22;
-    let x240 = x29 * pr9;
-    let x241 = x23 * x239;
-    let x242 = x240 - x241;
-    let x243 = u9 * x29;
-    let x244 = u10 * x29;
-    let x245 = x243 + x244;
-    let x246 = x23 * x245 + x28 * pr9;
+    let x234 = x28 * pr9;
+    let x235 = x23 * x233;
+    let x236 = x234 - x235;
+    let x237 = u9 * x28;
+    let x238 = u10 * x28;
+    let x239 = x237 + x238;
+    let x240 = x23 * x239 + x27 * pr9;
     let pr44 = u11 * x23;
-    let x247 = x17 * pr44 - x16 * x246;
-    let x248 = x16 * pr44 + x17 * x246;
-    let x249 = u5 * x139 + x4 * x247 - x5 * x248;
-    let pr50 = x17 * x239;
-    let pr49 = x16 * x239;
-    let x250 = x5 * pr50 + x4 * pr49 + u5 * x30;
-    let x251 = u4 * x158;
+    let x241 = x17 * pr44 - x16 * x240;
+    let x242 = x16 * pr44 + x17 * x240;
+    let x243 = u5 * x135 + x4 * x241 - x5 * x242;
+    let pr50 = x17 * x233;
+    let pr49 = x16 * x233;
+    let x244 = x5 * pr50 + x4 * pr49 + u5 * x29;
+    let x245 = u4 * x154;
     let pr58 = u4 * bfr01;
-    let x252 = (x132 - x156 - x44 * pr7) * pr58;
-    let x253 = d4_flexible_rider + x45;
-    let x254 = u5 * (l8 * pr24 + x165 + x16 * x253);
-    let pr93 = x18 * x44;
+    let x246 = (x128 - x152 - x43 * pr7) * pr58;
+    let x247 = d4_flexible_rider + pr46;
+    let x248 = u5 * (l8 * pr24 + x161 + x16 * x247);
+    let pr93 = x18 * x43;
     let pr59 = u5 * bfr01;
-    let x255 = (x16 * pr46 - x43 - x16 * pr93) * pr59;
-    let x256 = x254 - x255;
-    let x257 = u5 * (l8 * pr25 - x167 + x17 * x253);
-    let x258 = (x17 * pr46 - x41 - x17 * pr93) * pr59;
-    let x259 = x257 - x258;
-    let x260 = x5 * x256;
-    let x261 = x4 * x259;
-    let x262 = u9 * x69;
-    let pr23 = bfr01 * x44;
-    let x263 = u10 * pr23;
-    let x264 = x262 + x263;
-    let x265 = d5_flexible_rider * x219;
-    let x266 = x36 * pr3 - x19 * x264;
-    let pr86 = u10 * x77;
+    let x249 = (x16 * pr46 - x42 - x16 * pr93) * pr59;
+    let x250 = x248 - x249;
+    let x251 = u5 * (l8 * pr25 - x163 + x17 * x247);
+    let x252 = (x17 * pr46 - x40 - x17 * pr93) * pr59;
+    let x253 = x251 - x252;
+    let x254 = x5 * x250;
+    let x255 = x4 * x253;
+    let x256 = u9 * x67;
+    let pr23 = bfr01 * x43;
+    let x257 = u10 * pr23;
+    let x258 = x256 + x257;
+    let x259 = d5_flexible_rider * x214;
+    let x260 = x35 * pr3 - x19 * x258;
+    let pr86 = u10 * x75;
     let pr88 = d5_flexible_rider * pr4;
-    let pr1 = l7 * x174;
+    let pr1 = l7 * x170;
     let pr20 = u11 * pr1;
-    let x267 = x257 - x258 - l7 * x247 - l8 * pr49 + x16 * x266 - x16 * pr86 - x16 * pr88
-        + x171 * pr20;
-    let x268 = x254 - x255 - l7 * x248 + l8 * pr50 - x17 * x266 + x17 * pr86 + x17 * pr88
-        + x172 * pr20;
-    let pr84 = u9 * x36;
+    let x261 = x251 - x252 - l7 * x241 - l8 * pr49 + x16 * x260 - x16 * pr86 - x16 * pr88
+        + x167 * pr20;
+    let x262 = x248 - x249 - l7 * x242 + l8 * pr50 - x17 * x260 + x17 * pr86 + x17 * pr88
+        + x168 * pr20;
+    let pr84 = u9 * x35;
     let pr90 = l7 * pr9;
     let pr54 = pr1 * pr9;
-    let x269 = pr84 + x21 * pr90 + 2.0 * (u10 * x36) - x21 * pr54;
-    let x270 = x20 * pr90 - x262 - x263 - 2.0 * (u10 * (x37 + x38)) - x20 * pr54;
-    let x271 = x22 * (u11 * l7 - pr20) - u10 * l8;
-    let pr43 = u10.powi(2i32) * pr5;
+    let x263 = pr84 + x21 * pr90 + 2.0 * (u10 * x35) - x21 * pr54;
+    let x264 = x20 * pr90 - x256 - x257 - 2.0 * (u10 * (x36 + x37)) - x20 * pr54;
+    let x265 = x22 * (u11 * l7 - pr20) - u10 * l8;
+    let pr43 = u10.powi(2) * pr5;
     let pr26 = u3 * bfr01;
     let pr52 = x25 * pr3;
-    let pr42 = u10 * x271;
-    let pr45 = u11.powi(2i32) * pr1;
-    let x272 = x51 * pr43
+    let pr42 = u10 * x265;
+    let pr45 = u11.powi(2) * pr1;
+    let x266 = x49 * pr43
         + u3
-            * (x225 - x226 + l7 * (x2 * x242 + x3 * x249 - u4 * x179)
-                - l8 * (u4 * x33 + x2 * x245 - x3 * x250) - u3 * x140
-                + (x131 - x133 - x44 * pr8) * pr26 + x2 * (x251 + x252) + x159 * pr27
-                + x3 * (x260 - x261) - x170 * x264 - x135 * pr84
-                - u10 * (l8 * (x2 * x29 - x3 * x52) + x32 * pr5) - x265 + x176 * pr20)
-        - (x220 + x44 * x219 - x265) * pr26 + x268 * pr2 + x270 * pr52 - x30 * pr42
-        - x267 * pr0 - x269 * pr95 - x139 * pr45;
-    let x273 = d5_flexible_rider * x218;
-    let x274 = x4 * x248;
-    let x275 = x5 * x247;
-    let x276 = u5 * x141;
-    let x277 = u5 * x31;
-    let x278 = x5 * pr49;
-    let x279 = x4 * pr50;
-    let x280 = d5_flexible_rider * x231;
+            * (x220 - x221 + l7 * (x2 * x236 + x3 * x243 - u4 * x175)
+                - l8 * (u4 * x32 + x2 * x239 - x3 * x244) - u3 * x136
+                + (x127 - x129 - x43 * pr8) * pr26 + x2 * (x245 + x246) + x155 * pr27
+                + x3 * (x254 - x255) - x166 * x258 - x131 * pr84
+                - u10 * (l8 * (x2 * x28 - x3 * x50) + x31 * pr5) - x259 + x172 * pr20)
+        - (x215 + x43 * x214 - x259) * pr26 + x262 * pr2 + x264 * pr52 - x29 * pr42
+        - x261 * pr0 - x263 * pr95 - x135 * pr45;
+    let x267 = d5_flexible_rider * x213;
+    let x268 = x4 * x242;
+    let x269 = x5 * x241;
+    let x270 = u5 * x137;
+    let x271 = u5 * x30;
+    let x272 = x5 * pr49;
+    let x273 = x4 * pr50;
+    let x274 = d5_flexible_rider * x225;
     let pr11 = x19 * x25;
-    let x281 = u3
-        * (x233 - l7 * (x274 + x275 - x276) + l8 * (x277 - x278 + x279) + x144 * pr26
-            + u3 * (x34 + x143 - x146 - x147) + x4 * x256 + x5 * x259 - x36 * pr52
-            + x264 * pr11 + u10 * (x70 - x71) + x280 + x173 * pr20)
-        + (x232 + x44 * x231 - x280) * pr26;
+    let x275 = u3
+        * (x227 - l7 * (x268 + x269 - x270) + l8 * (x271 - x272 + x273) + x140 * pr26
+            + u3 * (x33 + x139 - x142 - x143) + x4 * x250 + x5 * x253 - x35 * pr52
+            + x258 * pr11 + u10 * (x68 - x69) + x274 + x169 * pr20)
+        + (x226 + x43 * x225 - x274) * pr26;
     let pr51 = x24 * pr3;
-    let x282 = x29 * pr43 - x2 * x281 + x269 * pr3 + x28 * pr42
-        + (x228 + x44 * x218 - x273) * pr58 + x270 * pr4 - pr13 * pr45
+    let x276 = x28 * pr43 - x2 * x275 + x263 * pr3 + x27 * pr42
+        + (x223 + x43 * x213 - x267) * pr58 + x264 * pr4 - pr13 * pr45
         + u4
-            * (x235 - u4 * x159 - x260 + x261 - l7 * x249 - l8 * x250 + x36 * pr51
-                - x264 * pr10 + u10 * (x74 - x75) + x273 - x175 * pr20);
-    let x283 = x52 * pr43
+            * (x229 - u4 * x155 - x254 + x255 - l7 * x243 - l8 * x244 + x35 * pr51
+                - x258 * pr10 + u10 * (x72 - x73) + x267 - x171 * pr20);
+    let x277 = x50 * pr43
         + u4
-            * (x36 * pr4 - x251 - x252 - l7 * x242 + l8 * x245 + x18 * x264
-                + u10 * (x72 + x73) + d5_flexible_rider * pr3 + x29 * pr54) + x3 * x281
-        + x268 * pr0 + x269 * pr94 - x31 * pr42 + x267 * pr2 - x270 * pr51 - x141 * pr45;
-    let pr83 = x3 * x283;
-    let pr75 = x2 * x282;
-    let x284 = pr83 - pr75;
-    let x285 = x3 * x84;
-    let x286 = u4 + x5 * x82 - x4 * x81;
-    let x287 = u5 * x2;
-    let x288 = x2 * x83 - x285 + x287;
-    let x289 = x286 * pr29;
-    let x290 = 2.0 * u5 + x78;
-    let x291 = x85 - u3 * (x4 * x288 - x289) - x290 * pr21;
-    let x292 = x286 * pr18;
-    let x293 = x86 - u3 * (x292 + x5 * x288) + x290 * pr14;
-    let x294 = ic11 * x291;
-    let x295 = ic31 * x293;
-    let x296 = u4 * x84 - x286 * pr6;
-    let x297 = x2 * x93 - x285 + x287;
-    let x298 = 2.0 * u5 + u6 + x78;
-    let x299 = id11 * (x85 - x298 * pr21 + u3 * (x289 - x4 * x297) + x82 * x93);
-    let x300 = x198 * pr76;
-    let x301 = x2 * x196;
-    let x302 = x4 * x109;
-    let x303 = x101 + x302;
-    let x304 = u5 * (2.0 * u7 + x79);
+            * (x35 * pr4 - x245 - x246 - l7 * x236 + l8 * x239 + x18 * x258
+                + u10 * (x70 + x71) + d5_flexible_rider * pr3 + x28 * pr54) + x3 * x275
+        + x262 * pr0 + x263 * pr94 - x30 * pr42 + x261 * pr2 - x264 * pr51 - x137 * pr45;
+    let pr83 = x3 * x277;
+    let pr75 = x2 * x276;
+    let x278 = pr83 - pr75;
+    let x279 = x3 * x80;
+    let x280 = u4 + x5 * x78 - x4 * x77;
+    let x281 = u5 * x2;
+    let x282 = x2 * x79 - x279 + x281;
+    let x283 = x280 * pr29;
+    let x284 = 2.0 * u5 + pr17;
+    let x285 = x81 - u3 * (x4 * x282 - x283) - x284 * pr21;
+    let x286 = x280 * pr18;
+    let x287 = x82 - u3 * (x286 + x5 * x282) + x284 * pr14;
+    let x288 = ic11 * x285;
+    let x289 = ic31 * x287;
+    let x290 = u4 * x80 - x280 * pr6;
+    let x291 = x2 * x89 - x279 + x281;
+    let x292 = 2.0 * u5 + u6 + pr17;
+    let x293 = id11 * (x81 - x292 * pr21 + u3 * (x283 - x4 * x291) + x78 * x89);
+    let x294 = x194 * pr76;
+    let x295 = x2 * x192;
+    let x296 = x4 * x105;
+    let x297 = x97 + x296;
+    let x298 = u5 * (2.0 * u7 + x76);
     let pr55 = u3 * x4;
-    let x305 = x304 - (x102 + x103 - x104) * pr55 - (x105 + x106) * pr21;
-    let x306 = pr37;
-    let x307 = x107 - x5 * x109 + x306;
+    let x299 = x298 - (x98 + x99 - x100) * pr55 - (x101 + x102) * pr21;
+    let x300 = x103 - x5 * x105 + pr37;
     let pr57 = u4 * x7;
-    let x308 = u7 * x99 - x6 * x305 - u3 * (x300 - x301 + x8 * x303) + x307 * pr57;
-    let x309 = u5 * x109
-        + u3 * ((u4 + x101 + x302) * pr18 + x5 * (x102 + x103 - x104 + x287))
-        - (u5 + x105 + x106) * pr14;
-    let x310 = ie31 * x309;
-    let x311 = ie11 * x308;
-    let x312 = x2 * (x6 * x195 + x7 * pr0);
-    let x313 = x198 * pr77;
+    let x301 = u7 * x95 - x6 * x299 - u3 * (x294 - x295 + x8 * x297) + x300 * pr57;
+    let x302 = u5 * x105
+        + u3 * ((u4 + x97 + x296) * pr18 + x5 * (x98 + x99 - x100 + x281))
+        - (u5 + x101 + x102) * pr14;
+    let x303 = ie31 * x302;
+    let x304 = ie11 * x301;
+    let x305 = x2 * (x6 * x191 + x7 * pr0);
+    let x306 = x194 * pr77;
     let pr56 = u4 * x6;
-    let x314 = ie22 * (x110 + u3 * (x312 - x313 + x10 * x303) - x307 * pr56 - x7 * x305);
-    let x315 = ie33 * x309;
-    let x316 = ie31 * x308;
-    let x317 = x4 * x122;
-    let x318 = x101 + x317;
-    let x319 = x304 - (x102 - x104 + x120) * pr55 - (x105 + x121) * pr21;
-    let x320 = x107 + x306 - x5 * x122;
-    let x321 = if11
-        * (u7 * x119 - x6 * x319 - u3 * (x300 - x301 + x8 * x318) + x320 * pr57
-            - x100 * x119);
-    let x322 = x110 + u3 * (x312 - x313 + x10 * x318) - x320 * pr56 - x7 * x319;
-    let x323 = if11
-        * (u5 * x122
-            + u3 * ((u4 + x101 + x317) * pr18 + x5 * (x102 - x104 + x120 + x287))
-            - (u5 + x105 + x121) * pr14 + x98 * x119);
+    let x307 = ie22 * (x106 + u3 * (x305 - x306 + x10 * x297) - x300 * pr56 - x7 * x299);
+    let x308 = ie33 * x302;
+    let x309 = ie31 * x301;
+    let x310 = x4 * x118;
+    let x311 = x97 + x310;
+    let x312 = x298 - (x98 - x100 + x116) * pr55 - (x101 + x117) * pr21;
+    let x313 = x103 + pr37 - x5 * x118;
+    let x314 = if11
+        * (u7 * x115 - x6 * x312 - u3 * (x294 - x295 + x8 * x311) + x313 * pr57
+            - x96 * x115);
+    let x315 = x106 + u3 * (x305 - x306 + x10 * x311) - x313 * pr56 - x7 * x312;
+    let x316 = if11
+        * (u5 * x118 + u3 * ((u4 + x97 + x310) * pr18 + x5 * (x98 - x100 + x116 + x281))
+            - (u5 + x101 + x117) * pr14 + x94 * x115);
     let pr60 = u5 * x18;
-    let x324 = pr60 + u3 * x178 - u4 * pr11;
+    let x317 = pr60 + u3 * x174 - u4 * pr11;
     let pr61 = u5 * x19;
-    let x325 = pr61 + u3 * x177 + u4 * pr8;
-    let x326 = x125 * pr78 - x170 * x324 - x135 * x325;
-    let x327 = x24 * x125 + x325 * pr8 - x324 * pr11;
-    let x328 = x25 * x125 + x324 * pr10 - x325 * pr7;
-    let x329 = x18 * x324 + x19 * x325;
-    let x330 = x19 * x324 - x18 * x325;
-    let x331 = x17 * x125 + x16 * x330;
-    let x332 = x16 * x125 - x17 * x330;
-    let x333 = u9 + x17 * x331 + x16 * x332;
-    let x334 = u4 * (x229 + x230 + x19 * x328 + x329 * pr7) + u9 * x324 - x333 * pr60
-        - u3 * (x3 * pr3 - x2 * x218 + u4 * x135 + x326 * pr8 + x135 * x327);
-    let x335 = u3 * (x3 * (u4 * x25 + x25 * x327) + x2 * pr35 - x24 * x326)
-        - u4 * (pr36 + x25 * x329) - u5 * (x16 * x331 - x17 * x332);
-    let x336 = ih31 * x125 - ih33 * x325;
-    let x337 = ih31 * x334;
-    let x338 = ih11 * x335;
-    let x339 = x324 * x336;
-    let pr91 = ih22 * x324;
-    let x340 = x325 * pr91;
-    let x341 = x337 - x338 + x339 + x340;
-    let x342 = ih11 * x125 - ih31 * x325;
-    let x343 = ih22
-        * (u4 * (u5 * pr10 - pr52 + x329 * pr10 - x18 * x328) + u9 * x325 - x333 * pr61
+    let x318 = pr61 + u3 * x173 + u4 * pr8;
+    let x319 = x121 * pr78 - x166 * x317 - x131 * x318;
+    let x320 = x24 * x121 + x318 * pr8 - x317 * pr11;
+    let x321 = x25 * x121 + x317 * pr10 - x318 * pr7;
+    let x322 = x18 * x317 + x19 * x318;
+    let x323 = x19 * x317 - x18 * x318;
+    let x324 = x17 * x121 + x16 * x323;
+    let x325 = x16 * x121 - x17 * x323;
+    let x326 = u9 + x17 * x324 + x16 * x325;
+    let x327 = u4 * (x224 + pr95 + x19 * x321 + x322 * pr7) + u9 * x317 - x326 * pr60
+        - u3 * (x3 * pr3 - x2 * x213 + u4 * x131 + x319 * pr8 + x131 * x320);
+    let x328 = u3 * (x3 * (u4 * x25 + x25 * x320) + x2 * pr35 - x24 * x319)
+        - u4 * (pr36 + x25 * x322) - u5 * (x16 * x324 - x17 * x325);
+    let x329 = ih31 * x121 - ih33 * x318;
+    let x330 = ih31 * x327;
+    let x331 = ih11 * x328;
+    let x332 = x317 * x329;
+    let pr91 = ih22 * x317;
+    let x333 = x318 * pr91;
+    let x334 = x330 - x331 + x332 + x333;
+    let x335 = ih11 * x121 - ih31 * x318;
+    let x336 = ih22
+        * (u4 * (u5 * pr10 - pr52 + x322 * pr10 - x18 * x321) + u9 * x318 - x326 * pr61
             - u3
-                * (x3 * pr4 - u4 * x170 - x2 * (u5 * pr11 + pr51) - x170 * x327
-                    + x326 * pr11)) - x125 * x336 - x325 * x342;
-    let x344 = ih33 * x334 - ih31 * x335 + x125 * pr91 - x324 * x342;
-    let x345 = u9 + u10;
-    let x346 = u3 * x180 + u5 * pr16 - u4 * x173 - x23 * x345;
-    let x347 = x22 * x345 + u3 * x179 + u4 * x139 + u5 * pr13;
-    let x348 = x30 * x129 + x139 * x347 - x173 * x346;
-    let x349 = x32 * x129 - x142 * x347 + x176 * x346;
-    let x350 = x28 * x129 - x347 * pr13 - x346 * pr16;
-    let x351 = x31 * x129 + x141 * x347 + x175 * x346;
-    let x352 = x129 * pr24 + x138 * x347 - x171 * x346;
-    let x353 = x129 * pr25 - x137 * x347 + x172 * x346;
-    let x354 = x23 * x347 + x22 * x346;
-    let x355 = x21 * x129 - x20 * x354;
-    let x356 = x20 * x129 + x21 * x354;
-    let x357 = u9 * (u11 + x20 * x356 + x21 * x355)
-        + u10 * (2.0 * u11 + x126 + x127 - x128);
-    let x358 = u3 * (u4 * x142 + x3 * x242 - x2 * x249 + x142 * x348 + x139 * x349)
-        + u5 * (x240 - x241 + x137 * x352 + x138 * x353) - u11 * x346
-        - u4 * (x274 + x275 - x276 + x351 * pr13 + x141 * x350) - x23 * x357;
-    let x359 = u4 * (x277 - x278 + x279 + x28 * x351 - x31 * x350)
-        + u9 * (x21 * x356 - x20 * x355) + u10 * x354
-        - u5 * (x243 + x244 + x352 * pr25 - x353 * pr24)
-        - u3 * (x3 * x245 + x2 * x250 + u4 * x32 + x32 * x348 - x30 * x349);
-    let x360 = ij33 * x129 + ij31 * x347;
-    let pr92 = ij22 * x346;
-    let x361 = ij11 * x358 + ij31 * x359 + x346 * x360 - x129 * pr92;
-    let x362 = x22 * x239;
-    let x363 = u11 * pr13;
-    let x364 = x22 * x245 - x28 * pr44;
-    let x365 = x16 * pr9 + x17 * x364;
-    let x366 = x17 * pr9 - x16 * x364;
-    let x367 = ij31 * x129 + ij11 * x347;
-    let x368 = ij22
-        * (u4 * (u5 * x175 - x4 * x365 - x5 * x366 - x351 * pr16 - x175 * x350)
-            + u11 * x347 - u5 * (x362 + x363 + x172 * x352 + x171 * x353)
+                * (x3 * pr4 - u4 * x166 - x2 * (u5 * pr11 + pr51) - x166 * x320
+                    + x319 * pr11)) - x121 * x329 - x318 * x335;
+    let x337 = ih33 * x327 - ih31 * x328 + x121 * pr91 - x317 * x335;
+    let x338 = u9 + u10;
+    let x339 = u3 * x176 + u5 * pr16 - u4 * x169 - x23 * x338;
+    let x340 = x22 * x338 + u3 * x175 + u4 * x135 + u5 * pr13;
+    let x341 = x29 * x125 + x135 * x340 - x169 * x339;
+    let x342 = x31 * x125 - x138 * x340 + x172 * x339;
+    let x343 = x27 * x125 - x340 * pr13 - x339 * pr16;
+    let x344 = x30 * x125 + x137 * x340 + x171 * x339;
+    let x345 = x125 * pr24 + x134 * x340 - x167 * x339;
+    let x346 = x125 * pr25 - x133 * x340 + x168 * x339;
+    let x347 = x23 * x340 + x22 * x339;
+    let x348 = x21 * x125 - x20 * x347;
+    let x349 = x20 * x125 + x21 * x347;
+    let x350 = u9 * (u11 + x20 * x349 + x21 * x348)
+        + u10 * (2.0 * u11 + x122 + x123 - x124);
+    let x351 = u3 * (u4 * x138 + x3 * x236 - x2 * x243 + x138 * x341 + x135 * x342)
+        + u5 * (x234 - x235 + x133 * x345 + x134 * x346) - u11 * x339
+        - u4 * (x268 + x269 - x270 + x344 * pr13 + x137 * x343) - x23 * x350;
+    let x352 = u4 * (x271 - x272 + x273 + x27 * x344 - x30 * x343)
+        + u9 * (x21 * x349 - x20 * x348) + u10 * x347
+        - u5 * (x237 + x238 + x345 * pr25 - x346 * pr24)
+        - u3 * (x3 * x239 + x2 * x244 + u4 * x31 + x31 * x341 - x29 * x342);
+    let x353 = ij33 * x125 + ij31 * x340;
+    let pr92 = ij22 * x339;
+    let x354 = ij11 * x351 + ij31 * x352 + x339 * x353 - x125 * pr92;
+    let x355 = x22 * x233;
+    let x356 = u11 * pr13;
+    let x357 = x22 * x239 - x27 * pr44;
+    let x358 = x16 * pr9 + x17 * x357;
+    let x359 = x17 * pr9 - x16 * x357;
+    let x360 = ij31 * x125 + ij11 * x340;
+    let x361 = ij22
+        * (u4 * (u5 * x171 - x4 * x358 - x5 * x359 - x344 * pr16 - x171 * x343)
+            + u11 * x340 - u5 * (x355 + x356 + x168 * x345 + x167 * x346)
             - u3
-                * (x3 * (x362 + x363) - x2 * (u5 * x173 + x5 * x365 - x4 * x366)
-                    + u4 * x176 + x173 * x349 + x176 * x348) - x22 * x357) + x129 * x367
-        - x347 * x360;
-    let x369 = ij31 * x358;
-    let x370 = ij33 * x359;
-    let x371 = x347 * pr92;
-    let x372 = x346 * x367;
-    let x373 = x369 + x370 + x371 - x372;
-    let x374 = x83 * x87 + x81 * pr66 + x81 * pr67 - x117 + x118 - x124 - ic31 * x291
-        - ic33 * x293 - id11 * (x86 - u3 * (x292 + x5 * x297) + x298 * pr14 + x81 * x93)
-        + x315 + x316 + x323;
-    let x375 = id22 * x296;
-    let x376 = x113 - x114 - x123 - x310 - x311 - x321;
-    let pr39 = if22 * x322;
-    let x377 = x115 - x116 + x314 + pr39;
-    let x378 = x22 * x361;
-    let x379 = x23 * x368;
+                * (x3 * (x355 + x356) - x2 * (u5 * x169 + x5 * x358 - x4 * x359)
+                    + u4 * x172 + x169 * x342 + x172 * x341) - x22 * x350) + x125 * x360
+        - x340 * x353;
+    let x362 = ij31 * x351;
+    let x363 = ij33 * x352;
+    let x364 = x340 * pr92;
+    let x365 = x339 * x360;
+    let x366 = x362 + x363 + x364 - x365;
+    let x367 = x79 * x83 + x77 * pr66 + x77 * pr67 - x113 + x114 - x120 - ic31 * x285
+        - ic33 * x287 - id11 * (x82 - u3 * (x286 + x5 * x291) + x292 * pr14 + x77 * x89)
+        + x308 + x309 + x316;
+    let x368 = id22 * x290;
+    let x369 = x109 - x110 - x119 - x303 - x304 - x314;
+    let pr39 = if22 * x315;
+    let x370 = x111 - x112 + x307 + pr39;
+    let x371 = x22 * x354;
+    let x372 = x23 * x361;
     let pr96 = pr6 * pr34;
-    let pr53 = x186 * pr22;
-    f[0usize] = -(mc * (x1 * x185 - x0 * x183) - md * (2.0 * (x0 * pr96) - x1 * pr53)
-        + me * (x1 * x208 - x0 * x205) + mf * (x1 * x216 - x0 * x214)
-        - mh * (x1 * x238 + x0 * x227) - mj * (x1 * x284 + x0 * x272));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr96) + x0 * pr53) - mh * (x0 * x238 - x1 * x227)
-        - mj * (x0 * x284 - x1 * x272) + mc * (x1 * x183 + x0 * x185)
-        + me * (x1 * x205 + x0 * x208) + mf * (x1 * x214 + x0 * x216);
-    let pr71 = x2 * x46;
-    let pr73 = x2 * x149;
-    let pr72 = x2 * x66;
-    f[2usize] = -(x2
-        * (x25 * x341 + 2.0 * (u4 * rr.powi(2i32) * md * pr17)
-            - x5 * (x89 - x90 - x94 + x294 + x295 + x299) - x4 * x374)
-        + x3 * (x91 + x92 - ic22 * x296 - x375)
-        + mc * (x3 * x50 * x183 + x184 * pr71 - x46 * pr79)
-        + me * ((x13 + x55 + x3 * (rr + x14 - x60)) * x205 - x149 * pr80 - x207 * pr73)
-        + mf * (x152 * x214 - x66 * pr81 - x215 * pr72)
-        + mh * ((x3 * (rr - x27 - x39) - x136) * x227 - x134 * pr74 - x134 * pr82)
-        + x9 * (x113 - x114 - x310 - x311) + x11 * (x115 - x116 + x314) + x11 * pr39
-        + x178 * x343 + x179 * x361 + x180 * x368 + x33 * x373
-        - fcl * (x0 * (x4 * d4_lateral + x5 * d5_lateral) - x1 * x3 * x130)
+    let pr53 = x182 * pr22;
+    f[0] = -(mc * (x1 * x181 - x0 * x179) - md * (2.0 * (x0 * pr96) - x1 * pr53)
+        + me * (x1 * x204 - x0 * x201) + mf * (x1 * x212 - x0 * x210)
+        - mh * (x1 * x232 + x0 * x222) - mj * (x1 * x278 + x0 * x266));
+    f[1] = fcl + md * (2.0 * (x1 * pr96) + x0 * pr53) - mh * (x0 * x232 - x1 * x222)
+        - mj * (x0 * x278 - x1 * x266) + mc * (x1 * x179 + x0 * x181)
+        + me * (x1 * x201 + x0 * x204) + mf * (x1 * x210 + x0 * x212);
+    let pr71 = x2 * x44;
+    let pr73 = x2 * x145;
+    let pr72 = x2 * x64;
+    f[2] = -(x2
+        * (x25 * x334 + 2.0 * (u4 * rr.powi(2) * md * pr17)
+            - x5 * (x85 - x86 - x90 + x288 + x289 + x293) - x4 * x367)
+        + x3 * (x87 + x88 - ic22 * x290 - x368)
+        + mc * (x3 * x48 * x179 + x180 * pr71 - x44 * pr79)
+        + me * ((x13 + x53 + x3 * (rr + x14 - x58)) * x201 - x145 * pr80 - x203 * pr73)
+        + mf * (x148 * x210 - x64 * pr81 - x211 * pr72)
+        + mh * ((x3 * (rr - x26 - x38) - x132) * x222 - x130 * pr74 - x130 * pr82)
+        + x9 * (x109 - x110 - x303 - x304) + x11 * (x111 - x112 + x307) + x11 * pr39
+        + x174 * x336 + x175 * x354 + x176 * x361 + x32 * x366
+        - fcl * (x0 * (x4 * d4_lateral + x5 * d5_lateral) - x1 * x3 * x126)
         - mj
-            * (x140 * pr83 + (x34 + x143 - x146 - x147 + bfr01 * x144) * x272
-                - x140 * pr75) - x9 * (x123 + x321) - x177 * x344);
-    let pr65 = mc * x50;
+            * (x136 * pr83 + (x33 + x139 - x142 - x143 + bfr01 * x140) * x266
+                - x136 * pr75) - x9 * (x119 + x314) - x173 * x337);
+    let pr65 = mc * x48;
     let pr63 = rr * md;
-    f[3usize] = t4 + x0 * x2 * fcl * x130
+    f[3] = t4 + x0 * x2 * fcl * x126
         + g
-            * (x3 * (pr65 + pr63) + me * (x3 * x154 + x2 * pr19)
-                + mf * (x2 * pr15 + x3 * x155) + mj * (x3 * x158 - x2 * x159)
-                - mh * (x2 * pr31 - x3 * x157)) + x5 * x374 - x184 * pr65
-        - x2 * (u4.powi(2i32) * pr22 - pr53) * pr63 - me * (x193 * pr19 - x154 * x207)
-        - mf * (x212 * pr15 - x155 * x215) - mh * (x157 * x236 + x237 * pr31)
-        - mj * (x159 * x283 - x158 * x282) - x24 * x341 - x139 * x361 - x30 * x373
-        + x343 * pr11 + x344 * pr8 + x173 * x368
-        - x4 * (x89 - x90 - x94 + x294 + x295 + x299 - x7 * x377 + x6 * x376);
-    f[4usize] = -(x91 + x92
+            * (x3 * (pr65 + pr63) + me * (x3 * x150 + x2 * pr19)
+                + mf * (x2 * pr15 + x3 * x151) + mj * (x3 * x154 - x2 * x155)
+                - mh * (x2 * pr31 - x3 * x153)) + x5 * x367 - x180 * pr65
+        - x2 * (u4.powi(2) * pr22 - pr53) * pr63 - me * (x189 * pr19 - x150 * x203)
+        - mf * (x208 * pr15 - x151 * x211) - mh * (x153 * x230 + x231 * pr31)
+        - mj * (x155 * x277 - x154 * x276) - x24 * x334 - x135 * x354 - x29 * x366
+        + x336 * pr11 + x337 * pr8 + x169 * x361
+        - x4 * (x85 - x86 - x90 + x288 + x289 + x293 - x7 * x370 + x6 * x369);
+    f[4] = -(x87 + x88
         - fcl * (d5_lateral * (x1 * x4 + x0 * pr29) - d4_lateral * (x1 * x5 - x0 * pr18))
-        - (ic22 + id22) * x296 - mc * (x49 * x183 + x46 * x182)
-        - me * ((x60 - x153) * x205 + x149 * x193) - mf * (x64 * x214 + x66 * x212)
-        - mh * ((x4 * x161 - x5 * x162) * x227 - x163 * x237)
-        - mj * ((x4 * x166 + x5 * x168) * x272 + x169 * x283) + x18 * x343 - x19 * x344
-        + x361 * pr13 + x368 * pr16 - x28 * x373 + x7 * x376 + x6 * x377
-        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x169 + x2 * mh * x163));
-    f[5usize] = t6 + x375;
+        - (ic22 + id22) * x290 - mc * (x47 * x179 + x44 * x178)
+        - me * ((x58 - x149) * x201 + x145 * x189) - mf * (x62 * x210 + x64 * x208)
+        - mh * ((x4 * x157 - x5 * x158) * x222 - x159 * x231)
+        - mj * ((x4 * x162 + x5 * x164) * x266 + x165 * x277) + x18 * x336 - x19 * x337
+        + x354 * pr13 + x361 * pr16 - x27 * x366 + x7 * x369 + x6 * x370
+        + g * (mc * pr71 + me * pr73 + mf * pr72 - x2 * mj * x165 + x2 * mh * x159));
+    f[5] = t6 + x368;
     let pr70 = g * x11;
-    f[6usize] = t7 - x117 + x118 - x124 + x315 + x316 + x323
-        - mf * (d3 * (x7 * (x4 * x214 + x5 * x212) - x6 * x215) - d3 * pr70)
-        - me * (x7 * (x4 * x59 * x205 + x5 * x59 * x193) - x207 * pr30 - x59 * pr70);
-    f[7usize] = -pr39;
+    f[6] = t7 - x113 + x114 - x120 + x308 + x309 + x316
+        - mf * (d3 * (x7 * (x4 * x210 + x5 * x208) - x6 * x211) - d3 * pr70)
+        - me * (x7 * (x4 * x57 * x201 + x5 * x57 * x189) - x203 * pr30 - x57 * pr70);
+    f[7] = -pr39;
     let pr89 = l6 * mh;
-    f[8usize] = t9 - x337 + x338 - x339 - x340
-        - (x237 * pr10 - x18 * x236 - x227 * pr11) * pr89
+    f[8] = t9 - x330 + x331 - x332 - x333
+        - (x231 * pr10 - x18 * x230 - x222 * pr11) * pr89
         + mj
-            * ((x36 * pr7 - x69 * pr10) * x283 - (x36 * pr8 - x69 * pr11) * x272
-                - (x18 * x69 + x19 * x36) * x282) - x378 + x379
-        - d5_flexible_rider.powi(2i32) * x18
+            * ((x35 * pr7 - x67 * pr10) * x277 - (x35 * pr8 - x67 * pr11) * x266
+                - (x18 * x67 + x19 * x35) * x276) - x371 + x372
+        - d5_flexible_rider.powi(2) * x18
             * (k9 * stiffness_factor * x19 + c9 * damping_factor * pr3)
-        - g * (x178 * pr89 + mj * (x69 * x178 + x36 * x177));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x378
-        + x379
+        - g * (x174 * pr89 + mj * (x67 * x174 + x35 * x173));
+    f[9] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x371 + x372
         + mj
-            * ((x70 - x71 + pr11 * pr23) * x272 + (x74 - x75 - pr10 * pr23) * x283
-                - (x18 * pr23 + x72 + x73) * x282
-                + g * (x33 * pr5 - l8 * (x3 * x29 + x2 * x52) - x178 * pr23));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x369
-        - x370 - x371 + x372
-        - mj * ((x175 * x283 + x282 * pr16 - x173 * x272) * pr1 + g * x180 * pr1);
+            * ((x68 - x69 + pr11 * pr23) * x266 + (x72 - x73 - pr10 * pr23) * x277
+                - (x18 * pr23 + x70 + x71) * x276
+                + g * (x32 * pr5 - l8 * (x3 * x28 + x2 * x50) - x174 * pr23));
+    f[10] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x362 - x363
+        - x364 + x365
+        - mj * ((x171 * x277 + x276 * pr16 - x169 * x266) * pr1 + g * x176 * pr1);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -2492,7 +2306,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -2505,75 +2319,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 55usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 55];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = x0;
-    b[12usize] = x1;
-    b[13usize] = 0.0;
-    b[14usize] = 0.0;
-    b[15usize] = rr;
-    b[16usize] = rr;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = x2;
-    b[23usize] = x0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = x0;
-    b[34usize] = x1;
-    b[35usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[36usize] = 0.0;
-    b[37usize] = x16 + rf * x3 * ir0 - x20;
-    b[38usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[11] = x0;
+    // B[1][1]
+    b[12] = x1;
+    // B[1][4]
+    b[15] = rr;
+    // B[1][5]
+    b[16] = rr;
+    // B[2][0]
+    b[22] = x2;
+    // B[2][1]
+    b[23] = x0;
+    // B[3][0]
+    b[33] = x0;
+    // B[3][1]
+    b[34] = x1;
+    // B[3][2]
+    b[35] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[37] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[39usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[40usize] = rf * x11 * ir0;
-    b[41usize] = 0.0;
-    b[42usize] = 0.0;
-    b[43usize] = 0.0;
-    b[44usize] = x2;
-    b[45usize] = x0;
-    b[46usize] = x22;
-    b[47usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[48usize] = x4 * x22;
-    b[49usize] = 0.0;
-    b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = x5 * pr0 * ir0;
-    b[52usize] = 0.0;
-    b[53usize] = 0.0;
-    b[54usize] = 0.0;
+    // B[3][6]
+    b[39] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[40] = rf * x11 * ir0;
+    // B[4][0]
+    b[44] = x2;
+    // B[4][1]
+    b[45] = x0;
+    // B[4][2]
+    b[46] = x22;
+    // B[4][3]
+    b[47] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[48] = x4 * x22;
+    // B[4][6]
+    b[50] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[51] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -2581,24 +2381,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2614,7 +2414,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -2622,86 +2422,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3))
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + u4.powi(2) * (rr - x15 + x5 * x20)
+                + x38 * pr0 - u5 * (d2 * pr0 - x20 * pr1)) + x35 * pr5
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 3119 operations.
 #[inline(never)]
@@ -2710,90 +2508,90 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 121usize],
-    f: &mut [f64; 11usize],
-    b: &mut [f64; 55usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 121],
+    f: &mut [f64; 11],
+    b: &mut [f64; 55],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5_lateral = p[27usize];
-    let fcl = r[3usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[28usize];
-    let d4_flexible_rider = p[29usize];
-    let d5_flexible_rider = p[30usize];
-    let l5 = p[31usize];
-    let l6 = p[32usize];
-    let l7 = p[33usize];
-    let l8 = p[34usize];
-    let mh = p[35usize];
-    let mj = p[36usize];
-    let ih11 = p[37usize];
-    let ih22 = p[38usize];
-    let ih33 = p[39usize];
-    let ih31 = p[40usize];
-    let ij11 = p[41usize];
-    let ij22 = p[42usize];
-    let ij33 = p[43usize];
-    let ij31 = p[44usize];
-    let k9 = p[45usize];
-    let c9 = p[46usize];
-    let k10 = p[47usize];
-    let c10 = p[48usize];
-    let k11 = p[49usize];
-    let c11 = p[50usize];
-    let stiffness_factor = p[51usize];
-    let damping_factor = p[52usize];
-    let bfr01 = p[53usize];
-    let t9 = r[4usize];
-    let t10 = r[5usize];
-    let t11 = r[6usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5_lateral = p[27];
+    let fcl = r[3];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih22 = p[38];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij22 = p[42];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let k9 = p[45];
+    let c9 = p[46];
+    let k10 = p[47];
+    let c10 = p[48];
+    let k11 = p[49];
+    let c11 = p[50];
+    let stiffness_factor = p[51];
+    let damping_factor = p[52];
+    let bfr01 = p[53];
+    let t9 = r[4];
+    let t10 = r[5];
+    let t11 = r[6];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -2812,7 +2610,7 @@ pub fn state_terms(
     let x11 = pr14 - x8 * pr25;
     let pr100 = x4 * x7;
     let x12 = pr100 + x6 * pr24;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -2821,1109 +2619,1127 @@ pub fn state_terms(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr11 = d3 * x8;
-    let x19 = pr11;
-    let x20 = d3 * x7;
-    let x21 = lam_.cos();
-    let x22 = lam_.sin();
-    let x23 = q9.cos();
-    let x24 = q9.sin();
-    let x25 = q10.cos();
-    let x26 = q10.sin();
-    let x27 = q11.cos();
-    let x28 = q11.sin();
-    let x29 = x5 * x21 + x6 * x22;
-    let x30 = x5 * x22 - x6 * x21;
-    let pr119 = d4_flexible_rider * x30;
-    let x31 = pr119;
-    let x32 = d4_flexible_rider * x29;
-    let x33 = x23 * x26 + x24 * x25;
-    let x34 = x23 * x25 - x24 * x26;
-    let pr40 = x21 * x34;
-    let pr41 = x22 * x34;
-    let x35 = x6 * pr40 - x5 * pr41;
-    let x36 = x6 * pr41 + x5 * pr40;
-    let x37 = x3 * x33 + x4 * x36;
-    let x38 = x3 * x36 - x4 * x33;
-    let x39 = l8 * x37;
-    let x40 = l8 * x33;
-    let pr16 = l7 * x28;
-    let x41 = x25 * pr16 - l8 * x26;
-    let x42 = x26 * pr16;
-    let x43 = l8 * x25;
-    let x44 = l5 * x30;
+    let x19 = d3 * x7;
+    let x20 = lam_.cos();
+    let x21 = lam_.sin();
+    let x22 = q9.cos();
+    let x23 = q9.sin();
+    let x24 = q10.cos();
+    let x25 = q10.sin();
+    let x26 = q11.cos();
+    let x27 = q11.sin();
+    let x28 = x5 * x20 + x6 * x21;
+    let x29 = x5 * x21 - x6 * x20;
+    let pr119 = d4_flexible_rider * x29;
+    let x30 = d4_flexible_rider * x28;
+    let x31 = x22 * x25 + x23 * x24;
+    let x32 = x22 * x24 - x23 * x25;
+    let pr40 = x20 * x32;
+    let pr41 = x21 * x32;
+    let x33 = x6 * pr40 - x5 * pr41;
+    let x34 = x6 * pr41 + x5 * pr40;
+    let x35 = x3 * x31 + x4 * x34;
+    let x36 = x3 * x34 - x4 * x31;
+    let x37 = l8 * x35;
+    let x38 = l8 * x31;
+    let pr16 = l7 * x27;
+    let x39 = x24 * pr16 - l8 * x25;
+    let x40 = x25 * pr16;
+    let x41 = l8 * x24;
+    let x42 = l5 * x29;
+    let x43 = l5 * x20;
+    let pr68 = l6 * x22;
+    let x44 = x21 * pr68;
     let x45 = l5 * x21;
-    let pr68 = l6 * x23;
-    let x46 = x22 * pr68;
-    let x47 = l5 * x22;
-    let x48 = x21 * pr68;
-    let x49 = d5_flexible_rider - l6;
-    let pr67 = d5_flexible_rider * x23;
-    let x50 = pr67;
-    let x51 = u1 * x0;
-    let x52 = u2 * x1;
-    let x53 = u2 * x0;
-    let x54 = u1 * x1;
+    let x46 = x20 * pr68;
+    let x47 = d5_flexible_rider - l6;
+    let pr67 = d5_flexible_rider * x22;
+    let x48 = u1 * x0;
+    let x49 = u2 * x1;
+    let x50 = u2 * x0;
+    let x51 = u1 * x1;
     let pr1 = u5 * x5;
-    let x55 = d2 * pr1;
+    let x52 = d2 * pr1;
     let pr84 = u7 * x5;
-    let x56 = pr11 * pr84;
+    let x53 = pr11 * pr84;
     let pr53 = rf * x12;
-    let x57 = d1 + x20 + x8 * pr53 * ir0;
-    let x58 = x6 * x57;
-    let x59 = x19 - x7 * pr53 * ir0;
-    let x60 = l1 * x5 + l2 * x6;
-    let x61 = l2 * x5;
-    let x62 = l1 * x6;
-    let x63 = x61 - x62;
-    let x64 = rr - x61 + x62;
-    let pr47 = x21 * x33;
-    let pr48 = x22 * x33;
-    let x65 = x6 * pr47 - x5 * pr48;
-    let x66 = x6 * pr48 + x5 * pr47;
-    let x67 = x60.powi(2i32);
-    let pr88 = rr.powi(2i32) * md;
-    let x68 = pr88;
+    let x54 = d1 + x19 + x8 * pr53 * ir0;
+    let x55 = x6 * x54;
+    let x56 = pr11 - x7 * pr53 * ir0;
+    let x57 = l1 * x5 + l2 * x6;
+    let x58 = l2 * x5;
+    let x59 = l1 * x6;
+    let x60 = x58 - x59;
+    let x61 = rr - x58 + x59;
+    let pr47 = x20 * x31;
+    let pr48 = x21 * x31;
+    let x62 = x6 * pr47 - x5 * pr48;
+    let x63 = x6 * pr48 + x5 * pr47;
+    let x64 = x57.powi(2);
+    let pr88 = rr.powi(2) * md;
     let pr35 = x5 * x7;
-    let x69 = l3 * pr35;
-    let x70 = l4 * x6;
-    let x71 = l3 * x9;
-    let x72 = l4 * x5;
-    let x73 = l3 * x6 * x7;
-    let x74 = u5 * d2;
-    let x75 = d2 + l4;
-    let x76 = d3 + l3;
-    let x77 = x5 * x75;
+    let x65 = l3 * pr35;
+    let x66 = l4 * x6;
+    let x67 = l3 * x9;
+    let x68 = l4 * x5;
+    let x69 = l3 * x6 * x7;
+    let x70 = u5 * d2;
+    let x71 = d2 + l4;
+    let x72 = d3 + l3;
+    let x73 = x5 * x71;
     let pr2 = u5 * x6;
-    let x78 = d2 * pr2;
+    let x74 = d2 * pr2;
     let pr51 = u7 * d3;
-    let x79 = x7 * pr51;
-    let x80 = u7 * pr11;
-    let x81 = d1 + x20;
-    let x82 = x6 * x81;
-    let x83 = x18 - x82;
-    let x84 = x5 * x81;
-    let x85 = x15 + x84;
-    let x86 = x85.powi(2i32);
-    let x87 = d4_flexible_rider * x21 + x47 + x48;
-    let x88 = d4_flexible_rider * x22 - x45 + x46;
-    let x89 = d5_flexible_rider + x42 + x43;
-    let x90 = x35 * pr16;
-    let x91 = l8 * x65;
-    let x92 = x23 * x89 + x24 * x41;
-    let x93 = l8 * x34;
-    let x94 = x33 * pr16;
-    let x95 = x36 * pr16;
-    let x96 = l8 * x66;
-    let pr39 = bfr01 * x49;
-    let x97 = x23 * pr39 + x93 + x94;
-    let pr6 = x28 * x34;
+    let x75 = x7 * pr51;
+    let x76 = u7 * pr11;
+    let x77 = d1 + x19;
+    let x78 = x6 * x77;
+    let x79 = x18 - x78;
+    let x80 = x5 * x77;
+    let x81 = x15 + x80;
+    let x82 = x81.powi(2);
+    let x83 = d4_flexible_rider * x20 + x45 + x46;
+    let x84 = d4_flexible_rider * x21 - x43 + x44;
+    let x85 = d5_flexible_rider + x40 + x41;
+    let x86 = x33 * pr16;
+    let x87 = l8 * x62;
+    let x88 = x22 * x85 + x23 * x39;
+    let x89 = l8 * x32;
+    let x90 = x31 * pr16;
+    let x91 = x34 * pr16;
+    let x92 = l8 * x63;
+    let pr39 = bfr01 * x47;
+    let x93 = x22 * pr39 + x89 + x90;
+    let pr6 = x27 * x32;
     let pr121 = l7 * pr6;
-    let x98 = pr121;
-    let x99 = x40 - x98;
+    let x94 = x38 - pr121;
     let pr23 = u3 * x4;
-    let x100 = pr23;
     let pr17 = u3 * x3;
-    let x101 = x5 * pr17;
+    let x95 = x5 * pr17;
     let pr30 = u4 * x6;
-    let x102 = pr30;
     let pr20 = u4 * x5;
-    let x103 = x6 * pr17 - pr20;
-    let x104 = x101 + x102;
-    let x105 = u5 + x100;
-    let x106 = x6 * x103 + x5 * x104;
-    let x107 = u5 * x104;
-    let x108 = u5 * x103;
-    let x109 = ic31 * x104 - ic11 * x103;
-    let x110 = ic33 * x104 - ic31 * x103;
-    let x111 = x105 * x110;
-    let pr92 = ic22 * x105;
-    let x112 = x104 * pr92;
-    let x113 = x104 * x109;
-    let x114 = x103 * x110;
-    let x115 = ic31 * x6;
-    let x116 = ic31 * x5;
-    let x117 = u5 + u6 + x100;
-    let pr93 = id22 * x117;
-    let x118 = x104 * pr93;
-    let x119 = id22 * x4;
+    let x96 = x6 * pr17 - pr20;
+    let x97 = x95 + pr30;
+    let x98 = u5 + pr23;
+    let x99 = x6 * x96 + x5 * x97;
+    let x100 = u5 * x97;
+    let x101 = u5 * x96;
+    let x102 = ic31 * x97 - ic11 * x96;
+    let x103 = ic33 * x97 - ic31 * x96;
+    let x104 = x98 * x103;
+    let pr92 = ic22 * x98;
+    let x105 = x97 * pr92;
+    let x106 = x97 * x102;
+    let x107 = x96 * x103;
+    let x108 = ic31 * x6;
+    let x109 = ic31 * x5;
+    let x110 = u5 + u6 + pr23;
+    let pr93 = id22 * x110;
+    let x111 = x97 * pr93;
+    let x112 = id22 * x4;
     let pr75 = u3 * x12;
-    let x120 = pr75;
-    let x121 = x8 * pr20;
-    let x122 = u5 * x7;
-    let x123 = u3 * x10 + x7 * pr20 + u5 * x8;
-    let x124 = x120 - x121 + x122;
-    let x125 = u7 + x101 + x102;
-    let x126 = x6 * x125;
-    let x127 = x9 * x123;
-    let x128 = x11 * x124;
+    let x113 = x8 * pr20;
+    let x114 = u5 * x7;
+    let x115 = u3 * x10 + x7 * pr20 + u5 * x8;
+    let x116 = pr75 - x113 + x114;
+    let x117 = u7 + x95 + pr30;
+    let x118 = x6 * x117;
+    let x119 = x9 * x115;
+    let x120 = x11 * x116;
     let pr34 = x4 * x5;
-    let x129 = x125 * pr34;
-    let x130 = x8 * x123;
-    let x131 = x7 * x124;
-    let x132 = x5 * x125;
-    let x133 = x7 * x123;
-    let x134 = x133 - x8 * x124;
-    let x135 = u7 * x123;
-    let x136 = ie11 * x123 + ie31 * x125;
-    let x137 = ie31 * x123 + ie33 * x125;
-    let x138 = x124 * x137;
-    let pr94 = ie22 * x124;
-    let x139 = x125 * pr94;
-    let x140 = x125 * x136;
-    let x141 = x123 * x137;
-    let x142 = x123 * pr94;
-    let x143 = x124 * x136;
-    let x144 = ie11 * x10;
+    let x121 = x117 * pr34;
+    let x122 = x8 * x115;
+    let x123 = x7 * x116;
+    let x124 = x5 * x117;
+    let x125 = x7 * x115;
+    let x126 = x125 - x8 * x116;
+    let x127 = u7 * x115;
+    let x128 = ie11 * x115 + ie31 * x117;
+    let x129 = ie31 * x115 + ie33 * x117;
+    let x130 = x116 * x129;
+    let pr94 = ie22 * x116;
+    let x131 = x117 * pr94;
+    let x132 = x117 * x128;
+    let x133 = x115 * x129;
+    let x134 = x115 * pr94;
+    let x135 = x116 * x128;
+    let x136 = ie11 * x10;
     let pr44 = x3 * x5;
-    let x145 = ie31 * pr44;
-    let x146 = x144 + x145;
-    let x147 = ie31 * x10;
-    let x148 = ie33 * pr44;
-    let x149 = ie11 * pr35;
-    let x150 = ie31 * x6;
-    let x151 = ie31 * pr35;
-    let x152 = u8 + x120 - x121 + x122;
-    let x153 = x11 * x152;
-    let x154 = x7 * x152;
-    let x155 = x133 - x8 * x152;
-    let pr95 = if22 * x152;
-    let x156 = x125 * pr95;
-    let x157 = x123 * pr95;
-    let x158 = if22 * x12;
+    let x137 = ie31 * pr44;
+    let x138 = x136 + x137;
+    let x139 = ie31 * x10;
+    let x140 = ie33 * pr44;
+    let x141 = ie11 * pr35;
+    let x142 = ie31 * x6;
+    let x143 = ie31 * pr35;
+    let x144 = u8 + pr75 - x113 + x114;
+    let x145 = x11 * x144;
+    let x146 = x7 * x144;
+    let x147 = x125 - x8 * x144;
+    let pr95 = if22 * x144;
+    let x148 = x117 * pr95;
+    let x149 = x115 * pr95;
+    let x150 = if22 * x12;
     let pr27 = x5 * x8;
-    let x159 = -(if22 * pr27);
-    let x160 = if22 * x7;
-    let x161 = u9 + x30 * pr17 + u4 * x29;
-    let pr99 = x3 * x30;
-    let x162 = ih11 * pr99;
-    let x163 = ih11 * x29;
-    let x164 = ih31 * x29;
-    let x165 = u3 * x38;
-    let x166 = u4 * x35;
-    let x167 = u5 * x33;
-    let x168 = u11 + x165 + x166 - x167;
-    let x169 = ij33 * x38;
-    let x170 = ij33 * x35;
-    let x171 = ij33 * x33;
-    let x172 = ij31 * x27;
-    let x173 = ij11 * x27.powi(2i32);
-    let x174 = ij22 * x28.powi(2i32);
-    let x175 = rr - x5 * d5_lateral + x6 * d4_lateral;
-    let pr3 = x23 * x30;
-    let x176 = d5_flexible_rider * pr3;
-    let pr7 = x23 * x29;
-    let x177 = d5_flexible_rider * pr7;
-    let x178 = mc + md + me + mf + mh + mj;
-    let pr9 = x8 * x76;
-    let x179 = x76 * pr14 - pr9 * pr25;
-    let x180 = l6 * pr3;
-    let x181 = x31 - l5 * x29 + x180;
-    let x182 = x3 * x24 + x4 * pr7;
-    let x183 = l6 * x182;
-    let x184 = x4 * (rr - x32 - x44) - x183;
-    let x185 = x21 * x27 - x28 * pr48;
-    let x186 = x22 * x27 + x28 * pr47;
-    let x187 = x5 * x185 + x6 * x186;
-    let x188 = x31 - l8 * x35 + x176 - l7 * x187;
-    let x189 = x5 * x186 - x6 * x185;
-    let x190 = x3 * pr6 - x4 * x189;
-    let x191 = d5_flexible_rider * x182;
-    let x192 = x183 - x191 + x49 * x182;
-    let x193 = rr - x32;
-    let x194 = x4 * x193;
-    let x195 = l7 * x190;
-    let x196 = x39 + x191 - x194 - x195 + bfr01 * x192;
-    let x197 = x16 + x71 + x4 * (rr + x17 - x77);
-    let pr36 = x7 * x76;
-    let x198 = d1 + pr36;
-    let x199 = x6 * x75 + x5 * x198;
-    let x200 = rr + x17 - x18;
-    let x201 = x4 * x200;
-    let x202 = x16 + x201;
+    let x151 = -(if22 * pr27);
+    let x152 = if22 * x7;
+    let x153 = u9 + x29 * pr17 + u4 * x28;
+    let pr99 = x3 * x29;
+    let x154 = ih11 * pr99;
+    let x155 = ih11 * x28;
+    let x156 = ih31 * x28;
+    let x157 = u3 * x36;
+    let x158 = u4 * x33;
+    let x159 = u5 * x31;
+    let x160 = u11 + x157 + x158 - x159;
+    let x161 = ij33 * x36;
+    let x162 = ij33 * x33;
+    let x163 = ij33 * x31;
+    let x164 = ij31 * x26;
+    let x165 = ij11 * x26.powi(2);
+    let x166 = ij22 * x27.powi(2);
+    let x167 = rr - x5 * d5_lateral + x6 * d4_lateral;
+    let pr3 = x22 * x29;
+    let x168 = d5_flexible_rider * pr3;
+    let pr7 = x22 * x28;
+    let x169 = d5_flexible_rider * pr7;
+    let x170 = mc + md + me + mf + mh + mj;
+    let pr9 = x8 * x72;
+    let x171 = x72 * pr14 - pr9 * pr25;
+    let x172 = l6 * pr3;
+    let x173 = pr119 - l5 * x28 + x172;
+    let x174 = x3 * x23 + x4 * pr7;
+    let x175 = l6 * x174;
+    let x176 = x4 * (rr - x30 - x42) - x175;
+    let x177 = x20 * x26 - x27 * pr48;
+    let x178 = x21 * x26 + x27 * pr47;
+    let x179 = x5 * x177 + x6 * x178;
+    let x180 = pr119 - l8 * x33 + x168 - l7 * x179;
+    let x181 = x5 * x178 - x6 * x177;
+    let x182 = x3 * pr6 - x4 * x181;
+    let x183 = d5_flexible_rider * x174;
+    let x184 = x175 - x183 + x47 * x174;
+    let x185 = rr - x30;
+    let x186 = x4 * x185;
+    let x187 = l7 * x182;
+    let x188 = x37 + x183 - x186 - x187 + bfr01 * x184;
+    let x189 = x16 + x67 + x4 * (rr + x17 - x73);
+    let pr36 = x7 * x72;
+    let x190 = d1 + pr36;
+    let x191 = x6 * x71 + x5 * x190;
+    let x192 = rr + x17 - x18;
+    let x193 = x4 * x192;
+    let x194 = x16 + x193;
     let pr12 = x0 * x4;
     let pr43 = rr * md;
-    let x203 = -(pr12 * pr43 - mh * (x1 * x181 - x0 * x184)
-        - mj * (x1 * x188 + x0 * x196) + mc * (x1 * x60 + x64 * pr12)
-        + me * (x0 * x197 + x1 * x199) + mf * (x0 * x202 + x1 * x85));
-    let x204 = x6 * x198;
-    let x205 = rr - x77 + x204;
-    let x206 = x4 * pr9 - x3 * x205;
-    let x207 = rr - x18 + x82;
-    let x208 = x4 * pr11 - x3 * x207;
-    let x209 = l6 * pr7;
-    let x210 = rr - x32 - x44 - x209;
-    let pr19 = l6 * x24;
-    let x211 = x4 * pr19 + x3 * x210;
-    let x212 = rr - x32 - l8 * x36 - x177 - l7 * x189;
-    let x213 = d5_flexible_rider * x24 + x40 - x98;
-    let x214 = x3 * x212 + x4 * x213;
-    let pr55 = mc * x64;
-    let x215 = pr55 + pr43;
-    let pr90 = me * x206;
-    let pr91 = mf * x208;
-    let pr123 = mh * x211;
-    let pr124 = mj * x214;
-    let x216 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * x3 * x215;
-    let x217 = x77 - x204;
-    let x218 = d4_flexible_rider + pr68;
-    let x219 = x47 + x21 * x218;
-    let x220 = x45 - x22 * x218;
-    let x221 = x5 * x219 - x6 * x220;
-    let x222 = x6 * x219 + x5 * x220;
-    let x223 = d4_flexible_rider + x50 + x93;
-    let x224 = l7 * x186;
-    let x225 = x21 * x223 + x224;
-    let x226 = l7 * x185;
-    let x227 = x22 * x223 - x226;
-    let x228 = x5 * x225 + x6 * x227;
-    let x229 = x5 * x227 - x6 * x225;
+    let x195 = -(pr12 * pr43 - mh * (x1 * x173 - x0 * x176)
+        - mj * (x1 * x180 + x0 * x188) + mc * (x1 * x57 + x61 * pr12)
+        + me * (x0 * x189 + x1 * x191) + mf * (x0 * x194 + x1 * x81));
+    let x196 = x6 * x190;
+    let x197 = rr - x73 + x196;
+    let x198 = x4 * pr9 - x3 * x197;
+    let x199 = rr - x18 + x78;
+    let x200 = x4 * pr11 - x3 * x199;
+    let x201 = l6 * pr7;
+    let x202 = rr - x30 - x42 - x201;
+    let pr19 = l6 * x23;
+    let x203 = x4 * pr19 + x3 * x202;
+    let x204 = rr - x30 - l8 * x34 - x169 - l7 * x181;
+    let x205 = d5_flexible_rider * x23 + x38 - pr121;
+    let x206 = x3 * x204 + x4 * x205;
+    let pr55 = mc * x61;
+    let x207 = pr55 + pr43;
+    let pr90 = me * x198;
+    let pr91 = mf * x200;
+    let pr123 = mh * x203;
+    let pr124 = mj * x206;
+    let x208 = x1 * pr90 + x1 * pr91 - x1 * pr123 - x1 * pr124 - x1 * x3 * x207;
+    let x209 = x73 - x196;
+    let x210 = d4_flexible_rider + pr68;
+    let x211 = x45 + x20 * x210;
+    let x212 = x43 - x21 * x210;
+    let x213 = x5 * x211 - x6 * x212;
+    let x214 = x6 * x211 + x5 * x212;
+    let x215 = d4_flexible_rider + pr67 + x89;
+    let x216 = l7 * x178;
+    let x217 = x20 * x215 + x216;
+    let x218 = l7 * x177;
+    let x219 = x21 * x215 - x218;
+    let x220 = x5 * x217 + x6 * x219;
+    let x221 = x5 * x219 - x6 * x217;
     let pr13 = x1 * x4;
-    let x230 = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
-        + me * (x0 * x217 - x199 * pr13) + mh * (x0 * x221 - x222 * pr13)
-        + mj * (x0 * x228 + x229 * pr13);
+    let x222 = mc * (x0 * x60 - x57 * pr13) + mf * (x0 * x79 - x81 * pr13)
+        + me * (x0 * x209 - x191 * pr13) + mh * (x0 * x213 - x214 * pr13)
+        + mj * (x0 * x220 + x221 * pr13);
     let pr32 = d3 * mf;
-    let x231 = -(me * (x0 * x5 * pr9 + x1 * x179) + (x0 * pr27 + x1 * x11) * pr32);
-    let pr8 = x24 * x29;
-    let x232 = x3 * x23 - x4 * pr8;
-    let pr4 = x24 * x30;
-    let x233 = x41 * pr3 - x89 * pr4;
-    let x234 = x41 * pr7 - x89 * pr8;
-    let x235 = x3 * x92 + x4 * x234;
+    let x223 = -(me * (x0 * x5 * pr9 + x1 * x171) + (x0 * pr27 + x1 * x11) * pr32);
+    let pr8 = x23 * x28;
+    let x224 = x3 * x22 - x4 * pr8;
+    let pr4 = x23 * x29;
+    let x225 = x39 * pr3 - x85 * pr4;
+    let x226 = x39 * pr7 - x85 * pr8;
+    let x227 = x3 * x88 + x4 * x226;
     let pr18 = l6 * mh;
-    let x236 = (x1 * x232 + x0 * pr4) * pr18 + mj * (x1 * x235 - x0 * x233);
-    let x237 = x90 - x91 + pr4 * pr39;
-    let x238 = x95 - x96 - pr8 * pr39;
-    let x239 = x3 * x97 + x4 * x238;
-    let x240 = mj * (x1 * x239 + x0 * x237);
-    let x241 = x22 * x28 - x27 * pr47;
-    let x242 = x21 * x28 + x27 * pr48;
-    let x243 = x5 * x242 + x6 * x241;
-    let x244 = bfr01 - 1.0;
-    let x245 = x6 * x242 - x5 * x241;
-    let pr5 = x27 * x34;
-    let x246 = x4 * x245 - x3 * pr5;
-    let pr0 = l7 * x244;
+    let x228 = (x1 * x224 + x0 * pr4) * pr18 + mj * (x1 * x227 - x0 * x225);
+    let x229 = x86 - x87 + pr4 * pr39;
+    let x230 = x91 - x92 - pr8 * pr39;
+    let x231 = x3 * x93 + x4 * x230;
+    let x232 = mj * (x1 * x231 + x0 * x229);
+    let x233 = x21 * x27 - x26 * pr47;
+    let x234 = x20 * x27 + x26 * pr48;
+    let x235 = x5 * x234 + x6 * x233;
+    let x236 = bfr01 - 1.0;
+    let x237 = x6 * x234 - x5 * x233;
+    let pr5 = x26 * x32;
+    let x238 = x4 * x237 - x3 * pr5;
+    let pr0 = l7 * x236;
     let pr22 = mj * pr0;
-    let x247 = -((x1 * x246 - x0 * x243) * pr22);
-    let x248 = -(pr13 * pr43 - mc * (x0 * x60 - x64 * pr13)
-        - me * (x0 * x199 - x1 * x197) - mf * (x0 * x85 - x1 * x202)
-        + mh * (x1 * x184 + x0 * x181) + mj * (x0 * x188 - x1 * x196));
+    let x239 = -((x1 * x238 - x0 * x235) * pr22);
+    let x240 = -(pr13 * pr43 - mc * (x0 * x57 - x61 * pr13)
+        - me * (x0 * x191 - x1 * x189) - mf * (x0 * x81 - x1 * x194)
+        + mh * (x1 * x176 + x0 * x173) + mj * (x0 * x180 - x1 * x188));
     let pr96 = x0 * x3;
-    let x249 = x215 * pr96 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
-    let x250 = mc * (x1 * x63 + x60 * pr12) + mf * (x1 * x83 + x85 * pr12)
-        + me * (x1 * x217 + x199 * pr12) + mh * (x1 * x221 + x222 * pr12)
-        + mj * (x1 * x228 - x229 * pr12);
+    let x241 = x207 * pr96 + x0 * pr123 + x0 * pr124 - x0 * pr90 - x0 * pr91;
+    let x242 = mc * (x1 * x60 + x57 * pr12) + mf * (x1 * x79 + x81 * pr12)
+        + me * (x1 * x209 + x191 * pr12) + mh * (x1 * x213 + x214 * pr12)
+        + mj * (x1 * x220 - x221 * pr12);
     let pr97 = x1 * x5;
-    let x251 = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr97 - x0 * x179);
-    let x252 = (x1 * pr4 - x0 * x232) * pr18 - mj * (x1 * x233 + x0 * x235);
-    let x253 = mj * (x1 * x237 - x0 * x239);
-    let x254 = (x1 * x243 + x0 * x246) * pr22;
-    let x255 = x199.powi(2i32);
-    let x256 = x3 * (x115 - ic33 * x5);
-    let x257 = x116 - ic11 * x6;
-    let x258 = x4 * x24 - x3 * pr7;
-    let x259 = ih31 * x258;
-    let x260 = x162 - x259;
-    let x261 = x4 * x23 + x3 * pr8;
-    let x262 = ih31 * pr99 - ih33 * x258;
-    let x263 = x4 * pr6 + x3 * x189;
-    let x264 = ij31 * x38 + ij11 * x263;
-    let x265 = x4 * pr5 + x3 * x245;
-    let x266 = ij31 * x263;
-    let x267 = x169 + x266;
-    let x268 = ie22 * x12 + x158;
-    let pr57 = x3 * x60;
+    let x243 = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr97 - x0 * x171);
+    let x244 = (x1 * pr4 - x0 * x224) * pr18 - mj * (x1 * x225 + x0 * x227);
+    let x245 = mj * (x1 * x229 - x0 * x231);
+    let x246 = (x1 * x235 + x0 * x238) * pr22;
+    let x247 = x191.powi(2);
+    let x248 = x3 * (x108 - ic33 * x5);
+    let x249 = x109 - ic11 * x6;
+    let x250 = x4 * x23 - x3 * pr7;
+    let x251 = ih31 * x250;
+    let x252 = x154 - x251;
+    let x253 = x4 * x22 + x3 * pr8;
+    let x254 = ih31 * pr99 - ih33 * x250;
+    let x255 = x4 * pr6 + x3 * x181;
+    let x256 = ij31 * x36 + ij11 * x255;
+    let x257 = x4 * pr5 + x3 * x237;
+    let x258 = ij31 * x255;
+    let x259 = x161 + x258;
+    let x260 = ie22 * x12 + x150;
+    let pr57 = x3 * x57;
     let pr98 = x3 * x6;
-    let pr60 = x3 * x199;
-    let pr105 = x4 * x199;
-    let pr58 = x3 * x85;
-    let pr104 = x4 * x85;
-    let pr59 = x3 * x181;
-    let pr45 = x4 * x181;
-    let pr33 = x3 * x188;
-    let pr26 = x4 * x188;
-    let pr126 = ih22 * x261;
-    let pr128 = ij22 * x243;
-    let x269 = pr55 * pr57
-        + x5 * (x3 * x257 + if11 * (pr98 + x7 * x10) + x7 * x146 - x8 * x268)
-        + x6 * (x147 + x148 - x256) + me * (x205 * pr60 - pr9 * pr105)
-        + mf * (x207 * pr58 - pr11 * pr104) + x29 * x260 + x187 * x264 + x35 * x267
-        - mh * (x210 * pr59 + pr19 * pr45) - mj * (x212 * pr33 + x213 * pr26)
-        - pr4 * pr126 - x262 * pr3 - x265 * pr128;
-    let x270 = ic22 + id22;
-    let pr103 = x4 * x63;
-    let x271 = x4 * x270 + x7 * x268 + x8 * (x144 + x145 + if11 * x10)
-        + mc * (x4 * x60.powi(2i32) - x64 * pr103)
-        + me * (x4 * x199.powi(2i32) - x197 * x217)
-        + mf * (x4 * x85.powi(2i32) - x83 * x202) + mj * (x229 * pr26 + x196 * x228)
-        + x23 * pr126 - x24 * x262 + x264 * pr6 + ij22 * x265 * pr5 - x33 * x267
-        - mh * (x184 * x221 + x222 * pr45);
-    let x272 = ie33 + if11;
-    let pr61 = x5 * x76;
-    let pr72 = x76 * x199;
-    let x273 = x147 + x272 * pr44 + me * (x8 * (x197 * pr61 - pr25 * pr72) + pr14 * pr72)
-        + (x8 * (x5 * x202 - x85 * pr25) + x85 * pr14) * pr32;
-    let x274 = x27 * x264;
-    let pr69 = ij22 * x28;
-    let x275 = x265 * pr69;
-    let x276 = x162 - x259 + (x23 * pr59 - pr8 * pr45 - x184 * pr4) * pr18
-        + mj * (x92 * pr33 + x234 * pr26 - x196 * x233) + x274 - x275;
-    let x277 = x274 - x275 + mj * (x196 * x237 + x97 * pr33 + x238 * pr26);
-    let x278 = x169 + x266 - (x245 * pr26 - x196 * x243 - pr5 * pr33) * pr22;
-    let x279 = ih31 * pr3;
-    let x280 = ih33 * pr3;
-    let x281 = ij31 * x35 + ij11 * x187;
-    let x282 = ij31 * x187;
-    let x283 = x170 + x282;
-    let x284 = ie22 + if22;
-    let pr125 = mj * x229;
-    let x285 = x8 * (x149 + x150 - x85 * pr32 - (ie22 - if11 + if22) * pr35) + x281 * pr6
-        - x33 * x283 - me * x199 * pr9 - x213 * pr125 - ih22 * x24 * pr3 - pr5 * pr128
-        - x24 * (x164 - x280 - x222 * pr18);
-    let pr108 = x6 * x8.powi(2i32);
-    let x286 = x151 + x6 * x272 + me * (x205 * pr36 + x76.powi(2i32) * pr108)
-        + (d3 * pr108 + x7 * x207) * pr32;
-    let x287 = x27 * x281;
-    let x288 = x243 * pr69;
-    let x289 = x163 - x279 + (l6 * x24.powi(2i32) * x29 - x23 * x210) * pr18 + x287
-        - mj * (x92 * x212 + x213 * x234) + x288;
-    let x290 = x287 + x288 - mj * (x97 * x212 + x213 * x238);
-    let x291 = x170 + x282 - (x212 * pr5 - x213 * x245) * pr22;
-    let x292 = ij31 * x33 - ij11 * pr6;
-    let x293 = ij31 * pr6;
-    let x294 = ie31 * x8 - me * x8 * (x217 * pr61 + x6 * pr72)
-        - mf * (x5 * x83 + x6 * x85) * pr11;
-    let x295 = pr5 * pr69;
-    let x296 = x27 * x292;
-    let x297 = -(ih31 * x24 - mj * (x229 * x234 - x228 * x233) + x295 + x296
-        - (x221 * pr4 + x222 * pr8) * pr18);
-    let x298 = -(x295 + x296 - mj * (x228 * x237 + x229 * x238));
-    let x299 = -(x171 - x293 + (x229 * x245 - x228 * x243) * pr22);
-    let x300 = x173 + x174 + mj * (x92 * x97 - x233 * x237 + x234 * x238);
-    let x301 = x172 - (x233 * x243 + x234 * x245 - x92 * pr5) * pr22;
-    let x302 = x172 + (x237 * x243 + x97 * pr5 - x238 * x245) * pr22;
+    let pr60 = x3 * x191;
+    let pr105 = x4 * x191;
+    let pr58 = x3 * x81;
+    let pr104 = x4 * x81;
+    let pr59 = x3 * x173;
+    let pr45 = x4 * x173;
+    let pr33 = x3 * x180;
+    let pr26 = x4 * x180;
+    let pr126 = ih22 * x253;
+    let pr128 = ij22 * x235;
+    let x261 = pr55 * pr57
+        + x5 * (x3 * x249 + if11 * (pr98 + x7 * x10) + x7 * x138 - x8 * x260)
+        + x6 * (x139 + x140 - x248) + me * (x197 * pr60 - pr9 * pr105)
+        + mf * (x199 * pr58 - pr11 * pr104) + x28 * x252 + x179 * x256 + x33 * x259
+        - mh * (x202 * pr59 + pr19 * pr45) - mj * (x204 * pr33 + x205 * pr26)
+        - pr4 * pr126 - x254 * pr3 - x257 * pr128;
+    let x262 = ic22 + id22;
+    let pr103 = x4 * x60;
+    let x263 = x4 * x262 + x7 * x260 + x8 * (x136 + x137 + if11 * x10)
+        + mc * (x4 * x57.powi(2) - x61 * pr103) + me * (x4 * x191.powi(2) - x189 * x209)
+        + mf * (x4 * x81.powi(2) - x79 * x194) + mj * (x221 * pr26 + x188 * x220)
+        + x22 * pr126 - x23 * x254 + x256 * pr6 + ij22 * x257 * pr5 - x31 * x259
+        - mh * (x176 * x213 + x214 * pr45);
+    let x264 = ie33 + if11;
+    let pr61 = x5 * x72;
+    let pr72 = x72 * x191;
+    let x265 = x139 + x264 * pr44 + me * (x8 * (x189 * pr61 - pr25 * pr72) + pr14 * pr72)
+        + (x8 * (x5 * x194 - x81 * pr25) + x81 * pr14) * pr32;
+    let x266 = x26 * x256;
+    let pr69 = ij22 * x27;
+    let x267 = x257 * pr69;
+    let x268 = x154 - x251 + (x22 * pr59 - pr8 * pr45 - x176 * pr4) * pr18
+        + mj * (x88 * pr33 + x226 * pr26 - x188 * x225) + x266 - x267;
+    let x269 = x266 - x267 + mj * (x188 * x229 + x93 * pr33 + x230 * pr26);
+    let x270 = x161 + x258 - (x237 * pr26 - x188 * x235 - pr5 * pr33) * pr22;
+    let x271 = ih31 * pr3;
+    let x272 = ih33 * pr3;
+    let x273 = ij31 * x33 + ij11 * x179;
+    let x274 = ij31 * x179;
+    let x275 = x162 + x274;
+    let x276 = ie22 + if22;
+    let pr125 = mj * x221;
+    let x277 = x8 * (x141 + x142 - x81 * pr32 - (ie22 - if11 + if22) * pr35) + x273 * pr6
+        - x31 * x275 - me * x191 * pr9 - x205 * pr125 - ih22 * x23 * pr3 - pr5 * pr128
+        - x23 * (x156 - x272 - x214 * pr18);
+    let pr108 = x6 * x8.powi(2);
+    let x278 = x143 + x6 * x264 + me * (x197 * pr36 + x72.powi(2) * pr108)
+        + (d3 * pr108 + x7 * x199) * pr32;
+    let x279 = x26 * x273;
+    let x280 = x235 * pr69;
+    let x281 = x155 - x271 + (l6 * x23.powi(2) * x28 - x22 * x202) * pr18 + x279
+        - mj * (x88 * x204 + x205 * x226) + x280;
+    let x282 = x279 + x280 - mj * (x93 * x204 + x205 * x230);
+    let x283 = x162 + x274 - (x204 * pr5 - x205 * x237) * pr22;
+    let x284 = ij31 * x31 - ij11 * pr6;
+    let x285 = ij31 * pr6;
+    let x286 = ie31 * x8 - me * x8 * (x209 * pr61 + x6 * pr72)
+        - mf * (x5 * x79 + x6 * x81) * pr11;
+    let x287 = pr5 * pr69;
+    let x288 = x26 * x284;
+    let x289 = -(ih31 * x23 - mj * (x221 * x226 - x220 * x225) + x287 + x288
+        - (x213 * pr4 + x214 * pr8) * pr18);
+    let x290 = -(x287 + x288 - mj * (x220 * x229 + x221 * x230));
+    let x291 = -(x163 - x285 + (x221 * x237 - x220 * x235) * pr22);
+    let x292 = x165 + x166 + mj * (x88 * x93 - x225 * x229 + x226 * x230);
+    let x293 = x164 - (x225 * x235 + x226 * x237 - x88 * pr5) * pr22;
+    let x294 = x164 + (x229 * x235 + x93 * pr5 - x230 * x237) * pr22;
     let pr54 = rr * x4;
-    let x303 = u3 * (pr54 - pr103) - 2.0 * (u5 * x63);
-    let x304 = u4.powi(2i32) * x64 + x303 * pr23 - u5.powi(2i32) * x63;
+    let x295 = u3 * (pr54 - pr103) - 2.0 * (u5 * x60);
+    let x296 = u4.powi(2) * x61 + x295 * pr23 - u5.powi(2) * x60;
     let pr31 = u5 * x4;
     let pr10 = u4 * x3;
-    let x305 = u3
-        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
-        + u5.powi(2i32) * x60;
-    let x306 = 2.0 * (u4 * u5 * x60) - x303 * pr17;
-    let pr106 = x4 * x304;
-    let x307 = pr106 - x3 * x306;
-    let x308 = u3.powi(2i32) + u4.powi(2i32);
-    let x309 = rr - x18 - x72 + x73 + x82;
-    let x310 = pr51 + u7 * x76;
-    let x311 = u5 * x83;
+    let x297 = u3
+        * (u3 * x57 + 2.0 * (x57 * pr31) - x60 * pr10 + x3 * (u4 * rr + u4 * x61))
+        + u5.powi(2) * x57;
+    let x298 = 2.0 * (u4 * u5 * x57) - x295 * pr17;
+    let pr106 = x4 * x296;
+    let x299 = pr106 - x3 * x298;
+    let x300 = u3.powi(2) + u4.powi(2);
+    let x301 = rr - x18 - x68 + x69 + x78;
+    let x302 = pr51 + u7 * x72;
+    let x303 = u5 * x79;
     let pr83 = u7 * l3;
-    let x312 = pr27 * pr83 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x201)
-        - x75 * pr1 + x198 * pr2 + x310 * pr27 - x311;
-    let x313 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x314 = u5.powi(2i32) * x198 + u7.powi(2i32) * pr36;
-    let x315 = u4 * (u4 * x309 + 2.0 * (u7 * pr36)) + x6 * x314 + x312 * pr23
-        - x313 * pr1;
-    let x316 = u7 * x6;
-    let x317 = u4 + x316;
-    let x318 = x7 * pr1;
-    let x319 = x318 - x8 * x317;
-    let x320 = x4 * x319;
-    let x321 = u7 + x102;
-    let x322 = x321 * pr14;
-    let x323 = x320 + x322;
-    let x324 = x75 * pr2;
-    let x325 = x198 * pr1;
-    let x326 = x200 * pr10;
-    let x327 = (x14 + x15) * pr31;
-    let x328 = d3 * x323;
+    let x304 = pr27 * pr83 - u5 * (x68 - x69) + u3 * (x16 + x67 - l4 * pr34 + x193)
+        - x71 * pr1 + x190 * pr2 + x302 * pr27 - x303;
+    let x305 = u5 * x71 - 2.0 * (u7 * pr9);
+    let x306 = u5.powi(2) * x190 + u7.powi(2) * pr36;
+    let x307 = u4 * (u4 * x301 + 2.0 * (u7 * pr36)) + x6 * x306 + x304 * pr23
+        - x305 * pr1;
+    let x308 = u7 * x6;
+    let x309 = u4 + x308;
+    let x310 = x7 * pr1;
+    let x311 = x310 - x8 * x309;
+    let x312 = x4 * x311;
+    let x313 = u7 + pr30;
+    let x314 = x313 * pr14;
+    let x315 = x312 + x314;
+    let x316 = x71 * pr2;
+    let x317 = x190 * pr1;
+    let x318 = x192 * pr10;
+    let x319 = (x14 + x15) * pr31;
+    let x320 = d3 * x315;
     let pr29 = u4 * x4;
     let pr85 = u7 * x11;
-    let x329 = u3
-        * (l3 * x323 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
-            + x309 * pr10 - pr9 * pr29 + x4 * (x324 + x325) + x326 + x327 + x328
-            + x76 * pr85) + x5 * x314 + x313 * pr2;
-    let x330 = u5 * x85;
+    let x321 = u3
+        * (l3 * x315 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x65 + x66 + x80)
+            + x301 * pr10 - pr9 * pr29 + x4 * (x316 + x317) + x318 + x319 + x320
+            + x72 * pr85) + x5 * x306 + x305 * pr2;
+    let x322 = u5 * x81;
     let pr107 = x6 * x8;
-    let x331 = x312 * pr17 + u7.powi(2i32) * pr9
+    let x323 = x304 * pr17 + u7.powi(2) * pr9
         + u4
-            * (pr83 * pr107 + u4 * pr9 - x324 - x325 - u5 * (x69 + x70) - x330
-                + x310 * pr107);
-    let x332 = x4 * x315 + x3 * x331;
-    let x333 = x55 - 2.0 * x56 + x311 - u3 * x202 - x81 * pr2;
-    let x334 = x74 - 2.0 * x80;
-    let pr86 = u7.powi(2i32) * d3;
-    let x335 = x7 * pr86 + u5.powi(2i32) * x81;
-    let x336 = u4 * (2.0 * x79 + u4 * x207) + x6 * x335 - x333 * pr23 - x334 * pr1;
-    let x337 = x81 * pr1;
-    let x338 = x5 * x335 + x334 * pr2
+            * (pr83 * pr107 + u4 * pr9 - x316 - x317 - u5 * (x65 + x66) - x322
+                + x302 * pr107);
+    let x324 = x4 * x307 + x3 * x323;
+    let x325 = x52 - 2.0 * x53 + x303 - u3 * x194 - x77 * pr2;
+    let x326 = x70 - 2.0 * x76;
+    let pr86 = u7.powi(2) * d3;
+    let x327 = x7 * pr86 + u5.powi(2) * x77;
+    let x328 = u4 * (2.0 * x75 + u4 * x199) + x6 * x327 - x325 * pr23 - x326 * pr1;
+    let x329 = x77 * pr1;
+    let x330 = x5 * x327 + x326 * pr2
         - u3
-            * (pr11 * pr29 - x326 - x327 - u3 * x85 - x207 * pr10 - x4 * (x78 + x337)
-                - d3 * (x320 + x322 + pr85));
-    let x339 = u4 + 2.0 * x316;
-    let x340 = u7.powi(2i32) * pr11 - u4 * (x78 + x330 + x337 - x339 * pr11)
-        - x333 * pr17;
-    let x341 = x4 * x336 + x3 * x340;
+            * (pr11 * pr29 - x318 - x319 - u3 * x81 - x199 * pr10 - x4 * (x74 + x329)
+                - d3 * (x312 + x314 + pr85));
+    let x331 = u4 + 2.0 * x308;
+    let x332 = u7.powi(2) * pr11 - u4 * (x74 + x322 + x329 - x331 * pr11) - x325 * pr17;
+    let x333 = x4 * x328 + x3 * x332;
     let pr114 = u9 * pr8;
-    let x342 = pr114;
-    let x343 = u5 * pr3 - x342;
-    let pr21 = u9 * x23;
-    let x344 = x3 * pr21 + x4 * x343 - u4 * x258;
-    let x345 = l6 * x344;
-    let x346 = x87 * pr2;
-    let x347 = x88 * pr1;
+    let x334 = u5 * pr3 - pr114;
+    let pr21 = u9 * x22;
+    let x335 = x3 * pr21 + x4 * x334 - u4 * x250;
+    let x336 = l6 * x335;
+    let x337 = x83 * pr2;
+    let x338 = x84 * pr1;
     let pr115 = u9 * pr19;
-    let x348 = 2.0 * (x21 * pr115) - u5 * x88;
-    let x349 = 2.0 * (x22 * pr115) + u5 * x87;
-    let x350 = x193 * pr10;
-    let x351 = pr31 * pr119;
-    let pr116 = u9.powi(2i32) * l6;
-    let x352 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x345 - u3 * x181 + x210 * pr10
-            + x4 * (x346 - x347) + x350 - u9 * l6 * x232 - x351) + x348 * pr1
-        + x349 * pr2 - pr3 * pr116;
-    let x353 = l6 * x343;
-    let x354 = u5 * pr7;
+    let x339 = 2.0 * (x20 * pr115) - u5 * x84;
+    let x340 = 2.0 * (x21 * pr115) + u5 * x83;
+    let x341 = x185 * pr10;
+    let x342 = pr31 * pr119;
+    let pr116 = u9.powi(2) * l6;
+    let x343 = u3
+        * (pr19 * pr29 - l5 * (x29 * pr10 - x28 * pr31) - x336 - u3 * x173 + x202 * pr10
+            + x4 * (x337 - x338) + x341 - u9 * l6 * x224 - x342) + x339 * pr1
+        + x340 * pr2 - pr3 * pr116;
+    let x344 = l6 * x334;
+    let x345 = u5 * pr7;
     let pr63 = u9 * pr4;
-    let x355 = pr63;
-    let x356 = x354 + x355;
-    let x357 = l6 * x356;
-    let pr49 = u5 * x29;
-    let x358 = d4_flexible_rider * pr49;
-    let pr50 = u5 * x30;
-    let pr102 = x4 * x30;
-    let x359 = x357 + l5 * pr50 + u3 * (l5 * pr102 + x183 - x194) + x87 * pr1 + x88 * pr2
-        + x358 + l6 * pr63;
-    let x360 = d4_flexible_rider * pr50;
-    let x361 = u9.powi(2i32) * pr19
-        + u4 * (x346 - x347 + l5 * pr49 - x353 + l6 * (x342 + u4 * x24) - x360)
-        + x359 * pr17;
-    let x362 = u4 * (2.0 * (l6 * pr21) - u4 * x210) + x359 * pr23 - x348 * pr2
-        + x349 * pr1 + pr7 * pr116;
-    let x363 = x3 * x361 + x4 * x362;
-    let x364 = u9 * x33 + u10 * x33;
-    let x365 = u11 * pr5;
-    let x366 = x28 * x364;
-    let x367 = x365 - x366;
-    let x368 = u9 * x34;
-    let x369 = u10 * x34;
-    let x370 = x368 + x369;
-    let pr38 = u11 * x27;
-    let x371 = x28 * x370 + x33 * pr38;
-    let pr65 = u11 * x28;
-    let x372 = x22 * pr65 - x21 * x371;
-    let x373 = x21 * pr65 + x22 * x371;
-    let x374 = u5 * x187 + x5 * x372 - x6 * x373;
-    let pr71 = x22 * x364;
-    let pr70 = x21 * x364;
-    let x375 = x6 * pr71 + x5 * pr70 + u5 * x35;
-    let x376 = u4 * x212;
+    let x346 = x345 + pr63;
+    let x347 = l6 * x346;
+    let pr49 = u5 * x28;
+    let x348 = d4_flexible_rider * pr49;
+    let pr50 = u5 * x29;
+    let pr102 = x4 * x29;
+    let x349 = x347 + l5 * pr50 + u3 * (l5 * pr102 + x175 - x186) + x83 * pr1 + x84 * pr2
+        + x348 + l6 * pr63;
+    let x350 = d4_flexible_rider * pr50;
+    let x351 = u9.powi(2) * pr19
+        + u4 * (x337 - x338 + l5 * pr49 - x344 + l6 * (pr114 + u4 * x23) - x350)
+        + x349 * pr17;
+    let x352 = u4 * (2.0 * (l6 * pr21) - u4 * x202) + x349 * pr23 - x339 * pr2
+        + x340 * pr1 + pr7 * pr116;
+    let x353 = x3 * x351 + x4 * x352;
+    let x354 = u9 * x31 + u10 * x31;
+    let x355 = u11 * pr5;
+    let x356 = x27 * x354;
+    let x357 = x355 - x356;
+    let x358 = u9 * x32;
+    let x359 = u10 * x32;
+    let x360 = x358 + x359;
+    let pr38 = u11 * x26;
+    let x361 = x27 * x360 + x31 * pr38;
+    let pr65 = u11 * x27;
+    let x362 = x21 * pr65 - x20 * x361;
+    let x363 = x20 * pr65 + x21 * x361;
+    let x364 = u5 * x179 + x5 * x362 - x6 * x363;
+    let pr71 = x21 * x354;
+    let pr70 = x20 * x354;
+    let x365 = x6 * pr71 + x5 * pr70 + u5 * x33;
+    let x366 = u4 * x204;
     let pr78 = u4 * bfr01;
-    let x377 = (x177 - x209 - x49 * pr7) * pr78;
-    let x378 = d4_flexible_rider + x50;
-    let x379 = u5 * (l8 * pr40 + x224 + x21 * x378);
-    let pr130 = x23 * x49;
+    let x367 = (x169 - x201 - x47 * pr7) * pr78;
+    let x368 = d4_flexible_rider + pr67;
+    let x369 = u5 * (l8 * pr40 + x216 + x20 * x368);
+    let pr130 = x22 * x47;
     let pr79 = u5 * bfr01;
-    let x380 = (x21 * pr67 - x48 - x21 * pr130) * pr79;
-    let x381 = x379 - x380;
-    let x382 = u5 * (l8 * pr41 - x226 + x22 * x378);
-    let x383 = (x22 * pr67 - x46 - x22 * pr130) * pr79;
-    let x384 = x382 - x383;
-    let x385 = x6 * x381;
-    let x386 = x5 * x384;
-    let x387 = u9 * x89;
-    let x388 = u10 * pr39;
-    let x389 = x387 + x388;
-    let x390 = d5_flexible_rider * x344;
-    let x391 = x41 * pr21 - x24 * x389;
-    let pr117 = u10 * x99;
-    let pr37 = u9 * x24;
+    let x370 = (x20 * pr67 - x46 - x20 * pr130) * pr79;
+    let x371 = x369 - x370;
+    let x372 = u5 * (l8 * pr41 - x218 + x21 * x368);
+    let x373 = (x21 * pr67 - x44 - x21 * pr130) * pr79;
+    let x374 = x372 - x373;
+    let x375 = x6 * x371;
+    let x376 = x5 * x374;
+    let x377 = u9 * x85;
+    let x378 = u10 * pr39;
+    let x379 = x377 + x378;
+    let x380 = d5_flexible_rider * x335;
+    let x381 = x39 * pr21 - x23 * x379;
+    let pr117 = u10 * x94;
+    let pr37 = u9 * x23;
     let pr120 = d5_flexible_rider * pr37;
     let pr15 = u11 * pr0;
-    let x392 = x382 - x383 - l7 * x372 - l8 * pr70 + x21 * x391 - x21 * pr117
-        - x21 * pr120 + x241 * pr15;
-    let x393 = x379 - x380 - l7 * x373 + l8 * pr71 - x22 * x391 + x22 * pr117
-        + x22 * pr120 + x242 * pr15;
-    let pr46 = u9 * x41;
+    let x382 = x372 - x373 - l7 * x362 - l8 * pr70 + x20 * x381 - x20 * pr117
+        - x20 * pr120 + x233 * pr15;
+    let x383 = x369 - x370 - l7 * x363 + l8 * pr71 - x21 * x381 + x21 * pr117
+        + x21 * pr120 + x234 * pr15;
+    let pr46 = u9 * x39;
     let pr122 = l7 * pr38;
-    let pr132 = x27 * pr15;
-    let x394 = pr46 + x26 * pr122 + 2.0 * (u10 * x41) - x26 * pr132;
-    let x395 = x25 * pr122 - x387 - x388 - 2.0 * (u10 * (x42 + x43)) - x25 * pr132;
-    let x396 = x27 * (u11 * l7 - pr15) - u10 * l8;
-    let pr118 = u10.powi(2i32) * pr16;
+    let pr132 = x26 * pr15;
+    let x384 = pr46 + x25 * pr122 + 2.0 * (u10 * x39) - x25 * pr132;
+    let x385 = x24 * pr122 - x377 - x378 - 2.0 * (u10 * (x40 + x41)) - x24 * pr132;
+    let x386 = x26 * (u11 * l7 - pr15) - u10 * l8;
+    let pr118 = u10.powi(2) * pr16;
     let pr42 = u3 * bfr01;
-    let pr113 = u9 * x395;
-    let pr64 = u10 * x396;
-    let pr66 = u11.powi(2i32) * pr0;
-    let x397 = x65 * pr118
+    let pr113 = u9 * x385;
+    let pr64 = u10 * x386;
+    let pr66 = u11.powi(2) * pr0;
+    let x387 = x62 * pr118
         + u3
-            * (x350 - x351 + l7 * (x3 * x367 + x4 * x374 - u4 * x263)
-                - l8 * (u4 * x38 + x3 * x370 - x4 * x375) - u3 * x188
-                + (x176 - x180 - x49 * pr3) * pr42 + x3 * (x376 + x377) + x213 * pr29
-                + x4 * (x385 - x386) - x232 * x389 - x182 * pr46
-                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr16) - x390 + x246 * pr15)
-        - (x345 + x49 * x344 - x390) * pr42 + x393 * pr2 + pr3 * pr113 - x35 * pr64
-        - x392 * pr1 - x394 * pr63 - x187 * pr66;
-    let x398 = d5_flexible_rider * x343;
-    let x399 = x5 * x373;
-    let x400 = x6 * x372;
-    let x401 = u5 * x189;
-    let x402 = u5 * x36;
-    let x403 = x6 * pr70;
-    let x404 = x5 * pr71;
-    let x405 = d5_flexible_rider * x356;
-    let x406 = u3
-        * (x358 - l7 * (x399 + x400 - x401) + l8 * (x402 - x403 + x404) + x192 * pr42
-            + u3 * (x39 + x191 - x194 - x195) + x5 * x381 + x6 * x384 - pr3 * pr46
-            + x389 * pr4 + u10 * (x90 - x91) + x405 + x243 * pr15)
-        + (x357 + x49 * x356 - x405) * pr42;
-    let x407 = u10.powi(2i32) * pr121 - x3 * x406 + x394 * pr21 + x33 * pr64
-        + (x353 + x49 * x343 - x398) * pr78 + x395 * pr37 - pr6 * pr66
+            * (x341 - x342 + l7 * (x3 * x357 + x4 * x364 - u4 * x255)
+                - l8 * (u4 * x36 + x3 * x360 - x4 * x365) - u3 * x180
+                + (x168 - x172 - x47 * pr3) * pr42 + x3 * (x366 + x367) + x205 * pr29
+                + x4 * (x375 - x376) - x224 * x379 - x174 * pr46
+                - u10 * (l8 * (x3 * x32 - x4 * x63) + x35 * pr16) - x380 + x238 * pr15)
+        - (x336 + x47 * x335 - x380) * pr42 + x383 * pr2 + pr3 * pr113 - x33 * pr64
+        - x382 * pr1 - x384 * pr63 - x179 * pr66;
+    let x388 = d5_flexible_rider * x334;
+    let x389 = x5 * x363;
+    let x390 = x6 * x362;
+    let x391 = u5 * x181;
+    let x392 = u5 * x34;
+    let x393 = x6 * pr70;
+    let x394 = x5 * pr71;
+    let x395 = d5_flexible_rider * x346;
+    let x396 = u3
+        * (x348 - l7 * (x389 + x390 - x391) + l8 * (x392 - x393 + x394) + x184 * pr42
+            + u3 * (x37 + x183 - x186 - x187) + x5 * x371 + x6 * x374 - pr3 * pr46
+            + x379 * pr4 + u10 * (x86 - x87) + x395 + x235 * pr15)
+        + (x347 + x47 * x346 - x395) * pr42;
+    let x397 = u10.powi(2) * pr121 - x3 * x396 + x384 * pr21 + x31 * pr64
+        + (x344 + x47 * x334 - x388) * pr78 + x385 * pr37 - pr6 * pr66
         + u4
-            * (x360 - u4 * x213 - x385 + x386 - l7 * x374 - l8 * x375 + pr7 * pr46
-                - x389 * pr8 + u10 * (x95 - x96) + x398 - x245 * pr15);
-    let x408 = x66 * pr118
+            * (x350 - u4 * x205 - x375 + x376 - l7 * x364 - l8 * x365 + pr7 * pr46
+                - x379 * pr8 + u10 * (x91 - x92) + x388 - x237 * pr15);
+    let x398 = x63 * pr118
         + u4
-            * (x41 * pr37 - x376 - x377 - l7 * x367 + l8 * x370 + x23 * x389
-                + u10 * (x93 + x94) + d5_flexible_rider * pr21 + pr5 * pr15) + x4 * x406
-        + x393 * pr1 + x394 * pr114 - x36 * pr64 + x392 * pr2 - pr7 * pr113
-        - x189 * pr66;
-    let x409 = x4 * x408 - x3 * x407;
-    let x410 = x4 * x106;
-    let x411 = u4 + x6 * x104 - x5 * x103;
-    let x412 = u5 * x3;
-    let x413 = x3 * x105 - x410 + x412;
-    let x414 = x411 * pr25;
-    let x415 = 2.0 * u5 + x100;
-    let x416 = x107 - u3 * (x5 * x413 - x414) - x415 * pr30;
-    let x417 = x411 * pr34;
-    let x418 = x108 - u3 * (x417 + x6 * x413) + x415 * pr20;
-    let x419 = ic11 * x416;
-    let x420 = ic31 * x418;
-    let x421 = u4 * x106 - x411 * pr17;
-    let x422 = x3 * x117 - x410 + x412;
-    let x423 = 2.0 * u5 + u6 + x100;
-    let x424 = id11 * (x107 - x423 * pr30 + u3 * (x414 - x5 * x422) + x104 * x117);
-    let x425 = x321 * pr100;
-    let x426 = x3 * x319;
-    let x427 = x5 * x134;
-    let x428 = x126 + x427;
-    let x429 = u5 * (2.0 * u7 + x101);
+            * (x39 * pr37 - x366 - x367 - l7 * x357 + l8 * x360 + x22 * x379
+                + u10 * (x89 + x90) + d5_flexible_rider * pr21 + pr5 * pr15) + x4 * x396
+        + x383 * pr1 + x384 * pr114 - x34 * pr64 + x382 * pr2 - pr7 * pr113
+        - x181 * pr66;
+    let x399 = x4 * x398 - x3 * x397;
+    let x400 = x4 * x99;
+    let x401 = u4 + x6 * x97 - x5 * x96;
+    let x402 = u5 * x3;
+    let x403 = x3 * x98 - x400 + x402;
+    let x404 = x401 * pr25;
+    let x405 = 2.0 * u5 + pr23;
+    let x406 = x100 - u3 * (x5 * x403 - x404) - x405 * pr30;
+    let x407 = x401 * pr34;
+    let x408 = x101 - u3 * (x407 + x6 * x403) + x405 * pr20;
+    let x409 = ic11 * x406;
+    let x410 = ic31 * x408;
+    let x411 = u4 * x99 - x401 * pr17;
+    let x412 = x3 * x110 - x400 + x402;
+    let x413 = 2.0 * u5 + u6 + pr23;
+    let x414 = id11 * (x100 - x413 * pr30 + u3 * (x404 - x5 * x412) + x97 * x110);
+    let x415 = x313 * pr100;
+    let x416 = x3 * x311;
+    let x417 = x5 * x126;
+    let x418 = x118 + x417;
+    let x419 = u5 * (2.0 * u7 + x95);
     let pr74 = u3 * x5;
-    let x430 = x429 - (x127 + x128 - x129) * pr74 - (x130 + x131) * pr30;
-    let x431 = pr84;
-    let x432 = x132 - x6 * x134 + x431;
+    let x420 = x419 - (x119 + x120 - x121) * pr74 - (x122 + x123) * pr30;
+    let x421 = x124 - x6 * x126 + pr84;
     let pr77 = u4 * x8;
-    let x433 = u7 * x124 - x7 * x430 - u3 * (x425 - x426 + x9 * x428) + x432 * pr77;
-    let x434 = u5 * x134
-        + u3 * ((u4 + x126 + x427) * pr34 + x6 * (x127 + x128 - x129 + x412))
-        - (u5 + x130 + x131) * pr20;
-    let x435 = ie31 * x434;
-    let x436 = ie11 * x433;
-    let x437 = x8 * pr1;
-    let x438 = x7 * x317 + x437;
-    let x439 = x3 * x438;
-    let x440 = x321 * pr101;
-    let x441 = x439 - x440;
+    let x422 = u7 * x116 - x7 * x420 - u3 * (x415 - x416 + x9 * x418) + x421 * pr77;
+    let x423 = u5 * x126
+        + u3 * ((u4 + x118 + x417) * pr34 + x6 * (x119 + x120 - x121 + x402))
+        - (u5 + x122 + x123) * pr20;
+    let x424 = ie31 * x423;
+    let x425 = ie11 * x422;
+    let x426 = x8 * pr1;
+    let x427 = x7 * x309 + x426;
+    let x428 = x3 * x427;
+    let x429 = x313 * pr101;
+    let x430 = x428 - x429;
     let pr76 = u4 * x7;
-    let x442 = ie22 * (x135 + u3 * (x439 - x440 + x11 * x428) - x432 * pr76 - x8 * x430);
-    let x443 = ie33 * x434;
-    let x444 = ie31 * x433;
-    let x445 = x5 * x155;
-    let x446 = x126 + x445;
-    let x447 = x429 - (x127 - x129 + x153) * pr74 - (x130 + x154) * pr30;
-    let x448 = x132 + x431 - x6 * x155;
-    let x449 = if11
-        * (u7 * x152 - x7 * x447 - u3 * (x425 - x426 + x9 * x446) + x448 * pr77
-            - x125 * x152);
-    let x450 = x135 + u3 * (x439 - x440 + x11 * x446) - x448 * pr76 - x8 * x447;
-    let x451 = if11
-        * (u5 * x155
-            + u3 * ((u4 + x126 + x445) * pr34 + x6 * (x127 - x129 + x153 + x412))
-            - (u5 + x130 + x154) * pr20 + x123 * x152);
-    let pr80 = u5 * x23;
-    let x452 = pr80 + u3 * x261 - u4 * pr4;
-    let pr81 = u5 * x24;
-    let x453 = pr81 + u3 * x258 + u4 * pr3;
-    let x454 = x161 * pr102 - x232 * x452 - x182 * x453;
-    let x455 = x29 * x161 + x453 * pr3 - x452 * pr4;
-    let x456 = x30 * x161 + x452 * pr8 - x453 * pr7;
-    let x457 = x23 * x452 + x24 * x453;
-    let x458 = x24 * x452 - x23 * x453;
-    let x459 = x22 * x161 + x21 * x458;
-    let x460 = x21 * x161 - x22 * x458;
-    let x461 = u9 + x22 * x459 + x21 * x460;
-    let x462 = u4 * (x354 + x355 + x24 * x456 + x457 * pr7) + u9 * x452 - x461 * pr80
-        - u3 * (x4 * pr21 - x3 * x343 + u4 * x182 + x454 * pr3 + x182 * x455);
-    let x463 = u3 * (x4 * (u4 * x30 + x30 * x455) + x3 * pr49 - x29 * x454)
-        - u4 * (pr50 + x30 * x457) - u5 * (x21 * x459 - x22 * x460);
-    let x464 = ih31 * x161 - ih33 * x453;
-    let x465 = ih31 * x462;
-    let x466 = ih11 * x463;
-    let x467 = x452 * x464;
-    let pr127 = ih22 * x452;
-    let x468 = x453 * pr127;
-    let x469 = x465 - x466 + x467 + x468;
-    let x470 = ih11 * x161 - ih31 * x453;
-    let x471 = ih22
-        * (u4 * (u5 * pr8 - u9 * pr3 + x457 * pr8 - x23 * x456) + u9 * x453 - x461 * pr81
+    let x431 = ie22 * (x127 + u3 * (x428 - x429 + x11 * x418) - x421 * pr76 - x8 * x420);
+    let x432 = ie33 * x423;
+    let x433 = ie31 * x422;
+    let x434 = x5 * x147;
+    let x435 = x118 + x434;
+    let x436 = x419 - (x119 - x121 + x145) * pr74 - (x122 + x146) * pr30;
+    let x437 = x124 + pr84 - x6 * x147;
+    let x438 = if11
+        * (u7 * x144 - x7 * x436 - u3 * (x415 - x416 + x9 * x435) + x437 * pr77
+            - x117 * x144);
+    let x439 = x127 + u3 * (x428 - x429 + x11 * x435) - x437 * pr76 - x8 * x436;
+    let x440 = if11
+        * (u5 * x147
+            + u3 * ((u4 + x118 + x434) * pr34 + x6 * (x119 - x121 + x145 + x402))
+            - (u5 + x122 + x146) * pr20 + x115 * x144);
+    let pr80 = u5 * x22;
+    let x441 = pr80 + u3 * x253 - u4 * pr4;
+    let pr81 = u5 * x23;
+    let x442 = pr81 + u3 * x250 + u4 * pr3;
+    let x443 = x153 * pr102 - x224 * x441 - x174 * x442;
+    let x444 = x28 * x153 + x442 * pr3 - x441 * pr4;
+    let x445 = x29 * x153 + x441 * pr8 - x442 * pr7;
+    let x446 = x22 * x441 + x23 * x442;
+    let x447 = x23 * x441 - x22 * x442;
+    let x448 = x21 * x153 + x20 * x447;
+    let x449 = x20 * x153 - x21 * x447;
+    let x450 = u9 + x21 * x448 + x20 * x449;
+    let x451 = u4 * (x345 + pr63 + x23 * x445 + x446 * pr7) + u9 * x441 - x450 * pr80
+        - u3 * (x4 * pr21 - x3 * x334 + u4 * x174 + x443 * pr3 + x174 * x444);
+    let x452 = u3 * (x4 * (u4 * x29 + x29 * x444) + x3 * pr49 - x28 * x443)
+        - u4 * (pr50 + x29 * x446) - u5 * (x20 * x448 - x21 * x449);
+    let x453 = ih31 * x153 - ih33 * x442;
+    let x454 = ih31 * x451;
+    let x455 = ih11 * x452;
+    let x456 = x441 * x453;
+    let pr127 = ih22 * x441;
+    let x457 = x442 * pr127;
+    let x458 = x454 - x455 + x456 + x457;
+    let x459 = ih11 * x153 - ih31 * x442;
+    let x460 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x446 * pr8 - x22 * x445) + u9 * x442 - x450 * pr81
             - u3
-                * (x4 * pr37 - u4 * x232 - x3 * (u5 * pr4 + u9 * pr7) - x232 * x455
-                    + x454 * pr4)) - x161 * x464 - x453 * x470;
-    let x472 = ih33 * x462 - ih31 * x463 + x161 * pr127 - x452 * x470;
-    let x473 = u9 + u10;
-    let x474 = u3 * x265 + u5 * pr5 - u4 * x243 - x28 * x473;
-    let x475 = x27 * x473 + u3 * x263 + u4 * x187 + u5 * pr6;
-    let x476 = x35 * x168 + x187 * x475 - x243 * x474;
-    let x477 = x37 * x168 - x190 * x475 + x246 * x474;
-    let x478 = x33 * x168 - x475 * pr6 - x474 * pr5;
-    let x479 = x36 * x168 + x189 * x475 + x245 * x474;
-    let x480 = x168 * pr40 + x186 * x475 - x241 * x474;
-    let x481 = x168 * pr41 - x185 * x475 + x242 * x474;
-    let x482 = x28 * x475 + x27 * x474;
-    let x483 = x26 * x168 - x25 * x482;
-    let x484 = x25 * x168 + x26 * x482;
-    let x485 = u9 * (u11 + x25 * x484 + x26 * x483)
-        + u10 * (2.0 * u11 + x165 + x166 - x167);
-    let x486 = u3 * (u4 * x190 + x4 * x367 - x3 * x374 + x190 * x476 + x187 * x477)
-        + u5 * (x365 - x366 + x185 * x480 + x186 * x481) - u11 * x474
-        - u4 * (x399 + x400 - x401 + x479 * pr6 + x189 * x478) - x28 * x485;
-    let x487 = u4 * (x402 - x403 + x404 + x33 * x479 - x36 * x478)
-        + u9 * (x26 * x484 - x25 * x483) + u10 * x482
-        - u5 * (x368 + x369 + x480 * pr41 - x481 * pr40)
-        - u3 * (x4 * x370 + x3 * x375 + u4 * x37 + x37 * x476 - x35 * x477);
-    let x488 = ij33 * x168 + ij31 * x475;
-    let pr129 = ij22 * x474;
-    let x489 = ij11 * x486 + ij31 * x487 + x474 * x488 - x168 * pr129;
-    let x490 = x27 * x364;
-    let x491 = u11 * pr6;
-    let x492 = x27 * x370 - x33 * pr65;
-    let x493 = x21 * pr38 + x22 * x492;
-    let x494 = x22 * pr38 - x21 * x492;
-    let x495 = ij31 * x168 + ij11 * x475;
-    let x496 = ij22
-        * (u4 * (u5 * x245 - x5 * x493 - x6 * x494 - x479 * pr5 - x245 * x478)
-            + u11 * x475 - u5 * (x490 + x491 + x242 * x480 + x241 * x481)
+                * (x4 * pr37 - u4 * x224 - x3 * (u5 * pr4 + u9 * pr7) - x224 * x444
+                    + x443 * pr4)) - x153 * x453 - x442 * x459;
+    let x461 = ih33 * x451 - ih31 * x452 + x153 * pr127 - x441 * x459;
+    let x462 = u9 + u10;
+    let x463 = u3 * x257 + u5 * pr5 - u4 * x235 - x27 * x462;
+    let x464 = x26 * x462 + u3 * x255 + u4 * x179 + u5 * pr6;
+    let x465 = x33 * x160 + x179 * x464 - x235 * x463;
+    let x466 = x35 * x160 - x182 * x464 + x238 * x463;
+    let x467 = x31 * x160 - x464 * pr6 - x463 * pr5;
+    let x468 = x34 * x160 + x181 * x464 + x237 * x463;
+    let x469 = x160 * pr40 + x178 * x464 - x233 * x463;
+    let x470 = x160 * pr41 - x177 * x464 + x234 * x463;
+    let x471 = x27 * x464 + x26 * x463;
+    let x472 = x25 * x160 - x24 * x471;
+    let x473 = x24 * x160 + x25 * x471;
+    let x474 = u9 * (u11 + x24 * x473 + x25 * x472)
+        + u10 * (2.0 * u11 + x157 + x158 - x159);
+    let x475 = u3 * (u4 * x182 + x4 * x357 - x3 * x364 + x182 * x465 + x179 * x466)
+        + u5 * (x355 - x356 + x177 * x469 + x178 * x470) - u11 * x463
+        - u4 * (x389 + x390 - x391 + x468 * pr6 + x181 * x467) - x27 * x474;
+    let x476 = u4 * (x392 - x393 + x394 + x31 * x468 - x34 * x467)
+        + u9 * (x25 * x473 - x24 * x472) + u10 * x471
+        - u5 * (x358 + x359 + x469 * pr41 - x470 * pr40)
+        - u3 * (x4 * x360 + x3 * x365 + u4 * x35 + x35 * x465 - x33 * x466);
+    let x477 = ij33 * x160 + ij31 * x464;
+    let pr129 = ij22 * x463;
+    let x478 = ij11 * x475 + ij31 * x476 + x463 * x477 - x160 * pr129;
+    let x479 = x26 * x354;
+    let x480 = u11 * pr6;
+    let x481 = x26 * x360 - x31 * pr65;
+    let x482 = x20 * pr38 + x21 * x481;
+    let x483 = x21 * pr38 - x20 * x481;
+    let x484 = ij31 * x160 + ij11 * x464;
+    let x485 = ij22
+        * (u4 * (u5 * x237 - x5 * x482 - x6 * x483 - x468 * pr5 - x237 * x467)
+            + u11 * x464 - u5 * (x479 + x480 + x234 * x469 + x233 * x470)
             - u3
-                * (x4 * (x490 + x491) - x3 * (u5 * x243 + x6 * x493 - x5 * x494)
-                    + u4 * x246 + x243 * x477 + x246 * x476) - x27 * x485) + x168 * x495
-        - x475 * x488;
-    let x497 = ij31 * x486;
-    let x498 = ij33 * x487;
-    let x499 = x475 * pr129;
-    let x500 = x474 * x495;
-    let x501 = x497 + x498 + x499 - x500;
-    let x502 = x105 * x109 + x103 * pr92 + x103 * pr93 - x142 + x143 - x157 - ic31 * x416
-        - ic33 * x418
-        - id11 * (x108 - u3 * (x417 + x6 * x422) + x423 * pr20 + x103 * x117) + x443
-        + x444 + x451;
-    let x503 = id22 * x421;
-    let x504 = x138 - x139 - x156 - x435 - x436 - x449;
-    let pr56 = if22 * x450;
-    let x505 = x140 - x141 + x442 + pr56;
-    let x506 = x27 * x489;
-    let x507 = x28 * x496;
-    let x508 = x4 * ir0 - x7 * x12 * ir0;
-    let x509 = x15 + x5 * x57;
-    let x510 = rr - x18 + x58;
-    let x511 = 2.0 * u7 + x102;
-    let pr82 = u5.powi(2i32) * x6;
+                * (x4 * (x479 + x480) - x3 * (u5 * x235 + x6 * x482 - x5 * x483)
+                    + u4 * x238 + x235 * x466 + x238 * x465) - x26 * x474) + x160 * x484
+        - x464 * x477;
+    let x486 = ij31 * x475;
+    let x487 = ij33 * x476;
+    let x488 = x464 * pr129;
+    let x489 = x463 * x484;
+    let x490 = x486 + x487 + x488 - x489;
+    let x491 = x98 * x102 + x96 * pr92 + x96 * pr93 - x134 + x135 - x149 - ic31 * x406
+        - ic33 * x408
+        - id11 * (x101 - u3 * (x407 + x6 * x412) + x413 * pr20 + x96 * x110) + x432
+        + x433 + x440;
+    let x492 = id22 * x411;
+    let x493 = x130 - x131 - x148 - x424 - x425 - x438;
+    let pr56 = if22 * x439;
+    let x494 = x132 - x133 + x431 + pr56;
+    let x495 = x26 * x478;
+    let x496 = x27 * x485;
+    let x497 = x4 * ir0 - x7 * x12 * ir0;
+    let x498 = x15 + x5 * x54;
+    let x499 = rr - x18 + x55;
+    let x500 = 2.0 * u7 + pr30;
+    let pr82 = u5.powi(2) * x6;
     let pr52 = u7 * x12;
-    let x512 = pr24 * pr82 + u4 * (x4 * (2.0 * x437 + x7 * x339) + x511 * pr24)
+    let x501 = pr24 * pr82 + u4 * (x4 * (2.0 * x426 + x7 * x331) + x500 * pr24)
         - u7 * (2.0 * (pr1 * pr14) - pr52);
-    let x513 = x4 * x438 + x321 * pr24;
-    let pr62 = x12.powi(2i32) * x441;
-    let x514 = x441 * ir0 + pr62 * ir0.powi(3i32);
-    let x515 = rf * (x7 * pr52 * ir0 + x8 * x514);
-    let x516 = x80 - x515;
-    let x517 = x8 * pr52 * ir0;
-    let x518 = x7 * x514;
-    let x519 = x57 * pr1;
-    m[0usize] = x178;
-    m[1usize] = 0.0;
-    m[2usize] = x203;
-    m[3usize] = x216;
-    m[4usize] = x230;
-    m[5usize] = 0.0;
-    m[6usize] = x231;
-    m[7usize] = 0.0;
-    m[8usize] = x236;
-    m[9usize] = x240;
-    m[10usize] = x247;
-    m[11usize] = 0.0;
-    m[12usize] = x178;
-    m[13usize] = x248;
-    m[14usize] = x249;
-    m[15usize] = x250;
-    m[16usize] = 0.0;
-    m[17usize] = x251;
-    m[18usize] = 0.0;
-    m[19usize] = x252;
-    m[20usize] = x253;
-    m[21usize] = x254;
-    m[22usize] = x203;
-    m[23usize] = x248;
-    m[24usize] = x10 * x146 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
+    let x502 = x4 * x427 + x313 * pr24;
+    let pr62 = x12.powi(2) * x430;
+    let x503 = x430 * ir0 + pr62 * ir0.powi(3);
+    let x504 = rf * (x7 * pr52 * ir0 + x8 * x503);
+    let x505 = x76 - x504;
+    let x506 = x8 * pr52 * ir0;
+    let x507 = x7 * x503;
+    let x508 = x54 * pr1;
+    *m = [0.0; 121];
+    // M[0][0]
+    m[0] = x170;
+    // M[0][2]
+    m[2] = x195;
+    // M[0][3]
+    m[3] = x208;
+    // M[0][4]
+    m[4] = x222;
+    // M[0][6]
+    m[6] = x223;
+    // M[0][8]
+    m[8] = x228;
+    // M[0][9]
+    m[9] = x232;
+    // M[0][10]
+    m[10] = x239;
+    // M[1][1]
+    m[12] = x170;
+    // M[1][2]
+    m[13] = x240;
+    // M[1][3]
+    m[14] = x241;
+    // M[1][4]
+    m[15] = x242;
+    // M[1][6]
+    m[17] = x243;
+    // M[1][8]
+    m[19] = x244;
+    // M[1][9]
+    m[20] = x245;
+    // M[1][10]
+    m[21] = x246;
+    // M[2][0]
+    m[22] = x195;
+    // M[2][1]
+    m[23] = x240;
+    // M[2][2]
+    m[24] = x10 * x138 + ie22 * x12.powi(2) + if11 * x10.powi(2) + if22 * x12.powi(2)
         + x3
-            * (x5 * (x147 + x148 + if11 * pr44 - x256) - x257 * pr98 + id11 * x3
-                + x30 * x260) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x197.powi(2i32) + x255)
-        + mf * (x86 + x202.powi(2i32)) + mh * (x184.powi(2i32) + x181.powi(2i32))
-        + mj * (x196.powi(2i32) + x188.powi(2i32)) + ih22 * x261.powi(2i32) + x263 * x264
-        + ij22 * x265.powi(2i32) + x38 * x267 - x258 * x262;
-    m[25usize] = x269;
-    m[26usize] = x271;
-    m[27usize] = x119;
-    m[28usize] = x273;
-    m[29usize] = x158;
-    m[30usize] = x276;
-    m[31usize] = x277;
-    m[32usize] = x278;
-    m[33usize] = x216;
-    m[34usize] = x249;
-    m[35usize] = x269;
-    let pr131 = x24.powi(2i32) * x30.powi(2i32);
-    m[36usize] = id11 + mc * x64.powi(2i32) + x68
+            * (x5 * (x139 + x140 + if11 * pr44 - x248) - x249 * pr98 + id11 * x3
+                + x29 * x252) + x4.powi(2) * (ic22 + id22 + pr88)
+        + mc * (x64 + x4.powi(2) * x61.powi(2)) + me * (x189.powi(2) + x247)
+        + mf * (x82 + x194.powi(2)) + mh * (x176.powi(2) + x173.powi(2))
+        + mj * (x188.powi(2) + x180.powi(2)) + ih22 * x253.powi(2) + x255 * x256
+        + ij22 * x257.powi(2) + x36 * x259 - x250 * x254;
+    // M[2][3]
+    m[25] = x261;
+    // M[2][4]
+    m[26] = x263;
+    // M[2][5]
+    m[27] = x112;
+    // M[2][6]
+    m[28] = x265;
+    // M[2][7]
+    m[29] = x150;
+    // M[2][8]
+    m[30] = x268;
+    // M[2][9]
+    m[31] = x269;
+    // M[2][10]
+    m[32] = x270;
+    // M[3][0]
+    m[33] = x208;
+    // M[3][1]
+    m[34] = x241;
+    // M[3][2]
+    m[35] = x261;
+    let pr131 = x23.powi(2) * x29.powi(2);
+    // M[3][3]
+    m[36] = id11 + mc * x61.powi(2) + pr88
         + x5
-            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x284)
-                + x7 * (x149 + x150))
-        + x6 * (x116 + ic33 * x6 + x151 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x205.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x207.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x210.powi(2i32))
-        + mj * (x212.powi(2i32) + x213.powi(2i32)) + x29 * (x163 - x279) + ih22 * pr131
-        + x187 * x281 + ij22 * x243.powi(2i32) + x35 * x283 - (x164 - x280) * pr3;
-    m[37usize] = x285;
-    m[38usize] = 0.0;
-    m[39usize] = x286;
-    m[40usize] = x159;
-    m[41usize] = x289;
-    m[42usize] = x290;
-    m[43usize] = x291;
-    m[44usize] = x230;
-    m[45usize] = x250;
-    m[46usize] = x271;
-    m[47usize] = x285;
-    let pr133 = x27.powi(2i32) * x34.powi(2i32);
-    m[48usize] = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x284
-        + x8.powi(2i32) * (ie11 + if11) + me * (x255 + x217.powi(2i32))
-        + mh * (x221.powi(2i32) + x222.powi(2i32))
-        + mj * (x228.powi(2i32) + x229.powi(2i32)) + ij22 * pr133 - x292 * pr6
-        + x33 * (x171 - x293);
-    m[49usize] = id22;
-    m[50usize] = x294;
-    m[51usize] = x160;
-    m[52usize] = x297;
-    m[53usize] = x298;
-    m[54usize] = x299;
-    m[55usize] = 0.0;
-    m[56usize] = 0.0;
-    m[57usize] = x119;
-    m[58usize] = 0.0;
-    m[59usize] = id22;
-    m[60usize] = id22;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = 0.0;
-    m[66usize] = x231;
-    m[67usize] = x251;
-    m[68usize] = x273;
-    m[69usize] = x286;
-    m[70usize] = x294;
-    m[71usize] = 0.0;
-    m[72usize] = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
-    m[73usize] = 0.0;
-    m[74usize] = 0.0;
-    m[75usize] = 0.0;
-    m[76usize] = 0.0;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = x158;
-    m[80usize] = x159;
-    m[81usize] = x160;
-    m[82usize] = 0.0;
-    m[83usize] = 0.0;
-    m[84usize] = if22;
-    m[85usize] = 0.0;
-    m[86usize] = 0.0;
-    m[87usize] = 0.0;
-    m[88usize] = x236;
-    m[89usize] = x252;
-    m[90usize] = x276;
-    m[91usize] = x289;
-    m[92usize] = x297;
-    m[93usize] = 0.0;
-    m[94usize] = 0.0;
-    m[95usize] = 0.0;
-    m[96usize] = ih11 + x173 + x174
-        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr131 + x24.powi(2i32) * x29.powi(2i32))
-        + mj * (x92.powi(2i32) + x233.powi(2i32) + x234.powi(2i32));
-    m[97usize] = x300;
-    m[98usize] = x301;
-    m[99usize] = x240;
-    m[100usize] = x253;
-    m[101usize] = x277;
-    m[102usize] = x290;
-    m[103usize] = x298;
-    m[104usize] = 0.0;
-    m[105usize] = 0.0;
-    m[106usize] = 0.0;
-    m[107usize] = x300;
-    m[108usize] = x173 + x174
-        + mj * (x97.powi(2i32) + x237.powi(2i32) + x238.powi(2i32));
-    m[109usize] = x302;
-    m[110usize] = x247;
-    m[111usize] = x254;
-    m[112usize] = x278;
-    m[113usize] = x291;
-    m[114usize] = x299;
-    m[115usize] = 0.0;
-    m[116usize] = 0.0;
-    m[117usize] = 0.0;
-    m[118usize] = x301;
-    m[119usize] = x302;
-    m[120usize] = ij33
-        + l7.powi(2i32) * mj * x244.powi(2i32)
-            * (x243.powi(2i32) + pr133 + x245.powi(2i32));
+            * (ic11 * x5 + x108 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x276)
+                + x7 * (x141 + x142))
+        + x6 * (x109 + ic33 * x6 + x143 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x72.powi(2) + x197.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x199.powi(2))
+        + mh * (l6.powi(2) * x23.powi(2) + x202.powi(2))
+        + mj * (x204.powi(2) + x205.powi(2)) + x28 * (x155 - x271) + ih22 * pr131
+        + x179 * x273 + ij22 * x235.powi(2) + x33 * x275 - (x156 - x272) * pr3;
+    // M[3][4]
+    m[37] = x277;
+    // M[3][6]
+    m[39] = x278;
+    // M[3][7]
+    m[40] = x151;
+    // M[3][8]
+    m[41] = x281;
+    // M[3][9]
+    m[42] = x282;
+    // M[3][10]
+    m[43] = x283;
+    // M[4][0]
+    m[44] = x222;
+    // M[4][1]
+    m[45] = x242;
+    // M[4][2]
+    m[46] = x263;
+    // M[4][3]
+    m[47] = x277;
+    let pr133 = x26.powi(2) * x32.powi(2);
+    // M[4][4]
+    m[48] = ic22 + id22 + mc * (x64 + x60.powi(2)) + mf * (x79.powi(2) + x82)
+        + ih22 * x22.powi(2) + ih33 * x23.powi(2) + x7.powi(2) * x276
+        + x8.powi(2) * (ie11 + if11) + me * (x247 + x209.powi(2))
+        + mh * (x213.powi(2) + x214.powi(2)) + mj * (x220.powi(2) + x221.powi(2))
+        + ij22 * pr133 - x284 * pr6 + x31 * (x163 - x285);
+    // M[4][5]
+    m[49] = id22;
+    // M[4][6]
+    m[50] = x286;
+    // M[4][7]
+    m[51] = x152;
+    // M[4][8]
+    m[52] = x289;
+    // M[4][9]
+    m[53] = x290;
+    // M[4][10]
+    m[54] = x291;
+    // M[5][2]
+    m[57] = x112;
+    // M[5][4]
+    m[59] = id22;
+    // M[5][5]
+    m[60] = id22;
+    // M[6][0]
+    m[66] = x223;
+    // M[6][1]
+    m[67] = x243;
+    // M[6][2]
+    m[68] = x265;
+    // M[6][3]
+    m[69] = x278;
+    // M[6][4]
+    m[70] = x286;
+    // M[6][6]
+    m[72] = ie33 + if11 + me * x72.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[79] = x150;
+    // M[7][3]
+    m[80] = x151;
+    // M[7][4]
+    m[81] = x152;
+    // M[7][7]
+    m[84] = if22;
+    // M[8][0]
+    m[88] = x228;
+    // M[8][1]
+    m[89] = x244;
+    // M[8][2]
+    m[90] = x268;
+    // M[8][3]
+    m[91] = x281;
+    // M[8][4]
+    m[92] = x289;
+    // M[8][8]
+    m[96] = ih11 + x165 + x166
+        + l6.powi(2) * mh * (x22.powi(2) + pr131 + x23.powi(2) * x28.powi(2))
+        + mj * (x88.powi(2) + x225.powi(2) + x226.powi(2));
+    // M[8][9]
+    m[97] = x292;
+    // M[8][10]
+    m[98] = x293;
+    // M[9][0]
+    m[99] = x232;
+    // M[9][1]
+    m[100] = x245;
+    // M[9][2]
+    m[101] = x269;
+    // M[9][3]
+    m[102] = x282;
+    // M[9][4]
+    m[103] = x290;
+    // M[9][8]
+    m[107] = x292;
+    // M[9][9]
+    m[108] = x165 + x166 + mj * (x93.powi(2) + x229.powi(2) + x230.powi(2));
+    // M[9][10]
+    m[109] = x294;
+    // M[10][0]
+    m[110] = x239;
+    // M[10][1]
+    m[111] = x246;
+    // M[10][2]
+    m[112] = x270;
+    // M[10][3]
+    m[113] = x283;
+    // M[10][4]
+    m[114] = x291;
+    // M[10][8]
+    m[118] = x293;
+    // M[10][9]
+    m[119] = x294;
+    // M[10][10]
+    m[120] = ij33
+        + l7.powi(2) * mj * x236.powi(2) * (x235.powi(2) + pr133 + x237.powi(2));
     let pr73 = u3 * rr;
     let pr134 = pr10 * pr73;
-    let pr87 = rr * x308;
-    f[0usize] = -(mc * (x1 * x307 - x0 * x305) - md * (2.0 * (x0 * pr134) - pr13 * pr87)
-        + me * (x1 * x332 - x0 * x329) + mf * (x1 * x341 - x0 * x338)
-        - mh * (x1 * x363 + x0 * x352) - mj * (x1 * x409 + x0 * x397));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr134) + pr12 * pr87)
-        - mh * (x0 * x363 - x1 * x352) - mj * (x0 * x409 - x1 * x397)
-        + mc * (x1 * x305 + x0 * x307) + me * (x1 * x329 + x0 * x332)
-        + mf * (x1 * x338 + x0 * x341);
-    f[2usize] = -(x3
-        * (x30 * x469 + 2.0 * (u4 * pr23 * pr88)
-            - x6 * (x111 - x112 - x118 + x419 + x420 + x424) - x5 * x502)
-        + x4 * (x113 + x114 - ic22 * x421 - x503)
-        + mc * (x4 * x64 * x305 + x306 * pr57 - x60 * pr106)
-        + me * (x197 * x329 - x315 * pr105 - x331 * pr60)
-        + mf * (x202 * x338 - x336 * pr104 - x340 * pr58)
-        + mh * (x184 * x352 - x361 * pr59 - x362 * pr45)
-        + x10 * (x138 - x139 - x435 - x436) + x12 * (x140 - x141 + x442) + x12 * pr56
-        + x261 * x471 + x263 * x489 + x265 * x496 + x38 * x501
-        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x175 * pr13)
-        - mj * (x408 * pr26 + x196 * x397 - x407 * pr33) - x10 * (x156 + x449)
-        - x258 * x472);
-    f[3usize] = t4 + fcl * x175 * pr96
+    let pr87 = rr * x300;
+    f[0] = -(mc * (x1 * x299 - x0 * x297) - md * (2.0 * (x0 * pr134) - pr13 * pr87)
+        + me * (x1 * x324 - x0 * x321) + mf * (x1 * x333 - x0 * x330)
+        - mh * (x1 * x353 + x0 * x343) - mj * (x1 * x399 + x0 * x387));
+    f[1] = fcl + md * (2.0 * (x1 * pr134) + pr12 * pr87) - mh * (x0 * x353 - x1 * x343)
+        - mj * (x0 * x399 - x1 * x387) + mc * (x1 * x297 + x0 * x299)
+        + me * (x1 * x321 + x0 * x324) + mf * (x1 * x330 + x0 * x333);
+    f[2] = -(x3
+        * (x29 * x458 + 2.0 * (u4 * pr23 * pr88)
+            - x6 * (x104 - x105 - x111 + x409 + x410 + x414) - x5 * x491)
+        + x4 * (x106 + x107 - ic22 * x411 - x492)
+        + mc * (x4 * x61 * x297 + x298 * pr57 - x57 * pr106)
+        + me * (x189 * x321 - x307 * pr105 - x323 * pr60)
+        + mf * (x194 * x330 - x328 * pr104 - x332 * pr58)
+        + mh * (x176 * x343 - x351 * pr59 - x352 * pr45)
+        + x10 * (x130 - x131 - x424 - x425) + x12 * (x132 - x133 + x431) + x12 * pr56
+        + x253 * x460 + x255 * x478 + x257 * x485 + x36 * x490
+        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x167 * pr13)
+        - mj * (x398 * pr26 + x188 * x387 - x397 * pr33) - x10 * (x148 + x438)
+        - x250 * x461);
+    f[3] = t4 + fcl * x167 * pr96
         + g
-            * (x4 * x215 + me * (x4 * x205 + x3 * pr9) + mf * (x3 * pr11 + x4 * x207)
-                + mj * (x4 * x212 - x3 * x213) - mh * (x3 * pr19 - x4 * x210))
-        + x6 * x502 - x306 * pr55 - x3 * (u4.powi(2i32) * pr54 - x308 * pr54) * pr43
-        - me * (x315 * pr9 - x205 * x331) - mf * (x336 * pr11 - x207 * x340)
-        - mh * (x210 * x361 + x362 * pr19) - mj * (x213 * x408 - x212 * x407)
-        - x29 * x469 - x187 * x489 - x35 * x501 + x471 * pr4 + x472 * pr3 + x243 * x496
-        - x5 * (x111 - x112 - x118 + x419 + x420 + x424 - x8 * x505 + x7 * x504);
-    f[4usize] = -(x113 + x114
+            * (x4 * x207 + me * (x4 * x197 + x3 * pr9) + mf * (x3 * pr11 + x4 * x199)
+                + mj * (x4 * x204 - x3 * x205) - mh * (x3 * pr19 - x4 * x202))
+        + x6 * x491 - x298 * pr55 - x3 * (u4.powi(2) * pr54 - x300 * pr54) * pr43
+        - me * (x307 * pr9 - x197 * x323) - mf * (x328 * pr11 - x199 * x332)
+        - mh * (x202 * x351 + x352 * pr19) - mj * (x205 * x398 - x204 * x397)
+        - x28 * x458 - x179 * x478 - x33 * x490 + x460 * pr4 + x461 * pr3 + x235 * x485
+        - x5 * (x104 - x105 - x111 + x409 + x410 + x414 - x8 * x494 + x7 * x493);
+    f[4] = -(x106 + x107
         - fcl * (d5_lateral * (pr97 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
-        - x270 * x421 - mc * (x63 * x305 + x60 * x304) - me * (x217 * x329 + x199 * x315)
-        - mf * (x83 * x338 + x85 * x336) - mh * (x221 * x352 - x222 * x362)
-        - mj * (x228 * x397 + x229 * x408) + x23 * x471 - x24 * x472 + x489 * pr6
-        + x496 * pr5 - x33 * x501 + x8 * x504 + x7 * x505
-        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x222));
-    f[5usize] = t6 + x503;
+        - x262 * x411 - mc * (x60 * x297 + x57 * x296) - me * (x209 * x321 + x191 * x307)
+        - mf * (x79 * x330 + x81 * x328) - mh * (x213 * x343 - x214 * x352)
+        - mj * (x220 * x387 + x221 * x398) + x22 * x460 - x23 * x461 + x478 * pr6
+        + x485 * pr5 - x31 * x490 + x8 * x493 + x7 * x494
+        + g * (mc * pr57 + me * pr60 + mf * pr58 - x3 * pr125 + x3 * mh * x214));
+    f[5] = t6 + x492;
     let pr89 = d3 * x12;
-    f[6usize] = t7 - x142 + x143 - x157 + x443 + x444 + x451
-        - mf * (d3 * (x8 * (x5 * x338 + x6 * x336) - x7 * x340) - g * pr89)
-        - me * (x8 * (x329 * pr61 + x6 * x76 * x315) - x331 * pr36 - g * x12 * x76);
-    f[7usize] = -pr56;
-    f[8usize] = t9 - x465 + x466 - x467 - x468
-        - (x362 * pr8 - x23 * x361 - x352 * pr4) * pr18
-        + mj * (x234 * x408 - x233 * x397 - x92 * x407) - x506 + x507
-        - d5_flexible_rider.powi(2i32) * x23
-            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
-        - g * (x261 * pr18 + mj * (x89 * x261 + x41 * x258));
-    f[9usize] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x506
-        + x507
+    f[6] = t7 - x134 + x135 - x149 + x432 + x433 + x440
+        - mf * (d3 * (x8 * (x5 * x330 + x6 * x328) - x7 * x332) - g * pr89)
+        - me * (x8 * (x321 * pr61 + x6 * x72 * x307) - x323 * pr36 - g * x12 * x72);
+    f[7] = -pr56;
+    f[8] = t9 - x454 + x455 - x456 - x457 - (x352 * pr8 - x22 * x351 - x343 * pr4) * pr18
+        + mj * (x226 * x398 - x225 * x387 - x88 * x397) - x495 + x496
+        - d5_flexible_rider.powi(2) * x22
+            * (k9 * stiffness_factor * x23 + c9 * damping_factor * pr21)
+        - g * (x253 * pr18 + mj * (x85 * x253 + x39 * x250));
+    f[9] = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x495 + x496
         + mj
-            * (x237 * x397 + x238 * x408 - x97 * x407
-                + g * (x38 * pr16 - l8 * (x4 * x34 + x3 * x66) - x261 * pr39));
-    f[10usize] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x497
-        - x498 - x499 + x500
-        - mj * ((x245 * x408 + x407 * pr5 - x243 * x397) * pr0 + g * x265 * pr0);
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+            * (x229 * x387 + x230 * x398 - x93 * x397
+                + g * (x36 * pr16 - l8 * (x4 * x32 + x3 * x63) - x253 * pr39));
+    f[10] = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x486 - x487
+        - x488 + x489
+        - mj * ((x237 * x398 + x397 * pr5 - x235 * x387) * pr0 + g * x257 * pr0);
+    *b = [0.0; 55];
     let pr110 = x11 * x12;
-    b[3usize] = x16 + x201
+    // B[0][3]
+    b[3] = x16 + x193
         - rf
-            * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+            * (2.0 * (pr110 * ir0) - pr110 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr109 = x10 * x12;
-    b[6usize] = pr89
+    // B[0][6]
+    b[6] = pr89
         - rf
-            * (pr109 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr109 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr109 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = 0.0;
-    b[10usize] = 0.0;
-    b[11usize] = x0;
-    b[12usize] = x1;
-    b[13usize] = 0.0;
-    b[14usize] = 0.0;
-    b[15usize] = rr;
-    b[16usize] = rr;
-    b[17usize] = 0.0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = x2;
-    b[23usize] = x0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = 0.0;
-    b[28usize] = 0.0;
-    b[29usize] = 0.0;
-    b[30usize] = 0.0;
-    b[31usize] = 0.0;
-    b[32usize] = 0.0;
-    b[33usize] = x0;
-    b[34usize] = x1;
-    b[35usize] = -(x16 - x11 * pr53 * ir0 + x201);
-    b[36usize] = 0.0;
-    b[37usize] = x18 + rf * x3 * ir0 - x58;
-    b[38usize] = 0.0;
-    b[39usize] = -(x5 * (x19 + rf * x508));
-    b[40usize] = rf * x11 * ir0;
-    b[41usize] = 0.0;
-    b[42usize] = 0.0;
-    b[43usize] = 0.0;
-    b[44usize] = x2;
-    b[45usize] = x0;
-    b[46usize] = x509;
-    b[47usize] = -(rf * ir0 + x4 * x59 - x3 * x510);
-    b[48usize] = x4 * x509;
-    b[49usize] = 0.0;
-    b[50usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[51usize] = rf * pr27 * ir0;
-    b[52usize] = 0.0;
-    b[53usize] = 0.0;
-    b[54usize] = 0.0;
-    let pr112 = x12.powi(2i32) * x441.powi(2i32);
-    let pr111 = x12 * x512;
-    bias[0usize] = d3
-        * (pr14 * pr82 + u4 * (x4 * (2.0 * x318 - x8 * x339) + x511 * pr14)
-            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x326 + (2.0 * x14 + 2.0 * x15) * pr31)
+    // B[1][0]
+    b[11] = x0;
+    // B[1][1]
+    b[12] = x1;
+    // B[1][4]
+    b[15] = rr;
+    // B[1][5]
+    b[16] = rr;
+    // B[2][0]
+    b[22] = x2;
+    // B[2][1]
+    b[23] = x0;
+    // B[3][0]
+    b[33] = x0;
+    // B[3][1]
+    b[34] = x1;
+    // B[3][2]
+    b[35] = -(x16 - x11 * pr53 * ir0 + x193);
+    // B[3][4]
+    b[37] = x18 + rf * x3 * ir0 - x55;
+    // B[3][6]
+    b[39] = -(x5 * (pr11 + rf * x497));
+    // B[3][7]
+    b[40] = rf * x11 * ir0;
+    // B[4][0]
+    b[44] = x2;
+    // B[4][1]
+    b[45] = x0;
+    // B[4][2]
+    b[46] = x498;
+    // B[4][3]
+    b[47] = -(rf * ir0 + x4 * x56 - x3 * x499);
+    // B[4][4]
+    b[48] = x4 * x498;
+    // B[4][6]
+    b[50] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[51] = rf * pr27 * ir0;
+    let pr112 = x12.powi(2) * x430.powi(2);
+    let pr111 = x12 * x501;
+    bias[0] = d3
+        * (pr14 * pr82 + u4 * (x4 * (2.0 * x310 - x8 * x331) + x500 * pr14)
+            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x318 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x441.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr112 * ir0.powi(5i32))
-                - 5.0 * (pr112 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x441.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x441.powi(2i32) * ir0) - pr111 * ir0.powi(3i32)
-                + x12.powi(3i32) * x512 * ir0.powi(3i32) + 2.0 * (pr111 * ir0));
-    bias[1usize] = u3 * (x53 - x54);
-    bias[2usize] = -(u3 * (x51 + x52));
-    let pr28 = x12 * x441;
-    bias[3usize] = -(pr35 * pr86
+            * (x430.powi(2) * ir0.powi(3) + 3.0 * (pr112 * ir0.powi(5))
+                - 5.0 * (pr112 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x430.powi(2) * ir0.powi(5))
+                - 2.0 * (x430.powi(2) * ir0) - pr111 * ir0.powi(3)
+                + x12.powi(3) * x501 * ir0.powi(3) + 2.0 * (pr111 * ir0));
+    bias[1] = u3 * (x50 - x51);
+    bias[2] = -(u3 * (x48 + x49));
+    let pr28 = x12 * x430;
+    bias[3] = -(pr35 * pr86
         + rf
             * (u7
-                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x517 - x518)
-                    - x508 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr28 * ir0.powi(3i32) - x513 * ir0)
-                - u3
-                    * (x11 * x441 * ir0 + x11 * pr62 * ir0.powi(3i32)
-                        - x12 * x513 * ir0)) + u5 * (x6 * (x74 - x80) + x519)
-        - x516 * pr2 - u3 * (x53 - x54 - x326 - x327 - x328));
-    bias[4usize] = -(rf
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3) + x506 - x507)
+                    - x497 * pr2) - u5 * (x3 * pr28 * ir0.powi(3) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3) - x502 * ir0)
+                - u3 * (x11 * x430 * ir0 + x11 * pr62 * ir0.powi(3) - x12 * x502 * ir0))
+        + u5 * (x6 * (x70 - x76) + x508) - x505 * pr2
+        - u3 * (x50 - x51 - x318 - x319 - x320));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0))
-                + x6 * pr28 * ir0.powi(3i32) - x12 * x323 * ir0 - x9 * x441 * ir0
-                - x9 * pr62 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr75 * ir0 + u8 * ir0)) + x6 * pr28 * ir0.powi(3)
+                - x12 * x315 * ir0 - x9 * x430 * ir0 - x9 * pr62 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr2 * ir0 - x5 * x514)
-                    - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
-            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x311)
+                * (u3 * (x12 * pr2 * ir0 - x5 * x503)
+                    - u8 * (x5 * pr28 * ir0.powi(3) - pr2 * ir0))
+            + u4 * pr28 * ir0.powi(3)) + u3 * (x48 + x49 + x53 - x303)
         + x4
-            * (u4 * (x79 + rf * (x517 - x518)) + u4.powi(2i32) * x510 + x516 * pr1
-                - u5 * (x55 - x57 * pr2)) + x513 * pr51
-        - x3 * (u4 * (x519 + x6 * (x74 - x80 + x515)) + u4 * (x78 + x519 - u4 * x59)));
+            * (u4 * (x75 + rf * (x506 - x507)) + u4.powi(2) * x499 + x505 * pr1
+                - u5 * (x52 - x54 * pr2)) + x502 * pr51
+        - x3 * (u4 * (x508 + x6 * (x70 - x76 + x504)) + u4 * (x74 + x508 - u4 * x56)));
 }
 /// The named outputs of `INFO.outputs` at a state. 1230 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[28usize];
-    let d4_flexible_rider = p[29usize];
-    let d5_flexible_rider = p[30usize];
-    let l5 = p[31usize];
-    let l6 = p[32usize];
-    let l7 = p[33usize];
-    let l8 = p[34usize];
-    let mh = p[35usize];
-    let mj = p[36usize];
-    let ih11 = p[37usize];
-    let ih22 = p[38usize];
-    let ih33 = p[39usize];
-    let ih31 = p[40usize];
-    let ij11 = p[41usize];
-    let ij22 = p[42usize];
-    let ij33 = p[43usize];
-    let ij31 = p[44usize];
-    let k9 = p[45usize];
-    let k10 = p[47usize];
-    let k11 = p[49usize];
-    let stiffness_factor = p[51usize];
-    let bfr01 = p[53usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih22 = p[38];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij22 = p[42];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let k9 = p[45];
+    let k10 = p[47];
+    let k11 = p[49];
+    let stiffness_factor = p[51];
+    let bfr01 = p[53];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -3975,8 +3791,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x38 = l1 * x5;
     let x39 = x37 - x38;
     let x40 = rr - x37 + x38;
-    let x41 = x36.powi(2i32);
-    let x42 = rr.powi(2i32) * md;
+    let x41 = x36.powi(2);
+    let x42 = rr.powi(2) * md;
     let x43 = d2 + l4;
     let x44 = d3 + l3;
     let x45 = x4 * x43;
@@ -3984,7 +3800,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x47 = x5 * x46;
     let x48 = x15 - x47;
     let x49 = d2 * x5 + x4 * x46;
-    let x50 = x49.powi(2i32);
+    let x50 = x49.powi(2);
     let x51 = d5_flexible_rider + x21 * pr15 + l8 * x20;
     let x52 = x18 * x51 + x19 * x33;
     let x53 = l8 * x29;
@@ -4010,8 +3826,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x69 = ij33 * x30;
     let x70 = ij33 * x28;
     let x71 = ij31 * x22;
-    let x72 = ij11 * x22.powi(2i32);
-    let x73 = ij22 * x23.powi(2i32);
+    let x72 = ij11 * x22.powi(2);
+    let x73 = ij22 * x23.powi(2);
     let x74 = mc + md + me + mf + mh + mj;
     let x75 = x44 * pr12 - x44 * pr51;
     let pr1 = x18 * x25;
@@ -4084,7 +3900,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x125 = x5 * x122 - x4 * x121;
     let pr0 = x22 * x29;
     let x126 = x3 * x125 - x2 * pr0;
-    let x127 = x90.powi(2i32);
+    let x127 = x90.powi(2);
     let x128 = x2 * (x55 - ic33 * x4);
     let x129 = x56 - ic11 * x5;
     let x130 = pr27 - x2 * pr17;
@@ -4132,38 +3948,36 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr3 = x0 * x3;
     let pr4 = x1 * x3;
     let pr34 = me * x7;
-    let pr60 = x22.powi(2i32) * x29.powi(2i32);
+    let pr60 = x22.powi(2) * x29.powi(2);
     let pr35 = me * x94;
     let pr36 = mf * x96;
     let pr55 = mh * x98;
     let pr56 = mj * x101;
     let pr43 = x2 * x102;
-    let pr59 = x19.powi(2i32) * x25.powi(2i32);
-    let pr48 = x5 * x7.powi(2i32);
+    let pr59 = x19.powi(2) * x25.powi(2);
+    let pr48 = x5 * x7.powi(2);
     let pr14 = x4 * x7;
     let pr53 = u11 * pr6;
     let pr37 = x0 * pr14;
     let pr38 = x1 * pr14;
-    out[0usize] = 0.5 * (u6.powi(2i32) * id22)
-        + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf))
-        + 0.5 * (u8.powi(2i32) * if22)
+    out[0] = 0.5 * (u6.powi(2) * id22)
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x44.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u8.powi(2) * if22)
         + u3
             * (x3 * pr31 + x11 * pr23
                 + 0.5
                     * (u3
-                        * (x9 * x59 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x11.powi(2i32)
+                        * (x9 * x59 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2)
                             + x2
                                 * (x4 * (x60 + x61 + if11 * pr11 - x128) - x129 * pr24
-                                    + id11 * x2 + x25 * x132)
-                            + x3.powi(2i32) * (ic22 + id22 + x42)
-                            + mc * (x41 + x3.powi(2i32) * x40.powi(2i32))
-                            + me * (x88.powi(2i32) + x127) + mf * (x50 + x91.powi(2i32))
-                            + mh * (x79.powi(2i32) + x76.powi(2i32))
-                            + mj * (x87.powi(2i32) + x83.powi(2i32))
-                            + ih22 * x133.powi(2i32) + x135 * x136
-                            + ij22 * x137.powi(2i32) + x32 * x139 - x130 * x134))
+                                    + id11 * x2 + x25 * x132) + x3.powi(2) * (ic22 + id22 + x42)
+                            + mc * (x41 + x3.powi(2) * x40.powi(2))
+                            + me * (x88.powi(2) + x127) + mf * (x50 + x91.powi(2))
+                            + mh * (x79.powi(2) + x76.powi(2))
+                            + mj * (x87.powi(2) + x83.powi(2)) + ih22 * x133.powi(2)
+                            + x135 * x136 + ij22 * x137.powi(2) + x32 * x139
+                            - x130 * x134))
                 + u4
                     * (x2 * x36 * pr33
                         + x4
@@ -4176,9 +3990,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         - x137 * pr58)
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
-                        + mc * (x3 * x36.powi(2i32) - x3 * x39 * x40)
-                        + me * (x3 * x90.powi(2i32) - x88 * x103)
-                        + mf * (x3 * x49.powi(2i32) - x48 * x91)
+                        + mc * (x3 * x36.powi(2) - x3 * x39 * x40)
+                        + me * (x3 * x90.powi(2) - x88 * x103)
+                        + mf * (x3 * x49.powi(2) - x48 * x91)
                         + mj * (x113 * pr13 + x87 * x112) + x18 * pr57 - x19 * x134
                         + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
                         - mh * (x79 * x107 + x108 * pr44))
@@ -4216,13 +4030,12 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         - x19 * (x67 - x145 - x108 * pr9))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x41 + x39.powi(2i32))
-                            + mf * (x48.powi(2i32) + x50) + ih22 * x18.powi(2i32)
-                            + ih33 * x19.powi(2i32) + x6.powi(2i32) * x149
-                            + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x127 + x103.powi(2i32))
-                            + mh * (x107.powi(2i32) + x108.powi(2i32))
-                            + mj * (x112.powi(2i32) + x113.powi(2i32)) + ij22 * pr60
+                        * (ic22 + id22 + mc * (x41 + x39.powi(2))
+                            + mf * (x48.powi(2) + x50) + ih22 * x18.powi(2)
+                            + ih33 * x19.powi(2) + x6.powi(2) * x149
+                            + x7.powi(2) * (ie11 + if11) + me * (x127 + x103.powi(2))
+                            + mh * (x107.powi(2) + x108.powi(2))
+                            + mj * (x112.powi(2) + x113.powi(2)) + ij22 * pr60
                             - x152 * pr2 + x28 * (x70 - x153)))
                 + u7
                     * (ie31 * x7 - (x103 * pr47 + x5 * pr18) * pr34
@@ -4237,23 +4050,23 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                 + u2 * (x0 * pr43 + x0 * pr55 + x0 * pr56 - x0 * pr35 - x0 * pr36)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x40.powi(2i32) + x42
+                        * (id11 + mc * x40.powi(2) + x42
                             + x4
                                 * (ic11 * x4 + x55
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x149)
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x149)
                                     + x6 * (x62 + x63))
                             + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x44.powi(2i32) + x93.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x95.powi(2i32))
-                            + mh * (l6.powi(2i32) * x19.powi(2i32) + x97.powi(2i32))
-                            + mj * (x99.powi(2i32) + x100.powi(2i32))
-                            + x24 * (x66 - x144) + ih22 * pr59 + x82 * x146
-                            + ij22 * x123.powi(2i32) + x30 * x148 - (x67 - x145) * pr1))
+                            + me * (x7.powi(2) * x44.powi(2) + x93.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x95.powi(2))
+                            + mh * (l6.powi(2) * x19.powi(2) + x97.powi(2))
+                            + mj * (x99.powi(2) + x100.powi(2)) + x24 * (x66 - x144)
+                            + ih22 * pr59 + x82 * x146 + ij22 * x123.powi(2) + x30 * x148
+                            - (x67 - x145) * pr1))
                 + u7
-                    * (x64 + x5 * x141 + me * (x93 * pr52 + x44.powi(2i32) * pr48)
+                    * (x64 + x5 * x141 + me * (x93 * pr52 + x44.powi(2) * pr48)
                         + (d3 * pr48 + x6 * x95) * pr8)
                 + u9
-                    * (x66 - x144 + (l6 * x19.powi(2i32) * x24 - x18 * x97) * pr9 + x150
+                    * (x66 - x144 + (l6 * x19.powi(2) * x24 - x18 * x97) * pr9 + x150
                         - mj * (x52 * x99 + x100 * x116) + x151)
                 + u10 * (x150 + x151 - mj * (x54 * x99 + x100 * x119))
                 + u11 * (x69 + x147 - (x99 * pr0 - x100 * x125) * pr16) - pr14 * pr23)
@@ -4271,41 +4084,39 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
             * (0.5
                 * (u9
                     * (ih11 + x72 + x73
-                        + l6.powi(2i32) * mh
-                            * (x18.powi(2i32) + pr59 + x19.powi(2i32) * x24.powi(2i32))
-                        + mj * (x52.powi(2i32) + x115.powi(2i32) + x116.powi(2i32))))
+                        + l6.powi(2) * mh
+                            * (x18.powi(2) + pr59 + x19.powi(2) * x24.powi(2))
+                        + mj * (x52.powi(2) + x115.powi(2) + x116.powi(2))))
                 + u10 * (x72 + x73 + mj * (x52 * x54 - x115 * x118 + x116 * x119))
                 + u11 * (x71 - (x115 * x123 + x116 * x125 - x52 * pr0) * pr16))
         + u10
             * (0.5
-                * (u10
-                    * (x72 + x73
-                        + mj * (x54.powi(2i32) + x118.powi(2i32) + x119.powi(2i32))))
+                * (u10 * (x72 + x73 + mj * (x54.powi(2) + x118.powi(2) + x119.powi(2))))
                 + u11 * (x71 + (x118 * x123 + x54 * pr0 - x119 * x125) * pr16))
         + 0.5
-            * (u11.powi(2i32)
+            * (u11.powi(2)
                 * (ij33
-                    + l7.powi(2i32) * mj * x124.powi(2i32)
-                        * (x123.powi(2i32) + pr60 + x125.powi(2i32))));
-    out[1usize] = g * x2 * pr19
+                    + l7.powi(2) * mj * x124.powi(2)
+                        * (x123.powi(2) + pr60 + x125.powi(2))));
+    out[1] = g * x2 * pr19
         + stiffness_factor
-            * (0.5 * (d5_flexible_rider.powi(2i32) * k9 * x19.powi(2i32))
-                + 0.5 * (q10.powi(2i32) * k10) + 0.5 * (q11.powi(2i32) * k11))
+            * (0.5 * (d5_flexible_rider.powi(2) * k9 * x19.powi(2))
+                + 0.5 * (q10.powi(2) * k10) + 0.5 * (q11.powi(2) * k11))
         + mc * g * (x12 - x2 * x39) + me * g * (x12 - l4 * pr11 - x9 * x44 + x157)
         + mf * g * (x12 - d3 * x9 + x157) - g * mh * (l5 * pr25 - x156 - l6 * x130)
         - g * mj * (l8 * x32 - x156 + l7 * x135 - d5_flexible_rider * x130);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -4313,23 +4124,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -4341,34 +4152,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 11usize]
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 11];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
-    jac[9usize] = 0.0;
-    jac[10usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 13153 operations.
 #[inline(never)]
@@ -4379,97 +4182,97 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 121usize],
-    du: &mut [f64; 121usize],
-    dr: &mut [f64; 77usize],
+    dq: &mut [f64; 121],
+    du: &mut [f64; 121],
+    dr: &mut [f64; 77],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5_lateral = p[27usize];
-    let fcl = r[3usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[28usize];
-    let d4_flexible_rider = p[29usize];
-    let d5_flexible_rider = p[30usize];
-    let l5 = p[31usize];
-    let l6 = p[32usize];
-    let l7 = p[33usize];
-    let l8 = p[34usize];
-    let mh = p[35usize];
-    let mj = p[36usize];
-    let ih11 = p[37usize];
-    let ih22 = p[38usize];
-    let ih33 = p[39usize];
-    let ih31 = p[40usize];
-    let ij11 = p[41usize];
-    let ij22 = p[42usize];
-    let ij33 = p[43usize];
-    let ij31 = p[44usize];
-    let k9 = p[45usize];
-    let c9 = p[46usize];
-    let k10 = p[47usize];
-    let c10 = p[48usize];
-    let k11 = p[49usize];
-    let c11 = p[50usize];
-    let stiffness_factor = p[51usize];
-    let damping_factor = p[52usize];
-    let bfr01 = p[53usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let u10d = a[9usize];
-    let u11d = a[10usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5_lateral = p[27];
+    let fcl = r[3];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih22 = p[38];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij22 = p[42];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let k9 = p[45];
+    let c9 = p[46];
+    let k10 = p[47];
+    let c10 = p[48];
+    let k11 = p[49];
+    let c11 = p[50];
+    let stiffness_factor = p[51];
+    let damping_factor = p[52];
+    let bfr01 = p[53];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let u10d = a[9];
+    let u11d = a[10];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4479,4099 +4282,3967 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr72 = x2 * x7;
-    let x8 = pr72;
     let pr34 = x3 * x5;
-    let x9 = x6 * pr34;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr34;
+    let x9 = pr72 + x8;
     let pr299 = x3 * x7;
     let pr41 = x2 * x5;
-    let x11 = pr299 - x6 * pr41;
+    let x10 = pr299 - x6 * pr41;
     let pr91 = x2 * x6;
-    let x12 = pr91;
-    let x13 = x7 * pr34;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr34;
+    let x12 = pr91 - x11;
     let pr298 = x3 * x6;
     let pr315 = x7 * pr41;
-    let x15 = pr298 + pr315;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr298 + pr315;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = pr34;
-    let x20 = pr41;
-    let x21 = d1 * x4;
-    let x22 = d2 * x5;
-    let x23 = x21 + x22;
-    let x24 = d3 * x10;
-    let x25 = d3 * x11;
-    let x26 = d1 * x5;
-    let x27 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = d1 * x4;
+    let x17 = d2 * x5;
+    let x18 = x16 + x17;
+    let x19 = d3 * x9;
+    let x20 = d3 * x10;
+    let x21 = d1 * x5;
+    let x22 = d2 * x4;
     let pr16 = d3 * x7;
-    let x28 = pr16;
-    let x29 = d3 * x6;
+    let x23 = d3 * x6;
     let pr69 = rf * x7;
-    let pr322 = x15 * pr69;
-    let x30 = pr322 * ir0;
-    let x31 = lam_.cos();
-    let x32 = lam_.sin();
-    let x33 = q9.cos();
-    let x34 = q9.sin();
-    let x35 = q10.cos();
-    let x36 = q10.sin();
-    let x37 = q11.cos();
-    let x38 = q11.sin();
-    let pr74 = x4 * x31;
-    let x39 = pr74;
-    let pr77 = x5 * x32;
-    let x40 = pr77;
-    let x41 = x39 + x40;
-    let pr75 = x4 * x32;
-    let x42 = pr75;
-    let pr76 = x5 * x31;
-    let x43 = pr76;
-    let x44 = x42 - x43;
-    let pr337 = d4_flexible_rider * x44;
-    let x45 = pr337;
-    let x46 = d4_flexible_rider * x41;
-    let x47 = d4_flexible_rider * x32;
-    let x48 = d4_flexible_rider * x31;
-    let pr290 = x2 * x33;
-    let x49 = pr290;
-    let x50 = x2 * x34;
-    let pr146 = d5_flexible_rider * x34;
-    let x51 = pr146;
-    let x52 = x33 * x36 + x34 * x35;
-    let x53 = x33 * x35;
-    let x54 = x34 * x36;
-    let x55 = x53 - x54;
-    let pr31 = x31 * x55;
-    let pr32 = x32 * x55;
-    let x56 = x5 * pr31 - x4 * pr32;
-    let x57 = x5 * pr32;
-    let x58 = x4 * pr31;
-    let x59 = x57 + x58;
-    let x60 = x2 * x52;
-    let x61 = x3 * x59;
-    let x62 = x60 + x61;
-    let x63 = x2 * x59 - x3 * x52;
-    let x64 = l8 * x56;
-    let x65 = l8 * x62;
-    let x66 = l8 * x63;
-    let x67 = l8 * x52;
-    let x68 = l8 * x59;
-    let x69 = l8 * pr32;
-    let x70 = l8 * pr31;
-    let pr24 = l7 * x38;
-    let x71 = x35 * pr24 - l8 * x36;
-    let x72 = x36 * pr24;
-    let x73 = l8 * x35;
-    let x74 = x72 + x73;
-    let x75 = l5 * x41;
-    let pr58 = x3 * x44;
-    let x76 = l5 * pr58;
-    let pr35 = x2 * x44;
-    let x77 = l5 * pr35;
-    let x78 = l5 * x44;
-    let x79 = l5 * x31;
-    let pr114 = l6 * x33;
-    let x80 = x32 * pr114;
-    let x81 = l5 * x32;
-    let x82 = x31 * pr114;
-    let x83 = d5_flexible_rider - l6;
-    let pr145 = d5_flexible_rider * x33;
-    let x84 = pr145;
+    let pr322 = x13 * pr69;
+    let x24 = pr322 * ir0;
+    let x25 = lam_.cos();
+    let x26 = lam_.sin();
+    let x27 = q9.cos();
+    let x28 = q9.sin();
+    let x29 = q10.cos();
+    let x30 = q10.sin();
+    let x31 = q11.cos();
+    let x32 = q11.sin();
+    let pr74 = x4 * x25;
+    let pr77 = x5 * x26;
+    let x33 = pr74 + pr77;
+    let pr75 = x4 * x26;
+    let pr76 = x5 * x25;
+    let x34 = pr75 - pr76;
+    let pr337 = d4_flexible_rider * x34;
+    let x35 = d4_flexible_rider * x33;
+    let x36 = d4_flexible_rider * x26;
+    let x37 = d4_flexible_rider * x25;
+    let pr290 = x2 * x27;
+    let x38 = x2 * x28;
+    let pr146 = d5_flexible_rider * x28;
+    let x39 = x27 * x30 + x28 * x29;
+    let x40 = x27 * x29;
+    let x41 = x28 * x30;
+    let x42 = x40 - x41;
+    let pr31 = x25 * x42;
+    let pr32 = x26 * x42;
+    let x43 = x5 * pr31 - x4 * pr32;
+    let x44 = x5 * pr32;
+    let x45 = x4 * pr31;
+    let x46 = x44 + x45;
+    let x47 = x2 * x39;
+    let x48 = x3 * x46;
+    let x49 = x47 + x48;
+    let x50 = x2 * x46 - x3 * x39;
+    let x51 = l8 * x43;
+    let x52 = l8 * x49;
+    let x53 = l8 * x50;
+    let x54 = l8 * x39;
+    let x55 = l8 * x46;
+    let x56 = l8 * pr32;
+    let x57 = l8 * pr31;
+    let pr24 = l7 * x32;
+    let x58 = x29 * pr24 - l8 * x30;
+    let x59 = x30 * pr24;
+    let x60 = l8 * x29;
+    let x61 = x59 + x60;
+    let x62 = l5 * x33;
+    let pr58 = x3 * x34;
+    let x63 = l5 * pr58;
+    let pr35 = x2 * x34;
+    let x64 = l5 * pr35;
+    let x65 = l5 * x34;
+    let x66 = l5 * x25;
+    let pr114 = l6 * x27;
+    let x67 = x26 * pr114;
+    let x68 = l5 * x26;
+    let x69 = x25 * pr114;
+    let x70 = d5_flexible_rider - l6;
+    let pr145 = d5_flexible_rider * x27;
     let pr12 = u5 * x4;
-    let x85 = d2 * pr12;
+    let x71 = d2 * pr12;
     let pr6 = x4 * x7;
     let pr170 = u7 * d3;
-    let x86 = pr6 * pr170;
-    let x87 = d1 + x29 + x30;
-    let x88 = x5 * x87;
-    let x89 = d2 * pr34;
-    let x90 = d3 * x14;
-    let x91 = l1 * x4;
-    let x92 = l2 * x5;
-    let x93 = x91 + x92;
-    let x94 = l2 * x4;
-    let x95 = l1 * x5;
-    let x96 = x94 - x95;
-    let x97 = u3 * x93;
-    let x98 = rr - x94 + x95;
+    let x72 = pr6 * pr170;
+    let x73 = d1 + x23 + x24;
+    let x74 = x5 * x73;
+    let x75 = d2 * pr34;
+    let x76 = d3 * x12;
+    let x77 = l1 * x4;
+    let x78 = l2 * x5;
+    let x79 = x77 + x78;
+    let x80 = l2 * x4;
+    let x81 = l1 * x5;
+    let x82 = x80 - x81;
+    let x83 = u3 * x79;
+    let x84 = rr - x80 + x81;
     let pr284 = x1 * x4;
     let pr14 = x0 * x3;
-    let x99 = pr284 + x5 * pr14;
+    let x85 = pr284 + x5 * pr14;
     let pr15 = x1 * x3;
-    let x100 = x0 * x5 + x4 * pr15;
-    let x101 = x1 * x5 - x4 * pr14;
-    let x102 = x1 * x93;
-    let x103 = x0 * x93;
-    let x104 = x52 * pr76;
-    let x105 = x52 * pr75;
-    let x106 = x104 - x105;
-    let x107 = x52 * pr77 + x52 * pr74;
-    let x108 = x2 * x55 - x3 * x107;
-    let x109 = x3 * x55;
-    let x110 = x2 * x107;
-    let x111 = x109 + x110;
-    let x112 = x0 * x56 + x1 * x62;
-    let x113 = x1 * x56 - x0 * x62;
-    let x114 = mc * (x0 * x96 - x93 * pr15);
-    let x115 = mc * (x1 * x96 + x93 * pr14);
+    let x86 = x0 * x5 + x4 * pr15;
+    let x87 = x1 * x5 - x4 * pr14;
+    let x88 = x1 * x79;
+    let x89 = x0 * x79;
+    let x90 = x39 * pr76;
+    let x91 = x39 * pr75;
+    let x92 = x90 - x91;
+    let x93 = x39 * pr77 + x39 * pr74;
+    let x94 = x2 * x42 - x3 * x93;
+    let x95 = x3 * x42;
+    let x96 = x2 * x93;
+    let x97 = x95 + x96;
+    let x98 = x0 * x43 + x1 * x49;
+    let x99 = x1 * x43 - x0 * x49;
+    let x100 = mc * (x0 * x82 - x79 * pr15);
+    let x101 = mc * (x1 * x82 + x79 * pr14);
     let pr29 = x4 * x6;
-    let x116 = l3 * pr29;
-    let x117 = l4 * x5;
-    let x118 = x116 + x117;
-    let x119 = l3 * x10;
+    let x102 = l3 * pr29;
+    let x103 = l4 * x5;
+    let x104 = x102 + x103;
+    let x105 = l3 * x9;
     let pr26 = x3 * x4;
-    let x120 = l4 * pr26;
-    let x121 = l3 * x11;
+    let x106 = l4 * pr26;
+    let x107 = l3 * x10;
     let pr28 = x2 * x4;
-    let x122 = l4 * pr28;
-    let x123 = l4 * x4;
+    let x108 = l4 * pr28;
+    let x109 = l4 * x4;
     let pr54 = x5 * x6;
-    let x124 = l3 * pr54;
-    let x125 = u5 * d2;
+    let x110 = l3 * pr54;
+    let x111 = u5 * d2;
     let pr251 = u7 * l3;
-    let x126 = pr6 * pr251;
+    let x112 = pr6 * pr251;
     let pr109 = x5 * x7;
-    let x127 = pr109 * pr251;
-    let x128 = d2 + l4;
-    let x129 = d3 + l3;
-    let x130 = x4 * x128;
-    let x131 = x5 * x128;
-    let pr52 = x129 * pr6;
-    let x132 = x0 * pr52;
-    let x133 = x1 * pr52;
+    let x113 = pr109 * pr251;
+    let x114 = d2 + l4;
+    let x115 = d3 + l3;
+    let x116 = x4 * x114;
+    let x117 = x5 * x114;
+    let pr52 = x115 * pr6;
+    let x118 = x0 * pr52;
+    let x119 = x1 * pr52;
     let pr11 = u5 * x5;
     let pr256 = d2 * pr11;
-    let x134 = pr256;
-    let x135 = x6 * pr170;
-    let x136 = u7 * pr16;
-    let x137 = d1 + x29;
+    let x120 = x6 * pr170;
+    let x121 = u7 * pr16;
+    let x122 = d1 + x23;
     let pr192 = x3 * pr16;
-    let x138 = pr192;
-    let x139 = x5 * x137;
-    let x140 = x27 - x139;
-    let x141 = u7.powi(2i32) * pr16;
-    let x142 = x4 * x137;
-    let x143 = x22 + x142;
-    let x144 = mf * (x0 * x140 - x143 * pr15);
-    let x145 = mf * (x1 * x140 + x143 * pr14);
-    let pr42 = u9 * x33;
-    let x146 = l6 * pr42;
-    let pr36 = u9 * x34;
+    let x123 = x5 * x122;
+    let x124 = x22 - x123;
+    let x125 = u7.powi(2) * pr16;
+    let x126 = x4 * x122;
+    let x127 = x17 + x126;
+    let x128 = mf * (x0 * x124 - x127 * pr15);
+    let x129 = mf * (x1 * x124 + x127 * pr14);
+    let pr42 = u9 * x27;
+    let x130 = l6 * pr42;
+    let pr36 = u9 * x28;
     let pr342 = l6 * pr36;
-    let x147 = x32 * pr342;
-    let x148 = x31 * pr342;
-    let x149 = x2 * pr42;
-    let x150 = x48 + x81 + x82;
-    let x151 = x47 - x79 + x80;
-    let pr43 = l6 * x34;
+    let x131 = x26 * pr342;
+    let x132 = x25 * pr342;
+    let x133 = x2 * pr42;
+    let x134 = x37 + x68 + x69;
+    let x135 = x36 - x66 + x67;
+    let pr43 = l6 * x28;
     let pr302 = x3 * pr43;
-    let x152 = pr302;
-    let x153 = u9.powi(2i32) * pr43;
-    let pr79 = u9 * x71;
-    let x154 = pr79;
-    let x155 = x71 * pr36;
-    let pr8 = l7 * x37;
+    let x136 = u9.powi(2) * pr43;
+    let pr79 = u9 * x58;
+    let x137 = x58 * pr36;
+    let pr8 = l7 * x31;
     let pr336 = u11 * pr8;
-    let x156 = x35 * pr336;
-    let x157 = d5_flexible_rider + x72 + x73;
-    let pr113 = u10.powi(2i32) * pr24;
-    let x158 = x106 * pr113;
-    let x159 = x56 * pr24;
-    let x160 = l8 * x106;
-    let x161 = x159 - x160;
-    let x162 = l8 * x108;
-    let x163 = x62 * pr24;
-    let pr3 = x38 * x55;
+    let x138 = x29 * pr336;
+    let x139 = d5_flexible_rider + x59 + x60;
+    let pr113 = u10.powi(2) * pr24;
+    let x140 = x92 * pr113;
+    let x141 = x43 * pr24;
+    let x142 = l8 * x92;
+    let x143 = x141 - x142;
+    let x144 = l8 * x94;
+    let x145 = x49 * pr24;
+    let pr3 = x32 * x42;
     let pr206 = l7 * pr3;
-    let x164 = u10.powi(2i32) * pr206;
-    let x165 = x107 * pr113;
-    let x166 = x33 * x157;
-    let x167 = x34 * x71;
-    let x168 = x166 + x167;
-    let pr44 = bfr01 * x83;
-    let x169 = x33 * pr44;
-    let x170 = l8 * x55;
-    let x171 = x52 * pr24;
-    let x172 = x170 + x171;
-    let x173 = x59 * pr24;
-    let x174 = l8 * x107;
-    let x175 = x169 + x170 + x171;
-    let x176 = x52 * pr113;
-    let x177 = x33 * x71;
-    let x178 = x177 - x34 * x157;
-    let x179 = pr206;
-    let x180 = x67 - x179;
-    let pr215 = x34 * pr44;
-    let x181 = x67 + pr215 - x179;
+    let x146 = u10.powi(2) * pr206;
+    let x147 = x93 * pr113;
+    let x148 = x27 * x139;
+    let x149 = x28 * x58;
+    let x150 = x148 + x149;
+    let pr44 = bfr01 * x70;
+    let x151 = x27 * pr44;
+    let x152 = l8 * x42;
+    let x153 = x39 * pr24;
+    let x154 = x152 + x153;
+    let x155 = x46 * pr24;
+    let x156 = l8 * x93;
+    let x157 = x151 + x152 + x153;
+    let x158 = x39 * pr113;
+    let x159 = x27 * x58;
+    let x160 = x159 - x28 * x139;
+    let x161 = x54 - pr206;
+    let pr215 = x28 * pr44;
+    let x162 = x54 + pr215 - pr206;
     let pr10 = u3 * x2;
-    let x182 = x5 * pr10;
+    let x163 = x5 * pr10;
     let pr7 = u3 * x3;
-    let x183 = pr7;
-    let x184 = x4 * pr10;
+    let x164 = x4 * pr10;
     let pr99 = u4 * x4;
-    let x185 = pr99;
     let pr57 = u4 * x5;
-    let x186 = pr57;
-    let x187 = x182 - x185;
-    let x188 = x184 + x186;
-    let x189 = u5 + x183;
-    let x190 = x5 * x188;
-    let x191 = x4 * x187;
-    let x192 = x190 - x191;
-    let pr184 = x2 * x189;
-    let x193 = pr184;
-    let x194 = x5 * x187;
-    let x195 = x4 * x188;
-    let x196 = x194 + x195;
-    let x197 = u5 * x188;
-    let x198 = u5 * x187;
-    let x199 = ic31 * x188;
-    let x200 = ic11 * x187;
-    let x201 = x199 - x200;
-    let x202 = ic33 * x188;
-    let x203 = ic31 * x187;
-    let x204 = x202 - x203;
-    let x205 = u4 * x196;
-    let x206 = x189 * x204;
-    let x207 = x189 * x201;
-    let x208 = ic11 * x4;
+    let x165 = x163 - pr99;
+    let x166 = x164 + pr57;
+    let x167 = u5 + pr7;
+    let x168 = x5 * x166;
+    let x169 = x4 * x165;
+    let x170 = x168 - x169;
+    let pr184 = x2 * x167;
+    let x171 = x5 * x165;
+    let x172 = x4 * x166;
+    let x173 = x171 + x172;
+    let x174 = u5 * x166;
+    let x175 = u5 * x165;
+    let x176 = ic31 * x166;
+    let x177 = ic11 * x165;
+    let x178 = x176 - x177;
+    let x179 = ic33 * x166;
+    let x180 = ic31 * x165;
+    let x181 = x179 - x180;
+    let x182 = u4 * x173;
+    let x183 = x167 * x181;
+    let x184 = x167 * x178;
+    let x185 = ic11 * x4;
     let pr268 = ic31 * x5;
-    let x209 = pr268;
-    let x210 = x208 + x209;
+    let x186 = x185 + pr268;
     let pr267 = ic31 * x4;
-    let x211 = pr267;
-    let x212 = ic33 * x5;
-    let x213 = x211 + x212;
-    let x214 = u5 + u6 + x183;
-    let x215 = x2 * x214;
-    let x216 = u3 * x11;
-    let pr225 = u3 * x15;
-    let x217 = pr225;
-    let x218 = u4 * pr29;
+    let x187 = ic33 * x5;
+    let x188 = pr267 + x187;
+    let x189 = u5 + u6 + pr7;
+    let x190 = x2 * x189;
+    let x191 = u3 * x10;
+    let pr225 = u3 * x13;
+    let x192 = u4 * pr29;
     let pr243 = u4 * pr6;
-    let x219 = pr243;
     let pr245 = u5 * x7;
-    let x220 = pr245;
     let pr168 = u5 * x6;
-    let x221 = pr168;
-    let x222 = x216 + x218 + x220;
-    let x223 = x217 - x219 + x221;
-    let x224 = u7 + x184 + x186;
-    let x225 = x5 * x224;
-    let x226 = x10 * x222;
-    let x227 = x14 * x223;
-    let x228 = x224 * pr26;
-    let x229 = x226 + x227 - x228;
-    let x230 = x11 * x222;
-    let x231 = x15 * x223;
-    let x232 = x224 * pr28;
-    let x233 = x7 * x222;
-    let x234 = x6 * x223;
-    let x235 = x233 + x234;
-    let x236 = x4 * x224;
-    let x237 = x6 * x222;
-    let x238 = x7 * x223;
-    let x239 = x237 - x238;
-    let x240 = u7 * x223;
-    let x241 = u7 * x222;
-    let x242 = ie11 * x222;
-    let x243 = ie31 * x224;
-    let x244 = x242 + x243;
-    let pr271 = ie22 * x223;
-    let x245 = pr271;
-    let pr272 = ie31 * x222;
-    let x246 = pr272;
-    let x247 = ie33 * x224;
-    let x248 = x246 + x247;
-    let x249 = x223 * x248;
-    let x250 = x224 * pr271;
-    let x251 = x224 * x244;
-    let x252 = x222 * x248;
-    let pr176 = ie22 * x222;
-    let x253 = x223 * pr176;
-    let x254 = x223 * x244;
-    let x255 = ie11 * x11;
+    let x193 = x191 + x192 + pr245;
+    let x194 = pr225 - pr243 + pr168;
+    let x195 = u7 + x164 + pr57;
+    let x196 = x5 * x195;
+    let x197 = x9 * x193;
+    let x198 = x12 * x194;
+    let x199 = x195 * pr26;
+    let x200 = x197 + x198 - x199;
+    let x201 = x10 * x193;
+    let x202 = x13 * x194;
+    let x203 = x195 * pr28;
+    let x204 = x7 * x193;
+    let x205 = x6 * x194;
+    let x206 = x204 + x205;
+    let x207 = x4 * x195;
+    let x208 = x6 * x193;
+    let x209 = x7 * x194;
+    let x210 = x208 - x209;
+    let x211 = u7 * x194;
+    let x212 = u7 * x193;
+    let x213 = ie11 * x193;
+    let x214 = ie31 * x195;
+    let x215 = x213 + x214;
+    let pr271 = ie22 * x194;
+    let pr272 = ie31 * x193;
+    let x216 = ie33 * x195;
+    let x217 = pr272 + x216;
+    let x218 = x194 * x217;
+    let x219 = x195 * pr271;
+    let x220 = x195 * x215;
+    let x221 = x193 * x217;
+    let pr176 = ie22 * x193;
+    let x222 = x194 * pr176;
+    let x223 = x194 * x215;
+    let x224 = ie11 * x10;
     let pr178 = ie31 * pr28;
-    let x256 = pr178;
-    let x257 = x255 + x256;
-    let x258 = ie22 * x15;
-    let x259 = ie31 * x11;
-    let x260 = ie33 * pr28;
-    let x261 = x259 + x260;
-    let x262 = ie11 * pr29;
+    let x225 = x224 + pr178;
+    let x226 = ie22 * x13;
+    let x227 = ie31 * x10;
+    let x228 = ie33 * pr28;
+    let x229 = x227 + x228;
+    let x230 = ie11 * pr29;
     let pr177 = ie31 * x5;
-    let x263 = pr177;
-    let x264 = x262 + x263;
-    let x265 = ie31 * pr29;
-    let x266 = ie33 * x5;
-    let x267 = x265 + x266;
-    let x268 = u8 + x217 - x219 + x221;
-    let x269 = x14 * x268;
-    let x270 = x226 - x228 + x269;
-    let x271 = x15 * x268;
-    let x272 = x6 * x268;
-    let x273 = x233 + x272;
-    let x274 = x7 * x268;
-    let x275 = x237 - x274;
-    let x276 = if22 * x268;
-    let pr133 = if22 * x224;
-    let x277 = x268 * pr133;
-    let pr273 = if22 * x222;
-    let x278 = x268 * pr273;
-    let x279 = if11 * x11;
-    let pr90 = if22 * x15;
-    let x280 = pr90;
-    let x281 = u4 * x41;
-    let pr101 = u5 * x33;
-    let x282 = pr101;
-    let pr61 = u5 * x34;
-    let x283 = pr61;
-    let x284 = u9 + x44 * pr10 + x281;
-    let x285 = x41 * x284;
-    let x286 = x44 * x284;
-    let x287 = x3 * pr42;
-    let x288 = ih11 * x284;
-    let x289 = ih31 * x284;
-    let x290 = ih11 * x41;
-    let pr211 = ih31 * x41;
-    let x291 = pr211;
-    let x292 = u3 * x63;
-    let x293 = u4 * x56;
-    let x294 = u5 * x52;
-    let x295 = u11 + x292 + x293 - x294;
-    let x296 = x56 * x295;
-    let x297 = x52 * x295;
-    let x298 = x59 * x295;
-    let x299 = x36 * x295;
-    let x300 = x35 * x295;
-    let pr335 = u11 * x37;
-    let x301 = x31 * pr335;
-    let x302 = x32 * pr335;
-    let x303 = ij31 * x295;
-    let x304 = ij33 * x295;
-    let x305 = ij31 * x56;
-    let x306 = ij31 * x52;
-    let x307 = x4 * d4_lateral + x5 * d5_lateral;
-    let x308 = x4 * d5_lateral;
-    let x309 = x5 * d4_lateral;
-    let x310 = rr - x308 + x309;
-    let pr4 = x33 * x44;
+    let x231 = x230 + pr177;
+    let x232 = ie31 * pr29;
+    let x233 = ie33 * x5;
+    let x234 = x232 + x233;
+    let x235 = u8 + pr225 - pr243 + pr168;
+    let x236 = x12 * x235;
+    let x237 = x197 - x199 + x236;
+    let x238 = x13 * x235;
+    let x239 = x6 * x235;
+    let x240 = x204 + x239;
+    let x241 = x7 * x235;
+    let x242 = x208 - x241;
+    let x243 = if22 * x235;
+    let pr133 = if22 * x195;
+    let x244 = x235 * pr133;
+    let pr273 = if22 * x193;
+    let x245 = x235 * pr273;
+    let x246 = if11 * x10;
+    let pr90 = if22 * x13;
+    let x247 = u4 * x33;
+    let pr101 = u5 * x27;
+    let pr61 = u5 * x28;
+    let x248 = u9 + x34 * pr10 + x247;
+    let x249 = x33 * x248;
+    let x250 = x34 * x248;
+    let x251 = x3 * pr42;
+    let x252 = ih11 * x248;
+    let x253 = ih31 * x248;
+    let x254 = ih11 * x33;
+    let pr211 = ih31 * x33;
+    let x255 = u3 * x50;
+    let x256 = u4 * x43;
+    let x257 = u5 * x39;
+    let x258 = u11 + x255 + x256 - x257;
+    let x259 = x43 * x258;
+    let x260 = x39 * x258;
+    let x261 = x46 * x258;
+    let x262 = x30 * x258;
+    let x263 = x29 * x258;
+    let pr335 = u11 * x31;
+    let x264 = x25 * pr335;
+    let x265 = x26 * pr335;
+    let x266 = ij31 * x258;
+    let x267 = ij33 * x258;
+    let x268 = ij31 * x43;
+    let x269 = ij31 * x39;
+    let x270 = x4 * d4_lateral + x5 * d5_lateral;
+    let x271 = x4 * d5_lateral;
+    let x272 = x5 * d4_lateral;
+    let x273 = rr - x271 + x272;
+    let pr4 = x27 * x34;
     let pr338 = d5_flexible_rider * pr4;
-    let x311 = pr338;
-    let pr9 = x33 * x41;
-    let x312 = d5_flexible_rider * pr9;
-    let x313 = mc * x93;
-    let pr47 = x3 * x143;
-    let x314 = pr47;
-    let pr19 = x6 * x129;
+    let pr9 = x27 * x33;
+    let x274 = d5_flexible_rider * pr9;
+    let x275 = mc * x79;
+    let pr47 = x3 * x127;
+    let pr19 = x6 * x115;
     let pr187 = x2 * pr19;
-    let pr13 = x7 * x129;
-    let x315 = pr187 - pr13 * pr34;
-    let x316 = l6 * pr4;
-    let x317 = x45 - x75 + x316;
-    let x318 = x3 * pr9;
-    let x319 = x50 + x318;
-    let x320 = rr - x46 - x78;
-    let x321 = x3 * x320;
-    let x322 = l6 * x319;
-    let x323 = x321 - x322;
-    let pr33 = x38 * x52;
-    let x324 = x31 * x37 - x32 * pr33;
-    let x325 = x32 * x37 + x31 * pr33;
-    let x326 = x4 * x324 + x5 * x325;
-    let x327 = l7 * x326;
-    let x328 = x45 - x64 + x311 - x327;
-    let x329 = x4 * x325;
-    let x330 = x5 * x324;
-    let x331 = x329 - x330;
-    let x332 = x2 * pr3;
-    let x333 = x3 * x331;
-    let x334 = x332 - x333;
-    let x335 = d5_flexible_rider * x319;
-    let x336 = x322 - x335 + x83 * x319;
-    let x337 = rr - x46;
-    let x338 = x3 * x337;
-    let x339 = l7 * x334;
-    let x340 = bfr01 * x336;
-    let x341 = x65 + x335 - x338 - x339 + x340;
-    let x342 = rr + x26;
-    let x343 = rr + x26 - x130;
-    let x344 = x3 * x343;
-    let x345 = x24 + x119 + x344;
-    let x346 = d1 + pr19;
-    let x347 = x4 * x346;
-    let x348 = x131 + x347;
-    let x349 = x1 * x348;
-    let x350 = rr + x26 - x27;
-    let x351 = x3 * x350;
-    let x352 = x24 + x351;
-    let x353 = x1 * x143;
+    let pr13 = x7 * x115;
+    let x276 = pr187 - pr13 * pr34;
+    let x277 = l6 * pr4;
+    let x278 = pr337 - x62 + x277;
+    let x279 = x3 * pr9;
+    let x280 = x38 + x279;
+    let x281 = rr - x35 - x65;
+    let x282 = x3 * x281;
+    let x283 = l6 * x280;
+    let x284 = x282 - x283;
+    let pr33 = x32 * x39;
+    let x285 = x25 * x31 - x26 * pr33;
+    let x286 = x26 * x31 + x25 * pr33;
+    let x287 = x4 * x285 + x5 * x286;
+    let x288 = l7 * x287;
+    let x289 = pr337 - x51 + pr338 - x288;
+    let x290 = x4 * x286;
+    let x291 = x5 * x285;
+    let x292 = x290 - x291;
+    let x293 = x2 * pr3;
+    let x294 = x3 * x292;
+    let x295 = x293 - x294;
+    let x296 = d5_flexible_rider * x280;
+    let x297 = x283 - x296 + x70 * x280;
+    let x298 = rr - x35;
+    let x299 = x3 * x298;
+    let x300 = l7 * x295;
+    let x301 = bfr01 * x297;
+    let x302 = x52 + x296 - x299 - x300 + x301;
+    let x303 = rr + x21;
+    let x304 = rr + x21 - x116;
+    let x305 = x3 * x304;
+    let x306 = x19 + x105 + x305;
+    let x307 = d1 + pr19;
+    let x308 = x4 * x307;
+    let x309 = x117 + x308;
+    let x310 = x1 * x309;
+    let x311 = rr + x21 - x22;
+    let x312 = x3 * x311;
+    let x313 = x19 + x312;
+    let x314 = x1 * x127;
     let pr62 = rr * md;
-    let x354 = pr14 * pr62 - mh * (x1 * x317 - x0 * x323) - mj * (x1 * x328 + x0 * x341)
-        + mc * (x102 + x98 * pr14) + me * (x0 * x345 + x349) + mf * (x0 * x352 + x353);
-    let x355 = x5 * x346;
-    let x356 = rr - x130 + x355;
+    let x315 = pr14 * pr62 - mh * (x1 * x278 - x0 * x284) - mj * (x1 * x289 + x0 * x302)
+        + mc * (x88 + x84 * pr14) + me * (x0 * x306 + x310) + mf * (x0 * x313 + x314);
+    let x316 = x5 * x307;
+    let x317 = rr - x116 + x316;
     let pr191 = x3 * pr13;
-    let x357 = pr191;
-    let pr294 = x2 * x356;
-    let x358 = pr294;
-    let x359 = x357 - x358;
-    let x360 = rr - x27 + x139;
-    let pr295 = x2 * x360;
-    let x361 = pr295;
-    let x362 = x138 - x361;
-    let x363 = l6 * pr9;
-    let x364 = rr - x46 - x78 - x363;
-    let x365 = x2 * x364;
-    let x366 = x152 + x365;
-    let x367 = l7 * x331;
-    let x368 = rr - x46 - x68 - x312 - x367;
-    let x369 = x51 + x67 - x179;
-    let x370 = x2 * x368;
-    let pr301 = x3 * x369;
-    let x371 = pr301;
-    let x372 = x370 + x371;
-    let pr70 = mc * x98;
-    let x373 = pr70 + pr62;
+    let pr294 = x2 * x317;
+    let x318 = pr191 - pr294;
+    let x319 = rr - x22 + x123;
+    let pr295 = x2 * x319;
+    let x320 = pr192 - pr295;
+    let x321 = l6 * pr9;
+    let x322 = rr - x35 - x65 - x321;
+    let x323 = x2 * x322;
+    let x324 = pr302 + x323;
+    let x325 = l7 * x292;
+    let x326 = rr - x35 - x55 - x274 - x325;
+    let x327 = pr146 + x54 - pr206;
+    let x328 = x2 * x326;
+    let pr301 = x3 * x327;
+    let x329 = x328 + pr301;
+    let pr70 = mc * x84;
+    let x330 = pr70 + pr62;
     let pr172 = me * x1;
-    let pr174 = mf * x362;
-    let pr148 = mh * x366;
+    let pr174 = mf * x320;
+    let pr148 = mh * x324;
     let pr135 = x1 * mj;
     let pr82 = x1 * x2;
-    let x374 = x359 * pr172 + x1 * pr174 - x1 * pr148 - x372 * pr135 - x373 * pr82;
-    let x375 = x130 - x355;
-    let x376 = d4_flexible_rider + pr114;
-    let x377 = x31 * x376;
-    let x378 = x81 + x377;
-    let x379 = x32 * x376;
-    let x380 = x79 - x379;
-    let x381 = x4 * x378;
-    let x382 = x5 * x380;
-    let x383 = x381 - x382;
-    let x384 = x5 * x378;
-    let x385 = x4 * x380;
-    let x386 = x384 + x385;
-    let x387 = d4_flexible_rider + x84 + x170;
-    let x388 = x31 * x387;
-    let x389 = l7 * x325;
-    let x390 = x388 + x389;
-    let x391 = x32 * x387;
-    let x392 = l7 * x324;
-    let x393 = x391 - x392;
-    let x394 = x4 * x390;
-    let x395 = x5 * x393;
-    let x396 = x394 + x395;
-    let x397 = x4 * x393;
-    let x398 = x5 * x390;
-    let x399 = x397 - x398;
-    let x400 = me * (x0 * x375 - x348 * pr15);
-    let x401 = x114 + x144 + x400 + mh * (x0 * x383 - x386 * pr15)
-        + mj * (x0 * x396 + x399 * pr15);
+    let x331 = x318 * pr172 + x1 * pr174 - x1 * pr148 - x329 * pr135 - x330 * pr82;
+    let x332 = x116 - x316;
+    let x333 = d4_flexible_rider + pr114;
+    let x334 = x25 * x333;
+    let x335 = x68 + x334;
+    let x336 = x26 * x333;
+    let x337 = x66 - x336;
+    let x338 = x4 * x335;
+    let x339 = x5 * x337;
+    let x340 = x338 - x339;
+    let x341 = x5 * x335;
+    let x342 = x4 * x337;
+    let x343 = x341 + x342;
+    let x344 = d4_flexible_rider + pr145 + x152;
+    let x345 = x25 * x344;
+    let x346 = l7 * x286;
+    let x347 = x345 + x346;
+    let x348 = x26 * x344;
+    let x349 = l7 * x285;
+    let x350 = x348 - x349;
+    let x351 = x4 * x347;
+    let x352 = x5 * x350;
+    let x353 = x351 + x352;
+    let x354 = x4 * x350;
+    let x355 = x5 * x347;
+    let x356 = x354 - x355;
+    let x357 = me * (x0 * x332 - x309 * pr15);
+    let x358 = x100 + x128 + x357 + mh * (x0 * x340 - x343 * pr15)
+        + mj * (x0 * x353 + x356 * pr15);
     let pr22 = d3 * mf;
-    let x402 = (x0 * pr6 + x1 * x14) * pr22;
-    let x403 = me * (x132 + x1 * x315) + x402;
-    let pr5 = x34 * x41;
-    let x404 = x3 * pr5;
-    let x405 = x49 - x404;
-    let x406 = x71 * pr4;
-    let pr2 = x34 * x44;
-    let x407 = x157 * pr2;
-    let x408 = x406 - x407;
-    let x409 = x71 * pr9;
-    let x410 = x157 * pr5;
-    let x411 = x409 - x410;
-    let x412 = x2 * x168 + x3 * x411;
+    let x359 = (x0 * pr6 + x1 * x12) * pr22;
+    let x360 = me * (x118 + x1 * x276) + x359;
+    let pr5 = x28 * x33;
+    let x361 = x3 * pr5;
+    let x362 = pr290 - x361;
+    let x363 = x58 * pr4;
+    let pr2 = x28 * x34;
+    let x364 = x139 * pr2;
+    let x365 = x363 - x364;
+    let x366 = x58 * pr9;
+    let x367 = x139 * pr5;
+    let x368 = x366 - x367;
+    let x369 = x2 * x150 + x3 * x368;
     let pr17 = l6 * mh;
-    let x413 = (x1 * x405 + x0 * pr2) * pr17;
-    let x414 = x413 + mj * (x1 * x412 - x0 * x408);
-    let x415 = pr2 * pr44;
-    let x416 = x159 - x160 + x415;
-    let x417 = pr5 * pr44;
-    let x418 = x173 - x174 - x417;
-    let x419 = x2 * x175 + x3 * x418;
-    let x420 = x1 * x419 + x0 * x416;
-    let pr23 = x37 * x52;
-    let x421 = x32 * x38 - x31 * pr23;
-    let x422 = x31 * x38 + x32 * pr23;
-    let x423 = x4 * x422 + x5 * x421;
-    let x424 = bfr01 - 1.0;
-    let x425 = x5 * x422;
-    let x426 = x4 * x421;
-    let x427 = x425 - x426;
-    let x428 = x3 * x427;
-    let pr0 = x37 * x55;
-    let x429 = x428 - x2 * pr0;
-    let x430 = x1 * x429 - x0 * x423;
-    let x431 = x0 * x348;
-    let x432 = x0 * x143;
-    let x433 = pr15 * pr62 - mc * (x103 - x98 * pr15) - me * (x431 - x1 * x345)
-        - mf * (x432 - x1 * x352) + mh * (x1 * x323 + x0 * x317)
-        + mj * (x0 * x328 - x1 * x341);
+    let x370 = (x1 * x362 + x0 * pr2) * pr17;
+    let x371 = x370 + mj * (x1 * x369 - x0 * x365);
+    let x372 = pr2 * pr44;
+    let x373 = x141 - x142 + x372;
+    let x374 = pr5 * pr44;
+    let x375 = x155 - x156 - x374;
+    let x376 = x2 * x157 + x3 * x375;
+    let x377 = x1 * x376 + x0 * x373;
+    let pr23 = x31 * x39;
+    let x378 = x26 * x32 - x25 * pr23;
+    let x379 = x25 * x32 + x26 * pr23;
+    let x380 = x4 * x379 + x5 * x378;
+    let x381 = bfr01 - 1.0;
+    let x382 = x5 * x379;
+    let x383 = x4 * x378;
+    let x384 = x382 - x383;
+    let x385 = x3 * x384;
+    let pr0 = x31 * x42;
+    let x386 = x385 - x2 * pr0;
+    let x387 = x1 * x386 - x0 * x380;
+    let x388 = x0 * x309;
+    let x389 = x0 * x127;
+    let x390 = pr15 * pr62 - mc * (x89 - x84 * pr15) - me * (x388 - x1 * x306)
+        - mf * (x389 - x1 * x313) + mh * (x1 * x284 + x0 * x278)
+        + mj * (x0 * x289 - x1 * x302);
     let pr71 = x0 * x2;
     let pr134 = x0 * mj;
     let pr171 = me * x0;
-    let x434 = x373 * pr71 + x0 * pr148 + x372 * pr134 - x359 * pr171 - x0 * pr174;
-    let x435 = me * (x1 * x375 + x348 * pr14);
-    let x436 = x115 + x145 + x435 + mh * (x1 * x383 + x386 * pr14)
-        + mj * (x1 * x396 - x399 * pr14);
-    let x437 = (x0 * x14 - x1 * pr6) * pr22;
-    let x438 = x437 - me * (x133 - x0 * x315);
-    let x439 = (x1 * pr2 - x0 * x405) * pr17;
-    let x440 = x439 - mj * (x1 * x408 + x0 * x412);
-    let x441 = x1 * x416 - x0 * x419;
-    let x442 = x1 * x423 + x0 * x429;
+    let x391 = x330 * pr71 + x0 * pr148 + x329 * pr134 - x318 * pr171 - x0 * pr174;
+    let x392 = me * (x1 * x332 + x309 * pr14);
+    let x393 = x101 + x129 + x392 + mh * (x1 * x340 + x343 * pr14)
+        + mj * (x1 * x353 - x356 * pr14);
+    let x394 = (x0 * x12 - x1 * pr6) * pr22;
+    let x395 = x394 - me * (x119 - x0 * x276);
+    let x396 = (x1 * pr2 - x0 * x362) * pr17;
+    let x397 = x396 - mj * (x1 * x365 + x0 * x369);
+    let x398 = x1 * x373 - x0 * x376;
+    let x399 = x1 * x380 + x0 * x386;
     let pr266 = ic33 * x4;
-    let x443 = pr266;
-    let x444 = x209 - x443;
-    let x445 = x2 * x444;
+    let x400 = pr268 - pr266;
+    let x401 = x2 * x400;
     let pr265 = ic11 * x5;
-    let x446 = pr265;
-    let x447 = x211 - x446;
-    let x448 = x2 * x447;
-    let x449 = x3 * x34 - x2 * pr9;
-    let x450 = ih11 * pr35 - ih31 * x449;
-    let x451 = x3 * x33 + x2 * pr5;
+    let x402 = pr267 - pr265;
+    let x403 = x2 * x402;
+    let x404 = x3 * x28 - x2 * pr9;
+    let x405 = ih11 * pr35 - ih31 * x404;
+    let x406 = x3 * x27 + x2 * pr5;
     let pr212 = ih31 * pr35;
-    let x452 = pr212 - ih33 * x449;
-    let x453 = x3 * pr3 + x2 * x331;
-    let x454 = ij31 * x63 + ij11 * x453;
-    let x455 = x3 * pr0 + x2 * x427;
-    let x456 = ij33 * x63 + ij31 * x453;
-    let x457 = x44 * x450;
-    let x458 = x6 * x11;
-    let x459 = ie33 + if11;
-    let x460 = ih31 * pr4;
-    let x461 = x290 - x460;
-    let x462 = ih33 * pr4;
-    let x463 = x291 - x462;
-    let x464 = ij11 * x326;
-    let x465 = x305 + x464;
-    let x466 = ij33 * x56 + ij31 * x326;
-    let x467 = ie22 - if11 + if22;
-    let x468 = ij11 * pr3;
-    let x469 = x306 - x468;
-    let x470 = ij33 * x52 - ij31 * pr3;
-    let x471 = x5 * x143;
-    let x472 = x423.powi(2i32);
-    let x473 = x3 * x96;
-    let pr248 = u5 * x96;
-    let x474 = u3 * (x18 - x473) - 2.0 * pr248;
-    let x475 = u4.powi(2i32) * x98;
-    let x476 = x474 * pr7;
-    let x477 = u5.powi(2i32) * x96;
-    let x478 = x475 + x476 - x477;
+    let x407 = pr212 - ih33 * x404;
+    let x408 = x3 * pr3 + x2 * x292;
+    let x409 = ij31 * x50 + ij11 * x408;
+    let x410 = x3 * pr0 + x2 * x384;
+    let x411 = ij33 * x50 + ij31 * x408;
+    let x412 = x34 * x405;
+    let x413 = x6 * x10;
+    let x414 = ie33 + if11;
+    let x415 = ih31 * pr4;
+    let x416 = x254 - x415;
+    let x417 = ih33 * pr4;
+    let x418 = pr211 - x417;
+    let x419 = ij11 * x287;
+    let x420 = x268 + x419;
+    let x421 = ij33 * x43 + ij31 * x287;
+    let x422 = ie22 - if11 + if22;
+    let x423 = ij11 * pr3;
+    let x424 = x269 - x423;
+    let x425 = ij33 * x39 - ij31 * pr3;
+    let x426 = x5 * x127;
+    let x427 = x380.powi(2);
+    let x428 = x3 * x82;
+    let pr248 = u5 * x82;
+    let x429 = u3 * (x15 - x428) - 2.0 * pr248;
+    let x430 = u4.powi(2) * x84;
+    let x431 = x429 * pr7;
+    let x432 = u5.powi(2) * x82;
+    let x433 = x430 + x431 - x432;
     let pr98 = u4 * rr;
-    let x479 = pr98 + u4 * x98;
-    let x480 = u5.powi(2i32) * x93;
+    let x434 = pr98 + u4 * x84;
+    let x435 = u5.powi(2) * x79;
     let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x481 = u3 * (x97 + 2.0 * (x93 * pr46) - x96 * pr18 + x2 * x479) + x480;
-    let pr167 = u4 * x93;
-    let x482 = u5 * pr167;
-    let x483 = x474 * pr10;
-    let x484 = 2.0 * x482 - x483;
-    let x485 = x3 * x478 - x2 * x484;
-    let x486 = u4.powi(2i32);
-    let x487 = u3.powi(2i32) + x486;
-    let x488 = rr - x27 - x123 + x124 + x139;
-    let x489 = u4 * x488;
-    let pr126 = u7 * x129;
-    let x490 = pr126;
-    let x491 = u5 * (x123 - x124);
-    let x492 = u5 * x128;
-    let x493 = x128 * pr12;
-    let x494 = x346 * pr11;
-    let x495 = pr170 + x490;
-    let x496 = x495 * pr6;
-    let x497 = u5 * x140;
-    let x498 = x126 - x491 + u3 * (x24 + x119 - x120 + x351) - x493 + x494 + x496 - x497;
-    let x499 = u7 * pr13;
-    let x500 = x492 - 2.0 * x499;
+    let x436 = u3 * (x83 + 2.0 * (x79 * pr46) - x82 * pr18 + x2 * x434) + x435;
+    let pr167 = u4 * x79;
+    let x437 = u5 * pr167;
+    let x438 = x429 * pr10;
+    let x439 = 2.0 * x437 - x438;
+    let x440 = x3 * x433 - x2 * x439;
+    let x441 = u4.powi(2);
+    let x442 = u3.powi(2) + x441;
+    let x443 = rr - x22 - x109 + x110 + x123;
+    let x444 = u4 * x443;
+    let pr126 = u7 * x115;
+    let x445 = u5 * (x109 - x110);
+    let x446 = u5 * x114;
+    let x447 = x114 * pr12;
+    let x448 = x307 * pr11;
+    let x449 = pr170 + pr126;
+    let x450 = x449 * pr6;
+    let x451 = u5 * x124;
+    let x452 = x112 - x445 + u3 * (x19 + x105 - x106 + x312) - x447 + x448 + x450 - x451;
+    let x453 = u7 * pr13;
+    let x454 = x446 - 2.0 * x453;
     let pr102 = u7 * pr19;
-    let x501 = pr102;
-    let x502 = u4 * (x489 + 2.0 * x501);
-    let x503 = u7.powi(2i32) * pr19;
-    let x504 = u5.powi(2i32) * x346 + x503;
-    let x505 = x5 * x504;
-    let x506 = x498 * pr7;
-    let x507 = x500 * pr12;
-    let x508 = x502 + x505 + x506 - x507;
+    let x455 = u4 * (x444 + 2.0 * pr102);
+    let x456 = u7.powi(2) * pr19;
+    let x457 = u5.powi(2) * x307 + x456;
+    let x458 = x5 * x457;
+    let x459 = x452 * pr7;
+    let x460 = x454 * pr12;
+    let x461 = x455 + x458 + x459 - x460;
     let pr252 = u7 * x5;
-    let x509 = pr252;
-    let x510 = u4 + x509;
+    let x462 = u4 + pr252;
     let pr311 = x6 * pr12;
-    let x511 = pr311 - x7 * x510;
-    let x512 = x3 * x511;
-    let x513 = u7 + x186;
-    let x514 = x513 * pr91;
-    let x515 = x512 + x514;
-    let x516 = l3 * x515;
-    let x517 = x22 + x116 + x117 + x142;
-    let x518 = u4 * pr13;
-    let x519 = x128 * pr11;
-    let x520 = x346 * pr12;
-    let x521 = x519 + x520;
-    let x522 = x2 * x350;
-    let x523 = x350 * pr18;
-    let x524 = x23 * pr46;
-    let x525 = d3 * x515;
-    let x526 = x14 * pr126;
-    let x527 = x4 * x504;
-    let x528 = x500 * pr11;
+    let x463 = pr311 - x7 * x462;
+    let x464 = x3 * x463;
+    let x465 = u7 + pr57;
+    let x466 = x465 * pr91;
+    let x467 = x464 + x466;
+    let x468 = l3 * x467;
+    let x469 = x17 + x102 + x103 + x126;
+    let x470 = u4 * pr13;
+    let x471 = x114 * pr11;
+    let x472 = x307 * pr12;
+    let x473 = x471 + x472;
+    let x474 = x2 * x311;
+    let x475 = x311 * pr18;
+    let x476 = x18 * pr46;
+    let x477 = d3 * x467;
+    let x478 = x12 * pr126;
+    let x479 = x4 * x457;
+    let x480 = x454 * pr11;
     let pr21 = u4 * x3;
-    let x529 = u3
-        * (x516 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x517 + x488 * pr18 - pr13 * pr21
-            + x3 * x521 + x523 + x524 + x525 + x526) + x527 + x528;
-    let x530 = u5 * x118;
-    let x531 = u5 * x143;
-    let x532 = x495 * pr109;
-    let x533 = x498 * pr10;
-    let x534 = u7.powi(2i32) * pr13;
-    let x535 = u4 * (x127 + x518 - x519 - x520 - x530 - x531 + x532);
-    let x536 = x533 + x534 + x535;
-    let x537 = x3 * x508 + x2 * x536;
-    let x538 = x137 * pr11;
-    let pr159 = u3 * x352;
-    let x539 = x85 - 2.0 * x86 + x497 - pr159 - x538;
-    let x540 = x125 - 2.0 * x136;
-    let x541 = u4 * (2.0 * x135 + u4 * x360);
-    let pr253 = u7.powi(2i32) * x6;
-    let x542 = d3 * pr253 + u5.powi(2i32) * x137;
-    let x543 = x5 * x542;
-    let x544 = x539 * pr7;
-    let x545 = x540 * pr12;
-    let x546 = x541 + x543 - x544 - x545;
-    let x547 = x360 * pr18;
-    let x548 = x137 * pr12;
-    let x549 = x134 + x548;
-    let x550 = u7 * x14;
-    let x551 = d3 * (x512 + x514 + x550);
-    let x552 = x4 * x542;
-    let x553 = x540 * pr11;
-    let x554 = u3 * (pr16 * pr21 - x523 - x524 - u3 * x143 - x547 - x3 * x549 - x551);
-    let x555 = x552 + x553 - x554;
-    let x556 = u4 + 2.0 * x509;
-    let x557 = u4 * (x134 + x531 + x548 - x556 * pr16);
-    let x558 = x539 * pr10;
-    let x559 = x141 - x557 - x558;
-    let x560 = x3 * x546 + x2 * x559;
-    let x561 = u5 * x41;
-    let x562 = u5 * pr4;
+    let x481 = u3
+        * (x468 - l4 * (x4 * pr18 - x3 * pr11) + u3 * x469 + x443 * pr18 - pr13 * pr21
+            + x3 * x473 + x475 + x476 + x477 + x478) + x479 + x480;
+    let x482 = u5 * x104;
+    let x483 = u5 * x127;
+    let x484 = x449 * pr109;
+    let x485 = x452 * pr10;
+    let x486 = u7.powi(2) * pr13;
+    let x487 = u4 * (x113 + x470 - x471 - x472 - x482 - x483 + x484);
+    let x488 = x485 + x486 + x487;
+    let x489 = x3 * x461 + x2 * x488;
+    let x490 = x122 * pr11;
+    let pr159 = u3 * x313;
+    let x491 = x71 - 2.0 * x72 + x451 - pr159 - x490;
+    let x492 = x111 - 2.0 * x121;
+    let x493 = u4 * (2.0 * x120 + u4 * x319);
+    let pr253 = u7.powi(2) * x6;
+    let x494 = d3 * pr253 + u5.powi(2) * x122;
+    let x495 = x5 * x494;
+    let x496 = x491 * pr7;
+    let x497 = x492 * pr12;
+    let x498 = x493 + x495 - x496 - x497;
+    let x499 = x319 * pr18;
+    let x500 = x122 * pr12;
+    let x501 = pr256 + x500;
+    let x502 = u7 * x12;
+    let x503 = d3 * (x464 + x466 + x502);
+    let x504 = x4 * x494;
+    let x505 = x492 * pr11;
+    let x506 = u3 * (pr16 * pr21 - x475 - x476 - u3 * x127 - x499 - x3 * x501 - x503);
+    let x507 = x504 + x505 - x506;
+    let x508 = u4 + 2.0 * pr252;
+    let x509 = u4 * (pr256 + x483 + x500 - x508 * pr16);
+    let x510 = x491 * pr10;
+    let x511 = x125 - x509 - x510;
+    let x512 = x3 * x498 + x2 * x511;
+    let x513 = u5 * x33;
+    let x514 = u5 * pr4;
     let pr94 = u9 * pr5;
-    let x563 = pr94;
-    let x564 = x562 - x563;
-    let x565 = x3 * x564;
-    let x566 = u4 * x449;
-    let x567 = x149 + x565 - x566;
-    let x568 = l6 * x567;
-    let x569 = u4 * x364;
-    let x570 = x150 * pr11;
-    let x571 = x151 * pr12;
-    let x572 = x570 - x571;
-    let x573 = 2.0 * x148 - u5 * x151;
-    let x574 = 2.0 * x147 + u5 * x150;
-    let x575 = x2 * x337;
-    let x576 = x337 * pr18;
-    let x577 = pr46 * pr337;
-    let pr202 = l6 * x405;
-    let x578 = u3
-        * (pr21 * pr43 - l5 * (x44 * pr18 - x41 * pr46) - x568 - u3 * x317 + x364 * pr18
-            + x3 * x572 + x576 - u9 * pr202 - x577);
-    let x579 = x573 * pr12;
-    let x580 = x574 * pr11;
-    let pr330 = u9.powi(2i32) * l6;
-    let x581 = pr4 * pr330;
-    let x582 = x578 + x579 + x580 - x581;
+    let x515 = x514 - pr94;
+    let x516 = x3 * x515;
+    let x517 = u4 * x404;
+    let x518 = x133 + x516 - x517;
+    let x519 = l6 * x518;
+    let x520 = u4 * x322;
+    let x521 = x134 * pr11;
+    let x522 = x135 * pr12;
+    let x523 = x521 - x522;
+    let x524 = 2.0 * x132 - u5 * x135;
+    let x525 = 2.0 * x131 + u5 * x134;
+    let x526 = x2 * x298;
+    let x527 = x298 * pr18;
+    let x528 = pr46 * pr337;
+    let pr202 = l6 * x362;
+    let x529 = u3
+        * (pr21 * pr43 - l5 * (x34 * pr18 - x33 * pr46) - x519 - u3 * x278 + x322 * pr18
+            + x3 * x523 + x527 - u9 * pr202 - x528);
+    let x530 = x524 * pr12;
+    let x531 = x525 * pr11;
+    let pr330 = u9.powi(2) * l6;
+    let x532 = pr4 * pr330;
+    let x533 = x529 + x530 + x531 - x532;
     let pr246 = u5 * l5;
-    let x583 = x41 * pr246;
-    let x584 = l6 * x564;
-    let x585 = u5 * pr9;
+    let x534 = x33 * pr246;
+    let x535 = l6 * x515;
+    let x536 = u5 * pr9;
     let pr92 = u9 * pr2;
-    let x586 = pr92;
-    let x587 = x585 + x586;
-    let x588 = l6 * x587;
-    let x589 = x44 * pr246;
-    let x590 = x150 * pr12;
-    let x591 = x151 * pr11;
+    let x537 = x536 + pr92;
+    let x538 = l6 * x537;
+    let x539 = x34 * pr246;
+    let x540 = x134 * pr12;
+    let x541 = x135 * pr11;
     let pr169 = u5 * d4_flexible_rider;
-    let x592 = x41 * pr169;
+    let x542 = x33 * pr169;
     let pr60 = l6 * pr2;
-    let x593 = u9 * pr60;
-    let x594 = x588 + x589 + u3 * (x76 + x322 - x338) + x590 + x591 + x592 + x593;
-    let x595 = u4 * x34;
-    let x596 = x44 * pr169;
-    let x597 = u4 * (x570 - x571 + x583 - x584 + l6 * (x563 + x595) - x596);
-    let x598 = x594 * pr10;
-    let x599 = x153 + x597 + x598;
-    let x600 = u4 * (2.0 * x146 - x569);
-    let x601 = x594 * pr7;
-    let x602 = x573 * pr11;
-    let x603 = x574 * pr12;
-    let x604 = pr9 * pr330;
-    let x605 = x600 + x601 - x602 + x603 + x604;
-    let x606 = x2 * x599 + x3 * x605;
-    let x607 = u9 * x52;
-    let x608 = u10 * x52;
-    let x609 = x607 + x608;
-    let x610 = u11 * pr0;
-    let x611 = x38 * x609;
-    let x612 = x610 - x611;
-    let x613 = u9 * x55;
-    let x614 = u10 * x55;
-    let x615 = x613 + x614;
-    let x616 = x38 * x615;
-    let x617 = u11 * pr23;
-    let x618 = x616 + x617;
-    let pr144 = u11 * x38;
-    let x619 = x32 * pr144 - x31 * x618;
-    let x620 = x31 * pr144 + x32 * x618;
-    let x621 = u5 * x326;
-    let x622 = x4 * x619;
-    let x623 = x5 * x620;
-    let x624 = x621 + x622 - x623;
-    let x625 = x2 * x612;
-    let x626 = x3 * x624;
-    let x627 = u4 * x453;
-    let x628 = x609 * pr77;
-    let x629 = x609 * pr74;
-    let x630 = u5 * x56;
-    let x631 = x628 + x629 + x630;
-    let x632 = u4 * x63;
-    let x633 = x2 * x615;
-    let x634 = x3 * x631;
-    let x635 = l7 * (x625 + x626 - x627);
-    let x636 = l8 * (x632 + x633 - x634);
-    let x637 = x83 * pr4;
-    let x638 = x311 - x316 - x637;
-    let x639 = x312 - x363 - x83 * pr9;
-    let x640 = u4 * x368;
+    let x543 = u9 * pr60;
+    let x544 = x538 + x539 + u3 * (x63 + x283 - x299) + x540 + x541 + x542 + x543;
+    let x545 = u4 * x28;
+    let x546 = x34 * pr169;
+    let x547 = u4 * (x521 - x522 + x534 - x535 + l6 * (pr94 + x545) - x546);
+    let x548 = x544 * pr10;
+    let x549 = x136 + x547 + x548;
+    let x550 = u4 * (2.0 * x130 - x520);
+    let x551 = x544 * pr7;
+    let x552 = x524 * pr11;
+    let x553 = x525 * pr12;
+    let x554 = pr9 * pr330;
+    let x555 = x550 + x551 - x552 + x553 + x554;
+    let x556 = x2 * x549 + x3 * x555;
+    let x557 = u9 * x39;
+    let x558 = u10 * x39;
+    let x559 = x557 + x558;
+    let x560 = u11 * pr0;
+    let x561 = x32 * x559;
+    let x562 = x560 - x561;
+    let x563 = u9 * x42;
+    let x564 = u10 * x42;
+    let x565 = x563 + x564;
+    let x566 = x32 * x565;
+    let x567 = u11 * pr23;
+    let x568 = x566 + x567;
+    let pr144 = u11 * x32;
+    let x569 = x26 * pr144 - x25 * x568;
+    let x570 = x25 * pr144 + x26 * x568;
+    let x571 = u5 * x287;
+    let x572 = x4 * x569;
+    let x573 = x5 * x570;
+    let x574 = x571 + x572 - x573;
+    let x575 = x2 * x562;
+    let x576 = x3 * x574;
+    let x577 = u4 * x408;
+    let x578 = x559 * pr77;
+    let x579 = x559 * pr74;
+    let x580 = u5 * x43;
+    let x581 = x578 + x579 + x580;
+    let x582 = u4 * x50;
+    let x583 = x2 * x565;
+    let x584 = x3 * x581;
+    let x585 = l7 * (x575 + x576 - x577);
+    let x586 = l8 * (x582 + x583 - x584);
+    let x587 = x70 * pr4;
+    let x588 = pr338 - x277 - x587;
+    let x589 = x274 - x321 - x70 * pr9;
+    let x590 = u4 * x326;
     let pr100 = u4 * bfr01;
-    let x641 = x639 * pr100;
-    let x642 = x640 + x641;
-    let x643 = u4 * x369;
-    let x644 = d4_flexible_rider + x84;
-    let x645 = x31 * x644;
-    let x646 = u5 * (x70 + x389 + x645);
-    let pr363 = x33 * x83;
+    let x591 = x589 * pr100;
+    let x592 = x590 + x591;
+    let x593 = u4 * x327;
+    let x594 = d4_flexible_rider + pr145;
+    let x595 = x25 * x594;
+    let x596 = u5 * (x57 + x346 + x595);
+    let pr363 = x27 * x70;
     let pr247 = u5 * bfr01;
-    let x647 = (x31 * pr145 - x82 - x31 * pr363) * pr247;
-    let x648 = x646 - x647;
-    let x649 = x32 * x644;
-    let x650 = u5 * (x69 - x392 + x649);
-    let x651 = (x32 * pr145 - x80 - x32 * pr363) * pr247;
-    let x652 = x650 - x651;
-    let x653 = x5 * x648;
-    let x654 = x4 * x652;
-    let x655 = x653 - x654;
-    let x656 = u9 * x157;
-    let x657 = u10 * pr44;
-    let x658 = x656 + x657;
-    let x659 = x405 * x658;
-    let x660 = x319 * pr79;
-    let x661 = u10 * (x162 + x163);
-    let x662 = x83 * x567;
-    let x663 = d5_flexible_rider * x567;
-    let x664 = l7 * x619;
-    let x665 = x71 * pr42;
-    let x666 = x34 * x658;
-    let x667 = x665 - x666;
-    let pr1 = l7 * x424;
+    let x597 = (x25 * pr145 - x69 - x25 * pr363) * pr247;
+    let x598 = x596 - x597;
+    let x599 = x26 * x594;
+    let x600 = u5 * (x56 - x349 + x599);
+    let x601 = (x26 * pr145 - x67 - x26 * pr363) * pr247;
+    let x602 = x600 - x601;
+    let x603 = x5 * x598;
+    let x604 = x4 * x602;
+    let x605 = x603 - x604;
+    let x606 = u9 * x139;
+    let x607 = u10 * pr44;
+    let x608 = x606 + x607;
+    let x609 = x362 * x608;
+    let x610 = x280 * pr79;
+    let x611 = u10 * (x144 + x145);
+    let x612 = x70 * x518;
+    let x613 = d5_flexible_rider * x518;
+    let x614 = l7 * x569;
+    let x615 = x58 * pr42;
+    let x616 = x28 * x608;
+    let x617 = x615 - x616;
+    let pr1 = l7 * x381;
     let pr20 = u11 * pr1;
-    let x668 = x421 * pr20;
-    let pr207 = l8 * x609;
-    let pr198 = u10 * x31;
+    let x618 = x378 * pr20;
+    let pr207 = l8 * x559;
+    let pr198 = u10 * x25;
     let pr201 = d5_flexible_rider * pr36;
-    let x669 = x650 - x651 - x664 - x31 * pr207 + x31 * x667 - x180 * pr198 - x31 * pr201
-        + x668;
-    let x670 = l7 * x620;
-    let x671 = x32 * x180;
-    let x672 = x422 * pr20;
-    let pr199 = u10 * x32;
-    let x673 = x646 - x647 - x670 + x32 * pr207 - x32 * x667 + x180 * pr199 + x32 * pr201
-        + x672;
-    let pr366 = x36 * pr20;
-    let x674 = x154 + x36 * pr336 + 2.0 * (u10 * x71) - x37 * pr366;
-    let x675 = u10 * x74;
-    let pr365 = x35 * pr20;
-    let x676 = x37 * pr365;
-    let x677 = x156 - x656 - x657 - 2.0 * x675 - x676;
-    let x678 = u11 * l7 - pr20;
-    let x679 = x37 * x678;
-    let x680 = u10 * l8;
-    let x681 = x679 - x680;
-    let x682 = x429 * pr20;
+    let x619 = x600 - x601 - x614 - x25 * pr207 + x25 * x617 - x161 * pr198 - x25 * pr201
+        + x618;
+    let x620 = l7 * x570;
+    let x621 = x26 * x161;
+    let x622 = x379 * pr20;
+    let pr199 = u10 * x26;
+    let x623 = x596 - x597 - x620 + x26 * pr207 - x26 * x617 + x161 * pr199 + x26 * pr201
+        + x622;
+    let pr366 = x30 * pr20;
+    let x624 = pr79 + x30 * pr336 + 2.0 * (u10 * x58) - x31 * pr366;
+    let x625 = u10 * x61;
+    let pr365 = x29 * pr20;
+    let x626 = x31 * pr365;
+    let x627 = x138 - x606 - x607 - 2.0 * x625 - x626;
+    let x628 = u11 * l7 - pr20;
+    let x629 = x31 * x628;
+    let x630 = u10 * l8;
+    let x631 = x629 - x630;
+    let x632 = x386 * pr20;
     let pr40 = u3 * bfr01;
-    let x683 = u3
-        * (x576 - x577 + x635 - x636 - u3 * x328 + x638 * pr40 + x2 * x642 + x369 * pr21
-            + x3 * x655 - x659 - x660 - x661 - x663 + x682);
-    let x684 = (x568 + x662 - x663) * pr40;
-    let x685 = x673 * pr11;
+    let x633 = u3
+        * (x527 - x528 + x585 - x586 - u3 * x289 + x588 * pr40 + x2 * x592 + x327 * pr21
+            + x3 * x605 - x609 - x610 - x611 - x613 + x632);
+    let x634 = (x519 + x612 - x613) * pr40;
+    let x635 = x623 * pr11;
     let pr93 = u9 * pr4;
-    let x686 = x677 * pr93;
-    let pr96 = u10 * x681;
-    let x687 = x56 * pr96;
-    let x688 = x669 * pr12;
-    let x689 = x674 * pr92;
-    let pr63 = u11.powi(2i32) * pr1;
-    let x690 = x326 * pr63;
-    let x691 = x158 + x683 - x684 + x685 + x686 - x687 - x688 - x689 - x690;
-    let x692 = l7 * x624;
-    let x693 = l8 * x631;
-    let x694 = pr9 * pr79;
-    let x695 = x658 * pr5;
-    let x696 = u10 * (x173 - x174);
-    let x697 = d5_flexible_rider * x564;
-    let x698 = x584 + x83 * x564 - x697;
-    let x699 = x4 * x620;
-    let x700 = x5 * x619;
-    let x701 = u5 * x331;
-    let x702 = x699 + x700 - x701;
-    let x703 = u5 * x59;
-    let x704 = x609 * pr76;
-    let x705 = x609 * pr75;
-    let x706 = x703 - x704 + x705;
-    let x707 = l7 * x702;
-    let x708 = l8 * x706;
-    let x709 = x4 * x648;
-    let x710 = x5 * x652;
-    let x711 = pr4 * pr79;
-    let x712 = x658 * pr2;
-    let pr332 = u10 * x161;
-    let x713 = pr332;
-    let x714 = x83 * x587;
-    let x715 = d5_flexible_rider * x587;
-    let x716 = x588 + x714 - x715;
-    let x717 = x423 * pr20;
-    let x718 = u3
-        * (x592 - x707 + x708 + x336 * pr40 + u3 * (x65 + x335 - x338 - x339) + x709
-            + x710 - x711 + x712 + x713 + x715 + x717) + x716 * pr40;
-    let x719 = x427 * pr20;
-    let x720 = x2 * x718;
-    let x721 = x674 * pr42;
-    let x722 = x52 * pr96;
-    let x723 = x698 * pr100;
-    let x724 = x677 * pr36;
-    let x725 = pr3 * pr63;
-    let x726 = u4
-        * (x596 - x643 - x653 + x654 - x692 - x693 + x694 - x695 + x696 + x697 - x719);
-    let x727 = x164 - x720 + x721 + x722 + x723 + x724 - x725 + x726;
-    let x728 = l7 * x612;
-    let x729 = l8 * x615;
-    let x730 = x728 - x729;
-    let x731 = x33 * x658;
-    let x732 = x155 + x731;
-    let x733 = u10 * x172;
-    let x734 = d5_flexible_rider * pr42;
+    let x636 = x627 * pr93;
+    let pr96 = u10 * x631;
+    let x637 = x43 * pr96;
+    let x638 = x619 * pr12;
+    let x639 = x624 * pr92;
+    let pr63 = u11.powi(2) * pr1;
+    let x640 = x287 * pr63;
+    let x641 = x140 + x633 - x634 + x635 + x636 - x637 - x638 - x639 - x640;
+    let x642 = l7 * x574;
+    let x643 = l8 * x581;
+    let x644 = pr9 * pr79;
+    let x645 = x608 * pr5;
+    let x646 = u10 * (x155 - x156);
+    let x647 = d5_flexible_rider * x515;
+    let x648 = x535 + x70 * x515 - x647;
+    let x649 = x4 * x570;
+    let x650 = x5 * x569;
+    let x651 = u5 * x292;
+    let x652 = x649 + x650 - x651;
+    let x653 = u5 * x46;
+    let x654 = x559 * pr76;
+    let x655 = x559 * pr75;
+    let x656 = x653 - x654 + x655;
+    let x657 = l7 * x652;
+    let x658 = l8 * x656;
+    let x659 = x4 * x598;
+    let x660 = x5 * x602;
+    let x661 = pr4 * pr79;
+    let x662 = x608 * pr2;
+    let pr332 = u10 * x143;
+    let x663 = x70 * x537;
+    let x664 = d5_flexible_rider * x537;
+    let x665 = x538 + x663 - x664;
+    let x666 = x380 * pr20;
+    let x667 = u3
+        * (x542 - x657 + x658 + x297 * pr40 + u3 * (x52 + x296 - x299 - x300) + x659
+            + x660 - x661 + x662 + pr332 + x664 + x666) + x665 * pr40;
+    let x668 = x384 * pr20;
+    let x669 = x2 * x667;
+    let x670 = x624 * pr42;
+    let x671 = x39 * pr96;
+    let x672 = x648 * pr100;
+    let x673 = x627 * pr36;
+    let x674 = pr3 * pr63;
+    let x675 = u4
+        * (x546 - x593 - x603 + x604 - x642 - x643 + x644 - x645 + x646 + x647 - x668);
+    let x676 = x146 - x669 + x670 + x671 + x672 + x673 - x674 + x675;
+    let x677 = l7 * x562;
+    let x678 = l8 * x565;
+    let x679 = x677 - x678;
+    let x680 = x27 * x608;
+    let x681 = x137 + x680;
+    let x682 = u10 * x154;
+    let x683 = d5_flexible_rider * pr42;
     let pr222 = pr0 * pr20;
-    let x735 = pr222;
-    let x736 = u4 * (x155 - x640 - x641 - x728 + x729 + x731 + x733 + x734 + x735);
-    let x737 = x3 * x718;
-    let x738 = x673 * pr12;
-    let x739 = x674 * pr94;
-    let x740 = x59 * pr96;
-    let x741 = x669 * pr11;
+    let x684 = u4 * (x137 - x590 - x591 - x677 + x678 + x680 + x682 + x683 + pr222);
+    let x685 = x3 * x667;
+    let x686 = x623 * pr12;
+    let x687 = x624 * pr94;
+    let x688 = x46 * pr96;
+    let x689 = x619 * pr11;
     let pr95 = u9 * pr9;
-    let x742 = x677 * pr95;
-    let x743 = x331 * pr63;
-    let x744 = x165 + x736 + x737 + x738 + x739 - x740 + x741 - x742 - x743;
-    let x745 = x3 * x744 - x2 * x727;
-    let x746 = x3 * x196;
-    let x747 = x193 - x746;
-    let x748 = u4 + x190 - x191;
+    let x690 = x627 * pr95;
+    let x691 = x292 * pr63;
+    let x692 = x147 + x684 + x685 + x686 + x687 - x688 + x689 - x690 - x691;
+    let x693 = x3 * x692 - x2 * x676;
+    let x694 = x3 * x173;
+    let x695 = pr184 - x694;
+    let x696 = u4 + x168 - x169;
     let pr88 = u5 * x2;
-    let x749 = pr88;
-    let x750 = x193 - x746 + x749;
-    let x751 = x748 * pr34;
-    let x752 = 2.0 * u5 + x183;
-    let x753 = x197 - u3 * (x4 * x750 - x751) - x752 * pr57;
-    let x754 = x748 * pr26;
-    let x755 = x198 - u3 * (x754 + x5 * x750) + x752 * pr99;
-    let x756 = ic11 * x753;
-    let x757 = ic31 * x755;
-    let x758 = x748 * pr10;
-    let x759 = ic31 * x753;
-    let x760 = ic33 * x755;
-    let x761 = x215 - x746;
-    let x762 = x215 - x746 + x749;
-    let x763 = 2.0 * u5 + u6 + x183;
-    let x764 = x513 * pr298;
-    let x765 = x2 * x511;
-    let x766 = x764 - x765;
-    let x767 = x4 * x239;
-    let x768 = x225 + x767;
-    let x769 = x5 * x239;
-    let x770 = x236 - x769;
-    let x771 = u5 * (2.0 * u7 + x184);
+    let x697 = pr184 - x694 + pr88;
+    let x698 = x696 * pr34;
+    let x699 = 2.0 * u5 + pr7;
+    let x700 = x174 - u3 * (x4 * x697 - x698) - x699 * pr57;
+    let x701 = x696 * pr26;
+    let x702 = x175 - u3 * (x701 + x5 * x697) + x699 * pr99;
+    let x703 = ic11 * x700;
+    let x704 = ic31 * x702;
+    let x705 = x696 * pr10;
+    let x706 = ic31 * x700;
+    let x707 = ic33 * x702;
+    let x708 = x190 - x694;
+    let x709 = x190 - x694 + pr88;
+    let x710 = 2.0 * u5 + u6 + pr7;
+    let x711 = x465 * pr298;
+    let x712 = x2 * x463;
+    let x713 = x711 - x712;
+    let x714 = x4 * x210;
+    let x715 = x196 + x714;
+    let x716 = x5 * x210;
+    let x717 = x207 - x716;
+    let x718 = u5 * (2.0 * u7 + x164);
     let pr37 = u3 * x4;
-    let x772 = x771 - x229 * pr37 - x235 * pr57;
-    let x773 = x10 * x768;
-    let x774 = u7 * x4;
-    let x775 = x236 - x769 + x774;
+    let x719 = x718 - x200 * pr37 - x206 * pr57;
+    let x720 = x9 * x715;
+    let x721 = u7 * x4;
+    let x722 = x207 - x716 + x721;
     let pr124 = u4 * x7;
-    let x776 = x240 - x6 * x772 - u3 * (x764 - x765 + x773) + x775 * pr124;
-    let x777 = u4 + x225 + x767;
-    let x778 = x226 + x227 - x228 + x749;
-    let x779 = u5 + x233 + x234;
-    let x780 = u5 * x239 + u3 * (x777 * pr26 + x5 * x778) - x779 * pr99;
-    let x781 = ie31 * x780;
-    let x782 = ie11 * x776;
-    let x783 = x249 - x250 - x781 - x782;
-    let x784 = u5 * pr6;
-    let x785 = x6 * x510 + x784;
-    let x786 = x2 * x785;
-    let x787 = x513 * pr299;
-    let x788 = x14 * x768;
+    let x723 = x211 - x6 * x719 - u3 * (x711 - x712 + x720) + x722 * pr124;
+    let x724 = u4 + x196 + x714;
+    let x725 = x197 + x198 - x199 + pr88;
+    let x726 = u5 + x204 + x205;
+    let x727 = u5 * x210 + u3 * (x724 * pr26 + x5 * x725) - x726 * pr99;
+    let x728 = ie31 * x727;
+    let x729 = ie11 * x723;
+    let x730 = x218 - x219 - x728 - x729;
+    let x731 = u5 * pr6;
+    let x732 = x6 * x462 + x731;
+    let x733 = x2 * x732;
+    let x734 = x465 * pr299;
+    let x735 = x12 * x715;
     let pr123 = u4 * x6;
-    let x789 = x241 + u3 * (x786 - x787 + x788) - x775 * pr123 - x7 * x772;
-    let x790 = ie22 * x789;
-    let x791 = x251 - x252 + x790;
-    let x792 = ie33 * x780;
-    let x793 = ie31 * x776;
-    let x794 = x4 * x275;
-    let x795 = x225 + x794;
-    let x796 = x5 * x275;
-    let x797 = x236 - x796;
-    let x798 = x771 - x270 * pr37 - x273 * pr57;
-    let x799 = x10 * x795;
-    let x800 = x236 + x774 - x796;
-    let x801 = if11
-        * (u7 * x268 - x6 * x798 - u3 * (x764 - x765 + x799) + x800 * pr124
-            - x224 * x268);
-    let x802 = x277 + x801;
-    let x803 = x14 * x795;
-    let x804 = u3 * (x786 - x787 + x803);
-    let x805 = x800 * pr123;
-    let x806 = x7 * x798;
-    let x807 = x241 + x804 - x805 - x806;
-    let x808 = u4 + x225 + x794;
-    let x809 = x226 - x228 + x269 + x749;
-    let x810 = u5 + x233 + x272;
-    let x811 = if11
-        * (u5 * x275 + u3 * (x808 * pr26 + x5 * x809) - x810 * pr99 + x222 * x268);
-    let x812 = x2 * x564;
-    let x813 = u4 * x319;
-    let x814 = x287 - x812 + x813;
-    let x815 = u3 * x451;
-    let x816 = u4 * pr2;
-    let x817 = x282 + x815 - x816;
-    let x818 = u4 * pr4;
-    let x819 = x283 + u3 * x449 + x818;
-    let x820 = x284 * pr58 - x405 * x817 - x319 * x819;
-    let x821 = x819 * pr4;
-    let x822 = x817 * pr2;
-    let x823 = x285 + x821 - x822;
-    let x824 = x817 * pr5;
-    let x825 = x819 * pr9;
-    let x826 = x286 + x824 - x825;
-    let x827 = x33 * x817 + x34 * x819;
-    let pr364 = x34 * x817;
-    let x828 = pr364;
-    let x829 = x33 * x819;
-    let x830 = x828 - x829;
-    let x831 = x32 * x284 + x31 * x830;
-    let x832 = x31 * x284 - x32 * x830;
-    let x833 = x820 * pr4;
-    let x834 = x319 * x823;
-    let x835 = x827 * pr9;
-    let x836 = x32 * x831;
-    let x837 = x31 * x832;
-    let x838 = u9 + x836 + x837;
-    let x839 = u4 * (x585 + x586 + x34 * x826 + x835) + u9 * x817 - x838 * pr101
-        - u3 * (x287 - x812 + x813 + x833 + x834);
-    let pr125 = u4 * x44;
-    let x840 = pr125;
-    let x841 = x44 * x823;
-    let x842 = x840 + x841;
-    let x843 = x41 * pr88;
-    let x844 = x41 * x820;
-    let x845 = x44 * x827;
-    let x846 = x31 * x831;
-    let x847 = x32 * x832;
-    let x848 = u3 * (x3 * x842 + x843 - x844) - u4 * (u5 * x44 + x845)
-        - u5 * (x846 - x847);
-    let x849 = x289 - ih33 * x819;
-    let pr209 = ih22 * x817;
-    let x850 = ih31 * x839 - ih11 * x848 + x817 * x849 + x819 * pr209;
-    let x851 = u5 * pr2;
-    let x852 = pr95;
-    let x853 = x851 + x852;
-    let x854 = x2 * x853;
-    let x855 = u5 * pr5;
-    let x856 = pr93;
-    let x857 = x855 - x856;
-    let x858 = x405 * x823;
-    let x859 = x820 * pr2;
-    let x860 = x827 * pr5;
-    let x861 = u4 * (x855 - x856 + x860 - x33 * x826) + u9 * x819 - x838 * pr61
-        - u3 * (x3 * pr36 - u4 * x405 - x854 - x858 + x859);
-    let pr356 = ih31 * x819;
-    let x862 = pr356;
-    let x863 = x288 - x862;
-    let x864 = ih22 * x861;
-    let x865 = x284 * x849;
-    let x866 = x819 * x863;
-    let x867 = x864 - x865 - x866;
-    let x868 = ih33 * x839;
-    let x869 = ih31 * x848;
-    let x870 = x284 * pr209;
-    let x871 = x817 * x863;
-    let x872 = x868 - x869 + x870 - x871;
-    let x873 = u4 * x334;
-    let x874 = x3 * x612;
-    let x875 = x2 * x624;
-    let x876 = u9 + u10;
-    let x877 = u3 * x455;
-    let x878 = u5 * pr0;
-    let x879 = u4 * x423;
-    let x880 = x38 * x876;
-    let x881 = x877 + x878 - x879 - x880;
-    let x882 = x37 * x876;
-    let x883 = x882 + u3 * x453 + u4 * x326 + u5 * pr3;
-    let x884 = x326 * x883;
-    let x885 = x423 * x881;
-    let x886 = x296 + x884 - x885;
-    let x887 = x62 * x295 - x334 * x883 + x429 * x881;
-    let x888 = x883 * pr3;
-    let x889 = x881 * pr0;
-    let x890 = x297 - x888 - x889;
-    let x891 = x331 * x883;
-    let x892 = x427 * x881;
-    let x893 = x298 + x891 + x892;
-    let x894 = x295 * pr31 + x325 * x883 - x421 * x881;
-    let x895 = x295 * pr32 - x324 * x883 + x422 * x881;
-    let x896 = x38 * x883;
-    let x897 = x37 * x881;
-    let x898 = x896 + x897;
-    let x899 = x35 * x898;
-    let x900 = x299 - x899;
-    let x901 = x36 * x898;
-    let x902 = x300 + x901;
-    let x903 = x35 * x902;
-    let x904 = x36 * x900;
-    let x905 = u9 * (u11 + x903 + x904) + u10 * (2.0 * u11 + x292 + x293 - x294);
-    let x906 = x334 * x886;
-    let x907 = x326 * x887;
-    let x908 = x893 * pr3;
-    let x909 = x331 * x890;
-    let x910 = x324 * x894;
-    let x911 = x325 * x895;
-    let x912 = u3 * (x873 + x874 - x875 + x906 + x907) + u5 * (x610 - x611 + x910 + x911)
-        - u11 * x881 - u4 * (x699 + x700 - x701 + x908 + x909) - x38 * x905;
-    let x913 = x3 * x615;
-    let x914 = x2 * x631;
-    let x915 = u4 * x62;
-    let x916 = x62 * x886;
-    let x917 = x56 * x887;
-    let x918 = x52 * x893;
-    let x919 = x59 * x890;
-    let x920 = x894 * pr32;
-    let x921 = x895 * pr31;
-    let x922 = x36 * x902;
-    let x923 = x35 * x900;
-    let x924 = u4 * (x703 - x704 + x705 + x918 - x919) + u9 * (x922 - x923) + u10 * x898
-        - u5 * (x613 + x614 + x920 - x921) - u3 * (x913 + x914 + x915 + x916 - x917);
-    let pr361 = ij31 * x883;
-    let x925 = pr361;
-    let x926 = x304 + x925;
-    let x927 = ij11 * x912;
-    let x928 = ij31 * x924;
-    let x929 = x881 * x926;
-    let pr213 = ij22 * x295;
-    let x930 = x881 * pr213;
-    let x931 = x927 + x928 + x929 - x930;
-    let x932 = x37 * x609;
-    let x933 = u11 * pr3;
-    let x934 = x932 + x933;
-    let x935 = x37 * x615;
-    let x936 = u11 * pr33;
-    let x937 = x935 - x936;
-    let x938 = x32 * x937;
-    let x939 = x301 + x938;
-    let x940 = x31 * x937;
-    let x941 = x302 - x940;
-    let x942 = u5 * x423;
-    let x943 = x5 * x939;
-    let x944 = x4 * x941;
-    let x945 = x942 + x943 - x944;
-    let x946 = x3 * x934;
-    let x947 = x2 * x945;
-    let x948 = u5 * x427;
-    let x949 = x4 * x939;
-    let x950 = x5 * x941;
-    let x951 = x423 * x887;
-    let x952 = x429 * x886;
-    let x953 = x893 * pr0;
-    let x954 = x427 * x890;
-    let x955 = x422 * x894;
-    let x956 = x421 * x895;
-    let x957 = u4 * (x948 - x949 - x950 - x953 - x954) + u11 * x883
-        - u5 * (x932 + x933 + x955 + x956) - u3 * (x946 - x947 + u4 * x429 + x951 + x952)
-        - x37 * x905;
-    let x958 = ij11 * x883;
-    let x959 = x303 + x958;
-    let x960 = ij22 * x957;
-    let x961 = x295 * x959;
-    let x962 = x883 * x926;
-    let x963 = x960 + x961 - x962;
-    let pr359 = ij22 * x881;
-    let x964 = ij31 * x912 + ij33 * x924 + x883 * pr359 - x881 * x959;
-    let x965 = x44 * x850;
-    let x966 = x2 * pr13;
-    let x967 = x3 * x356 + x966;
-    let x968 = x2 * pr16 + x3 * x360;
-    let x969 = x2 * pr43 - x3 * x364;
-    let x970 = x3 * x368 - x2 * x369;
-    let x971 = x15 * ir0;
-    let x972 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x971;
-    let x973 = x3 * ir0;
-    let pr140 = x6 * x15;
-    let x974 = pr140 * ir0;
-    let pr317 = x10 * x15;
-    let x975 = pr317 * ir0;
-    let x976 = u7 * x11;
-    let x977 = u7 * x15;
-    let x978 = x3 * x785;
-    let x979 = x513 * pr72;
-    let x980 = x978 + x979;
-    let x981 = d4_flexible_rider * pr125;
-    let x982 = d4_flexible_rider * pr58;
-    let x983 = l3 * x14;
-    let x984 = x90 + x983;
-    let x985 = x2 * pr36;
-    let x986 = x56 * pr113;
-    let x987 = x59 * pr113;
-    let x988 = x31 * pr146;
-    let x989 = x32 * pr146;
-    let x990 = x106 * pr24;
-    let x991 = x107 * pr24;
-    let x992 = x177 - x34 * x74;
-    let x993 = x64 + x990;
-    let x994 = x68 + x991;
-    let x995 = u3 * x14;
-    let x996 = ie11 * x10;
-    let x997 = ie31 * pr26;
-    let x998 = x996 - x997;
-    let x999 = ie31 * x10;
-    let x1000 = ie33 * pr26;
-    let x1001 = x999 - x1000;
-    let x1002 = ih11 * pr58;
-    let x1003 = ij33 * x62;
-    let x1004 = ic33 * x187;
-    let x1005 = x199 + x1004;
-    let x1006 = x189 * x1005;
-    let x1007 = ic11 * x188;
-    let x1008 = x203 + x1007;
-    let x1009 = x187 * x201;
-    let x1010 = x188 * x1008;
-    let x1011 = x188 * x204;
-    let x1012 = x187 * x1005;
-    let x1013 = pr21 * pr29;
-    let x1014 = pr6 * pr21;
-    let x1015 = x187 * x244;
-    let x1016 = x840 - x41 * pr10;
-    let x1017 = x44 * x1016;
-    let x1018 = x56 * pr10 - u4 * x59;
-    let x1019 = x62 * x1018;
-    let x1020 = x14 * x222;
-    let x1021 = x10 * x223;
-    let x1022 = ie31 * x223.powi(2i32);
-    let x1023 = x224 * pr176;
-    let pr175 = ie11 * x223;
-    let x1024 = x224 * pr175;
-    let x1025 = x223 * pr272;
-    let x1026 = ie11 * x223.powi(2i32);
-    let x1027 = x222 * x244;
-    let x1028 = x10 * x268;
-    let x1029 = x1020 + x1028;
-    let x1030 = x1021 - x1028;
-    let x1031 = x222 * pr133;
-    let x1032 = x233 - x272;
-    let x1033 = u3 * x111;
-    let x1034 = u4 * x106;
-    let x1035 = u5 * x55;
-    let x1036 = x1033 + x1034 + x1035;
-    let x1037 = d5_flexible_rider * pr2;
-    let x1038 = ij33 * x111;
-    let pr324 = fcl * x310;
-    let x1039 = pr82 * pr324;
-    let x1040 = fcl * x307 * pr71;
-    let x1041 = ie11 * pr54;
-    let x1042 = ie31 * x4;
-    let x1043 = ie31 * pr54;
-    let x1044 = ih11 * x44;
-    let x1045 = ih31 * x44;
-    let x1046 = ij33 * x59;
-    let x1047 = d5_flexible_rider * pr5;
-    let x1048 = ij33 * x106;
-    let x1049 = ij33 * x55;
-    let x1050 = ij31 * x38;
-    let x1051 = x111 * pr24;
-    let x1052 = 2.0 * pr167 + 2.0 * (x96 * pr10);
-    let x1053 = 2.0 * x125 - 2.0 * x136;
-    let x1054 = x4 * pr102;
-    let x1055 = x192 * pr34;
-    let x1056 = x192 * pr26;
-    let x1057 = x3 * x204;
-    let x1058 = x7 * x11;
-    let x1059 = pr140;
-    let pr313 = x7 * x15;
-    let x1060 = pr313;
-    let x1061 = x458 - x1060;
-    let x1062 = u5 * x1061;
-    let x1063 = x15 * x248;
-    let x1064 = x223 * x261;
-    let x1065 = x244 * pr28;
-    let x1066 = x224 * x257;
-    let x1067 = x11 * x248;
-    let x1068 = x222 * x261;
-    let x1069 = x15 * x244;
-    let x1070 = x223 * x257;
-    let x1071 = x59 * x63;
-    let x1072 = x189 * x213;
-    let pr131 = ic22 * x189;
-    let x1073 = x5 * pr131;
-    let x1074 = x194 + x195 - 2.0 * pr10;
-    let x1075 = ic22 * x1074;
-    let x1076 = x5 * x201;
-    let x1077 = x188 * x210;
-    let x1078 = x187 * x213;
-    let x1079 = x4 * x204;
-    let pr132 = id22 * x214;
-    let x1080 = x5 * pr132;
-    let x1081 = x223 * x267;
-    let x1082 = x248 * pr6;
-    let x1083 = u7 * pr29;
+    let x736 = x212 + u3 * (x733 - x734 + x735) - x722 * pr123 - x7 * x719;
+    let x737 = ie22 * x736;
+    let x738 = x220 - x221 + x737;
+    let x739 = ie33 * x727;
+    let x740 = ie31 * x723;
+    let x741 = x4 * x242;
+    let x742 = x196 + x741;
+    let x743 = x5 * x242;
+    let x744 = x207 - x743;
+    let x745 = x718 - x237 * pr37 - x240 * pr57;
+    let x746 = x9 * x742;
+    let x747 = x207 + x721 - x743;
+    let x748 = if11
+        * (u7 * x235 - x6 * x745 - u3 * (x711 - x712 + x746) + x747 * pr124
+            - x195 * x235);
+    let x749 = x244 + x748;
+    let x750 = x12 * x742;
+    let x751 = u3 * (x733 - x734 + x750);
+    let x752 = x747 * pr123;
+    let x753 = x7 * x745;
+    let x754 = x212 + x751 - x752 - x753;
+    let x755 = u4 + x196 + x741;
+    let x756 = x197 - x199 + x236 + pr88;
+    let x757 = u5 + x204 + x239;
+    let x758 = if11
+        * (u5 * x242 + u3 * (x755 * pr26 + x5 * x756) - x757 * pr99 + x193 * x235);
+    let x759 = x2 * x515;
+    let x760 = u4 * x280;
+    let x761 = x251 - x759 + x760;
+    let x762 = u3 * x406;
+    let x763 = u4 * pr2;
+    let x764 = pr101 + x762 - x763;
+    let x765 = u4 * pr4;
+    let x766 = pr61 + u3 * x404 + x765;
+    let x767 = x248 * pr58 - x362 * x764 - x280 * x766;
+    let x768 = x766 * pr4;
+    let x769 = x764 * pr2;
+    let x770 = x249 + x768 - x769;
+    let x771 = x764 * pr5;
+    let x772 = x766 * pr9;
+    let x773 = x250 + x771 - x772;
+    let x774 = x27 * x764 + x28 * x766;
+    let pr364 = x28 * x764;
+    let x775 = x27 * x766;
+    let x776 = pr364 - x775;
+    let x777 = x26 * x248 + x25 * x776;
+    let x778 = x25 * x248 - x26 * x776;
+    let x779 = x767 * pr4;
+    let x780 = x280 * x770;
+    let x781 = x774 * pr9;
+    let x782 = x26 * x777;
+    let x783 = x25 * x778;
+    let x784 = u9 + x782 + x783;
+    let x785 = u4 * (x536 + pr92 + x28 * x773 + x781) + u9 * x764 - x784 * pr101
+        - u3 * (x251 - x759 + x760 + x779 + x780);
+    let pr125 = u4 * x34;
+    let x786 = x34 * x770;
+    let x787 = pr125 + x786;
+    let x788 = x33 * pr88;
+    let x789 = x33 * x767;
+    let x790 = x34 * x774;
+    let x791 = x25 * x777;
+    let x792 = x26 * x778;
+    let x793 = u3 * (x3 * x787 + x788 - x789) - u4 * (u5 * x34 + x790)
+        - u5 * (x791 - x792);
+    let x794 = x253 - ih33 * x766;
+    let pr209 = ih22 * x764;
+    let x795 = ih31 * x785 - ih11 * x793 + x764 * x794 + x766 * pr209;
+    let x796 = u5 * pr2;
+    let x797 = x796 + pr95;
+    let x798 = x2 * x797;
+    let x799 = u5 * pr5;
+    let x800 = x799 - pr93;
+    let x801 = x362 * x770;
+    let x802 = x767 * pr2;
+    let x803 = x774 * pr5;
+    let x804 = u4 * (x799 - pr93 + x803 - x27 * x773) + u9 * x766 - x784 * pr61
+        - u3 * (x3 * pr36 - u4 * x362 - x798 - x801 + x802);
+    let pr356 = ih31 * x766;
+    let x805 = x252 - pr356;
+    let x806 = ih22 * x804;
+    let x807 = x248 * x794;
+    let x808 = x766 * x805;
+    let x809 = x806 - x807 - x808;
+    let x810 = ih33 * x785;
+    let x811 = ih31 * x793;
+    let x812 = x248 * pr209;
+    let x813 = x764 * x805;
+    let x814 = x810 - x811 + x812 - x813;
+    let x815 = u4 * x295;
+    let x816 = x3 * x562;
+    let x817 = x2 * x574;
+    let x818 = u9 + u10;
+    let x819 = u3 * x410;
+    let x820 = u5 * pr0;
+    let x821 = u4 * x380;
+    let x822 = x32 * x818;
+    let x823 = x819 + x820 - x821 - x822;
+    let x824 = x31 * x818;
+    let x825 = x824 + u3 * x408 + u4 * x287 + u5 * pr3;
+    let x826 = x287 * x825;
+    let x827 = x380 * x823;
+    let x828 = x259 + x826 - x827;
+    let x829 = x49 * x258 - x295 * x825 + x386 * x823;
+    let x830 = x825 * pr3;
+    let x831 = x823 * pr0;
+    let x832 = x260 - x830 - x831;
+    let x833 = x292 * x825;
+    let x834 = x384 * x823;
+    let x835 = x261 + x833 + x834;
+    let x836 = x258 * pr31 + x286 * x825 - x378 * x823;
+    let x837 = x258 * pr32 - x285 * x825 + x379 * x823;
+    let x838 = x32 * x825;
+    let x839 = x31 * x823;
+    let x840 = x838 + x839;
+    let x841 = x29 * x840;
+    let x842 = x262 - x841;
+    let x843 = x30 * x840;
+    let x844 = x263 + x843;
+    let x845 = x29 * x844;
+    let x846 = x30 * x842;
+    let x847 = u9 * (u11 + x845 + x846) + u10 * (2.0 * u11 + x255 + x256 - x257);
+    let x848 = x295 * x828;
+    let x849 = x287 * x829;
+    let x850 = x835 * pr3;
+    let x851 = x292 * x832;
+    let x852 = x285 * x836;
+    let x853 = x286 * x837;
+    let x854 = u3 * (x815 + x816 - x817 + x848 + x849) + u5 * (x560 - x561 + x852 + x853)
+        - u11 * x823 - u4 * (x649 + x650 - x651 + x850 + x851) - x32 * x847;
+    let x855 = x3 * x565;
+    let x856 = x2 * x581;
+    let x857 = u4 * x49;
+    let x858 = x49 * x828;
+    let x859 = x43 * x829;
+    let x860 = x39 * x835;
+    let x861 = x46 * x832;
+    let x862 = x836 * pr32;
+    let x863 = x837 * pr31;
+    let x864 = x30 * x844;
+    let x865 = x29 * x842;
+    let x866 = u4 * (x653 - x654 + x655 + x860 - x861) + u9 * (x864 - x865) + u10 * x840
+        - u5 * (x563 + x564 + x862 - x863) - u3 * (x855 + x856 + x857 + x858 - x859);
+    let pr361 = ij31 * x825;
+    let x867 = x267 + pr361;
+    let x868 = ij11 * x854;
+    let x869 = ij31 * x866;
+    let x870 = x823 * x867;
+    let pr213 = ij22 * x258;
+    let x871 = x823 * pr213;
+    let x872 = x868 + x869 + x870 - x871;
+    let x873 = x31 * x559;
+    let x874 = u11 * pr3;
+    let x875 = x873 + x874;
+    let x876 = x31 * x565;
+    let x877 = u11 * pr33;
+    let x878 = x876 - x877;
+    let x879 = x26 * x878;
+    let x880 = x264 + x879;
+    let x881 = x25 * x878;
+    let x882 = x265 - x881;
+    let x883 = u5 * x380;
+    let x884 = x5 * x880;
+    let x885 = x4 * x882;
+    let x886 = x883 + x884 - x885;
+    let x887 = x3 * x875;
+    let x888 = x2 * x886;
+    let x889 = u5 * x384;
+    let x890 = x4 * x880;
+    let x891 = x5 * x882;
+    let x892 = x380 * x829;
+    let x893 = x386 * x828;
+    let x894 = x835 * pr0;
+    let x895 = x384 * x832;
+    let x896 = x379 * x836;
+    let x897 = x378 * x837;
+    let x898 = u4 * (x889 - x890 - x891 - x894 - x895) + u11 * x825
+        - u5 * (x873 + x874 + x896 + x897) - u3 * (x887 - x888 + u4 * x386 + x892 + x893)
+        - x31 * x847;
+    let x899 = ij11 * x825;
+    let x900 = x266 + x899;
+    let x901 = ij22 * x898;
+    let x902 = x258 * x900;
+    let x903 = x825 * x867;
+    let x904 = x901 + x902 - x903;
+    let pr359 = ij22 * x823;
+    let x905 = ij31 * x854 + ij33 * x866 + x825 * pr359 - x823 * x900;
+    let x906 = x34 * x795;
+    let x907 = x2 * pr13;
+    let x908 = x3 * x317 + x907;
+    let x909 = x2 * pr16 + x3 * x319;
+    let x910 = x2 * pr43 - x3 * x322;
+    let x911 = x3 * x326 - x2 * x327;
+    let x912 = x13 * ir0;
+    let x913 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x912;
+    let x914 = x3 * ir0;
+    let pr140 = x6 * x13;
+    let x915 = pr140 * ir0;
+    let pr317 = x9 * x13;
+    let x916 = pr317 * ir0;
+    let x917 = u7 * x10;
+    let x918 = u7 * x13;
+    let x919 = x3 * x732;
+    let x920 = x465 * pr72;
+    let x921 = x919 + x920;
+    let x922 = d4_flexible_rider * pr125;
+    let x923 = d4_flexible_rider * pr58;
+    let x924 = l3 * x12;
+    let x925 = x76 + x924;
+    let x926 = x2 * pr36;
+    let x927 = x43 * pr113;
+    let x928 = x46 * pr113;
+    let x929 = x25 * pr146;
+    let x930 = x26 * pr146;
+    let x931 = x92 * pr24;
+    let x932 = x93 * pr24;
+    let x933 = x159 - x28 * x61;
+    let x934 = x51 + x931;
+    let x935 = x55 + x932;
+    let x936 = u3 * x12;
+    let x937 = ie11 * x9;
+    let x938 = ie31 * pr26;
+    let x939 = x937 - x938;
+    let x940 = ie31 * x9;
+    let x941 = ie33 * pr26;
+    let x942 = x940 - x941;
+    let x943 = ih11 * pr58;
+    let x944 = ij33 * x49;
+    let x945 = ic33 * x165;
+    let x946 = x176 + x945;
+    let x947 = x167 * x946;
+    let x948 = ic11 * x166;
+    let x949 = x180 + x948;
+    let x950 = x165 * x178;
+    let x951 = x166 * x949;
+    let x952 = x166 * x181;
+    let x953 = x165 * x946;
+    let x954 = pr21 * pr29;
+    let x955 = pr6 * pr21;
+    let x956 = x165 * x215;
+    let x957 = pr125 - x33 * pr10;
+    let x958 = x34 * x957;
+    let x959 = x43 * pr10 - u4 * x46;
+    let x960 = x49 * x959;
+    let x961 = x12 * x193;
+    let x962 = x9 * x194;
+    let x963 = ie31 * x194.powi(2);
+    let x964 = x195 * pr176;
+    let pr175 = ie11 * x194;
+    let x965 = x195 * pr175;
+    let x966 = x194 * pr272;
+    let x967 = ie11 * x194.powi(2);
+    let x968 = x193 * x215;
+    let x969 = x9 * x235;
+    let x970 = x961 + x969;
+    let x971 = x962 - x969;
+    let x972 = x193 * pr133;
+    let x973 = x204 - x239;
+    let x974 = u3 * x97;
+    let x975 = u4 * x92;
+    let x976 = u5 * x42;
+    let x977 = x974 + x975 + x976;
+    let x978 = d5_flexible_rider * pr2;
+    let x979 = ij33 * x97;
+    let pr324 = fcl * x273;
+    let x980 = pr82 * pr324;
+    let x981 = fcl * x270 * pr71;
+    let x982 = ie11 * pr54;
+    let x983 = ie31 * x4;
+    let x984 = ie31 * pr54;
+    let x985 = ih11 * x34;
+    let x986 = ih31 * x34;
+    let x987 = ij33 * x46;
+    let x988 = d5_flexible_rider * pr5;
+    let x989 = ij33 * x92;
+    let x990 = ij33 * x42;
+    let x991 = ij31 * x32;
+    let x992 = x97 * pr24;
+    let x993 = 2.0 * pr167 + 2.0 * (x82 * pr10);
+    let x994 = 2.0 * x111 - 2.0 * x121;
+    let x995 = x4 * pr102;
+    let x996 = x170 * pr34;
+    let x997 = x170 * pr26;
+    let x998 = x3 * x181;
+    let x999 = x7 * x10;
+    let pr313 = x7 * x13;
+    let x1000 = x413 - pr313;
+    let x1001 = u5 * x1000;
+    let x1002 = x13 * x217;
+    let x1003 = x194 * x229;
+    let x1004 = x215 * pr28;
+    let x1005 = x195 * x225;
+    let x1006 = x10 * x217;
+    let x1007 = x193 * x229;
+    let x1008 = x13 * x215;
+    let x1009 = x194 * x225;
+    let x1010 = x46 * x50;
+    let x1011 = x167 * x188;
+    let pr131 = ic22 * x167;
+    let x1012 = x5 * pr131;
+    let x1013 = x171 + x172 - 2.0 * pr10;
+    let x1014 = ic22 * x1013;
+    let x1015 = x5 * x178;
+    let x1016 = x166 * x186;
+    let x1017 = x165 * x188;
+    let x1018 = x4 * x181;
+    let pr132 = id22 * x189;
+    let x1019 = x5 * pr132;
+    let x1020 = x194 * x234;
+    let x1021 = x217 * pr6;
+    let x1022 = u7 * pr29;
     let pr314 = x7 * pr11;
-    let x1084 = pr314;
-    let x1085 = x5 * x244;
-    let x1086 = x224 * x264;
-    let x1087 = x248 * pr29;
-    let x1088 = x222 * x267;
-    let x1089 = x223 * x264;
-    let x1090 = x56.powi(2i32);
-    let x1091 = x56 * pr32;
-    let x1092 = ic22 * x188;
-    let x1093 = id22 * x188;
-    let x1094 = x7 * x10;
-    let x1095 = x6 * x14;
-    let x1096 = x1094 + x1095;
-    let x1097 = x6.powi(2i32);
-    let x1098 = x6 * pr133;
-    let x1099 = pr36;
-    let x1100 = x52 * x62;
-    let x1101 = ie33 * x223;
-    let x1102 = ie33 * x222;
-    let x1103 = if11 * x268;
-    let x1104 = pr273;
-    let pr269 = id22 * x192;
-    let x1105 = x2 * pr269;
-    let pr270 = id22 * x1074;
-    let x1106 = pr270;
-    let x1107 = x44.powi(2i32) + x41.powi(2i32);
-    let pr183 = x2 * x96;
-    let x1108 = pr183;
-    let x1109 = rr * x2 - x1108;
-    let pr339 = l6 * x449;
-    let x1110 = pr339;
-    let x1111 = x77 - x575 - x1110;
-    let x1112 = l7 * x453;
-    let x1113 = d5_flexible_rider * x449;
-    let x1114 = x66 - x575 + x1112 - x1113;
-    let x1115 = x15.powi(2i32) * ir0;
-    let x1116 = lam_3 + lam_5;
-    let x1117 = lam_2 + lam_4;
-    let pr122 = u3.powi(2i32) * x3;
-    let x1118 = x1109 * pr122;
-    let pr376 = x93 * pr88;
-    let x1119 = x96 * pr21 + 2.0 * pr376 - x3 * x479;
-    let pr121 = u3.powi(2i32) * x2;
-    let x1120 = x1109 * pr121;
-    let x1121 = x476 - x1120;
-    let x1122 = x2 * (x475 - x477 + x1120) + x3 * (2.0 * x482 + x1118);
-    let x1123 = x25 + x121 + x122 - x522;
-    let x1124 = x1123 * pr122;
-    let x1125 = x533 - x1124;
-    let x1126 = x350 * pr21;
-    let x1127 = x23 * pr88;
-    let x1128 = l3 * x766 - l4 * (x4 * pr21 + x2 * pr11) + x488 * pr21 + pr13 * pr18
-        - x2 * x521 + x1126 + d3 * x766 + x15 * pr126 - x1127;
-    let x1129 = x1123 * pr121;
-    let x1130 = x506 + x1129;
-    let x1131 = x2 * (x502 + x505 - x507 - x1129) - x3 * (x534 + x535 + x1124);
-    let x1132 = x25 - x522;
-    let x1133 = x1132 * pr122;
-    let x1134 = x558 + x1133;
-    let x1135 = pr16 * pr18 + x1126 - x1127 + x360 * pr21 - x2 * x549
-        + d3 * (x764 - x765 + x977);
-    let x1136 = x1132 * pr121;
-    let x1137 = x544 - x1136;
-    let x1138 = x2 * (x541 + x543 - x545 - x1136) - x3 * (x141 - x557 + x1133);
-    let x1139 = l6 * x814;
-    let x1140 = x337 * pr21;
-    let x1141 = pr35 * pr169;
-    let pr329 = u9 * x451;
-    let x1142 = pr18 * pr43 + l5 * (x843 + x44 * pr21) + x1139 - x364 * pr21 + x2 * x572
-        - x1140 + l6 * pr329 - x1141;
-    let x1143 = x1111 * pr121;
-    let x1144 = x601 - x1143;
-    let x1145 = x1111 * pr122;
-    let x1146 = x598 + x1145;
-    let x1147 = x3 * (x153 + x597 - x1145) - x2 * (x600 - x602 + x603 + x604 + x1143);
-    let x1148 = d5_flexible_rider * x814;
-    let x1149 = u3
-        * (x1140 + x1141 + l7 * (x873 + x874 - x875) - l8 * (x913 + x914 + x915)
-            + x3 * x642 - x369 * pr18 - x2 * x655 - x451 * x658 - x449 * pr79
-            + u10 * (x63 * pr24 - l8 * x111) - x1148 - x455 * pr20)
-        - (x1139 + x83 * x814 - x1148) * pr40;
-    let x1150 = (x1110 - x1113 + x83 * x449) * pr40;
-    let x1151 = x1150 - u3 * x1114;
-    let x1152 = x1151 * pr10;
-    let x1153 = x737 + x1152;
-    let x1154 = x1151 * pr7;
-    let x1155 = x720 - x1154;
-    let x1156 = x2 * (x165 + x736 + x738 + x739 - x740 + x741 - x742 - x743 - x1152)
-        + x3 * (x164 + x721 + x722 + x723 + x724 - x725 + x726 - x1154);
-    let x1157 = x1110 + x2 * x320;
-    let x1158 = x25 + x121 - x2 * x343;
-    let pr349 = mh * x1157;
-    let pr353 = mj * x1114;
-    let pr261 = me * x1158;
-    let pr264 = mf * x1132;
-    let x1159 = x2 * pr70 + x2 * pr62 + pr349 - pr353 - pr261 - pr264;
-    let pr263 = mf * x968;
-    let pr348 = mh * x969;
-    let x1160 = x373 * pr15 + x967 * pr172 + x1 * pr263 + x970 * pr135 - x1 * pr348;
-    let pr173 = me * x348;
-    let x1161 = pr173;
-    let pr262 = mf * x143;
-    let x1162 = pr262;
-    let x1163 = x313 + x1161 + x1162 - mj * x399 + mh * x386;
-    let x1164 = pr13 * pr41 + x3 * pr19;
-    let pr321 = x15 * pr22;
-    let x1165 = x1164 * pr172 + x1 * pr321;
-    let x1166 = x3 * x168 - x2 * x411;
-    let pr386 = x451 * pr17;
-    let x1167 = x1 * pr386;
-    let x1168 = x1167 + x1166 * pr135;
-    let x1169 = x3 * x175 - x2 * x418;
-    let x1170 = x93 * pr7;
-    let x1171 = 2.0 * (u5 * x93) + x1170;
-    let x1172 = x480 + u4.powi(2i32) * x93 + x1171 * pr7;
-    let pr157 = u3 * x96;
-    let x1173 = x477 + u3 * (pr157 + 2.0 * (x93 * pr18) + 2.0 * (x96 * pr46));
-    let x1174 = 2.0 * (u4 * pr248) - x1171 * pr10;
-    let x1175 = x3 * x1172 - x2 * x1174;
-    let x1176 = x3 * x118;
-    let x1177 = x127 - x519 - x520 - x530 - x531 + x532 - u3 * (x314 + x1176);
-    let x1178 = x527 + x528 + u4.powi(2i32) * x517 - x1177 * pr7;
-    let x1179 = x6 * pr11 + u7 * pr6;
-    let x1180 = pr18 * pr29 - x3 * x1179;
-    let x1181 = u4 * x23;
-    let x1182 = u5 * (x26 - x27);
-    let x1183 = d3 * x1180;
-    let x1184 = x505 - x507
+    let x1023 = x5 * x215;
+    let x1024 = x195 * x231;
+    let x1025 = x217 * pr29;
+    let x1026 = x193 * x234;
+    let x1027 = x194 * x231;
+    let x1028 = x43.powi(2);
+    let x1029 = x43 * pr32;
+    let x1030 = ic22 * x166;
+    let x1031 = id22 * x166;
+    let x1032 = x7 * x9;
+    let x1033 = x6 * x12;
+    let x1034 = x1032 + x1033;
+    let x1035 = x6.powi(2);
+    let x1036 = x6 * pr133;
+    let x1037 = x39 * x49;
+    let x1038 = ie33 * x194;
+    let x1039 = ie33 * x193;
+    let x1040 = if11 * x235;
+    let pr269 = id22 * x170;
+    let x1041 = x2 * pr269;
+    let pr270 = id22 * x1013;
+    let x1042 = x34.powi(2) + x33.powi(2);
+    let pr183 = x2 * x82;
+    let x1043 = rr * x2 - pr183;
+    let pr339 = l6 * x404;
+    let x1044 = x64 - x526 - pr339;
+    let x1045 = l7 * x408;
+    let x1046 = d5_flexible_rider * x404;
+    let x1047 = x53 - x526 + x1045 - x1046;
+    let x1048 = x13.powi(2) * ir0;
+    let x1049 = lam_3 + lam_5;
+    let x1050 = lam_2 + lam_4;
+    let pr122 = u3.powi(2) * x3;
+    let x1051 = x1043 * pr122;
+    let pr376 = x79 * pr88;
+    let x1052 = x82 * pr21 + 2.0 * pr376 - x3 * x434;
+    let pr121 = u3.powi(2) * x2;
+    let x1053 = x1043 * pr121;
+    let x1054 = x431 - x1053;
+    let x1055 = x2 * (x430 - x432 + x1053) + x3 * (2.0 * x437 + x1051);
+    let x1056 = x20 + x107 + x108 - x474;
+    let x1057 = x1056 * pr122;
+    let x1058 = x485 - x1057;
+    let x1059 = x311 * pr21;
+    let x1060 = x18 * pr88;
+    let x1061 = l3 * x713 - l4 * (x4 * pr21 + x2 * pr11) + x443 * pr21 + pr13 * pr18
+        - x2 * x473 + x1059 + d3 * x713 + x13 * pr126 - x1060;
+    let x1062 = x1056 * pr121;
+    let x1063 = x459 + x1062;
+    let x1064 = x2 * (x455 + x458 - x460 - x1062) - x3 * (x486 + x487 + x1057);
+    let x1065 = x20 - x474;
+    let x1066 = x1065 * pr122;
+    let x1067 = x510 + x1066;
+    let x1068 = pr16 * pr18 + x1059 - x1060 + x319 * pr21 - x2 * x501
+        + d3 * (x711 - x712 + x918);
+    let x1069 = x1065 * pr121;
+    let x1070 = x496 - x1069;
+    let x1071 = x2 * (x493 + x495 - x497 - x1069) - x3 * (x125 - x509 + x1066);
+    let x1072 = l6 * x761;
+    let x1073 = x298 * pr21;
+    let x1074 = pr35 * pr169;
+    let pr329 = u9 * x406;
+    let x1075 = pr18 * pr43 + l5 * (x788 + x34 * pr21) + x1072 - x322 * pr21 + x2 * x523
+        - x1073 + l6 * pr329 - x1074;
+    let x1076 = x1044 * pr121;
+    let x1077 = x551 - x1076;
+    let x1078 = x1044 * pr122;
+    let x1079 = x548 + x1078;
+    let x1080 = x3 * (x136 + x547 - x1078) - x2 * (x550 - x552 + x553 + x554 + x1076);
+    let x1081 = d5_flexible_rider * x761;
+    let x1082 = u3
+        * (x1073 + x1074 + l7 * (x815 + x816 - x817) - l8 * (x855 + x856 + x857)
+            + x3 * x592 - x327 * pr18 - x2 * x605 - x406 * x608 - x404 * pr79
+            + u10 * (x50 * pr24 - l8 * x97) - x1081 - x410 * pr20)
+        - (x1072 + x70 * x761 - x1081) * pr40;
+    let x1083 = (pr339 - x1046 + x70 * x404) * pr40;
+    let x1084 = x1083 - u3 * x1047;
+    let x1085 = x1084 * pr10;
+    let x1086 = x685 + x1085;
+    let x1087 = x1084 * pr7;
+    let x1088 = x669 - x1087;
+    let x1089 = x2 * (x147 + x684 + x686 + x687 - x688 + x689 - x690 - x691 - x1085)
+        + x3 * (x146 + x670 + x671 + x672 + x673 - x674 + x675 - x1087);
+    let x1090 = pr339 + x2 * x281;
+    let x1091 = x20 + x107 - x2 * x304;
+    let pr349 = mh * x1090;
+    let pr353 = mj * x1047;
+    let pr261 = me * x1091;
+    let pr264 = mf * x1065;
+    let x1092 = x2 * pr70 + x2 * pr62 + pr349 - pr353 - pr261 - pr264;
+    let pr263 = mf * x909;
+    let pr348 = mh * x910;
+    let x1093 = x330 * pr15 + x908 * pr172 + x1 * pr263 + x911 * pr135 - x1 * pr348;
+    let pr173 = me * x309;
+    let pr262 = mf * x127;
+    let x1094 = x275 + pr173 + pr262 - mj * x356 + mh * x343;
+    let x1095 = pr13 * pr41 + x3 * pr19;
+    let pr321 = x13 * pr22;
+    let x1096 = x1095 * pr172 + x1 * pr321;
+    let x1097 = x3 * x150 - x2 * x368;
+    let pr386 = x406 * pr17;
+    let x1098 = x1 * pr386;
+    let x1099 = x1098 + x1097 * pr135;
+    let x1100 = x3 * x157 - x2 * x375;
+    let x1101 = x79 * pr7;
+    let x1102 = 2.0 * (u5 * x79) + x1101;
+    let x1103 = x435 + u4.powi(2) * x79 + x1102 * pr7;
+    let pr157 = u3 * x82;
+    let x1104 = x432 + u3 * (pr157 + 2.0 * (x79 * pr18) + 2.0 * (x82 * pr46));
+    let x1105 = 2.0 * (u4 * pr248) - x1102 * pr10;
+    let x1106 = x3 * x1103 - x2 * x1105;
+    let x1107 = x3 * x104;
+    let x1108 = x113 - x471 - x472 - x482 - x483 + x484 - u3 * (pr47 + x1107);
+    let x1109 = x479 + x480 + u4.powi(2) * x469 - x1108 * pr7;
+    let x1110 = x6 * pr11 + u7 * pr6;
+    let x1111 = pr18 * pr29 - x3 * x1110;
+    let x1112 = u4 * x18;
+    let x1113 = u5 * (x21 - x22);
+    let x1114 = d3 * x1111;
+    let x1115 = x458 - x460
         - u3
-            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1180
-                + u3 * (x27 + x123 - x124 - x139) + x3 * (x493 - x494)
-                - x3 * (x1182 + u7 * pr52) + x1183 + x2 * (u4 * x517 + x1181));
-    let x1185 = u4 * (x126 - x491 - x493 + x494 + x496 - x497) - x1177 * pr10;
-    let x1186 = x2 * x1185 + x3 * x1178;
-    let x1187 = x143 * pr7;
-    let x1188 = x134 - 2.0 * (pr16 * pr252) + x531 + x548 + x1187;
-    let x1189 = u4.powi(2i32) * x143;
-    let x1190 = x1188 * pr7;
-    let x1191 = x552 + x553 + x1189 + x1190;
-    let pr158 = u3 * x140;
-    let x1192 = u3
-        * (pr158 + x1183 + x3 * (x85 - x538) - x3 * (x86 + x1182)
-            + x2 * (u4 * x143 + x1181));
-    let x1193 = x543 - x545 - x1192;
-    let x1194 = x1188 * pr10 - u4 * (x85 - 2.0 * x86 + x497 - x538);
-    let x1195 = x3 * x1191 + x2 * x1194;
-    let x1196 = x3 * x587 - pr4 * pr18;
-    let x1197 = l6 * x1196;
-    let x1198 = x46 + x78 + x363;
-    let x1199 = u3
-        * (l5 * (x41 * pr18 + x44 * pr46) + x1197 + u3 * x1198 + x3 * (x590 + x591)
-            - x2 * (x981 + u4 * x317) + x3 * (x592 + x593));
-    let x1200 = x602 - x603 - x604 - x1199;
-    let x1201 = x3 * (x75 - x316);
+            * (l4 * (x5 * pr18 + x3 * pr12) + l3 * x1111
+                + u3 * (x22 + x109 - x110 - x123) + x3 * (x447 - x448)
+                - x3 * (x1113 + u7 * pr52) + x1114 + x2 * (u4 * x469 + x1112));
+    let x1116 = u4 * (x112 - x445 - x447 + x448 + x450 - x451) - x1108 * pr10;
+    let x1117 = x2 * x1116 + x3 * x1109;
+    let x1118 = x127 * pr7;
+    let x1119 = pr256 - 2.0 * (pr16 * pr252) + x483 + x500 + x1118;
+    let x1120 = u4.powi(2) * x127;
+    let x1121 = x1119 * pr7;
+    let x1122 = x504 + x505 + x1120 + x1121;
+    let pr158 = u3 * x124;
+    let x1123 = u3
+        * (pr158 + x1114 + x3 * (x71 - x490) - x3 * (x72 + x1113)
+            + x2 * (u4 * x127 + x1112));
+    let x1124 = x495 - x497 - x1123;
+    let x1125 = x1119 * pr10 - u4 * (x71 - 2.0 * x72 + x451 - x490);
+    let x1126 = x3 * x1122 + x2 * x1125;
+    let x1127 = x3 * x537 - pr4 * pr18;
+    let x1128 = l6 * x1127;
+    let x1129 = x35 + x65 + x321;
+    let x1130 = u3
+        * (l5 * (x33 * pr18 + x34 * pr46) + x1128 + u3 * x1129 + x3 * (x540 + x541)
+            - x2 * (x922 + u4 * x278) + x3 * (x542 + x543));
+    let x1131 = x552 - x553 - x554 - x1130;
+    let x1132 = x3 * (x62 - x277);
     let pr80 = l6 * pr5;
-    let x1202 = x570 - x571 + x583 - x584 - x596 - u3 * (x982 - x1201) + u9 * pr80;
-    let x1203 = u4 * (x588 + x589 + x590 + x591 + x592 + x593) - x1202 * pr10;
-    let x1204 = u4.powi(2i32) * x317;
-    let x1205 = x1202 * pr7;
-    let x1206 = x579 + x580 - x581 - x1204 + x1205;
-    let x1207 = x2 * x1203 - x3 * x1206;
-    let x1208 = x46 + x68 + x312 + x367;
-    let x1209 = x639 * pr40;
-    let x1210 = u4 * x328;
-    let x1211 = x638 * pr100;
-    let x1212 = d5_flexible_rider * x1196;
-    let x1213 = (x1197 + x83 * x1196 - x1212) * pr40;
-    let x1214 = u3
-        * (l7 * (x326 * pr18 - x3 * x702) + l8 * (x56 * pr18 + x3 * x706) + u3 * x1208
-            - x1209 + x3 * (x709 + x710) - x3 * (x711 - x712) + x3 * pr332 + x1212
-            - x2 * (x981 + x1210 - x1211) + x3 * (x592 + x717));
-    let x1215 = x165 + x738 + x739 - x740 + x741 - x742 - x743 + x1213 + x1214;
-    let x1216 = x3 * (x64 + x327);
-    let x1217 = x3 * (x45 + x311);
-    let x1218 = (x1201 - x3 * (x75 + x637) + x3 * pr338) * pr40;
-    let x1219 = x698 * pr40
+    let x1133 = x521 - x522 + x534 - x535 - x546 - u3 * (x923 - x1132) + u9 * pr80;
+    let x1134 = u4 * (x538 + x539 + x540 + x541 + x542 + x543) - x1133 * pr10;
+    let x1135 = u4.powi(2) * x278;
+    let x1136 = x1133 * pr7;
+    let x1137 = x530 + x531 - x532 - x1135 + x1136;
+    let x1138 = x2 * x1134 - x3 * x1137;
+    let x1139 = x35 + x55 + x274 + x325;
+    let x1140 = x589 * pr40;
+    let x1141 = u4 * x289;
+    let x1142 = x588 * pr100;
+    let x1143 = d5_flexible_rider * x1127;
+    let x1144 = (x1128 + x70 * x1127 - x1143) * pr40;
+    let x1145 = u3
+        * (l7 * (x287 * pr18 - x3 * x652) + l8 * (x43 * pr18 + x3 * x656) + u3 * x1139
+            - x1140 + x3 * (x659 + x660) - x3 * (x661 - x662) + x3 * pr332 + x1143
+            - x2 * (x922 + x1141 - x1142) + x3 * (x542 + x666));
+    let x1146 = x147 + x686 + x687 - x688 + x689 - x690 - x691 + x1144 + x1145;
+    let x1147 = x3 * (x51 + x288);
+    let x1148 = x3 * (pr337 + pr338);
+    let x1149 = (x1132 - x3 * (x62 + x587) + x3 * pr338) * pr40;
+    let x1150 = x648 * pr40
         + u3
-            * (x596 - x653 + x654 - x692 - x693 + x694 - x695 + x696 + x697 - x719
-                - x1218 - u3 * (x1216 - x1217));
-    let x1220 = u4
-        * (x592 - x707 + x708 + x709 + x710 - x711 + x712 + x713 + x715 + x717)
-        + x716 * pr100 + x2 * x1219;
-    let x1221 = u4 * (x1210 - x1211);
-    let x1222 = x3 * x1219;
-    let x1223 = x158 + x685 + x686 - x687 - x688 - x689 - x690 - x1221 - x1222;
-    let x1224 = x2 * x1220 - x3 * x1223;
-    let x1225 = x115 + x145 + x435 + mh * (x1 * x1198 - x317 * pr14)
-        + mj * (x1 * x1208 - x328 * pr14);
-    let pr347 = mh * x317;
-    let pr350 = mj * x328;
-    let x1226 = x313 + x1161 + x1162 - pr347 - pr350;
-    let x1227 = mc * (x103 + x96 * pr15) + mf * (x432 + x140 * pr15)
-        + me * (x431 + x375 * pr15) - mj * (x0 * x399 - x396 * pr15)
-        + mh * (x383 * pr15 + x0 * x386);
+            * (x546 - x603 + x604 - x642 - x643 + x644 - x645 + x646 + x647 - x668
+                - x1149 - u3 * (x1147 - x1148));
+    let x1151 = u4
+        * (x542 - x657 + x658 + x659 + x660 - x661 + x662 + pr332 + x664 + x666)
+        + x665 * pr100 + x2 * x1150;
+    let x1152 = u4 * (x1141 - x1142);
+    let x1153 = x3 * x1150;
+    let x1154 = x140 + x635 + x636 - x637 - x638 - x639 - x640 - x1152 - x1153;
+    let x1155 = x2 * x1151 - x3 * x1154;
+    let x1156 = x101 + x129 + x392 + mh * (x1 * x1129 - x278 * pr14)
+        + mj * (x1 * x1139 - x289 * pr14);
+    let pr347 = mh * x278;
+    let pr350 = mj * x289;
+    let x1157 = x275 + pr173 + pr262 - pr347 - pr350;
+    let x1158 = mc * (x89 + x82 * pr15) + mf * (x389 + x124 * pr15)
+        + me * (x388 + x332 * pr15) - mj * (x0 * x356 - x353 * pr15)
+        + mh * (x340 * pr15 + x0 * x343);
     let pr104 = mf * pr16;
-    let x1228 = x100 * pr104;
-    let pr49 = x4 * x129;
-    let pr50 = x5 * x129;
+    let x1159 = x86 * pr104;
+    let pr49 = x4 * x115;
+    let pr50 = x5 * x115;
     let pr260 = me * x7;
-    let x1229 = (pr15 * pr49 + x0 * pr50) * pr260 + x1228;
-    let x1230 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x411 + x408 * pr15);
-    let x1231 = x0 * x418 - x416 * pr15;
-    let x1232 = x0 * x427 + x423 * pr15;
-    let x1233 = x1083 - x1084;
-    let x1234 = x1054 + l3 * x1233 + u3 * x984 - pr11 * pr13 + d3 * x1233;
-    let x1235 = x534 + u5.powi(2i32) * pr13;
-    let x1236 = u4 * (2.0 * x499 + pr13 * pr57) + x5 * x1235 - x1234 * pr7
+    let x1160 = (pr15 * pr49 + x0 * pr50) * pr260 + x1159;
+    let x1161 = (x0 * pr5 + pr2 * pr15) * pr17 - mj * (x0 * x368 + x365 * pr15);
+    let x1162 = x0 * x375 - x373 * pr15;
+    let x1163 = x0 * x384 + x380 * pr15;
+    let x1164 = x1022 - pr314;
+    let x1165 = x995 + l3 * x1164 + u3 * x925 - pr11 * pr13 + d3 * x1164;
+    let x1166 = x486 + u5.powi(2) * pr13;
+    let x1167 = u4 * (2.0 * x453 + pr13 * pr57) + x5 * x1166 - x1165 * pr7
         - 2.0 * (pr12 * pr102);
     let pr110 = x5 * pr13;
-    let x1237 = u3
-        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x980 + l3 * x980 + pr46 * pr52
-            + x10 * pr126) + x4 * x1235 + 2.0 * (pr11 * pr102);
-    let x1238 = u7 * pr54;
-    let x1239 = x784 + x1238;
-    let x1240 = x503
-        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1239 + d3 * x1239 + u5 * pr52)
-        + x1234 * pr10;
-    let x1241 = x3 * x1236 - x2 * x1240;
-    let x1242 = x995 + 2.0 * x1083 - 2.0 * x1084;
-    let x1243 = d3
-        * (x7 * (x5 * (x486 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x1168 = u3
+        * (u3 * pr52 + pr18 * pr110 + pr19 * pr21 + d3 * x921 + l3 * x921 + pr46 * pr52
+            + x9 * pr126) + x4 * x1166 + 2.0 * (pr11 * pr102);
+    let x1169 = u7 * pr54;
+    let x1170 = x731 + x1169;
+    let x1171 = x456
+        + u4 * (u4 * pr19 + x5 * pr102 + l3 * x1170 + d3 * x1170 + u5 * pr52)
+        + x1165 * pr10;
+    let x1172 = x3 * x1167 - x2 * x1171;
+    let x1173 = x936 + 2.0 * x1022 - 2.0 * pr314;
+    let x1174 = d3
+        * (x7 * (x5 * (x441 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr311));
-    let pr258 = d3 * x1242;
-    let x1244 = pr7 * pr258;
-    let x1245 = x1243 - x1244;
-    let x1246 = pr46;
-    let x1247 = u7 * x10;
-    let x1248 = d3
-        * (u3 * (x978 + x979 + (u3 + x1246) * pr6 + x1247) + u5 * (x784 + 2.0 * x1238)
-            + u7.powi(2i32) * pr6) + u4 * d3 * pr225;
-    let x1249 = d3 * (u4 * (2.0 * x784 + x6 * x556) + pr253);
-    let x1250 = pr10 * pr258;
-    let x1251 = x1249 + x1250;
-    let x1252 = x3 * x1245 - x2 * x1251;
-    let x1253 = x437 - me * (x133 - x0 * x984);
+    let pr258 = d3 * x1173;
+    let x1175 = pr7 * pr258;
+    let x1176 = x1174 - x1175;
+    let x1177 = u7 * x9;
+    let x1178 = d3
+        * (u3 * (x919 + x920 + (u3 + pr46) * pr6 + x1177) + u5 * (x731 + 2.0 * x1169)
+            + u7.powi(2) * pr6) + u4 * d3 * pr225;
+    let x1179 = d3 * (u4 * (2.0 * x731 + x6 * x508) + pr253);
+    let x1180 = pr10 * pr258;
+    let x1181 = x1179 + x1180;
+    let x1182 = x3 * x1176 - x2 * x1181;
+    let x1183 = x394 - me * (x119 - x0 * x925);
     let pr130 = me * pr13;
-    let x1254 = x1228 + x100 * pr130;
-    let x1255 = x966 + pr19 * pr34;
+    let x1184 = x1159 + x86 * pr130;
+    let x1185 = x907 + pr19 * pr34;
     let pr278 = x0 * x4;
-    let x1256 = me * (pr19 * pr278 - x1 * x1255) + (x0 * pr29 - x1 * x10) * pr22;
-    let pr241 = u4 * x451;
-    let x1257 = pr241;
-    let x1258 = x3 * x853;
-    let x1259 = x985 + x1257 + x1258;
-    let x1260 = 2.0 * (x31 * pr42) + x32 * pr61;
-    let x1261 = 2.0 * (x32 * pr42) - x31 * pr61;
-    let x1262 = u9 * x319;
+    let x1186 = me * (pr19 * pr278 - x1 * x1185) + (x0 * pr29 - x1 * x9) * pr22;
+    let pr241 = u4 * x406;
+    let x1187 = x3 * x797;
+    let x1188 = x926 + pr241 + x1187;
+    let x1189 = 2.0 * (x25 * pr42) + x26 * pr61;
+    let x1190 = 2.0 * (x26 * pr42) - x25 * pr61;
+    let x1191 = u9 * x280;
     let pr120 = u3 * pr2;
-    let pr340 = l6 * x1260;
-    let pr341 = l6 * x1261;
-    let x1263 = u3
-        * (l6 * pr241 + pr46 * pr60 + l6 * (x985 + x1257 + x1258 + x1262 + pr120))
-        + pr12 * pr340 + pr11 * pr341 + u9.powi(2i32) * pr60;
-    let x1264 = u3 * x405;
-    let x1265 = u5 * pr80 + l6 * (x855 - 2.0 * x856 - x1264);
-    let x1266 = u4 * x33;
-    let x1267 = u9.powi(2i32) * pr114
-        + u4 * (u5 * pr60 + l6 * (x851 + 2.0 * x852 + x1266)) - x1265 * pr10;
-    let x1268 = u4 * pr5;
-    let x1269 = l6 * (u4 * (2.0 * x1099 + x1268) + u9.powi(2i32) * pr5) + x1265 * pr7
+    let pr340 = l6 * x1189;
+    let pr341 = l6 * x1190;
+    let x1192 = u3
+        * (l6 * pr241 + pr46 * pr60 + l6 * (x926 + pr241 + x1187 + x1191 + pr120))
+        + pr12 * pr340 + pr11 * pr341 + u9.powi(2) * pr60;
+    let x1193 = u3 * x362;
+    let x1194 = u5 * pr80 + l6 * (x799 - 2.0 * pr93 - x1193);
+    let x1195 = u4 * x27;
+    let x1196 = u9.powi(2) * pr114 + u4 * (u5 * pr60 + l6 * (x796 + 2.0 * pr95 + x1195))
+        - x1194 * pr10;
+    let x1197 = u4 * pr5;
+    let x1198 = l6 * (u4 * (2.0 * pr36 + x1197) + u9.powi(2) * pr5) + x1194 * pr7
         + pr11 * pr340 - pr12 * pr341;
-    let x1270 = x2 * x1267 - x3 * x1269;
-    let pr51 = x44 * pr3;
-    let x1271 = x612 * pr74 + x612 * pr77 + u5 * pr51;
-    let x1272 = x3 * pr33;
-    let pr86 = x41 * pr3;
-    let x1273 = x2 * pr86;
-    let x1274 = x1272 - x1273;
-    let x1275 = x615 * pr77 + x615 * pr74 - u5 * x106;
-    let x1276 = l7 * (x2 * x618 + x3 * x1271 - u4 * x1274);
-    let x1277 = l8 * (u4 * x111 + x2 * x609 + x3 * x1275);
-    let x1278 = l7 * pr51;
-    let x1279 = x160 + x1278;
-    let x1280 = x160 - x1037 + x1278;
-    let x1281 = l7 * pr86;
-    let x1282 = x174 - x1281;
-    let x1283 = x174 + x1047 - x1281;
-    let x1284 = x84 + x170 + x171;
-    let x1285 = x31 * x180;
-    let x1286 = x988 + x1285;
-    let x1287 = x671 + x989;
-    let x1288 = x1286 * pr11;
-    let x1289 = x1287 * pr12;
-    let x1290 = u10 * (x65 - x108 * pr24);
-    let pr45 = x41 * pr0;
-    let x1291 = x2 * pr23 + x3 * pr45;
-    let x1292 = d5_flexible_rider * x1259;
-    let x1293 = x31 * x730;
-    let x1294 = x172 * pr198;
-    let x1295 = x734 + x735;
-    let x1296 = u5 * x1287 - x1293 + x31 * x732 + x1294 + x31 * x1295;
-    let x1297 = x32 * x730;
-    let x1298 = x172 * pr199;
-    let x1299 = u5 * x1286 + x1297 - x32 * x732 - x1298 - x32 * x1295;
-    let x1300 = x1291 * pr20;
-    let x1301 = x106 * pr96;
-    let x1302 = x674 * pr93;
-    let x1303 = pr51 * pr63;
-    let x1304 = x986 + (l6 * x1259 - x1292 + x83 * x1259) * pr40 + x1296 * pr12
-        - x677 * pr92 + x1301 - x1299 * pr11 - x1302 + x1303
+    let x1199 = x2 * x1196 - x3 * x1198;
+    let pr51 = x34 * pr3;
+    let x1200 = x562 * pr74 + x562 * pr77 + u5 * pr51;
+    let x1201 = x3 * pr33;
+    let pr86 = x33 * pr3;
+    let x1202 = x2 * pr86;
+    let x1203 = x1201 - x1202;
+    let x1204 = x565 * pr77 + x565 * pr74 - u5 * x92;
+    let x1205 = l7 * (x2 * x568 + x3 * x1200 - u4 * x1203);
+    let x1206 = l8 * (u4 * x97 + x2 * x559 + x3 * x1204);
+    let x1207 = l7 * pr51;
+    let x1208 = x142 + x1207;
+    let x1209 = x142 - x978 + x1207;
+    let x1210 = l7 * pr86;
+    let x1211 = x156 - x1210;
+    let x1212 = x156 + x988 - x1210;
+    let x1213 = pr145 + x152 + x153;
+    let x1214 = x25 * x161;
+    let x1215 = x929 + x1214;
+    let x1216 = x621 + x930;
+    let x1217 = x1215 * pr11;
+    let x1218 = x1216 * pr12;
+    let x1219 = u10 * (x52 - x94 * pr24);
+    let pr45 = x33 * pr0;
+    let x1220 = x2 * pr23 + x3 * pr45;
+    let x1221 = d5_flexible_rider * x1188;
+    let x1222 = x25 * x679;
+    let x1223 = x154 * pr198;
+    let x1224 = x683 + pr222;
+    let x1225 = u5 * x1216 - x1222 + x25 * x681 + x1223 + x25 * x1224;
+    let x1226 = x26 * x679;
+    let x1227 = x154 * pr199;
+    let x1228 = u5 * x1215 + x1226 - x26 * x681 - x1227 - x26 * x1224;
+    let x1229 = x1220 * pr20;
+    let x1230 = x92 * pr96;
+    let x1231 = x624 * pr93;
+    let x1232 = pr51 * pr63;
+    let x1233 = x927 + (l6 * x1188 - x1221 + x70 * x1188) * pr40 + x1225 * pr12
+        - x627 * pr92 + x1230 - x1228 * pr11 - x1231 + x1232
         - u3
-            * (x1276 - x1277 + u3 * x1280 - x1283 * pr18 - x1284 * pr21
-                + x3 * (x1288 - x1289) - x319 * x658 + x405 * pr79 - x1290 - x1292
-                - x1300);
-    let x1305 = l8 * x1275;
-    let x1306 = l7 * x1271;
-    let x1307 = pr5 * pr79;
-    let x1308 = u10 * x994;
-    let x1309 = d5_flexible_rider * x853;
-    let x1310 = u5 * pr86;
-    let x1311 = x612 * pr75;
-    let x1312 = x612 * pr76;
-    let x1313 = u5 * x107;
-    let x1314 = x615 * pr76;
-    let x1315 = x615 * pr75;
-    let x1316 = l7 * (x1310 - x1311 + x1312);
-    let x1317 = l8 * (x1313 + x1314 - x1315);
-    let x1318 = x2 * pr33 + x3 * pr86;
-    let x1319 = l7 * x1318;
-    let x1320 = x162 + x1319;
-    let x1321 = d5_flexible_rider * x405;
-    let x1322 = pr202 - x1321 + x83 * x405;
-    let x1323 = x1322 * pr40;
-    let x1324 = pr2 * pr79;
-    let x1325 = u10 * x993;
-    let x1326 = d5_flexible_rider * x857;
-    let pr30 = x44 * pr0;
-    let x1327 = pr20 * pr30;
-    let x1328 = (l6 * x857 - x1326 + x83 * x857) * pr40
+            * (x1205 - x1206 + u3 * x1209 - x1212 * pr18 - x1213 * pr21
+                + x3 * (x1217 - x1218) - x280 * x608 + x362 * pr79 - x1219 - x1221
+                - x1229);
+    let x1234 = l8 * x1204;
+    let x1235 = l7 * x1200;
+    let x1236 = pr5 * pr79;
+    let x1237 = u10 * x935;
+    let x1238 = d5_flexible_rider * x797;
+    let x1239 = u5 * pr86;
+    let x1240 = x562 * pr75;
+    let x1241 = x562 * pr76;
+    let x1242 = u5 * x93;
+    let x1243 = x565 * pr76;
+    let x1244 = x565 * pr75;
+    let x1245 = l7 * (x1239 - x1240 + x1241);
+    let x1246 = l8 * (x1242 + x1243 - x1244);
+    let x1247 = x2 * pr33 + x3 * pr86;
+    let x1248 = l7 * x1247;
+    let x1249 = x144 + x1248;
+    let x1250 = d5_flexible_rider * x362;
+    let x1251 = pr202 - x1250 + x70 * x362;
+    let x1252 = x1251 * pr40;
+    let x1253 = pr2 * pr79;
+    let x1254 = u10 * x934;
+    let x1255 = d5_flexible_rider * x800;
+    let pr30 = x34 * pr0;
+    let x1256 = pr20 * pr30;
+    let x1257 = (l6 * x800 - x1255 + x70 * x800) * pr40
         - u3
-            * (x1316 - x1317 + u3 * (x162 + x1319 + x1321) + x1323 - x1286 * pr12
-                - x1287 * pr11 + x1324 + x658 * pr4 - x1325 - x1326 + x1327);
-    let x1329 = pr20 * pr45;
-    let x1330 = x674 * pr36;
-    let x1331 = x55 * pr96;
-    let x1332 = pr33 * pr63;
-    let x1333 = x176
+            * (x1245 - x1246 + u3 * (x144 + x1248 + x1250) + x1252 - x1215 * pr12
+                - x1216 * pr11 + x1253 + x608 * pr4 - x1254 - x1255 + x1256);
+    let x1258 = pr20 * pr45;
+    let x1259 = x624 * pr36;
+    let x1260 = x42 * pr96;
+    let x1261 = pr33 * pr63;
+    let x1262 = x158
         + u4
-            * (u4 * x1284 - x1288 + x1289 + x1305 - x1306 + x1307 + x658 * pr9 + x1308
-                + x1309 + x1329) + x1330 - x1331
-        + (l6 * x853 - x1309 + x83 * x853) * pr100 - x2 * x1328 - x677 * pr42 - x1332;
-    let x1334 = l7 * x618;
-    let x1335 = pr207;
-    let x1336 = u10 * x180;
-    let x1337 = pr20 * pr23;
-    let x1338 = x674 * pr95;
-    let x1339 = x107 * pr96;
-    let x1340 = pr63 * pr86;
-    let x1341 = x987 - x3 * x1328 - x1296 * pr11 + x1338 + x1339 - x1299 * pr12
-        + x677 * pr94 - x1340
-        + u4 * (x665 - x666 - u4 * x1283 + x1334 - x1335 - x1336 - pr201 - x1337);
-    let x1342 = x2 * x1333 + x3 * x1341;
-    let x1343 = x162 + x1319 + x1321 + bfr01 * x1322;
-    let x1344 = x439 - mj * (x1 * x1280 + x0 * x1343);
-    let x1345 = x2 * x1283 + x3 * x1284;
-    let x1346 = x1167 + x1345 * pr135;
-    let x1347 = x369 * pr74 + x369 * pr77;
-    let x1348 = x369 * pr75 - x369 * pr76;
-    let x1349 = mh * (x0 * pr80 + pr15 * pr60) + mj * (x0 * x1347 + x1348 * pr15);
-    let x1350 = x71 * pr2;
-    let x1351 = x1350 + x157 * pr4;
-    let x1352 = x71 * pr5;
-    let x1353 = x1352 + x157 * pr9;
-    let x1354 = x2 * x178 - x3 * x1353;
-    let x1355 = (x1 * x319 - x0 * pr4) * pr17 - mj * (x0 * x1351 + x1 * x1354);
-    let x1356 = x64 + x990 - pr4 * pr44;
-    let x1357 = x68 + x991 + pr9 * pr44;
-    let x1358 = x2 * x181 + x3 * x1357;
-    let x1359 = x1 * x1358 + x0 * x1356;
-    let x1360 = x1 * x1291 - x0 * pr30;
+            * (u4 * x1213 - x1217 + x1218 + x1234 - x1235 + x1236 + x608 * pr9 + x1237
+                + x1238 + x1258) + x1259 - x1260
+        + (l6 * x797 - x1238 + x70 * x797) * pr100 - x2 * x1257 - x627 * pr42 - x1261;
+    let x1263 = l7 * x568;
+    let x1264 = u10 * x161;
+    let x1265 = pr20 * pr23;
+    let x1266 = x624 * pr95;
+    let x1267 = x93 * pr96;
+    let x1268 = pr63 * pr86;
+    let x1269 = x928 - x3 * x1257 - x1225 * pr11 + x1266 + x1267 - x1228 * pr12
+        + x627 * pr94 - x1268
+        + u4 * (x615 - x616 - u4 * x1212 + x1263 - pr207 - x1264 - pr201 - x1265);
+    let x1270 = x2 * x1262 + x3 * x1269;
+    let x1271 = x144 + x1248 + x1250 + bfr01 * x1251;
+    let x1272 = x396 - mj * (x1 * x1209 + x0 * x1271);
+    let x1273 = x2 * x1212 + x3 * x1213;
+    let x1274 = x1098 + x1273 * pr135;
+    let x1275 = x327 * pr74 + x327 * pr77;
+    let x1276 = x327 * pr75 - x327 * pr76;
+    let x1277 = mh * (x0 * pr80 + pr15 * pr60) + mj * (x0 * x1275 + x1276 * pr15);
+    let x1278 = x58 * pr2;
+    let x1279 = x1278 + x139 * pr4;
+    let x1280 = x58 * pr5;
+    let x1281 = x1280 + x139 * pr9;
+    let x1282 = x2 * x160 - x3 * x1281;
+    let x1283 = (x1 * x280 - x0 * pr4) * pr17 - mj * (x0 * x1279 + x1 * x1282);
+    let x1284 = x51 + x931 - pr4 * pr44;
+    let x1285 = x55 + x932 + pr9 * pr44;
+    let x1286 = x2 * x162 + x3 * x1285;
+    let x1287 = x1 * x1286 + x0 * x1284;
+    let x1288 = x1 * x1220 - x0 * pr30;
     let pr39 = u11d * pr1;
-    let x1361 = x1360 * pr39;
-    let x1362 = x2 * x1282 + x3 * x172;
-    let x1363 = x180 * pr76 - x180 * pr75;
-    let x1364 = x167 + x33 * x74;
-    let pr325 = u9 * x31;
-    let pr249 = u5 * x180;
-    let x1365 = x1293 - x1294 - x1364 * pr325 - x32 * pr249 - x31 * pr222;
-    let pr326 = u9 * x32;
-    let x1366 = x1297 - x1298 - x1364 * pr326 + x31 * pr249 - x32 * pr222;
-    let x1367 = u9 * x74 - x156 + 2.0 * x675 + x676;
-    let x1368 = x986 + x1301 - x1302 + x1303
+    let x1289 = x1288 * pr39;
+    let x1290 = x2 * x1211 + x3 * x154;
+    let x1291 = x161 * pr76 - x161 * pr75;
+    let x1292 = x149 + x27 * x61;
+    let pr325 = u9 * x25;
+    let pr249 = u5 * x161;
+    let x1293 = x1222 - x1223 - x1292 * pr325 - x26 * pr249 - x25 * pr222;
+    let pr326 = u9 * x26;
+    let x1294 = x1226 - x1227 - x1292 * pr326 + x25 * pr249 - x26 * pr222;
+    let x1295 = u9 * x61 - x138 + 2.0 * x625 + x626;
+    let x1296 = x927 + x1230 - x1231 + x1232
         - u3
-            * (x1276 - x1277 - x1290 - x1300 - u4 * x1362 + x1363 * pr46
-                + u9 * (x71 * x405 - x74 * x319) + u3 * x1279) - x1365 * pr12
-        - x1366 * pr11 + x1367 * pr92;
-    let x1369 = x1352 + x74 * pr9;
-    let x1370 = x180 * pr74 + x180 * pr77;
-    let x1371 = x1350 + x74 * pr4;
-    let x1372 = x1316 - x1317 - x1325 + x1327 - u5 * x1370 + u9 * x1371 + u3 * x1320;
-    let x1373 = x176 + x1330 - x1331 - x1332
-        + u4 * (u4 * x172 + x1305 - x1306 + x1308 + x1329 - u5 * x1363 + u9 * x1369)
-        + x1372 * pr10 + x1367 * pr42;
-    let x1374 = x987 + x1338 + x1339 - x1340
-        + u4 * (x1334 - x1335 - x1336 - x1337 + u9 * x992 - u4 * x1282) + x1372 * pr7
-        + x1365 * pr11 - x1366 * pr12 - x1367 * pr94;
-    let x1375 = x2 * x1373 + x3 * x1374;
-    let x1376 = x1 * x1279 + x0 * x1320;
-    let x1377 = x0 * x1370 - x1363 * pr15;
-    let x1378 = x2 * x992 - x3 * x1369;
-    let x1379 = x0 * x1371 + x1 * x1378;
-    let x1380 = x2 * x180 + x3 * x994;
-    let x1381 = x0 * x993 + x1 * x1380;
-    let x1382 = u4 * x455;
-    let x1383 = x2 * x934;
-    let x1384 = x3 * x945;
+            * (x1205 - x1206 - x1219 - x1229 - u4 * x1290 + x1291 * pr46
+                + u9 * (x58 * x362 - x61 * x280) + u3 * x1208) - x1293 * pr12
+        - x1294 * pr11 + x1295 * pr92;
+    let x1297 = x1280 + x61 * pr9;
+    let x1298 = x161 * pr74 + x161 * pr77;
+    let x1299 = x1278 + x61 * pr4;
+    let x1300 = x1245 - x1246 - x1254 + x1256 - u5 * x1298 + u9 * x1299 + u3 * x1249;
+    let x1301 = x158 + x1259 - x1260 - x1261
+        + u4 * (u4 * x154 + x1234 - x1235 + x1237 + x1258 - u5 * x1291 + u9 * x1297)
+        + x1300 * pr10 + x1295 * pr42;
+    let x1302 = x928 + x1266 + x1267 - x1268
+        + u4 * (x1263 - pr207 - x1264 - x1265 + u9 * x933 - u4 * x1211) + x1300 * pr7
+        + x1293 * pr11 - x1294 * pr12 - x1295 * pr94;
+    let x1303 = x2 * x1301 + x3 * x1302;
+    let x1304 = x1 * x1208 + x0 * x1249;
+    let x1305 = x0 * x1298 - x1291 * pr15;
+    let x1306 = x2 * x933 - x3 * x1297;
+    let x1307 = x0 * x1299 + x1 * x1306;
+    let x1308 = x2 * x161 + x3 * x935;
+    let x1309 = x0 * x934 + x1 * x1308;
+    let x1310 = u4 * x410;
+    let x1311 = x2 * x875;
+    let x1312 = x3 * x886;
     let pr205 = l7 * pr0;
-    let x1385 = pr205 * pr325 + x325 * pr20
-        - l7 * (x302 - x940 - u5 * x422 - pr0 * pr198);
-    let x1386 = pr205 * pr326 + l7 * (x301 + x938 + pr0 * pr199 + u5 * x421)
-        - x324 * pr20;
-    let pr112 = u10 * x37;
-    let pr388 = x876 * pr8;
-    let x1387 = l7 * (x35 * pr112 - x36 * pr144) + x35 * pr388 + x38 * pr366;
-    let x1388 = l7 * (x36 * pr112 + x35 * pr144) + x36 * pr388 - x38 * pr365;
-    let x1389 = x62 * pr112;
-    let pr334 = u10.powi(2i32) * pr8;
-    let pr115 = l7 * x455;
-    let pr56 = l7 * x423;
-    let pr200 = u10 * x38;
-    let pr387 = x678 * pr200;
-    let x1390 = x106 * pr334
+    let x1313 = pr205 * pr325 + x286 * pr20
+        - l7 * (x265 - x881 - u5 * x379 - pr0 * pr198);
+    let x1314 = pr205 * pr326 + l7 * (x264 + x879 + pr0 * pr199 + u5 * x378)
+        - x285 * pr20;
+    let pr112 = u10 * x31;
+    let pr388 = x818 * pr8;
+    let x1315 = l7 * (x29 * pr112 - x30 * pr144) + x29 * pr388 + x32 * pr366;
+    let x1316 = l7 * (x30 * pr112 + x29 * pr144) + x30 * pr388 - x32 * pr365;
+    let x1317 = x49 * pr112;
+    let pr334 = u10.powi(2) * pr8;
+    let pr115 = l7 * x410;
+    let pr56 = l7 * x380;
+    let pr200 = u10 * x32;
+    let pr387 = x628 * pr200;
+    let x1318 = x92 * pr334
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x36 * x405 + x35 * x319) * pr8
-                + l7 * (x1382 + x1383 + x1384 + x1389 + u3 * x423) - x334 * pr20)
-        - x1385 * pr12 - x1386 * pr11 + x56 * pr387 + x423 * pr63 - x1387 * pr92
-        - x1388 * pr93;
-    let x1391 = x35 * pr9 - x36 * pr5;
-    let x1392 = x35 * pr4 - x36 * pr2;
-    let x1393 = x326 * pr20;
-    let pr64 = l7 * x427;
-    let pr66 = x1392 * pr8;
-    let pr160 = u3 * x429;
-    let x1394 = u5 * pr64 - u9 * pr66 + l7 * (x948 - x949 - x950 + x56 * pr112 + pr160)
-        + x1393;
-    let x1395 = x331 * pr20;
-    let pr65 = x1391 * pr8;
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x30 * x362 + x29 * x280) * pr8
+                + l7 * (x1310 + x1311 + x1312 + x1317 + u3 * x380) - x295 * pr20)
+        - x1313 * pr12 - x1314 * pr11 + x43 * pr387 + x380 * pr63 - x1315 * pr92
+        - x1316 * pr93;
+    let x1319 = x29 * pr9 - x30 * pr5;
+    let x1320 = x29 * pr4 - x30 * pr2;
+    let x1321 = x287 * pr20;
+    let pr64 = l7 * x384;
+    let pr66 = x1320 * pr8;
+    let pr160 = u3 * x386;
+    let x1322 = u5 * pr64 - u9 * pr66 + l7 * (x889 - x890 - x891 + x43 * pr112 + pr160)
+        + x1321;
+    let x1323 = x292 * pr20;
+    let pr65 = x1319 * pr8;
     let pr242 = u4 * pr0;
-    let x1396 = u10.powi(2i32) * pr205
+    let x1324 = u10.powi(2) * pr205
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x942 + x943 - x944 + pr242 + x59 * pr112)
-                + x1395) - x1394 * pr10 - x1388 * pr36 + x1387 * pr42 - u10 * x678 * pr33
+            * (u5 * pr56 + u9 * pr65 + l7 * (x883 + x884 - x885 + pr242 + x46 * pr112)
+                + x1323) - x1322 * pr10 - x1316 * pr36 + x1315 * pr42 - u10 * x628 * pr33
         - pr0 * pr63;
-    let x1397 = u4 * x427;
-    let x1398 = pr3 * pr20;
-    let pr87 = x52 * pr8;
+    let x1325 = u4 * x384;
+    let x1326 = pr3 * pr20;
+    let pr87 = x39 * pr8;
     let pr333 = u10 * pr23;
-    let x1399 = x107 * pr334
-        + u4 * (u9 * pr87 + l7 * (x932 + x933 + pr333 + x1397) - x1398) + x1394 * pr7
-        + x1385 * pr11 - x1386 * pr12 + x1387 * pr94 + x1388 * pr95 + x59 * pr387
-        - x427 * pr63;
-    let x1400 = x2 * x1396 - x3 * x1399;
-    let x1401 = x0 * pr64 + pr15 * pr56;
-    let x1402 = x2 * pr87 + x3 * pr65;
-    let x1403 = x1 * x1402 - x0 * pr66;
-    let x1404 = x0 * x326 - x1 * x334;
-    let x1405 = x373 * pr14 + x967 * pr171 + x0 * pr263 + x970 * pr134 - x0 * pr348;
-    let x1406 = x1164 * pr171 + x0 * pr321;
-    let x1407 = x0 * pr386;
-    let x1408 = x1407 + x1166 * pr134;
-    let x1409 = x114 + x144 + x400 + mh * (x0 * x1198 + x317 * pr15)
-        + mj * (x0 * x1208 + x328 * pr15);
-    let x1410 = mc * (x102 - x96 * pr14) + mf * (x353 - x140 * pr14)
-        + me * (x349 - x375 * pr14) - mh * (x383 * pr14 - x1 * x386)
-        - mj * (x1 * x399 + x396 * pr14);
-    let x1411 = x101 * pr104;
-    let x1412 = (x1 * pr50 - pr14 * pr49) * pr260 + x1411;
-    let x1413 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x411 - x408 * pr14);
-    let x1414 = x416 * pr14 + x1 * x418;
-    let x1415 = x1 * x427 - x423 * pr14;
-    let x1416 = x402 + me * (x132 + x1 * x984);
-    let x1417 = x1411 + x101 * pr130;
-    let x1418 = me * (pr19 * pr284 + x0 * x1255) + (x1 * pr29 + x0 * x10) * pr22;
-    let x1419 = x413 + mj * (x1 * x1343 - x0 * x1280);
-    let x1420 = x1407 + x1345 * pr134;
-    let x1421 = mh * (x1 * pr80 - pr14 * pr60) + mj * (x1 * x1347 - x1348 * pr14);
-    let x1422 = (x0 * x319 + x1 * pr4) * pr17 - mj * (x0 * x1354 - x1 * x1351);
-    let x1423 = x0 * x1358 - x1 * x1356;
-    let x1424 = x1 * pr30 + x0 * x1291;
-    let x1425 = x1424 * pr39;
-    let x1426 = x1 * x1320 - x0 * x1279;
-    let x1427 = x1 * x1370 + x1363 * pr14;
-    let x1428 = x0 * x1378 - x1 * x1371;
-    let x1429 = x1 * x993 - x0 * x1380;
-    let x1430 = x1 * pr64 - pr14 * pr56;
-    let x1431 = x1 * pr66 + x0 * x1402;
-    let x1432 = x0 * x334 + x1 * x326;
-    let x1433 = x93 * x484;
-    let x1434 = x93 * (x483 + x1118);
-    let x1435 = x348 * x1125;
-    let x1436 = x348 * x536;
-    let x1437 = x143 * x559;
-    let x1438 = x143 * x1134;
-    let x1439 = x317 * x599;
-    let x1440 = x328 * x727;
-    let x1441 = x2 * x196;
-    let x1442 = u3 - x3 * x189 - x1441;
-    let x1443 = x192 * pr41;
-    let x1444 = x1443 - x4 * x1442;
-    let x1445 = x192 * pr28;
-    let x1446 = x5 * x1442 + x1445;
-    let pr293 = x2 * x188;
-    let x1447 = pr293;
-    let x1448 = u3 * (x2 * x204 - ic22 * (x1447 - x189 * pr26));
-    let x1449 = u3 * ic11 * x1444;
+    let x1327 = x93 * pr334
+        + u4 * (u9 * pr87 + l7 * (x873 + x874 + pr333 + x1325) - x1326) + x1322 * pr7
+        + x1313 * pr11 - x1314 * pr12 + x1315 * pr94 + x1316 * pr95 + x46 * pr387
+        - x384 * pr63;
+    let x1328 = x2 * x1324 - x3 * x1327;
+    let x1329 = x0 * pr64 + pr15 * pr56;
+    let x1330 = x2 * pr87 + x3 * pr65;
+    let x1331 = x1 * x1330 - x0 * pr66;
+    let x1332 = x0 * x287 - x1 * x295;
+    let x1333 = x330 * pr14 + x908 * pr171 + x0 * pr263 + x911 * pr134 - x0 * pr348;
+    let x1334 = x1095 * pr171 + x0 * pr321;
+    let x1335 = x0 * pr386;
+    let x1336 = x1335 + x1097 * pr134;
+    let x1337 = x100 + x128 + x357 + mh * (x0 * x1129 + x278 * pr15)
+        + mj * (x0 * x1139 + x289 * pr15);
+    let x1338 = mc * (x88 - x82 * pr14) + mf * (x314 - x124 * pr14)
+        + me * (x310 - x332 * pr14) - mh * (x340 * pr14 - x1 * x343)
+        - mj * (x1 * x356 + x353 * pr14);
+    let x1339 = x87 * pr104;
+    let x1340 = (x1 * pr50 - pr14 * pr49) * pr260 + x1339;
+    let x1341 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x368 - x365 * pr14);
+    let x1342 = x373 * pr14 + x1 * x375;
+    let x1343 = x1 * x384 - x380 * pr14;
+    let x1344 = x359 + me * (x118 + x1 * x925);
+    let x1345 = x1339 + x87 * pr130;
+    let x1346 = me * (pr19 * pr284 + x0 * x1185) + (x1 * pr29 + x0 * x9) * pr22;
+    let x1347 = x370 + mj * (x1 * x1271 - x0 * x1209);
+    let x1348 = x1335 + x1273 * pr134;
+    let x1349 = mh * (x1 * pr80 - pr14 * pr60) + mj * (x1 * x1275 - x1276 * pr14);
+    let x1350 = (x0 * x280 + x1 * pr4) * pr17 - mj * (x0 * x1282 - x1 * x1279);
+    let x1351 = x0 * x1286 - x1 * x1284;
+    let x1352 = x1 * pr30 + x0 * x1220;
+    let x1353 = x1352 * pr39;
+    let x1354 = x1 * x1249 - x0 * x1208;
+    let x1355 = x1 * x1298 + x1291 * pr14;
+    let x1356 = x0 * x1306 - x1 * x1299;
+    let x1357 = x1 * x934 - x0 * x1308;
+    let x1358 = x1 * pr64 - pr14 * pr56;
+    let x1359 = x1 * pr66 + x0 * x1330;
+    let x1360 = x0 * x295 + x1 * x287;
+    let x1361 = x79 * x439;
+    let x1362 = x79 * (x438 + x1051);
+    let x1363 = x309 * x1058;
+    let x1364 = x309 * x488;
+    let x1365 = x127 * x511;
+    let x1366 = x127 * x1067;
+    let x1367 = x278 * x549;
+    let x1368 = x289 * x676;
+    let x1369 = x2 * x173;
+    let x1370 = u3 - x3 * x167 - x1369;
+    let x1371 = x170 * pr41;
+    let x1372 = x1371 - x4 * x1370;
+    let x1373 = x170 * pr28;
+    let x1374 = x5 * x1370 + x1373;
+    let pr293 = x2 * x166;
+    let x1375 = u3 * (x2 * x181 - ic22 * (pr293 - x167 * pr26));
+    let x1376 = u3 * ic11 * x1372;
     let pr223 = u3 * ic31;
-    let x1450 = x1446 * pr223;
-    let pr380 = x189 * pr7;
-    let x1451 = x444 * pr380;
-    let x1452 = ic22 * x192;
-    let x1453 = x4 * x201;
-    let x1454 = x5 * x204;
-    let x1455 = x1452 + x1453 + x1454;
-    let x1456 = x188 * x447 * pr7;
-    let x1457 = x187 * x444 * pr7;
-    let pr292 = x2 * x187;
-    let x1458 = pr292;
-    let x1459 = u3 - x3 * x214 - x1441;
-    let x1460 = x1447 - x214 * pr26;
-    let x1461 = u3 * (id11 * x1460 - id22 * x1460);
+    let x1377 = x1374 * pr223;
+    let pr380 = x167 * pr7;
+    let x1378 = x400 * pr380;
+    let x1379 = ic22 * x170;
+    let x1380 = x4 * x178;
+    let x1381 = x5 * x181;
+    let x1382 = x1379 + x1380 + x1381;
+    let x1383 = x166 * x402 * pr7;
+    let x1384 = x165 * x400 * pr7;
+    let pr292 = x2 * x165;
+    let x1385 = u3 - x3 * x189 - x1369;
+    let x1386 = pr293 - x189 * pr26;
+    let x1387 = u3 * (id11 * x1386 - id22 * x1386);
     let pr224 = u3 * id11;
-    let x1462 = (x1443 - x4 * x1459) * pr224;
-    let x1463 = x1458 - x214 * pr34;
-    let x1464 = x6 * x10;
-    let x1465 = x7 * x14;
-    let x1466 = x19 - x1464 + x1465;
-    let x1467 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x1468 = x1464 - x1465;
-    let pr108 = x3 * x4.powi(2i32);
-    let x1469 = x5 * x1468 + pr108;
-    let x1470 = x230 + x231 + x232 - x1246 - x1467;
-    let pr391 = x1466 * pr37;
-    let x1471 = x10 * pr391;
-    let pr238 = u3 * x1469;
-    let pr237 = u3 * x1096;
-    let x1472 = u4 * (x7 * pr238 - pr54 * pr237);
-    let x1473 = u3 * (x512 + x514 - x550 + x1470 * pr29 - x11 * x768 - x1471) + x1472;
-    let pr306 = x4 * x1466;
-    let x1474 = pr7 * pr306;
-    let pr390 = x1096 * pr37;
-    let x1475 = u4 * pr390;
-    let x1476 = u3 * u5 * x1468;
-    let x1477 = u3
-        * (x4 * (x2 * x777 - x1474) - x5 * (x230 + x231 + x232 + x1246 - x1467)) - x1475
-        + x1476;
-    let x1478 = x14 * x224;
-    let x1479 = u3 * (x14 * x248 - ie22 * (x1478 - x223 * pr26));
-    let x1480 = ie11 * x1473;
-    let x1481 = ie31 * x1477;
-    let pr230 = u3 * x223;
-    let x1482 = x1001 * pr230;
-    let x1483 = x14 * pr391;
-    let x1484 = u4 * (pr109 * pr237 + x6 * pr238);
-    let x1485 = u3 * (x244 * pr26 + x10 * x248);
-    let x1486 = ie22
-        * (u3 * (x978 + x979 - x1247 + x1470 * pr6 + x15 * x768 + x1483) - x1484);
-    let x1487 = u3 * x224 * x998;
-    let x1488 = u3 * x222 * x1001;
-    let x1489 = ie22 * (x1020 + x1021);
-    let x1490 = x14 * x244;
-    let x1491 = ie31 * x1473;
-    let x1492 = ie33 * x1477;
-    let x1493 = x998 * pr230;
-    let x1494 = x230 + x232 + x271 - x1246 - x1467;
-    let x1495 = x1478 - x268 * pr26;
-    let x1496 = u3 * (if11 * x1495 - if22 * x1495);
-    let x1497 = if11
-        * (x1472 + u3 * (x512 + x514 - x550 - x1471 + x1494 * pr29 - x11 * x795));
-    let x1498 = u3 * (x978 + x979 - x1247 + x1483 + x1494 * pr6 + x15 * x795);
-    let x1499 = x1484 - x1498;
-    let x1500 = if11 * x1029;
-    let x1501 = if22 * x1029;
-    let x1502 = if11
-        * (x1475 - x1476
+    let x1388 = (x1371 - x4 * x1385) * pr224;
+    let x1389 = pr292 - x189 * pr34;
+    let x1390 = x6 * x9;
+    let x1391 = x7 * x12;
+    let x1392 = pr34 - x1390 + x1391;
+    let x1393 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x1394 = x1390 - x1391;
+    let pr108 = x3 * x4.powi(2);
+    let x1395 = x5 * x1394 + pr108;
+    let x1396 = x201 + x202 + x203 - pr46 - x1393;
+    let pr391 = x1392 * pr37;
+    let x1397 = x9 * pr391;
+    let pr238 = u3 * x1395;
+    let pr237 = u3 * x1034;
+    let x1398 = u4 * (x7 * pr238 - pr54 * pr237);
+    let x1399 = u3 * (x464 + x466 - x502 + x1396 * pr29 - x10 * x715 - x1397) + x1398;
+    let pr306 = x4 * x1392;
+    let x1400 = pr7 * pr306;
+    let pr390 = x1034 * pr37;
+    let x1401 = u4 * pr390;
+    let x1402 = u3 * u5 * x1394;
+    let x1403 = u3
+        * (x4 * (x2 * x724 - x1400) - x5 * (x201 + x202 + x203 + pr46 - x1393)) - x1401
+        + x1402;
+    let x1404 = x12 * x195;
+    let x1405 = u3 * (x12 * x217 - ie22 * (x1404 - x194 * pr26));
+    let x1406 = ie11 * x1399;
+    let x1407 = ie31 * x1403;
+    let pr230 = u3 * x194;
+    let x1408 = x942 * pr230;
+    let x1409 = x12 * pr391;
+    let x1410 = u4 * (pr109 * pr237 + x6 * pr238);
+    let x1411 = u3 * (x215 * pr26 + x9 * x217);
+    let x1412 = ie22
+        * (u3 * (x919 + x920 - x1177 + x1396 * pr6 + x13 * x715 + x1409) - x1410);
+    let x1413 = u3 * x195 * x939;
+    let x1414 = u3 * x193 * x942;
+    let x1415 = ie22 * (x961 + x962);
+    let x1416 = x12 * x215;
+    let x1417 = ie31 * x1399;
+    let x1418 = ie33 * x1403;
+    let x1419 = x939 * pr230;
+    let x1420 = x201 + x203 + x238 - pr46 - x1393;
+    let x1421 = x1404 - x235 * pr26;
+    let x1422 = u3 * (if11 * x1421 - if22 * x1421);
+    let x1423 = if11
+        * (x1398 + u3 * (x464 + x466 - x502 - x1397 + x1420 * pr29 - x10 * x742));
+    let x1424 = u3 * (x919 + x920 - x1177 + x1409 + x1420 * pr6 + x13 * x742);
+    let x1425 = x1410 - x1424;
+    let x1426 = if11 * x970;
+    let x1427 = if22 * x970;
+    let x1428 = if11
+        * (x1401 - x1402
             + u3
-                * (x4 * (x1474 - x2 * x808)
-                    + x5 * (x230 + x232 + x271 + x1246 - x1467)));
-    let x1503 = x284 * pr35 + x451 * x817 + x449 * x819
-        - u3 * (x405.powi(2i32) + x3.powi(2i32) * x44.powi(2i32) + x319.powi(2i32));
-    let pr381 = x405 * pr2;
-    let x1504 = x41 * pr58 + pr381 - x319 * pr4;
-    let pr138 = x3 * x44.powi(2i32);
-    let x1505 = pr138 - x405 * pr5 + x319 * pr9;
-    let x1506 = x33 * x405;
-    let x1507 = x34 * x319;
-    let x1508 = x1506 + x1507;
-    let x1509 = x34 * x405 - x33 * x319;
-    let x1510 = x32 * pr58 - x31 * x1509;
-    let x1511 = x32 * x1509 + x31 * pr58;
-    let x1512 = u9 * x405;
-    let pr227 = u3 * x32;
-    let pr226 = u3 * x31;
-    let x1513 = x1510 * pr227 + x1511 * pr226;
-    let pr161 = u3 * x1504;
-    let pr239 = u3 * x1505;
-    let pr162 = u3 * x1508;
-    let x1514 = u3
-        * (x149 + x565 - x566 - x1512 - x319 * pr161 + x1503 * pr4 - x449 * x823)
-        + u4 * (x34 * pr239 - pr9 * pr162) - x1513 * pr101;
-    let x1515 = u3 * (x2 * x842 - x41 * x1503 - x3 * (x561 + x44 * pr161))
-        + u5 * (x1510 * pr226 - x1511 * pr227) - pr125 * pr162;
-    let x1516 = ih31 * pr58 + ih33 * x319;
-    let x1517 = ih31 * x1514;
-    let x1518 = ih11 * x1515;
-    let pr235 = u3 * x817;
-    let x1519 = x1516 * pr235;
-    let x1520 = u3 * (x405 * x849 + ih22 * (x319 * x817 + x405 * x819));
-    let x1521 = x1517 + x1518 + x1519 - x1520;
-    let x1522 = ih31 * x319;
-    let x1523 = x1002 + x1522;
-    let x1524 = u3 * (x319 * x863 - x849 * pr58)
+                * (x4 * (x1400 - x2 * x755) + x5 * (x201 + x203 + x238 + pr46 - x1393)));
+    let x1429 = x248 * pr35 + x406 * x764 + x404 * x766
+        - u3 * (x362.powi(2) + x3.powi(2) * x34.powi(2) + x280.powi(2));
+    let pr381 = x362 * pr2;
+    let x1430 = x33 * pr58 + pr381 - x280 * pr4;
+    let pr138 = x3 * x34.powi(2);
+    let x1431 = pr138 - x362 * pr5 + x280 * pr9;
+    let x1432 = x27 * x362;
+    let x1433 = x28 * x280;
+    let x1434 = x1432 + x1433;
+    let x1435 = x28 * x362 - x27 * x280;
+    let x1436 = x26 * pr58 - x25 * x1435;
+    let x1437 = x26 * x1435 + x25 * pr58;
+    let x1438 = u9 * x362;
+    let pr227 = u3 * x26;
+    let pr226 = u3 * x25;
+    let x1439 = x1436 * pr227 + x1437 * pr226;
+    let pr161 = u3 * x1430;
+    let pr239 = u3 * x1431;
+    let pr162 = u3 * x1434;
+    let x1440 = u3
+        * (x133 + x516 - x517 - x1438 - x280 * pr161 + x1429 * pr4 - x404 * x770)
+        + u4 * (x28 * pr239 - pr9 * pr162) - x1439 * pr101;
+    let x1441 = u3 * (x2 * x787 - x33 * x1429 - x3 * (x513 + x34 * pr161))
+        + u5 * (x1436 * pr226 - x1437 * pr227) - pr125 * pr162;
+    let x1442 = ih31 * pr58 + ih33 * x280;
+    let x1443 = ih31 * x1440;
+    let x1444 = ih11 * x1441;
+    let pr235 = u3 * x764;
+    let x1445 = x1442 * pr235;
+    let x1446 = u3 * (x362 * x794 + ih22 * (x280 * x764 + x362 * x766));
+    let x1447 = x1443 + x1444 + x1445 - x1446;
+    let x1448 = ih31 * x280;
+    let x1449 = x943 + x1448;
+    let x1450 = u3 * (x280 * x805 - x794 * pr58)
         + ih22
             * (u3
-                * (x985 + x1257 + x1258 - x1262 + x451 * x823 + x405 * pr161
-                    + x1503 * pr2) - u4 * (pr5 * pr162 + x33 * pr239) - x1513 * pr61)
-        - u3 * x284 * x1516 - u3 * x819 * x1523;
-    let x1525 = u3 * (x405 * x863 - ih22 * (x284 * x405 - x817 * pr58)) + ih33 * x1514
-        + ih31 * x1515 - x1523 * pr235;
-    let x1526 = x56 * x62 - x326 * x334 - x423 * x429;
-    let x1527 = x63 * x295 + x453 * x883 + x455 * x881
-        - u3 * (x334.powi(2i32) + x429.powi(2i32) + x62.powi(2i32));
-    let x1528 = x334 * pr3;
-    let x1529 = x429 * pr0;
-    let x1530 = x1100 + x1528 - x1529;
-    let x1531 = x331 * x334 - x59 * x62 - x427 * x429;
-    let x1532 = x325 * x334 + x421 * x429 - x62 * pr31;
-    let x1533 = x324 * x334 + x62 * pr32 + x422 * x429;
-    let x1534 = x38 * x334 - x37 * x429;
-    let x1535 = x35 * x1534 + x36 * x62;
-    let x1536 = x36 * x1534 - x35 * x62;
-    let pr229 = u3 * x36;
-    let pr228 = u3 * x35;
-    let x1537 = x1535 * pr229 - x1536 * pr228;
-    let pr240 = u3 * x1526;
-    let pr163 = u3 * x1530;
-    let pr164 = u3 * x1531;
-    let pr165 = u3 * x1532;
-    let pr166 = u3 * x1533;
-    let pr328 = u9 * x38;
-    let x1538 = u3
-        * (x625 + x626 - x627 - x453 * x886 + x326 * x1527 + x62 * pr200 + u11 * x429
-            - x334 * pr240) + u4 * (x331 * pr163 - pr3 * pr164)
-        + u5 * (x324 * pr165 - x325 * pr166) + x1537 * pr328;
-    let x1539 = u4 * (x52 * pr164 + x59 * pr163) + u9 * (x1536 * pr229 + x1535 * pr228)
-        + u3 * u10 * x1534 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x632 + x633 - x634 - x56 * x1527 + x63 * x886 - x62 * pr240);
-    let x1540 = ij31 * x334;
-    let x1541 = x1003 - x1540;
-    let pr236 = u3 * x881;
-    let x1542 = u3 * (ij22 * (x62 * x881 + x295 * x429) - x429 * x926) + ij11 * x1538
-        + ij31 * x1539 - x1541 * pr236;
-    let x1543 = ij31 * x62 - ij11 * x334;
-    let pr327 = u9 * x37;
-    let x1544 = u3 * (x62 * x959 + x334 * x926)
+                * (x926 + pr241 + x1187 - x1191 + x406 * x770 + x362 * pr161
+                    + x1429 * pr2) - u4 * (pr5 * pr162 + x27 * pr239) - x1439 * pr61)
+        - u3 * x248 * x1442 - u3 * x766 * x1449;
+    let x1451 = u3 * (x362 * x805 - ih22 * (x248 * x362 - x764 * pr58)) + ih33 * x1440
+        + ih31 * x1441 - x1449 * pr235;
+    let x1452 = x43 * x49 - x287 * x295 - x380 * x386;
+    let x1453 = x50 * x258 + x408 * x825 + x410 * x823
+        - u3 * (x295.powi(2) + x386.powi(2) + x49.powi(2));
+    let x1454 = x295 * pr3;
+    let x1455 = x386 * pr0;
+    let x1456 = x1037 + x1454 - x1455;
+    let x1457 = x292 * x295 - x46 * x49 - x384 * x386;
+    let x1458 = x286 * x295 + x378 * x386 - x49 * pr31;
+    let x1459 = x285 * x295 + x49 * pr32 + x379 * x386;
+    let x1460 = x32 * x295 - x31 * x386;
+    let x1461 = x29 * x1460 + x30 * x49;
+    let x1462 = x30 * x1460 - x29 * x49;
+    let pr229 = u3 * x30;
+    let pr228 = u3 * x29;
+    let x1463 = x1461 * pr229 - x1462 * pr228;
+    let pr240 = u3 * x1452;
+    let pr163 = u3 * x1456;
+    let pr164 = u3 * x1457;
+    let pr165 = u3 * x1458;
+    let pr166 = u3 * x1459;
+    let pr328 = u9 * x32;
+    let x1464 = u3
+        * (x575 + x576 - x577 - x408 * x828 + x287 * x1453 + x49 * pr200 + u11 * x386
+            - x295 * pr240) + u4 * (x292 * pr163 - pr3 * pr164)
+        + u5 * (x285 * pr165 - x286 * pr166) + x1463 * pr328;
+    let x1465 = u4 * (x39 * pr164 + x46 * pr163) + u9 * (x1462 * pr229 + x1461 * pr228)
+        + u3 * u10 * x1460 - u5 * (pr32 * pr165 + pr31 * pr166)
+        - u3 * (x582 + x583 - x584 - x43 * x1453 + x50 * x828 - x49 * pr240);
+    let x1466 = ij31 * x295;
+    let x1467 = x944 - x1466;
+    let pr236 = u3 * x823;
+    let x1468 = u3 * (ij22 * (x49 * x823 + x258 * x386) - x386 * x867) + ij11 * x1464
+        + ij31 * x1465 - x1467 * pr236;
+    let x1469 = ij31 * x49 - ij11 * x295;
+    let pr327 = u9 * x31;
+    let x1470 = u3 * (x49 * x900 + x295 * x867)
         + ij22
             * (u3
-                * (x1382 + x1383 + x1384 - x1389 - u11 * x334 - x1526 * pr160
-                    + x455 * x886 + x423 * x1527) + u5 * (x422 * pr165 - x421 * pr166)
-                - x1537 * pr327 - u4 * (x427 * pr163 - pr0 * pr164)) + u3 * x295 * x1543
-        - u3 * x883 * x1541;
-    let x1545 = u3 * (ij22 * (x334 * x881 - x429 * x883) + x429 * x959);
-    let x1546 = ij31 * x1538;
-    let x1547 = ij33 * x1539;
-    let x1548 = x1543 * pr236;
-    let x1549 = x1545 + x1546 + x1547 + x1548;
-    let x1550 = x999 - x1000 + x3 * x444;
-    let x1551 = ie22 * x14 + if22 * x14;
-    let pr83 = x3 * x93;
-    let pr48 = x3 * x348;
-    let pr107 = x2 * x348;
-    let pr106 = x2 * x143;
-    let pr116 = ij22 * x423;
-    let pr53 = x3 * x317;
-    let pr73 = x2 * x317;
-    let pr27 = x3 * x328;
-    let pr38 = x2 * x328;
-    let x1552 = pr70 * pr83
-        + x4 * (x3 * x447 + if11 * (x19 - x1464) + x7 * x1551 - x6 * x998)
-        + me * (x356 * pr48 + pr13 * pr107) + mf * (x360 * pr47 + pr16 * pr106)
-        + x41 * x1523 - x429 * pr116 - mh * (x364 * pr53 - pr43 * pr73)
-        - mj * (x368 * pr27 - x369 * pr38) + ih22 * pr381 - x1516 * pr4 + x326 * x1543
-        + x56 * x1541 - x5 * x1550;
-    let pr208 = ih22 * x33;
+                * (x1310 + x1311 + x1312 - x1317 - u11 * x295 - x1452 * pr160
+                    + x410 * x828 + x380 * x1453) + u5 * (x379 * pr165 - x378 * pr166)
+                - x1463 * pr327 - u4 * (x384 * pr163 - pr0 * pr164)) + u3 * x258 * x1469
+        - u3 * x825 * x1467;
+    let x1471 = u3 * (ij22 * (x295 * x823 - x386 * x825) + x386 * x900);
+    let x1472 = ij31 * x1464;
+    let x1473 = ij33 * x1465;
+    let x1474 = x1469 * pr236;
+    let x1475 = x1471 + x1472 + x1473 + x1474;
+    let x1476 = x940 - x941 + x3 * x400;
+    let x1477 = ie22 * x12 + if22 * x12;
+    let pr83 = x3 * x79;
+    let pr48 = x3 * x309;
+    let pr107 = x2 * x309;
+    let pr106 = x2 * x127;
+    let pr116 = ij22 * x380;
+    let pr53 = x3 * x278;
+    let pr73 = x2 * x278;
+    let pr27 = x3 * x289;
+    let pr38 = x2 * x289;
+    let x1478 = pr70 * pr83
+        + x4 * (x3 * x402 + if11 * (pr34 - x1390) + x7 * x1477 - x6 * x939)
+        + me * (x317 * pr48 + pr13 * pr107) + mf * (x319 * pr47 + pr16 * pr106)
+        + x33 * x1449 - x386 * pr116 - mh * (x322 * pr53 - pr43 * pr73)
+        - mj * (x326 * pr27 - x327 * pr38) + ih22 * pr381 - x1442 * pr4 + x287 * x1469
+        + x43 * x1467 - x5 * x1476;
+    let pr208 = ih22 * x27;
     let pr360 = ij22 * pr0;
-    let x1553 = x2 * (ic22 + id22) + x6 * x1551 + x7 * (x996 - x997 + if11 * x10)
-        + mc * (x2 * x93.powi(2i32) - x98 * pr183)
-        + me * (x2 * x348.powi(2i32) + x375 * x1158)
-        + mf * (x2 * x143.powi(2i32) + x140 * x1132) + mj * (x399 * pr38 + x396 * x1114)
-        + x405 * pr208 + x34 * x1516 - mh * (x383 * x1157 + x386 * pr73) - x1543 * pr3
-        - x429 * pr360 + x52 * x1541;
-    let x1554 = x6 * pr47;
-    let pr219 = x129 * x348;
-    let x1555 = x999 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1158 * pr49))
-        - (x1554 + x7 * (x143 * pr41 + x4 * x1132)) * pr22 - x459 * pr26;
-    let x1556 = x37 * x1543;
-    let pr85 = ij22 * x38;
-    let x1557 = x429 * pr85;
-    let x1558 = x1002 + x1522 + mj * (x168 * pr27 - x411 * pr38 + x408 * x1114)
-        + (x33 * pr53 + pr5 * pr73 + x1157 * pr2) * pr17 + x1556 - x1557;
-    let x1559 = x1556 - x1557 - mj * (x416 * x1114 - x175 * pr27 + x418 * pr38);
+    let x1479 = x2 * (ic22 + id22) + x6 * x1477 + x7 * (x937 - x938 + if11 * x9)
+        + mc * (x2 * x79.powi(2) - x84 * pr183) + me * (x2 * x309.powi(2) + x332 * x1091)
+        + mf * (x2 * x127.powi(2) + x124 * x1065) + mj * (x356 * pr38 + x353 * x1047)
+        + x362 * pr208 + x28 * x1442 - mh * (x340 * x1090 + x343 * pr73) - x1469 * pr3
+        - x386 * pr360 + x39 * x1467;
+    let x1480 = x6 * pr47;
+    let pr219 = x115 * x309;
+    let x1481 = x940 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1091 * pr49))
+        - (x1480 + x7 * (x127 * pr41 + x4 * x1065)) * pr22 - x414 * pr26;
+    let x1482 = x31 * x1469;
+    let pr85 = ij22 * x32;
+    let x1483 = x386 * pr85;
+    let x1484 = x943 + x1448 + mj * (x150 * pr27 - x368 * pr38 + x365 * x1047)
+        + (x27 * pr53 + pr5 * pr73 + x1090 * pr2) * pr17 + x1482 - x1483;
+    let x1485 = x1482 - x1483 - mj * (x373 * x1047 - x157 * pr27 + x375 * pr38);
     let pr25 = mj * pr1;
-    let x1560 = x1003 - x1540 + (x427 * pr38 - x423 * x1114 + pr0 * pr27) * pr25;
-    let x1561 = x14.powi(2i32) * ir0;
-    let pr320 = x14.powi(2i32) * x15.powi(2i32);
-    let x1562 = pr320 * ir0.powi(3i32);
-    let x1563 = x14 * ir0;
-    let pr197 = x14 * x15.powi(2i32);
-    let x1564 = pr197 * ir0.powi(3i32);
-    let x1565 = x1563 + x1564;
-    let x1566 = pr269;
-    let pr128 = rr.powi(2i32) * md;
+    let x1486 = x944 - x1466 + (x384 * pr38 - x380 * x1047 + pr0 * pr27) * pr25;
+    let x1487 = x12.powi(2) * ir0;
+    let pr320 = x12.powi(2) * x13.powi(2);
+    let x1488 = pr320 * ir0.powi(3);
+    let x1489 = x12 * ir0;
+    let pr197 = x12 * x13.powi(2);
+    let x1490 = pr197 * ir0.powi(3);
+    let x1491 = x1489 + x1490;
+    let pr128 = rr.powi(2) * md;
     let pr244 = u4 * pr128;
-    let x1567 = x1566 + 2.0 * pr244;
-    let x1568 = x1444 * pr223 - u3 * ic33 * x1446 + x447 * pr380
-        - u3 * (x2 * x201 + ic22 * (x1458 - x189 * pr34))
-        - u3 * (id22 * x1463 - id11 * x1463) - (x1445 + x5 * x1459) * pr224
-        + u3 * (x1489 - x1490) + x1491 - x1492 - x1493 - u3 * (x1500 - x1501) + x1502;
-    let x1569 = x96 * x478;
-    let x1570 = x93 * x1172;
-    let x1571 = x375 * x508;
-    let x1572 = x348 * x1178;
-    let x1573 = x143 * x1191;
-    let x1574 = x140 * x546;
-    let x1575 = ic11 * x755;
-    let x1576 = x2 * x1179;
-    let x1577 = u7 + x184 + x186 - x188;
-    let x1578 = x182 - x185 + x237 - x238;
-    let x1579 = x4 * x1577;
-    let x1580 = x5 * x1578 - x1579;
-    let x1581 = x4 * x1578;
-    let x1582 = x3 * (x225 + x1581);
-    let pr78 = x6 * x188;
-    let x1583 = x10 * pr78;
-    let pr84 = x7 * x188;
-    let x1584 = x14 * pr84;
-    let x1585 = x5 * x1577;
+    let x1492 = pr269 + 2.0 * pr244;
+    let x1493 = x1372 * pr223 - u3 * ic33 * x1374 + x402 * pr380
+        - u3 * (x2 * x178 + ic22 * (pr292 - x167 * pr34))
+        - u3 * (id22 * x1389 - id11 * x1389) - (x1373 + x5 * x1385) * pr224
+        + u3 * (x1415 - x1416) + x1417 - x1418 - x1419 - u3 * (x1426 - x1427) + x1428;
+    let x1494 = x82 * x433;
+    let x1495 = x79 * x1103;
+    let x1496 = x332 * x461;
+    let x1497 = x309 * x1109;
+    let x1498 = x127 * x1122;
+    let x1499 = x124 * x498;
+    let x1500 = ic11 * x702;
+    let x1501 = x2 * x1110;
+    let x1502 = u7 + x164 + pr57 - x166;
+    let x1503 = x163 - pr99 + x208 - x209;
+    let x1504 = x4 * x1502;
+    let x1505 = x5 * x1503 - x1504;
+    let x1506 = x4 * x1503;
+    let x1507 = x3 * (x196 + x1506);
+    let pr78 = x6 * x166;
+    let x1508 = x9 * pr78;
+    let pr84 = x7 * x166;
+    let x1509 = x12 * pr84;
+    let x1510 = x5 * x1502;
     let pr156 = u3 * x5;
-    let x1586 = x198 - x229 * pr156
-        + x4 * (u3 * (x1582 - x1583 + x1584 - x3 * x768) + u4 * x779);
-    let x1587 = x509 + x1581 + x1585;
-    let x1588 = u7 * pr84;
-    let x1589 = u3 * (x1013 + x1576 - x10 * x1580) + x1587 * pr124 - x1588 - x6 * x1586;
-    let x1590 = x197
-        - u3 * (x4 * x778 + x5 * (x1582 - x1583 + x1584) - x3 * (x4 * x1580 + x5 * x777))
-        - x779 * pr57;
-    let x1591 = ie33 * x187 + ie31 * pr78;
-    let x1592 = x224 * pr84;
-    let x1593 = ie11 * x1589;
-    let x1594 = x248 * pr84;
-    let x1595 = x223 * x1591;
-    let x1596 = ie31 * x1590;
-    let x1597 = ie22 * (x1592 - x187 * x223);
-    let x1598 = x2 * x1233;
-    let x1599 = u7 * pr78;
-    let x1600 = ie31 * x187 + ie11 * pr78;
-    let x1601 = ie22
-        * (u3 * (x1014 - x1598 + x14 * x1580) + x1599 - x1587 * pr123 - x7 * x1586);
-    let x1602 = x224 * x1600;
-    let x1603 = x248 * pr78;
-    let x1604 = x222 * x1591;
-    let x1605 = x222 * pr84;
-    let x1606 = ie31 * x1589;
-    let x1607 = x223 * x1600;
-    let x1608 = ie33 * x1590;
-    let x1609 = x182 - x185 + x237 - x274;
-    let x1610 = x1579 - x5 * x1609;
-    let x1611 = x4 * x1609;
-    let x1612 = x3 * (x225 + x1611);
-    let x1613 = x198 - x270 * pr156
-        - x4 * (u3 * (x1583 - x1584 - x1612 + x3 * x795) - u4 * x810);
-    let x1614 = x509 + x1585 + x1611;
-    let x1615 = x187 * x268;
-    let x1616 = if11
-        * (x1588 - x1592 - u3 * (x1013 + x1576 + x10 * x1610) - x1614 * pr124
-            + x6 * x1613 + x1615);
-    let x1617 = if22 * (x1592 - x1615);
-    let x1618 = x1599 + u3 * (x1014 - x1598 - x14 * x1610) - x1614 * pr123 - x7 * x1613;
-    let x1619 = u3
-        * (x3 * (x4 * x1610 - x5 * x808) + x4 * x809 - x5 * (x1583 - x1584 - x1612));
-    let x1620 = x810 * pr57;
-    let x1621 = x268 * pr78;
-    let x1622 = pr2 * pr10;
-    let x1623 = x1268 + x1622;
-    let x1624 = u4 * pr9;
-    let x1625 = x1624 + pr4 * pr10;
-    let x1626 = x3 * (x285 + x821 - x822 - x1017);
-    let x1627 = x405 * x1623;
-    let x1628 = x319 * x1625;
-    let x1629 = x286 + x824 - x825 + x41 * x1016 - x1623 * pr2 - x1625 * pr4;
-    let x1630 = x285 + x821 - x822 - x1017 - x1623 * pr5 - x1625 * pr9;
-    let x1631 = x33 * x1623 - x34 * x1625;
-    let x1632 = x34 * x1623 + x33 * x1625;
-    let x1633 = x32 * x1016 + x31 * x1632;
-    let x1634 = x31 * x1016 - x32 * x1632;
-    let x1635 = x1626 + x1627 - x1628 - x3 * x823;
-    let x1636 = x32 * x1633 + x31 * x1634;
-    let x1637 = u3 * (x2 * x587 + pr4 * pr21 + x319 * x1629 - x820 * pr9 - x1635 * pr4)
-        + x1636 * pr101 - u9 * x1623
-        - u4 * (x562 - x563 - x34 * x1630 + x827 * pr4 + x1631 * pr9);
-    let x1638 = u3
-        * (x3 * (x281 - x44 * x1629 + x41 * x823) - x41 * (x1626 + x1627 - x1628)
-            - u5 * pr35 + x44 * x820) + u5 * (x31 * x1633 - x32 * x1634)
-        - u4 * (x561 + x41 * x827 - x44 * x1631);
-    let x1639 = ih31 * x1016 + ih33 * x1625;
-    let x1640 = ih31 * x1637;
-    let x1641 = ih11 * x1638;
-    let x1642 = x817 * x1639;
-    let x1643 = x849 * x1623;
-    let x1644 = ih22 * (x819 * x1623 - x817 * x1625);
-    let x1645 = x1640 - x1641 - x1642 - x1643 - x1644;
-    let x1646 = ih11 * x1016 + ih31 * x1625;
-    let x1647 = ih22
-        * (u3 * (x2 * x857 + pr2 * pr21 - x405 * x1629 - x820 * pr5 - x1635 * pr2)
-            + x1636 * pr61 + u9 * x1625
-            - u4 * (x851 + x852 + x33 * x1630 + x827 * pr2 + x1631 * pr5)) + x849 * x1016
-        + x284 * x1639 + x819 * x1646 - x863 * x1625;
-    let x1648 = ih33 * x1637 - ih31 * x1638 + x817 * x1646 + x863 * x1623
-        - ih22 * (x817 * x1016 + x284 * x1623);
-    let x1649 = x1397 + x423 * pr10;
-    let x1650 = x326 * pr10 - u4 * x331;
-    let x1651 = x298 + x891 + x892 - x56 * x1018 - x326 * x1650 - x423 * x1649;
-    let x1652 = x334 * x1650;
-    let x1653 = x429 * x1649;
-    let pr190 = x3 * x886;
-    let x1654 = x1019 + pr190 - x1652 - x1653;
-    let x1655 = x52 * x1018 - x1650 * pr3 + x1649 * pr0;
-    let x1656 = x296 + x884 - x885 + x59 * x1018 + x331 * x1650 - x427 * x1649;
-    let x1657 = x1018 * pr31 + x325 * x1650 + x421 * x1649;
-    let x1658 = x1018 * pr32 - x324 * x1650 - x422 * x1649;
-    let x1659 = x38 * x1650 - x37 * x1649;
-    let x1660 = x36 * x1018 - x35 * x1659;
-    let x1661 = x35 * x1018 + x36 * x1659;
-    let x1662 = u9 * (x35 * x1661 + x36 * x1660) + u10 * x1018;
-    let x1663 = u3
-        * (x326 * pr21 + x2 * x702 + x326 * pr190 + x334 * x1651 - x326 * x1654
-            + x331 * x887) + x38 * x1662 - u11 * x1649
-        - u5 * (x324 * x1657 + x325 * x1658)
-        - u4 * (x621 + x622 - x623 - x1656 * pr3 - x326 * x890 - x331 * x1655);
-    let x1664 = u4 * (x628 + x629 + x630 + x52 * x1656 - x56 * x890 - x59 * x1655)
-        + u9 * (x36 * x1661 - x35 * x1660) + u10 * x1659
-        - u5 * (x1657 * pr32 - x1658 * pr31)
+    let x1511 = x175 - x200 * pr156
+        + x4 * (u3 * (x1507 - x1508 + x1509 - x3 * x715) + u4 * x726);
+    let x1512 = pr252 + x1506 + x1510;
+    let x1513 = u7 * pr84;
+    let x1514 = u3 * (x954 + x1501 - x9 * x1505) + x1512 * pr124 - x1513 - x6 * x1511;
+    let x1515 = x174
+        - u3 * (x4 * x725 + x5 * (x1507 - x1508 + x1509) - x3 * (x4 * x1505 + x5 * x724))
+        - x726 * pr57;
+    let x1516 = ie33 * x165 + ie31 * pr78;
+    let x1517 = x195 * pr84;
+    let x1518 = ie11 * x1514;
+    let x1519 = x217 * pr84;
+    let x1520 = x194 * x1516;
+    let x1521 = ie31 * x1515;
+    let x1522 = ie22 * (x1517 - x165 * x194);
+    let x1523 = x2 * x1164;
+    let x1524 = u7 * pr78;
+    let x1525 = ie31 * x165 + ie11 * pr78;
+    let x1526 = ie22
+        * (u3 * (x955 - x1523 + x12 * x1505) + x1524 - x1512 * pr123 - x7 * x1511);
+    let x1527 = x195 * x1525;
+    let x1528 = x217 * pr78;
+    let x1529 = x193 * x1516;
+    let x1530 = x193 * pr84;
+    let x1531 = ie31 * x1514;
+    let x1532 = x194 * x1525;
+    let x1533 = ie33 * x1515;
+    let x1534 = x163 - pr99 + x208 - x241;
+    let x1535 = x1504 - x5 * x1534;
+    let x1536 = x4 * x1534;
+    let x1537 = x3 * (x196 + x1536);
+    let x1538 = x175 - x237 * pr156
+        - x4 * (u3 * (x1508 - x1509 - x1537 + x3 * x742) - u4 * x757);
+    let x1539 = pr252 + x1510 + x1536;
+    let x1540 = x165 * x235;
+    let x1541 = if11
+        * (x1513 - x1517 - u3 * (x954 + x1501 + x9 * x1535) - x1539 * pr124 + x6 * x1538
+            + x1540);
+    let x1542 = if22 * (x1517 - x1540);
+    let x1543 = x1524 + u3 * (x955 - x1523 - x12 * x1535) - x1539 * pr123 - x7 * x1538;
+    let x1544 = u3
+        * (x3 * (x4 * x1535 - x5 * x755) + x4 * x756 - x5 * (x1508 - x1509 - x1537));
+    let x1545 = x757 * pr57;
+    let x1546 = x235 * pr78;
+    let x1547 = pr2 * pr10;
+    let x1548 = x1197 + x1547;
+    let x1549 = u4 * pr9;
+    let x1550 = x1549 + pr4 * pr10;
+    let x1551 = x3 * (x249 + x768 - x769 - x958);
+    let x1552 = x362 * x1548;
+    let x1553 = x280 * x1550;
+    let x1554 = x250 + x771 - x772 + x33 * x957 - x1548 * pr2 - x1550 * pr4;
+    let x1555 = x249 + x768 - x769 - x958 - x1548 * pr5 - x1550 * pr9;
+    let x1556 = x27 * x1548 - x28 * x1550;
+    let x1557 = x28 * x1548 + x27 * x1550;
+    let x1558 = x26 * x957 + x25 * x1557;
+    let x1559 = x25 * x957 - x26 * x1557;
+    let x1560 = x1551 + x1552 - x1553 - x3 * x770;
+    let x1561 = x26 * x1558 + x25 * x1559;
+    let x1562 = u3 * (x2 * x537 + pr4 * pr21 + x280 * x1554 - x767 * pr9 - x1560 * pr4)
+        + x1561 * pr101 - u9 * x1548
+        - u4 * (x514 - pr94 - x28 * x1555 + x774 * pr4 + x1556 * pr9);
+    let x1563 = u3
+        * (x3 * (x247 - x34 * x1554 + x33 * x770) - x33 * (x1551 + x1552 - x1553)
+            - u5 * pr35 + x34 * x767) + u5 * (x25 * x1558 - x26 * x1559)
+        - u4 * (x513 + x33 * x774 - x34 * x1556);
+    let x1564 = ih31 * x957 + ih33 * x1550;
+    let x1565 = ih31 * x1562;
+    let x1566 = ih11 * x1563;
+    let x1567 = x764 * x1564;
+    let x1568 = x794 * x1548;
+    let x1569 = ih22 * (x766 * x1548 - x764 * x1550);
+    let x1570 = x1565 - x1566 - x1567 - x1568 - x1569;
+    let x1571 = ih11 * x957 + ih31 * x1550;
+    let x1572 = ih22
+        * (u3 * (x2 * x800 + pr2 * pr21 - x362 * x1554 - x767 * pr5 - x1560 * pr2)
+            + x1561 * pr61 + u9 * x1550
+            - u4 * (x796 + pr95 + x27 * x1555 + x774 * pr2 + x1556 * pr5)) + x794 * x957
+        + x248 * x1564 + x766 * x1571 - x805 * x1550;
+    let x1573 = ih33 * x1562 - ih31 * x1563 + x764 * x1571 + x805 * x1548
+        - ih22 * (x764 * x957 + x248 * x1548);
+    let x1574 = x1325 + x380 * pr10;
+    let x1575 = x287 * pr10 - u4 * x292;
+    let x1576 = x261 + x833 + x834 - x43 * x959 - x287 * x1575 - x380 * x1574;
+    let x1577 = x295 * x1575;
+    let x1578 = x386 * x1574;
+    let pr190 = x3 * x828;
+    let x1579 = x960 + pr190 - x1577 - x1578;
+    let x1580 = x39 * x959 - x1575 * pr3 + x1574 * pr0;
+    let x1581 = x259 + x826 - x827 + x46 * x959 + x292 * x1575 - x384 * x1574;
+    let x1582 = x959 * pr31 + x286 * x1575 + x378 * x1574;
+    let x1583 = x959 * pr32 - x285 * x1575 - x379 * x1574;
+    let x1584 = x32 * x1575 - x31 * x1574;
+    let x1585 = x30 * x959 - x29 * x1584;
+    let x1586 = x29 * x959 + x30 * x1584;
+    let x1587 = u9 * (x29 * x1586 + x30 * x1585) + u10 * x959;
+    let x1588 = u3
+        * (x287 * pr21 + x2 * x652 + x287 * pr190 + x295 * x1576 - x287 * x1579
+            + x292 * x829) + x32 * x1587 - u11 * x1574
+        - u5 * (x285 * x1582 + x286 * x1583)
+        - u4 * (x571 + x572 - x573 - x1581 * pr3 - x287 * x832 - x292 * x1580);
+    let x1589 = u4 * (x578 + x579 + x580 + x39 * x1581 - x43 * x832 - x46 * x1580)
+        + u9 * (x30 * x1586 - x29 * x1585) + u10 * x1584
+        - u5 * (x1582 * pr32 - x1583 * pr31)
         - u3
-            * (x56 * pr21 - x2 * x706 - x56 * x1654 - x62 * x1651 + x56 * pr190
-                + x59 * x887);
-    let x1665 = ij33 * x1018 + ij31 * x1650;
-    let x1666 = ij22 * (x881 * x1018 - x295 * x1649) + ij11 * x1663 - ij31 * x1664
-        - x881 * x1665 + x926 * x1649;
-    let x1667 = ij31 * x1018 + ij11 * x1650;
-    let x1668 = ij22
+            * (x43 * pr21 - x2 * x656 - x43 * x1579 - x49 * x1576 + x43 * pr190
+                + x46 * x829);
+    let x1590 = ij33 * x959 + ij31 * x1575;
+    let x1591 = ij22 * (x823 * x959 - x258 * x1574) + ij11 * x1588 - ij31 * x1589
+        - x823 * x1590 + x867 * x1574;
+    let x1592 = ij31 * x959 + ij11 * x1575;
+    let x1593 = ij22
         * (u3
-            * (x2 * (x948 - x949 - x950) + x423 * pr21 + x429 * x1651 - x427 * x887
-                - x423 * (x1019 - x1652 - x1653)) + u11 * x1650
-            - u5 * (x422 * x1657 + x421 * x1658) - x37 * x1662
-            - u4 * (x942 + x943 - x944 - x423 * x890 + x1656 * pr0 + x427 * x1655))
-        + x959 * x1018 + x295 * x1667 - x926 * x1650 - x883 * x1665;
-    let x1669 = ij31 * x1663;
-    let x1670 = ij33 * x1664;
-    let x1671 = x881 * x1667;
-    let x1672 = x959 * x1649;
-    let x1673 = ij22 * (x881 * x1650 - x883 * x1649);
-    let x1674 = x1669 - x1670 + x1671 - x1672 - x1673;
-    let x1675 = x2 * x213;
-    let x1676 = x2 * x210;
-    let x1677 = x2 * x267;
-    let pr291 = x2 * x41;
-    let pr149 = ih22 * x451;
-    let pr136 = x2 * x465;
-    let pr151 = ij22 * x455;
-    let pr137 = x2 * x466;
-    let pr185 = x2 * x463;
-    let pr354 = ih22 * x34.powi(2i32);
-    let x1678 = x457 + x4 * (x259 + x260 - x445 - x1676 - x264 * pr91)
-        + me * (x2 * (x348.powi(2i32) + x356 * x375) - x375 * pr191)
-        + mf * (x2 * (x143.powi(2i32) + x140 * x360) - x140 * pr192) - x461 * pr291
-        + pr5 * pr149 + x452 * pr9 + x331 * x454 - x326 * pr136 + x427 * pr151
-        + x59 * x456 - x56 * pr137
-        + mh * (x2 * (x317.powi(2i32) + x364 * x1198) + x1198 * pr302)
-        + mj * (x2 * (x328.powi(2i32) + x368 * x1208) + x1208 * pr301) + pr4 * pr185
-        - x5 * (x448 - x7 * (x258 + x280) + x1675 + x1677 + x6 * (x255 + x256 + x279))
+            * (x2 * (x889 - x890 - x891) + x380 * pr21 + x386 * x1576 - x384 * x829
+                - x380 * (x960 - x1577 - x1578)) + u11 * x1575
+            - u5 * (x379 * x1582 + x378 * x1583) - x31 * x1587
+            - u4 * (x883 + x884 - x885 - x380 * x832 + x1581 * pr0 + x384 * x1580))
+        + x900 * x959 + x258 * x1592 - x867 * x1575 - x825 * x1590;
+    let x1594 = ij31 * x1588;
+    let x1595 = ij33 * x1589;
+    let x1596 = x823 * x1592;
+    let x1597 = x900 * x1574;
+    let x1598 = ij22 * (x823 * x1575 - x825 * x1574);
+    let x1599 = x1594 - x1595 + x1596 - x1597 - x1598;
+    let x1600 = x2 * x188;
+    let x1601 = x2 * x186;
+    let x1602 = x2 * x234;
+    let pr291 = x2 * x33;
+    let pr149 = ih22 * x406;
+    let pr136 = x2 * x420;
+    let pr151 = ij22 * x410;
+    let pr137 = x2 * x421;
+    let pr185 = x2 * x418;
+    let pr354 = ih22 * x28.powi(2);
+    let x1603 = x412 + x4 * (x227 + x228 - x401 - x1601 - x231 * pr91)
+        + me * (x2 * (x309.powi(2) + x317 * x332) - x332 * pr191)
+        + mf * (x2 * (x127.powi(2) + x124 * x319) - x124 * pr192) - x416 * pr291
+        + pr5 * pr149 + x407 * pr9 + x292 * x409 - x287 * pr136 + x384 * pr151
+        + x46 * x411 - x43 * pr137
+        + mh * (x2 * (x278.powi(2) + x322 * x1129) + x1129 * pr302)
+        + mj * (x2 * (x289.powi(2) + x326 * x1139) + x1139 * pr301) + pr4 * pr185
+        - x5 * (x403 - x7 * (x226 + pr90) + x1600 + x1602 + x6 * (x224 + pr178 + x246))
         - x2
-            * (if11 * x5.powi(2i32) + x44.powi(2i32) * pr354 + ij22 * x423.powi(2i32)
-                - mc * (x93.powi(2i32) + x96 * x98)
-                + x4.powi(2i32)
-                    * (x7.powi(2i32) * (ie22 + if22) + if11 * (x1097 - 1.0)));
-    let x1679 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x467 * pr6)
-        + mc * (x96 * pr83 + x98 * pr83) + me * (x375 * pr48 + x345 * x348)
-        + mf * (x140 * pr47 + x143 * x352)
-        - mh * (x3 * (x317 * x383 - x386 * x1198) - x383 * pr53 - x323 * x386)
-        - mj * (x3 * (x399 * x1208 + x328 * x396) - x396 * pr27 - x341 * x399)
-        - x264 * pr72 + x34 * pr185 - pr3 * pr136 + x52 * pr137;
-    let x1680 = x4 * x143;
-    let x1681 = x5 * x140;
-    let x1682 = x5 * x352;
-    let x1683 = x2 * (x265 + x5 * x459)
+            * (if11 * x5.powi(2) + x34.powi(2) * pr354 + ij22 * x380.powi(2)
+                - mc * (x79.powi(2) + x82 * x84)
+                + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x1035 - 1.0)));
+    let x1604 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x422 * pr6)
+        + mc * (x82 * pr83 + x84 * pr83) + me * (x332 * pr48 + x306 * x309)
+        + mf * (x124 * pr47 + x127 * x313)
+        - mh * (x3 * (x278 * x340 - x343 * x1129) - x340 * pr53 - x284 * x343)
+        - mj * (x3 * (x356 * x1139 + x289 * x353) - x353 * pr27 - x302 * x356)
+        - x231 * pr72 + x28 * pr185 - pr3 * pr136 + x39 * pr137;
+    let x1605 = x4 * x127;
+    let x1606 = x5 * x124;
+    let x1607 = x5 * x313;
+    let x1608 = x2 * (x232 + x5 * x414)
         - me
-            * (x7 * (pr26 * pr219 - x345 * pr50 - x3 * (x348 * pr49 + x375 * pr50))
-                + x375 * pr187)
-        - (x7 * (x143 * pr26 - x1682 - x3 * (x1680 + x1681)) + x140 * pr91) * pr22;
-    let x1684 = x317 * pr2;
-    let x1685 = x37 * pr136;
-    let pr384 = x423 * pr85;
-    let pr186 = x2 * x1208;
-    let x1686 = x2 * (x290 - x460 + pr384)
-        - (x3 * (x1198 * pr5 - x1684) + x323 * pr5 + pr2 * pr53 - x1198 * pr290) * pr17
+            * (x7 * (pr26 * pr219 - x306 * pr50 - x3 * (x309 * pr49 + x332 * pr50))
+                + x332 * pr187)
+        - (x7 * (x127 * pr26 - x1607 - x3 * (x1605 + x1606)) + x124 * pr91) * pr22;
+    let x1609 = x278 * pr2;
+    let x1610 = x31 * pr136;
+    let pr384 = x380 * pr85;
+    let pr186 = x2 * x1139;
+    let x1611 = x2 * (x254 - x415 + pr384)
+        - (x3 * (x1129 * pr5 - x1609) + x284 * pr5 + pr2 * pr53 - x1129 * pr290) * pr17
         + mj
-            * (x3 * (x411 * x1208 - x328 * x408) + x168 * pr186 + x408 * pr27
-                - x341 * x411) + x1685;
-    let x1687 = x1685
+            * (x3 * (x368 * x1139 - x289 * x365) + x150 * pr186 + x365 * pr27
+                - x302 * x368) + x1610;
+    let x1612 = x1610
         - mj
-            * (x416 * pr27 + x341 * x418 - x175 * pr186
-                - x3 * (x418 * x1208 + x328 * x416)) + x2 * pr384;
-    let x1688 = x328 * x423;
-    let x1689 = pr137
-        - (x3 * (x427 * x1208 - x1688) + x423 * pr27 - pr0 * pr186 - x341 * x427) * pr25;
-    let x1690 = x3 * x137;
-    let x1691 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1692 = x17 + x1691;
-    let x1693 = if22 * (u8d + x241 + x804 - x805 - x806);
-    let x1694 = x206 + x756 + 2.0 * x757 + x6 * (x249 - x250 - x277 - x781 - x782 - x801)
-        - x189 * x1008 - ic33 * x753 - ie22 * (x1605 - x223 * pr78) - x1606 + x244 * pr84
-        - x1607 - x1608 - if11 * (x197 - x1605 - x1619 - x1620 + x1621)
-        - if22 * (x1605 - x1621) - x7 * (x251 - x252 + x790 + x1693);
-    let x1695 = x348 * x1236;
-    let x1696 = ie11 * x789;
-    let x1697 = ie22 * x776;
-    let x1698 = x222.powi(2i32);
-    let x1699 = ie22 * (x223.powi(2i32) - x1698);
-    let x1700 = ie31 * x789;
-    let x1701 = 2.0 * u7 + x184 + x186;
+            * (x373 * pr27 + x302 * x375 - x157 * pr186
+                - x3 * (x375 * x1139 + x289 * x373)) + x2 * pr384;
+    let x1613 = x289 * x380;
+    let x1614 = pr137
+        - (x3 * (x384 * x1139 - x1613) + x380 * pr27 - pr0 * pr186 - x302 * x384) * pr25;
+    let x1615 = x3 * x122;
+    let x1616 = x13.powi(2) * ir0.powi(3);
+    let x1617 = ir0 + x1616;
+    let x1618 = if22 * (u8d + x212 + x751 - x752 - x753);
+    let x1619 = x183 + x703 + 2.0 * x704 + x6 * (x218 - x219 - x244 - x728 - x729 - x748)
+        - x167 * x949 - ic33 * x700 - ie22 * (x1530 - x194 * pr78) - x1531 + x215 * pr84
+        - x1532 - x1533 - if11 * (x174 - x1530 - x1544 - x1545 + x1546)
+        - if22 * (x1530 - x1546) - x7 * (x220 - x221 + x737 + x1618);
+    let x1620 = x309 * x1167;
+    let x1621 = ie11 * x736;
+    let x1622 = ie22 * x723;
+    let x1623 = x193.powi(2);
+    let x1624 = ie22 * (x194.powi(2) - x1623);
+    let x1625 = ie31 * x736;
+    let x1626 = 2.0 * u7 + x164 + pr57;
     let pr195 = x6 * x7;
     let pr316 = x7 * pr54;
     let pr254 = u8 * pr29;
-    let x1702 = if11
-        * (x241 + u4 * (x5 * (x7 * x810 + u8 * pr195) - u8 * pr316 - x6 * x800)
-            + u3 * (x786 - x787 + x803 + x4 * (x7 * x270 - x6 * x1030) - x10 * pr254)
-            - x1701 * pr245 - x222 * x224);
-    let x1703 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x810) + u8 * x5 * x6.powi(2i32) - x7 * x800);
-    let x1704 = u3 * (x764 - x765 + x799 + x14 * pr254 - x4 * (x6 * x270 + x7 * x1030));
-    let x1705 = x1701 * pr168;
-    let x1706 = x240 - x1703 - x1704 - x1705;
-    let x1707 = x223 * x268;
-    let x1708 = if22 * (x1698 - x1707);
+    let x1627 = if11
+        * (x212 + u4 * (x5 * (x7 * x757 + u8 * pr195) - u8 * pr316 - x6 * x747)
+            + u3 * (x733 - x734 + x750 + x4 * (x7 * x237 - x6 * x971) - x9 * pr254)
+            - x1626 * pr245 - x193 * x195);
+    let x1628 = u4
+        * (x5 * (u8 * x7.powi(2) - x6 * x757) + u8 * x5 * x6.powi(2) - x7 * x747);
+    let x1629 = u3 * (x711 - x712 + x746 + x12 * pr254 - x4 * (x6 * x237 + x7 * x971));
+    let x1630 = x1626 * pr168;
+    let x1631 = x211 - x1628 - x1629 - x1630;
+    let x1632 = x194 * x235;
+    let x1633 = if22 * (x1623 - x1632);
     let pr312 = x6 * pr108;
-    let x1709 = if11
-        * (x1698 - u3 * (x5 * x1030 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1707);
-    let x1710 = x348 * pr19;
-    let pr304 = x4 * x7.powi(2i32);
-    let x1711 = x129.powi(2i32) * pr304;
-    let x1712 = x258 + x280 - ie11 * x15 - if11 * x15;
-    let x1713 = x255 + x256 + x279 - ie22 * x11 - if22 * x11;
+    let x1634 = if11
+        * (x1623 - u3 * (x5 * x971 - u8 * pr312) - u8 * pr243 + u8 * pr168 - x1632);
+    let x1635 = x309 * pr19;
+    let pr304 = x4 * x7.powi(2);
+    let x1636 = x115.powi(2) * pr304;
+    let x1637 = x226 + pr90 - ie11 * x13 - if11 * x13;
+    let x1638 = x224 + pr178 + x246 - ie22 * x10 - if22 * x10;
     let pr259 = d3 * pr6;
-    let x1714 = x15 * pr177 - x4 * (x6 * x1712 + x7 * x1713)
-        - me * (x2 * (x356 * pr52 + x348 * pr110) + x3 * (x1710 - x1711))
-        - (x1554 - x7 * (x3 * pr259 - x2 * (x471 + x4 * x360))) * pr22;
-    let x1715 = 2.0 * x22 + 2.0 * x142;
-    let x1716 = x6 * x1713 - me * (x375 * x984 + x345 * pr110 + 2.0 * (pr48 * pr52))
-        - (x7 * (x1682 + x1715 * pr26) + x14 * x140) * pr22 - x7 * x1712;
-    let pr379 = x129.powi(2i32) * pr6;
-    let pr309 = x6 * x143;
-    let x1717 = ie31 * x15
+    let x1639 = x13 * pr177 - x4 * (x6 * x1637 + x7 * x1638)
+        - me * (x2 * (x317 * pr52 + x309 * pr110) + x3 * (x1635 - x1636))
+        - (x1480 - x7 * (x3 * pr259 - x2 * (x426 + x4 * x319))) * pr22;
+    let x1640 = 2.0 * x17 + 2.0 * x126;
+    let x1641 = x6 * x1638 - me * (x332 * x925 + x306 * pr110 + 2.0 * (pr48 * pr52))
+        - (x7 * (x1607 + x1640 * pr26) + x12 * x124) * pr22 - x7 * x1637;
+    let pr379 = x115.powi(2) * pr6;
+    let pr309 = x6 * x127;
+    let x1642 = ie31 * x13
         + me
-            * (x6 * (x345 * pr49 - pr34 * pr219 - x2 * pr379)
-                + x7 * (x984 * pr49 - x129 * pr107 + pr34 * pr379))
-        - (x143 * pr72 + pr34 * pr309 - x352 * pr29) * pr22;
-    let pr111 = x11 * x14;
-    let x1718 = pr111 * ir0;
-    let pr323 = x15.powi(2i32) * pr111;
-    let x1719 = pr323 * ir0.powi(3i32);
-    let x1720 = x11 * ir0;
-    let pr318 = x11 * x15.powi(2i32);
-    let x1721 = pr318 * ir0.powi(3i32);
-    let x1722 = x1720 + x1721;
-    let x1723 = x28 - rf * (x974 - x7 * x1722);
-    let x1724 = x1026 - x1027 - x1699 - x1700 + x1708 - x1709;
-    let x1725 = ih22 * (x819.powi(2i32) - x817.powi(2i32));
-    let x1726 = ih31 * x861;
-    let x1727 = ih33 * x817.powi(2i32);
-    let x1728 = x819 * x849;
-    let x1729 = x1725 + x1726 + x1727 + x1728;
-    let x1730 = ih22 * x839;
-    let pr355 = ih33 * x284;
-    let x1731 = x817 * pr355;
-    let x1732 = x817 * pr356;
-    let x1733 = x288 - x862 - ih22 * x284;
-    let x1734 = x3 * pr23;
-    let x1735 = x2 * pr45;
-    let x1736 = x1734 - x1735;
-    let x1737 = u3 * x1736 + u5 * pr23 + u4 * pr30;
-    let x1738 = u3 * x1274 + u4 * pr51 + u5 * pr33;
-    let x1739 = x106 * x295 + x56 * x1036 + x883 * pr51 + x326 * x1738 + x881 * pr30
-        - x423 * x1737;
-    let x1740 = x108 * x295 - x62 * x1036 + x883 * x1318 + x334 * x1738 + x881 * x1291
-        - x429 * x1737;
-    let x1741 = x55 * x295 - x52 * x1036 + x883 * pr33 + x1738 * pr3 + x881 * pr23
-        + x1737 * pr0;
-    let x1742 = x107 * x295 + x59 * x1036 - x883 * pr86 + x331 * x1738 - x881 * pr45
-        + x427 * x1737;
-    let x1743 = x297 - x888 - x889 + x55 * x1036;
-    let x1744 = x325 * x1738 - x421 * x1737 + x31 * x1743;
-    let x1745 = x324 * x1738 - x422 * x1737 - x32 * x1743;
-    let x1746 = x38 * x1738;
-    let x1747 = x37 * x1737;
-    let x1748 = x1746 + x1747;
-    let x1749 = x36 * x1036 - x35 * x1748;
-    let x1750 = x35 * x1036 + x36 * x1748;
-    let x1751 = u3
-        * (u4 * x1318 + x3 * x618 - x2 * x1271 + x886 * x1318 + x334 * x1739
-            - x326 * x1740 + x887 * pr51);
-    let x1752 = x32 * x894 - x31 * x895;
-    let x1753 = u5 * (x616 + x617 + x1752 * pr3 - x325 * x1745 + x324 * x1744);
-    let x1754 = u10 * x1036;
-    let x1755 = x1754 + u9 * (x35 * x1750 + x36 * x1749);
-    let x1756 = u11 * x1737;
-    let x1757 = u4
-        * (x1310 - x1311 + x1312 - x331 * x1741 + x893 * pr33 - x890 * pr86
-            + x1742 * pr3);
-    let x1758 = x1751 + x1753 - x1756 - x38 * x1755 - x1757;
-    let x1759 = u3
-        * (u4 * x108 + x2 * x1275 - x3 * x609 - x56 * x1740 + x108 * x886 - x62 * x1739
-            + x106 * x887);
-    let x1760 = u4
-        * (x1313 + x1314 - x1315 - x55 * x893 + x59 * x1741 + x52 * x1742 - x107 * x890);
-    let x1761 = u10 * x1748;
-    let x1762 = u5
-        * (x607 + x608 + x32 * (x52 * x894 + x55 * x1744)
-            + x31 * (x55 * x1745 - x52 * x895));
-    let x1763 = x1759 + x1760 + u9 * (x36 * x1750 - x35 * x1749) + x1761 - x1762;
-    let x1764 = ij33 * x1036 + ij31 * x1738;
-    let x1765 = x926 * x1737;
-    let x1766 = x881 * x1764;
-    let x1767 = ij22 * (x295 * x1737 + x881 * x1036);
-    let x1768 = ij11 * x1758 + ij31 * x1763 + x1765 + x1766 - x1767;
-    let x1769 = u3
-        * (u4 * x1291 + x3 * x937 - x2 * (u5 * pr30 - x934 * pr77 - x934 * pr74)
-            + x886 * x1291 + x887 * pr30 - x429 * x1739 + x423 * x1740);
-    let x1770 = u5 * (x935 - x936 + x1752 * pr0 - x422 * x1744 + x421 * x1745);
-    let x1771 = u11 * x1738;
-    let x1772 = u4
-        * (u5 * pr45 - x934 * pr76 + x934 * pr75 - x427 * x1741 + x893 * pr23
-            - x890 * pr45 + x1742 * pr0);
-    let x1773 = ij31 * x1036 + ij11 * x1738;
-    let x1774 = x959 * x1036;
-    let x1775 = x295 * x1773;
-    let x1776 = x926 * x1738;
-    let x1777 = x883 * x1764;
-    let x1778 = ij22 * (x1769 + x1770 + x1771 - x37 * x1755 - x1772) + x1774 + x1775
-        - x1776 - x1777;
-    let x1779 = ij22 * (x881 * x1738 + x883 * x1737);
-    let x1780 = ij31 * x1758;
-    let x1781 = ij33 * x1763;
-    let x1782 = x959 * x1737;
-    let x1783 = x881 * x1773;
-    let x1784 = x1779 + x1780 + x1781 - x1782 - x1783;
-    let x1785 = ij31 * x111 + ij11 * x1274;
-    let x1786 = ij31 * x1274;
-    let x1787 = x1038 + x1786;
-    let x1788 = x454 * x1274;
-    let x1789 = x453 * x1785;
-    let x1790 = x1736 * pr151;
-    let x1791 = x111 * x456;
-    let x1792 = x63 * x1787;
-    let x1793 = x33 * x317;
-    let x1794 = l6 * x34.powi(2i32) * x44;
-    let x1795 = ij22 * (x455 * pr30 - x423 * x1736);
-    let x1796 = x454 * pr51;
-    let x1797 = x326 * x1785;
-    let x1798 = x106 * x456;
-    let x1799 = x56 * x1787;
-    let pr210 = ih33 * x451;
-    let x1800 = x1795 + x451 * pr211 + x1796 + x1797 + x1798 + x1799
-        + (x2 * (x317 * pr5 - x364 * pr2) + x3 * (x1793 - x1794)) * pr17
-        + mj * (x2 * (x368 * x1280 + x328 * x1283) + x3 * (x369 * x1280 + x328 * x1284))
-        - x452 * pr2 - pr4 * pr210 - ih22 * (x449 * pr2 - x451 * pr4);
-    let x1801 = x386 * pr60;
-    let x1802 = x34 * x451;
-    let x1803 = x33 * x449;
-    let x1804 = x454 * pr33;
-    let x1805 = x1785 * pr3;
-    let x1806 = x55 * x456;
-    let x1807 = x52 * x1787;
-    let x1808 = ij22 * (x455 * pr23 + x1736 * pr0);
-    let x1809 = mh * (x3 * (x1801 - x317 * pr60) + x383 * pr202 + x323 * pr80)
-        + mj * (x3 * (x399 * x1280 - x328 * x1348) + x396 * x1343 - x341 * x1347)
-        - x33 * x452 + x34 * pr210 - x1804 - x1805 - x1806 + x1807 - x1808
-        - ih22 * (x1802 + x1803);
-    let x1810 = x37 * x1785;
-    let x1811 = x1736 * pr85;
-    let x1812 = ih31 * x451 + (x34 * pr73 + pr9 * pr53 + x323 * pr4) * pr17
+            * (x6 * (x306 * pr49 - pr34 * pr219 - x2 * pr379)
+                + x7 * (x925 * pr49 - x115 * pr107 + pr34 * pr379))
+        - (x127 * pr72 + pr34 * pr309 - x313 * pr29) * pr22;
+    let pr111 = x10 * x12;
+    let x1643 = pr111 * ir0;
+    let pr323 = x13.powi(2) * pr111;
+    let x1644 = pr323 * ir0.powi(3);
+    let x1645 = x10 * ir0;
+    let pr318 = x10 * x13.powi(2);
+    let x1646 = pr318 * ir0.powi(3);
+    let x1647 = x1645 + x1646;
+    let x1648 = pr16 - rf * (x915 - x7 * x1647);
+    let x1649 = x967 - x968 - x1624 - x1625 + x1633 - x1634;
+    let x1650 = ih22 * (x766.powi(2) - x764.powi(2));
+    let x1651 = ih31 * x804;
+    let x1652 = ih33 * x764.powi(2);
+    let x1653 = x766 * x794;
+    let x1654 = x1650 + x1651 + x1652 + x1653;
+    let x1655 = ih22 * x785;
+    let pr355 = ih33 * x248;
+    let x1656 = x764 * pr355;
+    let x1657 = x764 * pr356;
+    let x1658 = x252 - pr356 - ih22 * x248;
+    let x1659 = x3 * pr23;
+    let x1660 = x2 * pr45;
+    let x1661 = x1659 - x1660;
+    let x1662 = u3 * x1661 + u5 * pr23 + u4 * pr30;
+    let x1663 = u3 * x1203 + u4 * pr51 + u5 * pr33;
+    let x1664 = x92 * x258 + x43 * x977 + x825 * pr51 + x287 * x1663 + x823 * pr30
+        - x380 * x1662;
+    let x1665 = x94 * x258 - x49 * x977 + x825 * x1247 + x295 * x1663 + x823 * x1220
+        - x386 * x1662;
+    let x1666 = x42 * x258 - x39 * x977 + x825 * pr33 + x1663 * pr3 + x823 * pr23
+        + x1662 * pr0;
+    let x1667 = x93 * x258 + x46 * x977 - x825 * pr86 + x292 * x1663 - x823 * pr45
+        + x384 * x1662;
+    let x1668 = x260 - x830 - x831 + x42 * x977;
+    let x1669 = x286 * x1663 - x378 * x1662 + x25 * x1668;
+    let x1670 = x285 * x1663 - x379 * x1662 - x26 * x1668;
+    let x1671 = x32 * x1663;
+    let x1672 = x31 * x1662;
+    let x1673 = x1671 + x1672;
+    let x1674 = x30 * x977 - x29 * x1673;
+    let x1675 = x29 * x977 + x30 * x1673;
+    let x1676 = u3
+        * (u4 * x1247 + x3 * x568 - x2 * x1200 + x828 * x1247 + x295 * x1664
+            - x287 * x1665 + x829 * pr51);
+    let x1677 = x26 * x836 - x25 * x837;
+    let x1678 = u5 * (x566 + x567 + x1677 * pr3 - x286 * x1670 + x285 * x1669);
+    let x1679 = u10 * x977;
+    let x1680 = x1679 + u9 * (x29 * x1675 + x30 * x1674);
+    let x1681 = u11 * x1662;
+    let x1682 = u4
+        * (x1239 - x1240 + x1241 - x292 * x1666 + x835 * pr33 - x832 * pr86
+            + x1667 * pr3);
+    let x1683 = x1676 + x1678 - x1681 - x32 * x1680 - x1682;
+    let x1684 = u3
+        * (u4 * x94 + x2 * x1204 - x3 * x559 - x43 * x1665 + x94 * x828 - x49 * x1664
+            + x92 * x829);
+    let x1685 = u4
+        * (x1242 + x1243 - x1244 - x42 * x835 + x46 * x1666 + x39 * x1667 - x93 * x832);
+    let x1686 = u10 * x1673;
+    let x1687 = u5
+        * (x557 + x558 + x26 * (x39 * x836 + x42 * x1669)
+            + x25 * (x42 * x1670 - x39 * x837));
+    let x1688 = x1684 + x1685 + u9 * (x30 * x1675 - x29 * x1674) + x1686 - x1687;
+    let x1689 = ij33 * x977 + ij31 * x1663;
+    let x1690 = x867 * x1662;
+    let x1691 = x823 * x1689;
+    let x1692 = ij22 * (x258 * x1662 + x823 * x977);
+    let x1693 = ij11 * x1683 + ij31 * x1688 + x1690 + x1691 - x1692;
+    let x1694 = u3
+        * (u4 * x1220 + x3 * x878 - x2 * (u5 * pr30 - x875 * pr77 - x875 * pr74)
+            + x828 * x1220 + x829 * pr30 - x386 * x1664 + x380 * x1665);
+    let x1695 = u5 * (x876 - x877 + x1677 * pr0 - x379 * x1669 + x378 * x1670);
+    let x1696 = u11 * x1663;
+    let x1697 = u4
+        * (u5 * pr45 - x875 * pr76 + x875 * pr75 - x384 * x1666 + x835 * pr23
+            - x832 * pr45 + x1667 * pr0);
+    let x1698 = ij31 * x977 + ij11 * x1663;
+    let x1699 = x900 * x977;
+    let x1700 = x258 * x1698;
+    let x1701 = x867 * x1663;
+    let x1702 = x825 * x1689;
+    let x1703 = ij22 * (x1694 + x1695 + x1696 - x31 * x1680 - x1697) + x1699 + x1700
+        - x1701 - x1702;
+    let x1704 = ij22 * (x823 * x1663 + x825 * x1662);
+    let x1705 = ij31 * x1683;
+    let x1706 = ij33 * x1688;
+    let x1707 = x900 * x1662;
+    let x1708 = x823 * x1698;
+    let x1709 = x1704 + x1705 + x1706 - x1707 - x1708;
+    let x1710 = ij31 * x97 + ij11 * x1203;
+    let x1711 = ij31 * x1203;
+    let x1712 = x979 + x1711;
+    let x1713 = x409 * x1203;
+    let x1714 = x408 * x1710;
+    let x1715 = x1661 * pr151;
+    let x1716 = x97 * x411;
+    let x1717 = x50 * x1712;
+    let x1718 = x27 * x278;
+    let x1719 = l6 * x28.powi(2) * x34;
+    let x1720 = ij22 * (x410 * pr30 - x380 * x1661);
+    let x1721 = x409 * pr51;
+    let x1722 = x287 * x1710;
+    let x1723 = x92 * x411;
+    let x1724 = x43 * x1712;
+    let pr210 = ih33 * x406;
+    let x1725 = x1720 + x406 * pr211 + x1721 + x1722 + x1723 + x1724
+        + (x2 * (x278 * pr5 - x322 * pr2) + x3 * (x1718 - x1719)) * pr17
+        + mj * (x2 * (x326 * x1209 + x289 * x1212) + x3 * (x327 * x1209 + x289 * x1213))
+        - x407 * pr2 - pr4 * pr210 - ih22 * (x404 * pr2 - x406 * pr4);
+    let x1726 = x343 * pr60;
+    let x1727 = x28 * x406;
+    let x1728 = x27 * x404;
+    let x1729 = x409 * pr33;
+    let x1730 = x1710 * pr3;
+    let x1731 = x42 * x411;
+    let x1732 = x39 * x1712;
+    let x1733 = ij22 * (x410 * pr23 + x1661 * pr0);
+    let x1734 = mh * (x3 * (x1726 - x278 * pr60) + x340 * pr202 + x284 * pr80)
+        + mj * (x3 * (x356 * x1209 - x289 * x1276) + x353 * x1271 - x302 * x1275)
+        - x27 * x407 + x28 * pr210 - x1729 - x1730 - x1731 + x1732 - x1733
+        - ih22 * (x1727 + x1728);
+    let x1735 = x31 * x1710;
+    let x1736 = x1661 * pr85;
+    let x1737 = ih31 * x406 + (x28 * pr73 + pr9 * pr53 + x284 * pr4) * pr17
         - mj
-            * (x2 * (x168 * x1280 + x178 * x328) + x3 * (x411 * x1280 - x328 * x1353)
-                + x341 * x1351 - x408 * x1343) + x1810 - x1811;
-    let x1813 = x1810 - x1811
+            * (x2 * (x150 * x1209 + x160 * x289) + x3 * (x368 * x1209 - x289 * x1281)
+                + x302 * x1279 - x365 * x1271) + x1735 - x1736;
+    let x1738 = x1735 - x1736
         - mj
-            * (x2 * (x175 * x1280 - x181 * x328) - x341 * x1356 + x416 * x1343
-                - x3 * (x328 * x1357 - x418 * x1280));
-    let x1814 = x328 * pr23;
-    let x1815 = x328 * pr45;
-    let x1816 = x341 * pr30;
-    let x1817 = x1038 + x1786
-        + (x3 * (x1815 + x427 * x1280) - x1816 - x423 * x1343
-            - x2 * (x1280 * pr0 - x1814)) * pr25;
-    let x1818 = x864 - x865 - x866 - ih33 * x861 + ih31 * x817.powi(2i32) + x819 * x1733;
-    let x1819 = x931 * x1274;
-    let x1820 = x963 * x1736;
-    let x1821 = x111 * x964;
-    let x1822 = u11 + x292 + x293 - x294 + x1746 + x1747;
-    let x1823 = x896 + x897 - x1033 - x1034 - x1035;
-    let x1824 = x299 - x899 + x35 * x1823 - x36 * x1822;
-    let x1825 = x300 + x901 - x35 * x1822 - x36 * x1823;
-    let x1826 = x1754 - u9 * (x35 * x1824 - x36 * x1825);
-    let x1827 = x1751 + x1753 - x1756 - x1757 - x38 * x1826;
-    let x1828 = x1759 + x1760 + x1761 - x1762 - u9 * (x35 * x1825 + x36 * x1824);
-    let x1829 = x1765 + x1766 - x1767 + ij11 * x1827 + ij31 * x1828;
-    let x1830 = x1774 + x1775 - x1776 - x1777
-        + ij22 * (x1769 + x1770 + x1771 - x1772 - x37 * x1826);
-    let x1831 = ij31 * x1827;
-    let x1832 = ij33 * x1828;
-    let x1833 = x1779 - x1782 - x1783 + x1831 + x1832;
-    let x1834 = x1795 + x1796 + x1797 + x1798 + x1799
-        + mj * (x2 * (x368 * x1279 + x328 * x1282) + x3 * (x369 * x1279 + x172 * x328));
-    let x1835 = x1804 + x1805 + x1806 - x1807 + x1808
-        - mj * (x3 * (x399 * x1279 + x328 * x1363) + x396 * x1320 - x341 * x1370);
-    let x1836 = x1810 - x1811
+            * (x2 * (x157 * x1209 - x162 * x289) - x302 * x1284 + x373 * x1271
+                - x3 * (x289 * x1285 - x375 * x1209));
+    let x1739 = x289 * pr23;
+    let x1740 = x289 * pr45;
+    let x1741 = x302 * pr30;
+    let x1742 = x979 + x1711
+        + (x3 * (x1740 + x384 * x1209) - x1741 - x380 * x1271
+            - x2 * (x1209 * pr0 - x1739)) * pr25;
+    let x1743 = x806 - x807 - x808 - ih33 * x804 + ih31 * x764.powi(2) + x766 * x1658;
+    let x1744 = x872 * x1203;
+    let x1745 = x904 * x1661;
+    let x1746 = x97 * x905;
+    let x1747 = u11 + x255 + x256 - x257 + x1671 + x1672;
+    let x1748 = x838 + x839 - x974 - x975 - x976;
+    let x1749 = x262 - x841 + x29 * x1748 - x30 * x1747;
+    let x1750 = x263 + x843 - x29 * x1747 - x30 * x1748;
+    let x1751 = x1679 - u9 * (x29 * x1749 - x30 * x1750);
+    let x1752 = x1676 + x1678 - x1681 - x1682 - x32 * x1751;
+    let x1753 = x1684 + x1685 + x1686 - x1687 - u9 * (x29 * x1750 + x30 * x1749);
+    let x1754 = x1690 + x1691 - x1692 + ij11 * x1752 + ij31 * x1753;
+    let x1755 = x1699 + x1700 - x1701 - x1702
+        + ij22 * (x1694 + x1695 + x1696 - x1697 - x31 * x1751);
+    let x1756 = ij31 * x1752;
+    let x1757 = ij33 * x1753;
+    let x1758 = x1704 - x1707 - x1708 + x1756 + x1757;
+    let x1759 = x1720 + x1721 + x1722 + x1723 + x1724
+        + mj * (x2 * (x326 * x1208 + x289 * x1211) + x3 * (x327 * x1208 + x154 * x289));
+    let x1760 = x1729 + x1730 + x1731 - x1732 + x1733
+        - mj * (x3 * (x356 * x1208 + x289 * x1291) + x353 * x1249 - x302 * x1298);
+    let x1761 = x1735 - x1736
         - mj
-            * (x2 * (x168 * x1279 + x328 * x992) + x3 * (x411 * x1279 - x328 * x1369)
-                + x341 * x1371 - x408 * x1320);
-    let x1837 = x1810 - x1811
+            * (x2 * (x150 * x1208 + x289 * x933) + x3 * (x368 * x1208 - x289 * x1297)
+                + x302 * x1299 - x365 * x1249);
+    let x1762 = x1735 - x1736
         - mj
-            * (x2 * (x175 * x1279 - x180 * x328) - x341 * x993 + x416 * x1320
-                - x3 * (x328 * x994 - x418 * x1279));
-    let x1838 = x1038 + x1786
-        - (x1816 - x2 * (x1814 - x1279 * pr0) - x3 * (x1815 + x427 * x1279)
-            + x423 * x1320) * pr25;
-    let x1839 = ij11 * x957;
-    let x1840 = ij31 * x881.powi(2i32);
-    let x1841 = x883 * pr213;
-    let x1842 = x962 - x1839 - x1840 - x1841;
-    let x1843 = ij22 * x912;
-    let pr358 = ij11 * x295;
-    let x1844 = x881 * pr358;
-    let x1845 = x881 * pr361;
-    let x1846 = ij22 * (x881.powi(2i32) - x883.powi(2i32));
-    let x1847 = ij31 * x957;
-    let x1848 = ij11 * x881.powi(2i32);
-    let x1849 = x883 * x959;
-    let x1850 = x1846 + x1847 - x1848 + x1849;
-    let x1851 = x328 * pr0;
-    let x1852 = x369 * x423;
-    let pr150 = ij11 * x455;
-    let pr152 = ij31 * x455;
+            * (x2 * (x157 * x1208 - x161 * x289) - x302 * x934 + x373 * x1249
+                - x3 * (x289 * x935 - x375 * x1208));
+    let x1763 = x979 + x1711
+        - (x1741 - x2 * (x1739 - x1208 * pr0) - x3 * (x1740 + x384 * x1208)
+            + x380 * x1249) * pr25;
+    let x1764 = ij11 * x898;
+    let x1765 = ij31 * x823.powi(2);
+    let x1766 = x825 * pr213;
+    let x1767 = x903 - x1764 - x1765 - x1766;
+    let x1768 = ij22 * x854;
+    let pr358 = ij11 * x258;
+    let x1769 = x823 * pr358;
+    let x1770 = x823 * pr361;
+    let x1771 = ij22 * (x823.powi(2) - x825.powi(2));
+    let x1772 = ij31 * x898;
+    let x1773 = ij11 * x823.powi(2);
+    let x1774 = x825 * x900;
+    let x1775 = x1771 + x1772 - x1773 + x1774;
+    let x1776 = x289 * pr0;
+    let x1777 = x327 * x380;
+    let pr150 = ij11 * x410;
+    let pr152 = ij31 * x410;
     let pr97 = l7 * mj;
-    let x1853 = x326 * pr150 + x56 * pr152
-        + (x2 * (x328 * x427 - x368 * x423) + x3 * (x1851 - x1852)) * pr97 - x423 * x454
-        - ij22 * (x326 * x455 - x423 * x453);
-    let x1854 = x399 * pr56;
-    let pr345 = l7 * x429;
-    let x1855 = mj * (x3 * (x328 * pr56 + x1854) + x396 * pr345 + x341 * pr64)
-        + x454 * pr0 + pr3 * pr150 - x52 * pr152 - ij22 * (x455 * pr3 + x453 * pr0);
-    let x1856 = x37 * x455;
-    let x1857 = x38 * x453;
-    let x1858 = x37 * pr150;
-    let x1859 = x38 * x454;
-    let x1860 = ij22 * (x1856 - x1857);
-    let x1861 = mj
-        * (l7 * (x412 * x423 - x408 * x429) + pr38 * pr87 + pr27 * pr65 - x341 * pr66)
-        + x1858 - x1859 - x1860;
-    let x1862 = x1858 - x1859 - x1860
-        + (x37 * (x52 * pr38 + x59 * pr27 + x56 * x341) + x419 * x423 + x416 * x429)
+    let x1778 = x287 * pr150 + x43 * pr152
+        + (x2 * (x289 * x384 - x326 * x380) + x3 * (x1776 - x1777)) * pr97 - x380 * x409
+        - ij22 * (x287 * x410 - x380 * x408);
+    let x1779 = x356 * pr56;
+    let pr345 = l7 * x386;
+    let x1780 = mj * (x3 * (x289 * pr56 + x1779) + x353 * pr345 + x302 * pr64)
+        + x409 * pr0 + pr3 * pr150 - x39 * pr152 - ij22 * (x410 * pr3 + x408 * pr0);
+    let x1781 = x31 * x410;
+    let x1782 = x32 * x408;
+    let x1783 = x31 * pr150;
+    let x1784 = x32 * x409;
+    let x1785 = ij22 * (x1781 - x1782);
+    let x1786 = mj
+        * (l7 * (x369 * x380 - x365 * x386) + pr38 * pr87 + pr27 * pr65 - x302 * pr66)
+        + x1783 - x1784 - x1785;
+    let x1787 = x1783 - x1784 - x1785
+        + (x31 * (x39 * pr38 + x46 * pr27 + x43 * x302) + x376 * x380 + x373 * x386)
             * pr97;
-    let x1863 = pr152 + (x331 * pr27 - pr3 * pr38 + x326 * x341) * pr25;
-    let x1864 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1865 = x5 * x1565 * pr69;
-    let x1866 = x1479 + x1480 - x1481 + x1482 + x1496 + x1497;
-    let x1867 = x1485 + x1486 - x1487 + x1488 - if22 * x1499;
-    let x1868 = ih31 * pr9;
-    let x1869 = ih33 * pr9;
-    let x1870 = ij31 * x59 + ij11 * x331;
-    let x1871 = ij31 * x331;
-    let x1872 = x1046 + x1871;
-    let pr351 = mj * x369;
-    let x1873 = x7 * (x1041 - x1042 + x140 * pr22 - x467 * pr54)
-        + x34 * (x1045 + x1869 - x383 * pr17) - pr5 * pr208 - x1870 * pr3 - x427 * pr360
-        + x52 * x1872 + x375 * pr130 - x396 * pr351;
-    let x1874 = x4 * x459 - x1043 + me * (x1710 + x1711) + (pr309 + d3 * pr304) * pr22;
-    let x1875 = x37 * x1870;
-    let x1876 = x427 * pr85;
-    let x1877 = x1044 + x1868 + x1875 - x1876 + mj * (x168 * x328 - x369 * x408)
-        + (x1793 + x1794) * pr17;
-    let x1878 = x1875 - x1876 + mj * (x175 * x328 + x369 * x416);
-    let x1879 = x1046 + x1871 + (x1851 + x1852) * pr25;
-    let x1880 = x1593 + x1594 - x1595 + x1596 - x1597 - x1616 - x1617;
-    let x1881 = if22 * x1618;
-    let x1882 = x1015 + x1601 + x1602 - x1603 - x1604 + x1881;
-    let x1883 = lam_1
-        * (x89
+    let x1788 = pr152 + (x292 * pr27 - pr3 * pr38 + x287 * x302) * pr25;
+    let x1789 = x13.powi(4) * ir0.powi(3);
+    let x1790 = x5 * x1491 * pr69;
+    let x1791 = x1405 + x1406 - x1407 + x1408 + x1422 + x1423;
+    let x1792 = x1411 + x1412 - x1413 + x1414 - if22 * x1425;
+    let x1793 = ih31 * pr9;
+    let x1794 = ih33 * pr9;
+    let x1795 = ij31 * x46 + ij11 * x292;
+    let x1796 = ij31 * x292;
+    let x1797 = x987 + x1796;
+    let pr351 = mj * x327;
+    let x1798 = x7 * (x982 - x983 + x124 * pr22 - x422 * pr54)
+        + x28 * (x986 + x1794 - x340 * pr17) - pr5 * pr208 - x1795 * pr3 - x384 * pr360
+        + x39 * x1797 + x332 * pr130 - x353 * pr351;
+    let x1799 = x4 * x414 - x984 + me * (x1635 + x1636) + (pr309 + d3 * pr304) * pr22;
+    let x1800 = x31 * x1795;
+    let x1801 = x384 * pr85;
+    let x1802 = x985 + x1793 + x1800 - x1801 + mj * (x150 * x289 - x327 * x365)
+        + (x1718 + x1719) * pr17;
+    let x1803 = x1800 - x1801 + mj * (x157 * x289 + x327 * x373);
+    let x1804 = x987 + x1796 + (x1776 + x1777) * pr25;
+    let x1805 = x1518 + x1519 - x1520 + x1521 - x1522 - x1541 - x1542;
+    let x1806 = if22 * x1543;
+    let x1807 = x956 + x1526 + x1527 - x1528 - x1529 + x1806;
+    let x1808 = lam_1
+        * (x75
             + x4
-                * (x1690
+                * (x1615
                     - (x2
-                        * (2.0 * x1563 + 5.0 * x1564 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr197 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x972)
+                        * (2.0 * x1489 + 5.0 * x1490 - x12 * ir0.powi(3)
+                            - 3.0 * (pr197 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x913)
                         * pr69));
-    let x1884 = x4
-        * (me * x7.powi(2i32) * x129.powi(2i32) - x6.powi(2i32) * x467
-            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x262 + x263 - x143 * pr22) - pr19 * pr173;
-    let x1885 = ie31 * pr6 + me * (x356 * pr13 - x129.powi(2i32) * pr316)
-        + (rr - x27 - d3 * pr54 + x139) * pr104;
-    let x1886 = x6 * x1722;
-    let x1887 = pr313 * ir0;
-    let x1888 = x250 + x277 + x781 + x782 + x801 - x1024 + x1025 - x1697 - if22 * x1706;
+    let x1809 = x4
+        * (me * x7.powi(2) * x115.powi(2) - x6.powi(2) * x422
+            - x7.powi(2) * (ie11 - ie22 + if11 - if22 - d3.powi(2) * mf))
+        + x6 * (x230 + pr177 - x127 * pr22) - pr19 * pr173;
+    let x1810 = ie31 * pr6 + me * (x317 * pr13 - x115.powi(2) * pr316)
+        + (rr - x22 - d3 * pr54 + x123) * pr104;
+    let x1811 = x6 * x1647;
+    let x1812 = pr313 * ir0;
+    let x1813 = x219 + x244 + x728 + x729 + x748 - x965 + x966 - x1622 - if22 * x1631;
     let pr257 = d3 * g;
-    let x1889 = x14 * pr257;
-    let x1890 = u1d * x1165;
-    let x1891 = u2d * x1406;
-    let x1892 = lam_1
-        * (x90
+    let x1814 = x12 * pr257;
+    let x1815 = u1d * x1096;
+    let x1816 = u2d * x1334;
+    let x1817 = lam_1
+        * (x76
             + rf
-                * (2.0 * x975 + 2.0 * x1718 + 5.0 * x1719 - pr317 * ir0.powi(3i32)
-                    - pr111 * ir0.powi(3i32) - 3.0 * (pr323 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr111 * ir0.powi(5i32))));
-    let x1893 = ij31 * x106 + ij11 * pr51;
-    let x1894 = ij31 * pr51;
-    let x1895 = x1048 + x1894;
-    let x1896 = x465 * pr51;
-    let x1897 = x326 * x1893;
-    let x1898 = pr30 * pr116;
-    let x1899 = x106 * x466;
-    let x1900 = x56 * x1895;
-    let x1901 = x465 * pr33;
-    let x1902 = x1893 * pr3;
-    let x1903 = x55 * x466;
-    let x1904 = x52 * x1895;
-    let x1905 = ij22 * (x37.powi(2i32) * x44 * x55.powi(2i32) - x423 * pr23);
-    let pr343 = l6.powi(2i32) * mh;
-    let x1906 = x34 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1901 - x1902 - x1903 + x1904
-        - x1905 - mj * (x399 * x1284 - x369 * x1348)
-        - x33 * (x291 - x462 - x386 * pr17 + ih22 * pr4);
-    let x1907 = x37 * x1893;
-    let x1908 = pr30 * pr85;
-    let x1909 = x34 * x320 * pr17 - x1907
-        - mj * (x168 * x1283 + x178 * x368 + x411 * x1284 - x369 * x1353) + ih31 * pr2
-        + x1908;
-    let x1910 = x1907 - x1908
-        - mj * (x369 * x1357 - x175 * x1283 + x181 * x368 - x418 * x1284);
-    let x1911 = x368 * pr23;
-    let x1912 = x369 * pr45;
-    let x1913 = x1048 + x1894 + (x1283 * pr0 - x1911 - x1912 - x427 * x1284) * pr25;
-    let x1914 = x405 * pr17;
-    let x1915 = x868 - x869 + x870 - x1730 - x1731 - x1732;
-    let x1916 = x931 * pr51;
-    let x1917 = x106 * x964;
-    let x1918 = x963 * pr30;
-    let x1919 = x1901 + x1902 + x1903 - x1904 + x1905
-        + mj * (x172 * x399 + x369 * x1363);
-    let x1920 = x1907 - x1908
-        + mj * (x168 * x1282 + x368 * x992 + x172 * x411 - x369 * x1369);
-    let x1921 = x1907 - x1908
-        - mj * (x369 * x994 - x175 * x1282 + x180 * x368 - x172 * x418);
-    let x1922 = x1048 + x1894 - (x1911 + x1912 - x1282 * pr0 + x172 * x427) * pr25;
-    let x1923 = ij22 * x326;
-    let x1924 = x423 * (x306 - (ij11 - ij22) * pr3)
-        + (x305 + x464 - x1923 + x399 * pr97) * pr0 - pr56 * pr351;
-    let x1925 = x38 * x326;
-    let x1926 = x37 * x423;
-    let x1927 = ij22 * (x1925 + x1926);
-    let x1928 = x38 * x465;
-    let pr357 = ij11 * x37;
-    let x1929 = x423 * pr357;
-    let x1930 = x1927 - x1928
-        - mj * (x368 * pr87 + x369 * pr65 - l7 * (x168 * x427 + x411 * pr0)) - x1929;
-    let x1931 = x1927 - x1928 - x1929
-        - (x37 * (x59 * x369 + x52 * x368) - x175 * x427 - x418 * pr0) * pr97;
-    let x1932 = ij31 * x423 - (x368 * pr3 - x331 * x369) * pr25;
-    let x1933 = x927 + x928 - x930 - x1843 + x1844 - x1845;
-    let x1934 = x1452 + x1453 + x1454 + x1566;
-    let x1935 = x578 + x1204 - x1205;
-    let x1936 = d2 + rf * x7.powi(2i32) * x1692 * pr28;
-    let x1937 = ie31 * x6 - me * x6 * (x375 * pr49 + x348 * pr50)
-        - x6 * (x4 * x140 + x471) * pr22;
+                * (2.0 * x916 + 2.0 * x1643 + 5.0 * x1644 - pr317 * ir0.powi(3)
+                    - pr111 * ir0.powi(3) - 3.0 * (pr323 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr111 * ir0.powi(5))));
+    let x1818 = ij31 * x92 + ij11 * pr51;
+    let x1819 = ij31 * pr51;
+    let x1820 = x989 + x1819;
+    let x1821 = x420 * pr51;
+    let x1822 = x287 * x1818;
+    let x1823 = pr30 * pr116;
+    let x1824 = x92 * x421;
+    let x1825 = x43 * x1820;
+    let x1826 = x420 * pr33;
+    let x1827 = x1818 * pr3;
+    let x1828 = x42 * x421;
+    let x1829 = x39 * x1820;
+    let x1830 = ij22 * (x31.powi(2) * x34 * x42.powi(2) - x380 * pr23);
+    let pr343 = l6.powi(2) * mh;
+    let x1831 = x28 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1826 - x1827 - x1828 + x1829
+        - x1830 - mj * (x356 * x1213 - x327 * x1276)
+        - x27 * (pr211 - x417 - x343 * pr17 + ih22 * pr4);
+    let x1832 = x31 * x1818;
+    let x1833 = pr30 * pr85;
+    let x1834 = x28 * x281 * pr17 - x1832
+        - mj * (x150 * x1212 + x160 * x326 + x368 * x1213 - x327 * x1281) + ih31 * pr2
+        + x1833;
+    let x1835 = x1832 - x1833
+        - mj * (x327 * x1285 - x157 * x1212 + x162 * x326 - x375 * x1213);
+    let x1836 = x326 * pr23;
+    let x1837 = x327 * pr45;
+    let x1838 = x989 + x1819 + (x1212 * pr0 - x1836 - x1837 - x384 * x1213) * pr25;
+    let x1839 = x362 * pr17;
+    let x1840 = x810 - x811 + x812 - x1655 - x1656 - x1657;
+    let x1841 = x872 * pr51;
+    let x1842 = x92 * x905;
+    let x1843 = x904 * pr30;
+    let x1844 = x1826 + x1827 + x1828 - x1829 + x1830
+        + mj * (x154 * x356 + x327 * x1291);
+    let x1845 = x1832 - x1833
+        + mj * (x150 * x1211 + x326 * x933 + x154 * x368 - x327 * x1297);
+    let x1846 = x1832 - x1833
+        - mj * (x327 * x935 - x157 * x1211 + x161 * x326 - x154 * x375);
+    let x1847 = x989 + x1819 - (x1836 + x1837 - x1211 * pr0 + x154 * x384) * pr25;
+    let x1848 = ij22 * x287;
+    let x1849 = x380 * (x269 - (ij11 - ij22) * pr3)
+        + (x268 + x419 - x1848 + x356 * pr97) * pr0 - pr56 * pr351;
+    let x1850 = x32 * x287;
+    let x1851 = x31 * x380;
+    let x1852 = ij22 * (x1850 + x1851);
+    let x1853 = x32 * x420;
+    let pr357 = ij11 * x31;
+    let x1854 = x380 * pr357;
+    let x1855 = x1852 - x1853
+        - mj * (x326 * pr87 + x327 * pr65 - l7 * (x150 * x384 + x368 * pr0)) - x1854;
+    let x1856 = x1852 - x1853 - x1854
+        - (x31 * (x46 * x327 + x39 * x326) - x157 * x384 - x375 * pr0) * pr97;
+    let x1857 = ij31 * x380 - (x326 * pr3 - x292 * x327) * pr25;
+    let x1858 = x868 + x869 - x871 - x1768 + x1769 - x1770;
+    let x1859 = x1379 + x1380 + x1381 + pr269;
+    let x1860 = x529 + x1135 - x1136;
+    let x1861 = d2 + rf * x7.powi(2) * x1617 * pr28;
+    let x1862 = ie31 * x6 - me * x6 * (x332 * pr49 + x309 * pr50)
+        - x6 * (x4 * x124 + x426) * pr22;
     let pr105 = g * x2;
-    let x1938 = pr52 * pr105;
-    let x1939 = lam_1
-        * (x28
+    let x1863 = pr52 * pr105;
+    let x1864 = lam_1
+        * (pr16
             + rf
                 * (x7
-                    * (2.0 * x1720 + 5.0 * x1721 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr318 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x972))
-        * pr28;
-    let x1940 = ij31 * x55 + ij11 * pr33;
-    let x1941 = ij31 * pr33;
-    let x1942 = x1940 * pr3;
-    let pr117 = x37.powi(2i32) * x55;
-    let pr218 = x52 * pr117;
-    let x1943 = ij22 * pr218;
-    let x1944 = x52 * (x1049 + x1941);
-    let x1945 = x469 * pr33;
-    let x1946 = x55 * x470;
-    let x1947 = x37 * x1940;
-    let x1948 = pr23 * pr85;
-    let x1949 = ih31 * x33
-        + mj * (x411 * x1348 + x399 * x1353 - x408 * x1347 - x396 * x1351) + x1947
-        - x1948 - (x383 * pr4 + x386 * pr9) * pr17;
-    let x1950 = x1947 - x1948
-        + mj * (x396 * x1356 + x399 * x1357 + x416 * x1347 + x418 * x1348);
-    let x1951 = x399 * pr45;
-    let x1952 = x396 * pr30;
-    let x1953 = x1049 + x1941 + (x1951 - x427 * x1348 - x1952 + x423 * x1347) * pr25;
+                    * (2.0 * x1645 + 5.0 * x1646 - x10 * ir0.powi(3)
+                        - 3.0 * (pr318 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x913)) * pr28;
+    let x1865 = ij31 * x42 + ij11 * pr33;
+    let x1866 = ij31 * pr33;
+    let x1867 = x1865 * pr3;
+    let pr117 = x31.powi(2) * x42;
+    let pr218 = x39 * pr117;
+    let x1868 = ij22 * pr218;
+    let x1869 = x39 * (x990 + x1866);
+    let x1870 = x424 * pr33;
+    let x1871 = x42 * x425;
+    let x1872 = x31 * x1865;
+    let x1873 = pr23 * pr85;
+    let x1874 = ih31 * x27
+        + mj * (x368 * x1276 + x356 * x1281 - x365 * x1275 - x353 * x1279) + x1872
+        - x1873 - (x340 * pr4 + x343 * pr9) * pr17;
+    let x1875 = x1872 - x1873
+        + mj * (x353 * x1284 + x356 * x1285 + x373 * x1275 + x375 * x1276);
+    let x1876 = x356 * pr45;
+    let x1877 = x353 * pr30;
+    let x1878 = x990 + x1866 + (x1876 - x384 * x1276 - x1877 + x380 * x1275) * pr25;
     let pr297 = x2 * pr2;
-    let x1954 = pr17 * pr297;
-    let x1955 = x931 * pr33;
-    let x1956 = x963 * pr23;
-    let x1957 = x55 * x964;
-    let x1958 = x1947 - x1948
-        + mj * (x399 * x1369 - x408 * x1370 - x396 * x1371 - x411 * x1363);
-    let x1959 = x1947 - x1948
-        + mj * (x396 * x993 + x399 * x994 - x418 * x1363 + x416 * x1370);
-    let x1960 = x1049 + x1941 + (x1951 - x1952 + x423 * x1370 + x427 * x1363) * pr25;
-    let x1961 = ij11 * pr117;
-    let x1962 = x38 * x469;
-    let x1963 = ij22 * (pr117 - x38.powi(2i32) * x55);
-    let x1964 = mj * (x411 * pr56 + x399 * pr65 - x408 * pr64 - x396 * pr66) + x1961
-        + x1962 - x1963;
-    let x1965 = x1961 + x1962 - x1963
-        + mj * (x416 * pr64 + x418 * pr56 + (x56 * x396 + x59 * x399) * pr8);
-    let x1966 = ij31 * pr0 + (x326 * x396 + x331 * x399) * pr25;
-    let x1967 = x960 + x961 - x1839 - x1840 - x1841;
-    let x1968 = x10 * ir0;
-    let x1969 = x242 + x243 + if11 * x222 - x1104 - pr176;
-    let x1970 = x245 + x276 - x1103;
-    let x1971 = x157 * x405;
-    let x1972 = x71 * x319;
-    let x1973 = x37 * x1542;
-    let x1974 = x38 * x1544;
-    let x1975 = x736 + x737 - x1213 - x1214;
-    let x1976 = x37 * x1666;
-    let x1977 = x38 * x1668;
-    let x1978 = x71 * x451;
-    let x1979 = x175 * x178 - x168 * x181 + x416 * x1351 - x411 * x1357 + x408 * x1356
-        - x418 * x1353;
-    let x1980 = x408 * pr30;
-    let x1981 = x411 * pr45;
-    let x1982 = x168 * pr23;
-    let x1983 = x1980 - x423 * x1351 + x1981 - x427 * x1353 - x178 * pr0 + x1982;
-    let x1984 = x37 * x1768;
-    let x1985 = x38 * x1778;
-    let x1986 = x175 * x992 - x168 * x180 + x416 * x1371 - x411 * x994 + x408 * x993
-        - x418 * x1369;
-    let x1987 = x1980 + x1981 + x1982 - x423 * x1371 - x427 * x1369 - x992 * pr0;
-    let x1988 = x37 * x1829;
-    let x1989 = x38 * x1830;
-    let pr367 = x37 * x38;
-    let x1990 = (2.0 * ij11 - 2.0 * ij22) * pr367;
-    let x1991 = x1990
+    let x1879 = pr17 * pr297;
+    let x1880 = x872 * pr33;
+    let x1881 = x904 * pr23;
+    let x1882 = x42 * x905;
+    let x1883 = x1872 - x1873
+        + mj * (x356 * x1297 - x365 * x1298 - x353 * x1299 - x368 * x1291);
+    let x1884 = x1872 - x1873
+        + mj * (x353 * x934 + x356 * x935 - x375 * x1291 + x373 * x1298);
+    let x1885 = x990 + x1866 + (x1876 - x1877 + x380 * x1298 + x384 * x1291) * pr25;
+    let x1886 = ij11 * pr117;
+    let x1887 = x32 * x424;
+    let x1888 = ij22 * (pr117 - x32.powi(2) * x42);
+    let x1889 = mj * (x368 * pr56 + x356 * pr65 - x365 * pr64 - x353 * pr66) + x1886
+        + x1887 - x1888;
+    let x1890 = x1886 + x1887 - x1888
+        + mj * (x373 * pr64 + x375 * pr56 + (x43 * x353 + x46 * x356) * pr8);
+    let x1891 = ij31 * pr0 + (x287 * x353 + x292 * x356) * pr25;
+    let x1892 = x901 + x902 - x1764 - x1765 - x1766;
+    let x1893 = x9 * ir0;
+    let x1894 = x213 + x214 + if11 * x193 - pr273 - pr176;
+    let x1895 = pr271 + x243 - x1040;
+    let x1896 = x139 * x362;
+    let x1897 = x58 * x280;
+    let x1898 = x31 * x1468;
+    let x1899 = x32 * x1470;
+    let x1900 = x684 + x685 - x1144 - x1145;
+    let x1901 = x31 * x1591;
+    let x1902 = x32 * x1593;
+    let x1903 = x58 * x406;
+    let x1904 = x157 * x160 - x150 * x162 + x373 * x1279 - x368 * x1285 + x365 * x1284
+        - x375 * x1281;
+    let x1905 = x365 * pr30;
+    let x1906 = x368 * pr45;
+    let x1907 = x150 * pr23;
+    let x1908 = x1905 - x380 * x1279 + x1906 - x384 * x1281 - x160 * pr0 + x1907;
+    let x1909 = x31 * x1693;
+    let x1910 = x32 * x1703;
+    let x1911 = x157 * x933 - x150 * x161 + x373 * x1299 - x368 * x935 + x365 * x934
+        - x375 * x1297;
+    let x1912 = x1905 + x1906 + x1907 - x380 * x1299 - x384 * x1297 - x933 * pr0;
+    let x1913 = x31 * x1754;
+    let x1914 = x32 * x1755;
+    let pr367 = x31 * x32;
+    let x1915 = (2.0 * ij11 - 2.0 * ij22) * pr367;
+    let x1916 = x1915
         - mj
-            * (x175 * pr87 + (x52 * x168 + x59 * x411 - x56 * x408) * pr8 - x416 * pr66
-                + x418 * pr65);
-    let x1992 = x1050
-        + (x423 * pr66 + x427 * pr65 - x331 * x411 - l7 * pr218 + x168 * pr3
-            + x326 * x408) * pr25;
-    let x1993 = x37 * x1967;
-    let x1994 = x38 * x1933;
-    let x1995 = x405 * pr44;
-    let x1996 = x416 * pr30;
-    let x1997 = x175 * pr23;
-    let x1998 = x418 * pr45;
-    let x1999 = x1996 - x1997 - x181 * pr0 + x427 * x1357 - x423 * x1356 - x1998;
-    let x2000 = x1996 - x1997 - x1998 - x180 * pr0 + x427 * x994 - x423 * x993;
-    let x2001 = x1050
-        + (x175 * pr3 - x326 * x416 - x331 * x418
-            - (x52 * pr0 - x59 * x427 + x56 * x423) * pr8) * pr25;
-    let x2002 = x744 * pr45;
-    let x2003 = x727 * pr23;
-    let x2004 = x691 * pr30;
+            * (x157 * pr87 + (x39 * x150 + x46 * x368 - x43 * x365) * pr8 - x373 * pr66
+                + x375 * pr65);
+    let x1917 = x991
+        + (x380 * pr66 + x384 * pr65 - x292 * x368 - l7 * pr218 + x150 * pr3
+            + x287 * x365) * pr25;
+    let x1918 = x31 * x1892;
+    let x1919 = x32 * x1858;
+    let x1920 = x362 * pr44;
+    let x1921 = x373 * pr30;
+    let x1922 = x157 * pr23;
+    let x1923 = x375 * pr45;
+    let x1924 = x1921 - x1922 - x162 * pr0 + x384 * x1285 - x380 * x1284 - x1923;
+    let x1925 = x1921 - x1922 - x1923 - x161 * pr0 + x384 * x935 - x380 * x934;
+    let x1926 = x991
+        + (x157 * pr3 - x287 * x373 - x292 * x375
+            - (x39 * pr0 - x46 * x384 + x43 * x380) * pr8) * pr25;
+    let x1927 = x692 * pr45;
+    let x1928 = x676 * pr23;
+    let x1929 = x641 * pr30;
     let pr119 = u2d * pr1;
-    let x2005 = x1424 * pr119;
-    let pr346 = l7.powi(2i32) * u11d;
-    let pr385 = x424.powi(2i32) * pr346;
-    let x2006 = (2.0 * (x423 * pr30) - 2.0 * pr218 + 2.0 * (x427 * pr45)) * pr385;
+    let x1930 = x1352 * pr119;
+    let pr346 = l7.powi(2) * u11d;
+    let pr385 = x381.powi(2) * pr346;
+    let x1931 = (2.0 * (x380 * pr30) - 2.0 * pr218 + 2.0 * (x384 * pr45)) * pr385;
     let pr179 = g * pr1;
-    let x2007 = x1736 * pr179;
+    let x1932 = x1661 * pr179;
     let pr118 = u1d * pr1;
-    let x2008 = x1360 * pr118;
-    let x2009 = u5 * (2.0 * x94 - 2.0 * x95);
-    let pr139 = x3 * x98;
-    let x2010 = u3 * (x18 + pr139 - x473) - x2009;
-    let x2011 = 2.0 * x91 + 2.0 * x92;
-    let x2012 = 2.0 * x97 + x2011 * pr46 + 2.0 * (x98 * pr18);
-    let x2013 = 2.0 * x494 + u3 * (2.0 * x24 + 2.0 * x119 - x120 + x344 + x3 * x342)
-        - x4 * (2.0 * x492 - 2.0 * x499 + d2 * pr7);
-    let x2014 = x22 + x116 + x117 + x131 + x142 + x347;
-    let x2015 = x516 + x525 + x526 + u3 * x2014 + x2 * (x489 + u4 * x343)
-        - x3 * (x518 - x519 - x520 - u5 * (x21 + x131));
-    let x2016 = 2.0 * x86 + x538 + u3 * (2.0 * x24 + 2.0 * x351)
-        - u5 * (2.0 * x27 - x139);
-    let x2017 = 2.0 * x22 + x142;
-    let x2018 = 2.0 * (x3 * pr256) + x547 + x551
-        + x4 * (u3 * x137 + x3 * (u5 * d1 + u5 * x137) - d2 * pr18) + u3 * x2017
-        - u4 * (x138 - x2 * x342);
-    let x2019 = x3 * (u4 * pr43 + x570 - x571 + x583 - x596) + x2 * (x569 + u4 * x320)
-        - u3 * (2.0 * x45 - 2.0 * x75 + 2.0 * x316) - l6 * (x149 + x565 - x566 + x1512);
-    let x2020 = x589 + x590 + x591 + x592 + l6 * (x585 + 2.0 * x586)
-        + u3 * (x76 - x321 + 2.0 * x322 - x338);
-    let x2021 = x635 - x636 - x659 - x660 - x661 - x663 + x682
-        + x2 * (x640 + x641 + u4 * x337) - bfr01 * (x568 - u3 * x638 + x662 - x663)
-        - x3 * (x596 - x643 - x653 + x654)
-        - u3 * (2.0 * x45 - 2.0 * x64 + 2.0 * x311 - 2.0 * x327);
-    let x2022 = x592 - x707 + x708 + x709 + x710 - x711 + x712 + x713 + x715 + x717
-        + bfr01 * (x588 + u3 * x336 + x714 - x715)
-        + u3 * (2.0 * x65 + 2.0 * x335 - 2.0 * x338 - 2.0 * x339 + x340);
-    let x2023 = 2.0 * rr - 2.0 * x94 + 2.0 * x95;
-    let x2024 = x1108 - x2 * (2.0 * rr - x94 + x95);
-    let pr392 = x2023 * pr21;
-    let x2025 = pr392 - x2011 * pr88;
-    let x2026 = 2.0 * x501 + u4 * (2.0 * rr - x27 - x123 + x124 - x130 + x139 + x355);
-    let x2027 = x25 + x121 + x122 + x357 - x358 - x522;
-    let x2028 = 2.0 * x518 - 2.0 * x520 - x5 * (2.0 * x492 - 2.0 * x499);
-    let x2029 = x3 * x2026 + x2 * x2028;
-    let x2030 = 2.0 * x135 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x139);
-    let x2031 = x25 + x138 - x361 - x522;
-    let x2032 = 2.0 * u4 + 2.0 * x509;
-    let x2033 = x548 - x2032 * pr16 + u5 * x2017;
-    let x2034 = x3 * x2030 - x2 * x2033;
-    let x2035 = x77 - x152 - x365 - x575 - x1110;
-    let x2036 = x570 - x571 + x583 - x596 - l6 * (x562 - 2.0 * x563 - 2.0 * x595);
-    let x2037 = 2.0 * x146 - u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x78 - 2.0 * x363);
-    let x2038 = x2 * x2036 + x3 * x2037;
-    let x2039 = x1150 - u3 * (x66 - x370 - x371 - x575 + x1112 - x1113);
-    let x2040 = x596 - x653 + x654 - x692 - x693 + x694 - x695 + x696 + x697 - x719
-        - u4 * (2.0 * x51 + 2.0 * x67 - 2.0 * x179) + bfr01 * x698;
-    let x2041 = x641 + x728 - x729 - x731 - x733 - x735
-        + u4 * (2.0 * rr - 2.0 * x46 - 2.0 * x68 - 2.0 * x312 - 2.0 * x367)
-        - u9 * (x84 + x167);
-    let x2042 = x3 * x2041 + x2 * x2040;
-    let x2043 = 2.0 * (x96 * pr7) + x2009;
-    let pr250 = u5 * x2011;
-    let x2044 = 2.0 * x1170 + pr250;
-    let pr296 = x2 * x1052;
-    let x2045 = x3 * x2043 + pr296;
-    let x2046 = x27 + x123 - x124 + x130 - x139 - x355;
-    let x2047 = 2.0 * x499 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x2048 = 2.0 * x494 - x2046 * pr7 + x4 * x2047;
-    let x2049 = 2.0 * x520 + u3 * (x314 + x1176 + pr48) - x5 * x2047;
-    let x2050 = u4 * x2014 + x2046 * pr10;
-    let x2051 = x3 * x2048 - x2 * x2050;
-    let x2052 = 2.0 * x27 - 2.0 * x139;
-    let x2053 = 2.0 * x538 - x4 * x1053 - x2052 * pr7;
-    let x2054 = 2.0 * x548 + x5 * x1053 + 2.0 * x1187;
-    let x2055 = u4 * x1715 + x2052 * pr10;
-    let x2056 = x3 * x2053 - x2 * x2055;
-    let x2057 = 2.0 * x148 - u5 * (x47 - 2.0 * x79 + x80 + x379);
-    let x2058 = 2.0 * x147 + u5 * (x48 + 2.0 * x81 + x82 + x377);
-    let pr188 = x3 * x386;
-    let x2059 = u3 * (x982 - x1201 - pr188) - x5 * x2058 - x4 * x2057;
-    let x2060 = x46 + x78 + x363 + x381 - x382;
-    let x2061 = u4 * (x45 - x75 + x316 - x384 - x385) - x2060 * pr10;
-    let x2062 = x2060 * pr7 + x4 * x2058 - x5 * x2057;
-    let x2063 = x2 * x2061 - x3 * x2062;
-    let x2064 = x666 + x1335 + x1336 + u9 * (x51 - x177);
-    let x2065 = x651 + x664 - x668 - u5 * (x69 + x391 - 2.0 * x392 + x649) + x31 * x2064;
-    let x2066 = x647 + x670 - x672 - x32 * x2064 - u5 * (x70 + x388 + 2.0 * x389 + x645);
-    let pr189 = x3 * x399;
-    let x2067 = x1218 + x4 * x2065 - x5 * x2066 + u3 * (x1216 - x1217 - pr189);
-    let x2068 = x1209 - u3 * (x46 + x68 + x312 + x367 + x394 + x395);
-    let x2069 = x1211 - u4 * (x45 - x64 + x311 - x327 + x397 - x398) - x2 * x2068;
-    let x2070 = x3 * x2068 + x5 * x2065 + x4 * x2066;
-    let x2071 = x2 * x2069 - x3 * x2070;
-    let x2072 = 2.0 * d3 + 2.0 * l3;
-    let pr220 = x2072 * pr6;
-    let x2073 = x6 * (u4 * x2072 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
-    let x2074 = 2.0 * x1054 + u3 * (x90 + x14 * x129 + x983) - x2072 * pr314;
-    let x2075 = x7 * (2.0 * x490 + x2072 * pr57) + pr10 * pr220;
-    let x2076 = x3 * x2073 + x2 * x2075;
-    let x2077 = (2.0 * u5 + 2.0 * x183) * pr6 + x6 * x2032;
-    let x2078 = 2.0 * x995 + 2.0 * x1083 - 2.0 * x1084;
-    let x2079 = 2.0 * u7 + 2.0 * x184 + 2.0 * x186;
-    let pr129 = d3 * x2077;
-    let pr155 = x2079 * pr16;
-    let x2080 = x3 * pr129 + x2 * pr155;
-    let x2081 = 2.0 * x856 + 2.0 * x1264 - (2.0 * x39 + 2.0 * x40) * pr61;
-    let x2082 = 2.0 * x1099 + 2.0 * x1268 + 2.0 * x1622;
-    let x2083 = 2.0 * x852 + 2.0 * x1266 + (2.0 * x42 - 2.0 * x43) * pr61
+    let x1933 = x1288 * pr118;
+    let x1934 = u5 * (2.0 * x80 - 2.0 * x81);
+    let pr139 = x3 * x84;
+    let x1935 = u3 * (x15 + pr139 - x428) - x1934;
+    let x1936 = 2.0 * x77 + 2.0 * x78;
+    let x1937 = 2.0 * x83 + x1936 * pr46 + 2.0 * (x84 * pr18);
+    let x1938 = 2.0 * x448 + u3 * (2.0 * x19 + 2.0 * x105 - x106 + x305 + x3 * x303)
+        - x4 * (2.0 * x446 - 2.0 * x453 + d2 * pr7);
+    let x1939 = x17 + x102 + x103 + x117 + x126 + x308;
+    let x1940 = x468 + x477 + x478 + u3 * x1939 + x2 * (x444 + u4 * x304)
+        - x3 * (x470 - x471 - x472 - u5 * (x16 + x117));
+    let x1941 = 2.0 * x72 + x490 + u3 * (2.0 * x19 + 2.0 * x312)
+        - u5 * (2.0 * x22 - x123);
+    let x1942 = 2.0 * x17 + x126;
+    let x1943 = 2.0 * (x3 * pr256) + x499 + x503
+        + x4 * (u3 * x122 + x3 * (u5 * d1 + u5 * x122) - d2 * pr18) + u3 * x1942
+        - u4 * (pr192 - x2 * x303);
+    let x1944 = x3 * (u4 * pr43 + x521 - x522 + x534 - x546) + x2 * (x520 + u4 * x281)
+        - u3 * (2.0 * pr337 - 2.0 * x62 + 2.0 * x277)
+        - l6 * (x133 + x516 - x517 + x1438);
+    let x1945 = x539 + x540 + x541 + x542 + l6 * (x536 + 2.0 * pr92)
+        + u3 * (x63 - x282 + 2.0 * x283 - x299);
+    let x1946 = x585 - x586 - x609 - x610 - x611 - x613 + x632
+        + x2 * (x590 + x591 + u4 * x298) - bfr01 * (x519 - u3 * x588 + x612 - x613)
+        - x3 * (x546 - x593 - x603 + x604)
+        - u3 * (2.0 * pr337 - 2.0 * x51 + 2.0 * pr338 - 2.0 * x288);
+    let x1947 = x542 - x657 + x658 + x659 + x660 - x661 + x662 + pr332 + x664 + x666
+        + bfr01 * (x538 + u3 * x297 + x663 - x664)
+        + u3 * (2.0 * x52 + 2.0 * x296 - 2.0 * x299 - 2.0 * x300 + x301);
+    let x1948 = 2.0 * rr - 2.0 * x80 + 2.0 * x81;
+    let x1949 = pr183 - x2 * (2.0 * rr - x80 + x81);
+    let pr392 = x1948 * pr21;
+    let x1950 = pr392 - x1936 * pr88;
+    let x1951 = 2.0 * pr102 + u4 * (2.0 * rr - x22 - x109 + x110 - x116 + x123 + x316);
+    let x1952 = x20 + x107 + x108 + pr191 - pr294 - x474;
+    let x1953 = 2.0 * x470 - 2.0 * x472 - x5 * (2.0 * x446 - 2.0 * x453);
+    let x1954 = x3 * x1951 + x2 * x1953;
+    let x1955 = 2.0 * x120 + u4 * (2.0 * rr - 2.0 * x22 + 2.0 * x123);
+    let x1956 = x20 + pr192 - pr295 - x474;
+    let x1957 = 2.0 * u4 + 2.0 * pr252;
+    let x1958 = x500 - x1957 * pr16 + u5 * x1942;
+    let x1959 = x3 * x1955 - x2 * x1958;
+    let x1960 = x64 - pr302 - x323 - x526 - pr339;
+    let x1961 = x521 - x522 + x534 - x546 - l6 * (x514 - 2.0 * pr94 - 2.0 * x545);
+    let x1962 = 2.0 * x130 - u4 * (2.0 * rr - 2.0 * x35 - 2.0 * x65 - 2.0 * x321);
+    let x1963 = x2 * x1961 + x3 * x1962;
+    let x1964 = x1083 - u3 * (x53 - x328 - pr301 - x526 + x1045 - x1046);
+    let x1965 = x546 - x603 + x604 - x642 - x643 + x644 - x645 + x646 + x647 - x668
+        - u4 * (2.0 * pr146 + 2.0 * x54 - 2.0 * pr206) + bfr01 * x648;
+    let x1966 = x591 + x677 - x678 - x680 - x682 - pr222
+        + u4 * (2.0 * rr - 2.0 * x35 - 2.0 * x55 - 2.0 * x274 - 2.0 * x325)
+        - u9 * (pr145 + x149);
+    let x1967 = x3 * x1966 + x2 * x1965;
+    let x1968 = 2.0 * (x82 * pr7) + x1934;
+    let pr250 = u5 * x1936;
+    let x1969 = 2.0 * x1101 + pr250;
+    let pr296 = x2 * x993;
+    let x1970 = x3 * x1968 + pr296;
+    let x1971 = x22 + x109 - x110 + x116 - x123 - x316;
+    let x1972 = 2.0 * x453 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1973 = 2.0 * x448 - x1971 * pr7 + x4 * x1972;
+    let x1974 = 2.0 * x472 + u3 * (pr47 + x1107 + pr48) - x5 * x1972;
+    let x1975 = u4 * x1939 + x1971 * pr10;
+    let x1976 = x3 * x1973 - x2 * x1975;
+    let x1977 = 2.0 * x22 - 2.0 * x123;
+    let x1978 = 2.0 * x490 - x4 * x994 - x1977 * pr7;
+    let x1979 = 2.0 * x500 + x5 * x994 + 2.0 * x1118;
+    let x1980 = u4 * x1640 + x1977 * pr10;
+    let x1981 = x3 * x1978 - x2 * x1980;
+    let x1982 = 2.0 * x132 - u5 * (x36 - 2.0 * x66 + x67 + x336);
+    let x1983 = 2.0 * x131 + u5 * (x37 + 2.0 * x68 + x69 + x334);
+    let pr188 = x3 * x343;
+    let x1984 = u3 * (x923 - x1132 - pr188) - x5 * x1983 - x4 * x1982;
+    let x1985 = x35 + x65 + x321 + x338 - x339;
+    let x1986 = u4 * (pr337 - x62 + x277 - x341 - x342) - x1985 * pr10;
+    let x1987 = x1985 * pr7 + x4 * x1983 - x5 * x1982;
+    let x1988 = x2 * x1986 - x3 * x1987;
+    let x1989 = x616 + pr207 + x1264 + u9 * (pr146 - x159);
+    let x1990 = x601 + x614 - x618 - u5 * (x56 + x348 - 2.0 * x349 + x599) + x25 * x1989;
+    let x1991 = x597 + x620 - x622 - x26 * x1989 - u5 * (x57 + x345 + 2.0 * x346 + x595);
+    let pr189 = x3 * x356;
+    let x1992 = x1149 + x4 * x1990 - x5 * x1991 + u3 * (x1147 - x1148 - pr189);
+    let x1993 = x1140 - u3 * (x35 + x55 + x274 + x325 + x351 + x352);
+    let x1994 = x1142 - u4 * (pr337 - x51 + pr338 - x288 + x354 - x355) - x2 * x1993;
+    let x1995 = x3 * x1993 + x5 * x1990 + x4 * x1991;
+    let x1996 = x2 * x1994 - x3 * x1995;
+    let x1997 = 2.0 * d3 + 2.0 * l3;
+    let pr220 = x1997 * pr6;
+    let x1998 = x6 * (u4 * x1997 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
+    let x1999 = 2.0 * x995 + u3 * (x76 + x12 * x115 + x924) - x1997 * pr314;
+    let x2000 = x7 * (2.0 * pr126 + x1997 * pr57) + pr10 * pr220;
+    let x2001 = x3 * x1998 + x2 * x2000;
+    let x2002 = (2.0 * u5 + 2.0 * pr7) * pr6 + x6 * x1957;
+    let x2003 = 2.0 * x936 + 2.0 * x1022 - 2.0 * pr314;
+    let x2004 = 2.0 * u7 + 2.0 * x164 + 2.0 * pr57;
+    let pr129 = d3 * x2002;
+    let pr155 = x2004 * pr16;
+    let x2005 = x3 * pr129 + x2 * pr155;
+    let x2006 = 2.0 * pr93 + 2.0 * x1193 - (2.0 * pr74 + 2.0 * pr77) * pr61;
+    let x2007 = 2.0 * pr36 + 2.0 * x1197 + 2.0 * x1547;
+    let x2008 = 2.0 * pr95 + 2.0 * x1195 + (2.0 * pr75 - 2.0 * pr76) * pr61
         + 2.0 * (pr2 * pr7);
-    let pr203 = l6 * x2082;
-    let pr204 = l6 * x2083;
-    let x2084 = x2 * pr203 + x3 * pr204;
-    let x2085 = x988 + x1285 - x31 * x178;
-    let x2086 = x671 + x989 - x32 * x178;
-    let x2087 = x679 - 2.0 * x680;
+    let pr203 = l6 * x2007;
+    let pr204 = l6 * x2008;
+    let x2009 = x2 * pr203 + x3 * pr204;
+    let x2010 = x929 + x1214 - x25 * x160;
+    let x2011 = x621 + x930 - x26 * x160;
+    let x2012 = x629 - 2.0 * x630;
     let pr143 = u10 * pr24;
-    let x2088 = 2.0 * x154 + 2.0 * (x35 * pr143) + x36 * x2087;
-    let x2089 = 2.0 * (x36 * pr143) + x657
-        + u9 * (2.0 * d5_flexible_rider + 2.0 * x72 + 2.0 * x73) - x35 * x2087;
-    let x2090 = x1323 + u3 * (x162 + x1319 + x1321 + x1971 + x1972) - x2085 * pr12
-        - x2086 * pr11 + x2088 * pr2 + x2089 * pr4;
-    let x2091 = x160 + x406 - x407 - x1037 + x1278;
-    let x2092 = u4 * (x174 - x409 + x410 + x1047 - x1281) - x2091 * pr10 + x34 * x2089
-        - x33 * x2088;
-    let x2093 = u4 * (x84 + x166 + x167 + x170 + x171) - x2091 * pr7 - x2085 * pr11
-        + x2086 * pr12 + x2088 * pr5 + x2089 * pr9;
-    let x2094 = x2 * x2092 + x3 * x2093;
-    let x2095 = x31 * pr215 + 2.0 * x1285;
-    let x2096 = x32 * pr215 + 2.0 * x671;
-    let x2097 = 2.0 * x72 + 2.0 * x73 + pr44;
-    let x2098 = 2.0 * (x106 * pr143) - 2.0 * x1324
-        - u3 * (2.0 * x162 + x163 + x1319 + x1995) + x2095 * pr12 + x2096 * pr11
-        - x56 * x2087 - x2097 * pr93;
-    let x2099 = x159 - 2.0 * x160 + x415 - x1278;
-    let x2100 = 2.0 * x665 + 2.0 * (u10 * pr206)
-        + u4 * (x173 - 2.0 * x174 - x417 + x1281) - x2097 * pr36 + x52 * x2087
-        - x2099 * pr10;
-    let x2101 = 2.0 * (x107 * pr143) + 2.0 * x1307
-        + u4 * (x169 + 2.0 * x170 + 2.0 * x171) - x2095 * pr11 + x2096 * pr12
-        + x2097 * pr95 - x59 * x2087 + x2099 * pr7;
-    let x2102 = x2 * x2100 - x3 * x2101;
-    let x2103 = l7 - pr1;
-    let x2104 = l7 * x422 - x422 * pr1;
-    let pr81 = x37 * x2103;
-    let pr331 = u10 * x56;
-    let pr382 = x421 * x2103;
-    let pr217 = x36 * pr81;
-    let pr216 = x35 * pr81;
-    let x2105 = 2.0 * x1393 + x2104 * pr11 + pr81 * pr331 - pr12 * pr382 + pr92 * pr217
-        - pr93 * pr216 + x2103 * pr160;
-    let pr383 = x423 * x2103;
-    let x2106 = 2.0 * x1398 - u4 * (pr64 - x427 * pr1) - pr36 * pr216 - pr42 * pr217
-        - x2103 * pr333 - pr10 * pr383;
-    let x2107 = 2.0 * x1395 + x2103 * pr242 + x2104 * pr12 - pr94 * pr217 + pr95 * pr216
-        + u10 * x59 * pr81 + pr7 * pr383 + pr11 * pr382;
-    let x2108 = x3 * x2107 - x2 * x2106;
-    let x2109 = x1055 - x4 * x747;
-    let x2110 = x1056 + x5 * x747;
-    let x2111 = x3 * x188;
-    let x2112 = ic11 * x2109;
-    let x2113 = ic31 * x2110;
-    let x2114 = x444 * pr184;
-    let x2115 = ic22 * (x189 * pr28 + x2111);
-    let x2116 = x447 * pr293;
-    let x2117 = x444 * pr292;
-    let x2118 = x3 * x187;
-    let x2119 = x214 * pr28;
-    let x2120 = id11 * (x1055 + x2111 - x4 * x761 + x2119);
-    let x2121 = id22 * (x2111 + x2119);
-    let x2122 = x214 * pr41;
-    let x2123 = x20 + x458 - x1060;
-    let x2124 = (x3 - x1058 - x1059) * pr57;
-    let pr59 = x14 * x15;
-    let pr142 = x10 * x11;
-    let x2125 = u3 * (pr59 - x2 * pr108 + pr142);
-    let x2126 = u7 * x3;
-    let x2127 = x2124 + x2126 - x4 * (x226 + x227 - x228 + x2125);
-    let x2128 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x1061) + u7 * pr41;
-    let x2129 = x7 * x2128;
-    let pr221 = x2123 * pr37;
-    let x2130 = x10 * pr221;
-    let x2131 = x773 - x977 + x6 * x2127 + x2129 + x2130;
-    let x2132 = pr221;
-    let x2133 = u4 * (x1058 + x1059);
-    let x2134 = x1062 + x4 * (x3 * (u4 + x225 + x767 + x2132) - x2133)
-        + x5 * (x226 + x227 - x228 + x749 + x2125);
-    let x2135 = x15 * x224;
-    let x2136 = ie11 * x2131;
-    let x2137 = ie31 * x2134;
-    let x2138 = ie22 * (x2135 + x223 * pr28);
-    let x2139 = x6 * x2128;
-    let x2140 = x14 * pr221;
-    let x2141 = ie22 * (x788 + x976 + x2139 + x2140 - x7 * x2127);
-    let x2142 = x15 * x222;
-    let x2143 = ie22 * (x11 * x223 + x2142);
-    let x2144 = ie31 * x2131;
-    let x2145 = ie33 * x2134;
-    let x2146 = x2124 + x2126 - x4 * (x226 - x228 + x269 + x2125);
-    let x2147 = x268 * pr28;
-    let x2148 = if11 * (x799 - x977 + x2129 + x2130 + x2135 + x6 * x2146 + x2147);
-    let x2149 = if22 * (x2135 + x2147);
-    let x2150 = x803 + x976 + x2139 + x2140 - x7 * x2146;
-    let x2151 = x11 * x268;
-    let x2152 = if11
-        * (x1062 + x2142 + x5 * (x226 - x228 + x269 + x749 + x2125)
-            - x4 * (x2133 - x3 * (u4 + x225 + x794 + x2132)) + x2151);
-    let x2153 = if22 * (x2142 + x2151);
-    let x2154 = x2 * pr138 - x405 * x451 - x319 * x449;
-    let x2155 = x41 * pr35 + x449 * pr4 - x451 * pr2;
-    let x2156 = x33 * x451;
-    let x2157 = x34 * x449;
-    let x2158 = x1802 - x1803;
-    let x2159 = x32 * pr35 + x31 * x2158;
-    let x2160 = x31 * pr35 - x32 * x2158;
-    let x2161 = x2 - x2 * x44.powi(2i32) - x451 * pr5 + x449 * pr9;
-    let x2162 = x3 - x2156 - x2157;
-    let x2163 = x3 * u9 + u5 * (x32 * x2159 + x31 * x2160);
-    let x2164 = x812 - x833 - x834 + pr329 - u3 * (x2154 * pr4 + x319 * x2155)
-        - x33 * x2163 - u4 * (x34 * x2161 + x2162 * pr9);
-    let x2165 = x843 - x844 + x3 * (x840 + x841 + u3 * x44 * x2155)
-        - (x2156 + x2157) * pr125 - u3 * x41 * x2154 - u5 * (x31 * x2159 - x32 * x2160);
-    let x2166 = ih22 * (x451 * x819 + x449 * x817);
-    let x2167 = ih31 * x2164;
-    let x2168 = ih11 * x2165;
-    let x2169 = x451 * x849;
-    let x2170 = x452 * x817;
-    let x2171 = x2166 + x2167 - x2168 + x2169 + x2170;
-    let x2172 = ih22
-        * (x854 + x858 - x859 + u4 * (x33 * x2161 - x2162 * pr5)
-            + u3 * (x405 * x2155 - x2154 * pr2) + u9 * x449 - x34 * x2163) - x849 * pr35
-        - x284 * x452 - x449 * x863 - x450 * x819;
-    let x2173 = ih22 * (x284 * x451 + x817 * pr35) + ih33 * x2164 - ih31 * x2165
-        - x451 * x863 - x450 * x817;
-    let x2174 = x56 * x63 + x326 * x453 - x423 * x455;
-    let x2175 = x62 * x63 - x334 * x453 + x429 * x455;
-    let x2176 = x52 * x63 - x453 * pr3 - x455 * pr0;
-    let x2177 = x331 * x453;
-    let x2178 = x427 * x455;
-    let x2179 = x63 * pr31 + x325 * x453 - x421 * x455;
-    let x2180 = x63 * pr32 - x324 * x453 + x422 * x455;
-    let x2181 = x1856 + x1857;
-    let x2182 = x36 * x63 - x35 * x2181;
-    let x2183 = x35 * x63 + x36 * x2181;
-    let x2184 = x2 - x1071 - x2177 - x2178;
-    let x2185 = u10 * x63 + u9 * (x35 * x2183 + x36 * x2182);
-    let x2186 = x874 - x875 + x906 + x907 + u3 * (x334 * x2174 + x326 * x2175)
-        + u5 * (x324 * x2179 + x325 * x2180) - u11 * x455 - x38 * x2185
-        - u4 * (x333 - x2184 * pr3 + x331 * x2176);
-    let x2187 = x913 + x914 + x916 - x917 - u9 * (x36 * x2183 - x35 * x2182)
-        - u10 * x2181 + u5 * (x2179 * pr32 - x2180 * pr31)
-        + u3 * (x62 * x2174 - x56 * x2175)
-        + u4 * (x60 + x61 - x52 * (x1071 + x2177 + x2178) + x59 * x2176);
-    let x2188 = ij11 * x2186 + x455 * x926 + x456 * x881 - ij31 * x2187
-        - ij22 * (x295 * x455 + x63 * x881);
-    let x2189 = x63 * x959 + x295 * x454 - x453 * x926 - x456 * x883
+    let x2013 = 2.0 * pr79 + 2.0 * (x29 * pr143) + x30 * x2012;
+    let x2014 = 2.0 * (x30 * pr143) + x607
+        + u9 * (2.0 * d5_flexible_rider + 2.0 * x59 + 2.0 * x60) - x29 * x2012;
+    let x2015 = x1252 + u3 * (x144 + x1248 + x1250 + x1896 + x1897) - x2010 * pr12
+        - x2011 * pr11 + x2013 * pr2 + x2014 * pr4;
+    let x2016 = x142 + x363 - x364 - x978 + x1207;
+    let x2017 = u4 * (x156 - x366 + x367 + x988 - x1210) - x2016 * pr10 + x28 * x2014
+        - x27 * x2013;
+    let x2018 = u4 * (pr145 + x148 + x149 + x152 + x153) - x2016 * pr7 - x2010 * pr11
+        + x2011 * pr12 + x2013 * pr5 + x2014 * pr9;
+    let x2019 = x2 * x2017 + x3 * x2018;
+    let x2020 = x25 * pr215 + 2.0 * x1214;
+    let x2021 = x26 * pr215 + 2.0 * x621;
+    let x2022 = 2.0 * x59 + 2.0 * x60 + pr44;
+    let x2023 = 2.0 * (x92 * pr143) - 2.0 * x1253
+        - u3 * (2.0 * x144 + x145 + x1248 + x1920) + x2020 * pr12 + x2021 * pr11
+        - x43 * x2012 - x2022 * pr93;
+    let x2024 = x141 - 2.0 * x142 + x372 - x1207;
+    let x2025 = 2.0 * x615 + 2.0 * (u10 * pr206)
+        + u4 * (x155 - 2.0 * x156 - x374 + x1210) - x2022 * pr36 + x39 * x2012
+        - x2024 * pr10;
+    let x2026 = 2.0 * (x93 * pr143) + 2.0 * x1236 + u4 * (x151 + 2.0 * x152 + 2.0 * x153)
+        - x2020 * pr11 + x2021 * pr12 + x2022 * pr95 - x46 * x2012 + x2024 * pr7;
+    let x2027 = x2 * x2025 - x3 * x2026;
+    let x2028 = l7 - pr1;
+    let x2029 = l7 * x379 - x379 * pr1;
+    let pr81 = x31 * x2028;
+    let pr331 = u10 * x43;
+    let pr382 = x378 * x2028;
+    let pr217 = x30 * pr81;
+    let pr216 = x29 * pr81;
+    let x2030 = 2.0 * x1321 + x2029 * pr11 + pr81 * pr331 - pr12 * pr382 + pr92 * pr217
+        - pr93 * pr216 + x2028 * pr160;
+    let pr383 = x380 * x2028;
+    let x2031 = 2.0 * x1326 - u4 * (pr64 - x384 * pr1) - pr36 * pr216 - pr42 * pr217
+        - x2028 * pr333 - pr10 * pr383;
+    let x2032 = 2.0 * x1323 + x2028 * pr242 + x2029 * pr12 - pr94 * pr217 + pr95 * pr216
+        + u10 * x46 * pr81 + pr7 * pr383 + pr11 * pr382;
+    let x2033 = x3 * x2032 - x2 * x2031;
+    let x2034 = x996 - x4 * x695;
+    let x2035 = x997 + x5 * x695;
+    let x2036 = x3 * x166;
+    let x2037 = ic11 * x2034;
+    let x2038 = ic31 * x2035;
+    let x2039 = x400 * pr184;
+    let x2040 = ic22 * (x167 * pr28 + x2036);
+    let x2041 = x402 * pr293;
+    let x2042 = x400 * pr292;
+    let x2043 = x3 * x165;
+    let x2044 = x189 * pr28;
+    let x2045 = id11 * (x996 + x2036 - x4 * x708 + x2044);
+    let x2046 = id22 * (x2036 + x2044);
+    let x2047 = x189 * pr41;
+    let x2048 = pr41 + x413 - pr313;
+    let x2049 = (x3 - x999 - pr140) * pr57;
+    let pr59 = x12 * x13;
+    let pr142 = x9 * x10;
+    let x2050 = u3 * (pr59 - x2 * pr108 + pr142);
+    let x2051 = u7 * x3;
+    let x2052 = x2049 + x2051 - x4 * (x197 + x198 - x199 + x2050);
+    let x2053 = u4 * (x2 - x2 * x4.powi(2) + x5 * x1000) + u7 * pr41;
+    let x2054 = x7 * x2053;
+    let pr221 = x2048 * pr37;
+    let x2055 = x9 * pr221;
+    let x2056 = x720 - x918 + x6 * x2052 + x2054 + x2055;
+    let x2057 = u4 * (x999 + pr140);
+    let x2058 = x1001 + x4 * (x3 * (u4 + x196 + x714 + pr221) - x2057)
+        + x5 * (x197 + x198 - x199 + pr88 + x2050);
+    let x2059 = x13 * x195;
+    let x2060 = ie11 * x2056;
+    let x2061 = ie31 * x2058;
+    let x2062 = ie22 * (x2059 + x194 * pr28);
+    let x2063 = x6 * x2053;
+    let x2064 = x12 * pr221;
+    let x2065 = ie22 * (x735 + x917 + x2063 + x2064 - x7 * x2052);
+    let x2066 = x13 * x193;
+    let x2067 = ie22 * (x10 * x194 + x2066);
+    let x2068 = ie31 * x2056;
+    let x2069 = ie33 * x2058;
+    let x2070 = x2049 + x2051 - x4 * (x197 - x199 + x236 + x2050);
+    let x2071 = x235 * pr28;
+    let x2072 = if11 * (x746 - x918 + x2054 + x2055 + x2059 + x6 * x2070 + x2071);
+    let x2073 = if22 * (x2059 + x2071);
+    let x2074 = x750 + x917 + x2063 + x2064 - x7 * x2070;
+    let x2075 = x10 * x235;
+    let x2076 = if11
+        * (x1001 + x2066 + x5 * (x197 - x199 + x236 + pr88 + x2050)
+            - x4 * (x2057 - x3 * (u4 + x196 + x741 + pr221)) + x2075);
+    let x2077 = if22 * (x2066 + x2075);
+    let x2078 = x2 * pr138 - x362 * x406 - x280 * x404;
+    let x2079 = x33 * pr35 + x404 * pr4 - x406 * pr2;
+    let x2080 = x27 * x406;
+    let x2081 = x28 * x404;
+    let x2082 = x1727 - x1728;
+    let x2083 = x26 * pr35 + x25 * x2082;
+    let x2084 = x25 * pr35 - x26 * x2082;
+    let x2085 = x2 - x2 * x34.powi(2) - x406 * pr5 + x404 * pr9;
+    let x2086 = x3 - x2080 - x2081;
+    let x2087 = x3 * u9 + u5 * (x26 * x2083 + x25 * x2084);
+    let x2088 = x759 - x779 - x780 + pr329 - u3 * (x2078 * pr4 + x280 * x2079)
+        - x27 * x2087 - u4 * (x28 * x2085 + x2086 * pr9);
+    let x2089 = x788 - x789 + x3 * (pr125 + x786 + u3 * x34 * x2079)
+        - (x2080 + x2081) * pr125 - u3 * x33 * x2078 - u5 * (x25 * x2083 - x26 * x2084);
+    let x2090 = ih22 * (x406 * x766 + x404 * x764);
+    let x2091 = ih31 * x2088;
+    let x2092 = ih11 * x2089;
+    let x2093 = x406 * x794;
+    let x2094 = x407 * x764;
+    let x2095 = x2090 + x2091 - x2092 + x2093 + x2094;
+    let x2096 = ih22
+        * (x798 + x801 - x802 + u4 * (x27 * x2085 - x2086 * pr5)
+            + u3 * (x362 * x2079 - x2078 * pr2) + u9 * x404 - x28 * x2087) - x794 * pr35
+        - x248 * x407 - x404 * x805 - x405 * x766;
+    let x2097 = ih22 * (x248 * x406 + x764 * pr35) + ih33 * x2088 - ih31 * x2089
+        - x406 * x805 - x405 * x764;
+    let x2098 = x43 * x50 + x287 * x408 - x380 * x410;
+    let x2099 = x49 * x50 - x295 * x408 + x386 * x410;
+    let x2100 = x39 * x50 - x408 * pr3 - x410 * pr0;
+    let x2101 = x292 * x408;
+    let x2102 = x384 * x410;
+    let x2103 = x50 * pr31 + x286 * x408 - x378 * x410;
+    let x2104 = x50 * pr32 - x285 * x408 + x379 * x410;
+    let x2105 = x1781 + x1782;
+    let x2106 = x30 * x50 - x29 * x2105;
+    let x2107 = x29 * x50 + x30 * x2105;
+    let x2108 = x2 - x1010 - x2101 - x2102;
+    let x2109 = u10 * x50 + u9 * (x29 * x2107 + x30 * x2106);
+    let x2110 = x816 - x817 + x848 + x849 + u3 * (x295 * x2098 + x287 * x2099)
+        + u5 * (x285 * x2103 + x286 * x2104) - u11 * x410 - x32 * x2109
+        - u4 * (x294 - x2108 * pr3 + x292 * x2100);
+    let x2111 = x855 + x856 + x858 - x859 - u9 * (x30 * x2107 - x29 * x2106)
+        - u10 * x2105 + u5 * (x2103 * pr32 - x2104 * pr31)
+        + u3 * (x49 * x2098 - x43 * x2099)
+        + u4 * (x47 + x48 - x39 * (x1010 + x2101 + x2102) + x46 * x2100);
+    let x2112 = ij11 * x2110 + x410 * x867 + x411 * x823 - ij31 * x2111
+        - ij22 * (x258 * x410 + x50 * x823);
+    let x2113 = x50 * x900 + x258 * x409 - x408 * x867 - x411 * x825
         - ij22
-            * (x946 - x947 + x951 + x952 - u11 * x453
-                + u5 * (x422 * x2179 + x421 * x2180) + u3 * (x423 * x2175 + x429 * x2174)
-                + x37 * x2185 + u4 * (x428 - x2184 * pr0 + x427 * x2176));
-    let x2190 = ij22 * (x453 * x881 + x455 * x883);
-    let x2191 = ij31 * x2186;
-    let x2192 = x455 * x959;
-    let x2193 = x454 * x881;
-    let x2194 = ij33 * x2187;
-    let x2195 = x2190 + x2191 - x2192 - x2193 - x2194;
-    let x2196 = x3 * x201 + x1069 + x1070 - ic31 * x2109 + ic33 * x2110 + x447 * pr184
-        + ic22 * (x189 * pr41 + x2118) + id11 * (x1056 - x2118 + x5 * x761 - x2122)
-        + id22 * (x2118 + x2122) - x2143 - x2144 + x2145 + x2152 - x2153;
-    let x2197 = u5 - x183;
-    let x2198 = x2197 * pr265;
-    let x2199 = x2197 * pr267;
-    let x2200 = u5 + u6 - x183;
-    let x2201 = id11 * (x5 * x214 - x5 * x2200);
-    let pr307 = x4.powi(2i32) * x1466;
-    let x2202 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr307);
-    let x2203 = x235 * pr54 - x2202 + x7 * x770;
-    let x2204 = u3 * (2.0 * pr26 - x5 * pr306);
-    let x2205 = x4 * x235 - x2204;
-    let x2206 = x224 * pr6;
-    let x2207 = ie11 * x2203;
-    let x2208 = ie31 * x2205;
-    let x2209 = ie22 * (x5 * x223 - x2206);
-    let x2210 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr307);
-    let x2211 = ie22 * (x235 * pr109 + x2210 - x6 * x770);
-    let x2212 = ie31 * x2203;
-    let x2213 = ie33 * x2205;
-    let x2214 = x5 * x268;
-    let x2215 = if22 * (x2206 - x2214);
-    let x2216 = if11 * (x273 * pr54 - x2202 + x2206 + x7 * x797 - x2214);
-    let x2217 = x273 * pr109 + x2210 - x6 * x797;
-    let x2218 = if11 * (x4 * x273 - x2204);
-    let x2219 = x4 - x31 * x41 - x32 * x44;
-    let x2220 = x5 - x32 * x41 + x31 * x44;
-    let x2221 = x31 * x2219 + x32 * x2220;
-    let x2222 = x286 + x824 - x825 + u9 * x44;
-    let x2223 = x586 - x835 - x2221 * pr101 - x34 * x2222
-        + u3 * (x50 + x318 + x1504 * pr4 + x319 * x1107);
-    let x2224 = x845 - u5 * (x31 * x2220 - x32 * x2219)
-        - u3 * (x3 * (x42 - x43 + x44 * x1107) - x41 * x1504);
-    let x2225 = x463 * x817;
-    let x2226 = ih31 * x2223;
-    let x2227 = ih11 * x2224;
-    let x2228 = x849 * pr2;
-    let x2229 = ih22 * (x819 * pr2 - x817 * pr4);
-    let x2230 = x2225 - x2226 + x2227 - x2228 - x2229;
-    let x2231 = ih22
-        * (x856 + x860 + x2221 * pr61 + u3 * (x49 - x404 + x405 * x1107 - x1504 * pr2)
-            - x33 * x2222) - x41 * x849 - x284 * x463 - x863 * pr4 - x461 * x819;
-    let x2232 = ih22 * (x41 * x817 - x284 * pr2) - x461 * x817 - ih33 * x2223
-        + ih31 * x2224 + x863 * pr2;
-    let x2233 = x326.powi(2i32);
-    let x2234 = x472 + x1090 + x2233;
-    let x2235 = x52 * x56 - x326 * pr3 + x423 * pr0;
-    let x2236 = x56 * x59 + x326 * x331 - x423 * x427;
-    let x2237 = x56 * pr31 + x325 * x326 + x421 * x423;
-    let x2238 = x324 * x326;
-    let x2239 = x422 * x423;
-    let x2240 = x1091 - x2238 - x2239;
-    let x2241 = x1925 - x1926;
-    let x2242 = x36 * x56 - x35 * x2241;
-    let x2243 = x35 * x56 + x36 * x2241;
-    let x2244 = u9 * (x35 * x2243 + x36 * x2242) + pr331;
-    let x2245 = x699 + x700 + x908 + x909 + x38 * x2244
-        + u4 * (x2236 * pr3 + x331 * x2235) - u11 * x423
-        - u3 * (x332 - x333 + x334 * x2234 + x326 * x1526)
-        - u5 * (x329 - x330 + x324 * x2237 + x325 * x2240);
-    let x2246 = x704 - x705 - x918 + x919
-        - u5 * (x31 * (x4 * x55 + x55 * x2240) + x32 * (x5 * x55 - x55 * x2237))
-        - u4 * (x52 * x2236 - x59 * x2235) - u9 * (x36 * x2243 - x35 * x2242)
-        - u10 * x2241 + u3 * (x60 + x61 + x62 * x2234 - x56 * x1526);
-    let x2247 = ij22 * (x56 * x881 - x295 * x423) + ij11 * x2245 - x466 * x881
-        + ij31 * x2246 + x423 * x926;
-    let x2248 = x56 * x959 + x295 * x465 - x326 * x926 - x466 * x883
+            * (x887 - x888 + x892 + x893 - u11 * x408
+                + u5 * (x379 * x2103 + x378 * x2104) + u3 * (x380 * x2099 + x386 * x2098)
+                + x31 * x2109 + u4 * (x385 - x2108 * pr0 + x384 * x2100));
+    let x2114 = ij22 * (x408 * x823 + x410 * x825);
+    let x2115 = ij31 * x2110;
+    let x2116 = x410 * x900;
+    let x2117 = x409 * x823;
+    let x2118 = ij33 * x2111;
+    let x2119 = x2114 + x2115 - x2116 - x2117 - x2118;
+    let x2120 = x3 * x178 + x1008 + x1009 - ic31 * x2034 + ic33 * x2035 + x402 * pr184
+        + ic22 * (x167 * pr41 + x2043) + id11 * (x997 - x2043 + x5 * x708 - x2047)
+        + id22 * (x2043 + x2047) - x2067 - x2068 + x2069 + x2076 - x2077;
+    let x2121 = u5 - pr7;
+    let x2122 = x2121 * pr265;
+    let x2123 = x2121 * pr267;
+    let x2124 = u5 + u6 - pr7;
+    let x2125 = id11 * (x5 * x189 - x5 * x2124);
+    let pr307 = x4.powi(2) * x1392;
+    let x2126 = u3 * (2.0 * pr72 + 2.0 * x8 + x6 * pr307);
+    let x2127 = x206 * pr54 - x2126 + x7 * x717;
+    let x2128 = u3 * (2.0 * pr26 - x5 * pr306);
+    let x2129 = x4 * x206 - x2128;
+    let x2130 = x195 * pr6;
+    let x2131 = ie11 * x2127;
+    let x2132 = ie31 * x2129;
+    let x2133 = ie22 * (x5 * x194 - x2130);
+    let x2134 = u3 * (2.0 * pr91 - 2.0 * x11 - x7 * pr307);
+    let x2135 = ie22 * (x206 * pr109 + x2134 - x6 * x717);
+    let x2136 = ie31 * x2127;
+    let x2137 = ie33 * x2129;
+    let x2138 = x5 * x235;
+    let x2139 = if22 * (x2130 - x2138);
+    let x2140 = if11 * (x240 * pr54 - x2126 + x2130 + x7 * x744 - x2138);
+    let x2141 = x240 * pr109 + x2134 - x6 * x744;
+    let x2142 = if11 * (x4 * x240 - x2128);
+    let x2143 = x4 - x25 * x33 - x26 * x34;
+    let x2144 = x5 - x26 * x33 + x25 * x34;
+    let x2145 = x25 * x2143 + x26 * x2144;
+    let x2146 = x250 + x771 - x772 + u9 * x34;
+    let x2147 = pr92 - x781 - x2145 * pr101 - x28 * x2146
+        + u3 * (x38 + x279 + x1430 * pr4 + x280 * x1042);
+    let x2148 = x790 - u5 * (x25 * x2144 - x26 * x2143)
+        - u3 * (x3 * (pr75 - pr76 + x34 * x1042) - x33 * x1430);
+    let x2149 = x418 * x764;
+    let x2150 = ih31 * x2147;
+    let x2151 = ih11 * x2148;
+    let x2152 = x794 * pr2;
+    let x2153 = ih22 * (x766 * pr2 - x764 * pr4);
+    let x2154 = x2149 - x2150 + x2151 - x2152 - x2153;
+    let x2155 = ih22
+        * (pr93 + x803 + x2145 * pr61 + u3 * (pr290 - x361 + x362 * x1042 - x1430 * pr2)
+            - x27 * x2146) - x33 * x794 - x248 * x418 - x805 * pr4 - x416 * x766;
+    let x2156 = ih22 * (x33 * x764 - x248 * pr2) - x416 * x764 - ih33 * x2147
+        + ih31 * x2148 + x805 * pr2;
+    let x2157 = x287.powi(2);
+    let x2158 = x427 + x1028 + x2157;
+    let x2159 = x39 * x43 - x287 * pr3 + x380 * pr0;
+    let x2160 = x43 * x46 + x287 * x292 - x380 * x384;
+    let x2161 = x43 * pr31 + x286 * x287 + x378 * x380;
+    let x2162 = x285 * x287;
+    let x2163 = x379 * x380;
+    let x2164 = x1029 - x2162 - x2163;
+    let x2165 = x1850 - x1851;
+    let x2166 = x30 * x43 - x29 * x2165;
+    let x2167 = x29 * x43 + x30 * x2165;
+    let x2168 = u9 * (x29 * x2167 + x30 * x2166) + pr331;
+    let x2169 = x649 + x650 + x850 + x851 + x32 * x2168
+        + u4 * (x2160 * pr3 + x292 * x2159) - u11 * x380
+        - u3 * (x293 - x294 + x295 * x2158 + x287 * x1452)
+        - u5 * (x290 - x291 + x285 * x2161 + x286 * x2164);
+    let x2170 = x654 - x655 - x860 + x861
+        - u5 * (x25 * (x4 * x42 + x42 * x2164) + x26 * (x5 * x42 - x42 * x2161))
+        - u4 * (x39 * x2160 - x46 * x2159) - u9 * (x30 * x2167 - x29 * x2166)
+        - u10 * x2165 + u3 * (x47 + x48 + x49 * x2158 - x43 * x1452);
+    let x2171 = ij22 * (x43 * x823 - x258 * x380) + ij11 * x2169 - x421 * x823
+        + ij31 * x2170 + x380 * x867;
+    let x2172 = x43 * x900 + x258 * x420 - x287 * x867 - x421 * x825
         - ij22
-            * (x949 + x950 + x953 + x954
-                - u5 * (x425 - x422 * x2237 - x421 * (x4 + x1091 - x2238 - x2239))
-                - u11 * x326 + u4 * (x2236 * pr0 + x427 * x2235) + x37 * x2244
-                + u3 * (x423 * x1526 + x429 * (1.0 + x472 + x1090 + x2233)));
-    let x2249 = ij31 * x2245;
-    let x2250 = x465 * x881;
-    let x2251 = ij33 * x2246;
-    let x2252 = x423 * x959;
-    let x2253 = ij22 * (x326 * x881 - x423 * x883);
-    let x2254 = x2249 + x2250 + x2251 - x2252 - x2253;
-    let x2255 = x189 * x210 - x4 * pr131 - x4 * pr132 + x1089 + x2197 * pr268
-        - x2197 * pr266 + id11 * (x4 * x214 - x4 * x2200)
-        - x4 * (x7 * x244 - ie22 * (x233 - x234)) + x2212 - x2213
-        + x4 * (if22 * x1032 - if11 * x1032) - x2218;
-    let x2256 = pr7 * pr128;
-    let x2257 = x2 + x1094 + x1095;
-    let x2258 = u7 + x184 - x186 - x2257 * pr37;
-    let x2259 = x2257 * pr156;
-    let pr196 = x6 * x2258;
-    let x2260 = ie11 * pr196;
-    let x2261 = x6 * (x246 + x247 - ie22 * x224);
-    let x2262 = ie31 * (2.0 * x185 - x237 + 2.0 * x238 - x2259);
-    let pr141 = x7 * x2258;
-    let x2263 = ie22 * pr141;
-    let x2264 = x7 * (2.0 * x246 + x247 - ie11 * x224);
-    let x2265 = ie31 * pr196;
-    let x2266 = ie33 * (2.0 * x185 - x237 + x238 - x2259);
-    let x2267 = if11 * (x6 * x224 + pr196);
-    let x2268 = x2 + x1506 + x1507;
-    let x2269 = x836 + x837;
-    let x2270 = 2.0 * x1624 - x33 * x2269 + u3 * x2268 * pr4;
-    let x2271 = u3 * (pr291 + x41 * x1508);
-    let x2272 = ih11 * (2.0 * x840 + x846 - x847 - x2271);
-    let x2273 = x33 * x849;
-    let x2274 = ih33 * pr364;
-    let x2275 = ih31 * x2270;
-    let x2276 = ih22 * (x828 + x829);
-    let x2277 = x2272 + x2273 - x2274 + x2275 + x2276;
-    let x2278 = x34 * (x288 - 2.0 * x862 - pr355)
-        - ih22 * (2.0 * x1268 - x34 * x2269 + x2268 * pr120);
-    let x2279 = x33 * x1733 - ih33 * x2270
-        - ih31 * (x828 + 2.0 * x840 + x846 - x847 - x2271);
-    let x2280 = x52.powi(2i32) + x55.powi(2i32);
-    let x2281 = x52 * x59 - x331 * pr3 - x427 * pr0;
-    let x2282 = x52 * pr31 - x325 * pr3 + x421 * pr0;
-    let x2283 = x52 * pr32 + x324 * pr3 - x422 * pr0;
-    let x2284 = x34 - x35 * x52 + x36 * x55;
-    let x2285 = x33 - x36 * x52 - x35 * x55;
-    let x2286 = x35 * x2284 + x36 * x2285;
-    let x2287 = x910 + x911 + u4 * (x329 - x330 + x331 * x2280 + x2281 * pr3)
-        - u5 * (x325 * x2283 + x324 * x2282)
-        - u3 * (x2 * x326 + x326 * x1530 + x334 * x2235) - x2286 * pr328;
-    let x2288 = x920 - x921 + u9 * (x35 * x2285 - x36 * x2284)
-        + u3 * (x2 * x56 + x56 * x1530 - x62 * x2235)
-        + u5 * (x2283 * pr31 - x2282 * pr32)
-        - u4 * (x57 + x58 + x59 * x2280 - x52 * x2281);
-    let x2289 = ij11 * x2287 - ij31 * x2288 + x926 * pr0 - x470 * x881
-        - ij22 * (x295 * pr0 - x52 * x881);
-    let x2290 = ij22
-        * (x955 + x956 + x2286 * pr327 - u5 * (x422 * x2282 + x421 * x2283)
-            - u4 * (x425 - x426 + x427 * x2280 + x2281 * pr0)
-            - u3 * (x429 * x2235 + x423 * (x2 + x1100 + x1528 - x1529))) + x52 * x959
-        + x926 * pr3 + x295 * x469 - x470 * x883;
-    let x2291 = ij22 * (x881 * pr3 + x883 * pr0);
-    let x2292 = ij31 * x2287;
-    let x2293 = ij33 * x2288;
-    let x2294 = x959 * pr0;
-    let x2295 = x469 * x881;
-    let x2296 = x2291 + x2292 - x2293 - x2294 + x2295;
-    let x2297 = 2.0 * x199 - x200 + x1004 + ic22 * x187 + id22 * x187 + x6 * x244
-        + x7 * pr175 - x2265 - x2266 - ie22 * (x237 + x238)
-        - if11 * (2.0 * x185 - 2.0 * x237 - x2259) - if22 * (x237 + x274);
-    let x2298 = u3 * (x5 * x10 + pr312);
-    let x2299 = ie11 * (x219 - x221 - x2298);
-    let x2300 = u3 * (x7 * pr108 - x5 * x14);
-    let x2301 = x218 + x220 + x2300;
-    let x2302 = ie22 * x2301;
-    let x2303 = x217 - x2298;
-    let x2304 = if11 * (x217 - 2.0 * x219 + 2.0 * x221 + x2298);
-    let x2305 = pr133 - if11 * (x184 - pr390);
-    let x2306 = x1104 - if11 * (x216 - x2300);
-    let x2307 = u3 * (x41 * x319 + x33 * pr138);
-    let x2308 = x815 - x2307;
-    let x2309 = 2.0 * x289 + x819 * (ih11 - ih33)
-        + ih22 * (x283 + x818 - u3 * (x41 * x405 - x34 * pr138));
-    let x2310 = pr209 - ih33 * (x282 - x816 + x2307) - ih11 * x817;
-    let x2311 = x37 * x326 + x38 * x423;
-    let x2312 = x37 * x334 + x38 * x429;
-    let x2313 = x37 * x331 - x38 * x427;
-    let x2314 = x37 * x325 + x38 * x421;
-    let x2315 = x37 * x324 + x38 * x422;
-    let x2316 = u3 * (x1272 - x1273 - x334 * x2311 + x326 * x2312);
-    let x2317 = u4 * (pr51 + x2313 * pr3);
-    let x2318 = u5 * (pr33 - x324 * x2314 + x325 * x2315);
-    let x2319 = x903 + x904;
-    let x2320 = x2316 + x2317 + x2318 + x38 * x2319;
-    let x2321 = u3 * (x109 + x110 + x56 * x2312 + x62 * x2311);
-    let x2322 = u4 * (x104 - x105 - x52 * x2313);
-    let x2323 = u5 * (x53 - x54 + x2314 * pr32 + x2315 * pr31);
-    let x2324 = x38 * (x304 + x925 - pr213);
-    let x2325 = x2324 + ij11 * x2320
-        - ij31 * (x897 + x922 - x923 - x2321 - x2322 - x2323);
-    let x2326 = u3 * (x1734 - x1735 + x429 * x2311 - x423 * x2312);
-    let x2327 = u4 * (pr30 + x2313 * pr0);
-    let x2328 = u5 * (pr23 + x422 * x2314 - x421 * x2315);
-    let x2329 = x37 * (x304 + 2.0 * x925 - pr358);
-    let x2330 = x2329 + ij22 * (x2326 + x2327 + x2328 + x37 * x2319);
-    let x2331 = ij22 * (x896 - x897);
-    let x2332 = ij31 * x2320;
-    let x2333 = x881 * pr357;
-    let x2334 = x38 * x959;
-    let x2335 = ij33 * (x922 - x923 - x2321 - x2322 - x2323);
-    let x2336 = x2331 + x2332 + x2333 - x2334 - x2335;
-    let x2337 = x38 * x295 + x2316 + x2317 + x2318;
-    let x2338 = x2324 - ij31 * (x896 + 2.0 * x897 - x2321 - x2322 - x2323)
-        + ij11 * x2337;
-    let x2339 = x2329 + ij22 * (x37 * x295 + x2326 + x2327 + x2328);
-    let x2340 = ij31 * x2337;
-    let x2341 = ij33 * (x896 + x897 - x2321 - x2322 - x2323);
-    let x2342 = x2331 + x2333 - x2334 + x2340 - x2341;
-    let x2343 = u4 * (x52 * x331 + x59 * pr3);
-    let x2344 = u5 * (x324 * pr31 + x325 * pr32);
-    let x2345 = u3 * (x56 * x334 + x62 * x326);
-    let x2346 = pr359 + ij11 * (x880 + x2343 - x2344 - x2345) - ij33 * x881;
-    let x2347 = 2.0 * x303 + x958
+            * (x890 + x891 + x894 + x895
+                - u5 * (x382 - x379 * x2161 - x378 * (x4 + x1029 - x2162 - x2163))
+                - u11 * x287 + u4 * (x2160 * pr0 + x384 * x2159) + x31 * x2168
+                + u3 * (x380 * x1452 + x386 * (1.0 + x427 + x1028 + x2157)));
+    let x2173 = ij31 * x2169;
+    let x2174 = x420 * x823;
+    let x2175 = ij33 * x2170;
+    let x2176 = x380 * x900;
+    let x2177 = ij22 * (x287 * x823 - x380 * x825);
+    let x2178 = x2173 + x2174 + x2175 - x2176 - x2177;
+    let x2179 = x167 * x186 - x4 * pr131 - x4 * pr132 + x1027 + x2121 * pr268
+        - x2121 * pr266 + id11 * (x4 * x189 - x4 * x2124)
+        - x4 * (x7 * x215 - ie22 * (x204 - x205)) + x2136 - x2137
+        + x4 * (if22 * x973 - if11 * x973) - x2142;
+    let x2180 = pr7 * pr128;
+    let x2181 = x2 + x1032 + x1033;
+    let x2182 = u7 + x164 - pr57 - x2181 * pr37;
+    let x2183 = x2181 * pr156;
+    let pr196 = x6 * x2182;
+    let x2184 = ie11 * pr196;
+    let x2185 = x6 * (pr272 + x216 - ie22 * x195);
+    let x2186 = ie31 * (2.0 * pr99 - x208 + 2.0 * x209 - x2183);
+    let pr141 = x7 * x2182;
+    let x2187 = ie22 * pr141;
+    let x2188 = x7 * (2.0 * pr272 + x216 - ie11 * x195);
+    let x2189 = ie31 * pr196;
+    let x2190 = ie33 * (2.0 * pr99 - x208 + x209 - x2183);
+    let x2191 = if11 * (x6 * x195 + pr196);
+    let x2192 = x2 + x1432 + x1433;
+    let x2193 = x782 + x783;
+    let x2194 = 2.0 * x1549 - x27 * x2193 + u3 * x2192 * pr4;
+    let x2195 = u3 * (pr291 + x33 * x1434);
+    let x2196 = ih11 * (2.0 * pr125 + x791 - x792 - x2195);
+    let x2197 = x27 * x794;
+    let x2198 = ih33 * pr364;
+    let x2199 = ih31 * x2194;
+    let x2200 = ih22 * (pr364 + x775);
+    let x2201 = x2196 + x2197 - x2198 + x2199 + x2200;
+    let x2202 = x28 * (x252 - 2.0 * pr356 - pr355)
+        - ih22 * (2.0 * x1197 - x28 * x2193 + x2192 * pr120);
+    let x2203 = x27 * x1658 - ih33 * x2194
+        - ih31 * (pr364 + 2.0 * pr125 + x791 - x792 - x2195);
+    let x2204 = x39.powi(2) + x42.powi(2);
+    let x2205 = x39 * x46 - x292 * pr3 - x384 * pr0;
+    let x2206 = x39 * pr31 - x286 * pr3 + x378 * pr0;
+    let x2207 = x39 * pr32 + x285 * pr3 - x379 * pr0;
+    let x2208 = x28 - x29 * x39 + x30 * x42;
+    let x2209 = x27 - x30 * x39 - x29 * x42;
+    let x2210 = x29 * x2208 + x30 * x2209;
+    let x2211 = x852 + x853 + u4 * (x290 - x291 + x292 * x2204 + x2205 * pr3)
+        - u5 * (x286 * x2207 + x285 * x2206)
+        - u3 * (x2 * x287 + x287 * x1456 + x295 * x2159) - x2210 * pr328;
+    let x2212 = x862 - x863 + u9 * (x29 * x2209 - x30 * x2208)
+        + u3 * (x2 * x43 + x43 * x1456 - x49 * x2159)
+        + u5 * (x2207 * pr31 - x2206 * pr32)
+        - u4 * (x44 + x45 + x46 * x2204 - x39 * x2205);
+    let x2213 = ij11 * x2211 - ij31 * x2212 + x867 * pr0 - x425 * x823
+        - ij22 * (x258 * pr0 - x39 * x823);
+    let x2214 = ij22
+        * (x896 + x897 + x2210 * pr327 - u5 * (x379 * x2206 + x378 * x2207)
+            - u4 * (x382 - x383 + x384 * x2204 + x2205 * pr0)
+            - u3 * (x386 * x2159 + x380 * (x2 + x1037 + x1454 - x1455))) + x39 * x900
+        + x867 * pr3 + x258 * x424 - x425 * x825;
+    let x2215 = ij22 * (x823 * pr3 + x825 * pr0);
+    let x2216 = ij31 * x2211;
+    let x2217 = ij33 * x2212;
+    let x2218 = x900 * pr0;
+    let x2219 = x424 * x823;
+    let x2220 = x2215 + x2216 - x2217 - x2218 + x2219;
+    let x2221 = 2.0 * x176 - x177 + x945 + ic22 * x165 + id22 * x165 + x6 * x215
+        + x7 * pr175 - x2189 - x2190 - ie22 * (x208 + x209)
+        - if11 * (2.0 * pr99 - 2.0 * x208 - x2183) - if22 * (x208 + x241);
+    let x2222 = u3 * (x5 * x9 + pr312);
+    let x2223 = ie11 * (pr243 - pr168 - x2222);
+    let x2224 = u3 * (x7 * pr108 - x5 * x12);
+    let x2225 = x192 + pr245 + x2224;
+    let x2226 = ie22 * x2225;
+    let x2227 = pr225 - x2222;
+    let x2228 = if11 * (pr225 - 2.0 * pr243 + 2.0 * pr168 + x2222);
+    let x2229 = pr133 - if11 * (x164 - pr390);
+    let x2230 = pr273 - if11 * (x191 - x2224);
+    let x2231 = u3 * (x33 * x280 + x27 * pr138);
+    let x2232 = x762 - x2231;
+    let x2233 = 2.0 * x253 + x766 * (ih11 - ih33)
+        + ih22 * (pr61 + x765 - u3 * (x33 * x362 - x28 * pr138));
+    let x2234 = pr209 - ih33 * (pr101 - x763 + x2231) - ih11 * x764;
+    let x2235 = x31 * x287 + x32 * x380;
+    let x2236 = x31 * x295 + x32 * x386;
+    let x2237 = x31 * x292 - x32 * x384;
+    let x2238 = x31 * x286 + x32 * x378;
+    let x2239 = x31 * x285 + x32 * x379;
+    let x2240 = u3 * (x1201 - x1202 - x295 * x2235 + x287 * x2236);
+    let x2241 = u4 * (pr51 + x2237 * pr3);
+    let x2242 = u5 * (pr33 - x285 * x2238 + x286 * x2239);
+    let x2243 = x845 + x846;
+    let x2244 = x2240 + x2241 + x2242 + x32 * x2243;
+    let x2245 = u3 * (x95 + x96 + x43 * x2236 + x49 * x2235);
+    let x2246 = u4 * (x90 - x91 - x39 * x2237);
+    let x2247 = u5 * (x40 - x41 + x2238 * pr32 + x2239 * pr31);
+    let x2248 = x32 * (x267 + pr361 - pr213);
+    let x2249 = x2248 + ij11 * x2244
+        - ij31 * (x839 + x864 - x865 - x2245 - x2246 - x2247);
+    let x2250 = u3 * (x1659 - x1660 + x386 * x2235 - x380 * x2236);
+    let x2251 = u4 * (pr30 + x2237 * pr0);
+    let x2252 = u5 * (pr23 + x379 * x2238 - x378 * x2239);
+    let x2253 = x31 * (x267 + 2.0 * pr361 - pr358);
+    let x2254 = x2253 + ij22 * (x2250 + x2251 + x2252 + x31 * x2243);
+    let x2255 = ij22 * (x838 - x839);
+    let x2256 = ij31 * x2244;
+    let x2257 = x823 * pr357;
+    let x2258 = x32 * x900;
+    let x2259 = ij33 * (x864 - x865 - x2245 - x2246 - x2247);
+    let x2260 = x2255 + x2256 + x2257 - x2258 - x2259;
+    let x2261 = x32 * x258 + x2240 + x2241 + x2242;
+    let x2262 = x2248 - ij31 * (x838 + 2.0 * x839 - x2245 - x2246 - x2247)
+        + ij11 * x2261;
+    let x2263 = x2253 + ij22 * (x31 * x258 + x2250 + x2251 + x2252);
+    let x2264 = ij31 * x2261;
+    let x2265 = ij33 * (x838 + x839 - x2245 - x2246 - x2247);
+    let x2266 = x2255 + x2257 - x2258 + x2264 - x2265;
+    let x2267 = u4 * (x39 * x292 + x46 * pr3);
+    let x2268 = u5 * (x285 * pr31 + x286 * pr32);
+    let x2269 = u3 * (x43 * x295 + x49 * x287);
+    let x2270 = pr359 + ij11 * (x822 + x2267 - x2268 - x2269) - ij33 * x823;
+    let x2271 = 2.0 * x266 + x899
         - ij22
-            * (x882 + u3 * (x56 * x429 + x62 * x423) + u4 * (x52 * x427 + x59 * pr0)
-                + u5 * (x422 * pr31 + x421 * pr32)) - ij33 * x883;
-    let x2348 = x877 + x878 - x879 + x2343 - x2344 - x2345;
-    let x2349 = x1063 + x1064 + x2136 - x2137 - x2138 + x2148 - x2149;
-    let x2350 = if22 * x2150;
-    let x2351 = x1065 + x1066 - x1067 - x1068 + x2141 + x2350;
-    let x2352 = x1081 - x1082 - x2207 + x2208 - x2209 + x2215 - x2216;
-    let x2353 = if22 * x2217;
-    let x2354 = x1085 + x1086 - x1087 - x1088 + x2211 + x2353;
-    let x2355 = x1098 - x2260 - x2261 - x2262 - x2267;
+            * (x824 + u3 * (x43 * x386 + x49 * x380) + u4 * (x39 * x384 + x46 * pr0)
+                + u5 * (x379 * pr31 + x378 * pr32)) - ij33 * x825;
+    let x2272 = x819 + x820 - x821 + x2267 - x2268 - x2269;
+    let x2273 = x1002 + x1003 + x2060 - x2061 - x2062 + x2072 - x2073;
+    let x2274 = if22 * x2074;
+    let x2275 = x1004 + x1005 - x1006 - x1007 + x2065 + x2274;
+    let x2276 = x1020 - x1021 - x2131 + x2132 - x2133 + x2139 - x2140;
+    let x2277 = if22 * x2141;
+    let x2278 = x1023 + x1024 - x1025 - x1026 + x2135 + x2277;
+    let x2279 = x1036 - x2184 - x2185 - x2186 - x2191;
     let pr275 = if22 * pr141;
-    let x2356 = x2263 + x2264 + pr275;
-    let x2357 = x245 + x276 - x1101 + x2299 - x2304;
-    let pr274 = if22 * x2301;
-    let x2358 = x242 + 2.0 * x243 - x1102 - x2302 - pr274;
-    let x2359 = x37 * x2188;
-    let x2360 = x38 * x2189;
-    let x2361 = x37 * x2247;
-    let x2362 = x38 * x2248;
-    let x2363 = x37 * x2289;
-    let x2364 = x38 * x2290;
-    let x2365 = x37 * x2325;
-    let x2366 = x38 * x2330;
-    let x2367 = x37 * x2338;
-    let x2368 = x38 * x2339;
-    let x2369 = x37 * x2346;
-    let x2370 = x38 * x2347;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+    let x2280 = x2187 + x2188 + pr275;
+    let x2281 = pr271 + x243 - x1038 + x2223 - x2228;
+    let pr274 = if22 * x2225;
+    let x2282 = x213 + 2.0 * x214 - x1039 - x2226 - pr274;
+    let x2283 = x31 * x2112;
+    let x2284 = x32 * x2113;
+    let x2285 = x31 * x2171;
+    let x2286 = x32 * x2172;
+    let x2287 = x31 * x2213;
+    let x2288 = x32 * x2214;
+    let x2289 = x31 * x2249;
+    let x2290 = x32 * x2254;
+    let x2291 = x31 * x2262;
+    let x2292 = x32 * x2263;
+    let x2293 = x31 * x2270;
+    let x2294 = x32 * x2271;
+    *dq = [0.0; 121];
     let pr289 = x1 * pr10;
-    let pr89 = rr * x487;
-    dq[2usize] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x606 - x1 * x582)
-        + mc * (x1 * x481 + x0 * x485) + me * (x1 * x529 + x0 * x537)
-        + mf * (x1 * x555 + x0 * x560)
-        - mj * (x0 * x745 - x1 * x691 + u10d * x441 + x442 * pr39) - u4d * x434
-        - u5d * x436 - u7d * x438 - u9d * x440 + u3d * x433 + x1 * x1117 + x0 * x1116;
-    let pr373 = u10d * x1169;
-    let pr286 = x1 * x455;
+    let pr89 = rr * x442;
+    // dR/dq[0][2]
+    dq[2] = md * (2.0 * (pr98 * pr289) + pr14 * pr89) - mh * (x0 * x556 - x1 * x533)
+        + mc * (x1 * x436 + x0 * x440) + me * (x1 * x481 + x0 * x489)
+        + mf * (x1 * x507 + x0 * x512)
+        - mj * (x0 * x693 - x1 * x641 + u10d * x398 + x399 * pr39) - u4d * x391
+        - u5d * x393 - u7d * x395 - u9d * x397 + u3d * x390 + x1 * x1050 + x0 * x1049;
+    let pr373 = u10d * x1100;
+    let pr286 = x1 * x410;
     let pr67 = u3 * x0;
     let pr282 = x0 * pr7;
-    let pr281 = x0 * x1159;
-    let pr371 = u5d * x1163;
-    dq[3usize] = mj * (x0 * x1149 - x1 * x1156 - x1 * pr373 - pr39 * pr286)
-        + mc * (x1 * x1122 - x1119 * pr67) + md * (2.0 * (pr98 * pr282) + pr82 * pr89)
-        + me * (x1 * x1131 + x1128 * pr67) + mf * (x1 * x1138 + x1135 * pr67)
-        + mh * (x1 * x1147 - x1142 * pr67) - u3d * pr281 + u4d * x1160 - pr82 * pr371
-        + u7d * x1165 - u9d * x1168;
-    let pr370 = u4d * x1226;
-    dq[4usize] = mc * (x1 * x1175 - x0 * x1173) + mf * (x1 * x1195 + x0 * x1193)
-        + mh * (x0 * x1200 - x1 * x1207) - u3d * x1225 - pr82 * pr370 - u5d * x1227
-        + u7d * x1229 - u9d * x1230 + me * (x0 * x1184 + x1 * x1186)
-        - mj * (x0 * x1215 + x1 * x1224 - u10d * x1231 + x1232 * pr39);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x1241 - x0 * x1237) + mf * (x1 * x1252 - x0 * x1248)
-        + u3d * x1253 - u4d * x1165 - u5d * x1254 + u7d * x1256);
-    dq[7usize] = 0.0;
-    dq[8usize] = -(mj * (x1 * x1342 + x0 * x1304 + u10d * x1359 + x1361)
-        + mh * (x1 * x1270 + x0 * x1263) + u4d * x1346 + u5d * x1349 + u9d * x1355
-        + u3d * x1344);
+    let pr281 = x0 * x1092;
+    let pr371 = u5d * x1094;
+    // dR/dq[0][3]
+    dq[3] = mj * (x0 * x1082 - x1 * x1089 - x1 * pr373 - pr39 * pr286)
+        + mc * (x1 * x1055 - x1052 * pr67) + md * (2.0 * (pr98 * pr282) + pr82 * pr89)
+        + me * (x1 * x1064 + x1061 * pr67) + mf * (x1 * x1071 + x1068 * pr67)
+        + mh * (x1 * x1080 - x1075 * pr67) - u3d * pr281 + u4d * x1093 - pr82 * pr371
+        + u7d * x1096 - u9d * x1099;
+    let pr370 = u4d * x1157;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x1106 - x0 * x1104) + mf * (x1 * x1126 + x0 * x1124)
+        + mh * (x0 * x1131 - x1 * x1138) - u3d * x1156 - pr82 * pr370 - u5d * x1158
+        + u7d * x1160 - u9d * x1161 + me * (x0 * x1115 + x1 * x1117)
+        - mj * (x0 * x1146 + x1 * x1155 - u10d * x1162 + x1163 * pr39);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x1172 - x0 * x1168) + mf * (x1 * x1182 - x0 * x1178)
+        + u3d * x1183 - u4d * x1096 - u5d * x1184 + u7d * x1186);
+    // dR/dq[0][8]
+    dq[8] = -(mj * (x1 * x1270 + x0 * x1233 + u10d * x1287 + x1289)
+        + mh * (x1 * x1199 + x0 * x1192) + u4d * x1274 + u5d * x1277 + u9d * x1283
+        + u3d * x1272);
     let pr285 = x1 * u4d;
-    dq[9usize] = -(mj
-        * (x1361 + x0 * x1368 + x1 * x1375 - u3d * x1376 + x1362 * pr285 + u5d * x1377
-            + u10d * x1381 - u9d * x1379));
+    // dR/dq[0][9]
+    dq[9] = -(mj
+        * (x1289 + x0 * x1296 + x1 * x1303 - u3d * x1304 + x1290 * pr285 + u5d * x1305
+            + u10d * x1309 - u9d * x1307));
     let pr375 = u10d * pr8;
     let pr344 = l7 * u3d;
-    dq[10usize] = mj
-        * (x1 * x1400 - x0 * x1390 + pr115 * pr285 + u5d * x1401 + u9d * x1403
-            + x112 * pr375 + x442 * pr344 + x1404 * pr39);
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
+    // dR/dq[0][10]
+    dq[10] = mj
+        * (x1 * x1328 - x0 * x1318 + pr115 * pr285 + u5d * x1329 + u9d * x1331
+            + x98 * pr375 + x399 * pr344 + x1332 * pr39);
     let pr283 = x0 * pr10;
-    dq[13usize] = mc * (x1 * x485 - x0 * x481)
-        - md * (2.0 * (pr98 * pr283) - pr15 * pr89) + me * (x1 * x537 - x0 * x529)
-        + mf * (x1 * x560 - x0 * x555) - mh * (x1 * x606 + x0 * x582) + x1 * x1116
-        + u4d * x374 + u5d * x401 + u9d * x414 - u3d * x354 - u7d * x403 - x0 * x1117
-        - mj * (x1 * x745 + x0 * x691 - u10d * x420 + x430 * pr39);
-    let pr280 = x0 * x455;
+    // dR/dq[1][2]
+    dq[13] = mc * (x1 * x440 - x0 * x436) - md * (2.0 * (pr98 * pr283) - pr15 * pr89)
+        + me * (x1 * x489 - x0 * x481) + mf * (x1 * x512 - x0 * x507)
+        - mh * (x1 * x556 + x0 * x533) + x1 * x1049 + u4d * x331 + u5d * x358
+        + u9d * x371 - u3d * x315 - u7d * x360 - x0 * x1050
+        - mj * (x1 * x693 + x0 * x641 - u10d * x377 + x387 * pr39);
+    let pr280 = x0 * x410;
     let pr288 = x1 * pr7;
     let pr68 = u3 * x1;
-    let pr287 = x1 * x1159;
-    dq[14usize] = mj * (x1 * x1149 + x0 * x1156 + x0 * pr373 + pr39 * pr280)
-        + md * (2.0 * (pr98 * pr288) - pr71 * pr89) + me * (x1128 * pr68 - x0 * x1131)
-        + mf * (x1135 * pr68 - x0 * x1138) - mh * (x0 * x1147 + x1142 * pr68)
-        - u3d * pr287 - u4d * x1405 + pr71 * pr371 - u7d * x1406 + u9d * x1408
-        - mc * (x1119 * pr68 + x0 * x1122);
-    dq[15usize] = mj * (x0 * x1224 - x1 * x1215 + u10d * x1414 - x1415 * pr39)
-        - me * (x0 * x1186 - x1 * x1184) - mf * (x0 * x1195 - x1 * x1193)
-        + mh * (x0 * x1207 + x1 * x1200) + u3d * x1409 + pr71 * pr370 - u5d * x1410
-        + u7d * x1412 - u9d * x1413 - mc * (x1 * x1173 + x0 * x1175);
-    dq[16usize] = 0.0;
-    dq[17usize] = -(u3d * x1416 + u4d * x1406 - u5d * x1417 + u7d * x1418
-        - me * (x1 * x1237 + x0 * x1241) - mf * (x1 * x1248 + x0 * x1252));
-    dq[18usize] = 0.0;
-    dq[19usize] = mj * (x0 * x1342 - x1 * x1304 + u10d * x1423 + x1425)
-        + mh * (x0 * x1270 - x1 * x1263) + u4d * x1420 - u5d * x1421 + u9d * x1422
-        + u3d * x1419;
+    let pr287 = x1 * x1092;
+    // dR/dq[1][3]
+    dq[14] = mj * (x1 * x1082 + x0 * x1089 + x0 * pr373 + pr39 * pr280)
+        + md * (2.0 * (pr98 * pr288) - pr71 * pr89) + me * (x1061 * pr68 - x0 * x1064)
+        + mf * (x1068 * pr68 - x0 * x1071) - mh * (x0 * x1080 + x1075 * pr68)
+        - u3d * pr287 - u4d * x1333 + pr71 * pr371 - u7d * x1334 + u9d * x1336
+        - mc * (x1052 * pr68 + x0 * x1055);
+    // dR/dq[1][4]
+    dq[15] = mj * (x0 * x1155 - x1 * x1146 + u10d * x1342 - x1343 * pr39)
+        - me * (x0 * x1117 - x1 * x1115) - mf * (x0 * x1126 - x1 * x1124)
+        + mh * (x0 * x1138 + x1 * x1131) + u3d * x1337 + pr71 * pr370 - u5d * x1338
+        + u7d * x1340 - u9d * x1341 - mc * (x1 * x1104 + x0 * x1106);
+    // dR/dq[1][6]
+    dq[17] = -(u3d * x1344 + u4d * x1334 - u5d * x1345 + u7d * x1346
+        - me * (x1 * x1168 + x0 * x1172) - mf * (x1 * x1178 + x0 * x1182));
+    // dR/dq[1][8]
+    dq[19] = mj * (x0 * x1270 - x1 * x1233 + u10d * x1351 + x1353)
+        + mh * (x0 * x1199 - x1 * x1192) + u4d * x1348 - u5d * x1349 + u9d * x1350
+        + u3d * x1347;
     let pr279 = x0 * u4d;
-    dq[20usize] = mj
-        * (x1425 + x0 * x1375 - x1 * x1368 + u3d * x1426 + x1362 * pr279 - u5d * x1427
-            - u9d * x1428 - u10d * x1429);
-    dq[21usize] = -(mj
-        * (x0 * x1400 + x1 * x1390 + pr115 * pr279 - u5d * x1430 - x430 * pr344
-            + u9d * x1431 - x113 * pr375 - x1432 * pr39));
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = fcl * (x1 * x307 + x310 * pr14) + u1d * x433 - u2d * x354;
-    let pr377 = x98 * pr7;
-    let pr231 = u3 * x323;
+    // dR/dq[1][9]
+    dq[20] = mj
+        * (x1353 + x0 * x1303 - x1 * x1296 + u3d * x1354 + x1290 * pr279 - u5d * x1355
+            - u9d * x1356 - u10d * x1357);
+    // dR/dq[1][10]
+    dq[21] = -(mj
+        * (x0 * x1328 + x1 * x1318 + pr115 * pr279 - u5d * x1358 - x387 * pr344
+            + u9d * x1359 - x99 * pr375 - x1360 * pr39));
+    // dR/dq[2][2]
+    dq[24] = fcl * (x1 * x270 + x273 * pr14) + u1d * x390 - u2d * x315;
+    let pr377 = x84 * pr7;
+    let pr231 = u3 * x284;
     let pr127 = rf * pr6;
-    let pr232 = u3 * x345;
-    dq[25usize] = x1039
+    let pr232 = u3 * x306;
+    // dR/dq[2][3]
+    dq[25] = x980
         + x2
-            * (x188 * x201 + x187 * x204 - ic22 * (x205 - x758) + x4 * x1568
-                + id22 * (u6d - x205 + x758) - x44 * x1521 + 2.0 * (pr10 * pr244)
-                - x5 * (x1448 + x1449 - x1450 + x1451 + x1461 + x1462))
-        + if22 * (x14 * x807 + x14 * u8d + x15 * x1499)
+            * (x166 * x178 + x165 * x181 - ic22 * (x182 - x705) + x4 * x1493
+                + id22 * (u6d - x182 + x705) - x34 * x1447 + 2.0 * (pr10 * pr244)
+                - x5 * (x1375 + x1376 - x1377 + x1378 + x1387 + x1388))
+        + if22 * (x12 * x754 + x12 * u8d + x13 * x1425)
         + mc
-            * (x2 * x98 * x481 + x1119 * pr377 - x3 * (x1433 + x1434)
-                - x2 * (x93 * x478 - x93 * x1121))
+            * (x2 * x84 * x436 + x1052 * pr377 - x3 * (x1361 + x1362)
+                - x2 * (x79 * x433 - x79 * x1054))
         + mf
-            * (x3 * (x1437 + x1438) - x1135 * pr159 - x555 * x1132
-                - x2 * (x143 * x546 + x143 * x1137))
+            * (x3 * (x1365 + x1366) - x1068 * pr159 - x507 * x1065
+                - x2 * (x127 * x498 + x127 * x1070))
         + mh
-            * (x2 * (x317 * x1144 - x317 * x605) + x3 * (x1439 - x317 * x1146)
-                + x582 * x1157 + x1142 * pr231)
+            * (x2 * (x278 * x1077 - x278 * x555) + x3 * (x1367 - x278 * x1079)
+                + x533 * x1090 + x1075 * pr231)
         + mj
-            * (x2 * (x328 * x1153 - x328 * x744) - x691 * x1114 + x341 * x1149
-                - x3 * (x328 * x1155 + x1440)) + x10 * x783
-        + x11 * (x1479 + x1480 - x1481 + x1482) + x14 * x791
-        - x15 * (x1485 + x1486 - x1487 + x1488) + x11 * (x1496 + x1497) + x405 * x867
-        - x451 * x1524 - x319 * x872 + x334 * x931 + x453 * x1542 - x455 * x1544
-        + x63 * x1549 - x62 * x964 - u1d * pr281 - u2d * pr287
+            * (x2 * (x289 * x1086 - x289 * x692) - x641 * x1047 + x302 * x1082
+                - x3 * (x289 * x1088 + x1368)) + x9 * x730
+        + x10 * (x1405 + x1406 - x1407 + x1408) + x12 * x738
+        - x13 * (x1411 + x1412 - x1413 + x1414) + x10 * (x1422 + x1423) + x362 * x809
+        - x406 * x1450 - x280 * x814 + x295 * x872 + x408 * x1468 - x410 * x1470
+        + x50 * x1475 - x49 * x905 - u1d * pr281 - u2d * pr287
         + u3d
-            * (x10 * x257 + x11 * x998 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
+            * (x9 * x225 + x10 * x939 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x1550 + x447 * pr34
-                        - x44 * x1523)
-                + x3 * (x447 * pr41 - x457 - x4 * (x259 + x260 - x445))
-                + 2.0 * (mc * x2 * x3 * x98.powi(2i32)) + 2.0 * (x323 * pr349)
-                + 2.0 * (x341 * pr353) + 2.0 * (x405 * pr149) - x319 * x452 + x334 * x454
-                - x62 * x456 - 2.0 * (x345 * pr261) - 2.0 * (x352 * pr264) + x449 * x1516
-                - x453 * x1543 - 2.0 * (x429 * pr151) - x63 * x1541) - u4d * x1552
-        + u5d * x1553 + u7d * x1555 - u9d * x1558 - lam_5 * x1565 * pr127
+                            - 2.0 * (if11 * x4.powi(2))) + x4 * x1476 + x402 * pr34
+                        - x34 * x1449)
+                + x3 * (x402 * pr41 - x412 - x4 * (x227 + x228 - x401))
+                + 2.0 * (mc * x2 * x3 * x84.powi(2)) + 2.0 * (x284 * pr349)
+                + 2.0 * (x302 * pr353) + 2.0 * (x362 * pr149) - x280 * x407 + x295 * x409
+                - x49 * x411 - 2.0 * (x306 * pr261) - 2.0 * (x313 * pr264) + x404 * x1442
+                - x408 * x1469 - 2.0 * (x386 * pr151) - x50 * x1467) - u4d * x1478
+        + u5d * x1479 + u7d * x1481 - u9d * x1484 - lam_5 * x1491 * pr127
         - me
-            * (x1128 * pr232 + x529 * x1158 + x3 * (x1435 - x1436)
-                + x2 * (x348 * x508 - x348 * x1130)) - x10 * x802 + x449 * x1525
-        - x429 * x963 - u10d * x1559 - u11d * x1560
-        - lam_4 * (x25 - x522 - rf * (x1115 - x1561 - x1562))
+            * (x1061 * pr232 + x481 * x1091 + x3 * (x1363 - x1364)
+                + x2 * (x309 * x461 - x309 * x1063)) - x9 * x749 + x404 * x1451
+        - x386 * x904 - u10d * x1485 - u11d * x1486
+        - lam_4 * (x20 - x474 - rf * (x1048 - x1487 - x1488))
         - x3
-            * (x965
+            * (x906
                 - x5
-                    * (x206 - x188 * pr131 - x188 * pr132 + x756 + x757
+                    * (x183 - x166 * pr131 - x166 * pr132 + x703 + x704
                         + id11
-                            * (x197 - x763 * pr57 + u3 * (x751 - x4 * x762)
-                                + x188 * x214))
+                            * (x174 - x710 * pr57 + u3 * (x698 - x4 * x709)
+                                + x166 * x189))
                 - x4
-                    * (x207 + x187 * pr131 + x187 * pr132 - x253 + x254 - x278 - x759
-                        - x760
+                    * (x184 + x165 * pr131 + x165 * pr132 - x222 + x223 - x245 - x706
+                        - x707
                         - id11
-                            * (x198 - u3 * (x754 + x5 * x762) + x763 * pr99
-                                + x187 * x214) + x792 + x793 + x811) + x1455 * pr7 + x1456
-                - x1457 + x1567 * pr7);
-    let pr300 = x3 * x15;
-    let pr308 = x5 * x15;
-    let pr194 = x4.powi(2i32) * pr72;
-    dq[26usize] = -(x3 * (x1009 + x1010 - x1011 + x1012)
+                            * (x175 - u3 * (x701 + x5 * x709) + x710 * pr99
+                                + x165 * x189) + x739 + x740 + x758) + x1382 * pr7 + x1383
+                - x1384 + x1492 * pr7);
+    let pr300 = x3 * x13;
+    let pr308 = x5 * x13;
+    let pr194 = x4.powi(2) * pr72;
+    // dR/dq[2][4]
+    dq[26] = -(x3 * (x950 + x951 - x952 + x953)
         - mc
-            * (x2 * (x96 * x484 + x93 * x1174) + x481 * pr83 + x1173 * pr139
-                - x3 * (x1569 + x1570))
+            * (x2 * (x82 * x439 + x79 * x1105) + x436 * pr83 + x1104 * pr139
+                - x3 * (x1494 + x1495))
         - me
-            * (x529 * pr48 - x345 * x1184 - x3 * (x1571 + x1572)
-                - x2 * (x375 * x536 + x348 * x1185))
+            * (x481 * pr48 - x306 * x1115 - x3 * (x1496 + x1497)
+                - x2 * (x332 * x488 + x309 * x1116))
         - mf
-            * (x555 * pr47 - x352 * x1193 - x3 * (x1573 + x1574)
-                - x2 * (x140 * x559 + x143 * x1194))
+            * (x507 * pr47 - x313 * x1124 - x3 * (x1498 + x1499)
+                - x2 * (x124 * x511 + x127 * x1125))
         - mh
-            * (x3 * (x605 * x1198 + x317 * x1206) - x323 * x1200 - x582 * pr53
-                - x2 * (x317 * x1203 - x599 * x1198))
+            * (x3 * (x555 * x1129 + x278 * x1137) - x284 * x1131 - x533 * pr53
+                - x2 * (x278 * x1134 - x549 * x1129))
         - mj
-            * (x3 * (x744 * x1208 + x328 * x1223) - x341 * x1215 - x691 * pr27
-                - x2 * (x328 * x1220 + x727 * x1208))
-        - x11 * (x1593 + x1594 - x1595 + x1596 - x1597)
-        + x15 * (x1015 + x1601 + x1602 - x1603 - x1604) + x1618 * pr90 + x451 * x1647
-        - x453 * x1666 + x455 * x1668 - x63 * x1674
-        + fcl * (x0 * (x308 - x309) - x307 * pr15) + u1d * x1225 - u2d * x1409
+            * (x3 * (x692 * x1139 + x289 * x1154) - x302 * x1146 - x641 * pr27
+                - x2 * (x289 * x1151 + x676 * x1139))
+        - x10 * (x1518 + x1519 - x1520 + x1521 - x1522)
+        + x13 * (x956 + x1526 + x1527 - x1528 - x1529) + x1543 * pr90 + x406 * x1572
+        - x408 * x1591 + x410 * x1593 - x50 * x1599
+        + fcl * (x0 * (x271 - x272) - x270 * pr15) + u1d * x1156 - u2d * x1337
         - u3d
-            * (mc * (2.0 * (x93 * x96) + 2.0 * (x3.powi(2i32) * x93 * x98))
-                + me * (2.0 * (x345 * pr48) + 2.0 * (x348 * x375))
-                + mf * (2.0 * (x140 * x143) + 2.0 * (x352 * pr47))
-                + mj * (2.0 * (x341 * pr27) - 2.0 * (x328 * x1208)) - x2 * x11 * x264
-                - x453 * pr136 - x63 * pr137
-                - mh * (2.0 * (x317 * x1198) + 2.0 * (x323 * pr53)) + x449 * pr185
+            * (mc * (2.0 * (x79 * x82) + 2.0 * (x3.powi(2) * x79 * x84))
+                + me * (2.0 * (x306 * pr48) + 2.0 * (x309 * x332))
+                + mf * (2.0 * (x124 * x127) + 2.0 * (x313 * pr47))
+                + mj * (2.0 * (x302 * pr27) - 2.0 * (x289 * x1139)) - x2 * x10 * x231
+                - x408 * pr136 - x50 * pr137
+                - mh * (2.0 * (x278 * x1129) + 2.0 * (x284 * pr53)) + x404 * pr185
                 - x2
-                    * (x41 * x450 + x326 * x454 + x56 * x456 - 2.0 * (pr2 * pr149)
-                        - x452 * pr4 - 2.0 * (x455 * pr116) + x461 * pr35
-                        + x5 * (x259 + x260 - x445 - x1676)
+                    * (x33 * x405 + x287 * x409 + x43 * x411 - 2.0 * (pr2 * pr149)
+                        - x407 * pr4 - 2.0 * (x410 * pr116) + x416 * pr35
+                        + x5 * (x227 + x228 - x401 - x1601)
                         + x4
-                            * (x448 + x6 * x257 + x1675 + x1677
-                                - x7 * (2.0 * x258 + 2.0 * x280)
-                                + if11 * (2.0 * x20 + 2.0 * x458)))) - u4d * x1678
-        - u5d * x1679 + u7d * x1683 + u9d * x1686 + u10d * x1687 + u11d * x1689
-        - lam_4 * (x89 + x4 * ((pr300 * ir0 - x2 * x1565) * pr69 + x1690))
-        + x11 * (x1616 + x1617) - x449 * x1648
-        + lam_5 * (x27 - x139 - (pr308 * ir0 - x1692 * pr194) * pr69)
+                            * (x403 + x6 * x225 + x1600 + x1602
+                                - x7 * (2.0 * x226 + 2.0 * pr90)
+                                + if11 * (2.0 * pr41 + 2.0 * x413)))) - u4d * x1603
+        - u5d * x1604 + u7d * x1608 + u9d * x1611 + u10d * x1612 + u11d * x1614
+        - lam_4 * (x75 + x4 * ((pr300 * ir0 - x2 * x1491) * pr69 + x1615))
+        + x10 * (x1541 + x1542) - x404 * x1573
+        + lam_5 * (x22 - x123 - (pr308 * ir0 - x1617 * pr194) * pr69)
         + x2
-            * (x41 * x850 + x326 * x931 + x56 * x964 - x867 * pr2 - x872 * pr4
-                - x423 * x963
+            * (x33 * x795 + x287 * x872 + x43 * x905 - x809 * pr2 - x814 * pr4
+                - x380 * x904
                 - x5
-                    * (x207 - x253 + x254 - x278 - 2.0 * x759 - x760 + x792 + x793 + x811
-                        + x1006 + x1575) + x44 * x1645 + x4 * x1694));
-    dq[27usize] = 0.0;
-    let pr55 = x11 * x15;
+                    * (x184 - x222 + x223 - x245 - 2.0 * x706 - x707 + x739 + x740 + x758
+                        + x947 + x1500) + x34 * x1570 + x4 * x1619));
+    let pr55 = x10 * x13;
     let pr193 = x4 * lam_5;
-    dq[28usize] = me
-        * (x3 * (x508 * pr52 + x1695) + x529 * x984 - x345 * x1237
-            - x2 * (x348 * x1240 - x536 * pr52))
+    // dR/dq[2][6]
+    dq[28] = me
+        * (x3 * (x461 * pr52 + x1620) + x481 * x925 - x306 * x1168
+            - x2 * (x309 * x1171 - x488 * pr52))
         + mf
-            * (d3 * (x560 * pr6 + x14 * x555) - x352 * x1248 - x1251 * pr106
-                + x1245 * pr47) + x15 * x783 - x11 * (x252 - x1022 - x1023 - x1696)
-        - x11 * x791 - x15 * (x249 - x1024 + x1025 - x1697) - u1d * x1253 - u2d * x1416
+            * (d3 * (x512 * pr6 + x12 * x507) - x313 * x1178 - x1181 * pr106
+                + x1176 * pr47) + x13 * x730 - x10 * (x221 - x963 - x964 - x1621)
+        - x10 * x738 - x13 * (x218 - x965 + x966 - x1622) - u1d * x1183 - u2d * x1344
         + u3d
-            * (x15 * x257 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x15 * pr178
+            * (x13 * x225 + ie11 * pr55 - 2.0 * (ie22 * pr55) + x13 * pr178
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
-                + me * (2.0 * (x345 * x984) - 2.0 * (x348 * pr52))
-                + (2.0 * (x14 * x352) - 2.0 * (x143 * pr6)) * pr22) + u5d * x1716
-        + u7d * x1717 + lam_4 * (x90 + rf * (x975 + x1718 + x1719)) - x15 * x802
-        + x11 * (x1031 + x1702) + u4d * x1714 + x1723 * pr193 - x1724 * pr28
-        - if22 * (x11 * x807 + x11 * u8d - x15 * x1706);
-    dq[29usize] = 0.0;
-    dq[30usize] = mh
-        * (l6 * (x606 * pr2 - x405 * x582) + x323 * x1263 - x1267 * pr73 + x1269 * pr53)
-        - x451 * (x871 - x1730 - x1731 - x1732) - x451 * x872 - x1819 - x453 * x1768
-        - x1820 - x455 * x1778 - x1821 - x63 * x1784
+                + me * (2.0 * (x306 * x925) - 2.0 * (x309 * pr52))
+                + (2.0 * (x12 * x313) - 2.0 * (x127 * pr6)) * pr22) + u5d * x1641
+        + u7d * x1642 + lam_4 * (x76 + rf * (x916 + x1643 + x1644)) - x13 * x749
+        + x10 * (x972 + x1627) + u4d * x1639 + x1648 * pr193 - x1649 * pr28
+        - if22 * (x10 * x754 + x10 * u8d - x13 * x1631);
+    // dR/dq[2][8]
+    dq[30] = mh
+        * (l6 * (x556 * pr2 - x362 * x533) + x284 * x1192 - x1196 * pr73 + x1198 * pr53)
+        - x406 * (x813 - x1655 - x1656 - x1657) - x406 * x814 - x1744 - x408 * x1693
+        - x1745 - x410 * x1703 - x1746 - x50 * x1709
         - u3d
-            * (x449 * (2.0 * pr149 - pr210) + (2.0 * x1684 + 2.0 * (x323 * x405)) * pr17
-                + x451 * pr212 + x451 * x452 + x1788 + x1789 + 2.0 * x1790 + x1791
-                + x1792 - mj * (2.0 * (x328 * x1280) + 2.0 * (x341 * x1343)))
-        - u4d * x1800 + u5d * x1809 - u9d * x1812 - u10d * x1813 - u11d * x1817
+            * (x404 * (2.0 * pr149 - pr210) + (2.0 * x1609 + 2.0 * (x284 * x362)) * pr17
+                + x406 * pr212 + x406 * x407 + x1713 + x1714 + 2.0 * x1715 + x1716
+                + x1717 - mj * (2.0 * (x289 * x1209) + 2.0 * (x302 * x1271)))
+        - u4d * x1725 + u5d * x1734 - u9d * x1737 - u10d * x1738 - u11d * x1742
         - mj
-            * (x691 * x1343 + x341 * x1304 + x3 * (x744 * x1280 + x328 * x1341)
-                + x2 * (x328 * x1333 - x727 * x1280)) - u1d * x1344 + u2d * x1419
-        - x449 * x1818 - x1729 * pr35;
-    dq[31usize] = -(x1819 + x1820 + x1821
+            * (x641 * x1271 + x302 * x1233 + x3 * (x692 * x1209 + x289 * x1269)
+                + x2 * (x289 * x1262 - x676 * x1209)) - u1d * x1272 + u2d * x1347
+        - x404 * x1743 - x1654 * pr35;
+    // dR/dq[2][9]
+    dq[31] = -(x1744 + x1745 + x1746
         + mj
-            * (x2 * (x328 * x1373 - x727 * x1279) + x3 * (x744 * x1279 + x328 * x1374)
-                + x691 * x1320 + x341 * x1368 - u1d * x1376 - u2d * x1426) + x453 * x1829
-        + x455 * x1830 + x63 * x1833
+            * (x2 * (x289 * x1301 - x676 * x1208) + x3 * (x692 * x1208 + x289 * x1302)
+                + x641 * x1249 + x302 * x1296 - u1d * x1304 - u2d * x1354) + x408 * x1754
+        + x410 * x1755 + x50 * x1758
         + u3d
-            * (x1788 + x1789 + 2.0 * x1790 + x1791 + x1792
-                - mj * (2.0 * (x328 * x1279) + 2.0 * (x341 * x1320))) + u4d * x1834
-        + u5d * x1835 + u9d * x1836 + u10d * x1837 + u11d * x1838);
-    dq[32usize] = x455 * x931 - x453 * x1842 - x453 * x963
-        - x455 * (x929 + x1843 - x1844 + x1845) + x63 * x1850
+            * (x1713 + x1714 + 2.0 * x1715 + x1716 + x1717
+                - mj * (2.0 * (x289 * x1208) + 2.0 * (x302 * x1249))) + u4d * x1759
+        + u5d * x1760 + u9d * x1761 + u10d * x1762 + u11d * x1763);
+    // dR/dq[2][10]
+    dq[32] = x410 * x872 - x408 * x1767 - x408 * x904
+        - x410 * (x870 + x1768 - x1769 + x1770) + x50 * x1775
         + u3d
-            * ((2.0 * x1688 + 2.0 * (x341 * x429)) * pr97 + x454 * x455 + x453 * pr150
-                - 2.0 * (x453 * pr151) + x63 * pr152) + u4d * x1853 + u5d * x1855
-        + u9d * x1861 + u10d * x1862 + u11d * x1863
+            * ((2.0 * x1613 + 2.0 * (x302 * x386)) * pr97 + x409 * x410 + x408 * pr150
+                - 2.0 * (x408 * pr151) + x50 * pr152) + u4d * x1778 + u5d * x1780
+        + u9d * x1786 + u10d * x1787 + u11d * x1788
         - mj
-            * (x341 * x1390 - x1396 * pr38 + x1399 * pr27
-                + l7 * (x429 * x691 + x423 * x745) - l7 * u1d * x442 - l7 * u2d * x430);
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = x1039 - u1d * x434 + u2d * x374;
-    let pr352 = mj * x372;
-    let pr310 = x6 * x1565;
-    dq[36usize] = pr14 * pr324 - g * (x2 * x373 + pr148 + pr352 - me * x359 - pr174)
-        + x1121 * pr70
-        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr89
-            + x3.powi(2i32) * pr89) * pr62 + me * (x356 * x1130 + x1125 * pr13)
-        - mh * (x364 * x1144 - x1146 * pr43) - mj * (x368 * x1153 - x369 * x1155)
-        - x41 * x1521 + x326 * x1542 + x56 * x1549 + u1d * x1160 - u2d * x1405
-        - u3d * x1552
+            * (x302 * x1318 - x1324 * pr38 + x1327 * pr27
+                + l7 * (x386 * x641 + x380 * x693) - l7 * u1d * x399 - l7 * u2d * x387);
+    // dR/dq[3][2]
+    dq[35] = x980 - u1d * x391 + u2d * x331;
+    let pr352 = mj * x329;
+    let pr310 = x6 * x1491;
+    // dR/dq[3][3]
+    dq[36] = pr14 * pr324 - g * (x2 * x330 + pr148 + pr352 - me * x318 - pr174)
+        + x1054 * pr70
+        + (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr89
+            + x3.powi(2) * pr89) * pr62 + me * (x317 * x1063 + x1058 * pr13)
+        - mh * (x322 * x1077 - x1079 * pr43) - mj * (x326 * x1086 - x327 * x1088)
+        - x33 * x1447 + x287 * x1468 + x43 * x1475 + u1d * x1093 - u2d * x1333
+        - u3d * x1478
         + lam_5
-            * (rf * pr59 * ir0.powi(3i32) + x2 * (x28 - rf * pr140 * ir0 - x1865)
-                + x3 * (rr - x27 + x88 - rf * pr310))
-        - mf * (x360 * x1137 + x1134 * pr16) + x1524 * pr2 + x1525 * pr4 + x423 * x1544
+            * (rf * pr59 * ir0.powi(3) + x2 * (pr16 - rf * pr140 * ir0 - x1790)
+                + x3 * (rr - x22 + x74 - rf * pr310))
+        - mf * (x319 * x1070 + x1067 * pr16) + x1450 * pr2 + x1451 * pr4 + x380 * x1470
         + lam_1
-            * (x25 - x522
+            * (x20 - x474
                 - rf
-                    * (2.0 * x1115 - 2.0 * x1561 - 5.0 * x1562 - x1691
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr320 * ir0.powi(5i32)) + x1864
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        + x5 * x1568
-        + x4 * (x1448 + x1449 - x1450 + x1451 + x1461 + x1462 + x7 * x1867 + x6 * x1866);
+                    * (2.0 * x1048 - 2.0 * x1487 - 5.0 * x1488 - x1616
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr320 * ir0.powi(5)) + x1789
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) + x5 * x1493
+        + x4 * (x1375 + x1376 - x1377 + x1378 + x1387 + x1388 + x7 * x1792 + x6 * x1791);
     let pr368 = u1d * pr82;
     let pr369 = u2d * pr71;
     let pr303 = x3 * pr127;
-    dq[37usize] = x965 - x1040 + mc * (x1433 + x98 * x1174)
-        + mj * (x1440 + x368 * x1220 - x369 * x1223) - x41 * x1645 + x867 * pr5
-        + x872 * pr9 + x331 * x931 + x326 * x1666 + x427 * x963 + x59 * x964
-        + x56 * x1674 - x1226 * pr368 + x1226 * pr369 + u3d * x1678
+    // dR/dq[3][4]
+    dq[37] = x906 - x981 + mc * (x1361 + x84 * x1105)
+        + mj * (x1368 + x326 * x1151 - x327 * x1154) - x33 * x1570 + x809 * pr5
+        + x814 * pr9 + x292 * x872 + x287 * x1591 + x384 * x904 + x46 * x905
+        + x43 * x1599 - x1157 * pr368 + x1157 * pr369 + u3d * x1603
         + u4d
-            * (2.0 * (x93 * pr70)
+            * (2.0 * (x79 * pr70)
                 + x4
-                    * (2.0 * x211 + x212 + x265 + x266 - x446 - x6 * (x1041 - x1042)
+                    * (2.0 * pr267 + x187 + x232 + x233 - pr265 - x6 * (x982 - x983)
                         - x5
-                            * (if11 * (2.0 * x1097 - 2.0)
-                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x356 * pr173) + 2.0 * (x360 * pr262) - 2.0 * (x364 * pr347)
-                - 2.0 * (x368 * pr350) + x44 * x461 + x41 * (x1044 + x1868) + x463 * pr9
-                + x331 * x465 + x326 * x1870 + x59 * x466 + x56 * x1872
-                - 2.0 * (x41 * x44 * pr354) - (x1045 + x1869) * pr4
-                - 2.0 * (x427 * pr116)
-                - x5 * (x208 + 2.0 * x209 - x443 + x6 * x264 + x1043 - ie33 * x4))
-        - u5d * x1873 + u9d * x1877 + u10d * x1878 + u11d * x1879 - x1883
-        - me * (x1436 + x356 * x1185 - x1178 * pr13)
-        - mf * (x1437 + x360 * x1194 - x1191 * pr16)
-        - mh * (x1439 - x364 * x1203 + x1206 * pr43) + x1647 * pr2 + x1648 * pr4
-        + x423 * x1668 + u7d * x1874
+                            * (if11 * (2.0 * x1035 - 2.0)
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (x317 * pr173) + 2.0 * (x319 * pr262) - 2.0 * (x322 * pr347)
+                - 2.0 * (x326 * pr350) + x34 * x416 + x33 * (x985 + x1793) + x418 * pr9
+                + x292 * x420 + x287 * x1795 + x46 * x421 + x43 * x1797
+                - 2.0 * (x33 * x34 * pr354) - (x986 + x1794) * pr4 - 2.0 * (x384 * pr116)
+                - x5 * (x185 + 2.0 * pr268 - pr266 + x6 * x231 + x984 - ie33 * x4))
+        - u5d * x1798 + u9d * x1802 + u10d * x1803 + u11d * x1804 - x1808
+        - me * (x1364 + x317 * x1116 - x1109 * pr13)
+        - mf * (x1365 + x319 * x1125 - x1122 * pr16)
+        - mh * (x1367 - x322 * x1134 + x1137 * pr43) + x1572 * pr2 + x1573 * pr4
+        + x380 * x1593 + u7d * x1799
         - lam_5
-            * (x1692 * pr91 * pr303
+            * (x1617 * pr91 * pr303
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x971 + x1692 * pr315) * pr69)
-                        - x15 * pr127 * ir0.powi(3i32))) - g * x3 * x1226
+                    * (x17 + x4 * (d1 + x23 + (x912 + x1617 * pr315) * pr69)
+                        - x13 * pr127 * ir0.powi(3))) - g * x3 * x1157
         - x4
-            * (x207 - x253 + x254 - x278 - 2.0 * x759 - x760 + x792 + x793 + x811 + x1006
-                + x1575 - x6 * x1880 - x7 * x1882) - x5 * x1694;
-    dq[38usize] = 0.0;
+            * (x184 - x222 + x223 - x245 - 2.0 * x706 - x707 + x739 + x740 + x758 + x947
+                + x1500 - x6 * x1805 - x7 * x1807) - x5 * x1619;
     let pr255 = rf * pr55;
-    dq[39usize] = -(x4
-        * (x6 * (x251 + x790 - x1022 - x1023 - x1031 + x1693 - x1696 - x1702)
-            - x7 * x1888)
-        + me * (x356 * x1240 - x508 * pr19 + x1236 * pr13 - x536 * pr110 + g * x315)
+    // dR/dq[3][6]
+    dq[39] = -(x4
+        * (x6 * (x220 + x737 - x963 - x964 - x972 + x1618 - x1621 - x1627) - x7 * x1813)
+        + me * (x317 * x1171 - x461 * pr19 + x1167 * pr13 - x488 * pr110 + g * x276)
         + mf
-            * (d3 * (x7 * (x1243 - x1244 - x5 * x559) - x6 * x546) + x360 * x1251
-                + x1889) + x5 * x1724 - x1890 + x1891
+            * (d3 * (x7 * (x1174 - x1175 - x5 * x511) - x6 * x498) + x319 * x1181
+                + x1814) + x5 * x1649 - x1815 + x1816
         + u4d
-            * ((x262 + 2.0 * x263 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29)
-                * pr6 + me * (2.0 * (x356 * pr110) - 2.0 * (x129.powi(2i32) * pr195))
-                - (2.0 * x29 - 2.0 * (x5 * x360)) * pr104) - u5d * x1884 + u7d * x1885
-        + x1892
+            * ((x230 + 2.0 * pr177
+                + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr29) * pr6
+                + me * (2.0 * (x317 * pr110) - 2.0 * (x115.powi(2) * pr195))
+                - (2.0 * x23 - 2.0 * (x5 * x319)) * pr104) - u5d * x1809 + u7d * x1810
+        + x1817
         + lam_5
-            * (pr255 * ir0.powi(3i32) - x1723 * pr41 - x3 * (x29 + rf * (x1886 + x1887)))
-        - u3d * x1714);
-    dq[40usize] = 0.0;
-    dq[41usize] = x1915 * pr2
-        + mh * (l6 * (x599 * pr5 + x33 * x605 - x34 * x1269) + x364 * x1267)
-        + mj * (x368 * x1333 + x744 * x1284 - x727 * x1283 + x369 * x1341) - x41 * x1729
-        - x1916 - x326 * x1768 - x1917 - x56 * x1784 - u1d * x1346 + u2d * x1420
-        - u3d * x1800
+            * (pr255 * ir0.powi(3) - x1648 * pr41 - x3 * (x23 + rf * (x1811 + x1812)))
+        - u3d * x1639);
+    // dR/dq[3][8]
+    dq[41] = x1840 * pr2
+        + mh * (l6 * (x549 * pr5 + x27 * x555 - x28 * x1198) + x322 * x1196)
+        + mj * (x326 * x1262 + x692 * x1213 - x676 * x1212 + x327 * x1269) - x33 * x1654
+        - x1841 - x287 * x1693 - x1842 - x43 * x1709 - u1d * x1274 + u2d * x1348
+        - u3d * x1725
         + u4d
-            * ((2.0 * x291 - x462 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x364 * pr5) + 2.0 * (x33 * pr43)) * pr17
-                + mj * (2.0 * (x368 * x1283) + 2.0 * (x369 * x1284)) - x1896 - x1897
-                + 2.0 * x1898 - x1899 - x1900) + u5d * x1906 - u10d * x1910
-        - u11d * x1913 - x1918 + x423 * x1778 + u9d * x1909 - x1818 * pr4
-        - g * (mj * (x3 * x1283 - x2 * x1284) - x1914);
+            * ((2.0 * pr211 - x417 + (2.0 * ih22 - ih33) * pr4) * pr2
+                + (2.0 * (x322 * pr5) + 2.0 * (x27 * pr43)) * pr17
+                + mj * (2.0 * (x326 * x1212) + 2.0 * (x327 * x1213)) - x1821 - x1822
+                + 2.0 * x1823 - x1824 - x1825) + u5d * x1831 - u10d * x1835
+        - u11d * x1838 - x1843 + x380 * x1703 + u9d * x1834 - x1743 * pr4
+        - g * (mj * (x3 * x1212 - x2 * x1213) - x1839);
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
-    dq[42usize] = -(x1916 + x1917 + x1918 + x326 * x1829 + x56 * x1833 + u3d * x1834
+    // dR/dq[3][9]
+    dq[42] = -(x1841 + x1842 + x1843 + x287 * x1754 + x43 * x1758 + u3d * x1759
         + u4d
-            * (x1896 + x1897 - 2.0 * x1898 + x1899 + x1900
-                - mj * (2.0 * (x368 * x1282) + 2.0 * (x172 * x369))) + u5d * x1919
-        + u9d * x1920 + u10d * x1921 + u11d * x1922 - x423 * x1830
+            * (x1821 + x1822 - 2.0 * x1823 + x1824 + x1825
+                - mj * (2.0 * (x326 * x1211) + 2.0 * (x154 * x327))) + u5d * x1844
+        + u9d * x1845 + u10d * x1846 + u11d * x1847 - x380 * x1755
         - mj
-            * (x368 * x1373 + x172 * x744 + x369 * x1374 - x727 * x1282
-                - g * (x3 * x1282 - x2 * x172) - x1362 * pr181 + x1362 * pr180));
-    dq[43usize] = -(mj
-        * (l7 * (x744 * pr0 - x427 * x727) + x368 * x1396 - x369 * x1399 - g * pr345
-            - pr115 * pr181 + pr115 * pr180) + x423 * x1933 + x326 * x1842 + x326 * x963
-        - x56 * x1850 - u3d * x1853
+            * (x326 * x1301 + x154 * x692 + x327 * x1302 - x676 * x1211
+                - g * (x3 * x1211 - x2 * x154) - x1290 * pr181 + x1290 * pr180));
+    // dR/dq[3][10]
+    dq[43] = -(mj
+        * (l7 * (x692 * pr0 - x384 * x676) + x326 * x1324 - x327 * x1327 - g * pr345
+            - pr115 * pr181 + pr115 * pr180) + x380 * x1858 + x287 * x1767 + x287 * x904
+        - x43 * x1775 - u3d * x1778
         + u4d
-            * (x423 * (2.0 * x305 + 2.0 * x464 - 2.0 * x1923)
-                + (2.0 * (x368 * x427) + 2.0 * (x369 * pr0)) * pr97) - u5d * x1924
-        - u9d * x1930 - u10d * x1931 + u11d * x1932);
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = -(fcl * (d5_lateral * (pr278 - x5 * pr15) - d4_lateral * x100)
-        + u1d * x436 - u2d * x401);
-    let pr233 = u3 * x375;
-    let pr234 = u3 * x383;
-    dq[47usize] = -(x1040 + x1456 - x1457 + x1883
-        + g * (mc * pr83 + mf * pr47 + me * pr48 + mh * pr188 - mj * pr189) + x1934 * pr7
-        + x6 * x1867 - mf * (x1438 + x1135 * pr158) - mj * (x396 * x1149 - x399 * x1155)
-        + x33 * x1524 - x34 * x1525 - x1542 * pr3 + x1544 * pr0 + x52 * x1549
-        + x1163 * pr368 - x1163 * pr369 - u3d * x1553
-        + lam_5 * (x2 * (x22 + x4 * x87) + x1565 * pr303) + mc * (x1434 + x1119 * pr157)
-        + me * (x1435 - x1128 * pr233) + mh * (x1142 * pr234 - x386 * x1146)
-        - lam_4 * (x1865 + rf * (x973 - x2 * pr59 * ir0.powi(3i32))) - x7 * x1866);
+            * (x380 * (2.0 * x268 + 2.0 * x419 - 2.0 * x1848)
+                + (2.0 * (x326 * x384) + 2.0 * (x327 * pr0)) * pr97) - u5d * x1849
+        - u9d * x1855 - u10d * x1856 + u11d * x1857);
+    // dR/dq[4][2]
+    dq[46] = -(fcl * (d5_lateral * (pr278 - x5 * pr15) - d4_lateral * x86) + u1d * x393
+        - u2d * x358);
+    let pr233 = u3 * x332;
+    let pr234 = u3 * x340;
+    // dR/dq[4][3]
+    dq[47] = -(x981 + x1383 - x1384 + x1808
+        + g * (mc * pr83 + mf * pr47 + me * pr48 + mh * pr188 - mj * pr189) + x1859 * pr7
+        + x6 * x1792 - mf * (x1366 + x1068 * pr158) - mj * (x353 * x1082 - x356 * x1088)
+        + x27 * x1450 - x28 * x1451 - x1468 * pr3 + x1470 * pr0 + x39 * x1475
+        + x1094 * pr368 - x1094 * pr369 - u3d * x1479
+        + lam_5 * (x2 * (x17 + x4 * x73) + x1491 * pr303) + mc * (x1362 + x1052 * pr157)
+        + me * (x1363 - x1061 * pr233) + mh * (x1075 * pr234 - x343 * x1079)
+        - lam_4 * (x1790 + rf * (x914 - x2 * pr59 * ir0.powi(3))) - x7 * x1791);
     let pr182 = x2 * mj;
-    dq[48usize] = -(x1009 + x1010 - x1011 + x1012
-        - fcl * (d5_lateral * x101 + d4_lateral * x99) + x6 * x1882
-        + mj * (x399 * x691 - x399 * x1223 - x396 * x744 + x396 * x1215) + x33 * x1647
-        - x34 * x1648 - x1666 * pr3 + x1668 * pr0 + x52 * x1674 + u1d * x1227
-        + u2d * x1410 - u3d * x1679 + u4d * x1873
+    // dR/dq[4][4]
+    dq[48] = -(x950 + x951 - x952 + x953 - fcl * (d5_lateral * x87 + d4_lateral * x85)
+        + x6 * x1807 + mj * (x356 * x641 - x356 * x1154 - x353 * x692 + x353 * x1146)
+        + x27 * x1572 - x28 * x1573 - x1591 * pr3 + x1593 * pr0 + x39 * x1599
+        + u1d * x1158 + u2d * x1338 - u3d * x1604 + u4d * x1798
         - x2 * lam_1
-            * (x27 - x139
-                + ((2.0 * x17 + 5.0 * x1691 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr194 + x5 * x972)
-                    * pr69)
-        - lam_4
-            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr322 * ir0.powi(3i32))
-                + x5 * x1936) + mc * (x1569 + x1570 - x93 * x481 + x96 * x1173)
-        + me * (x1571 + x1572 - x375 * x1184 - x348 * x529)
-        + mf * (x1573 + x1574 - x140 * x1193 - x143 * x555)
-        - mh * (x383 * x1200 + x383 * x605 + x386 * x1935)
-        - x3 * lam_5 * (x88 - x4 * x1936) - x7 * x1880
+            * (x22 - x123
+                + ((2.0 * ir0 + 5.0 * x1616 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr194 + x5 * x913) * pr69)
+        - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr322 * ir0.powi(3)) + x5 * x1861)
+        + mc * (x1494 + x1495 - x79 * x436 + x82 * x1104)
+        + me * (x1496 + x1497 - x332 * x1115 - x309 * x481)
+        + mf * (x1498 + x1499 - x124 * x1124 - x127 * x507)
+        - mh * (x340 * x1131 + x340 * x555 + x343 * x1860)
+        - x3 * lam_5 * (x74 - x4 * x1861) - x7 * x1805
         - g
-            * (mc * pr183 + me * x2 * x375 + mf * x2 * x140 + x2 * mh * x383
-                + x396 * pr182));
-    dq[49usize] = 0.0;
-    dq[50usize] = -(x7
-        * (x251 + x790 - x1022 - x1023 - x1031 + x1693 - x1696 - x1702 + g * pr22 * pr28)
-        + x6 * x1888
-        + mf * ((x5 * x555 - x4 * x546) * pr16 - x140 * x1248 - x143 * x1245)
-        - u1d * x1254 - u2d * x1417 - u3d * x1716 - u4d * x1884
+            * (mc * pr183 + me * x2 * x332 + mf * x2 * x124 + x2 * mh * x340
+                + x353 * pr182));
+    // dR/dq[4][6]
+    dq[50] = -(x7
+        * (x220 + x737 - x963 - x964 - x972 + x1618 - x1621 - x1627 + g * pr22 * pr28)
+        + x6 * x1813
+        + mf * ((x5 * x507 - x4 * x498) * pr16 - x124 * x1178 - x127 * x1176)
+        - u1d * x1184 - u2d * x1345 - u3d * x1641 - u4d * x1809
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr195
-                + (2.0 * (x5 * x375) - 2.0 * (x4 * x348)) * pr130
-                - (2.0 * x1680 - 2.0 * x1681) * pr104) - u7d * x1937 + x1939
-        - lam_4 * (x2 * pr255 * ir0.powi(3i32) - x5 * x1723) - lam_5 * x1723 * pr26
-        - me * (x1695 - (x5 * x529 - x4 * x508) * pr13 + x375 * x1237 - x1938));
-    dq[51usize] = 0.0;
-    let pr154 = x33 * x34;
-    dq[52usize] = -(x33 * x1915 + x34 * x1818
-        + mh * (x383 * x1263 - x582 * pr80 - x605 * pr60 + x386 * x1269)
-        + mj * (x396 * x1304 - x691 * x1347 - x744 * x1348 + x399 * x1341) + x1955
-        + x1768 * pr3 + x1956 + x1778 * pr0 + x1957 - x52 * x1784 + u1d * x1349
-        + u2d * x1421 - u3d * x1809 - u4d * x1906
+                + (2.0 * (x5 * x332) - 2.0 * (x4 * x309)) * pr130
+                - (2.0 * x1605 - 2.0 * x1606) * pr104) - u7d * x1862 + x1864
+        - lam_4 * (x2 * pr255 * ir0.powi(3) - x5 * x1648) - lam_5 * x1648 * pr26
+        - me * (x1620 - (x5 * x481 - x4 * x461) * pr13 + x332 * x1168 - x1863));
+    let pr154 = x27 * x28;
+    // dR/dq[4][8]
+    dq[52] = -(x27 * x1840 + x28 * x1743
+        + mh * (x340 * x1192 - x533 * pr80 - x555 * pr60 + x343 * x1198)
+        + mj * (x353 * x1233 - x641 * x1275 - x692 * x1276 + x356 * x1269) + x1880
+        + x1693 * pr3 + x1881 + x1703 * pr0 + x1882 - x39 * x1709 + u1d * x1277
+        + u2d * x1349 - u3d * x1734 - u4d * x1831
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
-                + mj * (2.0 * (x396 * x1347) + 2.0 * (x399 * x1348)) + x1942
-                + 2.0 * x1943 - x1944 - mh * (2.0 * x1801 - 2.0 * (x383 * pr80)) - x1945
-                - x1946) + u9d * x1949 + u10d * x1950 + u11d * x1953
-        - g * (x1954 + x1348 * pr182));
-    dq[53usize] = -(x1955 + x1956 + x1957 + x1829 * pr3 + x1830 * pr0 - x52 * x1833
-        + u3d * x1835 + u4d * x1919
+                + mj * (2.0 * (x353 * x1275) + 2.0 * (x356 * x1276)) + x1867
+                + 2.0 * x1868 - x1869 - mh * (2.0 * x1726 - 2.0 * (x340 * pr80)) - x1870
+                - x1871) + u9d * x1874 + u10d * x1875 + u11d * x1878
+        - g * (x1879 + x1276 * pr182));
+    // dR/dq[4][9]
+    dq[53] = -(x1880 + x1881 + x1882 + x1754 * pr3 + x1755 * pr0 - x39 * x1758
+        + u3d * x1760 + u4d * x1844
         + u5d
-            * (x1942 + 2.0 * x1943 - x1944 - x1945 - x1946
-                + mj * (2.0 * (x396 * x1370) - 2.0 * (x399 * x1363))) + u9d * x1958
-        + u10d * x1959 + u11d * x1960
+            * (x1867 + 2.0 * x1868 - x1869 - x1870 - x1871
+                + mj * (2.0 * (x353 * x1298) - 2.0 * (x356 * x1291))) + u9d * x1883
+        + u10d * x1884 + u11d * x1885
         - mj
-            * (x691 * x1370 - x399 * x1374 - x396 * x1368 - x744 * x1363 - u1d * x1377
-                - u2d * x1427 - x1363 * pr105));
-    dq[54usize] = -(mj
-        * (x691 * pr64 + x399 * x1399 + x744 * pr56 + x396 * x1390 + pr56 * pr105
-            - u1d * x1401 - u2d * x1430) + x1967 * pr3 + x52 * x1850 - u3d * x1855
-        - u4d * x1924
+            * (x641 * x1298 - x356 * x1302 - x353 * x1296 - x692 * x1291 - u1d * x1305
+                - u2d * x1355 - x1291 * pr105));
+    // dR/dq[4][10]
+    dq[54] = -(mj
+        * (x641 * pr64 + x356 * x1327 + x692 * pr56 + x353 * x1318 + pr56 * pr105
+            - u1d * x1329 - u2d * x1358) + x1892 * pr3 + x39 * x1775 - u3d * x1780
+        - u4d * x1849
         - u5d
-            * (mj * (2.0 * x1854 + 2.0 * (x396 * pr64))
-                - (2.0 * x306 - x468 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1964
-        - u10d * x1965 - u11d * x1966 - x1933 * pr0);
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = -(id22 * (x192 * pr7 - x2 * u3d));
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = -(u1d * x438 + u2d * x403);
+            * (mj * (2.0 * x1779 + 2.0 * (x353 * pr64))
+                - (2.0 * x269 - x423 - (ij11 - 2.0 * ij22) * pr3) * pr0) - u9d * x1889
+        - u10d * x1890 - u11d * x1891 - x1858 * pr0);
+    // dR/dq[5][3]
+    dq[58] = -(id22 * (x170 * pr7 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[68] = -(u1d * x395 + u2d * x360);
     let pr305 = x4 * lam_4;
-    let pr378 = x129 * pr37;
-    let pr276 = g * x129;
-    dq[69usize] = x1491 - x1492 - x1493 + x1502 + x1890 - x1891 - x1892
-        + u3 * (x1489 - x1490 - x1500 + x1501) + u3d * x1555
+    let pr378 = x115 * pr37;
+    let pr276 = g * x115;
+    // dR/dq[6][3]
+    dq[69] = x1417 - x1418 - x1419 + x1428 + x1815 - x1816 - x1817
+        + u3 * (x1415 - x1416 - x1426 + x1427) + u3d * x1481
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr55 * ir0 + x5 * pr59 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr197 * ir0.powi(3i32)))
-        - rf * (pr310 - x2 * ir0 - x3 * pr59 * ir0.powi(3i32)) * pr305
-        - mf * (x1889 + d3 * (x7 * (x1135 * pr37 + x5 * x1134) + x6 * x1137))
-        - me * (x7 * (x1128 * pr378 - x1125 * pr50) - x1130 * pr19 + x14 * pr276);
-    dq[70usize] = x1606 + x1607 + x1608 - x1939 + u1d * x1229 + u2d * x1412 - u3d * x1683
+                    * (pr55 * ir0 + x5 * pr59 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr197 * ir0.powi(3)))
+        - rf * (pr310 - x2 * ir0 - x3 * pr59 * ir0.powi(3)) * pr305
+        - mf * (x1814 + d3 * (x7 * (x1068 * pr37 + x5 * x1067) + x6 * x1070))
+        - me * (x7 * (x1061 * pr378 - x1058 * pr50) - x1063 * pr19 + x12 * pr276);
+    // dR/dq[6][4]
+    dq[70] = x1531 + x1532 + x1533 - x1864 + u1d * x1160 + u2d * x1340 - u3d * x1608
         - lam_4
             * (x5 * pr16
-                + rf
-                    * ((x6 * x1692 - pr300 * ir0.powi(3i32)) * pr194
-                        + x5 * (x973 - x974)))
-        + (x138
+                + rf * ((x6 * x1617 - pr300 * ir0.powi(3)) * pr194 + x5 * (x914 - x915)))
+        + (pr192
             + rf
-                * (x17
-                    + (pr308 * ir0.powi(3i32) - x1968
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr72
-                    - x3 * pr140 * ir0)) * pr193 + if11 * (x197 - x1619 - x1620)
-        + u4d * x1874
+                * (ir0
+                    + (pr308 * ir0.powi(3) - x1893 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr72 - x3 * pr140 * ir0)) * pr193
+        + if11 * (x174 - x1544 - x1545) + u4d * x1799
         - mf
             * (d3
-                * (x6 * x1194
-                    - x7 * (x4 * (x541 - x544 + x1192) + x5 * (x554 + x1189 + x1190)))
+                * (x6 * x1125
+                    - x7 * (x4 * (x493 - x496 + x1123) + x5 * (x506 + x1120 + x1121)))
                 + pr105 * pr259)
         - me
-            * (x1938
+            * (x1863
                 + x7
-                    * (x4 * (x129 * x1184 - x129 * x508)
-                        + x5 * (x129 * x529 - x129 * x1178)) + x1185 * pr19)
-        - x1970 * pr78 - x1969 * pr84;
-    dq[71usize] = 0.0;
-    let pr319 = x11.powi(2i32) * x15.powi(2i32);
-    dq[72usize] = -(x1026 - x1027 - x1699 - x1700 + x1708 - x1709
+                    * (x4 * (x115 * x1115 - x115 * x461)
+                        + x5 * (x115 * x481 - x115 * x1109)) + x1116 * pr19)
+        - x1895 * pr78 - x1894 * pr84;
+    let pr319 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[72] = -(x967 - x968 - x1624 - x1625 + x1633 - x1634
         - me
-            * (x6 * (x529 * pr49 + x508 * pr50 - x129 * x1240)
-                - x7 * (x1237 * pr49 + x1236 * pr50 - x129 * x536) + x11 * pr276)
+            * (x6 * (x481 * pr49 + x461 * pr50 - x115 * x1171)
+                - x7 * (x1168 * pr49 + x1167 * pr50 - x115 * x488) + x10 * pr276)
         - mf
-            * (x11 * pr257
+            * (x10 * pr257
                 + d3
-                    * (x6 * (x4 * x555 + x5 * x546 - x1249 - x1250)
-                        + x7 * (x141 - x557 - x558 - x4 * x1248 - x5 * x1245)))
-        + u2d * x1418 - u3d * x1717 + u4d * x1885 - u5d * x1937
+                    * (x6 * (x4 * x507 + x5 * x498 - x1179 - x1180)
+                        + x7 * (x125 - x509 - x510 - x4 * x1178 - x5 * x1176)))
+        + u2d * x1346 - u3d * x1642 + u4d * x1810 - u5d * x1862
         - lam_1
-            * (x25
+            * (x20
                 - rf
-                    * (2.0 * x1115 - x1691 + x1864 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr319 * ir0.powi(5i32)) - 5.0 * (pr319 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x29 + rf * (x1886 + x1887 - x3 * pr55 * ir0.powi(3i32))) * pr305
+                    * (2.0 * x1048 - x1616 + x1789 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr319 * ir0.powi(5)) - 5.0 * (pr319 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x23 + rf * (x1811 + x1812 - x3 * pr55 * ir0.powi(3))) * pr305
         - lam_5
-            * (x24
+            * (x19
                 - rf
-                    * (pr59 * ir0 + x5 * pr55 * ir0.powi(3i32) - pr142 * ir0
-                        - x15.powi(2i32) * pr142 * ir0.powi(3i32))) + u1d * x1256);
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
+                    * (pr59 * ir0 + x5 * pr55 * ir0.powi(3) - pr142 * ir0
+                        - x13.powi(2) * pr142 * ir0.powi(3))) + u1d * x1186);
     let pr389 = lam_5 * pr6;
-    dq[80usize] = -(rf
-        * (pr59 * pr389 * ir0.powi(3i32)
-            - lam_4 * (x971 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x1484 - x1498 + x14 * u3d));
-    dq[81usize] = -(x1881
+    // dR/dq[7][3]
+    dq[80] = -(rf
+        * (pr59 * pr389 * ir0.powi(3) - lam_4 * (x912 - x12.powi(2) * x13 * ir0.powi(3)))
+        - if22 * (x1410 - x1424 + x12 * u3d));
+    // dR/dq[7][4]
+    dq[81] = -(x1806
         + x7
             * (rf
                 * (x4
-                    * (x2
-                        * (lam_4 * pr59 * ir0.powi(3i32) + x15 * pr389 * ir0.powi(3i32))
+                    * (x2 * (lam_4 * pr59 * ir0.powi(3) + x13 * pr389 * ir0.powi(3))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr28 + x5 * u4d)));
-    dq[82usize] = 0.0;
-    dq[83usize] = -(rf
-        * ((x6 * ir0 - x7 * pr55 * ir0.powi(3i32)) * pr193
-            - lam_4 * (x1968 + x14 * pr55 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr29 + x7 * u5d - x240 + x1703 + x1704 + x1705));
-    dq[84usize] = 0.0;
-    dq[85usize] = 0.0;
-    dq[86usize] = 0.0;
-    dq[87usize] = 0.0;
-    dq[88usize] = 0.0;
-    dq[89usize] = 0.0;
-    dq[90usize] = -(u1d * x440 - u2d * x414);
-    dq[91usize] = -(x1517 + x1518 + x1519 - x1520
-        + (x1142 * pr120 - x1146 * pr5 - x33 * x1144) * pr17
-        - mj * (x168 * x1153 - x411 * x1155 - x408 * x1149) - x1973 - x1974 + u1d * x1168
-        - u2d * x1408 + u3d * x1558 - g * (x1914 + mj * (x1971 + x1972)));
-    dq[92usize] = -(x1640 - x1641 - x1642 - x1643 - x1644
-        - ((x600 + x601 - x1199) * pr2 + x1935 * pr5 - x33 * x1203) * pr17
-        + mj * (x408 * x1975 + x411 * x691 + x168 * x1220 - x411 * x1223) - x1976 - x1977
-        + u1d * x1230 + u2d * x1413 + u3d * x1686 - u4d * x1877
-        - g * (x1954 - x408 * pr182));
-    dq[93usize] = 0.0;
-    dq[94usize] = 0.0;
-    dq[95usize] = 0.0;
+    // dR/dq[7][6]
+    dq[83] = -(rf
+        * ((x6 * ir0 - x7 * pr55 * ir0.powi(3)) * pr193
+            - lam_4 * (x1893 + x12 * pr55 * ir0.powi(3)))
+        + if22 * (x10 * u3d + u4d * pr29 + x7 * u5d - x211 + x1628 + x1629 + x1630));
+    // dR/dq[8][2]
+    dq[90] = -(u1d * x397 - u2d * x371);
+    // dR/dq[8][3]
+    dq[91] = -(x1443 + x1444 + x1445 - x1446
+        + (x1075 * pr120 - x1079 * pr5 - x27 * x1077) * pr17
+        - mj * (x150 * x1086 - x368 * x1088 - x365 * x1082) - x1898 - x1899 + u1d * x1099
+        - u2d * x1336 + u3d * x1484 - g * (x1839 + mj * (x1896 + x1897)));
+    // dR/dq[8][4]
+    dq[92] = -(x1565 - x1566 - x1567 - x1568 - x1569
+        - ((x550 + x551 - x1130) * pr2 + x1860 * pr5 - x27 * x1134) * pr17
+        + mj * (x365 * x1900 + x368 * x641 + x150 * x1151 - x368 * x1154) - x1901 - x1902
+        + u1d * x1161 + u2d * x1341 + u3d * x1611 - u4d * x1802
+        - g * (x1879 - x365 * pr182));
     let pr362 = k9 * stiffness_factor;
     let pr214 = c9 * damping_factor;
-    dq[96usize] = -(x1725 + x1726 + x1727 + x1728
+    // dR/dq[8][8]
+    dq[96] = -(x1650 + x1651 + x1652 + x1653
         + mj
-            * (x168 * x1333 - x744 * x1353 - x408 * x1304 + x691 * x1351 - x178 * x727
-                + x411 * x1341 - g * (x1978 - x157 * x449) - u10d * x1979 + x1983 * pr39)
-        + x1984 - x1985 + u1d * x1355 - u2d * x1422 + u3d * x1812 + u5d * x1949
+            * (x150 * x1262 - x692 * x1281 - x365 * x1233 + x641 * x1279 - x160 * x676
+                + x368 * x1269 - g * (x1903 - x139 * x404) - u10d * x1904 + x1908 * pr39)
+        + x1909 - x1910 + u1d * x1283 - u2d * x1350 + u3d * x1737 + u5d * x1874
         + u9d
-            * ((2.0 * pr154 - 2.0 * (x44.powi(2i32) * pr154)
-                - 2.0 * (x41.powi(2i32) * pr154)) * pr343
+            * ((2.0 * pr154 - 2.0 * (x34.powi(2) * pr154) - 2.0 * (x33.powi(2) * pr154))
+                * pr343
                 - mj
-                    * (2.0 * (x168 * x178) - 2.0 * (x408 * x1351)
-                        - 2.0 * (x411 * x1353))) - u4d * x1909
+                    * (2.0 * (x150 * x160) - 2.0 * (x365 * x1279)
+                        - 2.0 * (x368 * x1281))) - u4d * x1834
         - mh
             * (l6
-                * (x605 * pr9 - x1269 * pr5 - x33 * x1267 + x34 * x599 - x582 * pr4
-                    - x1263 * pr2) - g * pr339)
+                * (x555 * pr9 - x1198 * pr5 - x27 * x1196 + x28 * x549 - x533 * pr4
+                    - x1192 * pr2) - g * pr339)
         - d5_flexible_rider
-            * ((x33 * pr362 - pr36 * pr214) * pr145
-                - (x34 * pr362 + pr42 * pr214) * pr146));
-    dq[97usize] = mj
-        * (x408 * x1368 - x168 * x1373 - x411 * x1374 + x744 * x1369 - x691 * x1371
-            + x727 * x992 + g * (x1978 - x74 * x449) - u2d * x1428 + u10d * x1986
-            + u1d * x1379
-            + u9d * (2.0 * (x168 * x992) - 2.0 * (x408 * x1371) - 2.0 * (x411 * x1369))
-            - x1987 * pr39) - x1988 + x1989 - u3d * x1836 - u4d * x1920 - u5d * x1958;
+            * ((x27 * pr362 - pr36 * pr214) * pr145
+                - (x28 * pr362 + pr42 * pr214) * pr146));
+    // dR/dq[8][9]
+    dq[97] = mj
+        * (x365 * x1296 - x150 * x1301 - x368 * x1302 + x692 * x1297 - x641 * x1299
+            + x676 * x933 + g * (x1903 - x61 * x404) - u2d * x1356 + u10d * x1911
+            + u1d * x1307
+            + u9d * (2.0 * (x150 * x933) - 2.0 * (x365 * x1299) - 2.0 * (x368 * x1297))
+            - x1912 * pr39) - x1913 + x1914 - u3d * x1761 - u4d * x1845 - u5d * x1883;
     let pr277 = g * pr8;
-    dq[98usize] = -(x1993 + x1994 - u3d * x1861 - u4d * x1930 - u5d * x1964
+    // dR/dq[8][10]
+    dq[98] = -(x1918 + x1919 - u3d * x1786 - u4d * x1855 - u5d * x1889
         - u9d
-            * (mj * (2.0 * (x168 * pr87) + 2.0 * (x408 * pr66) + 2.0 * (x411 * pr65))
-                - x1990) + u10d * x1991 + u11d * x1992
+            * (mj * (2.0 * (x150 * pr87) + 2.0 * (x365 * pr66) + 2.0 * (x368 * pr65))
+                - x1915) + u10d * x1916 + u11d * x1917
         - mj
-            * (x408 * x1390 + x168 * x1396 - x411 * x1399 - x744 * pr65 + x691 * pr66
-                + x727 * pr87 + u1d * x1403 + (x36 * x451 + x35 * x449) * pr277
-                - u2d * x1431));
-    dq[99usize] = 0.0;
-    dq[100usize] = 0.0;
-    dq[101usize] = -(mj * (u1d * x441 - u2d * x420));
-    dq[102usize] = x1973 + x1974
+            * (x365 * x1318 + x150 * x1324 - x368 * x1327 - x692 * pr65 + x641 * pr66
+                + x676 * pr87 + u1d * x1331 + (x30 * x406 + x29 * x404) * pr277
+                - u2d * x1359));
+    // dR/dq[9][2]
+    dq[101] = -(mj * (u1d * x398 - u2d * x377));
+    // dR/dq[9][3]
+    dq[102] = x1898 + x1899
         + mj
-            * (x175 * x1153 + x416 * x1149 - x418 * x1155 + g * (x162 + x163 + x1995)
-                - x1169 * pr181 + x1169 * pr180) - u3d * x1559;
-    dq[103usize] = x1976 + x1977
+            * (x157 * x1086 + x373 * x1082 - x375 * x1088 + g * (x144 + x145 + x1920)
+                - x1100 * pr181 + x1100 * pr180) - u3d * x1485;
+    // dR/dq[9][4]
+    dq[103] = x1901 + x1902
         + mj
-            * (x416 * x1975 - x175 * x1220 - x418 * (x683 - x684 + x1221 + x1222)
-                + g * (x2 * x161 + pr44 * pr297) + u1d * x1231 + u2d * x1414)
-        - u3d * x1687 + u4d * x1878;
-    dq[104usize] = 0.0;
-    dq[105usize] = 0.0;
-    dq[106usize] = 0.0;
-    dq[107usize] = -(x1984 - x1985 + u3d * x1813 + u4d * x1910 + u5d * x1950
+            * (x373 * x1900 - x157 * x1151 - x375 * (x633 - x634 + x1152 + x1153)
+                + g * (x2 * x143 + pr44 * pr297) + u1d * x1162 + u2d * x1342)
+        - u3d * x1612 + u4d * x1803;
+    // dR/dq[9][8]
+    dq[107] = -(x1909 - x1910 + u3d * x1738 + u4d * x1835 + u5d * x1875
         - mj
-            * (x691 * x1356 + x744 * x1357 - x418 * x1341 - x175 * x1333 - x416 * x1304
-                - x181 * x727 - u1d * x1359 + u2d * x1423 + u9d * x1979
+            * (x641 * x1284 + x692 * x1285 - x375 * x1269 - x157 * x1262 - x373 * x1233
+                - x162 * x676 - u1d * x1287 + u2d * x1351 + u9d * x1904
                 - u10d
-                    * (2.0 * (x175 * x181) + 2.0 * (x416 * x1356) + 2.0 * (x418 * x1357))
-                + x1999 * pr39 + g * (x66 + x1051 - x449 * pr44)));
-    dq[108usize] = k10 * stiffness_factor - x1988 + x1989
+                    * (2.0 * (x157 * x162) + 2.0 * (x373 * x1284) + 2.0 * (x375 * x1285))
+                + x1924 * pr39 + g * (x53 + x992 - x404 * pr44)));
+    // dR/dq[9][9]
+    dq[108] = k10 * stiffness_factor - x1913 + x1914
         + mj
-            * (x691 * x993 - x416 * x1368 + x744 * x994 - x175 * x1373 - x418 * x1374
-                - x180 * x727 + g * (x66 + x1051) - u1d * x1381 + u9d * x1986
-                - u2d * x1429
+            * (x641 * x934 - x373 * x1296 + x692 * x935 - x157 * x1301 - x375 * x1302
+                - x161 * x676 + g * (x53 + x992) - u1d * x1309 + u9d * x1911
+                - u2d * x1357
                 - u10d
-                    * (2.0 * (x175 * x180) + 2.0 * (x416 * x993) + 2.0 * (x418 * x994))
-                + x2000 * pr39) - u3d * x1837 - u4d * x1921 - u5d * x1959;
-    dq[109usize] = -(x1993 + x1994
+                    * (2.0 * (x157 * x161) + 2.0 * (x373 * x934) + 2.0 * (x375 * x935))
+                + x1925 * pr39) - u3d * x1762 - u4d * x1846 - u5d * x1884;
+    // dR/dq[9][10]
+    dq[109] = -(x1918 + x1919
         + mj
-            * ((x56 * x691 + x59 * x744 - x52 * x727) * pr8 + x416 * x1390 - x175 * x1396
-                + x418 * x1399 + x63 * pr277 - u1d * x112 * pr8 - u2d * x113 * pr8)
-        - u3d * x1862 - u4d * x1931 - u5d * x1965 + u9d * x1991
+            * ((x43 * x641 + x46 * x692 - x39 * x676) * pr8 + x373 * x1318 - x157 * x1324
+                + x375 * x1327 + x50 * pr277 - u1d * x98 * pr8 - u2d * x99 * pr8)
+        - u3d * x1787 - u4d * x1856 - u5d * x1890 + u9d * x1916
         + u10d
-            * (x1990
-                - mj * (2.0 * (x52 * x175) + 2.0 * (x56 * x416) + 2.0 * (x59 * x418))
-                    * pr8) + u11d * x2001);
-    dq[110usize] = 0.0;
-    dq[111usize] = 0.0;
-    dq[112usize] = -(mj * (x442 * pr118 + x430 * pr119));
-    dq[113usize] = x1545 + x1546 + x1547 + x1548
+            * (x1915
+                - mj * (2.0 * (x39 * x157) + 2.0 * (x43 * x373) + 2.0 * (x46 * x375))
+                    * pr8) + u11d * x1926);
+    // dR/dq[10][2]
+    dq[112] = -(mj * (x399 * pr118 + x387 * pr119));
+    // dR/dq[10][3]
+    dq[113] = x1471 + x1472 + x1473 + x1474
         + mj
-            * ((x1153 * pr0 + x427 * x1155 + x423 * x1149) * pr1 - x429 * pr179
-                - pr118 * pr286 + pr119 * pr280) - u3d * x1560;
-    dq[114usize] = x1669 - x1670 + x1671 - x1672 - x1673 - u3d * x1689 + u4d * x1879
+            * ((x1086 * pr0 + x384 * x1088 + x380 * x1082) * pr1 - x386 * pr179
+                - pr118 * pr286 + pr119 * pr280) - u3d * x1486;
+    // dR/dq[10][4]
+    dq[114] = x1594 - x1595 + x1596 - x1597 - x1598 - u3d * x1614 + u4d * x1804
         - mj
-            * ((x1220 * pr0 - x427 * x691 + x427 * x1223 - x423 * x1975) * pr1
-                - x423 * pr1 * pr105 + x1232 * pr118 + x1415 * pr119);
-    dq[115usize] = 0.0;
-    dq[116usize] = 0.0;
-    dq[117usize] = 0.0;
+            * ((x1151 * pr0 - x384 * x641 + x384 * x1154 - x380 * x1900) * pr1
+                - x380 * pr1 * pr105 + x1163 * pr118 + x1343 * pr119);
     let pr372 = u9d * pr1;
     let pr374 = u10d * pr1;
-    dq[118usize] = -(x1779 + x1780 + x1781 - x1782 - x1783
+    // dR/dq[10][8]
+    dq[118] = -(x1704 + x1705 + x1706 - x1707 - x1708
         + mj
-            * ((x1333 * pr0 - x2002 + x2003 + x2004 + x423 * x1304 - x427 * x1341) * pr1
-                - x2005 - x2006 + x2007 + x2008 + x1983 * pr372 - x1999 * pr374)
-        + u3d * x1817 + u4d * x1913 + u5d * x1953);
-    dq[119usize] = -(x1779 - x1782 - x1783 + x1831 + x1832 + u3d * x1838 + u4d * x1922
-        + u5d * x1960
+            * ((x1262 * pr0 - x1927 + x1928 + x1929 + x380 * x1233 - x384 * x1269) * pr1
+                - x1930 - x1931 + x1932 + x1933 + x1908 * pr372 - x1924 * pr374)
+        + u3d * x1742 + u4d * x1838 + u5d * x1878);
+    // dR/dq[10][9]
+    dq[119] = -(x1704 - x1707 - x1708 + x1756 + x1757 + u3d * x1763 + u4d * x1847
+        + u5d * x1885
         - mj
-            * (x2005 + x2006 - x2007 - x2008
-                + (x2002 - x2003 - x2004 - x1373 * pr0 - x423 * x1368 + x427 * x1374)
-                    * pr1 - x1987 * pr372 + x2000 * pr374));
-    dq[120usize] = k11 * stiffness_factor + x1846 + x1847 - x1848 + x1849
+            * (x1930 + x1931 - x1932 - x1933
+                + (x1927 - x1928 - x1929 - x1301 * pr0 - x380 * x1296 + x384 * x1302)
+                    * pr1 - x1912 * pr372 + x1925 * pr374));
+    // dR/dq[10][10]
+    dq[120] = k11 * stiffness_factor + x1771 + x1772 - x1773 + x1774
         + mj
-            * ((x1396 * pr0 - x326 * x691 - x423 * x1390 + x427 * x1399 - x331 * x744
-                - x727 * pr3) * pr1
-                - (2.0 * (x55.powi(2i32) * pr367) + 2.0 * (x331 * x427)
-                    - 2.0 * (x326 * x423)) * pr385 - x453 * pr179 + x1404 * pr118
-                + x1432 * pr119) + u3d * x1863 + u5d * x1966 - u10d * x2001 - u4d * x1932
-        - u9d * x1992;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x2010 - x0 * x2012)
-        - (2.0 * (x0 * pr18) - 2.0 * pr288) * pr62 + me * (x1 * x2013 - x0 * x2015)
-        + mf * (x1 * x2016 - x0 * x2018) - mh * (x0 * x2019 + x1 * x2020)
-        - mj * (x0 * x2021 + x1 * x2022);
-    du[3usize] = mc * (x1 * x2025 + x2024 * pr67)
-        - (2.0 * pr283 - 2.0 * (u4 * pr15)) * pr62 + me * (x1 * x2029 + x2027 * pr67)
-        + mf * (x1 * x2034 + x2031 * pr67) - mh * (x1 * x2038 - x2035 * pr67)
-        - mj * (x0 * x2039 - x1 * x2042);
-    du[4usize] = -(mc * (x1 * x2045 + x0 * x2044) - me * (x1 * x2051 - x0 * x2049)
-        - mf * (x1 * x2056 - x0 * x2054) - mh * (x1 * x2063 + x0 * x2059)
-        + mj * (x0 * x2067 + x1 * x2071));
-    du[5usize] = 0.0;
-    let pr103 = d3 * x2078;
-    du[6usize] = me * (x1 * x2076 - x0 * x2074) + mf * (x1 * x2080 - x0 * pr103);
-    du[7usize] = 0.0;
-    let pr147 = l6 * x2081;
-    du[8usize] = mh * (x0 * pr147 - x1 * x2084) + mj * (x0 * x2090 - x1 * x2094);
-    du[9usize] = mj * (x1 * x2102 - x0 * x2098);
-    du[10usize] = mj * (x0 * x2105 + x1 * x2108);
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = -(mc * (x1 * x2012 + x0 * x2010)
-        + (2.0 * (x1 * pr18) + 2.0 * pr282) * pr62 + me * (x1 * x2015 + x0 * x2013)
-        + mf * (x1 * x2018 + x0 * x2016) + mh * (x1 * x2019 - x0 * x2020)
-        + mj * (x1 * x2021 - x0 * x2022));
-    du[14usize] = mc * (x2024 * pr68 - x0 * x2025)
-        - (2.0 * pr289 + 2.0 * (u4 * pr14)) * pr62 - me * (x0 * x2029 - x2027 * pr68)
-        - mf * (x0 * x2034 - x2031 * pr68) + mh * (x2035 * pr68 + x0 * x2038)
-        - mj * (x1 * x2039 + x0 * x2042);
-    du[15usize] = mc * (x0 * x2045 - x1 * x2044) - mh * (x0 * x2063 - x1 * x2059)
-        - mj * (x1 * x2067 - x0 * x2071) - me * (x1 * x2049 + x0 * x2051)
-        - mf * (x1 * x2054 + x0 * x2056);
-    du[16usize] = 0.0;
-    du[17usize] = -(me * (x0 * x2076 + x1 * x2074) + mf * (x0 * x2080 + x1 * pr103));
-    du[18usize] = 0.0;
-    du[19usize] = mh * (x0 * x2084 + x1 * pr147) + mj * (x0 * x2094 + x1 * x2090);
-    du[20usize] = -(mj * (x0 * x2102 + x1 * x2098));
-    du[21usize] = -(mj * (x0 * x2108 - x1 * x2105));
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = x2
-        * (x3 * x1567 + x44 * x2171
-            - x5 * (x1057 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121) - x4 * x2196)
-        + mc * (x2012 * pr139 - x93 * x2010) + me * (x345 * x2015 - x348 * x2013)
-        + mf * (x352 * x2018 - x143 * x2016) + mh * (x323 * x2019 - x317 * x2020)
-        + x3 * (x2 * x1455 + x2116 - x2117)
-        + x11 * (x1063 + x1064 + x2136 - x2137 - x2138)
-        + x15 * (x1065 + x1066 - x1067 - x1068 + x2141) + x11 * (x2148 - x2149)
-        + x2150 * pr90 + x451 * x2172 + x453 * x2188 + x455 * x2189 + x63 * x2195
-        - mj * (x341 * x2021 + x328 * x2022) - x449 * x2173;
-    du[25usize] = x2
-        * (x44 * x2230 + 2.0 * x2256
-            - x5 * (x1072 - x1073 - x1080 - x2198 + x2199 + x2201) - x4 * x2255)
-        + mc * (x2011 * pr376 - x93 * pr392 - x2024 * pr377)
-        + mj * (x2041 * pr27 - x341 * x2039 + x2040 * pr38)
-        + x11 * (x1081 - x1082 - x2207 + x2208 - x2209)
-        + x15 * (x1085 + x1086 - x1087 - x1088 + x2211) + x11 * (x2215 - x2216)
-        + x2217 * pr90 + x451 * x2231 - x453 * x2247 + x455 * x2248 - x63 * x2254
-        - me * (x2028 * pr107 + x2026 * pr48 + x2027 * pr232)
-        - mf * (x2030 * pr47 + x2031 * pr159 - x2033 * pr106)
-        - mh * (x2035 * pr231 + x2036 * pr73 + x2037 * pr53) - x449 * x2232
-        - x3 * (x1075 - x1076 - x1077 - x1078 + x1079 + x1106);
-    du[26usize] = x2
-        * (x44 * x2277 - x5 * (x202 - 2.0 * x203 - x1007 - x1092 - x1093) - x4 * x2297)
-        + mc * (x93 * pr296 + x2044 * pr139 + x2043 * pr83)
-        + me * (x345 * x2049 + x2050 * pr107 - x2048 * pr48)
-        + mf * (x352 * x2054 + x2055 * pr106 - x2053 * pr47)
-        - mh * (x323 * x2059 - x2061 * pr73 + x2062 * pr53)
-        - mj * (x341 * x2067 + x2069 * pr38 - x2070 * pr27) - x11 * (x1098 - x2267)
-        - x451 * x2278 + x453 * x2289 - x455 * x2290 + x63 * x2296
-        + x11 * (x2260 + x2261 + x2262) - x15 * (x2263 + x2264) - pr90 * pr141
-        + x449 * x2279;
-    du[27usize] = x1105;
-    du[28usize] = me * (x345 * x2074 - x2075 * pr107 - x2073 * pr48)
-        + mf * (x352 * pr103 - pr106 * pr155 - pr47 * pr129)
-        - x11 * (x245 - x1101 + x2299) + x15 * (x242 + 2.0 * x243 - x1102 - x2302)
-        - x2303 * pr178 - x11 * (x276 - x2304) - x2301 * pr90;
-    du[29usize] = -(x11 * x2305 - x2306 * pr28);
-    du[30usize] = -(mh * (x323 * pr147 + pr73 * pr203 + pr53 * pr204)
-        + mj * (x2092 * pr38 + x2093 * pr27 - x341 * x2090) + x451 * x2309 + x453 * x2325
-        + x455 * x2330 + x63 * x2336 + x449 * x2310 - x2308 * pr212);
-    du[31usize] = -(mj * (x341 * x2098 - x2100 * pr38 + x2101 * pr27) + x453 * x2338
-        + x455 * x2339 + x63 * x2342);
-    let pr153 = ij31 * x2348;
-    du[32usize] = mj * (x341 * x2105 + x2107 * pr27 - x2106 * pr38) - x453 * x2346
-        + x455 * x2347 - x63 * pr153;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = -(x5 * x2196 + x2 * (2.0 * x2256 + x2010 * pr70)
-        + me * (x2013 * pr294 - x2013 * pr191) + mf * (x2016 * pr295 - x2016 * pr192)
-        - x41 * x2171 - x326 * x2188 - x56 * x2195 - x2020 * pr148 - x2022 * pr352
-        + x2172 * pr2 + x2173 * pr4 + x423 * x2189
+            * ((x1324 * pr0 - x287 * x641 - x380 * x1318 + x384 * x1327 - x292 * x692
+                - x676 * pr3) * pr1
+                - (2.0 * (x42.powi(2) * pr367) + 2.0 * (x292 * x384)
+                    - 2.0 * (x287 * x380)) * pr385 - x408 * pr179 + x1332 * pr118
+                + x1360 * pr119) + u3d * x1788 + u5d * x1891 - u10d * x1926 - u4d * x1857
+        - u9d * x1917;
+    *du = [0.0; 121];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x1935 - x0 * x1937) - (2.0 * (x0 * pr18) - 2.0 * pr288) * pr62
+        + me * (x1 * x1938 - x0 * x1940) + mf * (x1 * x1941 - x0 * x1943)
+        - mh * (x0 * x1944 + x1 * x1945) - mj * (x0 * x1946 + x1 * x1947);
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x1950 + x1949 * pr67) - (2.0 * pr283 - 2.0 * (u4 * pr15)) * pr62
+        + me * (x1 * x1954 + x1952 * pr67) + mf * (x1 * x1959 + x1956 * pr67)
+        - mh * (x1 * x1963 - x1960 * pr67) - mj * (x0 * x1964 - x1 * x1967);
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x1970 + x0 * x1969) - me * (x1 * x1976 - x0 * x1974)
+        - mf * (x1 * x1981 - x0 * x1979) - mh * (x1 * x1988 + x0 * x1984)
+        + mj * (x0 * x1992 + x1 * x1996));
+    let pr103 = d3 * x2003;
+    // dR/du[0][6]
+    du[6] = me * (x1 * x2001 - x0 * x1999) + mf * (x1 * x2005 - x0 * pr103);
+    let pr147 = l6 * x2006;
+    // dR/du[0][8]
+    du[8] = mh * (x0 * pr147 - x1 * x2009) + mj * (x0 * x2015 - x1 * x2019);
+    // dR/du[0][9]
+    du[9] = mj * (x1 * x2027 - x0 * x2023);
+    // dR/du[0][10]
+    du[10] = mj * (x0 * x2030 + x1 * x2033);
+    // dR/du[1][2]
+    du[13] = -(mc * (x1 * x1937 + x0 * x1935) + (2.0 * (x1 * pr18) + 2.0 * pr282) * pr62
+        + me * (x1 * x1940 + x0 * x1938) + mf * (x1 * x1943 + x0 * x1941)
+        + mh * (x1 * x1944 - x0 * x1945) + mj * (x1 * x1946 - x0 * x1947));
+    // dR/du[1][3]
+    du[14] = mc * (x1949 * pr68 - x0 * x1950) - (2.0 * pr289 + 2.0 * (u4 * pr14)) * pr62
+        - me * (x0 * x1954 - x1952 * pr68) - mf * (x0 * x1959 - x1956 * pr68)
+        + mh * (x1960 * pr68 + x0 * x1963) - mj * (x1 * x1964 + x0 * x1967);
+    // dR/du[1][4]
+    du[15] = mc * (x0 * x1970 - x1 * x1969) - mh * (x0 * x1988 - x1 * x1984)
+        - mj * (x1 * x1992 - x0 * x1996) - me * (x1 * x1974 + x0 * x1976)
+        - mf * (x1 * x1979 + x0 * x1981);
+    // dR/du[1][6]
+    du[17] = -(me * (x0 * x2001 + x1 * x1999) + mf * (x0 * x2005 + x1 * pr103));
+    // dR/du[1][8]
+    du[19] = mh * (x0 * x2009 + x1 * pr147) + mj * (x0 * x2019 + x1 * x2015);
+    // dR/du[1][9]
+    du[20] = -(mj * (x0 * x2027 + x1 * x2023));
+    // dR/du[1][10]
+    du[21] = -(mj * (x0 * x2033 - x1 * x2030));
+    // dR/du[2][2]
+    du[24] = x2
+        * (x3 * x1492 + x34 * x2095
+            - x5 * (x998 + x2037 - x2038 - x2039 - x2040 + x2045 - x2046) - x4 * x2120)
+        + mc * (x1937 * pr139 - x79 * x1935) + me * (x306 * x1940 - x309 * x1938)
+        + mf * (x313 * x1943 - x127 * x1941) + mh * (x284 * x1944 - x278 * x1945)
+        + x3 * (x2 * x1382 + x2041 - x2042)
+        + x10 * (x1002 + x1003 + x2060 - x2061 - x2062)
+        + x13 * (x1004 + x1005 - x1006 - x1007 + x2065) + x10 * (x2072 - x2073)
+        + x2074 * pr90 + x406 * x2096 + x408 * x2112 + x410 * x2113 + x50 * x2119
+        - mj * (x302 * x1946 + x289 * x1947) - x404 * x2097;
+    // dR/du[2][3]
+    du[25] = x2
+        * (x34 * x2154 + 2.0 * x2180
+            - x5 * (x1011 - x1012 - x1019 - x2122 + x2123 + x2125) - x4 * x2179)
+        + mc * (x1936 * pr376 - x79 * pr392 - x1949 * pr377)
+        + mj * (x1966 * pr27 - x302 * x1964 + x1965 * pr38)
+        + x10 * (x1020 - x1021 - x2131 + x2132 - x2133)
+        + x13 * (x1023 + x1024 - x1025 - x1026 + x2135) + x10 * (x2139 - x2140)
+        + x2141 * pr90 + x406 * x2155 - x408 * x2171 + x410 * x2172 - x50 * x2178
+        - me * (x1953 * pr107 + x1951 * pr48 + x1952 * pr232)
+        - mf * (x1955 * pr47 + x1956 * pr159 - x1958 * pr106)
+        - mh * (x1960 * pr231 + x1961 * pr73 + x1962 * pr53) - x404 * x2156
+        - x3 * (x1014 - x1015 - x1016 - x1017 + x1018 + pr270);
+    // dR/du[2][4]
+    du[26] = x2
+        * (x34 * x2201 - x5 * (x179 - 2.0 * x180 - x948 - x1030 - x1031) - x4 * x2221)
+        + mc * (x79 * pr296 + x1969 * pr139 + x1968 * pr83)
+        + me * (x306 * x1974 + x1975 * pr107 - x1973 * pr48)
+        + mf * (x313 * x1979 + x1980 * pr106 - x1978 * pr47)
+        - mh * (x284 * x1984 - x1986 * pr73 + x1987 * pr53)
+        - mj * (x302 * x1992 + x1994 * pr38 - x1995 * pr27) - x10 * (x1036 - x2191)
+        - x406 * x2202 + x408 * x2213 - x410 * x2214 + x50 * x2220
+        + x10 * (x2184 + x2185 + x2186) - x13 * (x2187 + x2188) - pr90 * pr141
+        + x404 * x2203;
+    // dR/du[2][5]
+    du[27] = x1041;
+    // dR/du[2][6]
+    du[28] = me * (x306 * x1999 - x2000 * pr107 - x1998 * pr48)
+        + mf * (x313 * pr103 - pr106 * pr155 - pr47 * pr129)
+        - x10 * (pr271 - x1038 + x2223) + x13 * (x213 + 2.0 * x214 - x1039 - x2226)
+        - x2227 * pr178 - x10 * (x243 - x2228) - x2225 * pr90;
+    // dR/du[2][7]
+    du[29] = -(x10 * x2229 - x2230 * pr28);
+    // dR/du[2][8]
+    du[30] = -(mh * (x284 * pr147 + pr73 * pr203 + pr53 * pr204)
+        + mj * (x2017 * pr38 + x2018 * pr27 - x302 * x2015) + x406 * x2233 + x408 * x2249
+        + x410 * x2254 + x50 * x2260 + x404 * x2234 - x2232 * pr212);
+    // dR/du[2][9]
+    du[31] = -(mj * (x302 * x2023 - x2025 * pr38 + x2026 * pr27) + x408 * x2262
+        + x410 * x2263 + x50 * x2266);
+    let pr153 = ij31 * x2272;
+    // dR/du[2][10]
+    du[32] = mj * (x302 * x2030 + x2032 * pr27 - x2031 * pr38) - x408 * x2270
+        + x410 * x2271 - x50 * pr153;
+    // dR/du[3][2]
+    du[35] = -(x5 * x2120 + x2 * (2.0 * x2180 + x1935 * pr70)
+        + me * (x1938 * pr294 - x1938 * pr191) + mf * (x1941 * pr295 - x1941 * pr192)
+        - x33 * x2095 - x287 * x2112 - x43 * x2119 - x1945 * pr148 - x1947 * pr352
+        + x2096 * pr2 + x2097 * pr4 + x380 * x2113
         - x4
-            * (x1057 + x2112 - x2113 - x2114 - x2115 + x2120 - x2121 - x7 * x2351
-                + x6 * x2349));
-    du[36usize] = x4
-        * (x1072 - x1073 - x1080 - x2198 + x2199 + x2201 + x6 * x2352 - x7 * x2354)
-        + pr70 * pr250 - me * (x356 * x2028 - x2026 * pr13) + x41 * x2230 - x326 * x2247
-        - x56 * x2254 + mf * (x2030 * pr16 + x360 * x2033)
-        + mh * (x364 * x2036 + x2037 * pr43) - mj * (x369 * x2041 + x368 * x2040)
-        - x2231 * pr2 - x2232 * pr4 - x423 * x2248 - x5 * x2255;
-    du[37usize] = x1052 * pr70
-        + x4 * (x202 - 2.0 * x203 - x1007 - x1092 - x1093 + x7 * x2356 - x6 * x2355)
-        + me * (x356 * x2050 + x2048 * pr13) + mf * (x360 * x2055 + x2053 * pr16)
-        - mh * (x364 * x2061 - x2062 * pr43) + x326 * x2289 + x56 * x2296
-        + mj * (x368 * x2069 - x369 * x2070) + x41 * x2277 + x2278 * pr2 + x2279 * pr4
-        + x423 * x2290 - x5 * x2297;
-    du[38usize] = -(id22 * x196);
-    du[39usize] = -(x4 * (x6 * x2357 + x7 * x2358) + me * (x356 * x2075 - x2073 * pr13)
-        + mf * (x360 * pr155 - d3.powi(2i32) * x7 * x2077) + x2303 * pr177);
-    du[40usize] = -(x2305 * pr29 - x5 * x2306);
-    du[41usize] = mh * (x364 * pr203 + l6.powi(2i32) * x34 * x2083)
-        + mj * (x368 * x2092 + x369 * x2093) + x2308 * pr211 - x326 * x2325 - x56 * x2336
-        + x2309 * pr2 - x2310 * pr4 + x423 * x2330;
-    du[42usize] = -(mj * (x368 * x2100 - x369 * x2101) - x423 * x2339 + x326 * x2338
-        + x56 * x2342);
-    du[43usize] = -(mj * (x369 * x2107 - x368 * x2106) + x326 * x2346 + x56 * pr153
-        + x423 * x2347);
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = x2116 - x2117 + x2 * x1934 + x6 * x2351 + x7 * x2349
-        - mc * (x96 * x2012 + x2010 * pr83) - me * (x375 * x2015 + x2013 * pr48)
-        - mf * (x140 * x2018 + x2016 * pr47) - mh * (x383 * x2019 - x2020 * pr188)
-        - mj * (x396 * x2021 + x2022 * pr189) + x33 * x2172 - x34 * x2173 + x2188 * pr3
-        + x2189 * pr0 - x52 * x2195;
-    du[47usize] = -(x1075 - x1076 - x1077 - x1078 + x1079 + x1106
-        + mc * (x2023 * pr167 - x2024 * pr157) + me * (x348 * x2026 - x2027 * pr233)
-        + mf * (x143 * x2030 - x2031 * pr158) + mj * (x396 * x2039 - x399 * x2041)
-        - x33 * x2231 + x34 * x2232 + x2247 * pr3 - x2248 * pr0 - x52 * x2254
-        - mh * (x386 * x2037 + x2035 * pr234) - x7 * x2352 - x6 * x2354);
-    du[48usize] = -(x6 * x2356 + x7 * x2355 + mc * (x96 * x2044 - x93 * x2043)
-        + me * (x375 * x2049 + x348 * x2048) + mf * (x140 * x2054 + x143 * x2053)
-        - mh * (x383 * x2059 + x386 * x2062) + x33 * x2278 - x34 * x2279 - x2289 * pr3
-        + x2290 * pr0 + x52 * x2296 + mj * (x396 * x2067 - x399 * x2070));
-    du[49usize] = 0.0;
-    du[50usize] = -(x7 * x2357 + me * (x375 * x2074 + x348 * x2073)
-        + mf * (x140 * pr103 + x143 * pr129) - x6 * x2358);
-    du[51usize] = -(x7 * x2305);
-    du[52usize] = mh * (x383 * pr147 + x386 * pr204) + mj * (x396 * x2090 - x399 * x2093)
-        - x33 * x2309 - x34 * x2310 - x2325 * pr3 - x2330 * pr0 + x52 * x2336;
-    du[53usize] = -(mj * (x399 * x2101 + x396 * x2098) + x2338 * pr3 + x2339 * pr0
-        - x52 * x2342);
-    du[54usize] = -(x2346 * pr3 - x2347 * pr0 - x52 * pr153
-        - mj * (x399 * x2107 + x396 * x2105));
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = x1105;
-    du[58usize] = -pr270;
-    du[59usize] = 0.0;
-    du[60usize] = 0.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 0.0;
-    du[67usize] = 0.0;
-    du[68usize] = -(x1069 + x1070 - x2143 - x2144 + x2145 + x2152 - x2153
-        - me * (x7 * (x2015 * pr49 + x129 * x2013 * pr34) - x2013 * pr187)
-        - (x7 * (x4 * x2018 + x2016 * pr34) - x2016 * pr91) * pr22);
-    du[69usize] = -(x1089 + x2212 - x2213 - x2218 - x4 * (x7 * x1969 + x6 * x1970)
-        - me * (x7 * (x2026 * pr50 - x2027 * pr378) - x2028 * pr19)
-        - (x7 * (x5 * x2030 - x2031 * pr37) + x6 * x2033) * pr22);
-    du[70usize] = x2265 + x2266 - x6 * x1969
-        + me * (x7 * (x2049 * pr49 + x2048 * pr50) + x2050 * pr19)
-        + (x7 * (x4 * x2054 + x5 * x2053) + x6 * x2055) * pr22
-        + if11 * (2.0 * x185 - x237 + x274 - x2259) + x7 * (x245 + x276 - pr175 - x1103);
-    du[71usize] = 0.0;
-    du[72usize] = -(ie31 * x2303
-        - me * (x7 * (x2074 * pr49 + x2073 * pr50) - x2075 * pr19)
+            * (x998 + x2037 - x2038 - x2039 - x2040 + x2045 - x2046 - x7 * x2275
+                + x6 * x2273));
+    // dR/du[3][3]
+    du[36] = x4
+        * (x1011 - x1012 - x1019 - x2122 + x2123 + x2125 + x6 * x2276 - x7 * x2278)
+        + pr70 * pr250 - me * (x317 * x1953 - x1951 * pr13) + x33 * x2154 - x287 * x2171
+        - x43 * x2178 + mf * (x1955 * pr16 + x319 * x1958)
+        + mh * (x322 * x1961 + x1962 * pr43) - mj * (x327 * x1966 + x326 * x1965)
+        - x2155 * pr2 - x2156 * pr4 - x380 * x2172 - x5 * x2179;
+    // dR/du[3][4]
+    du[37] = x993 * pr70
+        + x4 * (x179 - 2.0 * x180 - x948 - x1030 - x1031 + x7 * x2280 - x6 * x2279)
+        + me * (x317 * x1975 + x1973 * pr13) + mf * (x319 * x1980 + x1978 * pr16)
+        - mh * (x322 * x1986 - x1987 * pr43) + x287 * x2213 + x43 * x2220
+        + mj * (x326 * x1994 - x327 * x1995) + x33 * x2201 + x2202 * pr2 + x2203 * pr4
+        + x380 * x2214 - x5 * x2221;
+    // dR/du[3][5]
+    du[38] = -(id22 * x173);
+    // dR/du[3][6]
+    du[39] = -(x4 * (x6 * x2281 + x7 * x2282) + me * (x317 * x2000 - x1998 * pr13)
+        + mf * (x319 * pr155 - d3.powi(2) * x7 * x2002) + x2227 * pr177);
+    // dR/du[3][7]
+    du[40] = -(x2229 * pr29 - x5 * x2230);
+    // dR/du[3][8]
+    du[41] = mh * (x322 * pr203 + l6.powi(2) * x28 * x2008)
+        + mj * (x326 * x2017 + x327 * x2018) + x2232 * pr211 - x287 * x2249 - x43 * x2260
+        + x2233 * pr2 - x2234 * pr4 + x380 * x2254;
+    // dR/du[3][9]
+    du[42] = -(mj * (x326 * x2025 - x327 * x2026) - x380 * x2263 + x287 * x2262
+        + x43 * x2266);
+    // dR/du[3][10]
+    du[43] = -(mj * (x327 * x2032 - x326 * x2031) + x287 * x2270 + x43 * pr153
+        + x380 * x2271);
+    // dR/du[4][2]
+    du[46] = x2041 - x2042 + x2 * x1859 + x6 * x2275 + x7 * x2273
+        - mc * (x82 * x1937 + x1935 * pr83) - me * (x332 * x1940 + x1938 * pr48)
+        - mf * (x124 * x1943 + x1941 * pr47) - mh * (x340 * x1944 - x1945 * pr188)
+        - mj * (x353 * x1946 + x1947 * pr189) + x27 * x2096 - x28 * x2097 + x2112 * pr3
+        + x2113 * pr0 - x39 * x2119;
+    // dR/du[4][3]
+    du[47] = -(x1014 - x1015 - x1016 - x1017 + x1018 + pr270
+        + mc * (x1948 * pr167 - x1949 * pr157) + me * (x309 * x1951 - x1952 * pr233)
+        + mf * (x127 * x1955 - x1956 * pr158) + mj * (x353 * x1964 - x356 * x1966)
+        - x27 * x2155 + x28 * x2156 + x2171 * pr3 - x2172 * pr0 - x39 * x2178
+        - mh * (x343 * x1962 + x1960 * pr234) - x7 * x2276 - x6 * x2278);
+    // dR/du[4][4]
+    du[48] = -(x6 * x2280 + x7 * x2279 + mc * (x82 * x1969 - x79 * x1968)
+        + me * (x332 * x1974 + x309 * x1973) + mf * (x124 * x1979 + x127 * x1978)
+        - mh * (x340 * x1984 + x343 * x1987) + x27 * x2202 - x28 * x2203 - x2213 * pr3
+        + x2214 * pr0 + x39 * x2220 + mj * (x353 * x1992 - x356 * x1995));
+    // dR/du[4][6]
+    du[50] = -(x7 * x2281 + me * (x332 * x1999 + x309 * x1998)
+        + mf * (x124 * pr103 + x127 * pr129) - x6 * x2282);
+    // dR/du[4][7]
+    du[51] = -(x7 * x2229);
+    // dR/du[4][8]
+    du[52] = mh * (x340 * pr147 + x343 * pr204) + mj * (x353 * x2015 - x356 * x2018)
+        - x27 * x2233 - x28 * x2234 - x2249 * pr3 - x2254 * pr0 + x39 * x2260;
+    // dR/du[4][9]
+    du[53] = -(mj * (x356 * x2026 + x353 * x2023) + x2262 * pr3 + x2263 * pr0
+        - x39 * x2266);
+    // dR/du[4][10]
+    du[54] = -(x2270 * pr3 - x2271 * pr0 - x39 * pr153
+        - mj * (x356 * x2032 + x353 * x2030));
+    // dR/du[5][2]
+    du[57] = x1041;
+    // dR/du[5][3]
+    du[58] = -pr270;
+    // dR/du[6][2]
+    du[68] = -(x1008 + x1009 - x2067 - x2068 + x2069 + x2076 - x2077
+        - me * (x7 * (x1940 * pr49 + x115 * x1938 * pr34) - x1938 * pr187)
+        - (x7 * (x4 * x1943 + x1941 * pr34) - x1941 * pr91) * pr22);
+    // dR/du[6][3]
+    du[69] = -(x1027 + x2136 - x2137 - x2142 - x4 * (x7 * x1894 + x6 * x1895)
+        - me * (x7 * (x1951 * pr50 - x1952 * pr378) - x1953 * pr19)
+        - (x7 * (x5 * x1955 - x1956 * pr37) + x6 * x1958) * pr22);
+    // dR/du[6][4]
+    du[70] = x2189 + x2190 - x6 * x1894
+        + me * (x7 * (x1974 * pr49 + x1973 * pr50) + x1975 * pr19)
+        + (x7 * (x4 * x1979 + x5 * x1978) + x6 * x1980) * pr22
+        + if11 * (2.0 * pr99 - x208 + x241 - x2183)
+        + x7 * (pr271 + x243 - pr175 - x1040);
+    // dR/du[6][6]
+    du[72] = -(ie31 * x2227 - me * (x7 * (x1999 * pr49 + x1998 * pr50) - x2000 * pr19)
         - (x7 * (x4 * pr103 + x5 * pr129) - x6 * pr155) * pr22);
-    du[73usize] = x2306;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = x2350;
-    du[80usize] = x2353;
-    du[81usize] = -pr275;
-    du[82usize] = 0.0;
-    du[83usize] = -pr274;
-    du[84usize] = 0.0;
-    du[85usize] = 0.0;
-    du[86usize] = 0.0;
-    du[87usize] = 0.0;
-    du[88usize] = 0.0;
-    du[89usize] = 0.0;
-    du[90usize] = x2166 + x2167 - x2168 + x2169 + x2170
-        - mj * (x412 * x2022 - x408 * x2021) + x2359 - x2360
-        - (x2019 * pr2 + x405 * x2020) * pr17;
-    du[91usize] = x2225 - x2226 + x2227 - x2228 - x2229
-        + (x2035 * pr120 + x2037 * pr5 - x33 * x2036) * pr17 - x2361 - x2362
-        + mj * (x411 * x2041 + x408 * x2039 + x168 * x2040);
-    du[92usize] = x2272 + x2273 - x2274 + x2275 + x2276
-        + mj * (x408 * x2067 - x168 * x2069 + x411 * x2070) + x2363 + x2364
-        + (x2062 * pr5 + x33 * x2061 + x2059 * pr2) * pr17;
-    du[93usize] = 0.0;
-    du[94usize] = 0.0;
-    du[95usize] = 0.0;
-    du[96usize] = d5_flexible_rider.powi(2i32) * x33.powi(2i32) * pr214 + ih31 * x2308
-        - x2365 + x2366 + (x2083 * pr80 - x2082 * pr114 + x2081 * pr60) * pr17
-        - mj * (x168 * x2092 + x411 * x2093 + x408 * x2090);
-    du[97usize] = mj * (x408 * x2098 + x168 * x2100 - x411 * x2101) - x2367 + x2368;
-    du[98usize] = -(mj * (x408 * x2105 - x411 * x2107 + x168 * x2106) + x2369 + x2370);
-    du[99usize] = 0.0;
-    du[100usize] = 0.0;
-    du[101usize] = x2359 - x2360 - mj * (x416 * x2021 + x419 * x2022);
-    du[102usize] = -(x2361 + x2362 + mj * (x416 * x2039 - x418 * x2041 - x175 * x2040));
-    du[103usize] = x2363 + x2364 - mj * (x416 * x2067 - x418 * x2070 + x175 * x2069);
-    du[104usize] = 0.0;
-    du[105usize] = 0.0;
-    du[106usize] = 0.0;
-    du[107usize] = -(x2365 - x2366 + mj * (x175 * x2092 - x416 * x2090 + x418 * x2093));
-    du[108usize] = c10 * damping_factor - x2367 + x2368
-        - mj * (x416 * x2098 - x175 * x2100 + x418 * x2101);
-    du[109usize] = -(x2369 + x2370 - mj * (x416 * x2105 + x418 * x2107 - x175 * x2106));
-    du[110usize] = 0.0;
-    du[111usize] = 0.0;
-    du[112usize] = x2190 + x2191 - x2192 - x2193 - x2194
-        + (x429 * x2022 - x423 * x2021) * pr25;
-    du[113usize] = -(x2249 + x2250 + x2251 - x2252 - x2253
-        + (x427 * x2041 - x2040 * pr0 + x423 * x2039) * pr25);
-    du[114usize] = x2291 + x2292 - x2293 - x2294 + x2295
-        - (x423 * x2067 + x2069 * pr0 + x427 * x2070) * pr25;
-    du[115usize] = 0.0;
-    du[116usize] = 0.0;
-    du[117usize] = 0.0;
-    du[118usize] = -(x2331 + x2332 + x2333 - x2334 - x2335
-        + (x2092 * pr0 - x427 * x2093 - x423 * x2090) * pr25);
-    du[119usize] = -(x2331 + x2333 - x2334 + x2340 - x2341
-        - (x2100 * pr0 - x423 * x2098 + x427 * x2101) * pr25);
-    du[120usize] = c11 * damping_factor - pr153
-        + (x423 * x2105 - x427 * x2107 - x2106 * pr0) * pr25;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = 0.0;
-    dr[8usize] = 0.0;
-    dr[9usize] = 0.0;
-    dr[10usize] = -1.0;
-    dr[11usize] = 0.0;
-    dr[12usize] = 0.0;
-    dr[13usize] = 0.0;
-    dr[14usize] = 0.0;
-    dr[15usize] = 0.0;
-    dr[16usize] = 0.0;
-    dr[17usize] = -(x0 * x307 - x310 * pr15);
-    dr[18usize] = 0.0;
-    dr[19usize] = 0.0;
-    dr[20usize] = 0.0;
-    dr[21usize] = -1.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = 0.0;
-    dr[24usize] = -(x310 * pr71);
-    dr[25usize] = 0.0;
-    dr[26usize] = 0.0;
-    dr[27usize] = 0.0;
-    dr[28usize] = 0.0;
-    dr[29usize] = 0.0;
-    dr[30usize] = 0.0;
-    dr[31usize] = -(d5_lateral * x99 - d4_lateral * x101);
-    dr[32usize] = 0.0;
-    dr[33usize] = 0.0;
-    dr[34usize] = 0.0;
-    dr[35usize] = 0.0;
-    dr[36usize] = -1.0;
-    dr[37usize] = 0.0;
-    dr[38usize] = 0.0;
-    dr[39usize] = 0.0;
-    dr[40usize] = 0.0;
-    dr[41usize] = 0.0;
-    dr[42usize] = 0.0;
-    dr[43usize] = 0.0;
-    dr[44usize] = -1.0;
-    dr[45usize] = 0.0;
-    dr[46usize] = 0.0;
-    dr[47usize] = 0.0;
-    dr[48usize] = 0.0;
-    dr[49usize] = 0.0;
-    dr[50usize] = 0.0;
-    dr[51usize] = 0.0;
-    dr[52usize] = 0.0;
-    dr[53usize] = 0.0;
-    dr[54usize] = 0.0;
-    dr[55usize] = 0.0;
-    dr[56usize] = 0.0;
-    dr[57usize] = 0.0;
-    dr[58usize] = 0.0;
-    dr[59usize] = 0.0;
-    dr[60usize] = -1.0;
-    dr[61usize] = 0.0;
-    dr[62usize] = 0.0;
-    dr[63usize] = 0.0;
-    dr[64usize] = 0.0;
-    dr[65usize] = 0.0;
-    dr[66usize] = 0.0;
-    dr[67usize] = 0.0;
-    dr[68usize] = -1.0;
-    dr[69usize] = 0.0;
-    dr[70usize] = 0.0;
-    dr[71usize] = 0.0;
-    dr[72usize] = 0.0;
-    dr[73usize] = 0.0;
-    dr[74usize] = 0.0;
-    dr[75usize] = 0.0;
-    dr[76usize] = -1.0;
+    // dR/du[6][7]
+    du[73] = x2230;
+    // dR/du[7][2]
+    du[79] = x2274;
+    // dR/du[7][3]
+    du[80] = x2277;
+    // dR/du[7][4]
+    du[81] = -pr275;
+    // dR/du[7][6]
+    du[83] = -pr274;
+    // dR/du[8][2]
+    du[90] = x2090 + x2091 - x2092 + x2093 + x2094 - mj * (x369 * x1947 - x365 * x1946)
+        + x2283 - x2284 - (x1944 * pr2 + x362 * x1945) * pr17;
+    // dR/du[8][3]
+    du[91] = x2149 - x2150 + x2151 - x2152 - x2153
+        + (x1960 * pr120 + x1962 * pr5 - x27 * x1961) * pr17 - x2285 - x2286
+        + mj * (x368 * x1966 + x365 * x1964 + x150 * x1965);
+    // dR/du[8][4]
+    du[92] = x2196 + x2197 - x2198 + x2199 + x2200
+        + mj * (x365 * x1992 - x150 * x1994 + x368 * x1995) + x2287 + x2288
+        + (x1987 * pr5 + x27 * x1986 + x1984 * pr2) * pr17;
+    // dR/du[8][8]
+    du[96] = d5_flexible_rider.powi(2) * x27.powi(2) * pr214 + ih31 * x2232 - x2289
+        + x2290 + (x2008 * pr80 - x2007 * pr114 + x2006 * pr60) * pr17
+        - mj * (x150 * x2017 + x368 * x2018 + x365 * x2015);
+    // dR/du[8][9]
+    du[97] = mj * (x365 * x2023 + x150 * x2025 - x368 * x2026) - x2291 + x2292;
+    // dR/du[8][10]
+    du[98] = -(mj * (x365 * x2030 - x368 * x2032 + x150 * x2031) + x2293 + x2294);
+    // dR/du[9][2]
+    du[101] = x2283 - x2284 - mj * (x373 * x1946 + x376 * x1947);
+    // dR/du[9][3]
+    du[102] = -(x2285 + x2286 + mj * (x373 * x1964 - x375 * x1966 - x157 * x1965));
+    // dR/du[9][4]
+    du[103] = x2287 + x2288 - mj * (x373 * x1992 - x375 * x1995 + x157 * x1994);
+    // dR/du[9][8]
+    du[107] = -(x2289 - x2290 + mj * (x157 * x2017 - x373 * x2015 + x375 * x2018));
+    // dR/du[9][9]
+    du[108] = c10 * damping_factor - x2291 + x2292
+        - mj * (x373 * x2023 - x157 * x2025 + x375 * x2026);
+    // dR/du[9][10]
+    du[109] = -(x2293 + x2294 - mj * (x373 * x2030 + x375 * x2032 - x157 * x2031));
+    // dR/du[10][2]
+    du[112] = x2114 + x2115 - x2116 - x2117 - x2118
+        + (x386 * x1947 - x380 * x1946) * pr25;
+    // dR/du[10][3]
+    du[113] = -(x2173 + x2174 + x2175 - x2176 - x2177
+        + (x384 * x1966 - x1965 * pr0 + x380 * x1964) * pr25);
+    // dR/du[10][4]
+    du[114] = x2215 + x2216 - x2217 - x2218 + x2219
+        - (x380 * x1992 + x1994 * pr0 + x384 * x1995) * pr25;
+    // dR/du[10][8]
+    du[118] = -(x2255 + x2256 + x2257 - x2258 - x2259
+        + (x2017 * pr0 - x384 * x2018 - x380 * x2015) * pr25);
+    // dR/du[10][9]
+    du[119] = -(x2255 + x2257 - x2258 + x2264 - x2265
+        - (x2025 * pr0 - x380 * x2023 + x384 * x2026) * pr25);
+    // dR/du[10][10]
+    du[120] = c11 * damping_factor - pr153
+        + (x380 * x2030 - x384 * x2032 - x2031 * pr0) * pr25;
+    *dr = [0.0; 77];
+    // dR/dr[1][3]
+    dr[10] = -1.0;
+    // dR/dr[2][3]
+    dr[17] = -(x0 * x270 - x273 * pr15);
+    // dR/dr[3][0]
+    dr[21] = -1.0;
+    // dR/dr[3][3]
+    dr[24] = -(x273 * pr71);
+    // dR/dr[4][3]
+    dr[31] = -(d5_lateral * x85 - d4_lateral * x87);
+    // dR/dr[5][1]
+    dr[36] = -1.0;
+    // dR/dr[6][2]
+    dr[44] = -1.0;
+    // dR/dr[8][4]
+    dr[60] = -1.0;
+    // dR/dr[9][5]
+    dr[68] = -1.0;
+    // dR/dr[10][6]
+    dr[76] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -8579,24 +8250,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 55usize],
+    dq: &mut [f64; 55],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -8614,208 +8285,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 55];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = x20;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = x33;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[13] = x17;
+    // d(Bu)/dq[2][2]
+    dq[24] = x30;
+    // d(Bu)/dq[3][2]
+    dq[35] = x17;
     let pr9 = u8 * rf;
-    dq[36usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[36] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[37usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[37] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[38usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[39usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[39] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[46] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[47usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[47] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[48usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[48] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[49usize] = 0.0;
-    dq[50usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[50] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -8824,32 +8458,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 55usize],
-    du: &mut [f64; 55usize],
+    dq: &mut [f64; 55],
+    du: &mut [f64; 55],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -8867,661 +8501,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = x25 * pr2;
+    let x88 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x89 = pr0 * pr11;
+    let x90 = x6 * pr2;
+    let x91 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x92 = pr0 * pr4;
+    let x93 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x42 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x94 = -pr51;
+    let x95 = x11.powi(2) * ir0;
+    let x96 = x36 * pr11;
+    let x97 = x90 + x91;
+    let x98 = pr4 * pr39 - x3 * x97;
+    let x99 = pr65 - pr69;
+    let x100 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x101 = u7 * x8;
+    let x102 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x103 = pr78 * ir0.powi(3);
+    let x104 = x95 - x102 - x103;
+    let x105 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x106 = pr10 * ir0.powi(3);
+    let x107 = x105 + x106;
+    let x108 = x89 - x2 * x99;
+    let x109 = x3 * x33;
+    let x110 = x11.powi(2) * ir0.powi(3);
+    let x111 = ir0 + x110;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x112 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x60 + x123 + x124;
-    let x126 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x58 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x113 = pr73 * ir0.powi(3);
+    let x114 = x52 + x112 + x113;
+    let x115 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x116 = pr18 * ir0.powi(3);
+    let x117 = x115 + x116;
+    let x118 = x50 - x7 * x117;
+    let x119 = pr61 - rf * x118;
+    let x120 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x107 * pr6;
+    let x121 = x5 * pr32;
+    let x122 = x27
         + x4
-            * (x120
+            * (x109
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x134 = x4 * (d1 + x21 + (x55 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+                    * (2.0 * x105 + 5.0 * x106 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x123 = x4 * (d1 + pr60 + (x47 + x111 * pr67) * pr6);
+    let x124 = pr59 + x123;
+    let x125 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x112 + 5.0 * x113 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x126 = x6 * x117;
+    let x127 = x7 * x11 * ir0;
+    let x128 = x126 + x127;
+    let x129 = pr60 + rf * x128;
+    let x130 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2) * x111;
+    let x131 = d2 + x2 * pr28 * pr30;
+    let x132 = pr61
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x115 + 5.0 * x116 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x107;
+    let x133 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x134 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x59;
-    let x148 = x8 * ir0;
+    let x135 = x6 * x111 - pr62 * ir0.powi(3);
+    let x136 = x5 * x51;
+    let x137 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x43;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x138 = pr66 * ir0.powi(3) - x137 - pr31 * ir0.powi(3);
+    let x139 = x11 * pr8 * ir0;
+    let x140 = x3 * pr1 * ir0.powi(3);
+    let x141 = x126 + x127 - x140;
+    let x142 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x143 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x144 = x137 + x10 * pr1 * ir0.powi(3);
+    let x145 = d2 * pr4;
+    let x146 = 2.0 * u4 + 2.0 * pr36;
+    let x147 = 2.0 * x90 + 2.0 * x91;
+    let x148 = 2.0 * pr65 - 2.0 * pr69;
+    let x149 = x2 * (x100 * pr0 + 2.0 * (pr2 * pr12)) + x148 * pr11;
+    let x150 = x14 * pr4;
+    let x151 = 2.0 * x16 - 2.0 * x17;
+    let x152 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x153 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x154 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x155 = x7 * x154 + x107 * pr12;
+    let x156 = pr45 * ir0.powi(3);
+    let x157 = pr76 * ir0.powi(5);
+    let x158 = pr82 * ir0.powi(3);
+    let x159 = u4 * ir0 - x156 - 3.0 * x157 + x158;
+    let x160 = x6 * x154;
+    let x161 = u4 * pr3 * ir0.powi(3);
+    let x162 = pr14 * ir0.powi(3);
+    let x163 = x161 + x162;
+    let x164 = x107 * pr27;
+    let x165 = x3 * x99;
+    let x166 = x92 + x165;
+    let x167 = 3.0 * x162 + 3.0 * (pr15 * ir0.powi(5));
+    let x168 = x111 * pr12 + x7 * x167;
+    let x169 = x108 * ir0;
+    let x170 = x11.powi(2) * x108 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x54 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x171 = x168 * pr37 - x169 - x170;
+    let x172 = x46 * ir0.powi(3);
+    let x173 = pr5 * ir0.powi(5);
+    let x174 = x172 + 3.0 * x173;
+    let x175 = x6 * x167;
+    let x176 = x111 * pr27;
+    let x177 = u3 * x154;
+    let x178 = x156 + 3.0 * x157 - x158;
+    let x179 = u8 * x178;
+    let x180 = u8d * pr3 * ir0.powi(3);
+    let x181 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x54 * pr1 * ir0.powi(3i32);
-    let x197 = x51 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x54;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x182 = x169 + x170 + pr53 * ir0;
+    let pr47 = x11 * x108;
+    let x183 = pr47 * ir0.powi(3);
+    let x184 = x83 + x183;
+    let x185 = x46 * pr1 * ir0.powi(3);
+    let x186 = x44 * ir0;
+    let x187 = x9 * pr15 * ir0.powi(5);
+    let x188 = x11.powi(2) * x44 * ir0.powi(3);
+    let x189 = pr56 * ir0 + 3.0 * x185 + x186 + 3.0 * x187 + x188;
+    let x190 = x63 + x64 - u7 * x117;
+    let x191 = x7 * x189 - x6 * x190;
+    let x192 = x31 + rf * x191;
+    let pr71 = x9 * x46;
+    let x193 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x48 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x194 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x195 = x193 + 3.0 * x194 + pr79 * ir0.powi(3);
+    let x196 = x7 * x190;
+    let x197 = x6 * x189;
+    let x198 = x8 * pr14 * ir0.powi(3);
+    let x199 = x41 * ir0;
+    let x200 = u3 * x107;
+    let x201 = u8 * pr3 * ir0.powi(3);
+    let x202 = x200 + x201;
+    let x203 = pr71 * ir0;
+    let x204 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let pr33 = x107 * pr13;
+    let x205 = u5 * pr33;
+    let x206 = u8 * x11 * ir0.powi(3) + u3 * x111;
     let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x45 - x7 * x157;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x157;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let x207 = x25 * pr19;
+    let x208 = u3 * x118;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x129 + x119 * pr16;
+    let x211 = 2.0 * x38 - x7 * x146;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x146;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x89 - x2 * x148;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x111 * pr100));
+    let x218 = x63 + x64 + u4 * x107;
+    *dq = [0.0; 55];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x101)) + u5d * x122 + u7d * x125
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x95 - 2.0 * x102 - 5.0 * x103 - x110
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x120
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x96 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+    let pr92 = x46 * x108;
+    let pr98 = x108 * pr5;
+    let pr83 = x11 * x149;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x132 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x108 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x149 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x150 - x151 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x100 * pr39) + x147 * pr11) + u4d * x122
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x110 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x136 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x125 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = x163;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = x164;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = x163;
-    let pr57 = rf * x166;
-    dq[36usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+                    * (2.0 * x95 - x110 + x120 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[13] = x152;
+    // d(Ba+b)/dq[2][2]
+    dq[24] = x153;
+    // d(Ba+b)/dq[3][2]
+    dq[35] = x152;
+    let pr57 = rf * x155;
+    // d(Ba+b)/dq[3][3]
+    dq[36] = rf
+        * (u7 * (x4 * (x3 * x159 + x160 - x164 - x2 * x163) - x133 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x49 - rf * x115) + u7d * x144 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x143
+            - u5 * (x2 * x159 + x3 * x163)) + u3 * (x96 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x121 + rf * x130)
+        + u3d * (x15 - x42 - rf * x104) + u7d * x133 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[37usize] = x96
+    let pr54 = u5 * x171;
+    // d(Ba+b)/dq[3][4]
+    dq[37] = x88
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
-                - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
-    dq[38usize] = 0.0;
-    let pr64 = x4 * x130;
+                            * (x4 * (x175 - x11 * pr4 * ir0.powi(3) - x3 * x174 - x176)
+                                - x135 * pr2) + x177
+                            + u5 * (x2 * x174 - x11 * pr11 * ir0.powi(3)) + x179 + x180)
+                        - x3 * x181) + u7 * (x3 * x184 - x6 * x182))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x108 * pr3 * ir0.powi(3) + x166 * ir0)
+                - u3 * (x10 * x108 * ir0 + x108 * pr10 * ir0.powi(3) + x11 * x166 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x131)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x107) * pr6 + x109))
+        + u7d * (x5 * pr61 + rf * (x135 * pr40 + x136)) - u3 * (d3 * x98 + x150);
+    let pr64 = x4 * x119;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x119;
     let pr63 = x4 * u7d;
-    dq[39usize] = rf
-        * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+    // d(Ba+b)/dq[3][6]
+    dq[39] = rf
+        * (u7 * (x4 * (x3 * x195 + pr1 * pr4 * ir0.powi(3) - x196 - x197) + x141 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x195) - u8d * x144
             - u8
-                * (x209 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x198 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x199 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = x164;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x97 + u3 * x61) + u5.powi(2) * pr64 + x192 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x114)
+        - (pr60 + rf * x141) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[46] = x153;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[47usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[47] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x202 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x203 - x8 * x61 * ir0 - x204
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x178) + x7 * (x4 * (x177 + x179 + x180) - x202 * pr2) - u4 * x178)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x121)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x134)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x160 - x164) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x88 - u5 * (d2 * pr16 - x87)
+                - (x5 * x155 + x107 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x205));
+    let pr49 = x111 * pr13;
     let pr101 = pr4 * pr49;
-    dq[48usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[48] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x206 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x174 + u3 * x167))
+                        + u4 * x174
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x198 + x199 - x4 * (pr53 * ir0.powi(3) - x6 * x206)
+                                - x5 * x174 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x182 + u8 * x184)
+                + x5 * x181)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x162 - x65 * pr8) - x11 * x98 * ir0 + x8 * x108 * ir0
+                    + x108 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x183))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x145 + x207) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x87 - x6 * pr101 - rf * x4.powi(2) * pr50) + x124 * pr11)
+        + (x92 + x165 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x182 - x4 * (x63 + x64 + x2 * (x5 * x168 + x111 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x138 * pr7 - x139)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x111 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x131)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x123 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x68 * pr2 + ((x175 - x176) * pr38 - x6 * (x169 + x170)) * pr26
                 + pr13 * pr54));
-    dq[49usize] = 0.0;
-    dq[50usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[50] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x128) + x5 * x195 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x192
+                * (x6 * x181
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x195
+                            + u3 * (3.0 * x185 + x186 + 3.0 * x187 + x188))) + u4 * x195
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x32 - rf * (x196 + x197)) + u4.powi(2) * pr29 + x119 * pr20
+                - x4 * (u5 * x192 + u5d * x119))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x129)
+        - u7d * (d3 * x8 - rf * x142) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x110);
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x191 - x118 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x99);
+    *du = [0.0; 55];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = x103;
-    du[12usize] = x104;
-    du[13usize] = x28;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = x105;
-    du[23usize] = x103;
-    du[24usize] = -x41;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 0.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = x103;
-    du[34usize] = x104;
-    du[35usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x156 - 6.0 * x157
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x172 - 6.0 * x173
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x147) - x151 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x193 + 6.0 * x194 - 4.0 * x203 - 10.0 * x204
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[11] = x93;
+    // d(Ba+b)/du[1][1]
+    du[12] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[13] = x24;
+    // d(Ba+b)/du[2][0]
+    du[22] = x94;
+    // d(Ba+b)/du[2][1]
+    du[23] = x93;
+    // d(Ba+b)/du[2][2]
+    du[24] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[33] = x93;
+    // d(Ba+b)/du[3][1]
+    du[34] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[35] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[36usize] = u3 * (x17 - x49)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[37usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[36] = u3 * (x15 - x42) - rf * (u3 * x104 + u5 * x130 + u8 * x143 - x133 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[37] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x59 * pr36));
-    du[38usize] = 0.0;
-    du[39usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
-    du[40usize] = rf * (x84 - x85);
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = x105;
-    du[45usize] = x103;
-    du[46usize] = -(x24 + x25 + x95 - x4 * x89);
-    du[47usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
-    du[48usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x200 + x201 + x11 * pr9 * ir0.powi(3) + x135 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[39] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x126 + 2.0 * x127 - x140)) + u3 * x114
+            + u8 * x144 - u5 * (x136 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x119 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[40] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[44] = x94;
+    // d(Ba+b)/du[4][1]
+    du[45] = x93;
+    // d(Ba+b)/du[4][2]
+    du[46] = -(x20 + x21 + x87 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[47] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x205 + rf * (x71 - x6 * x218))
+        + rf * (x161 + x162 - x202 * pr0 + u7 * x134));
+    // d(Ba+b)/du[4][4]
+    du[48] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
-    du[49usize] = 0.0;
-    du[50usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[51usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
+            * ((u7 * x138 + u4 * x11 * ir0.powi(3) - x206 * pr0) * pr7
+                + u7 * (ir0 - x139)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x124 * pr4 - pr8 * pr101
+        - x5 * (x145 - 2.0 * x207 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[50] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x142) + d3 * (x59 + x60 + x101 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[51] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 2774 operations.
 #[inline(never)]
@@ -9532,93 +9107,93 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 121usize],
-    k_u: &mut [f64; 121usize],
-    r_q: &mut [f64; 121usize],
-    r_u: &mut [f64; 121usize],
-    r_r: &mut [f64; 77usize],
-    g_q: &mut [f64; 55usize],
-    c_q: &mut [f64; 55usize],
-    c_u: &mut [f64; 55usize],
+    k_q: &mut [f64; 121],
+    k_u: &mut [f64; 121],
+    r_q: &mut [f64; 121],
+    r_u: &mut [f64; 121],
+    r_r: &mut [f64; 77],
+    g_q: &mut [f64; 55],
+    c_q: &mut [f64; 55],
+    c_u: &mut [f64; 55],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5_lateral = p[27usize];
-    let fcl = r[3usize];
-    let lam_ = p[28usize];
-    let d4_flexible_rider = p[29usize];
-    let d5_flexible_rider = p[30usize];
-    let l5 = p[31usize];
-    let l6 = p[32usize];
-    let l7 = p[33usize];
-    let l8 = p[34usize];
-    let mh = p[35usize];
-    let mj = p[36usize];
-    let ih11 = p[37usize];
-    let ih22 = p[38usize];
-    let ih33 = p[39usize];
-    let ih31 = p[40usize];
-    let ij11 = p[41usize];
-    let ij22 = p[42usize];
-    let ij33 = p[43usize];
-    let ij31 = p[44usize];
-    let k9 = p[45usize];
-    let c9 = p[46usize];
-    let k10 = p[47usize];
-    let c10 = p[48usize];
-    let k11 = p[49usize];
-    let c11 = p[50usize];
-    let stiffness_factor = p[51usize];
-    let damping_factor = p[52usize];
-    let bfr01 = p[53usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let u10d = a[9usize];
-    let u11d = a[10usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5_lateral = p[27];
+    let fcl = r[3];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih22 = p[38];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij22 = p[42];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let k9 = p[45];
+    let c9 = p[46];
+    let k10 = p[47];
+    let c10 = p[48];
+    let k11 = p[49];
+    let c11 = p[50];
+    let stiffness_factor = p[51];
+    let damping_factor = p[52];
+    let bfr01 = p[53];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let u10d = a[9];
+    let u11d = a[10];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -9649,7 +9224,7 @@ pub fn upright_jacobians(
     let x26 = l1 * x1;
     let x27 = x25 - x26;
     let x28 = rr - x25 + x26;
-    let x29 = x24.powi(2i32);
+    let x29 = x24.powi(2);
     let x30 = l4 * x1;
     let x31 = l4 * x0;
     let x32 = d2 + l4;
@@ -9659,1498 +9234,1090 @@ pub fn upright_jacobians(
     let pr9 = u5 * x1;
     let x36 = d2 * pr9;
     let pr59 = bfr01 * x20;
-    let x37 = pr59;
-    let x38 = ic11 * x0;
-    let x39 = ic31 * x1;
-    let x40 = ic31 * x0;
-    let x41 = ic33 * x1;
-    let x42 = ie31 * x1;
-    let x43 = ie33 * x1;
-    let x44 = ih11 * x8;
-    let x45 = ih31 * x8;
-    let x46 = x0 * d4_lateral + x1 * d5_lateral;
-    let x47 = x0 * d5_lateral;
-    let x48 = x1 * d4_lateral;
+    let x37 = ic11 * x0;
+    let x38 = ic31 * x1;
+    let x39 = ic31 * x0;
+    let x40 = ic33 * x1;
+    let x41 = ie31 * x1;
+    let x42 = ie33 * x1;
+    let x43 = ih11 * x8;
+    let x44 = ih31 * x8;
+    let x45 = x0 * d4_lateral + x1 * d5_lateral;
+    let x46 = x0 * d5_lateral;
+    let x47 = x1 * d4_lateral;
     let pr89 = mc * x27;
-    let x49 = pr89;
     let pr52 = mc * x24;
-    let x50 = pr52;
-    let x51 = fcl * x46;
-    let x52 = bfr01 - 1.0;
-    let x53 = ic33 * x0;
-    let x54 = ic11 * x1;
-    let x55 = ie33 + if11;
-    let x56 = l6 * x8;
-    let x57 = u5.powi(2i32) * x27;
-    let x58 = x32 * pr13;
-    let x59 = x32 * pr9;
+    let x48 = fcl * x45;
+    let x49 = bfr01 - 1.0;
+    let x50 = ic33 * x0;
+    let x51 = ic11 * x1;
+    let x52 = ie33 + if11;
+    let x53 = l6 * x8;
+    let x54 = u5.powi(2) * x27;
+    let x55 = x32 * pr13;
+    let x56 = x32 * pr9;
     let pr5 = u5 * x8;
-    let x60 = l5 * pr5;
+    let x57 = l5 * pr5;
     let pr7 = u5 * x11;
-    let x61 = l5 * pr7;
-    let x62 = if22 * u8d;
-    let x63 = ie31 * x0;
-    let x64 = ie33 * x0;
-    let x65 = ih11 * x11;
-    let x66 = ih31 * x11;
-    let x67 = ie11 * x0;
-    let x68 = x5 * x8;
-    let x69 = x4 * x8;
-    let x70 = l3 * x0;
-    let x71 = l3 * x1;
-    let x72 = l6 * x5;
-    let x73 = l6 * x4;
-    let x74 = l6 * x11;
-    let x75 = l7 * x4;
-    let x76 = l8 * x5;
-    let x77 = l7 * x5;
-    let x78 = l8 * x4;
-    let x79 = l7 * x11;
-    let x80 = l8 * x8;
-    let x81 = l7 * x8;
-    let x82 = l8 * x11;
-    let x83 = x12 - x16 + x74;
-    let x84 = d5_flexible_rider * x11;
-    let x85 = x74 + x11 * x20 - x84;
-    let x86 = bfr01 * x85;
-    let x87 = x12 - x81 + x82 + x84 + x86;
-    let x88 = rr - x13 - x17 - x56;
-    let x89 = d5_flexible_rider * x8;
-    let x90 = x56 + x8 * x20 - x89;
-    let x91 = bfr01 * x90;
-    let x92 = rr - x13 - x79 - x80 - x89 - x91;
-    let x93 = d1 + d3 + l3;
-    let x94 = x1 * x93;
-    let x95 = x34 - x94;
-    let x96 = x0 * x93;
-    let x97 = x35 + x96;
-    let x98 = d1 + d3;
-    let x99 = x1 * x98;
-    let x100 = x3 - x99;
-    let x101 = x0 * x98;
-    let x102 = x2 + x101;
-    let x103 = x15 + x19 + x73;
-    let x104 = x14 - x18 + x72;
+    let x58 = l5 * pr7;
+    let x59 = if22 * u8d;
+    let x60 = ie31 * x0;
+    let x61 = ie33 * x0;
+    let x62 = ih11 * x11;
+    let x63 = ih31 * x11;
+    let x64 = ie11 * x0;
+    let x65 = x5 * x8;
+    let x66 = x4 * x8;
+    let x67 = l3 * x0;
+    let x68 = l3 * x1;
+    let x69 = l6 * x5;
+    let x70 = l6 * x4;
+    let x71 = l6 * x11;
+    let x72 = l7 * x4;
+    let x73 = l8 * x5;
+    let x74 = l7 * x5;
+    let x75 = l8 * x4;
+    let x76 = l7 * x11;
+    let x77 = l8 * x8;
+    let x78 = l7 * x8;
+    let x79 = l8 * x11;
+    let x80 = x12 - x16 + x71;
+    let x81 = d5_flexible_rider * x11;
+    let x82 = x71 + x11 * x20 - x81;
+    let x83 = bfr01 * x82;
+    let x84 = x12 - x78 + x79 + x81 + x83;
+    let x85 = rr - x13 - x17 - x53;
+    let x86 = d5_flexible_rider * x8;
+    let x87 = x53 + x8 * x20 - x86;
+    let x88 = bfr01 * x87;
+    let x89 = rr - x13 - x76 - x77 - x86 - x88;
+    let x90 = d1 + d3 + l3;
+    let x91 = x1 * x90;
+    let x92 = x34 - x91;
+    let x93 = x0 * x90;
+    let x94 = x35 + x93;
+    let x95 = d1 + d3;
+    let x96 = x1 * x95;
+    let x97 = x3 - x96;
+    let x98 = x0 * x95;
+    let x99 = x2 + x98;
+    let x100 = x15 + x19 + x70;
+    let x101 = x14 - x18 + x69;
     let pr39 = me * x33;
     let pr18 = d3 * mf;
-    let x105 = pr39 + pr18;
-    let x106 = d5_flexible_rider + l8;
+    let x102 = pr39 + pr18;
+    let x103 = d5_flexible_rider + l8;
     let pr2 = l6 * mh;
-    let pr8 = mj * x106;
-    let x107 = pr2 + pr8;
-    let x108 = l8 + x37;
-    let x109 = x13 + x17 + x56;
-    let x110 = x13 + x79 + x80 + x89 + x91;
-    let pr21 = me * x97;
-    let x111 = pr21;
-    let pr26 = mf * x102;
-    let x112 = pr26;
-    let x113 = x11 * pr2 + x11 * pr8;
-    let x114 = x82 + x11 * pr59;
-    let x115 = x80 + x8 * pr59;
-    let x116 = me * x95;
-    let x117 = mf * x100;
-    let x118 = u5 + u8;
+    let pr8 = mj * x103;
+    let x104 = pr2 + pr8;
+    let x105 = l8 + pr59;
+    let x106 = x13 + x17 + x53;
+    let x107 = x13 + x76 + x77 + x86 + x88;
+    let pr21 = me * x94;
+    let pr26 = mf * x99;
+    let x108 = x11 * pr2 + x11 * pr8;
+    let x109 = x79 + x11 * pr59;
+    let x110 = x77 + x8 * pr59;
+    let x111 = me * x92;
+    let x112 = mf * x97;
+    let x113 = u5 + u8;
     let pr4 = u3 * x11;
-    let x119 = pr4;
     let pr1 = u3 * x8;
-    let x120 = pr1;
-    let x121 = ie11 * x1;
-    let x122 = x63 - x121;
-    let x123 = x42 - x64;
-    let x124 = x45 + x65;
-    let x125 = ih33 * x8;
-    let x126 = x66 + x125;
-    let x127 = ij11 * x11;
-    let x128 = ij31 * x8;
-    let x129 = x127 + x128;
-    let x130 = ij31 * x11;
-    let x131 = ij33 * x8;
-    let x132 = x130 + x131;
-    let x133 = x27 * x28;
-    let x134 = fcl * (x47 - x48);
-    let x135 = x42 + x67;
-    let x136 = x8 * x124;
-    let x137 = x44 - x66;
-    let x138 = x11 * x137;
-    let x139 = ih33 * x11;
-    let x140 = x45 - x139;
-    let x141 = x8 * x140;
-    let x142 = x8 * x129;
-    let x143 = ij11 * x8;
-    let x144 = x130 - x143;
-    let x145 = ij33 * x11;
-    let x146 = x128 - x145;
-    let x147 = x8 * x146;
-    let x148 = x27 * pr52;
-    let x149 = x11 * x126;
-    let x150 = x11 * x144;
-    let x151 = x11 * x132;
-    let x152 = x8 * x137;
-    let x153 = x11 * x140;
-    let x154 = x8 * x144;
-    let x155 = x11 * x146;
-    let x156 = x44 - x66 - x130 + x143 + x110 * pr8 + x109 * pr2;
-    let pr14 = mj * x108;
-    let x157 = x130 - x143 - x110 * pr14;
-    let x158 = x95 * pr39;
-    let x159 = x100 * pr18;
-    let x160 = d3 - rf * x1;
-    let x161 = u5.powi(2i32) * ij31;
-    let x162 = u1d * x107;
-    let x163 = ih22 * x8;
-    let x164 = ij22 * x8;
+    let x114 = ie11 * x1;
+    let x115 = x60 - x114;
+    let x116 = x41 - x61;
+    let x117 = x44 + x62;
+    let x118 = ih33 * x8;
+    let x119 = x63 + x118;
+    let x120 = ij11 * x11;
+    let x121 = ij31 * x8;
+    let x122 = x120 + x121;
+    let x123 = ij31 * x11;
+    let x124 = ij33 * x8;
+    let x125 = x123 + x124;
+    let x126 = x27 * x28;
+    let x127 = fcl * (x46 - x47);
+    let x128 = x41 + x64;
+    let x129 = x8 * x117;
+    let x130 = x43 - x63;
+    let x131 = x11 * x130;
+    let x132 = ih33 * x11;
+    let x133 = x44 - x132;
+    let x134 = x8 * x133;
+    let x135 = x8 * x122;
+    let x136 = ij11 * x8;
+    let x137 = x123 - x136;
+    let x138 = ij33 * x11;
+    let x139 = x121 - x138;
+    let x140 = x8 * x139;
+    let x141 = x27 * pr52;
+    let x142 = x11 * x119;
+    let x143 = x11 * x137;
+    let x144 = x11 * x125;
+    let x145 = x8 * x130;
+    let x146 = x11 * x133;
+    let x147 = x8 * x137;
+    let x148 = x11 * x139;
+    let x149 = x43 - x63 - x123 + x136 + x107 * pr8 + x106 * pr2;
+    let pr14 = mj * x105;
+    let x150 = x123 - x136 - x107 * pr14;
+    let x151 = x92 * pr39;
+    let x152 = x97 * pr18;
+    let x153 = d3 - rf * x1;
+    let x154 = u5.powi(2) * ij31;
+    let x155 = u1d * x104;
+    let x156 = ih22 * x8;
+    let x157 = ij22 * x8;
     let pr95 = ij22 * x11;
-    let x165 = pr95;
-    let x166 = x45 + x65 + x127 + x128 + x87 * pr8 + x83 * pr2;
-    let x167 = x127 + x128 + x87 * pr14;
-    let x168 = x33 * pr21;
-    let x169 = x102 * pr18;
-    let pr100 = lam_1 * x160;
-    let x170 = pr100;
+    let x158 = x44 + x62 + x120 + x121 + x84 * pr8 + x80 * pr2;
+    let x159 = x120 + x121 + x84 * pr14;
+    let x160 = x33 * pr21;
+    let x161 = x99 * pr18;
+    let pr100 = lam_1 * x153;
     let pr94 = ih22 * x11;
-    let x171 = pr94;
-    let x172 = lam_5 * x102;
+    let x162 = lam_5 * x99;
     let pr37 = rf * x0;
-    let x173 = lam_5 * pr37;
-    let x174 = x93 * pr9;
-    let x175 = x93 * pr13;
-    let x176 = x98 * pr9;
-    let pr43 = u3 * x100;
-    let x177 = pr43;
-    let x178 = x98 * pr13;
+    let x163 = lam_5 * pr37;
+    let x164 = x90 * pr9;
+    let x165 = x90 * pr13;
+    let x166 = x95 * pr9;
+    let pr43 = u3 * x97;
+    let x167 = x95 * pr13;
     let pr6 = u3 * mf;
     let pr38 = d3 * pr6;
-    let x179 = pr38;
     let pr46 = u3 * pr2;
-    let x180 = pr46;
-    let pr55 = if22 * x118;
-    let x181 = x0 * pr55;
-    let x182 = x5 * x11;
-    let x183 = x69 + x182;
-    let x184 = x4 * x11;
-    let x185 = x68 - x184;
-    let x186 = x124 * pr1;
-    let x187 = x126 * pr4;
-    let x188 = x129 * pr1;
-    let x189 = x132 * pr4;
-    let x190 = -u3;
-    let x191 = pr55;
-    let x192 = id22 * (u5 + u6);
-    let x193 = ih22 * pr1;
-    let x194 = ih22 * pr4;
-    let x195 = ij22 * pr1;
-    let x196 = ij22 * pr4;
-    let x197 = -u1;
-    let pr35 = u5 * x102;
-    let x198 = pr35;
-    let x199 = -(u3 * x160);
-    let x200 = u2d - u1 * u3;
-    let x201 = -(u1d + u2 * u3);
-    let x202 = 2.0 * x25 - 2.0 * x26;
-    let x203 = 2.0 * x22 + 2.0 * x23;
-    let x204 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
-    let x205 = 2.0 * d2 + 2.0 * l4;
-    let x206 = 2.0 * d3 + 2.0 * l3;
-    let pr0 = l7 * x52;
-    let x207 = l7 - pr0;
-    let x208 = x0 - x69 - x182;
-    let x209 = x1 - x68 + x184;
-    let x210 = l6 * pr5;
-    let x211 = x103 * pr13;
-    let x212 = x104 * pr9;
-    let x213 = x211 + x212;
-    let x214 = x61 + d4_flexible_rider * pr5 + x210 + x211 + x212;
-    let x215 = l7 * pr7;
-    let x216 = d4_flexible_rider + d5_flexible_rider;
-    let x217 = x4 * x216;
+    let pr55 = if22 * x113;
+    let x168 = x0 * pr55;
+    let x169 = x5 * x11;
+    let x170 = x66 + x169;
+    let x171 = x4 * x11;
+    let x172 = x65 - x171;
+    let x173 = x117 * pr1;
+    let x174 = x119 * pr4;
+    let x175 = x122 * pr1;
+    let x176 = x125 * pr4;
+    let x177 = -u3;
+    let x178 = id22 * (u5 + u6);
+    let x179 = ih22 * pr1;
+    let x180 = ih22 * pr4;
+    let x181 = ij22 * pr1;
+    let x182 = ij22 * pr4;
+    let x183 = -u1;
+    let pr35 = u5 * x99;
+    let x184 = -(u3 * x153);
+    let x185 = u2d - u1 * u3;
+    let x186 = -(u1d + u2 * u3);
+    let x187 = 2.0 * x25 - 2.0 * x26;
+    let x188 = 2.0 * x22 + 2.0 * x23;
+    let x189 = 2.0 * rr - 2.0 * x25 + 2.0 * x26;
+    let x190 = 2.0 * d2 + 2.0 * l4;
+    let x191 = 2.0 * d3 + 2.0 * l3;
+    let pr0 = l7 * x49;
+    let x192 = l7 - pr0;
+    let x193 = x0 - x66 - x169;
+    let x194 = x1 - x65 + x171;
+    let x195 = l6 * pr5;
+    let x196 = x100 * pr13;
+    let x197 = x101 * pr9;
+    let x198 = x196 + x197;
+    let x199 = x58 + d4_flexible_rider * pr5 + x195 + x196 + x197;
+    let x200 = l7 * pr7;
+    let x201 = d4_flexible_rider + d5_flexible_rider;
+    let x202 = x4 * x201;
     let pr83 = u5 * bfr01;
-    let x218 = (x73 + x4 * x20 - d5_flexible_rider * x4) * pr83;
-    let x219 = u5 * (x77 + x78 + x217) + x218;
-    let x220 = x5 * x216;
-    let x221 = (x72 + x5 * x20 - d5_flexible_rider * x5) * pr83;
-    let x222 = x221 - u5 * (x75 - x76 - x220);
-    let x223 = x0 * x219;
-    let x224 = x1 * x222;
-    let x225 = x223 + x224;
-    let x226 = u3 * (l8 * pr5 + x215 + x223 + x224 + x216 * pr5);
+    let x203 = (x70 + x4 * x20 - d5_flexible_rider * x4) * pr83;
+    let x204 = u5 * (x74 + x75 + x202) + x203;
+    let x205 = x5 * x201;
+    let x206 = (x69 + x5 * x20 - d5_flexible_rider * x5) * pr83;
+    let x207 = x206 - u5 * (x72 - x73 - x205);
+    let x208 = x0 * x204;
+    let x209 = x1 * x207;
+    let x210 = x208 + x209;
+    let x211 = u3 * (l8 * pr5 + x200 + x208 + x209 + x201 * pr5);
     let pr30 = u3 * bfr01;
-    let x227 = (x210 + x20 * pr5 - d5_flexible_rider * pr5) * pr30;
-    let x228 = x226 + x227;
-    let pr27 = mh * x83;
-    let pr22 = mj * x87;
-    let x229 = x50 - pr27 - pr22 + x111 + x112;
-    let x230 = rr - x34 + x94;
-    let x231 = rr - x3 + x99;
+    let x212 = (x195 + x20 * pr5 - d5_flexible_rider * pr5) * pr30;
+    let x213 = x211 + x212;
+    let pr27 = mh * x80;
+    let pr22 = mj * x84;
+    let x214 = pr52 - pr27 - pr22 + pr21 + pr26;
+    let x215 = rr - x34 + x91;
+    let x216 = rr - x3 + x96;
     let pr51 = rr * md;
-    let pr58 = mh * x88;
-    let pr28 = mj * x92;
-    let pr53 = me * x230;
-    let pr54 = mf * x231;
-    let x232 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
-    let x233 = x58 - x174;
-    let pr49 = u5 * x100;
-    let x234 = pr49;
-    let x235 = x58 - x174 + u5 * (x31 - x71) + x234;
-    let x236 = x21 - x176;
-    let x237 = x21 - x176 + x234;
-    let x238 = x59 + x175;
-    let x239 = x59 + x175 + x198 + u5 * (x30 + x70);
-    let x240 = x36 + x178;
-    let x241 = x36 + x178 + x198;
-    let x242 = l6 * pr7;
-    let x243 = x104 * pr13;
-    let x244 = x103 * pr9;
-    let x245 = x243 - x244;
-    let x246 = x60 - d4_flexible_rider * pr7 - x242 - x243 + x244;
-    let x247 = x0 * x222;
-    let x248 = x1 * x219;
-    let x249 = l7 * pr5;
-    let x250 = (x242 + x20 * pr7 - d5_flexible_rider * pr7) * pr30
-        + u3 * (x247 - x248 - x249 + l8 * pr7 + x216 * pr7);
+    let pr58 = mh * x85;
+    let pr28 = mj * x89;
+    let pr53 = me * x215;
+    let pr54 = mf * x216;
+    let x217 = mc * x28 + pr51 + pr58 + pr28 + pr53 + pr54;
+    let x218 = x55 - x164;
+    let pr49 = u5 * x97;
+    let x219 = x55 - x164 + u5 * (x31 - x68) + pr49;
+    let x220 = x21 - x166;
+    let x221 = x21 - x166 + pr49;
+    let x222 = x56 + x165;
+    let x223 = x56 + x165 + pr35 + u5 * (x30 + x67);
+    let x224 = x36 + x167;
+    let x225 = x36 + x167 + pr35;
+    let x226 = l6 * pr7;
+    let x227 = x101 * pr13;
+    let x228 = x100 * pr9;
+    let x229 = x227 - x228;
+    let x230 = x57 - d4_flexible_rider * pr7 - x226 - x227 + x228;
+    let x231 = x0 * x207;
+    let x232 = x1 * x204;
+    let x233 = l7 * pr5;
+    let x234 = (x226 + x20 * pr7 - d5_flexible_rider * pr7) * pr30
+        + u3 * (x231 - x232 - x233 + l8 * pr7 + x201 * pr7);
     let pr11 = u3 * mc;
     let pr34 = u5 * x24;
-    let x251 = pr11 * pr34;
+    let x235 = pr11 * pr34;
     let pr3 = u3 * me;
-    let x252 = x239 * pr3;
-    let x253 = x241 * pr6;
+    let x236 = x223 * pr3;
+    let x237 = x225 * pr6;
     let pr12 = u3 * mh;
-    let x254 = x246 * pr12;
-    let x255 = mj * x250;
-    let x256 = x57 + u3.powi(2i32) * x27;
-    let x257 = d4_flexible_rider + l6;
-    let x258 = x5 * x257;
-    let x259 = x18 - x258;
-    let x260 = x4 * x257;
-    let x261 = x19 + x260;
-    let x262 = x1 * x261 + x0 * x259;
-    let x263 = d4_flexible_rider + d5_flexible_rider + l8;
-    let x264 = x5 * x263;
-    let x265 = x75 - x264;
-    let x266 = x4 * x263;
-    let x267 = x77 + x266;
-    let x268 = x1 * x267 + x0 * x265;
-    let x269 = x50 + x111 + x112 + mh * x262 + mj * x268;
-    let pr36 = u5 * x233;
-    let x270 = pr36;
-    let x271 = u3.powi(2i32) * (x3 + x31 - x71 - x99) + x270;
-    let x272 = u5 * x236;
-    let x273 = x272 + u3.powi(2i32) * x100;
-    let pr50 = u5 * x213;
-    let x274 = pr50;
-    let x275 = x274 + u3.powi(2i32) * x109;
-    let x276 = x90 * pr30;
-    let pr25 = u5 * x225;
-    let x277 = pr25;
-    let x278 = x277 + u3 * (u3 * (x13 + x79 + x80 + x89) + x276);
-    let x279 = u5d * x269;
+    let x238 = x230 * pr12;
+    let x239 = mj * x234;
+    let x240 = x54 + u3.powi(2) * x27;
+    let x241 = d4_flexible_rider + l6;
+    let x242 = x5 * x241;
+    let x243 = x18 - x242;
+    let x244 = x4 * x241;
+    let x245 = x19 + x244;
+    let x246 = x1 * x245 + x0 * x243;
+    let x247 = d4_flexible_rider + d5_flexible_rider + l8;
+    let x248 = x5 * x247;
+    let x249 = x72 - x248;
+    let x250 = x4 * x247;
+    let x251 = x74 + x250;
+    let x252 = x1 * x251 + x0 * x249;
+    let x253 = pr52 + pr21 + pr26 + mh * x246 + mj * x252;
+    let pr36 = u5 * x218;
+    let x254 = u3.powi(2) * (x3 + x31 - x68 - x96) + pr36;
+    let x255 = u5 * x220;
+    let x256 = x255 + u3.powi(2) * x97;
+    let pr50 = u5 * x198;
+    let x257 = pr50 + u3.powi(2) * x106;
+    let x258 = x87 * pr30;
+    let pr25 = u5 * x210;
+    let x259 = pr25 + u3 * (u3 * (x13 + x76 + x77 + x86) + x258);
+    let x260 = u5d * x253;
     let pr62 = u11d * pr0;
-    let x280 = x11 * pr62;
-    let x281 = u3d + x11 * u9d + x11 * u10d;
-    let x282 = x0 * x261;
-    let x283 = x1 * x259;
-    let x284 = x282 - x283;
-    let x285 = x0 * x267;
-    let x286 = x1 * x265;
-    let x287 = x285 - x286;
-    let pr19 = mj * x287;
-    let x288 = x49 + x116 + x117 + mh * x284 + pr19;
-    let pr78 = u3.powi(2i32) * x24;
-    let pr88 = u5.powi(2i32) * x24;
-    let x289 = pr78 + pr88;
-    let x290 = u5 * x238 + u3.powi(2i32) * (x2 + x30 + x70 + x101);
-    let pr85 = u5 * x240;
-    let pr80 = u3.powi(2i32) * x102;
-    let x291 = pr85 + pr80;
-    let pr86 = u5 * x245;
-    let pr48 = u3.powi(2i32) * x83;
-    let x292 = pr86 + pr48;
-    let x293 = x85 * pr30;
-    let x294 = u3 * (x12 - x81 + x82 + x84) + x293;
-    let x295 = u5 * (x247 - x248);
-    let pr76 = u3 * x294;
-    let x296 = pr76;
-    let x297 = x295 + x296;
-    let x298 = u3.powi(2i32) * x231;
-    let x299 = rr - x3 - x31 + x71 + x99;
-    let x300 = u3.powi(2i32) * x88;
-    let x301 = x276 - u3 * (rr - x13 - x79 - x80 - x89);
-    let x302 = x49 + x116 + x117 + mh * x109 + mj * x110;
-    let x303 = u3 * (x39 - x53);
-    let x304 = u3 * (x40 - x54);
-    let x305 = id11 - id22;
-    let x306 = u3 * x122;
-    let x307 = u3 * x123;
-    let x308 = if11 - if22;
-    let x309 = x11.powi(2i32) - 1.0 + x8.powi(2i32);
-    let x310 = u3 * x126;
-    let pr24 = u3 * x309;
-    let x311 = x193 - x310 - x137 * pr24;
-    let x312 = u3 * x124;
-    let x313 = x194 - x312 + x140 * pr24;
-    let x314 = u3 * x132;
-    let x315 = x144 * pr24;
-    let x316 = x195 - x314 + x315;
-    let x317 = u3 * x129;
-    let x318 = x146 * pr24;
-    let x319 = x196 - x317 + x318;
-    let x320 = x97.powi(2i32);
-    let x321 = x95 * x230;
-    let x322 = x102.powi(2i32);
-    let x323 = x100 * x231;
-    let x324 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x133)
-        + me * (x320 - x321) + mf * (x322 - x323) - mh * (x88 * x284 + x83 * x262)
-        - mj * (x92 * x287 + x87 * x268);
+    let x261 = x11 * pr62;
+    let x262 = u3d + x11 * u9d + x11 * u10d;
+    let x263 = x0 * x245;
+    let x264 = x1 * x243;
+    let x265 = x263 - x264;
+    let x266 = x0 * x251;
+    let x267 = x1 * x249;
+    let x268 = x266 - x267;
+    let pr19 = mj * x268;
+    let x269 = pr89 + x111 + x112 + mh * x265 + pr19;
+    let pr78 = u3.powi(2) * x24;
+    let pr88 = u5.powi(2) * x24;
+    let x270 = pr78 + pr88;
+    let x271 = u5 * x222 + u3.powi(2) * (x2 + x30 + x67 + x98);
+    let pr85 = u5 * x224;
+    let pr80 = u3.powi(2) * x99;
+    let x272 = pr85 + pr80;
+    let pr86 = u5 * x229;
+    let pr48 = u3.powi(2) * x80;
+    let x273 = pr86 + pr48;
+    let x274 = x82 * pr30;
+    let x275 = u3 * (x12 - x78 + x79 + x81) + x274;
+    let x276 = u5 * (x231 - x232);
+    let pr76 = u3 * x275;
+    let x277 = x276 + pr76;
+    let x278 = u3.powi(2) * x216;
+    let x279 = rr - x3 - x31 + x68 + x96;
+    let x280 = u3.powi(2) * x85;
+    let x281 = x258 - u3 * (rr - x13 - x76 - x77 - x86);
+    let x282 = pr89 + x111 + x112 + mh * x106 + mj * x107;
+    let x283 = u3 * (x38 - x50);
+    let x284 = u3 * (x39 - x51);
+    let x285 = id11 - id22;
+    let x286 = u3 * x115;
+    let x287 = u3 * x116;
+    let x288 = if11 - if22;
+    let x289 = x11.powi(2) - 1.0 + x8.powi(2);
+    let x290 = u3 * x119;
+    let pr24 = u3 * x289;
+    let x291 = x179 - x290 - x130 * pr24;
+    let x292 = u3 * x117;
+    let x293 = x180 - x292 + x133 * pr24;
+    let x294 = u3 * x125;
+    let x295 = x137 * pr24;
+    let x296 = x181 - x294 + x295;
+    let x297 = u3 * x122;
+    let x298 = x139 * pr24;
+    let x299 = x182 - x297 + x298;
+    let x300 = x94.powi(2);
+    let x301 = x92 * x215;
+    let x302 = x99.powi(2);
+    let x303 = x97 * x216;
+    let x304 = ic22 + id22 + ie22 + if22 + ih22 + ij22 + mc * (x29 - x126)
+        + me * (x300 - x301) + mf * (x302 - x303) - mh * (x85 * x265 + x80 * x246)
+        - mj * (x89 * x268 + x84 * x252);
     let pr29 = u3 * x0;
-    let x325 = ie22 * pr29 + x307;
+    let x305 = ie22 * pr29 + x287;
     let pr15 = u3 * x1;
-    let x326 = ie22 * pr15 + x306;
-    let x327 = rf - rr + x3 - x99;
-    let x328 = x304 + x306;
-    let x329 = x0 * x328;
-    let x330 = x303 + x307;
-    let x331 = x1 * x330;
-    let pr82 = u3.powi(2i32) * x305;
-    let pr33 = u3.powi(2i32) * x308;
-    let x332 = x1 * pr82 + x1 * pr33 - u3 * (ic22 * pr15 + x304) - u3 * x326;
+    let x306 = ie22 * pr15 + x286;
+    let x307 = rf - rr + x3 - x96;
+    let x308 = x284 + x286;
+    let x309 = x0 * x308;
+    let x310 = x283 + x287;
+    let x311 = x1 * x310;
+    let pr82 = u3.powi(2) * x285;
+    let pr33 = u3.powi(2) * x288;
+    let x312 = x1 * pr82 + x1 * pr33 - u3 * (ic22 * pr15 + x284) - u3 * x306;
     let pr92 = x0 * pr33;
-    let x333 = u3 * (ic22 * pr29 + x303) - x0 * pr82 + u3 * x325 - pr92;
-    let x334 = ic11 + ic22;
-    let x335 = x0 * x334;
-    let x336 = u3 * (x40 + x41);
-    let x337 = x1 * x334;
-    let x338 = ic22 + ic33;
-    let x339 = x1 * x338;
-    let x340 = u3 * (x38 + x39);
-    let x341 = x0 * x338;
-    let x342 = u3 * (x43 + x63);
-    let x343 = ie11 + ie22;
-    let x344 = x1 * x343;
-    let x345 = u3 * x135;
-    let x346 = ie22 + ie33;
-    let x347 = x0 * x346;
-    let x348 = x42 - x347;
+    let x313 = u3 * (ic22 * pr29 + x283) - x0 * pr82 + u3 * x305 - pr92;
+    let x314 = ic11 + ic22;
+    let x315 = x0 * x314;
+    let x316 = u3 * (x39 + x40);
+    let x317 = x1 * x314;
+    let x318 = ic22 + ic33;
+    let x319 = x1 * x318;
+    let x320 = u3 * (x37 + x38);
+    let x321 = x0 * x318;
+    let x322 = u3 * (x42 + x60);
+    let x323 = ie11 + ie22;
+    let x324 = x1 * x323;
+    let x325 = u3 * x128;
+    let x326 = ie22 + ie33;
+    let x327 = x0 * x326;
+    let x328 = x41 - x327;
     let pr72 = u3 * x4;
-    let x349 = x183 * pr72;
+    let x329 = x170 * pr72;
     let pr73 = u3 * x5;
-    let x350 = x185 * pr73;
-    let x351 = u5 * pr1 + u5 * (x120 - x349 - x350);
-    let x352 = x183 * pr73;
-    let x353 = x185 * pr72;
-    let x354 = u5 * pr4 + u5 * (x119 - x352 + x353);
-    let x355 = u3 * x140;
-    let x356 = ih31 * x351;
-    let x357 = u5 * (x194 + x355) + x356 + ih11 * x354;
-    let x358 = x356 - ih33 * x354 - u5 * (x194 - x312);
-    let x359 = ih31 * x354;
-    let x360 = u5 * (x193 - u3 * x137) + ih33 * x351 + x359;
-    let x361 = ij11 * x351;
-    let x362 = ij31 * x354;
-    let x363 = x361 - x362 + u5 * (x195 - x314);
-    let x364 = x1 * x55 + x63 - x158 - x159;
+    let x330 = x172 * pr73;
+    let x331 = u5 * pr1 + u5 * (pr1 - x329 - x330);
+    let x332 = x170 * pr73;
+    let x333 = x172 * pr72;
+    let x334 = u5 * pr4 + u5 * (pr4 - x332 + x333);
+    let x335 = u3 * x133;
+    let x336 = ih31 * x331;
+    let x337 = u5 * (x180 + x335) + x336 + ih11 * x334;
+    let x338 = x336 - ih33 * x334 - u5 * (x180 - x292);
+    let x339 = ih31 * x334;
+    let x340 = u5 * (x179 - u3 * x130) + ih33 * x331 + x339;
+    let x341 = ij11 * x331;
+    let x342 = ij31 * x334;
+    let x343 = x341 - x342 + u5 * (x181 - x294);
+    let x344 = x1 * x52 + x60 - x151 - x152;
     let pr10 = mj * pr0;
-    let x365 = x128 - x145 + x110 * pr10;
-    let x366 = x0 * x343;
-    let x367 = x1 * x346;
-    let x368 = x359 - u5 * (x193 - x310) - ih11 * x351;
-    let x369 = u3 * x146;
-    let x370 = u5 * (x196 + x369);
-    let x371 = ij31 * x351;
-    let x372 = ij11 * x354;
-    let x373 = x370 + x371 + x372;
-    let x374 = u5 * (x195 + u3 * x144);
-    let x375 = ij33 * x351;
-    let x376 = x362 + x374 + x375;
-    let x377 = x371 - u5 * (x196 - x317) - ij33 * x354;
-    let x378 = 2.0 * x40 + x41 + x43 - x54 + 2.0 * x63 - x121;
-    let x379 = x0 * x378;
-    let x380 = x38 + 2.0 * x39 + 2.0 * x42 - x53 - x64 + x67;
-    let x381 = x1 * x380;
-    let x382 = x11 * x124 - x152 + x8 * x126 + x11 * x129 + x8 * x132
-        + mh * (x88 * x109 + x83.powi(2i32)) + mj * (x92 * x110 + x87.powi(2i32)) + x153
-        + x154 + x155 + mc * (x29 + x133) - x0 * x380 - x1 * x378 + me * (x320 + x321)
-        + mf * (x322 + x323);
-    let x383 = u5 * (x303 + u3 * (x39 + x335)) + u5 * (x340 + u3 * (x39 - x341))
-        + u5 * (x345 + u3 * x348) + u5 * (x307 + u3 * (x42 + x366));
-    let x384 = u5 * (x336 + u3 * (x40 - x337)) + u5 * (x304 + u3 * (x40 + x339))
-        + u5 * (x342 + u3 * (x63 - x344)) + u5 * (x306 + u3 * (x63 + x367));
-    let x385 = ie11 - ie22;
-    let x386 = u5 * if11;
-    let x387 = ie11 - ie22 + if11 - if22;
-    let x388 = x63 - x158 - x159 - x1 * x387;
-    let x389 = x62 - u5.powi(2i32) * ie31 + x325 * pr15 - x1 * pr92
-        + u3 * (x122 * pr29 - x123 * pr15);
-    let x390 = x326 * pr15 + u5.powi(2i32) * x385 - u5 * (x191 - x386)
-        - x1.powi(2i32) * pr33;
-    let x391 = x186 - x187;
-    let x392 = u5.powi(2i32) * ih31 - u3 * (x186 - pr1 * pr94);
-    let x393 = pr1 * pr95;
-    let x394 = u3 * (x188 - x393);
-    let x395 = x161 - x394;
-    let x396 = x126 * pr1;
-    let pr93 = ih22 * x8.powi(2i32);
-    let x397 = u3 * (x396 - u3 * pr93) + u5.powi(2i32) * (ih22 - ih33);
-    let x398 = x132 * pr1;
+    let x345 = x121 - x138 + x107 * pr10;
+    let x346 = x0 * x323;
+    let x347 = x1 * x326;
+    let x348 = x339 - u5 * (x179 - x290) - ih11 * x331;
+    let x349 = u3 * x139;
+    let x350 = u5 * (x182 + x349);
+    let x351 = ij31 * x331;
+    let x352 = ij11 * x334;
+    let x353 = x350 + x351 + x352;
+    let x354 = u5 * (x181 + u3 * x137);
+    let x355 = ij33 * x331;
+    let x356 = x342 + x354 + x355;
+    let x357 = x351 - u5 * (x182 - x297) - ij33 * x334;
+    let x358 = 2.0 * x39 + x40 + x42 - x51 + 2.0 * x60 - x114;
+    let x359 = x0 * x358;
+    let x360 = x37 + 2.0 * x38 + 2.0 * x41 - x50 - x61 + x64;
+    let x361 = x1 * x360;
+    let x362 = x11 * x117 - x145 + x8 * x119 + x11 * x122 + x8 * x125
+        + mh * (x85 * x106 + x80.powi(2)) + mj * (x89 * x107 + x84.powi(2)) + x146 + x147
+        + x148 + mc * (x29 + x126) - x0 * x360 - x1 * x358 + me * (x300 + x301)
+        + mf * (x302 + x303);
+    let x363 = u5 * (x283 + u3 * (x38 + x315)) + u5 * (x320 + u3 * (x38 - x321))
+        + u5 * (x325 + u3 * x328) + u5 * (x287 + u3 * (x41 + x346));
+    let x364 = u5 * (x316 + u3 * (x39 - x317)) + u5 * (x284 + u3 * (x39 + x319))
+        + u5 * (x322 + u3 * (x60 - x324)) + u5 * (x286 + u3 * (x60 + x347));
+    let x365 = ie11 - ie22;
+    let x366 = u5 * if11;
+    let x367 = ie11 - ie22 + if11 - if22;
+    let x368 = x60 - x151 - x152 - x1 * x367;
+    let x369 = x59 - u5.powi(2) * ie31 + x305 * pr15 - x1 * pr92
+        + u3 * (x115 * pr29 - x116 * pr15);
+    let x370 = x306 * pr15 + u5.powi(2) * x365 - u5 * (pr55 - x366) - x1.powi(2) * pr33;
+    let x371 = x173 - x174;
+    let x372 = u5.powi(2) * ih31 - u3 * (x173 - pr1 * pr94);
+    let x373 = pr1 * pr95;
+    let x374 = u3 * (x175 - x373);
+    let x375 = x154 - x374;
+    let x376 = x119 * pr1;
+    let pr93 = ih22 * x8.powi(2);
+    let x377 = u3 * (x376 - u3 * pr93) + u5.powi(2) * (ih22 - ih33);
+    let x378 = x125 * pr1;
     let pr71 = u3 * ij22;
-    let x399 = u3 * (x398 - x8.powi(2i32) * pr71);
-    let x400 = ij22 - ij33;
-    let x401 = u5.powi(2i32) * x400;
-    let x402 = x399 + x401;
-    let x403 = x188 - x189;
-    let x404 = x284 * pr2;
-    let x405 = x66 + x125 + x130 + x131 - x163 - x164 - x404 - x287 * pr8;
-    let x406 = x11 * x402;
-    let x407 = x403 * pr1;
-    let x408 = x8 * x395;
-    let x409 = x295 + x296 - u3.powi(2i32) * x87;
-    let x410 = x130 + x131 - x164 - l8 * pr19;
-    let x411 = x161 - u3 * (x189 - x393);
-    let x412 = x129 * pr4;
-    let x413 = u3 * (x412 - x11.powi(2i32) * pr71);
-    let x414 = u5.powi(2i32) * (ij11 - ij22);
-    let x415 = x413 - x414;
-    let x416 = x127 + x128 - x165 - l7 * pr19;
-    let x417 = x403 * pr4;
-    let x418 = x42 - x0 * x55 - x168 - x169;
-    let x419 = x130 + x131 + x87 * pr10;
-    let pr75 = u3 * x235;
-    let x420 = x97 * pr75;
-    let pr74 = u3 * x102;
-    let x421 = x237 * pr74;
-    let x422 = x42 - x168 - x169 + x0 * x387;
-    let x423 = x45 + x128 - x139 - x145 + x165 + x171 - x262 * pr2 - x268 * pr8;
-    let x424 = x8 * x402;
-    let x425 = x11 * x395;
-    let x426 = g * x107;
-    let x427 = x277 + u3.powi(2i32) * x92;
+    let x379 = u3 * (x378 - x8.powi(2) * pr71);
+    let x380 = ij22 - ij33;
+    let x381 = u5.powi(2) * x380;
+    let x382 = x379 + x381;
+    let x383 = x175 - x176;
+    let x384 = x265 * pr2;
+    let x385 = x63 + x118 + x123 + x124 - x156 - x157 - x384 - x268 * pr8;
+    let x386 = x11 * x382;
+    let x387 = x383 * pr1;
+    let x388 = x8 * x375;
+    let x389 = x276 + pr76 - u3.powi(2) * x84;
+    let x390 = x123 + x124 - x157 - l8 * pr19;
+    let x391 = x154 - u3 * (x176 - x373);
+    let x392 = x122 * pr4;
+    let x393 = u3 * (x392 - x11.powi(2) * pr71);
+    let x394 = u5.powi(2) * (ij11 - ij22);
+    let x395 = x393 - x394;
+    let x396 = x120 + x121 - pr95 - l7 * pr19;
+    let x397 = x383 * pr4;
+    let x398 = x41 - x0 * x52 - x160 - x161;
+    let x399 = x123 + x124 + x84 * pr10;
+    let pr75 = u3 * x219;
+    let x400 = x94 * pr75;
+    let pr74 = u3 * x99;
+    let x401 = x221 * pr74;
+    let x402 = x41 - x160 - x161 + x0 * x367;
+    let x403 = x44 + x121 - x132 - x138 + pr95 + pr94 - x246 * pr2 - x252 * pr8;
+    let x404 = x8 * x382;
+    let x405 = x11 * x375;
+    let x406 = g * x104;
+    let x407 = pr25 + u3.powi(2) * x89;
     let pr57 = l8 * mj;
-    let x428 = x128 - x145 + x165 - x268 * pr57;
+    let x408 = x121 - x138 + pr95 - x252 * pr57;
     let pr56 = l7 * mj;
-    let x429 = x130 - x143 + x164 + x268 * pr56;
-    let x430 = x124 * pr4;
+    let x409 = x123 - x136 + x157 + x252 * pr56;
+    let x410 = x117 * pr4;
     let pr91 = x0 * x33;
-    let x431 = ie31 - me * (x95 * pr91 + x1 * x33 * x97)
-        - (x0 * x100 + x1 * x102) * pr18;
-    let x432 = u3 * (x0 * x118 - u8 * x0);
-    let pr97 = x11 * x106;
-    let pr96 = x8 * x268;
-    let x433 = ih31 + ij31 - mj * (x287 * pr97 + x106 * pr96)
-        - (x11 * x284 + x8 * x262) * pr2;
-    let x434 = ij31 - mj * (x114 * x287 + x115 * x268);
-    let x435 = x11 * x287 + pr96;
-    let x436 = ij33 - x435 * pr10;
-    let x437 = x45 + x128 - x139 - x145 + x165 + x171;
-    let x438 = ih22 - ih33 + ij22 - ij33;
-    let x439 = u11d * x436;
-    let x440 = ij31 - x435 * pr57;
-    let x441 = x128 - x145 + x165;
-    let x442 = u5 * x441;
-    let x443 = ij11 - ij22 - x435 * pr56;
-    let x444 = ij31 + (x8 * x287 - x11 * x268) * pr10;
-    let x445 = x130 - x143 + x164;
-    let x446 = u5 * x445;
-    let x447 = (ie22 - if11 + if22) * pr15;
-    let x448 = g * x105;
-    let x449 = ih11 + ij11;
-    let x450 = x11 * x297;
-    let pr103 = x225 * pr5;
-    let x451 = pr103;
-    let pr32 = u3.powi(2i32) * x106;
-    let x452 = x450 - pr32 + x451;
-    let x453 = g * x8 + x11 * u1d;
-    let x454 = l8 * x453;
-    let x455 = u5d * x440;
-    let x456 = l7 * x453;
-    let x457 = u5d * x443;
-    let x458 = x450 + x451 - u3.powi(2i32) * x108;
-    let x459 = x453 * pr0;
-    let x460 = u5d * x436;
-    let x461 = x2 + x30 + x35 + x70 + x96 + x101;
-    let x462 = 2.0 * x2 + 2.0 * x101;
-    let x463 = 2.0 * x12 - 2.0 * x16 + 2.0 * x74;
-    let x464 = x293 + u3 * (2.0 * x12 - 2.0 * x81 + 2.0 * x82 + 2.0 * x84 + x86);
-    let x465 = 2.0 * rr - x3 - x31 - x34 + x71 + x94 + x99;
-    let x466 = 2.0 * rr - 2.0 * x3 + 2.0 * x99;
-    let x467 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x56;
-    let x468 = x276
-        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x79 - 2.0 * x80 - 2.0 * x89 - x91);
-    let x469 = x14 - 2.0 * x18 + x72 + x258;
-    let x470 = x15 + 2.0 * x19 + x73 + x260;
-    let x471 = x469 * pr13 - x470 * pr9;
-    let x472 = x221 - u5 * (2.0 * x75 - x76 - x220 - x264);
-    let x473 = x218 + u5 * (2.0 * x77 + x78 + x217 + x266);
-    let x474 = x0 * x472 - x1 * x473;
-    let x475 = 2.0 * x175 + x205 * pr9;
-    let x476 = x178 + u5 * (2.0 * x2 + x101);
+    let x411 = ie31 - me * (x92 * pr91 + x1 * x33 * x94) - (x0 * x97 + x1 * x99) * pr18;
+    let x412 = u3 * (x0 * x113 - u8 * x0);
+    let pr97 = x11 * x103;
+    let pr96 = x8 * x252;
+    let x413 = ih31 + ij31 - mj * (x268 * pr97 + x103 * pr96)
+        - (x11 * x265 + x8 * x246) * pr2;
+    let x414 = ij31 - mj * (x109 * x268 + x110 * x252);
+    let x415 = x11 * x268 + pr96;
+    let x416 = ij33 - x415 * pr10;
+    let x417 = x44 + x121 - x132 - x138 + pr95 + pr94;
+    let x418 = ih22 - ih33 + ij22 - ij33;
+    let x419 = u11d * x416;
+    let x420 = ij31 - x415 * pr57;
+    let x421 = x121 - x138 + pr95;
+    let x422 = u5 * x421;
+    let x423 = ij11 - ij22 - x415 * pr56;
+    let x424 = ij31 + (x8 * x268 - x11 * x252) * pr10;
+    let x425 = x123 - x136 + x157;
+    let x426 = u5 * x425;
+    let x427 = (ie22 - if11 + if22) * pr15;
+    let x428 = g * x102;
+    let x429 = ih11 + ij11;
+    let x430 = x11 * x277;
+    let pr103 = x210 * pr5;
+    let pr32 = u3.powi(2) * x103;
+    let x431 = x430 - pr32 + pr103;
+    let x432 = g * x8 + x11 * u1d;
+    let x433 = l8 * x432;
+    let x434 = u5d * x420;
+    let x435 = l7 * x432;
+    let x436 = u5d * x423;
+    let x437 = x430 + pr103 - u3.powi(2) * x105;
+    let x438 = x432 * pr0;
+    let x439 = u5d * x416;
+    let x440 = x2 + x30 + x35 + x67 + x93 + x98;
+    let x441 = 2.0 * x2 + 2.0 * x98;
+    let x442 = 2.0 * x12 - 2.0 * x16 + 2.0 * x71;
+    let x443 = x274 + u3 * (2.0 * x12 - 2.0 * x78 + 2.0 * x79 + 2.0 * x81 + x83);
+    let x444 = 2.0 * rr - x3 - x31 - x34 + x68 + x91 + x96;
+    let x445 = 2.0 * rr - 2.0 * x3 + 2.0 * x96;
+    let x446 = 2.0 * rr - 2.0 * x13 - 2.0 * x17 - 2.0 * x53;
+    let x447 = x258
+        - u3 * (2.0 * rr - 2.0 * x13 - 2.0 * x76 - 2.0 * x77 - 2.0 * x86 - x88);
+    let x448 = x14 - 2.0 * x18 + x69 + x242;
+    let x449 = x15 + 2.0 * x19 + x70 + x244;
+    let x450 = x448 * pr13 - x449 * pr9;
+    let x451 = x206 - u5 * (2.0 * x72 - x73 - x205 - x248);
+    let x452 = x203 + u5 * (2.0 * x74 + x75 + x202 + x250);
+    let x453 = x0 * x451 - x1 * x452;
+    let x454 = 2.0 * x165 + x190 * pr9;
+    let x455 = x167 + u5 * (2.0 * x2 + x98);
     let pr20 = u5 * mc;
-    let pr65 = x203 * pr20;
-    let x477 = pr65;
-    let x478 = mf * x476;
-    let x479 = 2.0 * d5_flexible_rider + 2.0 * l8;
-    let x480 = 2.0 * l8 + x37;
-    let x481 = x61 + x211 + x212 + x257 * pr5;
-    let x482 = x58 - x174 + u5 * x95;
-    let x483 = x176 - u5 * (2.0 * x3 - x99);
-    let x484 = x215 + x223 + x224 + x263 * pr5;
-    let x485 = x247 - x248 - x249 + x263 * pr7;
-    let pr84 = u5 * x97;
-    let x486 = x59 + x175 + pr84;
-    let x487 = x60 - x243 + x244 - x257 * pr7;
-    let x488 = x3 + x31 + x34 - x71 - x94 - x99;
-    let x489 = 2.0 * x3 - 2.0 * x99;
-    let x490 = x13 + x17 + x56 + x282 - x283;
-    let x491 = x276 + u3 * (x13 + x79 + x80 + x89 + x285 - x286);
-    let x492 = x6 + x7 + x4 * x208 + x5 * x209;
-    let x493 = x9 - x10 - x4 * x209 + x5 * x208;
-    let x494 = x130 + x131 - x164;
-    let x495 = u5 * x494;
-    let pr16 = u5 * x492;
-    let x496 = ij11 * pr16;
-    let pr17 = u5 * x493;
-    let x497 = ij31 * pr17;
-    let x498 = x495 - x496 + x497;
-    let x499 = x127 + x128 - x165;
-    let x500 = ij31 * pr16;
-    let x501 = ij33 * pr17;
-    let x502 = u5 * x499;
-    let x503 = x500 - x501 + x502;
-    let x504 = u5 * (2.0 * x63 - x121 + x367);
-    let x505 = x66 + x125 - x163;
-    let x506 = ih31 * pr17;
-    let x507 = ih11 * pr16 - x506 - u5 * x505;
-    let x508 = x45 + x65 - x171;
-    let x509 = ih31 * pr16;
-    let x510 = u5 * x508 + x509 - ih33 * pr17;
-    let x511 = u5 * (2.0 * x40 - x54 + x339) + x504;
-    let x512 = u5 * (2.0 * x42 - x64 + x366) + u5 * (2.0 * x39 - x53 + x335);
-    let x513 = x509 + u5 * (x45 - x139 + x171) + ih11 * pr17;
-    let x514 = x506 + ih33 * pr16 - u5 * (x44 - x66 - x163);
-    let x515 = u5 * (2.0 * x42 + x67 - x347);
-    let x516 = ij11 * pr17;
-    let x517 = x442 + x500 + x516;
-    let x518 = ij33 * pr16;
-    let x519 = x446 + x497 + x518;
-    let x520 = u5 * (x38 + 2.0 * x39 - x341) + x515;
-    let x521 = u5 * (2.0 * x40 + x41 - x337) + u5 * (x43 + 2.0 * x63 - x344);
-    let x522 = 2.0 * x119 - x352 + x353;
-    let x523 = 2.0 * x120 - x349 - x350;
-    let x524 = u3 * x508 - ih33 * x522 + ih31 * x523;
-    let x525 = u3 * x494;
-    let x526 = ij11 * x523;
-    let x527 = ij31 * x522;
-    let x528 = x525 - x526 + x527;
-    let x529 = ih31 * x522;
-    let x530 = ih11 * x523;
-    let x531 = u3 * x505 + x529 - x530;
-    let x532 = u3 * x499;
-    let x533 = ij31 * x523;
-    let x534 = ij33 * x522;
-    let x535 = x532 + x533 - x534;
-    let x536 = u3 * (2.0 * x40 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x63 - x1 * (ie11 - ie22 - ie33));
-    let x537 = u3 * (2.0 * x39 + x0 * (ic11 + ic22 - ic33))
-        + u3 * (2.0 * x42 + x0 * (ie11 + ie22 - ie33));
-    let x538 = x191 - 2.0 * x386 - u5 * (ie11 - ie22 + ie33);
-    let x539 = ih11 - ih22 + ih33;
-    let x540 = ij11 - ij22 + ij33;
-    let pr87 = u5 * x540;
-    let x541 = pr87;
-    let pr105 = x540 * pr5;
-    let x542 = pr105;
-    let x543 = x540 * pr7;
-    let x544 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x545 = x66 + x125 + x130 + x131 - x163 - x164;
-    let x546 = ih31 + ij31;
-    let x547 = -pr87;
-    let x548 = u3 * x327;
+    let pr65 = x188 * pr20;
+    let x456 = mf * x455;
+    let x457 = 2.0 * d5_flexible_rider + 2.0 * l8;
+    let x458 = 2.0 * l8 + pr59;
+    let x459 = x58 + x196 + x197 + x241 * pr5;
+    let x460 = x55 - x164 + u5 * x92;
+    let x461 = x166 - u5 * (2.0 * x3 - x96);
+    let x462 = x200 + x208 + x209 + x247 * pr5;
+    let x463 = x231 - x232 - x233 + x247 * pr7;
+    let pr84 = u5 * x94;
+    let x464 = x56 + x165 + pr84;
+    let x465 = x57 - x227 + x228 - x241 * pr7;
+    let x466 = x3 + x31 + x34 - x68 - x91 - x96;
+    let x467 = 2.0 * x3 - 2.0 * x96;
+    let x468 = x13 + x17 + x53 + x263 - x264;
+    let x469 = x258 + u3 * (x13 + x76 + x77 + x86 + x266 - x267);
+    let x470 = x6 + x7 + x4 * x193 + x5 * x194;
+    let x471 = x9 - x10 - x4 * x194 + x5 * x193;
+    let x472 = x123 + x124 - x157;
+    let x473 = u5 * x472;
+    let pr16 = u5 * x470;
+    let x474 = ij11 * pr16;
+    let pr17 = u5 * x471;
+    let x475 = ij31 * pr17;
+    let x476 = x473 - x474 + x475;
+    let x477 = x120 + x121 - pr95;
+    let x478 = ij31 * pr16;
+    let x479 = ij33 * pr17;
+    let x480 = u5 * x477;
+    let x481 = x478 - x479 + x480;
+    let x482 = u5 * (2.0 * x60 - x114 + x347);
+    let x483 = x63 + x118 - x156;
+    let x484 = ih31 * pr17;
+    let x485 = ih11 * pr16 - x484 - u5 * x483;
+    let x486 = x44 + x62 - pr94;
+    let x487 = ih31 * pr16;
+    let x488 = u5 * x486 + x487 - ih33 * pr17;
+    let x489 = u5 * (2.0 * x39 - x51 + x319) + x482;
+    let x490 = u5 * (2.0 * x41 - x61 + x346) + u5 * (2.0 * x38 - x50 + x315);
+    let x491 = x487 + u5 * (x44 - x132 + pr94) + ih11 * pr17;
+    let x492 = x484 + ih33 * pr16 - u5 * (x43 - x63 - x156);
+    let x493 = u5 * (2.0 * x41 + x64 - x327);
+    let x494 = ij11 * pr17;
+    let x495 = x422 + x478 + x494;
+    let x496 = ij33 * pr16;
+    let x497 = x426 + x475 + x496;
+    let x498 = u5 * (x37 + 2.0 * x38 - x321) + x493;
+    let x499 = u5 * (2.0 * x39 + x40 - x317) + u5 * (x42 + 2.0 * x60 - x324);
+    let x500 = 2.0 * pr4 - x332 + x333;
+    let x501 = 2.0 * pr1 - x329 - x330;
+    let x502 = u3 * x486 - ih33 * x500 + ih31 * x501;
+    let x503 = u3 * x472;
+    let x504 = ij11 * x501;
+    let x505 = ij31 * x500;
+    let x506 = x503 - x504 + x505;
+    let x507 = ih31 * x500;
+    let x508 = ih11 * x501;
+    let x509 = u3 * x483 + x507 - x508;
+    let x510 = u3 * x477;
+    let x511 = ij31 * x501;
+    let x512 = ij33 * x500;
+    let x513 = x510 + x511 - x512;
+    let x514 = u3 * (2.0 * x39 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x60 - x1 * (ie11 - ie22 - ie33));
+    let x515 = u3 * (2.0 * x38 + x0 * (ic11 + ic22 - ic33))
+        + u3 * (2.0 * x41 + x0 * (ie11 + ie22 - ie33));
+    let x516 = pr55 - 2.0 * x366 - u5 * (ie11 - ie22 + ie33);
+    let x517 = ih11 - ih22 + ih33;
+    let x518 = ij11 - ij22 + ij33;
+    let pr87 = u5 * x518;
+    let pr105 = x518 * pr5;
+    let x519 = x518 * pr7;
+    let x520 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x521 = x63 + x118 + x123 + x124 - x156 - x157;
+    let x522 = ih31 + ij31;
+    let x523 = -pr87;
+    let x524 = u3 * x307;
     let pr23 = u3 * u5;
-    let x549 = x102 * pr23;
-    let x550 = u5d * x102 + x272;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_q[64usize] = 0.0;
-    k_q[65usize] = 0.0;
-    k_q[66usize] = 0.0;
-    k_q[67usize] = 0.0;
-    k_q[68usize] = 0.0;
-    k_q[69usize] = 0.0;
-    k_q[70usize] = 0.0;
-    k_q[71usize] = 0.0;
-    k_q[72usize] = 0.0;
-    k_q[73usize] = 0.0;
-    k_q[74usize] = 0.0;
-    k_q[75usize] = 0.0;
-    k_q[76usize] = 0.0;
-    k_q[77usize] = 0.0;
-    k_q[78usize] = 0.0;
-    k_q[79usize] = 0.0;
-    k_q[80usize] = 0.0;
-    k_q[81usize] = 0.0;
-    k_q[82usize] = 0.0;
-    k_q[83usize] = 0.0;
-    k_q[84usize] = 0.0;
-    k_q[85usize] = 0.0;
-    k_q[86usize] = 0.0;
-    k_q[87usize] = 0.0;
-    k_q[88usize] = 0.0;
-    k_q[89usize] = 0.0;
-    k_q[90usize] = 0.0;
-    k_q[91usize] = 0.0;
-    k_q[92usize] = 0.0;
-    k_q[93usize] = 0.0;
-    k_q[94usize] = 0.0;
-    k_q[95usize] = 0.0;
-    k_q[96usize] = 0.0;
-    k_q[97usize] = 0.0;
-    k_q[98usize] = 0.0;
-    k_q[99usize] = 0.0;
-    k_q[100usize] = 0.0;
-    k_q[101usize] = 0.0;
-    k_q[102usize] = 0.0;
-    k_q[103usize] = 0.0;
-    k_q[104usize] = 0.0;
-    k_q[105usize] = 0.0;
-    k_q[106usize] = 0.0;
-    k_q[107usize] = 0.0;
-    k_q[108usize] = 0.0;
-    k_q[109usize] = 0.0;
-    k_q[110usize] = 0.0;
-    k_q[111usize] = 0.0;
-    k_q[112usize] = 0.0;
-    k_q[113usize] = 0.0;
-    k_q[114usize] = 0.0;
-    k_q[115usize] = 0.0;
-    k_q[116usize] = 0.0;
-    k_q[117usize] = 0.0;
-    k_q[118usize] = 0.0;
-    k_q[119usize] = 0.0;
-    k_q[120usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 0.0;
-    k_u[10usize] = 0.0;
-    k_u[11usize] = 0.0;
-    k_u[12usize] = 1.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 0.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 0.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 0.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 1.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 0.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 0.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 0.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 1.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 0.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 0.0;
-    k_u[45usize] = 0.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 1.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 0.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 0.0;
-    k_u[55usize] = 0.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 1.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 0.0;
-    k_u[64usize] = 0.0;
-    k_u[65usize] = 0.0;
-    k_u[66usize] = 0.0;
-    k_u[67usize] = 0.0;
-    k_u[68usize] = 0.0;
-    k_u[69usize] = 0.0;
-    k_u[70usize] = 0.0;
-    k_u[71usize] = 0.0;
-    k_u[72usize] = 1.0;
-    k_u[73usize] = 0.0;
-    k_u[74usize] = 0.0;
-    k_u[75usize] = 0.0;
-    k_u[76usize] = 0.0;
-    k_u[77usize] = 0.0;
-    k_u[78usize] = 0.0;
-    k_u[79usize] = 0.0;
-    k_u[80usize] = 0.0;
-    k_u[81usize] = 0.0;
-    k_u[82usize] = 0.0;
-    k_u[83usize] = 0.0;
-    k_u[84usize] = 1.0;
-    k_u[85usize] = 0.0;
-    k_u[86usize] = 0.0;
-    k_u[87usize] = 0.0;
-    k_u[88usize] = 0.0;
-    k_u[89usize] = 0.0;
-    k_u[90usize] = 0.0;
-    k_u[91usize] = 0.0;
-    k_u[92usize] = 0.0;
-    k_u[93usize] = 0.0;
-    k_u[94usize] = 0.0;
-    k_u[95usize] = 0.0;
-    k_u[96usize] = 1.0;
-    k_u[97usize] = 0.0;
-    k_u[98usize] = 0.0;
-    k_u[99usize] = 0.0;
-    k_u[100usize] = 0.0;
-    k_u[101usize] = 0.0;
-    k_u[102usize] = 0.0;
-    k_u[103usize] = 0.0;
-    k_u[104usize] = 0.0;
-    k_u[105usize] = 0.0;
-    k_u[106usize] = 0.0;
-    k_u[107usize] = 0.0;
-    k_u[108usize] = 1.0;
-    k_u[109usize] = 0.0;
-    k_u[110usize] = 0.0;
-    k_u[111usize] = 0.0;
-    k_u[112usize] = 0.0;
-    k_u[113usize] = 0.0;
-    k_u[114usize] = 0.0;
-    k_u[115usize] = 0.0;
-    k_u[116usize] = 0.0;
-    k_u[117usize] = 0.0;
-    k_u[118usize] = 0.0;
-    k_u[119usize] = 0.0;
-    k_u[120usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
-    let pr99 = u7d * x105;
+    let x525 = x99 * pr23;
+    let x526 = u5d * x99 + x255;
+    *k_q = [0.0; 121];
+    *k_u = [0.0; 121];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[12] = 1.0;
+    // dk/du[2][2]
+    k_u[24] = 1.0;
+    // dk/du[3][3]
+    k_u[36] = 1.0;
+    // dk/du[4][4]
+    k_u[48] = 1.0;
+    // dk/du[5][5]
+    k_u[60] = 1.0;
+    // dk/du[6][6]
+    k_u[72] = 1.0;
+    // dk/du[7][7]
+    k_u[84] = 1.0;
+    // dk/du[8][8]
+    k_u[96] = 1.0;
+    // dk/du[9][9]
+    k_u[108] = 1.0;
+    // dk/du[10][10]
+    k_u[120] = 1.0;
+    *r_q = [0.0; 121];
+    let pr99 = u7d * x102;
     let pr40 = x27 * pr11;
-    r_q[2usize] = lam_3 + lam_5 - pr99 + u9d * x107 - x214 * pr12 - u3d * x229
-        - u4d * x232 - 2.0 * (u5 * pr40) - x235 * pr3 - x237 * pr6
-        - mj * (x226 + x227 - u10d * x108 - pr62);
-    r_q[3usize] = -(u3d * x232 + 2.0 * x251 + x252 + x253 + x254 - x255);
-    r_q[4usize] = -(x279 + mf * x273 + mh * x275 + mj * x278 + mc * x256 + me * x271);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x105 + x0 * pr99);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = u3d * x107 + u9d * x113 + mj * (u10d * x114 + x280);
-    r_q[9usize] = mj * (x280 + l8 * x281);
-    r_q[10usize] = -(mj * (l7 * x281 - x8 * pr62));
-    r_q[11usize] = 0.0;
-    r_q[12usize] = 0.0;
-    r_q[13usize] = -(lam_2 + lam_4 - u5d * x288 + mc * x289 + me * x290 + mf * x291
-        - mh * x292 - mj * x297);
-    let pr77 = u3 * x301;
-    let pr81 = u3.powi(2i32) * x299;
-    r_q[14usize] = -(u3.powi(2i32) * pr51 - x279 - mf * (x272 - x298)
-        - mh * (x274 - x300) - mj * (x277 + pr77) - mc * (x57 - u3.powi(2i32) * x28)
-        - me * (x270 - pr81));
-    r_q[15usize] = -(2.0 * x251 + x252 + x253 + x254 - x255 - u3d * x302 - u4d * x229);
-    r_q[16usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 - pr99 + u9d * x104 - x199 * pr12 - u3d * x214 - u4d * x217
+        - 2.0 * (u5 * pr40) - x219 * pr3 - x221 * pr6
+        - mj * (x211 + x212 - u10d * x105 - pr62);
+    // dR/dq[0][3]
+    r_q[3] = -(u3d * x217 + 2.0 * x235 + x236 + x237 + x238 - x239);
+    // dR/dq[0][4]
+    r_q[4] = -(x260 + mf * x256 + mh * x257 + mj * x259 + mc * x240 + me * x254);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x102 + x0 * pr99);
+    // dR/dq[0][8]
+    r_q[8] = u3d * x104 + u9d * x108 + mj * (u10d * x109 + x261);
+    // dR/dq[0][9]
+    r_q[9] = mj * (x261 + l8 * x262);
+    // dR/dq[0][10]
+    r_q[10] = -(mj * (l7 * x262 - x8 * pr62));
+    // dR/dq[1][2]
+    r_q[13] = -(lam_2 + lam_4 - u5d * x269 + mc * x270 + me * x271 + mf * x272
+        - mh * x273 - mj * x277);
+    let pr77 = u3 * x281;
+    let pr81 = u3.powi(2) * x279;
+    // dR/dq[1][3]
+    r_q[14] = -(u3.powi(2) * pr51 - x260 - mf * (x255 - x278) - mh * (pr50 - x280)
+        - mj * (pr25 + pr77) - mc * (x54 - u3.powi(2) * x28) - me * (pr36 - pr81));
+    // dR/dq[1][4]
+    r_q[15] = -(2.0 * x235 + x236 + x237 + x238 - x239 - u3d * x282 - u4d * x214);
     let pr41 = x33 * pr3;
-    r_q[17usize] = -(u3 * (x179 + pr41));
-    r_q[18usize] = 0.0;
-    r_q[19usize] = u3 * (x180 + u3 * pr8);
-    r_q[20usize] = u3.powi(2i32) * pr57;
-    r_q[21usize] = -(u3.powi(2i32) * pr56);
-    r_q[22usize] = 0.0;
-    r_q[23usize] = 0.0;
-    r_q[24usize] = -(u1d * x229);
-    let pr98 = u1d * x232;
-    r_q[25usize] = id22 * u6d + x62 + u3 * (x186 - x187 + x188 - x189 + x329 - x331)
-        + x0 * x332 + x1 * x333 + mc * (x28 * x289 - x28 * pr78 + x27 * pr88)
-        + me * (x230 * x290 - x97 * pr81 + x97 * pr36)
-        + mf * (x231 * x291 - x231 * pr80 + x236 * pr35) - x311 * pr4 + x319 * pr1 - pr98
-        + u5d * x324 - mh * (x83 * pr50 + x88 * x292 - x88 * pr48)
-        - mj * (x87 * pr25 + x92 * x297 + x87 * pr77) - lam_4 * x327 + x313 * pr1
-        - x316 * pr4;
-    let pr44 = u3 * x214;
-    let pr31 = u3 * x246;
-    let pr45 = u3 * x239;
-    r_q[26usize] = -(x134 + u9d * x156 - u10d * x157 - x0 * x383 - x1 * x384
-        - (2.0 * (u5 * x27.powi(2i32)) - 2.0 * (u5 * x24.powi(2i32))) * pr11
-        - mh * (x109 * pr44 + x83 * pr31) - mj * (x110 * x228 - x87 * x250) + x11 * x357
-        + x11 * x358 + x8 * x360 - u2d * x302 + u7d * x364 + u11d * x365
-        + me * (x97 * pr45 - x95 * pr75) + mf * (x241 * pr74 - x237 * pr43) + x11 * x373
-        + x8 * x376
+    // dR/dq[1][6]
+    r_q[17] = -(u3 * (pr38 + pr41));
+    // dR/dq[1][8]
+    r_q[19] = u3 * (pr46 + u3 * pr8);
+    // dR/dq[1][9]
+    r_q[20] = u3.powi(2) * pr57;
+    // dR/dq[1][10]
+    r_q[21] = -(u3.powi(2) * pr56);
+    // dR/dq[2][2]
+    r_q[24] = -(u1d * x214);
+    let pr98 = u1d * x217;
+    // dR/dq[2][3]
+    r_q[25] = id22 * u6d + x59 + u3 * (x173 - x174 + x175 - x176 + x309 - x311)
+        + x0 * x312 + x1 * x313 + mc * (x28 * x270 - x28 * pr78 + x27 * pr88)
+        + me * (x215 * x271 - x94 * pr81 + x94 * pr36)
+        + mf * (x216 * x272 - x216 * pr80 + x220 * pr35) - x291 * pr4 + x299 * pr1 - pr98
+        + u5d * x304 - mh * (x80 * pr50 + x85 * x273 - x85 * pr48)
+        - mj * (x84 * pr25 + x89 * x277 + x84 * pr77) - lam_4 * x307 + x293 * pr1
+        - x296 * pr4;
+    let pr44 = u3 * x199;
+    let pr31 = u3 * x230;
+    let pr45 = u3 * x223;
+    // dR/dq[2][4]
+    r_q[26] = -(x127 + u9d * x149 - u10d * x150 - x0 * x363 - x1 * x364
+        - (2.0 * (u5 * x27.powi(2)) - 2.0 * (u5 * x24.powi(2))) * pr11
+        - mh * (x106 * pr44 + x80 * pr31) - mj * (x107 * x213 - x84 * x234) + x11 * x337
+        + x11 * x338 + x8 * x340 - u2d * x282 + u7d * x344 + u11d * x345
+        + me * (x94 * pr45 - x92 * pr75) + mf * (x225 * pr74 - x221 * pr43) + x11 * x353
+        + x8 * x356
         + u3d
-            * (x136 + x138 + x141 + x142 + x147 - 2.0 * x148 + 2.0 * (x109 * pr27)
-                + 2.0 * (x110 * pr22) - x149 - x150 - x151 + x379 - 2.0 * (x95 * pr21)
-                - 2.0 * (x100 * pr26) - x381) - x8 * x363 + lam_5 * x100 + x8 * x368
-        + x11 * x377 - u4d * x382);
-    r_q[27usize] = 0.0;
-    let pr60 = u1d * x105;
-    let pr101 = lam_4 * x160;
-    let pr79 = u3.powi(2i32) * x33;
-    r_q[28usize] = -(pr60 - pr101 - x1 * x389 - me * (x33 * x290 - x97 * pr79)
-        - pr18 * pr85 - u5d * x388 + x0 * x390);
-    r_q[29usize] = 0.0;
-    r_q[30usize] = x162 + x391 * pr1 - mj * (x87 * pr32 - x106 * x297) + x11 * x397
-        + x406 + x407 - u5d * x405 + x8 * x392 + x408 + pr2 * pr86;
-    r_q[31usize] = x406 + x407 + x408 - u5d * x410 + mj * (l8 * x409 + l8 * u1d);
-    r_q[32usize] = -(x417 - x8 * x415 - u5d * x416 - x11 * x411
-        + mj * (l7 * x409 + l7 * u1d));
-    r_q[33usize] = 0.0;
-    r_q[34usize] = 0.0;
-    r_q[35usize] = -pr98;
-    r_q[36usize] = -(u3
-        * (u3 * rr.powi(2i32) * md + x230 * x299 * pr3 + x231.powi(2i32) * pr6
-            - x301 * pr28 + x28.powi(2i32) * pr11 + x88.powi(2i32) * pr12) + g * x232
-        + x0 * x333 + x311 * pr1 + x319 * pr4 - lam_1 * x327 + x316 * pr1 + x313 * pr4
-        - x1 * x332);
-    r_q[37usize] = -(x51 - u9d * x166 - u10d * x167 + x172 + x0 * x384 + x8 * x357
-        - x11 * x376 - u2d * x229
+            * (x129 + x131 + x134 + x135 + x140 - 2.0 * x141 + 2.0 * (x106 * pr27)
+                + 2.0 * (x107 * pr22) - x142 - x143 - x144 + x359 - 2.0 * (x92 * pr21)
+                - 2.0 * (x97 * pr26) - x361) - x8 * x343 + lam_5 * x97 + x8 * x348
+        + x11 * x357 - u4d * x362);
+    let pr60 = u1d * x102;
+    let pr101 = lam_4 * x153;
+    let pr79 = u3.powi(2) * x33;
+    // dR/dq[2][6]
+    r_q[28] = -(pr60 - pr101 - x1 * x369 - me * (x33 * x271 - x94 * pr79) - pr18 * pr85
+        - u5d * x368 + x0 * x370);
+    // dR/dq[2][8]
+    r_q[30] = x155 + x371 * pr1 - mj * (x84 * pr32 - x103 * x277) + x11 * x377 + x386
+        + x387 - u5d * x385 + x8 * x372 + x388 + pr2 * pr86;
+    // dR/dq[2][9]
+    r_q[31] = x386 + x387 + x388 - u5d * x390 + mj * (l8 * x389 + l8 * u1d);
+    // dR/dq[2][10]
+    r_q[32] = -(x397 - x8 * x395 - u5d * x396 - x11 * x391
+        + mj * (l7 * x389 + l7 * u1d));
+    // dR/dq[3][2]
+    r_q[35] = -pr98;
+    // dR/dq[3][3]
+    r_q[36] = -(u3
+        * (u3 * rr.powi(2) * md + x215 * x279 * pr3 + x216.powi(2) * pr6 - x281 * pr28
+            + x28.powi(2) * pr11 + x85.powi(2) * pr12) + g * x217 + x0 * x313
+        + x291 * pr1 + x299 * pr4 - lam_1 * x307 + x296 * pr1 + x293 * pr4 - x1 * x312);
+    // dR/dq[3][4]
+    r_q[37] = -(x48 - u9d * x158 - u10d * x159 + x162 + x0 * x364 + x8 * x337
+        - x11 * x356 - u2d * x214
         - u4d
-            * (2.0 * (x28 * pr52) + x136 + x138 + x141 + x142 + x147 - x149 - x150 - x151
-                - 2.0 * (x88 * pr27) - 2.0 * (x92 * pr22) + x379 - x381
-                + 2.0 * (x230 * pr21) + 2.0 * (x231 * pr26)) + u7d * x418 - u11d * x419
-        + me * (x230 * pr45 - x420) + mf * (u3 * x231 * x241 - x421)
-        + mh * (x83 * pr44 + x88 * pr31) + mj * (x87 * x228 - x92 * x250) + x8 * x358
-        - x11 * x360 + x8 * x373 + x11 * x363 + x8 * x377 - x11 * x368 - u3d * x382
-        - (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 - x1 * x383);
-    r_q[38usize] = 0.0;
-    r_q[39usize] = -(x170 + x0 * x389 + me * (x230 * pr79 + x33 * pr36 + g * x33)
-        + mf * (d3 * (x272 + x298) + d3 * g) + x1 * x390 - u5d * x422);
-    r_q[40usize] = 0.0;
-    r_q[41usize] = -(x417 - (x274 + x300) * pr2 - mj * (x92 * pr32 + x106 * pr25)
-        - x8 * x397 + x391 * pr4 - x424 + u5d * x423 + x11 * x392 + x425 - x426);
-    r_q[42usize] = -(x417 - x424 + x425 + u5d * x428 - mj * (l8 * x427 + g * l8));
-    r_q[43usize] = -(x407 + mj * (l7 * x427 + g * l7) + x11 * x415 + u5d * x429
-        - x8 * x411);
-    r_q[44usize] = 0.0;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = -(x134 - u2d * x288);
-    r_q[47usize] = -(x51 + x172 - u2d * x269 - u3d * x324
-        + mh * (x284 * pr31 - x262 * pr44) - me * (x420 - x95 * pr45)
-        - mf * (x421 - x241 * pr43) - mj * (x228 * x268 + x250 * x287));
-    r_q[48usize] = lam_4 * x102
+            * (2.0 * (x28 * pr52) + x129 + x131 + x134 + x135 + x140 - x142 - x143 - x144
+                - 2.0 * (x85 * pr27) - 2.0 * (x89 * pr22) + x359 - x361
+                + 2.0 * (x215 * pr21) + 2.0 * (x216 * pr26)) + u7d * x398 - u11d * x399
+        + me * (x215 * pr45 - x400) + mf * (u3 * x216 * x225 - x401)
+        + mh * (x80 * pr44 + x85 * pr31) + mj * (x84 * x213 - x89 * x234) + x8 * x338
+        - x11 * x340 + x8 * x353 + x11 * x343 + x8 * x357 - x11 * x348 - u3d * x362
+        - (2.0 * (x27 * pr34) - 2.0 * (x28 * pr34)) * pr11 - x1 * x363);
+    // dR/dq[3][6]
+    r_q[39] = -(pr100 + x0 * x369 + me * (x215 * pr79 + x33 * pr36 + g * x33)
+        + mf * (d3 * (x255 + x278) + d3 * g) + x1 * x370 - u5d * x402);
+    // dR/dq[3][8]
+    r_q[41] = -(x397 - (pr50 + x280) * pr2 - mj * (x89 * pr32 + x103 * pr25) - x8 * x377
+        + x371 * pr4 - x404 + u5d * x403 + x11 * x372 + x405 - x406);
+    // dR/dq[3][9]
+    r_q[42] = -(x397 - x404 + x405 + u5d * x408 - mj * (l8 * x407 + g * l8));
+    // dR/dq[3][10]
+    r_q[43] = -(x387 + mj * (l7 * x407 + g * l7) + x11 * x395 + u5d * x409 - x8 * x391);
+    // dR/dq[4][2]
+    r_q[46] = -(x127 - u2d * x269);
+    // dR/dq[4][3]
+    r_q[47] = -(x48 + x162 - u2d * x253 - u3d * x304 + mh * (x265 * pr31 - x246 * pr44)
+        - me * (x400 - x92 * pr45) - mf * (x401 - x225 * pr43)
+        - mj * (x213 * x252 + x234 * x268));
+    // dR/dq[4][4]
+    r_q[48] = lam_4 * x99
         - u3
-            * (x137 * pr1 - x140 * pr4 - x146 * pr4 - x144 * pr1 - x396 - x398 - x412
-                + x0 * (x303 + x307 + x340 + x345) + x1 * (x304 + x306 + x336 + x342)
-                - x430)
+            * (x130 * pr1 - x133 * pr4 - x139 * pr4 - x137 * pr1 - x376 - x378 - x392
+                + x0 * (x283 + x287 + x320 + x325) + x1 * (x284 + x286 + x316 + x322)
+                - x410)
         + mc
-            * (x24 * x289 - u5.powi(2i32) * x24.powi(2i32) - x27 * x256
-                + u5.powi(2i32) * x27.powi(2i32))
-        + me * (x97 * x290 - x238 * pr84 - x95 * x271 + x95 * pr36)
-        + mf * (x102 * x291 - x240 * pr35 - x100 * x273 + x236 * pr49) - u1d * x269
-        + mh * (x284 * pr50 - x275 * x284 - x262 * pr48)
-        + mj * (x287 * pr25 - x278 * x287 - x268 * pr76) + lam_1 * x100 + g * x288;
-    r_q[49usize] = 0.0;
-    r_q[50usize] = -(if22 * (x118 * pr29 - x432) - u4d * x422 - u7d * x431 - u3d * x388);
-    r_q[51usize] = 0.0;
-    r_q[52usize] = x356 + x371 + x354 * x438 - u9d * x433 - u10d * x434 - x439
-        - u3d * x405 - u4d * x423 - x437 * pr23;
-    r_q[53usize] = x371 - x439 - x441 * pr23 - u3d * x410 - u4d * x428 - u9d * x440
-        - u10d * x440 + x354 * x400;
-    r_q[54usize] = -(x361 - x362 + x445 * pr23 - ij22 * x351 - u3d * x416 - u9d * x443
-        - u10d * x443 - u11d * x444 + u4d * x429);
-    r_q[55usize] = 0.0;
-    r_q[56usize] = 0.0;
-    r_q[57usize] = 0.0;
-    r_q[58usize] = id22 * u3d;
-    r_q[59usize] = 0.0;
-    r_q[60usize] = 0.0;
-    r_q[61usize] = 0.0;
-    r_q[62usize] = 0.0;
-    r_q[63usize] = 0.0;
-    r_q[64usize] = 0.0;
-    r_q[65usize] = 0.0;
-    r_q[66usize] = 0.0;
-    r_q[67usize] = 0.0;
-    r_q[68usize] = -pr60;
-    r_q[69usize] = -(x170 + u3 * (x306 + x447 + x299 * pr41 + x231 * pr38) + x448);
-    r_q[70usize] = x173 + x135 * pr23 - x239 * pr41 - x241 * pr38 - u3d * x364
-        - u4d * x418 - u3 * (x181 - u5 * x348);
-    r_q[71usize] = 0.0;
-    r_q[72usize] = -(x1 * (x448 + u3 * (x306 + x447))
-        - me * (x290 * pr91 - u3.powi(2i32) * x33.powi(2i32) - x33 * x233 * pr9)
-        - u5d * x431 - x0 * pr101 + x0 * pr60 + x1 * pr100
-        + (u3.powi(2i32) * d3 - x0 * x291 + x236 * pr9) * pr18
-        - u5 * (x191 - u5 * x385 - x386));
-    r_q[73usize] = 0.0;
-    r_q[74usize] = 0.0;
-    r_q[75usize] = 0.0;
-    r_q[76usize] = 0.0;
-    r_q[77usize] = 0.0;
-    r_q[78usize] = 0.0;
-    r_q[79usize] = 0.0;
-    r_q[80usize] = if22 * u3d;
-    r_q[81usize] = 0.0;
-    r_q[82usize] = 0.0;
-    r_q[83usize] = -(x173 + if22 * (x0 * u4d - x432 - x1 * u3d));
-    r_q[84usize] = 0.0;
-    r_q[85usize] = 0.0;
-    r_q[86usize] = 0.0;
-    r_q[87usize] = 0.0;
-    r_q[88usize] = 0.0;
-    r_q[89usize] = 0.0;
-    r_q[90usize] = x162;
-    r_q[91usize] = x426
+            * (x24 * x270 - u5.powi(2) * x24.powi(2) - x27 * x240
+                + u5.powi(2) * x27.powi(2))
+        + me * (x94 * x271 - x222 * pr84 - x92 * x254 + x92 * pr36)
+        + mf * (x99 * x272 - x224 * pr35 - x97 * x256 + x220 * pr49) - u1d * x253
+        + mh * (x265 * pr50 - x257 * x265 - x246 * pr48)
+        + mj * (x268 * pr25 - x259 * x268 - x252 * pr76) + lam_1 * x97 + g * x269;
+    // dR/dq[4][6]
+    r_q[50] = -(if22 * (x113 * pr29 - x412) - u4d * x402 - u7d * x411 - u3d * x368);
+    // dR/dq[4][8]
+    r_q[52] = x336 + x351 + x334 * x418 - u9d * x413 - u10d * x414 - x419 - u3d * x385
+        - u4d * x403 - x417 * pr23;
+    // dR/dq[4][9]
+    r_q[53] = x351 - x419 - x421 * pr23 - u3d * x390 - u4d * x408 - u9d * x420
+        - u10d * x420 + x334 * x380;
+    // dR/dq[4][10]
+    r_q[54] = -(x341 - x342 + x425 * pr23 - ij22 * x331 - u3d * x396 - u9d * x423
+        - u10d * x423 - u11d * x424 + u4d * x409);
+    // dR/dq[5][3]
+    r_q[58] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[68] = -pr60;
+    // dR/dq[6][3]
+    r_q[69] = -(pr100 + u3 * (x286 + x427 + x279 * pr41 + x216 * pr38) + x428);
+    // dR/dq[6][4]
+    r_q[70] = x163 + x128 * pr23 - x223 * pr41 - x225 * pr38 - u3d * x344 - u4d * x398
+        - u3 * (x168 - u5 * x328);
+    // dR/dq[6][6]
+    r_q[72] = -(x1 * (x428 + u3 * (x286 + x427))
+        - me * (x271 * pr91 - u3.powi(2) * x33.powi(2) - x33 * x218 * pr9) - u5d * x411
+        - x0 * pr101 + x0 * pr60 + x1 * pr100
+        + (u3.powi(2) * d3 - x0 * x272 + x220 * pr9) * pr18
+        - u5 * (pr55 - u5 * x365 - x366));
+    // dR/dq[7][3]
+    r_q[80] = if22 * u3d;
+    // dR/dq[7][6]
+    r_q[83] = -(x163 + if22 * (x0 * u4d - x412 - x1 * u3d));
+    // dR/dq[8][2]
+    r_q[90] = x155;
+    // dR/dq[8][3]
+    r_q[91] = x406
         + u3
-            * (x310 + x314 - u3 * (x163 + x164) - x301 * pr8 + x88 * pr46
-                + (x44 - x66 - x130 + x143) * pr24);
-    r_q[92usize] = -(u3d * x156 - u4d * x166 + x356 + x371
-        + u5 * (x355 + x369 + u3 * (x165 + x171)) + x354 * x449 - pr2 * pr31
-        + x250 * pr8);
-    r_q[93usize] = 0.0;
-    r_q[94usize] = 0.0;
-    r_q[95usize] = 0.0;
-    r_q[96usize] = d5_flexible_rider.powi(2i32) * k9 * stiffness_factor + u1d * x113
-        + u3 * (x396 + x398 - u3 * (pr93 + ij22 * x8.powi(2i32))) + u5.powi(2i32) * x438
-        + g * (x8 * pr2 + x8 * pr8) - u5d * x433
-        + mj * (x297 * pr97 - u3.powi(2i32) * x106.powi(2i32) + x106 * pr103)
-        - (u3.powi(2i32) * l6 - x11 * x292 - x213 * pr5) * pr2;
-    r_q[97usize] = x399 + x401 + mj * (l8 * x452 + x454) - x455;
-    r_q[98usize] = x161 - x394 - mj * (l7 * x452 + x456) + x457;
-    r_q[99usize] = 0.0;
-    r_q[100usize] = 0.0;
-    r_q[101usize] = u1d * pr14;
-    r_q[102usize] = g * pr14 - u3 * (x195 - x314 + x315 + x301 * pr14);
-    r_q[103usize] = u4d * x167 + u3d * x157 - x370 - x371 - x372 - x250 * pr14;
-    r_q[104usize] = 0.0;
-    r_q[105usize] = 0.0;
-    r_q[106usize] = 0.0;
-    r_q[107usize] = x399 + x401
-        + mj * (x114 * x297 + x115 * pr25 - x108 * pr32 + g * x115 + u1d * x114)
-        - u5d * x434;
-    r_q[108usize] = k10 * stiffness_factor + x399 + x401 - x455
-        + mj * (x454 + l8 * x458);
-    r_q[109usize] = x161 - x394 + x457 - mj * (x456 + l7 * x458);
-    r_q[110usize] = 0.0;
-    r_q[111usize] = 0.0;
-    r_q[112usize] = u1d * pr10;
-    r_q[113usize] = u3 * (x196 - x317 + x318 - x301 * pr10) + g * pr10;
-    r_q[114usize] = -(x362 + x374 + x375 + u3d * x365 - u4d * x419 + x250 * pr10);
-    r_q[115usize] = 0.0;
-    r_q[116usize] = 0.0;
-    r_q[117usize] = 0.0;
-    r_q[118usize] = x161 - x394 - x460 + mj * (x452 * pr0 + x459);
-    r_q[119usize] = x161 - x394 - x460
-        + mj * (x459 - (u3.powi(2i32) * l8 - x450 - x451) * pr0);
-    r_q[120usize] = k11 * stiffness_factor + x413 - x414
+            * (x290 + x294 - u3 * (x156 + x157) - x281 * pr8 + x85 * pr46
+                + (x43 - x63 - x123 + x136) * pr24);
+    // dR/dq[8][4]
+    r_q[92] = -(u3d * x149 - u4d * x158 + x336 + x351
+        + u5 * (x335 + x349 + u3 * (pr95 + pr94)) + x334 * x429 - pr2 * pr31
+        + x234 * pr8);
+    // dR/dq[8][8]
+    r_q[96] = d5_flexible_rider.powi(2) * k9 * stiffness_factor + u1d * x108
+        + u3 * (x376 + x378 - u3 * (pr93 + ij22 * x8.powi(2))) + u5.powi(2) * x418
+        + g * (x8 * pr2 + x8 * pr8) - u5d * x413
+        + mj * (x277 * pr97 - u3.powi(2) * x103.powi(2) + x103 * pr103)
+        - (u3.powi(2) * l6 - x11 * x273 - x198 * pr5) * pr2;
+    // dR/dq[8][9]
+    r_q[97] = x379 + x381 + mj * (l8 * x431 + x433) - x434;
+    // dR/dq[8][10]
+    r_q[98] = x154 - x374 - mj * (l7 * x431 + x435) + x436;
+    // dR/dq[9][2]
+    r_q[101] = u1d * pr14;
+    // dR/dq[9][3]
+    r_q[102] = g * pr14 - u3 * (x181 - x294 + x295 + x281 * pr14);
+    // dR/dq[9][4]
+    r_q[103] = u4d * x159 + u3d * x150 - x350 - x351 - x352 - x234 * pr14;
+    // dR/dq[9][8]
+    r_q[107] = x379 + x381
+        + mj * (x109 * x277 + x110 * pr25 - x105 * pr32 + g * x110 + u1d * x109)
+        - u5d * x414;
+    // dR/dq[9][9]
+    r_q[108] = k10 * stiffness_factor + x379 + x381 - x434 + mj * (x433 + l8 * x437);
+    // dR/dq[9][10]
+    r_q[109] = x154 - x374 + x436 - mj * (x435 + l7 * x437);
+    // dR/dq[10][2]
+    r_q[112] = u1d * pr10;
+    // dR/dq[10][3]
+    r_q[113] = u3 * (x182 - x297 + x298 - x281 * pr10) + g * pr10;
+    // dR/dq[10][4]
+    r_q[114] = -(x342 + x354 + x355 + u3d * x345 - u4d * x399 + x234 * pr10);
+    // dR/dq[10][8]
+    r_q[118] = x154 - x374 - x439 + mj * (x431 * pr0 + x438);
+    // dR/dq[10][9]
+    r_q[119] = x154 - x374 - x439 + mj * (x438 - (u3.powi(2) * l8 - x430 - pr103) * pr0);
+    // dR/dq[10][10]
+    r_q[120] = k11 * stiffness_factor + x393 - x394
         + mj
-            * ((u3.powi(2i32) * l7 - x225 * pr7 + x8 * x297) * pr0
-                - (g * x11 - x8 * u1d) * pr0) + u5d * x444;
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x24 * pr11) + x461 * pr3 + x462 * pr6 - x463 * pr12
-        - mj * x464);
-    r_u[3usize] = -(2.0 * (u3 * pr51) + x465 * pr3 + x466 * pr6 - mj * x468 + x204 * pr11
-        + x467 * pr12);
-    r_u[4usize] = -(x477 - mh * x471 - mj * x474 + me * x475 + x478);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x179 + x206 * pr3);
-    r_u[7usize] = 0.0;
+            * ((u3.powi(2) * l7 - x210 * pr7 + x8 * x277) * pr0
+                - (g * x11 - x8 * u1d) * pr0) + u5d * x424;
+    *r_u = [0.0; 121];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x24 * pr11) + x440 * pr3 + x441 * pr6 - x442 * pr12 - mj * x443);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr51) + x444 * pr3 + x445 * pr6 - mj * x447 + x189 * pr11
+        + x446 * pr12);
+    // dR/du[0][4]
+    r_u[4] = -(pr65 - mh * x450 - mj * x453 + me * x454 + x456);
+    // dR/du[0][6]
+    r_u[6] = -(2.0 * pr38 + x191 * pr3);
     let pr42 = u3 * mj;
-    r_u[8usize] = 2.0 * x180 + x479 * pr42;
-    r_u[9usize] = x480 * pr42;
-    r_u[10usize] = -(x207 * pr42);
-    r_u[11usize] = 0.0;
-    r_u[12usize] = 0.0;
-    let pr64 = x202 * pr20;
-    r_u[13usize] = pr64 + me * x482 + mj * x484 + mh * x481 - mf * x483;
-    r_u[14usize] = x477 + x478 + me * x486 + mh * x487 - mj * x485;
-    let pr68 = x490 * pr12;
-    let pr66 = x488 * pr3;
-    let pr67 = x489 * pr6;
-    r_u[15usize] = 2.0 * pr40 + pr68 + mj * x491 + pr66 + pr67;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = 0.0;
-    r_u[19usize] = 0.0;
-    r_u[20usize] = 0.0;
-    r_u[21usize] = 0.0;
-    r_u[22usize] = 0.0;
-    r_u[23usize] = 0.0;
-    r_u[24usize] = x1 * x512 + x24 * pr64 + x482 * pr21 + x11 * x498 - x484 * pr22
-        - x11 * x507 - x8 * x510 - x483 * pr26 - x481 * pr27 - x8 * x503 - x0 * x511;
-    r_u[25usize] = x191 + x192 + x24 * pr65 + x486 * pr21 + x476 * pr26 + x11 * x513
-        + x8 * x514 - x487 * pr27 + x11 * x517 + x8 * x519 + x485 * pr22 - x1 * x521
-        - x0 * x520;
-    r_u[26usize] = 2.0 * (x24 * pr40) - x0 * x536 - x83 * pr68 - x491 * pr22 - x8 * x524
-        + x11 * x528 + x11 * x531 - x8 * x535 + x97 * pr66 + x102 * pr67 + x1 * x537;
-    r_u[27usize] = 0.0;
-    r_u[28usize] = x1 * x538;
-    r_u[29usize] = 0.0;
-    r_u[30usize] = -(x542 + x539 * pr5);
-    r_u[31usize] = -pr105;
-    r_u[32usize] = x543;
-    r_u[33usize] = 0.0;
-    r_u[34usize] = 0.0;
-    r_u[35usize] = -(x191 + x192 + x0 * x512 + x1 * x511 - x11 * x510 - x8 * x498
-        - x28 * pr64 - x482 * pr53 - x484 * pr28 + x8 * x507 - x481 * pr58 + x483 * pr54
-        - x11 * x503);
-    r_u[36usize] = x28 * pr65 + x0 * x521 + x8 * x513 - x11 * x519 + x486 * pr53
-        + x476 * pr54 + x487 * pr58 - x11 * x514 + x8 * x517 - x485 * pr28 - x1 * x520;
-    r_u[37usize] = x8 * x528 + x11 * x535 + x88 * pr68 + x491 * pr28 + x8 * x531
-        + x11 * x524 + x230 * pr66 + x231 * pr67 - x1 * x536 - x0 * x537
+    // dR/du[0][8]
+    r_u[8] = 2.0 * pr46 + x457 * pr42;
+    // dR/du[0][9]
+    r_u[9] = x458 * pr42;
+    // dR/du[0][10]
+    r_u[10] = -(x192 * pr42);
+    let pr64 = x187 * pr20;
+    // dR/du[1][2]
+    r_u[13] = pr64 + me * x460 + mj * x462 + mh * x459 - mf * x461;
+    // dR/du[1][3]
+    r_u[14] = pr65 + x456 + me * x464 + mh * x465 - mj * x463;
+    let pr68 = x468 * pr12;
+    let pr66 = x466 * pr3;
+    let pr67 = x467 * pr6;
+    // dR/du[1][4]
+    r_u[15] = 2.0 * pr40 + pr68 + mj * x469 + pr66 + pr67;
+    // dR/du[2][2]
+    r_u[24] = x1 * x490 + x24 * pr64 + x460 * pr21 + x11 * x476 - x462 * pr22
+        - x11 * x485 - x8 * x488 - x461 * pr26 - x459 * pr27 - x8 * x481 - x0 * x489;
+    // dR/du[2][3]
+    r_u[25] = pr55 + x178 + x24 * pr65 + x464 * pr21 + x455 * pr26 + x11 * x491
+        + x8 * x492 - x465 * pr27 + x11 * x495 + x8 * x497 + x463 * pr22 - x1 * x499
+        - x0 * x498;
+    // dR/du[2][4]
+    r_u[26] = 2.0 * (x24 * pr40) - x0 * x514 - x80 * pr68 - x469 * pr22 - x8 * x502
+        + x11 * x506 + x11 * x509 - x8 * x513 + x94 * pr66 + x99 * pr67 + x1 * x515;
+    // dR/du[2][6]
+    r_u[28] = x1 * x516;
+    // dR/du[2][8]
+    r_u[30] = -(pr105 + x517 * pr5);
+    // dR/du[2][9]
+    r_u[31] = -pr105;
+    // dR/du[2][10]
+    r_u[32] = x519;
+    // dR/du[3][2]
+    r_u[35] = -(pr55 + x178 + x0 * x490 + x1 * x489 - x11 * x488 - x8 * x476 - x28 * pr64
+        - x460 * pr53 - x462 * pr28 + x8 * x485 - x459 * pr58 + x461 * pr54
+        - x11 * x481);
+    // dR/du[3][3]
+    r_u[36] = x28 * pr65 + x0 * x499 + x8 * x491 - x11 * x497 + x464 * pr53 + x455 * pr54
+        + x465 * pr58 - x11 * x492 + x8 * x495 - x463 * pr28 - x1 * x498;
+    // dR/du[3][4]
+    r_u[37] = x8 * x506 + x11 * x513 + x85 * pr68 + x469 * pr28 + x8 * x509 + x11 * x502
+        + x215 * pr66 + x216 * pr67 - x1 * x514 - x0 * x515
         - u3 * (id22 + if22 - 2.0 * (x28 * pr89));
     let pr69 = u3 * id22;
-    r_u[38usize] = -pr69;
-    r_u[39usize] = -(x0 * x538);
+    // dR/du[3][5]
+    r_u[38] = -pr69;
+    // dR/du[3][6]
+    r_u[39] = -(x0 * x516);
     let pr70 = u3 * if22;
-    r_u[40usize] = -pr70;
-    r_u[41usize] = x543 + x539 * pr7;
-    r_u[42usize] = x543;
-    r_u[43usize] = x542;
-    r_u[44usize] = 0.0;
-    r_u[45usize] = 0.0;
-    let pr63 = x95 * pr3;
-    let pr102 = x100 * pr6;
-    let pr104 = x284 * pr12;
-    r_u[46usize] = x186 - x187 + x188 - x189 + x329 - x331
+    // dR/du[3][7]
+    r_u[40] = -pr70;
+    // dR/du[3][8]
+    r_u[41] = x519 + x517 * pr7;
+    // dR/du[3][9]
+    r_u[42] = x519;
+    // dR/du[3][10]
+    r_u[43] = pr105;
+    let pr63 = x92 * pr3;
+    let pr102 = x97 * pr6;
+    let pr104 = x265 * pr12;
+    // dR/du[4][2]
+    r_u[46] = x173 - x174 + x175 - x176 + x309 - x311
         + u3
-            * (x136 + x142 - 2.0 * x148 - x149 - x151 + x0 * (x40 - x54 + x63 - x121)
-                - x1 * (x39 + x42 - x53 - x64)) - x461 * pr63 - x462 * pr102
-        + x463 * pr104 + x464 * pr19;
-    r_u[47usize] = -(x396 + x398 + x412 + x430
+            * (x129 + x135 - 2.0 * x141 - x142 - x144 + x0 * (x39 - x51 + x60 - x114)
+                - x1 * (x38 + x41 - x50 - x61)) - x440 * pr63 - x441 * pr102
+        + x442 * pr104 + x443 * pr19;
+    // dR/du[4][3]
+    r_u[47] = -(x376 + x378 + x392 + x410
         - u3
-            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x152 - x153 - x154 - x155
-                + x0 * (x38 + x39 + x42 + x67) + x1 * (x40 + x41 + x43 + x63))
-        - x0 * x330 - x1 * x328 + x465 * pr63 + x466 * pr102 - x468 * pr19 + x204 * pr40
-        + x467 * pr104);
-    r_u[48usize] = -(me * (x95 * x475 + x97 * (2.0 * x174 - x205 * pr13))
-        + mf * (x100 * x476 + x102 * x483)
-        - mh * (x284 * x471 + x262 * (x469 * pr9 + x470 * pr13))
-        - mj * (x287 * x474 + x268 * (x1 * x472 + x0 * x473))
-        - mc * (x202 * pr34 - u5 * x27 * x203));
-    r_u[49usize] = 0.0;
-    r_u[50usize] = u3 * (2.0 * x63 - 2.0 * x159 - x544) - x206 * pr63;
-    r_u[51usize] = 0.0;
+            * (ic22 + id22 + ie22 + if22 + ih22 + ij22 + x145 - x146 - x147 - x148
+                + x0 * (x37 + x38 + x41 + x64) + x1 * (x39 + x40 + x42 + x60))
+        - x0 * x310 - x1 * x308 + x444 * pr63 + x445 * pr102 - x447 * pr19 + x189 * pr40
+        + x446 * pr104);
+    // dR/du[4][4]
+    r_u[48] = -(me * (x92 * x454 + x94 * (2.0 * x164 - x190 * pr13))
+        + mf * (x97 * x455 + x99 * x461)
+        - mh * (x265 * x450 + x246 * (x448 * pr9 + x449 * pr13))
+        - mj * (x268 * x453 + x252 * (x1 * x451 + x0 * x452))
+        - mc * (x187 * pr34 - u5 * x27 * x188));
+    // dR/du[4][6]
+    r_u[50] = u3 * (2.0 * x60 - 2.0 * x152 - x520) - x191 * pr63;
     let pr47 = u3 * pr19;
-    r_u[52usize] = x479 * pr47
+    // dR/du[4][8]
+    r_u[52] = x457 * pr47
         + u3
-            * (x44 - 2.0 * x66 - x125 - 2.0 * x130 - x131 + x143 + x163 + x164
-                + 2.0 * x404);
-    r_u[53usize] = -(u3 * (2.0 * x130 + x131 - x143 - x164) - x480 * pr47);
-    r_u[54usize] = u3 * (x127 + 2.0 * x128 - x145 - x165) - x207 * pr47;
-    r_u[55usize] = 0.0;
-    r_u[56usize] = 0.0;
-    r_u[57usize] = 0.0;
-    r_u[58usize] = pr69;
-    r_u[59usize] = 0.0;
-    r_u[60usize] = 0.0;
-    r_u[61usize] = 0.0;
-    r_u[62usize] = 0.0;
-    r_u[63usize] = 0.0;
-    r_u[64usize] = 0.0;
-    r_u[65usize] = 0.0;
-    r_u[66usize] = 0.0;
-    r_u[67usize] = 0.0;
-    r_u[68usize] = -(x1 * pr55 + x504 - x482 * pr39 + x483 * pr18);
-    r_u[69usize] = x181 - x515 + x486 * pr39 + x476 * pr18;
-    r_u[70usize] = -(u3 * (2.0 * x63 - x544) - x488 * pr41 - x489 * pr38);
-    r_u[71usize] = 0.0;
-    r_u[72usize] = 0.0;
+            * (x43 - 2.0 * x63 - x118 - 2.0 * x123 - x124 + x136 + x156 + x157
+                + 2.0 * x384);
+    // dR/du[4][9]
+    r_u[53] = -(u3 * (2.0 * x123 + x124 - x136 - x157) - x458 * pr47);
+    // dR/du[4][10]
+    r_u[54] = u3 * (x120 + 2.0 * x121 - x138 - pr95) - x192 * pr47;
+    // dR/du[5][3]
+    r_u[58] = pr69;
+    // dR/du[6][2]
+    r_u[68] = -(x1 * pr55 + x482 - x460 * pr39 + x461 * pr18);
+    // dR/du[6][3]
+    r_u[69] = x168 - x493 + x464 * pr39 + x455 * pr18;
+    // dR/du[6][4]
+    r_u[70] = -(u3 * (2.0 * x60 - x520) - x466 * pr41 - x467 * pr38);
     let pr90 = if22 * pr15;
-    r_u[73usize] = -pr90;
-    r_u[74usize] = 0.0;
-    r_u[75usize] = 0.0;
-    r_u[76usize] = 0.0;
-    r_u[77usize] = 0.0;
-    r_u[78usize] = 0.0;
-    r_u[79usize] = 0.0;
-    r_u[80usize] = pr70;
-    r_u[81usize] = 0.0;
-    r_u[82usize] = 0.0;
-    r_u[83usize] = pr90;
-    r_u[84usize] = 0.0;
-    r_u[85usize] = 0.0;
-    r_u[86usize] = 0.0;
-    r_u[87usize] = 0.0;
-    r_u[88usize] = 0.0;
-    r_u[89usize] = 0.0;
-    r_u[90usize] = -(x449 * pr16 + x484 * pr8 + x481 * pr2 - x546 * pr17 - u5 * x545);
-    r_u[91usize] = u5 * x437 + x546 * pr16 + x449 * pr17 - x487 * pr2 + x485 * pr8;
-    r_u[92usize] = -(x526 - x527 - x529 + x530 - u3 * x545 + x490 * pr46 + x491 * pr8);
-    r_u[93usize] = 0.0;
-    r_u[94usize] = 0.0;
-    r_u[95usize] = 0.0;
-    r_u[96usize] = d5_flexible_rider.powi(2i32) * c9 * damping_factor;
-    r_u[97usize] = 0.0;
-    r_u[98usize] = x541;
-    r_u[99usize] = 0.0;
-    r_u[100usize] = 0.0;
-    r_u[101usize] = x495 - x496 + x497 - x484 * pr14;
-    r_u[102usize] = x442 + x500 + x516 + x485 * pr14;
-    r_u[103usize] = x525 - x526 + x527 - x491 * pr14;
-    r_u[104usize] = 0.0;
-    r_u[105usize] = 0.0;
-    r_u[106usize] = 0.0;
-    r_u[107usize] = 0.0;
-    r_u[108usize] = c10 * damping_factor;
-    r_u[109usize] = x541;
-    r_u[110usize] = 0.0;
-    r_u[111usize] = 0.0;
-    r_u[112usize] = -(x500 - x501 + x502 + x484 * pr10);
-    r_u[113usize] = x446 + x497 + x518 + x485 * pr10;
-    r_u[114usize] = -(x532 + x533 - x534 + x491 * pr10);
-    r_u[115usize] = 0.0;
-    r_u[116usize] = 0.0;
-    r_u[117usize] = 0.0;
-    r_u[118usize] = x547;
-    r_u[119usize] = x547;
-    r_u[120usize] = c11 * damping_factor;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = 0.0;
-    r_r[8usize] = 0.0;
-    r_r[9usize] = 0.0;
-    r_r[10usize] = -1.0;
-    r_r[11usize] = 0.0;
-    r_r[12usize] = 0.0;
-    r_r[13usize] = 0.0;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = 0.0;
-    r_r[16usize] = 0.0;
-    r_r[17usize] = -x46;
-    r_r[18usize] = 0.0;
-    r_r[19usize] = 0.0;
-    r_r[20usize] = 0.0;
-    r_r[21usize] = -1.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    r_r[24usize] = -(rr - x47 + x48);
-    r_r[25usize] = 0.0;
-    r_r[26usize] = 0.0;
-    r_r[27usize] = 0.0;
-    r_r[28usize] = 0.0;
-    r_r[29usize] = 0.0;
-    r_r[30usize] = 0.0;
-    r_r[31usize] = 0.0;
-    r_r[32usize] = 0.0;
-    r_r[33usize] = 0.0;
-    r_r[34usize] = 0.0;
-    r_r[35usize] = 0.0;
-    r_r[36usize] = -1.0;
-    r_r[37usize] = 0.0;
-    r_r[38usize] = 0.0;
-    r_r[39usize] = 0.0;
-    r_r[40usize] = 0.0;
-    r_r[41usize] = 0.0;
-    r_r[42usize] = 0.0;
-    r_r[43usize] = 0.0;
-    r_r[44usize] = -1.0;
-    r_r[45usize] = 0.0;
-    r_r[46usize] = 0.0;
-    r_r[47usize] = 0.0;
-    r_r[48usize] = 0.0;
-    r_r[49usize] = 0.0;
-    r_r[50usize] = 0.0;
-    r_r[51usize] = 0.0;
-    r_r[52usize] = 0.0;
-    r_r[53usize] = 0.0;
-    r_r[54usize] = 0.0;
-    r_r[55usize] = 0.0;
-    r_r[56usize] = 0.0;
-    r_r[57usize] = 0.0;
-    r_r[58usize] = 0.0;
-    r_r[59usize] = 0.0;
-    r_r[60usize] = -1.0;
-    r_r[61usize] = 0.0;
-    r_r[62usize] = 0.0;
-    r_r[63usize] = 0.0;
-    r_r[64usize] = 0.0;
-    r_r[65usize] = 0.0;
-    r_r[66usize] = 0.0;
-    r_r[67usize] = 0.0;
-    r_r[68usize] = -1.0;
-    r_r[69usize] = 0.0;
-    r_r[70usize] = 0.0;
-    r_r[71usize] = 0.0;
-    r_r[72usize] = 0.0;
-    r_r[73usize] = 0.0;
-    r_r[74usize] = 0.0;
-    r_r[75usize] = 0.0;
-    r_r[76usize] = -1.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr49;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = 0.0;
-    g_q[11usize] = 0.0;
-    g_q[12usize] = 0.0;
-    g_q[13usize] = u2;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = 0.0;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = 0.0;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = 0.0;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = x197;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = 0.0;
-    g_q[27usize] = 0.0;
-    g_q[28usize] = 0.0;
-    g_q[29usize] = 0.0;
-    g_q[30usize] = 0.0;
-    g_q[31usize] = 0.0;
-    g_q[32usize] = 0.0;
-    g_q[33usize] = 0.0;
-    g_q[34usize] = 0.0;
-    g_q[35usize] = u2;
-    g_q[36usize] = x548;
-    g_q[37usize] = -pr35;
-    g_q[38usize] = 0.0;
-    g_q[39usize] = x199;
-    g_q[40usize] = 0.0;
-    g_q[41usize] = 0.0;
-    g_q[42usize] = 0.0;
-    g_q[43usize] = 0.0;
-    g_q[44usize] = 0.0;
-    g_q[45usize] = 0.0;
-    g_q[46usize] = x197;
-    g_q[47usize] = x198;
-    g_q[48usize] = x177;
-    g_q[49usize] = 0.0;
-    g_q[50usize] = u8 * pr37;
-    g_q[51usize] = 0.0;
-    g_q[52usize] = 0.0;
-    g_q[53usize] = 0.0;
-    g_q[54usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
-    let pr61 = u7d * x160;
-    c_q[3usize] = pr61 - u4d * x327;
-    c_q[4usize] = u5.powi(2i32) * x102 - u5d * x100;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x160 + x1 * pr61;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = 0.0;
-    c_q[11usize] = 0.0;
-    c_q[12usize] = 0.0;
-    c_q[13usize] = x200;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = 0.0;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = 0.0;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = 0.0;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = x201;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = 0.0;
-    c_q[27usize] = 0.0;
-    c_q[28usize] = 0.0;
-    c_q[29usize] = 0.0;
-    c_q[30usize] = 0.0;
-    c_q[31usize] = 0.0;
-    c_q[32usize] = 0.0;
-    c_q[33usize] = 0.0;
-    c_q[34usize] = 0.0;
-    c_q[35usize] = x200;
-    c_q[36usize] = -(x549 - u3d * x327);
-    c_q[37usize] = -x550;
-    c_q[38usize] = 0.0;
-    c_q[39usize] = -(u3d * x160 - u3 * rf * pr13 + x0 * pr61);
-    c_q[40usize] = 0.0;
-    c_q[41usize] = 0.0;
-    c_q[42usize] = 0.0;
-    c_q[43usize] = 0.0;
-    c_q[44usize] = 0.0;
-    c_q[45usize] = 0.0;
-    c_q[46usize] = x201;
-    c_q[47usize] = x550;
-    c_q[48usize] = -(u7d * pr37 + x549 - u4d * x102 - u3d * x100);
-    c_q[49usize] = 0.0;
-    c_q[50usize] = rf * (x0 * u8d - u8 * pr9);
-    c_q[51usize] = 0.0;
-    c_q[52usize] = 0.0;
-    c_q[53usize] = 0.0;
-    c_q[54usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = 0.0;
-    c_u[10usize] = 0.0;
-    c_u[11usize] = 0.0;
-    c_u[12usize] = u3;
-    c_u[13usize] = u2;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = 0.0;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = 0.0;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = 0.0;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = x190;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = x197;
-    c_u[25usize] = 0.0;
-    c_u[26usize] = 0.0;
-    c_u[27usize] = 0.0;
-    c_u[28usize] = 0.0;
-    c_u[29usize] = 0.0;
-    c_u[30usize] = 0.0;
-    c_u[31usize] = 0.0;
-    c_u[32usize] = 0.0;
-    c_u[33usize] = 0.0;
-    c_u[34usize] = u3;
-    c_u[35usize] = u2;
-    c_u[36usize] = x548;
-    c_u[37usize] = -x476;
-    c_u[38usize] = 0.0;
-    c_u[39usize] = x199;
-    c_u[40usize] = 0.0;
-    c_u[41usize] = 0.0;
-    c_u[42usize] = 0.0;
-    c_u[43usize] = 0.0;
-    c_u[44usize] = x190;
-    c_u[45usize] = 0.0;
-    c_u[46usize] = -(u1 - x234);
-    c_u[47usize] = x476;
-    c_u[48usize] = x177;
-    c_u[49usize] = 0.0;
-    c_u[50usize] = -((u5 - u8) * pr37);
-    c_u[51usize] = 0.0;
-    c_u[52usize] = 0.0;
-    c_u[53usize] = 0.0;
-    c_u[54usize] = 0.0;
+    // dR/du[6][7]
+    r_u[73] = -pr90;
+    // dR/du[7][3]
+    r_u[80] = pr70;
+    // dR/du[7][6]
+    r_u[83] = pr90;
+    // dR/du[8][2]
+    r_u[90] = -(x429 * pr16 + x462 * pr8 + x459 * pr2 - x522 * pr17 - u5 * x521);
+    // dR/du[8][3]
+    r_u[91] = u5 * x417 + x522 * pr16 + x429 * pr17 - x465 * pr2 + x463 * pr8;
+    // dR/du[8][4]
+    r_u[92] = -(x504 - x505 - x507 + x508 - u3 * x521 + x468 * pr46 + x469 * pr8);
+    // dR/du[8][8]
+    r_u[96] = d5_flexible_rider.powi(2) * c9 * damping_factor;
+    // dR/du[8][10]
+    r_u[98] = pr87;
+    // dR/du[9][2]
+    r_u[101] = x473 - x474 + x475 - x462 * pr14;
+    // dR/du[9][3]
+    r_u[102] = x422 + x478 + x494 + x463 * pr14;
+    // dR/du[9][4]
+    r_u[103] = x503 - x504 + x505 - x469 * pr14;
+    // dR/du[9][9]
+    r_u[108] = c10 * damping_factor;
+    // dR/du[9][10]
+    r_u[109] = pr87;
+    // dR/du[10][2]
+    r_u[112] = -(x478 - x479 + x480 + x462 * pr10);
+    // dR/du[10][3]
+    r_u[113] = x426 + x475 + x496 + x463 * pr10;
+    // dR/du[10][4]
+    r_u[114] = -(x510 + x511 - x512 + x469 * pr10);
+    // dR/du[10][8]
+    r_u[118] = x523;
+    // dR/du[10][9]
+    r_u[119] = x523;
+    // dR/du[10][10]
+    r_u[120] = c11 * damping_factor;
+    *r_r = [0.0; 77];
+    // dR/dr[1][3]
+    r_r[10] = -1.0;
+    // dR/dr[2][3]
+    r_r[17] = -x45;
+    // dR/dr[3][0]
+    r_r[21] = -1.0;
+    // dR/dr[3][3]
+    r_r[24] = -(rr - x46 + x47);
+    // dR/dr[5][1]
+    r_r[36] = -1.0;
+    // dR/dr[6][2]
+    r_r[44] = -1.0;
+    // dR/dr[8][4]
+    r_r[60] = -1.0;
+    // dR/dr[9][5]
+    r_r[68] = -1.0;
+    // dR/dr[10][6]
+    r_r[76] = -1.0;
+    *g_q = [0.0; 55];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr49;
+    // d(Bu)/dq[1][2]
+    g_q[13] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[24] = x183;
+    // d(Bu)/dq[3][2]
+    g_q[35] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[36] = x524;
+    // d(Bu)/dq[3][4]
+    g_q[37] = -pr35;
+    // d(Bu)/dq[3][6]
+    g_q[39] = x184;
+    // d(Bu)/dq[4][2]
+    g_q[46] = x183;
+    // d(Bu)/dq[4][3]
+    g_q[47] = pr35;
+    // d(Bu)/dq[4][4]
+    g_q[48] = pr43;
+    // d(Bu)/dq[4][6]
+    g_q[50] = u8 * pr37;
+    *c_q = [0.0; 55];
+    let pr61 = u7d * x153;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr61 - u4d * x307;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x99 - u5d * x97;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x153 + x1 * pr61;
+    // d(Ba+b)/dq[1][2]
+    c_q[13] = x185;
+    // d(Ba+b)/dq[2][2]
+    c_q[24] = x186;
+    // d(Ba+b)/dq[3][2]
+    c_q[35] = x185;
+    // d(Ba+b)/dq[3][3]
+    c_q[36] = -(x525 - u3d * x307);
+    // d(Ba+b)/dq[3][4]
+    c_q[37] = -x526;
+    // d(Ba+b)/dq[3][6]
+    c_q[39] = -(u3d * x153 - u3 * rf * pr13 + x0 * pr61);
+    // d(Ba+b)/dq[4][2]
+    c_q[46] = x186;
+    // d(Ba+b)/dq[4][3]
+    c_q[47] = x526;
+    // d(Ba+b)/dq[4][4]
+    c_q[48] = -(u7d * pr37 + x525 - u4d * x99 - u3d * x97);
+    // d(Ba+b)/dq[4][6]
+    c_q[50] = rf * (x0 * u8d - u8 * pr9);
+    *c_u = [0.0; 55];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[12] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[13] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[22] = x177;
+    // d(Ba+b)/du[2][2]
+    c_u[24] = x183;
+    // d(Ba+b)/du[3][1]
+    c_u[34] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[35] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[36] = x524;
+    // d(Ba+b)/du[3][4]
+    c_u[37] = -x455;
+    // d(Ba+b)/du[3][6]
+    c_u[39] = x184;
+    // d(Ba+b)/du[4][0]
+    c_u[44] = x177;
+    // d(Ba+b)/du[4][2]
+    c_u[46] = -(u1 - pr49);
+    // d(Ba+b)/du[4][3]
+    c_u[47] = x455;
+    // d(Ba+b)/du[4][4]
+    c_u[48] = pr43;
+    // d(Ba+b)/du[4][6]
+    c_u[50] = -((u5 - u8) * pr37);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 11usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 11],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
-    jac[9usize] = 0.0;
-    jac[10usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 11];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
 /// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 3825 operations.
 #[inline(never)]
@@ -11159,87 +10326,87 @@ pub fn state_accelerations(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 11usize],
+    acc: &mut [f64; 11],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5_lateral = p[27usize];
-    let fcl = r[3usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let q10 = q[9usize];
-    let u10 = u[9usize];
-    let q11 = q[10usize];
-    let u11 = u[10usize];
-    let lam_ = p[28usize];
-    let d4_flexible_rider = p[29usize];
-    let d5_flexible_rider = p[30usize];
-    let l5 = p[31usize];
-    let l6 = p[32usize];
-    let l7 = p[33usize];
-    let l8 = p[34usize];
-    let mh = p[35usize];
-    let mj = p[36usize];
-    let ih11 = p[37usize];
-    let ih22 = p[38usize];
-    let ih33 = p[39usize];
-    let ih31 = p[40usize];
-    let ij11 = p[41usize];
-    let ij22 = p[42usize];
-    let ij33 = p[43usize];
-    let ij31 = p[44usize];
-    let k9 = p[45usize];
-    let c9 = p[46usize];
-    let k10 = p[47usize];
-    let c10 = p[48usize];
-    let k11 = p[49usize];
-    let c11 = p[50usize];
-    let stiffness_factor = p[51usize];
-    let damping_factor = p[52usize];
-    let bfr01 = p[53usize];
-    let t9 = r[4usize];
-    let t10 = r[5usize];
-    let t11 = r[6usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5_lateral = p[27];
+    let fcl = r[3];
+    let q9 = q[8];
+    let u9 = u[8];
+    let q10 = q[9];
+    let u10 = u[9];
+    let q11 = q[10];
+    let u11 = u[10];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih22 = p[38];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij22 = p[42];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let k9 = p[45];
+    let c9 = p[46];
+    let k10 = p[47];
+    let c10 = p[48];
+    let k11 = p[49];
+    let c11 = p[50];
+    let stiffness_factor = p[51];
+    let damping_factor = p[52];
+    let bfr01 = p[53];
+    let t9 = r[4];
+    let t10 = r[5];
+    let t11 = r[6];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -11258,7 +10425,7 @@ pub fn state_accelerations(
     let x11 = pr14 - x8 * pr25;
     let pr103 = x4 * x7;
     let x12 = pr103 + x6 * pr24;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -11267,1121 +10434,1072 @@ pub fn state_accelerations(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr11 = d3 * x8;
-    let x19 = pr11;
-    let x20 = d3 * x7;
-    let x21 = lam_.cos();
-    let x22 = lam_.sin();
-    let x23 = q9.cos();
-    let x24 = q9.sin();
-    let x25 = q10.cos();
-    let x26 = q10.sin();
-    let x27 = q11.cos();
-    let x28 = q11.sin();
-    let x29 = x5 * x21 + x6 * x22;
-    let x30 = x5 * x22 - x6 * x21;
-    let pr122 = d4_flexible_rider * x30;
-    let x31 = pr122;
-    let x32 = d4_flexible_rider * x29;
-    let x33 = x23 * x26 + x24 * x25;
-    let x34 = x23 * x25 - x24 * x26;
-    let pr40 = x21 * x34;
-    let pr41 = x22 * x34;
-    let x35 = x6 * pr40 - x5 * pr41;
-    let x36 = x6 * pr41 + x5 * pr40;
-    let x37 = x3 * x33 + x4 * x36;
-    let x38 = x3 * x36 - x4 * x33;
-    let x39 = l8 * x37;
-    let x40 = l8 * x33;
-    let pr16 = l7 * x28;
-    let x41 = x25 * pr16 - l8 * x26;
-    let x42 = x26 * pr16;
-    let x43 = l8 * x25;
-    let x44 = l5 * x30;
+    let x19 = d3 * x7;
+    let x20 = lam_.cos();
+    let x21 = lam_.sin();
+    let x22 = q9.cos();
+    let x23 = q9.sin();
+    let x24 = q10.cos();
+    let x25 = q10.sin();
+    let x26 = q11.cos();
+    let x27 = q11.sin();
+    let x28 = x5 * x20 + x6 * x21;
+    let x29 = x5 * x21 - x6 * x20;
+    let pr122 = d4_flexible_rider * x29;
+    let x30 = d4_flexible_rider * x28;
+    let x31 = x22 * x25 + x23 * x24;
+    let x32 = x22 * x24 - x23 * x25;
+    let pr40 = x20 * x32;
+    let pr41 = x21 * x32;
+    let x33 = x6 * pr40 - x5 * pr41;
+    let x34 = x6 * pr41 + x5 * pr40;
+    let x35 = x3 * x31 + x4 * x34;
+    let x36 = x3 * x34 - x4 * x31;
+    let x37 = l8 * x35;
+    let x38 = l8 * x31;
+    let pr16 = l7 * x27;
+    let x39 = x24 * pr16 - l8 * x25;
+    let x40 = x25 * pr16;
+    let x41 = l8 * x24;
+    let x42 = l5 * x29;
+    let x43 = l5 * x20;
+    let pr69 = l6 * x22;
+    let x44 = x21 * pr69;
     let x45 = l5 * x21;
-    let pr69 = l6 * x23;
-    let x46 = x22 * pr69;
-    let x47 = l5 * x22;
-    let x48 = x21 * pr69;
-    let x49 = d5_flexible_rider - l6;
-    let pr68 = d5_flexible_rider * x23;
-    let x50 = pr68;
-    let x51 = u1 * x0;
-    let x52 = u2 * x1;
-    let x53 = u2 * x0;
-    let x54 = u1 * x1;
+    let x46 = x20 * pr69;
+    let x47 = d5_flexible_rider - l6;
+    let pr68 = d5_flexible_rider * x22;
+    let x48 = u1 * x0;
+    let x49 = u2 * x1;
+    let x50 = u2 * x0;
+    let x51 = u1 * x1;
     let pr1 = u5 * x5;
-    let x55 = d2 * pr1;
+    let x52 = d2 * pr1;
     let pr87 = u7 * x5;
-    let x56 = pr11 * pr87;
+    let x53 = pr11 * pr87;
     let pr54 = rf * x12;
-    let x57 = d1 + x20 + x8 * pr54 * ir0;
-    let x58 = x6 * x57;
-    let x59 = x19 - x7 * pr54 * ir0;
-    let x60 = l1 * x5 + l2 * x6;
-    let x61 = l2 * x5;
-    let x62 = l1 * x6;
-    let x63 = x61 - x62;
-    let x64 = rr - x61 + x62;
-    let pr47 = x21 * x33;
-    let pr48 = x22 * x33;
-    let x65 = x6 * pr47 - x5 * pr48;
-    let x66 = x6 * pr48 + x5 * pr47;
-    let x67 = x60.powi(2i32);
-    let pr91 = rr.powi(2i32) * md;
-    let x68 = pr91;
+    let x54 = d1 + x19 + x8 * pr54 * ir0;
+    let x55 = x6 * x54;
+    let x56 = pr11 - x7 * pr54 * ir0;
+    let x57 = l1 * x5 + l2 * x6;
+    let x58 = l2 * x5;
+    let x59 = l1 * x6;
+    let x60 = x58 - x59;
+    let x61 = rr - x58 + x59;
+    let pr47 = x20 * x31;
+    let pr48 = x21 * x31;
+    let x62 = x6 * pr47 - x5 * pr48;
+    let x63 = x6 * pr48 + x5 * pr47;
+    let x64 = x57.powi(2);
+    let pr91 = rr.powi(2) * md;
     let pr35 = x5 * x7;
-    let x69 = l3 * pr35;
-    let x70 = l4 * x6;
-    let x71 = l3 * x9;
-    let x72 = l4 * x5;
-    let x73 = l3 * x6 * x7;
-    let x74 = u5 * d2;
-    let x75 = d2 + l4;
-    let x76 = d3 + l3;
-    let x77 = x5 * x75;
+    let x65 = l3 * pr35;
+    let x66 = l4 * x6;
+    let x67 = l3 * x9;
+    let x68 = l4 * x5;
+    let x69 = l3 * x6 * x7;
+    let x70 = u5 * d2;
+    let x71 = d2 + l4;
+    let x72 = d3 + l3;
+    let x73 = x5 * x71;
     let pr2 = u5 * x6;
-    let x78 = d2 * pr2;
+    let x74 = d2 * pr2;
     let pr52 = u7 * d3;
-    let x79 = x7 * pr52;
-    let x80 = u7 * pr11;
-    let x81 = d1 + x20;
-    let x82 = x6 * x81;
-    let x83 = x18 - x82;
-    let x84 = x5 * x81;
-    let x85 = x15 + x84;
-    let x86 = x85.powi(2i32);
-    let x87 = d4_flexible_rider * x21 + x47 + x48;
-    let x88 = d4_flexible_rider * x22 - x45 + x46;
-    let x89 = d5_flexible_rider + x42 + x43;
-    let x90 = x35 * pr16;
-    let x91 = l8 * x65;
-    let x92 = x23 * x89 + x24 * x41;
-    let x93 = l8 * x34;
-    let x94 = x33 * pr16;
-    let x95 = x36 * pr16;
-    let x96 = l8 * x66;
-    let pr39 = bfr01 * x49;
-    let x97 = x23 * pr39 + x93 + x94;
-    let pr6 = x28 * x34;
+    let x75 = x7 * pr52;
+    let x76 = u7 * pr11;
+    let x77 = d1 + x19;
+    let x78 = x6 * x77;
+    let x79 = x18 - x78;
+    let x80 = x5 * x77;
+    let x81 = x15 + x80;
+    let x82 = x81.powi(2);
+    let x83 = d4_flexible_rider * x20 + x45 + x46;
+    let x84 = d4_flexible_rider * x21 - x43 + x44;
+    let x85 = d5_flexible_rider + x40 + x41;
+    let x86 = x33 * pr16;
+    let x87 = l8 * x62;
+    let x88 = x22 * x85 + x23 * x39;
+    let x89 = l8 * x32;
+    let x90 = x31 * pr16;
+    let x91 = x34 * pr16;
+    let x92 = l8 * x63;
+    let pr39 = bfr01 * x47;
+    let x93 = x22 * pr39 + x89 + x90;
+    let pr6 = x27 * x32;
     let pr124 = l7 * pr6;
-    let x98 = pr124;
-    let x99 = x40 - x98;
+    let x94 = x38 - pr124;
     let pr23 = u3 * x4;
-    let x100 = pr23;
     let pr17 = u3 * x3;
-    let x101 = x5 * pr17;
+    let x95 = x5 * pr17;
     let pr30 = u4 * x6;
-    let x102 = pr30;
     let pr20 = u4 * x5;
-    let x103 = x6 * pr17 - pr20;
-    let x104 = x101 + x102;
-    let x105 = u5 + x100;
-    let x106 = x6 * x103 + x5 * x104;
-    let x107 = u5 * x104;
-    let x108 = u5 * x103;
-    let x109 = ic31 * x104 - ic11 * x103;
-    let x110 = ic33 * x104 - ic31 * x103;
-    let x111 = x105 * x110;
-    let pr95 = ic22 * x105;
-    let x112 = x104 * pr95;
-    let x113 = x104 * x109;
-    let x114 = x103 * x110;
-    let x115 = ic31 * x6;
-    let x116 = ic31 * x5;
-    let x117 = u5 + u6 + x100;
-    let pr96 = id22 * x117;
-    let x118 = x104 * pr96;
+    let x96 = x6 * pr17 - pr20;
+    let x97 = x95 + pr30;
+    let x98 = u5 + pr23;
+    let x99 = x6 * x96 + x5 * x97;
+    let x100 = u5 * x97;
+    let x101 = u5 * x96;
+    let x102 = ic31 * x97 - ic11 * x96;
+    let x103 = ic33 * x97 - ic31 * x96;
+    let x104 = x98 * x103;
+    let pr95 = ic22 * x98;
+    let x105 = x97 * pr95;
+    let x106 = x97 * x102;
+    let x107 = x96 * x103;
+    let x108 = ic31 * x6;
+    let x109 = ic31 * x5;
+    let x110 = u5 + u6 + pr23;
+    let pr96 = id22 * x110;
+    let x111 = x97 * pr96;
     let pr78 = u3 * x12;
-    let x119 = pr78;
-    let x120 = x8 * pr20;
-    let x121 = u5 * x7;
-    let x122 = u3 * x10 + x7 * pr20 + u5 * x8;
-    let x123 = x119 - x120 + x121;
-    let x124 = u7 + x101 + x102;
-    let x125 = x6 * x124;
-    let x126 = x9 * x122;
-    let x127 = x11 * x123;
+    let x112 = x8 * pr20;
+    let x113 = u5 * x7;
+    let x114 = u3 * x10 + x7 * pr20 + u5 * x8;
+    let x115 = pr78 - x112 + x113;
+    let x116 = u7 + x95 + pr30;
+    let x117 = x6 * x116;
+    let x118 = x9 * x114;
+    let x119 = x11 * x115;
     let pr34 = x4 * x5;
-    let x128 = x124 * pr34;
-    let x129 = x8 * x122;
-    let x130 = x7 * x123;
-    let x131 = x5 * x124;
-    let x132 = x7 * x122;
-    let x133 = x132 - x8 * x123;
-    let x134 = u7 * x122;
-    let x135 = ie11 * x122 + ie31 * x124;
-    let x136 = ie31 * x122 + ie33 * x124;
-    let x137 = x123 * x136;
-    let pr97 = ie22 * x123;
-    let x138 = x124 * pr97;
-    let x139 = x124 * x135;
-    let x140 = x122 * x136;
-    let x141 = x122 * pr97;
-    let x142 = x123 * x135;
-    let x143 = ie11 * x10;
+    let x120 = x116 * pr34;
+    let x121 = x8 * x114;
+    let x122 = x7 * x115;
+    let x123 = x5 * x116;
+    let x124 = x7 * x114;
+    let x125 = x124 - x8 * x115;
+    let x126 = u7 * x114;
+    let x127 = ie11 * x114 + ie31 * x116;
+    let x128 = ie31 * x114 + ie33 * x116;
+    let x129 = x115 * x128;
+    let pr97 = ie22 * x115;
+    let x130 = x116 * pr97;
+    let x131 = x116 * x127;
+    let x132 = x114 * x128;
+    let x133 = x114 * pr97;
+    let x134 = x115 * x127;
+    let x135 = ie11 * x10;
     let pr44 = x3 * x5;
-    let x144 = ie31 * pr44;
-    let x145 = x143 + x144;
-    let x146 = ie31 * x10;
-    let x147 = ie33 * pr44;
-    let x148 = ie11 * pr35;
-    let x149 = ie31 * x6;
-    let x150 = ie31 * pr35;
-    let x151 = u8 + x119 - x120 + x121;
-    let x152 = x11 * x151;
-    let x153 = x7 * x151;
-    let x154 = x132 - x8 * x151;
-    let pr98 = if22 * x151;
-    let x155 = x124 * pr98;
-    let x156 = x122 * pr98;
-    let x157 = if22 * x12;
-    let x158 = u9 + x30 * pr17 + u4 * x29;
-    let pr102 = x3 * x30;
-    let x159 = ih11 * pr102;
-    let x160 = ih11 * x29;
-    let x161 = ih31 * x29;
-    let x162 = u3 * x38;
-    let x163 = u4 * x35;
-    let x164 = u5 * x33;
-    let x165 = u11 + x162 + x163 - x164;
-    let x166 = ij33 * x38;
-    let x167 = ij33 * x35;
-    let x168 = ij33 * x33;
-    let x169 = ij31 * x27;
-    let x170 = ij11 * x27.powi(2i32);
-    let x171 = ij22 * x28.powi(2i32);
-    let x172 = rr - x5 * d5_lateral + x6 * d4_lateral;
-    let pr3 = x23 * x30;
-    let x173 = d5_flexible_rider * pr3;
-    let pr7 = x23 * x29;
-    let x174 = d5_flexible_rider * pr7;
-    let x175 = mc + md + me + mf + mh + mj;
-    let pr9 = x8 * x76;
-    let x176 = x76 * pr14 - pr9 * pr25;
-    let x177 = l6 * pr3;
-    let x178 = x31 - l5 * x29 + x177;
-    let x179 = x3 * x24 + x4 * pr7;
-    let x180 = l6 * x179;
-    let x181 = x4 * (rr - x32 - x44) - x180;
-    let x182 = x21 * x27 - x28 * pr48;
-    let x183 = x22 * x27 + x28 * pr47;
-    let x184 = x5 * x182 + x6 * x183;
-    let x185 = x31 - l8 * x35 + x173 - l7 * x184;
-    let x186 = x5 * x183 - x6 * x182;
-    let x187 = x3 * pr6 - x4 * x186;
-    let x188 = d5_flexible_rider * x179;
-    let x189 = x180 - x188 + x49 * x179;
-    let x190 = rr - x32;
-    let x191 = x4 * x190;
-    let x192 = l7 * x187;
-    let x193 = x39 + x188 - x191 - x192 + bfr01 * x189;
-    let x194 = x16 + x71 + x4 * (rr + x17 - x77);
-    let pr36 = x7 * x76;
-    let x195 = d1 + pr36;
-    let x196 = x6 * x75 + x5 * x195;
-    let x197 = rr + x17 - x18;
-    let x198 = x4 * x197;
-    let x199 = x16 + x198;
-    let x200 = x6 * x195;
-    let x201 = rr - x77 + x200;
-    let x202 = x4 * pr9 - x3 * x201;
-    let x203 = rr - x18 + x82;
-    let x204 = x4 * pr11 - x3 * x203;
-    let x205 = l6 * pr7;
-    let x206 = rr - x32 - x44 - x205;
-    let pr19 = l6 * x24;
-    let x207 = x4 * pr19 + x3 * x206;
-    let x208 = rr - x32 - l8 * x36 - x174 - l7 * x186;
-    let x209 = d5_flexible_rider * x24 + x40 - x98;
-    let x210 = x3 * x208 + x4 * x209;
-    let pr56 = mc * x64;
+    let x136 = ie31 * pr44;
+    let x137 = x135 + x136;
+    let x138 = ie31 * x10;
+    let x139 = ie33 * pr44;
+    let x140 = ie11 * pr35;
+    let x141 = ie31 * x6;
+    let x142 = ie31 * pr35;
+    let x143 = u8 + pr78 - x112 + x113;
+    let x144 = x11 * x143;
+    let x145 = x7 * x143;
+    let x146 = x124 - x8 * x143;
+    let pr98 = if22 * x143;
+    let x147 = x116 * pr98;
+    let x148 = x114 * pr98;
+    let x149 = if22 * x12;
+    let x150 = u9 + x29 * pr17 + u4 * x28;
+    let pr102 = x3 * x29;
+    let x151 = ih11 * pr102;
+    let x152 = ih11 * x28;
+    let x153 = ih31 * x28;
+    let x154 = u3 * x36;
+    let x155 = u4 * x33;
+    let x156 = u5 * x31;
+    let x157 = u11 + x154 + x155 - x156;
+    let x158 = ij33 * x36;
+    let x159 = ij33 * x33;
+    let x160 = ij33 * x31;
+    let x161 = ij31 * x26;
+    let x162 = ij11 * x26.powi(2);
+    let x163 = ij22 * x27.powi(2);
+    let x164 = rr - x5 * d5_lateral + x6 * d4_lateral;
+    let pr3 = x22 * x29;
+    let x165 = d5_flexible_rider * pr3;
+    let pr7 = x22 * x28;
+    let x166 = d5_flexible_rider * pr7;
+    let x167 = mc + md + me + mf + mh + mj;
+    let pr9 = x8 * x72;
+    let x168 = x72 * pr14 - pr9 * pr25;
+    let x169 = l6 * pr3;
+    let x170 = pr122 - l5 * x28 + x169;
+    let x171 = x3 * x23 + x4 * pr7;
+    let x172 = l6 * x171;
+    let x173 = x4 * (rr - x30 - x42) - x172;
+    let x174 = x20 * x26 - x27 * pr48;
+    let x175 = x21 * x26 + x27 * pr47;
+    let x176 = x5 * x174 + x6 * x175;
+    let x177 = pr122 - l8 * x33 + x165 - l7 * x176;
+    let x178 = x5 * x175 - x6 * x174;
+    let x179 = x3 * pr6 - x4 * x178;
+    let x180 = d5_flexible_rider * x171;
+    let x181 = x172 - x180 + x47 * x171;
+    let x182 = rr - x30;
+    let x183 = x4 * x182;
+    let x184 = l7 * x179;
+    let x185 = x37 + x180 - x183 - x184 + bfr01 * x181;
+    let x186 = x16 + x67 + x4 * (rr + x17 - x73);
+    let pr36 = x7 * x72;
+    let x187 = d1 + pr36;
+    let x188 = x6 * x71 + x5 * x187;
+    let x189 = rr + x17 - x18;
+    let x190 = x4 * x189;
+    let x191 = x16 + x190;
+    let x192 = x6 * x187;
+    let x193 = rr - x73 + x192;
+    let x194 = x4 * pr9 - x3 * x193;
+    let x195 = rr - x18 + x78;
+    let x196 = x4 * pr11 - x3 * x195;
+    let x197 = l6 * pr7;
+    let x198 = rr - x30 - x42 - x197;
+    let pr19 = l6 * x23;
+    let x199 = x4 * pr19 + x3 * x198;
+    let x200 = rr - x30 - l8 * x34 - x166 - l7 * x178;
+    let x201 = d5_flexible_rider * x23 + x38 - pr124;
+    let x202 = x3 * x200 + x4 * x201;
+    let pr56 = mc * x61;
     let pr43 = rr * md;
-    let x211 = pr56 + pr43;
-    let x212 = x77 - x200;
-    let x213 = d4_flexible_rider + pr69;
-    let x214 = x47 + x21 * x213;
-    let x215 = x45 - x22 * x213;
-    let x216 = x5 * x214 - x6 * x215;
-    let x217 = x6 * x214 + x5 * x215;
-    let x218 = d4_flexible_rider + x50 + x93;
-    let x219 = l7 * x183;
-    let x220 = x21 * x218 + x219;
-    let x221 = l7 * x182;
-    let x222 = x22 * x218 - x221;
-    let x223 = x5 * x220 + x6 * x222;
-    let x224 = x5 * x222 - x6 * x220;
-    let pr8 = x24 * x29;
-    let x225 = x3 * x23 - x4 * pr8;
-    let pr4 = x24 * x30;
-    let x226 = x41 * pr3 - x89 * pr4;
-    let x227 = x41 * pr7 - x89 * pr8;
-    let x228 = x3 * x92 + x4 * x227;
-    let x229 = x90 - x91 + pr4 * pr39;
-    let x230 = x95 - x96 - pr8 * pr39;
-    let x231 = x3 * x97 + x4 * x230;
-    let x232 = x22 * x28 - x27 * pr47;
-    let x233 = x21 * x28 + x27 * pr48;
-    let x234 = x5 * x233 + x6 * x232;
-    let x235 = bfr01 - 1.0;
-    let x236 = x6 * x233 - x5 * x232;
-    let pr5 = x27 * x34;
-    let x237 = x4 * x236 - x3 * pr5;
-    let x238 = x196.powi(2i32);
-    let x239 = x3 * (x115 - ic33 * x5);
-    let x240 = x116 - ic11 * x6;
-    let x241 = x4 * x24 - x3 * pr7;
-    let x242 = ih31 * x241;
-    let x243 = x159 - x242;
-    let x244 = x4 * x23 + x3 * pr8;
-    let x245 = ih31 * pr102 - ih33 * x241;
-    let x246 = x4 * pr6 + x3 * x186;
-    let x247 = ij31 * x38 + ij11 * x246;
-    let x248 = x4 * pr5 + x3 * x236;
-    let x249 = ij31 * x246;
-    let x250 = x166 + x249;
-    let x251 = ie22 * x12 + x157;
-    let x252 = ic22 + id22;
-    let x253 = ie33 + if11;
-    let x254 = x27 * x247;
-    let pr70 = ij22 * x28;
-    let x255 = x248 * pr70;
-    let x256 = ih31 * pr3;
-    let x257 = ih33 * pr3;
-    let x258 = ij31 * x35 + ij11 * x184;
-    let x259 = ij31 * x184;
-    let x260 = x167 + x259;
-    let x261 = ie22 + if22;
-    let x262 = x27 * x258;
-    let x263 = x234 * pr70;
-    let x264 = ij31 * x33 - ij11 * pr6;
-    let x265 = ij31 * pr6;
-    let x266 = pr5 * pr70;
-    let x267 = x27 * x264;
+    let x203 = pr56 + pr43;
+    let x204 = x73 - x192;
+    let x205 = d4_flexible_rider + pr69;
+    let x206 = x45 + x20 * x205;
+    let x207 = x43 - x21 * x205;
+    let x208 = x5 * x206 - x6 * x207;
+    let x209 = x6 * x206 + x5 * x207;
+    let x210 = d4_flexible_rider + pr68 + x89;
+    let x211 = l7 * x175;
+    let x212 = x20 * x210 + x211;
+    let x213 = l7 * x174;
+    let x214 = x21 * x210 - x213;
+    let x215 = x5 * x212 + x6 * x214;
+    let x216 = x5 * x214 - x6 * x212;
+    let pr8 = x23 * x28;
+    let x217 = x3 * x22 - x4 * pr8;
+    let pr4 = x23 * x29;
+    let x218 = x39 * pr3 - x85 * pr4;
+    let x219 = x39 * pr7 - x85 * pr8;
+    let x220 = x3 * x88 + x4 * x219;
+    let x221 = x86 - x87 + pr4 * pr39;
+    let x222 = x91 - x92 - pr8 * pr39;
+    let x223 = x3 * x93 + x4 * x222;
+    let x224 = x21 * x27 - x26 * pr47;
+    let x225 = x20 * x27 + x26 * pr48;
+    let x226 = x5 * x225 + x6 * x224;
+    let x227 = bfr01 - 1.0;
+    let x228 = x6 * x225 - x5 * x224;
+    let pr5 = x26 * x32;
+    let x229 = x4 * x228 - x3 * pr5;
+    let x230 = x188.powi(2);
+    let x231 = x3 * (x108 - ic33 * x5);
+    let x232 = x109 - ic11 * x6;
+    let x233 = x4 * x23 - x3 * pr7;
+    let x234 = ih31 * x233;
+    let x235 = x151 - x234;
+    let x236 = x4 * x22 + x3 * pr8;
+    let x237 = ih31 * pr102 - ih33 * x233;
+    let x238 = x4 * pr6 + x3 * x178;
+    let x239 = ij31 * x36 + ij11 * x238;
+    let x240 = x4 * pr5 + x3 * x228;
+    let x241 = ij31 * x238;
+    let x242 = x158 + x241;
+    let x243 = ie22 * x12 + x149;
+    let x244 = ic22 + id22;
+    let x245 = ie33 + if11;
+    let x246 = x26 * x239;
+    let pr70 = ij22 * x27;
+    let x247 = x240 * pr70;
+    let x248 = ih31 * pr3;
+    let x249 = ih33 * pr3;
+    let x250 = ij31 * x33 + ij11 * x176;
+    let x251 = ij31 * x176;
+    let x252 = x159 + x251;
+    let x253 = ie22 + if22;
+    let x254 = x26 * x250;
+    let x255 = x226 * pr70;
+    let x256 = ij31 * x31 - ij11 * pr6;
+    let x257 = ij31 * pr6;
+    let x258 = pr5 * pr70;
+    let x259 = x26 * x256;
     let pr55 = rr * x4;
-    let pr106 = x4 * x63;
-    let x268 = u3 * (pr55 - pr106) - 2.0 * (u5 * x63);
-    let x269 = u4.powi(2i32) * x64 + x268 * pr23 - u5.powi(2i32) * x63;
+    let pr106 = x4 * x60;
+    let x260 = u3 * (pr55 - pr106) - 2.0 * (u5 * x60);
+    let x261 = u4.powi(2) * x61 + x260 * pr23 - u5.powi(2) * x60;
     let pr31 = u5 * x4;
     let pr10 = u4 * x3;
-    let x270 = u3
-        * (u3 * x60 + 2.0 * (x60 * pr31) - x63 * pr10 + x3 * (u4 * rr + u4 * x64))
-        + u5.powi(2i32) * x60;
-    let x271 = 2.0 * (u4 * u5 * x60) - x268 * pr17;
-    let pr109 = x4 * x269;
-    let x272 = pr109 - x3 * x271;
-    let x273 = u3.powi(2i32) + u4.powi(2i32);
-    let x274 = rr - x18 - x72 + x73 + x82;
-    let x275 = pr52 + u7 * x76;
-    let x276 = u5 * x83;
+    let x262 = u3
+        * (u3 * x57 + 2.0 * (x57 * pr31) - x60 * pr10 + x3 * (u4 * rr + u4 * x61))
+        + u5.powi(2) * x57;
+    let x263 = 2.0 * (u4 * u5 * x57) - x260 * pr17;
+    let pr109 = x4 * x261;
+    let x264 = pr109 - x3 * x263;
+    let x265 = u3.powi(2) + u4.powi(2);
+    let x266 = rr - x18 - x68 + x69 + x78;
+    let x267 = pr52 + u7 * x72;
+    let x268 = u5 * x79;
     let pr27 = x5 * x8;
     let pr86 = u7 * l3;
-    let x277 = pr27 * pr86 - u5 * (x72 - x73) + u3 * (x16 + x71 - l4 * pr34 + x198)
-        - x75 * pr1 + x195 * pr2 + x275 * pr27 - x276;
-    let x278 = u5 * x75 - 2.0 * (u7 * pr9);
-    let x279 = u5.powi(2i32) * x195 + u7.powi(2i32) * pr36;
-    let x280 = u4 * (u4 * x274 + 2.0 * (u7 * pr36)) + x6 * x279 + x277 * pr23
-        - x278 * pr1;
-    let x281 = u7 * x6;
-    let x282 = u4 + x281;
-    let x283 = x7 * pr1;
-    let x284 = x283 - x8 * x282;
-    let x285 = x4 * x284;
-    let x286 = u7 + x102;
-    let x287 = x286 * pr14;
-    let x288 = x285 + x287;
-    let x289 = x75 * pr2;
-    let x290 = x195 * pr1;
-    let x291 = x197 * pr10;
-    let x292 = (x14 + x15) * pr31;
-    let x293 = d3 * x288;
+    let x269 = pr27 * pr86 - u5 * (x68 - x69) + u3 * (x16 + x67 - l4 * pr34 + x190)
+        - x71 * pr1 + x187 * pr2 + x267 * pr27 - x268;
+    let x270 = u5 * x71 - 2.0 * (u7 * pr9);
+    let x271 = u5.powi(2) * x187 + u7.powi(2) * pr36;
+    let x272 = u4 * (u4 * x266 + 2.0 * (u7 * pr36)) + x6 * x271 + x269 * pr23
+        - x270 * pr1;
+    let x273 = u7 * x6;
+    let x274 = u4 + x273;
+    let x275 = x7 * pr1;
+    let x276 = x275 - x8 * x274;
+    let x277 = x4 * x276;
+    let x278 = u7 + pr30;
+    let x279 = x278 * pr14;
+    let x280 = x277 + x279;
+    let x281 = x71 * pr2;
+    let x282 = x187 * pr1;
+    let x283 = x189 * pr10;
+    let x284 = (x14 + x15) * pr31;
+    let x285 = d3 * x280;
     let pr29 = u4 * x4;
     let pr88 = u7 * x11;
-    let x294 = u3
-        * (l3 * x288 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x69 + x70 + x84)
-            + x274 * pr10 - pr9 * pr29 + x4 * (x289 + x290) + x291 + x292 + x293
-            + x76 * pr88) + x5 * x279 + x278 * pr2;
-    let x295 = u5 * x85;
+    let x286 = u3
+        * (l3 * x280 - l4 * (x5 * pr10 - x4 * pr2) + u3 * (x15 + x65 + x66 + x80)
+            + x266 * pr10 - pr9 * pr29 + x4 * (x281 + x282) + x283 + x284 + x285
+            + x72 * pr88) + x5 * x271 + x270 * pr2;
+    let x287 = u5 * x81;
     let pr110 = x6 * x8;
-    let x296 = x277 * pr17 + u7.powi(2i32) * pr9
+    let x288 = x269 * pr17 + u7.powi(2) * pr9
         + u4
-            * (pr86 * pr110 + u4 * pr9 - x289 - x290 - u5 * (x69 + x70) - x295
-                + x275 * pr110);
-    let x297 = x4 * x280 + x3 * x296;
-    let x298 = x55 - 2.0 * x56 + x276 - u3 * x199 - x81 * pr2;
-    let x299 = x74 - 2.0 * x80;
-    let pr89 = u7.powi(2i32) * d3;
-    let x300 = x7 * pr89 + u5.powi(2i32) * x81;
-    let x301 = u4 * (2.0 * x79 + u4 * x203) + x6 * x300 - x298 * pr23 - x299 * pr1;
-    let x302 = x81 * pr1;
-    let x303 = x5 * x300 + x299 * pr2
+            * (pr86 * pr110 + u4 * pr9 - x281 - x282 - u5 * (x65 + x66) - x287
+                + x267 * pr110);
+    let x289 = x4 * x272 + x3 * x288;
+    let x290 = x52 - 2.0 * x53 + x268 - u3 * x191 - x77 * pr2;
+    let x291 = x70 - 2.0 * x76;
+    let pr89 = u7.powi(2) * d3;
+    let x292 = x7 * pr89 + u5.powi(2) * x77;
+    let x293 = u4 * (2.0 * x75 + u4 * x195) + x6 * x292 - x290 * pr23 - x291 * pr1;
+    let x294 = x77 * pr1;
+    let x295 = x5 * x292 + x291 * pr2
         - u3
-            * (pr11 * pr29 - x291 - x292 - u3 * x85 - x203 * pr10 - x4 * (x78 + x302)
-                - d3 * (x285 + x287 + pr88));
-    let x304 = u4 + 2.0 * x281;
-    let x305 = u7.powi(2i32) * pr11 - u4 * (x78 + x295 + x302 - x304 * pr11)
-        - x298 * pr17;
-    let x306 = x4 * x301 + x3 * x305;
+            * (pr11 * pr29 - x283 - x284 - u3 * x81 - x195 * pr10 - x4 * (x74 + x294)
+                - d3 * (x277 + x279 + pr88));
+    let x296 = u4 + 2.0 * x273;
+    let x297 = u7.powi(2) * pr11 - u4 * (x74 + x287 + x294 - x296 * pr11) - x290 * pr17;
+    let x298 = x4 * x293 + x3 * x297;
     let pr117 = u9 * pr8;
-    let x307 = pr117;
-    let x308 = u5 * pr3 - x307;
-    let pr21 = u9 * x23;
-    let x309 = x3 * pr21 + x4 * x308 - u4 * x241;
-    let x310 = l6 * x309;
-    let x311 = x87 * pr2;
-    let x312 = x88 * pr1;
+    let x299 = u5 * pr3 - pr117;
+    let pr21 = u9 * x22;
+    let x300 = x3 * pr21 + x4 * x299 - u4 * x233;
+    let x301 = l6 * x300;
+    let x302 = x83 * pr2;
+    let x303 = x84 * pr1;
     let pr118 = u9 * pr19;
-    let x313 = 2.0 * (x21 * pr118) - u5 * x88;
-    let x314 = 2.0 * (x22 * pr118) + u5 * x87;
-    let x315 = x190 * pr10;
-    let x316 = pr31 * pr122;
-    let pr119 = u9.powi(2i32) * l6;
-    let x317 = u3
-        * (pr19 * pr29 - l5 * (x30 * pr10 - x29 * pr31) - x310 - u3 * x178 + x206 * pr10
-            + x4 * (x311 - x312) + x315 - u9 * l6 * x225 - x316) + x313 * pr1
-        + x314 * pr2 - pr3 * pr119;
-    let x318 = l6 * x308;
-    let x319 = u5 * pr7;
+    let x304 = 2.0 * (x20 * pr118) - u5 * x84;
+    let x305 = 2.0 * (x21 * pr118) + u5 * x83;
+    let x306 = x182 * pr10;
+    let x307 = pr31 * pr122;
+    let pr119 = u9.powi(2) * l6;
+    let x308 = u3
+        * (pr19 * pr29 - l5 * (x29 * pr10 - x28 * pr31) - x301 - u3 * x170 + x198 * pr10
+            + x4 * (x302 - x303) + x306 - u9 * l6 * x217 - x307) + x304 * pr1
+        + x305 * pr2 - pr3 * pr119;
+    let x309 = l6 * x299;
+    let x310 = u5 * pr7;
     let pr64 = u9 * pr4;
-    let x320 = pr64;
-    let x321 = x319 + x320;
-    let x322 = l6 * x321;
-    let pr50 = u5 * x29;
-    let x323 = d4_flexible_rider * pr50;
-    let pr51 = u5 * x30;
-    let pr105 = x4 * x30;
-    let x324 = x322 + l5 * pr51 + u3 * (l5 * pr105 + x180 - x191) + x87 * pr1 + x88 * pr2
-        + x323 + l6 * pr64;
-    let x325 = d4_flexible_rider * pr51;
-    let x326 = u9.powi(2i32) * pr19
-        + u4 * (x311 - x312 + l5 * pr50 - x318 + l6 * (x307 + u4 * x24) - x325)
-        + x324 * pr17;
-    let x327 = u4 * (2.0 * (l6 * pr21) - u4 * x206) + x324 * pr23 - x313 * pr2
-        + x314 * pr1 + pr7 * pr119;
-    let x328 = x3 * x326 + x4 * x327;
-    let x329 = u9 * x33 + u10 * x33;
-    let x330 = u11 * pr5;
-    let x331 = x28 * x329;
-    let x332 = x330 - x331;
-    let x333 = u9 * x34;
-    let x334 = u10 * x34;
-    let x335 = x333 + x334;
-    let pr38 = u11 * x27;
-    let x336 = x28 * x335 + x33 * pr38;
-    let pr66 = u11 * x28;
-    let x337 = x22 * pr66 - x21 * x336;
-    let x338 = x21 * pr66 + x22 * x336;
-    let x339 = u5 * x184 + x5 * x337 - x6 * x338;
-    let pr72 = x22 * x329;
-    let pr71 = x21 * x329;
-    let x340 = x6 * pr72 + x5 * pr71 + u5 * x35;
-    let x341 = u4 * x208;
+    let x311 = x310 + pr64;
+    let x312 = l6 * x311;
+    let pr50 = u5 * x28;
+    let x313 = d4_flexible_rider * pr50;
+    let pr51 = u5 * x29;
+    let pr105 = x4 * x29;
+    let x314 = x312 + l5 * pr51 + u3 * (l5 * pr105 + x172 - x183) + x83 * pr1 + x84 * pr2
+        + x313 + l6 * pr64;
+    let x315 = d4_flexible_rider * pr51;
+    let x316 = u9.powi(2) * pr19
+        + u4 * (x302 - x303 + l5 * pr50 - x309 + l6 * (pr117 + u4 * x23) - x315)
+        + x314 * pr17;
+    let x317 = u4 * (2.0 * (l6 * pr21) - u4 * x198) + x314 * pr23 - x304 * pr2
+        + x305 * pr1 + pr7 * pr119;
+    let x318 = x3 * x316 + x4 * x317;
+    let x319 = u9 * x31 + u10 * x31;
+    let x320 = u11 * pr5;
+    let x321 = x27 * x319;
+    let x322 = x320 - x321;
+    let x323 = u9 * x32;
+    let x324 = u10 * x32;
+    let x325 = x323 + x324;
+    let pr38 = u11 * x26;
+    let x326 = x27 * x325 + x31 * pr38;
+    let pr66 = u11 * x27;
+    let x327 = x21 * pr66 - x20 * x326;
+    let x328 = x20 * pr66 + x21 * x326;
+    let x329 = u5 * x176 + x5 * x327 - x6 * x328;
+    let pr72 = x21 * x319;
+    let pr71 = x20 * x319;
+    let x330 = x6 * pr72 + x5 * pr71 + u5 * x33;
+    let x331 = u4 * x200;
     let pr81 = u4 * bfr01;
-    let x342 = (x174 - x205 - x49 * pr7) * pr81;
-    let x343 = d4_flexible_rider + x50;
-    let x344 = u5 * (l8 * pr40 + x219 + x21 * x343);
-    let pr133 = x23 * x49;
+    let x332 = (x166 - x197 - x47 * pr7) * pr81;
+    let x333 = d4_flexible_rider + pr68;
+    let x334 = u5 * (l8 * pr40 + x211 + x20 * x333);
+    let pr133 = x22 * x47;
     let pr82 = u5 * bfr01;
-    let x345 = (x21 * pr68 - x48 - x21 * pr133) * pr82;
-    let x346 = x344 - x345;
-    let x347 = u5 * (l8 * pr41 - x221 + x22 * x343);
-    let x348 = (x22 * pr68 - x46 - x22 * pr133) * pr82;
-    let x349 = x347 - x348;
-    let x350 = x6 * x346;
-    let x351 = x5 * x349;
-    let x352 = u9 * x89;
-    let x353 = u10 * pr39;
-    let x354 = x352 + x353;
-    let x355 = d5_flexible_rider * x309;
-    let x356 = x41 * pr21 - x24 * x354;
-    let pr120 = u10 * x99;
-    let pr37 = u9 * x24;
+    let x335 = (x20 * pr68 - x46 - x20 * pr133) * pr82;
+    let x336 = x334 - x335;
+    let x337 = u5 * (l8 * pr41 - x213 + x21 * x333);
+    let x338 = (x21 * pr68 - x44 - x21 * pr133) * pr82;
+    let x339 = x337 - x338;
+    let x340 = x6 * x336;
+    let x341 = x5 * x339;
+    let x342 = u9 * x85;
+    let x343 = u10 * pr39;
+    let x344 = x342 + x343;
+    let x345 = d5_flexible_rider * x300;
+    let x346 = x39 * pr21 - x23 * x344;
+    let pr120 = u10 * x94;
+    let pr37 = u9 * x23;
     let pr123 = d5_flexible_rider * pr37;
-    let pr0 = l7 * x235;
+    let pr0 = l7 * x227;
     let pr15 = u11 * pr0;
-    let x357 = x347 - x348 - l7 * x337 - l8 * pr71 + x21 * x356 - x21 * pr120
-        - x21 * pr123 + x232 * pr15;
-    let x358 = x344 - x345 - l7 * x338 + l8 * pr72 - x22 * x356 + x22 * pr120
-        + x22 * pr123 + x233 * pr15;
-    let pr46 = u9 * x41;
+    let x347 = x337 - x338 - l7 * x327 - l8 * pr71 + x20 * x346 - x20 * pr120
+        - x20 * pr123 + x224 * pr15;
+    let x348 = x334 - x335 - l7 * x328 + l8 * pr72 - x21 * x346 + x21 * pr120
+        + x21 * pr123 + x225 * pr15;
+    let pr46 = u9 * x39;
     let pr125 = l7 * pr38;
-    let pr135 = x27 * pr15;
-    let x359 = pr46 + x26 * pr125 + 2.0 * (u10 * x41) - x26 * pr135;
-    let x360 = x25 * pr125 - x352 - x353 - 2.0 * (u10 * (x42 + x43)) - x25 * pr135;
-    let x361 = x27 * (u11 * l7 - pr15) - u10 * l8;
-    let pr121 = u10.powi(2i32) * pr16;
+    let pr135 = x26 * pr15;
+    let x349 = pr46 + x25 * pr125 + 2.0 * (u10 * x39) - x25 * pr135;
+    let x350 = x24 * pr125 - x342 - x343 - 2.0 * (u10 * (x40 + x41)) - x24 * pr135;
+    let x351 = x26 * (u11 * l7 - pr15) - u10 * l8;
+    let pr121 = u10.powi(2) * pr16;
     let pr42 = u3 * bfr01;
-    let pr116 = u9 * x360;
-    let pr65 = u10 * x361;
-    let pr67 = u11.powi(2i32) * pr0;
-    let x362 = x65 * pr121
+    let pr116 = u9 * x350;
+    let pr65 = u10 * x351;
+    let pr67 = u11.powi(2) * pr0;
+    let x352 = x62 * pr121
         + u3
-            * (x315 - x316 + l7 * (x3 * x332 + x4 * x339 - u4 * x246)
-                - l8 * (u4 * x38 + x3 * x335 - x4 * x340) - u3 * x185
-                + (x173 - x177 - x49 * pr3) * pr42 + x3 * (x341 + x342) + x209 * pr29
-                + x4 * (x350 - x351) - x225 * x354 - x179 * pr46
-                - u10 * (l8 * (x3 * x34 - x4 * x66) + x37 * pr16) - x355 + x237 * pr15)
-        - (x310 + x49 * x309 - x355) * pr42 + x358 * pr2 + pr3 * pr116 - x35 * pr65
-        - x357 * pr1 - x359 * pr64 - x184 * pr67;
-    let x363 = d5_flexible_rider * x308;
-    let x364 = x5 * x338;
-    let x365 = x6 * x337;
-    let x366 = u5 * x186;
-    let x367 = u5 * x36;
-    let x368 = x6 * pr71;
-    let x369 = x5 * pr72;
-    let x370 = d5_flexible_rider * x321;
-    let x371 = u3
-        * (x323 - l7 * (x364 + x365 - x366) + l8 * (x367 - x368 + x369) + x189 * pr42
-            + u3 * (x39 + x188 - x191 - x192) + x5 * x346 + x6 * x349 - pr3 * pr46
-            + x354 * pr4 + u10 * (x90 - x91) + x370 + x234 * pr15)
-        + (x322 + x49 * x321 - x370) * pr42;
-    let x372 = u10.powi(2i32) * pr124 - x3 * x371 + x359 * pr21 + x33 * pr65
-        + (x318 + x49 * x308 - x363) * pr81 + x360 * pr37 - pr6 * pr67
+            * (x306 - x307 + l7 * (x3 * x322 + x4 * x329 - u4 * x238)
+                - l8 * (u4 * x36 + x3 * x325 - x4 * x330) - u3 * x177
+                + (x165 - x169 - x47 * pr3) * pr42 + x3 * (x331 + x332) + x201 * pr29
+                + x4 * (x340 - x341) - x217 * x344 - x171 * pr46
+                - u10 * (l8 * (x3 * x32 - x4 * x63) + x35 * pr16) - x345 + x229 * pr15)
+        - (x301 + x47 * x300 - x345) * pr42 + x348 * pr2 + pr3 * pr116 - x33 * pr65
+        - x347 * pr1 - x349 * pr64 - x176 * pr67;
+    let x353 = d5_flexible_rider * x299;
+    let x354 = x5 * x328;
+    let x355 = x6 * x327;
+    let x356 = u5 * x178;
+    let x357 = u5 * x34;
+    let x358 = x6 * pr71;
+    let x359 = x5 * pr72;
+    let x360 = d5_flexible_rider * x311;
+    let x361 = u3
+        * (x313 - l7 * (x354 + x355 - x356) + l8 * (x357 - x358 + x359) + x181 * pr42
+            + u3 * (x37 + x180 - x183 - x184) + x5 * x336 + x6 * x339 - pr3 * pr46
+            + x344 * pr4 + u10 * (x86 - x87) + x360 + x226 * pr15)
+        + (x312 + x47 * x311 - x360) * pr42;
+    let x362 = u10.powi(2) * pr124 - x3 * x361 + x349 * pr21 + x31 * pr65
+        + (x309 + x47 * x299 - x353) * pr81 + x350 * pr37 - pr6 * pr67
         + u4
-            * (x325 - u4 * x209 - x350 + x351 - l7 * x339 - l8 * x340 + pr7 * pr46
-                - x354 * pr8 + u10 * (x95 - x96) + x363 - x236 * pr15);
-    let x373 = x66 * pr121
+            * (x315 - u4 * x201 - x340 + x341 - l7 * x329 - l8 * x330 + pr7 * pr46
+                - x344 * pr8 + u10 * (x91 - x92) + x353 - x228 * pr15);
+    let x363 = x63 * pr121
         + u4
-            * (x41 * pr37 - x341 - x342 - l7 * x332 + l8 * x335 + x23 * x354
-                + u10 * (x93 + x94) + d5_flexible_rider * pr21 + pr5 * pr15) + x4 * x371
-        + x358 * pr1 + x359 * pr117 - x36 * pr65 + x357 * pr2 - pr7 * pr116
-        - x186 * pr67;
-    let x374 = x4 * x373 - x3 * x372;
-    let x375 = x4 * x106;
-    let x376 = u4 + x6 * x104 - x5 * x103;
-    let x377 = u5 * x3;
-    let x378 = x3 * x105 - x375 + x377;
-    let x379 = x376 * pr25;
-    let x380 = 2.0 * u5 + x100;
-    let x381 = x107 - u3 * (x5 * x378 - x379) - x380 * pr30;
-    let x382 = x376 * pr34;
-    let x383 = x108 - u3 * (x382 + x6 * x378) + x380 * pr20;
-    let x384 = ic11 * x381;
-    let x385 = ic31 * x383;
-    let x386 = u4 * x106 - x376 * pr17;
-    let x387 = x3 * x117 - x375 + x377;
-    let x388 = 2.0 * u5 + u6 + x100;
-    let x389 = id11 * (x107 - x388 * pr30 + u3 * (x379 - x5 * x387) + x104 * x117);
-    let x390 = x286 * pr103;
-    let x391 = x3 * x284;
-    let x392 = x5 * x133;
-    let x393 = x125 + x392;
-    let x394 = u5 * (2.0 * u7 + x101);
+            * (x39 * pr37 - x331 - x332 - l7 * x322 + l8 * x325 + x22 * x344
+                + u10 * (x89 + x90) + d5_flexible_rider * pr21 + pr5 * pr15) + x4 * x361
+        + x348 * pr1 + x349 * pr117 - x34 * pr65 + x347 * pr2 - pr7 * pr116
+        - x178 * pr67;
+    let x364 = x4 * x363 - x3 * x362;
+    let x365 = x4 * x99;
+    let x366 = u4 + x6 * x97 - x5 * x96;
+    let x367 = u5 * x3;
+    let x368 = x3 * x98 - x365 + x367;
+    let x369 = x366 * pr25;
+    let x370 = 2.0 * u5 + pr23;
+    let x371 = x100 - u3 * (x5 * x368 - x369) - x370 * pr30;
+    let x372 = x366 * pr34;
+    let x373 = x101 - u3 * (x372 + x6 * x368) + x370 * pr20;
+    let x374 = ic11 * x371;
+    let x375 = ic31 * x373;
+    let x376 = u4 * x99 - x366 * pr17;
+    let x377 = x3 * x110 - x365 + x367;
+    let x378 = 2.0 * u5 + u6 + pr23;
+    let x379 = id11 * (x100 - x378 * pr30 + u3 * (x369 - x5 * x377) + x97 * x110);
+    let x380 = x278 * pr103;
+    let x381 = x3 * x276;
+    let x382 = x5 * x125;
+    let x383 = x117 + x382;
+    let x384 = u5 * (2.0 * u7 + x95);
     let pr77 = u3 * x5;
-    let x395 = x394 - (x126 + x127 - x128) * pr77 - (x129 + x130) * pr30;
-    let x396 = pr87;
-    let x397 = x131 - x6 * x133 + x396;
+    let x385 = x384 - (x118 + x119 - x120) * pr77 - (x121 + x122) * pr30;
+    let x386 = x123 - x6 * x125 + pr87;
     let pr80 = u4 * x8;
-    let x398 = u7 * x123 - x7 * x395 - u3 * (x390 - x391 + x9 * x393) + x397 * pr80;
-    let x399 = u5 * x133
-        + u3 * ((u4 + x125 + x392) * pr34 + x6 * (x126 + x127 - x128 + x377))
-        - (u5 + x129 + x130) * pr20;
-    let x400 = ie31 * x399;
-    let x401 = ie11 * x398;
-    let x402 = x8 * pr1;
-    let x403 = x7 * x282 + x402;
-    let x404 = x3 * x403;
-    let x405 = x286 * pr104;
-    let x406 = x404 - x405;
+    let x387 = u7 * x115 - x7 * x385 - u3 * (x380 - x381 + x9 * x383) + x386 * pr80;
+    let x388 = u5 * x125
+        + u3 * ((u4 + x117 + x382) * pr34 + x6 * (x118 + x119 - x120 + x367))
+        - (u5 + x121 + x122) * pr20;
+    let x389 = ie31 * x388;
+    let x390 = ie11 * x387;
+    let x391 = x8 * pr1;
+    let x392 = x7 * x274 + x391;
+    let x393 = x3 * x392;
+    let x394 = x278 * pr104;
+    let x395 = x393 - x394;
     let pr79 = u4 * x7;
-    let x407 = ie22 * (x134 + u3 * (x404 - x405 + x11 * x393) - x397 * pr79 - x8 * x395);
-    let x408 = ie33 * x399;
-    let x409 = ie31 * x398;
-    let x410 = x5 * x154;
-    let x411 = x125 + x410;
-    let x412 = x394 - (x126 - x128 + x152) * pr77 - (x129 + x153) * pr30;
-    let x413 = x131 + x396 - x6 * x154;
-    let x414 = if11
-        * (u7 * x151 - x7 * x412 - u3 * (x390 - x391 + x9 * x411) + x413 * pr80
-            - x124 * x151);
-    let x415 = x134 + u3 * (x404 - x405 + x11 * x411) - x413 * pr79 - x8 * x412;
-    let x416 = if11
-        * (u5 * x154
-            + u3 * ((u4 + x125 + x410) * pr34 + x6 * (x126 - x128 + x152 + x377))
-            - (u5 + x129 + x153) * pr20 + x122 * x151);
-    let pr83 = u5 * x23;
-    let x417 = pr83 + u3 * x244 - u4 * pr4;
-    let pr84 = u5 * x24;
-    let x418 = pr84 + u3 * x241 + u4 * pr3;
-    let x419 = x158 * pr105 - x225 * x417 - x179 * x418;
-    let x420 = x29 * x158 + x418 * pr3 - x417 * pr4;
-    let x421 = x30 * x158 + x417 * pr8 - x418 * pr7;
-    let x422 = x23 * x417 + x24 * x418;
-    let x423 = x24 * x417 - x23 * x418;
-    let x424 = x22 * x158 + x21 * x423;
-    let x425 = x21 * x158 - x22 * x423;
-    let x426 = u9 + x22 * x424 + x21 * x425;
-    let x427 = u4 * (x319 + x320 + x24 * x421 + x422 * pr7) + u9 * x417 - x426 * pr83
-        - u3 * (x4 * pr21 - x3 * x308 + u4 * x179 + x419 * pr3 + x179 * x420);
-    let x428 = u3 * (x4 * (u4 * x30 + x30 * x420) + x3 * pr50 - x29 * x419)
-        - u4 * (pr51 + x30 * x422) - u5 * (x21 * x424 - x22 * x425);
-    let x429 = ih31 * x158 - ih33 * x418;
-    let x430 = ih31 * x427;
-    let x431 = ih11 * x428;
-    let x432 = x417 * x429;
-    let pr130 = ih22 * x417;
-    let x433 = x418 * pr130;
-    let x434 = x430 - x431 + x432 + x433;
-    let x435 = ih11 * x158 - ih31 * x418;
-    let x436 = ih22
-        * (u4 * (u5 * pr8 - u9 * pr3 + x422 * pr8 - x23 * x421) + u9 * x418 - x426 * pr84
+    let x396 = ie22 * (x126 + u3 * (x393 - x394 + x11 * x383) - x386 * pr79 - x8 * x385);
+    let x397 = ie33 * x388;
+    let x398 = ie31 * x387;
+    let x399 = x5 * x146;
+    let x400 = x117 + x399;
+    let x401 = x384 - (x118 - x120 + x144) * pr77 - (x121 + x145) * pr30;
+    let x402 = x123 + pr87 - x6 * x146;
+    let x403 = if11
+        * (u7 * x143 - x7 * x401 - u3 * (x380 - x381 + x9 * x400) + x402 * pr80
+            - x116 * x143);
+    let x404 = x126 + u3 * (x393 - x394 + x11 * x400) - x402 * pr79 - x8 * x401;
+    let x405 = if11
+        * (u5 * x146
+            + u3 * ((u4 + x117 + x399) * pr34 + x6 * (x118 - x120 + x144 + x367))
+            - (u5 + x121 + x145) * pr20 + x114 * x143);
+    let pr83 = u5 * x22;
+    let x406 = pr83 + u3 * x236 - u4 * pr4;
+    let pr84 = u5 * x23;
+    let x407 = pr84 + u3 * x233 + u4 * pr3;
+    let x408 = x150 * pr105 - x217 * x406 - x171 * x407;
+    let x409 = x28 * x150 + x407 * pr3 - x406 * pr4;
+    let x410 = x29 * x150 + x406 * pr8 - x407 * pr7;
+    let x411 = x22 * x406 + x23 * x407;
+    let x412 = x23 * x406 - x22 * x407;
+    let x413 = x21 * x150 + x20 * x412;
+    let x414 = x20 * x150 - x21 * x412;
+    let x415 = u9 + x21 * x413 + x20 * x414;
+    let x416 = u4 * (x310 + pr64 + x23 * x410 + x411 * pr7) + u9 * x406 - x415 * pr83
+        - u3 * (x4 * pr21 - x3 * x299 + u4 * x171 + x408 * pr3 + x171 * x409);
+    let x417 = u3 * (x4 * (u4 * x29 + x29 * x409) + x3 * pr50 - x28 * x408)
+        - u4 * (pr51 + x29 * x411) - u5 * (x20 * x413 - x21 * x414);
+    let x418 = ih31 * x150 - ih33 * x407;
+    let x419 = ih31 * x416;
+    let x420 = ih11 * x417;
+    let x421 = x406 * x418;
+    let pr130 = ih22 * x406;
+    let x422 = x407 * pr130;
+    let x423 = x419 - x420 + x421 + x422;
+    let x424 = ih11 * x150 - ih31 * x407;
+    let x425 = ih22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x411 * pr8 - x22 * x410) + u9 * x407 - x415 * pr84
             - u3
-                * (x4 * pr37 - u4 * x225 - x3 * (u5 * pr4 + u9 * pr7) - x225 * x420
-                    + x419 * pr4)) - x158 * x429 - x418 * x435;
-    let x437 = ih33 * x427 - ih31 * x428 + x158 * pr130 - x417 * x435;
-    let x438 = u9 + u10;
-    let x439 = u3 * x248 + u5 * pr5 - u4 * x234 - x28 * x438;
-    let x440 = x27 * x438 + u3 * x246 + u4 * x184 + u5 * pr6;
-    let x441 = x35 * x165 + x184 * x440 - x234 * x439;
-    let x442 = x37 * x165 - x187 * x440 + x237 * x439;
-    let x443 = x33 * x165 - x440 * pr6 - x439 * pr5;
-    let x444 = x36 * x165 + x186 * x440 + x236 * x439;
-    let x445 = x165 * pr40 + x183 * x440 - x232 * x439;
-    let x446 = x165 * pr41 - x182 * x440 + x233 * x439;
-    let x447 = x28 * x440 + x27 * x439;
-    let x448 = x26 * x165 - x25 * x447;
-    let x449 = x25 * x165 + x26 * x447;
-    let x450 = u9 * (u11 + x25 * x449 + x26 * x448)
-        + u10 * (2.0 * u11 + x162 + x163 - x164);
-    let x451 = u3 * (u4 * x187 + x4 * x332 - x3 * x339 + x187 * x441 + x184 * x442)
-        + u5 * (x330 - x331 + x182 * x445 + x183 * x446) - u11 * x439
-        - u4 * (x364 + x365 - x366 + x444 * pr6 + x186 * x443) - x28 * x450;
-    let x452 = u4 * (x367 - x368 + x369 + x33 * x444 - x36 * x443)
-        + u9 * (x26 * x449 - x25 * x448) + u10 * x447
-        - u5 * (x333 + x334 + x445 * pr41 - x446 * pr40)
-        - u3 * (x4 * x335 + x3 * x340 + u4 * x37 + x37 * x441 - x35 * x442);
-    let x453 = ij33 * x165 + ij31 * x440;
-    let pr132 = ij22 * x439;
-    let x454 = ij11 * x451 + ij31 * x452 + x439 * x453 - x165 * pr132;
-    let x455 = x27 * x329;
-    let x456 = u11 * pr6;
-    let x457 = x27 * x335 - x33 * pr66;
-    let x458 = x21 * pr38 + x22 * x457;
-    let x459 = x22 * pr38 - x21 * x457;
-    let x460 = ij31 * x165 + ij11 * x440;
-    let x461 = ij22
-        * (u4 * (u5 * x236 - x5 * x458 - x6 * x459 - x444 * pr5 - x236 * x443)
-            + u11 * x440 - u5 * (x455 + x456 + x233 * x445 + x232 * x446)
+                * (x4 * pr37 - u4 * x217 - x3 * (u5 * pr4 + u9 * pr7) - x217 * x409
+                    + x408 * pr4)) - x150 * x418 - x407 * x424;
+    let x426 = ih33 * x416 - ih31 * x417 + x150 * pr130 - x406 * x424;
+    let x427 = u9 + u10;
+    let x428 = u3 * x240 + u5 * pr5 - u4 * x226 - x27 * x427;
+    let x429 = x26 * x427 + u3 * x238 + u4 * x176 + u5 * pr6;
+    let x430 = x33 * x157 + x176 * x429 - x226 * x428;
+    let x431 = x35 * x157 - x179 * x429 + x229 * x428;
+    let x432 = x31 * x157 - x429 * pr6 - x428 * pr5;
+    let x433 = x34 * x157 + x178 * x429 + x228 * x428;
+    let x434 = x157 * pr40 + x175 * x429 - x224 * x428;
+    let x435 = x157 * pr41 - x174 * x429 + x225 * x428;
+    let x436 = x27 * x429 + x26 * x428;
+    let x437 = x25 * x157 - x24 * x436;
+    let x438 = x24 * x157 + x25 * x436;
+    let x439 = u9 * (u11 + x24 * x438 + x25 * x437)
+        + u10 * (2.0 * u11 + x154 + x155 - x156);
+    let x440 = u3 * (u4 * x179 + x4 * x322 - x3 * x329 + x179 * x430 + x176 * x431)
+        + u5 * (x320 - x321 + x174 * x434 + x175 * x435) - u11 * x428
+        - u4 * (x354 + x355 - x356 + x433 * pr6 + x178 * x432) - x27 * x439;
+    let x441 = u4 * (x357 - x358 + x359 + x31 * x433 - x34 * x432)
+        + u9 * (x25 * x438 - x24 * x437) + u10 * x436
+        - u5 * (x323 + x324 + x434 * pr41 - x435 * pr40)
+        - u3 * (x4 * x325 + x3 * x330 + u4 * x35 + x35 * x430 - x33 * x431);
+    let x442 = ij33 * x157 + ij31 * x429;
+    let pr132 = ij22 * x428;
+    let x443 = ij11 * x440 + ij31 * x441 + x428 * x442 - x157 * pr132;
+    let x444 = x26 * x319;
+    let x445 = u11 * pr6;
+    let x446 = x26 * x325 - x31 * pr66;
+    let x447 = x20 * pr38 + x21 * x446;
+    let x448 = x21 * pr38 - x20 * x446;
+    let x449 = ij31 * x157 + ij11 * x429;
+    let x450 = ij22
+        * (u4 * (u5 * x228 - x5 * x447 - x6 * x448 - x433 * pr5 - x228 * x432)
+            + u11 * x429 - u5 * (x444 + x445 + x225 * x434 + x224 * x435)
             - u3
-                * (x4 * (x455 + x456) - x3 * (u5 * x234 + x6 * x458 - x5 * x459)
-                    + u4 * x237 + x234 * x442 + x237 * x441) - x27 * x450) + x165 * x460
-        - x440 * x453;
-    let x462 = ij31 * x451;
-    let x463 = ij33 * x452;
-    let x464 = x440 * pr132;
-    let x465 = x439 * x460;
-    let x466 = x462 + x463 + x464 - x465;
-    let x467 = x105 * x109 + x103 * pr95 + x103 * pr96 - x141 + x142 - x156 - ic31 * x381
-        - ic33 * x383
-        - id11 * (x108 - u3 * (x382 + x6 * x387) + x388 * pr20 + x103 * x117) + x408
-        + x409 + x416;
-    let x468 = id22 * x386;
-    let x469 = x137 - x138 - x155 - x400 - x401 - x414;
-    let pr57 = if22 * x415;
-    let x470 = x139 - x140 + x407 + pr57;
-    let x471 = x27 * x454;
-    let x472 = x28 * x461;
-    let x473 = x4 * ir0 - x7 * x12 * ir0;
-    let x474 = x15 + x5 * x57;
-    let x475 = rr - x18 + x58;
-    let x476 = 2.0 * u7 + x102;
-    let pr85 = u5.powi(2i32) * x6;
+                * (x4 * (x444 + x445) - x3 * (u5 * x226 + x6 * x447 - x5 * x448)
+                    + u4 * x229 + x226 * x431 + x229 * x430) - x26 * x439) + x157 * x449
+        - x429 * x442;
+    let x451 = ij31 * x440;
+    let x452 = ij33 * x441;
+    let x453 = x429 * pr132;
+    let x454 = x428 * x449;
+    let x455 = x451 + x452 + x453 - x454;
+    let x456 = x98 * x102 + x96 * pr95 + x96 * pr96 - x133 + x134 - x148 - ic31 * x371
+        - ic33 * x373
+        - id11 * (x101 - u3 * (x372 + x6 * x377) + x378 * pr20 + x96 * x110) + x397
+        + x398 + x405;
+    let x457 = id22 * x376;
+    let x458 = x129 - x130 - x147 - x389 - x390 - x403;
+    let pr57 = if22 * x404;
+    let x459 = x131 - x132 + x396 + pr57;
+    let x460 = x26 * x443;
+    let x461 = x27 * x450;
+    let x462 = x4 * ir0 - x7 * x12 * ir0;
+    let x463 = x15 + x5 * x54;
+    let x464 = rr - x18 + x55;
+    let x465 = 2.0 * u7 + pr30;
+    let pr85 = u5.powi(2) * x6;
     let pr53 = u7 * x12;
-    let x477 = pr24 * pr85 + u4 * (x4 * (2.0 * x402 + x7 * x304) + x476 * pr24)
+    let x466 = pr24 * pr85 + u4 * (x4 * (2.0 * x391 + x7 * x296) + x465 * pr24)
         - u7 * (2.0 * (pr1 * pr14) - pr53);
-    let x478 = x4 * x403 + x286 * pr24;
-    let pr63 = x12.powi(2i32) * x406;
-    let x479 = x406 * ir0 + pr63 * ir0.powi(3i32);
-    let x480 = rf * (x7 * pr53 * ir0 + x8 * x479);
-    let x481 = x80 - x480;
-    let x482 = x8 * pr53 * ir0;
-    let x483 = x7 * x479;
-    let x484 = x57 * pr1;
-    let m_0_0_ = x175;
+    let x467 = x4 * x392 + x278 * pr24;
+    let pr63 = x12.powi(2) * x395;
+    let x468 = x395 * ir0 + pr63 * ir0.powi(3);
+    let x469 = rf * (x7 * pr53 * ir0 + x8 * x468);
+    let x470 = x76 - x469;
+    let x471 = x8 * pr53 * ir0;
+    let x472 = x7 * x468;
+    let x473 = x54 * pr1;
     let pr12 = x0 * x4;
-    let m_0_2_ = -(pr12 * pr43 - mh * (x1 * x178 - x0 * x181)
-        - mj * (x1 * x185 + x0 * x193) + mc * (x1 * x60 + x64 * pr12)
-        + me * (x0 * x194 + x1 * x196) + mf * (x0 * x199 + x1 * x85));
-    let pr93 = me * x202;
-    let pr94 = mf * x204;
-    let pr126 = mh * x207;
-    let pr127 = mj * x210;
-    let m_0_3_ = x1 * pr93 + x1 * pr94 - x1 * pr126 - x1 * pr127 - x1 * x3 * x211;
+    let m_0_2_ = -(pr12 * pr43 - mh * (x1 * x170 - x0 * x173)
+        - mj * (x1 * x177 + x0 * x185) + mc * (x1 * x57 + x61 * pr12)
+        + me * (x0 * x186 + x1 * x188) + mf * (x0 * x191 + x1 * x81));
+    let pr93 = me * x194;
+    let pr94 = mf * x196;
+    let pr126 = mh * x199;
+    let pr127 = mj * x202;
+    let m_0_3_ = x1 * pr93 + x1 * pr94 - x1 * pr126 - x1 * pr127 - x1 * x3 * x203;
     let pr13 = x1 * x4;
-    let m_0_4_ = mc * (x0 * x63 - x60 * pr13) + mf * (x0 * x83 - x85 * pr13)
-        + me * (x0 * x212 - x196 * pr13) + mh * (x0 * x216 - x217 * pr13)
-        + mj * (x0 * x223 + x224 * pr13);
+    let m_0_4_ = mc * (x0 * x60 - x57 * pr13) + mf * (x0 * x79 - x81 * pr13)
+        + me * (x0 * x204 - x188 * pr13) + mh * (x0 * x208 - x209 * pr13)
+        + mj * (x0 * x215 + x216 * pr13);
     let pr32 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * x5 * pr9 + x1 * x176) + (x0 * pr27 + x1 * x11) * pr32);
+    let m_0_6_ = -(me * (x0 * x5 * pr9 + x1 * x168) + (x0 * pr27 + x1 * x11) * pr32);
     let pr18 = l6 * mh;
-    let m_0_8_ = (x1 * x225 + x0 * pr4) * pr18 + mj * (x1 * x228 - x0 * x226);
-    let m_0_9_ = mj * (x1 * x231 + x0 * x229);
+    let m_0_8_ = (x1 * x217 + x0 * pr4) * pr18 + mj * (x1 * x220 - x0 * x218);
+    let m_0_9_ = mj * (x1 * x223 + x0 * x221);
     let pr22 = mj * pr0;
-    let m_0_10_ = -((x1 * x237 - x0 * x234) * pr22);
-    let m_1_1_ = x175;
-    let m_1_2_ = -(pr13 * pr43 - mc * (x0 * x60 - x64 * pr13)
-        - me * (x0 * x196 - x1 * x194) - mf * (x0 * x85 - x1 * x199)
-        + mh * (x1 * x181 + x0 * x178) + mj * (x0 * x185 - x1 * x193));
+    let m_0_10_ = -((x1 * x229 - x0 * x226) * pr22);
+    let m_1_2_ = -(pr13 * pr43 - mc * (x0 * x57 - x61 * pr13)
+        - me * (x0 * x188 - x1 * x186) - mf * (x0 * x81 - x1 * x191)
+        + mh * (x1 * x173 + x0 * x170) + mj * (x0 * x177 - x1 * x185));
     let pr99 = x0 * x3;
-    let m_1_3_ = x211 * pr99 + x0 * pr126 + x0 * pr127 - x0 * pr93 - x0 * pr94;
-    let m_1_4_ = mc * (x1 * x63 + x60 * pr12) + mf * (x1 * x83 + x85 * pr12)
-        + me * (x1 * x212 + x196 * pr12) + mh * (x1 * x216 + x217 * pr12)
-        + mj * (x1 * x223 - x224 * pr12);
+    let m_1_3_ = x203 * pr99 + x0 * pr126 + x0 * pr127 - x0 * pr93 - x0 * pr94;
+    let m_1_4_ = mc * (x1 * x60 + x57 * pr12) + mf * (x1 * x79 + x81 * pr12)
+        + me * (x1 * x204 + x188 * pr12) + mh * (x1 * x208 + x209 * pr12)
+        + mj * (x1 * x215 - x216 * pr12);
     let pr100 = x1 * x5;
-    let m_1_6_ = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr100 - x0 * x176);
-    let m_1_8_ = (x1 * pr4 - x0 * x225) * pr18 - mj * (x1 * x226 + x0 * x228);
-    let m_1_9_ = mj * (x1 * x229 - x0 * x231);
-    let m_1_10_ = (x1 * x234 + x0 * x237) * pr22;
+    let m_1_6_ = (x0 * x11 - x1 * pr27) * pr32 - me * (pr9 * pr100 - x0 * x168);
+    let m_1_8_ = (x1 * pr4 - x0 * x217) * pr18 - mj * (x1 * x218 + x0 * x220);
+    let m_1_9_ = mj * (x1 * x221 - x0 * x223);
+    let m_1_10_ = (x1 * x226 + x0 * x229) * pr22;
     let pr101 = x3 * x6;
-    let m_2_2_ = x10 * x145 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
+    let m_2_2_ = x10 * x137 + ie22 * x12.powi(2) + if11 * x10.powi(2)
+        + if22 * x12.powi(2)
         + x3
-            * (x5 * (x146 + x147 + if11 * pr44 - x239) - x240 * pr101 + id11 * x3
-                + x30 * x243) + x4.powi(2i32) * (ic22 + id22 + x68)
-        + mc * (x67 + x4.powi(2i32) * x64.powi(2i32)) + me * (x194.powi(2i32) + x238)
-        + mf * (x86 + x199.powi(2i32)) + mh * (x181.powi(2i32) + x178.powi(2i32))
-        + mj * (x193.powi(2i32) + x185.powi(2i32)) + ih22 * x244.powi(2i32) + x246 * x247
-        + ij22 * x248.powi(2i32) + x38 * x250 - x241 * x245;
-    let pr58 = x3 * x60;
-    let pr61 = x3 * x196;
-    let pr108 = x4 * x196;
-    let pr59 = x3 * x85;
-    let pr107 = x4 * x85;
-    let pr60 = x3 * x178;
-    let pr45 = x4 * x178;
-    let pr33 = x3 * x185;
-    let pr26 = x4 * x185;
-    let pr129 = ih22 * x244;
-    let pr131 = ij22 * x234;
+            * (x5 * (x138 + x139 + if11 * pr44 - x231) - x232 * pr101 + id11 * x3
+                + x29 * x235) + x4.powi(2) * (ic22 + id22 + pr91)
+        + mc * (x64 + x4.powi(2) * x61.powi(2)) + me * (x186.powi(2) + x230)
+        + mf * (x82 + x191.powi(2)) + mh * (x173.powi(2) + x170.powi(2))
+        + mj * (x185.powi(2) + x177.powi(2)) + ih22 * x236.powi(2) + x238 * x239
+        + ij22 * x240.powi(2) + x36 * x242 - x233 * x237;
+    let pr58 = x3 * x57;
+    let pr61 = x3 * x188;
+    let pr108 = x4 * x188;
+    let pr59 = x3 * x81;
+    let pr107 = x4 * x81;
+    let pr60 = x3 * x170;
+    let pr45 = x4 * x170;
+    let pr33 = x3 * x177;
+    let pr26 = x4 * x177;
+    let pr129 = ih22 * x236;
+    let pr131 = ij22 * x226;
     let m_2_3_ = pr56 * pr58
-        + x5 * (x3 * x240 + if11 * (pr101 + x7 * x10) + x7 * x145 - x8 * x251)
-        + x6 * (x146 + x147 - x239) + me * (x201 * pr61 - pr9 * pr108)
-        + mf * (x203 * pr59 - pr11 * pr107) + x29 * x243 + x184 * x247 + x35 * x250
-        - mh * (x206 * pr60 + pr19 * pr45) - mj * (x208 * pr33 + x209 * pr26)
-        - pr4 * pr129 - x245 * pr3 - x248 * pr131;
-    let m_2_4_ = x4 * x252 + x7 * x251 + x8 * (x143 + x144 + if11 * x10)
-        + mc * (x4 * x60.powi(2i32) - x64 * pr106)
-        + me * (x4 * x196.powi(2i32) - x194 * x212)
-        + mf * (x4 * x85.powi(2i32) - x83 * x199) + mj * (x224 * pr26 + x193 * x223)
-        + x23 * pr129 - x24 * x245 + x247 * pr6 + ij22 * x248 * pr5 - x33 * x250
-        - mh * (x181 * x216 + x217 * pr45);
+        + x5 * (x3 * x232 + if11 * (pr101 + x7 * x10) + x7 * x137 - x8 * x243)
+        + x6 * (x138 + x139 - x231) + me * (x193 * pr61 - pr9 * pr108)
+        + mf * (x195 * pr59 - pr11 * pr107) + x28 * x235 + x176 * x239 + x33 * x242
+        - mh * (x198 * pr60 + pr19 * pr45) - mj * (x200 * pr33 + x201 * pr26)
+        - pr4 * pr129 - x237 * pr3 - x240 * pr131;
+    let m_2_4_ = x4 * x244 + x7 * x243 + x8 * (x135 + x136 + if11 * x10)
+        + mc * (x4 * x57.powi(2) - x61 * pr106) + me * (x4 * x188.powi(2) - x186 * x204)
+        + mf * (x4 * x81.powi(2) - x79 * x191) + mj * (x216 * pr26 + x185 * x215)
+        + x22 * pr129 - x23 * x237 + x239 * pr6 + ij22 * x240 * pr5 - x31 * x242
+        - mh * (x173 * x208 + x209 * pr45);
     let m_2_5_ = id22 * x4;
-    let pr62 = x5 * x76;
-    let pr73 = x76 * x196;
-    let m_2_6_ = x146 + x253 * pr44
-        + me * (x8 * (x194 * pr62 - pr25 * pr73) + pr14 * pr73)
-        + (x8 * (x5 * x199 - x85 * pr25) + x85 * pr14) * pr32;
-    let m_2_7_ = x157;
-    let m_2_8_ = x159 - x242 + (x23 * pr60 - pr8 * pr45 - x181 * pr4) * pr18
-        + mj * (x92 * pr33 + x227 * pr26 - x193 * x226) + x254 - x255;
-    let m_2_9_ = x254 - x255 + mj * (x193 * x229 + x97 * pr33 + x230 * pr26);
-    let m_2_10_ = x166 + x249 - (x236 * pr26 - x193 * x234 - pr5 * pr33) * pr22;
-    let pr134 = x24.powi(2i32) * x30.powi(2i32);
-    let m_3_3_ = id11 + mc * x64.powi(2i32) + x68
+    let pr62 = x5 * x72;
+    let pr73 = x72 * x188;
+    let m_2_6_ = x138 + x245 * pr44
+        + me * (x8 * (x186 * pr62 - pr25 * pr73) + pr14 * pr73)
+        + (x8 * (x5 * x191 - x81 * pr25) + x81 * pr14) * pr32;
+    let m_2_8_ = x151 - x234 + (x22 * pr60 - pr8 * pr45 - x173 * pr4) * pr18
+        + mj * (x88 * pr33 + x219 * pr26 - x185 * x218) + x246 - x247;
+    let m_2_9_ = x246 - x247 + mj * (x185 * x221 + x93 * pr33 + x222 * pr26);
+    let m_2_10_ = x158 + x241 - (x228 * pr26 - x185 * x226 - pr5 * pr33) * pr22;
+    let pr134 = x23.powi(2) * x29.powi(2);
+    let m_3_3_ = id11 + mc * x61.powi(2) + pr91
         + x5
-            * (ic11 * x5 + x115 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x261)
-                + x7 * (x148 + x149))
-        + x6 * (x116 + ic33 * x6 + x150 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x76.powi(2i32) + x201.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x203.powi(2i32))
-        + mh * (l6.powi(2i32) * x24.powi(2i32) + x206.powi(2i32))
-        + mj * (x208.powi(2i32) + x209.powi(2i32)) + x29 * (x160 - x256) + ih22 * pr134
-        + x184 * x258 + ij22 * x234.powi(2i32) + x35 * x260 - (x161 - x257) * pr3;
-    let pr128 = mj * x224;
-    let m_3_4_ = x8 * (x148 + x149 - x85 * pr32 - (ie22 - if11 + if22) * pr35)
-        + x258 * pr6 - x33 * x260 - me * x196 * pr9 - x209 * pr128 - ih22 * x24 * pr3
-        - pr5 * pr131 - x24 * (x161 - x257 - x217 * pr18);
-    let pr111 = x6 * x8.powi(2i32);
-    let m_3_6_ = x150 + x6 * x253 + me * (x201 * pr36 + x76.powi(2i32) * pr111)
-        + (d3 * pr111 + x7 * x203) * pr32;
+            * (ic11 * x5 + x108 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x253)
+                + x7 * (x140 + x141))
+        + x6 * (x109 + ic33 * x6 + x142 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x72.powi(2) + x193.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x195.powi(2))
+        + mh * (l6.powi(2) * x23.powi(2) + x198.powi(2))
+        + mj * (x200.powi(2) + x201.powi(2)) + x28 * (x152 - x248) + ih22 * pr134
+        + x176 * x250 + ij22 * x226.powi(2) + x33 * x252 - (x153 - x249) * pr3;
+    let pr128 = mj * x216;
+    let m_3_4_ = x8 * (x140 + x141 - x81 * pr32 - (ie22 - if11 + if22) * pr35)
+        + x250 * pr6 - x31 * x252 - me * x188 * pr9 - x201 * pr128 - ih22 * x23 * pr3
+        - pr5 * pr131 - x23 * (x153 - x249 - x209 * pr18);
+    let pr111 = x6 * x8.powi(2);
+    let m_3_6_ = x142 + x6 * x245 + me * (x193 * pr36 + x72.powi(2) * pr111)
+        + (d3 * pr111 + x7 * x195) * pr32;
     let m_3_7_ = -(if22 * pr27);
-    let m_3_8_ = x160 - x256 + (l6 * x24.powi(2i32) * x29 - x23 * x206) * pr18 + x262
-        - mj * (x92 * x208 + x209 * x227) + x263;
-    let m_3_9_ = x262 + x263 - mj * (x97 * x208 + x209 * x230);
-    let m_3_10_ = x167 + x259 - (x208 * pr5 - x209 * x236) * pr22;
-    let pr136 = x27.powi(2i32) * x34.powi(2i32);
-    let m_4_4_ = ic22 + id22 + mc * (x67 + x63.powi(2i32)) + mf * (x83.powi(2i32) + x86)
-        + ih22 * x23.powi(2i32) + ih33 * x24.powi(2i32) + x7.powi(2i32) * x261
-        + x8.powi(2i32) * (ie11 + if11) + me * (x238 + x212.powi(2i32))
-        + mh * (x216.powi(2i32) + x217.powi(2i32))
-        + mj * (x223.powi(2i32) + x224.powi(2i32)) + ij22 * pr136 - x264 * pr6
-        + x33 * (x168 - x265);
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x212 * pr62 + x6 * pr73)
-        - mf * (x5 * x83 + x6 * x85) * pr11;
+    let m_3_8_ = x152 - x248 + (l6 * x23.powi(2) * x28 - x22 * x198) * pr18 + x254
+        - mj * (x88 * x200 + x201 * x219) + x255;
+    let m_3_9_ = x254 + x255 - mj * (x93 * x200 + x201 * x222);
+    let m_3_10_ = x159 + x251 - (x200 * pr5 - x201 * x228) * pr22;
+    let pr136 = x26.powi(2) * x32.powi(2);
+    let m_4_4_ = ic22 + id22 + mc * (x64 + x60.powi(2)) + mf * (x79.powi(2) + x82)
+        + ih22 * x22.powi(2) + ih33 * x23.powi(2) + x7.powi(2) * x253
+        + x8.powi(2) * (ie11 + if11) + me * (x230 + x204.powi(2))
+        + mh * (x208.powi(2) + x209.powi(2)) + mj * (x215.powi(2) + x216.powi(2))
+        + ij22 * pr136 - x256 * pr6 + x31 * (x160 - x257);
+    let m_4_6_ = ie31 * x8 - me * x8 * (x204 * pr62 + x6 * pr73)
+        - mf * (x5 * x79 + x6 * x81) * pr11;
     let m_4_7_ = if22 * x7;
-    let m_4_8_ = -(ih31 * x24 - mj * (x224 * x227 - x223 * x226) + x266 + x267
-        - (x216 * pr4 + x217 * pr8) * pr18);
-    let m_4_9_ = -(x266 + x267 - mj * (x223 * x229 + x224 * x230));
-    let m_4_10_ = -(x168 - x265 + (x224 * x236 - x223 * x234) * pr22);
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x76.powi(2i32) + d3.powi(2i32) * mf;
-    let m_7_7_ = if22;
-    let m_8_8_ = ih11 + x170 + x171
-        + l6.powi(2i32) * mh * (x23.powi(2i32) + pr134 + x24.powi(2i32) * x29.powi(2i32))
-        + mj * (x92.powi(2i32) + x226.powi(2i32) + x227.powi(2i32));
-    let m_8_9_ = x170 + x171 + mj * (x92 * x97 - x226 * x229 + x227 * x230);
-    let m_8_10_ = x169 - (x226 * x234 + x227 * x236 - x92 * pr5) * pr22;
-    let m_9_9_ = x170 + x171 + mj * (x97.powi(2i32) + x229.powi(2i32) + x230.powi(2i32));
-    let m_9_10_ = x169 + (x229 * x234 + x97 * pr5 - x230 * x236) * pr22;
+    let m_4_8_ = -(ih31 * x23 - mj * (x216 * x219 - x215 * x218) + x258 + x259
+        - (x208 * pr4 + x209 * pr8) * pr18);
+    let m_4_9_ = -(x258 + x259 - mj * (x215 * x221 + x216 * x222));
+    let m_4_10_ = -(x160 - x257 + (x216 * x228 - x215 * x226) * pr22);
+    let m_6_6_ = ie33 + if11 + me * x72.powi(2) + d3.powi(2) * mf;
+    let m_8_8_ = ih11 + x162 + x163
+        + l6.powi(2) * mh * (x22.powi(2) + pr134 + x23.powi(2) * x28.powi(2))
+        + mj * (x88.powi(2) + x218.powi(2) + x219.powi(2));
+    let m_8_9_ = x162 + x163 + mj * (x88 * x93 - x218 * x221 + x219 * x222);
+    let m_8_10_ = x161 - (x218 * x226 + x219 * x228 - x88 * pr5) * pr22;
+    let m_9_9_ = x162 + x163 + mj * (x93.powi(2) + x221.powi(2) + x222.powi(2));
+    let m_9_10_ = x161 + (x221 * x226 + x93 * pr5 - x222 * x228) * pr22;
     let m_10_10_ = ij33
-        + l7.powi(2i32) * mj * x235.powi(2i32)
-            * (x234.powi(2i32) + pr136 + x236.powi(2i32));
+        + l7.powi(2) * mj * x227.powi(2) * (x226.powi(2) + pr136 + x228.powi(2));
     let pr76 = u3 * rr;
     let pr140 = pr10 * pr76;
-    let pr90 = rr * x273;
-    let f_0_ = -(mc * (x1 * x272 - x0 * x270) - md * (2.0 * (x0 * pr140) - pr13 * pr90)
-        + me * (x1 * x297 - x0 * x294) + mf * (x1 * x306 - x0 * x303)
-        - mh * (x1 * x328 + x0 * x317) - mj * (x1 * x374 + x0 * x362));
+    let pr90 = rr * x265;
+    let f_0_ = -(mc * (x1 * x264 - x0 * x262) - md * (2.0 * (x0 * pr140) - pr13 * pr90)
+        + me * (x1 * x289 - x0 * x286) + mf * (x1 * x298 - x0 * x295)
+        - mh * (x1 * x318 + x0 * x308) - mj * (x1 * x364 + x0 * x352));
     let f_1_ = fcl + md * (2.0 * (x1 * pr140) + pr12 * pr90)
-        - mh * (x0 * x328 - x1 * x317) - mj * (x0 * x374 - x1 * x362)
-        + mc * (x1 * x270 + x0 * x272) + me * (x1 * x294 + x0 * x297)
-        + mf * (x1 * x303 + x0 * x306);
+        - mh * (x0 * x318 - x1 * x308) - mj * (x0 * x364 - x1 * x352)
+        + mc * (x1 * x262 + x0 * x264) + me * (x1 * x286 + x0 * x289)
+        + mf * (x1 * x295 + x0 * x298);
     let f_2_ = -(x3
-        * (x30 * x434 + 2.0 * (u4 * pr23 * pr91)
-            - x6 * (x111 - x112 - x118 + x384 + x385 + x389) - x5 * x467)
-        + x4 * (x113 + x114 - ic22 * x386 - x468)
-        + mc * (x4 * x64 * x270 + x271 * pr58 - x60 * pr109)
-        + me * (x194 * x294 - x280 * pr108 - x296 * pr61)
-        + mf * (x199 * x303 - x301 * pr107 - x305 * pr59)
-        + mh * (x181 * x317 - x326 * pr60 - x327 * pr45)
-        + x10 * (x137 - x138 - x400 - x401) + x12 * (x139 - x140 + x407) + x12 * pr57
-        + x244 * x436 + x246 * x454 + x248 * x461 + x38 * x466
-        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x172 * pr13)
-        - mj * (x373 * pr26 + x193 * x362 - x372 * pr33) - x10 * (x155 + x414)
-        - x241 * x437);
-    let f_3_ = t4 + fcl * x172 * pr99
+        * (x29 * x423 + 2.0 * (u4 * pr23 * pr91)
+            - x6 * (x104 - x105 - x111 + x374 + x375 + x379) - x5 * x456)
+        + x4 * (x106 + x107 - ic22 * x376 - x457)
+        + mc * (x4 * x61 * x262 + x263 * pr58 - x57 * pr109)
+        + me * (x186 * x286 - x272 * pr108 - x288 * pr61)
+        + mf * (x191 * x295 - x293 * pr107 - x297 * pr59)
+        + mh * (x173 * x308 - x316 * pr60 - x317 * pr45)
+        + x10 * (x129 - x130 - x389 - x390) + x12 * (x131 - x132 + x396) + x12 * pr57
+        + x236 * x425 + x238 * x443 + x240 * x450 + x36 * x455
+        - fcl * (x0 * (x5 * d4_lateral + x6 * d5_lateral) - x164 * pr13)
+        - mj * (x363 * pr26 + x185 * x352 - x362 * pr33) - x10 * (x147 + x403)
+        - x233 * x426);
+    let f_3_ = t4 + fcl * x164 * pr99
         + g
-            * (x4 * x211 + me * (x4 * x201 + x3 * pr9) + mf * (x3 * pr11 + x4 * x203)
-                + mj * (x4 * x208 - x3 * x209) - mh * (x3 * pr19 - x4 * x206))
-        + x6 * x467 - x271 * pr56 - x3 * (u4.powi(2i32) * pr55 - x273 * pr55) * pr43
-        - me * (x280 * pr9 - x201 * x296) - mf * (x301 * pr11 - x203 * x305)
-        - mh * (x206 * x326 + x327 * pr19) - mj * (x209 * x373 - x208 * x372)
-        - x29 * x434 - x184 * x454 - x35 * x466 + x436 * pr4 + x437 * pr3 + x234 * x461
-        - x5 * (x111 - x112 - x118 + x384 + x385 + x389 - x8 * x470 + x7 * x469);
-    let f_4_ = -(x113 + x114
+            * (x4 * x203 + me * (x4 * x193 + x3 * pr9) + mf * (x3 * pr11 + x4 * x195)
+                + mj * (x4 * x200 - x3 * x201) - mh * (x3 * pr19 - x4 * x198))
+        + x6 * x456 - x263 * pr56 - x3 * (u4.powi(2) * pr55 - x265 * pr55) * pr43
+        - me * (x272 * pr9 - x193 * x288) - mf * (x293 * pr11 - x195 * x297)
+        - mh * (x198 * x316 + x317 * pr19) - mj * (x201 * x363 - x200 * x362)
+        - x28 * x423 - x176 * x443 - x33 * x455 + x425 * pr4 + x426 * pr3 + x226 * x450
+        - x5 * (x104 - x105 - x111 + x374 + x375 + x379 - x8 * x459 + x7 * x458);
+    let f_4_ = -(x106 + x107
         - fcl * (d5_lateral * (pr100 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
-        - x252 * x386 - mc * (x63 * x270 + x60 * x269) - me * (x212 * x294 + x196 * x280)
-        - mf * (x83 * x303 + x85 * x301) - mh * (x216 * x317 - x217 * x327)
-        - mj * (x223 * x362 + x224 * x373) + x23 * x436 - x24 * x437 + x454 * pr6
-        + x461 * pr5 - x33 * x466 + x8 * x469 + x7 * x470
-        + g * (mc * pr58 + me * pr61 + mf * pr59 - x3 * pr128 + x3 * mh * x217));
-    let f_5_ = t6 + x468;
+        - x244 * x376 - mc * (x60 * x262 + x57 * x261) - me * (x204 * x286 + x188 * x272)
+        - mf * (x79 * x295 + x81 * x293) - mh * (x208 * x308 - x209 * x317)
+        - mj * (x215 * x352 + x216 * x363) + x22 * x425 - x23 * x426 + x443 * pr6
+        + x450 * pr5 - x31 * x455 + x8 * x458 + x7 * x459
+        + g * (mc * pr58 + me * pr61 + mf * pr59 - x3 * pr128 + x3 * mh * x209));
+    let f_5_ = t6 + x457;
     let pr92 = d3 * x12;
-    let f_6_ = t7 - x141 + x142 - x156 + x408 + x409 + x416
-        - mf * (d3 * (x8 * (x5 * x303 + x6 * x301) - x7 * x305) - g * pr92)
-        - me * (x8 * (x294 * pr62 + x6 * x76 * x280) - x296 * pr36 - g * x12 * x76);
+    let f_6_ = t7 - x133 + x134 - x148 + x397 + x398 + x405
+        - mf * (d3 * (x8 * (x5 * x295 + x6 * x293) - x7 * x297) - g * pr92)
+        - me * (x8 * (x286 * pr62 + x6 * x72 * x272) - x288 * pr36 - g * x12 * x72);
     let f_7_ = -pr57;
-    let f_8_ = t9 - x430 + x431 - x432 - x433
-        - (x327 * pr8 - x23 * x326 - x317 * pr4) * pr18
-        + mj * (x227 * x373 - x226 * x362 - x92 * x372) - x471 + x472
-        - d5_flexible_rider.powi(2i32) * x23
-            * (k9 * stiffness_factor * x24 + c9 * damping_factor * pr21)
-        - g * (x244 * pr18 + mj * (x89 * x244 + x41 * x241));
-    let f_9_ = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x471
-        + x472
+    let f_8_ = t9 - x419 + x420 - x421 - x422
+        - (x317 * pr8 - x22 * x316 - x308 * pr4) * pr18
+        + mj * (x219 * x363 - x218 * x352 - x88 * x362) - x460 + x461
+        - d5_flexible_rider.powi(2) * x22
+            * (k9 * stiffness_factor * x23 + c9 * damping_factor * pr21)
+        - g * (x236 * pr18 + mj * (x85 * x236 + x39 * x233));
+    let f_9_ = t10 - q10 * k10 * stiffness_factor - u10 * c10 * damping_factor - x460
+        + x461
         + mj
-            * (x229 * x362 + x230 * x373 - x97 * x372
-                + g * (x38 * pr16 - l8 * (x4 * x34 + x3 * x66) - x244 * pr39));
-    let f_10_ = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x462
-        - x463 - x464 + x465
-        - mj * ((x236 * x373 + x372 * pr5 - x234 * x362) * pr0 + g * x248 * pr0);
+            * (x221 * x352 + x222 * x363 - x93 * x362
+                + g * (x36 * pr16 - l8 * (x4 * x32 + x3 * x63) - x236 * pr39));
+    let f_10_ = t11 - q11 * k11 * stiffness_factor - u11 * c11 * damping_factor - x451
+        - x452 - x453 + x454
+        - mj * ((x228 * x363 + x362 * pr5 - x226 * x352) * pr0 + g * x240 * pr0);
     let pr113 = x11 * x12;
-    let b_0_3_ = x16 + x198
+    let b_0_3_ = x16 + x190
         - rf
-            * (2.0 * (pr113 * ir0) - pr113 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr113 * ir0) - pr113 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
     let pr112 = x10 * x12;
     let b_0_6_ = pr92
         - rf
-            * (pr112 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr112 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr112 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr54 * ir0 + x198);
-    let b_3_4_ = x18 + rf * x3 * ir0 - x58;
-    let b_3_6_ = -(x5 * (x19 + rf * x473));
+    let b_3_2_ = -(x16 - x11 * pr54 * ir0 + x190);
+    let b_3_4_ = x18 + rf * x3 * ir0 - x55;
+    let b_3_6_ = -(x5 * (pr11 + rf * x462));
     let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x474;
-    let b_4_3_ = -(rf * ir0 + x4 * x59 - x3 * x475);
-    let b_4_4_ = x4 * x474;
+    let b_4_3_ = -(rf * ir0 + x4 * x56 - x3 * x464);
+    let b_4_4_ = x4 * x463;
     let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     let b_4_7_ = rf * pr27 * ir0;
-    let pr115 = x12.powi(2i32) * x406.powi(2i32);
-    let pr114 = x12 * x477;
+    let pr115 = x12.powi(2) * x395.powi(2);
+    let pr114 = x12 * x466;
     let b_0_ = d3
-        * (pr14 * pr85 + u4 * (x4 * (2.0 * x283 - x8 * x304) + x476 * pr14)
-            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x291 + (2.0 * x14 + 2.0 * x15) * pr31)
+        * (pr14 * pr85 + u4 * (x4 * (2.0 * x275 - x8 * x296) + x465 * pr14)
+            + u7 * (2.0 * (pr1 * pr24) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x283 + (2.0 * x14 + 2.0 * x15) * pr31)
         + rf
-            * (x406.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr115 * ir0.powi(5i32))
-                - 5.0 * (pr115 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x406.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x406.powi(2i32) * ir0) - pr114 * ir0.powi(3i32)
-                + x12.powi(3i32) * x477 * ir0.powi(3i32) + 2.0 * (pr114 * ir0));
-    let b_1_ = u3 * (x53 - x54);
-    let b_2_ = -(u3 * (x51 + x52));
-    let pr28 = x12 * x406;
+            * (x395.powi(2) * ir0.powi(3) + 3.0 * (pr115 * ir0.powi(5))
+                - 5.0 * (pr115 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x395.powi(2) * ir0.powi(5))
+                - 2.0 * (x395.powi(2) * ir0) - pr114 * ir0.powi(3)
+                + x12.powi(3) * x466 * ir0.powi(3) + 2.0 * (pr114 * ir0));
+    let b_1_ = u3 * (x50 - x51);
+    let b_2_ = -(u3 * (x48 + x49));
+    let pr28 = x12 * x395;
     let b_3_ = -(pr35 * pr89
         + rf
             * (u7
-                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3i32) + x482 - x483)
-                    - x473 * pr2) - u5 * (x3 * pr28 * ir0.powi(3i32) - pr29 * ir0)
-                - u8 * (x11 * pr28 * ir0.powi(3i32) - x478 * ir0)
-                - u3
-                    * (x11 * x406 * ir0 + x11 * pr63 * ir0.powi(3i32)
-                        - x12 * x478 * ir0)) + u5 * (x6 * (x74 - x80) + x484)
-        - x481 * pr2 - u3 * (x53 - x54 - x291 - x292 - x293));
+                * (x5 * (pr10 * ir0 + x4 * pr28 * ir0.powi(3) + x471 - x472)
+                    - x462 * pr2) - u5 * (x3 * pr28 * ir0.powi(3) - pr29 * ir0)
+                - u8 * (x11 * pr28 * ir0.powi(3) - x467 * ir0)
+                - u3 * (x11 * x395 * ir0 + x11 * pr63 * ir0.powi(3) - x12 * x467 * ir0))
+        + u5 * (x6 * (x70 - x76) + x473) - x470 * pr2
+        - u3 * (x50 - x51 - x283 - x284 - x285));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr78 * ir0 + u8 * ir0))
-                + x6 * pr28 * ir0.powi(3i32) - x12 * x288 * ir0 - x9 * x406 * ir0
-                - x9 * pr63 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr78 * ir0 + u8 * ir0)) + x6 * pr28 * ir0.powi(3)
+                - x12 * x280 * ir0 - x9 * x395 * ir0 - x9 * pr63 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr2 * ir0 - x5 * x479)
-                    - u8 * (x5 * pr28 * ir0.powi(3i32) - pr2 * ir0))
-            + u4 * pr28 * ir0.powi(3i32)) + u3 * (x51 + x52 + x56 - x276)
+                * (u3 * (x12 * pr2 * ir0 - x5 * x468)
+                    - u8 * (x5 * pr28 * ir0.powi(3) - pr2 * ir0))
+            + u4 * pr28 * ir0.powi(3)) + u3 * (x48 + x49 + x53 - x268)
         + x4
-            * (u4 * (x79 + rf * (x482 - x483)) + u4.powi(2i32) * x475 + x481 * pr1
-                - u5 * (x55 - x57 * pr2)) + x478 * pr52
-        - x3 * (u4 * (x484 + x6 * (x74 - x80 + x480)) + u4 * (x78 + x484 - u4 * x59)));
-    let x485 = 1.0 / b_0_4_;
-    let elimination_0 = x485;
-    let elimination_1 = b_1_4_ * elimination_0;
+            * (u4 * (x75 + rf * (x471 - x472)) + u4.powi(2) * x464 + x470 * pr1
+                - u5 * (x52 - x54 * pr2)) + x467 * pr52
+        - x3 * (u4 * (x473 + x6 * (x70 - x76 + x469)) + u4 * (x74 + x473 - u4 * x56)));
+    let x474 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x474;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x474;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x474;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x486 = 1.0 / b_1_0_;
-    let elimination_13 = x486;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
+    let x475 = 1.0 / x0;
+    let elimination_14 = x2 * x475;
+    let elimination_15 = x0 - x1 * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
+    let elimination_17 = rr * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
     let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
+    let elimination_20 = x0 * x475;
+    let elimination_21 = x1 - x1 * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
+    let elimination_23 = rr * elimination_20;
     let elimination_24 = elimination_7 - elimination_3 * elimination_20;
     let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
+    let elimination_26 = x2 * x475;
+    let elimination_27 = x0 - x1 * elimination_26;
     let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
+    let elimination_29 = rr * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x487 = 1.0 / elimination_15;
-    let elimination_32 = x487;
-    let elimination_33 = elimination_21 * elimination_32;
+    let x476 = 1.0 / elimination_15;
+    let elimination_33 = elimination_21 * x476;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
     let elimination_36 = elimination_24 - elimination_18 * elimination_33;
     let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
+    let elimination_38 = elimination_27 * x476;
     let elimination_39 = elimination_28 - elimination_16 * elimination_38;
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x488 = 1.0 / b_3_7_;
-    let elimination_43 = x488;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
+    let x477 = 1.0 / b_3_7_;
+    let elimination_44 = b_4_7_ * x477;
+    let elimination_45 = x463 - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x489 = 1.0 / elimination_45;
-    let elimination_51 = x489;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x488;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x487;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x486;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x485;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x490 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x491 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x478 = 1.0 / elimination_45;
+    let elimination_52 = elimination_46 * x478;
+    let elimination_53 = elimination_47 * x478;
+    let elimination_54 = elimination_48 * x478;
+    let elimination_55 = elimination_49 * x478;
+    let elimination_57 = x477 * (elimination_34 - b_3_2_ * elimination_52);
+    let elimination_58 = x477 * (elimination_35 - b_3_2_ * elimination_53);
+    let elimination_59 = x477 * (elimination_36 - b_3_2_ * elimination_54);
+    let elimination_60 = x477 * (elimination_37 - b_3_2_ * elimination_55);
+    let elimination_62 = elimination_16 * x476;
+    let elimination_63 = elimination_17 * x476;
+    let elimination_64 = elimination_18 * x476;
+    let elimination_65 = elimination_19 * x476;
+    let elimination_67 = x475 * (elimination_2 - x1 * elimination_62);
+    let elimination_68 = -(x475 * (rr + x1 * elimination_63));
+    let elimination_69 = x475 * (elimination_3 - x1 * elimination_64);
+    let elimination_70 = x475 * (elimination_4 - x1 * elimination_65);
+    let elimination_72 = -(b_0_3_ * x474);
+    let elimination_73 = -(b_0_6_ * x474);
+    let elimination_74 = -(b_0_ * x474);
+    let x479 = x167 * elimination_68 + m_0_2_ * elimination_53;
+    let x480 = m_0_6_ + x167 * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x492 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x493 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x481 = x167 * elimination_63 + m_1_2_ * elimination_53;
+    let x482 = m_1_6_ + x167 * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x494 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
-        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x495 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
-        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x496 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x483 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+        + m_2_2_ * elimination_53 + x149 * elimination_58;
+    let x484 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + x149 * elimination_59;
+    let x485 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x497 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x498 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x499 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x486 = x149 * elimination_53 + if22 * elimination_58;
+    let x487 = x149 * elimination_54 + m_4_7_ * elimination_73 + if22 * elimination_59;
+    let x488 = f_0_ - x167 * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x500 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x489 = f_1_ - x167 * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x501 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
-        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x502 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x490 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - x149 * elimination_60;
+    let x491 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x503 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
+    let x492 = f_7_ - x149 * elimination_55 - m_4_7_ * elimination_74
+        - if22 * elimination_60;
     let elimination_75 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
+            * (m_0_3_ + x167 * elimination_67 + m_0_2_ * elimination_52
                 + m_0_4_ * elimination_72)
         + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
+            * (m_1_3_ + x167 * elimination_62 + m_1_2_ * elimination_52
                 + m_1_4_ * elimination_72)
         + elimination_52
             * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
                 + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
-                + m_2_7_ * elimination_57)
+                + x149 * elimination_57)
         + elimination_72
             * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
                 + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
                 + m_4_7_ * elimination_57)
         + elimination_57
-            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
+            * (m_3_7_ + x149 * elimination_52 + m_4_7_ * elimination_72
+                + if22 * elimination_57);
     let i0 = 1.0 / elimination_75;
-    let elimination_76 = m_5_5_ + m_2_5_ * elimination_53 + elimination_68 * x490
-        + elimination_63 * x492 + elimination_53 * x494 + elimination_58 * x497;
+    let elimination_76 = id22 + m_2_5_ * elimination_53 + elimination_68 * x479
+        + elimination_63 * x481 + elimination_53 * x483 + elimination_58 * x486;
     let elimination_77 = m_6_6_ + m_0_6_ * elimination_69 + m_1_6_ * elimination_64
-        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x491
-        + elimination_64 * x493 + elimination_54 * x495 + elimination_73 * x496
-        + elimination_59 * x498;
-    let elimination_78 = i0;
+        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x480
+        + elimination_64 * x482 + elimination_54 * x484 + elimination_73 * x485
+        + elimination_59 * x487;
     let elimination_79 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x490
-        + elimination_62 * x492 + elimination_52 * x494
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x479
+        + elimination_62 * x481 + elimination_52 * x483
         + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
+            * (id22 + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x497) * elimination_78;
+        + elimination_57 * x486) * i0;
     let elimination_80 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x491 + elimination_62 * x493 + elimination_52 * x495
-        + elimination_72 * x496 + elimination_57 * x498) * elimination_78;
+        + elimination_67 * x480 + elimination_62 * x482 + elimination_52 * x484
+        + elimination_72 * x485 + elimination_57 * x487) * i0;
     let elimination_81 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
-        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_78;
+        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * i0;
     let elimination_82 = (m_3_9_ + m_0_9_ * elimination_67 + m_1_9_ * elimination_62
-        + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * elimination_78;
+        + m_2_9_ * elimination_52 + m_4_9_ * elimination_72) * i0;
     let elimination_83 = (m_3_10_ + m_0_10_ * elimination_67 + m_1_10_ * elimination_62
-        + m_2_10_ * elimination_52 + m_4_10_ * elimination_72) * elimination_78;
-    let elimination_84 = elimination_76 - elimination_75 * elimination_79.powi(2i32);
+        + m_2_10_ * elimination_52 + m_4_10_ * elimination_72) * i0;
+    let elimination_84 = elimination_76 - elimination_75 * elimination_79.powi(2);
     let i1 = 1.0 / elimination_84;
-    let elimination_85 = i1;
     let pr49 = elimination_75 * elimination_79;
-    let elimination_86 = elimination_85
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x491
-            + elimination_63 * x493 + elimination_53 * x495 + elimination_58 * x498
+    let elimination_86 = i1
+        * (m_2_5_ * elimination_54 + id22 * elimination_73 + elimination_68 * x480
+            + elimination_63 * x482 + elimination_53 * x484 + elimination_58 * x487
             - elimination_80 * pr49);
-    let elimination_87 = elimination_85
+    let elimination_87 = i1
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
             - elimination_81 * pr49);
-    let elimination_88 = elimination_85
+    let elimination_88 = i1
         * (m_0_9_ * elimination_68 + m_1_9_ * elimination_63 + m_2_9_ * elimination_53
             - elimination_82 * pr49);
-    let elimination_89 = elimination_85
+    let elimination_89 = i1
         * (m_0_10_ * elimination_68 + m_1_10_ * elimination_63 + m_2_10_ * elimination_53
             - elimination_83 * pr49);
-    let elimination_90 = elimination_77 - elimination_75 * elimination_80.powi(2i32)
-        - elimination_84 * elimination_86.powi(2i32);
+    let elimination_90 = elimination_77 - elimination_75 * elimination_80.powi(2)
+        - elimination_84 * elimination_86.powi(2);
     let i2 = 1.0 / elimination_90;
-    let elimination_91 = i2;
     let pr74 = elimination_75 * elimination_80;
     let pr75 = elimination_84 * elimination_86;
-    let elimination_92 = elimination_91
+    let elimination_92 = i2
         * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
             + m_4_8_ * elimination_73 - elimination_81 * pr74 - elimination_87 * pr75);
-    let elimination_93 = elimination_91
+    let elimination_93 = i2
         * (m_0_9_ * elimination_69 + m_1_9_ * elimination_64 + m_2_9_ * elimination_54
             + m_4_9_ * elimination_73 - elimination_82 * pr74 - elimination_88 * pr75);
-    let elimination_94 = elimination_91
+    let elimination_94 = i2
         * (m_0_10_ * elimination_69 + m_1_10_ * elimination_64 + m_2_10_ * elimination_54
             + m_4_10_ * elimination_73 - elimination_83 * pr74 - elimination_89 * pr75);
-    let elimination_95 = m_8_8_ - elimination_75 * elimination_81.powi(2i32)
-        - elimination_84 * elimination_87.powi(2i32)
-        - elimination_90 * elimination_92.powi(2i32);
+    let elimination_95 = m_8_8_ - elimination_75 * elimination_81.powi(2)
+        - elimination_84 * elimination_87.powi(2)
+        - elimination_90 * elimination_92.powi(2);
     let i3 = 1.0 / elimination_95;
-    let elimination_96 = i3;
     let pr137 = elimination_75 * elimination_81;
     let pr138 = elimination_84 * elimination_87;
     let pr139 = elimination_90 * elimination_92;
-    let elimination_97 = elimination_96
+    let elimination_97 = i3
         * (m_8_9_ - elimination_82 * pr137 - elimination_88 * pr138
             - elimination_93 * pr139);
-    let elimination_98 = elimination_96
+    let elimination_98 = i3
         * (m_8_10_ - elimination_83 * pr137 - elimination_89 * pr138
             - elimination_94 * pr139);
-    let elimination_99 = m_9_9_ - elimination_75 * elimination_82.powi(2i32)
-        - elimination_84 * elimination_88.powi(2i32)
-        - elimination_90 * elimination_93.powi(2i32)
-        - elimination_95 * elimination_97.powi(2i32);
+    let elimination_99 = m_9_9_ - elimination_75 * elimination_82.powi(2)
+        - elimination_84 * elimination_88.powi(2)
+        - elimination_90 * elimination_93.powi(2)
+        - elimination_95 * elimination_97.powi(2);
     let i4 = 1.0 / elimination_99;
-    let elimination_100 = i4;
-    let elimination_101 = elimination_100
+    let elimination_101 = i4
         * (m_9_10_ - elimination_75 * elimination_82 * elimination_83
             - elimination_84 * elimination_88 * elimination_89
             - elimination_90 * elimination_93 * elimination_94
             - elimination_95 * elimination_97 * elimination_98);
-    let elimination_102 = m_10_10_ - elimination_75 * elimination_83.powi(2i32)
-        - elimination_84 * elimination_89.powi(2i32)
-        - elimination_90 * elimination_94.powi(2i32)
-        - elimination_95 * elimination_98.powi(2i32)
-        - elimination_99 * elimination_101.powi(2i32);
+    let elimination_102 = m_10_10_ - elimination_75 * elimination_83.powi(2)
+        - elimination_84 * elimination_89.powi(2)
+        - elimination_90 * elimination_94.powi(2)
+        - elimination_95 * elimination_98.powi(2)
+        - elimination_99 * elimination_101.powi(2);
     let i5 = 1.0 / elimination_102;
     let elimination_104 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x499 + elimination_62 * x500 + elimination_52 * x501
-        + elimination_72 * x502 + elimination_57 * x503;
-    let elimination_105 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x499 + elimination_63 * x500 + elimination_53 * x501
-        + elimination_58 * x503 - elimination_79 * elimination_104;
+        + elimination_67 * x488 + elimination_62 * x489 + elimination_52 * x490
+        + elimination_72 * x491 + elimination_57 * x492;
+    let elimination_105 = f_5_ - m_2_5_ * elimination_55 - id22 * elimination_74
+        + elimination_68 * x488 + elimination_63 * x489 + elimination_53 * x490
+        + elimination_58 * x492 - elimination_79 * elimination_104;
     let elimination_106 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x499
-        + elimination_64 * x500 + elimination_54 * x501 + elimination_73 * x502
-        + elimination_59 * x503 - elimination_80 * elimination_104
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x488
+        + elimination_64 * x489 + elimination_54 * x490 + elimination_73 * x491
+        + elimination_59 * x492 - elimination_80 * elimination_104
         - elimination_86 * elimination_105;
     let elimination_107 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
         - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
@@ -12408,33 +11526,33 @@ pub fn state_accelerations(
     let elimination_115 = elimination_104 * i0 - elimination_79 * elimination_114
         - elimination_80 * elimination_113 - elimination_81 * elimination_112
         - elimination_82 * elimination_111 - elimination_83 * elimination_110;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_115
+    acc[0] = elimination_70 + elimination_67 * elimination_115
         + elimination_68 * elimination_114 + elimination_69 * elimination_113;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_115
+    acc[1] = elimination_65 + elimination_62 * elimination_115
         + elimination_63 * elimination_114 + elimination_64 * elimination_113;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_115
+    acc[2] = elimination_55 + elimination_52 * elimination_115
         + elimination_53 * elimination_114 + elimination_54 * elimination_113;
-    acc[3usize] = elimination_115;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_115
+    acc[3] = elimination_115;
+    acc[4] = elimination_74 + elimination_72 * elimination_115
         + elimination_73 * elimination_113;
-    acc[5usize] = elimination_114;
-    acc[6usize] = elimination_113;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_115
+    acc[5] = elimination_114;
+    acc[6] = elimination_113;
+    acc[7] = elimination_60 + elimination_57 * elimination_115
         + elimination_58 * elimination_114 + elimination_59 * elimination_113;
-    acc[8usize] = elimination_112;
-    acc[9usize] = elimination_111;
-    acc[10usize] = elimination_110;
+    acc[8] = elimination_112;
+    acc[9] = elimination_111;
+    acc[10] = elimination_110;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_1_, b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [b_2_0_, b_2_1_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(x0, [x1, rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [x2, x0]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_1_, b_3_2_, b_3_4_, b_3_6_],
+            [x0, x1, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_45,
-            [b_4_0_, b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [x2, x0, x463, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [
@@ -12455,61 +11573,61 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 100usize],
-    b_r: &mut [f64; 60usize],
+    a_r: &mut [f64; 100],
+    b_r: &mut [f64; 60],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5_lateral = p[27usize];
-    let lam_ = p[28usize];
-    let d4_flexible_rider = p[29usize];
-    let d5_flexible_rider = p[30usize];
-    let l5 = p[31usize];
-    let l6 = p[32usize];
-    let l7 = p[33usize];
-    let l8 = p[34usize];
-    let mh = p[35usize];
-    let mj = p[36usize];
-    let ih11 = p[37usize];
-    let ih33 = p[39usize];
-    let ih31 = p[40usize];
-    let ij11 = p[41usize];
-    let ij33 = p[43usize];
-    let ij31 = p[44usize];
-    let k9 = p[45usize];
-    let c9 = p[46usize];
-    let k10 = p[47usize];
-    let c10 = p[48usize];
-    let k11 = p[49usize];
-    let c11 = p[50usize];
-    let stiffness_factor = p[51usize];
-    let damping_factor = p[52usize];
-    let bfr01 = p[53usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5_lateral = p[27];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let k9 = p[45];
+    let c9 = p[46];
+    let k10 = p[47];
+    let c10 = p[48];
+    let k11 = p[49];
+    let c11 = p[50];
+    let stiffness_factor = p[51];
+    let damping_factor = p[52];
+    let bfr01 = p[53];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -12532,179 +11650,159 @@ pub fn upright_linear(
     let x19 = ih11 * x6;
     let x20 = ih31 * x6;
     let pr14 = mc * x11;
-    let x21 = pr14;
-    let x22 = bfr01 - 1.0;
-    let x23 = ic33 * x0;
-    let x24 = ic11 * x1;
-    let x25 = ie33 + if11;
-    let x26 = ie31 * x0;
-    let x27 = ie33 * x0;
-    let x28 = ih11 * x7;
-    let x29 = ih31 * x7;
-    let x30 = if11 * x0;
-    let x31 = l8 * x6;
-    let x32 = x8 - l5 * x6 + l6 * x7;
-    let x33 = rr - x9 - l5 * x7 - l6 * x6;
-    let x34 = d1 + d3 + l3;
-    let x35 = x1 * x13 + x0 * x34;
-    let x36 = d1 + d3;
-    let x37 = x1 * x36;
-    let x38 = x2 + x0 * x36;
+    let x21 = bfr01 - 1.0;
+    let x22 = ic33 * x0;
+    let x23 = ic11 * x1;
+    let x24 = ie33 + if11;
+    let x25 = ie31 * x0;
+    let x26 = ie33 * x0;
+    let x27 = ih11 * x7;
+    let x28 = ih31 * x7;
+    let x29 = if11 * x0;
+    let x30 = l8 * x6;
+    let x31 = x8 - l5 * x6 + l6 * x7;
+    let x32 = rr - x9 - l5 * x7 - l6 * x6;
+    let x33 = d1 + d3 + l3;
+    let x34 = x1 * x13 + x0 * x33;
+    let x35 = d1 + d3;
+    let x36 = x1 * x35;
+    let x37 = x2 + x0 * x35;
     let pr5 = me * x14;
     let pr4 = d3 * mf;
-    let x39 = pr5 + pr4;
-    let x40 = d5_flexible_rider + l8;
+    let x38 = pr5 + pr4;
+    let x39 = d5_flexible_rider + l8;
     let pr8 = l6 * mh;
-    let pr3 = mj * x40;
-    let x41 = pr8 + pr3;
+    let pr3 = mj * x39;
+    let x40 = pr8 + pr3;
     let pr22 = bfr01 * x10;
-    let x42 = l8 + pr22;
-    let pr15 = me * x35;
-    let x43 = pr15;
-    let pr16 = mf * x38;
-    let x44 = pr16;
-    let x45 = ie11 * x1;
-    let x46 = x20 + x28;
-    let x47 = x29 + ih33 * x6;
-    let x48 = ij11 * x7;
-    let x49 = ij31 * x6;
+    let x41 = l8 + pr22;
+    let pr15 = me * x34;
+    let pr16 = mf * x37;
+    let x42 = ie11 * x1;
+    let x43 = x20 + x27;
+    let x44 = x28 + ih33 * x6;
+    let x45 = ij11 * x7;
+    let x46 = ij31 * x6;
+    let x47 = x45 + x46;
+    let x48 = ij31 * x7;
+    let x49 = ij33 * x6;
     let x50 = x48 + x49;
-    let x51 = ij31 * x7;
-    let x52 = ij33 * x6;
-    let x53 = x51 + x52;
-    let x54 = ij11 * x6;
-    let x55 = ij33 * x7;
-    let x56 = d3 - rf * x1;
+    let x51 = ij11 * x6;
+    let x52 = ij33 * x7;
+    let x53 = d3 - rf * x1;
     let pr0 = g * mj;
     let pr10 = x6 * pr0;
-    let x57 = l7 * pr10;
-    let x58 = rr - x0 * x13 + x1 * x34;
-    let x59 = rr - x3 + x37;
-    let x60 = d4_flexible_rider + l6;
-    let x61 = d4_flexible_rider + d5_flexible_rider + l8;
-    let x62 = x8 - l7 * x6 + l8 * x7 + d5_flexible_rider * x7;
-    let x63 = rr - x9 - l7 * x7 - x31 - d5_flexible_rider * x6;
-    let x64 = -(g * x41);
+    let x54 = l7 * pr10;
+    let x55 = rr - x0 * x13 + x1 * x33;
+    let x56 = rr - x3 + x36;
+    let x57 = d4_flexible_rider + l6;
+    let x58 = d4_flexible_rider + d5_flexible_rider + l8;
+    let x59 = x8 - l7 * x6 + l8 * x7 + d5_flexible_rider * x7;
+    let x60 = rr - x9 - l7 * x7 - x30 - d5_flexible_rider * x6;
+    let x61 = -(g * x40);
     let upright_1 = mc + md + me + mf + mh + mj;
-    let pr20 = mh * x32;
-    let pr11 = mj * x62;
-    let upright_4 = x21 - pr20 + x43 + x44 - pr11;
-    let pr21 = mj * x63;
-    let x65 = mc * x12 + rr * md + mh * x33 + me * x58 + mf * x59 + pr21;
-    let upright_5 = x65;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x11.powi(2i32) - x1 * (x17 - x24)
-        - x1 * (x26 - x45) + x7 * x46 + x6 * x47 + x7 * x50 + x6 * x53
-        - x0 * (x16 + x18 - x23 - x27 - x30) + me * x35.powi(2i32) + mf * x38.powi(2i32)
-        + mh * x32.powi(2i32) + mj * x62.powi(2i32);
-    let upright_7 = x12 * pr14 + x6 * x46 + x6 * x50 - x7 * x47 - x7 * x53 - x33 * pr20
-        + x58 * pr15 + x59 * pr16 + x0 * (x17 - x24 + x26 - x45)
-        - x1 * (x16 + x18 - x23 - x27) - x63 * pr11;
-    let upright_8 = id11 + mc * x12.powi(2i32) + rr.powi(2i32) * md + x6 * (x19 - x29)
-        - x7 * (x20 - ih33 * x7) - x6 * (x51 - x54) - x7 * (x49 - x55)
-        + x0 * (ic11 * x0 + x16 + x18 + x30 + ie11 * x0)
-        + x1 * (x17 + ic33 * x1 + ie33 * x1 + if11 * x1 + x26) + me * x58.powi(2i32)
-        + mf * x59.powi(2i32) + mh * x33.powi(2i32) + mj * x63.powi(2i32);
-    let upright_10 = -x38;
-    let upright_13 = rf + x3 - x37;
-    let upright_15 = -(rf - rr + x3 - x37);
+    let pr20 = mh * x31;
+    let pr11 = mj * x59;
+    let upright_4 = pr14 - pr20 + pr15 + pr16 - pr11;
+    let pr21 = mj * x60;
+    let x62 = mc * x12 + rr * md + mh * x32 + me * x55 + mf * x56 + pr21;
+    let upright_6 = id11 + if11 * x1.powi(2) + mc * x11.powi(2) - x1 * (x17 - x23)
+        - x1 * (x25 - x42) + x7 * x43 + x6 * x44 + x7 * x47 + x6 * x50
+        - x0 * (x16 + x18 - x22 - x26 - x29) + me * x34.powi(2) + mf * x37.powi(2)
+        + mh * x31.powi(2) + mj * x59.powi(2);
+    let upright_7 = x12 * pr14 + x6 * x43 + x6 * x47 - x7 * x44 - x7 * x50 - x32 * pr20
+        + x55 * pr15 + x56 * pr16 + x0 * (x17 - x23 + x25 - x42)
+        - x1 * (x16 + x18 - x22 - x26) - x60 * pr11;
+    let upright_8 = id11 + mc * x12.powi(2) + rr.powi(2) * md + x6 * (x19 - x28)
+        - x7 * (x20 - ih33 * x7) - x6 * (x48 - x51) - x7 * (x46 - x52)
+        + x0 * (ic11 * x0 + x16 + x18 + x29 + ie11 * x0)
+        + x1 * (x17 + ic33 * x1 + ie33 * x1 + if11 * x1 + x25) + me * x55.powi(2)
+        + mf * x56.powi(2) + mh * x32.powi(2) + mj * x60.powi(2);
+    let upright_10 = -x37;
+    let upright_13 = rf + x3 - x36;
+    let upright_15 = -(rf - rr + x3 - x36);
     let upright_16 = -upright_15;
-    let x66 = 1.0 / rf;
-    let upright_17 = x66;
-    let upright_18 = x38;
-    let upright_19 = 1.0 / upright_18;
+    let x63 = 1.0 / rf;
+    let upright_19 = 1.0 / x37;
     let upright_20 = upright_16 * upright_19;
-    let upright_21 = x66;
     let upright_22 = 1.0 / upright_10;
-    let x67 = upright_5 + upright_4 * upright_20;
-    let x68 = upright_7 + upright_6 * upright_20;
-    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x68;
+    let x64 = x62 + upright_4 * upright_20;
+    let x65 = upright_7 + upright_6 * upright_20;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x65;
     let i0 = 1.0 / upright_23;
-    let upright_24 = rr * upright_21;
+    let upright_24 = rr * x63;
     let upright_25 = -rr;
-    let x69 = i0;
-    let upright_26 = x69;
-    let upright_27 = x39;
-    let upright_28 = -(x18 - x0 * x25 - x35 * pr5 - x38 * pr4);
-    let upright_29 = x1 * x25 + x26 + x58 * pr5 + x59 * pr4;
-    let upright_30 = x56;
-    let upright_31 = -upright_30;
+    let upright_28 = -(x18 - x0 * x24 - x34 * pr5 - x37 * pr4);
+    let upright_29 = x1 * x24 + x25 + x55 * pr5 + x56 * pr4;
+    let upright_31 = -x53;
     let upright_32 = upright_19 * upright_31;
-    let x70 = upright_27 + upright_4 * upright_32;
-    let x71 = upright_28 + upright_6 * upright_32;
-    let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x71);
-    let upright_34 = -x41;
-    let upright_35 = x20 + x28 + x48 + x49 + x32 * pr8 + x62 * pr3;
-    let upright_36 = x19 - x29 - x51 + x54 - x63 * pr3 - x33 * pr8;
-    let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
-    let pr9 = mj * x42;
+    let x66 = x38 + upright_4 * upright_32;
+    let x67 = upright_28 + upright_6 * upright_32;
+    let upright_33 = i0 * (upright_29 + upright_7 * upright_32 + upright_20 * x67);
+    let upright_34 = -x40;
+    let upright_35 = x20 + x27 + x45 + x46 + x31 * pr8 + x59 * pr3;
+    let upright_36 = x19 - x28 - x48 + x51 - x60 * pr3 - x32 * pr8;
+    let upright_37 = i0 * (upright_36 + upright_20 * upright_35);
+    let pr9 = mj * x41;
     let upright_38 = -pr9;
-    let upright_39 = x48 + x49 + x62 * pr9;
-    let upright_40 = -(x51 - x54 + x63 * pr9);
-    let upright_41 = upright_26 * (upright_40 + upright_20 * upright_39);
-    let pr1 = l7 * x22;
+    let upright_39 = x45 + x46 + x59 * pr9;
+    let upright_40 = -(x48 - x51 + x60 * pr9);
+    let upright_41 = i0 * (upright_40 + upright_20 * upright_39);
+    let pr1 = l7 * x21;
     let upright_42 = -(mj * pr1);
-    let upright_43 = x51 + x52 + pr1 * pr11;
-    let upright_44 = x49 - x55 - pr1 * pr21;
-    let upright_45 = upright_26 * (upright_44 + upright_20 * upright_43);
+    let upright_43 = x48 + x49 + pr1 * pr11;
+    let upright_44 = x46 - x52 - pr1 * pr21;
+    let upright_45 = i0 * (upright_44 + upright_20 * upright_43);
     let upright_46 = u6 * upright_24;
     let upright_47 = -(g
-        * (x21 + x43 + x44 + mh * (x1 * (l5 * x5 + x4 * x60) + x0 * (l5 * x4 - x5 * x60))
-            + mj * (x1 * (l7 * x5 + x4 * x61) + x0 * (l7 * x4 - x5 * x61))));
+        * (pr14 + pr15 + pr16
+            + mh * (x1 * (l5 * x5 + x4 * x57) + x0 * (l5 * x4 - x5 * x57))
+            + mj * (x1 * (l7 * x5 + x4 * x58) + x0 * (l7 * x4 - x5 * x58))));
     let upright_48 = u6 * upright_25;
-    let upright_49 = ij33 + l7.powi(2i32) * mj * x22.powi(2i32);
-    let upright_50 = id22 + upright_1 * upright_25.powi(2i32)
-        + if22 * upright_24.powi(2i32);
-    let upright_52 = ie33 + if11 + me * x14.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_53 = upright_52 + upright_28 * upright_32 + upright_32 * x71;
-    let upright_54 = upright_53 - upright_23 * upright_33.powi(2i32);
+    let upright_49 = ij33 + l7.powi(2) * mj * x21.powi(2);
+    let upright_50 = id22 + upright_1 * upright_25.powi(2) + if22 * upright_24.powi(2);
+    let upright_52 = ie33 + if11 + me * x14.powi(2) + d3.powi(2) * mf;
+    let upright_53 = upright_52 + upright_28 * upright_32 + upright_32 * x67;
+    let upright_54 = upright_53 - upright_23 * upright_33.powi(2);
     let i1 = 1.0 / upright_54;
-    let x72 = i1;
-    let upright_55 = x72;
     let pr12 = upright_23 * upright_33;
-    let upright_56 = upright_55 * (upright_32 * upright_43 - upright_45 * pr12);
-    let upright_57 = ih11 + ij11 + l6.powi(2i32) * mh + mj * x40.powi(2i32);
-    let upright_58 = upright_55 * (upright_32 * upright_35 - upright_37 * pr12);
-    let upright_59 = upright_57 - upright_23 * upright_37.powi(2i32)
-        - upright_54 * upright_58.powi(2i32);
+    let upright_56 = i1 * (upright_32 * upright_43 - upright_45 * pr12);
+    let upright_57 = ih11 + ij11 + l6.powi(2) * mh + mj * x39.powi(2);
+    let upright_58 = i1 * (upright_32 * upright_35 - upright_37 * pr12);
+    let upright_59 = upright_57 - upright_23 * upright_37.powi(2)
+        - upright_54 * upright_58.powi(2);
     let i2 = 1.0 / upright_59;
     let upright_60 = ij31 + pr1 * pr3;
-    let x73 = i2;
-    let upright_61 = x73;
     let pr23 = upright_23 * upright_37;
     let pr25 = upright_54 * upright_56;
-    let upright_62 = upright_61 * (upright_60 - upright_45 * pr23 - upright_58 * pr25);
-    let upright_63 = ij11 + mj * x42.powi(2i32);
-    let upright_64 = upright_55 * (upright_32 * upright_39 - upright_41 * pr12);
-    let upright_65 = ij11 + x42 * pr3;
-    let upright_66 = upright_61
+    let upright_62 = i2 * (upright_60 - upright_45 * pr23 - upright_58 * pr25);
+    let upright_63 = ij11 + mj * x41.powi(2);
+    let upright_64 = i1 * (upright_32 * upright_39 - upright_41 * pr12);
+    let upright_65 = ij11 + x41 * pr3;
+    let upright_66 = i2
         * (upright_65 - upright_41 * pr23 - upright_54 * upright_58 * upright_64);
-    let upright_67 = upright_63 - upright_23 * upright_41.powi(2i32)
-        - upright_54 * upright_64.powi(2i32) - upright_59 * upright_66.powi(2i32);
+    let upright_67 = upright_63 - upright_23 * upright_41.powi(2)
+        - upright_54 * upright_64.powi(2) - upright_59 * upright_66.powi(2);
     let i3 = 1.0 / upright_67;
     let upright_68 = ij31 + pr1 * pr9;
-    let x74 = i3;
-    let upright_69 = x74;
-    let upright_70 = upright_69
+    let upright_70 = i3
         * (upright_68 - upright_23 * upright_41 * upright_45 - upright_64 * pr25
             - upright_59 * upright_62 * upright_66);
-    let upright_71 = upright_49 - upright_23 * upright_45.powi(2i32)
-        - upright_54 * upright_56.powi(2i32) - upright_59 * upright_62.powi(2i32)
-        - upright_67 * upright_70.powi(2i32);
+    let upright_71 = upright_49 - upright_23 * upright_45.powi(2)
+        - upright_54 * upright_56.powi(2) - upright_59 * upright_62.powi(2)
+        - upright_67 * upright_70.powi(2);
     let i4 = 1.0 / upright_71;
     let upright_75 = -(rf - rr - d1 * x1 + x3 - x15);
     let upright_83 = -(upright_22 * upright_75);
-    let upright_85 = x56;
-    let upright_90 = -(upright_22 * upright_85);
-    let upright_91 = g * x65;
+    let upright_90 = -(upright_22 * x53);
+    let upright_91 = g * x62;
     let upright_92 = upright_91 + upright_47 * upright_83;
     let pr26 = pr0 * pr1;
     let upright_97 = -pr26;
     let upright_98 = g * pr4 + g * pr5;
     let upright_99 = upright_98 + upright_47 * upright_90 - upright_33 * upright_92;
-    let upright_100 = x64;
-    let upright_101 = upright_100 - upright_37 * upright_92 - upright_58 * upright_99;
-    let upright_102 = -(x42 * pr0);
+    let upright_101 = x61 - upright_37 * upright_92 - upright_58 * upright_99;
+    let upright_102 = -(x41 * pr0);
     let upright_103 = upright_102 - upright_41 * upright_92 - upright_64 * upright_99
         - upright_66 * upright_101;
     let upright_104 = upright_97 - upright_45 * upright_92 - upright_56 * upright_99
@@ -12717,43 +11815,38 @@ pub fn upright_linear(
         - upright_64 * upright_106 - upright_58 * upright_107;
     let upright_109 = upright_92 * i0 - upright_45 * upright_105
         - upright_41 * upright_106 - upright_37 * upright_107 - upright_33 * upright_108;
-    let upright_115 = x56;
     let pr13 = rf * x0;
-    let upright_119 = pr13;
-    let upright_120 = upright_17 * upright_119;
-    let upright_123 = -(upright_22 * upright_115);
+    let upright_120 = x63 * pr13;
+    let upright_123 = -(upright_22 * x53);
     let upright_124 = -(rr * upright_120);
     let upright_125 = upright_19 * upright_124;
-    let upright_129 = x15 - rf * x1.powi(2i32);
+    let upright_129 = x15 - rf * x1.powi(2);
     let upright_135 = -(upright_22 * upright_129);
     let upright_136 = u6 * upright_125;
     let pr2 = if22 * upright_46;
     let pr6 = x1 * pr2;
-    let x75 = pr6;
     let pr7 = u6 * id22;
-    let x76 = x1 * pr7 + x75;
-    let x77 = x0 * x76;
-    let x78 = x0 * pr2;
+    let x68 = x1 * pr7 + pr6;
+    let x69 = x0 * x68;
+    let x70 = x0 * pr2;
     let pr18 = x0 * pr7;
-    let x79 = x77 - x1 * pr18 - x0 * pr6;
-    let upright_137 = upright_136 * x79;
-    let x80 = pr18 + x78;
-    let x81 = x0 * x80;
-    let x82 = x1 * x76 + x81;
-    let upright_138 = g * x39 + upright_136 * x82;
-    let x83 = -(upright_48 * upright_136);
-    let upright_139 = x83;
-    let upright_140 = -upright_139;
-    let upright_141 = x83;
-    let upright_142 = -upright_141;
+    let x71 = x69 - x1 * pr18 - x0 * pr6;
+    let upright_137 = upright_136 * x71;
+    let x72 = pr18 + x70;
+    let x73 = x0 * x72;
+    let x74 = x1 * x68 + x73;
+    let upright_138 = g * x38 + upright_136 * x74;
+    let x75 = -(upright_48 * upright_136);
+    let upright_140 = -x75;
+    let upright_142 = -x75;
     let upright_143 = -(upright_140 - upright_142);
     let upright_144 = upright_19 * upright_143;
     let upright_145 = upright_20 * upright_137 + upright_138 + upright_47 * upright_123
-        - x68 * upright_144 - x67 * upright_140;
+        - x65 * upright_144 - x64 * upright_140;
     let pr17 = g * x1;
     let upright_150 = pr5 * pr17 + pr4 * pr17 + upright_136 * pr6;
     let upright_151 = upright_32 * upright_137 + upright_150 + upright_47 * upright_135
-        - x71 * upright_144 - x70 * upright_140 - upright_33 * upright_145;
+        - x67 * upright_144 - x66 * upright_140 - upright_33 * upright_145;
     let upright_152 = -(upright_35 * upright_144 + upright_34 * upright_140
         + upright_37 * upright_145 + upright_58 * upright_151);
     let upright_153 = -(upright_39 * upright_144 + upright_38 * upright_140
@@ -12770,17 +11863,15 @@ pub fn upright_linear(
         - upright_64 * upright_156 - upright_58 * upright_157;
     let upright_159 = upright_145 * i0 - upright_45 * upright_155
         - upright_41 * upright_156 - upright_37 * upright_157 - upright_33 * upright_158;
-    let upright_170 = x64;
-    let x84 = -(pr1 * pr10);
-    let upright_175 = x84;
-    let upright_176 = -(upright_33 * upright_170);
-    let upright_177 = -(d5_flexible_rider.powi(2i32) * k9 * stiffness_factor
+    let x76 = -(pr1 * pr10);
+    let upright_176 = -(upright_33 * x61);
+    let upright_177 = -(d5_flexible_rider.powi(2) * k9 * stiffness_factor
         + g * (x6 * pr8 + x6 * pr3));
-    let upright_178 = upright_177 - upright_37 * upright_170 - upright_58 * upright_176;
-    let upright_179 = -((x31 + x6 * pr22) * pr0);
-    let upright_180 = upright_179 - upright_41 * upright_170 - upright_64 * upright_176
+    let upright_178 = upright_177 - upright_37 * x61 - upright_58 * upright_176;
+    let upright_179 = -((x30 + x6 * pr22) * pr0);
+    let upright_180 = upright_179 - upright_41 * x61 - upright_64 * upright_176
         - upright_66 * upright_178;
-    let upright_181 = upright_175 - upright_45 * upright_170 - upright_56 * upright_176
+    let upright_181 = x76 - upright_45 * x61 - upright_56 * upright_176
         - upright_62 * upright_178 - upright_70 * upright_180;
     let upright_182 = upright_181 * i4;
     let upright_183 = upright_180 * i3 - upright_70 * upright_182;
@@ -12788,10 +11879,9 @@ pub fn upright_linear(
         - upright_66 * upright_183;
     let upright_185 = upright_176 * i1 - upright_56 * upright_182
         - upright_64 * upright_183 - upright_58 * upright_184;
-    let upright_186 = upright_170 * i0 - upright_45 * upright_182
-        - upright_41 * upright_183 - upright_37 * upright_184 - upright_33 * upright_185;
+    let upright_186 = x61 * i0 - upright_45 * upright_182 - upright_41 * upright_183
+        - upright_37 * upright_184 - upright_33 * upright_185;
     let upright_197 = -(l8 * pr0);
-    let upright_202 = x84;
     let upright_203 = -(upright_33 * upright_197);
     let pr19 = l8 * pr10;
     let upright_204 = -pr19;
@@ -12799,7 +11889,7 @@ pub fn upright_linear(
     let upright_206 = -(k10 * stiffness_factor + pr19);
     let upright_207 = upright_206 - upright_41 * upright_197 - upright_64 * upright_203
         - upright_66 * upright_205;
-    let upright_208 = upright_202 - upright_45 * upright_197 - upright_56 * upright_203
+    let upright_208 = x76 - upright_45 * upright_197 - upright_56 * upright_203
         - upright_62 * upright_205 - upright_70 * upright_207;
     let upright_209 = upright_208 * i4;
     let upright_210 = upright_207 * i3 - upright_70 * upright_209;
@@ -12812,10 +11902,8 @@ pub fn upright_linear(
     let upright_224 = l7 * pr0;
     let upright_229 = -(k11 * stiffness_factor - x7 * pr26);
     let upright_230 = -(upright_33 * upright_224);
-    let upright_231 = x57;
-    let upright_232 = upright_231 - upright_37 * upright_224 - upright_58 * upright_230;
-    let upright_233 = x57;
-    let upright_234 = upright_233 - upright_41 * upright_224 - upright_64 * upright_230
+    let upright_232 = x54 - upright_37 * upright_224 - upright_58 * upright_230;
+    let upright_234 = x54 - upright_41 * upright_224 - upright_64 * upright_230
         - upright_66 * upright_232;
     let upright_235 = upright_229 - upright_45 * upright_224 - upright_56 * upright_230
         - upright_62 * upright_232 - upright_70 * upright_234;
@@ -12827,21 +11915,18 @@ pub fn upright_linear(
         - upright_64 * upright_237 - upright_58 * upright_238;
     let upright_240 = upright_224 * i0 - upright_45 * upright_236
         - upright_41 * upright_237 - upright_37 * upright_238 - upright_33 * upright_239;
-    let upright_241 = -(x81 - upright_20 * x79 + x1.powi(2i32) * pr7
-        + x1.powi(2i32) * pr2);
-    let upright_242 = x77 + upright_20 * x82 - x1 * x80;
-    let x85 = -(upright_20 * upright_48);
-    let upright_243 = x85;
-    let upright_244 = -upright_243;
-    let upright_245 = x85;
-    let upright_246 = -upright_245;
+    let upright_241 = -(x73 - upright_20 * x71 + x1.powi(2) * pr7 + x1.powi(2) * pr2);
+    let upright_242 = x69 + upright_20 * x74 - x1 * x72;
+    let x77 = -(upright_20 * upright_48);
+    let upright_244 = -x77;
+    let upright_246 = -x77;
     let upright_247 = -(upright_244 - upright_246);
     let upright_248 = upright_19 * upright_247;
-    let upright_249 = upright_20 * upright_241 + upright_242 - x68 * upright_248
-        - x67 * upright_244;
-    let upright_250 = -(x78 - upright_20 * pr6);
-    let upright_251 = upright_32 * upright_241 + upright_250 - x71 * upright_248
-        - x70 * upright_244 - upright_33 * upright_249;
+    let upright_249 = upright_20 * upright_241 + upright_242 - x65 * upright_248
+        - x64 * upright_244;
+    let upright_250 = -(x70 - upright_20 * pr6);
+    let upright_251 = upright_32 * upright_241 + upright_250 - x67 * upright_248
+        - x66 * upright_244 - upright_33 * upright_249;
     let upright_252 = -(upright_35 * upright_248 + upright_34 * upright_244
         + upright_37 * upright_249 + upright_58 * upright_251);
     let upright_253 = -(upright_39 * upright_248 + upright_38 * upright_244
@@ -12858,8 +11943,8 @@ pub fn upright_linear(
         - upright_64 * upright_256 - upright_58 * upright_257;
     let upright_259 = upright_249 * i0 - upright_45 * upright_255
         - upright_41 * upright_256 - upright_37 * upright_257 - upright_33 * upright_258;
-    let upright_260 = -(x75 - upright_32 * x79);
-    let upright_261 = x78 + upright_32 * x82;
+    let upright_260 = -(pr6 - upright_32 * x71);
+    let upright_261 = x70 + upright_32 * x74;
     let pr24 = upright_32 * upright_48;
     let upright_262 = -pr24;
     let upright_263 = -upright_262;
@@ -12867,11 +11952,11 @@ pub fn upright_linear(
     let upright_265 = -upright_264;
     let upright_266 = -(upright_263 - upright_265);
     let upright_267 = upright_19 * upright_266;
-    let upright_268 = upright_20 * upright_260 + upright_261 - x68 * upright_267
-        - x67 * upright_263;
+    let upright_268 = upright_20 * upright_260 + upright_261 - x65 * upright_267
+        - x64 * upright_263;
     let upright_269 = upright_32 * pr6;
-    let upright_270 = upright_32 * upright_260 + upright_269 - x71 * upright_267
-        - x70 * upright_263 - upright_33 * upright_268;
+    let upright_270 = upright_32 * upright_260 + upright_269 - x67 * upright_267
+        - x66 * upright_263 - upright_33 * upright_268;
     let upright_271 = -(upright_35 * upright_267 + upright_34 * upright_263
         + upright_37 * upright_268 + upright_58 * upright_270);
     let upright_272 = -(upright_39 * upright_267 + upright_38 * upright_263
@@ -12888,7 +11973,7 @@ pub fn upright_linear(
         - upright_64 * upright_275 - upright_58 * upright_276;
     let upright_278 = upright_268 * i0 - upright_45 * upright_274
         - upright_41 * upright_275 - upright_37 * upright_276 - upright_33 * upright_277;
-    let upright_279 = -(d5_flexible_rider.powi(2i32) * c9 * damping_factor);
+    let upright_279 = -(d5_flexible_rider.powi(2) * c9 * damping_factor);
     let upright_280 = -(upright_66 * upright_279);
     let upright_281 = -(upright_62 * upright_279 + upright_70 * upright_280);
     let upright_282 = upright_281 * i4;
@@ -12928,7 +12013,7 @@ pub fn upright_linear(
         - upright_66 * upright_305;
     let upright_307 = upright_300 * i1 - upright_56 * upright_304
         - upright_64 * upright_305 - upright_58 * upright_306;
-    let upright_308 = x69 - upright_45 * upright_304 - upright_41 * upright_305
+    let upright_308 = i0 - upright_45 * upright_304 - upright_41 * upright_305
         - upright_37 * upright_306 - upright_33 * upright_307;
     let upright_309 = -upright_58;
     let upright_310 = -(upright_64 + upright_66 * upright_309);
@@ -12938,7 +12023,7 @@ pub fn upright_linear(
     let upright_313 = upright_310 * i3 - upright_70 * upright_312;
     let upright_314 = upright_309 * i2 - upright_62 * upright_312
         - upright_66 * upright_313;
-    let upright_315 = x72 - upright_56 * upright_312 - upright_64 * upright_313
+    let upright_315 = i1 - upright_56 * upright_312 - upright_64 * upright_313
         - upright_58 * upright_314;
     let upright_316 = -(upright_45 * upright_312 + upright_41 * upright_313
         + upright_37 * upright_314 + upright_33 * upright_315);
@@ -12963,195 +12048,202 @@ pub fn upright_linear(
     let upright_330 = -(upright_62 + upright_70 * upright_329);
     let upright_331 = upright_330 * i4;
     let upright_332 = upright_329 * i3 - upright_70 * upright_331;
-    let upright_333 = x73 - upright_62 * upright_331 - upright_66 * upright_332;
+    let upright_333 = i2 - upright_62 * upright_331 - upright_66 * upright_332;
     let upright_334 = -(upright_56 * upright_331 + upright_64 * upright_332
         + upright_58 * upright_333);
     let upright_335 = -(upright_45 * upright_331 + upright_41 * upright_332
         + upright_37 * upright_333 + upright_33 * upright_334);
     let upright_336 = -upright_70;
     let upright_337 = upright_336 * i4;
-    let upright_338 = x74 - upright_70 * upright_337;
+    let upright_338 = i3 - upright_70 * upright_337;
     let upright_339 = -(upright_62 * upright_337 + upright_66 * upright_338);
     let upright_340 = -(upright_56 * upright_337 + upright_64 * upright_338
         + upright_58 * upright_339);
     let upright_341 = -(upright_45 * upright_337 + upright_41 * upright_338
         + upright_37 * upright_339 + upright_33 * upright_340);
-    let upright_342 = i4;
-    let upright_343 = -(upright_70 * upright_342);
-    let upright_344 = -(upright_62 * upright_342 + upright_66 * upright_343);
-    let upright_345 = -(upright_56 * upright_342 + upright_64 * upright_343
+    let upright_343 = -(upright_70 * i4);
+    let upright_344 = -(upright_62 * i4 + upright_66 * upright_343);
+    let upright_345 = -(upright_56 * i4 + upright_64 * upright_343
         + upright_58 * upright_344);
-    let upright_346 = -(upright_45 * upright_342 + upright_41 * upright_343
+    let upright_346 = -(upright_45 * i4 + upright_41 * upright_343
         + upright_37 * upright_344 + upright_33 * upright_345);
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 0.0;
-    a_r[3usize] = 0.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 1.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 0.0;
-    a_r[8usize] = 0.0;
-    a_r[9usize] = 0.0;
-    a_r[10usize] = 0.0;
-    a_r[11usize] = 0.0;
-    a_r[12usize] = 0.0;
-    a_r[13usize] = 0.0;
-    a_r[14usize] = 0.0;
-    a_r[15usize] = 0.0;
-    a_r[16usize] = 1.0;
-    a_r[17usize] = 0.0;
-    a_r[18usize] = 0.0;
-    a_r[19usize] = 0.0;
-    a_r[20usize] = 0.0;
-    a_r[21usize] = 0.0;
-    a_r[22usize] = 0.0;
-    a_r[23usize] = 0.0;
-    a_r[24usize] = 0.0;
-    a_r[25usize] = 0.0;
-    a_r[26usize] = 0.0;
-    a_r[27usize] = 1.0;
-    a_r[28usize] = 0.0;
-    a_r[29usize] = 0.0;
-    a_r[30usize] = 0.0;
-    a_r[31usize] = 0.0;
-    a_r[32usize] = 0.0;
-    a_r[33usize] = 0.0;
-    a_r[34usize] = 0.0;
-    a_r[35usize] = 0.0;
-    a_r[36usize] = 0.0;
-    a_r[37usize] = 0.0;
-    a_r[38usize] = 1.0;
-    a_r[39usize] = 0.0;
-    a_r[40usize] = 0.0;
-    a_r[41usize] = 0.0;
-    a_r[42usize] = 0.0;
-    a_r[43usize] = 0.0;
-    a_r[44usize] = 0.0;
-    a_r[45usize] = 0.0;
-    a_r[46usize] = 0.0;
-    a_r[47usize] = 0.0;
-    a_r[48usize] = 0.0;
-    a_r[49usize] = 1.0;
-    a_r[50usize] = upright_109;
-    a_r[51usize] = upright_159;
-    a_r[52usize] = upright_186;
-    a_r[53usize] = upright_213;
-    a_r[54usize] = upright_240;
-    a_r[55usize] = upright_259;
-    a_r[56usize] = upright_278;
-    a_r[57usize] = upright_286;
-    a_r[58usize] = upright_293;
-    a_r[59usize] = upright_299;
-    a_r[60usize] = upright_108;
-    a_r[61usize] = upright_158;
-    a_r[62usize] = upright_185;
-    a_r[63usize] = upright_212;
-    a_r[64usize] = upright_239;
-    a_r[65usize] = upright_258;
-    a_r[66usize] = upright_277;
-    a_r[67usize] = upright_285;
-    a_r[68usize] = upright_292;
-    a_r[69usize] = upright_298;
-    a_r[70usize] = upright_107;
-    a_r[71usize] = upright_157;
-    a_r[72usize] = upright_184;
-    a_r[73usize] = upright_211;
-    a_r[74usize] = upright_238;
-    a_r[75usize] = upright_257;
-    a_r[76usize] = upright_276;
-    a_r[77usize] = upright_284;
-    a_r[78usize] = upright_291;
-    a_r[79usize] = upright_297;
-    a_r[80usize] = upright_106;
-    a_r[81usize] = upright_156;
-    a_r[82usize] = upright_183;
-    a_r[83usize] = upright_210;
-    a_r[84usize] = upright_237;
-    a_r[85usize] = upright_256;
-    a_r[86usize] = upright_275;
-    a_r[87usize] = upright_283;
-    a_r[88usize] = upright_290;
-    a_r[89usize] = upright_296;
-    a_r[90usize] = upright_105;
-    a_r[91usize] = upright_155;
-    a_r[92usize] = upright_182;
-    a_r[93usize] = upright_209;
-    a_r[94usize] = upright_236;
-    a_r[95usize] = upright_255;
-    a_r[96usize] = upright_274;
-    a_r[97usize] = upright_282;
-    a_r[98usize] = upright_289;
-    a_r[99usize] = upright_295;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = 0.0;
-    b_r[5usize] = 0.0;
-    b_r[6usize] = 0.0;
-    b_r[7usize] = 0.0;
-    b_r[8usize] = 0.0;
-    b_r[9usize] = 0.0;
-    b_r[10usize] = 0.0;
-    b_r[11usize] = 0.0;
-    b_r[12usize] = 0.0;
-    b_r[13usize] = 0.0;
-    b_r[14usize] = 0.0;
-    b_r[15usize] = 0.0;
-    b_r[16usize] = 0.0;
-    b_r[17usize] = 0.0;
-    b_r[18usize] = 0.0;
-    b_r[19usize] = 0.0;
-    b_r[20usize] = 0.0;
-    b_r[21usize] = 0.0;
-    b_r[22usize] = 0.0;
-    b_r[23usize] = 0.0;
-    b_r[24usize] = 0.0;
-    b_r[25usize] = 0.0;
-    b_r[26usize] = 0.0;
-    b_r[27usize] = 0.0;
-    b_r[28usize] = 0.0;
-    b_r[29usize] = 0.0;
-    b_r[30usize] = upright_308;
-    b_r[31usize] = upright_316;
-    b_r[32usize] = upright_328;
-    b_r[33usize] = upright_335;
-    b_r[34usize] = upright_341;
-    b_r[35usize] = upright_346;
-    b_r[36usize] = upright_307;
-    b_r[37usize] = upright_315;
-    b_r[38usize] = upright_327;
-    b_r[39usize] = upright_334;
-    b_r[40usize] = upright_340;
-    b_r[41usize] = upright_345;
-    b_r[42usize] = upright_306;
-    b_r[43usize] = upright_314;
-    b_r[44usize] = upright_326;
-    b_r[45usize] = upright_333;
-    b_r[46usize] = upright_339;
-    b_r[47usize] = upright_344;
-    b_r[48usize] = upright_305;
-    b_r[49usize] = upright_313;
-    b_r[50usize] = upright_325;
-    b_r[51usize] = upright_332;
-    b_r[52usize] = upright_338;
-    b_r[53usize] = upright_343;
-    b_r[54usize] = upright_304;
-    b_r[55usize] = upright_312;
-    b_r[56usize] = upright_324;
-    b_r[57usize] = upright_331;
-    b_r[58usize] = upright_337;
-    b_r[59usize] = upright_342;
+    *a_r = [0.0; 100];
+    // A[0][5]
+    a_r[5] = 1.0;
+    // A[1][6]
+    a_r[16] = 1.0;
+    // A[2][7]
+    a_r[27] = 1.0;
+    // A[3][8]
+    a_r[38] = 1.0;
+    // A[4][9]
+    a_r[49] = 1.0;
+    // A[5][0]
+    a_r[50] = upright_109;
+    // A[5][1]
+    a_r[51] = upright_159;
+    // A[5][2]
+    a_r[52] = upright_186;
+    // A[5][3]
+    a_r[53] = upright_213;
+    // A[5][4]
+    a_r[54] = upright_240;
+    // A[5][5]
+    a_r[55] = upright_259;
+    // A[5][6]
+    a_r[56] = upright_278;
+    // A[5][7]
+    a_r[57] = upright_286;
+    // A[5][8]
+    a_r[58] = upright_293;
+    // A[5][9]
+    a_r[59] = upright_299;
+    // A[6][0]
+    a_r[60] = upright_108;
+    // A[6][1]
+    a_r[61] = upright_158;
+    // A[6][2]
+    a_r[62] = upright_185;
+    // A[6][3]
+    a_r[63] = upright_212;
+    // A[6][4]
+    a_r[64] = upright_239;
+    // A[6][5]
+    a_r[65] = upright_258;
+    // A[6][6]
+    a_r[66] = upright_277;
+    // A[6][7]
+    a_r[67] = upright_285;
+    // A[6][8]
+    a_r[68] = upright_292;
+    // A[6][9]
+    a_r[69] = upright_298;
+    // A[7][0]
+    a_r[70] = upright_107;
+    // A[7][1]
+    a_r[71] = upright_157;
+    // A[7][2]
+    a_r[72] = upright_184;
+    // A[7][3]
+    a_r[73] = upright_211;
+    // A[7][4]
+    a_r[74] = upright_238;
+    // A[7][5]
+    a_r[75] = upright_257;
+    // A[7][6]
+    a_r[76] = upright_276;
+    // A[7][7]
+    a_r[77] = upright_284;
+    // A[7][8]
+    a_r[78] = upright_291;
+    // A[7][9]
+    a_r[79] = upright_297;
+    // A[8][0]
+    a_r[80] = upright_106;
+    // A[8][1]
+    a_r[81] = upright_156;
+    // A[8][2]
+    a_r[82] = upright_183;
+    // A[8][3]
+    a_r[83] = upright_210;
+    // A[8][4]
+    a_r[84] = upright_237;
+    // A[8][5]
+    a_r[85] = upright_256;
+    // A[8][6]
+    a_r[86] = upright_275;
+    // A[8][7]
+    a_r[87] = upright_283;
+    // A[8][8]
+    a_r[88] = upright_290;
+    // A[8][9]
+    a_r[89] = upright_296;
+    // A[9][0]
+    a_r[90] = upright_105;
+    // A[9][1]
+    a_r[91] = upright_155;
+    // A[9][2]
+    a_r[92] = upright_182;
+    // A[9][3]
+    a_r[93] = upright_209;
+    // A[9][4]
+    a_r[94] = upright_236;
+    // A[9][5]
+    a_r[95] = upright_255;
+    // A[9][6]
+    a_r[96] = upright_274;
+    // A[9][7]
+    a_r[97] = upright_282;
+    // A[9][8]
+    a_r[98] = upright_289;
+    // A[9][9]
+    a_r[99] = upright_295;
+    *b_r = [0.0; 60];
+    // B[5][0]
+    b_r[30] = upright_308;
+    // B[5][1]
+    b_r[31] = upright_316;
+    // B[5][2]
+    b_r[32] = upright_328;
+    // B[5][3]
+    b_r[33] = upright_335;
+    // B[5][4]
+    b_r[34] = upright_341;
+    // B[5][5]
+    b_r[35] = upright_346;
+    // B[6][0]
+    b_r[36] = upright_307;
+    // B[6][1]
+    b_r[37] = upright_315;
+    // B[6][2]
+    b_r[38] = upright_327;
+    // B[6][3]
+    b_r[39] = upright_334;
+    // B[6][4]
+    b_r[40] = upright_340;
+    // B[6][5]
+    b_r[41] = upright_345;
+    // B[7][0]
+    b_r[42] = upright_306;
+    // B[7][1]
+    b_r[43] = upright_314;
+    // B[7][2]
+    b_r[44] = upright_326;
+    // B[7][3]
+    b_r[45] = upright_333;
+    // B[7][4]
+    b_r[46] = upright_339;
+    // B[7][5]
+    b_r[47] = upright_344;
+    // B[8][0]
+    b_r[48] = upright_305;
+    // B[8][1]
+    b_r[49] = upright_313;
+    // B[8][2]
+    b_r[50] = upright_325;
+    // B[8][3]
+    b_r[51] = upright_332;
+    // B[8][4]
+    b_r[52] = upright_338;
+    // B[8][5]
+    b_r[53] = upright_343;
+    // B[9][0]
+    b_r[54] = upright_304;
+    // B[9][1]
+    b_r[55] = upright_312;
+    // B[9][2]
+    b_r[56] = upright_324;
+    // B[9][3]
+    b_r[57] = upright_331;
+    // B[9][4]
+    b_r[58] = upright_337;
+    // B[9][5]
+    b_r[59] = i4;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_13]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_18,
-            [1.0, upright_15, upright_30],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x37, [1.0, upright_15, x53]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_23, upright_50, upright_54, upright_59, upright_67, upright_71],
@@ -13430,7 +12522,7 @@ impl Model for LateralFlexibleRider {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 100usize], &mut [f64; 60usize]) = (
+        let (a_r, b_r): (&mut [f64; 100], &mut [f64; 60]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 9usize;
+pub const NQ: usize = 9;
 /// Number of speeds.
-pub const NU: usize = 9usize;
+pub const NU: usize = 9;
 /// Number of inputs.
-pub const NR: usize = 5usize;
+pub const NR: usize = 5;
 /// Number of parameters.
-pub const NP: usize = 31usize;
+pub const NP: usize = 31;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral+gyro",
@@ -407,8 +407,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "ig22",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -426,35 +426,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 472usize),
-        ("forcing", 904usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 1648usize),
-        ("outputs", 567usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 5751usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 1317usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 2175usize),
-        ("upright_linear", 454usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 472),
+        ("forcing", 904),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 1648),
+        ("outputs", 567),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 5751),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 1317),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 2175),
+        ("upright_linear", 454),
     ],
     components: &["whipple", "lateral", "gyro"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
-        nominal_rates: &[8usize],
-        reduced_coordinates: &[3usize, 6usize],
-        reduced_inputs: &[0usize, 2usize, 3usize],
+        nominal_rates: &[8],
+        reduced_coordinates: &[3, 6],
+        reduced_inputs: &[0, 2, 3],
         guesses: &[],
     },
 };
@@ -564,37 +564,37 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
-            d4: p[26usize],
-            d5: p[27usize],
-            mg: p[28usize],
-            ig11: p[29usize],
-            ig22: p[30usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
+            d4: p[26],
+            d5: p[27],
+            mg: p[28],
+            ig11: p[29],
+            ig22: p[30],
         }
     }
     /// A parameter by name.
@@ -675,30 +675,25 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 9usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let u9 = u[8usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
-    qdot[8usize] = u9;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 9]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    let u9 = u[8];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
+    qdot[8] = u9;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -706,206 +701,64 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 81usize],
-    du: &mut [f64; 81usize],
+    dq: &mut [f64; 81],
+    du: &mut [f64; 81],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = 0.0;
-    dq[69usize] = 0.0;
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 1.0;
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 1.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 1.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 1.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = 1.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 1.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 0.0;
-    du[67usize] = 0.0;
-    du[68usize] = 0.0;
-    du[69usize] = 0.0;
-    du[70usize] = 1.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = 1.0;
+    *dq = [0.0; 81];
+    *du = [0.0; 81];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[10] = 1.0;
+    // dk/du[2][2]
+    du[20] = 1.0;
+    // dk/du[3][3]
+    du[30] = 1.0;
+    // dk/du[4][4]
+    du[40] = 1.0;
+    // dk/du[5][5]
+    du[50] = 1.0;
+    // dk/du[6][6]
+    du[60] = 1.0;
+    // dk/du[7][7]
+    du[70] = 1.0;
+    // dk/du[8][8]
+    du[80] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 472 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let mg = p[28usize];
-    let ig11 = p[29usize];
-    let ig22 = p[30usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -931,8 +784,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x17 = l1 * x5;
     let x18 = x16 - x17;
     let x19 = rr - x16 + x17;
-    let x20 = x15.powi(2i32);
-    let x21 = rr.powi(2i32) * md;
+    let x20 = x15.powi(2);
+    let x21 = rr.powi(2) * md;
     let x22 = d2 + l4;
     let x23 = d3 + l3;
     let x24 = x4 * x22;
@@ -944,8 +797,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x29 = x0 * x27 - x28 * pr4;
     let pr3 = x0 * x3;
     let x30 = x1 * x27 + x28 * pr3;
-    let x31 = x28.powi(2i32);
-    let x32 = x27.powi(2i32) + x31;
+    let x31 = x28.powi(2);
+    let x32 = x27.powi(2) + x31;
     let x33 = ic31 * x5;
     let x34 = ic31 * x4;
     let x35 = id22 * x3;
@@ -1005,8 +858,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
         + me * (x1 * x65 + x53 * pr3);
     let pr17 = x1 * pr1;
     let x72 = (x0 * x10 - pr17) * pr2 - me * (x23 * pr17 - x0 * x50);
-    let x73 = x53.powi(2i32);
-    let x74 = x31 + x54.powi(2i32);
+    let x73 = x53.powi(2);
+    let x74 = x31 + x54.powi(2);
     let x75 = x2 * (x33 - ic33 * x4);
     let x76 = x34 - ic11 * x5;
     let x77 = if11 + ig11;
@@ -1016,119 +869,148 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let pr6 = x23 * x53;
     let x81 = x2 * x15 * pr13 + x4 * (x2 * x76 + x6 * x79 + x77 * pr9 - x7 * x80)
         + x5 * (x38 + x39 - x75) + me * (x53 * pr18 - pr0 * pr6) + mf * x78 + mg * x78;
-    let x82 = x3 * x28.powi(2i32) - x27 * x54;
+    let x82 = x3 * x28.powi(2) - x27 * x54;
     let x83 = x6 * x80 + x7 * x79 + x3 * (ic22 + id22)
-        + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x53.powi(2i32) - x51 * x65) + mf * x82 + mg * x82;
+        + mc * (x3 * x15.powi(2) - x3 * x18 * x19) + me * (x3 * x53.powi(2) - x51 * x65)
+        + mf * x82 + mg * x82;
     let x84 = ie33 + if11 + ig11;
     let pr21 = x4 * x23;
     let x85 = x38 + x84 * pr7 + (x7 * (x4 * x54 - x28 * pr10) + x28 * pr5) * pr2
         + me * (x7 * (x51 * pr21 - pr6 * pr10) + pr5 * pr6);
-    let x86 = d3.powi(2i32) * x7.powi(2i32) + x60.powi(2i32);
+    let x86 = d3.powi(2) * x7.powi(2) + x60.powi(2);
     let x87 = ie22 + if22 + ig22;
     let pr14 = me * x7;
     let x88 = x7
         * (x40 + x41 - d3 * (mf * x28 + mg * x28)
             - (ie22 - if11 + if22 - ig11 + ig22) * pr11) - pr6 * pr14;
-    let pr22 = x5 * x7.powi(2i32);
+    let pr22 = x5 * x7.powi(2);
     let x89 = x42 + x5 * x84 + (d3 * pr22 + x6 * x60) * pr2
-        + me * (x58 * pr24 + x23.powi(2i32) * pr22);
+        + me * (x58 * pr24 + x23.powi(2) * pr22);
     let x90 = -(x49 * pr1);
     let x91 = ie31 * x7 - (x65 * pr21 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr2;
     let x92 = x6 * x49;
-    m[0usize] = x47;
-    m[1usize] = 0.0;
-    m[2usize] = x56;
-    m[3usize] = x64;
-    m[4usize] = x66;
-    m[5usize] = 0.0;
-    m[6usize] = x67;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = 0.0;
-    m[10usize] = x47;
-    m[11usize] = x69;
-    m[12usize] = x70;
-    m[13usize] = x71;
-    m[14usize] = 0.0;
-    m[15usize] = x72;
-    m[16usize] = 0.0;
-    m[17usize] = 0.0;
-    m[18usize] = x56;
-    m[19usize] = x69;
-    m[20usize] = x9 * (x36 + x37) + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32) + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
+    *m = [0.0; 81];
+    // M[0][0]
+    m[0] = x47;
+    // M[0][2]
+    m[2] = x56;
+    // M[0][3]
+    m[3] = x64;
+    // M[0][4]
+    m[4] = x66;
+    // M[0][6]
+    m[6] = x67;
+    // M[1][1]
+    m[10] = x47;
+    // M[1][2]
+    m[11] = x69;
+    // M[1][3]
+    m[12] = x70;
+    // M[1][4]
+    m[13] = x71;
+    // M[1][6]
+    m[15] = x72;
+    // M[2][0]
+    m[18] = x56;
+    // M[2][1]
+    m[19] = x69;
+    // M[2][2]
+    m[20] = x9 * (x36 + x37) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+        + if22 * x11.powi(2) + x9.powi(2) * ig11 + x11.powi(2) * ig22
         + x2 * (x4 * (x38 + x39 - x75 + x77 * pr7) - x76 * pr9 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x51.powi(2i32) + x73)
-        + mf * x74 + mg * x74;
-    m[21usize] = x81;
-    m[22usize] = x83;
-    m[23usize] = x35;
-    m[24usize] = x85;
-    m[25usize] = x48;
-    m[26usize] = x44;
-    m[27usize] = x64;
-    m[28usize] = x70;
-    m[29usize] = x81;
-    m[30usize] = id11 + mc * x19.powi(2i32) + x21
+        + x3.powi(2) * (ic22 + id22 + x21) + mc * (x20 + x3.powi(2) * x19.powi(2))
+        + me * (x51.powi(2) + x73) + mf * x74 + mg * x74;
+    // M[2][3]
+    m[21] = x81;
+    // M[2][4]
+    m[22] = x83;
+    // M[2][5]
+    m[23] = x35;
+    // M[2][6]
+    m[24] = x85;
+    // M[2][7]
+    m[25] = x48;
+    // M[2][8]
+    m[26] = x44;
+    // M[3][0]
+    m[27] = x64;
+    // M[3][1]
+    m[28] = x70;
+    // M[3][2]
+    m[29] = x81;
+    // M[3][3]
+    m[30] = id11 + mc * x19.powi(2) + x21
         + x4
-            * (ic11 * x4 + x33 + x4 * (x7.powi(2i32) * x87 + x6.powi(2i32) * x77)
+            * (ic11 * x4 + x33 + x4 * (x7.powi(2) * x87 + x6.powi(2) * x77)
                 + x6 * (x40 + x41)) + x5 * (x34 + ic33 * x5 + x42 + ie33 * x5 + x5 * x77)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x58.powi(2i32)) + mf * x86 + mg * x86;
-    m[31usize] = x88;
-    m[32usize] = 0.0;
-    m[33usize] = x89;
-    m[34usize] = x90;
-    m[35usize] = x45;
-    m[36usize] = x66;
-    m[37usize] = x71;
-    m[38usize] = x83;
-    m[39usize] = x88;
-    m[40usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * x32 + mg * x32
-        + x6.powi(2i32) * x87 + x7.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x73 + x65.powi(2i32));
-    m[41usize] = id22;
-    m[42usize] = x91;
-    m[43usize] = x92;
-    m[44usize] = x46;
-    m[45usize] = 0.0;
-    m[46usize] = 0.0;
-    m[47usize] = x35;
-    m[48usize] = 0.0;
-    m[49usize] = id22;
-    m[50usize] = id22;
-    m[51usize] = 0.0;
-    m[52usize] = 0.0;
-    m[53usize] = 0.0;
-    m[54usize] = x67;
-    m[55usize] = x72;
-    m[56usize] = x85;
-    m[57usize] = x89;
-    m[58usize] = x91;
-    m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x23.powi(2i32) + d3.powi(2i32) * x63;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = x48;
-    m[66usize] = x90;
-    m[67usize] = x92;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = x49;
-    m[71usize] = ig22;
-    m[72usize] = 0.0;
-    m[73usize] = 0.0;
-    m[74usize] = x44;
-    m[75usize] = x45;
-    m[76usize] = x46;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = ig22;
-    m[80usize] = ig22;
+        + me * (x7.powi(2) * x23.powi(2) + x58.powi(2)) + mf * x86 + mg * x86;
+    // M[3][4]
+    m[31] = x88;
+    // M[3][6]
+    m[33] = x89;
+    // M[3][7]
+    m[34] = x90;
+    // M[3][8]
+    m[35] = x45;
+    // M[4][0]
+    m[36] = x66;
+    // M[4][1]
+    m[37] = x71;
+    // M[4][2]
+    m[38] = x83;
+    // M[4][3]
+    m[39] = x88;
+    // M[4][4]
+    m[40] = ic22 + id22 + mc * (x20 + x18.powi(2)) + mf * x32 + mg * x32
+        + x6.powi(2) * x87 + x7.powi(2) * (ie11 + if11 + ig11)
+        + me * (x73 + x65.powi(2));
+    // M[4][5]
+    m[41] = id22;
+    // M[4][6]
+    m[42] = x91;
+    // M[4][7]
+    m[43] = x92;
+    // M[4][8]
+    m[44] = x46;
+    // M[5][2]
+    m[47] = x35;
+    // M[5][4]
+    m[49] = id22;
+    // M[5][5]
+    m[50] = id22;
+    // M[6][0]
+    m[54] = x67;
+    // M[6][1]
+    m[55] = x72;
+    // M[6][2]
+    m[56] = x85;
+    // M[6][3]
+    m[57] = x89;
+    // M[6][4]
+    m[58] = x91;
+    // M[6][6]
+    m[60] = ie33 + if11 + ig11 + me * x23.powi(2) + d3.powi(2) * x63;
+    // M[7][2]
+    m[65] = x48;
+    // M[7][3]
+    m[66] = x90;
+    // M[7][4]
+    m[67] = x92;
+    // M[7][7]
+    m[70] = x49;
+    // M[7][8]
+    m[71] = ig22;
+    // M[8][2]
+    m[74] = x44;
+    // M[8][3]
+    m[75] = x45;
+    // M[8][4]
+    m[76] = x46;
+    // M[8][7]
+    m[79] = ig22;
+    // M[8][8]
+    m[80] = ig22;
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 904 operations.
 #[inline(never)]
@@ -1137,54 +1019,54 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 9usize],
+    f: &mut [f64; 9],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let u9 = u[8usize];
-    let mg = p[28usize];
-    let ig11 = p[29usize];
-    let ig22 = p[30usize];
-    let t9 = r[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let u9 = u[8];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
+    let t9 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1229,266 +1111,259 @@ pub fn forcing(
     let x33 = x4 * x30;
     let x34 = x12 + x33;
     let pr8 = u3 * x3;
-    let x35 = pr8;
     let pr1 = u3 * x2;
-    let x36 = x4 * pr1;
+    let x35 = x4 * pr1;
     let pr6 = u4 * x5;
-    let x37 = pr6;
     let pr0 = u4 * x4;
-    let x38 = x5 * pr1 - pr0;
-    let x39 = x36 + x37;
-    let x40 = u5 + x35;
-    let x41 = x5 * x38 + x4 * x39;
-    let x42 = u5 * x39;
-    let x43 = u5 * x38;
-    let x44 = ic31 * x39 - ic11 * x38;
-    let x45 = ic33 * x39 - ic31 * x38;
-    let x46 = x40 * x45;
-    let pr28 = ic22 * x40;
-    let x47 = x39 * pr28;
-    let x48 = x39 * x44;
-    let x49 = x38 * x45;
-    let x50 = u5 + u6 + x35;
-    let pr29 = id22 * x50;
-    let x51 = x39 * pr29;
-    let x52 = u3 * x11;
-    let x53 = x7 * pr0;
-    let x54 = u5 * x6;
-    let x55 = u3 * x9 + x6 * pr0 + u5 * x7;
-    let x56 = x52 - x53 + x54;
-    let x57 = u7 + x36 + x37;
-    let x58 = x5 * x57;
-    let x59 = x8 * x55;
-    let x60 = x10 * x56;
+    let x36 = x5 * pr1 - pr0;
+    let x37 = x35 + pr6;
+    let x38 = u5 + pr8;
+    let x39 = x5 * x36 + x4 * x37;
+    let x40 = u5 * x37;
+    let x41 = u5 * x36;
+    let x42 = ic31 * x37 - ic11 * x36;
+    let x43 = ic33 * x37 - ic31 * x36;
+    let x44 = x38 * x43;
+    let pr28 = ic22 * x38;
+    let x45 = x37 * pr28;
+    let x46 = x37 * x42;
+    let x47 = x36 * x43;
+    let x48 = u5 + u6 + pr8;
+    let pr29 = id22 * x48;
+    let x49 = x37 * pr29;
+    let x50 = u3 * x11;
+    let x51 = x7 * pr0;
+    let x52 = u5 * x6;
+    let x53 = u3 * x9 + x6 * pr0 + u5 * x7;
+    let x54 = x50 - x51 + x52;
+    let x55 = u7 + x35 + pr6;
+    let x56 = x5 * x55;
+    let x57 = x8 * x53;
+    let x58 = x10 * x54;
     let pr5 = x3 * x4;
-    let x61 = x57 * pr5;
-    let x62 = x7 * x55;
-    let x63 = x6 * x56;
-    let x64 = x4 * x57;
-    let x65 = x6 * x55;
-    let x66 = x65 - x7 * x56;
-    let x67 = u7 * x55;
-    let x68 = ie11 * x55 + ie31 * x57;
-    let x69 = ie31 * x55 + ie33 * x57;
-    let x70 = x56 * x69;
-    let pr30 = ie22 * x56;
-    let x71 = x57 * pr30;
-    let x72 = x57 * x68;
-    let x73 = x55 * x69;
-    let x74 = x55 * pr30;
-    let x75 = x56 * x68;
-    let x76 = u8 + x52 - x53 + x54;
-    let x77 = x10 * x76;
-    let x78 = x6 * x76;
-    let x79 = x65 - x7 * x76;
-    let pr31 = if22 * x76;
-    let x80 = x57 * pr31;
-    let x81 = x55 * pr31;
-    let x82 = u8 + u9 + x52 - x53 + x54;
-    let x83 = x10 * x82;
-    let x84 = x6 * x82;
-    let x85 = x65 - x7 * x82;
-    let pr41 = ig22 * x82;
-    let x86 = x57 * pr41;
-    let x87 = x55 * pr41;
-    let x88 = rr - x4 * d5 + x5 * d4;
+    let x59 = x55 * pr5;
+    let x60 = x7 * x53;
+    let x61 = x6 * x54;
+    let x62 = x4 * x55;
+    let x63 = x6 * x53;
+    let x64 = x63 - x7 * x54;
+    let x65 = u7 * x53;
+    let x66 = ie11 * x53 + ie31 * x55;
+    let x67 = ie31 * x53 + ie33 * x55;
+    let x68 = x54 * x67;
+    let pr30 = ie22 * x54;
+    let x69 = x55 * pr30;
+    let x70 = x55 * x66;
+    let x71 = x53 * x67;
+    let x72 = x53 * pr30;
+    let x73 = x54 * x66;
+    let x74 = u8 + x50 - x51 + x52;
+    let x75 = x10 * x74;
+    let x76 = x6 * x74;
+    let x77 = x63 - x7 * x74;
+    let pr31 = if22 * x74;
+    let x78 = x55 * pr31;
+    let x79 = x53 * pr31;
+    let x80 = u8 + u9 + x50 - x51 + x52;
+    let x81 = x10 * x80;
+    let x82 = x6 * x80;
+    let x83 = x63 - x7 * x80;
+    let pr41 = ig22 * x80;
+    let x84 = x55 * pr41;
+    let x85 = x53 * pr41;
+    let x86 = rr - x4 * d5 + x5 * d4;
     let pr12 = x6 * x27;
-    let x89 = d1 + pr12;
-    let x90 = x5 * x26 + x4 * x89;
-    let x91 = rr + x14 - x15;
-    let x92 = x3 * x91;
-    let x93 = x13 + x92;
-    let x94 = x5 * x89;
-    let x95 = rr - x28 + x94;
-    let x96 = rr - x15 + x31;
-    let x97 = mf + mg;
+    let x87 = d1 + pr12;
+    let x88 = x5 * x26 + x4 * x87;
+    let x89 = rr + x14 - x15;
+    let x90 = x3 * x89;
+    let x91 = x13 + x90;
+    let x92 = x5 * x87;
+    let x93 = rr - x28 + x92;
+    let x94 = rr - x15 + x31;
+    let x95 = mf + mg;
     let pr9 = rr * x3;
-    let x98 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
-    let x99 = u4.powi(2i32) * x20 + x98 * pr8 - u5.powi(2i32) * x19;
+    let x96 = u3 * (pr9 - x3 * x19) - 2.0 * (u5 * x19);
+    let x97 = u4.powi(2) * x20 + x96 * pr8 - u5.powi(2) * x19;
     let pr23 = u5 * x3;
     let pr10 = u4 * x2;
     let pr14 = u4 * rr;
-    let x100 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
-        + u5.powi(2i32) * x16;
-    let x101 = 2.0 * (u4 * u5 * x16) - x98 * pr1;
-    let pr38 = x3 * x99;
-    let x102 = pr38 - x2 * x101;
-    let x103 = u3.powi(2i32) + u4.powi(2i32);
-    let x104 = rr - x15 - x24 + x25 + x31;
-    let x105 = u7 * d3 + u7 * x27;
-    let x106 = u5 * x32;
+    let x98 = u3 * (u3 * x16 + 2.0 * (x16 * pr23) - x19 * pr10 + x2 * (pr14 + u4 * x20))
+        + u5.powi(2) * x16;
+    let x99 = 2.0 * (u4 * u5 * x16) - x96 * pr1;
+    let pr38 = x3 * x97;
+    let x100 = pr38 - x2 * x99;
+    let x101 = u3.powi(2) + u4.powi(2);
+    let x102 = rr - x15 - x24 + x25 + x31;
+    let x103 = u7 * d3 + u7 * x27;
+    let x104 = u5 * x32;
     let pr17 = u7 * x4;
     let pr2 = u5 * x4;
-    let x107 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x92)
-        - x26 * pr2 + x89 * pr3 + x4 * x7 * x105 - x106;
+    let x105 = l3 * x7 * pr17 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr5 + x90)
+        - x26 * pr2 + x87 * pr3 + x4 * x7 * x103 - x104;
     let pr7 = x7 * x27;
-    let x108 = u5 * x26 - 2.0 * (u7 * pr7);
-    let x109 = u5.powi(2i32) * x89 + u7.powi(2i32) * pr12;
-    let x110 = u4 * (u4 * x104 + 2.0 * (u7 * pr12)) + x5 * x109 + x107 * pr8
-        - x108 * pr2;
-    let x111 = u7 * x5;
-    let x112 = u4 + x111;
-    let x113 = x6 * pr2 - x7 * x112;
-    let x114 = x3 * x113;
-    let x115 = u7 + x37;
-    let x116 = x115 * pr19;
-    let x117 = x114 + x116;
-    let x118 = x26 * pr3;
-    let x119 = x89 * pr2;
-    let x120 = x91 * pr10;
-    let x121 = (d1 * x4 + x12) * pr23;
+    let x106 = u5 * x26 - 2.0 * (u7 * pr7);
+    let x107 = u5.powi(2) * x87 + u7.powi(2) * pr12;
+    let x108 = u4 * (u4 * x102 + 2.0 * (u7 * pr12)) + x5 * x107 + x105 * pr8
+        - x106 * pr2;
+    let x109 = u7 * x5;
+    let x110 = u4 + x109;
+    let x111 = x6 * pr2 - x7 * x110;
+    let x112 = x3 * x111;
+    let x113 = u7 + pr6;
+    let x114 = x113 * pr19;
+    let x115 = x112 + x114;
+    let x116 = x26 * pr3;
+    let x117 = x87 * pr2;
+    let x118 = x89 * pr10;
+    let x119 = (d1 * x4 + x12) * pr23;
     let pr22 = u4 * x3;
     let pr24 = u7 * x10;
-    let x122 = u3
-        * (l3 * x117 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
-            + x104 * pr10 - pr7 * pr22 + x3 * (x118 + x119) + x120 + x121 + d3 * x117
-            + x27 * pr24) + x4 * x109 + x108 * pr3;
-    let x123 = u5 * x34;
-    let x124 = x107 * pr1 + u7.powi(2i32) * pr7
+    let x120 = u3
+        * (l3 * x115 - l4 * (x2 * pr0 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x102 * pr10 - pr7 * pr22 + x3 * (x116 + x117) + x118 + x119 + d3 * x115
+            + x27 * pr24) + x4 * x107 + x106 * pr3;
+    let x121 = u5 * x34;
+    let x122 = x105 * pr1 + u7.powi(2) * pr7
         + u4
-            * (u7 * l3 * pr20 + u4 * pr7 - x118 - x119 - u5 * (x21 + x22) - x123
-                + x105 * pr20);
-    let pr39 = x3 * x110;
-    let x125 = pr39 + x2 * x124;
+            * (u7 * l3 * pr20 + u4 * pr7 - x116 - x117 - u5 * (x21 + x22) - x121
+                + x103 * pr20);
+    let pr39 = x3 * x108;
+    let x123 = pr39 + x2 * x122;
     let pr4 = d3 * x7;
-    let x126 = d2 * pr2 - 2.0 * (pr4 * pr17) + x106 - u3 * x93 - x30 * pr3;
-    let x127 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x128 = u7.powi(2i32) * pr18 + u5.powi(2i32) * x30;
-    let x129 = u4 * (2.0 * (u7 * pr18) + u4 * x96) + x5 * x128 - x126 * pr8 - x127 * pr2;
-    let x130 = x30 * pr2;
-    let x131 = x4 * x128 + x127 * pr3
+    let x124 = d2 * pr2 - 2.0 * (pr4 * pr17) + x104 - u3 * x91 - x30 * pr3;
+    let x125 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x126 = u7.powi(2) * pr18 + u5.powi(2) * x30;
+    let x127 = u4 * (2.0 * (u7 * pr18) + u4 * x94) + x5 * x126 - x124 * pr8 - x125 * pr2;
+    let x128 = x30 * pr2;
+    let x129 = x4 * x126 + x125 * pr3
         - u3
-            * (pr4 * pr22 - x120 - x121 - u3 * x34 - x96 * pr10 - x3 * (x29 + x130)
-                - d3 * (x114 + x116 + pr24));
-    let x132 = u7.powi(2i32) * pr4 - u4 * (x29 + x123 + x130 - (u4 + 2.0 * x111) * pr4)
-        - x126 * pr1;
-    let pr40 = x3 * x129;
-    let x133 = pr40 + x2 * x132;
-    let x134 = x1 * x133 - x0 * x131;
+            * (pr4 * pr22 - x118 - x119 - u3 * x34 - x94 * pr10 - x3 * (x29 + x128)
+                - d3 * (x112 + x114 + pr24));
+    let x130 = u7.powi(2) * pr4 - u4 * (x29 + x121 + x128 - (u4 + 2.0 * x109) * pr4)
+        - x124 * pr1;
+    let pr40 = x3 * x127;
+    let x131 = pr40 + x2 * x130;
+    let x132 = x1 * x131 - x0 * x129;
     let pr34 = x2 * x34;
-    let x135 = x93 * x131 - x34 * pr40 - x132 * pr34;
-    let x136 = x3 * x41;
-    let x137 = u4 + x5 * x39 - x4 * x38;
-    let x138 = u5 * x2;
-    let x139 = x2 * x40 - x136 + x138;
-    let x140 = x137 * pr11;
-    let x141 = 2.0 * u5 + x35;
-    let x142 = x42 - u3 * (x4 * x139 - x140) - x141 * pr6;
-    let x143 = x137 * pr5;
-    let x144 = x43 - u3 * (x143 + x5 * x139) + x141 * pr0;
-    let x145 = ic11 * x142;
-    let x146 = ic31 * x144;
-    let x147 = u4 * x41 - x137 * pr1;
-    let x148 = x2 * x50 - x136 + x138;
-    let x149 = 2.0 * u5 + u6 + x35;
-    let x150 = id11 * (x42 - x149 * pr6 + u3 * (x140 - x4 * x148) + x39 * x50);
-    let x151 = x115 * pr36;
-    let x152 = x2 * x113;
-    let x153 = x4 * x66;
-    let x154 = x58 + x153;
-    let x155 = u5 * (2.0 * u7 + x36);
+    let x133 = x91 * x129 - x34 * pr40 - x130 * pr34;
+    let x134 = x3 * x39;
+    let x135 = u4 + x5 * x37 - x4 * x36;
+    let x136 = u5 * x2;
+    let x137 = x2 * x38 - x134 + x136;
+    let x138 = x135 * pr11;
+    let x139 = 2.0 * u5 + pr8;
+    let x140 = x40 - u3 * (x4 * x137 - x138) - x139 * pr6;
+    let x141 = x135 * pr5;
+    let x142 = x41 - u3 * (x141 + x5 * x137) + x139 * pr0;
+    let x143 = ic11 * x140;
+    let x144 = ic31 * x142;
+    let x145 = u4 * x39 - x135 * pr1;
+    let x146 = x2 * x48 - x134 + x136;
+    let x147 = 2.0 * u5 + u6 + pr8;
+    let x148 = id11 * (x40 - x147 * pr6 + u3 * (x138 - x4 * x146) + x37 * x48);
+    let x149 = x113 * pr36;
+    let x150 = x2 * x111;
+    let x151 = x4 * x64;
+    let x152 = x56 + x151;
+    let x153 = u5 * (2.0 * u7 + x35);
     let pr13 = u3 * x4;
-    let x156 = x155 - (x59 + x60 - x61) * pr13 - (x62 + x63) * pr6;
-    let x157 = pr17;
-    let x158 = x64 - x5 * x66 + x157;
+    let x154 = x153 - (x57 + x58 - x59) * pr13 - (x60 + x61) * pr6;
+    let x155 = x62 - x5 * x64 + pr17;
     let pr16 = u4 * x7;
-    let x159 = u7 * x56 - x6 * x156 - u3 * (x151 - x152 + x8 * x154) + x158 * pr16;
-    let x160 = u5 * x66 + u3 * ((u4 + x58 + x153) * pr5 + x5 * (x59 + x60 - x61 + x138))
-        - (u5 + x62 + x63) * pr0;
-    let x161 = ie31 * x160;
-    let x162 = ie11 * x159;
-    let x163 = x2 * (x6 * x112 + x7 * pr2);
-    let x164 = x115 * pr37;
+    let x156 = u7 * x54 - x6 * x154 - u3 * (x149 - x150 + x8 * x152) + x155 * pr16;
+    let x157 = u5 * x64 + u3 * ((u4 + x56 + x151) * pr5 + x5 * (x57 + x58 - x59 + x136))
+        - (u5 + x60 + x61) * pr0;
+    let x158 = ie31 * x157;
+    let x159 = ie11 * x156;
+    let x160 = x2 * (x6 * x110 + x7 * pr2);
+    let x161 = x113 * pr37;
     let pr15 = u4 * x6;
-    let x165 = ie22 * (x67 + u3 * (x163 - x164 + x10 * x154) - x158 * pr15 - x7 * x156);
-    let x166 = ie33 * x160;
-    let x167 = ie31 * x159;
-    let x168 = x4 * x79;
-    let x169 = x58 + x168;
-    let x170 = x155 - (x59 - x61 + x77) * pr13 - (x62 + x78) * pr6;
-    let x171 = x64 + x157 - x5 * x79;
-    let x172 = if11
-        * (u7 * x76 - x6 * x170 - u3 * (x151 - x152 + x8 * x169) + x171 * pr16
-            - x57 * x76);
-    let x173 = x67 + u3 * (x163 - x164 + x10 * x169) - x171 * pr15 - x7 * x170;
-    let x174 = if11
-        * (u5 * x79 + u3 * ((u4 + x58 + x168) * pr5 + x5 * (x59 - x61 + x77 + x138))
-            - (u5 + x62 + x78) * pr0 + x55 * x76);
-    let x175 = x4 * x85;
-    let x176 = x58 + x175;
-    let x177 = x155 - (x59 - x61 + x83) * pr13 - (x62 + x84) * pr6;
-    let x178 = x64 + x157 - x5 * x85;
-    let x179 = ig11
-        * (u7 * x82 - x6 * x177 - u3 * (x151 - x152 + x8 * x176) + x178 * pr16
-            - x57 * x82);
-    let x180 = x67 + u3 * (x163 - x164 + x10 * x176) - x178 * pr15 - x7 * x177;
-    let x181 = ig11
-        * (u5 * x85 + u3 * ((u4 + x58 + x175) * pr5 + x5 * (x59 - x61 + x83 + x138))
-            - (u5 + x62 + x84) * pr0 + x55 * x82);
-    let x182 = x40 * x44 + x38 * pr28 + x38 * pr29 - x74 + x75 - x81 - x87 - ic31 * x142
-        - ic33 * x144 - id11 * (x43 - u3 * (x143 + x5 * x148) + x149 * pr0 + x38 * x50)
-        + x166 + x167 + x174 + x181;
-    let x183 = id22 * x147;
-    let x184 = x129 * pr4 - x96 * x132;
-    let x185 = x2 * pr4 + x3 * x96;
-    let x186 = x70 - x71 - x80 - x86 - x161 - x162 - x172 - x179;
-    let pr32 = if22 * x173;
-    let x187 = pr32;
-    let pr42 = ig22 * x180;
-    let x188 = pr42;
-    let x189 = x72 - x73 + x165 + x187 + x188;
-    let x190 = x32 * x131 + x34 * x129;
+    let x162 = ie22 * (x65 + u3 * (x160 - x161 + x10 * x152) - x155 * pr15 - x7 * x154);
+    let x163 = ie33 * x157;
+    let x164 = ie31 * x156;
+    let x165 = x4 * x77;
+    let x166 = x56 + x165;
+    let x167 = x153 - (x57 - x59 + x75) * pr13 - (x60 + x76) * pr6;
+    let x168 = x62 + pr17 - x5 * x77;
+    let x169 = if11
+        * (u7 * x74 - x6 * x167 - u3 * (x149 - x150 + x8 * x166) + x168 * pr16
+            - x55 * x74);
+    let x170 = x65 + u3 * (x160 - x161 + x10 * x166) - x168 * pr15 - x7 * x167;
+    let x171 = if11
+        * (u5 * x77 + u3 * ((u4 + x56 + x165) * pr5 + x5 * (x57 - x59 + x75 + x136))
+            - (u5 + x60 + x76) * pr0 + x53 * x74);
+    let x172 = x4 * x83;
+    let x173 = x56 + x172;
+    let x174 = x153 - (x57 - x59 + x81) * pr13 - (x60 + x82) * pr6;
+    let x175 = x62 + pr17 - x5 * x83;
+    let x176 = ig11
+        * (u7 * x80 - x6 * x174 - u3 * (x149 - x150 + x8 * x173) + x175 * pr16
+            - x55 * x80);
+    let x177 = x65 + u3 * (x160 - x161 + x10 * x173) - x175 * pr15 - x7 * x174;
+    let x178 = ig11
+        * (u5 * x83 + u3 * ((u4 + x56 + x172) * pr5 + x5 * (x57 - x59 + x81 + x136))
+            - (u5 + x60 + x82) * pr0 + x53 * x80);
+    let x179 = x38 * x42 + x36 * pr28 + x36 * pr29 - x72 + x73 - x79 - x85 - ic31 * x140
+        - ic33 * x142 - id11 * (x41 - u3 * (x141 + x5 * x146) + x147 * pr0 + x36 * x48)
+        + x163 + x164 + x171 + x178;
+    let x180 = id22 * x145;
+    let x181 = x127 * pr4 - x94 * x130;
+    let x182 = x2 * pr4 + x3 * x94;
+    let x183 = x68 - x69 - x78 - x84 - x158 - x159 - x169 - x176;
+    let pr32 = if22 * x170;
+    let pr42 = ig22 * x177;
+    let x184 = x70 - x71 + x162 + pr32 + pr42;
+    let x185 = x32 * x129 + x34 * x127;
     let pr43 = pr1 * pr14;
-    let pr21 = x103 * pr9;
-    f[0usize] = -(mc * (x1 * x102 - x0 * x100) - md * (2.0 * (x0 * pr43) - x1 * pr21)
-        + me * (x1 * x125 - x0 * x122) + mf * x134 + mg * x134);
-    f[1usize] = fcl + x97 * (x1 * x131 + x0 * x133)
-        + md * (2.0 * (x1 * pr43) + x0 * pr21) + mc * (x1 * x100 + x0 * x102)
-        + me * (x1 * x122 + x0 * x125);
+    let pr21 = x101 * pr9;
+    f[0] = -(mc * (x1 * x100 - x0 * x98) - md * (2.0 * (x0 * pr43) - x1 * pr21)
+        + me * (x1 * x123 - x0 * x120) + mf * x132 + mg * x132);
+    f[1] = fcl + x95 * (x1 * x129 + x0 * x131) + md * (2.0 * (x1 * pr43) + x0 * pr21)
+        + mc * (x1 * x98 + x0 * x100) + me * (x1 * x120 + x0 * x123);
     let pr33 = x2 * x16;
-    let pr35 = x2 * x90;
-    f[2usize] = -(x2
-        * (2.0 * (u4 * rr.powi(2i32) * md * pr8)
-            - x5 * (x46 - x47 - x51 + x145 + x146 + x150) - x4 * x182)
-        + x3 * (x48 + x49 - ic22 * x147 - x183)
-        + mc * (x3 * x20 * x100 + x101 * pr33 - x16 * pr38)
-        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x122 - x90 * pr39 - x124 * pr35)
-        + mf * x135 + mg * x135 + x9 * (x70 - x71 - x161 - x162)
-        + x11 * (x72 - x73 + x165) + x11 * pr32 + x11 * pr42
-        - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x88) - x9 * (x80 + x172)
-        - x9 * (x86 + x179));
+    let pr35 = x2 * x88;
+    f[2] = -(x2
+        * (2.0 * (u4 * rr.powi(2) * md * pr8)
+            - x5 * (x44 - x45 - x49 + x143 + x144 + x148) - x4 * x179)
+        + x3 * (x46 + x47 - ic22 * x145 - x180)
+        + mc * (x3 * x20 * x98 + x99 * pr33 - x16 * pr38)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x120 - x88 * pr39 - x122 * pr35)
+        + mf * x133 + mg * x133 + x9 * (x68 - x69 - x158 - x159)
+        + x11 * (x70 - x71 + x162) + x11 * pr32 + x11 * pr42
+        - fcl * (x0 * (x4 * d4 + x5 * d5) - x1 * x3 * x86) - x9 * (x78 + x169)
+        - x9 * (x84 + x176));
     let pr27 = mc * x20;
     let pr25 = rr * md;
-    f[3usize] = t4 + x0 * x2 * fcl * x88
-        + g * (x3 * (pr27 + pr25) + me * (x3 * x95 + x2 * pr7) + mf * x185 + mg * x185)
-        + x5 * x182 - x101 * pr27 - x2 * (u4.powi(2i32) * pr9 - pr21) * pr25
-        - me * (x110 * pr7 - x95 * x124) - mf * x184 - mg * x184
-        - x4 * (x46 - x47 - x51 + x145 + x146 + x150 - x7 * x189 + x6 * x186);
-    f[4usize] = -(x48 + x49
-        - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
-        - (ic22 + id22) * x147 - mc * (x19 * x100 + x16 * x99)
-        - me * ((x28 - x94) * x122 + x90 * x110) - mf * x190 - mg * x190 + x7 * x186
-        + x6 * x189 + g * (mc * pr33 + me * pr35 + x97 * pr34));
-    f[5usize] = t6 + x183;
-    f[6usize] = t7 - x74 + x75 - x81 - x87 + x166 + x167 + x174 + x181
+    f[3] = t4 + x0 * x2 * fcl * x86
+        + g * (x3 * (pr27 + pr25) + me * (x3 * x93 + x2 * pr7) + mf * x182 + mg * x182)
+        + x5 * x179 - x99 * pr27 - x2 * (u4.powi(2) * pr9 - pr21) * pr25
+        - me * (x108 * pr7 - x93 * x122) - mf * x181 - mg * x181
+        - x4 * (x44 - x45 - x49 + x143 + x144 + x148 - x7 * x184 + x6 * x183);
+    f[4] = -(x46 + x47 - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
+        - (ic22 + id22) * x145 - mc * (x19 * x98 + x16 * x97)
+        - me * ((x28 - x92) * x120 + x88 * x108) - mf * x185 - mg * x185 + x7 * x183
+        + x6 * x184 + g * (mc * pr33 + me * pr35 + x95 * pr34));
+    f[5] = t6 + x180;
+    f[6] = t7 - x72 + x73 - x79 - x85 + x163 + x164 + x171 + x178
         + g * (d3 * (mf * x11 + x11 * mg) + me * x11 * x27)
-        - me * (x7 * (x4 * x27 * x122 + x5 * x27 * x110) - x124 * pr12)
-        - d3 * x97 * (x7 * (x4 * x131 + x5 * x129) - x6 * x132);
-    f[7usize] = -(x187 + x188);
-    f[8usize] = t9 - x188;
+        - me * (x7 * (x4 * x27 * x120 + x5 * x27 * x108) - x122 * pr12)
+        - d3 * x95 * (x7 * (x4 * x129 + x5 * x127) - x6 * x130);
+    f[7] = -(pr32 + pr42);
+    f[8] = t9 - pr42;
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1504,7 +1379,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -1517,65 +1392,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 45];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = x0;
-    b[10usize] = x1;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = x2;
-    b[19usize] = x0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = x0;
-    b[28usize] = x1;
-    b[29usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[30usize] = 0.0;
-    b[31usize] = x16 + rf * x3 * ir0 - x20;
-    b[32usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[9] = x0;
+    // B[1][1]
+    b[10] = x1;
+    // B[1][4]
+    b[13] = rr;
+    // B[1][5]
+    b[14] = rr;
+    // B[2][0]
+    b[18] = x2;
+    // B[2][1]
+    b[19] = x0;
+    // B[3][0]
+    b[27] = x0;
+    // B[3][1]
+    b[28] = x1;
+    // B[3][2]
+    b[29] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[31] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[34usize] = rf * x11 * ir0;
-    b[35usize] = 0.0;
-    b[36usize] = x2;
-    b[37usize] = x0;
-    b[38usize] = x22;
-    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[40usize] = x4 * x22;
-    b[41usize] = 0.0;
-    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = x5 * pr0 * ir0;
-    b[44usize] = 0.0;
+    // B[3][6]
+    b[33] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[34] = rf * x11 * ir0;
+    // B[4][0]
+    b[36] = x2;
+    // B[4][1]
+    b[37] = x0;
+    // B[4][2]
+    b[38] = x22;
+    // B[4][3]
+    b[39] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[40] = x4 * x22;
+    // B[4][6]
+    b[42] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[43] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -1583,24 +1454,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1616,7 +1487,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -1624,86 +1495,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3))
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + u4.powi(2) * (rr - x15 + x5 * x20)
+                + x38 * pr0 - u5 * (d2 * pr0 - x20 * pr1)) + x35 * pr5
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1648 operations.
 #[inline(never)]
@@ -1712,60 +1581,60 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 81usize],
-    f: &mut [f64; 9usize],
-    b: &mut [f64; 45usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 81],
+    f: &mut [f64; 9],
+    b: &mut [f64; 45],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let u9 = u[8usize];
-    let mg = p[28usize];
-    let ig11 = p[29usize];
-    let ig22 = p[30usize];
-    let t9 = r[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let u9 = u[8];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
+    let t9 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1784,7 +1653,7 @@ pub fn state_terms(
     let x11 = pr5 - x8 * pr12;
     let pr57 = x4 * x7;
     let x12 = pr57 + x6 * pr17;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -1793,638 +1662,654 @@ pub fn state_terms(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr3 = d3 * x8;
-    let x19 = pr3;
-    let x20 = d3 * x7;
-    let x21 = u1 * x0;
-    let x22 = u2 * x1;
-    let x23 = u2 * x0;
-    let x24 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
     let pr2 = u5 * x5;
-    let x25 = d2 * pr2;
+    let x24 = d2 * pr2;
     let pr0 = x5 * x8;
     let pr20 = u7 * d3;
-    let x26 = pr0 * pr20;
+    let x25 = pr0 * pr20;
     let pr30 = rf * x12;
-    let x27 = d1 + x20 + x8 * pr30 * ir0;
-    let x28 = x6 * x27;
-    let x29 = x19 - x7 * pr30 * ir0;
-    let x30 = l1 * x5 + l2 * x6;
-    let x31 = l2 * x5;
-    let x32 = l1 * x6;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = x30.powi(2i32);
-    let pr46 = rr.powi(2i32) * md;
-    let x36 = pr46;
+    let x26 = d1 + x19 + x8 * pr30 * ir0;
+    let x27 = x6 * x26;
+    let x28 = pr3 - x7 * pr30 * ir0;
+    let x29 = l1 * x5 + l2 * x6;
+    let x30 = l2 * x5;
+    let x31 = l1 * x6;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x29.powi(2);
+    let pr46 = rr.powi(2) * md;
     let pr18 = x5 * x7;
-    let x37 = l3 * pr18;
-    let x38 = l4 * x6;
-    let x39 = l3 * x9;
-    let x40 = l4 * x5;
-    let x41 = l3 * x6 * x7;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x5 * x43;
+    let x35 = l3 * pr18;
+    let x36 = l4 * x6;
+    let x37 = l3 * x9;
+    let x38 = l4 * x5;
+    let x39 = l3 * x6 * x7;
+    let x40 = u5 * d2;
+    let x41 = d2 + l4;
+    let x42 = d3 + l3;
+    let x43 = x5 * x41;
     let pr1 = u5 * x6;
-    let x46 = d2 * pr1;
-    let x47 = x7 * pr20;
-    let x48 = u7 * pr3;
-    let x49 = d1 + x20;
-    let x50 = x6 * x49;
-    let x51 = x18 - x50;
-    let x52 = x5 * x49;
-    let x53 = x15 + x52;
+    let x44 = d2 * pr1;
+    let x45 = x7 * pr20;
+    let x46 = u7 * pr3;
+    let x47 = d1 + x19;
+    let x48 = x6 * x47;
+    let x49 = x18 - x48;
+    let x50 = x5 * x47;
+    let x51 = x15 + x50;
     let pr9 = x1 * x4;
-    let x54 = x0 * x51 - x53 * pr9;
+    let x52 = x0 * x49 - x51 * pr9;
     let pr8 = x0 * x4;
-    let x55 = x1 * x51 + x53 * pr8;
-    let x56 = x53.powi(2i32);
-    let x57 = x51.powi(2i32) + x56;
+    let x53 = x1 * x49 + x51 * pr8;
+    let x54 = x51.powi(2);
+    let x55 = x49.powi(2) + x54;
     let pr14 = u3 * x4;
-    let x58 = pr14;
     let pr6 = u3 * x3;
-    let x59 = x5 * pr6;
+    let x56 = x5 * pr6;
     let pr10 = u4 * x6;
-    let x60 = pr10;
     let pr7 = u4 * x5;
-    let x61 = x6 * pr6 - pr7;
-    let x62 = x59 + x60;
-    let x63 = u5 + x58;
-    let x64 = x6 * x61 + x5 * x62;
-    let x65 = u5 * x62;
-    let x66 = u5 * x61;
-    let x67 = ic31 * x62 - ic11 * x61;
-    let x68 = ic33 * x62 - ic31 * x61;
-    let x69 = x63 * x68;
-    let pr48 = ic22 * x63;
-    let x70 = x62 * pr48;
-    let x71 = x62 * x67;
-    let x72 = x61 * x68;
-    let x73 = ic31 * x6;
-    let x74 = ic31 * x5;
-    let x75 = u5 + u6 + x58;
-    let pr49 = id22 * x75;
-    let x76 = x62 * pr49;
-    let x77 = id22 * x4;
+    let x57 = x6 * pr6 - pr7;
+    let x58 = x56 + pr10;
+    let x59 = u5 + pr14;
+    let x60 = x6 * x57 + x5 * x58;
+    let x61 = u5 * x58;
+    let x62 = u5 * x57;
+    let x63 = ic31 * x58 - ic11 * x57;
+    let x64 = ic33 * x58 - ic31 * x57;
+    let x65 = x59 * x64;
+    let pr48 = ic22 * x59;
+    let x66 = x58 * pr48;
+    let x67 = x58 * x63;
+    let x68 = x57 * x64;
+    let x69 = ic31 * x6;
+    let x70 = ic31 * x5;
+    let x71 = u5 + u6 + pr14;
+    let pr49 = id22 * x71;
+    let x72 = x58 * pr49;
+    let x73 = id22 * x4;
     let pr39 = u3 * x12;
-    let x78 = pr39;
-    let x79 = u4 * pr0;
-    let x80 = u5 * x7;
-    let x81 = u3 * x10 + x7 * pr7 + u5 * x8;
-    let x82 = x78 - x79 + x80;
-    let x83 = u7 + x59 + x60;
-    let x84 = x6 * x83;
-    let x85 = x9 * x81;
-    let x86 = x11 * x82;
+    let x74 = u4 * pr0;
+    let x75 = u5 * x7;
+    let x76 = u3 * x10 + x7 * pr7 + u5 * x8;
+    let x77 = pr39 - x74 + x75;
+    let x78 = u7 + x56 + pr10;
+    let x79 = x6 * x78;
+    let x80 = x9 * x76;
+    let x81 = x11 * x77;
     let pr11 = x4 * x5;
-    let x87 = x83 * pr11;
-    let x88 = x8 * x81;
-    let x89 = x7 * x82;
-    let x90 = x5 * x83;
-    let x91 = x7 * x81;
-    let x92 = x91 - x8 * x82;
-    let x93 = u7 * x81;
-    let x94 = ie11 * x81 + ie31 * x83;
-    let x95 = ie31 * x81 + ie33 * x83;
-    let x96 = x82 * x95;
-    let pr50 = ie22 * x82;
-    let x97 = x83 * pr50;
-    let x98 = x83 * x94;
-    let x99 = x81 * x95;
-    let x100 = x81 * pr50;
-    let x101 = x82 * x94;
-    let x102 = ie11 * x10;
+    let x82 = x78 * pr11;
+    let x83 = x8 * x76;
+    let x84 = x7 * x77;
+    let x85 = x5 * x78;
+    let x86 = x7 * x76;
+    let x87 = x86 - x8 * x77;
+    let x88 = u7 * x76;
+    let x89 = ie11 * x76 + ie31 * x78;
+    let x90 = ie31 * x76 + ie33 * x78;
+    let x91 = x77 * x90;
+    let pr50 = ie22 * x77;
+    let x92 = x78 * pr50;
+    let x93 = x78 * x89;
+    let x94 = x76 * x90;
+    let x95 = x76 * pr50;
+    let x96 = x77 * x89;
+    let x97 = ie11 * x10;
     let pr22 = x3 * x5;
-    let x103 = ie31 * pr22;
-    let x104 = ie31 * x10;
-    let x105 = ie33 * pr22;
-    let x106 = ie11 * pr18;
-    let x107 = ie31 * x6;
-    let x108 = ie31 * pr18;
-    let x109 = u8 + x78 - x79 + x80;
-    let x110 = x11 * x109;
-    let x111 = x7 * x109;
-    let x112 = x91 - x8 * x109;
-    let pr52 = if22 * x109;
-    let x113 = x83 * pr52;
-    let x114 = x81 * pr52;
+    let x98 = ie31 * pr22;
+    let x99 = ie31 * x10;
+    let x100 = ie33 * pr22;
+    let x101 = ie11 * pr18;
+    let x102 = ie31 * x6;
+    let x103 = ie31 * pr18;
+    let x104 = u8 + pr39 - x74 + x75;
+    let x105 = x11 * x104;
+    let x106 = x7 * x104;
+    let x107 = x86 - x8 * x104;
+    let pr52 = if22 * x104;
+    let x108 = x78 * pr52;
+    let x109 = x76 * pr52;
     let pr51 = if22 * x12;
-    let x115 = pr51;
-    let x116 = u8 + u9 + x78 - x79 + x80;
-    let x117 = x11 * x116;
-    let x118 = x7 * x116;
-    let x119 = x91 - x8 * x116;
-    let pr70 = ig22 * x116;
-    let x120 = x83 * pr70;
-    let x121 = x81 * pr70;
+    let x110 = u8 + u9 + pr39 - x74 + x75;
+    let x111 = x11 * x110;
+    let x112 = x7 * x110;
+    let x113 = x86 - x8 * x110;
+    let pr70 = ig22 * x110;
+    let x114 = x78 * pr70;
+    let x115 = x76 * pr70;
     let pr67 = x12 * ig22;
-    let x122 = pr67;
-    let x123 = -(ig22 * pr0);
-    let x124 = x7 * ig22;
-    let x125 = rr - x5 * d5 + x6 * d4;
-    let x126 = mc + md + me + mf + mg;
-    let x127 = x115 + x122;
-    let x128 = if22 + ig22;
-    let pr4 = x8 * x44;
-    let x129 = x44 * pr5 - pr4 * pr12;
-    let x130 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr19 = x7 * x44;
-    let x131 = d1 + pr19;
-    let x132 = x6 * x43 + x5 * x131;
-    let x133 = rr + x17 - x18;
-    let x134 = x4 * x133;
-    let x135 = x16 + x134;
-    let x136 = x0 * x135 + x1 * x53;
+    let x116 = -(ig22 * pr0);
+    let x117 = x7 * ig22;
+    let x118 = rr - x5 * d5 + x6 * d4;
+    let x119 = mc + md + me + mf + mg;
+    let x120 = pr51 + pr67;
+    let x121 = if22 + ig22;
+    let pr4 = x8 * x42;
+    let x122 = x42 * pr5 - pr4 * pr12;
+    let x123 = x16 + x37 + x4 * (rr + x17 - x43);
+    let pr19 = x7 * x42;
+    let x124 = d1 + pr19;
+    let x125 = x6 * x41 + x5 * x124;
+    let x126 = rr + x17 - x18;
+    let x127 = x4 * x126;
+    let x128 = x16 + x127;
+    let x129 = x0 * x128 + x1 * x51;
     let pr21 = rr * md;
-    let x137 = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8) + me * (x0 * x130 + x1 * x132)
-        + mf * x136 + mg * x136);
-    let x138 = x6 * x131;
-    let x139 = rr - x45 + x138;
-    let x140 = x4 * pr4 - x3 * x139;
-    let x141 = rr - x18 + x50;
-    let x142 = x4 * pr3 - x3 * x141;
-    let pr32 = mc * x34;
-    let x143 = pr32 + pr21;
-    let x144 = mf + mg;
-    let pr71 = x142 * x144;
-    let pr47 = me * x140;
-    let x145 = x1 * pr71 + x1 * pr47 - x1 * x3 * x143;
-    let x146 = x45 - x138;
-    let x147 = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
-        + me * (x0 * x146 - x132 * pr9);
+    let x130 = -(pr8 * pr21 + mc * (x1 * x29 + x33 * pr8) + me * (x0 * x123 + x1 * x125)
+        + mf * x129 + mg * x129);
+    let x131 = x6 * x124;
+    let x132 = rr - x43 + x131;
+    let x133 = x4 * pr4 - x3 * x132;
+    let x134 = rr - x18 + x48;
+    let x135 = x4 * pr3 - x3 * x134;
+    let pr32 = mc * x33;
+    let x136 = pr32 + pr21;
+    let x137 = mf + mg;
+    let pr71 = x135 * x137;
+    let pr47 = me * x133;
+    let x138 = x1 * pr71 + x1 * pr47 - x1 * x3 * x136;
+    let x139 = x43 - x131;
+    let x140 = mc * (x0 * x32 - x29 * pr9) + mf * x52 + mg * x52
+        + me * (x0 * x139 - x125 * pr9);
     let pr54 = x0 * pr0;
-    let pr16 = d3 * x144;
-    let x148 = -(me * (x44 * pr54 + x1 * x129) + (pr54 + x1 * x11) * pr16);
-    let x149 = x0 * x53 - x1 * x135;
-    let x150 = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9) - me * (x0 * x132 - x1 * x130)
-        - mf * x149 - mg * x149);
+    let pr16 = d3 * x137;
+    let x141 = -(me * (x42 * pr54 + x1 * x122) + (pr54 + x1 * x11) * pr16);
+    let x142 = x0 * x51 - x1 * x128;
+    let x143 = -(pr9 * pr21 - mc * (x0 * x29 - x33 * pr9) - me * (x0 * x125 - x1 * x123)
+        - mf * x142 - mg * x142);
     let pr53 = x0 * x3;
-    let x151 = x143 * pr53 - x0 * pr47 - x0 * pr71;
-    let x152 = mc * (x1 * x33 + x30 * pr8) + mf * x55 + mg * x55
-        + me * (x1 * x146 + x132 * pr8);
+    let x144 = x136 * pr53 - x0 * pr47 - x0 * pr71;
+    let x145 = mc * (x1 * x32 + x29 * pr8) + mf * x53 + mg * x53
+        + me * (x1 * x139 + x125 * pr8);
     let pr55 = x1 * pr0;
-    let x153 = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 - x0 * x129);
-    let x154 = x132.powi(2i32);
-    let x155 = x56 + x135.powi(2i32);
-    let x156 = x3 * (x73 - ic33 * x5);
-    let x157 = x74 - ic11 * x6;
-    let x158 = if11 + ig11;
-    let pr34 = x3 * x53;
-    let pr60 = x4 * x53;
-    let x159 = x141 * pr34 - pr3 * pr60;
-    let x160 = x102 + x103 + if11 * x10 + x10 * ig11;
-    let x161 = ie22 * x12 + x115 + x122;
-    let pr33 = x3 * x30;
+    let x146 = (x0 * x11 - pr55) * pr16 - me * (x42 * pr55 - x0 * x122);
+    let x147 = x125.powi(2);
+    let x148 = x54 + x128.powi(2);
+    let x149 = x3 * (x69 - ic33 * x5);
+    let x150 = x70 - ic11 * x6;
+    let x151 = if11 + ig11;
+    let pr34 = x3 * x51;
+    let pr60 = x4 * x51;
+    let x152 = x134 * pr34 - pr3 * pr60;
+    let x153 = x97 + x98 + if11 * x10 + x10 * ig11;
+    let x154 = ie22 * x12 + pr51 + pr67;
+    let pr33 = x3 * x29;
     let pr56 = x3 * x6;
-    let pr35 = x3 * x132;
-    let pr61 = x4 * x132;
-    let x162 = pr32 * pr33 + x5 * (x3 * x157 + x7 * x160 + x158 * pr56 - x8 * x161)
-        + x6 * (x104 + x105 - x156) + me * (x139 * pr35 - pr4 * pr61) + mf * x159
-        + mg * x159;
-    let x163 = x4 * x53.powi(2i32) - x51 * x135;
-    let x164 = ic22 + id22;
-    let pr59 = x4 * x33;
-    let x165 = x7 * x161 + x8 * x160 + x4 * x164
-        + mc * (x4 * x30.powi(2i32) - x34 * pr59)
-        + me * (x4 * x132.powi(2i32) - x130 * x146) + mf * x163 + mg * x163;
-    let x166 = ie33 + if11 + ig11;
-    let pr36 = x5 * x44;
-    let pr38 = x44 * x132;
-    let x167 = x104 + x166 * pr22 + (x8 * (x5 * x135 - x53 * pr12) + x53 * pr5) * pr16
-        + me * (x8 * (x130 * pr36 - pr12 * pr38) + pr5 * pr38);
-    let x168 = d3.powi(2i32) * x8.powi(2i32) + x141.powi(2i32);
-    let x169 = ie22 + if22 + ig22;
-    let x170 = x8
-        * (x106 + x107 - d3 * (mf * x53 + mg * x53)
-            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x132 * pr4;
-    let pr64 = x6 * x8.powi(2i32);
-    let x171 = x108 + x6 * x166 + (d3 * pr64 + x7 * x141) * pr16
-        + me * (x139 * pr19 + x44.powi(2i32) * pr64);
-    let x172 = -(x128 * pr0);
-    let x173 = ie31 * x8 - me * x8 * (x146 * pr36 + x6 * pr38)
-        - x144 * (x5 * x51 + x6 * x53) * pr3;
-    let x174 = x7 * x128;
+    let pr35 = x3 * x125;
+    let pr61 = x4 * x125;
+    let x155 = pr32 * pr33 + x5 * (x3 * x150 + x7 * x153 + x151 * pr56 - x8 * x154)
+        + x6 * (x99 + x100 - x149) + me * (x132 * pr35 - pr4 * pr61) + mf * x152
+        + mg * x152;
+    let x156 = x4 * x51.powi(2) - x49 * x128;
+    let x157 = ic22 + id22;
+    let pr59 = x4 * x32;
+    let x158 = x7 * x154 + x8 * x153 + x4 * x157 + mc * (x4 * x29.powi(2) - x33 * pr59)
+        + me * (x4 * x125.powi(2) - x123 * x139) + mf * x156 + mg * x156;
+    let x159 = ie33 + if11 + ig11;
+    let pr36 = x5 * x42;
+    let pr38 = x42 * x125;
+    let x160 = x99 + x159 * pr22 + (x8 * (x5 * x128 - x51 * pr12) + x51 * pr5) * pr16
+        + me * (x8 * (x123 * pr36 - pr12 * pr38) + pr5 * pr38);
+    let x161 = d3.powi(2) * x8.powi(2) + x134.powi(2);
+    let x162 = ie22 + if22 + ig22;
+    let x163 = x8
+        * (x101 + x102 - d3 * (mf * x51 + mg * x51)
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x125 * pr4;
+    let pr64 = x6 * x8.powi(2);
+    let x164 = x103 + x6 * x159 + (d3 * pr64 + x7 * x134) * pr16
+        + me * (x132 * pr19 + x42.powi(2) * pr64);
+    let x165 = -(x121 * pr0);
+    let x166 = ie31 * x8 - me * x8 * (x139 * pr36 + x6 * pr38)
+        - x137 * (x5 * x49 + x6 * x51) * pr3;
+    let x167 = x7 * x121;
     let pr31 = rr * x4;
-    let x175 = u3 * (pr31 - pr59) - 2.0 * (u5 * x33);
-    let x176 = u4.powi(2i32) * x34 + x175 * pr14 - u5.powi(2i32) * x33;
+    let x168 = u3 * (pr31 - pr59) - 2.0 * (u5 * x32);
+    let x169 = u4.powi(2) * x33 + x168 * pr14 - u5.powi(2) * x32;
     let pr28 = u5 * x4;
     let pr15 = u4 * x3;
     let pr24 = u4 * rr;
-    let x177 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr15 + x3 * (pr24 + u4 * x34))
-        + u5.powi(2i32) * x30;
-    let x178 = 2.0 * (u4 * u5 * x30) - x175 * pr6;
-    let pr62 = x4 * x176;
-    let x179 = pr62 - x3 * x178;
-    let x180 = u3.powi(2i32) + u4.powi(2i32);
-    let x181 = rr - x18 - x40 + x41 + x50;
-    let x182 = pr20 + u7 * x44;
-    let x183 = u5 * x51;
+    let x170 = u3 * (u3 * x29 + 2.0 * (x29 * pr28) - x32 * pr15 + x3 * (pr24 + u4 * x33))
+        + u5.powi(2) * x29;
+    let x171 = 2.0 * (u4 * u5 * x29) - x168 * pr6;
+    let pr62 = x4 * x169;
+    let x172 = pr62 - x3 * x171;
+    let x173 = u3.powi(2) + u4.powi(2);
+    let x174 = rr - x18 - x38 + x39 + x48;
+    let x175 = pr20 + u7 * x42;
+    let x176 = u5 * x49;
     let pr42 = u7 * l3;
-    let x184 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x134)
-        - x43 * pr2 + x131 * pr1 + x182 * pr0 - x183;
-    let x185 = u5 * x43 - 2.0 * (u7 * pr4);
-    let x186 = u5.powi(2i32) * x131 + u7.powi(2i32) * pr19;
-    let x187 = u4 * (u4 * x181 + 2.0 * (u7 * pr19)) + x6 * x186 + x184 * pr14
-        - x185 * pr2;
-    let x188 = u7 * x6;
-    let x189 = u4 + x188;
-    let x190 = x7 * pr2;
-    let x191 = x190 - x8 * x189;
-    let x192 = x4 * x191;
-    let x193 = u7 + x60;
-    let x194 = x193 * pr5;
-    let x195 = x192 + x194;
-    let x196 = x43 * pr1;
-    let x197 = x131 * pr2;
-    let x198 = x133 * pr15;
-    let x199 = (x14 + x15) * pr28;
-    let x200 = d3 * x195;
+    let x177 = pr0 * pr42 - u5 * (x38 - x39) + u3 * (x16 + x37 - l4 * pr11 + x127)
+        - x41 * pr2 + x124 * pr1 + x175 * pr0 - x176;
+    let x178 = u5 * x41 - 2.0 * (u7 * pr4);
+    let x179 = u5.powi(2) * x124 + u7.powi(2) * pr19;
+    let x180 = u4 * (u4 * x174 + 2.0 * (u7 * pr19)) + x6 * x179 + x177 * pr14
+        - x178 * pr2;
+    let x181 = u7 * x6;
+    let x182 = u4 + x181;
+    let x183 = x7 * pr2;
+    let x184 = x183 - x8 * x182;
+    let x185 = x4 * x184;
+    let x186 = u7 + pr10;
+    let x187 = x186 * pr5;
+    let x188 = x185 + x187;
+    let x189 = x41 * pr1;
+    let x190 = x124 * pr2;
+    let x191 = x126 * pr15;
+    let x192 = (x14 + x15) * pr28;
+    let x193 = d3 * x188;
     let pr25 = u4 * x4;
     let pr43 = u7 * x11;
-    let x201 = u3
-        * (l3 * x195 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x181 * pr15 - pr4 * pr25 + x4 * (x196 + x197) + x198 + x199 + x200
-            + x44 * pr43) + x5 * x186 + x185 * pr1;
-    let x202 = u5 * x53;
+    let x194 = u3
+        * (l3 * x188 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x35 + x36 + x50)
+            + x174 * pr15 - pr4 * pr25 + x4 * (x189 + x190) + x191 + x192 + x193
+            + x42 * pr43) + x5 * x179 + x178 * pr1;
+    let x195 = u5 * x51;
     let pr63 = x6 * x8;
-    let x203 = x184 * pr6 + u7.powi(2i32) * pr4
+    let x196 = x177 * pr6 + u7.powi(2) * pr4
         + u4
-            * (pr42 * pr63 + u4 * pr4 - x196 - x197 - u5 * (x37 + x38) - x202
-                + x182 * pr63);
-    let x204 = x4 * x187 + x3 * x203;
-    let x205 = x25 - 2.0 * x26 + x183 - u3 * x135 - x49 * pr1;
-    let x206 = x42 - 2.0 * x48;
-    let pr44 = u7.powi(2i32) * d3;
-    let x207 = x7 * pr44 + u5.powi(2i32) * x49;
-    let x208 = u4 * (2.0 * x47 + u4 * x141) + x6 * x207 - x205 * pr14 - x206 * pr2;
-    let x209 = x49 * pr2;
-    let x210 = x5 * x207 + x206 * pr1
+            * (pr42 * pr63 + u4 * pr4 - x189 - x190 - u5 * (x35 + x36) - x195
+                + x175 * pr63);
+    let x197 = x4 * x180 + x3 * x196;
+    let x198 = x24 - 2.0 * x25 + x176 - u3 * x128 - x47 * pr1;
+    let x199 = x40 - 2.0 * x46;
+    let pr44 = u7.powi(2) * d3;
+    let x200 = x7 * pr44 + u5.powi(2) * x47;
+    let x201 = u4 * (2.0 * x45 + u4 * x134) + x6 * x200 - x198 * pr14 - x199 * pr2;
+    let x202 = x47 * pr2;
+    let x203 = x5 * x200 + x199 * pr1
         - u3
-            * (pr3 * pr25 - x198 - x199 - u3 * x53 - x141 * pr15 - x4 * (x46 + x209)
-                - d3 * (x192 + x194 + pr43));
-    let x211 = u4 + 2.0 * x188;
-    let x212 = u7.powi(2i32) * pr3 - u4 * (x46 + x202 + x209 - x211 * pr3) - x205 * pr6;
-    let x213 = x4 * x208 + x3 * x212;
-    let x214 = x1 * x213 - x0 * x210;
-    let x215 = x135 * x210 - x208 * pr60 - x212 * pr34;
-    let x216 = x4 * x64;
-    let x217 = u4 + x6 * x62 - x5 * x61;
+            * (pr3 * pr25 - x191 - x192 - u3 * x51 - x134 * pr15 - x4 * (x44 + x202)
+                - d3 * (x185 + x187 + pr43));
+    let x204 = u4 + 2.0 * x181;
+    let x205 = u7.powi(2) * pr3 - u4 * (x44 + x195 + x202 - x204 * pr3) - x198 * pr6;
+    let x206 = x4 * x201 + x3 * x205;
+    let x207 = x1 * x206 - x0 * x203;
+    let x208 = x128 * x203 - x201 * pr60 - x205 * pr34;
+    let x209 = x4 * x60;
+    let x210 = u4 + x6 * x58 - x5 * x57;
     let pr40 = u5 * x3;
-    let x218 = pr40;
-    let x219 = x3 * x63 - x216 + x218;
-    let x220 = x217 * pr12;
-    let x221 = 2.0 * u5 + x58;
-    let x222 = x65 - u3 * (x5 * x219 - x220) - x221 * pr10;
-    let x223 = x217 * pr11;
-    let x224 = x66 - u3 * (x223 + x6 * x219) + x221 * pr7;
-    let x225 = ic11 * x222;
-    let x226 = ic31 * x224;
-    let x227 = u4 * x64 - x217 * pr6;
-    let x228 = x3 * x75 - x216 + x218;
-    let x229 = 2.0 * u5 + u6 + x58;
-    let x230 = id11 * (x65 - x229 * pr10 + u3 * (x220 - x5 * x228) + x62 * x75);
-    let x231 = x193 * pr57;
-    let x232 = x3 * x191;
-    let x233 = x5 * x92;
-    let x234 = x84 + x233;
-    let x235 = u5 * (2.0 * u7 + x59);
+    let x211 = x3 * x59 - x209 + pr40;
+    let x212 = x210 * pr12;
+    let x213 = 2.0 * u5 + pr14;
+    let x214 = x61 - u3 * (x5 * x211 - x212) - x213 * pr10;
+    let x215 = x210 * pr11;
+    let x216 = x62 - u3 * (x215 + x6 * x211) + x213 * pr7;
+    let x217 = ic11 * x214;
+    let x218 = ic31 * x216;
+    let x219 = u4 * x60 - x210 * pr6;
+    let x220 = x3 * x71 - x209 + pr40;
+    let x221 = 2.0 * u5 + u6 + pr14;
+    let x222 = id11 * (x61 - x221 * pr10 + u3 * (x212 - x5 * x220) + x58 * x71);
+    let x223 = x186 * pr57;
+    let x224 = x3 * x184;
+    let x225 = x5 * x87;
+    let x226 = x79 + x225;
+    let x227 = u5 * (2.0 * u7 + x56);
     let pr23 = u3 * x5;
-    let x236 = x235 - (x85 + x86 - x87) * pr23 - (x88 + x89) * pr10;
-    let x237 = u7 * x5;
-    let x238 = x90 - x6 * x92 + x237;
+    let x228 = x227 - (x80 + x81 - x82) * pr23 - (x83 + x84) * pr10;
+    let x229 = u7 * x5;
+    let x230 = x85 - x6 * x87 + x229;
     let pr27 = u4 * x8;
-    let x239 = u7 * x82 - x7 * x236 - u3 * (x231 - x232 + x9 * x234) + x238 * pr27;
-    let x240 = u5 * x92 + u3 * ((u4 + x84 + x233) * pr11 + x6 * (x85 + x86 - x87 + x218))
-        - (u5 + x88 + x89) * pr7;
-    let x241 = ie31 * x240;
-    let x242 = ie11 * x239;
-    let x243 = u5 * pr0;
-    let x244 = x7 * x189 + x243;
-    let x245 = x3 * x244;
-    let x246 = x193 * pr58;
-    let x247 = x245 - x246;
+    let x231 = u7 * x77 - x7 * x228 - u3 * (x223 - x224 + x9 * x226) + x230 * pr27;
+    let x232 = u5 * x87 + u3 * ((u4 + x79 + x225) * pr11 + x6 * (x80 + x81 - x82 + pr40))
+        - (u5 + x83 + x84) * pr7;
+    let x233 = ie31 * x232;
+    let x234 = ie11 * x231;
+    let x235 = u5 * pr0;
+    let x236 = x7 * x182 + x235;
+    let x237 = x3 * x236;
+    let x238 = x186 * pr58;
+    let x239 = x237 - x238;
     let pr26 = u4 * x7;
-    let x248 = ie22 * (x93 + u3 * (x245 - x246 + x11 * x234) - x238 * pr26 - x8 * x236);
-    let x249 = ie33 * x240;
-    let x250 = ie31 * x239;
-    let x251 = x5 * x112;
-    let x252 = x84 + x251;
-    let x253 = x235 - (x85 - x87 + x110) * pr23 - (x88 + x111) * pr10;
-    let x254 = x90 + x237 - x6 * x112;
-    let x255 = if11
-        * (u7 * x109 - x7 * x253 - u3 * (x231 - x232 + x9 * x252) + x254 * pr27
-            - x83 * x109);
-    let x256 = x93 + u3 * (x245 - x246 + x11 * x252) - x254 * pr26 - x8 * x253;
-    let x257 = if11
-        * (u5 * x112 + u3 * ((u4 + x84 + x251) * pr11 + x6 * (x85 - x87 + x110 + x218))
-            - (u5 + x88 + x111) * pr7 + x81 * x109);
-    let x258 = x5 * x119;
-    let x259 = x84 + x258;
-    let x260 = x235 - (x85 - x87 + x117) * pr23 - (x88 + x118) * pr10;
-    let x261 = x90 + x237 - x6 * x119;
-    let x262 = ig11
-        * (u7 * x116 - x7 * x260 - u3 * (x231 - x232 + x9 * x259) + x261 * pr27
-            - x83 * x116);
-    let x263 = x93 + u3 * (x245 - x246 + x11 * x259) - x261 * pr26 - x8 * x260;
-    let x264 = ig11
-        * (u5 * x119 + u3 * ((u4 + x84 + x258) * pr11 + x6 * (x85 - x87 + x117 + x218))
-            - (u5 + x88 + x118) * pr7 + x81 * x116);
-    let x265 = x63 * x67 + x61 * pr48 + x61 * pr49 - x100 + x101 - x114 - x121
-        - ic31 * x222 - ic33 * x224
-        - id11 * (x66 - u3 * (x223 + x6 * x228) + x229 * pr7 + x61 * x75) + x249 + x250
-        + x257 + x264;
-    let x266 = id22 * x227;
-    let x267 = x208 * pr3 - x141 * x212;
-    let x268 = x3 * pr3 + x4 * x141;
-    let x269 = x96 - x97 - x113 - x120 - x241 - x242 - x255 - x262;
-    let x270 = if22 * x256;
-    let x271 = ig22 * x263;
-    let x272 = x98 - x99 + x248 + x270 + x271;
-    let x273 = x51 * x210 + x53 * x208;
-    let x274 = x4 * ir0 - x7 * x12 * ir0;
-    let x275 = x15 + x5 * x27;
-    let x276 = rr - x18 + x28;
-    let x277 = 2.0 * u7 + x60;
-    let pr41 = u5.powi(2i32) * x6;
+    let x240 = ie22 * (x88 + u3 * (x237 - x238 + x11 * x226) - x230 * pr26 - x8 * x228);
+    let x241 = ie33 * x232;
+    let x242 = ie31 * x231;
+    let x243 = x5 * x107;
+    let x244 = x79 + x243;
+    let x245 = x227 - (x80 - x82 + x105) * pr23 - (x83 + x106) * pr10;
+    let x246 = x85 + x229 - x6 * x107;
+    let x247 = if11
+        * (u7 * x104 - x7 * x245 - u3 * (x223 - x224 + x9 * x244) + x246 * pr27
+            - x78 * x104);
+    let x248 = x88 + u3 * (x237 - x238 + x11 * x244) - x246 * pr26 - x8 * x245;
+    let x249 = if11
+        * (u5 * x107 + u3 * ((u4 + x79 + x243) * pr11 + x6 * (x80 - x82 + x105 + pr40))
+            - (u5 + x83 + x106) * pr7 + x76 * x104);
+    let x250 = x5 * x113;
+    let x251 = x79 + x250;
+    let x252 = x227 - (x80 - x82 + x111) * pr23 - (x83 + x112) * pr10;
+    let x253 = x85 + x229 - x6 * x113;
+    let x254 = ig11
+        * (u7 * x110 - x7 * x252 - u3 * (x223 - x224 + x9 * x251) + x253 * pr27
+            - x78 * x110);
+    let x255 = x88 + u3 * (x237 - x238 + x11 * x251) - x253 * pr26 - x8 * x252;
+    let x256 = ig11
+        * (u5 * x113 + u3 * ((u4 + x79 + x250) * pr11 + x6 * (x80 - x82 + x111 + pr40))
+            - (u5 + x83 + x112) * pr7 + x76 * x110);
+    let x257 = x59 * x63 + x57 * pr48 + x57 * pr49 - x95 + x96 - x109 - x115
+        - ic31 * x214 - ic33 * x216
+        - id11 * (x62 - u3 * (x215 + x6 * x220) + x221 * pr7 + x57 * x71) + x241 + x242
+        + x249 + x256;
+    let x258 = id22 * x219;
+    let x259 = x201 * pr3 - x134 * x205;
+    let x260 = x3 * pr3 + x4 * x134;
+    let x261 = x91 - x92 - x108 - x114 - x233 - x234 - x247 - x254;
+    let x262 = if22 * x248;
+    let x263 = ig22 * x255;
+    let x264 = x93 - x94 + x240 + x262 + x263;
+    let x265 = x49 * x203 + x51 * x201;
+    let x266 = x4 * ir0 - x7 * x12 * ir0;
+    let x267 = x15 + x5 * x26;
+    let x268 = rr - x18 + x27;
+    let x269 = 2.0 * u7 + pr10;
+    let pr41 = u5.powi(2) * x6;
     let pr29 = u7 * x12;
-    let x278 = pr17 * pr41 + u4 * (x4 * (2.0 * x243 + x7 * x211) + x277 * pr17)
+    let x270 = pr17 * pr41 + u4 * (x4 * (2.0 * x235 + x7 * x204) + x269 * pr17)
         - u7 * (2.0 * (pr2 * pr5) - pr29);
-    let x279 = x4 * x244 + x193 * pr17;
-    let pr37 = x12.powi(2i32) * x247;
-    let x280 = x247 * ir0 + pr37 * ir0.powi(3i32);
-    let x281 = rf * (x7 * pr29 * ir0 + x8 * x280);
-    let x282 = x48 - x281;
-    let x283 = x8 * pr29 * ir0;
-    let x284 = x7 * x280;
-    let x285 = x27 * pr2;
-    m[0usize] = x126;
-    m[1usize] = 0.0;
-    m[2usize] = x137;
-    m[3usize] = x145;
-    m[4usize] = x147;
-    m[5usize] = 0.0;
-    m[6usize] = x148;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = 0.0;
-    m[10usize] = x126;
-    m[11usize] = x150;
-    m[12usize] = x151;
-    m[13usize] = x152;
-    m[14usize] = 0.0;
-    m[15usize] = x153;
-    m[16usize] = 0.0;
-    m[17usize] = 0.0;
-    m[18usize] = x137;
-    m[19usize] = x150;
-    m[20usize] = x10 * (x102 + x103) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x3 * (x5 * (x104 + x105 - x156 + x158 * pr22) - x157 * pr56 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x130.powi(2i32) + x154)
-        + mf * x155 + mg * x155;
-    m[21usize] = x162;
-    m[22usize] = x165;
-    m[23usize] = x77;
-    m[24usize] = x167;
-    m[25usize] = x127;
-    m[26usize] = x122;
-    m[27usize] = x145;
-    m[28usize] = x151;
-    m[29usize] = x162;
-    m[30usize] = id11 + mc * x34.powi(2i32) + x36
+    let x271 = x4 * x236 + x186 * pr17;
+    let pr37 = x12.powi(2) * x239;
+    let x272 = x239 * ir0 + pr37 * ir0.powi(3);
+    let x273 = rf * (x7 * pr29 * ir0 + x8 * x272);
+    let x274 = x46 - x273;
+    let x275 = x8 * pr29 * ir0;
+    let x276 = x7 * x272;
+    let x277 = x26 * pr2;
+    *m = [0.0; 81];
+    // M[0][0]
+    m[0] = x119;
+    // M[0][2]
+    m[2] = x130;
+    // M[0][3]
+    m[3] = x138;
+    // M[0][4]
+    m[4] = x140;
+    // M[0][6]
+    m[6] = x141;
+    // M[1][1]
+    m[10] = x119;
+    // M[1][2]
+    m[11] = x143;
+    // M[1][3]
+    m[12] = x144;
+    // M[1][4]
+    m[13] = x145;
+    // M[1][6]
+    m[15] = x146;
+    // M[2][0]
+    m[18] = x130;
+    // M[2][1]
+    m[19] = x143;
+    // M[2][2]
+    m[20] = x10 * (x97 + x98) + ie22 * x12.powi(2) + if11 * x10.powi(2)
+        + if22 * x12.powi(2) + x10.powi(2) * ig11 + x12.powi(2) * ig22
+        + x3 * (x5 * (x99 + x100 - x149 + x151 * pr22) - x150 * pr56 + id11 * x3)
+        + x4.powi(2) * (ic22 + id22 + pr46) + mc * (x34 + x4.powi(2) * x33.powi(2))
+        + me * (x123.powi(2) + x147) + mf * x148 + mg * x148;
+    // M[2][3]
+    m[21] = x155;
+    // M[2][4]
+    m[22] = x158;
+    // M[2][5]
+    m[23] = x73;
+    // M[2][6]
+    m[24] = x160;
+    // M[2][7]
+    m[25] = x120;
+    // M[2][8]
+    m[26] = pr67;
+    // M[3][0]
+    m[27] = x138;
+    // M[3][1]
+    m[28] = x144;
+    // M[3][2]
+    m[29] = x155;
+    // M[3][3]
+    m[30] = id11 + mc * x33.powi(2) + pr46
         + x5
-            * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x169 + x7.powi(2i32) * x158)
-                + x7 * (x106 + x107))
-        + x6 * (x74 + ic33 * x6 + x108 + ie33 * x6 + x6 * x158)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x139.powi(2i32)) + mf * x168
-        + mg * x168;
-    m[31usize] = x170;
-    m[32usize] = 0.0;
-    m[33usize] = x171;
-    m[34usize] = x172;
-    m[35usize] = x123;
-    m[36usize] = x147;
-    m[37usize] = x152;
-    m[38usize] = x165;
-    m[39usize] = x170;
-    m[40usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
-        + x7.powi(2i32) * x169 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x154 + x146.powi(2i32));
-    m[41usize] = id22;
-    m[42usize] = x173;
-    m[43usize] = x174;
-    m[44usize] = x124;
-    m[45usize] = 0.0;
-    m[46usize] = 0.0;
-    m[47usize] = x77;
-    m[48usize] = 0.0;
-    m[49usize] = id22;
-    m[50usize] = id22;
-    m[51usize] = 0.0;
-    m[52usize] = 0.0;
-    m[53usize] = 0.0;
-    m[54usize] = x148;
-    m[55usize] = x153;
-    m[56usize] = x167;
-    m[57usize] = x171;
-    m[58usize] = x173;
-    m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x144;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = x127;
-    m[66usize] = x172;
-    m[67usize] = x174;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = x128;
-    m[71usize] = ig22;
-    m[72usize] = 0.0;
-    m[73usize] = 0.0;
-    m[74usize] = x122;
-    m[75usize] = x123;
-    m[76usize] = x124;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = ig22;
-    m[80usize] = ig22;
+            * (ic11 * x5 + x69 + x5 * (x8.powi(2) * x162 + x7.powi(2) * x151)
+                + x7 * (x101 + x102))
+        + x6 * (x70 + ic33 * x6 + x103 + ie33 * x6 + x6 * x151)
+        + me * (x8.powi(2) * x42.powi(2) + x132.powi(2)) + mf * x161 + mg * x161;
+    // M[3][4]
+    m[31] = x163;
+    // M[3][6]
+    m[33] = x164;
+    // M[3][7]
+    m[34] = x165;
+    // M[3][8]
+    m[35] = x116;
+    // M[4][0]
+    m[36] = x140;
+    // M[4][1]
+    m[37] = x145;
+    // M[4][2]
+    m[38] = x158;
+    // M[4][3]
+    m[39] = x163;
+    // M[4][4]
+    m[40] = ic22 + id22 + mc * (x34 + x32.powi(2)) + mf * x55 + mg * x55
+        + x7.powi(2) * x162 + x8.powi(2) * (ie11 + if11 + ig11)
+        + me * (x147 + x139.powi(2));
+    // M[4][5]
+    m[41] = id22;
+    // M[4][6]
+    m[42] = x166;
+    // M[4][7]
+    m[43] = x167;
+    // M[4][8]
+    m[44] = x117;
+    // M[5][2]
+    m[47] = x73;
+    // M[5][4]
+    m[49] = id22;
+    // M[5][5]
+    m[50] = id22;
+    // M[6][0]
+    m[54] = x141;
+    // M[6][1]
+    m[55] = x146;
+    // M[6][2]
+    m[56] = x160;
+    // M[6][3]
+    m[57] = x164;
+    // M[6][4]
+    m[58] = x166;
+    // M[6][6]
+    m[60] = ie33 + if11 + ig11 + me * x42.powi(2) + d3.powi(2) * x137;
+    // M[7][2]
+    m[65] = x120;
+    // M[7][3]
+    m[66] = x165;
+    // M[7][4]
+    m[67] = x167;
+    // M[7][7]
+    m[70] = x121;
+    // M[7][8]
+    m[71] = ig22;
+    // M[8][2]
+    m[74] = pr67;
+    // M[8][3]
+    m[75] = x116;
+    // M[8][4]
+    m[76] = x117;
+    // M[8][7]
+    m[79] = ig22;
+    // M[8][8]
+    m[80] = ig22;
     let pr72 = pr6 * pr24;
-    let pr45 = rr * x180;
-    f[0usize] = -(mc * (x1 * x179 - x0 * x177) - md * (2.0 * (x0 * pr72) - pr9 * pr45)
-        + me * (x1 * x204 - x0 * x201) + mf * x214 + mg * x214);
-    f[1usize] = fcl + x144 * (x1 * x210 + x0 * x213)
-        + md * (2.0 * (x1 * pr72) + pr8 * pr45) + mc * (x1 * x177 + x0 * x179)
-        + me * (x1 * x201 + x0 * x204);
-    f[2usize] = -(x3
-        * (2.0 * (u4 * pr14 * pr46) - x6 * (x69 - x70 - x76 + x225 + x226 + x230)
-            - x5 * x265) + x4 * (x71 + x72 - ic22 * x227 - x266)
-        + mc * (x4 * x34 * x177 + x178 * pr33 - x30 * pr62)
-        + me * (x130 * x201 - x187 * pr61 - x203 * pr35) + mf * x215 + mg * x215
-        + x10 * (x96 - x97 - x241 - x242) + x12 * (x98 - x99 + x248) + x256 * pr51
-        + x263 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x125 * pr9)
-        - x10 * (x113 + x255) - x10 * (x120 + x262));
-    f[3usize] = t4 + fcl * x125 * pr53
-        + g * (x4 * x143 + me * (x4 * x139 + x3 * pr4) + mf * x268 + mg * x268)
-        + x6 * x265 - x178 * pr32 - x3 * (u4.powi(2i32) * pr31 - x180 * pr31) * pr21
-        - me * (x187 * pr4 - x139 * x203) - mf * x267 - mg * x267
-        - x5 * (x69 - x70 - x76 + x225 + x226 + x230 - x8 * x272 + x7 * x269);
-    f[4usize] = -(x71 + x72
-        - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x164 * x227
-        - mc * (x33 * x177 + x30 * x176) - me * (x146 * x201 + x132 * x187) - mf * x273
-        - mg * x273 + x8 * x269 + x7 * x272 + g * (mc * pr33 + me * pr35 + x144 * pr34));
-    f[5usize] = t6 + x266;
-    f[6usize] = t7 - x100 + x101 - x114 - x121 + x249 + x250 + x257 + x264
-        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
-        - me * (x8 * (x201 * pr36 + x6 * x44 * x187) - x203 * pr19)
-        - (x8 * (x5 * x210 + x6 * x208) - x7 * x212) * pr16;
-    f[7usize] = -(x270 + x271);
-    f[8usize] = t9 - x271;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    let pr45 = rr * x173;
+    f[0] = -(mc * (x1 * x172 - x0 * x170) - md * (2.0 * (x0 * pr72) - pr9 * pr45)
+        + me * (x1 * x197 - x0 * x194) + mf * x207 + mg * x207);
+    f[1] = fcl + x137 * (x1 * x203 + x0 * x206) + md * (2.0 * (x1 * pr72) + pr8 * pr45)
+        + mc * (x1 * x170 + x0 * x172) + me * (x1 * x194 + x0 * x197);
+    f[2] = -(x3
+        * (2.0 * (u4 * pr14 * pr46) - x6 * (x65 - x66 - x72 + x217 + x218 + x222)
+            - x5 * x257) + x4 * (x67 + x68 - ic22 * x219 - x258)
+        + mc * (x4 * x33 * x170 + x171 * pr33 - x29 * pr62)
+        + me * (x123 * x194 - x180 * pr61 - x196 * pr35) + mf * x208 + mg * x208
+        + x10 * (x91 - x92 - x233 - x234) + x12 * (x93 - x94 + x240) + x248 * pr51
+        + x255 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x118 * pr9)
+        - x10 * (x108 + x247) - x10 * (x114 + x254));
+    f[3] = t4 + fcl * x118 * pr53
+        + g * (x4 * x136 + me * (x4 * x132 + x3 * pr4) + mf * x260 + mg * x260)
+        + x6 * x257 - x171 * pr32 - x3 * (u4.powi(2) * pr31 - x173 * pr31) * pr21
+        - me * (x180 * pr4 - x132 * x196) - mf * x259 - mg * x259
+        - x5 * (x65 - x66 - x72 + x217 + x218 + x222 - x8 * x264 + x7 * x261);
+    f[4] = -(x67 + x68 - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8))
+        - x157 * x219 - mc * (x32 * x170 + x29 * x169) - me * (x139 * x194 + x125 * x180)
+        - mf * x265 - mg * x265 + x8 * x261 + x7 * x264
+        + g * (mc * pr33 + me * pr35 + x137 * pr34));
+    f[5] = t6 + x258;
+    f[6] = t7 - x95 + x96 - x109 - x115 + x241 + x242 + x249 + x256
+        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x42)
+        - me * (x8 * (x194 * pr36 + x6 * x42 * x180) - x196 * pr19)
+        - (x8 * (x5 * x203 + x6 * x201) - x7 * x205) * pr16;
+    f[7] = -(x262 + x263);
+    f[8] = t9 - x263;
+    *b = [0.0; 45];
     let pr66 = x11 * x12;
-    b[3usize] = x16 + x134
+    // B[0][3]
+    b[3] = x16 + x127
         - rf
-            * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+            * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr65 = x10 * x12;
-    b[6usize] = d3 * x12
+    // B[0][6]
+    b[6] = d3 * x12
         - rf
-            * (pr65 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr65 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr65 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = x0;
-    b[10usize] = x1;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = x2;
-    b[19usize] = x0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = x0;
-    b[28usize] = x1;
-    b[29usize] = -(x16 - x11 * pr30 * ir0 + x134);
-    b[30usize] = 0.0;
-    b[31usize] = x18 + rf * x3 * ir0 - x28;
-    b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x19 + rf * x274));
-    b[34usize] = rf * x11 * ir0;
-    b[35usize] = 0.0;
-    b[36usize] = x2;
-    b[37usize] = x0;
-    b[38usize] = x275;
-    b[39usize] = -(rf * ir0 + x4 * x29 - x3 * x276);
-    b[40usize] = x4 * x275;
-    b[41usize] = 0.0;
-    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * pr0 * ir0;
-    b[44usize] = 0.0;
-    let pr69 = x12.powi(2i32) * x247.powi(2i32);
-    let pr68 = x12 * x278;
-    bias[0usize] = d3
-        * (pr5 * pr41 + u4 * (x4 * (2.0 * x190 - x8 * x211) + x277 * pr5)
-            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x198 + (2.0 * x14 + 2.0 * x15) * pr28)
+    // B[1][0]
+    b[9] = x0;
+    // B[1][1]
+    b[10] = x1;
+    // B[1][4]
+    b[13] = rr;
+    // B[1][5]
+    b[14] = rr;
+    // B[2][0]
+    b[18] = x2;
+    // B[2][1]
+    b[19] = x0;
+    // B[3][0]
+    b[27] = x0;
+    // B[3][1]
+    b[28] = x1;
+    // B[3][2]
+    b[29] = -(x16 - x11 * pr30 * ir0 + x127);
+    // B[3][4]
+    b[31] = x18 + rf * x3 * ir0 - x27;
+    // B[3][6]
+    b[33] = -(x5 * (pr3 + rf * x266));
+    // B[3][7]
+    b[34] = rf * x11 * ir0;
+    // B[4][0]
+    b[36] = x2;
+    // B[4][1]
+    b[37] = x0;
+    // B[4][2]
+    b[38] = x267;
+    // B[4][3]
+    b[39] = -(rf * ir0 + x4 * x28 - x3 * x268);
+    // B[4][4]
+    b[40] = x4 * x267;
+    // B[4][6]
+    b[42] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[43] = rf * pr0 * ir0;
+    let pr69 = x12.powi(2) * x239.powi(2);
+    let pr68 = x12 * x270;
+    bias[0] = d3
+        * (pr5 * pr41 + u4 * (x4 * (2.0 * x183 - x8 * x204) + x269 * pr5)
+            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x191 + (2.0 * x14 + 2.0 * x15) * pr28)
         + rf
-            * (x247.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
-                - 5.0 * (pr69 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x247.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x247.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
-                + x12.powi(3i32) * x278 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
-    bias[1usize] = u3 * (x23 - x24);
-    bias[2usize] = -(u3 * (x21 + x22));
-    let pr13 = x12 * x247;
-    bias[3usize] = -(pr18 * pr44
+            * (x239.powi(2) * ir0.powi(3) + 3.0 * (pr69 * ir0.powi(5))
+                - 5.0 * (pr69 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x239.powi(2) * ir0.powi(5))
+                - 2.0 * (x239.powi(2) * ir0) - pr68 * ir0.powi(3)
+                + x12.powi(3) * x270 * ir0.powi(3) + 2.0 * (pr68 * ir0));
+    bias[1] = u3 * (x22 - x23);
+    bias[2] = -(u3 * (x20 + x21));
+    let pr13 = x12 * x239;
+    bias[3] = -(pr18 * pr44
         + rf
             * (u7
-                * (x5 * (pr15 * ir0 + x4 * pr13 * ir0.powi(3i32) + x283 - x284)
-                    - x274 * pr1) - u5 * (x3 * pr13 * ir0.powi(3i32) - pr25 * ir0)
-                - u8 * (x11 * pr13 * ir0.powi(3i32) - x279 * ir0)
-                - u3
-                    * (x11 * x247 * ir0 + x11 * pr37 * ir0.powi(3i32)
-                        - x12 * x279 * ir0)) + u5 * (x6 * (x42 - x48) + x285)
-        - x282 * pr1 - u3 * (x23 - x24 - x198 - x199 - x200));
-    bias[4usize] = -(rf
+                * (x5 * (pr15 * ir0 + x4 * pr13 * ir0.powi(3) + x275 - x276)
+                    - x266 * pr1) - u5 * (x3 * pr13 * ir0.powi(3) - pr25 * ir0)
+                - u8 * (x11 * pr13 * ir0.powi(3) - x271 * ir0)
+                - u3 * (x11 * x239 * ir0 + x11 * pr37 * ir0.powi(3) - x12 * x271 * ir0))
+        + u5 * (x6 * (x40 - x46) + x277) - x274 * pr1
+        - u3 * (x22 - x23 - x191 - x192 - x193));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
-                + x6 * pr13 * ir0.powi(3i32) - x12 * x195 * ir0 - x9 * x247 * ir0
-                - x9 * pr37 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0)) + x6 * pr13 * ir0.powi(3)
+                - x12 * x188 * ir0 - x9 * x239 * ir0 - x9 * pr37 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x280)
-                    - u8 * (x5 * pr13 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr13 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x183)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x272)
+                    - u8 * (x5 * pr13 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr13 * ir0.powi(3)) + u3 * (x20 + x21 + x25 - x176)
         + x4
-            * (u4 * (x47 + rf * (x283 - x284)) + u4.powi(2i32) * x276 + x282 * pr2
-                - u5 * (x25 - x27 * pr1)) + x279 * pr20
-        - x3 * (u4 * (x285 + x6 * (x42 - x48 + x281)) + u4 * (x46 + x285 - u4 * x29)));
+            * (u4 * (x45 + rf * (x275 - x276)) + u4.powi(2) * x268 + x274 * pr2
+                - u5 * (x24 - x26 * pr1)) + x271 * pr20
+        - x3 * (u4 * (x277 + x6 * (x40 - x46 + x273)) + u4 * (x44 + x277 - u4 * x28)));
 }
 /// The named outputs of `INFO.outputs` at a state. 567 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u9 = u[8usize];
-    let mg = p[28usize];
-    let ig11 = p[29usize];
-    let ig22 = p[30usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2451,8 +2336,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x18 = l1 * x5;
     let x19 = x17 - x18;
     let x20 = rr - x17 + x18;
-    let x21 = x16.powi(2i32);
-    let x22 = rr.powi(2i32) * md;
+    let x21 = x16.powi(2);
+    let x22 = rr.powi(2) * md;
     let x23 = d2 + l4;
     let x24 = d3 + l3;
     let x25 = x4 * x23;
@@ -2464,8 +2349,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x30 = x0 * x28 - x29 * pr4;
     let pr3 = x0 * x3;
     let x31 = x1 * x28 + x29 * pr3;
-    let x32 = x29.powi(2i32);
-    let x33 = x28.powi(2i32) + x32;
+    let x32 = x29.powi(2);
+    let x33 = x28.powi(2) + x32;
     let x34 = ic31 * x5;
     let x35 = ic31 * x4;
     let x36 = ie11 * x9;
@@ -2502,17 +2387,17 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x59 = mf + mg;
     let x60 = x25 - x53;
     let x61 = x0 * x29 - x1 * x51;
-    let x62 = x50.powi(2i32);
-    let x63 = x32 + x51.powi(2i32);
+    let x62 = x50.powi(2);
+    let x63 = x32 + x51.powi(2);
     let x64 = x2 * (x34 - ic33 * x4);
     let x65 = x35 - ic11 * x5;
     let x66 = if11 + ig11;
     let x67 = x29 * pr22 - x29 * pr15;
     let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
     let x69 = ie22 * x11 + x43 + x44;
-    let x70 = x3 * x29.powi(2i32) - x28 * x51;
+    let x70 = x3 * x29.powi(2) - x28 * x51;
     let x71 = ie33 + if11 + ig11;
-    let x72 = d3.powi(2i32) * x7.powi(2i32) + x56.powi(2i32);
+    let x72 = d3.powi(2) * x7.powi(2) + x56.powi(2);
     let x73 = ie22 + if22 + ig22;
     let x74 = x2 * (x14 - x15);
     let pr14 = u6 * id22;
@@ -2525,24 +2410,23 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr28 = x57 * x59;
     let pr18 = me * x55;
     let pr23 = x2 * x58;
-    let pr25 = x5 * x7.powi(2i32);
+    let pr25 = x5 * x7.powi(2);
     let pr1 = x4 * x7;
     let pr20 = x1 * pr1;
     let pr19 = x0 * pr1;
-    out[0usize] = 0.5 * (u1.powi(2i32) * x45) + 0.5 * (u2.powi(2i32) * x45)
-        + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u9.powi(2i32) * ig22)
+    out[0] = 0.5 * (u1.powi(2) * x45) + 0.5 * (u2.powi(2) * x45)
+        + 0.5 * (u6.powi(2) * id22) + 0.5 * (u9.powi(2) * ig22)
         + u3
             * (x3 * pr14 + u8 * (x43 + x44) + x11 * pr9
                 + 0.5
                     * (u3
-                        * (x9 * (x36 + x37) + ie22 * x11.powi(2i32)
-                            + if11 * x9.powi(2i32) + if22 * x11.powi(2i32)
-                            + x9.powi(2i32) * ig11 + x11.powi(2i32) * ig22
+                        * (x9 * (x36 + x37) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2) + x9.powi(2) * ig11 + x11.powi(2) * ig22
                             + x2
                                 * (x4 * (x38 + x39 - x64 + x66 * pr5) - x65 * pr11
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
-                            + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x48.powi(2i32) + x62) + mf * x63 + mg * x63))
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x22)
+                            + mc * (x21 + x3.powi(2) * x20.powi(2))
+                            + me * (x48.powi(2) + x62) + mf * x63 + mg * x63))
                 + u4
                     * (x2 * x16 * pr16
                         + x4 * (x2 * x65 + x6 * x68 + x66 * pr11 - x7 * x69)
@@ -2550,8 +2434,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         + mf * x67 + mg * x67)
                 + u5
                     * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
-                        + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x50.powi(2i32) - x48 * x60) + mf * x70 + mg * x70)
+                        + mc * (x3 * x16.powi(2) - x3 * x19 * x20)
+                        + me * (x3 * x50.powi(2) - x48 * x60) + mf * x70 + mg * x70)
                 + u7
                     * (x38 + x71 * pr5 + (x7 * (x4 * x51 - x29 * pr12) + x29 * pr6) * pr2
                         + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
@@ -2575,10 +2459,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                             - (ie22 - if11 + if22 - ig11 + ig22) * pr13) - pr7 * pr17)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x21 + x19.powi(2i32)) + mf * x33
-                            + mg * x33 + x6.powi(2i32) * x73
-                            + x7.powi(2i32) * (ie11 + if11 + ig11)
-                            + me * (x62 + x60.powi(2i32))))
+                        * (ic22 + id22 + mc * (x21 + x19.powi(2)) + mf * x33 + mg * x33
+                            + x6.powi(2) * x73 + x7.powi(2) * (ie11 + if11 + ig11)
+                            + me * (x62 + x60.powi(2))))
                 + u7
                     * (ie31 * x7 - (x60 * pr24 + x5 * pr7) * pr17
                         - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
@@ -2587,40 +2470,37 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                 + u2 * (x0 * pr23 - x0 * pr18 - x0 * pr28)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x20.powi(2i32) + x22
+                        * (id11 + mc * x20.powi(2) + x22
                             + x4
                                 * (ic11 * x4 + x34
-                                    + x4 * (x7.powi(2i32) * x73 + x6.powi(2i32) * x66)
+                                    + x4 * (x7.powi(2) * x73 + x6.powi(2) * x66)
                                     + x6 * (x40 + x41))
                             + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x66)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x54.powi(2i32))
-                            + mf * x72 + mg * x72))
+                            + me * (x7.powi(2) * x24.powi(2) + x54.powi(2)) + mf * x72
+                            + mg * x72))
                 + u7
                     * (x42 + x5 * x71 + (d3 * pr25 + x6 * x56) * pr2
-                        + me * (x54 * pr27 + x24.powi(2i32) * pr25)) - pr1 * pr10
+                        + me * (x54 * pr27 + x24.powi(2) * pr25)) - pr1 * pr10
                 - pr1 * pr9)
         + u7
             * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 - x0 * x47))
-                + 0.5
-                    * (u7
-                        * (ie33 + if11 + ig11 + me * x24.powi(2i32)
-                            + d3.powi(2i32) * x59))
+                + 0.5 * (u7 * (ie33 + if11 + ig11 + me * x24.powi(2) + d3.powi(2) * x59))
                 - u1 * (me * (x24 * pr19 + x1 * x47) + (pr19 + x1 * x10) * pr2))
         + u8 * (0.5 * pr10 + pr9);
-    out[1usize] = g * x2 * pr8 + g * x59 * (x12 - d3 * x9 + x74)
-        + mc * g * (x12 - x2 * x19) + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
+    out[1] = g * x2 * pr8 + g * x59 * (x12 - d3 * x9 + x74) + mc * g * (x12 - x2 * x19)
+        + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -2628,23 +2508,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -2656,32 +2536,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 9];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5751 operations.
 #[inline(never)]
@@ -2692,67 +2566,67 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 81usize],
-    du: &mut [f64; 81usize],
-    dr: &mut [f64; 45usize],
+    dq: &mut [f64; 81],
+    du: &mut [f64; 81],
+    dr: &mut [f64; 45],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let u9 = u[8usize];
-    let mg = p[28usize];
-    let ig11 = p[29usize];
-    let ig22 = p[30usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let u9 = u[8];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2762,1913 +2636,1806 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr34 = x2 * x7;
-    let x8 = pr34;
     let pr8 = x3 * x5;
-    let x9 = x6 * pr8;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr8;
+    let x9 = pr34 + x8;
     let pr161 = x3 * x7;
     let pr11 = x2 * x5;
-    let x11 = pr161 - x6 * pr11;
+    let x10 = pr161 - x6 * pr11;
     let pr51 = x2 * x6;
-    let x12 = pr51;
-    let x13 = x7 * pr8;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr8;
+    let x12 = pr51 - x11;
     let pr35 = x3 * x6;
     let pr173 = x7 * pr11;
-    let x15 = pr35 + pr173;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr35 + pr173;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = d1 * x4;
-    let x20 = d2 * x5;
-    let x21 = x19 + x20;
-    let x22 = d3 * x10;
-    let x23 = d3 * x11;
-    let x24 = d1 * x5;
-    let x25 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = d1 * x4;
+    let x17 = d2 * x5;
+    let x18 = x16 + x17;
+    let x19 = d3 * x9;
+    let x20 = d3 * x10;
+    let x21 = d1 * x5;
+    let x22 = d2 * x4;
     let pr6 = d3 * x7;
-    let x26 = pr6;
-    let x27 = d3 * x6;
+    let x23 = d3 * x6;
     let pr30 = rf * x7;
-    let pr180 = x15 * pr30;
-    let x28 = pr180 * ir0;
+    let pr180 = x13 * pr30;
+    let x24 = pr180 * ir0;
     let pr42 = u5 * x4;
-    let x29 = d2 * pr42;
+    let x25 = d2 * pr42;
     let pr0 = x4 * x7;
     let pr84 = u7 * d3;
-    let x30 = pr0 * pr84;
-    let x31 = d1 + x27 + x28;
-    let x32 = x5 * x31;
-    let x33 = d2 * pr8;
-    let x34 = d3 * x14;
-    let x35 = l1 * x4;
-    let x36 = l2 * x5;
-    let x37 = x35 + x36;
-    let x38 = l2 * x4;
-    let x39 = l1 * x5;
-    let x40 = x38 - x39;
-    let x41 = u3 * x37;
-    let x42 = rr - x38 + x39;
-    let x43 = x1 * x4 + x0 * pr8;
+    let x26 = pr0 * pr84;
+    let x27 = d1 + x23 + x24;
+    let x28 = x5 * x27;
+    let x29 = d2 * pr8;
+    let x30 = d3 * x12;
+    let x31 = l1 * x4;
+    let x32 = l2 * x5;
+    let x33 = x31 + x32;
+    let x34 = l2 * x4;
+    let x35 = l1 * x5;
+    let x36 = x34 - x35;
+    let x37 = u3 * x33;
+    let x38 = rr - x34 + x35;
+    let x39 = x1 * x4 + x0 * pr8;
     let pr5 = x3 * x4;
-    let x44 = x0 * x5 + x1 * pr5;
-    let x45 = x1 * x5 - x0 * pr5;
-    let x46 = x1 * x37;
-    let x47 = x0 * x37;
+    let x40 = x0 * x5 + x1 * pr5;
+    let x41 = x1 * x5 - x0 * pr5;
+    let x42 = x1 * x33;
+    let x43 = x0 * x33;
     let pr25 = x1 * x3;
-    let x48 = mc * (x0 * x40 - x37 * pr25);
+    let x44 = mc * (x0 * x36 - x33 * pr25);
     let pr3 = x4 * x6;
-    let x49 = l3 * pr3;
-    let x50 = l4 * x5;
-    let x51 = x49 + x50;
-    let x52 = l3 * x10;
-    let x53 = l4 * pr5;
-    let x54 = l3 * x11;
+    let x45 = l3 * pr3;
+    let x46 = l4 * x5;
+    let x47 = x45 + x46;
+    let x48 = l3 * x9;
+    let x49 = l4 * pr5;
+    let x50 = l3 * x10;
     let pr7 = x2 * x4;
-    let x55 = l4 * pr7;
-    let x56 = l4 * x4;
+    let x51 = l4 * pr7;
+    let x52 = l4 * x4;
     let pr15 = x5 * x6;
-    let x57 = l3 * pr15;
+    let x53 = l3 * pr15;
     let pr123 = u5 * d2;
-    let x58 = pr123;
     let pr128 = u7 * l3;
-    let x59 = pr0 * pr128;
+    let x54 = pr0 * pr128;
     let pr22 = x5 * x7;
-    let x60 = pr22 * pr128;
-    let x61 = d2 + l4;
-    let x62 = d3 + l3;
-    let x63 = x4 * x61;
-    let x64 = x5 * x61;
-    let pr21 = x62 * pr0;
-    let x65 = x0 * pr21;
-    let x66 = x1 * pr21;
+    let x55 = pr22 * pr128;
+    let x56 = d2 + l4;
+    let x57 = d3 + l3;
+    let x58 = x4 * x56;
+    let x59 = x5 * x56;
+    let pr21 = x57 * pr0;
+    let x60 = x0 * pr21;
+    let x61 = x1 * pr21;
     let pr29 = u5 * x5;
-    let x67 = d2 * pr29;
-    let x68 = x6 * pr84;
-    let x69 = u7 * pr6;
-    let x70 = d1 + x27;
+    let x62 = d2 * pr29;
+    let x63 = x6 * pr84;
+    let x64 = u7 * pr6;
+    let x65 = d1 + x23;
     let pr99 = x3 * pr6;
-    let x71 = pr99;
-    let x72 = x5 * x70;
-    let x73 = x25 - x72;
-    let x74 = u7.powi(2i32) * pr6;
-    let x75 = x4 * x70;
-    let x76 = x20 + x75;
-    let pr13 = x3 * x76;
-    let x77 = x0 * x73 - x1 * pr13;
-    let x78 = x1 * x73 + x0 * pr13;
+    let x66 = x5 * x65;
+    let x67 = x22 - x66;
+    let x68 = u7.powi(2) * pr6;
+    let x69 = x4 * x65;
+    let x70 = x17 + x69;
+    let pr13 = x3 * x70;
+    let x71 = x0 * x67 - x1 * pr13;
+    let x72 = x1 * x67 + x0 * pr13;
     let pr10 = u3 * x2;
-    let x79 = x5 * pr10;
+    let x73 = x5 * pr10;
     let pr1 = u3 * x3;
-    let x80 = pr1;
-    let x81 = u3 * pr7;
+    let x74 = u3 * pr7;
     let pr39 = u4 * x4;
-    let x82 = pr39;
     let pr19 = u4 * x5;
-    let x83 = pr19;
-    let x84 = x79 - x82;
-    let x85 = x81 + x83;
-    let x86 = u5 + x80;
-    let x87 = x5 * x85;
-    let x88 = x4 * x84;
-    let x89 = x87 - x88;
-    let pr95 = x2 * x86;
-    let x90 = pr95;
-    let x91 = x5 * x84;
-    let x92 = x4 * x85;
-    let x93 = x91 + x92;
-    let x94 = u5 * x85;
-    let x95 = u5 * x84;
-    let x96 = ic31 * x85;
-    let x97 = ic11 * x84;
-    let x98 = x96 - x97;
-    let x99 = ic33 * x85;
-    let x100 = ic31 * x84;
-    let x101 = x99 - x100;
-    let x102 = u4 * x93;
-    let x103 = x86 * x101;
-    let x104 = x86 * x98;
-    let x105 = ic11 * x4;
+    let x75 = x73 - pr39;
+    let x76 = x74 + pr19;
+    let x77 = u5 + pr1;
+    let x78 = x5 * x76;
+    let x79 = x4 * x75;
+    let x80 = x78 - x79;
+    let pr95 = x2 * x77;
+    let x81 = x5 * x75;
+    let x82 = x4 * x76;
+    let x83 = x81 + x82;
+    let x84 = u5 * x76;
+    let x85 = u5 * x75;
+    let x86 = ic31 * x76;
+    let x87 = ic11 * x75;
+    let x88 = x86 - x87;
+    let x89 = ic33 * x76;
+    let x90 = ic31 * x75;
+    let x91 = x89 - x90;
+    let x92 = u4 * x83;
+    let x93 = x77 * x91;
+    let x94 = x77 * x88;
+    let x95 = ic11 * x4;
     let pr141 = ic31 * x5;
-    let x106 = pr141;
-    let x107 = x105 + x106;
+    let x96 = x95 + pr141;
     let pr140 = ic31 * x4;
-    let x108 = pr140;
-    let x109 = ic33 * x5;
-    let x110 = x108 + x109;
-    let x111 = u5 + u6 + x80;
-    let x112 = x2 * x111;
-    let x113 = u3 * x11;
-    let pr115 = u3 * x15;
-    let x114 = pr115;
-    let x115 = u4 * pr3;
+    let x97 = ic33 * x5;
+    let x98 = pr140 + x97;
+    let x99 = u5 + u6 + pr1;
+    let x100 = x2 * x99;
+    let x101 = u3 * x10;
+    let pr115 = u3 * x13;
+    let x102 = u4 * pr3;
     let pr82 = u4 * pr0;
-    let x116 = pr82;
     let pr124 = u5 * x7;
-    let x117 = pr124;
     let pr61 = u5 * x6;
-    let x118 = pr61;
-    let x119 = x113 + x115 + x117;
-    let x120 = x114 - x116 + x118;
-    let x121 = u7 + x81 + x83;
-    let x122 = x5 * x121;
-    let x123 = x10 * x119;
-    let x124 = x14 * x120;
-    let x125 = x121 * pr5;
-    let x126 = x123 + x124 - x125;
-    let x127 = x11 * x119;
-    let x128 = x15 * x120;
-    let x129 = x121 * pr7;
-    let x130 = x7 * x119;
-    let x131 = x6 * x120;
-    let x132 = x130 + x131;
-    let x133 = x4 * x121;
-    let x134 = x6 * x119;
-    let x135 = x7 * x120;
-    let x136 = x134 - x135;
-    let x137 = u7 * x120;
-    let x138 = u7 * x119;
-    let x139 = ie11 * x119;
-    let x140 = ie31 * x121;
-    let x141 = x139 + x140;
-    let pr144 = ie22 * x120;
-    let x142 = pr144;
-    let pr145 = ie31 * x119;
-    let x143 = pr145;
-    let x144 = ie33 * x121;
-    let x145 = x143 + x144;
-    let x146 = x120 * x145;
-    let x147 = x121 * pr144;
-    let x148 = x121 * x141;
-    let x149 = x119 * x145;
-    let pr91 = ie22 * x119;
-    let x150 = x120 * pr91;
-    let x151 = x120 * x141;
-    let x152 = ie11 * x11;
+    let x103 = x101 + x102 + pr124;
+    let x104 = pr115 - pr82 + pr61;
+    let x105 = u7 + x74 + pr19;
+    let x106 = x5 * x105;
+    let x107 = x9 * x103;
+    let x108 = x12 * x104;
+    let x109 = x105 * pr5;
+    let x110 = x107 + x108 - x109;
+    let x111 = x10 * x103;
+    let x112 = x13 * x104;
+    let x113 = x105 * pr7;
+    let x114 = x7 * x103;
+    let x115 = x6 * x104;
+    let x116 = x114 + x115;
+    let x117 = x4 * x105;
+    let x118 = x6 * x103;
+    let x119 = x7 * x104;
+    let x120 = x118 - x119;
+    let x121 = u7 * x104;
+    let x122 = u7 * x103;
+    let x123 = ie11 * x103;
+    let x124 = ie31 * x105;
+    let x125 = x123 + x124;
+    let pr144 = ie22 * x104;
+    let pr145 = ie31 * x103;
+    let x126 = ie33 * x105;
+    let x127 = pr145 + x126;
+    let x128 = x104 * x127;
+    let x129 = x105 * pr144;
+    let x130 = x105 * x125;
+    let x131 = x103 * x127;
+    let pr91 = ie22 * x103;
+    let x132 = x104 * pr91;
+    let x133 = x104 * x125;
+    let x134 = ie11 * x10;
     let pr93 = ie31 * pr7;
-    let x153 = pr93;
-    let x154 = x152 + x153;
-    let x155 = ie22 * x15;
-    let x156 = ie31 * x11;
-    let x157 = ie33 * pr7;
-    let x158 = x156 + x157;
-    let x159 = ie11 * pr3;
+    let x135 = x134 + pr93;
+    let x136 = ie22 * x13;
+    let x137 = ie31 * x10;
+    let x138 = ie33 * pr7;
+    let x139 = x137 + x138;
+    let x140 = ie11 * pr3;
     let pr92 = ie31 * x5;
-    let x160 = pr92;
-    let x161 = x159 + x160;
-    let x162 = ie31 * pr3;
-    let x163 = ie33 * x5;
-    let x164 = x162 + x163;
-    let x165 = u8 + x114 - x116 + x118;
-    let x166 = x14 * x165;
-    let x167 = x123 - x125 + x166;
-    let x168 = x15 * x165;
-    let x169 = x6 * x165;
-    let x170 = x130 + x169;
-    let x171 = x7 * x165;
-    let x172 = x134 - x171;
-    let x173 = if22 * x165;
-    let pr68 = if22 * x121;
-    let x174 = x165 * pr68;
-    let pr146 = if22 * x119;
-    let x175 = x165 * pr146;
-    let x176 = if11 * x11;
-    let pr50 = if22 * x15;
-    let x177 = pr50;
-    let x178 = u8 + u9 + x114 - x116 + x118;
-    let x179 = x14 * x178;
-    let x180 = x123 - x125 + x179;
-    let x181 = x15 * x178;
-    let x182 = x6 * x178;
-    let x183 = x130 + x182;
-    let x184 = x7 * x178;
-    let x185 = x134 - x184;
-    let x186 = ig11 * x119;
-    let x187 = ig22 * x178;
-    let pr73 = ig22 * x121;
-    let x188 = x178 * pr73;
-    let pr184 = ig22 * x119;
-    let x189 = x178 * pr184;
-    let x190 = x11 * ig11;
-    let pr59 = x15 * ig22;
-    let x191 = pr59;
-    let x192 = x4 * d4 + x5 * d5;
-    let x193 = x4 * d5;
-    let x194 = x5 * d4;
-    let x195 = rr - x193 + x194;
-    let x196 = if22 + ig22;
-    let x197 = pr13;
-    let pr9 = x6 * x62;
+    let x141 = x140 + pr92;
+    let x142 = ie31 * pr3;
+    let x143 = ie33 * x5;
+    let x144 = x142 + x143;
+    let x145 = u8 + pr115 - pr82 + pr61;
+    let x146 = x12 * x145;
+    let x147 = x107 - x109 + x146;
+    let x148 = x13 * x145;
+    let x149 = x6 * x145;
+    let x150 = x114 + x149;
+    let x151 = x7 * x145;
+    let x152 = x118 - x151;
+    let x153 = if22 * x145;
+    let pr68 = if22 * x105;
+    let x154 = x145 * pr68;
+    let pr146 = if22 * x103;
+    let x155 = x145 * pr146;
+    let x156 = if11 * x10;
+    let pr50 = if22 * x13;
+    let x157 = u8 + u9 + pr115 - pr82 + pr61;
+    let x158 = x12 * x157;
+    let x159 = x107 - x109 + x158;
+    let x160 = x13 * x157;
+    let x161 = x6 * x157;
+    let x162 = x114 + x161;
+    let x163 = x7 * x157;
+    let x164 = x118 - x163;
+    let x165 = ig11 * x103;
+    let x166 = ig22 * x157;
+    let pr73 = ig22 * x105;
+    let x167 = x157 * pr73;
+    let pr184 = ig22 * x103;
+    let x168 = x157 * pr184;
+    let x169 = x10 * ig11;
+    let pr59 = x13 * ig22;
+    let x170 = x4 * d4 + x5 * d5;
+    let x171 = x4 * d5;
+    let x172 = x5 * d4;
+    let x173 = rr - x171 + x172;
+    let x174 = if22 + ig22;
+    let pr9 = x6 * x57;
     let pr96 = x2 * pr9;
-    let pr2 = x7 * x62;
-    let x198 = pr96 - pr2 * pr8;
-    let x199 = rr + x24;
-    let x200 = rr + x24 - x63;
-    let x201 = x3 * x200;
-    let x202 = x22 + x52 + x201;
-    let x203 = d1 + pr9;
-    let x204 = x4 * x203;
-    let x205 = x64 + x204;
-    let x206 = x1 * x205;
-    let x207 = rr + x24 - x25;
-    let x208 = x3 * x207;
-    let x209 = x22 + x208;
-    let x210 = x1 * x76;
-    let x211 = x0 * x209 + x210;
+    let pr2 = x7 * x57;
+    let x175 = pr96 - pr2 * pr8;
+    let x176 = rr + x21;
+    let x177 = rr + x21 - x58;
+    let x178 = x3 * x177;
+    let x179 = x19 + x48 + x178;
+    let x180 = d1 + pr9;
+    let x181 = x4 * x180;
+    let x182 = x59 + x181;
+    let x183 = x1 * x182;
+    let x184 = rr + x21 - x22;
+    let x185 = x3 * x184;
+    let x186 = x19 + x185;
+    let x187 = x1 * x70;
+    let x188 = x0 * x186 + x187;
     let pr24 = x0 * x3;
     let pr27 = rr * md;
-    let x212 = pr24 * pr27 + mc * (x46 + x42 * pr24) + me * (x0 * x202 + x206)
-        + mf * x211 + mg * x211;
-    let x213 = x5 * x203;
-    let x214 = rr - x63 + x213;
+    let x189 = pr24 * pr27 + mc * (x42 + x38 * pr24) + me * (x0 * x179 + x183)
+        + mf * x188 + mg * x188;
+    let x190 = x5 * x180;
+    let x191 = rr - x58 + x190;
     let pr98 = x3 * pr2;
-    let x215 = pr98;
-    let pr158 = x2 * x214;
-    let x216 = pr158;
-    let x217 = x215 - x216;
-    let x218 = rr - x25 + x72;
-    let pr159 = x2 * x218;
-    let x219 = pr159;
-    let x220 = x71 - x219;
-    let pr31 = mc * x42;
-    let x221 = pr31 + pr27;
-    let x222 = mf + mg;
-    let pr107 = x220 * x222;
+    let pr158 = x2 * x191;
+    let x192 = pr98 - pr158;
+    let x193 = rr - x22 + x66;
+    let pr159 = x2 * x193;
+    let x194 = pr99 - pr159;
+    let pr31 = mc * x38;
+    let x195 = pr31 + pr27;
+    let x196 = mf + mg;
+    let pr107 = x194 * x196;
     let pr87 = me * x1;
     let pr45 = x1 * x2;
-    let x223 = x1 * pr107 + x217 * pr87 - x221 * pr45;
-    let x224 = x63 - x213;
-    let pr14 = x3 * x205;
-    let x225 = me * (x0 * x224 - x1 * pr14);
-    let x226 = x48 + mf * x77 + mg * x77 + x225;
-    let pr4 = d3 * x222;
-    let x227 = (x0 * pr0 + x1 * x14) * pr4;
-    let x228 = me * (x65 + x1 * x198) + x227;
-    let x229 = x0 * x205;
-    let x230 = x0 * x76;
-    let x231 = x230 - x1 * x209;
-    let x232 = pr25 * pr27 - mc * (x47 - x42 * pr25) - me * (x229 - x1 * x202)
-        - mf * x231 - mg * x231;
+    let x197 = x1 * pr107 + x192 * pr87 - x195 * pr45;
+    let x198 = x58 - x190;
+    let pr14 = x3 * x182;
+    let x199 = me * (x0 * x198 - x1 * pr14);
+    let x200 = x44 + mf * x71 + mg * x71 + x199;
+    let pr4 = d3 * x196;
+    let x201 = (x0 * pr0 + x1 * x12) * pr4;
+    let x202 = me * (x60 + x1 * x175) + x201;
+    let x203 = x0 * x182;
+    let x204 = x0 * x70;
+    let x205 = x204 - x1 * x186;
+    let x206 = pr25 * pr27 - mc * (x43 - x38 * pr25) - me * (x203 - x1 * x179)
+        - mf * x205 - mg * x205;
     let pr33 = x0 * x2;
     let pr86 = me * x0;
-    let x233 = x221 * pr33 - x217 * pr86 - x0 * pr107;
-    let x234 = mc * (x1 * x40 + x37 * pr24) + mf * x78 + mg * x78
-        + me * (x1 * x224 + x0 * pr14);
-    let x235 = (x0 * x14 - x1 * pr0) * pr4;
-    let x236 = x235 - me * (x66 - x0 * x198);
+    let x207 = x195 * pr33 - x192 * pr86 - x0 * pr107;
+    let x208 = mc * (x1 * x36 + x33 * pr24) + mf * x72 + mg * x72
+        + me * (x1 * x198 + x0 * pr14);
+    let x209 = (x0 * x12 - x1 * pr0) * pr4;
+    let x210 = x209 - me * (x61 - x0 * x175);
     let pr139 = ic33 * x4;
-    let x237 = pr139;
-    let x238 = x106 - x237;
-    let x239 = x2 * x238;
+    let x211 = pr141 - pr139;
+    let x212 = x2 * x211;
     let pr138 = ic11 * x5;
-    let x240 = pr138;
-    let x241 = x108 - x240;
-    let x242 = x2 * x241;
-    let x243 = if11 + ig11;
-    let x244 = ie33 + if11 + ig11;
-    let x245 = ie22 - if11 + if22 - ig11 + ig22;
-    let pr137 = mf * x76;
-    let x246 = pr137;
-    let pr183 = mg * x76;
-    let x247 = pr183;
-    let x248 = x5 * x76;
-    let x249 = x3 * x40;
-    let pr125 = u5 * x40;
-    let x250 = u3 * (x18 - x249) - 2.0 * pr125;
-    let x251 = u4.powi(2i32) * x42;
-    let x252 = x250 * pr1;
-    let x253 = u5.powi(2i32) * x40;
-    let x254 = x251 + x252 - x253;
+    let x213 = pr140 - pr138;
+    let x214 = x2 * x213;
+    let x215 = if11 + ig11;
+    let x216 = ie33 + if11 + ig11;
+    let x217 = ie22 - if11 + if22 - ig11 + ig22;
+    let pr137 = mf * x70;
+    let pr183 = mg * x70;
+    let x218 = x5 * x70;
+    let x219 = x3 * x36;
+    let pr125 = u5 * x36;
+    let x220 = u3 * (x15 - x219) - 2.0 * pr125;
+    let x221 = u4.powi(2) * x38;
+    let x222 = x220 * pr1;
+    let x223 = u5.powi(2) * x36;
+    let x224 = x221 + x222 - x223;
     let pr46 = u4 * rr;
-    let x255 = pr46 + u4 * x42;
-    let x256 = u5.powi(2i32) * x37;
-    let pr32 = x3 * x37;
+    let x225 = pr46 + u4 * x38;
+    let x226 = u5.powi(2) * x33;
+    let pr32 = x3 * x33;
     let pr18 = u4 * x2;
-    let x257 = u3 * (x41 + 2.0 * (u5 * pr32) - x40 * pr18 + x2 * x255) + x256;
-    let pr81 = u4 * x37;
-    let x258 = u5 * pr81;
-    let x259 = x250 * pr10;
-    let x260 = 2.0 * x258 - x259;
-    let x261 = x3 * x254 - x2 * x260;
-    let x262 = u4.powi(2i32);
-    let x263 = u3.powi(2i32) + x262;
-    let x264 = rr - x25 - x56 + x57 + x72;
-    let x265 = u4 * x264;
-    let pr43 = u7 * x62;
-    let x266 = pr43;
-    let x267 = u5 * (x56 - x57);
-    let x268 = u5 * x61;
-    let x269 = x61 * pr42;
-    let x270 = x203 * pr29;
-    let x271 = pr84 + x266;
-    let x272 = x271 * pr0;
-    let x273 = u5 * x73;
-    let x274 = x59 - x267 + u3 * (x22 + x52 - x53 + x208) - x269 + x270 + x272 - x273;
-    let x275 = u7 * pr2;
-    let x276 = x268 - 2.0 * x275;
+    let x227 = u3 * (x37 + 2.0 * (u5 * pr32) - x36 * pr18 + x2 * x225) + x226;
+    let pr81 = u4 * x33;
+    let x228 = u5 * pr81;
+    let x229 = x220 * pr10;
+    let x230 = 2.0 * x228 - x229;
+    let x231 = x3 * x224 - x2 * x230;
+    let x232 = u4.powi(2);
+    let x233 = u3.powi(2) + x232;
+    let x234 = rr - x22 - x52 + x53 + x66;
+    let x235 = u4 * x234;
+    let pr43 = u7 * x57;
+    let x236 = u5 * (x52 - x53);
+    let x237 = u5 * x56;
+    let x238 = x56 * pr42;
+    let x239 = x180 * pr29;
+    let x240 = pr84 + pr43;
+    let x241 = x240 * pr0;
+    let x242 = u5 * x67;
+    let x243 = x54 - x236 + u3 * (x19 + x48 - x49 + x185) - x238 + x239 + x241 - x242;
+    let x244 = u7 * pr2;
+    let x245 = x237 - 2.0 * x244;
     let pr129 = u7 * pr9;
-    let x277 = pr129;
-    let x278 = u4 * (x265 + 2.0 * x277);
-    let x279 = u7.powi(2i32) * pr9;
-    let x280 = u5.powi(2i32) * x203 + x279;
-    let x281 = x5 * x280;
-    let x282 = x274 * pr1;
-    let x283 = x276 * pr42;
-    let x284 = x278 + x281 + x282 - x283;
+    let x246 = u4 * (x235 + 2.0 * pr129);
+    let x247 = u7.powi(2) * pr9;
+    let x248 = u5.powi(2) * x180 + x247;
+    let x249 = x5 * x248;
+    let x250 = x243 * pr1;
+    let x251 = x245 * pr42;
+    let x252 = x246 + x249 + x250 - x251;
     let pr85 = u7 * x5;
-    let x285 = pr85;
-    let x286 = u4 + x285;
+    let x253 = u4 + pr85;
     let pr83 = u5 * pr3;
-    let x287 = pr83 - x7 * x286;
-    let x288 = x3 * x287;
-    let x289 = u7 + x83;
-    let x290 = x289 * pr51;
-    let x291 = x288 + x290;
-    let x292 = l3 * x291;
-    let x293 = x20 + x49 + x50 + x75;
+    let x254 = pr83 - x7 * x253;
+    let x255 = x3 * x254;
+    let x256 = u7 + pr19;
+    let x257 = x256 * pr51;
+    let x258 = x255 + x257;
+    let x259 = l3 * x258;
+    let x260 = x17 + x45 + x46 + x69;
     let pr121 = u4 * pr2;
-    let x294 = pr121;
-    let x295 = x61 * pr29;
-    let x296 = x203 * pr42;
-    let x297 = x295 + x296;
-    let x298 = x2 * x207;
-    let x299 = x207 * pr18;
+    let x261 = x56 * pr29;
+    let x262 = x180 * pr42;
+    let x263 = x261 + x262;
+    let x264 = x2 * x184;
+    let x265 = x184 * pr18;
     let pr48 = u5 * x3;
-    let x300 = x21 * pr48;
-    let x301 = d3 * x291;
-    let x302 = x14 * pr43;
-    let x303 = x4 * x280;
-    let x304 = x276 * pr29;
+    let x266 = x18 * pr48;
+    let x267 = d3 * x258;
+    let x268 = x12 * pr43;
+    let x269 = x4 * x248;
+    let x270 = x245 * pr29;
     let pr16 = u4 * x3;
-    let x305 = u3
-        * (x292 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x293 + x264 * pr18 - pr2 * pr16
-            + x3 * x297 + x299 + x300 + x301 + x302) + x303 + x304;
-    let x306 = u5 * x51;
-    let x307 = u5 * x76;
-    let x308 = x271 * pr22;
-    let x309 = x274 * pr10;
-    let x310 = u7.powi(2i32) * pr2;
-    let x311 = u4 * (x60 + x294 - x295 - x296 - x306 - x307 + x308);
-    let x312 = x309 + x310 + x311;
-    let x313 = x3 * x284 + x2 * x312;
-    let x314 = x70 * pr29;
-    let pr78 = u3 * x209;
-    let x315 = x29 - 2.0 * x30 + x273 - pr78 - x314;
-    let x316 = x58 - 2.0 * x69;
-    let x317 = u4 * (2.0 * x68 + u4 * x218);
-    let pr130 = u7.powi(2i32) * x6;
-    let x318 = d3 * pr130 + u5.powi(2i32) * x70;
-    let x319 = x5 * x318;
-    let x320 = x315 * pr1;
-    let x321 = x316 * pr42;
-    let x322 = x317 + x319 - x320 - x321;
-    let x323 = x218 * pr18;
-    let x324 = x70 * pr42;
-    let x325 = x67 + x324;
-    let x326 = u7 * x14;
-    let x327 = d3 * (x288 + x290 + x326);
-    let x328 = x4 * x318;
-    let x329 = x316 * pr29;
-    let x330 = u3 * (pr6 * pr16 - x299 - x300 - u3 * x76 - x323 - x3 * x325 - x327);
-    let x331 = x328 + x329 - x330;
-    let x332 = u4 + 2.0 * x285;
-    let x333 = u4 * (x67 + x307 + x324 - x332 * pr6);
-    let x334 = x315 * pr10;
-    let x335 = x74 - x333 - x334;
-    let x336 = x3 * x322 + x2 * x335;
-    let x337 = x1 * x336 - x0 * x331;
-    let x338 = x3 * x93;
-    let x339 = x90 - x338;
-    let x340 = u4 + x87 - x88;
+    let x271 = u3
+        * (x259 - l4 * (u4 * pr7 - u5 * pr8) + u3 * x260 + x234 * pr18 - pr2 * pr16
+            + x3 * x263 + x265 + x266 + x267 + x268) + x269 + x270;
+    let x272 = u5 * x47;
+    let x273 = u5 * x70;
+    let x274 = x240 * pr22;
+    let x275 = x243 * pr10;
+    let x276 = u7.powi(2) * pr2;
+    let x277 = u4 * (x55 + pr121 - x261 - x262 - x272 - x273 + x274);
+    let x278 = x275 + x276 + x277;
+    let x279 = x3 * x252 + x2 * x278;
+    let x280 = x65 * pr29;
+    let pr78 = u3 * x186;
+    let x281 = x25 - 2.0 * x26 + x242 - pr78 - x280;
+    let x282 = pr123 - 2.0 * x64;
+    let x283 = u4 * (2.0 * x63 + u4 * x193);
+    let pr130 = u7.powi(2) * x6;
+    let x284 = d3 * pr130 + u5.powi(2) * x65;
+    let x285 = x5 * x284;
+    let x286 = x281 * pr1;
+    let x287 = x282 * pr42;
+    let x288 = x283 + x285 - x286 - x287;
+    let x289 = x193 * pr18;
+    let x290 = x65 * pr42;
+    let x291 = x62 + x290;
+    let x292 = u7 * x12;
+    let x293 = d3 * (x255 + x257 + x292);
+    let x294 = x4 * x284;
+    let x295 = x282 * pr29;
+    let x296 = u3 * (pr6 * pr16 - x265 - x266 - u3 * x70 - x289 - x3 * x291 - x293);
+    let x297 = x294 + x295 - x296;
+    let x298 = u4 + 2.0 * pr85;
+    let x299 = u4 * (x62 + x273 + x290 - x298 * pr6);
+    let x300 = x281 * pr10;
+    let x301 = x68 - x299 - x300;
+    let x302 = x3 * x288 + x2 * x301;
+    let x303 = x1 * x302 - x0 * x297;
+    let x304 = x3 * x83;
+    let x305 = pr95 - x304;
+    let x306 = u4 + x78 - x79;
     let pr47 = u5 * x2;
-    let x341 = pr47;
-    let x342 = x90 - x338 + x341;
-    let x343 = x340 * pr8;
-    let x344 = 2.0 * u5 + x80;
-    let x345 = x94 - u3 * (x4 * x342 - x343) - x344 * pr19;
-    let x346 = x340 * pr5;
-    let x347 = x95 - u3 * (x346 + x5 * x342) + x344 * pr39;
-    let x348 = ic11 * x345;
-    let x349 = ic31 * x347;
-    let x350 = x340 * pr10;
-    let x351 = ic31 * x345;
-    let x352 = ic33 * x347;
-    let x353 = x112 - x338;
-    let x354 = x112 - x338 + x341;
-    let x355 = 2.0 * u5 + u6 + x80;
-    let x356 = x289 * pr35;
-    let x357 = x2 * x287;
-    let x358 = x356 - x357;
-    let x359 = x4 * x136;
-    let x360 = x122 + x359;
-    let x361 = x5 * x136;
-    let x362 = x133 - x361;
-    let x363 = u5 * (2.0 * u7 + x81);
+    let x307 = pr95 - x304 + pr47;
+    let x308 = x306 * pr8;
+    let x309 = 2.0 * u5 + pr1;
+    let x310 = x84 - u3 * (x4 * x307 - x308) - x309 * pr19;
+    let x311 = x306 * pr5;
+    let x312 = x85 - u3 * (x311 + x5 * x307) + x309 * pr39;
+    let x313 = ic11 * x310;
+    let x314 = ic31 * x312;
+    let x315 = x306 * pr10;
+    let x316 = ic31 * x310;
+    let x317 = ic33 * x312;
+    let x318 = x100 - x304;
+    let x319 = x100 - x304 + pr47;
+    let x320 = 2.0 * u5 + u6 + pr1;
+    let x321 = x256 * pr35;
+    let x322 = x2 * x254;
+    let x323 = x321 - x322;
+    let x324 = x4 * x120;
+    let x325 = x106 + x324;
+    let x326 = x5 * x120;
+    let x327 = x117 - x326;
+    let x328 = u5 * (2.0 * u7 + x74);
     let pr12 = u3 * x4;
-    let x364 = x363 - x126 * pr12 - x132 * pr19;
-    let x365 = x10 * x360;
-    let x366 = u7 * x4;
-    let x367 = x133 - x361 + x366;
+    let x329 = x328 - x110 * pr12 - x116 * pr19;
+    let x330 = x9 * x325;
+    let x331 = u7 * x4;
+    let x332 = x117 - x326 + x331;
     let pr41 = u4 * x7;
-    let x368 = x137 - x6 * x364 - u3 * (x356 - x357 + x365) + x367 * pr41;
-    let x369 = u4 + x122 + x359;
-    let x370 = x123 + x124 - x125 + x341;
-    let x371 = u5 + x130 + x131;
-    let x372 = u5 * x136 + u3 * (x369 * pr5 + x5 * x370) - x371 * pr39;
-    let x373 = ie31 * x372;
-    let x374 = ie11 * x368;
-    let x375 = x146 - x147 - x373 - x374;
-    let x376 = u5 * pr0;
-    let x377 = x6 * x286 + x376;
-    let x378 = x2 * x377;
-    let x379 = x289 * pr161;
-    let x380 = x14 * x360;
+    let x333 = x121 - x6 * x329 - u3 * (x321 - x322 + x330) + x332 * pr41;
+    let x334 = u4 + x106 + x324;
+    let x335 = x107 + x108 - x109 + pr47;
+    let x336 = u5 + x114 + x115;
+    let x337 = u5 * x120 + u3 * (x334 * pr5 + x5 * x335) - x336 * pr39;
+    let x338 = ie31 * x337;
+    let x339 = ie11 * x333;
+    let x340 = x128 - x129 - x338 - x339;
+    let x341 = u5 * pr0;
+    let x342 = x6 * x253 + x341;
+    let x343 = x2 * x342;
+    let x344 = x256 * pr161;
+    let x345 = x12 * x325;
     let pr40 = u4 * x6;
-    let x381 = x138 + u3 * (x378 - x379 + x380) - x367 * pr40 - x7 * x364;
-    let x382 = ie22 * x381;
-    let x383 = x148 - x149 + x382;
-    let x384 = ie33 * x372;
-    let x385 = ie31 * x368;
-    let x386 = x4 * x172;
-    let x387 = x122 + x386;
-    let x388 = x5 * x172;
-    let x389 = x133 - x388;
-    let x390 = x363 - x167 * pr12 - x170 * pr19;
-    let x391 = x10 * x387;
-    let x392 = x133 + x366 - x388;
-    let x393 = if11
-        * (u7 * x165 - x6 * x390 - u3 * (x356 - x357 + x391) + x392 * pr41
-            - x121 * x165);
-    let x394 = x174 + x393;
-    let x395 = x14 * x387;
-    let x396 = x138 + u3 * (x378 - x379 + x395) - x392 * pr40 - x7 * x390;
-    let x397 = u4 + x122 + x386;
-    let x398 = x123 - x125 + x166 + x341;
-    let x399 = u5 + x130 + x169;
-    let x400 = if11
-        * (u5 * x172 + u3 * (x397 * pr5 + x5 * x398) - x399 * pr39 + x119 * x165);
-    let x401 = x4 * x185;
-    let x402 = x122 + x401;
-    let x403 = x5 * x185;
-    let x404 = x133 - x403;
-    let x405 = x363 - x180 * pr12 - x183 * pr19;
-    let x406 = x10 * x402;
-    let x407 = x133 + x366 - x403;
-    let x408 = ig11
-        * (u7 * x178 - x6 * x405 - u3 * (x356 - x357 + x406) + x407 * pr41
-            - x121 * x178);
-    let x409 = x188 + x408;
-    let x410 = x14 * x402;
-    let x411 = u3 * (x378 - x379 + x410);
-    let x412 = x407 * pr40;
-    let x413 = x7 * x405;
-    let x414 = x138 + x411 - x412 - x413;
-    let x415 = u4 + x122 + x401;
-    let x416 = x123 - x125 + x179 + x341;
-    let x417 = u5 + x130 + x182;
-    let x418 = ig11
-        * (u5 * x185 + u3 * (x415 * pr5 + x5 * x416) - x417 * pr39 + x119 * x178);
-    let x419 = x2 * pr2;
-    let x420 = x3 * x214 + x419;
-    let x421 = x2 * pr6 + x3 * x218;
-    let x422 = if22 * x396;
-    let x423 = x15 * ir0;
-    let x424 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x423;
-    let x425 = x3 * ir0;
-    let pr103 = x6 * x15;
-    let x426 = pr103 * ir0;
-    let pr174 = x10 * x15;
-    let x427 = pr174 * ir0;
-    let x428 = u7 * x11;
-    let x429 = u7 * x15;
-    let x430 = x3 * x377;
-    let x431 = x289 * pr34;
-    let x432 = x430 + x431;
-    let x433 = x230 + x73 * pr25;
-    let x434 = l3 * x14;
-    let x435 = x34 + x434;
-    let x436 = x210 - x73 * pr24;
-    let x437 = u3 * x14;
-    let x438 = ie11 * x10;
-    let x439 = ie31 * pr5;
-    let x440 = x438 - x439;
-    let x441 = ie31 * x10;
-    let x442 = ie33 * pr5;
-    let x443 = x441 - x442;
-    let x444 = if22 * x14;
-    let x445 = x14 * ig22;
-    let x446 = x444 + x445;
-    let x447 = ic33 * x84;
-    let x448 = x96 + x447;
-    let x449 = x86 * x448;
-    let x450 = ic11 * x85;
-    let x451 = x100 + x450;
-    let x452 = x84 * x98;
-    let x453 = x85 * x451;
-    let x454 = x85 * x101;
-    let x455 = x84 * x448;
-    let x456 = pr3 * pr16;
-    let x457 = pr0 * pr16;
-    let x458 = x84 * x141;
-    let x459 = x14 * x119;
-    let x460 = x10 * x120;
-    let x461 = ie31 * x120.powi(2i32);
-    let x462 = x121 * pr91;
-    let pr90 = ie11 * x120;
-    let x463 = x121 * pr90;
-    let x464 = x120 * pr145;
-    let x465 = ie11 * x120.powi(2i32);
-    let x466 = x119 * x141;
-    let x467 = x10 * x165;
-    let x468 = x459 + x467;
-    let x469 = x460 - x467;
-    let x470 = x119 * pr68;
-    let x471 = x130 - x169;
-    let x472 = x10 * x178;
-    let x473 = x459 + x472;
-    let x474 = x460 - x472;
-    let x475 = x119 * pr73;
-    let x476 = if22 * x11;
-    let x477 = x11 * ig22;
-    let x478 = x476 + x477;
-    let pr182 = fcl * x195;
-    let x479 = pr45 * pr182;
-    let x480 = fcl * x192 * pr33;
-    let x481 = ie11 * pr15;
-    let x482 = ie31 * x4;
-    let x483 = ie31 * pr15;
-    let x484 = 2.0 * pr81 + 2.0 * (x40 * pr10);
-    let x485 = 2.0 * x58 - 2.0 * x69;
-    let x486 = pr3 * pr43;
-    let x487 = x89 * pr8;
-    let x488 = x89 * pr5;
-    let x489 = x3 * x101;
-    let x490 = x7 * x11;
-    let x491 = pr103;
-    let x492 = x6 * x11;
-    let pr171 = x7 * x15;
-    let x493 = pr171;
-    let x494 = x492 - x493;
-    let x495 = u5 * x494;
-    let x496 = x15 * x145;
-    let x497 = x120 * x158;
-    let x498 = x141 * pr7;
-    let x499 = x121 * x154;
-    let x500 = x11 * x145;
-    let x501 = x119 * x158;
-    let x502 = x15 * x141;
-    let x503 = x120 * x154;
-    let x504 = x86 * x110;
-    let pr66 = ic22 * x86;
-    let x505 = x5 * pr66;
-    let x506 = x91 + x92 - 2.0 * pr10;
-    let x507 = ic22 * x506;
-    let x508 = x5 * x98;
-    let x509 = x85 * x107;
-    let x510 = x84 * x110;
-    let x511 = x4 * x101;
-    let pr67 = id22 * x111;
-    let x512 = x5 * pr67;
-    let x513 = x120 * x164;
-    let x514 = x145 * pr0;
-    let x515 = u7 * pr3;
+    let x346 = x122 + u3 * (x343 - x344 + x345) - x332 * pr40 - x7 * x329;
+    let x347 = ie22 * x346;
+    let x348 = x130 - x131 + x347;
+    let x349 = ie33 * x337;
+    let x350 = ie31 * x333;
+    let x351 = x4 * x152;
+    let x352 = x106 + x351;
+    let x353 = x5 * x152;
+    let x354 = x117 - x353;
+    let x355 = x328 - x147 * pr12 - x150 * pr19;
+    let x356 = x9 * x352;
+    let x357 = x117 + x331 - x353;
+    let x358 = if11
+        * (u7 * x145 - x6 * x355 - u3 * (x321 - x322 + x356) + x357 * pr41
+            - x105 * x145);
+    let x359 = x154 + x358;
+    let x360 = x12 * x352;
+    let x361 = x122 + u3 * (x343 - x344 + x360) - x357 * pr40 - x7 * x355;
+    let x362 = u4 + x106 + x351;
+    let x363 = x107 - x109 + x146 + pr47;
+    let x364 = u5 + x114 + x149;
+    let x365 = if11
+        * (u5 * x152 + u3 * (x362 * pr5 + x5 * x363) - x364 * pr39 + x103 * x145);
+    let x366 = x4 * x164;
+    let x367 = x106 + x366;
+    let x368 = x5 * x164;
+    let x369 = x117 - x368;
+    let x370 = x328 - x159 * pr12 - x162 * pr19;
+    let x371 = x9 * x367;
+    let x372 = x117 + x331 - x368;
+    let x373 = ig11
+        * (u7 * x157 - x6 * x370 - u3 * (x321 - x322 + x371) + x372 * pr41
+            - x105 * x157);
+    let x374 = x167 + x373;
+    let x375 = x12 * x367;
+    let x376 = u3 * (x343 - x344 + x375);
+    let x377 = x372 * pr40;
+    let x378 = x7 * x370;
+    let x379 = x122 + x376 - x377 - x378;
+    let x380 = u4 + x106 + x366;
+    let x381 = x107 - x109 + x158 + pr47;
+    let x382 = u5 + x114 + x161;
+    let x383 = ig11
+        * (u5 * x164 + u3 * (x380 * pr5 + x5 * x381) - x382 * pr39 + x103 * x157);
+    let x384 = x2 * pr2;
+    let x385 = x3 * x191 + x384;
+    let x386 = x2 * pr6 + x3 * x193;
+    let x387 = if22 * x361;
+    let x388 = x13 * ir0;
+    let x389 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x388;
+    let x390 = x3 * ir0;
+    let pr103 = x6 * x13;
+    let x391 = pr103 * ir0;
+    let pr174 = x9 * x13;
+    let x392 = pr174 * ir0;
+    let x393 = u7 * x10;
+    let x394 = u7 * x13;
+    let x395 = x3 * x342;
+    let x396 = x256 * pr34;
+    let x397 = x395 + x396;
+    let x398 = x204 + x67 * pr25;
+    let x399 = l3 * x12;
+    let x400 = x30 + x399;
+    let x401 = x187 - x67 * pr24;
+    let x402 = u3 * x12;
+    let x403 = ie11 * x9;
+    let x404 = ie31 * pr5;
+    let x405 = x403 - x404;
+    let x406 = ie31 * x9;
+    let x407 = ie33 * pr5;
+    let x408 = x406 - x407;
+    let x409 = if22 * x12;
+    let x410 = x12 * ig22;
+    let x411 = x409 + x410;
+    let x412 = ic33 * x75;
+    let x413 = x86 + x412;
+    let x414 = x77 * x413;
+    let x415 = ic11 * x76;
+    let x416 = x90 + x415;
+    let x417 = x75 * x88;
+    let x418 = x76 * x416;
+    let x419 = x76 * x91;
+    let x420 = x75 * x413;
+    let x421 = pr3 * pr16;
+    let x422 = pr0 * pr16;
+    let x423 = x75 * x125;
+    let x424 = x12 * x103;
+    let x425 = x9 * x104;
+    let x426 = ie31 * x104.powi(2);
+    let x427 = x105 * pr91;
+    let pr90 = ie11 * x104;
+    let x428 = x105 * pr90;
+    let x429 = x104 * pr145;
+    let x430 = ie11 * x104.powi(2);
+    let x431 = x103 * x125;
+    let x432 = x9 * x145;
+    let x433 = x424 + x432;
+    let x434 = x425 - x432;
+    let x435 = x103 * pr68;
+    let x436 = x114 - x149;
+    let x437 = x9 * x157;
+    let x438 = x424 + x437;
+    let x439 = x425 - x437;
+    let x440 = x103 * pr73;
+    let x441 = if22 * x10;
+    let x442 = x10 * ig22;
+    let x443 = x441 + x442;
+    let pr182 = fcl * x173;
+    let x444 = pr45 * pr182;
+    let x445 = fcl * x170 * pr33;
+    let x446 = ie11 * pr15;
+    let x447 = ie31 * x4;
+    let x448 = ie31 * pr15;
+    let x449 = 2.0 * pr81 + 2.0 * (x36 * pr10);
+    let x450 = 2.0 * pr123 - 2.0 * x64;
+    let x451 = pr3 * pr43;
+    let x452 = x80 * pr8;
+    let x453 = x80 * pr5;
+    let x454 = x3 * x91;
+    let x455 = x7 * x10;
+    let x456 = x6 * x10;
+    let pr171 = x7 * x13;
+    let x457 = x456 - pr171;
+    let x458 = u5 * x457;
+    let x459 = x13 * x127;
+    let x460 = x104 * x139;
+    let x461 = x125 * pr7;
+    let x462 = x105 * x135;
+    let x463 = x10 * x127;
+    let x464 = x103 * x139;
+    let x465 = x13 * x125;
+    let x466 = x104 * x135;
+    let x467 = x77 * x98;
+    let pr66 = ic22 * x77;
+    let x468 = x5 * pr66;
+    let x469 = x81 + x82 - 2.0 * pr10;
+    let x470 = ic22 * x469;
+    let x471 = x5 * x88;
+    let x472 = x76 * x96;
+    let x473 = x75 * x98;
+    let x474 = x4 * x91;
+    let pr67 = id22 * x99;
+    let x475 = x5 * pr67;
+    let x476 = x104 * x144;
+    let x477 = x127 * pr0;
+    let x478 = u7 * pr3;
     let pr127 = u5 * pr22;
-    let x516 = pr127;
-    let x517 = x5 * x141;
-    let x518 = x121 * x161;
-    let x519 = x145 * pr3;
-    let x520 = x119 * x164;
-    let x521 = x120 * x161;
-    let x522 = ic22 * x85;
-    let x523 = id22 * x85;
-    let x524 = x7 * x10;
-    let x525 = x6 * x14;
-    let x526 = x524 + x525;
-    let x527 = x6.powi(2i32);
-    let x528 = x6 * pr68;
-    let x529 = ie33 * x120;
-    let x530 = ie33 * x119;
-    let x531 = if11 * x165;
-    let x532 = ig11 * x178;
-    let x533 = pr68;
-    let x534 = pr146;
-    let x535 = pr73;
-    let x536 = pr184;
-    let pr142 = id22 * x89;
-    let x537 = x2 * pr142;
-    let pr143 = id22 * x506;
-    let x538 = pr143;
-    let x539 = u8 + u9;
-    let pr94 = x2 * x40;
-    let x540 = pr94;
-    let x541 = rr * x2 - x540;
-    let x542 = x15.powi(2i32) * ir0;
-    let x543 = lam_3 + lam_5;
-    let x544 = lam_2 + lam_4;
-    let pr80 = u3.powi(2i32) * x3;
-    let x545 = x541 * pr80;
-    let pr187 = x37 * pr47;
-    let x546 = x40 * pr16 + 2.0 * pr187 - x3 * x255;
-    let pr79 = u3.powi(2i32) * x2;
-    let x547 = x541 * pr79;
-    let x548 = x252 - x547;
-    let x549 = x2 * (x251 - x253 + x547) + x3 * (2.0 * x258 + x545);
-    let x550 = x23 + x54 + x55 - x298;
-    let x551 = x550 * pr80;
-    let x552 = x309 - x551;
-    let x553 = x207 * pr16;
-    let x554 = x21 * pr47;
-    let x555 = l3 * x358 - l4 * (u4 * pr5 + u5 * pr11) + x264 * pr16 + pr2 * pr18
-        - x2 * x297 + x553 + d3 * x358 + x15 * pr43 - x554;
-    let x556 = x550 * pr79;
-    let x557 = x282 + x556;
-    let x558 = x2 * (x278 + x281 - x283 - x556) - x3 * (x310 + x311 + x551);
-    let x559 = x23 - x298;
-    let x560 = x559 * pr80;
-    let x561 = x334 + x560;
-    let x562 = pr6 * pr18 + x553 - x554 + x218 * pr16 - x2 * x325
-        + d3 * (x356 - x357 + x429);
-    let x563 = x559 * pr79;
-    let x564 = x320 - x563;
-    let x565 = x2 * (x317 + x319 - x321 - x563) - x3 * (x74 - x333 + x560);
+    let x479 = x5 * x125;
+    let x480 = x105 * x141;
+    let x481 = x127 * pr3;
+    let x482 = x103 * x144;
+    let x483 = x104 * x141;
+    let x484 = ic22 * x76;
+    let x485 = id22 * x76;
+    let x486 = x7 * x9;
+    let x487 = x6 * x12;
+    let x488 = x486 + x487;
+    let x489 = x6.powi(2);
+    let x490 = x6 * pr68;
+    let x491 = ie33 * x104;
+    let x492 = ie33 * x103;
+    let x493 = if11 * x145;
+    let x494 = ig11 * x157;
+    let pr142 = id22 * x80;
+    let x495 = x2 * pr142;
+    let pr143 = id22 * x469;
+    let x496 = u8 + u9;
+    let pr94 = x2 * x36;
+    let x497 = rr * x2 - pr94;
+    let x498 = x13.powi(2) * ir0;
+    let x499 = lam_3 + lam_5;
+    let x500 = lam_2 + lam_4;
+    let pr80 = u3.powi(2) * x3;
+    let x501 = x497 * pr80;
+    let pr187 = x33 * pr47;
+    let x502 = x36 * pr16 + 2.0 * pr187 - x3 * x225;
+    let pr79 = u3.powi(2) * x2;
+    let x503 = x497 * pr79;
+    let x504 = x222 - x503;
+    let x505 = x2 * (x221 - x223 + x503) + x3 * (2.0 * x228 + x501);
+    let x506 = x20 + x50 + x51 - x264;
+    let x507 = x506 * pr80;
+    let x508 = x275 - x507;
+    let x509 = x184 * pr16;
+    let x510 = x18 * pr47;
+    let x511 = l3 * x323 - l4 * (u4 * pr5 + u5 * pr11) + x234 * pr16 + pr2 * pr18
+        - x2 * x263 + x509 + d3 * x323 + x13 * pr43 - x510;
+    let x512 = x506 * pr79;
+    let x513 = x250 + x512;
+    let x514 = x2 * (x246 + x249 - x251 - x512) - x3 * (x276 + x277 + x507);
+    let x515 = x20 - x264;
+    let x516 = x515 * pr80;
+    let x517 = x300 + x516;
+    let x518 = pr6 * pr18 + x509 - x510 + x193 * pr16 - x2 * x291
+        + d3 * (x321 - x322 + x394);
+    let x519 = x515 * pr79;
+    let x520 = x286 - x519;
+    let x521 = x2 * (x283 + x285 - x287 - x519) - x3 * (x68 - x299 + x516);
     let pr37 = u3 * x0;
-    let x566 = x1 * x565 + x562 * pr37;
-    let pr192 = x222 * x421;
-    let x567 = x221 * pr25 + x1 * pr192 + x420 * pr87;
-    let pr89 = me * x205;
-    let x568 = mc * x37 + x246 + x247 + pr89;
-    let x569 = pr2 * pr11 + x3 * pr9;
-    let pr179 = x15 * pr4;
-    let x570 = x1 * pr179 + x569 * pr87;
-    let x571 = x23 + x54 - x2 * x200;
-    let pr136 = me * x571;
-    let x572 = x2 * pr31 + x2 * pr27 - pr136 - x222 * x559;
-    let x573 = x37 * pr1;
-    let x574 = 2.0 * (u5 * x37) + x573;
-    let x575 = x256 + u4.powi(2i32) * x37 + x574 * pr1;
-    let pr76 = u3 * x40;
-    let x576 = x253 + u3 * (pr76 + 2.0 * (x37 * pr18) + 2.0 * (x40 * pr48));
-    let x577 = 2.0 * (u4 * pr125) - x574 * pr10;
-    let x578 = x3 * x575 - x2 * x577;
-    let x579 = x3 * x51;
-    let x580 = x60 - x295 - x296 - x306 - x307 + x308 - u3 * (x197 + x579);
-    let x581 = x303 + x304 + u4.powi(2i32) * x293 - x580 * pr1;
-    let x582 = u5 * pr15 + u7 * pr0;
-    let x583 = pr3 * pr18 - x3 * x582;
-    let x584 = u4 * x21;
-    let x585 = u5 * (x24 - x25);
-    let x586 = d3 * x583;
-    let x587 = x281 - x283
+    let x522 = x1 * x521 + x518 * pr37;
+    let pr192 = x196 * x386;
+    let x523 = x195 * pr25 + x1 * pr192 + x385 * pr87;
+    let pr89 = me * x182;
+    let x524 = mc * x33 + pr137 + pr183 + pr89;
+    let x525 = pr2 * pr11 + x3 * pr9;
+    let pr179 = x13 * pr4;
+    let x526 = x1 * pr179 + x525 * pr87;
+    let x527 = x20 + x50 - x2 * x177;
+    let pr136 = me * x527;
+    let x528 = x2 * pr31 + x2 * pr27 - pr136 - x196 * x515;
+    let x529 = x33 * pr1;
+    let x530 = 2.0 * (u5 * x33) + x529;
+    let x531 = x226 + u4.powi(2) * x33 + x530 * pr1;
+    let pr76 = u3 * x36;
+    let x532 = x223 + u3 * (pr76 + 2.0 * (x33 * pr18) + 2.0 * (x36 * pr48));
+    let x533 = 2.0 * (u4 * pr125) - x530 * pr10;
+    let x534 = x3 * x531 - x2 * x533;
+    let x535 = x3 * x47;
+    let x536 = x55 - x261 - x262 - x272 - x273 + x274 - u3 * (pr13 + x535);
+    let x537 = x269 + x270 + u4.powi(2) * x260 - x536 * pr1;
+    let x538 = u5 * pr15 + u7 * pr0;
+    let x539 = pr3 * pr18 - x3 * x538;
+    let x540 = u4 * x18;
+    let x541 = u5 * (x21 - x22);
+    let x542 = d3 * x539;
+    let x543 = x249 - x251
         - u3
-            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x583 + u3 * (x25 + x56 - x57 - x72)
-                + x3 * (x269 - x270) - x3 * (x585 + u7 * pr21) + x586
-                + x2 * (u4 * x293 + x584));
-    let x588 = u4 * (x59 - x267 - x269 + x270 + x272 - x273) - x580 * pr10;
-    let x589 = x2 * x588 + x3 * x581;
-    let x590 = x76 * pr1;
-    let x591 = x67 - 2.0 * (pr6 * pr85) + x307 + x324 + x590;
-    let x592 = u4.powi(2i32) * x76;
-    let x593 = x591 * pr1;
-    let x594 = x328 + x329 + x592 + x593;
-    let pr77 = u3 * x73;
-    let x595 = u3
-        * (pr77 + x586 + x3 * (x29 - x314) - x3 * (x30 + x585) + x2 * (u4 * x76 + x584));
-    let x596 = x319 - x321 - x595;
-    let x597 = x591 * pr10 - u4 * (x29 - 2.0 * x30 + x273 - x314);
-    let x598 = x3 * x594 + x2 * x597;
-    let x599 = x1 * x598 + x0 * x596;
-    let x600 = mc * (x47 + x40 * pr25) + mf * x433 + mg * x433
-        + me * (x229 + x224 * pr25);
+            * (l4 * (u4 * pr11 + u5 * pr5) + l3 * x539 + u3 * (x22 + x52 - x53 - x66)
+                + x3 * (x238 - x239) - x3 * (x541 + u7 * pr21) + x542
+                + x2 * (u4 * x260 + x540));
+    let x544 = u4 * (x54 - x236 - x238 + x239 + x241 - x242) - x536 * pr10;
+    let x545 = x2 * x544 + x3 * x537;
+    let x546 = x70 * pr1;
+    let x547 = x62 - 2.0 * (pr6 * pr85) + x273 + x290 + x546;
+    let x548 = u4.powi(2) * x70;
+    let x549 = x547 * pr1;
+    let x550 = x294 + x295 + x548 + x549;
+    let pr77 = u3 * x67;
+    let x551 = u3
+        * (pr77 + x542 + x3 * (x25 - x280) - x3 * (x26 + x541) + x2 * (u4 * x70 + x540));
+    let x552 = x285 - x287 - x551;
+    let x553 = x547 * pr10 - u4 * (x25 - 2.0 * x26 + x242 - x280);
+    let x554 = x3 * x550 + x2 * x553;
+    let x555 = x1 * x554 + x0 * x552;
+    let x556 = mc * (x43 + x36 * pr25) + mf * x398 + mg * x398
+        + me * (x203 + x198 * pr25);
     let pr56 = x7 * pr4;
-    let x601 = x44 * pr56;
-    let pr151 = x1 * x62;
-    let pr20 = x5 * x62;
+    let x557 = x40 * pr56;
+    let pr151 = x1 * x57;
+    let pr20 = x5 * x57;
     let pr135 = me * x7;
-    let x602 = x601 + (pr5 * pr151 + x0 * pr20) * pr135;
-    let x603 = x515 - x516;
-    let x604 = x486 + l3 * x603 + u3 * x435 - pr2 * pr29 + d3 * x603;
-    let x605 = x310 + u5.powi(2i32) * pr2;
-    let x606 = u4 * (2.0 * x275 + pr2 * pr19) + x5 * x605 - x604 * pr1
+    let x558 = x557 + (pr5 * pr151 + x0 * pr20) * pr135;
+    let x559 = x478 - pr127;
+    let x560 = x451 + l3 * x559 + u3 * x400 - pr2 * pr29 + d3 * x559;
+    let x561 = x276 + u5.powi(2) * pr2;
+    let x562 = u4 * (2.0 * x244 + pr2 * pr19) + x5 * x561 - x560 * pr1
         - 2.0 * (pr43 * pr83);
-    let x607 = u3
-        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x432 + l3 * x432 + pr21 * pr48
-            + x10 * pr43) + x4 * x605 + 2.0 * (pr29 * pr129);
-    let x608 = u7 * pr15;
-    let x609 = x376 + x608;
-    let x610 = x279 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x609 + d3 * x609 + u5 * pr21)
-        + x604 * pr10;
-    let x611 = x3 * x606 - x2 * x610;
-    let x612 = x437 + 2.0 * x515 - 2.0 * x516;
-    let x613 = d3
-        * (x7 * (x5 * (x262 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x563 = u3
+        * (u3 * pr21 + pr11 * pr121 + pr9 * pr16 + d3 * x397 + l3 * x397 + pr21 * pr48
+            + x9 * pr43) + x4 * x561 + 2.0 * (pr29 * pr129);
+    let x564 = u7 * pr15;
+    let x565 = x341 + x564;
+    let x566 = x247 + u4 * (u4 * pr9 + pr9 * pr85 + l3 * x565 + d3 * x565 + u5 * pr21)
+        + x560 * pr10;
+    let x567 = x3 * x562 - x2 * x566;
+    let x568 = x402 + 2.0 * x478 - 2.0 * pr127;
+    let x569 = d3
+        * (x7 * (x5 * (x232 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr83));
-    let pr134 = d3 * x612;
-    let x614 = pr1 * pr134;
-    let x615 = x613 - x614;
-    let x616 = pr48;
-    let x617 = u7 * x10;
-    let x618 = d3
-        * (u3 * (x430 + x431 + (u3 + x616) * pr0 + x617) + u5 * (x376 + 2.0 * x608)
-            + u7.powi(2i32) * pr0) + u4 * d3 * pr115;
-    let x619 = d3 * (u4 * (2.0 * x376 + x6 * x332) + pr130);
-    let x620 = pr10 * pr134;
-    let x621 = x619 + x620;
-    let x622 = x3 * x615 - x2 * x621;
-    let x623 = x1 * x622 - x0 * x618;
+    let pr134 = d3 * x568;
+    let x570 = pr1 * pr134;
+    let x571 = x569 - x570;
+    let x572 = u7 * x9;
+    let x573 = d3
+        * (u3 * (x395 + x396 + (u3 + pr48) * pr0 + x572) + u5 * (x341 + 2.0 * x564)
+            + u7.powi(2) * pr0) + u4 * d3 * pr115;
+    let x574 = d3 * (u4 * (2.0 * x341 + x6 * x298) + pr130);
+    let x575 = pr10 * pr134;
+    let x576 = x574 + x575;
+    let x577 = x3 * x571 - x2 * x576;
+    let x578 = x1 * x577 - x0 * x573;
     let pr65 = me * pr2;
-    let x624 = x601 + x44 * pr65;
-    let x625 = x419 + pr8 * pr9;
-    let pr147 = x0 * x62;
-    let x626 = me * (pr3 * pr147 - x1 * x625) + (x0 * pr3 - x1 * x10) * pr4;
-    let x627 = x235 - me * (x66 - x0 * x435);
+    let x579 = x557 + x40 * pr65;
+    let x580 = x384 + pr8 * pr9;
+    let pr147 = x0 * x57;
+    let x581 = me * (pr3 * pr147 - x1 * x580) + (x0 * pr3 - x1 * x9) * pr4;
+    let x582 = x209 - me * (x61 - x0 * x400);
     let pr38 = u3 * x1;
-    let x628 = x562 * pr38 - x0 * x565;
-    let x629 = x221 * pr24 + x0 * pr192 + x420 * pr86;
-    let x630 = x0 * pr179 + x569 * pr86;
-    let x631 = x0 * x598 - x1 * x596;
-    let x632 = x48 + x225 + x77 * x222;
-    let x633 = mc * (x46 - x40 * pr24) + mf * x436 + mg * x436
-        + me * (x206 - x224 * pr24);
-    let x634 = x45 * pr56;
-    let x635 = x634 + (x1 * pr20 - pr5 * pr147) * pr135;
-    let x636 = x227 + me * (x65 + x1 * x435);
-    let x637 = x634 + x45 * pr65;
-    let x638 = (x1 * pr3 + x0 * x10) * pr4 + me * (pr3 * pr151 + x0 * x625);
-    let x639 = x37 * x260;
-    let x640 = x37 * (x259 + x545);
-    let x641 = x205 * x552;
-    let x642 = x205 * x312;
-    let x643 = x76 * x335;
-    let x644 = x76 * x561;
-    let x645 = x3 * (x643 + x644) - x562 * pr78 - x331 * x559
-        - x2 * (x76 * x322 + x76 * x564);
-    let x646 = x2 * x93;
-    let x647 = u3 - x3 * x86 - x646;
-    let x648 = x89 * pr11;
-    let x649 = x648 - x4 * x647;
-    let x650 = x89 * pr7;
-    let x651 = x5 * x647 + x650;
-    let pr156 = x2 * x85;
-    let x652 = pr156;
-    let x653 = u3 * (x2 * x101 - ic22 * (x652 - x86 * pr5));
-    let x654 = u3 * ic11 * x649;
+    let x583 = x518 * pr38 - x0 * x521;
+    let x584 = x195 * pr24 + x0 * pr192 + x385 * pr86;
+    let x585 = x0 * pr179 + x525 * pr86;
+    let x586 = x0 * x554 - x1 * x552;
+    let x587 = x44 + x199 + x71 * x196;
+    let x588 = mc * (x42 - x36 * pr24) + mf * x401 + mg * x401
+        + me * (x183 - x198 * pr24);
+    let x589 = x41 * pr56;
+    let x590 = x589 + (x1 * pr20 - pr5 * pr147) * pr135;
+    let x591 = x201 + me * (x60 + x1 * x400);
+    let x592 = x589 + x41 * pr65;
+    let x593 = (x1 * pr3 + x0 * x9) * pr4 + me * (pr3 * pr151 + x0 * x580);
+    let x594 = x33 * x230;
+    let x595 = x33 * (x229 + x501);
+    let x596 = x182 * x508;
+    let x597 = x182 * x278;
+    let x598 = x70 * x301;
+    let x599 = x70 * x517;
+    let x600 = x3 * (x598 + x599) - x518 * pr78 - x297 * x515
+        - x2 * (x70 * x288 + x70 * x520);
+    let x601 = x2 * x83;
+    let x602 = u3 - x3 * x77 - x601;
+    let x603 = x80 * pr11;
+    let x604 = x603 - x4 * x602;
+    let x605 = x80 * pr7;
+    let x606 = x5 * x602 + x605;
+    let pr156 = x2 * x76;
+    let x607 = u3 * (x2 * x91 - ic22 * (pr156 - x77 * pr5));
+    let x608 = u3 * ic11 * x604;
     let pr113 = u3 * ic31;
-    let x655 = x651 * pr113;
-    let pr190 = x86 * pr1;
-    let x656 = x238 * pr190;
-    let x657 = ic22 * x89;
-    let x658 = x4 * x98;
-    let x659 = x5 * x101;
-    let x660 = x657 + x658 + x659;
-    let x661 = x85 * x241 * pr1;
-    let x662 = x84 * x238 * pr1;
-    let pr155 = x2 * x84;
-    let x663 = pr155;
-    let x664 = u3 - x3 * x111 - x646;
-    let x665 = x652 - x111 * pr5;
-    let x666 = u3 * (id11 * x665 - id22 * x665);
+    let x609 = x606 * pr113;
+    let pr190 = x77 * pr1;
+    let x610 = x211 * pr190;
+    let x611 = ic22 * x80;
+    let x612 = x4 * x88;
+    let x613 = x5 * x91;
+    let x614 = x611 + x612 + x613;
+    let x615 = x76 * x213 * pr1;
+    let x616 = x75 * x211 * pr1;
+    let pr155 = x2 * x75;
+    let x617 = u3 - x3 * x99 - x601;
+    let x618 = pr156 - x99 * pr5;
+    let x619 = u3 * (id11 * x618 - id22 * x618);
     let pr114 = u3 * id11;
-    let x667 = (x648 - x4 * x664) * pr114;
-    let x668 = x663 - x111 * pr8;
-    let x669 = x6 * x10;
-    let x670 = x7 * x14;
-    let x671 = pr8 - x669 + x670;
-    let x672 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x673 = x669 - x670;
-    let pr97 = x3 * x4.powi(2i32);
-    let x674 = x5 * x673 + pr97;
-    let x675 = x127 + x128 + x129 - x616 - x672;
-    let pr195 = x671 * pr12;
-    let x676 = x10 * pr195;
-    let pr120 = u3 * x674;
-    let pr119 = u3 * x526;
-    let x677 = u4 * (x7 * pr120 - pr15 * pr119);
-    let x678 = u3 * (x288 + x290 - x326 + x675 * pr3 - x11 * x360 - x676) + x677;
-    let pr166 = x4 * x671;
-    let x679 = pr1 * pr166;
-    let pr193 = x526 * pr12;
-    let x680 = u4 * pr193;
-    let x681 = u3 * u5 * x673;
-    let x682 = u3 * (x4 * (x2 * x369 - x679) - x5 * (x127 + x128 + x129 + x616 - x672))
-        - x680 + x681;
-    let pr177 = x14 * x121;
-    let x683 = pr177;
-    let x684 = u3 * (x14 * x145 - ie22 * (x683 - x120 * pr5));
-    let x685 = ie11 * x678;
-    let x686 = ie31 * x682;
-    let pr116 = u3 * x120;
-    let x687 = x443 * pr116;
-    let x688 = x14 * pr195;
-    let x689 = u4 * (pr22 * pr119 + x6 * pr120);
-    let x690 = u3 * (x141 * pr5 + x10 * x145);
-    let x691 = ie22
-        * (u3 * (x430 + x431 - x617 + x675 * pr0 + x15 * x360 + x688) - x689);
-    let x692 = u3 * x121 * x440;
-    let x693 = u3 * x119 * x443;
-    let x694 = ie22 * (x459 + x460);
-    let x695 = x14 * x141;
-    let x696 = ie31 * x678;
-    let x697 = ie33 * x682;
-    let x698 = x440 * pr116;
-    let x699 = x127 + x129 + x168 - x616 - x672;
-    let x700 = x683 - x165 * pr5;
-    let x701 = u3 * (if11 * x700 - if22 * x700);
-    let x702 = if11
-        * (x677 + u3 * (x288 + x290 - x326 - x676 + x699 * pr3 - x11 * x387));
-    let x703 = x689 - u3 * (x430 + x431 - x617 + x688 + x699 * pr0 + x15 * x387);
-    let x704 = if11 * x468;
-    let x705 = if22 * x468;
-    let x706 = if11
-        * (x680 - x681
-            + u3 * (x4 * (x679 - x2 * x397) + x5 * (x127 + x129 + x168 + x616 - x672)));
-    let x707 = x127 + x129 + x181 - x616 - x672;
-    let x708 = x187 - x532;
-    let x709 = u3 * (x708 * pr5 + ig11 * pr177 - x14 * pr73);
-    let x710 = ig11
-        * (x677 + u3 * (x288 + x290 - x326 - x676 + x707 * pr3 - x11 * x402));
-    let x711 = u3 * (x430 + x431 - x617 + x688 + x707 * pr0 + x15 * x402);
-    let x712 = x689 - x711;
-    let x713 = ig11 * x473;
-    let x714 = ig22 * x473;
-    let x715 = ig11
-        * (x680 - x681
-            + u3 * (x4 * (x679 - x2 * x415) + x5 * (x127 + x129 + x181 + x616 - x672)));
-    let x716 = 2.0 * if11 + 2.0 * ig11;
-    let x717 = x441 - x442 + x3 * x238;
-    let pr52 = x2 * x76;
-    let x718 = x218 * pr13 + pr6 * pr52;
-    let x719 = x438 - x439 + if11 * x10 + x10 * ig11;
-    let x720 = x444 + x445 + ie22 * x14;
-    let pr53 = x2 * x205;
-    let x721 = pr31 * pr32 + x4 * (x3 * x241 + x7 * x720 + x243 * pr8 - x6 * x719)
-        + me * (x214 * pr14 + pr2 * pr53) + mf * x718 + mg * x718 - x5 * x717;
-    let x722 = x2 * x76.powi(2i32) + x73 * x559;
-    let x723 = x6 * x720 + x7 * x719 + x2 * (ic22 + id22)
-        + mc * (x2 * x37.powi(2i32) - x42 * pr94)
-        + me * (x2 * x205.powi(2i32) + x224 * x571) + mf * x722 + mg * x722;
-    let x724 = x6 * pr13;
-    let pr106 = x62 * x205;
-    let pr26 = x4 * x62;
-    let x725 = x441 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x571 * pr26))
-        - (x724 + x7 * (x76 * pr11 + x4 * x559)) * pr4 - x244 * pr5;
-    let x726 = x14.powi(2i32) * ir0;
-    let pr178 = x14.powi(2i32) * x15.powi(2i32);
-    let x727 = pr178 * ir0.powi(3i32);
-    let x728 = x14 * ir0;
-    let pr105 = x14 * x15.powi(2i32);
-    let x729 = pr105 * ir0.powi(3i32);
-    let x730 = x728 + x729;
-    let x731 = x649 * pr113 - u3 * ic33 * x651 + x241 * pr190
-        - u3 * (x2 * x98 + ic22 * (x663 - x86 * pr8)) - u3 * (id22 * x668 - id11 * x668)
-        - (x650 + x5 * x664) * pr114 + u3 * (x694 - x695) + x696 - x697 - x698
-        - u3 * (x704 - x705) + x706 - u3 * (x713 - x714) + x715;
-    let x732 = pr142;
-    let pr63 = rr.powi(2i32) * md;
+    let x620 = (x603 - x4 * x617) * pr114;
+    let x621 = pr155 - x99 * pr8;
+    let x622 = x6 * x9;
+    let x623 = x7 * x12;
+    let x624 = pr8 - x622 + x623;
+    let x625 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x626 = x622 - x623;
+    let pr97 = x3 * x4.powi(2);
+    let x627 = x5 * x626 + pr97;
+    let x628 = x111 + x112 + x113 - pr48 - x625;
+    let pr195 = x624 * pr12;
+    let x629 = x9 * pr195;
+    let pr120 = u3 * x627;
+    let pr119 = u3 * x488;
+    let x630 = u4 * (x7 * pr120 - pr15 * pr119);
+    let x631 = u3 * (x255 + x257 - x292 + x628 * pr3 - x10 * x325 - x629) + x630;
+    let pr166 = x4 * x624;
+    let x632 = pr1 * pr166;
+    let pr193 = x488 * pr12;
+    let x633 = u4 * pr193;
+    let x634 = u3 * u5 * x626;
+    let x635 = u3 * (x4 * (x2 * x334 - x632) - x5 * (x111 + x112 + x113 + pr48 - x625))
+        - x633 + x634;
+    let pr177 = x12 * x105;
+    let x636 = u3 * (x12 * x127 - ie22 * (pr177 - x104 * pr5));
+    let x637 = ie11 * x631;
+    let x638 = ie31 * x635;
+    let pr116 = u3 * x104;
+    let x639 = x408 * pr116;
+    let x640 = x12 * pr195;
+    let x641 = u4 * (pr22 * pr119 + x6 * pr120);
+    let x642 = u3 * (x125 * pr5 + x9 * x127);
+    let x643 = ie22
+        * (u3 * (x395 + x396 - x572 + x628 * pr0 + x13 * x325 + x640) - x641);
+    let x644 = u3 * x105 * x405;
+    let x645 = u3 * x103 * x408;
+    let x646 = ie22 * (x424 + x425);
+    let x647 = x12 * x125;
+    let x648 = ie31 * x631;
+    let x649 = ie33 * x635;
+    let x650 = x405 * pr116;
+    let x651 = x111 + x113 + x148 - pr48 - x625;
+    let x652 = pr177 - x145 * pr5;
+    let x653 = u3 * (if11 * x652 - if22 * x652);
+    let x654 = if11
+        * (x630 + u3 * (x255 + x257 - x292 - x629 + x651 * pr3 - x10 * x352));
+    let x655 = x641 - u3 * (x395 + x396 - x572 + x640 + x651 * pr0 + x13 * x352);
+    let x656 = if11 * x433;
+    let x657 = if22 * x433;
+    let x658 = if11
+        * (x633 - x634
+            + u3 * (x4 * (x632 - x2 * x362) + x5 * (x111 + x113 + x148 + pr48 - x625)));
+    let x659 = x111 + x113 + x160 - pr48 - x625;
+    let x660 = x166 - x494;
+    let x661 = u3 * (x660 * pr5 + ig11 * pr177 - x12 * pr73);
+    let x662 = ig11
+        * (x630 + u3 * (x255 + x257 - x292 - x629 + x659 * pr3 - x10 * x367));
+    let x663 = u3 * (x395 + x396 - x572 + x640 + x659 * pr0 + x13 * x367);
+    let x664 = x641 - x663;
+    let x665 = ig11 * x438;
+    let x666 = ig22 * x438;
+    let x667 = ig11
+        * (x633 - x634
+            + u3 * (x4 * (x632 - x2 * x380) + x5 * (x111 + x113 + x160 + pr48 - x625)));
+    let x668 = 2.0 * if11 + 2.0 * ig11;
+    let x669 = x406 - x407 + x3 * x211;
+    let pr52 = x2 * x70;
+    let x670 = x193 * pr13 + pr6 * pr52;
+    let x671 = x403 - x404 + if11 * x9 + x9 * ig11;
+    let x672 = x409 + x410 + ie22 * x12;
+    let pr53 = x2 * x182;
+    let x673 = pr31 * pr32 + x4 * (x3 * x213 + x7 * x672 + x215 * pr8 - x6 * x671)
+        + me * (x191 * pr14 + pr2 * pr53) + mf * x670 + mg * x670 - x5 * x669;
+    let x674 = x2 * x70.powi(2) + x67 * x515;
+    let x675 = x6 * x672 + x7 * x671 + x2 * (ic22 + id22)
+        + mc * (x2 * x33.powi(2) - x38 * pr94) + me * (x2 * x182.powi(2) + x198 * x527)
+        + mf * x674 + mg * x674;
+    let x676 = x6 * pr13;
+    let pr106 = x57 * x182;
+    let pr26 = x4 * x57;
+    let x677 = x406 - me * (pr9 * pr14 + x7 * (pr11 * pr106 + x527 * pr26))
+        - (x676 + x7 * (x70 * pr11 + x4 * x515)) * pr4 - x216 * pr5;
+    let x678 = x12.powi(2) * ir0;
+    let pr178 = x12.powi(2) * x13.powi(2);
+    let x679 = pr178 * ir0.powi(3);
+    let x680 = x12 * ir0;
+    let pr105 = x12 * x13.powi(2);
+    let x681 = pr105 * ir0.powi(3);
+    let x682 = x680 + x681;
+    let x683 = x604 * pr113 - u3 * ic33 * x606 + x213 * pr190
+        - u3 * (x2 * x88 + ic22 * (pr155 - x77 * pr8)) - u3 * (id22 * x621 - id11 * x621)
+        - (x605 + x5 * x617) * pr114 + u3 * (x646 - x647) + x648 - x649 - x650
+        - u3 * (x656 - x657) + x658 - u3 * (x665 - x666) + x667;
+    let pr63 = rr.powi(2) * md;
     let pr122 = u4 * pr63;
-    let x733 = x732 + 2.0 * pr122;
-    let x734 = x40 * x254;
-    let x735 = x37 * x575;
-    let x736 = x224 * x284;
-    let x737 = x205 * x581;
-    let x738 = x76 * x594;
-    let x739 = x73 * x322;
-    let x740 = x331 * pr13 - x209 * x596 - x3 * (x738 + x739)
-        - x2 * (x73 * x335 + x76 * x597);
-    let x741 = ic11 * x347;
-    let x742 = x2 * x582;
-    let x743 = u7 + x81 + x83 - x85;
-    let x744 = x79 - x82 + x134 - x135;
-    let x745 = x4 * x743;
-    let x746 = x5 * x744 - x745;
-    let x747 = x4 * x744;
-    let x748 = x3 * (x122 + x747);
-    let pr28 = x6 * x85;
-    let x749 = x10 * pr28;
-    let pr36 = x7 * x85;
-    let x750 = x14 * pr36;
-    let x751 = x5 * x743;
+    let x684 = pr142 + 2.0 * pr122;
+    let x685 = x36 * x224;
+    let x686 = x33 * x531;
+    let x687 = x198 * x252;
+    let x688 = x182 * x537;
+    let x689 = x70 * x550;
+    let x690 = x67 * x288;
+    let x691 = x297 * pr13 - x186 * x552 - x3 * (x689 + x690)
+        - x2 * (x67 * x301 + x70 * x553);
+    let x692 = ic11 * x312;
+    let x693 = x2 * x538;
+    let x694 = u7 + x74 + pr19 - x76;
+    let x695 = x73 - pr39 + x118 - x119;
+    let x696 = x4 * x694;
+    let x697 = x5 * x695 - x696;
+    let x698 = x4 * x695;
+    let x699 = x3 * (x106 + x698);
+    let pr28 = x6 * x76;
+    let x700 = x9 * pr28;
+    let pr36 = x7 * x76;
+    let x701 = x12 * pr36;
+    let x702 = x5 * x694;
     let pr60 = u3 * x5;
-    let x752 = x95 - x126 * pr60
-        + x4 * (u3 * (x748 - x749 + x750 - x3 * x360) + u4 * x371);
-    let x753 = x285 + x747 + x751;
-    let x754 = u7 * pr36;
-    let x755 = u3 * (x456 + x742 - x10 * x746) + x753 * pr41 - x754 - x6 * x752;
-    let x756 = x94
-        - u3 * (x4 * x370 + x5 * (x748 - x749 + x750) - x3 * (x4 * x746 + x5 * x369))
-        - x371 * pr19;
-    let x757 = ie33 * x84 + ie31 * pr28;
-    let x758 = x121 * pr36;
-    let x759 = ie11 * x755;
-    let x760 = x145 * pr36;
-    let x761 = x120 * x757;
-    let x762 = ie31 * x756;
-    let x763 = ie22 * (x758 - x84 * x120);
-    let x764 = x2 * x603;
-    let x765 = u7 * pr28;
-    let x766 = ie31 * x84 + ie11 * pr28;
-    let x767 = ie22 * (u3 * (x457 - x764 + x14 * x746) + x765 - x753 * pr40 - x7 * x752);
-    let x768 = x121 * x766;
-    let x769 = x145 * pr28;
-    let x770 = x119 * x757;
-    let x771 = x119 * pr36;
-    let x772 = ie31 * x755;
-    let x773 = x120 * x766;
-    let x774 = ie33 * x756;
-    let x775 = x79 - x82 + x134 - x171;
-    let x776 = x745 - x5 * x775;
-    let x777 = x4 * x775;
-    let x778 = x3 * (x122 + x777);
-    let x779 = x95 - x167 * pr60
-        - x4 * (u3 * (x749 - x750 - x778 + x3 * x387) - u4 * x399);
-    let x780 = x285 + x751 + x777;
-    let x781 = x84 * x165;
-    let x782 = if11
-        * (x754 - x758 - u3 * (x456 + x742 + x10 * x776) - x780 * pr41 + x6 * x779
-            + x781);
-    let x783 = if22 * (x758 - x781);
-    let x784 = x765 + u3 * (x457 - x764 - x14 * x776) - x780 * pr40 - x7 * x779;
-    let x785 = u3
-        * (x3 * (x4 * x776 - x5 * x397) + x4 * x398 - x5 * (x749 - x750 - x778));
-    let x786 = x399 * pr19;
-    let x787 = x165 * pr28;
-    let x788 = x79 - x82 + x134 - x184;
-    let x789 = x745 - x5 * x788;
-    let x790 = x4 * x788;
-    let x791 = x3 * (x122 + x790);
-    let x792 = x95 - x180 * pr60
-        - x4 * (u3 * (x749 - x750 - x791 + x3 * x402) - u4 * x417);
-    let x793 = x285 + x751 + x790;
-    let x794 = x84 * x178;
-    let x795 = ig11
-        * (x754 - x758 - u3 * (x456 + x742 + x10 * x789) - x793 * pr41 + x6 * x792
-            + x794);
-    let x796 = ig22 * (x758 - x794);
-    let x797 = u3 * (x457 - x764 - x14 * x789);
-    let x798 = x793 * pr40;
-    let x799 = x7 * x792;
-    let x800 = x765 + x797 - x798 - x799;
-    let x801 = u3
-        * (x3 * (x4 * x789 - x5 * x415) + x4 * x416 - x5 * (x749 - x750 - x791));
-    let x802 = x417 * pr19;
-    let x803 = x178 * pr28;
-    let x804 = 2.0 * (x73 * x76) + 2.0 * (x209 * pr13);
-    let x805 = x2 * x110;
-    let x806 = x2 * x107;
-    let x807 = x2 * x164;
-    let x808 = x2 * (x76.powi(2i32) + x73 * x218) - x73 * pr99;
-    let x809 = x527 - 1.0;
-    let x810 = x2
-        * (mc * (x37.powi(2i32) + x40 * x42) - x5.powi(2i32) * x243
-            - x4.powi(2i32)
-                * (x7.powi(2i32) * (ie22 + if22 + ig22) + if11 * x809 + ig11 * x809))
-        + x4 * (x156 + x157 - x239 - x806 - x161 * pr51)
-        + me * (x2 * (x205.powi(2i32) + x214 * x224) - x224 * pr98) + mf * x808
-        + mg * x808
+    let x703 = x85 - x110 * pr60
+        + x4 * (u3 * (x699 - x700 + x701 - x3 * x325) + u4 * x336);
+    let x704 = pr85 + x698 + x702;
+    let x705 = u7 * pr36;
+    let x706 = u3 * (x421 + x693 - x9 * x697) + x704 * pr41 - x705 - x6 * x703;
+    let x707 = x84
+        - u3 * (x4 * x335 + x5 * (x699 - x700 + x701) - x3 * (x4 * x697 + x5 * x334))
+        - x336 * pr19;
+    let x708 = ie33 * x75 + ie31 * pr28;
+    let x709 = x105 * pr36;
+    let x710 = ie11 * x706;
+    let x711 = x127 * pr36;
+    let x712 = x104 * x708;
+    let x713 = ie31 * x707;
+    let x714 = ie22 * (x709 - x75 * x104);
+    let x715 = x2 * x559;
+    let x716 = u7 * pr28;
+    let x717 = ie31 * x75 + ie11 * pr28;
+    let x718 = ie22 * (u3 * (x422 - x715 + x12 * x697) + x716 - x704 * pr40 - x7 * x703);
+    let x719 = x105 * x717;
+    let x720 = x127 * pr28;
+    let x721 = x103 * x708;
+    let x722 = x103 * pr36;
+    let x723 = ie31 * x706;
+    let x724 = x104 * x717;
+    let x725 = ie33 * x707;
+    let x726 = x73 - pr39 + x118 - x151;
+    let x727 = x696 - x5 * x726;
+    let x728 = x4 * x726;
+    let x729 = x3 * (x106 + x728);
+    let x730 = x85 - x147 * pr60
+        - x4 * (u3 * (x700 - x701 - x729 + x3 * x352) - u4 * x364);
+    let x731 = pr85 + x702 + x728;
+    let x732 = x75 * x145;
+    let x733 = if11
+        * (x705 - x709 - u3 * (x421 + x693 + x9 * x727) - x731 * pr41 + x6 * x730
+            + x732);
+    let x734 = if22 * (x709 - x732);
+    let x735 = x716 + u3 * (x422 - x715 - x12 * x727) - x731 * pr40 - x7 * x730;
+    let x736 = u3
+        * (x3 * (x4 * x727 - x5 * x362) + x4 * x363 - x5 * (x700 - x701 - x729));
+    let x737 = x364 * pr19;
+    let x738 = x145 * pr28;
+    let x739 = x73 - pr39 + x118 - x163;
+    let x740 = x696 - x5 * x739;
+    let x741 = x4 * x739;
+    let x742 = x3 * (x106 + x741);
+    let x743 = x85 - x159 * pr60
+        - x4 * (u3 * (x700 - x701 - x742 + x3 * x367) - u4 * x382);
+    let x744 = pr85 + x702 + x741;
+    let x745 = x75 * x157;
+    let x746 = ig11
+        * (x705 - x709 - u3 * (x421 + x693 + x9 * x740) - x744 * pr41 + x6 * x743
+            + x745);
+    let x747 = ig22 * (x709 - x745);
+    let x748 = u3 * (x422 - x715 - x12 * x740);
+    let x749 = x744 * pr40;
+    let x750 = x7 * x743;
+    let x751 = x716 + x748 - x749 - x750;
+    let x752 = u3
+        * (x3 * (x4 * x740 - x5 * x380) + x4 * x381 - x5 * (x700 - x701 - x742));
+    let x753 = x382 * pr19;
+    let x754 = x157 * pr28;
+    let x755 = 2.0 * (x67 * x70) + 2.0 * (x186 * pr13);
+    let x756 = x2 * x98;
+    let x757 = x2 * x96;
+    let x758 = x2 * x144;
+    let x759 = x2 * (x70.powi(2) + x67 * x193) - x67 * pr99;
+    let x760 = x489 - 1.0;
+    let x761 = x2
+        * (mc * (x33.powi(2) + x36 * x38) - x5.powi(2) * x215
+            - x4.powi(2)
+                * (x7.powi(2) * (ie22 + if22 + ig22) + if11 * x760 + ig11 * x760))
+        + x4 * (x137 + x138 - x212 - x757 - x141 * pr51)
+        + me * (x2 * (x182.powi(2) + x191 * x198) - x198 * pr98) + mf * x759 + mg * x759
         - x5
-            * (x242 + x6 * (x152 + x153 + x176 + x190) - x7 * (x155 + x177 + x191) + x805
-                + x807);
-    let x811 = x73 * pr13 + x76 * x209;
-    let pr157 = x2 * x161;
-    let x812 = mc * (x40 * pr32 + x42 * pr32) + me * (x224 * pr14 + x202 * x205)
-        + mf * x811 + mg * x811 - x7 * (pr157 - x2 * x245 * pr3);
-    let x813 = x4 * x76;
-    let x814 = x5 * x73;
-    let x815 = x5 * x209;
-    let x816 = x2 * (x162 + x5 * x244)
+            * (x214 + x6 * (x134 + pr93 + x156 + x169) - x7 * (x136 + pr50 + pr59) + x756
+                + x758);
+    let x762 = x67 * pr13 + x70 * x186;
+    let pr157 = x2 * x141;
+    let x763 = mc * (x36 * pr32 + x38 * pr32) + me * (x198 * pr14 + x179 * x182)
+        + mf * x762 + mg * x762 - x7 * (pr157 - x2 * x217 * pr3);
+    let x764 = x4 * x70;
+    let x765 = x5 * x67;
+    let x766 = x5 * x186;
+    let x767 = x2 * (x142 + x5 * x216)
         - me
-            * (x7 * (pr5 * pr106 - x202 * pr20 - x3 * (x205 * pr26 + x224 * pr20))
-                + x224 * pr96)
-        - (x7 * (x76 * pr5 - x815 - x3 * (x813 + x814)) + x73 * pr51) * pr4;
-    let x817 = x3 * x70;
-    let x818 = x15.powi(2i32) * ir0.powi(3i32);
-    let x819 = x17 + x818;
-    let x820 = ig22 * (u9d + x138 + x411 - x412 - x413);
-    let x821 = x103 + x348 + 2.0 * x349
-        + x6 * (x146 - x147 - x174 - x188 - x373 - x374 - x393 - x408) - x86 * x451
-        - ic33 * x345 - ie22 * (x771 - x120 * pr28) - x772 + x141 * pr36 - x773 - x774
-        - if11 * (x94 - x771 - x785 - x786 + x787) - if22 * (x771 - x787)
-        - ig11 * (x94 - x771 - x801 - x802 + x803) - ig22 * (x771 - x803)
-        - x7 * (x148 - x149 + x382 + x422 + x820);
-    let x822 = u1d * x234;
-    let x823 = x205 * x606;
-    let x824 = d3 * (x336 * pr0 + x14 * x331) - x209 * x618 - x621 * pr52 + x615 * pr13;
-    let x825 = ie11 * x381;
-    let x826 = ie22 * x368;
-    let x827 = x119.powi(2i32);
-    let x828 = ie22 * (x120.powi(2i32) - x827);
-    let x829 = ie31 * x381;
-    let x830 = 2.0 * u7 + x81 + x83;
-    let x831 = x830 * pr124;
-    let x832 = x119 * x121;
+            * (x7 * (pr5 * pr106 - x179 * pr20 - x3 * (x182 * pr26 + x198 * pr20))
+                + x198 * pr96)
+        - (x7 * (x70 * pr5 - x766 - x3 * (x764 + x765)) + x67 * pr51) * pr4;
+    let x768 = x3 * x65;
+    let x769 = x13.powi(2) * ir0.powi(3);
+    let x770 = ir0 + x769;
+    let x771 = ig22 * (u9d + x122 + x376 - x377 - x378);
+    let x772 = x93 + x313 + 2.0 * x314
+        + x6 * (x128 - x129 - x154 - x167 - x338 - x339 - x358 - x373) - x77 * x416
+        - ic33 * x310 - ie22 * (x722 - x104 * pr28) - x723 + x125 * pr36 - x724 - x725
+        - if11 * (x84 - x722 - x736 - x737 + x738) - if22 * (x722 - x738)
+        - ig11 * (x84 - x722 - x752 - x753 + x754) - ig22 * (x722 - x754)
+        - x7 * (x130 - x131 + x347 + x387 + x771);
+    let x773 = u1d * x208;
+    let x774 = x182 * x562;
+    let x775 = d3 * (x302 * pr0 + x12 * x297) - x186 * x573 - x576 * pr52 + x571 * pr13;
+    let x776 = ie11 * x346;
+    let x777 = ie22 * x333;
+    let x778 = x103.powi(2);
+    let x779 = ie22 * (x104.powi(2) - x778);
+    let x780 = ie31 * x346;
+    let x781 = 2.0 * u7 + x74 + pr19;
+    let x782 = x781 * pr124;
+    let x783 = x103 * x105;
     let pr71 = x6 * x7;
     let pr104 = x7 * pr15;
     let pr131 = u8 * pr3;
-    let x833 = if11
-        * (x138 + u4 * (x5 * (x7 * x399 + u8 * pr71) - u8 * pr104 - x6 * x392)
-            + u3 * (x378 - x379 + x395 + x4 * (x7 * x167 - x6 * x469) - x10 * pr131)
-            - x831 - x832);
-    let x834 = x830 * pr61;
-    let pr168 = x5 * x6.powi(2i32);
-    let x835 = x137
-        - u4 * (x5 * (u8 * x7.powi(2i32) - x6 * x399) + u8 * pr168 - x7 * x392)
-        - u3 * (x356 - x357 + x391 + x14 * pr131 - x4 * (x6 * x167 + x7 * x469)) - x834;
-    let x836 = x120 * x165;
-    let x837 = if22 * (x827 - x836);
-    let pr102 = x4.powi(2i32) * pr35;
-    let x838 = if11
-        * (x827 - u3 * (x5 * x469 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x836);
-    let pr194 = x539 * pr3;
-    let x839 = ig11
-        * (x138 - x831 - x832
-            + u4 * (x5 * (x7 * x417 + x539 * pr71) - x539 * pr104 - x6 * x407)
-            + u3 * (x378 - x379 + x410 + x4 * (x7 * x180 - x6 * x474) - x10 * pr194));
-    let x840 = u4 * (x5 * (x7.powi(2i32) * x539 - x6 * x417) + x539 * pr168 - x7 * x407);
-    let x841 = u3 * (x356 - x357 + x406 + x14 * pr194 - x4 * (x6 * x180 + x7 * x474));
-    let x842 = x137 - x834 - x840 - x841;
-    let x843 = x120 * x178;
-    let x844 = ig22 * (x827 - x843);
-    let x845 = ig11
-        * (x827 - u3 * (x5 * x474 - x539 * pr102) - x539 * pr82 + x539 * pr61 - x843);
-    let x846 = x205 * pr9;
-    let pr164 = x4 * x7.powi(2i32);
-    let x847 = x62.powi(2i32) * pr164;
-    let x848 = x155 + x177 + x191 - ie11 * x15 - if11 * x15 - x15 * ig11;
-    let x849 = x152 + x153 + x176 + x190 - x476 - x477 - ie22 * x11;
+    let x784 = if11
+        * (x122 + u4 * (x5 * (x7 * x364 + u8 * pr71) - u8 * pr104 - x6 * x357)
+            + u3 * (x343 - x344 + x360 + x4 * (x7 * x147 - x6 * x434) - x9 * pr131)
+            - x782 - x783);
+    let x785 = x781 * pr61;
+    let pr168 = x5 * x6.powi(2);
+    let x786 = x121 - u4 * (x5 * (u8 * x7.powi(2) - x6 * x364) + u8 * pr168 - x7 * x357)
+        - u3 * (x321 - x322 + x356 + x12 * pr131 - x4 * (x6 * x147 + x7 * x434)) - x785;
+    let x787 = x104 * x145;
+    let x788 = if22 * (x778 - x787);
+    let pr102 = x4.powi(2) * pr35;
+    let x789 = if11
+        * (x778 - u3 * (x5 * x434 - u8 * pr102) - u8 * pr82 + u8 * pr61 - x787);
+    let pr194 = x496 * pr3;
+    let x790 = ig11
+        * (x122 - x782 - x783
+            + u4 * (x5 * (x7 * x382 + x496 * pr71) - x496 * pr104 - x6 * x372)
+            + u3 * (x343 - x344 + x375 + x4 * (x7 * x159 - x6 * x439) - x9 * pr194));
+    let x791 = u4 * (x5 * (x7.powi(2) * x496 - x6 * x382) + x496 * pr168 - x7 * x372);
+    let x792 = u3 * (x321 - x322 + x371 + x12 * pr194 - x4 * (x6 * x159 + x7 * x439));
+    let x793 = x121 - x785 - x791 - x792;
+    let x794 = x104 * x157;
+    let x795 = ig22 * (x778 - x794);
+    let x796 = ig11
+        * (x778 - u3 * (x5 * x439 - x496 * pr102) - x496 * pr82 + x496 * pr61 - x794);
+    let x797 = x182 * pr9;
+    let pr164 = x4 * x7.powi(2);
+    let x798 = x57.powi(2) * pr164;
+    let x799 = x136 + pr50 + pr59 - ie11 * x13 - if11 * x13 - x13 * ig11;
+    let x800 = x134 + pr93 + x156 + x169 - x441 - x442 - ie22 * x10;
     let pr163 = x3 * pr0;
     let pr70 = x5 * pr2;
-    let x850 = x15 * pr92 - x4 * (x6 * x848 + x7 * x849)
-        - (x724 - x7 * (d3 * pr163 - x2 * (x248 + x4 * x218))) * pr4
-        - me * (x2 * (x214 * pr21 + x205 * pr70) + x3 * (x846 - x847));
-    let x851 = 2.0 * x20 + 2.0 * x75;
-    let x852 = x7 * x848 + (x7 * (x815 + x851 * pr5) + x14 * x73) * pr4
-        + me * (x224 * x435 + x202 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x849;
+    let x801 = x13 * pr92 - x4 * (x6 * x799 + x7 * x800)
+        - (x676 - x7 * (d3 * pr163 - x2 * (x218 + x4 * x193))) * pr4
+        - me * (x2 * (x191 * pr21 + x182 * pr70) + x3 * (x797 - x798));
+    let x802 = 2.0 * x17 + 2.0 * x69;
+    let x803 = x7 * x799 + (x7 * (x766 + x802 * pr5) + x12 * x67) * pr4
+        + me * (x198 * x400 + x179 * pr70 + 2.0 * (pr14 * pr21)) - x6 * x800;
     let pr54 = x2 * pr0;
-    let pr170 = x6 * x76;
-    let x853 = ie31 * x15
+    let pr170 = x6 * x70;
+    let x804 = ie31 * x13
         + me
-            * (x6 * (x202 * pr26 - pr8 * pr106 - x62.powi(2i32) * pr54)
-                + x7 * (x435 * pr26 - x62 * pr53 + x62.powi(2i32) * pr0 * pr8))
-        - (x76 * pr34 + pr8 * pr170 - x209 * pr3) * pr4;
-    let pr58 = x11 * x14;
-    let x854 = pr58 * ir0;
-    let pr181 = x15.powi(2i32) * pr58;
-    let x855 = pr181 * ir0.powi(3i32);
-    let x856 = x11 * ir0;
-    let pr175 = x11 * x15.powi(2i32);
-    let x857 = pr175 * ir0.powi(3i32);
-    let x858 = x856 + x857;
-    let x859 = x26 - rf * (x426 - x7 * x858);
-    let x860 = x465 - x466 - x828 - x829 + x837 - x838 + x844 - x845;
-    let x861 = x15.powi(4i32) * ir0.powi(3i32);
-    let pr62 = rf * x730;
-    let x862 = pr22 * pr62;
-    let x863 = x684 + x685 - x686 + x687 + x701 + x702 + x709 + x710;
-    let x864 = if22 * x703;
-    let x865 = ig22 * x712;
-    let x866 = x690 + x691 - x692 + x693 - x864 - x865;
-    let x867 = 2.0 * x527 - 2.0;
-    let x868 = x7 * (x481 - x482 + d3 * (mf * x73 + mg * x73) - x245 * pr15)
-        + x224 * pr65;
-    let x869 = x4 * x244 - x483 + me * (x846 + x847) + (pr170 + d3 * pr164) * pr4;
-    let x870 = x759 + x760 - x761 + x762 - x763 - x782 - x783 - x795 - x796;
-    let x871 = if22 * x784;
-    let x872 = ig22 * x800;
-    let x873 = x458 + x767 + x768 - x769 - x770 + x871 + x872;
-    let pr110 = x568 * pr45;
-    let x874 = u1d * pr110;
-    let pr109 = x568 * pr33;
-    let x875 = u2d * pr109;
-    let x876 = lam_1
-        * (x33
+            * (x6 * (x179 * pr26 - pr8 * pr106 - x57.powi(2) * pr54)
+                + x7 * (x400 * pr26 - x57 * pr53 + x57.powi(2) * pr0 * pr8))
+        - (x70 * pr34 + pr8 * pr170 - x186 * pr3) * pr4;
+    let pr58 = x10 * x12;
+    let x805 = pr58 * ir0;
+    let pr181 = x13.powi(2) * pr58;
+    let x806 = pr181 * ir0.powi(3);
+    let x807 = x10 * ir0;
+    let pr175 = x10 * x13.powi(2);
+    let x808 = pr175 * ir0.powi(3);
+    let x809 = x807 + x808;
+    let x810 = pr6 - rf * (x391 - x7 * x809);
+    let x811 = x430 - x431 - x779 - x780 + x788 - x789 + x795 - x796;
+    let x812 = x13.powi(4) * ir0.powi(3);
+    let pr62 = rf * x682;
+    let x813 = pr22 * pr62;
+    let x814 = x636 + x637 - x638 + x639 + x653 + x654 + x661 + x662;
+    let x815 = if22 * x655;
+    let x816 = ig22 * x664;
+    let x817 = x642 + x643 - x644 + x645 - x815 - x816;
+    let x818 = 2.0 * x489 - 2.0;
+    let x819 = x7 * (x446 - x447 + d3 * (mf * x67 + mg * x67) - x217 * pr15)
+        + x198 * pr65;
+    let x820 = x4 * x216 - x448 + me * (x797 + x798) + (pr170 + d3 * pr164) * pr4;
+    let x821 = x710 + x711 - x712 + x713 - x714 - x733 - x734 - x746 - x747;
+    let x822 = if22 * x735;
+    let x823 = ig22 * x751;
+    let x824 = x423 + x718 + x719 - x720 - x721 + x822 + x823;
+    let pr110 = x524 * pr45;
+    let x825 = u1d * pr110;
+    let pr109 = x524 * pr33;
+    let x826 = u2d * pr109;
+    let x827 = lam_1
+        * (x29
             + x4
-                * (x817
+                * (x768
                     - (x2
-                        * (2.0 * x728 + 5.0 * x729 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr105 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x424)
+                        * (2.0 * x680 + 5.0 * x681 - x12 * ir0.powi(3)
+                            - 3.0 * (pr105 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x389)
                         * pr30));
-    let x877 = d3 * (x7 * (x613 - x614 - x5 * x335) - x6 * x322) + x218 * x621;
-    let x878 = x4
-        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x245
-            - x7.powi(2i32)
-                * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2i32) * x222))
-        + x6 * (x159 + x160 - d3 * (x246 + x247)) - pr9 * pr89;
-    let x879 = ie31 * pr0 + (rr - x25 - d3 * pr15 + x72) * pr56
-        + me * (x214 * pr2 - x62.powi(2i32) * pr104);
-    let x880 = x6 * x858;
-    let x881 = pr171 * ir0;
-    let x882 = if22 * x835;
-    let x883 = ig22 * x842;
-    let x884 = x147 + x174 + x188 + x373 + x374 + x393 + x408 - x463 + x464 - x826 - x882
-        - x883;
-    let x885 = u1d * x570;
-    let x886 = u2d * x630;
-    let x887 = lam_1
-        * (x34
+    let x828 = d3 * (x7 * (x569 - x570 - x5 * x301) - x6 * x288) + x193 * x576;
+    let x829 = x4
+        * (me * x7.powi(2) * x57.powi(2) - x6.powi(2) * x217
+            - x7.powi(2) * (ie11 - ie22 + if11 - if22 + ig11 - ig22 - d3.powi(2) * x196))
+        + x6 * (x140 + pr92 - d3 * (pr137 + pr183)) - pr9 * pr89;
+    let x830 = ie31 * pr0 + (rr - x22 - d3 * pr15 + x66) * pr56
+        + me * (x191 * pr2 - x57.powi(2) * pr104);
+    let x831 = x6 * x809;
+    let x832 = pr171 * ir0;
+    let x833 = if22 * x786;
+    let x834 = ig22 * x793;
+    let x835 = x129 + x154 + x167 + x338 + x339 + x358 + x373 - x428 + x429 - x777 - x833
+        - x834;
+    let x836 = u1d * x526;
+    let x837 = u2d * x585;
+    let x838 = lam_1
+        * (x30
             + rf
-                * (2.0 * x427 + 2.0 * x854 + 5.0 * x855 - pr174 * ir0.powi(3i32)
-                    - pr58 * ir0.powi(3i32) - 3.0 * (pr181 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr58 * ir0.powi(5i32))));
-    let x888 = x644 + x562 * pr77;
-    let x889 = x657 + x658 + x659 + x732;
-    let pr132 = rf * x819;
-    let x890 = d2 + x7.powi(2i32) * pr7 * pr132;
-    let x891 = (x5 * x331 - x4 * x322) * pr6 - x73 * x618 - x76 * x615;
-    let x892 = ie31 * x6 - me * x6 * (x224 * pr26 + x205 * pr20)
-        - x6 * (x4 * x73 + x248) * pr4;
-    let x893 = lam_1
-        * (x26
+                * (2.0 * x392 + 2.0 * x805 + 5.0 * x806 - pr174 * ir0.powi(3)
+                    - pr58 * ir0.powi(3) - 3.0 * (pr181 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr58 * ir0.powi(5))));
+    let x839 = x599 + x518 * pr77;
+    let x840 = x611 + x612 + x613 + pr142;
+    let pr132 = rf * x770;
+    let x841 = d2 + x7.powi(2) * pr7 * pr132;
+    let x842 = (x5 * x297 - x4 * x288) * pr6 - x67 * x573 - x70 * x571;
+    let x843 = ie31 * x6 - me * x6 * (x198 * pr26 + x182 * pr20)
+        - x6 * (x4 * x67 + x218) * pr4;
+    let x844 = lam_1
+        * (pr6
             + rf
                 * (x7
-                    * (2.0 * x856 + 5.0 * x857 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr175 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x424))
-        * pr7;
-    let x894 = x10 * ir0;
-    let x895 = x139 + x140 + if11 * x119 + x186 - x534 - x536 - pr91;
-    let x896 = x142 + x173 + x187 - x531 - x532;
-    let x897 = u5 * (2.0 * x38 - 2.0 * x39);
-    let pr69 = x3 * x42;
-    let x898 = u3 * (x18 + pr69 - x249) - x897;
-    let x899 = 2.0 * x35 + 2.0 * x36;
-    let x900 = 2.0 * x41 + x899 * pr48 + 2.0 * (x42 * pr18);
-    let x901 = 2.0 * x270 + u3 * (2.0 * x22 + 2.0 * x52 - x53 + x201 + x3 * x199)
-        - x4 * (2.0 * x268 - 2.0 * x275 + d2 * pr1);
-    let x902 = x20 + x49 + x50 + x64 + x75 + x204;
-    let x903 = x292 + x301 + x302 + u3 * x902 + x2 * (x265 + u4 * x200)
-        - x3 * (x294 - x295 - x296 - u5 * (x19 + x64));
-    let x904 = 2.0 * x30 + x314 + u3 * (2.0 * x22 + 2.0 * x208) - u5 * (2.0 * x25 - x72);
-    let x905 = 2.0 * x20 + x75;
-    let x906 = 2.0 * (pr8 * pr123) + x323 + x327
-        + x4 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - d2 * pr18) + u3 * x905
-        - u4 * (x71 - x2 * x199);
-    let x907 = x1 * x904 - x0 * x906;
-    let x908 = 2.0 * rr - 2.0 * x38 + 2.0 * x39;
-    let x909 = x540 - x2 * (2.0 * rr - x38 + x39);
-    let pr196 = x908 * pr16;
-    let x910 = pr196 - x899 * pr47;
-    let x911 = 2.0 * x277 + u4 * (2.0 * rr - x25 - x56 + x57 - x63 + x72 + x213);
-    let x912 = x23 + x54 + x55 + x215 - x216 - x298;
-    let x913 = 2.0 * x294 - 2.0 * x296 - x5 * (2.0 * x268 - 2.0 * x275);
-    let x914 = x3 * x911 + x2 * x913;
-    let x915 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x25 + 2.0 * x72);
-    let x916 = x23 + x71 - x219 - x298;
-    let x917 = 2.0 * u4 + 2.0 * x285;
-    let x918 = x324 - x917 * pr6 + u5 * x905;
-    let x919 = x3 * x915 - x2 * x918;
-    let x920 = x1 * x919 + x916 * pr37;
-    let x921 = 2.0 * (x40 * pr1) + x897;
-    let pr126 = u5 * x899;
-    let x922 = 2.0 * x573 + pr126;
-    let pr160 = x2 * x484;
-    let x923 = x3 * x921 + pr160;
-    let x924 = x25 + x56 - x57 + x63 - x72 - x213;
-    let x925 = 2.0 * x275 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x926 = 2.0 * x270 - x924 * pr1 + x4 * x925;
-    let x927 = 2.0 * x296 + u3 * (x197 + x579 + pr14) - x5 * x925;
-    let x928 = u4 * x902 + x924 * pr10;
-    let x929 = x3 * x926 - x2 * x928;
-    let x930 = 2.0 * x25 - 2.0 * x72;
-    let x931 = 2.0 * x314 - x4 * x485 - x930 * pr1;
-    let x932 = 2.0 * x324 + x5 * x485 + 2.0 * x590;
-    let x933 = u4 * x851 + x930 * pr10;
-    let x934 = x3 * x931 - x2 * x933;
-    let x935 = x1 * x934 - x0 * x932;
-    let x936 = 2.0 * d3 + 2.0 * l3;
-    let pr111 = x936 * pr0;
-    let x937 = x6 * (u4 * x936 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
-    let x938 = 2.0 * x486 + u3 * (x34 + x14 * x62 + x434) - x936 * pr127;
-    let x939 = x7 * (2.0 * x266 + x936 * pr19) + pr10 * pr111;
-    let x940 = x3 * x937 + x2 * x939;
-    let x941 = (2.0 * u5 + 2.0 * x80) * pr0 + x6 * x917;
-    let x942 = 2.0 * x437 + 2.0 * x515 - 2.0 * x516;
-    let x943 = 2.0 * u7 + 2.0 * x81 + 2.0 * x83;
-    let pr64 = d3 * x941;
-    let pr75 = x943 * pr6;
-    let x944 = x3 * pr64 + x2 * pr75;
-    let pr49 = d3 * x942;
-    let x945 = x1 * x944 - x0 * pr49;
-    let x946 = x1 * x906 + x0 * x904;
-    let x947 = x0 * x919 - x916 * pr38;
-    let x948 = x0 * x944 + x1 * pr49;
-    let x949 = x209 * x906 - x76 * x904;
-    let x950 = x487 - x4 * x339;
-    let x951 = x488 + x5 * x339;
-    let x952 = x3 * x85;
-    let x953 = ic11 * x950;
-    let x954 = ic31 * x951;
-    let x955 = x238 * pr95;
-    let x956 = ic22 * (x86 * pr7 + x952);
-    let x957 = x241 * pr156;
-    let x958 = x238 * pr155;
-    let x959 = x3 * x84;
-    let x960 = x111 * pr7;
-    let x961 = id11 * (x487 + x952 - x4 * x353 + x960);
-    let x962 = id22 * (x952 + x960);
-    let x963 = x111 * pr11;
-    let x964 = pr11 + x492 - x493;
-    let x965 = (x3 - x490 - x491) * pr19;
-    let pr23 = x14 * x15;
-    let pr57 = x10 * x11;
-    let x966 = u3 * (pr23 - x2 * pr97 + pr57);
-    let x967 = u7 * x3;
-    let x968 = x965 + x967 - x4 * (x123 + x124 - x125 + x966);
-    let x969 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x494) + u7 * pr11;
-    let x970 = x7 * x969;
-    let pr112 = x964 * pr12;
-    let x971 = x10 * pr112;
-    let x972 = x365 - x429 + x6 * x968 + x970 + x971;
-    let x973 = pr112;
-    let x974 = u4 * (x490 + x491);
-    let x975 = x495 + x4 * (x3 * (u4 + x122 + x359 + x973) - x974)
-        + x5 * (x123 + x124 - x125 + x341 + x966);
-    let x976 = x15 * x121;
-    let x977 = ie11 * x972;
-    let x978 = ie31 * x975;
-    let x979 = ie22 * (x976 + x120 * pr7);
-    let x980 = x6 * x969;
-    let x981 = x14 * pr112;
-    let x982 = ie22 * (x380 + x428 + x980 + x981 - x7 * x968);
-    let x983 = x15 * x119;
-    let x984 = ie22 * (x11 * x120 + x983);
-    let x985 = ie31 * x972;
-    let x986 = ie33 * x975;
-    let x987 = x965 + x967 - x4 * (x123 - x125 + x166 + x966);
-    let x988 = x165 * pr7;
-    let x989 = if11 * (x391 - x429 + x970 + x971 + x976 + x6 * x987 + x988);
-    let x990 = if22 * (x976 + x988);
-    let x991 = x395 + x428 + x980 + x981 - x7 * x987;
-    let x992 = x11 * x165;
-    let x993 = if11
-        * (x495 + x983 + x5 * (x123 - x125 + x166 + x341 + x966)
-            - x4 * (x974 - x3 * (u4 + x122 + x386 + x973)) + x992);
-    let x994 = if22 * (x983 + x992);
-    let x995 = x965 + x967 - x4 * (x123 - x125 + x179 + x966);
-    let x996 = x178 * pr7;
-    let x997 = ig11 * (x406 - x429 + x970 + x971 + x976 + x6 * x995 + x996);
-    let x998 = ig22 * (x976 + x996);
-    let x999 = x410 + x428 + x980 + x981 - x7 * x995;
-    let x1000 = x11 * x178;
-    let x1001 = ig11
-        * (x495 + x983 + x5 * (x123 - x125 + x179 + x341 + x966)
-            - x4 * (x974 - x3 * (u4 + x122 + x401 + x973)) + x1000);
-    let x1002 = ig22 * (x983 + x1000);
-    let x1003 = x3 * x98 + x502 + x503 - ic31 * x950 + ic33 * x951 + x241 * pr95
-        + ic22 * (x86 * pr11 + x959) + id11 * (x488 - x959 + x5 * x353 - x963)
-        + id22 * (x959 + x963) - x984 - x985 + x986 + x993 - x994 + x1001 - x1002;
-    let x1004 = u5 - x80;
-    let x1005 = x1004 * pr138;
-    let x1006 = x1004 * pr140;
-    let x1007 = u5 + u6 - x80;
-    let x1008 = id11 * (x5 * x111 - x5 * x1007);
-    let pr167 = x4.powi(2i32) * x671;
-    let x1009 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x1010 = x132 * pr15 - x1009 + x7 * x362;
-    let x1011 = u3 * (2.0 * pr5 - x5 * pr166);
-    let x1012 = x4 * x132 - x1011;
-    let x1013 = x121 * pr0;
-    let x1014 = ie11 * x1010;
-    let x1015 = ie31 * x1012;
-    let x1016 = ie22 * (x5 * x120 - x1013);
-    let x1017 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x1018 = ie22 * (x132 * pr22 + x1017 - x6 * x362);
-    let x1019 = ie31 * x1010;
-    let x1020 = ie33 * x1012;
-    let x1021 = x5 * x165;
-    let x1022 = if22 * (x1013 - x1021);
-    let x1023 = if11 * (x170 * pr15 - x1009 + x1013 + x7 * x389 - x1021);
-    let x1024 = x170 * pr22 + x1017 - x6 * x389;
-    let x1025 = if11 * (x4 * x170 - x1011);
-    let x1026 = x5 * x178;
-    let x1027 = ig22 * (x1013 - x1026);
-    let x1028 = ig11 * (x183 * pr15 - x1009 + x1013 + x7 * x404 - x1026);
-    let x1029 = x183 * pr22 + x1017 - x6 * x404;
-    let x1030 = ig11 * (x4 * x183 - x1011);
-    let x1031 = x86 * x107 - x4 * pr66 - x4 * pr67 + x521 + x1004 * pr141 - x1004 * pr139
-        + id11 * (x4 * x111 - x4 * x1007) - x4 * (x7 * x141 - ie22 * (x130 - x131))
-        + x1019 - x1020 + x4 * (if22 * x471 - if11 * x471) - x1025 - x1030
-        - x4 * (x6 * x708 + x7 * (x186 - x536));
-    let x1032 = pr1 * pr63;
-    let x1033 = x209 * x932 + x933 * pr52 - x931 * pr13;
-    let x1034 = x2 + x524 + x525;
-    let x1035 = u7 + x81 - x83 - x1034 * pr12;
-    let x1036 = x1034 * pr60;
-    let pr72 = x6 * x1035;
-    let x1037 = ie11 * pr72;
-    let x1038 = x6 * (x143 + x144 - ie22 * x121);
-    let x1039 = ie31 * (2.0 * x82 - x134 + 2.0 * x135 - x1036);
-    let pr55 = x7 * x1035;
-    let x1040 = ie22 * pr55;
-    let x1041 = x7 * (2.0 * x143 + x144 - ie11 * x121);
-    let x1042 = ie31 * pr72;
-    let x1043 = ie33 * (2.0 * x82 - x134 + x135 - x1036);
-    let x1044 = if11 * (x6 * x121 + pr72);
-    let x1045 = 2.0 * x82 - 2.0 * x134 - x1036;
-    let x1046 = ig11 * pr72;
-    let x1047 = x6 * (ig11 * x121 - x535);
-    let x1048 = 2.0 * x96 - x97 + x447 + ic22 * x84 + id22 * x84 + x6 * x141 + x7 * pr90
-        - x1042 - x1043 - ie22 * (x134 + x135) - if11 * x1045 - if22 * (x134 + x171)
-        - ig11 * x1045 - ig22 * (x134 + x184);
-    let x1049 = x209 * pr49 - pr52 * pr75 - pr13 * pr64;
-    let x1050 = u3 * (x5 * x10 + pr102);
-    let x1051 = ie11 * (x116 - x118 - x1050);
-    let x1052 = u3 * (x7 * pr97 - x5 * x14);
-    let x1053 = x115 + x117 + x1052;
-    let x1054 = ie22 * x1053;
-    let x1055 = x114 - x1050;
-    let x1056 = x114 - 2.0 * x116 + 2.0 * x118 + x1050;
-    let x1057 = if11 * x1056;
-    let x1058 = ig11 * x1056;
-    let x1059 = x81 - pr193;
-    let x1060 = if11 * x1059;
-    let x1061 = x113 - x1052;
-    let x1062 = ig11 * x1059;
-    let x1063 = x535 - x1062;
-    let x1064 = ig11 * x1061;
-    let x1065 = x536 - x1064;
-    let x1066 = x534 + x536 - if11 * x1061 - x1064;
-    let x1067 = x11 * x1063;
-    let x1068 = x904 * pr159 - x904 * pr99;
-    let x1069 = x496 + x497 + x977 - x978 - x979 + x989 - x990 + x997 - x998;
-    let x1070 = if22 * x991;
-    let x1071 = ig22 * x999;
-    let x1072 = x498 + x499 - x500 - x501 + x982 + x1070 + x1071;
-    let x1073 = x513 - x514 - x1014 + x1015 - x1016 + x1022 - x1023 + x1027 - x1028;
-    let x1074 = if22 * x1024;
-    let x1075 = ig22 * x1029;
-    let x1076 = x517 + x518 - x519 - x520 + x1018 + x1074 + x1075;
-    let x1077 = x218 * x933 + x931 * pr6;
-    let x1078 = x528 - x1037 - x1038 - x1039 - x1044 - x1046 - x1047;
-    let pr191 = x196 * pr55;
-    let x1079 = x1040 + x1041 + pr191;
-    let x1080 = x218 * pr75 - d3.powi(2i32) * x7 * x941;
-    let x1081 = x142 + x173 + x187 - x529 + x1051 - x1057 - x1058;
-    let x1082 = if22 * x1053;
-    let pr185 = ig22 * x1053;
-    let x1083 = pr185;
-    let x1084 = x139 + 2.0 * x140 - x530 - x1054 - x1082 - x1083;
-    let x1085 = x533 + x535 - x1060 - x1062;
-    let x1086 = x73 * x906 + x904 * pr13;
-    let x1087 = x76 * x915 - x916 * pr77;
-    let x1088 = x73 * x932 + x76 * x931;
-    let x1089 = x73 * pr49 + x76 * pr64;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+                    * (2.0 * x807 + 5.0 * x808 - x10 * ir0.powi(3)
+                        - 3.0 * (pr175 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x389)) * pr7;
+    let x845 = x9 * ir0;
+    let x846 = x123 + x124 + if11 * x103 + x165 - pr146 - pr184 - pr91;
+    let x847 = pr144 + x153 + x166 - x493 - x494;
+    let x848 = u5 * (2.0 * x34 - 2.0 * x35);
+    let pr69 = x3 * x38;
+    let x849 = u3 * (x15 + pr69 - x219) - x848;
+    let x850 = 2.0 * x31 + 2.0 * x32;
+    let x851 = 2.0 * x37 + x850 * pr48 + 2.0 * (x38 * pr18);
+    let x852 = 2.0 * x239 + u3 * (2.0 * x19 + 2.0 * x48 - x49 + x178 + x3 * x176)
+        - x4 * (2.0 * x237 - 2.0 * x244 + d2 * pr1);
+    let x853 = x17 + x45 + x46 + x59 + x69 + x181;
+    let x854 = x259 + x267 + x268 + u3 * x853 + x2 * (x235 + u4 * x177)
+        - x3 * (pr121 - x261 - x262 - u5 * (x16 + x59));
+    let x855 = 2.0 * x26 + x280 + u3 * (2.0 * x19 + 2.0 * x185) - u5 * (2.0 * x22 - x66);
+    let x856 = 2.0 * x17 + x69;
+    let x857 = 2.0 * (pr8 * pr123) + x289 + x293
+        + x4 * (u3 * x65 + x3 * (u5 * d1 + u5 * x65) - d2 * pr18) + u3 * x856
+        - u4 * (pr99 - x2 * x176);
+    let x858 = x1 * x855 - x0 * x857;
+    let x859 = 2.0 * rr - 2.0 * x34 + 2.0 * x35;
+    let x860 = pr94 - x2 * (2.0 * rr - x34 + x35);
+    let pr196 = x859 * pr16;
+    let x861 = pr196 - x850 * pr47;
+    let x862 = 2.0 * pr129 + u4 * (2.0 * rr - x22 - x52 + x53 - x58 + x66 + x190);
+    let x863 = x20 + x50 + x51 + pr98 - pr158 - x264;
+    let x864 = 2.0 * pr121 - 2.0 * x262 - x5 * (2.0 * x237 - 2.0 * x244);
+    let x865 = x3 * x862 + x2 * x864;
+    let x866 = 2.0 * x63 + u4 * (2.0 * rr - 2.0 * x22 + 2.0 * x66);
+    let x867 = x20 + pr99 - pr159 - x264;
+    let x868 = 2.0 * u4 + 2.0 * pr85;
+    let x869 = x290 - x868 * pr6 + u5 * x856;
+    let x870 = x3 * x866 - x2 * x869;
+    let x871 = x1 * x870 + x867 * pr37;
+    let x872 = 2.0 * (x36 * pr1) + x848;
+    let pr126 = u5 * x850;
+    let x873 = 2.0 * x529 + pr126;
+    let pr160 = x2 * x449;
+    let x874 = x3 * x872 + pr160;
+    let x875 = x22 + x52 - x53 + x58 - x66 - x190;
+    let x876 = 2.0 * x244 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x877 = 2.0 * x239 - x875 * pr1 + x4 * x876;
+    let x878 = 2.0 * x262 + u3 * (pr13 + x535 + pr14) - x5 * x876;
+    let x879 = u4 * x853 + x875 * pr10;
+    let x880 = x3 * x877 - x2 * x879;
+    let x881 = 2.0 * x22 - 2.0 * x66;
+    let x882 = 2.0 * x280 - x4 * x450 - x881 * pr1;
+    let x883 = 2.0 * x290 + x5 * x450 + 2.0 * x546;
+    let x884 = u4 * x802 + x881 * pr10;
+    let x885 = x3 * x882 - x2 * x884;
+    let x886 = x1 * x885 - x0 * x883;
+    let x887 = 2.0 * d3 + 2.0 * l3;
+    let pr111 = x887 * pr0;
+    let x888 = x6 * (u4 * x887 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
+    let x889 = 2.0 * x451 + u3 * (x30 + x12 * x57 + x399) - x887 * pr127;
+    let x890 = x7 * (2.0 * pr43 + x887 * pr19) + pr10 * pr111;
+    let x891 = x3 * x888 + x2 * x890;
+    let x892 = (2.0 * u5 + 2.0 * pr1) * pr0 + x6 * x868;
+    let x893 = 2.0 * x402 + 2.0 * x478 - 2.0 * pr127;
+    let x894 = 2.0 * u7 + 2.0 * x74 + 2.0 * pr19;
+    let pr64 = d3 * x892;
+    let pr75 = x894 * pr6;
+    let x895 = x3 * pr64 + x2 * pr75;
+    let pr49 = d3 * x893;
+    let x896 = x1 * x895 - x0 * pr49;
+    let x897 = x1 * x857 + x0 * x855;
+    let x898 = x0 * x870 - x867 * pr38;
+    let x899 = x0 * x895 + x1 * pr49;
+    let x900 = x186 * x857 - x70 * x855;
+    let x901 = x452 - x4 * x305;
+    let x902 = x453 + x5 * x305;
+    let x903 = x3 * x76;
+    let x904 = ic11 * x901;
+    let x905 = ic31 * x902;
+    let x906 = x211 * pr95;
+    let x907 = ic22 * (x77 * pr7 + x903);
+    let x908 = x213 * pr156;
+    let x909 = x211 * pr155;
+    let x910 = x3 * x75;
+    let x911 = x99 * pr7;
+    let x912 = id11 * (x452 + x903 - x4 * x318 + x911);
+    let x913 = id22 * (x903 + x911);
+    let x914 = x99 * pr11;
+    let x915 = pr11 + x456 - pr171;
+    let x916 = (x3 - x455 - pr103) * pr19;
+    let pr23 = x12 * x13;
+    let pr57 = x9 * x10;
+    let x917 = u3 * (pr23 - x2 * pr97 + pr57);
+    let x918 = u7 * x3;
+    let x919 = x916 + x918 - x4 * (x107 + x108 - x109 + x917);
+    let x920 = u4 * (x2 - x2 * x4.powi(2) + x5 * x457) + u7 * pr11;
+    let x921 = x7 * x920;
+    let pr112 = x915 * pr12;
+    let x922 = x9 * pr112;
+    let x923 = x330 - x394 + x6 * x919 + x921 + x922;
+    let x924 = u4 * (x455 + pr103);
+    let x925 = x458 + x4 * (x3 * (u4 + x106 + x324 + pr112) - x924)
+        + x5 * (x107 + x108 - x109 + pr47 + x917);
+    let x926 = x13 * x105;
+    let x927 = ie11 * x923;
+    let x928 = ie31 * x925;
+    let x929 = ie22 * (x926 + x104 * pr7);
+    let x930 = x6 * x920;
+    let x931 = x12 * pr112;
+    let x932 = ie22 * (x345 + x393 + x930 + x931 - x7 * x919);
+    let x933 = x13 * x103;
+    let x934 = ie22 * (x10 * x104 + x933);
+    let x935 = ie31 * x923;
+    let x936 = ie33 * x925;
+    let x937 = x916 + x918 - x4 * (x107 - x109 + x146 + x917);
+    let x938 = x145 * pr7;
+    let x939 = if11 * (x356 - x394 + x921 + x922 + x926 + x6 * x937 + x938);
+    let x940 = if22 * (x926 + x938);
+    let x941 = x360 + x393 + x930 + x931 - x7 * x937;
+    let x942 = x10 * x145;
+    let x943 = if11
+        * (x458 + x933 + x5 * (x107 - x109 + x146 + pr47 + x917)
+            - x4 * (x924 - x3 * (u4 + x106 + x351 + pr112)) + x942);
+    let x944 = if22 * (x933 + x942);
+    let x945 = x916 + x918 - x4 * (x107 - x109 + x158 + x917);
+    let x946 = x157 * pr7;
+    let x947 = ig11 * (x371 - x394 + x921 + x922 + x926 + x6 * x945 + x946);
+    let x948 = ig22 * (x926 + x946);
+    let x949 = x375 + x393 + x930 + x931 - x7 * x945;
+    let x950 = x10 * x157;
+    let x951 = ig11
+        * (x458 + x933 + x5 * (x107 - x109 + x158 + pr47 + x917)
+            - x4 * (x924 - x3 * (u4 + x106 + x366 + pr112)) + x950);
+    let x952 = ig22 * (x933 + x950);
+    let x953 = x3 * x88 + x465 + x466 - ic31 * x901 + ic33 * x902 + x213 * pr95
+        + ic22 * (x77 * pr11 + x910) + id11 * (x453 - x910 + x5 * x318 - x914)
+        + id22 * (x910 + x914) - x934 - x935 + x936 + x943 - x944 + x951 - x952;
+    let x954 = u5 - pr1;
+    let x955 = x954 * pr138;
+    let x956 = x954 * pr140;
+    let x957 = u5 + u6 - pr1;
+    let x958 = id11 * (x5 * x99 - x5 * x957);
+    let pr167 = x4.powi(2) * x624;
+    let x959 = u3 * (2.0 * pr34 + 2.0 * x8 + x6 * pr167);
+    let x960 = x116 * pr15 - x959 + x7 * x327;
+    let x961 = u3 * (2.0 * pr5 - x5 * pr166);
+    let x962 = x4 * x116 - x961;
+    let x963 = x105 * pr0;
+    let x964 = ie11 * x960;
+    let x965 = ie31 * x962;
+    let x966 = ie22 * (x5 * x104 - x963);
+    let x967 = u3 * (2.0 * pr51 - 2.0 * x11 - x7 * pr167);
+    let x968 = ie22 * (x116 * pr22 + x967 - x6 * x327);
+    let x969 = ie31 * x960;
+    let x970 = ie33 * x962;
+    let x971 = x5 * x145;
+    let x972 = if22 * (x963 - x971);
+    let x973 = if11 * (x150 * pr15 - x959 + x963 + x7 * x354 - x971);
+    let x974 = x150 * pr22 + x967 - x6 * x354;
+    let x975 = if11 * (x4 * x150 - x961);
+    let x976 = x5 * x157;
+    let x977 = ig22 * (x963 - x976);
+    let x978 = ig11 * (x162 * pr15 - x959 + x963 + x7 * x369 - x976);
+    let x979 = x162 * pr22 + x967 - x6 * x369;
+    let x980 = ig11 * (x4 * x162 - x961);
+    let x981 = x77 * x96 - x4 * pr66 - x4 * pr67 + x483 + x954 * pr141 - x954 * pr139
+        + id11 * (x4 * x99 - x4 * x957) - x4 * (x7 * x125 - ie22 * (x114 - x115)) + x969
+        - x970 + x4 * (if22 * x436 - if11 * x436) - x975 - x980
+        - x4 * (x6 * x660 + x7 * (x165 - pr184));
+    let x982 = pr1 * pr63;
+    let x983 = x186 * x883 + x884 * pr52 - x882 * pr13;
+    let x984 = x2 + x486 + x487;
+    let x985 = u7 + x74 - pr19 - x984 * pr12;
+    let x986 = x984 * pr60;
+    let pr72 = x6 * x985;
+    let x987 = ie11 * pr72;
+    let x988 = x6 * (pr145 + x126 - ie22 * x105);
+    let x989 = ie31 * (2.0 * pr39 - x118 + 2.0 * x119 - x986);
+    let pr55 = x7 * x985;
+    let x990 = ie22 * pr55;
+    let x991 = x7 * (2.0 * pr145 + x126 - ie11 * x105);
+    let x992 = ie31 * pr72;
+    let x993 = ie33 * (2.0 * pr39 - x118 + x119 - x986);
+    let x994 = if11 * (x6 * x105 + pr72);
+    let x995 = 2.0 * pr39 - 2.0 * x118 - x986;
+    let x996 = ig11 * pr72;
+    let x997 = x6 * (ig11 * x105 - pr73);
+    let x998 = 2.0 * x86 - x87 + x412 + ic22 * x75 + id22 * x75 + x6 * x125 + x7 * pr90
+        - x992 - x993 - ie22 * (x118 + x119) - if11 * x995 - if22 * (x118 + x151)
+        - ig11 * x995 - ig22 * (x118 + x163);
+    let x999 = x186 * pr49 - pr52 * pr75 - pr13 * pr64;
+    let x1000 = u3 * (x5 * x9 + pr102);
+    let x1001 = ie11 * (pr82 - pr61 - x1000);
+    let x1002 = u3 * (x7 * pr97 - x5 * x12);
+    let x1003 = x102 + pr124 + x1002;
+    let x1004 = ie22 * x1003;
+    let x1005 = pr115 - x1000;
+    let x1006 = pr115 - 2.0 * pr82 + 2.0 * pr61 + x1000;
+    let x1007 = if11 * x1006;
+    let x1008 = ig11 * x1006;
+    let x1009 = x74 - pr193;
+    let x1010 = if11 * x1009;
+    let x1011 = x101 - x1002;
+    let x1012 = ig11 * x1009;
+    let x1013 = pr73 - x1012;
+    let x1014 = ig11 * x1011;
+    let x1015 = pr184 - x1014;
+    let x1016 = pr146 + pr184 - if11 * x1011 - x1014;
+    let x1017 = x10 * x1013;
+    let x1018 = x855 * pr159 - x855 * pr99;
+    let x1019 = x459 + x460 + x927 - x928 - x929 + x939 - x940 + x947 - x948;
+    let x1020 = if22 * x941;
+    let x1021 = ig22 * x949;
+    let x1022 = x461 + x462 - x463 - x464 + x932 + x1020 + x1021;
+    let x1023 = x476 - x477 - x964 + x965 - x966 + x972 - x973 + x977 - x978;
+    let x1024 = if22 * x974;
+    let x1025 = ig22 * x979;
+    let x1026 = x479 + x480 - x481 - x482 + x968 + x1024 + x1025;
+    let x1027 = x193 * x884 + x882 * pr6;
+    let x1028 = x490 - x987 - x988 - x989 - x994 - x996 - x997;
+    let pr191 = x174 * pr55;
+    let x1029 = x990 + x991 + pr191;
+    let x1030 = x193 * pr75 - d3.powi(2) * x7 * x892;
+    let x1031 = pr144 + x153 + x166 - x491 + x1001 - x1007 - x1008;
+    let x1032 = if22 * x1003;
+    let pr185 = ig22 * x1003;
+    let x1033 = x123 + 2.0 * x124 - x492 - x1004 - x1032 - pr185;
+    let x1034 = pr68 + pr73 - x1010 - x1012;
+    let x1035 = x67 * x857 + x855 * pr13;
+    let x1036 = x70 * x866 - x867 * pr77;
+    let x1037 = x67 * x883 + x70 * x882;
+    let x1038 = x67 * pr49 + x70 * pr64;
+    *dq = [0.0; 81];
     let pr154 = x1 * pr10;
-    let pr44 = rr * x263;
-    dq[2usize] = x222 * (x1 * x331 + x0 * x336)
-        + md * (2.0 * (pr46 * pr154) + pr24 * pr44) + mc * (x1 * x257 + x0 * x261)
-        + me * (x1 * x305 + x0 * x313) - u4d * x233 - u5d * x234 - u7d * x236
-        + u3d * x232 + x1 * x544 + x0 * x543;
+    let pr44 = rr * x233;
+    // dR/dq[0][2]
+    dq[2] = x196 * (x1 * x297 + x0 * x302) + md * (2.0 * (pr46 * pr154) + pr24 * pr44)
+        + mc * (x1 * x227 + x0 * x231) + me * (x1 * x271 + x0 * x279) - u4d * x207
+        - u5d * x208 - u7d * x210 + u3d * x206 + x1 * x500 + x0 * x499;
     let pr149 = x0 * pr1;
-    let pr148 = x0 * x572;
-    dq[3usize] = mc * (x1 * x549 - x546 * pr37)
-        + md * (2.0 * (pr46 * pr149) + pr44 * pr45) + me * (x1 * x558 + x555 * pr37)
-        + mf * x566 + mg * x566 + u4d * x567 - u5d * pr110 + u7d * x570 - u3d * pr148;
-    dq[4usize] = mc * (x1 * x578 - x0 * x576) + mf * x599 + mg * x599 - u4d * pr110
-        - u5d * x600 + u7d * x602 - u3d * x234 + me * (x0 * x587 + x1 * x589);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x611 - x0 * x607) + mf * x623 + mg * x623 - u4d * x570
-        - u5d * x624 + u3d * x627 + u7d * x626);
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
+    let pr148 = x0 * x528;
+    // dR/dq[0][3]
+    dq[3] = mc * (x1 * x505 - x502 * pr37) + md * (2.0 * (pr46 * pr149) + pr44 * pr45)
+        + me * (x1 * x514 + x511 * pr37) + mf * x522 + mg * x522 + u4d * x523
+        - u5d * pr110 + u7d * x526 - u3d * pr148;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x534 - x0 * x532) + mf * x555 + mg * x555 - u4d * pr110
+        - u5d * x556 + u7d * x558 - u3d * x208 + me * (x0 * x543 + x1 * x545);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x567 - x0 * x563) + mf * x578 + mg * x578 - u4d * x526
+        - u5d * x579 + u3d * x582 + u7d * x581);
     let pr150 = x0 * pr10;
-    dq[11usize] = mc * (x1 * x261 - x0 * x257)
-        - md * (2.0 * (pr46 * pr150) - pr25 * pr44) + me * (x1 * x313 - x0 * x305)
-        + mf * x337 + mg * x337 + x1 * x543 + u4d * x223 + u5d * x226 - u3d * x212
-        - u7d * x228 - x0 * x544;
+    // dR/dq[1][2]
+    dq[11] = mc * (x1 * x231 - x0 * x227) - md * (2.0 * (pr46 * pr150) - pr25 * pr44)
+        + me * (x1 * x279 - x0 * x271) + mf * x303 + mg * x303 + x1 * x499 + u4d * x197
+        + u5d * x200 - u3d * x189 - u7d * x202 - x0 * x500;
     let pr153 = x1 * pr1;
-    let pr152 = x1 * x572;
-    dq[12usize] = md * (2.0 * (pr46 * pr153) - pr33 * pr44)
-        + me * (x555 * pr38 - x0 * x558) + mf * x628 + mg * x628 - u3d * pr152
-        - u4d * x629 + u5d * pr109 - u7d * x630 - mc * (x546 * pr38 + x0 * x549);
-    dq[13usize] = -(me * (x0 * x589 - x1 * x587) + mf * x631 + mg * x631 - u3d * x632
-        - u4d * pr109 + u5d * x633 - u7d * x635 + mc * (x1 * x576 + x0 * x578));
-    dq[14usize] = 0.0;
-    dq[15usize] = -(u3d * x636 + u4d * x630 - u5d * x637 + u7d * x638
-        - me * (x1 * x607 + x0 * x611) - x222 * (x1 * x618 + x0 * x622));
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x192 + x195 * pr24) - u2d * x212 + u1d * x232;
-    let pr188 = x42 * pr1;
+    let pr152 = x1 * x528;
+    // dR/dq[1][3]
+    dq[12] = md * (2.0 * (pr46 * pr153) - pr33 * pr44) + me * (x511 * pr38 - x0 * x514)
+        + mf * x583 + mg * x583 - u3d * pr152 - u4d * x584 + u5d * pr109 - u7d * x585
+        - mc * (x502 * pr38 + x0 * x505);
+    // dR/dq[1][4]
+    dq[13] = -(me * (x0 * x545 - x1 * x543) + mf * x586 + mg * x586 - u3d * x587
+        - u4d * pr109 + u5d * x588 - u7d * x590 + mc * (x1 * x532 + x0 * x534));
+    // dR/dq[1][6]
+    dq[15] = -(u3d * x591 + u4d * x585 - u5d * x592 + u7d * x593
+        - me * (x1 * x563 + x0 * x567) - x196 * (x1 * x573 + x0 * x577));
+    // dR/dq[2][2]
+    dq[20] = fcl * (x1 * x170 + x173 * pr24) - u2d * x189 + u1d * x206;
+    let pr188 = x38 * pr1;
     let pr108 = lam_5 * pr0;
-    let pr117 = u3 * x202;
-    dq[21usize] = u8d * x446 + x479
+    let pr117 = u3 * x179;
+    // dR/dq[2][3]
+    dq[21] = u8d * x411 + x444
         + x2
-            * (x85 * x98 + x84 * x101 - ic22 * (x102 - x350) + x4 * x731
-                + id22 * (u6d - x102 + x350) + 2.0 * (pr10 * pr122)
-                - x5 * (x653 + x654 - x655 + x656 + x666 + x667))
+            * (x76 * x88 + x75 * x91 - ic22 * (x92 - x315) + x4 * x683
+                + id22 * (u6d - x92 + x315) + 2.0 * (pr10 * pr122)
+                - x5 * (x607 + x608 - x609 + x610 + x619 + x620))
         + x3
             * (x5
-                * (x103 - x85 * pr66 - x85 * pr67 + x348 + x349
-                    + id11 * (x94 - x355 * pr19 + u3 * (x343 - x4 * x354) + x85 * x111))
+                * (x93 - x76 * pr66 - x76 * pr67 + x313 + x314
+                    + id11 * (x84 - x320 * pr19 + u3 * (x308 - x4 * x319) + x76 * x99))
                 + x4
-                    * (x104 + x84 * pr66 + x84 * pr67 - x150 + x151 - x175 - x189 - x351
-                        - x352
+                    * (x94 + x75 * pr66 + x75 * pr67 - x132 + x133 - x155 - x168 - x316
+                        - x317
                         - id11
-                            * (x95 - u3 * (x346 + x5 * x354) + x355 * pr39 + x84 * x111)
-                        + x384 + x385 + x400 + x418) - x660 * pr1 - x661 + x662
-                - x733 * pr1) + ig22 * (x14 * x414 + x14 * u9d + x15 * x712)
-        + if22 * (x14 * x396 + x15 * x703)
+                            * (x85 - u3 * (x311 + x5 * x319) + x320 * pr39 + x75 * x99)
+                        + x349 + x350 + x365 + x383) - x614 * pr1 - x615 + x616
+                - x684 * pr1) + ig22 * (x12 * x379 + x12 * u9d + x13 * x664)
+        + if22 * (x12 * x361 + x13 * x655)
         + mc
-            * (x2 * x42 * x257 + x546 * pr188 - x3 * (x639 + x640)
-                - x2 * (x37 * x254 - x37 * x548)) + mf * x645 + mg * x645 + x10 * x375
-        + x11 * (x684 + x685 - x686 + x687) + x14 * x383
-        - x15 * (x690 + x691 - x692 + x693) + x11 * (x701 + x702) + x11 * (x709 + x710)
+            * (x2 * x38 * x227 + x502 * pr188 - x3 * (x594 + x595)
+                - x2 * (x33 * x224 - x33 * x504)) + mf * x600 + mg * x600 + x9 * x340
+        + x10 * (x636 + x637 - x638 + x639) + x12 * x348
+        - x13 * (x642 + x643 - x644 + x645) + x10 * (x653 + x654) + x10 * (x661 + x662)
         - u2d * pr152
         + u3d
-            * (x10 * x154 + x11 * x440 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr57)
+            * (x9 * x135 + x10 * x405 + 2.0 * (ie22 * pr23) + 2.0 * (if11 * pr57)
                 + 2.0 * (if22 * pr23) + 2.0 * (ig11 * pr57) + 2.0 * (ig22 * pr23)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr63
-                            - x4.powi(2i32) * x716) + x4 * x717 + x241 * pr8)
-                + x3 * (x241 * pr11 - x4 * (x156 + x157 - x239))
-                + 2.0 * (mc * x2 * x3 * x42.powi(2i32)) - 2.0 * (x202 * pr136)
-                - x559 * (2.0 * (mf * x209) + 2.0 * (mg * x209))) - u4d * x721
-        + u5d * x723 + u7d * x725 - pr62 * pr108 - u1d * pr148
+                            - x4.powi(2) * x668) + x4 * x669 + x213 * pr8)
+                + x3 * (x213 * pr11 - x4 * (x137 + x138 - x212))
+                + 2.0 * (mc * x2 * x3 * x38.powi(2)) - 2.0 * (x179 * pr136)
+                - x515 * (2.0 * (mf * x186) + 2.0 * (mg * x186))) - u4d * x673
+        + u5d * x675 + u7d * x677 - pr62 * pr108 - u1d * pr148
         - me
-            * (x555 * pr117 + x305 * x571 + x3 * (x641 - x642)
-                + x2 * (x205 * x284 - x205 * x557)) - x10 * x394 - x10 * x409
-        - lam_4 * (x23 - x298 - rf * (x542 - x726 - x727));
-    let pr74 = u8d * x196;
-    let pr162 = x3 * x15;
-    let pr169 = x5 * x15;
-    let pr101 = x4.powi(2i32) * pr34;
-    dq[22usize] = -(x3 * (x452 + x453 - x454 + x455)
+            * (x511 * pr117 + x271 * x527 + x3 * (x596 - x597)
+                + x2 * (x182 * x252 - x182 * x513)) - x9 * x359 - x9 * x374
+        - lam_4 * (x20 - x264 - rf * (x498 - x678 - x679));
+    let pr74 = u8d * x174;
+    let pr162 = x3 * x13;
+    let pr169 = x5 * x13;
+    let pr101 = x4.powi(2) * pr34;
+    // dR/dq[2][4]
+    dq[22] = -(x3 * (x417 + x418 - x419 + x420)
         - x2
             * (x5
-                * (x104 - x150 + x151 - x175 - x189 - 2.0 * x351 - x352 + x384 + x385
-                    + x400 + x418 + x449 + x741) - x4 * x821)
+                * (x94 - x132 + x133 - x155 - x168 - 2.0 * x316 - x317 + x349 + x350
+                    + x365 + x383 + x414 + x692) - x4 * x772)
         - mc
-            * (x2 * (x40 * x260 + x37 * x577) + x257 * pr32 + x576 * pr69
-                - x3 * (x734 + x735))
+            * (x2 * (x36 * x230 + x33 * x533) + x227 * pr32 + x532 * pr69
+                - x3 * (x685 + x686))
         - me
-            * (x305 * pr14 - x202 * x587 - x3 * (x736 + x737)
-                - x2 * (x224 * x312 + x205 * x588)) - mf * x740 - mg * x740
-        - x11 * (x759 + x760 - x761 + x762 - x763)
-        + x15 * (x458 + x767 + x768 - x769 - x770) + x784 * pr50 + x800 * pr59
-        + fcl * (x0 * (x193 - x194) - x192 * pr25) - u2d * x632
+            * (x271 * pr14 - x179 * x543 - x3 * (x687 + x688)
+                - x2 * (x198 * x278 + x182 * x544)) - mf * x691 - mg * x691
+        - x10 * (x710 + x711 - x712 + x713 - x714)
+        + x13 * (x423 + x718 + x719 - x720 - x721) + x735 * pr50 + x751 * pr59
+        + fcl * (x0 * (x171 - x172) - x170 * pr25) - u2d * x587
         - u3d
-            * (mc * (2.0 * (x37 * x40) + 2.0 * (x3.powi(2i32) * x37 * x42))
-                + me * (2.0 * (x202 * pr14) + 2.0 * (x205 * x224)) + mf * x804
-                + mg * x804 - x11 * pr157
+            * (mc * (2.0 * (x33 * x36) + 2.0 * (x3.powi(2) * x33 * x38))
+                + me * (2.0 * (x179 * pr14) + 2.0 * (x182 * x198)) + mf * x755
+                + mg * x755 - x10 * pr157
                 - x2
                     * (x4
-                        * (x242 + x805 + x807
-                            - x7 * (2.0 * x155 + 2.0 * x177 + 2.0 * x191) + x716 * pr11
-                            + x6 * (x152 + x153 + 2.0 * x176 + 2.0 * x190))
-                        + x5 * (x156 + x157 - x239 - x806))) - u4d * x810 - u5d * x812
-        + u7d * x816 - pr54 * pr74
-        - lam_4 * (x33 + x4 * ((pr162 * ir0 - x2 * x730) * pr30 + x817)) + x822
-        + x11 * (x782 + x783) + x11 * (x795 + x796)
-        + lam_5 * (x25 - x72 - (pr169 * ir0 - x819 * pr101) * pr30));
-    dq[23usize] = 0.0;
-    let pr17 = x11 * x15;
+                        * (x214 + x756 + x758
+                            - x7 * (2.0 * x136 + 2.0 * pr50 + 2.0 * pr59) + x668 * pr11
+                            + x6 * (x134 + pr93 + 2.0 * x156 + 2.0 * x169))
+                        + x5 * (x137 + x138 - x212 - x757))) - u4d * x761 - u5d * x763
+        + u7d * x767 - pr54 * pr74
+        - lam_4 * (x29 + x4 * ((pr162 * ir0 - x2 * x682) * pr30 + x768)) + x773
+        + x10 * (x733 + x734) + x10 * (x746 + x747)
+        + lam_5 * (x22 - x66 - (pr169 * ir0 - x770 * pr101) * pr30));
+    let pr17 = x10 * x13;
     let pr100 = x4 * lam_5;
-    dq[24usize] = -(u8d * x478
+    // dR/dq[2][6]
+    dq[24] = -(u8d * x443
         - me
-            * (x3 * (x284 * pr21 + x823) + x305 * x435 - x202 * x607
-                - x2 * (x205 * x610 - x312 * pr21)) - mf * x824 - mg * x824 - x15 * x375
-        + x11 * (x149 - x461 - x462 - x825) + x11 * x383
-        + x15 * (x146 - x463 + x464 - x826) + u2d * x636
+            * (x3 * (x252 * pr21 + x774) + x271 * x400 - x179 * x563
+                - x2 * (x182 * x566 - x278 * pr21)) - mf * x775 - mg * x775 - x13 * x340
+        + x10 * (x131 - x426 - x427 - x776) + x10 * x348
+        + x13 * (x128 - x428 + x429 - x777) + u2d * x591
         - u3d
-            * (x15 * x154 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x15 * pr93
+            * (x13 * x135 + ie11 * pr17 - 2.0 * (ie22 * pr17) + x13 * pr93
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
-                - 2.0 * (ig22 * pr17) + (2.0 * (x14 * x209) - 2.0 * (x76 * pr0)) * pr4
-                + me * (2.0 * (x202 * x435) - 2.0 * (x205 * pr21))) + u5d * x852
-        - u7d * x853 - lam_4 * (x34 + rf * (x427 + x854 + x855)) + u1d * x627
-        + x15 * x394 - x11 * (x470 + x833) + x15 * x409 - x11 * (x475 + x839)
-        - u4d * x850 - x859 * pr100 + if22 * (x11 * x396 - x15 * x835)
-        + ig22 * (x11 * x414 + x11 * u9d - x15 * x842) + x860 * pr7);
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x479 - u1d * x233 + u2d * x223;
-    dq[30usize] = pr24 * pr182 - g * (x2 * x221 - me * x217 - pr107)
-        - x222 * (x218 * x564 + x561 * pr6) + x548 * pr31
-        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr44
-            + x3.powi(2i32) * pr44) * pr27 + me * (x214 * x557 + x552 * pr2) + u1d * x567
-        - u2d * x629 - u3d * x721
+                - 2.0 * (ig22 * pr17) + (2.0 * (x12 * x186) - 2.0 * (x70 * pr0)) * pr4
+                + me * (2.0 * (x179 * x400) - 2.0 * (x182 * pr21))) + u5d * x803
+        - u7d * x804 - lam_4 * (x30 + rf * (x392 + x805 + x806)) + u1d * x582
+        + x13 * x359 - x10 * (x435 + x784) + x13 * x374 - x10 * (x440 + x790)
+        - u4d * x801 - x810 * pr100 + if22 * (x10 * x361 - x13 * x786)
+        + ig22 * (x10 * x379 + x10 * u9d - x13 * x793) + x811 * pr7);
+    // dR/dq[3][2]
+    dq[29] = x444 - u1d * x207 + u2d * x197;
+    // dR/dq[3][3]
+    dq[30] = pr24 * pr182 - g * (x2 * x195 - me * x192 - pr107)
+        - x196 * (x193 * x520 + x517 * pr6) + x504 * pr31
+        + (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr44
+            + x3.powi(2) * pr44) * pr27 + me * (x191 * x513 + x508 * pr2) + u1d * x523
+        - u2d * x584 - u3d * x673
         + lam_5
-            * (rf * pr23 * ir0.powi(3i32) + x2 * (x26 - rf * pr103 * ir0 - x862)
-                + x3 * (rr - x25 + x32 - x6 * pr62))
+            * (rf * pr23 * ir0.powi(3) + x2 * (pr6 - rf * pr103 * ir0 - x813)
+                + x3 * (rr - x22 + x28 - x6 * pr62))
         + lam_1
-            * (x23 - x298
+            * (x20 - x264
                 - rf
-                    * (2.0 * x542 - 2.0 * x726 - 5.0 * x727 - x818
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr178 * ir0.powi(5i32)) + x861
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        + x5 * x731
-        + x4 * (x653 + x654 - x655 + x656 + x666 + x667 + x7 * x866 + x6 * x863);
-    dq[31usize] = -(x480 - mc * (x639 + x42 * x577) + x874 - x875 - u3d * x810
+                    * (2.0 * x498 - 2.0 * x678 - 5.0 * x679 - x769
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr178 * ir0.powi(5)) + x812
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) + x5 * x683
+        + x4 * (x607 + x608 - x609 + x610 + x619 + x620 + x7 * x817 + x6 * x814);
+    // dR/dq[3][4]
+    dq[31] = -(x445 - mc * (x594 + x38 * x533) + x825 - x826 - u3d * x761
         - u4d
-            * (2.0 * (x37 * pr31)
+            * (2.0 * (x33 * pr31)
                 + x4
-                    * (2.0 * x108 + x109 + x162 + x163 - x240 - x6 * (x481 - x482)
+                    * (2.0 * pr140 + x97 + x142 + x143 - pr138 - x6 * (x446 - x447)
                         - x5
-                            * (if11 * x867 + ig11 * x867
-                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
-                + 2.0 * (x214 * pr89) + 2.0 * (x218 * pr137) + 2.0 * (x218 * pr183)
-                - x5 * (x105 + 2.0 * x106 - x237 + x6 * x161 + x483 - ie33 * x4))
-        + u5d * x868 + x876 - pr22 * pr74 + me * (x642 + x214 * x588 - x581 * pr2)
-        - u7d * x869
+                            * (if11 * x818 + ig11 * x818
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22 + 2.0 * ig22)))
+                + 2.0 * (x191 * pr89) + 2.0 * (x193 * pr137) + 2.0 * (x193 * pr183)
+                - x5 * (x95 + 2.0 * pr141 - pr139 + x6 * x141 + x448 - ie33 * x4))
+        + u5d * x819 + x827 - pr22 * pr74 + me * (x597 + x191 * x544 - x537 * pr2)
+        - u7d * x820
         + lam_5
             * (pr35 * pr54 * pr132
                 + x2
-                    * (x20 + x4 * (d1 + x27 + (x423 + x819 * pr173) * pr30)
-                        - rf * x15 * pr0 * ir0.powi(3i32)))
-        + x222 * (x643 + x218 * x597 - x594 * pr6) + g * x3 * x568
+                    * (x17 + x4 * (d1 + x23 + (x388 + x770 * pr173) * pr30)
+                        - rf * x13 * pr0 * ir0.powi(3)))
+        + x196 * (x598 + x193 * x553 - x550 * pr6) + g * x3 * x524
         + x4
-            * (x104 - x150 + x151 - x175 - x189 - 2.0 * x351 - x352 + x384 + x385 + x400
-                + x418 + x449 + x741 - x6 * x870 - x7 * x873) + x5 * x821);
-    dq[32usize] = 0.0;
+            * (x94 - x132 + x133 - x155 - x168 - 2.0 * x316 - x317 + x349 + x350 + x365
+                + x383 + x414 + x692 - x6 * x821 - x7 * x824) + x5 * x772);
     let pr133 = rf * pr17;
-    dq[33usize] = -(x4
+    // dR/dq[3][6]
+    dq[33] = -(x4
         * (x6
-            * (x148 + x382 + x422 - x461 - x462 - x470 - x475 + x820 - x825 - x833
-                - x839) - x7 * x884) + g * (me * x198 + x14 * pr4) + x5 * x860
-        + me * (x214 * x610 - x284 * pr9 + x606 * pr2 - x312 * pr70) + mf * x877
-        + mg * x877 - x885 + x886
+            * (x130 + x347 + x387 - x426 - x427 - x435 - x440 + x771 - x776 - x784
+                - x790) - x7 * x835) + g * (me * x175 + x12 * pr4) + x5 * x811
+        + me * (x191 * x566 - x252 * pr9 + x562 * pr2 - x278 * pr70) + mf * x828
+        + mg * x828 - x836 + x837
         + u4d
-            * ((x159 + 2.0 * x160
+            * ((x140 + 2.0 * pr92
                 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11 - 2.0 * ig22)
                     * pr3) * pr0
-                + me * (2.0 * (x214 * pr70) - 2.0 * (x62.powi(2i32) * pr71))
-                - (2.0 * x27 - 2.0 * (x5 * x218)) * pr56) - u5d * x878 + u7d * x879
-        + x887
-        + lam_5
-            * (pr133 * ir0.powi(3i32) - x859 * pr11 - x3 * (x27 + rf * (x880 + x881)))
-        + pr3 * pr74 - u3d * x850);
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x44) + x822 - u2d * x226);
-    let pr118 = u3 * x224;
-    dq[39usize] = -(x480 + x661 - x662 + x874 - x875 + x876 + x889 * pr1
-        + g * (mc * pr32 + x222 * pr13 + me * pr14) + x6 * x866 - mf * x888 - mg * x888
-        - u3d * x723 + lam_5 * (x2 * (x20 + x4 * x31) + pr62 * pr163)
-        + mc * (x640 + x546 * pr76) + me * (x641 - x555 * pr118)
-        - lam_4 * (x862 + rf * (x425 - x2 * pr23 * ir0.powi(3i32))) - x7 * x863);
-    dq[40usize] = -(x452 + x453 - x454 + x455 - fcl * (d5 * x45 + d4 * x43) + x6 * x873
-        + x222 * (x738 + x739 - x73 * x596 - x76 * x331) + u1d * x600 + u2d * x633
-        - u3d * x812 + u4d * x868
+                + me * (2.0 * (x191 * pr70) - 2.0 * (x57.powi(2) * pr71))
+                - (2.0 * x23 - 2.0 * (x5 * x193)) * pr56) - u5d * x829 + u7d * x830
+        + x838
+        + lam_5 * (pr133 * ir0.powi(3) - x810 * pr11 - x3 * (x23 + rf * (x831 + x832)))
+        + pr3 * pr74 - u3d * x801);
+    // dR/dq[4][2]
+    dq[38] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x40) + x773 - u2d * x200);
+    let pr118 = u3 * x198;
+    // dR/dq[4][3]
+    dq[39] = -(x445 + x615 - x616 + x825 - x826 + x827 + x840 * pr1
+        + g * (mc * pr32 + x196 * pr13 + me * pr14) + x6 * x817 - mf * x839 - mg * x839
+        - u3d * x675 + lam_5 * (x2 * (x17 + x4 * x27) + pr62 * pr163)
+        + mc * (x595 + x502 * pr76) + me * (x596 - x511 * pr118)
+        - lam_4 * (x813 + rf * (x390 - x2 * pr23 * ir0.powi(3))) - x7 * x814);
+    // dR/dq[4][4]
+    dq[40] = -(x417 + x418 - x419 + x420 - fcl * (d5 * x41 + d4 * x39) + x6 * x824
+        + x196 * (x689 + x690 - x67 * x552 - x70 * x297) + u1d * x556 + u2d * x588
+        - u3d * x763 + u4d * x819
         - x2 * lam_1
-            * (x25 - x72
-                + ((2.0 * x17 + 5.0 * x818 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr101 + x5 * x424)
-                    * pr30)
-        - lam_4
-            * (x4 * (d1 + x27 + x28 - x2.powi(2i32) * pr180 * ir0.powi(3i32))
-                + x5 * x890) + mc * (x734 + x735 - x37 * x257 + x40 * x576)
-        + me * (x736 + x737 - x224 * x587 - x205 * x305) - x3 * lam_5 * (x32 - x4 * x890)
-        - x7 * x870 - g * (mc * pr94 + me * x2 * x224 + x2 * x73 * x222));
-    dq[41usize] = 0.0;
-    dq[42usize] = -(x7
-        * (x148 + x382 + x422 - x461 - x462 - x470 - x475 + x820 - x825 - x833 - x839
-            + g * pr4 * pr7) + x6 * x884 + mf * x891 + mg * x891 - u1d * x624
-        - u2d * x637 + u3d * x852 - u4d * x878
+            * (x22 - x66
+                + ((2.0 * ir0 + 5.0 * x769 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr101 + x5 * x389) * pr30)
+        - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr180 * ir0.powi(3)) + x5 * x841)
+        + mc * (x685 + x686 - x33 * x227 + x36 * x532)
+        + me * (x687 + x688 - x198 * x543 - x182 * x271) - x3 * lam_5 * (x28 - x4 * x841)
+        - x7 * x821 - g * (mc * pr94 + me * x2 * x198 + x2 * x67 * x196));
+    // dR/dq[4][6]
+    dq[42] = -(x7
+        * (x130 + x347 + x387 - x426 - x427 - x435 - x440 + x771 - x776 - x784 - x790
+            + g * pr4 * pr7) + x6 * x835 + mf * x842 + mg * x842 - u1d * x579
+        - u2d * x592 + u3d * x803 - u4d * x829
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22 + 2.0 * ig11
-                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x224) - 2.0 * (x4 * x205)) * pr65
-                - (2.0 * x813 - 2.0 * x814) * pr56) - u7d * x892 + x7 * pr74 + x893
-        - lam_4 * (x2 * pr133 * ir0.powi(3i32) - x5 * x859) - lam_5 * x859 * pr5
-        - me * (x823 - (x5 * x305 - x4 * x284) * pr2 + x224 * x607 - g * x2 * pr21));
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = -(id22 * (x89 * pr1 - x2 * u3d));
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x236 + u2d * x228);
-    let pr189 = x62 * pr12;
+                - 2.0 * ig22) * pr71 + (2.0 * (x5 * x198) - 2.0 * (x4 * x182)) * pr65
+                - (2.0 * x764 - 2.0 * x765) * pr56) - u7d * x843 + x7 * pr74 + x844
+        - lam_4 * (x2 * pr133 * ir0.powi(3) - x5 * x810) - lam_5 * x810 * pr5
+        - me * (x774 - (x5 * x271 - x4 * x252) * pr2 + x198 * x563 - g * x2 * pr21));
+    // dR/dq[5][3]
+    dq[48] = -(id22 * (x80 * pr1 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[56] = -(u1d * x210 + u2d * x202);
+    let pr189 = x57 * pr12;
     let pr165 = x4 * lam_4;
-    let pr88 = me * x62;
-    dq[57usize] = x696 - x697 - x698 + x706 + x715 + x885 - x886 - x887
-        + u3 * (x694 - x695 - x704 + x705 - x713 + x714)
-        - me * (x7 * (x555 * pr189 - x552 * pr20) - x557 * pr9) + u3d * x725
+    let pr88 = me * x57;
+    // dR/dq[6][3]
+    dq[57] = x648 - x649 - x650 + x658 + x667 + x836 - x837 - x838
+        + u3 * (x646 - x647 - x656 + x657 - x665 + x666)
+        - me * (x7 * (x511 * pr189 - x508 * pr20) - x513 * pr9) + u3d * x677
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr17 * ir0 + x5 * pr23 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr105 * ir0.powi(3i32)))
-        - rf * (x6 * x730 - x2 * ir0 - x3 * pr23 * ir0.powi(3i32)) * pr165
-        - (x7 * (x562 * pr12 + x5 * x561) + x6 * x564) * pr4
-        - g * (x14 * pr88 + d3 * (mf * x14 + x14 * mg));
-    dq[58usize] = x772 + x773 + x774 - x893
+                    * (pr17 * ir0 + x5 * pr23 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr105 * ir0.powi(3)))
+        - rf * (x6 * x682 - x2 * ir0 - x3 * pr23 * ir0.powi(3)) * pr165
+        - (x7 * (x518 * pr12 + x5 * x517) + x6 * x520) * pr4
+        - g * (x12 * pr88 + d3 * (mf * x12 + x12 * mg));
+    // dR/dq[6][4]
+    dq[58] = x723 + x724 + x725 - x844
         - me
-            * (x7 * (x4 * (x62 * x587 - x62 * x284) + x5 * (x62 * x305 - x62 * x581))
-                + x588 * pr9) + u1d * x602 + u2d * x635 - u3d * x816
+            * (x7 * (x4 * (x57 * x543 - x57 * x252) + x5 * (x57 * x271 - x57 * x537))
+                + x544 * pr9) + u1d * x558 + u2d * x590 - u3d * x767
         - lam_4
             * (x5 * pr6
-                + rf
-                    * ((x6 * x819 - pr162 * ir0.powi(3i32)) * pr101
-                        + x5 * (x425 - x426)))
-        + (x71
+                + rf * ((x6 * x770 - pr162 * ir0.powi(3)) * pr101 + x5 * (x390 - x391)))
+        + (pr99
             + rf
-                * (x17
-                    + (pr169 * ir0.powi(3i32) - x894
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr34
-                    - x15 * pr35 * ir0)) * pr100 + if11 * (x94 - x785 - x786)
-        + ig11 * (x94 - x801 - x802) + u4d * x869
-        - (x6 * x597 - x7 * (x4 * (x317 - x320 + x595) + x5 * (x330 + x592 + x593)))
-            * pr4 - g * (pr4 + pr88) * pr54 - x896 * pr28 - x895 * pr36;
-    dq[59usize] = 0.0;
-    let pr176 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x465 - x466 - x828 - x829 + x837 - x838 + x844 - x845
-        - g * (d3 * (mf * x11 + x11 * mg) + x11 * pr88)
-        - (x6 * (x4 * x331 + x5 * x322 - x619 - x620)
-            + x7 * (x74 - x333 - x334 - x4 * x618 - x5 * x615)) * pr4
+                * (ir0
+                    + (pr169 * ir0.powi(3) - x845 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr34 - x13 * pr35 * ir0)) * pr100 + if11 * (x84 - x736 - x737)
+        + ig11 * (x84 - x752 - x753) + u4d * x820
+        - (x6 * x553 - x7 * (x4 * (x283 - x286 + x551) + x5 * (x296 + x548 + x549)))
+            * pr4 - g * (pr4 + pr88) * pr54 - x847 * pr28 - x846 * pr36;
+    let pr176 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[60] = -(x430 - x431 - x779 - x780 + x788 - x789 + x795 - x796
+        - g * (d3 * (mf * x10 + x10 * mg) + x10 * pr88)
+        - (x6 * (x4 * x297 + x5 * x288 - x574 - x575)
+            + x7 * (x68 - x299 - x300 - x4 * x573 - x5 * x571)) * pr4
         - me
-            * (x6 * (x305 * pr26 + x284 * pr20 - x62 * x610)
-                - x7 * (x607 * pr26 + x606 * pr20 - x62 * x312)) + u2d * x638
-        - u3d * x853 + u4d * x879 - u5d * x892
+            * (x6 * (x271 * pr26 + x252 * pr20 - x57 * x566)
+                - x7 * (x563 * pr26 + x562 * pr20 - x57 * x278)) + u2d * x593
+        - u3d * x804 + u4d * x830 - u5d * x843
         - lam_1
-            * (x23
+            * (x20
                 - rf
-                    * (2.0 * x542 - x818 + x861 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr176 * ir0.powi(5i32)) - 5.0 * (pr176 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x27 + rf * (x880 + x881 - x3 * pr17 * ir0.powi(3i32))) * pr165
+                    * (2.0 * x498 - x769 + x812 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr176 * ir0.powi(5)) - 5.0 * (pr176 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x23 + rf * (x831 + x832 - x3 * pr17 * ir0.powi(3))) * pr165
         - lam_5
-            * (x22
+            * (x19
                 - rf
-                    * (pr23 * ir0 + x5 * pr17 * ir0.powi(3i32) - pr57 * ir0
-                        - x15.powi(2i32) * pr57 * ir0.powi(3i32))) + u1d * x626);
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = u3d * x446 + x864 + x865
+                    * (pr23 * ir0 + x5 * pr17 * ir0.powi(3) - pr57 * ir0
+                        - x13.powi(2) * pr57 * ir0.powi(3))) + u1d * x581);
+    // dR/dq[7][3]
+    dq[66] = u3d * x411 + x815 + x816
         - rf
-            * (pr23 * pr108 * ir0.powi(3i32)
-                - lam_4 * (x423 - x14.powi(2i32) * x15 * ir0.powi(3i32)));
-    let pr186 = u4d * x196;
-    dq[67usize] = -(x871 + x872
+            * (pr23 * pr108 * ir0.powi(3)
+                - lam_4 * (x388 - x12.powi(2) * x13 * ir0.powi(3)));
+    let pr186 = u4d * x174;
+    // dR/dq[7][4]
+    dq[67] = -(x822 + x823
         + (x4
-            * (x2 * (lam_4 * pr23 * ir0.powi(3i32) + x15 * pr108 * ir0.powi(3i32))
-                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr30 - u3d * x196 * pr54
+            * (x2 * (lam_4 * pr23 * ir0.powi(3) + x13 * pr108 * ir0.powi(3))
+                - x3 * lam_4 * ir0) - x5 * lam_5 * ir0) * pr30 - u3d * x174 * pr54
         - pr22 * pr186);
-    dq[68usize] = 0.0;
     let pr172 = x7 * u5d;
-    dq[69usize] = -(u3d * x478 - x882 - x883
+    // dR/dq[7][6]
+    dq[69] = -(u3d * x443 - x833 - x834
         + rf
-            * ((x6 * ir0 - x7 * pr17 * ir0.powi(3i32)) * pr100
-                - lam_4 * (x894 + x14 * pr17 * ir0.powi(3i32))) + x196 * pr172
+            * ((x6 * ir0 - x7 * pr17 * ir0.powi(3)) * pr100
+                - lam_4 * (x845 + x12 * pr17 * ir0.powi(3))) + x174 * pr172
         + pr3 * pr186);
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = ig22 * (x689 - x711 + x14 * u3d);
-    dq[76usize] = -(ig22 * (x765 + x797 - x798 - x799 - x7 * (u3d * pr7 + x5 * u4d)));
-    dq[77usize] = 0.0;
-    dq[78usize] = -(ig22 * (x11 * u3d + u4d * pr3 + pr172 - x137 + x834 + x840 + x841));
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x898 - x0 * x900) - (2.0 * (x0 * pr18) - 2.0 * pr153) * pr27
-        + me * (x1 * x901 - x0 * x903) + mf * x907 + mg * x907;
-    du[3usize] = mc * (x1 * x910 + x909 * pr37)
-        - (2.0 * pr150 - 2.0 * (x1 * pr16)) * pr27 + me * (x1 * x914 + x912 * pr37)
-        + mf * x920 + mg * x920;
-    du[4usize] = -(mc * (x1 * x923 + x0 * x922) - me * (x1 * x929 - x0 * x927)
-        - mf * x935 - mg * x935);
-    du[5usize] = 0.0;
-    du[6usize] = me * (x1 * x940 - x0 * x938) + mf * x945 + mg * x945;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = -(mc * (x1 * x900 + x0 * x898)
-        + (2.0 * (x1 * pr18) + 2.0 * pr149) * pr27 + me * (x1 * x903 + x0 * x901)
-        + mf * x946 + mg * x946);
-    du[12usize] = mc * (x909 * pr38 - x0 * x910)
-        - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr27 - me * (x0 * x914 - x912 * pr38)
-        - mf * x947 - mg * x947;
-    du[13usize] = mc * (x0 * x923 - x1 * x922) - me * (x1 * x927 + x0 * x929)
-        - x222 * (x1 * x932 + x0 * x934);
-    du[14usize] = 0.0;
-    du[15usize] = -(me * (x0 * x940 + x1 * x938) + mf * x948 + mg * x948);
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = x2
-        * (x3 * x733 - x5 * (x489 + x953 - x954 - x955 - x956 + x961 - x962)
-            - x4 * x1003) + mc * (x900 * pr69 - x37 * x898)
-        + me * (x202 * x903 - x205 * x901) + mf * x949 + mg * x949
-        + x3 * (x2 * x660 + x957 - x958) + x11 * (x496 + x497 + x977 - x978 - x979)
-        + x15 * (x498 + x499 - x500 - x501 + x982) + x11 * (x989 - x990) + x991 * pr50
-        + x11 * (x997 - x998) + x999 * pr59;
-    du[21usize] = x2
-        * (2.0 * x1032 - x5 * (x504 - x505 - x512 - x1005 + x1006 + x1008) - x4 * x1031)
-        + mc * (x899 * pr187 - x37 * pr196 - x909 * pr188)
-        + x11 * (x513 - x514 - x1014 + x1015 - x1016)
-        + x15 * (x517 + x518 - x519 - x520 + x1018) + x11 * (x1022 - x1023)
-        + x1024 * pr50 + x11 * (x1027 - x1028) + x1029 * pr59
-        - me * (x913 * pr53 + x911 * pr14 + x912 * pr117)
-        - x222 * (x915 * pr13 + x916 * pr78 - x918 * pr52)
-        - x3 * (x507 - x508 - x509 - x510 + x511 + x538);
-    du[22usize] = mc * (x37 * pr160 + x922 * pr69 + x921 * pr32)
-        + me * (x202 * x927 + x928 * pr53 - x926 * pr14) + mf * x1033 + mg * x1033
-        - x11 * (x528 - x1044) + x11 * (x1037 + x1038 + x1039) - x15 * (x1040 + x1041)
-        + x11 * (x1046 + x1047) - (x177 + x191) * pr55
-        - x2 * (x4 * x1048 + x5 * (x99 - 2.0 * x100 - x450 - x522 - x523));
-    du[23usize] = x537;
-    du[24usize] = me * (x202 * x938 - x939 * pr53 - x937 * pr14) + mf * x1049
-        + mg * x1049 - x11 * (x142 - x529 + x1051)
-        + x15 * (x139 + 2.0 * x140 - x530 - x1054) - x1055 * pr93 - x11 * (x173 - x1057)
-        - x1053 * pr50 - x11 * (x187 - x1058) - x1053 * pr59;
-    du[25usize] = x1066 * pr7 - x11 * (x533 - x1060) - x1067;
-    du[26usize] = -(x1067 - x1065 * pr7);
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = -(x5 * x1003 + x2 * (2.0 * x1032 + x898 * pr31)
-        + me * (x901 * pr158 - x901 * pr98) + mf * x1068 + mg * x1068
+    // dR/dq[8][3]
+    dq[75] = ig22 * (x641 - x663 + x12 * u3d);
+    // dR/dq[8][4]
+    dq[76] = -(ig22 * (x716 + x748 - x749 - x750 - x7 * (u3d * pr7 + x5 * u4d)));
+    // dR/dq[8][6]
+    dq[78] = -(ig22 * (x10 * u3d + u4d * pr3 + pr172 - x121 + x785 + x791 + x792));
+    *du = [0.0; 81];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x849 - x0 * x851) - (2.0 * (x0 * pr18) - 2.0 * pr153) * pr27
+        + me * (x1 * x852 - x0 * x854) + mf * x858 + mg * x858;
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x861 + x860 * pr37) - (2.0 * pr150 - 2.0 * (x1 * pr16)) * pr27
+        + me * (x1 * x865 + x863 * pr37) + mf * x871 + mg * x871;
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x874 + x0 * x873) - me * (x1 * x880 - x0 * x878) - mf * x886
+        - mg * x886);
+    // dR/du[0][6]
+    du[6] = me * (x1 * x891 - x0 * x889) + mf * x896 + mg * x896;
+    // dR/du[1][2]
+    du[11] = -(mc * (x1 * x851 + x0 * x849) + (2.0 * (x1 * pr18) + 2.0 * pr149) * pr27
+        + me * (x1 * x854 + x0 * x852) + mf * x897 + mg * x897);
+    // dR/du[1][3]
+    du[12] = mc * (x860 * pr38 - x0 * x861) - (2.0 * pr154 + 2.0 * (x0 * pr16)) * pr27
+        - me * (x0 * x865 - x863 * pr38) - mf * x898 - mg * x898;
+    // dR/du[1][4]
+    du[13] = mc * (x0 * x874 - x1 * x873) - me * (x1 * x878 + x0 * x880)
+        - x196 * (x1 * x883 + x0 * x885);
+    // dR/du[1][6]
+    du[15] = -(me * (x0 * x891 + x1 * x889) + mf * x899 + mg * x899);
+    // dR/du[2][2]
+    du[20] = x2
+        * (x3 * x684 - x5 * (x454 + x904 - x905 - x906 - x907 + x912 - x913) - x4 * x953)
+        + mc * (x851 * pr69 - x33 * x849) + me * (x179 * x854 - x182 * x852) + mf * x900
+        + mg * x900 + x3 * (x2 * x614 + x908 - x909)
+        + x10 * (x459 + x460 + x927 - x928 - x929)
+        + x13 * (x461 + x462 - x463 - x464 + x932) + x10 * (x939 - x940) + x941 * pr50
+        + x10 * (x947 - x948) + x949 * pr59;
+    // dR/du[2][3]
+    du[21] = x2
+        * (2.0 * x982 - x5 * (x467 - x468 - x475 - x955 + x956 + x958) - x4 * x981)
+        + mc * (x850 * pr187 - x33 * pr196 - x860 * pr188)
+        + x10 * (x476 - x477 - x964 + x965 - x966)
+        + x13 * (x479 + x480 - x481 - x482 + x968) + x10 * (x972 - x973) + x974 * pr50
+        + x10 * (x977 - x978) + x979 * pr59
+        - me * (x864 * pr53 + x862 * pr14 + x863 * pr117)
+        - x196 * (x866 * pr13 + x867 * pr78 - x869 * pr52)
+        - x3 * (x470 - x471 - x472 - x473 + x474 + pr143);
+    // dR/du[2][4]
+    du[22] = mc * (x33 * pr160 + x873 * pr69 + x872 * pr32)
+        + me * (x179 * x878 + x879 * pr53 - x877 * pr14) + mf * x983 + mg * x983
+        - x10 * (x490 - x994) + x10 * (x987 + x988 + x989) - x13 * (x990 + x991)
+        + x10 * (x996 + x997) - (pr50 + pr59) * pr55
+        - x2 * (x4 * x998 + x5 * (x89 - 2.0 * x90 - x415 - x484 - x485));
+    // dR/du[2][5]
+    du[23] = x495;
+    // dR/du[2][6]
+    du[24] = me * (x179 * x889 - x890 * pr53 - x888 * pr14) + mf * x999 + mg * x999
+        - x10 * (pr144 - x491 + x1001) + x13 * (x123 + 2.0 * x124 - x492 - x1004)
+        - x1005 * pr93 - x10 * (x153 - x1007) - x1003 * pr50 - x10 * (x166 - x1008)
+        - x1003 * pr59;
+    // dR/du[2][7]
+    du[25] = x1016 * pr7 - x10 * (pr68 - x1010) - x1017;
+    // dR/du[2][8]
+    du[26] = -(x1017 - x1015 * pr7);
+    // dR/du[3][2]
+    du[29] = -(x5 * x953 + x2 * (2.0 * x982 + x849 * pr31)
+        + me * (x852 * pr158 - x852 * pr98) + mf * x1018 + mg * x1018
         - x4
-            * (x489 + x953 - x954 - x955 - x956 + x961 - x962 - x7 * x1072
-                + x6 * x1069));
-    du[30usize] = x4
-        * (x504 - x505 - x512 - x1005 + x1006 + x1008 + x6 * x1073 - x7 * x1076)
-        + x222 * (x915 * pr6 + x218 * x918) + pr31 * pr126
-        - me * (x214 * x913 - x911 * pr2) - x5 * x1031;
-    du[31usize] = x484 * pr31
-        + x4 * (x99 - 2.0 * x100 - x450 - x522 - x523 + x7 * x1079 - x6 * x1078)
-        + me * (x214 * x928 + x926 * pr2) + mf * x1077 + mg * x1077 - x5 * x1048;
-    du[32usize] = -(id22 * x93);
-    du[33usize] = -(x4 * (x6 * x1081 + x7 * x1084) + me * (x214 * x939 - x937 * pr2)
-        + mf * x1080 + mg * x1080 + x1055 * pr92);
-    du[34usize] = x5 * x1066 - x1085 * pr3;
-    du[35usize] = -(x1063 * pr3 - x5 * x1065);
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = x957 - x958 + x2 * x889 + x6 * x1072 + x7 * x1069
-        - mc * (x40 * x900 + x898 * pr32) - me * (x224 * x903 + x901 * pr14) - mf * x1086
-        - mg * x1086;
-    du[39usize] = -(x507 - x508 - x509 - x510 + x511 + x538
-        + mc * (x908 * pr81 - x909 * pr76) + me * (x205 * x911 - x912 * pr118)
-        + mf * x1087 + mg * x1087 - x7 * x1073 - x6 * x1076);
-    du[40usize] = -(x6 * x1079 + x7 * x1078 + mc * (x40 * x922 - x37 * x921)
-        + me * (x224 * x927 + x205 * x926) + mf * x1088 + mg * x1088);
-    du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1081 + me * (x224 * x938 + x205 * x937) + mf * x1089
-        + mg * x1089 - x6 * x1084);
-    du[43usize] = -(x7 * x1085);
-    du[44usize] = -(x7 * x1063);
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = x537;
-    du[48usize] = -pr143;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = -(x502 + x503 - x984 - x985 + x986 + x993 - x994 + x1001 - x1002
-        - (x7 * (x4 * x906 + x904 * pr8) - x904 * pr51) * pr4
-        - me * (x7 * (x903 * pr26 + x62 * x901 * pr8) - x901 * pr96));
-    du[57usize] = -(x521 + x1019 - x1020 - x1025 - x1030 - x4 * (x7 * x895 + x6 * x896)
-        - (x7 * (x5 * x915 - x916 * pr12) + x6 * x918) * pr4
-        - me * (x7 * (x911 * pr20 - x912 * pr189) - x913 * pr9));
-    du[58usize] = x1042 + x1043 - x6 * x895
-        + me * (x7 * (x927 * pr26 + x926 * pr20) + x928 * pr9)
-        + if11 * (2.0 * x82 - x134 + x171 - x1036)
-        + ig11 * (2.0 * x82 - x134 + x184 - x1036)
-        + (x7 * (x4 * x932 + x5 * x931) + x6 * x933) * pr4
-        + x7 * (x142 + x173 + x187 - pr90 - x531 - x532);
-    du[59usize] = 0.0;
-    du[60usize] = -(ie31 * x1055 - me * (x7 * (x938 * pr26 + x937 * pr20) - x939 * pr9)
+            * (x454 + x904 - x905 - x906 - x907 + x912 - x913 - x7 * x1022
+                + x6 * x1019));
+    // dR/du[3][3]
+    du[30] = x4 * (x467 - x468 - x475 - x955 + x956 + x958 + x6 * x1023 - x7 * x1026)
+        + x196 * (x866 * pr6 + x193 * x869) + pr31 * pr126
+        - me * (x191 * x864 - x862 * pr2) - x5 * x981;
+    // dR/du[3][4]
+    du[31] = x449 * pr31
+        + x4 * (x89 - 2.0 * x90 - x415 - x484 - x485 + x7 * x1029 - x6 * x1028)
+        + me * (x191 * x879 + x877 * pr2) + mf * x1027 + mg * x1027 - x5 * x998;
+    // dR/du[3][5]
+    du[32] = -(id22 * x83);
+    // dR/du[3][6]
+    du[33] = -(x4 * (x6 * x1031 + x7 * x1033) + me * (x191 * x890 - x888 * pr2)
+        + mf * x1030 + mg * x1030 + x1005 * pr92);
+    // dR/du[3][7]
+    du[34] = x5 * x1016 - x1034 * pr3;
+    // dR/du[3][8]
+    du[35] = -(x1013 * pr3 - x5 * x1015);
+    // dR/du[4][2]
+    du[38] = x908 - x909 + x2 * x840 + x6 * x1022 + x7 * x1019
+        - mc * (x36 * x851 + x849 * pr32) - me * (x198 * x854 + x852 * pr14) - mf * x1035
+        - mg * x1035;
+    // dR/du[4][3]
+    du[39] = -(x470 - x471 - x472 - x473 + x474 + pr143
+        + mc * (x859 * pr81 - x860 * pr76) + me * (x182 * x862 - x863 * pr118)
+        + mf * x1036 + mg * x1036 - x7 * x1023 - x6 * x1026);
+    // dR/du[4][4]
+    du[40] = -(x6 * x1029 + x7 * x1028 + mc * (x36 * x873 - x33 * x872)
+        + me * (x198 * x878 + x182 * x877) + mf * x1037 + mg * x1037);
+    // dR/du[4][6]
+    du[42] = -(x7 * x1031 + me * (x198 * x889 + x182 * x888) + mf * x1038 + mg * x1038
+        - x6 * x1033);
+    // dR/du[4][7]
+    du[43] = -(x7 * x1034);
+    // dR/du[4][8]
+    du[44] = -(x7 * x1013);
+    // dR/du[5][2]
+    du[47] = x495;
+    // dR/du[5][3]
+    du[48] = -pr143;
+    // dR/du[6][2]
+    du[56] = -(x465 + x466 - x934 - x935 + x936 + x943 - x944 + x951 - x952
+        - (x7 * (x4 * x857 + x855 * pr8) - x855 * pr51) * pr4
+        - me * (x7 * (x854 * pr26 + x57 * x852 * pr8) - x852 * pr96));
+    // dR/du[6][3]
+    du[57] = -(x483 + x969 - x970 - x975 - x980 - x4 * (x7 * x846 + x6 * x847)
+        - (x7 * (x5 * x866 - x867 * pr12) + x6 * x869) * pr4
+        - me * (x7 * (x862 * pr20 - x863 * pr189) - x864 * pr9));
+    // dR/du[6][4]
+    du[58] = x992 + x993 - x6 * x846
+        + me * (x7 * (x878 * pr26 + x877 * pr20) + x879 * pr9)
+        + if11 * (2.0 * pr39 - x118 + x151 - x986)
+        + ig11 * (2.0 * pr39 - x118 + x163 - x986)
+        + (x7 * (x4 * x883 + x5 * x882) + x6 * x884) * pr4
+        + x7 * (pr144 + x153 + x166 - pr90 - x493 - x494);
+    // dR/du[6][6]
+    du[60] = -(ie31 * x1005 - me * (x7 * (x889 * pr26 + x888 * pr20) - x890 * pr9)
         - (x7 * (x4 * pr49 + x5 * pr64) - x6 * pr75) * pr4);
-    du[61usize] = x1066;
-    du[62usize] = x1065;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = x1070 + x1071;
-    du[66usize] = x1074 + x1075;
-    du[67usize] = -pr191;
-    du[68usize] = 0.0;
-    du[69usize] = -(x1082 + x1083);
-    du[70usize] = 0.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = x1071;
-    du[75usize] = x1075;
-    du[76usize] = -(ig22 * pr55);
-    du[77usize] = 0.0;
-    du[78usize] = -pr185;
-    du[79usize] = 0.0;
-    du[80usize] = 0.0;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = 0.0;
-    dr[8usize] = -1.0;
-    dr[9usize] = 0.0;
-    dr[10usize] = 0.0;
-    dr[11usize] = 0.0;
-    dr[12usize] = 0.0;
-    dr[13usize] = -(x0 * x192 - x195 * pr25);
-    dr[14usize] = 0.0;
-    dr[15usize] = -1.0;
-    dr[16usize] = 0.0;
-    dr[17usize] = 0.0;
-    dr[18usize] = -(x195 * pr33);
-    dr[19usize] = 0.0;
-    dr[20usize] = 0.0;
-    dr[21usize] = 0.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = -(d5 * x43 - d4 * x45);
-    dr[24usize] = 0.0;
-    dr[25usize] = 0.0;
-    dr[26usize] = -1.0;
-    dr[27usize] = 0.0;
-    dr[28usize] = 0.0;
-    dr[29usize] = 0.0;
-    dr[30usize] = 0.0;
-    dr[31usize] = 0.0;
-    dr[32usize] = -1.0;
-    dr[33usize] = 0.0;
-    dr[34usize] = 0.0;
-    dr[35usize] = 0.0;
-    dr[36usize] = 0.0;
-    dr[37usize] = 0.0;
-    dr[38usize] = 0.0;
-    dr[39usize] = 0.0;
-    dr[40usize] = 0.0;
-    dr[41usize] = 0.0;
-    dr[42usize] = 0.0;
-    dr[43usize] = 0.0;
-    dr[44usize] = -1.0;
+    // dR/du[6][7]
+    du[61] = x1016;
+    // dR/du[6][8]
+    du[62] = x1015;
+    // dR/du[7][2]
+    du[65] = x1020 + x1021;
+    // dR/du[7][3]
+    du[66] = x1024 + x1025;
+    // dR/du[7][4]
+    du[67] = -pr191;
+    // dR/du[7][6]
+    du[69] = -(x1032 + pr185);
+    // dR/du[8][2]
+    du[74] = x1021;
+    // dR/du[8][3]
+    du[75] = x1025;
+    // dR/du[8][4]
+    du[76] = -(ig22 * pr55);
+    // dR/du[8][6]
+    du[78] = -pr185;
+    *dr = [0.0; 45];
+    // dR/dr[1][3]
+    dr[8] = -1.0;
+    // dR/dr[2][3]
+    dr[13] = -(x0 * x170 - x173 * pr25);
+    // dR/dr[3][0]
+    dr[15] = -1.0;
+    // dR/dr[3][3]
+    dr[18] = -(x173 * pr33);
+    // dR/dr[4][3]
+    dr[23] = -(d5 * x39 - d4 * x41);
+    // dR/dr[5][1]
+    dr[26] = -1.0;
+    // dR/dr[6][2]
+    dr[32] = -1.0;
+    // dR/dr[8][4]
+    dr[44] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -4676,24 +4443,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 45usize],
+    dq: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4711,198 +4478,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 45];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = x20;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = x33;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[11] = x17;
+    // d(Bu)/dq[2][2]
+    dq[20] = x30;
+    // d(Bu)/dq[3][2]
+    dq[29] = x17;
     let pr9 = u8 * rf;
-    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[30] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[31usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[31] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[32usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[33] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[38] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[39usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[39] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[40usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[40] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[41usize] = 0.0;
-    dq[42usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[42] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -4911,32 +4651,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 45usize],
-    du: &mut [f64; 45usize],
+    dq: &mut [f64; 45],
+    du: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4954,641 +4694,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = x25 * pr2;
+    let x88 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x89 = pr0 * pr11;
+    let x90 = x6 * pr2;
+    let x91 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x92 = pr0 * pr4;
+    let x93 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x42 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x94 = -pr51;
+    let x95 = x11.powi(2) * ir0;
+    let x96 = x36 * pr11;
+    let x97 = x90 + x91;
+    let x98 = pr4 * pr39 - x3 * x97;
+    let x99 = pr65 - pr69;
+    let x100 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x101 = u7 * x8;
+    let x102 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x103 = pr78 * ir0.powi(3);
+    let x104 = x95 - x102 - x103;
+    let x105 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x106 = pr10 * ir0.powi(3);
+    let x107 = x105 + x106;
+    let x108 = x89 - x2 * x99;
+    let x109 = x3 * x33;
+    let x110 = x11.powi(2) * ir0.powi(3);
+    let x111 = ir0 + x110;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x112 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x60 + x123 + x124;
-    let x126 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x58 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x113 = pr73 * ir0.powi(3);
+    let x114 = x52 + x112 + x113;
+    let x115 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x116 = pr18 * ir0.powi(3);
+    let x117 = x115 + x116;
+    let x118 = x50 - x7 * x117;
+    let x119 = pr61 - rf * x118;
+    let x120 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x107 * pr6;
+    let x121 = x5 * pr32;
+    let x122 = x27
         + x4
-            * (x120
+            * (x109
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x134 = x4 * (d1 + x21 + (x55 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+                    * (2.0 * x105 + 5.0 * x106 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x123 = x4 * (d1 + pr60 + (x47 + x111 * pr67) * pr6);
+    let x124 = pr59 + x123;
+    let x125 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x112 + 5.0 * x113 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x126 = x6 * x117;
+    let x127 = x7 * x11 * ir0;
+    let x128 = x126 + x127;
+    let x129 = pr60 + rf * x128;
+    let x130 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2) * x111;
+    let x131 = d2 + x2 * pr28 * pr30;
+    let x132 = pr61
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x115 + 5.0 * x116 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x107;
+    let x133 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x134 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x59;
-    let x148 = x8 * ir0;
+    let x135 = x6 * x111 - pr62 * ir0.powi(3);
+    let x136 = x5 * x51;
+    let x137 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x43;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x138 = pr66 * ir0.powi(3) - x137 - pr31 * ir0.powi(3);
+    let x139 = x11 * pr8 * ir0;
+    let x140 = x3 * pr1 * ir0.powi(3);
+    let x141 = x126 + x127 - x140;
+    let x142 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x143 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x144 = x137 + x10 * pr1 * ir0.powi(3);
+    let x145 = d2 * pr4;
+    let x146 = 2.0 * u4 + 2.0 * pr36;
+    let x147 = 2.0 * x90 + 2.0 * x91;
+    let x148 = 2.0 * pr65 - 2.0 * pr69;
+    let x149 = x2 * (x100 * pr0 + 2.0 * (pr2 * pr12)) + x148 * pr11;
+    let x150 = x14 * pr4;
+    let x151 = 2.0 * x16 - 2.0 * x17;
+    let x152 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x153 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x154 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x155 = x7 * x154 + x107 * pr12;
+    let x156 = pr45 * ir0.powi(3);
+    let x157 = pr76 * ir0.powi(5);
+    let x158 = pr82 * ir0.powi(3);
+    let x159 = u4 * ir0 - x156 - 3.0 * x157 + x158;
+    let x160 = x6 * x154;
+    let x161 = u4 * pr3 * ir0.powi(3);
+    let x162 = pr14 * ir0.powi(3);
+    let x163 = x161 + x162;
+    let x164 = x107 * pr27;
+    let x165 = x3 * x99;
+    let x166 = x92 + x165;
+    let x167 = 3.0 * x162 + 3.0 * (pr15 * ir0.powi(5));
+    let x168 = x111 * pr12 + x7 * x167;
+    let x169 = x108 * ir0;
+    let x170 = x11.powi(2) * x108 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x54 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x171 = x168 * pr37 - x169 - x170;
+    let x172 = x46 * ir0.powi(3);
+    let x173 = pr5 * ir0.powi(5);
+    let x174 = x172 + 3.0 * x173;
+    let x175 = x6 * x167;
+    let x176 = x111 * pr27;
+    let x177 = u3 * x154;
+    let x178 = x156 + 3.0 * x157 - x158;
+    let x179 = u8 * x178;
+    let x180 = u8d * pr3 * ir0.powi(3);
+    let x181 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x54 * pr1 * ir0.powi(3i32);
-    let x197 = x51 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x54;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x182 = x169 + x170 + pr53 * ir0;
+    let pr47 = x11 * x108;
+    let x183 = pr47 * ir0.powi(3);
+    let x184 = x83 + x183;
+    let x185 = x46 * pr1 * ir0.powi(3);
+    let x186 = x44 * ir0;
+    let x187 = x9 * pr15 * ir0.powi(5);
+    let x188 = x11.powi(2) * x44 * ir0.powi(3);
+    let x189 = pr56 * ir0 + 3.0 * x185 + x186 + 3.0 * x187 + x188;
+    let x190 = x63 + x64 - u7 * x117;
+    let x191 = x7 * x189 - x6 * x190;
+    let x192 = x31 + rf * x191;
+    let pr71 = x9 * x46;
+    let x193 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x48 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x194 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x195 = x193 + 3.0 * x194 + pr79 * ir0.powi(3);
+    let x196 = x7 * x190;
+    let x197 = x6 * x189;
+    let x198 = x8 * pr14 * ir0.powi(3);
+    let x199 = x41 * ir0;
+    let x200 = u3 * x107;
+    let x201 = u8 * pr3 * ir0.powi(3);
+    let x202 = x200 + x201;
+    let x203 = pr71 * ir0;
+    let x204 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let pr33 = x107 * pr13;
+    let x205 = u5 * pr33;
+    let x206 = u8 * x11 * ir0.powi(3) + u3 * x111;
     let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x45 - x7 * x157;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x157;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let x207 = x25 * pr19;
+    let x208 = u3 * x118;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x129 + x119 * pr16;
+    let x211 = 2.0 * x38 - x7 * x146;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x146;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x89 - x2 * x148;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x111 * pr100));
+    let x218 = x63 + x64 + u4 * x107;
+    *dq = [0.0; 45];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x101)) + u5d * x122 + u7d * x125
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x95 - 2.0 * x102 - 5.0 * x103 - x110
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x120
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x96 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+    let pr92 = x46 * x108;
+    let pr98 = x108 * pr5;
+    let pr83 = x11 * x149;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x132 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x108 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x149 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x150 - x151 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x100 * pr39) + x147 * pr11) + u4d * x122
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x110 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x136 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x125 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = x163;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = x164;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x163;
-    let pr57 = rf * x166;
-    dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+                    * (2.0 * x95 - x110 + x120 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[11] = x152;
+    // d(Ba+b)/dq[2][2]
+    dq[20] = x153;
+    // d(Ba+b)/dq[3][2]
+    dq[29] = x152;
+    let pr57 = rf * x155;
+    // d(Ba+b)/dq[3][3]
+    dq[30] = rf
+        * (u7 * (x4 * (x3 * x159 + x160 - x164 - x2 * x163) - x133 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x49 - rf * x115) + u7d * x144 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x143
+            - u5 * (x2 * x159 + x3 * x163)) + u3 * (x96 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x121 + rf * x130)
+        + u3d * (x15 - x42 - rf * x104) + u7d * x133 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[31usize] = x96
+    let pr54 = u5 * x171;
+    // d(Ba+b)/dq[3][4]
+    dq[31] = x88
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
-                - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
-    dq[32usize] = 0.0;
-    let pr64 = x4 * x130;
+                            * (x4 * (x175 - x11 * pr4 * ir0.powi(3) - x3 * x174 - x176)
+                                - x135 * pr2) + x177
+                            + u5 * (x2 * x174 - x11 * pr11 * ir0.powi(3)) + x179 + x180)
+                        - x3 * x181) + u7 * (x3 * x184 - x6 * x182))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x108 * pr3 * ir0.powi(3) + x166 * ir0)
+                - u3 * (x10 * x108 * ir0 + x108 * pr10 * ir0.powi(3) + x11 * x166 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x131)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x107) * pr6 + x109))
+        + u7d * (x5 * pr61 + rf * (x135 * pr40 + x136)) - u3 * (d3 * x98 + x150);
+    let pr64 = x4 * x119;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x119;
     let pr63 = x4 * u7d;
-    dq[33usize] = rf
-        * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+    // d(Ba+b)/dq[3][6]
+    dq[33] = rf
+        * (u7 * (x4 * (x3 * x195 + pr1 * pr4 * ir0.powi(3) - x196 - x197) + x141 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x195) - u8d * x144
             - u8
-                * (x209 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x198 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x199 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = x164;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x97 + u3 * x61) + u5.powi(2) * pr64 + x192 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x114)
+        - (pr60 + rf * x141) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[38] = x153;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[39usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[39] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x202 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x203 - x8 * x61 * ir0 - x204
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x178) + x7 * (x4 * (x177 + x179 + x180) - x202 * pr2) - u4 * x178)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x121)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x134)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x160 - x164) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x88 - u5 * (d2 * pr16 - x87)
+                - (x5 * x155 + x107 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x205));
+    let pr49 = x111 * pr13;
     let pr101 = pr4 * pr49;
-    dq[40usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[40] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x206 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x174 + u3 * x167))
+                        + u4 * x174
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x198 + x199 - x4 * (pr53 * ir0.powi(3) - x6 * x206)
+                                - x5 * x174 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x182 + u8 * x184)
+                + x5 * x181)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x162 - x65 * pr8) - x11 * x98 * ir0 + x8 * x108 * ir0
+                    + x108 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x183))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x145 + x207) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x87 - x6 * pr101 - rf * x4.powi(2) * pr50) + x124 * pr11)
+        + (x92 + x165 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x182 - x4 * (x63 + x64 + x2 * (x5 * x168 + x111 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x138 * pr7 - x139)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x111 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x131)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x123 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x68 * pr2 + ((x175 - x176) * pr38 - x6 * (x169 + x170)) * pr26
                 + pr13 * pr54));
-    dq[41usize] = 0.0;
-    dq[42usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[42] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x128) + x5 * x195 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x192
+                * (x6 * x181
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x195
+                            + u3 * (3.0 * x185 + x186 + 3.0 * x187 + x188))) + u4 * x195
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x32 - rf * (x196 + x197)) + u4.powi(2) * pr29 + x119 * pr20
+                - x4 * (u5 * x192 + u5d * x119))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x129)
+        - u7d * (d3 * x8 - rf * x142) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x110);
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x191 - x118 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x99);
+    *du = [0.0; 45];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = x103;
-    du[10usize] = x104;
-    du[11usize] = x28;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = x105;
-    du[19usize] = x103;
-    du[20usize] = -x41;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = x103;
-    du[28usize] = x104;
-    du[29usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x156 - 6.0 * x157
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x172 - 6.0 * x173
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x147) - x151 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x193 + 6.0 * x194 - 4.0 * x203 - 10.0 * x204
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[9] = x93;
+    // d(Ba+b)/du[1][1]
+    du[10] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[11] = x24;
+    // d(Ba+b)/du[2][0]
+    du[18] = x94;
+    // d(Ba+b)/du[2][1]
+    du[19] = x93;
+    // d(Ba+b)/du[2][2]
+    du[20] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[27] = x93;
+    // d(Ba+b)/du[3][1]
+    du[28] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[29] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x49)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[30] = u3 * (x15 - x42) - rf * (u3 * x104 + u5 * x130 + u8 * x143 - x133 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[31] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x59 * pr36));
-    du[32usize] = 0.0;
-    du[33usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
-    du[34usize] = rf * (x84 - x85);
-    du[35usize] = 0.0;
-    du[36usize] = x105;
-    du[37usize] = x103;
-    du[38usize] = -(x24 + x25 + x95 - x4 * x89);
-    du[39usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
-    du[40usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x200 + x201 + x11 * pr9 * ir0.powi(3) + x135 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[33] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x126 + 2.0 * x127 - x140)) + u3 * x114
+            + u8 * x144 - u5 * (x136 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x119 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[34] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[36] = x94;
+    // d(Ba+b)/du[4][1]
+    du[37] = x93;
+    // d(Ba+b)/du[4][2]
+    du[38] = -(x20 + x21 + x87 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[39] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x205 + rf * (x71 - x6 * x218))
+        + rf * (x161 + x162 - x202 * pr0 + u7 * x134));
+    // d(Ba+b)/du[4][4]
+    du[40] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
-    du[41usize] = 0.0;
-    du[42usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
-    du[44usize] = 0.0;
+            * ((u7 * x138 + u4 * x11 * ir0.powi(3) - x206 * pr0) * pr7
+                + u7 * (ir0 - x139)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x124 * pr4 - pr8 * pr101
+        - x5 * (x145 - 2.0 * x207 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[42] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x142) + d3 * (x59 + x60 + x101 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[43] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1317 operations.
 #[inline(never)]
@@ -5599,69 +5300,69 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 81usize],
-    k_u: &mut [f64; 81usize],
-    r_q: &mut [f64; 81usize],
-    r_u: &mut [f64; 81usize],
-    r_r: &mut [f64; 45usize],
-    g_q: &mut [f64; 45usize],
-    c_q: &mut [f64; 45usize],
-    c_u: &mut [f64; 45usize],
+    k_q: &mut [f64; 81],
+    k_u: &mut [f64; 81],
+    r_q: &mut [f64; 81],
+    r_u: &mut [f64; 81],
+    r_r: &mut [f64; 45],
+    g_q: &mut [f64; 45],
+    c_q: &mut [f64; 45],
+    c_u: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let u9 = u[8usize];
-    let mg = p[28usize];
-    let ig11 = p[29usize];
-    let ig22 = p[30usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let u9 = u[8];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -5675,7 +5376,7 @@ pub fn upright_jacobians(
     let x9 = l1 * x1;
     let x10 = x8 - x9;
     let x11 = rr - x8 + x9;
-    let x12 = x7.powi(2i32);
+    let x12 = x7.powi(2);
     let x13 = l4 * x1;
     let x14 = l4 * x0;
     let x15 = d2 + l4;
@@ -5695,858 +5396,576 @@ pub fn upright_jacobians(
     let x28 = x1 * d4;
     let x29 = if22 + ig22;
     let pr51 = mc * x10;
-    let x30 = pr51;
-    let x31 = fcl * x26;
-    let x32 = mf + mg;
-    let x33 = ic33 * x0;
-    let x34 = ic11 * x1;
-    let x35 = ie33 + if11 + ig11;
-    let x36 = u5.powi(2i32) * x10;
-    let x37 = x15 * pr6;
-    let x38 = x15 * pr4;
-    let x39 = ig22 * u9d;
-    let x40 = ie31 * x0;
-    let x41 = ie33 * x0;
-    let x42 = ie11 * x0;
-    let x43 = l3 * x0;
-    let x44 = l3 * x1;
-    let x45 = d1 + d3 + l3;
-    let x46 = x1 * x45;
-    let x47 = x17 - x46;
-    let x48 = x0 * x45;
-    let x49 = x18 + x48;
-    let x50 = d1 + d3;
-    let x51 = x1 * x50;
-    let x52 = x3 - x51;
-    let x53 = x0 * x50;
-    let x54 = x2 + x53;
-    let pr27 = mf * x54;
-    let x55 = pr27;
-    let pr28 = mg * x54;
-    let x56 = pr28;
+    let x30 = fcl * x26;
+    let x31 = mf + mg;
+    let x32 = ic33 * x0;
+    let x33 = ic11 * x1;
+    let x34 = ie33 + if11 + ig11;
+    let x35 = u5.powi(2) * x10;
+    let x36 = x15 * pr6;
+    let x37 = x15 * pr4;
+    let x38 = ig22 * u9d;
+    let x39 = ie31 * x0;
+    let x40 = ie33 * x0;
+    let x41 = ie11 * x0;
+    let x42 = l3 * x0;
+    let x43 = l3 * x1;
+    let x44 = d1 + d3 + l3;
+    let x45 = x1 * x44;
+    let x46 = x17 - x45;
+    let x47 = x0 * x44;
+    let x48 = x18 + x47;
+    let x49 = d1 + d3;
+    let x50 = x1 * x49;
+    let x51 = x3 - x50;
+    let x52 = x0 * x49;
+    let x53 = x2 + x52;
+    let pr27 = mf * x53;
+    let pr28 = mg * x53;
     let pr25 = mc * x7;
-    let pr7 = me * x49;
-    let x57 = pr25 + pr7 + x55 + x56;
-    let x58 = u5d * x57;
-    let x59 = me * x47;
-    let x60 = mf * x52;
-    let x61 = mg * x52;
-    let x62 = x30 + x59 + x60 + x61;
-    let x63 = u5 + u8;
-    let x64 = u5 + u8 + u9;
-    let x65 = ie11 * x1;
-    let x66 = x40 - x65;
-    let x67 = x24 - x41;
-    let x68 = x10 * x11;
-    let x69 = fcl * (x27 - x28);
-    let x70 = x24 + x42;
-    let x71 = x10 * pr25;
+    let pr7 = me * x48;
+    let x54 = pr25 + pr7 + pr27 + pr28;
+    let x55 = u5d * x54;
+    let x56 = me * x46;
+    let x57 = mf * x51;
+    let x58 = mg * x51;
+    let x59 = pr51 + x56 + x57 + x58;
+    let x60 = u5 + u8;
+    let x61 = u5 + u8 + u9;
+    let x62 = ie11 * x1;
+    let x63 = x39 - x62;
+    let x64 = x24 - x40;
+    let x65 = x10 * x11;
+    let x66 = fcl * (x27 - x28);
+    let x67 = x24 + x41;
+    let x68 = x10 * pr25;
     let pr16 = me * x16;
-    let x72 = x47 * pr16;
-    let x73 = d3 - rf * x1;
-    let x74 = x16 * pr7;
-    let pr63 = lam_1 * x73;
-    let x75 = pr63;
-    let x76 = u2d * x57;
-    let x77 = lam_5 * x54;
+    let x69 = x46 * pr16;
+    let x70 = d3 - rf * x1;
+    let x71 = x16 * pr7;
+    let pr63 = lam_1 * x70;
+    let x72 = u2d * x54;
+    let x73 = lam_5 * x53;
     let pr15 = rf * x0;
-    let x78 = lam_5 * pr15;
-    let x79 = x45 * pr4;
-    let x80 = x45 * pr6;
-    let x81 = x50 * pr4;
-    let pr38 = u3 * x52;
-    let x82 = pr38;
-    let x83 = x50 * pr6;
-    let x84 = -u3;
-    let x85 = if22 * x63;
-    let x86 = ig22 * x64;
-    let x87 = id22 * (u5 + u6);
-    let x88 = -u1;
-    let pr10 = u5 * x54;
-    let x89 = pr10;
-    let x90 = -(u3 * x73);
-    let x91 = u2d - u1 * u3;
-    let x92 = -(u1d + u2 * u3);
-    let x93 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
-    let pr1 = d3 * x32;
-    let x94 = pr1 + pr16;
-    let x95 = 2.0 * x8 - 2.0 * x9;
-    let x96 = 2.0 * x5 + 2.0 * x6;
-    let x97 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
-    let x98 = 2.0 * d2 + 2.0 * l4;
-    let x99 = 2.0 * d3 + 2.0 * l3;
-    let x100 = rr - x17 + x46;
-    let x101 = rr - x3 + x51;
-    let pr52 = mf * x101;
-    let x102 = pr52;
-    let pr57 = mg * x101;
-    let x103 = pr57;
+    let x74 = lam_5 * pr15;
+    let x75 = x44 * pr4;
+    let x76 = x44 * pr6;
+    let x77 = x49 * pr4;
+    let pr38 = u3 * x51;
+    let x78 = x49 * pr6;
+    let x79 = -u3;
+    let x80 = if22 * x60;
+    let x81 = ig22 * x61;
+    let x82 = id22 * (u5 + u6);
+    let x83 = -u1;
+    let pr10 = u5 * x53;
+    let x84 = -(u3 * x70);
+    let x85 = u2d - u1 * u3;
+    let x86 = -(u1d + u2 * u3);
+    let x87 = ie11 - ie22 + if11 - if22 + ig11 - ig22;
+    let pr1 = d3 * x31;
+    let x88 = pr1 + pr16;
+    let x89 = 2.0 * x8 - 2.0 * x9;
+    let x90 = 2.0 * x5 + 2.0 * x6;
+    let x91 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
+    let x92 = 2.0 * d2 + 2.0 * l4;
+    let x93 = 2.0 * d3 + 2.0 * l3;
+    let x94 = rr - x17 + x45;
+    let x95 = rr - x3 + x50;
+    let pr52 = mf * x95;
+    let pr57 = mg * x95;
     let pr24 = rr * md;
-    let pr26 = me * x100;
-    let x104 = mc * x11 + pr24 + pr26 + x102 + x103;
-    let x105 = x37 - x79;
-    let pr23 = u5 * x52;
-    let x106 = pr23;
-    let x107 = x37 - x79 + u5 * (x14 - x44) + x106;
-    let x108 = x4 - x81;
-    let x109 = x4 - x81 + x106;
-    let x110 = x38 + x80;
-    let x111 = x38 + x80 + x89 + u5 * (x13 + x43);
-    let x112 = x19 + x83;
-    let x113 = x19 + x83 + x89;
-    let pr8 = u3 * x32;
-    let x114 = x113 * pr8;
+    let pr26 = me * x94;
+    let x96 = mc * x11 + pr24 + pr26 + pr52 + pr57;
+    let x97 = x36 - x75;
+    let pr23 = u5 * x51;
+    let x98 = x36 - x75 + u5 * (x14 - x43) + pr23;
+    let x99 = x4 - x77;
+    let x100 = x4 - x77 + pr23;
+    let x101 = x37 + x76;
+    let x102 = x37 + x76 + pr10 + u5 * (x13 + x42);
+    let x103 = x19 + x78;
+    let x104 = x19 + x78 + pr10;
+    let pr8 = u3 * x31;
+    let x105 = x104 * pr8;
     let pr2 = u3 * mc;
     let pr13 = u5 * x7;
-    let x115 = pr2 * pr13;
+    let x106 = pr2 * pr13;
     let pr0 = u3 * me;
-    let x116 = x111 * pr0;
-    let x117 = x36 + u3.powi(2i32) * x10;
-    let pr14 = u5 * x105;
-    let x118 = pr14;
-    let x119 = u3.powi(2i32) * (x3 + x14 - x44 - x51) + x118;
-    let x120 = u5 * x108;
-    let x121 = x120 + u3.powi(2i32) * x52;
-    let pr44 = u3.powi(2i32) * x7;
-    let pr50 = u5.powi(2i32) * x7;
-    let x122 = pr44 + pr50;
-    let x123 = u5 * x110 + u3.powi(2i32) * (x2 + x13 + x43 + x53);
-    let pr49 = u5 * x112;
-    let pr46 = u3.powi(2i32) * x54;
-    let x124 = pr49 + pr46;
-    let x125 = u3.powi(2i32) * x101;
-    let x126 = x120 - x125;
-    let x127 = rr - x3 - x14 + x44 + x51;
-    let x128 = x30 + x59 + x32 * x52;
-    let x129 = x101 * x124 - x101 * pr46 + x108 * pr10;
-    let x130 = u3 * (x21 - x33);
+    let x107 = x102 * pr0;
+    let x108 = x35 + u3.powi(2) * x10;
+    let pr14 = u5 * x97;
+    let x109 = u3.powi(2) * (x3 + x14 - x43 - x50) + pr14;
+    let x110 = u5 * x99;
+    let x111 = x110 + u3.powi(2) * x51;
+    let pr44 = u3.powi(2) * x7;
+    let pr50 = u5.powi(2) * x7;
+    let x112 = pr44 + pr50;
+    let x113 = u5 * x101 + u3.powi(2) * (x2 + x13 + x42 + x52);
+    let pr49 = u5 * x103;
+    let pr46 = u3.powi(2) * x53;
+    let x114 = pr49 + pr46;
+    let x115 = u3.powi(2) * x95;
+    let x116 = x110 - x115;
+    let x117 = rr - x3 - x14 + x43 + x50;
+    let x118 = pr51 + x56 + x31 * x51;
+    let x119 = x95 * x114 - x95 * pr46 + x99 * pr10;
+    let x120 = u3 * (x21 - x32);
     let pr11 = u3 * x0;
-    let x131 = u3 * (ic22 * pr11 + x130);
-    let x132 = u3 * (x22 - x34);
-    let x133 = id11 - id22;
-    let pr9 = u3.powi(2i32) * x0;
-    let x134 = x133 * pr9;
-    let pr22 = u3.powi(2i32) * x1;
-    let x135 = x133 * pr22;
-    let x136 = u3 * x66;
-    let x137 = u3 * x67;
-    let x138 = if11 - if22;
-    let x139 = x138 * pr22;
-    let x140 = ig11 - ig22;
-    let x141 = x140 * pr22;
-    let x142 = x49.powi(2i32);
-    let x143 = x47 * x100;
-    let x144 = x54.powi(2i32);
-    let x145 = x52 * x101;
-    let x146 = x144 - x145;
-    let x147 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x68) + me * (x142 - x143)
-        + mf * x146 + mg * x146;
+    let x121 = u3 * (ic22 * pr11 + x120);
+    let x122 = u3 * (x22 - x33);
+    let x123 = id11 - id22;
+    let pr9 = u3.powi(2) * x0;
+    let x124 = x123 * pr9;
+    let pr22 = u3.powi(2) * x1;
+    let x125 = x123 * pr22;
+    let x126 = u3 * x63;
+    let x127 = u3 * x64;
+    let x128 = if11 - if22;
+    let x129 = x128 * pr22;
+    let x130 = ig11 - ig22;
+    let x131 = x130 * pr22;
+    let x132 = x48.powi(2);
+    let x133 = x46 * x94;
+    let x134 = x53.powi(2);
+    let x135 = x51 * x95;
+    let x136 = x134 - x135;
+    let x137 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x12 - x65) + me * (x132 - x133)
+        + mf * x136 + mg * x136;
     let pr3 = u3 * x1;
-    let x148 = u3 * (ic22 * pr3 + x132);
-    let x149 = ie22 * pr11 + x137;
-    let x150 = u3 * x149;
-    let x151 = ie22 * pr3 + x136;
-    let x152 = u3 * x151;
-    let x153 = x138 * pr9;
-    let x154 = x140 * pr9;
-    let x155 = rf - rr + x3 - x51;
-    let x156 = x132 + x136;
-    let x157 = x130 + x137;
-    let x158 = ic11 + ic22;
-    let x159 = x0 * x158;
-    let x160 = u3 * (x22 + x23);
-    let x161 = x1 * x158;
-    let x162 = ic22 + ic33;
-    let x163 = x1 * x162;
-    let x164 = u3 * (x20 + x21);
-    let x165 = x0 * x162;
-    let x166 = u3 * (x25 + x40);
-    let x167 = ie11 + ie22;
+    let x138 = u3 * (ic22 * pr3 + x122);
+    let x139 = ie22 * pr11 + x127;
+    let x140 = u3 * x139;
+    let x141 = ie22 * pr3 + x126;
+    let x142 = u3 * x141;
+    let x143 = x128 * pr9;
+    let x144 = x130 * pr9;
+    let x145 = rf - rr + x3 - x50;
+    let x146 = x122 + x126;
+    let x147 = x120 + x127;
+    let x148 = ic11 + ic22;
+    let x149 = x0 * x148;
+    let x150 = u3 * (x22 + x23);
+    let x151 = x1 * x148;
+    let x152 = ic22 + ic33;
+    let x153 = x1 * x152;
+    let x154 = u3 * (x20 + x21);
+    let x155 = x0 * x152;
+    let x156 = u3 * (x25 + x39);
+    let x157 = ie11 + ie22;
+    let x158 = x1 * x157;
+    let pr39 = u3 * x67;
+    let x159 = ie22 + ie33;
+    let x160 = x0 * x159;
+    let x161 = x1 * x34 + x39 - x69 - x51 * pr1;
+    let pr12 = u3 * x104;
+    let x162 = x53 * pr12 - x100 * pr38;
+    let x163 = x0 * x157;
+    let x164 = x1 * x159;
+    let x165 = 2.0 * x22 + x23 + x25 - x33 + 2.0 * x39 - x62;
+    let x166 = x0 * x165;
+    let x167 = x20 + 2.0 * x21 + 2.0 * x24 - x32 - x40 + x41;
     let x168 = x1 * x167;
-    let pr39 = u3 * x70;
-    let x169 = pr39;
-    let x170 = ie22 + ie33;
-    let x171 = x0 * x170;
-    let x172 = x1 * x35 + x40 - x72 - x52 * pr1;
-    let pr12 = u3 * x113;
-    let x173 = x54 * pr12 - x109 * pr38;
-    let x174 = x0 * x167;
-    let x175 = x1 * x170;
-    let x176 = 2.0 * x22 + x23 + x25 - x34 + 2.0 * x40 - x65;
-    let x177 = x0 * x176;
-    let x178 = x20 + 2.0 * x21 + 2.0 * x24 - x33 - x41 + x42;
-    let x179 = x1 * x178;
-    let x180 = x144 + x145;
-    let x181 = mc * (x12 + x68) - x0 * x178 - x1 * x176 + me * (x142 + x143) + mf * x180
-        + mg * x180;
-    let x182 = u5 * (x130 + u3 * (x21 + x159)) + u5 * (x164 + u3 * (x21 - x165))
-        + u5 * (x169 + u3 * (x24 - x171)) + u5 * (x137 + u3 * (x24 + x174));
-    let x183 = u5 * (x160 + u3 * (x22 - x161)) + u5 * (x132 + u3 * (x22 + x163))
-        + u5 * (x166 + u3 * (x40 - x168)) + u5 * (x136 + u3 * (x40 + x175));
-    let x184 = x60 + x61;
-    let x185 = x40 - x72 - x1 * x93 - d3 * x184;
-    let x186 = ie11 - ie22;
-    let x187 = u5 * if11;
-    let x188 = u5 * ig11;
+    let x169 = x134 + x135;
+    let x170 = mc * (x12 + x65) - x0 * x167 - x1 * x165 + me * (x132 + x133) + mf * x169
+        + mg * x169;
+    let x171 = u5 * (x120 + u3 * (x21 + x149)) + u5 * (x154 + u3 * (x21 - x155))
+        + u5 * (pr39 + u3 * (x24 - x160)) + u5 * (x127 + u3 * (x24 + x163));
+    let x172 = u5 * (x150 + u3 * (x22 - x151)) + u5 * (x122 + u3 * (x22 + x153))
+        + u5 * (x156 + u3 * (x39 - x158)) + u5 * (x126 + u3 * (x39 + x164));
+    let x173 = x57 + x58;
+    let x174 = x39 - x69 - x1 * x87 - d3 * x173;
+    let x175 = ie11 - ie22;
+    let x176 = u5 * if11;
+    let x177 = u5 * ig11;
     let pr56 = x1 * pr9;
-    let x189 = x39 - u5.powi(2i32) * ie31 + x149 * pr3 - x138 * pr56 - x140 * pr56
-        + u3 * (x66 * pr11 - x67 * pr3);
-    let pr43 = u3.powi(2i32) * x1.powi(2i32);
-    let x190 = x151 * pr3 + u5.powi(2i32) * x186 - u5 * (x85 - x187) - x138 * pr43
-        - u5 * (x86 - x188) - x140 * pr43;
-    let x191 = x102 + x103;
-    let x192 = x55 + x56;
-    let x193 = d3 * x192;
-    let x194 = x24 - x0 * x35 - x74 - x193;
-    let pr41 = u3 * x107;
-    let x195 = x49 * pr41;
-    let x196 = u3 * x54 * x109;
-    let x197 = x101 * pr12 - x196;
-    let x198 = x24 - x74 - x193 + x0 * x93;
-    let x199 = g * x94;
-    let x200 = x54 * x124 - x112 * pr10 - x52 * x121 + x108 * pr23;
+    let x178 = x38 - u5.powi(2) * ie31 + x139 * pr3 - x128 * pr56 - x130 * pr56
+        + u3 * (x63 * pr11 - x64 * pr3);
+    let pr43 = u3.powi(2) * x1.powi(2);
+    let x179 = x141 * pr3 + u5.powi(2) * x175 - u5 * (x80 - x176) - x128 * pr43
+        - u5 * (x81 - x177) - x130 * pr43;
+    let x180 = pr52 + pr57;
+    let x181 = pr27 + pr28;
+    let x182 = d3 * x181;
+    let x183 = x24 - x0 * x34 - x71 - x182;
+    let pr41 = u3 * x98;
+    let x184 = x48 * pr41;
+    let x185 = u3 * x53 * x100;
+    let x186 = x95 * pr12 - x185;
+    let x187 = x24 - x71 - x182 + x0 * x87;
+    let x188 = g * x88;
+    let x189 = x53 * x114 - x103 * pr10 - x51 * x111 + x99 * pr23;
     let pr54 = x0 * x16;
-    let x201 = ie31 - me * (x47 * pr54 + x1 * x16 * x49) - (x0 * x52 + x1 * x54) * pr1;
-    let x202 = x0 * x64 - x0 * (u8 + u9);
-    let x203 = x85 + x86;
-    let x204 = u3 * if22 * (x0 * x63 - u8 * x0);
+    let x190 = ie31 - me * (x46 * pr54 + x1 * x16 * x48) - (x0 * x51 + x1 * x53) * pr1;
+    let x191 = x0 * x61 - x0 * (u8 + u9);
+    let x192 = x80 + x81;
+    let x193 = u3 * if22 * (x0 * x60 - u8 * x0);
     let pr19 = u3 * ig22;
-    let x205 = x202 * pr19;
-    let x206 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
-    let x207 = x2 + x13 + x18 + x43 + x48 + x53;
-    let x208 = 2.0 * x2 + 2.0 * x53;
-    let x209 = 2.0 * rr - x3 - x14 - x17 + x44 + x46 + x51;
-    let x210 = 2.0 * rr - 2.0 * x3 + 2.0 * x51;
-    let x211 = 2.0 * x80 + x98 * pr4;
-    let x212 = x83 + u5 * (2.0 * x2 + x53);
+    let x194 = x191 * pr19;
+    let x195 = (ie22 - if11 + if22 - ig11 + ig22) * pr3;
+    let x196 = x2 + x13 + x18 + x42 + x47 + x52;
+    let x197 = 2.0 * x2 + 2.0 * x52;
+    let x198 = 2.0 * rr - x3 - x14 - x17 + x43 + x45 + x50;
+    let x199 = 2.0 * rr - 2.0 * x3 + 2.0 * x50;
+    let x200 = 2.0 * x76 + x92 * pr4;
+    let x201 = x78 + u5 * (2.0 * x2 + x52);
     let pr5 = u5 * mc;
-    let pr34 = x96 * pr5;
-    let x213 = pr34;
-    let x214 = mf * x212;
-    let x215 = mg * x212;
-    let x216 = x37 - x79 + u5 * x47;
-    let x217 = x81 - u5 * (2.0 * x3 - x51);
-    let pr48 = u5 * x49;
-    let x218 = x38 + x80 + pr48;
-    let x219 = x3 + x14 + x17 - x44 - x46 - x51;
-    let x220 = 2.0 * x3 - 2.0 * x51;
-    let x221 = u5 * (2.0 * x40 - x65 + x175);
-    let x222 = u5 * (2.0 * x22 - x34 + x163) + x221;
-    let x223 = u5 * (2.0 * x24 - x41 + x174) + u5 * (2.0 * x21 - x33 + x159);
-    let x224 = u5 * (2.0 * x24 + x42 - x171);
-    let x225 = u5 * (x20 + 2.0 * x21 - x165) + x224;
-    let x226 = u5 * (2.0 * x22 + x23 - x161) + u5 * (x25 + 2.0 * x40 - x168);
-    let x227 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x40 - x1 * (ie11 - ie22 - ie33));
-    let x228 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
+    let pr34 = x90 * pr5;
+    let x202 = mf * x201;
+    let x203 = mg * x201;
+    let x204 = x36 - x75 + u5 * x46;
+    let x205 = x77 - u5 * (2.0 * x3 - x50);
+    let pr48 = u5 * x48;
+    let x206 = x37 + x76 + pr48;
+    let x207 = x3 + x14 + x17 - x43 - x45 - x50;
+    let x208 = 2.0 * x3 - 2.0 * x50;
+    let x209 = u5 * (2.0 * x39 - x62 + x164);
+    let x210 = u5 * (2.0 * x22 - x33 + x153) + x209;
+    let x211 = u5 * (2.0 * x24 - x40 + x163) + u5 * (2.0 * x21 - x32 + x149);
+    let x212 = u5 * (2.0 * x24 + x41 - x160);
+    let x213 = u5 * (x20 + 2.0 * x21 - x155) + x212;
+    let x214 = u5 * (2.0 * x22 + x23 - x151) + u5 * (x25 + 2.0 * x39 - x158);
+    let x215 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x39 - x1 * (ie11 - ie22 - ie33));
+    let x216 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
-    let x229 = x85 + x86 - 2.0 * x187 - 2.0 * x188 - u5 * (ie11 - ie22 + ie33);
-    let x230 = x52 * x212 + x54 * x217;
-    let x231 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
-    let x232 = u3 * x155;
-    let x233 = u3 * pr10;
-    let x234 = u5d * x54 + x120;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_q[64usize] = 0.0;
-    k_q[65usize] = 0.0;
-    k_q[66usize] = 0.0;
-    k_q[67usize] = 0.0;
-    k_q[68usize] = 0.0;
-    k_q[69usize] = 0.0;
-    k_q[70usize] = 0.0;
-    k_q[71usize] = 0.0;
-    k_q[72usize] = 0.0;
-    k_q[73usize] = 0.0;
-    k_q[74usize] = 0.0;
-    k_q[75usize] = 0.0;
-    k_q[76usize] = 0.0;
-    k_q[77usize] = 0.0;
-    k_q[78usize] = 0.0;
-    k_q[79usize] = 0.0;
-    k_q[80usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 0.0;
-    k_u[10usize] = 1.0;
-    k_u[11usize] = 0.0;
-    k_u[12usize] = 0.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 0.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 1.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 0.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 0.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 0.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 1.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 0.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 0.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 1.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 0.0;
-    k_u[45usize] = 0.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 0.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 1.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 0.0;
-    k_u[55usize] = 0.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 1.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 0.0;
-    k_u[64usize] = 0.0;
-    k_u[65usize] = 0.0;
-    k_u[66usize] = 0.0;
-    k_u[67usize] = 0.0;
-    k_u[68usize] = 0.0;
-    k_u[69usize] = 0.0;
-    k_u[70usize] = 1.0;
-    k_u[71usize] = 0.0;
-    k_u[72usize] = 0.0;
-    k_u[73usize] = 0.0;
-    k_u[74usize] = 0.0;
-    k_u[75usize] = 0.0;
-    k_u[76usize] = 0.0;
-    k_u[77usize] = 0.0;
-    k_u[78usize] = 0.0;
-    k_u[79usize] = 0.0;
-    k_u[80usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
-    let pr61 = u7d * x94;
+    let x217 = x80 + x81 - 2.0 * x176 - 2.0 * x177 - u5 * (ie11 - ie22 + ie33);
+    let x218 = x51 * x201 + x53 * x205;
+    let x219 = x1 * (ie11 - ie22 - ie33 - if22 - ig22);
+    let x220 = u3 * x145;
+    let x221 = u3 * pr10;
+    let x222 = u5d * x53 + x110;
+    *k_q = [0.0; 81];
+    *k_u = [0.0; 81];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[10] = 1.0;
+    // dk/du[2][2]
+    k_u[20] = 1.0;
+    // dk/du[3][3]
+    k_u[30] = 1.0;
+    // dk/du[4][4]
+    k_u[40] = 1.0;
+    // dk/du[5][5]
+    k_u[50] = 1.0;
+    // dk/du[6][6]
+    k_u[60] = 1.0;
+    // dk/du[7][7]
+    k_u[70] = 1.0;
+    // dk/du[8][8]
+    k_u[80] = 1.0;
+    *r_q = [0.0; 81];
+    let pr61 = u7d * x88;
     let pr17 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - u3d * x57 - u4d * x104 - pr61 - 2.0 * (u5 * pr17)
-        - x107 * pr0 - x109 * pr8;
-    r_q[3usize] = -(x114 + u3d * x104 + 2.0 * x115 + x116);
-    r_q[4usize] = -(x58 + mf * x121 + mg * x121 + mc * x117 + me * x119);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x94 + x0 * pr61);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = 0.0;
-    r_q[9usize] = 0.0;
-    r_q[10usize] = 0.0;
-    r_q[11usize] = -(lam_2 + lam_4 - u5d * x62 + mc * x122 + me * x123 + mf * x124
-        + mg * x124);
-    let pr47 = u3.powi(2i32) * x127;
-    r_q[12usize] = x58 - u3.powi(2i32) * pr24 + mf * x126 + mg * x126
-        + mc * (x36 - u3.powi(2i32) * x11) + me * (x118 - pr47);
-    r_q[13usize] = -(x114 + 2.0 * x115 + x116 - u3d * x128 - u4d * x57);
-    r_q[14usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 - u3d * x54 - u4d * x96 - pr61 - 2.0 * (u5 * pr17) - x98 * pr0
+        - x100 * pr8;
+    // dR/dq[0][3]
+    r_q[3] = -(x105 + u3d * x96 + 2.0 * x106 + x107);
+    // dR/dq[0][4]
+    r_q[4] = -(x55 + mf * x111 + mg * x111 + mc * x108 + me * x109);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x88 + x0 * pr61);
+    // dR/dq[1][2]
+    r_q[11] = -(lam_2 + lam_4 - u5d * x59 + mc * x112 + me * x113 + mf * x114
+        + mg * x114);
+    let pr47 = u3.powi(2) * x117;
+    // dR/dq[1][3]
+    r_q[12] = x55 - u3.powi(2) * pr24 + mf * x116 + mg * x116
+        + mc * (x35 - u3.powi(2) * x11) + me * (pr14 - pr47);
+    // dR/dq[1][4]
+    r_q[13] = -(x105 + 2.0 * x106 + x107 - u3d * x118 - u4d * x54);
     let pr18 = x16 * pr0;
-    r_q[15usize] = -(u3 * (u3 * pr1 + pr18));
-    r_q[16usize] = 0.0;
-    r_q[17usize] = 0.0;
-    r_q[18usize] = 0.0;
-    r_q[19usize] = 0.0;
-    let pr59 = u1d * x57;
-    r_q[20usize] = -pr59;
+    // dR/dq[1][6]
+    r_q[15] = -(u3 * (u3 * pr1 + pr18));
+    let pr59 = u1d * x54;
+    // dR/dq[2][2]
+    r_q[20] = -pr59;
     let pr31 = u8d * x29;
-    let pr60 = u1d * x104;
-    r_q[21usize] = id22 * u6d + pr31 + x39
-        + x0 * (x135 + x139 + x141 - x148 - x152 + u3 * x156)
-        + x1 * (x131 - x134 + x150 - x153 - x154 - u3 * x157)
-        + mc * (x11 * x122 - x11 * pr44 + x10 * pr50)
-        + me * (x100 * x123 - x49 * pr47 + x49 * pr14) + mf * x129 + mg * x129
-        + u5d * x147 - pr60 - lam_4 * x155;
-    let pr20 = u3 * x111;
-    r_q[22usize] = -(x69 - x0 * x182 - x1 * x183
-        - (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 - u2d * x128
-        + u7d * x172 + me * (x49 * pr20 - x47 * pr41) + mf * x173 + mg * x173
-        + lam_5 * x52
+    let pr60 = u1d * x96;
+    // dR/dq[2][3]
+    r_q[21] = id22 * u6d + pr31 + x38
+        + x0 * (x125 + x129 + x131 - x138 - x142 + u3 * x146)
+        + x1 * (x121 - x124 + x140 - x143 - x144 - u3 * x147)
+        + mc * (x11 * x112 - x11 * pr44 + x10 * pr50)
+        + me * (x94 * x113 - x48 * pr47 + x48 * pr14) + mf * x119 + mg * x119
+        + u5d * x137 - pr60 - lam_4 * x145;
+    let pr20 = u3 * x102;
+    // dR/dq[2][4]
+    r_q[22] = -(x66 - x0 * x171 - x1 * x172
+        - (2.0 * (u5 * x10.powi(2)) - 2.0 * (u5 * x7.powi(2))) * pr2 - u2d * x118
+        + u7d * x161 + me * (x48 * pr20 - x46 * pr41) + mf * x162 + mg * x162
+        + lam_5 * x51
         - u3d
-            * (2.0 * x71 - x177 + 2.0 * (x47 * pr7) + x52 * (2.0 * x55 + 2.0 * x56)
-                + x179) - u4d * x181);
-    r_q[23usize] = 0.0;
-    let pr64 = lam_4 * x73;
-    let pr45 = u3.powi(2i32) * x16;
-    let pr29 = u1d * x94;
-    r_q[24usize] = pr64 + x1 * x189 + pr1 * pr49 + me * (x16 * x123 - x49 * pr45) - pr29
-        + x1 * pr31 + u5d * x185 - x0 * x190;
-    r_q[25usize] = 0.0;
-    r_q[26usize] = 0.0;
-    r_q[27usize] = 0.0;
-    r_q[28usize] = 0.0;
-    r_q[29usize] = -pr60;
-    let pr40 = u3 * x101;
-    r_q[30usize] = -(u3
-        * (x191 * pr40 + u3 * rr.powi(2i32) * md + x100 * x127 * pr0
-            + x11.powi(2i32) * pr2) + g * x104 + x0 * (x131 - x134 + x150 - x153 - x154)
-        - lam_1 * x155 - x1 * (x135 + x139 + x141 - x148 - x152));
-    r_q[31usize] = -(x31 - x76 + x77 + x0 * x183
+            * (2.0 * x68 - x166 + 2.0 * (x46 * pr7) + x51 * (2.0 * pr27 + 2.0 * pr28)
+                + x168) - u4d * x170);
+    let pr64 = lam_4 * x70;
+    let pr45 = u3.powi(2) * x16;
+    let pr29 = u1d * x88;
+    // dR/dq[2][6]
+    r_q[24] = pr64 + x1 * x178 + pr1 * pr49 + me * (x16 * x113 - x48 * pr45) - pr29
+        + x1 * pr31 + u5d * x174 - x0 * x179;
+    // dR/dq[3][2]
+    r_q[29] = -pr60;
+    let pr40 = u3 * x95;
+    // dR/dq[3][3]
+    r_q[30] = -(u3
+        * (x180 * pr40 + u3 * rr.powi(2) * md + x94 * x117 * pr0 + x11.powi(2) * pr2)
+        + g * x96 + x0 * (x121 - x124 + x140 - x143 - x144) - lam_1 * x145
+        - x1 * (x125 + x129 + x131 - x138 - x142));
+    // dR/dq[3][4]
+    r_q[31] = -(x30 - x72 + x73 + x0 * x172
         - u4d
-            * (2.0 * (x11 * pr25) + x177 - x179 + 2.0 * (x100 * pr7)
-                + 2.0 * (x101 * pr27) + 2.0 * (x101 * pr28)) + u7d * x194
-        + me * (x100 * pr20 - x195) + mf * x197 + mg * x197 - u3d * x181
-        - (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 - x1 * x182);
-    r_q[32usize] = 0.0;
-    r_q[33usize] = -(x75 + x0 * x189 + x199 + x1 * x190 + (x120 + x125) * pr1
-        + me * (x100 * pr45 + x16 * pr14) - u5d * x198 + x0 * pr31);
-    r_q[34usize] = 0.0;
-    r_q[35usize] = 0.0;
-    r_q[36usize] = 0.0;
-    r_q[37usize] = 0.0;
-    r_q[38usize] = -(x69 - u2d * x62);
-    r_q[39usize] = -(x31 - x76 + x77 - u3d * x147 - me * (x195 - x47 * pr20)
-        - x32 * (x196 - x52 * pr12));
-    r_q[40usize] = -(pr59 - lam_4 * x54
-        + u3 * (x0 * (x130 + x137 + x164 + x169) + x1 * (x132 + x136 + x160 + x166))
+            * (2.0 * (x11 * pr25) + x166 - x168 + 2.0 * (x94 * pr7) + 2.0 * (x95 * pr27)
+                + 2.0 * (x95 * pr28)) + u7d * x183 + me * (x94 * pr20 - x184) + mf * x186
+        + mg * x186 - u3d * x170 - (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2
+        - x1 * x171);
+    // dR/dq[3][6]
+    r_q[33] = -(pr63 + x0 * x178 + x188 + x1 * x179 + (x110 + x115) * pr1
+        + me * (x94 * pr45 + x16 * pr14) - u5d * x187 + x0 * pr31);
+    // dR/dq[4][2]
+    r_q[38] = -(x66 - u2d * x59);
+    // dR/dq[4][3]
+    r_q[39] = -(x30 - x72 + x73 - u3d * x137 - me * (x184 - x46 * pr20)
+        - x31 * (x185 - x51 * pr12));
+    // dR/dq[4][4]
+    r_q[40] = -(pr59 - lam_4 * x53
+        + u3 * (x0 * (x120 + x127 + x154 + pr39) + x1 * (x122 + x126 + x150 + x156))
         - mc
-            * (x7 * x122 - u5.powi(2i32) * x7.powi(2i32) - x10 * x117
-                + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x49 * x123 - x110 * pr48 - x47 * x119 + x47 * pr14) - mf * x200
-        - mg * x200 - lam_1 * x52 - g * x62);
-    r_q[41usize] = 0.0;
-    r_q[42usize] = -(x203 * pr11 - u4d * x198 - u7d * x201 - x204 - x205 - u3d * x185);
-    r_q[43usize] = 0.0;
-    r_q[44usize] = 0.0;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = 0.0;
-    r_q[47usize] = 0.0;
-    r_q[48usize] = id22 * u3d;
-    r_q[49usize] = 0.0;
-    r_q[50usize] = 0.0;
-    r_q[51usize] = 0.0;
-    r_q[52usize] = 0.0;
-    r_q[53usize] = 0.0;
-    r_q[54usize] = 0.0;
-    r_q[55usize] = 0.0;
-    r_q[56usize] = -pr29;
-    r_q[57usize] = -(x75 + x199 + u3 * (x136 + x206 + pr1 * pr40 + x127 * pr18));
-    r_q[58usize] = x78 + u3 * (ie31 * pr4 - x0 * (x85 + x86 + u5 * x170)) + u5 * pr39
-        - x111 * pr18 - u3d * x172 - u4d * x194 - pr1 * pr12;
-    r_q[59usize] = 0.0;
-    r_q[60usize] = -(x1 * (x199 + u3 * (x136 + x206))
-        + (u3.powi(2i32) * d3 - x0 * x124 + x108 * pr4) * pr1
-        - me * (x123 * pr54 - u3.powi(2i32) * x16.powi(2i32) - x16 * x105 * pr4)
-        - u5d * x201 - x0 * pr64 + x0 * pr29 + x1 * pr63
-        - u5 * (x85 + x86 - u5 * x186 - x187 - x188));
-    r_q[61usize] = 0.0;
-    r_q[62usize] = 0.0;
-    r_q[63usize] = 0.0;
-    r_q[64usize] = 0.0;
-    r_q[65usize] = 0.0;
-    r_q[66usize] = u3d * x29;
-    r_q[67usize] = 0.0;
-    r_q[68usize] = 0.0;
+            * (x7 * x112 - u5.powi(2) * x7.powi(2) - x10 * x108
+                + u5.powi(2) * x10.powi(2))
+        - me * (x48 * x113 - x101 * pr48 - x46 * x109 + x46 * pr14) - mf * x189
+        - mg * x189 - lam_1 * x51 - g * x59);
+    // dR/dq[4][6]
+    r_q[42] = -(x192 * pr11 - u4d * x187 - u7d * x190 - x193 - x194 - u3d * x174);
+    // dR/dq[5][3]
+    r_q[48] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[56] = -pr29;
+    // dR/dq[6][3]
+    r_q[57] = -(pr63 + x188 + u3 * (x126 + x195 + pr1 * pr40 + x117 * pr18));
+    // dR/dq[6][4]
+    r_q[58] = x74 + u3 * (ie31 * pr4 - x0 * (x80 + x81 + u5 * x159)) + u5 * pr39
+        - x102 * pr18 - u3d * x161 - u4d * x183 - pr1 * pr12;
+    // dR/dq[6][6]
+    r_q[60] = -(x1 * (x188 + u3 * (x126 + x195))
+        + (u3.powi(2) * d3 - x0 * x114 + x99 * pr4) * pr1
+        - me * (x113 * pr54 - u3.powi(2) * x16.powi(2) - x16 * x97 * pr4) - u5d * x190
+        - x0 * pr64 + x0 * pr29 + x1 * pr63
+        - u5 * (x80 + x81 - u5 * x175 - x176 - x177));
+    // dR/dq[7][3]
+    r_q[66] = u3d * x29;
     let pr53 = x0 * u4d;
     let pr55 = x1 * u3d;
-    r_q[69usize] = -(x78 - x204 - x205 + x29 * pr53 - x29 * pr55);
-    r_q[70usize] = 0.0;
-    r_q[71usize] = 0.0;
-    r_q[72usize] = 0.0;
-    r_q[73usize] = 0.0;
-    r_q[74usize] = 0.0;
-    r_q[75usize] = ig22 * u3d;
-    r_q[76usize] = 0.0;
-    r_q[77usize] = 0.0;
-    r_q[78usize] = -(ig22 * (pr53 - u3 * x202 - pr55));
-    r_q[79usize] = 0.0;
-    r_q[80usize] = 0.0;
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x7 * pr2) + x208 * pr8 + x207 * pr0);
-    r_u[3usize] = -(2.0 * (u3 * pr24) + x209 * pr0 + x97 * pr2 + x210 * pr8);
-    r_u[4usize] = -(x213 + me * x211 + x214 + x215);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(u3 * d3 * (2.0 * mf + 2.0 * mg) + x99 * pr0);
-    r_u[7usize] = 0.0;
-    r_u[8usize] = 0.0;
-    r_u[9usize] = 0.0;
-    r_u[10usize] = 0.0;
-    let pr33 = x95 * pr5;
-    r_u[11usize] = pr33 + me * x216 - x32 * x217;
-    r_u[12usize] = x213 + x214 + x215 + me * x218;
-    let pr35 = x219 * pr0;
-    r_u[13usize] = 2.0 * pr17 + x220 * pr8 + pr35;
-    r_u[14usize] = 0.0;
-    r_u[15usize] = 0.0;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = 0.0;
-    r_u[19usize] = 0.0;
-    r_u[20usize] = x1 * x223 + x7 * pr33 + x216 * pr7 - x192 * x217 - x0 * x222;
-    r_u[21usize] = x85 + x86 + x87 + x7 * pr34 + x218 * pr7 + x212 * pr27 + x212 * pr28
-        - x1 * x226 - x0 * x225;
-    let pr21 = u3 * x220;
-    r_u[22usize] = 2.0 * (x7 * pr17) - x0 * x227 + x49 * pr35 + x192 * pr21 + x1 * x228;
-    r_u[23usize] = 0.0;
-    r_u[24usize] = x1 * x229;
-    r_u[25usize] = 0.0;
-    r_u[26usize] = 0.0;
-    r_u[27usize] = 0.0;
-    r_u[28usize] = 0.0;
-    r_u[29usize] = -(x85 + x86 + x87 + x0 * x223 + x1 * x222 + x191 * x217 - x11 * pr33
-        - x216 * pr26);
-    r_u[30usize] = x11 * pr34 + x0 * x226 + x218 * pr26 + x212 * pr52 + x212 * pr57
-        - x1 * x225;
-    r_u[31usize] = x191 * pr21 + x100 * pr35 - x1 * x227 - x0 * x228
+    // dR/dq[7][6]
+    r_q[69] = -(x74 - x193 - x194 + x29 * pr53 - x29 * pr55);
+    // dR/dq[8][3]
+    r_q[75] = ig22 * u3d;
+    // dR/dq[8][6]
+    r_q[78] = -(ig22 * (pr53 - u3 * x191 - pr55));
+    *r_u = [0.0; 81];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x7 * pr2) + x197 * pr8 + x196 * pr0);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr24) + x198 * pr0 + x91 * pr2 + x199 * pr8);
+    // dR/du[0][4]
+    r_u[4] = -(pr34 + me * x200 + x202 + x203);
+    // dR/du[0][6]
+    r_u[6] = -(u3 * d3 * (2.0 * mf + 2.0 * mg) + x93 * pr0);
+    let pr33 = x89 * pr5;
+    // dR/du[1][2]
+    r_u[11] = pr33 + me * x204 - x31 * x205;
+    // dR/du[1][3]
+    r_u[12] = pr34 + x202 + x203 + me * x206;
+    let pr35 = x207 * pr0;
+    // dR/du[1][4]
+    r_u[13] = 2.0 * pr17 + x208 * pr8 + pr35;
+    // dR/du[2][2]
+    r_u[20] = x1 * x211 + x7 * pr33 + x204 * pr7 - x181 * x205 - x0 * x210;
+    // dR/du[2][3]
+    r_u[21] = x80 + x81 + x82 + x7 * pr34 + x206 * pr7 + x201 * pr27 + x201 * pr28
+        - x1 * x214 - x0 * x213;
+    let pr21 = u3 * x208;
+    // dR/du[2][4]
+    r_u[22] = 2.0 * (x7 * pr17) - x0 * x215 + x48 * pr35 + x181 * pr21 + x1 * x216;
+    // dR/du[2][6]
+    r_u[24] = x1 * x217;
+    // dR/du[3][2]
+    r_u[29] = -(x80 + x81 + x82 + x0 * x211 + x1 * x210 + x180 * x205 - x11 * pr33
+        - x204 * pr26);
+    // dR/du[3][3]
+    r_u[30] = x11 * pr34 + x0 * x214 + x206 * pr26 + x201 * pr52 + x201 * pr57
+        - x1 * x213;
+    // dR/du[3][4]
+    r_u[31] = x180 * pr21 + x94 * pr35 - x1 * x215 - x0 * x216
         - u3 * (id22 + if22 + ig22 - 2.0 * (x11 * pr51));
     let pr36 = u3 * id22;
-    r_u[32usize] = -pr36;
-    r_u[33usize] = -(x0 * x229);
+    // dR/du[3][5]
+    r_u[32] = -pr36;
+    // dR/du[3][6]
+    r_u[33] = -(x0 * x217);
     let pr37 = u3 * x29;
-    r_u[34usize] = -pr37;
-    r_u[35usize] = -pr19;
-    r_u[36usize] = 0.0;
-    r_u[37usize] = 0.0;
-    let pr32 = x47 * pr0;
-    let pr42 = u3 * x184;
-    r_u[38usize] = x0 * x156 - x207 * pr32 - x208 * pr42 - x1 * x157
-        - u3 * (2.0 * x71 - x0 * (x22 - x34 + x40 - x65) + x1 * (x21 + x24 - x33 - x41));
-    r_u[39usize] = u3
-        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x42)
-            + x1 * (x22 + x23 + x25 + x40)) + x0 * x157 + x1 * x156 - x209 * pr32
-        - x97 * pr17 - x210 * pr42;
-    r_u[40usize] = -(me * (x47 * x211 + x49 * (2.0 * x79 - x98 * pr6)) + mf * x230
-        + mg * x230 - mc * (x95 * pr13 - u5 * x10 * x96));
-    r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x40 - d3 * (2.0 * x60 + 2.0 * x61) - x231) - x99 * pr32;
-    r_u[43usize] = 0.0;
-    r_u[44usize] = 0.0;
-    r_u[45usize] = 0.0;
-    r_u[46usize] = 0.0;
-    r_u[47usize] = 0.0;
-    r_u[48usize] = pr36;
-    r_u[49usize] = 0.0;
-    r_u[50usize] = 0.0;
-    r_u[51usize] = 0.0;
-    r_u[52usize] = 0.0;
-    r_u[53usize] = 0.0;
-    r_u[54usize] = 0.0;
-    r_u[55usize] = 0.0;
-    r_u[56usize] = -(x221 + x217 * pr1 + x1 * x203 - x216 * pr16);
-    r_u[57usize] = x0 * x203 - x224 + x218 * pr16 + d3 * (x214 + x215);
-    r_u[58usize] = -(u3 * (2.0 * x40 - x231) - x219 * pr18 - pr1 * pr21);
-    r_u[59usize] = 0.0;
-    r_u[60usize] = 0.0;
+    // dR/du[3][7]
+    r_u[34] = -pr37;
+    // dR/du[3][8]
+    r_u[35] = -pr19;
+    let pr32 = x46 * pr0;
+    let pr42 = u3 * x173;
+    // dR/du[4][2]
+    r_u[38] = x0 * x146 - x196 * pr32 - x197 * pr42 - x1 * x147
+        - u3 * (2.0 * x68 - x0 * (x22 - x33 + x39 - x62) + x1 * (x21 + x24 - x32 - x40));
+    // dR/du[4][3]
+    r_u[39] = u3
+        * (ic22 + id22 + ie22 + if22 + ig22 + x0 * (x20 + x21 + x24 + x41)
+            + x1 * (x22 + x23 + x25 + x39)) + x0 * x147 + x1 * x146 - x198 * pr32
+        - x91 * pr17 - x199 * pr42;
+    // dR/du[4][4]
+    r_u[40] = -(me * (x46 * x200 + x48 * (2.0 * x75 - x92 * pr6)) + mf * x218 + mg * x218
+        - mc * (x89 * pr13 - u5 * x10 * x90));
+    // dR/du[4][6]
+    r_u[42] = u3 * (2.0 * x39 - d3 * (2.0 * x57 + 2.0 * x58) - x219) - x93 * pr32;
+    // dR/du[5][3]
+    r_u[48] = pr36;
+    // dR/du[6][2]
+    r_u[56] = -(x209 + x205 * pr1 + x1 * x192 - x204 * pr16);
+    // dR/du[6][3]
+    r_u[57] = x0 * x192 - x212 + x206 * pr16 + d3 * (x202 + x203);
+    // dR/du[6][4]
+    r_u[58] = -(u3 * (2.0 * x39 - x219) - x207 * pr18 - pr1 * pr21);
     let pr62 = x29 * pr3;
-    r_u[61usize] = -pr62;
+    // dR/du[6][7]
+    r_u[61] = -pr62;
     let pr58 = ig22 * pr3;
-    r_u[62usize] = -pr58;
-    r_u[63usize] = 0.0;
-    r_u[64usize] = 0.0;
-    r_u[65usize] = 0.0;
-    r_u[66usize] = pr37;
-    r_u[67usize] = 0.0;
-    r_u[68usize] = 0.0;
-    r_u[69usize] = pr62;
-    r_u[70usize] = 0.0;
-    r_u[71usize] = 0.0;
-    r_u[72usize] = 0.0;
-    r_u[73usize] = 0.0;
-    r_u[74usize] = 0.0;
-    r_u[75usize] = pr19;
-    r_u[76usize] = 0.0;
-    r_u[77usize] = 0.0;
-    r_u[78usize] = pr58;
-    r_u[79usize] = 0.0;
-    r_u[80usize] = 0.0;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = 0.0;
-    r_r[8usize] = -1.0;
-    r_r[9usize] = 0.0;
-    r_r[10usize] = 0.0;
-    r_r[11usize] = 0.0;
-    r_r[12usize] = 0.0;
-    r_r[13usize] = -x26;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = -1.0;
-    r_r[16usize] = 0.0;
-    r_r[17usize] = 0.0;
-    r_r[18usize] = -(rr - x27 + x28);
-    r_r[19usize] = 0.0;
-    r_r[20usize] = 0.0;
-    r_r[21usize] = 0.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    r_r[24usize] = 0.0;
-    r_r[25usize] = 0.0;
-    r_r[26usize] = -1.0;
-    r_r[27usize] = 0.0;
-    r_r[28usize] = 0.0;
-    r_r[29usize] = 0.0;
-    r_r[30usize] = 0.0;
-    r_r[31usize] = 0.0;
-    r_r[32usize] = -1.0;
-    r_r[33usize] = 0.0;
-    r_r[34usize] = 0.0;
-    r_r[35usize] = 0.0;
-    r_r[36usize] = 0.0;
-    r_r[37usize] = 0.0;
-    r_r[38usize] = 0.0;
-    r_r[39usize] = 0.0;
-    r_r[40usize] = 0.0;
-    r_r[41usize] = 0.0;
-    r_r[42usize] = 0.0;
-    r_r[43usize] = 0.0;
-    r_r[44usize] = -1.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr23;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = 0.0;
-    g_q[11usize] = u2;
-    g_q[12usize] = 0.0;
-    g_q[13usize] = 0.0;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = 0.0;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = x88;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = 0.0;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = 0.0;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = 0.0;
-    g_q[27usize] = 0.0;
-    g_q[28usize] = 0.0;
-    g_q[29usize] = u2;
-    g_q[30usize] = x232;
-    g_q[31usize] = -pr10;
-    g_q[32usize] = 0.0;
-    g_q[33usize] = x90;
-    g_q[34usize] = 0.0;
-    g_q[35usize] = 0.0;
-    g_q[36usize] = 0.0;
-    g_q[37usize] = 0.0;
-    g_q[38usize] = x88;
-    g_q[39usize] = x89;
-    g_q[40usize] = x82;
-    g_q[41usize] = 0.0;
-    g_q[42usize] = u8 * pr15;
-    g_q[43usize] = 0.0;
-    g_q[44usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
-    let pr30 = u7d * x73;
-    c_q[3usize] = pr30 - u4d * x155;
-    c_q[4usize] = u5.powi(2i32) * x54 - u5d * x52;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x73 + x1 * pr30;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = 0.0;
-    c_q[11usize] = x91;
-    c_q[12usize] = 0.0;
-    c_q[13usize] = 0.0;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = 0.0;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = x92;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = 0.0;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = 0.0;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = 0.0;
-    c_q[27usize] = 0.0;
-    c_q[28usize] = 0.0;
-    c_q[29usize] = x91;
-    c_q[30usize] = -(x233 - u3d * x155);
-    c_q[31usize] = -x234;
-    c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x73 - u3 * rf * pr6 + x0 * pr30);
-    c_q[34usize] = 0.0;
-    c_q[35usize] = 0.0;
-    c_q[36usize] = 0.0;
-    c_q[37usize] = 0.0;
-    c_q[38usize] = x92;
-    c_q[39usize] = x234;
-    c_q[40usize] = -(u7d * pr15 + x233 - u4d * x54 - u3d * x52);
-    c_q[41usize] = 0.0;
-    c_q[42usize] = rf * (x0 * u8d - u8 * pr4);
-    c_q[43usize] = 0.0;
-    c_q[44usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = 0.0;
-    c_u[10usize] = u3;
-    c_u[11usize] = u2;
-    c_u[12usize] = 0.0;
-    c_u[13usize] = 0.0;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = 0.0;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = x84;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = x88;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = 0.0;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = 0.0;
-    c_u[25usize] = 0.0;
-    c_u[26usize] = 0.0;
-    c_u[27usize] = 0.0;
-    c_u[28usize] = u3;
-    c_u[29usize] = u2;
-    c_u[30usize] = x232;
-    c_u[31usize] = -x212;
-    c_u[32usize] = 0.0;
-    c_u[33usize] = x90;
-    c_u[34usize] = 0.0;
-    c_u[35usize] = 0.0;
-    c_u[36usize] = x84;
-    c_u[37usize] = 0.0;
-    c_u[38usize] = -(u1 - x106);
-    c_u[39usize] = x212;
-    c_u[40usize] = x82;
-    c_u[41usize] = 0.0;
-    c_u[42usize] = -((u5 - u8) * pr15);
-    c_u[43usize] = 0.0;
-    c_u[44usize] = 0.0;
+    // dR/du[6][8]
+    r_u[62] = -pr58;
+    // dR/du[7][3]
+    r_u[66] = pr37;
+    // dR/du[7][6]
+    r_u[69] = pr62;
+    // dR/du[8][3]
+    r_u[75] = pr19;
+    // dR/du[8][6]
+    r_u[78] = pr58;
+    *r_r = [0.0; 45];
+    // dR/dr[1][3]
+    r_r[8] = -1.0;
+    // dR/dr[2][3]
+    r_r[13] = -x26;
+    // dR/dr[3][0]
+    r_r[15] = -1.0;
+    // dR/dr[3][3]
+    r_r[18] = -(rr - x27 + x28);
+    // dR/dr[5][1]
+    r_r[26] = -1.0;
+    // dR/dr[6][2]
+    r_r[32] = -1.0;
+    // dR/dr[8][4]
+    r_r[44] = -1.0;
+    *g_q = [0.0; 45];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr23;
+    // d(Bu)/dq[1][2]
+    g_q[11] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[20] = x83;
+    // d(Bu)/dq[3][2]
+    g_q[29] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[30] = x220;
+    // d(Bu)/dq[3][4]
+    g_q[31] = -pr10;
+    // d(Bu)/dq[3][6]
+    g_q[33] = x84;
+    // d(Bu)/dq[4][2]
+    g_q[38] = x83;
+    // d(Bu)/dq[4][3]
+    g_q[39] = pr10;
+    // d(Bu)/dq[4][4]
+    g_q[40] = pr38;
+    // d(Bu)/dq[4][6]
+    g_q[42] = u8 * pr15;
+    *c_q = [0.0; 45];
+    let pr30 = u7d * x70;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr30 - u4d * x145;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x53 - u5d * x51;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x70 + x1 * pr30;
+    // d(Ba+b)/dq[1][2]
+    c_q[11] = x85;
+    // d(Ba+b)/dq[2][2]
+    c_q[20] = x86;
+    // d(Ba+b)/dq[3][2]
+    c_q[29] = x85;
+    // d(Ba+b)/dq[3][3]
+    c_q[30] = -(x221 - u3d * x145);
+    // d(Ba+b)/dq[3][4]
+    c_q[31] = -x222;
+    // d(Ba+b)/dq[3][6]
+    c_q[33] = -(u3d * x70 - u3 * rf * pr6 + x0 * pr30);
+    // d(Ba+b)/dq[4][2]
+    c_q[38] = x86;
+    // d(Ba+b)/dq[4][3]
+    c_q[39] = x222;
+    // d(Ba+b)/dq[4][4]
+    c_q[40] = -(u7d * pr15 + x221 - u4d * x53 - u3d * x51);
+    // d(Ba+b)/dq[4][6]
+    c_q[42] = rf * (x0 * u8d - u8 * pr4);
+    *c_u = [0.0; 45];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[10] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[11] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[18] = x79;
+    // d(Ba+b)/du[2][2]
+    c_u[20] = x83;
+    // d(Ba+b)/du[3][1]
+    c_u[28] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[29] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[30] = x220;
+    // d(Ba+b)/du[3][4]
+    c_u[31] = -x201;
+    // d(Ba+b)/du[3][6]
+    c_u[33] = x84;
+    // d(Ba+b)/du[4][0]
+    c_u[36] = x79;
+    // d(Ba+b)/du[4][2]
+    c_u[38] = -(u1 - pr23);
+    // d(Ba+b)/du[4][3]
+    c_u[39] = x201;
+    // d(Ba+b)/du[4][4]
+    c_u[40] = pr38;
+    // d(Ba+b)/du[4][6]
+    c_u[42] = -((u5 - u8) * pr15);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 9usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 9],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 9];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
 /// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 2175 operations.
 #[inline(never)]
@@ -6555,57 +5974,57 @@ pub fn state_accelerations(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 9usize],
+    acc: &mut [f64; 9],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let u9 = u[8usize];
-    let mg = p[28usize];
-    let ig11 = p[29usize];
-    let ig22 = p[30usize];
-    let t9 = r[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let u9 = u[8];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
+    let t9 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -6624,7 +6043,7 @@ pub fn state_accelerations(
     let x11 = pr5 - x8 * pr12;
     let pr57 = x4 * x7;
     let x12 = pr57 + x6 * pr17;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -6633,612 +6052,570 @@ pub fn state_accelerations(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr3 = d3 * x8;
-    let x19 = pr3;
-    let x20 = d3 * x7;
-    let x21 = u1 * x0;
-    let x22 = u2 * x1;
-    let x23 = u2 * x0;
-    let x24 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
     let pr2 = u5 * x5;
-    let x25 = d2 * pr2;
+    let x24 = d2 * pr2;
     let pr0 = x5 * x8;
     let pr20 = u7 * d3;
-    let x26 = pr0 * pr20;
+    let x25 = pr0 * pr20;
     let pr30 = rf * x12;
-    let x27 = d1 + x20 + x8 * pr30 * ir0;
-    let x28 = x6 * x27;
-    let x29 = x19 - x7 * pr30 * ir0;
-    let x30 = l1 * x5 + l2 * x6;
-    let x31 = l2 * x5;
-    let x32 = l1 * x6;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = x30.powi(2i32);
-    let pr46 = rr.powi(2i32) * md;
-    let x36 = pr46;
+    let x26 = d1 + x19 + x8 * pr30 * ir0;
+    let x27 = x6 * x26;
+    let x28 = pr3 - x7 * pr30 * ir0;
+    let x29 = l1 * x5 + l2 * x6;
+    let x30 = l2 * x5;
+    let x31 = l1 * x6;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x29.powi(2);
+    let pr46 = rr.powi(2) * md;
     let pr18 = x5 * x7;
-    let x37 = l3 * pr18;
-    let x38 = l4 * x6;
-    let x39 = l3 * x9;
-    let x40 = l4 * x5;
-    let x41 = l3 * x6 * x7;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x5 * x43;
+    let x35 = l3 * pr18;
+    let x36 = l4 * x6;
+    let x37 = l3 * x9;
+    let x38 = l4 * x5;
+    let x39 = l3 * x6 * x7;
+    let x40 = u5 * d2;
+    let x41 = d2 + l4;
+    let x42 = d3 + l3;
+    let x43 = x5 * x41;
     let pr1 = u5 * x6;
-    let x46 = d2 * pr1;
-    let x47 = x7 * pr20;
-    let x48 = u7 * pr3;
-    let x49 = d1 + x20;
-    let x50 = x6 * x49;
-    let x51 = x18 - x50;
-    let x52 = x5 * x49;
-    let x53 = x15 + x52;
+    let x44 = d2 * pr1;
+    let x45 = x7 * pr20;
+    let x46 = u7 * pr3;
+    let x47 = d1 + x19;
+    let x48 = x6 * x47;
+    let x49 = x18 - x48;
+    let x50 = x5 * x47;
+    let x51 = x15 + x50;
     let pr9 = x1 * x4;
-    let x54 = x0 * x51 - x53 * pr9;
+    let x52 = x0 * x49 - x51 * pr9;
     let pr8 = x0 * x4;
-    let x55 = x1 * x51 + x53 * pr8;
-    let x56 = x53.powi(2i32);
-    let x57 = x51.powi(2i32) + x56;
+    let x53 = x1 * x49 + x51 * pr8;
+    let x54 = x51.powi(2);
+    let x55 = x49.powi(2) + x54;
     let pr14 = u3 * x4;
-    let x58 = pr14;
     let pr6 = u3 * x3;
-    let x59 = x5 * pr6;
+    let x56 = x5 * pr6;
     let pr10 = u4 * x6;
-    let x60 = pr10;
     let pr7 = u4 * x5;
-    let x61 = x6 * pr6 - pr7;
-    let x62 = x59 + x60;
-    let x63 = u5 + x58;
-    let x64 = x6 * x61 + x5 * x62;
-    let x65 = u5 * x62;
-    let x66 = u5 * x61;
-    let x67 = ic31 * x62 - ic11 * x61;
-    let x68 = ic33 * x62 - ic31 * x61;
-    let x69 = x63 * x68;
-    let pr48 = ic22 * x63;
-    let x70 = x62 * pr48;
-    let x71 = x62 * x67;
-    let x72 = x61 * x68;
-    let x73 = ic31 * x6;
-    let x74 = ic31 * x5;
-    let x75 = u5 + u6 + x58;
-    let pr49 = id22 * x75;
-    let x76 = x62 * pr49;
+    let x57 = x6 * pr6 - pr7;
+    let x58 = x56 + pr10;
+    let x59 = u5 + pr14;
+    let x60 = x6 * x57 + x5 * x58;
+    let x61 = u5 * x58;
+    let x62 = u5 * x57;
+    let x63 = ic31 * x58 - ic11 * x57;
+    let x64 = ic33 * x58 - ic31 * x57;
+    let x65 = x59 * x64;
+    let pr48 = ic22 * x59;
+    let x66 = x58 * pr48;
+    let x67 = x58 * x63;
+    let x68 = x57 * x64;
+    let x69 = ic31 * x6;
+    let x70 = ic31 * x5;
+    let x71 = u5 + u6 + pr14;
+    let pr49 = id22 * x71;
+    let x72 = x58 * pr49;
     let pr39 = u3 * x12;
-    let x77 = pr39;
-    let x78 = u4 * pr0;
-    let x79 = u5 * x7;
-    let x80 = u3 * x10 + x7 * pr7 + u5 * x8;
-    let x81 = x77 - x78 + x79;
-    let x82 = u7 + x59 + x60;
-    let x83 = x6 * x82;
-    let x84 = x9 * x80;
-    let x85 = x11 * x81;
+    let x73 = u4 * pr0;
+    let x74 = u5 * x7;
+    let x75 = u3 * x10 + x7 * pr7 + u5 * x8;
+    let x76 = pr39 - x73 + x74;
+    let x77 = u7 + x56 + pr10;
+    let x78 = x6 * x77;
+    let x79 = x9 * x75;
+    let x80 = x11 * x76;
     let pr11 = x4 * x5;
-    let x86 = x82 * pr11;
-    let x87 = x8 * x80;
-    let x88 = x7 * x81;
-    let x89 = x5 * x82;
-    let x90 = x7 * x80;
-    let x91 = x90 - x8 * x81;
-    let x92 = u7 * x80;
-    let x93 = ie11 * x80 + ie31 * x82;
-    let x94 = ie31 * x80 + ie33 * x82;
-    let x95 = x81 * x94;
-    let pr50 = ie22 * x81;
-    let x96 = x82 * pr50;
-    let x97 = x82 * x93;
-    let x98 = x80 * x94;
-    let x99 = x80 * pr50;
-    let x100 = x81 * x93;
-    let x101 = ie11 * x10;
+    let x81 = x77 * pr11;
+    let x82 = x8 * x75;
+    let x83 = x7 * x76;
+    let x84 = x5 * x77;
+    let x85 = x7 * x75;
+    let x86 = x85 - x8 * x76;
+    let x87 = u7 * x75;
+    let x88 = ie11 * x75 + ie31 * x77;
+    let x89 = ie31 * x75 + ie33 * x77;
+    let x90 = x76 * x89;
+    let pr50 = ie22 * x76;
+    let x91 = x77 * pr50;
+    let x92 = x77 * x88;
+    let x93 = x75 * x89;
+    let x94 = x75 * pr50;
+    let x95 = x76 * x88;
+    let x96 = ie11 * x10;
     let pr22 = x3 * x5;
-    let x102 = ie31 * pr22;
-    let x103 = ie31 * x10;
-    let x104 = ie33 * pr22;
-    let x105 = ie11 * pr18;
-    let x106 = ie31 * x6;
-    let x107 = ie31 * pr18;
-    let x108 = u8 + x77 - x78 + x79;
-    let x109 = x11 * x108;
-    let x110 = x7 * x108;
-    let x111 = x90 - x8 * x108;
-    let pr52 = if22 * x108;
-    let x112 = x82 * pr52;
-    let x113 = x80 * pr52;
+    let x97 = ie31 * pr22;
+    let x98 = ie31 * x10;
+    let x99 = ie33 * pr22;
+    let x100 = ie11 * pr18;
+    let x101 = ie31 * x6;
+    let x102 = ie31 * pr18;
+    let x103 = u8 + pr39 - x73 + x74;
+    let x104 = x11 * x103;
+    let x105 = x7 * x103;
+    let x106 = x85 - x8 * x103;
+    let pr52 = if22 * x103;
+    let x107 = x77 * pr52;
+    let x108 = x75 * pr52;
     let pr51 = if22 * x12;
-    let x114 = pr51;
-    let x115 = u8 + u9 + x77 - x78 + x79;
-    let x116 = x11 * x115;
-    let x117 = x7 * x115;
-    let x118 = x90 - x8 * x115;
-    let pr70 = ig22 * x115;
-    let x119 = x82 * pr70;
-    let x120 = x80 * pr70;
+    let x109 = u8 + u9 + pr39 - x73 + x74;
+    let x110 = x11 * x109;
+    let x111 = x7 * x109;
+    let x112 = x85 - x8 * x109;
+    let pr70 = ig22 * x109;
+    let x113 = x77 * pr70;
+    let x114 = x75 * pr70;
     let pr67 = x12 * ig22;
-    let x121 = pr67;
-    let x122 = rr - x5 * d5 + x6 * d4;
-    let x123 = mc + md + me + mf + mg;
-    let x124 = if22 + ig22;
-    let pr4 = x8 * x44;
-    let x125 = x44 * pr5 - pr4 * pr12;
-    let x126 = x16 + x39 + x4 * (rr + x17 - x45);
-    let pr19 = x7 * x44;
-    let x127 = d1 + pr19;
-    let x128 = x6 * x43 + x5 * x127;
-    let x129 = rr + x17 - x18;
-    let x130 = x4 * x129;
-    let x131 = x16 + x130;
-    let x132 = x0 * x131 + x1 * x53;
-    let x133 = x6 * x127;
-    let x134 = rr - x45 + x133;
-    let x135 = x4 * pr4 - x3 * x134;
-    let x136 = rr - x18 + x50;
-    let x137 = x4 * pr3 - x3 * x136;
-    let pr32 = mc * x34;
+    let x115 = rr - x5 * d5 + x6 * d4;
+    let x116 = mc + md + me + mf + mg;
+    let x117 = if22 + ig22;
+    let pr4 = x8 * x42;
+    let x118 = x42 * pr5 - pr4 * pr12;
+    let x119 = x16 + x37 + x4 * (rr + x17 - x43);
+    let pr19 = x7 * x42;
+    let x120 = d1 + pr19;
+    let x121 = x6 * x41 + x5 * x120;
+    let x122 = rr + x17 - x18;
+    let x123 = x4 * x122;
+    let x124 = x16 + x123;
+    let x125 = x0 * x124 + x1 * x51;
+    let x126 = x6 * x120;
+    let x127 = rr - x43 + x126;
+    let x128 = x4 * pr4 - x3 * x127;
+    let x129 = rr - x18 + x48;
+    let x130 = x4 * pr3 - x3 * x129;
+    let pr32 = mc * x33;
     let pr21 = rr * md;
-    let x138 = pr32 + pr21;
-    let x139 = mf + mg;
-    let x140 = x45 - x133;
-    let x141 = x0 * x53 - x1 * x131;
-    let x142 = x128.powi(2i32);
-    let x143 = x56 + x131.powi(2i32);
-    let x144 = x3 * (x73 - ic33 * x5);
-    let x145 = x74 - ic11 * x6;
-    let x146 = if11 + ig11;
-    let pr34 = x3 * x53;
-    let pr60 = x4 * x53;
-    let x147 = x136 * pr34 - pr3 * pr60;
-    let x148 = x101 + x102 + if11 * x10 + x10 * ig11;
-    let x149 = ie22 * x12 + x114 + x121;
-    let x150 = x4 * x53.powi(2i32) - x51 * x131;
-    let x151 = ic22 + id22;
-    let x152 = ie33 + if11 + ig11;
-    let x153 = d3.powi(2i32) * x8.powi(2i32) + x136.powi(2i32);
-    let x154 = ie22 + if22 + ig22;
+    let x131 = pr32 + pr21;
+    let x132 = mf + mg;
+    let x133 = x43 - x126;
+    let x134 = x0 * x51 - x1 * x124;
+    let x135 = x121.powi(2);
+    let x136 = x54 + x124.powi(2);
+    let x137 = x3 * (x69 - ic33 * x5);
+    let x138 = x70 - ic11 * x6;
+    let x139 = if11 + ig11;
+    let pr34 = x3 * x51;
+    let pr60 = x4 * x51;
+    let x140 = x129 * pr34 - pr3 * pr60;
+    let x141 = x96 + x97 + if11 * x10 + x10 * ig11;
+    let x142 = ie22 * x12 + pr51 + pr67;
+    let x143 = x4 * x51.powi(2) - x49 * x124;
+    let x144 = ic22 + id22;
+    let x145 = ie33 + if11 + ig11;
+    let x146 = d3.powi(2) * x8.powi(2) + x129.powi(2);
+    let x147 = ie22 + if22 + ig22;
     let pr31 = rr * x4;
-    let pr59 = x4 * x33;
-    let x155 = u3 * (pr31 - pr59) - 2.0 * (u5 * x33);
-    let x156 = u4.powi(2i32) * x34 + x155 * pr14 - u5.powi(2i32) * x33;
+    let pr59 = x4 * x32;
+    let x148 = u3 * (pr31 - pr59) - 2.0 * (u5 * x32);
+    let x149 = u4.powi(2) * x33 + x148 * pr14 - u5.powi(2) * x32;
     let pr28 = u5 * x4;
     let pr15 = u4 * x3;
     let pr24 = u4 * rr;
-    let x157 = u3 * (u3 * x30 + 2.0 * (x30 * pr28) - x33 * pr15 + x3 * (pr24 + u4 * x34))
-        + u5.powi(2i32) * x30;
-    let x158 = 2.0 * (u4 * u5 * x30) - x155 * pr6;
-    let pr62 = x4 * x156;
-    let x159 = pr62 - x3 * x158;
-    let x160 = u3.powi(2i32) + u4.powi(2i32);
-    let x161 = rr - x18 - x40 + x41 + x50;
-    let x162 = pr20 + u7 * x44;
-    let x163 = u5 * x51;
+    let x150 = u3 * (u3 * x29 + 2.0 * (x29 * pr28) - x32 * pr15 + x3 * (pr24 + u4 * x33))
+        + u5.powi(2) * x29;
+    let x151 = 2.0 * (u4 * u5 * x29) - x148 * pr6;
+    let pr62 = x4 * x149;
+    let x152 = pr62 - x3 * x151;
+    let x153 = u3.powi(2) + u4.powi(2);
+    let x154 = rr - x18 - x38 + x39 + x48;
+    let x155 = pr20 + u7 * x42;
+    let x156 = u5 * x49;
     let pr42 = u7 * l3;
-    let x164 = pr0 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr11 + x130)
-        - x43 * pr2 + x127 * pr1 + x162 * pr0 - x163;
-    let x165 = u5 * x43 - 2.0 * (u7 * pr4);
-    let x166 = u5.powi(2i32) * x127 + u7.powi(2i32) * pr19;
-    let x167 = u4 * (u4 * x161 + 2.0 * (u7 * pr19)) + x6 * x166 + x164 * pr14
-        - x165 * pr2;
-    let x168 = u7 * x6;
-    let x169 = u4 + x168;
-    let x170 = x7 * pr2;
-    let x171 = x170 - x8 * x169;
-    let x172 = x4 * x171;
-    let x173 = u7 + x60;
-    let x174 = x173 * pr5;
-    let x175 = x172 + x174;
-    let x176 = x43 * pr1;
-    let x177 = x127 * pr2;
-    let x178 = x129 * pr15;
-    let x179 = (x14 + x15) * pr28;
-    let x180 = d3 * x175;
+    let x157 = pr0 * pr42 - u5 * (x38 - x39) + u3 * (x16 + x37 - l4 * pr11 + x123)
+        - x41 * pr2 + x120 * pr1 + x155 * pr0 - x156;
+    let x158 = u5 * x41 - 2.0 * (u7 * pr4);
+    let x159 = u5.powi(2) * x120 + u7.powi(2) * pr19;
+    let x160 = u4 * (u4 * x154 + 2.0 * (u7 * pr19)) + x6 * x159 + x157 * pr14
+        - x158 * pr2;
+    let x161 = u7 * x6;
+    let x162 = u4 + x161;
+    let x163 = x7 * pr2;
+    let x164 = x163 - x8 * x162;
+    let x165 = x4 * x164;
+    let x166 = u7 + pr10;
+    let x167 = x166 * pr5;
+    let x168 = x165 + x167;
+    let x169 = x41 * pr1;
+    let x170 = x120 * pr2;
+    let x171 = x122 * pr15;
+    let x172 = (x14 + x15) * pr28;
+    let x173 = d3 * x168;
     let pr25 = u4 * x4;
     let pr43 = u7 * x11;
-    let x181 = u3
-        * (l3 * x175 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x161 * pr15 - pr4 * pr25 + x4 * (x176 + x177) + x178 + x179 + x180
-            + x44 * pr43) + x5 * x166 + x165 * pr1;
-    let x182 = u5 * x53;
+    let x174 = u3
+        * (l3 * x168 - l4 * (x3 * pr7 - x4 * pr1) + u3 * (x15 + x35 + x36 + x50)
+            + x154 * pr15 - pr4 * pr25 + x4 * (x169 + x170) + x171 + x172 + x173
+            + x42 * pr43) + x5 * x159 + x158 * pr1;
+    let x175 = u5 * x51;
     let pr63 = x6 * x8;
-    let x183 = x164 * pr6 + u7.powi(2i32) * pr4
+    let x176 = x157 * pr6 + u7.powi(2) * pr4
         + u4
-            * (pr42 * pr63 + u4 * pr4 - x176 - x177 - u5 * (x37 + x38) - x182
-                + x162 * pr63);
-    let x184 = x4 * x167 + x3 * x183;
-    let x185 = x25 - 2.0 * x26 + x163 - u3 * x131 - x49 * pr1;
-    let x186 = x42 - 2.0 * x48;
-    let pr44 = u7.powi(2i32) * d3;
-    let x187 = x7 * pr44 + u5.powi(2i32) * x49;
-    let x188 = u4 * (2.0 * x47 + u4 * x136) + x6 * x187 - x185 * pr14 - x186 * pr2;
-    let x189 = x49 * pr2;
-    let x190 = x5 * x187 + x186 * pr1
+            * (pr42 * pr63 + u4 * pr4 - x169 - x170 - u5 * (x35 + x36) - x175
+                + x155 * pr63);
+    let x177 = x4 * x160 + x3 * x176;
+    let x178 = x24 - 2.0 * x25 + x156 - u3 * x124 - x47 * pr1;
+    let x179 = x40 - 2.0 * x46;
+    let pr44 = u7.powi(2) * d3;
+    let x180 = x7 * pr44 + u5.powi(2) * x47;
+    let x181 = u4 * (2.0 * x45 + u4 * x129) + x6 * x180 - x178 * pr14 - x179 * pr2;
+    let x182 = x47 * pr2;
+    let x183 = x5 * x180 + x179 * pr1
         - u3
-            * (pr3 * pr25 - x178 - x179 - u3 * x53 - x136 * pr15 - x4 * (x46 + x189)
-                - d3 * (x172 + x174 + pr43));
-    let x191 = u4 + 2.0 * x168;
-    let x192 = u7.powi(2i32) * pr3 - u4 * (x46 + x182 + x189 - x191 * pr3) - x185 * pr6;
-    let x193 = x4 * x188 + x3 * x192;
-    let x194 = x1 * x193 - x0 * x190;
-    let x195 = x131 * x190 - x188 * pr60 - x192 * pr34;
-    let x196 = x4 * x64;
-    let x197 = u4 + x6 * x62 - x5 * x61;
+            * (pr3 * pr25 - x171 - x172 - u3 * x51 - x129 * pr15 - x4 * (x44 + x182)
+                - d3 * (x165 + x167 + pr43));
+    let x184 = u4 + 2.0 * x161;
+    let x185 = u7.powi(2) * pr3 - u4 * (x44 + x175 + x182 - x184 * pr3) - x178 * pr6;
+    let x186 = x4 * x181 + x3 * x185;
+    let x187 = x1 * x186 - x0 * x183;
+    let x188 = x124 * x183 - x181 * pr60 - x185 * pr34;
+    let x189 = x4 * x60;
+    let x190 = u4 + x6 * x58 - x5 * x57;
     let pr40 = u5 * x3;
-    let x198 = pr40;
-    let x199 = x3 * x63 - x196 + x198;
-    let x200 = x197 * pr12;
-    let x201 = 2.0 * u5 + x58;
-    let x202 = x65 - u3 * (x5 * x199 - x200) - x201 * pr10;
-    let x203 = x197 * pr11;
-    let x204 = x66 - u3 * (x203 + x6 * x199) + x201 * pr7;
-    let x205 = ic11 * x202;
-    let x206 = ic31 * x204;
-    let x207 = u4 * x64 - x197 * pr6;
-    let x208 = x3 * x75 - x196 + x198;
-    let x209 = 2.0 * u5 + u6 + x58;
-    let x210 = id11 * (x65 - x209 * pr10 + u3 * (x200 - x5 * x208) + x62 * x75);
-    let x211 = x173 * pr57;
-    let x212 = x3 * x171;
-    let x213 = x5 * x91;
-    let x214 = x83 + x213;
-    let x215 = u5 * (2.0 * u7 + x59);
+    let x191 = x3 * x59 - x189 + pr40;
+    let x192 = x190 * pr12;
+    let x193 = 2.0 * u5 + pr14;
+    let x194 = x61 - u3 * (x5 * x191 - x192) - x193 * pr10;
+    let x195 = x190 * pr11;
+    let x196 = x62 - u3 * (x195 + x6 * x191) + x193 * pr7;
+    let x197 = ic11 * x194;
+    let x198 = ic31 * x196;
+    let x199 = u4 * x60 - x190 * pr6;
+    let x200 = x3 * x71 - x189 + pr40;
+    let x201 = 2.0 * u5 + u6 + pr14;
+    let x202 = id11 * (x61 - x201 * pr10 + u3 * (x192 - x5 * x200) + x58 * x71);
+    let x203 = x166 * pr57;
+    let x204 = x3 * x164;
+    let x205 = x5 * x86;
+    let x206 = x78 + x205;
+    let x207 = u5 * (2.0 * u7 + x56);
     let pr23 = u3 * x5;
-    let x216 = x215 - (x84 + x85 - x86) * pr23 - (x87 + x88) * pr10;
-    let x217 = u7 * x5;
-    let x218 = x89 - x6 * x91 + x217;
+    let x208 = x207 - (x79 + x80 - x81) * pr23 - (x82 + x83) * pr10;
+    let x209 = u7 * x5;
+    let x210 = x84 - x6 * x86 + x209;
     let pr27 = u4 * x8;
-    let x219 = u7 * x81 - x7 * x216 - u3 * (x211 - x212 + x9 * x214) + x218 * pr27;
-    let x220 = u5 * x91 + u3 * ((u4 + x83 + x213) * pr11 + x6 * (x84 + x85 - x86 + x198))
-        - (u5 + x87 + x88) * pr7;
-    let x221 = ie31 * x220;
-    let x222 = ie11 * x219;
-    let x223 = u5 * pr0;
-    let x224 = x7 * x169 + x223;
-    let x225 = x3 * x224;
-    let x226 = x173 * pr58;
-    let x227 = x225 - x226;
+    let x211 = u7 * x76 - x7 * x208 - u3 * (x203 - x204 + x9 * x206) + x210 * pr27;
+    let x212 = u5 * x86 + u3 * ((u4 + x78 + x205) * pr11 + x6 * (x79 + x80 - x81 + pr40))
+        - (u5 + x82 + x83) * pr7;
+    let x213 = ie31 * x212;
+    let x214 = ie11 * x211;
+    let x215 = u5 * pr0;
+    let x216 = x7 * x162 + x215;
+    let x217 = x3 * x216;
+    let x218 = x166 * pr58;
+    let x219 = x217 - x218;
     let pr26 = u4 * x7;
-    let x228 = ie22 * (x92 + u3 * (x225 - x226 + x11 * x214) - x218 * pr26 - x8 * x216);
-    let x229 = ie33 * x220;
-    let x230 = ie31 * x219;
-    let x231 = x5 * x111;
-    let x232 = x83 + x231;
-    let x233 = x215 - (x84 - x86 + x109) * pr23 - (x87 + x110) * pr10;
-    let x234 = x89 + x217 - x6 * x111;
-    let x235 = if11
-        * (u7 * x108 - x7 * x233 - u3 * (x211 - x212 + x9 * x232) + x234 * pr27
-            - x82 * x108);
-    let x236 = x92 + u3 * (x225 - x226 + x11 * x232) - x234 * pr26 - x8 * x233;
-    let x237 = if11
-        * (u5 * x111 + u3 * ((u4 + x83 + x231) * pr11 + x6 * (x84 - x86 + x109 + x198))
-            - (u5 + x87 + x110) * pr7 + x80 * x108);
-    let x238 = x5 * x118;
-    let x239 = x83 + x238;
-    let x240 = x215 - (x84 - x86 + x116) * pr23 - (x87 + x117) * pr10;
-    let x241 = x89 + x217 - x6 * x118;
-    let x242 = ig11
-        * (u7 * x115 - x7 * x240 - u3 * (x211 - x212 + x9 * x239) + x241 * pr27
-            - x82 * x115);
-    let x243 = x92 + u3 * (x225 - x226 + x11 * x239) - x241 * pr26 - x8 * x240;
-    let x244 = ig11
-        * (u5 * x118 + u3 * ((u4 + x83 + x238) * pr11 + x6 * (x84 - x86 + x116 + x198))
-            - (u5 + x87 + x117) * pr7 + x80 * x115);
-    let x245 = x63 * x67 + x61 * pr48 + x61 * pr49 - x99 + x100 - x113 - x120
-        - ic31 * x202 - ic33 * x204
-        - id11 * (x66 - u3 * (x203 + x6 * x208) + x209 * pr7 + x61 * x75) + x229 + x230
-        + x237 + x244;
-    let x246 = id22 * x207;
-    let x247 = x188 * pr3 - x136 * x192;
-    let x248 = x3 * pr3 + x4 * x136;
-    let x249 = x95 - x96 - x112 - x119 - x221 - x222 - x235 - x242;
-    let x250 = if22 * x236;
-    let x251 = ig22 * x243;
-    let x252 = x97 - x98 + x228 + x250 + x251;
-    let x253 = x51 * x190 + x53 * x188;
-    let x254 = x4 * ir0 - x7 * x12 * ir0;
-    let x255 = x15 + x5 * x27;
-    let x256 = rr - x18 + x28;
-    let x257 = 2.0 * u7 + x60;
-    let pr41 = u5.powi(2i32) * x6;
+    let x220 = ie22 * (x87 + u3 * (x217 - x218 + x11 * x206) - x210 * pr26 - x8 * x208);
+    let x221 = ie33 * x212;
+    let x222 = ie31 * x211;
+    let x223 = x5 * x106;
+    let x224 = x78 + x223;
+    let x225 = x207 - (x79 - x81 + x104) * pr23 - (x82 + x105) * pr10;
+    let x226 = x84 + x209 - x6 * x106;
+    let x227 = if11
+        * (u7 * x103 - x7 * x225 - u3 * (x203 - x204 + x9 * x224) + x226 * pr27
+            - x77 * x103);
+    let x228 = x87 + u3 * (x217 - x218 + x11 * x224) - x226 * pr26 - x8 * x225;
+    let x229 = if11
+        * (u5 * x106 + u3 * ((u4 + x78 + x223) * pr11 + x6 * (x79 - x81 + x104 + pr40))
+            - (u5 + x82 + x105) * pr7 + x75 * x103);
+    let x230 = x5 * x112;
+    let x231 = x78 + x230;
+    let x232 = x207 - (x79 - x81 + x110) * pr23 - (x82 + x111) * pr10;
+    let x233 = x84 + x209 - x6 * x112;
+    let x234 = ig11
+        * (u7 * x109 - x7 * x232 - u3 * (x203 - x204 + x9 * x231) + x233 * pr27
+            - x77 * x109);
+    let x235 = x87 + u3 * (x217 - x218 + x11 * x231) - x233 * pr26 - x8 * x232;
+    let x236 = ig11
+        * (u5 * x112 + u3 * ((u4 + x78 + x230) * pr11 + x6 * (x79 - x81 + x110 + pr40))
+            - (u5 + x82 + x111) * pr7 + x75 * x109);
+    let x237 = x59 * x63 + x57 * pr48 + x57 * pr49 - x94 + x95 - x108 - x114
+        - ic31 * x194 - ic33 * x196
+        - id11 * (x62 - u3 * (x195 + x6 * x200) + x201 * pr7 + x57 * x71) + x221 + x222
+        + x229 + x236;
+    let x238 = id22 * x199;
+    let x239 = x181 * pr3 - x129 * x185;
+    let x240 = x3 * pr3 + x4 * x129;
+    let x241 = x90 - x91 - x107 - x113 - x213 - x214 - x227 - x234;
+    let x242 = if22 * x228;
+    let x243 = ig22 * x235;
+    let x244 = x92 - x93 + x220 + x242 + x243;
+    let x245 = x49 * x183 + x51 * x181;
+    let x246 = x4 * ir0 - x7 * x12 * ir0;
+    let x247 = x15 + x5 * x26;
+    let x248 = rr - x18 + x27;
+    let x249 = 2.0 * u7 + pr10;
+    let pr41 = u5.powi(2) * x6;
     let pr29 = u7 * x12;
-    let x258 = pr17 * pr41 + u4 * (x4 * (2.0 * x223 + x7 * x191) + x257 * pr17)
+    let x250 = pr17 * pr41 + u4 * (x4 * (2.0 * x215 + x7 * x184) + x249 * pr17)
         - u7 * (2.0 * (pr2 * pr5) - pr29);
-    let x259 = x4 * x224 + x173 * pr17;
-    let pr37 = x12.powi(2i32) * x227;
-    let x260 = x227 * ir0 + pr37 * ir0.powi(3i32);
-    let x261 = rf * (x7 * pr29 * ir0 + x8 * x260);
-    let x262 = x48 - x261;
-    let x263 = x8 * pr29 * ir0;
-    let x264 = x7 * x260;
-    let x265 = x27 * pr2;
-    let m_0_0_ = x123;
-    let m_0_2_ = -(pr8 * pr21 + mc * (x1 * x30 + x34 * pr8)
-        + me * (x0 * x126 + x1 * x128) + mf * x132 + mg * x132);
-    let pr71 = x137 * x139;
-    let pr47 = me * x135;
-    let m_0_3_ = x1 * pr71 + x1 * pr47 - x1 * x3 * x138;
-    let m_0_4_ = mc * (x0 * x33 - x30 * pr9) + mf * x54 + mg * x54
-        + me * (x0 * x140 - x128 * pr9);
+    let x251 = x4 * x216 + x166 * pr17;
+    let pr37 = x12.powi(2) * x219;
+    let x252 = x219 * ir0 + pr37 * ir0.powi(3);
+    let x253 = rf * (x7 * pr29 * ir0 + x8 * x252);
+    let x254 = x46 - x253;
+    let x255 = x8 * pr29 * ir0;
+    let x256 = x7 * x252;
+    let x257 = x26 * pr2;
+    let m_0_2_ = -(pr8 * pr21 + mc * (x1 * x29 + x33 * pr8)
+        + me * (x0 * x119 + x1 * x121) + mf * x125 + mg * x125);
+    let pr71 = x130 * x132;
+    let pr47 = me * x128;
+    let m_0_3_ = x1 * pr71 + x1 * pr47 - x1 * x3 * x131;
+    let m_0_4_ = mc * (x0 * x32 - x29 * pr9) + mf * x52 + mg * x52
+        + me * (x0 * x133 - x121 * pr9);
     let pr54 = x0 * pr0;
-    let pr16 = d3 * x139;
-    let m_0_6_ = -(me * (x44 * pr54 + x1 * x125) + (pr54 + x1 * x11) * pr16);
-    let m_1_1_ = x123;
-    let m_1_2_ = -(pr9 * pr21 - mc * (x0 * x30 - x34 * pr9)
-        - me * (x0 * x128 - x1 * x126) - mf * x141 - mg * x141);
+    let pr16 = d3 * x132;
+    let m_0_6_ = -(me * (x42 * pr54 + x1 * x118) + (pr54 + x1 * x11) * pr16);
+    let m_1_2_ = -(pr9 * pr21 - mc * (x0 * x29 - x33 * pr9)
+        - me * (x0 * x121 - x1 * x119) - mf * x134 - mg * x134);
     let pr53 = x0 * x3;
-    let m_1_3_ = x138 * pr53 - x0 * pr47 - x0 * pr71;
-    let m_1_4_ = mc * (x1 * x33 + x30 * pr8) + mf * x55 + mg * x55
-        + me * (x1 * x140 + x128 * pr8);
+    let m_1_3_ = x131 * pr53 - x0 * pr47 - x0 * pr71;
+    let m_1_4_ = mc * (x1 * x32 + x29 * pr8) + mf * x53 + mg * x53
+        + me * (x1 * x133 + x121 * pr8);
     let pr55 = x1 * pr0;
-    let m_1_6_ = (x0 * x11 - pr55) * pr16 - me * (x44 * pr55 - x0 * x125);
+    let m_1_6_ = (x0 * x11 - pr55) * pr16 - me * (x42 * pr55 - x0 * x118);
     let pr56 = x3 * x6;
-    let m_2_2_ = x10 * (x101 + x102) + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32) + x10.powi(2i32) * ig11 + x12.powi(2i32) * ig22
-        + x3 * (x5 * (x103 + x104 - x144 + x146 * pr22) - x145 * pr56 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x126.powi(2i32) + x142)
-        + mf * x143 + mg * x143;
-    let pr33 = x3 * x30;
-    let pr35 = x3 * x128;
-    let pr61 = x4 * x128;
-    let m_2_3_ = pr32 * pr33 + x5 * (x3 * x145 + x7 * x148 + x146 * pr56 - x8 * x149)
-        + x6 * (x103 + x104 - x144) + me * (x134 * pr35 - pr4 * pr61) + mf * x147
-        + mg * x147;
-    let m_2_4_ = x7 * x149 + x8 * x148 + x4 * x151
-        + mc * (x4 * x30.powi(2i32) - x34 * pr59)
-        + me * (x4 * x128.powi(2i32) - x126 * x140) + mf * x150 + mg * x150;
+    let m_2_2_ = x10 * (x96 + x97) + ie22 * x12.powi(2) + if11 * x10.powi(2)
+        + if22 * x12.powi(2) + x10.powi(2) * ig11 + x12.powi(2) * ig22
+        + x3 * (x5 * (x98 + x99 - x137 + x139 * pr22) - x138 * pr56 + id11 * x3)
+        + x4.powi(2) * (ic22 + id22 + pr46) + mc * (x34 + x4.powi(2) * x33.powi(2))
+        + me * (x119.powi(2) + x135) + mf * x136 + mg * x136;
+    let pr33 = x3 * x29;
+    let pr35 = x3 * x121;
+    let pr61 = x4 * x121;
+    let m_2_3_ = pr32 * pr33 + x5 * (x3 * x138 + x7 * x141 + x139 * pr56 - x8 * x142)
+        + x6 * (x98 + x99 - x137) + me * (x127 * pr35 - pr4 * pr61) + mf * x140
+        + mg * x140;
+    let m_2_4_ = x7 * x142 + x8 * x141 + x4 * x144 + mc * (x4 * x29.powi(2) - x33 * pr59)
+        + me * (x4 * x121.powi(2) - x119 * x133) + mf * x143 + mg * x143;
     let m_2_5_ = id22 * x4;
-    let pr36 = x5 * x44;
-    let pr38 = x44 * x128;
-    let m_2_6_ = x103 + x152 * pr22 + (x8 * (x5 * x131 - x53 * pr12) + x53 * pr5) * pr16
-        + me * (x8 * (x126 * pr36 - pr12 * pr38) + pr5 * pr38);
-    let m_2_7_ = x114 + x121;
-    let m_2_8_ = x121;
-    let m_3_3_ = id11 + mc * x34.powi(2i32) + x36
+    let pr36 = x5 * x42;
+    let pr38 = x42 * x121;
+    let m_2_6_ = x98 + x145 * pr22 + (x8 * (x5 * x124 - x51 * pr12) + x51 * pr5) * pr16
+        + me * (x8 * (x119 * pr36 - pr12 * pr38) + pr5 * pr38);
+    let m_2_7_ = pr51 + pr67;
+    let m_3_3_ = id11 + mc * x33.powi(2) + pr46
         + x5
-            * (ic11 * x5 + x73 + x5 * (x8.powi(2i32) * x154 + x7.powi(2i32) * x146)
-                + x7 * (x105 + x106))
-        + x6 * (x74 + ic33 * x6 + x107 + ie33 * x6 + x6 * x146)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x134.powi(2i32)) + mf * x153
-        + mg * x153;
+            * (ic11 * x5 + x69 + x5 * (x8.powi(2) * x147 + x7.powi(2) * x139)
+                + x7 * (x100 + x101))
+        + x6 * (x70 + ic33 * x6 + x102 + ie33 * x6 + x6 * x139)
+        + me * (x8.powi(2) * x42.powi(2) + x127.powi(2)) + mf * x146 + mg * x146;
     let m_3_4_ = x8
-        * (x105 + x106 - d3 * (mf * x53 + mg * x53)
-            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x128 * pr4;
-    let pr64 = x6 * x8.powi(2i32);
-    let m_3_6_ = x107 + x6 * x152 + (d3 * pr64 + x7 * x136) * pr16
-        + me * (x134 * pr19 + x44.powi(2i32) * pr64);
-    let m_3_7_ = -(x124 * pr0);
+        * (x100 + x101 - d3 * (mf * x51 + mg * x51)
+            - (ie22 - if11 + if22 - ig11 + ig22) * pr18) - me * x121 * pr4;
+    let pr64 = x6 * x8.powi(2);
+    let m_3_6_ = x102 + x6 * x145 + (d3 * pr64 + x7 * x129) * pr16
+        + me * (x127 * pr19 + x42.powi(2) * pr64);
+    let m_3_7_ = -(x117 * pr0);
     let m_3_8_ = -(ig22 * pr0);
-    let m_4_4_ = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * x57 + mg * x57
-        + x7.powi(2i32) * x154 + x8.powi(2i32) * (ie11 + if11 + ig11)
-        + me * (x142 + x140.powi(2i32));
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x140 * pr36 + x6 * pr38)
-        - x139 * (x5 * x51 + x6 * x53) * pr3;
-    let m_4_7_ = x7 * x124;
+    let m_4_4_ = ic22 + id22 + mc * (x34 + x32.powi(2)) + mf * x55 + mg * x55
+        + x7.powi(2) * x147 + x8.powi(2) * (ie11 + if11 + ig11)
+        + me * (x135 + x133.powi(2));
+    let m_4_6_ = ie31 * x8 - me * x8 * (x133 * pr36 + x6 * pr38)
+        - x132 * (x5 * x49 + x6 * x51) * pr3;
+    let m_4_7_ = x7 * x117;
     let m_4_8_ = x7 * ig22;
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + ig11 + me * x44.powi(2i32) + d3.powi(2i32) * x139;
-    let m_7_7_ = x124;
-    let m_7_8_ = ig22;
-    let m_8_8_ = ig22;
+    let m_6_6_ = ie33 + if11 + ig11 + me * x42.powi(2) + d3.powi(2) * x132;
     let pr73 = pr6 * pr24;
-    let pr45 = rr * x160;
-    let f_0_ = -(mc * (x1 * x159 - x0 * x157) - md * (2.0 * (x0 * pr73) - pr9 * pr45)
-        + me * (x1 * x184 - x0 * x181) + mf * x194 + mg * x194);
-    let f_1_ = fcl + x139 * (x1 * x190 + x0 * x193)
-        + md * (2.0 * (x1 * pr73) + pr8 * pr45) + mc * (x1 * x157 + x0 * x159)
-        + me * (x1 * x181 + x0 * x184);
+    let pr45 = rr * x153;
+    let f_0_ = -(mc * (x1 * x152 - x0 * x150) - md * (2.0 * (x0 * pr73) - pr9 * pr45)
+        + me * (x1 * x177 - x0 * x174) + mf * x187 + mg * x187);
+    let f_1_ = fcl + x132 * (x1 * x183 + x0 * x186)
+        + md * (2.0 * (x1 * pr73) + pr8 * pr45) + mc * (x1 * x150 + x0 * x152)
+        + me * (x1 * x174 + x0 * x177);
     let f_2_ = -(x3
-        * (2.0 * (u4 * pr14 * pr46) - x6 * (x69 - x70 - x76 + x205 + x206 + x210)
-            - x5 * x245) + x4 * (x71 + x72 - ic22 * x207 - x246)
-        + mc * (x4 * x34 * x157 + x158 * pr33 - x30 * pr62)
-        + me * (x126 * x181 - x167 * pr61 - x183 * pr35) + mf * x195 + mg * x195
-        + x10 * (x95 - x96 - x221 - x222) + x12 * (x97 - x98 + x228) + x236 * pr51
-        + x243 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x122 * pr9)
-        - x10 * (x112 + x235) - x10 * (x119 + x242));
-    let f_3_ = t4 + fcl * x122 * pr53
-        + g * (x4 * x138 + me * (x4 * x134 + x3 * pr4) + mf * x248 + mg * x248)
-        + x6 * x245 - x158 * pr32 - x3 * (u4.powi(2i32) * pr31 - x160 * pr31) * pr21
-        - me * (x167 * pr4 - x134 * x183) - mf * x247 - mg * x247
-        - x5 * (x69 - x70 - x76 + x205 + x206 + x210 - x8 * x252 + x7 * x249);
-    let f_4_ = -(x71 + x72
-        - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x151 * x207
-        - mc * (x33 * x157 + x30 * x156) - me * (x140 * x181 + x128 * x167) - mf * x253
-        - mg * x253 + x8 * x249 + x7 * x252 + g * (mc * pr33 + me * pr35 + x139 * pr34));
-    let f_5_ = t6 + x246;
-    let f_6_ = t7 - x99 + x100 - x113 - x120 + x229 + x230 + x237 + x244
-        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x44)
-        - me * (x8 * (x181 * pr36 + x6 * x44 * x167) - x183 * pr19)
-        - (x8 * (x5 * x190 + x6 * x188) - x7 * x192) * pr16;
-    let f_7_ = -(x250 + x251);
-    let f_8_ = t9 - x251;
+        * (2.0 * (u4 * pr14 * pr46) - x6 * (x65 - x66 - x72 + x197 + x198 + x202)
+            - x5 * x237) + x4 * (x67 + x68 - ic22 * x199 - x238)
+        + mc * (x4 * x33 * x150 + x151 * pr33 - x29 * pr62)
+        + me * (x119 * x174 - x160 * pr61 - x176 * pr35) + mf * x188 + mg * x188
+        + x10 * (x90 - x91 - x213 - x214) + x12 * (x92 - x93 + x220) + x228 * pr51
+        + x235 * pr67 - fcl * (x0 * (x5 * d4 + x6 * d5) - x115 * pr9)
+        - x10 * (x107 + x227) - x10 * (x113 + x234));
+    let f_3_ = t4 + fcl * x115 * pr53
+        + g * (x4 * x131 + me * (x4 * x127 + x3 * pr4) + mf * x240 + mg * x240)
+        + x6 * x237 - x151 * pr32 - x3 * (u4.powi(2) * pr31 - x153 * pr31) * pr21
+        - me * (x160 * pr4 - x127 * x176) - mf * x239 - mg * x239
+        - x5 * (x65 - x66 - x72 + x197 + x198 + x202 - x8 * x244 + x7 * x241);
+    let f_4_ = -(x67 + x68
+        - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x144 * x199
+        - mc * (x32 * x150 + x29 * x149) - me * (x133 * x174 + x121 * x160) - mf * x245
+        - mg * x245 + x8 * x241 + x7 * x244 + g * (mc * pr33 + me * pr35 + x132 * pr34));
+    let f_5_ = t6 + x238;
+    let f_6_ = t7 - x94 + x95 - x108 - x114 + x221 + x222 + x229 + x236
+        + g * (d3 * (mf * x12 + x12 * mg) + me * x12 * x42)
+        - me * (x8 * (x174 * pr36 + x6 * x42 * x160) - x176 * pr19)
+        - (x8 * (x5 * x183 + x6 * x181) - x7 * x185) * pr16;
+    let f_7_ = -(x242 + x243);
+    let f_8_ = t9 - x243;
     let pr66 = x11 * x12;
-    let b_0_3_ = x16 + x130
+    let b_0_3_ = x16 + x123
         - rf
-            * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr66 * ir0) - pr66 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
     let pr65 = x10 * x12;
     let b_0_6_ = d3 * x12
         - rf
-            * (pr65 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr65 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr65 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x16 - x11 * pr30 * ir0 + x130);
-    let b_3_4_ = x18 + rf * x3 * ir0 - x28;
-    let b_3_6_ = -(x5 * (x19 + rf * x254));
+    let b_3_2_ = -(x16 - x11 * pr30 * ir0 + x123);
+    let b_3_4_ = x18 + rf * x3 * ir0 - x27;
+    let b_3_6_ = -(x5 * (pr3 + rf * x246));
     let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x255;
-    let b_4_3_ = -(rf * ir0 + x4 * x29 - x3 * x256);
-    let b_4_4_ = x4 * x255;
+    let b_4_3_ = -(rf * ir0 + x4 * x28 - x3 * x248);
+    let b_4_4_ = x4 * x247;
     let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     let b_4_7_ = rf * pr0 * ir0;
-    let pr69 = x12.powi(2i32) * x227.powi(2i32);
-    let pr68 = x12 * x258;
+    let pr69 = x12.powi(2) * x219.powi(2);
+    let pr68 = x12 * x250;
     let b_0_ = d3
-        * (pr5 * pr41 + u4 * (x4 * (2.0 * x170 - x8 * x191) + x257 * pr5)
-            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x178 + (2.0 * x14 + 2.0 * x15) * pr28)
+        * (pr5 * pr41 + u4 * (x4 * (2.0 * x163 - x8 * x184) + x249 * pr5)
+            + u7 * (2.0 * (pr0 * pr40) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x171 + (2.0 * x14 + 2.0 * x15) * pr28)
         + rf
-            * (x227.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr69 * ir0.powi(5i32))
-                - 5.0 * (pr69 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x227.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x227.powi(2i32) * ir0) - pr68 * ir0.powi(3i32)
-                + x12.powi(3i32) * x258 * ir0.powi(3i32) + 2.0 * (pr68 * ir0));
-    let b_1_ = u3 * (x23 - x24);
-    let b_2_ = -(u3 * (x21 + x22));
-    let pr13 = x12 * x227;
+            * (x219.powi(2) * ir0.powi(3) + 3.0 * (pr69 * ir0.powi(5))
+                - 5.0 * (pr69 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x219.powi(2) * ir0.powi(5))
+                - 2.0 * (x219.powi(2) * ir0) - pr68 * ir0.powi(3)
+                + x12.powi(3) * x250 * ir0.powi(3) + 2.0 * (pr68 * ir0));
+    let b_1_ = u3 * (x22 - x23);
+    let b_2_ = -(u3 * (x20 + x21));
+    let pr13 = x12 * x219;
     let b_3_ = -(pr18 * pr44
         + rf
             * (u7
-                * (x5 * (pr15 * ir0 + x4 * pr13 * ir0.powi(3i32) + x263 - x264)
-                    - x254 * pr1) - u5 * (x3 * pr13 * ir0.powi(3i32) - pr25 * ir0)
-                - u8 * (x11 * pr13 * ir0.powi(3i32) - x259 * ir0)
-                - u3
-                    * (x11 * x227 * ir0 + x11 * pr37 * ir0.powi(3i32)
-                        - x12 * x259 * ir0)) + u5 * (x6 * (x42 - x48) + x265)
-        - x262 * pr1 - u3 * (x23 - x24 - x178 - x179 - x180));
+                * (x5 * (pr15 * ir0 + x4 * pr13 * ir0.powi(3) + x255 - x256)
+                    - x246 * pr1) - u5 * (x3 * pr13 * ir0.powi(3) - pr25 * ir0)
+                - u8 * (x11 * pr13 * ir0.powi(3) - x251 * ir0)
+                - u3 * (x11 * x219 * ir0 + x11 * pr37 * ir0.powi(3) - x12 * x251 * ir0))
+        + u5 * (x6 * (x40 - x46) + x257) - x254 * pr1
+        - u3 * (x22 - x23 - x171 - x172 - x173));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0))
-                + x6 * pr13 * ir0.powi(3i32) - x12 * x175 * ir0 - x9 * x227 * ir0
-                - x9 * pr37 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr39 * ir0 + u8 * ir0)) + x6 * pr13 * ir0.powi(3)
+                - x12 * x168 * ir0 - x9 * x219 * ir0 - x9 * pr37 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x260)
-                    - u8 * (x5 * pr13 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr13 * ir0.powi(3i32)) + u3 * (x21 + x22 + x26 - x163)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x252)
+                    - u8 * (x5 * pr13 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr13 * ir0.powi(3)) + u3 * (x20 + x21 + x25 - x156)
         + x4
-            * (u4 * (x47 + rf * (x263 - x264)) + u4.powi(2i32) * x256 + x262 * pr2
-                - u5 * (x25 - x27 * pr1)) + x259 * pr20
-        - x3 * (u4 * (x265 + x6 * (x42 - x48 + x261)) + u4 * (x46 + x265 - u4 * x29)));
-    let x266 = 1.0 / b_0_4_;
-    let elimination_0 = x266;
-    let elimination_1 = b_1_4_ * elimination_0;
+            * (u4 * (x45 + rf * (x255 - x256)) + u4.powi(2) * x248 + x254 * pr2
+                - u5 * (x24 - x26 * pr1)) + x251 * pr20
+        - x3 * (u4 * (x257 + x6 * (x40 - x46 + x253)) + u4 * (x44 + x257 - u4 * x28)));
+    let x258 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x258;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x258;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x258;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x267 = 1.0 / b_1_0_;
-    let elimination_13 = x267;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
+    let x259 = 1.0 / x0;
+    let elimination_14 = x2 * x259;
+    let elimination_15 = x0 - x1 * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
+    let elimination_17 = rr * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
     let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
+    let elimination_20 = x0 * x259;
+    let elimination_21 = x1 - x1 * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
+    let elimination_23 = rr * elimination_20;
     let elimination_24 = elimination_7 - elimination_3 * elimination_20;
     let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
+    let elimination_26 = x2 * x259;
+    let elimination_27 = x0 - x1 * elimination_26;
     let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
+    let elimination_29 = rr * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x268 = 1.0 / elimination_15;
-    let elimination_32 = x268;
-    let elimination_33 = elimination_21 * elimination_32;
+    let x260 = 1.0 / elimination_15;
+    let elimination_33 = elimination_21 * x260;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
     let elimination_36 = elimination_24 - elimination_18 * elimination_33;
     let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
+    let elimination_38 = elimination_27 * x260;
     let elimination_39 = elimination_28 - elimination_16 * elimination_38;
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x269 = 1.0 / b_3_7_;
-    let elimination_43 = x269;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
+    let x261 = 1.0 / b_3_7_;
+    let elimination_44 = b_4_7_ * x261;
+    let elimination_45 = x247 - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x270 = 1.0 / elimination_45;
-    let elimination_51 = x270;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x269;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x268;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x267;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x266;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x271 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x272 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x262 = 1.0 / elimination_45;
+    let elimination_52 = elimination_46 * x262;
+    let elimination_53 = elimination_47 * x262;
+    let elimination_54 = elimination_48 * x262;
+    let elimination_55 = elimination_49 * x262;
+    let elimination_57 = x261 * (elimination_34 - b_3_2_ * elimination_52);
+    let elimination_58 = x261 * (elimination_35 - b_3_2_ * elimination_53);
+    let elimination_59 = x261 * (elimination_36 - b_3_2_ * elimination_54);
+    let elimination_60 = x261 * (elimination_37 - b_3_2_ * elimination_55);
+    let elimination_62 = elimination_16 * x260;
+    let elimination_63 = elimination_17 * x260;
+    let elimination_64 = elimination_18 * x260;
+    let elimination_65 = elimination_19 * x260;
+    let elimination_67 = x259 * (elimination_2 - x1 * elimination_62);
+    let elimination_68 = -(x259 * (rr + x1 * elimination_63));
+    let elimination_69 = x259 * (elimination_3 - x1 * elimination_64);
+    let elimination_70 = x259 * (elimination_4 - x1 * elimination_65);
+    let elimination_72 = -(b_0_3_ * x258);
+    let elimination_73 = -(b_0_6_ * x258);
+    let elimination_74 = -(b_0_ * x258);
+    let x263 = x116 * elimination_68 + m_0_2_ * elimination_53;
+    let x264 = m_0_6_ + x116 * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x273 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x274 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x265 = x116 * elimination_63 + m_1_2_ * elimination_53;
+    let x266 = m_1_6_ + x116 * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x275 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+    let x267 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
         + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x276 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+    let x268 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
         + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x277 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x269 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x278 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x279 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x280 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x270 = m_2_7_ * elimination_53 + x117 * elimination_58;
+    let x271 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73 + x117 * elimination_59;
+    let x272 = f_0_ - x116 * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x281 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x273 = f_1_ - x116 * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x282 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+    let x274 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
         - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x283 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x275 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x284 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
+    let x276 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
+        - x117 * elimination_60;
     let elimination_75 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
+            * (m_0_3_ + x116 * elimination_67 + m_0_2_ * elimination_52
                 + m_0_4_ * elimination_72)
         + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
+            * (m_1_3_ + x116 * elimination_62 + m_1_2_ * elimination_52
                 + m_1_4_ * elimination_72)
         + elimination_52
             * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
@@ -7250,64 +6627,61 @@ pub fn state_accelerations(
                 + m_4_7_ * elimination_57)
         + elimination_57
             * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
+                + x117 * elimination_57);
     let i0 = 1.0 / elimination_75;
-    let elimination_76 = m_5_5_ + m_2_5_ * elimination_53 + elimination_68 * x271
-        + elimination_63 * x273 + elimination_53 * x275 + elimination_58 * x278;
+    let elimination_76 = id22 + m_2_5_ * elimination_53 + elimination_68 * x263
+        + elimination_63 * x265 + elimination_53 * x267 + elimination_58 * x270;
     let elimination_77 = m_6_6_ + m_0_6_ * elimination_69 + m_1_6_ * elimination_64
-        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x272
-        + elimination_64 * x274 + elimination_54 * x276 + elimination_73 * x277
-        + elimination_59 * x279;
-    let elimination_78 = i0;
+        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x264
+        + elimination_64 * x266 + elimination_54 * x268 + elimination_73 * x269
+        + elimination_59 * x271;
     let elimination_79 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x271
-        + elimination_62 * x273 + elimination_52 * x275
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x263
+        + elimination_62 * x265 + elimination_52 * x267
         + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
+            * (id22 + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x278) * elimination_78;
+        + elimination_57 * x270) * i0;
     let elimination_80 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x272 + elimination_62 * x274 + elimination_52 * x276
-        + elimination_72 * x277 + elimination_57 * x279) * elimination_78;
-    let elimination_81 = (m_3_8_ + m_2_8_ * elimination_52 + m_4_8_ * elimination_72
-        + m_7_8_ * elimination_57) * elimination_78;
-    let elimination_82 = elimination_76 - elimination_75 * elimination_79.powi(2i32);
+        + elimination_67 * x264 + elimination_62 * x266 + elimination_52 * x268
+        + elimination_72 * x269 + elimination_57 * x271) * i0;
+    let elimination_81 = (m_3_8_ + pr67 * elimination_52 + m_4_8_ * elimination_72
+        + ig22 * elimination_57) * i0;
+    let elimination_82 = elimination_76 - elimination_75 * elimination_79.powi(2);
     let i1 = 1.0 / elimination_82;
-    let elimination_83 = i1;
     let pr72 = elimination_75 * elimination_79;
-    let elimination_84 = elimination_83
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x272
-            + elimination_63 * x274 + elimination_53 * x276 + elimination_58 * x279
+    let elimination_84 = i1
+        * (m_2_5_ * elimination_54 + id22 * elimination_73 + elimination_68 * x264
+            + elimination_63 * x266 + elimination_53 * x268 + elimination_58 * x271
             - elimination_80 * pr72);
-    let elimination_85 = elimination_83
-        * (m_2_8_ * elimination_53 + m_7_8_ * elimination_58 - elimination_81 * pr72);
-    let elimination_86 = elimination_77 - elimination_75 * elimination_80.powi(2i32)
-        - elimination_82 * elimination_84.powi(2i32);
+    let elimination_85 = i1
+        * (pr67 * elimination_53 + ig22 * elimination_58 - elimination_81 * pr72);
+    let elimination_86 = elimination_77 - elimination_75 * elimination_80.powi(2)
+        - elimination_82 * elimination_84.powi(2);
     let i2 = 1.0 / elimination_86;
-    let elimination_87 = i2;
-    let elimination_88 = elimination_87
-        * (m_2_8_ * elimination_54 + m_4_8_ * elimination_73 + m_7_8_ * elimination_59
+    let elimination_88 = i2
+        * (pr67 * elimination_54 + m_4_8_ * elimination_73 + ig22 * elimination_59
             - elimination_75 * elimination_80 * elimination_81
             - elimination_82 * elimination_84 * elimination_85);
-    let elimination_89 = m_8_8_ - elimination_75 * elimination_81.powi(2i32)
-        - elimination_82 * elimination_85.powi(2i32)
-        - elimination_86 * elimination_88.powi(2i32);
+    let elimination_89 = ig22 - elimination_75 * elimination_81.powi(2)
+        - elimination_82 * elimination_85.powi(2)
+        - elimination_86 * elimination_88.powi(2);
     let i3 = 1.0 / elimination_89;
     let elimination_91 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x280 + elimination_62 * x281 + elimination_52 * x282
-        + elimination_72 * x283 + elimination_57 * x284;
-    let elimination_92 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x280 + elimination_63 * x281 + elimination_53 * x282
-        + elimination_58 * x284 - elimination_79 * elimination_91;
+        + elimination_67 * x272 + elimination_62 * x273 + elimination_52 * x274
+        + elimination_72 * x275 + elimination_57 * x276;
+    let elimination_92 = f_5_ - m_2_5_ * elimination_55 - id22 * elimination_74
+        + elimination_68 * x272 + elimination_63 * x273 + elimination_53 * x274
+        + elimination_58 * x276 - elimination_79 * elimination_91;
     let elimination_93 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x280
-        + elimination_64 * x281 + elimination_54 * x282 + elimination_73 * x283
-        + elimination_59 * x284 - elimination_80 * elimination_91
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x272
+        + elimination_64 * x273 + elimination_54 * x274 + elimination_73 * x275
+        + elimination_59 * x276 - elimination_80 * elimination_91
         - elimination_84 * elimination_92;
-    let elimination_94 = f_8_ - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
-        - m_7_8_ * elimination_60 - elimination_81 * elimination_91
+    let elimination_94 = f_8_ - pr67 * elimination_55 - m_4_8_ * elimination_74
+        - ig22 * elimination_60 - elimination_81 * elimination_91
         - elimination_85 * elimination_92 - elimination_88 * elimination_93;
     let elimination_95 = elimination_94 * i3;
     let elimination_96 = elimination_93 * i2 - elimination_88 * elimination_95;
@@ -7315,35 +6689,35 @@ pub fn state_accelerations(
         - elimination_85 * elimination_95;
     let elimination_98 = elimination_91 * i0 - elimination_79 * elimination_97
         - elimination_80 * elimination_96 - elimination_81 * elimination_95;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_98
+    acc[0] = elimination_70 + elimination_67 * elimination_98
         + elimination_68 * elimination_97 + elimination_69 * elimination_96;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_98
+    acc[1] = elimination_65 + elimination_62 * elimination_98
         + elimination_63 * elimination_97 + elimination_64 * elimination_96;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_98
+    acc[2] = elimination_55 + elimination_52 * elimination_98
         + elimination_53 * elimination_97 + elimination_54 * elimination_96;
-    acc[3usize] = elimination_98;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_98
+    acc[3] = elimination_98;
+    acc[4] = elimination_74 + elimination_72 * elimination_98
         + elimination_73 * elimination_96;
-    acc[5usize] = elimination_97;
-    acc[6usize] = elimination_96;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_98
+    acc[5] = elimination_97;
+    acc[6] = elimination_96;
+    acc[7] = elimination_60 + elimination_57 * elimination_98
         + elimination_58 * elimination_97 + elimination_59 * elimination_96;
-    acc[8usize] = elimination_95;
+    acc[8] = elimination_95;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_1_, b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [b_2_0_, b_2_1_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(x0, [x1, rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [x2, x0]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_1_, b_3_2_, b_3_4_, b_3_6_],
+            [x0, x1, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_45,
-            [b_4_0_, b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [x2, x0, x247, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [elimination_75, elimination_82, elimination_86, elimination_89],
-            [elimination_75, elimination_76, elimination_77, m_8_8_],
+            [elimination_75, elimination_76, elimination_77, ig22],
         ),
     ])
 }
@@ -7353,41 +6727,41 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 16usize],
-    b_r: &mut [f64; 12usize],
+    a_r: &mut [f64; 16],
+    b_r: &mut [f64; 12],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let d5 = p[27usize];
-    let u9 = u[8usize];
-    let mg = p[28usize];
-    let ig11 = p[29usize];
-    let ig22 = p[30usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let u9 = u[8];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -7401,163 +6775,144 @@ pub fn upright_linear(
     let x10 = ic31 * x0;
     let x11 = ie31 * x1;
     let pr7 = mc * x4;
-    let x12 = pr7;
-    let x13 = mc * x5;
-    let x14 = rr * md;
-    let x15 = mf + mg;
-    let x16 = ic33 * x0;
-    let x17 = ic11 * x1;
-    let x18 = if11 + ig11;
-    let x19 = x0 * x18;
-    let x20 = x1 * x18;
-    let x21 = ie33 + if11 + ig11;
-    let x22 = ie31 * x0;
-    let x23 = ie33 * x0;
-    let x24 = d1 + d3 + l3;
-    let x25 = x1 * x6 + x0 * x24;
-    let x26 = d1 + d3;
-    let x27 = x1 * x26;
-    let x28 = x2 + x0 * x26;
+    let x12 = mc * x5;
+    let x13 = rr * md;
+    let x14 = mf + mg;
+    let x15 = ic33 * x0;
+    let x16 = ic11 * x1;
+    let x17 = if11 + ig11;
+    let x18 = x0 * x17;
+    let x19 = x1 * x17;
+    let x20 = ie33 + if11 + ig11;
+    let x21 = ie31 * x0;
+    let x22 = ie33 * x0;
+    let x23 = d1 + d3 + l3;
+    let x24 = x1 * x6 + x0 * x23;
+    let x25 = d1 + d3;
+    let x26 = x1 * x25;
+    let x27 = x2 + x0 * x25;
     let pr3 = me * x7;
-    let x29 = pr3;
-    let pr8 = me * x25;
-    let x30 = pr8;
-    let x31 = ie11 * x1;
-    let x32 = d3 - rf * x1;
-    let pr4 = d3 * x15;
-    let x33 = pr4 + x29;
-    let x34 = rr - x0 * x6 + x1 * x24;
-    let x35 = rr - x3 + x27;
-    let x36 = me * x34;
+    let pr8 = me * x24;
+    let x28 = ie11 * x1;
+    let x29 = d3 - rf * x1;
+    let pr4 = d3 * x14;
+    let x30 = pr4 + pr3;
+    let x31 = rr - x0 * x6 + x1 * x23;
+    let x32 = rr - x3 + x26;
+    let x33 = me * x31;
     let upright_1 = mc + md + me + mf + mg;
-    let pr9 = mf * x28;
-    let pr10 = mg * x28;
-    let upright_4 = x12 + x30 + pr9 + pr10;
-    let upright_5 = x13 + x14 + x36 + x15 * x35;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + x1.powi(2i32) * ig11
-        + mc * x4.powi(2i32) - x1 * (x10 - x17) - x1 * (x22 - x31)
-        - x0 * (x9 + x11 - x16 - x19 - x23) + me * x25.powi(2i32) + mf * x28.powi(2i32)
-        + mg * x28.powi(2i32);
-    let upright_7 = x5 * pr7 + x34 * pr8 + x35 * pr9 + x35 * pr10
-        - x1 * (x9 + x11 - x16 - x23)
-        + x0 * (x10 - if11 * x1 - x1 * ig11 - x17 + x20 + x22 - x31);
-    let upright_8 = id11 + mc * x5.powi(2i32) + rr.powi(2i32) * md
-        + x0 * (ic11 * x0 + x9 + x11 + x19 + ie11 * x0)
-        + x1 * (x10 + ic33 * x1 + ie33 * x1 + x20 + x22) + me * x34.powi(2i32)
-        + mf * x35.powi(2i32) + mg * x35.powi(2i32);
+    let pr9 = mf * x27;
+    let pr10 = mg * x27;
+    let upright_4 = pr7 + pr8 + pr9 + pr10;
+    let upright_5 = x12 + x13 + x33 + x14 * x32;
+    let upright_6 = id11 + if11 * x1.powi(2) + x1.powi(2) * ig11 + mc * x4.powi(2)
+        - x1 * (x10 - x16) - x1 * (x21 - x28) - x0 * (x9 + x11 - x15 - x18 - x22)
+        + me * x24.powi(2) + mf * x27.powi(2) + mg * x27.powi(2);
+    let upright_7 = x5 * pr7 + x31 * pr8 + x32 * pr9 + x32 * pr10
+        - x1 * (x9 + x11 - x15 - x22)
+        + x0 * (x10 - if11 * x1 - x1 * ig11 - x16 + x19 + x21 - x28);
+    let upright_8 = id11 + mc * x5.powi(2) + rr.powi(2) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x18 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + x19 + x21) + me * x31.powi(2)
+        + mf * x32.powi(2) + mg * x32.powi(2);
     let upright_11 = if22 + ig22;
-    let upright_12 = -x28;
-    let upright_15 = rf + x3 - x27;
-    let upright_17 = -(rf - rr + x3 - x27);
+    let upright_12 = -x27;
+    let upright_15 = rf + x3 - x26;
+    let upright_17 = -(rf - rr + x3 - x26);
     let upright_18 = -upright_17;
-    let x37 = 1.0 / rf;
-    let upright_19 = x37;
-    let upright_20 = x28;
-    let upright_21 = 1.0 / upright_20;
+    let x34 = 1.0 / rf;
+    let upright_21 = 1.0 / x27;
     let upright_22 = upright_18 * upright_21;
-    let upright_23 = x37;
     let upright_24 = 1.0 / upright_12;
-    let x38 = upright_5 + upright_4 * upright_22;
-    let x39 = upright_7 + upright_6 * upright_22;
-    let upright_25 = upright_8 + upright_7 * upright_22 + upright_22 * x39;
+    let x35 = upright_5 + upright_4 * upright_22;
+    let x36 = upright_7 + upright_6 * upright_22;
+    let upright_25 = upright_8 + upright_7 * upright_22 + upright_22 * x36;
     let i0 = 1.0 / upright_25;
-    let upright_26 = rr * upright_23;
+    let upright_26 = rr * x34;
     let upright_27 = -rr;
-    let x40 = i0;
-    let upright_28 = x40;
-    let upright_29 = x33;
-    let upright_30 = -(x11 - x0 * x21 - x25 * pr3 - x28 * pr4);
-    let upright_31 = x1 * x21 + x22 + x35 * pr4 + x34 * pr3;
-    let upright_32 = x32;
-    let upright_33 = -upright_32;
+    let upright_30 = -(x11 - x0 * x20 - x24 * pr3 - x27 * pr4);
+    let upright_31 = x1 * x20 + x21 + x32 * pr4 + x31 * pr3;
+    let upright_33 = -x29;
     let upright_34 = upright_21 * upright_33;
-    let x41 = upright_29 + upright_4 * upright_34;
-    let x42 = upright_30 + upright_6 * upright_34;
-    let upright_35 = upright_28
-        * (upright_31 + upright_7 * upright_34 + upright_22 * x42);
+    let x37 = x30 + upright_4 * upright_34;
+    let x38 = upright_30 + upright_6 * upright_34;
+    let upright_35 = i0 * (upright_31 + upright_7 * upright_34 + upright_22 * x38);
     let upright_36 = u6 * upright_26;
-    let x43 = u9 + upright_36;
-    let upright_37 = -(g * (x12 + x30 + x15 * x28));
+    let x39 = u9 + upright_36;
+    let upright_37 = -(g * (pr7 + pr8 + x14 * x27));
     let upright_38 = u6 * upright_27;
-    let upright_39 = id22 + upright_1 * upright_27.powi(2i32)
-        + upright_11 * upright_26.powi(2i32);
+    let upright_39 = id22 + upright_1 * upright_27.powi(2)
+        + upright_11 * upright_26.powi(2);
     let upright_40 = 1.0 / upright_39;
     let upright_41 = ig22 * upright_26 * upright_40;
-    let upright_42 = ie33 + if11 + ig11 + me * x7.powi(2i32) + d3.powi(2i32) * x15;
-    let upright_43 = upright_42 + upright_30 * upright_34 + upright_34 * x42;
-    let upright_44 = upright_43 - upright_25 * upright_35.powi(2i32);
+    let upright_42 = ie33 + if11 + ig11 + me * x7.powi(2) + d3.powi(2) * x14;
+    let upright_43 = upright_42 + upright_30 * upright_34 + upright_34 * x38;
+    let upright_44 = upright_43 - upright_25 * upright_35.powi(2);
     let i1 = 1.0 / upright_44;
-    let upright_46 = ig22 - upright_39 * upright_41.powi(2i32);
+    let upright_46 = ig22 - upright_39 * upright_41.powi(2);
     let upright_51 = -(rf - rr - d1 * x1 + x3 - x8);
     let upright_59 = -(upright_24 * upright_51);
-    let upright_61 = x32;
-    let upright_66 = -(upright_24 * upright_61);
-    let upright_68 = g * (x13 + x14 + x36 + mf * x35 + mg * x35);
+    let upright_66 = -(upright_24 * x29);
+    let upright_68 = g * (x12 + x13 + x33 + mf * x32 + mg * x32);
     let upright_69 = upright_68 + upright_37 * upright_59;
-    let upright_72 = g * x33;
+    let upright_72 = g * x30;
     let upright_73 = upright_72 + upright_37 * upright_66 - upright_35 * upright_69;
     let upright_74 = upright_73 * i1;
     let upright_75 = upright_69 * i0 - upright_35 * upright_74;
-    let upright_81 = x32;
     let pr6 = rf * x0;
-    let upright_85 = pr6;
-    let upright_86 = upright_19 * upright_85;
-    let upright_89 = -(upright_24 * upright_81);
+    let upright_86 = x34 * pr6;
+    let upright_89 = -(upright_24 * x29);
     let upright_90 = -(rr * upright_86);
     let upright_91 = upright_21 * upright_90;
-    let upright_95 = x8 - rf * x1.powi(2i32);
+    let upright_95 = x8 - rf * x1.powi(2);
     let upright_101 = -(upright_24 * upright_95);
     let upright_105 = u6 * upright_91;
     let pr0 = if22 * upright_36;
-    let x44 = x1 * pr0;
-    let pr1 = ig22 * x43;
-    let x45 = x1 * pr1;
+    let x40 = x1 * pr0;
+    let pr1 = ig22 * x39;
+    let x41 = x1 * pr1;
     let pr2 = u6 * id22;
-    let x46 = x1 * pr2 + x44 + x45;
-    let x47 = x0 * x46;
-    let x48 = x0 * pr0;
-    let x49 = x0 * pr1;
+    let x42 = x1 * pr2 + x40 + x41;
+    let x43 = x0 * x42;
+    let x44 = x0 * pr0;
+    let x45 = x0 * pr1;
     let pr5 = x0 * x1;
-    let x50 = x47 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
-    let upright_106 = upright_105 * x50;
-    let x51 = x0 * pr2 + x48 + x49;
-    let x52 = x0 * x51;
-    let x53 = x1 * x46 + x52;
-    let upright_107 = upright_105 * x53 + g * (x29 + d3 * mf + d3 * mg);
-    let x54 = -(upright_38 * upright_105);
-    let upright_108 = x54;
-    let upright_109 = -upright_108;
-    let upright_110 = x54;
-    let upright_111 = -upright_110;
+    let x46 = x43 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_106 = upright_105 * x46;
+    let x47 = x0 * pr2 + x44 + x45;
+    let x48 = x0 * x47;
+    let x49 = x1 * x42 + x48;
+    let upright_107 = upright_105 * x49 + g * (pr3 + d3 * mf + d3 * mg);
+    let x50 = -(upright_38 * upright_105);
+    let upright_109 = -x50;
+    let upright_111 = -x50;
     let upright_112 = -(upright_109 - upright_111);
     let upright_113 = upright_21 * upright_112;
     let upright_114 = upright_22 * upright_106 + upright_107 + upright_37 * upright_89
-        - x39 * upright_113 - x38 * upright_109;
-    let x55 = x44 + x45;
-    let upright_117 = upright_105 * x55 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+        - x36 * upright_113 - x35 * upright_109;
+    let x51 = x40 + x41;
+    let upright_117 = upright_105 * x51 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
     let upright_118 = upright_34 * upright_106 + upright_117 + upright_37 * upright_101
-        - x42 * upright_113 - x41 * upright_109 - upright_35 * upright_114;
+        - x38 * upright_113 - x37 * upright_109 - upright_35 * upright_114;
     let upright_119 = upright_118 * i1;
     let upright_120 = upright_114 * i0 - upright_35 * upright_119;
-    let upright_121 = -(x52 - upright_22 * x50 + x1.powi(2i32) * pr2
-        + x1.powi(2i32) * pr0 + x1.powi(2i32) * pr1);
-    let upright_122 = x47 + upright_22 * x53 - x1 * x51;
-    let x56 = -(upright_22 * upright_38);
-    let upright_123 = x56;
-    let upright_124 = -upright_123;
-    let upright_125 = x56;
-    let upright_126 = -upright_125;
+    let upright_121 = -(x48 - upright_22 * x46 + x1.powi(2) * pr2 + x1.powi(2) * pr0
+        + x1.powi(2) * pr1);
+    let upright_122 = x43 + upright_22 * x49 - x1 * x47;
+    let x52 = -(upright_22 * upright_38);
+    let upright_124 = -x52;
+    let upright_126 = -x52;
     let upright_127 = -(upright_124 - upright_126);
     let upright_128 = upright_21 * upright_127;
-    let upright_129 = upright_22 * upright_121 + upright_122 - x39 * upright_128
-        - x38 * upright_124;
-    let upright_130 = -(x48 + x49 - upright_22 * x55);
-    let upright_131 = upright_34 * upright_121 + upright_130 - x42 * upright_128
-        - x41 * upright_124 - upright_35 * upright_129;
+    let upright_129 = upright_22 * upright_121 + upright_122 - x36 * upright_128
+        - x35 * upright_124;
+    let upright_130 = -(x44 + x45 - upright_22 * x51);
+    let upright_131 = upright_34 * upright_121 + upright_130 - x38 * upright_128
+        - x37 * upright_124 - upright_35 * upright_129;
     let upright_132 = upright_131 * i1;
     let upright_133 = upright_129 * i0 - upright_35 * upright_132;
-    let upright_134 = -(x44 + x45 - upright_34 * x50);
-    let upright_135 = upright_34 * x53 + x0 * (pr0 + pr1);
+    let upright_134 = -(x40 + x41 - upright_34 * x46);
+    let upright_135 = upright_34 * x49 + x0 * (pr0 + pr1);
     let pr11 = upright_34 * upright_38;
     let upright_136 = -pr11;
     let upright_137 = -upright_136;
@@ -7565,61 +6920,62 @@ pub fn upright_linear(
     let upright_139 = -upright_138;
     let upright_140 = -(upright_137 - upright_139);
     let upright_141 = upright_21 * upright_140;
-    let upright_142 = upright_22 * upright_134 + upright_135 - x39 * upright_141
-        - x38 * upright_137;
-    let upright_143 = upright_34 * x55;
-    let upright_144 = upright_34 * upright_134 + upright_143 - x42 * upright_141
-        - x41 * upright_137 - upright_35 * upright_142;
+    let upright_142 = upright_22 * upright_134 + upright_135 - x36 * upright_141
+        - x35 * upright_137;
+    let upright_143 = upright_34 * x51;
+    let upright_144 = upright_34 * upright_134 + upright_143 - x38 * upright_141
+        - x37 * upright_137 - upright_35 * upright_142;
     let upright_145 = upright_144 * i1;
     let upright_146 = upright_142 * i0 - upright_35 * upright_145;
     let upright_147 = -upright_35;
     let upright_148 = upright_147 * i1;
-    let upright_149 = x40 - upright_35 * upright_148;
-    let upright_150 = i1;
-    let upright_151 = -(upright_35 * upright_150);
+    let upright_149 = i0 - upright_35 * upright_148;
+    let upright_151 = -(upright_35 * i1);
     let upright_152 = x0 * d4 + x1 * d5;
     let upright_153 = rr - x0 * d5 + x1 * d4;
     let upright_154 = upright_22 * upright_152 + upright_153;
     let upright_155 = upright_34 * upright_152 - upright_35 * upright_154;
     let upright_156 = upright_155 * i1;
     let upright_157 = upright_154 * i0 - upright_35 * upright_156;
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 1.0;
-    a_r[3usize] = 0.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 0.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 1.0;
-    a_r[8usize] = upright_75;
-    a_r[9usize] = upright_120;
-    a_r[10usize] = upright_133;
-    a_r[11usize] = upright_146;
-    a_r[12usize] = upright_74;
-    a_r[13usize] = upright_119;
-    a_r[14usize] = upright_132;
-    a_r[15usize] = upright_145;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = 0.0;
-    b_r[5usize] = 0.0;
-    b_r[6usize] = upright_149;
-    b_r[7usize] = upright_151;
-    b_r[8usize] = upright_157;
-    b_r[9usize] = upright_148;
-    b_r[10usize] = upright_150;
-    b_r[11usize] = upright_156;
+    *a_r = [0.0; 16];
+    // A[0][2]
+    a_r[2] = 1.0;
+    // A[1][3]
+    a_r[7] = 1.0;
+    // A[2][0]
+    a_r[8] = upright_75;
+    // A[2][1]
+    a_r[9] = upright_120;
+    // A[2][2]
+    a_r[10] = upright_133;
+    // A[2][3]
+    a_r[11] = upright_146;
+    // A[3][0]
+    a_r[12] = upright_74;
+    // A[3][1]
+    a_r[13] = upright_119;
+    // A[3][2]
+    a_r[14] = upright_132;
+    // A[3][3]
+    a_r[15] = upright_145;
+    *b_r = [0.0; 12];
+    // B[2][0]
+    b_r[6] = upright_149;
+    // B[2][1]
+    b_r[7] = upright_151;
+    // B[2][2]
+    b_r[8] = upright_157;
+    // B[3][0]
+    b_r[9] = upright_148;
+    // B[3][1]
+    b_r[10] = i1;
+    // B[3][2]
+    b_r[11] = upright_156;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_12, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_15]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_20,
-            [1.0, upright_17, upright_32],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x27, [1.0, upright_17, x29]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_25, upright_39, upright_44, upright_46],
@@ -7898,7 +7254,7 @@ impl Model for LateralGyro {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 16usize], &mut [f64; 12usize]) = (
+        let (a_r, b_r): (&mut [f64; 16], &mut [f64; 12]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 9usize;
+pub const NQ: usize = 9;
 /// Number of speeds.
-pub const NU: usize = 9usize;
+pub const NU: usize = 9;
 /// Number of inputs.
-pub const NR: usize = 5usize;
+pub const NR: usize = 5;
 /// Number of parameters.
-pub const NP: usize = 39usize;
+pub const NP: usize = 39;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral+lean",
@@ -463,8 +463,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "c9",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -482,35 +482,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 637usize),
-        ("forcing", 1193usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 2051usize),
-        ("outputs", 749usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 7255usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 1775usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 2586usize),
-        ("upright_linear", 592usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 637),
+        ("forcing", 1193),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 2051),
+        ("outputs", 749),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 7255),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 1775),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 2586),
+        ("upright_linear", 592),
     ],
     components: &["whipple", "lateral", "lean"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
         nominal_rates: &[],
-        reduced_coordinates: &[3usize, 6usize, 8usize],
-        reduced_inputs: &[0usize, 2usize, 3usize, 4usize],
+        reduced_coordinates: &[3, 6, 8],
+        reduced_inputs: &[0, 2, 3, 4],
         guesses: &[],
     },
 };
@@ -644,45 +644,45 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
-            d4_lateral: p[26usize],
-            d5: p[27usize],
-            d4_lean: p[28usize],
-            l5: p[29usize],
-            l6: p[30usize],
-            lam_: p[31usize],
-            mg: p[32usize],
-            ig11: p[33usize],
-            ig22: p[34usize],
-            ig33: p[35usize],
-            ig31: p[36usize],
-            k9: p[37usize],
-            c9: p[38usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
+            d4_lateral: p[26],
+            d5: p[27],
+            d4_lean: p[28],
+            l5: p[29],
+            l6: p[30],
+            lam_: p[31],
+            mg: p[32],
+            ig11: p[33],
+            ig22: p[34],
+            ig33: p[35],
+            ig31: p[36],
+            k9: p[37],
+            c9: p[38],
         }
     }
     /// A parameter by name.
@@ -779,30 +779,25 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 9usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let u9 = u[8usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
-    qdot[8usize] = u9;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 9]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    let u9 = u[8];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
+    qdot[8] = u9;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -810,213 +805,71 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 81usize],
-    du: &mut [f64; 81usize],
+    dq: &mut [f64; 81],
+    du: &mut [f64; 81],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = 0.0;
-    dq[69usize] = 0.0;
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 1.0;
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 1.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 1.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 1.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = 1.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 1.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 0.0;
-    du[67usize] = 0.0;
-    du[68usize] = 0.0;
-    du[69usize] = 0.0;
-    du[70usize] = 1.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = 1.0;
+    *dq = [0.0; 81];
+    *du = [0.0; 81];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[10] = 1.0;
+    // dk/du[2][2]
+    du[20] = 1.0;
+    // dk/du[3][3]
+    du[30] = 1.0;
+    // dk/du[4][4]
+    du[40] = 1.0;
+    // dk/du[5][5]
+    du[50] = 1.0;
+    // dk/du[6][6]
+    du[60] = 1.0;
+    // dk/du[7][7]
+    du[70] = 1.0;
+    // dk/du[8][8]
+    du[80] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 637 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let q9 = q[8usize];
-    let d4_lean = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let lam_ = p[31usize];
-    let mg = p[32usize];
-    let ig11 = p[33usize];
-    let ig22 = p[34usize];
-    let ig33 = p[35usize];
-    let ig31 = p[36usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let q9 = q[8];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig22 = p[34];
+    let ig33 = p[35];
+    let ig31 = p[36];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1048,8 +901,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x23 = rr - x20 + x21;
     let x24 = x4 * x15 + x5 * x16;
     let x25 = x4 * x16 - x5 * x15;
-    let x26 = x19.powi(2i32);
-    let x27 = rr.powi(2i32) * md;
+    let x26 = x19.powi(2);
+    let x27 = rr.powi(2) * md;
     let x28 = d2 + l4;
     let x29 = d3 + l3;
     let x30 = x4 * x28;
@@ -1057,7 +910,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x32 = x5 * x31;
     let x33 = x14 - x32;
     let x34 = d2 * x5 + x4 * x31;
-    let x35 = x34.powi(2i32);
+    let x35 = x34.powi(2);
     let x36 = l5 * x25;
     let x37 = ic31 * x5;
     let x38 = ic31 * x4;
@@ -1144,7 +997,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let pr23 = x1 * pr8;
     let x86 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 - x0 * x55);
     let x87 = (x1 * pr9 - x0 * x81) * pr4;
-    let x88 = x58.powi(2i32);
+    let x88 = x58.powi(2);
     let x89 = x2 * (x37 - ic33 * x4);
     let x90 = x38 - ic11 * x5;
     let x91 = pr7 - x24 * pr14;
@@ -1161,9 +1014,9 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
         + mf * (x34 * pr27 - x34 * pr17) + mg * (x62 * pr28 + x62 * pr36) + x24 * x93
         - pr9 * pr38 - x95 * pr5;
     let x98 = x3 * (ic22 + id22) + x6 * x96 + x7 * (x40 + x41 + if11 * x9)
-        + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x58.powi(2i32) - x56 * x73) + mf * (x3 * x34.powi(2i32) - x33 * x59)
-        + x17 * pr38 - x18 * x95 - mg * (x61 * x77 - x3 * x62 * x78);
+        + mc * (x3 * x19.powi(2) - x3 * x22 * x23) + me * (x3 * x58.powi(2) - x56 * x73)
+        + mf * (x3 * x34.powi(2) - x33 * x59) + x17 * pr38 - x18 * x95
+        - mg * (x61 * x77 - x3 * x62 * x78);
     let x99 = ie33 + if11;
     let pr31 = x4 * x29;
     let x100 = x43 + x99 * pr11 + me * (x7 * (x56 * pr31 - pr10 * pr15) + pr6 * pr10)
@@ -1175,114 +1028,145 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let pr19 = me * x7;
     let x105 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
         - ig22 * x18 * pr5 - x18 * (x53 - x103 - x78 * pr4);
-    let pr32 = x5 * x7.powi(2i32);
-    let x106 = x47 + x5 * x99 + me * (x65 * pr34 + x29.powi(2i32) * pr32)
+    let pr32 = x5 * x7.powi(2);
+    let x106 = x47 + x5 * x99 + me * (x65 * pr34 + x29.powi(2) * pr32)
         + (d3 * pr32 + x6 * x67) * pr1;
-    let x107 = x52 - x102 + (l6 * x18.powi(2i32) * x24 - x17 * x69) * pr4;
+    let x107 = x52 - x102 + (l6 * x18.powi(2) * x24 - x17 * x69) * pr4;
     let x108 = ie31 * x7 - (x73 * pr31 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr1;
     let x109 = -(ig31 * x18 - (x77 * pr9 + x18 * x24 * x78) * pr4);
-    m[0usize] = x54;
-    m[1usize] = 0.0;
-    m[2usize] = x63;
-    m[3usize] = x72;
-    m[4usize] = x79;
-    m[5usize] = 0.0;
-    m[6usize] = x80;
-    m[7usize] = 0.0;
-    m[8usize] = x82;
-    m[9usize] = 0.0;
-    m[10usize] = x54;
-    m[11usize] = x83;
-    m[12usize] = x84;
-    m[13usize] = x85;
-    m[14usize] = 0.0;
-    m[15usize] = x86;
-    m[16usize] = 0.0;
-    m[17usize] = x87;
-    m[18usize] = x63;
-    m[19usize] = x83;
-    m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
+    *m = [0.0; 81];
+    // M[0][0]
+    m[0] = x54;
+    // M[0][2]
+    m[2] = x63;
+    // M[0][3]
+    m[3] = x72;
+    // M[0][4]
+    m[4] = x79;
+    // M[0][6]
+    m[6] = x80;
+    // M[0][8]
+    m[8] = x82;
+    // M[1][1]
+    m[10] = x54;
+    // M[1][2]
+    m[11] = x83;
+    // M[1][3]
+    m[12] = x84;
+    // M[1][4]
+    m[13] = x85;
+    // M[1][6]
+    m[15] = x86;
+    // M[1][8]
+    m[17] = x87;
+    // M[2][0]
+    m[18] = x63;
+    // M[2][1]
+    m[19] = x83;
+    // M[2][2]
+    m[20] = x9 * x42 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
         + x2
             * (x4 * (x43 + x44 + if11 * pr11 - x89) - x90 * pr13 + id11 * x2 + x25 * x93)
-        + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x88)
-        + mf * (x35 + x59.powi(2i32)) + mg * (x61.powi(2i32) + x62.powi(2i32))
-        + ig22 * x94.powi(2i32) - x91 * x95;
-    m[21usize] = x97;
-    m[22usize] = x98;
-    m[23usize] = x39;
-    m[24usize] = x100;
-    m[25usize] = x48;
-    m[26usize] = x101;
-    m[27usize] = x72;
-    m[28usize] = x84;
-    m[29usize] = x97;
-    let pr39 = x18.powi(2i32) * x25.powi(2i32);
-    m[30usize] = id11 + mc * x23.powi(2i32) + x27
+        + x3.powi(2) * (ic22 + id22 + x27) + mc * (x26 + x3.powi(2) * x23.powi(2))
+        + me * (x56.powi(2) + x88) + mf * (x35 + x59.powi(2))
+        + mg * (x61.powi(2) + x62.powi(2)) + ig22 * x94.powi(2) - x91 * x95;
+    // M[2][3]
+    m[21] = x97;
+    // M[2][4]
+    m[22] = x98;
+    // M[2][5]
+    m[23] = x39;
+    // M[2][6]
+    m[24] = x100;
+    // M[2][7]
+    m[25] = x48;
+    // M[2][8]
+    m[26] = x101;
+    // M[3][0]
+    m[27] = x72;
+    // M[3][1]
+    m[28] = x84;
+    // M[3][2]
+    m[29] = x97;
+    let pr39 = x18.powi(2) * x25.powi(2);
+    // M[3][3]
+    m[30] = id11 + mc * x23.powi(2) + x27
         + x4
-            * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x104)
+            * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x104)
                 + x6 * (x45 + x46))
         + x5 * (x38 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x65.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x67.powi(2i32))
-        + mg * (l6.powi(2i32) * x18.powi(2i32) + x69.powi(2i32)) + x24 * (x52 - x102)
+        + me * (x7.powi(2) * x29.powi(2) + x65.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x67.powi(2))
+        + mg * (l6.powi(2) * x18.powi(2) + x69.powi(2)) + x24 * (x52 - x102)
         + ig22 * pr39 - (x53 - x103) * pr5;
-    m[31usize] = x105;
-    m[32usize] = 0.0;
-    m[33usize] = x106;
-    m[34usize] = x49;
-    m[35usize] = x107;
-    m[36usize] = x79;
-    m[37usize] = x85;
-    m[38usize] = x98;
-    m[39usize] = x105;
-    m[40usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * (x33.powi(2i32) + x35)
-        + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x104
-        + x7.powi(2i32) * (ie11 + if11) + me * (x88 + x73.powi(2i32))
-        + mg * (x77.powi(2i32) + x78.powi(2i32));
-    m[41usize] = id22;
-    m[42usize] = x108;
-    m[43usize] = x50;
-    m[44usize] = x109;
-    m[45usize] = 0.0;
-    m[46usize] = 0.0;
-    m[47usize] = x39;
-    m[48usize] = 0.0;
-    m[49usize] = id22;
-    m[50usize] = id22;
-    m[51usize] = 0.0;
-    m[52usize] = 0.0;
-    m[53usize] = 0.0;
-    m[54usize] = x80;
-    m[55usize] = x86;
-    m[56usize] = x100;
-    m[57usize] = x106;
-    m[58usize] = x108;
-    m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + me * x29.powi(2i32) + d3.powi(2i32) * mf;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = x48;
-    m[66usize] = x49;
-    m[67usize] = x50;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = if22;
-    m[71usize] = 0.0;
-    m[72usize] = x82;
-    m[73usize] = x87;
-    m[74usize] = x101;
-    m[75usize] = x107;
-    m[76usize] = x109;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = 0.0;
-    m[80usize] = ig11
-        + l6.powi(2i32) * mg * (x17.powi(2i32) + pr39 + x18.powi(2i32) * x24.powi(2i32));
+    // M[3][4]
+    m[31] = x105;
+    // M[3][6]
+    m[33] = x106;
+    // M[3][7]
+    m[34] = x49;
+    // M[3][8]
+    m[35] = x107;
+    // M[4][0]
+    m[36] = x79;
+    // M[4][1]
+    m[37] = x85;
+    // M[4][2]
+    m[38] = x98;
+    // M[4][3]
+    m[39] = x105;
+    // M[4][4]
+    m[40] = ic22 + id22 + mc * (x26 + x22.powi(2)) + mf * (x33.powi(2) + x35)
+        + ig22 * x17.powi(2) + ig33 * x18.powi(2) + x6.powi(2) * x104
+        + x7.powi(2) * (ie11 + if11) + me * (x88 + x73.powi(2))
+        + mg * (x77.powi(2) + x78.powi(2));
+    // M[4][5]
+    m[41] = id22;
+    // M[4][6]
+    m[42] = x108;
+    // M[4][7]
+    m[43] = x50;
+    // M[4][8]
+    m[44] = x109;
+    // M[5][2]
+    m[47] = x39;
+    // M[5][4]
+    m[49] = id22;
+    // M[5][5]
+    m[50] = id22;
+    // M[6][0]
+    m[54] = x80;
+    // M[6][1]
+    m[55] = x86;
+    // M[6][2]
+    m[56] = x100;
+    // M[6][3]
+    m[57] = x106;
+    // M[6][4]
+    m[58] = x108;
+    // M[6][6]
+    m[60] = ie33 + if11 + me * x29.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[65] = x48;
+    // M[7][3]
+    m[66] = x49;
+    // M[7][4]
+    m[67] = x50;
+    // M[7][7]
+    m[70] = if22;
+    // M[8][0]
+    m[72] = x82;
+    // M[8][1]
+    m[73] = x87;
+    // M[8][2]
+    m[74] = x101;
+    // M[8][3]
+    m[75] = x107;
+    // M[8][4]
+    m[76] = x109;
+    // M[8][8]
+    m[80] = ig11 + l6.powi(2) * mg * (x17.powi(2) + pr39 + x18.powi(2) * x24.powi(2));
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 1193 operations.
 #[inline(never)]
@@ -1291,63 +1175,63 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 9usize],
+    f: &mut [f64; 9],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4_lean = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let lam_ = p[31usize];
-    let mg = p[32usize];
-    let ig11 = p[33usize];
-    let ig22 = p[34usize];
-    let ig33 = p[35usize];
-    let ig31 = p[36usize];
-    let k9 = p[37usize];
-    let c9 = p[38usize];
-    let t9 = r[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig22 = p[34];
+    let ig33 = p[35];
+    let ig31 = p[36];
+    let k9 = p[37];
+    let c9 = p[38];
+    let t9 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1366,370 +1250,365 @@ pub fn forcing(
     let pr28 = x5 * x7;
     let x11 = pr50 + x2 * pr28;
     let pr16 = rr * x3;
-    let x12 = pr16;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = lam_.cos();
-    let x18 = lam_.sin();
-    let x19 = q9.cos();
-    let x20 = q9.sin();
-    let x21 = l1 * x4 + l2 * x5;
-    let x22 = l2 * x4;
-    let x23 = l1 * x5;
-    let x24 = x22 - x23;
-    let x25 = rr - x22 + x23;
-    let x26 = x4 * x17 + x5 * x18;
-    let x27 = x4 * x18 - x5 * x17;
+    let x12 = d2 * x5;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q9.cos();
+    let x19 = q9.sin();
+    let x20 = l1 * x4 + l2 * x5;
+    let x21 = l2 * x4;
+    let x22 = l1 * x5;
+    let x23 = x21 - x22;
+    let x24 = rr - x21 + x22;
+    let x25 = x4 * x16 + x5 * x17;
+    let x26 = x4 * x17 - x5 * x16;
     let pr38 = l3 * x6;
-    let x28 = x4 * pr38;
-    let x29 = l4 * x5;
-    let x30 = l3 * x8;
-    let x31 = l4 * x4;
-    let x32 = x5 * pr38;
-    let x33 = d2 + l4;
-    let x34 = d3 + l3;
-    let x35 = x4 * x33;
+    let x27 = x4 * pr38;
+    let x28 = l4 * x5;
+    let x29 = l3 * x8;
+    let x30 = l4 * x4;
+    let x31 = x5 * pr38;
+    let x32 = d2 + l4;
+    let x33 = d3 + l3;
+    let x34 = x4 * x32;
     let pr2 = u5 * x5;
-    let x36 = d2 * pr2;
+    let x35 = d2 * pr2;
     let pr25 = d3 * x6;
-    let x37 = d1 + pr25;
-    let x38 = x5 * x37;
-    let x39 = x16 - x38;
-    let x40 = x4 * x37;
-    let x41 = x13 + x40;
-    let x42 = l5 * x27;
+    let x36 = d1 + pr25;
+    let x37 = x5 * x36;
+    let x38 = x15 - x37;
+    let x39 = x4 * x36;
+    let x40 = x12 + x39;
+    let x41 = l5 * x26;
+    let x42 = l5 * x16;
     let x43 = l5 * x17;
-    let x44 = l5 * x18;
-    let pr4 = l6 * x19;
-    let x45 = d4_lean * x17 + x44 + x17 * pr4;
-    let x46 = d4_lean * x18 - x43 + x18 * pr4;
+    let pr4 = l6 * x18;
+    let x44 = d4_lean * x16 + x43 + x16 * pr4;
+    let x45 = d4_lean * x17 - x42 + x17 * pr4;
     let pr9 = u3 * x3;
-    let x47 = pr9;
     let pr3 = u3 * x2;
-    let x48 = x4 * pr3;
+    let x46 = x4 * pr3;
     let pr15 = u4 * x5;
-    let x49 = pr15;
     let pr6 = u4 * x4;
-    let x50 = x5 * pr3 - pr6;
-    let x51 = x48 + x49;
-    let x52 = u5 + x47;
-    let x53 = x5 * x50 + x4 * x51;
-    let x54 = u5 * x51;
-    let x55 = u5 * x50;
-    let x56 = ic31 * x51 - ic11 * x50;
-    let x57 = ic33 * x51 - ic31 * x50;
-    let x58 = x52 * x57;
-    let pr40 = ic22 * x52;
-    let x59 = x51 * pr40;
-    let x60 = x51 * x56;
-    let x61 = x50 * x57;
-    let x62 = u5 + u6 + x47;
-    let pr41 = id22 * x62;
-    let x63 = x51 * pr41;
-    let x64 = u3 * x11;
-    let x65 = x7 * pr6;
-    let x66 = u5 * x6;
-    let x67 = u3 * x9 + x6 * pr6 + u5 * x7;
-    let x68 = x64 - x65 + x66;
-    let x69 = u7 + x48 + x49;
-    let x70 = x5 * x69;
-    let x71 = x8 * x67;
-    let x72 = x10 * x68;
+    let x47 = x5 * pr3 - pr6;
+    let x48 = x46 + pr15;
+    let x49 = u5 + pr9;
+    let x50 = x5 * x47 + x4 * x48;
+    let x51 = u5 * x48;
+    let x52 = u5 * x47;
+    let x53 = ic31 * x48 - ic11 * x47;
+    let x54 = ic33 * x48 - ic31 * x47;
+    let x55 = x49 * x54;
+    let pr40 = ic22 * x49;
+    let x56 = x48 * pr40;
+    let x57 = x48 * x53;
+    let x58 = x47 * x54;
+    let x59 = u5 + u6 + pr9;
+    let pr41 = id22 * x59;
+    let x60 = x48 * pr41;
+    let x61 = u3 * x11;
+    let x62 = x7 * pr6;
+    let x63 = u5 * x6;
+    let x64 = u3 * x9 + x6 * pr6 + u5 * x7;
+    let x65 = x61 - x62 + x63;
+    let x66 = u7 + x46 + pr15;
+    let x67 = x5 * x66;
+    let x68 = x8 * x64;
+    let x69 = x10 * x65;
     let pr10 = x3 * x4;
-    let x73 = x69 * pr10;
-    let x74 = x7 * x67;
-    let x75 = x6 * x68;
-    let x76 = x4 * x69;
-    let x77 = x6 * x67;
-    let x78 = x77 - x7 * x68;
-    let x79 = u7 * x67;
-    let x80 = ie11 * x67 + ie31 * x69;
-    let x81 = ie31 * x67 + ie33 * x69;
-    let x82 = x68 * x81;
-    let pr42 = ie22 * x68;
-    let x83 = x69 * pr42;
-    let x84 = x69 * x80;
-    let x85 = x67 * x81;
-    let x86 = x67 * pr42;
-    let x87 = x68 * x80;
-    let x88 = u8 + x64 - x65 + x66;
-    let x89 = x10 * x88;
-    let x90 = x6 * x88;
-    let x91 = x77 - x7 * x88;
-    let pr43 = if22 * x88;
-    let x92 = x69 * pr43;
-    let x93 = x67 * pr43;
-    let x94 = u9 + x27 * pr3 + u4 * x26;
-    let x95 = rr - x4 * d5 + x5 * d4_lateral;
-    let pr19 = x6 * x34;
-    let x96 = d1 + pr19;
-    let x97 = x5 * x33 + x4 * x96;
-    let x98 = rr + x15 - x16;
-    let x99 = x3 * x98;
-    let x100 = x14 + x99;
-    let pr13 = x19 * x26;
-    let x101 = x2 * x20 + x3 * pr13;
-    let pr61 = d4_lean * x26;
-    let x102 = pr61;
-    let x103 = l6 * x101;
-    let x104 = l5 * x26 - x27 * pr4 - d4_lean * x27;
-    let x105 = x5 * x96;
-    let x106 = rr - x35 + x105;
-    let x107 = rr - x16 + x38;
-    let x108 = rr - x42 - x102 - x26 * pr4;
-    let x109 = d4_lean + pr4;
-    let x110 = x44 + x17 * x109;
-    let x111 = x43 - x18 * x109;
-    let x112 = x5 * x110 + x4 * x111;
-    let pr45 = x2 * x19;
-    let pr8 = x20 * x26;
-    let x113 = pr45 - x3 * pr8;
-    let x114 = x3 * x20 - x2 * pr13;
-    let x115 = x3 * x19 + x2 * pr8;
-    let x116 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x117 = u4.powi(2i32) * x25 + x116 * pr9 - u5.powi(2i32) * x24;
+    let x70 = x66 * pr10;
+    let x71 = x7 * x64;
+    let x72 = x6 * x65;
+    let x73 = x4 * x66;
+    let x74 = x6 * x64;
+    let x75 = x74 - x7 * x65;
+    let x76 = u7 * x64;
+    let x77 = ie11 * x64 + ie31 * x66;
+    let x78 = ie31 * x64 + ie33 * x66;
+    let x79 = x65 * x78;
+    let pr42 = ie22 * x65;
+    let x80 = x66 * pr42;
+    let x81 = x66 * x77;
+    let x82 = x64 * x78;
+    let x83 = x64 * pr42;
+    let x84 = x65 * x77;
+    let x85 = u8 + x61 - x62 + x63;
+    let x86 = x10 * x85;
+    let x87 = x6 * x85;
+    let x88 = x74 - x7 * x85;
+    let pr43 = if22 * x85;
+    let x89 = x66 * pr43;
+    let x90 = x64 * pr43;
+    let x91 = u9 + x26 * pr3 + u4 * x25;
+    let x92 = rr - x4 * d5 + x5 * d4_lateral;
+    let pr19 = x6 * x33;
+    let x93 = d1 + pr19;
+    let x94 = x5 * x32 + x4 * x93;
+    let x95 = rr + x14 - x15;
+    let x96 = x3 * x95;
+    let x97 = x13 + x96;
+    let pr13 = x18 * x25;
+    let x98 = x2 * x19 + x3 * pr13;
+    let pr61 = d4_lean * x25;
+    let x99 = l6 * x98;
+    let x100 = l5 * x25 - x26 * pr4 - d4_lean * x26;
+    let x101 = x5 * x93;
+    let x102 = rr - x34 + x101;
+    let x103 = rr - x15 + x37;
+    let x104 = rr - x41 - pr61 - x25 * pr4;
+    let x105 = d4_lean + pr4;
+    let x106 = x43 + x16 * x105;
+    let x107 = x42 - x17 * x105;
+    let x108 = x5 * x106 + x4 * x107;
+    let pr45 = x2 * x18;
+    let pr8 = x19 * x25;
+    let x109 = pr45 - x3 * pr8;
+    let x110 = x3 * x19 - x2 * pr13;
+    let x111 = x3 * x18 + x2 * pr8;
+    let x112 = u3 * (pr16 - x3 * x23) - 2.0 * (u5 * x23);
+    let x113 = u4.powi(2) * x24 + x112 * pr9 - u5.powi(2) * x23;
     let pr17 = u5 * x3;
     let pr1 = u4 * x2;
-    let x118 = u3
-        * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
-        + u5.powi(2i32) * x21;
-    let x119 = 2.0 * (u4 * u5 * x21) - x116 * pr3;
-    let pr54 = x3 * x117;
-    let x120 = pr54 - x2 * x119;
-    let x121 = u3.powi(2i32) + u4.powi(2i32);
-    let x122 = rr - x16 - x31 + x32 + x38;
-    let x123 = u7 * d3 + u7 * x34;
-    let x124 = u5 * x39;
+    let x114 = u3
+        * (u3 * x20 + 2.0 * (x20 * pr17) - x23 * pr1 + x2 * (u4 * rr + u4 * x24))
+        + u5.powi(2) * x20;
+    let x115 = 2.0 * (u4 * u5 * x20) - x112 * pr3;
+    let pr54 = x3 * x113;
+    let x116 = pr54 - x2 * x115;
+    let x117 = u3.powi(2) + u4.powi(2);
+    let x118 = rr - x15 - x30 + x31 + x37;
+    let x119 = u7 * d3 + u7 * x33;
+    let x120 = u5 * x38;
     let pr23 = u7 * x4;
     let pr0 = u5 * x4;
-    let x125 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr10 + x99)
-        - x33 * pr0 + x96 * pr2 + x4 * x7 * x123 - x124;
-    let pr11 = x7 * x34;
-    let x126 = u5 * x33 - 2.0 * (u7 * pr11);
-    let x127 = u5.powi(2i32) * x96 + u7.powi(2i32) * pr19;
-    let x128 = u4 * (u4 * x122 + 2.0 * (u7 * pr19)) + x5 * x127 + x125 * pr9
-        - x126 * pr0;
-    let x129 = u7 * x5;
-    let x130 = u4 + x129;
-    let x131 = x6 * pr0 - x7 * x130;
-    let x132 = x3 * x131;
-    let x133 = u7 + x49;
-    let x134 = x133 * pr27;
-    let x135 = x132 + x134;
-    let x136 = x33 * pr2;
-    let x137 = x96 * pr0;
-    let x138 = x98 * pr1;
-    let x139 = (d1 * x4 + x13) * pr17;
+    let x121 = l3 * x7 * pr23 - u5 * (x30 - x31) + u3 * (x13 + x29 - l4 * pr10 + x96)
+        - x32 * pr0 + x93 * pr2 + x4 * x7 * x119 - x120;
+    let pr11 = x7 * x33;
+    let x122 = u5 * x32 - 2.0 * (u7 * pr11);
+    let x123 = u5.powi(2) * x93 + u7.powi(2) * pr19;
+    let x124 = u4 * (u4 * x118 + 2.0 * (u7 * pr19)) + x5 * x123 + x121 * pr9
+        - x122 * pr0;
+    let x125 = u7 * x5;
+    let x126 = u4 + x125;
+    let x127 = x6 * pr0 - x7 * x126;
+    let x128 = x3 * x127;
+    let x129 = u7 + pr15;
+    let x130 = x129 * pr27;
+    let x131 = x128 + x130;
+    let x132 = x32 * pr2;
+    let x133 = x93 * pr0;
+    let x134 = x95 * pr1;
+    let x135 = (d1 * x4 + x12) * pr17;
     let pr20 = u4 * x3;
     let pr36 = u7 * x10;
-    let x140 = u3
-        * (l3 * x135 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
-            + x122 * pr1 - pr11 * pr20 + x3 * (x136 + x137) + x138 + x139 + d3 * x135
-            + x34 * pr36) + x4 * x127 + x126 * pr2;
-    let x141 = u5 * x41;
-    let x142 = x125 * pr3 + u7.powi(2i32) * pr11
+    let x136 = u3
+        * (l3 * x131 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x12 + x27 + x28 + x39)
+            + x118 * pr1 - pr11 * pr20 + x3 * (x132 + x133) + x134 + x135 + d3 * x131
+            + x33 * pr36) + x4 * x123 + x122 * pr2;
+    let x137 = u5 * x40;
+    let x138 = x121 * pr3 + u7.powi(2) * pr11
         + u4
-            * (u7 * l3 * pr28 + u4 * pr11 - x136 - x137 - u5 * (x28 + x29) - x141
-                + x123 * pr28);
-    let pr55 = x3 * x128;
-    let x143 = pr55 + x2 * x142;
+            * (u7 * l3 * pr28 + u4 * pr11 - x132 - x133 - u5 * (x27 + x28) - x137
+                + x119 * pr28);
+    let pr55 = x3 * x124;
+    let x139 = pr55 + x2 * x138;
     let pr7 = d3 * x7;
-    let x144 = d2 * pr0 - 2.0 * (pr7 * pr23) + x124 - u3 * x100 - x37 * pr2;
-    let x145 = u5 * d2 - 2.0 * (u7 * pr7);
-    let x146 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
-    let x147 = u4 * (2.0 * (u7 * pr25) + u4 * x107) + x5 * x146 - x144 * pr9
-        - x145 * pr0;
-    let x148 = x37 * pr0;
-    let x149 = x4 * x146 + x145 * pr2
+    let x140 = d2 * pr0 - 2.0 * (pr7 * pr23) + x120 - u3 * x97 - x36 * pr2;
+    let x141 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x142 = u7.powi(2) * pr25 + u5.powi(2) * x36;
+    let x143 = u4 * (2.0 * (u7 * pr25) + u4 * x103) + x5 * x142 - x140 * pr9
+        - x141 * pr0;
+    let x144 = x36 * pr0;
+    let x145 = x4 * x142 + x141 * pr2
         - u3
-            * (pr7 * pr20 - x138 - x139 - u3 * x41 - x107 * pr1 - x3 * (x36 + x148)
-                - d3 * (x132 + x134 + pr36));
-    let x150 = u7.powi(2i32) * pr7 - u4 * (x36 + x141 + x148 - (u4 + 2.0 * x129) * pr7)
-        - x144 * pr3;
-    let pr56 = x3 * x147;
-    let x151 = pr56 + x2 * x150;
-    let x152 = u9 * pr8;
-    let pr14 = x19 * x27;
-    let x153 = u5 * pr14 - x152;
-    let x154 = x46 * pr0;
-    let x155 = x45 * pr2;
-    let x156 = u5 * pr13;
-    let pr5 = x20 * x27;
-    let x157 = u9 * pr5;
-    let pr21 = u5 * x26;
-    let pr22 = u5 * x27;
-    let pr53 = x3 * x27;
+            * (pr7 * pr20 - x134 - x135 - u3 * x40 - x103 * pr1 - x3 * (x35 + x144)
+                - d3 * (x128 + x130 + pr36));
+    let x146 = u7.powi(2) * pr7 - u4 * (x35 + x137 + x144 - (u4 + 2.0 * x125) * pr7)
+        - x140 * pr3;
+    let pr56 = x3 * x143;
+    let x147 = pr56 + x2 * x146;
+    let x148 = u9 * pr8;
+    let pr14 = x18 * x26;
+    let x149 = u5 * pr14 - x148;
+    let x150 = x45 * pr0;
+    let x151 = x44 * pr2;
+    let x152 = u5 * pr13;
+    let pr5 = x19 * x26;
+    let x153 = u9 * pr5;
+    let pr21 = u5 * x25;
+    let pr22 = u5 * x26;
+    let pr53 = x3 * x26;
     let pr58 = u9 * l6;
-    let x158 = d4_lean * pr21 + l6 * (x156 + x157) + l5 * pr22
-        - u3 * (x12 - l5 * pr53 - x103 - x3 * pr61) + x45 * pr0 + x46 * pr2 + pr5 * pr58;
-    let pr12 = l6 * x20;
-    let x159 = u9.powi(2i32) * pr12
+    let x154 = d4_lean * pr21 + l6 * (x152 + x153) + l5 * pr22
+        - u3 * (pr16 - l5 * pr53 - x99 - x3 * pr61) + x44 * pr0 + x45 * pr2 + pr5 * pr58;
+    let pr12 = l6 * x19;
+    let x155 = u9.powi(2) * pr12
         - u4
-            * (d4_lean * pr22 - l5 * pr21 + l6 * x153 + x154 - x155
-                - l6 * (x152 + u4 * x20)) + x158 * pr3;
+            * (d4_lean * pr22 - l5 * pr21 + l6 * x149 + x150 - x151
+                - l6 * (x148 + u4 * x19)) + x154 * pr3;
     let pr59 = u9 * pr12;
-    let x160 = 2.0 * (x17 * pr59) - u5 * x46;
-    let x161 = 2.0 * (x18 * pr59) + u5 * x45;
+    let x156 = 2.0 * (x16 * pr59) - u5 * x45;
+    let x157 = 2.0 * (x17 * pr59) + u5 * x44;
     let pr24 = rr * pr1;
-    let pr60 = u9.powi(2i32) * pr4;
-    let x162 = u3
-        * (pr24 + pr12 * pr20 - d4_lean * (x26 * pr1 + x27 * pr17)
-            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x153 - u4 * x114)
-            + u3 * x104 + x108 * pr1 - x3 * (x154 - x155) - x113 * pr58) + x160 * pr0
-        + x161 * pr2 - x27 * pr60;
-    let x163 = u4 * (2.0 * (u9 * pr4) - u4 * x108) + x158 * pr9 - x160 * pr2 + x161 * pr0
-        + x26 * pr60;
-    let pr57 = x3 * x163;
-    let pr49 = x2 * x159;
-    let x164 = pr57 + pr49;
-    let x165 = x3 * x53;
-    let x166 = u4 + x5 * x51 - x4 * x50;
-    let x167 = u5 * x2;
-    let x168 = x2 * x52 - x165 + x167;
-    let x169 = x166 * pr18;
-    let x170 = 2.0 * u5 + x47;
-    let x171 = x54 - u3 * (x4 * x168 - x169) - x170 * pr15;
-    let x172 = x166 * pr10;
-    let x173 = x55 - u3 * (x172 + x5 * x168) + x170 * pr6;
-    let x174 = ic11 * x171;
-    let x175 = ic31 * x173;
-    let x176 = u4 * x53 - x166 * pr3;
-    let x177 = x2 * x62 - x165 + x167;
-    let x178 = 2.0 * u5 + u6 + x47;
-    let x179 = id11 * (x54 - x178 * pr15 + u3 * (x169 - x4 * x177) + x51 * x62);
-    let x180 = x133 * pr50;
-    let x181 = x2 * x131;
-    let x182 = x4 * x78;
-    let x183 = x70 + x182;
-    let x184 = u5 * (2.0 * u7 + x48);
+    let pr60 = u9.powi(2) * pr4;
+    let x158 = u3
+        * (pr24 + pr12 * pr20 - d4_lean * (x25 * pr1 + x26 * pr17)
+            - l5 * (x26 * pr1 - x25 * pr17) - l6 * (u9 * pr45 + x3 * x149 - u4 * x110)
+            + u3 * x100 + x104 * pr1 - x3 * (x150 - x151) - x109 * pr58) + x156 * pr0
+        + x157 * pr2 - x26 * pr60;
+    let x159 = u4 * (2.0 * (u9 * pr4) - u4 * x104) + x154 * pr9 - x156 * pr2 + x157 * pr0
+        + x25 * pr60;
+    let pr57 = x3 * x159;
+    let pr49 = x2 * x155;
+    let x160 = pr57 + pr49;
+    let x161 = x3 * x50;
+    let x162 = u4 + x5 * x48 - x4 * x47;
+    let x163 = u5 * x2;
+    let x164 = x2 * x49 - x161 + x163;
+    let x165 = x162 * pr18;
+    let x166 = 2.0 * u5 + pr9;
+    let x167 = x51 - u3 * (x4 * x164 - x165) - x166 * pr15;
+    let x168 = x162 * pr10;
+    let x169 = x52 - u3 * (x168 + x5 * x164) + x166 * pr6;
+    let x170 = ic11 * x167;
+    let x171 = ic31 * x169;
+    let x172 = u4 * x50 - x162 * pr3;
+    let x173 = x2 * x59 - x161 + x163;
+    let x174 = 2.0 * u5 + u6 + pr9;
+    let x175 = id11 * (x51 - x174 * pr15 + u3 * (x165 - x4 * x173) + x48 * x59);
+    let x176 = x129 * pr50;
+    let x177 = x2 * x127;
+    let x178 = x4 * x75;
+    let x179 = x67 + x178;
+    let x180 = u5 * (2.0 * u7 + x46);
     let pr30 = u3 * x4;
-    let x185 = x184 - (x71 + x72 - x73) * pr30 - (x74 + x75) * pr15;
-    let x186 = pr23;
-    let x187 = x76 - x5 * x78 + x186;
+    let x181 = x180 - (x68 + x69 - x70) * pr30 - (x71 + x72) * pr15;
+    let x182 = x73 - x5 * x75 + pr23;
     let pr33 = u4 * x7;
-    let x188 = u7 * x68 - x6 * x185 - u3 * (x180 - x181 + x8 * x183) + x187 * pr33;
-    let x189 = u5 * x78 + u3 * ((u4 + x70 + x182) * pr10 + x5 * (x71 + x72 - x73 + x167))
-        - (u5 + x74 + x75) * pr6;
-    let x190 = ie31 * x189;
-    let x191 = ie11 * x188;
-    let x192 = x2 * (x6 * x130 + x7 * pr0);
-    let x193 = x133 * pr51;
+    let x183 = u7 * x65 - x6 * x181 - u3 * (x176 - x177 + x8 * x179) + x182 * pr33;
+    let x184 = u5 * x75 + u3 * ((u4 + x67 + x178) * pr10 + x5 * (x68 + x69 - x70 + x163))
+        - (u5 + x71 + x72) * pr6;
+    let x185 = ie31 * x184;
+    let x186 = ie11 * x183;
+    let x187 = x2 * (x6 * x126 + x7 * pr0);
+    let x188 = x129 * pr51;
     let pr32 = u4 * x6;
-    let x194 = ie22 * (x79 + u3 * (x192 - x193 + x10 * x183) - x187 * pr32 - x7 * x185);
-    let x195 = ie33 * x189;
-    let x196 = ie31 * x188;
-    let x197 = x4 * x91;
-    let x198 = x70 + x197;
-    let x199 = x184 - (x71 - x73 + x89) * pr30 - (x74 + x90) * pr15;
-    let x200 = x76 + x186 - x5 * x91;
-    let x201 = if11
-        * (u7 * x88 - x6 * x199 - u3 * (x180 - x181 + x8 * x198) + x200 * pr33
-            - x69 * x88);
-    let x202 = x79 + u3 * (x192 - x193 + x10 * x198) - x200 * pr32 - x7 * x199;
-    let x203 = if11
-        * (u5 * x91 + u3 * ((u4 + x70 + x197) * pr10 + x5 * (x71 - x73 + x89 + x167))
-            - (u5 + x74 + x90) * pr6 + x67 * x88);
-    let pr34 = u5 * x19;
-    let x204 = pr34 + u3 * x115 - u4 * pr5;
-    let pr35 = u5 * x20;
-    let x205 = pr35 + u3 * x114 + u4 * pr14;
-    let x206 = x94 * pr53 - x113 * x204 - x101 * x205;
-    let x207 = x26 * x94 + x205 * pr14 - x204 * pr5;
-    let x208 = x27 * x94 + x204 * pr8 - x205 * pr13;
-    let x209 = x19 * x204 + x20 * x205;
-    let x210 = x20 * x204 - x19 * x205;
-    let x211 = x18 * x94 + x17 * x210;
-    let x212 = x17 * x94 - x18 * x210;
-    let x213 = u9 + x18 * x211 + x17 * x212;
+    let x189 = ie22 * (x76 + u3 * (x187 - x188 + x10 * x179) - x182 * pr32 - x7 * x181);
+    let x190 = ie33 * x184;
+    let x191 = ie31 * x183;
+    let x192 = x4 * x88;
+    let x193 = x67 + x192;
+    let x194 = x180 - (x68 - x70 + x86) * pr30 - (x71 + x87) * pr15;
+    let x195 = x73 + pr23 - x5 * x88;
+    let x196 = if11
+        * (u7 * x85 - x6 * x194 - u3 * (x176 - x177 + x8 * x193) + x195 * pr33
+            - x66 * x85);
+    let x197 = x76 + u3 * (x187 - x188 + x10 * x193) - x195 * pr32 - x7 * x194;
+    let x198 = if11
+        * (u5 * x88 + u3 * ((u4 + x67 + x192) * pr10 + x5 * (x68 - x70 + x86 + x163))
+            - (u5 + x71 + x87) * pr6 + x64 * x85);
+    let pr34 = u5 * x18;
+    let x199 = pr34 + u3 * x111 - u4 * pr5;
+    let pr35 = u5 * x19;
+    let x200 = pr35 + u3 * x110 + u4 * pr14;
+    let x201 = x91 * pr53 - x109 * x199 - x98 * x200;
+    let x202 = x25 * x91 + x200 * pr14 - x199 * pr5;
+    let x203 = x26 * x91 + x199 * pr8 - x200 * pr13;
+    let x204 = x18 * x199 + x19 * x200;
+    let x205 = x19 * x199 - x18 * x200;
+    let x206 = x17 * x91 + x16 * x205;
+    let x207 = x16 * x91 - x17 * x205;
+    let x208 = u9 + x17 * x206 + x16 * x207;
     let pr52 = x3 * u9;
-    let x214 = u4 * (x156 + x157 + x20 * x208 + x209 * pr13) + u9 * x204 - x213 * pr34
-        - u3 * (x19 * pr52 - x2 * x153 + u4 * x101 + x206 * pr14 + x101 * x207);
-    let x215 = u3 * (x3 * (u4 * x27 + x27 * x207) + x2 * pr21 - x26 * x206)
-        - u4 * (pr22 + x27 * x209) - u5 * (x17 * x211 - x18 * x212);
-    let x216 = ig31 * x94 - ig33 * x205;
-    let x217 = ig31 * x214;
-    let x218 = ig11 * x215;
-    let x219 = x204 * x216;
-    let pr62 = ig22 * x204;
-    let x220 = x205 * pr62;
-    let x221 = x217 - x218 + x219 + x220;
-    let x222 = ig11 * x94 - ig31 * x205;
-    let x223 = ig22
-        * (u4 * (u5 * pr8 - u9 * pr14 + x209 * pr8 - x19 * x208) + u9 * x205
-            - x213 * pr35
+    let x209 = u4 * (x152 + x153 + x19 * x203 + x204 * pr13) + u9 * x199 - x208 * pr34
+        - u3 * (x18 * pr52 - x2 * x149 + u4 * x98 + x201 * pr14 + x98 * x202);
+    let x210 = u3 * (x3 * (u4 * x26 + x26 * x202) + x2 * pr21 - x25 * x201)
+        - u4 * (pr22 + x26 * x204) - u5 * (x16 * x206 - x17 * x207);
+    let x211 = ig31 * x91 - ig33 * x200;
+    let x212 = ig31 * x209;
+    let x213 = ig11 * x210;
+    let x214 = x199 * x211;
+    let pr62 = ig22 * x199;
+    let x215 = x200 * pr62;
+    let x216 = x212 - x213 + x214 + x215;
+    let x217 = ig11 * x91 - ig31 * x200;
+    let x218 = ig22
+        * (u4 * (u5 * pr8 - u9 * pr14 + x204 * pr8 - x18 * x203) + u9 * x200
+            - x208 * pr35
             - u3
-                * (x20 * pr52 - u4 * x113 - x2 * (u5 * pr5 + u9 * pr13) - x113 * x207
-                    + x206 * pr5)) - x94 * x216 - x205 * x222;
-    let x224 = ig33 * x214 - ig31 * x215 + x94 * pr62 - x204 * x222;
-    let x225 = x52 * x56 + x50 * pr40 + x50 * pr41 - x86 + x87 - x93 - ic31 * x171
-        - ic33 * x173 - id11 * (x55 - u3 * (x172 + x5 * x177) + x178 * pr6 + x50 * x62)
-        + x195 + x196 + x203;
-    let x226 = id22 * x176;
-    let x227 = x82 - x83 - x92 - x190 - x191 - x201;
-    let pr26 = if22 * x202;
-    let x228 = x84 - x85 + x194 + pr26;
+                * (x19 * pr52 - u4 * x109 - x2 * (u5 * pr5 + u9 * pr13) - x109 * x202
+                    + x201 * pr5)) - x91 * x211 - x200 * x217;
+    let x219 = ig33 * x209 - ig31 * x210 + x91 * pr62 - x199 * x217;
+    let x220 = x49 * x53 + x47 * pr40 + x47 * pr41 - x83 + x84 - x90 - ic31 * x167
+        - ic33 * x169 - id11 * (x52 - u3 * (x168 + x5 * x173) + x174 * pr6 + x47 * x59)
+        + x190 + x191 + x198;
+    let x221 = id22 * x172;
+    let x222 = x79 - x80 - x89 - x185 - x186 - x196;
+    let pr26 = if22 * x197;
+    let x223 = x81 - x82 + x189 + pr26;
     let pr31 = u3 * pr24;
-    let pr29 = x121 * pr16;
-    f[0usize] = -(mc * (x1 * x120 - x0 * x118) - md * (2.0 * (x0 * pr31) - x1 * pr29)
-        + me * (x1 * x143 - x0 * x140) + mf * (x1 * x151 - x0 * x149)
-        - mg * (x0 * x162 + x1 * x164));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr31) + x0 * pr29) - mg * (x0 * x164 - x1 * x162)
-        + mc * (x1 * x118 + x0 * x120) + me * (x1 * x140 + x0 * x143)
-        + mf * (x1 * x149 + x0 * x151);
-    let pr46 = x2 * x21;
-    let pr48 = x2 * x97;
-    let pr47 = x2 * x41;
-    f[2usize] = -(x2
-        * (x27 * x221 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
-            - x5 * (x58 - x59 - x63 + x174 + x175 + x179) - x4 * x225)
-        + x3 * (x60 + x61 - ic22 * x176 - x226)
-        + mc * (x3 * x25 * x118 + x119 * pr46 - x21 * pr54)
-        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x140 - x97 * pr55 - x142 * pr48)
-        + mf * (x100 * x149 - x41 * pr56 - x150 * pr47)
-        + mg * ((x3 * (rr - x42 - x102) - x103) * x162 + x104 * pr57 + x104 * pr49)
-        + x9 * (x82 - x83 - x190 - x191) + x11 * (x84 - x85 + x194) + x11 * pr26
-        + x115 * x223 - fcl * (x0 * (x4 * d4_lateral + x5 * d5) - x1 * x3 * x95)
-        - x9 * (x92 + x201) - x114 * x224);
-    let pr39 = mc * x25;
+    let pr29 = x117 * pr16;
+    f[0] = -(mc * (x1 * x116 - x0 * x114) - md * (2.0 * (x0 * pr31) - x1 * pr29)
+        + me * (x1 * x139 - x0 * x136) + mf * (x1 * x147 - x0 * x145)
+        - mg * (x0 * x158 + x1 * x160));
+    f[1] = fcl + md * (2.0 * (x1 * pr31) + x0 * pr29) - mg * (x0 * x160 - x1 * x158)
+        + mc * (x1 * x114 + x0 * x116) + me * (x1 * x136 + x0 * x139)
+        + mf * (x1 * x145 + x0 * x147);
+    let pr46 = x2 * x20;
+    let pr48 = x2 * x94;
+    let pr47 = x2 * x40;
+    f[2] = -(x2
+        * (x26 * x216 + 2.0 * (u4 * rr.powi(2) * md * pr9)
+            - x5 * (x55 - x56 - x60 + x170 + x171 + x175) - x4 * x220)
+        + x3 * (x57 + x58 - ic22 * x172 - x221)
+        + mc * (x3 * x24 * x114 + x115 * pr46 - x20 * pr54)
+        + me * ((x13 + x29 + x3 * (rr + x14 - x34)) * x136 - x94 * pr55 - x138 * pr48)
+        + mf * (x97 * x145 - x40 * pr56 - x146 * pr47)
+        + mg * ((x3 * (rr - x41 - pr61) - x99) * x158 + x100 * pr57 + x100 * pr49)
+        + x9 * (x79 - x80 - x185 - x186) + x11 * (x81 - x82 + x189) + x11 * pr26
+        + x111 * x218 - fcl * (x0 * (x4 * d4_lateral + x5 * d5) - x1 * x3 * x92)
+        - x9 * (x89 + x196) - x110 * x219);
+    let pr39 = mc * x24;
     let pr37 = rr * md;
-    f[3usize] = t4 + x0 * x2 * fcl * x95
+    f[3] = t4 + x0 * x2 * fcl * x92
         + g
-            * (x3 * (pr39 + pr37) + me * (x3 * x106 + x2 * pr11)
-                + mf * (x2 * pr7 + x3 * x107) - mg * (x2 * pr12 - x3 * x108)) + x5 * x225
-        - x119 * pr39 - x2 * (u4.powi(2i32) * pr16 - pr29) * pr37
-        - me * (x128 * pr11 - x106 * x142) - mf * (x147 * pr7 - x107 * x150)
-        - mg * (x163 * pr12 + x108 * x159) - x26 * x221 + x223 * pr5 + x224 * pr14
-        - x4 * (x58 - x59 - x63 + x174 + x175 + x179 - x7 * x228 + x6 * x227);
-    f[4usize] = -(x60 + x61
+            * (x3 * (pr39 + pr37) + me * (x3 * x102 + x2 * pr11)
+                + mf * (x2 * pr7 + x3 * x103) - mg * (x2 * pr12 - x3 * x104)) + x5 * x220
+        - x115 * pr39 - x2 * (u4.powi(2) * pr16 - pr29) * pr37
+        - me * (x124 * pr11 - x102 * x138) - mf * (x143 * pr7 - x103 * x146)
+        - mg * (x159 * pr12 + x104 * x155) - x25 * x216 + x218 * pr5 + x219 * pr14
+        - x4 * (x55 - x56 - x60 + x170 + x171 + x175 - x7 * x223 + x6 * x222);
+    f[4] = -(x57 + x58
         - fcl * (d5 * (x1 * x4 + x0 * pr18) - d4_lateral * (x1 * x5 - x0 * pr10))
-        - (ic22 + id22) * x176 - mc * (x24 * x118 + x21 * x117)
-        - me * ((x35 - x105) * x140 + x97 * x128) - mf * (x39 * x149 + x41 * x147)
-        - mg * ((x4 * x110 - x5 * x111) * x162 - x112 * x163) + x19 * x223 - x20 * x224
-        + x7 * x227 + x6 * x228
-        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x112));
-    f[5usize] = t6 + x226;
+        - (ic22 + id22) * x172 - mc * (x23 * x114 + x20 * x113)
+        - me * ((x34 - x101) * x136 + x94 * x124) - mf * (x38 * x145 + x40 * x143)
+        - mg * ((x4 * x106 - x5 * x107) * x158 - x108 * x159) + x18 * x218 - x19 * x219
+        + x7 * x222 + x6 * x223
+        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x108));
+    f[5] = t6 + x221;
     let pr44 = g * x11;
-    f[6usize] = t7 - x86 + x87 - x93 + x195 + x196 + x203
-        - mf * (d3 * (x7 * (x4 * x149 + x5 * x147) - x6 * x150) - d3 * pr44)
-        - me * (x7 * (x4 * x34 * x140 + x5 * x34 * x128) - x142 * pr19 - x34 * pr44);
-    f[7usize] = -pr26;
-    f[8usize] = t9 - q9 * k9 - u9 * c9 - x217 + x218 - x219 - x220
-        - mg * (l6 * (x163 * pr8 - x162 * pr5 - x19 * x159) + g * l6 * x115);
+    f[6] = t7 - x83 + x84 - x90 + x190 + x191 + x198
+        - mf * (d3 * (x7 * (x4 * x145 + x5 * x143) - x6 * x146) - d3 * pr44)
+        - me * (x7 * (x4 * x33 * x136 + x5 * x33 * x124) - x138 * pr19 - x33 * pr44);
+    f[7] = -pr26;
+    f[8] = t9 - q9 * k9 - u9 * c9 - x212 + x213 - x214 - x215
+        - mg * (l6 * (x159 * pr8 - x158 * pr5 - x18 * x155) + g * l6 * x111);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1745,7 +1624,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -1758,65 +1637,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 45];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = x0;
-    b[10usize] = x1;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = x2;
-    b[19usize] = x0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = x0;
-    b[28usize] = x1;
-    b[29usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[30usize] = 0.0;
-    b[31usize] = x16 + rf * x3 * ir0 - x20;
-    b[32usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[9] = x0;
+    // B[1][1]
+    b[10] = x1;
+    // B[1][4]
+    b[13] = rr;
+    // B[1][5]
+    b[14] = rr;
+    // B[2][0]
+    b[18] = x2;
+    // B[2][1]
+    b[19] = x0;
+    // B[3][0]
+    b[27] = x0;
+    // B[3][1]
+    b[28] = x1;
+    // B[3][2]
+    b[29] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[31] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[34usize] = rf * x11 * ir0;
-    b[35usize] = 0.0;
-    b[36usize] = x2;
-    b[37usize] = x0;
-    b[38usize] = x22;
-    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[40usize] = x4 * x22;
-    b[41usize] = 0.0;
-    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = x5 * pr0 * ir0;
-    b[44usize] = 0.0;
+    // B[3][6]
+    b[33] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[34] = rf * x11 * ir0;
+    // B[4][0]
+    b[36] = x2;
+    // B[4][1]
+    b[37] = x0;
+    // B[4][2]
+    b[38] = x22;
+    // B[4][3]
+    b[39] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[40] = x4 * x22;
+    // B[4][6]
+    b[42] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[43] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -1824,24 +1699,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1857,7 +1732,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -1865,86 +1740,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32))
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3))
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + u4.powi(2i32) * (rr - x15 + x5 * x21)
-                + x40 * pr0 - u5 * (d2 * pr0 - x21 * pr1)) + x37 * pr5
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + u4.powi(2) * (rr - x15 + x5 * x20)
+                + x38 * pr0 - u5 * (d2 * pr0 - x20 * pr1)) + x35 * pr5
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2051 operations.
 #[inline(never)]
@@ -1953,69 +1826,69 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 81usize],
-    f: &mut [f64; 9usize],
-    b: &mut [f64; 45usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 81],
+    f: &mut [f64; 9],
+    b: &mut [f64; 45],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4_lean = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let lam_ = p[31usize];
-    let mg = p[32usize];
-    let ig11 = p[33usize];
-    let ig22 = p[34usize];
-    let ig33 = p[35usize];
-    let ig31 = p[36usize];
-    let k9 = p[37usize];
-    let c9 = p[38usize];
-    let t9 = r[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig22 = p[34];
+    let ig33 = p[35];
+    let ig31 = p[36];
+    let k9 = p[37];
+    let c9 = p[38];
+    let t9 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -2034,748 +1907,769 @@ pub fn state_terms(
     let x11 = pr8 - x8 * pr17;
     let pr74 = x4 * x7;
     let x12 = pr74 + x6 * pr16;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let pr37 = rr * x4;
-    let x14 = pr37;
-    let x15 = d1 * x5;
-    let x16 = d2 * x6;
-    let x17 = d3 * x9;
-    let x18 = d1 * x6;
-    let x19 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
     let pr6 = d3 * x8;
-    let x20 = pr6;
-    let x21 = d3 * x7;
-    let x22 = lam_.cos();
-    let x23 = lam_.sin();
-    let x24 = q9.cos();
-    let x25 = q9.sin();
-    let x26 = u1 * x0;
-    let x27 = u2 * x1;
-    let x28 = u2 * x0;
-    let x29 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = lam_.cos();
+    let x21 = lam_.sin();
+    let x22 = q9.cos();
+    let x23 = q9.sin();
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
     let pr0 = u5 * x5;
-    let x30 = d2 * pr0;
+    let x28 = d2 * pr0;
     let pr57 = u7 * x5;
-    let x31 = pr6 * pr57;
+    let x29 = pr6 * pr57;
     let pr36 = rf * x12;
-    let x32 = d1 + x21 + x8 * pr36 * ir0;
-    let x33 = x6 * x32;
-    let x34 = x20 - x7 * pr36 * ir0;
-    let x35 = l1 * x5 + l2 * x6;
-    let x36 = l2 * x5;
-    let x37 = l1 * x6;
-    let x38 = x36 - x37;
-    let x39 = rr - x36 + x37;
-    let x40 = x5 * x22 + x6 * x23;
-    let x41 = x5 * x23 - x6 * x22;
-    let x42 = x35.powi(2i32);
-    let pr61 = rr.powi(2i32) * md;
-    let x43 = pr61;
+    let x30 = d1 + x19 + x8 * pr36 * ir0;
+    let x31 = x6 * x30;
+    let x32 = pr6 - x7 * pr36 * ir0;
+    let x33 = l1 * x5 + l2 * x6;
+    let x34 = l2 * x5;
+    let x35 = l1 * x6;
+    let x36 = x34 - x35;
+    let x37 = rr - x34 + x35;
+    let x38 = x5 * x20 + x6 * x21;
+    let x39 = x5 * x21 - x6 * x20;
+    let x40 = x33.powi(2);
+    let pr61 = rr.powi(2) * md;
     let pr25 = x5 * x7;
-    let x44 = l3 * pr25;
-    let x45 = l4 * x6;
-    let x46 = l3 * x9;
-    let x47 = l4 * x5;
-    let x48 = l3 * x6 * x7;
-    let x49 = u5 * d2;
-    let x50 = d2 + l4;
-    let x51 = d3 + l3;
-    let x52 = x5 * x50;
+    let x41 = l3 * pr25;
+    let x42 = l4 * x6;
+    let x43 = l3 * x9;
+    let x44 = l4 * x5;
+    let x45 = l3 * x6 * x7;
+    let x46 = u5 * d2;
+    let x47 = d2 + l4;
+    let x48 = d3 + l3;
+    let x49 = x5 * x47;
     let pr1 = u5 * x6;
-    let x53 = d2 * pr1;
+    let x50 = d2 * pr1;
     let pr34 = u7 * d3;
-    let x54 = x7 * pr34;
-    let x55 = u7 * pr6;
-    let x56 = d1 + x21;
-    let x57 = x6 * x56;
-    let x58 = x19 - x57;
-    let x59 = x5 * x56;
-    let x60 = x16 + x59;
-    let x61 = x60.powi(2i32);
-    let x62 = l5 * x41;
-    let x63 = l5 * x22;
-    let x64 = l5 * x23;
-    let pr31 = l6 * x24;
-    let x65 = d4_lean * x22 + x64 + x22 * pr31;
-    let x66 = d4_lean * x23 - x63 + x23 * pr31;
+    let x51 = x7 * pr34;
+    let x52 = u7 * pr6;
+    let x53 = d1 + x19;
+    let x54 = x6 * x53;
+    let x55 = x18 - x54;
+    let x56 = x5 * x53;
+    let x57 = x15 + x56;
+    let x58 = x57.powi(2);
+    let x59 = l5 * x39;
+    let x60 = l5 * x20;
+    let x61 = l5 * x21;
+    let pr31 = l6 * x22;
+    let x62 = d4_lean * x20 + x61 + x20 * pr31;
+    let x63 = d4_lean * x21 - x60 + x21 * pr31;
     let pr15 = u3 * x4;
-    let x67 = pr15;
     let pr10 = u3 * x3;
-    let x68 = x5 * pr10;
+    let x64 = x5 * pr10;
     let pr21 = u4 * x6;
-    let x69 = pr21;
     let pr14 = u4 * x5;
-    let x70 = x6 * pr10 - pr14;
-    let x71 = x68 + x69;
-    let x72 = u5 + x67;
-    let x73 = x6 * x70 + x5 * x71;
-    let x74 = u5 * x71;
-    let x75 = u5 * x70;
-    let x76 = ic31 * x71 - ic11 * x70;
-    let x77 = ic33 * x71 - ic31 * x70;
-    let x78 = x72 * x77;
-    let pr65 = ic22 * x72;
-    let x79 = x71 * pr65;
-    let x80 = x71 * x76;
-    let x81 = x70 * x77;
-    let x82 = ic31 * x6;
-    let x83 = ic31 * x5;
-    let x84 = u5 + u6 + x67;
-    let pr66 = id22 * x84;
-    let x85 = x71 * pr66;
-    let x86 = id22 * x4;
+    let x65 = x6 * pr10 - pr14;
+    let x66 = x64 + pr21;
+    let x67 = u5 + pr15;
+    let x68 = x6 * x65 + x5 * x66;
+    let x69 = u5 * x66;
+    let x70 = u5 * x65;
+    let x71 = ic31 * x66 - ic11 * x65;
+    let x72 = ic33 * x66 - ic31 * x65;
+    let x73 = x67 * x72;
+    let pr65 = ic22 * x67;
+    let x74 = x66 * pr65;
+    let x75 = x66 * x71;
+    let x76 = x65 * x72;
+    let x77 = ic31 * x6;
+    let x78 = ic31 * x5;
+    let x79 = u5 + u6 + pr15;
+    let pr66 = id22 * x79;
+    let x80 = x66 * pr66;
+    let x81 = id22 * x4;
     let pr49 = u3 * x12;
-    let x87 = pr49;
-    let x88 = x8 * pr14;
-    let x89 = u5 * x7;
-    let x90 = u3 * x10 + x7 * pr14 + u5 * x8;
-    let x91 = x87 - x88 + x89;
-    let x92 = u7 + x68 + x69;
-    let x93 = x6 * x92;
-    let x94 = x9 * x90;
-    let x95 = x11 * x91;
+    let x82 = x8 * pr14;
+    let x83 = u5 * x7;
+    let x84 = u3 * x10 + x7 * pr14 + u5 * x8;
+    let x85 = pr49 - x82 + x83;
+    let x86 = u7 + x64 + pr21;
+    let x87 = x6 * x86;
+    let x88 = x9 * x84;
+    let x89 = x11 * x85;
     let pr24 = x4 * x5;
-    let x96 = x92 * pr24;
-    let x97 = x8 * x90;
-    let x98 = x7 * x91;
-    let x99 = x5 * x92;
-    let x100 = x7 * x90;
-    let x101 = x100 - x8 * x91;
-    let x102 = u7 * x90;
-    let x103 = ie11 * x90 + ie31 * x92;
-    let x104 = ie31 * x90 + ie33 * x92;
-    let x105 = x91 * x104;
-    let pr67 = ie22 * x91;
-    let x106 = x92 * pr67;
-    let x107 = x92 * x103;
-    let x108 = x90 * x104;
-    let x109 = x90 * pr67;
-    let x110 = x91 * x103;
-    let x111 = ie11 * x10;
+    let x90 = x86 * pr24;
+    let x91 = x8 * x84;
+    let x92 = x7 * x85;
+    let x93 = x5 * x86;
+    let x94 = x7 * x84;
+    let x95 = x94 - x8 * x85;
+    let x96 = u7 * x84;
+    let x97 = ie11 * x84 + ie31 * x86;
+    let x98 = ie31 * x84 + ie33 * x86;
+    let x99 = x85 * x98;
+    let pr67 = ie22 * x85;
+    let x100 = x86 * pr67;
+    let x101 = x86 * x97;
+    let x102 = x84 * x98;
+    let x103 = x84 * pr67;
+    let x104 = x85 * x97;
+    let x105 = ie11 * x10;
     let pr29 = x3 * x5;
-    let x112 = ie31 * pr29;
-    let x113 = x111 + x112;
-    let x114 = ie31 * x10;
-    let x115 = ie33 * pr29;
-    let x116 = ie11 * pr25;
-    let x117 = ie31 * x6;
-    let x118 = ie31 * pr25;
-    let x119 = u8 + x87 - x88 + x89;
-    let x120 = x11 * x119;
-    let x121 = x7 * x119;
-    let x122 = x100 - x8 * x119;
-    let pr68 = if22 * x119;
-    let x123 = x92 * pr68;
-    let x124 = x90 * pr68;
-    let x125 = if22 * x12;
+    let x106 = ie31 * pr29;
+    let x107 = x105 + x106;
+    let x108 = ie31 * x10;
+    let x109 = ie33 * pr29;
+    let x110 = ie11 * pr25;
+    let x111 = ie31 * x6;
+    let x112 = ie31 * pr25;
+    let x113 = u8 + pr49 - x82 + x83;
+    let x114 = x11 * x113;
+    let x115 = x7 * x113;
+    let x116 = x94 - x8 * x113;
+    let pr68 = if22 * x113;
+    let x117 = x86 * pr68;
+    let x118 = x84 * pr68;
+    let x119 = if22 * x12;
     let pr18 = x5 * x8;
-    let x126 = -(if22 * pr18);
-    let x127 = if22 * x7;
-    let x128 = u9 + x41 * pr10 + u4 * x40;
-    let pr72 = x3 * x41;
-    let x129 = ig11 * pr72;
-    let x130 = ig11 * x40;
-    let x131 = ig31 * x40;
-    let x132 = rr - x5 * d5 + x6 * d4_lateral;
-    let x133 = mc + md + me + mf + mg;
-    let pr4 = x8 * x51;
-    let x134 = x51 * pr8 - pr4 * pr17;
-    let x135 = x17 + x46 + x4 * (rr + x18 - x52);
-    let pr26 = x7 * x51;
-    let x136 = d1 + pr26;
-    let x137 = x6 * x50 + x5 * x136;
-    let x138 = rr + x18 - x19;
-    let x139 = x4 * x138;
-    let x140 = x17 + x139;
-    let pr13 = x24 * x40;
-    let x141 = x3 * x25 + x4 * pr13;
-    let pr91 = d4_lean * x40;
-    let x142 = pr91;
-    let x143 = l6 * x141;
-    let x144 = x4 * (rr - x62 - x142) - x143;
-    let pr5 = x24 * x41;
-    let x145 = l5 * x40 - l6 * pr5 - d4_lean * x41;
+    let x120 = -(if22 * pr18);
+    let x121 = if22 * x7;
+    let x122 = u9 + x39 * pr10 + u4 * x38;
+    let pr72 = x3 * x39;
+    let x123 = ig11 * pr72;
+    let x124 = ig11 * x38;
+    let x125 = ig31 * x38;
+    let x126 = rr - x5 * d5 + x6 * d4_lateral;
+    let x127 = mc + md + me + mf + mg;
+    let pr4 = x8 * x48;
+    let x128 = x48 * pr8 - pr4 * pr17;
+    let x129 = x16 + x43 + x4 * (rr + x17 - x49);
+    let pr26 = x7 * x48;
+    let x130 = d1 + pr26;
+    let x131 = x6 * x47 + x5 * x130;
+    let x132 = rr + x17 - x18;
+    let x133 = x4 * x132;
+    let x134 = x16 + x133;
+    let pr13 = x22 * x38;
+    let x135 = x3 * x23 + x4 * pr13;
+    let pr91 = d4_lean * x38;
+    let x136 = l6 * x135;
+    let x137 = x4 * (rr - x59 - pr91) - x136;
+    let pr5 = x22 * x39;
+    let x138 = l5 * x38 - l6 * pr5 - d4_lean * x39;
     let pr7 = x0 * x4;
     let pr28 = rr * md;
-    let x146 = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7) + me * (x0 * x135 + x1 * x137)
-        + mf * (x0 * x140 + x1 * x60) + mg * (x0 * x144 + x1 * x145));
-    let x147 = x6 * x136;
-    let x148 = rr - x52 + x147;
-    let x149 = x4 * pr4 - x3 * x148;
-    let x150 = rr - x19 + x57;
-    let x151 = x4 * pr6 - x3 * x150;
-    let x152 = rr - x62 - x142 - l6 * pr13;
-    let pr12 = l6 * x25;
-    let x153 = x4 * pr12 + x3 * x152;
-    let pr39 = mc * x39;
-    let x154 = pr39 + pr28;
-    let pr63 = me * x149;
-    let pr64 = mf * x151;
-    let pr92 = mg * x153;
-    let x155 = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x154;
-    let x156 = x52 - x147;
-    let x157 = d4_lean + pr31;
-    let x158 = x64 + x22 * x157;
-    let x159 = x63 - x23 * x157;
-    let x160 = x5 * x158 - x6 * x159;
-    let x161 = x6 * x158 + x5 * x159;
+    let x139 = -(pr7 * pr28 + mc * (x1 * x33 + x37 * pr7) + me * (x0 * x129 + x1 * x131)
+        + mf * (x0 * x134 + x1 * x57) + mg * (x0 * x137 + x1 * x138));
+    let x140 = x6 * x130;
+    let x141 = rr - x49 + x140;
+    let x142 = x4 * pr4 - x3 * x141;
+    let x143 = rr - x18 + x54;
+    let x144 = x4 * pr6 - x3 * x143;
+    let x145 = rr - x59 - pr91 - l6 * pr13;
+    let pr12 = l6 * x23;
+    let x146 = x4 * pr12 + x3 * x145;
+    let pr39 = mc * x37;
+    let x147 = pr39 + pr28;
+    let pr63 = me * x142;
+    let pr64 = mf * x144;
+    let pr92 = mg * x146;
+    let x148 = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x147;
+    let x149 = x49 - x140;
+    let x150 = d4_lean + pr31;
+    let x151 = x61 + x20 * x150;
+    let x152 = x60 - x21 * x150;
+    let x153 = x5 * x151 - x6 * x152;
+    let x154 = x6 * x151 + x5 * x152;
     let pr11 = x1 * x4;
-    let x162 = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
-        + me * (x0 * x156 - x137 * pr11) + mg * (x0 * x160 - x161 * pr11);
+    let x155 = mc * (x0 * x36 - x33 * pr11) + mf * (x0 * x55 - x57 * pr11)
+        + me * (x0 * x149 - x131 * pr11) + mg * (x0 * x153 - x154 * pr11);
     let pr23 = d3 * mf;
-    let x163 = -(me * (x0 * x5 * pr4 + x1 * x134) + (x0 * pr18 + x1 * x11) * pr23);
-    let pr41 = x3 * x24;
-    let pr9 = x25 * x40;
-    let x164 = pr41 - x4 * pr9;
-    let pr2 = x25 * x41;
+    let x156 = -(me * (x0 * x5 * pr4 + x1 * x128) + (x0 * pr18 + x1 * x11) * pr23);
+    let pr41 = x3 * x22;
+    let pr9 = x23 * x38;
+    let x157 = pr41 - x4 * pr9;
+    let pr2 = x23 * x39;
     let pr20 = l6 * mg;
-    let x165 = (x1 * x164 + x0 * pr2) * pr20;
-    let x166 = -(pr11 * pr28 - mc * (x0 * x35 - x39 * pr11)
-        - me * (x0 * x137 - x1 * x135) - mf * (x0 * x60 - x1 * x140)
-        - mg * (x0 * x145 - x1 * x144));
+    let x158 = (x1 * x157 + x0 * pr2) * pr20;
+    let x159 = -(pr11 * pr28 - mc * (x0 * x33 - x37 * pr11)
+        - me * (x0 * x131 - x1 * x129) - mf * (x0 * x57 - x1 * x134)
+        - mg * (x0 * x138 - x1 * x137));
     let pr69 = x0 * x3;
-    let x167 = x154 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
-    let x168 = mc * (x1 * x38 + x35 * pr7) + mf * (x1 * x58 + x60 * pr7)
-        + me * (x1 * x156 + x137 * pr7) + mg * (x1 * x160 + x161 * pr7);
+    let x160 = x147 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
+    let x161 = mc * (x1 * x36 + x33 * pr7) + mf * (x1 * x55 + x57 * pr7)
+        + me * (x1 * x149 + x131 * pr7) + mg * (x1 * x153 + x154 * pr7);
     let pr70 = x1 * x5;
-    let x169 = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 - x0 * x134);
-    let x170 = (x1 * pr2 - x0 * x164) * pr20;
-    let x171 = x137.powi(2i32);
-    let x172 = x3 * (x82 - ic33 * x5);
-    let x173 = x83 - ic11 * x6;
-    let x174 = x4 * x25 - x3 * pr13;
-    let x175 = ig31 * x174;
-    let x176 = x129 - x175;
-    let x177 = x4 * x24 + x3 * pr9;
-    let x178 = ig31 * pr72 - ig33 * x174;
-    let x179 = ie22 * x12 + x125;
-    let pr42 = x3 * x35;
+    let x162 = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 - x0 * x128);
+    let x163 = (x1 * pr2 - x0 * x157) * pr20;
+    let x164 = x131.powi(2);
+    let x165 = x3 * (x77 - ic33 * x5);
+    let x166 = x78 - ic11 * x6;
+    let x167 = x4 * x23 - x3 * pr13;
+    let x168 = ig31 * x167;
+    let x169 = x123 - x168;
+    let x170 = x4 * x22 + x3 * pr9;
+    let x171 = ig31 * pr72 - ig33 * x167;
+    let x172 = ie22 * x12 + x119;
+    let pr42 = x3 * x33;
     let pr71 = x3 * x6;
-    let pr44 = x3 * x137;
-    let pr80 = x4 * x137;
-    let pr43 = x3 * x60;
-    let pr79 = x4 * x60;
-    let pr73 = x3 * x145;
-    let pr30 = x4 * x145;
-    let x180 = pr39 * pr42
-        + x5 * (x3 * x173 + if11 * (pr71 + x7 * x10) + x7 * x113 - x8 * x179)
-        + x6 * (x114 + x115 - x172) + me * (x148 * pr44 - pr4 * pr80)
-        + mf * (x150 * pr43 - pr6 * pr79) + mg * (x152 * pr73 + pr12 * pr30) + x40 * x176
-        - ig22 * x177 * pr2 - x178 * pr5;
-    let x181 = ic22 + id22;
-    let pr77 = x4 * x38;
-    let pr93 = ig22 * x24;
-    let x182 = x4 * x181 + x7 * x179 + x8 * (x111 + x112 + if11 * x10)
-        + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x137.powi(2i32) - x135 * x156)
-        + mf * (x4 * x60.powi(2i32) - x58 * x140) + x177 * pr93 - x25 * x178
-        - mg * (x144 * x160 - x161 * pr30);
-    let x183 = ie33 + if11;
-    let pr45 = x5 * x51;
-    let pr47 = x51 * x137;
-    let x184 = x114 + x183 * pr29 + me * (x8 * (x135 * pr45 - pr17 * pr47) + pr8 * pr47)
-        + (x8 * (x5 * x140 - x60 * pr17) + x60 * pr8) * pr23;
-    let x185 = x129 - x175 + (pr9 * pr30 - x145 * pr41 - x144 * pr2) * pr20;
-    let x186 = ig31 * pr5;
-    let x187 = ig33 * pr5;
-    let x188 = ie22 + if22;
-    let x189 = x8 * (x116 + x117 - x60 * pr23 - (ie22 - if11 + if22) * pr25)
-        - me * x137 * pr4 - pr2 * pr93 - x25 * (x131 - x187 - x161 * pr20);
-    let pr83 = x6 * x8.powi(2i32);
-    let x190 = x118 + x6 * x183 + me * (x148 * pr26 + x51.powi(2i32) * pr83)
-        + (d3 * pr83 + x7 * x150) * pr23;
-    let x191 = x130 - x186 + (l6 * x25.powi(2i32) * x40 - x24 * x152) * pr20;
-    let x192 = ie31 * x8 - me * x8 * (x156 * pr45 + x6 * pr47)
-        - mf * (x5 * x58 + x6 * x60) * pr6;
-    let x193 = -(ig31 * x25 - (x160 * pr2 + x161 * pr9) * pr20);
-    let x194 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
-    let x195 = u4.powi(2i32) * x39 + x194 * pr15 - u5.powi(2i32) * x38;
+    let pr44 = x3 * x131;
+    let pr80 = x4 * x131;
+    let pr43 = x3 * x57;
+    let pr79 = x4 * x57;
+    let pr73 = x3 * x138;
+    let pr30 = x4 * x138;
+    let x173 = pr39 * pr42
+        + x5 * (x3 * x166 + if11 * (pr71 + x7 * x10) + x7 * x107 - x8 * x172)
+        + x6 * (x108 + x109 - x165) + me * (x141 * pr44 - pr4 * pr80)
+        + mf * (x143 * pr43 - pr6 * pr79) + mg * (x145 * pr73 + pr12 * pr30) + x38 * x169
+        - ig22 * x170 * pr2 - x171 * pr5;
+    let x174 = ic22 + id22;
+    let pr77 = x4 * x36;
+    let pr93 = ig22 * x22;
+    let x175 = x4 * x174 + x7 * x172 + x8 * (x105 + x106 + if11 * x10)
+        + mc * (x4 * x33.powi(2) - x37 * pr77) + me * (x4 * x131.powi(2) - x129 * x149)
+        + mf * (x4 * x57.powi(2) - x55 * x134) + x170 * pr93 - x23 * x171
+        - mg * (x137 * x153 - x154 * pr30);
+    let x176 = ie33 + if11;
+    let pr45 = x5 * x48;
+    let pr47 = x48 * x131;
+    let x177 = x108 + x176 * pr29 + me * (x8 * (x129 * pr45 - pr17 * pr47) + pr8 * pr47)
+        + (x8 * (x5 * x134 - x57 * pr17) + x57 * pr8) * pr23;
+    let x178 = x123 - x168 + (pr9 * pr30 - x138 * pr41 - x137 * pr2) * pr20;
+    let x179 = ig31 * pr5;
+    let x180 = ig33 * pr5;
+    let x181 = ie22 + if22;
+    let x182 = x8 * (x110 + x111 - x57 * pr23 - (ie22 - if11 + if22) * pr25)
+        - me * x131 * pr4 - pr2 * pr93 - x23 * (x125 - x180 - x154 * pr20);
+    let pr83 = x6 * x8.powi(2);
+    let x183 = x112 + x6 * x176 + me * (x141 * pr26 + x48.powi(2) * pr83)
+        + (d3 * pr83 + x7 * x143) * pr23;
+    let x184 = x124 - x179 + (l6 * x23.powi(2) * x38 - x22 * x145) * pr20;
+    let x185 = ie31 * x8 - me * x8 * (x149 * pr45 + x6 * pr47)
+        - mf * (x5 * x55 + x6 * x57) * pr6;
+    let x186 = -(ig31 * x23 - (x153 * pr2 + x154 * pr9) * pr20);
+    let x187 = u3 * (pr37 - pr77) - 2.0 * (u5 * x36);
+    let x188 = u4.powi(2) * x37 + x187 * pr15 - u5.powi(2) * x36;
     let pr22 = u5 * x4;
     let pr3 = u4 * x3;
-    let x196 = u3
-        * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
-        + u5.powi(2i32) * x35;
-    let x197 = 2.0 * (u4 * u5 * x35) - x194 * pr10;
-    let pr81 = x4 * x195;
-    let x198 = pr81 - x3 * x197;
-    let x199 = u3.powi(2i32) + u4.powi(2i32);
-    let x200 = rr - x19 - x47 + x48 + x57;
-    let x201 = pr34 + u7 * x51;
-    let x202 = u5 * x58;
+    let x189 = u3
+        * (u3 * x33 + 2.0 * (x33 * pr22) - x36 * pr3 + x3 * (u4 * rr + u4 * x37))
+        + u5.powi(2) * x33;
+    let x190 = 2.0 * (u4 * u5 * x33) - x187 * pr10;
+    let pr81 = x4 * x188;
+    let x191 = pr81 - x3 * x190;
+    let x192 = u3.powi(2) + u4.powi(2);
+    let x193 = rr - x18 - x44 + x45 + x54;
+    let x194 = pr34 + u7 * x48;
+    let x195 = u5 * x55;
     let pr56 = u7 * l3;
-    let x203 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x139)
-        - x50 * pr0 + x136 * pr1 + x201 * pr18 - x202;
-    let x204 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x205 = u5.powi(2i32) * x136 + u7.powi(2i32) * pr26;
-    let x206 = u4 * (u4 * x200 + 2.0 * (u7 * pr26)) + x6 * x205 + x203 * pr15
-        - x204 * pr0;
-    let x207 = u7 * x6;
-    let x208 = u4 + x207;
-    let x209 = x7 * pr0;
-    let x210 = x209 - x8 * x208;
-    let x211 = x4 * x210;
-    let x212 = u7 + x69;
-    let x213 = x212 * pr8;
-    let x214 = x211 + x213;
-    let x215 = x50 * pr1;
-    let x216 = x136 * pr0;
-    let x217 = x138 * pr3;
-    let x218 = (x15 + x16) * pr22;
-    let x219 = d3 * x214;
+    let x196 = pr18 * pr56 - u5 * (x44 - x45) + u3 * (x16 + x43 - l4 * pr24 + x133)
+        - x47 * pr0 + x130 * pr1 + x194 * pr18 - x195;
+    let x197 = u5 * x47 - 2.0 * (u7 * pr4);
+    let x198 = u5.powi(2) * x130 + u7.powi(2) * pr26;
+    let x199 = u4 * (u4 * x193 + 2.0 * (u7 * pr26)) + x6 * x198 + x196 * pr15
+        - x197 * pr0;
+    let x200 = u7 * x6;
+    let x201 = u4 + x200;
+    let x202 = x7 * pr0;
+    let x203 = x202 - x8 * x201;
+    let x204 = x4 * x203;
+    let x205 = u7 + pr21;
+    let x206 = x205 * pr8;
+    let x207 = x204 + x206;
+    let x208 = x47 * pr1;
+    let x209 = x130 * pr0;
+    let x210 = x132 * pr3;
+    let x211 = (x14 + x15) * pr22;
+    let x212 = d3 * x207;
     let pr27 = u4 * x4;
     let pr58 = u7 * x11;
-    let x220 = u3
-        * (l3 * x214 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x200 * pr3 - pr4 * pr27 + x4 * (x215 + x216) + x217 + x218 + x219
-            + x51 * pr58) + x5 * x205 + x204 * pr1;
-    let x221 = u5 * x60;
+    let x213 = u3
+        * (l3 * x207 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x15 + x41 + x42 + x56)
+            + x193 * pr3 - pr4 * pr27 + x4 * (x208 + x209) + x210 + x211 + x212
+            + x48 * pr58) + x5 * x198 + x197 * pr1;
+    let x214 = u5 * x57;
     let pr82 = x6 * x8;
-    let x222 = x203 * pr10 + u7.powi(2i32) * pr4
+    let x215 = x196 * pr10 + u7.powi(2) * pr4
         + u4
-            * (pr56 * pr82 + u4 * pr4 - x215 - x216 - u5 * (x44 + x45) - x221
-                + x201 * pr82);
-    let x223 = x4 * x206 + x3 * x222;
-    let x224 = x30 - 2.0 * x31 + x202 - u3 * x140 - x56 * pr1;
-    let x225 = x49 - 2.0 * x55;
-    let pr59 = u7.powi(2i32) * d3;
-    let x226 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x227 = u4 * (2.0 * x54 + u4 * x150) + x6 * x226 - x224 * pr15 - x225 * pr0;
-    let x228 = x56 * pr0;
-    let x229 = x5 * x226 + x225 * pr1
+            * (pr56 * pr82 + u4 * pr4 - x208 - x209 - u5 * (x41 + x42) - x214
+                + x194 * pr82);
+    let x216 = x4 * x199 + x3 * x215;
+    let x217 = x28 - 2.0 * x29 + x195 - u3 * x134 - x53 * pr1;
+    let x218 = x46 - 2.0 * x52;
+    let pr59 = u7.powi(2) * d3;
+    let x219 = x7 * pr59 + u5.powi(2) * x53;
+    let x220 = u4 * (2.0 * x51 + u4 * x143) + x6 * x219 - x217 * pr15 - x218 * pr0;
+    let x221 = x53 * pr0;
+    let x222 = x5 * x219 + x218 * pr1
         - u3
-            * (pr6 * pr27 - x217 - x218 - u3 * x60 - x150 * pr3 - x4 * (x53 + x228)
-                - d3 * (x211 + x213 + pr58));
-    let x230 = u4 + 2.0 * x207;
-    let x231 = u7.powi(2i32) * pr6 - u4 * (x53 + x221 + x228 - x230 * pr6) - x224 * pr10;
-    let x232 = x4 * x227 + x3 * x231;
-    let x233 = u9 * pr9;
-    let x234 = u5 * pr5 - x233;
-    let x235 = x66 * pr0;
-    let x236 = x65 * pr1;
-    let x237 = u5 * pr13;
-    let x238 = u9 * pr2;
-    let pr32 = u5 * x40;
-    let pr33 = u5 * x41;
-    let pr78 = x4 * x41;
+            * (pr6 * pr27 - x210 - x211 - u3 * x57 - x143 * pr3 - x4 * (x50 + x221)
+                - d3 * (x204 + x206 + pr58));
+    let x223 = u4 + 2.0 * x200;
+    let x224 = u7.powi(2) * pr6 - u4 * (x50 + x214 + x221 - x223 * pr6) - x217 * pr10;
+    let x225 = x4 * x220 + x3 * x224;
+    let x226 = u9 * pr9;
+    let x227 = u5 * pr5 - x226;
+    let x228 = x63 * pr0;
+    let x229 = x62 * pr1;
+    let x230 = u5 * pr13;
+    let x231 = u9 * pr2;
+    let pr32 = u5 * x38;
+    let pr33 = u5 * x39;
+    let pr78 = x4 * x39;
     let pr88 = u9 * l6;
-    let x239 = d4_lean * pr32 + l6 * (x237 + x238) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x143 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
-    let x240 = u9.powi(2i32) * pr12
+    let x232 = d4_lean * pr32 + l6 * (x230 + x231) + l5 * pr33
+        - u3 * (pr37 - l5 * pr78 - x136 - x4 * pr91) + x62 * pr0 + x63 * pr1
+        + pr2 * pr88;
+    let x233 = u9.powi(2) * pr12
         - u4
-            * (d4_lean * pr33 - l5 * pr32 + l6 * x234 + x235 - x236
-                - l6 * (x233 + u4 * x25)) + x239 * pr10;
+            * (d4_lean * pr33 - l5 * pr32 + l6 * x227 + x228 - x229
+                - l6 * (x226 + u4 * x23)) + x232 * pr10;
     let pr89 = u9 * pr12;
-    let x241 = 2.0 * (x22 * pr89) - u5 * x66;
-    let x242 = 2.0 * (x23 * pr89) + u5 * x65;
+    let x234 = 2.0 * (x20 * pr89) - u5 * x63;
+    let x235 = 2.0 * (x21 * pr89) + u5 * x62;
     let pr38 = rr * pr3;
-    let pr90 = u9.powi(2i32) * l6;
-    let x243 = u3
-        * (pr38 + pr12 * pr27 - d4_lean * (x40 * pr3 + x41 * pr22)
-            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u9 * pr41 + x4 * x234 - u4 * x174)
-            + u3 * x145 + x152 * pr3 - x4 * (x235 - x236) - x164 * pr88) + x241 * pr0
-        + x242 * pr1 - pr5 * pr90;
-    let x244 = u4 * (2.0 * (u9 * pr31) - u4 * x152) + x239 * pr15 - x241 * pr1
-        + x242 * pr0 + pr13 * pr90;
-    let x245 = x4 * x244 + x3 * x240;
-    let x246 = x4 * x73;
-    let x247 = u4 + x6 * x71 - x5 * x70;
-    let x248 = u5 * x3;
-    let x249 = x3 * x72 - x246 + x248;
-    let x250 = x247 * pr17;
-    let x251 = 2.0 * u5 + x67;
-    let x252 = x74 - u3 * (x5 * x249 - x250) - x251 * pr21;
-    let x253 = x247 * pr24;
-    let x254 = x75 - u3 * (x253 + x6 * x249) + x251 * pr14;
-    let x255 = ic11 * x252;
-    let x256 = ic31 * x254;
-    let x257 = u4 * x73 - x247 * pr10;
-    let x258 = x3 * x84 - x246 + x248;
-    let x259 = 2.0 * u5 + u6 + x67;
-    let x260 = id11 * (x74 - x259 * pr21 + u3 * (x250 - x5 * x258) + x71 * x84);
-    let x261 = x212 * pr74;
-    let x262 = x3 * x210;
-    let x263 = x5 * x101;
-    let x264 = x93 + x263;
-    let x265 = u5 * (2.0 * u7 + x68);
+    let pr90 = u9.powi(2) * l6;
+    let x236 = u3
+        * (pr38 + pr12 * pr27 - d4_lean * (x38 * pr3 + x39 * pr22)
+            - l5 * (x39 * pr3 - x38 * pr22) - l6 * (u9 * pr41 + x4 * x227 - u4 * x167)
+            + u3 * x138 + x145 * pr3 - x4 * (x228 - x229) - x157 * pr88) + x234 * pr0
+        + x235 * pr1 - pr5 * pr90;
+    let x237 = u4 * (2.0 * (u9 * pr31) - u4 * x145) + x232 * pr15 - x234 * pr1
+        + x235 * pr0 + pr13 * pr90;
+    let x238 = x4 * x237 + x3 * x233;
+    let x239 = x4 * x68;
+    let x240 = u4 + x6 * x66 - x5 * x65;
+    let x241 = u5 * x3;
+    let x242 = x3 * x67 - x239 + x241;
+    let x243 = x240 * pr17;
+    let x244 = 2.0 * u5 + pr15;
+    let x245 = x69 - u3 * (x5 * x242 - x243) - x244 * pr21;
+    let x246 = x240 * pr24;
+    let x247 = x70 - u3 * (x246 + x6 * x242) + x244 * pr14;
+    let x248 = ic11 * x245;
+    let x249 = ic31 * x247;
+    let x250 = u4 * x68 - x240 * pr10;
+    let x251 = x3 * x79 - x239 + x241;
+    let x252 = 2.0 * u5 + u6 + pr15;
+    let x253 = id11 * (x69 - x252 * pr21 + u3 * (x243 - x5 * x251) + x66 * x79);
+    let x254 = x205 * pr74;
+    let x255 = x3 * x203;
+    let x256 = x5 * x95;
+    let x257 = x87 + x256;
+    let x258 = u5 * (2.0 * u7 + x64);
     let pr48 = u3 * x5;
-    let x266 = x265 - (x94 + x95 - x96) * pr48 - (x97 + x98) * pr21;
-    let x267 = pr57;
-    let x268 = x99 - x6 * x101 + x267;
+    let x259 = x258 - (x88 + x89 - x90) * pr48 - (x91 + x92) * pr21;
+    let x260 = x93 - x6 * x95 + pr57;
     let pr52 = u4 * x8;
-    let x269 = u7 * x91 - x7 * x266 - u3 * (x261 - x262 + x9 * x264) + x268 * pr52;
-    let x270 = u5 * x101
-        + u3 * ((u4 + x93 + x263) * pr24 + x6 * (x94 + x95 - x96 + x248))
-        - (u5 + x97 + x98) * pr14;
-    let x271 = ie31 * x270;
-    let x272 = ie11 * x269;
-    let x273 = x8 * pr0;
-    let x274 = x7 * x208 + x273;
-    let x275 = x3 * x274;
-    let x276 = x212 * pr75;
-    let x277 = x275 - x276;
+    let x261 = u7 * x85 - x7 * x259 - u3 * (x254 - x255 + x9 * x257) + x260 * pr52;
+    let x262 = u5 * x95 + u3 * ((u4 + x87 + x256) * pr24 + x6 * (x88 + x89 - x90 + x241))
+        - (u5 + x91 + x92) * pr14;
+    let x263 = ie31 * x262;
+    let x264 = ie11 * x261;
+    let x265 = x8 * pr0;
+    let x266 = x7 * x201 + x265;
+    let x267 = x3 * x266;
+    let x268 = x205 * pr75;
+    let x269 = x267 - x268;
     let pr51 = u4 * x7;
-    let x278 = ie22 * (x102 + u3 * (x275 - x276 + x11 * x264) - x268 * pr51 - x8 * x266);
-    let x279 = ie33 * x270;
-    let x280 = ie31 * x269;
-    let x281 = x5 * x122;
-    let x282 = x93 + x281;
-    let x283 = x265 - (x94 - x96 + x120) * pr48 - (x97 + x121) * pr21;
-    let x284 = x99 + x267 - x6 * x122;
-    let x285 = if11
-        * (u7 * x119 - x7 * x283 - u3 * (x261 - x262 + x9 * x282) + x284 * pr52
-            - x92 * x119);
-    let x286 = x102 + u3 * (x275 - x276 + x11 * x282) - x284 * pr51 - x8 * x283;
-    let x287 = if11
-        * (u5 * x122 + u3 * ((u4 + x93 + x281) * pr24 + x6 * (x94 - x96 + x120 + x248))
-            - (u5 + x97 + x121) * pr14 + x90 * x119);
-    let pr53 = u5 * x24;
-    let x288 = pr53 + u3 * x177 - u4 * pr2;
-    let pr54 = u5 * x25;
-    let x289 = pr54 + u3 * x174 + u4 * pr5;
-    let x290 = x128 * pr78 - x164 * x288 - x141 * x289;
-    let x291 = x40 * x128 + x289 * pr5 - x288 * pr2;
-    let x292 = x41 * x128 + x288 * pr9 - x289 * pr13;
-    let x293 = x24 * x288 + x25 * x289;
-    let x294 = x25 * x288 - x24 * x289;
-    let x295 = x23 * x128 + x22 * x294;
-    let x296 = x22 * x128 - x23 * x294;
-    let x297 = u9 + x23 * x295 + x22 * x296;
+    let x270 = ie22 * (x96 + u3 * (x267 - x268 + x11 * x257) - x260 * pr51 - x8 * x259);
+    let x271 = ie33 * x262;
+    let x272 = ie31 * x261;
+    let x273 = x5 * x116;
+    let x274 = x87 + x273;
+    let x275 = x258 - (x88 - x90 + x114) * pr48 - (x91 + x115) * pr21;
+    let x276 = x93 + pr57 - x6 * x116;
+    let x277 = if11
+        * (u7 * x113 - x7 * x275 - u3 * (x254 - x255 + x9 * x274) + x276 * pr52
+            - x86 * x113);
+    let x278 = x96 + u3 * (x267 - x268 + x11 * x274) - x276 * pr51 - x8 * x275;
+    let x279 = if11
+        * (u5 * x116 + u3 * ((u4 + x87 + x273) * pr24 + x6 * (x88 - x90 + x114 + x241))
+            - (u5 + x91 + x115) * pr14 + x84 * x113);
+    let pr53 = u5 * x22;
+    let x280 = pr53 + u3 * x170 - u4 * pr2;
+    let pr54 = u5 * x23;
+    let x281 = pr54 + u3 * x167 + u4 * pr5;
+    let x282 = x122 * pr78 - x157 * x280 - x135 * x281;
+    let x283 = x38 * x122 + x281 * pr5 - x280 * pr2;
+    let x284 = x39 * x122 + x280 * pr9 - x281 * pr13;
+    let x285 = x22 * x280 + x23 * x281;
+    let x286 = x23 * x280 - x22 * x281;
+    let x287 = x21 * x122 + x20 * x286;
+    let x288 = x20 * x122 - x21 * x286;
+    let x289 = u9 + x21 * x287 + x20 * x288;
     let pr76 = x4 * u9;
-    let x298 = u4 * (x237 + x238 + x25 * x292 + x293 * pr13) + u9 * x288 - x297 * pr53
-        - u3 * (x24 * pr76 - x3 * x234 + u4 * x141 + x290 * pr5 + x141 * x291);
-    let x299 = u3 * (x4 * (u4 * x41 + x41 * x291) + x3 * pr32 - x40 * x290)
-        - u4 * (pr33 + x41 * x293) - u5 * (x22 * x295 - x23 * x296);
-    let x300 = ig31 * x128 - ig33 * x289;
-    let x301 = ig31 * x298;
-    let x302 = ig11 * x299;
-    let x303 = x288 * x300;
-    let pr94 = ig22 * x288;
-    let x304 = x289 * pr94;
-    let x305 = x301 - x302 + x303 + x304;
-    let x306 = ig11 * x128 - ig31 * x289;
-    let x307 = ig22
-        * (u4 * (u5 * pr9 - u9 * pr5 + x293 * pr9 - x24 * x292) + u9 * x289 - x297 * pr54
+    let x290 = u4 * (x230 + x231 + x23 * x284 + x285 * pr13) + u9 * x280 - x289 * pr53
+        - u3 * (x22 * pr76 - x3 * x227 + u4 * x135 + x282 * pr5 + x135 * x283);
+    let x291 = u3 * (x4 * (u4 * x39 + x39 * x283) + x3 * pr32 - x38 * x282)
+        - u4 * (pr33 + x39 * x285) - u5 * (x20 * x287 - x21 * x288);
+    let x292 = ig31 * x122 - ig33 * x281;
+    let x293 = ig31 * x290;
+    let x294 = ig11 * x291;
+    let x295 = x280 * x292;
+    let pr94 = ig22 * x280;
+    let x296 = x281 * pr94;
+    let x297 = x293 - x294 + x295 + x296;
+    let x298 = ig11 * x122 - ig31 * x281;
+    let x299 = ig22
+        * (u4 * (u5 * pr9 - u9 * pr5 + x285 * pr9 - x22 * x284) + u9 * x281 - x289 * pr54
             - u3
-                * (x25 * pr76 - u4 * x164 - x3 * (u5 * pr2 + u9 * pr13) - x164 * x291
-                    + x290 * pr2)) - x128 * x300 - x289 * x306;
-    let x308 = ig33 * x298 - ig31 * x299 + x128 * pr94 - x288 * x306;
-    let x309 = x72 * x76 + x70 * pr65 + x70 * pr66 - x109 + x110 - x124 - ic31 * x252
-        - ic33 * x254 - id11 * (x75 - u3 * (x253 + x6 * x258) + x259 * pr14 + x70 * x84)
-        + x279 + x280 + x287;
-    let x310 = id22 * x257;
-    let x311 = x105 - x106 - x123 - x271 - x272 - x285;
-    let pr40 = if22 * x286;
-    let x312 = x107 - x108 + x278 + pr40;
-    let x313 = x4 * ir0 - x7 * x12 * ir0;
-    let x314 = x16 + x5 * x32;
-    let x315 = rr - x19 + x33;
-    let x316 = 2.0 * u7 + x69;
-    let pr55 = u5.powi(2i32) * x6;
+                * (x23 * pr76 - u4 * x157 - x3 * (u5 * pr2 + u9 * pr13) - x157 * x283
+                    + x282 * pr2)) - x122 * x292 - x281 * x298;
+    let x300 = ig33 * x290 - ig31 * x291 + x122 * pr94 - x280 * x298;
+    let x301 = x67 * x71 + x65 * pr65 + x65 * pr66 - x103 + x104 - x118 - ic31 * x245
+        - ic33 * x247 - id11 * (x70 - u3 * (x246 + x6 * x251) + x252 * pr14 + x65 * x79)
+        + x271 + x272 + x279;
+    let x302 = id22 * x250;
+    let x303 = x99 - x100 - x117 - x263 - x264 - x277;
+    let pr40 = if22 * x278;
+    let x304 = x101 - x102 + x270 + pr40;
+    let x305 = x4 * ir0 - x7 * x12 * ir0;
+    let x306 = x15 + x5 * x30;
+    let x307 = rr - x18 + x31;
+    let x308 = 2.0 * u7 + pr21;
+    let pr55 = u5.powi(2) * x6;
     let pr35 = u7 * x12;
-    let x317 = pr16 * pr55 + u4 * (x4 * (2.0 * x273 + x7 * x230) + x316 * pr16)
+    let x309 = pr16 * pr55 + u4 * (x4 * (2.0 * x265 + x7 * x223) + x308 * pr16)
         - u7 * (2.0 * (pr0 * pr8) - pr35);
-    let x318 = x4 * x274 + x212 * pr16;
-    let pr46 = x12.powi(2i32) * x277;
-    let x319 = x277 * ir0 + pr46 * ir0.powi(3i32);
-    let x320 = rf * (x7 * pr35 * ir0 + x8 * x319);
-    let x321 = x55 - x320;
-    let x322 = x8 * pr35 * ir0;
-    let x323 = x7 * x319;
-    let x324 = x32 * pr0;
-    m[0usize] = x133;
-    m[1usize] = 0.0;
-    m[2usize] = x146;
-    m[3usize] = x155;
-    m[4usize] = x162;
-    m[5usize] = 0.0;
-    m[6usize] = x163;
-    m[7usize] = 0.0;
-    m[8usize] = x165;
-    m[9usize] = 0.0;
-    m[10usize] = x133;
-    m[11usize] = x166;
-    m[12usize] = x167;
-    m[13usize] = x168;
-    m[14usize] = 0.0;
-    m[15usize] = x169;
-    m[16usize] = 0.0;
-    m[17usize] = x170;
-    m[18usize] = x146;
-    m[19usize] = x166;
-    m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
+    let x310 = x4 * x266 + x205 * pr16;
+    let pr46 = x12.powi(2) * x269;
+    let x311 = x269 * ir0 + pr46 * ir0.powi(3);
+    let x312 = rf * (x7 * pr35 * ir0 + x8 * x311);
+    let x313 = x52 - x312;
+    let x314 = x8 * pr35 * ir0;
+    let x315 = x7 * x311;
+    let x316 = x30 * pr0;
+    *m = [0.0; 81];
+    // M[0][0]
+    m[0] = x127;
+    // M[0][2]
+    m[2] = x139;
+    // M[0][3]
+    m[3] = x148;
+    // M[0][4]
+    m[4] = x155;
+    // M[0][6]
+    m[6] = x156;
+    // M[0][8]
+    m[8] = x158;
+    // M[1][1]
+    m[10] = x127;
+    // M[1][2]
+    m[11] = x159;
+    // M[1][3]
+    m[12] = x160;
+    // M[1][4]
+    m[13] = x161;
+    // M[1][6]
+    m[15] = x162;
+    // M[1][8]
+    m[17] = x163;
+    // M[2][0]
+    m[18] = x139;
+    // M[2][1]
+    m[19] = x159;
+    // M[2][2]
+    m[20] = x10 * x107 + ie22 * x12.powi(2) + if11 * x10.powi(2) + if22 * x12.powi(2)
         + x3
-            * (x5 * (x114 + x115 + if11 * pr29 - x172) - x173 * pr71 + id11 * x3
-                + x41 * x176) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x135.powi(2i32) + x171)
-        + mf * (x61 + x140.powi(2i32)) + mg * (x144.powi(2i32) + x145.powi(2i32))
-        + ig22 * x177.powi(2i32) - x174 * x178;
-    m[21usize] = x180;
-    m[22usize] = x182;
-    m[23usize] = x86;
-    m[24usize] = x184;
-    m[25usize] = x125;
-    m[26usize] = x185;
-    m[27usize] = x155;
-    m[28usize] = x167;
-    m[29usize] = x180;
-    let pr95 = x25.powi(2i32) * x41.powi(2i32);
-    m[30usize] = id11 + mc * x39.powi(2i32) + x43
+            * (x5 * (x108 + x109 + if11 * pr29 - x165) - x166 * pr71 + id11 * x3
+                + x39 * x169) + x4.powi(2) * (ic22 + id22 + pr61)
+        + mc * (x40 + x4.powi(2) * x37.powi(2)) + me * (x129.powi(2) + x164)
+        + mf * (x58 + x134.powi(2)) + mg * (x137.powi(2) + x138.powi(2))
+        + ig22 * x170.powi(2) - x167 * x171;
+    // M[2][3]
+    m[21] = x173;
+    // M[2][4]
+    m[22] = x175;
+    // M[2][5]
+    m[23] = x81;
+    // M[2][6]
+    m[24] = x177;
+    // M[2][7]
+    m[25] = x119;
+    // M[2][8]
+    m[26] = x178;
+    // M[3][0]
+    m[27] = x148;
+    // M[3][1]
+    m[28] = x160;
+    // M[3][2]
+    m[29] = x173;
+    let pr95 = x23.powi(2) * x39.powi(2);
+    // M[3][3]
+    m[30] = id11 + mc * x37.powi(2) + pr61
         + x5
-            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x188)
-                + x7 * (x116 + x117))
-        + x6 * (x83 + ic33 * x6 + x118 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x148.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x150.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x152.powi(2i32)) + x40 * (x130 - x186)
-        + ig22 * pr95 - (x131 - x187) * pr5;
-    m[31usize] = x189;
-    m[32usize] = 0.0;
-    m[33usize] = x190;
-    m[34usize] = x126;
-    m[35usize] = x191;
-    m[36usize] = x162;
-    m[37usize] = x168;
-    m[38usize] = x182;
-    m[39usize] = x189;
-    m[40usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
-        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x188
-        + x8.powi(2i32) * (ie11 + if11) + me * (x171 + x156.powi(2i32))
-        + mg * (x160.powi(2i32) + x161.powi(2i32));
-    m[41usize] = id22;
-    m[42usize] = x192;
-    m[43usize] = x127;
-    m[44usize] = x193;
-    m[45usize] = 0.0;
-    m[46usize] = 0.0;
-    m[47usize] = x86;
-    m[48usize] = 0.0;
-    m[49usize] = id22;
-    m[50usize] = id22;
-    m[51usize] = 0.0;
-    m[52usize] = 0.0;
-    m[53usize] = 0.0;
-    m[54usize] = x163;
-    m[55usize] = x169;
-    m[56usize] = x184;
-    m[57usize] = x190;
-    m[58usize] = x192;
-    m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = x125;
-    m[66usize] = x126;
-    m[67usize] = x127;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = if22;
-    m[71usize] = 0.0;
-    m[72usize] = x165;
-    m[73usize] = x170;
-    m[74usize] = x185;
-    m[75usize] = x191;
-    m[76usize] = x193;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = 0.0;
-    m[80usize] = ig11
-        + l6.powi(2i32) * mg * (x24.powi(2i32) + pr95 + x25.powi(2i32) * x40.powi(2i32));
+            * (ic11 * x5 + x77 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x181)
+                + x7 * (x110 + x111))
+        + x6 * (x78 + ic33 * x6 + x112 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x48.powi(2) + x141.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x143.powi(2))
+        + mg * (l6.powi(2) * x23.powi(2) + x145.powi(2)) + x38 * (x124 - x179)
+        + ig22 * pr95 - (x125 - x180) * pr5;
+    // M[3][4]
+    m[31] = x182;
+    // M[3][6]
+    m[33] = x183;
+    // M[3][7]
+    m[34] = x120;
+    // M[3][8]
+    m[35] = x184;
+    // M[4][0]
+    m[36] = x155;
+    // M[4][1]
+    m[37] = x161;
+    // M[4][2]
+    m[38] = x175;
+    // M[4][3]
+    m[39] = x182;
+    // M[4][4]
+    m[40] = ic22 + id22 + mc * (x40 + x36.powi(2)) + mf * (x55.powi(2) + x58)
+        + ig22 * x22.powi(2) + ig33 * x23.powi(2) + x7.powi(2) * x181
+        + x8.powi(2) * (ie11 + if11) + me * (x164 + x149.powi(2))
+        + mg * (x153.powi(2) + x154.powi(2));
+    // M[4][5]
+    m[41] = id22;
+    // M[4][6]
+    m[42] = x185;
+    // M[4][7]
+    m[43] = x121;
+    // M[4][8]
+    m[44] = x186;
+    // M[5][2]
+    m[47] = x81;
+    // M[5][4]
+    m[49] = id22;
+    // M[5][5]
+    m[50] = id22;
+    // M[6][0]
+    m[54] = x156;
+    // M[6][1]
+    m[55] = x162;
+    // M[6][2]
+    m[56] = x177;
+    // M[6][3]
+    m[57] = x183;
+    // M[6][4]
+    m[58] = x185;
+    // M[6][6]
+    m[60] = ie33 + if11 + me * x48.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[65] = x119;
+    // M[7][3]
+    m[66] = x120;
+    // M[7][4]
+    m[67] = x121;
+    // M[7][7]
+    m[70] = if22;
+    // M[8][0]
+    m[72] = x158;
+    // M[8][1]
+    m[73] = x163;
+    // M[8][2]
+    m[74] = x178;
+    // M[8][3]
+    m[75] = x184;
+    // M[8][4]
+    m[76] = x186;
+    // M[8][8]
+    m[80] = ig11 + l6.powi(2) * mg * (x22.powi(2) + pr95 + x23.powi(2) * x38.powi(2));
     let pr50 = u3 * pr38;
-    let pr60 = rr * x199;
-    f[0usize] = -(mc * (x1 * x198 - x0 * x196) - md * (2.0 * (x0 * pr50) - pr11 * pr60)
-        + me * (x1 * x223 - x0 * x220) + mf * (x1 * x232 - x0 * x229)
-        - mg * (x0 * x243 + x1 * x245));
-    f[1usize] = fcl + md * (2.0 * (x1 * pr50) + pr7 * pr60)
-        - mg * (x0 * x245 - x1 * x243) + mc * (x1 * x196 + x0 * x198)
-        + me * (x1 * x220 + x0 * x223) + mf * (x1 * x229 + x0 * x232);
-    f[2usize] = -(x3
-        * (x41 * x305 + 2.0 * (u4 * pr15 * pr61)
-            - x6 * (x78 - x79 - x85 + x255 + x256 + x260) - x5 * x309)
-        + x4 * (x80 + x81 - ic22 * x257 - x310)
-        + mc * (x4 * x39 * x196 + x197 * pr42 - x35 * pr81)
-        + me * (x135 * x220 - x206 * pr80 - x222 * pr44)
-        + mf * (x140 * x229 - x227 * pr79 - x231 * pr43)
-        + mg * (x144 * x243 + x244 * pr30 + x240 * pr73)
-        + x10 * (x105 - x106 - x271 - x272) + x12 * (x107 - x108 + x278) + x12 * pr40
-        + x177 * x307 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x132 * pr11)
-        - x10 * (x123 + x285) - x174 * x308);
-    f[3usize] = t4 + fcl * x132 * pr69
+    let pr60 = rr * x192;
+    f[0] = -(mc * (x1 * x191 - x0 * x189) - md * (2.0 * (x0 * pr50) - pr11 * pr60)
+        + me * (x1 * x216 - x0 * x213) + mf * (x1 * x225 - x0 * x222)
+        - mg * (x0 * x236 + x1 * x238));
+    f[1] = fcl + md * (2.0 * (x1 * pr50) + pr7 * pr60) - mg * (x0 * x238 - x1 * x236)
+        + mc * (x1 * x189 + x0 * x191) + me * (x1 * x213 + x0 * x216)
+        + mf * (x1 * x222 + x0 * x225);
+    f[2] = -(x3
+        * (x39 * x297 + 2.0 * (u4 * pr15 * pr61)
+            - x6 * (x73 - x74 - x80 + x248 + x249 + x253) - x5 * x301)
+        + x4 * (x75 + x76 - ic22 * x250 - x302)
+        + mc * (x4 * x37 * x189 + x190 * pr42 - x33 * pr81)
+        + me * (x129 * x213 - x199 * pr80 - x215 * pr44)
+        + mf * (x134 * x222 - x220 * pr79 - x224 * pr43)
+        + mg * (x137 * x236 + x237 * pr30 + x233 * pr73)
+        + x10 * (x99 - x100 - x263 - x264) + x12 * (x101 - x102 + x270) + x12 * pr40
+        + x170 * x299 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x126 * pr11)
+        - x10 * (x117 + x277) - x167 * x300);
+    f[3] = t4 + fcl * x126 * pr69
         + g
-            * (x4 * x154 + me * (x4 * x148 + x3 * pr4) + mf * (x3 * pr6 + x4 * x150)
-                - mg * (x3 * pr12 - x4 * x152)) + x6 * x309 - x197 * pr39
-        - x3 * (u4.powi(2i32) * pr37 - x199 * pr37) * pr28
-        - me * (x206 * pr4 - x148 * x222) - mf * (x227 * pr6 - x150 * x231)
-        - mg * (x244 * pr12 + x152 * x240) - x40 * x305 + x307 * pr2 + x308 * pr5
-        - x5 * (x78 - x79 - x85 + x255 + x256 + x260 - x8 * x312 + x7 * x311);
-    f[4usize] = -(x80 + x81
+            * (x4 * x147 + me * (x4 * x141 + x3 * pr4) + mf * (x3 * pr6 + x4 * x143)
+                - mg * (x3 * pr12 - x4 * x145)) + x6 * x301 - x190 * pr39
+        - x3 * (u4.powi(2) * pr37 - x192 * pr37) * pr28 - me * (x199 * pr4 - x141 * x215)
+        - mf * (x220 * pr6 - x143 * x224) - mg * (x237 * pr12 + x145 * x233) - x38 * x297
+        + x299 * pr2 + x300 * pr5
+        - x5 * (x73 - x74 - x80 + x248 + x249 + x253 - x8 * x304 + x7 * x303);
+    f[4] = -(x75 + x76
         - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
-        - x181 * x257 - mc * (x38 * x196 + x35 * x195) - me * (x156 * x220 + x137 * x206)
-        - mf * (x58 * x229 + x60 * x227) - mg * (x160 * x243 - x161 * x244) + x24 * x307
-        - x25 * x308 + x8 * x311 + x7 * x312
-        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x161));
-    f[5usize] = t6 + x310;
+        - x174 * x250 - mc * (x36 * x189 + x33 * x188) - me * (x149 * x213 + x131 * x199)
+        - mf * (x55 * x222 + x57 * x220) - mg * (x153 * x236 - x154 * x237) + x22 * x299
+        - x23 * x300 + x8 * x303 + x7 * x304
+        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x154));
+    f[5] = t6 + x302;
     let pr62 = d3 * x12;
-    f[6usize] = t7 - x109 + x110 - x124 + x279 + x280 + x287
-        - mf * (d3 * (x8 * (x5 * x229 + x6 * x227) - x7 * x231) - g * pr62)
-        - me * (x8 * (x220 * pr45 + x6 * x51 * x206) - x222 * pr26 - g * x12 * x51);
-    f[7usize] = -pr40;
-    f[8usize] = t9 - q9 * k9 - u9 * c9 - x301 + x302 - x303 - x304
-        - mg * (l6 * (x244 * pr9 - x243 * pr2 - x24 * x240) + g * l6 * x177);
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    f[6] = t7 - x103 + x104 - x118 + x271 + x272 + x279
+        - mf * (d3 * (x8 * (x5 * x222 + x6 * x220) - x7 * x224) - g * pr62)
+        - me * (x8 * (x213 * pr45 + x6 * x48 * x199) - x215 * pr26 - g * x12 * x48);
+    f[7] = -pr40;
+    f[8] = t9 - q9 * k9 - u9 * c9 - x293 + x294 - x295 - x296
+        - mg * (l6 * (x237 * pr9 - x236 * pr2 - x22 * x233) + g * l6 * x170);
+    *b = [0.0; 45];
     let pr85 = x11 * x12;
-    b[3usize] = x17 + x139
+    // B[0][3]
+    b[3] = x16 + x133
         - rf
-            * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
-        * (x16
+            * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
+        * (x15
             + x5
-                * (d1 + x21
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr84 = x10 * x12;
-    b[6usize] = pr62
+    // B[0][6]
+    b[6] = pr62
         - rf
-            * (pr84 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr84 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr84 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = x0;
-    b[10usize] = x1;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = x2;
-    b[19usize] = x0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = x0;
-    b[28usize] = x1;
-    b[29usize] = -(x17 - x11 * pr36 * ir0 + x139);
-    b[30usize] = 0.0;
-    b[31usize] = x19 + rf * x3 * ir0 - x33;
-    b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x20 + rf * x313));
-    b[34usize] = rf * x11 * ir0;
-    b[35usize] = 0.0;
-    b[36usize] = x2;
-    b[37usize] = x0;
-    b[38usize] = x314;
-    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x315);
-    b[40usize] = x4 * x314;
-    b[41usize] = 0.0;
-    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * pr18 * ir0;
-    b[44usize] = 0.0;
-    let pr87 = x12.powi(2i32) * x277.powi(2i32);
-    let pr86 = x12 * x317;
-    bias[0usize] = d3
-        * (pr8 * pr55 + u4 * (x4 * (2.0 * x209 - x8 * x230) + x316 * pr8)
-            + u7 * (2.0 * (pr0 * pr16) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x217 + (2.0 * x15 + 2.0 * x16) * pr22)
+    // B[1][0]
+    b[9] = x0;
+    // B[1][1]
+    b[10] = x1;
+    // B[1][4]
+    b[13] = rr;
+    // B[1][5]
+    b[14] = rr;
+    // B[2][0]
+    b[18] = x2;
+    // B[2][1]
+    b[19] = x0;
+    // B[3][0]
+    b[27] = x0;
+    // B[3][1]
+    b[28] = x1;
+    // B[3][2]
+    b[29] = -(x16 - x11 * pr36 * ir0 + x133);
+    // B[3][4]
+    b[31] = x18 + rf * x3 * ir0 - x31;
+    // B[3][6]
+    b[33] = -(x5 * (pr6 + rf * x305));
+    // B[3][7]
+    b[34] = rf * x11 * ir0;
+    // B[4][0]
+    b[36] = x2;
+    // B[4][1]
+    b[37] = x0;
+    // B[4][2]
+    b[38] = x306;
+    // B[4][3]
+    b[39] = -(rf * ir0 + x4 * x32 - x3 * x307);
+    // B[4][4]
+    b[40] = x4 * x306;
+    // B[4][6]
+    b[42] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[43] = rf * pr18 * ir0;
+    let pr87 = x12.powi(2) * x269.powi(2);
+    let pr86 = x12 * x309;
+    bias[0] = d3
+        * (pr8 * pr55 + u4 * (x4 * (2.0 * x202 - x8 * x223) + x308 * pr8)
+            + u7 * (2.0 * (pr0 * pr16) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x210 + (2.0 * x14 + 2.0 * x15) * pr22)
         + rf
-            * (x277.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
-                - 5.0 * (pr87 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x277.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x277.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
-                + x12.powi(3i32) * x317 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
-    bias[1usize] = u3 * (x28 - x29);
-    bias[2usize] = -(u3 * (x26 + x27));
-    let pr19 = x12 * x277;
-    bias[3usize] = -(pr25 * pr59
+            * (x269.powi(2) * ir0.powi(3) + 3.0 * (pr87 * ir0.powi(5))
+                - 5.0 * (pr87 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x269.powi(2) * ir0.powi(5))
+                - 2.0 * (x269.powi(2) * ir0) - pr86 * ir0.powi(3)
+                + x12.powi(3) * x309 * ir0.powi(3) + 2.0 * (pr86 * ir0));
+    bias[1] = u3 * (x26 - x27);
+    bias[2] = -(u3 * (x24 + x25));
+    let pr19 = x12 * x269;
+    bias[3] = -(pr25 * pr59
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr19 * ir0.powi(3i32) + x322 - x323)
-                    - x313 * pr1) - u5 * (x3 * pr19 * ir0.powi(3i32) - pr27 * ir0)
-                - u8 * (x11 * pr19 * ir0.powi(3i32) - x318 * ir0)
-                - u3
-                    * (x11 * x277 * ir0 + x11 * pr46 * ir0.powi(3i32)
-                        - x12 * x318 * ir0)) + u5 * (x6 * (x49 - x55) + x324)
-        - x321 * pr1 - u3 * (x28 - x29 - x217 - x218 - x219));
-    bias[4usize] = -(rf
+                * (x5 * (pr3 * ir0 + x4 * pr19 * ir0.powi(3) + x314 - x315) - x305 * pr1)
+                - u5 * (x3 * pr19 * ir0.powi(3) - pr27 * ir0)
+                - u8 * (x11 * pr19 * ir0.powi(3) - x310 * ir0)
+                - u3 * (x11 * x269 * ir0 + x11 * pr46 * ir0.powi(3) - x12 * x310 * ir0))
+        + u5 * (x6 * (x46 - x52) + x316) - x313 * pr1
+        - u3 * (x26 - x27 - x210 - x211 - x212));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
-                + x6 * pr19 * ir0.powi(3i32) - x12 * x214 * ir0 - x9 * x277 * ir0
-                - x9 * pr46 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0)) + x6 * pr19 * ir0.powi(3)
+                - x12 * x207 * ir0 - x9 * x269 * ir0 - x9 * pr46 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x319)
-                    - u8 * (x5 * pr19 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr19 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x202)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x311)
+                    - u8 * (x5 * pr19 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr19 * ir0.powi(3)) + u3 * (x24 + x25 + x29 - x195)
         + x4
-            * (u4 * (x54 + rf * (x322 - x323)) + u4.powi(2i32) * x315 + x321 * pr0
-                - u5 * (x30 - x32 * pr1)) + x318 * pr34
-        - x3 * (u4 * (x324 + x6 * (x49 - x55 + x320)) + u4 * (x53 + x324 - u4 * x34)));
+            * (u4 * (x51 + rf * (x314 - x315)) + u4.powi(2) * x307 + x313 * pr0
+                - u5 * (x28 - x30 * pr1)) + x310 * pr34
+        - x3 * (u4 * (x316 + x6 * (x46 - x52 + x312)) + u4 * (x50 + x316 - u4 * x32)));
 }
 /// The named outputs of `INFO.outputs` at a state. 749 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4_lean = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let lam_ = p[31usize];
-    let mg = p[32usize];
-    let ig11 = p[33usize];
-    let ig22 = p[34usize];
-    let ig33 = p[35usize];
-    let ig31 = p[36usize];
-    let k9 = p[37usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig22 = p[34];
+    let ig33 = p[35];
+    let ig31 = p[36];
+    let k9 = p[37];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2808,8 +2702,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x24 = rr - x21 + x22;
     let x25 = x4 * x16 + x5 * x17;
     let x26 = x4 * x17 - x5 * x16;
-    let x27 = x20.powi(2i32);
-    let x28 = rr.powi(2i32) * md;
+    let x27 = x20.powi(2);
+    let x28 = rr.powi(2) * md;
     let x29 = d2 + l4;
     let x30 = d3 + l3;
     let x31 = x4 * x29;
@@ -2817,7 +2711,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x33 = x5 * x32;
     let x34 = x15 - x33;
     let x35 = d2 * x5 + x4 * x32;
-    let x36 = x35.powi(2i32);
+    let x36 = x35.powi(2);
     let x37 = l5 * x26;
     let x38 = ic31 * x5;
     let x39 = ic31 * x4;
@@ -2843,185 +2737,182 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x55 = x5 * x29 + x4 * x54;
     let x56 = x13 + x3 * (rr + x14 - x15);
     let pr38 = d4_lean * x25;
-    let x57 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x58 = x3 * (rr - x37 - x57) - l6 * (pr27 + x25 * pr32);
+    let x57 = x3 * (rr - x37 - pr38) - l6 * (pr27 + x25 * pr32);
     let pr5 = x18 * x26;
-    let x59 = l5 * x25 - l6 * pr5 - d4_lean * x26;
-    let x60 = x5 * x54;
-    let x61 = rr - x31 + x60;
-    let pr28 = x2 * x61;
-    let x62 = x30 * pr0 - pr28;
-    let x63 = rr - x15 + x33;
+    let x58 = l5 * x25 - l6 * pr5 - d4_lean * x26;
+    let x59 = x5 * x54;
+    let x60 = rr - x31 + x59;
+    let pr28 = x2 * x60;
+    let x61 = x30 * pr0 - pr28;
+    let x62 = rr - x15 + x33;
     let pr20 = d3 * pr0;
-    let pr29 = x2 * x63;
-    let x64 = pr20 - pr29;
+    let pr29 = x2 * x62;
+    let x63 = pr20 - pr29;
     let pr39 = l6 * x18;
-    let x65 = rr - x37 - x57 - x25 * pr39;
+    let x64 = rr - x37 - pr38 - x25 * pr39;
     let pr8 = x3 * x19;
     let pr40 = l6 * pr8;
-    let pr30 = x2 * x65;
-    let x66 = pr40 + pr30;
+    let pr30 = x2 * x64;
+    let x65 = pr40 + pr30;
     let pr21 = mc * x24;
     let pr12 = rr * md;
-    let x67 = pr21 + pr12;
-    let x68 = x31 - x60;
-    let x69 = d4_lean + pr39;
-    let x70 = l5 * x17 + x16 * x69;
-    let x71 = l5 * x16 - x17 * x69;
-    let x72 = x4 * x70 - x5 * x71;
-    let x73 = x5 * x70 + x4 * x71;
+    let x66 = pr21 + pr12;
+    let x67 = x31 - x59;
+    let x68 = d4_lean + pr39;
+    let x69 = l5 * x17 + x16 * x68;
+    let x70 = l5 * x16 - x17 * x68;
+    let x71 = x4 * x69 - x5 * x70;
+    let x72 = x5 * x69 + x4 * x70;
     let pr15 = x2 * x18;
     let pr44 = x25 * pr8;
-    let x74 = pr15 - pr44;
-    let x75 = x55.powi(2i32);
-    let x76 = x2 * (x38 - ic33 * x4);
-    let x77 = x39 - ic11 * x5;
-    let x78 = pr8 - x25 * pr15;
-    let x79 = ig31 * x78;
-    let x80 = x48 - x79;
-    let x81 = pr32 + x25 * pr27;
-    let x82 = ig31 * pr16 - ig33 * x78;
-    let x83 = ie22 * x11 + if22 * x11;
-    let x84 = ie33 + if11;
-    let x85 = ig31 * pr5;
-    let x86 = ig33 * pr5;
-    let x87 = ie22 + if22;
-    let x88 = x2 * (x14 - x15);
+    let x73 = pr15 - pr44;
+    let x74 = x55.powi(2);
+    let x75 = x2 * (x38 - ic33 * x4);
+    let x76 = x39 - ic11 * x5;
+    let x77 = pr8 - x25 * pr15;
+    let x78 = ig31 * x77;
+    let x79 = x48 - x78;
+    let x80 = pr32 + x25 * pr27;
+    let x81 = ig31 * pr16 - ig33 * x77;
+    let x82 = ie22 * x11 + if22 * x11;
+    let x83 = ie33 + if11;
+    let x84 = ig31 * pr5;
+    let x85 = ig33 * pr5;
+    let x86 = ie22 + if22;
+    let x87 = x2 * (x14 - x15);
     let pr19 = u6 * id22;
     let pr13 = u8 * if22;
     let pr11 = x30 * x55;
     let pr10 = x19 * x26;
-    let pr42 = ig22 * x81;
+    let pr42 = ig22 * x80;
     let pr33 = x4 * x30;
     let pr1 = d3 * mf;
     let pr4 = l6 * mg;
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr22 = me * x7;
-    let pr23 = me * x62;
-    let pr24 = mf * x64;
-    let pr41 = mg * x66;
-    let pr31 = x2 * x67;
-    let pr43 = x19.powi(2i32) * x26.powi(2i32);
-    let pr34 = x5 * x7.powi(2i32);
+    let pr23 = me * x61;
+    let pr24 = mf * x63;
+    let pr41 = mg * x65;
+    let pr31 = x2 * x66;
+    let pr43 = x19.powi(2) * x26.powi(2);
+    let pr34 = x5 * x7.powi(2);
     let pr9 = x4 * x7;
     let pr37 = u9 * pr4;
     let pr25 = x0 * pr9;
     let pr26 = x1 * pr9;
-    out[0usize] = 0.5 * (u6.powi(2i32) * id22)
-        + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x30.powi(2i32) + d3.powi(2i32) * mf))
-        + 0.5 * (u8.powi(2i32) * if22)
+    out[0] = 0.5 * (u6.powi(2) * id22)
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x30.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u8.powi(2) * if22)
         + u3
             * (x3 * pr19 + x11 * pr13
                 + 0.5
                     * (u3
-                        * (x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x11.powi(2i32)
+                        * (x9 * x42 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x43 + x44 + if11 * pr6 - x76) - x77 * pr14
-                                    + id11 * x2 + x26 * x80)
-                            + x3.powi(2i32) * (ic22 + id22 + x28)
-                            + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x53.powi(2i32) + x75) + mf * (x36 + x56.powi(2i32))
-                            + mg * (x58.powi(2i32) + x59.powi(2i32))
-                            + ig22 * x81.powi(2i32) - x78 * x82))
+                                * (x4 * (x43 + x44 + if11 * pr6 - x75) - x76 * pr14
+                                    + id11 * x2 + x26 * x79) + x3.powi(2) * (ic22 + id22 + x28)
+                            + mc * (x27 + x3.powi(2) * x24.powi(2))
+                            + me * (x53.powi(2) + x74) + mf * (x36 + x56.powi(2))
+                            + mg * (x57.powi(2) + x58.powi(2)) + ig22 * x80.powi(2)
+                            - x77 * x81))
                 + u4
                     * (x2 * x20 * pr21
-                        + x4 * (x2 * x77 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x83)
-                        + x5 * (x43 + x44 - x76) + me * (x55 * pr28 - pr0 * pr11)
-                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x59 * pr30 + x59 * pr40)
-                        + x25 * x80 - pr10 * pr42 - x82 * pr5)
+                        + x4 * (x2 * x76 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x82)
+                        + x5 * (x43 + x44 - x75) + me * (x55 * pr28 - pr0 * pr11)
+                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x58 * pr30 + x58 * pr40)
+                        + x25 * x79 - pr10 * pr42 - x81 * pr5)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
-                        + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x55.powi(2i32) - x53 * x68)
-                        + mf * (x3 * x35.powi(2i32) - x34 * x56) + x18 * pr42 - x19 * x82
-                        - mg * (x58 * x72 - x3 * x59 * x73))
+                    * (x3 * (ic22 + id22) + x6 * x82 + x7 * (x40 + x41 + if11 * x9)
+                        + mc * (x3 * x20.powi(2) - x3 * x23 * x24)
+                        + me * (x3 * x55.powi(2) - x53 * x67)
+                        + mf * (x3 * x35.powi(2) - x34 * x56) + x18 * pr42 - x19 * x81
+                        - mg * (x57 * x71 - x3 * x58 * x72))
                 + u7
-                    * (x43 + x84 * pr6
+                    * (x43 + x83 * pr6
                         + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
                         + (x7 * (x4 * x56 - x35 * pr17) + x35 * pr7) * pr1)
-                + u9 * (x48 - x79 + (x59 * pr44 - x59 * pr15 - x58 * pr10) * pr4)
+                + u9 * (x48 - x78 + (x58 * pr44 - x58 * pr15 - x57 * pr10) * pr4)
                 - u1
                     * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
                         + me * (x0 * x53 + x1 * x55) + mf * (x0 * x56 + x1 * x35)
-                        + mg * (x0 * x58 + x1 * x59))
+                        + mg * (x0 * x57 + x1 * x58))
                 - u2
                     * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
                         - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
-                        - mg * (x0 * x59 - x1 * x58)))
+                        - mg * (x0 * x58 - x1 * x57)))
         + u5
             * (pr19 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
-                        + me * (x0 * x68 - x55 * pr3) + mg * (x0 * x72 - x73 * pr3))
+                        + me * (x0 * x67 - x55 * pr3) + mg * (x0 * x71 - x72 * pr3))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
-                        + me * (x1 * x68 + x55 * pr2) + mg * (x1 * x72 + x73 * pr2))
+                        + me * (x1 * x67 + x55 * pr2) + mg * (x1 * x71 + x72 * pr2))
                 + u4
                     * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
-                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x73 * pr4))
+                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x85 - x72 * pr4))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
-                            + mf * (x34.powi(2i32) + x36) + ig22 * x18.powi(2i32)
-                            + ig33 * x19.powi(2i32) + x6.powi(2i32) * x87
-                            + x7.powi(2i32) * (ie11 + if11) + me * (x75 + x68.powi(2i32))
-                            + mg * (x72.powi(2i32) + x73.powi(2i32))))
+                        * (ic22 + id22 + mc * (x27 + x23.powi(2))
+                            + mf * (x34.powi(2) + x36) + ig22 * x18.powi(2)
+                            + ig33 * x19.powi(2) + x6.powi(2) * x86
+                            + x7.powi(2) * (ie11 + if11) + me * (x74 + x67.powi(2))
+                            + mg * (x71.powi(2) + x72.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x68 * pr33 + x5 * pr11) * pr22
+                    * (ie31 * x7 - (x67 * pr33 + x5 * pr11) * pr22
                         - x7 * (x4 * x34 + x5 * x35) * pr1)
-                - u9 * (ig31 * x19 - (x72 * pr10 + x19 * x25 * x73) * pr4))
+                - u9 * (ig31 * x19 - (x71 * pr10 + x19 * x25 * x72) * pr4))
         + u4
             * (u1 * (x1 * pr23 + x1 * pr24 - x1 * pr41 - x1 * pr31)
                 + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr23 - x0 * pr24)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x24.powi(2i32) + x28
+                        * (id11 + mc * x24.powi(2) + x28
                             + x4
                                 * (ic11 * x4 + x38
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87)
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x86)
                                     + x6 * (x45 + x46))
                             + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x61.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x63.powi(2i32))
-                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x65.powi(2i32))
-                            + x25 * (x49 - x85) + ig22 * pr43 - (x50 - x86) * pr5))
+                            + me * (x7.powi(2) * x30.powi(2) + x60.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x62.powi(2))
+                            + mg * (l6.powi(2) * x19.powi(2) + x64.powi(2))
+                            + x25 * (x49 - x84) + ig22 * pr43 - (x50 - x85) * pr5))
                 + u7
-                    * (x47 + x5 * x84 + me * (x61 * pr36 + x30.powi(2i32) * pr34)
-                        + (d3 * pr34 + x6 * x63) * pr1)
-                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x65) * pr4)
+                    * (x47 + x5 * x83 + me * (x60 * pr36 + x30.powi(2) * pr34)
+                        + (d3 * pr34 + x6 * x62) * pr1)
+                + u9 * (x49 - x84 + (l6 * x19.powi(2) * x25 - x18 * x64) * pr4)
                 - pr9 * pr13)
         + u1
-            * (0.5 * (u1 * x51) + (x1 * x74 + x0 * pr10) * pr37
+            * (0.5 * (u1 * x51) + (x1 * x73 + x0 * pr10) * pr37
                 - u7 * (me * (x30 * pr25 + x1 * x52) + (pr25 + x1 * x10) * pr1))
         + u2
             * (0.5 * (u2 * x51)
                 + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 - x0 * x52))
-                + (x1 * pr10 - x0 * x74) * pr37)
+                + (x1 * pr10 - x0 * x73) * pr37)
         + 0.5
-            * (u9.powi(2i32)
+            * (u9.powi(2)
                 * (ig11
-                    + l6.powi(2i32) * mg
-                        * (x18.powi(2i32) + pr43 + x19.powi(2i32) * x25.powi(2i32))));
-    out[1usize] = g * x2 * pr12 + 0.5 * (q9.powi(2i32) * k9) + mc * g * (x12 - x2 * x23)
-        + me * g * (x12 - l4 * pr6 - x9 * x30 + x88) + mf * g * (x12 - d3 * x9 + x88)
-        + g * mg * (x12 - l5 * pr16 - x2 * pr38 + l6 * x78);
+                    + l6.powi(2) * mg
+                        * (x18.powi(2) + pr43 + x19.powi(2) * x25.powi(2))));
+    out[1] = g * x2 * pr12 + 0.5 * (q9.powi(2) * k9) + mc * g * (x12 - x2 * x23)
+        + me * g * (x12 - l4 * pr6 - x9 * x30 + x87) + mf * g * (x12 - d3 * x9 + x87)
+        + g * mg * (x12 - l5 * pr16 - x2 * pr38 + l6 * x77);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -3029,23 +2920,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -3057,32 +2948,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 9];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7255 operations.
 #[inline(never)]
@@ -3093,76 +2978,76 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 81usize],
-    du: &mut [f64; 81usize],
-    dr: &mut [f64; 45usize],
+    dq: &mut [f64; 81],
+    du: &mut [f64; 81],
+    dr: &mut [f64; 45],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4_lean = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let lam_ = p[31usize];
-    let mg = p[32usize];
-    let ig11 = p[33usize];
-    let ig22 = p[34usize];
-    let ig33 = p[35usize];
-    let ig31 = p[36usize];
-    let k9 = p[37usize];
-    let c9 = p[38usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig22 = p[34];
+    let ig33 = p[35];
+    let ig31 = p[36];
+    let k9 = p[37];
+    let c9 = p[38];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -3172,2344 +3057,2242 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr46 = x2 * x7;
-    let x8 = pr46;
     let pr19 = x3 * x5;
-    let x9 = x6 * pr19;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr19;
+    let x9 = pr46 + x8;
     let pr211 = x3 * x7;
     let pr25 = x2 * x5;
-    let x11 = pr211 - x6 * pr25;
+    let x10 = pr211 - x6 * pr25;
     let pr57 = x2 * x6;
-    let x12 = pr57;
-    let x13 = x7 * pr19;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr19;
+    let x12 = pr57 - x11;
     let pr210 = x3 * x6;
     let pr225 = x7 * pr25;
-    let x15 = pr210 + pr225;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr210 + pr225;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = rr * x2;
-    let x20 = pr19;
-    let x21 = pr25;
-    let x22 = d1 * x4;
-    let x23 = d2 * x5;
-    let x24 = x22 + x23;
-    let x25 = d3 * x10;
-    let x26 = d3 * x11;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = rr * x2;
+    let x17 = d1 * x4;
+    let x18 = d2 * x5;
+    let x19 = x17 + x18;
+    let x20 = d3 * x9;
+    let x21 = d3 * x10;
+    let x22 = d1 * x5;
+    let x23 = d2 * x4;
     let pr7 = d3 * x7;
-    let x29 = pr7;
-    let x30 = d3 * x6;
+    let x24 = d3 * x6;
     let pr43 = rf * x7;
-    let pr232 = x15 * pr43;
-    let x31 = pr232 * ir0;
-    let x32 = lam_.cos();
-    let x33 = lam_.sin();
-    let x34 = q9.cos();
-    let x35 = q9.sin();
-    let x36 = d4_lean * x33;
-    let x37 = d4_lean * x32;
+    let pr232 = x13 * pr43;
+    let x25 = pr232 * ir0;
+    let x26 = lam_.cos();
+    let x27 = lam_.sin();
+    let x28 = q9.cos();
+    let x29 = q9.sin();
+    let x30 = d4_lean * x27;
+    let x31 = d4_lean * x26;
     let pr24 = u5 * x4;
-    let x38 = d2 * pr24;
+    let x32 = d2 * pr24;
     let pr1 = x4 * x7;
     let pr105 = u7 * d3;
-    let x39 = pr1 * pr105;
-    let x40 = d1 + x30 + x31;
-    let x41 = x5 * x40;
-    let x42 = d2 * pr19;
-    let x43 = d3 * x14;
-    let x44 = l1 * x4;
-    let x45 = l2 * x5;
-    let x46 = x44 + x45;
-    let x47 = l2 * x4;
-    let x48 = l1 * x5;
-    let x49 = x47 - x48;
-    let x50 = u3 * x46;
-    let x51 = rr - x47 + x48;
+    let x33 = pr1 * pr105;
+    let x34 = d1 + x24 + x25;
+    let x35 = x5 * x34;
+    let x36 = d2 * pr19;
+    let x37 = d3 * x12;
+    let x38 = l1 * x4;
+    let x39 = l2 * x5;
+    let x40 = x38 + x39;
+    let x41 = l2 * x4;
+    let x42 = l1 * x5;
+    let x43 = x41 - x42;
+    let x44 = u3 * x40;
+    let x45 = rr - x41 + x42;
     let pr196 = x1 * x4;
     let pr16 = x0 * x3;
-    let x52 = pr196 + x5 * pr16;
+    let x46 = pr196 + x5 * pr16;
     let pr8 = x3 * x4;
     let pr200 = x1 * pr8;
-    let x53 = x0 * x5 + pr200;
+    let x47 = x0 * x5 + pr200;
     let pr194 = x0 * pr8;
-    let x54 = x1 * x5 - pr194;
-    let x55 = x1 * x46;
-    let x56 = x0 * x46;
-    let x57 = x4 * x32;
-    let x58 = x5 * x33;
-    let x59 = x57 + x58;
-    let x60 = x4 * x33;
-    let x61 = x5 * x32;
-    let x62 = x60 - x61;
-    let pr115 = x2 * x34;
-    let x63 = pr115;
-    let pr116 = x2 * x35;
-    let x64 = pr116;
+    let x48 = x1 * x5 - pr194;
+    let x49 = x1 * x40;
+    let x50 = x0 * x40;
+    let x51 = x4 * x26;
+    let x52 = x5 * x27;
+    let x53 = x51 + x52;
+    let x54 = x4 * x27;
+    let x55 = x5 * x26;
+    let x56 = x54 - x55;
+    let pr115 = x2 * x28;
+    let pr116 = x2 * x29;
     let pr17 = x1 * x3;
-    let x65 = mc * (x0 * x49 - x46 * pr17);
-    let x66 = mc * (x1 * x49 + x46 * pr16);
+    let x57 = mc * (x0 * x43 - x40 * pr17);
+    let x58 = mc * (x1 * x43 + x40 * pr16);
     let pr15 = x4 * x6;
-    let x67 = l3 * pr15;
-    let x68 = l4 * x5;
-    let x69 = x67 + x68;
-    let x70 = l3 * x10;
-    let x71 = l4 * pr8;
-    let x72 = l3 * x11;
+    let x59 = l3 * pr15;
+    let x60 = l4 * x5;
+    let x61 = x59 + x60;
+    let x62 = l3 * x9;
+    let x63 = l4 * pr8;
+    let x64 = l3 * x10;
     let pr18 = x2 * x4;
-    let x73 = l4 * pr18;
-    let x74 = l4 * x4;
+    let x65 = l4 * pr18;
+    let x66 = l4 * x4;
     let pr33 = x5 * x6;
-    let x75 = l3 * pr33;
-    let x76 = u5 * d2;
+    let x67 = l3 * pr33;
+    let x68 = u5 * d2;
     let pr165 = u7 * l3;
-    let x77 = pr1 * pr165;
+    let x69 = pr1 * pr165;
     let pr70 = x5 * x7;
-    let x78 = pr70 * pr165;
-    let x79 = d2 + l4;
-    let x80 = d3 + l3;
-    let x81 = x4 * x79;
-    let x82 = x5 * x79;
-    let pr30 = x80 * pr1;
-    let x83 = x0 * pr30;
-    let x84 = x1 * pr30;
+    let x70 = pr70 * pr165;
+    let x71 = d2 + l4;
+    let x72 = d3 + l3;
+    let x73 = x4 * x71;
+    let x74 = x5 * x71;
+    let pr30 = x72 * pr1;
+    let x75 = x0 * pr30;
+    let x76 = x1 * pr30;
     let pr13 = u5 * x5;
     let pr170 = d2 * pr13;
-    let x85 = pr170;
-    let x86 = x6 * pr105;
-    let x87 = u7 * pr7;
-    let x88 = d1 + x30;
+    let x77 = x6 * pr105;
+    let x78 = u7 * pr7;
+    let x79 = d1 + x24;
     let pr122 = x3 * pr7;
-    let x89 = pr122;
-    let x90 = x5 * x88;
-    let x91 = x28 - x90;
-    let x92 = u7.powi(2i32) * pr7;
-    let x93 = x4 * x88;
-    let x94 = x23 + x93;
-    let x95 = mf * (x0 * x91 - x94 * pr17);
-    let x96 = mf * (x1 * x91 + x94 * pr16);
-    let x97 = l5 * x59;
-    let pr31 = x3 * x62;
-    let x98 = l5 * pr31;
-    let pr22 = x2 * x62;
-    let x99 = l5 * pr22;
-    let x100 = l5 * x62;
-    let x101 = l5 * x32;
-    let pr58 = l6 * x34;
-    let x102 = x33 * pr58;
-    let x103 = l5 * x33;
-    let x104 = x32 * pr58;
-    let x105 = u9 * pr58;
-    let pr20 = l6 * x35;
-    let pr236 = u9 * x33;
-    let x106 = pr20 * pr236;
-    let pr235 = u9 * x32;
-    let x107 = pr20 * pr235;
-    let x108 = u9 * pr115;
-    let x109 = x37 + x103 + x104;
-    let x110 = x36 - x101 + x102;
+    let x80 = x5 * x79;
+    let x81 = x23 - x80;
+    let x82 = u7.powi(2) * pr7;
+    let x83 = x4 * x79;
+    let x84 = x18 + x83;
+    let x85 = mf * (x0 * x81 - x84 * pr17);
+    let x86 = mf * (x1 * x81 + x84 * pr16);
+    let x87 = l5 * x53;
+    let pr31 = x3 * x56;
+    let x88 = l5 * pr31;
+    let pr22 = x2 * x56;
+    let x89 = l5 * pr22;
+    let x90 = l5 * x56;
+    let x91 = l5 * x26;
+    let pr58 = l6 * x28;
+    let x92 = x27 * pr58;
+    let x93 = l5 * x27;
+    let x94 = x26 * pr58;
+    let x95 = u9 * pr58;
+    let pr20 = l6 * x29;
+    let pr236 = u9 * x27;
+    let x96 = pr20 * pr236;
+    let pr235 = u9 * x26;
+    let x97 = pr20 * pr235;
+    let x98 = u9 * pr115;
+    let x99 = x31 + x93 + x94;
+    let x100 = x30 - x91 + x92;
     let pr213 = x3 * pr20;
-    let x111 = pr213;
-    let x112 = u9.powi(2i32) * pr20;
+    let x101 = u9.powi(2) * pr20;
     let pr6 = u3 * x2;
-    let x113 = x5 * pr6;
+    let x102 = x5 * pr6;
     let pr4 = u3 * x3;
-    let x114 = pr4;
-    let x115 = x4 * pr6;
+    let x103 = x4 * pr6;
     let pr61 = u4 * x4;
-    let x116 = pr61;
     let pr35 = u4 * x5;
-    let x117 = pr35;
-    let x118 = x113 - x116;
-    let x119 = x115 + x117;
-    let x120 = u5 + x114;
-    let x121 = x5 * x119;
-    let x122 = x4 * x118;
-    let x123 = x121 - x122;
-    let pr118 = x2 * x120;
-    let x124 = pr118;
-    let x125 = x5 * x118;
-    let x126 = x4 * x119;
-    let x127 = x125 + x126;
-    let x128 = u5 * x119;
-    let x129 = u5 * x118;
-    let x130 = ic31 * x119;
-    let x131 = ic11 * x118;
-    let x132 = x130 - x131;
-    let x133 = ic33 * x119;
-    let x134 = ic31 * x118;
-    let x135 = x133 - x134;
-    let x136 = u4 * x127;
-    let x137 = x120 * x135;
-    let x138 = x120 * x132;
-    let x139 = ic11 * x4;
+    let x104 = x102 - pr61;
+    let x105 = x103 + pr35;
+    let x106 = u5 + pr4;
+    let x107 = x5 * x105;
+    let x108 = x4 * x104;
+    let x109 = x107 - x108;
+    let pr118 = x2 * x106;
+    let x110 = x5 * x104;
+    let x111 = x4 * x105;
+    let x112 = x110 + x111;
+    let x113 = u5 * x105;
+    let x114 = u5 * x104;
+    let x115 = ic31 * x105;
+    let x116 = ic11 * x104;
+    let x117 = x115 - x116;
+    let x118 = ic33 * x105;
+    let x119 = ic31 * x104;
+    let x120 = x118 - x119;
+    let x121 = u4 * x112;
+    let x122 = x106 * x120;
+    let x123 = x106 * x117;
+    let x124 = ic11 * x4;
     let pr180 = ic31 * x5;
-    let x140 = pr180;
-    let x141 = x139 + x140;
+    let x125 = x124 + pr180;
     let pr179 = ic31 * x4;
-    let x142 = pr179;
-    let x143 = ic33 * x5;
-    let x144 = x142 + x143;
-    let x145 = u5 + u6 + x114;
-    let x146 = x2 * x145;
-    let x147 = u3 * x11;
-    let pr143 = u3 * x15;
-    let x148 = pr143;
-    let x149 = u4 * pr15;
+    let x126 = ic33 * x5;
+    let x127 = pr179 + x126;
+    let x128 = u5 + u6 + pr4;
+    let x129 = x2 * x128;
+    let x130 = u3 * x10;
+    let pr143 = u3 * x13;
+    let x131 = u4 * pr15;
     let pr158 = u4 * pr1;
-    let x150 = pr158;
     let pr160 = u5 * x7;
-    let x151 = pr160;
     let pr103 = u5 * x6;
-    let x152 = pr103;
-    let x153 = x147 + x149 + x151;
-    let x154 = x148 - x150 + x152;
-    let x155 = u7 + x115 + x117;
-    let x156 = x5 * x155;
-    let x157 = x10 * x153;
-    let x158 = x14 * x154;
-    let x159 = x155 * pr8;
-    let x160 = x157 + x158 - x159;
-    let x161 = x11 * x153;
-    let x162 = x15 * x154;
-    let x163 = x155 * pr18;
-    let x164 = x7 * x153;
-    let x165 = x6 * x154;
-    let x166 = x164 + x165;
-    let x167 = x4 * x155;
-    let x168 = x6 * x153;
-    let x169 = x7 * x154;
-    let x170 = x168 - x169;
-    let x171 = u7 * x154;
-    let x172 = u7 * x153;
-    let x173 = ie11 * x153;
-    let x174 = ie31 * x155;
-    let x175 = x173 + x174;
-    let pr183 = ie22 * x154;
-    let x176 = pr183;
-    let pr184 = ie31 * x153;
-    let x177 = pr184;
-    let x178 = ie33 * x155;
-    let x179 = x177 + x178;
-    let x180 = x154 * x179;
-    let x181 = x155 * pr183;
-    let x182 = x155 * x175;
-    let x183 = x153 * x179;
-    let pr112 = ie22 * x153;
-    let x184 = x154 * pr112;
-    let x185 = x154 * x175;
-    let x186 = ie11 * x11;
+    let x132 = x130 + x131 + pr160;
+    let x133 = pr143 - pr158 + pr103;
+    let x134 = u7 + x103 + pr35;
+    let x135 = x5 * x134;
+    let x136 = x9 * x132;
+    let x137 = x12 * x133;
+    let x138 = x134 * pr8;
+    let x139 = x136 + x137 - x138;
+    let x140 = x10 * x132;
+    let x141 = x13 * x133;
+    let x142 = x134 * pr18;
+    let x143 = x7 * x132;
+    let x144 = x6 * x133;
+    let x145 = x143 + x144;
+    let x146 = x4 * x134;
+    let x147 = x6 * x132;
+    let x148 = x7 * x133;
+    let x149 = x147 - x148;
+    let x150 = u7 * x133;
+    let x151 = u7 * x132;
+    let x152 = ie11 * x132;
+    let x153 = ie31 * x134;
+    let x154 = x152 + x153;
+    let pr183 = ie22 * x133;
+    let pr184 = ie31 * x132;
+    let x155 = ie33 * x134;
+    let x156 = pr184 + x155;
+    let x157 = x133 * x156;
+    let x158 = x134 * pr183;
+    let x159 = x134 * x154;
+    let x160 = x132 * x156;
+    let pr112 = ie22 * x132;
+    let x161 = x133 * pr112;
+    let x162 = x133 * x154;
+    let x163 = ie11 * x10;
     let pr114 = ie31 * pr18;
-    let x187 = pr114;
-    let x188 = x186 + x187;
-    let x189 = ie22 * x15;
-    let x190 = ie31 * x11;
-    let x191 = ie33 * pr18;
-    let x192 = x190 + x191;
-    let x193 = ie11 * pr15;
+    let x164 = x163 + pr114;
+    let x165 = ie22 * x13;
+    let x166 = ie31 * x10;
+    let x167 = ie33 * pr18;
+    let x168 = x166 + x167;
+    let x169 = ie11 * pr15;
     let pr113 = ie31 * x5;
-    let x194 = pr113;
-    let x195 = x193 + x194;
-    let x196 = ie31 * pr15;
-    let x197 = ie33 * x5;
-    let x198 = x196 + x197;
-    let x199 = u8 + x148 - x150 + x152;
-    let x200 = x14 * x199;
-    let x201 = x157 - x159 + x200;
-    let x202 = x15 * x199;
-    let x203 = x6 * x199;
-    let x204 = x164 + x203;
-    let x205 = x7 * x199;
-    let x206 = x168 - x205;
-    let x207 = if22 * x199;
-    let pr84 = if22 * x155;
-    let x208 = x199 * pr84;
-    let pr185 = if22 * x153;
-    let x209 = x199 * pr185;
-    let x210 = if11 * x11;
-    let pr56 = if22 * x15;
-    let x211 = pr56;
-    let x212 = u4 * x59;
-    let pr63 = u5 * x34;
-    let x213 = pr63;
-    let pr38 = u5 * x35;
-    let x214 = pr38;
-    let x215 = u9 + x62 * pr6 + x212;
-    let x216 = x59 * x215;
-    let x217 = x62 * x215;
+    let x170 = x169 + pr113;
+    let x171 = ie31 * pr15;
+    let x172 = ie33 * x5;
+    let x173 = x171 + x172;
+    let x174 = u8 + pr143 - pr158 + pr103;
+    let x175 = x12 * x174;
+    let x176 = x136 - x138 + x175;
+    let x177 = x13 * x174;
+    let x178 = x6 * x174;
+    let x179 = x143 + x178;
+    let x180 = x7 * x174;
+    let x181 = x147 - x180;
+    let x182 = if22 * x174;
+    let pr84 = if22 * x134;
+    let x183 = x174 * pr84;
+    let pr185 = if22 * x132;
+    let x184 = x174 * pr185;
+    let x185 = if11 * x10;
+    let pr56 = if22 * x13;
+    let x186 = u4 * x53;
+    let pr63 = u5 * x28;
+    let pr38 = u5 * x29;
+    let x187 = u9 + x56 * pr6 + x186;
+    let x188 = x53 * x187;
+    let x189 = x56 * x187;
     let pr85 = x3 * u9;
-    let x218 = x34 * pr85;
-    let x219 = ig11 * x215;
-    let x220 = ig31 * x215;
-    let pr136 = ig31 * x59;
-    let x221 = pr136;
-    let x222 = x4 * d4_lateral + x5 * d5;
-    let x223 = x4 * d5;
-    let x224 = x5 * d4_lateral;
-    let x225 = rr - x223 + x224;
-    let x226 = mc * x46;
-    let pr26 = x3 * x94;
-    let x227 = pr26;
-    let pr9 = x6 * x80;
+    let x190 = x28 * pr85;
+    let x191 = ig11 * x187;
+    let x192 = ig31 * x187;
+    let pr136 = ig31 * x53;
+    let x193 = x4 * d4_lateral + x5 * d5;
+    let x194 = x4 * d5;
+    let x195 = x5 * d4_lateral;
+    let x196 = rr - x194 + x195;
+    let x197 = mc * x40;
+    let pr26 = x3 * x84;
+    let pr9 = x6 * x72;
     let pr119 = x2 * pr9;
-    let pr5 = x7 * x80;
-    let x228 = pr119 - pr5 * pr19;
-    let x229 = rr + x27;
-    let x230 = rr + x27 - x81;
-    let x231 = x3 * x230;
-    let x232 = x25 + x70 + x231;
-    let x233 = d1 + pr9;
-    let x234 = x4 * x233;
-    let x235 = x82 + x234;
-    let x236 = x1 * x235;
-    let x237 = rr + x27 - x28;
-    let x238 = x3 * x237;
-    let x239 = x25 + x238;
-    let x240 = x1 * x94;
-    let pr10 = x34 * x59;
-    let x241 = x3 * pr10;
-    let x242 = x64 + x241;
-    let pr91 = d4_lean * x59;
-    let x243 = pr91;
-    let x244 = rr - x100 - x243;
-    let x245 = x3 * x244;
-    let x246 = l6 * x242;
-    let x247 = x245 - x246;
-    let pr2 = x34 * x62;
-    let x248 = l6 * pr2;
-    let x249 = d4_lean * x62;
-    let x250 = x97 - x248 - x249;
+    let pr5 = x7 * x72;
+    let x198 = pr119 - pr5 * pr19;
+    let x199 = rr + x22;
+    let x200 = rr + x22 - x73;
+    let x201 = x3 * x200;
+    let x202 = x20 + x62 + x201;
+    let x203 = d1 + pr9;
+    let x204 = x4 * x203;
+    let x205 = x74 + x204;
+    let x206 = x1 * x205;
+    let x207 = rr + x22 - x23;
+    let x208 = x3 * x207;
+    let x209 = x20 + x208;
+    let x210 = x1 * x84;
+    let pr10 = x28 * x53;
+    let x211 = x3 * pr10;
+    let x212 = pr116 + x211;
+    let pr91 = d4_lean * x53;
+    let x213 = rr - x90 - pr91;
+    let x214 = x3 * x213;
+    let x215 = l6 * x212;
+    let x216 = x214 - x215;
+    let pr2 = x28 * x56;
+    let x217 = l6 * pr2;
+    let x218 = d4_lean * x56;
+    let x219 = x87 - x217 - x218;
     let pr39 = rr * md;
-    let x251 = pr16 * pr39 + mc * (x55 + x51 * pr16) + me * (x0 * x232 + x236)
-        + mf * (x0 * x239 + x240) + mg * (x0 * x247 + x1 * x250);
-    let x252 = x5 * x233;
-    let x253 = rr - x81 + x252;
+    let x220 = pr16 * pr39 + mc * (x49 + x45 * pr16) + me * (x0 * x202 + x206)
+        + mf * (x0 * x209 + x210) + mg * (x0 * x216 + x1 * x219);
+    let x221 = x5 * x203;
+    let x222 = rr - x73 + x221;
     let pr121 = x3 * pr5;
-    let x254 = pr121;
-    let pr205 = x2 * x253;
-    let x255 = pr205;
-    let x256 = x254 - x255;
-    let x257 = rr - x28 + x90;
-    let pr206 = x2 * x257;
-    let x258 = pr206;
-    let x259 = x89 - x258;
-    let x260 = l6 * pr10;
-    let x261 = rr - x100 - x243 - x260;
-    let x262 = x2 * x261;
-    let x263 = x111 + x262;
-    let pr44 = mc * x51;
-    let x264 = pr44 + pr39;
+    let pr205 = x2 * x222;
+    let x223 = pr121 - pr205;
+    let x224 = rr - x23 + x80;
+    let pr206 = x2 * x224;
+    let x225 = pr122 - pr206;
+    let x226 = l6 * pr10;
+    let x227 = rr - x90 - pr91 - x226;
+    let x228 = x2 * x227;
+    let x229 = pr213 + x228;
+    let pr44 = mc * x45;
+    let x230 = pr44 + pr39;
     let pr108 = me * x1;
-    let pr110 = mf * x259;
-    let pr93 = mg * x263;
+    let pr110 = mf * x225;
+    let pr93 = mg * x229;
     let pr51 = x1 * x2;
-    let x265 = x256 * pr108 + x1 * pr110 - x1 * pr93 - x264 * pr51;
-    let x266 = x81 - x252;
-    let x267 = d4_lean + pr58;
-    let x268 = x32 * x267;
-    let x269 = x103 + x268;
-    let x270 = x33 * x267;
-    let x271 = x101 - x270;
-    let x272 = x4 * x269;
-    let x273 = x5 * x271;
-    let x274 = x272 - x273;
-    let x275 = x5 * x269;
-    let x276 = x4 * x271;
-    let x277 = x275 + x276;
-    let x278 = me * (x0 * x266 - x235 * pr17);
-    let x279 = x65 + x95 + x278 + mg * (x0 * x274 - x277 * pr17);
+    let x231 = x223 * pr108 + x1 * pr110 - x1 * pr93 - x230 * pr51;
+    let x232 = x73 - x221;
+    let x233 = d4_lean + pr58;
+    let x234 = x26 * x233;
+    let x235 = x93 + x234;
+    let x236 = x27 * x233;
+    let x237 = x91 - x236;
+    let x238 = x4 * x235;
+    let x239 = x5 * x237;
+    let x240 = x238 - x239;
+    let x241 = x5 * x235;
+    let x242 = x4 * x237;
+    let x243 = x241 + x242;
+    let x244 = me * (x0 * x232 - x205 * pr17);
+    let x245 = x57 + x85 + x244 + mg * (x0 * x240 - x243 * pr17);
     let pr12 = d3 * mf;
-    let x280 = (x0 * pr1 + x1 * x14) * pr12;
-    let x281 = me * (x83 + x1 * x228) + x280;
-    let pr3 = x35 * x59;
-    let x282 = x3 * pr3;
-    let x283 = x63 - x282;
-    let pr0 = x35 * x62;
-    let x284 = x1 * x283 + x0 * pr0;
-    let x285 = x0 * x235;
-    let x286 = x0 * x94;
-    let x287 = pr17 * pr39 - mc * (x56 - x51 * pr17) - me * (x285 - x1 * x232)
-        - mf * (x286 - x1 * x239) - mg * (x0 * x250 - x1 * x247);
+    let x246 = (x0 * pr1 + x1 * x12) * pr12;
+    let x247 = me * (x75 + x1 * x198) + x246;
+    let pr3 = x29 * x53;
+    let x248 = x3 * pr3;
+    let x249 = pr115 - x248;
+    let pr0 = x29 * x56;
+    let x250 = x1 * x249 + x0 * pr0;
+    let x251 = x0 * x205;
+    let x252 = x0 * x84;
+    let x253 = pr17 * pr39 - mc * (x50 - x45 * pr17) - me * (x251 - x1 * x202)
+        - mf * (x252 - x1 * x209) - mg * (x0 * x219 - x1 * x216);
     let pr45 = x0 * x2;
     let pr107 = me * x0;
-    let x288 = x264 * pr45 + x0 * pr93 - x256 * pr107 - x0 * pr110;
-    let x289 = me * (x1 * x266 + x235 * pr16);
-    let x290 = x66 + x96 + x289 + mg * (x1 * x274 + x277 * pr16);
-    let x291 = (x0 * x14 - x1 * pr1) * pr12;
-    let x292 = x291 - me * (x84 - x0 * x228);
-    let x293 = x1 * pr0 - x0 * x283;
+    let x254 = x230 * pr45 + x0 * pr93 - x223 * pr107 - x0 * pr110;
+    let x255 = me * (x1 * x232 + x205 * pr16);
+    let x256 = x58 + x86 + x255 + mg * (x1 * x240 + x243 * pr16);
+    let x257 = (x0 * x12 - x1 * pr1) * pr12;
+    let x258 = x257 - me * (x76 - x0 * x198);
+    let x259 = x1 * pr0 - x0 * x249;
     let pr178 = ic33 * x4;
-    let x294 = pr178;
-    let x295 = x140 - x294;
-    let x296 = x2 * x295;
+    let x260 = pr180 - pr178;
+    let x261 = x2 * x260;
     let pr177 = ic11 * x5;
-    let x297 = pr177;
-    let x298 = x142 - x297;
-    let x299 = x2 * x298;
-    let x300 = x3 * x35 - x2 * pr10;
-    let x301 = ig11 * pr22 - ig31 * x300;
-    let x302 = x3 * x34 + x2 * pr3;
+    let x262 = pr179 - pr177;
+    let x263 = x2 * x262;
+    let x264 = x3 * x29 - x2 * pr10;
+    let x265 = ig11 * pr22 - ig31 * x264;
+    let x266 = x3 * x28 + x2 * pr3;
     let pr137 = ig31 * pr22;
-    let x303 = pr137 - ig33 * x300;
-    let x304 = x62 * x301;
-    let x305 = x6 * x11;
-    let x306 = ie33 + if11;
-    let x307 = ig11 * x59 - ig31 * pr2;
-    let x308 = ig33 * pr2;
-    let x309 = x221 - x308;
-    let x310 = ie22 - if11 + if22;
-    let x311 = x5 * x94;
-    let x312 = x3 * x49;
-    let pr161 = u5 * x49;
-    let x313 = u3 * (x18 - x312) - 2.0 * pr161;
-    let x314 = u4.powi(2i32) * x51;
-    let x315 = x313 * pr4;
-    let x316 = u5.powi(2i32) * x49;
-    let x317 = x314 + x315 - x316;
+    let x267 = pr137 - ig33 * x264;
+    let x268 = x56 * x265;
+    let x269 = x6 * x10;
+    let x270 = ie33 + if11;
+    let x271 = ig11 * x53 - ig31 * pr2;
+    let x272 = ig33 * pr2;
+    let x273 = pr136 - x272;
+    let x274 = ie22 - if11 + if22;
+    let x275 = x5 * x84;
+    let x276 = x3 * x43;
+    let pr161 = u5 * x43;
+    let x277 = u3 * (x15 - x276) - 2.0 * pr161;
+    let x278 = u4.powi(2) * x45;
+    let x279 = x277 * pr4;
+    let x280 = u5.powi(2) * x43;
+    let x281 = x278 + x279 - x280;
     let pr60 = u4 * rr;
-    let x318 = pr60 + u4 * x51;
-    let x319 = u5.powi(2i32) * x46;
+    let x282 = pr60 + u4 * x45;
+    let x283 = u5.powi(2) * x40;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x320 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x318) + x319;
-    let pr102 = u4 * x46;
-    let x321 = u5 * pr102;
-    let x322 = x313 * pr6;
-    let x323 = 2.0 * x321 - x322;
-    let x324 = x3 * x317 - x2 * x323;
-    let x325 = u4.powi(2i32);
-    let x326 = u3.powi(2i32) + x325;
-    let x327 = rr - x28 - x74 + x75 + x90;
-    let x328 = u4 * x327;
-    let pr77 = u7 * x80;
-    let x329 = pr77;
-    let x330 = u5 * (x74 - x75);
-    let x331 = u5 * x79;
-    let x332 = x79 * pr24;
-    let x333 = x233 * pr13;
-    let x334 = pr105 + x329;
-    let x335 = x334 * pr1;
-    let x336 = u5 * x91;
-    let x337 = x77 - x330 + u3 * (x25 + x70 - x71 + x238) - x332 + x333 + x335 - x336;
-    let x338 = u7 * pr5;
-    let x339 = x331 - 2.0 * x338;
+    let x284 = u3 * (x44 + 2.0 * (x40 * pr42) - x43 * pr11 + x2 * x282) + x283;
+    let pr102 = u4 * x40;
+    let x285 = u5 * pr102;
+    let x286 = x277 * pr6;
+    let x287 = 2.0 * x285 - x286;
+    let x288 = x3 * x281 - x2 * x287;
+    let x289 = u4.powi(2);
+    let x290 = u3.powi(2) + x289;
+    let x291 = rr - x23 - x66 + x67 + x80;
+    let x292 = u4 * x291;
+    let pr77 = u7 * x72;
+    let x293 = u5 * (x66 - x67);
+    let x294 = u5 * x71;
+    let x295 = x71 * pr24;
+    let x296 = x203 * pr13;
+    let x297 = pr105 + pr77;
+    let x298 = x297 * pr1;
+    let x299 = u5 * x81;
+    let x300 = x69 - x293 + u3 * (x20 + x62 - x63 + x208) - x295 + x296 + x298 - x299;
+    let x301 = u7 * pr5;
+    let x302 = x294 - 2.0 * x301;
     let pr64 = u7 * pr9;
-    let x340 = pr64;
-    let x341 = u4 * (x328 + 2.0 * x340);
-    let x342 = u7.powi(2i32) * pr9;
-    let x343 = u5.powi(2i32) * x233 + x342;
-    let x344 = x5 * x343;
-    let x345 = x337 * pr4;
-    let x346 = x339 * pr24;
-    let x347 = x341 + x344 + x345 - x346;
+    let x303 = u4 * (x292 + 2.0 * pr64);
+    let x304 = u7.powi(2) * pr9;
+    let x305 = u5.powi(2) * x203 + x304;
+    let x306 = x5 * x305;
+    let x307 = x300 * pr4;
+    let x308 = x302 * pr24;
+    let x309 = x303 + x306 + x307 - x308;
     let pr166 = u7 * x5;
-    let x348 = pr166;
-    let x349 = u4 + x348;
+    let x310 = u4 + pr166;
     let pr164 = u5 * pr15;
-    let x350 = pr164 - x7 * x349;
-    let x351 = x3 * x350;
-    let x352 = u7 + x117;
-    let x353 = x352 * pr57;
-    let x354 = x351 + x353;
-    let x355 = l3 * x354;
-    let x356 = x23 + x67 + x68 + x93;
-    let x357 = u4 * pr5;
-    let x358 = x79 * pr13;
-    let x359 = x233 * pr24;
-    let x360 = x358 + x359;
-    let x361 = x2 * x237;
-    let x362 = x237 * pr11;
-    let x363 = x24 * pr42;
-    let x364 = d3 * x354;
-    let x365 = x14 * pr77;
-    let x366 = x4 * x343;
-    let x367 = x339 * pr13;
+    let x311 = pr164 - x7 * x310;
+    let x312 = x3 * x311;
+    let x313 = u7 + pr35;
+    let x314 = x313 * pr57;
+    let x315 = x312 + x314;
+    let x316 = l3 * x315;
+    let x317 = x18 + x59 + x60 + x83;
+    let x318 = u4 * pr5;
+    let x319 = x71 * pr13;
+    let x320 = x203 * pr24;
+    let x321 = x319 + x320;
+    let x322 = x2 * x207;
+    let x323 = x207 * pr11;
+    let x324 = x19 * pr42;
+    let x325 = d3 * x315;
+    let x326 = x12 * pr77;
+    let x327 = x4 * x305;
+    let x328 = x302 * pr13;
     let pr14 = u4 * x3;
-    let x368 = u3
-        * (x355 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x356 + x327 * pr11 - pr5 * pr14
-            + x3 * x360 + x362 + x363 + x364 + x365) + x366 + x367;
-    let x369 = u5 * x69;
-    let x370 = u5 * x94;
-    let x371 = x334 * pr70;
-    let x372 = x337 * pr6;
-    let x373 = u7.powi(2i32) * pr5;
-    let x374 = u4 * (x78 + x357 - x358 - x359 - x369 - x370 + x371);
-    let x375 = x372 + x373 + x374;
-    let x376 = x3 * x347 + x2 * x375;
-    let x377 = x88 * pr13;
-    let pr101 = u3 * x239;
-    let x378 = x38 - 2.0 * x39 + x336 - pr101 - x377;
-    let x379 = x76 - 2.0 * x87;
-    let x380 = u4 * (2.0 * x86 + u4 * x257);
-    let pr167 = u7.powi(2i32) * x6;
-    let x381 = d3 * pr167 + u5.powi(2i32) * x88;
-    let x382 = x5 * x381;
-    let x383 = x378 * pr4;
-    let x384 = x379 * pr24;
-    let x385 = x380 + x382 - x383 - x384;
-    let x386 = x257 * pr11;
-    let x387 = x88 * pr24;
-    let x388 = x85 + x387;
-    let x389 = u7 * x14;
-    let x390 = d3 * (x351 + x353 + x389);
-    let x391 = x4 * x381;
-    let x392 = x379 * pr13;
-    let x393 = u3 * (pr7 * pr14 - x362 - x363 - u3 * x94 - x386 - x3 * x388 - x390);
-    let x394 = x391 + x392 - x393;
-    let x395 = u4 + 2.0 * x348;
-    let x396 = u4 * (x85 + x370 + x387 - x395 * pr7);
-    let x397 = x378 * pr6;
-    let x398 = x92 - x396 - x397;
-    let x399 = x3 * x385 + x2 * x398;
-    let pr104 = u5 * x62;
-    let x400 = d4_lean * pr104;
-    let pr162 = u5 * x59;
-    let x401 = pr162;
-    let x402 = u5 * pr2;
-    let x403 = u9 * pr3;
-    let x404 = x402 - x403;
-    let x405 = l5 * pr162;
-    let x406 = l6 * x404;
-    let x407 = x110 * pr24;
-    let x408 = x109 * pr13;
-    let x409 = x407 - x408;
-    let x410 = u5 * pr91;
-    let x411 = u5 * pr10;
-    let x412 = u9 * pr0;
-    let x413 = x411 + x412;
-    let x414 = l6 * x413;
-    let x415 = l5 * pr104;
-    let x416 = x3 * pr91;
-    let x417 = x109 * pr24;
-    let x418 = x110 * pr13;
+    let x329 = u3
+        * (x316 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x317 + x291 * pr11 - pr5 * pr14
+            + x3 * x321 + x323 + x324 + x325 + x326) + x327 + x328;
+    let x330 = u5 * x61;
+    let x331 = u5 * x84;
+    let x332 = x297 * pr70;
+    let x333 = x300 * pr6;
+    let x334 = u7.powi(2) * pr5;
+    let x335 = u4 * (x70 + x318 - x319 - x320 - x330 - x331 + x332);
+    let x336 = x333 + x334 + x335;
+    let x337 = x3 * x309 + x2 * x336;
+    let x338 = x79 * pr13;
+    let pr101 = u3 * x209;
+    let x339 = x32 - 2.0 * x33 + x299 - pr101 - x338;
+    let x340 = x68 - 2.0 * x78;
+    let x341 = u4 * (2.0 * x77 + u4 * x224);
+    let pr167 = u7.powi(2) * x6;
+    let x342 = d3 * pr167 + u5.powi(2) * x79;
+    let x343 = x5 * x342;
+    let x344 = x339 * pr4;
+    let x345 = x340 * pr24;
+    let x346 = x341 + x343 - x344 - x345;
+    let x347 = x224 * pr11;
+    let x348 = x79 * pr24;
+    let x349 = pr170 + x348;
+    let x350 = u7 * x12;
+    let x351 = d3 * (x312 + x314 + x350);
+    let x352 = x4 * x342;
+    let x353 = x340 * pr13;
+    let x354 = u3 * (pr7 * pr14 - x323 - x324 - u3 * x84 - x347 - x3 * x349 - x351);
+    let x355 = x352 + x353 - x354;
+    let x356 = u4 + 2.0 * pr166;
+    let x357 = u4 * (pr170 + x331 + x348 - x356 * pr7);
+    let x358 = x339 * pr6;
+    let x359 = x82 - x357 - x358;
+    let x360 = x3 * x346 + x2 * x359;
+    let pr104 = u5 * x56;
+    let x361 = d4_lean * pr104;
+    let pr162 = u5 * x53;
+    let x362 = u5 * pr2;
+    let x363 = u9 * pr3;
+    let x364 = x362 - x363;
+    let x365 = l5 * pr162;
+    let x366 = l6 * x364;
+    let x367 = x100 * pr24;
+    let x368 = x99 * pr13;
+    let x369 = x367 - x368;
+    let x370 = u5 * pr91;
+    let x371 = u5 * pr10;
+    let x372 = u9 * pr0;
+    let x373 = x371 + x372;
+    let x374 = l6 * x373;
+    let x375 = l5 * pr104;
+    let x376 = x3 * pr91;
+    let x377 = x99 * pr24;
+    let x378 = x100 * pr13;
     let pr29 = l6 * pr0;
-    let x419 = u9 * pr29;
-    let x420 = x410 + x414 + x415 - u3 * (x18 - x98 - x246 - x416) + x417 + x418 + x419;
-    let x421 = u4 * x35;
-    let x422 = u4 * (x400 - x405 + x406 + x407 - x408 - l6 * (x403 + x421));
-    let x423 = x420 * pr6;
-    let x424 = x112 - x422 + x423;
-    let x425 = x59 * pr11 + u5 * pr31;
-    let x426 = x3 * x404;
-    let x427 = u4 * x300;
-    let x428 = x62 * pr11 - x59 * pr42;
-    let x429 = u4 * x261;
-    let x430 = 2.0 * x107 - u5 * x110;
-    let x431 = 2.0 * x106 + u5 * x109;
-    let pr130 = l6 * x283;
-    let x432 = u3
-        * (rr * pr11 + pr14 * pr20 - d4_lean * x425 - l5 * x428
-            - l6 * (x108 + x426 - x427) + u3 * x250 + x261 * pr11 - x3 * x409
+    let x379 = u9 * pr29;
+    let x380 = x370 + x374 + x375 - u3 * (x15 - x88 - x215 - x376) + x377 + x378 + x379;
+    let x381 = u4 * x29;
+    let x382 = u4 * (x361 - x365 + x366 + x367 - x368 - l6 * (x363 + x381));
+    let x383 = x380 * pr6;
+    let x384 = x101 - x382 + x383;
+    let x385 = x53 * pr11 + u5 * pr31;
+    let x386 = x3 * x364;
+    let x387 = u4 * x264;
+    let x388 = x56 * pr11 - x53 * pr42;
+    let x389 = u4 * x227;
+    let x390 = 2.0 * x97 - u5 * x100;
+    let x391 = 2.0 * x96 + u5 * x99;
+    let pr130 = l6 * x249;
+    let x392 = u3
+        * (rr * pr11 + pr14 * pr20 - d4_lean * x385 - l5 * x388
+            - l6 * (x98 + x386 - x387) + u3 * x219 + x227 * pr11 - x3 * x369
             - u9 * pr130);
-    let x433 = x430 * pr24;
-    let x434 = x431 * pr13;
-    let pr237 = u9.powi(2i32) * l6;
-    let x435 = pr2 * pr237;
-    let x436 = x432 + x433 + x434 - x435;
-    let x437 = u4 * (2.0 * x105 - x429);
-    let x438 = x420 * pr4;
-    let x439 = x430 * pr13;
-    let x440 = x431 * pr24;
-    let x441 = pr10 * pr237;
-    let x442 = x437 + x438 - x439 + x440 + x441;
-    let x443 = x3 * x442 + x2 * x424;
-    let x444 = x3 * x127;
-    let x445 = x124 - x444;
-    let x446 = u4 + x121 - x122;
+    let x393 = x390 * pr24;
+    let x394 = x391 * pr13;
+    let pr237 = u9.powi(2) * l6;
+    let x395 = pr2 * pr237;
+    let x396 = x392 + x393 + x394 - x395;
+    let x397 = u4 * (2.0 * x95 - x389);
+    let x398 = x380 * pr4;
+    let x399 = x390 * pr13;
+    let x400 = x391 * pr24;
+    let x401 = pr10 * pr237;
+    let x402 = x397 + x398 - x399 + x400 + x401;
+    let x403 = x3 * x402 + x2 * x384;
+    let x404 = x3 * x112;
+    let x405 = pr118 - x404;
+    let x406 = u4 + x107 - x108;
     let pr54 = u5 * x2;
-    let x447 = pr54;
-    let x448 = x124 - x444 + x447;
-    let x449 = x446 * pr19;
-    let x450 = 2.0 * u5 + x114;
-    let x451 = x128 - u3 * (x4 * x448 - x449) - x450 * pr35;
-    let x452 = x446 * pr8;
-    let x453 = x129 - u3 * (x452 + x5 * x448) + x450 * pr61;
-    let x454 = ic11 * x451;
-    let x455 = ic31 * x453;
-    let x456 = x446 * pr6;
-    let x457 = ic31 * x451;
-    let x458 = ic33 * x453;
-    let x459 = x146 - x444;
-    let x460 = x146 - x444 + x447;
-    let x461 = 2.0 * u5 + u6 + x114;
-    let x462 = x352 * pr210;
-    let x463 = x2 * x350;
-    let x464 = x462 - x463;
-    let x465 = x4 * x170;
-    let x466 = x156 + x465;
-    let x467 = x5 * x170;
-    let x468 = x167 - x467;
-    let x469 = u5 * (2.0 * u7 + x115);
+    let x407 = pr118 - x404 + pr54;
+    let x408 = x406 * pr19;
+    let x409 = 2.0 * u5 + pr4;
+    let x410 = x113 - u3 * (x4 * x407 - x408) - x409 * pr35;
+    let x411 = x406 * pr8;
+    let x412 = x114 - u3 * (x411 + x5 * x407) + x409 * pr61;
+    let x413 = ic11 * x410;
+    let x414 = ic31 * x412;
+    let x415 = x406 * pr6;
+    let x416 = ic31 * x410;
+    let x417 = ic33 * x412;
+    let x418 = x129 - x404;
+    let x419 = x129 - x404 + pr54;
+    let x420 = 2.0 * u5 + u6 + pr4;
+    let x421 = x313 * pr210;
+    let x422 = x2 * x311;
+    let x423 = x421 - x422;
+    let x424 = x4 * x149;
+    let x425 = x135 + x424;
+    let x426 = x5 * x149;
+    let x427 = x146 - x426;
+    let x428 = u5 * (2.0 * u7 + x103);
     let pr21 = u3 * x4;
-    let x470 = x469 - x160 * pr21 - x166 * pr35;
-    let x471 = x10 * x466;
-    let x472 = u7 * x4;
-    let x473 = x167 - x467 + x472;
+    let x429 = x428 - x139 * pr21 - x145 * pr35;
+    let x430 = x9 * x425;
+    let x431 = u7 * x4;
+    let x432 = x146 - x426 + x431;
     let pr76 = u4 * x7;
-    let x474 = x171 - x6 * x470 - u3 * (x462 - x463 + x471) + x473 * pr76;
-    let x475 = u4 + x156 + x465;
-    let x476 = x157 + x158 - x159 + x447;
-    let x477 = u5 + x164 + x165;
-    let x478 = u5 * x170 + u3 * (x475 * pr8 + x5 * x476) - x477 * pr61;
-    let x479 = ie31 * x478;
-    let x480 = ie11 * x474;
-    let x481 = x180 - x181 - x479 - x480;
-    let x482 = u5 * pr1;
-    let x483 = x6 * x349 + x482;
-    let x484 = x2 * x483;
-    let x485 = x352 * pr211;
-    let x486 = x14 * x466;
+    let x433 = x150 - x6 * x429 - u3 * (x421 - x422 + x430) + x432 * pr76;
+    let x434 = u4 + x135 + x424;
+    let x435 = x136 + x137 - x138 + pr54;
+    let x436 = u5 + x143 + x144;
+    let x437 = u5 * x149 + u3 * (x434 * pr8 + x5 * x435) - x436 * pr61;
+    let x438 = ie31 * x437;
+    let x439 = ie11 * x433;
+    let x440 = x157 - x158 - x438 - x439;
+    let x441 = u5 * pr1;
+    let x442 = x6 * x310 + x441;
+    let x443 = x2 * x442;
+    let x444 = x313 * pr211;
+    let x445 = x12 * x425;
     let pr62 = u4 * x6;
-    let x487 = x172 + u3 * (x484 - x485 + x486) - x473 * pr62 - x7 * x470;
-    let x488 = ie22 * x487;
-    let x489 = x182 - x183 + x488;
-    let x490 = ie33 * x478;
-    let x491 = ie31 * x474;
-    let x492 = x4 * x206;
-    let x493 = x156 + x492;
-    let x494 = x5 * x206;
-    let x495 = x167 - x494;
-    let x496 = x469 - x201 * pr21 - x204 * pr35;
-    let x497 = x10 * x493;
-    let x498 = x167 + x472 - x494;
-    let x499 = if11
-        * (u7 * x199 - x6 * x496 - u3 * (x462 - x463 + x497) + x498 * pr76
-            - x155 * x199);
-    let x500 = x208 + x499;
-    let x501 = x14 * x493;
-    let x502 = u3 * (x484 - x485 + x501);
-    let x503 = x498 * pr62;
-    let x504 = x7 * x496;
-    let x505 = x172 + x502 - x503 - x504;
-    let x506 = u4 + x156 + x492;
-    let x507 = x157 - x159 + x200 + x447;
-    let x508 = u5 + x164 + x203;
-    let x509 = if11
-        * (u5 * x206 + u3 * (x506 * pr8 + x5 * x507) - x508 * pr61 + x153 * x199);
-    let x510 = x2 * x404;
-    let x511 = u4 * x242;
-    let x512 = u3 * x302;
-    let x513 = u4 * pr0;
-    let x514 = x213 + x512 - x513;
-    let x515 = u4 * pr2;
-    let x516 = x214 + u3 * x300 + x515;
-    let x517 = x215 * pr31 - x283 * x514 - x242 * x516;
-    let x518 = x516 * pr2;
-    let x519 = x514 * pr0;
-    let x520 = x216 + x518 - x519;
-    let x521 = x514 * pr3;
-    let x522 = x516 * pr10;
-    let x523 = x217 + x521 - x522;
-    let x524 = x34 * x514 + x35 * x516;
-    let pr248 = x35 * x514;
-    let x525 = pr248;
-    let x526 = x34 * x516;
-    let x527 = x525 - x526;
-    let x528 = x33 * x215 + x32 * x527;
-    let x529 = x32 * x215 - x33 * x527;
-    let x530 = x517 * pr2;
-    let x531 = x242 * x520;
-    let x532 = x524 * pr10;
-    let x533 = x33 * x528;
-    let x534 = x32 * x529;
-    let x535 = u9 + x533 + x534;
-    let x536 = u4 * (x411 + x412 + x35 * x523 + x532) + u9 * x514 - x535 * pr63
-        - u3 * (x218 - x510 + x511 + x530 + x531);
-    let pr157 = u4 * x62;
-    let x537 = pr157;
-    let x538 = x62 * x520;
+    let x446 = x151 + u3 * (x443 - x444 + x445) - x432 * pr62 - x7 * x429;
+    let x447 = ie22 * x446;
+    let x448 = x159 - x160 + x447;
+    let x449 = ie33 * x437;
+    let x450 = ie31 * x433;
+    let x451 = x4 * x181;
+    let x452 = x135 + x451;
+    let x453 = x5 * x181;
+    let x454 = x146 - x453;
+    let x455 = x428 - x176 * pr21 - x179 * pr35;
+    let x456 = x9 * x452;
+    let x457 = x146 + x431 - x453;
+    let x458 = if11
+        * (u7 * x174 - x6 * x455 - u3 * (x421 - x422 + x456) + x457 * pr76
+            - x134 * x174);
+    let x459 = x183 + x458;
+    let x460 = x12 * x452;
+    let x461 = u3 * (x443 - x444 + x460);
+    let x462 = x457 * pr62;
+    let x463 = x7 * x455;
+    let x464 = x151 + x461 - x462 - x463;
+    let x465 = u4 + x135 + x451;
+    let x466 = x136 - x138 + x175 + pr54;
+    let x467 = u5 + x143 + x178;
+    let x468 = if11
+        * (u5 * x181 + u3 * (x465 * pr8 + x5 * x466) - x467 * pr61 + x132 * x174);
+    let x469 = x2 * x364;
+    let x470 = u4 * x212;
+    let x471 = u3 * x266;
+    let x472 = u4 * pr0;
+    let x473 = pr63 + x471 - x472;
+    let x474 = u4 * pr2;
+    let x475 = pr38 + u3 * x264 + x474;
+    let x476 = x187 * pr31 - x249 * x473 - x212 * x475;
+    let x477 = x475 * pr2;
+    let x478 = x473 * pr0;
+    let x479 = x188 + x477 - x478;
+    let x480 = x473 * pr3;
+    let x481 = x475 * pr10;
+    let x482 = x189 + x480 - x481;
+    let x483 = x28 * x473 + x29 * x475;
+    let pr248 = x29 * x473;
+    let x484 = x28 * x475;
+    let x485 = pr248 - x484;
+    let x486 = x27 * x187 + x26 * x485;
+    let x487 = x26 * x187 - x27 * x485;
+    let x488 = x476 * pr2;
+    let x489 = x212 * x479;
+    let x490 = x483 * pr10;
+    let x491 = x27 * x486;
+    let x492 = x26 * x487;
+    let x493 = u9 + x491 + x492;
+    let x494 = u4 * (x371 + x372 + x29 * x482 + x490) + u9 * x473 - x493 * pr63
+        - u3 * (x190 - x469 + x470 + x488 + x489);
+    let pr157 = u4 * x56;
+    let x495 = x56 * x479;
+    let x496 = pr157 + x495;
+    let x497 = x53 * pr54;
+    let x498 = x53 * x476;
+    let x499 = x56 * x483;
+    let x500 = x26 * x486;
+    let x501 = x27 * x487;
+    let x502 = u3 * (x3 * x496 + x497 - x498) - u4 * (pr104 + x499) - u5 * (x500 - x501);
+    let x503 = x192 - ig33 * x475;
+    let pr134 = ig22 * x473;
+    let x504 = ig31 * x494 - ig11 * x502 + x473 * x503 + x475 * pr134;
+    let x505 = u5 * pr0;
+    let x506 = u9 * pr10;
+    let x507 = x505 + x506;
+    let x508 = x2 * x507;
+    let x509 = u5 * pr3;
+    let x510 = u9 * pr2;
+    let x511 = x249 * x479;
+    let x512 = x476 * pr0;
+    let x513 = x483 * pr3;
+    let x514 = u4 * (x509 - x510 + x513 - x28 * x482) + u9 * x475 - x493 * pr38
+        - u3 * (x29 * pr85 - u4 * x249 - x508 - x511 + x512);
+    let pr247 = ig31 * x475;
+    let x515 = x191 - pr247;
+    let x516 = ig22 * x514;
+    let x517 = x187 * x503;
+    let x518 = x475 * x515;
+    let x519 = x516 - x517 - x518;
+    let x520 = ig33 * x494;
+    let x521 = ig31 * x502;
+    let x522 = x187 * pr134;
+    let x523 = x473 * x515;
+    let x524 = x520 - x521 + x522 - x523;
+    let x525 = x56 * x504;
+    let x526 = x2 * pr5;
+    let x527 = x3 * x222 + x526;
+    let x528 = x2 * pr7 + x3 * x224;
+    let x529 = x2 * pr20 - x3 * x227;
+    let x530 = x13 * ir0;
+    let x531 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x530;
+    let x532 = x3 * ir0;
+    let pr88 = x6 * x13;
+    let x533 = pr88 * ir0;
+    let pr227 = x9 * x13;
+    let x534 = pr227 * ir0;
+    let x535 = u7 * x10;
+    let x536 = u7 * x13;
+    let x537 = x3 * x442;
+    let x538 = x313 * pr46;
     let x539 = x537 + x538;
-    let x540 = x59 * pr54;
-    let x541 = x59 * x517;
-    let x542 = x62 * x524;
-    let x543 = x32 * x528;
-    let x544 = x33 * x529;
-    let x545 = u3 * (x3 * x539 + x540 - x541) - u4 * (pr104 + x542) - u5 * (x543 - x544);
-    let x546 = x220 - ig33 * x516;
-    let pr134 = ig22 * x514;
-    let x547 = ig31 * x536 - ig11 * x545 + x514 * x546 + x516 * pr134;
-    let x548 = u5 * pr0;
-    let x549 = u9 * pr10;
-    let x550 = x548 + x549;
-    let x551 = x2 * x550;
-    let x552 = u5 * pr3;
-    let x553 = u9 * pr2;
-    let x554 = x283 * x520;
-    let x555 = x517 * pr0;
-    let x556 = x524 * pr3;
-    let x557 = u4 * (x552 - x553 + x556 - x34 * x523) + u9 * x516 - x535 * pr38
-        - u3 * (x35 * pr85 - u4 * x283 - x551 - x554 + x555);
-    let pr247 = ig31 * x516;
-    let x558 = pr247;
-    let x559 = x219 - x558;
-    let x560 = ig22 * x557;
-    let x561 = x215 * x546;
-    let x562 = x516 * x559;
-    let x563 = x560 - x561 - x562;
-    let x564 = ig33 * x536;
-    let x565 = ig31 * x545;
-    let x566 = x215 * pr134;
-    let x567 = x514 * x559;
-    let x568 = x564 - x565 + x566 - x567;
-    let x569 = x62 * x547;
-    let x570 = x2 * pr5;
-    let x571 = x3 * x253 + x570;
-    let x572 = x2 * pr7 + x3 * x257;
-    let x573 = x2 * pr20 - x3 * x261;
-    let x574 = x15 * ir0;
-    let x575 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x574;
-    let x576 = x3 * ir0;
-    let pr88 = x6 * x15;
-    let x577 = pr88 * ir0;
-    let pr227 = x10 * x15;
-    let x578 = pr227 * ir0;
-    let x579 = u7 * x11;
-    let x580 = u7 * x15;
-    let x581 = x3 * x483;
-    let x582 = x352 * pr46;
-    let x583 = x581 + x582;
-    let x584 = l3 * x14;
-    let x585 = x43 + x584;
-    let x586 = u9 * pr116;
-    let x587 = u3 * x14;
-    let x588 = ie11 * x10;
-    let x589 = ie31 * pr8;
-    let x590 = x588 - x589;
-    let x591 = ie31 * x10;
-    let x592 = ie33 * pr8;
-    let x593 = x591 - x592;
-    let x594 = ig11 * pr31;
-    let x595 = ic33 * x118;
-    let x596 = x130 + x595;
-    let x597 = x120 * x596;
-    let x598 = ic11 * x119;
-    let x599 = x134 + x598;
-    let x600 = x118 * x132;
-    let x601 = x119 * x599;
-    let x602 = x119 * x135;
-    let x603 = x118 * x596;
-    let x604 = pr8 * pr62;
-    let x605 = pr1 * pr14;
-    let x606 = x118 * x175;
-    let x607 = x537 - x59 * pr6;
-    let x608 = x62 * x607;
-    let x609 = x14 * x153;
-    let x610 = x10 * x154;
-    let x611 = ie31 * x154.powi(2i32);
-    let x612 = x155 * pr112;
-    let pr111 = ie11 * x154;
-    let x613 = x155 * pr111;
-    let x614 = x154 * pr184;
-    let x615 = ie11 * x154.powi(2i32);
-    let x616 = x153 * x175;
-    let x617 = x10 * x199;
-    let x618 = x609 + x617;
-    let x619 = x610 - x617;
-    let x620 = x153 * pr84;
-    let x621 = x164 - x203;
-    let pr234 = fcl * x225;
-    let x622 = pr51 * pr234;
-    let x623 = fcl * x222 * pr45;
-    let x624 = ie11 * pr33;
-    let x625 = ie31 * x4;
-    let x626 = ie31 * pr33;
-    let x627 = ig11 * x62;
-    let x628 = ig31 * x62;
-    let x629 = 2.0 * pr102 + 2.0 * (x49 * pr6);
-    let x630 = 2.0 * x76 - 2.0 * x87;
-    let x631 = x4 * pr64;
-    let x632 = x123 * pr19;
-    let x633 = x123 * pr8;
-    let x634 = x3 * x135;
-    let x635 = x7 * x11;
-    let x636 = pr88;
-    let pr223 = x7 * x15;
-    let x637 = pr223;
-    let x638 = x305 - x637;
-    let x639 = u5 * x638;
-    let x640 = x15 * x179;
-    let x641 = x154 * x192;
-    let x642 = x175 * pr18;
-    let x643 = x155 * x188;
-    let x644 = x11 * x179;
-    let x645 = x153 * x192;
-    let x646 = x15 * x175;
-    let x647 = x154 * x188;
-    let x648 = x120 * x144;
-    let pr82 = ic22 * x120;
-    let x649 = x5 * pr82;
-    let x650 = x125 + x126 - 2.0 * pr6;
-    let x651 = ic22 * x650;
-    let x652 = x5 * x132;
-    let x653 = x119 * x141;
-    let x654 = x118 * x144;
-    let x655 = x4 * x135;
-    let pr83 = id22 * x145;
-    let x656 = x5 * pr83;
-    let x657 = x154 * x198;
-    let x658 = x179 * pr1;
-    let x659 = u7 * pr15;
+    let x540 = l3 * x12;
+    let x541 = x37 + x540;
+    let x542 = u9 * pr116;
+    let x543 = u3 * x12;
+    let x544 = ie11 * x9;
+    let x545 = ie31 * pr8;
+    let x546 = x544 - x545;
+    let x547 = ie31 * x9;
+    let x548 = ie33 * pr8;
+    let x549 = x547 - x548;
+    let x550 = ig11 * pr31;
+    let x551 = ic33 * x104;
+    let x552 = x115 + x551;
+    let x553 = x106 * x552;
+    let x554 = ic11 * x105;
+    let x555 = x119 + x554;
+    let x556 = x104 * x117;
+    let x557 = x105 * x555;
+    let x558 = x105 * x120;
+    let x559 = x104 * x552;
+    let x560 = pr8 * pr62;
+    let x561 = pr1 * pr14;
+    let x562 = x104 * x154;
+    let x563 = pr157 - x53 * pr6;
+    let x564 = x56 * x563;
+    let x565 = x12 * x132;
+    let x566 = x9 * x133;
+    let x567 = ie31 * x133.powi(2);
+    let x568 = x134 * pr112;
+    let pr111 = ie11 * x133;
+    let x569 = x134 * pr111;
+    let x570 = x133 * pr184;
+    let x571 = ie11 * x133.powi(2);
+    let x572 = x132 * x154;
+    let x573 = x9 * x174;
+    let x574 = x565 + x573;
+    let x575 = x566 - x573;
+    let x576 = x132 * pr84;
+    let x577 = x143 - x178;
+    let pr234 = fcl * x196;
+    let x578 = pr51 * pr234;
+    let x579 = fcl * x193 * pr45;
+    let x580 = ie11 * pr33;
+    let x581 = ie31 * x4;
+    let x582 = ie31 * pr33;
+    let x583 = ig11 * x56;
+    let x584 = ig31 * x56;
+    let x585 = 2.0 * pr102 + 2.0 * (x43 * pr6);
+    let x586 = 2.0 * x68 - 2.0 * x78;
+    let x587 = x4 * pr64;
+    let x588 = x109 * pr19;
+    let x589 = x109 * pr8;
+    let x590 = x3 * x120;
+    let x591 = x7 * x10;
+    let pr223 = x7 * x13;
+    let x592 = x269 - pr223;
+    let x593 = u5 * x592;
+    let x594 = x13 * x156;
+    let x595 = x133 * x168;
+    let x596 = x154 * pr18;
+    let x597 = x134 * x164;
+    let x598 = x10 * x156;
+    let x599 = x132 * x168;
+    let x600 = x13 * x154;
+    let x601 = x133 * x164;
+    let x602 = x106 * x127;
+    let pr82 = ic22 * x106;
+    let x603 = x5 * pr82;
+    let x604 = x110 + x111 - 2.0 * pr6;
+    let x605 = ic22 * x604;
+    let x606 = x5 * x117;
+    let x607 = x105 * x125;
+    let x608 = x104 * x127;
+    let x609 = x4 * x120;
+    let pr83 = id22 * x128;
+    let x610 = x5 * pr83;
+    let x611 = x133 * x173;
+    let x612 = x156 * pr1;
+    let x613 = u7 * pr15;
     let pr224 = x7 * pr13;
-    let x660 = pr224;
-    let x661 = x5 * x175;
-    let x662 = x155 * x195;
-    let x663 = x179 * pr15;
-    let x664 = x153 * x198;
-    let x665 = x154 * x195;
-    let x666 = ic22 * x119;
-    let x667 = id22 * x119;
-    let x668 = x7 * x10;
-    let x669 = x6 * x14;
-    let x670 = x668 + x669;
-    let x671 = x6.powi(2i32);
-    let x672 = x6 * pr84;
-    let x673 = u9 * x35;
-    let x674 = ie33 * x154;
-    let x675 = ie33 * x153;
-    let x676 = if11 * x199;
-    let x677 = pr185;
-    let pr181 = id22 * x123;
-    let x678 = x2 * pr181;
-    let pr182 = id22 * x650;
-    let x679 = pr182;
-    let x680 = x62.powi(2i32) + x59.powi(2i32);
-    let pr117 = x2 * x49;
-    let x681 = pr117;
-    let x682 = x19 - x681;
-    let x683 = x2 * pr91;
-    let pr239 = l6 * x300;
-    let x684 = pr239;
-    let x685 = x19 - x99 - x683 + x684;
-    let x686 = x15.powi(2i32) * ir0;
-    let x687 = lam_3 + lam_5;
-    let x688 = lam_2 + lam_4;
-    let pr75 = u3.powi(2i32) * x3;
-    let x689 = x682 * pr75;
-    let pr253 = x46 * pr54;
-    let x690 = x49 * pr14 + 2.0 * pr253 - x3 * x318;
-    let pr74 = u3.powi(2i32) * x2;
-    let x691 = x682 * pr74;
-    let x692 = x315 - x691;
-    let x693 = x2 * (x314 - x316 + x691) + x3 * (2.0 * x321 + x689);
-    let x694 = x26 + x72 + x73 - x361;
-    let x695 = x694 * pr75;
-    let x696 = x372 - x695;
-    let x697 = x237 * pr14;
-    let x698 = x24 * pr54;
-    let x699 = l3 * x464 - l4 * (u4 * pr8 + x2 * pr13) + x327 * pr14 + pr5 * pr11
-        - x2 * x360 + x697 + d3 * x464 + x15 * pr77 - x698;
-    let x700 = x694 * pr74;
-    let x701 = x345 + x700;
-    let x702 = x2 * (x341 + x344 - x346 - x700) - x3 * (x373 + x374 + x695);
-    let x703 = x26 - x361;
-    let x704 = x703 * pr75;
-    let x705 = x397 + x704;
-    let x706 = pr7 * pr11 + x697 - x698 + x257 * pr14 - x2 * x388
-        + d3 * (x462 - x463 + x580);
-    let x707 = x703 * pr74;
-    let x708 = x383 - x707;
-    let x709 = x2 * (x380 + x382 - x384 - x707) - x3 * (x92 - x396 + x704);
-    let x710 = x685 * pr74;
-    let x711 = x438 + x710;
-    let x712 = u5 * pr22;
-    let pr59 = l6 * x302;
-    let x713 = rr * pr14 - pr11 * pr20 - d4_lean * (x59 * pr14 - x712)
-        - l5 * (x540 + x62 * pr14) - l6 * (x218 - x510 + x511) + x261 * pr14 + x2 * x409
+    let x614 = x5 * x154;
+    let x615 = x134 * x170;
+    let x616 = x156 * pr15;
+    let x617 = x132 * x173;
+    let x618 = x133 * x170;
+    let x619 = ic22 * x105;
+    let x620 = id22 * x105;
+    let x621 = x7 * x9;
+    let x622 = x6 * x12;
+    let x623 = x621 + x622;
+    let x624 = x6.powi(2);
+    let x625 = x6 * pr84;
+    let x626 = u9 * x29;
+    let x627 = ie33 * x133;
+    let x628 = ie33 * x132;
+    let x629 = if11 * x174;
+    let pr181 = id22 * x109;
+    let x630 = x2 * pr181;
+    let pr182 = id22 * x604;
+    let x631 = x56.powi(2) + x53.powi(2);
+    let pr117 = x2 * x43;
+    let x632 = x16 - pr117;
+    let x633 = x2 * pr91;
+    let pr239 = l6 * x264;
+    let x634 = x16 - x89 - x633 + pr239;
+    let x635 = x13.powi(2) * ir0;
+    let x636 = lam_3 + lam_5;
+    let x637 = lam_2 + lam_4;
+    let pr75 = u3.powi(2) * x3;
+    let x638 = x632 * pr75;
+    let pr253 = x40 * pr54;
+    let x639 = x43 * pr14 + 2.0 * pr253 - x3 * x282;
+    let pr74 = u3.powi(2) * x2;
+    let x640 = x632 * pr74;
+    let x641 = x279 - x640;
+    let x642 = x2 * (x278 - x280 + x640) + x3 * (2.0 * x285 + x638);
+    let x643 = x21 + x64 + x65 - x322;
+    let x644 = x643 * pr75;
+    let x645 = x333 - x644;
+    let x646 = x207 * pr14;
+    let x647 = x19 * pr54;
+    let x648 = l3 * x423 - l4 * (u4 * pr8 + x2 * pr13) + x291 * pr14 + pr5 * pr11
+        - x2 * x321 + x646 + d3 * x423 + x13 * pr77 - x647;
+    let x649 = x643 * pr74;
+    let x650 = x307 + x649;
+    let x651 = x2 * (x303 + x306 - x308 - x649) - x3 * (x334 + x335 + x644);
+    let x652 = x21 - x322;
+    let x653 = x652 * pr75;
+    let x654 = x358 + x653;
+    let x655 = pr7 * pr11 + x646 - x647 + x224 * pr14 - x2 * x349
+        + d3 * (x421 - x422 + x536);
+    let x656 = x652 * pr74;
+    let x657 = x344 - x656;
+    let x658 = x2 * (x341 + x343 - x345 - x656) - x3 * (x82 - x357 + x653);
+    let x659 = x634 * pr74;
+    let x660 = x398 + x659;
+    let x661 = u5 * pr22;
+    let pr59 = l6 * x266;
+    let x662 = rr * pr14 - pr11 * pr20 - d4_lean * (x53 * pr14 - x661)
+        - l5 * (x497 + x56 * pr14) - l6 * (x190 - x469 + x470) + x227 * pr14 + x2 * x369
         - u9 * pr59;
-    let x714 = x685 * pr75;
-    let x715 = x423 - x714;
-    let x716 = x3 * (x112 - x422 + x714) - x2 * (x437 - x439 + x440 + x441 - x710);
-    let pr175 = mf * x572;
-    let pr243 = mg * x573;
-    let x717 = x264 * pr17 + x571 * pr108 + x1 * pr175 - x1 * pr243;
-    let pr109 = me * x235;
-    let x718 = pr109;
-    let pr174 = mf * x94;
-    let x719 = pr174;
-    let x720 = x226 + x718 + x719 + mg * x277;
-    let x721 = pr5 * pr25 + x3 * pr9;
-    let pr231 = x15 * pr12;
-    let x722 = x721 * pr108 + x1 * pr231;
-    let x723 = x26 + x72 - x2 * x230;
-    let x724 = x684 + x2 * x244;
-    let pr244 = mg * x724;
-    let pr173 = me * x723;
-    let pr176 = mf * x703;
-    let x725 = x2 * pr44 + x2 * pr39 + pr244 - pr173 - pr176;
-    let x726 = x46 * pr4;
-    let x727 = 2.0 * (u5 * x46) + x726;
-    let x728 = x319 + u4.powi(2i32) * x46 + x727 * pr4;
-    let pr98 = u3 * x49;
-    let x729 = x316 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
-    let x730 = 2.0 * (u4 * pr161) - x727 * pr6;
-    let x731 = x3 * x728 - x2 * x730;
-    let x732 = x3 * x69;
-    let x733 = x78 - x358 - x359 - x369 - x370 + x371 - u3 * (x227 + x732);
-    let x734 = x366 + x367 + u4.powi(2i32) * x356 - x733 * pr4;
-    let x735 = x6 * pr13 + u7 * pr1;
-    let x736 = pr11 * pr15 - x3 * x735;
-    let x737 = u4 * x24;
-    let x738 = u5 * (x27 - x28);
-    let x739 = d3 * x736;
-    let x740 = x344 - x346
+    let x663 = x634 * pr75;
+    let x664 = x383 - x663;
+    let x665 = x3 * (x101 - x382 + x663) - x2 * (x397 - x399 + x400 + x401 - x659);
+    let pr175 = mf * x528;
+    let pr243 = mg * x529;
+    let x666 = x230 * pr17 + x527 * pr108 + x1 * pr175 - x1 * pr243;
+    let pr109 = me * x205;
+    let pr174 = mf * x84;
+    let x667 = x197 + pr109 + pr174 + mg * x243;
+    let x668 = pr5 * pr25 + x3 * pr9;
+    let pr231 = x13 * pr12;
+    let x669 = x668 * pr108 + x1 * pr231;
+    let x670 = x21 + x64 - x2 * x200;
+    let x671 = pr239 + x2 * x213;
+    let pr244 = mg * x671;
+    let pr173 = me * x670;
+    let pr176 = mf * x652;
+    let x672 = x2 * pr44 + x2 * pr39 + pr244 - pr173 - pr176;
+    let x673 = x40 * pr4;
+    let x674 = 2.0 * (u5 * x40) + x673;
+    let x675 = x283 + u4.powi(2) * x40 + x674 * pr4;
+    let pr98 = u3 * x43;
+    let x676 = x280 + u3 * (pr98 + 2.0 * (x40 * pr11) + 2.0 * (x43 * pr42));
+    let x677 = 2.0 * (u4 * pr161) - x674 * pr6;
+    let x678 = x3 * x675 - x2 * x677;
+    let x679 = x3 * x61;
+    let x680 = x70 - x319 - x320 - x330 - x331 + x332 - u3 * (pr26 + x679);
+    let x681 = x327 + x328 + u4.powi(2) * x317 - x680 * pr4;
+    let x682 = x6 * pr13 + u7 * pr1;
+    let x683 = pr11 * pr15 - x3 * x682;
+    let x684 = u4 * x19;
+    let x685 = u5 * (x22 - x23);
+    let x686 = d3 * x683;
+    let x687 = x306 - x308
         - u3
-            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x736 + u3 * (x28 + x74 - x75 - x90)
-                + x3 * (x332 - x333) - x3 * (x738 + u7 * pr30) + x739
-                + x2 * (u4 * x356 + x737));
-    let x741 = u4 * (x77 - x330 - x332 + x333 + x335 - x336) - x733 * pr6;
-    let x742 = x2 * x741 + x3 * x734;
-    let x743 = x94 * pr4;
-    let x744 = x85 - 2.0 * (pr7 * pr166) + x370 + x387 + x743;
-    let x745 = u4.powi(2i32) * x94;
-    let x746 = x744 * pr4;
-    let x747 = x391 + x392 + x745 + x746;
-    let pr100 = u3 * x91;
-    let x748 = u3
-        * (pr100 + x739 + x3 * (x38 - x377) - x3 * (x39 + x738)
-            + x2 * (u4 * x94 + x737));
-    let x749 = x382 - x384 - x748;
-    let x750 = x744 * pr6 - u4 * (x38 - 2.0 * x39 + x336 - x377);
-    let x751 = x3 * x747 + x2 * x750;
-    let x752 = d4_lean * pr31;
-    let x753 = x3 * (x97 - x248);
+            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x683 + u3 * (x23 + x66 - x67 - x80)
+                + x3 * (x295 - x296) - x3 * (x685 + u7 * pr30) + x686
+                + x2 * (u4 * x317 + x684));
+    let x688 = u4 * (x69 - x293 - x295 + x296 + x298 - x299) - x680 * pr6;
+    let x689 = x2 * x688 + x3 * x681;
+    let x690 = x84 * pr4;
+    let x691 = pr170 - 2.0 * (pr7 * pr166) + x331 + x348 + x690;
+    let x692 = u4.powi(2) * x84;
+    let x693 = x691 * pr4;
+    let x694 = x352 + x353 + x692 + x693;
+    let pr100 = u3 * x81;
+    let x695 = u3
+        * (pr100 + x686 + x3 * (x32 - x338) - x3 * (x33 + x685)
+            + x2 * (u4 * x84 + x684));
+    let x696 = x343 - x345 - x695;
+    let x697 = x691 * pr6 - u4 * (x32 - 2.0 * x33 + x299 - x338);
+    let x698 = x3 * x694 + x2 * x697;
+    let x699 = d4_lean * pr31;
+    let x700 = x3 * (x87 - x217);
     let pr50 = l6 * pr3;
-    let x754 = x400 - x405 + x406 + x407 - x408 + u3 * (x752 - x753) - u9 * pr50;
-    let x755 = u4 * (x410 + x414 + x415 + x417 + x418 + x419) + x754 * pr6;
-    let x756 = x100 + x243 + x260;
-    let x757 = u3
-        * (d4_lean * x428 - l5 * x425 - l6 * (x3 * x413 - pr2 * pr11) - u3 * x756
-            - x3 * (x417 + x418) - x250 * pr11 - pr29 * pr85);
-    let x758 = x439 - x440 - x441 + x757;
-    let x759 = u4.powi(2i32) * x250;
-    let x760 = x754 * pr4;
-    let x761 = x433 + x434 - x435 + x759 - x760;
-    let x762 = x2 * x755 - x3 * x761;
-    let pr242 = mg * x250;
-    let x763 = x226 + x718 + x719 + pr242;
-    let x764 = mc * (x56 + x49 * pr17) + mf * (x286 + x91 * pr17)
-        + me * (x285 + x266 * pr17) + mg * (x274 * pr17 + x0 * x277);
+    let x701 = x361 - x365 + x366 + x367 - x368 + u3 * (x699 - x700) - u9 * pr50;
+    let x702 = u4 * (x370 + x374 + x375 + x377 + x378 + x379) + x701 * pr6;
+    let x703 = x90 + pr91 + x226;
+    let x704 = u3
+        * (d4_lean * x388 - l5 * x385 - l6 * (x3 * x373 - pr2 * pr11) - u3 * x703
+            - x3 * (x377 + x378) - x219 * pr11 - pr29 * pr85);
+    let x705 = x399 - x400 - x401 + x704;
+    let x706 = u4.powi(2) * x219;
+    let x707 = x701 * pr4;
+    let x708 = x393 + x394 - x395 + x706 - x707;
+    let x709 = x2 * x702 - x3 * x708;
+    let pr242 = mg * x219;
+    let x710 = x197 + pr109 + pr174 + pr242;
+    let x711 = mc * (x50 + x43 * pr17) + mf * (x252 + x81 * pr17)
+        + me * (x251 + x232 * pr17) + mg * (x240 * pr17 + x0 * x243);
     let pr66 = mf * pr7;
-    let x765 = x53 * pr66;
-    let pr28 = x5 * x80;
+    let x712 = x47 * pr66;
+    let pr28 = x5 * x72;
     let pr172 = me * x7;
-    let x766 = (x80 * pr200 + x0 * pr28) * pr172 + x765;
-    let x767 = x0 * pr3 + pr0 * pr17;
-    let x768 = x66 + x96 + x289 + mg * (x1 * x756 + x250 * pr16);
-    let x769 = x659 - x660;
-    let x770 = x631 + l3 * x769 + u3 * x585 - pr5 * pr13 + d3 * x769;
-    let x771 = x373 + u5.powi(2i32) * pr5;
-    let x772 = u4 * (2.0 * x338 + pr5 * pr35) + x5 * x771 - x770 * pr4
+    let x713 = (x72 * pr200 + x0 * pr28) * pr172 + x712;
+    let x714 = x0 * pr3 + pr0 * pr17;
+    let x715 = x58 + x86 + x255 + mg * (x1 * x703 + x219 * pr16);
+    let x716 = x613 - pr224;
+    let x717 = x587 + l3 * x716 + u3 * x541 - pr5 * pr13 + d3 * x716;
+    let x718 = x334 + u5.powi(2) * pr5;
+    let x719 = u4 * (2.0 * x301 + pr5 * pr35) + x5 * x718 - x717 * pr4
         - 2.0 * (pr24 * pr64);
     let pr71 = x5 * pr5;
-    let x773 = u3
-        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x583 + l3 * x583 + pr30 * pr42
-            + x10 * pr77) + x4 * x771 + 2.0 * (pr13 * pr64);
-    let x774 = u7 * pr33;
-    let x775 = x482 + x774;
-    let x776 = x342 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x775 + d3 * x775 + u5 * pr30)
-        + x770 * pr6;
-    let x777 = x3 * x772 - x2 * x776;
-    let x778 = x587 + 2.0 * x659 - 2.0 * x660;
-    let x779 = d3
-        * (x7 * (x5 * (x325 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x720 = u3
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x539 + l3 * x539 + pr30 * pr42
+            + x9 * pr77) + x4 * x718 + 2.0 * (pr13 * pr64);
+    let x721 = u7 * pr33;
+    let x722 = x441 + x721;
+    let x723 = x304 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x722 + d3 * x722 + u5 * pr30)
+        + x717 * pr6;
+    let x724 = x3 * x719 - x2 * x723;
+    let x725 = x543 + 2.0 * x613 - 2.0 * pr224;
+    let x726 = d3
+        * (x7 * (x5 * (x289 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr164));
-    let pr171 = d3 * x778;
-    let x780 = pr4 * pr171;
-    let x781 = x779 - x780;
-    let x782 = pr42;
-    let x783 = u7 * x10;
-    let x784 = d3
-        * (u3 * (x581 + x582 + (u3 + x782) * pr1 + x783) + u5 * (x482 + 2.0 * x774)
-            + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
-    let x785 = d3 * (u4 * (2.0 * x482 + x6 * x395) + pr167);
-    let x786 = pr6 * pr171;
-    let x787 = x785 + x786;
-    let x788 = x3 * x781 - x2 * x787;
+    let pr171 = d3 * x725;
+    let x727 = pr4 * pr171;
+    let x728 = x726 - x727;
+    let x729 = u7 * x9;
+    let x730 = d3
+        * (u3 * (x537 + x538 + (u3 + pr42) * pr1 + x729) + u5 * (x441 + 2.0 * x721)
+            + u7.powi(2) * pr1) + u4 * d3 * pr143;
+    let x731 = d3 * (u4 * (2.0 * x441 + x6 * x356) + pr167);
+    let x732 = pr6 * pr171;
+    let x733 = x731 + x732;
+    let x734 = x3 * x728 - x2 * x733;
     let pr81 = me * pr5;
-    let x789 = x765 + x53 * pr81;
-    let x790 = x570 + pr9 * pr19;
+    let x735 = x712 + x47 * pr81;
+    let x736 = x526 + pr9 * pr19;
     let pr190 = x0 * x4;
-    let x791 = me * (pr9 * pr190 - x1 * x790) + (x0 * pr15 - x1 * x10) * pr12;
-    let x792 = x291 - me * (x84 - x0 * x585);
-    let pr151 = u3 * x283;
-    let x793 = pr151;
-    let x794 = u5 * pr50 + l6 * (x552 - 2.0 * x553 - x793);
-    let x795 = u4 * x34;
-    let x796 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x548 + 2.0 * x549 + x795))
-        - x794 * pr6;
-    let x797 = u4 * x302;
-    let x798 = x3 * x550;
-    let x799 = 2.0 * (x34 * pr235) + x33 * pr38;
-    let x800 = 2.0 * (x34 * pr236) - x32 * pr38;
-    let x801 = u9 * x242;
+    let x737 = me * (pr9 * pr190 - x1 * x736) + (x0 * pr15 - x1 * x9) * pr12;
+    let x738 = x257 - me * (x76 - x0 * x541);
+    let pr151 = u3 * x249;
+    let x739 = u5 * pr50 + l6 * (x509 - 2.0 * x510 - pr151);
+    let x740 = u4 * x28;
+    let x741 = u9.powi(2) * pr58 + u4 * (u5 * pr29 + l6 * (x505 + 2.0 * x506 + x740))
+        - x739 * pr6;
+    let x742 = u4 * x266;
+    let x743 = x3 * x507;
+    let x744 = 2.0 * (x28 * pr235) + x27 * pr38;
+    let x745 = 2.0 * (x28 * pr236) - x26 * pr38;
+    let x746 = u9 * x212;
     let pr73 = u3 * pr0;
-    let pr240 = l6 * x799;
-    let pr241 = l6 * x800;
-    let x802 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x586 + x797 + x798 + x801 + pr73))
-        + pr24 * pr240 + pr13 * pr241 + u9.powi(2i32) * pr29;
-    let x803 = u4 * pr3;
-    let x804 = l6 * (u4 * (2.0 * x673 + x803) + u9.powi(2i32) * pr3) + x794 * pr4
+    let pr240 = l6 * x744;
+    let pr241 = l6 * x745;
+    let x747 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x542 + x742 + x743 + x746 + pr73))
+        + pr24 * pr240 + pr13 * pr241 + u9.powi(2) * pr29;
+    let x748 = u4 * pr3;
+    let x749 = l6 * (u4 * (2.0 * x626 + x748) + u9.powi(2) * pr3) + x739 * pr4
         + pr13 * pr240 - pr24 * pr241;
-    let x805 = x2 * x796 - x3 * x804;
-    let x806 = x0 * pr50 + pr17 * pr29;
-    let x807 = x1 * x242 - x0 * pr2;
-    let x808 = x264 * pr16 + x571 * pr107 + x0 * pr175 - x0 * pr243;
-    let x809 = x721 * pr107 + x0 * pr231;
-    let x810 = x65 + x95 + x278 + mg * (x0 * x756 - x250 * pr17);
-    let x811 = mc * (x55 - x49 * pr16) + mf * (x240 - x91 * pr16)
-        + me * (x236 - x266 * pr16) - mg * (x274 * pr16 - x1 * x277);
-    let x812 = x54 * pr66;
-    let x813 = (x1 * pr28 - x80 * pr194) * pr172 + x812;
-    let x814 = x1 * pr3 - pr0 * pr16;
-    let x815 = x280 + me * (x83 + x1 * x585);
-    let x816 = x812 + x54 * pr81;
-    let x817 = me * (pr9 * pr196 + x0 * x790) + (x1 * pr15 + x0 * x10) * pr12;
-    let x818 = x1 * pr50 - pr16 * pr29;
-    let x819 = x0 * x242 + x1 * pr2;
-    let x820 = x46 * x323;
-    let x821 = x46 * (x322 + x689);
-    let x822 = x235 * x696;
-    let x823 = x235 * x375;
-    let x824 = x94 * x398;
-    let x825 = x94 * x705;
-    let x826 = x250 * x424;
-    let x827 = x2 * x127;
-    let x828 = u3 - x3 * x120 - x827;
-    let x829 = x123 * pr25;
-    let x830 = x829 - x4 * x828;
-    let x831 = x123 * pr18;
-    let x832 = x5 * x828 + x831;
-    let pr204 = x2 * x119;
-    let x833 = pr204;
-    let x834 = u3 * (x2 * x135 - ic22 * (x833 - x120 * pr8));
-    let x835 = u3 * ic11 * x830;
+    let x750 = x2 * x741 - x3 * x749;
+    let x751 = x0 * pr50 + pr17 * pr29;
+    let x752 = x1 * x212 - x0 * pr2;
+    let x753 = x230 * pr16 + x527 * pr107 + x0 * pr175 - x0 * pr243;
+    let x754 = x668 * pr107 + x0 * pr231;
+    let x755 = x57 + x85 + x244 + mg * (x0 * x703 - x219 * pr17);
+    let x756 = mc * (x49 - x43 * pr16) + mf * (x210 - x81 * pr16)
+        + me * (x206 - x232 * pr16) - mg * (x240 * pr16 - x1 * x243);
+    let x757 = x48 * pr66;
+    let x758 = (x1 * pr28 - x72 * pr194) * pr172 + x757;
+    let x759 = x1 * pr3 - pr0 * pr16;
+    let x760 = x246 + me * (x75 + x1 * x541);
+    let x761 = x757 + x48 * pr81;
+    let x762 = me * (pr9 * pr196 + x0 * x736) + (x1 * pr15 + x0 * x9) * pr12;
+    let x763 = x1 * pr50 - pr16 * pr29;
+    let x764 = x0 * x212 + x1 * pr2;
+    let x765 = x40 * x287;
+    let x766 = x40 * (x286 + x638);
+    let x767 = x205 * x645;
+    let x768 = x205 * x336;
+    let x769 = x84 * x359;
+    let x770 = x84 * x654;
+    let x771 = x219 * x384;
+    let x772 = x2 * x112;
+    let x773 = u3 - x3 * x106 - x772;
+    let x774 = x109 * pr25;
+    let x775 = x774 - x4 * x773;
+    let x776 = x109 * pr18;
+    let x777 = x5 * x773 + x776;
+    let pr204 = x2 * x105;
+    let x778 = u3 * (x2 * x120 - ic22 * (pr204 - x106 * pr8));
+    let x779 = u3 * ic11 * x775;
     let pr141 = u3 * ic31;
-    let x836 = x832 * pr141;
-    let pr256 = x120 * pr4;
-    let x837 = x295 * pr256;
-    let x838 = ic22 * x123;
-    let x839 = x4 * x132;
-    let x840 = x5 * x135;
-    let x841 = x838 + x839 + x840;
-    let x842 = x119 * x298 * pr4;
-    let x843 = x118 * x295 * pr4;
-    let pr203 = x2 * x118;
-    let x844 = pr203;
-    let x845 = u3 - x3 * x145 - x827;
-    let x846 = x833 - x145 * pr8;
-    let x847 = u3 * (id11 * x846 - id22 * x846);
+    let x780 = x777 * pr141;
+    let pr256 = x106 * pr4;
+    let x781 = x260 * pr256;
+    let x782 = ic22 * x109;
+    let x783 = x4 * x117;
+    let x784 = x5 * x120;
+    let x785 = x782 + x783 + x784;
+    let x786 = x105 * x262 * pr4;
+    let x787 = x104 * x260 * pr4;
+    let pr203 = x2 * x104;
+    let x788 = u3 - x3 * x128 - x772;
+    let x789 = pr204 - x128 * pr8;
+    let x790 = u3 * (id11 * x789 - id22 * x789);
     let pr142 = u3 * id11;
-    let x848 = (x829 - x4 * x845) * pr142;
-    let x849 = x844 - x145 * pr19;
-    let x850 = x6 * x10;
-    let x851 = x7 * x14;
-    let x852 = x20 - x850 + x851;
-    let x853 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x854 = x850 - x851;
-    let pr69 = x3 * x4.powi(2i32);
-    let x855 = x5 * x854 + pr69;
-    let x856 = x161 + x162 + x163 - x782 - x853;
-    let pr261 = x852 * pr21;
-    let x857 = x10 * pr261;
-    let pr154 = u3 * x855;
-    let pr153 = u3 * x670;
-    let x858 = u4 * (x7 * pr154 - pr33 * pr153);
-    let x859 = u3 * (x351 + x353 - x389 + x856 * pr15 - x11 * x466 - x857) + x858;
-    let pr217 = x4 * x852;
-    let x860 = pr4 * pr217;
-    let pr260 = x670 * pr21;
-    let x861 = u4 * pr260;
-    let x862 = u3 * u5 * x854;
-    let x863 = u3 * (x4 * (x2 * x475 - x860) - x5 * (x161 + x162 + x163 + x782 - x853))
-        - x861 + x862;
-    let x864 = x14 * x155;
-    let x865 = u3 * (x14 * x179 - ie22 * (x864 - x154 * pr8));
-    let x866 = ie11 * x859;
-    let x867 = ie31 * x863;
-    let pr146 = u3 * x154;
-    let x868 = x593 * pr146;
-    let x869 = x14 * pr261;
-    let x870 = u4 * (pr70 * pr153 + x6 * pr154);
-    let x871 = u3 * (x175 * pr8 + x10 * x179);
-    let x872 = ie22
-        * (u3 * (x581 + x582 - x783 + x856 * pr1 + x15 * x466 + x869) - x870);
-    let x873 = u3 * x155 * x590;
-    let x874 = u3 * x153 * x593;
-    let x875 = ie22 * (x609 + x610);
-    let x876 = x14 * x175;
-    let x877 = ie31 * x859;
-    let x878 = ie33 * x863;
-    let x879 = x590 * pr146;
-    let x880 = x161 + x163 + x202 - x782 - x853;
-    let x881 = x864 - x199 * pr8;
-    let x882 = u3 * (if11 * x881 - if22 * x881);
-    let x883 = if11
-        * (x858 + u3 * (x351 + x353 - x389 - x857 + x880 * pr15 - x11 * x493));
-    let x884 = u3 * (x581 + x582 - x783 + x869 + x880 * pr1 + x15 * x493);
-    let x885 = x870 - x884;
-    let x886 = if11 * x618;
-    let x887 = if22 * x618;
-    let x888 = if11
-        * (x861 - x862
-            + u3 * (x4 * (x860 - x2 * x506) + x5 * (x161 + x163 + x202 + x782 - x853)));
-    let x889 = x215 * pr22 + x302 * x514 + x300 * x516
-        - u3 * (x283.powi(2i32) + x3.powi(2i32) * x62.powi(2i32) + x242.powi(2i32));
-    let pr257 = x283 * pr0;
-    let x890 = x59 * pr31 + pr257 - x242 * pr2;
-    let pr87 = x3 * x62.powi(2i32);
-    let x891 = pr87 - x283 * pr3 + x242 * pr10;
-    let x892 = x34 * x283;
-    let x893 = x35 * x242;
-    let x894 = x892 + x893;
-    let x895 = x35 * x283 - x34 * x242;
-    let x896 = x33 * pr31 - x32 * x895;
-    let x897 = x33 * x895 + x32 * pr31;
-    let x898 = u9 * x283;
-    let pr145 = u3 * x33;
-    let pr144 = u3 * x32;
-    let x899 = x896 * pr145 + x897 * pr144;
-    let pr155 = u3 * x891;
-    let pr156 = u3 * x894;
-    let x900 = u3
-        * (x108 + x426 - x427 - x898 - u3 * x242 * x890 + x889 * pr2 - x300 * x520)
-        + u4 * (x35 * pr155 - pr10 * pr156) - x899 * pr63;
-    let pr99 = u3 * x62;
-    let x901 = u3 * (x2 * x539 - x59 * x889 - x3 * (x401 + x890 * pr99))
-        + u5 * (x896 * pr144 - x897 * pr145) - u4 * x894 * pr99;
-    let x902 = ig31 * pr31 + ig33 * x242;
-    let x903 = ig31 * x900;
-    let x904 = ig11 * x901;
-    let pr152 = u3 * x514;
-    let x905 = x902 * pr152;
-    let x906 = u3 * (x283 * x546 + ig22 * (x242 * x514 + x283 * x516));
-    let x907 = x903 + x904 + x905 - x906;
-    let x908 = ig31 * x242;
-    let x909 = x594 + x908;
-    let x910 = u3 * (x242 * x559 - x546 * pr31)
+    let x791 = (x774 - x4 * x788) * pr142;
+    let x792 = pr203 - x128 * pr19;
+    let x793 = x6 * x9;
+    let x794 = x7 * x12;
+    let x795 = pr19 - x793 + x794;
+    let x796 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x797 = x793 - x794;
+    let pr69 = x3 * x4.powi(2);
+    let x798 = x5 * x797 + pr69;
+    let x799 = x140 + x141 + x142 - pr42 - x796;
+    let pr261 = x795 * pr21;
+    let x800 = x9 * pr261;
+    let pr154 = u3 * x798;
+    let pr153 = u3 * x623;
+    let x801 = u4 * (x7 * pr154 - pr33 * pr153);
+    let x802 = u3 * (x312 + x314 - x350 + x799 * pr15 - x10 * x425 - x800) + x801;
+    let pr217 = x4 * x795;
+    let x803 = pr4 * pr217;
+    let pr260 = x623 * pr21;
+    let x804 = u4 * pr260;
+    let x805 = u3 * u5 * x797;
+    let x806 = u3 * (x4 * (x2 * x434 - x803) - x5 * (x140 + x141 + x142 + pr42 - x796))
+        - x804 + x805;
+    let x807 = x12 * x134;
+    let x808 = u3 * (x12 * x156 - ie22 * (x807 - x133 * pr8));
+    let x809 = ie11 * x802;
+    let x810 = ie31 * x806;
+    let pr146 = u3 * x133;
+    let x811 = x549 * pr146;
+    let x812 = x12 * pr261;
+    let x813 = u4 * (pr70 * pr153 + x6 * pr154);
+    let x814 = u3 * (x154 * pr8 + x9 * x156);
+    let x815 = ie22
+        * (u3 * (x537 + x538 - x729 + x799 * pr1 + x13 * x425 + x812) - x813);
+    let x816 = u3 * x134 * x546;
+    let x817 = u3 * x132 * x549;
+    let x818 = ie22 * (x565 + x566);
+    let x819 = x12 * x154;
+    let x820 = ie31 * x802;
+    let x821 = ie33 * x806;
+    let x822 = x546 * pr146;
+    let x823 = x140 + x142 + x177 - pr42 - x796;
+    let x824 = x807 - x174 * pr8;
+    let x825 = u3 * (if11 * x824 - if22 * x824);
+    let x826 = if11
+        * (x801 + u3 * (x312 + x314 - x350 - x800 + x823 * pr15 - x10 * x452));
+    let x827 = u3 * (x537 + x538 - x729 + x812 + x823 * pr1 + x13 * x452);
+    let x828 = x813 - x827;
+    let x829 = if11 * x574;
+    let x830 = if22 * x574;
+    let x831 = if11
+        * (x804 - x805
+            + u3 * (x4 * (x803 - x2 * x465) + x5 * (x140 + x142 + x177 + pr42 - x796)));
+    let x832 = x187 * pr22 + x266 * x473 + x264 * x475
+        - u3 * (x249.powi(2) + x3.powi(2) * x56.powi(2) + x212.powi(2));
+    let pr257 = x249 * pr0;
+    let x833 = x53 * pr31 + pr257 - x212 * pr2;
+    let pr87 = x3 * x56.powi(2);
+    let x834 = pr87 - x249 * pr3 + x212 * pr10;
+    let x835 = x28 * x249;
+    let x836 = x29 * x212;
+    let x837 = x835 + x836;
+    let x838 = x29 * x249 - x28 * x212;
+    let x839 = x27 * pr31 - x26 * x838;
+    let x840 = x27 * x838 + x26 * pr31;
+    let x841 = u9 * x249;
+    let pr145 = u3 * x27;
+    let pr144 = u3 * x26;
+    let x842 = x839 * pr145 + x840 * pr144;
+    let pr155 = u3 * x834;
+    let pr156 = u3 * x837;
+    let x843 = u3
+        * (x98 + x386 - x387 - x841 - u3 * x212 * x833 + x832 * pr2 - x264 * x479)
+        + u4 * (x29 * pr155 - pr10 * pr156) - x842 * pr63;
+    let pr99 = u3 * x56;
+    let x844 = u3 * (x2 * x496 - x53 * x832 - x3 * (pr162 + x833 * pr99))
+        + u5 * (x839 * pr144 - x840 * pr145) - u4 * x837 * pr99;
+    let x845 = ig31 * pr31 + ig33 * x212;
+    let x846 = ig31 * x843;
+    let x847 = ig11 * x844;
+    let pr152 = u3 * x473;
+    let x848 = x845 * pr152;
+    let x849 = u3 * (x249 * x503 + ig22 * (x212 * x473 + x249 * x475));
+    let x850 = x846 + x847 + x848 - x849;
+    let x851 = ig31 * x212;
+    let x852 = x550 + x851;
+    let x853 = u3 * (x212 * x515 - x503 * pr31)
         + ig22
-            * (u3 * (x586 + x797 + x798 - x801 + x302 * x520 + x890 * pr151 + x889 * pr0)
-                - u4 * (pr3 * pr156 + x34 * pr155) - x899 * pr38) - u3 * x215 * x902
-        - u3 * x516 * x909;
-    let x911 = u3 * (x283 * x559 - ig22 * (x215 * x283 - x514 * pr31)) + ig33 * x900
-        + ig31 * x901 - x909 * pr152;
-    let x912 = x591 - x592 + x3 * x295;
-    let x913 = ie22 * x14 + if22 * x14;
-    let pr52 = x3 * x46;
-    let pr27 = x3 * x235;
-    let pr68 = x2 * x235;
-    let pr67 = x2 * x94;
-    let pr32 = x3 * x250;
-    let pr47 = x2 * x250;
-    let x914 = pr44 * pr52
-        + x4 * (x3 * x298 + if11 * (x20 - x850) + x7 * x913 - x6 * x590)
-        + me * (x253 * pr27 + pr5 * pr68) + mf * (x257 * pr26 + pr7 * pr67)
-        + mg * (x261 * pr32 - pr20 * pr47) + x59 * x909 + ig22 * pr257 - x902 * pr2
-        - x5 * x912;
-    let pr133 = ig22 * x34;
-    let x915 = x2 * (ic22 + id22) + x6 * x913 + x7 * (x588 - x589 + if11 * x10)
-        + mc * (x2 * x46.powi(2i32) - x51 * pr117)
-        + me * (x2 * x235.powi(2i32) + x266 * x723)
-        + mf * (x2 * x94.powi(2i32) + x91 * x703) + x283 * pr133 + x35 * x902
-        - mg * (x274 * x724 - x277 * pr47);
-    let x916 = x6 * pr26;
-    let pr138 = x80 * x235;
-    let pr36 = x4 * x80;
-    let x917 = x591 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x723 * pr36))
-        - (x916 + x7 * (x94 * pr25 + x4 * x703)) * pr12 - x306 * pr8;
+            * (u3 * (x542 + x742 + x743 - x746 + x266 * x479 + x833 * pr151 + x832 * pr0)
+                - u4 * (pr3 * pr156 + x28 * pr155) - x842 * pr38) - u3 * x187 * x845
+        - u3 * x475 * x852;
+    let x854 = u3 * (x249 * x515 - ig22 * (x187 * x249 - x473 * pr31)) + ig33 * x843
+        + ig31 * x844 - x852 * pr152;
+    let x855 = x547 - x548 + x3 * x260;
+    let x856 = ie22 * x12 + if22 * x12;
+    let pr52 = x3 * x40;
+    let pr27 = x3 * x205;
+    let pr68 = x2 * x205;
+    let pr67 = x2 * x84;
+    let pr32 = x3 * x219;
+    let pr47 = x2 * x219;
+    let x857 = pr44 * pr52
+        + x4 * (x3 * x262 + if11 * (pr19 - x793) + x7 * x856 - x6 * x546)
+        + me * (x222 * pr27 + pr5 * pr68) + mf * (x224 * pr26 + pr7 * pr67)
+        + mg * (x227 * pr32 - pr20 * pr47) + x53 * x852 + ig22 * pr257 - x845 * pr2
+        - x5 * x855;
+    let pr133 = ig22 * x28;
+    let x858 = x2 * (ic22 + id22) + x6 * x856 + x7 * (x544 - x545 + if11 * x9)
+        + mc * (x2 * x40.powi(2) - x45 * pr117) + me * (x2 * x205.powi(2) + x232 * x670)
+        + mf * (x2 * x84.powi(2) + x81 * x652) + x249 * pr133 + x29 * x845
+        - mg * (x240 * x671 - x243 * pr47);
+    let x859 = x6 * pr26;
+    let pr138 = x72 * x205;
+    let pr36 = x4 * x72;
+    let x860 = x547 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x670 * pr36))
+        - (x859 + x7 * (x84 * pr25 + x4 * x652)) * pr12 - x270 * pr8;
     let pr23 = l6 * mg;
-    let x918 = x594 + x908 - (pr3 * pr47 + x34 * pr32 - x724 * pr0) * pr23;
-    let x919 = x14.powi(2i32) * ir0;
-    let pr230 = x14.powi(2i32) * x15.powi(2i32);
-    let x920 = pr230 * ir0.powi(3i32);
-    let x921 = x14 * ir0;
-    let pr127 = x14 * x15.powi(2i32);
-    let x922 = pr127 * ir0.powi(3i32);
-    let x923 = x921 + x922;
-    let x924 = x830 * pr141 - u3 * ic33 * x832 + x298 * pr256
-        - u3 * (x2 * x132 + ic22 * (x844 - x120 * pr19))
-        - u3 * (id22 * x849 - id11 * x849) - (x831 + x5 * x845) * pr142
-        + u3 * (x875 - x876) + x877 - x878 - x879 - u3 * (x886 - x887) + x888;
-    let x925 = pr181;
-    let pr79 = rr.powi(2i32) * md;
+    let x861 = x550 + x851 - (pr3 * pr47 + x28 * pr32 - x671 * pr0) * pr23;
+    let x862 = x12.powi(2) * ir0;
+    let pr230 = x12.powi(2) * x13.powi(2);
+    let x863 = pr230 * ir0.powi(3);
+    let x864 = x12 * ir0;
+    let pr127 = x12 * x13.powi(2);
+    let x865 = pr127 * ir0.powi(3);
+    let x866 = x864 + x865;
+    let x867 = x775 * pr141 - u3 * ic33 * x777 + x262 * pr256
+        - u3 * (x2 * x117 + ic22 * (pr203 - x106 * pr19))
+        - u3 * (id22 * x792 - id11 * x792) - (x776 + x5 * x788) * pr142
+        + u3 * (x818 - x819) + x820 - x821 - x822 - u3 * (x829 - x830) + x831;
+    let pr79 = rr.powi(2) * md;
     let pr159 = u4 * pr79;
-    let x926 = x925 + 2.0 * pr159;
-    let x927 = x49 * x317;
-    let x928 = x46 * x728;
-    let x929 = x266 * x347;
-    let x930 = x235 * x734;
-    let x931 = x94 * x747;
-    let x932 = x91 * x385;
-    let x933 = ic11 * x453;
-    let x934 = x2 * x735;
-    let x935 = u7 + x115 + x117 - x119;
-    let x936 = x113 - x116 + x168 - x169;
-    let x937 = x4 * x935;
-    let x938 = x5 * x936 - x937;
-    let x939 = x4 * x936;
-    let x940 = x3 * (x156 + x939);
-    let pr48 = x6 * x119;
-    let x941 = x10 * pr48;
-    let pr53 = x7 * x119;
-    let x942 = x14 * pr53;
-    let x943 = x5 * x935;
+    let x868 = pr181 + 2.0 * pr159;
+    let x869 = x43 * x281;
+    let x870 = x40 * x675;
+    let x871 = x232 * x309;
+    let x872 = x205 * x681;
+    let x873 = x84 * x694;
+    let x874 = x81 * x346;
+    let x875 = ic11 * x412;
+    let x876 = x2 * x682;
+    let x877 = u7 + x103 + pr35 - x105;
+    let x878 = x102 - pr61 + x147 - x148;
+    let x879 = x4 * x877;
+    let x880 = x5 * x878 - x879;
+    let x881 = x4 * x878;
+    let x882 = x3 * (x135 + x881);
+    let pr48 = x6 * x105;
+    let x883 = x9 * pr48;
+    let pr53 = x7 * x105;
+    let x884 = x12 * pr53;
+    let x885 = x5 * x877;
     let pr97 = u3 * x5;
-    let x944 = x129 - x160 * pr97
-        + x4 * (u3 * (x940 - x941 + x942 - x3 * x466) + u4 * x477);
-    let x945 = x348 + x939 + x943;
-    let x946 = u7 * pr53;
-    let x947 = u3 * (x604 + x934 - x10 * x938) + x945 * pr76 - x946 - x6 * x944;
-    let x948 = x128
-        - u3 * (x4 * x476 + x5 * (x940 - x941 + x942) - x3 * (x4 * x938 + x5 * x475))
-        - x477 * pr35;
-    let x949 = ie33 * x118 + ie31 * pr48;
-    let x950 = x155 * pr53;
-    let x951 = ie11 * x947;
-    let x952 = x179 * pr53;
-    let x953 = x154 * x949;
-    let x954 = ie31 * x948;
-    let x955 = ie22 * (x950 - x118 * x154);
-    let x956 = x2 * x769;
-    let x957 = u7 * pr48;
-    let x958 = ie31 * x118 + ie11 * pr48;
-    let x959 = ie22 * (u3 * (x605 - x956 + x14 * x938) + x957 - x945 * pr62 - x7 * x944);
-    let x960 = x155 * x958;
-    let x961 = x179 * pr48;
-    let x962 = x153 * x949;
-    let x963 = x153 * pr53;
-    let x964 = ie31 * x947;
-    let x965 = x154 * x958;
-    let x966 = ie33 * x948;
-    let x967 = x113 - x116 + x168 - x205;
-    let x968 = x937 - x5 * x967;
-    let x969 = x4 * x967;
-    let x970 = x3 * (x156 + x969);
-    let x971 = x129 - x201 * pr97
-        - x4 * (u3 * (x941 - x942 - x970 + x3 * x493) - u4 * x508);
-    let x972 = x348 + x943 + x969;
-    let x973 = x118 * x199;
-    let x974 = if11
-        * (x946 - x950 - u3 * (x604 + x934 + x10 * x968) - x972 * pr76 + x6 * x971
-            + x973);
-    let x975 = if22 * (x950 - x973);
-    let x976 = x957 + u3 * (x605 - x956 - x14 * x968) - x972 * pr62 - x7 * x971;
-    let x977 = u3
-        * (x3 * (x4 * x968 - x5 * x506) + x4 * x507 - x5 * (x941 - x942 - x970));
-    let x978 = x508 * pr35;
-    let x979 = x199 * pr48;
-    let x980 = pr0 * pr6;
-    let x981 = x803 + x980;
-    let x982 = u4 * pr10;
-    let x983 = x982 + pr2 * pr6;
-    let x984 = x3 * (x216 + x518 - x519 - x608);
-    let x985 = x283 * x981;
-    let x986 = x242 * x983;
-    let x987 = x217 + x521 - x522 + x59 * x607 - x981 * pr0 - x983 * pr2;
-    let x988 = x216 + x518 - x519 - x608 - x981 * pr3 - x983 * pr10;
-    let x989 = x34 * x981 - x35 * x983;
-    let x990 = x35 * x981 + x34 * x983;
-    let x991 = x33 * x607 + x32 * x990;
-    let x992 = x32 * x607 - x33 * x990;
-    let x993 = x984 + x985 - x986 - x3 * x520;
-    let x994 = x33 * x991 + x32 * x992;
-    let x995 = u3 * (x2 * x413 + pr2 * pr14 + x242 * x987 - x517 * pr10 - x993 * pr2)
-        + x994 * pr63 - u9 * x981
-        - u4 * (x402 - x403 - x35 * x988 + x524 * pr2 + x989 * pr10);
-    let x996 = u5 * (x32 * x991 - x33 * x992) - u4 * (x401 + x59 * x524 - x62 * x989)
+    let x886 = x114 - x139 * pr97
+        + x4 * (u3 * (x882 - x883 + x884 - x3 * x425) + u4 * x436);
+    let x887 = pr166 + x881 + x885;
+    let x888 = u7 * pr53;
+    let x889 = u3 * (x560 + x876 - x9 * x880) + x887 * pr76 - x888 - x6 * x886;
+    let x890 = x113
+        - u3 * (x4 * x435 + x5 * (x882 - x883 + x884) - x3 * (x4 * x880 + x5 * x434))
+        - x436 * pr35;
+    let x891 = ie33 * x104 + ie31 * pr48;
+    let x892 = x134 * pr53;
+    let x893 = ie11 * x889;
+    let x894 = x156 * pr53;
+    let x895 = x133 * x891;
+    let x896 = ie31 * x890;
+    let x897 = ie22 * (x892 - x104 * x133);
+    let x898 = x2 * x716;
+    let x899 = u7 * pr48;
+    let x900 = ie31 * x104 + ie11 * pr48;
+    let x901 = ie22 * (u3 * (x561 - x898 + x12 * x880) + x899 - x887 * pr62 - x7 * x886);
+    let x902 = x134 * x900;
+    let x903 = x156 * pr48;
+    let x904 = x132 * x891;
+    let x905 = x132 * pr53;
+    let x906 = ie31 * x889;
+    let x907 = x133 * x900;
+    let x908 = ie33 * x890;
+    let x909 = x102 - pr61 + x147 - x180;
+    let x910 = x879 - x5 * x909;
+    let x911 = x4 * x909;
+    let x912 = x3 * (x135 + x911);
+    let x913 = x114 - x176 * pr97
+        - x4 * (u3 * (x883 - x884 - x912 + x3 * x452) - u4 * x467);
+    let x914 = pr166 + x885 + x911;
+    let x915 = x104 * x174;
+    let x916 = if11
+        * (x888 - x892 - u3 * (x560 + x876 + x9 * x910) - x914 * pr76 + x6 * x913
+            + x915);
+    let x917 = if22 * (x892 - x915);
+    let x918 = x899 + u3 * (x561 - x898 - x12 * x910) - x914 * pr62 - x7 * x913;
+    let x919 = u3
+        * (x3 * (x4 * x910 - x5 * x465) + x4 * x466 - x5 * (x883 - x884 - x912));
+    let x920 = x467 * pr35;
+    let x921 = x174 * pr48;
+    let x922 = pr0 * pr6;
+    let x923 = x748 + x922;
+    let x924 = u4 * pr10;
+    let x925 = x924 + pr2 * pr6;
+    let x926 = x3 * (x188 + x477 - x478 - x564);
+    let x927 = x249 * x923;
+    let x928 = x212 * x925;
+    let x929 = x189 + x480 - x481 + x53 * x563 - x923 * pr0 - x925 * pr2;
+    let x930 = x188 + x477 - x478 - x564 - x923 * pr3 - x925 * pr10;
+    let x931 = x28 * x923 - x29 * x925;
+    let x932 = x29 * x923 + x28 * x925;
+    let x933 = x27 * x563 + x26 * x932;
+    let x934 = x26 * x563 - x27 * x932;
+    let x935 = x926 + x927 - x928 - x3 * x479;
+    let x936 = x27 * x933 + x26 * x934;
+    let x937 = u3 * (x2 * x373 + pr2 * pr14 + x212 * x929 - x476 * pr10 - x935 * pr2)
+        + x936 * pr63 - u9 * x923
+        - u4 * (x362 - x363 - x29 * x930 + x483 * pr2 + x931 * pr10);
+    let x938 = u5 * (x26 * x933 - x27 * x934) - u4 * (pr162 + x53 * x483 - x56 * x931)
         - u3
-            * (x712 - x3 * (x212 - x62 * x987 + x59 * x520) + x59 * (x984 + x985 - x986)
-                - x62 * x517);
-    let x997 = ig31 * x607 + ig33 * x983;
-    let x998 = ig31 * x995;
-    let x999 = ig11 * x996;
-    let x1000 = x514 * x997;
-    let x1001 = x546 * x981;
-    let x1002 = ig22 * (x516 * x981 - x514 * x983);
-    let x1003 = x998 - x999 - x1000 - x1001 - x1002;
-    let x1004 = ig11 * x607 + ig31 * x983;
-    let x1005 = ig22
-        * (u3 * (x2 * (x552 - x553) + pr0 * pr14 - x283 * x987 - x517 * pr3 - x993 * pr0)
-            + x994 * pr38 + u9 * x983
-            - u4 * (x548 + x549 + x34 * x988 + x524 * pr0 + x989 * pr3)) + x546 * x607
-        + x215 * x997 + x516 * x1004 - x559 * x983;
-    let x1006 = ig33 * x995 - ig31 * x996 + x514 * x1004 + x559 * x981
-        - ig22 * (x514 * x607 + x215 * x981);
-    let x1007 = x2 * x144;
-    let x1008 = x2 * x141;
-    let x1009 = x2 * x198;
-    let pr202 = x2 * x59;
-    let pr94 = ig22 * x302;
-    let pr207 = x2 * x309;
-    let pr245 = ig22 * x35.powi(2i32);
-    let x1010 = x304 + x4 * (x190 + x191 - x296 - x1008 - x195 * pr57)
-        + me * (x2 * (x235.powi(2i32) + x253 * x266) - x266 * pr121)
-        + mf * (x2 * (x94.powi(2i32) + x91 * x257) - x91 * pr122)
-        + mg * (x2 * (x250.powi(2i32) + x261 * x756) + x756 * pr213) - x307 * pr202
-        + pr3 * pr94 + x303 * pr10 + pr2 * pr207
-        - x5 * (x299 - x7 * (x189 + x211) + x1007 + x1009 + x6 * (x186 + x187 + x210))
+            * (x661 - x3 * (x186 - x56 * x929 + x53 * x479) + x53 * (x926 + x927 - x928)
+                - x56 * x476);
+    let x939 = ig31 * x563 + ig33 * x925;
+    let x940 = ig31 * x937;
+    let x941 = ig11 * x938;
+    let x942 = x473 * x939;
+    let x943 = x503 * x923;
+    let x944 = ig22 * (x475 * x923 - x473 * x925);
+    let x945 = x940 - x941 - x942 - x943 - x944;
+    let x946 = ig11 * x563 + ig31 * x925;
+    let x947 = ig22
+        * (u3 * (x2 * (x509 - x510) + pr0 * pr14 - x249 * x929 - x476 * pr3 - x935 * pr0)
+            + x936 * pr38 + u9 * x925
+            - u4 * (x505 + x506 + x28 * x930 + x483 * pr0 + x931 * pr3)) + x503 * x563
+        + x187 * x939 + x475 * x946 - x515 * x925;
+    let x948 = ig33 * x937 - ig31 * x938 + x473 * x946 + x515 * x923
+        - ig22 * (x473 * x563 + x187 * x923);
+    let x949 = x2 * x127;
+    let x950 = x2 * x125;
+    let x951 = x2 * x173;
+    let pr202 = x2 * x53;
+    let pr94 = ig22 * x266;
+    let pr207 = x2 * x273;
+    let pr245 = ig22 * x29.powi(2);
+    let x952 = x268 + x4 * (x166 + x167 - x261 - x950 - x170 * pr57)
+        + me * (x2 * (x205.powi(2) + x222 * x232) - x232 * pr121)
+        + mf * (x2 * (x84.powi(2) + x81 * x224) - x81 * pr122)
+        + mg * (x2 * (x219.powi(2) + x227 * x703) + x703 * pr213) - x271 * pr202
+        + pr3 * pr94 + x267 * pr10 + pr2 * pr207
+        - x5 * (x263 - x7 * (x165 + pr56) + x949 + x951 + x6 * (x163 + pr114 + x185))
         - x2
-            * (if11 * x5.powi(2i32) + x62.powi(2i32) * pr245
-                - mc * (x46.powi(2i32) + x49 * x51)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x671 - 1.0)));
-    let x1011 = x2 * (pr0 * pr133 + x6 * x310 * pr1) + mc * (x49 * pr52 + x51 * pr52)
-        + me * (x266 * pr27 + x232 * x235) + mf * (x91 * pr26 + x94 * x239) - x195 * pr46
-        + x309 * pr116
-        + mg * (x247 * x277 - x274 * pr32 + x3 * (x250 * x274 + x277 * x756));
-    let x1012 = x4 * x94;
-    let x1013 = x5 * x91;
-    let x1014 = x5 * x239;
-    let x1015 = x2 * (x196 + x5 * x306)
+            * (if11 * x5.powi(2) + x56.powi(2) * pr245 - mc * (x40.powi(2) + x43 * x45)
+                + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x624 - 1.0)));
+    let x953 = x2 * (pr0 * pr133 + x6 * x274 * pr1) + mc * (x43 * pr52 + x45 * pr52)
+        + me * (x232 * pr27 + x202 * x205) + mf * (x81 * pr26 + x84 * x209) - x170 * pr46
+        + x273 * pr116
+        + mg * (x216 * x243 - x240 * pr32 + x3 * (x219 * x240 + x243 * x703));
+    let x954 = x4 * x84;
+    let x955 = x5 * x81;
+    let x956 = x5 * x209;
+    let x957 = x2 * (x171 + x5 * x270)
         - me
-            * (x7 * (pr8 * pr138 - x232 * pr28 - x3 * (x235 * pr36 + x266 * pr28))
-                + x266 * pr119)
-        - (x7 * (x94 * pr8 - x1014 - x3 * (x1012 + x1013)) + x91 * pr57) * pr12;
-    let x1016 = x250 * pr0;
-    let x1017 = x2 * x307
-        - (x3 * (x756 * pr3 + x1016) + x247 * pr3 - pr0 * pr32 - x756 * pr115) * pr23;
-    let x1018 = x3 * x88;
-    let x1019 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1020 = x17 + x1019;
-    let x1021 = if22 * (u8d + x172 + x502 - x503 - x504);
-    let x1022 = x137 + x454 + 2.0 * x455 + x6 * (x180 - x181 - x208 - x479 - x480 - x499)
-        - x120 * x599 - ic33 * x451 - ie22 * (x963 - x154 * pr48) - x964 + x175 * pr53
-        - x965 - x966 - if11 * (x128 - x963 - x977 - x978 + x979) - if22 * (x963 - x979)
-        - x7 * (x182 - x183 + x488 + x1021);
-    let x1023 = x235 * x772;
-    let x1024 = ie11 * x487;
-    let x1025 = ie22 * x474;
-    let x1026 = x153.powi(2i32);
-    let x1027 = ie22 * (x154.powi(2i32) - x1026);
-    let x1028 = ie31 * x487;
-    let x1029 = 2.0 * u7 + x115 + x117;
+            * (x7 * (pr8 * pr138 - x202 * pr28 - x3 * (x205 * pr36 + x232 * pr28))
+                + x232 * pr119)
+        - (x7 * (x84 * pr8 - x956 - x3 * (x954 + x955)) + x81 * pr57) * pr12;
+    let x958 = x219 * pr0;
+    let x959 = x2 * x271
+        - (x3 * (x703 * pr3 + x958) + x216 * pr3 - pr0 * pr32 - x703 * pr115) * pr23;
+    let x960 = x3 * x79;
+    let x961 = x13.powi(2) * ir0.powi(3);
+    let x962 = ir0 + x961;
+    let x963 = if22 * (u8d + x151 + x461 - x462 - x463);
+    let x964 = x122 + x413 + 2.0 * x414 + x6 * (x157 - x158 - x183 - x438 - x439 - x458)
+        - x106 * x555 - ic33 * x410 - ie22 * (x905 - x133 * pr48) - x906 + x154 * pr53
+        - x907 - x908 - if11 * (x113 - x905 - x919 - x920 + x921) - if22 * (x905 - x921)
+        - x7 * (x159 - x160 + x447 + x963);
+    let x965 = x205 * x719;
+    let x966 = ie11 * x446;
+    let x967 = ie22 * x433;
+    let x968 = x132.powi(2);
+    let x969 = ie22 * (x133.powi(2) - x968);
+    let x970 = ie31 * x446;
+    let x971 = 2.0 * u7 + x103 + pr35;
     let pr125 = x6 * x7;
     let pr226 = x7 * pr33;
     let pr168 = u8 * pr15;
-    let x1030 = if11
-        * (x172 + u4 * (x5 * (x7 * x508 + u8 * pr125) - u8 * pr226 - x6 * x498)
-            + u3 * (x484 - x485 + x501 + x4 * (x7 * x201 - x6 * x619) - x10 * pr168)
-            - x1029 * pr160 - x153 * x155);
-    let x1031 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x508) + u8 * x5 * x6.powi(2i32) - x7 * x498);
-    let x1032 = u3 * (x462 - x463 + x497 + x14 * pr168 - x4 * (x6 * x201 + x7 * x619));
-    let x1033 = x1029 * pr103;
-    let x1034 = x171 - x1031 - x1032 - x1033;
-    let x1035 = x154 * x199;
-    let x1036 = if22 * (x1026 - x1035);
+    let x972 = if11
+        * (x151 + u4 * (x5 * (x7 * x467 + u8 * pr125) - u8 * pr226 - x6 * x457)
+            + u3 * (x443 - x444 + x460 + x4 * (x7 * x176 - x6 * x575) - x9 * pr168)
+            - x971 * pr160 - x132 * x134);
+    let x973 = u4
+        * (x5 * (u8 * x7.powi(2) - x6 * x467) + u8 * x5 * x6.powi(2) - x7 * x457);
+    let x974 = u3 * (x421 - x422 + x456 + x12 * pr168 - x4 * (x6 * x176 + x7 * x575));
+    let x975 = x971 * pr103;
+    let x976 = x150 - x973 - x974 - x975;
+    let x977 = x133 * x174;
+    let x978 = if22 * (x968 - x977);
     let pr222 = x6 * pr69;
-    let x1037 = if11
-        * (x1026 - u3 * (x5 * x619 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x1035);
-    let x1038 = x235 * pr9;
-    let pr215 = x4 * x7.powi(2i32);
-    let x1039 = x80.powi(2i32) * pr215;
-    let x1040 = x189 + x211 - ie11 * x15 - if11 * x15;
-    let x1041 = x186 + x187 + x210 - ie22 * x11 - if22 * x11;
-    let x1042 = x15 * pr113 - x4 * (x6 * x1040 + x7 * x1041)
-        - me * (x2 * (x253 * pr30 + x235 * pr71) + x3 * (x1038 - x1039))
-        - (x916 - x7 * (d3 * x3 * pr1 - x2 * (x311 + x4 * x257))) * pr12;
-    let x1043 = 2.0 * x23 + 2.0 * x93;
-    let x1044 = x6 * x1041 - me * (x266 * x585 + x232 * pr71 + 2.0 * (pr27 * pr30))
-        - (x7 * (x1014 + x1043 * pr8) + x14 * x91) * pr12 - x7 * x1040;
+    let x979 = if11
+        * (x968 - u3 * (x5 * x575 - u8 * pr222) - u8 * pr158 + u8 * pr103 - x977);
+    let x980 = x205 * pr9;
+    let pr215 = x4 * x7.powi(2);
+    let x981 = x72.powi(2) * pr215;
+    let x982 = x165 + pr56 - ie11 * x13 - if11 * x13;
+    let x983 = x163 + pr114 + x185 - ie22 * x10 - if22 * x10;
+    let x984 = x13 * pr113 - x4 * (x6 * x982 + x7 * x983)
+        - me * (x2 * (x222 * pr30 + x205 * pr71) + x3 * (x980 - x981))
+        - (x859 - x7 * (d3 * x3 * pr1 - x2 * (x275 + x4 * x224))) * pr12;
+    let x985 = 2.0 * x18 + 2.0 * x83;
+    let x986 = x6 * x983 - me * (x232 * x541 + x202 * pr71 + 2.0 * (pr27 * pr30))
+        - (x7 * (x956 + x985 * pr8) + x12 * x81) * pr12 - x7 * x982;
     let pr209 = x2 * pr1;
-    let pr220 = x6 * x94;
-    let x1045 = ie31 * x15
+    let pr220 = x6 * x84;
+    let x987 = ie31 * x13
         + me
-            * (x6 * (x232 * pr36 - pr19 * pr138 - x80.powi(2i32) * pr209)
-                + x7 * (x585 * pr36 - x80 * pr68 + x80.powi(2i32) * pr1 * pr19))
-        - (x94 * pr46 + pr19 * pr220 - x239 * pr15) * pr12;
-    let pr72 = x11 * x14;
-    let x1046 = pr72 * ir0;
-    let pr233 = x15.powi(2i32) * pr72;
-    let x1047 = pr233 * ir0.powi(3i32);
-    let x1048 = x11 * ir0;
-    let pr228 = x11 * x15.powi(2i32);
-    let x1049 = pr228 * ir0.powi(3i32);
-    let x1050 = x1048 + x1049;
-    let x1051 = x29 - rf * (x577 - x7 * x1050);
-    let x1052 = x615 - x616 - x1027 - x1028 + x1036 - x1037;
-    let x1053 = ig22 * (x516.powi(2i32) - x514.powi(2i32));
-    let x1054 = ig31 * x557;
-    let x1055 = ig33 * x514.powi(2i32);
-    let x1056 = x516 * x546;
-    let x1057 = x1053 + x1054 + x1055 + x1056;
-    let x1058 = ig22 * x536;
-    let pr246 = ig33 * x215;
-    let x1059 = x514 * pr246;
-    let x1060 = x514 * pr247;
-    let x1061 = x219 - x558 - ig22 * x215;
-    let x1062 = x34 * x250;
-    let x1063 = l6 * x35.powi(2i32) * x62;
-    let pr135 = ig33 * x302;
-    let x1064 = ig22 * (x300 * pr0 - x302 * pr2)
-        + (x2 * (x250 * pr3 + x261 * pr0) + x3 * (x1062 + x1063)) * pr23 - x302 * pr136
-        + x303 * pr0 + pr2 * pr135;
-    let x1065 = x277 * pr29;
-    let x1066 = x35 * x302;
-    let x1067 = x34 * x300;
-    let x1068 = x34 * x303 - x35 * pr135
-        - mg * (x3 * (x1065 + x250 * pr29) + x274 * pr130 + x247 * pr50)
-        + ig22 * (x1066 + x1067);
-    let x1069 = ig31 * x302 - (x35 * pr47 + pr10 * pr32 - x247 * pr2) * pr23;
+            * (x6 * (x202 * pr36 - pr19 * pr138 - x72.powi(2) * pr209)
+                + x7 * (x541 * pr36 - x72 * pr68 + x72.powi(2) * pr1 * pr19))
+        - (x84 * pr46 + pr19 * pr220 - x209 * pr15) * pr12;
+    let pr72 = x10 * x12;
+    let x988 = pr72 * ir0;
+    let pr233 = x13.powi(2) * pr72;
+    let x989 = pr233 * ir0.powi(3);
+    let x990 = x10 * ir0;
+    let pr228 = x10 * x13.powi(2);
+    let x991 = pr228 * ir0.powi(3);
+    let x992 = x990 + x991;
+    let x993 = pr7 - rf * (x533 - x7 * x992);
+    let x994 = x571 - x572 - x969 - x970 + x978 - x979;
+    let x995 = ig22 * (x475.powi(2) - x473.powi(2));
+    let x996 = ig31 * x514;
+    let x997 = ig33 * x473.powi(2);
+    let x998 = x475 * x503;
+    let x999 = x995 + x996 + x997 + x998;
+    let x1000 = ig22 * x494;
+    let pr246 = ig33 * x187;
+    let x1001 = x473 * pr246;
+    let x1002 = x473 * pr247;
+    let x1003 = x191 - pr247 - ig22 * x187;
+    let x1004 = x28 * x219;
+    let x1005 = l6 * x29.powi(2) * x56;
+    let pr135 = ig33 * x266;
+    let x1006 = ig22 * (x264 * pr0 - x266 * pr2)
+        + (x2 * (x219 * pr3 + x227 * pr0) + x3 * (x1004 + x1005)) * pr23 - x266 * pr136
+        + x267 * pr0 + pr2 * pr135;
+    let x1007 = x243 * pr29;
+    let x1008 = x29 * x266;
+    let x1009 = x28 * x264;
+    let x1010 = x28 * x267 - x29 * pr135
+        - mg * (x3 * (x1007 + x219 * pr29) + x240 * pr130 + x216 * pr50)
+        + ig22 * (x1008 + x1009);
+    let x1011 = ig31 * x266 - (x29 * pr47 + pr10 * pr32 - x216 * pr2) * pr23;
     let pr129 = l6 * u2d;
-    let x1070 = x284 * pr129;
+    let x1012 = x250 * pr129;
     let pr128 = l6 * u1d;
-    let x1071 = x293 * pr128;
-    let x1072 = x560 - x561 - x562 - ig33 * x557 + ig31 * x514.powi(2i32) + x516 * x1061;
-    let x1073 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1074 = x5 * x923 * pr43;
-    let x1075 = x865 + x866 - x867 + x868 + x882 + x883;
-    let x1076 = x871 + x872 - x873 + x874 - if22 * x885;
-    let x1077 = ig31 * pr10;
-    let x1078 = ig33 * pr10;
-    let x1079 = x7 * (x624 - x625 + x91 * pr12 - x310 * pr33)
-        + x35 * (x628 + x1078 - x274 * pr23) - pr3 * pr133 + x266 * pr81;
-    let x1080 = x4 * x306 - x626 + me * (x1038 + x1039) + (pr220 + d3 * pr215) * pr12;
-    let x1081 = x627 + x1077 - (x1062 - x1063) * pr23;
-    let x1082 = x951 + x952 - x953 + x954 - x955 - x974 - x975;
-    let x1083 = if22 * x976;
-    let x1084 = x606 + x959 + x960 - x961 - x962 + x1083;
-    let x1085 = lam_1
-        * (x42
+    let x1013 = x259 * pr128;
+    let x1014 = x516 - x517 - x518 - ig33 * x514 + ig31 * x473.powi(2) + x475 * x1003;
+    let x1015 = x13.powi(4) * ir0.powi(3);
+    let x1016 = x5 * x866 * pr43;
+    let x1017 = x808 + x809 - x810 + x811 + x825 + x826;
+    let x1018 = x814 + x815 - x816 + x817 - if22 * x828;
+    let x1019 = ig31 * pr10;
+    let x1020 = ig33 * pr10;
+    let x1021 = x7 * (x580 - x581 + x81 * pr12 - x274 * pr33)
+        + x29 * (x584 + x1020 - x240 * pr23) - pr3 * pr133 + x232 * pr81;
+    let x1022 = x4 * x270 - x582 + me * (x980 + x981) + (pr220 + d3 * pr215) * pr12;
+    let x1023 = x583 + x1019 - (x1004 - x1005) * pr23;
+    let x1024 = x893 + x894 - x895 + x896 - x897 - x916 - x917;
+    let x1025 = if22 * x918;
+    let x1026 = x562 + x901 + x902 - x903 - x904 + x1025;
+    let x1027 = lam_1
+        * (x36
             + x4
-                * (x1018
+                * (x960
                     - (x2
-                        * (2.0 * x921 + 5.0 * x922 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr127 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x575)
+                        * (2.0 * x864 + 5.0 * x865 - x12 * ir0.powi(3)
+                            - 3.0 * (pr127 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x531)
                         * pr43));
-    let x1086 = x4
-        * (me * x7.powi(2i32) * x80.powi(2i32) - x6.powi(2i32) * x310
-            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x193 + x194 - x94 * pr12) - pr9 * pr109;
-    let x1087 = ie31 * pr1 + me * (x253 * pr5 - x80.powi(2i32) * pr226)
-        + (rr - x28 - d3 * pr33 + x90) * pr66;
-    let x1088 = x6 * x1050;
-    let x1089 = pr223 * ir0;
-    let x1090 = x181 + x208 + x479 + x480 + x499 - x613 + x614 - x1025 - if22 * x1034;
+    let x1028 = x4
+        * (me * x7.powi(2) * x72.powi(2) - x6.powi(2) * x274
+            - x7.powi(2) * (ie11 - ie22 + if11 - if22 - d3.powi(2) * mf))
+        + x6 * (x169 + pr113 - x84 * pr12) - pr9 * pr109;
+    let x1029 = ie31 * pr1 + me * (x222 * pr5 - x72.powi(2) * pr226)
+        + (rr - x23 - d3 * pr33 + x80) * pr66;
+    let x1030 = x6 * x992;
+    let x1031 = pr223 * ir0;
+    let x1032 = x158 + x183 + x438 + x439 + x458 - x569 + x570 - x967 - if22 * x976;
     let pr106 = d3 * g;
-    let x1091 = x14 * pr106;
-    let x1092 = u1d * x722;
-    let x1093 = u2d * x809;
-    let x1094 = lam_1
-        * (x43
+    let x1033 = x12 * pr106;
+    let x1034 = u1d * x669;
+    let x1035 = u2d * x754;
+    let x1036 = lam_1
+        * (x37
             + rf
-                * (2.0 * x578 + 2.0 * x1046 + 5.0 * x1047 - pr227 * ir0.powi(3i32)
-                    - pr72 * ir0.powi(3i32) - 3.0 * (pr233 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
-    let x1095 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
-        - x34 * (x221 - x308 - x277 * pr23 + ig22 * pr2);
-    let x1096 = mg * x244 * pr20 + ig31 * pr0;
+                * (2.0 * x534 + 2.0 * x988 + 5.0 * x989 - pr227 * ir0.powi(3)
+                    - pr72 * ir0.powi(3) - 3.0 * (pr233 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr72 * ir0.powi(5))));
+    let x1037 = x29 * ((ig22 - ig33) * pr0 + l6.powi(2) * mg * pr0)
+        - x28 * (pr136 - x272 - x243 * pr23 + ig22 * pr2);
+    let x1038 = mg * x213 * pr20 + ig31 * pr0;
     let pr201 = x1 * pr59;
-    let x1097 = u1d * pr201;
+    let x1039 = u1d * pr201;
     let pr195 = x0 * pr59;
-    let x1098 = u2d * pr195;
-    let x1099 = g * pr130;
-    let x1100 = x564 - x565 + x566 - x1058 - x1059 - x1060;
-    let x1101 = x838 + x839 + x840 + x925;
-    let x1102 = x432 - x759 + x760;
-    let x1103 = d2 + rf * x7.powi(2i32) * x1020 * pr18;
-    let x1104 = ie31 * x6 - me * x6 * (x266 * pr36 + x235 * pr28)
-        - x6 * (x4 * x91 + x311) * pr12;
+    let x1040 = u2d * pr195;
+    let x1041 = g * pr130;
+    let x1042 = x520 - x521 + x522 - x1000 - x1001 - x1002;
+    let x1043 = x782 + x783 + x784 + pr181;
+    let x1044 = x392 - x706 + x707;
+    let x1045 = d2 + rf * x7.powi(2) * x962 * pr18;
+    let x1046 = ie31 * x6 - me * x6 * (x232 * pr36 + x205 * pr28)
+        - x6 * (x4 * x81 + x275) * pr12;
     let pr188 = g * x2;
-    let x1105 = pr30 * pr188;
-    let x1106 = lam_1
-        * (x29
+    let x1047 = pr30 * pr188;
+    let x1048 = lam_1
+        * (pr7
             + rf
                 * (x7
-                    * (2.0 * x1048 + 5.0 * x1049 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr228 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x575))
-        * pr18;
-    let x1107 = ig31 * x34 - (x274 * pr2 + x277 * pr10) * pr23;
-    let x1108 = pr29 * pr188;
-    let x1109 = x10 * ir0;
-    let x1110 = x173 + x174 + if11 * x153 - x677 - pr112;
-    let x1111 = x176 + x207 - x676;
-    let x1112 = u5 * (2.0 * x47 - 2.0 * x48);
-    let pr86 = x3 * x51;
-    let x1113 = u3 * (x18 + pr86 - x312) - x1112;
-    let x1114 = 2.0 * x44 + 2.0 * x45;
-    let x1115 = 2.0 * x50 + x1114 * pr42 + 2.0 * (x51 * pr11);
-    let x1116 = 2.0 * x333 + u3 * (2.0 * x25 + 2.0 * x70 - x71 + x231 + x3 * x229)
-        - x4 * (2.0 * x331 - 2.0 * x338 + d2 * pr4);
-    let x1117 = x23 + x67 + x68 + x82 + x93 + x234;
-    let x1118 = x355 + x364 + x365 + u3 * x1117 + x2 * (x328 + u4 * x230)
-        - x3 * (x357 - x358 - x359 - u5 * (x22 + x82));
-    let x1119 = 2.0 * x39 + x377 + u3 * (2.0 * x25 + 2.0 * x238)
-        - u5 * (2.0 * x28 - x90);
-    let x1120 = 2.0 * x23 + x93;
-    let x1121 = 2.0 * (x3 * pr170) + x386 + x390
-        + x4 * (u3 * x88 + x3 * (u5 * d1 + u5 * x88) - d2 * pr11) + u3 * x1120
-        - u4 * (x89 - x2 * x229);
-    let x1122 = x2 * (x429 + u4 * x244) + u3 * (2.0 * x97 - 2.0 * x248 - 2.0 * x249)
-        - l6 * (x108 + x426 - x427 + x898)
-        - x3 * (x400 - x405 + x407 - x408 - u4 * pr20);
-    let x1123 = x410 + x415 + x417 + x418 - u3 * (x18 - x98 + x245 - 2.0 * x246 - x416)
-        + l6 * (x411 + 2.0 * x412);
-    let x1124 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
-    let x1125 = x681 - x2 * (2.0 * rr - x47 + x48);
-    let pr262 = x1124 * pr14;
-    let x1126 = pr262 - x1114 * pr54;
-    let x1127 = 2.0 * x340 + u4 * (2.0 * rr - x28 - x74 + x75 - x81 + x90 + x252);
-    let x1128 = x26 + x72 + x73 + x254 - x255 - x361;
-    let x1129 = 2.0 * x357 - 2.0 * x359 - x5 * (2.0 * x331 - 2.0 * x338);
-    let x1130 = x3 * x1127 + x2 * x1129;
-    let x1131 = 2.0 * x86 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x90);
-    let x1132 = x26 + x89 - x258 - x361;
-    let x1133 = 2.0 * u4 + 2.0 * x348;
-    let x1134 = x387 - x1133 * pr7 + u5 * x1120;
-    let x1135 = x3 * x1131 - x2 * x1134;
-    let x1136 = x400 - x405 + x407 - x408 + l6 * (x402 - 2.0 * x403 - 2.0 * x421);
-    let x1137 = x19 - x99 + x111 + x262 - x683 + x684;
-    let x1138 = 2.0 * x105 - u4 * (2.0 * rr - 2.0 * x100 - 2.0 * x243 - 2.0 * x260);
-    let x1139 = x2 * x1136 - x3 * x1138;
-    let x1140 = 2.0 * (x49 * pr4) + x1112;
-    let pr163 = u5 * x1114;
-    let x1141 = 2.0 * x726 + pr163;
-    let pr208 = x2 * x629;
-    let x1142 = x3 * x1140 + pr208;
-    let x1143 = x28 + x74 - x75 + x81 - x90 - x252;
-    let x1144 = 2.0 * x338 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1145 = 2.0 * x333 - x1143 * pr4 + x4 * x1144;
-    let x1146 = 2.0 * x359 + u3 * (x227 + x732 + pr27) - x5 * x1144;
-    let x1147 = u4 * x1117 + x1143 * pr6;
-    let x1148 = x3 * x1145 - x2 * x1147;
-    let x1149 = 2.0 * x28 - 2.0 * x90;
-    let x1150 = 2.0 * x377 - x4 * x630 - x1149 * pr4;
-    let x1151 = 2.0 * x387 + x5 * x630 + 2.0 * x743;
-    let x1152 = u4 * x1043 + x1149 * pr6;
-    let x1153 = x3 * x1150 - x2 * x1152;
-    let x1154 = x100 + x243 + x260 + x272 - x273;
-    let x1155 = u4 * (x97 - x248 - x249 + x275 + x276) + x1154 * pr6;
-    let x1156 = 2.0 * x107 - u5 * (x36 - 2.0 * x101 + x102 + x270);
-    let x1157 = 2.0 * x106 + u5 * (x37 + 2.0 * x103 + x104 + x268);
-    let pr120 = x3 * x277;
-    let x1158 = u3 * (x752 - x753 - pr120) - x5 * x1157 - x4 * x1156;
-    let x1159 = x1154 * pr4 + x4 * x1157 - x5 * x1156;
-    let x1160 = x2 * x1155 + x3 * x1159;
-    let x1161 = 2.0 * d3 + 2.0 * l3;
-    let pr139 = x1161 * pr1;
-    let x1162 = x6 * (u4 * x1161 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1163 = 2.0 * x631 + u3 * (x43 + x14 * x80 + x584) - x1161 * pr224;
-    let x1164 = x7 * (2.0 * x329 + x1161 * pr35) + pr6 * pr139;
-    let x1165 = x3 * x1162 + x2 * x1164;
-    let x1166 = (2.0 * u5 + 2.0 * x114) * pr1 + x6 * x1133;
-    let x1167 = 2.0 * x587 + 2.0 * x659 - 2.0 * x660;
-    let x1168 = 2.0 * u7 + 2.0 * x115 + 2.0 * x117;
-    let pr80 = d3 * x1166;
-    let pr96 = x1168 * pr7;
-    let x1169 = x3 * pr80 + x2 * pr96;
-    let x1170 = 2.0 * x673 + 2.0 * x803 + 2.0 * x980;
-    let x1171 = 2.0 * x553 + 2.0 * x793 - (2.0 * x57 + 2.0 * x58) * pr38;
-    let x1172 = 2.0 * x549 + 2.0 * x795 + (2.0 * x60 - 2.0 * x61) * pr38
+                    * (2.0 * x990 + 5.0 * x991 - x10 * ir0.powi(3)
+                        - 3.0 * (pr228 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x531)) * pr18;
+    let x1049 = ig31 * x28 - (x240 * pr2 + x243 * pr10) * pr23;
+    let x1050 = pr29 * pr188;
+    let x1051 = x9 * ir0;
+    let x1052 = x152 + x153 + if11 * x132 - pr185 - pr112;
+    let x1053 = pr183 + x182 - x629;
+    let x1054 = u5 * (2.0 * x41 - 2.0 * x42);
+    let pr86 = x3 * x45;
+    let x1055 = u3 * (x15 + pr86 - x276) - x1054;
+    let x1056 = 2.0 * x38 + 2.0 * x39;
+    let x1057 = 2.0 * x44 + x1056 * pr42 + 2.0 * (x45 * pr11);
+    let x1058 = 2.0 * x296 + u3 * (2.0 * x20 + 2.0 * x62 - x63 + x201 + x3 * x199)
+        - x4 * (2.0 * x294 - 2.0 * x301 + d2 * pr4);
+    let x1059 = x18 + x59 + x60 + x74 + x83 + x204;
+    let x1060 = x316 + x325 + x326 + u3 * x1059 + x2 * (x292 + u4 * x200)
+        - x3 * (x318 - x319 - x320 - u5 * (x17 + x74));
+    let x1061 = 2.0 * x33 + x338 + u3 * (2.0 * x20 + 2.0 * x208)
+        - u5 * (2.0 * x23 - x80);
+    let x1062 = 2.0 * x18 + x83;
+    let x1063 = 2.0 * (x3 * pr170) + x347 + x351
+        + x4 * (u3 * x79 + x3 * (u5 * d1 + u5 * x79) - d2 * pr11) + u3 * x1062
+        - u4 * (pr122 - x2 * x199);
+    let x1064 = x2 * (x389 + u4 * x213) + u3 * (2.0 * x87 - 2.0 * x217 - 2.0 * x218)
+        - l6 * (x98 + x386 - x387 + x841) - x3 * (x361 - x365 + x367 - x368 - u4 * pr20);
+    let x1065 = x370 + x375 + x377 + x378 - u3 * (x15 - x88 + x214 - 2.0 * x215 - x376)
+        + l6 * (x371 + 2.0 * x372);
+    let x1066 = 2.0 * rr - 2.0 * x41 + 2.0 * x42;
+    let x1067 = pr117 - x2 * (2.0 * rr - x41 + x42);
+    let pr262 = x1066 * pr14;
+    let x1068 = pr262 - x1056 * pr54;
+    let x1069 = 2.0 * pr64 + u4 * (2.0 * rr - x23 - x66 + x67 - x73 + x80 + x221);
+    let x1070 = x21 + x64 + x65 + pr121 - pr205 - x322;
+    let x1071 = 2.0 * x318 - 2.0 * x320 - x5 * (2.0 * x294 - 2.0 * x301);
+    let x1072 = x3 * x1069 + x2 * x1071;
+    let x1073 = 2.0 * x77 + u4 * (2.0 * rr - 2.0 * x23 + 2.0 * x80);
+    let x1074 = x21 + pr122 - pr206 - x322;
+    let x1075 = 2.0 * u4 + 2.0 * pr166;
+    let x1076 = x348 - x1075 * pr7 + u5 * x1062;
+    let x1077 = x3 * x1073 - x2 * x1076;
+    let x1078 = x361 - x365 + x367 - x368 + l6 * (x362 - 2.0 * x363 - 2.0 * x381);
+    let x1079 = x16 - x89 + pr213 + x228 - x633 + pr239;
+    let x1080 = 2.0 * x95 - u4 * (2.0 * rr - 2.0 * x90 - 2.0 * pr91 - 2.0 * x226);
+    let x1081 = x2 * x1078 - x3 * x1080;
+    let x1082 = 2.0 * (x43 * pr4) + x1054;
+    let pr163 = u5 * x1056;
+    let x1083 = 2.0 * x673 + pr163;
+    let pr208 = x2 * x585;
+    let x1084 = x3 * x1082 + pr208;
+    let x1085 = x23 + x66 - x67 + x73 - x80 - x221;
+    let x1086 = 2.0 * x301 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1087 = 2.0 * x296 - x1085 * pr4 + x4 * x1086;
+    let x1088 = 2.0 * x320 + u3 * (pr26 + x679 + pr27) - x5 * x1086;
+    let x1089 = u4 * x1059 + x1085 * pr6;
+    let x1090 = x3 * x1087 - x2 * x1089;
+    let x1091 = 2.0 * x23 - 2.0 * x80;
+    let x1092 = 2.0 * x338 - x4 * x586 - x1091 * pr4;
+    let x1093 = 2.0 * x348 + x5 * x586 + 2.0 * x690;
+    let x1094 = u4 * x985 + x1091 * pr6;
+    let x1095 = x3 * x1092 - x2 * x1094;
+    let x1096 = x90 + pr91 + x226 + x238 - x239;
+    let x1097 = u4 * (x87 - x217 - x218 + x241 + x242) + x1096 * pr6;
+    let x1098 = 2.0 * x97 - u5 * (x30 - 2.0 * x91 + x92 + x236);
+    let x1099 = 2.0 * x96 + u5 * (x31 + 2.0 * x93 + x94 + x234);
+    let pr120 = x3 * x243;
+    let x1100 = u3 * (x699 - x700 - pr120) - x5 * x1099 - x4 * x1098;
+    let x1101 = x1096 * pr4 + x4 * x1099 - x5 * x1098;
+    let x1102 = x2 * x1097 + x3 * x1101;
+    let x1103 = 2.0 * d3 + 2.0 * l3;
+    let pr139 = x1103 * pr1;
+    let x1104 = x6 * (u4 * x1103 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
+    let x1105 = 2.0 * x587 + u3 * (x37 + x12 * x72 + x540) - x1103 * pr224;
+    let x1106 = x7 * (2.0 * pr77 + x1103 * pr35) + pr6 * pr139;
+    let x1107 = x3 * x1104 + x2 * x1106;
+    let x1108 = (2.0 * u5 + 2.0 * pr4) * pr1 + x6 * x1075;
+    let x1109 = 2.0 * x543 + 2.0 * x613 - 2.0 * pr224;
+    let x1110 = 2.0 * u7 + 2.0 * x103 + 2.0 * pr35;
+    let pr80 = d3 * x1108;
+    let pr96 = x1110 * pr7;
+    let x1111 = x3 * pr80 + x2 * pr96;
+    let x1112 = 2.0 * x626 + 2.0 * x748 + 2.0 * x922;
+    let x1113 = 2.0 * x510 + 2.0 * pr151 - (2.0 * x51 + 2.0 * x52) * pr38;
+    let x1114 = 2.0 * x506 + 2.0 * x740 + (2.0 * x54 - 2.0 * x55) * pr38
         + 2.0 * (pr0 * pr4);
-    let pr131 = l6 * x1170;
-    let pr132 = l6 * x1172;
-    let x1173 = x2 * pr131 + x3 * pr132;
-    let x1174 = x632 - x4 * x445;
-    let x1175 = x633 + x5 * x445;
-    let x1176 = x3 * x119;
-    let x1177 = ic11 * x1174;
-    let x1178 = ic31 * x1175;
-    let x1179 = x295 * pr118;
-    let x1180 = ic22 * (x120 * pr18 + x1176);
-    let x1181 = x298 * pr204;
-    let x1182 = x295 * pr203;
-    let x1183 = x3 * x118;
-    let x1184 = x145 * pr18;
-    let x1185 = id11 * (x632 + x1176 - x4 * x459 + x1184);
-    let x1186 = id22 * (x1176 + x1184);
-    let x1187 = x145 * pr25;
-    let x1188 = x21 + x305 - x637;
-    let x1189 = (x3 - x635 - x636) * pr35;
-    let pr37 = x14 * x15;
-    let pr90 = x10 * x11;
-    let x1190 = u3 * (pr37 - x2 * pr69 + pr90);
-    let x1191 = u7 * x3;
-    let x1192 = x1189 + x1191 - x4 * (x157 + x158 - x159 + x1190);
-    let x1193 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x638) + u7 * pr25;
-    let x1194 = x7 * x1193;
-    let pr140 = x1188 * pr21;
-    let x1195 = x10 * pr140;
-    let x1196 = x471 - x580 + x6 * x1192 + x1194 + x1195;
-    let x1197 = pr140;
-    let x1198 = u4 * (x635 + x636);
-    let x1199 = x639 + x4 * (x3 * (u4 + x156 + x465 + x1197) - x1198)
-        + x5 * (x157 + x158 - x159 + x447 + x1190);
-    let x1200 = x15 * x155;
-    let x1201 = ie11 * x1196;
-    let x1202 = ie31 * x1199;
-    let x1203 = ie22 * (x1200 + x154 * pr18);
-    let x1204 = x6 * x1193;
-    let x1205 = x14 * pr140;
-    let x1206 = ie22 * (x486 + x579 + x1204 + x1205 - x7 * x1192);
-    let x1207 = x15 * x153;
-    let x1208 = ie22 * (x11 * x154 + x1207);
-    let x1209 = ie31 * x1196;
-    let x1210 = ie33 * x1199;
-    let x1211 = x1189 + x1191 - x4 * (x157 - x159 + x200 + x1190);
-    let x1212 = x199 * pr18;
-    let x1213 = if11 * (x497 - x580 + x1194 + x1195 + x1200 + x6 * x1211 + x1212);
-    let x1214 = if22 * (x1200 + x1212);
-    let x1215 = x501 + x579 + x1204 + x1205 - x7 * x1211;
-    let x1216 = x11 * x199;
-    let x1217 = if11
-        * (x639 + x1207 + x5 * (x157 - x159 + x200 + x447 + x1190)
-            - x4 * (x1198 - x3 * (u4 + x156 + x492 + x1197)) + x1216);
-    let x1218 = if22 * (x1207 + x1216);
-    let x1219 = x2 * pr87 - x283 * x302 - x242 * x300;
-    let x1220 = x59 * pr22 + x300 * pr2 - x302 * pr0;
-    let x1221 = x34 * x302;
-    let x1222 = x35 * x300;
-    let x1223 = x1066 - x1067;
-    let x1224 = x33 * pr22 + x32 * x1223;
-    let x1225 = x32 * pr22 - x33 * x1223;
-    let x1226 = x2 - x2 * x62.powi(2i32) - x302 * pr3 + x300 * pr10;
-    let x1227 = x3 - x1221 - x1222;
-    let x1228 = pr85 + u5 * (x33 * x1224 + x32 * x1225);
-    let x1229 = x510 - x530 - x531 + u9 * x302 - u3 * (x1219 * pr2 + x242 * x1220)
-        - x34 * x1228 - u4 * (x35 * x1226 + x1227 * pr10);
-    let x1230 = x540 - x541 + x3 * (x537 + x538 + x1220 * pr99) - (x1221 + x1222) * pr157
-        - u3 * x59 * x1219 - u5 * (x32 * x1224 - x33 * x1225);
-    let x1231 = ig22 * (x302 * x516 + x300 * x514);
-    let x1232 = ig31 * x1229;
-    let x1233 = ig11 * x1230;
-    let x1234 = x302 * x546;
-    let x1235 = x303 * x514;
-    let x1236 = x1231 + x1232 - x1233 + x1234 + x1235;
-    let x1237 = ig22
-        * (x551 + x554 - x555 + u4 * (x34 * x1226 - x1227 * pr3)
-            + u3 * (x283 * x1220 - x1219 * pr0) + u9 * x300 - x35 * x1228) - x546 * pr22
-        - x215 * x303 - x300 * x559 - x301 * x516;
-    let x1238 = ig22 * (x215 * x302 + x514 * pr22) + ig33 * x1229 - ig31 * x1230
-        - x302 * x559 - x301 * x514;
-    let x1239 = x3 * x132 + x646 + x647 - ic31 * x1174 + ic33 * x1175 + x298 * pr118
-        + ic22 * (x120 * pr25 + x1183) + id11 * (x633 - x1183 + x5 * x459 - x1187)
-        + id22 * (x1183 + x1187) - x1208 - x1209 + x1210 + x1217 - x1218;
-    let x1240 = u5 - x114;
-    let x1241 = x1240 * pr177;
-    let x1242 = x1240 * pr179;
-    let x1243 = u5 + u6 - x114;
-    let x1244 = id11 * (x5 * x145 - x5 * x1243);
-    let pr218 = x4.powi(2i32) * x852;
-    let x1245 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr218);
-    let x1246 = x166 * pr33 - x1245 + x7 * x468;
-    let x1247 = u3 * (2.0 * pr8 - x5 * pr217);
-    let x1248 = x4 * x166 - x1247;
-    let x1249 = x155 * pr1;
-    let x1250 = ie11 * x1246;
-    let x1251 = ie31 * x1248;
-    let x1252 = ie22 * (x5 * x154 - x1249);
-    let x1253 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr218);
-    let x1254 = ie22 * (x166 * pr70 + x1253 - x6 * x468);
-    let x1255 = ie31 * x1246;
-    let x1256 = ie33 * x1248;
-    let x1257 = x5 * x199;
-    let x1258 = if22 * (x1249 - x1257);
-    let x1259 = if11 * (x204 * pr33 - x1245 + x1249 + x7 * x495 - x1257);
-    let x1260 = x204 * pr70 + x1253 - x6 * x495;
-    let x1261 = if11 * (x4 * x204 - x1247);
-    let x1262 = x4 - x32 * x59 - x33 * x62;
-    let x1263 = x5 - x33 * x59 + x32 * x62;
-    let x1264 = x32 * x1262 + x33 * x1263;
-    let x1265 = x217 + x521 - x522 + u9 * x62;
-    let x1266 = x412 - x532 - x1264 * pr63 - x35 * x1265
-        + u3 * (x64 + x241 + x890 * pr2 + x242 * x680);
-    let x1267 = x542 - u5 * (x32 * x1263 - x33 * x1262)
-        - u3 * (x3 * (x60 - x61 + x62 * x680) - x59 * x890);
-    let x1268 = x309 * x514;
-    let x1269 = ig31 * x1266;
-    let x1270 = ig11 * x1267;
-    let x1271 = x546 * pr0;
-    let x1272 = ig22 * (x516 * pr0 - x514 * pr2);
-    let x1273 = x1268 - x1269 + x1270 - x1271 - x1272;
-    let x1274 = ig22
-        * (x553 + x556 + x1264 * pr38 + u3 * (x63 - x282 + x283 * x680 - x890 * pr0)
-            - x34 * x1265) - x59 * x546 - x215 * x309 - x559 * pr2 - x307 * x516;
-    let x1275 = ig22 * (x59 * x514 - x215 * pr0) - x307 * x514 - ig33 * x1266
-        + ig31 * x1267 + x559 * pr0;
-    let x1276 = x120 * x141 - x4 * pr82 - x4 * pr83 + x665 + x1240 * pr180
-        - x1240 * pr178 + id11 * (x4 * x145 - x4 * x1243)
-        - x4 * (x7 * x175 - ie22 * (x164 - x165)) + x1255 - x1256
-        + x4 * (if22 * x621 - if11 * x621) - x1261;
-    let x1277 = pr4 * pr79;
-    let x1278 = x2 + x668 + x669;
-    let x1279 = u7 + x115 - x117 - x1278 * pr21;
-    let x1280 = x1278 * pr97;
-    let pr126 = x6 * x1279;
-    let x1281 = ie11 * pr126;
-    let x1282 = x6 * (x177 + x178 - ie22 * x155);
-    let x1283 = ie31 * (2.0 * x116 - x168 + 2.0 * x169 - x1280);
-    let pr89 = x7 * x1279;
-    let x1284 = ie22 * pr89;
-    let x1285 = x7 * (2.0 * x177 + x178 - ie11 * x155);
-    let x1286 = ie31 * pr126;
-    let x1287 = ie33 * (2.0 * x116 - x168 + x169 - x1280);
-    let x1288 = if11 * (x6 * x155 + pr126);
-    let x1289 = x2 + x892 + x893;
-    let x1290 = x533 + x534;
-    let x1291 = 2.0 * x982 - x34 * x1290 + u3 * x1289 * pr2;
-    let x1292 = u3 * (pr202 + x59 * x894);
-    let x1293 = ig11 * (2.0 * x537 + x543 - x544 - x1292);
-    let x1294 = x34 * x546;
-    let x1295 = ig33 * pr248;
-    let x1296 = ig31 * x1291;
-    let x1297 = ig22 * (x525 + x526);
-    let x1298 = x1293 + x1294 - x1295 + x1296 + x1297;
-    let x1299 = x35 * (x219 - 2.0 * x558 - pr246)
-        - ig22 * (2.0 * x803 - x35 * x1290 + x1289 * pr73);
-    let x1300 = x34 * x1061 - ig33 * x1291
-        - ig31 * (x525 + 2.0 * x537 + x543 - x544 - x1292);
-    let x1301 = 2.0 * x130 - x131 + x595 + ic22 * x118 + id22 * x118 + x6 * x175
-        + x7 * pr111 - x1286 - x1287 - ie22 * (x168 + x169)
-        - if11 * (2.0 * x116 - 2.0 * x168 - x1280) - if22 * (x168 + x205);
-    let x1302 = u3 * (x5 * x10 + pr222);
-    let x1303 = ie11 * (x150 - x152 - x1302);
-    let x1304 = u3 * (x7 * pr69 - x5 * x14);
-    let x1305 = x149 + x151 + x1304;
-    let x1306 = ie22 * x1305;
-    let x1307 = x148 - x1302;
-    let x1308 = if11 * (x148 - 2.0 * x150 + 2.0 * x152 + x1302);
-    let x1309 = pr84 - if11 * (x115 - pr260);
-    let x1310 = x677 - if11 * (x147 - x1304);
-    let x1311 = u3 * (x59 * x242 + x34 * pr87);
-    let x1312 = x512 - x1311;
-    let x1313 = 2.0 * x220 + x516 * (ig11 - ig33)
-        + ig22 * (x214 + x515 - u3 * (x59 * x283 - x35 * pr87));
-    let x1314 = pr134 - ig33 * (x213 - x513 + x1311) - ig11 * x514;
-    let x1315 = x640 + x641 + x1201 - x1202 - x1203 + x1213 - x1214;
-    let x1316 = if22 * x1215;
-    let x1317 = x642 + x643 - x644 - x645 + x1206 + x1316;
-    let x1318 = x657 - x658 - x1250 + x1251 - x1252 + x1258 - x1259;
-    let x1319 = if22 * x1260;
-    let x1320 = x661 + x662 - x663 - x664 + x1254 + x1319;
-    let x1321 = x672 - x1281 - x1282 - x1283 - x1288;
+    let pr131 = l6 * x1112;
+    let pr132 = l6 * x1114;
+    let x1115 = x2 * pr131 + x3 * pr132;
+    let x1116 = x588 - x4 * x405;
+    let x1117 = x589 + x5 * x405;
+    let x1118 = x3 * x105;
+    let x1119 = ic11 * x1116;
+    let x1120 = ic31 * x1117;
+    let x1121 = x260 * pr118;
+    let x1122 = ic22 * (x106 * pr18 + x1118);
+    let x1123 = x262 * pr204;
+    let x1124 = x260 * pr203;
+    let x1125 = x3 * x104;
+    let x1126 = x128 * pr18;
+    let x1127 = id11 * (x588 + x1118 - x4 * x418 + x1126);
+    let x1128 = id22 * (x1118 + x1126);
+    let x1129 = x128 * pr25;
+    let x1130 = pr25 + x269 - pr223;
+    let x1131 = (x3 - x591 - pr88) * pr35;
+    let pr37 = x12 * x13;
+    let pr90 = x9 * x10;
+    let x1132 = u3 * (pr37 - x2 * pr69 + pr90);
+    let x1133 = u7 * x3;
+    let x1134 = x1131 + x1133 - x4 * (x136 + x137 - x138 + x1132);
+    let x1135 = u4 * (x2 - x2 * x4.powi(2) + x5 * x592) + u7 * pr25;
+    let x1136 = x7 * x1135;
+    let pr140 = x1130 * pr21;
+    let x1137 = x9 * pr140;
+    let x1138 = x430 - x536 + x6 * x1134 + x1136 + x1137;
+    let x1139 = u4 * (x591 + pr88);
+    let x1140 = x593 + x4 * (x3 * (u4 + x135 + x424 + pr140) - x1139)
+        + x5 * (x136 + x137 - x138 + pr54 + x1132);
+    let x1141 = x13 * x134;
+    let x1142 = ie11 * x1138;
+    let x1143 = ie31 * x1140;
+    let x1144 = ie22 * (x1141 + x133 * pr18);
+    let x1145 = x6 * x1135;
+    let x1146 = x12 * pr140;
+    let x1147 = ie22 * (x445 + x535 + x1145 + x1146 - x7 * x1134);
+    let x1148 = x13 * x132;
+    let x1149 = ie22 * (x10 * x133 + x1148);
+    let x1150 = ie31 * x1138;
+    let x1151 = ie33 * x1140;
+    let x1152 = x1131 + x1133 - x4 * (x136 - x138 + x175 + x1132);
+    let x1153 = x174 * pr18;
+    let x1154 = if11 * (x456 - x536 + x1136 + x1137 + x1141 + x6 * x1152 + x1153);
+    let x1155 = if22 * (x1141 + x1153);
+    let x1156 = x460 + x535 + x1145 + x1146 - x7 * x1152;
+    let x1157 = x10 * x174;
+    let x1158 = if11
+        * (x593 + x1148 + x5 * (x136 - x138 + x175 + pr54 + x1132)
+            - x4 * (x1139 - x3 * (u4 + x135 + x451 + pr140)) + x1157);
+    let x1159 = if22 * (x1148 + x1157);
+    let x1160 = x2 * pr87 - x249 * x266 - x212 * x264;
+    let x1161 = x53 * pr22 + x264 * pr2 - x266 * pr0;
+    let x1162 = x28 * x266;
+    let x1163 = x29 * x264;
+    let x1164 = x1008 - x1009;
+    let x1165 = x27 * pr22 + x26 * x1164;
+    let x1166 = x26 * pr22 - x27 * x1164;
+    let x1167 = x2 - x2 * x56.powi(2) - x266 * pr3 + x264 * pr10;
+    let x1168 = x3 - x1162 - x1163;
+    let x1169 = pr85 + u5 * (x27 * x1165 + x26 * x1166);
+    let x1170 = x469 - x488 - x489 + u9 * x266 - u3 * (x1160 * pr2 + x212 * x1161)
+        - x28 * x1169 - u4 * (x29 * x1167 + x1168 * pr10);
+    let x1171 = x497 - x498 + x3 * (pr157 + x495 + x1161 * pr99)
+        - (x1162 + x1163) * pr157 - u3 * x53 * x1160 - u5 * (x26 * x1165 - x27 * x1166);
+    let x1172 = ig22 * (x266 * x475 + x264 * x473);
+    let x1173 = ig31 * x1170;
+    let x1174 = ig11 * x1171;
+    let x1175 = x266 * x503;
+    let x1176 = x267 * x473;
+    let x1177 = x1172 + x1173 - x1174 + x1175 + x1176;
+    let x1178 = ig22
+        * (x508 + x511 - x512 + u4 * (x28 * x1167 - x1168 * pr3)
+            + u3 * (x249 * x1161 - x1160 * pr0) + u9 * x264 - x29 * x1169) - x503 * pr22
+        - x187 * x267 - x264 * x515 - x265 * x475;
+    let x1179 = ig22 * (x187 * x266 + x473 * pr22) + ig33 * x1170 - ig31 * x1171
+        - x266 * x515 - x265 * x473;
+    let x1180 = x3 * x117 + x600 + x601 - ic31 * x1116 + ic33 * x1117 + x262 * pr118
+        + ic22 * (x106 * pr25 + x1125) + id11 * (x589 - x1125 + x5 * x418 - x1129)
+        + id22 * (x1125 + x1129) - x1149 - x1150 + x1151 + x1158 - x1159;
+    let x1181 = u5 - pr4;
+    let x1182 = x1181 * pr177;
+    let x1183 = x1181 * pr179;
+    let x1184 = u5 + u6 - pr4;
+    let x1185 = id11 * (x5 * x128 - x5 * x1184);
+    let pr218 = x4.powi(2) * x795;
+    let x1186 = u3 * (2.0 * pr46 + 2.0 * x8 + x6 * pr218);
+    let x1187 = x145 * pr33 - x1186 + x7 * x427;
+    let x1188 = u3 * (2.0 * pr8 - x5 * pr217);
+    let x1189 = x4 * x145 - x1188;
+    let x1190 = x134 * pr1;
+    let x1191 = ie11 * x1187;
+    let x1192 = ie31 * x1189;
+    let x1193 = ie22 * (x5 * x133 - x1190);
+    let x1194 = u3 * (2.0 * pr57 - 2.0 * x11 - x7 * pr218);
+    let x1195 = ie22 * (x145 * pr70 + x1194 - x6 * x427);
+    let x1196 = ie31 * x1187;
+    let x1197 = ie33 * x1189;
+    let x1198 = x5 * x174;
+    let x1199 = if22 * (x1190 - x1198);
+    let x1200 = if11 * (x179 * pr33 - x1186 + x1190 + x7 * x454 - x1198);
+    let x1201 = x179 * pr70 + x1194 - x6 * x454;
+    let x1202 = if11 * (x4 * x179 - x1188);
+    let x1203 = x4 - x26 * x53 - x27 * x56;
+    let x1204 = x5 - x27 * x53 + x26 * x56;
+    let x1205 = x26 * x1203 + x27 * x1204;
+    let x1206 = x189 + x480 - x481 + u9 * x56;
+    let x1207 = x372 - x490 - x1205 * pr63 - x29 * x1206
+        + u3 * (pr116 + x211 + x833 * pr2 + x212 * x631);
+    let x1208 = x499 - u5 * (x26 * x1204 - x27 * x1203)
+        - u3 * (x3 * (x54 - x55 + x56 * x631) - x53 * x833);
+    let x1209 = x273 * x473;
+    let x1210 = ig31 * x1207;
+    let x1211 = ig11 * x1208;
+    let x1212 = x503 * pr0;
+    let x1213 = ig22 * (x475 * pr0 - x473 * pr2);
+    let x1214 = x1209 - x1210 + x1211 - x1212 - x1213;
+    let x1215 = ig22
+        * (x510 + x513 + x1205 * pr38 + u3 * (pr115 - x248 + x249 * x631 - x833 * pr0)
+            - x28 * x1206) - x53 * x503 - x187 * x273 - x515 * pr2 - x271 * x475;
+    let x1216 = ig22 * (x53 * x473 - x187 * pr0) - x271 * x473 - ig33 * x1207
+        + ig31 * x1208 + x515 * pr0;
+    let x1217 = x106 * x125 - x4 * pr82 - x4 * pr83 + x618 + x1181 * pr180
+        - x1181 * pr178 + id11 * (x4 * x128 - x4 * x1184)
+        - x4 * (x7 * x154 - ie22 * (x143 - x144)) + x1196 - x1197
+        + x4 * (if22 * x577 - if11 * x577) - x1202;
+    let x1218 = pr4 * pr79;
+    let x1219 = x2 + x621 + x622;
+    let x1220 = u7 + x103 - pr35 - x1219 * pr21;
+    let x1221 = x1219 * pr97;
+    let pr126 = x6 * x1220;
+    let x1222 = ie11 * pr126;
+    let x1223 = x6 * (pr184 + x155 - ie22 * x134);
+    let x1224 = ie31 * (2.0 * pr61 - x147 + 2.0 * x148 - x1221);
+    let pr89 = x7 * x1220;
+    let x1225 = ie22 * pr89;
+    let x1226 = x7 * (2.0 * pr184 + x155 - ie11 * x134);
+    let x1227 = ie31 * pr126;
+    let x1228 = ie33 * (2.0 * pr61 - x147 + x148 - x1221);
+    let x1229 = if11 * (x6 * x134 + pr126);
+    let x1230 = x2 + x835 + x836;
+    let x1231 = x491 + x492;
+    let x1232 = 2.0 * x924 - x28 * x1231 + u3 * x1230 * pr2;
+    let x1233 = u3 * (pr202 + x53 * x837);
+    let x1234 = ig11 * (2.0 * pr157 + x500 - x501 - x1233);
+    let x1235 = x28 * x503;
+    let x1236 = ig33 * pr248;
+    let x1237 = ig31 * x1232;
+    let x1238 = ig22 * (pr248 + x484);
+    let x1239 = x1234 + x1235 - x1236 + x1237 + x1238;
+    let x1240 = x29 * (x191 - 2.0 * pr247 - pr246)
+        - ig22 * (2.0 * x748 - x29 * x1231 + x1230 * pr73);
+    let x1241 = x28 * x1003 - ig33 * x1232
+        - ig31 * (pr248 + 2.0 * pr157 + x500 - x501 - x1233);
+    let x1242 = 2.0 * x115 - x116 + x551 + ic22 * x104 + id22 * x104 + x6 * x154
+        + x7 * pr111 - x1227 - x1228 - ie22 * (x147 + x148)
+        - if11 * (2.0 * pr61 - 2.0 * x147 - x1221) - if22 * (x147 + x180);
+    let x1243 = u3 * (x5 * x9 + pr222);
+    let x1244 = ie11 * (pr158 - pr103 - x1243);
+    let x1245 = u3 * (x7 * pr69 - x5 * x12);
+    let x1246 = x131 + pr160 + x1245;
+    let x1247 = ie22 * x1246;
+    let x1248 = pr143 - x1243;
+    let x1249 = if11 * (pr143 - 2.0 * pr158 + 2.0 * pr103 + x1243);
+    let x1250 = pr84 - if11 * (x103 - pr260);
+    let x1251 = pr185 - if11 * (x130 - x1245);
+    let x1252 = u3 * (x53 * x212 + x28 * pr87);
+    let x1253 = x471 - x1252;
+    let x1254 = 2.0 * x192 + x475 * (ig11 - ig33)
+        + ig22 * (pr38 + x474 - u3 * (x53 * x249 - x29 * pr87));
+    let x1255 = pr134 - ig33 * (pr63 - x472 + x1252) - ig11 * x473;
+    let x1256 = x594 + x595 + x1142 - x1143 - x1144 + x1154 - x1155;
+    let x1257 = if22 * x1156;
+    let x1258 = x596 + x597 - x598 - x599 + x1147 + x1257;
+    let x1259 = x611 - x612 - x1191 + x1192 - x1193 + x1199 - x1200;
+    let x1260 = if22 * x1201;
+    let x1261 = x614 + x615 - x616 - x617 + x1195 + x1260;
+    let x1262 = x625 - x1222 - x1223 - x1224 - x1229;
     let pr187 = if22 * pr89;
-    let x1322 = x1284 + x1285 + pr187;
-    let x1323 = x176 + x207 - x674 + x1303 - x1308;
-    let pr186 = if22 * x1305;
-    let x1324 = x173 + 2.0 * x174 - x675 - x1306 - pr186;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+    let x1263 = x1225 + x1226 + pr187;
+    let x1264 = pr183 + x182 - x627 + x1244 - x1249;
+    let pr186 = if22 * x1246;
+    let x1265 = x152 + 2.0 * x153 - x628 - x1247 - pr186;
+    *dq = [0.0; 81];
     let pr199 = x1 * pr6;
-    let pr55 = rr * x326;
+    let pr55 = rr * x290;
     let pr49 = l6 * u9d;
-    dq[2usize] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x320 + x0 * x324)
-        + me * (x1 * x368 + x0 * x376) + mf * (x1 * x394 + x0 * x399)
-        - mg * (x0 * x443 - x1 * x436 + x293 * pr49) - u4d * x288 - u5d * x290
-        - u7d * x292 + u3d * x287 + x1 * x688 + x0 * x687;
+    // dR/dq[0][2]
+    dq[2] = md * (2.0 * (pr60 * pr199) + pr16 * pr55) + mc * (x1 * x284 + x0 * x288)
+        + me * (x1 * x329 + x0 * x337) + mf * (x1 * x355 + x0 * x360)
+        - mg * (x0 * x403 - x1 * x396 + x259 * pr49) - u4d * x254 - u5d * x256
+        - u7d * x258 + u3d * x253 + x1 * x637 + x0 * x636;
     let pr40 = u3 * x0;
-    let pr258 = x302 * pr49;
+    let pr258 = x266 * pr49;
     let pr192 = x0 * pr4;
-    let pr252 = u5d * x720;
-    let pr191 = x0 * x725;
-    dq[3usize] = mg * (x1 * x716 + x713 * pr40 - x1 * pr258)
-        + mc * (x1 * x693 - x690 * pr40) + md * (2.0 * (pr60 * pr192) + pr51 * pr55)
-        + me * (x1 * x702 + x699 * pr40) + mf * (x1 * x709 + x706 * pr40) + u4d * x717
-        - pr51 * pr252 + u7d * x722 - u3d * pr191;
-    let pr251 = u4d * x763;
-    dq[4usize] = mc * (x1 * x731 - x0 * x729) + mf * (x1 * x751 + x0 * x749)
-        - pr51 * pr251 - u5d * x764 + u7d * x766 - u3d * x768
-        + me * (x0 * x740 + x1 * x742) - mg * (x1 * x762 - x0 * x758 + x767 * pr49);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x777 - x0 * x773) + mf * (x1 * x788 - x0 * x784)
-        - u4d * x722 - u5d * x789 + u3d * x792 + u7d * x791);
-    dq[7usize] = 0.0;
+    let pr252 = u5d * x667;
+    let pr191 = x0 * x672;
+    // dR/dq[0][3]
+    dq[3] = mg * (x1 * x665 + x662 * pr40 - x1 * pr258) + mc * (x1 * x642 - x639 * pr40)
+        + md * (2.0 * (pr60 * pr192) + pr51 * pr55) + me * (x1 * x651 + x648 * pr40)
+        + mf * (x1 * x658 + x655 * pr40) + u4d * x666 - pr51 * pr252 + u7d * x669
+        - u3d * pr191;
+    let pr251 = u4d * x710;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x678 - x0 * x676) + mf * (x1 * x698 + x0 * x696) - pr51 * pr251
+        - u5d * x711 + u7d * x713 - u3d * x715 + me * (x0 * x687 + x1 * x689)
+        - mg * (x1 * x709 - x0 * x705 + x714 * pr49);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x724 - x0 * x720) + mf * (x1 * x734 - x0 * x730) - u4d * x669
+        - u5d * x735 + u3d * x738 + u7d * x737);
     let pr238 = l6 * u3d;
-    dq[8usize] = -(mg
-        * (x1 * x805 + x0 * x802 + u4d * pr201 + u5d * x806 + x807 * pr49
-            + x293 * pr238));
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
+    // dR/dq[0][8]
+    dq[8] = -(mg
+        * (x1 * x750 + x0 * x747 + u4d * pr201 + u5d * x751 + x752 * pr49
+            + x259 * pr238));
     let pr193 = x0 * pr6;
-    dq[11usize] = mc * (x1 * x324 - x0 * x320)
-        - md * (2.0 * (pr60 * pr193) - pr17 * pr55) + me * (x1 * x376 - x0 * x368)
-        + mf * (x1 * x399 - x0 * x394) + x1 * x687 + u4d * x265 + u5d * x279 - u3d * x251
-        - u7d * x281 - mg * (x0 * x436 + x1 * x443 - x284 * pr49) - x0 * x688;
+    // dR/dq[1][2]
+    dq[11] = mc * (x1 * x288 - x0 * x284) - md * (2.0 * (pr60 * pr193) - pr17 * pr55)
+        + me * (x1 * x337 - x0 * x329) + mf * (x1 * x360 - x0 * x355) + x1 * x636
+        + u4d * x231 + u5d * x245 - u3d * x220 - u7d * x247
+        - mg * (x0 * x396 + x1 * x403 - x250 * pr49) - x0 * x637;
     let pr41 = u3 * x1;
     let pr198 = x1 * pr4;
-    let pr197 = x1 * x725;
-    dq[12usize] = mg * (x713 * pr41 - x0 * x716 + x0 * pr258)
-        + md * (2.0 * (pr60 * pr198) - pr45 * pr55) + me * (x699 * pr41 - x0 * x702)
-        + mf * (x706 * pr41 - x0 * x709) - u3d * pr197 - u4d * x808 + pr45 * pr252
-        - u7d * x809 - mc * (x690 * pr41 + x0 * x693);
-    dq[13usize] = mg * (x1 * x758 + x0 * x762 - x814 * pr49)
-        - me * (x0 * x742 - x1 * x740) - mf * (x0 * x751 - x1 * x749) + u3d * x810
-        + pr45 * pr251 - u5d * x811 + u7d * x813 - mc * (x1 * x729 + x0 * x731);
-    dq[14usize] = 0.0;
-    dq[15usize] = -(u3d * x815 + u4d * x809 - u5d * x816 + u7d * x817
-        - me * (x1 * x773 + x0 * x777) - mf * (x1 * x784 + x0 * x788));
-    dq[16usize] = 0.0;
-    dq[17usize] = -(mg
-        * (x1 * x802 - x0 * x805 - u4d * pr195 + u5d * x818 - x819 * pr49
-            - x284 * pr238));
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = fcl * (x1 * x222 + x225 * pr16) - u2d * x251 + u1d * x287;
-    let pr254 = x51 * pr4;
-    let pr148 = u3 * x247;
+    let pr197 = x1 * x672;
+    // dR/dq[1][3]
+    dq[12] = mg * (x662 * pr41 - x0 * x665 + x0 * pr258)
+        + md * (2.0 * (pr60 * pr198) - pr45 * pr55) + me * (x648 * pr41 - x0 * x651)
+        + mf * (x655 * pr41 - x0 * x658) - u3d * pr197 - u4d * x753 + pr45 * pr252
+        - u7d * x754 - mc * (x639 * pr41 + x0 * x642);
+    // dR/dq[1][4]
+    dq[13] = mg * (x1 * x705 + x0 * x709 - x759 * pr49) - me * (x0 * x689 - x1 * x687)
+        - mf * (x0 * x698 - x1 * x696) + u3d * x755 + pr45 * pr251 - u5d * x756
+        + u7d * x758 - mc * (x1 * x676 + x0 * x678);
+    // dR/dq[1][6]
+    dq[15] = -(u3d * x760 + u4d * x754 - u5d * x761 + u7d * x762
+        - me * (x1 * x720 + x0 * x724) - mf * (x1 * x730 + x0 * x734));
+    // dR/dq[1][8]
+    dq[17] = -(mg
+        * (x1 * x747 - x0 * x750 - u4d * pr195 + u5d * x763 - x764 * pr49
+            - x250 * pr238));
+    // dR/dq[2][2]
+    dq[20] = fcl * (x1 * x193 + x196 * pr16) - u2d * x220 + u1d * x253;
+    let pr254 = x45 * pr4;
+    let pr148 = u3 * x216;
     let pr78 = rf * pr1;
-    let pr147 = u3 * x232;
-    dq[21usize] = x622
+    let pr147 = u3 * x202;
+    // dR/dq[2][3]
+    dq[21] = x578
         + x2
-            * (x119 * x132 + x118 * x135 - ic22 * (x136 - x456) + x4 * x924
-                + id22 * (u6d - x136 + x456) - x62 * x907 + 2.0 * (pr6 * pr159)
-                - x5 * (x834 + x835 - x836 + x837 + x847 + x848))
-        + if22 * (x14 * x505 + x14 * u8d + x15 * x885)
+            * (x105 * x117 + x104 * x120 - ic22 * (x121 - x415) + x4 * x867
+                + id22 * (u6d - x121 + x415) - x56 * x850 + 2.0 * (pr6 * pr159)
+                - x5 * (x778 + x779 - x780 + x781 + x790 + x791))
+        + if22 * (x12 * x464 + x12 * u8d + x13 * x828)
         + mc
-            * (x2 * x51 * x320 + x690 * pr254 - x3 * (x820 + x821)
-                - x2 * (x46 * x317 - x46 * x692))
+            * (x2 * x45 * x284 + x639 * pr254 - x3 * (x765 + x766)
+                - x2 * (x40 * x281 - x40 * x641))
         + mf
-            * (x3 * (x824 + x825) - x706 * pr101 - x394 * x703
-                - x2 * (x94 * x385 + x94 * x708))
+            * (x3 * (x769 + x770) - x655 * pr101 - x355 * x652
+                - x2 * (x84 * x346 + x84 * x657))
         + mg
-            * (x2 * (x250 * x442 - x250 * x711) + x3 * (x250 * x715 - x826) + x436 * x724
-                - x713 * pr148) + x10 * x481 + x11 * (x865 + x866 - x867 + x868)
-        + x14 * x489 - x15 * (x871 + x872 - x873 + x874) + x11 * (x882 + x883)
-        + x283 * x563 - x302 * x910 - x242 * x568 - u2d * pr197
+            * (x2 * (x219 * x402 - x219 * x660) + x3 * (x219 * x664 - x771) + x396 * x671
+                - x662 * pr148) + x9 * x440 + x10 * (x808 + x809 - x810 + x811)
+        + x12 * x448 - x13 * (x814 + x815 - x816 + x817) + x10 * (x825 + x826)
+        + x249 * x519 - x266 * x853 - x212 * x524 - u2d * pr197
         + u3d
-            * (x10 * x188 + x11 * x590 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
+            * (x9 * x164 + x10 * x546 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
                 + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x912 + x298 * pr19
-                        - x62 * x909)
-                + x3 * (x298 * pr25 - x304 - x4 * (x190 + x191 - x296))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x247 * pr244)
-                + 2.0 * (x283 * pr94) - x242 * x303 - 2.0 * (x232 * pr173)
-                - 2.0 * (x239 * pr176) + x300 * x902) - u4d * x914 + u5d * x915
-        + u7d * x917 - u9d * x918 - lam_5 * x923 * pr78 - u1d * pr191
+                            - 2.0 * (if11 * x4.powi(2))) + x4 * x855 + x262 * pr19
+                        - x56 * x852)
+                + x3 * (x262 * pr25 - x268 - x4 * (x166 + x167 - x261))
+                + 2.0 * (mc * x2 * x3 * x45.powi(2)) + 2.0 * (x216 * pr244)
+                + 2.0 * (x249 * pr94) - x212 * x267 - 2.0 * (x202 * pr173)
+                - 2.0 * (x209 * pr176) + x264 * x845) - u4d * x857 + u5d * x858
+        + u7d * x860 - u9d * x861 - lam_5 * x866 * pr78 - u1d * pr191
         - me
-            * (x699 * pr147 + x368 * x723 + x3 * (x822 - x823)
-                + x2 * (x235 * x347 - x235 * x701)) - x10 * x500 + x300 * x911
-        - lam_4 * (x26 - x361 - rf * (x686 - x919 - x920))
+            * (x648 * pr147 + x329 * x670 + x3 * (x767 - x768)
+                + x2 * (x205 * x309 - x205 * x650)) - x9 * x459 + x264 * x854
+        - lam_4 * (x21 - x322 - rf * (x635 - x862 - x863))
         - x3
-            * (x569
+            * (x525
                 - x5
-                    * (x137 - x119 * pr82 - x119 * pr83 + x454 + x455
+                    * (x122 - x105 * pr82 - x105 * pr83 + x413 + x414
                         + id11
-                            * (x128 - x461 * pr35 + u3 * (x449 - x4 * x460)
-                                + x119 * x145))
+                            * (x113 - x420 * pr35 + u3 * (x408 - x4 * x419)
+                                + x105 * x128))
                 - x4
-                    * (x138 + x118 * pr82 + x118 * pr83 - x184 + x185 - x209 - x457
-                        - x458
+                    * (x123 + x104 * pr82 + x104 * pr83 - x161 + x162 - x184 - x416
+                        - x417
                         - id11
-                            * (x129 - u3 * (x452 + x5 * x460) + x461 * pr61
-                                + x118 * x145) + x490 + x491 + x509) + x841 * pr4 + x842
-                - x843 + x926 * pr4);
-    let pr212 = x3 * x15;
-    let pr219 = x5 * x15;
-    let pr124 = x4.powi(2i32) * pr46;
-    dq[22usize] = -(x3 * (x600 + x601 - x602 + x603)
+                            * (x114 - u3 * (x411 + x5 * x419) + x420 * pr61
+                                + x104 * x128) + x449 + x450 + x468) + x785 * pr4 + x786
+                - x787 + x868 * pr4);
+    let pr212 = x3 * x13;
+    let pr219 = x5 * x13;
+    let pr124 = x4.powi(2) * pr46;
+    // dR/dq[2][4]
+    dq[22] = -(x3 * (x556 + x557 - x558 + x559)
         - mc
-            * (x2 * (x49 * x323 + x46 * x730) + x320 * pr52 + x729 * pr86
-                - x3 * (x927 + x928))
+            * (x2 * (x43 * x287 + x40 * x677) + x284 * pr52 + x676 * pr86
+                - x3 * (x869 + x870))
         - me
-            * (x368 * pr27 - x232 * x740 - x3 * (x929 + x930)
-                - x2 * (x266 * x375 + x235 * x741))
+            * (x329 * pr27 - x202 * x687 - x3 * (x871 + x872)
+                - x2 * (x232 * x336 + x205 * x688))
         - mf
-            * (x394 * pr26 - x239 * x749 - x3 * (x931 + x932)
-                - x2 * (x91 * x398 + x94 * x750))
+            * (x355 * pr26 - x209 * x696 - x3 * (x873 + x874)
+                - x2 * (x81 * x359 + x84 * x697))
         + mg
-            * (x247 * x758 - x436 * pr32 - x3 * (x442 * x756 - x250 * x761)
-                - x2 * (x250 * x755 + x424 * x756))
-        - x11 * (x951 + x952 - x953 + x954 - x955)
-        + x15 * (x606 + x959 + x960 - x961 - x962) + x976 * pr56 + x302 * x1005
-        + fcl * (x0 * (x223 - x224) - x222 * pr17) - u2d * x810
+            * (x216 * x705 - x396 * pr32 - x3 * (x402 * x703 - x219 * x708)
+                - x2 * (x219 * x702 + x384 * x703))
+        - x10 * (x893 + x894 - x895 + x896 - x897)
+        + x13 * (x562 + x901 + x902 - x903 - x904) + x918 * pr56 + x266 * x947
+        + fcl * (x0 * (x194 - x195) - x193 * pr17) - u2d * x755
         - u3d
-            * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x232 * pr27) + 2.0 * (x235 * x266))
-                + mf * (2.0 * (x91 * x94) + 2.0 * (x239 * pr26)) - x2 * x11 * x195
-                + mg * (2.0 * (x250 * x756) + 2.0 * (x247 * pr32)) + x300 * pr207
+            * (mc * (2.0 * (x40 * x43) + 2.0 * (x3.powi(2) * x40 * x45))
+                + me * (2.0 * (x202 * pr27) + 2.0 * (x205 * x232))
+                + mf * (2.0 * (x81 * x84) + 2.0 * (x209 * pr26)) - x2 * x10 * x170
+                + mg * (2.0 * (x219 * x703) + 2.0 * (x216 * pr32)) + x264 * pr207
                 - x2
-                    * (x59 * x301 - 2.0 * (pr0 * pr94) - x303 * pr2 + x307 * pr22
-                        + x5 * (x190 + x191 - x296 - x1008)
+                    * (x53 * x265 - 2.0 * (pr0 * pr94) - x267 * pr2 + x271 * pr22
+                        + x5 * (x166 + x167 - x261 - x950)
                         + x4
-                            * (x299 + x6 * x188 + x1007 + x1009
-                                - x7 * (2.0 * x189 + 2.0 * x211)
-                                + if11 * (2.0 * x21 + 2.0 * x305)))) - u4d * x1010
-        - u5d * x1011 + u7d * x1015 + u9d * x1017
-        - lam_4 * (x42 + x4 * ((pr212 * ir0 - x2 * x923) * pr43 + x1018)) + u1d * x768
-        + x11 * (x974 + x975) - x300 * x1006
-        + lam_5 * (x28 - x90 - (pr219 * ir0 - x1020 * pr124) * pr43)
+                            * (x263 + x6 * x164 + x949 + x951
+                                - x7 * (2.0 * x165 + 2.0 * pr56)
+                                + if11 * (2.0 * pr25 + 2.0 * x269)))) - u4d * x952
+        - u5d * x953 + u7d * x957 + u9d * x959
+        - lam_4 * (x36 + x4 * ((pr212 * ir0 - x2 * x866) * pr43 + x960)) + u1d * x715
+        + x10 * (x916 + x917) - x264 * x948
+        + lam_5 * (x23 - x80 - (pr219 * ir0 - x962 * pr124) * pr43)
         + x2
-            * (x59 * x547 - x563 * pr0 - x568 * pr2
+            * (x53 * x504 - x519 * pr0 - x524 * pr2
                 - x5
-                    * (x138 - x184 + x185 - x209 - 2.0 * x457 - x458 + x490 + x491 + x509
-                        + x597 + x933) + x62 * x1003 + x4 * x1022));
-    dq[23usize] = 0.0;
-    let pr34 = x11 * x15;
+                    * (x123 - x161 + x162 - x184 - 2.0 * x416 - x417 + x449 + x450 + x468
+                        + x553 + x875) + x56 * x945 + x4 * x964));
+    let pr34 = x10 * x13;
     let pr123 = x4 * lam_5;
-    dq[24usize] = me
-        * (x3 * (x347 * pr30 + x1023) + x368 * x585 - x232 * x773
-            - x2 * (x235 * x776 - x375 * pr30))
-        + mf * (d3 * (x399 * pr1 + x14 * x394) - x239 * x784 - x787 * pr67 + x781 * pr26)
-        + x15 * x481 - x11 * (x183 - x611 - x612 - x1024) - x11 * x489
-        - x15 * (x180 - x613 + x614 - x1025) - u2d * x815
+    // dR/dq[2][6]
+    dq[24] = me
+        * (x3 * (x309 * pr30 + x965) + x329 * x541 - x202 * x720
+            - x2 * (x205 * x723 - x336 * pr30))
+        + mf * (d3 * (x360 * pr1 + x12 * x355) - x209 * x730 - x733 * pr67 + x728 * pr26)
+        + x13 * x440 - x10 * (x160 - x567 - x568 - x966) - x10 * x448
+        - x13 * (x157 - x569 + x570 - x967) - u2d * x760
         + u3d
-            * (x15 * x188 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
+            * (x13 * x164 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x13 * pr114
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
-                + me * (2.0 * (x232 * x585) - 2.0 * (x235 * pr30))
-                + (2.0 * (x14 * x239) - 2.0 * (x94 * pr1)) * pr12) + u5d * x1044
-        + u7d * x1045 + lam_4 * (x43 + rf * (x578 + x1046 + x1047)) - u1d * x792
-        - x15 * x500 + x11 * (x620 + x1030) + u4d * x1042 + x1051 * pr123 - x1052 * pr18
-        - if22 * (x11 * x505 + x11 * u8d - x15 * x1034);
-    dq[25usize] = 0.0;
-    dq[26usize] = mg
-        * (l6 * (x443 * pr0 - x283 * x436) + x247 * x802 - x804 * pr32 + x796 * pr47
-            + x1070 - x1071) - x1057 * pr22 - x302 * (x567 - x1058 - x1059 - x1060)
-        - x302 * x568
+                + me * (2.0 * (x202 * x541) - 2.0 * (x205 * pr30))
+                + (2.0 * (x12 * x209) - 2.0 * (x84 * pr1)) * pr12) + u5d * x986
+        + u7d * x987 + lam_4 * (x37 + rf * (x534 + x988 + x989)) - u1d * x738
+        - x13 * x459 + x10 * (x576 + x972) + u4d * x984 + x993 * pr123 - x994 * pr18
+        - if22 * (x10 * x464 + x10 * u8d - x13 * x976);
+    // dR/dq[2][8]
+    dq[26] = mg
+        * (l6 * (x403 * pr0 - x249 * x396) + x216 * x747 - x749 * pr32 + x741 * pr47
+            + x1012 - x1013) - x999 * pr22 - x266 * (x523 - x1000 - x1001 - x1002)
+        - x266 * x524
         - u3d
-            * (x300 * (2.0 * pr94 - pr135) + x302 * pr137 + x302 * x303
-                - (2.0 * x1016 - 2.0 * (x247 * x283)) * pr23) + u4d * x1064 - u9d * x1069
-        - u5d * x1068 - x300 * x1072;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x622 - u1d * x288 + u2d * x265;
-    let pr221 = x6 * x923;
-    dq[30usize] = pr16 * pr234 - g * (x2 * x264 + pr93 - me * x256 - pr110) + x692 * pr44
-        + (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr55
-            + x3.powi(2i32) * pr55) * pr39 + me * (x253 * x701 + x696 * pr5)
-        + mg * (x715 * pr20 - x261 * x711) - x59 * x907 + u1d * x717 - u2d * x808
-        - u3d * x914
+            * (x264 * (2.0 * pr94 - pr135) + x266 * pr137 + x266 * x267
+                - (2.0 * x958 - 2.0 * (x216 * x249)) * pr23) + u4d * x1006 - u9d * x1011
+        - u5d * x1010 - x264 * x1014;
+    // dR/dq[3][2]
+    dq[29] = x578 - u1d * x254 + u2d * x231;
+    let pr221 = x6 * x866;
+    // dR/dq[3][3]
+    dq[30] = pr16 * pr234 - g * (x2 * x230 + pr93 - me * x223 - pr110) + x641 * pr44
+        + (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr55
+            + x3.powi(2) * pr55) * pr39 + me * (x222 * x650 + x645 * pr5)
+        + mg * (x664 * pr20 - x227 * x660) - x53 * x850 + u1d * x666 - u2d * x753
+        - u3d * x857
         + lam_5
-            * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1074)
-                + x3 * (rr - x28 + x41 - rf * pr221)) - mf * (x257 * x708 + x705 * pr7)
-        + x910 * pr0 + x911 * pr2
+            * (rf * pr37 * ir0.powi(3) + x2 * (pr7 - rf * pr88 * ir0 - x1016)
+                + x3 * (rr - x23 + x35 - rf * pr221)) - mf * (x224 * x657 + x654 * pr7)
+        + x853 * pr0 + x854 * pr2
         + lam_1
-            * (x26 - x361
+            * (x21 - x322
                 - rf
-                    * (2.0 * x686 - 2.0 * x919 - 5.0 * x920 - x1019
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr230 * ir0.powi(5i32)) + x1073
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        + x5 * x924
-        + x4 * (x834 + x835 - x836 + x837 + x847 + x848 + x7 * x1076 + x6 * x1075);
+                    * (2.0 * x635 - 2.0 * x862 - 5.0 * x863 - x961
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr230 * ir0.powi(5)) + x1015
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) + x5 * x867
+        + x4 * (x778 + x779 - x780 + x781 + x790 + x791 + x7 * x1018 + x6 * x1017);
     let pr249 = u1d * pr51;
     let pr250 = u2d * pr45;
     let pr214 = x3 * pr78;
-    dq[31usize] = x569 - x623 + mc * (x820 + x51 * x730) - x59 * x1003 + x563 * pr3
-        + x568 * pr10 - x763 * pr249 + x763 * pr250 + u3d * x1010
+    // dR/dq[3][4]
+    dq[31] = x525 - x579 + mc * (x765 + x45 * x677) - x53 * x945 + x519 * pr3
+        + x524 * pr10 - x710 * pr249 + x710 * pr250 + u3d * x952
         + u4d
-            * (2.0 * (x46 * pr44)
+            * (2.0 * (x40 * pr44)
                 + x4
-                    * (2.0 * x142 + x143 + x196 + x197 - x297 - x6 * (x624 - x625)
+                    * (2.0 * pr179 + x126 + x171 + x172 - pr177 - x6 * (x580 - x581)
                         - x5
-                            * (if11 * (2.0 * x671 - 2.0)
-                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x253 * pr109) + 2.0 * (x257 * pr174) + 2.0 * (x261 * pr242)
-                + x62 * x307 + x59 * (x627 + x1077) + x309 * pr10
-                - 2.0 * (x59 * x62 * pr245) - (x628 + x1078) * pr2
-                - x5 * (x139 + 2.0 * x140 - x294 + x6 * x195 + x626 - ie33 * x4))
-        - u5d * x1079 + u9d * x1081 - x1085 - me * (x823 + x253 * x741 - x734 * pr5)
-        - mf * (x824 + x257 * x750 - x747 * pr7)
-        + mg * (x826 - x761 * pr20 + x261 * x755) + x1005 * pr0 + x1006 * pr2
-        + u7d * x1080
+                            * (if11 * (2.0 * x624 - 2.0)
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (x222 * pr109) + 2.0 * (x224 * pr174) + 2.0 * (x227 * pr242)
+                + x56 * x271 + x53 * (x583 + x1019) + x273 * pr10
+                - 2.0 * (x53 * x56 * pr245) - (x584 + x1020) * pr2
+                - x5 * (x124 + 2.0 * pr180 - pr178 + x6 * x170 + x582 - ie33 * x4))
+        - u5d * x1021 + u9d * x1023 - x1027 - me * (x768 + x222 * x688 - x681 * pr5)
+        - mf * (x769 + x224 * x697 - x694 * pr7)
+        + mg * (x771 - x708 * pr20 + x227 * x702) + x947 * pr0 + x948 * pr2 + u7d * x1022
         - lam_5
-            * (x1020 * pr57 * pr214
+            * (x962 * pr57 * pr214
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x574 + x1020 * pr225) * pr43)
-                        - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x763
+                    * (x18 + x4 * (d1 + x24 + (x530 + x962 * pr225) * pr43)
+                        - x13 * pr78 * ir0.powi(3))) - g * x3 * x710
         - x4
-            * (x138 - x184 + x185 - x209 - 2.0 * x457 - x458 + x490 + x491 + x509 + x597
-                + x933 - x6 * x1082 - x7 * x1084) - x5 * x1022;
-    dq[32usize] = 0.0;
+            * (x123 - x161 + x162 - x184 - 2.0 * x416 - x417 + x449 + x450 + x468 + x553
+                + x875 - x6 * x1024 - x7 * x1026) - x5 * x964;
     let pr169 = rf * pr34;
-    dq[33usize] = -(x4
-        * (x6 * (x182 + x488 - x611 - x612 - x620 + x1021 - x1024 - x1030) - x7 * x1090)
-        + me * (x253 * x776 - x347 * pr9 + x772 * pr5 - x375 * pr71 + g * x228)
-        + mf * (d3 * (x7 * (x779 - x780 - x5 * x398) - x6 * x385) + x257 * x787 + x1091)
-        + x5 * x1052 - x1092 + x1093
+    // dR/dq[3][6]
+    dq[33] = -(x4
+        * (x6 * (x159 + x447 - x567 - x568 - x576 + x963 - x966 - x972) - x7 * x1032)
+        + me * (x222 * x723 - x309 * pr9 + x719 * pr5 - x336 * pr71 + g * x198)
+        + mf * (d3 * (x7 * (x726 - x727 - x5 * x359) - x6 * x346) + x224 * x733 + x1033)
+        + x5 * x994 - x1034 + x1035
         + u4d
-            * ((x193 + 2.0 * x194 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
-                * pr1 + me * (2.0 * (x253 * pr71) - 2.0 * (x80.powi(2i32) * pr125))
-                - (2.0 * x30 - 2.0 * (x5 * x257)) * pr66) - u5d * x1086 + u7d * x1087
-        + x1094
-        + lam_5
-            * (pr169 * ir0.powi(3i32) - x1051 * pr25 - x3 * (x30 + rf * (x1088 + x1089)))
-        - u3d * x1042);
-    dq[34usize] = 0.0;
-    dq[35usize] = mg
-        * (l6 * (x34 * x442 - x35 * x804 + x424 * pr3) + x261 * x796 - x1097 + x1098
-            + x1099) + x1100 * pr0 - x59 * x1057 + u3d * x1064
+            * ((x169 + 2.0 * pr113
+                + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15) * pr1
+                + me * (2.0 * (x222 * pr71) - 2.0 * (x72.powi(2) * pr125))
+                - (2.0 * x24 - 2.0 * (x5 * x224)) * pr66) - u5d * x1028 + u7d * x1029
+        + x1036
+        + lam_5 * (pr169 * ir0.powi(3) - x993 * pr25 - x3 * (x24 + rf * (x1030 + x1031)))
+        - u3d * x984);
+    // dR/dq[3][8]
+    dq[35] = mg
+        * (l6 * (x28 * x402 - x29 * x749 + x384 * pr3) + x227 * x741 - x1039 + x1040
+            + x1041) + x1042 * pr0 - x53 * x999 + u3d * x1006
         + u4d
-            * ((2.0 * x221 - x308 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x261 * pr3) + 2.0 * (x34 * pr20)) * pr23) + u5d * x1095
-        + u9d * x1096 - x1072 * pr2;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x53) + u1d * x290
-        - u2d * x279);
-    let pr150 = u3 * x274;
-    let pr149 = u3 * x266;
-    dq[39usize] = -(x623 + x842 - x843 + x1085 + x1101 * pr4
-        + g * (mc * pr52 + mf * pr26 + me * pr27 + mg * pr120) + x6 * x1076
-        - mf * (x825 + x706 * pr100) - mg * (x713 * pr150 + x277 * x715) + x34 * x910
-        - x35 * x911 + x720 * pr249 - x720 * pr250 - u3d * x915
-        + lam_5 * (x2 * (x23 + x4 * x40) + x923 * pr214) + mc * (x821 + x690 * pr98)
-        + me * (x822 - x699 * pr149)
-        - lam_4 * (x1074 + rf * (x576 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1075);
-    dq[40usize] = -(x600 + x601 - x602 + x603 - fcl * (d5 * x54 + d4_lateral * x52)
-        + x6 * x1084 + x34 * x1005 - x35 * x1006 + u1d * x764 + u2d * x811 - u3d * x1011
-        + u4d * x1079
+            * ((2.0 * pr136 - x272 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x227 * pr3) + 2.0 * (x28 * pr20)) * pr23) + u5d * x1037
+        + u9d * x1038 - x1014 * pr2;
+    // dR/dq[4][2]
+    dq[38] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x47) + u1d * x256
+        - u2d * x245);
+    let pr150 = u3 * x240;
+    let pr149 = u3 * x232;
+    // dR/dq[4][3]
+    dq[39] = -(x579 + x786 - x787 + x1027 + x1043 * pr4
+        + g * (mc * pr52 + mf * pr26 + me * pr27 + mg * pr120) + x6 * x1018
+        - mf * (x770 + x655 * pr100) - mg * (x662 * pr150 + x243 * x664) + x28 * x853
+        - x29 * x854 + x667 * pr249 - x667 * pr250 - u3d * x858
+        + lam_5 * (x2 * (x18 + x4 * x34) + x866 * pr214) + mc * (x766 + x639 * pr98)
+        + me * (x767 - x648 * pr149)
+        - lam_4 * (x1016 + rf * (x532 - x2 * pr37 * ir0.powi(3))) - x7 * x1017);
+    // dR/dq[4][4]
+    dq[40] = -(x556 + x557 - x558 + x559 - fcl * (d5 * x48 + d4_lateral * x46)
+        + x6 * x1026 + x28 * x947 - x29 * x948 + u1d * x711 + u2d * x756 - u3d * x953
+        + u4d * x1021
         - x2 * lam_1
-            * (x28 - x90
-                + ((2.0 * x17 + 5.0 * x1019 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x575)
-                    * pr43)
-        - lam_4
-            * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr232 * ir0.powi(3i32))
-                + x5 * x1103) + mc * (x927 + x928 - x46 * x320 + x49 * x729)
-        + me * (x929 + x930 - x266 * x740 - x235 * x368)
-        + mf * (x931 + x932 - x91 * x749 - x94 * x394)
-        - mg * (x274 * x758 + x274 * x442 + x277 * x1102)
-        - x3 * lam_5 * (x41 - x4 * x1103) - x7 * x1082
-        - g * (mc * pr117 + me * x2 * x266 + mf * x2 * x91 + x2 * mg * x274));
-    dq[41usize] = 0.0;
-    dq[42usize] = -(x7
-        * (x182 + x488 - x611 - x612 - x620 + x1021 - x1024 - x1030 + g * pr12 * pr18)
-        + x6 * x1090 + mf * ((x5 * x394 - x4 * x385) * pr7 - x91 * x784 - x94 * x781)
-        - u1d * x789 - u2d * x816 - u3d * x1044 - u4d * x1086
+            * (x23 - x80
+                + ((2.0 * ir0 + 5.0 * x961 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr124 + x5 * x531) * pr43)
+        - lam_4 * (x4 * (d1 + x24 + x25 - x2.powi(2) * pr232 * ir0.powi(3)) + x5 * x1045)
+        + mc * (x869 + x870 - x40 * x284 + x43 * x676)
+        + me * (x871 + x872 - x232 * x687 - x205 * x329)
+        + mf * (x873 + x874 - x81 * x696 - x84 * x355)
+        - mg * (x240 * x705 + x240 * x402 + x243 * x1044)
+        - x3 * lam_5 * (x35 - x4 * x1045) - x7 * x1024
+        - g * (mc * pr117 + me * x2 * x232 + mf * x2 * x81 + x2 * mg * x240));
+    // dR/dq[4][6]
+    dq[42] = -(x7
+        * (x159 + x447 - x567 - x568 - x576 + x963 - x966 - x972 + g * pr12 * pr18)
+        + x6 * x1032 + mf * ((x5 * x355 - x4 * x346) * pr7 - x81 * x730 - x84 * x728)
+        - u1d * x735 - u2d * x761 - u3d * x986 - u4d * x1028
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
-                + (2.0 * (x5 * x266) - 2.0 * (x4 * x235)) * pr81
-                - (2.0 * x1012 - 2.0 * x1013) * pr66) - u7d * x1104 + x1106
-        - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1051) - lam_5 * x1051 * pr8
-        - me * (x1023 - (x5 * x368 - x4 * x347) * pr5 + x266 * x773 - x1105));
-    dq[43usize] = 0.0;
-    let pr95 = x34 * x35;
-    dq[44usize] = -(mg
-        * (x274 * x802 - x436 * pr50 - x442 * pr29 + x277 * x804 - x1108 + u1d * x806
-            + u2d * x818) + x34 * x1100 + x35 * x1072 - u4d * x1095
+                + (2.0 * (x5 * x232) - 2.0 * (x4 * x205)) * pr81
+                - (2.0 * x954 - 2.0 * x955) * pr66) - u7d * x1046 + x1048
+        - lam_4 * (x2 * pr169 * ir0.powi(3) - x5 * x993) - lam_5 * x993 * pr8
+        - me * (x965 - (x5 * x329 - x4 * x309) * pr5 + x232 * x720 - x1047));
+    let pr95 = x28 * x29;
+    // dR/dq[4][8]
+    dq[44] = -(mg
+        * (x240 * x747 - x396 * pr50 - x402 * pr29 + x243 * x749 - x1050 + u1d * x751
+            + u2d * x763) + x28 * x1042 + x29 * x1014 - u4d * x1037
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
-                - mg * (2.0 * x1065 - 2.0 * (x274 * pr50))) + u9d * x1107 + u3d * x1068);
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = -(id22 * (x123 * pr4 - x2 * u3d));
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x292 + u2d * x281);
+                - mg * (2.0 * x1007 - 2.0 * (x240 * pr50))) + u9d * x1049 + u3d * x1010);
+    // dR/dq[5][3]
+    dq[48] = -(id22 * (x109 * pr4 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[56] = -(u1d * x258 + u2d * x247);
     let pr216 = x4 * lam_4;
-    let pr255 = x80 * pr21;
-    let pr189 = g * x80;
-    dq[57usize] = x877 - x878 - x879 + x888 + x1092 - x1093 - x1094
-        + u3 * (x875 - x876 - x886 + x887) + u3d * x917
+    let pr255 = x72 * pr21;
+    let pr189 = g * x72;
+    // dR/dq[6][3]
+    dq[57] = x820 - x821 - x822 + x831 + x1034 - x1035 - x1036
+        + u3 * (x818 - x819 - x829 + x830) + u3d * x860
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr34 * ir0 + x5 * pr37 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr127 * ir0.powi(3i32)))
-        - rf * (pr221 - x2 * ir0 - x3 * pr37 * ir0.powi(3i32)) * pr216
-        - mf * (x1091 + d3 * (x7 * (x706 * pr21 + x5 * x705) + x6 * x708))
-        - me * (x7 * (x699 * pr255 - x696 * pr28) - x701 * pr9 + x14 * pr189);
-    dq[58usize] = x964 + x965 + x966 - x1106 + u1d * x766 + u2d * x813 - u3d * x1015
+                    * (pr34 * ir0 + x5 * pr37 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr127 * ir0.powi(3)))
+        - rf * (pr221 - x2 * ir0 - x3 * pr37 * ir0.powi(3)) * pr216
+        - mf * (x1033 + d3 * (x7 * (x655 * pr21 + x5 * x654) + x6 * x657))
+        - me * (x7 * (x648 * pr255 - x645 * pr28) - x650 * pr9 + x12 * pr189);
+    // dR/dq[6][4]
+    dq[58] = x906 + x907 + x908 - x1048 + u1d * x713 + u2d * x758 - u3d * x957
         - lam_4
             * (x5 * pr7
-                + rf
-                    * ((x6 * x1020 - pr212 * ir0.powi(3i32)) * pr124
-                        + x5 * (x576 - x577)))
-        + (x89
+                + rf * ((x6 * x962 - pr212 * ir0.powi(3)) * pr124 + x5 * (x532 - x533)))
+        + (pr122
             + rf
-                * (x17
-                    + (pr219 * ir0.powi(3i32) - x1109
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr46
-                    - x3 * pr88 * ir0)) * pr123 + if11 * (x128 - x977 - x978)
-        + u4d * x1080
+                * (ir0
+                    + (pr219 * ir0.powi(3) - x1051 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr46 - x3 * pr88 * ir0)) * pr123 + if11 * (x113 - x919 - x920)
+        + u4d * x1022
         - mf
             * (d3
-                * (x6 * x750
-                    - x7 * (x4 * (x380 - x383 + x748) + x5 * (x393 + x745 + x746)))
+                * (x6 * x697
+                    - x7 * (x4 * (x341 - x344 + x695) + x5 * (x354 + x692 + x693)))
                 + pr106 * pr209)
         - me
-            * (x1105
-                + x7 * (x4 * (x80 * x740 - x80 * x347) + x5 * (x80 * x368 - x80 * x734))
-                + x741 * pr9) - x1111 * pr48 - x1110 * pr53;
-    dq[59usize] = 0.0;
-    let pr229 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x615 - x616 - x1027 - x1028 + x1036 - x1037
+            * (x1047
+                + x7 * (x4 * (x72 * x687 - x72 * x309) + x5 * (x72 * x329 - x72 * x681))
+                + x688 * pr9) - x1053 * pr48 - x1052 * pr53;
+    let pr229 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[60] = -(x571 - x572 - x969 - x970 + x978 - x979
         - me
-            * (x6 * (x368 * pr36 + x347 * pr28 - x80 * x776)
-                - x7 * (x773 * pr36 + x772 * pr28 - x80 * x375) + x11 * pr189)
+            * (x6 * (x329 * pr36 + x309 * pr28 - x72 * x723)
+                - x7 * (x720 * pr36 + x719 * pr28 - x72 * x336) + x10 * pr189)
         - mf
-            * (x11 * pr106
+            * (x10 * pr106
                 + d3
-                    * (x6 * (x4 * x394 + x5 * x385 - x785 - x786)
-                        + x7 * (x92 - x396 - x397 - x4 * x784 - x5 * x781))) + u2d * x817
-        - u3d * x1045 + u4d * x1087 - u5d * x1104
+                    * (x6 * (x4 * x355 + x5 * x346 - x731 - x732)
+                        + x7 * (x82 - x357 - x358 - x4 * x730 - x5 * x728))) + u2d * x762
+        - u3d * x987 + u4d * x1029 - u5d * x1046
         - lam_1
-            * (x26
+            * (x21
                 - rf
-                    * (2.0 * x686 - x1019 + x1073 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr229 * ir0.powi(5i32)) - 5.0 * (pr229 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x30 + rf * (x1088 + x1089 - x3 * pr34 * ir0.powi(3i32))) * pr216
+                    * (2.0 * x635 - x961 + x1015 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr229 * ir0.powi(5)) - 5.0 * (pr229 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x24 + rf * (x1030 + x1031 - x3 * pr34 * ir0.powi(3))) * pr216
         - lam_5
-            * (x25
+            * (x20
                 - rf
-                    * (pr37 * ir0 + x5 * pr34 * ir0.powi(3i32) - pr90 * ir0
-                        - x15.powi(2i32) * pr90 * ir0.powi(3i32))) + u1d * x791);
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
+                    * (pr37 * ir0 + x5 * pr34 * ir0.powi(3) - pr90 * ir0
+                        - x13.powi(2) * pr90 * ir0.powi(3))) + u1d * x737);
     let pr259 = lam_5 * pr1;
-    dq[66usize] = -(rf
-        * (pr37 * pr259 * ir0.powi(3i32)
-            - lam_4 * (x574 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x870 - x884 + x14 * u3d));
-    dq[67usize] = -(x1083
+    // dR/dq[7][3]
+    dq[66] = -(rf
+        * (pr37 * pr259 * ir0.powi(3) - lam_4 * (x530 - x12.powi(2) * x13 * ir0.powi(3)))
+        - if22 * (x813 - x827 + x12 * u3d));
+    // dR/dq[7][4]
+    dq[67] = -(x1025
         + x7
             * (rf
                 * (x4
-                    * (x2
-                        * (lam_4 * pr37 * ir0.powi(3i32) + x15 * pr259 * ir0.powi(3i32))
+                    * (x2 * (lam_4 * pr37 * ir0.powi(3) + x13 * pr259 * ir0.powi(3))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr18 + x5 * u4d)));
-    dq[68usize] = 0.0;
-    dq[69usize] = -(rf
-        * ((x6 * ir0 - x7 * pr34 * ir0.powi(3i32)) * pr123
-            - lam_4 * (x1109 + x14 * pr34 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr15 + x7 * u5d - x171 + x1031 + x1032 + x1033));
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = mg * (x1070 - x1071);
-    dq[75usize] = -(x903 + x904 + x905 - x906
-        + mg * (x1097 - x1098 - x1099 - l6 * (x34 * x711 + x715 * pr3 + x713 * pr73))
-        + u3d * x918);
-    dq[76usize] = -(x998 - x999 - x1000 - x1001 - x1002 + u3d * x1017 - u4d * x1081
+    // dR/dq[7][6]
+    dq[69] = -(rf
+        * ((x6 * ir0 - x7 * pr34 * ir0.powi(3)) * pr123
+            - lam_4 * (x1051 + x12 * pr34 * ir0.powi(3)))
+        + if22 * (x10 * u3d + u4d * pr15 + x7 * u5d - x150 + x973 + x974 + x975));
+    // dR/dq[8][2]
+    dq[74] = mg * (x1012 - x1013);
+    // dR/dq[8][3]
+    dq[75] = -(x846 + x847 + x848 - x849
+        + mg * (x1039 - x1040 - x1041 - l6 * (x28 * x660 + x664 * pr3 + x662 * pr73))
+        + u3d * x861);
+    // dR/dq[8][4]
+    dq[76] = -(x940 - x941 - x942 - x943 - x944 + u3d * x959 - u4d * x1023
         - mg
-            * (x1108 + l6 * ((x437 + x438 + x757) * pr0 + x1102 * pr3 - x34 * x755)
-                - x767 * pr128 - x814 * pr129));
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = k9 - x1053 - x1054 - x1055 - x1056 - u3d * x1069 - u5d * x1107
-        + u4d * x1096
+            * (x1050 + l6 * ((x397 + x398 + x704) * pr0 + x1044 * pr3 - x28 * x702)
+                - x714 * pr128 - x759 * pr129));
+    // dR/dq[8][8]
+    dq[80] = k9 - x995 - x996 - x997 - x998 - u3d * x1011 - u5d * x1049 + u4d * x1038
         - mg
             * (l6
-                * (x34 * x796 - x442 * pr10 + x804 * pr3 + x436 * pr2 + x802 * pr0
-                    - x35 * x424) + x807 * pr128 - x819 * pr129
-                + l6.powi(2i32) * u9d
-                    * (2.0 * pr95 - 2.0 * (x62.powi(2i32) * pr95)
-                        - 2.0 * (x59.powi(2i32) * pr95)) + g * pr239);
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x1113 - x0 * x1115)
-        - (2.0 * (x0 * pr11) - 2.0 * pr198) * pr39 + me * (x1 * x1116 - x0 * x1118)
-        + mf * (x1 * x1119 - x0 * x1121) - mg * (x0 * x1122 + x1 * x1123);
-    du[3usize] = mc * (x1 * x1126 + x1125 * pr40)
-        - (2.0 * pr193 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1130 + x1128 * pr40)
-        + mf * (x1 * x1135 + x1132 * pr40) + mg * (x1 * x1139 - x1137 * pr40);
-    du[4usize] = -(mc * (x1 * x1142 + x0 * x1141) - me * (x1 * x1148 - x0 * x1146)
-        - mf * (x1 * x1153 - x0 * x1151) + mg * (x1 * x1160 - x0 * x1158));
-    du[5usize] = 0.0;
-    let pr65 = d3 * x1167;
-    du[6usize] = me * (x1 * x1165 - x0 * x1163) + mf * (x1 * x1169 - x0 * pr65);
-    du[7usize] = 0.0;
-    let pr92 = l6 * x1171;
-    du[8usize] = -(mg * (x1 * x1173 - x0 * pr92));
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = -(mc * (x1 * x1115 + x0 * x1113)
-        + (2.0 * (x1 * pr11) + 2.0 * pr192) * pr39 + me * (x1 * x1118 + x0 * x1116)
-        + mf * (x1 * x1121 + x0 * x1119) + mg * (x1 * x1122 - x0 * x1123));
-    du[12usize] = mc * (x1125 * pr41 - x0 * x1126)
-        - (2.0 * pr199 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1130 - x1128 * pr41)
-        - mf * (x0 * x1135 - x1132 * pr41) - mg * (x0 * x1139 + x1137 * pr41);
-    du[13usize] = mc * (x0 * x1142 - x1 * x1141) + mg * (x0 * x1160 + x1 * x1158)
-        - me * (x1 * x1146 + x0 * x1148) - mf * (x1 * x1151 + x0 * x1153);
-    du[14usize] = 0.0;
-    du[15usize] = -(me * (x0 * x1165 + x1 * x1163) + mf * (x0 * x1169 + x1 * pr65));
-    du[16usize] = 0.0;
-    du[17usize] = mg * (x0 * x1173 + x1 * pr92);
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = x2
-        * (x3 * x926 + x62 * x1236
-            - x5 * (x634 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186) - x4 * x1239)
-        + mc * (x1115 * pr86 - x46 * x1113) + me * (x232 * x1118 - x235 * x1116)
-        + mf * (x239 * x1121 - x94 * x1119) + mg * (x247 * x1122 + x250 * x1123)
-        + x3 * (x2 * x841 + x1181 - x1182) + x11 * (x640 + x641 + x1201 - x1202 - x1203)
-        + x15 * (x642 + x643 - x644 - x645 + x1206) + x11 * (x1213 - x1214)
-        + x1215 * pr56 + x302 * x1237 - x300 * x1238;
-    du[21usize] = x2
-        * (x62 * x1273 + 2.0 * x1277 - x5 * (x648 - x649 - x656 - x1241 + x1242 + x1244)
-            - x4 * x1276) + mc * (x1114 * pr253 - x46 * pr262 - x1125 * pr254)
-        + mg * (x1137 * pr148 - x1136 * pr47 + x1138 * pr32)
-        + x11 * (x657 - x658 - x1250 + x1251 - x1252)
-        + x15 * (x661 + x662 - x663 - x664 + x1254) + x11 * (x1258 - x1259)
-        + x1260 * pr56 + x302 * x1274
-        - me * (x1129 * pr68 + x1127 * pr27 + x1128 * pr147)
-        - mf * (x1131 * pr26 + x1132 * pr101 - x1134 * pr67) - x300 * x1275
-        - x3 * (x651 - x652 - x653 - x654 + x655 + x679);
-    du[22usize] = x2
-        * (x62 * x1298 - x5 * (x133 - 2.0 * x134 - x598 - x666 - x667) - x4 * x1301)
-        + mc * (x46 * pr208 + x1141 * pr86 + x1140 * pr52)
-        + me * (x232 * x1146 + x1147 * pr68 - x1145 * pr27)
-        + mf * (x239 * x1151 + x1152 * pr67 - x1150 * pr26)
-        - mg * (x247 * x1158 - x1159 * pr32 - x1155 * pr47) - x11 * (x672 - x1288)
-        - x302 * x1299 + x11 * (x1281 + x1282 + x1283) - x15 * (x1284 + x1285)
-        - pr56 * pr89 + x300 * x1300;
-    du[23usize] = x678;
-    du[24usize] = me * (x232 * x1163 - x1164 * pr68 - x1162 * pr27)
-        + mf * (x239 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x176 - x674 + x1303)
-        + x15 * (x173 + 2.0 * x174 - x675 - x1306) - x1307 * pr114 - x11 * (x207 - x1308)
-        - x1305 * pr56;
-    du[25usize] = -(x11 * x1309 - x1310 * pr18);
-    du[26usize] = -(mg * (x247 * pr92 - pr32 * pr132 - pr47 * pr131) - x1312 * pr137
-        + x302 * x1313 + x300 * x1314);
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = -(x5 * x1239 + x2 * (2.0 * x1277 + x1113 * pr44)
-        + me * (x1116 * pr205 - x1116 * pr121) + mf * (x1119 * pr206 - x1119 * pr122)
-        - x59 * x1236 - x1123 * pr93 + x1237 * pr0 + x1238 * pr2
+                * (x28 * x741 - x402 * pr10 + x749 * pr3 + x396 * pr2 + x747 * pr0
+                    - x29 * x384) + x752 * pr128 - x764 * pr129
+                + l6.powi(2) * u9d
+                    * (2.0 * pr95 - 2.0 * (x56.powi(2) * pr95)
+                        - 2.0 * (x53.powi(2) * pr95)) + g * pr239);
+    *du = [0.0; 81];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x1055 - x0 * x1057) - (2.0 * (x0 * pr11) - 2.0 * pr198) * pr39
+        + me * (x1 * x1058 - x0 * x1060) + mf * (x1 * x1061 - x0 * x1063)
+        - mg * (x0 * x1064 + x1 * x1065);
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x1068 + x1067 * pr40) - (2.0 * pr193 - 2.0 * (x1 * pr14)) * pr39
+        + me * (x1 * x1072 + x1070 * pr40) + mf * (x1 * x1077 + x1074 * pr40)
+        + mg * (x1 * x1081 - x1079 * pr40);
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x1084 + x0 * x1083) - me * (x1 * x1090 - x0 * x1088)
+        - mf * (x1 * x1095 - x0 * x1093) + mg * (x1 * x1102 - x0 * x1100));
+    let pr65 = d3 * x1109;
+    // dR/du[0][6]
+    du[6] = me * (x1 * x1107 - x0 * x1105) + mf * (x1 * x1111 - x0 * pr65);
+    let pr92 = l6 * x1113;
+    // dR/du[0][8]
+    du[8] = -(mg * (x1 * x1115 - x0 * pr92));
+    // dR/du[1][2]
+    du[11] = -(mc * (x1 * x1057 + x0 * x1055) + (2.0 * (x1 * pr11) + 2.0 * pr192) * pr39
+        + me * (x1 * x1060 + x0 * x1058) + mf * (x1 * x1063 + x0 * x1061)
+        + mg * (x1 * x1064 - x0 * x1065));
+    // dR/du[1][3]
+    du[12] = mc * (x1067 * pr41 - x0 * x1068) - (2.0 * pr199 + 2.0 * (x0 * pr14)) * pr39
+        - me * (x0 * x1072 - x1070 * pr41) - mf * (x0 * x1077 - x1074 * pr41)
+        - mg * (x0 * x1081 + x1079 * pr41);
+    // dR/du[1][4]
+    du[13] = mc * (x0 * x1084 - x1 * x1083) + mg * (x0 * x1102 + x1 * x1100)
+        - me * (x1 * x1088 + x0 * x1090) - mf * (x1 * x1093 + x0 * x1095);
+    // dR/du[1][6]
+    du[15] = -(me * (x0 * x1107 + x1 * x1105) + mf * (x0 * x1111 + x1 * pr65));
+    // dR/du[1][8]
+    du[17] = mg * (x0 * x1115 + x1 * pr92);
+    // dR/du[2][2]
+    du[20] = x2
+        * (x3 * x868 + x56 * x1177
+            - x5 * (x590 + x1119 - x1120 - x1121 - x1122 + x1127 - x1128) - x4 * x1180)
+        + mc * (x1057 * pr86 - x40 * x1055) + me * (x202 * x1060 - x205 * x1058)
+        + mf * (x209 * x1063 - x84 * x1061) + mg * (x216 * x1064 + x219 * x1065)
+        + x3 * (x2 * x785 + x1123 - x1124) + x10 * (x594 + x595 + x1142 - x1143 - x1144)
+        + x13 * (x596 + x597 - x598 - x599 + x1147) + x10 * (x1154 - x1155)
+        + x1156 * pr56 + x266 * x1178 - x264 * x1179;
+    // dR/du[2][3]
+    du[21] = x2
+        * (x56 * x1214 + 2.0 * x1218 - x5 * (x602 - x603 - x610 - x1182 + x1183 + x1185)
+            - x4 * x1217) + mc * (x1056 * pr253 - x40 * pr262 - x1067 * pr254)
+        + mg * (x1079 * pr148 - x1078 * pr47 + x1080 * pr32)
+        + x10 * (x611 - x612 - x1191 + x1192 - x1193)
+        + x13 * (x614 + x615 - x616 - x617 + x1195) + x10 * (x1199 - x1200)
+        + x1201 * pr56 + x266 * x1215
+        - me * (x1071 * pr68 + x1069 * pr27 + x1070 * pr147)
+        - mf * (x1073 * pr26 + x1074 * pr101 - x1076 * pr67) - x264 * x1216
+        - x3 * (x605 - x606 - x607 - x608 + x609 + pr182);
+    // dR/du[2][4]
+    du[22] = x2
+        * (x56 * x1239 - x5 * (x118 - 2.0 * x119 - x554 - x619 - x620) - x4 * x1242)
+        + mc * (x40 * pr208 + x1083 * pr86 + x1082 * pr52)
+        + me * (x202 * x1088 + x1089 * pr68 - x1087 * pr27)
+        + mf * (x209 * x1093 + x1094 * pr67 - x1092 * pr26)
+        - mg * (x216 * x1100 - x1101 * pr32 - x1097 * pr47) - x10 * (x625 - x1229)
+        - x266 * x1240 + x10 * (x1222 + x1223 + x1224) - x13 * (x1225 + x1226)
+        - pr56 * pr89 + x264 * x1241;
+    // dR/du[2][5]
+    du[23] = x630;
+    // dR/du[2][6]
+    du[24] = me * (x202 * x1105 - x1106 * pr68 - x1104 * pr27)
+        + mf * (x209 * pr65 - pr67 * pr96 - pr26 * pr80) - x10 * (pr183 - x627 + x1244)
+        + x13 * (x152 + 2.0 * x153 - x628 - x1247) - x1248 * pr114 - x10 * (x182 - x1249)
+        - x1246 * pr56;
+    // dR/du[2][7]
+    du[25] = -(x10 * x1250 - x1251 * pr18);
+    // dR/du[2][8]
+    du[26] = -(mg * (x216 * pr92 - pr32 * pr132 - pr47 * pr131) - x1253 * pr137
+        + x266 * x1254 + x264 * x1255);
+    // dR/du[3][2]
+    du[29] = -(x5 * x1180 + x2 * (2.0 * x1218 + x1055 * pr44)
+        + me * (x1058 * pr205 - x1058 * pr121) + mf * (x1061 * pr206 - x1061 * pr122)
+        - x53 * x1177 - x1065 * pr93 + x1178 * pr0 + x1179 * pr2
         - x4
-            * (x634 + x1177 - x1178 - x1179 - x1180 + x1185 - x1186 - x7 * x1317
-                + x6 * x1315));
-    du[30usize] = x4
-        * (x648 - x649 - x656 - x1241 + x1242 + x1244 + x6 * x1318 - x7 * x1320)
-        + pr44 * pr163 - me * (x253 * x1129 - x1127 * pr5)
-        - mg * (x261 * x1136 - x1138 * pr20) + x59 * x1273
-        + mf * (x1131 * pr7 + x257 * x1134) - x1274 * pr0 - x1275 * pr2 - x5 * x1276;
-    du[31usize] = x629 * pr44
-        + x4 * (x133 - 2.0 * x134 - x598 - x666 - x667 + x7 * x1322 - x6 * x1321)
-        + me * (x253 * x1147 + x1145 * pr5) + mf * (x257 * x1152 + x1150 * pr7)
-        + mg * (x1159 * pr20 + x261 * x1155) + x59 * x1298 + x1299 * pr0 + x1300 * pr2
-        - x5 * x1301;
-    du[32usize] = -(id22 * x127);
-    du[33usize] = -(x4 * (x6 * x1323 + x7 * x1324) + me * (x253 * x1164 - x1162 * pr5)
-        + mf * (x257 * pr96 - d3.powi(2i32) * x7 * x1166) + x1307 * pr113);
-    du[34usize] = -(x1309 * pr15 - x5 * x1310);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1172 + x261 * pr131) + x1312 * pr136
-        + x1313 * pr0 - x1314 * pr2;
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = x1181 - x1182 + x2 * x1101 + x6 * x1317 + x7 * x1315
-        - mc * (x49 * x1115 + x1113 * pr52) - me * (x266 * x1118 + x1116 * pr27)
-        - mf * (x91 * x1121 + x1119 * pr26) - mg * (x274 * x1122 - x1123 * pr120)
-        + x34 * x1237 - x35 * x1238;
-    du[39usize] = -(x651 - x652 - x653 - x654 + x655 + x679
-        + mc * (x1124 * pr102 - x1125 * pr98) + me * (x235 * x1127 - x1128 * pr149)
-        + mf * (x94 * x1131 - x1132 * pr100) + mg * (x1137 * pr150 - x277 * x1138)
-        - x34 * x1274 + x35 * x1275 - x7 * x1318 - x6 * x1320);
-    du[40usize] = -(x6 * x1322 + x7 * x1321 + mc * (x49 * x1141 - x46 * x1140)
-        + me * (x266 * x1146 + x235 * x1145) + mf * (x91 * x1151 + x94 * x1150)
-        - mg * (x274 * x1158 + x277 * x1159) + x34 * x1299 - x35 * x1300);
-    du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1323 + me * (x266 * x1163 + x235 * x1162)
-        + mf * (x91 * pr65 + x94 * pr80) - x6 * x1324);
-    du[43usize] = -(x7 * x1309);
-    du[44usize] = mg * (x274 * pr92 + x277 * pr132) - x34 * x1313 - x35 * x1314;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = x678;
-    du[48usize] = -pr182;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = -(x646 + x647 - x1208 - x1209 + x1210 + x1217 - x1218
-        - me * (x7 * (x1118 * pr36 + x80 * x1116 * pr19) - x1116 * pr119)
-        - (x7 * (x4 * x1121 + x1119 * pr19) - x1119 * pr57) * pr12);
-    du[57usize] = -(x665 + x1255 - x1256 - x1261 - x4 * (x7 * x1110 + x6 * x1111)
-        - me * (x7 * (x1127 * pr28 - x1128 * pr255) - x1129 * pr9)
-        - (x7 * (x5 * x1131 - x1132 * pr21) + x6 * x1134) * pr12);
-    du[58usize] = x1286 + x1287 - x6 * x1110
-        + me * (x7 * (x1146 * pr36 + x1145 * pr28) + x1147 * pr9)
-        + (x7 * (x4 * x1151 + x5 * x1150) + x6 * x1152) * pr12
-        + if11 * (2.0 * x116 - x168 + x205 - x1280) + x7 * (x176 + x207 - pr111 - x676);
-    du[59usize] = 0.0;
-    du[60usize] = -(ie31 * x1307
-        - me * (x7 * (x1163 * pr36 + x1162 * pr28) - x1164 * pr9)
+            * (x590 + x1119 - x1120 - x1121 - x1122 + x1127 - x1128 - x7 * x1258
+                + x6 * x1256));
+    // dR/du[3][3]
+    du[30] = x4 * (x602 - x603 - x610 - x1182 + x1183 + x1185 + x6 * x1259 - x7 * x1261)
+        + pr44 * pr163 - me * (x222 * x1071 - x1069 * pr5)
+        - mg * (x227 * x1078 - x1080 * pr20) + x53 * x1214
+        + mf * (x1073 * pr7 + x224 * x1076) - x1215 * pr0 - x1216 * pr2 - x5 * x1217;
+    // dR/du[3][4]
+    du[31] = x585 * pr44
+        + x4 * (x118 - 2.0 * x119 - x554 - x619 - x620 + x7 * x1263 - x6 * x1262)
+        + me * (x222 * x1089 + x1087 * pr5) + mf * (x224 * x1094 + x1092 * pr7)
+        + mg * (x1101 * pr20 + x227 * x1097) + x53 * x1239 + x1240 * pr0 + x1241 * pr2
+        - x5 * x1242;
+    // dR/du[3][5]
+    du[32] = -(id22 * x112);
+    // dR/du[3][6]
+    du[33] = -(x4 * (x6 * x1264 + x7 * x1265) + me * (x222 * x1106 - x1104 * pr5)
+        + mf * (x224 * pr96 - d3.powi(2) * x7 * x1108) + x1248 * pr113);
+    // dR/du[3][7]
+    du[34] = -(x1250 * pr15 - x5 * x1251);
+    // dR/du[3][8]
+    du[35] = mg * (l6.powi(2) * x29 * x1114 + x227 * pr131) + x1253 * pr136 + x1254 * pr0
+        - x1255 * pr2;
+    // dR/du[4][2]
+    du[38] = x1123 - x1124 + x2 * x1043 + x6 * x1258 + x7 * x1256
+        - mc * (x43 * x1057 + x1055 * pr52) - me * (x232 * x1060 + x1058 * pr27)
+        - mf * (x81 * x1063 + x1061 * pr26) - mg * (x240 * x1064 - x1065 * pr120)
+        + x28 * x1178 - x29 * x1179;
+    // dR/du[4][3]
+    du[39] = -(x605 - x606 - x607 - x608 + x609 + pr182
+        + mc * (x1066 * pr102 - x1067 * pr98) + me * (x205 * x1069 - x1070 * pr149)
+        + mf * (x84 * x1073 - x1074 * pr100) + mg * (x1079 * pr150 - x243 * x1080)
+        - x28 * x1215 + x29 * x1216 - x7 * x1259 - x6 * x1261);
+    // dR/du[4][4]
+    du[40] = -(x6 * x1263 + x7 * x1262 + mc * (x43 * x1083 - x40 * x1082)
+        + me * (x232 * x1088 + x205 * x1087) + mf * (x81 * x1093 + x84 * x1092)
+        - mg * (x240 * x1100 + x243 * x1101) + x28 * x1240 - x29 * x1241);
+    // dR/du[4][6]
+    du[42] = -(x7 * x1264 + me * (x232 * x1105 + x205 * x1104)
+        + mf * (x81 * pr65 + x84 * pr80) - x6 * x1265);
+    // dR/du[4][7]
+    du[43] = -(x7 * x1250);
+    // dR/du[4][8]
+    du[44] = mg * (x240 * pr92 + x243 * pr132) - x28 * x1254 - x29 * x1255;
+    // dR/du[5][2]
+    du[47] = x630;
+    // dR/du[5][3]
+    du[48] = -pr182;
+    // dR/du[6][2]
+    du[56] = -(x600 + x601 - x1149 - x1150 + x1151 + x1158 - x1159
+        - me * (x7 * (x1060 * pr36 + x72 * x1058 * pr19) - x1058 * pr119)
+        - (x7 * (x4 * x1063 + x1061 * pr19) - x1061 * pr57) * pr12);
+    // dR/du[6][3]
+    du[57] = -(x618 + x1196 - x1197 - x1202 - x4 * (x7 * x1052 + x6 * x1053)
+        - me * (x7 * (x1069 * pr28 - x1070 * pr255) - x1071 * pr9)
+        - (x7 * (x5 * x1073 - x1074 * pr21) + x6 * x1076) * pr12);
+    // dR/du[6][4]
+    du[58] = x1227 + x1228 - x6 * x1052
+        + me * (x7 * (x1088 * pr36 + x1087 * pr28) + x1089 * pr9)
+        + (x7 * (x4 * x1093 + x5 * x1092) + x6 * x1094) * pr12
+        + if11 * (2.0 * pr61 - x147 + x180 - x1221) + x7 * (pr183 + x182 - pr111 - x629);
+    // dR/du[6][6]
+    du[60] = -(ie31 * x1248 - me * (x7 * (x1105 * pr36 + x1104 * pr28) - x1106 * pr9)
         - (x7 * (x4 * pr65 + x5 * pr80) - x6 * pr96) * pr12);
-    du[61usize] = x1310;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = x1316;
-    du[66usize] = x1319;
-    du[67usize] = -pr187;
-    du[68usize] = 0.0;
-    du[69usize] = -pr186;
-    du[70usize] = 0.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = x1231 + x1232 - x1233 + x1234 + x1235
-        - (x1122 * pr0 + x283 * x1123) * pr23;
-    du[75usize] = x1268 - x1269 + x1270 - x1271 - x1272
-        + (x34 * x1136 - x1137 * pr73 + x1138 * pr3) * pr23;
-    du[76usize] = x1293 + x1294 - x1295 + x1296 + x1297
-        - (x34 * x1155 - x1159 * pr3 - x1158 * pr0) * pr23;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = c9 + ig31 * x1312
-        - (x1170 * pr58 - x1172 * pr50 - x1171 * pr29) * pr23;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = 0.0;
-    dr[8usize] = -1.0;
-    dr[9usize] = 0.0;
-    dr[10usize] = 0.0;
-    dr[11usize] = 0.0;
-    dr[12usize] = 0.0;
-    dr[13usize] = -(x0 * x222 - x225 * pr17);
-    dr[14usize] = 0.0;
-    dr[15usize] = -1.0;
-    dr[16usize] = 0.0;
-    dr[17usize] = 0.0;
-    dr[18usize] = -(x225 * pr45);
-    dr[19usize] = 0.0;
-    dr[20usize] = 0.0;
-    dr[21usize] = 0.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = -(d5 * x52 - d4_lateral * x54);
-    dr[24usize] = 0.0;
-    dr[25usize] = 0.0;
-    dr[26usize] = -1.0;
-    dr[27usize] = 0.0;
-    dr[28usize] = 0.0;
-    dr[29usize] = 0.0;
-    dr[30usize] = 0.0;
-    dr[31usize] = 0.0;
-    dr[32usize] = -1.0;
-    dr[33usize] = 0.0;
-    dr[34usize] = 0.0;
-    dr[35usize] = 0.0;
-    dr[36usize] = 0.0;
-    dr[37usize] = 0.0;
-    dr[38usize] = 0.0;
-    dr[39usize] = 0.0;
-    dr[40usize] = 0.0;
-    dr[41usize] = 0.0;
-    dr[42usize] = 0.0;
-    dr[43usize] = 0.0;
-    dr[44usize] = -1.0;
+    // dR/du[6][7]
+    du[61] = x1251;
+    // dR/du[7][2]
+    du[65] = x1257;
+    // dR/du[7][3]
+    du[66] = x1260;
+    // dR/du[7][4]
+    du[67] = -pr187;
+    // dR/du[7][6]
+    du[69] = -pr186;
+    // dR/du[8][2]
+    du[74] = x1172 + x1173 - x1174 + x1175 + x1176 - (x1064 * pr0 + x249 * x1065) * pr23;
+    // dR/du[8][3]
+    du[75] = x1209 - x1210 + x1211 - x1212 - x1213
+        + (x28 * x1078 - x1079 * pr73 + x1080 * pr3) * pr23;
+    // dR/du[8][4]
+    du[76] = x1234 + x1235 - x1236 + x1237 + x1238
+        - (x28 * x1097 - x1101 * pr3 - x1100 * pr0) * pr23;
+    // dR/du[8][8]
+    du[80] = c9 + ig31 * x1253 - (x1112 * pr58 - x1114 * pr50 - x1113 * pr29) * pr23;
+    *dr = [0.0; 45];
+    // dR/dr[1][3]
+    dr[8] = -1.0;
+    // dR/dr[2][3]
+    dr[13] = -(x0 * x193 - x196 * pr17);
+    // dR/dr[3][0]
+    dr[15] = -1.0;
+    // dR/dr[3][3]
+    dr[18] = -(x196 * pr45);
+    // dR/dr[4][3]
+    dr[23] = -(d5 * x46 - d4_lateral * x48);
+    // dR/dr[5][1]
+    dr[26] = -1.0;
+    // dR/dr[6][2]
+    dr[32] = -1.0;
+    // dR/dr[8][4]
+    dr[44] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -5517,24 +5300,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 45usize],
+    dq: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -5552,198 +5335,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 45];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = x20;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = x33;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[11] = x17;
+    // d(Bu)/dq[2][2]
+    dq[20] = x30;
+    // d(Bu)/dq[3][2]
+    dq[29] = x17;
     let pr9 = u8 * rf;
-    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[30] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[31usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[31] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[32usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[33] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[38] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[39usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[39] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[40usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[40] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[41usize] = 0.0;
-    dq[42usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[42] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -5752,32 +5508,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 45usize],
-    du: &mut [f64; 45usize],
+    dq: &mut [f64; 45],
+    du: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -5795,641 +5551,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = x29 * pr2;
-    let x96 = x76 * pr16;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = x25 * pr2;
+    let x88 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x97 = pr0 * pr11;
-    let x98 = x6 * pr2;
-    let x99 = u7 * pr0;
+    let x89 = pr0 * pr11;
+    let x90 = x6 * pr2;
+    let x91 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x100 = pr65;
     let pr69 = x7 * pr2;
-    let x101 = pr69;
-    let x102 = pr0 * pr4;
-    let x103 = -(u3 * x1);
+    let x92 = pr0 * pr4;
+    let x93 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x104 = pr51;
-    let x105 = -pr51;
-    let x106 = x11.powi(2i32) * ir0;
-    let x107 = x42 * pr11;
-    let x108 = x98 + x99;
-    let x109 = pr4 * pr39 - x3 * x108;
-    let x110 = x100 - x101;
-    let x111 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x112 = u7 * x8;
-    let x113 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x114 = pr78 * ir0.powi(3i32);
-    let x115 = x106 - x113 - x114;
-    let x116 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x117 = pr10 * ir0.powi(3i32);
-    let x118 = x116 + x117;
-    let x119 = x97 - x2 * x110;
-    let x120 = x3 * x37;
-    let x121 = x11.powi(2i32) * ir0.powi(3i32);
-    let x122 = x13 + x121;
+    let x94 = -pr51;
+    let x95 = x11.powi(2) * ir0;
+    let x96 = x36 * pr11;
+    let x97 = x90 + x91;
+    let x98 = pr4 * pr39 - x3 * x97;
+    let x99 = pr65 - pr69;
+    let x100 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x101 = u7 * x8;
+    let x102 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x103 = pr78 * ir0.powi(3);
+    let x104 = x95 - x102 - x103;
+    let x105 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x106 = pr10 * ir0.powi(3);
+    let x107 = x105 + x106;
+    let x108 = x89 - x2 * x99;
+    let x109 = x3 * x33;
+    let x110 = x11.powi(2) * ir0.powi(3);
+    let x111 = ir0 + x110;
     let pr22 = x9 * x10;
-    let x123 = pr22 * ir0;
+    let x112 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x124 = pr73 * ir0.powi(3i32);
-    let x125 = x60 + x123 + x124;
-    let x126 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x127 = pr18 * ir0.powi(3i32);
-    let x128 = x126 + x127;
-    let x129 = x58 - x7 * x128;
-    let x130 = x20 - rf * x129;
-    let x131 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x118 * pr6;
-    let x132 = x5 * pr32;
-    let x133 = x31
+    let x113 = pr73 * ir0.powi(3);
+    let x114 = x52 + x112 + x113;
+    let x115 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x116 = pr18 * ir0.powi(3);
+    let x117 = x115 + x116;
+    let x118 = x50 - x7 * x117;
+    let x119 = pr61 - rf * x118;
+    let x120 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x107 * pr6;
+    let x121 = x5 * pr32;
+    let x122 = x27
         + x4
-            * (x120
+            * (x109
                 - (x2
-                    * (2.0 * x116 + 5.0 * x117 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x134 = x4 * (d1 + x21 + (x55 + x122 * pr67) * pr6);
-    let x135 = x15 + x134;
-    let x136 = x32
+                    * (2.0 * x105 + 5.0 * x106 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x123 = x4 * (d1 + pr60 + (x47 + x111 * pr67) * pr6);
+    let x124 = pr59 + x123;
+    let x125 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x123 + 5.0 * x124 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x137 = x6 * x128;
-    let x138 = x7 * x11 * ir0;
-    let x139 = x137 + x138;
-    let x140 = x21 + rf * x139;
-    let x141 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x112 + 5.0 * x113 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x126 = x6 * x117;
+    let x127 = x7 * x11 * ir0;
+    let x128 = x126 + x127;
+    let x129 = pr60 + rf * x128;
+    let x130 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x122;
-    let x142 = d2 + x2 * pr28 * pr30;
-    let x143 = x20
+    let pr30 = x7.powi(2) * x111;
+    let x131 = d2 + x2 * pr28 * pr30;
+    let x132 = pr61
         + rf
             * (x7
-                * (2.0 * x126 + 5.0 * x127 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x118;
-    let x144 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x115 + 5.0 * x116 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x107;
+    let x133 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x145 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x134 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x146 = x6 * x122 - pr62 * ir0.powi(3i32);
-    let x147 = x5 * x59;
-    let x148 = x8 * ir0;
+    let x135 = x6 * x111 - pr62 * ir0.powi(3);
+    let x136 = x5 * x51;
+    let x137 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x149 = pr66 * ir0.powi(3i32) - x148 - pr31 * ir0.powi(3i32);
-    let x150 = x11 * pr8 * ir0;
-    let x151 = x3 * pr1 * ir0.powi(3i32);
-    let x152 = x137 + x138 - x151;
-    let x153 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x154 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x155 = x148 + x10 * pr1 * ir0.powi(3i32);
-    let x156 = d2 * pr4;
-    let x157 = 2.0 * u4 + 2.0 * x43;
-    let x158 = 2.0 * x98 + 2.0 * x99;
-    let x159 = 2.0 * x100 - 2.0 * x101;
-    let x160 = x2 * (x111 * pr0 + 2.0 * (pr2 * pr12)) + x159 * pr11;
-    let x161 = x16 * pr4;
-    let x162 = 2.0 * x18 - 2.0 * x19;
-    let x163 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x164 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x165 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x166 = x7 * x165 + x118 * pr12;
-    let x167 = pr45 * ir0.powi(3i32);
-    let x168 = pr76 * ir0.powi(5i32);
-    let x169 = pr82 * ir0.powi(3i32);
-    let x170 = u4 * ir0 - x167 - 3.0 * x168 + x169;
-    let x171 = x6 * x165;
-    let x172 = u4 * pr3 * ir0.powi(3i32);
-    let x173 = pr14 * ir0.powi(3i32);
-    let x174 = x172 + x173;
-    let x175 = x118 * pr27;
-    let x176 = x3 * x110;
-    let x177 = x102 + x176;
-    let x178 = 3.0 * x173 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x179 = x122 * pr12 + x7 * x178;
-    let x180 = x119 * ir0;
-    let x181 = x11.powi(2i32) * x119 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x138 = pr66 * ir0.powi(3) - x137 - pr31 * ir0.powi(3);
+    let x139 = x11 * pr8 * ir0;
+    let x140 = x3 * pr1 * ir0.powi(3);
+    let x141 = x126 + x127 - x140;
+    let x142 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x143 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x144 = x137 + x10 * pr1 * ir0.powi(3);
+    let x145 = d2 * pr4;
+    let x146 = 2.0 * u4 + 2.0 * pr36;
+    let x147 = 2.0 * x90 + 2.0 * x91;
+    let x148 = 2.0 * pr65 - 2.0 * pr69;
+    let x149 = x2 * (x100 * pr0 + 2.0 * (pr2 * pr12)) + x148 * pr11;
+    let x150 = x14 * pr4;
+    let x151 = 2.0 * x16 - 2.0 * x17;
+    let x152 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x153 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x154 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x155 = x7 * x154 + x107 * pr12;
+    let x156 = pr45 * ir0.powi(3);
+    let x157 = pr76 * ir0.powi(5);
+    let x158 = pr82 * ir0.powi(3);
+    let x159 = u4 * ir0 - x156 - 3.0 * x157 + x158;
+    let x160 = x6 * x154;
+    let x161 = u4 * pr3 * ir0.powi(3);
+    let x162 = pr14 * ir0.powi(3);
+    let x163 = x161 + x162;
+    let x164 = x107 * pr27;
+    let x165 = x3 * x99;
+    let x166 = x92 + x165;
+    let x167 = 3.0 * x162 + 3.0 * (pr15 * ir0.powi(5));
+    let x168 = x111 * pr12 + x7 * x167;
+    let x169 = x108 * ir0;
+    let x170 = x11.powi(2) * x108 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x182 = x179 * pr37 - x180 - x181;
-    let x183 = x54 * ir0.powi(3i32);
-    let x184 = pr5 * ir0.powi(5i32);
-    let x185 = x183 + 3.0 * x184;
-    let x186 = x6 * x178;
-    let x187 = x122 * pr27;
-    let x188 = u3 * x165;
-    let x189 = x167 + 3.0 * x168 - x169;
-    let x190 = u8 * x189;
-    let x191 = u8d * pr3 * ir0.powi(3i32);
-    let x192 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x171 = x168 * pr37 - x169 - x170;
+    let x172 = x46 * ir0.powi(3);
+    let x173 = pr5 * ir0.powi(5);
+    let x174 = x172 + 3.0 * x173;
+    let x175 = x6 * x167;
+    let x176 = x111 * pr27;
+    let x177 = u3 * x154;
+    let x178 = x156 + 3.0 * x157 - x158;
+    let x179 = u8 * x178;
+    let x180 = u8d * pr3 * ir0.powi(3);
+    let x181 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x193 = x180 + x181 + pr53 * ir0;
-    let pr47 = x11 * x119;
-    let x194 = pr47 * ir0.powi(3i32);
-    let x195 = x91 + x194;
-    let x196 = x54 * pr1 * ir0.powi(3i32);
-    let x197 = x51 * ir0;
-    let x198 = x9 * pr15 * ir0.powi(5i32);
-    let x199 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x200 = pr56 * ir0 + 3.0 * x196 + x197 + 3.0 * x198 + x199;
-    let x201 = x71 + x72 - u7 * x128;
-    let x202 = x7 * x200 - x6 * x201;
-    let x203 = x35 + rf * x202;
-    let pr71 = x9 * x54;
-    let x204 = pr71 * ir0.powi(3i32);
+    let x182 = x169 + x170 + pr53 * ir0;
+    let pr47 = x11 * x108;
+    let x183 = pr47 * ir0.powi(3);
+    let x184 = x83 + x183;
+    let x185 = x46 * pr1 * ir0.powi(3);
+    let x186 = x44 * ir0;
+    let x187 = x9 * pr15 * ir0.powi(5);
+    let x188 = x11.powi(2) * x44 * ir0.powi(3);
+    let x189 = pr56 * ir0 + 3.0 * x185 + x186 + 3.0 * x187 + x188;
+    let x190 = x63 + x64 - u7 * x117;
+    let x191 = x7 * x189 - x6 * x190;
+    let x192 = x31 + rf * x191;
+    let pr71 = x9 * x46;
+    let x193 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x205 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x206 = x204 + 3.0 * x205 + pr79 * ir0.powi(3i32);
-    let x207 = x7 * x201;
-    let x208 = x6 * x200;
-    let x209 = x8 * pr14 * ir0.powi(3i32);
-    let x210 = x48 * ir0;
-    let x211 = u3 * x118;
-    let x212 = u8 * pr3 * ir0.powi(3i32);
-    let x213 = x211 + x212;
-    let x214 = pr71 * ir0;
-    let x215 = pr72 * ir0.powi(3i32);
+    let x194 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x195 = x193 + 3.0 * x194 + pr79 * ir0.powi(3);
+    let x196 = x7 * x190;
+    let x197 = x6 * x189;
+    let x198 = x8 * pr14 * ir0.powi(3);
+    let x199 = x41 * ir0;
+    let x200 = u3 * x107;
+    let x201 = u8 * pr3 * ir0.powi(3);
+    let x202 = x200 + x201;
+    let x203 = pr71 * ir0;
+    let x204 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x118 * pr13;
-    let x216 = u5 * pr33;
-    let x217 = u8 * x11 * ir0.powi(3i32) + u3 * x122;
+    let pr33 = x107 * pr13;
+    let x205 = u5 * pr33;
+    let x206 = u8 * x11 * ir0.powi(3) + u3 * x111;
     let pr19 = u5 * x3;
-    let x218 = x29 * pr19;
-    let x219 = u3 * x129;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x140 + x130 * pr16;
-    let x222 = 2.0 * x45 - x7 * x157;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x157;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x97 - x2 * x159;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x122 * pr100));
-    let x229 = x71 + x72 + u4 * x118;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let x207 = x25 * pr19;
+    let x208 = u3 * x118;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x129 + x119 * pr16;
+    let x211 = 2.0 * x38 - x7 * x146;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x146;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x89 - x2 * x148;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x111 * pr100));
+    let x218 = x63 + x64 + u4 * x107;
+    *dq = [0.0; 45];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x112)) + u5d * x133 + u7d * x136
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x101)) + u5d * x122 + u7d * x125
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x106 - 2.0 * x113 - 5.0 * x114 - x121
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x131
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x107 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x95 - 2.0 * x102 - 5.0 * x103 - x110
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x120
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x96 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x119;
-    let pr98 = x119 * pr5;
-    let pr83 = x11 * x160;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x143 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x119 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x160 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x161 - x162 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x111 * pr39) + x158 * pr11) + u4d * x133
+    let pr92 = x46 * x108;
+    let pr98 = x108 * pr5;
+    let pr83 = x11 * x149;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x132 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x108 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x149 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x150 - x151 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x100 * pr39) + x147 * pr11) + u4d * x122
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x121 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x110 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x136 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x125 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x106 - x121 + x131 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = x163;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = x164;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x163;
-    let pr57 = rf * x166;
-    dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x170 + x171 - x175 - x2 * x174) - x144 * pr2)
+                    * (2.0 * x95 - x110 + x120 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[11] = x152;
+    // d(Ba+b)/dq[2][2]
+    dq[20] = x153;
+    // d(Ba+b)/dq[3][2]
+    dq[29] = x152;
+    let pr57 = rf * x155;
+    // d(Ba+b)/dq[3][3]
+    dq[30] = rf
+        * (u7 * (x4 * (x3 * x159 + x160 - x164 - x2 * x163) - x133 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x154
-            - u5 * (x2 * x170 + x3 * x174)) + u3 * (x107 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x132 + rf * x141)
-        + u3d * (x17 - x49 - rf * x115) + u7d * x144 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x143
+            - u5 * (x2 * x159 + x3 * x163)) + u3 * (x96 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x121 + rf * x130)
+        + u3d * (x15 - x42 - rf * x104) + u7d * x133 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x182;
-    dq[31usize] = x96
+    let pr54 = u5 * x171;
+    // d(Ba+b)/dq[3][4]
+    dq[31] = x88
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x186 - x11 * pr4 * ir0.powi(3i32) - x3 * x185 - x187)
-                                - x146 * pr2) + x188
-                            + u5 * (x2 * x185 - x11 * pr11 * ir0.powi(3i32)) + x190
-                            + x191) - x3 * x192) + u7 * (x3 * x195 - x6 * x193))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x119 * pr3 * ir0.powi(3i32) + x177 * ir0)
-                - u3
-                    * (x10 * x119 * ir0 + x119 * pr10 * ir0.powi(3i32)
-                        + x11 * x177 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x142)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x118) * pr6 + x120))
-        + u7d * (x5 * pr61 + rf * (x146 * pr40 + x147)) - u3 * (d3 * x109 + x161);
-    dq[32usize] = 0.0;
-    let pr64 = x4 * x130;
+                            * (x4 * (x175 - x11 * pr4 * ir0.powi(3) - x3 * x174 - x176)
+                                - x135 * pr2) + x177
+                            + u5 * (x2 * x174 - x11 * pr11 * ir0.powi(3)) + x179 + x180)
+                        - x3 * x181) + u7 * (x3 * x184 - x6 * x182))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x108 * pr3 * ir0.powi(3) + x166 * ir0)
+                - u3 * (x10 * x108 * ir0 + x108 * pr10 * ir0.powi(3) + x11 * x166 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x131)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x107) * pr6 + x109))
+        + u7d * (x5 * pr61 + rf * (x135 * pr40 + x136)) - u3 * (d3 * x98 + x150);
+    let pr64 = x4 * x119;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x130;
+    let pr29 = x5 * x119;
     let pr63 = x4 * u7d;
-    dq[33usize] = rf
-        * (u7
-            * (x4 * (x3 * x206 + pr1 * pr4 * ir0.powi(3i32) - x207 - x208) + x152 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x206) - u8d * x155
+    // d(Ba+b)/dq[3][6]
+    dq[33] = rf
+        * (u7 * (x4 * (x3 * x195 + pr1 * pr4 * ir0.powi(3) - x196 - x197) + x141 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x195) - u8d * x144
             - u8
-                * (x209 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x210 - x69 * pr1 * ir0.powi(3i32))
+                * (x198 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x199 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x108 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x203 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x125) - (x21 + rf * x152) * pr63;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = x164;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x97 + u3 * x61) + u5.powi(2) * pr64 + x192 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x114)
+        - (pr60 + rf * x141) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[38] = x153;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[39usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[39] = rf
         * (u7
-            * (x4 * (x6 * x213 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x214 - x8 * x69 * ir0 - x215
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x189) + x7 * (x4 * (x188 + x190 + x191) - x213 * pr2) - u4 * x189)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x202 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x203 - x8 * x61 * ir0 - x204
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x178) + x7 * (x4 * (x177 + x179 + x180) - x202 * pr2) - u4 * x178)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x132)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x145)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x121)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x134)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x171 - x175) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x160 - x164) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x96 - u5 * (d2 * pr16 - x95)
-                - (x5 * x166 + x118 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x216));
-    let pr49 = x122 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x88 - u5 * (d2 * pr16 - x87)
+                - (x5 * x155 + x107 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x205));
+    let pr49 = x111 * pr13;
     let pr101 = pr4 * pr49;
-    dq[40usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[40] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x217 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x185 + u3 * x178))
-                        + u4 * x185
+                        * (x206 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x174 + u3 * x167))
+                        + u4 * x174
                         - u7
-                            * (3.0 * x209 + x210
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x217) - x5 * x185
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x193 + u8 * x195)
-                + x5 * x192)
+                            * (3.0 * x198 + x199 - x4 * (pr53 * ir0.powi(3) - x6 * x206)
+                                - x5 * x174 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x182 + u8 * x184)
+                + x5 * x181)
             + u7
-                * (x4 * (x173 - x73 * pr8) - x11 * x109 * ir0 + x8 * x119 * ir0
-                    + x119 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x194))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x156 + x218) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x95 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x135 * pr11)
-        + (x102 + x176 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x162 - x65 * pr8) - x11 * x98 * ir0 + x8 * x108 * ir0
+                    + x108 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x183))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x145 + x207) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x87 - x6 * pr101 - rf * x4.powi(2) * pr50) + x124 * pr11)
+        + (x92 + x165 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x193 - x4 * (x71 + x72 + x2 * (x5 * x179 + x122 * pr35)))
+                * (x7 * (x5 * x182 - x4 * (x63 + x64 + x2 * (x5 * x168 + x111 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x149 * pr7 - x150)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x122 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x142)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x134 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x138 * pr7 - x139)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x111 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x131)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x123 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x186 - x187) * pr38 - x6 * (x180 + x181)) * pr26
+            * (x68 * pr2 + ((x175 - x176) * pr38 - x6 * (x169 + x170)) * pr26
                 + pr13 * pr54));
-    dq[41usize] = 0.0;
-    dq[42usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[42] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x139)
-                + x5 * x206 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x128) + x5 * x195 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x192
+                * (x6 * x181
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x206
-                            + u3 * (3.0 * x196 + x197 + 3.0 * x198 + x199))) + u4 * x206
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x195
+                            + u3 * (3.0 * x185 + x186 + 3.0 * x187 + x188))) + u4 * x195
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x207 + x208)) + u4.powi(2i32) * pr29 + x130 * pr20
-                - x4 * (u5 * x203 + u5d * x130))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x140)
-        - u7d * (d3 * x8 - rf * x153) - u3d * pr64
+            * (u4 * (x32 - rf * (x196 + x197)) + u4.powi(2) * pr29 + x119 * pr20
+                - x4 * (u5 * x192 + u5d * x119))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x129)
+        - u7d * (d3 * x8 - rf * x142) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x202 - x129 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x110);
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x191 - x118 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x99);
+    *du = [0.0; 45];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x167 - 6.0 * x168
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x183 - 6.0 * x184
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x158) - x162 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x204 + 6.0 * x205 - 4.0 * x214 - 10.0 * x215
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = x103;
-    du[10usize] = x104;
-    du[11usize] = x28;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = x105;
-    du[19usize] = x103;
-    du[20usize] = -x41;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = x103;
-    du[28usize] = x104;
-    du[29usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x156 - 6.0 * x157
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x172 - 6.0 * x173
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x147) - x151 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x193 + 6.0 * x194 - 4.0 * x203 - 10.0 * x204
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[9] = x93;
+    // d(Ba+b)/du[1][1]
+    du[10] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[11] = x24;
+    // d(Ba+b)/du[2][0]
+    du[18] = x94;
+    // d(Ba+b)/du[2][1]
+    du[19] = x93;
+    // d(Ba+b)/du[2][2]
+    du[20] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[27] = x93;
+    // d(Ba+b)/du[3][1]
+    du[28] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[29] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x49)
-        - rf * (u3 * x115 + u5 * x141 + u8 * x154 - x144 * pr55) - pr2 * pr32;
-    du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[30] = u3 * (x15 - x42) - rf * (u3 * x104 + u5 * x130 + u8 * x143 - x133 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[31] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x211 + x212 + x11 * pr9 * ir0.powi(3i32) + x146 * pr55))
-                    * pr0 + x59 * pr36));
-    du[32usize] = 0.0;
-    du[33usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x137 + 2.0 * x138 - x151)) + u3 * x125
-            + u8 * x155 - u5 * (x147 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x100 - x101) - x130 * pr2);
-    du[34usize] = rf * (x84 - x85);
-    du[35usize] = 0.0;
-    du[36usize] = x105;
-    du[37usize] = x103;
-    du[38usize] = -(x24 + x25 + x95 - x4 * x89);
-    du[39usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x216 + rf * (x79 - x6 * x229))
-        + rf * (x172 + x173 - x213 * pr0 + u7 * x145));
-    du[40usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x200 + x201 + x11 * pr9 * ir0.powi(3) + x135 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[33] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x126 + 2.0 * x127 - x140)) + u3 * x114
+            + u8 * x144 - u5 * (x136 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x119 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[34] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[36] = x94;
+    // d(Ba+b)/du[4][1]
+    du[37] = x93;
+    // d(Ba+b)/du[4][2]
+    du[38] = -(x20 + x21 + x87 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[39] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x205 + rf * (x71 - x6 * x218))
+        + rf * (x161 + x162 - x202 * pr0 + u7 * x134));
+    // d(Ba+b)/du[4][4]
+    du[40] = -(x4
         * (rf
-            * ((u7 * x149 + u4 * x11 * ir0.powi(3i32) - x217 * pr0) * pr7
-                + u7 * (x13 - x150)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x135 * pr4 - pr8 * pr101
-        - x5 * (x156 - 2.0 * x218 - u3 * x29 - u8 * pr6 * ir0));
-    du[41usize] = 0.0;
-    du[42usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x153) + d3 * (x67 + x68 + x112 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
-    du[44usize] = 0.0;
+            * ((u7 * x138 + u4 * x11 * ir0.powi(3) - x206 * pr0) * pr7
+                + u7 * (ir0 - x139)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x124 * pr4 - pr8 * pr101
+        - x5 * (x145 - 2.0 * x207 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[42] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x142) + d3 * (x59 + x60 + x101 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[43] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1775 operations.
 #[inline(never)]
@@ -6440,76 +6157,76 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 81usize],
-    k_u: &mut [f64; 81usize],
-    r_q: &mut [f64; 81usize],
-    r_u: &mut [f64; 81usize],
-    r_r: &mut [f64; 45usize],
-    g_q: &mut [f64; 45usize],
-    c_q: &mut [f64; 45usize],
-    c_u: &mut [f64; 45usize],
+    k_q: &mut [f64; 81],
+    k_u: &mut [f64; 81],
+    r_q: &mut [f64; 81],
+    r_u: &mut [f64; 81],
+    r_r: &mut [f64; 45],
+    g_q: &mut [f64; 45],
+    c_q: &mut [f64; 45],
+    c_u: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let d4_lean = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let lam_ = p[31usize];
-    let mg = p[32usize];
-    let ig11 = p[33usize];
-    let ig22 = p[34usize];
-    let ig33 = p[35usize];
-    let ig31 = p[36usize];
-    let k9 = p[37usize];
-    let c9 = p[38usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig22 = p[34];
+    let ig33 = p[35];
+    let ig31 = p[36];
+    let k9 = p[37];
+    let c9 = p[38];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -6533,7 +6250,7 @@ pub fn upright_jacobians(
     let x19 = x0 * x5;
     let x20 = x1 * x4;
     let x21 = x19 - x20;
-    let x22 = x11.powi(2i32);
+    let x22 = x11.powi(2);
     let x23 = l4 * x1;
     let x24 = l4 * x0;
     let x25 = d2 + l4;
@@ -6558,998 +6275,731 @@ pub fn upright_jacobians(
     let x43 = x0 * d5;
     let x44 = x1 * d4_lateral;
     let pr69 = mc * x14;
-    let x45 = pr69;
     let pr38 = mc * x11;
-    let x46 = pr38;
-    let x47 = fcl * x42;
-    let x48 = d4_lean * x18;
-    let x49 = d4_lean * x21;
-    let x50 = ic33 * x0;
-    let x51 = ic11 * x1;
-    let x52 = ie33 + if11;
-    let x53 = l6 * x18;
-    let x54 = u5.powi(2i32) * x14;
-    let x55 = x25 * pr6;
-    let x56 = x25 * pr3;
-    let x57 = if22 * u8d;
-    let x58 = ie31 * x0;
-    let x59 = ie33 * x0;
-    let x60 = ig11 * x21;
-    let x61 = ig31 * x21;
-    let x62 = ie11 * x0;
-    let x63 = x5 * x18;
-    let x64 = x4 * x18;
-    let x65 = l3 * x0;
-    let x66 = l3 * x1;
-    let x67 = l6 * x4;
-    let x68 = l6 * x5;
-    let x69 = l6 * x21;
-    let x70 = d1 + d3 + l3;
-    let x71 = x1 * x70;
-    let x72 = x27 - x71;
-    let x73 = x0 * x70;
-    let x74 = x28 + x73;
-    let x75 = d1 + d3;
-    let x76 = x1 * x75;
-    let x77 = x3 - x76;
-    let x78 = x0 * x75;
-    let x79 = x2 + x78;
-    let x80 = x7 + x33 + x67;
-    let x81 = x6 - x32 + x68;
+    let x45 = fcl * x42;
+    let x46 = d4_lean * x18;
+    let x47 = d4_lean * x21;
+    let x48 = ic33 * x0;
+    let x49 = ic11 * x1;
+    let x50 = ie33 + if11;
+    let x51 = l6 * x18;
+    let x52 = u5.powi(2) * x14;
+    let x53 = x25 * pr6;
+    let x54 = x25 * pr3;
+    let x55 = if22 * u8d;
+    let x56 = ie31 * x0;
+    let x57 = ie33 * x0;
+    let x58 = ig11 * x21;
+    let x59 = ig31 * x21;
+    let x60 = ie11 * x0;
+    let x61 = x5 * x18;
+    let x62 = x4 * x18;
+    let x63 = l3 * x0;
+    let x64 = l3 * x1;
+    let x65 = l6 * x4;
+    let x66 = l6 * x5;
+    let x67 = l6 * x21;
+    let x68 = d1 + d3 + l3;
+    let x69 = x1 * x68;
+    let x70 = x27 - x69;
+    let x71 = x0 * x68;
+    let x72 = x28 + x71;
+    let x73 = d1 + d3;
+    let x74 = x1 * x73;
+    let x75 = x3 - x74;
+    let x76 = x0 * x73;
+    let x77 = x2 + x76;
+    let x78 = x7 + x33 + x65;
+    let x79 = x6 - x32 + x66;
     let pr26 = me * x26;
     let pr10 = d3 * mf;
-    let x82 = pr26 + pr10;
-    let pr12 = me * x74;
-    let x83 = pr12;
-    let pr15 = mf * x79;
-    let x84 = pr15;
-    let x85 = me * x72;
-    let x86 = mf * x77;
-    let x87 = u5 + u8;
+    let x80 = pr26 + pr10;
+    let pr12 = me * x72;
+    let pr15 = mf * x77;
+    let x81 = me * x70;
+    let x82 = mf * x75;
+    let x83 = u5 + u8;
     let pr8 = u3 * x21;
-    let x88 = pr8;
     let pr5 = u3 * x18;
-    let x89 = pr5;
-    let x90 = ie11 * x1;
-    let x91 = x58 - x90;
-    let x92 = x38 - x59;
-    let x93 = x41 + x60;
-    let x94 = ig33 * x18;
-    let x95 = x61 + x94;
-    let x96 = x14 * x15;
-    let x97 = fcl * (x43 - x44);
-    let x98 = x38 + x62;
-    let x99 = x18 * x93;
-    let x100 = x40 - x61;
-    let x101 = x21 * x100;
-    let x102 = ig33 * x21;
-    let x103 = x41 - x102;
-    let x104 = x18 * x103;
-    let x105 = x14 * pr38;
-    let x106 = x21 * x95;
-    let x107 = x18 * x100;
-    let x108 = x21 * x103;
-    let x109 = x72 * pr26;
-    let x110 = x77 * pr10;
-    let x111 = d3 - rf * x1;
-    let x112 = ig22 * x18;
-    let x113 = x26 * pr12;
-    let x114 = x79 * pr10;
-    let pr76 = lam_1 * x111;
-    let x115 = pr76;
+    let x84 = ie11 * x1;
+    let x85 = x56 - x84;
+    let x86 = x38 - x57;
+    let x87 = x41 + x58;
+    let x88 = ig33 * x18;
+    let x89 = x59 + x88;
+    let x90 = x14 * x15;
+    let x91 = fcl * (x43 - x44);
+    let x92 = x38 + x60;
+    let x93 = x18 * x87;
+    let x94 = x40 - x59;
+    let x95 = x21 * x94;
+    let x96 = ig33 * x21;
+    let x97 = x41 - x96;
+    let x98 = x18 * x97;
+    let x99 = x14 * pr38;
+    let x100 = x21 * x89;
+    let x101 = x18 * x94;
+    let x102 = x21 * x97;
+    let x103 = x70 * pr26;
+    let x104 = x75 * pr10;
+    let x105 = d3 - rf * x1;
+    let x106 = ig22 * x18;
+    let x107 = x26 * pr12;
+    let x108 = x77 * pr10;
+    let pr76 = lam_1 * x105;
     let pr73 = ig22 * x21;
-    let x116 = pr73;
-    let x117 = lam_5 * x79;
+    let x109 = lam_5 * x77;
     let pr24 = rf * x0;
-    let x118 = lam_5 * pr24;
-    let x119 = x70 * pr3;
-    let x120 = x70 * pr6;
-    let x121 = x75 * pr3;
-    let pr29 = u3 * x77;
-    let x122 = pr29;
-    let x123 = x75 * pr6;
+    let x110 = lam_5 * pr24;
+    let x111 = x68 * pr3;
+    let x112 = x68 * pr6;
+    let x113 = x73 * pr3;
+    let pr29 = u3 * x75;
+    let x114 = x73 * pr6;
     let pr2 = u3 * mf;
     let pr25 = d3 * pr2;
-    let x124 = pr25;
-    let pr41 = if22 * x87;
-    let x125 = x0 * pr41;
-    let x126 = x5 * x21;
-    let x127 = x64 + x126;
-    let x128 = x4 * x21;
-    let x129 = x63 - x128;
-    let x130 = x93 * pr5;
-    let x131 = x95 * pr8;
-    let x132 = -u3;
-    let x133 = pr41;
-    let x134 = id22 * (u5 + u6);
-    let x135 = ig22 * pr5;
-    let x136 = ig22 * pr8;
-    let x137 = -u1;
-    let pr14 = u5 * x79;
-    let x138 = pr14;
-    let x139 = -(u3 * x111);
-    let x140 = u2d - u1 * u3;
-    let x141 = -(u1d + u2 * u3);
-    let x142 = ig22 - ig33;
-    let x143 = 2.0 * x12 - 2.0 * x13;
-    let x144 = 2.0 * x9 + 2.0 * x10;
-    let x145 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
-    let x146 = 2.0 * d2 + 2.0 * l4;
-    let x147 = 2.0 * d3 + 2.0 * l3;
-    let x148 = x0 - x64 - x126;
-    let x149 = x1 - x63 + x128;
-    let x150 = x80 * pr6;
-    let x151 = x81 * pr3;
-    let x152 = x150 + x151;
+    let pr41 = if22 * x83;
+    let x115 = x0 * pr41;
+    let x116 = x5 * x21;
+    let x117 = x62 + x116;
+    let x118 = x4 * x21;
+    let x119 = x61 - x118;
+    let x120 = x87 * pr5;
+    let x121 = x89 * pr8;
+    let x122 = -u3;
+    let x123 = id22 * (u5 + u6);
+    let x124 = ig22 * pr5;
+    let x125 = ig22 * pr8;
+    let x126 = -u1;
+    let pr14 = u5 * x77;
+    let x127 = -(u3 * x105);
+    let x128 = u2d - u1 * u3;
+    let x129 = -(u1d + u2 * u3);
+    let x130 = ig22 - ig33;
+    let x131 = 2.0 * x12 - 2.0 * x13;
+    let x132 = 2.0 * x9 + 2.0 * x10;
+    let x133 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
+    let x134 = 2.0 * d2 + 2.0 * l4;
+    let x135 = 2.0 * d3 + 2.0 * l3;
+    let x136 = x0 - x62 - x116;
+    let x137 = x1 - x61 + x118;
+    let x138 = x78 * pr6;
+    let x139 = x79 * pr3;
+    let x140 = x138 + x139;
     let pr13 = u5 * x18;
     let pr22 = u5 * x21;
-    let x153 = d4_lean * pr13 + l5 * pr22 + l6 * pr13 + x150 + x151;
-    let x154 = x30 - x49 - x69;
-    let pr16 = mg * x154;
-    let x155 = x46 + x83 + x84 + pr16;
-    let x156 = rr - x27 + x71;
-    let x157 = rr - x3 + x76;
-    let x158 = rr - x31 - x48 - x53;
+    let x141 = d4_lean * pr13 + l5 * pr22 + l6 * pr13 + x138 + x139;
+    let x142 = x30 - x47 - x67;
+    let pr16 = mg * x142;
+    let x143 = pr38 + pr12 + pr15 + pr16;
+    let x144 = rr - x27 + x69;
+    let x145 = rr - x3 + x74;
+    let x146 = rr - x31 - x46 - x51;
     let pr37 = rr * md;
-    let pr39 = me * x156;
-    let pr40 = mf * x157;
-    let pr42 = mg * x158;
-    let x159 = mc * x15 + pr37 + pr39 + pr40 + pr42;
-    let x160 = x55 - x119;
-    let pr33 = u5 * x77;
-    let x161 = pr33;
-    let x162 = x55 - x119 + u5 * (x24 - x66) + x161;
-    let x163 = x8 - x121;
-    let x164 = x8 - x121 + x161;
-    let x165 = x81 * pr6;
-    let x166 = x80 * pr3;
-    let x167 = x165 - x166;
-    let x168 = d4_lean * pr22 - l5 * pr13 + l6 * pr22 + x165 - x166;
-    let x169 = x56 + x120;
-    let x170 = x56 + x120 + x138 + u5 * (x23 + x65);
-    let x171 = x29 + x123;
-    let x172 = x29 + x123 + x138;
+    let pr39 = me * x144;
+    let pr40 = mf * x145;
+    let pr42 = mg * x146;
+    let x147 = mc * x15 + pr37 + pr39 + pr40 + pr42;
+    let x148 = x53 - x111;
+    let pr33 = u5 * x75;
+    let x149 = x53 - x111 + u5 * (x24 - x64) + pr33;
+    let x150 = x8 - x113;
+    let x151 = x8 - x113 + pr33;
+    let x152 = x79 * pr6;
+    let x153 = x78 * pr3;
+    let x154 = x152 - x153;
+    let x155 = d4_lean * pr22 - l5 * pr13 + l6 * pr22 + x152 - x153;
+    let x156 = x54 + x112;
+    let x157 = x54 + x112 + pr14 + u5 * (x23 + x63);
+    let x158 = x29 + x114;
+    let x159 = x29 + x114 + pr14;
     let pr7 = u3 * mg;
-    let x173 = x168 * pr7;
+    let x160 = x155 * pr7;
     let pr4 = u3 * mc;
     let pr21 = u5 * x11;
-    let x174 = pr4 * pr21;
+    let x161 = pr4 * pr21;
     let pr0 = u3 * me;
-    let x175 = x170 * pr0;
-    let x176 = x172 * pr2;
-    let x177 = x54 + u3.powi(2i32) * x14;
-    let x178 = x31 + x48 + x53;
-    let pr34 = u5 * x152;
-    let x179 = pr34;
-    let x180 = x179 + u3.powi(2i32) * x178;
-    let x181 = d4_lean + l6;
-    let x182 = x5 * x181;
-    let x183 = x32 - x182;
-    let x184 = x4 * x181;
-    let x185 = x33 + x184;
-    let x186 = x1 * x185 + x0 * x183;
-    let x187 = x46 + x83 + x84 + mg * x186;
-    let pr23 = u5 * x160;
-    let x188 = pr23;
-    let x189 = u3.powi(2i32) * (x3 + x24 - x66 - x76) + x188;
-    let x190 = u5 * x163;
-    let x191 = x190 + u3.powi(2i32) * x77;
-    let x192 = u5d * x187;
-    let x193 = x0 * x185;
-    let x194 = x1 * x183;
-    let x195 = x193 - x194;
-    let x196 = x45 + x85 + x86 + mg * x195;
-    let pr60 = u3.powi(2i32) * x11;
-    let pr68 = u5.powi(2i32) * x11;
-    let x197 = pr60 + pr68;
-    let x198 = u5 * x169 + u3.powi(2i32) * (x2 + x23 + x65 + x78);
-    let pr67 = u5 * x171;
-    let pr62 = u3.powi(2i32) * x79;
-    let x199 = pr67 + pr62;
-    let pr32 = u3.powi(2i32) * x154;
-    let pr66 = u5 * x167;
-    let x200 = pr32 - pr66;
-    let x201 = u3.powi(2i32) * x157;
-    let x202 = u3.powi(2i32) * x158;
-    let x203 = rr - x3 - x24 + x66 + x76;
-    let x204 = x45 + x85 + x86 + mg * x178;
-    let x205 = u3 * (x35 - x50);
-    let x206 = u3 * (x36 - x51);
-    let x207 = id11 - id22;
-    let x208 = u3 * x91;
-    let x209 = u3 * x92;
-    let x210 = if11 - if22;
-    let x211 = x21.powi(2i32) - 1.0 + x18.powi(2i32);
-    let x212 = u3 * x95;
-    let pr57 = u3 * x100;
-    let x213 = x211 * pr57;
-    let x214 = x135 - x212 - x213;
-    let x215 = u3 * x93;
-    let pr58 = u3 * x103;
-    let x216 = x136 - x215 + x211 * pr58;
-    let x217 = x74.powi(2i32);
-    let x218 = x72 * x156;
-    let x219 = x79.powi(2i32);
-    let x220 = x77 * x157;
-    let x221 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x96) + me * (x217 - x218)
-        + mf * (x219 - x220) - mg * (x158 * x195 - x154 * x186);
+    let x162 = x157 * pr0;
+    let x163 = x159 * pr2;
+    let x164 = x52 + u3.powi(2) * x14;
+    let x165 = x31 + x46 + x51;
+    let pr34 = u5 * x140;
+    let x166 = pr34 + u3.powi(2) * x165;
+    let x167 = d4_lean + l6;
+    let x168 = x5 * x167;
+    let x169 = x32 - x168;
+    let x170 = x4 * x167;
+    let x171 = x33 + x170;
+    let x172 = x1 * x171 + x0 * x169;
+    let x173 = pr38 + pr12 + pr15 + mg * x172;
+    let pr23 = u5 * x148;
+    let x174 = u3.powi(2) * (x3 + x24 - x64 - x74) + pr23;
+    let x175 = u5 * x150;
+    let x176 = x175 + u3.powi(2) * x75;
+    let x177 = u5d * x173;
+    let x178 = x0 * x171;
+    let x179 = x1 * x169;
+    let x180 = x178 - x179;
+    let x181 = pr69 + x81 + x82 + mg * x180;
+    let pr60 = u3.powi(2) * x11;
+    let pr68 = u5.powi(2) * x11;
+    let x182 = pr60 + pr68;
+    let x183 = u5 * x156 + u3.powi(2) * (x2 + x23 + x63 + x76);
+    let pr67 = u5 * x158;
+    let pr62 = u3.powi(2) * x77;
+    let x184 = pr67 + pr62;
+    let pr32 = u3.powi(2) * x142;
+    let pr66 = u5 * x154;
+    let x185 = pr32 - pr66;
+    let x186 = u3.powi(2) * x145;
+    let x187 = u3.powi(2) * x146;
+    let x188 = rr - x3 - x24 + x64 + x74;
+    let x189 = pr69 + x81 + x82 + mg * x165;
+    let x190 = u3 * (x35 - x48);
+    let x191 = u3 * (x36 - x49);
+    let x192 = id11 - id22;
+    let x193 = u3 * x85;
+    let x194 = u3 * x86;
+    let x195 = if11 - if22;
+    let x196 = x21.powi(2) - 1.0 + x18.powi(2);
+    let x197 = u3 * x89;
+    let pr57 = u3 * x94;
+    let x198 = x196 * pr57;
+    let x199 = x124 - x197 - x198;
+    let x200 = u3 * x87;
+    let pr58 = u3 * x97;
+    let x201 = x125 - x200 + x196 * pr58;
+    let x202 = x72.powi(2);
+    let x203 = x70 * x144;
+    let x204 = x77.powi(2);
+    let x205 = x75 * x145;
+    let x206 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x90) + me * (x202 - x203)
+        + mf * (x204 - x205) - mg * (x146 * x180 - x142 * x172);
     let pr17 = u3 * x0;
-    let x222 = ie22 * pr17 + x209;
+    let x207 = ie22 * pr17 + x194;
     let pr9 = u3 * x1;
-    let x223 = ie22 * pr9 + x208;
-    let x224 = rf - rr + x3 - x76;
-    let x225 = x206 + x208;
-    let x226 = x0 * x225;
-    let x227 = x205 + x209;
-    let x228 = x130 - x131;
-    let x229 = x1 * x227;
-    let pr64 = u3.powi(2i32) * x207;
-    let pr20 = u3.powi(2i32) * x210;
-    let x230 = x1 * pr64 + x1 * pr20 - u3 * (ic22 * pr9 + x206) - u3 * x223;
+    let x208 = ie22 * pr9 + x193;
+    let x209 = rf - rr + x3 - x74;
+    let x210 = x191 + x193;
+    let x211 = x0 * x210;
+    let x212 = x190 + x194;
+    let x213 = x120 - x121;
+    let x214 = x1 * x212;
+    let pr64 = u3.powi(2) * x192;
+    let pr20 = u3.powi(2) * x195;
+    let x215 = x1 * pr64 + x1 * pr20 - u3 * (ic22 * pr9 + x191) - u3 * x208;
     let pr72 = x0 * pr20;
-    let x231 = u3 * (ic22 * pr17 + x205) - x0 * pr64 + u3 * x222 - pr72;
-    let x232 = ic11 + ic22;
-    let x233 = x0 * x232;
-    let x234 = u3 * (x36 + x37);
-    let x235 = x1 * x232;
-    let x236 = ic22 + ic33;
-    let x237 = x1 * x236;
-    let x238 = u3 * (x34 + x35);
-    let x239 = x0 * x236;
-    let x240 = u3 * (x39 + x58);
-    let x241 = ie11 + ie22;
-    let x242 = x1 * x241;
-    let x243 = u3 * x98;
-    let x244 = ie22 + ie33;
-    let x245 = x0 * x244;
-    let x246 = x38 - x245;
+    let x216 = u3 * (ic22 * pr17 + x190) - x0 * pr64 + u3 * x207 - pr72;
+    let x217 = ic11 + ic22;
+    let x218 = x0 * x217;
+    let x219 = u3 * (x36 + x37);
+    let x220 = x1 * x217;
+    let x221 = ic22 + ic33;
+    let x222 = x1 * x221;
+    let x223 = u3 * (x34 + x35);
+    let x224 = x0 * x221;
+    let x225 = u3 * (x39 + x56);
+    let x226 = ie11 + ie22;
+    let x227 = x1 * x226;
+    let x228 = u3 * x92;
+    let x229 = ie22 + ie33;
+    let x230 = x0 * x229;
+    let x231 = x38 - x230;
     let pr54 = u3 * x4;
-    let x247 = x127 * pr54;
+    let x232 = x117 * pr54;
     let pr55 = u3 * x5;
-    let x248 = x129 * pr55;
-    let x249 = u5 * pr5 + u5 * (x89 - x247 - x248);
-    let x250 = x127 * pr55;
-    let x251 = x129 * pr54;
-    let x252 = u5 * pr8 + u5 * (x88 - x250 + x251);
-    let x253 = u5 * (x136 + pr58);
-    let x254 = ig31 * x249;
-    let x255 = ig11 * x252;
-    let x256 = x253 + x254 + x255;
-    let x257 = x254 - ig33 * x252 - u5 * (x136 - x215);
-    let x258 = ig31 * x252;
-    let x259 = u5 * (x135 - pr57) + ig33 * x249 + x258;
-    let x260 = x1 * x52 + x58 - x109 - x110;
+    let x233 = x119 * pr55;
+    let x234 = u5 * pr5 + u5 * (pr5 - x232 - x233);
+    let x235 = x117 * pr55;
+    let x236 = x119 * pr54;
+    let x237 = u5 * pr8 + u5 * (pr8 - x235 + x236);
+    let x238 = u5 * (x125 + pr58);
+    let x239 = ig31 * x234;
+    let x240 = ig11 * x237;
+    let x241 = x238 + x239 + x240;
+    let x242 = x239 - ig33 * x237 - u5 * (x125 - x200);
+    let x243 = ig31 * x237;
+    let x244 = u5 * (x124 - pr57) + ig33 * x234 + x243;
+    let x245 = x1 * x50 + x56 - x103 - x104;
     let pr1 = l6 * mg;
-    let x261 = x40 - x61 + x178 * pr1;
-    let x262 = x0 * x241;
-    let x263 = x1 * x244;
-    let x264 = x258 - u5 * (x135 - x212) - ig11 * x249;
-    let x265 = 2.0 * x36 + x37 + x39 - x51 + 2.0 * x58 - x90;
-    let x266 = x0 * x265;
-    let x267 = x34 + 2.0 * x35 + 2.0 * x38 - x50 - x59 + x62;
-    let x268 = x1 * x267;
-    let x269 = x21 * x93 - x107 + x18 * x95 + x108 + mc * (x22 + x96) - x0 * x267
-        - x1 * x265 + me * (x217 + x218) + mf * (x219 + x220)
-        + mg * (x158 * x178 + x154.powi(2i32));
-    let x270 = u5 * (x205 + u3 * (x35 + x233)) + u5 * (x238 + u3 * (x35 - x239))
-        + u5 * (x243 + u3 * x246) + u5 * (x209 + u3 * (x38 + x262));
-    let x271 = u5 * (x234 + u3 * (x36 - x235)) + u5 * (x206 + u3 * (x36 + x237))
-        + u5 * (x240 + u3 * (x58 - x242)) + u5 * (x208 + u3 * (x58 + x263));
-    let x272 = ie11 - ie22;
-    let x273 = u5 * if11;
-    let x274 = ie11 - ie22 + if11 - if22;
-    let x275 = x58 - x109 - x110 - x1 * x274;
-    let x276 = x57 - u5.powi(2i32) * ie31 + x222 * pr9 - x1 * pr72
-        + u3 * (x91 * pr17 - x92 * pr9);
-    let x277 = x223 * pr9 + u5.powi(2i32) * x272 - u5 * (x133 - x273)
-        - x1.powi(2i32) * pr20;
-    let x278 = u5.powi(2i32) * ig31 - u3 * (x130 - pr5 * pr73);
-    let x279 = x95 * pr5;
-    let x280 = u3 * (x279 - u3 * ig22 * x18.powi(2i32));
-    let x281 = u5.powi(2i32) * x142;
-    let x282 = x280 + x281;
-    let x283 = x195 * pr1;
-    let x284 = x61 + x94 - x112 - x283;
-    let x285 = x38 - x0 * x52 - x113 - x114;
-    let x286 = x41 + x60 - x154 * pr1;
-    let pr59 = u3 * x162;
-    let x287 = x74 * pr59;
-    let pr56 = u3 * x79;
-    let x288 = x164 * pr56;
-    let x289 = x38 - x113 - x114 + x0 * x274;
-    let x290 = x41 - x102 + x116 - x186 * pr1;
-    let x291 = x93 * pr8;
+    let x246 = x40 - x59 + x165 * pr1;
+    let x247 = x0 * x226;
+    let x248 = x1 * x229;
+    let x249 = x243 - u5 * (x124 - x197) - ig11 * x234;
+    let x250 = 2.0 * x36 + x37 + x39 - x49 + 2.0 * x56 - x84;
+    let x251 = x0 * x250;
+    let x252 = x34 + 2.0 * x35 + 2.0 * x38 - x48 - x57 + x60;
+    let x253 = x1 * x252;
+    let x254 = x21 * x87 - x101 + x18 * x89 + x102 + mc * (x22 + x90) - x0 * x252
+        - x1 * x250 + me * (x202 + x203) + mf * (x204 + x205)
+        + mg * (x146 * x165 + x142.powi(2));
+    let x255 = u5 * (x190 + u3 * (x35 + x218)) + u5 * (x223 + u3 * (x35 - x224))
+        + u5 * (x228 + u3 * x231) + u5 * (x194 + u3 * (x38 + x247));
+    let x256 = u5 * (x219 + u3 * (x36 - x220)) + u5 * (x191 + u3 * (x36 + x222))
+        + u5 * (x225 + u3 * (x56 - x227)) + u5 * (x193 + u3 * (x56 + x248));
+    let x257 = ie11 - ie22;
+    let x258 = u5 * if11;
+    let x259 = ie11 - ie22 + if11 - if22;
+    let x260 = x56 - x103 - x104 - x1 * x259;
+    let x261 = x55 - u5.powi(2) * ie31 + x207 * pr9 - x1 * pr72
+        + u3 * (x85 * pr17 - x86 * pr9);
+    let x262 = x208 * pr9 + u5.powi(2) * x257 - u5 * (pr41 - x258) - x1.powi(2) * pr20;
+    let x263 = u5.powi(2) * ig31 - u3 * (x120 - pr5 * pr73);
+    let x264 = x89 * pr5;
+    let x265 = u3 * (x264 - u3 * ig22 * x18.powi(2));
+    let x266 = u5.powi(2) * x130;
+    let x267 = x265 + x266;
+    let x268 = x180 * pr1;
+    let x269 = x59 + x88 - x106 - x268;
+    let x270 = x38 - x0 * x50 - x107 - x108;
+    let x271 = x41 + x58 - x142 * pr1;
+    let pr59 = u3 * x149;
+    let x272 = x72 * pr59;
+    let pr56 = u3 * x77;
+    let x273 = x151 * pr56;
+    let x274 = x38 - x107 - x108 + x0 * x259;
+    let x275 = x41 - x96 + pr73 - x172 * pr1;
+    let x276 = x87 * pr8;
     let pr71 = x0 * x26;
-    let x292 = ie31 - me * (x72 * pr71 + x1 * x26 * x74) - (x0 * x77 + x1 * x79) * pr10;
-    let x293 = u3 * (x0 * x87 - u8 * x0);
-    let x294 = ig31 - (x21 * x195 + x18 * x186) * pr1;
-    let x295 = x41 - x102 + x116;
-    let x296 = (ie22 - if11 + if22) * pr9;
-    let x297 = g * x82;
-    let x298 = 2.0 * x30 - 2.0 * x49 - 2.0 * x69;
-    let x299 = x2 + x23 + x28 + x65 + x73 + x78;
-    let x300 = 2.0 * x2 + 2.0 * x78;
-    let x301 = 2.0 * rr - 2.0 * x31 - 2.0 * x48 - 2.0 * x53;
-    let x302 = 2.0 * rr - x3 - x24 - x27 + x66 + x71 + x76;
-    let x303 = 2.0 * rr - 2.0 * x3 + 2.0 * x76;
-    let x304 = 2.0 * x120 + x146 * pr3;
-    let x305 = x123 + u5 * (2.0 * x2 + x78);
-    let x306 = x6 - 2.0 * x32 + x68 + x182;
-    let x307 = x7 + 2.0 * x33 + x67 + x184;
-    let x308 = x306 * pr6 - x307 * pr3;
+    let x277 = ie31 - me * (x70 * pr71 + x1 * x26 * x72) - (x0 * x75 + x1 * x77) * pr10;
+    let x278 = u3 * (x0 * x83 - u8 * x0);
+    let x279 = ig31 - (x21 * x180 + x18 * x172) * pr1;
+    let x280 = x41 - x96 + pr73;
+    let x281 = (ie22 - if11 + if22) * pr9;
+    let x282 = g * x80;
+    let x283 = 2.0 * x30 - 2.0 * x47 - 2.0 * x67;
+    let x284 = x2 + x23 + x28 + x63 + x71 + x76;
+    let x285 = 2.0 * x2 + 2.0 * x76;
+    let x286 = 2.0 * rr - 2.0 * x31 - 2.0 * x46 - 2.0 * x51;
+    let x287 = 2.0 * rr - x3 - x24 - x27 + x64 + x69 + x74;
+    let x288 = 2.0 * rr - 2.0 * x3 + 2.0 * x74;
+    let x289 = 2.0 * x112 + x134 * pr3;
+    let x290 = x114 + u5 * (2.0 * x2 + x76);
+    let x291 = x6 - 2.0 * x32 + x66 + x168;
+    let x292 = x7 + 2.0 * x33 + x65 + x170;
+    let x293 = x291 * pr6 - x292 * pr3;
     let pr11 = u5 * mc;
-    let pr47 = x144 * pr11;
-    let x309 = pr47;
-    let x310 = mf * x305;
-    let x311 = x55 - x119 + u5 * x72;
-    let x312 = x121 - u5 * (2.0 * x3 - x76);
-    let pr65 = u5 * x74;
-    let x313 = x56 + x120 + pr65;
-    let x314 = x31 + x48 + x53 + x193 - x194;
-    let x315 = x3 + x24 + x27 - x66 - x71 - x76;
-    let x316 = 2.0 * x3 - 2.0 * x76;
-    let x317 = u5 * (2.0 * x58 - x90 + x263);
-    let x318 = x16 + x17 + x4 * x148 + x5 * x149;
-    let x319 = x19 - x20 - x4 * x149 + x5 * x148;
-    let x320 = x61 + x94 - x112;
-    let pr35 = u5 * x318;
-    let x321 = ig11 * pr35;
-    let pr36 = u5 * x319;
-    let x322 = ig31 * pr36;
-    let x323 = u5 * x320;
-    let x324 = x321 - x322 - x323;
-    let x325 = x41 + x60 - x116;
-    let x326 = ig31 * pr35;
-    let x327 = u5 * x325 + x326 - ig33 * pr36;
-    let x328 = u5 * (2.0 * x36 - x51 + x237) + x317;
-    let x329 = u5 * (2.0 * x38 - x59 + x262) + u5 * (2.0 * x35 - x50 + x233);
-    let x330 = u5 * x295;
-    let x331 = ig11 * pr36;
-    let x332 = x326 + x330 + x331;
-    let x333 = x322 + ig33 * pr35 - u5 * (x40 - x61 - x112);
-    let x334 = u5 * (2.0 * x38 + x62 - x245);
-    let x335 = u5 * (x34 + 2.0 * x35 - x239) + x334;
-    let x336 = u5 * (2.0 * x36 + x37 - x235) + u5 * (x39 + 2.0 * x58 - x242);
-    let x337 = 2.0 * x88 - x250 + x251;
-    let x338 = 2.0 * x89 - x247 - x248;
-    let x339 = u3 * x325 - ig33 * x337 + ig31 * x338;
-    let x340 = u3 * x320;
-    let x341 = ig31 * x337;
-    let x342 = ig11 * x338;
-    let x343 = x340 + x341 - x342;
-    let x344 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x58 - x1 * (ie11 - ie22 - ie33));
-    let x345 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
+    let pr47 = x132 * pr11;
+    let x294 = mf * x290;
+    let x295 = x53 - x111 + u5 * x70;
+    let x296 = x113 - u5 * (2.0 * x3 - x74);
+    let pr65 = u5 * x72;
+    let x297 = x54 + x112 + pr65;
+    let x298 = x31 + x46 + x51 + x178 - x179;
+    let x299 = x3 + x24 + x27 - x64 - x69 - x74;
+    let x300 = 2.0 * x3 - 2.0 * x74;
+    let x301 = u5 * (2.0 * x56 - x84 + x248);
+    let x302 = x16 + x17 + x4 * x136 + x5 * x137;
+    let x303 = x19 - x20 - x4 * x137 + x5 * x136;
+    let x304 = x59 + x88 - x106;
+    let pr35 = u5 * x302;
+    let x305 = ig11 * pr35;
+    let pr36 = u5 * x303;
+    let x306 = ig31 * pr36;
+    let x307 = u5 * x304;
+    let x308 = x305 - x306 - x307;
+    let x309 = x41 + x58 - pr73;
+    let x310 = ig31 * pr35;
+    let x311 = u5 * x309 + x310 - ig33 * pr36;
+    let x312 = u5 * (2.0 * x36 - x49 + x222) + x301;
+    let x313 = u5 * (2.0 * x38 - x57 + x247) + u5 * (2.0 * x35 - x48 + x218);
+    let x314 = u5 * x280;
+    let x315 = ig11 * pr36;
+    let x316 = x310 + x314 + x315;
+    let x317 = x306 + ig33 * pr35 - u5 * (x40 - x59 - x106);
+    let x318 = u5 * (2.0 * x38 + x60 - x230);
+    let x319 = u5 * (x34 + 2.0 * x35 - x224) + x318;
+    let x320 = u5 * (2.0 * x36 + x37 - x220) + u5 * (x39 + 2.0 * x56 - x227);
+    let x321 = 2.0 * pr8 - x235 + x236;
+    let x322 = 2.0 * pr5 - x232 - x233;
+    let x323 = u3 * x309 - ig33 * x321 + ig31 * x322;
+    let x324 = u3 * x304;
+    let x325 = ig31 * x321;
+    let x326 = ig11 * x322;
+    let x327 = x324 + x325 - x326;
+    let x328 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x56 - x1 * (ie11 - ie22 - ie33));
+    let x329 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
-    let x346 = x133 - 2.0 * x273 - u5 * (ie11 - ie22 + ie33);
-    let x347 = ig11 - ig22 + ig33;
-    let x348 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x349 = u3 * x224;
-    let x350 = u3 * pr14;
-    let x351 = u5d * x79 + x190;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_q[64usize] = 0.0;
-    k_q[65usize] = 0.0;
-    k_q[66usize] = 0.0;
-    k_q[67usize] = 0.0;
-    k_q[68usize] = 0.0;
-    k_q[69usize] = 0.0;
-    k_q[70usize] = 0.0;
-    k_q[71usize] = 0.0;
-    k_q[72usize] = 0.0;
-    k_q[73usize] = 0.0;
-    k_q[74usize] = 0.0;
-    k_q[75usize] = 0.0;
-    k_q[76usize] = 0.0;
-    k_q[77usize] = 0.0;
-    k_q[78usize] = 0.0;
-    k_q[79usize] = 0.0;
-    k_q[80usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 0.0;
-    k_u[10usize] = 1.0;
-    k_u[11usize] = 0.0;
-    k_u[12usize] = 0.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 0.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 1.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 0.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 0.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 0.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 1.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 0.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 0.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 1.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 0.0;
-    k_u[45usize] = 0.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 0.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 1.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 0.0;
-    k_u[55usize] = 0.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 1.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 0.0;
-    k_u[64usize] = 0.0;
-    k_u[65usize] = 0.0;
-    k_u[66usize] = 0.0;
-    k_u[67usize] = 0.0;
-    k_u[68usize] = 0.0;
-    k_u[69usize] = 0.0;
-    k_u[70usize] = 1.0;
-    k_u[71usize] = 0.0;
-    k_u[72usize] = 0.0;
-    k_u[73usize] = 0.0;
-    k_u[74usize] = 0.0;
-    k_u[75usize] = 0.0;
-    k_u[76usize] = 0.0;
-    k_u[77usize] = 0.0;
-    k_u[78usize] = 0.0;
-    k_u[79usize] = 0.0;
-    k_u[80usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
-    let pr75 = u7d * x82;
-    let pr18 = u3 * x153;
+    let x330 = pr41 - 2.0 * x258 - u5 * (ie11 - ie22 + ie33);
+    let x331 = ig11 - ig22 + ig33;
+    let x332 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x333 = u3 * x209;
+    let x334 = u3 * pr14;
+    let x335 = u5d * x77 + x175;
+    *k_q = [0.0; 81];
+    *k_u = [0.0; 81];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[10] = 1.0;
+    // dk/du[2][2]
+    k_u[20] = 1.0;
+    // dk/du[3][3]
+    k_u[30] = 1.0;
+    // dk/du[4][4]
+    k_u[40] = 1.0;
+    // dk/du[5][5]
+    k_u[50] = 1.0;
+    // dk/du[6][6]
+    k_u[60] = 1.0;
+    // dk/du[7][7]
+    k_u[70] = 1.0;
+    // dk/du[8][8]
+    k_u[80] = 1.0;
+    *r_q = [0.0; 81];
+    let pr75 = u7d * x80;
+    let pr18 = u3 * x141;
     let pr27 = x14 * pr4;
-    r_q[2usize] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x155 - u4d * x159
-        - 2.0 * (u5 * pr27) - x162 * pr0 - x164 * pr2;
-    r_q[3usize] = x173 - u3d * x159 - 2.0 * x174 - x175 - x176;
-    r_q[4usize] = -(mg * x180 + x192 + mf * x191 + mc * x177 + me * x189);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x82 + x0 * pr75);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = (u3d + u9d * x21) * pr1;
-    r_q[9usize] = 0.0;
-    r_q[10usize] = 0.0;
-    r_q[11usize] = -(lam_2 + lam_4 - u5d * x196 + mc * x197 + me * x198 + mf * x199
-        + mg * x200);
-    let pr63 = u3.powi(2i32) * x203;
-    r_q[12usize] = -(u3.powi(2i32) * pr37 - x192 - mf * (x190 - x201)
-        - mg * (x179 - x202) - mc * (x54 - u3.powi(2i32) * x15) - me * (x188 - pr63));
-    r_q[13usize] = x173 - 2.0 * x174 - x175 - x176 + u3d * x204 + u4d * x155;
-    r_q[14usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x143 - u4d * x147
+        - 2.0 * (u5 * pr27) - x149 * pr0 - x151 * pr2;
+    // dR/dq[0][3]
+    r_q[3] = x160 - u3d * x147 - 2.0 * x161 - x162 - x163;
+    // dR/dq[0][4]
+    r_q[4] = -(mg * x166 + x177 + mf * x176 + mc * x164 + me * x174);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x80 + x0 * pr75);
+    // dR/dq[0][8]
+    r_q[8] = (u3d + u9d * x21) * pr1;
+    // dR/dq[1][2]
+    r_q[11] = -(lam_2 + lam_4 - u5d * x181 + mc * x182 + me * x183 + mf * x184
+        + mg * x185);
+    let pr63 = u3.powi(2) * x188;
+    // dR/dq[1][3]
+    r_q[12] = -(u3.powi(2) * pr37 - x177 - mf * (x175 - x186) - mg * (pr34 - x187)
+        - mc * (x52 - u3.powi(2) * x15) - me * (pr23 - pr63));
+    // dR/dq[1][4]
+    r_q[13] = x160 - 2.0 * x161 - x162 - x163 + u3d * x189 + u4d * x143;
     let pr28 = x26 * pr0;
-    r_q[15usize] = -(u3 * (x124 + pr28));
-    r_q[16usize] = 0.0;
-    r_q[17usize] = u3.powi(2i32) * pr1;
-    r_q[18usize] = 0.0;
-    r_q[19usize] = 0.0;
-    r_q[20usize] = -(u1d * x155);
-    let pr74 = u1d * x159;
-    r_q[21usize] = id22 * u6d + x57 + u3 * (x130 - x131 + x226 - x229) + x0 * x230
-        + x1 * x231 + mc * (x15 * x197 - x15 * pr60 + x14 * pr68)
-        + me * (x156 * x198 - x74 * pr63 + x74 * pr23)
-        + mf * (x157 * x199 - x157 * pr62 + x163 * pr14)
-        + mg * (x158 * x200 + x154 * pr34 - x158 * pr32) - x214 * pr8 + u5d * x221 - pr74
-        - lam_4 * x224 + x216 * pr5;
-    let pr30 = u3 * x170;
-    let pr19 = u3 * x168;
-    r_q[22usize] = -(x97 - x0 * x270 - x1 * x271
-        - (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 + x21 * x256
-        + x21 * x257 + x18 * x259 - u2d * x204 + u7d * x260 + u9d * x261
-        + me * (x74 * pr30 - x72 * pr59) + mf * (x172 * pr56 - x164 * pr29)
-        - mg * (x154 * pr19 + x178 * pr18)
+    // dR/dq[1][6]
+    r_q[15] = -(u3 * (pr25 + pr28));
+    // dR/dq[1][8]
+    r_q[17] = u3.powi(2) * pr1;
+    // dR/dq[2][2]
+    r_q[20] = -(u1d * x143);
+    let pr74 = u1d * x147;
+    // dR/dq[2][3]
+    r_q[21] = id22 * u6d + x55 + u3 * (x120 - x121 + x211 - x214) + x0 * x215 + x1 * x216
+        + mc * (x15 * x182 - x15 * pr60 + x14 * pr68)
+        + me * (x144 * x183 - x72 * pr63 + x72 * pr23)
+        + mf * (x145 * x184 - x145 * pr62 + x150 * pr14)
+        + mg * (x146 * x185 + x142 * pr34 - x146 * pr32) - x199 * pr8 + u5d * x206 - pr74
+        - lam_4 * x209 + x201 * pr5;
+    let pr30 = u3 * x157;
+    let pr19 = u3 * x155;
+    // dR/dq[2][4]
+    r_q[22] = -(x91 - x0 * x255 - x1 * x256
+        - (2.0 * (u5 * x14.powi(2)) - 2.0 * (u5 * x11.powi(2))) * pr4 + x21 * x241
+        + x21 * x242 + x18 * x244 - u2d * x189 + u7d * x245 + u9d * x246
+        + me * (x72 * pr30 - x70 * pr59) + mf * (x159 * pr56 - x151 * pr29)
+        - mg * (x142 * pr19 + x165 * pr18)
         + u3d
-            * (x99 + x101 + x104 - 2.0 * x105 - x106 + x266 - 2.0 * (x178 * pr16)
-                - 2.0 * (x72 * pr12) - 2.0 * (x77 * pr15) - x268) + lam_5 * x77
-        + x18 * x264 - u4d * x269);
-    r_q[23usize] = 0.0;
-    let pr77 = lam_4 * x111;
-    let pr43 = u1d * x82;
-    let pr61 = u3.powi(2i32) * x26;
-    r_q[24usize] = pr77 - pr43 + x1 * x276 + me * (x26 * x198 - x74 * pr61) + pr10 * pr67
-        + u5d * x275 - x0 * x277;
-    r_q[25usize] = 0.0;
-    r_q[26usize] = mg * (l6 * pr66 + l6 * u1d) + x228 * pr5 + x21 * x282 - u5d * x284
-        + x18 * x278;
-    r_q[27usize] = 0.0;
-    r_q[28usize] = 0.0;
-    r_q[29usize] = -pr74;
-    r_q[30usize] = -(u3
-        * (u3 * rr.powi(2i32) * md + x156 * x203 * pr0 + x157.powi(2i32) * pr2
-            + x15.powi(2i32) * pr4 + x158.powi(2i32) * pr7) + g * x159 + x0 * x231
-        + x214 * pr5 - lam_1 * x224 + x216 * pr8 - x1 * x230);
-    r_q[31usize] = -(x47 + x117 + x0 * x271 + x18 * x256 - u2d * x155
+            * (x93 + x95 + x98 - 2.0 * x99 - x100 + x251 - 2.0 * (x165 * pr16)
+                - 2.0 * (x70 * pr12) - 2.0 * (x75 * pr15) - x253) + lam_5 * x75
+        + x18 * x249 - u4d * x254);
+    let pr77 = lam_4 * x105;
+    let pr43 = u1d * x80;
+    let pr61 = u3.powi(2) * x26;
+    // dR/dq[2][6]
+    r_q[24] = pr77 - pr43 + x1 * x261 + me * (x26 * x183 - x72 * pr61) + pr10 * pr67
+        + u5d * x260 - x0 * x262;
+    // dR/dq[2][8]
+    r_q[26] = mg * (l6 * pr66 + l6 * u1d) + x213 * pr5 + x21 * x267 - u5d * x269
+        + x18 * x263;
+    // dR/dq[3][2]
+    r_q[29] = -pr74;
+    // dR/dq[3][3]
+    r_q[30] = -(u3
+        * (u3 * rr.powi(2) * md + x144 * x188 * pr0 + x145.powi(2) * pr2
+            + x15.powi(2) * pr4 + x146.powi(2) * pr7) + g * x147 + x0 * x216 + x199 * pr5
+        - lam_1 * x209 + x201 * pr8 - x1 * x215);
+    // dR/dq[3][4]
+    r_q[31] = -(x45 + x109 + x0 * x256 + x18 * x241 - u2d * x143
         - u4d
-            * (2.0 * (x15 * pr38) + x99 + x101 + x104 - x106 + x266 - x268
-                + 2.0 * (x156 * pr12) + 2.0 * (x157 * pr15) + 2.0 * (x158 * pr16))
-        + u7d * x285 - u9d * x286 + me * (x156 * pr30 - x287)
-        + mf * (u3 * x157 * x172 - x288) - mg * (x158 * pr19 + x154 * pr18) + x18 * x257
-        - x21 * x259 - x21 * x264 - u3d * x269
-        - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x270);
-    r_q[32usize] = 0.0;
-    r_q[33usize] = -(x115 + x0 * x276 + me * (x156 * pr61 + x26 * pr23 + g * x26)
-        + mf * (d3 * (x190 + x201) + d3 * g) + x1 * x277 - u5d * x289);
-    r_q[34usize] = 0.0;
-    r_q[35usize] = mg * (l6 * (x179 + x202) + g * l6) + x18 * x282 - x228 * pr8
-        - u5d * x290 - x21 * x278;
-    r_q[36usize] = 0.0;
-    r_q[37usize] = 0.0;
-    r_q[38usize] = -(x97 - u2d * x196);
-    r_q[39usize] = -(x47 + x117 - mg * (x195 * pr19 + x186 * pr18) - u2d * x187
-        - u3d * x221 - me * (x287 - x72 * pr30) - mf * (x288 - x172 * pr29));
-    r_q[40usize] = lam_4 * x79
+            * (2.0 * (x15 * pr38) + x93 + x95 + x98 - x100 + x251 - x253
+                + 2.0 * (x144 * pr12) + 2.0 * (x145 * pr15) + 2.0 * (x146 * pr16))
+        + u7d * x270 - u9d * x271 + me * (x144 * pr30 - x272)
+        + mf * (u3 * x145 * x159 - x273) - mg * (x146 * pr19 + x142 * pr18) + x18 * x242
+        - x21 * x244 - x21 * x249 - u3d * x254
+        - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x255);
+    // dR/dq[3][6]
+    r_q[33] = -(pr76 + x0 * x261 + me * (x144 * pr61 + x26 * pr23 + g * x26)
+        + mf * (d3 * (x175 + x186) + d3 * g) + x1 * x262 - u5d * x274);
+    // dR/dq[3][8]
+    r_q[35] = mg * (l6 * (pr34 + x187) + g * l6) + x18 * x267 - x213 * pr8 - u5d * x275
+        - x21 * x263;
+    // dR/dq[4][2]
+    r_q[38] = -(x91 - u2d * x181);
+    // dR/dq[4][3]
+    r_q[39] = -(x45 + x109 - mg * (x180 * pr19 + x172 * pr18) - u2d * x173 - u3d * x206
+        - me * (x272 - x70 * pr30) - mf * (x273 - x159 * pr29));
+    // dR/dq[4][4]
+    r_q[40] = lam_4 * x77
         - u3
-            * (x100 * pr5 - x103 * pr8 - x279 + x0 * (x205 + x209 + x238 + x243)
-                + x1 * (x206 + x208 + x234 + x240) - x291)
+            * (x94 * pr5 - x97 * pr8 - x264 + x0 * (x190 + x194 + x223 + x228)
+                + x1 * (x191 + x193 + x219 + x225) - x276)
         + mc
-            * (x11 * x197 - u5.powi(2i32) * x11.powi(2i32) - x14 * x177
-                + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x74 * x198 - x169 * pr65 - x72 * x189 + x72 * pr23)
-        + mf * (x79 * x199 - x171 * pr14 - x77 * x191 + x163 * pr33) - u1d * x187
-        + mg * (x195 * pr34 - x180 * x195 + x186 * pr32) + lam_1 * x77 + g * x196;
-    r_q[41usize] = 0.0;
-    r_q[42usize] = -(if22 * (x87 * pr17 - x293) - u4d * x289 - u7d * x292 - u3d * x275);
-    r_q[43usize] = 0.0;
+            * (x11 * x182 - u5.powi(2) * x11.powi(2) - x14 * x164
+                + u5.powi(2) * x14.powi(2))
+        + me * (x72 * x183 - x156 * pr65 - x70 * x174 + x70 * pr23)
+        + mf * (x77 * x184 - x158 * pr14 - x75 * x176 + x150 * pr33) - u1d * x173
+        + mg * (x180 * pr34 - x166 * x180 + x172 * pr32) + lam_1 * x75 + g * x181;
+    // dR/dq[4][6]
+    r_q[42] = -(if22 * (x83 * pr17 - x278) - u4d * x274 - u7d * x277 - u3d * x260);
     let pr51 = u3 * u5;
-    r_q[44usize] = x254 + x142 * x252 - u9d * x294 - u3d * x284 - u4d * x290
-        - x295 * pr51;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = 0.0;
-    r_q[47usize] = 0.0;
-    r_q[48usize] = id22 * u3d;
-    r_q[49usize] = 0.0;
-    r_q[50usize] = 0.0;
-    r_q[51usize] = 0.0;
-    r_q[52usize] = 0.0;
-    r_q[53usize] = 0.0;
-    r_q[54usize] = 0.0;
-    r_q[55usize] = 0.0;
-    r_q[56usize] = -pr43;
-    r_q[57usize] = -(x115 + u3 * (x208 + x296 + x203 * pr28 + x157 * pr25) + x297);
-    r_q[58usize] = x118 + x98 * pr51 - x170 * pr28 - x172 * pr25 - u3d * x260
-        - u4d * x285 - u3 * (x125 - u5 * x246);
-    r_q[59usize] = 0.0;
-    r_q[60usize] = -(x1 * (x297 + u3 * (x208 + x296))
-        - me * (x198 * pr71 - u3.powi(2i32) * x26.powi(2i32) - x26 * x160 * pr3)
-        - u5d * x292 - x0 * pr77 + x0 * pr43 + x1 * pr76
-        + (u3.powi(2i32) * d3 - x0 * x199 + x163 * pr3) * pr10
-        - u5 * (x133 - u5 * x272 - x273));
-    r_q[61usize] = 0.0;
-    r_q[62usize] = 0.0;
-    r_q[63usize] = 0.0;
-    r_q[64usize] = 0.0;
-    r_q[65usize] = 0.0;
-    r_q[66usize] = if22 * u3d;
-    r_q[67usize] = 0.0;
-    r_q[68usize] = 0.0;
-    r_q[69usize] = -(x118 + if22 * (x0 * u4d - x293 - x1 * u3d));
-    r_q[70usize] = 0.0;
-    r_q[71usize] = 0.0;
-    r_q[72usize] = 0.0;
-    r_q[73usize] = 0.0;
-    r_q[74usize] = u1d * pr1;
+    // dR/dq[4][8]
+    r_q[44] = x239 + x130 * x237 - u9d * x279 - u3d * x269 - u4d * x275 - x280 * pr51;
+    // dR/dq[5][3]
+    r_q[48] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[56] = -pr43;
+    // dR/dq[6][3]
+    r_q[57] = -(pr76 + u3 * (x193 + x281 + x188 * pr28 + x145 * pr25) + x282);
+    // dR/dq[6][4]
+    r_q[58] = x110 + x92 * pr51 - x157 * pr28 - x159 * pr25 - u3d * x245 - u4d * x270
+        - u3 * (x115 - u5 * x231);
+    // dR/dq[6][6]
+    r_q[60] = -(x1 * (x282 + u3 * (x193 + x281))
+        - me * (x183 * pr71 - u3.powi(2) * x26.powi(2) - x26 * x148 * pr3) - u5d * x277
+        - x0 * pr77 + x0 * pr43 + x1 * pr76
+        + (u3.powi(2) * d3 - x0 * x184 + x150 * pr3) * pr10
+        - u5 * (pr41 - u5 * x257 - x258));
+    // dR/dq[7][3]
+    r_q[66] = if22 * u3d;
+    // dR/dq[7][6]
+    r_q[69] = -(x110 + if22 * (x0 * u4d - x278 - x1 * u3d));
+    // dR/dq[8][2]
+    r_q[74] = u1d * pr1;
     let pr31 = u3 * pr1;
-    r_q[75usize] = g * pr1 - u3 * (x135 - x212 - x213 - x158 * pr31);
-    r_q[76usize] = -(x253 + x254 + x255 + u3d * x261 - u4d * x286 + pr1 * pr19);
-    r_q[77usize] = 0.0;
-    r_q[78usize] = 0.0;
-    r_q[79usize] = 0.0;
-    r_q[80usize] = k9 + x280 + x281 - u5d * x294
+    // dR/dq[8][3]
+    r_q[75] = g * pr1 - u3 * (x124 - x197 - x198 - x146 * pr31);
+    // dR/dq[8][4]
+    r_q[76] = -(x238 + x239 + x240 + u3d * x246 - u4d * x271 + pr1 * pr19);
+    // dR/dq[8][8]
+    r_q[80] = k9 + x265 + x266 - u5d * x279
         - mg
-            * (l6 * (u3.powi(2i32) * l6 - x152 * pr13 + x21 * x200)
+            * (l6 * (u3.powi(2) * l6 - x140 * pr13 + x21 * x185)
                 - l6 * (g * x18 + u1d * x21));
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x11 * pr4) + x298 * pr7 + x299 * pr0 + x300 * pr2);
-    r_u[3usize] = -(2.0 * (u3 * pr37) + x302 * pr0 + x303 * pr2 + x145 * pr4
-        + x301 * pr7);
-    r_u[4usize] = -(x309 + me * x304 + x310 - mg * x308);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x124 + x147 * pr0);
-    r_u[7usize] = 0.0;
-    r_u[8usize] = 2.0 * pr31;
-    r_u[9usize] = 0.0;
-    r_u[10usize] = 0.0;
-    let pr46 = x143 * pr11;
-    r_u[11usize] = pr46 + me * x311 + mg * x153 - mf * x312;
-    r_u[12usize] = x309 + x310 - mg * x168 + me * x313;
-    let pr48 = x314 * pr7;
-    let pr49 = x315 * pr0;
-    let pr50 = x316 * pr2;
-    r_u[13usize] = 2.0 * pr27 + pr48 + pr49 + pr50;
-    r_u[14usize] = 0.0;
-    r_u[15usize] = 0.0;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = 0.0;
-    r_u[19usize] = 0.0;
-    r_u[20usize] = x1 * x329 + x11 * pr46 + x311 * pr12 + x153 * pr16 - x21 * x324
-        - x18 * x327 - x312 * pr15 - x0 * x328;
-    r_u[21usize] = x133 + x134 + x11 * pr47 + x313 * pr12 + x305 * pr15 + x21 * x332
-        + x18 * x333 - x168 * pr16 - x1 * x336 - x0 * x335;
-    r_u[22usize] = 2.0 * (x11 * pr27) - x0 * x344 - x18 * x339 + x154 * pr48 + x21 * x343
-        + x74 * pr49 + x79 * pr50 + x1 * x345;
-    r_u[23usize] = 0.0;
-    r_u[24usize] = x1 * x346;
-    r_u[25usize] = 0.0;
-    r_u[26usize] = -(x347 * pr13);
-    r_u[27usize] = 0.0;
-    r_u[28usize] = 0.0;
-    r_u[29usize] = -(x133 + x134 + x0 * x329 + x1 * x328 - x21 * x327 - x15 * pr46
-        - x311 * pr39 - x153 * pr42 + x18 * x324 + x312 * pr40);
-    r_u[30usize] = x15 * pr47 + x0 * x336 - x168 * pr42 + x18 * x332 + x313 * pr39
-        + x305 * pr40 - x21 * x333 - x1 * x335;
-    r_u[31usize] = x158 * pr48 + x18 * x343 + x21 * x339 + x156 * pr49 + x157 * pr50
-        - x1 * x344 - x0 * x345 - u3 * (id22 + if22 - 2.0 * (x15 * pr69));
+    *r_u = [0.0; 81];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x11 * pr4) + x283 * pr7 + x284 * pr0 + x285 * pr2);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr37) + x287 * pr0 + x288 * pr2 + x133 * pr4 + x286 * pr7);
+    // dR/du[0][4]
+    r_u[4] = -(pr47 + me * x289 + x294 - mg * x293);
+    // dR/du[0][6]
+    r_u[6] = -(2.0 * pr25 + x135 * pr0);
+    // dR/du[0][8]
+    r_u[8] = 2.0 * pr31;
+    let pr46 = x131 * pr11;
+    // dR/du[1][2]
+    r_u[11] = pr46 + me * x295 + mg * x141 - mf * x296;
+    // dR/du[1][3]
+    r_u[12] = pr47 + x294 - mg * x155 + me * x297;
+    let pr48 = x298 * pr7;
+    let pr49 = x299 * pr0;
+    let pr50 = x300 * pr2;
+    // dR/du[1][4]
+    r_u[13] = 2.0 * pr27 + pr48 + pr49 + pr50;
+    // dR/du[2][2]
+    r_u[20] = x1 * x313 + x11 * pr46 + x295 * pr12 + x141 * pr16 - x21 * x308
+        - x18 * x311 - x296 * pr15 - x0 * x312;
+    // dR/du[2][3]
+    r_u[21] = pr41 + x123 + x11 * pr47 + x297 * pr12 + x290 * pr15 + x21 * x316
+        + x18 * x317 - x155 * pr16 - x1 * x320 - x0 * x319;
+    // dR/du[2][4]
+    r_u[22] = 2.0 * (x11 * pr27) - x0 * x328 - x18 * x323 + x142 * pr48 + x21 * x327
+        + x72 * pr49 + x77 * pr50 + x1 * x329;
+    // dR/du[2][6]
+    r_u[24] = x1 * x330;
+    // dR/du[2][8]
+    r_u[26] = -(x331 * pr13);
+    // dR/du[3][2]
+    r_u[29] = -(pr41 + x123 + x0 * x313 + x1 * x312 - x21 * x311 - x15 * pr46
+        - x295 * pr39 - x141 * pr42 + x18 * x308 + x296 * pr40);
+    // dR/du[3][3]
+    r_u[30] = x15 * pr47 + x0 * x320 - x155 * pr42 + x18 * x316 + x297 * pr39
+        + x290 * pr40 - x21 * x317 - x1 * x319;
+    // dR/du[3][4]
+    r_u[31] = x146 * pr48 + x18 * x327 + x21 * x323 + x144 * pr49 + x145 * pr50
+        - x1 * x328 - x0 * x329 - u3 * (id22 + if22 - 2.0 * (x15 * pr69));
     let pr52 = u3 * id22;
-    r_u[32usize] = -pr52;
-    r_u[33usize] = -(x0 * x346);
+    // dR/du[3][5]
+    r_u[32] = -pr52;
+    // dR/du[3][6]
+    r_u[33] = -(x0 * x330);
     let pr53 = u3 * if22;
-    r_u[34usize] = -pr53;
-    r_u[35usize] = x347 * pr22;
-    r_u[36usize] = 0.0;
-    r_u[37usize] = 0.0;
-    let pr45 = x72 * pr0;
-    let pr78 = x77 * pr2;
-    let pr79 = x195 * pr7;
-    r_u[38usize] = x130 - x131 + x226 - x229
+    // dR/du[3][7]
+    r_u[34] = -pr53;
+    // dR/du[3][8]
+    r_u[35] = x331 * pr22;
+    let pr45 = x70 * pr0;
+    let pr78 = x75 * pr2;
+    let pr79 = x180 * pr7;
+    // dR/du[4][2]
+    r_u[38] = x120 - x121 + x211 - x214
         + u3
-            * (x99 - 2.0 * x105 - x106 + x0 * (x36 - x51 + x58 - x90)
-                - x1 * (x35 + x38 - x50 - x59)) - x299 * pr45 - x300 * pr78
-        - x298 * pr79;
-    r_u[39usize] = -(x279 + x291
+            * (x93 - 2.0 * x99 - x100 + x0 * (x36 - x49 + x56 - x84)
+                - x1 * (x35 + x38 - x48 - x57)) - x284 * pr45 - x285 * pr78
+        - x283 * pr79;
+    // dR/du[4][3]
+    r_u[39] = -(x264 + x276
         - u3
-            * (ic22 + id22 + ie22 + if22 + ig22 + x107 - x108
-                + x0 * (x34 + x35 + x38 + x62) + x1 * (x36 + x37 + x39 + x58))
-        - x0 * x227 - x1 * x225 + x302 * pr45 + x303 * pr78 + x145 * pr27 + x301 * pr79);
-    r_u[40usize] = -(me * (x72 * x304 + x74 * (2.0 * x119 - x146 * pr6))
-        + mf * (x77 * x305 + x79 * x312)
-        - mg * (x195 * x308 + x186 * (x306 * pr3 + x307 * pr6))
-        - mc * (x143 * pr21 - u5 * x14 * x144));
-    r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x58 - 2.0 * x110 - x348) - x147 * pr45;
-    r_u[43usize] = 0.0;
-    r_u[44usize] = u3 * (x40 - 2.0 * x61 - x94 + x112 + 2.0 * x283);
-    r_u[45usize] = 0.0;
-    r_u[46usize] = 0.0;
-    r_u[47usize] = 0.0;
-    r_u[48usize] = pr52;
-    r_u[49usize] = 0.0;
-    r_u[50usize] = 0.0;
-    r_u[51usize] = 0.0;
-    r_u[52usize] = 0.0;
-    r_u[53usize] = 0.0;
-    r_u[54usize] = 0.0;
-    r_u[55usize] = 0.0;
-    r_u[56usize] = -(x1 * pr41 + x317 - x311 * pr26 + x312 * pr10);
-    r_u[57usize] = x125 - x334 + x313 * pr26 + x305 * pr10;
-    r_u[58usize] = -(u3 * (2.0 * x58 - x348) - x315 * pr28 - x316 * pr25);
-    r_u[59usize] = 0.0;
-    r_u[60usize] = 0.0;
+            * (ic22 + id22 + ie22 + if22 + ig22 + x101 - x102
+                + x0 * (x34 + x35 + x38 + x60) + x1 * (x36 + x37 + x39 + x56))
+        - x0 * x212 - x1 * x210 + x287 * pr45 + x288 * pr78 + x133 * pr27 + x286 * pr79);
+    // dR/du[4][4]
+    r_u[40] = -(me * (x70 * x289 + x72 * (2.0 * x111 - x134 * pr6))
+        + mf * (x75 * x290 + x77 * x296)
+        - mg * (x180 * x293 + x172 * (x291 * pr3 + x292 * pr6))
+        - mc * (x131 * pr21 - u5 * x14 * x132));
+    // dR/du[4][6]
+    r_u[42] = u3 * (2.0 * x56 - 2.0 * x104 - x332) - x135 * pr45;
+    // dR/du[4][8]
+    r_u[44] = u3 * (x40 - 2.0 * x59 - x88 + x106 + 2.0 * x268);
+    // dR/du[5][3]
+    r_u[48] = pr52;
+    // dR/du[6][2]
+    r_u[56] = -(x1 * pr41 + x301 - x295 * pr26 + x296 * pr10);
+    // dR/du[6][3]
+    r_u[57] = x115 - x318 + x297 * pr26 + x290 * pr10;
+    // dR/du[6][4]
+    r_u[58] = -(u3 * (2.0 * x56 - x332) - x299 * pr28 - x300 * pr25);
     let pr70 = if22 * pr9;
-    r_u[61usize] = -pr70;
-    r_u[62usize] = 0.0;
-    r_u[63usize] = 0.0;
-    r_u[64usize] = 0.0;
-    r_u[65usize] = 0.0;
-    r_u[66usize] = pr53;
-    r_u[67usize] = 0.0;
-    r_u[68usize] = 0.0;
-    r_u[69usize] = pr70;
-    r_u[70usize] = 0.0;
-    r_u[71usize] = 0.0;
-    r_u[72usize] = 0.0;
-    r_u[73usize] = 0.0;
-    r_u[74usize] = -(x321 - x322 - x323 + x153 * pr1);
-    r_u[75usize] = x326 + x330 + x331 + x168 * pr1;
-    r_u[76usize] = x340 + x341 - x342 - x314 * pr31;
-    r_u[77usize] = 0.0;
-    r_u[78usize] = 0.0;
-    r_u[79usize] = 0.0;
-    r_u[80usize] = c9;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = 0.0;
-    r_r[8usize] = -1.0;
-    r_r[9usize] = 0.0;
-    r_r[10usize] = 0.0;
-    r_r[11usize] = 0.0;
-    r_r[12usize] = 0.0;
-    r_r[13usize] = -x42;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = -1.0;
-    r_r[16usize] = 0.0;
-    r_r[17usize] = 0.0;
-    r_r[18usize] = -(rr - x43 + x44);
-    r_r[19usize] = 0.0;
-    r_r[20usize] = 0.0;
-    r_r[21usize] = 0.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    r_r[24usize] = 0.0;
-    r_r[25usize] = 0.0;
-    r_r[26usize] = -1.0;
-    r_r[27usize] = 0.0;
-    r_r[28usize] = 0.0;
-    r_r[29usize] = 0.0;
-    r_r[30usize] = 0.0;
-    r_r[31usize] = 0.0;
-    r_r[32usize] = -1.0;
-    r_r[33usize] = 0.0;
-    r_r[34usize] = 0.0;
-    r_r[35usize] = 0.0;
-    r_r[36usize] = 0.0;
-    r_r[37usize] = 0.0;
-    r_r[38usize] = 0.0;
-    r_r[39usize] = 0.0;
-    r_r[40usize] = 0.0;
-    r_r[41usize] = 0.0;
-    r_r[42usize] = 0.0;
-    r_r[43usize] = 0.0;
-    r_r[44usize] = -1.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr33;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = 0.0;
-    g_q[11usize] = u2;
-    g_q[12usize] = 0.0;
-    g_q[13usize] = 0.0;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = 0.0;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = x137;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = 0.0;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = 0.0;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = 0.0;
-    g_q[27usize] = 0.0;
-    g_q[28usize] = 0.0;
-    g_q[29usize] = u2;
-    g_q[30usize] = x349;
-    g_q[31usize] = -pr14;
-    g_q[32usize] = 0.0;
-    g_q[33usize] = x139;
-    g_q[34usize] = 0.0;
-    g_q[35usize] = 0.0;
-    g_q[36usize] = 0.0;
-    g_q[37usize] = 0.0;
-    g_q[38usize] = x137;
-    g_q[39usize] = x138;
-    g_q[40usize] = x122;
-    g_q[41usize] = 0.0;
-    g_q[42usize] = u8 * pr24;
-    g_q[43usize] = 0.0;
-    g_q[44usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
-    let pr44 = u7d * x111;
-    c_q[3usize] = pr44 - u4d * x224;
-    c_q[4usize] = u5.powi(2i32) * x79 - u5d * x77;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x111 + x1 * pr44;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = 0.0;
-    c_q[11usize] = x140;
-    c_q[12usize] = 0.0;
-    c_q[13usize] = 0.0;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = 0.0;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = x141;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = 0.0;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = 0.0;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = 0.0;
-    c_q[27usize] = 0.0;
-    c_q[28usize] = 0.0;
-    c_q[29usize] = x140;
-    c_q[30usize] = -(x350 - u3d * x224);
-    c_q[31usize] = -x351;
-    c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x111 - u3 * rf * pr6 + x0 * pr44);
-    c_q[34usize] = 0.0;
-    c_q[35usize] = 0.0;
-    c_q[36usize] = 0.0;
-    c_q[37usize] = 0.0;
-    c_q[38usize] = x141;
-    c_q[39usize] = x351;
-    c_q[40usize] = -(u7d * pr24 + x350 - u4d * x79 - u3d * x77);
-    c_q[41usize] = 0.0;
-    c_q[42usize] = rf * (x0 * u8d - u8 * pr3);
-    c_q[43usize] = 0.0;
-    c_q[44usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = 0.0;
-    c_u[10usize] = u3;
-    c_u[11usize] = u2;
-    c_u[12usize] = 0.0;
-    c_u[13usize] = 0.0;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = 0.0;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = x132;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = x137;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = 0.0;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = 0.0;
-    c_u[25usize] = 0.0;
-    c_u[26usize] = 0.0;
-    c_u[27usize] = 0.0;
-    c_u[28usize] = u3;
-    c_u[29usize] = u2;
-    c_u[30usize] = x349;
-    c_u[31usize] = -x305;
-    c_u[32usize] = 0.0;
-    c_u[33usize] = x139;
-    c_u[34usize] = 0.0;
-    c_u[35usize] = 0.0;
-    c_u[36usize] = x132;
-    c_u[37usize] = 0.0;
-    c_u[38usize] = -(u1 - x161);
-    c_u[39usize] = x305;
-    c_u[40usize] = x122;
-    c_u[41usize] = 0.0;
-    c_u[42usize] = -((u5 - u8) * pr24);
-    c_u[43usize] = 0.0;
-    c_u[44usize] = 0.0;
+    // dR/du[6][7]
+    r_u[61] = -pr70;
+    // dR/du[7][3]
+    r_u[66] = pr53;
+    // dR/du[7][6]
+    r_u[69] = pr70;
+    // dR/du[8][2]
+    r_u[74] = -(x305 - x306 - x307 + x141 * pr1);
+    // dR/du[8][3]
+    r_u[75] = x310 + x314 + x315 + x155 * pr1;
+    // dR/du[8][4]
+    r_u[76] = x324 + x325 - x326 - x298 * pr31;
+    // dR/du[8][8]
+    r_u[80] = c9;
+    *r_r = [0.0; 45];
+    // dR/dr[1][3]
+    r_r[8] = -1.0;
+    // dR/dr[2][3]
+    r_r[13] = -x42;
+    // dR/dr[3][0]
+    r_r[15] = -1.0;
+    // dR/dr[3][3]
+    r_r[18] = -(rr - x43 + x44);
+    // dR/dr[5][1]
+    r_r[26] = -1.0;
+    // dR/dr[6][2]
+    r_r[32] = -1.0;
+    // dR/dr[8][4]
+    r_r[44] = -1.0;
+    *g_q = [0.0; 45];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr33;
+    // d(Bu)/dq[1][2]
+    g_q[11] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[20] = x126;
+    // d(Bu)/dq[3][2]
+    g_q[29] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[30] = x333;
+    // d(Bu)/dq[3][4]
+    g_q[31] = -pr14;
+    // d(Bu)/dq[3][6]
+    g_q[33] = x127;
+    // d(Bu)/dq[4][2]
+    g_q[38] = x126;
+    // d(Bu)/dq[4][3]
+    g_q[39] = pr14;
+    // d(Bu)/dq[4][4]
+    g_q[40] = pr29;
+    // d(Bu)/dq[4][6]
+    g_q[42] = u8 * pr24;
+    *c_q = [0.0; 45];
+    let pr44 = u7d * x105;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr44 - u4d * x209;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x77 - u5d * x75;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x105 + x1 * pr44;
+    // d(Ba+b)/dq[1][2]
+    c_q[11] = x128;
+    // d(Ba+b)/dq[2][2]
+    c_q[20] = x129;
+    // d(Ba+b)/dq[3][2]
+    c_q[29] = x128;
+    // d(Ba+b)/dq[3][3]
+    c_q[30] = -(x334 - u3d * x209);
+    // d(Ba+b)/dq[3][4]
+    c_q[31] = -x335;
+    // d(Ba+b)/dq[3][6]
+    c_q[33] = -(u3d * x105 - u3 * rf * pr6 + x0 * pr44);
+    // d(Ba+b)/dq[4][2]
+    c_q[38] = x129;
+    // d(Ba+b)/dq[4][3]
+    c_q[39] = x335;
+    // d(Ba+b)/dq[4][4]
+    c_q[40] = -(u7d * pr24 + x334 - u4d * x77 - u3d * x75);
+    // d(Ba+b)/dq[4][6]
+    c_q[42] = rf * (x0 * u8d - u8 * pr3);
+    *c_u = [0.0; 45];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[10] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[11] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[18] = x122;
+    // d(Ba+b)/du[2][2]
+    c_u[20] = x126;
+    // d(Ba+b)/du[3][1]
+    c_u[28] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[29] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[30] = x333;
+    // d(Ba+b)/du[3][4]
+    c_u[31] = -x290;
+    // d(Ba+b)/du[3][6]
+    c_u[33] = x127;
+    // d(Ba+b)/du[4][0]
+    c_u[36] = x122;
+    // d(Ba+b)/du[4][2]
+    c_u[38] = -(u1 - pr33);
+    // d(Ba+b)/du[4][3]
+    c_u[39] = x290;
+    // d(Ba+b)/du[4][4]
+    c_u[40] = pr29;
+    // d(Ba+b)/du[4][6]
+    c_u[42] = -((u5 - u8) * pr24);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 9usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 9],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 9];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
 /// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 2586 operations.
 #[inline(never)]
@@ -7558,66 +7008,66 @@ pub fn state_accelerations(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 9usize],
+    acc: &mut [f64; 9],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5 = p[27usize];
-    let fcl = r[3usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4_lean = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let lam_ = p[31usize];
-    let mg = p[32usize];
-    let ig11 = p[33usize];
-    let ig22 = p[34usize];
-    let ig33 = p[35usize];
-    let ig31 = p[36usize];
-    let k9 = p[37usize];
-    let c9 = p[38usize];
-    let t9 = r[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5 = p[27];
+    let fcl = r[3];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig22 = p[34];
+    let ig33 = p[35];
+    let ig31 = p[36];
+    let k9 = p[37];
+    let c9 = p[38];
+    let t9 = r[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -7636,782 +7086,741 @@ pub fn state_accelerations(
     let x11 = pr8 - x8 * pr17;
     let pr74 = x4 * x7;
     let x12 = pr74 + x6 * pr16;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let pr37 = rr * x4;
-    let x14 = pr37;
-    let x15 = d1 * x5;
-    let x16 = d2 * x6;
-    let x17 = d3 * x9;
-    let x18 = d1 * x6;
-    let x19 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
     let pr6 = d3 * x8;
-    let x20 = pr6;
-    let x21 = d3 * x7;
-    let x22 = lam_.cos();
-    let x23 = lam_.sin();
-    let x24 = q9.cos();
-    let x25 = q9.sin();
-    let x26 = u1 * x0;
-    let x27 = u2 * x1;
-    let x28 = u2 * x0;
-    let x29 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = lam_.cos();
+    let x21 = lam_.sin();
+    let x22 = q9.cos();
+    let x23 = q9.sin();
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
     let pr0 = u5 * x5;
-    let x30 = d2 * pr0;
+    let x28 = d2 * pr0;
     let pr57 = u7 * x5;
-    let x31 = pr6 * pr57;
+    let x29 = pr6 * pr57;
     let pr36 = rf * x12;
-    let x32 = d1 + x21 + x8 * pr36 * ir0;
-    let x33 = x6 * x32;
-    let x34 = x20 - x7 * pr36 * ir0;
-    let x35 = l1 * x5 + l2 * x6;
-    let x36 = l2 * x5;
-    let x37 = l1 * x6;
-    let x38 = x36 - x37;
-    let x39 = rr - x36 + x37;
-    let x40 = x5 * x22 + x6 * x23;
-    let x41 = x5 * x23 - x6 * x22;
-    let x42 = x35.powi(2i32);
-    let pr61 = rr.powi(2i32) * md;
-    let x43 = pr61;
+    let x30 = d1 + x19 + x8 * pr36 * ir0;
+    let x31 = x6 * x30;
+    let x32 = pr6 - x7 * pr36 * ir0;
+    let x33 = l1 * x5 + l2 * x6;
+    let x34 = l2 * x5;
+    let x35 = l1 * x6;
+    let x36 = x34 - x35;
+    let x37 = rr - x34 + x35;
+    let x38 = x5 * x20 + x6 * x21;
+    let x39 = x5 * x21 - x6 * x20;
+    let x40 = x33.powi(2);
+    let pr61 = rr.powi(2) * md;
     let pr25 = x5 * x7;
-    let x44 = l3 * pr25;
-    let x45 = l4 * x6;
-    let x46 = l3 * x9;
-    let x47 = l4 * x5;
-    let x48 = l3 * x6 * x7;
-    let x49 = u5 * d2;
-    let x50 = d2 + l4;
-    let x51 = d3 + l3;
-    let x52 = x5 * x50;
+    let x41 = l3 * pr25;
+    let x42 = l4 * x6;
+    let x43 = l3 * x9;
+    let x44 = l4 * x5;
+    let x45 = l3 * x6 * x7;
+    let x46 = u5 * d2;
+    let x47 = d2 + l4;
+    let x48 = d3 + l3;
+    let x49 = x5 * x47;
     let pr1 = u5 * x6;
-    let x53 = d2 * pr1;
+    let x50 = d2 * pr1;
     let pr34 = u7 * d3;
-    let x54 = x7 * pr34;
-    let x55 = u7 * pr6;
-    let x56 = d1 + x21;
-    let x57 = x6 * x56;
-    let x58 = x19 - x57;
-    let x59 = x5 * x56;
-    let x60 = x16 + x59;
-    let x61 = x60.powi(2i32);
-    let x62 = l5 * x41;
-    let x63 = l5 * x22;
-    let x64 = l5 * x23;
-    let pr31 = l6 * x24;
-    let x65 = d4_lean * x22 + x64 + x22 * pr31;
-    let x66 = d4_lean * x23 - x63 + x23 * pr31;
+    let x51 = x7 * pr34;
+    let x52 = u7 * pr6;
+    let x53 = d1 + x19;
+    let x54 = x6 * x53;
+    let x55 = x18 - x54;
+    let x56 = x5 * x53;
+    let x57 = x15 + x56;
+    let x58 = x57.powi(2);
+    let x59 = l5 * x39;
+    let x60 = l5 * x20;
+    let x61 = l5 * x21;
+    let pr31 = l6 * x22;
+    let x62 = d4_lean * x20 + x61 + x20 * pr31;
+    let x63 = d4_lean * x21 - x60 + x21 * pr31;
     let pr15 = u3 * x4;
-    let x67 = pr15;
     let pr10 = u3 * x3;
-    let x68 = x5 * pr10;
+    let x64 = x5 * pr10;
     let pr21 = u4 * x6;
-    let x69 = pr21;
     let pr14 = u4 * x5;
-    let x70 = x6 * pr10 - pr14;
-    let x71 = x68 + x69;
-    let x72 = u5 + x67;
-    let x73 = x6 * x70 + x5 * x71;
-    let x74 = u5 * x71;
-    let x75 = u5 * x70;
-    let x76 = ic31 * x71 - ic11 * x70;
-    let x77 = ic33 * x71 - ic31 * x70;
-    let x78 = x72 * x77;
-    let pr65 = ic22 * x72;
-    let x79 = x71 * pr65;
-    let x80 = x71 * x76;
-    let x81 = x70 * x77;
-    let x82 = ic31 * x6;
-    let x83 = ic31 * x5;
-    let x84 = u5 + u6 + x67;
-    let pr66 = id22 * x84;
-    let x85 = x71 * pr66;
+    let x65 = x6 * pr10 - pr14;
+    let x66 = x64 + pr21;
+    let x67 = u5 + pr15;
+    let x68 = x6 * x65 + x5 * x66;
+    let x69 = u5 * x66;
+    let x70 = u5 * x65;
+    let x71 = ic31 * x66 - ic11 * x65;
+    let x72 = ic33 * x66 - ic31 * x65;
+    let x73 = x67 * x72;
+    let pr65 = ic22 * x67;
+    let x74 = x66 * pr65;
+    let x75 = x66 * x71;
+    let x76 = x65 * x72;
+    let x77 = ic31 * x6;
+    let x78 = ic31 * x5;
+    let x79 = u5 + u6 + pr15;
+    let pr66 = id22 * x79;
+    let x80 = x66 * pr66;
     let pr49 = u3 * x12;
-    let x86 = pr49;
-    let x87 = x8 * pr14;
-    let x88 = u5 * x7;
-    let x89 = u3 * x10 + x7 * pr14 + u5 * x8;
-    let x90 = x86 - x87 + x88;
-    let x91 = u7 + x68 + x69;
-    let x92 = x6 * x91;
-    let x93 = x9 * x89;
-    let x94 = x11 * x90;
+    let x81 = x8 * pr14;
+    let x82 = u5 * x7;
+    let x83 = u3 * x10 + x7 * pr14 + u5 * x8;
+    let x84 = pr49 - x81 + x82;
+    let x85 = u7 + x64 + pr21;
+    let x86 = x6 * x85;
+    let x87 = x9 * x83;
+    let x88 = x11 * x84;
     let pr24 = x4 * x5;
-    let x95 = x91 * pr24;
-    let x96 = x8 * x89;
-    let x97 = x7 * x90;
-    let x98 = x5 * x91;
-    let x99 = x7 * x89;
-    let x100 = x99 - x8 * x90;
-    let x101 = u7 * x89;
-    let x102 = ie11 * x89 + ie31 * x91;
-    let x103 = ie31 * x89 + ie33 * x91;
-    let x104 = x90 * x103;
-    let pr67 = ie22 * x90;
-    let x105 = x91 * pr67;
-    let x106 = x91 * x102;
-    let x107 = x89 * x103;
-    let x108 = x89 * pr67;
-    let x109 = x90 * x102;
-    let x110 = ie11 * x10;
+    let x89 = x85 * pr24;
+    let x90 = x8 * x83;
+    let x91 = x7 * x84;
+    let x92 = x5 * x85;
+    let x93 = x7 * x83;
+    let x94 = x93 - x8 * x84;
+    let x95 = u7 * x83;
+    let x96 = ie11 * x83 + ie31 * x85;
+    let x97 = ie31 * x83 + ie33 * x85;
+    let x98 = x84 * x97;
+    let pr67 = ie22 * x84;
+    let x99 = x85 * pr67;
+    let x100 = x85 * x96;
+    let x101 = x83 * x97;
+    let x102 = x83 * pr67;
+    let x103 = x84 * x96;
+    let x104 = ie11 * x10;
     let pr29 = x3 * x5;
-    let x111 = ie31 * pr29;
-    let x112 = x110 + x111;
-    let x113 = ie31 * x10;
-    let x114 = ie33 * pr29;
-    let x115 = ie11 * pr25;
-    let x116 = ie31 * x6;
-    let x117 = ie31 * pr25;
-    let x118 = u8 + x86 - x87 + x88;
-    let x119 = x11 * x118;
-    let x120 = x7 * x118;
-    let x121 = x99 - x8 * x118;
-    let pr68 = if22 * x118;
-    let x122 = x91 * pr68;
-    let x123 = x89 * pr68;
-    let x124 = if22 * x12;
-    let x125 = u9 + x41 * pr10 + u4 * x40;
-    let pr72 = x3 * x41;
-    let x126 = ig11 * pr72;
-    let x127 = ig11 * x40;
-    let x128 = ig31 * x40;
-    let x129 = rr - x5 * d5 + x6 * d4_lateral;
-    let x130 = mc + md + me + mf + mg;
-    let pr4 = x8 * x51;
-    let x131 = x51 * pr8 - pr4 * pr17;
-    let x132 = x17 + x46 + x4 * (rr + x18 - x52);
-    let pr26 = x7 * x51;
-    let x133 = d1 + pr26;
-    let x134 = x6 * x50 + x5 * x133;
-    let x135 = rr + x18 - x19;
-    let x136 = x4 * x135;
-    let x137 = x17 + x136;
-    let pr13 = x24 * x40;
-    let x138 = x3 * x25 + x4 * pr13;
-    let pr91 = d4_lean * x40;
-    let x139 = pr91;
-    let x140 = l6 * x138;
-    let x141 = x4 * (rr - x62 - x139) - x140;
-    let pr5 = x24 * x41;
-    let x142 = l5 * x40 - l6 * pr5 - d4_lean * x41;
-    let x143 = x6 * x133;
-    let x144 = rr - x52 + x143;
-    let x145 = x4 * pr4 - x3 * x144;
-    let x146 = rr - x19 + x57;
-    let x147 = x4 * pr6 - x3 * x146;
-    let x148 = rr - x62 - x139 - l6 * pr13;
-    let pr12 = l6 * x25;
-    let x149 = x4 * pr12 + x3 * x148;
-    let pr39 = mc * x39;
+    let x105 = ie31 * pr29;
+    let x106 = x104 + x105;
+    let x107 = ie31 * x10;
+    let x108 = ie33 * pr29;
+    let x109 = ie11 * pr25;
+    let x110 = ie31 * x6;
+    let x111 = ie31 * pr25;
+    let x112 = u8 + pr49 - x81 + x82;
+    let x113 = x11 * x112;
+    let x114 = x7 * x112;
+    let x115 = x93 - x8 * x112;
+    let pr68 = if22 * x112;
+    let x116 = x85 * pr68;
+    let x117 = x83 * pr68;
+    let x118 = if22 * x12;
+    let x119 = u9 + x39 * pr10 + u4 * x38;
+    let pr72 = x3 * x39;
+    let x120 = ig11 * pr72;
+    let x121 = ig11 * x38;
+    let x122 = ig31 * x38;
+    let x123 = rr - x5 * d5 + x6 * d4_lateral;
+    let x124 = mc + md + me + mf + mg;
+    let pr4 = x8 * x48;
+    let x125 = x48 * pr8 - pr4 * pr17;
+    let x126 = x16 + x43 + x4 * (rr + x17 - x49);
+    let pr26 = x7 * x48;
+    let x127 = d1 + pr26;
+    let x128 = x6 * x47 + x5 * x127;
+    let x129 = rr + x17 - x18;
+    let x130 = x4 * x129;
+    let x131 = x16 + x130;
+    let pr13 = x22 * x38;
+    let x132 = x3 * x23 + x4 * pr13;
+    let pr91 = d4_lean * x38;
+    let x133 = l6 * x132;
+    let x134 = x4 * (rr - x59 - pr91) - x133;
+    let pr5 = x22 * x39;
+    let x135 = l5 * x38 - l6 * pr5 - d4_lean * x39;
+    let x136 = x6 * x127;
+    let x137 = rr - x49 + x136;
+    let x138 = x4 * pr4 - x3 * x137;
+    let x139 = rr - x18 + x54;
+    let x140 = x4 * pr6 - x3 * x139;
+    let x141 = rr - x59 - pr91 - l6 * pr13;
+    let pr12 = l6 * x23;
+    let x142 = x4 * pr12 + x3 * x141;
+    let pr39 = mc * x37;
     let pr28 = rr * md;
-    let x150 = pr39 + pr28;
-    let x151 = x52 - x143;
-    let x152 = d4_lean + pr31;
-    let x153 = x64 + x22 * x152;
-    let x154 = x63 - x23 * x152;
-    let x155 = x5 * x153 - x6 * x154;
-    let x156 = x6 * x153 + x5 * x154;
-    let pr41 = x3 * x24;
-    let pr9 = x25 * x40;
-    let x157 = pr41 - x4 * pr9;
-    let x158 = x134.powi(2i32);
-    let x159 = x3 * (x82 - ic33 * x5);
-    let x160 = x83 - ic11 * x6;
-    let x161 = x4 * x25 - x3 * pr13;
-    let x162 = ig31 * x161;
-    let x163 = x126 - x162;
-    let x164 = x4 * x24 + x3 * pr9;
-    let x165 = ig31 * pr72 - ig33 * x161;
-    let x166 = ie22 * x12 + x124;
-    let x167 = ic22 + id22;
-    let x168 = ie33 + if11;
-    let x169 = ig31 * pr5;
-    let x170 = ig33 * pr5;
-    let x171 = ie22 + if22;
-    let pr77 = x4 * x38;
-    let x172 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
-    let x173 = u4.powi(2i32) * x39 + x172 * pr15 - u5.powi(2i32) * x38;
+    let x143 = pr39 + pr28;
+    let x144 = x49 - x136;
+    let x145 = d4_lean + pr31;
+    let x146 = x61 + x20 * x145;
+    let x147 = x60 - x21 * x145;
+    let x148 = x5 * x146 - x6 * x147;
+    let x149 = x6 * x146 + x5 * x147;
+    let pr41 = x3 * x22;
+    let pr9 = x23 * x38;
+    let x150 = pr41 - x4 * pr9;
+    let x151 = x128.powi(2);
+    let x152 = x3 * (x77 - ic33 * x5);
+    let x153 = x78 - ic11 * x6;
+    let x154 = x4 * x23 - x3 * pr13;
+    let x155 = ig31 * x154;
+    let x156 = x120 - x155;
+    let x157 = x4 * x22 + x3 * pr9;
+    let x158 = ig31 * pr72 - ig33 * x154;
+    let x159 = ie22 * x12 + x118;
+    let x160 = ic22 + id22;
+    let x161 = ie33 + if11;
+    let x162 = ig31 * pr5;
+    let x163 = ig33 * pr5;
+    let x164 = ie22 + if22;
+    let pr77 = x4 * x36;
+    let x165 = u3 * (pr37 - pr77) - 2.0 * (u5 * x36);
+    let x166 = u4.powi(2) * x37 + x165 * pr15 - u5.powi(2) * x36;
     let pr22 = u5 * x4;
     let pr3 = u4 * x3;
-    let x174 = u3
-        * (u3 * x35 + 2.0 * (x35 * pr22) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
-        + u5.powi(2i32) * x35;
-    let x175 = 2.0 * (u4 * u5 * x35) - x172 * pr10;
-    let pr81 = x4 * x173;
-    let x176 = pr81 - x3 * x175;
-    let x177 = u3.powi(2i32) + u4.powi(2i32);
-    let x178 = rr - x19 - x47 + x48 + x57;
-    let x179 = pr34 + u7 * x51;
-    let x180 = u5 * x58;
+    let x167 = u3
+        * (u3 * x33 + 2.0 * (x33 * pr22) - x36 * pr3 + x3 * (u4 * rr + u4 * x37))
+        + u5.powi(2) * x33;
+    let x168 = 2.0 * (u4 * u5 * x33) - x165 * pr10;
+    let pr81 = x4 * x166;
+    let x169 = pr81 - x3 * x168;
+    let x170 = u3.powi(2) + u4.powi(2);
+    let x171 = rr - x18 - x44 + x45 + x54;
+    let x172 = pr34 + u7 * x48;
+    let x173 = u5 * x55;
     let pr18 = x5 * x8;
     let pr56 = u7 * l3;
-    let x181 = pr18 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr24 + x136)
-        - x50 * pr0 + x133 * pr1 + x179 * pr18 - x180;
-    let x182 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x183 = u5.powi(2i32) * x133 + u7.powi(2i32) * pr26;
-    let x184 = u4 * (u4 * x178 + 2.0 * (u7 * pr26)) + x6 * x183 + x181 * pr15
-        - x182 * pr0;
-    let x185 = u7 * x6;
-    let x186 = u4 + x185;
-    let x187 = x7 * pr0;
-    let x188 = x187 - x8 * x186;
-    let x189 = x4 * x188;
-    let x190 = u7 + x69;
-    let x191 = x190 * pr8;
-    let x192 = x189 + x191;
-    let x193 = x50 * pr1;
-    let x194 = x133 * pr0;
-    let x195 = x135 * pr3;
-    let x196 = (x15 + x16) * pr22;
-    let x197 = d3 * x192;
+    let x174 = pr18 * pr56 - u5 * (x44 - x45) + u3 * (x16 + x43 - l4 * pr24 + x130)
+        - x47 * pr0 + x127 * pr1 + x172 * pr18 - x173;
+    let x175 = u5 * x47 - 2.0 * (u7 * pr4);
+    let x176 = u5.powi(2) * x127 + u7.powi(2) * pr26;
+    let x177 = u4 * (u4 * x171 + 2.0 * (u7 * pr26)) + x6 * x176 + x174 * pr15
+        - x175 * pr0;
+    let x178 = u7 * x6;
+    let x179 = u4 + x178;
+    let x180 = x7 * pr0;
+    let x181 = x180 - x8 * x179;
+    let x182 = x4 * x181;
+    let x183 = u7 + pr21;
+    let x184 = x183 * pr8;
+    let x185 = x182 + x184;
+    let x186 = x47 * pr1;
+    let x187 = x127 * pr0;
+    let x188 = x129 * pr3;
+    let x189 = (x14 + x15) * pr22;
+    let x190 = d3 * x185;
     let pr27 = u4 * x4;
     let pr58 = u7 * x11;
-    let x198 = u3
-        * (l3 * x192 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x178 * pr3 - pr4 * pr27 + x4 * (x193 + x194) + x195 + x196 + x197
-            + x51 * pr58) + x5 * x183 + x182 * pr1;
-    let x199 = u5 * x60;
+    let x191 = u3
+        * (l3 * x185 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x15 + x41 + x42 + x56)
+            + x171 * pr3 - pr4 * pr27 + x4 * (x186 + x187) + x188 + x189 + x190
+            + x48 * pr58) + x5 * x176 + x175 * pr1;
+    let x192 = u5 * x57;
     let pr82 = x6 * x8;
-    let x200 = x181 * pr10 + u7.powi(2i32) * pr4
+    let x193 = x174 * pr10 + u7.powi(2) * pr4
         + u4
-            * (pr56 * pr82 + u4 * pr4 - x193 - x194 - u5 * (x44 + x45) - x199
-                + x179 * pr82);
-    let x201 = x4 * x184 + x3 * x200;
-    let x202 = x30 - 2.0 * x31 + x180 - u3 * x137 - x56 * pr1;
-    let x203 = x49 - 2.0 * x55;
-    let pr59 = u7.powi(2i32) * d3;
-    let x204 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x205 = u4 * (2.0 * x54 + u4 * x146) + x6 * x204 - x202 * pr15 - x203 * pr0;
-    let x206 = x56 * pr0;
-    let x207 = x5 * x204 + x203 * pr1
+            * (pr56 * pr82 + u4 * pr4 - x186 - x187 - u5 * (x41 + x42) - x192
+                + x172 * pr82);
+    let x194 = x4 * x177 + x3 * x193;
+    let x195 = x28 - 2.0 * x29 + x173 - u3 * x131 - x53 * pr1;
+    let x196 = x46 - 2.0 * x52;
+    let pr59 = u7.powi(2) * d3;
+    let x197 = x7 * pr59 + u5.powi(2) * x53;
+    let x198 = u4 * (2.0 * x51 + u4 * x139) + x6 * x197 - x195 * pr15 - x196 * pr0;
+    let x199 = x53 * pr0;
+    let x200 = x5 * x197 + x196 * pr1
         - u3
-            * (pr6 * pr27 - x195 - x196 - u3 * x60 - x146 * pr3 - x4 * (x53 + x206)
-                - d3 * (x189 + x191 + pr58));
-    let x208 = u4 + 2.0 * x185;
-    let x209 = u7.powi(2i32) * pr6 - u4 * (x53 + x199 + x206 - x208 * pr6) - x202 * pr10;
-    let x210 = x4 * x205 + x3 * x209;
-    let x211 = u9 * pr9;
-    let x212 = u5 * pr5 - x211;
-    let x213 = x66 * pr0;
-    let x214 = x65 * pr1;
-    let x215 = u5 * pr13;
-    let pr2 = x25 * x41;
-    let x216 = u9 * pr2;
-    let pr32 = u5 * x40;
-    let pr33 = u5 * x41;
-    let pr78 = x4 * x41;
+            * (pr6 * pr27 - x188 - x189 - u3 * x57 - x139 * pr3 - x4 * (x50 + x199)
+                - d3 * (x182 + x184 + pr58));
+    let x201 = u4 + 2.0 * x178;
+    let x202 = u7.powi(2) * pr6 - u4 * (x50 + x192 + x199 - x201 * pr6) - x195 * pr10;
+    let x203 = x4 * x198 + x3 * x202;
+    let x204 = u9 * pr9;
+    let x205 = u5 * pr5 - x204;
+    let x206 = x63 * pr0;
+    let x207 = x62 * pr1;
+    let x208 = u5 * pr13;
+    let pr2 = x23 * x39;
+    let x209 = u9 * pr2;
+    let pr32 = u5 * x38;
+    let pr33 = u5 * x39;
+    let pr78 = x4 * x39;
     let pr88 = u9 * l6;
-    let x217 = d4_lean * pr32 + l6 * (x215 + x216) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x140 - x4 * pr91) + x65 * pr0 + x66 * pr1 + pr2 * pr88;
-    let x218 = u9.powi(2i32) * pr12
+    let x210 = d4_lean * pr32 + l6 * (x208 + x209) + l5 * pr33
+        - u3 * (pr37 - l5 * pr78 - x133 - x4 * pr91) + x62 * pr0 + x63 * pr1
+        + pr2 * pr88;
+    let x211 = u9.powi(2) * pr12
         - u4
-            * (d4_lean * pr33 - l5 * pr32 + l6 * x212 + x213 - x214
-                - l6 * (x211 + u4 * x25)) + x217 * pr10;
+            * (d4_lean * pr33 - l5 * pr32 + l6 * x205 + x206 - x207
+                - l6 * (x204 + u4 * x23)) + x210 * pr10;
     let pr89 = u9 * pr12;
-    let x219 = 2.0 * (x22 * pr89) - u5 * x66;
-    let x220 = 2.0 * (x23 * pr89) + u5 * x65;
+    let x212 = 2.0 * (x20 * pr89) - u5 * x63;
+    let x213 = 2.0 * (x21 * pr89) + u5 * x62;
     let pr38 = rr * pr3;
-    let pr90 = u9.powi(2i32) * l6;
-    let x221 = u3
-        * (pr38 + pr12 * pr27 - d4_lean * (x40 * pr3 + x41 * pr22)
-            - l5 * (x41 * pr3 - x40 * pr22) - l6 * (u9 * pr41 + x4 * x212 - u4 * x161)
-            + u3 * x142 + x148 * pr3 - x4 * (x213 - x214) - x157 * pr88) + x219 * pr0
-        + x220 * pr1 - pr5 * pr90;
-    let x222 = u4 * (2.0 * (u9 * pr31) - u4 * x148) + x217 * pr15 - x219 * pr1
-        + x220 * pr0 + pr13 * pr90;
-    let x223 = x4 * x222 + x3 * x218;
-    let x224 = x4 * x73;
-    let x225 = u4 + x6 * x71 - x5 * x70;
-    let x226 = u5 * x3;
-    let x227 = x3 * x72 - x224 + x226;
-    let x228 = x225 * pr17;
-    let x229 = 2.0 * u5 + x67;
-    let x230 = x74 - u3 * (x5 * x227 - x228) - x229 * pr21;
-    let x231 = x225 * pr24;
-    let x232 = x75 - u3 * (x231 + x6 * x227) + x229 * pr14;
-    let x233 = ic11 * x230;
-    let x234 = ic31 * x232;
-    let x235 = u4 * x73 - x225 * pr10;
-    let x236 = x3 * x84 - x224 + x226;
-    let x237 = 2.0 * u5 + u6 + x67;
-    let x238 = id11 * (x74 - x237 * pr21 + u3 * (x228 - x5 * x236) + x71 * x84);
-    let x239 = x190 * pr74;
-    let x240 = x3 * x188;
-    let x241 = x5 * x100;
-    let x242 = x92 + x241;
-    let x243 = u5 * (2.0 * u7 + x68);
+    let pr90 = u9.powi(2) * l6;
+    let x214 = u3
+        * (pr38 + pr12 * pr27 - d4_lean * (x38 * pr3 + x39 * pr22)
+            - l5 * (x39 * pr3 - x38 * pr22) - l6 * (u9 * pr41 + x4 * x205 - u4 * x154)
+            + u3 * x135 + x141 * pr3 - x4 * (x206 - x207) - x150 * pr88) + x212 * pr0
+        + x213 * pr1 - pr5 * pr90;
+    let x215 = u4 * (2.0 * (u9 * pr31) - u4 * x141) + x210 * pr15 - x212 * pr1
+        + x213 * pr0 + pr13 * pr90;
+    let x216 = x4 * x215 + x3 * x211;
+    let x217 = x4 * x68;
+    let x218 = u4 + x6 * x66 - x5 * x65;
+    let x219 = u5 * x3;
+    let x220 = x3 * x67 - x217 + x219;
+    let x221 = x218 * pr17;
+    let x222 = 2.0 * u5 + pr15;
+    let x223 = x69 - u3 * (x5 * x220 - x221) - x222 * pr21;
+    let x224 = x218 * pr24;
+    let x225 = x70 - u3 * (x224 + x6 * x220) + x222 * pr14;
+    let x226 = ic11 * x223;
+    let x227 = ic31 * x225;
+    let x228 = u4 * x68 - x218 * pr10;
+    let x229 = x3 * x79 - x217 + x219;
+    let x230 = 2.0 * u5 + u6 + pr15;
+    let x231 = id11 * (x69 - x230 * pr21 + u3 * (x221 - x5 * x229) + x66 * x79);
+    let x232 = x183 * pr74;
+    let x233 = x3 * x181;
+    let x234 = x5 * x94;
+    let x235 = x86 + x234;
+    let x236 = u5 * (2.0 * u7 + x64);
     let pr48 = u3 * x5;
-    let x244 = x243 - (x93 + x94 - x95) * pr48 - (x96 + x97) * pr21;
-    let x245 = pr57;
-    let x246 = x98 - x6 * x100 + x245;
+    let x237 = x236 - (x87 + x88 - x89) * pr48 - (x90 + x91) * pr21;
+    let x238 = x92 - x6 * x94 + pr57;
     let pr52 = u4 * x8;
-    let x247 = u7 * x90 - x7 * x244 - u3 * (x239 - x240 + x9 * x242) + x246 * pr52;
-    let x248 = u5 * x100
-        + u3 * ((u4 + x92 + x241) * pr24 + x6 * (x93 + x94 - x95 + x226))
-        - (u5 + x96 + x97) * pr14;
-    let x249 = ie31 * x248;
-    let x250 = ie11 * x247;
-    let x251 = x8 * pr0;
-    let x252 = x7 * x186 + x251;
-    let x253 = x3 * x252;
-    let x254 = x190 * pr75;
-    let x255 = x253 - x254;
+    let x239 = u7 * x84 - x7 * x237 - u3 * (x232 - x233 + x9 * x235) + x238 * pr52;
+    let x240 = u5 * x94 + u3 * ((u4 + x86 + x234) * pr24 + x6 * (x87 + x88 - x89 + x219))
+        - (u5 + x90 + x91) * pr14;
+    let x241 = ie31 * x240;
+    let x242 = ie11 * x239;
+    let x243 = x8 * pr0;
+    let x244 = x7 * x179 + x243;
+    let x245 = x3 * x244;
+    let x246 = x183 * pr75;
+    let x247 = x245 - x246;
     let pr51 = u4 * x7;
-    let x256 = ie22 * (x101 + u3 * (x253 - x254 + x11 * x242) - x246 * pr51 - x8 * x244);
-    let x257 = ie33 * x248;
-    let x258 = ie31 * x247;
-    let x259 = x5 * x121;
-    let x260 = x92 + x259;
-    let x261 = x243 - (x93 - x95 + x119) * pr48 - (x96 + x120) * pr21;
-    let x262 = x98 + x245 - x6 * x121;
-    let x263 = if11
-        * (u7 * x118 - x7 * x261 - u3 * (x239 - x240 + x9 * x260) + x262 * pr52
-            - x91 * x118);
-    let x264 = x101 + u3 * (x253 - x254 + x11 * x260) - x262 * pr51 - x8 * x261;
-    let x265 = if11
-        * (u5 * x121 + u3 * ((u4 + x92 + x259) * pr24 + x6 * (x93 - x95 + x119 + x226))
-            - (u5 + x96 + x120) * pr14 + x89 * x118);
-    let pr53 = u5 * x24;
-    let x266 = pr53 + u3 * x164 - u4 * pr2;
-    let pr54 = u5 * x25;
-    let x267 = pr54 + u3 * x161 + u4 * pr5;
-    let x268 = x125 * pr78 - x157 * x266 - x138 * x267;
-    let x269 = x40 * x125 + x267 * pr5 - x266 * pr2;
-    let x270 = x41 * x125 + x266 * pr9 - x267 * pr13;
-    let x271 = x24 * x266 + x25 * x267;
-    let x272 = x25 * x266 - x24 * x267;
-    let x273 = x23 * x125 + x22 * x272;
-    let x274 = x22 * x125 - x23 * x272;
-    let x275 = u9 + x23 * x273 + x22 * x274;
+    let x248 = ie22 * (x95 + u3 * (x245 - x246 + x11 * x235) - x238 * pr51 - x8 * x237);
+    let x249 = ie33 * x240;
+    let x250 = ie31 * x239;
+    let x251 = x5 * x115;
+    let x252 = x86 + x251;
+    let x253 = x236 - (x87 - x89 + x113) * pr48 - (x90 + x114) * pr21;
+    let x254 = x92 + pr57 - x6 * x115;
+    let x255 = if11
+        * (u7 * x112 - x7 * x253 - u3 * (x232 - x233 + x9 * x252) + x254 * pr52
+            - x85 * x112);
+    let x256 = x95 + u3 * (x245 - x246 + x11 * x252) - x254 * pr51 - x8 * x253;
+    let x257 = if11
+        * (u5 * x115 + u3 * ((u4 + x86 + x251) * pr24 + x6 * (x87 - x89 + x113 + x219))
+            - (u5 + x90 + x114) * pr14 + x83 * x112);
+    let pr53 = u5 * x22;
+    let x258 = pr53 + u3 * x157 - u4 * pr2;
+    let pr54 = u5 * x23;
+    let x259 = pr54 + u3 * x154 + u4 * pr5;
+    let x260 = x119 * pr78 - x150 * x258 - x132 * x259;
+    let x261 = x38 * x119 + x259 * pr5 - x258 * pr2;
+    let x262 = x39 * x119 + x258 * pr9 - x259 * pr13;
+    let x263 = x22 * x258 + x23 * x259;
+    let x264 = x23 * x258 - x22 * x259;
+    let x265 = x21 * x119 + x20 * x264;
+    let x266 = x20 * x119 - x21 * x264;
+    let x267 = u9 + x21 * x265 + x20 * x266;
     let pr76 = x4 * u9;
-    let x276 = u4 * (x215 + x216 + x25 * x270 + x271 * pr13) + u9 * x266 - x275 * pr53
-        - u3 * (x24 * pr76 - x3 * x212 + u4 * x138 + x268 * pr5 + x138 * x269);
-    let x277 = u3 * (x4 * (u4 * x41 + x41 * x269) + x3 * pr32 - x40 * x268)
-        - u4 * (pr33 + x41 * x271) - u5 * (x22 * x273 - x23 * x274);
-    let x278 = ig31 * x125 - ig33 * x267;
-    let x279 = ig31 * x276;
-    let x280 = ig11 * x277;
-    let x281 = x266 * x278;
-    let pr94 = ig22 * x266;
-    let x282 = x267 * pr94;
-    let x283 = x279 - x280 + x281 + x282;
-    let x284 = ig11 * x125 - ig31 * x267;
-    let x285 = ig22
-        * (u4 * (u5 * pr9 - u9 * pr5 + x271 * pr9 - x24 * x270) + u9 * x267 - x275 * pr54
+    let x268 = u4 * (x208 + x209 + x23 * x262 + x263 * pr13) + u9 * x258 - x267 * pr53
+        - u3 * (x22 * pr76 - x3 * x205 + u4 * x132 + x260 * pr5 + x132 * x261);
+    let x269 = u3 * (x4 * (u4 * x39 + x39 * x261) + x3 * pr32 - x38 * x260)
+        - u4 * (pr33 + x39 * x263) - u5 * (x20 * x265 - x21 * x266);
+    let x270 = ig31 * x119 - ig33 * x259;
+    let x271 = ig31 * x268;
+    let x272 = ig11 * x269;
+    let x273 = x258 * x270;
+    let pr94 = ig22 * x258;
+    let x274 = x259 * pr94;
+    let x275 = x271 - x272 + x273 + x274;
+    let x276 = ig11 * x119 - ig31 * x259;
+    let x277 = ig22
+        * (u4 * (u5 * pr9 - u9 * pr5 + x263 * pr9 - x22 * x262) + u9 * x259 - x267 * pr54
             - u3
-                * (x25 * pr76 - u4 * x157 - x3 * (u5 * pr2 + u9 * pr13) - x157 * x269
-                    + x268 * pr2)) - x125 * x278 - x267 * x284;
-    let x286 = ig33 * x276 - ig31 * x277 + x125 * pr94 - x266 * x284;
-    let x287 = x72 * x76 + x70 * pr65 + x70 * pr66 - x108 + x109 - x123 - ic31 * x230
-        - ic33 * x232 - id11 * (x75 - u3 * (x231 + x6 * x236) + x237 * pr14 + x70 * x84)
-        + x257 + x258 + x265;
-    let x288 = id22 * x235;
-    let x289 = x104 - x105 - x122 - x249 - x250 - x263;
-    let pr40 = if22 * x264;
-    let x290 = x106 - x107 + x256 + pr40;
-    let x291 = x4 * ir0 - x7 * x12 * ir0;
-    let x292 = x16 + x5 * x32;
-    let x293 = rr - x19 + x33;
-    let x294 = 2.0 * u7 + x69;
-    let pr55 = u5.powi(2i32) * x6;
+                * (x23 * pr76 - u4 * x150 - x3 * (u5 * pr2 + u9 * pr13) - x150 * x261
+                    + x260 * pr2)) - x119 * x270 - x259 * x276;
+    let x278 = ig33 * x268 - ig31 * x269 + x119 * pr94 - x258 * x276;
+    let x279 = x67 * x71 + x65 * pr65 + x65 * pr66 - x102 + x103 - x117 - ic31 * x223
+        - ic33 * x225 - id11 * (x70 - u3 * (x224 + x6 * x229) + x230 * pr14 + x65 * x79)
+        + x249 + x250 + x257;
+    let x280 = id22 * x228;
+    let x281 = x98 - x99 - x116 - x241 - x242 - x255;
+    let pr40 = if22 * x256;
+    let x282 = x100 - x101 + x248 + pr40;
+    let x283 = x4 * ir0 - x7 * x12 * ir0;
+    let x284 = x15 + x5 * x30;
+    let x285 = rr - x18 + x31;
+    let x286 = 2.0 * u7 + pr21;
+    let pr55 = u5.powi(2) * x6;
     let pr35 = u7 * x12;
-    let x295 = pr16 * pr55 + u4 * (x4 * (2.0 * x251 + x7 * x208) + x294 * pr16)
+    let x287 = pr16 * pr55 + u4 * (x4 * (2.0 * x243 + x7 * x201) + x286 * pr16)
         - u7 * (2.0 * (pr0 * pr8) - pr35);
-    let x296 = x4 * x252 + x190 * pr16;
-    let pr46 = x12.powi(2i32) * x255;
-    let x297 = x255 * ir0 + pr46 * ir0.powi(3i32);
-    let x298 = rf * (x7 * pr35 * ir0 + x8 * x297);
-    let x299 = x55 - x298;
-    let x300 = x8 * pr35 * ir0;
-    let x301 = x7 * x297;
-    let x302 = x32 * pr0;
-    let m_0_0_ = x130;
+    let x288 = x4 * x244 + x183 * pr16;
+    let pr46 = x12.powi(2) * x247;
+    let x289 = x247 * ir0 + pr46 * ir0.powi(3);
+    let x290 = rf * (x7 * pr35 * ir0 + x8 * x289);
+    let x291 = x52 - x290;
+    let x292 = x8 * pr35 * ir0;
+    let x293 = x7 * x289;
+    let x294 = x30 * pr0;
     let pr7 = x0 * x4;
-    let m_0_2_ = -(pr7 * pr28 + mc * (x1 * x35 + x39 * pr7)
-        + me * (x0 * x132 + x1 * x134) + mf * (x0 * x137 + x1 * x60)
-        + mg * (x0 * x141 + x1 * x142));
-    let pr63 = me * x145;
-    let pr64 = mf * x147;
-    let pr92 = mg * x149;
-    let m_0_3_ = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x150;
+    let m_0_2_ = -(pr7 * pr28 + mc * (x1 * x33 + x37 * pr7)
+        + me * (x0 * x126 + x1 * x128) + mf * (x0 * x131 + x1 * x57)
+        + mg * (x0 * x134 + x1 * x135));
+    let pr63 = me * x138;
+    let pr64 = mf * x140;
+    let pr92 = mg * x142;
+    let m_0_3_ = x1 * pr63 + x1 * pr64 - x1 * pr92 - x1 * x3 * x143;
     let pr11 = x1 * x4;
-    let m_0_4_ = mc * (x0 * x38 - x35 * pr11) + mf * (x0 * x58 - x60 * pr11)
-        + me * (x0 * x151 - x134 * pr11) + mg * (x0 * x155 - x156 * pr11);
+    let m_0_4_ = mc * (x0 * x36 - x33 * pr11) + mf * (x0 * x55 - x57 * pr11)
+        + me * (x0 * x144 - x128 * pr11) + mg * (x0 * x148 - x149 * pr11);
     let pr23 = d3 * mf;
-    let m_0_6_ = -(me * (x0 * x5 * pr4 + x1 * x131) + (x0 * pr18 + x1 * x11) * pr23);
+    let m_0_6_ = -(me * (x0 * x5 * pr4 + x1 * x125) + (x0 * pr18 + x1 * x11) * pr23);
     let pr20 = l6 * mg;
-    let m_0_8_ = (x1 * x157 + x0 * pr2) * pr20;
-    let m_1_1_ = x130;
-    let m_1_2_ = -(pr11 * pr28 - mc * (x0 * x35 - x39 * pr11)
-        - me * (x0 * x134 - x1 * x132) - mf * (x0 * x60 - x1 * x137)
-        - mg * (x0 * x142 - x1 * x141));
+    let m_0_8_ = (x1 * x150 + x0 * pr2) * pr20;
+    let m_1_2_ = -(pr11 * pr28 - mc * (x0 * x33 - x37 * pr11)
+        - me * (x0 * x128 - x1 * x126) - mf * (x0 * x57 - x1 * x131)
+        - mg * (x0 * x135 - x1 * x134));
     let pr69 = x0 * x3;
-    let m_1_3_ = x150 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
-    let m_1_4_ = mc * (x1 * x38 + x35 * pr7) + mf * (x1 * x58 + x60 * pr7)
-        + me * (x1 * x151 + x134 * pr7) + mg * (x1 * x155 + x156 * pr7);
+    let m_1_3_ = x143 * pr69 + x0 * pr92 - x0 * pr63 - x0 * pr64;
+    let m_1_4_ = mc * (x1 * x36 + x33 * pr7) + mf * (x1 * x55 + x57 * pr7)
+        + me * (x1 * x144 + x128 * pr7) + mg * (x1 * x148 + x149 * pr7);
     let pr70 = x1 * x5;
-    let m_1_6_ = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 - x0 * x131);
-    let m_1_8_ = (x1 * pr2 - x0 * x157) * pr20;
+    let m_1_6_ = (x0 * x11 - x1 * pr18) * pr23 - me * (pr4 * pr70 - x0 * x125);
+    let m_1_8_ = (x1 * pr2 - x0 * x150) * pr20;
     let pr71 = x3 * x6;
-    let m_2_2_ = x10 * x112 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
+    let m_2_2_ = x10 * x106 + ie22 * x12.powi(2) + if11 * x10.powi(2)
+        + if22 * x12.powi(2)
         + x3
-            * (x5 * (x113 + x114 + if11 * pr29 - x159) - x160 * pr71 + id11 * x3
-                + x41 * x163) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x132.powi(2i32) + x158)
-        + mf * (x61 + x137.powi(2i32)) + mg * (x141.powi(2i32) + x142.powi(2i32))
-        + ig22 * x164.powi(2i32) - x161 * x165;
-    let pr42 = x3 * x35;
-    let pr44 = x3 * x134;
-    let pr80 = x4 * x134;
-    let pr43 = x3 * x60;
-    let pr79 = x4 * x60;
-    let pr73 = x3 * x142;
-    let pr30 = x4 * x142;
+            * (x5 * (x107 + x108 + if11 * pr29 - x152) - x153 * pr71 + id11 * x3
+                + x39 * x156) + x4.powi(2) * (ic22 + id22 + pr61)
+        + mc * (x40 + x4.powi(2) * x37.powi(2)) + me * (x126.powi(2) + x151)
+        + mf * (x58 + x131.powi(2)) + mg * (x134.powi(2) + x135.powi(2))
+        + ig22 * x157.powi(2) - x154 * x158;
+    let pr42 = x3 * x33;
+    let pr44 = x3 * x128;
+    let pr80 = x4 * x128;
+    let pr43 = x3 * x57;
+    let pr79 = x4 * x57;
+    let pr73 = x3 * x135;
+    let pr30 = x4 * x135;
     let m_2_3_ = pr39 * pr42
-        + x5 * (x3 * x160 + if11 * (pr71 + x7 * x10) + x7 * x112 - x8 * x166)
-        + x6 * (x113 + x114 - x159) + me * (x144 * pr44 - pr4 * pr80)
-        + mf * (x146 * pr43 - pr6 * pr79) + mg * (x148 * pr73 + pr12 * pr30) + x40 * x163
-        - ig22 * x164 * pr2 - x165 * pr5;
-    let pr93 = ig22 * x24;
-    let m_2_4_ = x4 * x167 + x7 * x166 + x8 * (x110 + x111 + if11 * x10)
-        + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x134.powi(2i32) - x132 * x151)
-        + mf * (x4 * x60.powi(2i32) - x58 * x137) + x164 * pr93 - x25 * x165
-        - mg * (x141 * x155 - x156 * pr30);
+        + x5 * (x3 * x153 + if11 * (pr71 + x7 * x10) + x7 * x106 - x8 * x159)
+        + x6 * (x107 + x108 - x152) + me * (x137 * pr44 - pr4 * pr80)
+        + mf * (x139 * pr43 - pr6 * pr79) + mg * (x141 * pr73 + pr12 * pr30) + x38 * x156
+        - ig22 * x157 * pr2 - x158 * pr5;
+    let pr93 = ig22 * x22;
+    let m_2_4_ = x4 * x160 + x7 * x159 + x8 * (x104 + x105 + if11 * x10)
+        + mc * (x4 * x33.powi(2) - x37 * pr77) + me * (x4 * x128.powi(2) - x126 * x144)
+        + mf * (x4 * x57.powi(2) - x55 * x131) + x157 * pr93 - x23 * x158
+        - mg * (x134 * x148 - x149 * pr30);
     let m_2_5_ = id22 * x4;
-    let pr45 = x5 * x51;
-    let pr47 = x51 * x134;
-    let m_2_6_ = x113 + x168 * pr29
-        + me * (x8 * (x132 * pr45 - pr17 * pr47) + pr8 * pr47)
-        + (x8 * (x5 * x137 - x60 * pr17) + x60 * pr8) * pr23;
-    let m_2_7_ = x124;
-    let m_2_8_ = x126 - x162 + (pr9 * pr30 - x142 * pr41 - x141 * pr2) * pr20;
-    let pr95 = x25.powi(2i32) * x41.powi(2i32);
-    let m_3_3_ = id11 + mc * x39.powi(2i32) + x43
+    let pr45 = x5 * x48;
+    let pr47 = x48 * x128;
+    let m_2_6_ = x107 + x161 * pr29
+        + me * (x8 * (x126 * pr45 - pr17 * pr47) + pr8 * pr47)
+        + (x8 * (x5 * x131 - x57 * pr17) + x57 * pr8) * pr23;
+    let m_2_8_ = x120 - x155 + (pr9 * pr30 - x135 * pr41 - x134 * pr2) * pr20;
+    let pr95 = x23.powi(2) * x39.powi(2);
+    let m_3_3_ = id11 + mc * x37.powi(2) + pr61
         + x5
-            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x171)
-                + x7 * (x115 + x116))
-        + x6 * (x83 + ic33 * x6 + x117 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x144.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x146.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x148.powi(2i32)) + x40 * (x127 - x169)
-        + ig22 * pr95 - (x128 - x170) * pr5;
-    let m_3_4_ = x8 * (x115 + x116 - x60 * pr23 - (ie22 - if11 + if22) * pr25)
-        - me * x134 * pr4 - pr2 * pr93 - x25 * (x128 - x170 - x156 * pr20);
-    let pr83 = x6 * x8.powi(2i32);
-    let m_3_6_ = x117 + x6 * x168 + me * (x144 * pr26 + x51.powi(2i32) * pr83)
-        + (d3 * pr83 + x7 * x146) * pr23;
+            * (ic11 * x5 + x77 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x164)
+                + x7 * (x109 + x110))
+        + x6 * (x78 + ic33 * x6 + x111 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x48.powi(2) + x137.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x139.powi(2))
+        + mg * (l6.powi(2) * x23.powi(2) + x141.powi(2)) + x38 * (x121 - x162)
+        + ig22 * pr95 - (x122 - x163) * pr5;
+    let m_3_4_ = x8 * (x109 + x110 - x57 * pr23 - (ie22 - if11 + if22) * pr25)
+        - me * x128 * pr4 - pr2 * pr93 - x23 * (x122 - x163 - x149 * pr20);
+    let pr83 = x6 * x8.powi(2);
+    let m_3_6_ = x111 + x6 * x161 + me * (x137 * pr26 + x48.powi(2) * pr83)
+        + (d3 * pr83 + x7 * x139) * pr23;
     let m_3_7_ = -(if22 * pr18);
-    let m_3_8_ = x127 - x169 + (l6 * x25.powi(2i32) * x40 - x24 * x148) * pr20;
-    let m_4_4_ = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
-        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x171
-        + x8.powi(2i32) * (ie11 + if11) + me * (x158 + x151.powi(2i32))
-        + mg * (x155.powi(2i32) + x156.powi(2i32));
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x8 - me * x8 * (x151 * pr45 + x6 * pr47)
-        - mf * (x5 * x58 + x6 * x60) * pr6;
+    let m_3_8_ = x121 - x162 + (l6 * x23.powi(2) * x38 - x22 * x141) * pr20;
+    let m_4_4_ = ic22 + id22 + mc * (x40 + x36.powi(2)) + mf * (x55.powi(2) + x58)
+        + ig22 * x22.powi(2) + ig33 * x23.powi(2) + x7.powi(2) * x164
+        + x8.powi(2) * (ie11 + if11) + me * (x151 + x144.powi(2))
+        + mg * (x148.powi(2) + x149.powi(2));
+    let m_4_6_ = ie31 * x8 - me * x8 * (x144 * pr45 + x6 * pr47)
+        - mf * (x5 * x55 + x6 * x57) * pr6;
     let m_4_7_ = if22 * x7;
-    let m_4_8_ = -(ig31 * x25 - (x155 * pr2 + x156 * pr9) * pr20);
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
-    let m_7_7_ = if22;
+    let m_4_8_ = -(ig31 * x23 - (x148 * pr2 + x149 * pr9) * pr20);
+    let m_6_6_ = ie33 + if11 + me * x48.powi(2) + d3.powi(2) * mf;
     let m_8_8_ = ig11
-        + l6.powi(2i32) * mg * (x24.powi(2i32) + pr95 + x25.powi(2i32) * x40.powi(2i32));
+        + l6.powi(2) * mg * (x22.powi(2) + pr95 + x23.powi(2) * x38.powi(2));
     let pr50 = u3 * pr38;
-    let pr60 = rr * x177;
-    let f_0_ = -(mc * (x1 * x176 - x0 * x174) - md * (2.0 * (x0 * pr50) - pr11 * pr60)
-        + me * (x1 * x201 - x0 * x198) + mf * (x1 * x210 - x0 * x207)
-        - mg * (x0 * x221 + x1 * x223));
-    let f_1_ = fcl + md * (2.0 * (x1 * pr50) + pr7 * pr60) - mg * (x0 * x223 - x1 * x221)
-        + mc * (x1 * x174 + x0 * x176) + me * (x1 * x198 + x0 * x201)
-        + mf * (x1 * x207 + x0 * x210);
+    let pr60 = rr * x170;
+    let f_0_ = -(mc * (x1 * x169 - x0 * x167) - md * (2.0 * (x0 * pr50) - pr11 * pr60)
+        + me * (x1 * x194 - x0 * x191) + mf * (x1 * x203 - x0 * x200)
+        - mg * (x0 * x214 + x1 * x216));
+    let f_1_ = fcl + md * (2.0 * (x1 * pr50) + pr7 * pr60) - mg * (x0 * x216 - x1 * x214)
+        + mc * (x1 * x167 + x0 * x169) + me * (x1 * x191 + x0 * x194)
+        + mf * (x1 * x200 + x0 * x203);
     let f_2_ = -(x3
-        * (x41 * x283 + 2.0 * (u4 * pr15 * pr61)
-            - x6 * (x78 - x79 - x85 + x233 + x234 + x238) - x5 * x287)
-        + x4 * (x80 + x81 - ic22 * x235 - x288)
-        + mc * (x4 * x39 * x174 + x175 * pr42 - x35 * pr81)
-        + me * (x132 * x198 - x184 * pr80 - x200 * pr44)
-        + mf * (x137 * x207 - x205 * pr79 - x209 * pr43)
-        + mg * (x141 * x221 + x222 * pr30 + x218 * pr73)
-        + x10 * (x104 - x105 - x249 - x250) + x12 * (x106 - x107 + x256) + x12 * pr40
-        + x164 * x285 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x129 * pr11)
-        - x10 * (x122 + x263) - x161 * x286);
-    let f_3_ = t4 + fcl * x129 * pr69
+        * (x39 * x275 + 2.0 * (u4 * pr15 * pr61)
+            - x6 * (x73 - x74 - x80 + x226 + x227 + x231) - x5 * x279)
+        + x4 * (x75 + x76 - ic22 * x228 - x280)
+        + mc * (x4 * x37 * x167 + x168 * pr42 - x33 * pr81)
+        + me * (x126 * x191 - x177 * pr80 - x193 * pr44)
+        + mf * (x131 * x200 - x198 * pr79 - x202 * pr43)
+        + mg * (x134 * x214 + x215 * pr30 + x211 * pr73)
+        + x10 * (x98 - x99 - x241 - x242) + x12 * (x100 - x101 + x248) + x12 * pr40
+        + x157 * x277 - fcl * (x0 * (x5 * d4_lateral + x6 * d5) - x123 * pr11)
+        - x10 * (x116 + x255) - x154 * x278);
+    let f_3_ = t4 + fcl * x123 * pr69
         + g
-            * (x4 * x150 + me * (x4 * x144 + x3 * pr4) + mf * (x3 * pr6 + x4 * x146)
-                - mg * (x3 * pr12 - x4 * x148)) + x6 * x287 - x175 * pr39
-        - x3 * (u4.powi(2i32) * pr37 - x177 * pr37) * pr28
-        - me * (x184 * pr4 - x144 * x200) - mf * (x205 * pr6 - x146 * x209)
-        - mg * (x222 * pr12 + x148 * x218) - x40 * x283 + x285 * pr2 + x286 * pr5
-        - x5 * (x78 - x79 - x85 + x233 + x234 + x238 - x8 * x290 + x7 * x289);
-    let f_4_ = -(x80 + x81
+            * (x4 * x143 + me * (x4 * x137 + x3 * pr4) + mf * (x3 * pr6 + x4 * x139)
+                - mg * (x3 * pr12 - x4 * x141)) + x6 * x279 - x168 * pr39
+        - x3 * (u4.powi(2) * pr37 - x170 * pr37) * pr28 - me * (x177 * pr4 - x137 * x193)
+        - mf * (x198 * pr6 - x139 * x202) - mg * (x215 * pr12 + x141 * x211) - x38 * x275
+        + x277 * pr2 + x278 * pr5
+        - x5 * (x73 - x74 - x80 + x226 + x227 + x231 - x8 * x282 + x7 * x281);
+    let f_4_ = -(x75 + x76
         - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
-        - x167 * x235 - mc * (x38 * x174 + x35 * x173) - me * (x151 * x198 + x134 * x184)
-        - mf * (x58 * x207 + x60 * x205) - mg * (x155 * x221 - x156 * x222) + x24 * x285
-        - x25 * x286 + x8 * x289 + x7 * x290
-        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x156));
-    let f_5_ = t6 + x288;
+        - x160 * x228 - mc * (x36 * x167 + x33 * x166) - me * (x144 * x191 + x128 * x177)
+        - mf * (x55 * x200 + x57 * x198) - mg * (x148 * x214 - x149 * x215) + x22 * x277
+        - x23 * x278 + x8 * x281 + x7 * x282
+        + g * (mc * pr42 + me * pr44 + mf * pr43 + x3 * mg * x149));
+    let f_5_ = t6 + x280;
     let pr62 = d3 * x12;
-    let f_6_ = t7 - x108 + x109 - x123 + x257 + x258 + x265
-        - mf * (d3 * (x8 * (x5 * x207 + x6 * x205) - x7 * x209) - g * pr62)
-        - me * (x8 * (x198 * pr45 + x6 * x51 * x184) - x200 * pr26 - g * x12 * x51);
+    let f_6_ = t7 - x102 + x103 - x117 + x249 + x250 + x257
+        - mf * (d3 * (x8 * (x5 * x200 + x6 * x198) - x7 * x202) - g * pr62)
+        - me * (x8 * (x191 * pr45 + x6 * x48 * x177) - x193 * pr26 - g * x12 * x48);
     let f_7_ = -pr40;
-    let f_8_ = t9 - q9 * k9 - u9 * c9 - x279 + x280 - x281 - x282
-        - mg * (l6 * (x222 * pr9 - x221 * pr2 - x24 * x218) + g * l6 * x164);
+    let f_8_ = t9 - q9 * k9 - u9 * c9 - x271 + x272 - x273 - x274
+        - mg * (l6 * (x215 * pr9 - x214 * pr2 - x22 * x211) + g * l6 * x157);
     let pr85 = x11 * x12;
-    let b_0_3_ = x17 + x136
+    let b_0_3_ = x16 + x130
         - rf
-            * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr85 * ir0) - pr85 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x3
-        * (x16
+        * (x15
             + x5
-                * (d1 + x21
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
     let pr84 = x10 * x12;
     let b_0_6_ = pr62
         - rf
-            * (pr84 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr84 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr84 * ir0));
-    let b_1_0_ = x0;
-    let b_1_1_ = x1;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_0_ = x2;
-    let b_2_1_ = x0;
-    let b_3_0_ = x0;
-    let b_3_1_ = x1;
-    let b_3_2_ = -(x17 - x11 * pr36 * ir0 + x136);
-    let b_3_4_ = x19 + rf * x3 * ir0 - x33;
-    let b_3_6_ = -(x5 * (x20 + rf * x291));
+    let b_3_2_ = -(x16 - x11 * pr36 * ir0 + x130);
+    let b_3_4_ = x18 + rf * x3 * ir0 - x31;
+    let b_3_6_ = -(x5 * (pr6 + rf * x283));
     let b_3_7_ = rf * x11 * ir0;
-    let b_4_0_ = x2;
-    let b_4_1_ = x0;
-    let b_4_2_ = x292;
-    let b_4_3_ = -(rf * ir0 + x4 * x34 - x3 * x293);
-    let b_4_4_ = x4 * x292;
+    let b_4_3_ = -(rf * ir0 + x4 * x32 - x3 * x285);
+    let b_4_4_ = x4 * x284;
     let b_4_6_ = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
     let b_4_7_ = rf * pr18 * ir0;
-    let pr87 = x12.powi(2i32) * x255.powi(2i32);
-    let pr86 = x12 * x295;
+    let pr87 = x12.powi(2) * x247.powi(2);
+    let pr86 = x12 * x287;
     let b_0_ = d3
-        * (pr8 * pr55 + u4 * (x4 * (2.0 * x187 - x8 * x208) + x294 * pr8)
-            + u7 * (2.0 * (pr0 * pr16) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x195 + (2.0 * x15 + 2.0 * x16) * pr22)
+        * (pr8 * pr55 + u4 * (x4 * (2.0 * x180 - x8 * x201) + x286 * pr8)
+            + u7 * (2.0 * (pr0 * pr16) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x188 + (2.0 * x14 + 2.0 * x15) * pr22)
         + rf
-            * (x255.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr87 * ir0.powi(5i32))
-                - 5.0 * (pr87 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x255.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x255.powi(2i32) * ir0) - pr86 * ir0.powi(3i32)
-                + x12.powi(3i32) * x295 * ir0.powi(3i32) + 2.0 * (pr86 * ir0));
-    let b_1_ = u3 * (x28 - x29);
-    let b_2_ = -(u3 * (x26 + x27));
-    let pr19 = x12 * x255;
+            * (x247.powi(2) * ir0.powi(3) + 3.0 * (pr87 * ir0.powi(5))
+                - 5.0 * (pr87 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x247.powi(2) * ir0.powi(5))
+                - 2.0 * (x247.powi(2) * ir0) - pr86 * ir0.powi(3)
+                + x12.powi(3) * x287 * ir0.powi(3) + 2.0 * (pr86 * ir0));
+    let b_1_ = u3 * (x26 - x27);
+    let b_2_ = -(u3 * (x24 + x25));
+    let pr19 = x12 * x247;
     let b_3_ = -(pr25 * pr59
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr19 * ir0.powi(3i32) + x300 - x301)
-                    - x291 * pr1) - u5 * (x3 * pr19 * ir0.powi(3i32) - pr27 * ir0)
-                - u8 * (x11 * pr19 * ir0.powi(3i32) - x296 * ir0)
-                - u3
-                    * (x11 * x255 * ir0 + x11 * pr46 * ir0.powi(3i32)
-                        - x12 * x296 * ir0)) + u5 * (x6 * (x49 - x55) + x302)
-        - x299 * pr1 - u3 * (x28 - x29 - x195 - x196 - x197));
+                * (x5 * (pr3 * ir0 + x4 * pr19 * ir0.powi(3) + x292 - x293) - x283 * pr1)
+                - u5 * (x3 * pr19 * ir0.powi(3) - pr27 * ir0)
+                - u8 * (x11 * pr19 * ir0.powi(3) - x288 * ir0)
+                - u3 * (x11 * x247 * ir0 + x11 * pr46 * ir0.powi(3) - x12 * x288 * ir0))
+        + u5 * (x6 * (x46 - x52) + x294) - x291 * pr1
+        - u3 * (x26 - x27 - x188 - x189 - x190));
     let b_4_ = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
-                + x6 * pr19 * ir0.powi(3i32) - x12 * x192 * ir0 - x9 * x255 * ir0
-                - x9 * pr46 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0)) + x6 * pr19 * ir0.powi(3)
+                - x12 * x185 * ir0 - x9 * x247 * ir0 - x9 * pr46 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x297)
-                    - u8 * (x5 * pr19 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr19 * ir0.powi(3i32)) + u3 * (x26 + x27 + x31 - x180)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x289)
+                    - u8 * (x5 * pr19 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr19 * ir0.powi(3)) + u3 * (x24 + x25 + x29 - x173)
         + x4
-            * (u4 * (x54 + rf * (x300 - x301)) + u4.powi(2i32) * x293 + x299 * pr0
-                - u5 * (x30 - x32 * pr1)) + x296 * pr34
-        - x3 * (u4 * (x302 + x6 * (x49 - x55 + x298)) + u4 * (x53 + x302 - u4 * x34)));
-    let x303 = 1.0 / b_0_4_;
-    let elimination_0 = x303;
-    let elimination_1 = b_1_4_ * elimination_0;
+            * (u4 * (x51 + rf * (x292 - x293)) + u4.powi(2) * x285 + x291 * pr0
+                - u5 * (x28 - x30 * pr1)) + x288 * pr34
+        - x3 * (u4 * (x294 + x6 * (x46 - x52 + x290)) + u4 * (x50 + x294 - u4 * x32)));
+    let x295 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x295;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x295;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x295;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x304 = 1.0 / b_1_0_;
-    let elimination_13 = x304;
-    let elimination_14 = b_2_0_ * elimination_13;
-    let elimination_15 = b_2_1_ - b_1_1_ * elimination_14;
+    let x296 = 1.0 / x0;
+    let elimination_14 = x2 * x296;
+    let elimination_15 = x0 - x1 * elimination_14;
     let elimination_16 = -(elimination_2 * elimination_14);
-    let elimination_17 = b_1_5_ * elimination_14;
+    let elimination_17 = rr * elimination_14;
     let elimination_18 = -(elimination_3 * elimination_14);
     let elimination_19 = -(b_2_ + elimination_4 * elimination_14);
-    let elimination_20 = b_3_0_ * elimination_13;
-    let elimination_21 = b_3_1_ - b_1_1_ * elimination_20;
+    let elimination_20 = x0 * x296;
+    let elimination_21 = x1 - x1 * elimination_20;
     let elimination_22 = elimination_6 - elimination_2 * elimination_20;
-    let elimination_23 = b_1_5_ * elimination_20;
+    let elimination_23 = rr * elimination_20;
     let elimination_24 = elimination_7 - elimination_3 * elimination_20;
     let elimination_25 = elimination_8 - elimination_4 * elimination_20;
-    let elimination_26 = b_4_0_ * elimination_13;
-    let elimination_27 = b_4_1_ - b_1_1_ * elimination_26;
+    let elimination_26 = x2 * x296;
+    let elimination_27 = x0 - x1 * elimination_26;
     let elimination_28 = elimination_10 - elimination_2 * elimination_26;
-    let elimination_29 = b_1_5_ * elimination_26;
+    let elimination_29 = rr * elimination_26;
     let elimination_30 = elimination_11 - elimination_3 * elimination_26;
     let elimination_31 = elimination_12 - elimination_4 * elimination_26;
-    let x305 = 1.0 / elimination_15;
-    let elimination_32 = x305;
-    let elimination_33 = elimination_21 * elimination_32;
+    let x297 = 1.0 / elimination_15;
+    let elimination_33 = elimination_21 * x297;
     let elimination_34 = elimination_22 - elimination_16 * elimination_33;
     let elimination_35 = elimination_23 - elimination_17 * elimination_33;
     let elimination_36 = elimination_24 - elimination_18 * elimination_33;
     let elimination_37 = elimination_25 - elimination_19 * elimination_33;
-    let elimination_38 = elimination_27 * elimination_32;
+    let elimination_38 = elimination_27 * x297;
     let elimination_39 = elimination_28 - elimination_16 * elimination_38;
     let elimination_40 = elimination_29 - elimination_17 * elimination_38;
     let elimination_41 = elimination_30 - elimination_18 * elimination_38;
     let elimination_42 = elimination_31 - elimination_19 * elimination_38;
-    let x306 = 1.0 / b_3_7_;
-    let elimination_43 = x306;
-    let elimination_44 = b_4_7_ * elimination_43;
-    let elimination_45 = b_4_2_ - b_3_2_ * elimination_44;
+    let x298 = 1.0 / b_3_7_;
+    let elimination_44 = b_4_7_ * x298;
+    let elimination_45 = x284 - b_3_2_ * elimination_44;
     let elimination_46 = elimination_39 - elimination_34 * elimination_44;
     let elimination_47 = elimination_40 - elimination_35 * elimination_44;
     let elimination_48 = elimination_41 - elimination_36 * elimination_44;
     let elimination_49 = elimination_42 - elimination_37 * elimination_44;
-    let x307 = 1.0 / elimination_45;
-    let elimination_51 = x307;
-    let elimination_52 = elimination_46 * elimination_51;
-    let elimination_53 = elimination_47 * elimination_51;
-    let elimination_54 = elimination_48 * elimination_51;
-    let elimination_55 = elimination_49 * elimination_51;
-    let elimination_56 = x306;
-    let elimination_57 = elimination_56 * (elimination_34 - b_3_2_ * elimination_52);
-    let elimination_58 = elimination_56 * (elimination_35 - b_3_2_ * elimination_53);
-    let elimination_59 = elimination_56 * (elimination_36 - b_3_2_ * elimination_54);
-    let elimination_60 = elimination_56 * (elimination_37 - b_3_2_ * elimination_55);
-    let elimination_61 = x305;
-    let elimination_62 = elimination_16 * elimination_61;
-    let elimination_63 = elimination_17 * elimination_61;
-    let elimination_64 = elimination_18 * elimination_61;
-    let elimination_65 = elimination_19 * elimination_61;
-    let elimination_66 = x304;
-    let elimination_67 = elimination_66 * (elimination_2 - b_1_1_ * elimination_62);
-    let elimination_68 = -(elimination_66 * (b_1_5_ + b_1_1_ * elimination_63));
-    let elimination_69 = elimination_66 * (elimination_3 - b_1_1_ * elimination_64);
-    let elimination_70 = elimination_66 * (elimination_4 - b_1_1_ * elimination_65);
-    let elimination_71 = x303;
-    let elimination_72 = -(b_0_3_ * elimination_71);
-    let elimination_73 = -(b_0_6_ * elimination_71);
-    let elimination_74 = -(b_0_ * elimination_71);
-    let x308 = m_0_0_ * elimination_68 + m_0_2_ * elimination_53;
-    let x309 = m_0_6_ + m_0_0_ * elimination_69 + m_0_2_ * elimination_54
+    let x299 = 1.0 / elimination_45;
+    let elimination_52 = elimination_46 * x299;
+    let elimination_53 = elimination_47 * x299;
+    let elimination_54 = elimination_48 * x299;
+    let elimination_55 = elimination_49 * x299;
+    let elimination_57 = x298 * (elimination_34 - b_3_2_ * elimination_52);
+    let elimination_58 = x298 * (elimination_35 - b_3_2_ * elimination_53);
+    let elimination_59 = x298 * (elimination_36 - b_3_2_ * elimination_54);
+    let elimination_60 = x298 * (elimination_37 - b_3_2_ * elimination_55);
+    let elimination_62 = elimination_16 * x297;
+    let elimination_63 = elimination_17 * x297;
+    let elimination_64 = elimination_18 * x297;
+    let elimination_65 = elimination_19 * x297;
+    let elimination_67 = x296 * (elimination_2 - x1 * elimination_62);
+    let elimination_68 = -(x296 * (rr + x1 * elimination_63));
+    let elimination_69 = x296 * (elimination_3 - x1 * elimination_64);
+    let elimination_70 = x296 * (elimination_4 - x1 * elimination_65);
+    let elimination_72 = -(b_0_3_ * x295);
+    let elimination_73 = -(b_0_6_ * x295);
+    let elimination_74 = -(b_0_ * x295);
+    let x300 = x124 * elimination_68 + m_0_2_ * elimination_53;
+    let x301 = m_0_6_ + x124 * elimination_69 + m_0_2_ * elimination_54
         + m_0_4_ * elimination_73;
-    let x310 = m_1_1_ * elimination_63 + m_1_2_ * elimination_53;
-    let x311 = m_1_6_ + m_1_1_ * elimination_64 + m_1_2_ * elimination_54
+    let x302 = x124 * elimination_63 + m_1_2_ * elimination_53;
+    let x303 = m_1_6_ + x124 * elimination_64 + m_1_2_ * elimination_54
         + m_1_4_ * elimination_73;
-    let x312 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
-        + m_2_2_ * elimination_53 + m_2_7_ * elimination_58;
-    let x313 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
-        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + m_2_7_ * elimination_59;
-    let x314 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
+    let x304 = m_2_5_ + m_0_2_ * elimination_68 + m_1_2_ * elimination_63
+        + m_2_2_ * elimination_53 + x118 * elimination_58;
+    let x305 = m_2_6_ + m_0_2_ * elimination_69 + m_1_2_ * elimination_64
+        + m_2_2_ * elimination_54 + m_2_4_ * elimination_73 + x118 * elimination_59;
+    let x306 = m_4_6_ + m_0_4_ * elimination_69 + m_1_4_ * elimination_64
         + m_2_4_ * elimination_54 + m_4_4_ * elimination_73 + m_4_7_ * elimination_59;
-    let x315 = m_2_7_ * elimination_53 + m_7_7_ * elimination_58;
-    let x316 = m_2_7_ * elimination_54 + m_4_7_ * elimination_73
-        + m_7_7_ * elimination_59;
-    let x317 = f_0_ - m_0_0_ * elimination_70 - m_0_2_ * elimination_55
+    let x307 = x118 * elimination_53 + if22 * elimination_58;
+    let x308 = x118 * elimination_54 + m_4_7_ * elimination_73 + if22 * elimination_59;
+    let x309 = f_0_ - x124 * elimination_70 - m_0_2_ * elimination_55
         - m_0_4_ * elimination_74;
-    let x318 = f_1_ - m_1_1_ * elimination_65 - m_1_2_ * elimination_55
+    let x310 = f_1_ - x124 * elimination_65 - m_1_2_ * elimination_55
         - m_1_4_ * elimination_74;
-    let x319 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
-        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - m_2_7_ * elimination_60;
-    let x320 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
+    let x311 = f_2_ - m_0_2_ * elimination_70 - m_1_2_ * elimination_65
+        - m_2_2_ * elimination_55 - m_2_4_ * elimination_74 - x118 * elimination_60;
+    let x312 = f_4_ - m_0_4_ * elimination_70 - m_1_4_ * elimination_65
         - m_2_4_ * elimination_55 - m_4_4_ * elimination_74 - m_4_7_ * elimination_60;
-    let x321 = f_7_ - m_2_7_ * elimination_55 - m_4_7_ * elimination_74
-        - m_7_7_ * elimination_60;
+    let x313 = f_7_ - x118 * elimination_55 - m_4_7_ * elimination_74
+        - if22 * elimination_60;
     let elimination_75 = m_3_3_ + m_0_3_ * elimination_67 + m_1_3_ * elimination_62
         + m_2_3_ * elimination_52 + m_3_4_ * elimination_72 + m_3_7_ * elimination_57
         + elimination_67
-            * (m_0_3_ + m_0_0_ * elimination_67 + m_0_2_ * elimination_52
+            * (m_0_3_ + x124 * elimination_67 + m_0_2_ * elimination_52
                 + m_0_4_ * elimination_72)
         + elimination_62
-            * (m_1_3_ + m_1_1_ * elimination_62 + m_1_2_ * elimination_52
+            * (m_1_3_ + x124 * elimination_62 + m_1_2_ * elimination_52
                 + m_1_4_ * elimination_72)
         + elimination_52
             * (m_2_3_ + m_0_2_ * elimination_67 + m_1_2_ * elimination_62
                 + m_2_2_ * elimination_52 + m_2_4_ * elimination_72
-                + m_2_7_ * elimination_57)
+                + x118 * elimination_57)
         + elimination_72
             * (m_3_4_ + m_0_4_ * elimination_67 + m_1_4_ * elimination_62
                 + m_2_4_ * elimination_52 + m_4_4_ * elimination_72
                 + m_4_7_ * elimination_57)
         + elimination_57
-            * (m_3_7_ + m_2_7_ * elimination_52 + m_4_7_ * elimination_72
-                + m_7_7_ * elimination_57);
+            * (m_3_7_ + x118 * elimination_52 + m_4_7_ * elimination_72
+                + if22 * elimination_57);
     let i0 = 1.0 / elimination_75;
-    let elimination_76 = m_5_5_ + m_2_5_ * elimination_53 + elimination_68 * x308
-        + elimination_63 * x310 + elimination_53 * x312 + elimination_58 * x315;
+    let elimination_76 = id22 + m_2_5_ * elimination_53 + elimination_68 * x300
+        + elimination_63 * x302 + elimination_53 * x304 + elimination_58 * x307;
     let elimination_77 = m_6_6_ + m_0_6_ * elimination_69 + m_1_6_ * elimination_64
-        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x309
-        + elimination_64 * x311 + elimination_54 * x313 + elimination_73 * x314
-        + elimination_59 * x316;
-    let elimination_78 = i0;
+        + m_2_6_ * elimination_54 + m_4_6_ * elimination_73 + elimination_69 * x301
+        + elimination_64 * x303 + elimination_54 * x305 + elimination_73 * x306
+        + elimination_59 * x308;
     let elimination_79 = (m_0_3_ * elimination_68 + m_1_3_ * elimination_63
-        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x308
-        + elimination_62 * x310 + elimination_52 * x312
+        + m_2_3_ * elimination_53 + m_3_7_ * elimination_58 + elimination_67 * x300
+        + elimination_62 * x302 + elimination_52 * x304
         + elimination_72
-            * (m_4_5_ + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
+            * (id22 + m_0_4_ * elimination_68 + m_1_4_ * elimination_63
                 + m_2_4_ * elimination_53 + m_4_7_ * elimination_58)
-        + elimination_57 * x315) * elimination_78;
+        + elimination_57 * x307) * i0;
     let elimination_80 = (m_3_6_ + m_0_3_ * elimination_69 + m_1_3_ * elimination_64
         + m_2_3_ * elimination_54 + m_3_4_ * elimination_73 + m_3_7_ * elimination_59
-        + elimination_67 * x309 + elimination_62 * x311 + elimination_52 * x313
-        + elimination_72 * x314 + elimination_57 * x316) * elimination_78;
+        + elimination_67 * x301 + elimination_62 * x303 + elimination_52 * x305
+        + elimination_72 * x306 + elimination_57 * x308) * i0;
     let elimination_81 = (m_3_8_ + m_0_8_ * elimination_67 + m_1_8_ * elimination_62
-        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * elimination_78;
-    let elimination_82 = elimination_76 - elimination_75 * elimination_79.powi(2i32);
+        + m_2_8_ * elimination_52 + m_4_8_ * elimination_72) * i0;
+    let elimination_82 = elimination_76 - elimination_75 * elimination_79.powi(2);
     let i1 = 1.0 / elimination_82;
-    let elimination_83 = i1;
     let pr96 = elimination_75 * elimination_79;
-    let elimination_84 = elimination_83
-        * (m_2_5_ * elimination_54 + m_4_5_ * elimination_73 + elimination_68 * x309
-            + elimination_63 * x311 + elimination_53 * x313 + elimination_58 * x316
+    let elimination_84 = i1
+        * (m_2_5_ * elimination_54 + id22 * elimination_73 + elimination_68 * x301
+            + elimination_63 * x303 + elimination_53 * x305 + elimination_58 * x308
             - elimination_80 * pr96);
-    let elimination_85 = elimination_83
+    let elimination_85 = i1
         * (m_0_8_ * elimination_68 + m_1_8_ * elimination_63 + m_2_8_ * elimination_53
             - elimination_81 * pr96);
-    let elimination_86 = elimination_77 - elimination_75 * elimination_80.powi(2i32)
-        - elimination_82 * elimination_84.powi(2i32);
+    let elimination_86 = elimination_77 - elimination_75 * elimination_80.powi(2)
+        - elimination_82 * elimination_84.powi(2);
     let i2 = 1.0 / elimination_86;
-    let elimination_87 = i2;
-    let elimination_88 = elimination_87
+    let elimination_88 = i2
         * (m_0_8_ * elimination_69 + m_1_8_ * elimination_64 + m_2_8_ * elimination_54
             + m_4_8_ * elimination_73 - elimination_75 * elimination_80 * elimination_81
             - elimination_82 * elimination_84 * elimination_85);
-    let elimination_89 = m_8_8_ - elimination_75 * elimination_81.powi(2i32)
-        - elimination_82 * elimination_85.powi(2i32)
-        - elimination_86 * elimination_88.powi(2i32);
+    let elimination_89 = m_8_8_ - elimination_75 * elimination_81.powi(2)
+        - elimination_82 * elimination_85.powi(2)
+        - elimination_86 * elimination_88.powi(2);
     let i3 = 1.0 / elimination_89;
     let elimination_91 = f_3_ - m_0_3_ * elimination_70 - m_1_3_ * elimination_65
         - m_2_3_ * elimination_55 - m_3_4_ * elimination_74 - m_3_7_ * elimination_60
-        + elimination_67 * x317 + elimination_62 * x318 + elimination_52 * x319
-        + elimination_72 * x320 + elimination_57 * x321;
-    let elimination_92 = f_5_ - m_2_5_ * elimination_55 - m_4_5_ * elimination_74
-        + elimination_68 * x317 + elimination_63 * x318 + elimination_53 * x319
-        + elimination_58 * x321 - elimination_79 * elimination_91;
+        + elimination_67 * x309 + elimination_62 * x310 + elimination_52 * x311
+        + elimination_72 * x312 + elimination_57 * x313;
+    let elimination_92 = f_5_ - m_2_5_ * elimination_55 - id22 * elimination_74
+        + elimination_68 * x309 + elimination_63 * x310 + elimination_53 * x311
+        + elimination_58 * x313 - elimination_79 * elimination_91;
     let elimination_93 = f_6_ - m_0_6_ * elimination_70 - m_1_6_ * elimination_65
-        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x317
-        + elimination_64 * x318 + elimination_54 * x319 + elimination_73 * x320
-        + elimination_59 * x321 - elimination_80 * elimination_91
+        - m_2_6_ * elimination_55 - m_4_6_ * elimination_74 + elimination_69 * x309
+        + elimination_64 * x310 + elimination_54 * x311 + elimination_73 * x312
+        + elimination_59 * x313 - elimination_80 * elimination_91
         - elimination_84 * elimination_92;
     let elimination_94 = f_8_ - m_0_8_ * elimination_70 - m_1_8_ * elimination_65
         - m_2_8_ * elimination_55 - m_4_8_ * elimination_74
@@ -8423,31 +7832,31 @@ pub fn state_accelerations(
         - elimination_85 * elimination_95;
     let elimination_98 = elimination_91 * i0 - elimination_79 * elimination_97
         - elimination_80 * elimination_96 - elimination_81 * elimination_95;
-    acc[0usize] = elimination_70 + elimination_67 * elimination_98
+    acc[0] = elimination_70 + elimination_67 * elimination_98
         + elimination_68 * elimination_97 + elimination_69 * elimination_96;
-    acc[1usize] = elimination_65 + elimination_62 * elimination_98
+    acc[1] = elimination_65 + elimination_62 * elimination_98
         + elimination_63 * elimination_97 + elimination_64 * elimination_96;
-    acc[2usize] = elimination_55 + elimination_52 * elimination_98
+    acc[2] = elimination_55 + elimination_52 * elimination_98
         + elimination_53 * elimination_97 + elimination_54 * elimination_96;
-    acc[3usize] = elimination_98;
-    acc[4usize] = elimination_74 + elimination_72 * elimination_98
+    acc[3] = elimination_98;
+    acc[4] = elimination_74 + elimination_72 * elimination_98
         + elimination_73 * elimination_96;
-    acc[5usize] = elimination_97;
-    acc[6usize] = elimination_96;
-    acc[7usize] = elimination_60 + elimination_57 * elimination_98
+    acc[5] = elimination_97;
+    acc[6] = elimination_96;
+    acc[7] = elimination_60 + elimination_57 * elimination_98
         + elimination_58 * elimination_97 + elimination_59 * elimination_96;
-    acc[8usize] = elimination_95;
+    acc[8] = elimination_95;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_1_, b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [b_2_0_, b_2_1_]),
+        kane_runtime::fixed::constraint_pivot_is_safe(x0, [x1, rr, rr]),
+        kane_runtime::fixed::constraint_pivot_is_safe(elimination_15, [x2, x0]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_1_, b_3_2_, b_3_4_, b_3_6_],
+            [x0, x1, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_45,
-            [b_4_0_, b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [x2, x0, x284, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [elimination_75, elimination_82, elimination_86, elimination_89],
@@ -8461,47 +7870,47 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 36usize],
-    b_r: &mut [f64; 24usize],
+    a_r: &mut [f64; 36],
+    b_r: &mut [f64; 24],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4_lateral = p[26usize];
-    let d5 = p[27usize];
-    let d4_lean = p[28usize];
-    let l5 = p[29usize];
-    let l6 = p[30usize];
-    let lam_ = p[31usize];
-    let mg = p[32usize];
-    let ig11 = p[33usize];
-    let ig33 = p[35usize];
-    let ig31 = p[36usize];
-    let k9 = p[37usize];
-    let c9 = p[38usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5 = p[27];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig33 = p[35];
+    let ig31 = p[36];
+    let k9 = p[37];
+    let c9 = p[38];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -8521,192 +7930,165 @@ pub fn upright_linear(
     let x16 = ig11 * x8;
     let x17 = ig31 * x8;
     let pr7 = mc * x6;
-    let x18 = pr7;
-    let x19 = ic33 * x0;
-    let x20 = ic11 * x1;
-    let x21 = ie33 + if11;
-    let x22 = ie31 * x0;
-    let x23 = ie33 * x0;
-    let x24 = ig11 * x9;
-    let x25 = ig31 * x9;
-    let x26 = if11 * x0;
-    let x27 = d1 + d3 + l3;
-    let x28 = x1 * x10 + x0 * x27;
-    let x29 = d1 + d3;
-    let x30 = x1 * x29;
-    let x31 = x2 + x0 * x29;
+    let x18 = ic33 * x0;
+    let x19 = ic11 * x1;
+    let x20 = ie33 + if11;
+    let x21 = ie31 * x0;
+    let x22 = ie33 * x0;
+    let x23 = ig11 * x9;
+    let x24 = ig31 * x9;
+    let x25 = if11 * x0;
+    let x26 = d1 + d3 + l3;
+    let x27 = x1 * x10 + x0 * x26;
+    let x28 = d1 + d3;
+    let x29 = x1 * x28;
+    let x30 = x2 + x0 * x28;
     let pr2 = me * x11;
     let pr1 = d3 * mf;
-    let x32 = pr2 + pr1;
-    let pr8 = me * x28;
-    let x33 = pr8;
-    let pr9 = mf * x31;
-    let x34 = pr9;
-    let x35 = ie11 * x1;
-    let x36 = x17 + x24;
-    let x37 = x25 + ig33 * x8;
-    let x38 = d3 - rf * x1;
+    let x31 = pr2 + pr1;
+    let pr8 = me * x27;
+    let pr9 = mf * x30;
+    let x32 = ie11 * x1;
+    let x33 = x17 + x23;
+    let x34 = x24 + ig33 * x8;
+    let x35 = d3 - rf * x1;
     let pr4 = l6 * mg;
     let pr11 = g * pr4;
-    let x39 = -pr11;
-    let x40 = l5 * x8 - d4_lean * x9 - l6 * x9;
-    let x41 = rr - x0 * x10 + x1 * x27;
-    let x42 = rr - x3 + x30;
-    let x43 = rr - l5 * x9 - d4_lean * x8 - l6 * x8;
-    let x44 = mc * x7 + rr * md + me * x41 + mf * x42 + mg * x43;
-    let x45 = d4_lean + l6;
+    let x36 = -pr11;
+    let x37 = l5 * x8 - d4_lean * x9 - l6 * x9;
+    let x38 = rr - x0 * x10 + x1 * x26;
+    let x39 = rr - x3 + x29;
+    let x40 = rr - l5 * x9 - d4_lean * x8 - l6 * x8;
+    let x41 = mc * x7 + rr * md + me * x38 + mf * x39 + mg * x40;
+    let x42 = d4_lean + l6;
     let upright_1 = mc + md + me + mf + mg;
-    let pr13 = mg * x40;
-    let upright_4 = x18 + x33 + x34 + pr13;
-    let upright_5 = x44;
-    let upright_6 = id11 + if11 * x1.powi(2i32) + mc * x6.powi(2i32) - x1 * (x14 - x20)
-        - x1 * (x22 - x35) + x9 * x36 + x8 * x37 - x0 * (x13 + x15 - x19 - x23 - x26)
-        + me * x28.powi(2i32) + mf * x31.powi(2i32) + mg * x40.powi(2i32);
-    let upright_7 = x7 * pr7 + x8 * x36 - x9 * x37 + x41 * pr8 + x42 * pr9 + x43 * pr13
-        + x0 * (x14 - x20 + x22 - x35) - x1 * (x13 + x15 - x19 - x23);
-    let upright_8 = id11 + mc * x7.powi(2i32) + rr.powi(2i32) * md + x8 * (x16 - x25)
-        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x26 + ie11 * x0)
-        + x1 * (x14 + ic33 * x1 + ie33 * x1 + if11 * x1 + x22) + me * x41.powi(2i32)
-        + mf * x42.powi(2i32) + mg * x43.powi(2i32);
-    let upright_10 = -x31;
-    let upright_13 = rf + x3 - x30;
-    let upright_15 = -(rf - rr + x3 - x30);
+    let pr13 = mg * x37;
+    let upright_4 = pr7 + pr8 + pr9 + pr13;
+    let upright_6 = id11 + if11 * x1.powi(2) + mc * x6.powi(2) - x1 * (x14 - x19)
+        - x1 * (x21 - x32) + x9 * x33 + x8 * x34 - x0 * (x13 + x15 - x18 - x22 - x25)
+        + me * x27.powi(2) + mf * x30.powi(2) + mg * x37.powi(2);
+    let upright_7 = x7 * pr7 + x8 * x33 - x9 * x34 + x38 * pr8 + x39 * pr9 + x40 * pr13
+        + x0 * (x14 - x19 + x21 - x32) - x1 * (x13 + x15 - x18 - x22);
+    let upright_8 = id11 + mc * x7.powi(2) + rr.powi(2) * md + x8 * (x16 - x24)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x25 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + if11 * x1 + x21) + me * x38.powi(2)
+        + mf * x39.powi(2) + mg * x40.powi(2);
+    let upright_10 = -x30;
+    let upright_13 = rf + x3 - x29;
+    let upright_15 = -(rf - rr + x3 - x29);
     let upright_16 = -upright_15;
-    let x46 = 1.0 / rf;
-    let upright_17 = x46;
-    let upright_18 = x31;
-    let upright_19 = 1.0 / upright_18;
+    let x43 = 1.0 / rf;
+    let upright_19 = 1.0 / x30;
     let upright_20 = upright_16 * upright_19;
-    let upright_21 = x46;
     let upright_22 = 1.0 / upright_10;
-    let x47 = upright_5 + upright_4 * upright_20;
-    let x48 = upright_7 + upright_6 * upright_20;
-    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x48;
+    let x44 = x41 + upright_4 * upright_20;
+    let x45 = upright_7 + upright_6 * upright_20;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x45;
     let i0 = 1.0 / upright_23;
-    let upright_24 = rr * upright_21;
+    let upright_24 = rr * x43;
     let upright_25 = -rr;
-    let x49 = i0;
-    let upright_26 = x49;
-    let upright_27 = x32;
-    let upright_28 = -(x15 - x0 * x21 - x28 * pr2 - x31 * pr1);
-    let upright_29 = x1 * x21 + x22 + x41 * pr2 + x42 * pr1;
-    let upright_30 = x38;
-    let upright_31 = -upright_30;
+    let upright_28 = -(x15 - x0 * x20 - x27 * pr2 - x30 * pr1);
+    let upright_29 = x1 * x20 + x21 + x38 * pr2 + x39 * pr1;
+    let upright_31 = -x35;
     let upright_32 = upright_19 * upright_31;
-    let x50 = upright_27 + upright_4 * upright_32;
-    let x51 = upright_28 + upright_6 * upright_32;
-    let upright_33 = upright_26
-        * (upright_29 + upright_7 * upright_32 + upright_20 * x51);
+    let x46 = x31 + upright_4 * upright_32;
+    let x47 = upright_28 + upright_6 * upright_32;
+    let upright_33 = i0 * (upright_29 + upright_7 * upright_32 + upright_20 * x47);
     let upright_34 = -pr4;
-    let upright_35 = x17 + x24 - x40 * pr4;
-    let upright_36 = x16 - x25 - x43 * pr4;
-    let upright_37 = upright_26 * (upright_36 + upright_20 * upright_35);
+    let upright_35 = x17 + x23 - x37 * pr4;
+    let upright_36 = x16 - x24 - x40 * pr4;
+    let upright_37 = i0 * (upright_36 + upright_20 * upright_35);
     let upright_38 = u6 * upright_24;
     let upright_39 = -(g
-        * (x18 + x33 + x34
-            + mg * (x1 * (l5 * x5 + x4 * x45) + x0 * (l5 * x4 - x5 * x45))));
+        * (pr7 + pr8 + pr9
+            + mg * (x1 * (l5 * x5 + x4 * x42) + x0 * (l5 * x4 - x5 * x42))));
     let upright_40 = u6 * upright_25;
-    let upright_41 = ig11 + l6.powi(2i32) * mg;
-    let upright_42 = id22 + upright_1 * upright_25.powi(2i32)
-        + if22 * upright_24.powi(2i32);
-    let upright_44 = ie33 + if11 + me * x11.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_45 = upright_44 + upright_28 * upright_32 + upright_32 * x51;
-    let upright_46 = upright_45 - upright_23 * upright_33.powi(2i32);
+    let upright_41 = ig11 + l6.powi(2) * mg;
+    let upright_42 = id22 + upright_1 * upright_25.powi(2) + if22 * upright_24.powi(2);
+    let upright_44 = ie33 + if11 + me * x11.powi(2) + d3.powi(2) * mf;
+    let upright_45 = upright_44 + upright_28 * upright_32 + upright_32 * x47;
+    let upright_46 = upright_45 - upright_23 * upright_33.powi(2);
     let i1 = 1.0 / upright_46;
-    let x52 = i1;
-    let upright_47 = x52;
-    let upright_48 = upright_47
+    let upright_48 = i1
         * (upright_32 * upright_35 - upright_23 * upright_33 * upright_37);
-    let upright_49 = upright_41 - upright_23 * upright_37.powi(2i32)
-        - upright_46 * upright_48.powi(2i32);
+    let upright_49 = upright_41 - upright_23 * upright_37.powi(2)
+        - upright_46 * upright_48.powi(2);
     let i2 = 1.0 / upright_49;
     let upright_53 = -(rf - rr - d1 * x1 + x3 - x12);
     let upright_61 = -(upright_22 * upright_53);
-    let upright_63 = x38;
-    let upright_68 = -(upright_22 * upright_63);
-    let upright_69 = g * x44;
+    let upright_68 = -(upright_22 * x35);
+    let upright_69 = g * x41;
     let upright_70 = upright_69 + upright_39 * upright_61;
-    let upright_73 = x39;
     let upright_74 = g * pr1 + g * pr2;
     let upright_75 = upright_74 + upright_39 * upright_68 - upright_33 * upright_70;
-    let upright_76 = upright_73 - upright_37 * upright_70 - upright_48 * upright_75;
+    let upright_76 = x36 - upright_37 * upright_70 - upright_48 * upright_75;
     let upright_77 = upright_76 * i2;
     let upright_78 = upright_75 * i1 - upright_48 * upright_77;
     let upright_79 = upright_70 * i0 - upright_37 * upright_77 - upright_33 * upright_78;
-    let upright_85 = x38;
     let pr6 = rf * x0;
-    let upright_89 = pr6;
-    let upright_90 = upright_17 * upright_89;
-    let upright_93 = -(upright_22 * upright_85);
+    let upright_90 = x43 * pr6;
+    let upright_93 = -(upright_22 * x35);
     let upright_94 = -(rr * upright_90);
     let upright_95 = upright_19 * upright_94;
-    let upright_99 = x12 - rf * x1.powi(2i32);
+    let upright_99 = x12 - rf * x1.powi(2);
     let upright_105 = -(upright_22 * upright_99);
     let upright_106 = u6 * upright_95;
     let pr0 = if22 * upright_38;
     let pr3 = x1 * pr0;
-    let x53 = pr3;
     let pr5 = u6 * id22;
-    let x54 = x1 * pr5 + x53;
-    let x55 = x0 * x54;
-    let x56 = x0 * pr0;
+    let x48 = x1 * pr5 + pr3;
+    let x49 = x0 * x48;
+    let x50 = x0 * pr0;
     let pr12 = x0 * pr5;
-    let x57 = x55 - x1 * pr12 - x0 * pr3;
-    let upright_107 = upright_106 * x57;
-    let x58 = pr12 + x56;
-    let x59 = x0 * x58;
-    let x60 = x1 * x54 + x59;
-    let upright_108 = g * x32 + upright_106 * x60;
-    let x61 = -(upright_40 * upright_106);
-    let upright_109 = x61;
-    let upright_110 = -upright_109;
-    let upright_111 = x61;
-    let upright_112 = -upright_111;
+    let x51 = x49 - x1 * pr12 - x0 * pr3;
+    let upright_107 = upright_106 * x51;
+    let x52 = pr12 + x50;
+    let x53 = x0 * x52;
+    let x54 = x1 * x48 + x53;
+    let upright_108 = g * x31 + upright_106 * x54;
+    let x55 = -(upright_40 * upright_106);
+    let upright_110 = -x55;
+    let upright_112 = -x55;
     let upright_113 = -(upright_110 - upright_112);
     let upright_114 = upright_19 * upright_113;
     let upright_115 = upright_20 * upright_107 + upright_108 + upright_39 * upright_93
-        - x48 * upright_114 - x47 * upright_110;
+        - x45 * upright_114 - x44 * upright_110;
     let pr10 = g * x1;
     let upright_118 = pr2 * pr10 + pr1 * pr10 + upright_106 * pr3;
     let upright_119 = upright_32 * upright_107 + upright_118 + upright_39 * upright_105
-        - x51 * upright_114 - x50 * upright_110 - upright_33 * upright_115;
+        - x47 * upright_114 - x46 * upright_110 - upright_33 * upright_115;
     let upright_120 = -(upright_35 * upright_114 + upright_34 * upright_110
         + upright_37 * upright_115 + upright_48 * upright_119);
     let upright_121 = upright_120 * i2;
     let upright_122 = upright_119 * i1 - upright_48 * upright_121;
     let upright_123 = upright_115 * i0 - upright_37 * upright_121
         - upright_33 * upright_122;
-    let upright_130 = x39;
     let upright_133 = -(k9 + x8 * pr11);
-    let upright_134 = -(upright_33 * upright_130);
-    let upright_135 = upright_133 - upright_37 * upright_130 - upright_48 * upright_134;
+    let upright_134 = -(upright_33 * x36);
+    let upright_135 = upright_133 - upright_37 * x36 - upright_48 * upright_134;
     let upright_136 = upright_135 * i2;
     let upright_137 = upright_134 * i1 - upright_48 * upright_136;
-    let upright_138 = upright_130 * i0 - upright_37 * upright_136
-        - upright_33 * upright_137;
-    let upright_139 = -(x59 - upright_20 * x57 + x1.powi(2i32) * pr5
-        + x1.powi(2i32) * pr0);
-    let upright_140 = x55 + upright_20 * x60 - x1 * x58;
-    let x62 = -(upright_20 * upright_40);
-    let upright_141 = x62;
-    let upright_142 = -upright_141;
-    let upright_143 = x62;
-    let upright_144 = -upright_143;
+    let upright_138 = x36 * i0 - upright_37 * upright_136 - upright_33 * upright_137;
+    let upright_139 = -(x53 - upright_20 * x51 + x1.powi(2) * pr5 + x1.powi(2) * pr0);
+    let upright_140 = x49 + upright_20 * x54 - x1 * x52;
+    let x56 = -(upright_20 * upright_40);
+    let upright_142 = -x56;
+    let upright_144 = -x56;
     let upright_145 = -(upright_142 - upright_144);
     let upright_146 = upright_19 * upright_145;
-    let upright_147 = upright_20 * upright_139 + upright_140 - x48 * upright_146
-        - x47 * upright_142;
-    let upright_148 = -(x56 - upright_20 * pr3);
-    let upright_149 = upright_32 * upright_139 + upright_148 - x51 * upright_146
-        - x50 * upright_142 - upright_33 * upright_147;
+    let upright_147 = upright_20 * upright_139 + upright_140 - x45 * upright_146
+        - x44 * upright_142;
+    let upright_148 = -(x50 - upright_20 * pr3);
+    let upright_149 = upright_32 * upright_139 + upright_148 - x47 * upright_146
+        - x46 * upright_142 - upright_33 * upright_147;
     let upright_150 = -(upright_35 * upright_146 + upright_34 * upright_142
         + upright_37 * upright_147 + upright_48 * upright_149);
     let upright_151 = upright_150 * i2;
     let upright_152 = upright_149 * i1 - upright_48 * upright_151;
     let upright_153 = upright_147 * i0 - upright_37 * upright_151
         - upright_33 * upright_152;
-    let upright_154 = -(x53 - upright_32 * x57);
-    let upright_155 = x56 + upright_32 * x60;
+    let upright_154 = -(pr3 - upright_32 * x51);
+    let upright_155 = x50 + upright_32 * x54;
     let pr14 = upright_32 * upright_40;
     let upright_156 = -pr14;
     let upright_157 = -upright_156;
@@ -8714,11 +8096,11 @@ pub fn upright_linear(
     let upright_159 = -upright_158;
     let upright_160 = -(upright_157 - upright_159);
     let upright_161 = upright_19 * upright_160;
-    let upright_162 = upright_20 * upright_154 + upright_155 - x48 * upright_161
-        - x47 * upright_157;
+    let upright_162 = upright_20 * upright_154 + upright_155 - x45 * upright_161
+        - x44 * upright_157;
     let upright_163 = upright_32 * pr3;
-    let upright_164 = upright_32 * upright_154 + upright_163 - x51 * upright_161
-        - x50 * upright_157 - upright_33 * upright_162;
+    let upright_164 = upright_32 * upright_154 + upright_163 - x47 * upright_161
+        - x46 * upright_157 - upright_33 * upright_162;
     let upright_165 = -(upright_35 * upright_161 + upright_34 * upright_157
         + upright_37 * upright_162 + upright_48 * upright_164);
     let upright_166 = upright_165 * i2;
@@ -8733,10 +8115,10 @@ pub fn upright_linear(
     let upright_174 = -(upright_37 + upright_48 * upright_173);
     let upright_175 = upright_174 * i2;
     let upright_176 = upright_173 * i1 - upright_48 * upright_175;
-    let upright_177 = x49 - upright_37 * upright_175 - upright_33 * upright_176;
+    let upright_177 = i0 - upright_37 * upright_175 - upright_33 * upright_176;
     let upright_178 = -upright_48;
     let upright_179 = upright_178 * i2;
-    let upright_180 = x52 - upright_48 * upright_179;
+    let upright_180 = i1 - upright_48 * upright_179;
     let upright_181 = -(upright_37 * upright_179 + upright_33 * upright_180);
     let upright_182 = x0 * d4_lateral + x1 * d5;
     let upright_183 = rr - x0 * d5 + x1 * d4_lateral;
@@ -8747,78 +8129,81 @@ pub fn upright_linear(
     let upright_188 = upright_185 * i1 - upright_48 * upright_187;
     let upright_189 = upright_184 * i0 - upright_37 * upright_187
         - upright_33 * upright_188;
-    let upright_190 = i2;
-    let upright_191 = -(upright_48 * upright_190);
-    let upright_192 = -(upright_37 * upright_190 + upright_33 * upright_191);
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 0.0;
-    a_r[3usize] = 1.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 0.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 0.0;
-    a_r[8usize] = 0.0;
-    a_r[9usize] = 0.0;
-    a_r[10usize] = 1.0;
-    a_r[11usize] = 0.0;
-    a_r[12usize] = 0.0;
-    a_r[13usize] = 0.0;
-    a_r[14usize] = 0.0;
-    a_r[15usize] = 0.0;
-    a_r[16usize] = 0.0;
-    a_r[17usize] = 1.0;
-    a_r[18usize] = upright_79;
-    a_r[19usize] = upright_123;
-    a_r[20usize] = upright_138;
-    a_r[21usize] = upright_153;
-    a_r[22usize] = upright_168;
-    a_r[23usize] = upright_172;
-    a_r[24usize] = upright_78;
-    a_r[25usize] = upright_122;
-    a_r[26usize] = upright_137;
-    a_r[27usize] = upright_152;
-    a_r[28usize] = upright_167;
-    a_r[29usize] = upright_171;
-    a_r[30usize] = upright_77;
-    a_r[31usize] = upright_121;
-    a_r[32usize] = upright_136;
-    a_r[33usize] = upright_151;
-    a_r[34usize] = upright_166;
-    a_r[35usize] = upright_170;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = 0.0;
-    b_r[5usize] = 0.0;
-    b_r[6usize] = 0.0;
-    b_r[7usize] = 0.0;
-    b_r[8usize] = 0.0;
-    b_r[9usize] = 0.0;
-    b_r[10usize] = 0.0;
-    b_r[11usize] = 0.0;
-    b_r[12usize] = upright_177;
-    b_r[13usize] = upright_181;
-    b_r[14usize] = upright_189;
-    b_r[15usize] = upright_192;
-    b_r[16usize] = upright_176;
-    b_r[17usize] = upright_180;
-    b_r[18usize] = upright_188;
-    b_r[19usize] = upright_191;
-    b_r[20usize] = upright_175;
-    b_r[21usize] = upright_179;
-    b_r[22usize] = upright_187;
-    b_r[23usize] = upright_190;
+    let upright_191 = -(upright_48 * i2);
+    let upright_192 = -(upright_37 * i2 + upright_33 * upright_191);
+    *a_r = [0.0; 36];
+    // A[0][3]
+    a_r[3] = 1.0;
+    // A[1][4]
+    a_r[10] = 1.0;
+    // A[2][5]
+    a_r[17] = 1.0;
+    // A[3][0]
+    a_r[18] = upright_79;
+    // A[3][1]
+    a_r[19] = upright_123;
+    // A[3][2]
+    a_r[20] = upright_138;
+    // A[3][3]
+    a_r[21] = upright_153;
+    // A[3][4]
+    a_r[22] = upright_168;
+    // A[3][5]
+    a_r[23] = upright_172;
+    // A[4][0]
+    a_r[24] = upright_78;
+    // A[4][1]
+    a_r[25] = upright_122;
+    // A[4][2]
+    a_r[26] = upright_137;
+    // A[4][3]
+    a_r[27] = upright_152;
+    // A[4][4]
+    a_r[28] = upright_167;
+    // A[4][5]
+    a_r[29] = upright_171;
+    // A[5][0]
+    a_r[30] = upright_77;
+    // A[5][1]
+    a_r[31] = upright_121;
+    // A[5][2]
+    a_r[32] = upright_136;
+    // A[5][3]
+    a_r[33] = upright_151;
+    // A[5][4]
+    a_r[34] = upright_166;
+    // A[5][5]
+    a_r[35] = upright_170;
+    *b_r = [0.0; 24];
+    // B[3][0]
+    b_r[12] = upright_177;
+    // B[3][1]
+    b_r[13] = upright_181;
+    // B[3][2]
+    b_r[14] = upright_189;
+    // B[3][3]
+    b_r[15] = upright_192;
+    // B[4][0]
+    b_r[16] = upright_176;
+    // B[4][1]
+    b_r[17] = upright_180;
+    // B[4][2]
+    b_r[18] = upright_188;
+    // B[4][3]
+    b_r[19] = upright_191;
+    // B[5][0]
+    b_r[20] = upright_175;
+    // B[5][1]
+    b_r[21] = upright_179;
+    // B[5][2]
+    b_r[22] = upright_187;
+    // B[5][3]
+    b_r[23] = i2;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_10, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_13]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_18,
-            [1.0, upright_15, upright_30],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x30, [1.0, upright_15, x35]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_23, upright_42, upright_46, upright_49],
@@ -9097,7 +8482,7 @@ impl Model for LateralLean {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 36usize], &mut [f64; 24usize]) = (
+        let (a_r, b_r): (&mut [f64; 36], &mut [f64; 24]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

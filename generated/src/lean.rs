@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 9usize;
+pub const NQ: usize = 9;
 /// Number of speeds.
-pub const NU: usize = 9usize;
+pub const NU: usize = 9;
 /// Number of inputs.
-pub const NR: usize = 4usize;
+pub const NR: usize = 4;
 /// Number of parameters.
-pub const NP: usize = 37usize;
+pub const NP: usize = 37;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lean",
@@ -442,8 +442,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "c9",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -461,35 +461,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 637usize),
-        ("forcing", 1164usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 2023usize),
-        ("outputs", 749usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 7206usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 1756usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 2298usize),
-        ("upright_linear", 564usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 637),
+        ("forcing", 1164),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 2023),
+        ("outputs", 749),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 7206),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 1756),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 2284),
+        ("upright_linear", 564),
     ],
     components: &["whipple", "lean"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
         nominal_rates: &[],
-        reduced_coordinates: &[3usize, 6usize, 8usize],
-        reduced_inputs: &[0usize, 2usize, 3usize],
+        reduced_coordinates: &[3, 6, 8],
+        reduced_inputs: &[0, 2, 3],
         guesses: &[],
     },
 };
@@ -617,43 +617,43 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
-            d4: p[26usize],
-            l5: p[27usize],
-            l6: p[28usize],
-            lam_: p[29usize],
-            mg: p[30usize],
-            ig11: p[31usize],
-            ig22: p[32usize],
-            ig33: p[33usize],
-            ig31: p[34usize],
-            k9: p[35usize],
-            c9: p[36usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
+            d4: p[26],
+            l5: p[27],
+            l6: p[28],
+            lam_: p[29],
+            mg: p[30],
+            ig11: p[31],
+            ig22: p[32],
+            ig33: p[33],
+            ig31: p[34],
+            k9: p[35],
+            c9: p[36],
         }
     }
     /// A parameter by name.
@@ -746,30 +746,25 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 9usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let u9 = u[8usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
-    qdot[8usize] = u9;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 9]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    let u9 = u[8];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
+    qdot[8] = u9;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -777,213 +772,71 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 81usize],
-    du: &mut [f64; 81usize],
+    dq: &mut [f64; 81],
+    du: &mut [f64; 81],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
-    dq[66usize] = 0.0;
-    dq[67usize] = 0.0;
-    dq[68usize] = 0.0;
-    dq[69usize] = 0.0;
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = 0.0;
-    dq[75usize] = 0.0;
-    dq[76usize] = 0.0;
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = 1.0;
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = 1.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 1.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 1.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = 1.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 1.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = 0.0;
-    du[66usize] = 0.0;
-    du[67usize] = 0.0;
-    du[68usize] = 0.0;
-    du[69usize] = 0.0;
-    du[70usize] = 1.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = 0.0;
-    du[75usize] = 0.0;
-    du[76usize] = 0.0;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = 1.0;
+    *dq = [0.0; 81];
+    *du = [0.0; 81];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[10] = 1.0;
+    // dk/du[2][2]
+    du[20] = 1.0;
+    // dk/du[3][3]
+    du[30] = 1.0;
+    // dk/du[4][4]
+    du[40] = 1.0;
+    // dk/du[5][5]
+    du[50] = 1.0;
+    // dk/du[6][6]
+    du[60] = 1.0;
+    // dk/du[7][7]
+    du[70] = 1.0;
+    // dk/du[8][8]
+    du[80] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 637 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let q9 = q[8usize];
-    let d4 = p[26usize];
-    let l5 = p[27usize];
-    let l6 = p[28usize];
-    let lam_ = p[29usize];
-    let mg = p[30usize];
-    let ig11 = p[31usize];
-    let ig22 = p[32usize];
-    let ig33 = p[33usize];
-    let ig31 = p[34usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let q9 = q[8];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig22 = p[32];
+    let ig33 = p[33];
+    let ig31 = p[34];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1015,8 +868,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x23 = rr - x20 + x21;
     let x24 = x4 * x15 + x5 * x16;
     let x25 = x4 * x16 - x5 * x15;
-    let x26 = x19.powi(2i32);
-    let x27 = rr.powi(2i32) * md;
+    let x26 = x19.powi(2);
+    let x27 = rr.powi(2) * md;
     let x28 = d2 + l4;
     let x29 = d3 + l3;
     let x30 = x4 * x28;
@@ -1024,7 +877,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let x32 = x5 * x31;
     let x33 = x14 - x32;
     let x34 = d2 * x5 + x4 * x31;
-    let x35 = x34.powi(2i32);
+    let x35 = x34.powi(2);
     let x36 = l5 * x25;
     let x37 = ic31 * x5;
     let x38 = ic31 * x4;
@@ -1086,7 +939,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let pr14 = x2 * x17;
     let pr40 = x24 * pr7;
     let x77 = pr14 - pr40;
-    let x78 = x67.powi(2i32);
+    let x78 = x67.powi(2);
     let x79 = x2 * (x37 - ic33 * x4);
     let x80 = x38 - ic11 * x5;
     let x81 = pr7 - x24 * pr14;
@@ -1104,9 +957,9 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
         + mf * (x34 * pr27 - x34 * pr17) + mg * (x68 * pr28 + x68 * pr36) + x24 * x83
         - pr9 * pr38 - x85 * pr5;
     let x88 = x3 * (ic22 + id22) + x6 * x86 + x7 * (x40 + x41 + if11 * x9)
-        + mc * (x3 * x19.powi(2i32) - x3 * x22 * x23)
-        + me * (x3 * x67.powi(2i32) - x56 * x62) + mf * (x3 * x34.powi(2i32) - x33 * x57)
-        + x17 * pr38 - x18 * x85 - mg * (x59 * x66 - x3 * x68 * x76);
+        + mc * (x3 * x19.powi(2) - x3 * x22 * x23) + me * (x3 * x67.powi(2) - x56 * x62)
+        + mf * (x3 * x34.powi(2) - x33 * x57) + x17 * pr38 - x18 * x85
+        - mg * (x59 * x66 - x3 * x68 * x76);
     let x89 = ie33 + if11;
     let pr31 = x4 * x29;
     let pr1 = d3 * mf;
@@ -1120,10 +973,10 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let pr19 = me * x7;
     let x95 = x7 * (x45 + x46 - x34 * pr1 - (ie22 - if11 + if22) * pr16) - pr10 * pr19
         - ig22 * x18 * pr5 - x18 * (x53 - x93 - x76 * pr4);
-    let pr32 = x5 * x7.powi(2i32);
-    let x96 = x47 + x5 * x89 + me * (x69 * pr34 + x29.powi(2i32) * pr32)
+    let pr32 = x5 * x7.powi(2);
+    let x96 = x47 + x5 * x89 + me * (x69 * pr34 + x29.powi(2) * pr32)
         + (d3 * pr32 + x6 * x71) * pr1;
-    let x97 = x52 - x92 + (l6 * x18.powi(2i32) * x24 - x17 * x73) * pr4;
+    let x97 = x52 - x92 + (l6 * x18.powi(2) * x24 - x17 * x73) * pr4;
     let x98 = ie31 * x7 - (x62 * pr31 + x5 * pr10) * pr19
         - x7 * (x4 * x33 + x5 * x34) * pr1;
     let x99 = -(ig31 * x18 - (x66 * pr9 + x18 * x24 * x76) * pr4);
@@ -1149,107 +1002,138 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 81usize]) {
     let pr23 = x1 * pr8;
     let x108 = (x0 * x10 - pr23) * pr1 - me * (x29 * pr23 - x0 * x55);
     let x109 = (x1 * pr9 - x0 * x77) * pr4;
-    m[0usize] = x54;
-    m[1usize] = 0.0;
-    m[2usize] = x100;
-    m[3usize] = x101;
-    m[4usize] = x102;
-    m[5usize] = 0.0;
-    m[6usize] = x103;
-    m[7usize] = 0.0;
-    m[8usize] = x104;
-    m[9usize] = 0.0;
-    m[10usize] = x54;
-    m[11usize] = x105;
-    m[12usize] = x106;
-    m[13usize] = x107;
-    m[14usize] = 0.0;
-    m[15usize] = x108;
-    m[16usize] = 0.0;
-    m[17usize] = x109;
-    m[18usize] = x100;
-    m[19usize] = x105;
-    m[20usize] = x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
+    *m = [0.0; 81];
+    // M[0][0]
+    m[0] = x54;
+    // M[0][2]
+    m[2] = x100;
+    // M[0][3]
+    m[3] = x101;
+    // M[0][4]
+    m[4] = x102;
+    // M[0][6]
+    m[6] = x103;
+    // M[0][8]
+    m[8] = x104;
+    // M[1][1]
+    m[10] = x54;
+    // M[1][2]
+    m[11] = x105;
+    // M[1][3]
+    m[12] = x106;
+    // M[1][4]
+    m[13] = x107;
+    // M[1][6]
+    m[15] = x108;
+    // M[1][8]
+    m[17] = x109;
+    // M[2][0]
+    m[18] = x100;
+    // M[2][1]
+    m[19] = x105;
+    // M[2][2]
+    m[20] = x9 * x42 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
         + x2
             * (x4 * (x43 + x44 + if11 * pr11 - x79) - x80 * pr13 + id11 * x2 + x25 * x83)
-        + x3.powi(2i32) * (ic22 + id22 + x27)
-        + mc * (x26 + x3.powi(2i32) * x23.powi(2i32)) + me * (x56.powi(2i32) + x78)
-        + mf * (x35 + x57.powi(2i32)) + mg * (x59.powi(2i32) + x68.powi(2i32))
-        + ig22 * x84.powi(2i32) - x81 * x85;
-    m[21usize] = x87;
-    m[22usize] = x88;
-    m[23usize] = x39;
-    m[24usize] = x90;
-    m[25usize] = x48;
-    m[26usize] = x91;
-    m[27usize] = x101;
-    m[28usize] = x106;
-    m[29usize] = x87;
-    let pr39 = x18.powi(2i32) * x25.powi(2i32);
-    m[30usize] = id11 + mc * x23.powi(2i32) + x27
+        + x3.powi(2) * (ic22 + id22 + x27) + mc * (x26 + x3.powi(2) * x23.powi(2))
+        + me * (x56.powi(2) + x78) + mf * (x35 + x57.powi(2))
+        + mg * (x59.powi(2) + x68.powi(2)) + ig22 * x84.powi(2) - x81 * x85;
+    // M[2][3]
+    m[21] = x87;
+    // M[2][4]
+    m[22] = x88;
+    // M[2][5]
+    m[23] = x39;
+    // M[2][6]
+    m[24] = x90;
+    // M[2][7]
+    m[25] = x48;
+    // M[2][8]
+    m[26] = x91;
+    // M[3][0]
+    m[27] = x101;
+    // M[3][1]
+    m[28] = x106;
+    // M[3][2]
+    m[29] = x87;
+    let pr39 = x18.powi(2) * x25.powi(2);
+    // M[3][3]
+    m[30] = id11 + mc * x23.powi(2) + x27
         + x4
-            * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x94)
+            * (ic11 * x4 + x37 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x94)
                 + x6 * (x45 + x46))
         + x5 * (x38 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x29.powi(2i32) + x69.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x71.powi(2i32))
-        + mg * (l6.powi(2i32) * x18.powi(2i32) + x73.powi(2i32)) + x24 * (x52 - x92)
-        + ig22 * pr39 - (x53 - x93) * pr5;
-    m[31usize] = x95;
-    m[32usize] = 0.0;
-    m[33usize] = x96;
-    m[34usize] = x49;
-    m[35usize] = x97;
-    m[36usize] = x102;
-    m[37usize] = x107;
-    m[38usize] = x88;
-    m[39usize] = x95;
-    m[40usize] = ic22 + id22 + mc * (x26 + x22.powi(2i32)) + mf * (x33.powi(2i32) + x35)
-        + ig22 * x17.powi(2i32) + ig33 * x18.powi(2i32) + x6.powi(2i32) * x94
-        + x7.powi(2i32) * (ie11 + if11) + me * (x78 + x62.powi(2i32))
-        + mg * (x66.powi(2i32) + x76.powi(2i32));
-    m[41usize] = id22;
-    m[42usize] = x98;
-    m[43usize] = x50;
-    m[44usize] = x99;
-    m[45usize] = 0.0;
-    m[46usize] = 0.0;
-    m[47usize] = x39;
-    m[48usize] = 0.0;
-    m[49usize] = id22;
-    m[50usize] = id22;
-    m[51usize] = 0.0;
-    m[52usize] = 0.0;
-    m[53usize] = 0.0;
-    m[54usize] = x103;
-    m[55usize] = x108;
-    m[56usize] = x90;
-    m[57usize] = x96;
-    m[58usize] = x98;
-    m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + me * x29.powi(2i32) + d3.powi(2i32) * mf;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = x48;
-    m[66usize] = x49;
-    m[67usize] = x50;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = if22;
-    m[71usize] = 0.0;
-    m[72usize] = x104;
-    m[73usize] = x109;
-    m[74usize] = x91;
-    m[75usize] = x97;
-    m[76usize] = x99;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = 0.0;
-    m[80usize] = ig11
-        + l6.powi(2i32) * mg * (x17.powi(2i32) + pr39 + x18.powi(2i32) * x24.powi(2i32));
+        + me * (x7.powi(2) * x29.powi(2) + x69.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x71.powi(2))
+        + mg * (l6.powi(2) * x18.powi(2) + x73.powi(2)) + x24 * (x52 - x92) + ig22 * pr39
+        - (x53 - x93) * pr5;
+    // M[3][4]
+    m[31] = x95;
+    // M[3][6]
+    m[33] = x96;
+    // M[3][7]
+    m[34] = x49;
+    // M[3][8]
+    m[35] = x97;
+    // M[4][0]
+    m[36] = x102;
+    // M[4][1]
+    m[37] = x107;
+    // M[4][2]
+    m[38] = x88;
+    // M[4][3]
+    m[39] = x95;
+    // M[4][4]
+    m[40] = ic22 + id22 + mc * (x26 + x22.powi(2)) + mf * (x33.powi(2) + x35)
+        + ig22 * x17.powi(2) + ig33 * x18.powi(2) + x6.powi(2) * x94
+        + x7.powi(2) * (ie11 + if11) + me * (x78 + x62.powi(2))
+        + mg * (x66.powi(2) + x76.powi(2));
+    // M[4][5]
+    m[41] = id22;
+    // M[4][6]
+    m[42] = x98;
+    // M[4][7]
+    m[43] = x50;
+    // M[4][8]
+    m[44] = x99;
+    // M[5][2]
+    m[47] = x39;
+    // M[5][4]
+    m[49] = id22;
+    // M[5][5]
+    m[50] = id22;
+    // M[6][0]
+    m[54] = x103;
+    // M[6][1]
+    m[55] = x108;
+    // M[6][2]
+    m[56] = x90;
+    // M[6][3]
+    m[57] = x96;
+    // M[6][4]
+    m[58] = x98;
+    // M[6][6]
+    m[60] = ie33 + if11 + me * x29.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[65] = x48;
+    // M[7][3]
+    m[66] = x49;
+    // M[7][4]
+    m[67] = x50;
+    // M[7][7]
+    m[70] = if22;
+    // M[8][0]
+    m[72] = x104;
+    // M[8][1]
+    m[73] = x109;
+    // M[8][2]
+    m[74] = x91;
+    // M[8][3]
+    m[75] = x97;
+    // M[8][4]
+    m[76] = x99;
+    // M[8][8]
+    m[80] = ig11 + l6.powi(2) * mg * (x17.powi(2) + pr39 + x18.powi(2) * x24.powi(2));
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 1164 operations.
 #[inline(never)]
@@ -1258,60 +1142,60 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 9usize],
+    f: &mut [f64; 9],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4 = p[26usize];
-    let l5 = p[27usize];
-    let l6 = p[28usize];
-    let lam_ = p[29usize];
-    let mg = p[30usize];
-    let ig11 = p[31usize];
-    let ig22 = p[32usize];
-    let ig33 = p[33usize];
-    let ig31 = p[34usize];
-    let k9 = p[35usize];
-    let c9 = p[36usize];
-    let t9 = r[3usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig22 = p[32];
+    let ig33 = p[33];
+    let ig31 = p[34];
+    let k9 = p[35];
+    let c9 = p[36];
+    let t9 = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1329,365 +1213,360 @@ pub fn forcing(
     let x10 = pr27 - x3 * pr18;
     let x11 = pr28 + x2 * pr18;
     let pr15 = rr * x3;
-    let x12 = pr15;
-    let x13 = d2 * x5;
-    let x14 = d3 * x8;
-    let x15 = d1 * x5;
-    let x16 = d2 * x4;
-    let x17 = lam_.cos();
-    let x18 = lam_.sin();
-    let x19 = q9.cos();
-    let x20 = q9.sin();
-    let x21 = l1 * x4 + l2 * x5;
-    let x22 = l2 * x4;
-    let x23 = l1 * x5;
-    let x24 = x22 - x23;
-    let x25 = rr - x22 + x23;
-    let x26 = x4 * x17 + x5 * x18;
-    let x27 = x4 * x18 - x5 * x17;
+    let x12 = d2 * x5;
+    let x13 = d3 * x8;
+    let x14 = d1 * x5;
+    let x15 = d2 * x4;
+    let x16 = lam_.cos();
+    let x17 = lam_.sin();
+    let x18 = q9.cos();
+    let x19 = q9.sin();
+    let x20 = l1 * x4 + l2 * x5;
+    let x21 = l2 * x4;
+    let x22 = l1 * x5;
+    let x23 = x21 - x22;
+    let x24 = rr - x21 + x22;
+    let x25 = x4 * x16 + x5 * x17;
+    let x26 = x4 * x17 - x5 * x16;
     let pr38 = l3 * x6;
-    let x28 = x4 * pr38;
-    let x29 = l4 * x5;
-    let x30 = l3 * x8;
-    let x31 = l4 * x4;
-    let x32 = x5 * pr38;
-    let x33 = d2 + l4;
-    let x34 = d3 + l3;
-    let x35 = x4 * x33;
+    let x27 = x4 * pr38;
+    let x28 = l4 * x5;
+    let x29 = l3 * x8;
+    let x30 = l4 * x4;
+    let x31 = x5 * pr38;
+    let x32 = d2 + l4;
+    let x33 = d3 + l3;
+    let x34 = x4 * x32;
     let pr2 = u5 * x5;
-    let x36 = d2 * pr2;
+    let x35 = d2 * pr2;
     let pr25 = d3 * x6;
-    let x37 = d1 + pr25;
-    let x38 = x5 * x37;
-    let x39 = x16 - x38;
-    let x40 = x4 * x37;
-    let x41 = x13 + x40;
-    let x42 = l5 * x27;
+    let x36 = d1 + pr25;
+    let x37 = x5 * x36;
+    let x38 = x15 - x37;
+    let x39 = x4 * x36;
+    let x40 = x12 + x39;
+    let x41 = l5 * x26;
+    let x42 = l5 * x16;
     let x43 = l5 * x17;
-    let x44 = l5 * x18;
-    let pr4 = l6 * x19;
-    let x45 = d4 * x17 + x44 + x17 * pr4;
-    let x46 = d4 * x18 - x43 + x18 * pr4;
+    let pr4 = l6 * x18;
+    let x44 = d4 * x16 + x43 + x16 * pr4;
+    let x45 = d4 * x17 - x42 + x17 * pr4;
     let pr9 = u3 * x3;
-    let x47 = pr9;
     let pr3 = u3 * x2;
-    let x48 = x4 * pr3;
+    let x46 = x4 * pr3;
     let pr14 = u4 * x5;
-    let x49 = pr14;
     let pr6 = u4 * x4;
-    let x50 = x5 * pr3 - pr6;
-    let x51 = x48 + x49;
-    let x52 = u5 + x47;
-    let x53 = x5 * x50 + x4 * x51;
-    let x54 = u5 * x51;
-    let x55 = u5 * x50;
-    let x56 = ic31 * x51 - ic11 * x50;
-    let x57 = ic33 * x51 - ic31 * x50;
-    let x58 = x52 * x57;
-    let pr40 = ic22 * x52;
-    let x59 = x51 * pr40;
-    let x60 = x51 * x56;
-    let x61 = x50 * x57;
-    let x62 = u5 + u6 + x47;
-    let pr41 = id22 * x62;
-    let x63 = x51 * pr41;
-    let x64 = u3 * x11;
-    let x65 = x7 * pr6;
-    let x66 = u5 * x6;
-    let x67 = u3 * x9 + x6 * pr6 + u5 * x7;
-    let x68 = x64 - x65 + x66;
-    let x69 = u7 + x48 + x49;
-    let x70 = x5 * x69;
-    let x71 = x8 * x67;
-    let x72 = x10 * x68;
+    let x47 = x5 * pr3 - pr6;
+    let x48 = x46 + pr14;
+    let x49 = u5 + pr9;
+    let x50 = x5 * x47 + x4 * x48;
+    let x51 = u5 * x48;
+    let x52 = u5 * x47;
+    let x53 = ic31 * x48 - ic11 * x47;
+    let x54 = ic33 * x48 - ic31 * x47;
+    let x55 = x49 * x54;
+    let pr40 = ic22 * x49;
+    let x56 = x48 * pr40;
+    let x57 = x48 * x53;
+    let x58 = x47 * x54;
+    let x59 = u5 + u6 + pr9;
+    let pr41 = id22 * x59;
+    let x60 = x48 * pr41;
+    let x61 = u3 * x11;
+    let x62 = x7 * pr6;
+    let x63 = u5 * x6;
+    let x64 = u3 * x9 + x6 * pr6 + u5 * x7;
+    let x65 = x61 - x62 + x63;
+    let x66 = u7 + x46 + pr14;
+    let x67 = x5 * x66;
+    let x68 = x8 * x64;
+    let x69 = x10 * x65;
     let pr16 = x3 * x4;
-    let x73 = x69 * pr16;
-    let x74 = x7 * x67;
-    let x75 = x6 * x68;
-    let x76 = x4 * x69;
-    let x77 = x6 * x67;
-    let x78 = x77 - x7 * x68;
-    let x79 = u7 * x67;
-    let x80 = ie11 * x67 + ie31 * x69;
-    let x81 = ie31 * x67 + ie33 * x69;
-    let x82 = x68 * x81;
-    let pr42 = ie22 * x68;
-    let x83 = x69 * pr42;
-    let x84 = x69 * x80;
-    let x85 = x67 * x81;
-    let x86 = x67 * pr42;
-    let x87 = x68 * x80;
-    let x88 = u8 + x64 - x65 + x66;
-    let x89 = x10 * x88;
-    let x90 = x6 * x88;
-    let x91 = x77 - x7 * x88;
-    let pr43 = if22 * x88;
-    let x92 = x69 * pr43;
-    let x93 = x67 * pr43;
-    let x94 = u9 + x27 * pr3 + u4 * x26;
-    let x95 = rr + x15 - x16;
-    let x96 = x3 * x95;
-    let x97 = x14 + x96;
-    let pr12 = x19 * x26;
-    let x98 = x2 * x20 + x3 * pr12;
-    let pr60 = d4 * x26;
-    let x99 = pr60;
-    let x100 = l6 * x98;
-    let pr19 = x6 * x34;
-    let x101 = d1 + pr19;
-    let x102 = x5 * x101;
-    let x103 = d4 + pr4;
-    let x104 = x44 + x17 * x103;
-    let x105 = x43 - x18 * x103;
-    let x106 = x5 * x33 + x4 * x101;
-    let x107 = l5 * x26 - x27 * pr4 - d4 * x27;
-    let x108 = rr - x35 + x102;
-    let x109 = rr - x16 + x38;
-    let x110 = rr - x42 - x99 - x26 * pr4;
-    let x111 = x5 * x104 + x4 * x105;
-    let pr45 = x2 * x19;
-    let pr8 = x20 * x26;
-    let x112 = pr45 - x3 * pr8;
-    let x113 = x3 * x20 - x2 * pr12;
-    let x114 = x3 * x19 + x2 * pr8;
+    let x70 = x66 * pr16;
+    let x71 = x7 * x64;
+    let x72 = x6 * x65;
+    let x73 = x4 * x66;
+    let x74 = x6 * x64;
+    let x75 = x74 - x7 * x65;
+    let x76 = u7 * x64;
+    let x77 = ie11 * x64 + ie31 * x66;
+    let x78 = ie31 * x64 + ie33 * x66;
+    let x79 = x65 * x78;
+    let pr42 = ie22 * x65;
+    let x80 = x66 * pr42;
+    let x81 = x66 * x77;
+    let x82 = x64 * x78;
+    let x83 = x64 * pr42;
+    let x84 = x65 * x77;
+    let x85 = u8 + x61 - x62 + x63;
+    let x86 = x10 * x85;
+    let x87 = x6 * x85;
+    let x88 = x74 - x7 * x85;
+    let pr43 = if22 * x85;
+    let x89 = x66 * pr43;
+    let x90 = x64 * pr43;
+    let x91 = u9 + x26 * pr3 + u4 * x25;
+    let x92 = rr + x14 - x15;
+    let x93 = x3 * x92;
+    let x94 = x13 + x93;
+    let pr12 = x18 * x25;
+    let x95 = x2 * x19 + x3 * pr12;
+    let pr60 = d4 * x25;
+    let x96 = l6 * x95;
+    let pr19 = x6 * x33;
+    let x97 = d1 + pr19;
+    let x98 = x5 * x97;
+    let x99 = d4 + pr4;
+    let x100 = x43 + x16 * x99;
+    let x101 = x42 - x17 * x99;
+    let x102 = x5 * x32 + x4 * x97;
+    let x103 = l5 * x25 - x26 * pr4 - d4 * x26;
+    let x104 = rr - x34 + x98;
+    let x105 = rr - x15 + x37;
+    let x106 = rr - x41 - pr60 - x25 * pr4;
+    let x107 = x5 * x100 + x4 * x101;
+    let pr45 = x2 * x18;
+    let pr8 = x19 * x25;
+    let x108 = pr45 - x3 * pr8;
+    let x109 = x3 * x19 - x2 * pr12;
+    let x110 = x3 * x18 + x2 * pr8;
     let pr17 = u5 * x3;
     let pr1 = u4 * x2;
-    let x115 = u3
-        * (u3 * x21 + 2.0 * (x21 * pr17) - x24 * pr1 + x2 * (u4 * rr + u4 * x25))
-        + u5.powi(2i32) * x21;
-    let x116 = u7 * x5;
-    let x117 = u4 + x116;
+    let x111 = u3
+        * (u3 * x20 + 2.0 * (x20 * pr17) - x23 * pr1 + x2 * (u4 * rr + u4 * x24))
+        + u5.powi(2) * x20;
+    let x112 = u7 * x5;
+    let x113 = u4 + x112;
     let pr0 = u5 * x4;
-    let x118 = x6 * pr0 - x7 * x117;
-    let x119 = x3 * x118;
-    let x120 = u7 + x49;
-    let x121 = x120 * pr27;
-    let x122 = x119 + x121;
-    let x123 = rr - x16 - x31 + x32 + x38;
-    let x124 = x33 * pr2;
-    let x125 = x101 * pr0;
-    let pr10 = x7 * x34;
-    let x126 = u5 * x33 - 2.0 * (u7 * pr10);
-    let x127 = x95 * pr1;
-    let x128 = (d1 * x4 + x13) * pr17;
-    let x129 = u5.powi(2i32) * x101 + u7.powi(2i32) * pr19;
+    let x114 = x6 * pr0 - x7 * x113;
+    let x115 = x3 * x114;
+    let x116 = u7 + pr14;
+    let x117 = x116 * pr27;
+    let x118 = x115 + x117;
+    let x119 = rr - x15 - x30 + x31 + x37;
+    let x120 = x32 * pr2;
+    let x121 = x97 * pr0;
+    let pr10 = x7 * x33;
+    let x122 = u5 * x32 - 2.0 * (u7 * pr10);
+    let x123 = x92 * pr1;
+    let x124 = (d1 * x4 + x12) * pr17;
+    let x125 = u5.powi(2) * x97 + u7.powi(2) * pr19;
     let pr20 = u4 * x3;
     let pr36 = u7 * x10;
-    let x130 = u3
-        * (l3 * x122 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x13 + x28 + x29 + x40)
-            + x123 * pr1 - pr10 * pr20 + x3 * (x124 + x125) + x127 + x128 + d3 * x122
-            + x34 * pr36) + x4 * x129 + x126 * pr2;
-    let x131 = x37 * pr0;
+    let x126 = u3
+        * (l3 * x118 - l4 * (x4 * pr1 - x3 * pr2) + u3 * (x12 + x27 + x28 + x39)
+            + x119 * pr1 - pr10 * pr20 + x3 * (x120 + x121) + x123 + x124 + d3 * x118
+            + x33 * pr36) + x4 * x125 + x122 * pr2;
+    let x127 = x36 * pr0;
     let pr7 = d3 * x7;
-    let x132 = u5 * d2 - 2.0 * (u7 * pr7);
-    let x133 = u7.powi(2i32) * pr25 + u5.powi(2i32) * x37;
-    let x134 = x4 * x133 + x132 * pr2
+    let x128 = u5 * d2 - 2.0 * (u7 * pr7);
+    let x129 = u7.powi(2) * pr25 + u5.powi(2) * x36;
+    let x130 = x4 * x129 + x128 * pr2
         - u3
-            * (pr7 * pr20 - x127 - x128 - u3 * x41 - x109 * pr1 - x3 * (x36 + x131)
-                - d3 * (x119 + x121 + pr36));
-    let x135 = u9 * pr8;
-    let pr13 = x19 * x27;
-    let x136 = u5 * pr13 - x135;
-    let x137 = x45 * pr2;
-    let x138 = x46 * pr0;
-    let pr11 = l6 * x20;
+            * (pr7 * pr20 - x123 - x124 - u3 * x40 - x105 * pr1 - x3 * (x35 + x127)
+                - d3 * (x115 + x117 + pr36));
+    let x131 = u9 * pr8;
+    let pr13 = x18 * x26;
+    let x132 = u5 * pr13 - x131;
+    let x133 = x44 * pr2;
+    let x134 = x45 * pr0;
+    let pr11 = l6 * x19;
     let pr58 = u9 * pr11;
-    let x139 = 2.0 * (x17 * pr58) - u5 * x46;
-    let x140 = 2.0 * (x18 * pr58) + u5 * x45;
+    let x135 = 2.0 * (x16 * pr58) - u5 * x45;
+    let x136 = 2.0 * (x17 * pr58) + u5 * x44;
     let pr24 = rr * pr1;
     let pr57 = u9 * l6;
-    let pr59 = u9.powi(2i32) * pr4;
-    let x141 = u3
-        * (pr24 + pr11 * pr20 - d4 * (x26 * pr1 + x27 * pr17)
-            - l5 * (x27 * pr1 - x26 * pr17) - l6 * (u9 * pr45 + x3 * x136 - u4 * x113)
-            + u3 * x107 + x110 * pr1 + x3 * (x137 - x138) - x112 * pr57) + x139 * pr0
-        + x140 * pr2 - x27 * pr59;
-    let x142 = u3 * (x12 - x3 * x24) - 2.0 * (u5 * x24);
-    let x143 = 2.0 * (u4 * u5 * x21) - x142 * pr3;
-    let x144 = u4.powi(2i32) * x25 + x142 * pr9 - u5.powi(2i32) * x24;
-    let pr53 = x3 * x144;
-    let x145 = x2 * x143 - pr53;
-    let x146 = u3.powi(2i32) + u4.powi(2i32);
-    let x147 = u7 * d3 + u7 * x34;
-    let x148 = u5 * x39;
+    let pr59 = u9.powi(2) * pr4;
+    let x137 = u3
+        * (pr24 + pr11 * pr20 - d4 * (x25 * pr1 + x26 * pr17)
+            - l5 * (x26 * pr1 - x25 * pr17) - l6 * (u9 * pr45 + x3 * x132 - u4 * x109)
+            + u3 * x103 + x106 * pr1 + x3 * (x133 - x134) - x108 * pr57) + x135 * pr0
+        + x136 * pr2 - x26 * pr59;
+    let x138 = u3 * (pr15 - x3 * x23) - 2.0 * (u5 * x23);
+    let x139 = 2.0 * (u4 * u5 * x20) - x138 * pr3;
+    let x140 = u4.powi(2) * x24 + x138 * pr9 - u5.powi(2) * x23;
+    let pr53 = x3 * x140;
+    let x141 = x2 * x139 - pr53;
+    let x142 = u3.powi(2) + u4.powi(2);
+    let x143 = u7 * d3 + u7 * x33;
+    let x144 = u5 * x38;
     let pr23 = u7 * x4;
-    let x149 = l3 * x7 * pr23 - u5 * (x31 - x32) + u3 * (x14 + x30 - l4 * pr16 + x96)
-        - x33 * pr0 + x101 * pr2 + x4 * x7 * x147 - x148;
-    let x150 = u5 * x41;
-    let x151 = x149 * pr3 + u7.powi(2i32) * pr10
+    let x145 = l3 * x7 * pr23 - u5 * (x30 - x31) + u3 * (x13 + x29 - l4 * pr16 + x93)
+        - x32 * pr0 + x97 * pr2 + x4 * x7 * x143 - x144;
+    let x146 = u5 * x40;
+    let x147 = x145 * pr3 + u7.powi(2) * pr10
         + u4
-            * (u7 * l3 * pr18 + u4 * pr10 - x124 - x125 - u5 * (x28 + x29) - x150
-                + x147 * pr18);
-    let x152 = u4 * (u4 * x123 + 2.0 * (u7 * pr19)) + x5 * x129 + x149 * pr9
-        - x126 * pr0;
-    let pr54 = x3 * x152;
-    let x153 = pr54 + x2 * x151;
-    let x154 = d2 * pr0 - 2.0 * (pr7 * pr23) + x148 - u3 * x97 - x37 * pr2;
-    let x155 = u7.powi(2i32) * pr7 - u4 * (x36 + x131 + x150 - (u4 + 2.0 * x116) * pr7)
-        - x154 * pr3;
-    let x156 = u4 * (2.0 * (u7 * pr25) + u4 * x109) + x5 * x133 - x154 * pr9
-        - x132 * pr0;
-    let pr55 = x3 * x156;
-    let x157 = pr55 + x2 * x155;
-    let x158 = u5 * pr12;
-    let pr5 = x20 * x27;
-    let x159 = u9 * pr5;
-    let pr21 = u5 * x26;
-    let pr22 = u5 * x27;
-    let pr52 = x3 * x27;
-    let x160 = d4 * pr21 + l6 * (x158 + x159) + l5 * pr22
-        - u3 * (x12 - l5 * pr52 - x100 - x3 * pr60) + x45 * pr0 + x46 * pr2 + pr5 * pr57;
-    let x161 = u4 * (2.0 * (u9 * pr4) - u4 * x110) + x160 * pr9 - x139 * pr2 + x140 * pr0
-        + x26 * pr59;
-    let x162 = u9.powi(2i32) * pr11 + x160 * pr3
+            * (u7 * l3 * pr18 + u4 * pr10 - x120 - x121 - u5 * (x27 + x28) - x146
+                + x143 * pr18);
+    let x148 = u4 * (u4 * x119 + 2.0 * (u7 * pr19)) + x5 * x125 + x145 * pr9
+        - x122 * pr0;
+    let pr54 = x3 * x148;
+    let x149 = pr54 + x2 * x147;
+    let x150 = d2 * pr0 - 2.0 * (pr7 * pr23) + x144 - u3 * x94 - x36 * pr2;
+    let x151 = u7.powi(2) * pr7 - u4 * (x35 + x127 + x146 - (u4 + 2.0 * x112) * pr7)
+        - x150 * pr3;
+    let x152 = u4 * (2.0 * (u7 * pr25) + u4 * x105) + x5 * x129 - x150 * pr9
+        - x128 * pr0;
+    let pr55 = x3 * x152;
+    let x153 = pr55 + x2 * x151;
+    let x154 = u5 * pr12;
+    let pr5 = x19 * x26;
+    let x155 = u9 * pr5;
+    let pr21 = u5 * x25;
+    let pr22 = u5 * x26;
+    let pr52 = x3 * x26;
+    let x156 = d4 * pr21 + l6 * (x154 + x155) + l5 * pr22
+        - u3 * (pr15 - l5 * pr52 - x96 - x3 * pr60) + x44 * pr0 + x45 * pr2 + pr5 * pr57;
+    let x157 = u4 * (2.0 * (u9 * pr4) - u4 * x106) + x156 * pr9 - x135 * pr2 + x136 * pr0
+        + x25 * pr59;
+    let x158 = u9.powi(2) * pr11 + x156 * pr3
         + u4
-            * (x137 - x138 - d4 * pr22 + l5 * pr21 - l6 * x136 + l6 * (x135 + u4 * x20));
-    let pr56 = x3 * x161;
-    let pr49 = x2 * x162;
-    let x163 = pr56 + pr49;
-    let x164 = x3 * x53;
-    let x165 = u4 + x5 * x51 - x4 * x50;
-    let x166 = u5 * x2;
-    let x167 = x2 * x52 - x164 + x166;
-    let x168 = x3 * x5 * x165;
-    let x169 = 2.0 * u5 + x47;
-    let x170 = x54 - u3 * (x4 * x167 - x168) - x169 * pr14;
-    let x171 = x165 * pr16;
-    let x172 = x55 - u3 * (x171 + x5 * x167) + x169 * pr6;
-    let x173 = ic11 * x170;
-    let x174 = ic31 * x172;
-    let x175 = u4 * x53 - x165 * pr3;
-    let x176 = x2 * x62 - x164 + x166;
-    let x177 = 2.0 * u5 + u6 + x47;
-    let x178 = id11 * (x54 - x177 * pr14 + u3 * (x168 - x4 * x176) + x51 * x62);
-    let x179 = x120 * pr28;
-    let x180 = x2 * x118;
-    let x181 = x4 * x78;
-    let x182 = x70 + x181;
-    let x183 = u5 * (2.0 * u7 + x48);
+            * (x133 - x134 - d4 * pr22 + l5 * pr21 - l6 * x132 + l6 * (x131 + u4 * x19));
+    let pr56 = x3 * x157;
+    let pr49 = x2 * x158;
+    let x159 = pr56 + pr49;
+    let x160 = x3 * x50;
+    let x161 = u4 + x5 * x48 - x4 * x47;
+    let x162 = u5 * x2;
+    let x163 = x2 * x49 - x160 + x162;
+    let x164 = x3 * x5 * x161;
+    let x165 = 2.0 * u5 + pr9;
+    let x166 = x51 - u3 * (x4 * x163 - x164) - x165 * pr14;
+    let x167 = x161 * pr16;
+    let x168 = x52 - u3 * (x167 + x5 * x163) + x165 * pr6;
+    let x169 = ic11 * x166;
+    let x170 = ic31 * x168;
+    let x171 = u4 * x50 - x161 * pr3;
+    let x172 = x2 * x59 - x160 + x162;
+    let x173 = 2.0 * u5 + u6 + pr9;
+    let x174 = id11 * (x51 - x173 * pr14 + u3 * (x164 - x4 * x172) + x48 * x59);
+    let x175 = x116 * pr28;
+    let x176 = x2 * x114;
+    let x177 = x4 * x75;
+    let x178 = x67 + x177;
+    let x179 = u5 * (2.0 * u7 + x46);
     let pr30 = u3 * x4;
-    let x184 = x183 - (x71 + x72 - x73) * pr30 - (x74 + x75) * pr14;
-    let x185 = pr23;
-    let x186 = x76 - x5 * x78 + x185;
+    let x180 = x179 - (x68 + x69 - x70) * pr30 - (x71 + x72) * pr14;
+    let x181 = x73 - x5 * x75 + pr23;
     let pr33 = u4 * x7;
-    let x187 = u7 * x68 - x6 * x184 - u3 * (x179 - x180 + x8 * x182) + x186 * pr33;
-    let x188 = u5 * x78 + u3 * ((u4 + x70 + x181) * pr16 + x5 * (x71 + x72 - x73 + x166))
-        - (u5 + x74 + x75) * pr6;
-    let x189 = ie31 * x188;
-    let x190 = ie11 * x187;
-    let x191 = x2 * (x6 * x117 + x7 * pr0);
-    let x192 = x120 * pr50;
+    let x182 = u7 * x65 - x6 * x180 - u3 * (x175 - x176 + x8 * x178) + x181 * pr33;
+    let x183 = u5 * x75 + u3 * ((u4 + x67 + x177) * pr16 + x5 * (x68 + x69 - x70 + x162))
+        - (u5 + x71 + x72) * pr6;
+    let x184 = ie31 * x183;
+    let x185 = ie11 * x182;
+    let x186 = x2 * (x6 * x113 + x7 * pr0);
+    let x187 = x116 * pr50;
     let pr32 = u4 * x6;
-    let x193 = ie22 * (x79 + u3 * (x191 - x192 + x10 * x182) - x186 * pr32 - x7 * x184);
-    let x194 = ie33 * x188;
-    let x195 = ie31 * x187;
-    let x196 = x4 * x91;
-    let x197 = x70 + x196;
-    let x198 = x183 - (x71 - x73 + x89) * pr30 - (x74 + x90) * pr14;
-    let x199 = x76 + x185 - x5 * x91;
-    let x200 = if11
-        * (u7 * x88 - x6 * x198 - u3 * (x179 - x180 + x8 * x197) + x199 * pr33
-            - x69 * x88);
-    let x201 = x79 + u3 * (x191 - x192 + x10 * x197) - x199 * pr32 - x7 * x198;
-    let x202 = if11
-        * (u5 * x91 + u3 * ((u4 + x70 + x196) * pr16 + x5 * (x71 - x73 + x89 + x166))
-            - (u5 + x74 + x90) * pr6 + x67 * x88);
-    let pr34 = u5 * x19;
-    let x203 = pr34 + u3 * x114 - u4 * pr5;
-    let pr35 = u5 * x20;
-    let x204 = pr35 + u3 * x113 + u4 * pr13;
-    let x205 = x94 * pr52 - x112 * x203 - x98 * x204;
-    let x206 = x26 * x94 + x204 * pr13 - x203 * pr5;
-    let x207 = x27 * x94 + x203 * pr8 - x204 * pr12;
-    let x208 = x19 * x203 + x20 * x204;
-    let x209 = x20 * x203 - x19 * x204;
-    let x210 = x18 * x94 + x17 * x209;
-    let x211 = x17 * x94 - x18 * x209;
-    let x212 = u9 + x18 * x210 + x17 * x211;
+    let x188 = ie22 * (x76 + u3 * (x186 - x187 + x10 * x178) - x181 * pr32 - x7 * x180);
+    let x189 = ie33 * x183;
+    let x190 = ie31 * x182;
+    let x191 = x4 * x88;
+    let x192 = x67 + x191;
+    let x193 = x179 - (x68 - x70 + x86) * pr30 - (x71 + x87) * pr14;
+    let x194 = x73 + pr23 - x5 * x88;
+    let x195 = if11
+        * (u7 * x85 - x6 * x193 - u3 * (x175 - x176 + x8 * x192) + x194 * pr33
+            - x66 * x85);
+    let x196 = x76 + u3 * (x186 - x187 + x10 * x192) - x194 * pr32 - x7 * x193;
+    let x197 = if11
+        * (u5 * x88 + u3 * ((u4 + x67 + x191) * pr16 + x5 * (x68 - x70 + x86 + x162))
+            - (u5 + x71 + x87) * pr6 + x64 * x85);
+    let pr34 = u5 * x18;
+    let x198 = pr34 + u3 * x110 - u4 * pr5;
+    let pr35 = u5 * x19;
+    let x199 = pr35 + u3 * x109 + u4 * pr13;
+    let x200 = x91 * pr52 - x108 * x198 - x95 * x199;
+    let x201 = x25 * x91 + x199 * pr13 - x198 * pr5;
+    let x202 = x26 * x91 + x198 * pr8 - x199 * pr12;
+    let x203 = x18 * x198 + x19 * x199;
+    let x204 = x19 * x198 - x18 * x199;
+    let x205 = x17 * x91 + x16 * x204;
+    let x206 = x16 * x91 - x17 * x204;
+    let x207 = u9 + x17 * x205 + x16 * x206;
     let pr51 = x3 * u9;
-    let x213 = u4 * (x158 + x159 + x20 * x207 + x208 * pr12) + u9 * x203 - x212 * pr34
-        - u3 * (x19 * pr51 - x2 * x136 + u4 * x98 + x205 * pr13 + x98 * x206);
-    let x214 = u3 * (x3 * (u4 * x27 + x27 * x206) + x2 * pr21 - x26 * x205)
-        - u4 * (pr22 + x27 * x208) - u5 * (x17 * x210 - x18 * x211);
-    let x215 = ig31 * x94 - ig33 * x204;
-    let x216 = ig31 * x213;
-    let x217 = ig11 * x214;
-    let x218 = x203 * x215;
-    let pr61 = ig22 * x203;
-    let x219 = x204 * pr61;
-    let x220 = x216 - x217 + x218 + x219;
-    let x221 = ig11 * x94 - ig31 * x204;
-    let x222 = ig22
-        * (u4 * (u5 * pr8 - u9 * pr13 + x208 * pr8 - x19 * x207) + u9 * x204
-            - x212 * pr35
+    let x208 = u4 * (x154 + x155 + x19 * x202 + x203 * pr12) + u9 * x198 - x207 * pr34
+        - u3 * (x18 * pr51 - x2 * x132 + u4 * x95 + x200 * pr13 + x95 * x201);
+    let x209 = u3 * (x3 * (u4 * x26 + x26 * x201) + x2 * pr21 - x25 * x200)
+        - u4 * (pr22 + x26 * x203) - u5 * (x16 * x205 - x17 * x206);
+    let x210 = ig31 * x91 - ig33 * x199;
+    let x211 = ig31 * x208;
+    let x212 = ig11 * x209;
+    let x213 = x198 * x210;
+    let pr61 = ig22 * x198;
+    let x214 = x199 * pr61;
+    let x215 = x211 - x212 + x213 + x214;
+    let x216 = ig11 * x91 - ig31 * x199;
+    let x217 = ig22
+        * (u4 * (u5 * pr8 - u9 * pr13 + x203 * pr8 - x18 * x202) + u9 * x199
+            - x207 * pr35
             - u3
-                * (x20 * pr51 - u4 * x112 - x2 * (u5 * pr5 + u9 * pr12) - x112 * x206
-                    + x205 * pr5)) - x94 * x215 - x204 * x221;
-    let x223 = ig33 * x213 - ig31 * x214 + x94 * pr61 - x203 * x221;
-    let x224 = x52 * x56 + x50 * pr40 + x50 * pr41 - x86 + x87 - x93 - ic31 * x170
-        - ic33 * x172 - id11 * (x55 - u3 * (x171 + x5 * x176) + x177 * pr6 + x50 * x62)
-        + x194 + x195 + x202;
-    let x225 = id22 * x175;
-    let x226 = x82 - x83 - x92 - x189 - x190 - x200;
-    let pr26 = if22 * x201;
-    let x227 = x84 - x85 + x193 + pr26;
+                * (x19 * pr51 - u4 * x108 - x2 * (u5 * pr5 + u9 * pr12) - x108 * x201
+                    + x200 * pr5)) - x91 * x210 - x199 * x216;
+    let x218 = ig33 * x208 - ig31 * x209 + x91 * pr61 - x198 * x216;
+    let x219 = x49 * x53 + x47 * pr40 + x47 * pr41 - x83 + x84 - x90 - ic31 * x166
+        - ic33 * x168 - id11 * (x52 - u3 * (x167 + x5 * x172) + x173 * pr6 + x47 * x59)
+        + x189 + x190 + x197;
+    let x220 = id22 * x171;
+    let x221 = x79 - x80 - x89 - x184 - x185 - x195;
+    let pr26 = if22 * x196;
+    let x222 = x81 - x82 + x188 + pr26;
     let pr31 = u3 * pr24;
-    let pr29 = x146 * pr15;
-    f[0usize] = md * (2.0 * (x0 * pr31) - x1 * pr29) - me * (x1 * x153 - x0 * x130)
-        - mf * (x1 * x157 - x0 * x134) + mc * (x0 * x115 + x1 * x145)
-        + mg * (x0 * x141 + x1 * x163);
-    f[1usize] = -(mc * (x0 * x145 - x1 * x115) - md * (2.0 * (x1 * pr31) + x0 * pr29)
-        + mg * (x0 * x163 - x1 * x141) - me * (x1 * x130 + x0 * x153)
-        - mf * (x1 * x134 + x0 * x157));
-    let pr46 = x2 * x21;
-    let pr48 = x2 * x106;
-    let pr47 = x2 * x41;
-    f[2usize] = -(x2
-        * (x27 * x220 + 2.0 * (u4 * rr.powi(2i32) * md * pr9)
-            - x5 * (x58 - x59 - x63 + x173 + x174 + x178) - x4 * x224)
-        + x3 * (x60 + x61 - ic22 * x175 - x225)
-        + mc * (x3 * x25 * x115 + x143 * pr46 - x21 * pr53)
-        + me * ((x14 + x30 + x3 * (rr + x15 - x35)) * x130 - x106 * pr54 - x151 * pr48)
-        + mf * (x97 * x134 - x41 * pr55 - x155 * pr47)
-        + mg * ((x3 * (rr - x42 - x99) - x100) * x141 + x107 * pr56 + x107 * pr49)
-        + x9 * (x82 - x83 - x189 - x190) + x11 * (x84 - x85 + x193) + x11 * pr26
-        + x114 * x222 - x9 * (x92 + x200) - x113 * x223);
-    let pr39 = mc * x25;
+    let pr29 = x142 * pr15;
+    f[0] = md * (2.0 * (x0 * pr31) - x1 * pr29) - me * (x1 * x149 - x0 * x126)
+        - mf * (x1 * x153 - x0 * x130) + mc * (x0 * x111 + x1 * x141)
+        + mg * (x0 * x137 + x1 * x159);
+    f[1] = -(mc * (x0 * x141 - x1 * x111) - md * (2.0 * (x1 * pr31) + x0 * pr29)
+        + mg * (x0 * x159 - x1 * x137) - me * (x1 * x126 + x0 * x149)
+        - mf * (x1 * x130 + x0 * x153));
+    let pr46 = x2 * x20;
+    let pr48 = x2 * x102;
+    let pr47 = x2 * x40;
+    f[2] = -(x2
+        * (x26 * x215 + 2.0 * (u4 * rr.powi(2) * md * pr9)
+            - x5 * (x55 - x56 - x60 + x169 + x170 + x174) - x4 * x219)
+        + x3 * (x57 + x58 - ic22 * x171 - x220)
+        + mc * (x3 * x24 * x111 + x139 * pr46 - x20 * pr53)
+        + me * ((x13 + x29 + x3 * (rr + x14 - x34)) * x126 - x102 * pr54 - x147 * pr48)
+        + mf * (x94 * x130 - x40 * pr55 - x151 * pr47)
+        + mg * ((x3 * (rr - x41 - pr60) - x96) * x137 + x103 * pr56 + x103 * pr49)
+        + x9 * (x79 - x80 - x184 - x185) + x11 * (x81 - x82 + x188) + x11 * pr26
+        + x110 * x217 - x9 * (x89 + x195) - x109 * x218);
+    let pr39 = mc * x24;
     let pr37 = rr * md;
-    f[3usize] = t4
+    f[3] = t4
         + g
-            * (x3 * (pr39 + pr37) + me * (x3 * x108 + x2 * pr10)
-                + mf * (x2 * pr7 + x3 * x109) - mg * (x2 * pr11 - x3 * x110)) + x5 * x224
-        - x143 * pr39 - x2 * (u4.powi(2i32) * pr15 - pr29) * pr37
-        - me * (x152 * pr10 - x108 * x151) - mf * (x156 * pr7 - x109 * x155)
-        - mg * (x161 * pr11 + x110 * x162) - x26 * x220 + x222 * pr5 + x223 * pr13
-        - x4 * (x58 - x59 - x63 + x173 + x174 + x178 - x7 * x227 + x6 * x226);
-    f[4usize] = -(x60 + x61 - (ic22 + id22) * x175 - mc * (x24 * x115 + x21 * x144)
-        - me * ((x35 - x102) * x130 + x106 * x152) - mf * (x39 * x134 + x41 * x156)
-        - mg * ((x4 * x104 - x5 * x105) * x141 - x111 * x161) + x19 * x222 - x20 * x223
-        + x7 * x226 + x6 * x227
-        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x111));
-    f[5usize] = t6 + x225;
+            * (x3 * (pr39 + pr37) + me * (x3 * x104 + x2 * pr10)
+                + mf * (x2 * pr7 + x3 * x105) - mg * (x2 * pr11 - x3 * x106)) + x5 * x219
+        - x139 * pr39 - x2 * (u4.powi(2) * pr15 - pr29) * pr37
+        - me * (x148 * pr10 - x104 * x147) - mf * (x152 * pr7 - x105 * x151)
+        - mg * (x157 * pr11 + x106 * x158) - x25 * x215 + x217 * pr5 + x218 * pr13
+        - x4 * (x55 - x56 - x60 + x169 + x170 + x174 - x7 * x222 + x6 * x221);
+    f[4] = -(x57 + x58 - (ic22 + id22) * x171 - mc * (x23 * x111 + x20 * x140)
+        - me * ((x34 - x98) * x126 + x102 * x148) - mf * (x38 * x130 + x40 * x152)
+        - mg * ((x4 * x100 - x5 * x101) * x137 - x107 * x157) + x18 * x217 - x19 * x218
+        + x7 * x221 + x6 * x222
+        + g * (mc * pr46 + me * pr48 + mf * pr47 + x2 * mg * x107));
+    f[5] = t6 + x220;
     let pr44 = g * x11;
-    f[6usize] = t7 - x86 + x87 - x93 + x194 + x195 + x202
-        - mf * (d3 * (x7 * (x4 * x134 + x5 * x156) - x6 * x155) - d3 * pr44)
-        - me * (x7 * (x4 * x34 * x130 + x5 * x34 * x152) - x151 * pr19 - x34 * pr44);
-    f[7usize] = -pr26;
-    f[8usize] = t9 - q9 * k9 - u9 * c9 - x216 + x217 - x218 - x219
-        - mg * (l6 * (x161 * pr8 - x141 * pr5 - x19 * x162) + g * l6 * x114);
+    f[6] = t7 - x83 + x84 - x90 + x189 + x190 + x197
+        - mf * (d3 * (x7 * (x4 * x130 + x5 * x152) - x6 * x151) - d3 * pr44)
+        - me * (x7 * (x4 * x33 * x126 + x5 * x33 * x148) - x147 * pr19 - x33 * pr44);
+    f[7] = -pr26;
+    f[8] = t9 - q9 * k9 - u9 * c9 - x211 + x212 - x213 - x214
+        - mg * (l6 * (x157 * pr8 - x137 * pr5 - x18 * x158) + g * l6 * x110);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1703,7 +1582,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -1716,65 +1595,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 45usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 45];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = x0;
-    b[10usize] = x1;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = x2;
-    b[19usize] = x0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = x0;
-    b[28usize] = x1;
-    b[29usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[30usize] = 0.0;
-    b[31usize] = x16 + rf * x3 * ir0 - x20;
-    b[32usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[9] = x0;
+    // B[1][1]
+    b[10] = x1;
+    // B[1][4]
+    b[13] = rr;
+    // B[1][5]
+    b[14] = rr;
+    // B[2][0]
+    b[18] = x2;
+    // B[2][1]
+    b[19] = x0;
+    // B[3][0]
+    b[27] = x0;
+    // B[3][1]
+    b[28] = x1;
+    // B[3][2]
+    b[29] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[31] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[33usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[34usize] = rf * x11 * ir0;
-    b[35usize] = 0.0;
-    b[36usize] = x2;
-    b[37usize] = x0;
-    b[38usize] = x22;
-    b[39usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[40usize] = x4 * x22;
-    b[41usize] = 0.0;
-    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = x5 * pr0 * ir0;
-    b[44usize] = 0.0;
+    // B[3][6]
+    b[33] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[34] = rf * x11 * ir0;
+    // B[4][0]
+    b[36] = x2;
+    // B[4][1]
+    b[37] = x0;
+    // B[4][2]
+    b[38] = x22;
+    // B[4][3]
+    b[39] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[40] = x4 * x22;
+    // B[4][6]
+    b[42] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[43] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -1782,24 +1657,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1815,7 +1690,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -1823,86 +1698,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3)) + x35 * pr5
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + x38 * pr0
+                + u4.powi(2) * (rr - x15 + x5 * x20) - u5 * (d2 * pr0 - x20 * pr1))
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 2023 operations.
 #[inline(never)]
@@ -1911,66 +1784,66 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 81usize],
-    f: &mut [f64; 9usize],
-    b: &mut [f64; 45usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 81],
+    f: &mut [f64; 9],
+    b: &mut [f64; 45],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4 = p[26usize];
-    let l5 = p[27usize];
-    let l6 = p[28usize];
-    let lam_ = p[29usize];
-    let mg = p[30usize];
-    let ig11 = p[31usize];
-    let ig22 = p[32usize];
-    let ig33 = p[33usize];
-    let ig31 = p[34usize];
-    let k9 = p[35usize];
-    let c9 = p[36usize];
-    let t9 = r[3usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig22 = p[32];
+    let ig33 = p[33];
+    let ig31 = p[34];
+    let k9 = p[35];
+    let c9 = p[36];
+    let t9 = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1989,743 +1862,764 @@ pub fn state_terms(
     let x11 = pr7 - x8 * pr16;
     let pr74 = x4 * x7;
     let x12 = pr74 + x6 * pr15;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let pr13 = rr * x4;
-    let x14 = pr13;
-    let x15 = d1 * x5;
-    let x16 = d2 * x6;
-    let x17 = d3 * x9;
-    let x18 = d1 * x6;
-    let x19 = d2 * x5;
+    let x14 = d1 * x5;
+    let x15 = d2 * x6;
+    let x16 = d3 * x9;
+    let x17 = d1 * x6;
+    let x18 = d2 * x5;
     let pr6 = d3 * x8;
-    let x20 = pr6;
-    let x21 = d3 * x7;
-    let x22 = lam_.cos();
-    let x23 = lam_.sin();
-    let x24 = q9.cos();
-    let x25 = q9.sin();
-    let x26 = u1 * x0;
-    let x27 = u2 * x1;
-    let x28 = u2 * x0;
-    let x29 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = lam_.cos();
+    let x21 = lam_.sin();
+    let x22 = q9.cos();
+    let x23 = q9.sin();
+    let x24 = u1 * x0;
+    let x25 = u2 * x1;
+    let x26 = u2 * x0;
+    let x27 = u1 * x1;
     let pr0 = u5 * x5;
-    let x30 = d2 * pr0;
+    let x28 = d2 * pr0;
     let pr57 = u7 * x5;
-    let x31 = pr6 * pr57;
+    let x29 = pr6 * pr57;
     let pr36 = rf * x12;
-    let x32 = d1 + x21 + x8 * pr36 * ir0;
-    let x33 = x6 * x32;
-    let x34 = x20 - x7 * pr36 * ir0;
-    let x35 = l1 * x5 + l2 * x6;
-    let x36 = l2 * x5;
-    let x37 = l1 * x6;
-    let x38 = x36 - x37;
-    let x39 = rr - x36 + x37;
-    let x40 = x5 * x22 + x6 * x23;
-    let x41 = x5 * x23 - x6 * x22;
-    let x42 = x35.powi(2i32);
-    let pr61 = rr.powi(2i32) * md;
-    let x43 = pr61;
+    let x30 = d1 + x19 + x8 * pr36 * ir0;
+    let x31 = x6 * x30;
+    let x32 = pr6 - x7 * pr36 * ir0;
+    let x33 = l1 * x5 + l2 * x6;
+    let x34 = l2 * x5;
+    let x35 = l1 * x6;
+    let x36 = x34 - x35;
+    let x37 = rr - x34 + x35;
+    let x38 = x5 * x20 + x6 * x21;
+    let x39 = x5 * x21 - x6 * x20;
+    let x40 = x33.powi(2);
+    let pr61 = rr.powi(2) * md;
     let pr26 = x5 * x7;
-    let x44 = l3 * pr26;
-    let x45 = l4 * x6;
-    let x46 = l3 * x9;
-    let x47 = l4 * x5;
-    let x48 = l3 * x6 * x7;
-    let x49 = u5 * d2;
-    let x50 = d2 + l4;
-    let x51 = d3 + l3;
-    let x52 = x5 * x50;
+    let x41 = l3 * pr26;
+    let x42 = l4 * x6;
+    let x43 = l3 * x9;
+    let x44 = l4 * x5;
+    let x45 = l3 * x6 * x7;
+    let x46 = u5 * d2;
+    let x47 = d2 + l4;
+    let x48 = d3 + l3;
+    let x49 = x5 * x47;
     let pr1 = u5 * x6;
-    let x53 = d2 * pr1;
+    let x50 = d2 * pr1;
     let pr34 = u7 * d3;
-    let x54 = x7 * pr34;
-    let x55 = u7 * pr6;
-    let x56 = d1 + x21;
-    let x57 = x6 * x56;
-    let x58 = x19 - x57;
-    let x59 = x5 * x56;
-    let x60 = x16 + x59;
-    let x61 = x60.powi(2i32);
-    let x62 = l5 * x41;
-    let x63 = l5 * x22;
-    let x64 = l5 * x23;
-    let pr31 = l6 * x24;
-    let x65 = d4 * x22 + x64 + x22 * pr31;
-    let x66 = d4 * x23 - x63 + x23 * pr31;
+    let x51 = x7 * pr34;
+    let x52 = u7 * pr6;
+    let x53 = d1 + x19;
+    let x54 = x6 * x53;
+    let x55 = x18 - x54;
+    let x56 = x5 * x53;
+    let x57 = x15 + x56;
+    let x58 = x57.powi(2);
+    let x59 = l5 * x39;
+    let x60 = l5 * x20;
+    let x61 = l5 * x21;
+    let pr31 = l6 * x22;
+    let x62 = d4 * x20 + x61 + x20 * pr31;
+    let x63 = d4 * x21 - x60 + x21 * pr31;
     let pr14 = u3 * x4;
-    let x67 = pr14;
     let pr9 = u3 * x3;
-    let x68 = x5 * pr9;
+    let x64 = x5 * pr9;
     let pr20 = u4 * x6;
-    let x69 = pr20;
     let pr12 = u4 * x5;
-    let x70 = x6 * pr9 - pr12;
-    let x71 = x68 + x69;
-    let x72 = u5 + x67;
-    let x73 = x6 * x70 + x5 * x71;
-    let x74 = u5 * x71;
-    let x75 = u5 * x70;
-    let x76 = ic31 * x71 - ic11 * x70;
-    let x77 = ic33 * x71 - ic31 * x70;
-    let x78 = x72 * x77;
-    let pr66 = ic22 * x72;
-    let x79 = x71 * pr66;
-    let x80 = x71 * x76;
-    let x81 = x70 * x77;
-    let x82 = ic31 * x6;
-    let x83 = ic31 * x5;
-    let x84 = u5 + u6 + x67;
-    let pr67 = id22 * x84;
-    let x85 = x71 * pr67;
-    let x86 = id22 * x4;
+    let x65 = x6 * pr9 - pr12;
+    let x66 = x64 + pr20;
+    let x67 = u5 + pr14;
+    let x68 = x6 * x65 + x5 * x66;
+    let x69 = u5 * x66;
+    let x70 = u5 * x65;
+    let x71 = ic31 * x66 - ic11 * x65;
+    let x72 = ic33 * x66 - ic31 * x65;
+    let x73 = x67 * x72;
+    let pr66 = ic22 * x67;
+    let x74 = x66 * pr66;
+    let x75 = x66 * x71;
+    let x76 = x65 * x72;
+    let x77 = ic31 * x6;
+    let x78 = ic31 * x5;
+    let x79 = u5 + u6 + pr14;
+    let pr67 = id22 * x79;
+    let x80 = x66 * pr67;
+    let x81 = id22 * x4;
     let pr49 = u3 * x12;
-    let x87 = pr49;
-    let x88 = x8 * pr12;
-    let x89 = u5 * x7;
-    let x90 = u3 * x10 + x7 * pr12 + u5 * x8;
-    let x91 = x87 - x88 + x89;
-    let x92 = u7 + x68 + x69;
-    let x93 = x6 * x92;
-    let x94 = x9 * x90;
-    let x95 = x11 * x91;
+    let x82 = x8 * pr12;
+    let x83 = u5 * x7;
+    let x84 = u3 * x10 + x7 * pr12 + u5 * x8;
+    let x85 = pr49 - x82 + x83;
+    let x86 = u7 + x64 + pr20;
+    let x87 = x6 * x86;
+    let x88 = x9 * x84;
+    let x89 = x11 * x85;
     let pr25 = x4 * x5;
-    let x96 = x92 * pr25;
-    let x97 = x8 * x90;
-    let x98 = x7 * x91;
-    let x99 = x5 * x92;
-    let x100 = x7 * x90;
-    let x101 = x100 - x8 * x91;
-    let x102 = u7 * x90;
-    let x103 = ie11 * x90 + ie31 * x92;
-    let x104 = ie31 * x90 + ie33 * x92;
-    let x105 = x91 * x104;
-    let pr68 = ie22 * x91;
-    let x106 = x92 * pr68;
-    let x107 = x92 * x103;
-    let x108 = x90 * x104;
-    let x109 = x90 * pr68;
-    let x110 = x91 * x103;
-    let x111 = ie11 * x10;
+    let x90 = x86 * pr25;
+    let x91 = x8 * x84;
+    let x92 = x7 * x85;
+    let x93 = x5 * x86;
+    let x94 = x7 * x84;
+    let x95 = x94 - x8 * x85;
+    let x96 = u7 * x84;
+    let x97 = ie11 * x84 + ie31 * x86;
+    let x98 = ie31 * x84 + ie33 * x86;
+    let x99 = x85 * x98;
+    let pr68 = ie22 * x85;
+    let x100 = x86 * pr68;
+    let x101 = x86 * x97;
+    let x102 = x84 * x98;
+    let x103 = x84 * pr68;
+    let x104 = x85 * x97;
+    let x105 = ie11 * x10;
     let pr29 = x3 * x5;
-    let x112 = ie31 * pr29;
-    let x113 = x111 + x112;
-    let x114 = ie31 * x10;
-    let x115 = ie33 * pr29;
-    let x116 = ie11 * pr26;
-    let x117 = ie31 * x6;
-    let x118 = ie31 * pr26;
-    let x119 = u8 + x87 - x88 + x89;
-    let x120 = x11 * x119;
-    let x121 = x7 * x119;
-    let x122 = x100 - x8 * x119;
-    let pr69 = if22 * x119;
-    let x123 = x92 * pr69;
-    let x124 = x90 * pr69;
-    let x125 = if22 * x12;
+    let x106 = ie31 * pr29;
+    let x107 = x105 + x106;
+    let x108 = ie31 * x10;
+    let x109 = ie33 * pr29;
+    let x110 = ie11 * pr26;
+    let x111 = ie31 * x6;
+    let x112 = ie31 * pr26;
+    let x113 = u8 + pr49 - x82 + x83;
+    let x114 = x11 * x113;
+    let x115 = x7 * x113;
+    let x116 = x94 - x8 * x113;
+    let pr69 = if22 * x113;
+    let x117 = x86 * pr69;
+    let x118 = x84 * pr69;
+    let x119 = if22 * x12;
     let pr17 = x5 * x8;
-    let x126 = -(if22 * pr17);
-    let x127 = if22 * x7;
-    let x128 = u9 + x41 * pr9 + u4 * x40;
-    let pr71 = x3 * x41;
-    let x129 = ig11 * pr71;
-    let x130 = ig11 * x40;
-    let x131 = ig31 * x40;
-    let x132 = mc + md + me + mf + mg;
-    let pr4 = x8 * x51;
-    let x133 = x51 * pr7 - pr4 * pr16;
-    let x134 = x17 + x46 + x4 * (rr + x18 - x52);
-    let x135 = rr + x18 - x19;
-    let x136 = x4 * x135;
-    let x137 = x17 + x136;
-    let pr11 = x24 * x40;
-    let x138 = x3 * x25 + x4 * pr11;
-    let pr92 = d4 * x40;
-    let x139 = pr92;
-    let x140 = l6 * x138;
-    let x141 = x4 * (rr - x62 - x139) - x140;
-    let pr27 = x7 * x51;
-    let x142 = d1 + pr27;
-    let x143 = x6 * x142;
-    let x144 = x52 - x143;
-    let x145 = d4 + pr31;
-    let x146 = x64 + x22 * x145;
-    let x147 = x63 - x23 * x145;
-    let x148 = x5 * x146 - x6 * x147;
-    let x149 = x6 * x50 + x5 * x142;
-    let pr5 = x24 * x41;
-    let x150 = l5 * x40 - l6 * pr5 - d4 * x41;
-    let x151 = rr - x52 + x143;
-    let x152 = x3 * x151 - x4 * pr4;
-    let x153 = rr - x19 + x57;
-    let x154 = x4 * pr6 - x3 * x153;
-    let x155 = rr - x62 - x139 - l6 * pr11;
-    let pr10 = l6 * x25;
-    let x156 = x4 * pr10 + x3 * x155;
-    let pr38 = mc * x39;
+    let x120 = -(if22 * pr17);
+    let x121 = if22 * x7;
+    let x122 = u9 + x39 * pr9 + u4 * x38;
+    let pr71 = x3 * x39;
+    let x123 = ig11 * pr71;
+    let x124 = ig11 * x38;
+    let x125 = ig31 * x38;
+    let x126 = mc + md + me + mf + mg;
+    let pr4 = x8 * x48;
+    let x127 = x48 * pr7 - pr4 * pr16;
+    let x128 = x16 + x43 + x4 * (rr + x17 - x49);
+    let x129 = rr + x17 - x18;
+    let x130 = x4 * x129;
+    let x131 = x16 + x130;
+    let pr11 = x22 * x38;
+    let x132 = x3 * x23 + x4 * pr11;
+    let pr92 = d4 * x38;
+    let x133 = l6 * x132;
+    let x134 = x4 * (rr - x59 - pr92) - x133;
+    let pr27 = x7 * x48;
+    let x135 = d1 + pr27;
+    let x136 = x6 * x135;
+    let x137 = x49 - x136;
+    let x138 = d4 + pr31;
+    let x139 = x61 + x20 * x138;
+    let x140 = x60 - x21 * x138;
+    let x141 = x5 * x139 - x6 * x140;
+    let x142 = x6 * x47 + x5 * x135;
+    let pr5 = x22 * x39;
+    let x143 = l5 * x38 - l6 * pr5 - d4 * x39;
+    let x144 = rr - x49 + x136;
+    let x145 = x3 * x144 - x4 * pr4;
+    let x146 = rr - x18 + x54;
+    let x147 = x4 * pr6 - x3 * x146;
+    let x148 = rr - x59 - pr92 - l6 * pr11;
+    let pr10 = l6 * x23;
+    let x149 = x4 * pr10 + x3 * x148;
+    let pr38 = mc * x37;
     let pr60 = rr * md;
-    let x157 = pr38 + pr60;
-    let x158 = x6 * x146 + x5 * x147;
-    let pr40 = x3 * x24;
-    let pr8 = x25 * x40;
-    let x159 = pr40 - x4 * pr8;
-    let x160 = x149.powi(2i32);
-    let x161 = x3 * (x82 - ic33 * x5);
-    let x162 = x83 - ic11 * x6;
-    let x163 = x4 * x25 - x3 * pr11;
-    let x164 = ig31 * x163;
-    let x165 = x129 - x164;
-    let x166 = x4 * x24 + x3 * pr8;
-    let x167 = ig31 * pr71 - ig33 * x163;
-    let x168 = ie22 * x12 + x125;
-    let pr41 = x3 * x35;
+    let x150 = pr38 + pr60;
+    let x151 = x6 * x139 + x5 * x140;
+    let pr40 = x3 * x22;
+    let pr8 = x23 * x38;
+    let x152 = pr40 - x4 * pr8;
+    let x153 = x142.powi(2);
+    let x154 = x3 * (x77 - ic33 * x5);
+    let x155 = x78 - ic11 * x6;
+    let x156 = x4 * x23 - x3 * pr11;
+    let x157 = ig31 * x156;
+    let x158 = x123 - x157;
+    let x159 = x4 * x22 + x3 * pr8;
+    let x160 = ig31 * pr71 - ig33 * x156;
+    let x161 = ie22 * x12 + x119;
+    let pr41 = x3 * x33;
     let pr70 = x3 * x6;
-    let pr43 = x3 * x149;
-    let pr80 = x4 * x149;
-    let pr42 = x3 * x60;
-    let pr79 = x4 * x60;
-    let pr72 = x3 * x150;
-    let pr30 = x4 * x150;
-    let pr2 = x25 * x41;
-    let x169 = pr38 * pr41
-        + x5 * (x3 * x162 + if11 * (pr70 + x7 * x10) + x7 * x113 - x8 * x168)
-        + x6 * (x114 + x115 - x161) + me * (x151 * pr43 - pr4 * pr80)
-        + mf * (x153 * pr42 - pr6 * pr79) + mg * (x155 * pr72 + pr10 * pr30) + x40 * x165
-        - ig22 * x166 * pr2 - x167 * pr5;
-    let x170 = ic22 + id22;
-    let pr77 = x4 * x38;
-    let pr94 = ig22 * x24;
-    let x171 = x4 * x170 + x7 * x168 + x8 * (x111 + x112 + if11 * x10)
-        + mc * (x4 * x35.powi(2i32) - x39 * pr77)
-        + me * (x4 * x149.powi(2i32) - x134 * x144)
-        + mf * (x4 * x60.powi(2i32) - x58 * x137) + x166 * pr94 - x25 * x167
-        - mg * (x141 * x148 - x158 * pr30);
-    let x172 = ie33 + if11;
-    let pr44 = x5 * x51;
-    let pr46 = x51 * x149;
+    let pr43 = x3 * x142;
+    let pr80 = x4 * x142;
+    let pr42 = x3 * x57;
+    let pr79 = x4 * x57;
+    let pr72 = x3 * x143;
+    let pr30 = x4 * x143;
+    let pr2 = x23 * x39;
+    let x162 = pr38 * pr41
+        + x5 * (x3 * x155 + if11 * (pr70 + x7 * x10) + x7 * x107 - x8 * x161)
+        + x6 * (x108 + x109 - x154) + me * (x144 * pr43 - pr4 * pr80)
+        + mf * (x146 * pr42 - pr6 * pr79) + mg * (x148 * pr72 + pr10 * pr30) + x38 * x158
+        - ig22 * x159 * pr2 - x160 * pr5;
+    let x163 = ic22 + id22;
+    let pr77 = x4 * x36;
+    let pr94 = ig22 * x22;
+    let x164 = x4 * x163 + x7 * x161 + x8 * (x105 + x106 + if11 * x10)
+        + mc * (x4 * x33.powi(2) - x37 * pr77) + me * (x4 * x142.powi(2) - x128 * x137)
+        + mf * (x4 * x57.powi(2) - x55 * x131) + x159 * pr94 - x23 * x160
+        - mg * (x134 * x141 - x151 * pr30);
+    let x165 = ie33 + if11;
+    let pr44 = x5 * x48;
+    let pr46 = x48 * x142;
     let pr22 = d3 * mf;
-    let x173 = x114 + x172 * pr29 + me * (x8 * (x134 * pr44 - pr16 * pr46) + pr7 * pr46)
-        + (x8 * (x5 * x137 - x60 * pr16) + x60 * pr7) * pr22;
+    let x166 = x108 + x165 * pr29 + me * (x8 * (x128 * pr44 - pr16 * pr46) + pr7 * pr46)
+        + (x8 * (x5 * x131 - x57 * pr16) + x57 * pr7) * pr22;
     let pr19 = l6 * mg;
-    let x174 = x129 - x164 + (pr8 * pr30 - x150 * pr40 - x141 * pr2) * pr19;
-    let x175 = ig31 * pr5;
-    let x176 = ig33 * pr5;
-    let x177 = ie22 + if22;
-    let x178 = x8 * (x116 + x117 - x60 * pr22 - (ie22 - if11 + if22) * pr26)
-        - me * x149 * pr4 - pr2 * pr94 - x25 * (x131 - x176 - x158 * pr19);
-    let pr84 = x6 * x8.powi(2i32);
-    let x179 = x118 + x6 * x172 + me * (x151 * pr27 + x51.powi(2i32) * pr84)
-        + (d3 * pr84 + x7 * x153) * pr22;
-    let x180 = x130 - x175 + (l6 * x25.powi(2i32) * x40 - x24 * x155) * pr19;
-    let x181 = ie31 * x8 - me * x8 * (x144 * pr44 + x6 * pr46)
-        - mf * (x5 * x58 + x6 * x60) * pr6;
-    let x182 = -(ig31 * x25 - (x148 * pr2 + x158 * pr8) * pr19);
+    let x167 = x123 - x157 + (pr8 * pr30 - x143 * pr40 - x134 * pr2) * pr19;
+    let x168 = ig31 * pr5;
+    let x169 = ig33 * pr5;
+    let x170 = ie22 + if22;
+    let x171 = x8 * (x110 + x111 - x57 * pr22 - (ie22 - if11 + if22) * pr26)
+        - me * x142 * pr4 - pr2 * pr94 - x23 * (x125 - x169 - x151 * pr19);
+    let pr84 = x6 * x8.powi(2);
+    let x172 = x112 + x6 * x165 + me * (x144 * pr27 + x48.powi(2) * pr84)
+        + (d3 * pr84 + x7 * x146) * pr22;
+    let x173 = x124 - x168 + (l6 * x23.powi(2) * x38 - x22 * x148) * pr19;
+    let x174 = ie31 * x8 - me * x8 * (x137 * pr44 + x6 * pr46)
+        - mf * (x5 * x55 + x6 * x57) * pr6;
+    let x175 = -(ig31 * x23 - (x141 * pr2 + x151 * pr8) * pr19);
     let pr21 = u5 * x4;
     let pr3 = u4 * x3;
-    let x183 = u3
-        * (u3 * x35 + 2.0 * (x35 * pr21) - x38 * pr3 + x3 * (u4 * rr + u4 * x39))
-        + u5.powi(2i32) * x35;
-    let x184 = u7 * x6;
-    let x185 = u4 + x184;
-    let x186 = x7 * pr0;
-    let x187 = x186 - x8 * x185;
-    let x188 = x4 * x187;
-    let x189 = u7 + x69;
-    let x190 = x189 * pr7;
-    let x191 = x188 + x190;
-    let x192 = rr - x19 - x47 + x48 + x57;
-    let x193 = x50 * pr1;
-    let x194 = x142 * pr0;
-    let x195 = u5 * x50 - 2.0 * (u7 * pr4);
-    let x196 = x135 * pr3;
-    let x197 = (x15 + x16) * pr21;
-    let x198 = d3 * x191;
-    let x199 = u5.powi(2i32) * x142 + u7.powi(2i32) * pr27;
+    let x176 = u3
+        * (u3 * x33 + 2.0 * (x33 * pr21) - x36 * pr3 + x3 * (u4 * rr + u4 * x37))
+        + u5.powi(2) * x33;
+    let x177 = u7 * x6;
+    let x178 = u4 + x177;
+    let x179 = x7 * pr0;
+    let x180 = x179 - x8 * x178;
+    let x181 = x4 * x180;
+    let x182 = u7 + pr20;
+    let x183 = x182 * pr7;
+    let x184 = x181 + x183;
+    let x185 = rr - x18 - x44 + x45 + x54;
+    let x186 = x47 * pr1;
+    let x187 = x135 * pr0;
+    let x188 = u5 * x47 - 2.0 * (u7 * pr4);
+    let x189 = x129 * pr3;
+    let x190 = (x14 + x15) * pr21;
+    let x191 = d3 * x184;
+    let x192 = u5.powi(2) * x135 + u7.powi(2) * pr27;
     let pr28 = u4 * x4;
     let pr58 = u7 * x11;
-    let x200 = u3
-        * (l3 * x191 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x16 + x44 + x45 + x59)
-            + x192 * pr3 - pr4 * pr28 + x4 * (x193 + x194) + x196 + x197 + x198
-            + x51 * pr58) + x5 * x199 + x195 * pr1;
-    let x201 = x56 * pr0;
-    let x202 = x49 - 2.0 * x55;
-    let pr59 = u7.powi(2i32) * d3;
-    let x203 = x7 * pr59 + u5.powi(2i32) * x56;
-    let x204 = x5 * x203 + x202 * pr1
+    let x193 = u3
+        * (l3 * x184 - l4 * (x5 * pr3 - x4 * pr1) + u3 * (x15 + x41 + x42 + x56)
+            + x185 * pr3 - pr4 * pr28 + x4 * (x186 + x187) + x189 + x190 + x191
+            + x48 * pr58) + x5 * x192 + x188 * pr1;
+    let x194 = x53 * pr0;
+    let x195 = x46 - 2.0 * x52;
+    let pr59 = u7.powi(2) * d3;
+    let x196 = x7 * pr59 + u5.powi(2) * x53;
+    let x197 = x5 * x196 + x195 * pr1
         - u3
-            * (pr6 * pr28 - x196 - x197 - u3 * x60 - x153 * pr3 - x4 * (x53 + x201)
-                - d3 * (x188 + x190 + pr58));
-    let x205 = u9 * pr8;
-    let x206 = u5 * pr5 - x205;
-    let x207 = x65 * pr1;
-    let x208 = x66 * pr0;
+            * (pr6 * pr28 - x189 - x190 - u3 * x57 - x146 * pr3 - x4 * (x50 + x194)
+                - d3 * (x181 + x183 + pr58));
+    let x198 = u9 * pr8;
+    let x199 = u5 * pr5 - x198;
+    let x200 = x62 * pr1;
+    let x201 = x63 * pr0;
     let pr90 = u9 * pr10;
-    let x209 = 2.0 * (x22 * pr90) - u5 * x66;
-    let x210 = 2.0 * (x23 * pr90) + u5 * x65;
+    let x202 = 2.0 * (x20 * pr90) - u5 * x63;
+    let x203 = 2.0 * (x21 * pr90) + u5 * x62;
     let pr37 = rr * pr3;
     let pr89 = u9 * l6;
-    let pr91 = u9.powi(2i32) * l6;
-    let x211 = u3
-        * (pr37 + pr10 * pr28 - d4 * (x40 * pr3 + x41 * pr21)
-            - l5 * (x41 * pr3 - x40 * pr21) - l6 * (u9 * pr40 + x4 * x206 - u4 * x163)
-            + u3 * x150 + x155 * pr3 + x4 * (x207 - x208) - x159 * pr89) + x209 * pr0
-        + x210 * pr1 - pr5 * pr91;
-    let x212 = u3 * (x14 - pr77) - 2.0 * (u5 * x38);
-    let x213 = 2.0 * (u4 * u5 * x35) - x212 * pr9;
-    let x214 = u4.powi(2i32) * x39 + x212 * pr14 - u5.powi(2i32) * x38;
-    let pr81 = x4 * x214;
-    let x215 = x3 * x213 - pr81;
-    let x216 = u3.powi(2i32) + u4.powi(2i32);
-    let x217 = pr34 + u7 * x51;
-    let x218 = u5 * x58;
+    let pr91 = u9.powi(2) * l6;
+    let x204 = u3
+        * (pr37 + pr10 * pr28 - d4 * (x38 * pr3 + x39 * pr21)
+            - l5 * (x39 * pr3 - x38 * pr21) - l6 * (u9 * pr40 + x4 * x199 - u4 * x156)
+            + u3 * x143 + x148 * pr3 + x4 * (x200 - x201) - x152 * pr89) + x202 * pr0
+        + x203 * pr1 - pr5 * pr91;
+    let x205 = u3 * (pr13 - pr77) - 2.0 * (u5 * x36);
+    let x206 = 2.0 * (u4 * u5 * x33) - x205 * pr9;
+    let x207 = u4.powi(2) * x37 + x205 * pr14 - u5.powi(2) * x36;
+    let pr81 = x4 * x207;
+    let x208 = x3 * x206 - pr81;
+    let x209 = u3.powi(2) + u4.powi(2);
+    let x210 = pr34 + u7 * x48;
+    let x211 = u5 * x55;
     let pr56 = u7 * l3;
-    let x219 = pr17 * pr56 - u5 * (x47 - x48) + u3 * (x17 + x46 - l4 * pr25 + x136)
-        - x50 * pr0 + x142 * pr1 + x217 * pr17 - x218;
-    let x220 = u5 * x60;
+    let x212 = pr17 * pr56 - u5 * (x44 - x45) + u3 * (x16 + x43 - l4 * pr25 + x130)
+        - x47 * pr0 + x135 * pr1 + x210 * pr17 - x211;
+    let x213 = u5 * x57;
     let pr83 = x6 * x8;
-    let x221 = x219 * pr9 + u7.powi(2i32) * pr4
+    let x214 = x212 * pr9 + u7.powi(2) * pr4
         + u4
-            * (pr56 * pr83 + u4 * pr4 - x193 - x194 - u5 * (x44 + x45) - x220
-                + x217 * pr83);
-    let x222 = u4 * (u4 * x192 + 2.0 * (u7 * pr27)) + x6 * x199 + x219 * pr14
-        - x195 * pr0;
-    let x223 = x4 * x222 + x3 * x221;
-    let x224 = x30 - 2.0 * x31 + x218 - u3 * x137 - x56 * pr1;
-    let x225 = u4 + 2.0 * x184;
-    let x226 = u7.powi(2i32) * pr6 - u4 * (x53 + x201 + x220 - x225 * pr6) - x224 * pr9;
-    let x227 = u4 * (2.0 * x54 + u4 * x153) + x6 * x203 - x224 * pr14 - x202 * pr0;
-    let x228 = x4 * x227 + x3 * x226;
-    let x229 = u5 * pr11;
-    let x230 = u9 * pr2;
-    let pr32 = u5 * x40;
-    let pr33 = u5 * x41;
-    let pr78 = x4 * x41;
-    let x231 = d4 * pr32 + l6 * (x229 + x230) + l5 * pr33
-        - u3 * (x14 - l5 * pr78 - x140 - x4 * pr92) + x65 * pr0 + x66 * pr1 + pr2 * pr89;
-    let x232 = u4 * (2.0 * (u9 * pr31) - u4 * x155) + x231 * pr14 - x209 * pr1
-        + x210 * pr0 + pr11 * pr91;
-    let x233 = u9.powi(2i32) * pr10 + x231 * pr9
+            * (pr56 * pr83 + u4 * pr4 - x186 - x187 - u5 * (x41 + x42) - x213
+                + x210 * pr83);
+    let x215 = u4 * (u4 * x185 + 2.0 * (u7 * pr27)) + x6 * x192 + x212 * pr14
+        - x188 * pr0;
+    let x216 = x4 * x215 + x3 * x214;
+    let x217 = x28 - 2.0 * x29 + x211 - u3 * x131 - x53 * pr1;
+    let x218 = u4 + 2.0 * x177;
+    let x219 = u7.powi(2) * pr6 - u4 * (x50 + x194 + x213 - x218 * pr6) - x217 * pr9;
+    let x220 = u4 * (2.0 * x51 + u4 * x146) + x6 * x196 - x217 * pr14 - x195 * pr0;
+    let x221 = x4 * x220 + x3 * x219;
+    let x222 = u5 * pr11;
+    let x223 = u9 * pr2;
+    let pr32 = u5 * x38;
+    let pr33 = u5 * x39;
+    let pr78 = x4 * x39;
+    let x224 = d4 * pr32 + l6 * (x222 + x223) + l5 * pr33
+        - u3 * (pr13 - l5 * pr78 - x133 - x4 * pr92) + x62 * pr0 + x63 * pr1
+        + pr2 * pr89;
+    let x225 = u4 * (2.0 * (u9 * pr31) - u4 * x148) + x224 * pr14 - x202 * pr1
+        + x203 * pr0 + pr11 * pr91;
+    let x226 = u9.powi(2) * pr10 + x224 * pr9
         + u4
-            * (x207 - x208 - d4 * pr33 + l5 * pr32 - l6 * x206 + l6 * (x205 + u4 * x25));
-    let x234 = x4 * x232 + x3 * x233;
-    let x235 = x4 * x73;
-    let x236 = u4 + x6 * x71 - x5 * x70;
-    let x237 = u5 * x3;
-    let x238 = x3 * x72 - x235 + x237;
-    let x239 = x236 * pr16;
-    let x240 = 2.0 * u5 + x67;
-    let x241 = x74 - u3 * (x5 * x238 - x239) - x240 * pr20;
-    let x242 = x236 * pr25;
-    let x243 = x75 - u3 * (x242 + x6 * x238) + x240 * pr12;
-    let x244 = ic11 * x241;
-    let x245 = ic31 * x243;
-    let x246 = u4 * x73 - x236 * pr9;
-    let x247 = x3 * x84 - x235 + x237;
-    let x248 = 2.0 * u5 + u6 + x67;
-    let x249 = id11 * (x74 - x248 * pr20 + u3 * (x239 - x5 * x247) + x71 * x84);
-    let x250 = x189 * pr74;
-    let x251 = x3 * x187;
-    let x252 = x5 * x101;
-    let x253 = x93 + x252;
-    let x254 = u5 * (2.0 * u7 + x68);
+            * (x200 - x201 - d4 * pr33 + l5 * pr32 - l6 * x199 + l6 * (x198 + u4 * x23));
+    let x227 = x4 * x225 + x3 * x226;
+    let x228 = x4 * x68;
+    let x229 = u4 + x6 * x66 - x5 * x65;
+    let x230 = u5 * x3;
+    let x231 = x3 * x67 - x228 + x230;
+    let x232 = x229 * pr16;
+    let x233 = 2.0 * u5 + pr14;
+    let x234 = x69 - u3 * (x5 * x231 - x232) - x233 * pr20;
+    let x235 = x229 * pr25;
+    let x236 = x70 - u3 * (x235 + x6 * x231) + x233 * pr12;
+    let x237 = ic11 * x234;
+    let x238 = ic31 * x236;
+    let x239 = u4 * x68 - x229 * pr9;
+    let x240 = x3 * x79 - x228 + x230;
+    let x241 = 2.0 * u5 + u6 + pr14;
+    let x242 = id11 * (x69 - x241 * pr20 + u3 * (x232 - x5 * x240) + x66 * x79);
+    let x243 = x182 * pr74;
+    let x244 = x3 * x180;
+    let x245 = x5 * x95;
+    let x246 = x87 + x245;
+    let x247 = u5 * (2.0 * u7 + x64);
     let pr48 = u3 * x5;
-    let x255 = x254 - (x94 + x95 - x96) * pr48 - (x97 + x98) * pr20;
-    let x256 = pr57;
-    let x257 = x99 - x6 * x101 + x256;
+    let x248 = x247 - (x88 + x89 - x90) * pr48 - (x91 + x92) * pr20;
+    let x249 = x93 - x6 * x95 + pr57;
     let pr52 = u4 * x8;
-    let x258 = u7 * x91 - x7 * x255 - u3 * (x250 - x251 + x9 * x253) + x257 * pr52;
-    let x259 = u5 * x101
-        + u3 * ((u4 + x93 + x252) * pr25 + x6 * (x94 + x95 - x96 + x237))
-        - (u5 + x97 + x98) * pr12;
-    let x260 = ie31 * x259;
-    let x261 = ie11 * x258;
-    let x262 = x8 * pr0;
-    let x263 = x7 * x185 + x262;
-    let x264 = x3 * x263;
-    let x265 = x189 * pr75;
-    let x266 = x264 - x265;
+    let x250 = u7 * x85 - x7 * x248 - u3 * (x243 - x244 + x9 * x246) + x249 * pr52;
+    let x251 = u5 * x95 + u3 * ((u4 + x87 + x245) * pr25 + x6 * (x88 + x89 - x90 + x230))
+        - (u5 + x91 + x92) * pr12;
+    let x252 = ie31 * x251;
+    let x253 = ie11 * x250;
+    let x254 = x8 * pr0;
+    let x255 = x7 * x178 + x254;
+    let x256 = x3 * x255;
+    let x257 = x182 * pr75;
+    let x258 = x256 - x257;
     let pr51 = u4 * x7;
-    let x267 = ie22 * (x102 + u3 * (x264 - x265 + x11 * x253) - x257 * pr51 - x8 * x255);
-    let x268 = ie33 * x259;
-    let x269 = ie31 * x258;
-    let x270 = x5 * x122;
-    let x271 = x93 + x270;
-    let x272 = x254 - (x94 - x96 + x120) * pr48 - (x97 + x121) * pr20;
-    let x273 = x99 + x256 - x6 * x122;
-    let x274 = if11
-        * (u7 * x119 - x7 * x272 - u3 * (x250 - x251 + x9 * x271) + x273 * pr52
-            - x92 * x119);
-    let x275 = x102 + u3 * (x264 - x265 + x11 * x271) - x273 * pr51 - x8 * x272;
-    let x276 = if11
-        * (u5 * x122 + u3 * ((u4 + x93 + x270) * pr25 + x6 * (x94 - x96 + x120 + x237))
-            - (u5 + x97 + x121) * pr12 + x90 * x119);
-    let pr53 = u5 * x24;
-    let x277 = pr53 + u3 * x166 - u4 * pr2;
-    let pr54 = u5 * x25;
-    let x278 = pr54 + u3 * x163 + u4 * pr5;
-    let x279 = x128 * pr78 - x159 * x277 - x138 * x278;
-    let x280 = x40 * x128 + x278 * pr5 - x277 * pr2;
-    let x281 = x41 * x128 + x277 * pr8 - x278 * pr11;
-    let x282 = x24 * x277 + x25 * x278;
-    let x283 = x25 * x277 - x24 * x278;
-    let x284 = x23 * x128 + x22 * x283;
-    let x285 = x22 * x128 - x23 * x283;
-    let x286 = u9 + x23 * x284 + x22 * x285;
+    let x259 = ie22 * (x96 + u3 * (x256 - x257 + x11 * x246) - x249 * pr51 - x8 * x248);
+    let x260 = ie33 * x251;
+    let x261 = ie31 * x250;
+    let x262 = x5 * x116;
+    let x263 = x87 + x262;
+    let x264 = x247 - (x88 - x90 + x114) * pr48 - (x91 + x115) * pr20;
+    let x265 = x93 + pr57 - x6 * x116;
+    let x266 = if11
+        * (u7 * x113 - x7 * x264 - u3 * (x243 - x244 + x9 * x263) + x265 * pr52
+            - x86 * x113);
+    let x267 = x96 + u3 * (x256 - x257 + x11 * x263) - x265 * pr51 - x8 * x264;
+    let x268 = if11
+        * (u5 * x116 + u3 * ((u4 + x87 + x262) * pr25 + x6 * (x88 - x90 + x114 + x230))
+            - (u5 + x91 + x115) * pr12 + x84 * x113);
+    let pr53 = u5 * x22;
+    let x269 = pr53 + u3 * x159 - u4 * pr2;
+    let pr54 = u5 * x23;
+    let x270 = pr54 + u3 * x156 + u4 * pr5;
+    let x271 = x122 * pr78 - x152 * x269 - x132 * x270;
+    let x272 = x38 * x122 + x270 * pr5 - x269 * pr2;
+    let x273 = x39 * x122 + x269 * pr8 - x270 * pr11;
+    let x274 = x22 * x269 + x23 * x270;
+    let x275 = x23 * x269 - x22 * x270;
+    let x276 = x21 * x122 + x20 * x275;
+    let x277 = x20 * x122 - x21 * x275;
+    let x278 = u9 + x21 * x276 + x20 * x277;
     let pr76 = x4 * u9;
-    let x287 = u4 * (x229 + x230 + x25 * x281 + x282 * pr11) + u9 * x277 - x286 * pr53
-        - u3 * (x24 * pr76 - x3 * x206 + u4 * x138 + x279 * pr5 + x138 * x280);
-    let x288 = u3 * (x4 * (u4 * x41 + x41 * x280) + x3 * pr32 - x40 * x279)
-        - u4 * (pr33 + x41 * x282) - u5 * (x22 * x284 - x23 * x285);
-    let x289 = ig31 * x128 - ig33 * x278;
-    let x290 = ig31 * x287;
-    let x291 = ig11 * x288;
-    let x292 = x277 * x289;
-    let pr95 = ig22 * x277;
-    let x293 = x278 * pr95;
-    let x294 = x290 - x291 + x292 + x293;
-    let x295 = ig11 * x128 - ig31 * x278;
-    let x296 = ig22
-        * (u4 * (u5 * pr8 - u9 * pr5 + x282 * pr8 - x24 * x281) + u9 * x278 - x286 * pr54
+    let x279 = u4 * (x222 + x223 + x23 * x273 + x274 * pr11) + u9 * x269 - x278 * pr53
+        - u3 * (x22 * pr76 - x3 * x199 + u4 * x132 + x271 * pr5 + x132 * x272);
+    let x280 = u3 * (x4 * (u4 * x39 + x39 * x272) + x3 * pr32 - x38 * x271)
+        - u4 * (pr33 + x39 * x274) - u5 * (x20 * x276 - x21 * x277);
+    let x281 = ig31 * x122 - ig33 * x270;
+    let x282 = ig31 * x279;
+    let x283 = ig11 * x280;
+    let x284 = x269 * x281;
+    let pr95 = ig22 * x269;
+    let x285 = x270 * pr95;
+    let x286 = x282 - x283 + x284 + x285;
+    let x287 = ig11 * x122 - ig31 * x270;
+    let x288 = ig22
+        * (u4 * (u5 * pr8 - u9 * pr5 + x274 * pr8 - x22 * x273) + u9 * x270 - x278 * pr54
             - u3
-                * (x25 * pr76 - u4 * x159 - x3 * (u5 * pr2 + u9 * pr11) - x159 * x280
-                    + x279 * pr2)) - x128 * x289 - x278 * x295;
-    let x297 = ig33 * x287 - ig31 * x288 + x128 * pr95 - x277 * x295;
-    let x298 = x72 * x76 + x70 * pr66 + x70 * pr67 - x109 + x110 - x124 - ic31 * x241
-        - ic33 * x243 - id11 * (x75 - u3 * (x242 + x6 * x247) + x248 * pr12 + x70 * x84)
-        + x268 + x269 + x276;
-    let x299 = id22 * x246;
-    let x300 = x105 - x106 - x123 - x260 - x261 - x274;
-    let pr39 = if22 * x275;
-    let x301 = x107 - x108 + x267 + pr39;
-    let x302 = x4 * ir0 - x7 * x12 * ir0;
-    let x303 = x16 + x5 * x32;
-    let x304 = rr - x19 + x33;
-    let x305 = 2.0 * u7 + x69;
-    let pr55 = u5.powi(2i32) * x6;
+                * (x23 * pr76 - u4 * x152 - x3 * (u5 * pr2 + u9 * pr11) - x152 * x272
+                    + x271 * pr2)) - x122 * x281 - x270 * x287;
+    let x289 = ig33 * x279 - ig31 * x280 + x122 * pr95 - x269 * x287;
+    let x290 = x67 * x71 + x65 * pr66 + x65 * pr67 - x103 + x104 - x118 - ic31 * x234
+        - ic33 * x236 - id11 * (x70 - u3 * (x235 + x6 * x240) + x241 * pr12 + x65 * x79)
+        + x260 + x261 + x268;
+    let x291 = id22 * x239;
+    let x292 = x99 - x100 - x117 - x252 - x253 - x266;
+    let pr39 = if22 * x267;
+    let x293 = x101 - x102 + x259 + pr39;
+    let x294 = x4 * ir0 - x7 * x12 * ir0;
+    let x295 = x15 + x5 * x30;
+    let x296 = rr - x18 + x31;
+    let x297 = 2.0 * u7 + pr20;
+    let pr55 = u5.powi(2) * x6;
     let pr35 = u7 * x12;
-    let x306 = pr15 * pr55 + u4 * (x4 * (2.0 * x262 + x7 * x225) + x305 * pr15)
+    let x298 = pr15 * pr55 + u4 * (x4 * (2.0 * x254 + x7 * x218) + x297 * pr15)
         - u7 * (2.0 * (pr0 * pr7) - pr35);
-    let x307 = x4 * x263 + x189 * pr15;
-    let pr45 = x12.powi(2i32) * x266;
-    let x308 = x266 * ir0 + pr45 * ir0.powi(3i32);
-    let x309 = rf * (x7 * pr35 * ir0 + x8 * x308);
-    let x310 = x55 - x309;
-    let x311 = x8 * pr35 * ir0;
-    let x312 = x7 * x308;
-    let x313 = x32 * pr0;
+    let x299 = x4 * x255 + x182 * pr15;
+    let pr45 = x12.powi(2) * x258;
+    let x300 = x258 * ir0 + pr45 * ir0.powi(3);
+    let x301 = rf * (x7 * pr35 * ir0 + x8 * x300);
+    let x302 = x52 - x301;
+    let x303 = x8 * pr35 * ir0;
+    let x304 = x7 * x300;
+    let x305 = x30 * pr0;
     let pr63 = md * pr13;
     let pr23 = x0 * x4;
-    let x314 = -(x0 * pr63 + mc * (x1 * x35 + x39 * pr23) + me * (x0 * x134 + x1 * x149)
-        + mf * (x1 * x60 + x0 * x137) + mg * (x0 * x141 + x1 * x150));
-    let pr65 = mf * x154;
-    let pr93 = mg * x156;
-    let pr64 = me * x152;
-    let pr73 = x3 * x157;
-    let x315 = x1 * pr65 - x1 * pr93 - x1 * pr64 - x1 * pr73;
+    let x306 = -(x0 * pr63 + mc * (x1 * x33 + x37 * pr23) + me * (x0 * x128 + x1 * x142)
+        + mf * (x1 * x57 + x0 * x131) + mg * (x0 * x134 + x1 * x143));
+    let pr65 = mf * x147;
+    let pr93 = mg * x149;
+    let pr64 = me * x145;
+    let pr73 = x3 * x150;
+    let x307 = x1 * pr65 - x1 * pr93 - x1 * pr64 - x1 * pr73;
     let pr24 = x1 * x4;
-    let x316 = mc * (x0 * x38 - x35 * pr24) + mf * (x0 * x58 - x60 * pr24)
-        + me * (x0 * x144 - x149 * pr24) + mg * (x0 * x148 - x158 * pr24);
+    let x308 = mc * (x0 * x36 - x33 * pr24) + mf * (x0 * x55 - x57 * pr24)
+        + me * (x0 * x137 - x142 * pr24) + mg * (x0 * x141 - x151 * pr24);
     let pr82 = x5 * pr4;
-    let x317 = -(me * (x0 * pr82 + x1 * x133) + (x0 * pr17 + x1 * x11) * pr22);
-    let x318 = (x1 * x159 + x0 * pr2) * pr19;
-    let x319 = -(x1 * pr63 - mc * (x0 * x35 - x39 * pr24) - me * (x0 * x149 - x1 * x134)
-        - mf * (x0 * x60 - x1 * x137) - mg * (x0 * x150 - x1 * x141));
-    let x320 = x0 * pr73 + x0 * pr64 + x0 * pr93 - x0 * pr65;
-    let x321 = mc * (x1 * x38 + x35 * pr23) + mf * (x1 * x58 + x60 * pr23)
-        + me * (x1 * x144 + x149 * pr23) + mg * (x1 * x148 + x158 * pr23);
-    let x322 = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 - x0 * x133);
-    let x323 = (x1 * pr2 - x0 * x159) * pr19;
-    m[0usize] = x132;
-    m[1usize] = 0.0;
-    m[2usize] = x314;
-    m[3usize] = x315;
-    m[4usize] = x316;
-    m[5usize] = 0.0;
-    m[6usize] = x317;
-    m[7usize] = 0.0;
-    m[8usize] = x318;
-    m[9usize] = 0.0;
-    m[10usize] = x132;
-    m[11usize] = x319;
-    m[12usize] = x320;
-    m[13usize] = x321;
-    m[14usize] = 0.0;
-    m[15usize] = x322;
-    m[16usize] = 0.0;
-    m[17usize] = x323;
-    m[18usize] = x314;
-    m[19usize] = x319;
-    m[20usize] = x10 * x113 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
+    let x309 = -(me * (x0 * pr82 + x1 * x127) + (x0 * pr17 + x1 * x11) * pr22);
+    let x310 = (x1 * x152 + x0 * pr2) * pr19;
+    let x311 = -(x1 * pr63 - mc * (x0 * x33 - x37 * pr24) - me * (x0 * x142 - x1 * x128)
+        - mf * (x0 * x57 - x1 * x131) - mg * (x0 * x143 - x1 * x134));
+    let x312 = x0 * pr73 + x0 * pr64 + x0 * pr93 - x0 * pr65;
+    let x313 = mc * (x1 * x36 + x33 * pr23) + mf * (x1 * x55 + x57 * pr23)
+        + me * (x1 * x137 + x142 * pr23) + mg * (x1 * x141 + x151 * pr23);
+    let x314 = (x0 * x11 - x1 * pr17) * pr22 - me * (x1 * pr82 - x0 * x127);
+    let x315 = (x1 * pr2 - x0 * x152) * pr19;
+    *m = [0.0; 81];
+    // M[0][0]
+    m[0] = x126;
+    // M[0][2]
+    m[2] = x306;
+    // M[0][3]
+    m[3] = x307;
+    // M[0][4]
+    m[4] = x308;
+    // M[0][6]
+    m[6] = x309;
+    // M[0][8]
+    m[8] = x310;
+    // M[1][1]
+    m[10] = x126;
+    // M[1][2]
+    m[11] = x311;
+    // M[1][3]
+    m[12] = x312;
+    // M[1][4]
+    m[13] = x313;
+    // M[1][6]
+    m[15] = x314;
+    // M[1][8]
+    m[17] = x315;
+    // M[2][0]
+    m[18] = x306;
+    // M[2][1]
+    m[19] = x311;
+    // M[2][2]
+    m[20] = x10 * x107 + ie22 * x12.powi(2) + if11 * x10.powi(2) + if22 * x12.powi(2)
         + x3
-            * (x5 * (x114 + x115 + if11 * pr29 - x161) - x162 * pr70 + id11 * x3
-                + x41 * x165) + x4.powi(2i32) * (ic22 + id22 + x43)
-        + mc * (x42 + x4.powi(2i32) * x39.powi(2i32)) + me * (x134.powi(2i32) + x160)
-        + mf * (x61 + x137.powi(2i32)) + mg * (x141.powi(2i32) + x150.powi(2i32))
-        + ig22 * x166.powi(2i32) - x163 * x167;
-    m[21usize] = x169;
-    m[22usize] = x171;
-    m[23usize] = x86;
-    m[24usize] = x173;
-    m[25usize] = x125;
-    m[26usize] = x174;
-    m[27usize] = x315;
-    m[28usize] = x320;
-    m[29usize] = x169;
-    let pr96 = x25.powi(2i32) * x41.powi(2i32);
-    m[30usize] = id11 + mc * x39.powi(2i32) + x43
+            * (x5 * (x108 + x109 + if11 * pr29 - x154) - x155 * pr70 + id11 * x3
+                + x39 * x158) + x4.powi(2) * (ic22 + id22 + pr61)
+        + mc * (x40 + x4.powi(2) * x37.powi(2)) + me * (x128.powi(2) + x153)
+        + mf * (x58 + x131.powi(2)) + mg * (x134.powi(2) + x143.powi(2))
+        + ig22 * x159.powi(2) - x156 * x160;
+    // M[2][3]
+    m[21] = x162;
+    // M[2][4]
+    m[22] = x164;
+    // M[2][5]
+    m[23] = x81;
+    // M[2][6]
+    m[24] = x166;
+    // M[2][7]
+    m[25] = x119;
+    // M[2][8]
+    m[26] = x167;
+    // M[3][0]
+    m[27] = x307;
+    // M[3][1]
+    m[28] = x312;
+    // M[3][2]
+    m[29] = x162;
+    let pr96 = x23.powi(2) * x39.powi(2);
+    // M[3][3]
+    m[30] = id11 + mc * x37.powi(2) + pr61
         + x5
-            * (ic11 * x5 + x82 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x177)
-                + x7 * (x116 + x117))
-        + x6 * (x83 + ic33 * x6 + x118 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x51.powi(2i32) + x151.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x153.powi(2i32))
-        + mg * (l6.powi(2i32) * x25.powi(2i32) + x155.powi(2i32)) + x40 * (x130 - x175)
-        + ig22 * pr96 - (x131 - x176) * pr5;
-    m[31usize] = x178;
-    m[32usize] = 0.0;
-    m[33usize] = x179;
-    m[34usize] = x126;
-    m[35usize] = x180;
-    m[36usize] = x316;
-    m[37usize] = x321;
-    m[38usize] = x171;
-    m[39usize] = x178;
-    m[40usize] = ic22 + id22 + mc * (x42 + x38.powi(2i32)) + mf * (x58.powi(2i32) + x61)
-        + ig22 * x24.powi(2i32) + ig33 * x25.powi(2i32) + x7.powi(2i32) * x177
-        + x8.powi(2i32) * (ie11 + if11) + me * (x160 + x144.powi(2i32))
-        + mg * (x148.powi(2i32) + x158.powi(2i32));
-    m[41usize] = id22;
-    m[42usize] = x181;
-    m[43usize] = x127;
-    m[44usize] = x182;
-    m[45usize] = 0.0;
-    m[46usize] = 0.0;
-    m[47usize] = x86;
-    m[48usize] = 0.0;
-    m[49usize] = id22;
-    m[50usize] = id22;
-    m[51usize] = 0.0;
-    m[52usize] = 0.0;
-    m[53usize] = 0.0;
-    m[54usize] = x317;
-    m[55usize] = x322;
-    m[56usize] = x173;
-    m[57usize] = x179;
-    m[58usize] = x181;
-    m[59usize] = 0.0;
-    m[60usize] = ie33 + if11 + me * x51.powi(2i32) + d3.powi(2i32) * mf;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = 0.0;
-    m[64usize] = 0.0;
-    m[65usize] = x125;
-    m[66usize] = x126;
-    m[67usize] = x127;
-    m[68usize] = 0.0;
-    m[69usize] = 0.0;
-    m[70usize] = if22;
-    m[71usize] = 0.0;
-    m[72usize] = x318;
-    m[73usize] = x323;
-    m[74usize] = x174;
-    m[75usize] = x180;
-    m[76usize] = x182;
-    m[77usize] = 0.0;
-    m[78usize] = 0.0;
-    m[79usize] = 0.0;
-    m[80usize] = ig11
-        + l6.powi(2i32) * mg * (x24.powi(2i32) + pr96 + x25.powi(2i32) * x40.powi(2i32));
+            * (ic11 * x5 + x77 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x170)
+                + x7 * (x110 + x111))
+        + x6 * (x78 + ic33 * x6 + x112 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x48.powi(2) + x144.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x146.powi(2))
+        + mg * (l6.powi(2) * x23.powi(2) + x148.powi(2)) + x38 * (x124 - x168)
+        + ig22 * pr96 - (x125 - x169) * pr5;
+    // M[3][4]
+    m[31] = x171;
+    // M[3][6]
+    m[33] = x172;
+    // M[3][7]
+    m[34] = x120;
+    // M[3][8]
+    m[35] = x173;
+    // M[4][0]
+    m[36] = x308;
+    // M[4][1]
+    m[37] = x313;
+    // M[4][2]
+    m[38] = x164;
+    // M[4][3]
+    m[39] = x171;
+    // M[4][4]
+    m[40] = ic22 + id22 + mc * (x40 + x36.powi(2)) + mf * (x55.powi(2) + x58)
+        + ig22 * x22.powi(2) + ig33 * x23.powi(2) + x7.powi(2) * x170
+        + x8.powi(2) * (ie11 + if11) + me * (x153 + x137.powi(2))
+        + mg * (x141.powi(2) + x151.powi(2));
+    // M[4][5]
+    m[41] = id22;
+    // M[4][6]
+    m[42] = x174;
+    // M[4][7]
+    m[43] = x121;
+    // M[4][8]
+    m[44] = x175;
+    // M[5][2]
+    m[47] = x81;
+    // M[5][4]
+    m[49] = id22;
+    // M[5][5]
+    m[50] = id22;
+    // M[6][0]
+    m[54] = x309;
+    // M[6][1]
+    m[55] = x314;
+    // M[6][2]
+    m[56] = x166;
+    // M[6][3]
+    m[57] = x172;
+    // M[6][4]
+    m[58] = x174;
+    // M[6][6]
+    m[60] = ie33 + if11 + me * x48.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[65] = x119;
+    // M[7][3]
+    m[66] = x120;
+    // M[7][4]
+    m[67] = x121;
+    // M[7][7]
+    m[70] = if22;
+    // M[8][0]
+    m[72] = x310;
+    // M[8][1]
+    m[73] = x315;
+    // M[8][2]
+    m[74] = x167;
+    // M[8][3]
+    m[75] = x173;
+    // M[8][4]
+    m[76] = x175;
+    // M[8][8]
+    m[80] = ig11 + l6.powi(2) * mg * (x22.powi(2) + pr96 + x23.powi(2) * x38.powi(2));
     let pr50 = u3 * pr37;
-    let pr47 = x216 * pr13;
-    f[0usize] = md * (2.0 * (x0 * pr50) - x1 * pr47) - me * (x1 * x223 - x0 * x200)
-        - mf * (x1 * x228 - x0 * x204) + mc * (x0 * x183 + x1 * x215)
-        + mg * (x0 * x211 + x1 * x234);
-    f[1usize] = -(mc * (x0 * x215 - x1 * x183) - md * (2.0 * (x1 * pr50) + x0 * pr47)
-        + mg * (x0 * x234 - x1 * x211) - me * (x1 * x200 + x0 * x223)
-        - mf * (x1 * x204 + x0 * x228));
-    f[2usize] = -(x3
-        * (x41 * x294 + 2.0 * (u4 * pr14 * pr61)
-            - x6 * (x78 - x79 - x85 + x244 + x245 + x249) - x5 * x298)
-        + x4 * (x80 + x81 - ic22 * x246 - x299)
-        + mc * (x4 * x39 * x183 + x213 * pr41 - x35 * pr81)
-        + me * (x134 * x200 - x222 * pr80 - x221 * pr43)
-        + mf * (x137 * x204 - x227 * pr79 - x226 * pr42)
-        + mg * (x141 * x211 + x232 * pr30 + x233 * pr72)
-        + x10 * (x105 - x106 - x260 - x261) + x12 * (x107 - x108 + x267) + x12 * pr39
-        + x166 * x296 - x10 * (x123 + x274) - x163 * x297);
-    f[3usize] = t4
+    let pr47 = x209 * pr13;
+    f[0] = md * (2.0 * (x0 * pr50) - x1 * pr47) - me * (x1 * x216 - x0 * x193)
+        - mf * (x1 * x221 - x0 * x197) + mc * (x0 * x176 + x1 * x208)
+        + mg * (x0 * x204 + x1 * x227);
+    f[1] = -(mc * (x0 * x208 - x1 * x176) - md * (2.0 * (x1 * pr50) + x0 * pr47)
+        + mg * (x0 * x227 - x1 * x204) - me * (x1 * x193 + x0 * x216)
+        - mf * (x1 * x197 + x0 * x221));
+    f[2] = -(x3
+        * (x39 * x286 + 2.0 * (u4 * pr14 * pr61)
+            - x6 * (x73 - x74 - x80 + x237 + x238 + x242) - x5 * x290)
+        + x4 * (x75 + x76 - ic22 * x239 - x291)
+        + mc * (x4 * x37 * x176 + x206 * pr41 - x33 * pr81)
+        + me * (x128 * x193 - x215 * pr80 - x214 * pr43)
+        + mf * (x131 * x197 - x220 * pr79 - x219 * pr42)
+        + mg * (x134 * x204 + x225 * pr30 + x226 * pr72)
+        + x10 * (x99 - x100 - x252 - x253) + x12 * (x101 - x102 + x259) + x12 * pr39
+        + x159 * x288 - x10 * (x117 + x266) - x156 * x289);
+    f[3] = t4
         + g
-            * (x4 * x157 + me * (x4 * x151 + x3 * pr4) + mf * (x3 * pr6 + x4 * x153)
-                - mg * (x3 * pr10 - x4 * x155)) + x6 * x298 - x213 * pr38
-        - x3 * (u4.powi(2i32) * pr13 - pr47) * pr60 - me * (x222 * pr4 - x151 * x221)
-        - mf * (x227 * pr6 - x153 * x226) - mg * (x232 * pr10 + x155 * x233) - x40 * x294
-        + x296 * pr2 + x297 * pr5
-        - x5 * (x78 - x79 - x85 + x244 + x245 + x249 - x8 * x301 + x7 * x300);
-    f[4usize] = -(x80 + x81 - x170 * x246 - mc * (x38 * x183 + x35 * x214)
-        - me * (x144 * x200 + x149 * x222) - mf * (x58 * x204 + x60 * x227)
-        - mg * (x148 * x211 - x158 * x232) + x24 * x296 - x25 * x297 + x8 * x300
-        + x7 * x301 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x158));
-    f[5usize] = t6 + x299;
+            * (x4 * x150 + me * (x4 * x144 + x3 * pr4) + mf * (x3 * pr6 + x4 * x146)
+                - mg * (x3 * pr10 - x4 * x148)) + x6 * x290 - x206 * pr38
+        - x3 * (u4.powi(2) * pr13 - pr47) * pr60 - me * (x215 * pr4 - x144 * x214)
+        - mf * (x220 * pr6 - x146 * x219) - mg * (x225 * pr10 + x148 * x226) - x38 * x286
+        + x288 * pr2 + x289 * pr5
+        - x5 * (x73 - x74 - x80 + x237 + x238 + x242 - x8 * x293 + x7 * x292);
+    f[4] = -(x75 + x76 - x163 * x239 - mc * (x36 * x176 + x33 * x207)
+        - me * (x137 * x193 + x142 * x215) - mf * (x55 * x197 + x57 * x220)
+        - mg * (x141 * x204 - x151 * x225) + x22 * x288 - x23 * x289 + x8 * x292
+        + x7 * x293 + g * (mc * pr41 + me * pr43 + mf * pr42 + x3 * mg * x151));
+    f[5] = t6 + x291;
     let pr62 = d3 * x12;
-    f[6usize] = t7 - x109 + x110 - x124 + x268 + x269 + x276
-        - mf * (d3 * (x8 * (x5 * x204 + x6 * x227) - x7 * x226) - g * pr62)
-        - me * (x8 * (x200 * pr44 + x6 * x51 * x222) - x221 * pr27 - g * x12 * x51);
-    f[7usize] = -pr39;
-    f[8usize] = t9 - q9 * k9 - u9 * c9 - x290 + x291 - x292 - x293
-        - mg * (l6 * (x232 * pr8 - x211 * pr2 - x24 * x233) + g * l6 * x166);
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    f[6] = t7 - x103 + x104 - x118 + x260 + x261 + x268
+        - mf * (d3 * (x8 * (x5 * x197 + x6 * x220) - x7 * x219) - g * pr62)
+        - me * (x8 * (x193 * pr44 + x6 * x48 * x215) - x214 * pr27 - g * x12 * x48);
+    f[7] = -pr39;
+    f[8] = t9 - q9 * k9 - u9 * c9 - x282 + x283 - x284 - x285
+        - mg * (l6 * (x225 * pr8 - x204 * pr2 - x22 * x226) + g * l6 * x159);
+    *b = [0.0; 45];
     let pr86 = x11 * x12;
-    b[3usize] = x17 + x136
+    // B[0][3]
+    b[3] = x16 + x130
         - rf
-            * (2.0 * (pr86 * ir0) - pr86 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
-        * (x16
+            * (2.0 * (pr86 * ir0) - pr86 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
+        * (x15
             + x5
-                * (d1 + x21
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr85 = x10 * x12;
-    b[6usize] = pr62
+    // B[0][6]
+    b[6] = pr62
         - rf
-            * (pr85 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr85 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr85 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = 0.0;
-    b[9usize] = x0;
-    b[10usize] = x1;
-    b[11usize] = 0.0;
-    b[12usize] = 0.0;
-    b[13usize] = rr;
-    b[14usize] = rr;
-    b[15usize] = 0.0;
-    b[16usize] = 0.0;
-    b[17usize] = 0.0;
-    b[18usize] = x2;
-    b[19usize] = x0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = 0.0;
-    b[25usize] = 0.0;
-    b[26usize] = 0.0;
-    b[27usize] = x0;
-    b[28usize] = x1;
-    b[29usize] = -(x17 - x11 * pr36 * ir0 + x136);
-    b[30usize] = 0.0;
-    b[31usize] = x19 + rf * x3 * ir0 - x33;
-    b[32usize] = 0.0;
-    b[33usize] = -(x5 * (x20 + rf * x302));
-    b[34usize] = rf * x11 * ir0;
-    b[35usize] = 0.0;
-    b[36usize] = x2;
-    b[37usize] = x0;
-    b[38usize] = x303;
-    b[39usize] = -(rf * ir0 + x4 * x34 - x3 * x304);
-    b[40usize] = x4 * x303;
-    b[41usize] = 0.0;
-    b[42usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[43usize] = rf * pr17 * ir0;
-    b[44usize] = 0.0;
-    let pr88 = x12.powi(2i32) * x266.powi(2i32);
-    let pr87 = x12 * x306;
-    bias[0usize] = d3
-        * (pr7 * pr55 + u4 * (x4 * (2.0 * x186 - x8 * x225) + x305 * pr7)
-            + u7 * (2.0 * (pr0 * pr15) - u7 * x10)) + u5.powi(2i32) * x3 * (x18 - x19)
-        + u4 * (x196 + (2.0 * x15 + 2.0 * x16) * pr21)
+    // B[1][0]
+    b[9] = x0;
+    // B[1][1]
+    b[10] = x1;
+    // B[1][4]
+    b[13] = rr;
+    // B[1][5]
+    b[14] = rr;
+    // B[2][0]
+    b[18] = x2;
+    // B[2][1]
+    b[19] = x0;
+    // B[3][0]
+    b[27] = x0;
+    // B[3][1]
+    b[28] = x1;
+    // B[3][2]
+    b[29] = -(x16 - x11 * pr36 * ir0 + x130);
+    // B[3][4]
+    b[31] = x18 + rf * x3 * ir0 - x31;
+    // B[3][6]
+    b[33] = -(x5 * (pr6 + rf * x294));
+    // B[3][7]
+    b[34] = rf * x11 * ir0;
+    // B[4][0]
+    b[36] = x2;
+    // B[4][1]
+    b[37] = x0;
+    // B[4][2]
+    b[38] = x295;
+    // B[4][3]
+    b[39] = -(rf * ir0 + x4 * x32 - x3 * x296);
+    // B[4][4]
+    b[40] = x4 * x295;
+    // B[4][6]
+    b[42] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[43] = rf * pr17 * ir0;
+    let pr88 = x12.powi(2) * x258.powi(2);
+    let pr87 = x12 * x298;
+    bias[0] = d3
+        * (pr7 * pr55 + u4 * (x4 * (2.0 * x179 - x8 * x218) + x297 * pr7)
+            + u7 * (2.0 * (pr0 * pr15) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x189 + (2.0 * x14 + 2.0 * x15) * pr21)
         + rf
-            * (x266.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr88 * ir0.powi(5i32))
-                - 5.0 * (pr88 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x266.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x266.powi(2i32) * ir0) - pr87 * ir0.powi(3i32)
-                + x12.powi(3i32) * x306 * ir0.powi(3i32) + 2.0 * (pr87 * ir0));
-    bias[1usize] = u3 * (x28 - x29);
-    bias[2usize] = -(u3 * (x26 + x27));
-    let pr18 = x12 * x266;
-    bias[3usize] = -(pr26 * pr59
+            * (x258.powi(2) * ir0.powi(3) + 3.0 * (pr88 * ir0.powi(5))
+                - 5.0 * (pr88 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x258.powi(2) * ir0.powi(5))
+                - 2.0 * (x258.powi(2) * ir0) - pr87 * ir0.powi(3)
+                + x12.powi(3) * x298 * ir0.powi(3) + 2.0 * (pr87 * ir0));
+    bias[1] = u3 * (x26 - x27);
+    bias[2] = -(u3 * (x24 + x25));
+    let pr18 = x12 * x258;
+    bias[3] = -(pr26 * pr59
         + rf
             * (u7
-                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3i32) + x311 - x312)
-                    - x302 * pr1) - u5 * (x3 * pr18 * ir0.powi(3i32) - pr28 * ir0)
-                - u8 * (x11 * pr18 * ir0.powi(3i32) - x307 * ir0)
-                - u3
-                    * (x11 * x266 * ir0 + x11 * pr45 * ir0.powi(3i32)
-                        - x12 * x307 * ir0)) + u5 * (x6 * (x49 - x55) + x313)
-        - x310 * pr1 - u3 * (x28 - x29 - x196 - x197 - x198));
-    bias[4usize] = -(rf
+                * (x5 * (pr3 * ir0 + x4 * pr18 * ir0.powi(3) + x303 - x304) - x294 * pr1)
+                - u5 * (x3 * pr18 * ir0.powi(3) - pr28 * ir0)
+                - u8 * (x11 * pr18 * ir0.powi(3) - x299 * ir0)
+                - u3 * (x11 * x258 * ir0 + x11 * pr45 * ir0.powi(3) - x12 * x299 * ir0))
+        + u5 * (x6 * (x46 - x52) + x305) - x302 * pr1
+        - u3 * (x26 - x27 - x189 - x190 - x191));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0))
-                + x6 * pr18 * ir0.powi(3i32) - x12 * x191 * ir0 - x9 * x266 * ir0
-                - x9 * pr45 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr49 * ir0 + u8 * ir0)) + x6 * pr18 * ir0.powi(3)
+                - x12 * x184 * ir0 - x9 * x258 * ir0 - x9 * pr45 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x308)
-                    - u8 * (x5 * pr18 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr18 * ir0.powi(3i32)) + x307 * pr34 + u3 * (x26 + x27 + x31 - x218)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x300)
+                    - u8 * (x5 * pr18 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr18 * ir0.powi(3)) + x299 * pr34 + u3 * (x24 + x25 + x29 - x211)
         + x4
-            * (u4 * (x54 + rf * (x311 - x312)) + x310 * pr0 + u4.powi(2i32) * x304
-                - u5 * (x30 - x32 * pr1))
-        - x3 * (u4 * (x313 + x6 * (x49 - x55 + x309)) + u4 * (x53 + x313 - u4 * x34)));
+            * (u4 * (x51 + rf * (x303 - x304)) + x302 * pr0 + u4.powi(2) * x296
+                - u5 * (x28 - x30 * pr1))
+        - x3 * (u4 * (x305 + x6 * (x46 - x52 + x301)) + u4 * (x50 + x305 - u4 * x32)));
 }
 /// The named outputs of `INFO.outputs` at a state. 749 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4 = p[26usize];
-    let l5 = p[27usize];
-    let l6 = p[28usize];
-    let lam_ = p[29usize];
-    let mg = p[30usize];
-    let ig11 = p[31usize];
-    let ig22 = p[32usize];
-    let ig33 = p[33usize];
-    let ig31 = p[34usize];
-    let k9 = p[35usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig22 = p[32];
+    let ig33 = p[33];
+    let ig31 = p[34];
+    let k9 = p[35];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2758,8 +2652,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x24 = rr - x21 + x22;
     let x25 = x4 * x16 + x5 * x17;
     let x26 = x4 * x17 - x5 * x16;
-    let x27 = x20.powi(2i32);
-    let x28 = rr.powi(2i32) * md;
+    let x27 = x20.powi(2);
+    let x28 = rr.powi(2) * md;
     let x29 = d2 + l4;
     let x30 = d3 + l3;
     let x31 = x4 * x29;
@@ -2767,7 +2661,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x33 = x5 * x32;
     let x34 = x15 - x33;
     let x35 = d2 * x5 + x4 * x32;
-    let x36 = x35.powi(2i32);
+    let x36 = x35.powi(2);
     let x37 = l5 * x26;
     let x38 = ic31 * x5;
     let x39 = ic31 * x4;
@@ -2790,188 +2684,185 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
     let x54 = x13 + x3 * (rr + x14 - x15);
     let pr38 = d4 * x25;
-    let x55 = pr38;
     let pr27 = x2 * x19;
     let pr32 = x3 * x18;
-    let x56 = x3 * (rr - x37 - x55) - l6 * (pr27 + x25 * pr32);
+    let x55 = x3 * (rr - x37 - pr38) - l6 * (pr27 + x25 * pr32);
     let pr36 = x6 * x30;
-    let x57 = d1 + pr36;
-    let x58 = x5 * x57;
-    let x59 = x31 - x58;
+    let x56 = d1 + pr36;
+    let x57 = x5 * x56;
+    let x58 = x31 - x57;
     let pr39 = l6 * x18;
-    let x60 = d4 + pr39;
-    let x61 = l5 * x17 + x16 * x60;
-    let x62 = l5 * x16 - x17 * x60;
-    let x63 = x4 * x61 - x5 * x62;
-    let x64 = x5 * x29 + x4 * x57;
+    let x59 = d4 + pr39;
+    let x60 = l5 * x17 + x16 * x59;
+    let x61 = l5 * x16 - x17 * x59;
+    let x62 = x4 * x60 - x5 * x61;
+    let x63 = x5 * x29 + x4 * x56;
     let pr5 = x18 * x26;
-    let x65 = l5 * x25 - l6 * pr5 - d4 * x26;
-    let x66 = rr - x31 + x58;
-    let pr28 = x2 * x66;
-    let x67 = pr28 - x30 * pr0;
-    let x68 = rr - x15 + x33;
+    let x64 = l5 * x25 - l6 * pr5 - d4 * x26;
+    let x65 = rr - x31 + x57;
+    let pr28 = x2 * x65;
+    let x66 = pr28 - x30 * pr0;
+    let x67 = rr - x15 + x33;
     let pr20 = d3 * pr0;
-    let pr29 = x2 * x68;
-    let x69 = pr20 - pr29;
-    let x70 = rr - x37 - x55 - x25 * pr39;
+    let pr29 = x2 * x67;
+    let x68 = pr20 - pr29;
+    let x69 = rr - x37 - pr38 - x25 * pr39;
     let pr8 = x3 * x19;
     let pr40 = l6 * pr8;
-    let pr30 = x2 * x70;
-    let x71 = pr40 + pr30;
+    let pr30 = x2 * x69;
+    let x70 = pr40 + pr30;
     let pr21 = mc * x24;
     let pr12 = rr * md;
-    let x72 = pr21 + pr12;
-    let x73 = x5 * x61 + x4 * x62;
+    let x71 = pr21 + pr12;
+    let x72 = x5 * x60 + x4 * x61;
     let pr15 = x2 * x18;
     let pr44 = x25 * pr8;
-    let x74 = pr15 - pr44;
-    let x75 = x64.powi(2i32);
-    let x76 = x2 * (x38 - ic33 * x4);
-    let x77 = x39 - ic11 * x5;
-    let x78 = pr8 - x25 * pr15;
-    let x79 = ig31 * x78;
-    let x80 = x48 - x79;
-    let x81 = pr32 + x25 * pr27;
-    let x82 = ig31 * pr16 - ig33 * x78;
-    let x83 = ie22 * x11 + if22 * x11;
-    let x84 = ie33 + if11;
-    let x85 = ig31 * pr5;
-    let x86 = ig33 * pr5;
-    let x87 = ie22 + if22;
-    let x88 = x2 * (x14 - x15);
+    let x73 = pr15 - pr44;
+    let x74 = x63.powi(2);
+    let x75 = x2 * (x38 - ic33 * x4);
+    let x76 = x39 - ic11 * x5;
+    let x77 = pr8 - x25 * pr15;
+    let x78 = ig31 * x77;
+    let x79 = x48 - x78;
+    let x80 = pr32 + x25 * pr27;
+    let x81 = ig31 * pr16 - ig33 * x77;
+    let x82 = ie22 * x11 + if22 * x11;
+    let x83 = ie33 + if11;
+    let x84 = ig31 * pr5;
+    let x85 = ig33 * pr5;
+    let x86 = ie22 + if22;
+    let x87 = x2 * (x14 - x15);
     let pr19 = u6 * id22;
     let pr13 = u8 * if22;
-    let pr11 = x30 * x64;
+    let pr11 = x30 * x63;
     let pr10 = x19 * x26;
-    let pr42 = ig22 * x81;
+    let pr42 = ig22 * x80;
     let pr33 = x4 * x30;
     let pr1 = d3 * mf;
     let pr4 = l6 * mg;
     let pr2 = x0 * x3;
     let pr3 = x1 * x3;
     let pr22 = me * x7;
-    let pr24 = mf * x69;
-    let pr41 = mg * x71;
-    let pr23 = me * x67;
-    let pr31 = x2 * x72;
-    let pr43 = x19.powi(2i32) * x26.powi(2i32);
-    let pr34 = x5 * x7.powi(2i32);
+    let pr24 = mf * x68;
+    let pr41 = mg * x70;
+    let pr23 = me * x66;
+    let pr31 = x2 * x71;
+    let pr43 = x19.powi(2) * x26.powi(2);
+    let pr34 = x5 * x7.powi(2);
     let pr9 = x4 * x7;
     let pr37 = u9 * pr4;
     let pr25 = x0 * pr9;
     let pr26 = x1 * pr9;
-    out[0usize] = 0.5 * (u6.powi(2i32) * id22)
-        + 0.5
-            * (u7.powi(2i32) * (ie33 + if11 + me * x30.powi(2i32) + d3.powi(2i32) * mf))
-        + 0.5 * (u8.powi(2i32) * if22)
+    out[0] = 0.5 * (u6.powi(2) * id22)
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x30.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u8.powi(2) * if22)
         + u3
             * (x3 * pr19 + x11 * pr13
                 + 0.5
                     * (u3
-                        * (x9 * x42 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x11.powi(2i32)
+                        * (x9 * x42 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x43 + x44 + if11 * pr6 - x76) - x77 * pr14
-                                    + id11 * x2 + x26 * x80)
-                            + x3.powi(2i32) * (ic22 + id22 + x28)
-                            + mc * (x27 + x3.powi(2i32) * x24.powi(2i32))
-                            + me * (x53.powi(2i32) + x75) + mf * (x36 + x54.powi(2i32))
-                            + mg * (x56.powi(2i32) + x65.powi(2i32))
-                            + ig22 * x81.powi(2i32) - x78 * x82))
+                                * (x4 * (x43 + x44 + if11 * pr6 - x75) - x76 * pr14
+                                    + id11 * x2 + x26 * x79) + x3.powi(2) * (ic22 + id22 + x28)
+                            + mc * (x27 + x3.powi(2) * x24.powi(2))
+                            + me * (x53.powi(2) + x74) + mf * (x36 + x54.powi(2))
+                            + mg * (x55.powi(2) + x64.powi(2)) + ig22 * x80.powi(2)
+                            - x77 * x81))
                 + u4
                     * (x2 * x20 * pr21
-                        + x4 * (x2 * x77 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x83)
-                        + x5 * (x43 + x44 - x76) + me * (x64 * pr28 - pr0 * pr11)
-                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x65 * pr30 + x65 * pr40)
-                        + x25 * x80 - pr10 * pr42 - x82 * pr5)
+                        + x4 * (x2 * x76 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x82)
+                        + x5 * (x43 + x44 - x75) + me * (x63 * pr28 - pr0 * pr11)
+                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x64 * pr30 + x64 * pr40)
+                        + x25 * x79 - pr10 * pr42 - x81 * pr5)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x83 + x7 * (x40 + x41 + if11 * x9)
-                        + mc * (x3 * x20.powi(2i32) - x3 * x23 * x24)
-                        + me * (x3 * x64.powi(2i32) - x53 * x59)
-                        + mf * (x3 * x35.powi(2i32) - x34 * x54) + x18 * pr42 - x19 * x82
-                        - mg * (x56 * x63 - x3 * x65 * x73))
+                    * (x3 * (ic22 + id22) + x6 * x82 + x7 * (x40 + x41 + if11 * x9)
+                        + mc * (x3 * x20.powi(2) - x3 * x23 * x24)
+                        + me * (x3 * x63.powi(2) - x53 * x58)
+                        + mf * (x3 * x35.powi(2) - x34 * x54) + x18 * pr42 - x19 * x81
+                        - mg * (x55 * x62 - x3 * x64 * x72))
                 + u7
-                    * (x43 + x84 * pr6
+                    * (x43 + x83 * pr6
                         + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
                         + (x7 * (x4 * x54 - x35 * pr17) + x35 * pr7) * pr1)
-                + u9 * (x48 - x79 + (x65 * pr44 - x65 * pr15 - x56 * pr10) * pr4)
+                + u9 * (x48 - x78 + (x64 * pr44 - x64 * pr15 - x55 * pr10) * pr4)
                 - u1
                     * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
-                        + me * (x0 * x53 + x1 * x64) + mf * (x1 * x35 + x0 * x54)
-                        + mg * (x0 * x56 + x1 * x65))
+                        + me * (x0 * x53 + x1 * x63) + mf * (x1 * x35 + x0 * x54)
+                        + mg * (x0 * x55 + x1 * x64))
                 - u2
                     * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
-                        - me * (x0 * x64 - x1 * x53) - mf * (x0 * x35 - x1 * x54)
-                        - mg * (x0 * x65 - x1 * x56)))
+                        - me * (x0 * x63 - x1 * x53) - mf * (x0 * x35 - x1 * x54)
+                        - mg * (x0 * x64 - x1 * x55)))
         + u5
             * (pr19 + x6 * pr13
                 + u1
                     * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
-                        + me * (x0 * x59 - x64 * pr3) + mg * (x0 * x63 - x73 * pr3))
+                        + me * (x0 * x58 - x63 * pr3) + mg * (x0 * x62 - x72 * pr3))
                 + u2
                     * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
-                        + me * (x1 * x59 + x64 * pr2) + mg * (x1 * x63 + x73 * pr2))
+                        + me * (x1 * x58 + x63 * pr2) + mg * (x1 * x62 + x72 * pr2))
                 + u4
                     * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
-                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x86 - x73 * pr4))
+                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x85 - x72 * pr4))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x27 + x23.powi(2i32))
-                            + mf * (x34.powi(2i32) + x36) + ig22 * x18.powi(2i32)
-                            + ig33 * x19.powi(2i32) + x6.powi(2i32) * x87
-                            + x7.powi(2i32) * (ie11 + if11) + me * (x75 + x59.powi(2i32))
-                            + mg * (x63.powi(2i32) + x73.powi(2i32))))
+                        * (ic22 + id22 + mc * (x27 + x23.powi(2))
+                            + mf * (x34.powi(2) + x36) + ig22 * x18.powi(2)
+                            + ig33 * x19.powi(2) + x6.powi(2) * x86
+                            + x7.powi(2) * (ie11 + if11) + me * (x74 + x58.powi(2))
+                            + mg * (x62.powi(2) + x72.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x59 * pr33 + x5 * pr11) * pr22
+                    * (ie31 * x7 - (x58 * pr33 + x5 * pr11) * pr22
                         - x7 * (x4 * x34 + x5 * x35) * pr1)
-                - u9 * (ig31 * x19 - (x63 * pr10 + x19 * x25 * x73) * pr4))
+                - u9 * (ig31 * x19 - (x62 * pr10 + x19 * x25 * x72) * pr4))
         + u4
             * (u1 * (x1 * pr24 - x1 * pr41 - x1 * pr23 - x1 * pr31)
                 + u2 * (x0 * pr31 + x0 * pr23 + x0 * pr41 - x0 * pr24)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x24.powi(2i32) + x28
+                        * (id11 + mc * x24.powi(2) + x28
                             + x4
                                 * (ic11 * x4 + x38
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x87)
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x86)
                                     + x6 * (x45 + x46))
                             + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x30.powi(2i32) + x66.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x68.powi(2i32))
-                            + mg * (l6.powi(2i32) * x19.powi(2i32) + x70.powi(2i32))
-                            + x25 * (x49 - x85) + ig22 * pr43 - (x50 - x86) * pr5))
+                            + me * (x7.powi(2) * x30.powi(2) + x65.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x67.powi(2))
+                            + mg * (l6.powi(2) * x19.powi(2) + x69.powi(2))
+                            + x25 * (x49 - x84) + ig22 * pr43 - (x50 - x85) * pr5))
                 + u7
-                    * (x47 + x5 * x84 + me * (x66 * pr36 + x30.powi(2i32) * pr34)
-                        + (d3 * pr34 + x6 * x68) * pr1)
-                + u9 * (x49 - x85 + (l6 * x19.powi(2i32) * x25 - x18 * x70) * pr4)
+                    * (x47 + x5 * x83 + me * (x65 * pr36 + x30.powi(2) * pr34)
+                        + (d3 * pr34 + x6 * x67) * pr1)
+                + u9 * (x49 - x84 + (l6 * x19.powi(2) * x25 - x18 * x69) * pr4)
                 - pr9 * pr13)
         + u1
-            * (0.5 * (u1 * x51) + (x1 * x74 + x0 * pr10) * pr37
+            * (0.5 * (u1 * x51) + (x1 * x73 + x0 * pr10) * pr37
                 - u7 * (me * (x30 * pr25 + x1 * x52) + (pr25 + x1 * x10) * pr1))
         + u2
             * (0.5 * (u2 * x51)
                 + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 - x0 * x52))
-                + (x1 * pr10 - x0 * x74) * pr37)
+                + (x1 * pr10 - x0 * x73) * pr37)
         + 0.5
-            * (u9.powi(2i32)
+            * (u9.powi(2)
                 * (ig11
-                    + l6.powi(2i32) * mg
-                        * (x18.powi(2i32) + pr43 + x19.powi(2i32) * x25.powi(2i32))));
-    out[1usize] = g * x2 * pr12 + 0.5 * (q9.powi(2i32) * k9) + mc * g * (x12 - x2 * x23)
-        + me * g * (x12 - l4 * pr6 - x9 * x30 + x88) + mf * g * (x12 - d3 * x9 + x88)
-        + g * mg * (x12 - l5 * pr16 - x2 * pr38 + l6 * x78);
+                    + l6.powi(2) * mg
+                        * (x18.powi(2) + pr43 + x19.powi(2) * x25.powi(2))));
+    out[1] = g * x2 * pr12 + 0.5 * (q9.powi(2) * k9) + mc * g * (x12 - x2 * x23)
+        + me * g * (x12 - l4 * pr6 - x9 * x30 + x87) + mf * g * (x12 - d3 * x9 + x87)
+        + g * mg * (x12 - l5 * pr16 - x2 * pr38 + l6 * x77);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -2979,23 +2870,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -3007,32 +2898,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 9usize])
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 9];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 7206 operations.
 #[inline(never)]
@@ -3043,73 +2928,73 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 81usize],
-    du: &mut [f64; 81usize],
-    dr: &mut [f64; 36usize],
+    dq: &mut [f64; 81],
+    du: &mut [f64; 81],
+    dr: &mut [f64; 36],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4 = p[26usize];
-    let l5 = p[27usize];
-    let l6 = p[28usize];
-    let lam_ = p[29usize];
-    let mg = p[30usize];
-    let ig11 = p[31usize];
-    let ig22 = p[32usize];
-    let ig33 = p[33usize];
-    let ig31 = p[34usize];
-    let k9 = p[35usize];
-    let c9 = p[36usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig22 = p[32];
+    let ig33 = p[33];
+    let ig31 = p[34];
+    let k9 = p[35];
+    let c9 = p[36];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -3119,2320 +3004,2221 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr45 = x2 * x7;
-    let x8 = pr45;
     let pr17 = x3 * x5;
-    let x9 = x6 * pr17;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr17;
+    let x9 = pr45 + x8;
     let pr209 = x3 * x7;
     let pr25 = x2 * x5;
-    let x11 = pr209 - x6 * pr25;
+    let x10 = pr209 - x6 * pr25;
     let pr57 = x2 * x6;
-    let x12 = pr57;
-    let x13 = x7 * pr17;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr17;
+    let x12 = pr57 - x11;
     let pr208 = x3 * x6;
     let pr224 = x7 * pr25;
-    let x15 = pr208 + pr224;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr208 + pr224;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = rr * x2;
-    let x20 = pr17;
-    let x21 = pr25;
-    let x22 = d1 * x4;
-    let x23 = d2 * x5;
-    let x24 = x22 + x23;
-    let x25 = d3 * x10;
-    let x26 = d3 * x11;
-    let x27 = d1 * x5;
-    let x28 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = rr * x2;
+    let x17 = d1 * x4;
+    let x18 = d2 * x5;
+    let x19 = x17 + x18;
+    let x20 = d3 * x9;
+    let x21 = d3 * x10;
+    let x22 = d1 * x5;
+    let x23 = d2 * x4;
     let pr7 = d3 * x7;
-    let x29 = pr7;
-    let x30 = d3 * x6;
+    let x24 = d3 * x6;
     let pr43 = rf * x7;
-    let pr231 = x15 * pr43;
-    let x31 = pr231 * ir0;
-    let x32 = lam_.cos();
-    let x33 = lam_.sin();
-    let x34 = q9.cos();
-    let x35 = q9.sin();
-    let x36 = d4 * x33;
-    let x37 = d4 * x32;
+    let pr231 = x13 * pr43;
+    let x25 = pr231 * ir0;
+    let x26 = lam_.cos();
+    let x27 = lam_.sin();
+    let x28 = q9.cos();
+    let x29 = q9.sin();
+    let x30 = d4 * x27;
+    let x31 = d4 * x26;
     let pr24 = u5 * x4;
-    let x38 = d2 * pr24;
+    let x32 = d2 * pr24;
     let pr1 = x4 * x7;
     let pr105 = u7 * d3;
-    let x39 = pr1 * pr105;
-    let x40 = d1 + x30 + x31;
-    let x41 = x5 * x40;
-    let x42 = d2 * pr17;
-    let x43 = d3 * x14;
-    let x44 = l1 * x4;
-    let x45 = l2 * x5;
-    let x46 = x44 + x45;
-    let x47 = l2 * x4;
-    let x48 = l1 * x5;
-    let x49 = x47 - x48;
-    let x50 = u3 * x46;
-    let x51 = rr - x47 + x48;
+    let x33 = pr1 * pr105;
+    let x34 = d1 + x24 + x25;
+    let x35 = x5 * x34;
+    let x36 = d2 * pr17;
+    let x37 = d3 * x12;
+    let x38 = l1 * x4;
+    let x39 = l2 * x5;
+    let x40 = x38 + x39;
+    let x41 = l2 * x4;
+    let x42 = l1 * x5;
+    let x43 = x41 - x42;
+    let x44 = u3 * x40;
+    let x45 = rr - x41 + x42;
     let pr8 = x3 * x4;
     let pr198 = x1 * pr8;
-    let x52 = x0 * x5 + pr198;
+    let x46 = x0 * x5 + pr198;
     let pr193 = x0 * pr8;
-    let x53 = x1 * x5 - pr193;
-    let x54 = x1 * x46;
-    let x55 = x0 * x46;
-    let x56 = x4 * x32;
-    let x57 = x5 * x33;
-    let x58 = x56 + x57;
-    let x59 = x4 * x33;
-    let x60 = x5 * x32;
-    let x61 = x59 - x60;
-    let pr115 = x2 * x34;
-    let x62 = pr115;
-    let pr116 = x2 * x35;
-    let x63 = pr116;
+    let x47 = x1 * x5 - pr193;
+    let x48 = x1 * x40;
+    let x49 = x0 * x40;
+    let x50 = x4 * x26;
+    let x51 = x5 * x27;
+    let x52 = x50 + x51;
+    let x53 = x4 * x27;
+    let x54 = x5 * x26;
+    let x55 = x53 - x54;
+    let pr115 = x2 * x28;
+    let pr116 = x2 * x29;
     let pr20 = x1 * x3;
-    let x64 = mc * (x0 * x49 - x46 * pr20);
+    let x56 = mc * (x0 * x43 - x40 * pr20);
     let pr19 = x0 * x3;
-    let x65 = mc * (x1 * x49 + x46 * pr19);
+    let x57 = mc * (x1 * x43 + x40 * pr19);
     let pr15 = x4 * x6;
-    let x66 = l3 * pr15;
-    let x67 = l4 * x5;
-    let x68 = x66 + x67;
-    let x69 = l3 * x10;
-    let x70 = l4 * pr8;
-    let x71 = l3 * x11;
+    let x58 = l3 * pr15;
+    let x59 = l4 * x5;
+    let x60 = x58 + x59;
+    let x61 = l3 * x9;
+    let x62 = l4 * pr8;
+    let x63 = l3 * x10;
     let pr16 = x2 * x4;
-    let x72 = l4 * pr16;
-    let x73 = l4 * x4;
+    let x64 = l4 * pr16;
+    let x65 = l4 * x4;
     let pr33 = x5 * x6;
-    let x74 = l3 * pr33;
-    let x75 = u5 * d2;
+    let x66 = l3 * pr33;
+    let x67 = u5 * d2;
     let pr165 = u7 * l3;
-    let x76 = pr1 * pr165;
+    let x68 = pr1 * pr165;
     let pr70 = x5 * x7;
-    let x77 = pr70 * pr165;
-    let x78 = d2 + l4;
-    let x79 = d3 + l3;
-    let x80 = x4 * x78;
-    let x81 = x5 * x78;
-    let pr30 = x79 * pr1;
-    let x82 = x0 * pr30;
-    let x83 = x1 * pr30;
+    let x69 = pr70 * pr165;
+    let x70 = d2 + l4;
+    let x71 = d3 + l3;
+    let x72 = x4 * x70;
+    let x73 = x5 * x70;
+    let pr30 = x71 * pr1;
+    let x74 = x0 * pr30;
+    let x75 = x1 * pr30;
     let pr13 = u5 * x5;
     let pr170 = d2 * pr13;
-    let x84 = pr170;
-    let x85 = x6 * pr105;
-    let x86 = u7 * pr7;
-    let x87 = d1 + x30;
+    let x76 = x6 * pr105;
+    let x77 = u7 * pr7;
+    let x78 = d1 + x24;
     let pr122 = x3 * pr7;
-    let x88 = pr122;
-    let x89 = x5 * x87;
-    let x90 = x28 - x89;
-    let x91 = u7.powi(2i32) * pr7;
-    let x92 = x4 * x87;
-    let x93 = x23 + x92;
-    let x94 = mf * (x0 * x90 - x93 * pr20);
-    let x95 = mf * (x1 * x90 + x93 * pr19);
-    let x96 = l5 * x58;
-    let pr31 = x3 * x61;
-    let x97 = l5 * pr31;
-    let pr22 = x2 * x61;
-    let x98 = l5 * pr22;
-    let x99 = l5 * x61;
-    let x100 = l5 * x32;
-    let pr58 = l6 * x34;
-    let x101 = x33 * pr58;
-    let x102 = l5 * x33;
-    let x103 = x32 * pr58;
-    let x104 = u9 * pr58;
-    let pr18 = l6 * x35;
-    let pr234 = u9 * x33;
-    let x105 = pr18 * pr234;
-    let pr233 = u9 * x32;
-    let x106 = pr18 * pr233;
-    let x107 = u9 * pr115;
-    let x108 = x37 + x102 + x103;
-    let x109 = x36 - x100 + x101;
+    let x79 = x5 * x78;
+    let x80 = x23 - x79;
+    let x81 = u7.powi(2) * pr7;
+    let x82 = x4 * x78;
+    let x83 = x18 + x82;
+    let x84 = mf * (x0 * x80 - x83 * pr20);
+    let x85 = mf * (x1 * x80 + x83 * pr19);
+    let x86 = l5 * x52;
+    let pr31 = x3 * x55;
+    let x87 = l5 * pr31;
+    let pr22 = x2 * x55;
+    let x88 = l5 * pr22;
+    let x89 = l5 * x55;
+    let x90 = l5 * x26;
+    let pr58 = l6 * x28;
+    let x91 = x27 * pr58;
+    let x92 = l5 * x27;
+    let x93 = x26 * pr58;
+    let x94 = u9 * pr58;
+    let pr18 = l6 * x29;
+    let pr234 = u9 * x27;
+    let x95 = pr18 * pr234;
+    let pr233 = u9 * x26;
+    let x96 = pr18 * pr233;
+    let x97 = u9 * pr115;
+    let x98 = x31 + x92 + x93;
+    let x99 = x30 - x90 + x91;
     let pr211 = x3 * pr18;
-    let x110 = pr211;
-    let x111 = u9.powi(2i32) * pr18;
+    let x100 = u9.powi(2) * pr18;
     let pr6 = u3 * x2;
-    let x112 = x5 * pr6;
+    let x101 = x5 * pr6;
     let pr4 = u3 * x3;
-    let x113 = pr4;
-    let x114 = x4 * pr6;
+    let x102 = x4 * pr6;
     let pr61 = u4 * x4;
-    let x115 = pr61;
     let pr35 = u4 * x5;
-    let x116 = pr35;
-    let x117 = x112 - x115;
-    let x118 = x114 + x116;
-    let x119 = u5 + x113;
-    let x120 = x5 * x118;
-    let x121 = x4 * x117;
-    let x122 = x120 - x121;
-    let pr118 = x2 * x119;
-    let x123 = pr118;
-    let x124 = x5 * x117;
-    let x125 = x4 * x118;
-    let x126 = x124 + x125;
-    let x127 = u5 * x118;
-    let x128 = u5 * x117;
-    let x129 = ic31 * x118;
-    let x130 = ic11 * x117;
-    let x131 = x129 - x130;
-    let x132 = ic33 * x118;
-    let x133 = ic31 * x117;
-    let x134 = x132 - x133;
-    let x135 = u4 * x126;
-    let x136 = x119 * x134;
-    let x137 = x119 * x131;
-    let x138 = ic11 * x4;
+    let x103 = x101 - pr61;
+    let x104 = x102 + pr35;
+    let x105 = u5 + pr4;
+    let x106 = x5 * x104;
+    let x107 = x4 * x103;
+    let x108 = x106 - x107;
+    let pr118 = x2 * x105;
+    let x109 = x5 * x103;
+    let x110 = x4 * x104;
+    let x111 = x109 + x110;
+    let x112 = u5 * x104;
+    let x113 = u5 * x103;
+    let x114 = ic31 * x104;
+    let x115 = ic11 * x103;
+    let x116 = x114 - x115;
+    let x117 = ic33 * x104;
+    let x118 = ic31 * x103;
+    let x119 = x117 - x118;
+    let x120 = u4 * x111;
+    let x121 = x105 * x119;
+    let x122 = x105 * x116;
+    let x123 = ic11 * x4;
     let pr180 = ic31 * x5;
-    let x139 = pr180;
-    let x140 = x138 + x139;
+    let x124 = x123 + pr180;
     let pr179 = ic31 * x4;
-    let x141 = pr179;
-    let x142 = ic33 * x5;
-    let x143 = x141 + x142;
-    let x144 = u5 + u6 + x113;
-    let x145 = x2 * x144;
-    let x146 = u3 * x11;
-    let pr143 = u3 * x15;
-    let x147 = pr143;
-    let x148 = u4 * pr15;
+    let x125 = ic33 * x5;
+    let x126 = pr179 + x125;
+    let x127 = u5 + u6 + pr4;
+    let x128 = x2 * x127;
+    let x129 = u3 * x10;
+    let pr143 = u3 * x13;
+    let x130 = u4 * pr15;
     let pr158 = u4 * pr1;
-    let x149 = pr158;
     let pr160 = u5 * x7;
-    let x150 = pr160;
     let pr103 = u5 * x6;
-    let x151 = pr103;
-    let x152 = x146 + x148 + x150;
-    let x153 = x147 - x149 + x151;
-    let x154 = u7 + x114 + x116;
-    let x155 = x5 * x154;
-    let x156 = x10 * x152;
-    let x157 = x14 * x153;
-    let x158 = x154 * pr8;
-    let x159 = x156 + x157 - x158;
-    let x160 = x11 * x152;
-    let x161 = x15 * x153;
-    let x162 = x154 * pr16;
-    let x163 = x7 * x152;
-    let x164 = x6 * x153;
-    let x165 = x163 + x164;
-    let x166 = x4 * x154;
-    let x167 = x6 * x152;
-    let x168 = x7 * x153;
-    let x169 = x167 - x168;
-    let x170 = u7 * x153;
-    let x171 = u7 * x152;
-    let x172 = ie11 * x152;
-    let x173 = ie31 * x154;
-    let x174 = x172 + x173;
-    let pr183 = ie22 * x153;
-    let x175 = pr183;
-    let pr184 = ie31 * x152;
-    let x176 = pr184;
-    let x177 = ie33 * x154;
-    let x178 = x176 + x177;
-    let x179 = x153 * x178;
-    let x180 = x154 * pr183;
-    let x181 = x154 * x174;
-    let x182 = x152 * x178;
-    let pr112 = ie22 * x152;
-    let x183 = x153 * pr112;
-    let x184 = x153 * x174;
-    let x185 = ie11 * x11;
+    let x131 = x129 + x130 + pr160;
+    let x132 = pr143 - pr158 + pr103;
+    let x133 = u7 + x102 + pr35;
+    let x134 = x5 * x133;
+    let x135 = x9 * x131;
+    let x136 = x12 * x132;
+    let x137 = x133 * pr8;
+    let x138 = x135 + x136 - x137;
+    let x139 = x10 * x131;
+    let x140 = x13 * x132;
+    let x141 = x133 * pr16;
+    let x142 = x7 * x131;
+    let x143 = x6 * x132;
+    let x144 = x142 + x143;
+    let x145 = x4 * x133;
+    let x146 = x6 * x131;
+    let x147 = x7 * x132;
+    let x148 = x146 - x147;
+    let x149 = u7 * x132;
+    let x150 = u7 * x131;
+    let x151 = ie11 * x131;
+    let x152 = ie31 * x133;
+    let x153 = x151 + x152;
+    let pr183 = ie22 * x132;
+    let pr184 = ie31 * x131;
+    let x154 = ie33 * x133;
+    let x155 = pr184 + x154;
+    let x156 = x132 * x155;
+    let x157 = x133 * pr183;
+    let x158 = x133 * x153;
+    let x159 = x131 * x155;
+    let pr112 = ie22 * x131;
+    let x160 = x132 * pr112;
+    let x161 = x132 * x153;
+    let x162 = ie11 * x10;
     let pr114 = ie31 * pr16;
-    let x186 = pr114;
-    let x187 = x185 + x186;
-    let x188 = ie22 * x15;
-    let x189 = ie31 * x11;
-    let x190 = ie33 * pr16;
-    let x191 = x189 + x190;
-    let x192 = ie11 * pr15;
+    let x163 = x162 + pr114;
+    let x164 = ie22 * x13;
+    let x165 = ie31 * x10;
+    let x166 = ie33 * pr16;
+    let x167 = x165 + x166;
+    let x168 = ie11 * pr15;
     let pr113 = ie31 * x5;
-    let x193 = pr113;
-    let x194 = x192 + x193;
-    let x195 = ie31 * pr15;
-    let x196 = ie33 * x5;
-    let x197 = x195 + x196;
-    let x198 = u8 + x147 - x149 + x151;
-    let x199 = x14 * x198;
-    let x200 = x156 - x158 + x199;
-    let x201 = x15 * x198;
-    let x202 = x6 * x198;
-    let x203 = x163 + x202;
-    let x204 = x7 * x198;
-    let x205 = x167 - x204;
-    let x206 = if22 * x198;
-    let pr84 = if22 * x154;
-    let x207 = x198 * pr84;
-    let pr185 = if22 * x152;
-    let x208 = x198 * pr185;
-    let x209 = if11 * x11;
-    let pr54 = if22 * x15;
-    let x210 = pr54;
-    let x211 = u4 * x58;
-    let pr63 = u5 * x34;
-    let x212 = pr63;
-    let pr38 = u5 * x35;
-    let x213 = pr38;
-    let x214 = u9 + x61 * pr6 + x211;
-    let x215 = x58 * x214;
-    let x216 = x61 * x214;
+    let x169 = x168 + pr113;
+    let x170 = ie31 * pr15;
+    let x171 = ie33 * x5;
+    let x172 = x170 + x171;
+    let x173 = u8 + pr143 - pr158 + pr103;
+    let x174 = x12 * x173;
+    let x175 = x135 - x137 + x174;
+    let x176 = x13 * x173;
+    let x177 = x6 * x173;
+    let x178 = x142 + x177;
+    let x179 = x7 * x173;
+    let x180 = x146 - x179;
+    let x181 = if22 * x173;
+    let pr84 = if22 * x133;
+    let x182 = x173 * pr84;
+    let pr185 = if22 * x131;
+    let x183 = x173 * pr185;
+    let x184 = if11 * x10;
+    let pr54 = if22 * x13;
+    let x185 = u4 * x52;
+    let pr63 = u5 * x28;
+    let pr38 = u5 * x29;
+    let x186 = u9 + x55 * pr6 + x185;
+    let x187 = x52 * x186;
+    let x188 = x55 * x186;
     let pr85 = x3 * u9;
-    let x217 = x34 * pr85;
-    let x218 = ig11 * x214;
-    let x219 = ig31 * x214;
-    let pr136 = ig31 * x58;
-    let x220 = pr136;
-    let x221 = mc * x46;
-    let pr26 = x3 * x93;
-    let x222 = pr26;
-    let pr9 = x6 * x79;
+    let x189 = x28 * pr85;
+    let x190 = ig11 * x186;
+    let x191 = ig31 * x186;
+    let pr136 = ig31 * x52;
+    let x192 = mc * x40;
+    let pr26 = x3 * x83;
+    let pr9 = x6 * x71;
     let pr119 = x2 * pr9;
-    let pr5 = x7 * x79;
-    let x223 = pr119 - pr5 * pr17;
-    let x224 = rr + x27;
-    let x225 = rr + x27 - x80;
-    let x226 = x3 * x225;
-    let x227 = x25 + x69 + x226;
-    let x228 = rr + x27 - x28;
-    let x229 = x3 * x228;
-    let x230 = x25 + x229;
-    let pr10 = x34 * x58;
-    let x231 = x3 * pr10;
-    let x232 = x63 + x231;
-    let pr91 = d4 * x58;
-    let x233 = pr91;
-    let x234 = rr - x99 - x233;
-    let x235 = x3 * x234;
-    let x236 = l6 * x232;
-    let x237 = x235 - x236;
-    let x238 = d1 + pr9;
-    let x239 = x5 * x238;
-    let x240 = x80 - x239;
-    let x241 = d4 + pr58;
-    let x242 = x32 * x241;
-    let x243 = x102 + x242;
-    let x244 = x33 * x241;
-    let x245 = x100 - x244;
-    let x246 = x4 * x243;
-    let x247 = x5 * x245;
-    let x248 = x246 - x247;
-    let x249 = x4 * x238;
-    let x250 = x81 + x249;
-    let pr2 = x34 * x61;
-    let x251 = l6 * pr2;
-    let x252 = d4 * x61;
-    let x253 = x96 - x251 - x252;
-    let pr109 = me * x250;
-    let x254 = pr109;
-    let pr174 = mf * x93;
-    let x255 = pr174;
-    let pr240 = mg * x253;
-    let x256 = x221 + x254 + x255 + pr240;
-    let x257 = rr - x80 + x239;
-    let pr203 = x2 * x257;
-    let x258 = pr203;
+    let pr5 = x7 * x71;
+    let x193 = pr119 - pr5 * pr17;
+    let x194 = rr + x22;
+    let x195 = rr + x22 - x72;
+    let x196 = x3 * x195;
+    let x197 = x20 + x61 + x196;
+    let x198 = rr + x22 - x23;
+    let x199 = x3 * x198;
+    let x200 = x20 + x199;
+    let pr10 = x28 * x52;
+    let x201 = x3 * pr10;
+    let x202 = pr116 + x201;
+    let pr91 = d4 * x52;
+    let x203 = rr - x89 - pr91;
+    let x204 = x3 * x203;
+    let x205 = l6 * x202;
+    let x206 = x204 - x205;
+    let x207 = d1 + pr9;
+    let x208 = x5 * x207;
+    let x209 = x72 - x208;
+    let x210 = d4 + pr58;
+    let x211 = x26 * x210;
+    let x212 = x92 + x211;
+    let x213 = x27 * x210;
+    let x214 = x90 - x213;
+    let x215 = x4 * x212;
+    let x216 = x5 * x214;
+    let x217 = x215 - x216;
+    let x218 = x4 * x207;
+    let x219 = x73 + x218;
+    let pr2 = x28 * x55;
+    let x220 = l6 * pr2;
+    let x221 = d4 * x55;
+    let x222 = x86 - x220 - x221;
+    let pr109 = me * x219;
+    let pr174 = mf * x83;
+    let pr240 = mg * x222;
+    let x223 = x192 + pr109 + pr174 + pr240;
+    let x224 = rr - x72 + x208;
+    let pr203 = x2 * x224;
     let pr121 = x3 * pr5;
-    let x259 = pr121;
-    let x260 = x258 - x259;
-    let x261 = rr - x28 + x89;
-    let pr204 = x2 * x261;
-    let x262 = pr204;
-    let x263 = x88 - x262;
-    let x264 = l6 * pr10;
-    let x265 = rr - x99 - x233 - x264;
-    let x266 = x2 * x265;
-    let x267 = x110 + x266;
-    let pr44 = mc * x51;
+    let x225 = pr203 - pr121;
+    let x226 = rr - x23 + x79;
+    let pr204 = x2 * x226;
+    let x227 = pr122 - pr204;
+    let x228 = l6 * pr10;
+    let x229 = rr - x89 - pr91 - x228;
+    let x230 = x2 * x229;
+    let x231 = pr211 + x230;
+    let pr44 = mc * x45;
     let pr39 = rr * md;
-    let x268 = pr44 + pr39;
-    let x269 = x5 * x243;
-    let x270 = x4 * x245;
-    let x271 = x269 + x270;
-    let x272 = x221 + x254 + x255 + mg * x271;
-    let pr3 = x35 * x58;
-    let x273 = x3 * pr3;
-    let x274 = x62 - x273;
+    let x232 = pr44 + pr39;
+    let x233 = x5 * x212;
+    let x234 = x4 * x214;
+    let x235 = x233 + x234;
+    let x236 = x192 + pr109 + pr174 + mg * x235;
+    let pr3 = x29 * x52;
+    let x237 = x3 * pr3;
+    let x238 = pr115 - x237;
     let pr178 = ic33 * x4;
-    let x275 = pr178;
-    let x276 = x139 - x275;
-    let x277 = x2 * x276;
+    let x239 = pr180 - pr178;
+    let x240 = x2 * x239;
     let pr177 = ic11 * x5;
-    let x278 = pr177;
-    let x279 = x141 - x278;
-    let x280 = x2 * x279;
-    let x281 = x3 * x35 - x2 * pr10;
-    let x282 = ig11 * pr22 - ig31 * x281;
-    let x283 = x3 * x34 + x2 * pr3;
+    let x241 = pr179 - pr177;
+    let x242 = x2 * x241;
+    let x243 = x3 * x29 - x2 * pr10;
+    let x244 = ig11 * pr22 - ig31 * x243;
+    let x245 = x3 * x28 + x2 * pr3;
     let pr137 = ig31 * pr22;
-    let x284 = pr137 - ig33 * x281;
-    let x285 = x61 * x282;
-    let x286 = x6 * x11;
-    let x287 = ie33 + if11;
-    let x288 = ig11 * x58 - ig31 * pr2;
-    let x289 = ig33 * pr2;
-    let x290 = x220 - x289;
-    let x291 = ie22 - if11 + if22;
-    let x292 = x5 * x93;
+    let x246 = pr137 - ig33 * x243;
+    let x247 = x55 * x244;
+    let x248 = x6 * x10;
+    let x249 = ie33 + if11;
+    let x250 = ig11 * x52 - ig31 * pr2;
+    let x251 = ig33 * pr2;
+    let x252 = pr136 - x251;
+    let x253 = ie22 - if11 + if22;
+    let x254 = x5 * x83;
     let pr60 = u4 * rr;
-    let x293 = pr60 + u4 * x51;
-    let x294 = u5.powi(2i32) * x46;
+    let x255 = pr60 + u4 * x45;
+    let x256 = u5.powi(2) * x40;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x295 = u3 * (x50 + 2.0 * (x46 * pr42) - x49 * pr11 + x2 * x293) + x294;
+    let x257 = u3 * (x44 + 2.0 * (x40 * pr42) - x43 * pr11 + x2 * x255) + x256;
     let pr166 = u7 * x5;
-    let x296 = pr166;
-    let x297 = u4 + x296;
+    let x258 = u4 + pr166;
     let pr164 = u5 * pr15;
-    let x298 = pr164 - x7 * x297;
-    let x299 = x3 * x298;
-    let x300 = u7 + x116;
-    let x301 = x300 * pr57;
-    let x302 = x299 + x301;
-    let x303 = l3 * x302;
-    let x304 = x23 + x66 + x67 + x92;
-    let x305 = rr - x28 - x73 + x74 + x89;
-    let x306 = u4 * x305;
-    let x307 = u4 * pr5;
-    let x308 = u5 * x78;
-    let x309 = x78 * pr13;
-    let x310 = x238 * pr24;
-    let x311 = x309 + x310;
-    let pr77 = u7 * x79;
-    let x312 = pr77;
-    let x313 = u7 * pr5;
-    let x314 = x308 - 2.0 * x313;
-    let x315 = x2 * x228;
-    let x316 = x228 * pr11;
-    let x317 = x24 * pr42;
-    let x318 = d3 * x302;
-    let x319 = x14 * pr77;
-    let x320 = u7.powi(2i32) * pr9;
-    let x321 = u5.powi(2i32) * x238 + x320;
-    let x322 = x4 * x321;
-    let x323 = x314 * pr13;
+    let x259 = pr164 - x7 * x258;
+    let x260 = x3 * x259;
+    let x261 = u7 + pr35;
+    let x262 = x261 * pr57;
+    let x263 = x260 + x262;
+    let x264 = l3 * x263;
+    let x265 = x18 + x58 + x59 + x82;
+    let x266 = rr - x23 - x65 + x66 + x79;
+    let x267 = u4 * x266;
+    let x268 = u4 * pr5;
+    let x269 = u5 * x70;
+    let x270 = x70 * pr13;
+    let x271 = x207 * pr24;
+    let x272 = x270 + x271;
+    let pr77 = u7 * x71;
+    let x273 = u7 * pr5;
+    let x274 = x269 - 2.0 * x273;
+    let x275 = x2 * x198;
+    let x276 = x198 * pr11;
+    let x277 = x19 * pr42;
+    let x278 = d3 * x263;
+    let x279 = x12 * pr77;
+    let x280 = u7.powi(2) * pr9;
+    let x281 = u5.powi(2) * x207 + x280;
+    let x282 = x4 * x281;
+    let x283 = x274 * pr13;
     let pr14 = u4 * x3;
-    let x324 = u3
-        * (x303 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x304 + x305 * pr11 - pr5 * pr14
-            + x3 * x311 + x316 + x317 + x318 + x319) + x322 + x323;
-    let x325 = x261 * pr11;
-    let x326 = x87 * pr24;
-    let x327 = x84 + x326;
-    let x328 = x75 - 2.0 * x86;
-    let x329 = u7 * x14;
-    let x330 = d3 * (x299 + x301 + x329);
-    let pr167 = u7.powi(2i32) * x6;
-    let x331 = d3 * pr167 + u5.powi(2i32) * x87;
-    let x332 = x4 * x331;
-    let x333 = x328 * pr13;
-    let x334 = u3 * (pr7 * pr14 - x316 - x317 - u3 * x93 - x325 - x3 * x327 - x330);
-    let x335 = x332 + x333 - x334;
-    let x336 = x58 * pr11 + u5 * pr31;
-    let pr162 = u5 * x58;
-    let x337 = pr162;
-    let x338 = u5 * pr2;
-    let x339 = u9 * pr3;
-    let x340 = x338 - x339;
-    let x341 = x3 * x340;
-    let x342 = u4 * x281;
-    let x343 = x61 * pr11 - x58 * pr42;
-    let x344 = u4 * x265;
-    let x345 = x108 * pr13;
-    let x346 = x109 * pr24;
-    let x347 = x345 - x346;
-    let x348 = 2.0 * x106 - u5 * x109;
-    let x349 = 2.0 * x105 + u5 * x108;
-    let pr130 = l6 * x274;
-    let x350 = u3
-        * (rr * pr11 + pr14 * pr18 - d4 * x336 - l5 * x343 - l6 * (x107 + x341 - x342)
-            + u3 * x253 + x265 * pr11 + x3 * x347 - u9 * pr130);
-    let x351 = x348 * pr24;
-    let x352 = x349 * pr13;
-    let pr235 = u9.powi(2i32) * l6;
-    let x353 = pr2 * pr235;
-    let x354 = x350 + x351 + x352 - x353;
-    let x355 = x3 * x49;
-    let pr161 = u5 * x49;
-    let x356 = u3 * (x18 - x355) - 2.0 * pr161;
-    let pr102 = u4 * x46;
-    let x357 = u5 * pr102;
-    let x358 = x356 * pr6;
-    let x359 = 2.0 * x357 - x358;
-    let x360 = u4.powi(2i32) * x51;
-    let x361 = x356 * pr4;
-    let x362 = u5.powi(2i32) * x49;
-    let x363 = x360 + x361 - x362;
-    let x364 = x2 * x359 - x3 * x363;
-    let x365 = u4.powi(2i32);
-    let x366 = u3.powi(2i32) + x365;
-    let x367 = u5 * x68;
-    let x368 = u5 * (x73 - x74);
-    let x369 = x78 * pr24;
-    let x370 = x238 * pr13;
-    let x371 = pr105 + x312;
-    let x372 = x371 * pr1;
-    let x373 = u5 * x90;
-    let x374 = x76 - x368 + u3 * (x25 + x69 - x70 + x229) - x369 + x370 + x372 - x373;
-    let x375 = u5 * x93;
-    let x376 = x371 * pr70;
-    let x377 = x374 * pr6;
-    let x378 = u7.powi(2i32) * pr5;
-    let x379 = u4 * (x77 + x307 - x309 - x310 - x367 - x375 + x376);
-    let x380 = x377 + x378 + x379;
+    let x284 = u3
+        * (x264 - l4 * (x4 * pr11 - x3 * pr13) + u3 * x265 + x266 * pr11 - pr5 * pr14
+            + x3 * x272 + x276 + x277 + x278 + x279) + x282 + x283;
+    let x285 = x226 * pr11;
+    let x286 = x78 * pr24;
+    let x287 = pr170 + x286;
+    let x288 = x67 - 2.0 * x77;
+    let x289 = u7 * x12;
+    let x290 = d3 * (x260 + x262 + x289);
+    let pr167 = u7.powi(2) * x6;
+    let x291 = d3 * pr167 + u5.powi(2) * x78;
+    let x292 = x4 * x291;
+    let x293 = x288 * pr13;
+    let x294 = u3 * (pr7 * pr14 - x276 - x277 - u3 * x83 - x285 - x3 * x287 - x290);
+    let x295 = x292 + x293 - x294;
+    let x296 = x52 * pr11 + u5 * pr31;
+    let pr162 = u5 * x52;
+    let x297 = u5 * pr2;
+    let x298 = u9 * pr3;
+    let x299 = x297 - x298;
+    let x300 = x3 * x299;
+    let x301 = u4 * x243;
+    let x302 = x55 * pr11 - x52 * pr42;
+    let x303 = u4 * x229;
+    let x304 = x98 * pr13;
+    let x305 = x99 * pr24;
+    let x306 = x304 - x305;
+    let x307 = 2.0 * x96 - u5 * x99;
+    let x308 = 2.0 * x95 + u5 * x98;
+    let pr130 = l6 * x238;
+    let x309 = u3
+        * (rr * pr11 + pr14 * pr18 - d4 * x296 - l5 * x302 - l6 * (x97 + x300 - x301)
+            + u3 * x222 + x229 * pr11 + x3 * x306 - u9 * pr130);
+    let x310 = x307 * pr24;
+    let x311 = x308 * pr13;
+    let pr235 = u9.powi(2) * l6;
+    let x312 = pr2 * pr235;
+    let x313 = x309 + x310 + x311 - x312;
+    let x314 = x3 * x43;
+    let pr161 = u5 * x43;
+    let x315 = u3 * (x15 - x314) - 2.0 * pr161;
+    let pr102 = u4 * x40;
+    let x316 = u5 * pr102;
+    let x317 = x315 * pr6;
+    let x318 = 2.0 * x316 - x317;
+    let x319 = u4.powi(2) * x45;
+    let x320 = x315 * pr4;
+    let x321 = u5.powi(2) * x43;
+    let x322 = x319 + x320 - x321;
+    let x323 = x2 * x318 - x3 * x322;
+    let x324 = u4.powi(2);
+    let x325 = u3.powi(2) + x324;
+    let x326 = u5 * x60;
+    let x327 = u5 * (x65 - x66);
+    let x328 = x70 * pr24;
+    let x329 = x207 * pr13;
+    let x330 = pr105 + pr77;
+    let x331 = x330 * pr1;
+    let x332 = u5 * x80;
+    let x333 = x68 - x327 + u3 * (x20 + x61 - x62 + x199) - x328 + x329 + x331 - x332;
+    let x334 = u5 * x83;
+    let x335 = x330 * pr70;
+    let x336 = x333 * pr6;
+    let x337 = u7.powi(2) * pr5;
+    let x338 = u4 * (x69 + x268 - x270 - x271 - x326 - x334 + x335);
+    let x339 = x336 + x337 + x338;
     let pr64 = u7 * pr9;
-    let x381 = pr64;
-    let x382 = u4 * (x306 + 2.0 * x381);
-    let x383 = x5 * x321;
-    let x384 = x374 * pr4;
-    let x385 = x314 * pr24;
-    let x386 = x382 + x383 + x384 - x385;
-    let x387 = x3 * x386 + x2 * x380;
-    let x388 = x87 * pr13;
-    let pr101 = u3 * x230;
-    let x389 = x38 - 2.0 * x39 + x373 - pr101 - x388;
-    let x390 = u4 + 2.0 * x296;
-    let x391 = u4 * (x84 + x326 + x375 - x390 * pr7);
-    let x392 = x389 * pr6;
-    let x393 = x91 - x391 - x392;
-    let x394 = u4 * (2.0 * x85 + u4 * x261);
-    let x395 = x5 * x331;
-    let x396 = x389 * pr4;
-    let x397 = x328 * pr24;
-    let x398 = x394 + x395 - x396 - x397;
-    let x399 = x3 * x398 + x2 * x393;
-    let x400 = u5 * pr91;
-    let x401 = u5 * pr10;
-    let pr0 = x35 * x61;
-    let x402 = u9 * pr0;
-    let x403 = x401 + x402;
-    let x404 = l6 * x403;
-    let pr104 = u5 * x61;
-    let x405 = l5 * pr104;
-    let x406 = x3 * pr91;
-    let x407 = x108 * pr24;
-    let x408 = x109 * pr13;
+    let x340 = u4 * (x267 + 2.0 * pr64);
+    let x341 = x5 * x281;
+    let x342 = x333 * pr4;
+    let x343 = x274 * pr24;
+    let x344 = x340 + x341 + x342 - x343;
+    let x345 = x3 * x344 + x2 * x339;
+    let x346 = x78 * pr13;
+    let pr101 = u3 * x200;
+    let x347 = x32 - 2.0 * x33 + x332 - pr101 - x346;
+    let x348 = u4 + 2.0 * pr166;
+    let x349 = u4 * (pr170 + x286 + x334 - x348 * pr7);
+    let x350 = x347 * pr6;
+    let x351 = x81 - x349 - x350;
+    let x352 = u4 * (2.0 * x76 + u4 * x226);
+    let x353 = x5 * x291;
+    let x354 = x347 * pr4;
+    let x355 = x288 * pr24;
+    let x356 = x352 + x353 - x354 - x355;
+    let x357 = x3 * x356 + x2 * x351;
+    let x358 = u5 * pr91;
+    let x359 = u5 * pr10;
+    let pr0 = x29 * x55;
+    let x360 = u9 * pr0;
+    let x361 = x359 + x360;
+    let x362 = l6 * x361;
+    let pr104 = u5 * x55;
+    let x363 = l5 * pr104;
+    let x364 = x3 * pr91;
+    let x365 = x98 * pr24;
+    let x366 = x99 * pr13;
     let pr29 = l6 * pr0;
-    let x409 = u9 * pr29;
-    let x410 = x400 + x404 + x405 - u3 * (x18 - x97 - x236 - x406) + x407 + x408 + x409;
-    let x411 = u4 * (2.0 * x104 - x344);
-    let x412 = x410 * pr4;
-    let x413 = x348 * pr13;
-    let x414 = x349 * pr24;
-    let x415 = pr10 * pr235;
-    let x416 = x411 + x412 - x413 + x414 + x415;
-    let x417 = d4 * pr104;
-    let x418 = l5 * pr162;
-    let x419 = l6 * x340;
-    let x420 = u4 * x35;
-    let x421 = x410 * pr6;
-    let x422 = u4 * (x345 - x346 - x417 + x418 - x419 + l6 * (x339 + x420));
-    let x423 = x111 + x421 + x422;
-    let x424 = x3 * x416 + x2 * x423;
-    let x425 = x3 * x126;
-    let x426 = x123 - x425;
-    let x427 = u4 + x120 - x121;
+    let x367 = u9 * pr29;
+    let x368 = x358 + x362 + x363 - u3 * (x15 - x87 - x205 - x364) + x365 + x366 + x367;
+    let x369 = u4 * (2.0 * x94 - x303);
+    let x370 = x368 * pr4;
+    let x371 = x307 * pr13;
+    let x372 = x308 * pr24;
+    let x373 = pr10 * pr235;
+    let x374 = x369 + x370 - x371 + x372 + x373;
+    let x375 = d4 * pr104;
+    let x376 = l5 * pr162;
+    let x377 = l6 * x299;
+    let x378 = u4 * x29;
+    let x379 = x368 * pr6;
+    let x380 = u4 * (x304 - x305 - x375 + x376 - x377 + l6 * (x298 + x378));
+    let x381 = x100 + x379 + x380;
+    let x382 = x3 * x374 + x2 * x381;
+    let x383 = x3 * x111;
+    let x384 = pr118 - x383;
+    let x385 = u4 + x106 - x107;
     let pr52 = u5 * x2;
-    let x428 = pr52;
-    let x429 = x123 - x425 + x428;
-    let x430 = x427 * pr17;
-    let x431 = 2.0 * u5 + x113;
-    let x432 = x127 - u3 * (x4 * x429 - x430) - x431 * pr35;
-    let x433 = x427 * pr8;
-    let x434 = x128 - u3 * (x433 + x5 * x429) + x431 * pr61;
-    let x435 = ic11 * x432;
-    let x436 = ic31 * x434;
-    let x437 = x427 * pr6;
-    let x438 = ic31 * x432;
-    let x439 = ic33 * x434;
-    let x440 = x145 - x425;
-    let x441 = x145 - x425 + x428;
-    let x442 = 2.0 * u5 + u6 + x113;
-    let x443 = x300 * pr208;
-    let x444 = x2 * x298;
-    let x445 = x443 - x444;
-    let x446 = x4 * x169;
-    let x447 = x155 + x446;
-    let x448 = x5 * x169;
-    let x449 = x166 - x448;
-    let x450 = u5 * (2.0 * u7 + x114);
+    let x386 = pr118 - x383 + pr52;
+    let x387 = x385 * pr17;
+    let x388 = 2.0 * u5 + pr4;
+    let x389 = x112 - u3 * (x4 * x386 - x387) - x388 * pr35;
+    let x390 = x385 * pr8;
+    let x391 = x113 - u3 * (x390 + x5 * x386) + x388 * pr61;
+    let x392 = ic11 * x389;
+    let x393 = ic31 * x391;
+    let x394 = x385 * pr6;
+    let x395 = ic31 * x389;
+    let x396 = ic33 * x391;
+    let x397 = x128 - x383;
+    let x398 = x128 - x383 + pr52;
+    let x399 = 2.0 * u5 + u6 + pr4;
+    let x400 = x261 * pr208;
+    let x401 = x2 * x259;
+    let x402 = x400 - x401;
+    let x403 = x4 * x148;
+    let x404 = x134 + x403;
+    let x405 = x5 * x148;
+    let x406 = x145 - x405;
+    let x407 = u5 * (2.0 * u7 + x102);
     let pr21 = u3 * x4;
-    let x451 = x450 - x159 * pr21 - x165 * pr35;
-    let x452 = x10 * x447;
-    let x453 = u7 * x4;
-    let x454 = x166 - x448 + x453;
+    let x408 = x407 - x138 * pr21 - x144 * pr35;
+    let x409 = x9 * x404;
+    let x410 = u7 * x4;
+    let x411 = x145 - x405 + x410;
     let pr76 = u4 * x7;
-    let x455 = x170 - x6 * x451 - u3 * (x443 - x444 + x452) + x454 * pr76;
-    let x456 = u4 + x155 + x446;
-    let x457 = x156 + x157 - x158 + x428;
-    let x458 = u5 + x163 + x164;
-    let x459 = u5 * x169 + u3 * (x456 * pr8 + x5 * x457) - x458 * pr61;
-    let x460 = ie31 * x459;
-    let x461 = ie11 * x455;
-    let x462 = x179 - x180 - x460 - x461;
-    let x463 = u5 * pr1;
-    let x464 = x6 * x297 + x463;
-    let x465 = x2 * x464;
-    let x466 = x300 * pr209;
-    let x467 = x14 * x447;
+    let x412 = x149 - x6 * x408 - u3 * (x400 - x401 + x409) + x411 * pr76;
+    let x413 = u4 + x134 + x403;
+    let x414 = x135 + x136 - x137 + pr52;
+    let x415 = u5 + x142 + x143;
+    let x416 = u5 * x148 + u3 * (x413 * pr8 + x5 * x414) - x415 * pr61;
+    let x417 = ie31 * x416;
+    let x418 = ie11 * x412;
+    let x419 = x156 - x157 - x417 - x418;
+    let x420 = u5 * pr1;
+    let x421 = x6 * x258 + x420;
+    let x422 = x2 * x421;
+    let x423 = x261 * pr209;
+    let x424 = x12 * x404;
     let pr62 = u4 * x6;
-    let x468 = x171 + u3 * (x465 - x466 + x467) - x454 * pr62 - x7 * x451;
-    let x469 = ie22 * x468;
-    let x470 = x181 - x182 + x469;
-    let x471 = ie33 * x459;
-    let x472 = ie31 * x455;
-    let x473 = x4 * x205;
-    let x474 = x155 + x473;
-    let x475 = x5 * x205;
-    let x476 = x166 - x475;
-    let x477 = x450 - x200 * pr21 - x203 * pr35;
-    let x478 = x10 * x474;
-    let x479 = x166 + x453 - x475;
-    let x480 = if11
-        * (u7 * x198 - x6 * x477 - u3 * (x443 - x444 + x478) + x479 * pr76
-            - x154 * x198);
-    let x481 = x207 + x480;
-    let x482 = x14 * x474;
-    let x483 = u3 * (x465 - x466 + x482);
-    let x484 = x479 * pr62;
-    let x485 = x7 * x477;
-    let x486 = x171 + x483 - x484 - x485;
-    let x487 = u4 + x155 + x473;
-    let x488 = x156 - x158 + x199 + x428;
-    let x489 = u5 + x163 + x202;
-    let x490 = if11
-        * (u5 * x205 + u3 * (x487 * pr8 + x5 * x488) - x489 * pr61 + x152 * x198);
-    let x491 = x2 * x340;
-    let x492 = u4 * x232;
-    let x493 = u3 * x283;
-    let x494 = u4 * pr0;
-    let x495 = x212 + x493 - x494;
-    let x496 = u4 * pr2;
-    let x497 = x213 + u3 * x281 + x496;
-    let x498 = x214 * pr31 - x274 * x495 - x232 * x497;
-    let x499 = x497 * pr2;
-    let x500 = x495 * pr0;
-    let x501 = x215 + x499 - x500;
-    let x502 = x495 * pr3;
-    let x503 = x497 * pr10;
-    let x504 = x216 + x502 - x503;
-    let x505 = x34 * x495 + x35 * x497;
-    let pr246 = x35 * x495;
-    let x506 = pr246;
-    let x507 = x34 * x497;
-    let x508 = x506 - x507;
-    let x509 = x33 * x214 + x32 * x508;
-    let x510 = x32 * x214 - x33 * x508;
-    let x511 = x498 * pr2;
-    let x512 = x232 * x501;
-    let x513 = x505 * pr10;
-    let x514 = x33 * x509;
-    let x515 = x32 * x510;
-    let x516 = u9 + x514 + x515;
-    let x517 = u4 * (x401 + x402 + x35 * x504 + x513) + u9 * x495 - x516 * pr63
-        - u3 * (x217 - x491 + x492 + x511 + x512);
-    let pr157 = u4 * x61;
-    let x518 = pr157;
-    let x519 = x61 * x501;
-    let x520 = x518 + x519;
-    let x521 = x58 * pr52;
-    let x522 = x58 * x498;
-    let x523 = x61 * x505;
-    let x524 = x32 * x509;
-    let x525 = x33 * x510;
-    let x526 = u3 * (x3 * x520 + x521 - x522) - u4 * (pr104 + x523) - u5 * (x524 - x525);
-    let x527 = x219 - ig33 * x497;
-    let pr134 = ig22 * x495;
-    let x528 = ig31 * x517 - ig11 * x526 + x495 * x527 + x497 * pr134;
-    let x529 = u5 * pr0;
-    let x530 = u9 * pr10;
-    let x531 = x529 + x530;
-    let x532 = x2 * x531;
-    let x533 = u5 * pr3;
-    let x534 = u9 * pr2;
-    let x535 = x274 * x501;
-    let x536 = x498 * pr0;
-    let x537 = x505 * pr3;
-    let x538 = u4 * (x533 - x534 + x537 - x34 * x504) + u9 * x497 - x516 * pr38
-        - u3 * (x35 * pr85 - u4 * x274 - x532 - x535 + x536);
-    let pr245 = ig31 * x497;
-    let x539 = pr245;
-    let x540 = x218 - x539;
-    let x541 = ig22 * x538;
-    let x542 = x214 * x527;
-    let x543 = x497 * x540;
-    let x544 = x541 - x542 - x543;
-    let x545 = ig33 * x517;
-    let x546 = ig31 * x526;
-    let x547 = x214 * pr134;
-    let x548 = x495 * x540;
-    let x549 = x545 - x546 + x547 - x548;
-    let x550 = x61 * x528;
-    let x551 = x2 * pr5;
-    let x552 = x3 * x257 + x551;
-    let x553 = x2 * pr7 + x3 * x261;
-    let x554 = x2 * pr18 - x3 * x265;
-    let x555 = x15 * ir0;
-    let x556 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x555;
-    let x557 = x3 * ir0;
-    let pr88 = x6 * x15;
-    let x558 = pr88 * ir0;
-    let pr226 = x10 * x15;
-    let x559 = pr226 * ir0;
-    let x560 = u7 * x11;
-    let x561 = u7 * x15;
-    let x562 = x3 * x464;
-    let x563 = x300 * pr45;
-    let x564 = x562 + x563;
-    let x565 = pr42;
-    let x566 = x0 * x93;
-    let x567 = l3 * x14;
-    let x568 = x43 + x567;
-    let x569 = u9 * pr116;
-    let x570 = x1 * x93;
-    let x571 = u3 * x14;
-    let x572 = ie11 * x10;
-    let x573 = ie31 * pr8;
-    let x574 = x572 - x573;
-    let x575 = ie31 * x10;
-    let x576 = ie33 * pr8;
-    let x577 = x575 - x576;
-    let x578 = ig11 * pr31;
-    let x579 = ic33 * x117;
-    let x580 = x129 + x579;
-    let x581 = x119 * x580;
-    let x582 = ic11 * x118;
-    let x583 = x133 + x582;
-    let x584 = x117 * x131;
-    let x585 = x118 * x583;
-    let x586 = x118 * x134;
-    let x587 = x117 * x580;
-    let x588 = pr8 * pr62;
-    let x589 = pr1 * pr14;
-    let x590 = x117 * x174;
-    let x591 = x518 - x58 * pr6;
-    let x592 = x61 * x591;
-    let x593 = x14 * x152;
-    let x594 = x10 * x153;
-    let x595 = ie31 * x153.powi(2i32);
-    let x596 = x154 * pr112;
-    let pr111 = ie11 * x153;
-    let x597 = x154 * pr111;
-    let x598 = x153 * pr184;
-    let x599 = ie11 * x153.powi(2i32);
-    let x600 = x152 * x174;
-    let x601 = x10 * x198;
-    let x602 = x593 + x601;
-    let x603 = x594 - x601;
-    let x604 = x152 * pr84;
-    let x605 = x163 - x202;
-    let x606 = ie11 * pr33;
-    let x607 = ie31 * x4;
-    let x608 = ie31 * pr33;
-    let x609 = ig11 * x61;
-    let x610 = ig31 * x61;
-    let x611 = 2.0 * pr102 + 2.0 * (x49 * pr6);
-    let x612 = 2.0 * x75 - 2.0 * x86;
-    let x613 = x4 * pr64;
-    let x614 = x122 * pr17;
-    let x615 = x122 * pr8;
-    let x616 = x3 * x134;
-    let x617 = x7 * x11;
-    let x618 = pr88;
-    let pr222 = x7 * x15;
-    let x619 = pr222;
-    let x620 = x286 - x619;
-    let x621 = u5 * x620;
-    let x622 = x15 * x178;
-    let x623 = x153 * x191;
-    let x624 = x174 * pr16;
-    let x625 = x154 * x187;
-    let x626 = x11 * x178;
-    let x627 = x152 * x191;
-    let x628 = x15 * x174;
-    let x629 = x153 * x187;
-    let x630 = x119 * x143;
-    let pr82 = ic22 * x119;
-    let x631 = x5 * pr82;
-    let x632 = x124 + x125 - 2.0 * pr6;
-    let x633 = ic22 * x632;
-    let x634 = x5 * x131;
-    let x635 = x118 * x140;
-    let x636 = x117 * x143;
-    let x637 = x4 * x134;
-    let pr83 = id22 * x144;
-    let x638 = x5 * pr83;
-    let x639 = x153 * x197;
-    let x640 = x178 * pr1;
-    let x641 = u7 * pr15;
+    let x425 = x150 + u3 * (x422 - x423 + x424) - x411 * pr62 - x7 * x408;
+    let x426 = ie22 * x425;
+    let x427 = x158 - x159 + x426;
+    let x428 = ie33 * x416;
+    let x429 = ie31 * x412;
+    let x430 = x4 * x180;
+    let x431 = x134 + x430;
+    let x432 = x5 * x180;
+    let x433 = x145 - x432;
+    let x434 = x407 - x175 * pr21 - x178 * pr35;
+    let x435 = x9 * x431;
+    let x436 = x145 + x410 - x432;
+    let x437 = if11
+        * (u7 * x173 - x6 * x434 - u3 * (x400 - x401 + x435) + x436 * pr76
+            - x133 * x173);
+    let x438 = x182 + x437;
+    let x439 = x12 * x431;
+    let x440 = u3 * (x422 - x423 + x439);
+    let x441 = x436 * pr62;
+    let x442 = x7 * x434;
+    let x443 = x150 + x440 - x441 - x442;
+    let x444 = u4 + x134 + x430;
+    let x445 = x135 - x137 + x174 + pr52;
+    let x446 = u5 + x142 + x177;
+    let x447 = if11
+        * (u5 * x180 + u3 * (x444 * pr8 + x5 * x445) - x446 * pr61 + x131 * x173);
+    let x448 = x2 * x299;
+    let x449 = u4 * x202;
+    let x450 = u3 * x245;
+    let x451 = u4 * pr0;
+    let x452 = pr63 + x450 - x451;
+    let x453 = u4 * pr2;
+    let x454 = pr38 + u3 * x243 + x453;
+    let x455 = x186 * pr31 - x238 * x452 - x202 * x454;
+    let x456 = x454 * pr2;
+    let x457 = x452 * pr0;
+    let x458 = x187 + x456 - x457;
+    let x459 = x452 * pr3;
+    let x460 = x454 * pr10;
+    let x461 = x188 + x459 - x460;
+    let x462 = x28 * x452 + x29 * x454;
+    let pr246 = x29 * x452;
+    let x463 = x28 * x454;
+    let x464 = pr246 - x463;
+    let x465 = x27 * x186 + x26 * x464;
+    let x466 = x26 * x186 - x27 * x464;
+    let x467 = x455 * pr2;
+    let x468 = x202 * x458;
+    let x469 = x462 * pr10;
+    let x470 = x27 * x465;
+    let x471 = x26 * x466;
+    let x472 = u9 + x470 + x471;
+    let x473 = u4 * (x359 + x360 + x29 * x461 + x469) + u9 * x452 - x472 * pr63
+        - u3 * (x189 - x448 + x449 + x467 + x468);
+    let pr157 = u4 * x55;
+    let x474 = x55 * x458;
+    let x475 = pr157 + x474;
+    let x476 = x52 * pr52;
+    let x477 = x52 * x455;
+    let x478 = x55 * x462;
+    let x479 = x26 * x465;
+    let x480 = x27 * x466;
+    let x481 = u3 * (x3 * x475 + x476 - x477) - u4 * (pr104 + x478) - u5 * (x479 - x480);
+    let x482 = x191 - ig33 * x454;
+    let pr134 = ig22 * x452;
+    let x483 = ig31 * x473 - ig11 * x481 + x452 * x482 + x454 * pr134;
+    let x484 = u5 * pr0;
+    let x485 = u9 * pr10;
+    let x486 = x484 + x485;
+    let x487 = x2 * x486;
+    let x488 = u5 * pr3;
+    let x489 = u9 * pr2;
+    let x490 = x238 * x458;
+    let x491 = x455 * pr0;
+    let x492 = x462 * pr3;
+    let x493 = u4 * (x488 - x489 + x492 - x28 * x461) + u9 * x454 - x472 * pr38
+        - u3 * (x29 * pr85 - u4 * x238 - x487 - x490 + x491);
+    let pr245 = ig31 * x454;
+    let x494 = x190 - pr245;
+    let x495 = ig22 * x493;
+    let x496 = x186 * x482;
+    let x497 = x454 * x494;
+    let x498 = x495 - x496 - x497;
+    let x499 = ig33 * x473;
+    let x500 = ig31 * x481;
+    let x501 = x186 * pr134;
+    let x502 = x452 * x494;
+    let x503 = x499 - x500 + x501 - x502;
+    let x504 = x55 * x483;
+    let x505 = x2 * pr5;
+    let x506 = x3 * x224 + x505;
+    let x507 = x2 * pr7 + x3 * x226;
+    let x508 = x2 * pr18 - x3 * x229;
+    let x509 = x13 * ir0;
+    let x510 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x509;
+    let x511 = x3 * ir0;
+    let pr88 = x6 * x13;
+    let x512 = pr88 * ir0;
+    let pr226 = x9 * x13;
+    let x513 = pr226 * ir0;
+    let x514 = u7 * x10;
+    let x515 = u7 * x13;
+    let x516 = x3 * x421;
+    let x517 = x261 * pr45;
+    let x518 = x516 + x517;
+    let x519 = x0 * x83;
+    let x520 = l3 * x12;
+    let x521 = x37 + x520;
+    let x522 = u9 * pr116;
+    let x523 = x1 * x83;
+    let x524 = u3 * x12;
+    let x525 = ie11 * x9;
+    let x526 = ie31 * pr8;
+    let x527 = x525 - x526;
+    let x528 = ie31 * x9;
+    let x529 = ie33 * pr8;
+    let x530 = x528 - x529;
+    let x531 = ig11 * pr31;
+    let x532 = ic33 * x103;
+    let x533 = x114 + x532;
+    let x534 = x105 * x533;
+    let x535 = ic11 * x104;
+    let x536 = x118 + x535;
+    let x537 = x103 * x116;
+    let x538 = x104 * x536;
+    let x539 = x104 * x119;
+    let x540 = x103 * x533;
+    let x541 = pr8 * pr62;
+    let x542 = pr1 * pr14;
+    let x543 = x103 * x153;
+    let x544 = pr157 - x52 * pr6;
+    let x545 = x55 * x544;
+    let x546 = x12 * x131;
+    let x547 = x9 * x132;
+    let x548 = ie31 * x132.powi(2);
+    let x549 = x133 * pr112;
+    let pr111 = ie11 * x132;
+    let x550 = x133 * pr111;
+    let x551 = x132 * pr184;
+    let x552 = ie11 * x132.powi(2);
+    let x553 = x131 * x153;
+    let x554 = x9 * x173;
+    let x555 = x546 + x554;
+    let x556 = x547 - x554;
+    let x557 = x131 * pr84;
+    let x558 = x142 - x177;
+    let x559 = ie11 * pr33;
+    let x560 = ie31 * x4;
+    let x561 = ie31 * pr33;
+    let x562 = ig11 * x55;
+    let x563 = ig31 * x55;
+    let x564 = 2.0 * pr102 + 2.0 * (x43 * pr6);
+    let x565 = 2.0 * x67 - 2.0 * x77;
+    let x566 = x4 * pr64;
+    let x567 = x108 * pr17;
+    let x568 = x108 * pr8;
+    let x569 = x3 * x119;
+    let x570 = x7 * x10;
+    let pr222 = x7 * x13;
+    let x571 = x248 - pr222;
+    let x572 = u5 * x571;
+    let x573 = x13 * x155;
+    let x574 = x132 * x167;
+    let x575 = x153 * pr16;
+    let x576 = x133 * x163;
+    let x577 = x10 * x155;
+    let x578 = x131 * x167;
+    let x579 = x13 * x153;
+    let x580 = x132 * x163;
+    let x581 = x105 * x126;
+    let pr82 = ic22 * x105;
+    let x582 = x5 * pr82;
+    let x583 = x109 + x110 - 2.0 * pr6;
+    let x584 = ic22 * x583;
+    let x585 = x5 * x116;
+    let x586 = x104 * x124;
+    let x587 = x103 * x126;
+    let x588 = x4 * x119;
+    let pr83 = id22 * x127;
+    let x589 = x5 * pr83;
+    let x590 = x132 * x172;
+    let x591 = x155 * pr1;
+    let x592 = u7 * pr15;
     let pr223 = x7 * pr13;
-    let x642 = pr223;
-    let x643 = x5 * x174;
-    let x644 = x154 * x194;
-    let x645 = x178 * pr15;
-    let x646 = x152 * x197;
-    let x647 = x153 * x194;
-    let x648 = ic22 * x118;
-    let x649 = id22 * x118;
-    let x650 = x7 * x10;
-    let x651 = x6 * x14;
-    let x652 = x650 + x651;
-    let x653 = x6.powi(2i32);
-    let x654 = x6 * pr84;
-    let x655 = u9 * x35;
-    let x656 = ie33 * x153;
-    let x657 = ie33 * x152;
-    let x658 = if11 * x198;
-    let x659 = pr185;
-    let pr181 = id22 * x122;
-    let x660 = x2 * pr181;
-    let pr182 = id22 * x632;
-    let x661 = pr182;
-    let x662 = x61.powi(2i32) + x58.powi(2i32);
-    let x663 = x1 * x250;
-    let x664 = pr19 * pr39 + mc * (x54 + x51 * pr19) + me * (x0 * x227 + x663)
-        + mf * (x570 + x0 * x230) + mg * (x0 * x237 + x1 * x253);
-    let pr110 = mf * x263;
-    let pr93 = mg * x267;
+    let x593 = x5 * x153;
+    let x594 = x133 * x169;
+    let x595 = x155 * pr15;
+    let x596 = x131 * x172;
+    let x597 = x132 * x169;
+    let x598 = ic22 * x104;
+    let x599 = id22 * x104;
+    let x600 = x7 * x9;
+    let x601 = x6 * x12;
+    let x602 = x600 + x601;
+    let x603 = x6.powi(2);
+    let x604 = x6 * pr84;
+    let x605 = u9 * x29;
+    let x606 = ie33 * x132;
+    let x607 = ie33 * x131;
+    let x608 = if11 * x173;
+    let pr181 = id22 * x108;
+    let x609 = x2 * pr181;
+    let pr182 = id22 * x583;
+    let x610 = x55.powi(2) + x52.powi(2);
+    let x611 = x1 * x219;
+    let x612 = pr19 * pr39 + mc * (x48 + x45 * pr19) + me * (x0 * x197 + x611)
+        + mf * (x523 + x0 * x200) + mg * (x0 * x206 + x1 * x222);
+    let pr110 = mf * x227;
+    let pr93 = mg * x231;
     let pr108 = me * x1;
     let pr56 = x1 * x2;
-    let x665 = x1 * pr110 - x1 * pr93 - x260 * pr108 - x268 * pr56;
-    let x666 = me * (x0 * x240 - x250 * pr20);
-    let x667 = x64 + x94 + x666 + mg * (x0 * x248 - x271 * pr20);
+    let x613 = x1 * pr110 - x1 * pr93 - x225 * pr108 - x232 * pr56;
+    let x614 = me * (x0 * x209 - x219 * pr20);
+    let x615 = x56 + x84 + x614 + mg * (x0 * x217 - x235 * pr20);
     let pr12 = d3 * mf;
-    let x668 = (x0 * pr1 + x1 * x14) * pr12;
-    let x669 = me * (x82 + x1 * x223) + x668;
-    let x670 = x1 * x274 + x0 * pr0;
-    let x671 = x0 * x250;
-    let x672 = pr20 * pr39 - mc * (x55 - x51 * pr20) - me * (x671 - x1 * x227)
-        - mf * (x566 - x1 * x230) - mg * (x0 * x253 - x1 * x237);
+    let x616 = (x0 * pr1 + x1 * x12) * pr12;
+    let x617 = me * (x74 + x1 * x193) + x616;
+    let x618 = x1 * x238 + x0 * pr0;
+    let x619 = x0 * x219;
+    let x620 = pr20 * pr39 - mc * (x49 - x45 * pr20) - me * (x619 - x1 * x197)
+        - mf * (x519 - x1 * x200) - mg * (x0 * x222 - x1 * x206);
     let pr55 = x0 * x2;
     let pr107 = me * x0;
-    let x673 = x268 * pr55 + x260 * pr107 + x0 * pr93 - x0 * pr110;
-    let x674 = me * (x1 * x240 + x250 * pr19);
-    let x675 = x65 + x95 + x674 + mg * (x1 * x248 + x271 * pr19);
-    let x676 = (x0 * x14 - x1 * pr1) * pr12;
-    let x677 = x676 - me * (x83 - x0 * x223);
-    let x678 = x1 * pr0 - x0 * x274;
-    let pr117 = x2 * x49;
-    let x679 = pr117;
-    let x680 = x19 - x679;
-    let x681 = x2 * pr91;
-    let pr237 = l6 * x281;
-    let x682 = pr237;
-    let x683 = x19 - x98 - x681 + x682;
-    let x684 = x15.powi(2i32) * ir0;
-    let x685 = lam_3 + lam_5;
-    let x686 = lam_2 + lam_4;
-    let pr75 = u3.powi(2i32) * x3;
-    let x687 = x680 * pr75;
-    let pr251 = x46 * pr52;
-    let x688 = x49 * pr14 + 2.0 * pr251 - x3 * x293;
-    let pr74 = u3.powi(2i32) * x2;
-    let x689 = x680 * pr74;
-    let x690 = x361 - x689;
-    let x691 = x2 * (x360 - x362 + x689) + x3 * (2.0 * x357 + x687);
-    let x692 = x26 + x71 + x72 - x315;
-    let x693 = x692 * pr75;
-    let x694 = x377 - x693;
-    let x695 = x228 * pr14;
-    let x696 = x24 * pr52;
-    let x697 = l3 * x445 - l4 * (u4 * pr8 + x2 * pr13) + x305 * pr14 + pr5 * pr11
-        - x2 * x311 + x695 + d3 * x445 + x15 * pr77 - x696;
-    let x698 = x692 * pr74;
-    let x699 = x384 + x698;
-    let x700 = x2 * (x382 + x383 - x385 - x698) - x3 * (x378 + x379 + x693);
-    let x701 = x26 - x315;
-    let x702 = x701 * pr75;
-    let x703 = x392 + x702;
-    let x704 = pr7 * pr11 + x695 - x696 + x261 * pr14 - x2 * x327
-        + d3 * (x443 - x444 + x561);
-    let x705 = x701 * pr74;
-    let x706 = x396 - x705;
-    let x707 = x2 * (x394 + x395 - x397 - x705) - x3 * (x91 - x391 + x702);
-    let x708 = x683 * pr74;
-    let x709 = x412 + x708;
-    let x710 = u5 * pr22;
-    let pr59 = l6 * x283;
-    let x711 = rr * pr14 - pr11 * pr18 - d4 * (x58 * pr14 - x710)
-        - l5 * (x521 + x61 * pr14) - l6 * (x217 - x491 + x492) + x265 * pr14 - x2 * x347
+    let x621 = x232 * pr55 + x225 * pr107 + x0 * pr93 - x0 * pr110;
+    let x622 = me * (x1 * x209 + x219 * pr19);
+    let x623 = x57 + x85 + x622 + mg * (x1 * x217 + x235 * pr19);
+    let x624 = (x0 * x12 - x1 * pr1) * pr12;
+    let x625 = x624 - me * (x75 - x0 * x193);
+    let x626 = x1 * pr0 - x0 * x238;
+    let pr117 = x2 * x43;
+    let x627 = x16 - pr117;
+    let x628 = x2 * pr91;
+    let pr237 = l6 * x243;
+    let x629 = x16 - x88 - x628 + pr237;
+    let x630 = x13.powi(2) * ir0;
+    let x631 = lam_3 + lam_5;
+    let x632 = lam_2 + lam_4;
+    let pr75 = u3.powi(2) * x3;
+    let x633 = x627 * pr75;
+    let pr251 = x40 * pr52;
+    let x634 = x43 * pr14 + 2.0 * pr251 - x3 * x255;
+    let pr74 = u3.powi(2) * x2;
+    let x635 = x627 * pr74;
+    let x636 = x320 - x635;
+    let x637 = x2 * (x319 - x321 + x635) + x3 * (2.0 * x316 + x633);
+    let x638 = x21 + x63 + x64 - x275;
+    let x639 = x638 * pr75;
+    let x640 = x336 - x639;
+    let x641 = x198 * pr14;
+    let x642 = x19 * pr52;
+    let x643 = l3 * x402 - l4 * (u4 * pr8 + x2 * pr13) + x266 * pr14 + pr5 * pr11
+        - x2 * x272 + x641 + d3 * x402 + x13 * pr77 - x642;
+    let x644 = x638 * pr74;
+    let x645 = x342 + x644;
+    let x646 = x2 * (x340 + x341 - x343 - x644) - x3 * (x337 + x338 + x639);
+    let x647 = x21 - x275;
+    let x648 = x647 * pr75;
+    let x649 = x350 + x648;
+    let x650 = pr7 * pr11 + x641 - x642 + x226 * pr14 - x2 * x287
+        + d3 * (x400 - x401 + x515);
+    let x651 = x647 * pr74;
+    let x652 = x354 - x651;
+    let x653 = x2 * (x352 + x353 - x355 - x651) - x3 * (x81 - x349 + x648);
+    let x654 = x629 * pr74;
+    let x655 = x370 + x654;
+    let x656 = u5 * pr22;
+    let pr59 = l6 * x245;
+    let x657 = rr * pr14 - pr11 * pr18 - d4 * (x52 * pr14 - x656)
+        - l5 * (x476 + x55 * pr14) - l6 * (x189 - x448 + x449) + x229 * pr14 - x2 * x306
         - u9 * pr59;
-    let x712 = x683 * pr75;
-    let x713 = x421 - x712;
-    let x714 = x3 * (x111 + x422 + x712) - x2 * (x411 - x413 + x414 + x415 - x708);
-    let pr175 = mf * x553;
-    let pr241 = mg * x554;
-    let x715 = x268 * pr20 + x552 * pr108 + x1 * pr175 - x1 * pr241;
-    let x716 = pr5 * pr25 + x3 * pr9;
-    let pr230 = x15 * pr12;
-    let x717 = x716 * pr108 + x1 * pr230;
-    let x718 = x26 + x71 - x2 * x225;
-    let x719 = x682 + x2 * x234;
-    let pr242 = mg * x719;
-    let pr173 = me * x718;
-    let pr176 = mf * x701;
-    let x720 = x2 * pr44 + x2 * pr39 + pr242 - pr173 - pr176;
-    let x721 = x46 * pr4;
-    let x722 = 2.0 * (u5 * x46) + x721;
-    let x723 = x294 + u4.powi(2i32) * x46 + x722 * pr4;
-    let pr98 = u3 * x49;
-    let x724 = x362 + u3 * (pr98 + 2.0 * (x46 * pr11) + 2.0 * (x49 * pr42));
-    let x725 = 2.0 * (u4 * pr161) - x722 * pr6;
-    let x726 = x3 * x723 - x2 * x725;
-    let x727 = x3 * x68;
-    let x728 = x77 - x309 - x310 - x367 - x375 + x376 - u3 * (x222 + x727);
-    let x729 = x322 + x323 + u4.powi(2i32) * x304 - x728 * pr4;
-    let x730 = x6 * pr13 + u7 * pr1;
-    let x731 = pr11 * pr15 - x3 * x730;
-    let x732 = u4 * x24;
-    let x733 = u5 * (x27 - x28);
-    let x734 = d3 * x731;
-    let x735 = x383 - x385
+    let x658 = x629 * pr75;
+    let x659 = x379 - x658;
+    let x660 = x3 * (x100 + x380 + x658) - x2 * (x369 - x371 + x372 + x373 - x654);
+    let pr175 = mf * x507;
+    let pr241 = mg * x508;
+    let x661 = x232 * pr20 + x506 * pr108 + x1 * pr175 - x1 * pr241;
+    let x662 = pr5 * pr25 + x3 * pr9;
+    let pr230 = x13 * pr12;
+    let x663 = x662 * pr108 + x1 * pr230;
+    let x664 = x21 + x63 - x2 * x195;
+    let x665 = pr237 + x2 * x203;
+    let pr242 = mg * x665;
+    let pr173 = me * x664;
+    let pr176 = mf * x647;
+    let x666 = x2 * pr44 + x2 * pr39 + pr242 - pr173 - pr176;
+    let x667 = x40 * pr4;
+    let x668 = 2.0 * (u5 * x40) + x667;
+    let x669 = x256 + u4.powi(2) * x40 + x668 * pr4;
+    let pr98 = u3 * x43;
+    let x670 = x321 + u3 * (pr98 + 2.0 * (x40 * pr11) + 2.0 * (x43 * pr42));
+    let x671 = 2.0 * (u4 * pr161) - x668 * pr6;
+    let x672 = x3 * x669 - x2 * x671;
+    let x673 = x3 * x60;
+    let x674 = x69 - x270 - x271 - x326 - x334 + x335 - u3 * (pr26 + x673);
+    let x675 = x282 + x283 + u4.powi(2) * x265 - x674 * pr4;
+    let x676 = x6 * pr13 + u7 * pr1;
+    let x677 = pr11 * pr15 - x3 * x676;
+    let x678 = u4 * x19;
+    let x679 = u5 * (x22 - x23);
+    let x680 = d3 * x677;
+    let x681 = x341 - x343
         - u3
-            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x731 + u3 * (x28 + x73 - x74 - x89)
-                + x3 * (x369 - x370) - x3 * (x733 + u7 * pr30) + x734
-                + x2 * (u4 * x304 + x732));
-    let x736 = u4 * (x76 - x368 - x369 + x370 + x372 - x373) - x728 * pr6;
-    let x737 = x2 * x736 + x3 * x729;
-    let x738 = x93 * pr4;
-    let x739 = x84 - 2.0 * (pr7 * pr166) + x326 + x375 + x738;
-    let x740 = u4.powi(2i32) * x93;
-    let x741 = x739 * pr4;
-    let x742 = x332 + x333 + x740 + x741;
-    let pr100 = u3 * x90;
-    let x743 = u3
-        * (pr100 + x734 + x3 * (x38 - x388) - x3 * (x39 + x733)
-            + x2 * (u4 * x93 + x732));
-    let x744 = x395 - x397 - x743;
-    let x745 = x739 * pr6 - u4 * (x38 - 2.0 * x39 + x373 - x388);
-    let x746 = x3 * x742 + x2 * x745;
-    let x747 = d4 * pr31;
-    let x748 = x3 * (x96 - x251);
+            * (l4 * (x5 * pr11 + u5 * pr8) + l3 * x677 + u3 * (x23 + x65 - x66 - x79)
+                + x3 * (x328 - x329) - x3 * (x679 + u7 * pr30) + x680
+                + x2 * (u4 * x265 + x678));
+    let x682 = u4 * (x68 - x327 - x328 + x329 + x331 - x332) - x674 * pr6;
+    let x683 = x2 * x682 + x3 * x675;
+    let x684 = x83 * pr4;
+    let x685 = pr170 - 2.0 * (pr7 * pr166) + x286 + x334 + x684;
+    let x686 = u4.powi(2) * x83;
+    let x687 = x685 * pr4;
+    let x688 = x292 + x293 + x686 + x687;
+    let pr100 = u3 * x80;
+    let x689 = u3
+        * (pr100 + x680 + x3 * (x32 - x346) - x3 * (x33 + x679)
+            + x2 * (u4 * x83 + x678));
+    let x690 = x353 - x355 - x689;
+    let x691 = x685 * pr6 - u4 * (x32 - 2.0 * x33 + x332 - x346);
+    let x692 = x3 * x688 + x2 * x691;
+    let x693 = d4 * pr31;
+    let x694 = x3 * (x86 - x220);
     let pr49 = l6 * pr3;
-    let x749 = x345 - x346 - x417 + x418 - x419 - u3 * (x747 - x748) + u9 * pr49;
-    let x750 = u4 * (x400 + x404 + x405 + x407 + x408 + x409) - x749 * pr6;
-    let x751 = x99 + x233 + x264;
-    let x752 = u3
-        * (d4 * x343 - l5 * x336 - l6 * (x3 * x403 - pr2 * pr11) - u3 * x751
-            - x3 * (x407 + x408) - x253 * pr11 - pr29 * pr85);
-    let x753 = x413 - x414 - x415 + x752;
-    let x754 = u4.powi(2i32) * x253;
-    let x755 = x749 * pr4;
-    let x756 = x351 + x352 - x353 + x754 + x755;
-    let x757 = x2 * x750 - x3 * x756;
-    let x758 = mc * (x55 + x49 * pr20) + mf * (x566 + x90 * pr20)
-        + me * (x671 + x240 * pr20) + mg * (x248 * pr20 + x0 * x271);
+    let x695 = x304 - x305 - x375 + x376 - x377 - u3 * (x693 - x694) + u9 * pr49;
+    let x696 = u4 * (x358 + x362 + x363 + x365 + x366 + x367) - x695 * pr6;
+    let x697 = x89 + pr91 + x228;
+    let x698 = u3
+        * (d4 * x302 - l5 * x296 - l6 * (x3 * x361 - pr2 * pr11) - u3 * x697
+            - x3 * (x365 + x366) - x222 * pr11 - pr29 * pr85);
+    let x699 = x371 - x372 - x373 + x698;
+    let x700 = u4.powi(2) * x222;
+    let x701 = x695 * pr4;
+    let x702 = x310 + x311 - x312 + x700 + x701;
+    let x703 = x2 * x696 - x3 * x702;
+    let x704 = mc * (x49 + x43 * pr20) + mf * (x519 + x80 * pr20)
+        + me * (x619 + x209 * pr20) + mg * (x217 * pr20 + x0 * x235);
     let pr66 = mf * pr7;
-    let x759 = x52 * pr66;
-    let pr28 = x5 * x79;
+    let x705 = x46 * pr66;
+    let pr28 = x5 * x71;
     let pr172 = me * x7;
-    let x760 = (x79 * pr198 + x0 * pr28) * pr172 + x759;
-    let x761 = x0 * pr3 + pr0 * pr20;
-    let x762 = x65 + x95 + x674 + mg * (x1 * x751 + x253 * pr19);
-    let x763 = x641 - x642;
-    let x764 = x613 + l3 * x763 + u3 * x568 - pr5 * pr13 + d3 * x763;
-    let x765 = x378 + u5.powi(2i32) * pr5;
-    let x766 = u4 * (2.0 * x313 + pr5 * pr35) + x5 * x765 - x764 * pr4
+    let x706 = (x71 * pr198 + x0 * pr28) * pr172 + x705;
+    let x707 = x0 * pr3 + pr0 * pr20;
+    let x708 = x57 + x85 + x622 + mg * (x1 * x697 + x222 * pr19);
+    let x709 = x592 - pr223;
+    let x710 = x566 + l3 * x709 + u3 * x521 - pr5 * pr13 + d3 * x709;
+    let x711 = x337 + u5.powi(2) * pr5;
+    let x712 = u4 * (2.0 * x273 + pr5 * pr35) + x5 * x711 - x710 * pr4
         - 2.0 * (pr24 * pr64);
     let pr71 = x5 * pr5;
-    let x767 = u3
-        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x564 + l3 * x564 + pr30 * pr42
-            + x10 * pr77) + x4 * x765 + 2.0 * (pr13 * pr64);
-    let x768 = u7 * pr33;
-    let x769 = x463 + x768;
-    let x770 = x320 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x769 + d3 * x769 + u5 * pr30)
-        + x764 * pr6;
-    let x771 = x3 * x766 - x2 * x770;
-    let x772 = x571 + 2.0 * x641 - 2.0 * x642;
-    let x773 = d3
-        * (x7 * (x5 * (x365 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x713 = u3
+        * (u3 * pr30 + pr11 * pr71 + pr9 * pr14 + d3 * x518 + l3 * x518 + pr30 * pr42
+            + x9 * pr77) + x4 * x711 + 2.0 * (pr13 * pr64);
+    let x714 = u7 * pr33;
+    let x715 = x420 + x714;
+    let x716 = x280 + u4 * (u4 * pr9 + x5 * pr64 + l3 * x715 + d3 * x715 + u5 * pr30)
+        + x710 * pr6;
+    let x717 = x3 * x712 - x2 * x716;
+    let x718 = x524 + 2.0 * x592 - 2.0 * pr223;
+    let x719 = d3
+        * (x7 * (x5 * (x324 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr164));
-    let pr171 = d3 * x772;
-    let x774 = pr4 * pr171;
-    let x775 = x773 - x774;
-    let x776 = u7 * x10;
-    let x777 = d3
-        * (u3 * (x562 + x563 + (u3 + x565) * pr1 + x776) + u5 * (x463 + 2.0 * x768)
-            + u7.powi(2i32) * pr1) + u4 * d3 * pr143;
-    let x778 = d3 * (u4 * (2.0 * x463 + x6 * x390) + pr167);
-    let x779 = pr6 * pr171;
-    let x780 = x778 + x779;
-    let x781 = x3 * x775 - x2 * x780;
+    let pr171 = d3 * x718;
+    let x720 = pr4 * pr171;
+    let x721 = x719 - x720;
+    let x722 = u7 * x9;
+    let x723 = d3
+        * (u3 * (x516 + x517 + (u3 + pr42) * pr1 + x722) + u5 * (x420 + 2.0 * x714)
+            + u7.powi(2) * pr1) + u4 * d3 * pr143;
+    let x724 = d3 * (u4 * (2.0 * x420 + x6 * x348) + pr167);
+    let x725 = pr6 * pr171;
+    let x726 = x724 + x725;
+    let x727 = x3 * x721 - x2 * x726;
     let pr81 = me * pr5;
-    let x782 = x759 + x52 * pr81;
-    let x783 = x551 + pr9 * pr17;
+    let x728 = x705 + x46 * pr81;
+    let x729 = x505 + pr9 * pr17;
     let pr216 = x4 * pr9;
-    let x784 = me * (x0 * pr216 - x1 * x783) + (x0 * pr15 - x1 * x10) * pr12;
-    let x785 = x676 - me * (x83 - x0 * x568);
-    let pr151 = u3 * x274;
-    let x786 = pr151;
-    let x787 = u5 * pr49 + l6 * (x533 - 2.0 * x534 - x786);
-    let x788 = u4 * x34;
-    let x789 = u9.powi(2i32) * pr58 + u4 * (u5 * pr29 + l6 * (x529 + 2.0 * x530 + x788))
-        - x787 * pr6;
-    let x790 = u4 * x283;
-    let x791 = x3 * x531;
-    let x792 = 2.0 * (x34 * pr233) + x33 * pr38;
-    let x793 = 2.0 * (x34 * pr234) - x32 * pr38;
-    let x794 = u9 * x232;
+    let x730 = me * (x0 * pr216 - x1 * x729) + (x0 * pr15 - x1 * x9) * pr12;
+    let x731 = x624 - me * (x75 - x0 * x521);
+    let pr151 = u3 * x238;
+    let x732 = u5 * pr49 + l6 * (x488 - 2.0 * x489 - pr151);
+    let x733 = u4 * x28;
+    let x734 = u9.powi(2) * pr58 + u4 * (u5 * pr29 + l6 * (x484 + 2.0 * x485 + x733))
+        - x732 * pr6;
+    let x735 = u4 * x245;
+    let x736 = x3 * x486;
+    let x737 = 2.0 * (x28 * pr233) + x27 * pr38;
+    let x738 = 2.0 * (x28 * pr234) - x26 * pr38;
+    let x739 = u9 * x202;
     let pr73 = u3 * pr0;
-    let pr238 = l6 * x792;
-    let pr239 = l6 * x793;
-    let x795 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x569 + x790 + x791 + x794 + pr73))
-        + pr24 * pr238 + pr13 * pr239 + u9.powi(2i32) * pr29;
-    let x796 = u4 * pr3;
-    let x797 = l6 * (u4 * (2.0 * x655 + x796) + u9.powi(2i32) * pr3) + x787 * pr4
+    let pr238 = l6 * x737;
+    let pr239 = l6 * x738;
+    let x740 = u3 * (u4 * pr59 + pr29 * pr42 + l6 * (x522 + x735 + x736 + x739 + pr73))
+        + pr24 * pr238 + pr13 * pr239 + u9.powi(2) * pr29;
+    let x741 = u4 * pr3;
+    let x742 = l6 * (u4 * (2.0 * x605 + x741) + u9.powi(2) * pr3) + x732 * pr4
         + pr13 * pr238 - pr24 * pr239;
-    let x798 = x2 * x789 - x3 * x797;
-    let x799 = x0 * pr49 + pr20 * pr29;
-    let x800 = x1 * x232 - x0 * pr2;
-    let x801 = x268 * pr19 + x552 * pr107 + x0 * pr175 - x0 * pr241;
-    let x802 = x716 * pr107 + x0 * pr230;
-    let x803 = x64 + x94 + x666 + mg * (x0 * x751 - x253 * pr20);
-    let x804 = mc * (x54 - x49 * pr19) + mf * (x570 - x90 * pr19)
-        + me * (x663 - x240 * pr19) - mg * (x248 * pr19 - x1 * x271);
-    let x805 = x53 * pr66;
-    let x806 = (x1 * pr28 - x79 * pr193) * pr172 + x805;
-    let x807 = x1 * pr3 - pr0 * pr19;
-    let x808 = x668 + me * (x82 + x1 * x568);
-    let x809 = x805 + x53 * pr81;
-    let x810 = me * (x1 * pr216 + x0 * x783) + (x1 * pr15 + x0 * x10) * pr12;
-    let x811 = x1 * pr49 - pr19 * pr29;
-    let x812 = x0 * x232 + x1 * pr2;
-    let x813 = x46 * x359;
-    let x814 = x46 * (x358 + x687);
-    let x815 = x250 * x694;
-    let x816 = x250 * x380;
-    let x817 = x93 * x393;
-    let x818 = x93 * x703;
-    let x819 = x253 * x423;
-    let x820 = x2 * x126;
-    let x821 = u3 - x3 * x119 - x820;
-    let x822 = x122 * pr25;
-    let x823 = x822 - x4 * x821;
-    let x824 = x122 * pr16;
-    let x825 = x5 * x821 + x824;
-    let pr202 = x2 * x118;
-    let x826 = pr202;
-    let x827 = u3 * (x2 * x134 - ic22 * (x826 - x119 * pr8));
-    let x828 = u3 * ic11 * x823;
+    let x743 = x2 * x734 - x3 * x742;
+    let x744 = x0 * pr49 + pr20 * pr29;
+    let x745 = x1 * x202 - x0 * pr2;
+    let x746 = x232 * pr19 + x506 * pr107 + x0 * pr175 - x0 * pr241;
+    let x747 = x662 * pr107 + x0 * pr230;
+    let x748 = x56 + x84 + x614 + mg * (x0 * x697 - x222 * pr20);
+    let x749 = mc * (x48 - x43 * pr19) + mf * (x523 - x80 * pr19)
+        + me * (x611 - x209 * pr19) - mg * (x217 * pr19 - x1 * x235);
+    let x750 = x47 * pr66;
+    let x751 = (x1 * pr28 - x71 * pr193) * pr172 + x750;
+    let x752 = x1 * pr3 - pr0 * pr19;
+    let x753 = x616 + me * (x74 + x1 * x521);
+    let x754 = x750 + x47 * pr81;
+    let x755 = me * (x1 * pr216 + x0 * x729) + (x1 * pr15 + x0 * x9) * pr12;
+    let x756 = x1 * pr49 - pr19 * pr29;
+    let x757 = x0 * x202 + x1 * pr2;
+    let x758 = x40 * x318;
+    let x759 = x40 * (x317 + x633);
+    let x760 = x219 * x640;
+    let x761 = x219 * x339;
+    let x762 = x83 * x351;
+    let x763 = x83 * x649;
+    let x764 = x222 * x381;
+    let x765 = x2 * x111;
+    let x766 = u3 - x3 * x105 - x765;
+    let x767 = x108 * pr25;
+    let x768 = x767 - x4 * x766;
+    let x769 = x108 * pr16;
+    let x770 = x5 * x766 + x769;
+    let pr202 = x2 * x104;
+    let x771 = u3 * (x2 * x119 - ic22 * (pr202 - x105 * pr8));
+    let x772 = u3 * ic11 * x768;
     let pr141 = u3 * ic31;
-    let x829 = x825 * pr141;
-    let pr254 = x119 * pr4;
-    let x830 = x276 * pr254;
-    let x831 = ic22 * x122;
-    let x832 = x4 * x131;
-    let x833 = x5 * x134;
-    let x834 = x831 + x832 + x833;
-    let x835 = x118 * x279 * pr4;
-    let x836 = x117 * x276 * pr4;
-    let pr201 = x2 * x117;
-    let x837 = pr201;
-    let x838 = u3 - x3 * x144 - x820;
-    let x839 = x826 - x144 * pr8;
-    let x840 = u3 * (id11 * x839 - id22 * x839);
+    let x773 = x770 * pr141;
+    let pr254 = x105 * pr4;
+    let x774 = x239 * pr254;
+    let x775 = ic22 * x108;
+    let x776 = x4 * x116;
+    let x777 = x5 * x119;
+    let x778 = x775 + x776 + x777;
+    let x779 = x104 * x241 * pr4;
+    let x780 = x103 * x239 * pr4;
+    let pr201 = x2 * x103;
+    let x781 = u3 - x3 * x127 - x765;
+    let x782 = pr202 - x127 * pr8;
+    let x783 = u3 * (id11 * x782 - id22 * x782);
     let pr142 = u3 * id11;
-    let x841 = (x822 - x4 * x838) * pr142;
-    let x842 = x837 - x144 * pr17;
-    let x843 = x6 * x10;
-    let x844 = x7 * x14;
-    let x845 = x20 - x843 + x844;
-    let x846 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x847 = x843 - x844;
-    let pr69 = x3 * x4.powi(2i32);
-    let x848 = x5 * x847 + pr69;
-    let x849 = x160 + x161 + x162 - x565 - x846;
-    let pr259 = x845 * pr21;
-    let x850 = x10 * pr259;
-    let pr154 = u3 * x848;
-    let pr153 = u3 * x652;
-    let x851 = u4 * (x7 * pr154 - pr33 * pr153);
-    let x852 = u3 * (x299 + x301 - x329 + x849 * pr15 - x11 * x447 - x850) + x851;
-    let pr215 = x4 * x845;
-    let x853 = pr4 * pr215;
-    let pr258 = x652 * pr21;
-    let x854 = u4 * pr258;
-    let x855 = u3 * u5 * x847;
-    let x856 = u3 * (x4 * (x2 * x456 - x853) - x5 * (x160 + x161 + x162 + x565 - x846))
-        - x854 + x855;
-    let x857 = x14 * x154;
-    let x858 = u3 * (x14 * x178 - ie22 * (x857 - x153 * pr8));
-    let x859 = ie11 * x852;
-    let x860 = ie31 * x856;
-    let pr146 = u3 * x153;
-    let x861 = x577 * pr146;
-    let x862 = x14 * pr259;
-    let x863 = u4 * (pr70 * pr153 + x6 * pr154);
-    let x864 = u3 * (x174 * pr8 + x10 * x178);
-    let x865 = ie22
-        * (u3 * (x562 + x563 - x776 + x849 * pr1 + x15 * x447 + x862) - x863);
-    let x866 = u3 * x154 * x574;
-    let x867 = u3 * x152 * x577;
-    let x868 = ie22 * (x593 + x594);
-    let x869 = x14 * x174;
-    let x870 = ie31 * x852;
-    let x871 = ie33 * x856;
-    let x872 = x574 * pr146;
-    let x873 = x160 + x162 + x201 - x565 - x846;
-    let x874 = x857 - x198 * pr8;
-    let x875 = u3 * (if11 * x874 - if22 * x874);
-    let x876 = if11
-        * (x851 + u3 * (x299 + x301 - x329 - x850 + x873 * pr15 - x11 * x474));
-    let x877 = u3 * (x562 + x563 - x776 + x862 + x873 * pr1 + x15 * x474);
-    let x878 = x863 - x877;
-    let x879 = if11 * x602;
-    let x880 = if22 * x602;
-    let x881 = if11
-        * (x854 - x855
-            + u3 * (x4 * (x853 - x2 * x487) + x5 * (x160 + x162 + x201 + x565 - x846)));
-    let x882 = x214 * pr22 + x283 * x495 + x281 * x497
-        - u3 * (x274.powi(2i32) + x3.powi(2i32) * x61.powi(2i32) + x232.powi(2i32));
-    let pr255 = x274 * pr0;
-    let x883 = x58 * pr31 + pr255 - x232 * pr2;
-    let pr87 = x3 * x61.powi(2i32);
-    let x884 = pr87 - x274 * pr3 + x232 * pr10;
-    let x885 = x34 * x274;
-    let x886 = x35 * x232;
-    let x887 = x885 + x886;
-    let x888 = x35 * x274 - x34 * x232;
-    let x889 = x33 * pr31 - x32 * x888;
-    let x890 = x33 * x888 + x32 * pr31;
-    let x891 = u9 * x274;
-    let pr145 = u3 * x33;
-    let pr144 = u3 * x32;
-    let x892 = x889 * pr145 + x890 * pr144;
-    let pr155 = u3 * x884;
-    let pr156 = u3 * x887;
-    let x893 = u3
-        * (x107 + x341 - x342 - x891 - u3 * x232 * x883 + x882 * pr2 - x281 * x501)
-        + u4 * (x35 * pr155 - pr10 * pr156) - x892 * pr63;
-    let pr99 = u3 * x61;
-    let x894 = u3 * (x2 * x520 - x58 * x882 - x3 * (x337 + x883 * pr99))
-        + u5 * (x889 * pr144 - x890 * pr145) - u4 * x887 * pr99;
-    let x895 = ig31 * pr31 + ig33 * x232;
-    let x896 = ig31 * x893;
-    let x897 = ig11 * x894;
-    let pr152 = u3 * x495;
-    let x898 = x895 * pr152;
-    let x899 = u3 * (x274 * x527 + ig22 * (x232 * x495 + x274 * x497));
-    let x900 = x896 + x897 + x898 - x899;
-    let x901 = ig31 * x232;
-    let x902 = x578 + x901;
-    let x903 = u3 * (x232 * x540 - x527 * pr31)
+    let x784 = (x767 - x4 * x781) * pr142;
+    let x785 = pr201 - x127 * pr17;
+    let x786 = x6 * x9;
+    let x787 = x7 * x12;
+    let x788 = pr17 - x786 + x787;
+    let x789 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x790 = x786 - x787;
+    let pr69 = x3 * x4.powi(2);
+    let x791 = x5 * x790 + pr69;
+    let x792 = x139 + x140 + x141 - pr42 - x789;
+    let pr259 = x788 * pr21;
+    let x793 = x9 * pr259;
+    let pr154 = u3 * x791;
+    let pr153 = u3 * x602;
+    let x794 = u4 * (x7 * pr154 - pr33 * pr153);
+    let x795 = u3 * (x260 + x262 - x289 + x792 * pr15 - x10 * x404 - x793) + x794;
+    let pr215 = x4 * x788;
+    let x796 = pr4 * pr215;
+    let pr258 = x602 * pr21;
+    let x797 = u4 * pr258;
+    let x798 = u3 * u5 * x790;
+    let x799 = u3 * (x4 * (x2 * x413 - x796) - x5 * (x139 + x140 + x141 + pr42 - x789))
+        - x797 + x798;
+    let x800 = x12 * x133;
+    let x801 = u3 * (x12 * x155 - ie22 * (x800 - x132 * pr8));
+    let x802 = ie11 * x795;
+    let x803 = ie31 * x799;
+    let pr146 = u3 * x132;
+    let x804 = x530 * pr146;
+    let x805 = x12 * pr259;
+    let x806 = u4 * (pr70 * pr153 + x6 * pr154);
+    let x807 = u3 * (x153 * pr8 + x9 * x155);
+    let x808 = ie22
+        * (u3 * (x516 + x517 - x722 + x792 * pr1 + x13 * x404 + x805) - x806);
+    let x809 = u3 * x133 * x527;
+    let x810 = u3 * x131 * x530;
+    let x811 = ie22 * (x546 + x547);
+    let x812 = x12 * x153;
+    let x813 = ie31 * x795;
+    let x814 = ie33 * x799;
+    let x815 = x527 * pr146;
+    let x816 = x139 + x141 + x176 - pr42 - x789;
+    let x817 = x800 - x173 * pr8;
+    let x818 = u3 * (if11 * x817 - if22 * x817);
+    let x819 = if11
+        * (x794 + u3 * (x260 + x262 - x289 - x793 + x816 * pr15 - x10 * x431));
+    let x820 = u3 * (x516 + x517 - x722 + x805 + x816 * pr1 + x13 * x431);
+    let x821 = x806 - x820;
+    let x822 = if11 * x555;
+    let x823 = if22 * x555;
+    let x824 = if11
+        * (x797 - x798
+            + u3 * (x4 * (x796 - x2 * x444) + x5 * (x139 + x141 + x176 + pr42 - x789)));
+    let x825 = x186 * pr22 + x245 * x452 + x243 * x454
+        - u3 * (x238.powi(2) + x3.powi(2) * x55.powi(2) + x202.powi(2));
+    let pr255 = x238 * pr0;
+    let x826 = x52 * pr31 + pr255 - x202 * pr2;
+    let pr87 = x3 * x55.powi(2);
+    let x827 = pr87 - x238 * pr3 + x202 * pr10;
+    let x828 = x28 * x238;
+    let x829 = x29 * x202;
+    let x830 = x828 + x829;
+    let x831 = x29 * x238 - x28 * x202;
+    let x832 = x27 * pr31 - x26 * x831;
+    let x833 = x27 * x831 + x26 * pr31;
+    let x834 = u9 * x238;
+    let pr145 = u3 * x27;
+    let pr144 = u3 * x26;
+    let x835 = x832 * pr145 + x833 * pr144;
+    let pr155 = u3 * x827;
+    let pr156 = u3 * x830;
+    let x836 = u3
+        * (x97 + x300 - x301 - x834 - u3 * x202 * x826 + x825 * pr2 - x243 * x458)
+        + u4 * (x29 * pr155 - pr10 * pr156) - x835 * pr63;
+    let pr99 = u3 * x55;
+    let x837 = u3 * (x2 * x475 - x52 * x825 - x3 * (pr162 + x826 * pr99))
+        + u5 * (x832 * pr144 - x833 * pr145) - u4 * x830 * pr99;
+    let x838 = ig31 * pr31 + ig33 * x202;
+    let x839 = ig31 * x836;
+    let x840 = ig11 * x837;
+    let pr152 = u3 * x452;
+    let x841 = x838 * pr152;
+    let x842 = u3 * (x238 * x482 + ig22 * (x202 * x452 + x238 * x454));
+    let x843 = x839 + x840 + x841 - x842;
+    let x844 = ig31 * x202;
+    let x845 = x531 + x844;
+    let x846 = u3 * (x202 * x494 - x482 * pr31)
         + ig22
-            * (u3 * (x569 + x790 + x791 - x794 + x283 * x501 + x883 * pr151 + x882 * pr0)
-                - u4 * (pr3 * pr156 + x34 * pr155) - x892 * pr38) - u3 * x214 * x895
-        - u3 * x497 * x902;
-    let x904 = u3 * (x274 * x540 - ig22 * (x214 * x274 - x495 * pr31)) + ig33 * x893
-        + ig31 * x894 - x902 * pr152;
-    let x905 = x575 - x576 + x3 * x276;
-    let x906 = ie22 * x14 + if22 * x14;
-    let pr50 = x3 * x46;
-    let pr27 = x3 * x250;
-    let pr68 = x2 * x250;
-    let pr67 = x2 * x93;
-    let pr32 = x3 * x253;
-    let pr46 = x2 * x253;
-    let x907 = pr44 * pr50
-        + x4 * (x3 * x279 + if11 * (x20 - x843) + x7 * x906 - x6 * x574)
-        + me * (x257 * pr27 + pr5 * pr68) + mf * (x261 * pr26 + pr7 * pr67)
-        + mg * (x265 * pr32 - pr18 * pr46) + x58 * x902 + ig22 * pr255 - x895 * pr2
-        - x5 * x905;
-    let pr133 = ig22 * x34;
-    let x908 = x2 * (ic22 + id22) + x6 * x906 + x7 * (x572 - x573 + if11 * x10)
-        + mc * (x2 * x46.powi(2i32) - x51 * pr117)
-        + me * (x2 * x250.powi(2i32) + x240 * x718)
-        + mf * (x2 * x93.powi(2i32) + x90 * x701) + x274 * pr133 + x35 * x895
-        - mg * (x248 * x719 - x271 * pr46);
-    let x909 = x6 * pr26;
-    let pr138 = x79 * x250;
-    let pr36 = x4 * x79;
-    let x910 = x575 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x718 * pr36))
-        - (x909 + x7 * (x93 * pr25 + x4 * x701)) * pr12 - x287 * pr8;
+            * (u3 * (x522 + x735 + x736 - x739 + x245 * x458 + x826 * pr151 + x825 * pr0)
+                - u4 * (pr3 * pr156 + x28 * pr155) - x835 * pr38) - u3 * x186 * x838
+        - u3 * x454 * x845;
+    let x847 = u3 * (x238 * x494 - ig22 * (x186 * x238 - x452 * pr31)) + ig33 * x836
+        + ig31 * x837 - x845 * pr152;
+    let x848 = x528 - x529 + x3 * x239;
+    let x849 = ie22 * x12 + if22 * x12;
+    let pr50 = x3 * x40;
+    let pr27 = x3 * x219;
+    let pr68 = x2 * x219;
+    let pr67 = x2 * x83;
+    let pr32 = x3 * x222;
+    let pr46 = x2 * x222;
+    let x850 = pr44 * pr50
+        + x4 * (x3 * x241 + if11 * (pr17 - x786) + x7 * x849 - x6 * x527)
+        + me * (x224 * pr27 + pr5 * pr68) + mf * (x226 * pr26 + pr7 * pr67)
+        + mg * (x229 * pr32 - pr18 * pr46) + x52 * x845 + ig22 * pr255 - x838 * pr2
+        - x5 * x848;
+    let pr133 = ig22 * x28;
+    let x851 = x2 * (ic22 + id22) + x6 * x849 + x7 * (x525 - x526 + if11 * x9)
+        + mc * (x2 * x40.powi(2) - x45 * pr117) + me * (x2 * x219.powi(2) + x209 * x664)
+        + mf * (x2 * x83.powi(2) + x80 * x647) + x238 * pr133 + x29 * x838
+        - mg * (x217 * x665 - x235 * pr46);
+    let x852 = x6 * pr26;
+    let pr138 = x71 * x219;
+    let pr36 = x4 * x71;
+    let x853 = x528 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x664 * pr36))
+        - (x852 + x7 * (x83 * pr25 + x4 * x647)) * pr12 - x249 * pr8;
     let pr23 = l6 * mg;
-    let x911 = x578 + x901 - (pr3 * pr46 + x34 * pr32 - x719 * pr0) * pr23;
-    let x912 = x14.powi(2i32) * ir0;
-    let pr229 = x14.powi(2i32) * x15.powi(2i32);
-    let x913 = pr229 * ir0.powi(3i32);
-    let x914 = x14 * ir0;
-    let pr127 = x14 * x15.powi(2i32);
-    let x915 = pr127 * ir0.powi(3i32);
-    let x916 = x914 + x915;
-    let x917 = x823 * pr141 - u3 * ic33 * x825 + x279 * pr254
-        - u3 * (x2 * x131 + ic22 * (x837 - x119 * pr17))
-        - u3 * (id22 * x842 - id11 * x842) - (x824 + x5 * x838) * pr142
-        + u3 * (x868 - x869) + x870 - x871 - x872 - u3 * (x879 - x880) + x881;
-    let x918 = pr181;
-    let pr79 = rr.powi(2i32) * md;
+    let x854 = x531 + x844 - (pr3 * pr46 + x28 * pr32 - x665 * pr0) * pr23;
+    let x855 = x12.powi(2) * ir0;
+    let pr229 = x12.powi(2) * x13.powi(2);
+    let x856 = pr229 * ir0.powi(3);
+    let x857 = x12 * ir0;
+    let pr127 = x12 * x13.powi(2);
+    let x858 = pr127 * ir0.powi(3);
+    let x859 = x857 + x858;
+    let x860 = x768 * pr141 - u3 * ic33 * x770 + x241 * pr254
+        - u3 * (x2 * x116 + ic22 * (pr201 - x105 * pr17))
+        - u3 * (id22 * x785 - id11 * x785) - (x769 + x5 * x781) * pr142
+        + u3 * (x811 - x812) + x813 - x814 - x815 - u3 * (x822 - x823) + x824;
+    let pr79 = rr.powi(2) * md;
     let pr159 = u4 * pr79;
-    let x919 = x918 + 2.0 * pr159;
-    let x920 = x49 * x363;
-    let x921 = x46 * x723;
-    let x922 = x240 * x386;
-    let x923 = x250 * x729;
-    let x924 = x93 * x742;
-    let x925 = x90 * x398;
-    let x926 = ic11 * x434;
-    let x927 = x2 * x730;
-    let x928 = u7 + x114 + x116 - x118;
-    let x929 = x112 - x115 + x167 - x168;
-    let x930 = x4 * x928;
-    let x931 = x5 * x929 - x930;
-    let x932 = x4 * x929;
-    let x933 = x3 * (x155 + x932);
-    let pr47 = x6 * x118;
-    let x934 = x10 * pr47;
-    let pr51 = x7 * x118;
-    let x935 = x14 * pr51;
-    let x936 = x5 * x928;
+    let x861 = pr181 + 2.0 * pr159;
+    let x862 = x43 * x322;
+    let x863 = x40 * x669;
+    let x864 = x209 * x344;
+    let x865 = x219 * x675;
+    let x866 = x83 * x688;
+    let x867 = x80 * x356;
+    let x868 = ic11 * x391;
+    let x869 = x2 * x676;
+    let x870 = u7 + x102 + pr35 - x104;
+    let x871 = x101 - pr61 + x146 - x147;
+    let x872 = x4 * x870;
+    let x873 = x5 * x871 - x872;
+    let x874 = x4 * x871;
+    let x875 = x3 * (x134 + x874);
+    let pr47 = x6 * x104;
+    let x876 = x9 * pr47;
+    let pr51 = x7 * x104;
+    let x877 = x12 * pr51;
+    let x878 = x5 * x870;
     let pr97 = u3 * x5;
-    let x937 = x128 - x159 * pr97
-        + x4 * (u3 * (x933 - x934 + x935 - x3 * x447) + u4 * x458);
-    let x938 = x296 + x932 + x936;
-    let x939 = u7 * pr51;
-    let x940 = u3 * (x588 + x927 - x10 * x931) + x938 * pr76 - x939 - x6 * x937;
-    let x941 = x127
-        - u3 * (x4 * x457 + x5 * (x933 - x934 + x935) - x3 * (x4 * x931 + x5 * x456))
-        - x458 * pr35;
-    let x942 = ie33 * x117 + ie31 * pr47;
-    let x943 = x154 * pr51;
-    let x944 = ie11 * x940;
-    let x945 = x178 * pr51;
-    let x946 = x153 * x942;
-    let x947 = ie31 * x941;
-    let x948 = ie22 * (x943 - x117 * x153);
-    let x949 = x2 * x763;
-    let x950 = u7 * pr47;
-    let x951 = ie31 * x117 + ie11 * pr47;
-    let x952 = ie22 * (u3 * (x589 - x949 + x14 * x931) + x950 - x938 * pr62 - x7 * x937);
-    let x953 = x154 * x951;
-    let x954 = x178 * pr47;
-    let x955 = x152 * x942;
-    let x956 = x152 * pr51;
-    let x957 = ie31 * x940;
-    let x958 = x153 * x951;
-    let x959 = ie33 * x941;
-    let x960 = x112 - x115 + x167 - x204;
-    let x961 = x930 - x5 * x960;
-    let x962 = x4 * x960;
-    let x963 = x3 * (x155 + x962);
-    let x964 = x128 - x200 * pr97
-        - x4 * (u3 * (x934 - x935 - x963 + x3 * x474) - u4 * x489);
-    let x965 = x296 + x936 + x962;
-    let x966 = x117 * x198;
-    let x967 = if11
-        * (x939 - x943 - u3 * (x588 + x927 + x10 * x961) - x965 * pr76 + x6 * x964
-            + x966);
-    let x968 = if22 * (x943 - x966);
-    let x969 = x950 + u3 * (x589 - x949 - x14 * x961) - x965 * pr62 - x7 * x964;
-    let x970 = u3
-        * (x3 * (x4 * x961 - x5 * x487) + x4 * x488 - x5 * (x934 - x935 - x963));
-    let x971 = x489 * pr35;
-    let x972 = x198 * pr47;
-    let x973 = pr0 * pr6;
-    let x974 = x796 + x973;
-    let x975 = u4 * pr10;
-    let x976 = x975 + pr2 * pr6;
-    let x977 = x3 * (x215 + x499 - x500 - x592);
-    let x978 = x274 * x974;
-    let x979 = x232 * x976;
-    let x980 = x216 + x502 - x503 + x58 * x591 - x974 * pr0 - x976 * pr2;
-    let x981 = x215 + x499 - x500 - x592 - x974 * pr3 - x976 * pr10;
-    let x982 = x34 * x974 - x35 * x976;
-    let x983 = x35 * x974 + x34 * x976;
-    let x984 = x33 * x591 + x32 * x983;
-    let x985 = x32 * x591 - x33 * x983;
-    let x986 = x977 + x978 - x979 - x3 * x501;
-    let x987 = x33 * x984 + x32 * x985;
-    let x988 = u3 * (x2 * x403 + pr2 * pr14 + x232 * x980 - x498 * pr10 - x986 * pr2)
-        + x987 * pr63 - u9 * x974
-        - u4 * (x338 - x339 - x35 * x981 + x505 * pr2 + x982 * pr10);
-    let x989 = u5 * (x32 * x984 - x33 * x985) - u4 * (x337 + x58 * x505 - x61 * x982)
+    let x879 = x113 - x138 * pr97
+        + x4 * (u3 * (x875 - x876 + x877 - x3 * x404) + u4 * x415);
+    let x880 = pr166 + x874 + x878;
+    let x881 = u7 * pr51;
+    let x882 = u3 * (x541 + x869 - x9 * x873) + x880 * pr76 - x881 - x6 * x879;
+    let x883 = x112
+        - u3 * (x4 * x414 + x5 * (x875 - x876 + x877) - x3 * (x4 * x873 + x5 * x413))
+        - x415 * pr35;
+    let x884 = ie33 * x103 + ie31 * pr47;
+    let x885 = x133 * pr51;
+    let x886 = ie11 * x882;
+    let x887 = x155 * pr51;
+    let x888 = x132 * x884;
+    let x889 = ie31 * x883;
+    let x890 = ie22 * (x885 - x103 * x132);
+    let x891 = x2 * x709;
+    let x892 = u7 * pr47;
+    let x893 = ie31 * x103 + ie11 * pr47;
+    let x894 = ie22 * (u3 * (x542 - x891 + x12 * x873) + x892 - x880 * pr62 - x7 * x879);
+    let x895 = x133 * x893;
+    let x896 = x155 * pr47;
+    let x897 = x131 * x884;
+    let x898 = x131 * pr51;
+    let x899 = ie31 * x882;
+    let x900 = x132 * x893;
+    let x901 = ie33 * x883;
+    let x902 = x101 - pr61 + x146 - x179;
+    let x903 = x872 - x5 * x902;
+    let x904 = x4 * x902;
+    let x905 = x3 * (x134 + x904);
+    let x906 = x113 - x175 * pr97
+        - x4 * (u3 * (x876 - x877 - x905 + x3 * x431) - u4 * x446);
+    let x907 = pr166 + x878 + x904;
+    let x908 = x103 * x173;
+    let x909 = if11
+        * (x881 - x885 - u3 * (x541 + x869 + x9 * x903) - x907 * pr76 + x6 * x906
+            + x908);
+    let x910 = if22 * (x885 - x908);
+    let x911 = x892 + u3 * (x542 - x891 - x12 * x903) - x907 * pr62 - x7 * x906;
+    let x912 = u3
+        * (x3 * (x4 * x903 - x5 * x444) + x4 * x445 - x5 * (x876 - x877 - x905));
+    let x913 = x446 * pr35;
+    let x914 = x173 * pr47;
+    let x915 = pr0 * pr6;
+    let x916 = x741 + x915;
+    let x917 = u4 * pr10;
+    let x918 = x917 + pr2 * pr6;
+    let x919 = x3 * (x187 + x456 - x457 - x545);
+    let x920 = x238 * x916;
+    let x921 = x202 * x918;
+    let x922 = x188 + x459 - x460 + x52 * x544 - x916 * pr0 - x918 * pr2;
+    let x923 = x187 + x456 - x457 - x545 - x916 * pr3 - x918 * pr10;
+    let x924 = x28 * x916 - x29 * x918;
+    let x925 = x29 * x916 + x28 * x918;
+    let x926 = x27 * x544 + x26 * x925;
+    let x927 = x26 * x544 - x27 * x925;
+    let x928 = x919 + x920 - x921 - x3 * x458;
+    let x929 = x27 * x926 + x26 * x927;
+    let x930 = u3 * (x2 * x361 + pr2 * pr14 + x202 * x922 - x455 * pr10 - x928 * pr2)
+        + x929 * pr63 - u9 * x916
+        - u4 * (x297 - x298 - x29 * x923 + x462 * pr2 + x924 * pr10);
+    let x931 = u5 * (x26 * x926 - x27 * x927) - u4 * (pr162 + x52 * x462 - x55 * x924)
         - u3
-            * (x710 - x3 * (x211 - x61 * x980 + x58 * x501) + x58 * (x977 + x978 - x979)
-                - x61 * x498);
-    let x990 = ig31 * x591 + ig33 * x976;
-    let x991 = ig31 * x988;
-    let x992 = ig11 * x989;
-    let x993 = x495 * x990;
-    let x994 = x527 * x974;
-    let x995 = ig22 * (x497 * x974 - x495 * x976);
-    let x996 = x991 - x992 - x993 - x994 - x995;
-    let x997 = ig11 * x591 + ig31 * x976;
-    let x998 = ig22
-        * (u3 * (x2 * (x533 - x534) + pr0 * pr14 - x274 * x980 - x498 * pr3 - x986 * pr0)
-            + x987 * pr38 + u9 * x976
-            - u4 * (x529 + x530 + x34 * x981 + x505 * pr0 + x982 * pr3)) + x527 * x591
-        + x214 * x990 + x497 * x997 - x540 * x976;
-    let x999 = ig33 * x988 - ig31 * x989 + x495 * x997 + x540 * x974
-        - ig22 * (x495 * x591 + x214 * x974);
-    let x1000 = x2 * x143;
-    let x1001 = x2 * x140;
-    let x1002 = x2 * x197;
-    let pr200 = x2 * x58;
-    let pr94 = ig22 * x283;
-    let pr205 = x2 * x290;
-    let pr243 = ig22 * x35.powi(2i32);
-    let x1003 = x285 + x4 * (x189 + x190 - x277 - x1001 - x194 * pr57)
-        + me * (x2 * (x250.powi(2i32) + x240 * x257) - x240 * pr121)
-        + mf * (x2 * (x93.powi(2i32) + x90 * x261) - x90 * pr122)
-        + mg * (x2 * (x253.powi(2i32) + x265 * x751) + x751 * pr211) - x288 * pr200
-        + pr3 * pr94 + x284 * pr10 + pr2 * pr205
-        - x5 * (x280 - x7 * (x188 + x210) + x1000 + x1002 + x6 * (x185 + x186 + x209))
+            * (x656 - x3 * (x185 - x55 * x922 + x52 * x458) + x52 * (x919 + x920 - x921)
+                - x55 * x455);
+    let x932 = ig31 * x544 + ig33 * x918;
+    let x933 = ig31 * x930;
+    let x934 = ig11 * x931;
+    let x935 = x452 * x932;
+    let x936 = x482 * x916;
+    let x937 = ig22 * (x454 * x916 - x452 * x918);
+    let x938 = x933 - x934 - x935 - x936 - x937;
+    let x939 = ig11 * x544 + ig31 * x918;
+    let x940 = ig22
+        * (u3 * (x2 * (x488 - x489) + pr0 * pr14 - x238 * x922 - x455 * pr3 - x928 * pr0)
+            + x929 * pr38 + u9 * x918
+            - u4 * (x484 + x485 + x28 * x923 + x462 * pr0 + x924 * pr3)) + x482 * x544
+        + x186 * x932 + x454 * x939 - x494 * x918;
+    let x941 = ig33 * x930 - ig31 * x931 + x452 * x939 + x494 * x916
+        - ig22 * (x452 * x544 + x186 * x916);
+    let x942 = x2 * x126;
+    let x943 = x2 * x124;
+    let x944 = x2 * x172;
+    let pr200 = x2 * x52;
+    let pr94 = ig22 * x245;
+    let pr205 = x2 * x252;
+    let pr243 = ig22 * x29.powi(2);
+    let x945 = x247 + x4 * (x165 + x166 - x240 - x943 - x169 * pr57)
+        + me * (x2 * (x219.powi(2) + x209 * x224) - x209 * pr121)
+        + mf * (x2 * (x83.powi(2) + x80 * x226) - x80 * pr122)
+        + mg * (x2 * (x222.powi(2) + x229 * x697) + x697 * pr211) - x250 * pr200
+        + pr3 * pr94 + x246 * pr10 + pr2 * pr205
+        - x5 * (x242 - x7 * (x164 + pr54) + x942 + x944 + x6 * (x162 + pr114 + x184))
         - x2
-            * (if11 * x5.powi(2i32) + x61.powi(2i32) * pr243
-                - mc * (x46.powi(2i32) + x49 * x51)
-                + x4.powi(2i32) * (x7.powi(2i32) * (ie22 + if22) + if11 * (x653 - 1.0)));
-    let x1004 = x2 * (pr0 * pr133 + x6 * x291 * pr1) + mc * (x49 * pr50 + x51 * pr50)
-        + me * (x240 * pr27 + x227 * x250) + mf * (x90 * pr26 + x93 * x230) - x194 * pr45
-        + x290 * pr116
-        + mg * (x237 * x271 - x248 * pr32 + x3 * (x248 * x253 + x271 * x751));
-    let x1005 = x4 * x93;
-    let x1006 = x5 * x90;
-    let x1007 = x5 * x230;
-    let x1008 = x2 * (x195 + x5 * x287)
+            * (if11 * x5.powi(2) + x55.powi(2) * pr243 - mc * (x40.powi(2) + x43 * x45)
+                + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x603 - 1.0)));
+    let x946 = x2 * (pr0 * pr133 + x6 * x253 * pr1) + mc * (x43 * pr50 + x45 * pr50)
+        + me * (x209 * pr27 + x197 * x219) + mf * (x80 * pr26 + x83 * x200) - x169 * pr45
+        + x252 * pr116
+        + mg * (x206 * x235 - x217 * pr32 + x3 * (x217 * x222 + x235 * x697));
+    let x947 = x4 * x83;
+    let x948 = x5 * x80;
+    let x949 = x5 * x200;
+    let x950 = x2 * (x170 + x5 * x249)
         - me
-            * (x7 * (pr8 * pr138 - x227 * pr28 - x3 * (x250 * pr36 + x240 * pr28))
-                + x240 * pr119)
-        - (x7 * (x93 * pr8 - x1007 - x3 * (x1005 + x1006)) + x90 * pr57) * pr12;
-    let x1009 = x253 * pr0;
-    let x1010 = x2 * x288
-        - (x3 * (x751 * pr3 + x1009) + x237 * pr3 - pr0 * pr32 - x751 * pr115) * pr23;
-    let x1011 = x3 * x87;
-    let x1012 = x15.powi(2i32) * ir0.powi(3i32);
-    let x1013 = x17 + x1012;
-    let x1014 = if22 * (u8d + x171 + x483 - x484 - x485);
-    let x1015 = x136 + x435 + 2.0 * x436 + x6 * (x179 - x180 - x207 - x460 - x461 - x480)
-        - x119 * x583 - ic33 * x432 - ie22 * (x956 - x153 * pr47) - x957 + x174 * pr51
-        - x958 - x959 - if11 * (x127 - x956 - x970 - x971 + x972) - if22 * (x956 - x972)
-        - x7 * (x181 - x182 + x469 + x1014);
-    let x1016 = x250 * x766;
-    let x1017 = ie11 * x468;
-    let x1018 = ie22 * x455;
-    let x1019 = x152.powi(2i32);
-    let x1020 = ie22 * (x153.powi(2i32) - x1019);
-    let x1021 = ie31 * x468;
-    let x1022 = 2.0 * u7 + x114 + x116;
+            * (x7 * (pr8 * pr138 - x197 * pr28 - x3 * (x219 * pr36 + x209 * pr28))
+                + x209 * pr119)
+        - (x7 * (x83 * pr8 - x949 - x3 * (x947 + x948)) + x80 * pr57) * pr12;
+    let x951 = x222 * pr0;
+    let x952 = x2 * x250
+        - (x3 * (x697 * pr3 + x951) + x206 * pr3 - pr0 * pr32 - x697 * pr115) * pr23;
+    let x953 = x3 * x78;
+    let x954 = x13.powi(2) * ir0.powi(3);
+    let x955 = ir0 + x954;
+    let x956 = if22 * (u8d + x150 + x440 - x441 - x442);
+    let x957 = x121 + x392 + 2.0 * x393 + x6 * (x156 - x157 - x182 - x417 - x418 - x437)
+        - x105 * x536 - ic33 * x389 - ie22 * (x898 - x132 * pr47) - x899 + x153 * pr51
+        - x900 - x901 - if11 * (x112 - x898 - x912 - x913 + x914) - if22 * (x898 - x914)
+        - x7 * (x158 - x159 + x426 + x956);
+    let x958 = x219 * x712;
+    let x959 = ie11 * x425;
+    let x960 = ie22 * x412;
+    let x961 = x131.powi(2);
+    let x962 = ie22 * (x132.powi(2) - x961);
+    let x963 = ie31 * x425;
+    let x964 = 2.0 * u7 + x102 + pr35;
     let pr125 = x6 * x7;
     let pr225 = x7 * pr33;
     let pr168 = u8 * pr15;
-    let x1023 = if11
-        * (x171 + u4 * (x5 * (x7 * x489 + u8 * pr125) - u8 * pr225 - x6 * x479)
-            + u3 * (x465 - x466 + x482 + x4 * (x7 * x200 - x6 * x603) - x10 * pr168)
-            - x1022 * pr160 - x152 * x154);
-    let x1024 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x489) + u8 * x5 * x6.powi(2i32) - x7 * x479);
-    let x1025 = u3 * (x443 - x444 + x478 + x14 * pr168 - x4 * (x6 * x200 + x7 * x603));
-    let x1026 = x1022 * pr103;
-    let x1027 = x170 - x1024 - x1025 - x1026;
-    let x1028 = x153 * x198;
-    let x1029 = if22 * (x1019 - x1028);
+    let x965 = if11
+        * (x150 + u4 * (x5 * (x7 * x446 + u8 * pr125) - u8 * pr225 - x6 * x436)
+            + u3 * (x422 - x423 + x439 + x4 * (x7 * x175 - x6 * x556) - x9 * pr168)
+            - x964 * pr160 - x131 * x133);
+    let x966 = u4
+        * (x5 * (u8 * x7.powi(2) - x6 * x446) + u8 * x5 * x6.powi(2) - x7 * x436);
+    let x967 = u3 * (x400 - x401 + x435 + x12 * pr168 - x4 * (x6 * x175 + x7 * x556));
+    let x968 = x964 * pr103;
+    let x969 = x149 - x966 - x967 - x968;
+    let x970 = x132 * x173;
+    let x971 = if22 * (x961 - x970);
     let pr221 = x6 * pr69;
-    let x1030 = if11
-        * (x1019 - u3 * (x5 * x603 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x1028);
-    let x1031 = x250 * pr9;
-    let pr213 = x4 * x7.powi(2i32);
-    let x1032 = x79.powi(2i32) * pr213;
-    let x1033 = x188 + x210 - ie11 * x15 - if11 * x15;
-    let x1034 = x185 + x186 + x209 - ie22 * x11 - if22 * x11;
-    let x1035 = x15 * pr113 - x4 * (x6 * x1033 + x7 * x1034)
-        - me * (x2 * (x257 * pr30 + x250 * pr71) + x3 * (x1031 - x1032))
-        - (x909 - x7 * (d3 * x3 * pr1 - x2 * (x292 + x4 * x261))) * pr12;
-    let x1036 = 2.0 * x23 + 2.0 * x92;
-    let x1037 = x6 * x1034 - me * (x240 * x568 + x227 * pr71 + 2.0 * (pr27 * pr30))
-        - (x7 * (x1007 + x1036 * pr8) + x14 * x90) * pr12 - x7 * x1033;
+    let x972 = if11
+        * (x961 - u3 * (x5 * x556 - u8 * pr221) - u8 * pr158 + u8 * pr103 - x970);
+    let x973 = x219 * pr9;
+    let pr213 = x4 * x7.powi(2);
+    let x974 = x71.powi(2) * pr213;
+    let x975 = x164 + pr54 - ie11 * x13 - if11 * x13;
+    let x976 = x162 + pr114 + x184 - ie22 * x10 - if22 * x10;
+    let x977 = x13 * pr113 - x4 * (x6 * x975 + x7 * x976)
+        - me * (x2 * (x224 * pr30 + x219 * pr71) + x3 * (x973 - x974))
+        - (x852 - x7 * (d3 * x3 * pr1 - x2 * (x254 + x4 * x226))) * pr12;
+    let x978 = 2.0 * x18 + 2.0 * x82;
+    let x979 = x6 * x976 - me * (x209 * x521 + x197 * pr71 + 2.0 * (pr27 * pr30))
+        - (x7 * (x949 + x978 * pr8) + x12 * x80) * pr12 - x7 * x975;
     let pr207 = x2 * pr1;
-    let pr219 = x6 * x93;
-    let x1038 = ie31 * x15
+    let pr219 = x6 * x83;
+    let x980 = ie31 * x13
         + me
-            * (x6 * (x227 * pr36 - pr17 * pr138 - x79.powi(2i32) * pr207)
-                + x7 * (x568 * pr36 - x79 * pr68 + x79.powi(2i32) * pr1 * pr17))
-        - (x93 * pr45 + pr17 * pr219 - x230 * pr15) * pr12;
-    let pr72 = x11 * x14;
-    let x1039 = pr72 * ir0;
-    let pr232 = x15.powi(2i32) * pr72;
-    let x1040 = pr232 * ir0.powi(3i32);
-    let x1041 = x11 * ir0;
-    let pr227 = x11 * x15.powi(2i32);
-    let x1042 = pr227 * ir0.powi(3i32);
-    let x1043 = x1041 + x1042;
-    let x1044 = x29 - rf * (x558 - x7 * x1043);
-    let x1045 = x599 - x600 - x1020 - x1021 + x1029 - x1030;
-    let x1046 = ig22 * (x497.powi(2i32) - x495.powi(2i32));
-    let x1047 = ig31 * x538;
-    let x1048 = ig33 * x495.powi(2i32);
-    let x1049 = x497 * x527;
-    let x1050 = x1046 + x1047 + x1048 + x1049;
-    let x1051 = ig22 * x517;
-    let pr244 = ig33 * x214;
-    let x1052 = x495 * pr244;
-    let x1053 = x495 * pr245;
-    let x1054 = x218 - x539 - ig22 * x214;
-    let x1055 = x34 * x253;
-    let x1056 = l6 * x35.powi(2i32) * x61;
-    let pr135 = ig33 * x283;
-    let x1057 = ig22 * (x281 * pr0 - x283 * pr2)
-        + (x2 * (x253 * pr3 + x265 * pr0) + x3 * (x1055 + x1056)) * pr23 - x283 * pr136
-        + x284 * pr0 + pr2 * pr135;
-    let x1058 = x271 * pr29;
-    let x1059 = x35 * x283;
-    let x1060 = x34 * x281;
-    let x1061 = x34 * x284 - x35 * pr135
-        - mg * (x3 * (x1058 + x253 * pr29) + x248 * pr130 + x237 * pr49)
-        + ig22 * (x1059 + x1060);
-    let x1062 = ig31 * x283 - (x35 * pr46 + pr10 * pr32 - x237 * pr2) * pr23;
+            * (x6 * (x197 * pr36 - pr17 * pr138 - x71.powi(2) * pr207)
+                + x7 * (x521 * pr36 - x71 * pr68 + x71.powi(2) * pr1 * pr17))
+        - (x83 * pr45 + pr17 * pr219 - x200 * pr15) * pr12;
+    let pr72 = x10 * x12;
+    let x981 = pr72 * ir0;
+    let pr232 = x13.powi(2) * pr72;
+    let x982 = pr232 * ir0.powi(3);
+    let x983 = x10 * ir0;
+    let pr227 = x10 * x13.powi(2);
+    let x984 = pr227 * ir0.powi(3);
+    let x985 = x983 + x984;
+    let x986 = pr7 - rf * (x512 - x7 * x985);
+    let x987 = x552 - x553 - x962 - x963 + x971 - x972;
+    let x988 = ig22 * (x454.powi(2) - x452.powi(2));
+    let x989 = ig31 * x493;
+    let x990 = ig33 * x452.powi(2);
+    let x991 = x454 * x482;
+    let x992 = x988 + x989 + x990 + x991;
+    let x993 = ig22 * x473;
+    let pr244 = ig33 * x186;
+    let x994 = x452 * pr244;
+    let x995 = x452 * pr245;
+    let x996 = x190 - pr245 - ig22 * x186;
+    let x997 = x28 * x222;
+    let x998 = l6 * x29.powi(2) * x55;
+    let pr135 = ig33 * x245;
+    let x999 = ig22 * (x243 * pr0 - x245 * pr2)
+        + (x2 * (x222 * pr3 + x229 * pr0) + x3 * (x997 + x998)) * pr23 - x245 * pr136
+        + x246 * pr0 + pr2 * pr135;
+    let x1000 = x235 * pr29;
+    let x1001 = x29 * x245;
+    let x1002 = x28 * x243;
+    let x1003 = x28 * x246 - x29 * pr135
+        - mg * (x3 * (x1000 + x222 * pr29) + x217 * pr130 + x206 * pr49)
+        + ig22 * (x1001 + x1002);
+    let x1004 = ig31 * x245 - (x29 * pr46 + pr10 * pr32 - x206 * pr2) * pr23;
     let pr129 = l6 * u2d;
-    let x1063 = x670 * pr129;
+    let x1005 = x618 * pr129;
     let pr128 = l6 * u1d;
-    let x1064 = x678 * pr128;
-    let x1065 = x541 - x542 - x543 - ig33 * x538 + ig31 * x495.powi(2i32) + x497 * x1054;
-    let x1066 = x15.powi(4i32) * ir0.powi(3i32);
-    let x1067 = x5 * x916 * pr43;
-    let x1068 = x858 + x859 - x860 + x861 + x875 + x876;
-    let x1069 = x864 + x865 - x866 + x867 - if22 * x878;
-    let x1070 = ig31 * pr10;
-    let x1071 = ig33 * pr10;
-    let x1072 = x7 * (x606 - x607 + x90 * pr12 - x291 * pr33)
-        + x35 * (x610 + x1071 - x248 * pr23) - pr3 * pr133 + x240 * pr81;
-    let x1073 = x4 * x287 - x608 + me * (x1031 + x1032) + (pr219 + d3 * pr213) * pr12;
-    let x1074 = x609 + x1070 - (x1055 - x1056) * pr23;
-    let x1075 = x944 + x945 - x946 + x947 - x948 - x967 - x968;
-    let x1076 = if22 * x969;
-    let x1077 = x590 + x952 + x953 - x954 - x955 + x1076;
-    let x1078 = lam_1
-        * (x42
+    let x1006 = x626 * pr128;
+    let x1007 = x495 - x496 - x497 - ig33 * x493 + ig31 * x452.powi(2) + x454 * x996;
+    let x1008 = x13.powi(4) * ir0.powi(3);
+    let x1009 = x5 * x859 * pr43;
+    let x1010 = x801 + x802 - x803 + x804 + x818 + x819;
+    let x1011 = x807 + x808 - x809 + x810 - if22 * x821;
+    let x1012 = ig31 * pr10;
+    let x1013 = ig33 * pr10;
+    let x1014 = x7 * (x559 - x560 + x80 * pr12 - x253 * pr33)
+        + x29 * (x563 + x1013 - x217 * pr23) - pr3 * pr133 + x209 * pr81;
+    let x1015 = x4 * x249 - x561 + me * (x973 + x974) + (pr219 + d3 * pr213) * pr12;
+    let x1016 = x562 + x1012 - (x997 - x998) * pr23;
+    let x1017 = x886 + x887 - x888 + x889 - x890 - x909 - x910;
+    let x1018 = if22 * x911;
+    let x1019 = x543 + x894 + x895 - x896 - x897 + x1018;
+    let x1020 = lam_1
+        * (x36
             + x4
-                * (x1011
+                * (x953
                     - (x2
-                        * (2.0 * x914 + 5.0 * x915 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr127 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x556)
+                        * (2.0 * x857 + 5.0 * x858 - x12 * ir0.powi(3)
+                            - 3.0 * (pr127 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x510)
                         * pr43));
-    let x1079 = x4
-        * (me * x7.powi(2i32) * x79.powi(2i32) - x6.powi(2i32) * x291
-            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x192 + x193 - x93 * pr12) - pr9 * pr109;
-    let x1080 = ie31 * pr1 + me * (x257 * pr5 - x79.powi(2i32) * pr225)
-        + (rr - x28 - d3 * pr33 + x89) * pr66;
-    let x1081 = x6 * x1043;
-    let x1082 = pr222 * ir0;
-    let x1083 = x180 + x207 + x460 + x461 + x480 - x597 + x598 - x1018 - if22 * x1027;
+    let x1021 = x4
+        * (me * x7.powi(2) * x71.powi(2) - x6.powi(2) * x253
+            - x7.powi(2) * (ie11 - ie22 + if11 - if22 - d3.powi(2) * mf))
+        + x6 * (x168 + pr113 - x83 * pr12) - pr9 * pr109;
+    let x1022 = ie31 * pr1 + me * (x224 * pr5 - x71.powi(2) * pr225)
+        + (rr - x23 - d3 * pr33 + x79) * pr66;
+    let x1023 = x6 * x985;
+    let x1024 = pr222 * ir0;
+    let x1025 = x157 + x182 + x417 + x418 + x437 - x550 + x551 - x960 - if22 * x969;
     let pr106 = d3 * g;
-    let x1084 = x14 * pr106;
-    let x1085 = u1d * x717;
-    let x1086 = u2d * x802;
-    let x1087 = lam_1
-        * (x43
+    let x1026 = x12 * pr106;
+    let x1027 = u1d * x663;
+    let x1028 = u2d * x747;
+    let x1029 = lam_1
+        * (x37
             + rf
-                * (2.0 * x559 + 2.0 * x1039 + 5.0 * x1040 - pr226 * ir0.powi(3i32)
-                    - pr72 * ir0.powi(3i32) - 3.0 * (pr232 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr72 * ir0.powi(5i32))));
-    let x1088 = x35 * ((ig22 - ig33) * pr0 + l6.powi(2i32) * mg * pr0)
-        - x34 * (x220 - x289 - x271 * pr23 + ig22 * pr2);
-    let x1089 = mg * x234 * pr18 + ig31 * pr0;
+                * (2.0 * x513 + 2.0 * x981 + 5.0 * x982 - pr226 * ir0.powi(3)
+                    - pr72 * ir0.powi(3) - 3.0 * (pr232 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr72 * ir0.powi(5))));
+    let x1030 = x29 * ((ig22 - ig33) * pr0 + l6.powi(2) * mg * pr0)
+        - x28 * (pr136 - x251 - x235 * pr23 + ig22 * pr2);
+    let x1031 = mg * x203 * pr18 + ig31 * pr0;
     let pr199 = x1 * pr59;
-    let x1090 = u1d * pr199;
+    let x1032 = u1d * pr199;
     let pr194 = x0 * pr59;
-    let x1091 = u2d * pr194;
-    let x1092 = g * pr130;
-    let x1093 = x545 - x546 + x547 - x1051 - x1052 - x1053;
-    let x1094 = x831 + x832 + x833 + x918;
-    let x1095 = x350 - x754 - x755;
-    let x1096 = d2 + rf * x7.powi(2i32) * x1013 * pr16;
-    let x1097 = ie31 * x6 - me * x6 * (x240 * pr36 + x250 * pr28)
-        - x6 * (x4 * x90 + x292) * pr12;
+    let x1033 = u2d * pr194;
+    let x1034 = g * pr130;
+    let x1035 = x499 - x500 + x501 - x993 - x994 - x995;
+    let x1036 = x775 + x776 + x777 + pr181;
+    let x1037 = x309 - x700 - x701;
+    let x1038 = d2 + rf * x7.powi(2) * x955 * pr16;
+    let x1039 = ie31 * x6 - me * x6 * (x209 * pr36 + x219 * pr28)
+        - x6 * (x4 * x80 + x254) * pr12;
     let pr188 = g * x2;
-    let x1098 = pr30 * pr188;
-    let x1099 = lam_1
-        * (x29
+    let x1040 = pr30 * pr188;
+    let x1041 = lam_1
+        * (pr7
             + rf
                 * (x7
-                    * (2.0 * x1041 + 5.0 * x1042 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr227 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x556))
-        * pr16;
-    let x1100 = ig31 * x34 - (x248 * pr2 + x271 * pr10) * pr23;
-    let x1101 = pr29 * pr188;
-    let x1102 = x10 * ir0;
-    let x1103 = x172 + x173 + if11 * x152 - x659 - pr112;
-    let x1104 = x175 + x206 - x658;
-    let x1105 = u5 * (2.0 * x47 - 2.0 * x48);
-    let pr86 = x3 * x51;
-    let x1106 = u3 * (x18 + pr86 - x355) - x1105;
-    let x1107 = 2.0 * x44 + 2.0 * x45;
-    let x1108 = 2.0 * x50 + x1107 * pr42 + 2.0 * (x51 * pr11);
-    let x1109 = 2.0 * x370 + u3 * (2.0 * x25 + 2.0 * x69 - x70 + x226 + x3 * x224)
-        - x4 * (2.0 * x308 - 2.0 * x313 + d2 * pr4);
-    let x1110 = x23 + x66 + x67 + x81 + x92 + x249;
-    let x1111 = x303 + x318 + x319 + u3 * x1110 + x2 * (x306 + u4 * x225)
-        - x3 * (x307 - x309 - x310 - u5 * (x22 + x81));
-    let x1112 = 2.0 * x39 + x388 + u3 * (2.0 * x25 + 2.0 * x229)
-        - u5 * (2.0 * x28 - x89);
-    let x1113 = 2.0 * x23 + x92;
-    let x1114 = 2.0 * (x3 * pr170) + x325 + x330
-        + x4 * (u3 * x87 - d2 * pr11 + x3 * (u5 * d1 + u5 * x87)) + u3 * x1113
-        - u4 * (x88 - x2 * x224);
-    let x1115 = x3 * (x345 - x346 - x417 + x418 + u4 * pr18) + x2 * (x344 + u4 * x234)
-        + u3 * (2.0 * x96 - 2.0 * x251 - 2.0 * x252) - l6 * (x107 + x341 - x342 + x891);
-    let x1116 = x400 + x405 + x407 + x408 - u3 * (x18 - x97 + x235 - 2.0 * x236 - x406)
-        + l6 * (x401 + 2.0 * x402);
-    let x1117 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
-    let x1118 = x679 - x2 * (2.0 * rr - x47 + x48);
-    let pr260 = x1117 * pr14;
-    let x1119 = pr260 - x1107 * pr52;
-    let x1120 = 2.0 * x381 + u4 * (2.0 * rr - x28 - x73 + x74 - x80 + x89 + x239);
-    let x1121 = x26 + x71 + x72 - x258 + x259 - x315;
-    let x1122 = 2.0 * x307 - 2.0 * x310 - x5 * (2.0 * x308 - 2.0 * x313);
-    let x1123 = x3 * x1120 + x2 * x1122;
-    let x1124 = 2.0 * x85 + u4 * (2.0 * rr - 2.0 * x28 + 2.0 * x89);
-    let x1125 = x26 + x88 - x262 - x315;
-    let x1126 = 2.0 * u4 + 2.0 * x296;
-    let x1127 = x326 - x1126 * pr7 + u5 * x1113;
-    let x1128 = x3 * x1124 - x2 * x1127;
-    let x1129 = x345 - x346 - x417 + x418 - l6 * (x338 - 2.0 * x339 - 2.0 * x420);
-    let x1130 = x19 - x98 + x110 + x266 - x681 + x682;
-    let x1131 = 2.0 * x104 - u4 * (2.0 * rr - 2.0 * x99 - 2.0 * x233 - 2.0 * x264);
-    let x1132 = x2 * x1129 + x3 * x1131;
-    let x1133 = 2.0 * (x49 * pr4) + x1105;
-    let pr163 = u5 * x1107;
-    let x1134 = 2.0 * x721 + pr163;
-    let pr206 = x2 * x611;
-    let x1135 = x3 * x1133 + pr206;
-    let x1136 = x28 + x73 - x74 + x80 - x89 - x239;
-    let x1137 = 2.0 * x313 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x1138 = 2.0 * x370 - x1136 * pr4 + x4 * x1137;
-    let x1139 = 2.0 * x310 + u3 * (x222 + x727 + pr27) - x5 * x1137;
-    let x1140 = u4 * x1110 + x1136 * pr6;
-    let x1141 = x3 * x1138 - x2 * x1140;
-    let x1142 = 2.0 * x28 - 2.0 * x89;
-    let x1143 = 2.0 * x388 - x4 * x612 - x1142 * pr4;
-    let x1144 = 2.0 * x326 + x5 * x612 + 2.0 * x738;
-    let x1145 = u4 * x1036 + x1142 * pr6;
-    let x1146 = x3 * x1143 - x2 * x1145;
-    let x1147 = x99 + x233 + x246 - x247 + x264;
-    let x1148 = u4 * (x96 - x251 - x252 + x269 + x270) + x1147 * pr6;
-    let x1149 = 2.0 * x106 - u5 * (x36 - 2.0 * x100 + x101 + x244);
-    let x1150 = 2.0 * x105 + u5 * (x37 + 2.0 * x102 + x103 + x242);
-    let pr120 = x3 * x271;
-    let x1151 = u3 * (x747 - x748 - pr120) - x5 * x1150 - x4 * x1149;
-    let x1152 = x1147 * pr4 + x4 * x1150 - x5 * x1149;
-    let x1153 = x2 * x1148 + x3 * x1152;
-    let x1154 = 2.0 * d3 + 2.0 * l3;
-    let pr139 = x1154 * pr1;
-    let x1155 = x6 * (u4 * x1154 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1156 = 2.0 * x613 + u3 * (x43 + x14 * x79 + x567) - x1154 * pr223;
-    let x1157 = x7 * (2.0 * x312 + x1154 * pr35) + pr6 * pr139;
-    let x1158 = x3 * x1155 + x2 * x1157;
-    let x1159 = (2.0 * u5 + 2.0 * x113) * pr1 + x6 * x1126;
-    let x1160 = 2.0 * x571 + 2.0 * x641 - 2.0 * x642;
-    let x1161 = 2.0 * u7 + 2.0 * x114 + 2.0 * x116;
-    let pr80 = d3 * x1159;
-    let pr96 = x1161 * pr7;
-    let x1162 = x3 * pr80 + x2 * pr96;
-    let x1163 = 2.0 * x655 + 2.0 * x796 + 2.0 * x973;
-    let x1164 = 2.0 * x534 + 2.0 * x786 - (2.0 * x56 + 2.0 * x57) * pr38;
-    let x1165 = 2.0 * x530 + 2.0 * x788 + (2.0 * x59 - 2.0 * x60) * pr38
+                    * (2.0 * x983 + 5.0 * x984 - x10 * ir0.powi(3)
+                        - 3.0 * (pr227 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x510)) * pr16;
+    let x1042 = ig31 * x28 - (x217 * pr2 + x235 * pr10) * pr23;
+    let x1043 = pr29 * pr188;
+    let x1044 = x9 * ir0;
+    let x1045 = x151 + x152 + if11 * x131 - pr185 - pr112;
+    let x1046 = pr183 + x181 - x608;
+    let x1047 = u5 * (2.0 * x41 - 2.0 * x42);
+    let pr86 = x3 * x45;
+    let x1048 = u3 * (x15 + pr86 - x314) - x1047;
+    let x1049 = 2.0 * x38 + 2.0 * x39;
+    let x1050 = 2.0 * x44 + x1049 * pr42 + 2.0 * (x45 * pr11);
+    let x1051 = 2.0 * x329 + u3 * (2.0 * x20 + 2.0 * x61 - x62 + x196 + x3 * x194)
+        - x4 * (2.0 * x269 - 2.0 * x273 + d2 * pr4);
+    let x1052 = x18 + x58 + x59 + x73 + x82 + x218;
+    let x1053 = x264 + x278 + x279 + u3 * x1052 + x2 * (x267 + u4 * x195)
+        - x3 * (x268 - x270 - x271 - u5 * (x17 + x73));
+    let x1054 = 2.0 * x33 + x346 + u3 * (2.0 * x20 + 2.0 * x199)
+        - u5 * (2.0 * x23 - x79);
+    let x1055 = 2.0 * x18 + x82;
+    let x1056 = 2.0 * (x3 * pr170) + x285 + x290
+        + x4 * (u3 * x78 - d2 * pr11 + x3 * (u5 * d1 + u5 * x78)) + u3 * x1055
+        - u4 * (pr122 - x2 * x194);
+    let x1057 = x3 * (x304 - x305 - x375 + x376 + u4 * pr18) + x2 * (x303 + u4 * x203)
+        + u3 * (2.0 * x86 - 2.0 * x220 - 2.0 * x221) - l6 * (x97 + x300 - x301 + x834);
+    let x1058 = x358 + x363 + x365 + x366 - u3 * (x15 - x87 + x204 - 2.0 * x205 - x364)
+        + l6 * (x359 + 2.0 * x360);
+    let x1059 = 2.0 * rr - 2.0 * x41 + 2.0 * x42;
+    let x1060 = pr117 - x2 * (2.0 * rr - x41 + x42);
+    let pr260 = x1059 * pr14;
+    let x1061 = pr260 - x1049 * pr52;
+    let x1062 = 2.0 * pr64 + u4 * (2.0 * rr - x23 - x65 + x66 - x72 + x79 + x208);
+    let x1063 = x21 + x63 + x64 - pr203 + pr121 - x275;
+    let x1064 = 2.0 * x268 - 2.0 * x271 - x5 * (2.0 * x269 - 2.0 * x273);
+    let x1065 = x3 * x1062 + x2 * x1064;
+    let x1066 = 2.0 * x76 + u4 * (2.0 * rr - 2.0 * x23 + 2.0 * x79);
+    let x1067 = x21 + pr122 - pr204 - x275;
+    let x1068 = 2.0 * u4 + 2.0 * pr166;
+    let x1069 = x286 - x1068 * pr7 + u5 * x1055;
+    let x1070 = x3 * x1066 - x2 * x1069;
+    let x1071 = x304 - x305 - x375 + x376 - l6 * (x297 - 2.0 * x298 - 2.0 * x378);
+    let x1072 = x16 - x88 + pr211 + x230 - x628 + pr237;
+    let x1073 = 2.0 * x94 - u4 * (2.0 * rr - 2.0 * x89 - 2.0 * pr91 - 2.0 * x228);
+    let x1074 = x2 * x1071 + x3 * x1073;
+    let x1075 = 2.0 * (x43 * pr4) + x1047;
+    let pr163 = u5 * x1049;
+    let x1076 = 2.0 * x667 + pr163;
+    let pr206 = x2 * x564;
+    let x1077 = x3 * x1075 + pr206;
+    let x1078 = x23 + x65 - x66 + x72 - x79 - x208;
+    let x1079 = 2.0 * x273 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x1080 = 2.0 * x329 - x1078 * pr4 + x4 * x1079;
+    let x1081 = 2.0 * x271 + u3 * (pr26 + x673 + pr27) - x5 * x1079;
+    let x1082 = u4 * x1052 + x1078 * pr6;
+    let x1083 = x3 * x1080 - x2 * x1082;
+    let x1084 = 2.0 * x23 - 2.0 * x79;
+    let x1085 = 2.0 * x346 - x4 * x565 - x1084 * pr4;
+    let x1086 = 2.0 * x286 + x5 * x565 + 2.0 * x684;
+    let x1087 = u4 * x978 + x1084 * pr6;
+    let x1088 = x3 * x1085 - x2 * x1087;
+    let x1089 = x89 + pr91 + x215 - x216 + x228;
+    let x1090 = u4 * (x86 - x220 - x221 + x233 + x234) + x1089 * pr6;
+    let x1091 = 2.0 * x96 - u5 * (x30 - 2.0 * x90 + x91 + x213);
+    let x1092 = 2.0 * x95 + u5 * (x31 + 2.0 * x92 + x93 + x211);
+    let pr120 = x3 * x235;
+    let x1093 = u3 * (x693 - x694 - pr120) - x5 * x1092 - x4 * x1091;
+    let x1094 = x1089 * pr4 + x4 * x1092 - x5 * x1091;
+    let x1095 = x2 * x1090 + x3 * x1094;
+    let x1096 = 2.0 * d3 + 2.0 * l3;
+    let pr139 = x1096 * pr1;
+    let x1097 = x6 * (u4 * x1096 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
+    let x1098 = 2.0 * x566 + u3 * (x37 + x12 * x71 + x520) - x1096 * pr223;
+    let x1099 = x7 * (2.0 * pr77 + x1096 * pr35) + pr6 * pr139;
+    let x1100 = x3 * x1097 + x2 * x1099;
+    let x1101 = (2.0 * u5 + 2.0 * pr4) * pr1 + x6 * x1068;
+    let x1102 = 2.0 * x524 + 2.0 * x592 - 2.0 * pr223;
+    let x1103 = 2.0 * u7 + 2.0 * x102 + 2.0 * pr35;
+    let pr80 = d3 * x1101;
+    let pr96 = x1103 * pr7;
+    let x1104 = x3 * pr80 + x2 * pr96;
+    let x1105 = 2.0 * x605 + 2.0 * x741 + 2.0 * x915;
+    let x1106 = 2.0 * x489 + 2.0 * pr151 - (2.0 * x50 + 2.0 * x51) * pr38;
+    let x1107 = 2.0 * x485 + 2.0 * x733 + (2.0 * x53 - 2.0 * x54) * pr38
         + 2.0 * (pr0 * pr4);
-    let pr131 = l6 * x1163;
-    let pr132 = l6 * x1165;
-    let x1166 = x2 * pr131 + x3 * pr132;
-    let x1167 = x614 - x4 * x426;
-    let x1168 = x615 + x5 * x426;
-    let x1169 = x3 * x118;
-    let x1170 = ic11 * x1167;
-    let x1171 = ic31 * x1168;
-    let x1172 = x276 * pr118;
-    let x1173 = ic22 * (x119 * pr16 + x1169);
-    let x1174 = x279 * pr202;
-    let x1175 = x276 * pr201;
-    let x1176 = x3 * x117;
-    let x1177 = x144 * pr16;
-    let x1178 = id11 * (x614 + x1169 - x4 * x440 + x1177);
-    let x1179 = id22 * (x1169 + x1177);
-    let x1180 = x144 * pr25;
-    let x1181 = x21 + x286 - x619;
-    let x1182 = (x3 - x617 - x618) * pr35;
-    let pr37 = x14 * x15;
-    let pr90 = x10 * x11;
-    let x1183 = u3 * (pr37 - x2 * pr69 + pr90);
-    let x1184 = u7 * x3;
-    let x1185 = x1182 + x1184 - x4 * (x156 + x157 - x158 + x1183);
-    let x1186 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x620) + u7 * pr25;
-    let x1187 = x7 * x1186;
-    let pr140 = x1181 * pr21;
-    let x1188 = x10 * pr140;
-    let x1189 = x452 - x561 + x6 * x1185 + x1187 + x1188;
-    let x1190 = pr140;
-    let x1191 = u4 * (x617 + x618);
-    let x1192 = x621 + x4 * (x3 * (u4 + x155 + x446 + x1190) - x1191)
-        + x5 * (x156 + x157 - x158 + x428 + x1183);
-    let x1193 = x15 * x154;
-    let x1194 = ie11 * x1189;
-    let x1195 = ie31 * x1192;
-    let x1196 = ie22 * (x1193 + x153 * pr16);
-    let x1197 = x6 * x1186;
-    let x1198 = x14 * pr140;
-    let x1199 = ie22 * (x467 + x560 + x1197 + x1198 - x7 * x1185);
-    let x1200 = x15 * x152;
-    let x1201 = ie22 * (x11 * x153 + x1200);
-    let x1202 = ie31 * x1189;
-    let x1203 = ie33 * x1192;
-    let x1204 = x1182 + x1184 - x4 * (x156 - x158 + x199 + x1183);
-    let x1205 = x198 * pr16;
-    let x1206 = if11 * (x478 - x561 + x1187 + x1188 + x1193 + x6 * x1204 + x1205);
-    let x1207 = if22 * (x1193 + x1205);
-    let x1208 = x482 + x560 + x1197 + x1198 - x7 * x1204;
-    let x1209 = x11 * x198;
-    let x1210 = if11
-        * (x621 + x1200 + x5 * (x156 - x158 + x199 + x428 + x1183)
-            - x4 * (x1191 - x3 * (u4 + x155 + x473 + x1190)) + x1209);
-    let x1211 = if22 * (x1200 + x1209);
-    let x1212 = x2 * pr87 - x274 * x283 - x232 * x281;
-    let x1213 = x58 * pr22 + x281 * pr2 - x283 * pr0;
-    let x1214 = x34 * x283;
-    let x1215 = x35 * x281;
-    let x1216 = x1059 - x1060;
-    let x1217 = x33 * pr22 + x32 * x1216;
-    let x1218 = x32 * pr22 - x33 * x1216;
-    let x1219 = x2 - x2 * x61.powi(2i32) - x283 * pr3 + x281 * pr10;
-    let x1220 = x3 - x1214 - x1215;
-    let x1221 = pr85 + u5 * (x33 * x1217 + x32 * x1218);
-    let x1222 = x491 - x511 - x512 + u9 * x283 - u3 * (x1212 * pr2 + x232 * x1213)
-        - x34 * x1221 - u4 * (x35 * x1219 + x1220 * pr10);
-    let x1223 = x521 - x522 + x3 * (x518 + x519 + x1213 * pr99) - (x1214 + x1215) * pr157
-        - u3 * x58 * x1212 - u5 * (x32 * x1217 - x33 * x1218);
-    let x1224 = ig22 * (x283 * x497 + x281 * x495);
-    let x1225 = ig31 * x1222;
-    let x1226 = ig11 * x1223;
-    let x1227 = x283 * x527;
-    let x1228 = x284 * x495;
-    let x1229 = x1224 + x1225 - x1226 + x1227 + x1228;
-    let x1230 = ig22
-        * (x532 + x535 - x536 + u4 * (x34 * x1219 - x1220 * pr3)
-            + u3 * (x274 * x1213 - x1212 * pr0) + u9 * x281 - x35 * x1221) - x527 * pr22
-        - x214 * x284 - x281 * x540 - x282 * x497;
-    let x1231 = ig22 * (x214 * x283 + x495 * pr22) + ig33 * x1222 - ig31 * x1223
-        - x283 * x540 - x282 * x495;
-    let x1232 = x3 * x131 + x628 + x629 - ic31 * x1167 + ic33 * x1168 + x279 * pr118
-        + ic22 * (x119 * pr25 + x1176) + id11 * (x615 - x1176 + x5 * x440 - x1180)
-        + id22 * (x1176 + x1180) - x1201 - x1202 + x1203 + x1210 - x1211;
-    let x1233 = u5 - x113;
-    let x1234 = x1233 * pr177;
-    let x1235 = x1233 * pr179;
-    let x1236 = u5 + u6 - x113;
-    let x1237 = id11 * (x5 * x144 - x5 * x1236);
-    let pr217 = x4.powi(2i32) * x845;
-    let x1238 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr217);
-    let x1239 = x165 * pr33 - x1238 + x7 * x449;
-    let x1240 = u3 * (2.0 * pr8 - x5 * pr215);
-    let x1241 = x4 * x165 - x1240;
-    let x1242 = x154 * pr1;
-    let x1243 = ie11 * x1239;
-    let x1244 = ie31 * x1241;
-    let x1245 = ie22 * (x5 * x153 - x1242);
-    let x1246 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr217);
-    let x1247 = ie22 * (x165 * pr70 + x1246 - x6 * x449);
-    let x1248 = ie31 * x1239;
-    let x1249 = ie33 * x1241;
-    let x1250 = x5 * x198;
-    let x1251 = if22 * (x1242 - x1250);
-    let x1252 = if11 * (x203 * pr33 - x1238 + x1242 + x7 * x476 - x1250);
-    let x1253 = x203 * pr70 + x1246 - x6 * x476;
-    let x1254 = if11 * (x4 * x203 - x1240);
-    let x1255 = x4 - x32 * x58 - x33 * x61;
-    let x1256 = x5 - x33 * x58 + x32 * x61;
-    let x1257 = x32 * x1255 + x33 * x1256;
-    let x1258 = x216 + x502 - x503 + u9 * x61;
-    let x1259 = x402 - x513 - x1257 * pr63 - x35 * x1258
-        + u3 * (x63 + x231 + x883 * pr2 + x232 * x662);
-    let x1260 = x523 - u5 * (x32 * x1256 - x33 * x1255)
-        - u3 * (x3 * (x59 - x60 + x61 * x662) - x58 * x883);
-    let x1261 = x290 * x495;
-    let x1262 = ig31 * x1259;
-    let x1263 = ig11 * x1260;
-    let x1264 = x527 * pr0;
-    let x1265 = ig22 * (x497 * pr0 - x495 * pr2);
-    let x1266 = x1261 - x1262 + x1263 - x1264 - x1265;
-    let x1267 = ig22
-        * (x534 + x537 + x1257 * pr38 + u3 * (x62 - x273 + x274 * x662 - x883 * pr0)
-            - x34 * x1258) - x58 * x527 - x214 * x290 - x540 * pr2 - x288 * x497;
-    let x1268 = ig22 * (x58 * x495 - x214 * pr0) - x288 * x495 - ig33 * x1259
-        + ig31 * x1260 + x540 * pr0;
-    let x1269 = x119 * x140 - x4 * pr82 - x4 * pr83 + x647 + x1233 * pr180
-        - x1233 * pr178 + id11 * (x4 * x144 - x4 * x1236)
-        - x4 * (x7 * x174 - ie22 * (x163 - x164)) + x1248 - x1249
-        + x4 * (if22 * x605 - if11 * x605) - x1254;
-    let x1270 = pr4 * pr79;
-    let x1271 = x2 + x650 + x651;
-    let x1272 = u7 + x114 - x116 - x1271 * pr21;
-    let x1273 = x1271 * pr97;
-    let pr126 = x6 * x1272;
-    let x1274 = ie11 * pr126;
-    let x1275 = x6 * (x176 + x177 - ie22 * x154);
-    let x1276 = ie31 * (2.0 * x115 - x167 + 2.0 * x168 - x1273);
-    let pr89 = x7 * x1272;
-    let x1277 = ie22 * pr89;
-    let x1278 = x7 * (2.0 * x176 + x177 - ie11 * x154);
-    let x1279 = ie31 * pr126;
-    let x1280 = ie33 * (2.0 * x115 - x167 + x168 - x1273);
-    let x1281 = if11 * (x6 * x154 + pr126);
-    let x1282 = x2 + x885 + x886;
-    let x1283 = x514 + x515;
-    let x1284 = 2.0 * x975 - x34 * x1283 + u3 * x1282 * pr2;
-    let x1285 = u3 * (pr200 + x58 * x887);
-    let x1286 = ig11 * (2.0 * x518 + x524 - x525 - x1285);
-    let x1287 = x34 * x527;
-    let x1288 = ig33 * pr246;
-    let x1289 = ig31 * x1284;
-    let x1290 = ig22 * (x506 + x507);
-    let x1291 = x1286 + x1287 - x1288 + x1289 + x1290;
-    let x1292 = x35 * (x218 - 2.0 * x539 - pr244)
-        - ig22 * (2.0 * x796 - x35 * x1283 + x1282 * pr73);
-    let x1293 = x34 * x1054 - ig33 * x1284
-        - ig31 * (x506 + 2.0 * x518 + x524 - x525 - x1285);
-    let x1294 = 2.0 * x129 - x130 + x579 + ic22 * x117 + id22 * x117 + x6 * x174
-        + x7 * pr111 - x1279 - x1280 - ie22 * (x167 + x168)
-        - if11 * (2.0 * x115 - 2.0 * x167 - x1273) - if22 * (x167 + x204);
-    let x1295 = u3 * (x5 * x10 + pr221);
-    let x1296 = ie11 * (x149 - x151 - x1295);
-    let x1297 = u3 * (x7 * pr69 - x5 * x14);
-    let x1298 = x148 + x150 + x1297;
-    let x1299 = ie22 * x1298;
-    let x1300 = x147 - x1295;
-    let x1301 = if11 * (x147 - 2.0 * x149 + 2.0 * x151 + x1295);
-    let x1302 = pr84 - if11 * (x114 - pr258);
-    let x1303 = x659 - if11 * (x146 - x1297);
-    let x1304 = u3 * (x58 * x232 + x34 * pr87);
-    let x1305 = x493 - x1304;
-    let x1306 = 2.0 * x219 + x497 * (ig11 - ig33)
-        + ig22 * (x213 + x496 - u3 * (x58 * x274 - x35 * pr87));
-    let x1307 = pr134 - ig33 * (x212 - x494 + x1304) - ig11 * x495;
-    let x1308 = x622 + x623 + x1194 - x1195 - x1196 + x1206 - x1207;
-    let x1309 = if22 * x1208;
-    let x1310 = x624 + x625 - x626 - x627 + x1199 + x1309;
-    let x1311 = x639 - x640 - x1243 + x1244 - x1245 + x1251 - x1252;
-    let x1312 = if22 * x1253;
-    let x1313 = x643 + x644 - x645 - x646 + x1247 + x1312;
-    let x1314 = x654 - x1274 - x1275 - x1276 - x1281;
+    let pr131 = l6 * x1105;
+    let pr132 = l6 * x1107;
+    let x1108 = x2 * pr131 + x3 * pr132;
+    let x1109 = x567 - x4 * x384;
+    let x1110 = x568 + x5 * x384;
+    let x1111 = x3 * x104;
+    let x1112 = ic11 * x1109;
+    let x1113 = ic31 * x1110;
+    let x1114 = x239 * pr118;
+    let x1115 = ic22 * (x105 * pr16 + x1111);
+    let x1116 = x241 * pr202;
+    let x1117 = x239 * pr201;
+    let x1118 = x3 * x103;
+    let x1119 = x127 * pr16;
+    let x1120 = id11 * (x567 + x1111 - x4 * x397 + x1119);
+    let x1121 = id22 * (x1111 + x1119);
+    let x1122 = x127 * pr25;
+    let x1123 = pr25 + x248 - pr222;
+    let x1124 = (x3 - x570 - pr88) * pr35;
+    let pr37 = x12 * x13;
+    let pr90 = x9 * x10;
+    let x1125 = u3 * (pr37 - x2 * pr69 + pr90);
+    let x1126 = u7 * x3;
+    let x1127 = x1124 + x1126 - x4 * (x135 + x136 - x137 + x1125);
+    let x1128 = u4 * (x2 - x2 * x4.powi(2) + x5 * x571) + u7 * pr25;
+    let x1129 = x7 * x1128;
+    let pr140 = x1123 * pr21;
+    let x1130 = x9 * pr140;
+    let x1131 = x409 - x515 + x6 * x1127 + x1129 + x1130;
+    let x1132 = u4 * (x570 + pr88);
+    let x1133 = x572 + x4 * (x3 * (u4 + x134 + x403 + pr140) - x1132)
+        + x5 * (x135 + x136 - x137 + pr52 + x1125);
+    let x1134 = x13 * x133;
+    let x1135 = ie11 * x1131;
+    let x1136 = ie31 * x1133;
+    let x1137 = ie22 * (x1134 + x132 * pr16);
+    let x1138 = x6 * x1128;
+    let x1139 = x12 * pr140;
+    let x1140 = ie22 * (x424 + x514 + x1138 + x1139 - x7 * x1127);
+    let x1141 = x13 * x131;
+    let x1142 = ie22 * (x10 * x132 + x1141);
+    let x1143 = ie31 * x1131;
+    let x1144 = ie33 * x1133;
+    let x1145 = x1124 + x1126 - x4 * (x135 - x137 + x174 + x1125);
+    let x1146 = x173 * pr16;
+    let x1147 = if11 * (x435 - x515 + x1129 + x1130 + x1134 + x6 * x1145 + x1146);
+    let x1148 = if22 * (x1134 + x1146);
+    let x1149 = x439 + x514 + x1138 + x1139 - x7 * x1145;
+    let x1150 = x10 * x173;
+    let x1151 = if11
+        * (x572 + x1141 + x5 * (x135 - x137 + x174 + pr52 + x1125)
+            - x4 * (x1132 - x3 * (u4 + x134 + x430 + pr140)) + x1150);
+    let x1152 = if22 * (x1141 + x1150);
+    let x1153 = x2 * pr87 - x238 * x245 - x202 * x243;
+    let x1154 = x52 * pr22 + x243 * pr2 - x245 * pr0;
+    let x1155 = x28 * x245;
+    let x1156 = x29 * x243;
+    let x1157 = x1001 - x1002;
+    let x1158 = x27 * pr22 + x26 * x1157;
+    let x1159 = x26 * pr22 - x27 * x1157;
+    let x1160 = x2 - x2 * x55.powi(2) - x245 * pr3 + x243 * pr10;
+    let x1161 = x3 - x1155 - x1156;
+    let x1162 = pr85 + u5 * (x27 * x1158 + x26 * x1159);
+    let x1163 = x448 - x467 - x468 + u9 * x245 - u3 * (x1153 * pr2 + x202 * x1154)
+        - x28 * x1162 - u4 * (x29 * x1160 + x1161 * pr10);
+    let x1164 = x476 - x477 + x3 * (pr157 + x474 + x1154 * pr99)
+        - (x1155 + x1156) * pr157 - u3 * x52 * x1153 - u5 * (x26 * x1158 - x27 * x1159);
+    let x1165 = ig22 * (x245 * x454 + x243 * x452);
+    let x1166 = ig31 * x1163;
+    let x1167 = ig11 * x1164;
+    let x1168 = x245 * x482;
+    let x1169 = x246 * x452;
+    let x1170 = x1165 + x1166 - x1167 + x1168 + x1169;
+    let x1171 = ig22
+        * (x487 + x490 - x491 + u4 * (x28 * x1160 - x1161 * pr3)
+            + u3 * (x238 * x1154 - x1153 * pr0) + u9 * x243 - x29 * x1162) - x482 * pr22
+        - x186 * x246 - x243 * x494 - x244 * x454;
+    let x1172 = ig22 * (x186 * x245 + x452 * pr22) + ig33 * x1163 - ig31 * x1164
+        - x245 * x494 - x244 * x452;
+    let x1173 = x3 * x116 + x579 + x580 - ic31 * x1109 + ic33 * x1110 + x241 * pr118
+        + ic22 * (x105 * pr25 + x1118) + id11 * (x568 - x1118 + x5 * x397 - x1122)
+        + id22 * (x1118 + x1122) - x1142 - x1143 + x1144 + x1151 - x1152;
+    let x1174 = u5 - pr4;
+    let x1175 = x1174 * pr177;
+    let x1176 = x1174 * pr179;
+    let x1177 = u5 + u6 - pr4;
+    let x1178 = id11 * (x5 * x127 - x5 * x1177);
+    let pr217 = x4.powi(2) * x788;
+    let x1179 = u3 * (2.0 * pr45 + 2.0 * x8 + x6 * pr217);
+    let x1180 = x144 * pr33 - x1179 + x7 * x406;
+    let x1181 = u3 * (2.0 * pr8 - x5 * pr215);
+    let x1182 = x4 * x144 - x1181;
+    let x1183 = x133 * pr1;
+    let x1184 = ie11 * x1180;
+    let x1185 = ie31 * x1182;
+    let x1186 = ie22 * (x5 * x132 - x1183);
+    let x1187 = u3 * (2.0 * pr57 - 2.0 * x11 - x7 * pr217);
+    let x1188 = ie22 * (x144 * pr70 + x1187 - x6 * x406);
+    let x1189 = ie31 * x1180;
+    let x1190 = ie33 * x1182;
+    let x1191 = x5 * x173;
+    let x1192 = if22 * (x1183 - x1191);
+    let x1193 = if11 * (x178 * pr33 - x1179 + x1183 + x7 * x433 - x1191);
+    let x1194 = x178 * pr70 + x1187 - x6 * x433;
+    let x1195 = if11 * (x4 * x178 - x1181);
+    let x1196 = x4 - x26 * x52 - x27 * x55;
+    let x1197 = x5 - x27 * x52 + x26 * x55;
+    let x1198 = x26 * x1196 + x27 * x1197;
+    let x1199 = x188 + x459 - x460 + u9 * x55;
+    let x1200 = x360 - x469 - x1198 * pr63 - x29 * x1199
+        + u3 * (pr116 + x201 + x826 * pr2 + x202 * x610);
+    let x1201 = x478 - u5 * (x26 * x1197 - x27 * x1196)
+        - u3 * (x3 * (x53 - x54 + x55 * x610) - x52 * x826);
+    let x1202 = x252 * x452;
+    let x1203 = ig31 * x1200;
+    let x1204 = ig11 * x1201;
+    let x1205 = x482 * pr0;
+    let x1206 = ig22 * (x454 * pr0 - x452 * pr2);
+    let x1207 = x1202 - x1203 + x1204 - x1205 - x1206;
+    let x1208 = ig22
+        * (x489 + x492 + x1198 * pr38 + u3 * (pr115 - x237 + x238 * x610 - x826 * pr0)
+            - x28 * x1199) - x52 * x482 - x186 * x252 - x494 * pr2 - x250 * x454;
+    let x1209 = ig22 * (x52 * x452 - x186 * pr0) - x250 * x452 - ig33 * x1200
+        + ig31 * x1201 + x494 * pr0;
+    let x1210 = x105 * x124 - x4 * pr82 - x4 * pr83 + x597 + x1174 * pr180
+        - x1174 * pr178 + id11 * (x4 * x127 - x4 * x1177)
+        - x4 * (x7 * x153 - ie22 * (x142 - x143)) + x1189 - x1190
+        + x4 * (if22 * x558 - if11 * x558) - x1195;
+    let x1211 = pr4 * pr79;
+    let x1212 = x2 + x600 + x601;
+    let x1213 = u7 + x102 - pr35 - x1212 * pr21;
+    let x1214 = x1212 * pr97;
+    let pr126 = x6 * x1213;
+    let x1215 = ie11 * pr126;
+    let x1216 = x6 * (pr184 + x154 - ie22 * x133);
+    let x1217 = ie31 * (2.0 * pr61 - x146 + 2.0 * x147 - x1214);
+    let pr89 = x7 * x1213;
+    let x1218 = ie22 * pr89;
+    let x1219 = x7 * (2.0 * pr184 + x154 - ie11 * x133);
+    let x1220 = ie31 * pr126;
+    let x1221 = ie33 * (2.0 * pr61 - x146 + x147 - x1214);
+    let x1222 = if11 * (x6 * x133 + pr126);
+    let x1223 = x2 + x828 + x829;
+    let x1224 = x470 + x471;
+    let x1225 = 2.0 * x917 - x28 * x1224 + u3 * x1223 * pr2;
+    let x1226 = u3 * (pr200 + x52 * x830);
+    let x1227 = ig11 * (2.0 * pr157 + x479 - x480 - x1226);
+    let x1228 = x28 * x482;
+    let x1229 = ig33 * pr246;
+    let x1230 = ig31 * x1225;
+    let x1231 = ig22 * (pr246 + x463);
+    let x1232 = x1227 + x1228 - x1229 + x1230 + x1231;
+    let x1233 = x29 * (x190 - 2.0 * pr245 - pr244)
+        - ig22 * (2.0 * x741 - x29 * x1224 + x1223 * pr73);
+    let x1234 = x28 * x996 - ig33 * x1225
+        - ig31 * (pr246 + 2.0 * pr157 + x479 - x480 - x1226);
+    let x1235 = 2.0 * x114 - x115 + x532 + ic22 * x103 + id22 * x103 + x6 * x153
+        + x7 * pr111 - x1220 - x1221 - ie22 * (x146 + x147)
+        - if11 * (2.0 * pr61 - 2.0 * x146 - x1214) - if22 * (x146 + x179);
+    let x1236 = u3 * (x5 * x9 + pr221);
+    let x1237 = ie11 * (pr158 - pr103 - x1236);
+    let x1238 = u3 * (x7 * pr69 - x5 * x12);
+    let x1239 = x130 + pr160 + x1238;
+    let x1240 = ie22 * x1239;
+    let x1241 = pr143 - x1236;
+    let x1242 = if11 * (pr143 - 2.0 * pr158 + 2.0 * pr103 + x1236);
+    let x1243 = pr84 - if11 * (x102 - pr258);
+    let x1244 = pr185 - if11 * (x129 - x1238);
+    let x1245 = u3 * (x52 * x202 + x28 * pr87);
+    let x1246 = x450 - x1245;
+    let x1247 = 2.0 * x191 + x454 * (ig11 - ig33)
+        + ig22 * (pr38 + x453 - u3 * (x52 * x238 - x29 * pr87));
+    let x1248 = pr134 - ig33 * (pr63 - x451 + x1245) - ig11 * x452;
+    let x1249 = x573 + x574 + x1135 - x1136 - x1137 + x1147 - x1148;
+    let x1250 = if22 * x1149;
+    let x1251 = x575 + x576 - x577 - x578 + x1140 + x1250;
+    let x1252 = x590 - x591 - x1184 + x1185 - x1186 + x1192 - x1193;
+    let x1253 = if22 * x1194;
+    let x1254 = x593 + x594 - x595 - x596 + x1188 + x1253;
+    let x1255 = x604 - x1215 - x1216 - x1217 - x1222;
     let pr187 = if22 * pr89;
-    let x1315 = x1277 + x1278 + pr187;
-    let x1316 = x175 + x206 - x656 + x1296 - x1301;
-    let pr186 = if22 * x1298;
-    let x1317 = x172 + 2.0 * x173 - x657 - x1299 - pr186;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+    let x1256 = x1218 + x1219 + pr187;
+    let x1257 = pr183 + x181 - x606 + x1237 - x1242;
+    let pr186 = if22 * x1239;
+    let x1258 = x151 + 2.0 * x152 - x607 - x1240 - pr186;
+    *dq = [0.0; 81];
     let pr197 = x1 * pr6;
-    let pr53 = rr * x366;
+    let pr53 = rr * x325;
     let pr48 = l6 * u9d;
-    dq[2usize] = -(mc * (x0 * x364 - x1 * x295)
-        - md * (2.0 * (pr60 * pr197) + pr19 * pr53) - me * (x1 * x324 + x0 * x387)
-        - mf * (x1 * x335 + x0 * x399) + mg * (x0 * x424 - x1 * x354 + x678 * pr48)
-        + u4d * x673 + u5d * x675 + u7d * x677 - u3d * x672 - x1 * x686 - x0 * x685);
+    // dR/dq[0][2]
+    dq[2] = -(mc * (x0 * x323 - x1 * x257) - md * (2.0 * (pr60 * pr197) + pr19 * pr53)
+        - me * (x1 * x284 + x0 * x345) - mf * (x1 * x295 + x0 * x357)
+        + mg * (x0 * x382 - x1 * x313 + x626 * pr48) + u4d * x621 + u5d * x623
+        + u7d * x625 - u3d * x620 - x1 * x632 - x0 * x631);
     let pr40 = u3 * x0;
-    let pr256 = x283 * pr48;
+    let pr256 = x245 * pr48;
     let pr191 = x0 * pr4;
-    let pr250 = u5d * x272;
-    let pr190 = x0 * x720;
-    dq[3usize] = mg * (x1 * x714 + x711 * pr40 - x1 * pr256)
-        + mc * (x1 * x691 - x688 * pr40) + md * (2.0 * (pr60 * pr191) + pr53 * pr56)
-        + me * (x1 * x700 + x697 * pr40) + mf * (x1 * x707 + x704 * pr40) + u4d * x715
-        - pr56 * pr250 + u7d * x717 - u3d * pr190;
-    let pr249 = u4d * x256;
-    dq[4usize] = mc * (x1 * x726 - x0 * x724) + mf * (x1 * x746 + x0 * x744)
-        - pr56 * pr249 - u5d * x758 + u7d * x760 - u3d * x762
-        + me * (x0 * x735 + x1 * x737) - mg * (x1 * x757 - x0 * x753 + x761 * pr48);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x771 - x0 * x767) + mf * (x1 * x781 - x0 * x777)
-        - u4d * x717 - u5d * x782 + u3d * x785 + u7d * x784);
-    dq[7usize] = 0.0;
+    let pr250 = u5d * x236;
+    let pr190 = x0 * x666;
+    // dR/dq[0][3]
+    dq[3] = mg * (x1 * x660 + x657 * pr40 - x1 * pr256) + mc * (x1 * x637 - x634 * pr40)
+        + md * (2.0 * (pr60 * pr191) + pr53 * pr56) + me * (x1 * x646 + x643 * pr40)
+        + mf * (x1 * x653 + x650 * pr40) + u4d * x661 - pr56 * pr250 + u7d * x663
+        - u3d * pr190;
+    let pr249 = u4d * x223;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x672 - x0 * x670) + mf * (x1 * x692 + x0 * x690) - pr56 * pr249
+        - u5d * x704 + u7d * x706 - u3d * x708 + me * (x0 * x681 + x1 * x683)
+        - mg * (x1 * x703 - x0 * x699 + x707 * pr48);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x717 - x0 * x713) + mf * (x1 * x727 - x0 * x723) - u4d * x663
+        - u5d * x728 + u3d * x731 + u7d * x730);
     let pr236 = l6 * u3d;
-    dq[8usize] = -(mg
-        * (x1 * x798 + x0 * x795 + u4d * pr199 + u5d * x799 + x800 * pr48
-            + x678 * pr236));
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
+    // dR/dq[0][8]
+    dq[8] = -(mg
+        * (x1 * x743 + x0 * x740 + u4d * pr199 + u5d * x744 + x745 * pr48
+            + x626 * pr236));
     let pr192 = x0 * pr6;
-    dq[11usize] = -(md * (2.0 * (pr60 * pr192) - pr20 * pr53)
-        - me * (x1 * x387 - x0 * x324) - mf * (x1 * x399 - x0 * x335)
-        + mc * (x0 * x295 + x1 * x364) - x1 * x685 - u4d * x665 - u5d * x667 + u3d * x664
-        + u7d * x669 + mg * (x0 * x354 + x1 * x424 - x670 * pr48) + x0 * x686);
+    // dR/dq[1][2]
+    dq[11] = -(md * (2.0 * (pr60 * pr192) - pr20 * pr53) - me * (x1 * x345 - x0 * x284)
+        - mf * (x1 * x357 - x0 * x295) + mc * (x0 * x257 + x1 * x323) - x1 * x631
+        - u4d * x613 - u5d * x615 + u3d * x612 + u7d * x617
+        + mg * (x0 * x313 + x1 * x382 - x618 * pr48) + x0 * x632);
     let pr41 = u3 * x1;
     let pr196 = x1 * pr4;
-    let pr195 = x1 * x720;
-    dq[12usize] = mg * (x711 * pr41 - x0 * x714 + x0 * pr256)
-        + md * (2.0 * (pr60 * pr196) - pr53 * pr55) + me * (x697 * pr41 - x0 * x700)
-        + mf * (x704 * pr41 - x0 * x707) - u3d * pr195 - u4d * x801 + pr55 * pr250
-        - u7d * x802 - mc * (x688 * pr41 + x0 * x691);
-    dq[13usize] = mg * (x1 * x753 + x0 * x757 - x807 * pr48)
-        - me * (x0 * x737 - x1 * x735) - mf * (x0 * x746 - x1 * x744) + u3d * x803
-        + pr55 * pr249 - u5d * x804 + u7d * x806 - mc * (x1 * x724 + x0 * x726);
-    dq[14usize] = 0.0;
-    dq[15usize] = -(u3d * x808 + u4d * x802 - u5d * x809 + u7d * x810
-        - me * (x1 * x767 + x0 * x771) - mf * (x1 * x777 + x0 * x781));
-    dq[16usize] = 0.0;
-    dq[17usize] = -(mg
-        * (x1 * x795 - x0 * x798 - u4d * pr194 + u5d * x811 - x812 * pr48
-            - x670 * pr236));
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = -(u2d * x664 - u1d * x672);
-    let pr252 = x51 * pr4;
-    let pr148 = u3 * x237;
+    let pr195 = x1 * x666;
+    // dR/dq[1][3]
+    dq[12] = mg * (x657 * pr41 - x0 * x660 + x0 * pr256)
+        + md * (2.0 * (pr60 * pr196) - pr53 * pr55) + me * (x643 * pr41 - x0 * x646)
+        + mf * (x650 * pr41 - x0 * x653) - u3d * pr195 - u4d * x746 + pr55 * pr250
+        - u7d * x747 - mc * (x634 * pr41 + x0 * x637);
+    // dR/dq[1][4]
+    dq[13] = mg * (x1 * x699 + x0 * x703 - x752 * pr48) - me * (x0 * x683 - x1 * x681)
+        - mf * (x0 * x692 - x1 * x690) + u3d * x748 + pr55 * pr249 - u5d * x749
+        + u7d * x751 - mc * (x1 * x670 + x0 * x672);
+    // dR/dq[1][6]
+    dq[15] = -(u3d * x753 + u4d * x747 - u5d * x754 + u7d * x755
+        - me * (x1 * x713 + x0 * x717) - mf * (x1 * x723 + x0 * x727));
+    // dR/dq[1][8]
+    dq[17] = -(mg
+        * (x1 * x740 - x0 * x743 - u4d * pr194 + u5d * x756 - x757 * pr48
+            - x618 * pr236));
+    // dR/dq[2][2]
+    dq[20] = -(u2d * x612 - u1d * x620);
+    let pr252 = x45 * pr4;
+    let pr148 = u3 * x206;
     let pr78 = rf * pr1;
-    let pr147 = u3 * x227;
-    dq[21usize] = x2
-        * (x118 * x131 + x117 * x134 - ic22 * (x135 - x437) + x4 * x917
-            + id22 * (u6d - x135 + x437) - x61 * x900 + 2.0 * (pr6 * pr159)
-            - x5 * (x827 + x828 - x829 + x830 + x840 + x841))
-        + if22 * (x14 * x486 + x14 * u8d + x15 * x878)
+    let pr147 = u3 * x197;
+    // dR/dq[2][3]
+    dq[21] = x2
+        * (x104 * x116 + x103 * x119 - ic22 * (x120 - x394) + x4 * x860
+            + id22 * (u6d - x120 + x394) - x55 * x843 + 2.0 * (pr6 * pr159)
+            - x5 * (x771 + x772 - x773 + x774 + x783 + x784))
+        + if22 * (x12 * x443 + x12 * u8d + x13 * x821)
         + mc
-            * (x2 * x51 * x295 + x688 * pr252 - x3 * (x813 + x814)
-                - x2 * (x46 * x363 - x46 * x690))
+            * (x2 * x45 * x257 + x634 * pr252 - x3 * (x758 + x759)
+                - x2 * (x40 * x322 - x40 * x636))
         + mf
-            * (x3 * (x817 + x818) - x704 * pr101 - x335 * x701
-                - x2 * (x93 * x398 + x93 * x706))
+            * (x3 * (x762 + x763) - x650 * pr101 - x295 * x647
+                - x2 * (x83 * x356 + x83 * x652))
         + mg
-            * (x2 * (x253 * x416 - x253 * x709) + x3 * (x253 * x713 - x819) + x354 * x719
-                - x711 * pr148) + x10 * x462 + x11 * (x858 + x859 - x860 + x861)
-        + x14 * x470 - x15 * (x864 + x865 - x866 + x867) + x11 * (x875 + x876)
-        + x274 * x544 - x283 * x903 - x232 * x549 - u2d * pr195
+            * (x2 * (x222 * x374 - x222 * x655) + x3 * (x222 * x659 - x764) + x313 * x665
+                - x657 * pr148) + x9 * x419 + x10 * (x801 + x802 - x803 + x804)
+        + x12 * x427 - x13 * (x807 + x808 - x809 + x810) + x10 * (x818 + x819)
+        + x238 * x498 - x245 * x846 - x202 * x503 - u2d * pr195
         + u3d
-            * (x10 * x187 + x11 * x574 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
+            * (x9 * x163 + x10 * x527 + 2.0 * (ie22 * pr37) + 2.0 * (if11 * pr90)
                 + 2.0 * (if22 * pr37)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr79
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x905 + x279 * pr17
-                        - x61 * x902)
-                + x3 * (x279 * pr25 - x285 - x4 * (x189 + x190 - x277))
-                + 2.0 * (mc * x2 * x3 * x51.powi(2i32)) + 2.0 * (x237 * pr242)
-                + 2.0 * (x274 * pr94) - x232 * x284 - 2.0 * (x227 * pr173)
-                - 2.0 * (x230 * pr176) + x281 * x895) - u4d * x907 + u5d * x908
-        + u7d * x910 - u9d * x911 - lam_5 * x916 * pr78 - u1d * pr190
+                            - 2.0 * (if11 * x4.powi(2))) + x4 * x848 + x241 * pr17
+                        - x55 * x845)
+                + x3 * (x241 * pr25 - x247 - x4 * (x165 + x166 - x240))
+                + 2.0 * (mc * x2 * x3 * x45.powi(2)) + 2.0 * (x206 * pr242)
+                + 2.0 * (x238 * pr94) - x202 * x246 - 2.0 * (x197 * pr173)
+                - 2.0 * (x200 * pr176) + x243 * x838) - u4d * x850 + u5d * x851
+        + u7d * x853 - u9d * x854 - lam_5 * x859 * pr78 - u1d * pr190
         - me
-            * (x697 * pr147 + x324 * x718 + x3 * (x815 - x816)
-                + x2 * (x250 * x386 - x250 * x699)) - x10 * x481 + x281 * x904
-        - lam_4 * (x26 - x315 - rf * (x684 - x912 - x913))
+            * (x643 * pr147 + x284 * x664 + x3 * (x760 - x761)
+                + x2 * (x219 * x344 - x219 * x645)) - x9 * x438 + x243 * x847
+        - lam_4 * (x21 - x275 - rf * (x630 - x855 - x856))
         - x3
-            * (x550
+            * (x504
                 - x5
-                    * (x136 - x118 * pr82 - x118 * pr83 + x435 + x436
+                    * (x121 - x104 * pr82 - x104 * pr83 + x392 + x393
                         + id11
-                            * (x127 - x442 * pr35 + u3 * (x430 - x4 * x441)
-                                + x118 * x144))
+                            * (x112 - x399 * pr35 + u3 * (x387 - x4 * x398)
+                                + x104 * x127))
                 - x4
-                    * (x137 + x117 * pr82 + x117 * pr83 - x183 + x184 - x208 - x438
-                        - x439
+                    * (x122 + x103 * pr82 + x103 * pr83 - x160 + x161 - x183 - x395
+                        - x396
                         - id11
-                            * (x128 - u3 * (x433 + x5 * x441) + x442 * pr61
-                                + x117 * x144) + x471 + x472 + x490) + x834 * pr4 + x835
-                - x836 + x919 * pr4);
-    let pr210 = x3 * x15;
-    let pr218 = x5 * x15;
-    let pr124 = x4.powi(2i32) * pr45;
-    dq[22usize] = -(x3 * (x584 + x585 - x586 + x587)
+                            * (x113 - u3 * (x390 + x5 * x398) + x399 * pr61
+                                + x103 * x127) + x428 + x429 + x447) + x778 * pr4 + x779
+                - x780 + x861 * pr4);
+    let pr210 = x3 * x13;
+    let pr218 = x5 * x13;
+    let pr124 = x4.powi(2) * pr45;
+    // dR/dq[2][4]
+    dq[22] = -(x3 * (x537 + x538 - x539 + x540)
         - mc
-            * (x2 * (x49 * x359 + x46 * x725) + x295 * pr50 + x724 * pr86
-                - x3 * (x920 + x921))
+            * (x2 * (x43 * x318 + x40 * x671) + x257 * pr50 + x670 * pr86
+                - x3 * (x862 + x863))
         - me
-            * (x324 * pr27 - x227 * x735 - x3 * (x922 + x923)
-                - x2 * (x240 * x380 + x250 * x736))
+            * (x284 * pr27 - x197 * x681 - x3 * (x864 + x865)
+                - x2 * (x209 * x339 + x219 * x682))
         - mf
-            * (x335 * pr26 - x230 * x744 - x3 * (x924 + x925)
-                - x2 * (x90 * x393 + x93 * x745))
+            * (x295 * pr26 - x200 * x690 - x3 * (x866 + x867)
+                - x2 * (x80 * x351 + x83 * x691))
         + mg
-            * (x237 * x753 - x354 * pr32 - x3 * (x416 * x751 - x253 * x756)
-                - x2 * (x253 * x750 + x423 * x751))
-        - x11 * (x944 + x945 - x946 + x947 - x948)
-        + x15 * (x590 + x952 + x953 - x954 - x955) + x969 * pr54 + x283 * x998
-        - u2d * x803
+            * (x206 * x699 - x313 * pr32 - x3 * (x374 * x697 - x222 * x702)
+                - x2 * (x222 * x696 + x381 * x697))
+        - x10 * (x886 + x887 - x888 + x889 - x890)
+        + x13 * (x543 + x894 + x895 - x896 - x897) + x911 * pr54 + x245 * x940
+        - u2d * x748
         - u3d
-            * (mc * (2.0 * (x46 * x49) + 2.0 * (x3.powi(2i32) * x46 * x51))
-                + me * (2.0 * (x227 * pr27) + 2.0 * (x240 * x250))
-                + mf * (2.0 * (x90 * x93) + 2.0 * (x230 * pr26)) - x2 * x11 * x194
-                + mg * (2.0 * (x253 * x751) + 2.0 * (x237 * pr32)) + x281 * pr205
+            * (mc * (2.0 * (x40 * x43) + 2.0 * (x3.powi(2) * x40 * x45))
+                + me * (2.0 * (x197 * pr27) + 2.0 * (x209 * x219))
+                + mf * (2.0 * (x80 * x83) + 2.0 * (x200 * pr26)) - x2 * x10 * x169
+                + mg * (2.0 * (x222 * x697) + 2.0 * (x206 * pr32)) + x243 * pr205
                 - x2
-                    * (x58 * x282 - 2.0 * (pr0 * pr94) - x284 * pr2 + x288 * pr22
-                        + x5 * (x189 + x190 - x277 - x1001)
+                    * (x52 * x244 - 2.0 * (pr0 * pr94) - x246 * pr2 + x250 * pr22
+                        + x5 * (x165 + x166 - x240 - x943)
                         + x4
-                            * (x280 + x6 * x187 + x1000 + x1002
-                                - x7 * (2.0 * x188 + 2.0 * x210)
-                                + if11 * (2.0 * x21 + 2.0 * x286)))) - u4d * x1003
-        - u5d * x1004 + u7d * x1008 + u9d * x1010
-        - lam_4 * (x42 + x4 * ((pr210 * ir0 - x2 * x916) * pr43 + x1011)) + u1d * x762
-        + x11 * (x967 + x968) - x281 * x999
-        + lam_5 * (x28 - x89 - (pr218 * ir0 - x1013 * pr124) * pr43)
+                            * (x242 + x6 * x163 + x942 + x944
+                                - x7 * (2.0 * x164 + 2.0 * pr54)
+                                + if11 * (2.0 * pr25 + 2.0 * x248)))) - u4d * x945
+        - u5d * x946 + u7d * x950 + u9d * x952
+        - lam_4 * (x36 + x4 * ((pr210 * ir0 - x2 * x859) * pr43 + x953)) + u1d * x708
+        + x10 * (x909 + x910) - x243 * x941
+        + lam_5 * (x23 - x79 - (pr218 * ir0 - x955 * pr124) * pr43)
         + x2
-            * (x58 * x528 - x544 * pr0 - x549 * pr2
+            * (x52 * x483 - x498 * pr0 - x503 * pr2
                 - x5
-                    * (x137 - x183 + x184 - x208 - 2.0 * x438 - x439 + x471 + x472 + x490
-                        + x581 + x926) + x61 * x996 + x4 * x1015));
-    dq[23usize] = 0.0;
-    let pr34 = x11 * x15;
+                    * (x122 - x160 + x161 - x183 - 2.0 * x395 - x396 + x428 + x429 + x447
+                        + x534 + x868) + x55 * x938 + x4 * x957));
+    let pr34 = x10 * x13;
     let pr123 = x4 * lam_5;
-    dq[24usize] = me
-        * (x3 * (x386 * pr30 + x1016) + x324 * x568 - x227 * x767
-            - x2 * (x250 * x770 - x380 * pr30))
-        + mf * (d3 * (x399 * pr1 + x14 * x335) - x230 * x777 - x780 * pr67 + x775 * pr26)
-        + x15 * x462 - x11 * (x182 - x595 - x596 - x1017) - x11 * x470
-        - x15 * (x179 - x597 + x598 - x1018) - u2d * x808
+    // dR/dq[2][6]
+    dq[24] = me
+        * (x3 * (x344 * pr30 + x958) + x284 * x521 - x197 * x713
+            - x2 * (x219 * x716 - x339 * pr30))
+        + mf * (d3 * (x357 * pr1 + x12 * x295) - x200 * x723 - x726 * pr67 + x721 * pr26)
+        + x13 * x419 - x10 * (x159 - x548 - x549 - x959) - x10 * x427
+        - x13 * (x156 - x550 + x551 - x960) - u2d * x753
         + u3d
-            * (x15 * x187 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x15 * pr114
+            * (x13 * x163 + ie11 * pr34 - 2.0 * (ie22 * pr34) + x13 * pr114
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
-                + me * (2.0 * (x227 * x568) - 2.0 * (x250 * pr30))
-                + (2.0 * (x14 * x230) - 2.0 * (x93 * pr1)) * pr12) + u5d * x1037
-        + u7d * x1038 + lam_4 * (x43 + rf * (x559 + x1039 + x1040)) - u1d * x785
-        - x15 * x481 + x11 * (x604 + x1023) + u4d * x1035 + x1044 * pr123 - x1045 * pr16
-        - if22 * (x11 * x486 + x11 * u8d - x15 * x1027);
-    dq[25usize] = 0.0;
-    dq[26usize] = mg
-        * (l6 * (x424 * pr0 - x274 * x354) + x237 * x795 - x797 * pr32 + x789 * pr46
-            + x1063 - x1064) - x1050 * pr22 - x283 * (x548 - x1051 - x1052 - x1053)
-        - x283 * x549
+                + me * (2.0 * (x197 * x521) - 2.0 * (x219 * pr30))
+                + (2.0 * (x12 * x200) - 2.0 * (x83 * pr1)) * pr12) + u5d * x979
+        + u7d * x980 + lam_4 * (x37 + rf * (x513 + x981 + x982)) - u1d * x731
+        - x13 * x438 + x10 * (x557 + x965) + u4d * x977 + x986 * pr123 - x987 * pr16
+        - if22 * (x10 * x443 + x10 * u8d - x13 * x969);
+    // dR/dq[2][8]
+    dq[26] = mg
+        * (l6 * (x382 * pr0 - x238 * x313) + x206 * x740 - x742 * pr32 + x734 * pr46
+            + x1005 - x1006) - x992 * pr22 - x245 * (x502 - x993 - x994 - x995)
+        - x245 * x503
         - u3d
-            * (x281 * (2.0 * pr94 - pr135) + x283 * pr137 + x283 * x284
-                - (2.0 * x1009 - 2.0 * (x237 * x274)) * pr23) + u4d * x1057 - u9d * x1062
-        - u5d * x1061 - x281 * x1065;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = -(u1d * x673 - u2d * x665);
-    let pr220 = x6 * x916;
-    dq[30usize] = -(g * (x2 * x268 + me * x260 + pr93 - pr110) - x690 * pr44
-        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr53
-            + x3.powi(2i32) * pr53) * pr39 - me * (x257 * x699 + x694 * pr5)
-        - mg * (x713 * pr18 - x265 * x709) + x58 * x900 - u1d * x715 + u2d * x801
-        + u3d * x907
+            * (x243 * (2.0 * pr94 - pr135) + x245 * pr137 + x245 * x246
+                - (2.0 * x951 - 2.0 * (x206 * x238)) * pr23) + u4d * x999 - u9d * x1004
+        - u5d * x1003 - x243 * x1007;
+    // dR/dq[3][2]
+    dq[29] = -(u1d * x621 - u2d * x613);
+    let pr220 = x6 * x859;
+    // dR/dq[3][3]
+    dq[30] = -(g * (x2 * x232 + me * x225 + pr93 - pr110) - x636 * pr44
+        - (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr53
+            + x3.powi(2) * pr53) * pr39 - me * (x224 * x645 + x640 * pr5)
+        - mg * (x659 * pr18 - x229 * x655) + x52 * x843 - u1d * x661 + u2d * x746
+        + u3d * x850
         - lam_5
-            * (rf * pr37 * ir0.powi(3i32) + x2 * (x29 - rf * pr88 * ir0 - x1067)
-                + x3 * (rr - x28 + x41 - rf * pr220)) + mf * (x261 * x706 + x703 * pr7)
-        - x903 * pr0 - x904 * pr2
+            * (rf * pr37 * ir0.powi(3) + x2 * (pr7 - rf * pr88 * ir0 - x1009)
+                + x3 * (rr - x23 + x35 - rf * pr220)) + mf * (x226 * x652 + x649 * pr7)
+        - x846 * pr0 - x847 * pr2
         - lam_1
-            * (x26 - x315
+            * (x21 - x275
                 - rf
-                    * (2.0 * x684 - 2.0 * x912 - 5.0 * x913 - x1012
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr229 * ir0.powi(5i32)) + x1066
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x917
-        - x4 * (x827 + x828 - x829 + x830 + x840 + x841 + x7 * x1069 + x6 * x1068));
+                    * (2.0 * x630 - 2.0 * x855 - 5.0 * x856 - x954
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr229 * ir0.powi(5)) + x1008
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) - x5 * x860
+        - x4 * (x771 + x772 - x773 + x774 + x783 + x784 + x7 * x1011 + x6 * x1010));
     let pr247 = u1d * pr56;
     let pr248 = u2d * pr55;
     let pr212 = x3 * pr78;
-    dq[31usize] = x550 + mc * (x813 + x51 * x725) - x58 * x996 + x544 * pr3 + x549 * pr10
-        - x256 * pr247 + x256 * pr248 + u3d * x1003
+    // dR/dq[3][4]
+    dq[31] = x504 + mc * (x758 + x45 * x671) - x52 * x938 + x498 * pr3 + x503 * pr10
+        - x223 * pr247 + x223 * pr248 + u3d * x945
         + u4d
-            * (2.0 * (x46 * pr44)
+            * (2.0 * (x40 * pr44)
                 + x4
-                    * (2.0 * x141 + x142 + x195 + x196 - x278 - x6 * (x606 - x607)
+                    * (2.0 * pr179 + x125 + x170 + x171 - pr177 - x6 * (x559 - x560)
                         - x5
-                            * (if11 * (2.0 * x653 - 2.0)
-                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x257 * pr109) + 2.0 * (x261 * pr174) + 2.0 * (x265 * pr240)
-                + x61 * x288 + x58 * (x609 + x1070) + x290 * pr10
-                - 2.0 * (x58 * x61 * pr243) - (x610 + x1071) * pr2
-                - x5 * (x138 + 2.0 * x139 - x275 + x6 * x194 + x608 - ie33 * x4))
-        - u5d * x1072 + u9d * x1074 - x1078 - me * (x816 + x257 * x736 - x729 * pr5)
-        - mf * (x817 + x261 * x745 - x742 * pr7)
-        + mg * (x819 - x756 * pr18 + x265 * x750) + x998 * pr0 + x999 * pr2 + u7d * x1073
+                            * (if11 * (2.0 * x603 - 2.0)
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (x224 * pr109) + 2.0 * (x226 * pr174) + 2.0 * (x229 * pr240)
+                + x55 * x250 + x52 * (x562 + x1012) + x252 * pr10
+                - 2.0 * (x52 * x55 * pr243) - (x563 + x1013) * pr2
+                - x5 * (x123 + 2.0 * pr180 - pr178 + x6 * x169 + x561 - ie33 * x4))
+        - u5d * x1014 + u9d * x1016 - x1020 - me * (x761 + x224 * x682 - x675 * pr5)
+        - mf * (x762 + x226 * x691 - x688 * pr7)
+        + mg * (x764 - x702 * pr18 + x229 * x696) + x940 * pr0 + x941 * pr2 + u7d * x1015
         - lam_5
-            * (x1013 * pr57 * pr212
+            * (x955 * pr57 * pr212
                 + x2
-                    * (x23 + x4 * (d1 + x30 + (x555 + x1013 * pr224) * pr43)
-                        - x15 * pr78 * ir0.powi(3i32))) - g * x3 * x256
+                    * (x18 + x4 * (d1 + x24 + (x509 + x955 * pr224) * pr43)
+                        - x13 * pr78 * ir0.powi(3))) - g * x3 * x223
         - x4
-            * (x137 - x183 + x184 - x208 - 2.0 * x438 - x439 + x471 + x472 + x490 + x581
-                + x926 - x6 * x1075 - x7 * x1077) - x5 * x1015;
-    dq[32usize] = 0.0;
+            * (x122 - x160 + x161 - x183 - 2.0 * x395 - x396 + x428 + x429 + x447 + x534
+                + x868 - x6 * x1017 - x7 * x1019) - x5 * x957;
     let pr169 = rf * pr34;
-    dq[33usize] = -(x4
-        * (x6 * (x181 + x469 - x595 - x596 - x604 + x1014 - x1017 - x1023) - x7 * x1083)
-        + me * (x257 * x770 - x386 * pr9 + x766 * pr5 - x380 * pr71 + g * x223)
-        + mf * (d3 * (x7 * (x773 - x774 - x5 * x393) - x6 * x398) + x261 * x780 + x1084)
-        + x5 * x1045 - x1085 + x1086
+    // dR/dq[3][6]
+    dq[33] = -(x4
+        * (x6 * (x158 + x426 - x548 - x549 - x557 + x956 - x959 - x965) - x7 * x1025)
+        + me * (x224 * x716 - x344 * pr9 + x712 * pr5 - x339 * pr71 + g * x193)
+        + mf * (d3 * (x7 * (x719 - x720 - x5 * x351) - x6 * x356) + x226 * x726 + x1026)
+        + x5 * x987 - x1027 + x1028
         + u4d
-            * ((x192 + 2.0 * x193 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15)
-                * pr1 + me * (2.0 * (x257 * pr71) - 2.0 * (x79.powi(2i32) * pr125))
-                - (2.0 * x30 - 2.0 * (x5 * x261)) * pr66) - u5d * x1079 + u7d * x1080
-        + x1087
-        + lam_5
-            * (pr169 * ir0.powi(3i32) - x1044 * pr25 - x3 * (x30 + rf * (x1081 + x1082)))
-        - u3d * x1035);
-    dq[34usize] = 0.0;
-    dq[35usize] = mg
-        * (l6 * (x34 * x416 - x35 * x797 + x423 * pr3) + x265 * x789 - x1090 + x1091
-            + x1092) + x1093 * pr0 - x58 * x1050 + u3d * x1057
+            * ((x168 + 2.0 * pr113
+                + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr15) * pr1
+                + me * (2.0 * (x224 * pr71) - 2.0 * (x71.powi(2) * pr125))
+                - (2.0 * x24 - 2.0 * (x5 * x226)) * pr66) - u5d * x1021 + u7d * x1022
+        + x1029
+        + lam_5 * (pr169 * ir0.powi(3) - x986 * pr25 - x3 * (x24 + rf * (x1023 + x1024)))
+        - u3d * x977);
+    // dR/dq[3][8]
+    dq[35] = mg
+        * (l6 * (x28 * x374 - x29 * x742 + x381 * pr3) + x229 * x734 - x1032 + x1033
+            + x1034) + x1035 * pr0 - x52 * x992 + u3d * x999
         + u4d
-            * ((2.0 * x220 - x289 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x265 * pr3) + 2.0 * (x34 * pr18)) * pr23) + u5d * x1088
-        + u9d * x1089 - x1065 * pr2;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = -(u1d * x675 - u2d * x667);
-    let pr150 = u3 * x248;
-    let pr149 = u3 * x240;
-    dq[39usize] = -(x835 - x836 + x1078 + x1094 * pr4
-        + g * (mc * pr50 + mf * pr26 + me * pr27 + mg * pr120) + x6 * x1069
-        - mf * (x818 + x704 * pr100) - mg * (x711 * pr150 + x271 * x713) + x34 * x903
-        - x35 * x904 + x272 * pr247 - x272 * pr248 - u3d * x908
-        + lam_5 * (x2 * (x23 + x4 * x40) + x916 * pr212) + mc * (x814 + x688 * pr98)
-        + me * (x815 - x697 * pr149)
-        - lam_4 * (x1067 + rf * (x557 - x2 * pr37 * ir0.powi(3i32))) - x7 * x1068);
-    dq[40usize] = -(x584 + x585 - x586 + x587 + x6 * x1077 + x34 * x998 - x35 * x999
-        + u1d * x758 + u2d * x804 - u3d * x1004 + u4d * x1072
+            * ((2.0 * pr136 - x251 + (2.0 * ig22 - ig33) * pr2) * pr0
+                + (2.0 * (x229 * pr3) + 2.0 * (x28 * pr18)) * pr23) + u5d * x1030
+        + u9d * x1031 - x1007 * pr2;
+    // dR/dq[4][2]
+    dq[38] = -(u1d * x623 - u2d * x615);
+    let pr150 = u3 * x217;
+    let pr149 = u3 * x209;
+    // dR/dq[4][3]
+    dq[39] = -(x779 - x780 + x1020 + x1036 * pr4
+        + g * (mc * pr50 + mf * pr26 + me * pr27 + mg * pr120) + x6 * x1011
+        - mf * (x763 + x650 * pr100) - mg * (x657 * pr150 + x235 * x659) + x28 * x846
+        - x29 * x847 + x236 * pr247 - x236 * pr248 - u3d * x851
+        + lam_5 * (x2 * (x18 + x4 * x34) + x859 * pr212) + mc * (x759 + x634 * pr98)
+        + me * (x760 - x643 * pr149)
+        - lam_4 * (x1009 + rf * (x511 - x2 * pr37 * ir0.powi(3))) - x7 * x1010);
+    // dR/dq[4][4]
+    dq[40] = -(x537 + x538 - x539 + x540 + x6 * x1019 + x28 * x940 - x29 * x941
+        + u1d * x704 + u2d * x749 - u3d * x946 + u4d * x1014
         - x2 * lam_1
-            * (x28 - x89
-                + ((2.0 * x17 + 5.0 * x1012 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr124 + x5 * x556)
-                    * pr43)
-        - lam_4
-            * (x4 * (d1 + x30 + x31 - x2.powi(2i32) * pr231 * ir0.powi(3i32))
-                + x5 * x1096) + mc * (x920 + x921 - x46 * x295 + x49 * x724)
-        + me * (x922 + x923 - x240 * x735 - x250 * x324)
-        + mf * (x924 + x925 - x90 * x744 - x93 * x335)
-        - mg * (x248 * x753 + x248 * x416 + x271 * x1095)
-        - x3 * lam_5 * (x41 - x4 * x1096) - x7 * x1075
-        - g * (mc * pr117 + me * x2 * x240 + mf * x2 * x90 + x2 * mg * x248));
-    dq[41usize] = 0.0;
-    dq[42usize] = -(x7
-        * (x181 + x469 - x595 - x596 - x604 + x1014 - x1017 - x1023 + g * pr12 * pr16)
-        + x6 * x1083 + mf * ((x5 * x335 - x4 * x398) * pr7 - x90 * x777 - x93 * x775)
-        - u1d * x782 - u2d * x809 - u3d * x1037 - u4d * x1079
+            * (x23 - x79
+                + ((2.0 * ir0 + 5.0 * x954 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr124 + x5 * x510) * pr43)
+        - lam_4 * (x4 * (d1 + x24 + x25 - x2.powi(2) * pr231 * ir0.powi(3)) + x5 * x1038)
+        + mc * (x862 + x863 - x40 * x257 + x43 * x670)
+        + me * (x864 + x865 - x209 * x681 - x219 * x284)
+        + mf * (x866 + x867 - x80 * x690 - x83 * x295)
+        - mg * (x217 * x699 + x217 * x374 + x235 * x1037)
+        - x3 * lam_5 * (x35 - x4 * x1038) - x7 * x1017
+        - g * (mc * pr117 + me * x2 * x209 + mf * x2 * x80 + x2 * mg * x217));
+    // dR/dq[4][6]
+    dq[42] = -(x7
+        * (x158 + x426 - x548 - x549 - x557 + x956 - x959 - x965 + g * pr12 * pr16)
+        + x6 * x1025 + mf * ((x5 * x295 - x4 * x356) * pr7 - x80 * x723 - x83 * x721)
+        - u1d * x728 - u2d * x754 - u3d * x979 - u4d * x1021
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr125
-                + (2.0 * (x5 * x240) - 2.0 * (x4 * x250)) * pr81
-                - (2.0 * x1005 - 2.0 * x1006) * pr66) - u7d * x1097 + x1099
-        - lam_4 * (x2 * pr169 * ir0.powi(3i32) - x5 * x1044) - lam_5 * x1044 * pr8
-        - me * (x1016 - (x5 * x324 - x4 * x386) * pr5 + x240 * x767 - x1098));
-    dq[43usize] = 0.0;
-    let pr95 = x34 * x35;
-    dq[44usize] = -(mg
-        * (x248 * x795 - x354 * pr49 - x416 * pr29 + x271 * x797 - x1101 + u1d * x799
-            + u2d * x811) + x34 * x1093 + x35 * x1065 - u4d * x1088
+                + (2.0 * (x5 * x209) - 2.0 * (x4 * x219)) * pr81
+                - (2.0 * x947 - 2.0 * x948) * pr66) - u7d * x1039 + x1041
+        - lam_4 * (x2 * pr169 * ir0.powi(3) - x5 * x986) - lam_5 * x986 * pr8
+        - me * (x958 - (x5 * x284 - x4 * x344) * pr5 + x209 * x713 - x1040));
+    let pr95 = x28 * x29;
+    // dR/dq[4][8]
+    dq[44] = -(mg
+        * (x217 * x740 - x313 * pr49 - x374 * pr29 + x235 * x742 - x1043 + u1d * x744
+            + u2d * x756) + x28 * x1035 + x29 * x1007 - u4d * x1030
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
-                - mg * (2.0 * x1058 - 2.0 * (x248 * pr49))) + u9d * x1100 + u3d * x1061);
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = -(id22 * (x122 * pr4 - x2 * u3d));
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = -(u1d * x677 + u2d * x669);
+                - mg * (2.0 * x1000 - 2.0 * (x217 * pr49))) + u9d * x1042 + u3d * x1003);
+    // dR/dq[5][3]
+    dq[48] = -(id22 * (x108 * pr4 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[56] = -(u1d * x625 + u2d * x617);
     let pr214 = x4 * lam_4;
-    let pr253 = x79 * pr21;
-    let pr189 = g * x79;
-    dq[57usize] = x870 - x871 - x872 + x881 + x1085 - x1086 - x1087
-        + u3 * (x868 - x869 - x879 + x880) + u3d * x910
+    let pr253 = x71 * pr21;
+    let pr189 = g * x71;
+    // dR/dq[6][3]
+    dq[57] = x813 - x814 - x815 + x824 + x1027 - x1028 - x1029
+        + u3 * (x811 - x812 - x822 + x823) + u3d * x853
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr34 * ir0 + x5 * pr37 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr127 * ir0.powi(3i32)))
-        - rf * (pr220 - x2 * ir0 - x3 * pr37 * ir0.powi(3i32)) * pr214
-        - mf * (x1084 + d3 * (x7 * (x704 * pr21 + x5 * x703) + x6 * x706))
-        - me * (x7 * (x697 * pr253 - x694 * pr28) - x699 * pr9 + x14 * pr189);
-    dq[58usize] = x957 + x958 + x959 - x1099 + u1d * x760 + u2d * x806 - u3d * x1008
+                    * (pr34 * ir0 + x5 * pr37 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr127 * ir0.powi(3)))
+        - rf * (pr220 - x2 * ir0 - x3 * pr37 * ir0.powi(3)) * pr214
+        - mf * (x1026 + d3 * (x7 * (x650 * pr21 + x5 * x649) + x6 * x652))
+        - me * (x7 * (x643 * pr253 - x640 * pr28) - x645 * pr9 + x12 * pr189);
+    // dR/dq[6][4]
+    dq[58] = x899 + x900 + x901 - x1041 + u1d * x706 + u2d * x751 - u3d * x950
         - lam_4
             * (x5 * pr7
-                + rf
-                    * ((x6 * x1013 - pr210 * ir0.powi(3i32)) * pr124
-                        + x5 * (x557 - x558)))
-        + (x88
+                + rf * ((x6 * x955 - pr210 * ir0.powi(3)) * pr124 + x5 * (x511 - x512)))
+        + (pr122
             + rf
-                * (x17
-                    + (pr218 * ir0.powi(3i32) - x1102
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr45
-                    - x3 * pr88 * ir0)) * pr123 + if11 * (x127 - x970 - x971)
-        + u4d * x1073
+                * (ir0
+                    + (pr218 * ir0.powi(3) - x1044 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr45 - x3 * pr88 * ir0)) * pr123 + if11 * (x112 - x912 - x913)
+        + u4d * x1015
         - mf
             * (d3
-                * (x6 * x745
-                    - x7 * (x4 * (x394 - x396 + x743) + x5 * (x334 + x740 + x741)))
+                * (x6 * x691
+                    - x7 * (x4 * (x352 - x354 + x689) + x5 * (x294 + x686 + x687)))
                 + pr106 * pr207)
         - me
-            * (x1098
-                + x7 * (x4 * (x79 * x735 - x79 * x386) + x5 * (x79 * x324 - x79 * x729))
-                + x736 * pr9) - x1104 * pr47 - x1103 * pr51;
-    dq[59usize] = 0.0;
-    let pr228 = x11.powi(2i32) * x15.powi(2i32);
-    dq[60usize] = -(x599 - x600 - x1020 - x1021 + x1029 - x1030
+            * (x1040
+                + x7 * (x4 * (x71 * x681 - x71 * x344) + x5 * (x71 * x284 - x71 * x675))
+                + x682 * pr9) - x1046 * pr47 - x1045 * pr51;
+    let pr228 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[60] = -(x552 - x553 - x962 - x963 + x971 - x972
         - me
-            * (x6 * (x324 * pr36 + x386 * pr28 - x79 * x770)
-                - x7 * (x767 * pr36 + x766 * pr28 - x79 * x380) + x11 * pr189)
+            * (x6 * (x284 * pr36 + x344 * pr28 - x71 * x716)
+                - x7 * (x713 * pr36 + x712 * pr28 - x71 * x339) + x10 * pr189)
         - mf
-            * (x11 * pr106
+            * (x10 * pr106
                 + d3
-                    * (x6 * (x4 * x335 + x5 * x398 - x778 - x779)
-                        + x7 * (x91 - x391 - x392 - x4 * x777 - x5 * x775))) + u2d * x810
-        - u3d * x1038 + u4d * x1080 - u5d * x1097
+                    * (x6 * (x4 * x295 + x5 * x356 - x724 - x725)
+                        + x7 * (x81 - x349 - x350 - x4 * x723 - x5 * x721))) + u2d * x755
+        - u3d * x980 + u4d * x1022 - u5d * x1039
         - lam_1
-            * (x26
+            * (x21
                 - rf
-                    * (2.0 * x684 - x1012 + x1066 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr228 * ir0.powi(5i32)) - 5.0 * (pr228 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x30 + rf * (x1081 + x1082 - x3 * pr34 * ir0.powi(3i32))) * pr214
+                    * (2.0 * x630 - x954 + x1008 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr228 * ir0.powi(5)) - 5.0 * (pr228 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x24 + rf * (x1023 + x1024 - x3 * pr34 * ir0.powi(3))) * pr214
         - lam_5
-            * (x25
+            * (x20
                 - rf
-                    * (pr37 * ir0 + x5 * pr34 * ir0.powi(3i32) - pr90 * ir0
-                        - x15.powi(2i32) * pr90 * ir0.powi(3i32))) + u1d * x784);
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    dq[64usize] = 0.0;
-    dq[65usize] = 0.0;
+                    * (pr37 * ir0 + x5 * pr34 * ir0.powi(3) - pr90 * ir0
+                        - x13.powi(2) * pr90 * ir0.powi(3))) + u1d * x730);
     let pr257 = lam_5 * pr1;
-    dq[66usize] = -(rf
-        * (pr37 * pr257 * ir0.powi(3i32)
-            - lam_4 * (x555 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x863 - x877 + x14 * u3d));
-    dq[67usize] = -(x1076
+    // dR/dq[7][3]
+    dq[66] = -(rf
+        * (pr37 * pr257 * ir0.powi(3) - lam_4 * (x509 - x12.powi(2) * x13 * ir0.powi(3)))
+        - if22 * (x806 - x820 + x12 * u3d));
+    // dR/dq[7][4]
+    dq[67] = -(x1018
         + x7
             * (rf
                 * (x4
-                    * (x2
-                        * (lam_4 * pr37 * ir0.powi(3i32) + x15 * pr257 * ir0.powi(3i32))
+                    * (x2 * (lam_4 * pr37 * ir0.powi(3) + x13 * pr257 * ir0.powi(3))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr16 + x5 * u4d)));
-    dq[68usize] = 0.0;
-    dq[69usize] = -(rf
-        * ((x6 * ir0 - x7 * pr34 * ir0.powi(3i32)) * pr123
-            - lam_4 * (x1102 + x14 * pr34 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr15 + x7 * u5d - x170 + x1024 + x1025 + x1026));
-    dq[70usize] = 0.0;
-    dq[71usize] = 0.0;
-    dq[72usize] = 0.0;
-    dq[73usize] = 0.0;
-    dq[74usize] = mg * (x1063 - x1064);
-    dq[75usize] = -(x896 + x897 + x898 - x899
-        + mg * (x1090 - x1091 - x1092 - l6 * (x34 * x709 + x713 * pr3 + x711 * pr73))
-        + u3d * x911);
-    dq[76usize] = -(x991 - x992 - x993 - x994 - x995 + u3d * x1010 - u4d * x1074
+    // dR/dq[7][6]
+    dq[69] = -(rf
+        * ((x6 * ir0 - x7 * pr34 * ir0.powi(3)) * pr123
+            - lam_4 * (x1044 + x12 * pr34 * ir0.powi(3)))
+        + if22 * (x10 * u3d + u4d * pr15 + x7 * u5d - x149 + x966 + x967 + x968));
+    // dR/dq[8][2]
+    dq[74] = mg * (x1005 - x1006);
+    // dR/dq[8][3]
+    dq[75] = -(x839 + x840 + x841 - x842
+        + mg * (x1032 - x1033 - x1034 - l6 * (x28 * x655 + x659 * pr3 + x657 * pr73))
+        + u3d * x854);
+    // dR/dq[8][4]
+    dq[76] = -(x933 - x934 - x935 - x936 - x937 + u3d * x952 - u4d * x1016
         - mg
-            * (x1101 + l6 * ((x411 + x412 + x752) * pr0 + x1095 * pr3 - x34 * x750)
-                - x761 * pr128 - x807 * pr129));
-    dq[77usize] = 0.0;
-    dq[78usize] = 0.0;
-    dq[79usize] = 0.0;
-    dq[80usize] = k9 - x1046 - x1047 - x1048 - x1049 - u3d * x1062 - u5d * x1100
-        + u4d * x1089
+            * (x1043 + l6 * ((x369 + x370 + x698) * pr0 + x1037 * pr3 - x28 * x696)
+                - x707 * pr128 - x752 * pr129));
+    // dR/dq[8][8]
+    dq[80] = k9 - x988 - x989 - x990 - x991 - u3d * x1004 - u5d * x1042 + u4d * x1031
         - mg
             * (l6
-                * (x34 * x789 - x416 * pr10 + x797 * pr3 + x354 * pr2 + x795 * pr0
-                    - x35 * x423) + x800 * pr128 - x812 * pr129
-                + l6.powi(2i32) * u9d
-                    * (2.0 * pr95 - 2.0 * (x61.powi(2i32) * pr95)
-                        - 2.0 * (x58.powi(2i32) * pr95)) + g * pr237);
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x1106 - x0 * x1108)
-        - (2.0 * (x0 * pr11) - 2.0 * pr196) * pr39 + me * (x1 * x1109 - x0 * x1111)
-        + mf * (x1 * x1112 - x0 * x1114) - mg * (x0 * x1115 + x1 * x1116);
-    du[3usize] = mc * (x1 * x1119 + x1118 * pr40)
-        - (2.0 * pr192 - 2.0 * (x1 * pr14)) * pr39 + me * (x1 * x1123 + x1121 * pr40)
-        + mf * (x1 * x1128 + x1125 * pr40) - mg * (x1130 * pr40 + x1 * x1132);
-    du[4usize] = -(mc * (x1 * x1135 + x0 * x1134) - me * (x1 * x1141 - x0 * x1139)
-        - mf * (x1 * x1146 - x0 * x1144) + mg * (x1 * x1153 - x0 * x1151));
-    du[5usize] = 0.0;
-    let pr65 = d3 * x1160;
-    du[6usize] = me * (x1 * x1158 - x0 * x1156) + mf * (x1 * x1162 - x0 * pr65);
-    du[7usize] = 0.0;
-    let pr92 = l6 * x1164;
-    du[8usize] = -(mg * (x1 * x1166 - x0 * pr92));
-    du[9usize] = 0.0;
-    du[10usize] = 0.0;
-    du[11usize] = -(mc * (x1 * x1108 + x0 * x1106)
-        + (2.0 * (x1 * pr11) + 2.0 * pr191) * pr39 + me * (x1 * x1111 + x0 * x1109)
-        + mf * (x1 * x1114 + x0 * x1112) + mg * (x1 * x1115 - x0 * x1116));
-    du[12usize] = mc * (x1118 * pr41 - x0 * x1119)
-        - (2.0 * pr197 + 2.0 * (x0 * pr14)) * pr39 - me * (x0 * x1123 - x1121 * pr41)
-        - mf * (x0 * x1128 - x1125 * pr41) - mg * (x1130 * pr41 - x0 * x1132);
-    du[13usize] = mc * (x0 * x1135 - x1 * x1134) + mg * (x0 * x1153 + x1 * x1151)
-        - me * (x1 * x1139 + x0 * x1141) - mf * (x1 * x1144 + x0 * x1146);
-    du[14usize] = 0.0;
-    du[15usize] = -(me * (x0 * x1158 + x1 * x1156) + mf * (x0 * x1162 + x1 * pr65));
-    du[16usize] = 0.0;
-    du[17usize] = mg * (x0 * x1166 + x1 * pr92);
-    du[18usize] = 0.0;
-    du[19usize] = 0.0;
-    du[20usize] = x2
-        * (x3 * x919 + x61 * x1229
-            - x5 * (x616 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179) - x4 * x1232)
-        + mc * (x1108 * pr86 - x46 * x1106) + me * (x227 * x1111 - x250 * x1109)
-        + mf * (x230 * x1114 - x93 * x1112) + mg * (x237 * x1115 + x253 * x1116)
-        + x3 * (x2 * x834 + x1174 - x1175) + x11 * (x622 + x623 + x1194 - x1195 - x1196)
-        + x15 * (x624 + x625 - x626 - x627 + x1199) + x11 * (x1206 - x1207)
-        + x1208 * pr54 + x283 * x1230 - x281 * x1231;
-    du[21usize] = x2
-        * (x61 * x1266 + 2.0 * x1270 - x5 * (x630 - x631 - x638 - x1234 + x1235 + x1237)
-            - x4 * x1269) + mc * (x1107 * pr251 - x46 * pr260 - x1118 * pr252)
-        + mg * (x1130 * pr148 + x1131 * pr32 + x1129 * pr46)
-        + x11 * (x639 - x640 - x1243 + x1244 - x1245)
-        + x15 * (x643 + x644 - x645 - x646 + x1247) + x11 * (x1251 - x1252)
-        + x1253 * pr54 + x283 * x1267
-        - me * (x1122 * pr68 + x1120 * pr27 + x1121 * pr147)
-        - mf * (x1124 * pr26 + x1125 * pr101 - x1127 * pr67) - x281 * x1268
-        - x3 * (x633 - x634 - x635 - x636 + x637 + x661);
-    du[22usize] = x2
-        * (x61 * x1291 - x5 * (x132 - 2.0 * x133 - x582 - x648 - x649) - x4 * x1294)
-        + mc * (x46 * pr206 + x1134 * pr86 + x1133 * pr50)
-        + me * (x227 * x1139 + x1140 * pr68 - x1138 * pr27)
-        + mf * (x230 * x1144 + x1145 * pr67 - x1143 * pr26)
-        - mg * (x237 * x1151 - x1152 * pr32 - x1148 * pr46) - x11 * (x654 - x1281)
-        - x283 * x1292 + x11 * (x1274 + x1275 + x1276) - x15 * (x1277 + x1278)
-        - pr54 * pr89 + x281 * x1293;
-    du[23usize] = x660;
-    du[24usize] = me * (x227 * x1156 - x1157 * pr68 - x1155 * pr27)
-        + mf * (x230 * pr65 - pr67 * pr96 - pr26 * pr80) - x11 * (x175 - x656 + x1296)
-        + x15 * (x172 + 2.0 * x173 - x657 - x1299) - x1300 * pr114 - x11 * (x206 - x1301)
-        - x1298 * pr54;
-    du[25usize] = -(x11 * x1302 - x1303 * pr16);
-    du[26usize] = -(mg * (x237 * pr92 - pr32 * pr132 - pr46 * pr131) - x1305 * pr137
-        + x283 * x1306 + x281 * x1307);
-    du[27usize] = 0.0;
-    du[28usize] = 0.0;
-    du[29usize] = -(x5 * x1232 + x2 * (2.0 * x1270 + x1106 * pr44)
-        + me * (x1109 * pr203 - x1109 * pr121) + mf * (x1112 * pr204 - x1112 * pr122)
-        - x58 * x1229 - x1116 * pr93 + x1230 * pr0 + x1231 * pr2
+                * (x28 * x734 - x374 * pr10 + x742 * pr3 + x313 * pr2 + x740 * pr0
+                    - x29 * x381) + x745 * pr128 - x757 * pr129
+                + l6.powi(2) * u9d
+                    * (2.0 * pr95 - 2.0 * (x55.powi(2) * pr95)
+                        - 2.0 * (x52.powi(2) * pr95)) + g * pr237);
+    *du = [0.0; 81];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x1048 - x0 * x1050) - (2.0 * (x0 * pr11) - 2.0 * pr196) * pr39
+        + me * (x1 * x1051 - x0 * x1053) + mf * (x1 * x1054 - x0 * x1056)
+        - mg * (x0 * x1057 + x1 * x1058);
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x1061 + x1060 * pr40) - (2.0 * pr192 - 2.0 * (x1 * pr14)) * pr39
+        + me * (x1 * x1065 + x1063 * pr40) + mf * (x1 * x1070 + x1067 * pr40)
+        - mg * (x1072 * pr40 + x1 * x1074);
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x1077 + x0 * x1076) - me * (x1 * x1083 - x0 * x1081)
+        - mf * (x1 * x1088 - x0 * x1086) + mg * (x1 * x1095 - x0 * x1093));
+    let pr65 = d3 * x1102;
+    // dR/du[0][6]
+    du[6] = me * (x1 * x1100 - x0 * x1098) + mf * (x1 * x1104 - x0 * pr65);
+    let pr92 = l6 * x1106;
+    // dR/du[0][8]
+    du[8] = -(mg * (x1 * x1108 - x0 * pr92));
+    // dR/du[1][2]
+    du[11] = -(mc * (x1 * x1050 + x0 * x1048) + (2.0 * (x1 * pr11) + 2.0 * pr191) * pr39
+        + me * (x1 * x1053 + x0 * x1051) + mf * (x1 * x1056 + x0 * x1054)
+        + mg * (x1 * x1057 - x0 * x1058));
+    // dR/du[1][3]
+    du[12] = mc * (x1060 * pr41 - x0 * x1061) - (2.0 * pr197 + 2.0 * (x0 * pr14)) * pr39
+        - me * (x0 * x1065 - x1063 * pr41) - mf * (x0 * x1070 - x1067 * pr41)
+        - mg * (x1072 * pr41 - x0 * x1074);
+    // dR/du[1][4]
+    du[13] = mc * (x0 * x1077 - x1 * x1076) + mg * (x0 * x1095 + x1 * x1093)
+        - me * (x1 * x1081 + x0 * x1083) - mf * (x1 * x1086 + x0 * x1088);
+    // dR/du[1][6]
+    du[15] = -(me * (x0 * x1100 + x1 * x1098) + mf * (x0 * x1104 + x1 * pr65));
+    // dR/du[1][8]
+    du[17] = mg * (x0 * x1108 + x1 * pr92);
+    // dR/du[2][2]
+    du[20] = x2
+        * (x3 * x861 + x55 * x1170
+            - x5 * (x569 + x1112 - x1113 - x1114 - x1115 + x1120 - x1121) - x4 * x1173)
+        + mc * (x1050 * pr86 - x40 * x1048) + me * (x197 * x1053 - x219 * x1051)
+        + mf * (x200 * x1056 - x83 * x1054) + mg * (x206 * x1057 + x222 * x1058)
+        + x3 * (x2 * x778 + x1116 - x1117) + x10 * (x573 + x574 + x1135 - x1136 - x1137)
+        + x13 * (x575 + x576 - x577 - x578 + x1140) + x10 * (x1147 - x1148)
+        + x1149 * pr54 + x245 * x1171 - x243 * x1172;
+    // dR/du[2][3]
+    du[21] = x2
+        * (x55 * x1207 + 2.0 * x1211 - x5 * (x581 - x582 - x589 - x1175 + x1176 + x1178)
+            - x4 * x1210) + mc * (x1049 * pr251 - x40 * pr260 - x1060 * pr252)
+        + mg * (x1072 * pr148 + x1073 * pr32 + x1071 * pr46)
+        + x10 * (x590 - x591 - x1184 + x1185 - x1186)
+        + x13 * (x593 + x594 - x595 - x596 + x1188) + x10 * (x1192 - x1193)
+        + x1194 * pr54 + x245 * x1208
+        - me * (x1064 * pr68 + x1062 * pr27 + x1063 * pr147)
+        - mf * (x1066 * pr26 + x1067 * pr101 - x1069 * pr67) - x243 * x1209
+        - x3 * (x584 - x585 - x586 - x587 + x588 + pr182);
+    // dR/du[2][4]
+    du[22] = x2
+        * (x55 * x1232 - x5 * (x117 - 2.0 * x118 - x535 - x598 - x599) - x4 * x1235)
+        + mc * (x40 * pr206 + x1076 * pr86 + x1075 * pr50)
+        + me * (x197 * x1081 + x1082 * pr68 - x1080 * pr27)
+        + mf * (x200 * x1086 + x1087 * pr67 - x1085 * pr26)
+        - mg * (x206 * x1093 - x1094 * pr32 - x1090 * pr46) - x10 * (x604 - x1222)
+        - x245 * x1233 + x10 * (x1215 + x1216 + x1217) - x13 * (x1218 + x1219)
+        - pr54 * pr89 + x243 * x1234;
+    // dR/du[2][5]
+    du[23] = x609;
+    // dR/du[2][6]
+    du[24] = me * (x197 * x1098 - x1099 * pr68 - x1097 * pr27)
+        + mf * (x200 * pr65 - pr67 * pr96 - pr26 * pr80) - x10 * (pr183 - x606 + x1237)
+        + x13 * (x151 + 2.0 * x152 - x607 - x1240) - x1241 * pr114 - x10 * (x181 - x1242)
+        - x1239 * pr54;
+    // dR/du[2][7]
+    du[25] = -(x10 * x1243 - x1244 * pr16);
+    // dR/du[2][8]
+    du[26] = -(mg * (x206 * pr92 - pr32 * pr132 - pr46 * pr131) - x1246 * pr137
+        + x245 * x1247 + x243 * x1248);
+    // dR/du[3][2]
+    du[29] = -(x5 * x1173 + x2 * (2.0 * x1211 + x1048 * pr44)
+        + me * (x1051 * pr203 - x1051 * pr121) + mf * (x1054 * pr204 - x1054 * pr122)
+        - x52 * x1170 - x1058 * pr93 + x1171 * pr0 + x1172 * pr2
         - x4
-            * (x616 + x1170 - x1171 - x1172 - x1173 + x1178 - x1179 - x7 * x1310
-                + x6 * x1308));
-    du[30usize] = x4
-        * (x630 - x631 - x638 - x1234 + x1235 + x1237 + x6 * x1311 - x7 * x1313)
-        + pr44 * pr163 - me * (x257 * x1122 - x1120 * pr5) + x58 * x1266
-        + mf * (x1124 * pr7 + x261 * x1127) + mg * (x1131 * pr18 + x265 * x1129)
-        - x1267 * pr0 - x1268 * pr2 - x5 * x1269;
-    du[31usize] = x611 * pr44
-        + x4 * (x132 - 2.0 * x133 - x582 - x648 - x649 + x7 * x1315 - x6 * x1314)
-        + me * (x257 * x1140 + x1138 * pr5) + mf * (x261 * x1145 + x1143 * pr7)
-        + mg * (x1152 * pr18 + x265 * x1148) + x58 * x1291 + x1292 * pr0 + x1293 * pr2
-        - x5 * x1294;
-    du[32usize] = -(id22 * x126);
-    du[33usize] = -(x4 * (x6 * x1316 + x7 * x1317) + me * (x257 * x1157 - x1155 * pr5)
-        + mf * (x261 * pr96 - d3.powi(2i32) * x7 * x1159) + x1300 * pr113);
-    du[34usize] = -(x1302 * pr15 - x5 * x1303);
-    du[35usize] = mg * (l6.powi(2i32) * x35 * x1165 + x265 * pr131) + x1305 * pr136
-        + x1306 * pr0 - x1307 * pr2;
-    du[36usize] = 0.0;
-    du[37usize] = 0.0;
-    du[38usize] = x1174 - x1175 + x2 * x1094 + x6 * x1310 + x7 * x1308
-        - mc * (x49 * x1108 + x1106 * pr50) - me * (x240 * x1111 + x1109 * pr27)
-        - mf * (x90 * x1114 + x1112 * pr26) - mg * (x248 * x1115 - x1116 * pr120)
-        + x34 * x1230 - x35 * x1231;
-    du[39usize] = -(x633 - x634 - x635 - x636 + x637 + x661
-        + mc * (x1117 * pr102 - x1118 * pr98) + me * (x250 * x1120 - x1121 * pr149)
-        + mf * (x93 * x1124 - x1125 * pr100) + mg * (x1130 * pr150 - x271 * x1131)
-        - x34 * x1267 + x35 * x1268 - x7 * x1311 - x6 * x1313);
-    du[40usize] = -(x6 * x1315 + x7 * x1314 + mc * (x49 * x1134 - x46 * x1133)
-        + me * (x240 * x1139 + x250 * x1138) + mf * (x90 * x1144 + x93 * x1143)
-        - mg * (x248 * x1151 + x271 * x1152) + x34 * x1292 - x35 * x1293);
-    du[41usize] = 0.0;
-    du[42usize] = -(x7 * x1316 + me * (x240 * x1156 + x250 * x1155)
-        + mf * (x90 * pr65 + x93 * pr80) - x6 * x1317);
-    du[43usize] = -(x7 * x1302);
-    du[44usize] = mg * (x248 * pr92 + x271 * pr132) - x34 * x1306 - x35 * x1307;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = x660;
-    du[48usize] = -pr182;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 0.0;
-    du[55usize] = 0.0;
-    du[56usize] = -(x628 + x629 - x1201 - x1202 + x1203 + x1210 - x1211
-        - me * (x7 * (x1111 * pr36 + x79 * x1109 * pr17) - x1109 * pr119)
-        - (x7 * (x4 * x1114 + x1112 * pr17) - x1112 * pr57) * pr12);
-    du[57usize] = -(x647 + x1248 - x1249 - x1254 - x4 * (x7 * x1103 + x6 * x1104)
-        - me * (x7 * (x1120 * pr28 - x1121 * pr253) - x1122 * pr9)
-        - (x7 * (x5 * x1124 - x1125 * pr21) + x6 * x1127) * pr12);
-    du[58usize] = x1279 + x1280 - x6 * x1103
-        + me * (x7 * (x1139 * pr36 + x1138 * pr28) + x1140 * pr9)
-        + (x7 * (x4 * x1144 + x5 * x1143) + x6 * x1145) * pr12
-        + if11 * (2.0 * x115 - x167 + x204 - x1273) + x7 * (x175 + x206 - pr111 - x658);
-    du[59usize] = 0.0;
-    du[60usize] = -(ie31 * x1300
-        - me * (x7 * (x1156 * pr36 + x1155 * pr28) - x1157 * pr9)
+            * (x569 + x1112 - x1113 - x1114 - x1115 + x1120 - x1121 - x7 * x1251
+                + x6 * x1249));
+    // dR/du[3][3]
+    du[30] = x4 * (x581 - x582 - x589 - x1175 + x1176 + x1178 + x6 * x1252 - x7 * x1254)
+        + pr44 * pr163 - me * (x224 * x1064 - x1062 * pr5) + x52 * x1207
+        + mf * (x1066 * pr7 + x226 * x1069) + mg * (x1073 * pr18 + x229 * x1071)
+        - x1208 * pr0 - x1209 * pr2 - x5 * x1210;
+    // dR/du[3][4]
+    du[31] = x564 * pr44
+        + x4 * (x117 - 2.0 * x118 - x535 - x598 - x599 + x7 * x1256 - x6 * x1255)
+        + me * (x224 * x1082 + x1080 * pr5) + mf * (x226 * x1087 + x1085 * pr7)
+        + mg * (x1094 * pr18 + x229 * x1090) + x52 * x1232 + x1233 * pr0 + x1234 * pr2
+        - x5 * x1235;
+    // dR/du[3][5]
+    du[32] = -(id22 * x111);
+    // dR/du[3][6]
+    du[33] = -(x4 * (x6 * x1257 + x7 * x1258) + me * (x224 * x1099 - x1097 * pr5)
+        + mf * (x226 * pr96 - d3.powi(2) * x7 * x1101) + x1241 * pr113);
+    // dR/du[3][7]
+    du[34] = -(x1243 * pr15 - x5 * x1244);
+    // dR/du[3][8]
+    du[35] = mg * (l6.powi(2) * x29 * x1107 + x229 * pr131) + x1246 * pr136 + x1247 * pr0
+        - x1248 * pr2;
+    // dR/du[4][2]
+    du[38] = x1116 - x1117 + x2 * x1036 + x6 * x1251 + x7 * x1249
+        - mc * (x43 * x1050 + x1048 * pr50) - me * (x209 * x1053 + x1051 * pr27)
+        - mf * (x80 * x1056 + x1054 * pr26) - mg * (x217 * x1057 - x1058 * pr120)
+        + x28 * x1171 - x29 * x1172;
+    // dR/du[4][3]
+    du[39] = -(x584 - x585 - x586 - x587 + x588 + pr182
+        + mc * (x1059 * pr102 - x1060 * pr98) + me * (x219 * x1062 - x1063 * pr149)
+        + mf * (x83 * x1066 - x1067 * pr100) + mg * (x1072 * pr150 - x235 * x1073)
+        - x28 * x1208 + x29 * x1209 - x7 * x1252 - x6 * x1254);
+    // dR/du[4][4]
+    du[40] = -(x6 * x1256 + x7 * x1255 + mc * (x43 * x1076 - x40 * x1075)
+        + me * (x209 * x1081 + x219 * x1080) + mf * (x80 * x1086 + x83 * x1085)
+        - mg * (x217 * x1093 + x235 * x1094) + x28 * x1233 - x29 * x1234);
+    // dR/du[4][6]
+    du[42] = -(x7 * x1257 + me * (x209 * x1098 + x219 * x1097)
+        + mf * (x80 * pr65 + x83 * pr80) - x6 * x1258);
+    // dR/du[4][7]
+    du[43] = -(x7 * x1243);
+    // dR/du[4][8]
+    du[44] = mg * (x217 * pr92 + x235 * pr132) - x28 * x1247 - x29 * x1248;
+    // dR/du[5][2]
+    du[47] = x609;
+    // dR/du[5][3]
+    du[48] = -pr182;
+    // dR/du[6][2]
+    du[56] = -(x579 + x580 - x1142 - x1143 + x1144 + x1151 - x1152
+        - me * (x7 * (x1053 * pr36 + x71 * x1051 * pr17) - x1051 * pr119)
+        - (x7 * (x4 * x1056 + x1054 * pr17) - x1054 * pr57) * pr12);
+    // dR/du[6][3]
+    du[57] = -(x597 + x1189 - x1190 - x1195 - x4 * (x7 * x1045 + x6 * x1046)
+        - me * (x7 * (x1062 * pr28 - x1063 * pr253) - x1064 * pr9)
+        - (x7 * (x5 * x1066 - x1067 * pr21) + x6 * x1069) * pr12);
+    // dR/du[6][4]
+    du[58] = x1220 + x1221 - x6 * x1045
+        + me * (x7 * (x1081 * pr36 + x1080 * pr28) + x1082 * pr9)
+        + (x7 * (x4 * x1086 + x5 * x1085) + x6 * x1087) * pr12
+        + if11 * (2.0 * pr61 - x146 + x179 - x1214) + x7 * (pr183 + x181 - pr111 - x608);
+    // dR/du[6][6]
+    du[60] = -(ie31 * x1241 - me * (x7 * (x1098 * pr36 + x1097 * pr28) - x1099 * pr9)
         - (x7 * (x4 * pr65 + x5 * pr80) - x6 * pr96) * pr12);
-    du[61usize] = x1303;
-    du[62usize] = 0.0;
-    du[63usize] = 0.0;
-    du[64usize] = 0.0;
-    du[65usize] = x1309;
-    du[66usize] = x1312;
-    du[67usize] = -pr187;
-    du[68usize] = 0.0;
-    du[69usize] = -pr186;
-    du[70usize] = 0.0;
-    du[71usize] = 0.0;
-    du[72usize] = 0.0;
-    du[73usize] = 0.0;
-    du[74usize] = x1224 + x1225 - x1226 + x1227 + x1228
-        - (x1115 * pr0 + x274 * x1116) * pr23;
-    du[75usize] = x1261 - x1262 + x1263 - x1264 - x1265
-        - (x1130 * pr73 + x34 * x1129 - x1131 * pr3) * pr23;
-    du[76usize] = x1286 + x1287 - x1288 + x1289 + x1290
-        - (x34 * x1148 - x1152 * pr3 - x1151 * pr0) * pr23;
-    du[77usize] = 0.0;
-    du[78usize] = 0.0;
-    du[79usize] = 0.0;
-    du[80usize] = c9 + ig31 * x1305
-        - (x1163 * pr58 - x1165 * pr49 - x1164 * pr29) * pr23;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = 0.0;
-    dr[8usize] = 0.0;
-    dr[9usize] = 0.0;
-    dr[10usize] = 0.0;
-    dr[11usize] = 0.0;
-    dr[12usize] = -1.0;
-    dr[13usize] = 0.0;
-    dr[14usize] = 0.0;
-    dr[15usize] = 0.0;
-    dr[16usize] = 0.0;
-    dr[17usize] = 0.0;
-    dr[18usize] = 0.0;
-    dr[19usize] = 0.0;
-    dr[20usize] = 0.0;
-    dr[21usize] = -1.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = 0.0;
-    dr[24usize] = 0.0;
-    dr[25usize] = 0.0;
-    dr[26usize] = -1.0;
-    dr[27usize] = 0.0;
-    dr[28usize] = 0.0;
-    dr[29usize] = 0.0;
-    dr[30usize] = 0.0;
-    dr[31usize] = 0.0;
-    dr[32usize] = 0.0;
-    dr[33usize] = 0.0;
-    dr[34usize] = 0.0;
-    dr[35usize] = -1.0;
+    // dR/du[6][7]
+    du[61] = x1244;
+    // dR/du[7][2]
+    du[65] = x1250;
+    // dR/du[7][3]
+    du[66] = x1253;
+    // dR/du[7][4]
+    du[67] = -pr187;
+    // dR/du[7][6]
+    du[69] = -pr186;
+    // dR/du[8][2]
+    du[74] = x1165 + x1166 - x1167 + x1168 + x1169 - (x1057 * pr0 + x238 * x1058) * pr23;
+    // dR/du[8][3]
+    du[75] = x1202 - x1203 + x1204 - x1205 - x1206
+        - (x1072 * pr73 + x28 * x1071 - x1073 * pr3) * pr23;
+    // dR/du[8][4]
+    du[76] = x1227 + x1228 - x1229 + x1230 + x1231
+        - (x28 * x1090 - x1094 * pr3 - x1093 * pr0) * pr23;
+    // dR/du[8][8]
+    du[80] = c9 + ig31 * x1246 - (x1105 * pr58 - x1107 * pr49 - x1106 * pr29) * pr23;
+    *dr = [0.0; 36];
+    // dR/dr[3][0]
+    dr[12] = -1.0;
+    // dR/dr[5][1]
+    dr[21] = -1.0;
+    // dR/dr[6][2]
+    dr[26] = -1.0;
+    // dR/dr[8][3]
+    dr[35] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -5440,24 +5226,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 45usize],
+    dq: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -5475,198 +5261,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 45];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = x20;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = x33;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[11] = x17;
+    // d(Bu)/dq[2][2]
+    dq[20] = x30;
+    // d(Bu)/dq[3][2]
+    dq[29] = x17;
     let pr9 = u8 * rf;
-    dq[30usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[30] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[31usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[31] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[32usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[33usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[33] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[38] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[39usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[39] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[40usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[40] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[41usize] = 0.0;
-    dq[42usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[42] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -5675,32 +5434,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 45usize],
-    du: &mut [f64; 45usize],
+    dq: &mut [f64; 45],
+    du: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -5718,641 +5477,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = d2 * pr4;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = d2 * pr4;
     let pr19 = u5 * x3;
-    let x96 = x29 * pr19;
-    let x97 = x76 * pr16;
+    let x88 = x25 * pr19;
+    let x89 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x98 = pr0 * pr11;
-    let x99 = x6 * pr2;
-    let x100 = u7 * pr0;
+    let x90 = pr0 * pr11;
+    let x91 = x6 * pr2;
+    let x92 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x102 = pr69;
-    let x103 = pr0 * pr4;
-    let x104 = -(u3 * x1);
+    let x93 = pr0 * pr4;
+    let x94 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x105 = pr51;
-    let x106 = -pr51;
-    let x107 = x29 * pr2;
-    let x108 = x11.powi(2i32) * ir0;
-    let x109 = x42 * pr11;
-    let x110 = x99 + x100;
-    let x111 = pr4 * pr39 - x3 * x110;
-    let x112 = x101 - x102;
-    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x114 = u7 * x8;
-    let x115 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x116 = pr78 * ir0.powi(3i32);
-    let x117 = x108 - x115 - x116;
-    let x118 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x119 = pr10 * ir0.powi(3i32);
-    let x120 = x118 + x119;
-    let x121 = x98 - x2 * x112;
-    let x122 = x3 * x37;
-    let x123 = x11.powi(2i32) * ir0.powi(3i32);
-    let x124 = x13 + x123;
+    let x95 = -pr51;
+    let x96 = x25 * pr2;
+    let x97 = x11.powi(2) * ir0;
+    let x98 = x36 * pr11;
+    let x99 = x91 + x92;
+    let x100 = pr4 * pr39 - x3 * x99;
+    let x101 = pr65 - pr69;
+    let x102 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x103 = u7 * x8;
+    let x104 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x105 = pr78 * ir0.powi(3);
+    let x106 = x97 - x104 - x105;
+    let x107 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x108 = pr10 * ir0.powi(3);
+    let x109 = x107 + x108;
+    let x110 = x90 - x2 * x101;
+    let x111 = x3 * x33;
+    let x112 = x11.powi(2) * ir0.powi(3);
+    let x113 = ir0 + x112;
     let pr22 = x9 * x10;
-    let x125 = pr22 * ir0;
+    let x114 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x126 = pr73 * ir0.powi(3i32);
-    let x127 = x60 + x125 + x126;
-    let x128 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x129 = pr18 * ir0.powi(3i32);
-    let x130 = x128 + x129;
-    let x131 = x58 - x7 * x130;
-    let x132 = x20 - rf * x131;
-    let x133 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x120 * pr6;
-    let x134 = x5 * pr32;
-    let x135 = x31
+    let x115 = pr73 * ir0.powi(3);
+    let x116 = x52 + x114 + x115;
+    let x117 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x118 = pr18 * ir0.powi(3);
+    let x119 = x117 + x118;
+    let x120 = x50 - x7 * x119;
+    let x121 = pr61 - rf * x120;
+    let x122 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x109 * pr6;
+    let x123 = x5 * pr32;
+    let x124 = x27
         + x4
-            * (x122
+            * (x111
                 - (x2
-                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
-    let x137 = x15 + x136;
-    let x138 = x32
+                    * (2.0 * x107 + 5.0 * x108 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x125 = x4 * (d1 + pr60 + (x47 + x113 * pr67) * pr6);
+    let x126 = pr59 + x125;
+    let x127 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x139 = x6 * x130;
-    let x140 = x7 * x11 * ir0;
-    let x141 = x139 + x140;
-    let x142 = x21 + rf * x141;
-    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x114 + 5.0 * x115 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x128 = x6 * x119;
+    let x129 = x7 * x11 * ir0;
+    let x130 = x128 + x129;
+    let x131 = pr60 + rf * x130;
+    let x132 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x124;
-    let x144 = d2 + x2 * pr28 * pr30;
-    let x145 = x20
+    let pr30 = x7.powi(2) * x113;
+    let x133 = d2 + x2 * pr28 * pr30;
+    let x134 = pr61
         + rf
             * (x7
-                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x120;
-    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x117 + 5.0 * x118 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x109;
+    let x135 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x136 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
-    let x149 = x5 * x59;
-    let x150 = x8 * ir0;
+    let x137 = x6 * x113 - pr62 * ir0.powi(3);
+    let x138 = x5 * x51;
+    let x139 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
-    let x152 = x11 * pr8 * ir0;
-    let x153 = x3 * pr1 * ir0.powi(3i32);
-    let x154 = x139 + x140 - x153;
-    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
-    let x158 = 2.0 * u4 + 2.0 * x43;
-    let x159 = 2.0 * x99 + 2.0 * x100;
-    let x160 = 2.0 * x101 - 2.0 * x102;
-    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
-    let x162 = x16 * pr4;
-    let x163 = 2.0 * x18 - 2.0 * x19;
-    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x167 = x7 * x166 + x120 * pr12;
-    let x168 = pr45 * ir0.powi(3i32);
-    let x169 = pr76 * ir0.powi(5i32);
-    let x170 = pr82 * ir0.powi(3i32);
-    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
-    let x172 = x6 * x166;
-    let x173 = u4 * pr3 * ir0.powi(3i32);
-    let x174 = pr14 * ir0.powi(3i32);
-    let x175 = x173 + x174;
-    let x176 = x120 * pr27;
-    let x177 = x3 * x112;
-    let x178 = x103 + x177;
-    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x180 = x124 * pr12 + x7 * x179;
-    let x181 = x121 * ir0;
-    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x140 = pr66 * ir0.powi(3) - x139 - pr31 * ir0.powi(3);
+    let x141 = x11 * pr8 * ir0;
+    let x142 = x3 * pr1 * ir0.powi(3);
+    let x143 = x128 + x129 - x142;
+    let x144 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x145 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x146 = x139 + x10 * pr1 * ir0.powi(3);
+    let x147 = 2.0 * u4 + 2.0 * pr36;
+    let x148 = 2.0 * x91 + 2.0 * x92;
+    let x149 = 2.0 * pr65 - 2.0 * pr69;
+    let x150 = x2 * (x102 * pr0 + 2.0 * (pr2 * pr12)) + x149 * pr11;
+    let x151 = x14 * pr4;
+    let x152 = 2.0 * x16 - 2.0 * x17;
+    let x153 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x154 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x155 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x156 = x7 * x155 + x109 * pr12;
+    let x157 = pr45 * ir0.powi(3);
+    let x158 = pr76 * ir0.powi(5);
+    let x159 = pr82 * ir0.powi(3);
+    let x160 = u4 * ir0 - x157 - 3.0 * x158 + x159;
+    let x161 = x6 * x155;
+    let x162 = u4 * pr3 * ir0.powi(3);
+    let x163 = pr14 * ir0.powi(3);
+    let x164 = x162 + x163;
+    let x165 = x109 * pr27;
+    let x166 = x3 * x101;
+    let x167 = x93 + x166;
+    let x168 = 3.0 * x163 + 3.0 * (pr15 * ir0.powi(5));
+    let x169 = x113 * pr12 + x7 * x168;
+    let x170 = x110 * ir0;
+    let x171 = x11.powi(2) * x110 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x183 = x180 * pr37 - x181 - x182;
-    let x184 = x54 * ir0.powi(3i32);
-    let x185 = pr5 * ir0.powi(5i32);
-    let x186 = x184 + 3.0 * x185;
-    let x187 = x6 * x179;
-    let x188 = x124 * pr27;
-    let x189 = u3 * x166;
-    let x190 = x168 + 3.0 * x169 - x170;
-    let x191 = u8 * x190;
-    let x192 = u8d * pr3 * ir0.powi(3i32);
-    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x172 = x169 * pr37 - x170 - x171;
+    let x173 = x46 * ir0.powi(3);
+    let x174 = pr5 * ir0.powi(5);
+    let x175 = x173 + 3.0 * x174;
+    let x176 = x6 * x168;
+    let x177 = x113 * pr27;
+    let x178 = u3 * x155;
+    let x179 = x157 + 3.0 * x158 - x159;
+    let x180 = u8 * x179;
+    let x181 = u8d * pr3 * ir0.powi(3);
+    let x182 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x194 = x181 + x182 + pr53 * ir0;
-    let pr47 = x11 * x121;
-    let x195 = pr47 * ir0.powi(3i32);
-    let x196 = x91 + x195;
-    let x197 = x54 * pr1 * ir0.powi(3i32);
-    let x198 = x51 * ir0;
-    let x199 = x9 * pr15 * ir0.powi(5i32);
-    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
-    let x202 = x71 + x72 - u7 * x130;
-    let x203 = x7 * x201 - x6 * x202;
-    let x204 = x35 + rf * x203;
-    let pr71 = x9 * x54;
-    let x205 = pr71 * ir0.powi(3i32);
+    let x183 = x170 + x171 + pr53 * ir0;
+    let pr47 = x11 * x110;
+    let x184 = pr47 * ir0.powi(3);
+    let x185 = x83 + x184;
+    let x186 = x46 * pr1 * ir0.powi(3);
+    let x187 = x44 * ir0;
+    let x188 = x9 * pr15 * ir0.powi(5);
+    let x189 = x11.powi(2) * x44 * ir0.powi(3);
+    let x190 = pr56 * ir0 + 3.0 * x186 + x187 + 3.0 * x188 + x189;
+    let x191 = x63 + x64 - u7 * x119;
+    let x192 = x7 * x190 - x6 * x191;
+    let x193 = x31 + rf * x192;
+    let pr71 = x9 * x46;
+    let x194 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x206 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
-    let x208 = x7 * x202;
-    let x209 = x6 * x201;
-    let x210 = x8 * pr14 * ir0.powi(3i32);
-    let x211 = x48 * ir0;
-    let x212 = u3 * x120;
-    let x213 = u8 * pr3 * ir0.powi(3i32);
-    let x214 = x212 + x213;
-    let x215 = pr71 * ir0;
-    let x216 = pr72 * ir0.powi(3i32);
+    let x195 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x196 = x194 + 3.0 * x195 + pr79 * ir0.powi(3);
+    let x197 = x7 * x191;
+    let x198 = x6 * x190;
+    let x199 = x8 * pr14 * ir0.powi(3);
+    let x200 = x41 * ir0;
+    let x201 = u3 * x109;
+    let x202 = u8 * pr3 * ir0.powi(3);
+    let x203 = x201 + x202;
+    let x204 = pr71 * ir0;
+    let x205 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x120 * pr13;
-    let x217 = u5 * pr33;
-    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
-    let x219 = u3 * x131;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x142 + x132 * pr16;
-    let x222 = 2.0 * x45 - x7 * x158;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x158;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x98 - x2 * x160;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
-    let x229 = x71 + x72 + u4 * x120;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let pr33 = x109 * pr13;
+    let x206 = u5 * pr33;
+    let x207 = u8 * x11 * ir0.powi(3) + u3 * x113;
+    let x208 = u3 * x120;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x131 + x121 * pr16;
+    let x211 = 2.0 * x38 - x7 * x147;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x147;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x90 - x2 * x149;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x113 * pr100));
+    let x218 = x63 + x64 + u4 * x109;
+    *dq = [0.0; 45];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x103)) + u5d * x124 + u7d * x127
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x133
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x97 - 2.0 * x104 - 5.0 * x105 - x112
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x122
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x98 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x121;
-    let pr98 = x121 * pr5;
-    let pr83 = x11 * x161;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x145 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
+    let pr92 = x46 * x110;
+    let pr98 = x110 * pr5;
+    let pr83 = x11 * x150;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x134 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x110 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x150 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x151 - x152 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x102 * pr39) + x148 * pr11) + u4d * x124
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x112 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x127 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = x164;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = x165;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = x164;
-    let pr57 = rf * x167;
-    dq[30usize] = rf
-        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
+                    * (2.0 * x97 - x112 + x122 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[11] = x153;
+    // d(Ba+b)/dq[2][2]
+    dq[20] = x154;
+    // d(Ba+b)/dq[3][2]
+    dq[29] = x153;
+    let pr57 = rf * x156;
+    // d(Ba+b)/dq[3][3]
+    dq[30] = rf
+        * (u7 * (x4 * (x3 * x160 + x161 - x165 - x2 * x164) - x135 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
-            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
-        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x145
+            - u5 * (x2 * x160 + x3 * x164)) + u3 * (x98 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x123 + rf * x132)
+        + u3d * (x15 - x42 - rf * x106) + u7d * x135 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x183;
-    dq[31usize] = x97
+    let pr54 = u5 * x172;
+    // d(Ba+b)/dq[3][4]
+    dq[31] = x89
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
-                                - x148 * pr2) + x189
-                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
-                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
-                - u3
-                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
-                        + x11 * x178 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
-        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
-    dq[32usize] = 0.0;
-    let pr64 = x4 * x132;
+                            * (x4 * (x176 - x11 * pr4 * ir0.powi(3) - x3 * x175 - x177)
+                                - x137 * pr2) + x178
+                            + u5 * (x2 * x175 - x11 * pr11 * ir0.powi(3)) + x180 + x181)
+                        - x3 * x182) + u7 * (x3 * x185 - x6 * x183))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x110 * pr3 * ir0.powi(3) + x167 * ir0)
+                - u3 * (x10 * x110 * ir0 + x110 * pr10 * ir0.powi(3) + x11 * x167 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x133)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x109) * pr6 + x111))
+        + u7d * (x5 * pr61 + rf * (x137 * pr40 + x138)) - u3 * (d3 * x100 + x151);
+    let pr64 = x4 * x121;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x132;
+    let pr29 = x5 * x121;
     let pr63 = x4 * u7d;
-    dq[33usize] = rf
-        * (u7
-            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
+    // d(Ba+b)/dq[3][6]
+    dq[33] = rf
+        * (u7 * (x4 * (x3 * x196 + pr1 * pr4 * ir0.powi(3) - x197 - x198) + x143 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x196) - u8d * x146
             - u8
-                * (x210 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x211 - x69 * pr1 * ir0.powi(3i32))
+                * (x199 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x200 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = x165;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x99 + u3 * x61) + u5.powi(2) * pr64 + x193 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x116)
+        - (pr60 + rf * x143) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[38] = x154;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[39usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[39] = rf
         * (u7
-            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x203 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x204 - x8 * x61 * ir0 - x205
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x179) + x7 * (x4 * (x178 + x180 + x181) - x203 * pr2) - u4 * x179)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x123)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x136)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x161 - x165) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
-                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
-    let pr49 = x124 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x89 - u5 * (d2 * pr16 - x96)
+                - (x5 * x156 + x109 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x206));
+    let pr49 = x113 * pr13;
     let pr101 = pr4 * pr49;
-    dq[40usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[40] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x218 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
-                        + u4 * x186
+                        * (x207 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x175 + u3 * x168))
+                        + u4 * x175
                         - u7
-                            * (3.0 * x210 + x211
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
-                + x5 * x193)
+                            * (3.0 * x199 + x200 - x4 * (pr53 * ir0.powi(3) - x6 * x207)
+                                - x5 * x175 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x183 + u8 * x185)
+                + x5 * x182)
             + u7
-                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
-                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
-        + (x103 + x177 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x163 - x65 * pr8) - x11 * x100 * ir0 + x8 * x110 * ir0
+                    + x110 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x184))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x87 + x88) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x96 - x6 * pr101 - rf * x4.powi(2) * pr50) + x126 * pr11)
+        + (x93 + x166 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
+                * (x7 * (x5 * x183 - x4 * (x63 + x64 + x2 * (x5 * x169 + x113 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x144)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x140 * pr7 - x141)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x113 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x133)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x125 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
+            * (x68 * pr2 + ((x176 - x177) * pr38 - x6 * (x170 + x171)) * pr26
                 + pr13 * pr54));
-    dq[41usize] = 0.0;
-    dq[42usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[42] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
-                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x130) + x5 * x196 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x193
+                * (x6 * x182
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
-                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x196
+                            + u3 * (3.0 * x186 + x187 + 3.0 * x188 + x189))) + u4 * x196
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
-                - x4 * (u5 * x204 + u5d * x132))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
-        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
+            * (u4 * (x32 - rf * (x197 + x198)) + u4.powi(2) * pr29 + x121 * pr20
+                - x4 * (u5 * x193 + u5d * x121))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x131)
+        - u7d * (d3 * x8 - rf * x144) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x192 - x120 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x101);
+    *du = [0.0; 45];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = x104;
-    du[10usize] = x105;
-    du[11usize] = x28;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = x106;
-    du[19usize] = x104;
-    du[20usize] = -x41;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = x104;
-    du[28usize] = x105;
-    du[29usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x157 - 6.0 * x158
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x173 - 6.0 * x174
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x148) - x152 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x194 + 6.0 * x195 - 4.0 * x204 - 10.0 * x205
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[9] = x94;
+    // d(Ba+b)/du[1][1]
+    du[10] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[11] = x24;
+    // d(Ba+b)/du[2][0]
+    du[18] = x95;
+    // d(Ba+b)/du[2][1]
+    du[19] = x94;
+    // d(Ba+b)/du[2][2]
+    du[20] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[27] = x94;
+    // d(Ba+b)/du[3][1]
+    du[28] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[29] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[30usize] = u3 * (x17 - x49)
-        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
-    du[31usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[30] = u3 * (x15 - x42) - rf * (u3 * x106 + u5 * x132 + u8 * x145 - x135 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[31] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
-                    * pr0 + x59 * pr36));
-    du[32usize] = 0.0;
-    du[33usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
-            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
-    du[34usize] = rf * (x84 - x85);
-    du[35usize] = 0.0;
-    du[36usize] = x106;
-    du[37usize] = x104;
-    du[38usize] = -(x24 + x25 + x107 - x4 * x89);
-    du[39usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
-        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
-    du[40usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x201 + x202 + x11 * pr9 * ir0.powi(3) + x137 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[33] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x128 + 2.0 * x129 - x142)) + u3 * x116
+            + u8 * x146 - u5 * (x138 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x121 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[34] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[36] = x95;
+    // d(Ba+b)/du[4][1]
+    du[37] = x94;
+    // d(Ba+b)/du[4][2]
+    du[38] = -(x20 + x21 + x96 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[39] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x206 + rf * (x71 - x6 * x218))
+        + rf * (x162 + x163 - x203 * pr0 + u7 * x136));
+    // d(Ba+b)/du[4][4]
+    du[40] = -(x4
         * (rf
-            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
-                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
-        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
-    du[41usize] = 0.0;
-    du[42usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[43usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
-    du[44usize] = 0.0;
+            * ((u7 * x140 + u4 * x11 * ir0.powi(3) - x207 * pr0) * pr7
+                + u7 * (ir0 - x141)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x126 * pr4 - pr8 * pr101
+        - x5 * (x87 - 2.0 * x88 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[42] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x144) + d3 * (x59 + x60 + x103 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[43] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1756 operations.
 #[inline(never)]
@@ -6363,73 +6083,73 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 81usize],
-    k_u: &mut [f64; 81usize],
-    r_q: &mut [f64; 81usize],
-    r_u: &mut [f64; 81usize],
-    r_r: &mut [f64; 36usize],
-    g_q: &mut [f64; 45usize],
-    c_q: &mut [f64; 45usize],
-    c_u: &mut [f64; 45usize],
+    k_q: &mut [f64; 81],
+    k_u: &mut [f64; 81],
+    r_q: &mut [f64; 81],
+    r_u: &mut [f64; 81],
+    r_r: &mut [f64; 36],
+    g_q: &mut [f64; 45],
+    c_q: &mut [f64; 45],
+    c_u: &mut [f64; 45],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let l5 = p[27usize];
-    let l6 = p[28usize];
-    let lam_ = p[29usize];
-    let mg = p[30usize];
-    let ig11 = p[31usize];
-    let ig22 = p[32usize];
-    let ig33 = p[33usize];
-    let ig31 = p[34usize];
-    let k9 = p[35usize];
-    let c9 = p[36usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let u9d = a[8usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig22 = p[32];
+    let ig33 = p[33];
+    let ig31 = p[34];
+    let k9 = p[35];
+    let c9 = p[36];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let u9d = a[8];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -6453,7 +6173,7 @@ pub fn upright_jacobians(
     let x19 = x0 * x5;
     let x20 = x1 * x4;
     let x21 = x19 - x20;
-    let x22 = x11.powi(2i32);
+    let x22 = x11.powi(2);
     let x23 = l4 * x1;
     let x24 = l4 * x0;
     let x25 = d2 + l4;
@@ -6475,1052 +6195,788 @@ pub fn upright_jacobians(
     let x40 = ig11 * x18;
     let x41 = ig31 * x18;
     let pr69 = mc * x14;
-    let x42 = pr69;
     let pr38 = mc * x11;
-    let x43 = pr38;
-    let x44 = d4 * x18;
+    let x42 = d4 * x18;
     let pr26 = me * x26;
     let pr10 = d3 * mf;
-    let x45 = pr26 + pr10;
-    let x46 = d4 * x21;
-    let x47 = ic33 * x0;
-    let x48 = ic11 * x1;
-    let x49 = ie33 + if11;
-    let x50 = l6 * x18;
-    let x51 = x25 * pr3;
-    let x52 = u5.powi(2i32) * x14;
-    let x53 = x25 * pr6;
-    let x54 = if22 * u8d;
-    let x55 = ie31 * x0;
-    let x56 = ie33 * x0;
-    let x57 = ig11 * x21;
-    let x58 = ig31 * x21;
-    let x59 = ie11 * x0;
-    let x60 = x5 * x18;
-    let x61 = x4 * x18;
-    let x62 = l3 * x0;
-    let x63 = l3 * x1;
-    let x64 = l6 * x4;
-    let x65 = l6 * x5;
-    let x66 = l6 * x21;
-    let x67 = d1 + d3 + l3;
-    let x68 = x1 * x67;
-    let x69 = x27 - x68;
-    let x70 = x0 * x67;
-    let x71 = x28 + x70;
-    let x72 = d1 + d3;
-    let x73 = x1 * x72;
-    let x74 = x3 - x73;
-    let x75 = x0 * x72;
-    let x76 = x2 + x75;
-    let x77 = x7 + x33 + x64;
-    let x78 = x6 - x32 + x65;
-    let pr12 = me * x71;
-    let x79 = pr12;
-    let pr15 = mf * x76;
-    let x80 = pr15;
-    let x81 = me * x69;
-    let x82 = mf * x74;
-    let x83 = u5 + u8;
+    let x43 = pr26 + pr10;
+    let x44 = d4 * x21;
+    let x45 = ic33 * x0;
+    let x46 = ic11 * x1;
+    let x47 = ie33 + if11;
+    let x48 = l6 * x18;
+    let x49 = x25 * pr3;
+    let x50 = u5.powi(2) * x14;
+    let x51 = x25 * pr6;
+    let x52 = if22 * u8d;
+    let x53 = ie31 * x0;
+    let x54 = ie33 * x0;
+    let x55 = ig11 * x21;
+    let x56 = ig31 * x21;
+    let x57 = ie11 * x0;
+    let x58 = x5 * x18;
+    let x59 = x4 * x18;
+    let x60 = l3 * x0;
+    let x61 = l3 * x1;
+    let x62 = l6 * x4;
+    let x63 = l6 * x5;
+    let x64 = l6 * x21;
+    let x65 = d1 + d3 + l3;
+    let x66 = x1 * x65;
+    let x67 = x27 - x66;
+    let x68 = x0 * x65;
+    let x69 = x28 + x68;
+    let x70 = d1 + d3;
+    let x71 = x1 * x70;
+    let x72 = x3 - x71;
+    let x73 = x0 * x70;
+    let x74 = x2 + x73;
+    let x75 = x7 + x33 + x62;
+    let x76 = x6 - x32 + x63;
+    let pr12 = me * x69;
+    let pr15 = mf * x74;
+    let x77 = me * x67;
+    let x78 = mf * x72;
+    let x79 = u5 + u8;
     let pr8 = u3 * x21;
-    let x84 = pr8;
     let pr5 = u3 * x18;
-    let x85 = pr5;
-    let x86 = ie11 * x1;
-    let x87 = x55 - x86;
-    let x88 = x38 - x56;
-    let x89 = x41 + x57;
-    let x90 = ig33 * x18;
-    let x91 = x58 + x90;
-    let x92 = x14 * x15;
-    let x93 = x38 + x59;
-    let x94 = x18 * x89;
-    let x95 = x40 - x58;
-    let x96 = x21 * x95;
-    let x97 = ig33 * x21;
-    let x98 = x41 - x97;
-    let x99 = x18 * x98;
-    let x100 = x14 * pr38;
-    let x101 = x21 * x91;
-    let x102 = x18 * x95;
-    let x103 = x21 * x98;
-    let x104 = x69 * pr26;
-    let x105 = x74 * pr10;
-    let x106 = d3 - rf * x1;
-    let x107 = ig22 * x18;
-    let x108 = x26 * pr12;
-    let x109 = x76 * pr10;
-    let pr76 = lam_1 * x106;
-    let x110 = pr76;
+    let x80 = ie11 * x1;
+    let x81 = x53 - x80;
+    let x82 = x38 - x54;
+    let x83 = x41 + x55;
+    let x84 = ig33 * x18;
+    let x85 = x56 + x84;
+    let x86 = x14 * x15;
+    let x87 = x38 + x57;
+    let x88 = x18 * x83;
+    let x89 = x40 - x56;
+    let x90 = x21 * x89;
+    let x91 = ig33 * x21;
+    let x92 = x41 - x91;
+    let x93 = x18 * x92;
+    let x94 = x14 * pr38;
+    let x95 = x21 * x85;
+    let x96 = x18 * x89;
+    let x97 = x21 * x92;
+    let x98 = x67 * pr26;
+    let x99 = x72 * pr10;
+    let x100 = d3 - rf * x1;
+    let x101 = ig22 * x18;
+    let x102 = x26 * pr12;
+    let x103 = x74 * pr10;
+    let pr76 = lam_1 * x100;
     let pr73 = ig22 * x21;
-    let x111 = pr73;
-    let x112 = lam_5 * x76;
+    let x104 = lam_5 * x74;
     let pr24 = rf * x0;
-    let x113 = lam_5 * pr24;
-    let x114 = x67 * pr3;
-    let x115 = x67 * pr6;
-    let x116 = x72 * pr3;
-    let pr29 = u3 * x74;
-    let x117 = pr29;
-    let x118 = x72 * pr6;
+    let x105 = lam_5 * pr24;
+    let x106 = x65 * pr3;
+    let x107 = x65 * pr6;
+    let x108 = x70 * pr3;
+    let pr29 = u3 * x72;
+    let x109 = x70 * pr6;
     let pr2 = u3 * mf;
     let pr25 = d3 * pr2;
-    let x119 = pr25;
-    let pr41 = if22 * x83;
-    let x120 = x0 * pr41;
-    let x121 = x5 * x21;
-    let x122 = x61 + x121;
-    let x123 = x4 * x21;
-    let x124 = x60 - x123;
-    let x125 = x89 * pr5;
-    let x126 = x91 * pr8;
-    let x127 = -u3;
-    let x128 = pr41;
-    let x129 = id22 * (u5 + u6);
-    let x130 = ig22 * pr5;
-    let x131 = ig22 * pr8;
-    let x132 = -u1;
-    let pr14 = u5 * x76;
-    let x133 = pr14;
-    let x134 = -(u3 * x106);
-    let x135 = u2d - u1 * u3;
-    let x136 = -(u1d + u2 * u3);
-    let x137 = ig22 - ig33;
-    let x138 = 2.0 * x12 - 2.0 * x13;
-    let x139 = 2.0 * x9 + 2.0 * x10;
-    let x140 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
-    let x141 = 2.0 * d2 + 2.0 * l4;
-    let x142 = 2.0 * d3 + 2.0 * l3;
-    let x143 = x0 - x61 - x121;
-    let x144 = x1 - x60 + x123;
-    let x145 = x77 * pr6;
-    let x146 = x78 * pr3;
-    let x147 = x145 + x146;
+    let pr41 = if22 * x79;
+    let x110 = x0 * pr41;
+    let x111 = x5 * x21;
+    let x112 = x59 + x111;
+    let x113 = x4 * x21;
+    let x114 = x58 - x113;
+    let x115 = x83 * pr5;
+    let x116 = x85 * pr8;
+    let x117 = -u3;
+    let x118 = id22 * (u5 + u6);
+    let x119 = ig22 * pr5;
+    let x120 = ig22 * pr8;
+    let x121 = -u1;
+    let pr14 = u5 * x74;
+    let x122 = -(u3 * x100);
+    let x123 = u2d - u1 * u3;
+    let x124 = -(u1d + u2 * u3);
+    let x125 = ig22 - ig33;
+    let x126 = 2.0 * x12 - 2.0 * x13;
+    let x127 = 2.0 * x9 + 2.0 * x10;
+    let x128 = 2.0 * rr - 2.0 * x12 + 2.0 * x13;
+    let x129 = 2.0 * d2 + 2.0 * l4;
+    let x130 = 2.0 * d3 + 2.0 * l3;
+    let x131 = x0 - x59 - x111;
+    let x132 = x1 - x58 + x113;
+    let x133 = x75 * pr6;
+    let x134 = x76 * pr3;
+    let x135 = x133 + x134;
     let pr13 = u5 * x18;
     let pr22 = u5 * x21;
-    let x148 = d4 * pr13 + l5 * pr22 + l6 * pr13 + x145 + x146;
-    let x149 = x30 - x46 - x66;
-    let pr16 = mg * x149;
-    let x150 = x43 + x79 + x80 + pr16;
-    let x151 = rr - x27 + x68;
-    let x152 = rr - x3 + x73;
-    let x153 = rr - x31 - x44 - x50;
+    let x136 = d4 * pr13 + l5 * pr22 + l6 * pr13 + x133 + x134;
+    let x137 = x30 - x44 - x64;
+    let pr16 = mg * x137;
+    let x138 = pr38 + pr12 + pr15 + pr16;
+    let x139 = rr - x27 + x66;
+    let x140 = rr - x3 + x71;
+    let x141 = rr - x31 - x42 - x48;
     let pr37 = rr * md;
-    let pr39 = me * x151;
-    let pr40 = mf * x152;
-    let pr42 = mg * x153;
-    let x154 = mc * x15 + pr37 + pr39 + pr40 + pr42;
-    let x155 = x53 - x114;
-    let pr33 = u5 * x74;
-    let x156 = pr33;
-    let x157 = x53 - x114 + u5 * (x24 - x63) + x156;
-    let x158 = x8 - x116;
-    let x159 = x8 - x116 + x156;
-    let x160 = x78 * pr6;
-    let x161 = x77 * pr3;
-    let x162 = x160 - x161;
-    let x163 = d4 * pr22 - l5 * pr13 + l6 * pr22 + x160 - x161;
-    let x164 = x51 + x115;
-    let x165 = x51 + x115 + x133 + u5 * (x23 + x62);
-    let x166 = x29 + x118;
-    let x167 = x29 + x118 + x133;
+    let pr39 = me * x139;
+    let pr40 = mf * x140;
+    let pr42 = mg * x141;
+    let x142 = mc * x15 + pr37 + pr39 + pr40 + pr42;
+    let x143 = x51 - x106;
+    let pr33 = u5 * x72;
+    let x144 = x51 - x106 + u5 * (x24 - x61) + pr33;
+    let x145 = x8 - x108;
+    let x146 = x8 - x108 + pr33;
+    let x147 = x76 * pr6;
+    let x148 = x75 * pr3;
+    let x149 = x147 - x148;
+    let x150 = d4 * pr22 - l5 * pr13 + l6 * pr22 + x147 - x148;
+    let x151 = x49 + x107;
+    let x152 = x49 + x107 + pr14 + u5 * (x23 + x60);
+    let x153 = x29 + x109;
+    let x154 = x29 + x109 + pr14;
     let pr7 = u3 * mg;
-    let x168 = x163 * pr7;
+    let x155 = x150 * pr7;
     let pr4 = u3 * mc;
     let pr21 = u5 * x11;
-    let x169 = pr4 * pr21;
+    let x156 = pr4 * pr21;
     let pr0 = u3 * me;
-    let x170 = x165 * pr0;
-    let x171 = x167 * pr2;
-    let x172 = x52 + u3.powi(2i32) * x14;
-    let x173 = x31 + x44 + x50;
-    let pr34 = u5 * x147;
-    let x174 = pr34;
-    let x175 = x174 + u3.powi(2i32) * x173;
-    let x176 = d4 + l6;
-    let x177 = x5 * x176;
-    let x178 = x32 - x177;
-    let x179 = x4 * x176;
-    let x180 = x33 + x179;
-    let x181 = x1 * x180 + x0 * x178;
-    let x182 = x43 + x79 + x80 + mg * x181;
-    let pr23 = u5 * x155;
-    let x183 = pr23;
-    let x184 = u3.powi(2i32) * (x3 + x24 - x63 - x73) + x183;
-    let x185 = u5 * x158;
-    let x186 = x185 + u3.powi(2i32) * x74;
-    let x187 = u5d * x182;
-    let x188 = x0 * x180;
-    let x189 = x1 * x178;
-    let x190 = x188 - x189;
-    let x191 = x42 + x81 + x82 + mg * x190;
-    let pr60 = u3.powi(2i32) * x11;
-    let pr68 = u5.powi(2i32) * x11;
-    let x192 = pr60 + pr68;
-    let x193 = u5 * x164 + u3.powi(2i32) * (x2 + x23 + x62 + x75);
-    let pr67 = u5 * x166;
-    let pr62 = u3.powi(2i32) * x76;
-    let x194 = pr67 + pr62;
-    let pr32 = u3.powi(2i32) * x149;
-    let pr66 = u5 * x162;
-    let x195 = pr32 - pr66;
-    let x196 = u3.powi(2i32) * x152;
-    let x197 = u3.powi(2i32) * x153;
-    let x198 = rr - x3 - x24 + x63 + x73;
-    let x199 = x42 + x81 + x82 + mg * x173;
-    let x200 = u3 * (x35 - x47);
-    let x201 = u3 * (x36 - x48);
-    let x202 = id11 - id22;
-    let x203 = u3 * x87;
-    let x204 = u3 * x88;
-    let x205 = if11 - if22;
-    let x206 = x21.powi(2i32) - 1.0 + x18.powi(2i32);
-    let x207 = u3 * x91;
-    let pr57 = u3 * x95;
-    let x208 = x206 * pr57;
-    let x209 = x130 - x207 - x208;
-    let x210 = u3 * x89;
-    let pr58 = u3 * x98;
-    let x211 = x131 - x210 + x206 * pr58;
-    let x212 = x71.powi(2i32);
-    let x213 = x69 * x151;
-    let x214 = x76.powi(2i32);
-    let x215 = x74 * x152;
-    let x216 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x92) + me * (x212 - x213)
-        + mf * (x214 - x215) - mg * (x153 * x190 - x149 * x181);
+    let x157 = x152 * pr0;
+    let x158 = x154 * pr2;
+    let x159 = x50 + u3.powi(2) * x14;
+    let x160 = x31 + x42 + x48;
+    let pr34 = u5 * x135;
+    let x161 = pr34 + u3.powi(2) * x160;
+    let x162 = d4 + l6;
+    let x163 = x5 * x162;
+    let x164 = x32 - x163;
+    let x165 = x4 * x162;
+    let x166 = x33 + x165;
+    let x167 = x1 * x166 + x0 * x164;
+    let x168 = pr38 + pr12 + pr15 + mg * x167;
+    let pr23 = u5 * x143;
+    let x169 = u3.powi(2) * (x3 + x24 - x61 - x71) + pr23;
+    let x170 = u5 * x145;
+    let x171 = x170 + u3.powi(2) * x72;
+    let x172 = u5d * x168;
+    let x173 = x0 * x166;
+    let x174 = x1 * x164;
+    let x175 = x173 - x174;
+    let x176 = pr69 + x77 + x78 + mg * x175;
+    let pr60 = u3.powi(2) * x11;
+    let pr68 = u5.powi(2) * x11;
+    let x177 = pr60 + pr68;
+    let x178 = u5 * x151 + u3.powi(2) * (x2 + x23 + x60 + x73);
+    let pr67 = u5 * x153;
+    let pr62 = u3.powi(2) * x74;
+    let x179 = pr67 + pr62;
+    let pr32 = u3.powi(2) * x137;
+    let pr66 = u5 * x149;
+    let x180 = pr32 - pr66;
+    let x181 = u3.powi(2) * x140;
+    let x182 = u3.powi(2) * x141;
+    let x183 = rr - x3 - x24 + x61 + x71;
+    let x184 = pr69 + x77 + x78 + mg * x160;
+    let x185 = u3 * (x35 - x45);
+    let x186 = u3 * (x36 - x46);
+    let x187 = id11 - id22;
+    let x188 = u3 * x81;
+    let x189 = u3 * x82;
+    let x190 = if11 - if22;
+    let x191 = x21.powi(2) - 1.0 + x18.powi(2);
+    let x192 = u3 * x85;
+    let pr57 = u3 * x89;
+    let x193 = x191 * pr57;
+    let x194 = x119 - x192 - x193;
+    let x195 = u3 * x83;
+    let pr58 = u3 * x92;
+    let x196 = x120 - x195 + x191 * pr58;
+    let x197 = x69.powi(2);
+    let x198 = x67 * x139;
+    let x199 = x74.powi(2);
+    let x200 = x72 * x140;
+    let x201 = ic22 + id22 + ie22 + if22 + ig22 + mc * (x22 - x86) + me * (x197 - x198)
+        + mf * (x199 - x200) - mg * (x141 * x175 - x137 * x167);
     let pr17 = u3 * x0;
-    let x217 = ie22 * pr17 + x204;
+    let x202 = ie22 * pr17 + x189;
     let pr9 = u3 * x1;
-    let x218 = ie22 * pr9 + x203;
-    let x219 = rf - rr + x3 - x73;
-    let x220 = x201 + x203;
-    let x221 = x0 * x220;
-    let x222 = x200 + x204;
-    let x223 = x125 - x126;
-    let x224 = x1 * x222;
-    let pr64 = u3.powi(2i32) * x202;
-    let pr20 = u3.powi(2i32) * x205;
-    let x225 = x1 * pr64 + x1 * pr20 - u3 * (ic22 * pr9 + x201) - u3 * x218;
+    let x203 = ie22 * pr9 + x188;
+    let x204 = rf - rr + x3 - x71;
+    let x205 = x186 + x188;
+    let x206 = x0 * x205;
+    let x207 = x185 + x189;
+    let x208 = x115 - x116;
+    let x209 = x1 * x207;
+    let pr64 = u3.powi(2) * x187;
+    let pr20 = u3.powi(2) * x190;
+    let x210 = x1 * pr64 + x1 * pr20 - u3 * (ic22 * pr9 + x186) - u3 * x203;
     let pr72 = x0 * pr20;
-    let x226 = u3 * (ic22 * pr17 + x200) - x0 * pr64 + u3 * x217 - pr72;
-    let x227 = ic11 + ic22;
-    let x228 = x0 * x227;
-    let x229 = u3 * (x36 + x37);
-    let x230 = x1 * x227;
-    let x231 = ic22 + ic33;
-    let x232 = x1 * x231;
-    let x233 = u3 * (x34 + x35);
-    let x234 = x0 * x231;
-    let x235 = u3 * (x39 + x55);
-    let x236 = ie11 + ie22;
-    let x237 = x1 * x236;
-    let x238 = u3 * x93;
-    let x239 = ie22 + ie33;
-    let x240 = x0 * x239;
-    let x241 = x38 - x240;
+    let x211 = u3 * (ic22 * pr17 + x185) - x0 * pr64 + u3 * x202 - pr72;
+    let x212 = ic11 + ic22;
+    let x213 = x0 * x212;
+    let x214 = u3 * (x36 + x37);
+    let x215 = x1 * x212;
+    let x216 = ic22 + ic33;
+    let x217 = x1 * x216;
+    let x218 = u3 * (x34 + x35);
+    let x219 = x0 * x216;
+    let x220 = u3 * (x39 + x53);
+    let x221 = ie11 + ie22;
+    let x222 = x1 * x221;
+    let x223 = u3 * x87;
+    let x224 = ie22 + ie33;
+    let x225 = x0 * x224;
+    let x226 = x38 - x225;
     let pr54 = u3 * x4;
-    let x242 = x122 * pr54;
+    let x227 = x112 * pr54;
     let pr55 = u3 * x5;
-    let x243 = x124 * pr55;
-    let x244 = u5 * pr5 + u5 * (x85 - x242 - x243);
-    let x245 = x122 * pr55;
-    let x246 = x124 * pr54;
-    let x247 = u5 * pr8 + u5 * (x84 - x245 + x246);
-    let x248 = u5 * (x131 + pr58);
-    let x249 = ig31 * x244;
-    let x250 = ig11 * x247;
-    let x251 = x248 + x249 + x250;
-    let x252 = x249 - ig33 * x247 - u5 * (x131 - x210);
-    let x253 = ig31 * x247;
-    let x254 = u5 * (x130 - pr57) + ig33 * x244 + x253;
-    let x255 = x1 * x49 + x55 - x104 - x105;
+    let x228 = x114 * pr55;
+    let x229 = u5 * pr5 + u5 * (pr5 - x227 - x228);
+    let x230 = x112 * pr55;
+    let x231 = x114 * pr54;
+    let x232 = u5 * pr8 + u5 * (pr8 - x230 + x231);
+    let x233 = u5 * (x120 + pr58);
+    let x234 = ig31 * x229;
+    let x235 = ig11 * x232;
+    let x236 = x233 + x234 + x235;
+    let x237 = x234 - ig33 * x232 - u5 * (x120 - x195);
+    let x238 = ig31 * x232;
+    let x239 = u5 * (x119 - pr57) + ig33 * x229 + x238;
+    let x240 = x1 * x47 + x53 - x98 - x99;
     let pr1 = l6 * mg;
-    let x256 = x40 - x58 + x173 * pr1;
-    let x257 = x0 * x236;
-    let x258 = x1 * x239;
-    let x259 = x253 - u5 * (x130 - x207) - ig11 * x244;
-    let x260 = 2.0 * x36 + x37 + x39 - x48 + 2.0 * x55 - x86;
-    let x261 = x0 * x260;
-    let x262 = x34 + 2.0 * x35 + 2.0 * x38 - x47 - x56 + x59;
-    let x263 = x1 * x262;
-    let x264 = x21 * x89 - x102 + x18 * x91 + x103 + mc * (x22 + x92) - x0 * x262
-        - x1 * x260 + me * (x212 + x213) + mf * (x214 + x215)
-        + mg * (x153 * x173 + x149.powi(2i32));
-    let x265 = u5 * (x200 + u3 * (x35 + x228)) + u5 * (x233 + u3 * (x35 - x234))
-        + u5 * (x238 + u3 * x241) + u5 * (x204 + u3 * (x38 + x257));
-    let x266 = u5 * (x229 + u3 * (x36 - x230)) + u5 * (x201 + u3 * (x36 + x232))
-        + u5 * (x235 + u3 * (x55 - x237)) + u5 * (x203 + u3 * (x55 + x258));
-    let x267 = ie11 - ie22;
-    let x268 = u5 * if11;
-    let x269 = ie11 - ie22 + if11 - if22;
-    let x270 = x55 - x104 - x105 - x1 * x269;
-    let x271 = x54 - u5.powi(2i32) * ie31 + x217 * pr9 - x1 * pr72
-        + u3 * (x87 * pr17 - x88 * pr9);
-    let x272 = x218 * pr9 + u5.powi(2i32) * x267 - u5 * (x128 - x268)
-        - x1.powi(2i32) * pr20;
-    let x273 = u5.powi(2i32) * ig31 - u3 * (x125 - pr5 * pr73);
-    let x274 = x91 * pr5;
-    let x275 = u3 * (x274 - u3 * ig22 * x18.powi(2i32));
-    let x276 = u5.powi(2i32) * x137;
-    let x277 = x275 + x276;
-    let x278 = x190 * pr1;
-    let x279 = x58 + x90 - x107 - x278;
-    let x280 = x38 - x0 * x49 - x108 - x109;
-    let x281 = x41 + x57 - x149 * pr1;
-    let pr59 = u3 * x157;
-    let x282 = x71 * pr59;
-    let pr56 = u3 * x76;
-    let x283 = x159 * pr56;
-    let x284 = x38 - x108 - x109 + x0 * x269;
-    let x285 = x41 - x97 + x111 - x181 * pr1;
-    let x286 = x89 * pr8;
+    let x241 = x40 - x56 + x160 * pr1;
+    let x242 = x0 * x221;
+    let x243 = x1 * x224;
+    let x244 = x238 - u5 * (x119 - x192) - ig11 * x229;
+    let x245 = 2.0 * x36 + x37 + x39 - x46 + 2.0 * x53 - x80;
+    let x246 = x0 * x245;
+    let x247 = x34 + 2.0 * x35 + 2.0 * x38 - x45 - x54 + x57;
+    let x248 = x1 * x247;
+    let x249 = x21 * x83 - x96 + x18 * x85 + x97 + mc * (x22 + x86) - x0 * x247
+        - x1 * x245 + me * (x197 + x198) + mf * (x199 + x200)
+        + mg * (x141 * x160 + x137.powi(2));
+    let x250 = u5 * (x185 + u3 * (x35 + x213)) + u5 * (x218 + u3 * (x35 - x219))
+        + u5 * (x223 + u3 * x226) + u5 * (x189 + u3 * (x38 + x242));
+    let x251 = u5 * (x214 + u3 * (x36 - x215)) + u5 * (x186 + u3 * (x36 + x217))
+        + u5 * (x220 + u3 * (x53 - x222)) + u5 * (x188 + u3 * (x53 + x243));
+    let x252 = ie11 - ie22;
+    let x253 = u5 * if11;
+    let x254 = ie11 - ie22 + if11 - if22;
+    let x255 = x53 - x98 - x99 - x1 * x254;
+    let x256 = x52 - u5.powi(2) * ie31 + x202 * pr9 - x1 * pr72
+        + u3 * (x81 * pr17 - x82 * pr9);
+    let x257 = x203 * pr9 + u5.powi(2) * x252 - u5 * (pr41 - x253) - x1.powi(2) * pr20;
+    let x258 = u5.powi(2) * ig31 - u3 * (x115 - pr5 * pr73);
+    let x259 = x85 * pr5;
+    let x260 = u3 * (x259 - u3 * ig22 * x18.powi(2));
+    let x261 = u5.powi(2) * x125;
+    let x262 = x260 + x261;
+    let x263 = x175 * pr1;
+    let x264 = x56 + x84 - x101 - x263;
+    let x265 = x38 - x0 * x47 - x102 - x103;
+    let x266 = x41 + x55 - x137 * pr1;
+    let pr59 = u3 * x144;
+    let x267 = x69 * pr59;
+    let pr56 = u3 * x74;
+    let x268 = x146 * pr56;
+    let x269 = x38 - x102 - x103 + x0 * x254;
+    let x270 = x41 - x91 + pr73 - x167 * pr1;
+    let x271 = x83 * pr8;
     let pr71 = x0 * x26;
-    let x287 = ie31 - me * (x69 * pr71 + x1 * x26 * x71) - (x0 * x74 + x1 * x76) * pr10;
-    let x288 = u3 * (x0 * x83 - u8 * x0);
-    let x289 = ig31 - (x21 * x190 + x18 * x181) * pr1;
-    let x290 = x41 - x97 + x111;
-    let x291 = (ie22 - if11 + if22) * pr9;
-    let x292 = g * x45;
-    let x293 = 2.0 * x30 - 2.0 * x46 - 2.0 * x66;
-    let x294 = x2 + x23 + x28 + x62 + x70 + x75;
-    let x295 = 2.0 * x2 + 2.0 * x75;
-    let x296 = 2.0 * rr - 2.0 * x31 - 2.0 * x44 - 2.0 * x50;
-    let x297 = 2.0 * rr - x3 - x24 - x27 + x63 + x68 + x73;
-    let x298 = 2.0 * rr - 2.0 * x3 + 2.0 * x73;
-    let x299 = 2.0 * x115 + x141 * pr3;
-    let x300 = x118 + u5 * (2.0 * x2 + x75);
-    let x301 = x6 - 2.0 * x32 + x65 + x177;
-    let x302 = x7 + 2.0 * x33 + x64 + x179;
-    let x303 = x301 * pr6 - x302 * pr3;
+    let x272 = ie31 - me * (x67 * pr71 + x1 * x26 * x69) - (x0 * x72 + x1 * x74) * pr10;
+    let x273 = u3 * (x0 * x79 - u8 * x0);
+    let x274 = ig31 - (x21 * x175 + x18 * x167) * pr1;
+    let x275 = x41 - x91 + pr73;
+    let x276 = (ie22 - if11 + if22) * pr9;
+    let x277 = g * x43;
+    let x278 = 2.0 * x30 - 2.0 * x44 - 2.0 * x64;
+    let x279 = x2 + x23 + x28 + x60 + x68 + x73;
+    let x280 = 2.0 * x2 + 2.0 * x73;
+    let x281 = 2.0 * rr - 2.0 * x31 - 2.0 * x42 - 2.0 * x48;
+    let x282 = 2.0 * rr - x3 - x24 - x27 + x61 + x66 + x71;
+    let x283 = 2.0 * rr - 2.0 * x3 + 2.0 * x71;
+    let x284 = 2.0 * x107 + x129 * pr3;
+    let x285 = x109 + u5 * (2.0 * x2 + x73);
+    let x286 = x6 - 2.0 * x32 + x63 + x163;
+    let x287 = x7 + 2.0 * x33 + x62 + x165;
+    let x288 = x286 * pr6 - x287 * pr3;
     let pr11 = u5 * mc;
-    let pr47 = x139 * pr11;
-    let x304 = pr47;
-    let x305 = mf * x300;
-    let x306 = x53 - x114 + u5 * x69;
-    let x307 = x116 - u5 * (2.0 * x3 - x73);
-    let pr65 = u5 * x71;
-    let x308 = x51 + x115 + pr65;
-    let x309 = x31 + x44 + x50 + x188 - x189;
-    let x310 = x3 + x24 + x27 - x63 - x68 - x73;
-    let x311 = 2.0 * x3 - 2.0 * x73;
-    let x312 = u5 * (2.0 * x55 - x86 + x258);
-    let x313 = x16 + x17 + x4 * x143 + x5 * x144;
-    let x314 = x19 - x20 - x4 * x144 + x5 * x143;
-    let x315 = x58 + x90 - x107;
-    let pr35 = u5 * x313;
-    let x316 = ig11 * pr35;
-    let pr36 = u5 * x314;
-    let x317 = ig31 * pr36;
-    let x318 = u5 * x315;
-    let x319 = x316 - x317 - x318;
-    let x320 = x41 + x57 - x111;
-    let x321 = ig31 * pr35;
-    let x322 = u5 * x320 + x321 - ig33 * pr36;
-    let x323 = u5 * (2.0 * x36 - x48 + x232) + x312;
-    let x324 = u5 * (2.0 * x38 - x56 + x257) + u5 * (2.0 * x35 - x47 + x228);
-    let x325 = u5 * x290;
-    let x326 = ig11 * pr36;
-    let x327 = x321 + x325 + x326;
-    let x328 = x317 + ig33 * pr35 - u5 * (x40 - x58 - x107);
-    let x329 = u5 * (2.0 * x38 + x59 - x240);
-    let x330 = u5 * (x34 + 2.0 * x35 - x234) + x329;
-    let x331 = u5 * (2.0 * x36 + x37 - x230) + u5 * (x39 + 2.0 * x55 - x237);
-    let x332 = 2.0 * x84 - x245 + x246;
-    let x333 = 2.0 * x85 - x242 - x243;
-    let x334 = u3 * x320 - ig33 * x332 + ig31 * x333;
-    let x335 = u3 * x315;
-    let x336 = ig31 * x332;
-    let x337 = ig11 * x333;
-    let x338 = x335 + x336 - x337;
-    let x339 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
-        + u3 * (2.0 * x55 - x1 * (ie11 - ie22 - ie33));
-    let x340 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
+    let pr47 = x127 * pr11;
+    let x289 = mf * x285;
+    let x290 = x51 - x106 + u5 * x67;
+    let x291 = x108 - u5 * (2.0 * x3 - x71);
+    let pr65 = u5 * x69;
+    let x292 = x49 + x107 + pr65;
+    let x293 = x31 + x42 + x48 + x173 - x174;
+    let x294 = x3 + x24 + x27 - x61 - x66 - x71;
+    let x295 = 2.0 * x3 - 2.0 * x71;
+    let x296 = u5 * (2.0 * x53 - x80 + x243);
+    let x297 = x16 + x17 + x4 * x131 + x5 * x132;
+    let x298 = x19 - x20 - x4 * x132 + x5 * x131;
+    let x299 = x56 + x84 - x101;
+    let pr35 = u5 * x297;
+    let x300 = ig11 * pr35;
+    let pr36 = u5 * x298;
+    let x301 = ig31 * pr36;
+    let x302 = u5 * x299;
+    let x303 = x300 - x301 - x302;
+    let x304 = x41 + x55 - pr73;
+    let x305 = ig31 * pr35;
+    let x306 = u5 * x304 + x305 - ig33 * pr36;
+    let x307 = u5 * (2.0 * x36 - x46 + x217) + x296;
+    let x308 = u5 * (2.0 * x38 - x54 + x242) + u5 * (2.0 * x35 - x45 + x213);
+    let x309 = u5 * x275;
+    let x310 = ig11 * pr36;
+    let x311 = x305 + x309 + x310;
+    let x312 = x301 + ig33 * pr35 - u5 * (x40 - x56 - x101);
+    let x313 = u5 * (2.0 * x38 + x57 - x225);
+    let x314 = u5 * (x34 + 2.0 * x35 - x219) + x313;
+    let x315 = u5 * (2.0 * x36 + x37 - x215) + u5 * (x39 + 2.0 * x53 - x222);
+    let x316 = 2.0 * pr8 - x230 + x231;
+    let x317 = 2.0 * pr5 - x227 - x228;
+    let x318 = u3 * x304 - ig33 * x316 + ig31 * x317;
+    let x319 = u3 * x299;
+    let x320 = ig31 * x316;
+    let x321 = ig11 * x317;
+    let x322 = x319 + x320 - x321;
+    let x323 = u3 * (2.0 * x36 - x1 * (ic11 - ic22 - ic33))
+        + u3 * (2.0 * x53 - x1 * (ie11 - ie22 - ie33));
+    let x324 = u3 * (2.0 * x35 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x38 + x0 * (ie11 + ie22 - ie33));
-    let x341 = x128 - 2.0 * x268 - u5 * (ie11 - ie22 + ie33);
-    let x342 = ig11 - ig22 + ig33;
-    let x343 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x344 = u3 * x219;
-    let x345 = u3 * pr14;
-    let x346 = u5d * x76 + x185;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_q[64usize] = 0.0;
-    k_q[65usize] = 0.0;
-    k_q[66usize] = 0.0;
-    k_q[67usize] = 0.0;
-    k_q[68usize] = 0.0;
-    k_q[69usize] = 0.0;
-    k_q[70usize] = 0.0;
-    k_q[71usize] = 0.0;
-    k_q[72usize] = 0.0;
-    k_q[73usize] = 0.0;
-    k_q[74usize] = 0.0;
-    k_q[75usize] = 0.0;
-    k_q[76usize] = 0.0;
-    k_q[77usize] = 0.0;
-    k_q[78usize] = 0.0;
-    k_q[79usize] = 0.0;
-    k_q[80usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 0.0;
-    k_u[10usize] = 1.0;
-    k_u[11usize] = 0.0;
-    k_u[12usize] = 0.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 0.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 1.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 0.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 0.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 0.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 1.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 0.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 0.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 1.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 0.0;
-    k_u[45usize] = 0.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 0.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 1.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 0.0;
-    k_u[55usize] = 0.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 1.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 0.0;
-    k_u[64usize] = 0.0;
-    k_u[65usize] = 0.0;
-    k_u[66usize] = 0.0;
-    k_u[67usize] = 0.0;
-    k_u[68usize] = 0.0;
-    k_u[69usize] = 0.0;
-    k_u[70usize] = 1.0;
-    k_u[71usize] = 0.0;
-    k_u[72usize] = 0.0;
-    k_u[73usize] = 0.0;
-    k_u[74usize] = 0.0;
-    k_u[75usize] = 0.0;
-    k_u[76usize] = 0.0;
-    k_u[77usize] = 0.0;
-    k_u[78usize] = 0.0;
-    k_u[79usize] = 0.0;
-    k_u[80usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
-    let pr75 = u7d * x45;
-    let pr18 = u3 * x148;
+    let x325 = pr41 - 2.0 * x253 - u5 * (ie11 - ie22 + ie33);
+    let x326 = ig11 - ig22 + ig33;
+    let x327 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x328 = u3 * x204;
+    let x329 = u3 * pr14;
+    let x330 = u5d * x74 + x170;
+    *k_q = [0.0; 81];
+    *k_u = [0.0; 81];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[10] = 1.0;
+    // dk/du[2][2]
+    k_u[20] = 1.0;
+    // dk/du[3][3]
+    k_u[30] = 1.0;
+    // dk/du[4][4]
+    k_u[40] = 1.0;
+    // dk/du[5][5]
+    k_u[50] = 1.0;
+    // dk/du[6][6]
+    k_u[60] = 1.0;
+    // dk/du[7][7]
+    k_u[70] = 1.0;
+    // dk/du[8][8]
+    k_u[80] = 1.0;
+    *r_q = [0.0; 81];
+    let pr75 = u7d * x43;
+    let pr18 = u3 * x136;
     let pr27 = x14 * pr4;
-    r_q[2usize] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x150 - u4d * x154
-        - 2.0 * (u5 * pr27) - x157 * pr0 - x159 * pr2;
-    r_q[3usize] = x168 - u3d * x154 - 2.0 * x169 - x170 - x171;
-    r_q[4usize] = -(mg * x175 + x187 + mf * x186 + mc * x172 + me * x184);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x45 + x0 * pr75);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = (u3d + u9d * x21) * pr1;
-    r_q[9usize] = 0.0;
-    r_q[10usize] = 0.0;
-    r_q[11usize] = -(lam_2 + lam_4 - u5d * x191 + mc * x192 + me * x193 + mf * x194
-        + mg * x195);
-    let pr63 = u3.powi(2i32) * x198;
-    r_q[12usize] = -(u3.powi(2i32) * pr37 - x187 - mf * (x185 - x196)
-        - mg * (x174 - x197) - mc * (x52 - u3.powi(2i32) * x15) - me * (x183 - pr63));
-    r_q[13usize] = x168 - 2.0 * x169 - x170 - x171 + u3d * x199 + u4d * x150;
-    r_q[14usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 - pr75 + mg * (l6 * u9d - pr18) - u3d * x138 - u4d * x142
+        - 2.0 * (u5 * pr27) - x144 * pr0 - x146 * pr2;
+    // dR/dq[0][3]
+    r_q[3] = x155 - u3d * x142 - 2.0 * x156 - x157 - x158;
+    // dR/dq[0][4]
+    r_q[4] = -(mg * x161 + x172 + mf * x171 + mc * x159 + me * x169);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x43 + x0 * pr75);
+    // dR/dq[0][8]
+    r_q[8] = (u3d + u9d * x21) * pr1;
+    // dR/dq[1][2]
+    r_q[11] = -(lam_2 + lam_4 - u5d * x176 + mc * x177 + me * x178 + mf * x179
+        + mg * x180);
+    let pr63 = u3.powi(2) * x183;
+    // dR/dq[1][3]
+    r_q[12] = -(u3.powi(2) * pr37 - x172 - mf * (x170 - x181) - mg * (pr34 - x182)
+        - mc * (x50 - u3.powi(2) * x15) - me * (pr23 - pr63));
+    // dR/dq[1][4]
+    r_q[13] = x155 - 2.0 * x156 - x157 - x158 + u3d * x184 + u4d * x138;
     let pr28 = x26 * pr0;
-    r_q[15usize] = -(u3 * (x119 + pr28));
-    r_q[16usize] = 0.0;
-    r_q[17usize] = u3.powi(2i32) * pr1;
-    r_q[18usize] = 0.0;
-    r_q[19usize] = 0.0;
-    r_q[20usize] = -(u1d * x150);
-    let pr74 = u1d * x154;
-    r_q[21usize] = id22 * u6d + x54 + u3 * (x125 - x126 + x221 - x224) + x0 * x225
-        + x1 * x226 + mc * (x15 * x192 - x15 * pr60 + x14 * pr68)
-        + me * (x151 * x193 - x71 * pr63 + x71 * pr23)
-        + mf * (x152 * x194 - x152 * pr62 + x158 * pr14)
-        + mg * (x153 * x195 + x149 * pr34 - x153 * pr32) - x209 * pr8 + u5d * x216 - pr74
-        - lam_4 * x219 + x211 * pr5;
-    let pr30 = u3 * x165;
-    let pr19 = u3 * x163;
-    r_q[22usize] = x0 * x265 + x1 * x266
-        + (2.0 * (u5 * x14.powi(2i32)) - 2.0 * (u5 * x11.powi(2i32))) * pr4 - x21 * x251
-        - x21 * x252 - x18 * x254 + u2d * x199 - u7d * x255 - u9d * x256
-        - me * (x71 * pr30 - x69 * pr59) - mf * (x167 * pr56 - x159 * pr29)
-        + mg * (x149 * pr19 + x173 * pr18)
+    // dR/dq[1][6]
+    r_q[15] = -(u3 * (pr25 + pr28));
+    // dR/dq[1][8]
+    r_q[17] = u3.powi(2) * pr1;
+    // dR/dq[2][2]
+    r_q[20] = -(u1d * x138);
+    let pr74 = u1d * x142;
+    // dR/dq[2][3]
+    r_q[21] = id22 * u6d + x52 + u3 * (x115 - x116 + x206 - x209) + x0 * x210 + x1 * x211
+        + mc * (x15 * x177 - x15 * pr60 + x14 * pr68)
+        + me * (x139 * x178 - x69 * pr63 + x69 * pr23)
+        + mf * (x140 * x179 - x140 * pr62 + x145 * pr14)
+        + mg * (x141 * x180 + x137 * pr34 - x141 * pr32) - x194 * pr8 + u5d * x201 - pr74
+        - lam_4 * x204 + x196 * pr5;
+    let pr30 = u3 * x152;
+    let pr19 = u3 * x150;
+    // dR/dq[2][4]
+    r_q[22] = x0 * x250 + x1 * x251
+        + (2.0 * (u5 * x14.powi(2)) - 2.0 * (u5 * x11.powi(2))) * pr4 - x21 * x236
+        - x21 * x237 - x18 * x239 + u2d * x184 - u7d * x240 - u9d * x241
+        - me * (x69 * pr30 - x67 * pr59) - mf * (x154 * pr56 - x146 * pr29)
+        + mg * (x137 * pr19 + x160 * pr18)
         - u3d
-            * (x94 + x96 + x99 - 2.0 * x100 - x101 + x261 - 2.0 * (x173 * pr16)
-                - 2.0 * (x69 * pr12) - 2.0 * (x74 * pr15) - x263) - lam_5 * x74
-        - x18 * x259 + u4d * x264;
-    r_q[23usize] = 0.0;
-    let pr77 = lam_4 * x106;
-    let pr43 = u1d * x45;
-    let pr61 = u3.powi(2i32) * x26;
-    r_q[24usize] = pr77 - pr43 + x1 * x271 + me * (x26 * x193 - x71 * pr61) + pr10 * pr67
-        + u5d * x270 - x0 * x272;
-    r_q[25usize] = 0.0;
-    r_q[26usize] = mg * (l6 * pr66 + l6 * u1d) + x223 * pr5 + x21 * x277 - u5d * x279
-        + x18 * x273;
-    r_q[27usize] = 0.0;
-    r_q[28usize] = 0.0;
-    r_q[29usize] = -pr74;
-    r_q[30usize] = -(u3
-        * (u3 * rr.powi(2i32) * md + x151 * x198 * pr0 + x152.powi(2i32) * pr2
-            + x15.powi(2i32) * pr4 + x153.powi(2i32) * pr7) + g * x154 + x0 * x226
-        + x209 * pr5 - lam_1 * x219 + x211 * pr8 - x1 * x225);
-    r_q[31usize] = -(x112 + x0 * x266 + x18 * x251 - u2d * x150
+            * (x88 + x90 + x93 - 2.0 * x94 - x95 + x246 - 2.0 * (x160 * pr16)
+                - 2.0 * (x67 * pr12) - 2.0 * (x72 * pr15) - x248) - lam_5 * x72
+        - x18 * x244 + u4d * x249;
+    let pr77 = lam_4 * x100;
+    let pr43 = u1d * x43;
+    let pr61 = u3.powi(2) * x26;
+    // dR/dq[2][6]
+    r_q[24] = pr77 - pr43 + x1 * x256 + me * (x26 * x178 - x69 * pr61) + pr10 * pr67
+        + u5d * x255 - x0 * x257;
+    // dR/dq[2][8]
+    r_q[26] = mg * (l6 * pr66 + l6 * u1d) + x208 * pr5 + x21 * x262 - u5d * x264
+        + x18 * x258;
+    // dR/dq[3][2]
+    r_q[29] = -pr74;
+    // dR/dq[3][3]
+    r_q[30] = -(u3
+        * (u3 * rr.powi(2) * md + x139 * x183 * pr0 + x140.powi(2) * pr2
+            + x15.powi(2) * pr4 + x141.powi(2) * pr7) + g * x142 + x0 * x211 + x194 * pr5
+        - lam_1 * x204 + x196 * pr8 - x1 * x210);
+    // dR/dq[3][4]
+    r_q[31] = -(x104 + x0 * x251 + x18 * x236 - u2d * x138
         - u4d
-            * (2.0 * (x15 * pr38) + x94 + x96 + x99 - x101 + x261 - x263
-                + 2.0 * (x151 * pr12) + 2.0 * (x152 * pr15) + 2.0 * (x153 * pr16))
-        + u7d * x280 - u9d * x281 + me * (x151 * pr30 - x282)
-        + mf * (u3 * x152 * x167 - x283) - mg * (x153 * pr19 + x149 * pr18) + x18 * x252
-        - x21 * x254 - x21 * x259 - u3d * x264
-        - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x265);
-    r_q[32usize] = 0.0;
-    r_q[33usize] = -(x110 + x0 * x271 + me * (x151 * pr61 + x26 * pr23 + g * x26)
-        + mf * (d3 * (x185 + x196) + d3 * g) + x1 * x272 - u5d * x284);
-    r_q[34usize] = 0.0;
-    r_q[35usize] = mg * (l6 * (x174 + x197) + g * l6) + x18 * x277 - x223 * pr8
-        - u5d * x285 - x21 * x273;
-    r_q[36usize] = 0.0;
-    r_q[37usize] = 0.0;
-    r_q[38usize] = u2d * x191;
-    r_q[39usize] = -(x112 - mg * (x190 * pr19 + x181 * pr18) - u2d * x182 - u3d * x216
-        - me * (x282 - x69 * pr30) - mf * (x283 - x167 * pr29));
-    r_q[40usize] = lam_4 * x76
+            * (2.0 * (x15 * pr38) + x88 + x90 + x93 - x95 + x246 - x248
+                + 2.0 * (x139 * pr12) + 2.0 * (x140 * pr15) + 2.0 * (x141 * pr16))
+        + u7d * x265 - u9d * x266 + me * (x139 * pr30 - x267)
+        + mf * (u3 * x140 * x154 - x268) - mg * (x141 * pr19 + x137 * pr18) + x18 * x237
+        - x21 * x239 - x21 * x244 - u3d * x249
+        - (2.0 * (x14 * pr21) - 2.0 * (x15 * pr21)) * pr4 - x1 * x250);
+    // dR/dq[3][6]
+    r_q[33] = -(pr76 + x0 * x256 + me * (x139 * pr61 + x26 * pr23 + g * x26)
+        + mf * (d3 * (x170 + x181) + d3 * g) + x1 * x257 - u5d * x269);
+    // dR/dq[3][8]
+    r_q[35] = mg * (l6 * (pr34 + x182) + g * l6) + x18 * x262 - x208 * pr8 - u5d * x270
+        - x21 * x258;
+    // dR/dq[4][2]
+    r_q[38] = u2d * x176;
+    // dR/dq[4][3]
+    r_q[39] = -(x104 - mg * (x175 * pr19 + x167 * pr18) - u2d * x168 - u3d * x201
+        - me * (x267 - x67 * pr30) - mf * (x268 - x154 * pr29));
+    // dR/dq[4][4]
+    r_q[40] = lam_4 * x74
         - u3
-            * (x95 * pr5 - x98 * pr8 - x274 + x0 * (x200 + x204 + x233 + x238)
-                + x1 * (x201 + x203 + x229 + x235) - x286)
+            * (x89 * pr5 - x92 * pr8 - x259 + x0 * (x185 + x189 + x218 + x223)
+                + x1 * (x186 + x188 + x214 + x220) - x271)
         + mc
-            * (x11 * x192 - u5.powi(2i32) * x11.powi(2i32) - x14 * x172
-                + u5.powi(2i32) * x14.powi(2i32))
-        + me * (x71 * x193 - x164 * pr65 - x69 * x184 + x69 * pr23)
-        + mf * (x76 * x194 - x166 * pr14 - x74 * x186 + x158 * pr33) - u1d * x182
-        + mg * (x190 * pr34 - x175 * x190 + x181 * pr32) + lam_1 * x74 + g * x191;
-    r_q[41usize] = 0.0;
-    r_q[42usize] = -(if22 * (x83 * pr17 - x288) - u4d * x284 - u7d * x287 - u3d * x270);
-    r_q[43usize] = 0.0;
+            * (x11 * x177 - u5.powi(2) * x11.powi(2) - x14 * x159
+                + u5.powi(2) * x14.powi(2))
+        + me * (x69 * x178 - x151 * pr65 - x67 * x169 + x67 * pr23)
+        + mf * (x74 * x179 - x153 * pr14 - x72 * x171 + x145 * pr33) - u1d * x168
+        + mg * (x175 * pr34 - x161 * x175 + x167 * pr32) + lam_1 * x72 + g * x176;
+    // dR/dq[4][6]
+    r_q[42] = -(if22 * (x79 * pr17 - x273) - u4d * x269 - u7d * x272 - u3d * x255);
     let pr51 = u3 * u5;
-    r_q[44usize] = x249 + x137 * x247 - u9d * x289 - u3d * x279 - u4d * x285
-        - x290 * pr51;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = 0.0;
-    r_q[47usize] = 0.0;
-    r_q[48usize] = id22 * u3d;
-    r_q[49usize] = 0.0;
-    r_q[50usize] = 0.0;
-    r_q[51usize] = 0.0;
-    r_q[52usize] = 0.0;
-    r_q[53usize] = 0.0;
-    r_q[54usize] = 0.0;
-    r_q[55usize] = 0.0;
-    r_q[56usize] = -pr43;
-    r_q[57usize] = -(x110 + u3 * (x203 + x291 + x198 * pr28 + x152 * pr25) + x292);
-    r_q[58usize] = x113 + x93 * pr51 - x165 * pr28 - x167 * pr25 - u3d * x255
-        - u4d * x280 - u3 * (x120 - u5 * x241);
-    r_q[59usize] = 0.0;
-    r_q[60usize] = -(x1 * (x292 + u3 * (x203 + x291))
-        - me * (x193 * pr71 - u3.powi(2i32) * x26.powi(2i32) - x26 * x155 * pr3)
-        - u5d * x287 - x0 * pr77 + x0 * pr43 + x1 * pr76
-        + (u3.powi(2i32) * d3 - x0 * x194 + x158 * pr3) * pr10
-        - u5 * (x128 - u5 * x267 - x268));
-    r_q[61usize] = 0.0;
-    r_q[62usize] = 0.0;
-    r_q[63usize] = 0.0;
-    r_q[64usize] = 0.0;
-    r_q[65usize] = 0.0;
-    r_q[66usize] = if22 * u3d;
-    r_q[67usize] = 0.0;
-    r_q[68usize] = 0.0;
-    r_q[69usize] = -(x113 + if22 * (x0 * u4d - x288 - x1 * u3d));
-    r_q[70usize] = 0.0;
-    r_q[71usize] = 0.0;
-    r_q[72usize] = 0.0;
-    r_q[73usize] = 0.0;
-    r_q[74usize] = u1d * pr1;
+    // dR/dq[4][8]
+    r_q[44] = x234 + x125 * x232 - u9d * x274 - u3d * x264 - u4d * x270 - x275 * pr51;
+    // dR/dq[5][3]
+    r_q[48] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[56] = -pr43;
+    // dR/dq[6][3]
+    r_q[57] = -(pr76 + u3 * (x188 + x276 + x183 * pr28 + x140 * pr25) + x277);
+    // dR/dq[6][4]
+    r_q[58] = x105 + x87 * pr51 - x152 * pr28 - x154 * pr25 - u3d * x240 - u4d * x265
+        - u3 * (x110 - u5 * x226);
+    // dR/dq[6][6]
+    r_q[60] = -(x1 * (x277 + u3 * (x188 + x276))
+        - me * (x178 * pr71 - u3.powi(2) * x26.powi(2) - x26 * x143 * pr3) - u5d * x272
+        - x0 * pr77 + x0 * pr43 + x1 * pr76
+        + (u3.powi(2) * d3 - x0 * x179 + x145 * pr3) * pr10
+        - u5 * (pr41 - u5 * x252 - x253));
+    // dR/dq[7][3]
+    r_q[66] = if22 * u3d;
+    // dR/dq[7][6]
+    r_q[69] = -(x105 + if22 * (x0 * u4d - x273 - x1 * u3d));
+    // dR/dq[8][2]
+    r_q[74] = u1d * pr1;
     let pr31 = u3 * pr1;
-    r_q[75usize] = g * pr1 - u3 * (x130 - x207 - x208 - x153 * pr31);
-    r_q[76usize] = -(x248 + x249 + x250 + u3d * x256 - u4d * x281 + pr1 * pr19);
-    r_q[77usize] = 0.0;
-    r_q[78usize] = 0.0;
-    r_q[79usize] = 0.0;
-    r_q[80usize] = k9 + x275 + x276 - u5d * x289
+    // dR/dq[8][3]
+    r_q[75] = g * pr1 - u3 * (x119 - x192 - x193 - x141 * pr31);
+    // dR/dq[8][4]
+    r_q[76] = -(x233 + x234 + x235 + u3d * x241 - u4d * x266 + pr1 * pr19);
+    // dR/dq[8][8]
+    r_q[80] = k9 + x260 + x261 - u5d * x274
         - mg
-            * (l6 * (u3.powi(2i32) * l6 - x147 * pr13 + x21 * x195)
+            * (l6 * (u3.powi(2) * l6 - x135 * pr13 + x21 * x180)
                 - l6 * (g * x18 + u1d * x21));
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x11 * pr4) + x293 * pr7 + x294 * pr0 + x295 * pr2);
-    r_u[3usize] = -(2.0 * (u3 * pr37) + x297 * pr0 + x298 * pr2 + x140 * pr4
-        + x296 * pr7);
-    r_u[4usize] = -(x304 + me * x299 + x305 - mg * x303);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x119 + x142 * pr0);
-    r_u[7usize] = 0.0;
-    r_u[8usize] = 2.0 * pr31;
-    r_u[9usize] = 0.0;
-    r_u[10usize] = 0.0;
-    let pr46 = x138 * pr11;
-    r_u[11usize] = pr46 + me * x306 + mg * x148 - mf * x307;
-    r_u[12usize] = x304 + x305 - mg * x163 + me * x308;
-    let pr48 = x309 * pr7;
-    let pr49 = x310 * pr0;
-    let pr50 = x311 * pr2;
-    r_u[13usize] = 2.0 * pr27 + pr48 + pr49 + pr50;
-    r_u[14usize] = 0.0;
-    r_u[15usize] = 0.0;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = 0.0;
-    r_u[19usize] = 0.0;
-    r_u[20usize] = x1 * x324 + x11 * pr46 + x306 * pr12 + x148 * pr16 - x21 * x319
-        - x18 * x322 - x307 * pr15 - x0 * x323;
-    r_u[21usize] = x128 + x129 + x11 * pr47 + x308 * pr12 + x300 * pr15 + x21 * x327
-        + x18 * x328 - x163 * pr16 - x1 * x331 - x0 * x330;
-    r_u[22usize] = 2.0 * (x11 * pr27) - x0 * x339 - x18 * x334 + x149 * pr48 + x21 * x338
-        + x71 * pr49 + x76 * pr50 + x1 * x340;
-    r_u[23usize] = 0.0;
-    r_u[24usize] = x1 * x341;
-    r_u[25usize] = 0.0;
-    r_u[26usize] = -(x342 * pr13);
-    r_u[27usize] = 0.0;
-    r_u[28usize] = 0.0;
-    r_u[29usize] = -(x128 + x129 + x0 * x324 + x1 * x323 - x21 * x322 - x15 * pr46
-        - x306 * pr39 - x148 * pr42 + x18 * x319 + x307 * pr40);
-    r_u[30usize] = x15 * pr47 + x0 * x331 - x163 * pr42 + x18 * x327 + x308 * pr39
-        + x300 * pr40 - x21 * x328 - x1 * x330;
-    r_u[31usize] = x153 * pr48 + x18 * x338 + x21 * x334 + x151 * pr49 + x152 * pr50
-        - x1 * x339 - x0 * x340 - u3 * (id22 + if22 - 2.0 * (x15 * pr69));
+    *r_u = [0.0; 81];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x11 * pr4) + x278 * pr7 + x279 * pr0 + x280 * pr2);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr37) + x282 * pr0 + x283 * pr2 + x128 * pr4 + x281 * pr7);
+    // dR/du[0][4]
+    r_u[4] = -(pr47 + me * x284 + x289 - mg * x288);
+    // dR/du[0][6]
+    r_u[6] = -(2.0 * pr25 + x130 * pr0);
+    // dR/du[0][8]
+    r_u[8] = 2.0 * pr31;
+    let pr46 = x126 * pr11;
+    // dR/du[1][2]
+    r_u[11] = pr46 + me * x290 + mg * x136 - mf * x291;
+    // dR/du[1][3]
+    r_u[12] = pr47 + x289 - mg * x150 + me * x292;
+    let pr48 = x293 * pr7;
+    let pr49 = x294 * pr0;
+    let pr50 = x295 * pr2;
+    // dR/du[1][4]
+    r_u[13] = 2.0 * pr27 + pr48 + pr49 + pr50;
+    // dR/du[2][2]
+    r_u[20] = x1 * x308 + x11 * pr46 + x290 * pr12 + x136 * pr16 - x21 * x303
+        - x18 * x306 - x291 * pr15 - x0 * x307;
+    // dR/du[2][3]
+    r_u[21] = pr41 + x118 + x11 * pr47 + x292 * pr12 + x285 * pr15 + x21 * x311
+        + x18 * x312 - x150 * pr16 - x1 * x315 - x0 * x314;
+    // dR/du[2][4]
+    r_u[22] = 2.0 * (x11 * pr27) - x0 * x323 - x18 * x318 + x137 * pr48 + x21 * x322
+        + x69 * pr49 + x74 * pr50 + x1 * x324;
+    // dR/du[2][6]
+    r_u[24] = x1 * x325;
+    // dR/du[2][8]
+    r_u[26] = -(x326 * pr13);
+    // dR/du[3][2]
+    r_u[29] = -(pr41 + x118 + x0 * x308 + x1 * x307 - x21 * x306 - x15 * pr46
+        - x290 * pr39 - x136 * pr42 + x18 * x303 + x291 * pr40);
+    // dR/du[3][3]
+    r_u[30] = x15 * pr47 + x0 * x315 - x150 * pr42 + x18 * x311 + x292 * pr39
+        + x285 * pr40 - x21 * x312 - x1 * x314;
+    // dR/du[3][4]
+    r_u[31] = x141 * pr48 + x18 * x322 + x21 * x318 + x139 * pr49 + x140 * pr50
+        - x1 * x323 - x0 * x324 - u3 * (id22 + if22 - 2.0 * (x15 * pr69));
     let pr52 = u3 * id22;
-    r_u[32usize] = -pr52;
-    r_u[33usize] = -(x0 * x341);
+    // dR/du[3][5]
+    r_u[32] = -pr52;
+    // dR/du[3][6]
+    r_u[33] = -(x0 * x325);
     let pr53 = u3 * if22;
-    r_u[34usize] = -pr53;
-    r_u[35usize] = x342 * pr22;
-    r_u[36usize] = 0.0;
-    r_u[37usize] = 0.0;
-    let pr45 = x69 * pr0;
-    let pr78 = x74 * pr2;
-    let pr79 = x190 * pr7;
-    r_u[38usize] = x125 - x126 + x221 - x224
+    // dR/du[3][7]
+    r_u[34] = -pr53;
+    // dR/du[3][8]
+    r_u[35] = x326 * pr22;
+    let pr45 = x67 * pr0;
+    let pr78 = x72 * pr2;
+    let pr79 = x175 * pr7;
+    // dR/du[4][2]
+    r_u[38] = x115 - x116 + x206 - x209
         + u3
-            * (x94 - 2.0 * x100 - x101 + x0 * (x36 - x48 + x55 - x86)
-                - x1 * (x35 + x38 - x47 - x56)) - x294 * pr45 - x295 * pr78
-        - x293 * pr79;
-    r_u[39usize] = -(x274 + x286
+            * (x88 - 2.0 * x94 - x95 + x0 * (x36 - x46 + x53 - x80)
+                - x1 * (x35 + x38 - x45 - x54)) - x279 * pr45 - x280 * pr78
+        - x278 * pr79;
+    // dR/du[4][3]
+    r_u[39] = -(x259 + x271
         - u3
-            * (ic22 + id22 + ie22 + if22 + ig22 + x102 - x103
-                + x0 * (x34 + x35 + x38 + x59) + x1 * (x36 + x37 + x39 + x55))
-        - x0 * x222 - x1 * x220 + x297 * pr45 + x298 * pr78 + x140 * pr27 + x296 * pr79);
-    r_u[40usize] = -(me * (x69 * x299 + x71 * (2.0 * x114 - x141 * pr6))
-        + mf * (x74 * x300 + x76 * x307)
-        - mg * (x190 * x303 + x181 * (x301 * pr3 + x302 * pr6))
-        - mc * (x138 * pr21 - u5 * x14 * x139));
-    r_u[41usize] = 0.0;
-    r_u[42usize] = u3 * (2.0 * x55 - 2.0 * x105 - x343) - x142 * pr45;
-    r_u[43usize] = 0.0;
-    r_u[44usize] = u3 * (x40 - 2.0 * x58 - x90 + x107 + 2.0 * x278);
-    r_u[45usize] = 0.0;
-    r_u[46usize] = 0.0;
-    r_u[47usize] = 0.0;
-    r_u[48usize] = pr52;
-    r_u[49usize] = 0.0;
-    r_u[50usize] = 0.0;
-    r_u[51usize] = 0.0;
-    r_u[52usize] = 0.0;
-    r_u[53usize] = 0.0;
-    r_u[54usize] = 0.0;
-    r_u[55usize] = 0.0;
-    r_u[56usize] = -(x1 * pr41 + x312 - x306 * pr26 + x307 * pr10);
-    r_u[57usize] = x120 - x329 + x308 * pr26 + x300 * pr10;
-    r_u[58usize] = -(u3 * (2.0 * x55 - x343) - x310 * pr28 - x311 * pr25);
-    r_u[59usize] = 0.0;
-    r_u[60usize] = 0.0;
+            * (ic22 + id22 + ie22 + if22 + ig22 + x96 - x97
+                + x0 * (x34 + x35 + x38 + x57) + x1 * (x36 + x37 + x39 + x53))
+        - x0 * x207 - x1 * x205 + x282 * pr45 + x283 * pr78 + x128 * pr27 + x281 * pr79);
+    // dR/du[4][4]
+    r_u[40] = -(me * (x67 * x284 + x69 * (2.0 * x106 - x129 * pr6))
+        + mf * (x72 * x285 + x74 * x291)
+        - mg * (x175 * x288 + x167 * (x286 * pr3 + x287 * pr6))
+        - mc * (x126 * pr21 - u5 * x14 * x127));
+    // dR/du[4][6]
+    r_u[42] = u3 * (2.0 * x53 - 2.0 * x99 - x327) - x130 * pr45;
+    // dR/du[4][8]
+    r_u[44] = u3 * (x40 - 2.0 * x56 - x84 + x101 + 2.0 * x263);
+    // dR/du[5][3]
+    r_u[48] = pr52;
+    // dR/du[6][2]
+    r_u[56] = -(x1 * pr41 + x296 - x290 * pr26 + x291 * pr10);
+    // dR/du[6][3]
+    r_u[57] = x110 - x313 + x292 * pr26 + x285 * pr10;
+    // dR/du[6][4]
+    r_u[58] = -(u3 * (2.0 * x53 - x327) - x294 * pr28 - x295 * pr25);
     let pr70 = if22 * pr9;
-    r_u[61usize] = -pr70;
-    r_u[62usize] = 0.0;
-    r_u[63usize] = 0.0;
-    r_u[64usize] = 0.0;
-    r_u[65usize] = 0.0;
-    r_u[66usize] = pr53;
-    r_u[67usize] = 0.0;
-    r_u[68usize] = 0.0;
-    r_u[69usize] = pr70;
-    r_u[70usize] = 0.0;
-    r_u[71usize] = 0.0;
-    r_u[72usize] = 0.0;
-    r_u[73usize] = 0.0;
-    r_u[74usize] = -(x316 - x317 - x318 + x148 * pr1);
-    r_u[75usize] = x321 + x325 + x326 + x163 * pr1;
-    r_u[76usize] = x335 + x336 - x337 - x309 * pr31;
-    r_u[77usize] = 0.0;
-    r_u[78usize] = 0.0;
-    r_u[79usize] = 0.0;
-    r_u[80usize] = c9;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = 0.0;
-    r_r[8usize] = 0.0;
-    r_r[9usize] = 0.0;
-    r_r[10usize] = 0.0;
-    r_r[11usize] = 0.0;
-    r_r[12usize] = -1.0;
-    r_r[13usize] = 0.0;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = 0.0;
-    r_r[16usize] = 0.0;
-    r_r[17usize] = 0.0;
-    r_r[18usize] = 0.0;
-    r_r[19usize] = 0.0;
-    r_r[20usize] = 0.0;
-    r_r[21usize] = -1.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    r_r[24usize] = 0.0;
-    r_r[25usize] = 0.0;
-    r_r[26usize] = -1.0;
-    r_r[27usize] = 0.0;
-    r_r[28usize] = 0.0;
-    r_r[29usize] = 0.0;
-    r_r[30usize] = 0.0;
-    r_r[31usize] = 0.0;
-    r_r[32usize] = 0.0;
-    r_r[33usize] = 0.0;
-    r_r[34usize] = 0.0;
-    r_r[35usize] = -1.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr33;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = 0.0;
-    g_q[11usize] = u2;
-    g_q[12usize] = 0.0;
-    g_q[13usize] = 0.0;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = 0.0;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = x132;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = 0.0;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = 0.0;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = 0.0;
-    g_q[27usize] = 0.0;
-    g_q[28usize] = 0.0;
-    g_q[29usize] = u2;
-    g_q[30usize] = x344;
-    g_q[31usize] = -pr14;
-    g_q[32usize] = 0.0;
-    g_q[33usize] = x134;
-    g_q[34usize] = 0.0;
-    g_q[35usize] = 0.0;
-    g_q[36usize] = 0.0;
-    g_q[37usize] = 0.0;
-    g_q[38usize] = x132;
-    g_q[39usize] = x133;
-    g_q[40usize] = x117;
-    g_q[41usize] = 0.0;
-    g_q[42usize] = u8 * pr24;
-    g_q[43usize] = 0.0;
-    g_q[44usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
-    let pr44 = u7d * x106;
-    c_q[3usize] = pr44 - u4d * x219;
-    c_q[4usize] = u5.powi(2i32) * x76 - u5d * x74;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x106 + x1 * pr44;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = 0.0;
-    c_q[11usize] = x135;
-    c_q[12usize] = 0.0;
-    c_q[13usize] = 0.0;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = 0.0;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = x136;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = 0.0;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = 0.0;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = 0.0;
-    c_q[27usize] = 0.0;
-    c_q[28usize] = 0.0;
-    c_q[29usize] = x135;
-    c_q[30usize] = -(x345 - u3d * x219);
-    c_q[31usize] = -x346;
-    c_q[32usize] = 0.0;
-    c_q[33usize] = -(u3d * x106 - u3 * rf * pr6 + x0 * pr44);
-    c_q[34usize] = 0.0;
-    c_q[35usize] = 0.0;
-    c_q[36usize] = 0.0;
-    c_q[37usize] = 0.0;
-    c_q[38usize] = x136;
-    c_q[39usize] = x346;
-    c_q[40usize] = -(u7d * pr24 + x345 - u4d * x76 - u3d * x74);
-    c_q[41usize] = 0.0;
-    c_q[42usize] = rf * (x0 * u8d - u8 * pr3);
-    c_q[43usize] = 0.0;
-    c_q[44usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = 0.0;
-    c_u[10usize] = u3;
-    c_u[11usize] = u2;
-    c_u[12usize] = 0.0;
-    c_u[13usize] = 0.0;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = 0.0;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = x127;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = x132;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = 0.0;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = 0.0;
-    c_u[25usize] = 0.0;
-    c_u[26usize] = 0.0;
-    c_u[27usize] = 0.0;
-    c_u[28usize] = u3;
-    c_u[29usize] = u2;
-    c_u[30usize] = x344;
-    c_u[31usize] = -x300;
-    c_u[32usize] = 0.0;
-    c_u[33usize] = x134;
-    c_u[34usize] = 0.0;
-    c_u[35usize] = 0.0;
-    c_u[36usize] = x127;
-    c_u[37usize] = 0.0;
-    c_u[38usize] = -(u1 - x156);
-    c_u[39usize] = x300;
-    c_u[40usize] = x117;
-    c_u[41usize] = 0.0;
-    c_u[42usize] = -((u5 - u8) * pr24);
-    c_u[43usize] = 0.0;
-    c_u[44usize] = 0.0;
+    // dR/du[6][7]
+    r_u[61] = -pr70;
+    // dR/du[7][3]
+    r_u[66] = pr53;
+    // dR/du[7][6]
+    r_u[69] = pr70;
+    // dR/du[8][2]
+    r_u[74] = -(x300 - x301 - x302 + x136 * pr1);
+    // dR/du[8][3]
+    r_u[75] = x305 + x309 + x310 + x150 * pr1;
+    // dR/du[8][4]
+    r_u[76] = x319 + x320 - x321 - x293 * pr31;
+    // dR/du[8][8]
+    r_u[80] = c9;
+    *r_r = [0.0; 36];
+    // dR/dr[3][0]
+    r_r[12] = -1.0;
+    // dR/dr[5][1]
+    r_r[21] = -1.0;
+    // dR/dr[6][2]
+    r_r[26] = -1.0;
+    // dR/dr[8][3]
+    r_r[35] = -1.0;
+    *g_q = [0.0; 45];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr33;
+    // d(Bu)/dq[1][2]
+    g_q[11] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[20] = x121;
+    // d(Bu)/dq[3][2]
+    g_q[29] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[30] = x328;
+    // d(Bu)/dq[3][4]
+    g_q[31] = -pr14;
+    // d(Bu)/dq[3][6]
+    g_q[33] = x122;
+    // d(Bu)/dq[4][2]
+    g_q[38] = x121;
+    // d(Bu)/dq[4][3]
+    g_q[39] = pr14;
+    // d(Bu)/dq[4][4]
+    g_q[40] = pr29;
+    // d(Bu)/dq[4][6]
+    g_q[42] = u8 * pr24;
+    *c_q = [0.0; 45];
+    let pr44 = u7d * x100;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr44 - u4d * x204;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x74 - u5d * x72;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x100 + x1 * pr44;
+    // d(Ba+b)/dq[1][2]
+    c_q[11] = x123;
+    // d(Ba+b)/dq[2][2]
+    c_q[20] = x124;
+    // d(Ba+b)/dq[3][2]
+    c_q[29] = x123;
+    // d(Ba+b)/dq[3][3]
+    c_q[30] = -(x329 - u3d * x204);
+    // d(Ba+b)/dq[3][4]
+    c_q[31] = -x330;
+    // d(Ba+b)/dq[3][6]
+    c_q[33] = -(u3d * x100 - u3 * rf * pr6 + x0 * pr44);
+    // d(Ba+b)/dq[4][2]
+    c_q[38] = x124;
+    // d(Ba+b)/dq[4][3]
+    c_q[39] = x330;
+    // d(Ba+b)/dq[4][4]
+    c_q[40] = -(u7d * pr24 + x329 - u4d * x74 - u3d * x72);
+    // d(Ba+b)/dq[4][6]
+    c_q[42] = rf * (x0 * u8d - u8 * pr3);
+    *c_u = [0.0; 45];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[10] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[11] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[18] = x117;
+    // d(Ba+b)/du[2][2]
+    c_u[20] = x121;
+    // d(Ba+b)/du[3][1]
+    c_u[28] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[29] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[30] = x328;
+    // d(Ba+b)/du[3][4]
+    c_u[31] = -x285;
+    // d(Ba+b)/du[3][6]
+    c_u[33] = x122;
+    // d(Ba+b)/du[4][0]
+    c_u[36] = x117;
+    // d(Ba+b)/du[4][2]
+    c_u[38] = -(u1 - pr33);
+    // d(Ba+b)/du[4][3]
+    c_u[39] = x285;
+    // d(Ba+b)/du[4][4]
+    c_u[40] = pr29;
+    // d(Ba+b)/du[4][6]
+    c_u[42] = -((u5 - u8) * pr24);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 9usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 9],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
-    jac[8usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 9];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 2298 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 2284 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 9usize],
+    acc: &mut [f64; 9],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let q9 = q[8usize];
-    let u9 = u[8usize];
-    let d4 = p[26usize];
-    let l5 = p[27usize];
-    let l6 = p[28usize];
-    let lam_ = p[29usize];
-    let mg = p[30usize];
-    let ig11 = p[31usize];
-    let ig22 = p[32usize];
-    let ig33 = p[33usize];
-    let ig31 = p[34usize];
-    let k9 = p[35usize];
-    let c9 = p[36usize];
-    let t9 = r[3usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let q9 = q[8];
+    let u9 = u[8];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig22 = p[32];
+    let ig33 = p[33];
+    let ig31 = p[34];
+    let k9 = p[35];
+    let c9 = p[36];
+    let t9 = r[3];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -7538,706 +6994,658 @@ pub fn state_accelerations(
     let x10 = pr7 - x7 * pr16;
     let pr67 = x3 * x6;
     let x11 = pr67 + x5 * pr15;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let pr36 = rr * x3;
-    let x13 = pr36;
-    let x14 = d1 * x4;
-    let x15 = d2 * x5;
-    let x16 = d3 * x8;
-    let x17 = d1 * x5;
+    let x13 = d1 * x4;
+    let x14 = d2 * x5;
+    let x15 = d3 * x8;
+    let x16 = d1 * x5;
     let pr57 = d2 * x4;
-    let x18 = pr57;
     let pr5 = d3 * x7;
-    let x19 = pr5;
-    let x20 = d3 * x6;
-    let x21 = lam_.cos();
-    let x22 = lam_.sin();
-    let x23 = q9.cos();
-    let x24 = q9.sin();
+    let x17 = d3 * x6;
+    let x18 = lam_.cos();
+    let x19 = lam_.sin();
+    let x20 = q9.cos();
+    let x21 = q9.sin();
     let pr53 = u7 * x4;
-    let x25 = pr5 * pr53;
+    let x22 = pr5 * pr53;
     let pr35 = rf * x11;
-    let x26 = d1 + x20 + x7 * pr35 * ir0;
-    let x27 = x5 * x26;
-    let x28 = x19 - x6 * pr35 * ir0;
-    let x29 = l1 * x4 + l2 * x5;
-    let x30 = l2 * x4;
-    let x31 = l1 * x5;
-    let x32 = x30 - x31;
-    let x33 = rr - x30 + x31;
-    let x34 = x4 * x21 + x5 * x22;
-    let x35 = x4 * x22 - x5 * x21;
-    let x36 = x29.powi(2i32);
-    let pr56 = rr.powi(2i32) * md;
-    let x37 = pr56;
+    let x23 = d1 + x17 + x7 * pr35 * ir0;
+    let x24 = x5 * x23;
+    let x25 = pr5 - x6 * pr35 * ir0;
+    let x26 = l1 * x4 + l2 * x5;
+    let x27 = l2 * x4;
+    let x28 = l1 * x5;
+    let x29 = x27 - x28;
+    let x30 = rr - x27 + x28;
+    let x31 = x4 * x18 + x5 * x19;
+    let x32 = x4 * x19 - x5 * x18;
+    let x33 = x26.powi(2);
+    let pr56 = rr.powi(2) * md;
     let pr24 = x4 * x6;
-    let x38 = l3 * pr24;
-    let x39 = l4 * x5;
-    let x40 = l3 * x8;
-    let x41 = l4 * x4;
-    let x42 = l3 * x5 * x6;
-    let x43 = u5 * d2;
-    let x44 = d2 + l4;
-    let x45 = d3 + l3;
-    let x46 = x4 * x44;
+    let x34 = l3 * pr24;
+    let x35 = l4 * x5;
+    let x36 = l3 * x8;
+    let x37 = l4 * x4;
+    let x38 = l3 * x5 * x6;
+    let x39 = u5 * d2;
+    let x40 = d2 + l4;
+    let x41 = d3 + l3;
+    let x42 = x4 * x40;
     let pr1 = u5 * x5;
-    let x47 = d2 * pr1;
+    let x43 = d2 * pr1;
     let pr33 = u7 * d3;
-    let x48 = x6 * pr33;
-    let x49 = u7 * pr5;
-    let x50 = d1 + x20;
-    let x51 = x5 * x50;
-    let x52 = x18 - x51;
-    let x53 = x4 * x50;
-    let x54 = x15 + x53;
-    let x55 = x54.powi(2i32);
-    let x56 = l5 * x35;
-    let x57 = l5 * x21;
-    let x58 = l5 * x22;
-    let pr30 = l6 * x23;
-    let x59 = d4 * x21 + x58 + x21 * pr30;
-    let x60 = d4 * x22 - x57 + x22 * pr30;
+    let x44 = x6 * pr33;
+    let x45 = u7 * pr5;
+    let x46 = d1 + x17;
+    let x47 = x5 * x46;
+    let x48 = pr57 - x47;
+    let x49 = x4 * x46;
+    let x50 = x14 + x49;
+    let x51 = x50.powi(2);
+    let x52 = l5 * x32;
+    let x53 = l5 * x18;
+    let x54 = l5 * x19;
+    let pr30 = l6 * x20;
+    let x55 = d4 * x18 + x54 + x18 * pr30;
+    let x56 = d4 * x19 - x53 + x19 * pr30;
     let pr14 = u3 * x3;
-    let x61 = pr14;
     let pr9 = u3 * x2;
-    let x62 = x4 * pr9;
+    let x57 = x4 * pr9;
     let pr20 = u4 * x5;
-    let x63 = pr20;
     let pr12 = u4 * x4;
-    let x64 = x5 * pr9 - pr12;
-    let x65 = x62 + x63;
-    let x66 = u5 + x61;
-    let x67 = x5 * x64 + x4 * x65;
-    let x68 = u5 * x65;
-    let x69 = u5 * x64;
-    let x70 = ic31 * x65 - ic11 * x64;
-    let x71 = ic33 * x65 - ic31 * x64;
-    let x72 = x66 * x71;
-    let pr59 = ic22 * x66;
-    let x73 = x65 * pr59;
-    let x74 = x65 * x70;
-    let x75 = x64 * x71;
-    let x76 = ic31 * x5;
-    let x77 = ic31 * x4;
-    let x78 = u5 + u6 + x61;
-    let pr60 = id22 * x78;
-    let x79 = x65 * pr60;
+    let x58 = x5 * pr9 - pr12;
+    let x59 = x57 + pr20;
+    let x60 = u5 + pr14;
+    let x61 = x5 * x58 + x4 * x59;
+    let x62 = u5 * x59;
+    let x63 = u5 * x58;
+    let x64 = ic31 * x59 - ic11 * x58;
+    let x65 = ic33 * x59 - ic31 * x58;
+    let x66 = x60 * x65;
+    let pr59 = ic22 * x60;
+    let x67 = x59 * pr59;
+    let x68 = x59 * x64;
+    let x69 = x58 * x65;
+    let x70 = ic31 * x5;
+    let x71 = ic31 * x4;
+    let x72 = u5 + u6 + pr14;
+    let pr60 = id22 * x72;
+    let x73 = x59 * pr60;
     let pr46 = u3 * x11;
-    let x80 = pr46;
-    let x81 = x7 * pr12;
-    let x82 = u5 * x6;
-    let x83 = u3 * x9 + x6 * pr12 + u5 * x7;
-    let x84 = x80 - x81 + x82;
-    let x85 = u7 + x62 + x63;
-    let x86 = x5 * x85;
-    let x87 = x8 * x83;
-    let x88 = x10 * x84;
+    let x74 = x7 * pr12;
+    let x75 = u5 * x6;
+    let x76 = u3 * x9 + x6 * pr12 + u5 * x7;
+    let x77 = pr46 - x74 + x75;
+    let x78 = u7 + x57 + pr20;
+    let x79 = x5 * x78;
+    let x80 = x8 * x76;
+    let x81 = x10 * x77;
     let pr23 = x3 * x4;
-    let x89 = x85 * pr23;
-    let x90 = x7 * x83;
-    let x91 = x6 * x84;
-    let x92 = x4 * x85;
-    let x93 = x6 * x83;
-    let x94 = x93 - x7 * x84;
-    let x95 = u7 * x83;
-    let x96 = ie11 * x83 + ie31 * x85;
-    let x97 = ie31 * x83 + ie33 * x85;
-    let x98 = x84 * x97;
-    let pr61 = ie22 * x84;
-    let x99 = x85 * pr61;
-    let x100 = x85 * x96;
-    let x101 = x83 * x97;
-    let x102 = x83 * pr61;
-    let x103 = x84 * x96;
-    let x104 = ie11 * x9;
+    let x82 = x78 * pr23;
+    let x83 = x7 * x76;
+    let x84 = x6 * x77;
+    let x85 = x4 * x78;
+    let x86 = x6 * x76;
+    let x87 = x86 - x7 * x77;
+    let x88 = u7 * x76;
+    let x89 = ie11 * x76 + ie31 * x78;
+    let x90 = ie31 * x76 + ie33 * x78;
+    let x91 = x77 * x90;
+    let pr61 = ie22 * x77;
+    let x92 = x78 * pr61;
+    let x93 = x78 * x89;
+    let x94 = x76 * x90;
+    let x95 = x76 * pr61;
+    let x96 = x77 * x89;
+    let x97 = ie11 * x9;
     let pr28 = x2 * x4;
-    let x105 = ie31 * pr28;
-    let x106 = x104 + x105;
-    let x107 = ie31 * x9;
-    let x108 = ie33 * pr28;
-    let x109 = ie11 * pr24;
-    let x110 = ie31 * x5;
-    let x111 = ie31 * pr24;
-    let x112 = u8 + x80 - x81 + x82;
-    let x113 = x10 * x112;
-    let x114 = x6 * x112;
-    let x115 = x93 - x7 * x112;
-    let pr62 = if22 * x112;
-    let x116 = x85 * pr62;
-    let x117 = x83 * pr62;
-    let x118 = if22 * x11;
-    let x119 = u9 + x35 * pr9 + u4 * x34;
-    let pr64 = x2 * x35;
-    let x120 = ig11 * pr64;
-    let x121 = ig11 * x34;
-    let x122 = ig31 * x34;
-    let x123 = mc + md + me + mf + mg;
+    let x98 = ie31 * pr28;
+    let x99 = x97 + x98;
+    let x100 = ie31 * x9;
+    let x101 = ie33 * pr28;
+    let x102 = ie11 * pr24;
+    let x103 = ie31 * x5;
+    let x104 = ie31 * pr24;
+    let x105 = u8 + pr46 - x74 + x75;
+    let x106 = x10 * x105;
+    let x107 = x6 * x105;
+    let x108 = x86 - x7 * x105;
+    let pr62 = if22 * x105;
+    let x109 = x78 * pr62;
+    let x110 = x76 * pr62;
+    let x111 = if22 * x11;
+    let x112 = u9 + x32 * pr9 + u4 * x31;
+    let pr64 = x2 * x32;
+    let x113 = ig11 * pr64;
+    let x114 = ig11 * x31;
+    let x115 = ig31 * x31;
+    let x116 = mc + md + me + mf + mg;
     let heading_ux = u1 * x0 + u2 * x1;
     let heading_uy = u2 * x0 - u1 * x1;
-    let x124 = mc * x29;
-    let x125 = x16 + x40 + x3 * (rr + x17 - x46);
-    let x126 = rr + x17 - x18;
-    let x127 = x3 * x126;
-    let x128 = x16 + x127;
-    let pr11 = x23 * x34;
-    let x129 = x2 * x24 + x3 * pr11;
-    let pr85 = d4 * x34;
-    let x130 = pr85;
-    let x131 = l6 * x129;
-    let x132 = x3 * (rr - x56 - x130) - x131;
-    let pr26 = x6 * x45;
-    let x133 = d1 + pr26;
-    let x134 = x5 * x133;
-    let x135 = x46 - x134;
-    let x136 = d4 + pr30;
-    let x137 = x58 + x21 * x136;
-    let x138 = x57 - x22 * x136;
-    let x139 = x4 * x137 - x5 * x138;
-    let x140 = x5 * x44 + x4 * x133;
-    let pr3 = x23 * x35;
-    let x141 = l5 * x34 - l6 * pr3 - d4 * x35;
-    let pr37 = me * x140;
-    let x142 = pr37;
-    let x143 = mf * x54;
-    let x144 = rr - x46 + x134;
-    let x145 = rr - x18 + x51;
-    let x146 = rr - x56 - x130 - l6 * pr11;
-    let pr27 = mc * x33;
+    let x117 = mc * x26;
+    let x118 = x15 + x36 + x3 * (rr + x16 - x42);
+    let x119 = rr + x16 - pr57;
+    let x120 = x3 * x119;
+    let x121 = x15 + x120;
+    let pr11 = x20 * x31;
+    let x122 = x2 * x21 + x3 * pr11;
+    let pr85 = d4 * x31;
+    let x123 = l6 * x122;
+    let x124 = x3 * (rr - x52 - pr85) - x123;
+    let pr26 = x6 * x41;
+    let x125 = d1 + pr26;
+    let x126 = x5 * x125;
+    let x127 = x42 - x126;
+    let x128 = d4 + pr30;
+    let x129 = x54 + x18 * x128;
+    let x130 = x53 - x19 * x128;
+    let x131 = x4 * x129 - x5 * x130;
+    let x132 = x5 * x40 + x4 * x125;
+    let pr3 = x20 * x32;
+    let x133 = l5 * x31 - l6 * pr3 - d4 * x32;
+    let pr37 = me * x132;
+    let x134 = mf * x50;
+    let x135 = rr - x42 + x126;
+    let x136 = rr - pr57 + x47;
+    let x137 = rr - x52 - pr85 - l6 * pr11;
+    let pr27 = mc * x30;
     let pr21 = rr * md;
-    let x147 = pr27 + pr21;
-    let x148 = x5 * x137 + x4 * x138;
-    let pr39 = x2 * x23;
-    let pr8 = x24 * x34;
-    let x149 = pr39 - x3 * pr8;
-    let x150 = x140.powi(2i32);
-    let x151 = x2 * (x76 - ic33 * x4);
-    let x152 = x77 - ic11 * x5;
-    let x153 = x3 * x24 - x2 * pr11;
-    let x154 = ig31 * x153;
-    let x155 = x120 - x154;
-    let x156 = x3 * x23 + x2 * pr8;
-    let x157 = ig31 * pr64 - ig33 * x153;
-    let x158 = ie22 * x11 + x118;
-    let x159 = ic22 + id22;
-    let x160 = ie33 + if11;
-    let x161 = ig31 * pr3;
-    let x162 = ig33 * pr3;
-    let x163 = ie22 + if22;
+    let x138 = pr27 + pr21;
+    let x139 = x5 * x129 + x4 * x130;
+    let pr39 = x2 * x20;
+    let pr8 = x21 * x31;
+    let x140 = pr39 - x3 * pr8;
+    let x141 = x132.powi(2);
+    let x142 = x2 * (x70 - ic33 * x4);
+    let x143 = x71 - ic11 * x5;
+    let x144 = x3 * x21 - x2 * pr11;
+    let x145 = ig31 * x144;
+    let x146 = x113 - x145;
+    let x147 = x3 * x20 + x2 * pr8;
+    let x148 = ig31 * pr64 - ig33 * x144;
+    let x149 = ie22 * x11 + x111;
+    let x150 = ic22 + id22;
+    let x151 = ie33 + if11;
+    let x152 = ig31 * pr3;
+    let x153 = ig33 * pr3;
+    let x154 = ie22 + if22;
     let pr13 = u5 * x3;
     let pr2 = u4 * x2;
-    let x164 = u3
-        * (u3 * x29 + 2.0 * (x29 * pr13) - x32 * pr2 + x2 * (u4 * rr + u4 * x33))
-        + u5.powi(2i32) * x29;
-    let x165 = u7 * x5;
-    let x166 = u4 + x165;
+    let x155 = u3
+        * (u3 * x26 + 2.0 * (x26 * pr13) - x29 * pr2 + x2 * (u4 * rr + u4 * x30))
+        + u5.powi(2) * x26;
+    let x156 = u7 * x5;
+    let x157 = u4 + x156;
     let pr0 = u5 * x4;
-    let x167 = x6 * pr0;
-    let x168 = x167 - x7 * x166;
-    let x169 = x3 * x168;
-    let x170 = u7 + x63;
-    let x171 = x170 * pr7;
-    let x172 = x169 + x171;
-    let x173 = rr - x18 - x41 + x42 + x51;
-    let x174 = x44 * pr1;
-    let x175 = x133 * pr0;
-    let pr6 = x7 * x45;
-    let x176 = u5 * x44 - 2.0 * (u7 * pr6);
-    let x177 = x126 * pr2;
-    let x178 = (x14 + x15) * pr13;
-    let x179 = d3 * x172;
-    let x180 = u5.powi(2i32) * x133 + u7.powi(2i32) * pr26;
+    let x158 = x6 * pr0;
+    let x159 = x158 - x7 * x157;
+    let x160 = x3 * x159;
+    let x161 = u7 + pr20;
+    let x162 = x161 * pr7;
+    let x163 = x160 + x162;
+    let x164 = rr - pr57 - x37 + x38 + x47;
+    let x165 = x40 * pr1;
+    let x166 = x125 * pr0;
+    let pr6 = x7 * x41;
+    let x167 = u5 * x40 - 2.0 * (u7 * pr6);
+    let x168 = x119 * pr2;
+    let x169 = (x13 + x14) * pr13;
+    let x170 = d3 * x163;
+    let x171 = u5.powi(2) * x125 + u7.powi(2) * pr26;
     let pr19 = u4 * x3;
     let pr54 = u7 * x10;
-    let x181 = u3
-        * (l3 * x172 - l4 * (x4 * pr2 - x3 * pr1) + u3 * (x15 + x38 + x39 + x53)
-            + x173 * pr2 - pr6 * pr19 + x3 * (x174 + x175) + x177 + x178 + x179
-            + x45 * pr54) + x4 * x180 + x176 * pr1;
-    let x182 = x50 * pr0;
-    let x183 = x43 - 2.0 * x49;
-    let pr55 = u7.powi(2i32) * d3;
-    let x184 = x6 * pr55 + u5.powi(2i32) * x50;
-    let x185 = x4 * x184 + x183 * pr1
+    let x172 = u3
+        * (l3 * x163 - l4 * (x4 * pr2 - x3 * pr1) + u3 * (x14 + x34 + x35 + x49)
+            + x164 * pr2 - pr6 * pr19 + x3 * (x165 + x166) + x168 + x169 + x170
+            + x41 * pr54) + x4 * x171 + x167 * pr1;
+    let x173 = x46 * pr0;
+    let x174 = x39 - 2.0 * x45;
+    let pr55 = u7.powi(2) * d3;
+    let x175 = x6 * pr55 + u5.powi(2) * x46;
+    let x176 = x4 * x175 + x174 * pr1
         - u3
-            * (pr5 * pr19 - x177 - x178 - u3 * x54 - x145 * pr2 - x3 * (x47 + x182)
-                - d3 * (x169 + x171 + pr54));
-    let x186 = u9 * pr8;
-    let x187 = u5 * pr3 - x186;
-    let x188 = x59 * pr1;
-    let x189 = x60 * pr0;
-    let pr10 = l6 * x24;
+            * (pr5 * pr19 - x168 - x169 - u3 * x50 - x136 * pr2 - x3 * (x43 + x173)
+                - d3 * (x160 + x162 + pr54));
+    let x177 = u9 * pr8;
+    let x178 = u5 * pr3 - x177;
+    let x179 = x55 * pr1;
+    let x180 = x56 * pr0;
+    let pr10 = l6 * x21;
     let pr83 = u9 * pr10;
-    let x190 = 2.0 * (x21 * pr83) - u5 * x60;
-    let x191 = 2.0 * (x22 * pr83) + u5 * x59;
+    let x181 = 2.0 * (x18 * pr83) - u5 * x56;
+    let x182 = 2.0 * (x19 * pr83) + u5 * x55;
     let pr82 = u9 * l6;
-    let pr84 = u9.powi(2i32) * l6;
-    let x192 = u3
-        * (rr * pr2 + pr10 * pr19 - d4 * (x34 * pr2 + x35 * pr13)
-            - l5 * (x35 * pr2 - x34 * pr13) - l6 * (u9 * pr39 + x3 * x187 - u4 * x153)
-            + u3 * x141 + x146 * pr2 + x3 * (x188 - x189) - x149 * pr82) + x190 * pr0
-        + x191 * pr1 - pr3 * pr84;
-    let pr70 = x3 * x32;
-    let x193 = u3 * (x13 - pr70) - 2.0 * (u5 * x32);
-    let x194 = 2.0 * (u4 * u5 * x29) - x193 * pr9;
-    let x195 = u4.powi(2i32) * x33 + x193 * pr14 - u5.powi(2i32) * x32;
-    let x196 = u3.powi(2i32) + u4.powi(2i32);
-    let x197 = pr33 + u7 * x45;
-    let x198 = u5 * x52;
+    let pr84 = u9.powi(2) * l6;
+    let x183 = u3
+        * (rr * pr2 + pr10 * pr19 - d4 * (x31 * pr2 + x32 * pr13)
+            - l5 * (x32 * pr2 - x31 * pr13) - l6 * (u9 * pr39 + x3 * x178 - u4 * x144)
+            + u3 * x133 + x137 * pr2 + x3 * (x179 - x180) - x140 * pr82) + x181 * pr0
+        + x182 * pr1 - pr3 * pr84;
+    let pr70 = x3 * x29;
+    let x184 = u3 * (pr36 - pr70) - 2.0 * (u5 * x29);
+    let x185 = 2.0 * (u4 * u5 * x26) - x184 * pr9;
+    let x186 = u4.powi(2) * x30 + x184 * pr14 - u5.powi(2) * x29;
+    let x187 = u3.powi(2) + u4.powi(2);
+    let x188 = pr33 + u7 * x41;
+    let x189 = u5 * x48;
     let pr25 = x4 * x7;
     let pr52 = u7 * l3;
-    let x199 = pr25 * pr52 - u5 * (x41 - x42) + u3 * (x16 + x40 - l4 * pr23 + x127)
-        - x44 * pr0 + x133 * pr1 + x197 * pr25 - x198;
-    let x200 = u5 * x54;
+    let x190 = pr25 * pr52 - u5 * (x37 - x38) + u3 * (x15 + x36 - l4 * pr23 + x120)
+        - x40 * pr0 + x125 * pr1 + x188 * pr25 - x189;
+    let x191 = u5 * x50;
     let pr76 = x5 * x7;
-    let x201 = x199 * pr9 + u7.powi(2i32) * pr6
+    let x192 = x190 * pr9 + u7.powi(2) * pr6
         + u4
-            * (pr52 * pr76 + u4 * pr6 - x174 - x175 - u5 * (x38 + x39) - x200
-                + x197 * pr76);
-    let x202 = u4 * (u4 * x173 + 2.0 * (u7 * pr26)) + x5 * x180 + x199 * pr14
-        - x176 * pr0;
-    let x203 = d2 * pr0 - 2.0 * x25 + x198 - u3 * x128 - x50 * pr1;
-    let x204 = u4 + 2.0 * x165;
-    let x205 = u7.powi(2i32) * pr5 - u4 * (x47 + x182 + x200 - x204 * pr5) - x203 * pr9;
-    let x206 = u4 * (2.0 * x48 + u4 * x145) + x5 * x184 - x203 * pr14 - x183 * pr0;
-    let x207 = u5 * pr11;
-    let pr4 = x24 * x35;
-    let x208 = u9 * pr4;
-    let pr31 = u5 * x34;
-    let pr32 = u5 * x35;
-    let pr71 = x3 * x35;
-    let x209 = d4 * pr31 + l6 * (x207 + x208) + l5 * pr32
-        - u3 * (x13 - l5 * pr71 - x131 - x3 * pr85) + x59 * pr0 + x60 * pr1 + pr4 * pr82;
-    let x210 = u4 * (2.0 * (u9 * pr30) - u4 * x146) + x209 * pr14 - x190 * pr1
-        + x191 * pr0 + pr11 * pr84;
-    let x211 = u9.powi(2i32) * pr10 + x209 * pr9
+            * (pr52 * pr76 + u4 * pr6 - x165 - x166 - u5 * (x34 + x35) - x191
+                + x188 * pr76);
+    let x193 = u4 * (u4 * x164 + 2.0 * (u7 * pr26)) + x5 * x171 + x190 * pr14
+        - x167 * pr0;
+    let x194 = d2 * pr0 - 2.0 * x22 + x189 - u3 * x121 - x46 * pr1;
+    let x195 = u4 + 2.0 * x156;
+    let x196 = u7.powi(2) * pr5 - u4 * (x43 + x173 + x191 - x195 * pr5) - x194 * pr9;
+    let x197 = u4 * (2.0 * x44 + u4 * x136) + x5 * x175 - x194 * pr14 - x174 * pr0;
+    let x198 = u5 * pr11;
+    let pr4 = x21 * x32;
+    let x199 = u9 * pr4;
+    let pr31 = u5 * x31;
+    let pr32 = u5 * x32;
+    let pr71 = x3 * x32;
+    let x200 = d4 * pr31 + l6 * (x198 + x199) + l5 * pr32
+        - u3 * (pr36 - l5 * pr71 - x123 - x3 * pr85) + x55 * pr0 + x56 * pr1
+        + pr4 * pr82;
+    let x201 = u4 * (2.0 * (u9 * pr30) - u4 * x137) + x200 * pr14 - x181 * pr1
+        + x182 * pr0 + pr11 * pr84;
+    let x202 = u9.powi(2) * pr10 + x200 * pr9
         + u4
-            * (x188 - x189 - d4 * pr32 + l5 * pr31 - l6 * x187 + l6 * (x186 + u4 * x24));
-    let x212 = x3 * x67;
-    let x213 = u4 + x5 * x65 - x4 * x64;
-    let x214 = u5 * x2;
-    let x215 = x2 * x66 - x212 + x214;
-    let x216 = x213 * pr16;
-    let x217 = 2.0 * u5 + x61;
-    let x218 = x68 - u3 * (x4 * x215 - x216) - x217 * pr20;
-    let x219 = x213 * pr23;
-    let x220 = x69 - u3 * (x219 + x5 * x215) + x217 * pr12;
-    let x221 = ic11 * x218;
-    let x222 = ic31 * x220;
-    let x223 = u4 * x67 - x213 * pr9;
-    let x224 = x2 * x78 - x212 + x214;
-    let x225 = 2.0 * u5 + u6 + x61;
-    let x226 = id11 * (x68 - x225 * pr20 + u3 * (x216 - x4 * x224) + x65 * x78);
-    let x227 = x170 * pr67;
-    let x228 = x2 * x168;
-    let x229 = x4 * x94;
-    let x230 = x86 + x229;
-    let x231 = u5 * (2.0 * u7 + x62);
+            * (x179 - x180 - d4 * pr32 + l5 * pr31 - l6 * x178 + l6 * (x177 + u4 * x21));
+    let x203 = x3 * x61;
+    let x204 = u4 + x5 * x59 - x4 * x58;
+    let x205 = u5 * x2;
+    let x206 = x2 * x60 - x203 + x205;
+    let x207 = x204 * pr16;
+    let x208 = 2.0 * u5 + pr14;
+    let x209 = x62 - u3 * (x4 * x206 - x207) - x208 * pr20;
+    let x210 = x204 * pr23;
+    let x211 = x63 - u3 * (x210 + x5 * x206) + x208 * pr12;
+    let x212 = ic11 * x209;
+    let x213 = ic31 * x211;
+    let x214 = u4 * x61 - x204 * pr9;
+    let x215 = x2 * x72 - x203 + x205;
+    let x216 = 2.0 * u5 + u6 + pr14;
+    let x217 = id11 * (x62 - x216 * pr20 + u3 * (x207 - x4 * x215) + x59 * x72);
+    let x218 = x161 * pr67;
+    let x219 = x2 * x159;
+    let x220 = x4 * x87;
+    let x221 = x79 + x220;
+    let x222 = u5 * (2.0 * u7 + x57);
     let pr45 = u3 * x4;
-    let x232 = x231 - (x87 + x88 - x89) * pr45 - (x90 + x91) * pr20;
-    let x233 = pr53;
-    let x234 = x92 - x5 * x94 + x233;
+    let x223 = x222 - (x80 + x81 - x82) * pr45 - (x83 + x84) * pr20;
+    let x224 = x85 - x5 * x87 + pr53;
     let pr48 = u4 * x7;
-    let x235 = u7 * x84 - x6 * x232 - u3 * (x227 - x228 + x8 * x230) + x234 * pr48;
-    let x236 = u5 * x94 + u3 * ((u4 + x86 + x229) * pr23 + x5 * (x87 + x88 - x89 + x214))
-        - (u5 + x90 + x91) * pr12;
-    let x237 = ie31 * x236;
-    let x238 = ie11 * x235;
-    let x239 = x7 * pr0;
-    let x240 = x6 * x166 + x239;
-    let x241 = x2 * x240;
-    let x242 = x170 * pr68;
-    let x243 = x241 - x242;
+    let x225 = u7 * x77 - x6 * x223 - u3 * (x218 - x219 + x8 * x221) + x224 * pr48;
+    let x226 = u5 * x87 + u3 * ((u4 + x79 + x220) * pr23 + x5 * (x80 + x81 - x82 + x205))
+        - (u5 + x83 + x84) * pr12;
+    let x227 = ie31 * x226;
+    let x228 = ie11 * x225;
+    let x229 = x7 * pr0;
+    let x230 = x6 * x157 + x229;
+    let x231 = x2 * x230;
+    let x232 = x161 * pr68;
+    let x233 = x231 - x232;
     let pr47 = u4 * x6;
-    let x244 = ie22 * (x95 + u3 * (x241 - x242 + x10 * x230) - x234 * pr47 - x7 * x232);
-    let x245 = ie33 * x236;
-    let x246 = ie31 * x235;
-    let x247 = x4 * x115;
-    let x248 = x86 + x247;
-    let x249 = x231 - (x87 - x89 + x113) * pr45 - (x90 + x114) * pr20;
-    let x250 = x92 + x233 - x5 * x115;
-    let x251 = if11
-        * (u7 * x112 - x6 * x249 - u3 * (x227 - x228 + x8 * x248) + x250 * pr48
-            - x85 * x112);
-    let x252 = x95 + u3 * (x241 - x242 + x10 * x248) - x250 * pr47 - x7 * x249;
-    let x253 = if11
-        * (u5 * x115 + u3 * ((u4 + x86 + x247) * pr23 + x5 * (x87 - x89 + x113 + x214))
-            - (u5 + x90 + x114) * pr12 + x83 * x112);
-    let pr49 = u5 * x23;
-    let x254 = pr49 + u3 * x156 - u4 * pr4;
-    let pr50 = u5 * x24;
-    let x255 = pr50 + u3 * x153 + u4 * pr3;
-    let x256 = x119 * pr71 - x149 * x254 - x129 * x255;
-    let x257 = x34 * x119 + x255 * pr3 - x254 * pr4;
-    let x258 = x35 * x119 + x254 * pr8 - x255 * pr11;
-    let x259 = x23 * x254 + x24 * x255;
-    let x260 = x24 * x254 - x23 * x255;
-    let x261 = x22 * x119 + x21 * x260;
-    let x262 = x21 * x119 - x22 * x260;
-    let x263 = u9 + x22 * x261 + x21 * x262;
+    let x234 = ie22 * (x88 + u3 * (x231 - x232 + x10 * x221) - x224 * pr47 - x7 * x223);
+    let x235 = ie33 * x226;
+    let x236 = ie31 * x225;
+    let x237 = x4 * x108;
+    let x238 = x79 + x237;
+    let x239 = x222 - (x80 - x82 + x106) * pr45 - (x83 + x107) * pr20;
+    let x240 = x85 + pr53 - x5 * x108;
+    let x241 = if11
+        * (u7 * x105 - x6 * x239 - u3 * (x218 - x219 + x8 * x238) + x240 * pr48
+            - x78 * x105);
+    let x242 = x88 + u3 * (x231 - x232 + x10 * x238) - x240 * pr47 - x7 * x239;
+    let x243 = if11
+        * (u5 * x108 + u3 * ((u4 + x79 + x237) * pr23 + x5 * (x80 - x82 + x106 + x205))
+            - (u5 + x83 + x107) * pr12 + x76 * x105);
+    let pr49 = u5 * x20;
+    let x244 = pr49 + u3 * x147 - u4 * pr4;
+    let pr50 = u5 * x21;
+    let x245 = pr50 + u3 * x144 + u4 * pr3;
+    let x246 = x112 * pr71 - x140 * x244 - x122 * x245;
+    let x247 = x31 * x112 + x245 * pr3 - x244 * pr4;
+    let x248 = x32 * x112 + x244 * pr8 - x245 * pr11;
+    let x249 = x20 * x244 + x21 * x245;
+    let x250 = x21 * x244 - x20 * x245;
+    let x251 = x19 * x112 + x18 * x250;
+    let x252 = x18 * x112 - x19 * x250;
+    let x253 = u9 + x19 * x251 + x18 * x252;
     let pr69 = x3 * u9;
-    let x264 = u4 * (x207 + x208 + x24 * x258 + x259 * pr11) + u9 * x254 - x263 * pr49
-        - u3 * (x23 * pr69 - x2 * x187 + u4 * x129 + x256 * pr3 + x129 * x257);
-    let x265 = u3 * (x3 * (u4 * x35 + x35 * x257) + x2 * pr31 - x34 * x256)
-        - u4 * (pr32 + x35 * x259) - u5 * (x21 * x261 - x22 * x262);
-    let x266 = ig31 * x119 - ig33 * x255;
-    let x267 = ig31 * x264;
-    let x268 = ig11 * x265;
-    let x269 = x254 * x266;
-    let pr88 = ig22 * x254;
-    let x270 = x255 * pr88;
-    let x271 = x267 - x268 + x269 + x270;
-    let x272 = ig11 * x119 - ig31 * x255;
-    let x273 = ig22
-        * (u4 * (u5 * pr8 - u9 * pr3 + x259 * pr8 - x23 * x258) + u9 * x255 - x263 * pr50
+    let x254 = u4 * (x198 + x199 + x21 * x248 + x249 * pr11) + u9 * x244 - x253 * pr49
+        - u3 * (x20 * pr69 - x2 * x178 + u4 * x122 + x246 * pr3 + x122 * x247);
+    let x255 = u3 * (x3 * (u4 * x32 + x32 * x247) + x2 * pr31 - x31 * x246)
+        - u4 * (pr32 + x32 * x249) - u5 * (x18 * x251 - x19 * x252);
+    let x256 = ig31 * x112 - ig33 * x245;
+    let x257 = ig31 * x254;
+    let x258 = ig11 * x255;
+    let x259 = x244 * x256;
+    let pr88 = ig22 * x244;
+    let x260 = x245 * pr88;
+    let x261 = x257 - x258 + x259 + x260;
+    let x262 = ig11 * x112 - ig31 * x245;
+    let x263 = ig22
+        * (u4 * (u5 * pr8 - u9 * pr3 + x249 * pr8 - x20 * x248) + u9 * x245 - x253 * pr50
             - u3
-                * (x24 * pr69 - u4 * x149 - x2 * (u5 * pr4 + u9 * pr11) - x149 * x257
-                    + x256 * pr4)) - x119 * x266 - x255 * x272;
-    let x274 = ig33 * x264 - ig31 * x265 + x119 * pr88 - x254 * x272;
-    let x275 = x66 * x70 + x64 * pr59 + x64 * pr60 - x102 + x103 - x117 - ic31 * x218
-        - ic33 * x220 - id11 * (x69 - u3 * (x219 + x5 * x224) + x225 * pr12 + x64 * x78)
-        + x245 + x246 + x253;
-    let x276 = id22 * x223;
-    let x277 = x98 - x99 - x116 - x237 - x238 - x251;
-    let pr38 = if22 * x252;
-    let x278 = x100 - x101 + x244 + pr38;
-    let x279 = x3 * ir0 - x6 * x11 * ir0;
-    let x280 = x15 + x4 * x26;
-    let x281 = rr - x18 + x27;
-    let x282 = 2.0 * u7 + x63;
-    let pr51 = u5.powi(2i32) * x5;
+                * (x21 * pr69 - u4 * x140 - x2 * (u5 * pr4 + u9 * pr11) - x140 * x247
+                    + x246 * pr4)) - x112 * x256 - x245 * x262;
+    let x264 = ig33 * x254 - ig31 * x255 + x112 * pr88 - x244 * x262;
+    let x265 = x60 * x64 + x58 * pr59 + x58 * pr60 - x95 + x96 - x110 - ic31 * x209
+        - ic33 * x211 - id11 * (x63 - u3 * (x210 + x5 * x215) + x216 * pr12 + x58 * x72)
+        + x235 + x236 + x243;
+    let x266 = id22 * x214;
+    let x267 = x91 - x92 - x109 - x227 - x228 - x241;
+    let pr38 = if22 * x242;
+    let x268 = x93 - x94 + x234 + pr38;
+    let x269 = x3 * ir0 - x6 * x11 * ir0;
+    let x270 = x14 + x4 * x23;
+    let x271 = rr - pr57 + x24;
+    let x272 = 2.0 * u7 + pr20;
+    let pr51 = u5.powi(2) * x5;
     let pr34 = u7 * x11;
-    let x283 = pr15 * pr51 + u4 * (x3 * (2.0 * x239 + x6 * x204) + x282 * pr15)
+    let x273 = pr15 * pr51 + u4 * (x3 * (2.0 * x229 + x6 * x195) + x272 * pr15)
         - u7 * (2.0 * (pr0 * pr7) - pr34);
-    let x284 = x3 * x240 + x170 * pr15;
-    let pr43 = x11.powi(2i32) * x243;
-    let x285 = x243 * ir0 + pr43 * ir0.powi(3i32);
-    let x286 = rf * (x6 * pr34 * ir0 + x7 * x285);
-    let x287 = x49 - x286;
-    let x288 = x7 * pr34 * ir0;
-    let x289 = x6 * x285;
-    let x290 = x26 * pr0;
-    let m_0_0_ = x123;
+    let x274 = x3 * x230 + x161 * pr15;
+    let pr43 = x11.powi(2) * x233;
+    let x275 = x233 * ir0 + pr43 * ir0.powi(3);
+    let x276 = rf * (x6 * pr34 * ir0 + x7 * x275);
+    let x277 = x45 - x276;
+    let x278 = x7 * pr34 * ir0;
+    let x279 = x6 * x275;
+    let x280 = x23 * pr0;
     let pr75 = x3 * pr21;
-    let m_0_2_ = -(pr75 + x3 * pr27 + me * x125 + mf * x128 + mg * x132);
-    let m_0_4_ = mc * x32 + mf * x52 + me * x135 + mg * x139;
+    let m_0_2_ = -(pr75 + x3 * pr27 + me * x118 + mf * x121 + mg * x124);
+    let m_0_4_ = mc * x29 + mf * x48 + me * x127 + mg * x131;
     let pr22 = d3 * mf;
-    let m_0_6_ = -((me * x45 + pr22) * pr25);
+    let m_0_6_ = -((me * x41 + pr22) * pr25);
     let pr18 = l6 * mg;
     let m_0_8_ = pr4 * pr18;
-    let m_1_2_ = x124 + x142 + x143 + mg * x141;
-    let m_1_3_ = x2 * x147 + me * (x2 * x144 - x3 * pr6) + mg * (x3 * pr10 + x2 * x146)
-        - mf * (x3 * pr5 - x2 * x145);
-    let pr86 = mg * x148;
-    let m_1_4_ = x3 * (x124 + x142 + x143 + pr86);
-    let m_1_6_ = me * (x45 * pr7 - pr6 * pr16) + x10 * pr22;
-    let m_1_8_ = -(x149 * pr18);
+    let m_1_2_ = x117 + pr37 + x134 + mg * x133;
+    let m_1_3_ = x2 * x138 + me * (x2 * x135 - x3 * pr6) + mg * (x3 * pr10 + x2 * x137)
+        - mf * (x3 * pr5 - x2 * x136);
+    let pr86 = mg * x139;
+    let m_1_4_ = x3 * (x117 + pr37 + x134 + pr86);
+    let m_1_6_ = me * (x41 * pr7 - pr6 * pr16) + x10 * pr22;
+    let m_1_8_ = -(x140 * pr18);
     let pr63 = x2 * x5;
-    let m_2_2_ = x9 * x106 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
+    let m_2_2_ = x9 * x99 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
         + x2
-            * (x4 * (x107 + x108 + if11 * pr28 - x151) - x152 * pr63 + id11 * x2
-                + x35 * x155) + x3.powi(2i32) * (ic22 + id22 + x37)
-        + mc * (x36 + x3.powi(2i32) * x33.powi(2i32)) + me * (x125.powi(2i32) + x150)
-        + mf * (x55 + x128.powi(2i32)) + mg * (x132.powi(2i32) + x141.powi(2i32))
-        + ig22 * x156.powi(2i32) - x153 * x157;
-    let pr40 = x2 * x29;
-    let pr65 = x2 * x140;
-    let pr73 = x3 * x140;
-    let pr41 = x2 * x54;
-    let pr72 = x3 * x54;
-    let pr66 = x2 * x141;
-    let pr29 = x3 * x141;
-    let pr87 = ig22 * x156;
+            * (x4 * (x100 + x101 + if11 * pr28 - x142) - x143 * pr63 + id11 * x2
+                + x32 * x146) + x3.powi(2) * (ic22 + id22 + pr56)
+        + mc * (x33 + x3.powi(2) * x30.powi(2)) + me * (x118.powi(2) + x141)
+        + mf * (x51 + x121.powi(2)) + mg * (x124.powi(2) + x133.powi(2))
+        + ig22 * x147.powi(2) - x144 * x148;
+    let pr40 = x2 * x26;
+    let pr65 = x2 * x132;
+    let pr73 = x3 * x132;
+    let pr41 = x2 * x50;
+    let pr72 = x3 * x50;
+    let pr66 = x2 * x133;
+    let pr29 = x3 * x133;
+    let pr87 = ig22 * x147;
     let m_2_3_ = pr27 * pr40
-        + x4 * (x2 * x152 + if11 * (pr63 + x6 * x9) + x6 * x106 - x7 * x158)
-        + x5 * (x107 + x108 - x151) + me * (x144 * pr65 - pr6 * pr73)
-        + mf * (x145 * pr41 - pr5 * pr72) + mg * (x146 * pr66 + pr10 * pr29) + x34 * x155
-        - pr4 * pr87 - x157 * pr3;
-    let m_2_4_ = x3 * x159 + x6 * x158 + x7 * (x104 + x105 + if11 * x9)
-        + mc * (x3 * x29.powi(2i32) - x33 * pr70)
-        + me * (x3 * x140.powi(2i32) - x125 * x135)
-        + mf * (x3 * x54.powi(2i32) - x52 * x128) + x23 * pr87 - x24 * x157
-        - mg * (x132 * x139 - x148 * pr29);
+        + x4 * (x2 * x143 + if11 * (pr63 + x6 * x9) + x6 * x99 - x7 * x149)
+        + x5 * (x100 + x101 - x142) + me * (x135 * pr65 - pr6 * pr73)
+        + mf * (x136 * pr41 - pr5 * pr72) + mg * (x137 * pr66 + pr10 * pr29) + x31 * x146
+        - pr4 * pr87 - x148 * pr3;
+    let m_2_4_ = x3 * x150 + x6 * x149 + x7 * (x97 + x98 + if11 * x9)
+        + mc * (x3 * x26.powi(2) - x30 * pr70) + me * (x3 * x132.powi(2) - x118 * x127)
+        + mf * (x3 * x50.powi(2) - x48 * x121) + x20 * pr87 - x21 * x148
+        - mg * (x124 * x131 - x139 * pr29);
     let m_2_5_ = id22 * x3;
-    let pr42 = x4 * x45;
-    let pr44 = x45 * x140;
-    let m_2_6_ = x107 + x160 * pr28
-        + me * (x7 * (x125 * pr42 - pr16 * pr44) + pr7 * pr44)
-        + (x7 * (x4 * x128 - x54 * pr16) + x54 * pr7) * pr22;
-    let m_2_7_ = x118;
-    let m_2_8_ = x120 - x154 + (pr8 * pr29 - x141 * pr39 - x132 * pr4) * pr18;
-    let pr89 = x24.powi(2i32) * x35.powi(2i32);
-    let m_3_3_ = id11 + mc * x33.powi(2i32) + x37
+    let pr42 = x4 * x41;
+    let pr44 = x41 * x132;
+    let m_2_6_ = x100 + x151 * pr28
+        + me * (x7 * (x118 * pr42 - pr16 * pr44) + pr7 * pr44)
+        + (x7 * (x4 * x121 - x50 * pr16) + x50 * pr7) * pr22;
+    let m_2_8_ = x113 - x145 + (pr8 * pr29 - x133 * pr39 - x124 * pr4) * pr18;
+    let pr89 = x21.powi(2) * x32.powi(2);
+    let m_3_3_ = id11 + mc * x30.powi(2) + pr56
         + x4
-            * (ic11 * x4 + x76 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x163)
-                + x6 * (x109 + x110))
-        + x5 * (x77 + ic33 * x5 + x111 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x45.powi(2i32) + x144.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x145.powi(2i32))
-        + mg * (l6.powi(2i32) * x24.powi(2i32) + x146.powi(2i32)) + x34 * (x121 - x161)
-        + ig22 * pr89 - (x122 - x162) * pr3;
-    let m_3_4_ = x7 * (x109 + x110 - x54 * pr22 - (ie22 - if11 + if22) * pr24)
-        - pr6 * pr37 - ig22 * x24 * pr3 - x24 * (x122 - x162 - x148 * pr18);
-    let pr77 = x5 * x7.powi(2i32);
-    let m_3_6_ = x111 + x5 * x160 + me * (x144 * pr26 + x45.powi(2i32) * pr77)
-        + (d3 * pr77 + x6 * x145) * pr22;
+            * (ic11 * x4 + x70 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x154)
+                + x6 * (x102 + x103))
+        + x5 * (x71 + ic33 * x5 + x104 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2) * x41.powi(2) + x135.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x136.powi(2))
+        + mg * (l6.powi(2) * x21.powi(2) + x137.powi(2)) + x31 * (x114 - x152)
+        + ig22 * pr89 - (x115 - x153) * pr3;
+    let m_3_4_ = x7 * (x102 + x103 - x50 * pr22 - (ie22 - if11 + if22) * pr24)
+        - pr6 * pr37 - ig22 * x21 * pr3 - x21 * (x115 - x153 - x139 * pr18);
+    let pr77 = x5 * x7.powi(2);
+    let m_3_6_ = x104 + x5 * x151 + me * (x135 * pr26 + x41.powi(2) * pr77)
+        + (d3 * pr77 + x6 * x136) * pr22;
     let m_3_7_ = -(if22 * pr25);
-    let m_3_8_ = x121 - x161 + (l6 * x24.powi(2i32) * x34 - x23 * x146) * pr18;
-    let m_4_4_ = ic22 + id22 + mc * (x36 + x32.powi(2i32)) + mf * (x52.powi(2i32) + x55)
-        + ig22 * x23.powi(2i32) + ig33 * x24.powi(2i32) + x6.powi(2i32) * x163
-        + x7.powi(2i32) * (ie11 + if11) + me * (x150 + x135.powi(2i32))
-        + mg * (x139.powi(2i32) + x148.powi(2i32));
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x7 - me * x7 * (x135 * pr42 + x5 * pr44)
-        - mf * (x4 * x52 + x5 * x54) * pr5;
+    let m_3_8_ = x114 - x152 + (l6 * x21.powi(2) * x31 - x20 * x137) * pr18;
+    let m_4_4_ = ic22 + id22 + mc * (x33 + x29.powi(2)) + mf * (x48.powi(2) + x51)
+        + ig22 * x20.powi(2) + ig33 * x21.powi(2) + x6.powi(2) * x154
+        + x7.powi(2) * (ie11 + if11) + me * (x141 + x127.powi(2))
+        + mg * (x131.powi(2) + x139.powi(2));
+    let m_4_6_ = ie31 * x7 - me * x7 * (x127 * pr42 + x5 * pr44)
+        - mf * (x4 * x48 + x5 * x50) * pr5;
     let m_4_7_ = if22 * x6;
-    let m_4_8_ = -(ig31 * x24 - (x139 * pr4 + x148 * pr8) * pr18);
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x45.powi(2i32) + d3.powi(2i32) * mf;
-    let m_7_7_ = if22;
+    let m_4_8_ = -(ig31 * x21 - (x131 * pr4 + x139 * pr8) * pr18);
+    let m_6_6_ = ie33 + if11 + me * x41.powi(2) + d3.powi(2) * mf;
     let m_8_8_ = ig11
-        + l6.powi(2i32) * mg * (x23.powi(2i32) + pr89 + x24.powi(2i32) * x34.powi(2i32));
-    let f_0_ = 2.0 * (u3 * pr2 * pr21) + mc * x164 + me * x181 + mf * x185 + mg * x192;
-    let pr74 = x3 * x195;
+        + l6.powi(2) * mg * (x20.powi(2) + pr89 + x21.powi(2) * x31.powi(2));
+    let f_0_ = 2.0 * (u3 * pr2 * pr21) + mc * x155 + me * x172 + mf * x176 + mg * x183;
+    let pr74 = x3 * x186;
     let f_2_ = -(x2
-        * (x35 * x271 + 2.0 * (u4 * pr14 * pr56)
-            - x5 * (x72 - x73 - x79 + x221 + x222 + x226) - x4 * x275)
-        + x3 * (x74 + x75 - ic22 * x223 - x276)
-        + mc * (x3 * x33 * x164 + x194 * pr40 - x29 * pr74)
-        + me * (x125 * x181 - x202 * pr73 - x201 * pr65)
-        + mf * (x128 * x185 - x206 * pr72 - x205 * pr41)
-        + mg * (x132 * x192 + x210 * pr29 + x211 * pr66) + x9 * (x98 - x99 - x237 - x238)
-        + x11 * (x100 - x101 + x244) + x11 * pr38 + x156 * x273 - x9 * (x116 + x251)
-        - x153 * x274);
+        * (x32 * x261 + 2.0 * (u4 * pr14 * pr56)
+            - x5 * (x66 - x67 - x73 + x212 + x213 + x217) - x4 * x265)
+        + x3 * (x68 + x69 - ic22 * x214 - x266)
+        + mc * (x3 * x30 * x155 + x185 * pr40 - x26 * pr74)
+        + me * (x118 * x172 - x193 * pr73 - x192 * pr65)
+        + mf * (x121 * x176 - x197 * pr72 - x196 * pr41)
+        + mg * (x124 * x183 + x201 * pr29 + x202 * pr66) + x9 * (x91 - x92 - x227 - x228)
+        + x11 * (x93 - x94 + x234) + x11 * pr38 + x147 * x263 - x9 * (x109 + x241)
+        - x144 * x264);
     let f_3_ = t4
         + g
-            * (x3 * x147 + me * (x3 * x144 + x2 * pr6) + mf * (x2 * pr5 + x3 * x145)
-                - mg * (x2 * pr10 - x3 * x146)) + x5 * x275 - x194 * pr27
-        - x2 * (u4.powi(2i32) * pr36 - x196 * pr36) * pr21
-        - me * (x202 * pr6 - x144 * x201) - mf * (x206 * pr5 - x145 * x205)
-        - mg * (x210 * pr10 + x146 * x211) - x34 * x271 + x273 * pr4 + x274 * pr3
-        - x4 * (x72 - x73 - x79 + x221 + x222 + x226 - x7 * x278 + x6 * x277);
-    let f_4_ = -(x74 + x75 - x159 * x223 - mc * (x32 * x164 + x29 * x195)
-        - me * (x135 * x181 + x140 * x202) - mf * (x52 * x185 + x54 * x206)
-        - mg * (x139 * x192 - x148 * x210) + x23 * x273 - x24 * x274 + x7 * x277
-        + x6 * x278 + g * (mc * pr40 + x2 * pr37 + mf * pr41 + x2 * pr86));
-    let f_5_ = t6 + x276;
+            * (x3 * x138 + me * (x3 * x135 + x2 * pr6) + mf * (x2 * pr5 + x3 * x136)
+                - mg * (x2 * pr10 - x3 * x137)) + x5 * x265 - x185 * pr27
+        - x2 * (u4.powi(2) * pr36 - x187 * pr36) * pr21 - me * (x193 * pr6 - x135 * x192)
+        - mf * (x197 * pr5 - x136 * x196) - mg * (x201 * pr10 + x137 * x202) - x31 * x261
+        + x263 * pr4 + x264 * pr3
+        - x4 * (x66 - x67 - x73 + x212 + x213 + x217 - x7 * x268 + x6 * x267);
+    let f_4_ = -(x68 + x69 - x150 * x214 - mc * (x29 * x155 + x26 * x186)
+        - me * (x127 * x172 + x132 * x193) - mf * (x48 * x176 + x50 * x197)
+        - mg * (x131 * x183 - x139 * x201) + x20 * x263 - x21 * x264 + x7 * x267
+        + x6 * x268 + g * (mc * pr40 + x2 * pr37 + mf * pr41 + x2 * pr86));
+    let f_5_ = t6 + x266;
     let pr58 = d3 * x11;
-    let f_6_ = t7 - x102 + x103 - x117 + x245 + x246 + x253
-        - mf * (d3 * (x7 * (x4 * x185 + x5 * x206) - x6 * x205) - g * pr58)
-        - me * (x7 * (x181 * pr42 + x5 * x45 * x202) - x201 * pr26 - g * x11 * x45);
+    let f_6_ = t7 - x95 + x96 - x110 + x235 + x236 + x243
+        - mf * (d3 * (x7 * (x4 * x176 + x5 * x197) - x6 * x196) - g * pr58)
+        - me * (x7 * (x172 * pr42 + x5 * x41 * x193) - x192 * pr26 - g * x11 * x41);
     let f_7_ = -pr38;
-    let f_8_ = t9 - q9 * k9 - u9 * c9 - x267 + x268 - x269 - x270
-        - mg * (l6 * (x210 * pr8 - x192 * pr4 - x23 * x211) + g * l6 * x156);
+    let f_8_ = t9 - q9 * k9 - u9 * c9 - x257 + x258 - x259 - x260
+        - mg * (l6 * (x201 * pr8 - x183 * pr4 - x20 * x202) + g * l6 * x147);
     let pr79 = x10 * x11;
-    let b_0_3_ = x16 + x127
+    let b_0_3_ = x15 + x120
         - rf
-            * (2.0 * (pr79 * ir0) - pr79 * ir0.powi(3i32)
-                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr79 * ir0) - pr79 * ir0.powi(3)
+                + x10 * x11.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x2
-        * (x15
+        * (x14
             + x4
-                * (d1 + x20
+                * (d1 + x17
                     - rf * x7
-                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                        * (x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3)
                             - 2.0 * (x11 * ir0)))));
     let pr78 = x9 * x11;
     let b_0_6_ = pr58
         - rf
-            * (pr78 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr78 * ir0));
-    let b_1_0_ = 1.0;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_1_ = 1.0;
-    let b_3_0_ = 1.0;
-    let b_3_2_ = -(x16 - x10 * pr35 * ir0 + x127);
-    let b_3_4_ = x18 + rf * x2 * ir0 - x27;
-    let b_3_6_ = -(x4 * (x19 + rf * x279));
+            * (pr78 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3) - 2.0 * (pr78 * ir0));
+    let b_3_2_ = -(x15 - x10 * pr35 * ir0 + x120);
+    let b_3_4_ = pr57 + rf * x2 * ir0 - x24;
+    let b_3_6_ = -(x4 * (pr5 + rf * x269));
     let b_3_7_ = rf * x10 * ir0;
-    let b_4_1_ = 1.0;
-    let b_4_2_ = x280;
-    let b_4_3_ = -(rf * ir0 + x3 * x28 - x2 * x281);
-    let b_4_4_ = x3 * x280;
+    let b_4_3_ = -(rf * ir0 + x3 * x25 - x2 * x271);
+    let b_4_4_ = x3 * x270;
     let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
     let b_4_7_ = rf * pr25 * ir0;
-    let pr81 = x11.powi(2i32) * x243.powi(2i32);
-    let pr80 = x11 * x283;
+    let pr81 = x11.powi(2) * x233.powi(2);
+    let pr80 = x11 * x273;
     let b_0_ = d3
-        * (pr7 * pr51 + u4 * (x3 * (2.0 * x167 - x7 * x204) + x282 * pr7)
-            + u7 * (2.0 * (pr0 * pr15) - u7 * x9)) + u5.powi(2i32) * x2 * (x17 - x18)
-        + u4 * (x177 + (2.0 * x14 + 2.0 * x15) * pr13)
+        * (pr7 * pr51 + u4 * (x3 * (2.0 * x158 - x7 * x195) + x272 * pr7)
+            + u7 * (2.0 * (pr0 * pr15) - u7 * x9)) + u5.powi(2) * x2 * (x16 - pr57)
+        + u4 * (x168 + (2.0 * x13 + 2.0 * x14) * pr13)
         + rf
-            * (x243.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr81 * ir0.powi(5i32))
-                - 5.0 * (pr81 * ir0.powi(3i32))
-                - 3.0 * (x11.powi(4i32) * x243.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x243.powi(2i32) * ir0) - pr80 * ir0.powi(3i32)
-                + x11.powi(3i32) * x283 * ir0.powi(3i32) + 2.0 * (pr80 * ir0));
+            * (x233.powi(2) * ir0.powi(3) + 3.0 * (pr81 * ir0.powi(5))
+                - 5.0 * (pr81 * ir0.powi(3))
+                - 3.0 * (x11.powi(4) * x233.powi(2) * ir0.powi(5))
+                - 2.0 * (x233.powi(2) * ir0) - pr80 * ir0.powi(3)
+                + x11.powi(3) * x273 * ir0.powi(3) + 2.0 * (pr80 * ir0));
     let b_1_ = u3 * heading_uy;
     let b_2_ = -(u3 * heading_ux);
-    let pr17 = x11 * x243;
+    let pr17 = x11 * x233;
     let b_3_ = -(pr24 * pr55
         + rf
             * (u7
-                * (x4 * (pr2 * ir0 + x3 * pr17 * ir0.powi(3i32) + x288 - x289)
-                    - x279 * pr1) - u5 * (x2 * pr17 * ir0.powi(3i32) - pr19 * ir0)
-                - u8 * (x10 * pr17 * ir0.powi(3i32) - x284 * ir0)
-                - u3
-                    * (x10 * x243 * ir0 + x10 * pr43 * ir0.powi(3i32)
-                        - x11 * x284 * ir0)) + u5 * (x5 * (x43 - x49) + x290)
-        - x287 * pr1 - u3 * (heading_uy - x177 - x178 - x179));
+                * (x4 * (pr2 * ir0 + x3 * pr17 * ir0.powi(3) + x278 - x279) - x269 * pr1)
+                - u5 * (x2 * pr17 * ir0.powi(3) - pr19 * ir0)
+                - u8 * (x10 * pr17 * ir0.powi(3) - x274 * ir0)
+                - u3 * (x10 * x233 * ir0 + x10 * pr43 * ir0.powi(3) - x11 * x274 * ir0))
+        + u5 * (x5 * (x39 - x45) + x280) - x277 * pr1
+        - u3 * (heading_uy - x168 - x169 - x170));
     let b_4_ = -(rf
         * (u7
-            * (x4 * (u5 * ir0 - x6 * (pr46 * ir0 + u8 * ir0))
-                + x5 * pr17 * ir0.powi(3i32) - x11 * x172 * ir0 - x8 * x243 * ir0
-                - x8 * pr43 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (pr46 * ir0 + u8 * ir0)) + x5 * pr17 * ir0.powi(3)
+                - x11 * x163 * ir0 - x8 * x233 * ir0 - x8 * pr43 * ir0.powi(3))
             + x7
-                * (u3 * (x11 * pr1 * ir0 - x4 * x285)
-                    - u8 * (x4 * pr17 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr17 * ir0.powi(3i32))
-        + u5 * (x5 * (u3 * x50 - d2 * pr2 + x26 * pr13) - (u3 + pr13) * pr57)
-        + u4 * (x281 * pr19 - x2 * (x290 - u4 * x28)) + u3 * (x25 + heading_ux)
-        + x3 * (u4 * (x48 + rf * (x288 - x289)) + x287 * pr0) + x284 * pr33
-        - (x290 + x5 * (x43 - x49 + x286)) * pr2);
-    let x291 = 1.0 / b_0_4_;
-    let elimination_0 = x291;
-    let elimination_1 = b_1_4_ * elimination_0;
+                * (u3 * (x11 * pr1 * ir0 - x4 * x275)
+                    - u8 * (x4 * pr17 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr17 * ir0.powi(3))
+        + u5 * (x5 * (u3 * x46 - d2 * pr2 + x23 * pr13) - (u3 + pr13) * pr57)
+        + u4 * (x271 * pr19 - x2 * (x280 - u4 * x25)) + u3 * (x22 + heading_ux)
+        + x3 * (u4 * (x44 + rf * (x278 - x279)) + x277 * pr0) + x274 * pr33
+        - (x280 + x5 * (x39 - x45 + x276)) * pr2);
+    let x281 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x281;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x281;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x281;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x292 = 1.0 / b_1_0_;
-    let elimination_13 = x292;
-    let elimination_14 = b_3_0_ * elimination_13;
-    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
-    let elimination_16 = b_1_5_ * elimination_14;
-    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
-    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
-    let x293 = 1.0 / b_2_1_;
-    let elimination_19 = x293;
-    let elimination_20 = b_4_1_ * elimination_19;
-    let elimination_21 = elimination_12 + b_2_ * elimination_20;
-    let x294 = 1.0 / b_3_7_;
-    let elimination_22 = x294;
-    let elimination_23 = b_4_7_ * elimination_22;
-    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_15 = elimination_6 - elimination_2;
+    let elimination_17 = elimination_7 - elimination_3;
+    let elimination_18 = elimination_8 - elimination_4;
+    let elimination_21 = elimination_12 + b_2_;
+    let x282 = 1.0 / b_3_7_;
+    let elimination_23 = b_4_7_ * x282;
+    let elimination_24 = x270 - b_3_2_ * elimination_23;
     let elimination_25 = elimination_10 - elimination_15 * elimination_23;
-    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_26 = -(rr * elimination_23);
     let elimination_27 = elimination_11 - elimination_17 * elimination_23;
     let elimination_28 = elimination_21 - elimination_18 * elimination_23;
-    let x295 = 1.0 / elimination_24;
-    let elimination_30 = x295;
-    let elimination_31 = elimination_25 * elimination_30;
-    let elimination_32 = elimination_26 * elimination_30;
-    let elimination_33 = elimination_27 * elimination_30;
-    let elimination_34 = elimination_28 * elimination_30;
-    let elimination_35 = x294;
-    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
-    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
-    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
-    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
-    let elimination_40 = x293;
-    let elimination_41 = -(b_2_ * elimination_40);
-    let elimination_42 = x292;
-    let elimination_43 = elimination_2 * elimination_42;
-    let elimination_44 = -(b_1_5_ * elimination_42);
-    let elimination_45 = elimination_3 * elimination_42;
-    let elimination_46 = elimination_4 * elimination_42;
-    let elimination_47 = x291;
-    let elimination_48 = -(b_0_3_ * elimination_47);
-    let elimination_49 = -(b_0_6_ * elimination_47);
-    let elimination_50 = -(b_0_ * elimination_47);
-    let x296 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
-    let x297 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+    let x283 = 1.0 / elimination_24;
+    let elimination_31 = elimination_25 * x283;
+    let elimination_32 = elimination_26 * x283;
+    let elimination_33 = elimination_27 * x283;
+    let elimination_34 = elimination_28 * x283;
+    let elimination_36 = x282 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = x282 * (rr - b_3_2_ * elimination_32);
+    let elimination_38 = x282 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = x282 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_41 = -b_2_;
+    let elimination_44 = -rr;
+    let elimination_48 = -(b_0_3_ * x281);
+    let elimination_49 = -(b_0_6_ * x281);
+    let elimination_50 = -(b_0_ * x281);
+    let x284 = x116 * elimination_44 + m_0_2_ * elimination_32;
+    let x285 = m_0_6_ + x116 * elimination_3 + m_0_2_ * elimination_33
         + m_0_4_ * elimination_49;
-    let x298 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
-        + m_2_7_ * elimination_37;
-    let x299 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
-        + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
-    let x300 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+    let x286 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+        + x111 * elimination_37;
+    let x287 = m_2_6_ + m_0_2_ * elimination_3 + m_2_2_ * elimination_33
+        + m_2_4_ * elimination_49 + x111 * elimination_38;
+    let x288 = m_4_6_ + m_0_4_ * elimination_3 + m_2_4_ * elimination_33
         + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
-    let x301 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
-    let x302 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
-        + m_7_7_ * elimination_38;
-    let x303 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+    let x289 = x111 * elimination_32 + if22 * elimination_37;
+    let x290 = x111 * elimination_33 + m_4_7_ * elimination_49 + if22 * elimination_38;
+    let x291 = f_0_ - x116 * elimination_4 - m_0_2_ * elimination_34
         - m_0_4_ * elimination_50;
-    let x304 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
-        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
-    let x305 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+    let x292 = f_2_ - m_0_2_ * elimination_4 - m_1_2_ * elimination_41
+        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - x111 * elimination_39;
+    let x293 = f_4_ - m_0_4_ * elimination_4 - m_1_4_ * elimination_41
         - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
-    let x306 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
-        - m_7_7_ * elimination_39;
+    let x294 = f_7_ - x111 * elimination_34 - m_4_7_ * elimination_50
+        - if22 * elimination_39;
     let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
         + m_3_7_ * elimination_36
-        + elimination_43
-            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
-                + m_0_4_ * elimination_48)
+        + elimination_2
+            * (x116 * elimination_2 + m_0_2_ * elimination_31 + m_0_4_ * elimination_48)
         + elimination_31
-            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
-                + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
+            * (m_2_3_ + m_0_2_ * elimination_2 + m_2_2_ * elimination_31
+                + m_2_4_ * elimination_48 + x111 * elimination_36)
         + elimination_48
-            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+            * (m_3_4_ + m_0_4_ * elimination_2 + m_2_4_ * elimination_31
                 + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
         + elimination_36
-            * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
-                + m_7_7_ * elimination_36);
+            * (m_3_7_ + x111 * elimination_31 + m_4_7_ * elimination_48
+                + if22 * elimination_36);
     let i0 = 1.0 / elimination_51;
-    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x296
-        + elimination_32 * x298 + elimination_37 * x301;
-    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
-        + m_4_6_ * elimination_49 + elimination_45 * x297 + elimination_33 * x299
-        + elimination_49 * x300 + elimination_38 * x302;
-    let elimination_54 = i0;
+    let elimination_52 = id22 + m_2_5_ * elimination_32 + elimination_44 * x284
+        + elimination_32 * x286 + elimination_37 * x289;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_3 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_3 * x285 + elimination_33 * x287
+        + elimination_49 * x288 + elimination_38 * x290;
     let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
-        + elimination_43 * x296 + elimination_31 * x298
+        + elimination_2 * x284 + elimination_31 * x286
         + elimination_48
-            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
-                + m_4_7_ * elimination_37) + elimination_36 * x301) * elimination_54;
+            * (id22 + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x289) * i0;
     let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
-        + m_3_7_ * elimination_38 + elimination_43 * x297 + elimination_31 * x299
-        + elimination_48 * x300 + elimination_36 * x302) * elimination_54;
-    let elimination_57 = (m_3_8_ + m_0_8_ * elimination_43 + m_2_8_ * elimination_31
-        + m_4_8_ * elimination_48) * elimination_54;
-    let elimination_58 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+        + m_3_7_ * elimination_38 + elimination_2 * x285 + elimination_31 * x287
+        + elimination_48 * x288 + elimination_36 * x290) * i0;
+    let elimination_57 = (m_3_8_ + m_0_8_ * elimination_2 + m_2_8_ * elimination_31
+        + m_4_8_ * elimination_48) * i0;
+    let elimination_58 = elimination_52 - elimination_51 * elimination_55.powi(2);
     let i1 = 1.0 / elimination_58;
-    let elimination_59 = i1;
     let pr90 = elimination_51 * elimination_55;
-    let elimination_60 = elimination_59
-        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x297
-            + elimination_32 * x299 + elimination_37 * x302 - elimination_56 * pr90);
-    let elimination_61 = elimination_59
+    let elimination_60 = i1
+        * (m_2_5_ * elimination_33 + id22 * elimination_49 + elimination_44 * x285
+            + elimination_32 * x287 + elimination_37 * x290 - elimination_56 * pr90);
+    let elimination_61 = i1
         * (m_0_8_ * elimination_44 + m_2_8_ * elimination_32 - elimination_57 * pr90);
-    let elimination_62 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
-        - elimination_58 * elimination_60.powi(2i32);
+    let elimination_62 = elimination_53 - elimination_51 * elimination_56.powi(2)
+        - elimination_58 * elimination_60.powi(2);
     let i2 = 1.0 / elimination_62;
-    let elimination_63 = i2;
-    let elimination_64 = elimination_63
-        * (m_0_8_ * elimination_45 + m_2_8_ * elimination_33 + m_4_8_ * elimination_49
+    let elimination_64 = i2
+        * (m_0_8_ * elimination_3 + m_2_8_ * elimination_33 + m_4_8_ * elimination_49
             - elimination_51 * elimination_56 * elimination_57
             - elimination_58 * elimination_60 * elimination_61);
-    let elimination_65 = m_8_8_ - elimination_51 * elimination_57.powi(2i32)
-        - elimination_58 * elimination_61.powi(2i32)
-        - elimination_62 * elimination_64.powi(2i32);
+    let elimination_65 = m_8_8_ - elimination_51 * elimination_57.powi(2)
+        - elimination_58 * elimination_61.powi(2)
+        - elimination_62 * elimination_64.powi(2);
     let i3 = 1.0 / elimination_65;
     let elimination_67 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
-        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x303
-        + elimination_31 * x304 + elimination_48 * x305 + elimination_36 * x306;
-    let elimination_68 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
-        + elimination_44 * x303 + elimination_32 * x304 + elimination_37 * x306
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_2 * x291
+        + elimination_31 * x292 + elimination_48 * x293 + elimination_36 * x294;
+    let elimination_68 = f_5_ - m_2_5_ * elimination_34 - id22 * elimination_50
+        + elimination_44 * x291 + elimination_32 * x292 + elimination_37 * x294
         - elimination_55 * elimination_67;
-    let elimination_69 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
-        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x303
-        + elimination_33 * x304 + elimination_49 * x305 + elimination_38 * x306
+    let elimination_69 = f_6_ - m_0_6_ * elimination_4 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_3 * x291
+        + elimination_33 * x292 + elimination_49 * x293 + elimination_38 * x294
         - elimination_56 * elimination_67 - elimination_60 * elimination_68;
-    let elimination_70 = f_8_ - m_0_8_ * elimination_46 - m_1_8_ * elimination_41
+    let elimination_70 = f_8_ - m_0_8_ * elimination_4 - m_1_8_ * elimination_41
         - m_2_8_ * elimination_34 - m_4_8_ * elimination_50
         - elimination_57 * elimination_67 - elimination_61 * elimination_68
         - elimination_64 * elimination_69;
@@ -8247,31 +7655,30 @@ pub fn state_accelerations(
         - elimination_61 * elimination_71;
     let elimination_74 = elimination_67 * i0 - elimination_55 * elimination_73
         - elimination_56 * elimination_72 - elimination_57 * elimination_71;
-    let x307 = elimination_46 + elimination_43 * elimination_74
-        + elimination_44 * elimination_73 + elimination_45 * elimination_72;
-    acc[0usize] = x0 * x307 - x1 * elimination_41;
-    acc[1usize] = x1 * x307 + x0 * elimination_41;
-    acc[2usize] = elimination_34 + elimination_31 * elimination_74
+    let x295 = elimination_4 + elimination_2 * elimination_74
+        + elimination_44 * elimination_73 + elimination_3 * elimination_72;
+    acc[0] = x0 * x295 - x1 * elimination_41;
+    acc[1] = x1 * x295 + x0 * elimination_41;
+    acc[2] = elimination_34 + elimination_31 * elimination_74
         + elimination_32 * elimination_73 + elimination_33 * elimination_72;
-    acc[3usize] = elimination_74;
-    acc[4usize] = elimination_50 + elimination_48 * elimination_74
+    acc[3] = elimination_74;
+    acc[4] = elimination_50 + elimination_48 * elimination_74
         + elimination_49 * elimination_72;
-    acc[5usize] = elimination_73;
-    acc[6usize] = elimination_72;
-    acc[7usize] = elimination_39 + elimination_36 * elimination_74
+    acc[5] = elimination_73;
+    acc[6] = elimination_72;
+    acc[7] = elimination_39 + elimination_36 * elimination_74
         + elimination_37 * elimination_73 + elimination_38 * elimination_72;
-    acc[8usize] = elimination_71;
+    acc[8] = elimination_71;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+            [1.0, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_24,
-            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [1.0, x270, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [elimination_51, elimination_58, elimination_62, elimination_65],
@@ -8285,45 +7692,45 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 36usize],
-    b_r: &mut [f64; 18usize],
+    a_r: &mut [f64; 36],
+    b_r: &mut [f64; 18],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let d4 = p[26usize];
-    let l5 = p[27usize];
-    let l6 = p[28usize];
-    let lam_ = p[29usize];
-    let mg = p[30usize];
-    let ig11 = p[31usize];
-    let ig33 = p[33usize];
-    let ig31 = p[34usize];
-    let k9 = p[35usize];
-    let c9 = p[36usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig33 = p[33];
+    let ig31 = p[34];
+    let k9 = p[35];
+    let c9 = p[36];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -8343,192 +7750,165 @@ pub fn upright_linear(
     let x16 = ig11 * x8;
     let x17 = ig31 * x8;
     let pr7 = mc * x6;
-    let x18 = pr7;
     let pr2 = me * x11;
     let pr1 = d3 * mf;
-    let x19 = pr2 + pr1;
-    let x20 = ic33 * x0;
-    let x21 = ic11 * x1;
-    let x22 = ie33 + if11;
-    let x23 = ie31 * x0;
-    let x24 = ie33 * x0;
-    let x25 = ig11 * x9;
-    let x26 = ig31 * x9;
-    let x27 = if11 * x0;
-    let x28 = d1 + d3 + l3;
-    let x29 = x1 * x10 + x0 * x28;
-    let x30 = d1 + d3;
-    let x31 = x1 * x30;
-    let x32 = x2 + x0 * x30;
-    let pr8 = me * x29;
-    let x33 = pr8;
-    let pr9 = mf * x32;
-    let x34 = pr9;
-    let x35 = ie11 * x1;
-    let x36 = x17 + x25;
-    let x37 = x26 + ig33 * x8;
-    let x38 = d3 - rf * x1;
+    let x18 = pr2 + pr1;
+    let x19 = ic33 * x0;
+    let x20 = ic11 * x1;
+    let x21 = ie33 + if11;
+    let x22 = ie31 * x0;
+    let x23 = ie33 * x0;
+    let x24 = ig11 * x9;
+    let x25 = ig31 * x9;
+    let x26 = if11 * x0;
+    let x27 = d1 + d3 + l3;
+    let x28 = x1 * x10 + x0 * x27;
+    let x29 = d1 + d3;
+    let x30 = x1 * x29;
+    let x31 = x2 + x0 * x29;
+    let pr8 = me * x28;
+    let pr9 = mf * x31;
+    let x32 = ie11 * x1;
+    let x33 = x17 + x24;
+    let x34 = x25 + ig33 * x8;
+    let x35 = d3 - rf * x1;
     let pr4 = l6 * mg;
     let pr11 = g * pr4;
-    let x39 = -pr11;
-    let x40 = l5 * x8 - d4 * x9 - l6 * x9;
-    let x41 = rr - x0 * x10 + x1 * x28;
-    let x42 = rr - x3 + x31;
-    let x43 = rr - l5 * x9 - d4 * x8 - l6 * x8;
-    let x44 = mc * x7 + rr * md + me * x41 + mf * x42 + mg * x43;
-    let x45 = d4 + l6;
+    let x36 = -pr11;
+    let x37 = l5 * x8 - d4 * x9 - l6 * x9;
+    let x38 = rr - x0 * x10 + x1 * x27;
+    let x39 = rr - x3 + x30;
+    let x40 = rr - l5 * x9 - d4 * x8 - l6 * x8;
+    let x41 = mc * x7 + rr * md + me * x38 + mf * x39 + mg * x40;
+    let x42 = d4 + l6;
     let upright_1 = mc + md + me + mf + mg;
-    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x6.powi(2i32) - x1 * (x14 - x21)
-        - x1 * (x23 - x35) + x9 * x36 + x8 * x37 - x0 * (x13 + x15 - x20 - x24 - x27)
-        + me * x29.powi(2i32) + mf * x32.powi(2i32) + mg * x40.powi(2i32);
-    let pr13 = mg * x40;
-    let upright_4 = x7 * pr7 + x8 * x36 - x9 * x37 + x41 * pr8 + x42 * pr9 + x43 * pr13
-        + x0 * (x14 - x21 + x23 - x35) - x1 * (x13 + x15 - x20 - x24);
-    let upright_5 = id11 + mc * x7.powi(2i32) + rr.powi(2i32) * md + x8 * (x16 - x26)
-        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x27 + ie11 * x0)
-        + x1 * (x14 + ic33 * x1 + ie33 * x1 + if11 * x1 + x23) + me * x41.powi(2i32)
-        + mf * x42.powi(2i32) + mg * x43.powi(2i32);
-    let upright_7 = -(rf - rr + x3 - x31);
-    let upright_8 = -x32;
+    let upright_3 = id11 + if11 * x1.powi(2) + mc * x6.powi(2) - x1 * (x14 - x20)
+        - x1 * (x22 - x32) + x9 * x33 + x8 * x34 - x0 * (x13 + x15 - x19 - x23 - x26)
+        + me * x28.powi(2) + mf * x31.powi(2) + mg * x37.powi(2);
+    let pr13 = mg * x37;
+    let upright_4 = x7 * pr7 + x8 * x33 - x9 * x34 + x38 * pr8 + x39 * pr9 + x40 * pr13
+        + x0 * (x14 - x20 + x22 - x32) - x1 * (x13 + x15 - x19 - x23);
+    let upright_5 = id11 + mc * x7.powi(2) + rr.powi(2) * md + x8 * (x16 - x25)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x26 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + if11 * x1 + x22) + me * x38.powi(2)
+        + mf * x39.powi(2) + mg * x40.powi(2);
+    let upright_7 = -(rf - rr + x3 - x30);
+    let upright_8 = -x31;
     let upright_10 = -upright_7;
-    let upright_12 = rf + x3 - x31;
-    let x46 = 1.0 / rf;
-    let upright_14 = x46;
-    let upright_15 = x32;
-    let upright_16 = 1.0 / upright_15;
+    let upright_12 = rf + x3 - x30;
+    let x43 = 1.0 / rf;
+    let upright_16 = 1.0 / x31;
     let upright_17 = upright_10 * upright_16;
-    let upright_18 = x46;
     let upright_19 = 1.0 / upright_8;
-    let x47 = upright_4 + upright_3 * upright_17;
-    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x47;
+    let x44 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x44;
     let i0 = 1.0 / upright_20;
-    let upright_21 = rr * upright_18;
+    let upright_21 = rr * x43;
     let upright_22 = -rr;
-    let x48 = i0;
-    let upright_23 = x48;
-    let upright_24 = -(x15 - x0 * x22 - x29 * pr2 - x32 * pr1);
-    let upright_25 = x1 * x22 + x23 + x41 * pr2 + x42 * pr1;
-    let upright_26 = x38;
-    let upright_27 = -upright_26;
+    let upright_24 = -(x15 - x0 * x21 - x28 * pr2 - x31 * pr1);
+    let upright_25 = x1 * x21 + x22 + x38 * pr2 + x39 * pr1;
+    let upright_27 = -x35;
     let upright_28 = upright_16 * upright_27;
-    let x49 = upright_24 + upright_3 * upright_28;
-    let upright_29 = upright_23
-        * (upright_25 + upright_4 * upright_28 + upright_17 * x49);
-    let upright_30 = x17 + x25 - x40 * pr4;
-    let upright_31 = x16 - x26 - x43 * pr4;
-    let upright_32 = upright_23 * (upright_31 + upright_17 * upright_30);
-    let upright_33 = x18 + x33 + x34 + pr13;
-    let upright_34 = x44;
+    let x45 = upright_24 + upright_3 * upright_28;
+    let upright_29 = i0 * (upright_25 + upright_4 * upright_28 + upright_17 * x45);
+    let upright_30 = x17 + x24 - x37 * pr4;
+    let upright_31 = x16 - x25 - x40 * pr4;
+    let upright_32 = i0 * (upright_31 + upright_17 * upright_30);
+    let upright_33 = pr7 + pr8 + pr9 + pr13;
     let upright_35 = u6 * upright_21;
     let upright_36 = -(g
-        * (x18 + x33 + x34
-            + mg * (x1 * (l5 * x5 + x4 * x45) + x0 * (l5 * x4 - x5 * x45))));
+        * (pr7 + pr8 + pr9
+            + mg * (x1 * (l5 * x5 + x4 * x42) + x0 * (l5 * x4 - x5 * x42))));
     let upright_37 = u6 * upright_22;
-    let upright_38 = ig11 + l6.powi(2i32) * mg;
-    let upright_39 = id22 + upright_1 * upright_22.powi(2i32)
-        + if22 * upright_21.powi(2i32);
-    let upright_41 = ie33 + if11 + me * x11.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_42 = upright_41 + upright_24 * upright_28 + upright_28 * x49;
-    let upright_43 = upright_42 - upright_20 * upright_29.powi(2i32);
+    let upright_38 = ig11 + l6.powi(2) * mg;
+    let upright_39 = id22 + upright_1 * upright_22.powi(2) + if22 * upright_21.powi(2);
+    let upright_41 = ie33 + if11 + me * x11.powi(2) + d3.powi(2) * mf;
+    let upright_42 = upright_41 + upright_24 * upright_28 + upright_28 * x45;
+    let upright_43 = upright_42 - upright_20 * upright_29.powi(2);
     let i1 = 1.0 / upright_43;
-    let x50 = i1;
-    let upright_44 = x50;
-    let upright_45 = upright_44
+    let upright_45 = i1
         * (upright_28 * upright_30 - upright_20 * upright_29 * upright_32);
-    let upright_46 = upright_38 - upright_20 * upright_32.powi(2i32)
-        - upright_43 * upright_45.powi(2i32);
+    let upright_46 = upright_38 - upright_20 * upright_32.powi(2)
+        - upright_43 * upright_45.powi(2);
     let i2 = 1.0 / upright_46;
     let upright_47 = -pr4;
-    let upright_48 = x19;
     let upright_51 = -(rf - rr - d1 * x1 + x3 - x12);
     let upright_59 = -(upright_19 * upright_51);
-    let upright_61 = x38;
-    let upright_66 = -(upright_19 * upright_61);
-    let upright_68 = g * x44;
+    let upright_66 = -(upright_19 * x35);
+    let upright_68 = g * x41;
     let upright_69 = upright_68 + upright_36 * upright_59;
-    let upright_72 = x39;
     let upright_73 = g * pr1 + g * pr2;
     let upright_74 = upright_73 + upright_36 * upright_66 - upright_29 * upright_69;
-    let upright_75 = upright_72 - upright_32 * upright_69 - upright_45 * upright_74;
+    let upright_75 = x36 - upright_32 * upright_69 - upright_45 * upright_74;
     let upright_76 = upright_75 * i2;
     let upright_77 = upright_74 * i1 - upright_45 * upright_76;
     let upright_78 = upright_69 * i0 - upright_32 * upright_76 - upright_29 * upright_77;
-    let upright_84 = x38;
     let pr6 = rf * x0;
-    let upright_88 = pr6;
-    let upright_89 = upright_14 * upright_88;
-    let upright_92 = -(upright_19 * upright_84);
+    let upright_89 = x43 * pr6;
+    let upright_92 = -(upright_19 * x35);
     let upright_93 = -(rr * upright_89);
     let upright_94 = upright_16 * upright_93;
-    let upright_98 = x12 - rf * x1.powi(2i32);
+    let upright_98 = x12 - rf * x1.powi(2);
     let upright_104 = -(upright_19 * upright_98);
     let upright_105 = u6 * upright_94;
     let pr0 = if22 * upright_35;
     let pr3 = x1 * pr0;
-    let x51 = pr3;
     let pr5 = u6 * id22;
-    let x52 = x1 * pr5 + x51;
-    let x53 = x0 * x52;
-    let x54 = x0 * pr0;
+    let x46 = x1 * pr5 + pr3;
+    let x47 = x0 * x46;
+    let x48 = x0 * pr0;
     let pr12 = x0 * pr5;
-    let x55 = x53 - x1 * pr12 - x0 * pr3;
-    let upright_106 = upright_105 * x55;
-    let x56 = pr12 + x54;
-    let x57 = x0 * x56;
-    let x58 = x1 * x52 + x57;
-    let upright_107 = g * x19 + upright_105 * x58;
-    let x59 = -(upright_37 * upright_105);
-    let upright_108 = x59;
-    let upright_109 = x59;
-    let upright_110 = -upright_109;
-    let upright_111 = upright_108 + upright_110;
+    let x49 = x47 - x1 * pr12 - x0 * pr3;
+    let upright_106 = upright_105 * x49;
+    let x50 = pr12 + x48;
+    let x51 = x0 * x50;
+    let x52 = x1 * x46 + x51;
+    let upright_107 = g * x18 + upright_105 * x52;
+    let x53 = -(upright_37 * upright_105);
+    let upright_110 = -x53;
+    let upright_111 = x53 + upright_110;
     let upright_112 = upright_16 * upright_111;
-    let upright_113 = -upright_108;
-    let x60 = upright_34 + upright_17 * upright_33;
+    let upright_113 = -x53;
+    let x54 = x41 + upright_17 * upright_33;
     let upright_114 = upright_17 * upright_106 + upright_107 + upright_36 * upright_92
-        - x47 * upright_112 - upright_113 * x60;
+        - x44 * upright_112 - upright_113 * x54;
     let pr10 = g * x1;
     let upright_117 = pr2 * pr10 + pr1 * pr10 + upright_105 * pr3;
-    let x61 = upright_48 + upright_28 * upright_33;
+    let x55 = x18 + upright_28 * upright_33;
     let upright_118 = upright_28 * upright_106 + upright_117 + upright_36 * upright_104
-        - x49 * upright_112 - upright_113 * x61 - upright_29 * upright_114;
+        - x45 * upright_112 - upright_113 * x55 - upright_29 * upright_114;
     let upright_119 = -(upright_30 * upright_112 + upright_47 * upright_113
         + upright_32 * upright_114 + upright_45 * upright_118);
     let upright_120 = upright_119 * i2;
     let upright_121 = upright_118 * i1 - upright_45 * upright_120;
     let upright_122 = upright_114 * i0 - upright_32 * upright_120
         - upright_29 * upright_121;
-    let upright_129 = x39;
     let upright_132 = -(k9 + x8 * pr11);
-    let upright_133 = -(upright_29 * upright_129);
-    let upright_134 = upright_132 - upright_32 * upright_129 - upright_45 * upright_133;
+    let upright_133 = -(upright_29 * x36);
+    let upright_134 = upright_132 - upright_32 * x36 - upright_45 * upright_133;
     let upright_135 = upright_134 * i2;
     let upright_136 = upright_133 * i1 - upright_45 * upright_135;
-    let upright_137 = upright_129 * i0 - upright_32 * upright_135
-        - upright_29 * upright_136;
-    let upright_138 = -(x57 - upright_17 * x55 + x1.powi(2i32) * pr5
-        + x1.powi(2i32) * pr0);
-    let upright_139 = x53 + upright_17 * x58 - x1 * x56;
-    let x62 = -(upright_17 * upright_37);
-    let upright_140 = x62;
-    let upright_141 = x62;
-    let upright_142 = -upright_141;
-    let upright_143 = upright_140 + upright_142;
+    let upright_137 = x36 * i0 - upright_32 * upright_135 - upright_29 * upright_136;
+    let upright_138 = -(x51 - upright_17 * x49 + x1.powi(2) * pr5 + x1.powi(2) * pr0);
+    let upright_139 = x47 + upright_17 * x52 - x1 * x50;
+    let x56 = -(upright_17 * upright_37);
+    let upright_142 = -x56;
+    let upright_143 = x56 + upright_142;
     let upright_144 = upright_16 * upright_143;
-    let upright_145 = -upright_140;
-    let upright_146 = upright_17 * upright_138 + upright_139 - x47 * upright_144
-        - x60 * upright_145;
-    let upright_147 = -(x54 - upright_17 * pr3);
-    let upright_148 = upright_28 * upright_138 + upright_147 - x49 * upright_144
-        - x61 * upright_145 - upright_29 * upright_146;
+    let upright_145 = -x56;
+    let upright_146 = upright_17 * upright_138 + upright_139 - x44 * upright_144
+        - x54 * upright_145;
+    let upright_147 = -(x48 - upright_17 * pr3);
+    let upright_148 = upright_28 * upright_138 + upright_147 - x45 * upright_144
+        - x55 * upright_145 - upright_29 * upright_146;
     let upright_149 = -(upright_30 * upright_144 + upright_47 * upright_145
         + upright_32 * upright_146 + upright_45 * upright_148);
     let upright_150 = upright_149 * i2;
     let upright_151 = upright_148 * i1 - upright_45 * upright_150;
     let upright_152 = upright_146 * i0 - upright_32 * upright_150
         - upright_29 * upright_151;
-    let upright_153 = -(x51 - upright_28 * x55);
-    let upright_154 = x54 + upright_28 * x58;
+    let upright_153 = -(pr3 - upright_28 * x49);
+    let upright_154 = x48 + upright_28 * x52;
     let pr14 = upright_28 * upright_37;
     let upright_155 = -pr14;
     let upright_156 = -(pr14 - upright_35 * pr6);
@@ -8536,11 +7916,11 @@ pub fn upright_linear(
     let upright_158 = upright_155 + upright_157;
     let upright_159 = upright_16 * upright_158;
     let upright_160 = -upright_155;
-    let upright_161 = upright_17 * upright_153 + upright_154 - x47 * upright_159
-        - x60 * upright_160;
+    let upright_161 = upright_17 * upright_153 + upright_154 - x44 * upright_159
+        - x54 * upright_160;
     let upright_162 = upright_28 * pr3;
-    let upright_163 = upright_28 * upright_153 + upright_162 - x49 * upright_159
-        - x61 * upright_160 - upright_29 * upright_161;
+    let upright_163 = upright_28 * upright_153 + upright_162 - x45 * upright_159
+        - x55 * upright_160 - upright_29 * upright_161;
     let upright_164 = -(upright_30 * upright_159 + upright_47 * upright_160
         + upright_32 * upright_161 + upright_45 * upright_163);
     let upright_165 = upright_164 * i2;
@@ -8555,77 +7935,80 @@ pub fn upright_linear(
     let upright_173 = -(upright_32 + upright_45 * upright_172);
     let upright_174 = upright_173 * i2;
     let upright_175 = upright_172 * i1 - upright_45 * upright_174;
-    let upright_176 = x48 - upright_32 * upright_174 - upright_29 * upright_175;
+    let upright_176 = i0 - upright_32 * upright_174 - upright_29 * upright_175;
     let upright_177 = -upright_45;
     let upright_178 = upright_177 * i2;
-    let upright_179 = x50 - upright_45 * upright_178;
+    let upright_179 = i1 - upright_45 * upright_178;
     let upright_180 = -(upright_32 * upright_178 + upright_29 * upright_179);
-    let upright_181 = i2;
-    let upright_182 = -(upright_45 * upright_181);
-    let upright_183 = -(upright_32 * upright_181 + upright_29 * upright_182);
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 0.0;
-    a_r[3usize] = 1.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 0.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 0.0;
-    a_r[8usize] = 0.0;
-    a_r[9usize] = 0.0;
-    a_r[10usize] = 1.0;
-    a_r[11usize] = 0.0;
-    a_r[12usize] = 0.0;
-    a_r[13usize] = 0.0;
-    a_r[14usize] = 0.0;
-    a_r[15usize] = 0.0;
-    a_r[16usize] = 0.0;
-    a_r[17usize] = 1.0;
-    a_r[18usize] = upright_78;
-    a_r[19usize] = upright_122;
-    a_r[20usize] = upright_137;
-    a_r[21usize] = upright_152;
-    a_r[22usize] = upright_167;
-    a_r[23usize] = upright_171;
-    a_r[24usize] = upright_77;
-    a_r[25usize] = upright_121;
-    a_r[26usize] = upright_136;
-    a_r[27usize] = upright_151;
-    a_r[28usize] = upright_166;
-    a_r[29usize] = upright_170;
-    a_r[30usize] = upright_76;
-    a_r[31usize] = upright_120;
-    a_r[32usize] = upright_135;
-    a_r[33usize] = upright_150;
-    a_r[34usize] = upright_165;
-    a_r[35usize] = upright_169;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = 0.0;
-    b_r[5usize] = 0.0;
-    b_r[6usize] = 0.0;
-    b_r[7usize] = 0.0;
-    b_r[8usize] = 0.0;
-    b_r[9usize] = upright_176;
-    b_r[10usize] = upright_180;
-    b_r[11usize] = upright_183;
-    b_r[12usize] = upright_175;
-    b_r[13usize] = upright_179;
-    b_r[14usize] = upright_182;
-    b_r[15usize] = upright_174;
-    b_r[16usize] = upright_178;
-    b_r[17usize] = upright_181;
+    let upright_182 = -(upright_45 * i2);
+    let upright_183 = -(upright_32 * i2 + upright_29 * upright_182);
+    *a_r = [0.0; 36];
+    // A[0][3]
+    a_r[3] = 1.0;
+    // A[1][4]
+    a_r[10] = 1.0;
+    // A[2][5]
+    a_r[17] = 1.0;
+    // A[3][0]
+    a_r[18] = upright_78;
+    // A[3][1]
+    a_r[19] = upright_122;
+    // A[3][2]
+    a_r[20] = upright_137;
+    // A[3][3]
+    a_r[21] = upright_152;
+    // A[3][4]
+    a_r[22] = upright_167;
+    // A[3][5]
+    a_r[23] = upright_171;
+    // A[4][0]
+    a_r[24] = upright_77;
+    // A[4][1]
+    a_r[25] = upright_121;
+    // A[4][2]
+    a_r[26] = upright_136;
+    // A[4][3]
+    a_r[27] = upright_151;
+    // A[4][4]
+    a_r[28] = upright_166;
+    // A[4][5]
+    a_r[29] = upright_170;
+    // A[5][0]
+    a_r[30] = upright_76;
+    // A[5][1]
+    a_r[31] = upright_120;
+    // A[5][2]
+    a_r[32] = upright_135;
+    // A[5][3]
+    a_r[33] = upright_150;
+    // A[5][4]
+    a_r[34] = upright_165;
+    // A[5][5]
+    a_r[35] = upright_169;
+    *b_r = [0.0; 18];
+    // B[3][0]
+    b_r[9] = upright_176;
+    // B[3][1]
+    b_r[10] = upright_180;
+    // B[3][2]
+    b_r[11] = upright_183;
+    // B[4][0]
+    b_r[12] = upright_175;
+    // B[4][1]
+    b_r[13] = upright_179;
+    // B[4][2]
+    b_r[14] = upright_182;
+    // B[5][0]
+    b_r[15] = upright_174;
+    // B[5][1]
+    b_r[16] = upright_178;
+    // B[5][2]
+    b_r[17] = i2;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_8, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_12]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_15,
-            [1.0, upright_7, upright_26],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x31, [1.0, upright_7, x35]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_20, upright_39, upright_43, upright_46],
@@ -8904,7 +8287,7 @@ impl Model for Lean {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 36usize], &mut [f64; 18usize]) = (
+        let (a_r, b_r): (&mut [f64; 36], &mut [f64; 18]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

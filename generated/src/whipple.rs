@@ -4,19 +4,19 @@
 
 use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
 /// Number of coordinates.
-pub const NQ: usize = 8usize;
+pub const NQ: usize = 8;
 /// Number of speeds.
-pub const NU: usize = 8usize;
+pub const NU: usize = 8;
 /// Number of inputs.
-pub const NR: usize = 3usize;
+pub const NR: usize = 3;
 /// Number of parameters.
-pub const NP: usize = 26usize;
+pub const NP: usize = 26;
 /// Number of velocity constraints.
-pub const NC: usize = 5usize;
+pub const NC: usize = 5;
 /// Number of holonomic constraints.
-pub const NH: usize = 1usize;
+pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2usize;
+pub const NO: usize = 2;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "whipple",
@@ -344,8 +344,8 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "g",
         },
     ],
-    dependent_coordinates: &[4usize],
-    dependent_speeds: &[0usize, 1usize, 2usize, 4usize, 7usize],
+    dependent_coordinates: &[4],
+    dependent_speeds: &[0, 1, 2, 4, 7],
     outputs: &[
         Var {
             name: "kinetic_energy",
@@ -363,35 +363,35 @@ pub static INFO: ModelInfo = ModelInfo {
         },
     ],
     operation_counts: &[
-        ("kinematics", 0usize),
-        ("kinematics_jacobian", 0usize),
-        ("mass_matrix", 429usize),
-        ("forcing", 782usize),
-        ("constraint_matrix", 129usize),
-        ("constraint_bias", 333usize),
-        ("state_terms", 1487usize),
-        ("outputs", 516usize),
-        ("holonomic", 30usize),
-        ("holonomic_jacobian", 78usize),
-        ("dynamics_jacobian", 5035usize),
-        ("velocity_constraint_jacobian", 536usize),
-        ("acceleration_constraint_jacobian", 2038usize),
-        ("upright_jacobians", 1176usize),
-        ("upright_holonomic", 12usize),
-        ("state_accelerations", 1736usize),
-        ("upright_linear", 374usize),
+        ("kinematics", 0),
+        ("kinematics_jacobian", 0),
+        ("mass_matrix", 429),
+        ("forcing", 782),
+        ("constraint_matrix", 129),
+        ("constraint_bias", 333),
+        ("state_terms", 1487),
+        ("outputs", 516),
+        ("holonomic", 30),
+        ("holonomic_jacobian", 78),
+        ("dynamics_jacobian", 5035),
+        ("velocity_constraint_jacobian", 536),
+        ("acceleration_constraint_jacobian", 2038),
+        ("upright_jacobians", 1176),
+        ("upright_holonomic", 12),
+        ("state_accelerations", 1722),
+        ("upright_linear", 374),
     ],
     components: &["whipple"],
     roles: Roles {
-        coordinates: &[("roll", 3usize), ("pitch", 4usize), ("steer", 6usize)],
+        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
         forward_speed: Some(ForwardSpeed {
-            speed: 5usize,
-            parameter: 1usize,
+            speed: 5,
+            parameter: 1,
             coefficient: -1.0,
         }),
         nominal_rates: &[],
-        reduced_coordinates: &[3usize, 6usize],
-        reduced_inputs: &[0usize, 2usize],
+        reduced_coordinates: &[3, 6],
+        reduced_inputs: &[0, 2],
         guesses: &[],
     },
 };
@@ -486,32 +486,32 @@ impl Parameters {
     /// From a parameter vector in `INFO.parameters` order.
     pub fn from_array(p: &[f64; NP]) -> Parameters {
         Parameters {
-            rf: p[0usize],
-            rr: p[1usize],
-            d1: p[2usize],
-            d2: p[3usize],
-            d3: p[4usize],
-            l1: p[5usize],
-            l2: p[6usize],
-            l3: p[7usize],
-            l4: p[8usize],
-            mc: p[9usize],
-            md: p[10usize],
-            me: p[11usize],
-            mf: p[12usize],
-            ic11: p[13usize],
-            ic22: p[14usize],
-            ic33: p[15usize],
-            ic31: p[16usize],
-            id11: p[17usize],
-            id22: p[18usize],
-            ie11: p[19usize],
-            ie22: p[20usize],
-            ie33: p[21usize],
-            ie31: p[22usize],
-            if11: p[23usize],
-            if22: p[24usize],
-            g: p[25usize],
+            rf: p[0],
+            rr: p[1],
+            d1: p[2],
+            d2: p[3],
+            d3: p[4],
+            l1: p[5],
+            l2: p[6],
+            l3: p[7],
+            l4: p[8],
+            mc: p[9],
+            md: p[10],
+            me: p[11],
+            mf: p[12],
+            ic11: p[13],
+            ic22: p[14],
+            ic33: p[15],
+            ic31: p[16],
+            id11: p[17],
+            id22: p[18],
+            ie11: p[19],
+            ie22: p[20],
+            ie33: p[21],
+            ie31: p[22],
+            if11: p[23],
+            if22: p[24],
+            g: p[25],
         }
     }
     /// A parameter by name.
@@ -582,28 +582,23 @@ impl Parameters {
 }
 /// Kinematic differential equations `q' = k(q, u)`. 0 operations.
 #[inline(never)]
-pub fn kinematics(
-    q: &[f64; NQ],
-    u: &[f64; NU],
-    p: &[f64; NP],
-    qdot: &mut [f64; 8usize],
-) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let u4 = u[3usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    qdot[0usize] = u1;
-    qdot[1usize] = u2;
-    qdot[2usize] = u3;
-    qdot[3usize] = u4;
-    qdot[4usize] = u5;
-    qdot[5usize] = u6;
-    qdot[6usize] = u7;
-    qdot[7usize] = u8;
+pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 8]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let u4 = u[3];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u7 = u[6];
+    let u8 = u[7];
+    qdot[0] = u1;
+    qdot[1] = u2;
+    qdot[2] = u3;
+    qdot[3] = u4;
+    qdot[4] = u5;
+    qdot[5] = u6;
+    qdot[6] = u7;
+    qdot[7] = u8;
 }
 /// `dk/dq` and `dk/du` of the kinematic differential equations. 0 operations.
 #[inline(never)]
@@ -611,169 +606,59 @@ pub fn kinematics_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 64usize],
-    du: &mut [f64; 64usize],
+    dq: &mut [f64; 64],
+    du: &mut [f64; 64],
 ) {
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = 0.0;
-    dq[4usize] = 0.0;
-    dq[5usize] = 0.0;
-    dq[6usize] = 0.0;
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = 0.0;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = 0.0;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = 0.0;
-    dq[27usize] = 0.0;
-    dq[28usize] = 0.0;
-    dq[29usize] = 0.0;
-    dq[30usize] = 0.0;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = 0.0;
-    dq[35usize] = 0.0;
-    dq[36usize] = 0.0;
-    dq[37usize] = 0.0;
-    dq[38usize] = 0.0;
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = 0.0;
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = 0.0;
-    dq[51usize] = 0.0;
-    dq[52usize] = 0.0;
-    dq[53usize] = 0.0;
-    dq[54usize] = 0.0;
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
-    dq[59usize] = 0.0;
-    dq[60usize] = 0.0;
-    dq[61usize] = 0.0;
-    dq[62usize] = 0.0;
-    dq[63usize] = 0.0;
-    du[0usize] = 1.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    du[3usize] = 0.0;
-    du[4usize] = 0.0;
-    du[5usize] = 0.0;
-    du[6usize] = 0.0;
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 1.0;
-    du[10usize] = 0.0;
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = 1.0;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = 0.0;
-    du[27usize] = 1.0;
-    du[28usize] = 0.0;
-    du[29usize] = 0.0;
-    du[30usize] = 0.0;
-    du[31usize] = 0.0;
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = 0.0;
-    du[35usize] = 0.0;
-    du[36usize] = 1.0;
-    du[37usize] = 0.0;
-    du[38usize] = 0.0;
-    du[39usize] = 0.0;
-    du[40usize] = 0.0;
-    du[41usize] = 0.0;
-    du[42usize] = 0.0;
-    du[43usize] = 0.0;
-    du[44usize] = 0.0;
-    du[45usize] = 1.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = 0.0;
-    du[51usize] = 0.0;
-    du[52usize] = 0.0;
-    du[53usize] = 0.0;
-    du[54usize] = 1.0;
-    du[55usize] = 0.0;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = 0.0;
-    du[59usize] = 0.0;
-    du[60usize] = 0.0;
-    du[61usize] = 0.0;
-    du[62usize] = 0.0;
-    du[63usize] = 1.0;
+    *dq = [0.0; 64];
+    *du = [0.0; 64];
+    // dk/du[0][0]
+    du[0] = 1.0;
+    // dk/du[1][1]
+    du[9] = 1.0;
+    // dk/du[2][2]
+    du[18] = 1.0;
+    // dk/du[3][3]
+    du[27] = 1.0;
+    // dk/du[4][4]
+    du[36] = 1.0;
+    // dk/du[5][5]
+    du[45] = 1.0;
+    // dk/du[6][6]
+    du[54] = 1.0;
+    // dk/du[7][7]
+    du[63] = 1.0;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 429 operations.
 #[inline(never)]
-pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
+pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -799,8 +684,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x17 = l1 * x5;
     let x18 = x16 - x17;
     let x19 = rr - x16 + x17;
-    let x20 = x15.powi(2i32);
-    let x21 = rr.powi(2i32) * md;
+    let x20 = x15.powi(2);
+    let x21 = rr.powi(2) * md;
     let x22 = d2 + l4;
     let x23 = d3 + l3;
     let x24 = x4 * x22;
@@ -808,7 +693,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x26 = x5 * x25;
     let x27 = x14 - x26;
     let x28 = d2 * x5 + x4 * x25;
-    let x29 = x28.powi(2i32);
+    let x29 = x28.powi(2);
     let x30 = ic31 * x5;
     let x31 = ic31 * x4;
     let x32 = id22 * x3;
@@ -845,7 +730,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let pr13 = mc * x19;
     let pr8 = rr * md;
     let x56 = pr13 + pr8;
-    let x57 = x51.powi(2i32);
+    let x57 = x51.powi(2);
     let x58 = x2 * (x30 - ic33 * x4);
     let x59 = x31 - ic11 * x5;
     let x60 = ie22 * x11 + x41;
@@ -855,9 +740,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
         + x5 * (x36 + x37 - x58) + me * (x51 * pr19 - pr0 * pr6)
         + mf * (x28 * pr20 - x28 * pr12);
     let x62 = x3 * (ic22 + id22) + x6 * x60 + x7 * (x33 + x34 + if11 * x9)
-        + mc * (x3 * x15.powi(2i32) - x3 * x18 * x19)
-        + me * (x3 * x51.powi(2i32) - x46 * x50)
-        + mf * (x3 * x28.powi(2i32) - x27 * x47);
+        + mc * (x3 * x15.powi(2) - x3 * x18 * x19) + me * (x3 * x51.powi(2) - x46 * x50)
+        + mf * (x3 * x28.powi(2) - x27 * x47);
     let x63 = ie33 + if11;
     let pr22 = x4 * x23;
     let pr1 = d3 * mf;
@@ -866,8 +750,8 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
     let x65 = ie22 + if22;
     let pr14 = me * x7;
     let x66 = x7 * (x38 + x39 - x28 * pr1 - (ie22 - if11 + if22) * pr11) - pr6 * pr14;
-    let pr23 = x5 * x7.powi(2i32);
-    let x67 = x40 + x5 * x63 + me * (x52 * pr25 + x23.powi(2i32) * pr23)
+    let pr23 = x5 * x7.powi(2);
+    let x67 = x40 + x5 * x63 + me * (x52 * pr25 + x23.powi(2) * pr23)
         + (d3 * pr23 + x6 * x54) * pr1;
     let x68 = ie31 * x7 - (x50 * pr22 + x5 * pr6) * pr14
         - x7 * (x4 * x27 + x5 * x28) * pr1;
@@ -890,83 +774,109 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64usize]) {
         + me * (x1 * x50 + x51 * pr2);
     let pr18 = x1 * pr5;
     let x76 = (x0 * x10 - pr18) * pr1 - me * (x23 * pr18 - x0 * x45);
-    m[0usize] = x44;
-    m[1usize] = 0.0;
-    m[2usize] = x69;
-    m[3usize] = x70;
-    m[4usize] = x71;
-    m[5usize] = 0.0;
-    m[6usize] = x72;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = x44;
-    m[10usize] = x73;
-    m[11usize] = x74;
-    m[12usize] = x75;
-    m[13usize] = 0.0;
-    m[14usize] = x76;
-    m[15usize] = 0.0;
-    m[16usize] = x69;
-    m[17usize] = x73;
-    m[18usize] = x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
+    *m = [0.0; 64];
+    // M[0][0]
+    m[0] = x44;
+    // M[0][2]
+    m[2] = x69;
+    // M[0][3]
+    m[3] = x70;
+    // M[0][4]
+    m[4] = x71;
+    // M[0][6]
+    m[6] = x72;
+    // M[1][1]
+    m[9] = x44;
+    // M[1][2]
+    m[10] = x73;
+    // M[1][3]
+    m[11] = x74;
+    // M[1][4]
+    m[12] = x75;
+    // M[1][6]
+    m[14] = x76;
+    // M[2][0]
+    m[16] = x69;
+    // M[2][1]
+    m[17] = x73;
+    // M[2][2]
+    m[18] = x9 * x35 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
         + x2 * (x4 * (x36 + x37 + if11 * pr7 - x58) - x59 * pr9 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x21)
-        + mc * (x20 + x3.powi(2i32) * x19.powi(2i32)) + me * (x46.powi(2i32) + x57)
-        + mf * (x29 + x47.powi(2i32));
-    m[19usize] = x61;
-    m[20usize] = x62;
-    m[21usize] = x32;
-    m[22usize] = x64;
-    m[23usize] = x41;
-    m[24usize] = x70;
-    m[25usize] = x74;
-    m[26usize] = x61;
-    m[27usize] = id11 + mc * x19.powi(2i32) + x21
+        + x3.powi(2) * (ic22 + id22 + x21) + mc * (x20 + x3.powi(2) * x19.powi(2))
+        + me * (x46.powi(2) + x57) + mf * (x29 + x47.powi(2));
+    // M[2][3]
+    m[19] = x61;
+    // M[2][4]
+    m[20] = x62;
+    // M[2][5]
+    m[21] = x32;
+    // M[2][6]
+    m[22] = x64;
+    // M[2][7]
+    m[23] = x41;
+    // M[3][0]
+    m[24] = x70;
+    // M[3][1]
+    m[25] = x74;
+    // M[3][2]
+    m[26] = x61;
+    // M[3][3]
+    m[27] = id11 + mc * x19.powi(2) + x21
         + x4
-            * (ic11 * x4 + x30 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x65)
+            * (ic11 * x4 + x30 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x65)
                 + x6 * (x38 + x39))
         + x5 * (x31 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x23.powi(2i32) + x52.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x54.powi(2i32));
-    m[28usize] = x66;
-    m[29usize] = 0.0;
-    m[30usize] = x67;
-    m[31usize] = x42;
-    m[32usize] = x71;
-    m[33usize] = x75;
-    m[34usize] = x62;
-    m[35usize] = x66;
-    m[36usize] = ic22 + id22 + mc * (x20 + x18.powi(2i32)) + mf * (x27.powi(2i32) + x29)
-        + x6.powi(2i32) * x65 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x57 + x50.powi(2i32));
-    m[37usize] = id22;
-    m[38usize] = x68;
-    m[39usize] = x43;
-    m[40usize] = 0.0;
-    m[41usize] = 0.0;
-    m[42usize] = x32;
-    m[43usize] = 0.0;
-    m[44usize] = id22;
-    m[45usize] = id22;
-    m[46usize] = 0.0;
-    m[47usize] = 0.0;
-    m[48usize] = x72;
-    m[49usize] = x76;
-    m[50usize] = x64;
-    m[51usize] = x67;
-    m[52usize] = x68;
-    m[53usize] = 0.0;
-    m[54usize] = ie33 + if11 + me * x23.powi(2i32) + d3.powi(2i32) * mf;
-    m[55usize] = 0.0;
-    m[56usize] = 0.0;
-    m[57usize] = 0.0;
-    m[58usize] = x41;
-    m[59usize] = x42;
-    m[60usize] = x43;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = if22;
+        + me * (x7.powi(2) * x23.powi(2) + x52.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x54.powi(2));
+    // M[3][4]
+    m[28] = x66;
+    // M[3][6]
+    m[30] = x67;
+    // M[3][7]
+    m[31] = x42;
+    // M[4][0]
+    m[32] = x71;
+    // M[4][1]
+    m[33] = x75;
+    // M[4][2]
+    m[34] = x62;
+    // M[4][3]
+    m[35] = x66;
+    // M[4][4]
+    m[36] = ic22 + id22 + mc * (x20 + x18.powi(2)) + mf * (x27.powi(2) + x29)
+        + x6.powi(2) * x65 + x7.powi(2) * (ie11 + if11) + me * (x57 + x50.powi(2));
+    // M[4][5]
+    m[37] = id22;
+    // M[4][6]
+    m[38] = x68;
+    // M[4][7]
+    m[39] = x43;
+    // M[5][2]
+    m[42] = x32;
+    // M[5][4]
+    m[44] = id22;
+    // M[5][5]
+    m[45] = id22;
+    // M[6][0]
+    m[48] = x72;
+    // M[6][1]
+    m[49] = x76;
+    // M[6][2]
+    m[50] = x64;
+    // M[6][3]
+    m[51] = x67;
+    // M[6][4]
+    m[52] = x68;
+    // M[6][6]
+    m[54] = ie33 + if11 + me * x23.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[58] = x41;
+    // M[7][3]
+    m[59] = x42;
+    // M[7][4]
+    m[60] = x43;
+    // M[7][7]
+    m[63] = if22;
 }
 /// Forcing `F(q, u, r)` with `M u' = F`. 782 operations.
 #[inline(never)]
@@ -975,46 +885,46 @@ pub fn forcing(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    f: &mut [f64; 8usize],
+    f: &mut [f64; 8],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1058,233 +968,230 @@ pub fn forcing(
     let x33 = x4 * x30;
     let x34 = x12 + x33;
     let pr6 = u3 * x3;
-    let x35 = pr6;
     let pr0 = u3 * x2;
-    let x36 = x4 * pr0;
+    let x35 = x4 * pr0;
     let pr7 = u4 * x5;
-    let x37 = pr7;
     let pr1 = u4 * x4;
-    let x38 = x5 * pr0 - pr1;
-    let x39 = x36 + x37;
-    let x40 = u5 + x35;
-    let x41 = x5 * x38 + x4 * x39;
-    let x42 = u5 * x39;
-    let x43 = u5 * x38;
-    let x44 = ic31 * x39 - ic11 * x38;
-    let x45 = ic33 * x39 - ic31 * x38;
-    let x46 = x40 * x45;
-    let pr29 = ic22 * x40;
-    let x47 = x39 * pr29;
-    let x48 = x39 * x44;
-    let x49 = x38 * x45;
-    let x50 = u5 + u6 + x35;
-    let pr30 = id22 * x50;
-    let x51 = x39 * pr30;
-    let x52 = u3 * x11;
-    let x53 = x7 * pr1;
-    let x54 = u5 * x6;
-    let x55 = u3 * x9 + x6 * pr1 + u5 * x7;
-    let x56 = x52 - x53 + x54;
-    let x57 = u7 + x36 + x37;
-    let x58 = x5 * x57;
-    let x59 = x8 * x55;
-    let x60 = x10 * x56;
+    let x36 = x5 * pr0 - pr1;
+    let x37 = x35 + pr7;
+    let x38 = u5 + pr6;
+    let x39 = x5 * x36 + x4 * x37;
+    let x40 = u5 * x37;
+    let x41 = u5 * x36;
+    let x42 = ic31 * x37 - ic11 * x36;
+    let x43 = ic33 * x37 - ic31 * x36;
+    let x44 = x38 * x43;
+    let pr29 = ic22 * x38;
+    let x45 = x37 * pr29;
+    let x46 = x37 * x42;
+    let x47 = x36 * x43;
+    let x48 = u5 + u6 + pr6;
+    let pr30 = id22 * x48;
+    let x49 = x37 * pr30;
+    let x50 = u3 * x11;
+    let x51 = x7 * pr1;
+    let x52 = u5 * x6;
+    let x53 = u3 * x9 + x6 * pr1 + u5 * x7;
+    let x54 = x50 - x51 + x52;
+    let x55 = u7 + x35 + pr7;
+    let x56 = x5 * x55;
+    let x57 = x8 * x53;
+    let x58 = x10 * x54;
     let pr9 = x3 * x4;
-    let x61 = x57 * pr9;
-    let x62 = x7 * x55;
-    let x63 = x6 * x56;
-    let x64 = x4 * x57;
-    let x65 = x6 * x55;
-    let x66 = x65 - x7 * x56;
-    let x67 = u7 * x55;
-    let x68 = ie11 * x55 + ie31 * x57;
-    let x69 = ie31 * x55 + ie33 * x57;
-    let x70 = x56 * x69;
-    let pr31 = ie22 * x56;
-    let x71 = x57 * pr31;
-    let x72 = x57 * x68;
-    let x73 = x55 * x69;
-    let x74 = x55 * pr31;
-    let x75 = x56 * x68;
-    let x76 = u8 + x52 - x53 + x54;
-    let x77 = x10 * x76;
-    let x78 = x6 * x76;
-    let x79 = x65 - x7 * x76;
-    let pr32 = if22 * x76;
-    let x80 = x57 * pr32;
-    let x81 = x55 * pr32;
-    let x82 = rr + x14 - x15;
-    let x83 = x3 * x82;
-    let x84 = x13 + x83;
+    let x59 = x55 * pr9;
+    let x60 = x7 * x53;
+    let x61 = x6 * x54;
+    let x62 = x4 * x55;
+    let x63 = x6 * x53;
+    let x64 = x63 - x7 * x54;
+    let x65 = u7 * x53;
+    let x66 = ie11 * x53 + ie31 * x55;
+    let x67 = ie31 * x53 + ie33 * x55;
+    let x68 = x54 * x67;
+    let pr31 = ie22 * x54;
+    let x69 = x55 * pr31;
+    let x70 = x55 * x66;
+    let x71 = x53 * x67;
+    let x72 = x53 * pr31;
+    let x73 = x54 * x66;
+    let x74 = u8 + x50 - x51 + x52;
+    let x75 = x10 * x74;
+    let x76 = x6 * x74;
+    let x77 = x63 - x7 * x74;
+    let pr32 = if22 * x74;
+    let x78 = x55 * pr32;
+    let x79 = x53 * pr32;
+    let x80 = rr + x14 - x15;
+    let x81 = x3 * x80;
+    let x82 = x13 + x81;
     let pr12 = x6 * x27;
-    let x85 = d1 + pr12;
-    let x86 = x5 * x85;
-    let x87 = x5 * x26 + x4 * x85;
-    let x88 = rr - x28 + x86;
-    let x89 = rr - x15 + x31;
+    let x83 = d1 + pr12;
+    let x84 = x5 * x83;
+    let x85 = x5 * x26 + x4 * x83;
+    let x86 = rr - x28 + x84;
+    let x87 = rr - x15 + x31;
     let pr24 = u5 * x3;
     let pr10 = u4 * x2;
     let pr13 = u4 * rr;
-    let x90 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
-        + u5.powi(2i32) * x16;
-    let x91 = u7 * x5;
-    let x92 = u4 + x91;
+    let x88 = u3 * (u3 * x16 + 2.0 * (x16 * pr24) - x19 * pr10 + x2 * (pr13 + u4 * x20))
+        + u5.powi(2) * x16;
+    let x89 = u7 * x5;
+    let x90 = u4 + x89;
     let pr2 = u5 * x4;
-    let x93 = x6 * pr2 - x7 * x92;
-    let x94 = x3 * x93;
-    let x95 = u7 + x37;
-    let x96 = x95 * pr17;
-    let x97 = x94 + x96;
-    let x98 = rr - x15 - x24 + x25 + x31;
-    let x99 = x26 * pr3;
-    let x100 = x85 * pr2;
+    let x91 = x6 * pr2 - x7 * x90;
+    let x92 = x3 * x91;
+    let x93 = u7 + pr7;
+    let x94 = x93 * pr17;
+    let x95 = x92 + x94;
+    let x96 = rr - x15 - x24 + x25 + x31;
+    let x97 = x26 * pr3;
+    let x98 = x83 * pr2;
     let pr5 = x7 * x27;
-    let x101 = u5 * x26 - 2.0 * (u7 * pr5);
-    let x102 = x82 * pr10;
-    let x103 = (d1 * x4 + x12) * pr24;
-    let x104 = u5.powi(2i32) * x85 + u7.powi(2i32) * pr12;
+    let x99 = u5 * x26 - 2.0 * (u7 * pr5);
+    let x100 = x80 * pr10;
+    let x101 = (d1 * x4 + x12) * pr24;
+    let x102 = u5.powi(2) * x83 + u7.powi(2) * pr12;
     let pr21 = u4 * x3;
     let pr25 = u7 * x10;
-    let x105 = u3
-        * (l3 * x97 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
-            + x98 * pr10 - pr5 * pr21 + x3 * (x99 + x100) + x102 + x103 + d3 * x97
-            + x27 * pr25) + x4 * x104 + x101 * pr3;
-    let x106 = x30 * pr2;
+    let x103 = u3
+        * (l3 * x95 - l4 * (x2 * pr1 - x3 * pr3) + u3 * (x12 + x21 + x22 + x33)
+            + x96 * pr10 - pr5 * pr21 + x3 * (x97 + x98) + x100 + x101 + d3 * x95
+            + x27 * pr25) + x4 * x102 + x99 * pr3;
+    let x104 = x30 * pr2;
     let pr4 = d3 * x7;
-    let x107 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x108 = u7.powi(2i32) * pr15 + u5.powi(2i32) * x30;
-    let x109 = x4 * x108 + x107 * pr3
+    let x105 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x106 = u7.powi(2) * pr15 + u5.powi(2) * x30;
+    let x107 = x4 * x106 + x105 * pr3
         - u3
-            * (pr4 * pr21 - x102 - x103 - u3 * x34 - x89 * pr10 - x3 * (x29 + x106)
-                - d3 * (x94 + x96 + pr25));
+            * (pr4 * pr21 - x100 - x101 - u3 * x34 - x87 * pr10 - x3 * (x29 + x104)
+                - d3 * (x92 + x94 + pr25));
     let pr8 = rr * x3;
-    let x110 = u3 * (pr8 - x3 * x19) - 2.0 * (u5 * x19);
-    let x111 = 2.0 * (u4 * u5 * x16) - x110 * pr0;
-    let x112 = u4.powi(2i32) * x20 + x110 * pr6 - u5.powi(2i32) * x19;
-    let pr38 = x3 * x112;
-    let x113 = x2 * x111 - pr38;
-    let x114 = u3.powi(2i32) + u4.powi(2i32);
-    let x115 = u7 * d3 + u7 * x27;
-    let x116 = u5 * x32;
+    let x108 = u3 * (pr8 - x3 * x19) - 2.0 * (u5 * x19);
+    let x109 = 2.0 * (u4 * u5 * x16) - x108 * pr0;
+    let x110 = u4.powi(2) * x20 + x108 * pr6 - u5.powi(2) * x19;
+    let pr38 = x3 * x110;
+    let x111 = x2 * x109 - pr38;
+    let x112 = u3.powi(2) + u4.powi(2);
+    let x113 = u7 * d3 + u7 * x27;
+    let x114 = u5 * x32;
     let pr14 = u7 * x4;
-    let x117 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr9 + x83)
-        - x26 * pr2 + x85 * pr3 + x4 * x7 * x115 - x116;
-    let x118 = u5 * x34;
-    let x119 = x117 * pr0 + u7.powi(2i32) * pr5
+    let x115 = l3 * x7 * pr14 - u5 * (x24 - x25) + u3 * (x13 + x23 - l4 * pr9 + x81)
+        - x26 * pr2 + x83 * pr3 + x4 * x7 * x113 - x114;
+    let x116 = u5 * x34;
+    let x117 = x115 * pr0 + u7.powi(2) * pr5
         + u4
-            * (u7 * l3 * pr11 + u4 * pr5 - x99 - x100 - u5 * (x21 + x22) - x118
-                + x115 * pr11);
-    let x120 = u4 * (u4 * x98 + 2.0 * (u7 * pr12)) + x5 * x104 + x117 * pr6 - x101 * pr2;
-    let pr39 = x3 * x120;
-    let x121 = pr39 + x2 * x119;
-    let x122 = d2 * pr2 - 2.0 * (pr4 * pr14) + x116 - u3 * x84 - x30 * pr3;
-    let x123 = u7.powi(2i32) * pr4 - u4 * (x29 + x106 + x118 - (u4 + 2.0 * x91) * pr4)
-        - x122 * pr0;
-    let x124 = u4 * (2.0 * (u7 * pr15) + u4 * x89) + x5 * x108 - x122 * pr6 - x107 * pr2;
-    let pr40 = x3 * x124;
-    let x125 = pr40 + x2 * x123;
-    let x126 = x3 * x41;
-    let x127 = u4 + x5 * x39 - x4 * x38;
-    let x128 = u5 * x2;
-    let x129 = x2 * x40 - x126 + x128;
-    let x130 = x3 * x5 * x127;
-    let x131 = 2.0 * u5 + x35;
-    let x132 = x42 - u3 * (x4 * x129 - x130) - x131 * pr7;
-    let x133 = x127 * pr9;
-    let x134 = x43 - u3 * (x133 + x5 * x129) + x131 * pr1;
-    let x135 = ic11 * x132;
-    let x136 = ic31 * x134;
-    let x137 = u4 * x41 - x127 * pr0;
-    let x138 = x2 * x50 - x126 + x128;
-    let x139 = 2.0 * u5 + u6 + x35;
-    let x140 = id11 * (x42 - x139 * pr7 + u3 * (x130 - x4 * x138) + x39 * x50);
-    let x141 = x95 * pr18;
-    let x142 = x2 * x93;
-    let x143 = x4 * x66;
-    let x144 = x58 + x143;
-    let x145 = u5 * (2.0 * u7 + x36);
+            * (u7 * l3 * pr11 + u4 * pr5 - x97 - x98 - u5 * (x21 + x22) - x116
+                + x113 * pr11);
+    let x118 = u4 * (u4 * x96 + 2.0 * (u7 * pr12)) + x5 * x102 + x115 * pr6 - x99 * pr2;
+    let pr39 = x3 * x118;
+    let x119 = pr39 + x2 * x117;
+    let x120 = d2 * pr2 - 2.0 * (pr4 * pr14) + x114 - u3 * x82 - x30 * pr3;
+    let x121 = u7.powi(2) * pr4 - u4 * (x29 + x104 + x116 - (u4 + 2.0 * x89) * pr4)
+        - x120 * pr0;
+    let x122 = u4 * (2.0 * (u7 * pr15) + u4 * x87) + x5 * x106 - x120 * pr6 - x105 * pr2;
+    let pr40 = x3 * x122;
+    let x123 = pr40 + x2 * x121;
+    let x124 = x3 * x39;
+    let x125 = u4 + x5 * x37 - x4 * x36;
+    let x126 = u5 * x2;
+    let x127 = x2 * x38 - x124 + x126;
+    let x128 = x3 * x5 * x125;
+    let x129 = 2.0 * u5 + pr6;
+    let x130 = x40 - u3 * (x4 * x127 - x128) - x129 * pr7;
+    let x131 = x125 * pr9;
+    let x132 = x41 - u3 * (x131 + x5 * x127) + x129 * pr1;
+    let x133 = ic11 * x130;
+    let x134 = ic31 * x132;
+    let x135 = u4 * x39 - x125 * pr0;
+    let x136 = x2 * x48 - x124 + x126;
+    let x137 = 2.0 * u5 + u6 + pr6;
+    let x138 = id11 * (x40 - x137 * pr7 + u3 * (x128 - x4 * x136) + x37 * x48);
+    let x139 = x93 * pr18;
+    let x140 = x2 * x91;
+    let x141 = x4 * x64;
+    let x142 = x56 + x141;
+    let x143 = u5 * (2.0 * u7 + x35);
     let pr20 = u3 * x4;
-    let x146 = x145 - (x59 + x60 - x61) * pr20 - (x62 + x63) * pr7;
-    let x147 = pr14;
-    let x148 = x64 - x5 * x66 + x147;
+    let x144 = x143 - (x57 + x58 - x59) * pr20 - (x60 + x61) * pr7;
+    let x145 = x62 - x5 * x64 + pr14;
     let pr23 = u4 * x7;
-    let x149 = u7 * x56 - x6 * x146 - u3 * (x141 - x142 + x8 * x144) + x148 * pr23;
-    let x150 = u5 * x66 + u3 * ((u4 + x58 + x143) * pr9 + x5 * (x59 + x60 - x61 + x128))
-        - (u5 + x62 + x63) * pr1;
-    let x151 = ie31 * x150;
-    let x152 = ie11 * x149;
-    let x153 = x2 * (x6 * x92 + x7 * pr2);
-    let x154 = x95 * pr37;
+    let x146 = u7 * x54 - x6 * x144 - u3 * (x139 - x140 + x8 * x142) + x145 * pr23;
+    let x147 = u5 * x64 + u3 * ((u4 + x56 + x141) * pr9 + x5 * (x57 + x58 - x59 + x126))
+        - (u5 + x60 + x61) * pr1;
+    let x148 = ie31 * x147;
+    let x149 = ie11 * x146;
+    let x150 = x2 * (x6 * x90 + x7 * pr2);
+    let x151 = x93 * pr37;
     let pr22 = u4 * x6;
-    let x155 = ie22 * (x67 + u3 * (x153 - x154 + x10 * x144) - x148 * pr22 - x7 * x146);
-    let x156 = ie33 * x150;
-    let x157 = ie31 * x149;
-    let x158 = x4 * x79;
-    let x159 = x58 + x158;
-    let x160 = x145 - (x59 - x61 + x77) * pr20 - (x62 + x78) * pr7;
-    let x161 = x64 + x147 - x5 * x79;
-    let x162 = if11
-        * (u7 * x76 - x6 * x160 - u3 * (x141 - x142 + x8 * x159) + x161 * pr23
-            - x57 * x76);
-    let x163 = x67 + u3 * (x153 - x154 + x10 * x159) - x161 * pr22 - x7 * x160;
-    let x164 = if11
-        * (u5 * x79 + u3 * ((u4 + x58 + x158) * pr9 + x5 * (x59 - x61 + x77 + x128))
-            - (u5 + x62 + x78) * pr1 + x55 * x76);
-    let x165 = x40 * x44 + x38 * pr29 + x38 * pr30 - x74 + x75 - x81 - ic31 * x132
-        - ic33 * x134 - id11 * (x43 - u3 * (x133 + x5 * x138) + x139 * pr1 + x38 * x50)
-        + x156 + x157 + x164;
-    let x166 = id22 * x137;
-    let x167 = x70 - x71 - x80 - x151 - x152 - x162;
-    let pr16 = if22 * x163;
-    let x168 = x72 - x73 + x155 + pr16;
+    let x152 = ie22 * (x65 + u3 * (x150 - x151 + x10 * x142) - x145 * pr22 - x7 * x144);
+    let x153 = ie33 * x147;
+    let x154 = ie31 * x146;
+    let x155 = x4 * x77;
+    let x156 = x56 + x155;
+    let x157 = x143 - (x57 - x59 + x75) * pr20 - (x60 + x76) * pr7;
+    let x158 = x62 + pr14 - x5 * x77;
+    let x159 = if11
+        * (u7 * x74 - x6 * x157 - u3 * (x139 - x140 + x8 * x156) + x158 * pr23
+            - x55 * x74);
+    let x160 = x65 + u3 * (x150 - x151 + x10 * x156) - x158 * pr22 - x7 * x157;
+    let x161 = if11
+        * (u5 * x77 + u3 * ((u4 + x56 + x155) * pr9 + x5 * (x57 - x59 + x75 + x126))
+            - (u5 + x60 + x76) * pr1 + x53 * x74);
+    let x162 = x38 * x42 + x36 * pr29 + x36 * pr30 - x72 + x73 - x79 - ic31 * x130
+        - ic33 * x132 - id11 * (x41 - u3 * (x131 + x5 * x136) + x137 * pr1 + x36 * x48)
+        + x153 + x154 + x161;
+    let x163 = id22 * x135;
+    let x164 = x68 - x69 - x78 - x148 - x149 - x159;
+    let pr16 = if22 * x160;
+    let x165 = x70 - x71 + x152 + pr16;
     let pr41 = pr0 * pr13;
-    let pr19 = x114 * pr8;
-    f[0usize] = md * (2.0 * (x0 * pr41) - x1 * pr19) - me * (x1 * x121 - x0 * x105)
-        - mf * (x1 * x125 - x0 * x109) + mc * (x0 * x90 + x1 * x113);
-    f[1usize] = -(mc * (x0 * x113 - x1 * x90) - md * (2.0 * (x1 * pr41) + x0 * pr19)
-        - me * (x1 * x105 + x0 * x121) - mf * (x1 * x109 + x0 * x125));
+    let pr19 = x112 * pr8;
+    f[0] = md * (2.0 * (x0 * pr41) - x1 * pr19) - me * (x1 * x119 - x0 * x103)
+        - mf * (x1 * x123 - x0 * x107) + mc * (x0 * x88 + x1 * x111);
+    f[1] = -(mc * (x0 * x111 - x1 * x88) - md * (2.0 * (x1 * pr41) + x0 * pr19)
+        - me * (x1 * x103 + x0 * x119) - mf * (x1 * x107 + x0 * x123));
     let pr34 = x2 * x16;
-    let pr36 = x2 * x87;
+    let pr36 = x2 * x85;
     let pr35 = x2 * x34;
-    f[2usize] = -(x2
-        * (2.0 * (u4 * rr.powi(2i32) * md * pr6)
-            - x5 * (x46 - x47 - x51 + x135 + x136 + x140) - x4 * x165)
-        + x3 * (x48 + x49 - ic22 * x137 - x166)
-        + mc * (x3 * x20 * x90 + x111 * pr34 - x16 * pr38)
-        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x105 - x87 * pr39 - x119 * pr36)
-        + mf * (x84 * x109 - x34 * pr40 - x123 * pr35) + x9 * (x70 - x71 - x151 - x152)
-        + x11 * (x72 - x73 + x155) + x11 * pr16 - x9 * (x80 + x162));
+    f[2] = -(x2
+        * (2.0 * (u4 * rr.powi(2) * md * pr6)
+            - x5 * (x44 - x45 - x49 + x133 + x134 + x138) - x4 * x162)
+        + x3 * (x46 + x47 - ic22 * x135 - x163)
+        + mc * (x3 * x20 * x88 + x109 * pr34 - x16 * pr38)
+        + me * ((x13 + x23 + x3 * (rr + x14 - x28)) * x103 - x85 * pr39 - x117 * pr36)
+        + mf * (x82 * x107 - x34 * pr40 - x121 * pr35) + x9 * (x68 - x69 - x148 - x149)
+        + x11 * (x70 - x71 + x152) + x11 * pr16 - x9 * (x78 + x159));
     let pr28 = mc * x20;
     let pr26 = rr * md;
-    f[3usize] = t4
+    f[3] = t4
         + g
-            * (x3 * (pr28 + pr26) + me * (x3 * x88 + x2 * pr5)
-                + mf * (x2 * pr4 + x3 * x89)) + x5 * x165 - x111 * pr28
-        - x2 * (u4.powi(2i32) * pr8 - pr19) * pr26 - me * (x120 * pr5 - x88 * x119)
-        - mf * (x124 * pr4 - x89 * x123)
-        - x4 * (x46 - x47 - x51 + x135 + x136 + x140 - x7 * x168 + x6 * x167);
-    f[4usize] = -(x48 + x49 - (ic22 + id22) * x137 - mc * (x19 * x90 + x16 * x112)
-        - me * ((x28 - x86) * x105 + x87 * x120) - mf * (x32 * x109 + x34 * x124)
-        + x7 * x167 + x6 * x168 + g * (mc * pr34 + me * pr36 + mf * pr35));
-    f[5usize] = t6 + x166;
+            * (x3 * (pr28 + pr26) + me * (x3 * x86 + x2 * pr5)
+                + mf * (x2 * pr4 + x3 * x87)) + x5 * x162 - x109 * pr28
+        - x2 * (u4.powi(2) * pr8 - pr19) * pr26 - me * (x118 * pr5 - x86 * x117)
+        - mf * (x122 * pr4 - x87 * x121)
+        - x4 * (x44 - x45 - x49 + x133 + x134 + x138 - x7 * x165 + x6 * x164);
+    f[4] = -(x46 + x47 - (ic22 + id22) * x135 - mc * (x19 * x88 + x16 * x110)
+        - me * ((x28 - x84) * x103 + x85 * x118) - mf * (x32 * x107 + x34 * x122)
+        + x7 * x164 + x6 * x165 + g * (mc * pr34 + me * pr36 + mf * pr35));
+    f[5] = t6 + x163;
     let pr33 = g * x11;
-    f[6usize] = t7 - x74 + x75 - x81 + x156 + x157 + x164
-        - mf * (d3 * (x7 * (x4 * x109 + x5 * x124) - x6 * x123) - d3 * pr33)
-        - me * (x7 * (x4 * x27 * x105 + x5 * x27 * x120) - x119 * pr12 - x27 * pr33);
-    f[7usize] = -pr16;
+    f[6] = t7 - x72 + x73 - x79 + x153 + x154 + x161
+        - mf * (d3 * (x7 * (x4 * x107 + x5 * x122) - x6 * x121) - d3 * pr33)
+        - me * (x7 * (x4 * x27 * x103 + x5 * x27 * x118) - x117 * pr12 - x27 * pr33);
+    f[7] = -pr16;
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 129 operations.
 #[inline(never)]
-pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
-    let q3 = q[2usize];
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40]) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1300,7 +1207,7 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x10 = x4 * x8 - x7 * pr2;
     let x11 = x3 * x7 - x8 * pr3;
     let x12 = x4 * x7 + x8 * pr2;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d2 * x6;
@@ -1313,60 +1220,61 @@ pub fn constraint_matrix(q: &[f64; NQ], p: &[f64; NP], b: &mut [f64; 40usize]) {
     let x20 = x6 * x19;
     let x21 = x4 * (rr + d1 * x6 - x16);
     let x22 = x14 + x5 * x19;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    *b = [0.0; 40];
     let pr1 = x11 * x12;
-    b[3usize] = x15 + x21
-        - rf
-            * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+    // B[0][3]
+    b[3] = x15 + x21
+        - rf * (2.0 * (pr1 * ir0) - pr1 * ir0.powi(3) + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x14
             + x5
                 * (d1 + x18
-                    - (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
-                        - 2.0 * (x12 * ir0)) * pr0)));
-    b[5usize] = 0.0;
+                    - (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3) - 2.0 * (x12 * ir0))
+                        * pr0)));
     let pr5 = x10 * x12;
-    b[6usize] = d3 * x12
-        - rf
-            * (pr5 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr5 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = x0;
-    b[9usize] = x1;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = rr;
-    b[13usize] = rr;
-    b[14usize] = 0.0;
-    b[15usize] = 0.0;
-    b[16usize] = x2;
-    b[17usize] = x0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = x0;
-    b[25usize] = x1;
-    b[26usize] = -(x15 - rf * pr1 * ir0 + x21);
-    b[27usize] = 0.0;
-    b[28usize] = x16 + rf * x3 * ir0 - x20;
-    b[29usize] = 0.0;
+    // B[0][6]
+    b[6] = d3 * x12
+        - rf * (pr5 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3) - 2.0 * (pr5 * ir0));
+    // B[1][0]
+    b[8] = x0;
+    // B[1][1]
+    b[9] = x1;
+    // B[1][4]
+    b[12] = rr;
+    // B[1][5]
+    b[13] = rr;
+    // B[2][0]
+    b[16] = x2;
+    // B[2][1]
+    b[17] = x0;
+    // B[3][0]
+    b[24] = x0;
+    // B[3][1]
+    b[25] = x1;
+    // B[3][2]
+    b[26] = -(x15 - rf * pr1 * ir0 + x21);
+    // B[3][4]
+    b[28] = x16 + rf * x3 * ir0 - x20;
     let pr4 = x7 * x12;
-    b[30usize] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
-    b[31usize] = rf * x11 * ir0;
-    b[32usize] = x2;
-    b[33usize] = x0;
-    b[34usize] = x22;
-    b[35usize] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
-    b[36usize] = x4 * x22;
-    b[37usize] = 0.0;
-    b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[39usize] = x5 * pr0 * ir0;
+    // B[3][6]
+    b[30] = -(x5 * (x17 + rf * (x4 * ir0 - pr4 * ir0)));
+    // B[3][7]
+    b[31] = rf * x11 * ir0;
+    // B[4][0]
+    b[32] = x2;
+    // B[4][1]
+    b[33] = x0;
+    // B[4][2]
+    b[34] = x22;
+    // B[4][3]
+    b[35] = -(rf * ir0 + x4 * (x17 - rf * pr4 * ir0) - x3 * (rr - x16 + x20));
+    // B[4][4]
+    b[36] = x4 * x22;
+    // B[4][6]
+    b[38] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[39] = x5 * pr0 * ir0;
 }
 /// Acceleration constraint bias `b(q, u)` with `B u' + b = 0`. 333 operations.
 #[inline(never)]
@@ -1374,24 +1282,24 @@ pub fn constraint_bias(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    bias: &mut [f64; 5usize],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -1407,7 +1315,7 @@ pub fn constraint_bias(
     let pr7 = x3 * x7;
     let x9 = pr2 - x5 * pr7;
     let x10 = pr14 + x5 * pr3;
-    let x11 = -(x10.powi(2i32) - 1.0);
+    let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
     let x12 = d1 * x4;
@@ -1415,86 +1323,84 @@ pub fn constraint_bias(
     let x14 = d1 * x5;
     let x15 = d2 * x4;
     let pr13 = d3 * x6;
-    let x16 = pr13;
-    let x17 = u1 * x0;
-    let x18 = u2 * x1;
-    let x19 = u2 * x0;
-    let x20 = u1 * x1;
+    let x16 = u1 * x0;
+    let x17 = u2 * x1;
+    let x18 = u2 * x0;
+    let x19 = u1 * x1;
     let pr12 = rf * x10;
-    let x21 = d1 + x16 + x7 * pr12 * ir0;
-    let x22 = u5 * d2;
+    let x20 = d1 + pr13 + x7 * pr12 * ir0;
+    let x21 = u5 * d2;
     let pr5 = u7 * d3;
     let pr15 = x7 * pr5;
-    let x23 = pr15;
-    let x24 = u4 * x5;
-    let x25 = u7 * x5;
-    let x26 = u4 + x25;
+    let x22 = u4 * x5;
+    let x23 = u7 * x5;
+    let x24 = u4 + x23;
     let pr0 = u5 * x4;
-    let x27 = x6 * pr0;
-    let x28 = u7 + x24;
-    let x29 = x3 * (x27 - x7 * x26) + x28 * pr2;
+    let x25 = x6 * pr0;
+    let x26 = u7 + x22;
+    let x27 = x3 * (x25 - x7 * x24) + x26 * pr2;
     let pr9 = u4 * x2;
-    let x30 = (rr + x14 - x15) * pr9;
-    let x31 = u4 + 2.0 * x25;
-    let x32 = x7 * pr0;
-    let x33 = x6 * x26 + x32;
-    let x34 = x2 * x33 - x28 * pr7;
-    let x35 = 2.0 * u7 + x24;
-    let pr11 = u5.powi(2i32) * x5;
+    let x28 = (rr + x14 - x15) * pr9;
+    let x29 = u4 + 2.0 * x23;
+    let x30 = x7 * pr0;
+    let x31 = x6 * x24 + x30;
+    let x32 = x2 * x31 - x26 * pr7;
+    let x33 = 2.0 * u7 + x22;
+    let pr11 = u5.powi(2) * x5;
     let pr6 = u7 * x10;
-    let x36 = pr3 * pr11 + u4 * (x3 * (2.0 * x32 + x6 * x31) + x35 * pr3)
+    let x34 = pr3 * pr11 + u4 * (x3 * (2.0 * x30 + x6 * x29) + x33 * pr3)
         - u7 * (2.0 * (pr0 * pr2) - pr6);
-    let x37 = x3 * x33 + x28 * pr3;
-    let pr8 = x10.powi(2i32) * x34;
-    let x38 = x34 * ir0 + pr8 * ir0.powi(3i32);
-    let x39 = rf * (x6 * pr6 * ir0 + x7 * x38);
-    let x40 = x23 - x39;
-    let x41 = x7 * pr6 * ir0;
-    let x42 = x6 * x38;
-    let x43 = x21 * pr0;
+    let x35 = x3 * x31 + x26 * pr3;
+    let pr8 = x10.powi(2) * x32;
+    let x36 = x32 * ir0 + pr8 * ir0.powi(3);
+    let x37 = rf * (x6 * pr6 * ir0 + x7 * x36);
+    let x38 = pr15 - x37;
+    let x39 = x7 * pr6 * ir0;
+    let x40 = x6 * x36;
+    let x41 = x20 * pr0;
     let pr10 = u5 * x3;
-    let pr17 = x10.powi(2i32) * x34.powi(2i32);
-    let pr16 = x10 * x36;
-    bias[0usize] = d3
-        * (pr2 * pr11 + u4 * (x3 * (2.0 * x27 - x7 * x31) + x35 * pr2)
+    let pr17 = x10.powi(2) * x32.powi(2);
+    let pr16 = x10 * x34;
+    bias[0] = d3
+        * (pr2 * pr11 + u4 * (x3 * (2.0 * x25 - x7 * x29) + x33 * pr2)
             + u7 * (2.0 * (pr0 * pr3) - u7 * (pr7 - x5 * pr2)))
-        + u5.powi(2i32) * x2 * (x14 - x15) + u4 * (x30 + (2.0 * x12 + 2.0 * x13) * pr10)
+        + u5.powi(2) * x2 * (x14 - x15) + u4 * (x28 + (2.0 * x12 + 2.0 * x13) * pr10)
         + rf
-            * (x34.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr17 * ir0.powi(5i32))
-                - 5.0 * (pr17 * ir0.powi(3i32))
-                - 3.0 * (x10.powi(4i32) * x34.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x34.powi(2i32) * ir0) - pr16 * ir0.powi(3i32)
-                + x10.powi(3i32) * x36 * ir0.powi(3i32) + 2.0 * (pr16 * ir0));
-    bias[1usize] = u3 * (x19 - x20);
-    bias[2usize] = -(u3 * (x17 + x18));
-    let pr4 = x10 * x34;
+            * (x32.powi(2) * ir0.powi(3) + 3.0 * (pr17 * ir0.powi(5))
+                - 5.0 * (pr17 * ir0.powi(3))
+                - 3.0 * (x10.powi(4) * x32.powi(2) * ir0.powi(5))
+                - 2.0 * (x32.powi(2) * ir0) - pr16 * ir0.powi(3)
+                + x10.powi(3) * x34 * ir0.powi(3) + 2.0 * (pr16 * ir0));
+    bias[1] = u3 * (x18 - x19);
+    bias[2] = -(u3 * (x16 + x17));
+    let pr4 = x10 * x32;
     let pr1 = u5 * x5;
-    bias[3usize] = -(u7.powi(2i32) * x4 * pr13
+    bias[3] = -(u7.powi(2) * x4 * pr13
         + rf
             * (u7
-                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3i32) + x41 - x42)
+                * (x4 * (pr9 * ir0 + x3 * pr4 * ir0.powi(3) + x39 - x40)
                     - (x3 * ir0 - x6 * x10 * ir0) * pr1)
-                - u5 * (x2 * pr4 * ir0.powi(3i32) - u4 * x3 * ir0)
-                - u8 * (x9 * pr4 * ir0.powi(3i32) - x37 * ir0)
-                - u3 * (x9 * x34 * ir0 + x9 * pr8 * ir0.powi(3i32) - x10 * x37 * ir0))
-        + u5 * (x5 * (x22 - x23) + x43) - x40 * pr1
-        - u3 * (x19 - x20 - x30 - (x12 + x13) * pr10 - d3 * x29));
-    bias[4usize] = -(rf
+                - u5 * (x2 * pr4 * ir0.powi(3) - u4 * x3 * ir0)
+                - u8 * (x9 * pr4 * ir0.powi(3) - x35 * ir0)
+                - u3 * (x9 * x32 * ir0 + x9 * pr8 * ir0.powi(3) - x10 * x35 * ir0))
+        + u5 * (x5 * (x21 - pr15) + x41) - x38 * pr1
+        - u3 * (x18 - x19 - x28 - (x12 + x13) * pr10 - d3 * x27));
+    bias[4] = -(rf
         * (u7
             * (x4 * (u5 * ir0 - x6 * (u3 * x10 * ir0 + u8 * ir0))
-                + x5 * pr4 * ir0.powi(3i32) - x10 * x29 * ir0 - x8 * x34 * ir0
-                - x8 * pr8 * ir0.powi(3i32))
+                + x5 * pr4 * ir0.powi(3) - x10 * x27 * ir0 - x8 * x32 * ir0
+                - x8 * pr8 * ir0.powi(3))
             + x7
-                * (u3 * (x10 * pr1 * ir0 - x4 * x38)
-                    - u8 * (x4 * pr4 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr4 * ir0.powi(3i32)) + x37 * pr5
-        + u3 * (x17 + x18 + x4 * pr15 - u5 * (x15 - x5 * (d1 + x16)))
+                * (u3 * (x10 * pr1 * ir0 - x4 * x36)
+                    - u8 * (x4 * pr4 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr4 * ir0.powi(3)) + x35 * pr5
+        + u3 * (x16 + x17 + x4 * pr15 - u5 * (x15 - x5 * (d1 + pr13)))
         + x3
-            * (u4 * (x6 * pr5 + rf * (x41 - x42)) + x40 * pr0
-                + u4.powi(2i32) * (rr - x15 + x5 * x21) - u5 * (d2 * pr0 - x21 * pr1))
+            * (u4 * (x6 * pr5 + rf * (x39 - x40)) + x38 * pr0
+                + u4.powi(2) * (rr - x15 + x5 * x20) - u5 * (d2 * pr0 - x20 * pr1))
         - x2
-            * (u4 * (x43 + x5 * (x22 - x23 + x39))
-                + u4 * (d2 * pr1 + x43 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
+            * (u4 * (x41 + x5 * (x21 - pr15 + x37))
+                + u4 * (d2 * pr1 + x41 - u4 * (d3 * x7 - x6 * pr12 * ir0))));
 }
 /// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1487 operations.
 #[inline(never)]
@@ -1503,52 +1409,52 @@ pub fn state_terms(
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    m: &mut [f64; 64usize],
-    f: &mut [f64; 8usize],
-    b: &mut [f64; 40usize],
-    bias: &mut [f64; 5usize],
+    m: &mut [f64; 64],
+    f: &mut [f64; 8],
+    b: &mut [f64; 40],
+    bias: &mut [f64; 5],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = -x1;
@@ -1567,7 +1473,7 @@ pub fn state_terms(
     let x11 = pr4 - x8 * pr9;
     let pr58 = x4 * x7;
     let x12 = pr58 + x6 * pr8;
-    let x13 = -(x12.powi(2i32) - 1.0);
+    let x13 = -(x12.powi(2) - 1.0);
     let r0 = x13.sqrt();
     let ir0 = 1.0 / r0;
     let x14 = d1 * x5;
@@ -1576,566 +1482,588 @@ pub fn state_terms(
     let x17 = d1 * x6;
     let x18 = d2 * x5;
     let pr3 = d3 * x8;
-    let x19 = pr3;
-    let x20 = d3 * x7;
-    let x21 = u1 * x0;
-    let x22 = u2 * x1;
-    let x23 = u2 * x0;
-    let x24 = u1 * x1;
+    let x19 = d3 * x7;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
     let pr0 = u5 * x5;
-    let x25 = d2 * pr0;
+    let x24 = d2 * pr0;
     let pr43 = u7 * x5;
-    let x26 = pr3 * pr43;
+    let x25 = pr3 * pr43;
     let pr27 = rf * x12;
-    let x27 = d1 + x20 + x8 * pr27 * ir0;
-    let x28 = x6 * x27;
-    let x29 = x19 - x7 * pr27 * ir0;
-    let x30 = l1 * x5 + l2 * x6;
-    let x31 = l2 * x5;
-    let x32 = l1 * x6;
-    let x33 = x31 - x32;
-    let x34 = rr - x31 + x32;
-    let x35 = x30.powi(2i32);
-    let pr47 = rr.powi(2i32) * md;
-    let x36 = pr47;
+    let x26 = d1 + x19 + x8 * pr27 * ir0;
+    let x27 = x6 * x26;
+    let x28 = pr3 - x7 * pr27 * ir0;
+    let x29 = l1 * x5 + l2 * x6;
+    let x30 = l2 * x5;
+    let x31 = l1 * x6;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x29.powi(2);
+    let pr47 = rr.powi(2) * md;
     let pr17 = x5 * x7;
-    let x37 = l3 * pr17;
-    let x38 = l4 * x6;
-    let x39 = l3 * x9;
-    let x40 = l4 * x5;
-    let x41 = l3 * x6 * x7;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x5 * x43;
+    let x35 = l3 * pr17;
+    let x36 = l4 * x6;
+    let x37 = l3 * x9;
+    let x38 = l4 * x5;
+    let x39 = l3 * x6 * x7;
+    let x40 = u5 * d2;
+    let x41 = d2 + l4;
+    let x42 = d3 + l3;
+    let x43 = x5 * x41;
     let pr1 = u5 * x6;
-    let x46 = d2 * pr1;
+    let x44 = d2 * pr1;
     let pr25 = u7 * d3;
-    let x47 = x7 * pr25;
-    let x48 = u7 * pr3;
-    let x49 = d1 + x20;
-    let x50 = x6 * x49;
-    let x51 = x18 - x50;
-    let x52 = x5 * x49;
-    let x53 = x15 + x52;
-    let x54 = x53.powi(2i32);
+    let x45 = x7 * pr25;
+    let x46 = u7 * pr3;
+    let x47 = d1 + x19;
+    let x48 = x6 * x47;
+    let x49 = x18 - x48;
+    let x50 = x5 * x47;
+    let x51 = x15 + x50;
+    let x52 = x51.powi(2);
     let pr12 = u3 * x4;
-    let x55 = pr12;
     let pr5 = u3 * x3;
-    let x56 = x5 * pr5;
+    let x53 = x5 * pr5;
     let pr14 = u4 * x6;
-    let x57 = pr14;
     let pr6 = u4 * x5;
-    let x58 = x6 * pr5 - pr6;
-    let x59 = x56 + x57;
-    let x60 = u5 + x55;
-    let x61 = x6 * x58 + x5 * x59;
-    let x62 = u5 * x59;
-    let x63 = u5 * x58;
-    let x64 = ic31 * x59 - ic11 * x58;
-    let x65 = ic33 * x59 - ic31 * x58;
-    let x66 = x60 * x65;
-    let pr52 = ic22 * x60;
-    let x67 = x59 * pr52;
-    let x68 = x59 * x64;
-    let x69 = x58 * x65;
-    let x70 = ic31 * x6;
-    let x71 = ic31 * x5;
-    let x72 = u5 + u6 + x55;
-    let pr53 = id22 * x72;
-    let x73 = x59 * pr53;
-    let x74 = id22 * x4;
+    let x54 = x6 * pr5 - pr6;
+    let x55 = x53 + pr14;
+    let x56 = u5 + pr12;
+    let x57 = x6 * x54 + x5 * x55;
+    let x58 = u5 * x55;
+    let x59 = u5 * x54;
+    let x60 = ic31 * x55 - ic11 * x54;
+    let x61 = ic33 * x55 - ic31 * x54;
+    let x62 = x56 * x61;
+    let pr52 = ic22 * x56;
+    let x63 = x55 * pr52;
+    let x64 = x55 * x60;
+    let x65 = x54 * x61;
+    let x66 = ic31 * x6;
+    let x67 = ic31 * x5;
+    let x68 = u5 + u6 + pr12;
+    let pr53 = id22 * x68;
+    let x69 = x55 * pr53;
+    let x70 = id22 * x4;
     let pr38 = u3 * x12;
-    let x75 = pr38;
-    let x76 = x8 * pr6;
-    let x77 = u5 * x7;
-    let x78 = u3 * x10 + x7 * pr6 + u5 * x8;
-    let x79 = x75 - x76 + x77;
-    let x80 = u7 + x56 + x57;
-    let x81 = x6 * x80;
-    let x82 = x9 * x78;
-    let x83 = x11 * x79;
+    let x71 = x8 * pr6;
+    let x72 = u5 * x7;
+    let x73 = u3 * x10 + x7 * pr6 + u5 * x8;
+    let x74 = pr38 - x71 + x72;
+    let x75 = u7 + x53 + pr14;
+    let x76 = x6 * x75;
+    let x77 = x9 * x73;
+    let x78 = x11 * x74;
     let pr16 = x4 * x5;
-    let x84 = x80 * pr16;
-    let x85 = x8 * x78;
-    let x86 = x7 * x79;
-    let x87 = x5 * x80;
-    let x88 = x7 * x78;
-    let x89 = x88 - x8 * x79;
-    let x90 = u7 * x78;
-    let x91 = ie11 * x78 + ie31 * x80;
-    let x92 = ie31 * x78 + ie33 * x80;
-    let x93 = x79 * x92;
-    let pr54 = ie22 * x79;
-    let x94 = x80 * pr54;
-    let x95 = x80 * x91;
-    let x96 = x78 * x92;
-    let x97 = x78 * pr54;
-    let x98 = x79 * x91;
-    let x99 = ie11 * x10;
+    let x79 = x75 * pr16;
+    let x80 = x8 * x73;
+    let x81 = x7 * x74;
+    let x82 = x5 * x75;
+    let x83 = x7 * x73;
+    let x84 = x83 - x8 * x74;
+    let x85 = u7 * x73;
+    let x86 = ie11 * x73 + ie31 * x75;
+    let x87 = ie31 * x73 + ie33 * x75;
+    let x88 = x74 * x87;
+    let pr54 = ie22 * x74;
+    let x89 = x75 * pr54;
+    let x90 = x75 * x86;
+    let x91 = x73 * x87;
+    let x92 = x73 * pr54;
+    let x93 = x74 * x86;
+    let x94 = ie11 * x10;
     let pr21 = x3 * x5;
-    let x100 = ie31 * pr21;
-    let x101 = x99 + x100;
-    let x102 = ie31 * x10;
-    let x103 = ie33 * pr21;
-    let x104 = ie11 * pr17;
-    let x105 = ie31 * x6;
-    let x106 = ie31 * pr17;
-    let x107 = u8 + x75 - x76 + x77;
-    let x108 = x11 * x107;
-    let x109 = x7 * x107;
-    let x110 = x88 - x8 * x107;
-    let pr55 = if22 * x107;
-    let x111 = x80 * pr55;
-    let x112 = x78 * pr55;
-    let x113 = if22 * x12;
+    let x95 = ie31 * pr21;
+    let x96 = x94 + x95;
+    let x97 = ie31 * x10;
+    let x98 = ie33 * pr21;
+    let x99 = ie11 * pr17;
+    let x100 = ie31 * x6;
+    let x101 = ie31 * pr17;
+    let x102 = u8 + pr38 - x71 + x72;
+    let x103 = x11 * x102;
+    let x104 = x7 * x102;
+    let x105 = x83 - x8 * x102;
+    let pr55 = if22 * x102;
+    let x106 = x75 * pr55;
+    let x107 = x73 * pr55;
+    let x108 = if22 * x12;
     let pr10 = x5 * x8;
-    let x114 = -(if22 * pr10);
-    let x115 = if22 * x7;
-    let x116 = mc + md + me + mf;
-    let pr2 = x8 * x44;
-    let x117 = x44 * pr4 - pr2 * pr9;
-    let x118 = x16 + x39 + x4 * (rr + x17 - x45);
-    let x119 = rr + x17 - x18;
-    let x120 = x4 * x119;
-    let x121 = x16 + x120;
-    let pr18 = x7 * x44;
-    let x122 = d1 + pr18;
-    let x123 = x6 * x122;
-    let x124 = x45 - x123;
-    let x125 = x6 * x43 + x5 * x122;
-    let x126 = rr - x45 + x123;
-    let x127 = x3 * x126 - x4 * pr2;
-    let x128 = rr - x18 + x50;
-    let x129 = x4 * pr3 - x3 * x128;
-    let pr28 = mc * x34;
+    let x109 = -(if22 * pr10);
+    let x110 = if22 * x7;
+    let x111 = mc + md + me + mf;
+    let pr2 = x8 * x42;
+    let x112 = x42 * pr4 - pr2 * pr9;
+    let x113 = x16 + x37 + x4 * (rr + x17 - x43);
+    let x114 = rr + x17 - x18;
+    let x115 = x4 * x114;
+    let x116 = x16 + x115;
+    let pr18 = x7 * x42;
+    let x117 = d1 + pr18;
+    let x118 = x6 * x117;
+    let x119 = x43 - x118;
+    let x120 = x6 * x41 + x5 * x117;
+    let x121 = rr - x43 + x118;
+    let x122 = x3 * x121 - x4 * pr2;
+    let x123 = rr - x18 + x48;
+    let x124 = x4 * pr3 - x3 * x123;
+    let pr28 = mc * x33;
     let pr46 = rr * md;
-    let x130 = pr28 + pr46;
-    let x131 = x125.powi(2i32);
-    let x132 = x3 * (x70 - ic33 * x5);
-    let x133 = x71 - ic11 * x6;
-    let x134 = ie22 * x12 + x113;
-    let pr30 = x3 * x30;
+    let x125 = pr28 + pr46;
+    let x126 = x120.powi(2);
+    let x127 = x3 * (x66 - ic33 * x5);
+    let x128 = x67 - ic11 * x6;
+    let x129 = ie22 * x12 + x108;
+    let pr30 = x3 * x29;
     let pr56 = x3 * x6;
-    let pr32 = x3 * x125;
-    let pr62 = x4 * x125;
-    let pr31 = x3 * x53;
-    let pr61 = x4 * x53;
-    let x135 = pr28 * pr30
-        + x5 * (x3 * x133 + if11 * (pr56 + x7 * x10) + x7 * x101 - x8 * x134)
-        + x6 * (x102 + x103 - x132) + me * (x126 * pr32 - pr2 * pr62)
-        + mf * (x128 * pr31 - pr3 * pr61);
-    let x136 = ic22 + id22;
-    let pr60 = x4 * x33;
-    let x137 = x4 * x136 + x7 * x134 + x8 * (x99 + x100 + if11 * x10)
-        + mc * (x4 * x30.powi(2i32) - x34 * pr60)
-        + me * (x4 * x125.powi(2i32) - x118 * x124)
-        + mf * (x4 * x53.powi(2i32) - x51 * x121);
-    let x138 = ie33 + if11;
-    let pr33 = x5 * x44;
-    let pr35 = x44 * x125;
+    let pr32 = x3 * x120;
+    let pr62 = x4 * x120;
+    let pr31 = x3 * x51;
+    let pr61 = x4 * x51;
+    let x130 = pr28 * pr30
+        + x5 * (x3 * x128 + if11 * (pr56 + x7 * x10) + x7 * x96 - x8 * x129)
+        + x6 * (x97 + x98 - x127) + me * (x121 * pr32 - pr2 * pr62)
+        + mf * (x123 * pr31 - pr3 * pr61);
+    let x131 = ic22 + id22;
+    let pr60 = x4 * x32;
+    let x132 = x4 * x131 + x7 * x129 + x8 * (x94 + x95 + if11 * x10)
+        + mc * (x4 * x29.powi(2) - x33 * pr60) + me * (x4 * x120.powi(2) - x113 * x119)
+        + mf * (x4 * x51.powi(2) - x49 * x116);
+    let x133 = ie33 + if11;
+    let pr33 = x5 * x42;
+    let pr35 = x42 * x120;
     let pr15 = d3 * mf;
-    let x139 = x102 + x138 * pr21 + me * (x8 * (x118 * pr33 - pr9 * pr35) + pr4 * pr35)
-        + (x8 * (x5 * x121 - x53 * pr9) + x53 * pr4) * pr15;
-    let x140 = ie22 + if22;
-    let x141 = x8 * (x104 + x105 - x53 * pr15 - (ie22 - if11 + if22) * pr17)
-        - me * x125 * pr2;
-    let pr66 = x6 * x8.powi(2i32);
-    let x142 = x106 + x6 * x138 + me * (x126 * pr18 + x44.powi(2i32) * pr66)
-        + (d3 * pr66 + x7 * x128) * pr15;
-    let x143 = ie31 * x8 - me * x8 * (x124 * pr33 + x6 * pr35)
-        - mf * (x5 * x51 + x6 * x53) * pr3;
+    let x134 = x97 + x133 * pr21 + me * (x8 * (x113 * pr33 - pr9 * pr35) + pr4 * pr35)
+        + (x8 * (x5 * x116 - x51 * pr9) + x51 * pr4) * pr15;
+    let x135 = ie22 + if22;
+    let x136 = x8 * (x99 + x100 - x51 * pr15 - (ie22 - if11 + if22) * pr17)
+        - me * x120 * pr2;
+    let pr66 = x6 * x8.powi(2);
+    let x137 = x101 + x6 * x133 + me * (x121 * pr18 + x42.powi(2) * pr66)
+        + (d3 * pr66 + x7 * x123) * pr15;
+    let x138 = ie31 * x8 - me * x8 * (x119 * pr33 + x6 * pr35)
+        - mf * (x5 * x49 + x6 * x51) * pr3;
     let pr24 = u5 * x4;
     let pr13 = u4 * x3;
     let pr22 = u4 * rr;
-    let x144 = u3 * (u3 * x30 + 2.0 * (x30 * pr24) - x33 * pr13 + x3 * (pr22 + u4 * x34))
-        + u5.powi(2i32) * x30;
-    let x145 = u7 * x6;
-    let x146 = u4 + x145;
-    let x147 = x7 * pr0;
-    let x148 = x147 - x8 * x146;
-    let x149 = x4 * x148;
-    let x150 = u7 + x57;
-    let x151 = x150 * pr4;
-    let x152 = x149 + x151;
-    let x153 = rr - x18 - x40 + x41 + x50;
-    let x154 = x43 * pr1;
-    let x155 = x122 * pr0;
-    let x156 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x157 = x119 * pr13;
-    let x158 = (x14 + x15) * pr24;
-    let x159 = d3 * x152;
-    let x160 = u5.powi(2i32) * x122 + u7.powi(2i32) * pr18;
+    let x139 = u3 * (u3 * x29 + 2.0 * (x29 * pr24) - x32 * pr13 + x3 * (pr22 + u4 * x33))
+        + u5.powi(2) * x29;
+    let x140 = u7 * x6;
+    let x141 = u4 + x140;
+    let x142 = x7 * pr0;
+    let x143 = x142 - x8 * x141;
+    let x144 = x4 * x143;
+    let x145 = u7 + pr14;
+    let x146 = x145 * pr4;
+    let x147 = x144 + x146;
+    let x148 = rr - x18 - x38 + x39 + x48;
+    let x149 = x41 * pr1;
+    let x150 = x117 * pr0;
+    let x151 = u5 * x41 - 2.0 * (u7 * pr2);
+    let x152 = x114 * pr13;
+    let x153 = (x14 + x15) * pr24;
+    let x154 = d3 * x147;
+    let x155 = u5.powi(2) * x117 + u7.powi(2) * pr18;
     let pr23 = u4 * x4;
     let pr44 = u7 * x11;
-    let x161 = u3
-        * (l3 * x152 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x37 + x38 + x52)
-            + x153 * pr13 - pr2 * pr23 + x4 * (x154 + x155) + x157 + x158 + x159
-            + x44 * pr44) + x5 * x160 + x156 * pr1;
-    let x162 = x49 * pr0;
-    let x163 = x42 - 2.0 * x48;
-    let pr45 = u7.powi(2i32) * d3;
-    let x164 = x7 * pr45 + u5.powi(2i32) * x49;
-    let x165 = x5 * x164 + x163 * pr1
+    let x156 = u3
+        * (l3 * x147 - l4 * (x3 * pr6 - x4 * pr1) + u3 * (x15 + x35 + x36 + x50)
+            + x148 * pr13 - pr2 * pr23 + x4 * (x149 + x150) + x152 + x153 + x154
+            + x42 * pr44) + x5 * x155 + x151 * pr1;
+    let x157 = x47 * pr0;
+    let x158 = x40 - 2.0 * x46;
+    let pr45 = u7.powi(2) * d3;
+    let x159 = x7 * pr45 + u5.powi(2) * x47;
+    let x160 = x5 * x159 + x158 * pr1
         - u3
-            * (pr3 * pr23 - x157 - x158 - u3 * x53 - x128 * pr13 - x4 * (x46 + x162)
-                - d3 * (x149 + x151 + pr44));
+            * (pr3 * pr23 - x152 - x153 - u3 * x51 - x123 * pr13 - x4 * (x44 + x157)
+                - d3 * (x144 + x146 + pr44));
     let pr7 = rr * x4;
-    let x166 = u3 * (pr7 - pr60) - 2.0 * (u5 * x33);
-    let x167 = 2.0 * (u4 * u5 * x30) - x166 * pr5;
-    let x168 = u4.powi(2i32) * x34 + x166 * pr12 - u5.powi(2i32) * x33;
-    let pr63 = x4 * x168;
-    let x169 = x3 * x167 - pr63;
-    let x170 = u3.powi(2i32) + u4.powi(2i32);
-    let x171 = pr25 + u7 * x44;
-    let x172 = u5 * x51;
+    let x161 = u3 * (pr7 - pr60) - 2.0 * (u5 * x32);
+    let x162 = 2.0 * (u4 * u5 * x29) - x161 * pr5;
+    let x163 = u4.powi(2) * x33 + x161 * pr12 - u5.powi(2) * x32;
+    let pr63 = x4 * x163;
+    let x164 = x3 * x162 - pr63;
+    let x165 = u3.powi(2) + u4.powi(2);
+    let x166 = pr25 + u7 * x42;
+    let x167 = u5 * x49;
     let pr42 = u7 * l3;
-    let x173 = pr10 * pr42 - u5 * (x40 - x41) + u3 * (x16 + x39 - l4 * pr16 + x120)
-        - x43 * pr0 + x122 * pr1 + x171 * pr10 - x172;
-    let x174 = u5 * x53;
+    let x168 = pr10 * pr42 - u5 * (x38 - x39) + u3 * (x16 + x37 - l4 * pr16 + x115)
+        - x41 * pr0 + x117 * pr1 + x166 * pr10 - x167;
+    let x169 = u5 * x51;
     let pr65 = x6 * x8;
-    let x175 = x173 * pr5 + u7.powi(2i32) * pr2
+    let x170 = x168 * pr5 + u7.powi(2) * pr2
         + u4
-            * (pr42 * pr65 + u4 * pr2 - x154 - x155 - u5 * (x37 + x38) - x174
-                + x171 * pr65);
-    let x176 = u4 * (u4 * x153 + 2.0 * (u7 * pr18)) + x6 * x160 + x173 * pr12
-        - x156 * pr0;
+            * (pr42 * pr65 + u4 * pr2 - x149 - x150 - u5 * (x35 + x36) - x169
+                + x166 * pr65);
+    let x171 = u4 * (u4 * x148 + 2.0 * (u7 * pr18)) + x6 * x155 + x168 * pr12
+        - x151 * pr0;
+    let x172 = x4 * x171 + x3 * x170;
+    let x173 = x24 - 2.0 * x25 + x167 - u3 * x116 - x47 * pr1;
+    let x174 = u4 + 2.0 * x140;
+    let x175 = u7.powi(2) * pr3 - u4 * (x44 + x157 + x169 - x174 * pr3) - x173 * pr5;
+    let x176 = u4 * (2.0 * x45 + u4 * x123) + x6 * x159 - x173 * pr12 - x158 * pr0;
     let x177 = x4 * x176 + x3 * x175;
-    let x178 = x25 - 2.0 * x26 + x172 - u3 * x121 - x49 * pr1;
-    let x179 = u4 + 2.0 * x145;
-    let x180 = u7.powi(2i32) * pr3 - u4 * (x46 + x162 + x174 - x179 * pr3) - x178 * pr5;
-    let x181 = u4 * (2.0 * x47 + u4 * x128) + x6 * x164 - x178 * pr12 - x163 * pr0;
-    let x182 = x4 * x181 + x3 * x180;
-    let x183 = x4 * x61;
-    let x184 = u4 + x6 * x59 - x5 * x58;
-    let x185 = u5 * x3;
-    let x186 = x3 * x60 - x183 + x185;
-    let x187 = x184 * pr9;
-    let x188 = 2.0 * u5 + x55;
-    let x189 = x62 - u3 * (x5 * x186 - x187) - x188 * pr14;
-    let x190 = x184 * pr16;
-    let x191 = x63 - u3 * (x190 + x6 * x186) + x188 * pr6;
-    let x192 = ic11 * x189;
-    let x193 = ic31 * x191;
-    let x194 = u4 * x61 - x184 * pr5;
-    let x195 = x3 * x72 - x183 + x185;
-    let x196 = 2.0 * u5 + u6 + x55;
-    let x197 = id11 * (x62 - x196 * pr14 + u3 * (x187 - x5 * x195) + x59 * x72);
-    let x198 = x150 * pr58;
-    let x199 = x3 * x148;
-    let x200 = x5 * x89;
-    let x201 = x81 + x200;
-    let x202 = u5 * (2.0 * u7 + x56);
+    let x178 = x4 * x57;
+    let x179 = u4 + x6 * x55 - x5 * x54;
+    let x180 = u5 * x3;
+    let x181 = x3 * x56 - x178 + x180;
+    let x182 = x179 * pr9;
+    let x183 = 2.0 * u5 + pr12;
+    let x184 = x58 - u3 * (x5 * x181 - x182) - x183 * pr14;
+    let x185 = x179 * pr16;
+    let x186 = x59 - u3 * (x185 + x6 * x181) + x183 * pr6;
+    let x187 = ic11 * x184;
+    let x188 = ic31 * x186;
+    let x189 = u4 * x57 - x179 * pr5;
+    let x190 = x3 * x68 - x178 + x180;
+    let x191 = 2.0 * u5 + u6 + pr12;
+    let x192 = id11 * (x58 - x191 * pr14 + u3 * (x182 - x5 * x190) + x55 * x68);
+    let x193 = x145 * pr58;
+    let x194 = x3 * x143;
+    let x195 = x5 * x84;
+    let x196 = x76 + x195;
+    let x197 = u5 * (2.0 * u7 + x53);
     let pr37 = u3 * x5;
-    let x203 = x202 - (x82 + x83 - x84) * pr37 - (x85 + x86) * pr14;
-    let x204 = pr43;
-    let x205 = x87 - x6 * x89 + x204;
+    let x198 = x197 - (x77 + x78 - x79) * pr37 - (x80 + x81) * pr14;
+    let x199 = x82 - x6 * x84 + pr43;
     let pr40 = u4 * x8;
-    let x206 = u7 * x79 - x7 * x203 - u3 * (x198 - x199 + x9 * x201) + x205 * pr40;
-    let x207 = u5 * x89 + u3 * ((u4 + x81 + x200) * pr16 + x6 * (x82 + x83 - x84 + x185))
-        - (u5 + x85 + x86) * pr6;
-    let x208 = ie31 * x207;
-    let x209 = ie11 * x206;
-    let x210 = x8 * pr0;
-    let x211 = x7 * x146 + x210;
-    let x212 = x3 * x211;
-    let x213 = x150 * pr59;
-    let x214 = x212 - x213;
+    let x200 = u7 * x74 - x7 * x198 - u3 * (x193 - x194 + x9 * x196) + x199 * pr40;
+    let x201 = u5 * x84 + u3 * ((u4 + x76 + x195) * pr16 + x6 * (x77 + x78 - x79 + x180))
+        - (u5 + x80 + x81) * pr6;
+    let x202 = ie31 * x201;
+    let x203 = ie11 * x200;
+    let x204 = x8 * pr0;
+    let x205 = x7 * x141 + x204;
+    let x206 = x3 * x205;
+    let x207 = x145 * pr59;
+    let x208 = x206 - x207;
     let pr39 = u4 * x7;
-    let x215 = ie22 * (x90 + u3 * (x212 - x213 + x11 * x201) - x205 * pr39 - x8 * x203);
-    let x216 = ie33 * x207;
-    let x217 = ie31 * x206;
-    let x218 = x5 * x110;
-    let x219 = x81 + x218;
-    let x220 = x202 - (x82 - x84 + x108) * pr37 - (x85 + x109) * pr14;
-    let x221 = x87 + x204 - x6 * x110;
-    let x222 = if11
-        * (u7 * x107 - x7 * x220 - u3 * (x198 - x199 + x9 * x219) + x221 * pr40
-            - x80 * x107);
-    let x223 = x90 + u3 * (x212 - x213 + x11 * x219) - x221 * pr39 - x8 * x220;
-    let x224 = if11
-        * (u5 * x110 + u3 * ((u4 + x81 + x218) * pr16 + x6 * (x82 - x84 + x108 + x185))
-            - (u5 + x85 + x109) * pr6 + x78 * x107);
-    let x225 = x60 * x64 + x58 * pr52 + x58 * pr53 - x97 + x98 - x112 - ic31 * x189
-        - ic33 * x191 - id11 * (x63 - u3 * (x190 + x6 * x195) + x196 * pr6 + x58 * x72)
-        + x216 + x217 + x224;
-    let x226 = id22 * x194;
-    let x227 = x93 - x94 - x111 - x208 - x209 - x222;
-    let pr29 = if22 * x223;
-    let x228 = x95 - x96 + x215 + pr29;
-    let x229 = x4 * ir0 - x7 * x12 * ir0;
-    let x230 = x15 + x5 * x27;
-    let x231 = rr - x18 + x28;
-    let x232 = 2.0 * u7 + x57;
-    let pr41 = u5.powi(2i32) * x6;
+    let x209 = ie22 * (x85 + u3 * (x206 - x207 + x11 * x196) - x199 * pr39 - x8 * x198);
+    let x210 = ie33 * x201;
+    let x211 = ie31 * x200;
+    let x212 = x5 * x105;
+    let x213 = x76 + x212;
+    let x214 = x197 - (x77 - x79 + x103) * pr37 - (x80 + x104) * pr14;
+    let x215 = x82 + pr43 - x6 * x105;
+    let x216 = if11
+        * (u7 * x102 - x7 * x214 - u3 * (x193 - x194 + x9 * x213) + x215 * pr40
+            - x75 * x102);
+    let x217 = x85 + u3 * (x206 - x207 + x11 * x213) - x215 * pr39 - x8 * x214;
+    let x218 = if11
+        * (u5 * x105 + u3 * ((u4 + x76 + x212) * pr16 + x6 * (x77 - x79 + x103 + x180))
+            - (u5 + x80 + x104) * pr6 + x73 * x102);
+    let x219 = x56 * x60 + x54 * pr52 + x54 * pr53 - x92 + x93 - x107 - ic31 * x184
+        - ic33 * x186 - id11 * (x59 - u3 * (x185 + x6 * x190) + x191 * pr6 + x54 * x68)
+        + x210 + x211 + x218;
+    let x220 = id22 * x189;
+    let x221 = x88 - x89 - x106 - x202 - x203 - x216;
+    let pr29 = if22 * x217;
+    let x222 = x90 - x91 + x209 + pr29;
+    let x223 = x4 * ir0 - x7 * x12 * ir0;
+    let x224 = x15 + x5 * x26;
+    let x225 = rr - x18 + x27;
+    let x226 = 2.0 * u7 + pr14;
+    let pr41 = u5.powi(2) * x6;
     let pr26 = u7 * x12;
-    let x233 = pr8 * pr41 + u4 * (x4 * (2.0 * x210 + x7 * x179) + x232 * pr8)
+    let x227 = pr8 * pr41 + u4 * (x4 * (2.0 * x204 + x7 * x174) + x226 * pr8)
         - u7 * (2.0 * (pr0 * pr4) - pr26);
-    let x234 = x4 * x211 + x150 * pr8;
-    let pr34 = x12.powi(2i32) * x214;
-    let x235 = x214 * ir0 + pr34 * ir0.powi(3i32);
-    let x236 = rf * (x7 * pr26 * ir0 + x8 * x235);
-    let x237 = x48 - x236;
-    let x238 = x8 * pr26 * ir0;
-    let x239 = x7 * x235;
-    let x240 = x27 * pr0;
+    let x228 = x4 * x205 + x145 * pr8;
+    let pr34 = x12.powi(2) * x208;
+    let x229 = x208 * ir0 + pr34 * ir0.powi(3);
+    let x230 = rf * (x7 * pr26 * ir0 + x8 * x229);
+    let x231 = x46 - x230;
+    let x232 = x8 * pr26 * ir0;
+    let x233 = x7 * x229;
+    let x234 = x26 * pr0;
     let pr49 = md * pr7;
     let pr19 = x0 * x4;
-    let x241 = -(x0 * pr49 + mc * (x1 * x30 + x34 * pr19) + me * (x0 * x118 + x1 * x125)
-        + mf * (x1 * x53 + x0 * x121));
-    let pr51 = mf * x129;
-    let pr50 = me * x127;
-    let pr57 = x3 * x130;
-    let x242 = x1 * pr51 - x1 * pr50 - x1 * pr57;
+    let x235 = -(x0 * pr49 + mc * (x1 * x29 + x33 * pr19) + me * (x0 * x113 + x1 * x120)
+        + mf * (x1 * x51 + x0 * x116));
+    let pr51 = mf * x124;
+    let pr50 = me * x122;
+    let pr57 = x3 * x125;
+    let x236 = x1 * pr51 - x1 * pr50 - x1 * pr57;
     let pr20 = x1 * x4;
-    let x243 = mc * (x0 * x33 - x30 * pr20) + mf * (x0 * x51 - x53 * pr20)
-        + me * (x0 * x124 - x125 * pr20);
+    let x237 = mc * (x0 * x32 - x29 * pr20) + mf * (x0 * x49 - x51 * pr20)
+        + me * (x0 * x119 - x120 * pr20);
     let pr64 = x5 * pr2;
-    let x244 = -(me * (x0 * pr64 + x1 * x117) + (x0 * pr10 + x1 * x11) * pr15);
-    let x245 = -(x1 * pr49 - mc * (x0 * x30 - x34 * pr20) - me * (x0 * x125 - x1 * x118)
-        - mf * (x0 * x53 - x1 * x121));
-    let x246 = x0 * pr57 + x0 * pr50 - x0 * pr51;
-    let x247 = mc * (x1 * x33 + x30 * pr19) + mf * (x1 * x51 + x53 * pr19)
-        + me * (x1 * x124 + x125 * pr19);
-    let x248 = (x0 * x11 - x1 * pr10) * pr15 - me * (x1 * pr64 - x0 * x117);
-    m[0usize] = x116;
-    m[1usize] = 0.0;
-    m[2usize] = x241;
-    m[3usize] = x242;
-    m[4usize] = x243;
-    m[5usize] = 0.0;
-    m[6usize] = x244;
-    m[7usize] = 0.0;
-    m[8usize] = 0.0;
-    m[9usize] = x116;
-    m[10usize] = x245;
-    m[11usize] = x246;
-    m[12usize] = x247;
-    m[13usize] = 0.0;
-    m[14usize] = x248;
-    m[15usize] = 0.0;
-    m[16usize] = x241;
-    m[17usize] = x245;
-    m[18usize] = x10 * x101 + ie22 * x12.powi(2i32) + if11 * x10.powi(2i32)
-        + if22 * x12.powi(2i32)
-        + x3 * (x5 * (x102 + x103 + if11 * pr21 - x132) - x133 * pr56 + id11 * x3)
-        + x4.powi(2i32) * (ic22 + id22 + x36)
-        + mc * (x35 + x4.powi(2i32) * x34.powi(2i32)) + me * (x118.powi(2i32) + x131)
-        + mf * (x54 + x121.powi(2i32));
-    m[19usize] = x135;
-    m[20usize] = x137;
-    m[21usize] = x74;
-    m[22usize] = x139;
-    m[23usize] = x113;
-    m[24usize] = x242;
-    m[25usize] = x246;
-    m[26usize] = x135;
-    m[27usize] = id11 + mc * x34.powi(2i32) + x36
+    let x238 = -(me * (x0 * pr64 + x1 * x112) + (x0 * pr10 + x1 * x11) * pr15);
+    let x239 = -(x1 * pr49 - mc * (x0 * x29 - x33 * pr20) - me * (x0 * x120 - x1 * x113)
+        - mf * (x0 * x51 - x1 * x116));
+    let x240 = x0 * pr57 + x0 * pr50 - x0 * pr51;
+    let x241 = mc * (x1 * x32 + x29 * pr19) + mf * (x1 * x49 + x51 * pr19)
+        + me * (x1 * x119 + x120 * pr19);
+    let x242 = (x0 * x11 - x1 * pr10) * pr15 - me * (x1 * pr64 - x0 * x112);
+    *m = [0.0; 64];
+    // M[0][0]
+    m[0] = x111;
+    // M[0][2]
+    m[2] = x235;
+    // M[0][3]
+    m[3] = x236;
+    // M[0][4]
+    m[4] = x237;
+    // M[0][6]
+    m[6] = x238;
+    // M[1][1]
+    m[9] = x111;
+    // M[1][2]
+    m[10] = x239;
+    // M[1][3]
+    m[11] = x240;
+    // M[1][4]
+    m[12] = x241;
+    // M[1][6]
+    m[14] = x242;
+    // M[2][0]
+    m[16] = x235;
+    // M[2][1]
+    m[17] = x239;
+    // M[2][2]
+    m[18] = x10 * x96 + ie22 * x12.powi(2) + if11 * x10.powi(2) + if22 * x12.powi(2)
+        + x3 * (x5 * (x97 + x98 + if11 * pr21 - x127) - x128 * pr56 + id11 * x3)
+        + x4.powi(2) * (ic22 + id22 + pr47) + mc * (x34 + x4.powi(2) * x33.powi(2))
+        + me * (x113.powi(2) + x126) + mf * (x52 + x116.powi(2));
+    // M[2][3]
+    m[19] = x130;
+    // M[2][4]
+    m[20] = x132;
+    // M[2][5]
+    m[21] = x70;
+    // M[2][6]
+    m[22] = x134;
+    // M[2][7]
+    m[23] = x108;
+    // M[3][0]
+    m[24] = x236;
+    // M[3][1]
+    m[25] = x240;
+    // M[3][2]
+    m[26] = x130;
+    // M[3][3]
+    m[27] = id11 + mc * x33.powi(2) + pr47
         + x5
-            * (ic11 * x5 + x70 + x5 * (if11 * x7.powi(2i32) + x8.powi(2i32) * x140)
-                + x7 * (x104 + x105))
-        + x6 * (x71 + ic33 * x6 + x106 + ie33 * x6 + if11 * x6)
-        + me * (x8.powi(2i32) * x44.powi(2i32) + x126.powi(2i32))
-        + mf * (d3.powi(2i32) * x8.powi(2i32) + x128.powi(2i32));
-    m[28usize] = x141;
-    m[29usize] = 0.0;
-    m[30usize] = x142;
-    m[31usize] = x114;
-    m[32usize] = x243;
-    m[33usize] = x247;
-    m[34usize] = x137;
-    m[35usize] = x141;
-    m[36usize] = ic22 + id22 + mc * (x35 + x33.powi(2i32)) + mf * (x51.powi(2i32) + x54)
-        + x7.powi(2i32) * x140 + x8.powi(2i32) * (ie11 + if11)
-        + me * (x131 + x124.powi(2i32));
-    m[37usize] = id22;
-    m[38usize] = x143;
-    m[39usize] = x115;
-    m[40usize] = 0.0;
-    m[41usize] = 0.0;
-    m[42usize] = x74;
-    m[43usize] = 0.0;
-    m[44usize] = id22;
-    m[45usize] = id22;
-    m[46usize] = 0.0;
-    m[47usize] = 0.0;
-    m[48usize] = x244;
-    m[49usize] = x248;
-    m[50usize] = x139;
-    m[51usize] = x142;
-    m[52usize] = x143;
-    m[53usize] = 0.0;
-    m[54usize] = ie33 + if11 + me * x44.powi(2i32) + d3.powi(2i32) * mf;
-    m[55usize] = 0.0;
-    m[56usize] = 0.0;
-    m[57usize] = 0.0;
-    m[58usize] = x113;
-    m[59usize] = x114;
-    m[60usize] = x115;
-    m[61usize] = 0.0;
-    m[62usize] = 0.0;
-    m[63usize] = if22;
+            * (ic11 * x5 + x66 + x5 * (if11 * x7.powi(2) + x8.powi(2) * x135)
+                + x7 * (x99 + x100))
+        + x6 * (x67 + ic33 * x6 + x101 + ie33 * x6 + if11 * x6)
+        + me * (x8.powi(2) * x42.powi(2) + x121.powi(2))
+        + mf * (d3.powi(2) * x8.powi(2) + x123.powi(2));
+    // M[3][4]
+    m[28] = x136;
+    // M[3][6]
+    m[30] = x137;
+    // M[3][7]
+    m[31] = x109;
+    // M[4][0]
+    m[32] = x237;
+    // M[4][1]
+    m[33] = x241;
+    // M[4][2]
+    m[34] = x132;
+    // M[4][3]
+    m[35] = x136;
+    // M[4][4]
+    m[36] = ic22 + id22 + mc * (x34 + x32.powi(2)) + mf * (x49.powi(2) + x52)
+        + x7.powi(2) * x135 + x8.powi(2) * (ie11 + if11) + me * (x126 + x119.powi(2));
+    // M[4][5]
+    m[37] = id22;
+    // M[4][6]
+    m[38] = x138;
+    // M[4][7]
+    m[39] = x110;
+    // M[5][2]
+    m[42] = x70;
+    // M[5][4]
+    m[44] = id22;
+    // M[5][5]
+    m[45] = id22;
+    // M[6][0]
+    m[48] = x238;
+    // M[6][1]
+    m[49] = x242;
+    // M[6][2]
+    m[50] = x134;
+    // M[6][3]
+    m[51] = x137;
+    // M[6][4]
+    m[52] = x138;
+    // M[6][6]
+    m[54] = ie33 + if11 + me * x42.powi(2) + d3.powi(2) * mf;
+    // M[7][2]
+    m[58] = x108;
+    // M[7][3]
+    m[59] = x109;
+    // M[7][4]
+    m[60] = x110;
+    // M[7][7]
+    m[63] = if22;
     let pr71 = pr5 * pr22;
-    let pr36 = x170 * pr7;
-    f[0usize] = md * (2.0 * (x0 * pr71) - x1 * pr36) - me * (x1 * x177 - x0 * x161)
-        - mf * (x1 * x182 - x0 * x165) + mc * (x0 * x144 + x1 * x169);
-    f[1usize] = -(mc * (x0 * x169 - x1 * x144) - md * (2.0 * (x1 * pr71) + x0 * pr36)
-        - me * (x1 * x161 + x0 * x177) - mf * (x1 * x165 + x0 * x182));
-    f[2usize] = -(x3
-        * (2.0 * (u4 * pr12 * pr47) - x6 * (x66 - x67 - x73 + x192 + x193 + x197)
-            - x5 * x225) + x4 * (x68 + x69 - ic22 * x194 - x226)
-        + mc * (x4 * x34 * x144 + x167 * pr30 - x30 * pr63)
-        + me * (x118 * x161 - x176 * pr62 - x175 * pr32)
-        + mf * (x121 * x165 - x181 * pr61 - x180 * pr31)
-        + x10 * (x93 - x94 - x208 - x209) + x12 * (x95 - x96 + x215) + x12 * pr29
-        - x10 * (x111 + x222));
-    f[3usize] = t4
-        + g * (x4 * x130 + me * (x4 * x126 + x3 * pr2) + mf * (x3 * pr3 + x4 * x128))
-        + x6 * x225 - x167 * pr28 - x3 * (u4.powi(2i32) * pr7 - pr36) * pr46
-        - me * (x176 * pr2 - x126 * x175) - mf * (x181 * pr3 - x128 * x180)
-        - x5 * (x66 - x67 - x73 + x192 + x193 + x197 - x8 * x228 + x7 * x227);
-    f[4usize] = -(x68 + x69 - x136 * x194 - mc * (x33 * x144 + x30 * x168)
-        - me * (x124 * x161 + x125 * x176) - mf * (x51 * x165 + x53 * x181) + x8 * x227
-        + x7 * x228 + g * (mc * pr30 + me * pr32 + mf * pr31));
-    f[5usize] = t6 + x226;
+    let pr36 = x165 * pr7;
+    f[0] = md * (2.0 * (x0 * pr71) - x1 * pr36) - me * (x1 * x172 - x0 * x156)
+        - mf * (x1 * x177 - x0 * x160) + mc * (x0 * x139 + x1 * x164);
+    f[1] = -(mc * (x0 * x164 - x1 * x139) - md * (2.0 * (x1 * pr71) + x0 * pr36)
+        - me * (x1 * x156 + x0 * x172) - mf * (x1 * x160 + x0 * x177));
+    f[2] = -(x3
+        * (2.0 * (u4 * pr12 * pr47) - x6 * (x62 - x63 - x69 + x187 + x188 + x192)
+            - x5 * x219) + x4 * (x64 + x65 - ic22 * x189 - x220)
+        + mc * (x4 * x33 * x139 + x162 * pr30 - x29 * pr63)
+        + me * (x113 * x156 - x171 * pr62 - x170 * pr32)
+        + mf * (x116 * x160 - x176 * pr61 - x175 * pr31)
+        + x10 * (x88 - x89 - x202 - x203) + x12 * (x90 - x91 + x209) + x12 * pr29
+        - x10 * (x106 + x216));
+    f[3] = t4
+        + g * (x4 * x125 + me * (x4 * x121 + x3 * pr2) + mf * (x3 * pr3 + x4 * x123))
+        + x6 * x219 - x162 * pr28 - x3 * (u4.powi(2) * pr7 - pr36) * pr46
+        - me * (x171 * pr2 - x121 * x170) - mf * (x176 * pr3 - x123 * x175)
+        - x5 * (x62 - x63 - x69 + x187 + x188 + x192 - x8 * x222 + x7 * x221);
+    f[4] = -(x64 + x65 - x131 * x189 - mc * (x32 * x139 + x29 * x163)
+        - me * (x119 * x156 + x120 * x171) - mf * (x49 * x160 + x51 * x176) + x8 * x221
+        + x7 * x222 + g * (mc * pr30 + me * pr32 + mf * pr31));
+    f[5] = t6 + x220;
     let pr48 = d3 * x12;
-    f[6usize] = t7 - x97 + x98 - x112 + x216 + x217 + x224
-        - mf * (d3 * (x8 * (x5 * x165 + x6 * x181) - x7 * x180) - g * pr48)
-        - me * (x8 * (x161 * pr33 + x6 * x44 * x176) - x175 * pr18 - g * x12 * x44);
-    f[7usize] = -pr29;
-    b[0usize] = 0.0;
-    b[1usize] = 0.0;
-    b[2usize] = 0.0;
+    f[6] = t7 - x92 + x93 - x107 + x210 + x211 + x218
+        - mf * (d3 * (x8 * (x5 * x160 + x6 * x176) - x7 * x175) - g * pr48)
+        - me * (x8 * (x156 * pr33 + x6 * x42 * x171) - x170 * pr18 - g * x12 * x42);
+    f[7] = -pr29;
+    *b = [0.0; 40];
     let pr68 = x11 * x12;
-    b[3usize] = x16 + x120
+    // B[0][3]
+    b[3] = x16 + x115
         - rf
-            * (2.0 * (pr68 * ir0) - pr68 * ir0.powi(3i32)
-                + x11 * x12.powi(3i32) * ir0.powi(3i32));
-    b[4usize] = -(x3
+            * (2.0 * (pr68 * ir0) - pr68 * ir0.powi(3)
+                + x11 * x12.powi(3) * ir0.powi(3));
+    // B[0][4]
+    b[4] = -(x3
         * (x15
             + x5
-                * (d1 + x20
+                * (d1 + x19
                     - rf * x8
-                        * (x12 * ir0.powi(3i32) - x12.powi(3i32) * ir0.powi(3i32)
+                        * (x12 * ir0.powi(3) - x12.powi(3) * ir0.powi(3)
                             - 2.0 * (x12 * ir0)))));
-    b[5usize] = 0.0;
     let pr67 = x10 * x12;
-    b[6usize] = pr48
+    // B[0][6]
+    b[6] = pr48
         - rf
-            * (pr67 * ir0.powi(3i32) - x10 * x12.powi(3i32) * ir0.powi(3i32)
+            * (pr67 * ir0.powi(3) - x10 * x12.powi(3) * ir0.powi(3)
                 - 2.0 * (pr67 * ir0));
-    b[7usize] = 0.0;
-    b[8usize] = x0;
-    b[9usize] = x1;
-    b[10usize] = 0.0;
-    b[11usize] = 0.0;
-    b[12usize] = rr;
-    b[13usize] = rr;
-    b[14usize] = 0.0;
-    b[15usize] = 0.0;
-    b[16usize] = x2;
-    b[17usize] = x0;
-    b[18usize] = 0.0;
-    b[19usize] = 0.0;
-    b[20usize] = 0.0;
-    b[21usize] = 0.0;
-    b[22usize] = 0.0;
-    b[23usize] = 0.0;
-    b[24usize] = x0;
-    b[25usize] = x1;
-    b[26usize] = -(x16 - x11 * pr27 * ir0 + x120);
-    b[27usize] = 0.0;
-    b[28usize] = x18 + rf * x3 * ir0 - x28;
-    b[29usize] = 0.0;
-    b[30usize] = -(x5 * (x19 + rf * x229));
-    b[31usize] = rf * x11 * ir0;
-    b[32usize] = x2;
-    b[33usize] = x0;
-    b[34usize] = x230;
-    b[35usize] = -(rf * ir0 + x4 * x29 - x3 * x231);
-    b[36usize] = x4 * x230;
-    b[37usize] = 0.0;
-    b[38usize] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
-    b[39usize] = rf * pr10 * ir0;
-    let pr70 = x12.powi(2i32) * x214.powi(2i32);
-    let pr69 = x12 * x233;
-    bias[0usize] = d3
-        * (pr4 * pr41 + u4 * (x4 * (2.0 * x147 - x8 * x179) + x232 * pr4)
-            + u7 * (2.0 * (pr0 * pr8) - u7 * x10)) + u5.powi(2i32) * x3 * (x17 - x18)
-        + u4 * (x157 + (2.0 * x14 + 2.0 * x15) * pr24)
+    // B[1][0]
+    b[8] = x0;
+    // B[1][1]
+    b[9] = x1;
+    // B[1][4]
+    b[12] = rr;
+    // B[1][5]
+    b[13] = rr;
+    // B[2][0]
+    b[16] = x2;
+    // B[2][1]
+    b[17] = x0;
+    // B[3][0]
+    b[24] = x0;
+    // B[3][1]
+    b[25] = x1;
+    // B[3][2]
+    b[26] = -(x16 - x11 * pr27 * ir0 + x115);
+    // B[3][4]
+    b[28] = x18 + rf * x3 * ir0 - x27;
+    // B[3][6]
+    b[30] = -(x5 * (pr3 + rf * x223));
+    // B[3][7]
+    b[31] = rf * x11 * ir0;
+    // B[4][0]
+    b[32] = x2;
+    // B[4][1]
+    b[33] = x0;
+    // B[4][2]
+    b[34] = x224;
+    // B[4][3]
+    b[35] = -(rf * ir0 + x4 * x28 - x3 * x225);
+    // B[4][4]
+    b[36] = x4 * x224;
+    // B[4][6]
+    b[38] = d3 * x11 - rf * (x6 * ir0 - x9 * x12 * ir0);
+    // B[4][7]
+    b[39] = rf * pr10 * ir0;
+    let pr70 = x12.powi(2) * x208.powi(2);
+    let pr69 = x12 * x227;
+    bias[0] = d3
+        * (pr4 * pr41 + u4 * (x4 * (2.0 * x142 - x8 * x174) + x226 * pr4)
+            + u7 * (2.0 * (pr0 * pr8) - u7 * x10)) + u5.powi(2) * x3 * (x17 - x18)
+        + u4 * (x152 + (2.0 * x14 + 2.0 * x15) * pr24)
         + rf
-            * (x214.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr70 * ir0.powi(5i32))
-                - 5.0 * (pr70 * ir0.powi(3i32))
-                - 3.0 * (x12.powi(4i32) * x214.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x214.powi(2i32) * ir0) - pr69 * ir0.powi(3i32)
-                + x12.powi(3i32) * x233 * ir0.powi(3i32) + 2.0 * (pr69 * ir0));
-    bias[1usize] = u3 * (x23 - x24);
-    bias[2usize] = -(u3 * (x21 + x22));
-    let pr11 = x12 * x214;
-    bias[3usize] = -(pr17 * pr45
+            * (x208.powi(2) * ir0.powi(3) + 3.0 * (pr70 * ir0.powi(5))
+                - 5.0 * (pr70 * ir0.powi(3))
+                - 3.0 * (x12.powi(4) * x208.powi(2) * ir0.powi(5))
+                - 2.0 * (x208.powi(2) * ir0) - pr69 * ir0.powi(3)
+                + x12.powi(3) * x227 * ir0.powi(3) + 2.0 * (pr69 * ir0));
+    bias[1] = u3 * (x22 - x23);
+    bias[2] = -(u3 * (x20 + x21));
+    let pr11 = x12 * x208;
+    bias[3] = -(pr17 * pr45
         + rf
             * (u7
-                * (x5 * (pr13 * ir0 + x4 * pr11 * ir0.powi(3i32) + x238 - x239)
-                    - x229 * pr1) - u5 * (x3 * pr11 * ir0.powi(3i32) - pr23 * ir0)
-                - u8 * (x11 * pr11 * ir0.powi(3i32) - x234 * ir0)
-                - u3
-                    * (x11 * x214 * ir0 + x11 * pr34 * ir0.powi(3i32)
-                        - x12 * x234 * ir0)) + u5 * (x6 * (x42 - x48) + x240)
-        - x237 * pr1 - u3 * (x23 - x24 - x157 - x158 - x159));
-    bias[4usize] = -(rf
+                * (x5 * (pr13 * ir0 + x4 * pr11 * ir0.powi(3) + x232 - x233)
+                    - x223 * pr1) - u5 * (x3 * pr11 * ir0.powi(3) - pr23 * ir0)
+                - u8 * (x11 * pr11 * ir0.powi(3) - x228 * ir0)
+                - u3 * (x11 * x208 * ir0 + x11 * pr34 * ir0.powi(3) - x12 * x228 * ir0))
+        + u5 * (x6 * (x40 - x46) + x234) - x231 * pr1
+        - u3 * (x22 - x23 - x152 - x153 - x154));
+    bias[4] = -(rf
         * (u7
-            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0))
-                + x6 * pr11 * ir0.powi(3i32) - x12 * x152 * ir0 - x9 * x214 * ir0
-                - x9 * pr34 * ir0.powi(3i32))
+            * (x5 * (u5 * ir0 - x7 * (pr38 * ir0 + u8 * ir0)) + x6 * pr11 * ir0.powi(3)
+                - x12 * x147 * ir0 - x9 * x208 * ir0 - x9 * pr34 * ir0.powi(3))
             + x8
-                * (u3 * (x12 * pr1 * ir0 - x5 * x235)
-                    - u8 * (x5 * pr11 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr11 * ir0.powi(3i32)) + x234 * pr25 + u3 * (x21 + x22 + x26 - x172)
+                * (u3 * (x12 * pr1 * ir0 - x5 * x229)
+                    - u8 * (x5 * pr11 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr11 * ir0.powi(3)) + x228 * pr25 + u3 * (x20 + x21 + x25 - x167)
         + x4
-            * (u4 * (x47 + rf * (x238 - x239)) + x237 * pr0 + u4.powi(2i32) * x231
-                - u5 * (x25 - x27 * pr1))
-        - x3 * (u4 * (x240 + x6 * (x42 - x48 + x236)) + u4 * (x46 + x240 - u4 * x29)));
+            * (u4 * (x45 + rf * (x232 - x233)) + x231 * pr0 + u4.powi(2) * x225
+                - u5 * (x24 - x26 * pr1))
+        - x3 * (u4 * (x234 + x6 * (x40 - x46 + x230)) + u4 * (x44 + x234 - u4 * x28)));
 }
 /// The named outputs of `INFO.outputs` at a state. 516 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usize]) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2162,8 +2090,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x18 = l1 * x5;
     let x19 = x17 - x18;
     let x20 = rr - x17 + x18;
-    let x21 = x16.powi(2i32);
-    let x22 = rr.powi(2i32) * md;
+    let x21 = x16.powi(2);
+    let x22 = rr.powi(2) * md;
     let x23 = d2 + l4;
     let x24 = d3 + l3;
     let x25 = x4 * x23;
@@ -2171,7 +2099,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let x27 = x5 * x26;
     let x28 = x15 - x27;
     let x29 = d2 * x5 + x4 * x26;
-    let x30 = x29.powi(2i32);
+    let x30 = x29.powi(2);
     let x31 = ic31 * x5;
     let x32 = ic31 * x4;
     let x33 = ie11 * x9;
@@ -2203,7 +2131,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr15 = mc * x20;
     let pr8 = rr * md;
     let x53 = pr15 + pr8;
-    let x54 = x48.powi(2i32);
+    let x54 = x48.powi(2);
     let x55 = x2 * (x31 - ic33 * x4);
     let x56 = x32 - ic11 * x5;
     let x57 = ie22 * x11 + if22 * x11;
@@ -2221,23 +2149,23 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
     let pr18 = mf * x52;
     let pr17 = me * x50;
     let pr23 = x2 * x53;
-    let pr25 = x5 * x7.powi(2i32);
+    let pr25 = x5 * x7.powi(2);
     let pr6 = x4 * x7;
     let pr20 = x1 * pr6;
     let pr19 = x0 * pr6;
-    out[0usize] = 0.5 * (u1.powi(2i32) * x41) + 0.5 * (u2.powi(2i32) * x41)
-        + 0.5 * (u6.powi(2i32) * id22) + 0.5 * (u8.powi(2i32) * if22)
+    out[0] = 0.5 * (u1.powi(2) * x41) + 0.5 * (u2.powi(2) * x41)
+        + 0.5 * (u6.powi(2) * id22) + 0.5 * (u8.powi(2) * if22)
         + u3
             * (x3 * pr13 + x11 * pr9
                 + 0.5
                     * (u3
-                        * (x9 * x35 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-                            + if22 * x11.powi(2i32)
+                        * (x9 * x35 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2)
                             + x2
                                 * (x4 * (x36 + x37 + if11 * pr4 - x55) - x56 * pr10
-                                    + id11 * x2) + x3.powi(2i32) * (ic22 + id22 + x22)
-                            + mc * (x21 + x3.powi(2i32) * x20.powi(2i32))
-                            + me * (x43.powi(2i32) + x54) + mf * (x30 + x44.powi(2i32))))
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x22)
+                            + mc * (x21 + x3.powi(2) * x20.powi(2))
+                            + me * (x43.powi(2) + x54) + mf * (x30 + x44.powi(2))))
                 + u4
                     * (x2 * x16 * pr15
                         + x4 * (x2 * x56 + if11 * (pr10 + x6 * x9) + x6 * x35 - x7 * x57)
@@ -2245,9 +2173,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         + mf * (x29 * pr22 - x29 * pr14))
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
-                        + mc * (x3 * x16.powi(2i32) - x3 * x19 * x20)
-                        + me * (x3 * x48.powi(2i32) - x43 * x47)
-                        + mf * (x3 * x29.powi(2i32) - x28 * x44))
+                        + mc * (x3 * x16.powi(2) - x3 * x19 * x20)
+                        + me * (x3 * x48.powi(2) - x43 * x47)
+                        + mf * (x3 * x29.powi(2) - x28 * x44))
                 + u7
                     * (x36 + x58 * pr4
                         + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
@@ -2271,10 +2199,9 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                         - pr7 * pr16)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x21 + x19.powi(2i32))
-                            + mf * (x28.powi(2i32) + x30) + x6.powi(2i32) * x59
-                            + x7.powi(2i32) * (ie11 + if11)
-                            + me * (x54 + x47.powi(2i32))))
+                        * (ic22 + id22 + mc * (x21 + x19.powi(2))
+                            + mf * (x28.powi(2) + x30) + x6.powi(2) * x59
+                            + x7.powi(2) * (ie11 + if11) + me * (x54 + x47.powi(2))))
                 + u7
                     * (ie31 * x7 - (x47 * pr24 + x5 * pr7) * pr16
                         - x7 * (x4 * x28 + x5 * x29) * pr1))
@@ -2283,35 +2210,35 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2usi
                 + u2 * (x0 * pr23 + x0 * pr17 - x0 * pr18)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x20.powi(2i32) + x22
+                        * (id11 + mc * x20.powi(2) + x22
                             + x4
                                 * (ic11 * x4 + x31
-                                    + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x59)
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x59)
                                     + x6 * (x38 + x39))
                             + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2i32) * x24.powi(2i32) + x49.powi(2i32))
-                            + mf * (d3.powi(2i32) * x7.powi(2i32) + x51.powi(2i32))))
+                            + me * (x7.powi(2) * x24.powi(2) + x49.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x51.powi(2))))
                 + u7
-                    * (x40 + x5 * x58 + me * (x49 * pr27 + x24.powi(2i32) * pr25)
+                    * (x40 + x5 * x58 + me * (x49 * pr27 + x24.powi(2) * pr25)
                         + (d3 * pr25 + x6 * x51) * pr1) - pr6 * pr9)
         + u7
-            * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2i32) + d3.powi(2i32) * mf))
+            * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2) + d3.powi(2) * mf))
                 + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 - x0 * x42))
                 - u1 * (me * (x24 * pr19 + x1 * x42) + (pr19 + x1 * x10) * pr1));
-    out[1usize] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
+    out[1] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
         + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
-pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.sin();
@@ -2319,23 +2246,23 @@ pub fn holonomic(q: &[f64; NQ], p: &[f64; NP], fh: &mut [f64; 1usize]) {
     let x4 = q7.sin();
     let pr0 = x0 * x2;
     let x5 = x1 * x3 + x4 * pr0;
-    let x6 = -(x5.powi(2i32) - 1.0);
+    let x6 = -(x5.powi(2) - 1.0);
     let r0 = x6.sqrt();
     let ir0 = 1.0 / r0;
-    fh[0usize] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
-        + rf * (ir0 - x5.powi(2i32) * ir0);
+    fh[0] = d3 * (x1 * x4 - x3 * pr0) - x0 * (rr + d1 * x2 - d2 * q5.cos())
+        + rf * (ir0 - x5.powi(2) * ir0);
 }
 /// `df_h/dq`, row-major. 78 operations.
 #[inline(never)]
-pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize]) {
-    let q4 = q[3usize];
-    let q5 = q[4usize];
-    let q7 = q[6usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8]) {
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q4.cos();
     let x1 = q4.sin();
     let x2 = q5.cos();
@@ -2347,31 +2274,26 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 8usize])
     let pr1 = x1 * x3;
     let x7 = x0 * x4 - x5 * pr1;
     let x8 = x1 * x4 + x5 * pr0;
-    let x9 = -(x8.powi(2i32) - 1.0);
+    let x9 = -(x8.powi(2) - 1.0);
     let r0 = x9.sqrt();
     let ir0 = 1.0 / r0;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
+    *jac = [0.0; 8];
     let pr3 = x7 * x8;
-    jac[3usize] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
-        - rf
-            * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3i32)
-                + x7 * x8.powi(3i32) * ir0.powi(3i32));
-    jac[4usize] = -(x0
+    // df_h/dq[0][3]
+    jac[3] = d3 * (x0 * x5 + x4 * pr1) + x1 * (rr + d1 * x3 - d2 * x2)
+        - rf * (2.0 * (pr3 * ir0) - pr3 * ir0.powi(3) + x7 * x8.powi(3) * ir0.powi(3));
+    // df_h/dq[0][4]
+    jac[4] = -(x0
         * (d2 * x3
             + x2
                 * (d1 + d3 * x4
                     - rf * x5
-                        * (x8 * ir0.powi(3i32) - x8.powi(3i32) * ir0.powi(3i32)
+                        * (x8 * ir0.powi(3) - x8.powi(3) * ir0.powi(3)
                             - 2.0 * (x8 * ir0)))));
-    jac[5usize] = 0.0;
     let pr2 = x6 * x8;
-    jac[6usize] = d3 * x8
-        - rf
-            * (pr2 * ir0.powi(3i32) - x6 * x8.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr2 * ir0));
-    jac[7usize] = 0.0;
+    // df_h/dq[0][6]
+    jac[6] = d3 * x8
+        - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
 /// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5035 operations.
 #[inline(never)]
@@ -2382,59 +2304,59 @@ pub fn dynamics_jacobian(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    dq: &mut [f64; 64usize],
-    du: &mut [f64; 64usize],
-    dr: &mut [f64; 24usize],
+    dq: &mut [f64; 64],
+    du: &mut [f64; 64],
+    dr: &mut [f64; 24],
 ) {
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -2444,1656 +2366,1579 @@ pub fn dynamics_jacobian(
     let x6 = q7.cos();
     let x7 = q7.sin();
     let pr33 = x2 * x7;
-    let x8 = pr33;
     let pr9 = x3 * x5;
-    let x9 = x6 * pr9;
-    let x10 = x8 + x9;
+    let x8 = x6 * pr9;
+    let x9 = pr33 + x8;
     let pr160 = x3 * x7;
     let pr11 = x2 * x5;
-    let x11 = pr160 - x6 * pr11;
+    let x10 = pr160 - x6 * pr11;
     let pr40 = x2 * x6;
-    let x12 = pr40;
-    let x13 = x7 * pr9;
-    let x14 = x12 - x13;
+    let x11 = x7 * pr9;
+    let x12 = pr40 - x11;
     let pr159 = x3 * x6;
     let pr173 = x7 * pr11;
-    let x15 = pr159 + pr173;
-    let x16 = -(x15.powi(2i32) - 1.0);
-    let r0 = x16.sqrt();
+    let x13 = pr159 + pr173;
+    let x14 = -(x13.powi(2) - 1.0);
+    let r0 = x14.sqrt();
     let ir0 = 1.0 / r0;
-    let x17 = ir0;
-    let x18 = rr * x3;
-    let x19 = pr9;
-    let x20 = pr11;
-    let x21 = d1 * x4;
-    let x22 = d2 * x5;
-    let x23 = x21 + x22;
-    let x24 = d3 * x10;
-    let x25 = d3 * x11;
-    let x26 = d1 * x5;
-    let x27 = d2 * x4;
+    let x15 = rr * x3;
+    let x16 = d1 * x4;
+    let x17 = d2 * x5;
+    let x18 = x16 + x17;
+    let x19 = d3 * x9;
+    let x20 = d3 * x10;
+    let x21 = d1 * x5;
+    let x22 = d2 * x4;
     let pr3 = d3 * x7;
-    let x28 = pr3;
-    let x29 = d3 * x6;
+    let x23 = d3 * x6;
     let pr27 = rf * x7;
-    let pr181 = x15 * pr27;
-    let x30 = pr181 * ir0;
+    let pr181 = x13 * pr27;
+    let x24 = pr181 * ir0;
     let pr30 = u5 * x4;
-    let x31 = d2 * pr30;
+    let x25 = d2 * pr30;
     let pr0 = x4 * x7;
     let pr77 = u7 * d3;
-    let x32 = pr0 * pr77;
-    let x33 = d1 + x29 + x30;
-    let x34 = x5 * x33;
-    let x35 = d2 * pr9;
-    let x36 = d3 * x14;
-    let x37 = l1 * x4;
-    let x38 = l2 * x5;
-    let x39 = x37 + x38;
-    let x40 = l2 * x4;
-    let x41 = l1 * x5;
-    let x42 = x40 - x41;
-    let x43 = u3 * x39;
-    let x44 = rr - x40 + x41;
+    let x26 = pr0 * pr77;
+    let x27 = d1 + x23 + x24;
+    let x28 = x5 * x27;
+    let x29 = d2 * pr9;
+    let x30 = d3 * x12;
+    let x31 = l1 * x4;
+    let x32 = l2 * x5;
+    let x33 = x31 + x32;
+    let x34 = l2 * x4;
+    let x35 = l1 * x5;
+    let x36 = x34 - x35;
+    let x37 = u3 * x33;
+    let x38 = rr - x34 + x35;
     let pr4 = x3 * x4;
     let pr148 = x1 * pr4;
-    let x45 = x0 * x5 + pr148;
+    let x39 = x0 * x5 + pr148;
     let pr144 = x0 * pr4;
-    let x46 = x1 * x5 - pr144;
-    let x47 = x1 * x39;
-    let x48 = x0 * x39;
+    let x40 = x1 * x5 - pr144;
+    let x41 = x1 * x33;
+    let x42 = x0 * x33;
     let pr10 = x4 * x6;
-    let x49 = l3 * pr10;
-    let x50 = l4 * x5;
-    let x51 = x49 + x50;
-    let x52 = l3 * x10;
-    let x53 = l4 * pr4;
-    let x54 = l3 * x11;
+    let x43 = l3 * pr10;
+    let x44 = l4 * x5;
+    let x45 = x43 + x44;
+    let x46 = l3 * x9;
+    let x47 = l4 * pr4;
+    let x48 = l3 * x10;
     let pr6 = x2 * x4;
-    let x55 = l4 * pr6;
-    let x56 = l4 * x4;
+    let x49 = l4 * pr6;
+    let x50 = l4 * x4;
     let pr16 = x5 * x6;
-    let x57 = l3 * pr16;
+    let x51 = l3 * pr16;
     let pr114 = u5 * d2;
-    let x58 = pr114;
     let pr119 = u7 * l3;
-    let x59 = pr0 * pr119;
+    let x52 = pr0 * pr119;
     let pr52 = x5 * x7;
-    let x60 = pr52 * pr119;
-    let x61 = d2 + l4;
-    let x62 = d3 + l3;
-    let x63 = x4 * x61;
-    let x64 = x5 * x61;
-    let pr18 = x62 * pr0;
-    let x65 = x0 * pr18;
-    let x66 = x1 * pr18;
+    let x53 = pr52 * pr119;
+    let x54 = d2 + l4;
+    let x55 = d3 + l3;
+    let x56 = x4 * x54;
+    let x57 = x5 * x54;
+    let pr18 = x55 * pr0;
+    let x58 = x0 * pr18;
+    let x59 = x1 * pr18;
     let pr23 = u5 * x5;
-    let x67 = d2 * pr23;
-    let x68 = x6 * pr77;
-    let x69 = u7 * pr3;
-    let x70 = d1 + x29;
+    let x60 = d2 * pr23;
+    let x61 = x6 * pr77;
+    let x62 = u7 * pr3;
+    let x63 = d1 + x23;
     let pr94 = x3 * pr3;
-    let x71 = pr94;
-    let x72 = x5 * x70;
-    let x73 = x27 - x72;
-    let x74 = u7.powi(2i32) * pr3;
-    let x75 = x4 * x70;
-    let x76 = x22 + x75;
+    let x64 = x5 * x63;
+    let x65 = x22 - x64;
+    let x66 = u7.powi(2) * pr3;
+    let x67 = x4 * x63;
+    let x68 = x17 + x67;
     let pr8 = u3 * x2;
-    let x77 = x5 * pr8;
+    let x69 = x5 * pr8;
     let pr1 = u3 * x3;
-    let x78 = pr1;
-    let x79 = u3 * pr6;
+    let x70 = u3 * pr6;
     let pr43 = u4 * x4;
-    let x80 = pr43;
     let pr22 = u4 * x5;
-    let x81 = pr22;
-    let x82 = x77 - x80;
-    let x83 = x79 + x81;
-    let x84 = u5 + x78;
-    let x85 = x5 * x83;
-    let x86 = x4 * x82;
+    let x71 = x69 - pr43;
+    let x72 = x70 + pr22;
+    let x73 = u5 + pr1;
+    let x74 = x5 * x72;
+    let x75 = x4 * x71;
+    let x76 = x74 - x75;
+    let pr90 = x2 * x73;
+    let x77 = x5 * x71;
+    let x78 = x4 * x72;
+    let x79 = x77 + x78;
+    let x80 = u5 * x72;
+    let x81 = u5 * x71;
+    let x82 = ic31 * x72;
+    let x83 = ic11 * x71;
+    let x84 = x82 - x83;
+    let x85 = ic33 * x72;
+    let x86 = ic31 * x71;
     let x87 = x85 - x86;
-    let pr90 = x2 * x84;
-    let x88 = pr90;
-    let x89 = x5 * x82;
-    let x90 = x4 * x83;
-    let x91 = x89 + x90;
-    let x92 = u5 * x83;
-    let x93 = u5 * x82;
-    let x94 = ic31 * x83;
-    let x95 = ic11 * x82;
-    let x96 = x94 - x95;
-    let x97 = ic33 * x83;
-    let x98 = ic31 * x82;
-    let x99 = x97 - x98;
-    let x100 = u4 * x91;
-    let x101 = x84 * x99;
-    let x102 = x84 * x96;
-    let x103 = ic11 * x4;
+    let x88 = u4 * x79;
+    let x89 = x73 * x87;
+    let x90 = x73 * x84;
+    let x91 = ic11 * x4;
     let pr133 = ic31 * x5;
-    let x104 = pr133;
-    let x105 = x103 + x104;
+    let x92 = x91 + pr133;
     let pr132 = ic31 * x4;
-    let x106 = pr132;
-    let x107 = ic33 * x5;
-    let x108 = x106 + x107;
-    let x109 = u5 + u6 + x78;
-    let x110 = x2 * x109;
-    let x111 = u3 * x11;
-    let pr105 = u3 * x15;
-    let x112 = pr105;
-    let x113 = u4 * pr10;
+    let x93 = ic33 * x5;
+    let x94 = pr132 + x93;
+    let x95 = u5 + u6 + pr1;
+    let x96 = x2 * x95;
+    let x97 = u3 * x10;
+    let pr105 = u3 * x13;
+    let x98 = u4 * pr10;
     let pr111 = u4 * pr0;
-    let x114 = pr111;
     let pr115 = u5 * x7;
-    let x115 = pr115;
     let pr76 = u5 * x6;
-    let x116 = pr76;
-    let x117 = x111 + x113 + x115;
-    let x118 = x112 - x114 + x116;
-    let x119 = u7 + x79 + x81;
-    let x120 = x5 * x119;
-    let x121 = x10 * x117;
-    let x122 = x14 * x118;
-    let x123 = x119 * pr4;
-    let x124 = x121 + x122 - x123;
-    let x125 = x11 * x117;
-    let x126 = x15 * x118;
-    let x127 = x119 * pr6;
-    let x128 = x7 * x117;
-    let x129 = x6 * x118;
-    let x130 = x128 + x129;
-    let x131 = x4 * x119;
-    let x132 = x6 * x117;
-    let x133 = x7 * x118;
-    let x134 = x132 - x133;
-    let x135 = u7 * x118;
-    let x136 = u7 * x117;
-    let x137 = ie11 * x117;
-    let x138 = ie31 * x119;
-    let x139 = x137 + x138;
-    let pr136 = ie22 * x118;
-    let x140 = pr136;
-    let pr137 = ie31 * x117;
-    let x141 = pr137;
-    let x142 = ie33 * x119;
-    let x143 = x141 + x142;
-    let x144 = x118 * x143;
-    let x145 = x119 * pr136;
-    let x146 = x119 * x139;
-    let x147 = x117 * x143;
-    let pr85 = ie22 * x117;
-    let x148 = x118 * pr85;
-    let x149 = x118 * x139;
-    let x150 = ie11 * x11;
+    let x99 = x97 + x98 + pr115;
+    let x100 = pr105 - pr111 + pr76;
+    let x101 = u7 + x70 + pr22;
+    let x102 = x5 * x101;
+    let x103 = x9 * x99;
+    let x104 = x12 * x100;
+    let x105 = x101 * pr4;
+    let x106 = x103 + x104 - x105;
+    let x107 = x10 * x99;
+    let x108 = x13 * x100;
+    let x109 = x101 * pr6;
+    let x110 = x7 * x99;
+    let x111 = x6 * x100;
+    let x112 = x110 + x111;
+    let x113 = x4 * x101;
+    let x114 = x6 * x99;
+    let x115 = x7 * x100;
+    let x116 = x114 - x115;
+    let x117 = u7 * x100;
+    let x118 = u7 * x99;
+    let x119 = ie11 * x99;
+    let x120 = ie31 * x101;
+    let x121 = x119 + x120;
+    let pr136 = ie22 * x100;
+    let pr137 = ie31 * x99;
+    let x122 = ie33 * x101;
+    let x123 = pr137 + x122;
+    let x124 = x100 * x123;
+    let x125 = x101 * pr136;
+    let x126 = x101 * x121;
+    let x127 = x99 * x123;
+    let pr85 = ie22 * x99;
+    let x128 = x100 * pr85;
+    let x129 = x100 * x121;
+    let x130 = ie11 * x10;
     let pr87 = ie31 * pr6;
-    let x151 = pr87;
-    let x152 = x150 + x151;
-    let x153 = ie22 * x15;
-    let x154 = ie31 * x11;
-    let x155 = ie33 * pr6;
-    let x156 = x154 + x155;
-    let x157 = ie11 * pr10;
+    let x131 = x130 + pr87;
+    let x132 = ie22 * x13;
+    let x133 = ie31 * x10;
+    let x134 = ie33 * pr6;
+    let x135 = x133 + x134;
+    let x136 = ie11 * pr10;
     let pr86 = ie31 * x5;
-    let x158 = pr86;
-    let x159 = x157 + x158;
-    let x160 = ie31 * pr10;
-    let x161 = ie33 * x5;
-    let x162 = x160 + x161;
-    let x163 = u8 + x112 - x114 + x116;
-    let x164 = x14 * x163;
-    let x165 = x121 - x123 + x164;
-    let x166 = x15 * x163;
-    let x167 = x6 * x163;
-    let x168 = x128 + x167;
-    let x169 = x7 * x163;
-    let x170 = x132 - x169;
-    let x171 = if22 * x163;
-    let pr62 = if22 * x119;
-    let x172 = x163 * pr62;
-    let pr138 = if22 * x117;
-    let x173 = x163 * pr138;
-    let pr39 = if22 * x15;
-    let x174 = pr39;
-    let pr12 = x3 * x76;
-    let x175 = pr12;
-    let pr5 = x6 * x62;
+    let x137 = x136 + pr86;
+    let x138 = ie31 * pr10;
+    let x139 = ie33 * x5;
+    let x140 = x138 + x139;
+    let x141 = u8 + pr105 - pr111 + pr76;
+    let x142 = x12 * x141;
+    let x143 = x103 - x105 + x142;
+    let x144 = x13 * x141;
+    let x145 = x6 * x141;
+    let x146 = x110 + x145;
+    let x147 = x7 * x141;
+    let x148 = x114 - x147;
+    let x149 = if22 * x141;
+    let pr62 = if22 * x101;
+    let x150 = x141 * pr62;
+    let pr138 = if22 * x99;
+    let x151 = x141 * pr138;
+    let pr39 = if22 * x13;
+    let pr12 = x3 * x68;
+    let pr5 = x6 * x55;
     let pr92 = x2 * pr5;
-    let pr2 = x7 * x62;
-    let x176 = pr92 - pr2 * pr9;
-    let x177 = rr + x26;
-    let x178 = rr + x26 - x63;
-    let x179 = x3 * x178;
-    let x180 = x24 + x52 + x179;
-    let x181 = rr + x26 - x27;
-    let x182 = x3 * x181;
-    let x183 = x24 + x182;
-    let x184 = d1 + pr5;
-    let x185 = x5 * x184;
-    let x186 = x63 - x185;
-    let x187 = x4 * x184;
-    let x188 = x64 + x187;
-    let pr82 = me * x188;
-    let pr127 = mf * x76;
-    let x189 = mc * x39 + pr82 + pr127;
-    let x190 = rr - x63 + x185;
-    let pr154 = x2 * x190;
-    let x191 = pr154;
+    let pr2 = x7 * x55;
+    let x152 = pr92 - pr2 * pr9;
+    let x153 = rr + x21;
+    let x154 = rr + x21 - x56;
+    let x155 = x3 * x154;
+    let x156 = x19 + x46 + x155;
+    let x157 = rr + x21 - x22;
+    let x158 = x3 * x157;
+    let x159 = x19 + x158;
+    let x160 = d1 + pr5;
+    let x161 = x5 * x160;
+    let x162 = x56 - x161;
+    let x163 = x4 * x160;
+    let x164 = x57 + x163;
+    let pr82 = me * x164;
+    let pr127 = mf * x68;
+    let x165 = mc * x33 + pr82 + pr127;
+    let x166 = rr - x56 + x161;
+    let pr154 = x2 * x166;
     let pr93 = x3 * pr2;
-    let x192 = pr93;
-    let x193 = x191 - x192;
-    let x194 = rr - x27 + x72;
-    let pr155 = x2 * x194;
-    let x195 = pr155;
-    let x196 = x71 - x195;
-    let pr28 = mc * x44;
+    let x167 = pr154 - pr93;
+    let x168 = rr - x22 + x64;
+    let pr155 = x2 * x168;
+    let x169 = pr94 - pr155;
+    let pr28 = mc * x38;
     let pr26 = rr * md;
-    let x197 = pr28 + pr26;
+    let x170 = pr28 + pr26;
     let pr131 = ic33 * x4;
-    let x198 = pr131;
-    let x199 = x104 - x198;
-    let x200 = x2 * x199;
+    let x171 = pr133 - pr131;
+    let x172 = x2 * x171;
     let pr130 = ic11 * x5;
-    let x201 = pr130;
-    let x202 = x106 - x201;
-    let x203 = x2 * x202;
-    let x204 = x6 * x11;
-    let x205 = x6 * x152;
-    let x206 = ie33 + if11;
-    let x207 = ie22 - if11 + if22;
-    let x208 = x5 * x76;
+    let x173 = pr132 - pr130;
+    let x174 = x2 * x173;
+    let x175 = x6 * x10;
+    let x176 = x6 * x131;
+    let x177 = ie33 + if11;
+    let x178 = ie22 - if11 + if22;
+    let x179 = x5 * x68;
     let pr42 = u4 * rr;
-    let x209 = pr42 + u4 * x44;
-    let x210 = u5.powi(2i32) * x39;
-    let pr20 = x3 * x39;
+    let x180 = pr42 + u4 * x38;
+    let x181 = u5.powi(2) * x33;
+    let pr20 = x3 * x33;
     let pr19 = u4 * x2;
-    let x211 = u3 * (x43 + 2.0 * (u5 * pr20) - x42 * pr19 + x2 * x209) + x210;
+    let x182 = u3 * (x37 + 2.0 * (u5 * pr20) - x36 * pr19 + x2 * x180) + x181;
     let pr120 = u7 * x5;
-    let x212 = pr120;
-    let x213 = u4 + x212;
+    let x183 = u4 + pr120;
     let pr118 = u5 * pr10;
-    let x214 = pr118 - x7 * x213;
-    let x215 = x3 * x214;
-    let x216 = u7 + x81;
-    let x217 = x216 * pr40;
-    let x218 = x215 + x217;
-    let x219 = l3 * x218;
-    let x220 = x22 + x49 + x50 + x75;
-    let x221 = rr - x27 - x56 + x57 + x72;
-    let x222 = u4 * x221;
+    let x184 = pr118 - x7 * x183;
+    let x185 = x3 * x184;
+    let x186 = u7 + pr22;
+    let x187 = x186 * pr40;
+    let x188 = x185 + x187;
+    let x189 = l3 * x188;
+    let x190 = x17 + x43 + x44 + x67;
+    let x191 = rr - x22 - x50 + x51 + x64;
+    let x192 = u4 * x191;
     let pr112 = u4 * pr2;
-    let x223 = pr112;
-    let x224 = u5 * x61;
-    let x225 = x61 * pr23;
-    let x226 = x184 * pr30;
-    let x227 = x225 + x226;
-    let pr55 = u7 * x62;
-    let x228 = pr55;
-    let x229 = u7 * pr2;
-    let x230 = x224 - 2.0 * x229;
-    let x231 = x2 * x181;
-    let x232 = x181 * pr19;
+    let x193 = u5 * x54;
+    let x194 = x54 * pr23;
+    let x195 = x160 * pr30;
+    let x196 = x194 + x195;
+    let pr55 = u7 * x55;
+    let x197 = u7 * pr2;
+    let x198 = x193 - 2.0 * x197;
+    let x199 = x2 * x157;
+    let x200 = x157 * pr19;
     let pr45 = u5 * x3;
-    let x233 = x23 * pr45;
-    let x234 = d3 * x218;
-    let x235 = x14 * pr55;
-    let x236 = u7.powi(2i32) * pr5;
-    let x237 = u5.powi(2i32) * x184 + x236;
-    let x238 = x4 * x237;
-    let x239 = x230 * pr23;
+    let x201 = x18 * pr45;
+    let x202 = d3 * x188;
+    let x203 = x12 * pr55;
+    let x204 = u7.powi(2) * pr5;
+    let x205 = u5.powi(2) * x160 + x204;
+    let x206 = x4 * x205;
+    let x207 = x198 * pr23;
     let pr15 = u4 * x3;
-    let x240 = u3
-        * (x219 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x220 + x221 * pr19 - pr2 * pr15
-            + x3 * x227 + x232 + x233 + x234 + x235) + x238 + x239;
-    let x241 = x194 * pr19;
-    let x242 = x70 * pr30;
-    let x243 = x67 + x242;
-    let x244 = x58 - 2.0 * x69;
-    let x245 = u7 * x14;
-    let x246 = d3 * (x215 + x217 + x245);
-    let pr121 = u7.powi(2i32) * x6;
-    let x247 = d3 * pr121 + u5.powi(2i32) * x70;
-    let x248 = x4 * x247;
-    let x249 = x244 * pr23;
-    let x250 = u3 * (pr3 * pr15 - x232 - x233 - u3 * x76 - x241 - x3 * x243 - x246);
-    let x251 = x248 + x249 - x250;
-    let x252 = x3 * x42;
-    let pr116 = u5 * x42;
-    let x253 = u3 * (x18 - x252) - 2.0 * pr116;
-    let pr75 = u4 * x39;
-    let x254 = u5 * pr75;
-    let x255 = x253 * pr8;
-    let x256 = 2.0 * x254 - x255;
-    let x257 = u4.powi(2i32) * x44;
-    let x258 = x253 * pr1;
-    let x259 = u5.powi(2i32) * x42;
-    let x260 = x257 + x258 - x259;
-    let x261 = x2 * x256 - x3 * x260;
-    let x262 = u4.powi(2i32);
-    let x263 = u3.powi(2i32) + x262;
-    let x264 = u5 * x51;
-    let x265 = u5 * (x56 - x57);
-    let x266 = x61 * pr30;
-    let x267 = x184 * pr23;
-    let x268 = pr77 + x228;
-    let x269 = x268 * pr0;
-    let x270 = u5 * x73;
-    let x271 = x59 - x265 + u3 * (x24 + x52 - x53 + x182) - x266 + x267 + x269 - x270;
-    let x272 = u5 * x76;
-    let x273 = x268 * pr52;
-    let x274 = x271 * pr8;
-    let x275 = u7.powi(2i32) * pr2;
-    let x276 = u4 * (x60 + x223 - x225 - x226 - x264 - x272 + x273);
-    let x277 = x274 + x275 + x276;
+    let x208 = u3
+        * (x189 - l4 * (u4 * pr6 - u5 * pr9) + u3 * x190 + x191 * pr19 - pr2 * pr15
+            + x3 * x196 + x200 + x201 + x202 + x203) + x206 + x207;
+    let x209 = x168 * pr19;
+    let x210 = x63 * pr30;
+    let x211 = x60 + x210;
+    let x212 = pr114 - 2.0 * x62;
+    let x213 = u7 * x12;
+    let x214 = d3 * (x185 + x187 + x213);
+    let pr121 = u7.powi(2) * x6;
+    let x215 = d3 * pr121 + u5.powi(2) * x63;
+    let x216 = x4 * x215;
+    let x217 = x212 * pr23;
+    let x218 = u3 * (pr3 * pr15 - x200 - x201 - u3 * x68 - x209 - x3 * x211 - x214);
+    let x219 = x216 + x217 - x218;
+    let x220 = x3 * x36;
+    let pr116 = u5 * x36;
+    let x221 = u3 * (x15 - x220) - 2.0 * pr116;
+    let pr75 = u4 * x33;
+    let x222 = u5 * pr75;
+    let x223 = x221 * pr8;
+    let x224 = 2.0 * x222 - x223;
+    let x225 = u4.powi(2) * x38;
+    let x226 = x221 * pr1;
+    let x227 = u5.powi(2) * x36;
+    let x228 = x225 + x226 - x227;
+    let x229 = x2 * x224 - x3 * x228;
+    let x230 = u4.powi(2);
+    let x231 = u3.powi(2) + x230;
+    let x232 = u5 * x45;
+    let x233 = u5 * (x50 - x51);
+    let x234 = x54 * pr30;
+    let x235 = x160 * pr23;
+    let x236 = pr77 + pr55;
+    let x237 = x236 * pr0;
+    let x238 = u5 * x65;
+    let x239 = x52 - x233 + u3 * (x19 + x46 - x47 + x158) - x234 + x235 + x237 - x238;
+    let x240 = u5 * x68;
+    let x241 = x236 * pr52;
+    let x242 = x239 * pr8;
+    let x243 = u7.powi(2) * pr2;
+    let x244 = u4 * (x53 + pr112 - x194 - x195 - x232 - x240 + x241);
+    let x245 = x242 + x243 + x244;
     let pr46 = u7 * pr5;
-    let x278 = pr46;
-    let x279 = u4 * (x222 + 2.0 * x278);
-    let x280 = x5 * x237;
-    let x281 = x271 * pr1;
-    let x282 = x230 * pr30;
-    let x283 = x279 + x280 + x281 - x282;
-    let x284 = x3 * x283 + x2 * x277;
-    let x285 = x70 * pr23;
-    let pr72 = u3 * x183;
-    let x286 = x31 - 2.0 * x32 + x270 - pr72 - x285;
-    let x287 = u4 + 2.0 * x212;
-    let x288 = u4 * (x67 + x242 + x272 - x287 * pr3);
-    let x289 = x286 * pr8;
-    let x290 = x74 - x288 - x289;
-    let x291 = u4 * (2.0 * x68 + u4 * x194);
-    let x292 = x5 * x247;
-    let x293 = x286 * pr1;
-    let x294 = x244 * pr30;
-    let x295 = x291 + x292 - x293 - x294;
-    let x296 = x3 * x295 + x2 * x290;
-    let x297 = x3 * x91;
-    let x298 = x88 - x297;
-    let x299 = u4 + x85 - x86;
+    let x246 = u4 * (x192 + 2.0 * pr46);
+    let x247 = x5 * x205;
+    let x248 = x239 * pr1;
+    let x249 = x198 * pr30;
+    let x250 = x246 + x247 + x248 - x249;
+    let x251 = x3 * x250 + x2 * x245;
+    let x252 = x63 * pr23;
+    let pr72 = u3 * x159;
+    let x253 = x25 - 2.0 * x26 + x238 - pr72 - x252;
+    let x254 = u4 + 2.0 * pr120;
+    let x255 = u4 * (x60 + x210 + x240 - x254 * pr3);
+    let x256 = x253 * pr8;
+    let x257 = x66 - x255 - x256;
+    let x258 = u4 * (2.0 * x61 + u4 * x168);
+    let x259 = x5 * x215;
+    let x260 = x253 * pr1;
+    let x261 = x212 * pr30;
+    let x262 = x258 + x259 - x260 - x261;
+    let x263 = x3 * x262 + x2 * x257;
+    let x264 = x3 * x79;
+    let x265 = pr90 - x264;
+    let x266 = u4 + x74 - x75;
     let pr44 = u5 * x2;
-    let x300 = pr44;
-    let x301 = x88 - x297 + x300;
-    let x302 = x299 * pr9;
-    let x303 = 2.0 * u5 + x78;
-    let x304 = x92 - u3 * (x4 * x301 - x302) - x303 * pr22;
-    let x305 = x299 * pr4;
-    let x306 = x93 - u3 * (x305 + x5 * x301) + x303 * pr43;
-    let x307 = ic11 * x304;
-    let x308 = ic31 * x306;
-    let x309 = x299 * pr8;
-    let x310 = ic31 * x304;
-    let x311 = ic33 * x306;
-    let x312 = x110 - x297;
-    let x313 = x110 - x297 + x300;
-    let x314 = 2.0 * u5 + u6 + x78;
-    let x315 = x216 * pr159;
-    let x316 = x2 * x214;
-    let x317 = x315 - x316;
-    let x318 = x4 * x134;
-    let x319 = x120 + x318;
-    let x320 = x5 * x134;
-    let x321 = x131 - x320;
-    let x322 = u5 * (2.0 * u7 + x79);
+    let x267 = pr90 - x264 + pr44;
+    let x268 = x266 * pr9;
+    let x269 = 2.0 * u5 + pr1;
+    let x270 = x80 - u3 * (x4 * x267 - x268) - x269 * pr22;
+    let x271 = x266 * pr4;
+    let x272 = x81 - u3 * (x271 + x5 * x267) + x269 * pr43;
+    let x273 = ic11 * x270;
+    let x274 = ic31 * x272;
+    let x275 = x266 * pr8;
+    let x276 = ic31 * x270;
+    let x277 = ic33 * x272;
+    let x278 = x96 - x264;
+    let x279 = x96 - x264 + pr44;
+    let x280 = 2.0 * u5 + u6 + pr1;
+    let x281 = x186 * pr159;
+    let x282 = x2 * x184;
+    let x283 = x281 - x282;
+    let x284 = x4 * x116;
+    let x285 = x102 + x284;
+    let x286 = x5 * x116;
+    let x287 = x113 - x286;
+    let x288 = u5 * (2.0 * u7 + x70);
     let pr14 = u3 * x4;
-    let x323 = x322 - x124 * pr14 - x130 * pr22;
-    let x324 = x10 * x319;
-    let x325 = u7 * x4;
-    let x326 = x131 - x320 + x325;
+    let x289 = x288 - x106 * pr14 - x112 * pr22;
+    let x290 = x9 * x285;
+    let x291 = u7 * x4;
+    let x292 = x113 - x286 + x291;
     let pr54 = u4 * x7;
-    let x327 = x135 - x6 * x323 - u3 * (x315 - x316 + x324) + x326 * pr54;
-    let x328 = u4 + x120 + x318;
-    let x329 = x121 + x122 - x123 + x300;
-    let x330 = u5 + x128 + x129;
-    let x331 = u5 * x134 + u3 * (x328 * pr4 + x5 * x329) - x330 * pr43;
-    let x332 = ie31 * x331;
-    let x333 = ie11 * x327;
-    let x334 = x144 - x145 - x332 - x333;
-    let x335 = u5 * pr0;
-    let x336 = x6 * x213 + x335;
-    let x337 = x2 * x336;
-    let x338 = x216 * pr160;
-    let x339 = x14 * x319;
+    let x293 = x117 - x6 * x289 - u3 * (x281 - x282 + x290) + x292 * pr54;
+    let x294 = u4 + x102 + x284;
+    let x295 = x103 + x104 - x105 + pr44;
+    let x296 = u5 + x110 + x111;
+    let x297 = u5 * x116 + u3 * (x294 * pr4 + x5 * x295) - x296 * pr43;
+    let x298 = ie31 * x297;
+    let x299 = ie11 * x293;
+    let x300 = x124 - x125 - x298 - x299;
+    let x301 = u5 * pr0;
+    let x302 = x6 * x183 + x301;
+    let x303 = x2 * x302;
+    let x304 = x186 * pr160;
+    let x305 = x12 * x285;
     let pr37 = u4 * x6;
-    let x340 = x136 + u3 * (x337 - x338 + x339) - x326 * pr37 - x7 * x323;
-    let x341 = ie22 * x340;
-    let x342 = x146 - x147 + x341;
-    let x343 = ie33 * x331;
-    let x344 = ie31 * x327;
-    let x345 = x4 * x170;
-    let x346 = x120 + x345;
-    let x347 = x5 * x170;
-    let x348 = x131 - x347;
-    let x349 = x322 - x165 * pr14 - x168 * pr22;
-    let x350 = x10 * x346;
-    let x351 = x131 + x325 - x347;
-    let x352 = if11
-        * (u7 * x163 - x6 * x349 - u3 * (x315 - x316 + x350) + x351 * pr54
-            - x119 * x163);
-    let x353 = x172 + x352;
-    let x354 = x14 * x346;
-    let x355 = u3 * (x337 - x338 + x354);
-    let x356 = x351 * pr37;
-    let x357 = x7 * x349;
-    let x358 = x136 + x355 - x356 - x357;
-    let x359 = u4 + x120 + x345;
-    let x360 = x121 - x123 + x164 + x300;
-    let x361 = u5 + x128 + x167;
-    let x362 = if11
-        * (u5 * x170 + u3 * (x359 * pr4 + x5 * x360) - x361 * pr43 + x117 * x163);
-    let x363 = x2 * pr2;
-    let x364 = x3 * x190 + x363;
-    let x365 = x2 * pr3 + x3 * x194;
-    let x366 = x15 * ir0;
-    let x367 = x15 * ir0.powi(3i32) - x15.powi(3i32) * ir0.powi(3i32) - 2.0 * x366;
-    let x368 = x3 * ir0;
-    let pr65 = x6 * x15;
-    let x369 = pr65 * ir0;
-    let pr176 = x10 * x15;
-    let x370 = pr176 * ir0;
-    let x371 = u7 * x11;
-    let x372 = u7 * x15;
-    let x373 = x3 * x336;
-    let x374 = x216 * pr33;
-    let x375 = x373 + x374;
-    let x376 = pr45;
-    let x377 = x0 * x76;
-    let x378 = l3 * x14;
-    let x379 = x36 + x378;
-    let x380 = x1 * x76;
-    let x381 = u3 * x14;
-    let x382 = ie11 * x10;
-    let x383 = ie31 * pr4;
-    let x384 = x382 - x383;
-    let x385 = ie31 * x10;
-    let x386 = ie33 * pr4;
-    let x387 = x385 - x386;
-    let x388 = ic33 * x82;
-    let x389 = x94 + x388;
-    let x390 = x84 * x389;
-    let x391 = ic11 * x83;
-    let x392 = x98 + x391;
-    let x393 = x82 * x96;
-    let x394 = x83 * x392;
-    let x395 = x83 * x99;
-    let x396 = x82 * x389;
-    let x397 = pr4 * pr37;
-    let x398 = pr0 * pr15;
-    let x399 = x82 * x139;
-    let x400 = x14 * x117;
-    let x401 = x10 * x118;
-    let x402 = ie31 * x118.powi(2i32);
-    let x403 = x119 * pr85;
-    let pr84 = ie11 * x118;
-    let x404 = x119 * pr84;
-    let x405 = x118 * pr137;
-    let x406 = ie11 * x118.powi(2i32);
-    let x407 = x117 * x139;
-    let x408 = x10 * x163;
-    let x409 = x400 + x408;
-    let x410 = x401 - x408;
-    let x411 = x117 * pr62;
-    let x412 = x128 - x167;
-    let x413 = ie11 * pr16;
-    let x414 = ie31 * x4;
-    let x415 = ie31 * pr16;
-    let x416 = 2.0 * pr75 + 2.0 * (x42 * pr8);
-    let x417 = 2.0 * x58 - 2.0 * x69;
-    let x418 = x4 * pr46;
-    let x419 = x87 * pr9;
-    let x420 = x87 * pr4;
-    let x421 = x3 * x99;
-    let x422 = x7 * x11;
-    let x423 = pr65;
-    let pr172 = x7 * x15;
-    let x424 = pr172;
-    let x425 = x204 - x424;
-    let x426 = u5 * x425;
-    let x427 = x15 * x143;
-    let x428 = x118 * x156;
-    let x429 = x139 * pr6;
-    let x430 = x119 * x152;
-    let x431 = x11 * x143;
-    let x432 = x117 * x156;
-    let x433 = x15 * x139;
-    let x434 = x118 * x152;
-    let x435 = x84 * x108;
-    let pr60 = ic22 * x84;
-    let x436 = x5 * pr60;
-    let x437 = x89 + x90 - 2.0 * pr8;
-    let x438 = ic22 * x437;
-    let x439 = x5 * x96;
-    let x440 = x83 * x105;
-    let x441 = x82 * x108;
-    let x442 = x4 * x99;
-    let pr61 = id22 * x109;
-    let x443 = x5 * pr61;
-    let x444 = x118 * x162;
-    let x445 = x143 * pr0;
-    let x446 = u7 * pr10;
+    let x306 = x118 + u3 * (x303 - x304 + x305) - x292 * pr37 - x7 * x289;
+    let x307 = ie22 * x306;
+    let x308 = x126 - x127 + x307;
+    let x309 = ie33 * x297;
+    let x310 = ie31 * x293;
+    let x311 = x4 * x148;
+    let x312 = x102 + x311;
+    let x313 = x5 * x148;
+    let x314 = x113 - x313;
+    let x315 = x288 - x143 * pr14 - x146 * pr22;
+    let x316 = x9 * x312;
+    let x317 = x113 + x291 - x313;
+    let x318 = if11
+        * (u7 * x141 - x6 * x315 - u3 * (x281 - x282 + x316) + x317 * pr54
+            - x101 * x141);
+    let x319 = x150 + x318;
+    let x320 = x12 * x312;
+    let x321 = u3 * (x303 - x304 + x320);
+    let x322 = x317 * pr37;
+    let x323 = x7 * x315;
+    let x324 = x118 + x321 - x322 - x323;
+    let x325 = u4 + x102 + x311;
+    let x326 = x103 - x105 + x142 + pr44;
+    let x327 = u5 + x110 + x145;
+    let x328 = if11
+        * (u5 * x148 + u3 * (x325 * pr4 + x5 * x326) - x327 * pr43 + x99 * x141);
+    let x329 = x2 * pr2;
+    let x330 = x3 * x166 + x329;
+    let x331 = x2 * pr3 + x3 * x168;
+    let x332 = x13 * ir0;
+    let x333 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x332;
+    let x334 = x3 * ir0;
+    let pr65 = x6 * x13;
+    let x335 = pr65 * ir0;
+    let pr176 = x9 * x13;
+    let x336 = pr176 * ir0;
+    let x337 = u7 * x10;
+    let x338 = u7 * x13;
+    let x339 = x3 * x302;
+    let x340 = x186 * pr33;
+    let x341 = x339 + x340;
+    let x342 = x0 * x68;
+    let x343 = l3 * x12;
+    let x344 = x30 + x343;
+    let x345 = x1 * x68;
+    let x346 = u3 * x12;
+    let x347 = ie11 * x9;
+    let x348 = ie31 * pr4;
+    let x349 = x347 - x348;
+    let x350 = ie31 * x9;
+    let x351 = ie33 * pr4;
+    let x352 = x350 - x351;
+    let x353 = ic33 * x71;
+    let x354 = x82 + x353;
+    let x355 = x73 * x354;
+    let x356 = ic11 * x72;
+    let x357 = x86 + x356;
+    let x358 = x71 * x84;
+    let x359 = x72 * x357;
+    let x360 = x72 * x87;
+    let x361 = x71 * x354;
+    let x362 = pr4 * pr37;
+    let x363 = pr0 * pr15;
+    let x364 = x71 * x121;
+    let x365 = x12 * x99;
+    let x366 = x9 * x100;
+    let x367 = ie31 * x100.powi(2);
+    let x368 = x101 * pr85;
+    let pr84 = ie11 * x100;
+    let x369 = x101 * pr84;
+    let x370 = x100 * pr137;
+    let x371 = ie11 * x100.powi(2);
+    let x372 = x99 * x121;
+    let x373 = x9 * x141;
+    let x374 = x365 + x373;
+    let x375 = x366 - x373;
+    let x376 = x99 * pr62;
+    let x377 = x110 - x145;
+    let x378 = ie11 * pr16;
+    let x379 = ie31 * x4;
+    let x380 = ie31 * pr16;
+    let x381 = 2.0 * pr75 + 2.0 * (x36 * pr8);
+    let x382 = 2.0 * pr114 - 2.0 * x62;
+    let x383 = x4 * pr46;
+    let x384 = x76 * pr9;
+    let x385 = x76 * pr4;
+    let x386 = x3 * x87;
+    let x387 = x7 * x10;
+    let pr172 = x7 * x13;
+    let x388 = x175 - pr172;
+    let x389 = u5 * x388;
+    let x390 = x13 * x123;
+    let x391 = x100 * x135;
+    let x392 = x121 * pr6;
+    let x393 = x101 * x131;
+    let x394 = x10 * x123;
+    let x395 = x99 * x135;
+    let x396 = x13 * x121;
+    let x397 = x100 * x131;
+    let x398 = x73 * x94;
+    let pr60 = ic22 * x73;
+    let x399 = x5 * pr60;
+    let x400 = x77 + x78 - 2.0 * pr8;
+    let x401 = ic22 * x400;
+    let x402 = x5 * x84;
+    let x403 = x72 * x92;
+    let x404 = x71 * x94;
+    let x405 = x4 * x87;
+    let pr61 = id22 * x95;
+    let x406 = x5 * pr61;
+    let x407 = x100 * x140;
+    let x408 = x123 * pr0;
+    let x409 = u7 * pr10;
     let pr175 = x7 * pr23;
-    let x447 = pr175;
-    let x448 = x5 * x139;
-    let x449 = x119 * x159;
-    let x450 = x143 * pr10;
-    let x451 = x117 * x162;
-    let x452 = x118 * x159;
-    let x453 = ic22 * x83;
-    let x454 = id22 * x83;
-    let x455 = x7 * x10;
-    let x456 = x6 * x14;
-    let x457 = x455 + x456;
-    let x458 = x6.powi(2i32);
-    let x459 = x6 * pr62;
-    let x460 = ie33 * x118;
-    let x461 = ie33 * x117;
-    let x462 = if11 * x163;
-    let x463 = pr138;
-    let pr134 = id22 * x87;
-    let x464 = x2 * pr134;
-    let pr135 = id22 * x437;
-    let x465 = pr135;
-    let x466 = x1 * x188;
+    let x410 = x5 * x121;
+    let x411 = x101 * x137;
+    let x412 = x123 * pr10;
+    let x413 = x99 * x140;
+    let x414 = x100 * x137;
+    let x415 = ic22 * x72;
+    let x416 = id22 * x72;
+    let x417 = x7 * x9;
+    let x418 = x6 * x12;
+    let x419 = x417 + x418;
+    let x420 = x6.powi(2);
+    let x421 = x6 * pr62;
+    let x422 = ie33 * x100;
+    let x423 = ie33 * x99;
+    let x424 = if11 * x141;
+    let pr134 = id22 * x76;
+    let x425 = x2 * pr134;
+    let pr135 = id22 * x400;
+    let x426 = x1 * x164;
     let pr31 = x0 * x3;
-    let x467 = pr26 * pr31 + mc * (x47 + x44 * pr31) + me * (x0 * x180 + x466)
-        + mf * (x380 + x0 * x183);
-    let pr83 = mf * x196;
+    let x427 = pr26 * pr31 + mc * (x41 + x38 * pr31) + me * (x0 * x156 + x426)
+        + mf * (x345 + x0 * x159);
+    let pr83 = mf * x169;
     let pr81 = me * x1;
-    let pr91 = x2 * x197;
-    let x468 = x1 * pr83 - x193 * pr81 - x1 * pr91;
-    let pr13 = x3 * x188;
-    let x469 = mc * (x0 * x42 - x1 * pr20) + mf * (x0 * x73 - x1 * pr12)
-        + me * (x0 * x186 - x1 * pr13);
+    let pr91 = x2 * x170;
+    let x428 = x1 * pr83 - x167 * pr81 - x1 * pr91;
+    let pr13 = x3 * x164;
+    let x429 = mc * (x0 * x36 - x1 * pr20) + mf * (x0 * x65 - x1 * pr12)
+        + me * (x0 * x162 - x1 * pr13);
     let pr7 = d3 * mf;
-    let x470 = (x0 * pr0 + x1 * x14) * pr7;
-    let x471 = me * (x65 + x1 * x176) + x470;
-    let x472 = x0 * x188;
+    let x430 = (x0 * pr0 + x1 * x12) * pr7;
+    let x431 = me * (x58 + x1 * x152) + x430;
+    let x432 = x0 * x164;
     let pr32 = x1 * x3;
-    let x473 = pr26 * pr32 - mc * (x48 - x44 * pr32) - me * (x472 - x1 * x180)
-        - mf * (x377 - x1 * x183);
+    let x433 = pr26 * pr32 - mc * (x42 - x38 * pr32) - me * (x432 - x1 * x156)
+        - mf * (x342 - x1 * x159);
     let pr80 = me * x0;
-    let x474 = x0 * pr91 + x193 * pr80 - x0 * pr83;
-    let x475 = mc * (x1 * x42 + x0 * pr20) + mf * (x1 * x73 + x0 * pr12)
-        + me * (x1 * x186 + x0 * pr13);
-    let x476 = (x0 * x14 - x1 * pr0) * pr7;
-    let x477 = x476 - me * (x66 - x0 * x176);
-    let pr150 = x2 * x42;
-    let x478 = pr150;
-    let x479 = rr * x2 - x478;
-    let x480 = x15.powi(2i32) * ir0;
-    let x481 = lam_3 + lam_5;
-    let x482 = lam_2 + lam_4;
-    let pr74 = u3.powi(2i32) * x3;
-    let x483 = x479 * pr74;
-    let pr183 = x39 * pr44;
-    let x484 = x42 * pr15 + 2.0 * pr183 - x3 * x209;
-    let pr73 = u3.powi(2i32) * x2;
-    let x485 = x479 * pr73;
-    let x486 = x258 - x485;
-    let x487 = x2 * (x257 - x259 + x485) + x3 * (2.0 * x254 + x483);
-    let x488 = x25 + x54 + x55 - x231;
-    let x489 = x488 * pr74;
-    let x490 = x274 - x489;
-    let x491 = x181 * pr15;
-    let x492 = x23 * pr44;
-    let x493 = l3 * x317 - l4 * (u4 * pr4 + u5 * pr11) + x221 * pr15 + pr2 * pr19
-        - x2 * x227 + x491 + d3 * x317 + x15 * pr55 - x492;
-    let x494 = x488 * pr73;
-    let x495 = x281 + x494;
-    let x496 = x2 * (x279 + x280 - x282 - x494) - x3 * (x275 + x276 + x489);
-    let x497 = x25 - x231;
-    let x498 = x497 * pr74;
-    let x499 = x289 + x498;
-    let x500 = pr3 * pr19 + x491 - x492 + x194 * pr15 - x2 * x243
-        + d3 * (x315 - x316 + x372);
-    let x501 = x497 * pr73;
-    let x502 = x293 - x501;
-    let x503 = x2 * (x291 + x292 - x294 - x501) - x3 * (x74 - x288 + x498);
-    let pr128 = mf * x365;
-    let x504 = x197 * pr32 + x364 * pr81 + x1 * pr128;
-    let x505 = pr2 * pr11 + x3 * pr5;
-    let pr180 = x15 * pr7;
-    let x506 = x505 * pr81 + x1 * pr180;
-    let x507 = x25 + x54 - x2 * x178;
-    let pr126 = me * x507;
-    let pr129 = mf * x497;
-    let x508 = x2 * pr28 + x2 * pr26 - pr126 - pr129;
-    let x509 = x39 * pr1;
-    let x510 = 2.0 * (u5 * x39) + x509;
-    let x511 = x210 + u4.powi(2i32) * x39 + x510 * pr1;
-    let pr70 = u3 * x42;
-    let x512 = x259 + u3 * (pr70 + 2.0 * (x39 * pr19) + 2.0 * (x42 * pr45));
-    let x513 = 2.0 * (u4 * pr116) - x510 * pr8;
-    let x514 = x3 * x511 - x2 * x513;
-    let x515 = x3 * x51;
-    let x516 = x60 - x225 - x226 - x264 - x272 + x273 - u3 * (x175 + x515);
-    let x517 = x238 + x239 + u4.powi(2i32) * x220 - x516 * pr1;
-    let x518 = u5 * pr16 + u7 * pr0;
-    let x519 = pr6 * pr37 - x3 * x518;
-    let x520 = u4 * x23;
-    let x521 = u5 * (x26 - x27);
-    let x522 = d3 * x519;
-    let x523 = x280 - x282
+    let x434 = x0 * pr91 + x167 * pr80 - x0 * pr83;
+    let x435 = mc * (x1 * x36 + x0 * pr20) + mf * (x1 * x65 + x0 * pr12)
+        + me * (x1 * x162 + x0 * pr13);
+    let x436 = (x0 * x12 - x1 * pr0) * pr7;
+    let x437 = x436 - me * (x59 - x0 * x152);
+    let pr150 = x2 * x36;
+    let x438 = rr * x2 - pr150;
+    let x439 = x13.powi(2) * ir0;
+    let x440 = lam_3 + lam_5;
+    let x441 = lam_2 + lam_4;
+    let pr74 = u3.powi(2) * x3;
+    let x442 = x438 * pr74;
+    let pr183 = x33 * pr44;
+    let x443 = x36 * pr15 + 2.0 * pr183 - x3 * x180;
+    let pr73 = u3.powi(2) * x2;
+    let x444 = x438 * pr73;
+    let x445 = x226 - x444;
+    let x446 = x2 * (x225 - x227 + x444) + x3 * (2.0 * x222 + x442);
+    let x447 = x20 + x48 + x49 - x199;
+    let x448 = x447 * pr74;
+    let x449 = x242 - x448;
+    let x450 = x157 * pr15;
+    let x451 = x18 * pr44;
+    let x452 = l3 * x283 - l4 * (u4 * pr4 + u5 * pr11) + x191 * pr15 + pr2 * pr19
+        - x2 * x196 + x450 + d3 * x283 + x13 * pr55 - x451;
+    let x453 = x447 * pr73;
+    let x454 = x248 + x453;
+    let x455 = x2 * (x246 + x247 - x249 - x453) - x3 * (x243 + x244 + x448);
+    let x456 = x20 - x199;
+    let x457 = x456 * pr74;
+    let x458 = x256 + x457;
+    let x459 = pr3 * pr19 + x450 - x451 + x168 * pr15 - x2 * x211
+        + d3 * (x281 - x282 + x338);
+    let x460 = x456 * pr73;
+    let x461 = x260 - x460;
+    let x462 = x2 * (x258 + x259 - x261 - x460) - x3 * (x66 - x255 + x457);
+    let pr128 = mf * x331;
+    let x463 = x170 * pr32 + x330 * pr81 + x1 * pr128;
+    let x464 = pr2 * pr11 + x3 * pr5;
+    let pr180 = x13 * pr7;
+    let x465 = x464 * pr81 + x1 * pr180;
+    let x466 = x20 + x48 - x2 * x154;
+    let pr126 = me * x466;
+    let pr129 = mf * x456;
+    let x467 = x2 * pr28 + x2 * pr26 - pr126 - pr129;
+    let x468 = x33 * pr1;
+    let x469 = 2.0 * (u5 * x33) + x468;
+    let x470 = x181 + u4.powi(2) * x33 + x469 * pr1;
+    let pr70 = u3 * x36;
+    let x471 = x227 + u3 * (pr70 + 2.0 * (x33 * pr19) + 2.0 * (x36 * pr45));
+    let x472 = 2.0 * (u4 * pr116) - x469 * pr8;
+    let x473 = x3 * x470 - x2 * x472;
+    let x474 = x3 * x45;
+    let x475 = x53 - x194 - x195 - x232 - x240 + x241 - u3 * (pr12 + x474);
+    let x476 = x206 + x207 + u4.powi(2) * x190 - x475 * pr1;
+    let x477 = u5 * pr16 + u7 * pr0;
+    let x478 = pr6 * pr37 - x3 * x477;
+    let x479 = u4 * x18;
+    let x480 = u5 * (x21 - x22);
+    let x481 = d3 * x478;
+    let x482 = x247 - x249
         - u3
-            * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x519 + u3 * (x27 + x56 - x57 - x72)
-                + x3 * (x266 - x267) - x3 * (x521 + u7 * pr18) + x522
-                + x2 * (u4 * x220 + x520));
-    let x524 = u4 * (x59 - x265 - x266 + x267 + x269 - x270) - x516 * pr8;
-    let x525 = x2 * x524 + x3 * x517;
-    let x526 = x76 * pr1;
-    let x527 = x67 - 2.0 * (pr3 * pr120) + x242 + x272 + x526;
-    let x528 = u4.powi(2i32) * x76;
-    let x529 = x527 * pr1;
-    let x530 = x248 + x249 + x528 + x529;
-    let pr71 = u3 * x73;
-    let x531 = u3
-        * (pr71 + x522 + x3 * (x31 - x285) - x3 * (x32 + x521) + x2 * (u4 * x76 + x520));
-    let x532 = x292 - x294 - x531;
-    let x533 = x527 * pr8 - u4 * (x31 - 2.0 * x32 + x270 - x285);
-    let x534 = x3 * x530 + x2 * x533;
-    let x535 = mc * (x48 + x42 * pr32) + mf * (x377 + x73 * pr32)
-        + me * (x472 + x186 * pr32);
+            * (l4 * (u4 * pr11 + u5 * pr4) + l3 * x478 + u3 * (x22 + x50 - x51 - x64)
+                + x3 * (x234 - x235) - x3 * (x480 + u7 * pr18) + x481
+                + x2 * (u4 * x190 + x479));
+    let x483 = u4 * (x52 - x233 - x234 + x235 + x237 - x238) - x475 * pr8;
+    let x484 = x2 * x483 + x3 * x476;
+    let x485 = x68 * pr1;
+    let x486 = x60 - 2.0 * (pr3 * pr120) + x210 + x240 + x485;
+    let x487 = u4.powi(2) * x68;
+    let x488 = x486 * pr1;
+    let x489 = x216 + x217 + x487 + x488;
+    let pr71 = u3 * x65;
+    let x490 = u3
+        * (pr71 + x481 + x3 * (x25 - x252) - x3 * (x26 + x480) + x2 * (u4 * x68 + x479));
+    let x491 = x259 - x261 - x490;
+    let x492 = x486 * pr8 - u4 * (x25 - 2.0 * x26 + x238 - x252);
+    let x493 = x3 * x489 + x2 * x492;
+    let x494 = mc * (x42 + x36 * pr32) + mf * (x342 + x65 * pr32)
+        + me * (x432 + x162 * pr32);
     let pr48 = mf * pr3;
-    let x536 = x45 * pr48;
-    let pr17 = x5 * x62;
+    let x495 = x39 * pr48;
+    let pr17 = x5 * x55;
     let pr125 = me * x7;
-    let x537 = (x62 * pr148 + x0 * pr17) * pr125 + x536;
-    let x538 = x446 - x447;
-    let x539 = x418 + l3 * x538 + u3 * x379 - pr2 * pr23 + d3 * x538;
-    let x540 = x275 + u5.powi(2i32) * pr2;
-    let x541 = u4 * (2.0 * x229 + pr2 * pr22) + x5 * x540 - x539 * pr1
+    let x496 = (x55 * pr148 + x0 * pr17) * pr125 + x495;
+    let x497 = x409 - pr175;
+    let x498 = x383 + l3 * x497 + u3 * x344 - pr2 * pr23 + d3 * x497;
+    let x499 = x243 + u5.powi(2) * pr2;
+    let x500 = u4 * (2.0 * x197 + pr2 * pr22) + x5 * x499 - x498 * pr1
         - 2.0 * (pr30 * pr46);
-    let x542 = u3
-        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x375 + l3 * x375 + pr18 * pr45
-            + x10 * pr55) + x4 * x540 + 2.0 * (pr23 * pr46);
-    let x543 = u7 * pr16;
-    let x544 = x335 + x543;
-    let x545 = x236 + u4 * (u4 * pr5 + x5 * pr46 + l3 * x544 + d3 * x544 + u5 * pr18)
-        + x539 * pr8;
-    let x546 = x3 * x541 - x2 * x545;
-    let x547 = x381 + 2.0 * x446 - 2.0 * x447;
-    let x548 = d3
-        * (x7 * (x5 * (x262 + u5.powi(2i32) + u7.powi(2i32)) + 2.0 * (u4 * u7))
+    let x501 = u3
+        * (u3 * pr18 + pr11 * pr112 + pr5 * pr15 + d3 * x341 + l3 * x341 + pr18 * pr45
+            + x9 * pr55) + x4 * x499 + 2.0 * (pr23 * pr46);
+    let x502 = u7 * pr16;
+    let x503 = x301 + x502;
+    let x504 = x204 + u4 * (u4 * pr5 + x5 * pr46 + l3 * x503 + d3 * x503 + u5 * pr18)
+        + x498 * pr8;
+    let x505 = x3 * x500 - x2 * x504;
+    let x506 = x346 + 2.0 * x409 - 2.0 * pr175;
+    let x507 = d3
+        * (x7 * (x5 * (x230 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
             - 2.0 * (u7 * pr118));
-    let pr124 = d3 * x547;
-    let x549 = pr1 * pr124;
-    let x550 = x548 - x549;
-    let x551 = u7 * x10;
-    let x552 = d3
-        * (u3 * (x373 + x374 + (u3 + x376) * pr0 + x551) + u5 * (x335 + 2.0 * x543)
-            + u7.powi(2i32) * pr0) + u4 * d3 * pr105;
-    let x553 = d3 * (u4 * (2.0 * x335 + x6 * x287) + pr121);
-    let x554 = pr8 * pr124;
-    let x555 = x553 + x554;
-    let x556 = x3 * x550 - x2 * x555;
+    let pr124 = d3 * x506;
+    let x508 = pr1 * pr124;
+    let x509 = x507 - x508;
+    let x510 = u7 * x9;
+    let x511 = d3
+        * (u3 * (x339 + x340 + (u3 + pr45) * pr0 + x510) + u5 * (x301 + 2.0 * x502)
+            + u7.powi(2) * pr0) + u4 * d3 * pr105;
+    let x512 = d3 * (u4 * (2.0 * x301 + x6 * x254) + pr121);
+    let x513 = pr8 * pr124;
+    let x514 = x512 + x513;
+    let x515 = x3 * x509 - x2 * x514;
     let pr59 = me * pr2;
-    let x557 = x536 + x45 * pr59;
-    let x558 = x363 + pr5 * pr9;
+    let x516 = x495 + x39 * pr59;
+    let x517 = x329 + pr5 * pr9;
     let pr166 = x4 * pr5;
-    let x559 = me * (x0 * pr166 - x1 * x558) + (x0 * pr10 - x1 * x10) * pr7;
-    let x560 = x476 - me * (x66 - x0 * x379);
-    let x561 = x197 * pr31 + x364 * pr80 + x0 * pr128;
-    let x562 = x505 * pr80 + x0 * pr180;
-    let x563 = mc * (x47 - x42 * pr31) + mf * (x380 - x73 * pr31)
-        + me * (x466 - x186 * pr31);
-    let x564 = x46 * pr48;
-    let x565 = (x1 * pr17 - x62 * pr144) * pr125 + x564;
-    let x566 = x470 + me * (x65 + x1 * x379);
-    let x567 = x564 + x46 * pr59;
-    let x568 = me * (x1 * pr166 + x0 * x558) + (x1 * pr10 + x0 * x10) * pr7;
-    let x569 = x39 * x256;
-    let x570 = x39 * (x255 + x483);
-    let x571 = x188 * x490;
-    let x572 = x188 * x277;
-    let x573 = x76 * x290;
-    let x574 = x76 * x499;
-    let x575 = x2 * x91;
-    let x576 = u3 - x3 * x84 - x575;
-    let x577 = x87 * pr11;
-    let x578 = x577 - x4 * x576;
-    let x579 = x87 * pr6;
-    let x580 = x5 * x576 + x579;
-    let pr152 = x2 * x83;
-    let x581 = pr152;
-    let x582 = u3 * (x2 * x99 - ic22 * (x581 - x84 * pr4));
-    let x583 = u3 * ic11 * x578;
+    let x518 = me * (x0 * pr166 - x1 * x517) + (x0 * pr10 - x1 * x9) * pr7;
+    let x519 = x436 - me * (x59 - x0 * x344);
+    let x520 = x170 * pr31 + x330 * pr80 + x0 * pr128;
+    let x521 = x464 * pr80 + x0 * pr180;
+    let x522 = mc * (x41 - x36 * pr31) + mf * (x345 - x65 * pr31)
+        + me * (x426 - x162 * pr31);
+    let x523 = x40 * pr48;
+    let x524 = (x1 * pr17 - x55 * pr144) * pr125 + x523;
+    let x525 = x430 + me * (x58 + x1 * x344);
+    let x526 = x523 + x40 * pr59;
+    let x527 = me * (x1 * pr166 + x0 * x517) + (x1 * pr10 + x0 * x9) * pr7;
+    let x528 = x33 * x224;
+    let x529 = x33 * (x223 + x442);
+    let x530 = x164 * x449;
+    let x531 = x164 * x245;
+    let x532 = x68 * x257;
+    let x533 = x68 * x458;
+    let x534 = x2 * x79;
+    let x535 = u3 - x3 * x73 - x534;
+    let x536 = x76 * pr11;
+    let x537 = x536 - x4 * x535;
+    let x538 = x76 * pr6;
+    let x539 = x5 * x535 + x538;
+    let pr152 = x2 * x72;
+    let x540 = u3 * (x2 * x87 - ic22 * (pr152 - x73 * pr4));
+    let x541 = u3 * ic11 * x537;
     let pr103 = u3 * ic31;
-    let x584 = x580 * pr103;
-    let pr186 = x84 * pr1;
-    let x585 = x199 * pr186;
-    let x586 = ic22 * x87;
-    let x587 = x4 * x96;
-    let x588 = x5 * x99;
-    let x589 = x586 + x587 + x588;
-    let x590 = x83 * x202 * pr1;
-    let x591 = x82 * x199 * pr1;
-    let pr151 = x2 * x82;
-    let x592 = pr151;
-    let x593 = u3 - x3 * x109 - x575;
-    let x594 = x581 - x109 * pr4;
-    let x595 = u3 * (id11 * x594 - id22 * x594);
+    let x542 = x539 * pr103;
+    let pr186 = x73 * pr1;
+    let x543 = x171 * pr186;
+    let x544 = ic22 * x76;
+    let x545 = x4 * x84;
+    let x546 = x5 * x87;
+    let x547 = x544 + x545 + x546;
+    let x548 = x72 * x173 * pr1;
+    let x549 = x71 * x171 * pr1;
+    let pr151 = x2 * x71;
+    let x550 = u3 - x3 * x95 - x534;
+    let x551 = pr152 - x95 * pr4;
+    let x552 = u3 * (id11 * x551 - id22 * x551);
     let pr104 = u3 * id11;
-    let x596 = (x577 - x4 * x593) * pr104;
-    let x597 = x592 - x109 * pr9;
-    let x598 = x6 * x10;
-    let x599 = x7 * x14;
-    let x600 = x19 - x598 + x599;
-    let x601 = u3 * (x3.powi(2i32) * x4.powi(2i32) + x10.powi(2i32) + x14.powi(2i32));
-    let x602 = x598 - x599;
-    let pr51 = x3 * x4.powi(2i32);
-    let x603 = x5 * x602 + pr51;
-    let x604 = x125 + x126 + x127 - x376 - x601;
-    let pr189 = x600 * pr14;
-    let x605 = x10 * pr189;
-    let pr110 = u3 * x603;
-    let pr109 = u3 * x457;
-    let x606 = u4 * (x7 * pr110 - pr16 * pr109);
-    let x607 = u3 * (x215 + x217 - x245 + x604 * pr10 - x11 * x319 - x605) + x606;
-    let pr165 = x4 * x600;
-    let x608 = pr1 * pr165;
-    let pr188 = x457 * pr14;
-    let x609 = u4 * pr188;
-    let x610 = u3 * u5 * x602;
-    let x611 = u3 * (x4 * (x2 * x328 - x608) - x5 * (x125 + x126 + x127 + x376 - x601))
-        - x609 + x610;
-    let x612 = x14 * x119;
-    let x613 = u3 * (x14 * x143 - ie22 * (x612 - x118 * pr4));
-    let x614 = ie11 * x607;
-    let x615 = ie31 * x611;
-    let pr106 = u3 * x118;
-    let x616 = x387 * pr106;
-    let x617 = x14 * pr189;
-    let x618 = u4 * (pr52 * pr109 + x6 * pr110);
-    let x619 = u3 * (x139 * pr4 + x10 * x143);
-    let x620 = ie22
-        * (u3 * (x373 + x374 - x551 + x604 * pr0 + x15 * x319 + x617) - x618);
-    let x621 = u3 * x119 * x384;
-    let x622 = u3 * x117 * x387;
-    let x623 = ie22 * (x400 + x401);
-    let x624 = x14 * x139;
-    let x625 = ie31 * x607;
-    let x626 = ie33 * x611;
-    let x627 = x384 * pr106;
-    let x628 = x125 + x127 + x166 - x376 - x601;
-    let x629 = x612 - x163 * pr4;
-    let x630 = u3 * (if11 * x629 - if22 * x629);
-    let x631 = if11
-        * (x606 + u3 * (x215 + x217 - x245 - x605 + x628 * pr10 - x11 * x346));
-    let x632 = u3 * (x373 + x374 - x551 + x617 + x628 * pr0 + x15 * x346);
-    let x633 = x618 - x632;
-    let x634 = if11 * x409;
-    let x635 = if22 * x409;
-    let x636 = if11
-        * (x609 - x610
-            + u3 * (x4 * (x608 - x2 * x359) + x5 * (x125 + x127 + x166 + x376 - x601)));
-    let x637 = x385 - x386 + x3 * x199;
-    let x638 = ie22 * x14 + if22 * x14;
-    let pr50 = x2 * x188;
-    let pr49 = x2 * x76;
-    let x639 = pr20 * pr28
-        + x4 * (x3 * x202 + if11 * (x19 - x598) + x7 * x638 - x6 * x384)
-        + me * (x190 * pr13 + pr2 * pr50) + mf * (x194 * pr12 + pr3 * pr49) - x5 * x637;
-    let x640 = x2 * (ic22 + id22) + x6 * x638 + x7 * (x382 - x383 + if11 * x10)
-        + mc * (x2 * x39.powi(2i32) - x44 * pr150)
-        + me * (x2 * x188.powi(2i32) + x186 * x507)
-        + mf * (x2 * x76.powi(2i32) + x73 * x497);
-    let x641 = x6 * pr12;
-    let pr100 = x62 * x188;
-    let pr24 = x4 * x62;
-    let x642 = x385 - me * (pr5 * pr13 + x7 * (pr11 * pr100 + x507 * pr24))
-        - (x641 + x7 * (x76 * pr11 + x4 * x497)) * pr7 - x206 * pr4;
-    let x643 = x14.powi(2i32) * ir0;
-    let pr179 = x14.powi(2i32) * x15.powi(2i32);
-    let x644 = pr179 * ir0.powi(3i32);
-    let x645 = x14 * ir0;
-    let pr99 = x14 * x15.powi(2i32);
-    let x646 = pr99 * ir0.powi(3i32);
-    let x647 = x645 + x646;
-    let x648 = x578 * pr103 - u3 * ic33 * x580 + x202 * pr186
-        - u3 * (x2 * x96 + ic22 * (x592 - x84 * pr9)) - u3 * (id22 * x597 - id11 * x597)
-        - (x579 + x5 * x593) * pr104 + u3 * (x623 - x624) + x625 - x626 - x627
-        - u3 * (x634 - x635) + x636;
-    let x649 = pr134;
-    let pr57 = rr.powi(2i32) * md;
+    let x553 = (x536 - x4 * x550) * pr104;
+    let x554 = pr151 - x95 * pr9;
+    let x555 = x6 * x9;
+    let x556 = x7 * x12;
+    let x557 = pr9 - x555 + x556;
+    let x558 = u3 * (x3.powi(2) * x4.powi(2) + x9.powi(2) + x12.powi(2));
+    let x559 = x555 - x556;
+    let pr51 = x3 * x4.powi(2);
+    let x560 = x5 * x559 + pr51;
+    let x561 = x107 + x108 + x109 - pr45 - x558;
+    let pr189 = x557 * pr14;
+    let x562 = x9 * pr189;
+    let pr110 = u3 * x560;
+    let pr109 = u3 * x419;
+    let x563 = u4 * (x7 * pr110 - pr16 * pr109);
+    let x564 = u3 * (x185 + x187 - x213 + x561 * pr10 - x10 * x285 - x562) + x563;
+    let pr165 = x4 * x557;
+    let x565 = pr1 * pr165;
+    let pr188 = x419 * pr14;
+    let x566 = u4 * pr188;
+    let x567 = u3 * u5 * x559;
+    let x568 = u3 * (x4 * (x2 * x294 - x565) - x5 * (x107 + x108 + x109 + pr45 - x558))
+        - x566 + x567;
+    let x569 = x12 * x101;
+    let x570 = u3 * (x12 * x123 - ie22 * (x569 - x100 * pr4));
+    let x571 = ie11 * x564;
+    let x572 = ie31 * x568;
+    let pr106 = u3 * x100;
+    let x573 = x352 * pr106;
+    let x574 = x12 * pr189;
+    let x575 = u4 * (pr52 * pr109 + x6 * pr110);
+    let x576 = u3 * (x121 * pr4 + x9 * x123);
+    let x577 = ie22
+        * (u3 * (x339 + x340 - x510 + x561 * pr0 + x13 * x285 + x574) - x575);
+    let x578 = u3 * x101 * x349;
+    let x579 = u3 * x99 * x352;
+    let x580 = ie22 * (x365 + x366);
+    let x581 = x12 * x121;
+    let x582 = ie31 * x564;
+    let x583 = ie33 * x568;
+    let x584 = x349 * pr106;
+    let x585 = x107 + x109 + x144 - pr45 - x558;
+    let x586 = x569 - x141 * pr4;
+    let x587 = u3 * (if11 * x586 - if22 * x586);
+    let x588 = if11
+        * (x563 + u3 * (x185 + x187 - x213 - x562 + x585 * pr10 - x10 * x312));
+    let x589 = u3 * (x339 + x340 - x510 + x574 + x585 * pr0 + x13 * x312);
+    let x590 = x575 - x589;
+    let x591 = if11 * x374;
+    let x592 = if22 * x374;
+    let x593 = if11
+        * (x566 - x567
+            + u3 * (x4 * (x565 - x2 * x325) + x5 * (x107 + x109 + x144 + pr45 - x558)));
+    let x594 = x350 - x351 + x3 * x171;
+    let x595 = ie22 * x12 + if22 * x12;
+    let pr50 = x2 * x164;
+    let pr49 = x2 * x68;
+    let x596 = pr20 * pr28
+        + x4 * (x3 * x173 + if11 * (pr9 - x555) + x7 * x595 - x6 * x349)
+        + me * (x166 * pr13 + pr2 * pr50) + mf * (x168 * pr12 + pr3 * pr49) - x5 * x594;
+    let x597 = x2 * (ic22 + id22) + x6 * x595 + x7 * (x347 - x348 + if11 * x9)
+        + mc * (x2 * x33.powi(2) - x38 * pr150) + me * (x2 * x164.powi(2) + x162 * x466)
+        + mf * (x2 * x68.powi(2) + x65 * x456);
+    let x598 = x6 * pr12;
+    let pr100 = x55 * x164;
+    let pr24 = x4 * x55;
+    let x599 = x350 - me * (pr5 * pr13 + x7 * (pr11 * pr100 + x466 * pr24))
+        - (x598 + x7 * (x68 * pr11 + x4 * x456)) * pr7 - x177 * pr4;
+    let x600 = x12.powi(2) * ir0;
+    let pr179 = x12.powi(2) * x13.powi(2);
+    let x601 = pr179 * ir0.powi(3);
+    let x602 = x12 * ir0;
+    let pr99 = x12 * x13.powi(2);
+    let x603 = pr99 * ir0.powi(3);
+    let x604 = x602 + x603;
+    let x605 = x537 * pr103 - u3 * ic33 * x539 + x173 * pr186
+        - u3 * (x2 * x84 + ic22 * (pr151 - x73 * pr9)) - u3 * (id22 * x554 - id11 * x554)
+        - (x538 + x5 * x550) * pr104 + u3 * (x580 - x581) + x582 - x583 - x584
+        - u3 * (x591 - x592) + x593;
+    let pr57 = rr.powi(2) * md;
     let pr113 = u4 * pr57;
-    let x650 = x649 + 2.0 * pr113;
-    let x651 = x42 * x260;
-    let x652 = x39 * x511;
-    let x653 = x186 * x283;
-    let x654 = x188 * x517;
-    let x655 = x76 * x530;
-    let x656 = x73 * x295;
-    let x657 = ic11 * x306;
-    let x658 = x2 * x518;
-    let x659 = u7 + x79 + x81 - x83;
-    let x660 = x77 - x80 + x132 - x133;
-    let x661 = x4 * x659;
-    let x662 = x5 * x660 - x661;
-    let x663 = x4 * x660;
-    let x664 = x3 * (x120 + x663);
-    let pr29 = x6 * x83;
-    let x665 = x10 * pr29;
-    let pr34 = x7 * x83;
-    let x666 = x14 * pr34;
-    let x667 = x5 * x659;
+    let x606 = pr134 + 2.0 * pr113;
+    let x607 = x36 * x228;
+    let x608 = x33 * x470;
+    let x609 = x162 * x250;
+    let x610 = x164 * x476;
+    let x611 = x68 * x489;
+    let x612 = x65 * x262;
+    let x613 = ic11 * x272;
+    let x614 = x2 * x477;
+    let x615 = u7 + x70 + pr22 - x72;
+    let x616 = x69 - pr43 + x114 - x115;
+    let x617 = x4 * x615;
+    let x618 = x5 * x616 - x617;
+    let x619 = x4 * x616;
+    let x620 = x3 * (x102 + x619);
+    let pr29 = x6 * x72;
+    let x621 = x9 * pr29;
+    let pr34 = x7 * x72;
+    let x622 = x12 * pr34;
+    let x623 = x5 * x615;
     let pr69 = u3 * x5;
-    let x668 = x93 - x124 * pr69
-        + x4 * (u3 * (x664 - x665 + x666 - x3 * x319) + u4 * x330);
-    let x669 = x212 + x663 + x667;
-    let x670 = u7 * pr34;
-    let x671 = u3 * (x397 + x658 - x10 * x662) + x669 * pr54 - x670 - x6 * x668;
-    let x672 = x92
-        - u3 * (x4 * x329 + x5 * (x664 - x665 + x666) - x3 * (x4 * x662 + x5 * x328))
-        - x330 * pr22;
-    let x673 = ie33 * x82 + ie31 * pr29;
-    let x674 = x119 * pr34;
-    let x675 = ie11 * x671;
-    let x676 = x143 * pr34;
-    let x677 = x118 * x673;
-    let x678 = ie31 * x672;
-    let x679 = ie22 * (x674 - x82 * x118);
-    let x680 = x2 * x538;
-    let x681 = u7 * pr29;
-    let x682 = ie31 * x82 + ie11 * pr29;
-    let x683 = ie22 * (u3 * (x398 - x680 + x14 * x662) + x681 - x669 * pr37 - x7 * x668);
-    let x684 = x119 * x682;
-    let x685 = x143 * pr29;
-    let x686 = x117 * x673;
-    let x687 = x117 * pr34;
-    let x688 = ie31 * x671;
-    let x689 = x118 * x682;
-    let x690 = ie33 * x672;
-    let x691 = x77 - x80 + x132 - x169;
-    let x692 = x661 - x5 * x691;
-    let x693 = x4 * x691;
-    let x694 = x3 * (x120 + x693);
-    let x695 = x93 - x165 * pr69
-        - x4 * (u3 * (x665 - x666 - x694 + x3 * x346) - u4 * x361);
-    let x696 = x212 + x667 + x693;
-    let x697 = x82 * x163;
-    let x698 = if11
-        * (x670 - x674 - u3 * (x397 + x658 + x10 * x692) - x696 * pr54 + x6 * x695
-            + x697);
-    let x699 = if22 * (x674 - x697);
-    let x700 = x681 + u3 * (x398 - x680 - x14 * x692) - x696 * pr37 - x7 * x695;
-    let x701 = u3
-        * (x3 * (x4 * x692 - x5 * x359) + x4 * x360 - x5 * (x665 - x666 - x694));
-    let x702 = x361 * pr22;
-    let x703 = x163 * pr29;
-    let x704 = x2 * x108;
-    let x705 = x2 * x105;
-    let x706 = x2 * x162;
+    let x624 = x81 - x106 * pr69
+        + x4 * (u3 * (x620 - x621 + x622 - x3 * x285) + u4 * x296);
+    let x625 = pr120 + x619 + x623;
+    let x626 = u7 * pr34;
+    let x627 = u3 * (x362 + x614 - x9 * x618) + x625 * pr54 - x626 - x6 * x624;
+    let x628 = x80
+        - u3 * (x4 * x295 + x5 * (x620 - x621 + x622) - x3 * (x4 * x618 + x5 * x294))
+        - x296 * pr22;
+    let x629 = ie33 * x71 + ie31 * pr29;
+    let x630 = x101 * pr34;
+    let x631 = ie11 * x627;
+    let x632 = x123 * pr34;
+    let x633 = x100 * x629;
+    let x634 = ie31 * x628;
+    let x635 = ie22 * (x630 - x71 * x100);
+    let x636 = x2 * x497;
+    let x637 = u7 * pr29;
+    let x638 = ie31 * x71 + ie11 * pr29;
+    let x639 = ie22 * (u3 * (x363 - x636 + x12 * x618) + x637 - x625 * pr37 - x7 * x624);
+    let x640 = x101 * x638;
+    let x641 = x123 * pr29;
+    let x642 = x99 * x629;
+    let x643 = x99 * pr34;
+    let x644 = ie31 * x627;
+    let x645 = x100 * x638;
+    let x646 = ie33 * x628;
+    let x647 = x69 - pr43 + x114 - x147;
+    let x648 = x617 - x5 * x647;
+    let x649 = x4 * x647;
+    let x650 = x3 * (x102 + x649);
+    let x651 = x81 - x143 * pr69
+        - x4 * (u3 * (x621 - x622 - x650 + x3 * x312) - u4 * x327);
+    let x652 = pr120 + x623 + x649;
+    let x653 = x71 * x141;
+    let x654 = if11
+        * (x626 - x630 - u3 * (x362 + x614 + x9 * x648) - x652 * pr54 + x6 * x651
+            + x653);
+    let x655 = if22 * (x630 - x653);
+    let x656 = x637 + u3 * (x363 - x636 - x12 * x648) - x652 * pr37 - x7 * x651;
+    let x657 = u3
+        * (x3 * (x4 * x648 - x5 * x325) + x4 * x326 - x5 * (x621 - x622 - x650));
+    let x658 = x327 * pr22;
+    let x659 = x141 * pr29;
+    let x660 = x2 * x94;
+    let x661 = x2 * x92;
+    let x662 = x2 * x140;
     let pr79 = mc * x2;
-    let x707 = x4
-        * (x154 + x155 - x200 - x705 - x159 * pr40
-            - (x7.powi(2i32) * (ie22 + if22) + if11 * (x458 - 1.0)) * pr6)
-        + (x39.powi(2i32) + x42 * x44) * pr79
-        + me * (x2 * (x188.powi(2i32) + x186 * x190) - x186 * pr93)
-        + mf * (x2 * (x76.powi(2i32) + x73 * x194) - x73 * pr94)
-        - x5 * (x203 + if11 * (x20 + x204) + x205 - x7 * (x153 + x174) + x704 + x706);
-    let pr153 = x2 * x159;
-    let x708 = mc * (x42 * pr20 + x44 * pr20) + me * (x186 * pr13 + x180 * x188)
-        + mf * (x73 * pr12 + x76 * x183) - x7 * (pr153 - x6 * x207 * pr6);
-    let x709 = x4 * x76;
-    let x710 = x5 * x73;
-    let x711 = x5 * x183;
-    let x712 = x2 * (x160 + x5 * x206)
+    let x663 = x4
+        * (x133 + x134 - x172 - x661 - x137 * pr40
+            - (x7.powi(2) * (ie22 + if22) + if11 * (x420 - 1.0)) * pr6)
+        + (x33.powi(2) + x36 * x38) * pr79
+        + me * (x2 * (x164.powi(2) + x162 * x166) - x162 * pr93)
+        + mf * (x2 * (x68.powi(2) + x65 * x168) - x65 * pr94)
+        - x5 * (x174 + if11 * (pr11 + x175) + x176 - x7 * (x132 + pr39) + x660 + x662);
+    let pr153 = x2 * x137;
+    let x664 = mc * (x36 * pr20 + x38 * pr20) + me * (x162 * pr13 + x156 * x164)
+        + mf * (x65 * pr12 + x68 * x159) - x7 * (pr153 - x6 * x178 * pr6);
+    let x665 = x4 * x68;
+    let x666 = x5 * x65;
+    let x667 = x5 * x159;
+    let x668 = x2 * (x138 + x5 * x177)
         - me
-            * (x7 * (pr4 * pr100 - x180 * pr17 - x3 * (x188 * pr24 + x186 * pr17))
-                + x186 * pr92)
-        - (x7 * (x76 * pr4 - x711 - x3 * (x709 + x710)) + x73 * pr40) * pr7;
-    let x713 = x3 * x70;
-    let x714 = x15.powi(2i32) * ir0.powi(3i32);
-    let x715 = x17 + x714;
-    let x716 = if22 * (u8d + x136 + x355 - x356 - x357);
-    let x717 = x101 + x307 + 2.0 * x308 + x6 * (x144 - x145 - x172 - x332 - x333 - x352)
-        - x84 * x392 - ic33 * x304 - ie22 * (x687 - x118 * pr29) - x688 + x139 * pr34
-        - x689 - x690 - if11 * (x92 - x687 - x701 - x702 + x703) - if22 * (x687 - x703)
-        - x7 * (x146 - x147 + x341 + x716);
-    let x718 = u2d * x469;
-    let x719 = u1d * x475;
-    let x720 = x188 * x541;
-    let x721 = ie11 * x340;
-    let x722 = ie22 * x327;
-    let x723 = x117.powi(2i32);
-    let x724 = ie22 * (x118.powi(2i32) - x723);
-    let x725 = ie31 * x340;
-    let x726 = 2.0 * u7 + x79 + x81;
+            * (x7 * (pr4 * pr100 - x156 * pr17 - x3 * (x164 * pr24 + x162 * pr17))
+                + x162 * pr92)
+        - (x7 * (x68 * pr4 - x667 - x3 * (x665 + x666)) + x65 * pr40) * pr7;
+    let x669 = x3 * x63;
+    let x670 = x13.powi(2) * ir0.powi(3);
+    let x671 = ir0 + x670;
+    let x672 = if22 * (u8d + x118 + x321 - x322 - x323);
+    let x673 = x89 + x273 + 2.0 * x274 + x6 * (x124 - x125 - x150 - x298 - x299 - x318)
+        - x73 * x357 - ic33 * x270 - ie22 * (x643 - x100 * pr29) - x644 + x121 * pr34
+        - x645 - x646 - if11 * (x80 - x643 - x657 - x658 + x659) - if22 * (x643 - x659)
+        - x7 * (x126 - x127 + x307 + x672);
+    let x674 = u2d * x429;
+    let x675 = u1d * x435;
+    let x676 = x164 * x500;
+    let x677 = ie11 * x306;
+    let x678 = ie22 * x293;
+    let x679 = x99.powi(2);
+    let x680 = ie22 * (x100.powi(2) - x679);
+    let x681 = ie31 * x306;
+    let x682 = 2.0 * u7 + x70 + pr22;
     let pr97 = x6 * x7;
     let pr174 = x7 * pr16;
     let pr122 = u8 * pr10;
-    let x727 = if11
-        * (x136 + u4 * (x5 * (x7 * x361 + u8 * pr97) - u8 * pr174 - x6 * x351)
-            + u3 * (x337 - x338 + x354 + x4 * (x7 * x165 - x6 * x410) - x10 * pr122)
-            - x726 * pr115 - x117 * x119);
-    let x728 = u4
-        * (x5 * (u8 * x7.powi(2i32) - x6 * x361) + u8 * x5 * x6.powi(2i32) - x7 * x351);
-    let x729 = u3 * (x315 - x316 + x350 + x14 * pr122 - x4 * (x6 * x165 + x7 * x410));
-    let x730 = x726 * pr76;
-    let x731 = x135 - x728 - x729 - x730;
-    let x732 = x118 * x163;
-    let x733 = if22 * (x723 - x732);
+    let x683 = if11
+        * (x118 + u4 * (x5 * (x7 * x327 + u8 * pr97) - u8 * pr174 - x6 * x317)
+            + u3 * (x303 - x304 + x320 + x4 * (x7 * x143 - x6 * x375) - x9 * pr122)
+            - x682 * pr115 - x99 * x101);
+    let x684 = u4
+        * (x5 * (u8 * x7.powi(2) - x6 * x327) + u8 * x5 * x6.powi(2) - x7 * x317);
+    let x685 = u3 * (x281 - x282 + x316 + x12 * pr122 - x4 * (x6 * x143 + x7 * x375));
+    let x686 = x682 * pr76;
+    let x687 = x117 - x684 - x685 - x686;
+    let x688 = x100 * x141;
+    let x689 = if22 * (x679 - x688);
     let pr171 = x6 * pr51;
-    let x734 = if11
-        * (x723 - u3 * (x5 * x410 - u8 * pr171) - u8 * pr111 + u8 * pr76 - x732);
-    let x735 = x188 * pr5;
-    let pr163 = x4 * x7.powi(2i32);
-    let x736 = x62.powi(2i32) * pr163;
-    let x737 = x153 + x174 - ie11 * x15 - if11 * x15;
-    let x738 = x150 + x151 + if11 * x11 - ie22 * x11 - if22 * x11;
+    let x690 = if11
+        * (x679 - u3 * (x5 * x375 - u8 * pr171) - u8 * pr111 + u8 * pr76 - x688);
+    let x691 = x164 * pr5;
+    let pr163 = x4 * x7.powi(2);
+    let x692 = x55.powi(2) * pr163;
+    let x693 = x132 + pr39 - ie11 * x13 - if11 * x13;
+    let x694 = x130 + pr87 + if11 * x10 - ie22 * x10 - if22 * x10;
     let pr64 = x5 * pr2;
-    let x739 = x15 * pr86 - x4 * (x6 * x737 + x7 * x738)
-        - me * (x2 * (x190 * pr18 + x188 * pr64) + x3 * (x735 - x736))
-        - (x641 - x7 * (d3 * x3 * pr0 - x2 * (x208 + x4 * x194))) * pr7;
-    let x740 = 2.0 * x22 + 2.0 * x75;
-    let x741 = x6 * x738 - me * (x186 * x379 + x180 * pr64 + 2.0 * (pr13 * pr18))
-        - (x7 * (x711 + x740 * pr4) + x14 * x73) * pr7 - x7 * x737;
+    let x695 = x13 * pr86 - x4 * (x6 * x693 + x7 * x694)
+        - me * (x2 * (x166 * pr18 + x164 * pr64) + x3 * (x691 - x692))
+        - (x598 - x7 * (d3 * x3 * pr0 - x2 * (x179 + x4 * x168))) * pr7;
+    let x696 = 2.0 * x17 + 2.0 * x67;
+    let x697 = x6 * x694 - me * (x162 * x344 + x156 * pr64 + 2.0 * (pr13 * pr18))
+        - (x7 * (x667 + x696 * pr4) + x12 * x65) * pr7 - x7 * x693;
     let pr157 = x2 * pr0;
-    let pr169 = x6 * x76;
-    let x742 = ie31 * x15
+    let pr169 = x6 * x68;
+    let x698 = ie31 * x13
         + me
-            * (x6 * (x180 * pr24 - pr9 * pr100 - x62.powi(2i32) * pr157)
-                + x7 * (x379 * pr24 - x62 * pr50 + x62.powi(2i32) * pr0 * pr9))
-        - (x76 * pr33 + pr9 * pr169 - x183 * pr10) * pr7;
-    let pr53 = x11 * x14;
-    let x743 = pr53 * ir0;
-    let pr182 = x15.powi(2i32) * pr53;
-    let x744 = pr182 * ir0.powi(3i32);
-    let x745 = x11 * ir0;
-    let pr177 = x11 * x15.powi(2i32);
-    let x746 = pr177 * ir0.powi(3i32);
-    let x747 = x745 + x746;
-    let x748 = x28 - rf * (x369 - x7 * x747);
-    let x749 = x406 - x407 - x724 - x725 + x733 - x734;
-    let x750 = x15.powi(4i32) * ir0.powi(3i32);
-    let x751 = x5 * x647 * pr27;
-    let x752 = x613 + x614 - x615 + x616 + x630 + x631;
-    let x753 = x619 + x620 - x621 + x622 - if22 * x633;
-    let x754 = x7 * (x413 - x414 + x73 * pr7 - x207 * pr16) + x186 * pr59;
-    let x755 = x4 * x206 - x415 + me * (x735 + x736) + (pr169 + d3 * pr163) * pr7;
-    let x756 = x675 + x676 - x677 + x678 - x679 - x698 - x699;
-    let x757 = if22 * x700;
-    let x758 = x399 + x683 + x684 - x685 - x686 + x757;
-    let pr41 = x2 * x189;
+            * (x6 * (x156 * pr24 - pr9 * pr100 - x55.powi(2) * pr157)
+                + x7 * (x344 * pr24 - x55 * pr50 + x55.powi(2) * pr0 * pr9))
+        - (x68 * pr33 + pr9 * pr169 - x159 * pr10) * pr7;
+    let pr53 = x10 * x12;
+    let x699 = pr53 * ir0;
+    let pr182 = x13.powi(2) * pr53;
+    let x700 = pr182 * ir0.powi(3);
+    let x701 = x10 * ir0;
+    let pr177 = x10 * x13.powi(2);
+    let x702 = pr177 * ir0.powi(3);
+    let x703 = x701 + x702;
+    let x704 = pr3 - rf * (x335 - x7 * x703);
+    let x705 = x371 - x372 - x680 - x681 + x689 - x690;
+    let x706 = x13.powi(4) * ir0.powi(3);
+    let x707 = x5 * x604 * pr27;
+    let x708 = x570 + x571 - x572 + x573 + x587 + x588;
+    let x709 = x576 + x577 - x578 + x579 - if22 * x590;
+    let x710 = x7 * (x378 - x379 + x65 * pr7 - x178 * pr16) + x162 * pr59;
+    let x711 = x4 * x177 - x380 + me * (x691 + x692) + (pr169 + d3 * pr163) * pr7;
+    let x712 = x631 + x632 - x633 + x634 - x635 - x654 - x655;
+    let x713 = if22 * x656;
+    let x714 = x364 + x639 + x640 - x641 - x642 + x713;
+    let pr41 = x2 * x165;
     let pr89 = x1 * pr41;
-    let x759 = u1d * pr89;
+    let x715 = u1d * pr89;
     let pr88 = x0 * pr41;
-    let x760 = u2d * pr88;
-    let x761 = lam_1
-        * (x35
+    let x716 = u2d * pr88;
+    let x717 = lam_1
+        * (x29
             + x4
-                * (x713
+                * (x669
                     - (x2
-                        * (2.0 * x645 + 5.0 * x646 - x14 * ir0.powi(3i32)
-                            - 3.0 * (pr99 * ir0.powi(5i32))
-                            + 3.0 * (x14 * x15.powi(4i32) * ir0.powi(5i32))) + x3 * x367)
+                        * (2.0 * x602 + 5.0 * x603 - x12 * ir0.powi(3)
+                            - 3.0 * (pr99 * ir0.powi(5))
+                            + 3.0 * (x12 * x13.powi(4) * ir0.powi(5))) + x3 * x333)
                         * pr27));
-    let x762 = x4
-        * (me * x7.powi(2i32) * x62.powi(2i32) - x6.powi(2i32) * x207
-            - x7.powi(2i32) * (ie11 - ie22 + if11 - if22 - d3.powi(2i32) * mf))
-        + x6 * (x157 + x158 - x76 * pr7) - pr5 * pr82;
-    let x763 = ie31 * pr0 + me * (x190 * pr2 - x62.powi(2i32) * pr174)
-        + (rr - x27 - d3 * pr16 + x72) * pr48;
-    let x764 = x6 * x747;
-    let x765 = pr172 * ir0;
-    let x766 = x145 + x172 + x332 + x333 + x352 - x404 + x405 - x722 - if22 * x731;
+    let x718 = x4
+        * (me * x7.powi(2) * x55.powi(2) - x6.powi(2) * x178
+            - x7.powi(2) * (ie11 - ie22 + if11 - if22 - d3.powi(2) * mf))
+        + x6 * (x136 + pr86 - x68 * pr7) - pr5 * pr82;
+    let x719 = ie31 * pr0 + me * (x166 * pr2 - x55.powi(2) * pr174)
+        + (rr - x22 - d3 * pr16 + x64) * pr48;
+    let x720 = x6 * x703;
+    let x721 = pr172 * ir0;
+    let x722 = x125 + x150 + x298 + x299 + x318 - x369 + x370 - x678 - if22 * x687;
     let pr78 = d3 * g;
-    let x767 = x14 * pr78;
-    let x768 = u1d * x506;
-    let x769 = u2d * x562;
-    let x770 = lam_1
-        * (x36
+    let x723 = x12 * pr78;
+    let x724 = u1d * x465;
+    let x725 = u2d * x521;
+    let x726 = lam_1
+        * (x30
             + rf
-                * (2.0 * x370 + 2.0 * x743 + 5.0 * x744 - pr176 * ir0.powi(3i32)
-                    - pr53 * ir0.powi(3i32) - 3.0 * (pr182 * ir0.powi(5i32))
-                    + x10 * x15.powi(3i32) * ir0.powi(3i32)
-                    + 3.0 * (x15.powi(4i32) * pr53 * ir0.powi(5i32))));
-    let x771 = x586 + x587 + x588 + x649;
-    let x772 = d2 + rf * x7.powi(2i32) * x715 * pr6;
-    let x773 = ie31 * x6 - me * x6 * (x186 * pr24 + x188 * pr17)
-        - x6 * (x4 * x73 + x208) * pr7;
-    let x774 = g * x2 * pr18;
-    let x775 = lam_1
-        * (x28
+                * (2.0 * x336 + 2.0 * x699 + 5.0 * x700 - pr176 * ir0.powi(3)
+                    - pr53 * ir0.powi(3) - 3.0 * (pr182 * ir0.powi(5))
+                    + x9 * x13.powi(3) * ir0.powi(3)
+                    + 3.0 * (x13.powi(4) * pr53 * ir0.powi(5))));
+    let x727 = x544 + x545 + x546 + pr134;
+    let x728 = d2 + rf * x7.powi(2) * x671 * pr6;
+    let x729 = ie31 * x6 - me * x6 * (x162 * pr24 + x164 * pr17)
+        - x6 * (x4 * x65 + x179) * pr7;
+    let x730 = g * x2 * pr18;
+    let x731 = lam_1
+        * (pr3
             + rf
                 * (x7
-                    * (2.0 * x745 + 5.0 * x746 - x11 * ir0.powi(3i32)
-                        - 3.0 * (pr177 * ir0.powi(5i32))
-                        + 3.0 * (x11 * x15.powi(4i32) * ir0.powi(5i32))) + x6 * x367))
-        * pr6;
-    let x776 = x10 * ir0;
-    let x777 = x137 + x138 + if11 * x117 - x463 - pr85;
-    let x778 = x140 + x171 - x462;
-    let x779 = u5 * (2.0 * x40 - 2.0 * x41);
-    let pr63 = x3 * x44;
-    let x780 = u3 * (x18 + pr63 - x252) - x779;
-    let x781 = 2.0 * x37 + 2.0 * x38;
-    let x782 = 2.0 * x43 + x781 * pr45 + 2.0 * (x44 * pr19);
-    let x783 = 2.0 * x267 + u3 * (2.0 * x24 + 2.0 * x52 - x53 + x179 + x3 * x177)
-        - x4 * (2.0 * x224 - 2.0 * x229 + d2 * pr1);
-    let x784 = x22 + x49 + x50 + x64 + x75 + x187;
-    let x785 = x219 + x234 + x235 + u3 * x784 + x2 * (x222 + u4 * x178)
-        - x3 * (x223 - x225 - x226 - u5 * (x21 + x64));
-    let x786 = 2.0 * x32 + x285 + u3 * (2.0 * x24 + 2.0 * x182) - u5 * (2.0 * x27 - x72);
-    let x787 = 2.0 * x22 + x75;
-    let x788 = 2.0 * (pr9 * pr114) + x241 + x246
-        + x4 * (u3 * x70 - d2 * pr19 + x3 * (u5 * d1 + u5 * x70)) + u3 * x787
-        - u4 * (x71 - x2 * x177);
-    let x789 = 2.0 * rr - 2.0 * x40 + 2.0 * x41;
-    let x790 = x478 - x2 * (2.0 * rr - x40 + x41);
-    let pr190 = x789 * pr15;
-    let x791 = pr190 - x781 * pr44;
-    let x792 = 2.0 * x278 + u4 * (2.0 * rr - x27 - x56 + x57 - x63 + x72 + x185);
-    let x793 = x25 + x54 + x55 - x191 + x192 - x231;
-    let x794 = 2.0 * x223 - 2.0 * x226 - x5 * (2.0 * x224 - 2.0 * x229);
-    let x795 = x3 * x792 + x2 * x794;
-    let x796 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x27 + 2.0 * x72);
-    let x797 = x25 + x71 - x195 - x231;
-    let x798 = 2.0 * u4 + 2.0 * x212;
-    let x799 = x242 - x798 * pr3 + u5 * x787;
-    let x800 = x3 * x796 - x2 * x799;
-    let x801 = 2.0 * (x42 * pr1) + x779;
-    let pr117 = u5 * x781;
-    let x802 = 2.0 * x509 + pr117;
-    let pr156 = x2 * x416;
-    let x803 = x3 * x801 + pr156;
-    let x804 = x27 + x56 - x57 + x63 - x72 - x185;
-    let x805 = 2.0 * x229 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x806 = 2.0 * x267 - x804 * pr1 + x4 * x805;
-    let x807 = 2.0 * x226 + u3 * (x175 + x515 + pr13) - x5 * x805;
-    let x808 = u4 * x784 + x804 * pr8;
-    let x809 = x3 * x806 - x2 * x808;
-    let x810 = 2.0 * x27 - 2.0 * x72;
-    let x811 = 2.0 * x285 - x4 * x417 - x810 * pr1;
-    let x812 = 2.0 * x242 + x5 * x417 + 2.0 * x526;
-    let x813 = u4 * x740 + x810 * pr8;
-    let x814 = x3 * x811 - x2 * x813;
-    let x815 = 2.0 * d3 + 2.0 * l3;
-    let pr101 = x815 * pr0;
-    let x816 = x6 * (u4 * x815 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
-    let x817 = 2.0 * x418 + u3 * (x36 + x14 * x62 + x378) - x815 * pr175;
-    let x818 = x7 * (2.0 * x228 + x815 * pr22) + pr8 * pr101;
-    let x819 = x3 * x816 + x2 * x818;
-    let x820 = (2.0 * u5 + 2.0 * x78) * pr0 + x6 * x798;
-    let x821 = 2.0 * x381 + 2.0 * x446 - 2.0 * x447;
-    let x822 = 2.0 * u7 + 2.0 * x79 + 2.0 * x81;
-    let pr58 = d3 * x820;
-    let pr68 = x822 * pr3;
-    let x823 = x3 * pr58 + x2 * pr68;
-    let x824 = x419 - x4 * x298;
-    let x825 = x420 + x5 * x298;
-    let x826 = x3 * x83;
-    let x827 = ic11 * x824;
-    let x828 = ic31 * x825;
-    let x829 = x199 * pr90;
-    let x830 = ic22 * (x84 * pr6 + x826);
-    let x831 = x202 * pr152;
-    let x832 = x199 * pr151;
-    let x833 = x3 * x82;
-    let x834 = x109 * pr6;
-    let x835 = id11 * (x419 + x826 - x4 * x312 + x834);
-    let x836 = id22 * (x826 + x834);
-    let x837 = x109 * pr11;
-    let x838 = x20 + x204 - x424;
-    let x839 = (x3 - x422 - x423) * pr22;
-    let pr25 = x14 * x15;
-    let pr67 = x10 * x11;
-    let x840 = u3 * (pr25 - x2 * pr51 + pr67);
-    let x841 = u7 * x3;
-    let x842 = x839 + x841 - x4 * (x121 + x122 - x123 + x840);
-    let x843 = u4 * (x2 - x2 * x4.powi(2i32) + x5 * x425) + u7 * pr11;
-    let x844 = x7 * x843;
-    let pr102 = x838 * pr14;
-    let x845 = x10 * pr102;
-    let x846 = x324 - x372 + x6 * x842 + x844 + x845;
-    let x847 = pr102;
-    let x848 = u4 * (x422 + x423);
-    let x849 = x426 + x4 * (x3 * (u4 + x120 + x318 + x847) - x848)
-        + x5 * (x121 + x122 - x123 + x300 + x840);
-    let x850 = x15 * x119;
-    let x851 = ie11 * x846;
-    let x852 = ie31 * x849;
-    let x853 = ie22 * (x850 + x118 * pr6);
-    let x854 = x6 * x843;
-    let x855 = x14 * pr102;
-    let x856 = ie22 * (x339 + x371 + x854 + x855 - x7 * x842);
-    let x857 = x15 * x117;
-    let x858 = ie22 * (x11 * x118 + x857);
-    let x859 = ie31 * x846;
-    let x860 = ie33 * x849;
-    let x861 = x839 + x841 - x4 * (x121 - x123 + x164 + x840);
-    let x862 = x163 * pr6;
-    let x863 = if11 * (x350 - x372 + x844 + x845 + x850 + x6 * x861 + x862);
-    let x864 = if22 * (x850 + x862);
-    let x865 = x354 + x371 + x854 + x855 - x7 * x861;
-    let x866 = x11 * x163;
-    let x867 = if11
-        * (x426 + x857 + x5 * (x121 - x123 + x164 + x300 + x840)
-            - x4 * (x848 - x3 * (u4 + x120 + x345 + x847)) + x866);
-    let x868 = if22 * (x857 + x866);
-    let x869 = x3 * x96 + x433 + x434 - ic31 * x824 + ic33 * x825 + x202 * pr90
-        + ic22 * (x84 * pr11 + x833) + id11 * (x420 - x833 + x5 * x312 - x837)
-        + id22 * (x833 + x837) - x858 - x859 + x860 + x867 - x868;
-    let x870 = u5 - x78;
-    let x871 = x870 * pr130;
-    let x872 = x870 * pr132;
-    let x873 = u5 + u6 - x78;
-    let x874 = id11 * (x5 * x109 - x5 * x873);
-    let pr167 = x4.powi(2i32) * x600;
-    let x875 = u3 * (2.0 * x8 + 2.0 * x9 + x6 * pr167);
-    let x876 = x130 * pr16 - x875 + x7 * x321;
-    let x877 = u3 * (2.0 * pr4 - x5 * pr165);
-    let x878 = x4 * x130 - x877;
-    let x879 = x119 * pr0;
-    let x880 = ie11 * x876;
-    let x881 = ie31 * x878;
-    let x882 = ie22 * (x5 * x118 - x879);
-    let x883 = u3 * (2.0 * x12 - 2.0 * x13 - x7 * pr167);
-    let x884 = ie22 * (x130 * pr52 + x883 - x6 * x321);
-    let x885 = ie31 * x876;
-    let x886 = ie33 * x878;
-    let x887 = x5 * x163;
-    let x888 = if22 * (x879 - x887);
-    let x889 = if11 * (x168 * pr16 - x875 + x879 + x7 * x348 - x887);
-    let x890 = x168 * pr52 + x883 - x6 * x348;
-    let x891 = if11 * (x4 * x168 - x877);
-    let x892 = x84 * x105 - x4 * pr60 - x4 * pr61 + x452 + x870 * pr133 - x870 * pr131
-        + id11 * (x4 * x109 - x4 * x873) - x4 * (x7 * x139 - ie22 * (x128 - x129)) + x885
-        - x886 + x4 * (if22 * x412 - if11 * x412) - x891;
-    let x893 = pr1 * pr57;
-    let x894 = x2 + x455 + x456;
-    let x895 = u7 + x79 - x81 - x894 * pr14;
-    let x896 = x894 * pr69;
-    let pr98 = x6 * x895;
-    let x897 = ie11 * pr98;
-    let x898 = x6 * (x141 + x142 - ie22 * x119);
-    let x899 = ie31 * (2.0 * x80 - x132 + 2.0 * x133 - x896);
-    let pr66 = x7 * x895;
-    let x900 = ie22 * pr66;
-    let x901 = x7 * (2.0 * x141 + x142 - ie11 * x119);
-    let x902 = ie31 * pr98;
-    let x903 = ie33 * (2.0 * x80 - x132 + x133 - x896);
-    let x904 = if11 * (x6 * x119 + pr98);
-    let x905 = 2.0 * x94 - x95 + x388 + ic22 * x82 + id22 * x82 + x6 * x139 + x7 * pr84
-        - x902 - x903 - ie22 * (x132 + x133) - if11 * (2.0 * x80 - 2.0 * x132 - x896)
-        - if22 * (x132 + x169);
-    let x906 = u3 * (x5 * x10 + pr171);
-    let x907 = ie11 * (x114 - x116 - x906);
-    let x908 = u3 * (x7 * pr51 - x5 * x14);
-    let x909 = x113 + x115 + x908;
-    let x910 = ie22 * x909;
-    let x911 = x112 - x906;
-    let x912 = if11 * (x112 - 2.0 * x114 + 2.0 * x116 + x906);
-    let x913 = pr62 - if11 * (x79 - pr188);
-    let x914 = x463 - if11 * (x111 - x908);
-    let x915 = x427 + x428 + x851 - x852 - x853 + x863 - x864;
-    let x916 = if22 * x865;
-    let x917 = x429 + x430 - x431 - x432 + x856 + x916;
-    let x918 = x444 - x445 - x880 + x881 - x882 + x888 - x889;
-    let x919 = if22 * x890;
-    let x920 = x448 + x449 - x450 - x451 + x884 + x919;
-    let x921 = x459 - x897 - x898 - x899 - x904;
+                    * (2.0 * x701 + 5.0 * x702 - x10 * ir0.powi(3)
+                        - 3.0 * (pr177 * ir0.powi(5))
+                        + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x333)) * pr6;
+    let x732 = x9 * ir0;
+    let x733 = x119 + x120 + if11 * x99 - pr138 - pr85;
+    let x734 = pr136 + x149 - x424;
+    let x735 = u5 * (2.0 * x34 - 2.0 * x35);
+    let pr63 = x3 * x38;
+    let x736 = u3 * (x15 + pr63 - x220) - x735;
+    let x737 = 2.0 * x31 + 2.0 * x32;
+    let x738 = 2.0 * x37 + x737 * pr45 + 2.0 * (x38 * pr19);
+    let x739 = 2.0 * x235 + u3 * (2.0 * x19 + 2.0 * x46 - x47 + x155 + x3 * x153)
+        - x4 * (2.0 * x193 - 2.0 * x197 + d2 * pr1);
+    let x740 = x17 + x43 + x44 + x57 + x67 + x163;
+    let x741 = x189 + x202 + x203 + u3 * x740 + x2 * (x192 + u4 * x154)
+        - x3 * (pr112 - x194 - x195 - u5 * (x16 + x57));
+    let x742 = 2.0 * x26 + x252 + u3 * (2.0 * x19 + 2.0 * x158) - u5 * (2.0 * x22 - x64);
+    let x743 = 2.0 * x17 + x67;
+    let x744 = 2.0 * (pr9 * pr114) + x209 + x214
+        + x4 * (u3 * x63 - d2 * pr19 + x3 * (u5 * d1 + u5 * x63)) + u3 * x743
+        - u4 * (pr94 - x2 * x153);
+    let x745 = 2.0 * rr - 2.0 * x34 + 2.0 * x35;
+    let x746 = pr150 - x2 * (2.0 * rr - x34 + x35);
+    let pr190 = x745 * pr15;
+    let x747 = pr190 - x737 * pr44;
+    let x748 = 2.0 * pr46 + u4 * (2.0 * rr - x22 - x50 + x51 - x56 + x64 + x161);
+    let x749 = x20 + x48 + x49 - pr154 + pr93 - x199;
+    let x750 = 2.0 * pr112 - 2.0 * x195 - x5 * (2.0 * x193 - 2.0 * x197);
+    let x751 = x3 * x748 + x2 * x750;
+    let x752 = 2.0 * x61 + u4 * (2.0 * rr - 2.0 * x22 + 2.0 * x64);
+    let x753 = x20 + pr94 - pr155 - x199;
+    let x754 = 2.0 * u4 + 2.0 * pr120;
+    let x755 = x210 - x754 * pr3 + u5 * x743;
+    let x756 = x3 * x752 - x2 * x755;
+    let x757 = 2.0 * (x36 * pr1) + x735;
+    let pr117 = u5 * x737;
+    let x758 = 2.0 * x468 + pr117;
+    let pr156 = x2 * x381;
+    let x759 = x3 * x757 + pr156;
+    let x760 = x22 + x50 - x51 + x56 - x64 - x161;
+    let x761 = 2.0 * x197 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x762 = 2.0 * x235 - x760 * pr1 + x4 * x761;
+    let x763 = 2.0 * x195 + u3 * (pr12 + x474 + pr13) - x5 * x761;
+    let x764 = u4 * x740 + x760 * pr8;
+    let x765 = x3 * x762 - x2 * x764;
+    let x766 = 2.0 * x22 - 2.0 * x64;
+    let x767 = 2.0 * x252 - x4 * x382 - x766 * pr1;
+    let x768 = 2.0 * x210 + x5 * x382 + 2.0 * x485;
+    let x769 = u4 * x696 + x766 * pr8;
+    let x770 = x3 * x767 - x2 * x769;
+    let x771 = 2.0 * d3 + 2.0 * l3;
+    let pr101 = x771 * pr0;
+    let x772 = x6 * (u4 * x771 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
+    let x773 = 2.0 * x383 + u3 * (x30 + x12 * x55 + x343) - x771 * pr175;
+    let x774 = x7 * (2.0 * pr55 + x771 * pr22) + pr8 * pr101;
+    let x775 = x3 * x772 + x2 * x774;
+    let x776 = (2.0 * u5 + 2.0 * pr1) * pr0 + x6 * x754;
+    let x777 = 2.0 * x346 + 2.0 * x409 - 2.0 * pr175;
+    let x778 = 2.0 * u7 + 2.0 * x70 + 2.0 * pr22;
+    let pr58 = d3 * x776;
+    let pr68 = x778 * pr3;
+    let x779 = x3 * pr58 + x2 * pr68;
+    let x780 = x384 - x4 * x265;
+    let x781 = x385 + x5 * x265;
+    let x782 = x3 * x72;
+    let x783 = ic11 * x780;
+    let x784 = ic31 * x781;
+    let x785 = x171 * pr90;
+    let x786 = ic22 * (x73 * pr6 + x782);
+    let x787 = x173 * pr152;
+    let x788 = x171 * pr151;
+    let x789 = x3 * x71;
+    let x790 = x95 * pr6;
+    let x791 = id11 * (x384 + x782 - x4 * x278 + x790);
+    let x792 = id22 * (x782 + x790);
+    let x793 = x95 * pr11;
+    let x794 = pr11 + x175 - pr172;
+    let x795 = (x3 - x387 - pr65) * pr22;
+    let pr25 = x12 * x13;
+    let pr67 = x9 * x10;
+    let x796 = u3 * (pr25 - x2 * pr51 + pr67);
+    let x797 = u7 * x3;
+    let x798 = x795 + x797 - x4 * (x103 + x104 - x105 + x796);
+    let x799 = u4 * (x2 - x2 * x4.powi(2) + x5 * x388) + u7 * pr11;
+    let x800 = x7 * x799;
+    let pr102 = x794 * pr14;
+    let x801 = x9 * pr102;
+    let x802 = x290 - x338 + x6 * x798 + x800 + x801;
+    let x803 = u4 * (x387 + pr65);
+    let x804 = x389 + x4 * (x3 * (u4 + x102 + x284 + pr102) - x803)
+        + x5 * (x103 + x104 - x105 + pr44 + x796);
+    let x805 = x13 * x101;
+    let x806 = ie11 * x802;
+    let x807 = ie31 * x804;
+    let x808 = ie22 * (x805 + x100 * pr6);
+    let x809 = x6 * x799;
+    let x810 = x12 * pr102;
+    let x811 = ie22 * (x305 + x337 + x809 + x810 - x7 * x798);
+    let x812 = x13 * x99;
+    let x813 = ie22 * (x10 * x100 + x812);
+    let x814 = ie31 * x802;
+    let x815 = ie33 * x804;
+    let x816 = x795 + x797 - x4 * (x103 - x105 + x142 + x796);
+    let x817 = x141 * pr6;
+    let x818 = if11 * (x316 - x338 + x800 + x801 + x805 + x6 * x816 + x817);
+    let x819 = if22 * (x805 + x817);
+    let x820 = x320 + x337 + x809 + x810 - x7 * x816;
+    let x821 = x10 * x141;
+    let x822 = if11
+        * (x389 + x812 + x5 * (x103 - x105 + x142 + pr44 + x796)
+            - x4 * (x803 - x3 * (u4 + x102 + x311 + pr102)) + x821);
+    let x823 = if22 * (x812 + x821);
+    let x824 = x3 * x84 + x396 + x397 - ic31 * x780 + ic33 * x781 + x173 * pr90
+        + ic22 * (x73 * pr11 + x789) + id11 * (x385 - x789 + x5 * x278 - x793)
+        + id22 * (x789 + x793) - x813 - x814 + x815 + x822 - x823;
+    let x825 = u5 - pr1;
+    let x826 = x825 * pr130;
+    let x827 = x825 * pr132;
+    let x828 = u5 + u6 - pr1;
+    let x829 = id11 * (x5 * x95 - x5 * x828);
+    let pr167 = x4.powi(2) * x557;
+    let x830 = u3 * (2.0 * pr33 + 2.0 * x8 + x6 * pr167);
+    let x831 = x112 * pr16 - x830 + x7 * x287;
+    let x832 = u3 * (2.0 * pr4 - x5 * pr165);
+    let x833 = x4 * x112 - x832;
+    let x834 = x101 * pr0;
+    let x835 = ie11 * x831;
+    let x836 = ie31 * x833;
+    let x837 = ie22 * (x5 * x100 - x834);
+    let x838 = u3 * (2.0 * pr40 - 2.0 * x11 - x7 * pr167);
+    let x839 = ie22 * (x112 * pr52 + x838 - x6 * x287);
+    let x840 = ie31 * x831;
+    let x841 = ie33 * x833;
+    let x842 = x5 * x141;
+    let x843 = if22 * (x834 - x842);
+    let x844 = if11 * (x146 * pr16 - x830 + x834 + x7 * x314 - x842);
+    let x845 = x146 * pr52 + x838 - x6 * x314;
+    let x846 = if11 * (x4 * x146 - x832);
+    let x847 = x73 * x92 - x4 * pr60 - x4 * pr61 + x414 + x825 * pr133 - x825 * pr131
+        + id11 * (x4 * x95 - x4 * x828) - x4 * (x7 * x121 - ie22 * (x110 - x111)) + x840
+        - x841 + x4 * (if22 * x377 - if11 * x377) - x846;
+    let x848 = pr1 * pr57;
+    let x849 = x2 + x417 + x418;
+    let x850 = u7 + x70 - pr22 - x849 * pr14;
+    let x851 = x849 * pr69;
+    let pr98 = x6 * x850;
+    let x852 = ie11 * pr98;
+    let x853 = x6 * (pr137 + x122 - ie22 * x101);
+    let x854 = ie31 * (2.0 * pr43 - x114 + 2.0 * x115 - x851);
+    let pr66 = x7 * x850;
+    let x855 = ie22 * pr66;
+    let x856 = x7 * (2.0 * pr137 + x122 - ie11 * x101);
+    let x857 = ie31 * pr98;
+    let x858 = ie33 * (2.0 * pr43 - x114 + x115 - x851);
+    let x859 = if11 * (x6 * x101 + pr98);
+    let x860 = 2.0 * x82 - x83 + x353 + ic22 * x71 + id22 * x71 + x6 * x121 + x7 * pr84
+        - x857 - x858 - ie22 * (x114 + x115) - if11 * (2.0 * pr43 - 2.0 * x114 - x851)
+        - if22 * (x114 + x147);
+    let x861 = u3 * (x5 * x9 + pr171);
+    let x862 = ie11 * (pr111 - pr76 - x861);
+    let x863 = u3 * (x7 * pr51 - x5 * x12);
+    let x864 = x98 + pr115 + x863;
+    let x865 = ie22 * x864;
+    let x866 = pr105 - x861;
+    let x867 = if11 * (pr105 - 2.0 * pr111 + 2.0 * pr76 + x861);
+    let x868 = pr62 - if11 * (x70 - pr188);
+    let x869 = pr138 - if11 * (x97 - x863);
+    let x870 = x390 + x391 + x806 - x807 - x808 + x818 - x819;
+    let x871 = if22 * x820;
+    let x872 = x392 + x393 - x394 - x395 + x811 + x871;
+    let x873 = x407 - x408 - x835 + x836 - x837 + x843 - x844;
+    let x874 = if22 * x845;
+    let x875 = x410 + x411 - x412 - x413 + x839 + x874;
+    let x876 = x421 - x852 - x853 - x854 - x859;
     let pr140 = if22 * pr66;
-    let x922 = x900 + x901 + pr140;
-    let x923 = x140 + x171 - x460 + x907 - x912;
-    let pr139 = if22 * x909;
-    let x924 = x137 + 2.0 * x138 - x461 - x910 - pr139;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
+    let x877 = x855 + x856 + pr140;
+    let x878 = pr136 + x149 - x422 + x862 - x867;
+    let pr139 = if22 * x864;
+    let x879 = x119 + 2.0 * x120 - x423 - x865 - pr139;
+    *dq = [0.0; 64];
     let pr149 = x1 * pr8;
-    let pr38 = rr * x263;
-    dq[2usize] = -(mc * (x0 * x261 - x1 * x211)
-        - md * (2.0 * (pr42 * pr149) + pr31 * pr38) - me * (x1 * x240 + x0 * x284)
-        - mf * (x1 * x251 + x0 * x296) + u4d * x474 + u5d * x475 + u7d * x477
-        - u3d * x473 - x1 * x482 - x0 * x481);
+    let pr38 = rr * x231;
+    // dR/dq[0][2]
+    dq[2] = -(mc * (x0 * x229 - x1 * x182) - md * (2.0 * (pr42 * pr149) + pr31 * pr38)
+        - me * (x1 * x208 + x0 * x251) - mf * (x1 * x219 + x0 * x263) + u4d * x434
+        + u5d * x435 + u7d * x437 - u3d * x433 - x1 * x441 - x0 * x440);
     let pr35 = u3 * x0;
     let pr143 = x0 * pr1;
     let pr158 = x2 * pr38;
-    let pr142 = x0 * x508;
-    dq[3usize] = mc * (x1 * x487 - x484 * pr35)
-        + md * (2.0 * (pr42 * pr143) + x1 * pr158) + me * (x1 * x496 + x493 * pr35)
-        + mf * (x1 * x503 + x500 * pr35) + u4d * x504 - u5d * pr89 + u7d * x506
-        - u3d * pr142;
-    dq[4usize] = mc * (x1 * x514 - x0 * x512) + mf * (x1 * x534 + x0 * x532) - u4d * pr89
-        - u5d * x535 + u7d * x537 - u3d * x475 + me * (x0 * x523 + x1 * x525);
-    dq[5usize] = 0.0;
-    dq[6usize] = -(me * (x1 * x546 - x0 * x542) + mf * (x1 * x556 - x0 * x552)
-        - u4d * x506 - u5d * x557 + u3d * x560 + u7d * x559);
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
+    let pr142 = x0 * x467;
+    // dR/dq[0][3]
+    dq[3] = mc * (x1 * x446 - x443 * pr35) + md * (2.0 * (pr42 * pr143) + x1 * pr158)
+        + me * (x1 * x455 + x452 * pr35) + mf * (x1 * x462 + x459 * pr35) + u4d * x463
+        - u5d * pr89 + u7d * x465 - u3d * pr142;
+    // dR/dq[0][4]
+    dq[4] = mc * (x1 * x473 - x0 * x471) + mf * (x1 * x493 + x0 * x491) - u4d * pr89
+        - u5d * x494 + u7d * x496 - u3d * x435 + me * (x0 * x482 + x1 * x484);
+    // dR/dq[0][6]
+    dq[6] = -(me * (x1 * x505 - x0 * x501) + mf * (x1 * x515 - x0 * x511) - u4d * x465
+        - u5d * x516 + u3d * x519 + u7d * x518);
     let pr145 = x0 * pr8;
-    dq[10usize] = -(md * (2.0 * (pr42 * pr145) - pr32 * pr38)
-        - me * (x1 * x284 - x0 * x240) - mf * (x1 * x296 - x0 * x251)
-        + mc * (x0 * x211 + x1 * x261) - x1 * x481 - u4d * x468 - u5d * x469 + u3d * x467
-        + u7d * x471 + x0 * x482);
+    // dR/dq[1][2]
+    dq[10] = -(md * (2.0 * (pr42 * pr145) - pr32 * pr38) - me * (x1 * x251 - x0 * x208)
+        - mf * (x1 * x263 - x0 * x219) + mc * (x0 * x182 + x1 * x229) - x1 * x440
+        - u4d * x428 - u5d * x429 + u3d * x427 + u7d * x431 + x0 * x441);
     let pr147 = x1 * pr1;
     let pr36 = u3 * x1;
-    let pr146 = x1 * x508;
-    dq[11usize] = md * (2.0 * (pr42 * pr147) - x0 * pr158)
-        + me * (x493 * pr36 - x0 * x496) + mf * (x500 * pr36 - x0 * x503) - u3d * pr146
-        - u4d * x561 + u5d * pr88 - u7d * x562 - mc * (x484 * pr36 + x0 * x487);
-    dq[12usize] = -(me * (x0 * x525 - x1 * x523) + mf * (x0 * x534 - x1 * x532)
-        - u3d * x469 - u4d * pr88 + u5d * x563 - u7d * x565
-        + mc * (x1 * x512 + x0 * x514));
-    dq[13usize] = 0.0;
-    dq[14usize] = -(u3d * x566 + u4d * x562 - u5d * x567 + u7d * x568
-        - me * (x1 * x542 + x0 * x546) - mf * (x1 * x552 + x0 * x556));
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = -(u2d * x467 - u1d * x473);
-    let pr184 = x44 * pr1;
+    let pr146 = x1 * x467;
+    // dR/dq[1][3]
+    dq[11] = md * (2.0 * (pr42 * pr147) - x0 * pr158) + me * (x452 * pr36 - x0 * x455)
+        + mf * (x459 * pr36 - x0 * x462) - u3d * pr146 - u4d * x520 + u5d * pr88
+        - u7d * x521 - mc * (x443 * pr36 + x0 * x446);
+    // dR/dq[1][4]
+    dq[12] = -(me * (x0 * x484 - x1 * x482) + mf * (x0 * x493 - x1 * x491) - u3d * x429
+        - u4d * pr88 + u5d * x522 - u7d * x524 + mc * (x1 * x471 + x0 * x473));
+    // dR/dq[1][6]
+    dq[14] = -(u3d * x525 + u4d * x521 - u5d * x526 + u7d * x527
+        - me * (x1 * x501 + x0 * x505) - mf * (x1 * x511 + x0 * x515));
+    // dR/dq[2][2]
+    dq[18] = -(u2d * x427 - u1d * x433);
+    let pr184 = x38 * pr1;
     let pr56 = rf * pr0;
-    let pr107 = u3 * x180;
-    dq[19usize] = x2
-        * (x83 * x96 + x82 * x99 - ic22 * (x100 - x309) + x4 * x648
-            + id22 * (u6d - x100 + x309) + 2.0 * (pr8 * pr113)
-            - x5 * (x582 + x583 - x584 + x585 + x595 + x596))
+    let pr107 = u3 * x156;
+    // dR/dq[2][3]
+    dq[19] = x2
+        * (x72 * x84 + x71 * x87 - ic22 * (x88 - x275) + x4 * x605
+            + id22 * (u6d - x88 + x275) + 2.0 * (pr8 * pr113)
+            - x5 * (x540 + x541 - x542 + x543 + x552 + x553))
         + x3
             * (x5
-                * (x101 - x83 * pr60 - x83 * pr61 + x307 + x308
-                    + id11 * (x92 - x314 * pr22 + u3 * (x302 - x4 * x313) + x83 * x109))
+                * (x89 - x72 * pr60 - x72 * pr61 + x273 + x274
+                    + id11 * (x80 - x280 * pr22 + u3 * (x268 - x4 * x279) + x72 * x95))
                 + x4
-                    * (x102 + x82 * pr60 + x82 * pr61 - x148 + x149 - x173 - x310 - x311
+                    * (x90 + x71 * pr60 + x71 * pr61 - x128 + x129 - x151 - x276 - x277
                         - id11
-                            * (x93 - u3 * (x305 + x5 * x313) + x314 * pr43 + x82 * x109)
-                        + x343 + x344 + x362) - x589 * pr1 - x590 + x591 - x650 * pr1)
-        + if22 * (x14 * x358 + x14 * u8d + x15 * x633)
+                            * (x81 - u3 * (x271 + x5 * x279) + x280 * pr43 + x71 * x95)
+                        + x309 + x310 + x328) - x547 * pr1 - x548 + x549 - x606 * pr1)
+        + if22 * (x12 * x324 + x12 * u8d + x13 * x590)
         + mc
-            * (x2 * x44 * x211 + x484 * pr184 - x3 * (x569 + x570)
-                - x2 * (x39 * x260 - x39 * x486))
+            * (x2 * x38 * x182 + x443 * pr184 - x3 * (x528 + x529)
+                - x2 * (x33 * x228 - x33 * x445))
         + mf
-            * (x3 * (x573 + x574) - x500 * pr72 - x251 * x497
-                - x2 * (x76 * x295 + x76 * x502)) + x10 * x334
-        + x11 * (x613 + x614 - x615 + x616) + x14 * x342
-        - x15 * (x619 + x620 - x621 + x622) + x11 * (x630 + x631) - u2d * pr146
+            * (x3 * (x532 + x533) - x459 * pr72 - x219 * x456
+                - x2 * (x68 * x262 + x68 * x461)) + x9 * x300
+        + x10 * (x570 + x571 - x572 + x573) + x12 * x308
+        - x13 * (x576 + x577 - x578 + x579) + x10 * (x587 + x588) - u2d * pr146
         + u3d
-            * (x10 * x152 + x11 * x384 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr67)
+            * (x9 * x131 + x10 * x349 + 2.0 * (ie22 * pr25) + 2.0 * (if11 * pr67)
                 + 2.0 * (if22 * pr25)
                 + x2
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr57
-                            - 2.0 * (if11 * x4.powi(2i32))) + x4 * x637 + x202 * pr9)
-                + x3 * (x202 * pr11 - x4 * (x154 + x155 - x200))
-                + 2.0 * (x3 * x44.powi(2i32) * pr79) - 2.0 * (x180 * pr126)
-                - 2.0 * (x183 * pr129)) - u4d * x639 + u5d * x640 + u7d * x642
-        - lam_5 * x647 * pr56 - u1d * pr142
+                            - 2.0 * (if11 * x4.powi(2))) + x4 * x594 + x173 * pr9)
+                + x3 * (x173 * pr11 - x4 * (x133 + x134 - x172))
+                + 2.0 * (x3 * x38.powi(2) * pr79) - 2.0 * (x156 * pr126)
+                - 2.0 * (x159 * pr129)) - u4d * x596 + u5d * x597 + u7d * x599
+        - lam_5 * x604 * pr56 - u1d * pr142
         - me
-            * (x493 * pr107 + x240 * x507 + x3 * (x571 - x572)
-                + x2 * (x188 * x283 - x188 * x495)) - x10 * x353
-        - lam_4 * (x25 - x231 - rf * (x480 - x643 - x644));
-    let pr161 = x3 * x15;
-    let pr168 = x5 * x15;
-    let pr96 = x4.powi(2i32) * pr33;
-    dq[20usize] = -(x3 * (x393 + x394 - x395 + x396)
+            * (x452 * pr107 + x208 * x466 + x3 * (x530 - x531)
+                + x2 * (x164 * x250 - x164 * x454)) - x9 * x319
+        - lam_4 * (x20 - x199 - rf * (x439 - x600 - x601));
+    let pr161 = x3 * x13;
+    let pr168 = x5 * x13;
+    let pr96 = x4.powi(2) * pr33;
+    // dR/dq[2][4]
+    dq[20] = -(x3 * (x358 + x359 - x360 + x361)
         - x2
             * (x5
-                * (x102 - x148 + x149 - x173 - 2.0 * x310 - x311 + x343 + x344 + x362
-                    + x390 + x657) - x4 * x717)
+                * (x90 - x128 + x129 - x151 - 2.0 * x276 - x277 + x309 + x310 + x328
+                    + x355 + x613) - x4 * x673)
         - mc
-            * (x2 * (x42 * x256 + x39 * x513) + x211 * pr20 + x512 * pr63
-                - x3 * (x651 + x652))
+            * (x2 * (x36 * x224 + x33 * x472) + x182 * pr20 + x471 * pr63
+                - x3 * (x607 + x608))
         - me
-            * (x240 * pr13 - x180 * x523 - x3 * (x653 + x654)
-                - x2 * (x186 * x277 + x188 * x524))
+            * (x208 * pr13 - x156 * x482 - x3 * (x609 + x610)
+                - x2 * (x162 * x245 + x164 * x483))
         - mf
-            * (x251 * pr12 - x183 * x532 - x3 * (x655 + x656)
-                - x2 * (x73 * x290 + x76 * x533))
-        - x11 * (x675 + x676 - x677 + x678 - x679)
-        + x15 * (x399 + x683 + x684 - x685 - x686) + x700 * pr39 - x718
+            * (x219 * pr12 - x159 * x491 - x3 * (x611 + x612)
+                - x2 * (x65 * x257 + x68 * x492))
+        - x10 * (x631 + x632 - x633 + x634 - x635)
+        + x13 * (x364 + x639 + x640 - x641 - x642) + x656 * pr39 - x674
         - u3d
-            * (mc * (2.0 * (x39 * x42) + 2.0 * (x3.powi(2i32) * x39 * x44))
-                + me * (2.0 * (x180 * pr13) + 2.0 * (x186 * x188))
-                + mf * (2.0 * (x73 * x76) + 2.0 * (x183 * pr12)) - x11 * pr153
+            * (mc * (2.0 * (x33 * x36) + 2.0 * (x3.powi(2) * x33 * x38))
+                + me * (2.0 * (x156 * pr13) + 2.0 * (x162 * x164))
+                + mf * (2.0 * (x65 * x68) + 2.0 * (x159 * pr12)) - x10 * pr153
                 - x2
                     * (x4
-                        * (x203 + x205 + x704 + x706 - x7 * (2.0 * x153 + 2.0 * x174)
-                            + if11 * (2.0 * x20 + 2.0 * x204))
-                        + x5 * (x154 + x155 - x200 - x705))) - u4d * x707 - u5d * x708
-        + u7d * x712 - lam_4 * (x35 + x4 * ((pr161 * ir0 - x2 * x647) * pr27 + x713))
-        + x719 + x11 * (x698 + x699)
-        + lam_5 * (x27 - x72 - (pr168 * ir0 - x715 * pr96) * pr27));
-    dq[21usize] = 0.0;
-    let pr21 = x11 * x15;
+                        * (x174 + x176 + x660 + x662 - x7 * (2.0 * x132 + 2.0 * pr39)
+                            + if11 * (2.0 * pr11 + 2.0 * x175))
+                        + x5 * (x133 + x134 - x172 - x661))) - u4d * x663 - u5d * x664
+        + u7d * x668 - lam_4 * (x29 + x4 * ((pr161 * ir0 - x2 * x604) * pr27 + x669))
+        + x675 + x10 * (x654 + x655)
+        + lam_5 * (x22 - x64 - (pr168 * ir0 - x671 * pr96) * pr27));
+    let pr21 = x10 * x13;
     let pr95 = x4 * lam_5;
-    dq[22usize] = me
-        * (x3 * (x283 * pr18 + x720) + x240 * x379 - x180 * x542
-            - x2 * (x188 * x545 - x277 * pr18))
-        + mf * (d3 * (x296 * pr0 + x14 * x251) - x183 * x552 - x555 * pr49 + x550 * pr12)
-        + x15 * x334 - x11 * (x147 - x402 - x403 - x721) - x11 * x342
-        - x15 * (x144 - x404 + x405 - x722) - u2d * x566
+    // dR/dq[2][6]
+    dq[22] = me
+        * (x3 * (x250 * pr18 + x676) + x208 * x344 - x156 * x501
+            - x2 * (x164 * x504 - x245 * pr18))
+        + mf * (d3 * (x263 * pr0 + x12 * x219) - x159 * x511 - x514 * pr49 + x509 * pr12)
+        + x13 * x300 - x10 * (x127 - x367 - x368 - x677) - x10 * x308
+        - x13 * (x124 - x369 + x370 - x678) - u2d * x525
         + u3d
-            * (x15 * x152 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x15 * pr87
+            * (x13 * x131 + ie11 * pr21 - 2.0 * (ie22 * pr21) + x13 * pr87
                 + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
-                + me * (2.0 * (x180 * x379) - 2.0 * (x188 * pr18))
-                + (2.0 * (x14 * x183) - 2.0 * (x76 * pr0)) * pr7) + u5d * x741
-        + u7d * x742 + lam_4 * (x36 + rf * (x370 + x743 + x744)) - u1d * x560
-        - x15 * x353 + x11 * (x411 + x727) + u4d * x739 + x748 * pr95 - x749 * pr6
-        - if22 * (x11 * x358 + x11 * u8d - x15 * x731);
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = -(u1d * x474 - u2d * x468);
-    let pr170 = x6 * x647;
-    dq[27usize] = -(g * (pr91 + me * x193 - pr83) - x486 * pr28
-        - (u4.powi(2i32) * rr * (x2.powi(2i32) - x3.powi(2i32)) - x2.powi(2i32) * pr38
-            + x3.powi(2i32) * pr38) * pr26 - me * (x190 * x495 + x490 * pr2) - u1d * x504
-        + u2d * x561 + u3d * x639
+                + me * (2.0 * (x156 * x344) - 2.0 * (x164 * pr18))
+                + (2.0 * (x12 * x159) - 2.0 * (x68 * pr0)) * pr7) + u5d * x697
+        + u7d * x698 + lam_4 * (x30 + rf * (x336 + x699 + x700)) - u1d * x519
+        - x13 * x319 + x10 * (x376 + x683) + u4d * x695 + x704 * pr95 - x705 * pr6
+        - if22 * (x10 * x324 + x10 * u8d - x13 * x687);
+    // dR/dq[3][2]
+    dq[26] = -(u1d * x434 - u2d * x428);
+    let pr170 = x6 * x604;
+    // dR/dq[3][3]
+    dq[27] = -(g * (pr91 + me * x167 - pr83) - x445 * pr28
+        - (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr38
+            + x3.powi(2) * pr38) * pr26 - me * (x166 * x454 + x449 * pr2) - u1d * x463
+        + u2d * x520 + u3d * x596
         - lam_5
-            * (rf * pr25 * ir0.powi(3i32) + x2 * (x28 - rf * pr65 * ir0 - x751)
-                + x3 * (rr - x27 + x34 - rf * pr170)) + mf * (x194 * x502 + x499 * pr3)
+            * (rf * pr25 * ir0.powi(3) + x2 * (pr3 - rf * pr65 * ir0 - x707)
+                + x3 * (rr - x22 + x28 - rf * pr170)) + mf * (x168 * x461 + x458 * pr3)
         - lam_1
-            * (x25 - x231
+            * (x20 - x199
                 - rf
-                    * (2.0 * x480 - 2.0 * x643 - 5.0 * x644 - x714
-                        + x14.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr179 * ir0.powi(5i32)) + x750
-                        - 3.0 * (x14.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))))
-        - x5 * x648
-        - x4 * (x582 + x583 - x584 + x585 + x595 + x596 + x7 * x753 + x6 * x752));
+                    * (2.0 * x439 - 2.0 * x600 - 5.0 * x601 - x670
+                        + x12.powi(2) * ir0.powi(3) + 3.0 * (pr179 * ir0.powi(5)) + x706
+                        - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) - x5 * x605
+        - x4 * (x540 + x541 - x542 + x543 + x552 + x553 + x7 * x709 + x6 * x708));
     let pr162 = x3 * pr56;
-    dq[28usize] = mc * (x569 + x44 * x513 - g * pr20) - x759 + x760 + u3d * x707
+    // dR/dq[3][4]
+    dq[28] = mc * (x528 + x38 * x472 - g * pr20) - x715 + x716 + u3d * x663
         + u4d
-            * (2.0 * (x39 * pr28)
+            * (2.0 * (x33 * pr28)
                 + x4
-                    * (2.0 * x106 + x107 + x160 + x161 - x201 - x6 * (x413 - x414)
+                    * (2.0 * pr132 + x93 + x138 + x139 - pr130 - x6 * (x378 - x379)
                         - x5
-                            * (if11 * (2.0 * x458 - 2.0)
-                                + x7.powi(2i32) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x190 * pr82) + 2.0 * (x194 * pr127)
-                - x5 * (x103 + 2.0 * x104 - x198 + x6 * x159 + x415 - ie33 * x4))
-        - u5d * x754 - x761 + u7d * x755
+                            * (if11 * (2.0 * x420 - 2.0)
+                                + x7.powi(2) * (2.0 * ie22 + 2.0 * if22)))
+                + 2.0 * (x166 * pr82) + 2.0 * (x168 * pr127)
+                - x5 * (x91 + 2.0 * pr133 - pr131 + x6 * x137 + x380 - ie33 * x4))
+        - u5d * x710 - x717 + u7d * x711
         - lam_5
-            * (x715 * pr40 * pr162
+            * (x671 * pr40 * pr162
                 + x2
-                    * (x22 + x4 * (d1 + x29 + (x366 + x715 * pr173) * pr27)
-                        - x15 * pr56 * ir0.powi(3i32)))
-        - mf * (x573 + x194 * x533 - x530 * pr3 + g * pr12)
-        - me * (x572 + x190 * x524 - x517 * pr2 + g * pr13)
+                    * (x17 + x4 * (d1 + x23 + (x332 + x671 * pr173) * pr27)
+                        - x13 * pr56 * ir0.powi(3)))
+        - mf * (x532 + x168 * x492 - x489 * pr3 + g * pr12)
+        - me * (x531 + x166 * x483 - x476 * pr2 + g * pr13)
         - x4
-            * (x102 - x148 + x149 - x173 - 2.0 * x310 - x311 + x343 + x344 + x362 + x390
-                + x657 - x6 * x756 - x7 * x758) - x5 * x717;
-    dq[29usize] = 0.0;
+            * (x90 - x128 + x129 - x151 - 2.0 * x276 - x277 + x309 + x310 + x328 + x355
+                + x613 - x6 * x712 - x7 * x714) - x5 * x673;
     let pr123 = rf * pr21;
-    dq[30usize] = -(x4
-        * (x6 * (x146 + x341 - x402 - x403 - x411 + x716 - x721 - x727) - x7 * x766)
-        + me * (x190 * x545 - x283 * pr5 + x541 * pr2 - x277 * pr64 + g * x176)
-        + mf * (d3 * (x7 * (x548 - x549 - x5 * x290) - x6 * x295) + x194 * x555 + x767)
-        + x5 * x749 - x768 + x769
+    // dR/dq[3][6]
+    dq[30] = -(x4
+        * (x6 * (x126 + x307 - x367 - x368 - x376 + x672 - x677 - x683) - x7 * x722)
+        + me * (x166 * x504 - x250 * pr5 + x500 * pr2 - x245 * pr64 + g * x152)
+        + mf * (d3 * (x7 * (x507 - x508 - x5 * x257) - x6 * x262) + x168 * x514 + x723)
+        + x5 * x705 - x724 + x725
         + u4d
-            * ((x157 + 2.0 * x158 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
-                * pr0 + me * (2.0 * (x190 * pr64) - 2.0 * (x62.powi(2i32) * pr97))
-                - (2.0 * x29 - 2.0 * (x5 * x194)) * pr48) - u5d * x762 + u7d * x763
-        + x770
-        + lam_5
-            * (pr123 * ir0.powi(3i32) - x748 * pr11 - x3 * (x29 + rf * (x764 + x765)))
-        - u3d * x739);
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = x718 - x719;
-    let pr108 = u3 * x186;
-    dq[35usize] = -(x590 - x591 + x759 - x760 + x761 + x771 * pr1
-        + g * (mc * pr20 + mf * pr12 + me * pr13) + x6 * x753 - mf * (x574 + x500 * pr71)
-        - u3d * x640 + lam_5 * (x2 * (x22 + x4 * x33) + x647 * pr162)
-        + mc * (x570 + x484 * pr70) + me * (x571 - x493 * pr108)
-        - lam_4 * (x751 + rf * (x368 - x2 * pr25 * ir0.powi(3i32))) - x7 * x752);
-    dq[36usize] = -(x393 + x394 - x395 + x396 + x6 * x758 + u1d * x535 + u2d * x563
-        - u3d * x708 + u4d * x754
+            * ((x136 + 2.0 * pr86 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
+                * pr0 + me * (2.0 * (x166 * pr64) - 2.0 * (x55.powi(2) * pr97))
+                - (2.0 * x23 - 2.0 * (x5 * x168)) * pr48) - u5d * x718 + u7d * x719
+        + x726
+        + lam_5 * (pr123 * ir0.powi(3) - x704 * pr11 - x3 * (x23 + rf * (x720 + x721)))
+        - u3d * x695);
+    // dR/dq[4][2]
+    dq[34] = x674 - x675;
+    let pr108 = u3 * x162;
+    // dR/dq[4][3]
+    dq[35] = -(x548 - x549 + x715 - x716 + x717 + x727 * pr1
+        + g * (mc * pr20 + mf * pr12 + me * pr13) + x6 * x709 - mf * (x533 + x459 * pr71)
+        - u3d * x597 + lam_5 * (x2 * (x17 + x4 * x27) + x604 * pr162)
+        + mc * (x529 + x443 * pr70) + me * (x530 - x452 * pr108)
+        - lam_4 * (x707 + rf * (x334 - x2 * pr25 * ir0.powi(3))) - x7 * x708);
+    // dR/dq[4][4]
+    dq[36] = -(x358 + x359 - x360 + x361 + x6 * x714 + u1d * x494 + u2d * x522
+        - u3d * x664 + u4d * x710
         - x2 * lam_1
-            * (x27 - x72
-                + ((2.0 * x17 + 5.0 * x714 - ir0.powi(3i32)
-                    - 3.0 * (x15.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x15.powi(4i32) * ir0.powi(5i32))) * pr96 + x5 * x367)
-                    * pr27)
-        - lam_4
-            * (x4 * (d1 + x29 + x30 - x2.powi(2i32) * pr181 * ir0.powi(3i32))
-                + x5 * x772) + mc * (x651 + x652 - x39 * x211 + x42 * x512)
-        + me * (x653 + x654 - x186 * x523 - x188 * x240)
-        + mf * (x655 + x656 - x73 * x532 - x76 * x251) - x3 * lam_5 * (x34 - x4 * x772)
-        - x7 * x756 - g * (x42 * pr79 + me * x2 * x186 + mf * x2 * x73));
-    dq[37usize] = 0.0;
-    dq[38usize] = -(x7
-        * (x146 + x341 - x402 - x403 - x411 + x716 - x721 - x727 + g * pr6 * pr7)
-        + x6 * x766 + mf * ((x5 * x251 - x4 * x295) * pr3 - x73 * x552 - x76 * x550)
-        - u1d * x557 - u2d * x567 - u3d * x741 - u4d * x762
+            * (x22 - x64
+                + ((2.0 * ir0 + 5.0 * x670 - ir0.powi(3)
+                    - 3.0 * (x13.powi(2) * ir0.powi(5))
+                    + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr96 + x5 * x333) * pr27)
+        - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr181 * ir0.powi(3)) + x5 * x728)
+        + mc * (x607 + x608 - x33 * x182 + x36 * x471)
+        + me * (x609 + x610 - x162 * x482 - x164 * x208)
+        + mf * (x611 + x612 - x65 * x491 - x68 * x219) - x3 * lam_5 * (x28 - x4 * x728)
+        - x7 * x712 - g * (x36 * pr79 + me * x2 * x162 + mf * x2 * x65));
+    // dR/dq[4][6]
+    dq[38] = -(x7
+        * (x126 + x307 - x367 - x368 - x376 + x672 - x677 - x683 + g * pr6 * pr7)
+        + x6 * x722 + mf * ((x5 * x219 - x4 * x262) * pr3 - x65 * x511 - x68 * x509)
+        - u1d * x516 - u2d * x526 - u3d * x697 - u4d * x718
         - u5d
             * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr97
-                + (2.0 * (x5 * x186) - 2.0 * (x4 * x188)) * pr59
-                - (2.0 * x709 - 2.0 * x710) * pr48) - u7d * x773 + x775
-        - lam_4 * (x2 * pr123 * ir0.powi(3i32) - x5 * x748) - lam_5 * x748 * pr4
-        - me * (x720 - (x5 * x240 - x4 * x283) * pr2 + x186 * x542 - x774));
-    dq[39usize] = 0.0;
-    dq[40usize] = 0.0;
-    dq[41usize] = 0.0;
-    dq[42usize] = 0.0;
-    dq[43usize] = -(id22 * (x87 * pr1 - x2 * u3d));
-    dq[44usize] = 0.0;
-    dq[45usize] = 0.0;
-    dq[46usize] = 0.0;
-    dq[47usize] = 0.0;
-    dq[48usize] = 0.0;
-    dq[49usize] = 0.0;
-    dq[50usize] = -(u1d * x477 + u2d * x471);
+                + (2.0 * (x5 * x162) - 2.0 * (x4 * x164)) * pr59
+                - (2.0 * x665 - 2.0 * x666) * pr48) - u7d * x729 + x731
+        - lam_4 * (x2 * pr123 * ir0.powi(3) - x5 * x704) - lam_5 * x704 * pr4
+        - me * (x676 - (x5 * x208 - x4 * x250) * pr2 + x162 * x501 - x730));
+    // dR/dq[5][3]
+    dq[43] = -(id22 * (x76 * pr1 - x2 * u3d));
+    // dR/dq[6][2]
+    dq[50] = -(u1d * x437 + u2d * x431);
     let pr164 = x4 * lam_4;
-    let pr185 = x62 * pr14;
-    let pr141 = g * x62;
-    dq[51usize] = x625 - x626 - x627 + x636 + x768 - x769 - x770
-        + u3 * (x623 - x624 - x634 + x635) + u3d * x642
+    let pr185 = x55 * pr14;
+    let pr141 = g * x55;
+    // dR/dq[6][3]
+    dq[51] = x582 - x583 - x584 + x593 + x724 - x725 - x726
+        + u3 * (x580 - x581 - x591 + x592) + u3d * x599
         + lam_5
-            * (d3 * x15
+            * (d3 * x13
                 + rf
-                    * (pr21 * ir0 + x5 * pr25 * ir0.powi(3i32) - x10 * x14 * ir0
-                        - x10 * pr99 * ir0.powi(3i32)))
-        - rf * (pr170 - x2 * ir0 - x3 * pr25 * ir0.powi(3i32)) * pr164
-        - mf * (x767 + d3 * (x7 * (x500 * pr14 + x5 * x499) + x6 * x502))
-        - me * (x7 * (x493 * pr185 - x490 * pr17) - x495 * pr5 + x14 * pr141);
-    dq[52usize] = x688 + x689 + x690 - x775 + u1d * x537 + u2d * x565 - u3d * x712
+                    * (pr21 * ir0 + x5 * pr25 * ir0.powi(3) - x9 * x12 * ir0
+                        - x9 * pr99 * ir0.powi(3)))
+        - rf * (pr170 - x2 * ir0 - x3 * pr25 * ir0.powi(3)) * pr164
+        - mf * (x723 + d3 * (x7 * (x459 * pr14 + x5 * x458) + x6 * x461))
+        - me * (x7 * (x452 * pr185 - x449 * pr17) - x454 * pr5 + x12 * pr141);
+    // dR/dq[6][4]
+    dq[52] = x644 + x645 + x646 - x731 + u1d * x496 + u2d * x524 - u3d * x668
         - lam_4
             * (x5 * pr3
-                + rf
-                    * ((x6 * x715 - pr161 * ir0.powi(3i32)) * pr96 + x5 * (x368 - x369)))
-        + (x71
+                + rf * ((x6 * x671 - pr161 * ir0.powi(3)) * pr96 + x5 * (x334 - x335)))
+        + (pr94
             + rf
-                * (x17
-                    + (pr168 * ir0.powi(3i32) - x776
-                        - x10 * x15.powi(2i32) * ir0.powi(3i32)) * pr33
-                    - x3 * pr65 * ir0)) * pr95 + if11 * (x92 - x701 - x702) + u4d * x755
+                * (ir0
+                    + (pr168 * ir0.powi(3) - x732 - x9 * x13.powi(2) * ir0.powi(3))
+                        * pr33 - x3 * pr65 * ir0)) * pr95 + if11 * (x80 - x657 - x658)
+        + u4d * x711
         - mf
             * (d3
-                * (x6 * x533
-                    - x7 * (x4 * (x291 - x293 + x531) + x5 * (x250 + x528 + x529)))
+                * (x6 * x492
+                    - x7 * (x4 * (x258 - x260 + x490) + x5 * (x218 + x487 + x488)))
                 + pr78 * pr157)
         - me
-            * (x774
-                + x7 * (x4 * (x62 * x523 - x62 * x283) + x5 * (x62 * x240 - x62 * x517))
-                + x524 * pr5) - x778 * pr29 - x777 * pr34;
-    dq[53usize] = 0.0;
-    let pr178 = x11.powi(2i32) * x15.powi(2i32);
-    dq[54usize] = -(x406 - x407 - x724 - x725 + x733 - x734
+            * (x730
+                + x7 * (x4 * (x55 * x482 - x55 * x250) + x5 * (x55 * x208 - x55 * x476))
+                + x483 * pr5) - x734 * pr29 - x733 * pr34;
+    let pr178 = x10.powi(2) * x13.powi(2);
+    // dR/dq[6][6]
+    dq[54] = -(x371 - x372 - x680 - x681 + x689 - x690
         - me
-            * (x6 * (x240 * pr24 + x283 * pr17 - x62 * x545)
-                - x7 * (x542 * pr24 + x541 * pr17 - x62 * x277) + x11 * pr141)
+            * (x6 * (x208 * pr24 + x250 * pr17 - x55 * x504)
+                - x7 * (x501 * pr24 + x500 * pr17 - x55 * x245) + x10 * pr141)
         - mf
-            * (x11 * pr78
+            * (x10 * pr78
                 + d3
-                    * (x6 * (x4 * x251 + x5 * x295 - x553 - x554)
-                        + x7 * (x74 - x288 - x289 - x4 * x552 - x5 * x550))) + u2d * x568
-        - u3d * x742 + u4d * x763 - u5d * x773
+                    * (x6 * (x4 * x219 + x5 * x262 - x512 - x513)
+                        + x7 * (x66 - x255 - x256 - x4 * x511 - x5 * x509))) + u2d * x527
+        - u3d * x698 + u4d * x719 - u5d * x729
         - lam_1
-            * (x25
+            * (x20
                 - rf
-                    * (2.0 * x480 - x714 + x750 + x11.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr178 * ir0.powi(5i32)) - 5.0 * (pr178 * ir0.powi(3i32))
-                        - 3.0 * (x11.powi(2i32) * x15.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x11.powi(2i32) * ir0)))
-        - (x29 + rf * (x764 + x765 - x3 * pr21 * ir0.powi(3i32))) * pr164
+                    * (2.0 * x439 - x670 + x706 + x10.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr178 * ir0.powi(5)) - 5.0 * (pr178 * ir0.powi(3))
+                        - 3.0 * (x10.powi(2) * x13.powi(4) * ir0.powi(5))
+                        - 2.0 * (x10.powi(2) * ir0)))
+        - (x23 + rf * (x720 + x721 - x3 * pr21 * ir0.powi(3))) * pr164
         - lam_5
-            * (x24
+            * (x19
                 - rf
-                    * (pr25 * ir0 + x5 * pr21 * ir0.powi(3i32) - pr67 * ir0
-                        - x15.powi(2i32) * pr67 * ir0.powi(3i32))) + u1d * x559);
-    dq[55usize] = 0.0;
-    dq[56usize] = 0.0;
-    dq[57usize] = 0.0;
-    dq[58usize] = 0.0;
+                    * (pr25 * ir0 + x5 * pr21 * ir0.powi(3) - pr67 * ir0
+                        - x13.powi(2) * pr67 * ir0.powi(3))) + u1d * x518);
     let pr187 = lam_5 * pr0;
-    dq[59usize] = -(rf
-        * (pr25 * pr187 * ir0.powi(3i32)
-            - lam_4 * (x366 - x14.powi(2i32) * x15 * ir0.powi(3i32)))
-        - if22 * (x618 - x632 + x14 * u3d));
-    dq[60usize] = -(x757
+    // dR/dq[7][3]
+    dq[59] = -(rf
+        * (pr25 * pr187 * ir0.powi(3) - lam_4 * (x332 - x12.powi(2) * x13 * ir0.powi(3)))
+        - if22 * (x575 - x589 + x12 * u3d));
+    // dR/dq[7][4]
+    dq[60] = -(x713
         + x7
             * (rf
                 * (x4
-                    * (x2
-                        * (lam_4 * pr25 * ir0.powi(3i32) + x15 * pr187 * ir0.powi(3i32))
+                    * (x2 * (lam_4 * pr25 * ir0.powi(3) + x13 * pr187 * ir0.powi(3))
                         - x3 * lam_4 * ir0) - x5 * lam_5 * ir0)
                 - if22 * (u3d * pr6 + x5 * u4d)));
-    dq[61usize] = 0.0;
-    dq[62usize] = -(rf
-        * ((x6 * ir0 - x7 * pr21 * ir0.powi(3i32)) * pr95
-            - lam_4 * (x776 + x14 * pr21 * ir0.powi(3i32)))
-        + if22 * (x11 * u3d + u4d * pr10 + x7 * u5d - x135 + x728 + x729 + x730));
-    dq[63usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = mc * (x1 * x780 - x0 * x782) - (2.0 * (x0 * pr19) - 2.0 * pr147) * pr26
-        + me * (x1 * x783 - x0 * x785) + mf * (x1 * x786 - x0 * x788);
-    du[3usize] = mc * (x1 * x791 + x790 * pr35)
-        - (2.0 * pr145 - 2.0 * (x1 * pr15)) * pr26 + me * (x1 * x795 + x793 * pr35)
-        + mf * (x1 * x800 + x797 * pr35);
-    du[4usize] = -(mc * (x1 * x803 + x0 * x802) - me * (x1 * x809 - x0 * x807)
-        - mf * (x1 * x814 - x0 * x812));
-    du[5usize] = 0.0;
-    let pr47 = d3 * x821;
-    du[6usize] = me * (x1 * x819 - x0 * x817) + mf * (x1 * x823 - x0 * pr47);
-    du[7usize] = 0.0;
-    du[8usize] = 0.0;
-    du[9usize] = 0.0;
-    du[10usize] = -(mc * (x1 * x782 + x0 * x780)
-        + (2.0 * (x1 * pr19) + 2.0 * pr143) * pr26 + me * (x1 * x785 + x0 * x783)
-        + mf * (x1 * x788 + x0 * x786));
-    du[11usize] = mc * (x790 * pr36 - x0 * x791)
-        - (2.0 * pr149 + 2.0 * (x0 * pr15)) * pr26 - me * (x0 * x795 - x793 * pr36)
-        - mf * (x0 * x800 - x797 * pr36);
-    du[12usize] = mc * (x0 * x803 - x1 * x802) - me * (x1 * x807 + x0 * x809)
-        - mf * (x1 * x812 + x0 * x814);
-    du[13usize] = 0.0;
-    du[14usize] = -(me * (x0 * x819 + x1 * x817) + mf * (x0 * x823 + x1 * pr47));
-    du[15usize] = 0.0;
-    du[16usize] = 0.0;
-    du[17usize] = 0.0;
-    du[18usize] = x2
-        * (x3 * x650 - x5 * (x421 + x827 - x828 - x829 - x830 + x835 - x836) - x4 * x869)
-        + mc * (x782 * pr63 - x39 * x780) + me * (x180 * x785 - x188 * x783)
-        + mf * (x183 * x788 - x76 * x786) + x3 * (x2 * x589 + x831 - x832)
-        + x11 * (x427 + x428 + x851 - x852 - x853)
-        + x15 * (x429 + x430 - x431 - x432 + x856) + x11 * (x863 - x864) + x865 * pr39;
-    du[19usize] = x2
-        * (2.0 * x893 - x5 * (x435 - x436 - x443 - x871 + x872 + x874) - x4 * x892)
-        + mc * (x781 * pr183 - x39 * pr190 - x790 * pr184)
-        + x11 * (x444 - x445 - x880 + x881 - x882)
-        + x15 * (x448 + x449 - x450 - x451 + x884) + x11 * (x888 - x889) + x890 * pr39
-        - me * (x794 * pr50 + x792 * pr13 + x793 * pr107)
-        - mf * (x796 * pr12 + x797 * pr72 - x799 * pr49)
-        - x3 * (x438 - x439 - x440 - x441 + x442 + x465);
-    du[20usize] = mc * (x39 * pr156 + x802 * pr63 + x801 * pr20)
-        + me * (x180 * x807 + x808 * pr50 - x806 * pr13)
-        + mf * (x183 * x812 + x813 * pr49 - x811 * pr12) - x11 * (x459 - x904)
-        + x11 * (x897 + x898 + x899) - x15 * (x900 + x901) - pr39 * pr66
-        - x2 * (x4 * x905 + x5 * (x97 - 2.0 * x98 - x391 - x453 - x454));
-    du[21usize] = x464;
-    du[22usize] = me * (x180 * x817 - x818 * pr50 - x816 * pr13)
-        + mf * (x183 * pr47 - pr49 * pr68 - pr12 * pr58) - x11 * (x140 - x460 + x907)
-        + x15 * (x137 + 2.0 * x138 - x461 - x910) - x911 * pr87 - x11 * (x171 - x912)
-        - x909 * pr39;
-    du[23usize] = -(x11 * x913 - x914 * pr6);
-    du[24usize] = 0.0;
-    du[25usize] = 0.0;
-    du[26usize] = -(x5 * x869 + x2 * (2.0 * x893 + x780 * pr28)
-        + me * (x783 * pr154 - x783 * pr93) + mf * (x786 * pr155 - x786 * pr94)
-        - x4 * (x421 + x827 - x828 - x829 - x830 + x835 - x836 - x7 * x917 + x6 * x915));
-    du[27usize] = x4 * (x435 - x436 - x443 - x871 + x872 + x874 + x6 * x918 - x7 * x920)
-        + pr28 * pr117 - me * (x190 * x794 - x792 * pr2)
-        + mf * (x796 * pr3 + x194 * x799) - x5 * x892;
-    du[28usize] = x416 * pr28
-        + x4 * (x97 - 2.0 * x98 - x391 - x453 - x454 + x7 * x922 - x6 * x921)
-        + me * (x190 * x808 + x806 * pr2) + mf * (x194 * x813 + x811 * pr3) - x5 * x905;
-    du[29usize] = -(id22 * x91);
-    du[30usize] = -(x4 * (x6 * x923 + x7 * x924) + me * (x190 * x818 - x816 * pr2)
-        + mf * (x194 * pr68 - d3.powi(2i32) * x7 * x820) + x911 * pr86);
-    du[31usize] = -(x913 * pr10 - x5 * x914);
-    du[32usize] = 0.0;
-    du[33usize] = 0.0;
-    du[34usize] = x831 - x832 + x2 * x771 + x6 * x917 + x7 * x915
-        - mc * (x42 * x782 + x780 * pr20) - me * (x186 * x785 + x783 * pr13)
-        - mf * (x73 * x788 + x786 * pr12);
-    du[35usize] = -(x438 - x439 - x440 - x441 + x442 + x465
-        + mc * (x789 * pr75 - x790 * pr70) + me * (x188 * x792 - x793 * pr108)
-        + mf * (x76 * x796 - x797 * pr71) - x7 * x918 - x6 * x920);
-    du[36usize] = -(x6 * x922 + x7 * x921 + mc * (x42 * x802 - x39 * x801)
-        + me * (x186 * x807 + x188 * x806) + mf * (x73 * x812 + x76 * x811));
-    du[37usize] = 0.0;
-    du[38usize] = -(x7 * x923 + me * (x186 * x817 + x188 * x816)
-        + mf * (x73 * pr47 + x76 * pr58) - x6 * x924);
-    du[39usize] = -(x7 * x913);
-    du[40usize] = 0.0;
-    du[41usize] = 0.0;
-    du[42usize] = x464;
-    du[43usize] = -pr135;
-    du[44usize] = 0.0;
-    du[45usize] = 0.0;
-    du[46usize] = 0.0;
-    du[47usize] = 0.0;
-    du[48usize] = 0.0;
-    du[49usize] = 0.0;
-    du[50usize] = -(x433 + x434 - x858 - x859 + x860 + x867 - x868
-        - me * (x7 * (x785 * pr24 + x62 * x783 * pr9) - x783 * pr92)
-        - (x7 * (x4 * x788 + x786 * pr9) - x786 * pr40) * pr7);
-    du[51usize] = -(x452 + x885 - x886 - x891 - x4 * (x7 * x777 + x6 * x778)
-        - me * (x7 * (x792 * pr17 - x793 * pr185) - x794 * pr5)
-        - (x7 * (x5 * x796 - x797 * pr14) + x6 * x799) * pr7);
-    du[52usize] = x902 + x903 - x6 * x777
-        + me * (x7 * (x807 * pr24 + x806 * pr17) + x808 * pr5)
-        + (x7 * (x4 * x812 + x5 * x811) + x6 * x813) * pr7
-        + if11 * (2.0 * x80 - x132 + x169 - x896) + x7 * (x140 + x171 - pr84 - x462);
-    du[53usize] = 0.0;
-    du[54usize] = -(ie31 * x911 - me * (x7 * (x817 * pr24 + x816 * pr17) - x818 * pr5)
+    // dR/dq[7][6]
+    dq[62] = -(rf
+        * ((x6 * ir0 - x7 * pr21 * ir0.powi(3)) * pr95
+            - lam_4 * (x732 + x12 * pr21 * ir0.powi(3)))
+        + if22 * (x10 * u3d + u4d * pr10 + x7 * u5d - x117 + x684 + x685 + x686));
+    *du = [0.0; 64];
+    // dR/du[0][2]
+    du[2] = mc * (x1 * x736 - x0 * x738) - (2.0 * (x0 * pr19) - 2.0 * pr147) * pr26
+        + me * (x1 * x739 - x0 * x741) + mf * (x1 * x742 - x0 * x744);
+    // dR/du[0][3]
+    du[3] = mc * (x1 * x747 + x746 * pr35) - (2.0 * pr145 - 2.0 * (x1 * pr15)) * pr26
+        + me * (x1 * x751 + x749 * pr35) + mf * (x1 * x756 + x753 * pr35);
+    // dR/du[0][4]
+    du[4] = -(mc * (x1 * x759 + x0 * x758) - me * (x1 * x765 - x0 * x763)
+        - mf * (x1 * x770 - x0 * x768));
+    let pr47 = d3 * x777;
+    // dR/du[0][6]
+    du[6] = me * (x1 * x775 - x0 * x773) + mf * (x1 * x779 - x0 * pr47);
+    // dR/du[1][2]
+    du[10] = -(mc * (x1 * x738 + x0 * x736) + (2.0 * (x1 * pr19) + 2.0 * pr143) * pr26
+        + me * (x1 * x741 + x0 * x739) + mf * (x1 * x744 + x0 * x742));
+    // dR/du[1][3]
+    du[11] = mc * (x746 * pr36 - x0 * x747) - (2.0 * pr149 + 2.0 * (x0 * pr15)) * pr26
+        - me * (x0 * x751 - x749 * pr36) - mf * (x0 * x756 - x753 * pr36);
+    // dR/du[1][4]
+    du[12] = mc * (x0 * x759 - x1 * x758) - me * (x1 * x763 + x0 * x765)
+        - mf * (x1 * x768 + x0 * x770);
+    // dR/du[1][6]
+    du[14] = -(me * (x0 * x775 + x1 * x773) + mf * (x0 * x779 + x1 * pr47));
+    // dR/du[2][2]
+    du[18] = x2
+        * (x3 * x606 - x5 * (x386 + x783 - x784 - x785 - x786 + x791 - x792) - x4 * x824)
+        + mc * (x738 * pr63 - x33 * x736) + me * (x156 * x741 - x164 * x739)
+        + mf * (x159 * x744 - x68 * x742) + x3 * (x2 * x547 + x787 - x788)
+        + x10 * (x390 + x391 + x806 - x807 - x808)
+        + x13 * (x392 + x393 - x394 - x395 + x811) + x10 * (x818 - x819) + x820 * pr39;
+    // dR/du[2][3]
+    du[19] = x2
+        * (2.0 * x848 - x5 * (x398 - x399 - x406 - x826 + x827 + x829) - x4 * x847)
+        + mc * (x737 * pr183 - x33 * pr190 - x746 * pr184)
+        + x10 * (x407 - x408 - x835 + x836 - x837)
+        + x13 * (x410 + x411 - x412 - x413 + x839) + x10 * (x843 - x844) + x845 * pr39
+        - me * (x750 * pr50 + x748 * pr13 + x749 * pr107)
+        - mf * (x752 * pr12 + x753 * pr72 - x755 * pr49)
+        - x3 * (x401 - x402 - x403 - x404 + x405 + pr135);
+    // dR/du[2][4]
+    du[20] = mc * (x33 * pr156 + x758 * pr63 + x757 * pr20)
+        + me * (x156 * x763 + x764 * pr50 - x762 * pr13)
+        + mf * (x159 * x768 + x769 * pr49 - x767 * pr12) - x10 * (x421 - x859)
+        + x10 * (x852 + x853 + x854) - x13 * (x855 + x856) - pr39 * pr66
+        - x2 * (x4 * x860 + x5 * (x85 - 2.0 * x86 - x356 - x415 - x416));
+    // dR/du[2][5]
+    du[21] = x425;
+    // dR/du[2][6]
+    du[22] = me * (x156 * x773 - x774 * pr50 - x772 * pr13)
+        + mf * (x159 * pr47 - pr49 * pr68 - pr12 * pr58) - x10 * (pr136 - x422 + x862)
+        + x13 * (x119 + 2.0 * x120 - x423 - x865) - x866 * pr87 - x10 * (x149 - x867)
+        - x864 * pr39;
+    // dR/du[2][7]
+    du[23] = -(x10 * x868 - x869 * pr6);
+    // dR/du[3][2]
+    du[26] = -(x5 * x824 + x2 * (2.0 * x848 + x736 * pr28)
+        + me * (x739 * pr154 - x739 * pr93) + mf * (x742 * pr155 - x742 * pr94)
+        - x4 * (x386 + x783 - x784 - x785 - x786 + x791 - x792 - x7 * x872 + x6 * x870));
+    // dR/du[3][3]
+    du[27] = x4 * (x398 - x399 - x406 - x826 + x827 + x829 + x6 * x873 - x7 * x875)
+        + pr28 * pr117 - me * (x166 * x750 - x748 * pr2)
+        + mf * (x752 * pr3 + x168 * x755) - x5 * x847;
+    // dR/du[3][4]
+    du[28] = x381 * pr28
+        + x4 * (x85 - 2.0 * x86 - x356 - x415 - x416 + x7 * x877 - x6 * x876)
+        + me * (x166 * x764 + x762 * pr2) + mf * (x168 * x769 + x767 * pr3) - x5 * x860;
+    // dR/du[3][5]
+    du[29] = -(id22 * x79);
+    // dR/du[3][6]
+    du[30] = -(x4 * (x6 * x878 + x7 * x879) + me * (x166 * x774 - x772 * pr2)
+        + mf * (x168 * pr68 - d3.powi(2) * x7 * x776) + x866 * pr86);
+    // dR/du[3][7]
+    du[31] = -(x868 * pr10 - x5 * x869);
+    // dR/du[4][2]
+    du[34] = x787 - x788 + x2 * x727 + x6 * x872 + x7 * x870
+        - mc * (x36 * x738 + x736 * pr20) - me * (x162 * x741 + x739 * pr13)
+        - mf * (x65 * x744 + x742 * pr12);
+    // dR/du[4][3]
+    du[35] = -(x401 - x402 - x403 - x404 + x405 + pr135
+        + mc * (x745 * pr75 - x746 * pr70) + me * (x164 * x748 - x749 * pr108)
+        + mf * (x68 * x752 - x753 * pr71) - x7 * x873 - x6 * x875);
+    // dR/du[4][4]
+    du[36] = -(x6 * x877 + x7 * x876 + mc * (x36 * x758 - x33 * x757)
+        + me * (x162 * x763 + x164 * x762) + mf * (x65 * x768 + x68 * x767));
+    // dR/du[4][6]
+    du[38] = -(x7 * x878 + me * (x162 * x773 + x164 * x772)
+        + mf * (x65 * pr47 + x68 * pr58) - x6 * x879);
+    // dR/du[4][7]
+    du[39] = -(x7 * x868);
+    // dR/du[5][2]
+    du[42] = x425;
+    // dR/du[5][3]
+    du[43] = -pr135;
+    // dR/du[6][2]
+    du[50] = -(x396 + x397 - x813 - x814 + x815 + x822 - x823
+        - me * (x7 * (x741 * pr24 + x55 * x739 * pr9) - x739 * pr92)
+        - (x7 * (x4 * x744 + x742 * pr9) - x742 * pr40) * pr7);
+    // dR/du[6][3]
+    du[51] = -(x414 + x840 - x841 - x846 - x4 * (x7 * x733 + x6 * x734)
+        - me * (x7 * (x748 * pr17 - x749 * pr185) - x750 * pr5)
+        - (x7 * (x5 * x752 - x753 * pr14) + x6 * x755) * pr7);
+    // dR/du[6][4]
+    du[52] = x857 + x858 - x6 * x733
+        + me * (x7 * (x763 * pr24 + x762 * pr17) + x764 * pr5)
+        + (x7 * (x4 * x768 + x5 * x767) + x6 * x769) * pr7
+        + if11 * (2.0 * pr43 - x114 + x147 - x851) + x7 * (pr136 + x149 - pr84 - x424);
+    // dR/du[6][6]
+    du[54] = -(ie31 * x866 - me * (x7 * (x773 * pr24 + x772 * pr17) - x774 * pr5)
         - (x7 * (x4 * pr47 + x5 * pr58) - x6 * pr68) * pr7);
-    du[55usize] = x914;
-    du[56usize] = 0.0;
-    du[57usize] = 0.0;
-    du[58usize] = x916;
-    du[59usize] = x919;
-    du[60usize] = -pr140;
-    du[61usize] = 0.0;
-    du[62usize] = -pr139;
-    du[63usize] = 0.0;
-    dr[0usize] = 0.0;
-    dr[1usize] = 0.0;
-    dr[2usize] = 0.0;
-    dr[3usize] = 0.0;
-    dr[4usize] = 0.0;
-    dr[5usize] = 0.0;
-    dr[6usize] = 0.0;
-    dr[7usize] = 0.0;
-    dr[8usize] = 0.0;
-    dr[9usize] = -1.0;
-    dr[10usize] = 0.0;
-    dr[11usize] = 0.0;
-    dr[12usize] = 0.0;
-    dr[13usize] = 0.0;
-    dr[14usize] = 0.0;
-    dr[15usize] = 0.0;
-    dr[16usize] = -1.0;
-    dr[17usize] = 0.0;
-    dr[18usize] = 0.0;
-    dr[19usize] = 0.0;
-    dr[20usize] = -1.0;
-    dr[21usize] = 0.0;
-    dr[22usize] = 0.0;
-    dr[23usize] = 0.0;
+    // dR/du[6][7]
+    du[55] = x869;
+    // dR/du[7][2]
+    du[58] = x871;
+    // dR/du[7][3]
+    du[59] = x874;
+    // dR/du[7][4]
+    du[60] = -pr140;
+    // dR/du[7][6]
+    du[62] = -pr139;
+    *dr = [0.0; 24];
+    // dR/dr[3][0]
+    dr[9] = -1.0;
+    // dR/dr[5][1]
+    dr[16] = -1.0;
+    // dR/dr[6][2]
+    dr[20] = -1.0;
 }
 /// `d(B u)/dq`, row-major. 536 operations.
 #[inline(never)]
@@ -4101,24 +3946,24 @@ pub fn velocity_constraint_jacobian(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 40usize],
+    dq: &mut [f64; 40],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4136,193 +3981,171 @@ pub fn velocity_constraint_jacobian(
     let x10 = x2 * x6 - x5 * pr19;
     let pr22 = x5 * pr1;
     let x11 = pr7 + pr22;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
     let pr17 = d2 * x5;
-    let x14 = pr17;
-    let x15 = d3 * x9;
-    let x16 = d2 * x4;
+    let x13 = d3 * x9;
+    let x14 = d2 * x4;
     let pr10 = d3 * x7;
-    let x17 = pr10;
-    let x18 = d3 * x6;
+    let x15 = d3 * x6;
     let pr0 = rf * x7;
     let pr28 = x11 * pr0;
-    let x19 = pr28 * ir0;
-    let x20 = u2 * x0 - u1 * x1;
-    let x21 = d1 + x18 + x19;
-    let x22 = x5 * x21;
-    let x23 = x3 * pr17;
-    let x24 = d3 * x10;
-    let x25 = d1 + x18;
-    let x26 = x5 * x25;
-    let x27 = x2 * (rr + d1 * x5 - x16);
-    let x28 = x11 * ir0;
-    let x29 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x28;
-    let x30 = x3 * ir0;
-    let x31 = x6 * x11 * ir0;
+    let x16 = pr28 * ir0;
+    let x17 = u2 * x0 - u1 * x1;
+    let x18 = d1 + x15 + x16;
+    let x19 = x5 * x18;
+    let x20 = x3 * pr17;
+    let x21 = d3 * x10;
+    let x22 = d1 + x15;
+    let x23 = x5 * x22;
+    let x24 = x2 * (rr + d1 * x5 - x14);
+    let x25 = x11 * ir0;
+    let x26 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x25;
+    let x27 = x3 * ir0;
+    let x28 = x6 * x11 * ir0;
     let pr23 = x8 * x11;
-    let x32 = pr23 * ir0;
-    let x33 = -(u1 * x0 + u2 * x1);
-    let x34 = x11.powi(2i32) * ir0;
-    let x35 = x10.powi(2i32) * ir0;
-    let pr27 = x10.powi(2i32) * x11.powi(2i32);
-    let x36 = pr27 * ir0.powi(3i32);
-    let x37 = x10 * ir0;
-    let pr26 = x10 * x11.powi(2i32);
-    let x38 = pr26 * ir0.powi(3i32);
-    let x39 = x37 + x38;
-    let x40 = x3 * x25;
-    let x41 = x11.powi(2i32) * ir0.powi(3i32);
-    let x42 = x13 + x41;
+    let x29 = pr23 * ir0;
+    let x30 = -(u1 * x0 + u2 * x1);
+    let x31 = x11.powi(2) * ir0;
+    let x32 = x10.powi(2) * ir0;
+    let pr27 = x10.powi(2) * x11.powi(2);
+    let x33 = pr27 * ir0.powi(3);
+    let x34 = x10 * ir0;
+    let pr26 = x10 * x11.powi(2);
+    let x35 = pr26 * ir0.powi(3);
+    let x36 = x34 + x35;
+    let x37 = x3 * x22;
+    let x38 = x11.powi(2) * ir0.powi(3);
+    let x39 = ir0 + x38;
     let pr5 = x9 * x10;
-    let x43 = pr5 * ir0;
-    let pr29 = x11.powi(2i32) * pr5;
-    let x44 = pr29 * ir0.powi(3i32);
-    let x45 = x9 * ir0;
-    let pr24 = x9 * x11.powi(2i32);
-    let x46 = pr24 * ir0.powi(3i32);
-    let x47 = x45 + x46;
-    let x48 = x17 - rf * (x31 - x7 * x47);
-    let x49 = x11.powi(4i32) * ir0.powi(3i32);
-    let x50 = x5 * x39 * pr0;
-    let x51 = x23
+    let x40 = pr5 * ir0;
+    let pr29 = x11.powi(2) * pr5;
+    let x41 = pr29 * ir0.powi(3);
+    let x42 = x9 * ir0;
+    let pr24 = x9 * x11.powi(2);
+    let x43 = pr24 * ir0.powi(3);
+    let x44 = x42 + x43;
+    let x45 = pr10 - rf * (x28 - x7 * x44);
+    let x46 = x11.powi(4) * ir0.powi(3);
+    let x47 = x5 * x36 * pr0;
+    let x48 = x20
         + x4
-            * (x40
+            * (x37
                 - (x2
-                    * (2.0 * x37 + 5.0 * x38 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr26 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x29)
-                    * pr0);
-    let x52 = x24
+                    * (2.0 * x34 + 5.0 * x35 - x10 * ir0.powi(3)
+                        - 3.0 * (pr26 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x26) * pr0);
+    let x49 = x21
         + rf
-            * (2.0 * x32 + 2.0 * x43 + 5.0 * x44 - pr23 * ir0.powi(3i32)
-                - pr5 * ir0.powi(3i32) - 3.0 * (pr29 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr5 * ir0.powi(5i32)));
-    let x53 = x6 * x47;
-    let x54 = x7 * x11 * ir0;
+            * (2.0 * x29 + 2.0 * x40 + 5.0 * x41 - pr23 * ir0.powi(3) - pr5 * ir0.powi(3)
+                - 3.0 * (pr29 * ir0.powi(5)) + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr5 * ir0.powi(5)));
+    let x50 = x6 * x44;
+    let x51 = x7 * x11 * ir0;
     let pr4 = x10 * x11;
-    let x55 = x30 - x2 * pr4 * ir0.powi(3i32);
+    let x52 = x27 - x2 * pr4 * ir0.powi(3);
     let pr15 = rf * x2;
-    let x56 = d2 + x4 * x7.powi(2i32) * x42 * pr15;
-    let x57 = x17
+    let x53 = d2 + x4 * x7.powi(2) * x39 * pr15;
+    let x54 = pr10
         + rf
             * (x7
-                * (2.0 * x45 + 5.0 * x46 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr24 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x29);
-    let x58 = x8 * ir0;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    dq[3usize] = u5 * x51 + u7 * x52
+                * (2.0 * x42 + 5.0 * x43 - x9 * ir0.powi(3) - 3.0 * (pr24 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x26);
+    let x55 = x8 * ir0;
+    *dq = [0.0; 40];
+    // d(Bu)/dq[0][3]
+    dq[3] = u5 * x48 + u7 * x49
         - u4
-            * (x15 - x27
+            * (x13 - x24
                 - rf
-                    * (2.0 * x34 - 2.0 * x35 - 5.0 * x36 - x41
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr27 * ir0.powi(5i32))
-                        + x49
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))));
-    let pr8 = x4.powi(2i32) * pr1;
+                    * (2.0 * x31 - 2.0 * x32 - 5.0 * x33 - x38
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr27 * ir0.powi(5)) + x46
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))));
+    let pr8 = x4.powi(2) * pr1;
     let pr12 = u5 * x2;
     let pr6 = u7 * x4;
-    dq[4usize] = u4 * x51
-        - (x16 - x26
-            + ((2.0 * x13 + 5.0 * x41 - ir0.powi(3i32)
-                - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr8 + x5 * x29) * pr0)
-            * pr12 + x2 * x57 * pr6;
-    dq[5usize] = 0.0;
-    let pr25 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = u4 * x52 + x4 * x57 * pr12
+    // d(Bu)/dq[0][4]
+    dq[4] = u4 * x48
+        - (x14 - x23
+            + ((2.0 * ir0 + 5.0 * x38 - ir0.powi(3) - 3.0 * (x11.powi(2) * ir0.powi(5))
+                + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr8 + x5 * x26) * pr0) * pr12
+        + x2 * x54 * pr6;
+    let pr25 = x9.powi(2) * x11.powi(2);
+    // d(Bu)/dq[0][6]
+    dq[6] = u4 * x49 + x4 * x54 * pr12
         - u7
-            * (x15
+            * (x13
                 - rf
-                    * (2.0 * x34 - x41 + x49 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr25 * ir0.powi(5i32)) - 5.0 * (pr25 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0)));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = x20;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = x33;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = x20;
+                    * (2.0 * x31 - x38 + x46 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr25 * ir0.powi(5)) - 5.0 * (pr25 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0)));
+    // d(Bu)/dq[1][2]
+    dq[10] = x17;
+    // d(Bu)/dq[2][2]
+    dq[18] = x30;
+    // d(Bu)/dq[3][2]
+    dq[26] = x17;
     let pr9 = u8 * rf;
-    dq[27usize] = -(u5 * (x50 + rf * x55) - u3 * (x15 - x27 - rf * (x34 - x35 - x36))
-        - rf * (x6 * x39 - x2 * ir0 - x3 * pr4 * ir0.powi(3i32)) * pr6
-        + (x28 - x10.powi(2i32) * x11 * ir0.powi(3i32)) * pr9);
+    // d(Bu)/dq[3][3]
+    dq[27] = -(u5 * (x47 + rf * x52) - u3 * (x13 - x24 - rf * (x31 - x32 - x33))
+        - rf * (x6 * x36 - x2 * ir0 - x3 * pr4 * ir0.powi(3)) * pr6
+        + (x25 - x10.powi(2) * x11 * ir0.powi(3)) * pr9);
     let pr20 = x3 * x11;
     let pr3 = x4 * pr0;
     let pr14 = u8 * pr3;
-    dq[28usize] = -(u5
-        * (x4 * (d1 + x18 + x19 - x2.powi(2i32) * pr28 * ir0.powi(3i32)) + x5 * x56)
-        + u3 * (x23 + x4 * ((pr20 * ir0 - x2 * x39) * pr0 + x40))
+    // d(Bu)/dq[3][4]
+    dq[28] = -(u5 * (x4 * (d1 + x15 + x16 - x2.powi(2) * pr28 * ir0.powi(3)) + x5 * x53)
+        + u3 * (x20 + x4 * ((pr20 * ir0 - x2 * x36) * pr0 + x37))
         - u7
             * (x5 * pr10
-                + rf * ((x6 * x42 - pr20 * ir0.powi(3i32)) * pr8 + x5 * (x30 - x31)))
-        + x55 * pr14);
-    dq[29usize] = 0.0;
+                + rf * ((x6 * x39 - pr20 * ir0.powi(3)) * pr8 + x5 * (x27 - x28)))
+        + x52 * pr14);
     let pr2 = x9 * x11;
-    dq[30usize] = -((x58 + x10 * pr2 * ir0.powi(3i32)) * pr9
-        + u5 * (pr2 * pr15 * ir0.powi(3i32) - x5 * x48)
-        + u3 * (x24 + rf * (x32 + x43 + x44))
-        + (x18 + rf * (x53 + x54 - x3 * pr2 * ir0.powi(3i32))) * pr6);
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = x33;
-    let pr30 = x39 * pr3;
+    // d(Bu)/dq[3][6]
+    dq[30] = -((x55 + x10 * pr2 * ir0.powi(3)) * pr9
+        + u5 * (pr2 * pr15 * ir0.powi(3) - x5 * x45)
+        + u3 * (x21 + rf * (x29 + x40 + x41))
+        + (x15 + rf * (x50 + x51 - x3 * pr2 * ir0.powi(3))) * pr6);
+    // d(Bu)/dq[4][2]
+    dq[34] = x30;
+    let pr30 = x36 * pr3;
     let pr16 = rf * x6;
-    let pr11 = x8 * x11.powi(2i32);
-    dq[35usize] = pr4 * pr14 * ir0.powi(3i32) + u3 * pr30
-        + u5 * (x2 * (x14 + x4 * x21) + x3 * pr30)
+    let pr11 = x8 * x11.powi(2);
+    // d(Bu)/dq[4][3]
+    dq[35] = pr4 * pr14 * ir0.powi(3) + u3 * pr30
+        + u5 * (x2 * (pr17 + x4 * x18) + x3 * pr30)
         - u4
-            * (rf * pr4 * ir0.powi(3i32) + x2 * (x17 - x11 * pr16 * ir0 - x50)
-                + x3 * (rr - x16 + x22 - x39 * pr16))
+            * (rf * pr4 * ir0.powi(3) + x2 * (pr10 - x11 * pr16 * ir0 - x47)
+                + x3 * (rr - x14 + x19 - x36 * pr16))
         - u7
             * (d3 * x11
                 + rf
-                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3i32) - x8 * x10 * ir0
-                        - x10 * pr11 * ir0.powi(3i32)));
+                    * (pr2 * ir0 + x5 * pr4 * ir0.powi(3) - x8 * x10 * ir0
+                        - x10 * pr11 * ir0.powi(3)));
     let pr21 = x5 * x11;
     let pr13 = u5 * x3;
-    dq[36usize] = -((x3 * pr10
+    // d(Bu)/dq[4][4]
+    dq[36] = -((x3 * pr10
         + rf
-            * (x13 + (pr21 * ir0.powi(3i32) - x58 - pr11 * ir0.powi(3i32)) * pr1
+            * (ir0 + (pr21 * ir0.powi(3) - x55 - pr11 * ir0.powi(3)) * pr1
                 - x11 * pr7 * ir0)) * pr6
-        - u3 * (x16 - x26 - (pr21 * ir0 - x42 * pr8) * pr0) + (x22 - x4 * x56) * pr13
+        - u3 * (x14 - x23 - (pr21 * ir0 - x39 * pr8) * pr0) + (x19 - x4 * x53) * pr13
         - u4
-            * (x2 * x42 * pr3 * pr7
+            * (x2 * x39 * pr3 * pr7
                 + x2
-                    * (x14 + x4 * (d1 + x18 + (x28 + x42 * pr22) * pr0)
-                        - x11 * pr3 * ir0.powi(3i32)))
-        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3i32)) * pr0);
-    dq[37usize] = 0.0;
-    dq[38usize] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3i32)) * pr9 - x48 * pr13)
-        + u4 * (rf * pr2 * ir0.powi(3i32) - x48 * pr18 - x3 * (x18 + rf * (x53 + x54)))
+                    * (pr17 + x4 * (d1 + x15 + (x25 + x39 * pr22) * pr0)
+                        - x11 * pr3 * ir0.powi(3)))
+        + u8 * (x5 * ir0 - x11 * pr8 * ir0.powi(3)) * pr0);
+    // d(Bu)/dq[4][6]
+    dq[38] = x4 * ((x6 * ir0 - x7 * pr2 * ir0.powi(3)) * pr9 - x45 * pr13)
+        + u4 * (rf * pr2 * ir0.powi(3) - x45 * pr18 - x3 * (x15 + rf * (x50 + x51)))
         - u7
             * (d3 * x8
                 - rf
-                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3i32) - x8 * x9 * ir0
-                        - x9 * pr11 * ir0.powi(3i32))) - u3 * x4 * x48;
-    dq[39usize] = 0.0;
+                    * (pr4 * ir0 + x5 * pr2 * ir0.powi(3) - x8 * x9 * ir0
+                        - x9 * pr11 * ir0.powi(3))) - u3 * x4 * x45;
 }
 /// `d/dq` and `d/du` of `B(q) a + b(q, u)`. 2038 operations.
 #[inline(never)]
@@ -4331,32 +4154,32 @@ pub fn acceleration_constraint_jacobian(
     u: &[f64; NU],
     a: &[f64; NU],
     p: &[f64; NP],
-    dq: &mut [f64; 40usize],
-    du: &mut [f64; 40usize],
+    dq: &mut [f64; 40],
+    du: &mut [f64; 40],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u7d = a[6];
+    let u8d = a[7];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -4374,631 +4197,602 @@ pub fn acceleration_constraint_jacobian(
     let x10 = pr21 - x5 * pr17;
     let pr67 = x5 * pr7;
     let x11 = pr8 + pr67;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let x13 = ir0;
-    let x14 = d1 * x4;
+    let x13 = d1 * x4;
     let pr59 = d2 * x5;
-    let x15 = pr59;
-    let x16 = x14 + x15;
-    let x17 = d3 * x9;
-    let x18 = d1 * x5;
-    let x19 = d2 * x4;
+    let x14 = x13 + pr59;
+    let x15 = d3 * x9;
+    let x16 = d1 * x5;
+    let x17 = d2 * x4;
     let pr61 = d3 * x7;
-    let x20 = pr61;
     let pr60 = d3 * x6;
-    let x21 = pr60;
     let pr68 = x6 * x11;
-    let x22 = rf * pr68 * ir0;
+    let x18 = rf * pr68 * ir0;
     let pr6 = rf * x7;
     let pr87 = x11 * pr6;
-    let x23 = pr87 * ir0;
-    let x24 = u1 * x0;
-    let x25 = u2 * x1;
-    let x26 = u2 * x0;
-    let x27 = u1 * x1;
-    let x28 = x26 - x27;
-    let x29 = d1 + x21 + x23;
-    let x30 = x5 * x29;
-    let x31 = x3 * pr59;
-    let x32 = d3 * x10;
-    let x33 = u5 * d2;
+    let x19 = pr87 * ir0;
+    let x20 = u1 * x0;
+    let x21 = u2 * x1;
+    let x22 = u2 * x0;
+    let x23 = u1 * x1;
+    let x24 = x22 - x23;
+    let x25 = d1 + pr60 + x19;
+    let x26 = x5 * x25;
+    let x27 = x3 * pr59;
+    let x28 = d3 * x10;
+    let x29 = u5 * d2;
     let pr2 = u5 * x5;
-    let x34 = d2 * pr2;
+    let x30 = d2 * pr2;
     let pr12 = u7 * x6;
-    let x35 = d3 * pr12;
+    let x31 = d3 * pr12;
     let pr25 = u7 * d3;
-    let x36 = x7 * pr25;
-    let x37 = d1 + x21;
-    let x38 = x5 * x37;
+    let x32 = x7 * pr25;
+    let x33 = d1 + pr60;
+    let x34 = x5 * x33;
     let pr34 = u3 * x3;
-    let x39 = pr34;
     let pr52 = u4 * x5;
-    let x40 = pr52;
-    let x41 = x24 + x25;
-    let x42 = rr + x18 - x19;
+    let x35 = x20 + x21;
+    let x36 = rr + x16 - x17;
     let pr36 = u7 * x5;
-    let x43 = pr36;
-    let x44 = u4 + x43;
+    let x37 = u4 + pr36;
     let pr16 = u5 * x4;
-    let x45 = x6 * pr16;
-    let x46 = x45 - x7 * x44;
-    let x47 = u7 + x40;
-    let x48 = x3 * x46 + x47 * pr21;
-    let x49 = x2 * x42;
-    let x50 = u4 + 2.0 * x43;
-    let x51 = x47 * pr8 - x2 * x46;
+    let x38 = x6 * pr16;
+    let x39 = x38 - x7 * x37;
+    let x40 = u7 + pr52;
+    let x41 = x3 * x39 + x40 * pr21;
+    let x42 = x2 * x36;
+    let x43 = u4 + 2.0 * pr36;
+    let x44 = x40 * pr8 - x2 * x39;
     let pr0 = x4 * x7;
     let pr35 = u5 * pr0;
-    let x52 = pr35;
-    let x53 = x6 * x44 + x52;
-    let x54 = x2 * x53 - x47 * pr17;
-    let x55 = x11 * ir0;
-    let x56 = x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32) - 2.0 * x55;
-    let x57 = x3 * ir0;
-    let x58 = pr68 * ir0;
-    let x59 = x57 - x58;
+    let x45 = x6 * x37 + pr35;
+    let x46 = x2 * x45 - x40 * pr17;
+    let x47 = x11 * ir0;
+    let x48 = x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3) - 2.0 * x47;
+    let x49 = x3 * ir0;
+    let x50 = pr68 * ir0;
+    let x51 = x49 - x50;
     let pr70 = x8 * x11;
-    let x60 = pr70 * ir0;
-    let x61 = 2.0 * x45 - x7 * x50;
-    let x62 = 2.0 * u7 + x40;
-    let pr20 = u5.powi(2i32) * x5;
+    let x52 = pr70 * ir0;
+    let x53 = 2.0 * x38 - x7 * x43;
+    let x54 = 2.0 * u7 + pr52;
+    let pr20 = u5.powi(2) * x5;
     let pr9 = u5 * x2;
     let pr100 = pr0 * pr9;
-    let x63 = pr20 * pr21 + u4 * (x3 * x61 + x62 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
-    let x64 = 2.0 * x52 + x6 * x50;
+    let x55 = pr20 * pr21 + u4 * (x3 * x53 + x54 * pr21) + u7 * (2.0 * pr100 - u7 * x9);
+    let x56 = 2.0 * pr35 + x6 * x43;
     let pr39 = x4 * x6;
     let pr56 = u7 * x11;
-    let x65 = pr7 * pr20 + u4 * (x3 * x64 + x62 * pr7)
+    let x57 = pr7 * pr20 + u4 * (x3 * x56 + x54 * pr7)
         - u7 * (2.0 * (pr9 * pr39) - pr56);
-    let x66 = 2.0 * x14 + 2.0 * x15;
-    let x67 = x3 * x53;
-    let x68 = x47 * pr7;
-    let x69 = x67 + x68;
-    let x70 = u5 * x29;
-    let x71 = x54 * ir0;
-    let pr5 = x11.powi(2i32) * x54;
-    let x72 = pr5 * ir0.powi(3i32);
-    let x73 = x71 + x72;
-    let x74 = x11 * pr12 * ir0;
-    let x75 = rf * (x74 + x7 * x73);
-    let x76 = x36 - x75;
+    let x58 = 2.0 * x13 + 2.0 * pr59;
+    let x59 = x3 * x45;
+    let x60 = x40 * pr7;
+    let x61 = x59 + x60;
+    let x62 = u5 * x25;
+    let x63 = x46 * ir0;
+    let pr5 = x11.powi(2) * x46;
+    let x64 = pr5 * ir0.powi(3);
+    let x65 = x63 + x64;
+    let x66 = x11 * pr12 * ir0;
+    let x67 = rf * (x66 + x7 * x65);
+    let x68 = x32 - x67;
     let pr4 = u4 * x2;
-    let x77 = pr4 * ir0;
-    let pr14 = x11 * x54;
-    let x78 = x3 * pr14 * ir0.powi(3i32);
+    let x69 = pr4 * ir0;
+    let pr14 = x11 * x46;
+    let x70 = x3 * pr14 * ir0.powi(3);
     let pr27 = u7 * x7;
-    let x79 = x11 * pr27 * ir0;
-    let x80 = x6 * x73;
-    let pr45 = x10 * x54;
-    let x81 = pr45 * ir0;
+    let x71 = x11 * pr27 * ir0;
+    let x72 = x6 * x65;
+    let pr45 = x10 * x46;
+    let x73 = pr45 * ir0;
     let pr76 = x10 * pr5;
-    let x82 = pr76 * ir0.powi(3i32);
-    let pr82 = x11 * x69;
-    let x83 = pr82 * ir0;
+    let x74 = pr76 * ir0.powi(3);
+    let pr82 = x11 * x61;
+    let x75 = pr82 * ir0;
     let pr3 = x10 * x11;
-    let x84 = x54 * pr3 * ir0.powi(3i32);
-    let x85 = x69 * ir0;
-    let x86 = x29 * pr16;
-    let x87 = u4 * (rr - x19 + x30);
-    let x88 = u4 * (x20 - x22);
-    let x89 = x33 - x36 + x75;
-    let x90 = u3 * x11 * ir0 + u8 * ir0;
-    let x91 = u5 * ir0;
-    let x92 = x11 * x48 * ir0;
-    let pr42 = x8 * x54;
-    let x93 = pr42 * ir0;
-    let x94 = x8 * pr5 * ir0.powi(3i32);
-    let x95 = d2 * pr4;
+    let x76 = x46 * pr3 * ir0.powi(3);
+    let x77 = x61 * ir0;
+    let x78 = x25 * pr16;
+    let x79 = u4 * (rr - x17 + x26);
+    let x80 = u4 * (pr61 - x18);
+    let x81 = x29 - x32 + x67;
+    let x82 = u3 * x11 * ir0 + u8 * ir0;
+    let x83 = u5 * ir0;
+    let x84 = x11 * x41 * ir0;
+    let pr42 = x8 * x46;
+    let x85 = pr42 * ir0;
+    let x86 = x8 * pr5 * ir0.powi(3);
+    let x87 = d2 * pr4;
     let pr19 = u5 * x3;
-    let x96 = x29 * pr19;
-    let x97 = x76 * pr16;
+    let x88 = x25 * pr19;
+    let x89 = x68 * pr16;
     let pr11 = u4 * x3;
-    let x98 = pr0 * pr11;
-    let x99 = x6 * pr2;
-    let x100 = u7 * pr0;
+    let x90 = pr0 * pr11;
+    let x91 = x6 * pr2;
+    let x92 = u7 * pr0;
     let pr65 = x4 * pr12;
-    let x101 = pr65;
     let pr69 = x7 * pr2;
-    let x102 = pr69;
-    let x103 = pr0 * pr4;
-    let x104 = -(u3 * x1);
+    let x93 = pr0 * pr4;
+    let x94 = -(u3 * x1);
     let pr51 = u3 * x0;
-    let x105 = pr51;
-    let x106 = -pr51;
-    let x107 = x29 * pr2;
-    let x108 = x11.powi(2i32) * ir0;
-    let x109 = x42 * pr11;
-    let x110 = x99 + x100;
-    let x111 = pr4 * pr39 - x3 * x110;
-    let x112 = x101 - x102;
-    let x113 = u4.powi(2i32) + u5.powi(2i32) + u7.powi(2i32);
-    let x114 = u7 * x8;
-    let x115 = x10.powi(2i32) * ir0;
-    let pr78 = x10.powi(2i32) * x11.powi(2i32);
-    let x116 = pr78 * ir0.powi(3i32);
-    let x117 = x108 - x115 - x116;
-    let x118 = x10 * ir0;
-    let pr10 = x10 * x11.powi(2i32);
-    let x119 = pr10 * ir0.powi(3i32);
-    let x120 = x118 + x119;
-    let x121 = x98 - x2 * x112;
-    let x122 = x3 * x37;
-    let x123 = x11.powi(2i32) * ir0.powi(3i32);
-    let x124 = x13 + x123;
+    let x95 = -pr51;
+    let x96 = x25 * pr2;
+    let x97 = x11.powi(2) * ir0;
+    let x98 = x36 * pr11;
+    let x99 = x91 + x92;
+    let x100 = pr4 * pr39 - x3 * x99;
+    let x101 = pr65 - pr69;
+    let x102 = u4.powi(2) + u5.powi(2) + u7.powi(2);
+    let x103 = u7 * x8;
+    let x104 = x10.powi(2) * ir0;
+    let pr78 = x10.powi(2) * x11.powi(2);
+    let x105 = pr78 * ir0.powi(3);
+    let x106 = x97 - x104 - x105;
+    let x107 = x10 * ir0;
+    let pr10 = x10 * x11.powi(2);
+    let x108 = pr10 * ir0.powi(3);
+    let x109 = x107 + x108;
+    let x110 = x90 - x2 * x101;
+    let x111 = x3 * x33;
+    let x112 = x11.powi(2) * ir0.powi(3);
+    let x113 = ir0 + x112;
     let pr22 = x9 * x10;
-    let x125 = pr22 * ir0;
+    let x114 = pr22 * ir0;
     let pr73 = x9 * pr10;
-    let x126 = pr73 * ir0.powi(3i32);
-    let x127 = x60 + x125 + x126;
-    let x128 = x9 * ir0;
-    let pr18 = x9 * x11.powi(2i32);
-    let x129 = pr18 * ir0.powi(3i32);
-    let x130 = x128 + x129;
-    let x131 = x58 - x7 * x130;
-    let x132 = x20 - rf * x131;
-    let x133 = x11.powi(4i32) * ir0.powi(3i32);
-    let pr32 = x120 * pr6;
-    let x134 = x5 * pr32;
-    let x135 = x31
+    let x115 = pr73 * ir0.powi(3);
+    let x116 = x52 + x114 + x115;
+    let x117 = x9 * ir0;
+    let pr18 = x9 * x11.powi(2);
+    let x118 = pr18 * ir0.powi(3);
+    let x119 = x117 + x118;
+    let x120 = x50 - x7 * x119;
+    let x121 = pr61 - rf * x120;
+    let x122 = x11.powi(4) * ir0.powi(3);
+    let pr32 = x109 * pr6;
+    let x123 = x5 * pr32;
+    let x124 = x27
         + x4
-            * (x122
+            * (x111
                 - (x2
-                    * (2.0 * x118 + 5.0 * x119 - x10 * ir0.powi(3i32)
-                        - 3.0 * (pr10 * ir0.powi(5i32))
-                        + 3.0 * (x10 * x11.powi(4i32) * ir0.powi(5i32))) + x3 * x56)
-                    * pr6);
-    let x136 = x4 * (d1 + x21 + (x55 + x124 * pr67) * pr6);
-    let x137 = x15 + x136;
-    let x138 = x32
+                    * (2.0 * x107 + 5.0 * x108 - x10 * ir0.powi(3)
+                        - 3.0 * (pr10 * ir0.powi(5))
+                        + 3.0 * (x10 * x11.powi(4) * ir0.powi(5))) + x3 * x48) * pr6);
+    let x125 = x4 * (d1 + pr60 + (x47 + x113 * pr67) * pr6);
+    let x126 = pr59 + x125;
+    let x127 = x28
         + rf
-            * (2.0 * x60 + 2.0 * x125 + 5.0 * x126 - pr70 * ir0.powi(3i32)
-                - pr22 * ir0.powi(3i32) - 3.0 * (pr73 * ir0.powi(5i32))
-                + x8 * x11.powi(3i32) * ir0.powi(3i32)
-                + 3.0 * (x11.powi(4i32) * pr22 * ir0.powi(5i32)));
-    let x139 = x6 * x130;
-    let x140 = x7 * x11 * ir0;
-    let x141 = x139 + x140;
-    let x142 = x21 + rf * x141;
-    let x143 = x57 - x2 * pr3 * ir0.powi(3i32);
+            * (2.0 * x52 + 2.0 * x114 + 5.0 * x115 - pr70 * ir0.powi(3)
+                - pr22 * ir0.powi(3) - 3.0 * (pr73 * ir0.powi(5))
+                + x8 * x11.powi(3) * ir0.powi(3)
+                + 3.0 * (x11.powi(4) * pr22 * ir0.powi(5)));
+    let x128 = x6 * x119;
+    let x129 = x7 * x11 * ir0;
+    let x130 = x128 + x129;
+    let x131 = pr60 + rf * x130;
+    let x132 = x49 - x2 * pr3 * ir0.powi(3);
     let pr28 = rf * x4;
-    let pr30 = x7.powi(2i32) * x124;
-    let x144 = d2 + x2 * pr28 * pr30;
-    let x145 = x20
+    let pr30 = x7.powi(2) * x113;
+    let x133 = d2 + x2 * pr28 * pr30;
+    let x134 = pr61
         + rf
             * (x7
-                * (2.0 * x128 + 5.0 * x129 - x9 * ir0.powi(3i32)
-                    - 3.0 * (pr18 * ir0.powi(5i32))
-                    + 3.0 * (x9 * x11.powi(4i32) * ir0.powi(5i32))) + x6 * x56);
-    let pr41 = x6 * x120;
-    let x146 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3i32);
+                * (2.0 * x117 + 5.0 * x118 - x9 * ir0.powi(3)
+                    - 3.0 * (pr18 * ir0.powi(5))
+                    + 3.0 * (x9 * x11.powi(4) * ir0.powi(5))) + x6 * x48);
+    let pr41 = x6 * x109;
+    let x135 = pr41 - x2 * ir0 - x3 * pr3 * ir0.powi(3);
     let pr1 = x9 * x11;
-    let x147 = pr1 * ir0 + x5 * pr3 * ir0.powi(3i32) - x8 * x10 * ir0
-        - x8 * pr10 * ir0.powi(3i32);
+    let x136 = pr1 * ir0 + x5 * pr3 * ir0.powi(3) - x8 * x10 * ir0
+        - x8 * pr10 * ir0.powi(3);
     let pr62 = x3 * x11;
-    let x148 = x6 * x124 - pr62 * ir0.powi(3i32);
-    let x149 = x5 * x59;
-    let x150 = x8 * ir0;
+    let x137 = x6 * x113 - pr62 * ir0.powi(3);
+    let x138 = x5 * x51;
+    let x139 = x8 * ir0;
     let pr66 = x5 * x11;
-    let pr31 = x8 * x11.powi(2i32);
-    let x151 = pr66 * ir0.powi(3i32) - x150 - pr31 * ir0.powi(3i32);
-    let x152 = x11 * pr8 * ir0;
-    let x153 = x3 * pr1 * ir0.powi(3i32);
-    let x154 = x139 + x140 - x153;
-    let x155 = pr3 * ir0 + x5 * pr1 * ir0.powi(3i32) - x8 * x9 * ir0
-        - x8 * pr18 * ir0.powi(3i32);
-    let x156 = x55 - x10.powi(2i32) * x11 * ir0.powi(3i32);
-    let x157 = x150 + x10 * pr1 * ir0.powi(3i32);
-    let x158 = 2.0 * u4 + 2.0 * x43;
-    let x159 = 2.0 * x99 + 2.0 * x100;
-    let x160 = 2.0 * x101 - 2.0 * x102;
-    let x161 = x2 * (x113 * pr0 + 2.0 * (pr2 * pr12)) + x160 * pr11;
-    let x162 = x16 * pr4;
-    let x163 = 2.0 * x18 - 2.0 * x19;
-    let x164 = x0 * u2d - x1 * u1d - u3 * x41;
-    let x165 = -(x0 * u1d + x1 * u2d + u3 * x28);
-    let pr15 = x11.powi(3i32) * x54;
-    let x166 = 3.0 * x84 - x85 + 3.0 * (x10 * pr15 * ir0.powi(5i32))
-        - x11.powi(2i32) * x69 * ir0.powi(3i32);
-    let x167 = x7 * x166 + x120 * pr12;
-    let x168 = pr45 * ir0.powi(3i32);
-    let x169 = pr76 * ir0.powi(5i32);
-    let x170 = pr82 * ir0.powi(3i32);
-    let x171 = u4 * ir0 - x168 - 3.0 * x169 + x170;
-    let x172 = x6 * x166;
-    let x173 = u4 * pr3 * ir0.powi(3i32);
-    let x174 = pr14 * ir0.powi(3i32);
-    let x175 = x173 + x174;
-    let x176 = x120 * pr27;
-    let x177 = x3 * x112;
-    let x178 = x103 + x177;
-    let x179 = 3.0 * x174 + 3.0 * (pr15 * ir0.powi(5i32));
-    let x180 = x124 * pr12 + x7 * x179;
-    let x181 = x121 * ir0;
-    let x182 = x11.powi(2i32) * x121 * ir0.powi(3i32);
+    let pr31 = x8 * x11.powi(2);
+    let x140 = pr66 * ir0.powi(3) - x139 - pr31 * ir0.powi(3);
+    let x141 = x11 * pr8 * ir0;
+    let x142 = x3 * pr1 * ir0.powi(3);
+    let x143 = x128 + x129 - x142;
+    let x144 = pr3 * ir0 + x5 * pr1 * ir0.powi(3) - x8 * x9 * ir0
+        - x8 * pr18 * ir0.powi(3);
+    let x145 = x47 - x10.powi(2) * x11 * ir0.powi(3);
+    let x146 = x139 + x10 * pr1 * ir0.powi(3);
+    let x147 = 2.0 * u4 + 2.0 * pr36;
+    let x148 = 2.0 * x91 + 2.0 * x92;
+    let x149 = 2.0 * pr65 - 2.0 * pr69;
+    let x150 = x2 * (x102 * pr0 + 2.0 * (pr2 * pr12)) + x149 * pr11;
+    let x151 = x14 * pr4;
+    let x152 = 2.0 * x16 - 2.0 * x17;
+    let x153 = x0 * u2d - x1 * u1d - u3 * x35;
+    let x154 = -(x0 * u1d + x1 * u2d + u3 * x24);
+    let pr15 = x11.powi(3) * x46;
+    let x155 = 3.0 * x76 - x77 + 3.0 * (x10 * pr15 * ir0.powi(5))
+        - x11.powi(2) * x61 * ir0.powi(3);
+    let x156 = x7 * x155 + x109 * pr12;
+    let x157 = pr45 * ir0.powi(3);
+    let x158 = pr76 * ir0.powi(5);
+    let x159 = pr82 * ir0.powi(3);
+    let x160 = u4 * ir0 - x157 - 3.0 * x158 + x159;
+    let x161 = x6 * x155;
+    let x162 = u4 * pr3 * ir0.powi(3);
+    let x163 = pr14 * ir0.powi(3);
+    let x164 = x162 + x163;
+    let x165 = x109 * pr27;
+    let x166 = x3 * x101;
+    let x167 = x93 + x166;
+    let x168 = 3.0 * x163 + 3.0 * (pr15 * ir0.powi(5));
+    let x169 = x113 * pr12 + x7 * x168;
+    let x170 = x110 * ir0;
+    let x171 = x11.powi(2) * x110 * ir0.powi(3);
     let pr37 = x2 * x4;
-    let x183 = x180 * pr37 - x181 - x182;
-    let x184 = x54 * ir0.powi(3i32);
-    let x185 = pr5 * ir0.powi(5i32);
-    let x186 = x184 + 3.0 * x185;
-    let x187 = x6 * x179;
-    let x188 = x124 * pr27;
-    let x189 = u3 * x166;
-    let x190 = x168 + 3.0 * x169 - x170;
-    let x191 = u8 * x190;
-    let x192 = u8d * pr3 * ir0.powi(3i32);
-    let x193 = u8d * ir0 + u8 * pr14 * ir0.powi(3i32) + u3 * x73;
+    let x172 = x169 * pr37 - x170 - x171;
+    let x173 = x46 * ir0.powi(3);
+    let x174 = pr5 * ir0.powi(5);
+    let x175 = x173 + 3.0 * x174;
+    let x176 = x6 * x168;
+    let x177 = x113 * pr27;
+    let x178 = u3 * x155;
+    let x179 = x157 + 3.0 * x158 - x159;
+    let x180 = u8 * x179;
+    let x181 = u8d * pr3 * ir0.powi(3);
+    let x182 = u8d * ir0 + u8 * pr14 * ir0.powi(3) + u3 * x65;
     let pr53 = u5 * x11;
-    let x194 = x181 + x182 + pr53 * ir0;
-    let pr47 = x11 * x121;
-    let x195 = pr47 * ir0.powi(3i32);
-    let x196 = x91 + x195;
-    let x197 = x54 * pr1 * ir0.powi(3i32);
-    let x198 = x51 * ir0;
-    let x199 = x9 * pr15 * ir0.powi(5i32);
-    let x200 = x11.powi(2i32) * x51 * ir0.powi(3i32);
-    let x201 = pr56 * ir0 + 3.0 * x197 + x198 + 3.0 * x199 + x200;
-    let x202 = x71 + x72 - u7 * x130;
-    let x203 = x7 * x201 - x6 * x202;
-    let x204 = x35 + rf * x203;
-    let pr71 = x9 * x54;
-    let x205 = pr71 * ir0.powi(3i32);
+    let x183 = x170 + x171 + pr53 * ir0;
+    let pr47 = x11 * x110;
+    let x184 = pr47 * ir0.powi(3);
+    let x185 = x83 + x184;
+    let x186 = x46 * pr1 * ir0.powi(3);
+    let x187 = x44 * ir0;
+    let x188 = x9 * pr15 * ir0.powi(5);
+    let x189 = x11.powi(2) * x44 * ir0.powi(3);
+    let x190 = pr56 * ir0 + 3.0 * x186 + x187 + 3.0 * x188 + x189;
+    let x191 = x63 + x64 - u7 * x119;
+    let x192 = x7 * x190 - x6 * x191;
+    let x193 = x31 + rf * x192;
+    let pr71 = x9 * x46;
+    let x194 = pr71 * ir0.powi(3);
     let pr72 = x9 * pr5;
-    let x206 = pr72 * ir0.powi(5i32);
-    let pr79 = x11 * x51;
-    let x207 = x205 + 3.0 * x206 + pr79 * ir0.powi(3i32);
-    let x208 = x7 * x202;
-    let x209 = x6 * x201;
-    let x210 = x8 * pr14 * ir0.powi(3i32);
-    let x211 = x48 * ir0;
-    let x212 = u3 * x120;
-    let x213 = u8 * pr3 * ir0.powi(3i32);
-    let x214 = x212 + x213;
-    let x215 = pr71 * ir0;
-    let x216 = pr72 * ir0.powi(3i32);
+    let x195 = pr72 * ir0.powi(5);
+    let pr79 = x11 * x44;
+    let x196 = x194 + 3.0 * x195 + pr79 * ir0.powi(3);
+    let x197 = x7 * x191;
+    let x198 = x6 * x190;
+    let x199 = x8 * pr14 * ir0.powi(3);
+    let x200 = x41 * ir0;
+    let x201 = u3 * x109;
+    let x202 = u8 * pr3 * ir0.powi(3);
+    let x203 = x201 + x202;
+    let x204 = pr71 * ir0;
+    let x205 = pr72 * ir0.powi(3);
     let pr13 = rf * pr0;
-    let pr33 = x120 * pr13;
-    let x217 = u5 * pr33;
-    let x218 = u8 * x11 * ir0.powi(3i32) + u3 * x124;
-    let x219 = u3 * x131;
-    let x220 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3i32));
-    let x221 = u4 * x142 + x132 * pr16;
-    let x222 = 2.0 * x45 - x7 * x158;
-    let x223 = 2.0 * u7 + 2.0 * x40;
-    let x224 = 2.0 * x52 + x6 * x158;
-    let x225 = x3 * x224 + x223 * pr7;
-    let x226 = 2.0 * x98 - x2 * x160;
-    let x227 = x223 * pr8 - x2 * x222;
-    let x228 = rf * (x74 + x7 * (x71 + x72 + x124 * pr100));
-    let x229 = x71 + x72 + u4 * x120;
-    dq[0usize] = 0.0;
-    dq[1usize] = 0.0;
-    dq[2usize] = 0.0;
-    let pr94 = x54.powi(2i32) * pr3;
-    let pr91 = x54 * x69;
-    let pr23 = x11.powi(3i32) * x54.powi(2i32);
+    let pr33 = x109 * pr13;
+    let x206 = u5 * pr33;
+    let x207 = u8 * x11 * ir0.powi(3) + u3 * x113;
+    let x208 = u3 * x120;
+    let x209 = u8 * (x6 * ir0 - x7 * pr1 * ir0.powi(3));
+    let x210 = u4 * x131 + x121 * pr16;
+    let x211 = 2.0 * x38 - x7 * x147;
+    let x212 = 2.0 * u7 + 2.0 * pr52;
+    let x213 = 2.0 * pr35 + x6 * x147;
+    let x214 = x3 * x213 + x212 * pr7;
+    let x215 = 2.0 * x90 - x2 * x149;
+    let x216 = x212 * pr8 - x2 * x211;
+    let x217 = rf * (x66 + x7 * (x63 + x64 + x113 * pr100));
+    let x218 = x63 + x64 + u4 * x109;
+    *dq = [0.0; 40];
+    let pr94 = x46.powi(2) * pr3;
+    let pr91 = x46 * x61;
+    let pr23 = x11.powi(3) * x46.powi(2);
     let pr77 = x10 * pr23;
-    let pr97 = x69 * pr5;
-    let pr48 = x11.powi(5i32) * x54.powi(2i32);
-    let pr24 = x11.powi(4i32) * x54;
-    let pr46 = x10 * x65;
-    let pr95 = x65 * pr10;
-    dq[3usize] = rf
-        * (x56
-            * (pr17 * pr20 - u4 * (x2 * x64 - x62 * pr17)
-                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5i32))
-            - 2.0 * (pr91 * ir0.powi(3i32)) + 15.0 * (pr77 * ir0.powi(7i32))
-            - 6.0 * (pr97 * ir0.powi(5i32)) - 12.0 * (pr94 * ir0.powi(3i32))
-            - 27.0 * (pr77 * ir0.powi(5i32)) + 10.0 * (pr97 * ir0.powi(3i32))
-            - 15.0 * (x10 * pr48 * ir0.powi(7i32)) + 6.0 * (x69 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3i32) - 3.0 * (pr95 * ir0.powi(5i32))
-            + 5.0 * (pr95 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr46 * ir0.powi(5i32)) + 2.0 * (pr46 * ir0))
+    let pr97 = x61 * pr5;
+    let pr48 = x11.powi(5) * x46.powi(2);
+    let pr24 = x11.powi(4) * x46;
+    let pr46 = x10 * x57;
+    let pr95 = x57 * pr10;
+    // d(Ba+b)/dq[0][3]
+    dq[3] = rf
+        * (x48
+            * (pr17 * pr20 - u4 * (x2 * x56 - x54 * pr17)
+                - u7 * (2.0 * (pr8 * pr16) + u7 * x10)) + 9.0 * (pr94 * ir0.powi(5))
+            - 2.0 * (pr91 * ir0.powi(3)) + 15.0 * (pr77 * ir0.powi(7))
+            - 6.0 * (pr97 * ir0.powi(5)) - 12.0 * (pr94 * ir0.powi(3))
+            - 27.0 * (pr77 * ir0.powi(5)) + 10.0 * (pr97 * ir0.powi(3))
+            - 15.0 * (x10 * pr48 * ir0.powi(7)) + 6.0 * (x61 * pr24 * ir0.powi(5))
+            + 4.0 * (pr91 * ir0) - pr46 * ir0.powi(3) - 3.0 * (pr95 * ir0.powi(5))
+            + 5.0 * (pr95 * ir0.powi(3)) + 3.0 * (x11.powi(4) * pr46 * ir0.powi(5))
+            + 2.0 * (pr46 * ir0))
         - d3
-            * (pr8 * pr20 + u4 * (x62 * pr8 - x2 * x61)
-                + u7 * (2.0 * (pr0 * pr19) + x114)) + u5d * x135 + u7d * x138
+            * (pr8 * pr20 + u4 * (x54 * pr8 - x2 * x53)
+                + u7 * (2.0 * (pr0 * pr19) + x103)) + u5d * x124 + u7d * x127
         - u4d
-            * (x17 - x49
+            * (x15 - x42
                 - rf
-                    * (2.0 * x108 - 2.0 * x115 - 5.0 * x116 - x123
-                        + x10.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr78 * ir0.powi(5i32))
-                        + x133
-                        - 3.0 * (x10.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))))
-        - u5.powi(2i32) * x3 * (x18 - x19) - u4 * (x109 - x66 * pr9);
-    let pr80 = x11 * x54.powi(2i32);
-    let pr88 = x11.powi(2i32) * x65;
+                    * (2.0 * x97 - 2.0 * x104 - 5.0 * x105 - x112
+                        + x10.powi(2) * ir0.powi(3) + 3.0 * (pr78 * ir0.powi(5)) + x122
+                        - 3.0 * (x10.powi(2) * x11.powi(4) * ir0.powi(5))))
+        - u5.powi(2) * x3 * (x16 - x17) - u4 * (x98 - x58 * pr9);
+    let pr80 = x11 * x46.powi(2);
+    let pr88 = x11.powi(2) * x57;
     let pr38 = x2 * pr0;
-    let pr92 = x54 * x121;
-    let pr98 = x121 * pr5;
-    let pr83 = x11 * x161;
-    let pr40 = x4.powi(2i32) * pr7;
-    let pr99 = x145 * pr37;
-    dq[4usize] = rf
-        * ((9.0 * (pr80 * ir0.powi(5i32)) + 15.0 * (pr23 * ir0.powi(7i32))
-            - 12.0 * (pr80 * ir0.powi(3i32)) - 27.0 * (pr23 * ir0.powi(5i32))
-            - 15.0 * (pr48 * ir0.powi(7i32)) - x65 * ir0.powi(3i32)
-            - 3.0 * (pr88 * ir0.powi(5i32)) + 5.0 * (pr88 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * x65 * ir0.powi(5i32)) + 2.0 * (x65 * ir0)) * pr38
-            - 2.0 * (pr92 * ir0.powi(3i32)) - 6.0 * (pr98 * ir0.powi(5i32))
-            + 10.0 * (pr98 * ir0.powi(3i32)) + 6.0 * (x121 * pr24 * ir0.powi(5i32))
-            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3i32)
-            + x11.powi(3i32) * x161 * ir0.powi(3i32) + 2.0 * (pr83 * ir0))
-        + u4 * (x162 - x163 * pr19) + u5.powi(2i32) * x2 * x16
-        - d3 * (x2 * (2.0 * (pr2 * pr27) - x113 * pr39) + x159 * pr11) + u4d * x135
+    let pr92 = x46 * x110;
+    let pr98 = x110 * pr5;
+    let pr83 = x11 * x150;
+    let pr40 = x4.powi(2) * pr7;
+    let pr99 = x134 * pr37;
+    // d(Ba+b)/dq[0][4]
+    dq[4] = rf
+        * ((9.0 * (pr80 * ir0.powi(5)) + 15.0 * (pr23 * ir0.powi(7))
+            - 12.0 * (pr80 * ir0.powi(3)) - 27.0 * (pr23 * ir0.powi(5))
+            - 15.0 * (pr48 * ir0.powi(7)) - x57 * ir0.powi(3)
+            - 3.0 * (pr88 * ir0.powi(5)) + 5.0 * (pr88 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * x57 * ir0.powi(5)) + 2.0 * (x57 * ir0)) * pr38
+            - 2.0 * (pr92 * ir0.powi(3)) - 6.0 * (pr98 * ir0.powi(5))
+            + 10.0 * (pr98 * ir0.powi(3)) + 6.0 * (x110 * pr24 * ir0.powi(5))
+            + 4.0 * (pr92 * ir0) - pr83 * ir0.powi(3) + x11.powi(3) * x150 * ir0.powi(3)
+            + 2.0 * (pr83 * ir0)) + u4 * (x151 - x152 * pr19) + u5.powi(2) * x2 * x14
+        - d3 * (x2 * (2.0 * (pr2 * pr27) - x102 * pr39) + x148 * pr11) + u4d * x124
         - x2 * u5d
-            * (x19 - x38
-                + ((2.0 * x13 + 5.0 * x123 - ir0.powi(3i32)
-                    - 3.0 * (x11.powi(2i32) * ir0.powi(5i32))
-                    + 3.0 * (x11.powi(4i32) * ir0.powi(5i32))) * pr40 + x5 * x56) * pr6)
+            * (x17 - x34
+                + ((2.0 * ir0 + 5.0 * x112 - ir0.powi(3)
+                    - 3.0 * (x11.powi(2) * ir0.powi(5))
+                    + 3.0 * (x11.powi(4) * ir0.powi(5))) * pr40 + x5 * x48) * pr6)
         + u7d * pr99;
-    dq[5usize] = 0.0;
-    let pr93 = x54.powi(2i32) * pr1;
-    let pr89 = x51 * x54;
+    let pr93 = x46.powi(2) * pr1;
+    let pr89 = x44 * x46;
     let pr74 = x9 * pr23;
-    let pr90 = x51 * pr5;
-    let pr81 = x11 * x63;
-    let pr44 = x9 * x65;
-    let pr96 = x65 * pr18;
-    let pr75 = x9.powi(2i32) * x11.powi(2i32);
-    dq[6usize] = -(rf
-        * (9.0 * (pr93 * ir0.powi(5i32)) + 2.0 * (pr89 * ir0.powi(3i32))
-            + 15.0 * (pr74 * ir0.powi(7i32)) + 6.0 * (pr90 * ir0.powi(5i32))
-            - 12.0 * (pr93 * ir0.powi(3i32)) - 27.0 * (pr74 * ir0.powi(5i32))
-            - 10.0 * (pr90 * ir0.powi(3i32)) - 15.0 * (x9 * pr48 * ir0.powi(7i32))
-            - 6.0 * (x51 * pr24 * ir0.powi(5i32)) - 4.0 * (pr89 * ir0)
-            + pr81 * ir0.powi(3i32) - pr44 * ir0.powi(3i32)
-            - 3.0 * (pr96 * ir0.powi(5i32)) - x11.powi(3i32) * x63 * ir0.powi(3i32)
-            + 5.0 * (pr96 * ir0.powi(3i32))
-            + 3.0 * (x11.powi(4i32) * pr44 * ir0.powi(5i32)) - 2.0 * (pr81 * ir0)
-            + 2.0 * (pr44 * ir0)) + d3 * x65 - u4d * x138 - u5d * pr99
+    let pr90 = x44 * pr5;
+    let pr81 = x11 * x55;
+    let pr44 = x9 * x57;
+    let pr96 = x57 * pr18;
+    let pr75 = x9.powi(2) * x11.powi(2);
+    // d(Ba+b)/dq[0][6]
+    dq[6] = -(rf
+        * (9.0 * (pr93 * ir0.powi(5)) + 2.0 * (pr89 * ir0.powi(3))
+            + 15.0 * (pr74 * ir0.powi(7)) + 6.0 * (pr90 * ir0.powi(5))
+            - 12.0 * (pr93 * ir0.powi(3)) - 27.0 * (pr74 * ir0.powi(5))
+            - 10.0 * (pr90 * ir0.powi(3)) - 15.0 * (x9 * pr48 * ir0.powi(7))
+            - 6.0 * (x44 * pr24 * ir0.powi(5)) - 4.0 * (pr89 * ir0) + pr81 * ir0.powi(3)
+            - pr44 * ir0.powi(3) - 3.0 * (pr96 * ir0.powi(5))
+            - x11.powi(3) * x55 * ir0.powi(3) + 5.0 * (pr96 * ir0.powi(3))
+            + 3.0 * (x11.powi(4) * pr44 * ir0.powi(5)) - 2.0 * (pr81 * ir0)
+            + 2.0 * (pr44 * ir0)) + d3 * x57 - u4d * x127 - u5d * pr99
         + u7d
-            * (x17
+            * (x15
                 - rf
-                    * (2.0 * x108 - x123 + x133 + x9.powi(2i32) * ir0.powi(3i32)
-                        + 3.0 * (pr75 * ir0.powi(5i32)) - 5.0 * (pr75 * ir0.powi(3i32))
-                        - 3.0 * (x9.powi(2i32) * x11.powi(4i32) * ir0.powi(5i32))
-                        - 2.0 * (x9.powi(2i32) * ir0))));
-    dq[7usize] = 0.0;
-    dq[8usize] = 0.0;
-    dq[9usize] = 0.0;
-    dq[10usize] = x164;
-    dq[11usize] = 0.0;
-    dq[12usize] = 0.0;
-    dq[13usize] = 0.0;
-    dq[14usize] = 0.0;
-    dq[15usize] = 0.0;
-    dq[16usize] = 0.0;
-    dq[17usize] = 0.0;
-    dq[18usize] = x165;
-    dq[19usize] = 0.0;
-    dq[20usize] = 0.0;
-    dq[21usize] = 0.0;
-    dq[22usize] = 0.0;
-    dq[23usize] = 0.0;
-    dq[24usize] = 0.0;
-    dq[25usize] = 0.0;
-    dq[26usize] = x164;
-    let pr57 = rf * x167;
-    dq[27usize] = rf
-        * (u7 * (x4 * (x3 * x171 + x172 - x176 - x2 * x175) - x146 * pr2)
+                    * (2.0 * x97 - x112 + x122 + x9.powi(2) * ir0.powi(3)
+                        + 3.0 * (pr75 * ir0.powi(5)) - 5.0 * (pr75 * ir0.powi(3))
+                        - 3.0 * (x9.powi(2) * x11.powi(4) * ir0.powi(5))
+                        - 2.0 * (x9.powi(2) * ir0))));
+    // d(Ba+b)/dq[1][2]
+    dq[10] = x153;
+    // d(Ba+b)/dq[2][2]
+    dq[18] = x154;
+    // d(Ba+b)/dq[3][2]
+    dq[26] = x153;
+    let pr57 = rf * x156;
+    // d(Ba+b)/dq[3][3]
+    dq[27] = rf
+        * (u7 * (x4 * (x3 * x160 + x161 - x165 - x2 * x164) - x135 * pr2)
             + u3
-                * (3.0 * (x10.powi(2i32) * pr14 * ir0.powi(3i32)) - 2.0 * (pr14 * ir0)
-                    - 2.0 * (x10 * x69 * ir0) - pr15 * ir0.powi(3i32)
-                    + 3.0 * (x10.powi(2i32) * pr15 * ir0.powi(5i32))
-                    - 2.0 * (x69 * pr10 * ir0.powi(3i32)))
+                * (3.0 * (x10.powi(2) * pr14 * ir0.powi(3)) - 2.0 * (pr14 * ir0)
+                    - 2.0 * (x10 * x61 * ir0) - pr15 * ir0.powi(3)
+                    + 3.0 * (x10.powi(2) * pr15 * ir0.powi(5))
+                    - 2.0 * (x61 * pr10 * ir0.powi(3)))
             - u8
-                * (x71 + x72 - x10.powi(2i32) * x54 * ir0.powi(3i32)
-                    - 3.0 * (x10.powi(2i32) * pr5 * ir0.powi(5i32))
-                    + 2.0 * (x69 * pr3 * ir0.powi(3i32))) - u8d * x156
-            - u5 * (x2 * x171 + x3 * x175)) + u3 * (x109 + d3 * x51 - x16 * pr9)
-        - u5.powi(2i32) * pr33 - pr2 * pr57 - u5d * (x134 + rf * x143)
-        + u3d * (x17 - x49 - rf * x117) + u7d * x146 * pr28;
+                * (x63 + x64 - x10.powi(2) * x46 * ir0.powi(3)
+                    - 3.0 * (x10.powi(2) * pr5 * ir0.powi(5))
+                    + 2.0 * (x61 * pr3 * ir0.powi(3))) - u8d * x145
+            - u5 * (x2 * x160 + x3 * x164)) + u3 * (x98 + d3 * x44 - x14 * pr9)
+        - u5.powi(2) * pr33 - pr2 * pr57 - u5d * (x123 + rf * x132)
+        + u3d * (x15 - x42 - rf * x106) + u7d * x135 * pr28;
     let pr50 = pr9 * pr30;
     let pr102 = pr28 * pr50;
-    let pr54 = u5 * x183;
-    dq[28usize] = x97
+    let pr54 = u5 * x172;
+    // d(Ba+b)/dq[3][4]
+    dq[28] = x89
         + rf
             * (x4
                 * (x7
                     * (x2
                         * (u7
-                            * (x4
-                                * (x187 - x11 * pr4 * ir0.powi(3i32) - x3 * x186 - x188)
-                                - x148 * pr2) + x189
-                            + u5 * (x2 * x186 - x11 * pr11 * ir0.powi(3i32)) + x191
-                            + x192) - x3 * x193) + u7 * (x3 * x196 - x6 * x194))
-                + (x77 + x78 + x79 - x80) * pr36 - pr9 * pr47 * ir0.powi(3i32)
-                - u8 * (x121 * pr3 * ir0.powi(3i32) + x178 * ir0)
-                - u3
-                    * (x10 * x121 * ir0 + x121 * pr10 * ir0.powi(3i32)
-                        + x11 * x178 * ir0))
-        + u5 * (x4 * (x36 - pr102 - d2 * (u5 + x39)) + x5 * (x70 + d1 * pr34))
-        + x5 * (u7.powi(2i32) * pr60 - pr6 * pr54)
-        - u5d
-            * (x4 * (d1 + x21 + x23 - x2.powi(2i32) * pr87 * ir0.powi(3i32)) + x5 * x144)
-        - u3d * (x31 + x4 * ((pr62 * ir0 - x2 * x120) * pr6 + x122))
-        + u7d * (x5 * pr61 + rf * (x148 * pr40 + x149)) - u3 * (d3 * x111 + x162);
-    dq[29usize] = 0.0;
-    let pr64 = x4 * x132;
+                            * (x4 * (x176 - x11 * pr4 * ir0.powi(3) - x3 * x175 - x177)
+                                - x137 * pr2) + x178
+                            + u5 * (x2 * x175 - x11 * pr11 * ir0.powi(3)) + x180 + x181)
+                        - x3 * x182) + u7 * (x3 * x185 - x6 * x183))
+                + (x69 + x70 + x71 - x72) * pr36 - pr9 * pr47 * ir0.powi(3)
+                - u8 * (x110 * pr3 * ir0.powi(3) + x167 * ir0)
+                - u3 * (x10 * x110 * ir0 + x110 * pr10 * ir0.powi(3) + x11 * x167 * ir0))
+        + u5 * (x4 * (x32 - pr102 - d2 * (u5 + pr34)) + x5 * (x62 + d1 * pr34))
+        + x5 * (u7.powi(2) * pr60 - pr6 * pr54)
+        - u5d * (x4 * (d1 + pr60 + x19 - x2.powi(2) * pr87 * ir0.powi(3)) + x5 * x133)
+        - u3d * (x27 + x4 * ((pr62 * ir0 - x2 * x109) * pr6 + x111))
+        + u7d * (x5 * pr61 + rf * (x137 * pr40 + x138)) - u3 * (d3 * x100 + x151);
+    let pr64 = x4 * x121;
     let pr58 = rf * pr1;
-    let pr29 = x5 * x132;
+    let pr29 = x5 * x121;
     let pr63 = x4 * u7d;
-    dq[30usize] = rf
-        * (u7
-            * (x4 * (x3 * x207 + pr1 * pr4 * ir0.powi(3i32) - x208 - x209) + x154 * pr2)
-            + u5 * (pr1 * pr11 * ir0.powi(3i32) - x2 * x207) - u8d * x157
+    // d(Ba+b)/dq[3][6]
+    dq[30] = rf
+        * (u7 * (x4 * (x3 * x196 + pr1 * pr4 * ir0.powi(3) - x197 - x198) + x143 * pr2)
+            + u5 * (pr1 * pr11 * ir0.powi(3) - x2 * x196) - u8d * x146
             - u8
-                * (x210 + x54 * pr22 * ir0.powi(3i32)
-                    + 3.0 * (pr5 * pr22 * ir0.powi(5i32)) + x51 * pr3 * ir0.powi(3i32)
-                    + x211 - x69 * pr1 * ir0.powi(3i32))
+                * (x199 + x46 * pr22 * ir0.powi(3) + 3.0 * (pr5 * pr22 * ir0.powi(5))
+                    + x44 * pr3 * ir0.powi(3) + x200 - x61 * pr1 * ir0.powi(3))
             - u3
-                * (x92 + x93 + x94 + 3.0 * (pr1 * pr45 * ir0.powi(3i32))
-                    + x10 * x51 * ir0 + 3.0 * (pr15 * pr22 * ir0.powi(5i32))
-                    + x51 * pr10 * ir0.powi(3i32) - x9 * x69 * ir0
-                    - x69 * pr18 * ir0.powi(3i32))) + d3 * (u7 * x110 + u3 * x69)
-        + u5.powi(2i32) * pr64 + x204 * pr2 - u5d * (x2 * pr58 * ir0.powi(3i32) - pr29)
-        - u3d * (x32 + rf * x127) - (x21 + rf * x154) * pr63;
-    dq[31usize] = 0.0;
-    dq[32usize] = 0.0;
-    dq[33usize] = 0.0;
-    dq[34usize] = x165;
+                * (x84 + x85 + x86 + 3.0 * (pr1 * pr45 * ir0.powi(3)) + x10 * x44 * ir0
+                    + 3.0 * (pr15 * pr22 * ir0.powi(5)) + x44 * pr10 * ir0.powi(3)
+                    - x9 * x61 * ir0 - x61 * pr18 * ir0.powi(3)))
+        + d3 * (u7 * x99 + u3 * x61) + u5.powi(2) * pr64 + x193 * pr2
+        - u5d * (x2 * pr58 * ir0.powi(3) - pr29) - u3d * (x28 + rf * x116)
+        - (pr60 + rf * x143) * pr63;
+    // d(Ba+b)/dq[4][2]
+    dq[34] = x154;
     let pr43 = x8 * pr15;
     let pr26 = u4 * rf;
-    dq[35usize] = rf
+    // d(Ba+b)/dq[4][3]
+    dq[35] = rf
         * (u7
-            * (x4 * (x6 * x214 - u5 * pr3 * ir0.powi(3i32)) + x10 * x48 * ir0
-                + x48 * pr10 * ir0.powi(3i32) - pr79 * ir0
-                + 3.0 * (pr3 * pr42 * ir0.powi(3i32)) - x215 - x8 * x69 * ir0 - x216
-                + 3.0 * (x10 * pr43 * ir0.powi(5i32)) - x69 * pr31 * ir0.powi(3i32)
-                - x5 * x190) + x7 * (x4 * (x189 + x191 + x192) - x214 * pr2) - u4 * x190)
-        - x54 * pr25 + u3d * pr33 + u5d * (x2 * (x15 + x4 * x29) + x3 * pr33)
+            * (x4 * (x6 * x203 - u5 * pr3 * ir0.powi(3)) + x10 * x41 * ir0
+                + x41 * pr10 * ir0.powi(3) - pr79 * ir0
+                + 3.0 * (pr3 * pr42 * ir0.powi(3)) - x204 - x8 * x61 * ir0 - x205
+                + 3.0 * (x10 * pr43 * ir0.powi(5)) - x61 * pr31 * ir0.powi(3)
+                - x5 * x179) + x7 * (x4 * (x178 + x180 + x181) - x203 * pr2) - u4 * x179)
+        - x46 * pr25 + u3d * pr33 + u5d * (x2 * (pr59 + x4 * x25) + x3 * pr33)
         - u4d
-            * (rf * pr3 * ir0.powi(3i32) + x2 * (x20 - x22 - x134)
-                + x3 * (rr - x19 + x30 - rf * pr41)) - u7d * (d3 * x11 + rf * x147)
+            * (rf * pr3 * ir0.powi(3) + x2 * (pr61 - x18 - x123)
+                + x3 * (rr - x17 + x26 - rf * pr41)) - u7d * (d3 * x11 + rf * x136)
         - x3
-            * (u4 * (x86 + x5 * x89) - (x172 - x176) * pr26 + pr20 * pr32 - pr16 * pr57
-                + u4 * (x34 + x86 - x88 + pr32 * pr52))
+            * (u4 * (x78 + x5 * x81) - (x161 - x165) * pr26 + pr20 * pr32 - pr16 * pr57
+                + u4 * (x30 + x78 - x80 + pr32 * pr52))
         - x2
-            * (u4 * (x35 + rf * (x79 - x80)) + x97 - u5 * (d2 * pr16 - x107)
-                - (x5 * x167 + x120 * pr35) * pr26 + u4 * (x87 - pr26 * pr41 - x217));
-    let pr49 = x124 * pr13;
+            * (u4 * (x31 + rf * (x71 - x72)) + x89 - u5 * (d2 * pr16 - x96)
+                - (x5 * x156 + x109 * pr35) * pr26 + u4 * (x79 - pr26 * pr41 - x206));
+    let pr49 = x113 * pr13;
     let pr101 = pr4 * pr49;
-    dq[36usize] = -(rf
+    // d(Ba+b)/dq[4][4]
+    dq[36] = -(rf
         * (x7
             * (x4
                 * (x2
                     * (x7
-                        * (x218 * pr2
-                            - x4 * (x11 * u8d * ir0.powi(3i32) + u8 * x186 + u3 * x179))
-                        + u4 * x186
+                        * (x207 * pr2
+                            - x4 * (x11 * u8d * ir0.powi(3) + u8 * x175 + u3 * x168))
+                        + u4 * x175
                         - u7
-                            * (3.0 * x210 + x211
-                                - x4 * (pr53 * ir0.powi(3i32) - x6 * x218) - x5 * x186
-                                + x11.powi(2i32) * x48 * ir0.powi(3i32)
-                                + 3.0 * (pr43 * ir0.powi(5i32)))) + u3 * x194 + u8 * x196)
-                + x5 * x193)
+                            * (3.0 * x199 + x200 - x4 * (pr53 * ir0.powi(3) - x6 * x207)
+                                - x5 * x175 + x11.powi(2) * x41 * ir0.powi(3)
+                                + 3.0 * (pr43 * ir0.powi(5)))) + u3 * x183 + u8 * x185)
+                + x5 * x182)
             + u7
-                * (x4 * (x174 - x73 * pr8) - x11 * x111 * ir0 + x8 * x121 * ir0
-                    + x121 * pr31 * ir0.powi(3i32) - x5 * (x91 - x6 * x90 + x195))
-            - u4 * pr47 * ir0.powi(3i32))
-        + u5 * (x4 * (u3 * x37 - x95 + x96) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
-        + u4 * (x2 * (x107 - x6 * pr101 - rf * x4.powi(2i32) * pr50) + x137 * pr11)
-        + (x103 + x177 - u3 * x5 * x7) * pr25
-        + (pr0 * pr25 - u5 * (x19 - x38)
+                * (x4 * (x163 - x65 * pr8) - x11 * x100 * ir0 + x8 * x110 * ir0
+                    + x110 * pr31 * ir0.powi(3) - x5 * (x83 - x6 * x82 + x184))
+            - u4 * pr47 * ir0.powi(3))
+        + u5 * (x4 * (u3 * x33 - x87 + x88) + x5 * (d2 * (u3 + pr19) + x3 * pr102))
+        + u4 * (x2 * (x96 - x6 * pr101 - rf * x4.powi(2) * pr50) + x126 * pr11)
+        + (x93 + x166 - u3 * x5 * x7) * pr25
+        + (pr0 * pr25 - u5 * (x17 - x34)
             + rf
-                * (x7 * (x5 * x194 - x4 * (x71 + x72 + x2 * (x5 * x180 + x124 * pr35)))
+                * (x7 * (x5 * x183 - x4 * (x63 + x64 + x2 * (x5 * x169 + x113 * pr35)))
                     - x11 * pr65 * ir0)) * pr4
-        + (d3 * pr17 + rf * (x13 + x151 * pr7 - x152)) * pr63
-        - u3d * (x19 - x38 - (pr66 * ir0 - x124 * pr40) * pr6)
-        + x3 * u5d * (x30 - x4 * x144)
-        - u4d * (x2 * pr8 * pr49 + x2 * (x15 + x136 - x11 * pr13 * ir0.powi(3i32)))
+        + (d3 * pr17 + rf * (ir0 + x140 * pr7 - x141)) * pr63
+        - u3d * (x17 - x34 - (pr66 * ir0 - x113 * pr40) * pr6)
+        + x3 * u5d * (x26 - x4 * x133)
+        - u4d * (x2 * pr8 * pr49 + x2 * (pr59 + x125 - x11 * pr13 * ir0.powi(3)))
         - x3
-            * (x76 * pr2 + ((x187 - x188) * pr38 - x6 * (x181 + x182)) * pr26
+            * (x68 * pr2 + ((x176 - x177) * pr38 - x6 * (x170 + x171)) * pr26
                 + pr13 * pr54));
-    dq[37usize] = 0.0;
-    dq[38usize] = rf
+    // d(Ba+b)/dq[4][6]
+    dq[38] = rf
         * (u7
-            * (x81 + x82 - x83
+            * (x73 + x74 - x75
                 + x4
-                    * (u5 * pr1 * ir0.powi(3i32)
-                        - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3i32)) - u3 * x141)
-                + x5 * x207 - x9 * x48 * ir0 - x48 * pr18 * ir0.powi(3i32)
-                - 3.0 * (pr1 * pr42 * ir0.powi(3i32)) - x8 * x51 * ir0
-                - 3.0 * (x9 * pr43 * ir0.powi(5i32)) - x51 * pr31 * ir0.powi(3i32))
+                    * (u5 * pr1 * ir0.powi(3) - u8 * (x7 * ir0 + x6 * pr1 * ir0.powi(3))
+                        - u3 * x130) + x5 * x196 - x9 * x41 * ir0
+                - x41 * pr18 * ir0.powi(3) - 3.0 * (pr1 * pr42 * ir0.powi(3))
+                - x8 * x44 * ir0 - 3.0 * (x9 * pr43 * ir0.powi(5))
+                - x44 * pr31 * ir0.powi(3))
             + x4
-                * (x6 * x193
+                * (x6 * x182
                     - x7
-                        * (u8d * pr1 * ir0.powi(3i32) + u8 * x207
-                            + u3 * (3.0 * x197 + x198 + 3.0 * x199 + x200))) + u4 * x207
-            - (x219 + x220) * pr2)
+                        * (u8d * pr1 * ir0.powi(3) + u8 * x196
+                            + u3 * (3.0 * x186 + x187 + 3.0 * x188 + x189))) + u4 * x196
+            - (x208 + x209) * pr2)
         + x3
-            * (u4 * (x36 - rf * (x208 + x209)) + u4.powi(2i32) * pr29 + x132 * pr20
-                - x4 * (u5 * x204 + u5d * x132))
-        + u4d * (pr58 * ir0.powi(3i32) - x2 * pr29 - x3 * x142)
-        - u7d * (d3 * x8 - rf * x155) - u3d * pr64
+            * (u4 * (x32 - rf * (x197 + x198)) + u4.powi(2) * pr29 + x121 * pr20
+                - x4 * (u5 * x193 + u5d * x121))
+        + u4d * (pr58 * ir0.powi(3) - x2 * pr29 - x3 * x131)
+        - u7d * (d3 * x8 - rf * x144) - u3d * pr64
         - x2
-            * (u4 * (d3 * (x52 + x5 * pr12) + rf * (x5 * x203 - x131 * pr16))
-                + u4 * x221) - d3 * (u7 * x48 + u3 * x112);
-    dq[39usize] = 0.0;
-    du[0usize] = 0.0;
-    du[1usize] = 0.0;
-    du[2usize] = 0.0;
-    let pr84 = x11 * x225;
-    du[3usize] = x66 * pr19 + (2.0 * rr + 2.0 * x18 - 2.0 * x19) * pr4
-        + d3 * (x3 * x222 + x223 * pr21)
+            * (u4 * (d3 * (pr35 + x5 * pr12) + rf * (x5 * x192 - x120 * pr16))
+                + u4 * x210) - d3 * (u7 * x41 + u3 * x101);
+    *du = [0.0; 40];
+    let pr84 = x11 * x214;
+    // d(Ba+b)/du[0][3]
+    du[3] = x58 * pr19 + (2.0 * rr + 2.0 * x16 - 2.0 * x17) * pr4
+        + d3 * (x3 * x211 + x212 * pr21)
         - rf
-            * (4.0 * x81 + 10.0 * x82 - 2.0 * x168 - 6.0 * x169
-                + 6.0 * (x10 * pr24 * ir0.powi(5i32)) + pr84 * ir0.powi(3i32)
-                - x11.powi(3i32) * x225 * ir0.powi(3i32) - 2.0 * (pr84 * ir0));
-    let pr85 = x11 * x226;
-    du[4usize] = -(rf
-        * ((4.0 * x71 + 10.0 * x72 - 2.0 * x184 - 6.0 * x185
-            + 6.0 * (pr24 * ir0.powi(5i32))) * pr38 + pr85 * ir0.powi(3i32)
-            - x11.powi(3i32) * x226 * ir0.powi(3i32) - 2.0 * (pr85 * ir0))
-        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x159) - x163 * pr9 - x66 * pr11);
-    du[5usize] = 0.0;
-    let pr86 = x11 * x227;
-    du[6usize] = -(rf
-        * (2.0 * x205 + 6.0 * x206 - 4.0 * x215 - 10.0 * x216
-            - 6.0 * (x9 * pr24 * ir0.powi(5i32)) + pr86 * ir0.powi(3i32)
-            - x11.powi(3i32) * x227 * ir0.powi(3i32) - 2.0 * (pr86 * ir0))
-        - d3 * (x2 * x224 - x223 * pr17));
-    du[7usize] = 0.0;
-    du[8usize] = x104;
-    du[9usize] = x105;
-    du[10usize] = x28;
-    du[11usize] = 0.0;
-    du[12usize] = 0.0;
-    du[13usize] = 0.0;
-    du[14usize] = 0.0;
-    du[15usize] = 0.0;
-    du[16usize] = x106;
-    du[17usize] = x104;
-    du[18usize] = -x41;
-    du[19usize] = 0.0;
-    du[20usize] = 0.0;
-    du[21usize] = 0.0;
-    du[22usize] = 0.0;
-    du[23usize] = 0.0;
-    du[24usize] = x104;
-    du[25usize] = x105;
-    du[26usize] = x26 - x27 - x42 * pr4 - x16 * pr19 - d3 * x48 + rf * (x81 + x82 - x83);
+            * (4.0 * x73 + 10.0 * x74 - 2.0 * x157 - 6.0 * x158
+                + 6.0 * (x10 * pr24 * ir0.powi(5)) + pr84 * ir0.powi(3)
+                - x11.powi(3) * x214 * ir0.powi(3) - 2.0 * (pr84 * ir0));
+    let pr85 = x11 * x215;
+    // d(Ba+b)/du[0][4]
+    du[4] = -(rf
+        * ((4.0 * x63 + 10.0 * x64 - 2.0 * x173 - 6.0 * x174
+            + 6.0 * (pr24 * ir0.powi(5))) * pr38 + pr85 * ir0.powi(3)
+            - x11.powi(3) * x215 * ir0.powi(3) - 2.0 * (pr85 * ir0))
+        - d3 * (2.0 * (u4 * x4 * pr8) + x2 * x148) - x152 * pr9 - x58 * pr11);
+    let pr86 = x11 * x216;
+    // d(Ba+b)/du[0][6]
+    du[6] = -(rf
+        * (2.0 * x194 + 6.0 * x195 - 4.0 * x204 - 10.0 * x205
+            - 6.0 * (x9 * pr24 * ir0.powi(5)) + pr86 * ir0.powi(3)
+            - x11.powi(3) * x216 * ir0.powi(3) - 2.0 * (pr86 * ir0))
+        - d3 * (x2 * x213 - x212 * pr17));
+    // d(Ba+b)/du[1][0]
+    du[8] = x94;
+    // d(Ba+b)/du[1][1]
+    du[9] = pr51;
+    // d(Ba+b)/du[1][2]
+    du[10] = x24;
+    // d(Ba+b)/du[2][0]
+    du[16] = x95;
+    // d(Ba+b)/du[2][1]
+    du[17] = x94;
+    // d(Ba+b)/du[2][2]
+    du[18] = -x35;
+    // d(Ba+b)/du[3][0]
+    du[24] = x94;
+    // d(Ba+b)/du[3][1]
+    du[25] = pr51;
+    // d(Ba+b)/du[3][2]
+    du[26] = x22 - x23 - x36 * pr4 - x14 * pr19 - d3 * x41 + rf * (x73 + x74 - x75);
     let pr55 = u7 * x4;
-    du[27usize] = u3 * (x17 - x49)
-        - rf * (u3 * x117 + u5 * x143 + u8 * x156 - x146 * pr55) - pr2 * pr32;
-    du[28usize] = -(x4 * (2.0 * x70 + x37 * pr34)
-        - x5 * (2.0 * x36 - x228 - d2 * (2.0 * u5 + x39))
+    // d(Ba+b)/du[3][3]
+    du[27] = u3 * (x15 - x42) - rf * (u3 * x106 + u5 * x132 + u8 * x145 - x135 * pr55)
+        - pr2 * pr32;
+    // d(Ba+b)/du[3][4]
+    du[28] = -(x4 * (2.0 * x62 + x33 * pr34)
+        - x5 * (2.0 * x32 - x217 - d2 * (2.0 * u5 + pr34))
         - rf
-            * (x2 * pr14 * ir0.powi(3i32) - pr11 * ir0
-                - (x3 * x90
-                    - x2 * (x212 + x213 + x11 * pr9 * ir0.powi(3i32) + x148 * pr55))
-                    * pr0 + x59 * pr36));
-    du[29usize] = 0.0;
-    du[30usize] = -(rf
-        * (x4 * (x77 + x78 - x80 + u7 * (x139 + 2.0 * x140 - x153)) + u3 * x127
-            + u8 * x157 - u5 * (x149 - x2 * pr1 * ir0.powi(3i32)))
-        + d3 * (u3 * x10 + 2.0 * x101 - x102) - x132 * pr2);
-    du[31usize] = rf * (x84 - x85);
-    du[32usize] = x106;
-    du[33usize] = x104;
-    du[34usize] = -(x24 + x25 + x107 - x4 * x89);
-    du[35usize] = -(x11 * pr25
-        - x2 * (x34 + 2.0 * x86 - 2.0 * x88 + x5 * (x33 - x36 + rf * (x74 + x7 * x229)))
-        + x3 * (x35 + 2.0 * x87 - x217 + rf * (x79 - x6 * x229))
-        + rf * (x173 + x174 - x214 * pr0 + u7 * x147));
-    du[36usize] = -(x4
+            * (x2 * pr14 * ir0.powi(3) - pr11 * ir0
+                - (x3 * x82 - x2 * (x201 + x202 + x11 * pr9 * ir0.powi(3) + x137 * pr55))
+                    * pr0 + x51 * pr36));
+    // d(Ba+b)/du[3][6]
+    du[30] = -(rf
+        * (x4 * (x69 + x70 - x72 + u7 * (x128 + 2.0 * x129 - x142)) + u3 * x116
+            + u8 * x146 - u5 * (x138 - x2 * pr1 * ir0.powi(3)))
+        + d3 * (u3 * x10 + 2.0 * pr65 - pr69) - x121 * pr2);
+    // d(Ba+b)/du[3][7]
+    du[31] = rf * (x76 - x77);
+    // d(Ba+b)/du[4][0]
+    du[32] = x95;
+    // d(Ba+b)/du[4][1]
+    du[33] = x94;
+    // d(Ba+b)/du[4][2]
+    du[34] = -(x20 + x21 + x96 - x4 * x81);
+    // d(Ba+b)/du[4][3]
+    du[35] = -(x11 * pr25
+        - x2 * (x30 + 2.0 * x78 - 2.0 * x80 + x5 * (x29 - x32 + rf * (x66 + x7 * x218)))
+        + x3 * (x31 + 2.0 * x79 - x206 + rf * (x71 - x6 * x218))
+        + rf * (x162 + x163 - x203 * pr0 + u7 * x136));
+    // d(Ba+b)/du[4][4]
+    du[36] = -(x4
         * (rf
-            * ((u7 * x151 + u4 * x11 * ir0.powi(3i32) - x218 * pr0) * pr7
-                + u7 * (x13 - x152)) - u3 * d2 - x29 * pr4
-            - x3 * (2.0 * x33 - 2.0 * x36 + x228)) - x137 * pr4 - pr8 * pr101
-        - x5 * (x95 - 2.0 * x96 - u3 * x29 - u8 * pr6 * ir0));
-    du[37usize] = 0.0;
-    du[38usize] = -(rf
-        * (x5 * pr14 * ir0.powi(3i32) - x92 - x93 - x94 + x4 * (x91 - x219 - x220)
-            - u4 * pr1 * ir0.powi(3i32) - u7 * x155) + d3 * (x67 + x68 + x114 + u3 * pr0)
-        + x3 * x221 + pr4 * pr29);
-    du[39usize] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3i32)) - pr69 * ir0);
+            * ((u7 * x140 + u4 * x11 * ir0.powi(3) - x207 * pr0) * pr7
+                + u7 * (ir0 - x141)) - u3 * d2 - x25 * pr4
+            - x3 * (2.0 * x29 - 2.0 * x32 + x217)) - x126 * pr4 - pr8 * pr101
+        - x5 * (x87 - 2.0 * x88 - u3 * x25 - u8 * pr6 * ir0));
+    // d(Ba+b)/du[4][6]
+    du[38] = -(rf
+        * (x5 * pr14 * ir0.powi(3) - x84 - x85 - x86 + x4 * (x83 - x208 - x209)
+            - u4 * pr1 * ir0.powi(3) - u7 * x144) + d3 * (x59 + x60 + x103 + u3 * pr0)
+        + x3 * x210 + pr4 * pr29);
+    // d(Ba+b)/du[4][7]
+    du[39] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1176 operations.
 #[inline(never)]
@@ -5009,61 +4803,61 @@ pub fn upright_jacobians(
     lam: &[f64; NC],
     r: &[f64; NR],
     p: &[f64; NP],
-    k_q: &mut [f64; 64usize],
-    k_u: &mut [f64; 64usize],
-    r_q: &mut [f64; 64usize],
-    r_u: &mut [f64; 64usize],
-    r_r: &mut [f64; 24usize],
-    g_q: &mut [f64; 40usize],
-    c_q: &mut [f64; 40usize],
-    c_u: &mut [f64; 40usize],
+    k_q: &mut [f64; 64],
+    k_u: &mut [f64; 64],
+    r_q: &mut [f64; 64],
+    r_u: &mut [f64; 64],
+    r_r: &mut [f64; 24],
+    g_q: &mut [f64; 40],
+    c_q: &mut [f64; 40],
+    c_u: &mut [f64; 40],
 ) {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let u3 = u[2usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let u8 = u[7usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
-    let u1d = a[0usize];
-    let u2d = a[1usize];
-    let u3d = a[2usize];
-    let u4d = a[3usize];
-    let u5d = a[4usize];
-    let u6d = a[5usize];
-    let u7d = a[6usize];
-    let u8d = a[7usize];
-    let lam_1 = lam[0usize];
-    let lam_2 = lam[1usize];
-    let lam_3 = lam[2usize];
-    let lam_4 = lam[3usize];
-    let lam_5 = lam[4usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let u3 = u[2];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let u8 = u[7];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u1d = a[0];
+    let u2d = a[1];
+    let u3d = a[2];
+    let u4d = a[3];
+    let u5d = a[4];
+    let u6d = a[5];
+    let u7d = a[6];
+    let u8d = a[7];
+    let lam_1 = lam[0];
+    let lam_2 = lam[1];
+    let lam_3 = lam[2];
+    let lam_4 = lam[3];
+    let lam_5 = lam[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -5077,7 +4871,7 @@ pub fn upright_jacobians(
     let x9 = l1 * x1;
     let x10 = x8 - x9;
     let x11 = rr - x8 + x9;
-    let x12 = x7.powi(2i32);
+    let x12 = x7.powi(2);
     let x13 = l4 * x1;
     let x14 = l4 * x0;
     let x15 = d2 + l4;
@@ -5099,7 +4893,7 @@ pub fn upright_jacobians(
     let x28 = ic11 * x1;
     let x29 = ie33 + if11;
     let x30 = x15 * pr4;
-    let x31 = u5.powi(2i32) * x10;
+    let x31 = u5.powi(2) * x10;
     let x32 = x15 * pr7;
     let x33 = if22 * u8d;
     let x34 = ie31 * x0;
@@ -5137,720 +4931,521 @@ pub fn upright_jacobians(
     let x62 = x16 * pr8;
     let x63 = x48 * pr5;
     let pr55 = lam_1 * x61;
-    let x64 = pr55;
-    let x65 = u2d * x51;
-    let x66 = u2d * x49;
-    let x67 = lam_5 * x48;
+    let x64 = u2d * x51;
+    let x65 = u2d * x49;
+    let x66 = lam_5 * x48;
     let pr15 = rf * x0;
-    let x68 = lam_5 * pr15;
-    let x69 = x39 * pr4;
-    let x70 = x39 * pr7;
-    let x71 = x44 * pr4;
+    let x67 = lam_5 * pr15;
+    let x68 = x39 * pr4;
+    let x69 = x39 * pr7;
+    let x70 = x44 * pr4;
     let pr20 = u3 * x46;
-    let x72 = pr20;
-    let x73 = x44 * pr7;
+    let x71 = x44 * pr7;
     let pr1 = u3 * mf;
     let pr16 = d3 * pr1;
-    let x74 = pr16;
     let pr27 = if22 * x52;
-    let x75 = x0 * pr27;
-    let x76 = -u3;
-    let x77 = pr27;
-    let x78 = id22 * (u5 + u6);
-    let x79 = -u1;
+    let x72 = x0 * pr27;
+    let x73 = -u3;
+    let x74 = id22 * (u5 + u6);
+    let x75 = -u1;
     let pr9 = u5 * x48;
-    let x80 = pr9;
-    let x81 = -(u3 * x61);
-    let x82 = u2d - u1 * u3;
-    let x83 = -(u1d + u2 * u3);
-    let x84 = 2.0 * x8 - 2.0 * x9;
-    let x85 = 2.0 * x5 + 2.0 * x6;
-    let x86 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
-    let x87 = 2.0 * d2 + 2.0 * l4;
-    let x88 = 2.0 * d3 + 2.0 * l3;
-    let x89 = rr - x17 + x40;
-    let x90 = rr - x3 + x45;
+    let x76 = -(u3 * x61);
+    let x77 = u2d - u1 * u3;
+    let x78 = -(u1d + u2 * u3);
+    let x79 = 2.0 * x8 - 2.0 * x9;
+    let x80 = 2.0 * x5 + 2.0 * x6;
+    let x81 = 2.0 * rr - 2.0 * x8 + 2.0 * x9;
+    let x82 = 2.0 * d2 + 2.0 * l4;
+    let x83 = 2.0 * d3 + 2.0 * l3;
+    let x84 = rr - x17 + x40;
+    let x85 = rr - x3 + x45;
     let pr23 = rr * md;
-    let pr25 = me * x89;
-    let pr26 = mf * x90;
-    let x91 = mc * x11 + pr23 + pr25 + pr26;
-    let x92 = x32 - x69;
+    let pr25 = me * x84;
+    let pr26 = mf * x85;
+    let x86 = mc * x11 + pr23 + pr25 + pr26;
+    let x87 = x32 - x68;
     let pr22 = u5 * x46;
-    let x93 = pr22;
-    let x94 = x32 - x69 + u5 * (x14 - x38) + x93;
-    let x95 = x4 - x71;
-    let x96 = x4 - x71 + x93;
-    let x97 = x30 + x70;
-    let x98 = x30 + x70 + x80 + u5 * (x13 + x37);
-    let x99 = x19 + x73;
-    let x100 = x19 + x73 + x80;
+    let x88 = x32 - x68 + u5 * (x14 - x38) + pr22;
+    let x89 = x4 - x70;
+    let x90 = x4 - x70 + pr22;
+    let x91 = x30 + x69;
+    let x92 = x30 + x69 + pr9 + u5 * (x13 + x37);
+    let x93 = x19 + x71;
+    let x94 = x19 + x71 + pr9;
     let pr2 = u3 * mc;
     let pr13 = u5 * x7;
-    let x101 = pr2 * pr13;
+    let x95 = pr2 * pr13;
     let pr0 = u3 * me;
-    let x102 = x98 * pr0;
-    let x103 = x100 * pr1;
-    let x104 = x31 + u3.powi(2i32) * x10;
-    let pr14 = u5 * x92;
-    let x105 = pr14;
-    let x106 = u3.powi(2i32) * (x3 + x14 - x38 - x45) + x105;
-    let x107 = u5 * x95;
-    let x108 = x107 + u3.powi(2i32) * x46;
-    let pr40 = u3.powi(2i32) * x7;
-    let pr47 = u5.powi(2i32) * x7;
-    let x109 = pr40 + pr47;
-    let x110 = u5 * x97 + u3.powi(2i32) * (x2 + x13 + x37 + x47);
-    let pr46 = u5 * x99;
-    let pr42 = u3.powi(2i32) * x48;
-    let x111 = pr46 + pr42;
-    let x112 = u3.powi(2i32) * x90;
-    let x113 = rr - x3 - x14 + x38 + x45;
-    let x114 = u3 * (x21 - x27);
+    let x96 = x92 * pr0;
+    let x97 = x94 * pr1;
+    let x98 = x31 + u3.powi(2) * x10;
+    let pr14 = u5 * x87;
+    let x99 = u3.powi(2) * (x3 + x14 - x38 - x45) + pr14;
+    let x100 = u5 * x89;
+    let x101 = x100 + u3.powi(2) * x46;
+    let pr40 = u3.powi(2) * x7;
+    let pr47 = u5.powi(2) * x7;
+    let x102 = pr40 + pr47;
+    let x103 = u5 * x91 + u3.powi(2) * (x2 + x13 + x37 + x47);
+    let pr46 = u5 * x93;
+    let pr42 = u3.powi(2) * x48;
+    let x104 = pr46 + pr42;
+    let x105 = u3.powi(2) * x85;
+    let x106 = rr - x3 - x14 + x38 + x45;
+    let x107 = u3 * (x21 - x27);
     let pr11 = u3 * x0;
-    let x115 = u3 * (ic22 * pr11 + x114);
-    let x116 = u3 * (x22 - x28);
-    let x117 = id11 - id22;
-    let pr44 = u3.powi(2i32) * x117;
-    let x118 = x0 * pr44;
-    let x119 = x1 * pr44;
-    let x120 = u3 * x54;
-    let x121 = u3 * x55;
-    let x122 = if11 - if22;
-    let pr12 = u3.powi(2i32) * x122;
-    let x123 = x1 * pr12;
-    let x124 = x43.powi(2i32);
-    let x125 = x41 * x89;
-    let x126 = x48.powi(2i32);
-    let x127 = x46 * x90;
-    let x128 = ic22 + id22 + ie22 + if22 + mc * (x12 - x56) + me * (x124 - x125)
-        + mf * (x126 - x127);
+    let x108 = u3 * (ic22 * pr11 + x107);
+    let x109 = u3 * (x22 - x28);
+    let x110 = id11 - id22;
+    let pr44 = u3.powi(2) * x110;
+    let x111 = x0 * pr44;
+    let x112 = x1 * pr44;
+    let x113 = u3 * x54;
+    let x114 = u3 * x55;
+    let x115 = if11 - if22;
+    let pr12 = u3.powi(2) * x115;
+    let x116 = x1 * pr12;
+    let x117 = x43.powi(2);
+    let x118 = x41 * x84;
+    let x119 = x48.powi(2);
+    let x120 = x46 * x85;
+    let x121 = ic22 + id22 + ie22 + if22 + mc * (x12 - x56) + me * (x117 - x118)
+        + mf * (x119 - x120);
     let pr3 = u3 * x1;
-    let x129 = u3 * (ic22 * pr3 + x116);
-    let x130 = ie22 * pr11 + x121;
-    let x131 = u3 * x130;
-    let x132 = ie22 * pr3 + x120;
-    let x133 = u3 * x132;
+    let x122 = u3 * (ic22 * pr3 + x109);
+    let x123 = ie22 * pr11 + x114;
+    let x124 = u3 * x123;
+    let x125 = ie22 * pr3 + x113;
+    let x126 = u3 * x125;
     let pr51 = x0 * pr12;
-    let x134 = pr51;
-    let x135 = rf - rr + x3 - x45;
-    let x136 = x116 + x120;
-    let x137 = x114 + x121;
-    let x138 = ic11 + ic22;
-    let x139 = x0 * x138;
-    let x140 = u3 * (x22 + x23);
-    let x141 = x1 * x138;
-    let x142 = ic22 + ic33;
-    let x143 = x1 * x142;
-    let x144 = u3 * (x20 + x21);
-    let x145 = x0 * x142;
-    let x146 = u3 * (x25 + x34);
-    let x147 = ie11 + ie22;
-    let x148 = x1 * x147;
+    let x127 = rf - rr + x3 - x45;
+    let x128 = x109 + x113;
+    let x129 = x107 + x114;
+    let x130 = ic11 + ic22;
+    let x131 = x0 * x130;
+    let x132 = u3 * (x22 + x23);
+    let x133 = x1 * x130;
+    let x134 = ic22 + ic33;
+    let x135 = x1 * x134;
+    let x136 = u3 * (x20 + x21);
+    let x137 = x0 * x134;
+    let x138 = u3 * (x25 + x34);
+    let x139 = ie11 + ie22;
+    let x140 = x1 * x139;
     let pr38 = u3 * x57;
-    let x149 = pr38;
-    let x150 = ie22 + ie33;
-    let x151 = x0 * x150;
-    let x152 = x24 - x151;
-    let x153 = x1 * x29 + x34 - x59 - x60;
-    let x154 = x0 * x147;
-    let x155 = x1 * x150;
-    let x156 = 2.0 * x22 + x23 + x25 - x28 + 2.0 * x34 - x53;
-    let x157 = x0 * x156;
-    let x158 = x20 + 2.0 * x21 + 2.0 * x24 - x27 - x35 + x36;
-    let x159 = x1 * x158;
-    let x160 = x0 * x158 + x1 * x156 - me * (x124 + x125) - mf * (x126 + x127)
+    let x141 = ie22 + ie33;
+    let x142 = x0 * x141;
+    let x143 = x24 - x142;
+    let x144 = x1 * x29 + x34 - x59 - x60;
+    let x145 = x0 * x139;
+    let x146 = x1 * x141;
+    let x147 = 2.0 * x22 + x23 + x25 - x28 + 2.0 * x34 - x53;
+    let x148 = x0 * x147;
+    let x149 = x20 + 2.0 * x21 + 2.0 * x24 - x27 - x35 + x36;
+    let x150 = x1 * x149;
+    let x151 = x0 * x149 + x1 * x147 - me * (x117 + x118) - mf * (x119 + x120)
         - mc * (x12 + x56);
-    let x161 = u5 * (x114 + u3 * (x21 + x139)) + u5 * (x144 + u3 * (x21 - x145))
-        + u5 * (x149 + u3 * x152) + u5 * (x121 + u3 * (x24 + x154));
-    let x162 = u5 * (x140 + u3 * (x22 - x141)) + u5 * (x116 + u3 * (x22 + x143))
-        + u5 * (x146 + u3 * (x34 - x148)) + u5 * (x120 + u3 * (x34 + x155));
-    let x163 = ie11 - ie22;
-    let x164 = u5 * if11;
-    let x165 = ie11 - ie22 + if11 - if22;
-    let x166 = x34 - x59 - x60 - x1 * x165;
-    let x167 = x33 - u5.powi(2i32) * ie31 + x130 * pr3 - x1 * pr51
+    let x152 = u5 * (x107 + u3 * (x21 + x131)) + u5 * (x136 + u3 * (x21 - x137))
+        + u5 * (pr38 + u3 * x143) + u5 * (x114 + u3 * (x24 + x145));
+    let x153 = u5 * (x132 + u3 * (x22 - x133)) + u5 * (x109 + u3 * (x22 + x135))
+        + u5 * (x138 + u3 * (x34 - x140)) + u5 * (x113 + u3 * (x34 + x146));
+    let x154 = ie11 - ie22;
+    let x155 = u5 * if11;
+    let x156 = ie11 - ie22 + if11 - if22;
+    let x157 = x34 - x59 - x60 - x1 * x156;
+    let x158 = x33 - u5.powi(2) * ie31 + x123 * pr3 - x1 * pr51
         + u3 * (x54 * pr11 - x55 * pr3);
-    let x168 = x132 * pr3 + u5.powi(2i32) * x163 - u5 * (x77 - x164)
-        - x1.powi(2i32) * pr12;
-    let x169 = x24 - x0 * x29 - x62 - x63;
-    let pr39 = u3 * x94;
-    let x170 = x43 * pr39;
+    let x159 = x125 * pr3 + u5.powi(2) * x154 - u5 * (pr27 - x155) - x1.powi(2) * pr12;
+    let x160 = x24 - x0 * x29 - x62 - x63;
+    let pr39 = u3 * x88;
+    let x161 = x43 * pr39;
     let pr37 = u3 * x48;
-    let x171 = x96 * pr37;
-    let x172 = x24 - x62 - x63 + x0 * x165;
+    let x162 = x90 * pr37;
+    let x163 = x24 - x62 - x63 + x0 * x156;
     let pr50 = x0 * x16;
-    let x173 = ie31 - me * (x41 * pr50 + x1 * x16 * x43) - (x0 * x46 + x1 * x48) * pr5;
-    let x174 = u3 * (x0 * x52 - u8 * x0);
-    let x175 = (ie22 - if11 + if22) * pr3;
-    let x176 = g * x26;
-    let x177 = x2 + x13 + x18 + x37 + x42 + x47;
-    let x178 = 2.0 * x2 + 2.0 * x47;
-    let x179 = 2.0 * rr - x3 - x14 - x17 + x38 + x40 + x45;
-    let x180 = 2.0 * rr - 2.0 * x3 + 2.0 * x45;
-    let x181 = 2.0 * x70 + x87 * pr4;
-    let x182 = x73 + u5 * (2.0 * x2 + x47);
+    let x164 = ie31 - me * (x41 * pr50 + x1 * x16 * x43) - (x0 * x46 + x1 * x48) * pr5;
+    let x165 = u3 * (x0 * x52 - u8 * x0);
+    let x166 = (ie22 - if11 + if22) * pr3;
+    let x167 = g * x26;
+    let x168 = x2 + x13 + x18 + x37 + x42 + x47;
+    let x169 = 2.0 * x2 + 2.0 * x47;
+    let x170 = 2.0 * rr - x3 - x14 - x17 + x38 + x40 + x45;
+    let x171 = 2.0 * rr - 2.0 * x3 + 2.0 * x45;
+    let x172 = 2.0 * x69 + x82 * pr4;
+    let x173 = x71 + u5 * (2.0 * x2 + x47);
     let pr6 = u5 * mc;
-    let pr32 = x85 * pr6;
-    let x183 = pr32;
-    let x184 = mf * x182;
-    let x185 = x32 - x69 + u5 * x41;
-    let x186 = x71 - u5 * (2.0 * x3 - x45);
+    let pr32 = x80 * pr6;
+    let x174 = mf * x173;
+    let x175 = x32 - x68 + u5 * x41;
+    let x176 = x70 - u5 * (2.0 * x3 - x45);
     let pr45 = u5 * x43;
-    let x187 = x30 + x70 + pr45;
-    let x188 = x3 + x14 + x17 - x38 - x40 - x45;
-    let x189 = 2.0 * x3 - 2.0 * x45;
-    let x190 = u5 * (2.0 * x34 - x53 + x155);
-    let x191 = u5 * (2.0 * x22 - x28 + x143) + x190;
-    let x192 = u5 * (2.0 * x24 - x35 + x154) + u5 * (2.0 * x21 - x27 + x139);
-    let x193 = u5 * (2.0 * x24 + x36 - x151);
-    let x194 = u5 * (x20 + 2.0 * x21 - x145) + x193;
-    let x195 = u5 * (2.0 * x22 + x23 - x141) + u5 * (x25 + 2.0 * x34 - x148);
-    let x196 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
+    let x177 = x30 + x69 + pr45;
+    let x178 = x3 + x14 + x17 - x38 - x40 - x45;
+    let x179 = 2.0 * x3 - 2.0 * x45;
+    let x180 = u5 * (2.0 * x34 - x53 + x146);
+    let x181 = u5 * (2.0 * x22 - x28 + x135) + x180;
+    let x182 = u5 * (2.0 * x24 - x35 + x145) + u5 * (2.0 * x21 - x27 + x131);
+    let x183 = u5 * (2.0 * x24 + x36 - x142);
+    let x184 = u5 * (x20 + 2.0 * x21 - x137) + x183;
+    let x185 = u5 * (2.0 * x22 + x23 - x133) + u5 * (x25 + 2.0 * x34 - x140);
+    let x186 = u3 * (2.0 * x22 - x1 * (ic11 - ic22 - ic33))
         + u3 * (2.0 * x34 - x1 * (ie11 - ie22 - ie33));
-    let x197 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
+    let x187 = u3 * (2.0 * x21 + x0 * (ic11 + ic22 - ic33))
         + u3 * (2.0 * x24 + x0 * (ie11 + ie22 - ie33));
-    let x198 = x77 - 2.0 * x164 - u5 * (ie11 - ie22 + ie33);
-    let x199 = x1 * (ie11 - ie22 - ie33 - if22);
-    let x200 = u3 * x135;
-    let x201 = u3 * pr9;
-    let x202 = u5d * x48 + x107;
-    k_q[0usize] = 0.0;
-    k_q[1usize] = 0.0;
-    k_q[2usize] = 0.0;
-    k_q[3usize] = 0.0;
-    k_q[4usize] = 0.0;
-    k_q[5usize] = 0.0;
-    k_q[6usize] = 0.0;
-    k_q[7usize] = 0.0;
-    k_q[8usize] = 0.0;
-    k_q[9usize] = 0.0;
-    k_q[10usize] = 0.0;
-    k_q[11usize] = 0.0;
-    k_q[12usize] = 0.0;
-    k_q[13usize] = 0.0;
-    k_q[14usize] = 0.0;
-    k_q[15usize] = 0.0;
-    k_q[16usize] = 0.0;
-    k_q[17usize] = 0.0;
-    k_q[18usize] = 0.0;
-    k_q[19usize] = 0.0;
-    k_q[20usize] = 0.0;
-    k_q[21usize] = 0.0;
-    k_q[22usize] = 0.0;
-    k_q[23usize] = 0.0;
-    k_q[24usize] = 0.0;
-    k_q[25usize] = 0.0;
-    k_q[26usize] = 0.0;
-    k_q[27usize] = 0.0;
-    k_q[28usize] = 0.0;
-    k_q[29usize] = 0.0;
-    k_q[30usize] = 0.0;
-    k_q[31usize] = 0.0;
-    k_q[32usize] = 0.0;
-    k_q[33usize] = 0.0;
-    k_q[34usize] = 0.0;
-    k_q[35usize] = 0.0;
-    k_q[36usize] = 0.0;
-    k_q[37usize] = 0.0;
-    k_q[38usize] = 0.0;
-    k_q[39usize] = 0.0;
-    k_q[40usize] = 0.0;
-    k_q[41usize] = 0.0;
-    k_q[42usize] = 0.0;
-    k_q[43usize] = 0.0;
-    k_q[44usize] = 0.0;
-    k_q[45usize] = 0.0;
-    k_q[46usize] = 0.0;
-    k_q[47usize] = 0.0;
-    k_q[48usize] = 0.0;
-    k_q[49usize] = 0.0;
-    k_q[50usize] = 0.0;
-    k_q[51usize] = 0.0;
-    k_q[52usize] = 0.0;
-    k_q[53usize] = 0.0;
-    k_q[54usize] = 0.0;
-    k_q[55usize] = 0.0;
-    k_q[56usize] = 0.0;
-    k_q[57usize] = 0.0;
-    k_q[58usize] = 0.0;
-    k_q[59usize] = 0.0;
-    k_q[60usize] = 0.0;
-    k_q[61usize] = 0.0;
-    k_q[62usize] = 0.0;
-    k_q[63usize] = 0.0;
-    k_u[0usize] = 1.0;
-    k_u[1usize] = 0.0;
-    k_u[2usize] = 0.0;
-    k_u[3usize] = 0.0;
-    k_u[4usize] = 0.0;
-    k_u[5usize] = 0.0;
-    k_u[6usize] = 0.0;
-    k_u[7usize] = 0.0;
-    k_u[8usize] = 0.0;
-    k_u[9usize] = 1.0;
-    k_u[10usize] = 0.0;
-    k_u[11usize] = 0.0;
-    k_u[12usize] = 0.0;
-    k_u[13usize] = 0.0;
-    k_u[14usize] = 0.0;
-    k_u[15usize] = 0.0;
-    k_u[16usize] = 0.0;
-    k_u[17usize] = 0.0;
-    k_u[18usize] = 1.0;
-    k_u[19usize] = 0.0;
-    k_u[20usize] = 0.0;
-    k_u[21usize] = 0.0;
-    k_u[22usize] = 0.0;
-    k_u[23usize] = 0.0;
-    k_u[24usize] = 0.0;
-    k_u[25usize] = 0.0;
-    k_u[26usize] = 0.0;
-    k_u[27usize] = 1.0;
-    k_u[28usize] = 0.0;
-    k_u[29usize] = 0.0;
-    k_u[30usize] = 0.0;
-    k_u[31usize] = 0.0;
-    k_u[32usize] = 0.0;
-    k_u[33usize] = 0.0;
-    k_u[34usize] = 0.0;
-    k_u[35usize] = 0.0;
-    k_u[36usize] = 1.0;
-    k_u[37usize] = 0.0;
-    k_u[38usize] = 0.0;
-    k_u[39usize] = 0.0;
-    k_u[40usize] = 0.0;
-    k_u[41usize] = 0.0;
-    k_u[42usize] = 0.0;
-    k_u[43usize] = 0.0;
-    k_u[44usize] = 0.0;
-    k_u[45usize] = 1.0;
-    k_u[46usize] = 0.0;
-    k_u[47usize] = 0.0;
-    k_u[48usize] = 0.0;
-    k_u[49usize] = 0.0;
-    k_u[50usize] = 0.0;
-    k_u[51usize] = 0.0;
-    k_u[52usize] = 0.0;
-    k_u[53usize] = 0.0;
-    k_u[54usize] = 1.0;
-    k_u[55usize] = 0.0;
-    k_u[56usize] = 0.0;
-    k_u[57usize] = 0.0;
-    k_u[58usize] = 0.0;
-    k_u[59usize] = 0.0;
-    k_u[60usize] = 0.0;
-    k_u[61usize] = 0.0;
-    k_u[62usize] = 0.0;
-    k_u[63usize] = 1.0;
-    r_q[0usize] = 0.0;
-    r_q[1usize] = 0.0;
+    let x188 = pr27 - 2.0 * x155 - u5 * (ie11 - ie22 + ie33);
+    let x189 = x1 * (ie11 - ie22 - ie33 - if22);
+    let x190 = u3 * x127;
+    let x191 = u3 * pr9;
+    let x192 = u5d * x48 + x100;
+    *k_q = [0.0; 64];
+    *k_u = [0.0; 64];
+    // dk/du[0][0]
+    k_u[0] = 1.0;
+    // dk/du[1][1]
+    k_u[9] = 1.0;
+    // dk/du[2][2]
+    k_u[18] = 1.0;
+    // dk/du[3][3]
+    k_u[27] = 1.0;
+    // dk/du[4][4]
+    k_u[36] = 1.0;
+    // dk/du[5][5]
+    k_u[45] = 1.0;
+    // dk/du[6][6]
+    k_u[54] = 1.0;
+    // dk/du[7][7]
+    k_u[63] = 1.0;
+    *r_q = [0.0; 64];
     let pr54 = u7d * x26;
     let pr18 = x10 * pr2;
-    r_q[2usize] = lam_3 + lam_5 - pr54 - u3d * x49 - u4d * x91 - 2.0 * (u5 * pr18)
-        - x94 * pr0 - x96 * pr1;
-    r_q[3usize] = -(u3d * x91 + 2.0 * x101 + x102 + x103);
-    r_q[4usize] = -(x50 + mf * x108 + mc * x104 + me * x106);
-    r_q[5usize] = 0.0;
-    r_q[6usize] = -(u3d * x26 + x0 * pr54);
-    r_q[7usize] = 0.0;
-    r_q[8usize] = 0.0;
-    r_q[9usize] = 0.0;
-    r_q[10usize] = -(lam_2 + lam_4 - u5d * x51 + mc * x109 + me * x110 + mf * x111);
-    let pr43 = u3.powi(2i32) * x113;
-    r_q[11usize] = x50 - u3.powi(2i32) * pr23 + mf * (x107 - x112)
-        + mc * (x31 - u3.powi(2i32) * x11) + me * (x105 - pr43);
-    r_q[12usize] = -(2.0 * x101 + x102 + x103 - u3d * x51 - u4d * x49);
-    r_q[13usize] = 0.0;
+    // dR/dq[0][2]
+    r_q[2] = lam_3 + lam_5 - pr54 - u3d * x49 - u4d * x86 - 2.0 * (u5 * pr18) - x88 * pr0
+        - x90 * pr1;
+    // dR/dq[0][3]
+    r_q[3] = -(u3d * x86 + 2.0 * x95 + x96 + x97);
+    // dR/dq[0][4]
+    r_q[4] = -(x50 + mf * x101 + mc * x98 + me * x99);
+    // dR/dq[0][6]
+    r_q[6] = -(u3d * x26 + x0 * pr54);
+    // dR/dq[1][2]
+    r_q[10] = -(lam_2 + lam_4 - u5d * x51 + mc * x102 + me * x103 + mf * x104);
+    let pr43 = u3.powi(2) * x106;
+    // dR/dq[1][3]
+    r_q[11] = x50 - u3.powi(2) * pr23 + mf * (x100 - x105)
+        + mc * (x31 - u3.powi(2) * x11) + me * (pr14 - pr43);
+    // dR/dq[1][4]
+    r_q[12] = -(2.0 * x95 + x96 + x97 - u3d * x51 - u4d * x49);
     let pr19 = x16 * pr0;
-    r_q[14usize] = -(u3 * (x74 + pr19));
-    r_q[15usize] = 0.0;
-    r_q[16usize] = 0.0;
-    r_q[17usize] = 0.0;
+    // dR/dq[1][6]
+    r_q[14] = -(u3 * (pr16 + pr19));
     let pr52 = u1d * x49;
-    r_q[18usize] = -pr52;
-    let pr53 = u1d * x91;
-    r_q[19usize] = id22 * u6d + x33 + x0 * (x119 + x123 - x129 - x133 + u3 * x136)
-        + x1 * (x115 - x118 + x131 - x134 - u3 * x137)
-        + mc * (x11 * x109 - x11 * pr40 + x10 * pr47)
-        + me * (x89 * x110 - x43 * pr43 + x43 * pr14)
-        + mf * (x90 * x111 - x90 * pr42 + x95 * pr9) + u5d * x128 - pr53 - lam_4 * x135;
-    let pr21 = u3 * x98;
-    r_q[20usize] = x65 + x0 * x161 + x1 * x162
-        + (2.0 * (u5 * x10.powi(2i32)) - 2.0 * (u5 * x7.powi(2i32))) * pr2 - u7d * x153
-        - me * (x43 * pr21 - x41 * pr39) - mf * (x100 * pr37 - x96 * pr20) - u4d * x160
+    // dR/dq[2][2]
+    r_q[18] = -pr52;
+    let pr53 = u1d * x86;
+    // dR/dq[2][3]
+    r_q[19] = id22 * u6d + x33 + x0 * (x112 + x116 - x122 - x126 + u3 * x128)
+        + x1 * (x108 - x111 + x124 - pr51 - u3 * x129)
+        + mc * (x11 * x102 - x11 * pr40 + x10 * pr47)
+        + me * (x84 * x103 - x43 * pr43 + x43 * pr14)
+        + mf * (x85 * x104 - x85 * pr42 + x89 * pr9) + u5d * x121 - pr53 - lam_4 * x127;
+    let pr21 = u3 * x92;
+    // dR/dq[2][4]
+    r_q[20] = x64 + x0 * x152 + x1 * x153
+        + (2.0 * (u5 * x10.powi(2)) - 2.0 * (u5 * x7.powi(2))) * pr2 - u7d * x144
+        - me * (x43 * pr21 - x41 * pr39) - mf * (x94 * pr37 - x90 * pr20) - u4d * x151
         - lam_5 * x46
-        + u3d * (2.0 * x58 - x157 + 2.0 * (x41 * pr8) + 2.0 * (x46 * pr10) + x159);
-    r_q[21usize] = 0.0;
+        + u3d * (2.0 * x58 - x148 + 2.0 * (x41 * pr8) + 2.0 * (x46 * pr10) + x150);
     let pr56 = lam_4 * x61;
     let pr28 = u1d * x26;
-    let pr41 = u3.powi(2i32) * x16;
-    r_q[22usize] = pr56 - pr28 + x1 * x167 + me * (x16 * x110 - x43 * pr41) + pr5 * pr46
-        + u5d * x166 - x0 * x168;
-    r_q[23usize] = 0.0;
-    r_q[24usize] = 0.0;
-    r_q[25usize] = 0.0;
-    r_q[26usize] = -pr53;
-    r_q[27usize] = -(u3
-        * (u3 * rr.powi(2i32) * md + x89 * x113 * pr0 + x90.powi(2i32) * pr1
-            + x11.powi(2i32) * pr2) + g * x91 + x0 * (x115 - x118 + x131 - x134)
-        - lam_1 * x135 - x1 * (x119 + x123 - x129 - x133));
-    r_q[28usize] = x66 - x67 - x0 * x162
+    let pr41 = u3.powi(2) * x16;
+    // dR/dq[2][6]
+    r_q[22] = pr56 - pr28 + x1 * x158 + me * (x16 * x103 - x43 * pr41) + pr5 * pr46
+        + u5d * x157 - x0 * x159;
+    // dR/dq[3][2]
+    r_q[26] = -pr53;
+    // dR/dq[3][3]
+    r_q[27] = -(u3
+        * (u3 * rr.powi(2) * md + x84 * x106 * pr0 + x85.powi(2) * pr1
+            + x11.powi(2) * pr2) + g * x86 + x0 * (x108 - x111 + x124 - pr51)
+        - lam_1 * x127 - x1 * (x112 + x116 - x122 - x126));
+    // dR/dq[3][4]
+    r_q[28] = x65 - x66 - x0 * x153
         + u4d
-            * (2.0 * (x11 * pr24) + x157 - x159 + 2.0 * (x89 * pr8) + 2.0 * (x90 * pr10))
-        - u7d * x169 - me * (x89 * pr21 - x170) - mf * (u3 * x90 * x100 - x171)
-        - u3d * x160 + (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 + x1 * x161;
-    r_q[29usize] = 0.0;
-    r_q[30usize] = -(x64 + x0 * x167 + me * (x89 * pr41 + x16 * pr14 + g * x16)
-        + mf * (d3 * (x107 + x112) + d3 * g) + x1 * x168 - u5d * x172);
-    r_q[31usize] = 0.0;
-    r_q[32usize] = 0.0;
-    r_q[33usize] = 0.0;
-    r_q[34usize] = x65;
-    r_q[35usize] = x66 - x67 + u3d * x128 + me * (x170 - x41 * pr21)
-        + mf * (x171 - x100 * pr20);
-    r_q[36usize] = -(pr52 - lam_4 * x48
-        + u3 * (x0 * (x114 + x121 + x144 + x149) + x1 * (x116 + x120 + x140 + x146))
+            * (2.0 * (x11 * pr24) + x148 - x150 + 2.0 * (x84 * pr8) + 2.0 * (x85 * pr10))
+        - u7d * x160 - me * (x84 * pr21 - x161) - mf * (u3 * x85 * x94 - x162)
+        - u3d * x151 + (2.0 * (x10 * pr13) - 2.0 * (x11 * pr13)) * pr2 + x1 * x152;
+    // dR/dq[3][6]
+    r_q[30] = -(pr55 + x0 * x158 + me * (x84 * pr41 + x16 * pr14 + g * x16)
+        + mf * (d3 * (x100 + x105) + d3 * g) + x1 * x159 - u5d * x163);
+    // dR/dq[4][2]
+    r_q[34] = x64;
+    // dR/dq[4][3]
+    r_q[35] = x65 - x66 + u3d * x121 + me * (x161 - x41 * pr21)
+        + mf * (x162 - x94 * pr20);
+    // dR/dq[4][4]
+    r_q[36] = -(pr52 - lam_4 * x48
+        + u3 * (x0 * (x107 + x114 + x136 + pr38) + x1 * (x109 + x113 + x132 + x138))
         - mc
-            * (x7 * x109 - u5.powi(2i32) * x7.powi(2i32) - x10 * x104
-                + u5.powi(2i32) * x10.powi(2i32))
-        - me * (x43 * x110 - x97 * pr45 - x41 * x106 + x41 * pr14)
-        - mf * (x48 * x111 - x99 * pr9 - x46 * x108 + x95 * pr22) - lam_1 * x46
+            * (x7 * x102 - u5.powi(2) * x7.powi(2) - x10 * x98
+                + u5.powi(2) * x10.powi(2))
+        - me * (x43 * x103 - x91 * pr45 - x41 * x99 + x41 * pr14)
+        - mf * (x48 * x104 - x93 * pr9 - x46 * x101 + x89 * pr22) - lam_1 * x46
         - g * x51);
-    r_q[37usize] = 0.0;
-    r_q[38usize] = -(if22 * (x52 * pr11 - x174) - u4d * x172 - u7d * x173 - u3d * x166);
-    r_q[39usize] = 0.0;
-    r_q[40usize] = 0.0;
-    r_q[41usize] = 0.0;
-    r_q[42usize] = 0.0;
-    r_q[43usize] = id22 * u3d;
-    r_q[44usize] = 0.0;
-    r_q[45usize] = 0.0;
-    r_q[46usize] = 0.0;
-    r_q[47usize] = 0.0;
-    r_q[48usize] = 0.0;
-    r_q[49usize] = 0.0;
-    r_q[50usize] = -pr28;
-    r_q[51usize] = -(x64 + u3 * (x120 + x175 + x113 * pr19 + x90 * pr16) + x176);
-    r_q[52usize] = x68 + u5 * pr38 - x98 * pr19 - x100 * pr16 - u3d * x153 - u4d * x169
-        - u3 * (x75 - u5 * x152);
-    r_q[53usize] = 0.0;
-    r_q[54usize] = -(x1 * (x176 + u3 * (x120 + x175))
-        - me * (x110 * pr50 - u3.powi(2i32) * x16.powi(2i32) - x16 * x92 * pr4)
-        - u5d * x173 - x0 * pr56 + x0 * pr28 + x1 * pr55
-        + (u3.powi(2i32) * d3 - x0 * x111 + x95 * pr4) * pr5
-        - u5 * (x77 - u5 * x163 - x164));
-    r_q[55usize] = 0.0;
-    r_q[56usize] = 0.0;
-    r_q[57usize] = 0.0;
-    r_q[58usize] = 0.0;
-    r_q[59usize] = if22 * u3d;
-    r_q[60usize] = 0.0;
-    r_q[61usize] = 0.0;
-    r_q[62usize] = -(x68 + if22 * (x0 * u4d - x174 - x1 * u3d));
-    r_q[63usize] = 0.0;
-    r_u[0usize] = 0.0;
-    r_u[1usize] = 0.0;
-    r_u[2usize] = -(2.0 * (x7 * pr2) + x177 * pr0 + x178 * pr1);
-    r_u[3usize] = -(2.0 * (u3 * pr23) + x179 * pr0 + x180 * pr1 + x86 * pr2);
-    r_u[4usize] = -(x183 + me * x181 + x184);
-    r_u[5usize] = 0.0;
-    r_u[6usize] = -(2.0 * x74 + x88 * pr0);
-    r_u[7usize] = 0.0;
-    r_u[8usize] = 0.0;
-    r_u[9usize] = 0.0;
-    let pr31 = x84 * pr6;
-    r_u[10usize] = pr31 + me * x185 - mf * x186;
-    r_u[11usize] = x183 + x184 + me * x187;
-    let pr33 = x188 * pr0;
-    let pr34 = x189 * pr1;
-    r_u[12usize] = 2.0 * pr18 + pr33 + pr34;
-    r_u[13usize] = 0.0;
-    r_u[14usize] = 0.0;
-    r_u[15usize] = 0.0;
-    r_u[16usize] = 0.0;
-    r_u[17usize] = 0.0;
-    r_u[18usize] = x1 * x192 + x7 * pr31 + x185 * pr8 - x186 * pr10 - x0 * x191;
-    r_u[19usize] = x77 + x78 + x7 * pr32 + x187 * pr8 + x182 * pr10 - x1 * x195
-        - x0 * x194;
-    r_u[20usize] = 2.0 * (x7 * pr18) - x0 * x196 + x43 * pr33 + x48 * pr34 + x1 * x197;
-    r_u[21usize] = 0.0;
-    r_u[22usize] = x1 * x198;
-    r_u[23usize] = 0.0;
-    r_u[24usize] = 0.0;
-    r_u[25usize] = 0.0;
-    r_u[26usize] = -(x77 + x78 + x0 * x192 + x1 * x191 - x11 * pr31 - x185 * pr25
-        + x186 * pr26);
-    r_u[27usize] = x11 * pr32 + x0 * x195 + x187 * pr25 + x182 * pr26 - x1 * x194;
-    r_u[28usize] = x89 * pr33 + x90 * pr34 - x1 * x196 - x0 * x197
+    // dR/dq[4][6]
+    r_q[38] = -(if22 * (x52 * pr11 - x165) - u4d * x163 - u7d * x164 - u3d * x157);
+    // dR/dq[5][3]
+    r_q[43] = id22 * u3d;
+    // dR/dq[6][2]
+    r_q[50] = -pr28;
+    // dR/dq[6][3]
+    r_q[51] = -(pr55 + u3 * (x113 + x166 + x106 * pr19 + x85 * pr16) + x167);
+    // dR/dq[6][4]
+    r_q[52] = x67 + u5 * pr38 - x92 * pr19 - x94 * pr16 - u3d * x144 - u4d * x160
+        - u3 * (x72 - u5 * x143);
+    // dR/dq[6][6]
+    r_q[54] = -(x1 * (x167 + u3 * (x113 + x166))
+        - me * (x103 * pr50 - u3.powi(2) * x16.powi(2) - x16 * x87 * pr4) - u5d * x164
+        - x0 * pr56 + x0 * pr28 + x1 * pr55
+        + (u3.powi(2) * d3 - x0 * x104 + x89 * pr4) * pr5
+        - u5 * (pr27 - u5 * x154 - x155));
+    // dR/dq[7][3]
+    r_q[59] = if22 * u3d;
+    // dR/dq[7][6]
+    r_q[62] = -(x67 + if22 * (x0 * u4d - x165 - x1 * u3d));
+    *r_u = [0.0; 64];
+    // dR/du[0][2]
+    r_u[2] = -(2.0 * (x7 * pr2) + x168 * pr0 + x169 * pr1);
+    // dR/du[0][3]
+    r_u[3] = -(2.0 * (u3 * pr23) + x170 * pr0 + x171 * pr1 + x81 * pr2);
+    // dR/du[0][4]
+    r_u[4] = -(pr32 + me * x172 + x174);
+    // dR/du[0][6]
+    r_u[6] = -(2.0 * pr16 + x83 * pr0);
+    let pr31 = x79 * pr6;
+    // dR/du[1][2]
+    r_u[10] = pr31 + me * x175 - mf * x176;
+    // dR/du[1][3]
+    r_u[11] = pr32 + x174 + me * x177;
+    let pr33 = x178 * pr0;
+    let pr34 = x179 * pr1;
+    // dR/du[1][4]
+    r_u[12] = 2.0 * pr18 + pr33 + pr34;
+    // dR/du[2][2]
+    r_u[18] = x1 * x182 + x7 * pr31 + x175 * pr8 - x176 * pr10 - x0 * x181;
+    // dR/du[2][3]
+    r_u[19] = pr27 + x74 + x7 * pr32 + x177 * pr8 + x173 * pr10 - x1 * x185 - x0 * x184;
+    // dR/du[2][4]
+    r_u[20] = 2.0 * (x7 * pr18) - x0 * x186 + x43 * pr33 + x48 * pr34 + x1 * x187;
+    // dR/du[2][6]
+    r_u[22] = x1 * x188;
+    // dR/du[3][2]
+    r_u[26] = -(pr27 + x74 + x0 * x182 + x1 * x181 - x11 * pr31 - x175 * pr25
+        + x176 * pr26);
+    // dR/du[3][3]
+    r_u[27] = x11 * pr32 + x0 * x185 + x177 * pr25 + x173 * pr26 - x1 * x184;
+    // dR/du[3][4]
+    r_u[28] = x84 * pr33 + x85 * pr34 - x1 * x186 - x0 * x187
         - u3 * (id22 + if22 - 2.0 * (x11 * pr48));
     let pr35 = u3 * id22;
-    r_u[29usize] = -pr35;
-    r_u[30usize] = -(x0 * x198);
+    // dR/du[3][5]
+    r_u[29] = -pr35;
+    // dR/du[3][6]
+    r_u[30] = -(x0 * x188);
     let pr36 = u3 * if22;
-    r_u[31usize] = -pr36;
-    r_u[32usize] = 0.0;
-    r_u[33usize] = 0.0;
+    // dR/du[3][7]
+    r_u[31] = -pr36;
     let pr30 = x41 * pr0;
     let pr57 = x46 * pr1;
-    r_u[34usize] = x0 * x136 - x177 * pr30 - x178 * pr57 - x1 * x137
+    // dR/du[4][2]
+    r_u[34] = x0 * x128 - x168 * pr30 - x169 * pr57 - x1 * x129
         - u3 * (2.0 * x58 - x0 * (x22 - x28 + x34 - x53) + x1 * (x21 + x24 - x27 - x35));
-    r_u[35usize] = u3
+    // dR/du[4][3]
+    r_u[35] = u3
         * (ic22 + id22 + ie22 + if22 + x0 * (x20 + x21 + x24 + x36)
-            + x1 * (x22 + x23 + x25 + x34)) + x0 * x137 + x1 * x136 - x179 * pr30
-        - x180 * pr57 - x86 * pr18;
-    r_u[36usize] = -(me * (x41 * x181 + x43 * (2.0 * x69 - x87 * pr7))
-        + mf * (x46 * x182 + x48 * x186) - mc * (x84 * pr13 - u5 * x10 * x85));
-    r_u[37usize] = 0.0;
-    r_u[38usize] = u3 * (2.0 * x34 - 2.0 * x60 - x199) - x88 * pr30;
-    r_u[39usize] = 0.0;
-    r_u[40usize] = 0.0;
-    r_u[41usize] = 0.0;
-    r_u[42usize] = 0.0;
-    r_u[43usize] = pr35;
-    r_u[44usize] = 0.0;
-    r_u[45usize] = 0.0;
-    r_u[46usize] = 0.0;
-    r_u[47usize] = 0.0;
-    r_u[48usize] = 0.0;
-    r_u[49usize] = 0.0;
-    r_u[50usize] = -(x1 * pr27 + x190 - x185 * pr17 + x186 * pr5);
-    r_u[51usize] = x75 - x193 + x187 * pr17 + x182 * pr5;
-    r_u[52usize] = -(u3 * (2.0 * x34 - x199) - x188 * pr19 - x189 * pr16);
-    r_u[53usize] = 0.0;
-    r_u[54usize] = 0.0;
+            + x1 * (x22 + x23 + x25 + x34)) + x0 * x129 + x1 * x128 - x170 * pr30
+        - x171 * pr57 - x81 * pr18;
+    // dR/du[4][4]
+    r_u[36] = -(me * (x41 * x172 + x43 * (2.0 * x68 - x82 * pr7))
+        + mf * (x46 * x173 + x48 * x176) - mc * (x79 * pr13 - u5 * x10 * x80));
+    // dR/du[4][6]
+    r_u[38] = u3 * (2.0 * x34 - 2.0 * x60 - x189) - x83 * pr30;
+    // dR/du[5][3]
+    r_u[43] = pr35;
+    // dR/du[6][2]
+    r_u[50] = -(x1 * pr27 + x180 - x175 * pr17 + x176 * pr5);
+    // dR/du[6][3]
+    r_u[51] = x72 - x183 + x177 * pr17 + x173 * pr5;
+    // dR/du[6][4]
+    r_u[52] = -(u3 * (2.0 * x34 - x189) - x178 * pr19 - x179 * pr16);
     let pr49 = if22 * pr3;
-    r_u[55usize] = -pr49;
-    r_u[56usize] = 0.0;
-    r_u[57usize] = 0.0;
-    r_u[58usize] = 0.0;
-    r_u[59usize] = pr36;
-    r_u[60usize] = 0.0;
-    r_u[61usize] = 0.0;
-    r_u[62usize] = pr49;
-    r_u[63usize] = 0.0;
-    r_r[0usize] = 0.0;
-    r_r[1usize] = 0.0;
-    r_r[2usize] = 0.0;
-    r_r[3usize] = 0.0;
-    r_r[4usize] = 0.0;
-    r_r[5usize] = 0.0;
-    r_r[6usize] = 0.0;
-    r_r[7usize] = 0.0;
-    r_r[8usize] = 0.0;
-    r_r[9usize] = -1.0;
-    r_r[10usize] = 0.0;
-    r_r[11usize] = 0.0;
-    r_r[12usize] = 0.0;
-    r_r[13usize] = 0.0;
-    r_r[14usize] = 0.0;
-    r_r[15usize] = 0.0;
-    r_r[16usize] = -1.0;
-    r_r[17usize] = 0.0;
-    r_r[18usize] = 0.0;
-    r_r[19usize] = 0.0;
-    r_r[20usize] = -1.0;
-    r_r[21usize] = 0.0;
-    r_r[22usize] = 0.0;
-    r_r[23usize] = 0.0;
-    g_q[0usize] = 0.0;
-    g_q[1usize] = 0.0;
-    g_q[2usize] = 0.0;
-    g_q[3usize] = 0.0;
-    g_q[4usize] = -pr22;
-    g_q[5usize] = 0.0;
-    g_q[6usize] = 0.0;
-    g_q[7usize] = 0.0;
-    g_q[8usize] = 0.0;
-    g_q[9usize] = 0.0;
-    g_q[10usize] = u2;
-    g_q[11usize] = 0.0;
-    g_q[12usize] = 0.0;
-    g_q[13usize] = 0.0;
-    g_q[14usize] = 0.0;
-    g_q[15usize] = 0.0;
-    g_q[16usize] = 0.0;
-    g_q[17usize] = 0.0;
-    g_q[18usize] = x79;
-    g_q[19usize] = 0.0;
-    g_q[20usize] = 0.0;
-    g_q[21usize] = 0.0;
-    g_q[22usize] = 0.0;
-    g_q[23usize] = 0.0;
-    g_q[24usize] = 0.0;
-    g_q[25usize] = 0.0;
-    g_q[26usize] = u2;
-    g_q[27usize] = x200;
-    g_q[28usize] = -pr9;
-    g_q[29usize] = 0.0;
-    g_q[30usize] = x81;
-    g_q[31usize] = 0.0;
-    g_q[32usize] = 0.0;
-    g_q[33usize] = 0.0;
-    g_q[34usize] = x79;
-    g_q[35usize] = x80;
-    g_q[36usize] = x72;
-    g_q[37usize] = 0.0;
-    g_q[38usize] = u8 * pr15;
-    g_q[39usize] = 0.0;
-    c_q[0usize] = 0.0;
-    c_q[1usize] = 0.0;
-    c_q[2usize] = 0.0;
+    // dR/du[6][7]
+    r_u[55] = -pr49;
+    // dR/du[7][3]
+    r_u[59] = pr36;
+    // dR/du[7][6]
+    r_u[62] = pr49;
+    *r_r = [0.0; 24];
+    // dR/dr[3][0]
+    r_r[9] = -1.0;
+    // dR/dr[5][1]
+    r_r[16] = -1.0;
+    // dR/dr[6][2]
+    r_r[20] = -1.0;
+    *g_q = [0.0; 40];
+    // d(Bu)/dq[0][4]
+    g_q[4] = -pr22;
+    // d(Bu)/dq[1][2]
+    g_q[10] = u2;
+    // d(Bu)/dq[2][2]
+    g_q[18] = x75;
+    // d(Bu)/dq[3][2]
+    g_q[26] = u2;
+    // d(Bu)/dq[3][3]
+    g_q[27] = x190;
+    // d(Bu)/dq[3][4]
+    g_q[28] = -pr9;
+    // d(Bu)/dq[3][6]
+    g_q[30] = x76;
+    // d(Bu)/dq[4][2]
+    g_q[34] = x75;
+    // d(Bu)/dq[4][3]
+    g_q[35] = pr9;
+    // d(Bu)/dq[4][4]
+    g_q[36] = pr20;
+    // d(Bu)/dq[4][6]
+    g_q[38] = u8 * pr15;
+    *c_q = [0.0; 40];
     let pr29 = u7d * x61;
-    c_q[3usize] = pr29 - u4d * x135;
-    c_q[4usize] = u5.powi(2i32) * x48 - u5d * x46;
-    c_q[5usize] = 0.0;
-    c_q[6usize] = u4d * x61 + x1 * pr29;
-    c_q[7usize] = 0.0;
-    c_q[8usize] = 0.0;
-    c_q[9usize] = 0.0;
-    c_q[10usize] = x82;
-    c_q[11usize] = 0.0;
-    c_q[12usize] = 0.0;
-    c_q[13usize] = 0.0;
-    c_q[14usize] = 0.0;
-    c_q[15usize] = 0.0;
-    c_q[16usize] = 0.0;
-    c_q[17usize] = 0.0;
-    c_q[18usize] = x83;
-    c_q[19usize] = 0.0;
-    c_q[20usize] = 0.0;
-    c_q[21usize] = 0.0;
-    c_q[22usize] = 0.0;
-    c_q[23usize] = 0.0;
-    c_q[24usize] = 0.0;
-    c_q[25usize] = 0.0;
-    c_q[26usize] = x82;
-    c_q[27usize] = -(x201 - u3d * x135);
-    c_q[28usize] = -x202;
-    c_q[29usize] = 0.0;
-    c_q[30usize] = -(u3d * x61 - u3 * rf * pr7 + x0 * pr29);
-    c_q[31usize] = 0.0;
-    c_q[32usize] = 0.0;
-    c_q[33usize] = 0.0;
-    c_q[34usize] = x83;
-    c_q[35usize] = x202;
-    c_q[36usize] = -(u7d * pr15 + x201 - u4d * x48 - u3d * x46);
-    c_q[37usize] = 0.0;
-    c_q[38usize] = rf * (x0 * u8d - u8 * pr4);
-    c_q[39usize] = 0.0;
-    c_u[0usize] = 0.0;
-    c_u[1usize] = 0.0;
-    c_u[2usize] = 0.0;
-    c_u[3usize] = 0.0;
-    c_u[4usize] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
-    c_u[5usize] = 0.0;
-    c_u[6usize] = 0.0;
-    c_u[7usize] = 0.0;
-    c_u[8usize] = 0.0;
-    c_u[9usize] = u3;
-    c_u[10usize] = u2;
-    c_u[11usize] = 0.0;
-    c_u[12usize] = 0.0;
-    c_u[13usize] = 0.0;
-    c_u[14usize] = 0.0;
-    c_u[15usize] = 0.0;
-    c_u[16usize] = x76;
-    c_u[17usize] = 0.0;
-    c_u[18usize] = x79;
-    c_u[19usize] = 0.0;
-    c_u[20usize] = 0.0;
-    c_u[21usize] = 0.0;
-    c_u[22usize] = 0.0;
-    c_u[23usize] = 0.0;
-    c_u[24usize] = 0.0;
-    c_u[25usize] = u3;
-    c_u[26usize] = u2;
-    c_u[27usize] = x200;
-    c_u[28usize] = -x182;
-    c_u[29usize] = 0.0;
-    c_u[30usize] = x81;
-    c_u[31usize] = 0.0;
-    c_u[32usize] = x76;
-    c_u[33usize] = 0.0;
-    c_u[34usize] = -(u1 - x93);
-    c_u[35usize] = x182;
-    c_u[36usize] = x72;
-    c_u[37usize] = 0.0;
-    c_u[38usize] = -((u5 - u8) * pr15);
-    c_u[39usize] = 0.0;
+    // d(Ba+b)/dq[0][3]
+    c_q[3] = pr29 - u4d * x127;
+    // d(Ba+b)/dq[0][4]
+    c_q[4] = u5.powi(2) * x48 - u5d * x46;
+    // d(Ba+b)/dq[0][6]
+    c_q[6] = u4d * x61 + x1 * pr29;
+    // d(Ba+b)/dq[1][2]
+    c_q[10] = x77;
+    // d(Ba+b)/dq[2][2]
+    c_q[18] = x78;
+    // d(Ba+b)/dq[3][2]
+    c_q[26] = x77;
+    // d(Ba+b)/dq[3][3]
+    c_q[27] = -(x191 - u3d * x127);
+    // d(Ba+b)/dq[3][4]
+    c_q[28] = -x192;
+    // d(Ba+b)/dq[3][6]
+    c_q[30] = -(u3d * x61 - u3 * rf * pr7 + x0 * pr29);
+    // d(Ba+b)/dq[4][2]
+    c_q[34] = x78;
+    // d(Ba+b)/dq[4][3]
+    c_q[35] = x192;
+    // d(Ba+b)/dq[4][4]
+    c_q[36] = -(u7d * pr15 + x191 - u4d * x48 - u3d * x46);
+    // d(Ba+b)/dq[4][6]
+    c_q[38] = rf * (x0 * u8d - u8 * pr4);
+    *c_u = [0.0; 40];
+    // d(Ba+b)/du[0][4]
+    c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
+    // d(Ba+b)/du[1][1]
+    c_u[9] = u3;
+    // d(Ba+b)/du[1][2]
+    c_u[10] = u2;
+    // d(Ba+b)/du[2][0]
+    c_u[16] = x73;
+    // d(Ba+b)/du[2][2]
+    c_u[18] = x75;
+    // d(Ba+b)/du[3][1]
+    c_u[25] = u3;
+    // d(Ba+b)/du[3][2]
+    c_u[26] = u2;
+    // d(Ba+b)/du[3][3]
+    c_u[27] = x190;
+    // d(Ba+b)/du[3][4]
+    c_u[28] = -x173;
+    // d(Ba+b)/du[3][6]
+    c_u[30] = x76;
+    // d(Ba+b)/du[4][0]
+    c_u[32] = x73;
+    // d(Ba+b)/du[4][2]
+    c_u[34] = -(u1 - pr22);
+    // d(Ba+b)/du[4][3]
+    c_u[35] = x173;
+    // d(Ba+b)/du[4][4]
+    c_u[36] = pr20;
+    // d(Ba+b)/du[4][6]
+    c_u[38] = -((u5 - u8) * pr15);
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
 pub fn upright_holonomic(
     q: &[f64; NQ],
     p: &[f64; NP],
-    fh: &mut [f64; 1usize],
-    jac: &mut [f64; 8usize],
+    fh: &mut [f64; 1],
+    jac: &mut [f64; 8],
 ) {
-    let q5 = q[4usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d1 + d3;
-    fh[0usize] = rf - rr + d2 * x0 - x1 * x2;
-    jac[0usize] = 0.0;
-    jac[1usize] = 0.0;
-    jac[2usize] = 0.0;
-    jac[3usize] = 0.0;
-    jac[4usize] = -(d2 * x1 + x0 * x2);
-    jac[5usize] = 0.0;
-    jac[6usize] = 0.0;
-    jac[7usize] = 0.0;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [0.0; 8];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 1736 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. Evaluated at zero heading, the ground-plane accelerations turned back (see `kane::heading`). 1722 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
     u: &[f64; NU],
     r: &[f64; NR],
     p: &[f64; NP],
-    acc: &mut [f64; 8usize],
+    acc: &mut [f64; 8],
 ) -> bool {
-    let u1 = u[0usize];
-    let u2 = u[1usize];
-    let q3 = q[2usize];
-    let u3 = u[2usize];
-    let q4 = q[3usize];
-    let u4 = u[3usize];
-    let q5 = q[4usize];
-    let u5 = u[4usize];
-    let u6 = u[5usize];
-    let q7 = q[6usize];
-    let u7 = u[6usize];
-    let u8 = u[7usize];
-    let t4 = r[0usize];
-    let t6 = r[1usize];
-    let t7 = r[2usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic22 = p[14usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie22 = p[20usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
+    let u1 = u[0];
+    let u2 = u[1];
+    let q3 = q[2];
+    let u3 = u[2];
+    let q4 = q[3];
+    let u4 = u[3];
+    let q5 = q[4];
+    let u5 = u[4];
+    let u6 = u[5];
+    let q7 = q[6];
+    let u7 = u[6];
+    let u8 = u[7];
+    let t4 = r[0];
+    let t6 = r[1];
+    let t7 = r[2];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic22 = p[14];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie22 = p[20];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -5868,7 +5463,7 @@ pub fn state_accelerations(
     let x10 = pr5 - x7 * pr9;
     let pr52 = x3 * x6;
     let x11 = pr52 + x5 * pr8;
-    let x12 = -(x11.powi(2i32) - 1.0);
+    let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
     let x13 = d1 * x4;
@@ -5876,578 +5471,529 @@ pub fn state_accelerations(
     let x15 = d3 * x8;
     let x16 = d1 * x5;
     let pr44 = d2 * x4;
-    let x17 = pr44;
     let pr2 = d3 * x7;
-    let x18 = pr2;
-    let x19 = d3 * x6;
+    let x17 = d3 * x6;
     let pr40 = u7 * x4;
-    let x20 = pr2 * pr40;
+    let x18 = pr2 * pr40;
     let pr25 = rf * x11;
-    let x21 = d1 + x19 + x7 * pr25 * ir0;
-    let x22 = x5 * x21;
-    let x23 = x18 - x6 * pr25 * ir0;
-    let x24 = l1 * x4 + l2 * x5;
-    let x25 = l2 * x4;
-    let x26 = l1 * x5;
-    let x27 = x25 - x26;
-    let x28 = rr - x25 + x26;
-    let x29 = x24.powi(2i32);
-    let pr43 = rr.powi(2i32) * md;
-    let x30 = pr43;
+    let x19 = d1 + x17 + x7 * pr25 * ir0;
+    let x20 = x5 * x19;
+    let x21 = pr2 - x6 * pr25 * ir0;
+    let x22 = l1 * x4 + l2 * x5;
+    let x23 = l2 * x4;
+    let x24 = l1 * x5;
+    let x25 = x23 - x24;
+    let x26 = rr - x23 + x24;
+    let x27 = x22.powi(2);
+    let pr43 = rr.powi(2) * md;
     let pr17 = x4 * x6;
-    let x31 = l3 * pr17;
-    let x32 = l4 * x5;
-    let x33 = l3 * x8;
-    let x34 = l4 * x4;
-    let x35 = l3 * x5 * x6;
-    let x36 = u5 * d2;
-    let x37 = d2 + l4;
-    let x38 = d3 + l3;
-    let x39 = x4 * x37;
+    let x28 = l3 * pr17;
+    let x29 = l4 * x5;
+    let x30 = l3 * x8;
+    let x31 = l4 * x4;
+    let x32 = l3 * x5 * x6;
+    let x33 = u5 * d2;
+    let x34 = d2 + l4;
+    let x35 = d3 + l3;
+    let x36 = x4 * x34;
     let pr1 = u5 * x5;
-    let x40 = d2 * pr1;
+    let x37 = d2 * pr1;
     let pr23 = u7 * d3;
-    let x41 = x6 * pr23;
-    let x42 = u7 * pr2;
-    let x43 = d1 + x19;
-    let x44 = x5 * x43;
-    let x45 = x17 - x44;
-    let x46 = x4 * x43;
-    let x47 = x14 + x46;
-    let x48 = x47.powi(2i32);
+    let x38 = x6 * pr23;
+    let x39 = u7 * pr2;
+    let x40 = d1 + x17;
+    let x41 = x5 * x40;
+    let x42 = pr44 - x41;
+    let x43 = x4 * x40;
+    let x44 = x14 + x43;
+    let x45 = x44.powi(2);
     let pr11 = u3 * x3;
-    let x49 = pr11;
     let pr7 = u3 * x2;
-    let x50 = x4 * pr7;
+    let x46 = x4 * pr7;
     let pr12 = u4 * x5;
-    let x51 = pr12;
     let pr6 = u4 * x4;
-    let x52 = x5 * pr7 - pr6;
-    let x53 = x50 + x51;
-    let x54 = u5 + x49;
-    let x55 = x5 * x52 + x4 * x53;
-    let x56 = u5 * x53;
-    let x57 = u5 * x52;
-    let x58 = ic31 * x53 - ic11 * x52;
-    let x59 = ic33 * x53 - ic31 * x52;
-    let x60 = x54 * x59;
-    let pr46 = ic22 * x54;
-    let x61 = x53 * pr46;
-    let x62 = x53 * x58;
-    let x63 = x52 * x59;
-    let x64 = ic31 * x5;
-    let x65 = ic31 * x4;
-    let x66 = u5 + u6 + x49;
-    let pr47 = id22 * x66;
-    let x67 = x53 * pr47;
+    let x47 = x5 * pr7 - pr6;
+    let x48 = x46 + pr12;
+    let x49 = u5 + pr11;
+    let x50 = x5 * x47 + x4 * x48;
+    let x51 = u5 * x48;
+    let x52 = u5 * x47;
+    let x53 = ic31 * x48 - ic11 * x47;
+    let x54 = ic33 * x48 - ic31 * x47;
+    let x55 = x49 * x54;
+    let pr46 = ic22 * x49;
+    let x56 = x48 * pr46;
+    let x57 = x48 * x53;
+    let x58 = x47 * x54;
+    let x59 = ic31 * x5;
+    let x60 = ic31 * x4;
+    let x61 = u5 + u6 + pr11;
+    let pr47 = id22 * x61;
+    let x62 = x48 * pr47;
     let pr35 = u3 * x11;
-    let x68 = pr35;
-    let x69 = x7 * pr6;
-    let x70 = u5 * x6;
-    let x71 = u3 * x9 + x6 * pr6 + u5 * x7;
-    let x72 = x68 - x69 + x70;
-    let x73 = u7 + x50 + x51;
-    let x74 = x5 * x73;
-    let x75 = x8 * x71;
-    let x76 = x10 * x72;
+    let x63 = x7 * pr6;
+    let x64 = u5 * x6;
+    let x65 = u3 * x9 + x6 * pr6 + u5 * x7;
+    let x66 = pr35 - x63 + x64;
+    let x67 = u7 + x46 + pr12;
+    let x68 = x5 * x67;
+    let x69 = x8 * x65;
+    let x70 = x10 * x66;
     let pr16 = x3 * x4;
-    let x77 = x73 * pr16;
-    let x78 = x7 * x71;
-    let x79 = x6 * x72;
-    let x80 = x4 * x73;
-    let x81 = x6 * x71;
-    let x82 = x81 - x7 * x72;
-    let x83 = u7 * x71;
-    let x84 = ie11 * x71 + ie31 * x73;
-    let x85 = ie31 * x71 + ie33 * x73;
-    let x86 = x72 * x85;
-    let pr48 = ie22 * x72;
-    let x87 = x73 * pr48;
-    let x88 = x73 * x84;
-    let x89 = x71 * x85;
-    let x90 = x71 * pr48;
-    let x91 = x72 * x84;
-    let x92 = ie11 * x9;
+    let x71 = x67 * pr16;
+    let x72 = x7 * x65;
+    let x73 = x6 * x66;
+    let x74 = x4 * x67;
+    let x75 = x6 * x65;
+    let x76 = x75 - x7 * x66;
+    let x77 = u7 * x65;
+    let x78 = ie11 * x65 + ie31 * x67;
+    let x79 = ie31 * x65 + ie33 * x67;
+    let x80 = x66 * x79;
+    let pr48 = ie22 * x66;
+    let x81 = x67 * pr48;
+    let x82 = x67 * x78;
+    let x83 = x65 * x79;
+    let x84 = x65 * pr48;
+    let x85 = x66 * x78;
+    let x86 = ie11 * x9;
     let pr22 = x2 * x4;
-    let x93 = ie31 * pr22;
-    let x94 = x92 + x93;
-    let x95 = ie31 * x9;
-    let x96 = ie33 * pr22;
-    let x97 = ie11 * pr17;
-    let x98 = ie31 * x5;
-    let x99 = ie31 * pr17;
-    let x100 = u8 + x68 - x69 + x70;
-    let x101 = x10 * x100;
-    let x102 = x6 * x100;
-    let x103 = x81 - x7 * x100;
-    let pr49 = if22 * x100;
-    let x104 = x73 * pr49;
-    let x105 = x71 * pr49;
-    let x106 = if22 * x11;
-    let x107 = mc + md + me + mf;
+    let x87 = ie31 * pr22;
+    let x88 = x86 + x87;
+    let x89 = ie31 * x9;
+    let x90 = ie33 * pr22;
+    let x91 = ie11 * pr17;
+    let x92 = ie31 * x5;
+    let x93 = ie31 * pr17;
+    let x94 = u8 + pr35 - x63 + x64;
+    let x95 = x10 * x94;
+    let x96 = x6 * x94;
+    let x97 = x75 - x7 * x94;
+    let pr49 = if22 * x94;
+    let x98 = x67 * pr49;
+    let x99 = x65 * pr49;
+    let x100 = if22 * x11;
+    let x101 = mc + md + me + mf;
     let heading_ux = u1 * x0 + u2 * x1;
     let heading_uy = u2 * x0 - u1 * x1;
-    let x108 = x15 + x33 + x3 * (rr + x16 - x39);
-    let x109 = rr + x16 - x17;
-    let x110 = x3 * x109;
-    let x111 = x15 + x110;
-    let pr19 = x6 * x38;
-    let x112 = d1 + pr19;
-    let x113 = x5 * x112;
-    let x114 = x39 - x113;
-    let x115 = x5 * x37 + x4 * x112;
-    let pr27 = me * x115;
-    let x116 = mc * x24 + pr27 + mf * x47;
-    let x117 = rr - x39 + x113;
-    let x118 = rr - x17 + x44;
-    let pr21 = mc * x28;
+    let x102 = x15 + x30 + x3 * (rr + x16 - x36);
+    let x103 = rr + x16 - pr44;
+    let x104 = x3 * x103;
+    let x105 = x15 + x104;
+    let pr19 = x6 * x35;
+    let x106 = d1 + pr19;
+    let x107 = x5 * x106;
+    let x108 = x36 - x107;
+    let x109 = x5 * x34 + x4 * x106;
+    let pr27 = me * x109;
+    let x110 = mc * x22 + pr27 + mf * x44;
+    let x111 = rr - x36 + x107;
+    let x112 = rr - pr44 + x41;
+    let pr21 = mc * x26;
     let pr14 = rr * md;
-    let x119 = pr21 + pr14;
-    let x120 = x115.powi(2i32);
-    let x121 = x2 * (x64 - ic33 * x4);
-    let x122 = x65 - ic11 * x5;
-    let x123 = ie22 * x11 + x106;
-    let x124 = ic22 + id22;
-    let x125 = ie33 + if11;
-    let x126 = ie22 + if22;
+    let x113 = pr21 + pr14;
+    let x114 = x109.powi(2);
+    let x115 = x2 * (x59 - ic33 * x4);
+    let x116 = x60 - ic11 * x5;
+    let x117 = ie22 * x11 + x100;
+    let x118 = ic22 + id22;
+    let x119 = ie33 + if11;
+    let x120 = ie22 + if22;
     let pr13 = u5 * x3;
     let pr4 = u4 * x2;
-    let x127 = u3
-        * (u3 * x24 + 2.0 * (x24 * pr13) - x27 * pr4 + x2 * (u4 * rr + u4 * x28))
-        + u5.powi(2i32) * x24;
-    let x128 = u7 * x5;
-    let x129 = u4 + x128;
+    let x121 = u3
+        * (u3 * x22 + 2.0 * (x22 * pr13) - x25 * pr4 + x2 * (u4 * rr + u4 * x26))
+        + u5.powi(2) * x22;
+    let x122 = u7 * x5;
+    let x123 = u4 + x122;
     let pr0 = u5 * x4;
-    let x130 = x6 * pr0;
-    let x131 = x130 - x7 * x129;
-    let x132 = x3 * x131;
-    let x133 = u7 + x51;
-    let x134 = x133 * pr5;
-    let x135 = x132 + x134;
-    let x136 = rr - x17 - x34 + x35 + x44;
-    let x137 = x37 * pr1;
-    let x138 = x112 * pr0;
-    let pr3 = x7 * x38;
-    let x139 = u5 * x37 - 2.0 * (u7 * pr3);
-    let x140 = x109 * pr4;
-    let x141 = (x13 + x14) * pr13;
-    let x142 = d3 * x135;
-    let x143 = u5.powi(2i32) * x112 + u7.powi(2i32) * pr19;
+    let x124 = x6 * pr0;
+    let x125 = x124 - x7 * x123;
+    let x126 = x3 * x125;
+    let x127 = u7 + pr12;
+    let x128 = x127 * pr5;
+    let x129 = x126 + x128;
+    let x130 = rr - pr44 - x31 + x32 + x41;
+    let x131 = x34 * pr1;
+    let x132 = x106 * pr0;
+    let pr3 = x7 * x35;
+    let x133 = u5 * x34 - 2.0 * (u7 * pr3);
+    let x134 = x103 * pr4;
+    let x135 = (x13 + x14) * pr13;
+    let x136 = d3 * x129;
+    let x137 = u5.powi(2) * x106 + u7.powi(2) * pr19;
     let pr20 = u4 * x3;
     let pr41 = u7 * x10;
-    let x144 = u3
-        * (l3 * x135 - l4 * (x4 * pr4 - x3 * pr1) + u3 * (x14 + x31 + x32 + x46)
-            + x136 * pr4 - pr3 * pr20 + x3 * (x137 + x138) + x140 + x141 + x142
-            + x38 * pr41) + x4 * x143 + x139 * pr1;
-    let x145 = x43 * pr0;
-    let x146 = x36 - 2.0 * x42;
-    let pr42 = u7.powi(2i32) * d3;
-    let x147 = x6 * pr42 + u5.powi(2i32) * x43;
-    let x148 = x4 * x147 + x146 * pr1
+    let x138 = u3
+        * (l3 * x129 - l4 * (x4 * pr4 - x3 * pr1) + u3 * (x14 + x28 + x29 + x43)
+            + x130 * pr4 - pr3 * pr20 + x3 * (x131 + x132) + x134 + x135 + x136
+            + x35 * pr41) + x4 * x137 + x133 * pr1;
+    let x139 = x40 * pr0;
+    let x140 = x33 - 2.0 * x39;
+    let pr42 = u7.powi(2) * d3;
+    let x141 = x6 * pr42 + u5.powi(2) * x40;
+    let x142 = x4 * x141 + x140 * pr1
         - u3
-            * (pr2 * pr20 - x140 - x141 - u3 * x47 - x118 * pr4 - x3 * (x40 + x145)
-                - d3 * (x132 + x134 + pr41));
+            * (pr2 * pr20 - x134 - x135 - u3 * x44 - x112 * pr4 - x3 * (x37 + x139)
+                - d3 * (x126 + x128 + pr41));
     let pr26 = rr * x3;
-    let pr54 = x3 * x27;
-    let x149 = u3 * (pr26 - pr54) - 2.0 * (u5 * x27);
-    let x150 = 2.0 * (u4 * u5 * x24) - x149 * pr7;
-    let x151 = u4.powi(2i32) * x28 + x149 * pr11 - u5.powi(2i32) * x27;
-    let x152 = u3.powi(2i32) + u4.powi(2i32);
-    let x153 = pr23 + u7 * x38;
-    let x154 = u5 * x45;
+    let pr54 = x3 * x25;
+    let x143 = u3 * (pr26 - pr54) - 2.0 * (u5 * x25);
+    let x144 = 2.0 * (u4 * u5 * x22) - x143 * pr7;
+    let x145 = u4.powi(2) * x26 + x143 * pr11 - u5.powi(2) * x25;
+    let x146 = u3.powi(2) + u4.powi(2);
+    let x147 = pr23 + u7 * x35;
+    let x148 = u5 * x42;
     let pr18 = x4 * x7;
     let pr39 = u7 * l3;
-    let x155 = pr18 * pr39 - u5 * (x34 - x35) + u3 * (x15 + x33 - l4 * pr16 + x110)
-        - x37 * pr0 + x112 * pr1 + x153 * pr18 - x154;
-    let x156 = u5 * x47;
+    let x149 = pr18 * pr39 - u5 * (x31 - x32) + u3 * (x15 + x30 - l4 * pr16 + x104)
+        - x34 * pr0 + x106 * pr1 + x147 * pr18 - x148;
+    let x150 = u5 * x44;
     let pr59 = x5 * x7;
-    let x157 = x155 * pr7 + u7.powi(2i32) * pr3
+    let x151 = x149 * pr7 + u7.powi(2) * pr3
         + u4
-            * (pr39 * pr59 + u4 * pr3 - x137 - x138 - u5 * (x31 + x32) - x156
-                + x153 * pr59);
-    let x158 = u4 * (u4 * x136 + 2.0 * (u7 * pr19)) + x5 * x143 + x155 * pr11
-        - x139 * pr0;
-    let x159 = d2 * pr0 - 2.0 * x20 + x154 - u3 * x111 - x43 * pr1;
-    let x160 = u4 + 2.0 * x128;
-    let x161 = u7.powi(2i32) * pr2 - u4 * (x40 + x145 + x156 - x160 * pr2) - x159 * pr7;
-    let x162 = u4 * (2.0 * x41 + u4 * x118) + x5 * x147 - x159 * pr11 - x146 * pr0;
-    let x163 = x3 * x55;
-    let x164 = u4 + x5 * x53 - x4 * x52;
-    let x165 = u5 * x2;
-    let x166 = x2 * x54 - x163 + x165;
-    let x167 = x164 * pr9;
-    let x168 = 2.0 * u5 + x49;
-    let x169 = x56 - u3 * (x4 * x166 - x167) - x168 * pr12;
-    let x170 = x164 * pr16;
-    let x171 = x57 - u3 * (x170 + x5 * x166) + x168 * pr6;
-    let x172 = ic11 * x169;
-    let x173 = ic31 * x171;
-    let x174 = u4 * x55 - x164 * pr7;
-    let x175 = x2 * x66 - x163 + x165;
-    let x176 = 2.0 * u5 + u6 + x49;
-    let x177 = id11 * (x56 - x176 * pr12 + u3 * (x167 - x4 * x175) + x53 * x66);
-    let x178 = x133 * pr52;
-    let x179 = x2 * x131;
-    let x180 = x4 * x82;
-    let x181 = x74 + x180;
-    let x182 = u5 * (2.0 * u7 + x50);
+            * (pr39 * pr59 + u4 * pr3 - x131 - x132 - u5 * (x28 + x29) - x150
+                + x147 * pr59);
+    let x152 = u4 * (u4 * x130 + 2.0 * (u7 * pr19)) + x5 * x137 + x149 * pr11
+        - x133 * pr0;
+    let x153 = d2 * pr0 - 2.0 * x18 + x148 - u3 * x105 - x40 * pr1;
+    let x154 = u4 + 2.0 * x122;
+    let x155 = u7.powi(2) * pr2 - u4 * (x37 + x139 + x150 - x154 * pr2) - x153 * pr7;
+    let x156 = u4 * (2.0 * x38 + u4 * x112) + x5 * x141 - x153 * pr11 - x140 * pr0;
+    let x157 = x3 * x50;
+    let x158 = u4 + x5 * x48 - x4 * x47;
+    let x159 = u5 * x2;
+    let x160 = x2 * x49 - x157 + x159;
+    let x161 = x158 * pr9;
+    let x162 = 2.0 * u5 + pr11;
+    let x163 = x51 - u3 * (x4 * x160 - x161) - x162 * pr12;
+    let x164 = x158 * pr16;
+    let x165 = x52 - u3 * (x164 + x5 * x160) + x162 * pr6;
+    let x166 = ic11 * x163;
+    let x167 = ic31 * x165;
+    let x168 = u4 * x50 - x158 * pr7;
+    let x169 = x2 * x61 - x157 + x159;
+    let x170 = 2.0 * u5 + u6 + pr11;
+    let x171 = id11 * (x51 - x170 * pr12 + u3 * (x161 - x4 * x169) + x48 * x61);
+    let x172 = x127 * pr52;
+    let x173 = x2 * x125;
+    let x174 = x4 * x76;
+    let x175 = x68 + x174;
+    let x176 = u5 * (2.0 * u7 + x46);
     let pr34 = u3 * x4;
-    let x183 = x182 - (x75 + x76 - x77) * pr34 - (x78 + x79) * pr12;
-    let x184 = pr40;
-    let x185 = x80 - x5 * x82 + x184;
+    let x177 = x176 - (x69 + x70 - x71) * pr34 - (x72 + x73) * pr12;
+    let x178 = x74 - x5 * x76 + pr40;
     let pr37 = u4 * x7;
-    let x186 = u7 * x72 - x6 * x183 - u3 * (x178 - x179 + x8 * x181) + x185 * pr37;
-    let x187 = u5 * x82 + u3 * ((u4 + x74 + x180) * pr16 + x5 * (x75 + x76 - x77 + x165))
-        - (u5 + x78 + x79) * pr6;
-    let x188 = ie31 * x187;
-    let x189 = ie11 * x186;
-    let x190 = x7 * pr0;
-    let x191 = x6 * x129 + x190;
-    let x192 = x2 * x191;
-    let x193 = x133 * pr53;
-    let x194 = x192 - x193;
+    let x179 = u7 * x66 - x6 * x177 - u3 * (x172 - x173 + x8 * x175) + x178 * pr37;
+    let x180 = u5 * x76 + u3 * ((u4 + x68 + x174) * pr16 + x5 * (x69 + x70 - x71 + x159))
+        - (u5 + x72 + x73) * pr6;
+    let x181 = ie31 * x180;
+    let x182 = ie11 * x179;
+    let x183 = x7 * pr0;
+    let x184 = x6 * x123 + x183;
+    let x185 = x2 * x184;
+    let x186 = x127 * pr53;
+    let x187 = x185 - x186;
     let pr36 = u4 * x6;
-    let x195 = ie22 * (x83 + u3 * (x192 - x193 + x10 * x181) - x185 * pr36 - x7 * x183);
-    let x196 = ie33 * x187;
-    let x197 = ie31 * x186;
-    let x198 = x4 * x103;
-    let x199 = x74 + x198;
-    let x200 = x182 - (x75 - x77 + x101) * pr34 - (x78 + x102) * pr12;
-    let x201 = x80 + x184 - x5 * x103;
-    let x202 = if11
-        * (u7 * x100 - x6 * x200 - u3 * (x178 - x179 + x8 * x199) + x201 * pr37
-            - x73 * x100);
-    let x203 = x83 + u3 * (x192 - x193 + x10 * x199) - x201 * pr36 - x7 * x200;
-    let x204 = if11
-        * (u5 * x103 + u3 * ((u4 + x74 + x198) * pr16 + x5 * (x75 - x77 + x101 + x165))
-            - (u5 + x78 + x102) * pr6 + x71 * x100);
-    let x205 = x54 * x58 + x52 * pr46 + x52 * pr47 - x90 + x91 - x105 - ic31 * x169
-        - ic33 * x171 - id11 * (x57 - u3 * (x170 + x5 * x175) + x176 * pr6 + x52 * x66)
-        + x196 + x197 + x204;
-    let x206 = id22 * x174;
-    let x207 = x86 - x87 - x104 - x188 - x189 - x202;
-    let pr28 = if22 * x203;
-    let x208 = x88 - x89 + x195 + pr28;
-    let x209 = x3 * ir0 - x6 * x11 * ir0;
-    let x210 = x14 + x4 * x21;
-    let x211 = rr - x17 + x22;
-    let x212 = 2.0 * u7 + x51;
-    let pr38 = u5.powi(2i32) * x5;
+    let x188 = ie22 * (x77 + u3 * (x185 - x186 + x10 * x175) - x178 * pr36 - x7 * x177);
+    let x189 = ie33 * x180;
+    let x190 = ie31 * x179;
+    let x191 = x4 * x97;
+    let x192 = x68 + x191;
+    let x193 = x176 - (x69 - x71 + x95) * pr34 - (x72 + x96) * pr12;
+    let x194 = x74 + pr40 - x5 * x97;
+    let x195 = if11
+        * (u7 * x94 - x6 * x193 - u3 * (x172 - x173 + x8 * x192) + x194 * pr37
+            - x67 * x94);
+    let x196 = x77 + u3 * (x185 - x186 + x10 * x192) - x194 * pr36 - x7 * x193;
+    let x197 = if11
+        * (u5 * x97 + u3 * ((u4 + x68 + x191) * pr16 + x5 * (x69 - x71 + x95 + x159))
+            - (u5 + x72 + x96) * pr6 + x65 * x94);
+    let x198 = x49 * x53 + x47 * pr46 + x47 * pr47 - x84 + x85 - x99 - ic31 * x163
+        - ic33 * x165 - id11 * (x52 - u3 * (x164 + x5 * x169) + x170 * pr6 + x47 * x61)
+        + x189 + x190 + x197;
+    let x199 = id22 * x168;
+    let x200 = x80 - x81 - x98 - x181 - x182 - x195;
+    let pr28 = if22 * x196;
+    let x201 = x82 - x83 + x188 + pr28;
+    let x202 = x3 * ir0 - x6 * x11 * ir0;
+    let x203 = x14 + x4 * x19;
+    let x204 = rr - pr44 + x20;
+    let x205 = 2.0 * u7 + pr12;
+    let pr38 = u5.powi(2) * x5;
     let pr24 = u7 * x11;
-    let x213 = pr8 * pr38 + u4 * (x3 * (2.0 * x190 + x6 * x160) + x212 * pr8)
+    let x206 = pr8 * pr38 + u4 * (x3 * (2.0 * x183 + x6 * x154) + x205 * pr8)
         - u7 * (2.0 * (pr0 * pr5) - pr24);
-    let x214 = x3 * x191 + x133 * pr8;
-    let pr32 = x11.powi(2i32) * x194;
-    let x215 = x194 * ir0 + pr32 * ir0.powi(3i32);
-    let x216 = rf * (x6 * pr24 * ir0 + x7 * x215);
-    let x217 = x42 - x216;
-    let x218 = x7 * pr24 * ir0;
-    let x219 = x6 * x215;
-    let x220 = x21 * pr0;
-    let m_0_0_ = x107;
+    let x207 = x3 * x184 + x127 * pr8;
+    let pr32 = x11.powi(2) * x187;
+    let x208 = x187 * ir0 + pr32 * ir0.powi(3);
+    let x209 = rf * (x6 * pr24 * ir0 + x7 * x208);
+    let x210 = x39 - x209;
+    let x211 = x7 * pr24 * ir0;
+    let x212 = x6 * x208;
+    let x213 = x19 * pr0;
     let pr58 = x3 * pr14;
-    let m_0_2_ = -(pr58 + x3 * pr21 + me * x108 + mf * x111);
-    let m_0_4_ = mc * x27 + mf * x45 + me * x114;
+    let m_0_2_ = -(pr58 + x3 * pr21 + me * x102 + mf * x105);
+    let m_0_4_ = mc * x25 + mf * x42 + me * x108;
     let pr15 = d3 * mf;
-    let m_0_6_ = -((me * x38 + pr15) * pr18);
-    let m_1_2_ = x116;
-    let m_1_3_ = x2 * x119 + me * (x2 * x117 - x3 * pr3) - mf * (x3 * pr2 - x2 * x118);
-    let m_1_4_ = x3 * x116;
-    let m_1_6_ = me * (x38 * pr5 - pr3 * pr9) + x10 * pr15;
+    let m_0_6_ = -((me * x35 + pr15) * pr18);
+    let m_1_3_ = x2 * x113 + me * (x2 * x111 - x3 * pr3) - mf * (x3 * pr2 - x2 * x112);
+    let m_1_4_ = x3 * x110;
+    let m_1_6_ = me * (x35 * pr5 - pr3 * pr9) + x10 * pr15;
     let pr50 = x2 * x5;
-    let m_2_2_ = x9 * x94 + ie22 * x11.powi(2i32) + if11 * x9.powi(2i32)
-        + if22 * x11.powi(2i32)
-        + x2 * (x4 * (x95 + x96 + if11 * pr22 - x121) - x122 * pr50 + id11 * x2)
-        + x3.powi(2i32) * (ic22 + id22 + x30)
-        + mc * (x29 + x3.powi(2i32) * x28.powi(2i32)) + me * (x108.powi(2i32) + x120)
-        + mf * (x48 + x111.powi(2i32));
-    let pr29 = x2 * x24;
-    let pr51 = x2 * x115;
-    let pr56 = x3 * x115;
-    let pr30 = x2 * x47;
-    let pr55 = x3 * x47;
+    let m_2_2_ = x9 * x88 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
+        + x2 * (x4 * (x89 + x90 + if11 * pr22 - x115) - x116 * pr50 + id11 * x2)
+        + x3.powi(2) * (ic22 + id22 + pr43) + mc * (x27 + x3.powi(2) * x26.powi(2))
+        + me * (x102.powi(2) + x114) + mf * (x45 + x105.powi(2));
+    let pr29 = x2 * x22;
+    let pr51 = x2 * x109;
+    let pr56 = x3 * x109;
+    let pr30 = x2 * x44;
+    let pr55 = x3 * x44;
     let m_2_3_ = pr21 * pr29
-        + x4 * (x2 * x122 + if11 * (pr50 + x6 * x9) + x6 * x94 - x7 * x123)
-        + x5 * (x95 + x96 - x121) + me * (x117 * pr51 - pr3 * pr56)
-        + mf * (x118 * pr30 - pr2 * pr55);
-    let m_2_4_ = x3 * x124 + x6 * x123 + x7 * (x92 + x93 + if11 * x9)
-        + mc * (x3 * x24.powi(2i32) - x28 * pr54)
-        + me * (x3 * x115.powi(2i32) - x108 * x114)
-        + mf * (x3 * x47.powi(2i32) - x45 * x111);
+        + x4 * (x2 * x116 + if11 * (pr50 + x6 * x9) + x6 * x88 - x7 * x117)
+        + x5 * (x89 + x90 - x115) + me * (x111 * pr51 - pr3 * pr56)
+        + mf * (x112 * pr30 - pr2 * pr55);
+    let m_2_4_ = x3 * x118 + x6 * x117 + x7 * (x86 + x87 + if11 * x9)
+        + mc * (x3 * x22.powi(2) - x26 * pr54) + me * (x3 * x109.powi(2) - x102 * x108)
+        + mf * (x3 * x44.powi(2) - x42 * x105);
     let m_2_5_ = id22 * x3;
-    let pr31 = x4 * x38;
-    let pr33 = x38 * x115;
-    let m_2_6_ = x95 + x125 * pr22 + me * (x7 * (x108 * pr31 - pr9 * pr33) + pr5 * pr33)
-        + (x7 * (x4 * x111 - x47 * pr9) + x47 * pr5) * pr15;
-    let m_2_7_ = x106;
-    let m_3_3_ = id11 + mc * x28.powi(2i32) + x30
+    let pr31 = x4 * x35;
+    let pr33 = x35 * x109;
+    let m_2_6_ = x89 + x119 * pr22 + me * (x7 * (x102 * pr31 - pr9 * pr33) + pr5 * pr33)
+        + (x7 * (x4 * x105 - x44 * pr9) + x44 * pr5) * pr15;
+    let m_3_3_ = id11 + mc * x26.powi(2) + pr43
         + x4
-            * (ic11 * x4 + x64 + x4 * (if11 * x6.powi(2i32) + x7.powi(2i32) * x126)
-                + x6 * (x97 + x98))
-        + x5 * (x65 + ic33 * x5 + x99 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2i32) * x38.powi(2i32) + x117.powi(2i32))
-        + mf * (d3.powi(2i32) * x7.powi(2i32) + x118.powi(2i32));
-    let m_3_4_ = x7 * (x97 + x98 - x47 * pr15 - (ie22 - if11 + if22) * pr17)
+            * (ic11 * x4 + x59 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x120)
+                + x6 * (x91 + x92))
+        + x5 * (x60 + ic33 * x5 + x93 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2) * x35.powi(2) + x111.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x112.powi(2));
+    let m_3_4_ = x7 * (x91 + x92 - x44 * pr15 - (ie22 - if11 + if22) * pr17)
         - pr3 * pr27;
-    let pr60 = x5 * x7.powi(2i32);
-    let m_3_6_ = x99 + x5 * x125 + me * (x117 * pr19 + x38.powi(2i32) * pr60)
-        + (d3 * pr60 + x6 * x118) * pr15;
+    let pr60 = x5 * x7.powi(2);
+    let m_3_6_ = x93 + x5 * x119 + me * (x111 * pr19 + x35.powi(2) * pr60)
+        + (d3 * pr60 + x6 * x112) * pr15;
     let m_3_7_ = -(if22 * pr18);
-    let m_4_4_ = ic22 + id22 + mc * (x29 + x27.powi(2i32)) + mf * (x45.powi(2i32) + x48)
-        + x6.powi(2i32) * x126 + x7.powi(2i32) * (ie11 + if11)
-        + me * (x120 + x114.powi(2i32));
-    let m_4_5_ = id22;
-    let m_4_6_ = ie31 * x7 - me * x7 * (x114 * pr31 + x5 * pr33)
-        - mf * (x4 * x45 + x5 * x47) * pr2;
+    let m_4_4_ = ic22 + id22 + mc * (x27 + x25.powi(2)) + mf * (x42.powi(2) + x45)
+        + x6.powi(2) * x120 + x7.powi(2) * (ie11 + if11) + me * (x114 + x108.powi(2));
+    let m_4_6_ = ie31 * x7 - me * x7 * (x108 * pr31 + x5 * pr33)
+        - mf * (x4 * x42 + x5 * x44) * pr2;
     let m_4_7_ = if22 * x6;
-    let m_5_5_ = id22;
-    let m_6_6_ = ie33 + if11 + me * x38.powi(2i32) + d3.powi(2i32) * mf;
-    let m_7_7_ = if22;
-    let f_0_ = 2.0 * (u3 * pr4 * pr14) + mc * x127 + me * x144 + mf * x148;
-    let pr57 = x3 * x151;
+    let m_6_6_ = ie33 + if11 + me * x35.powi(2) + d3.powi(2) * mf;
+    let f_0_ = 2.0 * (u3 * pr4 * pr14) + mc * x121 + me * x138 + mf * x142;
+    let pr57 = x3 * x145;
     let f_2_ = -(x2
-        * (2.0 * (u4 * pr11 * pr43) - x5 * (x60 - x61 - x67 + x172 + x173 + x177)
-            - x4 * x205) + x3 * (x62 + x63 - ic22 * x174 - x206)
-        + mc * (x3 * x28 * x127 + x150 * pr29 - x24 * pr57)
-        + me * (x108 * x144 - x158 * pr56 - x157 * pr51)
-        + mf * (x111 * x148 - x162 * pr55 - x161 * pr30) + x9 * (x86 - x87 - x188 - x189)
-        + x11 * (x88 - x89 + x195) + x11 * pr28 - x9 * (x104 + x202));
+        * (2.0 * (u4 * pr11 * pr43) - x5 * (x55 - x56 - x62 + x166 + x167 + x171)
+            - x4 * x198) + x3 * (x57 + x58 - ic22 * x168 - x199)
+        + mc * (x3 * x26 * x121 + x144 * pr29 - x22 * pr57)
+        + me * (x102 * x138 - x152 * pr56 - x151 * pr51)
+        + mf * (x105 * x142 - x156 * pr55 - x155 * pr30) + x9 * (x80 - x81 - x181 - x182)
+        + x11 * (x82 - x83 + x188) + x11 * pr28 - x9 * (x98 + x195));
     let f_3_ = t4
-        + g * (x3 * x119 + me * (x3 * x117 + x2 * pr3) + mf * (x2 * pr2 + x3 * x118))
-        + x5 * x205 - x150 * pr21 - x2 * (u4.powi(2i32) * pr26 - x152 * pr26) * pr14
-        - me * (x158 * pr3 - x117 * x157) - mf * (x162 * pr2 - x118 * x161)
-        - x4 * (x60 - x61 - x67 + x172 + x173 + x177 - x7 * x208 + x6 * x207);
-    let f_4_ = -(x62 + x63 - x124 * x174 - mc * (x27 * x127 + x24 * x151)
-        - me * (x114 * x144 + x115 * x158) - mf * (x45 * x148 + x47 * x162) + x7 * x207
-        + x6 * x208 + g * (mc * pr29 + x2 * pr27 + mf * pr30));
-    let f_5_ = t6 + x206;
+        + g * (x3 * x113 + me * (x3 * x111 + x2 * pr3) + mf * (x2 * pr2 + x3 * x112))
+        + x5 * x198 - x144 * pr21 - x2 * (u4.powi(2) * pr26 - x146 * pr26) * pr14
+        - me * (x152 * pr3 - x111 * x151) - mf * (x156 * pr2 - x112 * x155)
+        - x4 * (x55 - x56 - x62 + x166 + x167 + x171 - x7 * x201 + x6 * x200);
+    let f_4_ = -(x57 + x58 - x118 * x168 - mc * (x25 * x121 + x22 * x145)
+        - me * (x108 * x138 + x109 * x152) - mf * (x42 * x142 + x44 * x156) + x7 * x200
+        + x6 * x201 + g * (mc * pr29 + x2 * pr27 + mf * pr30));
+    let f_5_ = t6 + x199;
     let pr45 = d3 * x11;
-    let f_6_ = t7 - x90 + x91 - x105 + x196 + x197 + x204
-        - mf * (d3 * (x7 * (x4 * x148 + x5 * x162) - x6 * x161) - g * pr45)
-        - me * (x7 * (x144 * pr31 + x5 * x38 * x158) - x157 * pr19 - g * x11 * x38);
+    let f_6_ = t7 - x84 + x85 - x99 + x189 + x190 + x197
+        - mf * (d3 * (x7 * (x4 * x142 + x5 * x156) - x6 * x155) - g * pr45)
+        - me * (x7 * (x138 * pr31 + x5 * x35 * x152) - x151 * pr19 - g * x11 * x35);
     let f_7_ = -pr28;
     let pr62 = x10 * x11;
-    let b_0_3_ = x15 + x110
+    let b_0_3_ = x15 + x104
         - rf
-            * (2.0 * (pr62 * ir0) - pr62 * ir0.powi(3i32)
-                + x10 * x11.powi(3i32) * ir0.powi(3i32));
+            * (2.0 * (pr62 * ir0) - pr62 * ir0.powi(3)
+                + x10 * x11.powi(3) * ir0.powi(3));
     let b_0_4_ = -(x2
         * (x14
             + x4
-                * (d1 + x19
+                * (d1 + x17
                     - rf * x7
-                        * (x11 * ir0.powi(3i32) - x11.powi(3i32) * ir0.powi(3i32)
+                        * (x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3)
                             - 2.0 * (x11 * ir0)))));
     let pr61 = x9 * x11;
     let b_0_6_ = pr45
         - rf
-            * (pr61 * ir0.powi(3i32) - x9 * x11.powi(3i32) * ir0.powi(3i32)
-                - 2.0 * (pr61 * ir0));
-    let b_1_0_ = 1.0;
-    let b_1_4_ = rr;
-    let b_1_5_ = rr;
-    let b_2_1_ = 1.0;
-    let b_3_0_ = 1.0;
-    let b_3_2_ = -(x15 - x10 * pr25 * ir0 + x110);
-    let b_3_4_ = x17 + rf * x2 * ir0 - x22;
-    let b_3_6_ = -(x4 * (x18 + rf * x209));
+            * (pr61 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3) - 2.0 * (pr61 * ir0));
+    let b_3_2_ = -(x15 - x10 * pr25 * ir0 + x104);
+    let b_3_4_ = pr44 + rf * x2 * ir0 - x20;
+    let b_3_6_ = -(x4 * (pr2 + rf * x202));
     let b_3_7_ = rf * x10 * ir0;
-    let b_4_1_ = 1.0;
-    let b_4_2_ = x210;
-    let b_4_3_ = -(rf * ir0 + x3 * x23 - x2 * x211);
-    let b_4_4_ = x3 * x210;
+    let b_4_3_ = -(rf * ir0 + x3 * x21 - x2 * x204);
+    let b_4_4_ = x3 * x203;
     let b_4_6_ = d3 * x10 - rf * (x5 * ir0 - x8 * x11 * ir0);
     let b_4_7_ = rf * pr18 * ir0;
-    let pr64 = x11.powi(2i32) * x194.powi(2i32);
-    let pr63 = x11 * x213;
+    let pr64 = x11.powi(2) * x187.powi(2);
+    let pr63 = x11 * x206;
     let b_0_ = d3
-        * (pr5 * pr38 + u4 * (x3 * (2.0 * x130 - x7 * x160) + x212 * pr5)
-            + u7 * (2.0 * (pr0 * pr8) - u7 * x9)) + u5.powi(2i32) * x2 * (x16 - x17)
-        + u4 * (x140 + (2.0 * x13 + 2.0 * x14) * pr13)
+        * (pr5 * pr38 + u4 * (x3 * (2.0 * x124 - x7 * x154) + x205 * pr5)
+            + u7 * (2.0 * (pr0 * pr8) - u7 * x9)) + u5.powi(2) * x2 * (x16 - pr44)
+        + u4 * (x134 + (2.0 * x13 + 2.0 * x14) * pr13)
         + rf
-            * (x194.powi(2i32) * ir0.powi(3i32) + 3.0 * (pr64 * ir0.powi(5i32))
-                - 5.0 * (pr64 * ir0.powi(3i32))
-                - 3.0 * (x11.powi(4i32) * x194.powi(2i32) * ir0.powi(5i32))
-                - 2.0 * (x194.powi(2i32) * ir0) - pr63 * ir0.powi(3i32)
-                + x11.powi(3i32) * x213 * ir0.powi(3i32) + 2.0 * (pr63 * ir0));
+            * (x187.powi(2) * ir0.powi(3) + 3.0 * (pr64 * ir0.powi(5))
+                - 5.0 * (pr64 * ir0.powi(3))
+                - 3.0 * (x11.powi(4) * x187.powi(2) * ir0.powi(5))
+                - 2.0 * (x187.powi(2) * ir0) - pr63 * ir0.powi(3)
+                + x11.powi(3) * x206 * ir0.powi(3) + 2.0 * (pr63 * ir0));
     let b_1_ = u3 * heading_uy;
     let b_2_ = -(u3 * heading_ux);
-    let pr10 = x11 * x194;
+    let pr10 = x11 * x187;
     let b_3_ = -(pr17 * pr42
         + rf
             * (u7
-                * (x4 * (pr4 * ir0 + x3 * pr10 * ir0.powi(3i32) + x218 - x219)
-                    - x209 * pr1) - u5 * (x2 * pr10 * ir0.powi(3i32) - pr20 * ir0)
-                - u8 * (x10 * pr10 * ir0.powi(3i32) - x214 * ir0)
-                - u3
-                    * (x10 * x194 * ir0 + x10 * pr32 * ir0.powi(3i32)
-                        - x11 * x214 * ir0)) + u5 * (x5 * (x36 - x42) + x220)
-        - x217 * pr1 - u3 * (heading_uy - x140 - x141 - x142));
+                * (x4 * (pr4 * ir0 + x3 * pr10 * ir0.powi(3) + x211 - x212) - x202 * pr1)
+                - u5 * (x2 * pr10 * ir0.powi(3) - pr20 * ir0)
+                - u8 * (x10 * pr10 * ir0.powi(3) - x207 * ir0)
+                - u3 * (x10 * x187 * ir0 + x10 * pr32 * ir0.powi(3) - x11 * x207 * ir0))
+        + u5 * (x5 * (x33 - x39) + x213) - x210 * pr1
+        - u3 * (heading_uy - x134 - x135 - x136));
     let b_4_ = -(rf
         * (u7
-            * (x4 * (u5 * ir0 - x6 * (pr35 * ir0 + u8 * ir0))
-                + x5 * pr10 * ir0.powi(3i32) - x11 * x135 * ir0 - x8 * x194 * ir0
-                - x8 * pr32 * ir0.powi(3i32))
+            * (x4 * (u5 * ir0 - x6 * (pr35 * ir0 + u8 * ir0)) + x5 * pr10 * ir0.powi(3)
+                - x11 * x129 * ir0 - x8 * x187 * ir0 - x8 * pr32 * ir0.powi(3))
             + x7
-                * (u3 * (x11 * pr1 * ir0 - x4 * x215)
-                    - u8 * (x4 * pr10 * ir0.powi(3i32) - pr1 * ir0))
-            + u4 * pr10 * ir0.powi(3i32))
-        + u5 * (x5 * (u3 * x43 - d2 * pr4 + x21 * pr13) - (u3 + pr13) * pr44)
-        + u4 * (x211 * pr20 - x2 * (x220 - u4 * x23)) + u3 * (x20 + heading_ux)
-        + x3 * (u4 * (x41 + rf * (x218 - x219)) + x217 * pr0) + x214 * pr23
-        - (x220 + x5 * (x36 - x42 + x216)) * pr4);
-    let x221 = 1.0 / b_0_4_;
-    let elimination_0 = x221;
-    let elimination_1 = b_1_4_ * elimination_0;
+                * (u3 * (x11 * pr1 * ir0 - x4 * x208)
+                    - u8 * (x4 * pr10 * ir0.powi(3) - pr1 * ir0))
+            + u4 * pr10 * ir0.powi(3))
+        + u5 * (x5 * (u3 * x40 - d2 * pr4 + x19 * pr13) - (u3 + pr13) * pr44)
+        + u4 * (x204 * pr20 - x2 * (x213 - u4 * x21)) + u3 * (x18 + heading_ux)
+        + x3 * (u4 * (x38 + rf * (x211 - x212)) + x210 * pr0) + x207 * pr23
+        - (x213 + x5 * (x33 - x39 + x209)) * pr4);
+    let x214 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x214;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_3_4_ * elimination_0;
+    let elimination_5 = b_3_4_ * x214;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_3_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_3_ - b_0_ * elimination_5);
-    let elimination_9 = b_4_4_ * elimination_0;
+    let elimination_9 = b_4_4_ * x214;
     let elimination_10 = -(b_4_3_ - b_0_3_ * elimination_9);
     let elimination_11 = -(b_4_6_ - b_0_6_ * elimination_9);
     let elimination_12 = -(b_4_ - b_0_ * elimination_9);
-    let x222 = 1.0 / b_1_0_;
-    let elimination_13 = x222;
-    let elimination_14 = b_3_0_ * elimination_13;
-    let elimination_15 = elimination_6 - elimination_2 * elimination_14;
-    let elimination_16 = b_1_5_ * elimination_14;
-    let elimination_17 = elimination_7 - elimination_3 * elimination_14;
-    let elimination_18 = elimination_8 - elimination_4 * elimination_14;
-    let x223 = 1.0 / b_2_1_;
-    let elimination_19 = x223;
-    let elimination_20 = b_4_1_ * elimination_19;
-    let elimination_21 = elimination_12 + b_2_ * elimination_20;
-    let x224 = 1.0 / b_3_7_;
-    let elimination_22 = x224;
-    let elimination_23 = b_4_7_ * elimination_22;
-    let elimination_24 = b_4_2_ - b_3_2_ * elimination_23;
+    let elimination_15 = elimination_6 - elimination_2;
+    let elimination_17 = elimination_7 - elimination_3;
+    let elimination_18 = elimination_8 - elimination_4;
+    let elimination_21 = elimination_12 + b_2_;
+    let x215 = 1.0 / b_3_7_;
+    let elimination_23 = b_4_7_ * x215;
+    let elimination_24 = x203 - b_3_2_ * elimination_23;
     let elimination_25 = elimination_10 - elimination_15 * elimination_23;
-    let elimination_26 = -(elimination_16 * elimination_23);
+    let elimination_26 = -(rr * elimination_23);
     let elimination_27 = elimination_11 - elimination_17 * elimination_23;
     let elimination_28 = elimination_21 - elimination_18 * elimination_23;
-    let x225 = 1.0 / elimination_24;
-    let elimination_30 = x225;
-    let elimination_31 = elimination_25 * elimination_30;
-    let elimination_32 = elimination_26 * elimination_30;
-    let elimination_33 = elimination_27 * elimination_30;
-    let elimination_34 = elimination_28 * elimination_30;
-    let elimination_35 = x224;
-    let elimination_36 = elimination_35 * (elimination_15 - b_3_2_ * elimination_31);
-    let elimination_37 = elimination_35 * (elimination_16 - b_3_2_ * elimination_32);
-    let elimination_38 = elimination_35 * (elimination_17 - b_3_2_ * elimination_33);
-    let elimination_39 = elimination_35 * (elimination_18 - b_3_2_ * elimination_34);
-    let elimination_40 = x223;
-    let elimination_41 = -(b_2_ * elimination_40);
-    let elimination_42 = x222;
-    let elimination_43 = elimination_2 * elimination_42;
-    let elimination_44 = -(b_1_5_ * elimination_42);
-    let elimination_45 = elimination_3 * elimination_42;
-    let elimination_46 = elimination_4 * elimination_42;
-    let elimination_47 = x221;
-    let elimination_48 = -(b_0_3_ * elimination_47);
-    let elimination_49 = -(b_0_6_ * elimination_47);
-    let elimination_50 = -(b_0_ * elimination_47);
-    let x226 = m_0_0_ * elimination_44 + m_0_2_ * elimination_32;
-    let x227 = m_0_6_ + m_0_0_ * elimination_45 + m_0_2_ * elimination_33
+    let x216 = 1.0 / elimination_24;
+    let elimination_31 = elimination_25 * x216;
+    let elimination_32 = elimination_26 * x216;
+    let elimination_33 = elimination_27 * x216;
+    let elimination_34 = elimination_28 * x216;
+    let elimination_36 = x215 * (elimination_15 - b_3_2_ * elimination_31);
+    let elimination_37 = x215 * (rr - b_3_2_ * elimination_32);
+    let elimination_38 = x215 * (elimination_17 - b_3_2_ * elimination_33);
+    let elimination_39 = x215 * (elimination_18 - b_3_2_ * elimination_34);
+    let elimination_41 = -b_2_;
+    let elimination_44 = -rr;
+    let elimination_48 = -(b_0_3_ * x214);
+    let elimination_49 = -(b_0_6_ * x214);
+    let elimination_50 = -(b_0_ * x214);
+    let x217 = x101 * elimination_44 + m_0_2_ * elimination_32;
+    let x218 = m_0_6_ + x101 * elimination_3 + m_0_2_ * elimination_33
         + m_0_4_ * elimination_49;
-    let x228 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
-        + m_2_7_ * elimination_37;
-    let x229 = m_2_6_ + m_0_2_ * elimination_45 + m_2_2_ * elimination_33
-        + m_2_4_ * elimination_49 + m_2_7_ * elimination_38;
-    let x230 = m_4_6_ + m_0_4_ * elimination_45 + m_2_4_ * elimination_33
+    let x219 = m_2_5_ + m_0_2_ * elimination_44 + m_2_2_ * elimination_32
+        + x100 * elimination_37;
+    let x220 = m_2_6_ + m_0_2_ * elimination_3 + m_2_2_ * elimination_33
+        + m_2_4_ * elimination_49 + x100 * elimination_38;
+    let x221 = m_4_6_ + m_0_4_ * elimination_3 + m_2_4_ * elimination_33
         + m_4_4_ * elimination_49 + m_4_7_ * elimination_38;
-    let x231 = m_2_7_ * elimination_32 + m_7_7_ * elimination_37;
-    let x232 = m_2_7_ * elimination_33 + m_4_7_ * elimination_49
-        + m_7_7_ * elimination_38;
-    let x233 = f_0_ - m_0_0_ * elimination_46 - m_0_2_ * elimination_34
+    let x222 = x100 * elimination_32 + if22 * elimination_37;
+    let x223 = x100 * elimination_33 + m_4_7_ * elimination_49 + if22 * elimination_38;
+    let x224 = f_0_ - x101 * elimination_4 - m_0_2_ * elimination_34
         - m_0_4_ * elimination_50;
-    let x234 = f_2_ - m_0_2_ * elimination_46 - m_1_2_ * elimination_41
-        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - m_2_7_ * elimination_39;
-    let x235 = f_4_ - m_0_4_ * elimination_46 - m_1_4_ * elimination_41
+    let x225 = f_2_ - m_0_2_ * elimination_4 - x110 * elimination_41
+        - m_2_2_ * elimination_34 - m_2_4_ * elimination_50 - x100 * elimination_39;
+    let x226 = f_4_ - m_0_4_ * elimination_4 - m_1_4_ * elimination_41
         - m_2_4_ * elimination_34 - m_4_4_ * elimination_50 - m_4_7_ * elimination_39;
-    let x236 = f_7_ - m_2_7_ * elimination_34 - m_4_7_ * elimination_50
-        - m_7_7_ * elimination_39;
+    let x227 = f_7_ - x100 * elimination_34 - m_4_7_ * elimination_50
+        - if22 * elimination_39;
     let elimination_51 = m_3_3_ + m_2_3_ * elimination_31 + m_3_4_ * elimination_48
         + m_3_7_ * elimination_36
-        + elimination_43
-            * (m_0_0_ * elimination_43 + m_0_2_ * elimination_31
-                + m_0_4_ * elimination_48)
+        + elimination_2
+            * (x101 * elimination_2 + m_0_2_ * elimination_31 + m_0_4_ * elimination_48)
         + elimination_31
-            * (m_2_3_ + m_0_2_ * elimination_43 + m_2_2_ * elimination_31
-                + m_2_4_ * elimination_48 + m_2_7_ * elimination_36)
+            * (m_2_3_ + m_0_2_ * elimination_2 + m_2_2_ * elimination_31
+                + m_2_4_ * elimination_48 + x100 * elimination_36)
         + elimination_48
-            * (m_3_4_ + m_0_4_ * elimination_43 + m_2_4_ * elimination_31
+            * (m_3_4_ + m_0_4_ * elimination_2 + m_2_4_ * elimination_31
                 + m_4_4_ * elimination_48 + m_4_7_ * elimination_36)
         + elimination_36
-            * (m_3_7_ + m_2_7_ * elimination_31 + m_4_7_ * elimination_48
-                + m_7_7_ * elimination_36);
+            * (m_3_7_ + x100 * elimination_31 + m_4_7_ * elimination_48
+                + if22 * elimination_36);
     let i0 = 1.0 / elimination_51;
-    let elimination_52 = m_5_5_ + m_2_5_ * elimination_32 + elimination_44 * x226
-        + elimination_32 * x228 + elimination_37 * x231;
-    let elimination_53 = m_6_6_ + m_0_6_ * elimination_45 + m_2_6_ * elimination_33
-        + m_4_6_ * elimination_49 + elimination_45 * x227 + elimination_33 * x229
-        + elimination_49 * x230 + elimination_38 * x232;
-    let elimination_54 = i0;
+    let elimination_52 = id22 + m_2_5_ * elimination_32 + elimination_44 * x217
+        + elimination_32 * x219 + elimination_37 * x222;
+    let elimination_53 = m_6_6_ + m_0_6_ * elimination_3 + m_2_6_ * elimination_33
+        + m_4_6_ * elimination_49 + elimination_3 * x218 + elimination_33 * x220
+        + elimination_49 * x221 + elimination_38 * x223;
     let elimination_55 = (m_2_3_ * elimination_32 + m_3_7_ * elimination_37
-        + elimination_43 * x226 + elimination_31 * x228
+        + elimination_2 * x217 + elimination_31 * x219
         + elimination_48
-            * (m_4_5_ + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
-                + m_4_7_ * elimination_37) + elimination_36 * x231) * elimination_54;
+            * (id22 + m_0_4_ * elimination_44 + m_2_4_ * elimination_32
+                + m_4_7_ * elimination_37) + elimination_36 * x222) * i0;
     let elimination_56 = (m_3_6_ + m_2_3_ * elimination_33 + m_3_4_ * elimination_49
-        + m_3_7_ * elimination_38 + elimination_43 * x227 + elimination_31 * x229
-        + elimination_48 * x230 + elimination_36 * x232) * elimination_54;
-    let elimination_57 = elimination_52 - elimination_51 * elimination_55.powi(2i32);
+        + m_3_7_ * elimination_38 + elimination_2 * x218 + elimination_31 * x220
+        + elimination_48 * x221 + elimination_36 * x223) * i0;
+    let elimination_57 = elimination_52 - elimination_51 * elimination_55.powi(2);
     let i1 = 1.0 / elimination_57;
-    let elimination_58 = i1;
-    let elimination_59 = elimination_58
-        * (m_2_5_ * elimination_33 + m_4_5_ * elimination_49 + elimination_44 * x227
-            + elimination_32 * x229 + elimination_37 * x232
+    let elimination_59 = i1
+        * (m_2_5_ * elimination_33 + id22 * elimination_49 + elimination_44 * x218
+            + elimination_32 * x220 + elimination_37 * x223
             - elimination_51 * elimination_55 * elimination_56);
-    let elimination_60 = elimination_53 - elimination_51 * elimination_56.powi(2i32)
-        - elimination_57 * elimination_59.powi(2i32);
+    let elimination_60 = elimination_53 - elimination_51 * elimination_56.powi(2)
+        - elimination_57 * elimination_59.powi(2);
     let i2 = 1.0 / elimination_60;
     let elimination_62 = f_3_ - m_1_3_ * elimination_41 - m_2_3_ * elimination_34
-        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_43 * x233
-        + elimination_31 * x234 + elimination_48 * x235 + elimination_36 * x236;
-    let elimination_63 = f_5_ - m_2_5_ * elimination_34 - m_4_5_ * elimination_50
-        + elimination_44 * x233 + elimination_32 * x234 + elimination_37 * x236
+        - m_3_4_ * elimination_50 - m_3_7_ * elimination_39 + elimination_2 * x224
+        + elimination_31 * x225 + elimination_48 * x226 + elimination_36 * x227;
+    let elimination_63 = f_5_ - m_2_5_ * elimination_34 - id22 * elimination_50
+        + elimination_44 * x224 + elimination_32 * x225 + elimination_37 * x227
         - elimination_55 * elimination_62;
-    let elimination_64 = f_6_ - m_0_6_ * elimination_46 - m_1_6_ * elimination_41
-        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_45 * x233
-        + elimination_33 * x234 + elimination_49 * x235 + elimination_38 * x236
+    let elimination_64 = f_6_ - m_0_6_ * elimination_4 - m_1_6_ * elimination_41
+        - m_2_6_ * elimination_34 - m_4_6_ * elimination_50 + elimination_3 * x224
+        + elimination_33 * x225 + elimination_49 * x226 + elimination_38 * x227
         - elimination_56 * elimination_62 - elimination_59 * elimination_63;
     let elimination_65 = elimination_64 * i2;
     let elimination_66 = elimination_63 * i1 - elimination_59 * elimination_65;
     let elimination_67 = elimination_62 * i0 - elimination_55 * elimination_66
         - elimination_56 * elimination_65;
-    let x237 = elimination_46 + elimination_43 * elimination_67
-        + elimination_44 * elimination_66 + elimination_45 * elimination_65;
-    acc[0usize] = x0 * x237 - x1 * elimination_41;
-    acc[1usize] = x1 * x237 + x0 * elimination_41;
-    acc[2usize] = elimination_34 + elimination_31 * elimination_67
+    let x228 = elimination_4 + elimination_2 * elimination_67
+        + elimination_44 * elimination_66 + elimination_3 * elimination_65;
+    acc[0] = x0 * x228 - x1 * elimination_41;
+    acc[1] = x1 * x228 + x0 * elimination_41;
+    acc[2] = elimination_34 + elimination_31 * elimination_67
         + elimination_32 * elimination_66 + elimination_33 * elimination_65;
-    acc[3usize] = elimination_67;
-    acc[4usize] = elimination_50 + elimination_48 * elimination_67
+    acc[3] = elimination_67;
+    acc[4] = elimination_50 + elimination_48 * elimination_67
         + elimination_49 * elimination_65;
-    acc[5usize] = elimination_66;
-    acc[6usize] = elimination_65;
-    acc[7usize] = elimination_39 + elimination_36 * elimination_67
+    acc[5] = elimination_66;
+    acc[6] = elimination_65;
+    acc[7] = elimination_39 + elimination_36 * elimination_67
         + elimination_37 * elimination_66 + elimination_38 * elimination_65;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(b_0_4_, [b_0_3_, b_0_6_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_1_0_, [b_1_4_, b_1_5_]),
-        kane_runtime::fixed::constraint_pivot_is_safe(b_2_1_, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
         kane_runtime::fixed::constraint_pivot_is_safe(
             b_3_7_,
-            [b_3_0_, b_3_2_, b_3_4_, b_3_6_],
+            [1.0, b_3_2_, b_3_4_, b_3_6_],
         ),
         kane_runtime::fixed::constraint_pivot_is_safe(
             elimination_24,
-            [b_4_1_, b_4_2_, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
+            [1.0, x203, b_4_3_, b_4_4_, b_4_6_, b_4_7_],
         ),
         kane_runtime::fixed::mass_pivots_are_safe(
             [elimination_51, elimination_57, elimination_60],
@@ -6461,35 +6007,35 @@ pub fn upright_linear(
     q: &[f64; NQ],
     u: &[f64; NU],
     p: &[f64; NP],
-    a_r: &mut [f64; 16usize],
-    b_r: &mut [f64; 8usize],
+    a_r: &mut [f64; 16],
+    b_r: &mut [f64; 8],
 ) -> bool {
-    let q5 = q[4usize];
-    let u6 = u[5usize];
-    let rf = p[0usize];
-    let rr = p[1usize];
-    let d1 = p[2usize];
-    let d2 = p[3usize];
-    let d3 = p[4usize];
-    let l1 = p[5usize];
-    let l2 = p[6usize];
-    let l3 = p[7usize];
-    let l4 = p[8usize];
-    let mc = p[9usize];
-    let md = p[10usize];
-    let me = p[11usize];
-    let mf = p[12usize];
-    let ic11 = p[13usize];
-    let ic33 = p[15usize];
-    let ic31 = p[16usize];
-    let id11 = p[17usize];
-    let id22 = p[18usize];
-    let ie11 = p[19usize];
-    let ie33 = p[21usize];
-    let ie31 = p[22usize];
-    let if11 = p[23usize];
-    let if22 = p[24usize];
-    let g = p[25usize];
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
     let x0 = q5.cos();
     let x1 = q5.sin();
     let x2 = d2 * x1;
@@ -6526,123 +6072,103 @@ pub fn upright_linear(
     let x28 = rr - x3 + x22;
     let x29 = mc * x5 + rr * md + me * x27 + mf * x28;
     let upright_1 = mc + md + me + mf;
-    let upright_3 = id11 + if11 * x1.powi(2i32) + mc * x4.powi(2i32) - x1 * (x10 - x14)
-        - x1 * (x16 - x25) - x0 * (x9 + x11 - x13 - x17 - x18) + me * x20.powi(2i32)
-        + mf * x23.powi(2i32);
+    let upright_3 = id11 + if11 * x1.powi(2) + mc * x4.powi(2) - x1 * (x10 - x14)
+        - x1 * (x16 - x25) - x0 * (x9 + x11 - x13 - x17 - x18) + me * x20.powi(2)
+        + mf * x23.powi(2);
     let upright_4 = x5 * pr6 + x27 * pr7 + x28 * pr8 + x0 * (x10 - x14 + x16 - x25)
         - x1 * (x9 + x11 - x13 - x17);
-    let upright_5 = id11 + mc * x5.powi(2i32) + rr.powi(2i32) * md
+    let upright_5 = id11 + mc * x5.powi(2) + rr.powi(2) * md
         + x0 * (ic11 * x0 + x9 + x11 + x18 + ie11 * x0)
-        + x1 * (x10 + ic33 * x1 + ie33 * x1 + if11 * x1 + x16) + me * x27.powi(2i32)
-        + mf * x28.powi(2i32);
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + if11 * x1 + x16) + me * x27.powi(2)
+        + mf * x28.powi(2);
     let upright_7 = -(rf - rr + x3 - x22);
     let upright_8 = -x23;
     let upright_10 = -upright_7;
     let upright_12 = rf + x3 - x22;
     let x30 = 1.0 / rf;
-    let upright_14 = x30;
-    let upright_15 = x23;
-    let upright_16 = 1.0 / upright_15;
+    let upright_16 = 1.0 / x23;
     let upright_17 = upright_10 * upright_16;
-    let upright_18 = x30;
     let upright_19 = 1.0 / upright_8;
     let x31 = upright_4 + upright_3 * upright_17;
     let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x31;
     let i0 = 1.0 / upright_20;
-    let upright_21 = rr * upright_18;
+    let upright_21 = rr * x30;
     let upright_22 = -rr;
-    let x32 = i0;
-    let upright_23 = x32;
     let upright_24 = -(x11 - x0 * x15 - x20 * pr2 - x23 * pr1);
     let upright_25 = x1 * x15 + x16 + x27 * pr2 + x28 * pr1;
-    let upright_26 = x26;
-    let upright_27 = -upright_26;
+    let upright_27 = -x26;
     let upright_28 = upright_16 * upright_27;
-    let x33 = upright_24 + upright_3 * upright_28;
-    let upright_29 = upright_23
-        * (upright_25 + upright_4 * upright_28 + upright_17 * x33);
-    let upright_30 = x24;
-    let upright_31 = x29;
+    let x32 = upright_24 + upright_3 * upright_28;
+    let upright_29 = i0 * (upright_25 + upright_4 * upright_28 + upright_17 * x32);
     let upright_32 = u6 * upright_21;
     let upright_33 = -(g * x24);
     let upright_34 = u6 * upright_22;
-    let upright_35 = ie33 + if11 + me * x7.powi(2i32) + d3.powi(2i32) * mf;
-    let upright_36 = upright_35 + upright_24 * upright_28 + upright_28 * x33;
-    let upright_37 = id22 + upright_1 * upright_22.powi(2i32)
-        + if22 * upright_21.powi(2i32);
-    let upright_39 = upright_36 - upright_20 * upright_29.powi(2i32);
+    let upright_35 = ie33 + if11 + me * x7.powi(2) + d3.powi(2) * mf;
+    let upright_36 = upright_35 + upright_24 * upright_28 + upright_28 * x32;
+    let upright_37 = id22 + upright_1 * upright_22.powi(2) + if22 * upright_21.powi(2);
+    let upright_39 = upright_36 - upright_20 * upright_29.powi(2);
     let i1 = 1.0 / upright_39;
-    let upright_40 = x12;
     let upright_43 = -(rf - rr - d1 * x1 + x3 - x8);
     let upright_51 = -(upright_19 * upright_43);
-    let upright_53 = x26;
-    let upright_58 = -(upright_19 * upright_53);
+    let upright_58 = -(upright_19 * x26);
     let upright_60 = g * x29;
     let upright_61 = upright_60 + upright_33 * upright_51;
     let upright_63 = g * pr1 + g * pr2;
     let upright_64 = upright_63 + upright_33 * upright_58 - upright_29 * upright_61;
     let upright_65 = upright_64 * i1;
     let upright_66 = upright_61 * i0 - upright_29 * upright_65;
-    let upright_72 = x26;
     let pr5 = rf * x0;
-    let upright_76 = pr5;
-    let upright_77 = upright_14 * upright_76;
-    let upright_80 = -(upright_19 * upright_72);
+    let upright_77 = x30 * pr5;
+    let upright_80 = -(upright_19 * x26);
     let upright_81 = -(rr * upright_77);
     let upright_82 = upright_16 * upright_81;
-    let upright_86 = x8 - rf * x1.powi(2i32);
+    let upright_86 = x8 - rf * x1.powi(2);
     let upright_92 = -(upright_19 * upright_86);
     let upright_93 = u6 * upright_82;
     let pr0 = if22 * upright_32;
     let pr3 = x1 * pr0;
-    let x34 = pr3;
     let pr4 = u6 * id22;
-    let x35 = x1 * pr4 + x34;
-    let x36 = x0 * x35;
-    let x37 = x0 * pr0;
+    let x33 = x1 * pr4 + pr3;
+    let x34 = x0 * x33;
+    let x35 = x0 * pr0;
     let pr10 = x0 * pr4;
-    let x38 = x36 - x1 * pr10 - x0 * pr3;
-    let upright_94 = upright_93 * x38;
-    let x39 = pr10 + x37;
-    let x40 = x0 * x39;
-    let x41 = x1 * x35 + x40;
-    let upright_95 = g * x12 + upright_93 * x41;
-    let x42 = -(upright_34 * upright_93);
-    let upright_96 = x42;
-    let upright_97 = x42;
-    let upright_98 = -upright_97;
-    let upright_99 = upright_96 + upright_98;
+    let x36 = x34 - x1 * pr10 - x0 * pr3;
+    let upright_94 = upright_93 * x36;
+    let x37 = pr10 + x35;
+    let x38 = x0 * x37;
+    let x39 = x1 * x33 + x38;
+    let upright_95 = g * x12 + upright_93 * x39;
+    let x40 = -(upright_34 * upright_93);
+    let upright_98 = -x40;
+    let upright_99 = x40 + upright_98;
     let upright_100 = upright_16 * upright_99;
-    let upright_101 = -upright_96;
-    let x43 = upright_31 + upright_17 * upright_30;
+    let upright_101 = -x40;
+    let x41 = x29 + upright_17 * x24;
     let upright_102 = upright_17 * upright_94 + upright_95 + upright_33 * upright_80
-        - x31 * upright_100 - upright_101 * x43;
+        - x31 * upright_100 - upright_101 * x41;
     let pr9 = g * x1;
     let upright_104 = pr2 * pr9 + pr1 * pr9 + upright_93 * pr3;
-    let x44 = upright_40 + upright_28 * upright_30;
+    let x42 = x12 + upright_28 * x24;
     let upright_105 = upright_28 * upright_94 + upright_104 + upright_33 * upright_92
-        - x33 * upright_100 - upright_101 * x44 - upright_29 * upright_102;
+        - x32 * upright_100 - upright_101 * x42 - upright_29 * upright_102;
     let upright_106 = upright_105 * i1;
     let upright_107 = upright_102 * i0 - upright_29 * upright_106;
-    let upright_108 = -(x40 - upright_17 * x38 + x1.powi(2i32) * pr4
-        + x1.powi(2i32) * pr0);
-    let upright_109 = x36 + upright_17 * x41 - x1 * x39;
-    let x45 = -(upright_17 * upright_34);
-    let upright_110 = x45;
-    let upright_111 = x45;
-    let upright_112 = -upright_111;
-    let upright_113 = upright_110 + upright_112;
+    let upright_108 = -(x38 - upright_17 * x36 + x1.powi(2) * pr4 + x1.powi(2) * pr0);
+    let upright_109 = x34 + upright_17 * x39 - x1 * x37;
+    let x43 = -(upright_17 * upright_34);
+    let upright_112 = -x43;
+    let upright_113 = x43 + upright_112;
     let upright_114 = upright_16 * upright_113;
-    let upright_115 = -upright_110;
+    let upright_115 = -x43;
     let upright_116 = upright_17 * upright_108 + upright_109 - x31 * upright_114
-        - x43 * upright_115;
-    let upright_117 = -(x37 - upright_17 * pr3);
-    let upright_118 = upright_28 * upright_108 + upright_117 - x33 * upright_114
-        - x44 * upright_115 - upright_29 * upright_116;
+        - x41 * upright_115;
+    let upright_117 = -(x35 - upright_17 * pr3);
+    let upright_118 = upright_28 * upright_108 + upright_117 - x32 * upright_114
+        - x42 * upright_115 - upright_29 * upright_116;
     let upright_119 = upright_118 * i1;
     let upright_120 = upright_116 * i0 - upright_29 * upright_119;
-    let upright_121 = -(x34 - upright_28 * x38);
-    let upright_122 = x37 + upright_28 * x41;
+    let upright_121 = -(pr3 - upright_28 * x36);
+    let upright_122 = x35 + upright_28 * x39;
     let pr11 = upright_28 * upright_34;
     let upright_123 = -pr11;
     let upright_124 = -(pr11 - upright_32 * pr5);
@@ -6651,50 +6177,51 @@ pub fn upright_linear(
     let upright_127 = upright_16 * upright_126;
     let upright_128 = -upright_123;
     let upright_129 = upright_17 * upright_121 + upright_122 - x31 * upright_127
-        - x43 * upright_128;
+        - x41 * upright_128;
     let upright_130 = upright_28 * pr3;
-    let upright_131 = upright_28 * upright_121 + upright_130 - x33 * upright_127
-        - x44 * upright_128 - upright_29 * upright_129;
+    let upright_131 = upright_28 * upright_121 + upright_130 - x32 * upright_127
+        - x42 * upright_128 - upright_29 * upright_129;
     let upright_132 = upright_131 * i1;
     let upright_133 = upright_129 * i0 - upright_29 * upright_132;
     let upright_134 = -upright_29;
     let upright_135 = upright_134 * i1;
-    let upright_136 = x32 - upright_29 * upright_135;
-    let upright_137 = i1;
-    let upright_138 = -(upright_29 * upright_137);
-    a_r[0usize] = 0.0;
-    a_r[1usize] = 0.0;
-    a_r[2usize] = 1.0;
-    a_r[3usize] = 0.0;
-    a_r[4usize] = 0.0;
-    a_r[5usize] = 0.0;
-    a_r[6usize] = 0.0;
-    a_r[7usize] = 1.0;
-    a_r[8usize] = upright_66;
-    a_r[9usize] = upright_107;
-    a_r[10usize] = upright_120;
-    a_r[11usize] = upright_133;
-    a_r[12usize] = upright_65;
-    a_r[13usize] = upright_106;
-    a_r[14usize] = upright_119;
-    a_r[15usize] = upright_132;
-    b_r[0usize] = 0.0;
-    b_r[1usize] = 0.0;
-    b_r[2usize] = 0.0;
-    b_r[3usize] = 0.0;
-    b_r[4usize] = upright_136;
-    b_r[5usize] = upright_138;
-    b_r[6usize] = upright_135;
-    b_r[7usize] = upright_137;
+    let upright_136 = i0 - upright_29 * upright_135;
+    let upright_138 = -(upright_29 * i1);
+    *a_r = [0.0; 16];
+    // A[0][2]
+    a_r[2] = 1.0;
+    // A[1][3]
+    a_r[7] = 1.0;
+    // A[2][0]
+    a_r[8] = upright_66;
+    // A[2][1]
+    a_r[9] = upright_107;
+    // A[2][2]
+    a_r[10] = upright_120;
+    // A[2][3]
+    a_r[11] = upright_133;
+    // A[3][0]
+    a_r[12] = upright_65;
+    // A[3][1]
+    a_r[13] = upright_106;
+    // A[3][2]
+    a_r[14] = upright_119;
+    // A[3][3]
+    a_r[15] = upright_132;
+    *b_r = [0.0; 8];
+    // B[2][0]
+    b_r[4] = upright_136;
+    // B[2][1]
+    b_r[5] = upright_138;
+    // B[3][0]
+    b_r[6] = upright_135;
+    // B[3][1]
+    b_r[7] = i1;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_8, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
-        kane_runtime::fixed::constraint_pivot_is_safe(1.0, []),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_12]),
-        kane_runtime::fixed::constraint_pivot_is_safe(
-            upright_15,
-            [1.0, upright_7, upright_26],
-        ),
+        kane_runtime::fixed::constraint_pivot_is_safe(x23, [1.0, upright_7, x26]),
         kane_runtime::fixed::constraint_pivot_is_safe(-(d1 * x0 + x2 + d3 * x0), []),
         kane_runtime::fixed::mass_pivots_are_safe(
             [upright_20, upright_37, upright_39],
@@ -6973,7 +6500,7 @@ impl Model for Whipple {
         a: &mut [f64],
         b: &mut [f64],
     ) -> Option<bool> {
-        let (a_r, b_r): (&mut [f64; 16usize], &mut [f64; 8usize]) = (
+        let (a_r, b_r): (&mut [f64; 16], &mut [f64; 8]) = (
             a.try_into().ok()?,
             b.try_into().ok()?,
         );

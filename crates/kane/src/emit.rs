@@ -1,12 +1,17 @@
-//! The Rust emitter: an [`EquationSet`] becomes a self-contained Rust module implementing
-//! `kane_runtime::Model`.
+//! The Rust emitter: a [`ModelDescription`] becomes a self-contained Rust module implementing
+//! `kane_runtime::Model`, in two steps.
+//!
+//! Planning ([`plan_model`]) decides what to emit: the functions, their outputs and which of their
+//! entries are non-zero, and each body as statements of lowered operations over named values (a
+//! [`ModelPlan`]); operation counts are counted on those statements, so they count what is written.
+//! Emission ([`emit_plan`]) turns a plan into tokens with `quote!`, parsed by `syn` and formatted by
+//! `prettyplease`, so the output is always valid, deterministic Rust.
 //!
 //! Common subexpressions are the graph itself: within one generated function every node used more
-//! than once becomes a `let`, numbered in graph order; single-use nodes are inlined. Code is built as
-//! tokens with `quote!`, parsed by `syn` and formatted by `prettyplease`, so the output is always valid,
-//! deterministic Rust.
+//! than once becomes a `let`, numbered in graph order; single-use nodes are inlined. A `let` that
+//! would only rename a value or a constant is not written: its uses read that value.
 
-use crate::arena::{self, Expr, Node};
+use crate::arena::{self, Arena, Expr, Func, Node};
 use crate::description::{ModelDescription, Output as NamedOutput, Roles, Variable};
 use crate::elimination::Elimination;
 use crate::heading::ZeroHeading;
@@ -15,10 +20,10 @@ use crate::lower::{children, lower_for_code, reachable_in, Lowering, Term};
 use crate::subs::Substitution;
 use crate::upright::UprightLinear;
 use crate::Symbol;
-use proc_macro2::{Ident, Span, TokenStream};
-use quote::{format_ident, quote};
-use std::cell::RefCell;
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote, ToTokens};
 use std::collections::HashMap;
+use std::rc::Rc;
 
 /// One input array of a generated function.
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -47,13 +52,21 @@ impl Arg {
     }
 }
 
-/// One output array: its name and contents (row-major).
+/// One output array: its name and contents (row-major), and for a matrix how its stores are labelled.
 struct Output {
     name: &'static str,
     values: Vec<Expr>,
+    matrix: Option<Matrix>,
 }
 
-/// A generated function.
+/// A matrix output's label in the comment on each of its stores (`// M[1][4]`) and its row length.
+#[derive(Clone, Copy)]
+struct Matrix {
+    label: &'static str,
+    columns: usize,
+}
+
+/// A function to generate: what it computes, before any planning.
 struct Function {
     name: &'static str,
     doc: String,
@@ -105,15 +118,201 @@ impl Guard {
     }
 }
 
-fn flatten(m: &ExprMatrix) -> Vec<Expr> {
-    m.iter().flatten().copied().collect()
+/// What one model's module holds, decided before any code is written (see [`plan_model`]).
+struct ModelPlan<'m> {
+    model: &'m ModelDescription,
+    /// The name of every symbol in generated code (the `Parameters` fields among them).
+    table: SymbolTable,
+    /// The generated functions, in emission order.
+    functions: Vec<FunctionPlan>,
+    /// Whether the model has its own elimination (`state_accelerations`).
+    elimination: bool,
+    /// The lengths of `A` and `B` of `upright_linear`, where the model has it.
+    upright_linear: Option<(usize, usize)>,
 }
 
-/// Float literal through one helper, so every number is printed the same way.
-fn float_lit(x: f64) -> TokenStream {
-    let text = format!("{x:?}");
-    let lit = syn::LitFloat::new(&text, Span::call_site());
-    quote!(#lit)
+/// One generated function: its signature and its body as lowered statements.
+struct FunctionPlan {
+    name: &'static str,
+    /// The doc comment, without the operation count.
+    doc: String,
+    args: Vec<Arg>,
+    outputs: Vec<OutputPlan>,
+    /// A method of `kane_runtime::Model`.
+    in_trait: bool,
+    /// The statements, in order: loads, `let`s, and per output a zero fill (where any entry is
+    /// zero) and one store per non-zero entry.
+    body: Vec<Stmt>,
+    /// The pivot checks the function returns (`None`: it returns nothing), constant ones that hold
+    /// left out.
+    checks: Option<Vec<Check>>,
+}
+
+impl FunctionPlan {
+    /// The operations the body executes, counted on the statements as they are written.
+    fn ops(&self) -> usize {
+        let stmts = self.body.iter().map(|s| match s {
+            Stmt::Let { value, .. } | Stmt::Store { value, .. } => value.ops(),
+            Stmt::Load { .. } | Stmt::ZeroFill { .. } => 0,
+        });
+        let checks =
+            self.checks.iter().flatten().map(|c| c.codes().into_iter().map(Code::ops).sum::<usize>());
+        stmts.sum::<usize>() + checks.sum::<usize>()
+    }
+}
+
+/// An output array of a generated function.
+struct OutputPlan {
+    name: &'static str,
+    len: usize,
+}
+
+/// One statement of a generated function.
+enum Stmt {
+    /// `let name = arg[index];`
+    Load { name: Rc<str>, arg: Arg, index: usize },
+    /// `let name = value;`
+    Let { name: Rc<str>, value: Code },
+    /// `*output = [0.0; len];`: an output's zero entries, written once before its other stores.
+    ZeroFill { output: &'static str, len: usize },
+    /// `output[index] = value;`, after a comment naming the matrix entry (`M[1][4]`) if it is one.
+    Store { output: &'static str, index: usize, entry: Option<String>, value: Code },
+}
+
+/// One pivot check of `kane_runtime::fixed`.
+enum Check {
+    ConstraintPivot { pivot: Code, row: Vec<Code> },
+    MassPivots { d: Vec<Code>, diagonal: Vec<Code> },
+    Negligible { small: Vec<Code>, scale: Vec<Code> },
+}
+
+impl Check {
+    /// The values the check reads, in the order they are written.
+    fn codes(&self) -> Vec<&Code> {
+        match self {
+            Check::ConstraintPivot { pivot, row } => std::iter::once(pivot).chain(row).collect(),
+            Check::MassPivots { d, diagonal } => d.iter().chain(diagonal).collect(),
+            Check::Negligible { small, scale } => small.iter().chain(scale).collect(),
+        }
+    }
+}
+
+/// A value as generated code computes it: elementary operations over named values and literals
+/// (each [`Term`] of the lowering with its references resolved).
+#[derive(Clone, Debug, PartialEq)]
+enum Code {
+    /// A bound value: a load, a `let`, a shared root, reciprocal or partial product.
+    Name(Rc<str>),
+    /// A literal, never negative (a sign is a [`Code::Neg`]).
+    Lit(f64),
+    Neg(Box<Code>),
+    Binary(Bin, Box<Code>, Box<Code>),
+    Powi(Box<Code>, i32),
+    Sqrt(Box<Code>),
+    Powf(Box<Code>, Box<Code>),
+    Call(Func, Box<Code>),
+    Atan2(Box<Code>, Box<Code>),
+}
+
+/// An arithmetic operator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Bin {
+    Add,
+    Sub,
+    Mul,
+    Div,
+}
+
+impl Bin {
+    fn apply(self, x: f64, y: f64) -> f64 {
+        match self {
+            Bin::Add => x + y,
+            Bin::Sub => x - y,
+            Bin::Mul => x * y,
+            Bin::Div => x / y,
+        }
+    }
+}
+
+fn bx(c: Code) -> Box<Code> {
+    Box::new(c)
+}
+
+impl Code {
+    /// Operations executed: every node but names and literals (what a parser of the text counts:
+    /// operators, negations and method calls).
+    fn ops(&self) -> usize {
+        match self {
+            Code::Name(_) | Code::Lit(_) => 0,
+            Code::Neg(x) | Code::Powi(x, _) | Code::Sqrt(x) | Code::Call(_, x) => 1 + x.ops(),
+            Code::Binary(_, x, y) | Code::Powf(x, y) | Code::Atan2(x, y) => 1 + x.ops() + y.ops(),
+        }
+    }
+
+    /// The value, if it is a constant (a literal or a negated one: others are folded as built).
+    fn constant(&self) -> Option<f64> {
+        match self {
+            Code::Lit(x) => Some(*x),
+            Code::Neg(x) => match **x {
+                Code::Lit(x) => Some(-x),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// A name or a literal: what a `let` would only rename.
+    fn is_atom(&self) -> bool {
+        matches!(self, Code::Name(_) | Code::Lit(_))
+    }
+
+    fn is_one(&self) -> bool {
+        *self == Code::Lit(1.0)
+    }
+
+    /// The constant `x` (a literal, negated where negative), or `None` where it is not finite.
+    fn number(x: f64) -> Option<Code> {
+        match x {
+            x if !x.is_finite() => None,
+            x if x.is_sign_negative() => Some(Code::Neg(bx(Code::Lit(-x)))),
+            x => Some(Code::Lit(x)),
+        }
+    }
+
+    fn neg(x: Code) -> Code {
+        x.constant().and_then(|v| Code::number(-v)).unwrap_or_else(|| Code::Neg(bx(x)))
+    }
+
+    /// `x op y`: computed at generation when both are constants (IEEE arithmetic gives the same
+    /// number then as at run time), and without the operation when it multiplies or divides by one.
+    fn binary(op: Bin, x: Code, y: Code) -> Code {
+        if let (Some(a), Some(b)) = (x.constant(), y.constant()) {
+            if let Some(c) = Code::number(op.apply(a, b)) {
+                return c;
+            }
+        }
+        match op {
+            Bin::Mul if x.is_one() => y,
+            Bin::Mul | Bin::Div if y.is_one() => x,
+            _ => Code::Binary(op, bx(x), bx(y)),
+        }
+    }
+
+    /// `x.sqrt()`, computed at generation for a constant (a square root is correctly rounded).
+    fn sqrt(x: Code) -> Code {
+        match x.constant().filter(|&v| v >= 0.0).and_then(|v| Code::number(v.sqrt())) {
+            Some(root) => root,
+            None => Code::Sqrt(bx(x)),
+        }
+    }
+
+    fn recip(x: Code) -> Code {
+        Code::binary(Bin::Div, Code::Lit(1.0), x)
+    }
+}
+
+fn flatten(m: &ExprMatrix) -> Vec<Expr> {
+    m.iter().flatten().copied().collect()
 }
 
 /// Where each symbol comes from: argument array and index.
@@ -191,8 +390,63 @@ impl SymbolTable {
     }
 }
 
-/// Emit the body of one function: loads of the symbols it uses, `let`s for shared nodes, outputs.
-fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
+/// Plan a model's module: derive what its functions compute (the heading symmetry, the fixed
+/// elimination, the upright linear model) and plan each function, in emission order.
+fn plan_model(model: &ModelDescription) -> ModelPlan<'_> {
+    let eqs = &model.equations;
+    // The accelerations at zero heading where the model has that symmetry (see `crate::heading`).
+    let terms = state_term_values(eqs);
+    let heading = crate::heading::zero_heading(eqs, &model.roles, &terms);
+    // Factored before the elimination makes its symbols, so a function binding those symbols to
+    // these values meets the values' nodes first (increasing id order is the emission order).
+    let (factored_state_terms, elimination) = match &heading {
+        Some(h) => {
+            let factored = crate::optimize::factor_sums(&h.turned_terms);
+            // The elimination reads the terms' sparsity and `B` (which has no speeds) only.
+            (factored, crate::elimination::eliminate(&with_state_terms(eqs, &h.turned_terms)))
+        }
+        None => (crate::optimize::factor_sums(&terms), crate::elimination::eliminate(eqs)),
+    };
+    // The upright model is at zero heading, where the turned speeds are the speeds.
+    let upright_terms = match &heading {
+        Some(h) => h.unturned(&factored_state_terms),
+        None => factored_state_terms.clone(),
+    };
+    let mut table = SymbolTable::new(eqs, elimination.as_ref());
+    if let Some(h) = &heading {
+        table.add(&h.lets.iter().map(|l| l.0).collect::<Vec<_>>(), None, "");
+    }
+    let mut functions: Vec<FunctionPlan> = functions(
+        eqs,
+        &model.roles,
+        &model.outputs,
+        elimination.as_ref(),
+        &factored_state_terms,
+        heading.as_ref(),
+    )
+    .iter()
+    .map(|f| plan_function(f, &table))
+    .collect();
+    // Derived after the other functions are planned, so their nodes (and so their text) do not move.
+    let upright = elimination
+        .as_ref()
+        .and_then(|e| crate::upright::upright_linear(eqs, &model.roles, e, &upright_terms));
+    if let Some(l) = &upright {
+        table.add(&l.lets.iter().map(|l| l.0).collect::<Vec<_>>(), None, "");
+        functions.push(plan_function(&upright_function(l), &table));
+    }
+    ModelPlan {
+        model,
+        table,
+        functions,
+        elimination: elimination.is_some(),
+        upright_linear: upright.as_ref().map(|l| (l.a.len(), l.b.len())),
+    }
+}
+
+/// Plan one function's body: loads of the symbols it uses, `let`s for shared nodes (and for the
+/// function's own `lets`), then its outputs, then its pivot checks.
+fn plan_function(f: &Function, table: &SymbolTable) -> FunctionPlan {
     let values: Vec<Expr> = f.outputs.iter().flat_map(|o| o.values.iter().copied()).collect();
     let mut roots: Vec<Expr> = if f.lets.is_empty() { crate::optimize::factor_sums(&values) } else { values };
     let mut next = roots.iter().copied();
@@ -220,9 +474,9 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
         // Bases of shared square roots and reciprocals are bound so their root and reciprocal can
         // follow them.
         let (mut root_bases, mut inv_bases, mut inv_root_bases) = (Vec::new(), Vec::new(), Vec::new());
-        let plan = Lowering::of(a, &order);
-        let partials = (0..plan.products.partials.len()).map(|k| plan.partial(a, k));
-        for t in order.iter().map(|&e| lower_for_code(a, e, &plan)).chain(partials) {
+        let lowering = Lowering::of(a, &order);
+        let partials = (0..lowering.products.partials.len()).map(|k| lowering.partial(a, k));
+        for t in order.iter().map(|&e| lower_for_code(a, e, &lowering)).chain(partials) {
             t.roots(&mut root_bases);
             t.inverses(&mut inv_bases, &mut inv_root_bases);
         }
@@ -233,38 +487,20 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
         for &b in root_bases.iter().chain(&inv_bases) {
             *uses.entry(b).or_insert(0) += 2;
         }
-        let mut shared = Shared {
-            plan,
+        let mut p = Planner {
+            a,
+            lowering,
+            root_bases,
+            inv_bases,
+            inv_root_bases,
+            bound: HashMap::new(),
             roots: HashMap::new(),
             inverses: HashMap::new(),
             inverse_roots: HashMap::new(),
-            partials: RefCell::new(HashMap::new()),
-            pending: RefCell::new(TokenStream::new()),
+            partials: HashMap::new(),
+            counts: [0; 4],
+            body: Vec::new(),
         };
-        let bind_root =
-            |e: Expr, code: &TokenStream, body: &mut TokenStream, ops: &mut usize, shared: &mut Shared| {
-                if root_bases.binary_search(&e).is_ok() {
-                    let name = format_ident!("r{}", shared.roots.len());
-                    body.extend(quote!(let #name = #code.sqrt();));
-                    shared.roots.insert(e, quote!(#name));
-                    *ops += 1;
-                    if inv_root_bases.binary_search(&e).is_ok() {
-                        let inv = format_ident!("ir{}", shared.inverse_roots.len());
-                        body.extend(quote!(let #inv = 1.0 / #name;));
-                        shared.inverse_roots.insert(e, quote!(#inv));
-                        *ops += 1;
-                    }
-                }
-                if inv_bases.binary_search(&e).is_ok() {
-                    let inv = format_ident!("i{}", shared.inverses.len());
-                    body.extend(quote!(let #inv = 1.0 / #code;));
-                    shared.inverses.insert(e, quote!(#inv));
-                    *ops += 1;
-                }
-            };
-        let mut ops = 0usize;
-        let mut bound: HashMap<Expr, TokenStream> = HashMap::new();
-        let mut body = TokenStream::new();
         // Symbol loads, in symbol order.
         let mut syms: Vec<Symbol> = order
             .iter()
@@ -273,220 +509,216 @@ fn emit_function(f: &Function, table: &SymbolTable) -> (TokenStream, usize) {
             .collect();
         syms.sort();
         for s in syms {
-            let (arg, i) = *table.slots.get(&s).unwrap_or_else(|| {
+            let (arg, index) = *table.slots.get(&s).unwrap_or_else(|| {
                 panic!("symbol `{}` is not an argument of `{}`", a.symbols[s.0 as usize].name, f.name)
             });
-            let name = &table.names[&s];
-            let arr = arg.ident();
-            body.extend(quote!(let #name = #arr[#i];));
+            let name: Rc<str> = table.names[&s].to_string().into();
+            p.body.push(Stmt::Load { name: name.clone(), arg, index });
             let e = a.symbols[s.0 as usize].expr;
-            bound.insert(e, quote!(#name));
-            bind_root(e, &quote!(#name), &mut body, &mut ops, &mut shared);
+            p.bound.insert(e, Code::Name(name));
+            p.bind_roots(e);
         }
-        let mut temp = 0usize;
         for &e in &order {
-            if let Node::Sym(s) = a.node(e) {
-                if let Some(&value) = lets.get(s) {
-                    let code = expr_tokens(a, value, &bound, &shared, &mut ops, 0);
-                    let name = &table.names[s];
-                    body.extend(shared.pending.take());
-                    body.extend(quote!(let #name = #code;));
-                    bound.insert(e, quote!(#name));
-                    bind_root(e, &quote!(#name), &mut body, &mut ops, &mut shared);
+            match a.node(e) {
+                Node::Sym(s) => {
+                    if let Some(&value) = lets.get(s) {
+                        let code = p.expr(value);
+                        let code = p.bind(Temp::Named(table.names[s].to_string()), code);
+                        p.bound.insert(e, code);
+                        p.bind_roots(e);
+                    }
                 }
-                continue;
-            }
-            if matches!(a.node(e), Node::Num(_)) {
-                continue;
-            }
-            if uses.get(&e).copied().unwrap_or(0) > 1 {
-                let term = lower_for_code(a, e, &shared.plan);
-                ops += term.ops();
-                let code = term_tokens(a, &term, &bound, &shared, &mut ops, 0);
-                let name = format_ident!("x{}", temp);
-                temp += 1;
-                body.extend(shared.pending.take());
-                body.extend(quote!(let #name = #code;));
-                bound.insert(e, quote!(#name));
-                bind_root(e, &quote!(#name), &mut body, &mut ops, &mut shared);
+                Node::Num(_) => {}
+                _ if uses.get(&e).copied().unwrap_or(0) > 1 => {
+                    let term = lower_for_code(a, e, &p.lowering);
+                    let code = p.term(&term);
+                    let code = p.bind(Temp::Shared, code);
+                    p.bound.insert(e, code);
+                    p.bind_roots(e);
+                }
+                _ => {}
             }
         }
         for (out, values) in f.outputs.iter().zip(&outputs) {
-            let arr = format_ident!("{}", out.name);
-            for (i, &e) in values.iter().enumerate() {
-                let code = expr_tokens(a, e, &bound, &shared, &mut ops, 0);
-                body.extend(shared.pending.take());
-                body.extend(quote!(#arr[#i] = #code;));
+            let zero = |e: Expr| matches!(a.node(e), Node::Num(n) if n.is_zero());
+            if values.iter().any(|&e| zero(e)) {
+                p.body.push(Stmt::ZeroFill { output: out.name, len: values.len() });
+            }
+            for (index, &e) in values.iter().enumerate().filter(|&(_, &e)| !zero(e)) {
+                let value = p.expr(e);
+                let entry =
+                    out.matrix.map(|m| format!("{}[{}][{}]", m.label, index / m.columns, index % m.columns));
+                p.body.push(Stmt::Store { output: out.name, index, entry, value });
             }
         }
-        if let Some(g) = &f.guard {
-            let mut code = |e: Expr| {
-                let t = expr_tokens(a, e, &bound, &shared, &mut ops, 0);
-                body.extend(shared.pending.take());
-                t
-            };
+        let checks = f.guard.as_ref().map(|g| {
             let mut checks = Vec::new();
             for (pivot, row) in &g.constraint {
-                let pivot = code(*pivot);
-                let row: Vec<TokenStream> = row.iter().map(|&e| code(e)).collect();
-                checks.push(quote!(kane_runtime::fixed::constraint_pivot_is_safe(#pivot, [#(#row),*])));
+                let pivot = p.expr(*pivot);
+                let row: Vec<Code> = row.iter().map(|&e| p.expr(e)).collect();
+                // Alone in its row, a constant pivot is safe exactly when it is finite and nonzero
+                // (as `constraint_pivot_is_safe` decides), which is known now.
+                if row.is_empty() && pivot.constant().is_some_and(|v| v.is_finite() && v != 0.0) {
+                    continue;
+                }
+                checks.push(Check::ConstraintPivot { pivot, row });
             }
-            let (d, diagonal): (Vec<TokenStream>, Vec<TokenStream>) =
-                g.mass.iter().map(|&(d, m)| (code(d), code(m))).unzip();
-            checks.push(quote!(kane_runtime::fixed::mass_pivots_are_safe([#(#d),*], [#(#diagonal),*])));
+            let (d, diagonal) = g.mass.iter().map(|&(d, m)| (p.expr(d), p.expr(m))).unzip();
+            checks.push(Check::MassPivots { d, diagonal });
             if let Some((small, scale)) = &g.negligible {
-                let small: Vec<TokenStream> = small.iter().map(|&e| code(e)).collect();
-                let scale: Vec<TokenStream> = scale.iter().map(|&e| code(e)).collect();
-                checks.push(quote!(kane_runtime::fixed::negligible([#(#small),*], [#(#scale),*])));
+                let small = small.iter().map(|&e| p.expr(e)).collect();
+                let scale = scale.iter().map(|&e| p.expr(e)).collect();
+                checks.push(Check::Negligible { small, scale });
             }
-            body.extend(quote!(kane_runtime::fixed::all([#(#checks),*])));
+            checks
+        });
+        FunctionPlan {
+            name: f.name,
+            doc: f.doc.clone(),
+            args: f.args.clone(),
+            outputs: f.outputs.iter().map(|o| OutputPlan { name: o.name, len: o.values.len() }).collect(),
+            in_trait: f.in_trait,
+            body: p.body,
+            checks,
         }
-        (body, ops)
     })
 }
 
-const SUM: u8 = 1;
-const PRODUCT: u8 = 2;
-const UNARY: u8 = 3;
-const POSTFIX: u8 = 4;
-
-/// The function's lowering plan and the names bound to its shared square roots, reciprocals (by base
-/// node) and partial products (bound where first used: `pending` holds their `let`s until the
-/// statement that uses them is written).
-struct Shared {
-    plan: Lowering,
-    roots: HashMap<Expr, TokenStream>,
-    inverses: HashMap<Expr, TokenStream>,
-    inverse_roots: HashMap<Expr, TokenStream>,
-    partials: RefCell<HashMap<usize, TokenStream>>,
-    pending: RefCell<TokenStream>,
+/// The kinds of `let` the planner names: a symbol's own name, or a numbered temporary.
+enum Temp {
+    /// A symbol bound inside the function (`b_0_4_`), or a shared partial product (`pr3`, numbered
+    /// by the lowering).
+    Named(String),
+    /// `x12`: a shared node.
+    Shared,
+    /// `r3`: a shared square root.
+    Root,
+    /// `i0`: a shared reciprocal.
+    Inverse,
+    /// `ir1`: the reciprocal of a shared square root.
+    InverseRoot,
 }
 
-/// Tokens for a node reference: its binding if it has one, else its inlined lowering.
-fn expr_tokens(
-    a: &arena::Arena,
-    e: Expr,
-    bound: &HashMap<Expr, TokenStream>,
-    shared: &Shared,
-    ops: &mut usize,
-    parent: u8,
-) -> TokenStream {
-    if let Some(t) = bound.get(&e) {
-        return t.clone();
-    }
-    let term = lower_for_code(a, e, &shared.plan);
-    *ops += term.ops();
-    term_tokens(a, &term, bound, shared, ops, parent)
+/// The state of planning one function: what each node is bound to, and the body so far.
+struct Planner<'a> {
+    a: &'a Arena,
+    lowering: Lowering,
+    /// Nodes whose square root, reciprocal, or reciprocal square root is shared (sorted).
+    root_bases: Vec<Expr>,
+    inv_bases: Vec<Expr>,
+    inv_root_bases: Vec<Expr>,
+    /// What each bound node reads as: a name, or a constant.
+    bound: HashMap<Expr, Code>,
+    roots: HashMap<Expr, Code>,
+    inverses: HashMap<Expr, Code>,
+    inverse_roots: HashMap<Expr, Code>,
+    partials: HashMap<usize, Code>,
+    /// Temporaries named so far, per numbered kind (`x`, `r`, `i`, `ir`).
+    counts: [usize; 4],
+    body: Vec<Stmt>,
 }
 
-fn paren(t: TokenStream, prec: u8, parent: u8) -> TokenStream {
-    if prec < parent {
-        quote!((#t))
-    } else {
-        t
-    }
-}
-
-fn term_tokens(
-    a: &arena::Arena,
-    t: &Term,
-    bound: &HashMap<Expr, TokenStream>,
-    shared: &Shared,
-    ops: &mut usize,
-    parent: u8,
-) -> TokenStream {
-    let sub = |x: &Term, p: u8, ops: &mut usize| term_tokens(a, x, bound, shared, ops, p);
-    let bound_after_base = "shared roots and reciprocals are bound after their base";
-    match t {
-        Term::Ref(e) => expr_tokens(a, *e, bound, shared, ops, parent),
-        Term::Root(e) => shared.roots.get(e).cloned().expect(bound_after_base),
-        Term::Inv(e) => shared.inverses.get(e).cloned().expect(bound_after_base),
-        Term::InvRoot(e) => shared.inverse_roots.get(e).cloned().expect(bound_after_base),
-        Term::Partial(k) => {
-            if let Some(name) = shared.partials.borrow().get(k) {
-                return name.clone();
-            }
-            let term = shared.plan.partial(a, *k);
-            *ops += term.ops();
-            let code = term_tokens(a, &term, bound, shared, ops, 0);
-            let name = format_ident!("pr{}", k);
-            shared.pending.borrow_mut().extend(quote!(let #name = #code;));
-            shared.partials.borrow_mut().insert(*k, quote!(#name));
-            quote!(#name)
+impl Planner<'_> {
+    /// `code` as a `let` of its own, or as it is where the `let` would only rename it.
+    fn bind(&mut self, temp: Temp, code: Code) -> Code {
+        if code.is_atom() {
+            return code;
         }
-        Term::Lit(n) => {
-            let lit = float_lit(n.to_f64());
-            if parent >= POSTFIX {
-                quote!((#lit as f64))
-            } else {
-                lit
+        let mut number = |k: usize, prefix: &str| {
+            self.counts[k] += 1;
+            format!("{prefix}{}", self.counts[k] - 1)
+        };
+        let name: Rc<str> = match temp {
+            Temp::Named(name) => name,
+            Temp::Shared => number(0, "x"),
+            Temp::Root => number(1, "r"),
+            Temp::Inverse => number(2, "i"),
+            Temp::InverseRoot => number(3, "ir"),
+        }
+        .into();
+        self.body.push(Stmt::Let { name: name.clone(), value: code });
+        Code::Name(name)
+    }
+
+    /// Bind the shared square root and reciprocals of `e` (just bound), where it has them.
+    fn bind_roots(&mut self, e: Expr) {
+        let code = self.bound[&e].clone();
+        if self.root_bases.binary_search(&e).is_ok() {
+            let root = self.bind(Temp::Root, Code::sqrt(code.clone()));
+            self.roots.insert(e, root.clone());
+            if self.inv_root_bases.binary_search(&e).is_ok() {
+                let inverse = self.bind(Temp::InverseRoot, Code::recip(root));
+                self.inverse_roots.insert(e, inverse);
             }
         }
-        Term::Sym(s) => {
-            let e = a.symbols[s.0 as usize].expr;
-            bound.get(&e).cloned().unwrap_or_else(|| panic!("unbound symbol"))
+        if self.inv_bases.binary_search(&e).is_ok() {
+            let inverse = self.bind(Temp::Inverse, Code::recip(code));
+            self.inverses.insert(e, inverse);
         }
-        Term::Neg(x) => paren(
-            {
-                let x = sub(x, UNARY, ops);
-                quote!(-#x)
-            },
-            UNARY,
-            parent,
-        ),
-        Term::Add(x, y) => paren(
-            {
-                let (x, y) = (sub(x, SUM, ops), sub(y, SUM + 1, ops));
-                quote!(#x + #y)
-            },
-            SUM,
-            parent,
-        ),
-        Term::Sub(x, y) => paren(
-            {
-                let (x, y) = (sub(x, SUM, ops), sub(y, SUM + 1, ops));
-                quote!(#x - #y)
-            },
-            SUM,
-            parent,
-        ),
-        Term::Mul(x, y) => paren(
-            {
-                let (x, y) = (sub(x, PRODUCT, ops), sub(y, PRODUCT + 1, ops));
-                quote!(#x * #y)
-            },
-            PRODUCT,
-            parent,
-        ),
-        Term::Div(x, y) => paren(
-            {
-                let (x, y) = (sub(x, PRODUCT, ops), sub(y, PRODUCT + 1, ops));
-                quote!(#x / #y)
-            },
-            PRODUCT,
-            parent,
-        ),
-        Term::Powi(x, n) => {
-            let x = sub(x, POSTFIX, ops);
-            quote!(#x.powi(#n))
+    }
+
+    /// A node: its binding if it has one, else its lowering inlined.
+    fn expr(&mut self, e: Expr) -> Code {
+        if let Some(c) = self.bound.get(&e) {
+            return c.clone();
         }
-        Term::Sqrt(x) => {
-            let x = sub(x, POSTFIX, ops);
-            quote!(#x.sqrt())
+        let term = lower_for_code(self.a, e, &self.lowering);
+        self.term(&term)
+    }
+
+    /// A term with its references resolved; a shared partial product is bound where first used.
+    fn term(&mut self, t: &Term) -> Code {
+        let bound_after_base = "shared roots and reciprocals are bound after their base";
+        match t {
+            Term::Ref(e) => self.expr(*e),
+            Term::Root(e) => self.roots.get(e).cloned().expect(bound_after_base),
+            Term::Inv(e) => self.inverses.get(e).cloned().expect(bound_after_base),
+            Term::InvRoot(e) => self.inverse_roots.get(e).cloned().expect(bound_after_base),
+            Term::Partial(k) => {
+                if let Some(c) = self.partials.get(k) {
+                    return c.clone();
+                }
+                let term = self.lowering.partial(self.a, *k);
+                let code = self.term(&term);
+                let code = self.bind(Temp::Named(format!("pr{k}")), code);
+                self.partials.insert(*k, code.clone());
+                code
+            }
+            Term::Lit(n) => Code::Lit(n.to_f64()),
+            Term::Sym(s) => {
+                let e = self.a.symbols[s.0 as usize].expr;
+                self.bound.get(&e).cloned().unwrap_or_else(|| panic!("unbound symbol"))
+            }
+            Term::Neg(x) => {
+                let x = self.term(x);
+                Code::neg(x)
+            }
+            Term::Add(x, y) => self.binary(Bin::Add, x, y),
+            Term::Sub(x, y) => self.binary(Bin::Sub, x, y),
+            Term::Mul(x, y) => self.binary(Bin::Mul, x, y),
+            Term::Div(x, y) => self.binary(Bin::Div, x, y),
+            Term::Powi(x, n) => Code::Powi(bx(self.term(x)), *n),
+            Term::Sqrt(x) => {
+                let x = self.term(x);
+                Code::sqrt(x)
+            }
+            Term::Powf(x, y) => {
+                let x = self.term(x);
+                Code::Powf(bx(x), bx(self.term(y)))
+            }
+            Term::Call(func, x) => Code::Call(*func, bx(self.term(x))),
+            Term::Atan2(y, x) => {
+                let y = self.term(y);
+                Code::Atan2(bx(y), bx(self.term(x)))
+            }
         }
-        Term::Powf(x, y) => {
-            let (x, y) = (sub(x, POSTFIX, ops), sub(y, 0, ops));
-            quote!(#x.powf(#y))
-        }
-        Term::Call(func, x) => {
-            let x = sub(x, POSTFIX, ops);
-            let m = format_ident!("{}", func.name());
-            quote!(#x.#m())
-        }
-        Term::Atan2(y, x) => {
-            let (y, x) = (sub(y, POSTFIX, ops), sub(x, 0, ops));
-            quote!(#y.atan2(#x))
-        }
+    }
+
+    /// `x op y`, the operands resolved left to right.
+    fn binary(&mut self, op: Bin, x: &Term, y: &Term) -> Code {
+        let x = self.term(x);
+        let y = self.term(y);
+        Code::binary(op, x, y)
     }
 }
 
@@ -511,7 +743,12 @@ fn functions(
         lets: Vec::new(),
         guard: None,
     };
-    let o = |name, values| Output { name, values };
+    let o = |name, values| Output { name, values, matrix: None };
+    let mat = |name, label, m: &ExprMatrix| Output {
+        name,
+        values: flatten(m),
+        matrix: Some(Matrix { label, columns: m.first().map_or(0, Vec::len) }),
+    };
     let mut functions = vec![
         f(
             "kinematics",
@@ -523,13 +760,13 @@ fn functions(
             "kinematics_jacobian",
             "`dk/dq` and `dk/du` of the kinematic differential equations.",
             vec![Q, U, P],
-            vec![o("dq", flatten(&kq)), o("du", flatten(&ku))],
+            vec![mat("dq", "dk/dq", &kq), mat("du", "dk/du", &ku)],
         ),
         f(
             "mass_matrix",
             "Mass matrix `M(q)` over all speeds, row-major.",
             vec![Q, P],
-            vec![o("m", flatten(&eqs.mass_matrix))],
+            vec![mat("m", "M", &eqs.mass_matrix)],
         ),
         f(
             "forcing",
@@ -541,7 +778,7 @@ fn functions(
             "constraint_matrix",
             "Velocity constraint matrix `B(q)` with `B u = 0`, row-major.",
             vec![Q, P],
-            vec![o("b", flatten(&eqs.constraint_matrix))],
+            vec![mat("b", "B", &eqs.constraint_matrix)],
         ),
         f(
             "constraint_bias",
@@ -554,9 +791,9 @@ fn functions(
             "Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`.",
             vec![Q, U, R, P],
             vec![
-                o("m", flatten(&eqs.mass_matrix)),
+                mat("m", "M", &eqs.mass_matrix),
                 o("f", eqs.forcing.clone()),
-                o("b", flatten(&eqs.constraint_matrix)),
+                mat("b", "B", &eqs.constraint_matrix),
                 o("bias", eqs.constraint_bias.clone()),
             ],
         ),
@@ -576,30 +813,30 @@ fn functions(
             "holonomic_jacobian",
             "`df_h/dq`, row-major.",
             vec![Q, P],
-            vec![o("jac", flatten(&eqs.holonomic_jacobian()))],
+            vec![mat("jac", "df_h/dq", &eqs.holonomic_jacobian())],
         ),
         f(
             "dynamics_jacobian",
             "Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`.",
             vec![Q, U, A, Lam, R, P],
-            vec![o("dq", flatten(&rq)), o("du", flatten(&ru)), o("dr", flatten(&rr))],
+            vec![mat("dq", "dR/dq", &rq), mat("du", "dR/du", &ru), mat("dr", "dR/dr", &rr)],
         ),
         f(
             "velocity_constraint_jacobian",
             "`d(B u)/dq`, row-major.",
             vec![Q, U, P],
-            vec![o("dq", flatten(&eqs.velocity_constraint_jacobian()))],
+            vec![mat("dq", "d(Bu)/dq", &eqs.velocity_constraint_jacobian())],
         ),
         f(
             "acceleration_constraint_jacobian",
             "`d/dq` and `d/du` of `B(q) a + b(q, u)`.",
             vec![Q, U, A, P],
-            vec![o("dq", flatten(&cq)), o("du", flatten(&cu))],
+            vec![mat("dq", "d(Ba+b)/dq", &cq), mat("du", "d(Ba+b)/du", &cu)],
         ),
     ];
     // The same Jacobians at the upright motion, sharing their subexpressions.
     let mut at = Substitution::new(&crate::upright::upright_zeros(eqs, roles));
-    let mut up = |values: Vec<Expr>| values.into_iter().map(|e| at.apply(e)).collect::<Vec<Expr>>();
+    let mut up = |o: Output| Output { values: o.values.into_iter().map(|e| at.apply(e)).collect(), ..o };
     functions.push(Function {
         name: "upright_jacobians",
         doc: "The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, \
@@ -610,14 +847,14 @@ fn functions(
             .to_string(),
         args: vec![Q, U, A, Lam, R, P],
         outputs: vec![
-            o("k_q", up(flatten(&kq))),
-            o("k_u", up(flatten(&ku))),
-            o("r_q", up(flatten(&rq))),
-            o("r_u", up(flatten(&ru))),
-            o("r_r", up(flatten(&rr))),
-            o("g_q", up(flatten(&eqs.velocity_constraint_jacobian()))),
-            o("c_q", up(flatten(&cq))),
-            o("c_u", up(flatten(&cu))),
+            up(mat("k_q", "dk/dq", &kq)),
+            up(mat("k_u", "dk/du", &ku)),
+            up(mat("r_q", "dR/dq", &rq)),
+            up(mat("r_u", "dR/du", &ru)),
+            up(mat("r_r", "dR/dr", &rr)),
+            up(mat("g_q", "d(Bu)/dq", &eqs.velocity_constraint_jacobian())),
+            up(mat("c_q", "d(Ba+b)/dq", &cq)),
+            up(mat("c_u", "d(Ba+b)/du", &cu)),
         ],
         in_trait: false,
         lets: Vec::new(),
@@ -632,8 +869,8 @@ fn functions(
                 .to_string(),
             args: vec![Q, P],
             outputs: vec![
-                o("fh", up(eqs.holonomic.clone())),
-                o("jac", up(flatten(&eqs.holonomic_jacobian()))),
+                up(o("fh", eqs.holonomic.clone())),
+                up(mat("jac", "df_h/dq", &eqs.holonomic_jacobian())),
             ],
             in_trait: false,
             lets: Vec::new(),
@@ -678,7 +915,13 @@ fn functions(
 
 /// The generated reduced linear model at the upright motion (see [`crate::upright`]).
 fn upright_function(l: &UprightLinear) -> Function {
-    let o = |name, values: &Vec<Expr>| Output { name, values: values.clone() };
+    // `A` is square over the reduced states; `B` has a row per state.
+    let states = (1..=l.a.len()).find(|n| n * n >= l.a.len()).unwrap_or(0);
+    let o = |name, label, values: &Vec<Expr>| Output {
+        name,
+        values: values.clone(),
+        matrix: Some(Matrix { label, columns: values.len() / states.max(1) }),
+    };
     Function {
         name: "upright_linear",
         doc: "The reduced linear model at an upright motion with zero inputs: `A` over the reduced \
@@ -688,7 +931,7 @@ fn upright_function(l: &UprightLinear) -> Function {
               coordinates, `u` the forward speed and nominal rates; the dependent speeds are computed."
             .to_string(),
         args: vec![Arg::Q, Arg::U, Arg::P],
-        outputs: vec![o("a_r", &l.a), o("b_r", &l.b)],
+        outputs: vec![o("a_r", "A", &l.a), o("b_r", "B", &l.b)],
         in_trait: false,
         lets: l.lets.clone(),
         guard: Some({
@@ -727,165 +970,163 @@ fn state_term_values(eqs: &EquationSet) -> Vec<Expr> {
     values
 }
 
-/// The size constant of an argument array.
-fn arg_size(arg: Arg) -> TokenStream {
-    match arg {
-        Arg::Q => quote!(NQ),
-        Arg::U | Arg::A => quote!(NU),
-        Arg::Lam => quote!(NC),
-        Arg::R => quote!(NR),
-        Arg::P => quote!(NP),
-    }
-}
-
-fn var_tokens(name: &str, doc: &str, unit: &str, component: &str, local: &str) -> TokenStream {
-    quote!(Var { name: #name, doc: #doc, unit: #unit, component: #component, local: #local })
-}
-
-fn var_list(eqs_vars: &[Expr], docs: &HashMap<String, Variable>) -> TokenStream {
-    let items = eqs_vars.iter().map(|e| {
-        let name = crate::symbols::name_of(*e);
-        match docs.get(&name) {
-            Some(v) => var_tokens(&name, &v.doc, &v.unit, &v.component, &v.local),
-            None => var_tokens(&name, "", "", "", &name),
-        }
-    });
-    quote!(&[#(#items),*])
-}
-
-/// The Rust module name of a catalogue model: `gyro+lean` is `gyro_lean`.
-pub fn module_name(model: &str) -> String {
-    model.replace(['+', '-'], "_")
-}
-
-/// `ModelInfo::roles` as tokens: indices into the model's variable lists.
-fn roles_tokens(model: &ModelDescription) -> TokenStream {
-    let eqs = &model.equations;
-    let index = |list: &[Expr], e: Expr| list.iter().position(|&x| x == e).expect("roles are validated");
-    let coordinates = model.roles.coordinates.iter().map(|(role, q)| {
-        let i = index(&eqs.coordinates, *q);
-        quote!((#role, #i))
-    });
-    let forward = match model.roles.forward_speed {
-        Some((u, p, c)) => {
-            let (u, p, c) = (index(&eqs.speeds, u), index(&eqs.parameters, p), float_lit(c));
-            quote!(Some(ForwardSpeed { speed: #u, parameter: #p, coefficient: #c }))
-        }
-        None => quote!(None),
-    };
-    let rates = model.roles.nominal_rates.iter().map(|&u| index(&eqs.speeds, u));
-    let reduced_q = model.roles.reduced_coordinates.iter().map(|&q| index(&eqs.coordinates, q));
-    let reduced_r = model.roles.reduced_inputs.iter().map(|&r| index(&eqs.inputs, r));
-    let guesses = model.roles.guesses.iter().map(|&(q, x)| {
-        let (i, x) = (index(&eqs.coordinates, q), float_lit(x));
-        quote!((#i, #x))
-    });
-    quote!(Roles {
-        coordinates: &[#(#coordinates),*],
-        forward_speed: #forward,
-        nominal_rates: &[#(#rates),*],
-        reduced_coordinates: &[#(#reduced_q),*],
-        reduced_inputs: &[#(#reduced_r),*],
-        guesses: &[#(#guesses),*],
-    })
-}
-
 /// Generate the Rust module for a model: deterministic text, formatted by `prettyplease`.
 pub fn emit_model(model: &ModelDescription) -> String {
+    emit_plan(&plan_model(model))
+}
+
+/// The module's text from its plan: constants, `INFO`, `Parameters`, the functions and the
+/// `Model` implementation, under a header saying where it comes from.
+fn emit_plan(plan: &ModelPlan) -> String {
+    let model = plan.model;
     let eqs = &model.equations;
-    let docs: HashMap<String, Variable> =
-        model.variables.iter().map(|v| (v.name.clone(), v.clone())).collect();
-    // The accelerations at zero heading where the model has that symmetry (see `crate::heading`).
-    let terms = state_term_values(eqs);
-    let heading = crate::heading::zero_heading(eqs, &model.roles, &terms);
-    // Factored before the elimination makes its symbols, so a function binding those symbols to
-    // these values meets the values' nodes first (increasing id order is the emission order).
-    let (factored_state_terms, elimination) = match &heading {
-        Some(h) => {
-            let factored = crate::optimize::factor_sums(&h.turned_terms);
-            // The elimination reads the terms' sparsity and `B` (which has no speeds) only.
-            (factored, crate::elimination::eliminate(&with_state_terms(eqs, &h.turned_terms)))
-        }
-        None => (crate::optimize::factor_sums(&terms), crate::elimination::eliminate(eqs)),
-    };
-    // The upright model is at zero heading, where the turned speeds are the speeds.
-    let upright_terms = match &heading {
-        Some(h) => h.unturned(&factored_state_terms),
-        None => factored_state_terms.clone(),
-    };
-    let mut table = SymbolTable::new(eqs, elimination.as_ref());
-    if let Some(h) = &heading {
-        table.add(&h.lets.iter().map(|l| l.0).collect::<Vec<_>>(), None, "");
-    }
-    let (nq, nu, nr, np, nc, nh) = (
+    let [nq, nu, nr, np, nc, nh, no] = [
         eqs.coordinates.len(),
         eqs.speeds.len(),
         eqs.inputs.len(),
         eqs.parameters.len(),
         eqs.constraint_matrix.len(),
         eqs.holonomic.len(),
-    );
-    let mut items = TokenStream::new();
-    let mut counts = Vec::new();
-    let mut trait_methods = TokenStream::new();
-    let mut emit = |f: &Function, table: &SymbolTable| {
-        let (body, ops) = emit_function(f, table);
-        counts.push((f.name, ops));
-        let name = format_ident!("{}", f.name);
-        let doc = format!(" {} {} operations.", f.doc, ops);
-        let mut params = Vec::new();
-        let mut call_args = Vec::new();
-        let mut trait_params = Vec::new();
-        let ret = if f.guard.is_some() { quote!(-> bool) } else { TokenStream::new() };
-        for &arg in &f.args {
-            let id = arg.ident();
-            let size = arg_size(arg);
-            params.push(quote!(#id: &[f64; #size]));
-            trait_params.push(quote!(#id: &[f64]));
-            call_args.push(
-                quote!(#id.try_into().expect(concat!("`", stringify!(#id), "` has the model's length"))),
-            );
-        }
-        for out in &f.outputs {
-            let id = format_ident!("{}", out.name);
-            let size = out.values.len();
-            params.push(quote!(#id: &mut [f64; #size]));
-            trait_params.push(quote!(#id: &mut [f64]));
-            call_args.push(
-                quote!(#id.try_into().expect(concat!("`", stringify!(#id), "` has the model's length"))),
-            );
-        }
-        items.extend(quote! {
-            #[doc = #doc]
-            #[inline(never)]
-            pub fn #name(#(#params),*) #ret { #body }
-        });
-        if f.in_trait {
-            trait_methods.extend(quote! {
-                fn #name(&self, #(#trait_params),*) { #name(#(#call_args),*) }
-            });
-        }
+        model.outputs.len(),
+    ]
+    .map(int);
+    let info = emit_info(plan);
+    let parameters = parameters_struct(eqs, &variable_docs(model), &plan.table);
+    let functions = plan.functions.iter().map(function_item);
+    let model_impl = model_impl(plan);
+    let file = quote! {
+        use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
+
+        /// Number of coordinates.
+        pub const NQ: usize = #nq;
+        /// Number of speeds.
+        pub const NU: usize = #nu;
+        /// Number of inputs.
+        pub const NR: usize = #nr;
+        /// Number of parameters.
+        pub const NP: usize = #np;
+        /// Number of velocity constraints.
+        pub const NC: usize = #nc;
+
+        /// Number of holonomic constraints.
+        pub const NH: usize = #nh;
+        /// Number of named outputs.
+        pub const NO: usize = #no;
+
+        #info
+
+        #parameters
+
+        #(#functions)*
+
+        #model_impl
     };
-    for f in functions(
-        eqs,
-        &model.roles,
-        &model.outputs,
-        elimination.as_ref(),
-        &factored_state_terms,
-        heading.as_ref(),
-    ) {
-        emit(&f, &table);
+    let parsed: syn::File = syn::parse2(file).expect("the emitter produces valid Rust");
+    let header = format!(
+        "// Generated by `cargo xtask generate` from `{}`: do not edit.\n//! {}\n#![allow(unused_variables, clippy::all)]\n\n",
+        model.source, model.doc
+    );
+    header + &restore_comments(&prettyplease::unparse(&parsed))
+}
+
+/// `INFO`, the model's `ModelInfo`: names, docs and units of its variables, dependent variables,
+/// named outputs, operation counts (from the plan), components and roles, in `ModelInfo`'s order.
+fn emit_info(plan: &ModelPlan) -> TokenStream {
+    let model = plan.model;
+    let eqs = &model.equations;
+    let docs = variable_docs(model);
+    let name = &model.name;
+    let doc = &model.doc;
+    let (coords, speeds, inputs, params) = (
+        var_list(&eqs.coordinates, &docs),
+        var_list(&eqs.speeds, &docs),
+        var_list(&eqs.inputs, &docs),
+        var_list(&eqs.parameters, &docs),
+    );
+    let index_list = |idx: &[usize]| {
+        let idx = idx.iter().map(|&i| int(i));
+        quote!(&[#(#idx),*])
+    };
+    let dep_q = index_list(&eqs.dependent_coordinates);
+    let dep_u = index_list(&eqs.dependent_speeds);
+    let output_vars = model.outputs.iter().map(|o| var_tokens(&o.name, &o.doc, &o.unit, "", &o.name));
+    let counts = plan.functions.iter().map(|f| {
+        let (name, ops) = (f.name, int(f.ops()));
+        quote!((#name, #ops))
+    });
+    let components = &model.components;
+    let roles = roles_tokens(model);
+    quote! {
+        /// Names, documentation and sizes of the model.
+        pub static INFO: ModelInfo = ModelInfo {
+            name: #name,
+            doc: #doc,
+            coordinates: #coords,
+            speeds: #speeds,
+            inputs: #inputs,
+            parameters: #params,
+            dependent_coordinates: #dep_q,
+            dependent_speeds: #dep_u,
+            outputs: &[#(#output_vars),*],
+            operation_counts: &[#(#counts),*],
+            components: &[#(#components),*],
+            roles: #roles,
+        };
     }
-    // Derived after the other functions are emitted, so their nodes (and so their text) do not move.
-    let upright = elimination
-        .as_ref()
-        .and_then(|e| crate::upright::upright_linear(eqs, &model.roles, e, &upright_terms));
-    if let Some(l) = &upright {
-        table.add(&l.lets.iter().map(|l| l.0).collect::<Vec<_>>(), None, "");
-        emit(&upright_function(l), &table);
+}
+
+/// The docs of a model's variables by name.
+fn variable_docs(model: &ModelDescription) -> HashMap<String, Variable> {
+    model.variables.iter().map(|v| (v.name.clone(), v.clone())).collect()
+}
+
+/// A generated function: fixed-size arrays in and out, its operation count in its doc.
+fn function_item(f: &FunctionPlan) -> TokenStream {
+    let name = format_ident!("{}", f.name);
+    let doc = format!(" {} {} operations.", f.doc, f.ops());
+    let inputs = f.args.iter().map(|&arg| {
+        let (id, size) = (arg.ident(), arg_size(arg));
+        quote!(#id: &[f64; #size])
+    });
+    let outputs = f.outputs.iter().map(|o| {
+        let (id, size) = (format_ident!("{}", o.name), int(o.len));
+        quote!(#id: &mut [f64; #size])
+    });
+    let body = f.body.iter().map(stmt_tokens);
+    let (ret, result) = match &f.checks {
+        Some(checks) => (quote!(-> bool), checks_tokens(checks)),
+        None => (TokenStream::new(), TokenStream::new()),
+    };
+    quote! {
+        #[doc = #doc]
+        #[inline(never)]
+        pub fn #name(#(#inputs,)* #(#outputs),*) #ret { #(#body)* #result }
     }
-    let fixed = match &elimination {
-        Some(_) => quote! {
+}
+
+/// The `Model` implementation: the trait's functions on slices, checked into arrays.
+fn model_impl(plan: &ModelPlan) -> TokenStream {
+    let model = plan.model;
+    let struct_name = format_ident!("{}", camel(&module_name(&model.name)));
+    let struct_doc = format!(" The `{}` model: {}", model.name, model.doc);
+    let trait_methods = plan.functions.iter().filter(|f| f.in_trait).map(|f| {
+        let name = format_ident!("{}", f.name);
+        let ids: Vec<Ident> = f
+            .args
+            .iter()
+            .map(|a| a.ident())
+            .chain(f.outputs.iter().map(|o| format_ident!("{}", o.name)))
+            .collect();
+        let inputs = f.args.iter().map(|a| a.ident());
+        let outputs = f.outputs.iter().map(|o| format_ident!("{}", o.name));
+        quote! {
+            fn #name(&self, #(#inputs: &[f64],)* #(#outputs: &mut [f64]),*) {
+                #name(#(#ids.try_into().expect(concat!("`", stringify!(#ids), "` has the model's length"))),*)
+            }
+        }
+    });
+    let fixed = if plan.elimination {
+        quote! {
             fn fixed_accelerations(
                 &self,
                 q: &[f64],
@@ -896,12 +1137,13 @@ pub fn emit_model(model: &ModelDescription) -> String {
             ) -> Option<bool> {
                 Some(state_accelerations(q.try_into().ok()?, u.try_into().ok()?, r.try_into().ok()?, p.try_into().ok()?, acc.try_into().ok()?))
             }
-        },
-        None => TokenStream::new(),
+        }
+    } else {
+        TokenStream::new()
     };
-    let linear = match &upright {
-        Some(l) => {
-            let (na, nb) = (l.a.len(), l.b.len());
+    let linear = match plan.upright_linear {
+        Some((na, nb)) => {
+            let (na, nb) = (int(na), int(nb));
             quote! {
                 fn upright_linear(&self, q: &[f64], u: &[f64], p: &[f64], a: &mut [f64], b: &mut [f64]) -> Option<bool> {
                     let (a_r, b_r): (&mut [f64; #na], &mut [f64; #nb]) = (a.try_into().ok()?, b.try_into().ok()?);
@@ -911,7 +1153,7 @@ pub fn emit_model(model: &ModelDescription) -> String {
         }
         None => TokenStream::new(),
     };
-    let holonomic = if eqs.holonomic.is_empty() {
+    let holonomic = if model.equations.holonomic.is_empty() {
         TokenStream::new()
     } else {
         quote! {
@@ -950,83 +1192,232 @@ pub fn emit_model(model: &ModelDescription) -> String {
             true
         }
     };
-    let count_items = counts.iter().map(|(n, c)| quote!((#n, #c)));
-    let name = &model.name;
-    let doc = &model.doc;
-    let index_list = |idx: &[usize]| quote!(&[#(#idx),*]);
-    let dep_q = index_list(&eqs.dependent_coordinates);
-    let dep_u = index_list(&eqs.dependent_speeds);
-    let output_vars = model.outputs.iter().map(|o| var_tokens(&o.name, &o.doc, &o.unit, "", &o.name));
-    let components = &model.components;
-    let roles = roles_tokens(model);
-    let no = model.outputs.len();
-    let (coords, speeds, inputs, params) = (
-        var_list(&eqs.coordinates, &docs),
-        var_list(&eqs.speeds, &docs),
-        var_list(&eqs.inputs, &docs),
-        var_list(&eqs.parameters, &docs),
-    );
-    let parameters = parameters_struct(eqs, &docs, &table);
-    let struct_name = format_ident!("{}", camel(&module_name(&model.name)));
-    let struct_doc = format!(" The `{}` model: {}", model.name, model.doc);
-    let file = quote! {
-        use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
-
-        /// Number of coordinates.
-        pub const NQ: usize = #nq;
-        /// Number of speeds.
-        pub const NU: usize = #nu;
-        /// Number of inputs.
-        pub const NR: usize = #nr;
-        /// Number of parameters.
-        pub const NP: usize = #np;
-        /// Number of velocity constraints.
-        pub const NC: usize = #nc;
-
-        /// Number of holonomic constraints.
-        pub const NH: usize = #nh;
-        /// Number of named outputs.
-        pub const NO: usize = #no;
-
-        /// Names, documentation and sizes of the model.
-        pub static INFO: ModelInfo = ModelInfo {
-            name: #name,
-            doc: #doc,
-            coordinates: #coords,
-            speeds: #speeds,
-            inputs: #inputs,
-            parameters: #params,
-            dependent_coordinates: #dep_q,
-            dependent_speeds: #dep_u,
-            outputs: &[#(#output_vars),*],
-            operation_counts: &[#(#count_items),*],
-            components: &[#(#components),*],
-            roles: #roles,
-        };
-
-        #parameters
-
-        #items
-
+    quote! {
         #[doc = #struct_doc]
         #[derive(Clone, Copy, Debug, Default)]
         pub struct #struct_name;
 
         impl Model for #struct_name {
             fn info(&self) -> &'static ModelInfo { &INFO }
-            #trait_methods
+            #(#trait_methods)*
             #fixed
             #upright
             #holonomic
             #linear
         }
+    }
+}
+
+/// The macro a comment is written as until formatting is done (`prettyplease` drops comments).
+const COMMENT: &str = "__comment";
+
+/// A statement as tokens.
+fn stmt_tokens(s: &Stmt) -> TokenStream {
+    match s {
+        Stmt::Load { name, arg, index } => {
+            let (name, arr, index) = (format_ident!("{}", &**name), arg.ident(), int(*index));
+            quote!(let #name = #arr[#index];)
+        }
+        Stmt::Let { name, value } => {
+            let (name, value) = (format_ident!("{}", &**name), code_tokens(value, 0));
+            quote!(let #name = #value;)
+        }
+        Stmt::ZeroFill { output, len } => {
+            let (output, len) = (format_ident!("{}", output), int(*len));
+            quote!(*#output = [0.0; #len];)
+        }
+        Stmt::Store { output, index, entry, value } => {
+            let (output, index, value) = (format_ident!("{}", output), int(*index), code_tokens(value, 0));
+            let comment = entry.iter().map(|text| {
+                let mac = format_ident!("{}", COMMENT);
+                quote!(#mac!(#text);)
+            });
+            quote!(#(#comment)* #output[#index] = #value;)
+        }
+    }
+}
+
+/// The marker statements of [`stmt_tokens`] as the comments they stand for.
+fn restore_comments(text: &str) -> String {
+    let marker = format!("{COMMENT}!(\"");
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        let body = line.trim_start();
+        match body.strip_prefix(&marker).and_then(|rest| rest.strip_suffix("\");")) {
+            Some(comment) => {
+                out.push_str(&line[..line.len() - body.len()]);
+                out.push_str("// ");
+                out.push_str(comment);
+            }
+            None => out.push_str(line),
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The function's result: whether every pivot check holds (`true` where none is left).
+fn checks_tokens(checks: &[Check]) -> TokenStream {
+    if checks.is_empty() {
+        return quote!(true);
+    }
+    let list = |codes: &[Code]| {
+        let codes = codes.iter().map(|c| code_tokens(c, 0));
+        quote!([#(#codes),*])
     };
-    let parsed: syn::File = syn::parse2(file).expect("the emitter produces valid Rust");
-    let header = format!(
-        "// Generated by `cargo xtask generate` from `{}`: do not edit.\n//! {}\n#![allow(unused_variables, clippy::all)]\n\n",
-        model.source, model.doc
-    );
-    header + &prettyplease::unparse(&parsed)
+    let checks = checks.iter().map(|c| match c {
+        Check::ConstraintPivot { pivot, row } => {
+            let (pivot, row) = (code_tokens(pivot, 0), list(row));
+            quote!(kane_runtime::fixed::constraint_pivot_is_safe(#pivot, #row))
+        }
+        Check::MassPivots { d, diagonal } => {
+            let (d, diagonal) = (list(d), list(diagonal));
+            quote!(kane_runtime::fixed::mass_pivots_are_safe(#d, #diagonal))
+        }
+        Check::Negligible { small, scale } => {
+            let (small, scale) = (list(small), list(scale));
+            quote!(kane_runtime::fixed::negligible(#small, #scale))
+        }
+    });
+    quote!(kane_runtime::fixed::all([#(#checks),*]))
+}
+
+const SUM: u8 = 1;
+const PRODUCT: u8 = 2;
+const UNARY: u8 = 3;
+const POSTFIX: u8 = 4;
+
+fn paren(t: TokenStream, prec: u8, parent: u8) -> TokenStream {
+    if prec < parent {
+        quote!((#t))
+    } else {
+        t
+    }
+}
+
+/// A value as tokens, parenthesised where its operator binds less tightly than `parent`'s.
+fn code_tokens(c: &Code, parent: u8) -> TokenStream {
+    match c {
+        Code::Name(name) => format_ident!("{}", &**name).into_token_stream(),
+        // A method call on a literal needs its type.
+        Code::Lit(x) if parent >= POSTFIX => float_lit_suffixed(*x),
+        Code::Lit(x) => float_lit(*x),
+        Code::Neg(x) => {
+            let x = code_tokens(x, UNARY);
+            paren(quote!(-#x), UNARY, parent)
+        }
+        Code::Binary(op, x, y) => {
+            let prec = if matches!(op, Bin::Add | Bin::Sub) { SUM } else { PRODUCT };
+            let (x, y) = (code_tokens(x, prec), code_tokens(y, prec + 1));
+            let t = match op {
+                Bin::Add => quote!(#x + #y),
+                Bin::Sub => quote!(#x - #y),
+                Bin::Mul => quote!(#x * #y),
+                Bin::Div => quote!(#x / #y),
+            };
+            paren(t, prec, parent)
+        }
+        Code::Powi(x, n) => {
+            let (x, n) = (code_tokens(x, POSTFIX), Literal::i32_unsuffixed(*n));
+            quote!(#x.powi(#n))
+        }
+        Code::Sqrt(x) => {
+            let x = code_tokens(x, POSTFIX);
+            quote!(#x.sqrt())
+        }
+        Code::Powf(x, y) => {
+            let (x, y) = (code_tokens(x, POSTFIX), code_tokens(y, 0));
+            quote!(#x.powf(#y))
+        }
+        Code::Call(func, x) => {
+            let (x, m) = (code_tokens(x, POSTFIX), format_ident!("{}", func.name()));
+            quote!(#x.#m())
+        }
+        Code::Atan2(y, x) => {
+            let (y, x) = (code_tokens(y, POSTFIX), code_tokens(x, 0));
+            quote!(#y.atan2(#x))
+        }
+    }
+}
+
+/// An integer literal without a suffix (its type is known where it is written).
+fn int(n: usize) -> Literal {
+    Literal::usize_unsuffixed(n)
+}
+
+/// A float literal without a suffix, in the shortest form that reads back as the same number.
+fn float_lit(x: f64) -> TokenStream {
+    let lit = syn::LitFloat::new(&format!("{x:?}"), Span::call_site());
+    quote!(#lit)
+}
+
+/// A float literal typed `f64`, for a method call on it.
+fn float_lit_suffixed(x: f64) -> TokenStream {
+    let lit = syn::LitFloat::new(&format!("{x:?}_f64"), Span::call_site());
+    quote!(#lit)
+}
+
+/// The size constant of an argument array.
+fn arg_size(arg: Arg) -> TokenStream {
+    match arg {
+        Arg::Q => quote!(NQ),
+        Arg::U | Arg::A => quote!(NU),
+        Arg::Lam => quote!(NC),
+        Arg::R => quote!(NR),
+        Arg::P => quote!(NP),
+    }
+}
+
+fn var_tokens(name: &str, doc: &str, unit: &str, component: &str, local: &str) -> TokenStream {
+    quote!(Var { name: #name, doc: #doc, unit: #unit, component: #component, local: #local })
+}
+
+fn var_list(eqs_vars: &[Expr], docs: &HashMap<String, Variable>) -> TokenStream {
+    let items = eqs_vars.iter().map(|e| {
+        let name = crate::symbols::name_of(*e);
+        match docs.get(&name) {
+            Some(v) => var_tokens(&name, &v.doc, &v.unit, &v.component, &v.local),
+            None => var_tokens(&name, "", "", "", &name),
+        }
+    });
+    quote!(&[#(#items),*])
+}
+
+/// The Rust module name of a catalogue model: `gyro+lean` is `gyro_lean`.
+pub fn module_name(model: &str) -> String {
+    model.replace(['+', '-'], "_")
+}
+
+/// `ModelInfo::roles` as tokens: indices into the model's variable lists.
+fn roles_tokens(model: &ModelDescription) -> TokenStream {
+    let eqs = &model.equations;
+    let index = |list: &[Expr], e: Expr| list.iter().position(|&x| x == e).expect("roles are validated");
+    let coordinates = model.roles.coordinates.iter().map(|(role, q)| {
+        let i = int(index(&eqs.coordinates, *q));
+        quote!((#role, #i))
+    });
+    let forward = match model.roles.forward_speed {
+        Some((u, p, c)) => {
+            let (u, p, c) = (int(index(&eqs.speeds, u)), int(index(&eqs.parameters, p)), float_lit(c));
+            quote!(Some(ForwardSpeed { speed: #u, parameter: #p, coefficient: #c }))
+        }
+        None => quote!(None),
+    };
+    let rates = model.roles.nominal_rates.iter().map(|&u| int(index(&eqs.speeds, u)));
+    let reduced_q = model.roles.reduced_coordinates.iter().map(|&q| int(index(&eqs.coordinates, q)));
+    let reduced_r = model.roles.reduced_inputs.iter().map(|&r| int(index(&eqs.inputs, r)));
+    let guesses = model.roles.guesses.iter().map(|&(q, x)| {
+        let (i, x) = (int(index(&eqs.coordinates, q)), float_lit(x));
+        quote!((#i, #x))
+    });
+    quote!(Roles {
+        coordinates: &[#(#coordinates),*],
+        forward_speed: #forward,
+        nominal_rates: &[#(#rates),*],
+        reduced_coordinates: &[#(#reduced_q),*],
+        reduced_inputs: &[#(#reduced_r),*],
+        guesses: &[#(#guesses),*],
+    })
 }
 
 /// `Parameters`: the parameter vector as a struct with named, documented fields.
@@ -1050,7 +1441,7 @@ fn parameters_struct(
             None => format!(" `{n}`"),
         })
         .collect();
-    let index: Vec<usize> = (0..fields.len()).collect();
+    let index: Vec<Literal> = (0..fields.len()).map(int).collect();
     quote! {
         /// The model's parameters by name; `to_array` gives the vector every function takes.
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
