@@ -1,12 +1,13 @@
-//! The generated models (from `generated/`, written by `cargo xtask generate`) and their catalogue,
+//! The generated models (the `generated` crate, written by `cargo xtask generate`) and their catalogue,
 //! found by name (below every module of the crate: it imports none).
-
-#[rustfmt::skip]
-#[path = "../../../generated/mod.rs"]
-mod generated;
 
 pub use generated::*;
 use kane_runtime::Model;
+
+/// Every generated model, in catalogue order.
+pub fn catalogue() -> &'static [&'static dyn Model] {
+    CATALOGUE
+}
 
 /// Short names of the catalogue's combinations: the chapter's arms model has the lateral force.
 pub const ALIASES: [(&str, &str); 1] = [("arms", "lateral+arms")];
@@ -14,7 +15,8 @@ pub const ALIASES: [(&str, &str); 1] = [("arms", "lateral+arms")];
 /// The base model every other extends (the Whipple bicycle): the catalogue's model of one component.
 pub fn base() -> &'static dyn Model {
     catalogue()
-        .into_iter()
+        .iter()
+        .copied()
         .find(|m| m.info().components.len() == 1)
         .expect("the catalogue has its base model")
 }
@@ -25,7 +27,7 @@ pub fn base() -> &'static dyn Model {
 pub fn find(name: &str) -> Option<&'static dyn Model> {
     let name = ALIASES.iter().find(|a| a.0 == name).map_or(name, |a| a.1);
     let wanted = extensions(name.split('+').map(str::trim));
-    catalogue().into_iter().find(|m| {
+    catalogue().iter().copied().find(|m| {
         let info = m.info();
         info.name == name || extensions(info.components.iter().copied()) == wanted
     })
