@@ -18,7 +18,7 @@ import sympy_whipple
 
 ROOT = Path(__file__).resolve().parents[2]
 BICYCLE = ROOT / "target" / "release" / "bicycle"
-# The parameter set each model is benchmarked with (crates/bicycle/src/models.rs CHAPTER_SETS).
+# The parameter set each model is benchmarked with (bicycle::system::CHAPTER_SETS, from each component's chapter set).
 # lateral+arms is not here: SymPy does not derive it in reasonable time.
 SETS = {
     "whipple": "benchmark", "lateral": "benchmark+lateral-1m", "gyro": "gyrobike",

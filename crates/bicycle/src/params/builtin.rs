@@ -108,7 +108,8 @@ fn builtin_or_combination(name: &str) -> Result<ParameterSet, ParamError> {
     Ok(ParameterSet::combine(&spec.name(), &sets))
 }
 
-fn not_found(name: &str) -> ParamError {
+/// The error for a set that is neither built in nor a file, listing the built-in sets.
+pub(super) fn not_found(name: &str) -> ParamError {
     ParamError::NotFound { name: crate::limits::clip(name), builtins: BUILTIN_NAMES.join(", ") }
 }
 

@@ -67,7 +67,7 @@ impl ParameterSet {
 
     fn from_spec_within(spec: &ParamSpec, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
         match spec {
-            ParamSpec::Builtin(name) => Ok(builtin(name).expect("parsed as a built-in set")),
+            ParamSpec::Builtin(name) => builtin(name).ok_or_else(|| builtin::not_found(name)),
             ParamSpec::File(name) => Self::load_file(name, chain),
             ParamSpec::Set(set) => Ok(set.clone()),
             ParamSpec::Combination { name, parts } => {
@@ -76,10 +76,7 @@ impl ParameterSet {
                 Ok(ParameterSet::combine(name, &parts))
             }
             ParamSpec::Bicycle(name) | ParamSpec::Rider(name) | ParamSpec::Seated { bicycle: name, .. } => {
-                Err(ParamError::NotFound {
-                    name: crate::limits::clip(name),
-                    builtins: BUILTIN_NAMES.join(", "),
-                })
+                Err(builtin::not_found(name))
             }
         }
     }
@@ -102,10 +99,7 @@ impl ParameterSet {
         let path = Path::new(name_or_path);
         let text = crate::limits::read_file(path).map_err(|e| {
             if e.kind() == std::io::ErrorKind::NotFound {
-                ParamError::NotFound {
-                    name: crate::limits::clip(name_or_path),
-                    builtins: BUILTIN_NAMES.join(", "),
-                }
+                builtin::not_found(name_or_path)
             } else {
                 ParamError::Read { file: crate::limits::clip(name_or_path), reason: e.to_string() }
             }
