@@ -1,6 +1,6 @@
 //! What the library knows about each model component beyond its equations, one file per component
-//! behind [`Component`]: the built-in parameter sets it brings, the set the chapter analyses it
-//! with, and how a seated Yeadon rider becomes its parameters. What is structural (which parameters
+//! behind [`Component`]: the built-in sets the chapter analyses it with, how a seated Yeadon rider
+//! becomes its parameters, and the geometry its parameters must have. What is structural (which parameters
 //! are masses, inertias, switches, derived values) the model declares itself, in
 //! `ModelInfo::physics`; adding a component is its file in `models/`, its file here and a line in
 //! [`ALL`].
@@ -108,12 +108,14 @@ pub fn seated_set_with(
 ) -> Result<ParameterSet, RiderError> {
     let geometry = BicycleGeometry::builtin(bicycle)?;
     let seated = seat_with(&Rider::builtin(rider)?, &geometry, seating)?;
-    let part = of(components).into_iter().rev().find_map(|c| match c.rider() {
+    let parts = of(components);
+    let part = parts.iter().rev().find_map(|c| match c.rider() {
         RiderPart::None => None,
         RiderPart::Unsupported => Some(Err(RiderError::NotForModel { component: c.name() })),
         RiderPart::Seats { set, how } => Some(Ok((set, how))),
     });
-    let (make, how) = part.unwrap_or(Err(RiderError::NotForModel { component: "whipple" }))?;
+    let base = parts.first().map_or("", |c| c.name());
+    let (make, how) = part.unwrap_or(Err(RiderError::NotForModel { component: base }))?;
     let mut set = make(&seated, &geometry);
     let rules = if *seating == Seating::bicycleparameters_2011() { "@2011" } else { "" };
     set.name = format!("{bicycle}+{rider}{rules}");
