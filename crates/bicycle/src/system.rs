@@ -92,8 +92,9 @@ impl System {
         Ok(System { set, p, ..self.clone() })
     }
 
-    /// [`System::with_values`] without the derivations and checks, for tests of identities that
-    /// hold for any numbers (a perturbed `lam` that no longer is the nominal pitch).
+    /// The same system with each parameter value `x` of index `i` replaced by `f(i, x)`, without the
+    /// derivations and checks: for tests of identities that hold for any numbers (a perturbed `lam`
+    /// that no longer is the nominal pitch).
     #[cfg(test)]
     pub(crate) fn with_unchecked_values(&self, mut f: impl FnMut(usize, f64) -> f64) -> System {
         let p = self.p.iter().enumerate().map(|(i, &x)| f(i, x)).collect();
@@ -156,18 +157,6 @@ impl System {
     /// Nominal speeds of the operating point besides the forward speed (a flywheel rate `u9`).
     pub fn nominal(&self) -> &[(String, f64)] {
         &self.nominal
-    }
-
-    /// The same system with each parameter value `x` of index `i` replaced by `f(i, x)`, checked
-    /// as a loaded set is: what a perturbation study goes through.
-    pub fn with_values(&self, mut f: impl FnMut(usize, f64) -> f64) -> Result<System, BicycleError> {
-        let info = self.info();
-        let mut set = self.set.clone();
-        for (i, &x) in self.p.iter().enumerate() {
-            set.set(&key(info, i), f(i, x));
-        }
-        let p = parameter_vector(&set, info)?;
-        Ok(System { set, p, ..self.clone() })
     }
 
     /// A parameter's value by name.
@@ -320,7 +309,7 @@ fn parameter_vector(set: &ParameterSet, info: &ModelInfo) -> Result<Vec<f64>, Bi
     }
     let p = set.model_vector(info)?;
     check_physical(info, &p)?;
-    for c in parts.iter().filter(|c| c.checks_geometry()) {
+    for (c, check) in parts.iter().filter_map(|c| Some((c, c.geometry_check()?))) {
         let value = |local: &str| {
             let wanted = (0..info.np()).find(|&i| {
                 let v = &info.parameters[i];
@@ -332,7 +321,7 @@ fn parameter_vector(set: &ParameterSet, info: &ModelInfo) -> Result<Vec<f64>, Bi
             Some(pitch) => pitch,
             None => *pitch.insert(nominal_pitch(&set, info)?),
         };
-        c.check(&value, pitch)?;
+        check(&value, pitch)?;
     }
     Ok(p)
 }

@@ -39,19 +39,16 @@ pub trait Component: Sync {
         RiderPart::None
     }
 
-    /// Checks what this component's geometry must be at the nominal pitch `pitch` (the base: a
-    /// positive wheelbase, mass centres above the ground); `value` gives one of its parameters by
-    /// its component-local name.
-    fn check(&self, value: &dyn Fn(&str) -> f64, pitch: f64) -> Result<(), ParamError> {
-        let _ = (value, pitch);
-        Ok(())
-    }
-
-    /// Whether [`Component::check`] checks anything (then the nominal pitch is solved for it).
-    fn checks_geometry(&self) -> bool {
-        false
+    /// What this component's geometry must be at the nominal pitch, if it says (the base: a
+    /// positive wheelbase, mass centres above the ground): called with its parameters by their
+    /// component-local names and the pitch, which is solved only for a model whose components check.
+    fn geometry_check(&self) -> Option<GeometryCheck> {
+        None
     }
 }
+
+/// A component's geometry check: its parameters by local name, the nominal pitch.
+pub type GeometryCheck = fn(&dyn Fn(&str) -> f64, f64) -> Result<(), ParamError>;
 
 /// What a component makes of a seated rider.
 #[derive(Clone, Copy)]

@@ -2,7 +2,7 @@
 //! rider lumped into the rear frame, the geometry a parameter set must have, and points of the
 //! rear frame given in the benchmark frame.
 
-use super::{Component, RiderPart};
+use super::{Component, GeometryCheck, RiderPart};
 use crate::params::{benchmark_to_moore, rear_frame_point, ParamError, ParameterSet};
 use crate::rider::{BicycleGeometry, Seated};
 
@@ -19,11 +19,8 @@ impl Component for Whipple {
     fn rider(&self) -> RiderPart {
         RiderPart::Seats { set: lumped, how: "the rider lumped into the rear frame" }
     }
-    fn check(&self, value: &dyn Fn(&str) -> f64, pitch: f64) -> Result<(), ParamError> {
-        check_geometry(value, pitch)
-    }
-    fn checks_geometry(&self) -> bool {
-        true
+    fn geometry_check(&self) -> Option<GeometryCheck> {
+        Some(check_geometry)
     }
 }
 
