@@ -66,7 +66,7 @@ fn check_energy(name: &str, params: &str, overrides: &[(&str, f64)], speeds: &[(
         project(model, &mut y, &p, ws).unwrap();
         let mut out = vec![0.0; info.outputs.len()];
         model.outputs(&y[..nq], &y[nq..], &p, &mut out);
-        out.iter().sum()
+        info.energy(&out)
     };
     let e0 = energy(&x0, &mut ws);
     let mut fh = vec![0.0; info.nh()];

@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "flexible_rider",
@@ -606,7 +606,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -615,12 +630,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 3091),
-        ("outputs", 1230),
+        ("outputs", 1276),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 13103),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 2755),
         ("upright_holonomic", 12),
         ("state_accelerations", 3467),
@@ -628,7 +644,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "flexible_rider"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -3713,10 +3736,11 @@ pub fn state_terms(
                 - u5 * (x52 - x54 * pr2))
         - x3 * (u4 * (x493 + x6 * (x70 - x76 + x489)) + u4 * (x74 + x493 - u4 * x56)));
 }
-/// The named outputs of `INFO.outputs` at a state. 1230 operations.
+/// The named outputs of `INFO.outputs` at a state. 1276 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -3728,6 +3752,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -3789,363 +3814,373 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr26 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr26;
+    let pr27 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr27;
     let pr5 = x3 * x7;
     let pr12 = x2 * x6;
     let x9 = pr5 - x5 * pr12;
-    let pr51 = x5 * pr5;
-    let x10 = pr12 - pr51;
-    let pr24 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr24;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = lam_.cos();
-    let x17 = lam_.sin();
-    let x18 = q9.cos();
-    let x19 = q9.sin();
-    let x20 = q10.cos();
-    let x21 = q10.sin();
-    let x22 = q11.cos();
-    let x23 = q11.sin();
-    let pr45 = x4 * x16;
-    let pr50 = x5 * x17;
-    let x24 = pr45 + pr50;
-    let pr46 = x4 * x17;
-    let pr49 = x5 * x16;
-    let x25 = pr46 - pr49;
-    let x26 = d4 * x25;
-    let x27 = d4 * x24;
-    let x28 = x18 * x21 + x19 * x20;
-    let x29 = x18 * x20 - x19 * x21;
-    let x30 = x29 * pr49 - x29 * pr46;
-    let x31 = x29 * pr50 + x29 * pr45;
-    let x32 = x2 * x31 - x3 * x28;
-    let pr15 = l7 * x23;
-    let x33 = x20 * pr15 - l8 * x21;
-    let x34 = l5 * x25;
-    let x35 = d5 - l6;
-    let x36 = l1 * x4 + l2 * x5;
-    let x37 = l2 * x4;
-    let x38 = l1 * x5;
-    let x39 = x37 - x38;
-    let x40 = rr - x37 + x38;
-    let x41 = x36.powi(2);
-    let x42 = rr.powi(2) * md;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x4 * x43;
-    let x46 = d1 + d3 * x6;
-    let x47 = x5 * x46;
-    let x48 = x15 - x47;
-    let x49 = d2 * x5 + x4 * x46;
-    let x50 = x49.powi(2);
-    let x51 = d5 + x21 * pr15 + l8 * x20;
-    let x52 = x18 * x51 + x19 * x33;
-    let x53 = l8 * x29;
-    let pr30 = bfr01 * x35;
-    let x54 = x18 * pr30 + x53 + x28 * pr15;
-    let x55 = ic31 * x5;
-    let x56 = ic31 * x4;
-    let x57 = ie11 * x9;
+    let pr52 = x5 * pr5;
+    let x10 = pr12 - pr52;
+    let pr25 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr25;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr15 = x4 * x7;
+    let pr38 = x0 * pr15;
+    let x17 = pr38 + x1 * x10;
+    let pr39 = x1 * pr15;
+    let x18 = x0 * x10 - pr39;
+    let x19 = lam_.cos();
+    let x20 = lam_.sin();
+    let x21 = q9.cos();
+    let x22 = q9.sin();
+    let x23 = q10.cos();
+    let x24 = q10.sin();
+    let x25 = q11.cos();
+    let x26 = q11.sin();
+    let pr46 = x4 * x19;
+    let pr51 = x5 * x20;
+    let x27 = pr46 + pr51;
+    let pr47 = x4 * x20;
+    let pr50 = x5 * x19;
+    let x28 = pr47 - pr50;
+    let x29 = d4 * x28;
+    let x30 = d4 * x27;
+    let x31 = x21 * x24 + x22 * x23;
+    let x32 = x21 * x23 - x22 * x24;
+    let x33 = x32 * pr50 - x32 * pr47;
+    let x34 = x32 * pr51 + x32 * pr46;
+    let x35 = x2 * x34 - x3 * x31;
+    let pr16 = l7 * x26;
+    let x36 = x23 * pr16 - l8 * x24;
+    let x37 = l5 * x28;
+    let x38 = d5 - l6;
+    let x39 = l1 * x4 + l2 * x5;
+    let x40 = l2 * x4;
+    let x41 = l1 * x5;
+    let x42 = x40 - x41;
+    let x43 = rr - x40 + x41;
+    let x44 = x39.powi(2);
+    let x45 = rr.powi(2) * md;
+    let x46 = d2 + l4;
+    let x47 = d3 + l3;
+    let x48 = x4 * x46;
+    let x49 = d1 + d3 * x6;
+    let x50 = x5 * x49;
+    let x51 = x16 - x50;
+    let x52 = d2 * x5 + x4 * x49;
+    let x53 = x52.powi(2);
+    let x54 = d5 + x24 * pr16 + l8 * x23;
+    let x55 = x21 * x54 + x22 * x36;
+    let x56 = l8 * x32;
+    let pr30 = bfr01 * x38;
+    let x57 = x21 * pr30 + x56 + x31 * pr16;
+    let x58 = ic31 * x5;
+    let x59 = ic31 * x4;
+    let x60 = ie11 * x9;
     let pr11 = x2 * x4;
-    let x58 = ie31 * pr11;
-    let x59 = x57 + x58;
-    let x60 = ie31 * x9;
-    let x61 = ie33 * pr11;
-    let pr28 = x4 * x6;
-    let x62 = ie11 * pr28;
-    let x63 = ie31 * x5;
-    let x64 = ie31 * pr28;
-    let pr25 = x2 * x25;
-    let x65 = ih11 * pr25;
-    let x66 = ih11 * x24;
-    let x67 = ih31 * x24;
-    let x68 = ij33 * x32;
-    let x69 = ij33 * x30;
-    let x70 = ij33 * x28;
-    let x71 = ij31 * x22;
-    let x72 = ij11 * x22.powi(2);
-    let x73 = ij22 * x23.powi(2);
-    let x74 = mc + md + me + mf + mh + mj;
-    let x75 = x44 * pr12 - x44 * pr51;
-    let x76 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
-    let x77 = x13 + x3 * (rr + x14 - x15);
-    let pr17 = x18 * x24;
-    let x78 = x2 * x19 + x3 * pr17;
-    let x79 = l6 * x78;
-    let x80 = x3 * (rr - x27 - x34) - x79;
-    let pr21 = x16 * x28;
-    let x81 = x17 * x22 + x23 * pr21;
-    let pr22 = x17 * x28;
-    let x82 = x16 * x22 - x23 * pr22;
-    let x83 = x4 * x81 - x5 * x82;
-    let x84 = d5 * x78;
-    let x85 = rr - x27;
-    let pr2 = x23 * x29;
-    let x86 = l8 * (x2 * x28 + x3 * x31) + x84 - x3 * x85 - l7 * (x2 * pr2 - x3 * x83)
-        + bfr01 * (x79 - x84 + x35 * x78);
-    let pr52 = x6 * x44;
-    let x87 = d1 + pr52;
-    let x88 = x5 * x87;
-    let x89 = x45 - x88;
-    let x90 = d4 + l6 * x18;
-    let x91 = l5 * x17 + x16 * x90;
-    let x92 = l5 * x16 - x17 * x90;
-    let x93 = x4 * x91 - x5 * x92;
-    let x94 = d4 + d5 * x18 + x53;
-    let x95 = x16 * x94 + l7 * x81;
-    let x96 = x17 * x94 - l7 * x82;
-    let x97 = x4 * x95 + x5 * x96;
-    let pr1 = x18 * x25;
-    let pr7 = x19 * x25;
-    let x98 = x33 * pr1 - x51 * pr7;
-    let x99 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
-    let x100 = x17 * x23 - x22 * pr21;
-    let x101 = x16 * x23 + x22 * pr22;
-    let x102 = x4 * x101 + x5 * x100;
-    let x103 = bfr01 - 1.0;
-    let x104 = x5 * x43 + x4 * x87;
-    let x105 = x26 - l5 * x24 + l6 * pr1;
-    let x106 = x4 * x82 + x5 * x81;
-    let x107 = x26 - l8 * x30 + d5 * pr1 - l7 * x106;
-    let x108 = rr - x45 + x88;
-    let pr40 = x2 * x108;
-    let x109 = pr40 - x44 * pr5;
-    let x110 = rr - x15 + x47;
-    let pr32 = d3 * pr5;
-    let pr41 = x2 * x110;
-    let x111 = pr32 - pr41;
-    let x112 = rr - x27 - x34 - l6 * pr17;
-    let pr27 = x3 * x19;
-    let pr54 = l6 * pr27;
-    let pr42 = x2 * x112;
-    let x113 = pr54 + pr42;
-    let x114 = rr - x27 - l8 * x31 - d5 * pr17 - l7 * x83;
-    let x115 = d5 * x19 + l8 * x28 - l7 * pr2;
-    let x116 = x2 * x114 + x3 * x115;
-    let pr33 = mc * x40;
-    let pr19 = rr * md;
-    let x117 = pr33 + pr19;
-    let x118 = x5 * x91 + x4 * x92;
-    let x119 = x4 * x96 - x5 * x95;
-    let pr39 = x2 * x18;
-    let pr10 = x19 * x24;
-    let x120 = pr39 - x3 * pr10;
-    let x121 = x33 * pr17 - x51 * pr10;
-    let x122 = x2 * x52 + x3 * x121;
-    let x123 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
-    let x124 = x2 * x54 + x3 * x123;
-    let x125 = x5 * x101 - x4 * x100;
-    let pr0 = x22 * x29;
-    let x126 = x2 * pr0 - x3 * x125;
-    let x127 = x104.powi(2);
-    let x128 = x2 * (x55 - ic33 * x4);
-    let x129 = x56 - ic11 * x5;
-    let x130 = pr27 - x2 * pr17;
-    let x131 = ih31 * x130;
-    let x132 = x65 - x131;
-    let x133 = x3 * x18 + x2 * pr10;
-    let x134 = ih31 * pr25 - ih33 * x130;
-    let x135 = x3 * pr2 + x2 * x83;
-    let x136 = ij31 * x32 + ij11 * x135;
-    let x137 = x3 * pr0 + x2 * x125;
-    let x138 = ij31 * x135;
-    let x139 = x68 + x138;
-    let x140 = ie22 * x11 + if22 * x11;
-    let x141 = ie33 + if11;
-    let x142 = x22 * x136;
-    let pr29 = ij22 * x23;
-    let x143 = x137 * pr29;
-    let x144 = ih31 * pr1;
-    let x145 = ih33 * pr1;
-    let x146 = ij31 * x30 + ij11 * x106;
-    let x147 = ij31 * x106;
-    let x148 = x69 + x147;
-    let x149 = ie22 + if22;
-    let x150 = x22 * x146;
-    let x151 = x102 * pr29;
-    let x152 = ij31 * x28 - ij11 * pr2;
-    let x153 = ij31 * pr2;
-    let x154 = pr0 * pr29;
-    let x155 = x22 * x152;
-    let x156 = x2 * x85;
-    let x157 = x2 * (x14 - x15);
+    let x61 = ie31 * pr11;
+    let x62 = x60 + x61;
+    let x63 = ie31 * x9;
+    let x64 = ie33 * pr11;
+    let pr14 = x4 * x6;
+    let x65 = ie11 * pr14;
+    let x66 = ie31 * x5;
+    let x67 = ie31 * pr14;
+    let pr26 = x2 * x28;
+    let x68 = ih11 * pr26;
+    let x69 = ih11 * x27;
+    let x70 = ih31 * x27;
+    let x71 = ij33 * x35;
+    let x72 = ij33 * x33;
+    let x73 = ij33 * x31;
+    let x74 = ij31 * x25;
+    let x75 = ij11 * x25.powi(2);
+    let x76 = ij22 * x26.powi(2);
+    let x77 = mc + md + me + mf + mh + mj;
+    let x78 = x47 * pr12 - x47 * pr52;
+    let x79 = x14 + l3 * x8 + x3 * (rr + x15 - x48);
+    let x80 = x14 + x3 * (rr + x15 - x16);
+    let pr18 = x21 * x27;
+    let x81 = x2 * x22 + x3 * pr18;
+    let x82 = l6 * x81;
+    let x83 = x3 * (rr - x30 - x37) - x82;
+    let pr22 = x19 * x31;
+    let x84 = x20 * x25 + x26 * pr22;
+    let pr23 = x20 * x31;
+    let x85 = x19 * x25 - x26 * pr23;
+    let x86 = x4 * x84 - x5 * x85;
+    let x87 = d5 * x81;
+    let x88 = rr - x30;
+    let pr4 = x26 * x32;
+    let x89 = l8 * (x2 * x31 + x3 * x34) + x87 - x3 * x88 - l7 * (x2 * pr4 - x3 * x86)
+        + bfr01 * (x82 - x87 + x38 * x81);
+    let pr53 = x6 * x47;
+    let x90 = d1 + pr53;
+    let x91 = x5 * x90;
+    let x92 = x48 - x91;
+    let x93 = d4 + l6 * x21;
+    let x94 = l5 * x20 + x19 * x93;
+    let x95 = l5 * x19 - x20 * x93;
+    let x96 = x4 * x94 - x5 * x95;
+    let x97 = d4 + d5 * x21 + x56;
+    let x98 = x19 * x97 + l7 * x84;
+    let x99 = x20 * x97 - l7 * x85;
+    let x100 = x4 * x98 + x5 * x99;
+    let pr3 = x21 * x28;
+    let pr7 = x22 * x28;
+    let x101 = x36 * pr3 - x54 * pr7;
+    let x102 = x33 * pr16 - l8 * (x5 * pr22 - x4 * pr23) + pr7 * pr30;
+    let x103 = x20 * x26 - x25 * pr22;
+    let x104 = x19 * x26 + x25 * pr23;
+    let x105 = x4 * x104 + x5 * x103;
+    let x106 = bfr01 - 1.0;
+    let x107 = x5 * x46 + x4 * x90;
+    let x108 = x29 - l5 * x27 + l6 * pr3;
+    let x109 = x4 * x85 + x5 * x84;
+    let x110 = x29 - l8 * x33 + d5 * pr3 - l7 * x109;
+    let x111 = rr - x48 + x91;
+    let pr41 = x2 * x111;
+    let x112 = pr41 - x47 * pr5;
+    let x113 = rr - x16 + x50;
+    let pr33 = d3 * pr5;
+    let pr42 = x2 * x113;
+    let x114 = pr33 - pr42;
+    let x115 = rr - x30 - x37 - l6 * pr18;
+    let pr28 = x3 * x22;
+    let pr55 = l6 * pr28;
+    let pr43 = x2 * x115;
+    let x116 = pr55 + pr43;
+    let x117 = rr - x30 - l8 * x34 - d5 * pr18 - l7 * x86;
+    let x118 = d5 * x22 + l8 * x31 - l7 * pr4;
+    let x119 = x2 * x117 + x3 * x118;
+    let pr34 = mc * x43;
+    let pr20 = rr * md;
+    let x120 = pr34 + pr20;
+    let x121 = x5 * x94 + x4 * x95;
+    let x122 = x4 * x99 - x5 * x98;
+    let pr40 = x2 * x21;
+    let pr10 = x22 * x27;
+    let x123 = pr40 - x3 * pr10;
+    let x124 = x36 * pr18 - x54 * pr10;
+    let x125 = x2 * x55 + x3 * x124;
+    let x126 = x34 * pr16 - l8 * (x5 * pr23 + x4 * pr22) - pr10 * pr30;
+    let x127 = x2 * x57 + x3 * x126;
+    let x128 = x5 * x104 - x4 * x103;
+    let pr2 = x25 * x32;
+    let x129 = x2 * pr2 - x3 * x128;
+    let x130 = x107.powi(2);
+    let x131 = x2 * (x58 - ic33 * x4);
+    let x132 = x59 - ic11 * x5;
+    let x133 = pr28 - x2 * pr18;
+    let x134 = ih31 * x133;
+    let x135 = x68 - x134;
+    let x136 = x3 * x21 + x2 * pr10;
+    let x137 = ih31 * pr26 - ih33 * x133;
+    let x138 = x3 * pr4 + x2 * x86;
+    let x139 = ij31 * x35 + ij11 * x138;
+    let x140 = x3 * pr2 + x2 * x128;
+    let x141 = ij31 * x138;
+    let x142 = x71 + x141;
+    let x143 = ie22 * x11 + if22 * x11;
+    let x144 = ie33 + if11;
+    let x145 = x25 * x139;
+    let pr29 = ij22 * x26;
+    let x146 = x140 * pr29;
+    let x147 = ih31 * pr3;
+    let x148 = ih33 * pr3;
+    let x149 = ij31 * x33 + ij11 * x109;
+    let x150 = ij31 * x109;
+    let x151 = x72 + x150;
+    let x152 = ie22 + if22;
+    let x153 = x25 * x149;
+    let x154 = x105 * pr29;
+    let x155 = ij31 * x31 - ij11 * pr4;
+    let x156 = ij31 * pr4;
+    let x157 = pr2 * pr29;
+    let x158 = x25 * x155;
+    let x159 = x2 * x88;
+    let x160 = x2 * (x15 - x16);
     let pr31 = u6 * id22;
-    let pr23 = u8 * if22;
-    let pr18 = x44 * x104;
-    let pr20 = x2 * x107;
-    let pr13 = x3 * x107;
-    let pr57 = ih22 * x133;
-    let pr58 = ij22 * x102;
-    let pr44 = x3 * x105;
-    let pr47 = x4 * x44;
+    let pr24 = u8 * if22;
+    let pr19 = x47 * x107;
+    let pr21 = x2 * x110;
+    let pr13 = x3 * x110;
+    let pr58 = ih22 * x136;
+    let pr59 = ij22 * x105;
+    let pr45 = x3 * x108;
+    let pr48 = x4 * x47;
     let pr8 = d3 * mf;
     let pr9 = l6 * mh;
-    let pr6 = l7 * x103;
-    let pr16 = mj * pr6;
-    let pr3 = x0 * x3;
-    let pr4 = x1 * x3;
-    let pr34 = me * x7;
-    let pr60 = x22.powi(2) * x29.powi(2);
-    let pr36 = mf * x111;
-    let pr55 = mh * x113;
-    let pr56 = mj * x116;
-    let pr35 = me * x109;
-    let pr43 = x2 * x117;
-    let pr59 = x19.powi(2) * x25.powi(2);
-    let pr48 = x5 * x7.powi(2);
-    let pr14 = x4 * x7;
-    let pr53 = u11 * pr6;
-    let pr37 = x0 * pr14;
-    let pr38 = x1 * pr14;
+    let pr6 = l7 * x106;
+    let pr17 = mj * pr6;
+    let pr0 = x0 * x3;
+    let pr1 = x1 * x3;
+    let pr35 = me * x7;
+    let pr61 = x25.powi(2) * x32.powi(2);
+    let pr37 = mf * x114;
+    let pr56 = mh * x116;
+    let pr57 = mj * x119;
+    let pr36 = me * x112;
+    let pr44 = x2 * x120;
+    let pr60 = x22.powi(2) * x28.powi(2);
+    let pr49 = x5 * x7.powi(2);
+    let pr54 = u11 * pr6;
     out[0] = 0.5 * (u6.powi(2) * id22)
-        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x44.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x47.powi(2) + d3.powi(2) * mf))
         + 0.5 * (u8.powi(2) * if22)
         + u3
-            * (x3 * pr31 + x11 * pr23
+            * (x3 * pr31 + x11 * pr24
                 + 0.5
                     * (u3
-                        * (x9 * x59 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * x62 + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x60 + x61 + if11 * pr11 - x128) - x129 * pr24
-                                    + id11 * x2 + x25 * x132) + x3.powi(2) * (ic22 + id22 + x42)
-                            + mc * (x41 + x3.powi(2) * x40.powi(2))
-                            + me * (x76.powi(2) + x127) + mf * (x50 + x77.powi(2))
-                            + mh * (x80.powi(2) + x105.powi(2))
-                            + mj * (x86.powi(2) + x107.powi(2)) + ih22 * x133.powi(2)
-                            + x135 * x136 + ij22 * x137.powi(2) + x32 * x139
-                            - x130 * x134))
+                                * (x4 * (x63 + x64 + if11 * pr11 - x131) - x132 * pr25
+                                    + id11 * x2 + x28 * x135) + x3.powi(2) * (ic22 + id22 + x45)
+                            + mc * (x44 + x3.powi(2) * x43.powi(2))
+                            + me * (x79.powi(2) + x130) + mf * (x53 + x80.powi(2))
+                            + mh * (x83.powi(2) + x108.powi(2))
+                            + mj * (x89.powi(2) + x110.powi(2)) + ih22 * x136.powi(2)
+                            + x138 * x139 + ij22 * x140.powi(2) + x35 * x142
+                            - x133 * x137))
                 + u4
-                    * (x2 * x36 * pr33
+                    * (x2 * x39 * pr34
                         + x4
-                            * (x2 * x129 + if11 * (pr24 + x6 * x9) + x6 * x59
-                                - x7 * x140) + x5 * (x60 + x61 - x128)
-                        + me * (x104 * pr40 - pr5 * pr18)
-                        + mf * (x49 * pr41 - x49 * pr32) + x24 * x132 + x106 * x136
-                        + x30 * x139 - mh * (x105 * pr42 + x105 * pr54)
-                        - mj * (x114 * pr20 + x115 * pr13) - pr7 * pr57 - x134 * pr1
-                        - x137 * pr58)
+                            * (x2 * x132 + if11 * (pr25 + x6 * x9) + x6 * x62
+                                - x7 * x143) + x5 * (x63 + x64 - x131)
+                        + me * (x107 * pr41 - pr5 * pr19)
+                        + mf * (x52 * pr42 - x52 * pr33) + x27 * x135 + x109 * x139
+                        + x33 * x142 - mh * (x108 * pr43 + x108 * pr55)
+                        - mj * (x117 * pr21 + x118 * pr13) - pr7 * pr58 - x137 * pr3
+                        - x140 * pr59)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
-                        + mc * (x3 * x36.powi(2) - x3 * x39 * x40)
-                        + me * (x3 * x104.powi(2) - x76 * x89)
-                        + mf * (x3 * x49.powi(2) - x48 * x77)
-                        + mj * (x119 * pr13 + x86 * x97) + x18 * pr57 - x19 * x134
-                        + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
-                        - mh * (x80 * x93 + x118 * pr44))
+                    * (x3 * (ic22 + id22) + x6 * x143 + x7 * (x60 + x61 + if11 * x9)
+                        + mc * (x3 * x39.powi(2) - x3 * x42 * x43)
+                        + me * (x3 * x107.powi(2) - x79 * x92)
+                        + mf * (x3 * x52.powi(2) - x51 * x80)
+                        + mj * (x122 * pr13 + x89 * x100) + x21 * pr58 - x22 * x137
+                        + x139 * pr4 + ij22 * x140 * pr2 - x31 * x142
+                        - mh * (x83 * x96 + x121 * pr45))
                 + u7
-                    * (x60 + x141 * pr11
-                        + me * (x7 * (x76 * pr47 - pr18 * pr26) + pr12 * pr18)
-                        + (x7 * (x4 * x77 - x49 * pr26) + x49 * pr12) * pr8)
+                    * (x63 + x144 * pr11
+                        + me * (x7 * (x79 * pr48 - pr19 * pr27) + pr12 * pr19)
+                        + (x7 * (x4 * x80 - x52 * pr27) + x52 * pr12) * pr8)
                 + u9
-                    * (x65 - x131 + (x105 * pr39 - pr10 * pr44 - x80 * pr7) * pr9
-                        + mj * (x52 * pr20 + x121 * pr13 - x86 * x98) + x142 - x143)
-                + u10 * (x142 - x143 + mj * (x86 * x99 + x54 * pr20 + x123 * pr13))
-                + u11 * (x68 + x138 - (x125 * pr13 - x86 * x102 - pr0 * pr20) * pr16)
+                    * (x68 - x134 + (x108 * pr40 - pr10 * pr45 - x83 * pr7) * pr9
+                        + mj * (x55 * pr21 + x124 * pr13 - x89 * x101) + x145 - x146)
+                + u10 * (x145 - x146 + mj * (x89 * x102 + x57 * pr21 + x126 * pr13))
+                + u11 * (x71 + x141 - (x128 * pr13 - x89 * x105 - pr2 * pr21) * pr17)
                 - u1
-                    * (pr3 * pr19 - mh * (x1 * x105 - x0 * x80)
-                        - mj * (x1 * x107 + x0 * x86) + mc * (x1 * x36 + x40 * pr3)
-                        + me * (x0 * x76 + x1 * x104) + mf * (x1 * x49 + x0 * x77))
+                    * (pr0 * pr20 - mh * (x1 * x108 - x0 * x83)
+                        - mj * (x1 * x110 + x0 * x89) + mc * (x1 * x39 + x43 * pr0)
+                        + me * (x0 * x79 + x1 * x107) + mf * (x1 * x52 + x0 * x80))
                 - u2
-                    * (pr4 * pr19 - mc * (x0 * x36 - x40 * pr4)
-                        - me * (x0 * x104 - x1 * x76) - mf * (x0 * x49 - x1 * x77)
-                        + mh * (x1 * x80 + x0 * x105) + mj * (x0 * x107 - x1 * x86)))
+                    * (pr1 * pr20 - mc * (x0 * x39 - x43 * pr1)
+                        - me * (x0 * x107 - x1 * x79) - mf * (x0 * x52 - x1 * x80)
+                        + mh * (x1 * x83 + x0 * x108) + mj * (x0 * x110 - x1 * x89)))
         + u5
-            * (pr31 + x6 * pr23
+            * (pr31 + x6 * pr24
                 + u1
-                    * (mc * (x0 * x39 - x36 * pr4) + mf * (x0 * x48 - x49 * pr4)
-                        + me * (x0 * x89 - x104 * pr4) + mh * (x0 * x93 - x118 * pr4)
-                        + mj * (x0 * x97 + x119 * pr4))
+                    * (mc * (x0 * x42 - x39 * pr1) + mf * (x0 * x51 - x52 * pr1)
+                        + me * (x0 * x92 - x107 * pr1) + mh * (x0 * x96 - x121 * pr1)
+                        + mj * (x0 * x100 + x122 * pr1))
                 + u2
-                    * (mc * (x1 * x39 + x36 * pr3) + mf * (x1 * x48 + x49 * pr3)
-                        + me * (x1 * x89 + x104 * pr3) + mh * (x1 * x93 + x118 * pr3)
-                        + mj * (x1 * x97 - x119 * pr3))
+                    * (mc * (x1 * x42 + x39 * pr0) + mf * (x1 * x51 + x52 * pr0)
+                        + me * (x1 * x92 + x107 * pr0) + mh * (x1 * x96 + x121 * pr0)
+                        + mj * (x1 * x100 - x122 * pr0))
                 + u4
-                    * (x7 * (x62 + x63 - x49 * pr8 - (ie22 - if11 + if22) * pr28)
-                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x115 * x119
-                        - ih22 * x19 * pr1 - pr0 * pr58
-                        - x19 * (x67 - x145 - x118 * pr9))
+                    * (x7 * (x65 + x66 - x52 * pr8 - (ie22 - if11 + if22) * pr14)
+                        + x149 * pr4 - x31 * x151 - pr19 * pr35 - mj * x118 * x122
+                        - ih22 * x22 * pr3 - pr2 * pr59
+                        - x22 * (x70 - x148 - x121 * pr9))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x41 + x39.powi(2))
-                            + mf * (x48.powi(2) + x50) + ih22 * x18.powi(2)
-                            + ih33 * x19.powi(2) + x6.powi(2) * x149
-                            + x7.powi(2) * (ie11 + if11) + me * (x127 + x89.powi(2))
-                            + mh * (x93.powi(2) + x118.powi(2))
-                            + mj * (x97.powi(2) + x119.powi(2)) + ij22 * pr60
-                            - x152 * pr2 + x28 * (x70 - x153)))
+                        * (ic22 + id22 + mc * (x44 + x42.powi(2))
+                            + mf * (x51.powi(2) + x53) + ih22 * x21.powi(2)
+                            + ih33 * x22.powi(2) + x6.powi(2) * x152
+                            + x7.powi(2) * (ie11 + if11) + me * (x130 + x92.powi(2))
+                            + mh * (x96.powi(2) + x121.powi(2))
+                            + mj * (x100.powi(2) + x122.powi(2)) + ij22 * pr61
+                            - x155 * pr4 + x31 * (x73 - x156)))
                 + u7
-                    * (ie31 * x7 - (x89 * pr47 + x5 * pr18) * pr34
-                        - x7 * (x4 * x48 + x5 * x49) * pr8)
+                    * (ie31 * x7 - (x92 * pr48 + x5 * pr19) * pr35
+                        - x7 * (x4 * x51 + x5 * x52) * pr8)
                 - u9
-                    * (ih31 * x19 - mj * (x119 * x121 - x97 * x98) + x154 + x155
-                        - (x93 * pr7 + x118 * pr10) * pr9)
-                - u10 * (x154 + x155 - mj * (x97 * x99 + x119 * x123))
-                - u11 * (x70 - x153 + (x119 * x125 - x97 * x102) * pr16))
+                    * (ih31 * x22 - mj * (x122 * x124 - x100 * x101) + x157 + x158
+                        - (x96 * pr7 + x121 * pr10) * pr9)
+                - u10 * (x157 + x158 - mj * (x100 * x102 + x122 * x126))
+                - u11 * (x73 - x156 + (x122 * x128 - x100 * x105) * pr17))
         + u4
-            * (u1 * (x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr35 - x1 * pr43)
-                + u2 * (x0 * pr43 + x0 * pr35 + x0 * pr55 + x0 * pr56 - x0 * pr36)
+            * (u1 * (x1 * pr37 - x1 * pr56 - x1 * pr57 - x1 * pr36 - x1 * pr44)
+                + u2 * (x0 * pr44 + x0 * pr36 + x0 * pr56 + x0 * pr57 - x0 * pr37)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x40.powi(2) + x42
+                        * (id11 + mc * x43.powi(2) + x45
                             + x4
-                                * (ic11 * x4 + x55
-                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x149)
-                                    + x6 * (x62 + x63))
-                            + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2) * x44.powi(2) + x108.powi(2))
-                            + mf * (d3.powi(2) * x7.powi(2) + x110.powi(2))
-                            + mh * (l6.powi(2) * x19.powi(2) + x112.powi(2))
-                            + mj * (x114.powi(2) + x115.powi(2)) + x24 * (x66 - x144)
-                            + ih22 * pr59 + x106 * x146 + ij22 * x102.powi(2)
-                            + x30 * x148 - (x67 - x145) * pr1))
+                                * (ic11 * x4 + x58
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x152)
+                                    + x6 * (x65 + x66))
+                            + x5 * (x59 + ic33 * x5 + x67 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2) * x47.powi(2) + x111.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x113.powi(2))
+                            + mh * (l6.powi(2) * x22.powi(2) + x115.powi(2))
+                            + mj * (x117.powi(2) + x118.powi(2)) + x27 * (x69 - x147)
+                            + ih22 * pr60 + x109 * x149 + ij22 * x105.powi(2)
+                            + x33 * x151 - (x70 - x148) * pr3))
                 + u7
-                    * (x64 + x5 * x141 + me * (x108 * pr52 + x44.powi(2) * pr48)
-                        + (d3 * pr48 + x6 * x110) * pr8)
+                    * (x67 + x5 * x144 + me * (x111 * pr53 + x47.powi(2) * pr49)
+                        + (d3 * pr49 + x6 * x113) * pr8)
                 + u9
-                    * (x66 - x144 + (l6 * x19.powi(2) * x24 - x18 * x112) * pr9 + x150
-                        - mj * (x52 * x114 + x115 * x121) + x151)
-                + u10 * (x150 + x151 - mj * (x54 * x114 + x115 * x123))
-                + u11 * (x69 + x147 - (x114 * pr0 - x115 * x125) * pr16) - pr14 * pr23)
+                    * (x69 - x147 + (l6 * x22.powi(2) * x27 - x21 * x115) * pr9 + x153
+                        - mj * (x55 * x117 + x118 * x124) + x154)
+                + u10 * (x153 + x154 - mj * (x57 * x117 + x118 * x126))
+                + u11 * (x72 + x150 - (x117 * pr2 - x118 * x128) * pr17) - pr15 * pr24)
         + u1
-            * (0.5 * (u1 * x74)
-                + mj * (u10 * (x1 * x124 + x0 * x99) + (x0 * x102 + x1 * x126) * pr53)
-                + u9 * ((x1 * x120 + x0 * pr7) * pr9 + mj * (x1 * x122 - x0 * x98))
-                - u7 * (me * (x44 * pr37 + x1 * x75) + (pr37 + x1 * x10) * pr8))
+            * (0.5 * (u1 * x77)
+                + mj * (u10 * (x1 * x127 + x0 * x102) + (x0 * x105 + x1 * x129) * pr54)
+                + u9 * ((x1 * x123 + x0 * pr7) * pr9 + mj * (x1 * x125 - x0 * x101))
+                - u7 * (me * (x47 * pr38 + x1 * x78) + x17 * pr8))
         + u2
-            * (0.5 * (u2 * x74)
-                + mj * (u10 * (x1 * x99 - x0 * x124) - (x0 * x126 - x1 * x102) * pr53)
-                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 - x0 * x75))
-                + u9 * ((x1 * pr7 - x0 * x120) * pr9 - mj * (x1 * x98 + x0 * x122)))
+            * (0.5 * (u2 * x77)
+                + mj * (u10 * (x1 * x102 - x0 * x127) - (x0 * x129 - x1 * x105) * pr54)
+                + u7 * (x18 * pr8 - me * (x47 * pr39 - x0 * x78))
+                + u9 * ((x1 * pr7 - x0 * x123) * pr9 - mj * (x1 * x101 + x0 * x125)))
         + u9
             * (0.5
                 * (u9
-                    * (ih11 + x72 + x73
+                    * (ih11 + x75 + x76
                         + l6.powi(2) * mh
-                            * (x18.powi(2) + pr59 + x19.powi(2) * x24.powi(2))
-                        + mj * (x52.powi(2) + x98.powi(2) + x121.powi(2))))
-                + u10 * (x72 + x73 + mj * (x52 * x54 - x98 * x99 + x121 * x123))
-                + u11 * (x71 - (x98 * x102 + x121 * x125 - x52 * pr0) * pr16))
+                            * (x21.powi(2) + pr60 + x22.powi(2) * x27.powi(2))
+                        + mj * (x55.powi(2) + x101.powi(2) + x124.powi(2))))
+                + u10 * (x75 + x76 + mj * (x55 * x57 - x101 * x102 + x124 * x126))
+                + u11 * (x74 - (x101 * x105 + x124 * x128 - x55 * pr2) * pr17))
         + u10
             * (0.5
-                * (u10 * (x72 + x73 + mj * (x54.powi(2) + x99.powi(2) + x123.powi(2))))
-                + u11 * (x71 + (x99 * x102 + x54 * pr0 - x123 * x125) * pr16))
+                * (u10 * (x75 + x76 + mj * (x57.powi(2) + x102.powi(2) + x126.powi(2))))
+                + u11 * (x74 + (x102 * x105 + x57 * pr2 - x126 * x128) * pr17))
         + 0.5
             * (u11.powi(2)
                 * (ij33
-                    + l7.powi(2) * mj * x103.powi(2)
-                        * (x102.powi(2) + pr60 + x125.powi(2))));
-    out[1] = g * x2 * pr19
+                    + l7.powi(2) * mj * x106.powi(2)
+                        * (x105.powi(2) + pr61 + x128.powi(2))));
+    out[1] = g * x2 * pr20
         + stiffness_factor
-            * (0.5 * (d5.powi(2) * k9 * x19.powi(2)) + 0.5 * (q10.powi(2) * k10)
-                + 0.5 * (q11.powi(2) * k11)) + mc * g * (x12 - x2 * x39)
-        + me * g * (x12 - l4 * pr11 - x9 * x44 + x157) + mf * g * (x12 - d3 * x9 + x157)
-        - g * mh * (l5 * pr25 - x156 - l6 * x130)
-        - g * mj * (l8 * x32 - x156 + l7 * x135 - d5 * x130);
+            * (0.5 * (d5.powi(2) * k9 * x22.powi(2)) + 0.5 * (q10.powi(2) * k10)
+                + 0.5 * (q11.powi(2) * k11)) + mc * g * (x13 - x2 * x42)
+        + me * g * (x13 - l4 * pr11 - x9 * x47 + x160) + mf * g * (x13 - d3 * x9 + x160)
+        - g * mh * (l5 * pr26 - x159 - l6 * x133)
+        - g * mj * (l8 * x35 - x159 + l7 * x138 - d5 * x133);
+    let pr32 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr14 + x0 * x8) - x18 * pr32 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr14 - x1 * x8) - x17 * pr32 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -4348,101 +4383,101 @@ pub fn dynamics_jacobian(
     let pr69 = rf * x7;
     let pr321 = x13 * pr69;
     let x24 = pr321 * ir0;
-    let x25 = lam_.cos();
-    let x26 = lam_.sin();
-    let x27 = q9.cos();
-    let x28 = q9.sin();
-    let x29 = q10.cos();
-    let x30 = q10.sin();
-    let x31 = q11.cos();
-    let x32 = q11.sin();
-    let pr73 = x4 * x25;
-    let pr76 = x5 * x26;
-    let x33 = pr73 + pr76;
-    let pr74 = x4 * x26;
-    let pr75 = x5 * x25;
-    let x34 = pr74 - pr75;
-    let pr335 = d4 * x34;
-    let x35 = d4 * x33;
-    let x36 = d4 * x26;
-    let x37 = d4 * x25;
-    let pr288 = x2 * x27;
-    let x38 = x2 * x28;
-    let pr146 = d5 * x28;
-    let x39 = x27 * x30 + x28 * x29;
-    let x40 = x27 * x29;
-    let x41 = x28 * x30;
-    let x42 = x40 - x41;
-    let pr31 = x25 * x42;
-    let pr32 = x26 * x42;
-    let x43 = x5 * pr31 - x4 * pr32;
-    let x44 = x5 * pr32;
-    let x45 = x4 * pr31;
-    let x46 = x44 + x45;
-    let x47 = x2 * x39;
-    let x48 = x3 * x46;
-    let x49 = x47 + x48;
-    let x50 = x2 * x46 - x3 * x39;
-    let x51 = l8 * x43;
-    let x52 = l8 * x49;
-    let x53 = l8 * x50;
-    let x54 = l8 * x39;
-    let x55 = l8 * x46;
-    let x56 = l8 * pr32;
-    let x57 = l8 * pr31;
-    let pr24 = l7 * x32;
-    let x58 = x29 * pr24 - l8 * x30;
-    let x59 = x30 * pr24;
-    let x60 = l8 * x29;
-    let x61 = x59 + x60;
-    let x62 = l5 * x33;
-    let pr58 = x3 * x34;
-    let x63 = l5 * pr58;
-    let pr35 = x2 * x34;
-    let x64 = l5 * pr35;
-    let x65 = l5 * x34;
-    let x66 = l5 * x25;
-    let pr114 = l6 * x27;
-    let x67 = x26 * pr114;
-    let x68 = l5 * x26;
-    let x69 = x25 * pr114;
-    let x70 = d5 - l6;
-    let pr145 = d5 * x27;
+    let pr16 = x1 * x3;
+    let x25 = x0 * x5 + x4 * pr16;
+    let pr15 = x0 * x3;
+    let x26 = x1 * x5 - x4 * pr15;
+    let x27 = lam_.cos();
+    let x28 = lam_.sin();
+    let x29 = q9.cos();
+    let x30 = q9.sin();
+    let x31 = q10.cos();
+    let x32 = q10.sin();
+    let x33 = q11.cos();
+    let x34 = q11.sin();
+    let pr73 = x4 * x27;
+    let pr76 = x5 * x28;
+    let x35 = pr73 + pr76;
+    let pr74 = x4 * x28;
+    let pr75 = x5 * x27;
+    let x36 = pr74 - pr75;
+    let pr335 = d4 * x36;
+    let x37 = d4 * x35;
+    let x38 = d4 * x28;
+    let x39 = d4 * x27;
+    let pr288 = x2 * x29;
+    let x40 = x2 * x30;
+    let pr146 = d5 * x30;
+    let x41 = x29 * x32 + x30 * x31;
+    let x42 = x29 * x31;
+    let x43 = x30 * x32;
+    let x44 = x42 - x43;
+    let pr31 = x27 * x44;
+    let pr32 = x28 * x44;
+    let x45 = x5 * pr31 - x4 * pr32;
+    let x46 = x5 * pr32;
+    let x47 = x4 * pr31;
+    let x48 = x46 + x47;
+    let x49 = x2 * x41;
+    let x50 = x3 * x48;
+    let x51 = x49 + x50;
+    let x52 = x2 * x48 - x3 * x41;
+    let x53 = l8 * x45;
+    let x54 = l8 * x51;
+    let x55 = l8 * x52;
+    let x56 = l8 * x41;
+    let x57 = l8 * x48;
+    let x58 = l8 * pr32;
+    let x59 = l8 * pr31;
+    let pr24 = l7 * x34;
+    let x60 = x31 * pr24 - l8 * x32;
+    let x61 = x32 * pr24;
+    let x62 = l8 * x31;
+    let x63 = x61 + x62;
+    let x64 = l5 * x35;
+    let pr58 = x3 * x36;
+    let x65 = l5 * pr58;
+    let pr35 = x2 * x36;
+    let x66 = l5 * pr35;
+    let x67 = l5 * x36;
+    let x68 = l5 * x27;
+    let pr114 = l6 * x29;
+    let x69 = x28 * pr114;
+    let x70 = l5 * x28;
+    let x71 = x27 * pr114;
+    let x72 = d5 - l6;
+    let pr145 = d5 * x29;
     let pr12 = u5 * x4;
-    let x71 = d2 * pr12;
+    let x73 = d2 * pr12;
     let pr6 = x4 * x7;
     let pr170 = u7 * d3;
-    let x72 = pr6 * pr170;
-    let x73 = d1 + x23 + x24;
-    let x74 = x5 * x73;
-    let x75 = d2 * pr34;
-    let x76 = d3 * x12;
-    let x77 = l1 * x4;
-    let x78 = l2 * x5;
-    let x79 = x77 + x78;
-    let x80 = l2 * x4;
-    let x81 = l1 * x5;
-    let x82 = x80 - x81;
-    let x83 = u3 * x79;
-    let x84 = rr - x80 + x81;
-    let pr16 = x1 * x3;
-    let x85 = x0 * x5 + x4 * pr16;
-    let pr15 = x0 * x3;
-    let x86 = x1 * x5 - x4 * pr15;
-    let x87 = x1 * x79;
-    let x88 = x0 * x79;
-    let x89 = x39 * pr75;
-    let x90 = x39 * pr74;
+    let x74 = pr6 * pr170;
+    let x75 = d1 + x23 + x24;
+    let x76 = x5 * x75;
+    let x77 = d2 * pr34;
+    let x78 = d3 * x12;
+    let x79 = l1 * x4;
+    let x80 = l2 * x5;
+    let x81 = x79 + x80;
+    let x82 = l2 * x4;
+    let x83 = l1 * x5;
+    let x84 = x82 - x83;
+    let x85 = u3 * x81;
+    let x86 = rr - x82 + x83;
+    let x87 = x1 * x81;
+    let x88 = x0 * x81;
+    let x89 = x41 * pr75;
+    let x90 = x41 * pr74;
     let x91 = x89 - x90;
-    let x92 = x39 * pr76 + x39 * pr73;
-    let x93 = x2 * x42 - x3 * x92;
-    let x94 = x3 * x42;
+    let x92 = x41 * pr76 + x41 * pr73;
+    let x93 = x2 * x44 - x3 * x92;
+    let x94 = x3 * x44;
     let x95 = x2 * x92;
     let x96 = x94 + x95;
-    let x97 = x0 * x43 + x1 * x49;
-    let x98 = x1 * x43 - x0 * x49;
-    let x99 = mc * (x0 * x82 - x79 * pr16);
-    let x100 = mc * (x1 * x82 + x79 * pr15);
+    let x97 = x0 * x45 + x1 * x51;
+    let x98 = x1 * x45 - x0 * x51;
+    let x99 = mc * (x0 * x84 - x81 * pr16);
+    let x100 = mc * (x1 * x84 + x81 * pr15);
     let pr29 = x4 * x6;
     let x101 = l3 * pr29;
     let x102 = l4 * x5;
@@ -4481,52 +4516,52 @@ pub fn dynamics_jacobian(
     let x126 = x17 + x125;
     let x127 = mf * (x0 * x123 - x126 * pr16);
     let x128 = mf * (x1 * x123 + x126 * pr15);
-    let pr42 = u9 * x27;
+    let pr42 = u9 * x29;
     let x129 = l6 * pr42;
-    let pr36 = u9 * x28;
+    let pr36 = u9 * x30;
     let pr340 = l6 * pr36;
-    let x130 = x26 * pr340;
-    let x131 = x25 * pr340;
+    let x130 = x28 * pr340;
+    let x131 = x27 * pr340;
     let x132 = x2 * pr42;
-    let x133 = x37 + x68 + x69;
-    let x134 = x36 - x66 + x67;
-    let pr43 = l6 * x28;
+    let x133 = x39 + x70 + x71;
+    let x134 = x38 - x68 + x69;
+    let pr43 = l6 * x30;
     let pr300 = x3 * pr43;
     let x135 = u9.powi(2) * pr43;
-    let pr78 = u9 * x58;
-    let x136 = x58 * pr36;
-    let pr8 = l7 * x31;
+    let pr78 = u9 * x60;
+    let x136 = x60 * pr36;
+    let pr8 = l7 * x33;
     let pr334 = u11 * pr8;
-    let x137 = x29 * pr334;
-    let x138 = d5 + x59 + x60;
+    let x137 = x31 * pr334;
+    let x138 = d5 + x61 + x62;
     let pr113 = u10.powi(2) * pr24;
     let x139 = x91 * pr113;
-    let x140 = x43 * pr24;
+    let x140 = x45 * pr24;
     let x141 = l8 * x91;
     let x142 = x140 - x141;
     let x143 = l8 * x93;
-    let x144 = x49 * pr24;
-    let pr3 = x32 * x42;
+    let x144 = x51 * pr24;
+    let pr3 = x34 * x44;
     let pr207 = l7 * pr3;
     let x145 = u10.powi(2) * pr207;
     let x146 = x92 * pr113;
-    let x147 = x27 * x138;
-    let x148 = x28 * x58;
+    let x147 = x29 * x138;
+    let x148 = x30 * x60;
     let x149 = x147 + x148;
-    let pr44 = bfr01 * x70;
-    let x150 = x27 * pr44;
-    let x151 = l8 * x42;
-    let x152 = x39 * pr24;
+    let pr44 = bfr01 * x72;
+    let x150 = x29 * pr44;
+    let x151 = l8 * x44;
+    let x152 = x41 * pr24;
     let x153 = x151 + x152;
-    let x154 = x46 * pr24;
+    let x154 = x48 * pr24;
     let x155 = l8 * x92;
     let x156 = x150 + x151 + x152;
-    let x157 = x39 * pr113;
-    let x158 = x27 * x58;
-    let x159 = x158 - x28 * x138;
-    let x160 = x54 - pr207;
-    let pr216 = x28 * pr44;
-    let x161 = x54 + pr216 - pr207;
+    let x157 = x41 * pr113;
+    let x158 = x29 * x60;
+    let x159 = x158 - x30 * x138;
+    let x160 = x56 - pr207;
+    let pr216 = x30 * pr44;
+    let x161 = x56 + pr216 - pr207;
     let pr10 = u3 * x2;
     let x162 = x5 * pr10;
     let pr7 = u3 * x3;
@@ -4630,38 +4665,38 @@ pub fn dynamics_jacobian(
     let x244 = x234 * pr273;
     let x245 = if11 * x10;
     let pr88 = if22 * x13;
-    let x246 = u4 * x33;
-    let pr101 = u5 * x27;
-    let pr61 = u5 * x28;
-    let x247 = u9 + x34 * pr10 + x246;
-    let x248 = x33 * x247;
-    let x249 = x34 * x247;
+    let x246 = u4 * x35;
+    let pr101 = u5 * x29;
+    let pr61 = u5 * x30;
+    let x247 = u9 + x36 * pr10 + x246;
+    let x248 = x35 * x247;
+    let x249 = x36 * x247;
     let x250 = x3 * pr42;
     let x251 = ih11 * x247;
     let x252 = ih31 * x247;
-    let x253 = ih11 * x33;
-    let pr212 = ih31 * x33;
-    let x254 = u3 * x50;
-    let x255 = u4 * x43;
-    let x256 = u5 * x39;
+    let x253 = ih11 * x35;
+    let pr212 = ih31 * x35;
+    let x254 = u3 * x52;
+    let x255 = u4 * x45;
+    let x256 = u5 * x41;
     let x257 = u11 + x254 + x255 - x256;
-    let x258 = x43 * x257;
-    let x259 = x39 * x257;
-    let x260 = x46 * x257;
-    let x261 = x30 * x257;
-    let x262 = x29 * x257;
-    let pr333 = u11 * x31;
-    let x263 = x25 * pr333;
-    let x264 = x26 * pr333;
+    let x258 = x45 * x257;
+    let x259 = x41 * x257;
+    let x260 = x48 * x257;
+    let x261 = x32 * x257;
+    let x262 = x31 * x257;
+    let pr333 = u11 * x33;
+    let x263 = x27 * pr333;
+    let x264 = x28 * pr333;
     let x265 = ij31 * x257;
     let x266 = ij33 * x257;
-    let x267 = ij31 * x43;
-    let x268 = ij31 * x39;
-    let pr4 = x27 * x34;
+    let x267 = ij31 * x45;
+    let x268 = ij31 * x41;
+    let pr4 = x29 * x36;
     let pr336 = d5 * pr4;
-    let pr9 = x27 * x33;
+    let pr9 = x29 * x35;
     let x269 = d5 * pr9;
-    let x270 = mc * x79;
+    let x270 = mc * x81;
     let pr47 = x3 * x126;
     let pr19 = x6 * x114;
     let pr187 = x2 * pr19;
@@ -4675,14 +4710,14 @@ pub fn dynamics_jacobian(
     let x277 = x3 * x276;
     let x278 = x19 + x277;
     let x279 = x3 * pr9;
-    let x280 = x38 + x279;
-    let x281 = rr - x35 - x65;
+    let x280 = x40 + x279;
+    let x281 = rr - x37 - x67;
     let x282 = x3 * x281;
     let x283 = l6 * x280;
     let x284 = x282 - x283;
-    let pr33 = x32 * x39;
-    let x285 = x26 * x31 + x25 * pr33;
-    let x286 = x25 * x31 - x26 * pr33;
+    let pr33 = x34 * x41;
+    let x285 = x28 * x33 + x27 * pr33;
+    let x286 = x27 * x33 - x28 * pr33;
     let x287 = x4 * x285;
     let x288 = x5 * x286;
     let x289 = x287 - x288;
@@ -4690,51 +4725,51 @@ pub fn dynamics_jacobian(
     let x291 = x3 * x289;
     let x292 = x290 - x291;
     let x293 = d5 * x280;
-    let x294 = x283 - x293 + x70 * x280;
-    let x295 = rr - x35;
+    let x294 = x283 - x293 + x72 * x280;
+    let x295 = rr - x37;
     let x296 = x3 * x295;
     let x297 = l7 * x292;
     let x298 = bfr01 * x294;
-    let x299 = x52 + x293 - x296 - x297 + x298;
+    let x299 = x54 + x293 - x296 - x297 + x298;
     let x300 = d1 + pr19;
     let x301 = x5 * x300;
     let x302 = x115 - x301;
     let x303 = d4 + pr114;
-    let x304 = x25 * x303;
-    let x305 = x68 + x304;
-    let x306 = x26 * x303;
-    let x307 = x66 - x306;
+    let x304 = x27 * x303;
+    let x305 = x70 + x304;
+    let x306 = x28 * x303;
+    let x307 = x68 - x306;
     let x308 = x4 * x305;
     let x309 = x5 * x307;
     let x310 = x308 - x309;
     let x311 = d4 + pr145 + x151;
-    let x312 = x25 * x311;
+    let x312 = x27 * x311;
     let x313 = l7 * x285;
     let x314 = x312 + x313;
-    let x315 = x26 * x311;
+    let x315 = x28 * x311;
     let x316 = l7 * x286;
     let x317 = x315 - x316;
     let x318 = x4 * x314;
     let x319 = x5 * x317;
     let x320 = x318 + x319;
-    let x321 = x58 * pr4;
-    let pr2 = x28 * x34;
+    let x321 = x60 * pr4;
+    let pr2 = x30 * x36;
     let x322 = x138 * pr2;
     let x323 = x321 - x322;
     let x324 = pr2 * pr44;
     let x325 = x140 - x141 + x324;
-    let pr23 = x31 * x39;
-    let x326 = x26 * x32 - x25 * pr23;
-    let x327 = x25 * x32 + x26 * pr23;
+    let pr23 = x33 * x41;
+    let x326 = x28 * x34 - x27 * pr23;
+    let x327 = x27 * x34 + x28 * pr23;
     let x328 = x4 * x327 + x5 * x326;
     let x329 = bfr01 - 1.0;
     let x330 = x4 * x300;
     let x331 = x116 + x330;
     let x332 = l6 * pr4;
-    let x333 = pr335 - x62 + x332;
+    let x333 = pr335 - x64 + x332;
     let x334 = x4 * x286 + x5 * x285;
     let x335 = l7 * x334;
-    let x336 = pr335 - x51 + pr336 - x335;
+    let x336 = pr335 - x53 + pr336 - x335;
     let pr173 = me * x331;
     let pr262 = mf * x126;
     let pr344 = mh * x333;
@@ -4748,16 +4783,16 @@ pub fn dynamics_jacobian(
     let pr293 = x2 * x340;
     let x341 = pr192 - pr293;
     let x342 = l6 * pr9;
-    let x343 = rr - x35 - x65 - x342;
+    let x343 = rr - x37 - x67 - x342;
     let x344 = x2 * x343;
     let x345 = pr300 + x344;
     let x346 = l7 * x289;
-    let x347 = rr - x35 - x55 - x269 - x346;
-    let x348 = pr146 + x54 - pr207;
+    let x347 = rr - x37 - x57 - x269 - x346;
+    let x348 = pr146 + x56 - pr207;
     let x349 = x2 * x347;
     let pr299 = x3 * x348;
     let x350 = x349 + pr299;
-    let pr70 = mc * x84;
+    let pr70 = mc * x86;
     let pr62 = rr * md;
     let x351 = pr70 + pr62;
     let x352 = x5 * x305;
@@ -4767,10 +4802,10 @@ pub fn dynamics_jacobian(
     let x356 = x5 * x314;
     let x357 = x355 - x356;
     let x358 = x270 + pr173 + pr262 - mj * x357 + mh * x354;
-    let pr5 = x28 * x33;
+    let pr5 = x30 * x35;
     let x359 = x3 * pr5;
     let x360 = pr288 - x359;
-    let x361 = x58 * pr9;
+    let x361 = x60 * pr9;
     let x362 = x138 * pr5;
     let x363 = x361 - x362;
     let x364 = x2 * x149 + x3 * x363;
@@ -4782,7 +4817,7 @@ pub fn dynamics_jacobian(
     let x369 = x5 * x327;
     let x370 = x4 * x326;
     let x371 = x369 - x370;
-    let pr0 = x31 * x42;
+    let pr0 = x33 * x44;
     let x372 = x2 * pr0;
     let x373 = x3 * x371;
     let x374 = x372 - x373;
@@ -4792,16 +4827,16 @@ pub fn dynamics_jacobian(
     let pr265 = ic11 * x5;
     let x377 = pr267 - pr265;
     let x378 = x2 * x377;
-    let x379 = x3 * x28 - x2 * pr9;
+    let x379 = x3 * x30 - x2 * pr9;
     let x380 = ih11 * pr35 - ih31 * x379;
-    let x381 = x3 * x27 + x2 * pr5;
+    let x381 = x3 * x29 + x2 * pr5;
     let pr213 = ih31 * pr35;
     let x382 = pr213 - ih33 * x379;
     let x383 = x3 * pr3 + x2 * x289;
-    let x384 = ij31 * x50 + ij11 * x383;
+    let x384 = ij31 * x52 + ij11 * x383;
     let x385 = x3 * pr0 + x2 * x371;
-    let x386 = ij33 * x50 + ij31 * x383;
-    let x387 = x34 * x380;
+    let x386 = ij33 * x52 + ij31 * x383;
+    let x387 = x36 * x380;
     let x388 = x6 * x10;
     let x389 = ie33 + if11;
     let x390 = ih31 * pr4;
@@ -4810,13 +4845,13 @@ pub fn dynamics_jacobian(
     let x393 = pr212 - x392;
     let x394 = ij11 * x334;
     let x395 = x267 + x394;
-    let x396 = ij33 * x43 + ij31 * x334;
+    let x396 = ij33 * x45 + ij31 * x334;
     let x397 = ie22 - if11 + if22;
     let x398 = ij11 * pr3;
     let x399 = x268 - x398;
-    let x400 = ij33 * x39 - ij31 * pr3;
+    let x400 = ij33 * x41 - ij31 * pr3;
     let x401 = x5 * x126;
-    let x402 = u5 * x33;
+    let x402 = u5 * x35;
     let x403 = u5 * pr4;
     let pr94 = u9 * pr5;
     let x404 = x403 - pr94;
@@ -4838,28 +4873,28 @@ pub fn dynamics_jacobian(
     let pr21 = u4 * x3;
     let pr202 = l6 * x360;
     let x418 = u3
-        * (pr21 * pr43 - l5 * (x34 * pr18 - x33 * pr46) - x408 - u3 * x333 + x343 * pr18
+        * (pr21 * pr43 - l5 * (x36 * pr18 - x35 * pr46) - x408 - u3 * x333 + x343 * pr18
             + x3 * x412 + x416 - u9 * pr202 - x417);
     let x419 = x413 * pr12;
     let x420 = x414 * pr11;
     let pr328 = u9.powi(2) * l6;
     let x421 = pr4 * pr328;
     let x422 = x418 + x419 + x420 - x421;
-    let x423 = u9 * x39;
-    let x424 = u10 * x39;
+    let x423 = u9 * x41;
+    let x424 = u10 * x41;
     let x425 = x423 + x424;
     let x426 = u11 * pr0;
-    let x427 = x32 * x425;
+    let x427 = x34 * x425;
     let x428 = x426 - x427;
-    let x429 = u9 * x42;
-    let x430 = u10 * x42;
+    let x429 = u9 * x44;
+    let x430 = u10 * x44;
     let x431 = x429 + x430;
-    let x432 = x32 * x431;
+    let x432 = x34 * x431;
     let x433 = u11 * pr23;
     let x434 = x432 + x433;
-    let pr144 = u11 * x32;
-    let x435 = x26 * pr144 - x25 * x434;
-    let x436 = x25 * pr144 + x26 * x434;
+    let pr144 = u11 * x34;
+    let x435 = x28 * pr144 - x27 * x434;
+    let x436 = x27 * pr144 + x28 * x434;
     let x437 = u5 * x334;
     let x438 = x4 * x435;
     let x439 = x5 * x436;
@@ -4869,31 +4904,31 @@ pub fn dynamics_jacobian(
     let x443 = u4 * x383;
     let x444 = x425 * pr76;
     let x445 = x425 * pr73;
-    let x446 = u5 * x43;
+    let x446 = u5 * x45;
     let x447 = x444 + x445 + x446;
-    let x448 = u4 * x50;
+    let x448 = u4 * x52;
     let x449 = x2 * x431;
     let x450 = x3 * x447;
     let x451 = l7 * (x441 + x442 - x443);
     let x452 = l8 * (x448 + x449 - x450);
-    let x453 = x70 * pr4;
+    let x453 = x72 * pr4;
     let x454 = pr336 - x332 - x453;
-    let x455 = x269 - x342 - x70 * pr9;
+    let x455 = x269 - x342 - x72 * pr9;
     let x456 = u4 * x347;
     let pr100 = u4 * bfr01;
     let x457 = x455 * pr100;
     let x458 = x456 + x457;
     let x459 = u4 * x348;
     let x460 = d4 + pr145;
-    let x461 = x25 * x460;
-    let x462 = u5 * (x57 + x313 + x461);
-    let pr360 = x27 * x70;
+    let x461 = x27 * x460;
+    let x462 = u5 * (x59 + x313 + x461);
+    let pr360 = x29 * x72;
     let pr247 = u5 * bfr01;
-    let x463 = (x25 * pr145 - x69 - x25 * pr360) * pr247;
+    let x463 = (x27 * pr145 - x71 - x27 * pr360) * pr247;
     let x464 = x462 - x463;
-    let x465 = x26 * x460;
-    let x466 = u5 * (x56 - x316 + x465);
-    let x467 = (x26 * pr145 - x67 - x26 * pr360) * pr247;
+    let x465 = x28 * x460;
+    let x466 = u5 * (x58 - x316 + x465);
+    let x467 = (x28 * pr145 - x69 - x28 * pr360) * pr247;
     let x468 = x466 - x467;
     let x469 = x5 * x464;
     let x470 = x4 * x468;
@@ -4904,34 +4939,34 @@ pub fn dynamics_jacobian(
     let x475 = x360 * x474;
     let x476 = x280 * pr78;
     let x477 = u10 * (x143 + x144);
-    let x478 = x70 * x407;
+    let x478 = x72 * x407;
     let x479 = d5 * x407;
     let x480 = l7 * x435;
-    let x481 = x58 * pr42;
-    let x482 = x28 * x474;
+    let x481 = x60 * pr42;
+    let x482 = x30 * x474;
     let x483 = x481 - x482;
     let pr1 = l7 * x329;
     let pr20 = u11 * pr1;
     let x484 = x326 * pr20;
     let pr208 = l8 * x425;
-    let pr198 = u10 * x25;
+    let pr198 = u10 * x27;
     let pr201 = d5 * pr36;
-    let x485 = x466 - x467 - x480 - x25 * pr208 + x25 * x483 - x160 * pr198 - x25 * pr201
+    let x485 = x466 - x467 - x480 - x27 * pr208 + x27 * x483 - x160 * pr198 - x27 * pr201
         + x484;
     let x486 = l7 * x436;
-    let x487 = x26 * x160;
+    let x487 = x28 * x160;
     let x488 = x327 * pr20;
-    let pr199 = u10 * x26;
-    let x489 = x462 - x463 - x486 + x26 * pr208 - x26 * x483 + x160 * pr199 + x26 * pr201
+    let pr199 = u10 * x28;
+    let x489 = x462 - x463 - x486 + x28 * pr208 - x28 * x483 + x160 * pr199 + x28 * pr201
         + x488;
-    let pr363 = x30 * pr20;
-    let x490 = pr78 + x30 * pr334 + 2.0 * (u10 * x58) - x31 * pr363;
-    let x491 = u10 * x61;
-    let pr362 = x29 * pr20;
-    let x492 = x31 * pr362;
+    let pr363 = x32 * pr20;
+    let x490 = pr78 + x32 * pr334 + 2.0 * (u10 * x60) - x33 * pr363;
+    let x491 = u10 * x63;
+    let pr362 = x31 * pr20;
+    let x492 = x33 * pr362;
     let x493 = x137 - x472 - x473 - 2.0 * x491 - x492;
     let x494 = u11 * l7 - pr20;
-    let x495 = x31 * x494;
+    let x495 = x33 * x494;
     let x496 = u10 * l8;
     let x497 = x495 - x496;
     let x498 = x374 * pr20;
@@ -4944,7 +4979,7 @@ pub fn dynamics_jacobian(
     let pr93 = u9 * pr4;
     let x502 = x493 * pr93;
     let pr96 = u10 * x497;
-    let x503 = x43 * pr96;
+    let x503 = x45 * pr96;
     let x504 = x485 * pr12;
     let pr92 = u9 * pr2;
     let x505 = x490 * pr92;
@@ -4952,9 +4987,9 @@ pub fn dynamics_jacobian(
     let x506 = x334 * pr63;
     let x507 = x139 + x499 - x500 + x501 + x502 - x503 - x504 - x505 - x506;
     let pr98 = u4 * rr;
-    let x508 = pr98 + u4 * x84;
-    let x509 = u5.powi(2) * x79;
-    let x510 = u3 * (x83 + 2.0 * (x79 * pr46) - x82 * pr18 + x2 * x508) + x509;
+    let x508 = pr98 + u4 * x86;
+    let x509 = u5.powi(2) * x81;
+    let x510 = u3 * (x85 + 2.0 * (x81 * pr46) - x84 * pr18 + x2 * x508) + x509;
     let pr252 = u7 * x5;
     let x511 = u4 + pr252;
     let pr310 = x6 * pr12;
@@ -4999,16 +5034,16 @@ pub fn dynamics_jacobian(
     let x546 = x541 * pr11;
     let x547 = u3 * (pr14 * pr21 - x529 - x530 - u3 * x126 - x538 - x3 * x540 - x543);
     let x548 = x545 + x546 - x547;
-    let x549 = x3 * x82;
-    let pr248 = u5 * x82;
+    let x549 = x3 * x84;
+    let pr248 = u5 * x84;
     let x550 = u3 * (x15 - x549) - 2.0 * pr248;
-    let pr167 = u4 * x79;
+    let pr167 = u4 * x81;
     let x551 = u5 * pr167;
     let x552 = x550 * pr10;
     let x553 = 2.0 * x551 - x552;
-    let x554 = u4.powi(2) * x84;
+    let x554 = u4.powi(2) * x86;
     let x555 = x550 * pr7;
-    let x556 = u5.powi(2) * x82;
+    let x556 = u5.powi(2) * x84;
     let x557 = x554 + x555 - x556;
     let x558 = x2 * x553 - x3 * x557;
     let x559 = u4.powi(2);
@@ -5036,7 +5071,7 @@ pub fn dynamics_jacobian(
     let x580 = x3 * x579 + x2 * x574;
     let x581 = x121 * pr11;
     let pr159 = u3 * x278;
-    let x582 = x71 - 2.0 * x72 + x567 - pr159 - x581;
+    let x582 = x73 - 2.0 * x74 + x567 - pr159 - x581;
     let x583 = u4 + 2.0 * pr252;
     let x584 = u4 * (pr256 + x539 + x569 - x583 * pr14);
     let x585 = x582 * pr10;
@@ -5048,21 +5083,21 @@ pub fn dynamics_jacobian(
     let x591 = x587 + x588 - x589 - x590;
     let x592 = x3 * x591 + x2 * x586;
     let pr246 = u5 * l5;
-    let x593 = x33 * pr246;
+    let x593 = x35 * pr246;
     let x594 = l6 * x404;
     let x595 = u5 * pr9;
     let x596 = x595 + pr92;
     let x597 = l6 * x596;
-    let x598 = x34 * pr246;
+    let x598 = x36 * pr246;
     let x599 = x133 * pr12;
     let x600 = x134 * pr11;
     let pr169 = u5 * d4;
-    let x601 = x33 * pr169;
+    let x601 = x35 * pr169;
     let pr60 = l6 * pr2;
     let x602 = u9 * pr60;
-    let x603 = x597 + x598 + u3 * (x63 + x283 - x296) + x599 + x600 + x601 + x602;
-    let x604 = u4 * x28;
-    let x605 = x34 * pr169;
+    let x603 = x597 + x598 + u3 * (x65 + x283 - x296) + x599 + x600 + x601 + x602;
+    let x604 = u4 * x30;
+    let x605 = x36 * pr169;
     let x606 = u4 * (x410 - x411 + x593 - x594 + l6 * (pr94 + x604) - x605);
     let x607 = x603 * pr10;
     let x608 = x135 + x606 + x607;
@@ -5079,12 +5114,12 @@ pub fn dynamics_jacobian(
     let x619 = x474 * pr5;
     let x620 = u10 * (x154 - x155);
     let x621 = d5 * x404;
-    let x622 = x594 + x70 * x404 - x621;
+    let x622 = x594 + x72 * x404 - x621;
     let x623 = x4 * x436;
     let x624 = x5 * x435;
     let x625 = u5 * x289;
     let x626 = x623 + x624 - x625;
-    let x627 = u5 * x46;
+    let x627 = u5 * x48;
     let x628 = x425 * pr75;
     let x629 = x425 * pr74;
     let x630 = x627 - x628 + x629;
@@ -5095,19 +5130,19 @@ pub fn dynamics_jacobian(
     let x635 = pr4 * pr78;
     let x636 = x474 * pr2;
     let pr330 = u10 * x142;
-    let x637 = x70 * x596;
+    let x637 = x72 * x596;
     let x638 = d5 * x596;
     let x639 = x597 + x637 - x638;
     let x640 = x328 * pr20;
     let x641 = u3
-        * (x601 - x631 + x632 + x294 * pr40 + u3 * (x52 + x293 - x296 - x297) + x633
+        * (x601 - x631 + x632 + x294 * pr40 + u3 * (x54 + x293 - x296 - x297) + x633
             + x634 - x635 + x636 + pr330 + x638 + x640) + x639 * pr40;
     let x642 = x371 * pr20;
     let x643 = u4
         * (x459 + x469 - x470 - x605 + x616 + x617 - x618 + x619 - x620 - x621 + x642);
     let x644 = x2 * x641;
     let x645 = x490 * pr42;
-    let x646 = x39 * pr96;
+    let x646 = x41 * pr96;
     let x647 = x622 * pr100;
     let x648 = x493 * pr36;
     let x649 = pr3 * pr63;
@@ -5115,7 +5150,7 @@ pub fn dynamics_jacobian(
     let x651 = l7 * x428;
     let x652 = l8 * x431;
     let x653 = x651 - x652;
-    let x654 = x27 * x474;
+    let x654 = x29 * x474;
     let x655 = x136 + x654;
     let x656 = u10 * x153;
     let x657 = d5 * pr42;
@@ -5124,7 +5159,7 @@ pub fn dynamics_jacobian(
     let x659 = x3 * x641;
     let x660 = x489 * pr12;
     let x661 = x490 * pr94;
-    let x662 = x46 * pr96;
+    let x662 = x48 * pr96;
     let x663 = x485 * pr11;
     let pr95 = u9 * pr9;
     let x664 = x493 * pr95;
@@ -5218,29 +5253,29 @@ pub fn dynamics_jacobian(
     let x745 = x738 * pr5;
     let x746 = x740 * pr9;
     let x747 = x249 + x745 - x746;
-    let x748 = x27 * x738 + x28 * x740;
-    let pr361 = x28 * x738;
-    let x749 = x27 * x740;
+    let x748 = x29 * x738 + x30 * x740;
+    let pr361 = x30 * x738;
+    let x749 = x29 * x740;
     let x750 = pr361 - x749;
-    let x751 = x26 * x247 + x25 * x750;
-    let x752 = x25 * x247 - x26 * x750;
+    let x751 = x28 * x247 + x27 * x750;
+    let x752 = x27 * x247 - x28 * x750;
     let x753 = x741 * pr4;
     let x754 = x280 * x744;
     let x755 = x748 * pr9;
-    let x756 = x26 * x751;
-    let x757 = x25 * x752;
+    let x756 = x28 * x751;
+    let x757 = x27 * x752;
     let x758 = u9 + x756 + x757;
-    let x759 = u4 * (x595 + pr92 + x28 * x747 + x755) + u9 * x738 - x758 * pr101
+    let x759 = u4 * (x595 + pr92 + x30 * x747 + x755) + u9 * x738 - x758 * pr101
         - u3 * (x250 - x733 + x734 + x753 + x754);
-    let pr125 = u4 * x34;
-    let x760 = x34 * x744;
+    let pr125 = u4 * x36;
+    let x760 = x36 * x744;
     let x761 = pr125 + x760;
-    let x762 = x33 * pr86;
-    let x763 = x33 * x741;
-    let x764 = x34 * x748;
-    let x765 = x25 * x751;
-    let x766 = x26 * x752;
-    let x767 = u3 * (x3 * x761 + x762 - x763) - u4 * (u5 * x34 + x764)
+    let x762 = x35 * pr86;
+    let x763 = x35 * x741;
+    let x764 = x36 * x748;
+    let x765 = x27 * x751;
+    let x766 = x28 * x752;
+    let x767 = u3 * (x3 * x761 + x762 - x763) - u4 * (u5 * x36 + x764)
         - u5 * (x765 - x766);
     let x768 = x252 - ih33 * x740;
     let pr210 = ih22 * x738;
@@ -5253,7 +5288,7 @@ pub fn dynamics_jacobian(
     let x775 = x360 * x744;
     let x776 = x741 * pr2;
     let x777 = x748 * pr5;
-    let x778 = u4 * (x773 - pr93 + x777 - x27 * x747) + u9 * x740 - x758 * pr61
+    let x778 = u4 * (x773 - pr93 + x777 - x29 * x747) + u9 * x740 - x758 * pr61
         - u3 * (x3 * pr36 - u4 * x360 - x772 - x775 + x776);
     let pr353 = ih31 * x740;
     let x779 = x251 - pr353;
@@ -5273,14 +5308,14 @@ pub fn dynamics_jacobian(
     let x793 = u3 * x385;
     let x794 = u5 * pr0;
     let x795 = u4 * x328;
-    let x796 = x32 * x792;
+    let x796 = x34 * x792;
     let x797 = x793 + x794 - x795 - x796;
-    let x798 = x31 * x792;
+    let x798 = x33 * x792;
     let x799 = x798 + u3 * x383 + u4 * x334 + u5 * pr3;
     let x800 = x334 * x799;
     let x801 = x328 * x797;
     let x802 = x258 + x800 - x801;
-    let x803 = x49 * x257 - x292 * x799 - x374 * x797;
+    let x803 = x51 * x257 - x292 * x799 - x374 * x797;
     let x804 = x799 * pr3;
     let x805 = x797 * pr0;
     let x806 = x259 - x804 - x805;
@@ -5289,15 +5324,15 @@ pub fn dynamics_jacobian(
     let x809 = x260 + x807 + x808;
     let x810 = x257 * pr31 + x285 * x799 - x326 * x797;
     let x811 = x257 * pr32 - x286 * x799 + x327 * x797;
-    let x812 = x32 * x799;
-    let x813 = x31 * x797;
+    let x812 = x34 * x799;
+    let x813 = x33 * x797;
     let x814 = x812 + x813;
-    let x815 = x29 * x814;
+    let x815 = x31 * x814;
     let x816 = x261 - x815;
-    let x817 = x30 * x814;
+    let x817 = x32 * x814;
     let x818 = x262 + x817;
-    let x819 = x29 * x818;
-    let x820 = x30 * x816;
+    let x819 = x31 * x818;
+    let x820 = x32 * x816;
     let x821 = u9 * (u11 + x819 + x820) + u10 * (2.0 * u11 + x254 + x255 - x256);
     let x822 = x292 * x802;
     let x823 = x334 * x803;
@@ -5306,18 +5341,18 @@ pub fn dynamics_jacobian(
     let x826 = x286 * x810;
     let x827 = x285 * x811;
     let x828 = u3 * (x789 + x790 - x791 + x822 + x823) + u5 * (x426 - x427 + x826 + x827)
-        - u11 * x797 - u4 * (x623 + x624 - x625 + x824 + x825) - x32 * x821;
+        - u11 * x797 - u4 * (x623 + x624 - x625 + x824 + x825) - x34 * x821;
     let x829 = x3 * x431;
     let x830 = x2 * x447;
-    let x831 = u4 * x49;
-    let x832 = x49 * x802;
-    let x833 = x43 * x803;
-    let x834 = x39 * x809;
-    let x835 = x46 * x806;
+    let x831 = u4 * x51;
+    let x832 = x51 * x802;
+    let x833 = x45 * x803;
+    let x834 = x41 * x809;
+    let x835 = x48 * x806;
     let x836 = x810 * pr32;
     let x837 = x811 * pr31;
-    let x838 = x30 * x818;
-    let x839 = x29 * x816;
+    let x838 = x32 * x818;
+    let x839 = x31 * x816;
     let x840 = u4 * (x627 - x628 + x629 + x834 - x835) + u9 * (x838 - x839) + u10 * x814
         - u5 * (x429 + x430 + x836 - x837) - u3 * (x829 + x830 + x831 + x832 - x833);
     let pr358 = ij31 * x799;
@@ -5328,15 +5363,15 @@ pub fn dynamics_jacobian(
     let pr214 = ij22 * x257;
     let x845 = x797 * pr214;
     let x846 = x842 + x843 + x844 - x845;
-    let x847 = x31 * x425;
+    let x847 = x33 * x425;
     let x848 = u11 * pr3;
     let x849 = x847 + x848;
-    let x850 = x31 * x431;
+    let x850 = x33 * x431;
     let x851 = u11 * pr33;
     let x852 = x850 - x851;
-    let x853 = x26 * x852;
+    let x853 = x28 * x852;
     let x854 = x263 + x853;
-    let x855 = x25 * x852;
+    let x855 = x27 * x852;
     let x856 = x264 - x855;
     let x857 = u5 * x328;
     let x858 = x5 * x854;
@@ -5355,7 +5390,7 @@ pub fn dynamics_jacobian(
     let x871 = x326 * x811;
     let x872 = u3 * (u4 * x374 - x861 + x862 + x866 - x867)
         + u4 * (x863 - x864 - x865 - x868 - x869) + u11 * x799
-        - u5 * (x847 + x848 + x870 + x871) - x31 * x821;
+        - u5 * (x847 + x848 + x870 + x871) - x33 * x821;
     let x873 = ij11 * x799;
     let x874 = x265 + x873;
     let x875 = ij22 * x872;
@@ -5364,7 +5399,7 @@ pub fn dynamics_jacobian(
     let x878 = x875 + x876 - x877;
     let pr356 = ij22 * x797;
     let x879 = ij31 * x828 + ij33 * x840 + x799 * pr356 - x797 * x874;
-    let x880 = x34 * x769;
+    let x880 = x36 * x769;
     let x881 = x2 * pr13;
     let x882 = x3 * x338 + x881;
     let x883 = x2 * pr14 + x3 * x340;
@@ -5386,17 +5421,17 @@ pub fn dynamics_jacobian(
     let x897 = d4 * pr58;
     let x898 = x0 * x126;
     let x899 = l3 * x12;
-    let x900 = x76 + x899;
+    let x900 = x78 + x899;
     let x901 = x2 * pr36;
-    let x902 = x43 * pr113;
-    let x903 = x46 * pr113;
-    let x904 = x25 * pr146;
-    let x905 = x26 * pr146;
+    let x902 = x45 * pr113;
+    let x903 = x48 * pr113;
+    let x904 = x27 * pr146;
+    let x905 = x28 * pr146;
     let x906 = x91 * pr24;
     let x907 = x92 * pr24;
-    let x908 = x158 - x28 * x61;
-    let x909 = x51 + x906;
-    let x910 = x55 + x907;
+    let x908 = x158 - x30 * x63;
+    let x909 = x53 + x906;
+    let x910 = x57 + x907;
     let x911 = x1 * x126;
     let x912 = u3 * x12;
     let x913 = ie11 * x9;
@@ -5406,7 +5441,7 @@ pub fn dynamics_jacobian(
     let x917 = ie33 * pr26;
     let x918 = x916 - x917;
     let x919 = ih11 * pr58;
-    let x920 = ij33 * x49;
+    let x920 = ij33 * x51;
     let x921 = ic33 * x164;
     let x922 = x175 + x921;
     let x923 = x166 * x922;
@@ -5419,10 +5454,10 @@ pub fn dynamics_jacobian(
     let x930 = pr21 * pr29;
     let x931 = pr6 * pr21;
     let x932 = x164 * x214;
-    let x933 = pr125 - x33 * pr10;
-    let x934 = x34 * x933;
-    let x935 = x43 * pr10 - u4 * x46;
-    let x936 = x49 * x935;
+    let x933 = pr125 - x35 * pr10;
+    let x934 = x36 * x933;
+    let x935 = x45 * pr10 - u4 * x48;
+    let x936 = x51 * x935;
     let x937 = x12 * x192;
     let x938 = x9 * x193;
     let x939 = ie31 * x193.powi(2);
@@ -5439,22 +5474,22 @@ pub fn dynamics_jacobian(
     let x949 = x203 - x238;
     let x950 = u3 * x96;
     let x951 = u4 * x91;
-    let x952 = u5 * x42;
+    let x952 = u5 * x44;
     let x953 = x950 + x951 + x952;
     let x954 = d5 * pr2;
     let x955 = ij33 * x96;
     let x956 = ie11 * pr54;
     let x957 = ie31 * x4;
     let x958 = ie31 * pr54;
-    let x959 = ih11 * x34;
-    let x960 = ih31 * x34;
-    let x961 = ij33 * x46;
+    let x959 = ih11 * x36;
+    let x960 = ih31 * x36;
+    let x961 = ij33 * x48;
     let x962 = d5 * pr5;
     let x963 = ij33 * x91;
-    let x964 = ij33 * x42;
-    let x965 = ij31 * x32;
+    let x964 = ij33 * x44;
+    let x965 = ij31 * x34;
     let x966 = x96 * pr24;
-    let x967 = 2.0 * pr167 + 2.0 * (x82 * pr10);
+    let x967 = 2.0 * pr167 + 2.0 * (x84 * pr10);
     let x968 = 2.0 * x110 - 2.0 * x120;
     let x969 = x4 * pr102;
     let x970 = x169 * pr34;
@@ -5472,7 +5507,7 @@ pub fn dynamics_jacobian(
     let x981 = x192 * x228;
     let x982 = x13 * x214;
     let x983 = x193 * x224;
-    let x984 = x46 * x50;
+    let x984 = x48 * x52;
     let x985 = x166 * x187;
     let pr131 = ic22 * x166;
     let x986 = x5 * pr131;
@@ -5493,7 +5528,7 @@ pub fn dynamics_jacobian(
     let x999 = x216 * pr29;
     let x1000 = x192 * x233;
     let x1001 = x193 * x230;
-    let x1002 = x43 * pr32;
+    let x1002 = x45 * pr32;
     let x1003 = ic22 * x165;
     let x1004 = id22 * x165;
     let x1005 = x7 * x9;
@@ -5501,17 +5536,17 @@ pub fn dynamics_jacobian(
     let x1007 = x1005 + x1006;
     let x1008 = x6.powi(2);
     let x1009 = x6 * pr133;
-    let x1010 = x39 * x49;
+    let x1010 = x41 * x51;
     let x1011 = ie33 * x193;
     let x1012 = ie33 * x192;
     let x1013 = if11 * x234;
     let pr269 = id22 * x169;
     let x1014 = x2 * pr269;
     let pr270 = id22 * x987;
-    let x1015 = x34.powi(2) + x33.powi(2);
+    let x1015 = x36.powi(2) + x35.powi(2);
     let x1016 = x1 * x331;
     let x1017 = pr15 * pr62 - mh * (x1 * x333 - x0 * x284) - mj * (x1 * x336 + x0 * x299)
-        + mc * (x87 + x84 * pr15) + me * (x0 * x275 + x1016) + mf * (x911 + x0 * x278);
+        + mc * (x87 + x86 * pr15) + me * (x0 * x275 + x1016) + mf * (x911 + x0 * x278);
     let pr174 = mf * x341;
     let pr148 = mh * x345;
     let pr135 = x1 * mj;
@@ -5529,7 +5564,7 @@ pub fn dynamics_jacobian(
     let x1025 = x1 * x368 + x0 * x325;
     let x1026 = x0 * x328 + x1 * x374;
     let x1027 = x0 * x331;
-    let x1028 = pr16 * pr62 - mc * (x88 - x84 * pr16) - me * (x1027 - x1 * x275)
+    let x1028 = pr16 * pr62 - mc * (x88 - x86 * pr16) - me * (x1027 - x1 * x275)
         - mf * (x898 - x1 * x278) + mh * (x1 * x284 + x0 * x333)
         + mj * (x0 * x336 - x1 * x299);
     let pr89 = x0 * x2;
@@ -5545,20 +5580,20 @@ pub fn dynamics_jacobian(
     let x1035 = x1034 - mj * (x1 * x323 + x0 * x364);
     let x1036 = x1 * x325 - x0 * x368;
     let x1037 = x0 * x374 - x1 * x328;
-    let pr183 = x2 * x82;
+    let pr183 = x2 * x84;
     let x1038 = rr * x2 - pr183;
     let pr337 = l6 * x379;
-    let x1039 = x64 - x415 - pr337;
+    let x1039 = x66 - x415 - pr337;
     let x1040 = l7 * x383;
     let x1041 = d5 * x379;
-    let x1042 = x53 - x415 + x1040 - x1041;
+    let x1042 = x55 - x415 + x1040 - x1041;
     let x1043 = x13.powi(2) * ir0;
     let x1044 = lam_3 + lam_5;
     let x1045 = lam_2 + lam_4;
     let pr122 = u3.powi(2) * x3;
     let x1046 = x1038 * pr122;
-    let pr373 = x79 * pr86;
-    let x1047 = x82 * pr21 + 2.0 * pr373 - x3 * x508;
+    let pr373 = x81 * pr86;
+    let x1047 = x84 * pr21 + 2.0 * pr373 - x3 * x508;
     let pr121 = u3.powi(2) * x2;
     let x1048 = x1038 * pr121;
     let x1049 = x555 - x1048;
@@ -5585,7 +5620,7 @@ pub fn dynamics_jacobian(
     let x1068 = x295 * pr21;
     let x1069 = pr35 * pr169;
     let pr327 = u9 * x381;
-    let x1070 = pr18 * pr43 + l5 * (x762 + x34 * pr21) + x1067 - x343 * pr21 + x2 * x412
+    let x1070 = pr18 * pr43 + l5 * (x762 + x36 * pr21) + x1067 - x343 * pr21 + x2 * x412
         - x1068 + l6 * pr327 - x1069;
     let x1071 = x1039 * pr121;
     let x1072 = x610 - x1071;
@@ -5596,9 +5631,9 @@ pub fn dynamics_jacobian(
     let x1077 = u3
         * (x1068 + x1069 + l7 * (x789 + x790 - x791) - l8 * (x829 + x830 + x831)
             + x3 * x458 - x348 * pr18 - x2 * x471 - x381 * x474 - x379 * pr78
-            + u10 * (x50 * pr24 - l8 * x96) - x1076 - x385 * pr20)
-        - (x1067 + x70 * x735 - x1076) * pr40;
-    let x1078 = (pr337 - x1041 + x70 * x379) * pr40;
+            + u10 * (x52 * pr24 - l8 * x96) - x1076 - x385 * pr20)
+        - (x1067 + x72 * x735 - x1076) * pr40;
+    let x1078 = (pr337 - x1041 + x72 * x379) * pr40;
     let x1079 = x1078 - u3 * x1042;
     let x1080 = x1079 * pr10;
     let x1081 = x659 + x1080;
@@ -5624,11 +5659,11 @@ pub fn dynamics_jacobian(
     let x1092 = x1 * pr383;
     let x1093 = x1092 + x1091 * pr135;
     let x1094 = x3 * x156 - x2 * x367;
-    let x1095 = x79 * pr7;
-    let x1096 = 2.0 * (u5 * x79) + x1095;
-    let x1097 = x509 + u4.powi(2) * x79 + x1096 * pr7;
-    let pr157 = u3 * x82;
-    let x1098 = x556 + u3 * (pr157 + 2.0 * (x79 * pr18) + 2.0 * (x82 * pr46));
+    let x1095 = x81 * pr7;
+    let x1096 = 2.0 * (u5 * x81) + x1095;
+    let x1097 = x509 + u4.powi(2) * x81 + x1096 * pr7;
+    let pr157 = u3 * x84;
+    let x1098 = x556 + u3 * (pr157 + 2.0 * (x81 * pr18) + 2.0 * (x84 * pr46));
     let x1099 = 2.0 * (u4 * pr248) - x1096 * pr10;
     let x1100 = x3 * x1097 - x2 * x1099;
     let x1101 = x3 * x103;
@@ -5653,19 +5688,19 @@ pub fn dynamics_jacobian(
     let x1116 = x545 + x546 + x1114 + x1115;
     let pr158 = u3 * x123;
     let x1117 = u3
-        * (pr158 + x1108 + x3 * (x71 - x581) - x3 * (x72 + x1107)
+        * (pr158 + x1108 + x3 * (x73 - x581) - x3 * (x74 + x1107)
             + x2 * (u4 * x126 + x1106));
     let x1118 = x588 - x590 - x1117;
-    let x1119 = x1113 * pr10 - u4 * (x71 - 2.0 * x72 + x567 - x581);
+    let x1119 = x1113 * pr10 - u4 * (x73 - 2.0 * x74 + x567 - x581);
     let x1120 = x3 * x1116 + x2 * x1119;
     let x1121 = x3 * x596 - pr4 * pr18;
     let x1122 = l6 * x1121;
-    let x1123 = x35 + x65 + x342;
+    let x1123 = x37 + x67 + x342;
     let x1124 = u3
-        * (l5 * (x33 * pr18 + x34 * pr46) + x1122 + u3 * x1123 + x3 * (x599 + x600)
+        * (l5 * (x35 * pr18 + x36 * pr46) + x1122 + u3 * x1123 + x3 * (x599 + x600)
             - x2 * (x896 + u4 * x333) + x3 * (x601 + x602));
     let x1125 = x611 - x612 - x613 - x1124;
-    let x1126 = x3 * (x62 - x332);
+    let x1126 = x3 * (x64 - x332);
     let pr79 = l6 * pr5;
     let x1127 = x410 - x411 + x593 - x594 - x605 - u3 * (x897 - x1126) + u9 * pr79;
     let x1128 = u4 * (x597 + x598 + x599 + x600 + x601 + x602) - x1127 * pr10;
@@ -5673,20 +5708,20 @@ pub fn dynamics_jacobian(
     let x1130 = x1127 * pr7;
     let x1131 = x419 + x420 - x421 - x1129 + x1130;
     let x1132 = x2 * x1128 - x3 * x1131;
-    let x1133 = x35 + x55 + x269 + x346;
+    let x1133 = x37 + x57 + x269 + x346;
     let x1134 = x455 * pr40;
     let x1135 = u4 * x336;
     let x1136 = x454 * pr100;
     let x1137 = d5 * x1121;
-    let x1138 = (x1122 + x70 * x1121 - x1137) * pr40;
+    let x1138 = (x1122 + x72 * x1121 - x1137) * pr40;
     let x1139 = u3
-        * (l7 * (x334 * pr18 - x3 * x626) + l8 * (x43 * pr18 + x3 * x630) + u3 * x1133
+        * (l7 * (x334 * pr18 - x3 * x626) + l8 * (x45 * pr18 + x3 * x630) + u3 * x1133
             - x1134 + x3 * (x633 + x634) - x3 * (x635 - x636) + x3 * pr330 + x1137
             - x2 * (x896 + x1135 - x1136) + x3 * (x601 + x640));
     let x1140 = x146 + x660 + x661 - x662 + x663 - x664 - x665 + x1138 + x1139;
-    let x1141 = x3 * (x51 + x335);
+    let x1141 = x3 * (x53 + x335);
     let x1142 = x3 * (pr335 + pr336);
-    let x1143 = (x1126 - x3 * (x62 + x453) + x3 * pr336) * pr40;
+    let x1143 = (x1126 - x3 * (x64 + x453) + x3 * pr336) * pr40;
     let x1144 = u3
         * (x469 - x470 - x605 + x616 + x617 - x618 + x619 - x620 - x621 + x642 + x1143
             + u3 * (x1141 - x1142)) - x622 * pr40;
@@ -5699,11 +5734,11 @@ pub fn dynamics_jacobian(
     let x1149 = x2 * x1145 - x3 * x1148;
     let x1150 = x100 + x128 + x1030 + mh * (x1 * x1123 - x333 * pr15)
         + mj * (x1 * x1133 - x336 * pr15);
-    let x1151 = mc * (x88 + x82 * pr16) + mf * (x898 + x123 * pr16)
+    let x1151 = mc * (x88 + x84 * pr16) + mf * (x898 + x123 * pr16)
         + me * (x1027 + x302 * pr16) - mj * (x0 * x357 - x320 * pr16)
         + mh * (x310 * pr16 + x0 * x354);
     let pr104 = mf * pr14;
-    let x1152 = x85 * pr104;
+    let x1152 = x25 * pr104;
     let pr49 = x4 * x114;
     let pr50 = x5 * x114;
     let pr260 = me * x7;
@@ -5743,15 +5778,15 @@ pub fn dynamics_jacobian(
     let x1175 = x3 * x1169 - x2 * x1174;
     let x1176 = x1032 - me * (x118 - x0 * x900);
     let pr130 = me * pr13;
-    let x1177 = x1152 + x85 * pr130;
+    let x1177 = x1152 + x25 * pr130;
     let x1178 = x881 + pr19 * pr34;
     let pr305 = x4 * pr19;
     let x1179 = me * (x0 * pr305 - x1 * x1178) + (x0 * pr29 - x1 * x9) * pr22;
     let pr241 = u4 * x381;
     let x1180 = x3 * x771;
     let x1181 = x901 + pr241 + x1180;
-    let x1182 = 2.0 * (x25 * pr42) + x26 * pr61;
-    let x1183 = 2.0 * (x26 * pr42) - x25 * pr61;
+    let x1182 = 2.0 * (x27 * pr42) + x28 * pr61;
+    let x1183 = 2.0 * (x28 * pr42) - x27 * pr61;
     let x1184 = u9 * x280;
     let pr120 = u3 * pr2;
     let pr338 = l6 * x1182;
@@ -5761,17 +5796,17 @@ pub fn dynamics_jacobian(
         + pr12 * pr338 + pr11 * pr339 + u9.powi(2) * pr60;
     let x1186 = u3 * x360;
     let x1187 = u5 * pr79 + l6 * (x773 - 2.0 * pr93 - x1186);
-    let x1188 = u4 * x27;
+    let x1188 = u4 * x29;
     let x1189 = u9.powi(2) * pr114 + u4 * (u5 * pr60 + l6 * (x770 + 2.0 * pr95 + x1188))
         - x1187 * pr10;
     let x1190 = u4 * pr5;
     let x1191 = l6 * (u4 * (2.0 * pr36 + x1190) + u9.powi(2) * pr5) + x1187 * pr7
         + pr11 * pr338 - pr12 * pr339;
     let x1192 = x2 * x1189 - x3 * x1191;
-    let pr51 = x34 * pr3;
+    let pr51 = x36 * pr3;
     let x1193 = x428 * pr73 + x428 * pr76 + u5 * pr51;
     let x1194 = x3 * pr33;
-    let pr84 = x33 * pr3;
+    let pr84 = x35 * pr3;
     let x1195 = x2 * pr84;
     let x1196 = x1194 - x1195;
     let x1197 = x431 * pr76 + x431 * pr73 - u5 * x91;
@@ -5784,27 +5819,27 @@ pub fn dynamics_jacobian(
     let x1204 = x155 - x1203;
     let x1205 = x155 + x962 - x1203;
     let x1206 = pr145 + x151 + x152;
-    let x1207 = x25 * x160;
+    let x1207 = x27 * x160;
     let x1208 = x904 + x1207;
     let x1209 = x487 + x905;
     let x1210 = x1208 * pr11;
     let x1211 = x1209 * pr12;
-    let x1212 = u10 * (x52 - x93 * pr24);
-    let pr45 = x33 * pr0;
+    let x1212 = u10 * (x54 - x93 * pr24);
+    let pr45 = x35 * pr0;
     let x1213 = x2 * pr23 + x3 * pr45;
     let x1214 = d5 * x1181;
-    let x1215 = x25 * x653;
+    let x1215 = x27 * x653;
     let x1216 = x153 * pr198;
     let x1217 = x657 + pr223;
-    let x1218 = u5 * x1209 - x1215 + x25 * x655 + x1216 + x25 * x1217;
-    let x1219 = x26 * x653;
+    let x1218 = u5 * x1209 - x1215 + x27 * x655 + x1216 + x27 * x1217;
+    let x1219 = x28 * x653;
     let x1220 = x153 * pr199;
-    let x1221 = u5 * x1208 + x1219 - x26 * x655 - x1220 - x26 * x1217;
+    let x1221 = u5 * x1208 + x1219 - x28 * x655 - x1220 - x28 * x1217;
     let x1222 = x1213 * pr20;
     let x1223 = x91 * pr96;
     let x1224 = x490 * pr93;
     let x1225 = pr51 * pr63;
-    let x1226 = x902 + (l6 * x1181 - x1214 + x70 * x1181) * pr40 + x1218 * pr12
+    let x1226 = x902 + (l6 * x1181 - x1214 + x72 * x1181) * pr40 + x1218 * pr12
         - x493 * pr92 + x1223 - x1221 * pr11 - x1224 + x1225
         - u3
             * (x1198 - x1199 + u3 * x1202 - x1205 * pr18 - x1206 * pr21
@@ -5827,26 +5862,26 @@ pub fn dynamics_jacobian(
     let x1241 = l7 * x1240;
     let x1242 = x143 + x1241;
     let x1243 = d5 * x360;
-    let x1244 = pr202 - x1243 + x70 * x360;
+    let x1244 = pr202 - x1243 + x72 * x360;
     let x1245 = x1244 * pr40;
     let x1246 = pr2 * pr78;
     let x1247 = u10 * x909;
     let x1248 = d5 * x774;
-    let pr30 = x34 * pr0;
+    let pr30 = x36 * pr0;
     let x1249 = pr20 * pr30;
-    let x1250 = (l6 * x774 - x1248 + x70 * x774) * pr40
+    let x1250 = (l6 * x774 - x1248 + x72 * x774) * pr40
         - u3
             * (x1238 - x1239 + u3 * (x143 + x1241 + x1243) + x1245 - x1208 * pr12
                 - x1209 * pr11 + x1246 + x474 * pr4 - x1247 - x1248 + x1249);
     let x1251 = pr20 * pr45;
     let x1252 = x490 * pr36;
-    let x1253 = x42 * pr96;
+    let x1253 = x44 * pr96;
     let x1254 = pr33 * pr63;
     let x1255 = x157
         + u4
             * (u4 * x1206 - x1210 + x1211 + x1227 - x1228 + x1229 + x474 * pr9 + x1230
                 + x1231 + x1251) + x1252 - x1253
-        + (l6 * x771 - x1231 + x70 * x771) * pr100 - x2 * x1250 - x493 * pr42 - x1254;
+        + (l6 * x771 - x1231 + x72 * x771) * pr100 - x2 * x1250 - x493 * pr42 - x1254;
     let x1256 = l7 * x434;
     let x1257 = u10 * x160;
     let x1258 = pr20 * pr23;
@@ -5864,14 +5899,14 @@ pub fn dynamics_jacobian(
     let x1268 = x348 * pr73 + x348 * pr76;
     let x1269 = x348 * pr74 - x348 * pr75;
     let x1270 = mh * (x0 * pr79 + pr16 * pr60) + mj * (x0 * x1268 + x1269 * pr16);
-    let x1271 = x58 * pr2;
+    let x1271 = x60 * pr2;
     let x1272 = x1271 + x138 * pr4;
-    let x1273 = x58 * pr5;
+    let x1273 = x60 * pr5;
     let x1274 = x1273 + x138 * pr9;
     let x1275 = x2 * x159 - x3 * x1274;
     let x1276 = (x1 * x280 - x0 * pr4) * pr17 - mj * (x0 * x1272 + x1 * x1275);
-    let x1277 = x51 + x906 - pr4 * pr44;
-    let x1278 = x55 + x907 + pr9 * pr44;
+    let x1277 = x53 + x906 - pr4 * pr44;
+    let x1278 = x57 + x907 + pr9 * pr44;
     let x1279 = x2 * x161 + x3 * x1278;
     let x1280 = x1 * x1279 + x0 * x1277;
     let x1281 = x1 * x1213 - x0 * pr30;
@@ -5879,21 +5914,21 @@ pub fn dynamics_jacobian(
     let x1282 = x1281 * pr39;
     let x1283 = x2 * x1204 + x3 * x153;
     let x1284 = x160 * pr75 - x160 * pr74;
-    let x1285 = x148 + x27 * x61;
-    let pr323 = u9 * x25;
+    let x1285 = x148 + x29 * x63;
+    let pr323 = u9 * x27;
     let pr249 = u5 * x160;
-    let x1286 = x1215 - x1216 - x1285 * pr323 - x26 * pr249 - x25 * pr223;
-    let pr324 = u9 * x26;
-    let x1287 = x1219 - x1220 - x1285 * pr324 + x25 * pr249 - x26 * pr223;
-    let x1288 = u9 * x61 - x137 + 2.0 * x491 + x492;
+    let x1286 = x1215 - x1216 - x1285 * pr323 - x28 * pr249 - x27 * pr223;
+    let pr324 = u9 * x28;
+    let x1287 = x1219 - x1220 - x1285 * pr324 + x27 * pr249 - x28 * pr223;
+    let x1288 = u9 * x63 - x137 + 2.0 * x491 + x492;
     let x1289 = x902 + x1223 - x1224 + x1225
         - u3
             * (x1198 - x1199 - x1212 - x1222 - u4 * x1283 + x1284 * pr46
-                + u9 * (x58 * x360 - x61 * x280) + u3 * x1201) - x1286 * pr12
+                + u9 * (x60 * x360 - x63 * x280) + u3 * x1201) - x1286 * pr12
         - x1287 * pr11 + x1288 * pr92;
-    let x1290 = x1273 + x61 * pr9;
+    let x1290 = x1273 + x63 * pr9;
     let x1291 = x160 * pr73 + x160 * pr76;
-    let x1292 = x1271 + x61 * pr4;
+    let x1292 = x1271 + x63 * pr4;
     let x1293 = x1238 - x1239 - x1247 + x1249 - u5 * x1291 + u9 * x1292 + u3 * x1242;
     let x1294 = x157 + x1252 - x1253 - x1254
         + u4 * (u4 * x153 + x1227 - x1228 + x1230 + x1251 - u5 * x1284 + u9 * x1290)
@@ -5916,44 +5951,44 @@ pub fn dynamics_jacobian(
         - l7 * (x264 - x855 - u5 * x327 - pr0 * pr198);
     let x1307 = pr206 * pr324 + l7 * (x263 + x853 + pr0 * pr199 + u5 * x326)
         - x286 * pr20;
-    let pr112 = u10 * x31;
+    let pr112 = u10 * x33;
     let pr385 = x792 * pr8;
-    let x1308 = l7 * (x29 * pr112 - x30 * pr144) + x29 * pr385 + x32 * pr363;
-    let x1309 = l7 * (x30 * pr112 + x29 * pr144) + x30 * pr385 - x32 * pr362;
-    let x1310 = x49 * pr112;
+    let x1308 = l7 * (x31 * pr112 - x32 * pr144) + x31 * pr385 + x34 * pr363;
+    let x1309 = l7 * (x32 * pr112 + x31 * pr144) + x32 * pr385 - x34 * pr362;
+    let x1310 = x51 * pr112;
     let pr332 = u10.powi(2) * pr8;
     let pr115 = l7 * x385;
     let pr56 = l7 * x328;
-    let pr200 = u10 * x32;
+    let pr200 = u10 * x34;
     let pr384 = x494 * pr200;
     let x1311 = x91 * pr332
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x30 * x360 + x29 * x280) * pr8
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x32 * x360 + x31 * x280) * pr8
                 + l7 * (x1303 + x1304 + x1305 + x1310 + u3 * x328) - x292 * pr20)
-        - x1306 * pr12 - x1307 * pr11 + x43 * pr384 + x328 * pr63 - x1308 * pr92
+        - x1306 * pr12 - x1307 * pr11 + x45 * pr384 + x328 * pr63 - x1308 * pr92
         - x1309 * pr93;
-    let x1312 = x29 * pr9 - x30 * pr5;
-    let x1313 = x29 * pr4 - x30 * pr2;
+    let x1312 = x31 * pr9 - x32 * pr5;
+    let x1313 = x31 * pr4 - x32 * pr2;
     let x1314 = x334 * pr20;
     let pr64 = l7 * x371;
     let pr66 = x1313 * pr8;
     let x1315 = u5 * pr64 - u9 * pr66
-        + l7 * (x863 - x864 - x865 + x43 * pr112 - u3 * x374) + x1314;
+        + l7 * (x863 - x864 - x865 + x45 * pr112 - u3 * x374) + x1314;
     let x1316 = x289 * pr20;
     let pr65 = x1312 * pr8;
     let pr242 = u4 * pr0;
     let x1317 = u10.powi(2) * pr206
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x857 + x858 - x859 + pr242 + x46 * pr112)
+            * (u5 * pr56 + u9 * pr65 + l7 * (x857 + x858 - x859 + pr242 + x48 * pr112)
                 + x1316) - x1315 * pr10 - x1309 * pr36 + x1308 * pr42 - u10 * x494 * pr33
         - pr0 * pr63;
     let x1318 = u4 * x371;
     let x1319 = pr3 * pr20;
-    let pr85 = x39 * pr8;
+    let pr85 = x41 * pr8;
     let pr331 = u10 * pr23;
     let x1320 = x92 * pr332
         + u4 * (u9 * pr85 + l7 * (x847 + x848 + pr331 + x1318) - x1319) + x1315 * pr7
-        + x1306 * pr11 - x1307 * pr12 + x1308 * pr94 + x1309 * pr95 + x46 * pr384
+        + x1306 * pr11 - x1307 * pr12 + x1308 * pr94 + x1309 * pr95 + x48 * pr384
         - x371 * pr63;
     let x1321 = x2 * x1317 - x3 * x1320;
     let x1322 = x0 * pr64 + pr16 * pr56;
@@ -5966,16 +6001,16 @@ pub fn dynamics_jacobian(
     let x1329 = x1328 + x1091 * pr134;
     let x1330 = x99 + x127 + x1019 + mh * (x0 * x1123 + x333 * pr16)
         + mj * (x0 * x1133 + x336 * pr16);
-    let x1331 = mc * (x87 - x82 * pr15) + mf * (x911 - x123 * pr15)
+    let x1331 = mc * (x87 - x84 * pr15) + mf * (x911 - x123 * pr15)
         + me * (x1016 - x302 * pr15) - mh * (x310 * pr15 - x1 * x354)
         - mj * (x1 * x357 + x320 * pr15);
-    let x1332 = x86 * pr104;
+    let x1332 = x26 * pr104;
     let x1333 = (x1 * pr50 - pr15 * pr49) * pr260 + x1332;
     let x1334 = (x1 * pr5 - pr2 * pr15) * pr17 - mj * (x1 * x363 - x323 * pr15);
     let x1335 = x325 * pr15 + x1 * x367;
     let x1336 = x1 * x371 - x328 * pr15;
     let x1337 = x1021 + me * (x117 + x1 * x900);
-    let x1338 = x1332 + x86 * pr130;
+    let x1338 = x1332 + x26 * pr130;
     let x1339 = me * (x1 * pr305 + x0 * x1178) + (x1 * pr29 + x0 * x9) * pr22;
     let x1340 = x1023 + mj * (x1 * x1264 - x0 * x1202);
     let x1341 = x1328 + x1266 * pr134;
@@ -5991,8 +6026,8 @@ pub fn dynamics_jacobian(
     let x1351 = x1 * pr64 - pr15 * pr56;
     let x1352 = x1 * pr66 + x0 * x1323;
     let x1353 = x0 * x292 + x1 * x334;
-    let x1354 = x79 * x553;
-    let x1355 = x79 * (x552 + x1046);
+    let x1354 = x81 * x553;
+    let x1355 = x81 * (x552 + x1046);
     let x1356 = x331 * x1053;
     let x1357 = x331 * x574;
     let x1358 = x126 * x586;
@@ -6079,28 +6114,28 @@ pub fn dynamics_jacobian(
             + u3
                 * (x4 * (x1393 - x2 * x729) + x5 * (x200 + x202 + x237 + pr46 - x1386)));
     let x1422 = x247 * pr35 + x381 * x738 + x379 * x740
-        - u3 * (x360.powi(2) + x3.powi(2) * x34.powi(2) + x280.powi(2));
+        - u3 * (x360.powi(2) + x3.powi(2) * x36.powi(2) + x280.powi(2));
     let pr382 = x360 * pr2;
-    let x1423 = x33 * pr58 + pr382 - x280 * pr4;
-    let pr138 = x3 * x34.powi(2);
+    let x1423 = x35 * pr58 + pr382 - x280 * pr4;
+    let pr138 = x3 * x36.powi(2);
     let x1424 = pr138 - x360 * pr5 + x280 * pr9;
-    let x1425 = x27 * x360;
-    let x1426 = x28 * x280;
+    let x1425 = x29 * x360;
+    let x1426 = x30 * x280;
     let x1427 = x1425 + x1426;
-    let x1428 = x28 * x360 - x27 * x280;
-    let x1429 = x26 * pr58 - x25 * x1428;
-    let x1430 = x26 * x1428 + x25 * pr58;
+    let x1428 = x30 * x360 - x29 * x280;
+    let x1429 = x28 * pr58 - x27 * x1428;
+    let x1430 = x28 * x1428 + x27 * pr58;
     let x1431 = u9 * x360;
-    let pr228 = u3 * x26;
-    let pr227 = u3 * x25;
+    let pr228 = u3 * x28;
+    let pr227 = u3 * x27;
     let x1432 = x1429 * pr228 + x1430 * pr227;
     let pr160 = u3 * x1423;
     let pr240 = u3 * x1424;
     let pr161 = u3 * x1427;
     let x1433 = u3
         * (x132 + x405 - x406 - x1431 - x280 * pr160 + x1422 * pr4 - x379 * x744)
-        + u4 * (x28 * pr240 - pr9 * pr161) - x1432 * pr101;
-    let x1434 = u3 * (x2 * x761 - x33 * x1422 - x3 * (x402 + x34 * pr160))
+        + u4 * (x30 * pr240 - pr9 * pr161) - x1432 * pr101;
+    let x1434 = u3 * (x2 * x761 - x35 * x1422 - x3 * (x402 + x36 * pr160))
         + u5 * (x1429 * pr227 - x1430 * pr228) - pr125 * pr161;
     let x1435 = ih31 * pr58 + ih33 * x280;
     let x1436 = ih31 * x1433;
@@ -6115,46 +6150,46 @@ pub fn dynamics_jacobian(
         + ih22
             * (u3
                 * (x901 + pr241 + x1180 - x1184 + x381 * x744 + x360 * pr160
-                    + x1422 * pr2) - u4 * (pr5 * pr161 + x27 * pr240) - x1432 * pr61)
+                    + x1422 * pr2) - u4 * (pr5 * pr161 + x29 * pr240) - x1432 * pr61)
         - u3 * x247 * x1435 - u3 * x740 * x1442;
     let x1444 = u3 * (x360 * x779 - ih22 * (x247 * x360 - x738 * pr58)) + ih33 * x1433
         + ih31 * x1434 - x1442 * pr236;
-    let x1445 = x43 * x49 - x292 * x334 + x328 * x374;
-    let x1446 = x50 * x257 + x383 * x799 + x385 * x797
-        - u3 * (x292.powi(2) + x374.powi(2) + x49.powi(2));
+    let x1445 = x45 * x51 - x292 * x334 + x328 * x374;
+    let x1446 = x52 * x257 + x383 * x799 + x385 * x797
+        - u3 * (x292.powi(2) + x374.powi(2) + x51.powi(2));
     let x1447 = x292 * pr3;
     let x1448 = x374 * pr0;
     let x1449 = x1010 + x1447 + x1448;
-    let x1450 = x289 * x292 + x371 * x374 - x46 * x49;
-    let x1451 = x285 * x292 - x49 * pr31 - x326 * x374;
-    let x1452 = x286 * x292 - x327 * x374 + x49 * pr32;
-    let x1453 = x32 * x292 + x31 * x374;
-    let x1454 = x29 * x1453 + x30 * x49;
-    let x1455 = x30 * x1453 - x29 * x49;
-    let pr230 = u3 * x30;
-    let pr229 = u3 * x29;
+    let x1450 = x289 * x292 + x371 * x374 - x48 * x51;
+    let x1451 = x285 * x292 - x51 * pr31 - x326 * x374;
+    let x1452 = x286 * x292 - x327 * x374 + x51 * pr32;
+    let x1453 = x34 * x292 + x33 * x374;
+    let x1454 = x31 * x1453 + x32 * x51;
+    let x1455 = x32 * x1453 - x31 * x51;
+    let pr230 = u3 * x32;
+    let pr229 = u3 * x31;
     let x1456 = x1454 * pr230 - x1455 * pr229;
     let pr162 = u3 * x1445;
     let pr163 = u3 * x1449;
     let pr164 = u3 * x1450;
     let pr165 = u3 * x1451;
     let pr166 = u3 * x1452;
-    let pr326 = u9 * x32;
+    let pr326 = u9 * x34;
     let x1457 = u3
-        * (x441 + x442 - x443 - u11 * x374 - x383 * x802 + x334 * x1446 + x49 * pr200
+        * (x441 + x442 - x443 - u11 * x374 - x383 * x802 + x334 * x1446 + x51 * pr200
             - x292 * pr162) + u4 * (x289 * pr163 - pr3 * pr164)
         + u5 * (x286 * pr165 - x285 * pr166) + x1456 * pr326;
-    let x1458 = u4 * (x39 * pr164 + x46 * pr163) + u9 * (x1455 * pr230 + x1454 * pr229)
+    let x1458 = u4 * (x41 * pr164 + x48 * pr163) + u9 * (x1455 * pr230 + x1454 * pr229)
         + u3 * u10 * x1453 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x448 + x449 - x450 - x43 * x1446 + x50 * x802 - x49 * pr162);
+        - u3 * (x448 + x449 - x450 - x45 * x1446 + x52 * x802 - x51 * pr162);
     let x1459 = ij31 * x292;
     let x1460 = x920 - x1459;
     let pr237 = u3 * x797;
-    let x1461 = u3 * (x374 * x841 - ij22 * (x257 * x374 - x49 * x797)) + ij11 * x1457
+    let x1461 = u3 * (x374 * x841 - ij22 * (x257 * x374 - x51 * x797)) + ij11 * x1457
         + ij31 * x1458 - x1460 * pr237;
-    let x1462 = ij31 * x49 - ij11 * x292;
-    let pr325 = u9 * x31;
-    let x1463 = u3 * (x49 * x874 + x292 * x841)
+    let x1462 = ij31 * x51 - ij11 * x292;
+    let pr325 = u9 * x33;
+    let x1463 = u3 * (x51 * x874 + x292 * x841)
         + ij22
             * (u3
                 * (x1303 + x1304 + x1305 - x1310 - u11 * x292 + x385 * x802
@@ -6168,7 +6203,7 @@ pub fn dynamics_jacobian(
     let x1468 = x1464 + x1465 + x1466 + x1467;
     let x1469 = x916 - x917 + x3 * x375;
     let x1470 = ie22 * x12 + if22 * x12;
-    let pr81 = x3 * x79;
+    let pr81 = x3 * x81;
     let pr48 = x3 * x331;
     let pr107 = x2 * x331;
     let pr106 = x2 * x126;
@@ -6180,25 +6215,25 @@ pub fn dynamics_jacobian(
     let x1471 = pr70 * pr81
         + x4 * (x3 * x377 + if11 * (pr34 - x1383) + x7 * x1470 - x6 * x915)
         + me * (x338 * pr48 + pr13 * pr107) + mf * (x340 * pr47 + pr14 * pr106)
-        + x33 * x1442 - mh * (x343 * pr53 - pr43 * pr72)
+        + x35 * x1442 - mh * (x343 * pr53 - pr43 * pr72)
         - mj * (x347 * pr27 - x348 * pr38) + ih22 * pr382 - x1435 * pr4 + x334 * x1462
-        + x374 * pr116 + x43 * x1460 - x5 * x1469;
-    let pr209 = ih22 * x27;
+        + x374 * pr116 + x45 * x1460 - x5 * x1469;
+    let pr209 = ih22 * x29;
     let pr357 = ij22 * pr0;
     let x1472 = x2 * (ic22 + id22) + x6 * x1470 + x7 * (x913 - x914 + if11 * x9)
-        + mc * (x2 * x79.powi(2) - x84 * pr183) + me * (x2 * x331.powi(2) + x302 * x1086)
+        + mc * (x2 * x81.powi(2) - x86 * pr183) + me * (x2 * x331.powi(2) + x302 * x1086)
         + mf * (x2 * x126.powi(2) + x123 * x1060) + mj * (x357 * pr38 + x320 * x1042)
-        + x360 * pr209 + x28 * x1435 + x374 * pr357 - mh * (x310 * x1085 + x354 * pr72)
-        - x1462 * pr3 + x39 * x1460;
+        + x360 * pr209 + x30 * x1435 + x374 * pr357 - mh * (x310 * x1085 + x354 * pr72)
+        - x1462 * pr3 + x41 * x1460;
     let x1473 = x6 * pr47;
     let pr220 = x114 * x331;
     let x1474 = x916 - me * (pr19 * pr48 + x7 * (pr41 * pr220 + x1086 * pr49))
         - (x1473 + x7 * (x126 * pr41 + x4 * x1060)) * pr22 - x389 * pr26;
-    let pr83 = ij22 * x32;
+    let pr83 = ij22 * x34;
     let x1475 = x374 * pr83;
-    let x1476 = x31 * x1462;
+    let x1476 = x33 * x1462;
     let x1477 = x919 + x1441 + mj * (x149 * pr27 - x363 * pr38 + x323 * x1042) + x1475
-        + (x27 * pr53 + pr5 * pr72 + x1085 * pr2) * pr17 + x1476;
+        + (x29 * pr53 + pr5 * pr72 + x1085 * pr2) * pr17 + x1476;
     let x1478 = x1475 + x1476 - mj * (x325 * x1042 - x156 * pr27 + x367 * pr38);
     let pr25 = mj * pr1;
     let x1479 = x920 - x1459 + (x371 * pr38 - x328 * x1042 + pr0 * pr27) * pr25;
@@ -6216,8 +6251,8 @@ pub fn dynamics_jacobian(
         - u3 * (x2 * x177 + ic22 * (pr290 - x166 * pr34))
         - u3 * (id22 * x1382 - id11 * x1382) - (x1366 + x5 * x1378) * pr225
         + u3 * (x1408 - x1409) + x1410 - x1411 - x1412 - u3 * (x1419 - x1420) + x1421;
-    let x1487 = x82 * x557;
-    let x1488 = x79 * x1097;
+    let x1487 = x84 * x557;
+    let x1488 = x81 * x1097;
     let x1489 = x302 * x579;
     let x1490 = x331 * x1103;
     let x1491 = x126 * x1116;
@@ -6287,21 +6322,21 @@ pub fn dynamics_jacobian(
     let x1544 = x3 * (x248 + x742 - x743 - x934);
     let x1545 = x360 * x1541;
     let x1546 = x280 * x1543;
-    let x1547 = x249 + x745 - x746 + x33 * x933 - x1541 * pr2 - x1543 * pr4;
+    let x1547 = x249 + x745 - x746 + x35 * x933 - x1541 * pr2 - x1543 * pr4;
     let x1548 = x248 + x742 - x743 - x934 - x1541 * pr5 - x1543 * pr9;
-    let x1549 = x27 * x1541 - x28 * x1543;
-    let x1550 = x28 * x1541 + x27 * x1543;
-    let x1551 = x26 * x933 + x25 * x1550;
-    let x1552 = x25 * x933 - x26 * x1550;
+    let x1549 = x29 * x1541 - x30 * x1543;
+    let x1550 = x30 * x1541 + x29 * x1543;
+    let x1551 = x28 * x933 + x27 * x1550;
+    let x1552 = x27 * x933 - x28 * x1550;
     let x1553 = x1544 + x1545 - x1546 - x3 * x744;
-    let x1554 = x26 * x1551 + x25 * x1552;
+    let x1554 = x28 * x1551 + x27 * x1552;
     let x1555 = u3 * (x2 * x596 + pr4 * pr21 + x280 * x1547 - x741 * pr9 - x1553 * pr4)
         + x1554 * pr101 - u9 * x1541
-        - u4 * (x403 - pr94 - x28 * x1548 + x748 * pr4 + x1549 * pr9);
+        - u4 * (x403 - pr94 - x30 * x1548 + x748 * pr4 + x1549 * pr9);
     let x1556 = u3
-        * (x3 * (x246 - x34 * x1547 + x33 * x744) - x33 * (x1544 + x1545 - x1546)
-            - u5 * pr35 + x34 * x741) + u5 * (x25 * x1551 - x26 * x1552)
-        - u4 * (x402 + x33 * x748 - x34 * x1549);
+        * (x3 * (x246 - x36 * x1547 + x35 * x744) - x35 * (x1544 + x1545 - x1546)
+            - u5 * pr35 + x36 * x741) + u5 * (x27 * x1551 - x28 * x1552)
+        - u4 * (x402 + x35 * x748 - x36 * x1549);
     let x1557 = ih31 * x933 + ih33 * x1543;
     let x1558 = ih31 * x1555;
     let x1559 = ih11 * x1556;
@@ -6313,36 +6348,36 @@ pub fn dynamics_jacobian(
     let x1565 = ih22
         * (u3 * (x2 * x774 + pr2 * pr21 - x360 * x1547 - x741 * pr5 - x1553 * pr2)
             + x1554 * pr61 + u9 * x1543
-            - u4 * (x770 + pr95 + x27 * x1548 + x748 * pr2 + x1549 * pr5)) + x768 * x933
+            - u4 * (x770 + pr95 + x29 * x1548 + x748 * pr2 + x1549 * pr5)) + x768 * x933
         + x247 * x1557 + x740 * x1564 - x779 * x1543;
     let x1566 = ih33 * x1555 - ih31 * x1556 + x738 * x1564 + x779 * x1541
         - ih22 * (x738 * x933 + x247 * x1541);
     let x1567 = x1318 + x328 * pr10;
     let x1568 = x334 * pr10 - u4 * x289;
-    let x1569 = x260 + x807 + x808 - x43 * x935 - x334 * x1568 - x328 * x1567;
+    let x1569 = x260 + x807 + x808 - x45 * x935 - x334 * x1568 - x328 * x1567;
     let x1570 = x292 * x1568;
     let x1571 = x374 * x1567;
     let pr190 = x3 * x802;
     let x1572 = x936 + pr190 - x1570 + x1571;
-    let x1573 = x39 * x935 - x1568 * pr3 + x1567 * pr0;
-    let x1574 = x258 + x800 - x801 + x46 * x935 + x289 * x1568 - x371 * x1567;
+    let x1573 = x41 * x935 - x1568 * pr3 + x1567 * pr0;
+    let x1574 = x258 + x800 - x801 + x48 * x935 + x289 * x1568 - x371 * x1567;
     let x1575 = x935 * pr31 + x285 * x1568 + x326 * x1567;
     let x1576 = x935 * pr32 - x286 * x1568 - x327 * x1567;
-    let x1577 = x32 * x1568 - x31 * x1567;
-    let x1578 = x30 * x935 - x29 * x1577;
-    let x1579 = x29 * x935 + x30 * x1577;
-    let x1580 = u9 * (x29 * x1579 + x30 * x1578) + u10 * x935;
+    let x1577 = x34 * x1568 - x33 * x1567;
+    let x1578 = x32 * x935 - x31 * x1577;
+    let x1579 = x31 * x935 + x32 * x1577;
+    let x1580 = u9 * (x31 * x1579 + x32 * x1578) + u10 * x935;
     let x1581 = u3
         * (x334 * pr21 + x2 * x626 + x334 * pr190 + x292 * x1569 - x334 * x1572
-            + x289 * x803) + x32 * x1580 - u11 * x1567
+            + x289 * x803) + x34 * x1580 - u11 * x1567
         - u5 * (x286 * x1575 + x285 * x1576)
         - u4 * (x437 + x438 - x439 - x1574 * pr3 - x334 * x806 - x289 * x1573);
-    let x1582 = u4 * (x444 + x445 + x446 + x39 * x1574 - x43 * x806 - x46 * x1573)
-        + u9 * (x30 * x1579 - x29 * x1578) + u10 * x1577
+    let x1582 = u4 * (x444 + x445 + x446 + x41 * x1574 - x45 * x806 - x48 * x1573)
+        + u9 * (x32 * x1579 - x31 * x1578) + u10 * x1577
         - u5 * (x1575 * pr32 - x1576 * pr31)
         - u3
-            * (x43 * pr21 - x2 * x630 - x43 * x1572 - x49 * x1569 + x43 * pr190
-                + x46 * x803);
+            * (x45 * pr21 - x2 * x630 - x45 * x1572 - x51 * x1569 + x45 * pr190
+                + x48 * x803);
     let x1583 = ij33 * x935 + ij31 * x1568;
     let x1584 = ij22 * (x797 * x935 - x257 * x1567) + ij11 * x1581 - ij31 * x1582
         - x797 * x1583 + x841 * x1567;
@@ -6351,7 +6386,7 @@ pub fn dynamics_jacobian(
         * (u3
             * (x2 * (x863 - x864 - x865) + x328 * pr21 - x374 * x1569 - x371 * x803
                 - x328 * (x936 - x1570 + x1571)) + u11 * x1568
-            - u5 * (x327 * x1575 + x326 * x1576) - x31 * x1580
+            - u5 * (x327 * x1575 + x326 * x1576) - x33 * x1580
             - u4 * (x857 + x858 - x859 - x328 * x806 + x1574 * pr0 + x371 * x1573))
         + x874 * x935 + x257 * x1585 - x841 * x1568 - x799 * x1583;
     let x1587 = ij31 * x1581;
@@ -6363,31 +6398,31 @@ pub fn dynamics_jacobian(
     let x1593 = x2 * x187;
     let x1594 = x2 * x185;
     let x1595 = x2 * x233;
-    let pr289 = x2 * x33;
+    let pr289 = x2 * x35;
     let pr149 = ih22 * x381;
     let pr136 = x2 * x395;
     let pr151 = ij22 * x385;
     let pr137 = x2 * x396;
     let pr185 = x2 * x393;
-    let pr351 = ih22 * x28.powi(2);
+    let pr351 = ih22 * x30.powi(2);
     let x1596 = x387 + x4 * (x226 + x227 - x376 - x1594 - x230 * pr91)
         + me * (x2 * (x331.powi(2) + x302 * x338) - x302 * pr191)
         + mf * (x2 * (x126.powi(2) + x123 * x340) - x123 * pr192) - x391 * pr289
         + pr5 * pr149 + x382 * pr9 + x289 * x384 - x334 * pr136 + x371 * pr151
-        + x46 * x386 - x43 * pr137
+        + x48 * x386 - x45 * pr137
         + mh * (x2 * (x333.powi(2) + x343 * x1123) + x1123 * pr300)
         + mj * (x2 * (x336.powi(2) + x347 * x1133) + x1133 * pr299) + pr4 * pr185
         - x5 * (x378 - x7 * (x225 + pr88) + x1593 + x1595 + x6 * (x223 + pr178 + x245))
         - x2
-            * (if11 * x5.powi(2) + x34.powi(2) * pr351 + ij22 * x328.powi(2)
-                - mc * (x79.powi(2) + x82 * x84)
+            * (if11 * x5.powi(2) + x36.powi(2) * pr351 + ij22 * x328.powi(2)
+                - mc * (x81.powi(2) + x84 * x86)
                 + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x1008 - 1.0)));
     let x1597 = x2 * (pr2 * pr209 + pr0 * pr116 + x6 * x397 * pr6)
-        + mc * (x82 * pr81 + x84 * pr81) + me * (x302 * pr48 + x275 * x331)
+        + mc * (x84 * pr81 + x86 * pr81) + me * (x302 * pr48 + x275 * x331)
         + mf * (x123 * pr47 + x126 * x278)
         - mh * (x3 * (x310 * x333 - x354 * x1123) - x310 * pr53 - x284 * x354)
         - mj * (x3 * (x357 * x1133 + x320 * x336) - x320 * pr27 - x299 * x357)
-        - x230 * pr71 + x28 * pr185 - pr3 * pr136 + x39 * pr137;
+        - x230 * pr71 + x30 * pr185 - pr3 * pr136 + x41 * pr137;
     let x1598 = x4 * x126;
     let x1599 = x5 * x123;
     let x1600 = x5 * x278;
@@ -6397,7 +6432,7 @@ pub fn dynamics_jacobian(
                 + x302 * pr187)
         - (x7 * (x126 * pr26 - x1600 - x3 * (x1598 + x1599)) + x123 * pr91) * pr22;
     let x1602 = x333 * pr2;
-    let x1603 = x31 * pr136;
+    let x1603 = x33 * pr136;
     let pr380 = x328 * pr83;
     let pr186 = x2 * x1133;
     let x1604 = x2 * (x253 - x390 + pr380)
@@ -6488,44 +6523,44 @@ pub fn dynamics_jacobian(
     let x1654 = x1652 - x1653;
     let x1655 = u3 * x1654 + u5 * pr23 + u4 * pr30;
     let x1656 = u3 * x1196 + u4 * pr51 + u5 * pr33;
-    let x1657 = x91 * x257 + x43 * x953 + x799 * pr51 + x334 * x1656 + x797 * pr30
+    let x1657 = x91 * x257 + x45 * x953 + x799 * pr51 + x334 * x1656 + x797 * pr30
         - x328 * x1655;
-    let x1658 = x93 * x257 - x49 * x953 + x799 * x1240 + x292 * x1656 + x797 * x1213
+    let x1658 = x93 * x257 - x51 * x953 + x799 * x1240 + x292 * x1656 + x797 * x1213
         + x374 * x1655;
-    let x1659 = x42 * x257 - x39 * x953 + x799 * pr33 + x1656 * pr3 + x797 * pr23
+    let x1659 = x44 * x257 - x41 * x953 + x799 * pr33 + x1656 * pr3 + x797 * pr23
         + x1655 * pr0;
-    let x1660 = x92 * x257 + x46 * x953 - x799 * pr84 + x289 * x1656 - x797 * pr45
+    let x1660 = x92 * x257 + x48 * x953 - x799 * pr84 + x289 * x1656 - x797 * pr45
         + x371 * x1655;
-    let x1661 = x259 - x804 - x805 + x42 * x953;
-    let x1662 = x285 * x1656 - x326 * x1655 + x25 * x1661;
-    let x1663 = x286 * x1656 - x327 * x1655 - x26 * x1661;
-    let x1664 = x32 * x1656;
-    let x1665 = x31 * x1655;
+    let x1661 = x259 - x804 - x805 + x44 * x953;
+    let x1662 = x285 * x1656 - x326 * x1655 + x27 * x1661;
+    let x1663 = x286 * x1656 - x327 * x1655 - x28 * x1661;
+    let x1664 = x34 * x1656;
+    let x1665 = x33 * x1655;
     let x1666 = x1664 + x1665;
-    let x1667 = x30 * x953 - x29 * x1666;
-    let x1668 = x29 * x953 + x30 * x1666;
+    let x1667 = x32 * x953 - x31 * x1666;
+    let x1668 = x31 * x953 + x32 * x1666;
     let x1669 = u3
         * (u4 * x1240 + x3 * x434 - x2 * x1193 + x802 * x1240 + x292 * x1657
             - x334 * x1658 + x803 * pr51);
-    let x1670 = x26 * x810 - x25 * x811;
+    let x1670 = x28 * x810 - x27 * x811;
     let x1671 = u5 * (x432 + x433 + x1670 * pr3 - x285 * x1663 + x286 * x1662);
     let x1672 = u10 * x953;
-    let x1673 = x1672 + u9 * (x29 * x1668 + x30 * x1667);
+    let x1673 = x1672 + u9 * (x31 * x1668 + x32 * x1667);
     let x1674 = u11 * x1655;
     let x1675 = u4
         * (x1232 - x1233 + x1234 - x289 * x1659 + x809 * pr33 - x806 * pr84
             + x1660 * pr3);
-    let x1676 = x1669 + x1671 - x1674 - x32 * x1673 - x1675;
+    let x1676 = x1669 + x1671 - x1674 - x34 * x1673 - x1675;
     let x1677 = u3
-        * (u4 * x93 + x2 * x1197 - x3 * x425 - x43 * x1658 + x93 * x802 - x49 * x1657
+        * (u4 * x93 + x2 * x1197 - x3 * x425 - x45 * x1658 + x93 * x802 - x51 * x1657
             + x91 * x803);
     let x1678 = u4
-        * (x1235 + x1236 - x1237 - x42 * x809 + x46 * x1659 + x39 * x1660 - x92 * x806);
+        * (x1235 + x1236 - x1237 - x44 * x809 + x48 * x1659 + x41 * x1660 - x92 * x806);
     let x1679 = u10 * x1666;
     let x1680 = u5
-        * (x423 + x424 + x26 * (x39 * x810 + x42 * x1662)
-            + x25 * (x42 * x1663 - x39 * x811));
-    let x1681 = x1677 + x1678 + u9 * (x30 * x1668 - x29 * x1667) + x1679 - x1680;
+        * (x423 + x424 + x28 * (x41 * x810 + x44 * x1662)
+            + x27 * (x44 * x1663 - x41 * x811));
+    let x1681 = x1677 + x1678 + u9 * (x32 * x1668 - x31 * x1667) + x1679 - x1680;
     let x1682 = ij33 * x953 + ij31 * x1656;
     let x1683 = x841 * x1655;
     let x1684 = x797 * x1682;
@@ -6544,7 +6579,7 @@ pub fn dynamics_jacobian(
     let x1693 = x257 * x1691;
     let x1694 = x841 * x1656;
     let x1695 = x799 * x1682;
-    let x1696 = ij22 * (x1687 + x1688 + x1689 - x31 * x1673 - x1690) + x1692 + x1693
+    let x1696 = ij22 * (x1687 + x1688 + x1689 - x33 * x1673 - x1690) + x1692 + x1693
         - x1694 - x1695;
     let x1697 = ij22 * (x797 * x1656 + x799 * x1655);
     let x1698 = ij31 * x1676;
@@ -6559,34 +6594,34 @@ pub fn dynamics_jacobian(
     let x1707 = x383 * x1703;
     let x1708 = x1654 * pr151;
     let x1709 = x96 * x386;
-    let x1710 = x50 * x1705;
-    let x1711 = x27 * x333;
-    let x1712 = l6 * x28.powi(2) * x34;
+    let x1710 = x52 * x1705;
+    let x1711 = x29 * x333;
+    let x1712 = l6 * x30.powi(2) * x36;
     let x1713 = ij22 * (x385 * pr30 - x328 * x1654);
     let x1714 = x384 * pr51;
     let x1715 = x334 * x1703;
     let x1716 = x91 * x386;
-    let x1717 = x43 * x1705;
+    let x1717 = x45 * x1705;
     let pr211 = ih33 * x381;
     let x1718 = x1713 + x381 * pr212 + x1714 + x1715 + x1716 + x1717
         + (x2 * (x333 * pr5 - x343 * pr2) + x3 * (x1711 - x1712)) * pr17
         + mj * (x2 * (x347 * x1202 + x336 * x1205) + x3 * (x348 * x1202 + x336 * x1206))
         - x382 * pr2 - pr4 * pr211 - ih22 * (x379 * pr2 - x381 * pr4);
     let x1719 = x354 * pr60;
-    let x1720 = x28 * x381;
-    let x1721 = x27 * x379;
+    let x1720 = x30 * x381;
+    let x1721 = x29 * x379;
     let x1722 = x384 * pr33;
     let x1723 = x1703 * pr3;
-    let x1724 = x42 * x386;
-    let x1725 = x39 * x1705;
+    let x1724 = x44 * x386;
+    let x1725 = x41 * x1705;
     let x1726 = ij22 * (x385 * pr23 + x1654 * pr0);
     let x1727 = mh * (x3 * (x1719 - x333 * pr60) + x310 * pr202 + x284 * pr79)
         + mj * (x3 * (x357 * x1202 - x336 * x1269) + x320 * x1264 - x299 * x1268)
-        - x27 * x382 + x28 * pr211 - x1722 - x1723 - x1724 + x1725 - x1726
+        - x29 * x382 + x30 * pr211 - x1722 - x1723 - x1724 + x1725 - x1726
         - ih22 * (x1720 + x1721);
-    let x1728 = x31 * x1703;
+    let x1728 = x33 * x1703;
     let x1729 = x1654 * pr83;
-    let x1730 = ih31 * x381 + (x28 * pr72 + pr9 * pr53 + x284 * pr4) * pr17
+    let x1730 = ih31 * x381 + (x30 * pr72 + pr9 * pr53 + x284 * pr4) * pr17
         - mj
             * (x2 * (x149 * x1202 + x159 * x336) + x3 * (x363 * x1202 - x336 * x1274)
                 + x299 * x1272 - x323 * x1264) + x1728 - x1729;
@@ -6606,14 +6641,14 @@ pub fn dynamics_jacobian(
     let x1739 = x96 * x879;
     let x1740 = u11 + x254 + x255 - x256 + x1664 + x1665;
     let x1741 = x812 + x813 - x950 - x951 - x952;
-    let x1742 = x261 - x815 + x29 * x1741 - x30 * x1740;
-    let x1743 = x262 + x817 - x29 * x1740 - x30 * x1741;
-    let x1744 = x1672 - u9 * (x29 * x1742 - x30 * x1743);
-    let x1745 = x1669 + x1671 - x1674 - x1675 - x32 * x1744;
-    let x1746 = x1677 + x1678 + x1679 - x1680 - u9 * (x29 * x1743 + x30 * x1742);
+    let x1742 = x261 - x815 + x31 * x1741 - x32 * x1740;
+    let x1743 = x262 + x817 - x31 * x1740 - x32 * x1741;
+    let x1744 = x1672 - u9 * (x31 * x1742 - x32 * x1743);
+    let x1745 = x1669 + x1671 - x1674 - x1675 - x34 * x1744;
+    let x1746 = x1677 + x1678 + x1679 - x1680 - u9 * (x31 * x1743 + x32 * x1742);
     let x1747 = x1683 + x1684 - x1685 + ij11 * x1745 + ij31 * x1746;
     let x1748 = x1692 + x1693 - x1694 - x1695
-        + ij22 * (x1687 + x1688 + x1689 - x1690 - x31 * x1744);
+        + ij22 * (x1687 + x1688 + x1689 - x1690 - x33 * x1744);
     let x1749 = ij31 * x1745;
     let x1750 = ij33 * x1746;
     let x1751 = x1697 - x1700 - x1701 + x1749 + x1750;
@@ -6650,23 +6685,23 @@ pub fn dynamics_jacobian(
     let pr150 = ij11 * x385;
     let pr152 = ij31 * x385;
     let pr97 = l7 * mj;
-    let x1771 = x334 * pr150 + x43 * pr152
+    let x1771 = x334 * pr150 + x45 * pr152
         + (x2 * (x336 * x371 - x328 * x347) + x3 * (x1769 - x1770)) * pr97 - x328 * x384
         - ij22 * (x334 * x385 - x328 * x383);
     let x1772 = x357 * pr56;
     let pr205 = l7 * x374;
     let x1773 = mj * (x3 * (x336 * pr56 + x1772) - x320 * pr205 + x299 * pr64)
-        + x384 * pr0 + pr3 * pr150 - x39 * pr152 - ij22 * (x385 * pr3 + x383 * pr0);
-    let x1774 = x31 * x385;
-    let x1775 = x32 * x383;
-    let x1776 = x31 * pr150;
-    let x1777 = x32 * x384;
+        + x384 * pr0 + pr3 * pr150 - x41 * pr152 - ij22 * (x385 * pr3 + x383 * pr0);
+    let x1774 = x33 * x385;
+    let x1775 = x34 * x383;
+    let x1776 = x33 * pr150;
+    let x1777 = x34 * x384;
     let x1778 = ij22 * (x1774 - x1775);
     let x1779 = mj
         * (l7 * (x328 * x364 + x323 * x374) + pr38 * pr85 + pr27 * pr65 - x299 * pr66)
         + x1776 - x1777 - x1778;
     let x1780 = x1776 - x1777 - x1778
-        + (x31 * (x39 * pr38 + x46 * pr27 + x43 * x299) + x328 * x368 - x325 * x374)
+        + (x33 * (x41 * pr38 + x48 * pr27 + x45 * x299) + x328 * x368 - x325 * x374)
             * pr97;
     let x1781 = pr152 + (x289 * pr27 - pr3 * pr38 + x299 * x334) * pr25;
     let x1782 = x13.powi(4) * ir0.powi(3);
@@ -6675,15 +6710,15 @@ pub fn dynamics_jacobian(
     let x1785 = x1404 + x1405 - x1406 + x1407 - if22 * x1418;
     let x1786 = ih31 * pr9;
     let x1787 = ih33 * pr9;
-    let x1788 = ij31 * x46 + ij11 * x289;
+    let x1788 = ij31 * x48 + ij11 * x289;
     let x1789 = ij31 * x289;
     let x1790 = x961 + x1789;
     let pr348 = mj * x348;
     let x1791 = x7 * (x956 - x957 + x123 * pr22 - x397 * pr54)
-        + x28 * (x960 + x1787 - x310 * pr17) - pr5 * pr209 - x1788 * pr3 - x371 * pr357
-        + x39 * x1790 + x302 * pr130 - x320 * pr348;
+        + x30 * (x960 + x1787 - x310 * pr17) - pr5 * pr209 - x1788 * pr3 - x371 * pr357
+        + x41 * x1790 + x302 * pr130 - x320 * pr348;
     let x1792 = x4 * x389 - x958 + me * (x1628 + x1629) + (pr308 + d3 * pr302) * pr22;
-    let x1793 = x31 * x1788;
+    let x1793 = x33 * x1788;
     let x1794 = x371 * pr83;
     let x1795 = x959 + x1786 + x1793 - x1794 + mj * (x149 * x336 - x323 * x348)
         + (x1711 + x1712) * pr17;
@@ -6693,7 +6728,7 @@ pub fn dynamics_jacobian(
     let x1799 = if22 * x1536;
     let x1800 = x932 + x1519 + x1520 - x1521 - x1522 + x1799;
     let x1801 = lam_1
-        * (x75
+        * (x77
             + x4
                 * (x1608
                     - (x2
@@ -6715,7 +6750,7 @@ pub fn dynamics_jacobian(
     let x1808 = u1d * x1090;
     let x1809 = u2d * x1327;
     let x1810 = lam_1
-        * (x76
+        * (x78
             + rf
                 * (2.0 * x890 + 2.0 * x1636 + 5.0 * x1637 - pr316 * ir0.powi(3)
                     - pr111 * ir0.powi(3) - 3.0 * (pr322 * ir0.powi(5))
@@ -6728,19 +6763,19 @@ pub fn dynamics_jacobian(
     let x1815 = x334 * x1811;
     let x1816 = pr30 * pr116;
     let x1817 = x91 * x396;
-    let x1818 = x43 * x1813;
+    let x1818 = x45 * x1813;
     let x1819 = x395 * pr33;
     let x1820 = x1811 * pr3;
-    let x1821 = x42 * x396;
-    let x1822 = x39 * x1813;
-    let x1823 = ij22 * (x31.powi(2) * x34 * x42.powi(2) - x328 * pr23);
+    let x1821 = x44 * x396;
+    let x1822 = x41 * x1813;
+    let x1823 = ij22 * (x33.powi(2) * x36 * x44.powi(2) - x328 * pr23);
     let pr341 = l6.powi(2) * mh;
-    let x1824 = x28 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1819 - x1820 - x1821 + x1822
+    let x1824 = x30 * ((ih22 - ih33) * pr2 + pr2 * pr341) - x1819 - x1820 - x1821 + x1822
         - x1823 - mj * (x357 * x1206 - x348 * x1269)
-        - x27 * (pr212 - x392 - x354 * pr17 + ih22 * pr4);
-    let x1825 = x31 * x1811;
+        - x29 * (pr212 - x392 - x354 * pr17 + ih22 * pr4);
+    let x1825 = x33 * x1811;
     let x1826 = pr30 * pr83;
-    let x1827 = x28 * x281 * pr17 - x1825
+    let x1827 = x30 * x281 * pr17 - x1825
         - mj * (x149 * x1205 + x159 * x347 + x363 * x1206 - x348 * x1274) + ih31 * pr2
         + x1826;
     let x1828 = x1825 - x1826
@@ -6762,16 +6797,16 @@ pub fn dynamics_jacobian(
     let x1840 = ij22 * x334;
     let x1841 = x328 * (x268 - (ij11 - ij22) * pr3)
         + (x267 + x394 - x1840 + x357 * pr97) * pr0 - pr56 * pr348;
-    let x1842 = x32 * x334;
-    let x1843 = x31 * x328;
+    let x1842 = x34 * x334;
+    let x1843 = x33 * x328;
     let x1844 = ij22 * (x1842 + x1843);
-    let x1845 = x32 * x395;
-    let pr354 = ij11 * x31;
+    let x1845 = x34 * x395;
+    let pr354 = ij11 * x33;
     let x1846 = x328 * pr354;
     let x1847 = x1844 - x1845
         - mj * (x347 * pr85 + x348 * pr65 - l7 * (x149 * x371 + x363 * pr0)) - x1846;
     let x1848 = x1844 - x1845 - x1846
-        - (x31 * (x46 * x348 + x39 * x347) - x156 * x371 - x367 * pr0) * pr97;
+        - (x33 * (x48 * x348 + x41 * x347) - x156 * x371 - x367 * pr0) * pr97;
     let x1849 = ij31 * x328 - (x347 * pr3 - x289 * x348) * pr25;
     let x1850 = x842 + x843 - x845 - x1761 + x1762 - x1763;
     let x1851 = x1372 + x1373 + x1374 + pr269;
@@ -6788,18 +6823,18 @@ pub fn dynamics_jacobian(
                     * (2.0 * x1638 + 5.0 * x1639 - x10 * ir0.powi(3)
                         - 3.0 * (pr317 * ir0.powi(5))
                         + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x887)) * pr28;
-    let x1857 = ij31 * x42 + ij11 * pr33;
+    let x1857 = ij31 * x44 + ij11 * pr33;
     let x1858 = ij31 * pr33;
     let x1859 = x1857 * pr3;
-    let pr117 = x31.powi(2) * x42;
-    let pr219 = x39 * pr117;
+    let pr117 = x33.powi(2) * x44;
+    let pr219 = x41 * pr117;
     let x1860 = ij22 * pr219;
-    let x1861 = x39 * (x964 + x1858);
+    let x1861 = x41 * (x964 + x1858);
     let x1862 = x399 * pr33;
-    let x1863 = x42 * x400;
-    let x1864 = x31 * x1857;
+    let x1863 = x44 * x400;
+    let x1864 = x33 * x1857;
     let x1865 = pr23 * pr83;
-    let x1866 = ih31 * x27
+    let x1866 = ih31 * x29
         + mj * (x363 * x1269 + x357 * x1274 - x323 * x1268 - x320 * x1272) + x1864
         - x1865 - (x310 * pr4 + x354 * pr9) * pr17;
     let x1867 = x1864 - x1865
@@ -6811,56 +6846,56 @@ pub fn dynamics_jacobian(
     let x1871 = pr17 * pr295;
     let x1872 = x846 * pr33;
     let x1873 = x878 * pr23;
-    let x1874 = x42 * x879;
+    let x1874 = x44 * x879;
     let x1875 = x1864 - x1865
         + mj * (x357 * x1290 - x323 * x1291 - x320 * x1292 - x363 * x1284);
     let x1876 = x1864 - x1865
         + mj * (x320 * x909 + x357 * x910 - x367 * x1284 + x325 * x1291);
     let x1877 = x964 + x1858 + (x1868 - x1869 + x328 * x1291 + x371 * x1284) * pr25;
     let x1878 = ij11 * pr117;
-    let x1879 = x32 * x399;
-    let x1880 = ij22 * (pr117 - x32.powi(2) * x42);
+    let x1879 = x34 * x399;
+    let x1880 = ij22 * (pr117 - x34.powi(2) * x44);
     let x1881 = mj * (x363 * pr56 + x357 * pr65 - x323 * pr64 - x320 * pr66) + x1878
         + x1879 - x1880;
     let x1882 = x1878 + x1879 - x1880
-        + mj * (x325 * pr64 + x367 * pr56 + (x43 * x320 + x46 * x357) * pr8);
+        + mj * (x325 * pr64 + x367 * pr56 + (x45 * x320 + x48 * x357) * pr8);
     let x1883 = ij31 * pr0 + (x320 * x334 + x289 * x357) * pr25;
     let x1884 = x875 + x876 - x1757 - x1758 - x1759;
     let x1885 = x9 * ir0;
     let x1886 = x212 + x213 + if11 * x192 - pr273 - pr176;
     let x1887 = pr271 + x242 - x1013;
     let x1888 = x138 * x360;
-    let x1889 = x58 * x280;
-    let x1890 = x31 * x1461;
-    let x1891 = x32 * x1463;
+    let x1889 = x60 * x280;
+    let x1890 = x33 * x1461;
+    let x1891 = x34 * x1463;
     let x1892 = x658 + x659 - x1138 - x1139;
-    let x1893 = x31 * x1584;
-    let x1894 = x32 * x1586;
-    let x1895 = x58 * x381;
+    let x1893 = x33 * x1584;
+    let x1894 = x34 * x1586;
+    let x1895 = x60 * x381;
     let x1896 = x156 * x159 - x149 * x161 + x325 * x1272 - x363 * x1278 + x323 * x1277
         - x367 * x1274;
     let x1897 = x323 * pr30;
     let x1898 = x363 * pr45;
     let x1899 = x149 * pr23;
     let x1900 = x1897 - x328 * x1272 + x1898 - x371 * x1274 - x159 * pr0 + x1899;
-    let x1901 = x31 * x1686;
-    let x1902 = x32 * x1696;
+    let x1901 = x33 * x1686;
+    let x1902 = x34 * x1696;
     let x1903 = x156 * x908 - x149 * x160 + x325 * x1292 - x363 * x910 + x323 * x909
         - x367 * x1290;
     let x1904 = x1897 + x1898 + x1899 - x328 * x1292 - x371 * x1290 - x908 * pr0;
-    let x1905 = x31 * x1747;
-    let x1906 = x32 * x1748;
-    let pr364 = x31 * x32;
+    let x1905 = x33 * x1747;
+    let x1906 = x34 * x1748;
+    let pr364 = x33 * x34;
     let x1907 = (2.0 * ij11 - 2.0 * ij22) * pr364;
     let x1908 = x1907
         - mj
-            * (x156 * pr85 + (x39 * x149 + x46 * x363 - x43 * x323) * pr8 - x325 * pr66
+            * (x156 * pr85 + (x41 * x149 + x48 * x363 - x45 * x323) * pr8 - x325 * pr66
                 + x367 * pr65);
     let x1909 = x965
         + (x328 * pr66 + x371 * pr65 - x289 * x363 - l7 * pr219 + x149 * pr3
             + x323 * x334) * pr25;
-    let x1910 = x31 * x1884;
-    let x1911 = x32 * x1850;
+    let x1910 = x33 * x1884;
+    let x1911 = x34 * x1850;
     let x1912 = x360 * pr44;
     let x1913 = x325 * pr30;
     let x1914 = x156 * pr23;
@@ -6869,7 +6904,7 @@ pub fn dynamics_jacobian(
     let x1917 = x1913 - x1914 - x1915 - x160 * pr0 + x371 * x910 - x328 * x909;
     let x1918 = x965
         + (x156 * pr3 - x325 * x334 - x289 * x367
-            - (x39 * pr0 - x46 * x371 + x43 * x328) * pr8) * pr25;
+            - (x41 * pr0 - x48 * x371 + x45 * x328) * pr8) * pr25;
     let x1919 = x666 * pr45;
     let x1920 = x650 * pr23;
     let x1921 = x507 * pr30;
@@ -6882,36 +6917,36 @@ pub fn dynamics_jacobian(
     let x1924 = x1654 * pr179;
     let pr118 = u1d * pr1;
     let x1925 = x1281 * pr118;
-    let x1926 = u5 * (2.0 * x80 - 2.0 * x81);
-    let pr139 = x3 * x84;
+    let x1926 = u5 * (2.0 * x82 - 2.0 * x83);
+    let pr139 = x3 * x86;
     let x1927 = u3 * (x15 + pr139 - x549) - x1926;
-    let x1928 = 2.0 * x77 + 2.0 * x78;
-    let x1929 = 2.0 * x83 + x1928 * pr46 + 2.0 * (x84 * pr18);
+    let x1928 = 2.0 * x79 + 2.0 * x80;
+    let x1929 = 2.0 * x85 + x1928 * pr46 + 2.0 * (x86 * pr18);
     let x1930 = 2.0 * x564 + u3 * (2.0 * x19 + 2.0 * x104 - x105 + x274 + x3 * x272)
         - x4 * (2.0 * x522 - 2.0 * x526 + d2 * pr7);
     let x1931 = x17 + x101 + x102 + x116 + x125 + x330;
     let x1932 = x517 + x531 + x532 + u3 * x1931 + x2 * (x520 + u4 * x273)
         - x3 * (x521 - x523 - x524 - u5 * (x16 + x116));
-    let x1933 = 2.0 * x72 + x581 + u3 * (2.0 * x19 + 2.0 * x277)
+    let x1933 = 2.0 * x74 + x581 + u3 * (2.0 * x19 + 2.0 * x277)
         - u5 * (2.0 * x22 - x122);
     let x1934 = 2.0 * x17 + x125;
     let x1935 = 2.0 * (x3 * pr256) + x538 + x543
         + x4 * (u3 * x121 - d2 * pr18 + x3 * (u5 * d1 + u5 * x121)) + u3 * x1934
         - u4 * (pr192 - x2 * x272);
     let x1936 = x3 * (u4 * pr43 + x410 - x411 + x593 - x605) + x2 * (x409 + u4 * x281)
-        - u3 * (2.0 * pr335 - 2.0 * x62 + 2.0 * x332)
+        - u3 * (2.0 * pr335 - 2.0 * x64 + 2.0 * x332)
         - l6 * (x132 + x405 - x406 + x1431);
     let x1937 = x598 + x599 + x600 + x601 + l6 * (x595 + 2.0 * pr92)
-        + u3 * (x63 - x282 + 2.0 * x283 - x296);
+        + u3 * (x65 - x282 + 2.0 * x283 - x296);
     let x1938 = x451 - x452 - x475 - x476 - x477 - x479 - x498
         + x3 * (x459 + x469 - x470 - x605) + x2 * (x456 + x457 + u4 * x295)
         - bfr01 * (x408 - u3 * x454 + x478 - x479)
-        - u3 * (2.0 * pr335 - 2.0 * x51 + 2.0 * pr336 - 2.0 * x335);
+        - u3 * (2.0 * pr335 - 2.0 * x53 + 2.0 * pr336 - 2.0 * x335);
     let x1939 = x601 - x631 + x632 + x633 + x634 - x635 + x636 + pr330 + x638 + x640
         + bfr01 * (x597 + u3 * x294 + x637 - x638)
-        + u3 * (2.0 * x52 + 2.0 * x293 - 2.0 * x296 - 2.0 * x297 + x298);
-    let x1940 = 2.0 * rr - 2.0 * x80 + 2.0 * x81;
-    let x1941 = pr183 - x2 * (2.0 * rr - x80 + x81);
+        + u3 * (2.0 * x54 + 2.0 * x293 - 2.0 * x296 - 2.0 * x297 + x298);
+    let x1940 = 2.0 * rr - 2.0 * x82 + 2.0 * x83;
+    let x1941 = pr183 - x2 * (2.0 * rr - x82 + x83);
     let pr389 = x1940 * pr21;
     let x1942 = pr389 - x1928 * pr86;
     let x1943 = 2.0 * pr102 + u4 * (2.0 * rr - x22 - x108 + x109 - x115 + x122 + x301);
@@ -6923,18 +6958,18 @@ pub fn dynamics_jacobian(
     let x1949 = 2.0 * u4 + 2.0 * pr252;
     let x1950 = x539 - x1949 * pr14 + u5 * x1934;
     let x1951 = x3 * x1947 - x2 * x1950;
-    let x1952 = x64 - pr300 - x344 - x415 - pr337;
+    let x1952 = x66 - pr300 - x344 - x415 - pr337;
     let x1953 = x410 - x411 + x593 - x605 - l6 * (x403 - 2.0 * pr94 - 2.0 * x604);
-    let x1954 = 2.0 * x129 - u4 * (2.0 * rr - 2.0 * x35 - 2.0 * x65 - 2.0 * x342);
+    let x1954 = 2.0 * x129 - u4 * (2.0 * rr - 2.0 * x37 - 2.0 * x67 - 2.0 * x342);
     let x1955 = x2 * x1953 + x3 * x1954;
-    let x1956 = x1078 - u3 * (x53 - x349 - pr299 - x415 + x1040 - x1041);
+    let x1956 = x1078 - u3 * (x55 - x349 - pr299 - x415 + x1040 - x1041);
     let x1957 = x469 - x470 - x605 + x616 + x617 - x618 + x619 - x620 - x621 + x642
-        + u4 * (2.0 * pr146 + 2.0 * x54 - 2.0 * pr207) - bfr01 * x622;
+        + u4 * (2.0 * pr146 + 2.0 * x56 - 2.0 * pr207) - bfr01 * x622;
     let x1958 = x457 + x651 - x652 - x654 - x656 - pr223
-        + u4 * (2.0 * rr - 2.0 * x35 - 2.0 * x55 - 2.0 * x269 - 2.0 * x346)
+        + u4 * (2.0 * rr - 2.0 * x37 - 2.0 * x57 - 2.0 * x269 - 2.0 * x346)
         - u9 * (pr145 + x148);
     let x1959 = x2 * x1957 - x3 * x1958;
-    let x1960 = 2.0 * (x82 * pr7) + x1926;
+    let x1960 = 2.0 * (x84 * pr7) + x1926;
     let pr250 = u5 * x1928;
     let x1961 = 2.0 * x1095 + pr250;
     let pr294 = x2 * x967;
@@ -6950,27 +6985,27 @@ pub fn dynamics_jacobian(
     let x1971 = 2.0 * x539 + x5 * x968 + 2.0 * x1112;
     let x1972 = u4 * x1633 + x1969 * pr10;
     let x1973 = x3 * x1970 - x2 * x1972;
-    let x1974 = 2.0 * x131 - u5 * (x36 - 2.0 * x66 + x67 + x306);
-    let x1975 = 2.0 * x130 + u5 * (x37 + 2.0 * x68 + x69 + x304);
+    let x1974 = 2.0 * x131 - u5 * (x38 - 2.0 * x68 + x69 + x306);
+    let x1975 = 2.0 * x130 + u5 * (x39 + 2.0 * x70 + x71 + x304);
     let pr188 = x3 * x354;
     let x1976 = u3 * (x897 - x1126 - pr188) - x5 * x1975 - x4 * x1974;
-    let x1977 = x35 + x65 + x308 - x309 + x342;
-    let x1978 = u4 * (pr335 - x62 + x332 - x352 - x353) - x1977 * pr10;
+    let x1977 = x37 + x67 + x308 - x309 + x342;
+    let x1978 = u4 * (pr335 - x64 + x332 - x352 - x353) - x1977 * pr10;
     let x1979 = x1977 * pr7 + x4 * x1975 - x5 * x1974;
     let x1980 = x2 * x1978 - x3 * x1979;
     let x1981 = x482 + pr208 + x1257 + u9 * (pr146 - x158);
-    let x1982 = x467 + x480 - x484 - u5 * (x56 + x315 - 2.0 * x316 + x465) + x25 * x1981;
-    let x1983 = x463 + x486 - x488 - x26 * x1981 - u5 * (x57 + x312 + 2.0 * x313 + x461);
+    let x1982 = x467 + x480 - x484 - u5 * (x58 + x315 - 2.0 * x316 + x465) + x27 * x1981;
+    let x1983 = x463 + x486 - x488 - x28 * x1981 - u5 * (x59 + x312 + 2.0 * x313 + x461);
     let pr189 = x3 * x357;
     let x1984 = x1143 + x4 * x1982 - x5 * x1983 + u3 * (x1141 - x1142 - pr189);
-    let x1985 = x1134 - u3 * (x35 + x55 + x269 + x318 + x319 + x346);
-    let x1986 = x1136 - u4 * (pr335 - x51 + pr336 - x335 + x355 - x356) - x2 * x1985;
+    let x1985 = x1134 - u3 * (x37 + x57 + x269 + x318 + x319 + x346);
+    let x1986 = x1136 - u4 * (pr335 - x53 + pr336 - x335 + x355 - x356) - x2 * x1985;
     let x1987 = x3 * x1985 + x5 * x1982 + x4 * x1983;
     let x1988 = x2 * x1986 - x3 * x1987;
     let x1989 = 2.0 * d3 + 2.0 * l3;
     let pr221 = x1989 * pr6;
     let x1990 = x6 * (u4 * x1989 + 2.0 * (u7 * pr50)) + pr7 * pr221 + u5 * pr221;
-    let x1991 = 2.0 * x969 + u3 * (x76 + x12 * x114 + x899) - x1989 * pr313;
+    let x1991 = 2.0 * x969 + u3 * (x78 + x12 * x114 + x899) - x1989 * pr313;
     let x1992 = x7 * (2.0 * pr126 + x1989 * pr57) + pr10 * pr221;
     let x1993 = x3 * x1990 + x2 * x1992;
     let x1994 = (2.0 * u5 + 2.0 * pr7) * pr6 + x6 * x1949;
@@ -6986,48 +7021,48 @@ pub fn dynamics_jacobian(
     let pr203 = l6 * x1999;
     let pr204 = l6 * x2000;
     let x2001 = x2 * pr203 + x3 * pr204;
-    let x2002 = x904 + x1207 - x25 * x159;
-    let x2003 = x487 + x905 - x26 * x159;
+    let x2002 = x904 + x1207 - x27 * x159;
+    let x2003 = x487 + x905 - x28 * x159;
     let x2004 = x495 - 2.0 * x496;
     let pr143 = u10 * pr24;
-    let x2005 = 2.0 * pr78 + 2.0 * (x29 * pr143) + x30 * x2004;
-    let x2006 = 2.0 * (x30 * pr143) + x473 + u9 * (2.0 * d5 + 2.0 * x59 + 2.0 * x60)
-        - x29 * x2004;
+    let x2005 = 2.0 * pr78 + 2.0 * (x31 * pr143) + x32 * x2004;
+    let x2006 = 2.0 * (x32 * pr143) + x473 + u9 * (2.0 * d5 + 2.0 * x61 + 2.0 * x62)
+        - x31 * x2004;
     let x2007 = x1245 + u3 * (x143 + x1241 + x1243 + x1888 + x1889) - x2002 * pr12
         - x2003 * pr11 + x2005 * pr2 + x2006 * pr4;
     let x2008 = x141 + x321 - x322 - x954 + x1200;
-    let x2009 = u4 * (x155 - x361 + x362 + x962 - x1203) - x2008 * pr10 + x28 * x2006
-        - x27 * x2005;
+    let x2009 = u4 * (x155 - x361 + x362 + x962 - x1203) - x2008 * pr10 + x30 * x2006
+        - x29 * x2005;
     let x2010 = u4 * (pr145 + x147 + x148 + x151 + x152) - x2008 * pr7 - x2002 * pr11
         + x2003 * pr12 + x2005 * pr5 + x2006 * pr9;
     let x2011 = x2 * x2009 + x3 * x2010;
-    let x2012 = x25 * pr216 + 2.0 * x1207;
-    let x2013 = x26 * pr216 + 2.0 * x487;
-    let x2014 = 2.0 * x59 + 2.0 * x60 + pr44;
+    let x2012 = x27 * pr216 + 2.0 * x1207;
+    let x2013 = x28 * pr216 + 2.0 * x487;
+    let x2014 = 2.0 * x61 + 2.0 * x62 + pr44;
     let x2015 = 2.0 * (x91 * pr143) - 2.0 * x1246
         - u3 * (2.0 * x143 + x144 + x1241 + x1912) + x2012 * pr12 + x2013 * pr11
-        - x43 * x2004 - x2014 * pr93;
+        - x45 * x2004 - x2014 * pr93;
     let x2016 = x140 - 2.0 * x141 + x324 - x1200;
     let x2017 = 2.0 * x481 + 2.0 * (u10 * pr207)
-        + u4 * (x154 - 2.0 * x155 - x366 + x1203) - x2014 * pr36 + x39 * x2004
+        + u4 * (x154 - 2.0 * x155 - x366 + x1203) - x2014 * pr36 + x41 * x2004
         - x2016 * pr10;
     let x2018 = 2.0 * (x92 * pr143) + 2.0 * x1229 + u4 * (x150 + 2.0 * x151 + 2.0 * x152)
-        - x2012 * pr11 + x2013 * pr12 + x2014 * pr95 - x46 * x2004 + x2016 * pr7;
+        - x2012 * pr11 + x2013 * pr12 + x2014 * pr95 - x48 * x2004 + x2016 * pr7;
     let x2019 = x2 * x2017 - x3 * x2018;
     let x2020 = l7 - pr1;
     let x2021 = l7 * x327 - x327 * pr1;
-    let pr80 = x31 * x2020;
-    let pr329 = u10 * x43;
+    let pr80 = x33 * x2020;
+    let pr329 = u10 * x45;
     let pr378 = x326 * x2020;
-    let pr218 = x30 * pr80;
-    let pr217 = x29 * pr80;
+    let pr218 = x32 * pr80;
+    let pr217 = x31 * pr80;
     let x2022 = 2.0 * x1314 + x2021 * pr11 + pr80 * pr329 - pr12 * pr378 + pr92 * pr218
         - pr93 * pr217 + u3 * (x374 * pr1 - pr205);
     let pr379 = x328 * x2020;
     let x2023 = 2.0 * x1319 - u4 * (pr64 - x371 * pr1) - pr36 * pr217 - pr42 * pr218
         - x2020 * pr331 - pr10 * pr379;
     let x2024 = 2.0 * x1316 + x2020 * pr242 + x2021 * pr12 - pr94 * pr218 + pr95 * pr217
-        + u10 * x46 * pr80 + pr7 * pr379 + pr11 * pr378;
+        + u10 * x48 * pr80 + pr7 * pr379 + pr11 * pr378;
     let x2025 = x3 * x2024 - x2 * x2023;
     let x2026 = x970 - x4 * x669;
     let x2027 = x971 + x5 * x669;
@@ -7080,19 +7115,19 @@ pub fn dynamics_jacobian(
             - x4 * (x2049 - x3 * (u4 + x195 + x715 + pr222)) + x2067);
     let x2069 = if22 * (x2058 + x2067);
     let x2070 = x2 * pr138 - x360 * x381 - x280 * x379;
-    let x2071 = x33 * pr35 + x379 * pr4 - x381 * pr2;
-    let x2072 = x27 * x381;
-    let x2073 = x28 * x379;
+    let x2071 = x35 * pr35 + x379 * pr4 - x381 * pr2;
+    let x2072 = x29 * x381;
+    let x2073 = x30 * x379;
     let x2074 = x1720 - x1721;
-    let x2075 = x26 * pr35 + x25 * x2074;
-    let x2076 = x25 * pr35 - x26 * x2074;
-    let x2077 = x2 - x2 * x34.powi(2) - x381 * pr5 + x379 * pr9;
+    let x2075 = x28 * pr35 + x27 * x2074;
+    let x2076 = x27 * pr35 - x28 * x2074;
+    let x2077 = x2 - x2 * x36.powi(2) - x381 * pr5 + x379 * pr9;
     let x2078 = x3 - x2072 - x2073;
-    let x2079 = x3 * u9 + u5 * (x26 * x2075 + x25 * x2076);
+    let x2079 = x3 * u9 + u5 * (x28 * x2075 + x27 * x2076);
     let x2080 = x733 - x753 - x754 + pr327 - u3 * (x2070 * pr4 + x280 * x2071)
-        - x27 * x2079 - u4 * (x28 * x2077 + x2078 * pr9);
-    let x2081 = x762 - x763 + x3 * (pr125 + x760 + u3 * x34 * x2071)
-        - (x2072 + x2073) * pr125 - u3 * x33 * x2070 - u5 * (x25 * x2075 - x26 * x2076);
+        - x29 * x2079 - u4 * (x30 * x2077 + x2078 * pr9);
+    let x2081 = x762 - x763 + x3 * (pr125 + x760 + u3 * x36 * x2071)
+        - (x2072 + x2073) * pr125 - u3 * x35 * x2070 - u5 * (x27 * x2075 - x28 * x2076);
     let x2082 = ih22 * (x381 * x740 + x379 * x738);
     let x2083 = ih31 * x2080;
     let x2084 = ih11 * x2081;
@@ -7100,36 +7135,36 @@ pub fn dynamics_jacobian(
     let x2086 = x382 * x738;
     let x2087 = x2082 + x2083 - x2084 + x2085 + x2086;
     let x2088 = ih22
-        * (x772 + x775 - x776 + u4 * (x27 * x2077 - x2078 * pr5)
-            + u3 * (x360 * x2071 - x2070 * pr2) + u9 * x379 - x28 * x2079) - x768 * pr35
+        * (x772 + x775 - x776 + u4 * (x29 * x2077 - x2078 * pr5)
+            + u3 * (x360 * x2071 - x2070 * pr2) + u9 * x379 - x30 * x2079) - x768 * pr35
         - x247 * x382 - x379 * x779 - x380 * x740;
     let x2089 = ih22 * (x247 * x381 + x738 * pr35) + ih33 * x2080 - ih31 * x2081
         - x381 * x779 - x380 * x738;
-    let x2090 = x43 * x50 + x334 * x383 - x328 * x385;
-    let x2091 = x49 * x50 - x292 * x383 - x374 * x385;
-    let x2092 = x39 * x50 - x383 * pr3 - x385 * pr0;
+    let x2090 = x45 * x52 + x334 * x383 - x328 * x385;
+    let x2091 = x51 * x52 - x292 * x383 - x374 * x385;
+    let x2092 = x41 * x52 - x383 * pr3 - x385 * pr0;
     let x2093 = x289 * x383;
     let x2094 = x371 * x385;
-    let x2095 = x50 * pr31 + x285 * x383 - x326 * x385;
-    let x2096 = x50 * pr32 - x286 * x383 + x327 * x385;
+    let x2095 = x52 * pr31 + x285 * x383 - x326 * x385;
+    let x2096 = x52 * pr32 - x286 * x383 + x327 * x385;
     let x2097 = x1774 + x1775;
-    let x2098 = x30 * x50 - x29 * x2097;
-    let x2099 = x29 * x50 + x30 * x2097;
+    let x2098 = x32 * x52 - x31 * x2097;
+    let x2099 = x31 * x52 + x32 * x2097;
     let x2100 = x2 - x984 - x2093 - x2094;
-    let x2101 = u10 * x50 + u9 * (x29 * x2099 + x30 * x2098);
+    let x2101 = u10 * x52 + u9 * (x31 * x2099 + x32 * x2098);
     let x2102 = x790 - x791 + x822 + x823 + u3 * (x292 * x2090 + x334 * x2091)
-        + u5 * (x286 * x2095 + x285 * x2096) - u11 * x385 - x32 * x2101
+        + u5 * (x286 * x2095 + x285 * x2096) - u11 * x385 - x34 * x2101
         - u4 * (x291 - x2100 * pr3 + x289 * x2092);
-    let x2103 = x829 + x830 + x832 - x833 - u9 * (x30 * x2099 - x29 * x2098)
+    let x2103 = x829 + x830 + x832 - x833 - u9 * (x32 * x2099 - x31 * x2098)
         - u10 * x2097 + u5 * (x2095 * pr32 - x2096 * pr31)
-        + u3 * (x49 * x2090 - x43 * x2091)
-        + u4 * (x47 + x48 - x39 * (x984 + x2093 + x2094) + x46 * x2092);
+        + u3 * (x51 * x2090 - x45 * x2091)
+        + u4 * (x49 + x50 - x41 * (x984 + x2093 + x2094) + x48 * x2092);
     let x2104 = ij11 * x2102 + x385 * x841 + x386 * x797 - ij31 * x2103
-        - ij22 * (x257 * x385 + x50 * x797);
-    let x2105 = x50 * x874 + x257 * x384 - x383 * x841 - x386 * x799
+        - ij22 * (x257 * x385 + x52 * x797);
+    let x2105 = x52 * x874 + x257 * x384 - x383 * x841 - x386 * x799
         - ij22
             * (x861 - x862 - x866 + x867 - u3 * (x374 * x2090 - x328 * x2091)
-                - u11 * x383 + u5 * (x327 * x2095 + x326 * x2096) + x31 * x2101
+                - u11 * x383 + u5 * (x327 * x2095 + x326 * x2096) + x33 * x2101
                 + u4 * (x373 - x2100 * pr0 + x371 * x2092));
     let x2106 = ij22 * (x383 * x797 + x385 * x799);
     let x2107 = ij31 * x2102;
@@ -7163,14 +7198,14 @@ pub fn dynamics_jacobian(
     let x2132 = if11 * (x239 * pr54 - x2118 + x2122 + x7 * x718 - x2130);
     let x2133 = x239 * pr109 + x2126 - x6 * x718;
     let x2134 = if11 * (x4 * x239 - x2120);
-    let x2135 = x4 - x25 * x33 - x26 * x34;
-    let x2136 = x5 - x26 * x33 + x25 * x34;
-    let x2137 = x25 * x2135 + x26 * x2136;
-    let x2138 = x249 + x745 - x746 + u9 * x34;
-    let x2139 = pr92 - x755 - x2137 * pr101 - x28 * x2138
-        + u3 * (x38 + x279 + x1423 * pr4 + x280 * x1015);
-    let x2140 = x764 - u5 * (x25 * x2136 - x26 * x2135)
-        - u3 * (x3 * (pr74 - pr75 + x34 * x1015) - x33 * x1423);
+    let x2135 = x4 - x27 * x35 - x28 * x36;
+    let x2136 = x5 - x28 * x35 + x27 * x36;
+    let x2137 = x27 * x2135 + x28 * x2136;
+    let x2138 = x249 + x745 - x746 + u9 * x36;
+    let x2139 = pr92 - x755 - x2137 * pr101 - x30 * x2138
+        + u3 * (x40 + x279 + x1423 * pr4 + x280 * x1015);
+    let x2140 = x764 - u5 * (x27 * x2136 - x28 * x2135)
+        - u3 * (x3 * (pr74 - pr75 + x36 * x1015) - x35 * x1423);
     let x2141 = x393 * x738;
     let x2142 = ih31 * x2139;
     let x2143 = ih11 * x2140;
@@ -7179,36 +7214,36 @@ pub fn dynamics_jacobian(
     let x2146 = x2141 - x2142 + x2143 - x2144 - x2145;
     let x2147 = ih22
         * (pr93 + x777 + x2137 * pr61 + u3 * (pr288 - x359 + x360 * x1015 - x1423 * pr2)
-            - x27 * x2138) - x33 * x768 - x247 * x393 - x779 * pr4 - x391 * x740;
-    let x2148 = ih22 * (x33 * x738 - x247 * pr2) - x391 * x738 - ih33 * x2139
+            - x29 * x2138) - x35 * x768 - x247 * x393 - x779 * pr4 - x391 * x740;
+    let x2148 = ih22 * (x35 * x738 - x247 * pr2) - x391 * x738 - ih33 * x2139
         + ih31 * x2140 + x779 * pr2;
-    let x2149 = x328.powi(2) + x43.powi(2) + x334.powi(2);
-    let x2150 = x39 * x43 - x334 * pr3 + x328 * pr0;
-    let x2151 = x43 * x46 + x289 * x334 - x328 * x371;
-    let x2152 = x43 * pr31 + x285 * x334 + x326 * x328;
+    let x2149 = x328.powi(2) + x45.powi(2) + x334.powi(2);
+    let x2150 = x41 * x45 - x334 * pr3 + x328 * pr0;
+    let x2151 = x45 * x48 + x289 * x334 - x328 * x371;
+    let x2152 = x45 * pr31 + x285 * x334 + x326 * x328;
     let x2153 = x286 * x334;
     let x2154 = x327 * x328;
     let x2155 = x1002 - x2153 - x2154;
     let x2156 = x1842 - x1843;
-    let x2157 = x30 * x43 - x29 * x2156;
-    let x2158 = x29 * x43 + x30 * x2156;
-    let x2159 = u9 * (x29 * x2158 + x30 * x2157) + pr329;
-    let x2160 = x623 + x624 + x824 + x825 + x32 * x2159
+    let x2157 = x32 * x45 - x31 * x2156;
+    let x2158 = x31 * x45 + x32 * x2156;
+    let x2159 = u9 * (x31 * x2158 + x32 * x2157) + pr329;
+    let x2160 = x623 + x624 + x824 + x825 + x34 * x2159
         + u4 * (x2151 * pr3 + x289 * x2150) - u11 * x328
         - u3 * (x290 - x291 + x292 * x2149 + x334 * x1445)
         - u5 * (x287 - x288 + x286 * x2152 + x285 * x2155);
     let x2161 = x628 - x629 - x834 + x835
-        - u5 * (x25 * (x4 * x42 + x42 * x2155) + x26 * (x5 * x42 - x42 * x2152))
-        - u4 * (x39 * x2151 - x46 * x2150) - u9 * (x30 * x2158 - x29 * x2157)
-        - u10 * x2156 + u3 * (x47 + x48 + x49 * x2149 - x43 * x1445);
-    let x2162 = ij22 * (x43 * x797 - x257 * x328) + ij11 * x2160 - x396 * x797
+        - u5 * (x27 * (x4 * x44 + x44 * x2155) + x28 * (x5 * x44 - x44 * x2152))
+        - u4 * (x41 * x2151 - x48 * x2150) - u9 * (x32 * x2158 - x31 * x2157)
+        - u10 * x2156 + u3 * (x49 + x50 + x51 * x2149 - x45 * x1445);
+    let x2162 = ij22 * (x45 * x797 - x257 * x328) + ij11 * x2160 - x396 * x797
         + ij31 * x2161 + x328 * x841;
-    let x2163 = x43 * x874 + x257 * x395 - x334 * x841 - x396 * x799
+    let x2163 = x45 * x874 + x257 * x395 - x334 * x841 - x396 * x799
         - ij22
             * (x864 + x865 + x868 + x869
                 - u5 * (x369 - x327 * x2152 - x326 * (x4 + x1002 - x2153 - x2154))
                 - u3 * (x372 - x373 + x374 * x2149 - x328 * x1445) - u11 * x334
-                + u4 * (x2151 * pr0 + x371 * x2150) + x31 * x2159);
+                + u4 * (x2151 * pr0 + x371 * x2150) + x33 * x2159);
     let x2164 = ij31 * x2160;
     let x2165 = x395 * x797;
     let x2166 = ij33 * x2161;
@@ -7235,39 +7270,39 @@ pub fn dynamics_jacobian(
     let x2182 = if11 * (x6 * x194 + pr196);
     let x2183 = x2 + x1425 + x1426;
     let x2184 = x756 + x757;
-    let x2185 = 2.0 * x1542 - x27 * x2184 + u3 * x2183 * pr4;
-    let x2186 = u3 * (pr289 + x33 * x1427);
+    let x2185 = 2.0 * x1542 - x29 * x2184 + u3 * x2183 * pr4;
+    let x2186 = u3 * (pr289 + x35 * x1427);
     let x2187 = ih11 * (2.0 * pr125 + x765 - x766 - x2186);
-    let x2188 = x27 * x768;
+    let x2188 = x29 * x768;
     let x2189 = ih33 * pr361;
     let x2190 = ih31 * x2185;
     let x2191 = ih22 * (pr361 + x749);
     let x2192 = x2187 + x2188 - x2189 + x2190 + x2191;
-    let x2193 = x28 * (x251 - 2.0 * pr353 - pr352)
-        - ih22 * (2.0 * x1190 - x28 * x2184 + x2183 * pr120);
-    let x2194 = x27 * x1651 - ih33 * x2185
+    let x2193 = x30 * (x251 - 2.0 * pr353 - pr352)
+        - ih22 * (2.0 * x1190 - x30 * x2184 + x2183 * pr120);
+    let x2194 = x29 * x1651 - ih33 * x2185
         - ih31 * (pr361 + 2.0 * pr125 + x765 - x766 - x2186);
-    let x2195 = x39.powi(2) + x42.powi(2);
-    let x2196 = x39 * x46 - x289 * pr3 - x371 * pr0;
-    let x2197 = x39 * pr31 - x285 * pr3 + x326 * pr0;
-    let x2198 = x39 * pr32 + x286 * pr3 - x327 * pr0;
-    let x2199 = x28 - x29 * x39 + x30 * x42;
-    let x2200 = x27 - x30 * x39 - x29 * x42;
-    let x2201 = x29 * x2199 + x30 * x2200;
+    let x2195 = x41.powi(2) + x44.powi(2);
+    let x2196 = x41 * x48 - x289 * pr3 - x371 * pr0;
+    let x2197 = x41 * pr31 - x285 * pr3 + x326 * pr0;
+    let x2198 = x41 * pr32 + x286 * pr3 - x327 * pr0;
+    let x2199 = x30 - x31 * x41 + x32 * x44;
+    let x2200 = x29 - x32 * x41 - x31 * x44;
+    let x2201 = x31 * x2199 + x32 * x2200;
     let x2202 = x826 + x827 + u4 * (x287 - x288 + x289 * x2195 + x2196 * pr3)
         - u5 * (x285 * x2198 + x286 * x2197)
         - u3 * (x2 * x334 + x334 * x1449 + x292 * x2150) - x2201 * pr326;
-    let x2203 = x836 - x837 + u9 * (x29 * x2200 - x30 * x2199)
-        + u3 * (x2 * x43 + x43 * x1449 - x49 * x2150)
+    let x2203 = x836 - x837 + u9 * (x31 * x2200 - x32 * x2199)
+        + u3 * (x2 * x45 + x45 * x1449 - x51 * x2150)
         + u5 * (x2198 * pr31 - x2197 * pr32)
-        - u4 * (x44 + x45 + x46 * x2195 - x39 * x2196);
+        - u4 * (x46 + x47 + x48 * x2195 - x41 * x2196);
     let x2204 = ij11 * x2202 - ij31 * x2203 + x841 * pr0 - x400 * x797
-        - ij22 * (x257 * pr0 - x39 * x797);
+        - ij22 * (x257 * pr0 - x41 * x797);
     let x2205 = ij22
         * (x870 + x871 + x2201 * pr325
             + u3 * (x374 * x2150 - x328 * (x2 + x1010 + x1447 + x1448))
             - u5 * (x327 * x2197 + x326 * x2198)
-            - u4 * (x369 - x370 + x371 * x2195 + x2196 * pr0)) + x39 * x874 + x841 * pr3
+            - u4 * (x369 - x370 + x371 * x2195 + x2196 * pr0)) + x41 * x874 + x841 * pr3
         + x257 * x399 - x400 * x799;
     let x2206 = ij22 * (x797 * pr3 + x799 * pr0);
     let x2207 = ij31 * x2202;
@@ -7287,53 +7322,53 @@ pub fn dynamics_jacobian(
     let x2219 = if11 * (pr226 - 2.0 * pr243 + 2.0 * pr168 + x2213);
     let x2220 = pr133 - if11 * (x163 - pr387);
     let x2221 = pr273 - if11 * (x190 - x2215);
-    let x2222 = u3 * (x33 * x280 + x27 * pr138);
+    let x2222 = u3 * (x35 * x280 + x29 * pr138);
     let x2223 = x736 - x2222;
     let x2224 = 2.0 * x252 + x740 * (ih11 - ih33)
-        + ih22 * (pr61 + x739 - u3 * (x33 * x360 - x28 * pr138));
+        + ih22 * (pr61 + x739 - u3 * (x35 * x360 - x30 * pr138));
     let x2225 = pr210 - ih33 * (pr101 - x737 + x2222) - ih11 * x738;
-    let x2226 = x31 * x334 + x32 * x328;
-    let x2227 = x31 * x292 - x32 * x374;
-    let x2228 = x31 * x289 - x32 * x371;
-    let x2229 = x31 * x285 + x32 * x326;
-    let x2230 = x31 * x286 + x32 * x327;
+    let x2226 = x33 * x334 + x34 * x328;
+    let x2227 = x33 * x292 - x34 * x374;
+    let x2228 = x33 * x289 - x34 * x371;
+    let x2229 = x33 * x285 + x34 * x326;
+    let x2230 = x33 * x286 + x34 * x327;
     let x2231 = u3 * (x1194 - x1195 - x292 * x2226 + x334 * x2227);
     let x2232 = u4 * (pr51 + x2228 * pr3);
     let x2233 = u5 * (pr33 - x286 * x2229 + x285 * x2230);
     let x2234 = x819 + x820;
-    let x2235 = x2231 + x2232 + x2233 + x32 * x2234;
-    let x2236 = u3 * (x94 + x95 + x43 * x2227 + x49 * x2226);
-    let x2237 = u4 * (x89 - x90 - x39 * x2228);
-    let x2238 = u5 * (x40 - x41 + x2229 * pr32 + x2230 * pr31);
-    let x2239 = x32 * (x266 + pr358 - pr214);
+    let x2235 = x2231 + x2232 + x2233 + x34 * x2234;
+    let x2236 = u3 * (x94 + x95 + x45 * x2227 + x51 * x2226);
+    let x2237 = u4 * (x89 - x90 - x41 * x2228);
+    let x2238 = u5 * (x42 - x43 + x2229 * pr32 + x2230 * pr31);
+    let x2239 = x34 * (x266 + pr358 - pr214);
     let x2240 = x2239 + ij11 * x2235
         - ij31 * (x813 + x838 - x839 - x2236 - x2237 - x2238);
     let x2241 = u3 * (x1652 - x1653 - x374 * x2226 - x328 * x2227);
     let x2242 = u4 * (pr30 + x2228 * pr0);
     let x2243 = u5 * (pr23 + x327 * x2229 - x326 * x2230);
-    let x2244 = x31 * (x266 + 2.0 * pr358 - pr355);
-    let x2245 = x2244 + ij22 * (x2241 + x2242 + x2243 + x31 * x2234);
+    let x2244 = x33 * (x266 + 2.0 * pr358 - pr355);
+    let x2245 = x2244 + ij22 * (x2241 + x2242 + x2243 + x33 * x2234);
     let x2246 = ij22 * (x812 - x813);
     let x2247 = ij31 * x2235;
     let x2248 = x797 * pr354;
-    let x2249 = x32 * x874;
+    let x2249 = x34 * x874;
     let x2250 = ij33 * (x838 - x839 - x2236 - x2237 - x2238);
     let x2251 = x2246 + x2247 + x2248 - x2249 - x2250;
-    let x2252 = x32 * x257 + x2231 + x2232 + x2233;
+    let x2252 = x34 * x257 + x2231 + x2232 + x2233;
     let x2253 = x2239 - ij31 * (x812 + 2.0 * x813 - x2236 - x2237 - x2238)
         + ij11 * x2252;
-    let x2254 = x2244 + ij22 * (x31 * x257 + x2241 + x2242 + x2243);
+    let x2254 = x2244 + ij22 * (x33 * x257 + x2241 + x2242 + x2243);
     let x2255 = ij31 * x2252;
     let x2256 = ij33 * (x812 + x813 - x2236 - x2237 - x2238);
     let x2257 = x2246 + x2248 - x2249 + x2255 - x2256;
-    let x2258 = u4 * (x39 * x289 + x46 * pr3);
+    let x2258 = u4 * (x41 * x289 + x48 * pr3);
     let x2259 = u5 * (x286 * pr31 + x285 * pr32);
-    let x2260 = u3 * (x43 * x292 + x49 * x334);
+    let x2260 = u3 * (x45 * x292 + x51 * x334);
     let x2261 = pr356 + ij11 * (x796 + x2258 - x2259 - x2260) - ij33 * x797;
     let x2262 = 2.0 * x265 + x873
         - ij22
-            * (x798 + u4 * (x39 * x371 + x46 * pr0) + u5 * (x327 * pr31 + x326 * pr32)
-                - u3 * (x43 * x374 - x49 * x328)) - ij33 * x799;
+            * (x798 + u4 * (x41 * x371 + x48 * pr0) + u5 * (x327 * pr31 + x326 * pr32)
+                - u3 * (x45 * x374 - x51 * x328)) - ij33 * x799;
     let x2263 = x793 + x794 - x795 + x2258 - x2259 - x2260;
     let x2264 = x976 + x977 + x2052 - x2053 - x2054 + x2064 - x2065;
     let x2265 = if22 * x2066;
@@ -7347,18 +7382,18 @@ pub fn dynamics_jacobian(
     let x2272 = pr271 + x242 - x1011 + x2214 - x2219;
     let pr274 = if22 * x2216;
     let x2273 = x212 + 2.0 * x213 - x1012 - x2217 - pr274;
-    let x2274 = x31 * x2104;
-    let x2275 = x32 * x2105;
-    let x2276 = x31 * x2162;
-    let x2277 = x32 * x2163;
-    let x2278 = x31 * x2204;
-    let x2279 = x32 * x2205;
-    let x2280 = x31 * x2240;
-    let x2281 = x32 * x2245;
-    let x2282 = x31 * x2253;
-    let x2283 = x32 * x2254;
-    let x2284 = x31 * x2261;
-    let x2285 = x32 * x2262;
+    let x2274 = x33 * x2104;
+    let x2275 = x34 * x2105;
+    let x2276 = x33 * x2162;
+    let x2277 = x34 * x2163;
+    let x2278 = x33 * x2204;
+    let x2279 = x34 * x2205;
+    let x2280 = x33 * x2240;
+    let x2281 = x34 * x2245;
+    let x2282 = x33 * x2253;
+    let x2283 = x34 * x2254;
+    let x2284 = x33 * x2261;
+    let x2285 = x34 * x2262;
     *dq = [0.0; 121];
     let pr287 = x1 * pr10;
     let pr87 = rr * x560;
@@ -7445,19 +7480,19 @@ pub fn dynamics_jacobian(
             + u9d * x1352 - x98 * pr372 - x1353 * pr39));
     // dR/dq[2][2]
     dq[24] = u1d * x1028 - u2d * x1017;
-    let pr374 = x84 * pr7;
+    let pr374 = x86 * pr7;
     let pr233 = u3 * x284;
     let pr127 = rf * pr6;
     let pr232 = u3 * x275;
     // dR/dq[2][3]
     dq[25] = x2
         * (x165 * x177 + x164 * x180 - ic22 * (x181 - x679) + x4 * x1486
-            + id22 * (u6d - x181 + x679) - x34 * x1440 + 2.0 * (pr10 * pr244)
+            + id22 * (u6d - x181 + x679) - x36 * x1440 + 2.0 * (pr10 * pr244)
             - x5 * (x1368 + x1369 - x1370 + x1371 + x1380 + x1381))
         + if22 * (x12 * x728 + x12 * u8d + x13 * x1418)
         + mc
-            * (x2 * x84 * x510 + x1047 * pr374 - x3 * (x1354 + x1355)
-                - x2 * (x79 * x557 - x79 * x1049))
+            * (x2 * x86 * x510 + x1047 * pr374 - x3 * (x1354 + x1355)
+                - x2 * (x81 * x557 - x81 * x1049))
         + mf
             * (x3 * (x1358 + x1359) - x1063 * pr159 - x548 * x1060
                 - x2 * (x126 * x591 + x126 * x1065))
@@ -7470,7 +7505,7 @@ pub fn dynamics_jacobian(
         + x10 * (x1398 + x1399 - x1400 + x1401) + x12 * x712
         - x13 * (x1404 + x1405 - x1406 + x1407) + x10 * (x1415 + x1416) + x360 * x783
         - x381 * x1443 - x280 * x788 + x292 * x846 + x383 * x1461 + x374 * x878
-        - x385 * x1463 + x50 * x1468 - x49 * x879 - u1d * pr280 - u2d * pr285
+        - x385 * x1463 + x52 * x1468 - x51 * x879 - u1d * pr280 - u2d * pr285
         + u3d
             * (x9 * x224 + x10 * x915 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
@@ -7478,12 +7513,12 @@ pub fn dynamics_jacobian(
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
                             - 2.0 * (if11 * x4.powi(2))) + x4 * x1469 + x377 * pr34
-                        - x34 * x1442)
+                        - x36 * x1442)
                 + x3 * (x377 * pr41 - x387 - x4 * (x226 + x227 - x376))
-                + 2.0 * (mc * x2 * x3 * x84.powi(2)) + 2.0 * (x284 * pr346)
+                + 2.0 * (mc * x2 * x3 * x86.powi(2)) + 2.0 * (x284 * pr346)
                 + 2.0 * (x299 * pr350) + 2.0 * (x360 * pr149) - x280 * x382 + x292 * x384
-                + 2.0 * (x374 * pr151) - x49 * x386 - 2.0 * (x275 * pr261)
-                - 2.0 * (x278 * pr264) + x379 * x1435 - x383 * x1462 - x50 * x1460)
+                + 2.0 * (x374 * pr151) - x51 * x386 - 2.0 * (x275 * pr261)
+                - 2.0 * (x278 * pr264) + x379 * x1435 - x383 * x1462 - x52 * x1460)
         - u4d * x1471 + u5d * x1472 + u7d * x1474 - u9d * x1477 - lam_5 * x1484 * pr127
         - me
             * (x1056 * pr232 + x537 * x1086 + x3 * (x1356 - x1357)
@@ -7510,7 +7545,7 @@ pub fn dynamics_jacobian(
     // dR/dq[2][4]
     dq[26] = -(x3 * (x926 + x927 - x928 + x929)
         - mc
-            * (x2 * (x82 * x553 + x79 * x1099) + x510 * pr81 + x1098 * pr139
+            * (x2 * (x84 * x553 + x81 * x1099) + x510 * pr81 + x1098 * pr139
                 - x3 * (x1487 + x1488))
         - me
             * (x537 * pr48 - x275 * x1109 - x3 * (x1489 + x1490)
@@ -7526,16 +7561,16 @@ pub fn dynamics_jacobian(
                 - x2 * (x336 * x1145 + x650 * x1133))
         - x10 * (x1511 + x1512 - x1513 + x1514 - x1515)
         + x13 * (x932 + x1519 + x1520 - x1521 - x1522) + x1536 * pr88 + x381 * x1565
-        - x383 * x1584 + x385 * x1586 - x50 * x1592 + u1d * x1150 - u2d * x1330
+        - x383 * x1584 + x385 * x1586 - x52 * x1592 + u1d * x1150 - u2d * x1330
         - u3d
-            * (mc * (2.0 * (x79 * x82) + 2.0 * (x3.powi(2) * x79 * x84))
+            * (mc * (2.0 * (x81 * x84) + 2.0 * (x3.powi(2) * x81 * x86))
                 + me * (2.0 * (x275 * pr48) + 2.0 * (x302 * x331))
                 + mf * (2.0 * (x123 * x126) + 2.0 * (x278 * pr47))
                 + mj * (2.0 * (x299 * pr27) - 2.0 * (x336 * x1133)) - x2 * x10 * x230
-                - x383 * pr136 - x50 * pr137
+                - x383 * pr136 - x52 * pr137
                 - mh * (2.0 * (x333 * x1123) + 2.0 * (x284 * pr53)) + x379 * pr185
                 - x2
-                    * (x33 * x380 + x334 * x384 + x43 * x386 - 2.0 * (pr2 * pr149)
+                    * (x35 * x380 + x334 * x384 + x45 * x386 - 2.0 * (pr2 * pr149)
                         - x382 * pr4 - 2.0 * (x385 * pr116) + x391 * pr35
                         + x5 * (x226 + x227 - x376 - x1594)
                         + x4
@@ -7543,15 +7578,15 @@ pub fn dynamics_jacobian(
                                 - x7 * (2.0 * x225 + 2.0 * pr88)
                                 + if11 * (2.0 * pr41 + 2.0 * x388)))) - u4d * x1596
         - u5d * x1597 + u7d * x1601 + u9d * x1604 + u10d * x1605 + u11d * x1607
-        - lam_4 * (x75 + x4 * ((pr298 * ir0 - x2 * x1484) * pr69 + x1608))
+        - lam_4 * (x77 + x4 * ((pr298 * ir0 - x2 * x1484) * pr69 + x1608))
         + x10 * (x1534 + x1535) - x379 * x1566
         + lam_5 * (x22 - x122 - (pr307 * ir0 - x1610 * pr194) * pr69)
         + x2
-            * (x33 * x769 + x334 * x846 + x43 * x879 - x783 * pr2 - x788 * pr4
+            * (x35 * x769 + x334 * x846 + x45 * x879 - x783 * pr2 - x788 * pr4
                 - x328 * x878
                 - x5
                     * (x183 - x221 + x222 - x244 - 2.0 * x680 - x681 + x713 + x714 + x732
-                        + x923 + x1493) + x34 * x1563 + x4 * x1612));
+                        + x923 + x1493) + x36 * x1563 + x4 * x1612));
     let pr55 = x10 * x13;
     let pr193 = x4 * lam_5;
     // dR/dq[2][6]
@@ -7567,14 +7602,14 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
                 + me * (2.0 * (x275 * x900) - 2.0 * (x331 * pr52))
                 + (2.0 * (x12 * x278) - 2.0 * (x126 * pr6)) * pr22) + u5d * x1634
-        + u7d * x1635 + lam_4 * (x76 + rf * (x890 + x1636 + x1637)) - x13 * x723
+        + u7d * x1635 + lam_4 * (x78 + rf * (x890 + x1636 + x1637)) - x13 * x723
         + x10 * (x948 + x1620) + u4d * x1632 + x1641 * pr193 - x1642 * pr28
         - if22 * (x10 * x728 + x10 * u8d - x13 * x1624);
     // dR/dq[2][8]
     dq[30] = mh
         * (l6 * (x615 * pr2 - x360 * x422) + x284 * x1185 - x1189 * pr72 + x1191 * pr53)
         - x381 * (x787 - x1648 - x1649 - x1650) - x381 * x788 - x1737 - x383 * x1686
-        - x1738 - x385 * x1696 - x1739 - x50 * x1702
+        - x1738 - x385 * x1696 - x1739 - x52 * x1702
         - u3d
             * (x379 * (2.0 * pr149 - pr211) + (2.0 * x1602 + 2.0 * (x284 * x360)) * pr17
                 + x381 * pr213 + x381 * x382 + x1706 + x1707 + 2.0 * x1708 + x1709
@@ -7589,7 +7624,7 @@ pub fn dynamics_jacobian(
         + mj
             * (x2 * (x336 * x1294 - x650 * x1201) + x3 * (x666 * x1201 + x336 * x1295)
                 + x507 * x1242 + x299 * x1289 - u1d * x1297 - u2d * x1347) + x383 * x1747
-        + x385 * x1748 + x50 * x1751
+        + x385 * x1748 + x52 * x1751
         + u3d
             * (x1706 + x1707 + 2.0 * x1708 + x1709 + x1710
                 - mj * (2.0 * (x336 * x1201) + 2.0 * (x299 * x1242))) + u4d * x1752
@@ -7598,10 +7633,10 @@ pub fn dynamics_jacobian(
     dq[32] = mj
         * (l7 * (x374 * x507 - x328 * x667) - x299 * x1311 + x1317 * pr38 - x1320 * pr27
             - l7 * u1d * x1037 - l7 * u2d * x1026) + x385 * x846 - x383 * x1760
-        - x383 * x878 - x385 * (x844 + x1761 - x1762 + x1763) + x50 * x1768
+        - x383 * x878 - x385 * (x844 + x1761 - x1762 + x1763) + x52 * x1768
         + u3d
             * ((2.0 * x1606 - 2.0 * (x299 * x374)) * pr97 + x384 * x385 + x383 * pr150
-                - 2.0 * (x383 * pr151) + x50 * pr152) + u4d * x1771 + u5d * x1773
+                - 2.0 * (x383 * pr151) + x52 * pr152) + u4d * x1771 + u5d * x1773
         + u9d * x1779 + u10d * x1780 + u11d * x1781;
     // dR/dq[3][2]
     dq[35] = -(u1d * x1029 - u2d * x1018);
@@ -7612,11 +7647,11 @@ pub fn dynamics_jacobian(
         - (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr87
             + x3.powi(2) * pr87) * pr62 - me * (x338 * x1058 + x1053 * pr13)
         + mh * (x343 * x1072 - x1074 * pr43) + mj * (x347 * x1081 - x348 * x1083)
-        + x33 * x1440 - x334 * x1461 - x43 * x1468 - u1d * x1088 + u2d * x1326
+        + x35 * x1440 - x334 * x1461 - x45 * x1468 - u1d * x1088 + u2d * x1326
         + u3d * x1471
         - lam_5
             * (rf * pr59 * ir0.powi(3) + x2 * (pr14 - rf * pr140 * ir0 - x1783)
-                + x3 * (rr - x22 + x74 - rf * pr309))
+                + x3 * (rr - x22 + x76 - rf * pr309))
         + mf * (x340 * x1065 + x1062 * pr14) - x1443 * pr2 - x1444 * pr4 - x328 * x1463
         - lam_1
             * (x20 - x528
@@ -7630,21 +7665,21 @@ pub fn dynamics_jacobian(
     let pr366 = u2d * pr89;
     let pr301 = x3 * pr127;
     // dR/dq[3][4]
-    dq[37] = x880 + mc * (x1354 + x84 * x1099)
-        + mj * (x1361 + x347 * x1145 - x348 * x1148) - x33 * x1563 + x783 * pr5
-        + x788 * pr9 + x289 * x846 + x334 * x1584 + x371 * x878 + x46 * x879
-        + x43 * x1592 - x337 * pr365 + x337 * pr366 + u3d * x1596
+    dq[37] = x880 + mc * (x1354 + x86 * x1099)
+        + mj * (x1361 + x347 * x1145 - x348 * x1148) - x35 * x1563 + x783 * pr5
+        + x788 * pr9 + x289 * x846 + x334 * x1584 + x371 * x878 + x48 * x879
+        + x45 * x1592 - x337 * pr365 + x337 * pr366 + u3d * x1596
         + u4d
-            * (2.0 * (x79 * pr70)
+            * (2.0 * (x81 * pr70)
                 + x4
                     * (2.0 * pr267 + x186 + x231 + x232 - pr265 - x6 * (x956 - x957)
                         - x5
                             * (if11 * (2.0 * x1008 - 2.0)
                                 + x7.powi(2) * (2.0 * ie22 + 2.0 * if22)))
                 + 2.0 * (x338 * pr173) + 2.0 * (x340 * pr262) - 2.0 * (x343 * pr344)
-                - 2.0 * (x347 * pr347) + x34 * x391 + x33 * (x959 + x1786) + x393 * pr9
-                + x289 * x395 + x334 * x1788 + x46 * x396 + x43 * x1790
-                - 2.0 * (x33 * x34 * pr351) - (x960 + x1787) * pr4 - 2.0 * (x371 * pr116)
+                - 2.0 * (x347 * pr347) + x36 * x391 + x35 * (x959 + x1786) + x393 * pr9
+                + x289 * x395 + x334 * x1788 + x48 * x396 + x45 * x1790
+                - 2.0 * (x35 * x36 * pr351) - (x960 + x1787) * pr4 - 2.0 * (x371 * pr116)
                 - x5 * (x184 + 2.0 * pr268 - pr266 + x6 * x230 + x958 - ie33 * x4))
         - u5d * x1791 + u9d * x1795 + u10d * x1796 + u11d * x1797 - x1801
         - me * (x1357 + x338 * x1110 - x1103 * pr13)
@@ -7678,20 +7713,20 @@ pub fn dynamics_jacobian(
         - u3d * x1632);
     // dR/dq[3][8]
     dq[41] = g * (x365 - mj * (x3 * x1205 - x2 * x1206)) + x1832 * pr2
-        + mh * (l6 * (x608 * pr5 + x27 * x614 - x28 * x1191) + x343 * x1189)
-        + mj * (x347 * x1255 + x666 * x1206 - x650 * x1205 + x348 * x1262) - x33 * x1647
-        - x1833 - x334 * x1686 - x1834 - x43 * x1702 - u1d * x1267 + u2d * x1341
+        + mh * (l6 * (x608 * pr5 + x29 * x614 - x30 * x1191) + x343 * x1189)
+        + mj * (x347 * x1255 + x666 * x1206 - x650 * x1205 + x348 * x1262) - x35 * x1647
+        - x1833 - x334 * x1686 - x1834 - x45 * x1702 - u1d * x1267 + u2d * x1341
         - u3d * x1718
         + u4d
             * ((2.0 * pr212 - x392 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x343 * pr5) + 2.0 * (x27 * pr43)) * pr17
+                + (2.0 * (x343 * pr5) + 2.0 * (x29 * pr43)) * pr17
                 + mj * (2.0 * (x347 * x1205) + 2.0 * (x348 * x1206)) - x1814 - x1815
                 + 2.0 * x1816 - x1817 - x1818) + u5d * x1824 - u10d * x1828
         - u11d * x1831 - x1835 + x328 * x1696 + u9d * x1827 - x1736 * pr4;
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
     // dR/dq[3][9]
-    dq[42] = -(x1833 + x1834 + x1835 + x334 * x1747 + x43 * x1751 + u3d * x1752
+    dq[42] = -(x1833 + x1834 + x1835 + x334 * x1747 + x45 * x1751 + u3d * x1752
         + u4d
             * (x1814 + x1815 - 2.0 * x1816 + x1817 + x1818
                 - mj * (2.0 * (x347 * x1204) + 2.0 * (x153 * x348))) + u5d * x1836
@@ -7703,7 +7738,7 @@ pub fn dynamics_jacobian(
     dq[43] = -(mj
         * (l7 * (x666 * pr0 - x371 * x650) + x347 * x1317 - x348 * x1320 - pr115 * pr181
             + pr115 * pr180 + g * pr205) + x328 * x1850 + x334 * x1760 + x334 * x878
-        - x43 * x1768 - u3d * x1771
+        - x45 * x1768 - u3d * x1771
         + u4d
             * (x328 * (2.0 * x267 + 2.0 * x394 - 2.0 * x1840)
                 + (2.0 * (x347 * x371) + 2.0 * (x348 * pr0)) * pr97) - u5d * x1841
@@ -7716,16 +7751,16 @@ pub fn dynamics_jacobian(
     dq[47] = -(x1376 - x1377 + x1801
         + g * (mc * pr81 + mf * pr47 + me * pr48 + mh * pr188 - mj * pr189) + x1851 * pr7
         + x6 * x1785 - mf * (x1359 + x1063 * pr158) - mj * (x320 * x1077 - x357 * x1083)
-        + x27 * x1443 - x28 * x1444 - x1461 * pr3 + x1463 * pr0 + x39 * x1468
+        + x29 * x1443 - x30 * x1444 - x1461 * pr3 + x1463 * pr0 + x41 * x1468
         + x358 * pr365 - x358 * pr366 - u3d * x1472
-        + lam_5 * (x2 * (x17 + x4 * x73) + x1484 * pr301) + mc * (x1355 + x1047 * pr157)
+        + lam_5 * (x2 * (x17 + x4 * x75) + x1484 * pr301) + mc * (x1355 + x1047 * pr157)
         + me * (x1356 - x1056 * pr234) + mh * (x1070 * pr235 - x354 * x1074)
         - lam_4 * (x1783 + rf * (x888 - x2 * pr59 * ir0.powi(3))) - x7 * x1784);
     let pr182 = x2 * mj;
     // dR/dq[4][4]
     dq[48] = -(x926 + x927 - x928 + x929 + x6 * x1800
-        + mj * (x357 * x507 - x357 * x1148 - x320 * x666 + x320 * x1140) + x27 * x1565
-        - x28 * x1566 - x1584 * pr3 + x1586 * pr0 + x39 * x1592 + u1d * x1151
+        + mj * (x357 * x507 - x357 * x1148 - x320 * x666 + x320 * x1140) + x29 * x1565
+        - x30 * x1566 - x1584 * pr3 + x1586 * pr0 + x41 * x1592 + u1d * x1151
         + u2d * x1331 - u3d * x1597 + u4d * x1791
         - x2 * lam_1
             * (x22 - x122
@@ -7733,11 +7768,11 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr194 + x5 * x887) * pr69)
         - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr321 * ir0.powi(3)) + x5 * x1853)
-        + mc * (x1487 + x1488 - x79 * x510 + x82 * x1098)
+        + mc * (x1487 + x1488 - x81 * x510 + x84 * x1098)
         + me * (x1489 + x1490 - x302 * x1109 - x331 * x537)
         + mf * (x1491 + x1492 - x123 * x1118 - x126 * x548)
         - mh * (x310 * x1125 + x310 * x614 + x354 * x1852)
-        - x3 * lam_5 * (x74 - x4 * x1853) - x7 * x1798
+        - x3 * lam_5 * (x76 - x4 * x1853) - x7 * x1798
         - g
             * (mc * pr183 + me * x2 * x302 + mf * x2 * x123 + x2 * mh * x310
                 + x320 * pr182));
@@ -7753,12 +7788,12 @@ pub fn dynamics_jacobian(
                 - (2.0 * x1598 - 2.0 * x1599) * pr104) - u7d * x1854 + x1856
         - lam_4 * (x2 * pr255 * ir0.powi(3) - x5 * x1641) - lam_5 * x1641 * pr26
         - me * (x1613 - (x5 * x537 - x4 * x579) * pr13 + x302 * x1161 - x1855));
-    let pr154 = x27 * x28;
+    let pr154 = x29 * x30;
     // dR/dq[4][8]
-    dq[52] = -(x27 * x1832 + x28 * x1736
+    dq[52] = -(x29 * x1832 + x30 * x1736
         + mh * (x310 * x1185 - x422 * pr79 - x614 * pr60 + x354 * x1191)
         + mj * (x320 * x1226 - x507 * x1268 - x666 * x1269 + x357 * x1262) + x1872
-        + x1686 * pr3 + x1873 + x1696 * pr0 + x1874 - x39 * x1702 + u1d * x1270
+        + x1686 * pr3 + x1873 + x1696 * pr0 + x1874 - x41 * x1702 + u1d * x1270
         + u2d * x1342 - u3d * x1727 - u4d * x1824
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
@@ -7767,7 +7802,7 @@ pub fn dynamics_jacobian(
                 - x1863) + u9d * x1866 + u10d * x1867 + u11d * x1870
         - g * (x1871 + x1269 * pr182));
     // dR/dq[4][9]
-    dq[53] = -(x1872 + x1873 + x1874 + x1747 * pr3 + x1748 * pr0 - x39 * x1751
+    dq[53] = -(x1872 + x1873 + x1874 + x1747 * pr3 + x1748 * pr0 - x41 * x1751
         + u3d * x1753 + u4d * x1836
         + u5d
             * (x1859 + 2.0 * x1860 - x1861 - x1862 - x1863
@@ -7779,7 +7814,7 @@ pub fn dynamics_jacobian(
     // dR/dq[4][10]
     dq[54] = -(mj
         * (x507 * pr64 + x357 * x1320 + x666 * pr56 + x320 * x1311 + pr56 * pr105
-            - u1d * x1322 - u2d * x1351) + x1884 * pr3 + x39 * x1768 - u3d * x1773
+            - u1d * x1322 - u2d * x1351) + x1884 * pr3 + x41 * x1768 - u3d * x1773
         - u4d * x1841
         - u5d
             * (mj * (2.0 * x1772 + 2.0 * (x320 * pr64))
@@ -7872,12 +7907,12 @@ pub fn dynamics_jacobian(
     dq[90] = -(u1d * x1035 - u2d * x1024);
     // dR/dq[8][3]
     dq[91] = -(x1436 + x1437 + x1438 - x1439
-        + (x1070 * pr120 - x1074 * pr5 - x27 * x1072) * pr17
+        + (x1070 * pr120 - x1074 * pr5 - x29 * x1072) * pr17
         - mj * (x149 * x1081 - x363 * x1083 - x323 * x1077) - x1890 - x1891 + u1d * x1093
         - u2d * x1329 + u3d * x1477 - g * (x365 + mj * (x1888 + x1889)));
     // dR/dq[8][4]
     dq[92] = -(x1558 - x1559 - x1560 - x1561 - x1562
-        - ((x609 + x610 - x1124) * pr2 + x1852 * pr5 - x27 * x1128) * pr17
+        - ((x609 + x610 - x1124) * pr2 + x1852 * pr5 - x29 * x1128) * pr17
         + mj * (x323 * x1892 + x363 * x507 + x149 * x1145 - x363 * x1148) - x1893 - x1894
         + u1d * x1154 + u2d * x1334 + u3d * x1604 - u4d * x1795
         - g * (x1871 - x323 * pr182));
@@ -7890,22 +7925,22 @@ pub fn dynamics_jacobian(
                 + x363 * x1262 - g * (x1895 - x138 * x379) - u10d * x1896 + x1900 * pr39)
         + x1901 - x1902 + u1d * x1276 - u2d * x1343 + u3d * x1730 + u5d * x1866
         + u9d
-            * ((2.0 * pr154 - 2.0 * (x34.powi(2) * pr154) - 2.0 * (x33.powi(2) * pr154))
+            * ((2.0 * pr154 - 2.0 * (x36.powi(2) * pr154) - 2.0 * (x35.powi(2) * pr154))
                 * pr341
                 - mj
                     * (2.0 * (x149 * x159) - 2.0 * (x323 * x1272)
                         - 2.0 * (x363 * x1274))) - u4d * x1827
         - mh
             * (l6
-                * (x614 * pr9 - x1191 * pr5 - x27 * x1189 + x28 * x608 - x422 * pr4
+                * (x614 * pr9 - x1191 * pr5 - x29 * x1189 + x30 * x608 - x422 * pr4
                     - x1185 * pr2) - g * pr337)
         - d5
-            * ((x27 * pr359 - pr36 * pr215) * pr145
-                - (x28 * pr359 + pr42 * pr215) * pr146));
+            * ((x29 * pr359 - pr36 * pr215) * pr145
+                - (x30 * pr359 + pr42 * pr215) * pr146));
     // dR/dq[8][9]
     dq[97] = mj
         * (x323 * x1289 - x149 * x1294 - x363 * x1295 + x666 * x1290 - x507 * x1292
-            + x650 * x908 + g * (x1895 - x61 * x379) - u2d * x1349 + u10d * x1903
+            + x650 * x908 + g * (x1895 - x63 * x379) - u2d * x1349 + u10d * x1903
             + u1d * x1300
             + u9d * (2.0 * (x149 * x908) - 2.0 * (x323 * x1292) - 2.0 * (x363 * x1290))
             - x1904 * pr39) - x1905 + x1906 - u3d * x1754 - u4d * x1837 - u5d * x1875;
@@ -7917,7 +7952,7 @@ pub fn dynamics_jacobian(
                 - x1907) + u10d * x1908 + u11d * x1909
         - mj
             * (x323 * x1311 + x149 * x1317 - x363 * x1320 - x666 * pr65 + x507 * pr66
-                + x650 * pr85 + u1d * x1324 + (x30 * x381 + x29 * x379) * pr277
+                + x650 * pr85 + u1d * x1324 + (x32 * x381 + x31 * x379) * pr277
                 - u2d * x1352));
     // dR/dq[9][2]
     dq[101] = -(mj * (u1d * x1036 - u2d * x1025));
@@ -7939,12 +7974,12 @@ pub fn dynamics_jacobian(
                 - x161 * x650 - u1d * x1280 + u2d * x1344 + u9d * x1896
                 - u10d
                     * (2.0 * (x156 * x161) + 2.0 * (x325 * x1277) + 2.0 * (x367 * x1278))
-                + x1916 * pr39 + g * (x53 + x966 - x379 * pr44)));
+                + x1916 * pr39 + g * (x55 + x966 - x379 * pr44)));
     // dR/dq[9][9]
     dq[108] = k10 * stiffness_factor - x1905 + x1906
         + mj
             * (x507 * x909 - x325 * x1289 + x666 * x910 - x156 * x1294 - x367 * x1295
-                - x160 * x650 + g * (x53 + x966) - u1d * x1302 + u9d * x1903
+                - x160 * x650 + g * (x55 + x966) - u1d * x1302 + u9d * x1903
                 - u2d * x1350
                 - u10d
                     * (2.0 * (x156 * x160) + 2.0 * (x325 * x909) + 2.0 * (x367 * x910))
@@ -7952,12 +7987,12 @@ pub fn dynamics_jacobian(
     // dR/dq[9][10]
     dq[109] = -(x1910 + x1911
         + mj
-            * ((x43 * x507 + x46 * x666 - x39 * x650) * pr8 + x325 * x1311 - x156 * x1317
-                + x367 * x1320 + x50 * pr277 - u1d * x97 * pr8 - u2d * x98 * pr8)
+            * ((x45 * x507 + x48 * x666 - x41 * x650) * pr8 + x325 * x1311 - x156 * x1317
+                + x367 * x1320 + x52 * pr277 - u1d * x97 * pr8 - u2d * x98 * pr8)
         - u3d * x1780 - u4d * x1848 - u5d * x1882 + u9d * x1908
         + u10d
             * (x1907
-                - mj * (2.0 * (x39 * x156) + 2.0 * (x43 * x325) + 2.0 * (x46 * x367))
+                - mj * (2.0 * (x41 * x156) + 2.0 * (x45 * x325) + 2.0 * (x48 * x367))
                     * pr8) + u11d * x1918);
     // dR/dq[10][2]
     dq[112] = mj * (x1026 * pr119 + x1037 * pr118);
@@ -7991,7 +8026,7 @@ pub fn dynamics_jacobian(
         + mj
             * ((x1317 * pr0 - x334 * x507 - x328 * x1311 + x371 * x1320 - x289 * x666
                 - x650 * pr3) * pr1
-                - (2.0 * (x42.powi(2) * pr364) + 2.0 * (x289 * x371)
+                - (2.0 * (x44.powi(2) * pr364) + 2.0 * (x289 * x371)
                     - 2.0 * (x328 * x334)) * pr381 - x383 * pr179 + x1325 * pr118
                 + x1353 * pr119) + u3d * x1781 + u5d * x1883 - u10d * x1918 - u4d * x1849
         - u9d * x1909;
@@ -8040,21 +8075,21 @@ pub fn dynamics_jacobian(
     du[21] = -(mj * (x0 * x2025 - x1 * x2022));
     // dR/du[2][2]
     du[24] = x2
-        * (x3 * x1485 + x34 * x2087
+        * (x3 * x1485 + x36 * x2087
             - x5 * (x972 + x2029 - x2030 - x2031 - x2032 + x2037 - x2038) - x4 * x2112)
-        + mc * (x1929 * pr139 - x79 * x1927) + me * (x275 * x1932 - x331 * x1930)
+        + mc * (x1929 * pr139 - x81 * x1927) + me * (x275 * x1932 - x331 * x1930)
         + mf * (x278 * x1935 - x126 * x1933) + mh * (x284 * x1936 - x333 * x1937)
         + x3 * (x2 * x1375 + x2033 - x2034) + x10 * (x976 + x977 + x2052 - x2053 - x2054)
         + x13 * (x978 + x979 - x980 - x981 + x2057) + x10 * (x2064 - x2065)
-        + x2066 * pr88 + x381 * x2088 + x383 * x2104 + x385 * x2105 + x50 * x2111
+        + x2066 * pr88 + x381 * x2088 + x383 * x2104 + x385 * x2105 + x52 * x2111
         - mj * (x299 * x1938 + x336 * x1939) - x379 * x2089;
     // dR/du[2][3]
     du[25] = x2
-        * (x34 * x2146 + 2.0 * x2171 - x5 * (x985 - x986 - x993 - x2114 + x2115 + x2117)
-            - x4 * x2170) + mc * (x1928 * pr373 - x79 * pr389 - x1941 * pr374)
+        * (x36 * x2146 + 2.0 * x2171 - x5 * (x985 - x986 - x993 - x2114 + x2115 + x2117)
+            - x4 * x2170) + mc * (x1928 * pr373 - x81 * pr389 - x1941 * pr374)
         + x10 * (x994 - x995 - x2123 + x2124 - x2125)
         + x13 * (x997 + x998 - x999 - x1000 + x2127) + x10 * (x2131 - x2132)
-        + x2133 * pr88 + x381 * x2147 - x383 * x2162 + x385 * x2163 - x50 * x2169
+        + x2133 * pr88 + x381 * x2147 - x383 * x2162 + x385 * x2163 - x52 * x2169
         - me * (x1945 * pr107 + x1943 * pr48 + x1944 * pr232)
         - mf * (x1947 * pr47 + x1948 * pr159 - x1950 * pr106)
         - mh * (x1952 * pr233 + x1953 * pr72 + x1954 * pr53)
@@ -8062,13 +8097,13 @@ pub fn dynamics_jacobian(
         - x3 * (x988 - x989 - x990 - x991 + x992 + pr270);
     // dR/du[2][4]
     du[26] = x2
-        * (x34 * x2192 - x5 * (x178 - 2.0 * x179 - x924 - x1003 - x1004) - x4 * x2212)
-        + mc * (x79 * pr294 + x1961 * pr139 + x1960 * pr81)
+        * (x36 * x2192 - x5 * (x178 - 2.0 * x179 - x924 - x1003 - x1004) - x4 * x2212)
+        + mc * (x81 * pr294 + x1961 * pr139 + x1960 * pr81)
         + me * (x275 * x1966 + x1967 * pr107 - x1965 * pr48)
         + mf * (x278 * x1971 + x1972 * pr106 - x1970 * pr47)
         - mh * (x284 * x1976 - x1978 * pr72 + x1979 * pr53)
         - mj * (x299 * x1984 + x1986 * pr38 - x1987 * pr27) - x10 * (x1009 - x2182)
-        - x381 * x2193 + x383 * x2204 - x385 * x2205 + x50 * x2211
+        - x381 * x2193 + x383 * x2204 - x385 * x2205 + x52 * x2211
         + x10 * (x2175 + x2176 + x2177) - x13 * (x2178 + x2179) - pr88 * pr141
         + x379 * x2194;
     // dR/du[2][5]
@@ -8083,18 +8118,18 @@ pub fn dynamics_jacobian(
     // dR/du[2][8]
     du[30] = -(mh * (x284 * pr147 + pr72 * pr203 + pr53 * pr204)
         + mj * (x2009 * pr38 + x2010 * pr27 - x299 * x2007) + x381 * x2224 + x383 * x2240
-        + x385 * x2245 + x50 * x2251 + x379 * x2225 - x2223 * pr213);
+        + x385 * x2245 + x52 * x2251 + x379 * x2225 - x2223 * pr213);
     // dR/du[2][9]
     du[31] = -(mj * (x299 * x2015 - x2017 * pr38 + x2018 * pr27) + x383 * x2253
-        + x385 * x2254 + x50 * x2257);
+        + x385 * x2254 + x52 * x2257);
     let pr153 = ij31 * x2263;
     // dR/du[2][10]
     du[32] = mj * (x299 * x2022 + x2024 * pr27 - x2023 * pr38) - x383 * x2261
-        + x385 * x2262 - x50 * pr153;
+        + x385 * x2262 - x52 * pr153;
     // dR/du[3][2]
     du[35] = -(x5 * x2112 + x2 * (2.0 * x2171 + x1927 * pr70)
         + me * (x1930 * pr292 - x1930 * pr191) + mf * (x1933 * pr293 - x1933 * pr192)
-        - x33 * x2087 - x334 * x2104 - x43 * x2111 - x1937 * pr148 - x1939 * pr349
+        - x35 * x2087 - x334 * x2104 - x45 * x2111 - x1937 * pr148 - x1939 * pr349
         + x2088 * pr2 + x2089 * pr4 + x328 * x2105
         - x4
             * (x972 + x2029 - x2030 - x2031 - x2032 + x2037 - x2038 - x7 * x2266
@@ -8102,15 +8137,15 @@ pub fn dynamics_jacobian(
     // dR/du[3][3]
     du[36] = x4 * (x985 - x986 - x993 - x2114 + x2115 + x2117 + x6 * x2267 - x7 * x2269)
         + pr70 * pr250 - me * (x338 * x1945 - x1943 * pr13)
-        + mj * (x347 * x1957 - x348 * x1958) + x33 * x2146 - x334 * x2162 - x43 * x2169
+        + mj * (x347 * x1957 - x348 * x1958) + x35 * x2146 - x334 * x2162 - x45 * x2169
         + mf * (x1947 * pr14 + x340 * x1950) + mh * (x343 * x1953 + x1954 * pr43)
         - x2147 * pr2 - x2148 * pr4 - x328 * x2163 - x5 * x2170;
     // dR/du[3][4]
     du[37] = x967 * pr70
         + x4 * (x178 - 2.0 * x179 - x924 - x1003 - x1004 + x7 * x2271 - x6 * x2270)
         + me * (x338 * x1967 + x1965 * pr13) + mf * (x340 * x1972 + x1970 * pr14)
-        - mh * (x343 * x1978 - x1979 * pr43) + x334 * x2204 + x43 * x2211
-        + mj * (x347 * x1986 - x348 * x1987) + x33 * x2192 + x2193 * pr2 + x2194 * pr4
+        - mh * (x343 * x1978 - x1979 * pr43) + x334 * x2204 + x45 * x2211
+        + mj * (x347 * x1986 - x348 * x1987) + x35 * x2192 + x2193 * pr2 + x2194 * pr4
         + x328 * x2205 - x5 * x2212;
     // dR/du[3][5]
     du[38] = -(id22 * x172);
@@ -8120,32 +8155,32 @@ pub fn dynamics_jacobian(
     // dR/du[3][7]
     du[40] = -(x2220 * pr29 - x5 * x2221);
     // dR/du[3][8]
-    du[41] = mh * (x343 * pr203 + l6.powi(2) * x28 * x2000)
-        + mj * (x347 * x2009 + x348 * x2010) + x2223 * pr212 - x334 * x2240 - x43 * x2251
+    du[41] = mh * (x343 * pr203 + l6.powi(2) * x30 * x2000)
+        + mj * (x347 * x2009 + x348 * x2010) + x2223 * pr212 - x334 * x2240 - x45 * x2251
         + x2224 * pr2 - x2225 * pr4 + x328 * x2245;
     // dR/du[3][9]
     du[42] = -(mj * (x347 * x2017 - x348 * x2018) - x328 * x2254 + x334 * x2253
-        + x43 * x2257);
+        + x45 * x2257);
     // dR/du[3][10]
-    du[43] = -(mj * (x348 * x2024 - x347 * x2023) + x334 * x2261 + x43 * pr153
+    du[43] = -(mj * (x348 * x2024 - x347 * x2023) + x334 * x2261 + x45 * pr153
         + x328 * x2262);
     // dR/du[4][2]
     du[46] = x2033 - x2034 + x2 * x1851 + x6 * x2266 + x7 * x2264
-        - mc * (x82 * x1929 + x1927 * pr81) - me * (x302 * x1932 + x1930 * pr48)
+        - mc * (x84 * x1929 + x1927 * pr81) - me * (x302 * x1932 + x1930 * pr48)
         - mf * (x123 * x1935 + x1933 * pr47) - mh * (x310 * x1936 - x1937 * pr188)
-        - mj * (x320 * x1938 + x1939 * pr189) + x27 * x2088 - x28 * x2089 + x2104 * pr3
-        + x2105 * pr0 - x39 * x2111;
+        - mj * (x320 * x1938 + x1939 * pr189) + x29 * x2088 - x30 * x2089 + x2104 * pr3
+        + x2105 * pr0 - x41 * x2111;
     // dR/du[4][3]
     du[47] = -(x988 - x989 - x990 - x991 + x992 + pr270
         + mc * (x1940 * pr167 - x1941 * pr157) + me * (x331 * x1943 - x1944 * pr234)
         + mf * (x126 * x1947 - x1948 * pr158) + mj * (x320 * x1956 - x357 * x1958)
-        - x27 * x2147 + x28 * x2148 + x2162 * pr3 - x2163 * pr0 - x39 * x2169
+        - x29 * x2147 + x30 * x2148 + x2162 * pr3 - x2163 * pr0 - x41 * x2169
         - mh * (x354 * x1954 + x1952 * pr235) - x7 * x2267 - x6 * x2269);
     // dR/du[4][4]
-    du[48] = -(x6 * x2271 + x7 * x2270 + mc * (x82 * x1961 - x79 * x1960)
+    du[48] = -(x6 * x2271 + x7 * x2270 + mc * (x84 * x1961 - x81 * x1960)
         + me * (x302 * x1966 + x331 * x1965) + mf * (x123 * x1971 + x126 * x1970)
-        - mh * (x310 * x1976 + x354 * x1979) + x27 * x2193 - x28 * x2194 - x2204 * pr3
-        + x2205 * pr0 + x39 * x2211 + mj * (x320 * x1984 - x357 * x1987));
+        - mh * (x310 * x1976 + x354 * x1979) + x29 * x2193 - x30 * x2194 - x2204 * pr3
+        + x2205 * pr0 + x41 * x2211 + mj * (x320 * x1984 - x357 * x1987));
     // dR/du[4][6]
     du[50] = -(x7 * x2272 + me * (x302 * x1991 + x331 * x1990)
         + mf * (x123 * pr103 + x126 * pr129) - x6 * x2273);
@@ -8153,12 +8188,12 @@ pub fn dynamics_jacobian(
     du[51] = -(x7 * x2220);
     // dR/du[4][8]
     du[52] = mh * (x310 * pr147 + x354 * pr204) + mj * (x320 * x2007 - x357 * x2010)
-        - x27 * x2224 - x28 * x2225 - x2240 * pr3 - x2245 * pr0 + x39 * x2251;
+        - x29 * x2224 - x30 * x2225 - x2240 * pr3 - x2245 * pr0 + x41 * x2251;
     // dR/du[4][9]
     du[53] = -(mj * (x357 * x2018 + x320 * x2015) + x2253 * pr3 + x2254 * pr0
-        - x39 * x2257);
+        - x41 * x2257);
     // dR/du[4][10]
-    du[54] = -(x2261 * pr3 - x2262 * pr0 - x39 * pr153
+    du[54] = -(x2261 * pr3 - x2262 * pr0 - x41 * pr153
         - mj * (x357 * x2024 + x320 * x2022));
     // dR/du[5][2]
     du[57] = x1014;
@@ -8196,14 +8231,14 @@ pub fn dynamics_jacobian(
         + x2274 - x2275 - (x1936 * pr2 + x360 * x1937) * pr17;
     // dR/du[8][3]
     du[91] = x2141 - x2142 + x2143 - x2144 - x2145
-        + (x1952 * pr120 + x1954 * pr5 - x27 * x1953) * pr17
+        + (x1952 * pr120 + x1954 * pr5 - x29 * x1953) * pr17
         - mj * (x149 * x1957 - x363 * x1958 - x323 * x1956) - x2276 - x2277;
     // dR/du[8][4]
     du[92] = x2187 + x2188 - x2189 + x2190 + x2191
         + mj * (x323 * x1984 - x149 * x1986 + x363 * x1987) + x2278 + x2279
-        + (x1979 * pr5 + x27 * x1978 + x1976 * pr2) * pr17;
+        + (x1979 * pr5 + x29 * x1978 + x1976 * pr2) * pr17;
     // dR/du[8][8]
-    du[96] = d5.powi(2) * x27.powi(2) * pr215 + ih31 * x2223 - x2280 + x2281
+    du[96] = d5.powi(2) * x29.powi(2) * pr215 + ih31 * x2223 - x2280 + x2281
         + (x2000 * pr79 - x1999 * pr114 + x1998 * pr60) * pr17
         - mj * (x149 * x2009 + x363 * x2010 + x323 * x2007);
     // dR/du[8][9]
@@ -9108,6 +9143,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[51] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 22],
+    du: &mut [f64; 22],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 22];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[13] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[14] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[15] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[17] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 22];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 2755 operations.
 #[inline(never)]
@@ -12302,6 +12415,26 @@ impl Model for FlexibleRider {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "gyro",
@@ -403,7 +403,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -412,12 +427,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 1620),
-        ("outputs", 567),
+        ("outputs", 613),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 5700),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 1296),
         ("upright_holonomic", 12),
         ("state_accelerations", 1905),
@@ -425,7 +441,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "gyro"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -2293,10 +2316,11 @@ pub fn state_terms(
                 - u5 * (x24 - x26 * pr1))
         - x3 * (u4 * (x265 + x6 * (x40 - x46 + x261)) + u4 * (x44 + x265 - u4 * x28)));
 }
-/// The named outputs of `INFO.outputs` at a state. 567 operations.
+/// The named outputs of `INFO.outputs` at a state. 613 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -2308,6 +2332,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -2345,177 +2370,187 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr12 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr12;
-    let pr0 = x3 * x7;
+    let pr13 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr13;
+    let pr2 = x3 * x7;
     let pr6 = x2 * x6;
-    let x9 = pr0 - x5 * pr6;
-    let pr26 = x5 * pr0;
-    let x10 = pr6 - pr26;
-    let pr11 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr11;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = l1 * x4 + l2 * x5;
-    let x17 = l2 * x4;
-    let x18 = l1 * x5;
-    let x19 = x17 - x18;
-    let x20 = rr - x17 + x18;
-    let x21 = x16.powi(2);
-    let x22 = rr.powi(2) * md;
-    let x23 = d2 + l4;
-    let x24 = d3 + l3;
-    let x25 = x4 * x23;
-    let x26 = d1 + d3 * x6;
-    let x27 = x5 * x26;
-    let x28 = x15 - x27;
-    let x29 = d2 * x5 + x4 * x26;
-    let pr4 = x1 * x3;
-    let x30 = x0 * x28 - x29 * pr4;
-    let pr3 = x0 * x3;
-    let x31 = x1 * x28 + x29 * pr3;
-    let x32 = x29.powi(2);
-    let x33 = x28.powi(2) + x32;
-    let x34 = ic31 * x5;
-    let x35 = ic31 * x4;
-    let x36 = ie11 * x9;
+    let x9 = pr2 - x5 * pr6;
+    let pr27 = x5 * pr2;
+    let x10 = pr6 - pr27;
+    let pr12 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr12;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr3 = x4 * x7;
+    let pr20 = x0 * pr3;
+    let x17 = pr20 + x1 * x10;
+    let pr21 = x1 * pr3;
+    let x18 = x0 * x10 - pr21;
+    let x19 = l1 * x4 + l2 * x5;
+    let x20 = l2 * x4;
+    let x21 = l1 * x5;
+    let x22 = x20 - x21;
+    let x23 = rr - x20 + x21;
+    let x24 = x19.powi(2);
+    let x25 = rr.powi(2) * md;
+    let x26 = d2 + l4;
+    let x27 = d3 + l3;
+    let x28 = x4 * x26;
+    let x29 = d1 + d3 * x6;
+    let x30 = x5 * x29;
+    let x31 = x16 - x30;
+    let x32 = d2 * x5 + x4 * x29;
+    let pr1 = x1 * x3;
+    let x33 = x0 * x31 - x32 * pr1;
+    let pr0 = x0 * x3;
+    let x34 = x1 * x31 + x32 * pr0;
+    let x35 = x32.powi(2);
+    let x36 = x31.powi(2) + x35;
+    let x37 = ic31 * x5;
+    let x38 = ic31 * x4;
+    let x39 = ie11 * x9;
     let pr5 = x2 * x4;
-    let x37 = ie31 * pr5;
-    let x38 = ie31 * x9;
-    let x39 = ie33 * pr5;
-    let pr13 = x4 * x6;
-    let x40 = ie11 * pr13;
-    let x41 = ie31 * x5;
-    let x42 = ie31 * pr13;
-    let x43 = if22 * x11;
-    let x44 = x11 * ig22;
-    let x45 = mc + md + me + mf + mg;
-    let x46 = if22 + ig22;
-    let x47 = x24 * pr6 - x24 * pr26;
-    let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
-    let x49 = x13 + x3 * (rr + x14 - x15);
-    let pr27 = x6 * x24;
-    let x50 = d1 + pr27;
-    let x51 = x5 * x50;
-    let x52 = x25 - x51;
-    let x53 = mf + mg;
-    let x54 = x5 * x23 + x4 * x50;
-    let x55 = rr - x25 + x51;
-    let pr21 = x2 * x55;
-    let x56 = pr21 - x24 * pr0;
-    let x57 = rr - x15 + x27;
-    let pr15 = d3 * pr0;
-    let pr22 = x2 * x57;
-    let x58 = pr15 - pr22;
-    let pr16 = mc * x20;
-    let pr8 = rr * md;
-    let x59 = pr16 + pr8;
-    let x60 = x54.powi(2);
-    let x61 = x32 + x49.powi(2);
-    let x62 = x2 * (x34 - ic33 * x4);
-    let x63 = x35 - ic11 * x5;
-    let x64 = if11 + ig11;
-    let x65 = x29 * pr22 - x29 * pr15;
-    let x66 = x36 + x37 + if11 * x9 + x9 * ig11;
-    let x67 = ie22 * x11 + x43 + x44;
-    let x68 = x3 * x29.powi(2) - x28 * x49;
-    let x69 = ie33 + if11 + ig11;
-    let x70 = d3.powi(2) * x7.powi(2) + x57.powi(2);
-    let x71 = ie22 + if22 + ig22;
-    let x72 = x1 * x29 + x0 * x49;
-    let x73 = x0 * x29 - x1 * x49;
-    let x74 = x2 * (x14 - x15);
+    let x40 = ie31 * pr5;
+    let x41 = ie31 * x9;
+    let x42 = ie33 * pr5;
+    let pr7 = x4 * x6;
+    let x43 = ie11 * pr7;
+    let x44 = ie31 * x5;
+    let x45 = ie31 * pr7;
+    let x46 = if22 * x11;
+    let x47 = x11 * ig22;
+    let x48 = mc + md + me + mf + mg;
+    let x49 = if22 + ig22;
+    let x50 = x27 * pr6 - x27 * pr27;
+    let x51 = x14 + l3 * x8 + x3 * (rr + x15 - x28);
+    let x52 = x14 + x3 * (rr + x15 - x16);
+    let pr28 = x6 * x27;
+    let x53 = d1 + pr28;
+    let x54 = x5 * x53;
+    let x55 = x28 - x54;
+    let x56 = mf + mg;
+    let x57 = x5 * x26 + x4 * x53;
+    let x58 = rr - x28 + x54;
+    let pr22 = x2 * x58;
+    let x59 = pr22 - x27 * pr2;
+    let x60 = rr - x16 + x30;
+    let pr16 = d3 * pr2;
+    let pr23 = x2 * x60;
+    let x61 = pr16 - pr23;
+    let pr17 = mc * x23;
+    let pr9 = rr * md;
+    let x62 = pr17 + pr9;
+    let x63 = x57.powi(2);
+    let x64 = x35 + x52.powi(2);
+    let x65 = x2 * (x37 - ic33 * x4);
+    let x66 = x38 - ic11 * x5;
+    let x67 = if11 + ig11;
+    let x68 = x32 * pr23 - x32 * pr16;
+    let x69 = x39 + x40 + if11 * x9 + x9 * ig11;
+    let x70 = ie22 * x11 + x46 + x47;
+    let x71 = x3 * x32.powi(2) - x31 * x52;
+    let x72 = ie33 + if11 + ig11;
+    let x73 = d3.powi(2) * x7.powi(2) + x60.powi(2);
+    let x74 = ie22 + if22 + ig22;
+    let x75 = x1 * x32 + x0 * x52;
+    let x76 = x0 * x32 - x1 * x52;
+    let x77 = x2 * (x15 - x16);
     let pr14 = u6 * id22;
-    let pr9 = u9 * ig22;
-    let pr7 = x24 * x54;
-    let pr2 = d3 * x53;
-    let pr24 = x4 * x24;
-    let pr17 = me * x7;
-    let pr10 = u8 * x46;
-    let pr28 = x53 * x58;
-    let pr18 = me * x56;
-    let pr23 = x2 * x59;
-    let pr25 = x5 * x7.powi(2);
-    let pr1 = x4 * x7;
-    let pr20 = x1 * pr1;
-    let pr19 = x0 * pr1;
-    out[0] = 0.5 * (u1.powi(2) * x45) + 0.5 * (u2.powi(2) * x45)
+    let pr10 = u9 * ig22;
+    let pr8 = x27 * x57;
+    let pr4 = d3 * x56;
+    let pr25 = x4 * x27;
+    let pr18 = me * x7;
+    let pr11 = u8 * x49;
+    let pr29 = x56 * x61;
+    let pr19 = me * x59;
+    let pr24 = x2 * x62;
+    let pr26 = x5 * x7.powi(2);
+    out[0] = 0.5 * (u1.powi(2) * x48) + 0.5 * (u2.powi(2) * x48)
         + 0.5 * (u6.powi(2) * id22) + 0.5 * (u9.powi(2) * ig22)
         + u3
-            * (x3 * pr14 + u8 * (x43 + x44) + x11 * pr9
+            * (x3 * pr14 + u8 * (x46 + x47) + x11 * pr10
                 + 0.5
                     * (u3
-                        * (x9 * (x36 + x37) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * (x39 + x40) + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2) + x9.powi(2) * ig11 + x11.powi(2) * ig22
                             + x2
-                                * (x4 * (x38 + x39 - x62 + x64 * pr5) - x63 * pr11
-                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x22)
-                            + mc * (x21 + x3.powi(2) * x20.powi(2))
-                            + me * (x48.powi(2) + x60) + mf * x61 + mg * x61))
+                                * (x4 * (x41 + x42 - x65 + x67 * pr5) - x66 * pr12
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x25)
+                            + mc * (x24 + x3.powi(2) * x23.powi(2))
+                            + me * (x51.powi(2) + x63) + mf * x64 + mg * x64))
                 + u4
-                    * (x2 * x16 * pr16
-                        + x4 * (x2 * x63 + x6 * x66 + x64 * pr11 - x7 * x67)
-                        + x5 * (x38 + x39 - x62) + me * (x54 * pr21 - pr0 * pr7)
-                        + mf * x65 + mg * x65)
+                    * (x2 * x19 * pr17
+                        + x4 * (x2 * x66 + x6 * x69 + x67 * pr12 - x7 * x70)
+                        + x5 * (x41 + x42 - x65) + me * (x57 * pr22 - pr2 * pr8)
+                        + mf * x68 + mg * x68)
                 + u5
-                    * (x6 * x67 + x7 * x66 + x3 * (ic22 + id22)
-                        + mc * (x3 * x16.powi(2) - x3 * x19 * x20)
-                        + me * (x3 * x54.powi(2) - x48 * x52) + mf * x68 + mg * x68)
+                    * (x6 * x70 + x7 * x69 + x3 * (ic22 + id22)
+                        + mc * (x3 * x19.powi(2) - x3 * x22 * x23)
+                        + me * (x3 * x57.powi(2) - x51 * x55) + mf * x71 + mg * x71)
                 + u7
-                    * (x38 + x69 * pr5 + (x7 * (x4 * x49 - x29 * pr12) + x29 * pr6) * pr2
-                        + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
+                    * (x41 + x72 * pr5 + (x7 * (x4 * x52 - x32 * pr13) + x32 * pr6) * pr4
+                        + me * (x7 * (x51 * pr25 - pr8 * pr13) + pr6 * pr8))
                 - u1
-                    * (pr3 * pr8 + mc * (x1 * x16 + x20 * pr3)
-                        + me * (x0 * x48 + x1 * x54) + mf * x72 + mg * x72)
+                    * (pr0 * pr9 + mc * (x1 * x19 + x23 * pr0)
+                        + me * (x0 * x51 + x1 * x57) + mf * x75 + mg * x75)
                 - u2
-                    * (pr4 * pr8 - mc * (x0 * x16 - x20 * pr4)
-                        - me * (x0 * x54 - x1 * x48) - mf * x73 - mg * x73))
+                    * (pr1 * pr9 - mc * (x0 * x19 - x23 * pr1)
+                        - me * (x0 * x57 - x1 * x51) - mf * x76 - mg * x76))
         + u5
-            * (pr14 + x6 * pr9
+            * (pr14 + x6 * pr10
                 + u1
-                    * (mc * (x0 * x19 - x16 * pr4) + mf * x30 + mg * x30
-                        + me * (x0 * x52 - x54 * pr4))
+                    * (mc * (x0 * x22 - x19 * pr1) + mf * x33 + mg * x33
+                        + me * (x0 * x55 - x57 * pr1))
                 + u2
-                    * (mc * (x1 * x19 + x16 * pr3) + mf * x31 + mg * x31
-                        + me * (x1 * x52 + x54 * pr3))
+                    * (mc * (x1 * x22 + x19 * pr0) + mf * x34 + mg * x34
+                        + me * (x1 * x55 + x57 * pr0))
                 + u4
                     * (x7
-                        * (x40 + x41 - d3 * (mf * x29 + mg * x29)
-                            - (ie22 - if11 + if22 - ig11 + ig22) * pr13) - pr7 * pr17)
+                        * (x43 + x44 - d3 * (mf * x32 + mg * x32)
+                            - (ie22 - if11 + if22 - ig11 + ig22) * pr7) - pr8 * pr18)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x21 + x19.powi(2)) + mf * x33 + mg * x33
-                            + x6.powi(2) * x71 + x7.powi(2) * (ie11 + if11 + ig11)
-                            + me * (x60 + x52.powi(2))))
+                        * (ic22 + id22 + mc * (x24 + x22.powi(2)) + mf * x36 + mg * x36
+                            + x6.powi(2) * x74 + x7.powi(2) * (ie11 + if11 + ig11)
+                            + me * (x63 + x55.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x52 * pr24 + x5 * pr7) * pr17
-                        - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
+                    * (ie31 * x7 - (x55 * pr25 + x5 * pr8) * pr18
+                        - x7 * (x4 * x31 + x5 * x32) * pr4) + x6 * pr11)
         + u4
-            * (u1 * (x1 * pr28 - x1 * pr18 - x1 * pr23)
-                + u2 * (x0 * pr23 + x0 * pr18 - x0 * pr28)
+            * (u1 * (x1 * pr29 - x1 * pr19 - x1 * pr24)
+                + u2 * (x0 * pr24 + x0 * pr19 - x0 * pr29)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x20.powi(2) + x22
+                        * (id11 + mc * x23.powi(2) + x25
                             + x4
-                                * (ic11 * x4 + x34
-                                    + x4 * (x7.powi(2) * x71 + x6.powi(2) * x64)
-                                    + x6 * (x40 + x41))
-                            + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x64)
-                            + me * (x7.powi(2) * x24.powi(2) + x55.powi(2)) + mf * x70
-                            + mg * x70))
+                                * (ic11 * x4 + x37
+                                    + x4 * (x7.powi(2) * x74 + x6.powi(2) * x67)
+                                    + x6 * (x43 + x44))
+                            + x5 * (x38 + ic33 * x5 + x45 + ie33 * x5 + x5 * x67)
+                            + me * (x7.powi(2) * x27.powi(2) + x58.powi(2)) + mf * x73
+                            + mg * x73))
                 + u7
-                    * (x42 + x5 * x69 + (d3 * pr25 + x6 * x57) * pr2
-                        + me * (x55 * pr27 + x24.powi(2) * pr25)) - pr1 * pr10
-                - pr1 * pr9)
+                    * (x45 + x5 * x72 + (d3 * pr26 + x6 * x60) * pr4
+                        + me * (x58 * pr28 + x27.powi(2) * pr26)) - pr3 * pr11
+                - pr3 * pr10)
         + u7
-            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 - x0 * x47))
-                + 0.5 * (u7 * (ie33 + if11 + ig11 + me * x24.powi(2) + d3.powi(2) * x53))
-                - u1 * (me * (x24 * pr19 + x1 * x47) + (pr19 + x1 * x10) * pr2))
-        + u8 * (0.5 * pr10 + pr9);
-    out[1] = g * x2 * pr8 + g * x53 * (x12 - d3 * x9 + x74) + mc * g * (x12 - x2 * x19)
-        + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
+            * (u2 * (x18 * pr4 - me * (x27 * pr21 - x0 * x50))
+                + 0.5 * (u7 * (ie33 + if11 + ig11 + me * x27.powi(2) + d3.powi(2) * x56))
+                - u1 * (me * (x27 * pr20 + x1 * x50) + x17 * pr4))
+        + u8 * (0.5 * pr11 + pr10);
+    out[1] = g * x2 * pr9 + g * x56 * (x13 - d3 * x9 + x77) + mc * g * (x13 - x2 * x22)
+        + me * g * (x13 - l4 * pr5 - x9 * x27 + x77);
+    let pr15 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr7 + x0 * x8) - x18 * pr15 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr7 - x1 * x8) - x17 * pr15 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -2688,30 +2723,30 @@ pub fn dynamics_jacobian(
     let pr29 = rf * x7;
     let pr181 = x13 * pr29;
     let x24 = pr181 * ir0;
+    let pr5 = x3 * x4;
+    let x25 = x0 * x5 + x1 * pr5;
+    let x26 = x1 * x5 - x0 * pr5;
     let pr41 = u5 * x4;
-    let x25 = d2 * pr41;
+    let x27 = d2 * pr41;
     let pr0 = x4 * x7;
     let pr83 = u7 * d3;
-    let x26 = pr0 * pr83;
-    let x27 = d1 + x23 + x24;
-    let x28 = x5 * x27;
-    let x29 = d2 * pr10;
-    let x30 = d3 * x12;
-    let x31 = l1 * x4;
-    let x32 = l2 * x5;
-    let x33 = x31 + x32;
-    let x34 = l2 * x4;
-    let x35 = l1 * x5;
-    let x36 = x34 - x35;
-    let x37 = u3 * x33;
-    let x38 = rr - x34 + x35;
-    let pr5 = x3 * x4;
-    let x39 = x0 * x5 + x1 * pr5;
-    let x40 = x1 * x5 - x0 * pr5;
-    let x41 = x1 * x33;
-    let x42 = x0 * x33;
-    let pr24 = x3 * x33;
-    let x43 = mc * (x0 * x36 - x1 * pr24);
+    let x28 = pr0 * pr83;
+    let x29 = d1 + x23 + x24;
+    let x30 = x5 * x29;
+    let x31 = d2 * pr10;
+    let x32 = d3 * x12;
+    let x33 = l1 * x4;
+    let x34 = l2 * x5;
+    let x35 = x33 + x34;
+    let x36 = l2 * x4;
+    let x37 = l1 * x5;
+    let x38 = x36 - x37;
+    let x39 = u3 * x35;
+    let x40 = rr - x36 + x37;
+    let x41 = x1 * x35;
+    let x42 = x0 * x35;
+    let pr24 = x3 * x35;
+    let x43 = mc * (x0 * x38 - x1 * pr24);
     let pr3 = x4 * x6;
     let x44 = l3 * pr3;
     let x45 = l4 * x5;
@@ -2890,7 +2925,7 @@ pub fn dynamics_jacobian(
     let pr137 = mf * x69;
     let pr183 = mg * x69;
     let pr88 = me * x183;
-    let x184 = mc * x33 + pr88 + pr137 + pr183;
+    let x184 = mc * x35 + pr88 + pr137 + pr183;
     let x185 = rr - x57 + x179;
     let pr158 = x2 * x185;
     let pr100 = x3 * pr2;
@@ -2898,7 +2933,7 @@ pub fn dynamics_jacobian(
     let x187 = rr - x22 + x65;
     let pr159 = x2 * x187;
     let x188 = pr101 - pr159;
-    let pr30 = mc * x38;
+    let pr30 = mc * x40;
     let pr26 = rr * md;
     let x189 = pr30 + pr26;
     let pr139 = ic33 * x4;
@@ -2912,10 +2947,10 @@ pub fn dynamics_jacobian(
     let x196 = ie22 - if11 + if22 - ig11 + ig22;
     let x197 = x5 * x69;
     let pr45 = u4 * rr;
-    let x198 = pr45 + u4 * x38;
-    let x199 = u5.powi(2) * x33;
+    let x198 = pr45 + u4 * x40;
+    let x199 = u5.powi(2) * x35;
     let pr18 = u4 * x2;
-    let x200 = u3 * (x37 + 2.0 * (u5 * pr24) - x36 * pr18 + x2 * x198) + x199;
+    let x200 = u3 * (x39 + 2.0 * (u5 * pr24) - x38 * pr18 + x2 * x198) + x199;
     let pr84 = u7 * x5;
     let x201 = u4 + pr84;
     let pr82 = u5 * pr3;
@@ -2962,16 +2997,16 @@ pub fn dynamics_jacobian(
     let x235 = x230 * pr28;
     let x236 = u3 * (pr6 * pr16 - x218 - x219 - u3 * x69 - x227 - x3 * x229 - x232);
     let x237 = x234 + x235 - x236;
-    let x238 = x3 * x36;
-    let pr125 = u5 * x36;
+    let x238 = x3 * x38;
+    let pr125 = u5 * x38;
     let x239 = u3 * (x15 - x238) - 2.0 * pr125;
-    let pr80 = u4 * x33;
+    let pr80 = u4 * x35;
     let x240 = u5 * pr80;
     let x241 = x239 * pr9;
     let x242 = 2.0 * x240 - x241;
-    let x243 = u4.powi(2) * x38;
+    let x243 = u4.powi(2) * x40;
     let x244 = x239 * pr1;
-    let x245 = u5.powi(2) * x36;
+    let x245 = u5.powi(2) * x38;
     let x246 = x243 + x244 - x245;
     let x247 = x2 * x242 - x3 * x246;
     let x248 = u4.powi(2);
@@ -2999,7 +3034,7 @@ pub fn dynamics_jacobian(
     let x269 = x3 * x268 + x2 * x263;
     let x270 = x64 * pr28;
     let pr77 = u3 * x177;
-    let x271 = x25 - 2.0 * x26 + x256 - pr77 - x270;
+    let x271 = x27 - 2.0 * x28 + x256 - pr77 - x270;
     let x272 = u4 + 2.0 * pr84;
     let x273 = u4 * (x61 + x228 + x258 - x272 * pr6);
     let x274 = x271 * pr9;
@@ -3120,7 +3155,7 @@ pub fn dynamics_jacobian(
     let pr32 = x1 * x3;
     let x377 = x376 + x66 * pr32;
     let x378 = l3 * x12;
-    let x379 = x30 + x378;
+    let x379 = x32 + x378;
     let x380 = x1 * x69;
     let pr31 = x0 * x3;
     let x381 = x380 - x66 * pr31;
@@ -3170,7 +3205,7 @@ pub fn dynamics_jacobian(
     let x424 = ie11 * pr15;
     let x425 = ie31 * x4;
     let x426 = ie31 * pr15;
-    let x427 = 2.0 * pr80 + 2.0 * (x36 * pr9);
+    let x427 = 2.0 * pr80 + 2.0 * (x38 * pr9);
     let x428 = 2.0 * pr123 - 2.0 * x63;
     let x429 = pr3 * pr42;
     let x430 = x79 * pr10;
@@ -3226,7 +3261,7 @@ pub fn dynamics_jacobian(
     let x474 = u8 + u9;
     let x475 = x1 * x183;
     let x476 = x380 + x0 * x177;
-    let x477 = pr26 * pr31 + mc * (x41 + x38 * pr31) + me * (x0 * x174 + x475)
+    let x477 = pr26 * pr31 + mc * (x41 + x40 * pr31) + me * (x0 * x174 + x475)
         + mf * x476 + mg * x476;
     let pr109 = x181 * x188;
     let pr86 = me * x1;
@@ -3240,24 +3275,24 @@ pub fn dynamics_jacobian(
     let x482 = me * (x59 + x1 * x170) + x481;
     let x483 = x0 * x183;
     let x484 = x376 - x1 * x177;
-    let x485 = pr26 * pr32 - mc * (x42 - x38 * pr32) - me * (x483 - x1 * x174)
+    let x485 = pr26 * pr32 - mc * (x42 - x40 * pr32) - me * (x483 - x1 * x174)
         - mf * x484 - mg * x484;
     let pr85 = me * x0;
     let x486 = x0 * pr97 + x186 * pr85 - x0 * pr109;
-    let x487 = mc * (x1 * x36 + x0 * pr24) + mf * x71 + mg * x71
+    let x487 = mc * (x1 * x38 + x0 * pr24) + mf * x71 + mg * x71
         + me * (x1 * x180 + x0 * pr14);
     let x488 = (x0 * x12 - x1 * pr0) * pr4;
     let x489 = x488 - me * (x60 - x0 * x170);
     let x490 = x1 * x281 - x0 * x237;
-    let pr95 = x2 * x36;
+    let pr95 = x2 * x38;
     let x491 = rr * x2 - pr95;
     let x492 = x13.powi(2) * ir0;
     let x493 = lam_3 + lam_5;
     let x494 = lam_2 + lam_4;
     let pr79 = u3.powi(2) * x3;
     let x495 = x491 * pr79;
-    let pr187 = x33 * pr46;
-    let x496 = x36 * pr16 + 2.0 * pr187 - x3 * x198;
+    let pr187 = x35 * pr46;
+    let x496 = x38 * pr16 + 2.0 * pr187 - x3 * x198;
     let pr78 = u3.powi(2) * x2;
     let x497 = x491 * pr78;
     let x498 = x244 - x497;
@@ -3290,11 +3325,11 @@ pub fn dynamics_jacobian(
     let x520 = x20 + x49 - x2 * x172;
     let pr136 = me * x520;
     let x521 = x2 * pr30 + x2 * pr26 - pr136 - x181 * x509;
-    let x522 = x33 * pr1;
-    let x523 = 2.0 * (u5 * x33) + x522;
-    let x524 = x199 + u4.powi(2) * x33 + x523 * pr1;
-    let pr75 = u3 * x36;
-    let x525 = x245 + u3 * (pr75 + 2.0 * (x33 * pr18) + 2.0 * (x36 * pr47));
+    let x522 = x35 * pr1;
+    let x523 = 2.0 * (u5 * x35) + x522;
+    let x524 = x199 + u4.powi(2) * x35 + x523 * pr1;
+    let pr75 = u3 * x38;
+    let x525 = x245 + u3 * (pr75 + 2.0 * (x35 * pr18) + 2.0 * (x38 * pr47));
     let x526 = 2.0 * (u4 * pr125) - x523 * pr9;
     let x527 = x3 * x524 - x2 * x526;
     let x528 = x3 * x46;
@@ -3319,15 +3354,15 @@ pub fn dynamics_jacobian(
     let x543 = x234 + x235 + x541 + x542;
     let pr76 = u3 * x66;
     let x544 = u3
-        * (pr76 + x535 + x3 * (x25 - x270) - x3 * (x26 + x534) + x2 * (u4 * x69 + x533));
+        * (pr76 + x535 + x3 * (x27 - x270) - x3 * (x28 + x534) + x2 * (u4 * x69 + x533));
     let x545 = x277 - x279 - x544;
-    let x546 = x540 * pr9 - u4 * (x25 - 2.0 * x26 + x256 - x270);
+    let x546 = x540 * pr9 - u4 * (x27 - 2.0 * x28 + x256 - x270);
     let x547 = x3 * x543 + x2 * x546;
     let x548 = x1 * x547 + x0 * x545;
-    let x549 = mc * (x42 + x36 * pr32) + mf * x377 + mg * x377
+    let x549 = mc * (x42 + x38 * pr32) + mf * x377 + mg * x377
         + me * (x483 + x180 * pr32);
     let pr55 = x7 * pr4;
-    let x550 = x39 * pr55;
+    let x550 = x25 * pr55;
     let pr151 = x1 * x56;
     let pr20 = x5 * x56;
     let pr135 = me * x7;
@@ -3362,7 +3397,7 @@ pub fn dynamics_jacobian(
     let x570 = x3 * x564 - x2 * x569;
     let x571 = x1 * x570 - x0 * x566;
     let pr64 = me * pr2;
-    let x572 = x550 + x39 * pr64;
+    let x572 = x550 + x25 * pr64;
     let x573 = x362 + pr8 * pr10;
     let pr147 = x0 * x56;
     let x574 = me * (pr3 * pr147 - x1 * x573) + (x0 * pr3 - x1 * x9) * pr4;
@@ -3373,15 +3408,15 @@ pub fn dynamics_jacobian(
     let x578 = x0 * pr180 + x518 * pr85;
     let x579 = x0 * x547 - x1 * x545;
     let x580 = x43 + x479 + x70 * x181;
-    let x581 = mc * (x41 - x36 * pr31) + mf * x381 + mg * x381
+    let x581 = mc * (x41 - x38 * pr31) + mf * x381 + mg * x381
         + me * (x475 - x180 * pr31);
-    let x582 = x40 * pr55;
+    let x582 = x26 * pr55;
     let x583 = x582 + (x1 * pr20 - pr5 * pr147) * pr135;
     let x584 = x481 + me * (x59 + x1 * x379);
-    let x585 = x582 + x40 * pr64;
+    let x585 = x582 + x26 * pr64;
     let x586 = (x1 * pr3 + x0 * x9) * pr4 + me * (pr3 * pr151 + x0 * x573);
-    let x587 = x33 * x242;
-    let x588 = x33 * (x241 + x495);
+    let x587 = x35 * x242;
+    let x588 = x35 * (x241 + x495);
     let x589 = x183 * x502;
     let x590 = x183 * x263;
     let x591 = x69 * x275;
@@ -3487,7 +3522,7 @@ pub fn dynamics_jacobian(
         + me * (x185 * pr14 + pr2 * pr52) + mf * x663 + mg * x663 - x5 * x662;
     let x667 = x2 * x69.powi(2) + x66 * x509;
     let x668 = x6 * x665 + x7 * x664 + x2 * (ic22 + id22)
-        + mc * (x2 * x33.powi(2) - x38 * pr95) + me * (x2 * x183.powi(2) + x180 * x520)
+        + mc * (x2 * x35.powi(2) - x40 * pr95) + me * (x2 * x183.powi(2) + x180 * x520)
         + mf * x667 + mg * x667;
     let x669 = x6 * pr13;
     let pr108 = x56 * x183;
@@ -3509,8 +3544,8 @@ pub fn dynamics_jacobian(
     let pr62 = rr.powi(2) * md;
     let pr122 = u4 * pr62;
     let x677 = pr142 + 2.0 * pr122;
-    let x678 = x36 * x246;
-    let x679 = x33 * x524;
+    let x678 = x38 * x246;
+    let x679 = x35 * x524;
     let x680 = x180 * x268;
     let x681 = x183 * x530;
     let x682 = x69 * x543;
@@ -3601,7 +3636,7 @@ pub fn dynamics_jacobian(
     let x752 = x2 * (x69.powi(2) + x66 * x187) - x66 * pr101;
     let x753 = x467 - 1.0;
     let x754 = x2
-        * (mc * (x33.powi(2) + x36 * x38) - x5.powi(2) * x194
+        * (mc * (x35.powi(2) + x38 * x40) - x5.powi(2) * x194
             - x4.powi(2)
                 * (x7.powi(2) * (ie22 + if22 + ig22) + if11 * x753 + ig11 * x753))
         + x4 * (x136 + x137 - x191 - x750 - x140 * pr50)
@@ -3611,7 +3646,7 @@ pub fn dynamics_jacobian(
                 + x751);
     let x755 = x66 * pr13 + x69 * x177;
     let pr157 = x2 * x140;
-    let x756 = mc * (x36 * pr24 + x38 * pr24) + me * (x180 * pr14 + x174 * x183)
+    let x756 = mc * (x38 * pr24 + x40 * pr24) + me * (x180 * pr14 + x174 * x183)
         + mf * x755 + mg * x755 - x7 * (pr157 - x2 * x196 * pr3);
     let x757 = x4 * x69;
     let x758 = x5 * x66;
@@ -3721,7 +3756,7 @@ pub fn dynamics_jacobian(
     let pr93 = x0 * pr44;
     let x819 = u2d * pr93;
     let x820 = lam_1
-        * (x29
+        * (x31
             + x4
                 * (x761
                     - (x2
@@ -3745,7 +3780,7 @@ pub fn dynamics_jacobian(
     let x829 = u1d * x519;
     let x830 = u2d * x578;
     let x831 = lam_1
-        * (x30
+        * (x32
             + rf
                 * (2.0 * x370 + 2.0 * x798 + 5.0 * x799 - pr175 * ir0.powi(3)
                     - pr57 * ir0.powi(3) - 3.0 * (pr182 * ir0.powi(5))
@@ -3768,24 +3803,24 @@ pub fn dynamics_jacobian(
     let x838 = x9 * ir0;
     let x839 = x122 + x123 + if11 * x102 + x164 - pr146 - pr184 - pr90;
     let x840 = pr144 + x152 + x165 - x471 - x472;
-    let x841 = u5 * (2.0 * x34 - 2.0 * x35);
-    let pr68 = x3 * x38;
+    let x841 = u5 * (2.0 * x36 - 2.0 * x37);
+    let pr68 = x3 * x40;
     let x842 = u3 * (x15 + pr68 - x238) - x841;
-    let x843 = 2.0 * x31 + 2.0 * x32;
-    let x844 = 2.0 * x37 + x843 * pr47 + 2.0 * (x38 * pr18);
+    let x843 = 2.0 * x33 + 2.0 * x34;
+    let x844 = 2.0 * x39 + x843 * pr47 + 2.0 * (x40 * pr18);
     let x845 = 2.0 * x253 + u3 * (2.0 * x19 + 2.0 * x47 - x48 + x173 + x3 * x171)
         - x4 * (2.0 * x211 - 2.0 * x215 + d2 * pr1);
     let x846 = x17 + x44 + x45 + x58 + x68 + x182;
     let x847 = x207 + x220 + x221 + u3 * x846 + x2 * (x210 + u4 * x172)
         - x3 * (pr121 - x212 - x213 - u5 * (x16 + x58));
-    let x848 = 2.0 * x26 + x270 + u3 * (2.0 * x19 + 2.0 * x176) - u5 * (2.0 * x22 - x65);
+    let x848 = 2.0 * x28 + x270 + u3 * (2.0 * x19 + 2.0 * x176) - u5 * (2.0 * x22 - x65);
     let x849 = 2.0 * x17 + x68;
     let x850 = 2.0 * (pr10 * pr123) + x227 + x232
         + x4 * (u3 * x64 - d2 * pr18 + x3 * (u5 * d1 + u5 * x64)) + u3 * x849
         - u4 * (pr101 - x2 * x171);
     let x851 = x1 * x848 - x0 * x850;
-    let x852 = 2.0 * rr - 2.0 * x34 + 2.0 * x35;
-    let x853 = pr95 - x2 * (2.0 * rr - x34 + x35);
+    let x852 = 2.0 * rr - 2.0 * x36 + 2.0 * x37;
+    let x853 = pr95 - x2 * (2.0 * rr - x36 + x37);
     let pr196 = x852 * pr16;
     let x854 = pr196 - x843 * pr46;
     let x855 = 2.0 * pr129 + u4 * (2.0 * rr - x22 - x51 + x52 - x57 + x65 + x179);
@@ -3798,7 +3833,7 @@ pub fn dynamics_jacobian(
     let x862 = x228 - x861 * pr6 + u5 * x849;
     let x863 = x3 * x859 - x2 * x862;
     let x864 = x1 * x863 + x860 * pr36;
-    let x865 = 2.0 * (x36 * pr1) + x841;
+    let x865 = 2.0 * (x38 * pr1) + x841;
     let pr126 = u5 * x843;
     let x866 = 2.0 * x522 + pr126;
     let pr160 = x2 * x427;
@@ -3818,7 +3853,7 @@ pub fn dynamics_jacobian(
     let x880 = 2.0 * d3 + 2.0 * l3;
     let pr111 = x880 * pr0;
     let x881 = x6 * (u4 * x880 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
-    let x882 = 2.0 * x429 + u3 * (x30 + x12 * x56 + x378) - x880 * pr127;
+    let x882 = 2.0 * x429 + u3 * (x32 + x12 * x56 + x378) - x880 * pr127;
     let x883 = x7 * (2.0 * pr42 + x880 * pr19) + pr9 * pr111;
     let x884 = x3 * x881 + x2 * x883;
     let x885 = (2.0 * u5 + 2.0 * pr1) * pr0 + x6 * x861;
@@ -4030,7 +4065,7 @@ pub fn dynamics_jacobian(
         - me * (x1 * x556 + x0 * x560) - x181 * (x1 * x566 + x0 * x570));
     // dR/dq[2][2]
     dq[20] = -(u2d * x477 - u1d * x485);
-    let pr188 = x38 * pr1;
+    let pr188 = x40 * pr1;
     let pr110 = lam_5 * pr0;
     let pr117 = u3 * x174;
     // dR/dq[2][3]
@@ -4052,8 +4087,8 @@ pub fn dynamics_jacobian(
                 - x677 * pr1) + ig22 * (x12 * x357 + x12 * u9d + x13 * x657)
         + if22 * (x12 * x339 + x13 * x648)
         + mc
-            * (x2 * x38 * x200 + x496 * pr188 - x3 * (x587 + x588)
-                - x2 * (x33 * x246 - x33 * x498)) + mf * x593 + mg * x593 + x9 * x318
+            * (x2 * x40 * x200 + x496 * pr188 - x3 * (x587 + x588)
+                - x2 * (x35 * x246 - x35 * x498)) + mf * x593 + mg * x593 + x9 * x318
         + x10 * (x629 + x630 - x631 + x632) + x12 * x326
         - x13 * (x635 + x636 - x637 + x638) + x10 * (x646 + x647) + x10 * (x654 + x655)
         - u2d * pr152
@@ -4065,7 +4100,7 @@ pub fn dynamics_jacobian(
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr62
                             - x4.powi(2) * x661) + x4 * x662 + x192 * pr10)
                 + x3 * (x192 * pr11 - x4 * (x136 + x137 - x191))
-                + 2.0 * (mc * x2 * x3 * x38.powi(2)) - 2.0 * (x174 * pr136)
+                + 2.0 * (mc * x2 * x3 * x40.powi(2)) - 2.0 * (x174 * pr136)
                 - x509 * (2.0 * (mf * x177) + 2.0 * (mg * x177))) - u4d * x666
         + u5d * x668 + u7d * x670 - pr61 * pr110 - u1d * pr148
         - me
@@ -4083,7 +4118,7 @@ pub fn dynamics_jacobian(
                 * (x93 - x131 + x132 - x154 - x167 - 2.0 * x294 - x295 + x327 + x328
                     + x343 + x361 + x394 + x685) - x4 * x765)
         - mc
-            * (x2 * (x36 * x242 + x33 * x526) + x200 * pr24 + x525 * pr68
+            * (x2 * (x38 * x242 + x35 * x526) + x200 * pr24 + x525 * pr68
                 - x3 * (x678 + x679))
         - me
             * (x226 * pr14 - x174 * x536 - x3 * (x680 + x681)
@@ -4092,7 +4127,7 @@ pub fn dynamics_jacobian(
         + x13 * (x403 + x711 + x712 - x713 - x714) + x728 * pr49 + x744 * pr58
         - u2d * x580
         - u3d
-            * (mc * (2.0 * (x33 * x36) + 2.0 * (x3.powi(2) * x33 * x38))
+            * (mc * (2.0 * (x35 * x38) + 2.0 * (x3.powi(2) * x35 * x40))
                 + me * (2.0 * (x174 * pr14) + 2.0 * (x180 * x183)) + mf * x748
                 + mg * x748 - x10 * pr157
                 - x2
@@ -4102,7 +4137,7 @@ pub fn dynamics_jacobian(
                             + x6 * (x133 + pr92 + 2.0 * x155 + 2.0 * x168))
                         + x5 * (x136 + x137 - x191 - x750))) - u4d * x754 - u5d * x756
         + u7d * x760 - pr53 * pr73
-        - lam_4 * (x29 + x4 * ((pr163 * ir0 - x2 * x675) * pr29 + x761)) + x766
+        - lam_4 * (x31 + x4 * ((pr163 * ir0 - x2 * x675) * pr29 + x761)) + x766
         + x10 * (x726 + x727) + x10 * (x739 + x740)
         + lam_5 * (x22 - x65 - (pr170 * ir0 - x763 * pr103) * pr29));
     let pr17 = x10 * x13;
@@ -4119,7 +4154,7 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
                 - 2.0 * (ig22 * pr17) + (2.0 * (x12 * x177) - 2.0 * (x69 * pr0)) * pr4
                 + me * (2.0 * (x174 * x379) - 2.0 * (x183 * pr21))) + u5d * x796
-        - u7d * x797 - lam_4 * (x30 + rf * (x370 + x798 + x799)) + u1d * x575
+        - u7d * x797 - lam_4 * (x32 + rf * (x370 + x798 + x799)) + u1d * x575
         + x13 * x337 - x10 * (x415 + x777) + x13 * x352 - x10 * (x420 + x783)
         - u4d * x794 - x803 * pr102 + if22 * (x10 * x339 - x13 * x779)
         + ig22 * (x10 * x357 + x10 * u9d - x13 * x786) + x804 * pr7);
@@ -4133,7 +4168,7 @@ pub fn dynamics_jacobian(
         + u2d * x577 + u3d * x666
         - lam_5
             * (rf * pr23 * ir0.powi(3) + x2 * (pr6 - rf * pr105 * ir0 - x806)
-                + x3 * (rr - x22 + x28 - x6 * pr61))
+                + x3 * (rr - x22 + x30 - x6 * pr61))
         - lam_1
             * (x20 - x217
                 - rf
@@ -4142,9 +4177,9 @@ pub fn dynamics_jacobian(
                         - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) - x5 * x676
         - x4 * (x600 + x601 - x602 + x603 + x612 + x613 + x7 * x810 + x6 * x807));
     // dR/dq[3][4]
-    dq[31] = mc * (x587 + x38 * x526) - x818 + x819 + u3d * x754
+    dq[31] = mc * (x587 + x40 * x526) - x818 + x819 + u3d * x754
         + u4d
-            * (2.0 * (x33 * pr30)
+            * (2.0 * (x35 * pr30)
                 + x4
                     * (2.0 * pr140 + x96 + x141 + x142 - pr138 - x6 * (x424 - x425)
                         - x5
@@ -4186,7 +4221,7 @@ pub fn dynamics_jacobian(
     // dR/dq[4][3]
     dq[39] = -(x608 - x609 + x818 - x819 + x820 + x833 * pr1
         + g * (mc * pr24 + x181 * pr13 + me * pr14) + x6 * x810 - mf * x832 - mg * x832
-        - u3d * x668 + lam_5 * (x2 * (x17 + x4 * x27) + pr61 * pr164)
+        - u3d * x668 + lam_5 * (x2 * (x17 + x4 * x29) + pr61 * pr164)
         + mc * (x588 + x496 * pr75) + me * (x589 - x505 * pr118)
         - lam_4 * (x806 + rf * (x368 - x2 * pr23 * ir0.powi(3))) - x7 * x807);
     // dR/dq[4][4]
@@ -4199,8 +4234,8 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr103 + x5 * x367) * pr29)
         - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr181 * ir0.powi(3)) + x5 * x834)
-        + mc * (x678 + x679 - x33 * x200 + x36 * x525)
-        + me * (x680 + x681 - x180 * x536 - x183 * x226) - x3 * lam_5 * (x28 - x4 * x834)
+        + mc * (x678 + x679 - x35 * x200 + x38 * x525)
+        + me * (x680 + x681 - x180 * x536 - x183 * x226) - x3 * lam_5 * (x30 - x4 * x834)
         - x7 * x814 - g * (mc * pr95 + me * x2 * x180 + x2 * x66 * x181));
     // dR/dq[4][6]
     dq[42] = -(x7
@@ -4322,7 +4357,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][2]
     du[20] = x2
         * (x3 * x677 - x5 * (x432 + x897 - x898 - x899 - x900 + x905 - x906) - x4 * x946)
-        + mc * (x844 * pr68 - x33 * x842) + me * (x174 * x847 - x183 * x845) + mf * x893
+        + mc * (x844 * pr68 - x35 * x842) + me * (x174 * x847 - x183 * x845) + mf * x893
         + mg * x893 + x3 * (x2 * x607 + x901 - x902)
         + x10 * (x437 + x438 + x920 - x921 - x922)
         + x13 * (x439 + x440 - x441 - x442 + x925) + x10 * (x932 - x933) + x934 * pr49
@@ -4330,7 +4365,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][3]
     du[21] = x2
         * (2.0 * x975 - x5 * (x445 - x446 - x453 - x948 + x949 + x951) - x4 * x974)
-        + mc * (x843 * pr187 - x33 * pr196 - x853 * pr188)
+        + mc * (x843 * pr187 - x35 * pr196 - x853 * pr188)
         + x10 * (x454 - x455 - x957 + x958 - x959)
         + x13 * (x457 + x458 - x459 - x460 + x961) + x10 * (x965 - x966) + x967 * pr49
         + x10 * (x970 - x971) + x972 * pr58
@@ -4338,7 +4373,7 @@ pub fn dynamics_jacobian(
         - x181 * (x859 * pr13 + x860 * pr77 - x862 * pr51)
         - x3 * (x448 - x449 - x450 - x451 + x452 + pr143);
     // dR/du[2][4]
-    du[22] = mc * (x33 * pr160 + x866 * pr68 + x865 * pr24)
+    du[22] = mc * (x35 * pr160 + x866 * pr68 + x865 * pr24)
         + me * (x174 * x871 + x872 * pr52 - x870 * pr14) + mf * x976 + mg * x976
         - x10 * (x468 - x987) + x10 * (x980 + x981 + x982) - x13 * (x983 + x984)
         + x10 * (x989 + x990) - (pr49 + pr58) * pr54
@@ -4379,14 +4414,14 @@ pub fn dynamics_jacobian(
     du[35] = -(x1006 * pr3 - x5 * x1008);
     // dR/du[4][2]
     du[38] = x901 - x902 + x2 * x833 + x6 * x1015 + x7 * x1012
-        - mc * (x36 * x844 + x842 * pr24) - me * (x180 * x847 + x845 * pr14) - mf * x1028
+        - mc * (x38 * x844 + x842 * pr24) - me * (x180 * x847 + x845 * pr14) - mf * x1028
         - mg * x1028;
     // dR/du[4][3]
     du[39] = -(x448 - x449 - x450 - x451 + x452 + pr143
         + mc * (x852 * pr80 - x853 * pr75) + me * (x183 * x855 - x856 * pr118)
         + mf * x1029 + mg * x1029 - x7 * x1016 - x6 * x1019);
     // dR/du[4][4]
-    du[40] = -(x6 * x1022 + x7 * x1021 + mc * (x36 * x866 - x33 * x865)
+    du[40] = -(x6 * x1022 + x7 * x1021 + mc * (x38 * x866 - x35 * x865)
         + me * (x180 * x871 + x183 * x870) + mf * x1030 + mg * x1030);
     // dR/du[4][6]
     du[42] = -(x7 * x1024 + me * (x180 * x882 + x183 * x881) + mf * x1031 + mg * x1031
@@ -5300,6 +5335,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[43] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 18],
+    du: &mut [f64; 18],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 18];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[11] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[12] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[13] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[15] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 18];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1296 operations.
 #[inline(never)]
@@ -7062,6 +7175,26 @@ impl Model for Gyro {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "gyro+lean",
@@ -501,7 +501,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -510,12 +525,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 2157),
-        ("outputs", 800),
+        ("outputs", 846),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 7868),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 1881),
         ("upright_holonomic", 12),
         ("state_accelerations", 2483),
@@ -523,7 +539,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "gyro", "lean"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -2853,10 +2876,11 @@ pub fn state_terms(
                 - u5 * (x28 - x30 * pr1))
         - x3 * (u4 * (x336 + x6 * (x46 - x52 + x332)) + u4 * (x50 + x336 - u4 * x32)));
 }
-/// The named outputs of `INFO.outputs` at a state. 800 operations.
+/// The named outputs of `INFO.outputs` at a state. 846 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -2868,6 +2892,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -2917,249 +2942,258 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr18 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr18;
-    let pr0 = x3 * x7;
+    let pr19 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr19;
+    let pr2 = x3 * x7;
     let pr8 = x2 * x6;
-    let x9 = pr0 - x5 * pr8;
-    let pr35 = x5 * pr0;
-    let x10 = pr8 - pr35;
-    let pr15 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr15;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = lam_.cos();
-    let x17 = lam_.sin();
-    let x18 = q10.cos();
-    let x19 = q10.sin();
-    let x20 = l1 * x4 + l2 * x5;
-    let x21 = l2 * x4;
-    let x22 = l1 * x5;
-    let x23 = x21 - x22;
-    let x24 = rr - x21 + x22;
-    let x25 = x4 * x16 + x5 * x17;
-    let x26 = x4 * x17 - x5 * x16;
-    let x27 = x20.powi(2);
-    let x28 = rr.powi(2) * md;
-    let x29 = d2 + l4;
-    let x30 = d3 + l3;
-    let x31 = x4 * x29;
-    let x32 = d1 + d3 * x6;
-    let x33 = x5 * x32;
-    let x34 = x15 - x33;
-    let x35 = d2 * x5 + x4 * x32;
-    let pr2 = x1 * x3;
-    let x36 = x0 * x34 - x35 * pr2;
-    let pr1 = x0 * x3;
-    let x37 = x1 * x34 + x35 * pr1;
-    let x38 = x35.powi(2);
-    let x39 = x34.powi(2) + x38;
-    let x40 = l5 * x26;
-    let x41 = ic31 * x5;
-    let x42 = ic31 * x4;
-    let x43 = ie11 * x9;
-    let pr7 = x2 * x4;
-    let x44 = ie31 * pr7;
-    let x45 = ie31 * x9;
-    let x46 = ie33 * pr7;
-    let pr19 = x4 * x6;
-    let x47 = ie11 * pr19;
-    let x48 = ie31 * x5;
-    let x49 = ie31 * pr19;
-    let x50 = if22 * x11;
-    let x51 = x11 * ig22_gyro;
-    let pr17 = x2 * x26;
-    let x52 = ig11_lean * pr17;
-    let x53 = ig11_lean * x25;
-    let x54 = ig31 * x25;
-    let x55 = mc + md + me + mf + mg_gyro + mg_lean;
-    let x56 = if22 + ig22_gyro;
-    let x57 = x30 * pr8 - x30 * pr35;
-    let x58 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
-    let x59 = x13 + x3 * (rr + x14 - x15);
-    let pr38 = d4 * x25;
-    let pr27 = x2 * x19;
-    let pr32 = x3 * x18;
-    let x60 = x3 * (rr - x40 - pr38) - l6 * (pr27 + x25 * pr32);
-    let pr36 = x6 * x30;
-    let x61 = d1 + pr36;
-    let x62 = x5 * x61;
-    let x63 = x31 - x62;
-    let pr39 = l6 * x18;
-    let x64 = d4 + pr39;
-    let x65 = l5 * x17 + x16 * x64;
-    let x66 = l5 * x16 - x17 * x64;
-    let x67 = x4 * x65 - x5 * x66;
-    let x68 = mf + mg_gyro;
-    let x69 = x5 * x29 + x4 * x61;
-    let pr5 = x18 * x26;
-    let x70 = l5 * x25 - l6 * pr5 - d4 * x26;
-    let x71 = rr - x31 + x62;
-    let pr28 = x2 * x71;
-    let x72 = pr28 - x30 * pr0;
-    let x73 = rr - x15 + x33;
-    let pr21 = d3 * pr0;
-    let pr29 = x2 * x73;
-    let x74 = pr21 - pr29;
-    let x75 = rr - x40 - pr38 - x25 * pr39;
-    let pr9 = x3 * x19;
-    let pr40 = l6 * pr9;
-    let pr30 = x2 * x75;
-    let x76 = pr40 + pr30;
-    let pr22 = mc * x24;
-    let pr12 = rr * md;
-    let x77 = pr22 + pr12;
-    let x78 = x5 * x65 + x4 * x66;
-    let pr16 = x2 * x18;
-    let pr44 = x25 * pr9;
-    let x79 = pr16 - pr44;
-    let x80 = x69.powi(2);
-    let x81 = x38 + x59.powi(2);
-    let x82 = x2 * (x41 - ic33 * x4);
-    let x83 = x42 - ic11 * x5;
-    let x84 = pr9 - x25 * pr16;
-    let x85 = ig31 * x84;
-    let x86 = x52 - x85;
-    let x87 = pr32 + x25 * pr27;
-    let x88 = ig31 * pr17 - ig33 * x84;
-    let x89 = if11 + ig11_gyro;
-    let x90 = x35 * pr29 - x35 * pr21;
-    let x91 = x43 + x44 + if11 * x9 + x9 * ig11_gyro;
-    let x92 = ie22 * x11 + x50 + x51;
-    let x93 = x3 * x35.powi(2) - x34 * x59;
-    let x94 = ie33 + if11 + ig11_gyro;
-    let x95 = d3.powi(2) * x7.powi(2) + x73.powi(2);
-    let x96 = ig31 * pr5;
-    let x97 = ig33 * pr5;
-    let x98 = ie22 + if22 + ig22_gyro;
-    let x99 = x1 * x35 + x0 * x59;
-    let x100 = x0 * x35 - x1 * x59;
-    let x101 = x2 * (x14 - x15);
-    let pr20 = u6 * id22;
-    let pr13 = u9 * ig22_gyro;
-    let pr11 = x30 * x69;
-    let pr10 = x19 * x26;
-    let pr42 = ig22_lean * x87;
-    let pr6 = d3 * x68;
-    let pr33 = x4 * x30;
-    let pr4 = l6 * mg_lean;
-    let pr23 = me * x7;
-    let pr14 = u8 * x56;
-    let pr45 = x68 * x74;
-    let pr41 = mg_lean * x76;
-    let pr24 = me * x72;
-    let pr31 = x2 * x77;
-    let pr43 = x19.powi(2) * x26.powi(2);
-    let pr34 = x5 * x7.powi(2);
+    let x9 = pr2 - x5 * pr8;
+    let pr36 = x5 * pr2;
+    let x10 = pr8 - pr36;
+    let pr16 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr16;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
     let pr3 = x4 * x7;
-    let pr37 = u10 * pr4;
-    let pr25 = x0 * pr3;
-    let pr26 = x1 * pr3;
+    let pr26 = x0 * pr3;
+    let x17 = pr26 + x1 * x10;
+    let pr27 = x1 * pr3;
+    let x18 = x0 * x10 - pr27;
+    let x19 = lam_.cos();
+    let x20 = lam_.sin();
+    let x21 = q10.cos();
+    let x22 = q10.sin();
+    let x23 = l1 * x4 + l2 * x5;
+    let x24 = l2 * x4;
+    let x25 = l1 * x5;
+    let x26 = x24 - x25;
+    let x27 = rr - x24 + x25;
+    let x28 = x4 * x19 + x5 * x20;
+    let x29 = x4 * x20 - x5 * x19;
+    let x30 = x23.powi(2);
+    let x31 = rr.powi(2) * md;
+    let x32 = d2 + l4;
+    let x33 = d3 + l3;
+    let x34 = x4 * x32;
+    let x35 = d1 + d3 * x6;
+    let x36 = x5 * x35;
+    let x37 = x16 - x36;
+    let x38 = d2 * x5 + x4 * x35;
+    let pr1 = x1 * x3;
+    let x39 = x0 * x37 - x38 * pr1;
+    let pr0 = x0 * x3;
+    let x40 = x1 * x37 + x38 * pr0;
+    let x41 = x38.powi(2);
+    let x42 = x37.powi(2) + x41;
+    let x43 = l5 * x29;
+    let x44 = ic31 * x5;
+    let x45 = ic31 * x4;
+    let x46 = ie11 * x9;
+    let pr7 = x2 * x4;
+    let x47 = ie31 * pr7;
+    let x48 = ie31 * x9;
+    let x49 = ie33 * pr7;
+    let pr10 = x4 * x6;
+    let x50 = ie11 * pr10;
+    let x51 = ie31 * x5;
+    let x52 = ie31 * pr10;
+    let x53 = if22 * x11;
+    let x54 = x11 * ig22_gyro;
+    let pr18 = x2 * x29;
+    let x55 = ig11_lean * pr18;
+    let x56 = ig11_lean * x28;
+    let x57 = ig31 * x28;
+    let x58 = mc + md + me + mf + mg_gyro + mg_lean;
+    let x59 = if22 + ig22_gyro;
+    let x60 = x33 * pr8 - x33 * pr36;
+    let x61 = x14 + l3 * x8 + x3 * (rr + x15 - x34);
+    let x62 = x14 + x3 * (rr + x15 - x16);
+    let pr39 = d4 * x28;
+    let pr28 = x2 * x22;
+    let pr33 = x3 * x21;
+    let x63 = x3 * (rr - x43 - pr39) - l6 * (pr28 + x28 * pr33);
+    let pr37 = x6 * x33;
+    let x64 = d1 + pr37;
+    let x65 = x5 * x64;
+    let x66 = x34 - x65;
+    let pr40 = l6 * x21;
+    let x67 = d4 + pr40;
+    let x68 = l5 * x20 + x19 * x67;
+    let x69 = l5 * x19 - x20 * x67;
+    let x70 = x4 * x68 - x5 * x69;
+    let x71 = mf + mg_gyro;
+    let x72 = x5 * x32 + x4 * x64;
+    let pr5 = x21 * x29;
+    let x73 = l5 * x28 - l6 * pr5 - d4 * x29;
+    let x74 = rr - x34 + x65;
+    let pr29 = x2 * x74;
+    let x75 = pr29 - x33 * pr2;
+    let x76 = rr - x16 + x36;
+    let pr22 = d3 * pr2;
+    let pr30 = x2 * x76;
+    let x77 = pr22 - pr30;
+    let x78 = rr - x43 - pr39 - x28 * pr40;
+    let pr9 = x3 * x22;
+    let pr41 = l6 * pr9;
+    let pr31 = x2 * x78;
+    let x79 = pr41 + pr31;
+    let pr23 = mc * x27;
+    let pr13 = rr * md;
+    let x80 = pr23 + pr13;
+    let x81 = x5 * x68 + x4 * x69;
+    let pr17 = x2 * x21;
+    let pr45 = x28 * pr9;
+    let x82 = pr17 - pr45;
+    let x83 = x72.powi(2);
+    let x84 = x41 + x62.powi(2);
+    let x85 = x2 * (x44 - ic33 * x4);
+    let x86 = x45 - ic11 * x5;
+    let x87 = pr9 - x28 * pr17;
+    let x88 = ig31 * x87;
+    let x89 = x55 - x88;
+    let x90 = pr33 + x28 * pr28;
+    let x91 = ig31 * pr18 - ig33 * x87;
+    let x92 = if11 + ig11_gyro;
+    let x93 = x38 * pr30 - x38 * pr22;
+    let x94 = x46 + x47 + if11 * x9 + x9 * ig11_gyro;
+    let x95 = ie22 * x11 + x53 + x54;
+    let x96 = x3 * x38.powi(2) - x37 * x62;
+    let x97 = ie33 + if11 + ig11_gyro;
+    let x98 = d3.powi(2) * x7.powi(2) + x76.powi(2);
+    let x99 = ig31 * pr5;
+    let x100 = ig33 * pr5;
+    let x101 = ie22 + if22 + ig22_gyro;
+    let x102 = x1 * x38 + x0 * x62;
+    let x103 = x0 * x38 - x1 * x62;
+    let x104 = x2 * (x15 - x16);
+    let pr20 = u6 * id22;
+    let pr14 = u9 * ig22_gyro;
+    let pr12 = x33 * x72;
+    let pr11 = x22 * x29;
+    let pr43 = ig22_lean * x90;
+    let pr6 = d3 * x71;
+    let pr34 = x4 * x33;
+    let pr4 = l6 * mg_lean;
+    let pr24 = me * x7;
+    let pr15 = u8 * x59;
+    let pr46 = x71 * x77;
+    let pr42 = mg_lean * x79;
+    let pr25 = me * x75;
+    let pr32 = x2 * x80;
+    let pr44 = x22.powi(2) * x29.powi(2);
+    let pr35 = x5 * x7.powi(2);
+    let pr38 = u10 * pr4;
     out[0] = 0.5 * (u6.powi(2) * id22) + 0.5 * (u9.powi(2) * ig22_gyro)
         + u3
-            * (x3 * pr20 + u8 * (x50 + x51) + x11 * pr13
+            * (x3 * pr20 + u8 * (x53 + x54) + x11 * pr14
                 + 0.5
                     * (u3
-                        * (x9 * (x43 + x44) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * (x46 + x47) + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2) + x9.powi(2) * ig11_gyro
                             + x11.powi(2) * ig22_gyro
                             + x2
-                                * (x4 * (x45 + x46 - x82 + x89 * pr7) - x83 * pr15
-                                    + id11 * x2 + x26 * x86) + x3.powi(2) * (ic22 + id22 + x28)
-                            + mc * (x27 + x3.powi(2) * x24.powi(2))
-                            + me * (x58.powi(2) + x80) + mf * x81 + mg_gyro * x81
-                            + mg_lean * (x60.powi(2) + x70.powi(2))
-                            + ig22_lean * x87.powi(2) - x84 * x88))
+                                * (x4 * (x48 + x49 - x85 + x92 * pr7) - x86 * pr16
+                                    + id11 * x2 + x29 * x89) + x3.powi(2) * (ic22 + id22 + x31)
+                            + mc * (x30 + x3.powi(2) * x27.powi(2))
+                            + me * (x61.powi(2) + x83) + mf * x84 + mg_gyro * x84
+                            + mg_lean * (x63.powi(2) + x73.powi(2))
+                            + ig22_lean * x90.powi(2) - x87 * x91))
                 + u4
-                    * (x2 * x20 * pr22
-                        + x4 * (x2 * x83 + x6 * x91 + x89 * pr15 - x7 * x92)
-                        + x5 * (x45 + x46 - x82) + me * (x69 * pr28 - pr0 * pr11)
-                        + mf * x90 + mg_gyro * x90 + mg_lean * (x70 * pr30 + x70 * pr40)
-                        + x25 * x86 - pr10 * pr42 - x88 * pr5)
+                    * (x2 * x23 * pr23
+                        + x4 * (x2 * x86 + x6 * x94 + x92 * pr16 - x7 * x95)
+                        + x5 * (x48 + x49 - x85) + me * (x72 * pr29 - pr2 * pr12)
+                        + mf * x93 + mg_gyro * x93 + mg_lean * (x73 * pr31 + x73 * pr41)
+                        + x28 * x89 - pr11 * pr43 - x91 * pr5)
                 + u5
-                    * (x6 * x92 + x7 * x91 + x3 * (ic22 + id22)
-                        + mc * (x3 * x20.powi(2) - x3 * x23 * x24)
-                        + me * (x3 * x69.powi(2) - x58 * x63) + mf * x93 + mg_gyro * x93
-                        + x18 * pr42 - x19 * x88
-                        - mg_lean * (x60 * x67 - x3 * x70 * x78))
+                    * (x6 * x95 + x7 * x94 + x3 * (ic22 + id22)
+                        + mc * (x3 * x23.powi(2) - x3 * x26 * x27)
+                        + me * (x3 * x72.powi(2) - x61 * x66) + mf * x96 + mg_gyro * x96
+                        + x21 * pr43 - x22 * x91
+                        - mg_lean * (x63 * x70 - x3 * x73 * x81))
                 + u7
-                    * (x45 + x94 * pr7 + (x7 * (x4 * x59 - x35 * pr18) + x35 * pr8) * pr6
-                        + me * (x7 * (x58 * pr33 - pr11 * pr18) + pr8 * pr11))
-                + u10 * (x52 - x85 + (x70 * pr44 - x70 * pr16 - x60 * pr10) * pr4)
+                    * (x48 + x97 * pr7 + (x7 * (x4 * x62 - x38 * pr19) + x38 * pr8) * pr6
+                        + me * (x7 * (x61 * pr34 - pr12 * pr19) + pr8 * pr12))
+                + u10 * (x55 - x88 + (x73 * pr45 - x73 * pr17 - x63 * pr11) * pr4)
                 - u1
-                    * (pr1 * pr12 + mc * (x1 * x20 + x24 * pr1)
-                        + me * (x0 * x58 + x1 * x69) + mf * x99 + mg_gyro * x99
-                        + mg_lean * (x0 * x60 + x1 * x70))
+                    * (pr0 * pr13 + mc * (x1 * x23 + x27 * pr0)
+                        + me * (x0 * x61 + x1 * x72) + mf * x102 + mg_gyro * x102
+                        + mg_lean * (x0 * x63 + x1 * x73))
                 - u2
-                    * (pr2 * pr12 - mc * (x0 * x20 - x24 * pr2)
-                        - me * (x0 * x69 - x1 * x58) - mf * x100 - mg_gyro * x100
-                        - mg_lean * (x0 * x70 - x1 * x60)))
+                    * (pr1 * pr13 - mc * (x0 * x23 - x27 * pr1)
+                        - me * (x0 * x72 - x1 * x61) - mf * x103 - mg_gyro * x103
+                        - mg_lean * (x0 * x73 - x1 * x63)))
         + u5
-            * (pr20 + x6 * pr13
+            * (pr20 + x6 * pr14
                 + u1
-                    * (mc * (x0 * x23 - x20 * pr2) + mf * x36 + mg_gyro * x36
-                        + me * (x0 * x63 - x69 * pr2) + mg_lean * (x0 * x67 - x78 * pr2))
+                    * (mc * (x0 * x26 - x23 * pr1) + mf * x39 + mg_gyro * x39
+                        + me * (x0 * x66 - x72 * pr1) + mg_lean * (x0 * x70 - x81 * pr1))
                 + u2
-                    * (mc * (x1 * x23 + x20 * pr1) + mf * x37 + mg_gyro * x37
-                        + me * (x1 * x63 + x69 * pr1) + mg_lean * (x1 * x67 + x78 * pr1))
+                    * (mc * (x1 * x26 + x23 * pr0) + mf * x40 + mg_gyro * x40
+                        + me * (x1 * x66 + x72 * pr0) + mg_lean * (x1 * x70 + x81 * pr0))
                 + u4
                     * (x7
-                        * (x47 + x48 - d3 * (mf * x35 + mg_gyro * x35)
-                            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr19)
-                        - pr11 * pr23 - ig22_lean * x19 * pr5
-                        - x19 * (x54 - x97 - x78 * pr4))
+                        * (x50 + x51 - d3 * (mf * x38 + mg_gyro * x38)
+                            - (ie22 - if11 + if22 - ig11_gyro + ig22_gyro) * pr10)
+                        - pr12 * pr24 - ig22_lean * x22 * pr5
+                        - x22 * (x57 - x100 - x81 * pr4))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x27 + x23.powi(2)) + mf * x39
-                            + mg_gyro * x39 + ig22_lean * x18.powi(2)
-                            + ig33 * x19.powi(2) + x6.powi(2) * x98
+                        * (ic22 + id22 + mc * (x30 + x26.powi(2)) + mf * x42
+                            + mg_gyro * x42 + ig22_lean * x21.powi(2)
+                            + ig33 * x22.powi(2) + x6.powi(2) * x101
                             + x7.powi(2) * (ie11 + if11 + ig11_gyro)
-                            + me * (x80 + x63.powi(2))
-                            + mg_lean * (x67.powi(2) + x78.powi(2))))
+                            + me * (x83 + x66.powi(2))
+                            + mg_lean * (x70.powi(2) + x81.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x63 * pr33 + x5 * pr11) * pr23
-                        - x7 * (x4 * x34 + x5 * x35) * pr6) + x6 * pr14
-                - u10 * (ig31 * x19 - (x67 * pr10 + x19 * x25 * x78) * pr4))
+                    * (ie31 * x7 - (x66 * pr34 + x5 * pr12) * pr24
+                        - x7 * (x4 * x37 + x5 * x38) * pr6) + x6 * pr15
+                - u10 * (ig31 * x22 - (x70 * pr11 + x22 * x28 * x81) * pr4))
         + u4
-            * (u1 * (x1 * pr45 - x1 * pr41 - x1 * pr24 - x1 * pr31)
-                + u2 * (x0 * pr31 + x0 * pr24 + x0 * pr41 - x0 * pr45)
+            * (u1 * (x1 * pr46 - x1 * pr42 - x1 * pr25 - x1 * pr32)
+                + u2 * (x0 * pr32 + x0 * pr25 + x0 * pr42 - x0 * pr46)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x24.powi(2) + x28
+                        * (id11 + mc * x27.powi(2) + x31
                             + x4
-                                * (ic11 * x4 + x41
-                                    + x4 * (x7.powi(2) * x98 + x6.powi(2) * x89)
-                                    + x6 * (x47 + x48))
-                            + x5 * (x42 + ic33 * x5 + x49 + ie33 * x5 + x5 * x89)
-                            + me * (x7.powi(2) * x30.powi(2) + x71.powi(2)) + mf * x95
-                            + mg_gyro * x95
-                            + mg_lean * (l6.powi(2) * x19.powi(2) + x75.powi(2))
-                            + x25 * (x53 - x96) + ig22_lean * pr43 - (x54 - x97) * pr5))
+                                * (ic11 * x4 + x44
+                                    + x4 * (x7.powi(2) * x101 + x6.powi(2) * x92)
+                                    + x6 * (x50 + x51))
+                            + x5 * (x45 + ic33 * x5 + x52 + ie33 * x5 + x5 * x92)
+                            + me * (x7.powi(2) * x33.powi(2) + x74.powi(2)) + mf * x98
+                            + mg_gyro * x98
+                            + mg_lean * (l6.powi(2) * x22.powi(2) + x78.powi(2))
+                            + x28 * (x56 - x99) + ig22_lean * pr44 - (x57 - x100) * pr5))
                 + u7
-                    * (x49 + x5 * x94 + (d3 * pr34 + x6 * x73) * pr6
-                        + me * (x71 * pr36 + x30.powi(2) * pr34))
-                + u10 * (x53 - x96 + (l6 * x19.powi(2) * x25 - x18 * x75) * pr4)
-                - pr3 * pr14 - pr3 * pr13)
+                    * (x52 + x5 * x97 + (d3 * pr35 + x6 * x76) * pr6
+                        + me * (x74 * pr37 + x33.powi(2) * pr35))
+                + u10 * (x56 - x99 + (l6 * x22.powi(2) * x28 - x21 * x78) * pr4)
+                - pr3 * pr15 - pr3 * pr14)
         + u1
-            * (0.5 * (u1 * x55) + (x1 * x79 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 + x1 * x57) + (pr25 + x1 * x10) * pr6))
+            * (0.5 * (u1 * x58) + (x1 * x82 + x0 * pr11) * pr38
+                - u7 * (me * (x33 * pr26 + x1 * x60) + x17 * pr6))
         + u2
-            * (0.5 * (u2 * x55)
-                + u7 * ((x0 * x10 - pr26) * pr6 - me * (x30 * pr26 - x0 * x57))
-                + (x1 * pr10 - x0 * x79) * pr37) + u8 * (0.5 * pr14 + pr13)
+            * (0.5 * (u2 * x58) + u7 * (x18 * pr6 - me * (x33 * pr27 - x0 * x60))
+                + (x1 * pr11 - x0 * x82) * pr38) + u8 * (0.5 * pr15 + pr14)
         + 0.5
             * (u7.powi(2)
-                * (ie33 + if11 + ig11_gyro + me * x30.powi(2) + d3.powi(2) * x68))
+                * (ie33 + if11 + ig11_gyro + me * x33.powi(2) + d3.powi(2) * x71))
         + 0.5
             * (u10.powi(2)
                 * (ig11_lean
                     + l6.powi(2) * mg_lean
-                        * (x18.powi(2) + pr43 + x19.powi(2) * x25.powi(2))));
-    out[1] = g * x2 * pr12 + 0.5 * (q10.powi(2) * k9) + g * x68 * (x12 - d3 * x9 + x101)
-        + mc * g * (x12 - x2 * x23) + me * g * (x12 - l4 * pr7 - x9 * x30 + x101)
-        + g * mg_lean * (x12 - l5 * pr17 - x2 * pr38 + l6 * x84);
+                        * (x21.powi(2) + pr44 + x22.powi(2) * x28.powi(2))));
+    out[1] = g * x2 * pr13 + 0.5 * (q10.powi(2) * k9) + g * x71 * (x13 - d3 * x9 + x104)
+        + mc * g * (x13 - x2 * x26) + me * g * (x13 - l4 * pr7 - x9 * x33 + x104)
+        + g * mg_lean * (x13 - l5 * pr18 - x2 * pr39 + l6 * x87);
+    let pr21 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr10 + x0 * x8) - x18 * pr21 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr10 - x1 * x8) - x17 * pr21 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -3347,46 +3381,46 @@ pub fn dynamics_jacobian(
     let pr39 = rf * x7;
     let pr232 = x13 * pr39;
     let x25 = pr232 * ir0;
-    let x26 = lam_.cos();
-    let x27 = lam_.sin();
-    let x28 = q10.cos();
-    let x29 = q10.sin();
-    let x30 = d4 * x27;
-    let x31 = d4 * x26;
+    let pr9 = x3 * x4;
+    let x26 = x0 * x5 + x1 * pr9;
+    let x27 = x1 * x5 - x0 * pr9;
+    let x28 = lam_.cos();
+    let x29 = lam_.sin();
+    let x30 = q10.cos();
+    let x31 = q10.sin();
+    let x32 = d4 * x29;
+    let x33 = d4 * x28;
     let pr28 = u5 * x4;
-    let x32 = d2 * pr28;
+    let x34 = d2 * pr28;
     let pr1 = x4 * x7;
     let pr110 = u7 * d3;
-    let x33 = pr1 * pr110;
-    let x34 = d1 + x24 + x25;
-    let x35 = x5 * x34;
-    let x36 = d2 * pr17;
-    let x37 = d3 * x12;
-    let x38 = l1 * x4;
-    let x39 = l2 * x5;
-    let x40 = x38 + x39;
-    let x41 = l2 * x4;
-    let x42 = l1 * x5;
-    let x43 = x41 - x42;
-    let x44 = u3 * x40;
-    let x45 = rr - x41 + x42;
-    let pr9 = x3 * x4;
-    let x46 = x0 * x5 + x1 * pr9;
-    let x47 = x1 * x5 - x0 * pr9;
-    let x48 = x1 * x40;
-    let x49 = x0 * x40;
-    let x50 = x4 * x26;
-    let x51 = x5 * x27;
+    let x35 = pr1 * pr110;
+    let x36 = d1 + x24 + x25;
+    let x37 = x5 * x36;
+    let x38 = d2 * pr17;
+    let x39 = d3 * x12;
+    let x40 = l1 * x4;
+    let x41 = l2 * x5;
+    let x42 = x40 + x41;
+    let x43 = l2 * x4;
+    let x44 = l1 * x5;
+    let x45 = x43 - x44;
+    let x46 = u3 * x42;
+    let x47 = rr - x43 + x44;
+    let x48 = x1 * x42;
+    let x49 = x0 * x42;
+    let x50 = x4 * x28;
+    let x51 = x5 * x29;
     let x52 = x50 + x51;
-    let x53 = x4 * x27;
-    let x54 = x5 * x26;
+    let x53 = x4 * x29;
+    let x54 = x5 * x28;
     let x55 = x53 - x54;
-    let pr121 = x2 * x28;
-    let pr122 = x2 * x29;
+    let pr121 = x2 * x30;
+    let pr122 = x2 * x31;
     let pr21 = x1 * x3;
-    let x56 = mc * (x0 * x43 - x40 * pr21);
+    let x56 = mc * (x0 * x45 - x42 * pr21);
     let pr20 = x0 * x3;
-    let x57 = mc * (x1 * x43 + x40 * pr20);
+    let x57 = mc * (x1 * x45 + x42 * pr20);
     let pr6 = x4 * x6;
     let x58 = l3 * pr6;
     let x59 = l4 * x5;
@@ -3432,20 +3466,20 @@ pub fn dynamics_jacobian(
     let pr23 = x2 * x55;
     let x90 = l5 * pr23;
     let x91 = l5 * x55;
-    let x92 = l5 * x26;
-    let pr62 = l6 * x28;
-    let x93 = x27 * pr62;
-    let x94 = l5 * x27;
-    let x95 = x26 * pr62;
+    let x92 = l5 * x28;
+    let pr62 = l6 * x30;
+    let x93 = x29 * pr62;
+    let x94 = l5 * x29;
+    let x95 = x28 * pr62;
     let x96 = u10 * pr62;
-    let pr18 = l6 * x29;
-    let pr238 = u10 * x27;
+    let pr18 = l6 * x31;
+    let pr238 = u10 * x29;
     let x97 = pr18 * pr238;
-    let pr237 = u10 * x26;
+    let pr237 = u10 * x28;
     let x98 = pr18 * pr237;
     let x99 = u10 * pr121;
-    let x100 = x31 + x94 + x95;
-    let x101 = x30 - x92 + x93;
+    let x100 = x33 + x94 + x95;
+    let x101 = x32 - x92 + x93;
     let pr214 = x3 * pr18;
     let x102 = u10.powi(2) * pr18;
     let pr7 = u3 * x2;
@@ -3568,18 +3602,18 @@ pub fn dynamics_jacobian(
     let x199 = x10 * ig11_gyro;
     let pr77 = x13 * ig22_gyro;
     let x200 = u4 * x52;
-    let pr65 = u5 * x28;
-    let pr38 = u5 * x29;
+    let pr65 = u5 * x30;
+    let pr38 = u5 * x31;
     let x201 = u10 + x55 * pr7 + x200;
     let x202 = x52 * x201;
     let x203 = x55 * x201;
     let pr89 = x3 * u10;
-    let x204 = x28 * pr89;
+    let x204 = x30 * pr89;
     let x205 = ig11_lean * x201;
     let x206 = ig31 * x201;
     let pr144 = ig31 * x52;
     let x207 = if22 + ig22_gyro;
-    let x208 = mc * x40;
+    let x208 = mc * x42;
     let pr29 = x3 * x83;
     let pr13 = x6 * x71;
     let pr125 = x2 * pr13;
@@ -3592,7 +3626,7 @@ pub fn dynamics_jacobian(
     let x214 = rr + x22 - x23;
     let x215 = x3 * x214;
     let x216 = x20 + x215;
-    let pr10 = x28 * x52;
+    let pr10 = x30 * x52;
     let x217 = x3 * pr10;
     let x218 = pr122 + x217;
     let pr95 = d4 * x52;
@@ -3604,9 +3638,9 @@ pub fn dynamics_jacobian(
     let x224 = x5 * x223;
     let x225 = x72 - x224;
     let x226 = d4 + pr62;
-    let x227 = x26 * x226;
+    let x227 = x28 * x226;
     let x228 = x94 + x227;
-    let x229 = x27 * x226;
+    let x229 = x29 * x226;
     let x230 = x92 - x229;
     let x231 = x4 * x228;
     let x232 = x5 * x230;
@@ -3614,7 +3648,7 @@ pub fn dynamics_jacobian(
     let x234 = mf + mg_gyro;
     let x235 = x4 * x223;
     let x236 = x73 + x235;
-    let pr2 = x28 * x55;
+    let pr2 = x30 * x55;
     let x237 = l6 * pr2;
     let x238 = d4 * x55;
     let x239 = x88 - x237 - x238;
@@ -3634,14 +3668,14 @@ pub fn dynamics_jacobian(
     let x246 = rr - x91 - pr95 - x245;
     let x247 = x2 * x246;
     let x248 = pr214 + x247;
-    let pr45 = mc * x45;
+    let pr45 = mc * x47;
     let pr40 = rr * md;
     let x249 = pr45 + pr40;
     let x250 = x5 * x228;
     let x251 = x4 * x230;
     let x252 = x250 + x251;
     let x253 = x208 + pr116 + pr183 + pr234 + mg_lean * x252;
-    let pr3 = x29 * x52;
+    let pr3 = x31 * x52;
     let x254 = x3 * pr3;
     let x255 = pr121 - x254;
     let pr185 = ic33 * x4;
@@ -3650,9 +3684,9 @@ pub fn dynamics_jacobian(
     let pr184 = ic11 * x5;
     let x258 = pr186 - pr184;
     let x259 = x2 * x258;
-    let x260 = x3 * x29 - x2 * pr10;
+    let x260 = x3 * x31 - x2 * pr10;
     let x261 = ig11_lean * pr23 - ig31 * x260;
-    let x262 = x3 * x28 + x2 * pr3;
+    let x262 = x3 * x30 + x2 * pr3;
     let pr145 = ig31 * pr23;
     let x263 = pr145 - ig33 * x260;
     let x264 = if11 + ig11_gyro;
@@ -3664,11 +3698,11 @@ pub fn dynamics_jacobian(
     let x270 = ie22 - if11 + if22 - ig11_gyro + ig22_gyro;
     let x271 = x5 * x83;
     let pr64 = u4 * rr;
-    let x272 = pr64 + u4 * x45;
-    let x273 = u5.powi(2) * x40;
+    let x272 = pr64 + u4 * x47;
+    let x273 = u5.powi(2) * x42;
     let pr44 = u5 * x3;
     let pr12 = u4 * x2;
-    let x274 = u3 * (x44 + 2.0 * (x40 * pr44) - x43 * pr12 + x2 * x272) + x273;
+    let x274 = u3 * (x46 + 2.0 * (x42 * pr44) - x45 * pr12 + x2 * x272) + x273;
     let pr111 = u7 * x5;
     let x275 = u4 + pr111;
     let pr109 = u5 * pr6;
@@ -3737,16 +3771,16 @@ pub fn dynamics_jacobian(
     let pr239 = u10.powi(2) * l6;
     let x329 = pr2 * pr239;
     let x330 = x326 + x327 + x328 - x329;
-    let x331 = x3 * x43;
-    let pr170 = u5 * x43;
+    let x331 = x3 * x45;
+    let pr170 = u5 * x45;
     let x332 = u3 * (x15 - x331) - 2.0 * pr170;
-    let pr106 = u4 * x40;
+    let pr106 = u4 * x42;
     let x333 = u5 * pr106;
     let x334 = x332 * pr7;
     let x335 = 2.0 * x333 - x334;
-    let x336 = u4.powi(2) * x45;
+    let x336 = u4.powi(2) * x47;
     let x337 = x332 * pr4;
-    let x338 = u5.powi(2) * x43;
+    let x338 = u5.powi(2) * x45;
     let x339 = x336 + x337 - x338;
     let x340 = x2 * x335 - x3 * x339;
     let x341 = u4.powi(2);
@@ -3774,7 +3808,7 @@ pub fn dynamics_jacobian(
     let x362 = x3 * x361 + x2 * x356;
     let x363 = x78 * pr15;
     let pr105 = u3 * x216;
-    let x364 = x32 - 2.0 * x33 + x349 - pr105 - x363;
+    let x364 = x34 - 2.0 * x35 + x349 - pr105 - x363;
     let x365 = u4 + 2.0 * pr111;
     let x366 = u4 * (pr179 + x303 + x351 - x365 * pr11);
     let x367 = x364 * pr7;
@@ -3787,7 +3821,7 @@ pub fn dynamics_jacobian(
     let x374 = x3 * x373 + x2 * x368;
     let x375 = u5 * pr95;
     let x376 = u5 * pr10;
-    let pr0 = x29 * x55;
+    let pr0 = x31 * x55;
     let x377 = u10 * pr0;
     let x378 = x376 + x377;
     let x379 = l6 * x378;
@@ -3808,7 +3842,7 @@ pub fn dynamics_jacobian(
     let x392 = d4 * pr108;
     let x393 = l5 * pr171;
     let x394 = l6 * x316;
-    let x395 = u4 * x29;
+    let x395 = u4 * x31;
     let x396 = x385 * pr7;
     let x397 = u4 * (x321 - x322 - x392 + x393 - x394 + l6 * (x315 + x395));
     let x398 = x102 + x396 + x397;
@@ -3917,19 +3951,19 @@ pub fn dynamics_jacobian(
     let x491 = x484 * pr3;
     let x492 = x486 * pr10;
     let x493 = x203 + x491 - x492;
-    let x494 = x28 * x484 + x29 * x486;
-    let pr250 = x29 * x484;
-    let x495 = x28 * x486;
+    let x494 = x30 * x484 + x31 * x486;
+    let pr250 = x31 * x484;
+    let x495 = x30 * x486;
     let x496 = pr250 - x495;
-    let x497 = x27 * x201 + x26 * x496;
-    let x498 = x26 * x201 - x27 * x496;
+    let x497 = x29 * x201 + x28 * x496;
+    let x498 = x28 * x201 - x29 * x496;
     let x499 = x487 * pr2;
     let x500 = x218 * x490;
     let x501 = x494 * pr10;
-    let x502 = x27 * x497;
-    let x503 = x26 * x498;
+    let x502 = x29 * x497;
+    let x503 = x28 * x498;
     let x504 = u10 + x502 + x503;
-    let x505 = u4 * (x376 + x377 + x29 * x493 + x501) + u10 * x484 - x504 * pr65
+    let x505 = u4 * (x376 + x377 + x31 * x493 + x501) + u10 * x484 - x504 * pr65
         - u3 * (x204 - x480 + x481 + x499 + x500);
     let pr167 = u4 * x55;
     let x506 = x55 * x490;
@@ -3937,8 +3971,8 @@ pub fn dynamics_jacobian(
     let x508 = x52 * pr57;
     let x509 = x52 * x487;
     let x510 = x55 * x494;
-    let x511 = x26 * x497;
-    let x512 = x27 * x498;
+    let x511 = x28 * x497;
+    let x512 = x29 * x498;
     let x513 = u3 * (x3 * x507 + x508 - x509) - u4 * (pr108 + x510) - u5 * (x511 - x512);
     let x514 = x206 - ig33 * x486;
     let pr142 = ig22_lean * x484;
@@ -3952,8 +3986,8 @@ pub fn dynamics_jacobian(
     let x522 = x255 * x490;
     let x523 = x487 * pr0;
     let x524 = x494 * pr3;
-    let x525 = u4 * (x520 - x521 + x524 - x28 * x493) + u10 * x486 - x504 * pr38
-        - u3 * (x29 * pr89 - u4 * x255 - x519 - x522 + x523);
+    let x525 = u4 * (x520 - x521 + x524 - x30 * x493) + u10 * x486 - x504 * pr38
+        - u3 * (x31 * pr89 - u4 * x255 - x519 - x522 + x523);
     let pr249 = ig31 * x486;
     let x526 = x205 - pr249;
     let x527 = ig22_lean * x525;
@@ -3986,7 +4020,7 @@ pub fn dynamics_jacobian(
     let x552 = x0 * x83;
     let x553 = x552 + x80 * pr21;
     let x554 = l3 * x12;
-    let x555 = x37 + x554;
+    let x555 = x39 + x554;
     let x556 = u10 * pr122;
     let x557 = x1 * x83;
     let x558 = x557 - x80 * pr20;
@@ -4041,7 +4075,7 @@ pub fn dynamics_jacobian(
     let x606 = ie31 * pr25;
     let x607 = ig11_lean * x55;
     let x608 = ig31 * x55;
-    let x609 = 2.0 * pr106 + 2.0 * (x43 * pr7);
+    let x609 = 2.0 * pr106 + 2.0 * (x45 * pr7);
     let x610 = 2.0 * x67 - 2.0 * x77;
     let x611 = pr6 * pr58;
     let x612 = x110 * pr17;
@@ -4087,7 +4121,7 @@ pub fn dynamics_jacobian(
     let x648 = x646 + x647;
     let x649 = x6.powi(2);
     let x650 = x6 * pr88;
-    let x651 = u10 * x29;
+    let x651 = u10 * x31;
     let x652 = ie33 * x134;
     let x653 = ie33 * x133;
     let x654 = if11 * x175;
@@ -4099,7 +4133,7 @@ pub fn dynamics_jacobian(
     let x658 = x55.powi(2) + x52.powi(2);
     let x659 = x1 * x236;
     let x660 = x557 + x0 * x216;
-    let x661 = pr20 * pr40 + mc * (x48 + x45 * pr20) + me * (x0 * x213 + x659)
+    let x661 = pr20 * pr40 + mc * (x48 + x47 * pr20) + me * (x0 * x213 + x659)
         + mf * x660 + mg_gyro * x660 + mg_lean * (x0 * x222 + x1 * x239);
     let pr147 = x234 * x244;
     let pr97 = mg_lean * x248;
@@ -4115,7 +4149,7 @@ pub fn dynamics_jacobian(
     let x667 = x1 * x255 + x0 * pr0;
     let x668 = x0 * x236;
     let x669 = x552 - x1 * x216;
-    let x670 = pr21 * pr40 - mc * (x49 - x45 * pr21) - me * (x668 - x1 * x213)
+    let x670 = pr21 * pr40 - mc * (x49 - x47 * pr21) - me * (x668 - x1 * x213)
         - mf * x669 - mg_gyro * x669 - mg_lean * (x0 * x239 - x1 * x222);
     let pr60 = x0 * x2;
     let pr113 = me * x0;
@@ -4126,7 +4160,7 @@ pub fn dynamics_jacobian(
     let x675 = x674 - me * (x75 - x0 * x209);
     let x676 = x1 * pr0 - x0 * x255;
     let x677 = x1 * x374 - x0 * x312;
-    let pr123 = x2 * x43;
+    let pr123 = x2 * x45;
     let x678 = x16 - pr123;
     let x679 = x2 * pr95;
     let pr241 = l6 * x260;
@@ -4136,8 +4170,8 @@ pub fn dynamics_jacobian(
     let x683 = lam_2 + lam_4;
     let pr81 = u3.powi(2) * x3;
     let x684 = x678 * pr81;
-    let pr256 = x40 * pr57;
-    let x685 = x43 * pr14 + 2.0 * pr256 - x3 * x272;
+    let pr256 = x42 * pr57;
+    let x685 = x45 * pr14 + 2.0 * pr256 - x3 * x272;
     let pr80 = u3.powi(2) * x2;
     let x686 = x678 * pr80;
     let x687 = x337 - x686;
@@ -4183,11 +4217,11 @@ pub fn dynamics_jacobian(
     let pr246 = mg_lean * x717;
     let pr182 = me * x716;
     let x718 = x2 * pr45 + x2 * pr40 + pr246 - pr182 - x234 * x698;
-    let x719 = x40 * pr4;
-    let x720 = 2.0 * (u5 * x40) + x719;
-    let x721 = x273 + u4.powi(2) * x40 + x720 * pr4;
-    let pr102 = u3 * x43;
-    let x722 = x338 + u3 * (pr102 + 2.0 * (x40 * pr12) + 2.0 * (x43 * pr44));
+    let x719 = x42 * pr4;
+    let x720 = 2.0 * (u5 * x42) + x719;
+    let x721 = x273 + u4.powi(2) * x42 + x720 * pr4;
+    let pr102 = u3 * x45;
+    let x722 = x338 + u3 * (pr102 + 2.0 * (x42 * pr12) + 2.0 * (x45 * pr44));
     let x723 = 2.0 * (u4 * pr170) - x720 * pr7;
     let x724 = x3 * x721 - x2 * x723;
     let x725 = x3 * x60;
@@ -4212,10 +4246,10 @@ pub fn dynamics_jacobian(
     let x740 = x309 + x310 + x738 + x739;
     let pr104 = u3 * x80;
     let x741 = u3
-        * (pr104 + x732 + x3 * (x32 - x363) - x3 * (x33 + x731)
+        * (pr104 + x732 + x3 * (x34 - x363) - x3 * (x35 + x731)
             + x2 * (u4 * x83 + x730));
     let x742 = x370 - x372 - x741;
-    let x743 = x737 * pr7 - u4 * (x32 - 2.0 * x33 + x349 - x363);
+    let x743 = x737 * pr7 - u4 * (x34 - 2.0 * x35 + x349 - x363);
     let x744 = x3 * x740 + x2 * x743;
     let x745 = x1 * x744 + x0 * x742;
     let x746 = d4 * pr34;
@@ -4232,10 +4266,10 @@ pub fn dynamics_jacobian(
     let x754 = x748 * pr4;
     let x755 = x327 + x328 - x329 + x753 + x754;
     let x756 = x2 * x749 - x3 * x755;
-    let x757 = mc * (x49 + x43 * pr21) + mf * x553 + mg_gyro * x553
+    let x757 = mc * (x49 + x45 * pr21) + mf * x553 + mg_gyro * x553
         + me * (x668 + x225 * pr21) + mg_lean * (x233 * pr21 + x0 * x252);
     let pr74 = x7 * pr8;
-    let x758 = x46 * pr74;
+    let x758 = x26 * pr74;
     let pr199 = x1 * x71;
     let pr31 = x5 * x71;
     let pr181 = me * x7;
@@ -4273,20 +4307,20 @@ pub fn dynamics_jacobian(
     let x780 = x3 * x774 - x2 * x779;
     let x781 = x1 * x780 - x0 * x776;
     let pr85 = me * pr5;
-    let x782 = x758 + x46 * pr85;
+    let x782 = x758 + x26 * pr85;
     let x783 = x537 + pr13 * pr17;
     let pr194 = x0 * x71;
     let x784 = me * (pr6 * pr194 - x1 * x783) + (x0 * pr6 - x1 * x9) * pr8;
     let x785 = x674 - me * (x75 - x0 * x555);
     let pr161 = u3 * x255;
     let x786 = u5 * pr50 + l6 * (x520 - 2.0 * x521 - pr161);
-    let x787 = u4 * x28;
+    let x787 = u4 * x30;
     let x788 = u10.powi(2) * pr62 + u4 * (u5 * pr32 + l6 * (x516 + 2.0 * x517 + x787))
         - x786 * pr7;
     let x789 = u4 * x262;
     let x790 = x3 * x518;
-    let x791 = 2.0 * (x28 * pr237) + x27 * pr38;
-    let x792 = 2.0 * (x28 * pr238) - x26 * pr38;
+    let x791 = 2.0 * (x30 * pr237) + x29 * pr38;
+    let x792 = 2.0 * (x30 * pr238) - x28 * pr38;
     let x793 = u10 * x218;
     let pr79 = u3 * pr0;
     let pr242 = l6 * x791;
@@ -4305,18 +4339,18 @@ pub fn dynamics_jacobian(
     let x802 = x0 * pr231 + x714 * pr113;
     let x803 = x0 * x744 - x1 * x742;
     let x804 = x56 + x663 + x84 * x234 + mg_lean * (x0 * x750 - x239 * pr21);
-    let x805 = mc * (x48 - x43 * pr20) + mf * x558 + mg_gyro * x558
+    let x805 = mc * (x48 - x45 * pr20) + mf * x558 + mg_gyro * x558
         + me * (x659 - x225 * pr20) - mg_lean * (x233 * pr20 - x1 * x252);
-    let x806 = x47 * pr74;
+    let x806 = x27 * pr74;
     let x807 = x806 + (x1 * pr31 - pr9 * pr194) * pr181;
     let x808 = x1 * pr3 - pr0 * pr20;
     let x809 = x665 + me * (x74 + x1 * x555);
-    let x810 = x806 + x47 * pr85;
+    let x810 = x806 + x27 * pr85;
     let x811 = (x1 * pr6 + x0 * x9) * pr8 + me * (pr6 * pr199 + x0 * x783);
     let x812 = x1 * pr50 - pr20 * pr32;
     let x813 = x0 * x218 + x1 * pr2;
-    let x814 = x40 * x335;
-    let x815 = x40 * (x334 + x684);
+    let x814 = x42 * x335;
+    let x815 = x42 * (x334 + x684);
     let x816 = x236 * x691;
     let x817 = x236 * x356;
     let x818 = x83 * x368;
@@ -4418,21 +4452,21 @@ pub fn dynamics_jacobian(
     let x890 = x52 * pr34 + pr262 - x218 * pr2;
     let pr91 = x3 * x55.powi(2);
     let x891 = pr91 - x255 * pr3 + x218 * pr10;
-    let x892 = x28 * x255;
-    let x893 = x29 * x218;
+    let x892 = x30 * x255;
+    let x893 = x31 * x218;
     let x894 = x892 + x893;
-    let x895 = x29 * x255 - x28 * x218;
-    let x896 = x27 * pr34 - x26 * x895;
-    let x897 = x27 * x895 + x26 * pr34;
+    let x895 = x31 * x255 - x30 * x218;
+    let x896 = x29 * pr34 - x28 * x895;
+    let x897 = x29 * x895 + x28 * pr34;
     let x898 = u10 * x255;
-    let pr155 = u3 * x27;
-    let pr154 = u3 * x26;
+    let pr155 = u3 * x29;
+    let pr154 = u3 * x28;
     let x899 = x896 * pr155 + x897 * pr154;
     let pr165 = u3 * x891;
     let pr166 = u3 * x894;
     let x900 = u3
         * (x99 + x317 - x318 - x898 - u3 * x218 * x890 + x889 * pr2 - x260 * x490)
-        + u4 * (x29 * pr165 - pr10 * pr166) - x899 * pr65;
+        + u4 * (x31 * pr165 - pr10 * pr166) - x899 * pr65;
     let pr103 = u3 * x55;
     let x901 = u3 * (x2 * x507 - x52 * x889 - x3 * (pr171 + x890 * pr103))
         + u5 * (x896 * pr154 - x897 * pr155) - u4 * x894 * pr103;
@@ -4448,7 +4482,7 @@ pub fn dynamics_jacobian(
     let x910 = u3 * (x218 * x526 - x514 * pr34)
         + ig22_lean
             * (u3 * (x556 + x789 + x790 - x793 + x262 * x490 + x890 * pr161 + x889 * pr0)
-                - u4 * (pr3 * pr166 + x28 * pr165) - x899 * pr38) - u3 * x201 * x902
+                - u4 * (pr3 * pr166 + x30 * pr165) - x899 * pr38) - u3 * x201 * x902
         - u3 * x486 * x909;
     let x911 = u3 * (x255 * x526 - ig22_lean * (x201 * x255 - x484 * pr34)) + ig33 * x900
         + ig31 * x901 - x909 * pr162;
@@ -4458,7 +4492,7 @@ pub fn dynamics_jacobian(
     let x914 = x243 * pr29 + pr11 * pr69;
     let x915 = x560 - x561 + if11 * x9 + x9 * ig11_gyro;
     let x916 = x567 + x568 + ie22 * x12;
-    let pr52 = x3 * x40;
+    let pr52 = x3 * x42;
     let pr30 = x3 * x236;
     let pr70 = x2 * x236;
     let pr35 = x3 * x239;
@@ -4468,10 +4502,10 @@ pub fn dynamics_jacobian(
         + mg_lean * (x246 * pr35 - pr18 * pr47) + x52 * x909 + ig22_lean * pr262
         - x902 * pr2 - x5 * x913;
     let x918 = x2 * x83.powi(2) + x80 * x698;
-    let pr141 = ig22_lean * x28;
+    let pr141 = ig22_lean * x30;
     let x919 = x6 * x916 + x7 * x915 + x2 * (ic22 + id22)
-        + mc * (x2 * x40.powi(2) - x45 * pr123) + me * (x2 * x236.powi(2) + x225 * x716)
-        + mf * x918 + mg_gyro * x918 + x255 * pr141 + x29 * x902
+        + mc * (x2 * x42.powi(2) - x47 * pr123) + me * (x2 * x236.powi(2) + x225 * x716)
+        + mf * x918 + mg_gyro * x918 + x255 * pr141 + x31 * x902
         - mg_lean * (x233 * x717 - x252 * pr47);
     let x920 = x6 * pr29;
     let pr146 = x71 * x236;
@@ -4479,7 +4513,7 @@ pub fn dynamics_jacobian(
     let x921 = x563 - me * (pr13 * pr30 + x7 * (pr22 * pr146 + x716 * pr37))
         - (x920 + x7 * (x83 * pr22 + x4 * x698)) * pr8 - x266 * pr9;
     let pr24 = l6 * mg_lean;
-    let x922 = x566 + x908 - (pr3 * pr47 + x28 * pr35 - x717 * pr0) * pr24;
+    let x922 = x566 + x908 - (pr3 * pr47 + x30 * pr35 - x717 * pr0) * pr24;
     let x923 = x12.powi(2) * ir0;
     let pr230 = x12.powi(2) * x13.powi(2);
     let x924 = pr230 * ir0.powi(3);
@@ -4495,8 +4529,8 @@ pub fn dynamics_jacobian(
     let pr83 = rr.powi(2) * md;
     let pr168 = u4 * pr83;
     let x929 = pr188 + 2.0 * pr168;
-    let x930 = x43 * x339;
-    let x931 = x40 * x721;
+    let x930 = x45 * x339;
+    let x931 = x42 * x721;
     let x932 = x225 * x361;
     let x933 = x236 * x727;
     let x934 = x83 * x740;
@@ -4589,16 +4623,16 @@ pub fn dynamics_jacobian(
     let x1006 = x218 * x1003;
     let x1007 = x203 + x491 - x492 + x52 * x582 - x1001 * pr0 - x1003 * pr2;
     let x1008 = x202 + x488 - x489 - x583 - x1001 * pr3 - x1003 * pr10;
-    let x1009 = x28 * x1001 - x29 * x1003;
-    let x1010 = x29 * x1001 + x28 * x1003;
-    let x1011 = x27 * x582 + x26 * x1010;
-    let x1012 = x26 * x582 - x27 * x1010;
+    let x1009 = x30 * x1001 - x31 * x1003;
+    let x1010 = x31 * x1001 + x30 * x1003;
+    let x1011 = x29 * x582 + x28 * x1010;
+    let x1012 = x28 * x582 - x29 * x1010;
     let x1013 = x1004 + x1005 - x1006 - x3 * x490;
-    let x1014 = x27 * x1011 + x26 * x1012;
+    let x1014 = x29 * x1011 + x28 * x1012;
     let x1015 = u3 * (x2 * x378 + pr2 * pr14 + x218 * x1007 - x487 * pr10 - x1013 * pr2)
         + x1014 * pr65 - u10 * x1001
-        - u4 * (x314 - x315 - x29 * x1008 + x494 * pr2 + x1009 * pr10);
-    let x1016 = u5 * (x26 * x1011 - x27 * x1012)
+        - u4 * (x314 - x315 - x31 * x1008 + x494 * pr2 + x1009 * pr10);
+    let x1016 = u5 * (x28 * x1011 - x29 * x1012)
         - u4 * (pr171 + x52 * x494 - x55 * x1009)
         - u3
             * (x708 - x3 * (x200 - x55 * x1007 + x52 * x490)
@@ -4615,7 +4649,7 @@ pub fn dynamics_jacobian(
         * (u3
             * (x2 * (x520 - x521) + pr0 * pr14 - x255 * x1007 - x487 * pr3 - x1013 * pr0)
             + x1014 * pr38 + u10 * x1003
-            - u4 * (x516 + x517 + x28 * x1008 + x494 * pr0 + x1009 * pr3)) + x514 * x582
+            - u4 * (x516 + x517 + x30 * x1008 + x494 * pr0 + x1009 * pr3)) + x514 * x582
         + x201 * x1017 + x486 * x1024 - x526 * x1003;
     let x1026 = ig33 * x1015 - ig31 * x1016 + x484 * x1024 + x526 * x1001
         - ig22_lean * (x484 * x582 + x201 * x1001);
@@ -4628,7 +4662,7 @@ pub fn dynamics_jacobian(
     let pr204 = x2 * x52;
     let pr98 = ig22_lean * x262;
     let pr209 = x2 * x269;
-    let pr247 = ig22_lean * x29.powi(2);
+    let pr247 = ig22_lean * x31.powi(2);
     let x1033 = x265 + x4 * (x167 + x168 - x257 - x1029 - x171 * pr68)
         + me * (x2 * (x236.powi(2) + x225 * x241) - x225 * pr128) + mf * x1031
         + mg_gyro * x1031 + mg_lean * (x2 * (x239.powi(2) + x246 * x750) + x750 * pr214)
@@ -4637,12 +4671,12 @@ pub fn dynamics_jacobian(
             * (x259 + x6 * (x164 + pr120 + x186 + x199) - x7 * (x166 + pr67 + pr77)
                 + x1028 + x1030)
         - x2
-            * (x55.powi(2) * pr247 - mc * (x40.powi(2) + x43 * x45) + x5.powi(2) * x264
+            * (x55.powi(2) * pr247 - mc * (x42.powi(2) + x45 * x47) + x5.powi(2) * x264
                 + x4.powi(2)
                     * (x7.powi(2) * (ie22 + if22 + ig22_gyro) + if11 * x1032
                         + ig11_gyro * x1032));
     let x1034 = x80 * pr29 + x83 * x216;
-    let x1035 = x2 * (pr0 * pr141 + x6 * x270 * pr1) + mc * (x43 * pr52 + x45 * pr52)
+    let x1035 = x2 * (pr0 * pr141 + x6 * x270 * pr1) + mc * (x45 * pr52 + x47 * pr52)
         + me * (x225 * pr30 + x213 * x236) + mf * x1034 + mg_gyro * x1034 - x171 * pr46
         + x269 * pr122
         + mg_lean * (x222 * x252 - x233 * pr35 + x3 * (x233 * x239 + x252 * x750));
@@ -4744,19 +4778,19 @@ pub fn dynamics_jacobian(
     let x1091 = x484 * pr248;
     let x1092 = x484 * pr249;
     let x1093 = x205 - pr249 - ig22_lean * x201;
-    let x1094 = x28 * x239;
-    let x1095 = l6 * x29.powi(2) * x55;
+    let x1094 = x30 * x239;
+    let x1095 = l6 * x31.powi(2) * x55;
     let pr143 = ig33 * x262;
     let x1096 = ig22_lean * (x260 * pr0 - x262 * pr2)
         + (x2 * (x239 * pr3 + x246 * pr0) + x3 * (x1094 + x1095)) * pr24 - x262 * pr144
         + x263 * pr0 + pr2 * pr143;
     let x1097 = x252 * pr32;
-    let x1098 = x29 * x262;
-    let x1099 = x28 * x260;
-    let x1100 = x28 * x263 - x29 * pr143
+    let x1098 = x31 * x262;
+    let x1099 = x30 * x260;
+    let x1100 = x30 * x263 - x31 * pr143
         - mg_lean * (x3 * (x1097 + x239 * pr32) + x233 * pr138 + x222 * pr50)
         + ig22_lean * (x1098 + x1099);
-    let x1101 = ig31 * x262 - (x29 * pr47 + pr10 * pr35 - x222 * pr2) * pr24;
+    let x1101 = ig31 * x262 - (x31 * pr47 + pr10 * pr35 - x222 * pr2) * pr24;
     let pr137 = l6 * u2d;
     let x1102 = x667 * pr137;
     let pr136 = l6 * u1d;
@@ -4772,7 +4806,7 @@ pub fn dynamics_jacobian(
     let x1112 = ig33 * pr10;
     let x1113 = 2.0 * x649 - 2.0;
     let x1114 = x7 * (x604 - x605 + d3 * (mf * x80 + mg_gyro * x80) - x270 * pr25)
-        + x29 * (x608 + x1112 - x233 * pr24) - pr3 * pr141 + x225 * pr85;
+        + x31 * (x608 + x1112 - x233 * pr24) - pr3 * pr141 + x225 * pr85;
     let x1115 = x4 * x266 - x606 + me * (x1070 + x1071) + (pr221 + d3 * pr215) * pr8;
     let x1116 = x607 + x1111 - (x1094 - x1095) * pr24;
     let x1117 = x955 + x956 - x957 + x958 - x959 - x978 - x979 - x991 - x992;
@@ -4780,7 +4814,7 @@ pub fn dynamics_jacobian(
     let x1119 = ig22_gyro * x996;
     let x1120 = x581 + x963 + x964 - x965 - x966 + x1118 + x1119;
     let x1121 = lam_1
-        * (x36
+        * (x38
             + x4
                 * (x1042
                     - (x2
@@ -4806,14 +4840,14 @@ pub fn dynamics_jacobian(
     let x1130 = u1d * x715;
     let x1131 = u2d * x802;
     let x1132 = lam_1
-        * (x37
+        * (x39
             + rf
                 * (2.0 * x546 + 2.0 * x1078 + 5.0 * x1079 - pr226 * ir0.powi(3)
                     - pr76 * ir0.powi(3) - 3.0 * (pr233 * ir0.powi(5))
                     + x9 * x13.powi(3) * ir0.powi(3)
                     + 3.0 * (x13.powi(4) * pr76 * ir0.powi(5))));
-    let x1133 = x29 * ((ig22_lean - ig33) * pr0 + l6.powi(2) * mg_lean * pr0)
-        - x28 * (pr144 - x268 - x252 * pr24 + ig22_lean * pr2);
+    let x1133 = x31 * ((ig22_lean - ig33) * pr0 + l6.powi(2) * mg_lean * pr0)
+        - x30 * (pr144 - x268 - x252 * pr24 + ig22_lean * pr2);
     let x1134 = mg_lean * x219 * pr18 + ig31 * pr0;
     let pr203 = x1 * pr63;
     let x1135 = u1d * pr203;
@@ -4836,23 +4870,23 @@ pub fn dynamics_jacobian(
                     * (2.0 * x1080 + 5.0 * x1081 - x10 * ir0.powi(3)
                         - 3.0 * (pr227 * ir0.powi(5))
                         + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x543)) * pr16;
-    let x1146 = ig31 * x28 - (x233 * pr2 + x252 * pr10) * pr24;
+    let x1146 = ig31 * x30 - (x233 * pr2 + x252 * pr10) * pr24;
     let pr193 = g * x2;
     let x1147 = pr32 * pr193;
     let x1148 = x9 * ir0;
     let x1149 = x153 + x154 + if11 * x133 + x195 - pr192 - pr235 - pr118;
     let x1150 = pr190 + x183 + x196 - x654 - x655;
-    let x1151 = u5 * (2.0 * x41 - 2.0 * x42);
-    let pr90 = x3 * x45;
+    let x1151 = u5 * (2.0 * x43 - 2.0 * x44);
+    let pr90 = x3 * x47;
     let x1152 = u3 * (x15 + pr90 - x331) - x1151;
-    let x1153 = 2.0 * x38 + 2.0 * x39;
-    let x1154 = 2.0 * x44 + x1153 * pr44 + 2.0 * (x45 * pr12);
+    let x1153 = 2.0 * x40 + 2.0 * x41;
+    let x1154 = 2.0 * x46 + x1153 * pr44 + 2.0 * (x47 * pr12);
     let x1155 = 2.0 * x346 + u3 * (2.0 * x20 + 2.0 * x61 - x62 + x212 + x3 * x210)
         - x4 * (2.0 * x286 - 2.0 * x290 + d2 * pr4);
     let x1156 = x18 + x58 + x59 + x73 + x82 + x235;
     let x1157 = x281 + x295 + x296 + u3 * x1156 + x2 * (x284 + u4 * x211)
         - x3 * (x285 - x287 - x288 - u5 * (x17 + x73));
-    let x1158 = 2.0 * x33 + x363 + u3 * (2.0 * x20 + 2.0 * x215)
+    let x1158 = 2.0 * x35 + x363 + u3 * (2.0 * x20 + 2.0 * x215)
         - u5 * (2.0 * x23 - x79);
     let x1159 = 2.0 * x18 + x82;
     let x1160 = 2.0 * (x3 * pr179) + x302 + x307
@@ -4863,8 +4897,8 @@ pub fn dynamics_jacobian(
         + u3 * (2.0 * x88 - 2.0 * x237 - 2.0 * x238) - l6 * (x99 + x317 - x318 + x898);
     let x1163 = x375 + x380 + x382 + x383 - u3 * (x15 - x89 + x220 - 2.0 * x221 - x381)
         + l6 * (x376 + 2.0 * x377);
-    let x1164 = 2.0 * rr - 2.0 * x41 + 2.0 * x42;
-    let x1165 = pr123 - x2 * (2.0 * rr - x41 + x42);
+    let x1164 = 2.0 * rr - 2.0 * x43 + 2.0 * x44;
+    let x1165 = pr123 - x2 * (2.0 * rr - x43 + x44);
     let pr267 = x1164 * pr14;
     let x1166 = pr267 - x1153 * pr57;
     let x1167 = 2.0 * pr174 + u4 * (2.0 * rr - x23 - x65 + x66 - x72 + x79 + x224);
@@ -4881,7 +4915,7 @@ pub fn dynamics_jacobian(
     let x1178 = x16 - x90 + pr214 + x247 - x679 + pr241;
     let x1179 = 2.0 * x96 - u4 * (2.0 * rr - 2.0 * x91 - 2.0 * pr95 - 2.0 * x245);
     let x1180 = x2 * x1177 + x3 * x1179;
-    let x1181 = 2.0 * (x43 * pr4) + x1151;
+    let x1181 = 2.0 * (x45 * pr4) + x1151;
     let pr172 = u5 * x1153;
     let x1182 = 2.0 * x719 + pr172;
     let pr210 = x2 * x609;
@@ -4900,8 +4934,8 @@ pub fn dynamics_jacobian(
     let x1195 = x1 * x1194 - x0 * x1192;
     let x1196 = x91 + pr95 + x231 - x232 + x245;
     let x1197 = u4 * (x88 - x237 - x238 + x250 + x251) + x1196 * pr7;
-    let x1198 = 2.0 * x98 - u5 * (x30 - 2.0 * x92 + x93 + x229);
-    let x1199 = 2.0 * x97 + u5 * (x31 + 2.0 * x94 + x95 + x227);
+    let x1198 = 2.0 * x98 - u5 * (x32 - 2.0 * x92 + x93 + x229);
+    let x1199 = 2.0 * x97 + u5 * (x33 + 2.0 * x94 + x95 + x227);
     let pr127 = x3 * x252;
     let x1200 = u3 * (x746 - x747 - pr127) - x5 * x1199 - x4 * x1198;
     let x1201 = x1196 * pr4 + x4 * x1199 - x5 * x1198;
@@ -4909,7 +4943,7 @@ pub fn dynamics_jacobian(
     let x1203 = 2.0 * d3 + 2.0 * l3;
     let pr149 = x1203 * pr1;
     let x1204 = x6 * (u4 * x1203 + 2.0 * (u7 * pr31)) + pr4 * pr149 + u5 * pr149;
-    let x1205 = 2.0 * x611 + u3 * (x37 + x12 * x71 + x554) - x1203 * pr224;
+    let x1205 = 2.0 * x611 + u3 * (x39 + x12 * x71 + x554) - x1203 * pr224;
     let x1206 = x7 * (2.0 * pr58 + x1203 * pr27) + pr7 * pr149;
     let x1207 = x3 * x1204 + x2 * x1206;
     let x1208 = (2.0 * u5 + 2.0 * pr4) * pr1 + x6 * x1173;
@@ -4993,18 +5027,18 @@ pub fn dynamics_jacobian(
     let x1272 = ig22_gyro * (x1253 + x1270);
     let x1273 = x2 * pr91 - x255 * x262 - x218 * x260;
     let x1274 = x52 * pr23 + x260 * pr2 - x262 * pr0;
-    let x1275 = x28 * x262;
-    let x1276 = x29 * x260;
+    let x1275 = x30 * x262;
+    let x1276 = x31 * x260;
     let x1277 = x1098 - x1099;
-    let x1278 = x27 * pr23 + x26 * x1277;
-    let x1279 = x26 * pr23 - x27 * x1277;
+    let x1278 = x29 * pr23 + x28 * x1277;
+    let x1279 = x28 * pr23 - x29 * x1277;
     let x1280 = x2 - x2 * x55.powi(2) - x262 * pr3 + x260 * pr10;
     let x1281 = x3 - x1275 - x1276;
-    let x1282 = pr89 + u5 * (x27 * x1278 + x26 * x1279);
+    let x1282 = pr89 + u5 * (x29 * x1278 + x28 * x1279);
     let x1283 = x480 - x499 - x500 + u10 * x262 - u3 * (x1273 * pr2 + x218 * x1274)
-        - x28 * x1282 - u4 * (x29 * x1280 + x1281 * pr10);
+        - x30 * x1282 - u4 * (x31 * x1280 + x1281 * pr10);
     let x1284 = x508 - x509 + x3 * (pr167 + x506 + x1274 * pr103)
-        - (x1275 + x1276) * pr167 - u3 * x52 * x1273 - u5 * (x26 * x1278 - x27 * x1279);
+        - (x1275 + x1276) * pr167 - u3 * x52 * x1273 - u5 * (x28 * x1278 - x29 * x1279);
     let x1285 = ig22_lean * (x262 * x486 + x260 * x484);
     let x1286 = ig31 * x1283;
     let x1287 = ig11_lean * x1284;
@@ -5012,8 +5046,8 @@ pub fn dynamics_jacobian(
     let x1289 = x263 * x484;
     let x1290 = x1285 + x1286 - x1287 + x1288 + x1289;
     let x1291 = ig22_lean
-        * (x519 + x522 - x523 + u4 * (x28 * x1280 - x1281 * pr3)
-            + u3 * (x255 * x1274 - x1273 * pr0) + u10 * x260 - x29 * x1282) - x514 * pr23
+        * (x519 + x522 - x523 + u4 * (x30 * x1280 - x1281 * pr3)
+            + u3 * (x255 * x1274 - x1273 * pr0) + u10 * x260 - x31 * x1282) - x514 * pr23
         - x201 * x263 - x260 * x526 - x261 * x486;
     let x1292 = ig22_lean * (x201 * x262 + x484 * pr23) + ig33 * x1283 - ig31 * x1284
         - x262 * x526 - x261 * x484;
@@ -5048,13 +5082,13 @@ pub fn dynamics_jacobian(
     let x1318 = ig11_gyro * (x192 * pr25 - x1299 + x1303 + x7 * x465 - x1316);
     let x1319 = x192 * pr48 + x1307 - x6 * x465;
     let x1320 = ig11_gyro * (x4 * x192 - x1301);
-    let x1321 = x4 - x26 * x52 - x27 * x55;
-    let x1322 = x5 - x27 * x52 + x26 * x55;
-    let x1323 = x26 * x1321 + x27 * x1322;
+    let x1321 = x4 - x28 * x52 - x29 * x55;
+    let x1322 = x5 - x29 * x52 + x28 * x55;
+    let x1323 = x28 * x1321 + x29 * x1322;
     let x1324 = x203 + x491 - x492 + u10 * x55;
-    let x1325 = x377 - x501 - x1323 * pr65 - x29 * x1324
+    let x1325 = x377 - x501 - x1323 * pr65 - x31 * x1324
         + u3 * (pr122 + x217 + x890 * pr2 + x218 * x658);
-    let x1326 = x510 - u5 * (x26 * x1322 - x27 * x1321)
+    let x1326 = x510 - u5 * (x28 * x1322 - x29 * x1321)
         - u3 * (x3 * (x53 - x54 + x55 * x658) - x52 * x890);
     let x1327 = x269 * x484;
     let x1328 = ig31 * x1325;
@@ -5064,7 +5098,7 @@ pub fn dynamics_jacobian(
     let x1332 = x1327 - x1328 + x1329 - x1330 - x1331;
     let x1333 = ig22_lean
         * (x521 + x524 + x1323 * pr38 + u3 * (pr121 - x254 + x255 * x658 - x890 * pr0)
-            - x28 * x1324) - x52 * x514 - x201 * x269 - x526 * pr2 - x267 * x486;
+            - x30 * x1324) - x52 * x514 - x201 * x269 - x526 * pr2 - x267 * x486;
     let x1334 = ig22_lean * (x52 * x484 - x201 * pr0) - x267 * x484 - ig33 * x1325
         + ig31 * x1326 + x526 * pr0;
     let x1335 = x107 * x126 - x4 * pr86 - x4 * pr87 + x643 + x1294 * pr187
@@ -5092,17 +5126,17 @@ pub fn dynamics_jacobian(
     let x1351 = x6 * (ig11_gyro * x135 - pr94);
     let x1352 = x2 + x892 + x893;
     let x1353 = x502 + x503;
-    let x1354 = 2.0 * x1002 - x28 * x1353 + u3 * x1352 * pr2;
+    let x1354 = 2.0 * x1002 - x30 * x1353 + u3 * x1352 * pr2;
     let x1355 = u3 * (pr204 + x52 * x894);
     let x1356 = ig11_lean * (2.0 * pr167 + x511 - x512 - x1355);
-    let x1357 = x28 * x514;
+    let x1357 = x30 * x514;
     let x1358 = ig33 * pr250;
     let x1359 = ig31 * x1354;
     let x1360 = ig22_lean * (pr250 + x495);
     let x1361 = x1356 + x1357 - x1358 + x1359 + x1360;
-    let x1362 = x29 * (x205 - 2.0 * pr249 - pr248)
-        - ig22_lean * (2.0 * x795 - x29 * x1353 + x1352 * pr79);
-    let x1363 = x28 * x1093 - ig33 * x1354
+    let x1362 = x31 * (x205 - 2.0 * pr249 - pr248)
+        - ig22_lean * (2.0 * x795 - x31 * x1353 + x1352 * pr79);
+    let x1363 = x30 * x1093 - ig33 * x1354
         - ig31 * (pr250 + 2.0 * pr167 + x511 - x512 - x1355);
     let x1364 = 2.0 * x116 - x117 + x570 + ic22 * x105 + id22 * x105 + x6 * x155
         + x7 * pr117 - x1346 - x1347 - ie22 * (x148 + x149) - if11 * x1349
@@ -5126,10 +5160,10 @@ pub fn dynamics_jacobian(
     let x1381 = pr235 - x1380;
     let x1382 = pr192 + pr235 - if11 * x1377 - x1380;
     let x1383 = x10 * x1379;
-    let x1384 = u3 * (x52 * x218 + x28 * pr91);
+    let x1384 = u3 * (x52 * x218 + x30 * pr91);
     let x1385 = x482 - x1384;
     let x1386 = 2.0 * x206 + x486 * (ig11_lean - ig33)
-        + ig22_lean * (pr38 + x485 - u3 * (x52 * x255 - x29 * pr91));
+        + ig22_lean * (pr38 + x485 - u3 * (x52 * x255 - x31 * pr91));
     let x1387 = pr142 - ig33 * (pr65 - x483 + x1384) - ig11_lean * x484;
     let x1388 = x1158 * pr208 - x1158 * pr129;
     let x1389 = x619 + x620 + x1247 - x1248 - x1249 + x1259 - x1260 + x1267 - x1268;
@@ -5211,7 +5245,7 @@ pub fn dynamics_jacobian(
             - x667 * pr240));
     // dR/dq[2][2]
     dq[22] = -(u2d * x661 - u1d * x670);
-    let pr257 = x45 * pr4;
+    let pr257 = x47 * pr4;
     let pr158 = u3 * x222;
     let pr112 = rf * x927;
     let pr148 = lam_5 * pr1;
@@ -5225,8 +5259,8 @@ pub fn dynamics_jacobian(
         + ig22_gyro * (x12 * x475 + x12 * u9d + x13 * x885)
         + if22 * (x12 * x457 + x13 * x876)
         + mc
-            * (x2 * x45 * x274 + x685 * pr257 - x3 * (x814 + x815)
-                - x2 * (x40 * x339 - x40 * x687)) + mf * x820 + mg_gyro * x820
+            * (x2 * x47 * x274 + x685 * pr257 - x3 * (x814 + x815)
+                - x2 * (x42 * x339 - x42 * x687)) + mf * x820 + mg_gyro * x820
         + mg_lean
             * (x2 * (x239 * x391 - x239 * x707) + x3 * (x239 * x711 - x821) + x330 * x717
                 - x709 * pr158) + x9 * x436 + x10 * (x857 + x858 - x859 + x860)
@@ -5241,7 +5275,7 @@ pub fn dynamics_jacobian(
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr83
                             - x4.powi(2) * x912) + x4 * x913 + x258 * pr17 - x55 * x909)
                 + x3 * (x258 * pr22 - x265 - x4 * (x167 + x168 - x257))
-                + 2.0 * (mc * x2 * x3 * x45.powi(2)) + 2.0 * (x222 * pr246)
+                + 2.0 * (mc * x2 * x3 * x47.powi(2)) + 2.0 * (x222 * pr246)
                 + 2.0 * (x255 * pr98) - x218 * x263 - 2.0 * (x213 * pr182) + x260 * x902
                 - x698 * (2.0 * (mf * x216) + 2.0 * (mg_gyro * x216))) - u4d * x917
         + u5d * x919 + u7d * x921 - u10d * x922 - pr112 * pr148 - u1d * pr195
@@ -5270,7 +5304,7 @@ pub fn dynamics_jacobian(
     // dR/dq[2][4]
     dq[24] = -(x3 * (x575 + x576 - x577 + x578)
         - mc
-            * (x2 * (x43 * x335 + x40 * x723) + x274 * pr52 + x722 * pr90
+            * (x2 * (x45 * x335 + x42 * x723) + x274 * pr52 + x722 * pr90
                 - x3 * (x930 + x931))
         - me
             * (x301 * pr30 - x213 * x733 - x3 * (x932 + x933)
@@ -5282,7 +5316,7 @@ pub fn dynamics_jacobian(
         + x13 * (x581 + x963 + x964 - x965 - x966) + x980 * pr67 + x996 * pr77
         + x262 * x1025 - u2d * x804
         - u3d
-            * (mc * (2.0 * (x40 * x43) + 2.0 * (x3.powi(2) * x40 * x45))
+            * (mc * (2.0 * (x42 * x45) + 2.0 * (x3.powi(2) * x42 * x47))
                 + me * (2.0 * (x213 * pr30) + 2.0 * (x225 * x236)) + mf * x1027
                 + mg_gyro * x1027 - x2 * x10 * x171
                 + mg_lean * (2.0 * (x239 * x750) + 2.0 * (x222 * pr35)) + x260 * pr209
@@ -5294,7 +5328,7 @@ pub fn dynamics_jacobian(
                                 - x7 * (2.0 * x166 + 2.0 * pr67 + 2.0 * pr77) + x912 * pr22
                                 + x6 * (x164 + pr120 + 2.0 * x186 + 2.0 * x199))))
         - u4d * x1033 - u5d * x1035 + u7d * x1039 - pr71 * pr100 + u10d * x1041
-        - lam_4 * (x36 + x4 * ((pr212 * ir0 - x2 * x927) * pr39 + x1042)) + u1d * x761
+        - lam_4 * (x38 + x4 * ((pr212 * ir0 - x2 * x927) * pr39 + x1042)) + u1d * x761
         + x10 * (x978 + x979) + x10 * (x991 + x992) - x260 * x1026
         + lam_5 * (x23 - x79 - (pr220 * ir0 - x1044 * pr131) * pr39)
         + x2
@@ -5317,7 +5351,7 @@ pub fn dynamics_jacobian(
                 - 2.0 * (ig22_gyro * pr26)
                 + (2.0 * (x12 * x216) - 2.0 * (x83 * pr1)) * pr8
                 + me * (2.0 * (x213 * x555) - 2.0 * (x236 * pr33))) + u5d * x1076
-        - u7d * x1077 - lam_4 * (x37 + rf * (x546 + x1078 + x1079)) + u1d * x785
+        - u7d * x1077 - lam_4 * (x39 + rf * (x546 + x1078 + x1079)) + u1d * x785
         + x13 * x455 - x10 * (x595 + x1057) + x13 * x470 - x10 * (x600 + x1063)
         - u4d * x1074 - x1083 * pr130 + if22 * (x10 * x457 - x13 * x1059)
         + ig22_gyro * (x10 * x475 + x10 * u9d - x13 * x1066) + x1084 * pr16);
@@ -5341,7 +5375,7 @@ pub fn dynamics_jacobian(
         + u3d * x917
         - lam_5
             * (rf * pr36 * ir0.powi(3) + x2 * (pr11 - rf * pr133 * ir0 - x1106)
-                + x3 * (rr - x23 + x35 - x6 * pr112)) - x910 * pr0 - x911 * pr2
+                + x3 * (rr - x23 + x37 - x6 * pr112)) - x910 * pr0 - x911 * pr2
         - lam_1
             * (x21 - x292
                 - rf
@@ -5352,10 +5386,10 @@ pub fn dynamics_jacobian(
     let pr251 = u1d * pr61;
     let pr252 = u2d * pr60;
     // dR/dq[3][4]
-    dq[34] = x536 + mc * (x814 + x45 * x723) - x52 * x1023 + x530 * pr3 + x535 * pr10
+    dq[34] = x536 + mc * (x814 + x47 * x723) - x52 * x1023 + x530 * pr3 + x535 * pr10
         - x240 * pr251 + x240 * pr252 + u3d * x1033
         + u4d
-            * (2.0 * (x40 * pr45)
+            * (2.0 * (x42 * pr45)
                 + x4
                     * (2.0 * pr186 + x127 + x172 + x173 - pr184 - x6 * (x604 - x605)
                         - x5
@@ -5398,11 +5432,11 @@ pub fn dynamics_jacobian(
         + pr6 * pr100 - u3d * x1074);
     // dR/dq[3][9]
     dq[39] = mg_lean
-        * (l6 * (x28 * x391 - x29 * x796 + x398 * pr3) + x246 * x788 - x1135 + x1136
+        * (l6 * (x30 * x391 - x31 * x796 + x398 * pr3) + x246 * x788 - x1135 + x1136
             + x1137) + x1138 * pr0 - x52 * x1089 + u3d * x1096
         + u4d
             * ((2.0 * pr144 - x268 + (2.0 * ig22_lean - ig33) * pr2) * pr0
-                + (2.0 * (x246 * pr3) + 2.0 * (x28 * pr18)) * pr24) + u5d * x1133
+                + (2.0 * (x246 * pr3) + 2.0 * (x30 * pr18)) * pr24) + u5d * x1133
         + u10d * x1134 - x1104 * pr2;
     // dR/dq[4][2]
     dq[42] = -(u1d * x673 - u2d * x664);
@@ -5412,13 +5446,13 @@ pub fn dynamics_jacobian(
     dq[43] = -(x836 - x837 + x1121
         + g * (mc * pr52 + x234 * pr29 + me * pr30 + mg_lean * pr127) + x1140 * pr4
         + x6 * x1110 - mf * x1139 - mg_gyro * x1139
-        - mg_lean * (x709 * pr160 + x252 * x711) + x28 * x910 - x29 * x911 + x253 * pr251
-        - x253 * pr252 - u3d * x919 + lam_5 * (x2 * (x18 + x4 * x34) + pr112 * pr213)
+        - mg_lean * (x709 * pr160 + x252 * x711) + x30 * x910 - x31 * x911 + x253 * pr251
+        - x253 * pr252 - u3d * x919 + lam_5 * (x2 * (x18 + x4 * x36) + pr112 * pr213)
         + mc * (x815 + x685 * pr102) + me * (x816 - x694 * pr159)
         - lam_4 * (x1106 + rf * (x544 - x2 * pr36 * ir0.powi(3))) - x7 * x1107);
     // dR/dq[4][4]
     dq[44] = -(x575 + x576 - x577 + x578 + x6 * x1120
-        + x234 * (x934 + x935 - x80 * x742 - x83 * x312) + x28 * x1025 - x29 * x1026
+        + x234 * (x934 + x935 - x80 * x742 - x83 * x312) + x30 * x1025 - x31 * x1026
         + u1d * x757 + u2d * x805 - u3d * x1035 + u4d * x1114
         - x2 * lam_1
             * (x23 - x79
@@ -5426,10 +5460,10 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr131 + x5 * x543) * pr39)
         - lam_4 * (x4 * (d1 + x24 + x25 - x2.powi(2) * pr232 * ir0.powi(3)) + x5 * x1142)
-        + mc * (x930 + x931 - x40 * x274 + x43 * x722)
+        + mc * (x930 + x931 - x42 * x274 + x45 * x722)
         + me * (x932 + x933 - x225 * x733 - x236 * x301)
         - mg_lean * (x233 * x752 + x233 * x391 + x252 * x1141)
-        - x3 * lam_5 * (x35 - x4 * x1142) - x7 * x1117
+        - x3 * lam_5 * (x37 - x4 * x1142) - x7 * x1117
         - g * (mc * pr123 + me * x2 * x225 + x2 * mg_lean * x233 + x2 * x80 * x234));
     // dR/dq[4][6]
     dq[46] = -(x7
@@ -5443,11 +5477,11 @@ pub fn dynamics_jacobian(
                 - (2.0 * x1036 - 2.0 * x1037) * pr74) - u7d * x1144 + x7 * pr100 + x1145
         - lam_4 * (x2 * pr178 * ir0.powi(3) - x5 * x1083) - lam_5 * x1083 * pr9
         - me * (x1047 - (x5 * x301 - x4 * x361) * pr5 + x225 * x766 - pr33 * pr193));
-    let pr99 = x28 * x29;
+    let pr99 = x30 * x31;
     // dR/dq[4][9]
     dq[49] = -(mg_lean
         * (x233 * x794 - x330 * pr50 - x391 * pr32 + x252 * x796 - x1147 + u1d * x798
-            + u2d * x812) + x28 * x1138 + x29 * x1104 - u4d * x1133
+            + u2d * x812) + x30 * x1138 + x31 * x1104 - u4d * x1133
         + u5d
             * ((2.0 * ig22_lean - 2.0 * ig33) * pr99
                 - mg_lean * (2.0 * x1097 - 2.0 * (x233 * pr50))) + u10d * x1146
@@ -5541,19 +5575,19 @@ pub fn dynamics_jacobian(
     // dR/dq[9][3]
     dq[93] = -(x903 + x904 + x905 - x906
         + mg_lean
-            * (x1135 - x1136 - x1137 - l6 * (x28 * x707 + x711 * pr3 + x709 * pr79))
+            * (x1135 - x1136 - x1137 - l6 * (x30 * x707 + x711 * pr3 + x709 * pr79))
         + u3d * x922);
     // dR/dq[9][4]
     dq[94] = -(x1018 - x1019 - x1020 - x1021 - x1022 + u3d * x1041 - u4d * x1116
         - mg_lean
-            * (x1147 + l6 * ((x386 + x387 + x751) * pr0 + x1141 * pr3 - x28 * x749)
+            * (x1147 + l6 * ((x386 + x387 + x751) * pr0 + x1141 * pr3 - x30 * x749)
                 - x760 * pr136 - x808 * pr137));
     // dR/dq[9][9]
     dq[99] = k9 - x1085 - x1086 - x1087 - x1088 - u3d * x1101 - u5d * x1146 + u4d * x1134
         - mg_lean
             * (l6
-                * (x28 * x788 - x391 * pr10 + x796 * pr3 + x330 * pr2 + x794 * pr0
-                    - x29 * x398) + x799 * pr136 - x813 * pr137
+                * (x30 * x788 - x391 * pr10 + x796 * pr3 + x330 * pr2 + x794 * pr0
+                    - x31 * x398) + x799 * pr136 - x813 * pr137
                 + l6.powi(2) * u10d
                     * (2.0 * pr99 - 2.0 * (x55.powi(2) * pr99)
                         - 2.0 * (x52.powi(2) * pr99)) + g * pr241);
@@ -5593,7 +5627,7 @@ pub fn dynamics_jacobian(
     du[22] = x2
         * (x3 * x929 + x55 * x1290
             - x5 * (x614 + x1224 - x1225 - x1226 - x1227 + x1232 - x1233) - x4 * x1293)
-        + mc * (x1154 * pr90 - x40 * x1152) + me * (x213 * x1157 - x236 * x1155)
+        + mc * (x1154 * pr90 - x42 * x1152) + me * (x213 * x1157 - x236 * x1155)
         + mf * x1220 + mg_gyro * x1220 + mg_lean * (x222 * x1162 + x239 * x1163)
         + x3 * (x2 * x835 + x1228 - x1229) + x10 * (x619 + x620 + x1247 - x1248 - x1249)
         + x13 * (x621 + x622 - x623 - x624 + x1252) + x10 * (x1259 - x1260)
@@ -5602,7 +5636,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][3]
     du[23] = x2
         * (x55 * x1332 + 2.0 * x1336 - x5 * (x627 - x628 - x635 - x1295 + x1296 + x1298)
-            - x4 * x1335) + mc * (x1153 * pr256 - x40 * pr267 - x1165 * pr257)
+            - x4 * x1335) + mc * (x1153 * pr256 - x42 * pr267 - x1165 * pr257)
         + mg_lean * (x1178 * pr158 + x1179 * pr35 + x1177 * pr47)
         + x10 * (x636 - x637 - x1304 + x1305 - x1306)
         + x13 * (x639 + x640 - x641 - x642 + x1308) + x10 * (x1312 - x1313)
@@ -5613,7 +5647,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][4]
     du[24] = x2
         * (x55 * x1361 - x5 * (x119 - 2.0 * x120 - x573 - x644 - x645) - x4 * x1364)
-        + mc * (x40 * pr210 + x1182 * pr90 + x1181 * pr52)
+        + mc * (x42 * pr210 + x1182 * pr90 + x1181 * pr52)
         + me * (x213 * x1187 + x1188 * pr70 - x1186 * pr30) + mf * x1337
         + mg_gyro * x1337 - mg_lean * (x222 * x1200 - x1201 * pr35 - x1197 * pr47)
         - x10 * (x650 - x1348) - x262 * x1362 + x10 * (x1341 + x1342 + x1343)
@@ -5662,22 +5696,22 @@ pub fn dynamics_jacobian(
     // dR/du[3][8]
     du[38] = -(x1379 * pr6 - x5 * x1381);
     // dR/du[3][9]
-    du[39] = mg_lean * (l6.powi(2) * x29 * x1215 + x246 * pr139) + x1385 * pr144
+    du[39] = mg_lean * (l6.powi(2) * x31 * x1215 + x246 * pr139) + x1385 * pr144
         + x1386 * pr0 - x1387 * pr2;
     // dR/du[4][2]
     du[42] = x1228 - x1229 + x2 * x1140 + x6 * x1392 + x7 * x1389
-        - mc * (x43 * x1154 + x1152 * pr52) - me * (x225 * x1157 + x1155 * pr30)
+        - mc * (x45 * x1154 + x1152 * pr52) - me * (x225 * x1157 + x1155 * pr30)
         - mf * x1405 - mg_gyro * x1405 - mg_lean * (x233 * x1162 - x1163 * pr127)
-        + x28 * x1291 - x29 * x1292;
+        + x30 * x1291 - x31 * x1292;
     // dR/du[4][3]
     du[43] = -(x630 - x631 - x632 - x633 + x634 + pr189
         + mc * (x1164 * pr106 - x1165 * pr102) + me * (x236 * x1167 - x1168 * pr159)
         + mf * x1406 + mg_gyro * x1406 + mg_lean * (x1178 * pr160 - x252 * x1179)
-        - x28 * x1333 + x29 * x1334 - x7 * x1393 - x6 * x1396);
+        - x30 * x1333 + x31 * x1334 - x7 * x1393 - x6 * x1396);
     // dR/du[4][4]
-    du[44] = -(x6 * x1399 + x7 * x1398 + mc * (x43 * x1182 - x40 * x1181)
+    du[44] = -(x6 * x1399 + x7 * x1398 + mc * (x45 * x1182 - x42 * x1181)
         + me * (x225 * x1187 + x236 * x1186) + mf * x1407 + mg_gyro * x1407
-        - mg_lean * (x233 * x1200 + x252 * x1201) + x28 * x1362 - x29 * x1363);
+        - mg_lean * (x233 * x1200 + x252 * x1201) + x30 * x1362 - x31 * x1363);
     // dR/du[4][6]
     du[46] = -(x7 * x1401 + me * (x225 * x1205 + x236 * x1204) + mf * x1408
         + mg_gyro * x1408 - x6 * x1403);
@@ -5686,7 +5720,7 @@ pub fn dynamics_jacobian(
     // dR/du[4][8]
     du[48] = -(x7 * x1379);
     // dR/du[4][9]
-    du[49] = mg_lean * (x233 * pr96 + x252 * pr140) - x28 * x1386 - x29 * x1387;
+    du[49] = mg_lean * (x233 * pr96 + x252 * pr140) - x30 * x1386 - x31 * x1387;
     // dR/du[5][2]
     du[52] = x656;
     // dR/du[5][3]
@@ -5733,10 +5767,10 @@ pub fn dynamics_jacobian(
     du[92] = x1285 + x1286 - x1287 + x1288 + x1289 - (x1162 * pr0 + x255 * x1163) * pr24;
     // dR/du[9][3]
     du[93] = x1327 - x1328 + x1329 - x1330 - x1331
-        - (x1178 * pr79 + x28 * x1177 - x1179 * pr3) * pr24;
+        - (x1178 * pr79 + x30 * x1177 - x1179 * pr3) * pr24;
     // dR/du[9][4]
     du[94] = x1356 + x1357 - x1358 + x1359 + x1360
-        - (x28 * x1197 - x1201 * pr3 - x1200 * pr0) * pr24;
+        - (x30 * x1197 - x1201 * pr3 - x1200 * pr0) * pr24;
     // dR/du[9][9]
     du[99] = c9 + ig31 * x1385 - (x1213 * pr62 - x1215 * pr50 - x1214 * pr32) * pr24;
     *dr = [0.0; 50];
@@ -6604,6 +6638,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[47] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 20],
+    du: &mut [f64; 20],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 20];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[12] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[13] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[14] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[16] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 20];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1881 operations.
 #[inline(never)]
@@ -8888,6 +9000,26 @@ impl Model for GyroLean {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

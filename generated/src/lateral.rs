@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral",
@@ -382,7 +382,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -391,12 +406,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 1515),
-        ("outputs", 516),
+        ("outputs", 562),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 5086),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 1197),
         ("upright_holonomic", 12),
         ("state_accelerations", 1988),
@@ -404,7 +420,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "lateral"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -1293,7 +1316,7 @@ pub fn forcing(
         - x2 * (u4.powi(2) * pr9 - pr19) * pr26 - me * (x101 * pr6 - x87 * x115)
         - mf * (x120 * pr4 - x88 * x123)
         - x4 * (x44 - x45 - x49 + x134 + x135 + x139 - x7 * x166 + x6 * x165);
-    f[4] = -(x46 + x47 - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
+    f[4] = -(x46 + x47 - fcl * ((x1 * x4 + x0 * pr11) * d5 - (x1 * x5 - x0 * pr5) * d4)
         - (ic22 + id22) * x136 - mc * (x19 * x91 + x16 * x90)
         - me * ((x28 - x86) * x113 + x82 * x101) - mf * (x32 * x122 + x34 * x120)
         + x7 * x165 + x6 * x166 + g * (mc * pr34 + me * pr36 + mf * pr35));
@@ -2046,7 +2069,7 @@ pub fn state_terms(
         + x6 * x228 - x151 * pr29 - x3 * (u4.powi(2) * pr28 - x153 * pr28) * pr20
         - me * (x160 * pr2 - x122 * x176) - mf * (x181 * pr3 - x124 * x185)
         - x5 * (x62 - x63 - x69 + x196 + x197 + x201 - x8 * x231 + x7 * x230);
-    f[4] = -(x64 + x65 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
+    f[4] = -(x64 + x65 - fcl * ((pr56 + x6 * pr7) * d5 - (x1 * x6 - x5 * pr7) * d4)
         - x140 * x198 - mc * (x32 * x150 + x29 * x149) - me * (x128 * x174 + x116 * x160)
         - mf * (x49 * x183 + x51 * x181) + x8 * x230 + x7 * x231
         + g * (mc * pr31 + me * pr33 + mf * pr32));
@@ -2152,10 +2175,11 @@ pub fn state_terms(
                 - u5 * (x24 - x26 * pr1)) + x237 * pr25
         - x3 * (u4 * (x243 + x6 * (x40 - x46 + x239)) + u4 * (x44 + x243 - u4 * x28)));
 }
-/// The named outputs of `INFO.outputs` at a state. 516 operations.
+/// The named outputs of `INFO.outputs` at a state. 562 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -2167,6 +2191,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -2200,161 +2225,171 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr11 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr11;
-    let pr0 = x3 * x7;
+    let pr12 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr12;
+    let pr2 = x3 * x7;
     let pr5 = x2 * x6;
-    let x9 = pr0 - x5 * pr5;
-    let pr26 = x5 * pr0;
-    let x10 = pr5 - pr26;
-    let pr10 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr10;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = l1 * x4 + l2 * x5;
-    let x17 = l2 * x4;
-    let x18 = l1 * x5;
-    let x19 = x17 - x18;
-    let x20 = rr - x17 + x18;
-    let x21 = x16.powi(2);
-    let x22 = rr.powi(2) * md;
-    let x23 = d2 + l4;
-    let x24 = d3 + l3;
-    let x25 = x4 * x23;
-    let x26 = d1 + d3 * x6;
-    let x27 = x5 * x26;
-    let x28 = x15 - x27;
-    let x29 = d2 * x5 + x4 * x26;
-    let x30 = x29.powi(2);
-    let x31 = ic31 * x5;
-    let x32 = ic31 * x4;
-    let x33 = ie11 * x9;
+    let x9 = pr2 - x5 * pr5;
+    let pr27 = x5 * pr2;
+    let x10 = pr5 - pr27;
+    let pr11 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr11;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr7 = x4 * x7;
+    let pr20 = x0 * pr7;
+    let x17 = pr20 + x1 * x10;
+    let pr21 = x1 * pr7;
+    let x18 = x0 * x10 - pr21;
+    let x19 = l1 * x4 + l2 * x5;
+    let x20 = l2 * x4;
+    let x21 = l1 * x5;
+    let x22 = x20 - x21;
+    let x23 = rr - x20 + x21;
+    let x24 = x19.powi(2);
+    let x25 = rr.powi(2) * md;
+    let x26 = d2 + l4;
+    let x27 = d3 + l3;
+    let x28 = x4 * x26;
+    let x29 = d1 + d3 * x6;
+    let x30 = x5 * x29;
+    let x31 = x16 - x30;
+    let x32 = d2 * x5 + x4 * x29;
+    let x33 = x32.powi(2);
+    let x34 = ic31 * x5;
+    let x35 = ic31 * x4;
+    let x36 = ie11 * x9;
     let pr4 = x2 * x4;
-    let x34 = ie31 * pr4;
-    let x35 = x33 + x34;
-    let x36 = ie31 * x9;
-    let x37 = ie33 * pr4;
-    let pr12 = x4 * x6;
-    let x38 = ie11 * pr12;
-    let x39 = ie31 * x5;
-    let x40 = ie31 * pr12;
-    let x41 = mc + md + me + mf;
-    let x42 = x24 * pr5 - x24 * pr26;
-    let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
-    let pr27 = x6 * x24;
-    let x44 = d1 + pr27;
-    let x45 = x5 * x23 + x4 * x44;
-    let x46 = x13 + x3 * (rr + x14 - x15);
-    let x47 = x5 * x44;
-    let x48 = rr - x25 + x47;
-    let pr21 = x2 * x48;
-    let x49 = x24 * pr0 - pr21;
-    let x50 = rr - x15 + x27;
-    let pr14 = d3 * pr0;
-    let pr22 = x2 * x50;
-    let x51 = pr14 - pr22;
-    let pr15 = mc * x20;
-    let pr8 = rr * md;
-    let x52 = pr15 + pr8;
-    let x53 = x25 - x47;
-    let x54 = x45.powi(2);
-    let x55 = x2 * (x31 - ic33 * x4);
-    let x56 = x32 - ic11 * x5;
-    let x57 = ie22 * x11 + if22 * x11;
-    let x58 = ie33 + if11;
-    let x59 = ie22 + if22;
-    let x60 = x2 * (x14 - x15);
+    let x37 = ie31 * pr4;
+    let x38 = x36 + x37;
+    let x39 = ie31 * x9;
+    let x40 = ie33 * pr4;
+    let pr6 = x4 * x6;
+    let x41 = ie11 * pr6;
+    let x42 = ie31 * x5;
+    let x43 = ie31 * pr6;
+    let x44 = mc + md + me + mf;
+    let x45 = x27 * pr5 - x27 * pr27;
+    let x46 = x14 + l3 * x8 + x3 * (rr + x15 - x28);
+    let pr28 = x6 * x27;
+    let x47 = d1 + pr28;
+    let x48 = x5 * x26 + x4 * x47;
+    let x49 = x14 + x3 * (rr + x15 - x16);
+    let x50 = x5 * x47;
+    let x51 = rr - x28 + x50;
+    let pr22 = x2 * x51;
+    let x52 = x27 * pr2 - pr22;
+    let x53 = rr - x16 + x30;
+    let pr15 = d3 * pr2;
+    let pr23 = x2 * x53;
+    let x54 = pr15 - pr23;
+    let pr16 = mc * x23;
+    let pr9 = rr * md;
+    let x55 = pr16 + pr9;
+    let x56 = x28 - x50;
+    let x57 = x48.powi(2);
+    let x58 = x2 * (x34 - ic33 * x4);
+    let x59 = x35 - ic11 * x5;
+    let x60 = ie22 * x11 + if22 * x11;
+    let x61 = ie33 + if11;
+    let x62 = ie22 + if22;
+    let x63 = x2 * (x15 - x16);
     let pr13 = u6 * id22;
-    let pr9 = u8 * if22;
-    let pr7 = x24 * x45;
-    let pr24 = x4 * x24;
-    let pr1 = d3 * mf;
-    let pr2 = x0 * x3;
-    let pr3 = x1 * x3;
-    let pr16 = me * x7;
-    let pr17 = me * x49;
-    let pr18 = mf * x51;
-    let pr23 = x2 * x52;
-    let pr25 = x5 * x7.powi(2);
-    let pr6 = x4 * x7;
-    let pr20 = x1 * pr6;
-    let pr19 = x0 * pr6;
-    out[0] = 0.5 * (u1.powi(2) * x41) + 0.5 * (u2.powi(2) * x41)
+    let pr10 = u8 * if22;
+    let pr8 = x27 * x48;
+    let pr25 = x4 * x27;
+    let pr3 = d3 * mf;
+    let pr0 = x0 * x3;
+    let pr1 = x1 * x3;
+    let pr17 = me * x7;
+    let pr18 = me * x52;
+    let pr19 = mf * x54;
+    let pr24 = x2 * x55;
+    let pr26 = x5 * x7.powi(2);
+    out[0] = 0.5 * (u1.powi(2) * x44) + 0.5 * (u2.powi(2) * x44)
         + 0.5 * (u6.powi(2) * id22) + 0.5 * (u8.powi(2) * if22)
         + u3
-            * (x3 * pr13 + x11 * pr9
+            * (x3 * pr13 + x11 * pr10
                 + 0.5
                     * (u3
-                        * (x9 * x35 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * x38 + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x36 + x37 + if11 * pr4 - x55) - x56 * pr10
-                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x22)
-                            + mc * (x21 + x3.powi(2) * x20.powi(2))
-                            + me * (x43.powi(2) + x54) + mf * (x30 + x46.powi(2))))
+                                * (x4 * (x39 + x40 + if11 * pr4 - x58) - x59 * pr11
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x25)
+                            + mc * (x24 + x3.powi(2) * x23.powi(2))
+                            + me * (x46.powi(2) + x57) + mf * (x33 + x49.powi(2))))
                 + u4
-                    * (x2 * x16 * pr15
-                        + x4 * (x2 * x56 + if11 * (pr10 + x6 * x9) + x6 * x35 - x7 * x57)
-                        + x5 * (x36 + x37 - x55) + me * (x45 * pr21 - pr0 * pr7)
-                        + mf * (x29 * pr22 - x29 * pr14))
+                    * (x2 * x19 * pr16
+                        + x4 * (x2 * x59 + if11 * (pr11 + x6 * x9) + x6 * x38 - x7 * x60)
+                        + x5 * (x39 + x40 - x58) + me * (x48 * pr22 - pr2 * pr8)
+                        + mf * (x32 * pr23 - x32 * pr15))
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
-                        + mc * (x3 * x16.powi(2) - x3 * x19 * x20)
-                        + me * (x3 * x45.powi(2) - x43 * x53)
-                        + mf * (x3 * x29.powi(2) - x28 * x46))
+                    * (x3 * (ic22 + id22) + x6 * x60 + x7 * (x36 + x37 + if11 * x9)
+                        + mc * (x3 * x19.powi(2) - x3 * x22 * x23)
+                        + me * (x3 * x48.powi(2) - x46 * x56)
+                        + mf * (x3 * x32.powi(2) - x31 * x49))
                 + u7
-                    * (x36 + x58 * pr4
-                        + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
-                        + (x7 * (x4 * x46 - x29 * pr11) + x29 * pr5) * pr1)
+                    * (x39 + x61 * pr4
+                        + me * (x7 * (x46 * pr25 - pr8 * pr12) + pr5 * pr8)
+                        + (x7 * (x4 * x49 - x32 * pr12) + x32 * pr5) * pr3)
                 - u1
-                    * (pr2 * pr8 + mc * (x1 * x16 + x20 * pr2)
-                        + me * (x0 * x43 + x1 * x45) + mf * (x0 * x46 + x1 * x29))
+                    * (pr0 * pr9 + mc * (x1 * x19 + x23 * pr0)
+                        + me * (x0 * x46 + x1 * x48) + mf * (x0 * x49 + x1 * x32))
                 - u2
-                    * (pr3 * pr8 - mc * (x0 * x16 - x20 * pr3)
-                        - me * (x0 * x45 - x1 * x43) - mf * (x0 * x29 - x1 * x46)))
+                    * (pr1 * pr9 - mc * (x0 * x19 - x23 * pr1)
+                        - me * (x0 * x48 - x1 * x46) - mf * (x0 * x32 - x1 * x49)))
         + u5
-            * (pr13 + x6 * pr9
+            * (pr13 + x6 * pr10
                 + u1
-                    * (mc * (x0 * x19 - x16 * pr3) + mf * (x0 * x28 - x29 * pr3)
-                        + me * (x0 * x53 - x45 * pr3))
+                    * (mc * (x0 * x22 - x19 * pr1) + mf * (x0 * x31 - x32 * pr1)
+                        + me * (x0 * x56 - x48 * pr1))
                 + u2
-                    * (mc * (x1 * x19 + x16 * pr2) + mf * (x1 * x28 + x29 * pr2)
-                        + me * (x1 * x53 + x45 * pr2))
+                    * (mc * (x1 * x22 + x19 * pr0) + mf * (x1 * x31 + x32 * pr0)
+                        + me * (x1 * x56 + x48 * pr0))
                 + u4
-                    * (x7 * (x38 + x39 - x29 * pr1 - (ie22 - if11 + if22) * pr12)
-                        - pr7 * pr16)
+                    * (x7 * (x41 + x42 - x32 * pr3 - (ie22 - if11 + if22) * pr6)
+                        - pr8 * pr17)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x21 + x19.powi(2))
-                            + mf * (x28.powi(2) + x30) + x6.powi(2) * x59
-                            + x7.powi(2) * (ie11 + if11) + me * (x54 + x53.powi(2))))
+                        * (ic22 + id22 + mc * (x24 + x22.powi(2))
+                            + mf * (x31.powi(2) + x33) + x6.powi(2) * x62
+                            + x7.powi(2) * (ie11 + if11) + me * (x57 + x56.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x53 * pr24 + x5 * pr7) * pr16
-                        - x7 * (x4 * x28 + x5 * x29) * pr1))
+                    * (ie31 * x7 - (x56 * pr25 + x5 * pr8) * pr17
+                        - x7 * (x4 * x31 + x5 * x32) * pr3))
         + u4
-            * (u1 * (x1 * pr17 + x1 * pr18 - x1 * pr23)
-                + u2 * (x0 * pr23 - x0 * pr17 - x0 * pr18)
+            * (u1 * (x1 * pr18 + x1 * pr19 - x1 * pr24)
+                + u2 * (x0 * pr24 - x0 * pr18 - x0 * pr19)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x20.powi(2) + x22
+                        * (id11 + mc * x23.powi(2) + x25
                             + x4
-                                * (ic11 * x4 + x31
-                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x59)
-                                    + x6 * (x38 + x39))
-                            + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2) * x24.powi(2) + x48.powi(2))
-                            + mf * (d3.powi(2) * x7.powi(2) + x50.powi(2))))
+                                * (ic11 * x4 + x34
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x62)
+                                    + x6 * (x41 + x42))
+                            + x5 * (x35 + ic33 * x5 + x43 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2) * x27.powi(2) + x51.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x53.powi(2))))
                 + u7
-                    * (x40 + x5 * x58 + me * (x48 * pr27 + x24.powi(2) * pr25)
-                        + (d3 * pr25 + x6 * x50) * pr1) - pr6 * pr9)
+                    * (x43 + x5 * x61 + me * (x51 * pr28 + x27.powi(2) * pr26)
+                        + (d3 * pr26 + x6 * x53) * pr3) - pr7 * pr10)
         + u7
-            * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2) + d3.powi(2) * mf))
-                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 - x0 * x42))
-                - u1 * (me * (x24 * pr19 + x1 * x42) + (pr19 + x1 * x10) * pr1));
-    out[1] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
-        + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
+            * (0.5 * (u7 * (ie33 + if11 + me * x27.powi(2) + d3.powi(2) * mf))
+                + u2 * (x18 * pr3 - me * (x27 * pr21 - x0 * x45))
+                - u1 * (me * (x27 * pr20 + x1 * x45) + x17 * pr3));
+    out[1] = g * x2 * pr9 + mc * g * (x13 - x2 * x22)
+        + me * g * (x13 - l4 * pr4 - x9 * x27 + x63) + mf * g * (x13 - d3 * x9 + x63);
+    let pr14 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr6 + x0 * x8) - x18 * pr14 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr6 - x1 * x8) - x17 * pr14 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -2525,32 +2560,32 @@ pub fn dynamics_jacobian(
     let pr29 = rf * x7;
     let pr181 = x13 * pr29;
     let x24 = pr181 * ir0;
-    let pr32 = u5 * x4;
-    let x25 = d2 * pr32;
-    let pr0 = x4 * x7;
-    let pr78 = u7 * d3;
-    let x26 = pr0 * pr78;
-    let x27 = d1 + x23 + x24;
-    let x28 = x5 * x27;
-    let x29 = d2 * pr9;
-    let x30 = d3 * x12;
-    let x31 = l1 * x4;
-    let x32 = l2 * x5;
-    let x33 = x31 + x32;
-    let x34 = l2 * x4;
-    let x35 = l1 * x5;
-    let x36 = x34 - x35;
-    let x37 = u3 * x33;
-    let x38 = rr - x34 + x35;
     let pr147 = x1 * x4;
-    let x39 = pr147 + x0 * pr9;
+    let x25 = pr147 + x0 * pr9;
     let pr4 = x3 * x4;
     let pr150 = x1 * pr4;
-    let x40 = x0 * x5 + pr150;
+    let x26 = x0 * x5 + pr150;
     let pr145 = x0 * pr4;
-    let x41 = x1 * x5 - pr145;
-    let x42 = x1 * x33;
-    let x43 = x0 * x33;
+    let x27 = x1 * x5 - pr145;
+    let pr32 = u5 * x4;
+    let x28 = d2 * pr32;
+    let pr0 = x4 * x7;
+    let pr78 = u7 * d3;
+    let x29 = pr0 * pr78;
+    let x30 = d1 + x23 + x24;
+    let x31 = x5 * x30;
+    let x32 = d2 * pr9;
+    let x33 = d3 * x12;
+    let x34 = l1 * x4;
+    let x35 = l2 * x5;
+    let x36 = x34 + x35;
+    let x37 = l2 * x4;
+    let x38 = l1 * x5;
+    let x39 = x37 - x38;
+    let x40 = u3 * x36;
+    let x41 = rr - x37 + x38;
+    let x42 = x1 * x36;
+    let x43 = x0 * x36;
     let pr10 = x4 * x6;
     let x44 = l3 * pr10;
     let x45 = l4 * x5;
@@ -2711,7 +2746,7 @@ pub fn dynamics_jacobian(
     let x169 = x1 * x69;
     let pr26 = rr * md;
     let pr27 = x0 * x3;
-    let x170 = pr26 * pr27 + mc * (x42 + x38 * pr27) + me * (x0 * x161 + x165)
+    let x170 = pr26 * pr27 + mc * (x42 + x41 * pr27) + me * (x0 * x161 + x165)
         + mf * (x0 * x168 + x169);
     let x171 = x5 * x162;
     let x172 = rr - x57 + x171;
@@ -2721,16 +2756,16 @@ pub fn dynamics_jacobian(
     let x174 = rr - x22 + x65;
     let pr157 = x2 * x174;
     let x175 = pr92 - pr157;
-    let pr30 = mc * x38;
+    let pr30 = mc * x41;
     let x176 = pr30 + pr26;
     let pr82 = me * x1;
     let pr84 = mf * x175;
     let pr41 = x1 * x2;
     let x177 = x173 * pr82 + x1 * pr84 - x176 * pr41;
     let x178 = x57 - x171;
-    let pr20 = x3 * x33;
+    let pr20 = x3 * x36;
     let pr13 = x3 * x164;
-    let x179 = mc * (x0 * x36 - x1 * pr20) + mf * (x0 * x66 - x1 * pr12)
+    let x179 = mc * (x0 * x39 - x1 * pr20) + mf * (x0 * x66 - x1 * pr12)
         + me * (x0 * x178 - x1 * pr13);
     let pr7 = d3 * mf;
     let x180 = (x0 * pr0 + x1 * x12) * pr7;
@@ -2738,12 +2773,12 @@ pub fn dynamics_jacobian(
     let x182 = x0 * x164;
     let x183 = x0 * x69;
     let pr28 = x1 * x3;
-    let x184 = pr26 * pr28 - mc * (x43 - x38 * pr28) - me * (x182 - x1 * x161)
+    let x184 = pr26 * pr28 - mc * (x43 - x41 * pr28) - me * (x182 - x1 * x161)
         - mf * (x183 - x1 * x168);
     let pr33 = x0 * x2;
     let pr81 = me * x0;
     let x185 = x176 * pr33 - x173 * pr81 - x0 * pr84;
-    let x186 = mc * (x1 * x36 + x0 * pr20) + mf * (x1 * x66 + x0 * pr12)
+    let x186 = mc * (x1 * x39 + x0 * pr20) + mf * (x1 * x66 + x0 * pr12)
         + me * (x1 * x178 + x0 * pr13);
     let x187 = (x0 * x12 - x1 * pr0) * pr7;
     let x188 = x187 - me * (x60 - x0 * x157);
@@ -2758,19 +2793,19 @@ pub fn dynamics_jacobian(
     let x195 = ie33 + if11;
     let x196 = ie22 - if11 + if22;
     let x197 = x5 * x69;
-    let x198 = x3 * x36;
-    let pr116 = u5 * x36;
+    let x198 = x3 * x39;
+    let pr116 = u5 * x39;
     let x199 = u3 * (x15 - x198) - 2.0 * pr116;
-    let x200 = u4.powi(2) * x38;
+    let x200 = u4.powi(2) * x41;
     let x201 = x199 * pr1;
-    let x202 = u5.powi(2) * x36;
+    let x202 = u5.powi(2) * x39;
     let x203 = x200 + x201 - x202;
     let pr43 = u4 * rr;
-    let x204 = pr43 + u4 * x38;
-    let x205 = u5.powi(2) * x33;
+    let x204 = pr43 + u4 * x41;
+    let x205 = u5.powi(2) * x36;
     let pr19 = u4 * x2;
-    let x206 = u3 * (x37 + 2.0 * (u5 * pr20) - x36 * pr19 + x2 * x204) + x205;
-    let pr76 = u4 * x33;
+    let x206 = u3 * (x40 + 2.0 * (u5 * pr20) - x39 * pr19 + x2 * x204) + x205;
+    let pr76 = u4 * x36;
     let x207 = u5 * pr76;
     let x208 = x199 * pr8;
     let x209 = 2.0 * x207 - x208;
@@ -2834,7 +2869,7 @@ pub fn dynamics_jacobian(
     let x258 = x3 * x231 + x2 * x257;
     let x259 = x64 * pr23;
     let pr73 = u3 * x168;
-    let x260 = x25 - 2.0 * x26 + x221 - pr73 - x259;
+    let x260 = x28 - 2.0 * x29 + x221 - pr73 - x259;
     let x261 = pr114 - 2.0 * x63;
     let x262 = u4 * (2.0 * x62 + u4 * x174);
     let pr121 = u7.powi(2) * x6;
@@ -2945,7 +2980,7 @@ pub fn dynamics_jacobian(
     let x358 = x235 * pr34;
     let x359 = x357 + x358;
     let x360 = l3 * x12;
-    let x361 = x30 + x360;
+    let x361 = x33 + x360;
     let x362 = u3 * x12;
     let x363 = ie11 * x9;
     let x364 = ie31 * pr4;
@@ -2985,7 +3020,7 @@ pub fn dynamics_jacobian(
     let x396 = ie11 * pr16;
     let x397 = ie31 * x4;
     let x398 = ie31 * pr16;
-    let x399 = 2.0 * pr76 + 2.0 * (x36 * pr8);
+    let x399 = 2.0 * pr76 + 2.0 * (x39 * pr8);
     let x400 = 2.0 * pr114 - 2.0 * x63;
     let x401 = x4 * pr47;
     let x402 = x77 * pr9;
@@ -3036,15 +3071,15 @@ pub fn dynamics_jacobian(
     let pr134 = id22 * x77;
     let x443 = x2 * pr134;
     let pr135 = id22 * x418;
-    let pr152 = x2 * x36;
+    let pr152 = x2 * x39;
     let x444 = rr * x2 - pr152;
     let x445 = x13.powi(2) * ir0;
     let x446 = lam_3 + lam_5;
     let x447 = lam_2 + lam_4;
     let pr75 = u3.powi(2) * x3;
     let x448 = x444 * pr75;
-    let pr184 = x33 * pr45;
-    let x449 = x36 * pr15 + 2.0 * pr184 - x3 * x204;
+    let pr184 = x36 * pr45;
+    let x449 = x39 * pr15 + 2.0 * pr184 - x3 * x204;
     let pr74 = u3.powi(2) * x2;
     let x450 = x444 * pr74;
     let x451 = x201 - x450;
@@ -3071,7 +3106,7 @@ pub fn dynamics_jacobian(
     let x469 = x176 * pr28 + x348 * pr82 + x1 * pr128;
     let pr83 = me * x164;
     let pr127 = mf * x69;
-    let x470 = mc * x33 + pr83 + pr127;
+    let x470 = mc * x36 + pr83 + pr127;
     let x471 = pr2 * pr11 + x3 * pr5;
     let pr180 = x13 * pr7;
     let x472 = x471 * pr82 + x1 * pr180;
@@ -3079,11 +3114,11 @@ pub fn dynamics_jacobian(
     let pr126 = me * x473;
     let pr129 = mf * x462;
     let x474 = x2 * pr30 + x2 * pr26 - pr126 - pr129;
-    let x475 = x33 * pr1;
-    let x476 = 2.0 * (u5 * x33) + x475;
-    let x477 = x205 + u4.powi(2) * x33 + x476 * pr1;
-    let pr71 = u3 * x36;
-    let x478 = x202 + u3 * (pr71 + 2.0 * (x33 * pr19) + 2.0 * (x36 * pr46));
+    let x475 = x36 * pr1;
+    let x476 = 2.0 * (u5 * x36) + x475;
+    let x477 = x205 + u4.powi(2) * x36 + x476 * pr1;
+    let pr71 = u3 * x39;
+    let x478 = x202 + u3 * (pr71 + 2.0 * (x36 * pr19) + 2.0 * (x39 * pr46));
     let x479 = 2.0 * (u4 * pr116) - x476 * pr8;
     let x480 = x3 * x477 - x2 * x479;
     let x481 = x3 * x46;
@@ -3108,14 +3143,14 @@ pub fn dynamics_jacobian(
     let x496 = x273 + x274 + x494 + x495;
     let pr72 = u3 * x66;
     let x497 = u3
-        * (pr72 + x488 + x3 * (x25 - x259) - x3 * (x26 + x487) + x2 * (u4 * x69 + x486));
+        * (pr72 + x488 + x3 * (x28 - x259) - x3 * (x29 + x487) + x2 * (u4 * x69 + x486));
     let x498 = x264 - x266 - x497;
-    let x499 = x493 * pr8 - u4 * (x25 - 2.0 * x26 + x221 - x259);
+    let x499 = x493 * pr8 - u4 * (x28 - 2.0 * x29 + x221 - x259);
     let x500 = x3 * x496 + x2 * x499;
-    let x501 = mc * (x43 + x36 * pr28) + mf * (x183 + x66 * pr28)
+    let x501 = mc * (x43 + x39 * pr28) + mf * (x183 + x66 * pr28)
         + me * (x182 + x178 * pr28);
     let pr49 = mf * pr3;
-    let x502 = x40 * pr49;
+    let x502 = x26 * pr49;
     let pr17 = x5 * x56;
     let pr125 = me * x7;
     let x503 = (x56 * pr150 + x0 * pr17) * pr125 + x502;
@@ -3148,22 +3183,22 @@ pub fn dynamics_jacobian(
     let x521 = x519 + x520;
     let x522 = x3 * x516 - x2 * x521;
     let pr60 = me * pr2;
-    let x523 = x502 + x40 * pr60;
+    let x523 = x502 + x26 * pr60;
     let x524 = x347 + pr5 * pr9;
     let pr142 = x0 * x4;
     let x525 = me * (pr5 * pr142 - x1 * x524) + (x0 * pr10 - x1 * x9) * pr7;
     let x526 = x187 - me * (x60 - x0 * x361);
     let x527 = x176 * pr27 + x348 * pr81 + x0 * pr128;
     let x528 = x471 * pr81 + x0 * pr180;
-    let x529 = mc * (x42 - x36 * pr27) + mf * (x169 - x66 * pr27)
+    let x529 = mc * (x42 - x39 * pr27) + mf * (x169 - x66 * pr27)
         + me * (x165 - x178 * pr27);
-    let x530 = x41 * pr49;
+    let x530 = x27 * pr49;
     let x531 = (x1 * pr17 - x56 * pr145) * pr125 + x530;
     let x532 = x180 + me * (x59 + x1 * x361);
-    let x533 = x530 + x41 * pr60;
+    let x533 = x530 + x27 * pr60;
     let x534 = me * (pr5 * pr147 + x0 * x524) + (x1 * pr10 + x0 * x9) * pr7;
-    let x535 = x33 * x209;
-    let x536 = x33 * (x208 + x448);
+    let x535 = x36 * x209;
+    let x536 = x36 * (x208 + x448);
     let x537 = x164 * x455;
     let x538 = x164 * x257;
     let x539 = x69 * x280;
@@ -3253,7 +3288,7 @@ pub fn dynamics_jacobian(
         + x4 * (x3 * x191 + if11 * (pr9 - x562) + x7 * x602 - x6 * x365)
         + me * (x172 * pr13 + pr2 * pr51) + mf * (x174 * pr12 + pr3 * pr50) - x5 * x601;
     let x604 = x2 * (ic22 + id22) + x6 * x602 + x7 * (x363 - x364 + if11 * x9)
-        + mc * (x2 * x33.powi(2) - x38 * pr152) + me * (x2 * x164.powi(2) + x178 * x473)
+        + mc * (x2 * x36.powi(2) - x41 * pr152) + me * (x2 * x164.powi(2) + x178 * x473)
         + mf * (x2 * x69.powi(2) + x66 * x462);
     let x605 = x6 * pr12;
     let pr98 = x56 * x164;
@@ -3274,8 +3309,8 @@ pub fn dynamics_jacobian(
     let pr58 = rr.powi(2) * md;
     let pr113 = u4 * pr58;
     let x613 = pr134 + 2.0 * pr113;
-    let x614 = x36 * x203;
-    let x615 = x33 * x477;
+    let x614 = x39 * x203;
+    let x615 = x36 * x477;
     let x616 = x178 * x231;
     let x617 = x164 * x483;
     let x618 = x69 * x496;
@@ -3344,12 +3379,12 @@ pub fn dynamics_jacobian(
     let x670 = x4
         * (x134 + x135 - x190 - x668 - x138 * pr42
             - (x7.powi(2) * (ie22 + if22) + if11 * (x438 - 1.0)) * pr6)
-        + (x33.powi(2) + x36 * x38) * pr80
+        + (x36.powi(2) + x39 * x41) * pr80
         + me * (x2 * (x164.powi(2) + x172 * x178) - x178 * pr91)
         + mf * (x2 * (x69.powi(2) + x66 * x174) - x66 * pr92)
         - x5 * (x192 + if11 * (pr11 + x193) + x194 - x7 * (x133 + pr40) + x667 + x669);
     let pr155 = x2 * x138;
-    let x671 = mc * (x36 * pr20 + x38 * pr20) + me * (x178 * pr13 + x161 * x164)
+    let x671 = mc * (x39 * pr20 + x41 * pr20) + me * (x178 * pr13 + x161 * x164)
         + mf * (x66 * pr12 + x69 * x168) - x7 * (pr155 - x6 * x196 * pr6);
     let x672 = x4 * x69;
     let x673 = x5 * x66;
@@ -3436,7 +3471,7 @@ pub fn dynamics_jacobian(
     let pr99 = x470 * pr33;
     let x723 = u2d * pr99;
     let x724 = lam_1
-        * (x29
+        * (x32
             + x4
                 * (x676
                     - (x2
@@ -3458,7 +3493,7 @@ pub fn dynamics_jacobian(
     let x731 = u1d * x472;
     let x732 = u2d * x528;
     let x733 = lam_1
-        * (x30
+        * (x33
             + rf
                 * (2.0 * x354 + 2.0 * x706 + 5.0 * x707 - pr176 * ir0.powi(3)
                     - pr54 * ir0.powi(3) - 3.0 * (pr182 * ir0.powi(5))
@@ -3479,23 +3514,23 @@ pub fn dynamics_jacobian(
     let x739 = x9 * ir0;
     let x740 = x120 + x121 + if11 * x100 - pr138 - pr86;
     let x741 = pr136 + x150 - x442;
-    let x742 = u5 * (2.0 * x34 - 2.0 * x35);
-    let pr64 = x3 * x38;
+    let x742 = u5 * (2.0 * x37 - 2.0 * x38);
+    let pr64 = x3 * x41;
     let x743 = u3 * (x15 + pr64 - x198) - x742;
-    let x744 = 2.0 * x31 + 2.0 * x32;
-    let x745 = 2.0 * x37 + x744 * pr46 + 2.0 * (x38 * pr19);
+    let x744 = 2.0 * x34 + 2.0 * x35;
+    let x745 = 2.0 * x40 + x744 * pr46 + 2.0 * (x41 * pr19);
     let x746 = 2.0 * x218 + u3 * (2.0 * x19 + 2.0 * x47 - x48 + x160 + x3 * x158)
         - x4 * (2.0 * x216 - 2.0 * x223 + d2 * pr1);
     let x747 = x17 + x44 + x45 + x58 + x68 + x163;
     let x748 = x238 + x246 + x247 + u3 * x747 + x2 * (x214 + u4 * x159)
         - x3 * (pr112 - x240 - x241 - u5 * (x16 + x58));
-    let x749 = 2.0 * x26 + x259 + u3 * (2.0 * x19 + 2.0 * x167) - u5 * (2.0 * x22 - x65);
+    let x749 = 2.0 * x29 + x259 + u3 * (2.0 * x19 + 2.0 * x167) - u5 * (2.0 * x22 - x65);
     let x750 = 2.0 * x17 + x68;
     let x751 = 2.0 * (pr9 * pr114) + x268 + x272
         + x4 * (u3 * x64 + x3 * (u5 * d1 + u5 * x64) - d2 * pr19) + u3 * x750
         - u4 * (pr92 - x2 * x158);
-    let x752 = 2.0 * rr - 2.0 * x34 + 2.0 * x35;
-    let x753 = pr152 - x2 * (2.0 * rr - x34 + x35);
+    let x752 = 2.0 * rr - 2.0 * x37 + 2.0 * x38;
+    let x753 = pr152 - x2 * (2.0 * rr - x37 + x38);
     let pr191 = x752 * pr15;
     let x754 = pr191 - x744 * pr45;
     let x755 = 2.0 * pr47 + u4 * (2.0 * rr - x22 - x51 + x52 - x57 + x65 + x171);
@@ -3507,7 +3542,7 @@ pub fn dynamics_jacobian(
     let x761 = 2.0 * u4 + 2.0 * pr120;
     let x762 = x269 - x761 * pr3 + u5 * x750;
     let x763 = x3 * x759 - x2 * x762;
-    let x764 = 2.0 * (x36 * pr1) + x742;
+    let x764 = 2.0 * (x39 * pr1) + x742;
     let pr117 = u5 * x744;
     let x765 = 2.0 * x475 + pr117;
     let pr158 = x2 * x399;
@@ -3526,7 +3561,7 @@ pub fn dynamics_jacobian(
     let x778 = 2.0 * d3 + 2.0 * l3;
     let pr101 = x778 * pr0;
     let x779 = x6 * (u4 * x778 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
-    let x780 = 2.0 * x401 + u3 * (x30 + x12 * x56 + x360) - x778 * pr175;
+    let x780 = 2.0 * x401 + u3 * (x33 + x12 * x56 + x360) - x778 * pr175;
     let x781 = x7 * (2.0 * pr56 + x778 * pr22) + pr8 * pr101;
     let x782 = x3 * x779 + x2 * x781;
     let x783 = (2.0 * u5 + 2.0 * pr1) * pr0 + x6 * x761;
@@ -3692,7 +3727,7 @@ pub fn dynamics_jacobian(
         - me * (x1 * x508 + x0 * x512) - mf * (x1 * x518 + x0 * x522));
     // dR/dq[2][2]
     dq[18] = fcl * (x1 * x153 + x156 * pr27) - u2d * x170 + u1d * x184;
-    let pr185 = x38 * pr1;
+    let pr185 = x41 * pr1;
     let pr57 = rf * pr0;
     let pr107 = u3 * x161;
     // dR/dq[2][3]
@@ -3712,8 +3747,8 @@ pub fn dynamics_jacobian(
                         + x327 + x328 + x346) - x554 * pr1 - x555 + x556 - x613 * pr1)
         + if22 * (x12 * x342 + x12 * u8d + x13 * x597)
         + mc
-            * (x2 * x38 * x206 + x449 * pr185 - x3 * (x535 + x536)
-                - x2 * (x33 * x203 - x33 * x451))
+            * (x2 * x41 * x206 + x449 * pr185 - x3 * (x535 + x536)
+                - x2 * (x36 * x203 - x36 * x451))
         + mf
             * (x3 * (x539 + x540) - x465 * pr73 - x276 * x462
                 - x2 * (x69 * x267 + x69 * x467)) + x9 * x318
@@ -3727,7 +3762,7 @@ pub fn dynamics_jacobian(
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr58
                             - 2.0 * (if11 * x4.powi(2))) + x4 * x601 + x191 * pr9)
                 + x3 * (x191 * pr11 - x4 * (x134 + x135 - x190))
-                + 2.0 * (x3 * x38.powi(2) * pr80) - 2.0 * (x161 * pr126)
+                + 2.0 * (x3 * x41.powi(2) * pr80) - 2.0 * (x161 * pr126)
                 - 2.0 * (x168 * pr129)) - u4d * x603 + u5d * x604 + u7d * x606
         - lam_5 * x611 * pr57 - u1d * pr143
         - me
@@ -3744,7 +3779,7 @@ pub fn dynamics_jacobian(
                 * (x91 - x129 + x130 - x152 - 2.0 * x294 - x295 + x327 + x328 + x346
                     + x371 + x620) - x4 * x680)
         - mc
-            * (x2 * (x36 * x209 + x33 * x479) + x206 * pr20 + x478 * pr64
+            * (x2 * (x39 * x209 + x36 * x479) + x206 * pr20 + x478 * pr64
                 - x3 * (x614 + x615))
         - me
             * (x250 * pr13 - x161 * x489 - x3 * (x616 + x617)
@@ -3756,7 +3791,7 @@ pub fn dynamics_jacobian(
         + x13 * (x380 + x646 + x647 - x648 - x649) + x663 * pr40
         + fcl * (x0 * (x154 - x155) - x153 * pr28) - x681
         - u3d
-            * (mc * (2.0 * (x33 * x36) + 2.0 * (x3.powi(2) * x33 * x38))
+            * (mc * (2.0 * (x36 * x39) + 2.0 * (x3.powi(2) * x36 * x41))
                 + me * (2.0 * (x161 * pr13) + 2.0 * (x164 * x178))
                 + mf * (2.0 * (x66 * x69) + 2.0 * (x168 * pr12)) - x10 * pr155
                 - x2
@@ -3764,7 +3799,7 @@ pub fn dynamics_jacobian(
                         * (x192 + x194 + x667 + x669 - x7 * (2.0 * x133 + 2.0 * pr40)
                             + if11 * (2.0 * pr11 + 2.0 * x193))
                         + x5 * (x134 + x135 - x190 - x668))) - u4d * x670 - u5d * x671
-        + u7d * x675 - lam_4 * (x29 + x4 * ((pr162 * ir0 - x2 * x611) * pr29 + x676))
+        + u7d * x675 - lam_4 * (x32 + x4 * ((pr162 * ir0 - x2 * x611) * pr29 + x676))
         + x682 + x10 * (x661 + x662)
         + lam_5 * (x22 - x65 - (pr168 * ir0 - x678 * pr94) * pr29));
     let pr21 = x10 * x13;
@@ -3781,7 +3816,7 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
                 + me * (2.0 * (x161 * x361) - 2.0 * (x164 * pr18))
                 + (2.0 * (x12 * x168) - 2.0 * (x69 * pr0)) * pr7) + u5d * x704
-        + u7d * x705 + lam_4 * (x30 + rf * (x354 + x706 + x707)) - u1d * x526
+        + u7d * x705 + lam_4 * (x33 + rf * (x354 + x706 + x707)) - u1d * x526
         - x13 * x337 + x10 * (x392 + x690) + u4d * x702 + x711 * pr93 - x712 * pr6
         - if22 * (x10 * x342 + x10 * u8d - x13 * x694);
     // dR/dq[3][2]
@@ -3794,7 +3829,7 @@ pub fn dynamics_jacobian(
         - u2d * x527 - u3d * x603
         + lam_5
             * (rf * pr25 * ir0.powi(3) + x2 * (pr3 - rf * pr66 * ir0 - x714)
-                + x3 * (rr - x22 + x28 - rf * pr170)) - mf * (x174 * x467 + x464 * pr3)
+                + x3 * (rr - x22 + x31 - rf * pr170)) - mf * (x174 * x467 + x464 * pr3)
         + lam_1
             * (x20 - x243
                 - rf
@@ -3804,9 +3839,9 @@ pub fn dynamics_jacobian(
         + x4 * (x547 + x548 - x549 + x550 + x559 + x560 + x7 * x716 + x6 * x715);
     let pr163 = x3 * pr57;
     // dR/dq[3][4]
-    dq[28] = -(x395 - mc * (x535 + x38 * x479 - g * pr20) + x722 - x723 - u3d * x670
+    dq[28] = -(x395 - mc * (x535 + x41 * x479 - g * pr20) + x722 - x723 - u3d * x670
         - u4d
-            * (2.0 * (x33 * pr30)
+            * (2.0 * (x36 * pr30)
                 + x4
                     * (2.0 * pr132 + x94 + x139 + x140 - pr130 - x6 * (x396 - x397)
                         - x5
@@ -3840,16 +3875,16 @@ pub fn dynamics_jacobian(
         + lam_5 * (pr123 * ir0.powi(3) - x711 * pr11 - x3 * (x23 + rf * (x727 + x728)))
         - u3d * x702);
     // dR/dq[4][2]
-    dq[34] = -(fcl * (d5 * (pr142 - x1 * pr9) - d4 * x40) - x681 + x682);
+    dq[34] = -(fcl * ((pr142 - x1 * pr9) * d5 - x26 * d4) - x681 + x682);
     let pr108 = u3 * x178;
     // dR/dq[4][3]
     dq[35] = -(x395 + x555 - x556 + x722 - x723 + x724 + x734 * pr1
         + g * (mc * pr20 + mf * pr12 + me * pr13) + x6 * x716 - mf * (x540 + x465 * pr72)
-        - u3d * x604 + lam_5 * (x2 * (x17 + x4 * x27) + x611 * pr163)
+        - u3d * x604 + lam_5 * (x2 * (x17 + x4 * x30) + x611 * pr163)
         + mc * (x536 + x449 * pr71) + me * (x537 - x458 * pr108)
         - lam_4 * (x714 + rf * (x352 - x2 * pr25 * ir0.powi(3))) - x7 * x715);
     // dR/dq[4][4]
-    dq[36] = -(x374 + x375 - x376 + x377 - fcl * (d5 * x41 + d4 * x39) + x6 * x721
+    dq[36] = -(x374 + x375 - x376 + x377 - fcl * (x27 * d5 + x25 * d4) + x6 * x721
         + u1d * x501 + u2d * x529 - u3d * x671 + u4d * x717
         - x2 * lam_1
             * (x22 - x65
@@ -3857,10 +3892,10 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr94 + x5 * x351) * pr29)
         - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr181 * ir0.powi(3)) + x5 * x735)
-        + mc * (x614 + x615 - x33 * x206 + x36 * x478)
+        + mc * (x614 + x615 - x36 * x206 + x39 * x478)
         + me * (x616 + x617 - x178 * x489 - x164 * x250)
-        + mf * (x618 + x619 - x66 * x498 - x69 * x276) - x3 * lam_5 * (x28 - x4 * x735)
-        - x7 * x719 - g * (x36 * pr80 + me * x2 * x178 + mf * x2 * x66));
+        + mf * (x618 + x619 - x66 * x498 - x69 * x276) - x3 * lam_5 * (x31 - x4 * x735)
+        - x7 * x719 - g * (x39 * pr80 + me * x2 * x178 + mf * x2 * x66));
     // dR/dq[4][6]
     dq[38] = -(x7
         * (x127 + x325 - x383 - x384 - x392 + x679 - x684 - x690 + g * pr6 * pr7)
@@ -3980,21 +4015,21 @@ pub fn dynamics_jacobian(
     // dR/du[2][2]
     du[18] = x2
         * (x3 * x613 - x5 * (x404 + x790 - x791 - x792 - x793 + x798 - x799) - x4 * x831)
-        + mc * (x745 * pr64 - x33 * x743) + me * (x161 * x748 - x164 * x746)
+        + mc * (x745 * pr64 - x36 * x743) + me * (x161 * x748 - x164 * x746)
         + mf * (x168 * x751 - x69 * x749) + x3 * (x2 * x554 + x794 - x795)
         + x10 * (x408 + x409 + x813 - x814 - x815)
         + x13 * (x410 + x411 - x412 - x413 + x818) + x10 * (x825 - x826) + x827 * pr40;
     // dR/du[2][3]
     du[19] = x2
         * (2.0 * x855 - x5 * (x416 - x417 - x424 - x833 + x834 + x836) - x4 * x854)
-        + mc * (x744 * pr184 - x33 * pr191 - x753 * pr185)
+        + mc * (x744 * pr184 - x36 * pr191 - x753 * pr185)
         + x10 * (x425 - x426 - x842 + x843 - x844)
         + x13 * (x428 + x429 - x430 - x431 + x846) + x10 * (x850 - x851) + x852 * pr40
         - me * (x757 * pr51 + x755 * pr13 + x756 * pr107)
         - mf * (x759 * pr12 + x760 * pr73 - x762 * pr50)
         - x3 * (x419 - x420 - x421 - x422 + x423 + pr135);
     // dR/du[2][4]
-    du[20] = mc * (x33 * pr158 + x765 * pr64 + x764 * pr20)
+    du[20] = mc * (x36 * pr158 + x765 * pr64 + x764 * pr20)
         + me * (x161 * x770 + x771 * pr51 - x769 * pr13)
         + mf * (x168 * x775 + x776 * pr50 - x774 * pr12) - x10 * (x439 - x866)
         + x10 * (x859 + x860 + x861) - x13 * (x862 + x863) - pr40 * pr67
@@ -4029,14 +4064,14 @@ pub fn dynamics_jacobian(
     du[31] = -(x875 * pr10 - x5 * x876);
     // dR/du[4][2]
     du[34] = x794 - x795 + x2 * x734 + x6 * x879 + x7 * x877
-        - mc * (x36 * x745 + x743 * pr20) - me * (x178 * x748 + x746 * pr13)
+        - mc * (x39 * x745 + x743 * pr20) - me * (x178 * x748 + x746 * pr13)
         - mf * (x66 * x751 + x749 * pr12);
     // dR/du[4][3]
     du[35] = -(x419 - x420 - x421 - x422 + x423 + pr135
         + mc * (x752 * pr76 - x753 * pr71) + me * (x164 * x755 - x756 * pr108)
         + mf * (x69 * x759 - x760 * pr72) - x7 * x880 - x6 * x882);
     // dR/du[4][4]
-    du[36] = -(x6 * x884 + x7 * x883 + mc * (x36 * x765 - x33 * x764)
+    du[36] = -(x6 * x884 + x7 * x883 + mc * (x39 * x765 - x36 * x764)
         + me * (x178 * x770 + x164 * x769) + mf * (x66 * x775 + x69 * x774));
     // dR/du[4][6]
     du[38] = -(x7 * x885 + me * (x178 * x780 + x164 * x779)
@@ -4083,7 +4118,7 @@ pub fn dynamics_jacobian(
     // dR/dr[3][3]
     dr[15] = -(x156 * pr33);
     // dR/dr[4][3]
-    dr[19] = -(d5 * x39 - d4 * x41);
+    dr[19] = -(x25 * d5 - x27 * d4);
     // dR/dr[5][1]
     dr[21] = -1.0;
     // dR/dr[6][2]
@@ -4942,6 +4977,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[39] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 16],
+    du: &mut [f64; 16],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 16];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[10] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[11] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[12] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[14] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 16];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1197 operations.
 #[inline(never)]
@@ -5987,7 +6100,7 @@ pub fn state_accelerations(
         + x6 * x211 - x134 * pr29 - x3 * (u4.powi(2) * pr28 - x136 * pr28) * pr20
         - me * (x143 * pr2 - x118 * x159) - mf * (x164 * pr3 - x120 * x168)
         - x5 * (x62 - x63 - x69 + x179 + x180 + x184 - x8 * x214 + x7 * x213);
-    let f_4_ = -(x64 + x65 - fcl * (d5 * (pr56 + x6 * pr7) - d4 * (x1 * x6 - x5 * pr7))
+    let f_4_ = -(x64 + x65 - fcl * ((pr56 + x6 * pr7) * d5 - (x1 * x6 - x5 * pr7) * d4)
         - x128 * x181 - mc * (x32 * x133 + x29 * x132) - me * (x123 * x157 + x113 * x143)
         - mf * (x49 * x166 + x51 * x164) + x8 * x213 + x7 * x214
         + g * (mc * pr31 + me * pr33 + mf * pr32));
@@ -6668,6 +6781,26 @@ impl Model for Lateral {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

@@ -16,7 +16,7 @@ pub const NC: usize = 13;
 /// Number of holonomic constraints.
 pub const NH: usize = 9;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral+arms",
@@ -648,7 +648,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -657,12 +672,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 314),
         ("constraint_bias", 772),
         ("state_terms", 5628),
-        ("outputs", 2383),
+        ("outputs", 2429),
         ("holonomic", 146),
         ("holonomic_jacobian", 263),
         ("dynamics_jacobian", 30880),
         ("velocity_constraint_jacobian", 978),
         ("acceleration_constraint_jacobian", 3765),
+        ("output_jacobian", 166),
         ("upright_jacobians", 22278),
         ("upright_holonomic", 224),
         ("state_accelerations", 7101),
@@ -670,7 +686,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "lateral", "arms"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -3073,7 +3096,7 @@ pub fn forcing(
         + mh * (x142 * x423 + x141 * x422)
         - x4 * (x181 - x182 - x186 + x513 + x514 + x518 - x7 * x603 + x6 * x602);
     f[4] = -(x183 + x184
-        - fcl * (d5 * (x1 * x4 + x0 * pr30) - d4 * (x1 * x5 - x0 * pr18))
+        - fcl * ((x1 * x4 + x0 * pr30) * d5 - (x1 * x5 - x0 * pr18) * d4)
         - (ic22 + id22) * x515 - mc * (x67 * x307 + x64 * x306)
         - me * ((x105 - x298) * x329 + x293 * x317) - mf * (x109 * x338 + x111 * x336)
         + mh * (x145 * x423 - (x4 * x143 - x5 * x144) * x417)
@@ -5430,7 +5453,7 @@ pub fn state_terms(
         - x5 * (x217 - x218 - x224 + x719 + x720 + x724 - x8 * x822 + x7 * x821);
     let pr184 = ig33 * x753;
     let pr192 = ii33 * x787;
-    f[4] = -(x219 + x220 - fcl * (d5 * (pr159 + x6 * pr13) - d4 * (x1 * x6 - x5 * pr13))
+    f[4] = -(x219 + x220 - fcl * ((pr159 + x6 * pr13) * d5 - (x1 * x6 - x5 * pr13) * d4)
         - x436 * x721 - mc * (x93 * x496 + x90 * x495) - me * (x368 * x520 + x351 * x506)
         - mf * (x138 * x529 + x140 * x527) + mh * (x178 * x622 - x177 * x616)
         + mj * (x207 * x708 - x206 * x702) - x26 * x757 - x28 * x774 - pr4 * pr184
@@ -5708,10 +5731,11 @@ pub fn state_terms(
         - x3
             * (u4 * (x846 + x6 * (x129 - x135 + x842)) + u4 * (x133 + x846 - u4 * x89)));
 }
-/// The named outputs of `INFO.outputs` at a state. 2383 operations.
+/// The named outputs of `INFO.outputs` at a state. 2429 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -5723,6 +5747,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -5790,660 +5815,670 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr47 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr47;
+    let pr48 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr48;
     let pr10 = x3 * x7;
     let pr17 = x2 * x6;
     let x9 = pr10 - x5 * pr17;
-    let pr94 = x5 * pr10;
-    let x10 = pr17 - pr94;
-    let pr46 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr46;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = q9.cos();
-    let x17 = q9.sin();
-    let x18 = q10.cos();
-    let x19 = q10.sin();
-    let x20 = q11.cos();
-    let x21 = q11.sin();
-    let pr110 = x17 * x20;
-    let x22 = x19 * pr110 + x16 * x21;
-    let pr67 = x17 * x21;
-    let pr109 = x16 * x19;
-    let x23 = pr67 - x20 * pr109;
-    let x24 = x16 * x20 - x19 * pr67;
-    let x25 = x21 * pr109 + pr110;
-    let x26 = q12.cos();
-    let x27 = q12.sin();
-    let pr14 = x18 * x20;
-    let x28 = x26 * pr14 - x19 * x27;
-    let pr6 = x17 * x18;
-    let x29 = x22 * x26 + x27 * pr6;
-    let pr27 = x16 * x18;
-    let x30 = x23 * x26 - x27 * pr27;
-    let x31 = x27 * pr14 + x19 * x26;
-    let x32 = x22 * x27 - x26 * pr6;
-    let x33 = x23 * x27 + x26 * pr27;
-    let x34 = x4 * pr14 + x5 * x23;
-    let x35 = x4 * x23 - x5 * pr14;
-    let pr8 = x18 * x21;
-    let x36 = x5 * x25 - x4 * pr8;
-    let x37 = x5 * pr8 + x4 * x25;
-    let x38 = x4 * x19 + x5 * pr27;
-    let x39 = x4 * pr27 - x5 * x19;
-    let x40 = q13.cos();
-    let x41 = q13.sin();
-    let x42 = q14.cos();
-    let x43 = q14.sin();
-    let x44 = q15.cos();
-    let x45 = q15.sin();
-    let pr113 = x41 * x44;
-    let x46 = x43 * pr113 + x40 * x45;
-    let pr71 = x41 * x45;
-    let pr112 = x40 * x43;
-    let x47 = pr71 - x44 * pr112;
-    let x48 = x40 * x44 - x43 * pr71;
-    let x49 = x45 * pr112 + pr113;
-    let x50 = q16.cos();
-    let x51 = q16.sin();
-    let pr15 = x42 * x44;
-    let x52 = x50 * pr15 - x43 * x51;
-    let pr7 = x41 * x42;
-    let x53 = x46 * x50 + x51 * pr7;
-    let pr28 = x40 * x42;
-    let x54 = x47 * x50 - x51 * pr28;
-    let x55 = x51 * pr15 + x43 * x50;
-    let x56 = x46 * x51 - x50 * pr7;
-    let x57 = x47 * x51 + x50 * pr28;
-    let x58 = x4 * pr15 + x5 * x47;
-    let x59 = x4 * x47 - x5 * pr15;
-    let pr9 = x42 * x45;
-    let x60 = x5 * x49 - x4 * pr9;
-    let x61 = x5 * pr9 + x4 * x49;
-    let x62 = x4 * x43 + x5 * pr28;
-    let x63 = x4 * pr28 - x5 * x43;
-    let x64 = l1 * x4 + l2 * x5;
-    let x65 = l2 * x4;
-    let x66 = l1 * x5;
-    let x67 = x65 - x66;
-    let x68 = rr - x65 + x66;
-    let x69 = x3 * x22 + x2 * x35;
-    let x70 = x2 * x24 - x3 * x37;
-    let x71 = x3 * x24 + x2 * x37;
-    let x72 = x2 * pr6 + x3 * x39;
-    let x73 = x2 * x39 - x3 * pr6;
-    let x74 = x4 * x28 + x5 * x30;
-    let x75 = x4 * x30 - x5 * x28;
-    let x76 = x4 * x31 + x5 * x33;
-    let x77 = x4 * x33 - x5 * x31;
-    let x78 = x2 * x29 - x3 * x75;
-    let x79 = x3 * x29 + x2 * x75;
-    let x80 = x3 * x32 + x2 * x77;
-    let x81 = x3 * x46 + x2 * x59;
-    let x82 = x2 * x48 - x3 * x61;
-    let x83 = x3 * x48 + x2 * x61;
-    let x84 = x2 * pr7 + x3 * x63;
-    let x85 = x2 * x63 - x3 * pr7;
-    let x86 = x4 * x52 + x5 * x54;
-    let x87 = x4 * x54 - x5 * x52;
-    let x88 = x4 * x55 + x5 * x57;
-    let x89 = x4 * x57 - x5 * x55;
-    let x90 = x2 * x53 - x3 * x87;
-    let x91 = x3 * x53 + x2 * x87;
-    let x92 = x3 * x56 + x2 * x89;
-    let x93 = x64.powi(2);
-    let x94 = rr.powi(2) * md;
-    let x95 = d2 + l4;
-    let x96 = d3 + l3;
-    let x97 = x4 * x95;
-    let x98 = d1 + d3 * x6;
-    let x99 = x5 * x98;
-    let x100 = x15 - x99;
-    let x101 = d2 * x5 + x4 * x98;
-    let x102 = x101.powi(2);
-    let x103 = x4 * d6;
-    let x104 = x5 * d8;
-    let x105 = x2 * d7;
-    let x106 = x3 * d7;
-    let x107 = x4 * d8;
-    let x108 = x5 * d6;
-    let x109 = x103 + x104 + l5 * x38;
-    let x110 = rr - x107 + x108 - l5 * x39;
-    let pr0 = l5 * x18;
-    let x111 = d7 - x17 * pr0;
-    let x112 = d8 + x16 * pr0;
-    let x113 = d6 + l5 * x19;
-    let x114 = x2 * x110 - x3 * x111;
-    let x115 = x4 * x112 - x5 * x113;
-    let x116 = x5 * x112 + x4 * x113;
-    let x117 = x103 + x104 + d12 * x38 + l6 * x76;
-    let x118 = rr - x107 + x108 - d12 * x39 - l6 * x77;
-    let x119 = d7 - d12 * pr6 + l6 * x32;
-    let x120 = d8 + d12 * pr27 + l6 * x33;
-    let x121 = d6 + d12 * x19 + l6 * x31;
-    let x122 = x2 * x118 - x3 * x119;
-    let x123 = x4 * x120 - x5 * x121;
-    let x124 = x5 * x120 + x4 * x121;
-    let x125 = x103 + x104 + l5 * x62;
-    let x126 = rr - x107 + x108 - l5 * x63;
-    let pr1 = l5 * x42;
-    let x127 = d7 + x41 * pr1;
-    let x128 = d8 + x40 * pr1;
-    let x129 = d6 + l5 * x43;
-    let x130 = x2 * x126 + x3 * x127;
-    let x131 = x4 * x128 - x5 * x129;
-    let x132 = x5 * x128 + x4 * x129;
-    let x133 = x103 + x104 + d12 * x62 + l6 * x88;
-    let x134 = rr - x107 + x108 - d12 * x63 - l6 * x89;
-    let x135 = d7 + d12 * pr7 - l6 * x56;
-    let x136 = d8 + d12 * pr28 + l6 * x57;
-    let x137 = d6 + d12 * x43 + l6 * x55;
-    let x138 = x2 * x134 + x3 * x135;
-    let x139 = x4 * x136 - x5 * x137;
-    let x140 = x5 * x136 + x4 * x137;
-    let x141 = ic31 * x5;
-    let x142 = ic31 * x4;
-    let x143 = ie11 * x9;
+    let pr95 = x5 * pr10;
+    let x10 = pr17 - pr95;
+    let pr47 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr47;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr21 = x4 * x7;
+    let pr86 = x0 * pr21;
+    let x17 = pr86 + x1 * x10;
+    let pr87 = x1 * pr21;
+    let x18 = x0 * x10 - pr87;
+    let x19 = q9.cos();
+    let x20 = q9.sin();
+    let x21 = q10.cos();
+    let x22 = q10.sin();
+    let x23 = q11.cos();
+    let x24 = q11.sin();
+    let pr111 = x20 * x23;
+    let x25 = x22 * pr111 + x19 * x24;
+    let pr67 = x20 * x24;
+    let pr110 = x19 * x22;
+    let x26 = pr67 - x23 * pr110;
+    let x27 = x19 * x23 - x22 * pr67;
+    let x28 = x24 * pr110 + pr111;
+    let x29 = q12.cos();
+    let x30 = q12.sin();
+    let pr14 = x21 * x23;
+    let x31 = x29 * pr14 - x22 * x30;
+    let pr6 = x20 * x21;
+    let x32 = x25 * x29 + x30 * pr6;
+    let pr28 = x19 * x21;
+    let x33 = x26 * x29 - x30 * pr28;
+    let x34 = x30 * pr14 + x22 * x29;
+    let x35 = x25 * x30 - x29 * pr6;
+    let x36 = x26 * x30 + x29 * pr28;
+    let x37 = x4 * pr14 + x5 * x26;
+    let x38 = x4 * x26 - x5 * pr14;
+    let pr8 = x21 * x24;
+    let x39 = x5 * x28 - x4 * pr8;
+    let x40 = x5 * pr8 + x4 * x28;
+    let x41 = x4 * x22 + x5 * pr28;
+    let x42 = x4 * pr28 - x5 * x22;
+    let x43 = q13.cos();
+    let x44 = q13.sin();
+    let x45 = q14.cos();
+    let x46 = q14.sin();
+    let x47 = q15.cos();
+    let x48 = q15.sin();
+    let pr114 = x44 * x47;
+    let x49 = x46 * pr114 + x43 * x48;
+    let pr71 = x44 * x48;
+    let pr113 = x43 * x46;
+    let x50 = pr71 - x47 * pr113;
+    let x51 = x43 * x47 - x46 * pr71;
+    let x52 = x48 * pr113 + pr114;
+    let x53 = q16.cos();
+    let x54 = q16.sin();
+    let pr15 = x45 * x47;
+    let x55 = x53 * pr15 - x46 * x54;
+    let pr7 = x44 * x45;
+    let x56 = x49 * x53 + x54 * pr7;
+    let pr29 = x43 * x45;
+    let x57 = x50 * x53 - x54 * pr29;
+    let x58 = x54 * pr15 + x46 * x53;
+    let x59 = x49 * x54 - x53 * pr7;
+    let x60 = x50 * x54 + x53 * pr29;
+    let x61 = x4 * pr15 + x5 * x50;
+    let x62 = x4 * x50 - x5 * pr15;
+    let pr9 = x45 * x48;
+    let x63 = x5 * x52 - x4 * pr9;
+    let x64 = x5 * pr9 + x4 * x52;
+    let x65 = x4 * x46 + x5 * pr29;
+    let x66 = x4 * pr29 - x5 * x46;
+    let x67 = l1 * x4 + l2 * x5;
+    let x68 = l2 * x4;
+    let x69 = l1 * x5;
+    let x70 = x68 - x69;
+    let x71 = rr - x68 + x69;
+    let x72 = x3 * x25 + x2 * x38;
+    let x73 = x2 * x27 - x3 * x40;
+    let x74 = x3 * x27 + x2 * x40;
+    let x75 = x2 * pr6 + x3 * x42;
+    let x76 = x2 * x42 - x3 * pr6;
+    let x77 = x4 * x31 + x5 * x33;
+    let x78 = x4 * x33 - x5 * x31;
+    let x79 = x4 * x34 + x5 * x36;
+    let x80 = x4 * x36 - x5 * x34;
+    let x81 = x2 * x32 - x3 * x78;
+    let x82 = x3 * x32 + x2 * x78;
+    let x83 = x3 * x35 + x2 * x80;
+    let x84 = x3 * x49 + x2 * x62;
+    let x85 = x2 * x51 - x3 * x64;
+    let x86 = x3 * x51 + x2 * x64;
+    let x87 = x2 * pr7 + x3 * x66;
+    let x88 = x2 * x66 - x3 * pr7;
+    let x89 = x4 * x55 + x5 * x57;
+    let x90 = x4 * x57 - x5 * x55;
+    let x91 = x4 * x58 + x5 * x60;
+    let x92 = x4 * x60 - x5 * x58;
+    let x93 = x2 * x56 - x3 * x90;
+    let x94 = x3 * x56 + x2 * x90;
+    let x95 = x3 * x59 + x2 * x92;
+    let x96 = x67.powi(2);
+    let x97 = rr.powi(2) * md;
+    let x98 = d2 + l4;
+    let x99 = d3 + l3;
+    let x100 = x4 * x98;
+    let x101 = d1 + d3 * x6;
+    let x102 = x5 * x101;
+    let x103 = x16 - x102;
+    let x104 = d2 * x5 + x4 * x101;
+    let x105 = x104.powi(2);
+    let x106 = x4 * d6;
+    let x107 = x5 * d8;
+    let x108 = x2 * d7;
+    let x109 = x3 * d7;
+    let x110 = x4 * d8;
+    let x111 = x5 * d6;
+    let x112 = x106 + x107 + l5 * x41;
+    let x113 = rr - x110 + x111 - l5 * x42;
+    let pr0 = l5 * x21;
+    let x114 = d7 - x20 * pr0;
+    let x115 = d8 + x19 * pr0;
+    let x116 = d6 + l5 * x22;
+    let x117 = x2 * x113 - x3 * x114;
+    let x118 = x4 * x115 - x5 * x116;
+    let x119 = x5 * x115 + x4 * x116;
+    let x120 = x106 + x107 + d12 * x41 + l6 * x79;
+    let x121 = rr - x110 + x111 - d12 * x42 - l6 * x80;
+    let x122 = d7 - d12 * pr6 + l6 * x35;
+    let x123 = d8 + d12 * pr28 + l6 * x36;
+    let x124 = d6 + d12 * x22 + l6 * x34;
+    let x125 = x2 * x121 - x3 * x122;
+    let x126 = x4 * x123 - x5 * x124;
+    let x127 = x5 * x123 + x4 * x124;
+    let x128 = x106 + x107 + l5 * x65;
+    let x129 = rr - x110 + x111 - l5 * x66;
+    let pr1 = l5 * x45;
+    let x130 = d7 + x44 * pr1;
+    let x131 = d8 + x43 * pr1;
+    let x132 = d6 + l5 * x46;
+    let x133 = x2 * x129 + x3 * x130;
+    let x134 = x4 * x131 - x5 * x132;
+    let x135 = x5 * x131 + x4 * x132;
+    let x136 = x106 + x107 + d12 * x65 + l6 * x91;
+    let x137 = rr - x110 + x111 - d12 * x66 - l6 * x92;
+    let x138 = d7 + d12 * pr7 - l6 * x59;
+    let x139 = d8 + d12 * pr29 + l6 * x60;
+    let x140 = d6 + d12 * x46 + l6 * x58;
+    let x141 = x2 * x137 + x3 * x138;
+    let x142 = x4 * x139 - x5 * x140;
+    let x143 = x5 * x139 + x4 * x140;
+    let x144 = ic31 * x5;
+    let x145 = ic31 * x4;
+    let x146 = ie11 * x9;
     let pr16 = x2 * x4;
-    let x144 = ie31 * pr16;
-    let x145 = x143 + x144;
-    let x146 = ie31 * x9;
-    let x147 = ie33 * pr16;
-    let pr50 = x4 * x6;
-    let x148 = ie11 * pr50;
-    let x149 = ie31 * x5;
-    let x150 = ie31 * pr50;
-    let x151 = ih11 * x71;
-    let x152 = ih11 * x36;
-    let x153 = ih11 * x24;
-    let x154 = ij11 * x83;
-    let x155 = ij11 * x60;
-    let x156 = ij11 * x48;
-    let x157 = mc + md + me + mf + mg + mh + mi + mj;
-    let x158 = x96 * pr17 - x96 * pr94;
-    let x159 = x13 + l3 * x8 + x3 * (rr + x14 - x97);
-    let pr95 = x6 * x96;
-    let x160 = d1 + pr95;
-    let x161 = x5 * x95 + x4 * x160;
-    let x162 = x13 + x3 * (rr + x14 - x15);
-    let x163 = x3 * (rr - x107 + x108);
-    let x164 = x105 - l5 * x72 + x163;
-    let x165 = x105 - d12 * x72 + l6 * (x2 * x32 - x3 * x77) + x163;
-    let x166 = x105 + l5 * x84 - x163;
-    let x167 = x105 + d12 * x84 - l6 * (x2 * x56 - x3 * x89) - x163;
-    let x168 = x5 * x160;
-    let x169 = rr - x97 + x168;
-    let pr89 = x2 * x169;
-    let x170 = x96 * pr10 - pr89;
-    let x171 = rr - x15 + x99;
-    let pr80 = d3 * pr10;
-    let pr90 = x2 * x171;
-    let x172 = pr80 - pr90;
-    let pr81 = mc * x68;
-    let pr30 = rr * md;
-    let x173 = pr81 + pr30;
-    let x174 = x97 - x168;
-    let x175 = x21 * x22 + x20 * x24;
-    let x176 = x21 * x34 + x20 * x36;
-    let x177 = x21 * x35 + x20 * x37;
-    let pr75 = x175 * pr0;
-    let pr42 = x177 * pr0;
-    let x178 = x2 * pr75 - x3 * pr42;
-    let x179 = d12 + l6 * x26;
-    let x180 = d12 * pr14 + l6 * x28;
-    let pr2 = l6 * x27;
-    let pr118 = pr2 * pr8;
-    let pr76 = x179 * pr8;
-    let x181 = x38 * pr118 - x34 * pr76 - x36 * x180;
-    let x182 = x18.powi(2) * pr2 * pr67 + x22 * pr76 + x24 * x180;
-    let x183 = x39 * pr118 - x35 * pr76 - x37 * x180;
-    let x184 = x2 * x182 + x3 * x183;
-    let x185 = x20 * x34 - x21 * x36;
-    let x186 = x20 * x35 - x21 * x37;
-    let x187 = x20 * x22 - x21 * x24;
-    let pr32 = x3 * l5;
-    let pr114 = x186 * pr32;
-    let pr31 = x2 * l5;
-    let pr115 = x187 * pr31;
-    let x188 = pr114 - pr115;
-    let pr69 = x20 * pr2;
-    let pr68 = x20 * x179;
-    let pr70 = x21 * x179;
-    let x189 = x38 * pr69 - x34 * pr68 + x36 * pr70;
-    let x190 = x39 * pr69 - x35 * pr68 + x37 * pr70;
-    let x191 = pr6 * pr69 + x22 * pr68 - x24 * pr70;
-    let x192 = x2 * x191 + x3 * x190;
-    let x193 = x45 * x46 + x44 * x48;
-    let x194 = x45 * x58 + x44 * x60;
-    let x195 = x45 * x59 + x44 * x61;
-    let pr77 = x193 * pr1;
-    let pr44 = x195 * pr1;
-    let x196 = x2 * pr77 - x3 * pr44;
-    let x197 = d12 + l6 * x50;
-    let x198 = d12 * pr15 + l6 * x52;
-    let pr3 = l6 * x51;
-    let pr119 = pr3 * pr9;
-    let pr78 = x197 * pr9;
-    let x199 = x62 * pr119 - x58 * pr78 - x60 * x198;
-    let x200 = x42.powi(2) * pr3 * pr71 + x46 * pr78 + x48 * x198;
-    let x201 = x63 * pr119 - x59 * pr78 - x61 * x198;
-    let x202 = x2 * x200 + x3 * x201;
-    let x203 = x44 * x58 - x45 * x60;
-    let x204 = x44 * x59 - x45 * x61;
-    let x205 = x44 * x46 - x45 * x48;
-    let pr116 = x204 * pr32;
-    let pr117 = x205 * pr31;
-    let x206 = pr116 - pr117;
-    let pr73 = x44 * pr3;
-    let pr72 = x44 * x197;
-    let pr74 = x45 * x197;
-    let x207 = x62 * pr73 - x58 * pr72 + x60 * pr74;
-    let x208 = x63 * pr73 - x59 * pr72 + x61 * pr74;
-    let x209 = pr7 * pr73 + x46 * pr72 - x48 * pr74;
-    let x210 = x2 * x209 + x3 * x208;
-    let x211 = x161.powi(2);
-    let x212 = x2 * (x141 - ic33 * x4);
-    let x213 = x142 - ic11 * x5;
-    let x214 = x71.powi(2);
-    let x215 = x83.powi(2);
-    let x216 = ie22 * x11 + if22 * x11;
-    let x217 = x36 * x71;
-    let x218 = x60 * x83;
-    let x219 = x24 * x71;
-    let x220 = x48 * x83;
-    let x221 = ie33 + if11;
-    let x222 = ie22 + if22;
-    let x223 = x36.powi(2);
-    let x224 = x74.powi(2);
-    let x225 = x60.powi(2);
-    let x226 = x86.powi(2);
-    let x227 = x24 * x36;
-    let x228 = x48 * x60;
-    let x229 = x24.powi(2);
-    let x230 = x29.powi(2);
-    let x231 = x48.powi(2);
-    let x232 = x53.powi(2);
-    let x233 = x2 * (x107 - x108);
-    let x234 = x2 * (x14 - x15);
+    let x147 = ie31 * pr16;
+    let x148 = x146 + x147;
+    let x149 = ie31 * x9;
+    let x150 = ie33 * pr16;
+    let pr20 = x4 * x6;
+    let x151 = ie11 * pr20;
+    let x152 = ie31 * x5;
+    let x153 = ie31 * pr20;
+    let x154 = ih11 * x74;
+    let x155 = ih11 * x39;
+    let x156 = ih11 * x27;
+    let x157 = ij11 * x86;
+    let x158 = ij11 * x63;
+    let x159 = ij11 * x51;
+    let x160 = mc + md + me + mf + mg + mh + mi + mj;
+    let x161 = x99 * pr17 - x99 * pr95;
+    let x162 = x14 + l3 * x8 + x3 * (rr + x15 - x100);
+    let pr96 = x6 * x99;
+    let x163 = d1 + pr96;
+    let x164 = x5 * x98 + x4 * x163;
+    let x165 = x14 + x3 * (rr + x15 - x16);
+    let x166 = x3 * (rr - x110 + x111);
+    let x167 = x108 - l5 * x75 + x166;
+    let x168 = x108 - d12 * x75 + l6 * (x2 * x35 - x3 * x80) + x166;
+    let x169 = x108 + l5 * x87 - x166;
+    let x170 = x108 + d12 * x87 - l6 * (x2 * x59 - x3 * x92) - x166;
+    let x171 = x5 * x163;
+    let x172 = rr - x100 + x171;
+    let pr90 = x2 * x172;
+    let x173 = x99 * pr10 - pr90;
+    let x174 = rr - x16 + x102;
+    let pr81 = d3 * pr10;
+    let pr91 = x2 * x174;
+    let x175 = pr81 - pr91;
+    let pr82 = mc * x71;
+    let pr31 = rr * md;
+    let x176 = pr82 + pr31;
+    let x177 = x100 - x171;
+    let x178 = x24 * x25 + x23 * x27;
+    let x179 = x24 * x37 + x23 * x39;
+    let x180 = x24 * x38 + x23 * x40;
+    let pr75 = x178 * pr0;
+    let pr43 = x180 * pr0;
+    let x181 = x2 * pr75 - x3 * pr43;
+    let x182 = d12 + l6 * x29;
+    let x183 = d12 * pr14 + l6 * x31;
+    let pr2 = l6 * x30;
+    let pr119 = pr2 * pr8;
+    let pr76 = x182 * pr8;
+    let x184 = x41 * pr119 - x37 * pr76 - x39 * x183;
+    let x185 = x21.powi(2) * pr2 * pr67 + x25 * pr76 + x27 * x183;
+    let x186 = x42 * pr119 - x38 * pr76 - x40 * x183;
+    let x187 = x2 * x185 + x3 * x186;
+    let x188 = x23 * x37 - x24 * x39;
+    let x189 = x23 * x38 - x24 * x40;
+    let x190 = x23 * x25 - x24 * x27;
+    let pr33 = x3 * l5;
+    let pr115 = x189 * pr33;
+    let pr32 = x2 * l5;
+    let pr116 = x190 * pr32;
+    let x191 = pr115 - pr116;
+    let pr69 = x23 * pr2;
+    let pr68 = x23 * x182;
+    let pr70 = x24 * x182;
+    let x192 = x41 * pr69 - x37 * pr68 + x39 * pr70;
+    let x193 = x42 * pr69 - x38 * pr68 + x40 * pr70;
+    let x194 = pr6 * pr69 + x25 * pr68 - x27 * pr70;
+    let x195 = x2 * x194 + x3 * x193;
+    let x196 = x48 * x49 + x47 * x51;
+    let x197 = x48 * x61 + x47 * x63;
+    let x198 = x48 * x62 + x47 * x64;
+    let pr77 = x196 * pr1;
+    let pr45 = x198 * pr1;
+    let x199 = x2 * pr77 - x3 * pr45;
+    let x200 = d12 + l6 * x53;
+    let x201 = d12 * pr15 + l6 * x55;
+    let pr3 = l6 * x54;
+    let pr120 = pr3 * pr9;
+    let pr78 = x200 * pr9;
+    let x202 = x65 * pr120 - x61 * pr78 - x63 * x201;
+    let x203 = x45.powi(2) * pr3 * pr71 + x49 * pr78 + x51 * x201;
+    let x204 = x66 * pr120 - x62 * pr78 - x64 * x201;
+    let x205 = x2 * x203 + x3 * x204;
+    let x206 = x47 * x61 - x48 * x63;
+    let x207 = x47 * x62 - x48 * x64;
+    let x208 = x47 * x49 - x48 * x51;
+    let pr117 = x207 * pr33;
+    let pr118 = x208 * pr32;
+    let x209 = pr117 - pr118;
+    let pr73 = x47 * pr3;
+    let pr72 = x47 * x200;
+    let pr74 = x48 * x200;
+    let x210 = x65 * pr73 - x61 * pr72 + x63 * pr74;
+    let x211 = x66 * pr73 - x62 * pr72 + x64 * pr74;
+    let x212 = pr7 * pr73 + x49 * pr72 - x51 * pr74;
+    let x213 = x2 * x212 + x3 * x211;
+    let x214 = x164.powi(2);
+    let x215 = x2 * (x144 - ic33 * x4);
+    let x216 = x145 - ic11 * x5;
+    let x217 = x74.powi(2);
+    let x218 = x86.powi(2);
+    let x219 = ie22 * x11 + if22 * x11;
+    let x220 = x39 * x74;
+    let x221 = x63 * x86;
+    let x222 = x27 * x74;
+    let x223 = x51 * x86;
+    let x224 = ie33 + if11;
+    let x225 = ie22 + if22;
+    let x226 = x39.powi(2);
+    let x227 = x77.powi(2);
+    let x228 = x63.powi(2);
+    let x229 = x89.powi(2);
+    let x230 = x27 * x39;
+    let x231 = x51 * x63;
+    let x232 = x27.powi(2);
+    let x233 = x32.powi(2);
+    let x234 = x51.powi(2);
+    let x235 = x56.powi(2);
+    let x236 = x2 * (x110 - x111);
+    let x237 = x2 * (x15 - x16);
     let pr79 = u6 * id22;
-    let pr45 = u8 * if22;
-    let pr87 = x2 * x109;
-    let pr48 = x3 * x109;
-    let pr18 = x2 * x117;
-    let pr12 = x3 * x117;
-    let pr88 = x2 * x125;
-    let pr49 = x3 * x125;
-    let pr19 = x2 * x133;
-    let pr13 = x3 * x133;
-    let pr57 = ig33 * x38;
-    let pr61 = ih33 * x76;
-    let pr62 = ii33 * x62;
-    let pr66 = ij33 * x88;
-    let pr29 = x96 * x161;
-    let pr92 = x4 * x96;
+    let pr46 = u8 * if22;
+    let pr88 = x2 * x112;
+    let pr49 = x3 * x112;
+    let pr18 = x2 * x120;
+    let pr12 = x3 * x120;
+    let pr89 = x2 * x128;
+    let pr50 = x3 * x128;
+    let pr19 = x2 * x136;
+    let pr13 = x3 * x136;
+    let pr57 = ig33 * x41;
+    let pr61 = ih33 * x79;
+    let pr62 = ii33 * x65;
+    let pr66 = ij33 * x91;
+    let pr30 = x99 * x164;
+    let pr93 = x4 * x99;
     let pr11 = d3 * mf;
-    let pr35 = ig33 * x19;
-    let pr60 = ih11 * x28;
-    let pr24 = ih33 * x31;
-    let pr58 = ih11 * x21;
-    let pr41 = x176 * pr0;
-    let pr59 = ih11 * x26;
-    let pr103 = ih33 * x80;
-    let pr33 = l5 * x185;
-    let pr101 = ig33 * x73;
-    let pr36 = ih11 * x27;
-    let pr23 = mh * pr2;
-    let pr21 = l6 * mh;
-    let pr38 = ii33 * x43;
-    let pr65 = ij11 * x52;
-    let pr26 = ij33 * x55;
-    let pr63 = ij11 * x45;
-    let pr43 = x194 * pr1;
-    let pr64 = ij11 * x50;
-    let pr107 = ij33 * x92;
-    let pr34 = l5 * x203;
-    let pr105 = ii33 * x85;
-    let pr39 = ij11 * x51;
-    let pr25 = mj * pr3;
-    let pr22 = l6 * mj;
+    let pr36 = ig33 * x22;
+    let pr60 = ih11 * x31;
+    let pr25 = ih33 * x34;
+    let pr58 = ih11 * x24;
+    let pr42 = x179 * pr0;
+    let pr59 = ih11 * x29;
+    let pr104 = ih33 * x83;
+    let pr34 = l5 * x188;
+    let pr102 = ig33 * x76;
+    let pr37 = ih11 * x30;
+    let pr24 = mh * pr2;
+    let pr22 = l6 * mh;
+    let pr39 = ii33 * x46;
+    let pr65 = ij11 * x55;
+    let pr27 = ij33 * x58;
+    let pr63 = ij11 * x48;
+    let pr44 = x197 * pr1;
+    let pr64 = ij11 * x53;
+    let pr108 = ij33 * x95;
+    let pr35 = l5 * x206;
+    let pr106 = ii33 * x88;
+    let pr40 = ij11 * x54;
+    let pr26 = mj * pr3;
+    let pr23 = l6 * mj;
     let pr4 = x0 * x3;
     let pr5 = x1 * x3;
-    let pr37 = ih33 * x32;
-    let pr40 = ij33 * x56;
-    let pr82 = me * x7;
-    let pr96 = l5 * x186;
-    let pr97 = l5 * x204;
-    let pr83 = me * x170;
-    let pr84 = mf * x172;
-    let pr104 = mi * x130;
-    let pr106 = mj * x138;
-    let pr100 = mg * x114;
-    let pr102 = mh * x122;
-    let pr91 = x2 * x173;
-    let pr93 = x5 * x7.powi(2);
-    let pr20 = x4 * x7;
-    let pr108 = u11 * pr2;
-    let pr98 = l6 * u12;
-    let pr111 = u15 * pr3;
-    let pr99 = l6 * u16;
-    let pr85 = x0 * pr20;
-    let pr86 = x1 * pr20;
-    let pr52 = l5.powi(2) * x18.powi(2);
-    let pr51 = l5.powi(2) * x18;
-    let pr54 = l5.powi(2) * x42.powi(2);
-    let pr53 = l5.powi(2) * x42;
+    let pr38 = ih33 * x35;
+    let pr41 = ij33 * x59;
+    let pr83 = me * x7;
+    let pr97 = l5 * x189;
+    let pr98 = l5 * x207;
+    let pr84 = me * x173;
+    let pr85 = mf * x175;
+    let pr105 = mi * x133;
+    let pr107 = mj * x141;
+    let pr101 = mg * x117;
+    let pr103 = mh * x125;
+    let pr92 = x2 * x176;
+    let pr94 = x5 * x7.powi(2);
+    let pr109 = u11 * pr2;
+    let pr99 = l6 * u12;
+    let pr112 = u15 * pr3;
+    let pr100 = l6 * u16;
+    let pr52 = l5.powi(2) * x21.powi(2);
+    let pr51 = l5.powi(2) * x21;
+    let pr54 = l5.powi(2) * x45.powi(2);
+    let pr53 = l5.powi(2) * x45;
     let pr55 = l6.powi(2) * mh;
     let pr56 = l6.powi(2) * mj;
     out[0] = 0.5 * (u6.powi(2) * id22)
-        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x96.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x99.powi(2) + d3.powi(2) * mf))
         + 0.5 * (u8.powi(2) * if22)
         + u3
-            * (x3 * pr79 + x11 * pr45
+            * (x3 * pr79 + x11 * pr46
                 + 0.5
                     * (u3
-                        * (x9 * x145 + ie22 * x11.powi(2) + if11 * x9.powi(2)
-                            + if22 * x11.powi(2) + ig33 * x73.powi(2)
-                            + ih33 * x80.powi(2) + ii33 * x85.powi(2)
-                            + ij33 * x92.powi(2)
+                        * (x9 * x148 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                            + if22 * x11.powi(2) + ig33 * x76.powi(2)
+                            + ih33 * x83.powi(2) + ii33 * x88.powi(2)
+                            + ij33 * x95.powi(2)
                             + x2
-                                * (x4 * (x146 + x147 + if11 * pr16 - x212) - x213 * pr46
-                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x94)
-                            + ig11 * (x69.powi(2) + x214) + ih11 * (x214 + x79.powi(2))
-                            + ii11 * (x81.powi(2) + x215) + ij11 * (x215 + x91.powi(2))
-                            + mc * (x93 + x3.powi(2) * x68.powi(2))
-                            + me * (x159.powi(2) + x211) + mf * (x102 + x162.powi(2))
-                            + mg * (x109.powi(2) + x164.powi(2))
-                            + mh * (x117.powi(2) + x165.powi(2))
-                            + mi * (x125.powi(2) + x166.powi(2))
-                            + mj * (x133.powi(2) + x167.powi(2))))
+                                * (x4 * (x149 + x150 + if11 * pr16 - x215) - x216 * pr47
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x97)
+                            + ig11 * (x72.powi(2) + x217) + ih11 * (x217 + x82.powi(2))
+                            + ii11 * (x84.powi(2) + x218) + ij11 * (x218 + x94.powi(2))
+                            + mc * (x96 + x3.powi(2) * x71.powi(2))
+                            + me * (x162.powi(2) + x214) + mf * (x105 + x165.powi(2))
+                            + mg * (x112.powi(2) + x167.powi(2))
+                            + mh * (x120.powi(2) + x168.powi(2))
+                            + mi * (x128.powi(2) + x169.powi(2))
+                            + mj * (x136.powi(2) + x170.powi(2))))
                 + u4
-                    * (x2 * x64 * pr81 + mg * (x110 * pr87 - x111 * pr48)
-                        + mh * (x118 * pr18 - x119 * pr12)
-                        + mi * (x126 * pr88 + x127 * pr49)
-                        + mj * (x134 * pr19 + x135 * pr13) + x73 * pr57 + x80 * pr61
-                        + x85 * pr62 + x92 * pr66
+                    * (x2 * x67 * pr82 + mg * (x113 * pr88 - x114 * pr49)
+                        + mh * (x121 * pr18 - x122 * pr12)
+                        + mi * (x129 * pr89 + x130 * pr50)
+                        + mj * (x137 * pr19 + x138 * pr13) + x76 * pr57 + x83 * pr61
+                        + x88 * pr62 + x95 * pr66
                         + x4
-                            * (x2 * x213 + if11 * (pr46 + x6 * x9) + x6 * x145
-                                - x7 * x216) + x5 * (x146 + x147 - x212)
-                        + ig11 * (x34 * x69 + x217) + ih11 * (x217 + x74 * x79)
-                        + ii11 * (x58 * x81 + x218) + ij11 * (x218 + x86 * x91)
-                        + me * (x161 * pr89 - pr10 * pr29)
-                        + mf * (x101 * pr90 - x101 * pr80))
+                            * (x2 * x216 + if11 * (pr47 + x6 * x9) + x6 * x148
+                                - x7 * x219) + x5 * (x149 + x150 - x215)
+                        + ig11 * (x37 * x72 + x220) + ih11 * (x220 + x77 * x82)
+                        + ii11 * (x61 * x84 + x221) + ij11 * (x221 + x89 * x94)
+                        + me * (x164 * pr90 - pr10 * pr30)
+                        + mf * (x104 * pr91 - x104 * pr81))
                 + u7
-                    * (x146 + x221 * pr16
-                        + me * (x7 * (x159 * pr92 - pr29 * pr47) + pr17 * pr29)
-                        + (x7 * (x4 * x162 - x101 * pr47) + x101 * pr17) * pr11)
+                    * (x149 + x224 * pr16
+                        + me * (x7 * (x162 * pr93 - pr30 * pr48) + pr17 * pr30)
+                        + (x7 * (x4 * x165 - x104 * pr48) + x104 * pr17) * pr11)
                 + u9
-                    * (x73 * pr35 + x79 * pr60 + x80 * pr24
-                        + x18 * (ig11 * (x20 * x69 - x21 * x71) - x71 * pr58)
-                        + mg * (x164 * pr41 + pr42 * pr48 - pr75 * pr87)
-                        - mh * (x165 * x181 + x182 * pr18 + x183 * pr12))
+                    * (x76 * pr36 + x82 * pr60 + x83 * pr25
+                        + x21 * (ig11 * (x23 * x72 - x24 * x74) - x74 * pr58)
+                        + mg * (x167 * pr42 + pr43 * pr49 - pr75 * pr88)
+                        - mh * (x168 * x184 + x185 * pr18 + x186 * pr12))
                 + u10
-                    * (x21 * (ig11 * x69 + x79 * pr59 + x27 * pr103)
-                        + x20 * (ig11 * x71 + x151)
-                        + mg * (x109 * pr115 - x164 * pr33 - x109 * pr114)
-                        + mh * (x191 * pr18 + x165 * x189 + x190 * pr12))
+                    * (x24 * (ig11 * x72 + x82 * pr59 + x30 * pr104)
+                        + x23 * (ig11 * x74 + x154)
+                        + mg * (x112 * pr116 - x167 * pr34 - x112 * pr115)
+                        + mh * (x194 * pr18 + x168 * x192 + x193 * pr12))
                 + u11
-                    * (pr101 + x26 * pr103 - x79 * pr36
-                        + (x24 * pr18 - x36 * x165 - x37 * pr12) * pr23)
-                + u12 * (x151 + (x29 * pr18 - x74 * x165 - x75 * pr12) * pr21)
+                    * (pr102 + x29 * pr104 - x82 * pr37
+                        + (x27 * pr18 - x39 * x168 - x40 * pr12) * pr24)
+                + u12 * (x154 + (x32 * pr18 - x77 * x168 - x78 * pr12) * pr22)
                 + u13
-                    * (x85 * pr38 + x91 * pr65 + x92 * pr26
-                        + x42 * (ii11 * (x44 * x81 - x45 * x83) - x83 * pr63)
-                        + mi * (pr44 * pr49 - pr77 * pr88 - x166 * pr43)
-                        - mj * (x200 * pr19 + x201 * pr13 - x167 * x199))
+                    * (x88 * pr39 + x94 * pr65 + x95 * pr27
+                        + x45 * (ii11 * (x47 * x84 - x48 * x86) - x86 * pr63)
+                        + mi * (pr45 * pr50 - pr77 * pr89 - x169 * pr44)
+                        - mj * (x203 * pr19 + x204 * pr13 - x170 * x202))
                 + u14
-                    * (x45 * (ii11 * x81 + x91 * pr64 + x51 * pr107)
-                        + x44 * (ii11 * x83 + x154)
-                        + mi * (x125 * pr117 - x125 * pr116 + x166 * pr34)
-                        + mj * (x209 * pr19 - x167 * x207 + x208 * pr13))
+                    * (x48 * (ii11 * x84 + x94 * pr64 + x54 * pr108)
+                        + x47 * (ii11 * x86 + x157)
+                        + mi * (x128 * pr118 - x128 * pr117 + x169 * pr35)
+                        + mj * (x212 * pr19 - x170 * x210 + x211 * pr13))
                 + u15
-                    * (pr105 + x50 * pr107 - x91 * pr39
-                        + (x48 * pr19 - x61 * pr13 + x60 * x167) * pr25)
-                + u16 * (x154 + (x53 * pr19 - x87 * pr13 + x86 * x167) * pr22)
+                    * (pr106 + x53 * pr108 - x94 * pr40
+                        + (x51 * pr19 - x64 * pr13 + x63 * x170) * pr26)
+                + u16 * (x157 + (x56 * pr19 - x90 * pr13 + x89 * x170) * pr23)
                 - u1
-                    * (pr4 * pr30 + mc * (x1 * x64 + x68 * pr4)
-                        + me * (x0 * x159 + x1 * x161) + mf * (x0 * x162 + x1 * x101)
-                        + mg * (x1 * x109 + x0 * x164) + mh * (x1 * x117 + x0 * x165)
-                        + mi * (x1 * x125 - x0 * x166) + mj * (x1 * x133 - x0 * x167))
+                    * (pr4 * pr31 + mc * (x1 * x67 + x71 * pr4)
+                        + me * (x0 * x162 + x1 * x164) + mf * (x0 * x165 + x1 * x104)
+                        + mg * (x1 * x112 + x0 * x167) + mh * (x1 * x120 + x0 * x168)
+                        + mi * (x1 * x128 - x0 * x169) + mj * (x1 * x136 - x0 * x170))
                 - u2
-                    * (pr5 * pr30 - mc * (x0 * x64 - x68 * pr5)
-                        - me * (x0 * x161 - x1 * x159) - mf * (x0 * x101 - x1 * x162)
-                        - mg * (x0 * x109 - x1 * x164) - mh * (x0 * x117 - x1 * x165)
-                        - mi * (x0 * x125 + x1 * x166) - mj * (x0 * x133 + x1 * x167))
+                    * (pr5 * pr31 - mc * (x0 * x67 - x71 * pr5)
+                        - me * (x0 * x164 - x1 * x162) - mf * (x0 * x104 - x1 * x165)
+                        - mg * (x0 * x112 - x1 * x167) - mh * (x0 * x120 - x1 * x168)
+                        - mi * (x0 * x128 + x1 * x169) - mj * (x0 * x136 + x1 * x170))
                 - u5
-                    * (pr6 * pr101 - x80 * pr37 + pr7 * pr105 - x92 * pr40
-                        - x3 * (ic22 + id22) - x6 * x216 - x7 * (x143 + x144 + if11 * x9)
-                        - ig11 * (x22 * x69 + x219) - ih11 * (x219 + x29 * x79)
-                        - ii11 * (x46 * x81 + x220) - ij11 * (x220 + x53 * x91)
-                        - mc * (x3 * x64.powi(2) - x3 * x67 * x68)
-                        - me * (x3 * x161.powi(2) - x159 * x174)
-                        - mf * (x3 * x101.powi(2) - x100 * x162)
-                        - mg * (x116 * pr48 - x115 * x164)
-                        - mh * (x124 * pr12 - x123 * x165)
-                        - mi * (x132 * pr49 + x131 * x166)
-                        - mj * (x140 * pr13 + x139 * x167)))
+                    * (pr6 * pr102 - x83 * pr38 + pr7 * pr106 - x95 * pr41
+                        - x3 * (ic22 + id22) - x6 * x219 - x7 * (x146 + x147 + if11 * x9)
+                        - ig11 * (x25 * x72 + x222) - ih11 * (x222 + x32 * x82)
+                        - ii11 * (x49 * x84 + x223) - ij11 * (x223 + x56 * x94)
+                        - mc * (x3 * x67.powi(2) - x3 * x70 * x71)
+                        - me * (x3 * x164.powi(2) - x162 * x177)
+                        - mf * (x3 * x104.powi(2) - x103 * x165)
+                        - mg * (x119 * pr49 - x118 * x167)
+                        - mh * (x127 * pr12 - x126 * x168)
+                        - mi * (x135 * pr50 + x134 * x169)
+                        - mj * (x143 * pr13 + x142 * x170)))
         + u5
-            * (pr79 + x6 * pr45
+            * (pr79 + x6 * pr46
                 + u1
-                    * (mc * (x0 * x67 - x64 * pr5) + mf * (x0 * x100 - x101 * pr5)
-                        + mg * (x0 * x115 - x116 * pr5) + mh * (x0 * x123 - x124 * pr5)
-                        + mi * (x0 * x131 - x132 * pr5) + mj * (x0 * x139 - x140 * pr5)
-                        + me * (x0 * x174 - x161 * pr5))
+                    * (mc * (x0 * x70 - x67 * pr5) + mf * (x0 * x103 - x104 * pr5)
+                        + mg * (x0 * x118 - x119 * pr5) + mh * (x0 * x126 - x127 * pr5)
+                        + mi * (x0 * x134 - x135 * pr5) + mj * (x0 * x142 - x143 * pr5)
+                        + me * (x0 * x177 - x164 * pr5))
                 + u2
-                    * (mc * (x1 * x67 + x64 * pr4) + mf * (x1 * x100 + x101 * pr4)
-                        + mg * (x1 * x115 + x116 * pr4) + mh * (x1 * x123 + x124 * pr4)
-                        + mi * (x1 * x131 + x132 * pr4) + mj * (x1 * x139 + x140 * pr4)
-                        + me * (x1 * x174 + x161 * pr4))
+                    * (mc * (x1 * x70 + x67 * pr4) + mf * (x1 * x103 + x104 * pr4)
+                        + mg * (x1 * x118 + x119 * pr4) + mh * (x1 * x126 + x127 * pr4)
+                        + mi * (x1 * x134 + x135 * pr4) + mj * (x1 * x142 + x143 * pr4)
+                        + me * (x1 * x177 + x164 * pr4))
                 + u4
-                    * (mi * x127 * x132 + mj * x135 * x140 - pr6 * pr57 + x76 * pr37
-                        - pr7 * pr62 + x88 * pr40 - mg * x111 * x116 - mh * x119 * x124
-                        + x7 * (x148 + x149 - x101 * pr11 - (ie22 - if11 + if22) * pr50)
-                        + ig11 * (x22 * x34 + x227) + ih11 * (x227 + x29 * x74)
-                        + ii11 * (x46 * x58 + x228) + ij11 * (x228 + x53 * x86)
-                        - pr29 * pr82)
+                    * (mi * x130 * x135 + mj * x138 * x143 - pr6 * pr57 + x79 * pr38
+                        - pr7 * pr62 + x91 * pr41 - mg * x114 * x119 - mh * x122 * x127
+                        + x7 * (x151 + x152 - x104 * pr11 - (ie22 - if11 + if22) * pr20)
+                        + ig11 * (x25 * x37 + x230) + ih11 * (x230 + x32 * x77)
+                        + ii11 * (x49 * x61 + x231) + ij11 * (x231 + x56 * x89)
+                        - pr30 * pr83)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x93 + x67.powi(2))
-                            + mf * (x100.powi(2) + x102)
-                            + mg * (x115.powi(2) + x116.powi(2))
-                            + mh * (x123.powi(2) + x124.powi(2))
-                            + mi * (x131.powi(2) + x132.powi(2))
-                            + mj * (x139.powi(2) + x140.powi(2))
-                            + ig33 * x17.powi(2) * x18.powi(2) + ih33 * x32.powi(2)
-                            + ii33 * x41.powi(2) * x42.powi(2) + ij33 * x56.powi(2)
-                            + x6.powi(2) * x222 + x7.powi(2) * (ie11 + if11)
-                            + ig11 * (x22.powi(2) + x229) + ih11 * (x229 + x230)
-                            + ii11 * (x46.powi(2) + x231) + ij11 * (x231 + x232)
-                            + me * (x211 + x174.powi(2))))
+                        * (ic22 + id22 + mc * (x96 + x70.powi(2))
+                            + mf * (x103.powi(2) + x105)
+                            + mg * (x118.powi(2) + x119.powi(2))
+                            + mh * (x126.powi(2) + x127.powi(2))
+                            + mi * (x134.powi(2) + x135.powi(2))
+                            + mj * (x142.powi(2) + x143.powi(2))
+                            + ig33 * x20.powi(2) * x21.powi(2) + ih33 * x35.powi(2)
+                            + ii33 * x44.powi(2) * x45.powi(2) + ij33 * x59.powi(2)
+                            + x6.powi(2) * x225 + x7.powi(2) * (ie11 + if11)
+                            + ig11 * (x25.powi(2) + x232) + ih11 * (x232 + x233)
+                            + ii11 * (x49.powi(2) + x234) + ij11 * (x234 + x235)
+                            + me * (x214 + x177.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x174 * pr92 + x5 * pr29) * pr82
-                        - x7 * (x4 * x100 + x5 * x101) * pr11)
+                    * (ie31 * x7 - (x177 * pr93 + x5 * pr30) * pr83
+                        - x7 * (x4 * x103 + x5 * x104) * pr11)
                 + u9
-                    * (x29 * pr60 + x32 * pr24
-                        + x18 * (ig11 * x187 - x17 * pr35 - x24 * pr58)
-                        + mg * (x116 * pr42 - x115 * pr41)
-                        + mh * (x123 * x181 - x124 * x183))
+                    * (x32 * pr60 + x35 * pr25
+                        + x21 * (ig11 * x190 - x20 * pr36 - x27 * pr58)
+                        + mg * (x119 * pr43 - x118 * pr42)
+                        + mh * (x126 * x184 - x127 * x186))
                 + u10
-                    * (x21 * (ig11 * x22 + x29 * pr59 + x27 * pr37)
-                        + x20 * (ig11 * x24 + x153) + mg * (x115 * pr33 - x116 * pr96)
-                        - mh * (x123 * x189 - x124 * x190))
-                + u12 * (x153 + (x74 * x123 - x75 * x124) * pr21)
+                    * (x24 * (ig11 * x25 + x32 * pr59 + x30 * pr38)
+                        + x23 * (ig11 * x27 + x156) + mg * (x118 * pr34 - x119 * pr97)
+                        - mh * (x126 * x192 - x127 * x193))
+                + u12 * (x156 + (x77 * x126 - x78 * x127) * pr22)
                 + u13
-                    * (x53 * pr65 + x56 * pr26
-                        + x42 * (ii11 * x205 - x41 * pr38 - x48 * pr63)
-                        + mi * (x132 * pr44 - x131 * pr43)
-                        + mj * (x139 * x199 - x140 * x201))
+                    * (x56 * pr65 + x59 * pr27
+                        + x45 * (ii11 * x208 - x44 * pr39 - x51 * pr63)
+                        + mi * (x135 * pr45 - x134 * pr44)
+                        + mj * (x142 * x202 - x143 * x204))
                 + u14
-                    * (x45 * (ii11 * x46 + x53 * pr64 + x51 * pr40)
-                        + x44 * (ii11 * x48 + x156) + mi * (x131 * pr34 - x132 * pr97)
-                        - mj * (x139 * x207 - x140 * x208))
-                + u16 * (x156 + (x86 * x139 - x87 * x140) * pr22)
+                    * (x48 * (ii11 * x49 + x56 * pr64 + x54 * pr41)
+                        + x47 * (ii11 * x51 + x159) + mi * (x134 * pr35 - x135 * pr98)
+                        - mj * (x142 * x210 - x143 * x211))
+                + u16 * (x159 + (x89 * x142 - x90 * x143) * pr23)
                 - u11
-                    * (ig33 * pr6 - x26 * pr37 + x29 * pr36
-                        - (x36 * x123 - x37 * x124) * pr23)
+                    * (ig33 * pr6 - x29 * pr38 + x32 * pr37
+                        - (x39 * x126 - x40 * x127) * pr24)
                 - u15
-                    * (ii33 * pr7 - x50 * pr40 + x53 * pr39
-                        - (x60 * x139 - x61 * x140) * pr25))
+                    * (ii33 * pr7 - x53 * pr41 + x56 * pr40
+                        - (x63 * x142 - x64 * x143) * pr26))
         + u4
             * (u1
-                * (x1 * pr83 + x1 * pr84 - x1 * pr104 - x1 * pr106 - x1 * pr100
-                    - x1 * pr102 - x1 * pr91)
+                * (x1 * pr84 + x1 * pr85 - x1 * pr105 - x1 * pr107 - x1 * pr101
+                    - x1 * pr103 - x1 * pr92)
                 + u2
-                    * (x0 * pr91 + x0 * pr100 + x0 * pr102 + x0 * pr104 + x0 * pr106
-                        - x0 * pr83 - x0 * pr84)
+                    * (x0 * pr92 + x0 * pr101 + x0 * pr103 + x0 * pr105 + x0 * pr107
+                        - x0 * pr84 - x0 * pr85)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x68.powi(2) + x94
-                            + mg * (x110.powi(2) + x111.powi(2))
-                            + mh * (x118.powi(2) + x119.powi(2))
-                            + mi * (x126.powi(2) + x127.powi(2))
-                            + mj * (x134.powi(2) + x135.powi(2)) + ig33 * x38.powi(2)
-                            + ih33 * x76.powi(2) + ii33 * x62.powi(2)
-                            + ij33 * x88.powi(2)
+                        * (id11 + mc * x71.powi(2) + x97
+                            + mg * (x113.powi(2) + x114.powi(2))
+                            + mh * (x121.powi(2) + x122.powi(2))
+                            + mi * (x129.powi(2) + x130.powi(2))
+                            + mj * (x137.powi(2) + x138.powi(2)) + ig33 * x41.powi(2)
+                            + ih33 * x79.powi(2) + ii33 * x65.powi(2)
+                            + ij33 * x91.powi(2)
                             + x4
-                                * (ic11 * x4 + x141
-                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x222)
-                                    + x6 * (x148 + x149))
-                            + x5 * (x142 + ic33 * x5 + x150 + ie33 * x5 + if11 * x5)
-                            + ig11 * (x34.powi(2) + x223) + ih11 * (x223 + x224)
-                            + ii11 * (x58.powi(2) + x225) + ij11 * (x225 + x226)
-                            + me * (x7.powi(2) * x96.powi(2) + x169.powi(2))
-                            + mf * (d3.powi(2) * x7.powi(2) + x171.powi(2))))
+                                * (ic11 * x4 + x144
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x225)
+                                    + x6 * (x151 + x152))
+                            + x5 * (x145 + ic33 * x5 + x153 + ie33 * x5 + if11 * x5)
+                            + ig11 * (x37.powi(2) + x226) + ih11 * (x226 + x227)
+                            + ii11 * (x61.powi(2) + x228) + ij11 * (x228 + x229)
+                            + me * (x7.powi(2) * x99.powi(2) + x172.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x174.powi(2))))
                 + u7
-                    * (x150 + x5 * x221 + me * (x169 * pr95 + x96.powi(2) * pr93)
-                        + (d3 * pr93 + x6 * x171) * pr11)
+                    * (x153 + x5 * x224 + me * (x172 * pr96 + x99.powi(2) * pr94)
+                        + (d3 * pr94 + x6 * x174) * pr11)
                 + u9
-                    * (x38 * pr35 + x74 * pr60 + x76 * pr24
-                        + x18 * (ig11 * x185 - x36 * pr58)
-                        + mh * (x119 * x183 - x118 * x182)
-                        - mg * (x110 * pr75 + x111 * pr42))
+                    * (x41 * pr36 + x77 * pr60 + x79 * pr25
+                        + x21 * (ig11 * x188 - x39 * pr58)
+                        + mh * (x122 * x186 - x121 * x185)
+                        - mg * (x113 * pr75 + x114 * pr43))
                 + u10
-                    * (x21 * (ig11 * x34 + x74 * pr59 + x27 * pr61)
-                        + x20 * (ig11 * x36 + x152)
-                        + mg * (l5 * x110 * x187 + x111 * pr96)
-                        + mh * (x118 * x191 - x119 * x190))
+                    * (x24 * (ig11 * x37 + x77 * pr59 + x30 * pr61)
+                        + x23 * (ig11 * x39 + x155)
+                        + mg * (l5 * x113 * x190 + x114 * pr97)
+                        + mh * (x121 * x194 - x122 * x193))
                 + u11
-                    * (pr57 + x26 * pr61 - x74 * pr36 + (x24 * x118 + x37 * x119) * pr23)
-                + u12 * (x152 + (x29 * x118 + x75 * x119) * pr21)
+                    * (pr57 + x29 * pr61 - x77 * pr37 + (x27 * x121 + x40 * x122) * pr24)
+                + u12 * (x155 + (x32 * x121 + x78 * x122) * pr22)
                 + u13
-                    * (x62 * pr38 + x86 * pr65 + x88 * pr26
-                        + x42 * (ii11 * x203 - x60 * pr63)
-                        + mi * (x127 * pr44 - x126 * pr77)
-                        - mj * (x134 * x200 + x135 * x201))
+                    * (x65 * pr39 + x89 * pr65 + x91 * pr27
+                        + x45 * (ii11 * x206 - x63 * pr63)
+                        + mi * (x130 * pr45 - x129 * pr77)
+                        - mj * (x137 * x203 + x138 * x204))
                 + u14
-                    * (x45 * (ii11 * x58 + x86 * pr64 + x51 * pr66)
-                        + x44 * (ii11 * x60 + x155)
-                        + mi * (l5 * x126 * x205 - x127 * pr97)
-                        + mj * (x134 * x209 + x135 * x208))
+                    * (x48 * (ii11 * x61 + x89 * pr64 + x54 * pr66)
+                        + x47 * (ii11 * x63 + x158)
+                        + mi * (l5 * x129 * x208 - x130 * pr98)
+                        + mj * (x137 * x212 + x138 * x211))
                 + u15
-                    * (pr62 + x50 * pr66 - x86 * pr39 + (x48 * x134 - x61 * x135) * pr25)
-                + u16 * (x155 + (x53 * x134 - x87 * x135) * pr22) - pr20 * pr45)
+                    * (pr62 + x53 * pr66 - x89 * pr40 + (x51 * x137 - x64 * x138) * pr26)
+                + u16 * (x158 + (x56 * x137 - x90 * x138) * pr23) - pr21 * pr46)
         + u1
-            * (0.5 * (u1 * x157)
-                + mh * ((x0 * x36 - x1 * x70) * pr108 + (x0 * x74 - x1 * x78) * pr98)
-                + mj * ((x0 * x60 - x1 * x82) * pr111 + (x0 * x86 - x1 * x90) * pr99)
-                + u9 * (mg * (x1 * x178 - x0 * pr41) + mh * (x1 * x184 + x0 * x181))
-                + u10 * (mg * (x1 * x188 + x0 * pr33) - mh * (x0 * x189 + x1 * x192))
-                + u13 * (mi * (x1 * x196 - x0 * pr43) + mj * (x1 * x202 + x0 * x199))
-                + u14 * (mi * (x1 * x206 + x0 * pr34) - mj * (x0 * x207 + x1 * x210))
-                - u7 * (me * (x96 * pr85 + x1 * x158) + (pr85 + x1 * x10) * pr11))
+            * (0.5 * (u1 * x160)
+                + mh * ((x0 * x39 - x1 * x73) * pr109 + (x0 * x77 - x1 * x81) * pr99)
+                + mj * ((x0 * x63 - x1 * x85) * pr112 + (x0 * x89 - x1 * x93) * pr100)
+                + u9 * (mg * (x1 * x181 - x0 * pr42) + mh * (x1 * x187 + x0 * x184))
+                + u10 * (mg * (x1 * x191 + x0 * pr34) - mh * (x0 * x192 + x1 * x195))
+                + u13 * (mi * (x1 * x199 - x0 * pr44) + mj * (x1 * x205 + x0 * x202))
+                + u14 * (mi * (x1 * x209 + x0 * pr35) - mj * (x0 * x210 + x1 * x213))
+                - u7 * (me * (x99 * pr86 + x1 * x161) + x17 * pr11))
         + u2
-            * (0.5 * (u2 * x157)
-                + mh * ((x1 * x36 + x0 * x70) * pr108 + (x1 * x74 + x0 * x78) * pr98)
-                + mj * ((x1 * x60 + x0 * x82) * pr111 + (x1 * x86 + x0 * x90) * pr99)
-                + u7 * ((x0 * x10 - pr86) * pr11 - me * (x96 * pr86 - x0 * x158))
-                + u9 * (mh * (x1 * x181 - x0 * x184) - mg * (x1 * pr41 + x0 * x178))
-                + u10 * (mg * (x1 * pr33 - x0 * x188) + mh * (x0 * x192 - x1 * x189))
-                + u13 * (mj * (x1 * x199 - x0 * x202) - mi * (x1 * pr43 + x0 * x196))
-                + u14 * (mi * (x1 * pr34 - x0 * x206) + mj * (x0 * x210 - x1 * x207)))
+            * (0.5 * (u2 * x160)
+                + mh * ((x1 * x39 + x0 * x73) * pr109 + (x1 * x77 + x0 * x81) * pr99)
+                + mj * ((x1 * x63 + x0 * x85) * pr112 + (x1 * x89 + x0 * x93) * pr100)
+                + u7 * (x18 * pr11 - me * (x99 * pr87 - x0 * x161))
+                + u9 * (mh * (x1 * x184 - x0 * x187) - mg * (x1 * pr42 + x0 * x181))
+                + u10 * (mg * (x1 * pr34 - x0 * x191) + mh * (x0 * x195 - x1 * x192))
+                + u13 * (mj * (x1 * x202 - x0 * x205) - mi * (x1 * pr44 + x0 * x199))
+                + u14 * (mi * (x1 * pr35 - x0 * x209) + mj * (x0 * x213 - x1 * x210)))
         + u9
             * (0.5
                 * (u9
-                    * (ig33 * x19.powi(2) + ig11 * x18.powi(2) + ih33 * x31.powi(2)
-                        + ih11 * (x28.powi(2) + x18.powi(2) * x21.powi(2))
+                    * (ig33 * x22.powi(2) + ig11 * x21.powi(2) + ih33 * x34.powi(2)
+                        + ih11 * (x31.powi(2) + x21.powi(2) * x24.powi(2))
                         + mg
-                            * (x176.powi(2) * pr52 + x175.powi(2) * pr52
-                                + x177.powi(2) * pr52)
-                        + mh * (x181.powi(2) + x182.powi(2) + x183.powi(2))))
+                            * (x179.powi(2) * pr52 + x178.powi(2) * pr52
+                                + x180.powi(2) * pr52)
+                        + mh * (x184.powi(2) + x185.powi(2) + x186.powi(2))))
                 + u10
-                    * (x21 * (x27 * pr24 - ih11 * (pr14 - x26 * x28))
+                    * (x24 * (x30 * pr25 - ih11 * (pr14 - x29 * x31))
                         - mg
-                            * (x176 * x185 * pr51 + x175 * x187 * pr51
-                                + x177 * x186 * pr51)
-                        - mh * (x182 * x191 + x181 * x189 + x183 * x190))
+                            * (x179 * x188 * pr51 + x178 * x190 * pr51
+                                + x180 * x189 * pr51)
+                        - mh * (x185 * x194 + x184 * x192 + x186 * x193))
                 + u11
-                    * (pr35 + x26 * pr24 - x28 * pr36
-                        + (x36 * x181 + x37 * x183 - x24 * x182) * pr23)
-                - u12 * (ih11 * pr8 - (x74 * x181 + x75 * x183 - x29 * x182) * pr21))
+                    * (pr36 + x29 * pr25 - x31 * pr37
+                        + (x39 * x184 + x40 * x186 - x27 * x185) * pr24)
+                - u12 * (ih11 * pr8 - (x77 * x184 + x78 * x186 - x32 * x185) * pr22))
         + u13
             * (0.5
                 * (u13
-                    * (ii33 * x43.powi(2) + ii11 * x42.powi(2) + ij33 * x55.powi(2)
-                        + ij11 * (x52.powi(2) + x42.powi(2) * x45.powi(2))
+                    * (ii33 * x46.powi(2) + ii11 * x45.powi(2) + ij33 * x58.powi(2)
+                        + ij11 * (x55.powi(2) + x45.powi(2) * x48.powi(2))
                         + mi
-                            * (x194.powi(2) * pr54 + x193.powi(2) * pr54
-                                + x195.powi(2) * pr54)
-                        + mj * (x199.powi(2) + x200.powi(2) + x201.powi(2))))
+                            * (x197.powi(2) * pr54 + x196.powi(2) * pr54
+                                + x198.powi(2) * pr54)
+                        + mj * (x202.powi(2) + x203.powi(2) + x204.powi(2))))
                 + u14
-                    * (x45 * (x51 * pr26 - ij11 * (pr15 - x50 * x52))
+                    * (x48 * (x54 * pr27 - ij11 * (pr15 - x53 * x55))
                         - mi
-                            * (x194 * x203 * pr53 + x193 * x205 * pr53
-                                + x195 * x204 * pr53)
-                        - mj * (x200 * x209 + x199 * x207 + x201 * x208))
+                            * (x197 * x206 * pr53 + x196 * x208 * pr53
+                                + x198 * x207 * pr53)
+                        - mj * (x203 * x212 + x202 * x210 + x204 * x211))
                 + u15
-                    * (pr38 + x50 * pr26 - x52 * pr39
-                        + (x60 * x199 + x61 * x201 - x48 * x200) * pr25)
-                - u16 * (ij11 * pr9 - (x86 * x199 + x87 * x201 - x53 * x200) * pr22))
+                    * (pr39 + x53 * pr27 - x55 * pr40
+                        + (x63 * x202 + x64 * x204 - x51 * x203) * pr26)
+                - u16 * (ij11 * pr9 - (x89 * x202 + x90 * x204 - x56 * x203) * pr23))
         + u10
             * (0.5
                 * (u10
-                    * (ig11 + ih33 * x21.powi(2) * x27.powi(2)
-                        + ih11 * (x21.powi(2) * x26.powi(2) + x20.powi(2))
+                    * (ig11 + ih33 * x24.powi(2) * x30.powi(2)
+                        + ih11 * (x24.powi(2) * x29.powi(2) + x23.powi(2))
                         + mg
-                            * (l5.powi(2) * x185.powi(2) + l5.powi(2) * x187.powi(2)
-                                + l5.powi(2) * x186.powi(2))
-                        + mh * (x189.powi(2) + x191.powi(2) + x190.powi(2))))
+                            * (l5.powi(2) * x188.powi(2) + l5.powi(2) * x190.powi(2)
+                                + l5.powi(2) * x189.powi(2))
+                        + mh * (x192.powi(2) + x194.powi(2) + x193.powi(2))))
                 + u11
-                    * ((x24 * x191 - x36 * x189 - x37 * x190) * pr23
-                        - x21 * x26 * x27 * (ih11 - ih33))
-                + u12 * (ih11 * x20 + (x29 * x191 - x74 * x189 - x75 * x190) * pr21))
+                    * ((x27 * x194 - x39 * x192 - x40 * x193) * pr24
+                        - x24 * x29 * x30 * (ih11 - ih33))
+                + u12 * (ih11 * x23 + (x32 * x194 - x77 * x192 - x78 * x193) * pr22))
         + u14
             * (0.5
                 * (u14
-                    * (ii11 + ij33 * x45.powi(2) * x51.powi(2)
-                        + ij11 * (x45.powi(2) * x50.powi(2) + x44.powi(2))
+                    * (ii11 + ij33 * x48.powi(2) * x54.powi(2)
+                        + ij11 * (x48.powi(2) * x53.powi(2) + x47.powi(2))
                         + mi
-                            * (l5.powi(2) * x203.powi(2) + l5.powi(2) * x205.powi(2)
-                                + l5.powi(2) * x204.powi(2))
-                        + mj * (x207.powi(2) + x209.powi(2) + x208.powi(2))))
+                            * (l5.powi(2) * x206.powi(2) + l5.powi(2) * x208.powi(2)
+                                + l5.powi(2) * x207.powi(2))
+                        + mj * (x210.powi(2) + x212.powi(2) + x211.powi(2))))
                 + u15
-                    * ((x48 * x209 - x60 * x207 - x61 * x208) * pr25
-                        - x45 * x50 * x51 * (ij11 - ij33))
-                + u16 * (ij11 * x44 + (x53 * x209 - x86 * x207 - x87 * x208) * pr22))
+                    * ((x51 * x212 - x63 * x210 - x64 * x211) * pr26
+                        - x48 * x53 * x54 * (ij11 - ij33))
+                + u16 * (ij11 * x47 + (x56 * x212 - x89 * x210 - x90 * x211) * pr23))
         + u11
             * (0.5
                 * (u11
-                    * (ig33 + ih11 * x27.powi(2) + ih33 * x26.powi(2)
-                        + x27.powi(2) * (x223 + x229 + x37.powi(2)) * pr55))
-                + u12 * x27 * (x36 * x74 + x24 * x29 + x37 * x75) * pr55)
+                    * (ig33 + ih11 * x30.powi(2) + ih33 * x29.powi(2)
+                        + x30.powi(2) * (x226 + x232 + x40.powi(2)) * pr55))
+                + u12 * x30 * (x39 * x77 + x27 * x32 + x40 * x78) * pr55)
         + u15
             * (0.5
                 * (u15
-                    * (ii33 + ij11 * x51.powi(2) + ij33 * x50.powi(2)
-                        + x51.powi(2) * (x225 + x231 + x61.powi(2)) * pr56))
-                + u16 * x51 * (x60 * x86 + x48 * x53 + x61 * x87) * pr56)
-        + 0.5 * (u12.powi(2) * (ih11 + (x224 + x230 + x75.powi(2)) * pr55))
-        + 0.5 * (u16.powi(2) * (ij11 + (x226 + x232 + x87.powi(2)) * pr56));
-    out[1] = g * x2 * pr30 + mc * g * (x12 - x2 * x67)
-        + me * g * (x12 - l4 * pr16 - x9 * x96 + x234) + mf * g * (x12 - d3 * x9 + x234)
-        + g * mg * (x12 - x106 - l5 * x73 - x233)
-        + g * mh * (x12 - x106 - d12 * x73 - l6 * x80 - x233)
-        + g * mi * (x12 + x106 - l5 * x85 - x233)
-        + g * mj * (x12 + x106 - d12 * x85 - l6 * x92 - x233);
+                    * (ii33 + ij11 * x54.powi(2) + ij33 * x53.powi(2)
+                        + x54.powi(2) * (x228 + x234 + x64.powi(2)) * pr56))
+                + u16 * x54 * (x63 * x89 + x51 * x56 + x64 * x90) * pr56)
+        + 0.5 * (u12.powi(2) * (ih11 + (x227 + x233 + x78.powi(2)) * pr55))
+        + 0.5 * (u16.powi(2) * (ij11 + (x229 + x235 + x90.powi(2)) * pr56));
+    out[1] = g * x2 * pr31 + mc * g * (x13 - x2 * x70)
+        + me * g * (x13 - l4 * pr16 - x9 * x99 + x237) + mf * g * (x13 - d3 * x9 + x237)
+        + g * mg * (x13 - x109 - l5 * x76 - x236)
+        + g * mh * (x13 - x109 - d12 * x76 - l6 * x83 - x236)
+        + g * mi * (x13 + x109 - l5 * x88 - x236)
+        + g * mj * (x13 + x109 - d12 * x88 - l6 * x95 - x236);
+    let pr80 = rf * x11;
+    out[2] = q2 + rr * pr4 + d1 * (x1 * x4 + x5 * pr4) + d2 * (x1 * x5 - x4 * pr4)
+        + d3 * (x1 * pr20 + x0 * x8) - x18 * pr80 * ir0;
+    out[3] = -(rr * pr5 - d1 * (x0 * x4 - x5 * pr5) - d2 * (x0 * x5 + x4 * pr5)
+        - d3 * (x0 * pr20 - x1 * x8) - x17 * pr80 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 146 operations.
 #[inline(never)]
@@ -6854,262 +6889,262 @@ pub fn dynamics_jacobian(
     let pr150 = rf * x7;
     let pr648 = x13 * pr150;
     let x24 = pr648 * ir0;
-    let x25 = q9.cos();
-    let x26 = q9.sin();
-    let x27 = q10.cos();
-    let x28 = q10.sin();
-    let x29 = q11.cos();
-    let x30 = q11.sin();
-    let pr19 = x27 * x29;
-    let pr126 = x26 * x28;
-    let x31 = x29 * pr126;
-    let x32 = x25 * x30;
-    let x33 = x31 + x32;
-    let pr689 = x26 * x30;
-    let pr137 = x28 * x29;
-    let x34 = pr689 - x25 * pr137;
-    let x35 = x25 * x29;
-    let x36 = x30 * pr126;
-    let x37 = x35 - x36;
-    let pr163 = x28 * x30;
-    let x38 = x25 * pr163;
-    let pr489 = x26 * x29;
-    let x39 = x38 + pr489;
-    let x40 = q12.cos();
-    let x41 = q12.sin();
-    let x42 = d3 + d9;
-    let x43 = x6 * x42;
-    let x44 = x7 * d10;
-    let x45 = x7 * x42;
-    let x46 = x6 * d10;
-    let x47 = d12 * x28;
-    let pr4 = x26 * x27;
-    let x48 = d12 * pr4;
-    let pr36 = x25 * x27;
-    let x49 = d12 * pr36;
-    let pr381 = x28 * x41;
-    let x50 = x40 * pr19 - pr381;
-    let x51 = x33 * x40 + x41 * pr4;
-    let x52 = x34 * x40;
-    let x53 = x41 * pr36;
-    let x54 = x52 - x53;
-    let pr493 = x28 * x40;
-    let x55 = x41 * pr19 + pr493;
-    let x56 = x33 * x41 - x40 * pr4;
-    let x57 = x34 * x41;
-    let x58 = x40 * pr36;
-    let x59 = x57 + x58;
-    let x60 = x4 * pr19;
-    let x61 = x5 * x34;
-    let x62 = x60 + x61;
-    let x63 = x4 * x34;
-    let x64 = x5 * pr19;
-    let x65 = x63 - x64;
-    let x66 = x5 * x39;
-    let pr8 = x27 * x30;
-    let x67 = x4 * pr8;
-    let x68 = x66 - x67;
-    let x69 = x5 * pr8;
-    let x70 = x4 * x39;
-    let x71 = x69 + x70;
-    let pr613 = x4 * x28;
-    let x72 = pr613 + x5 * pr36;
-    let x73 = x4 * pr36;
-    let pr627 = x5 * x28;
-    let x74 = x73 - pr627;
-    let x75 = q13.cos();
-    let x76 = q13.sin();
-    let x77 = q14.cos();
-    let x78 = q14.sin();
-    let x79 = q15.cos();
-    let x80 = q15.sin();
-    let pr20 = x77 * x79;
-    let pr130 = x76 * x78;
-    let x81 = x79 * pr130;
-    let x82 = x75 * x80;
-    let x83 = x81 + x82;
-    let pr707 = x76 * x80;
-    let pr138 = x78 * x79;
-    let x84 = pr707 - x75 * pr138;
-    let x85 = x75 * x79;
-    let x86 = x80 * pr130;
-    let x87 = x85 - x86;
-    let pr166 = x78 * x80;
-    let x88 = x75 * pr166;
-    let pr507 = x76 * x79;
-    let x89 = x88 + pr507;
-    let x90 = q16.cos();
-    let x91 = q16.sin();
-    let x92 = d12 * x78;
-    let pr5 = x76 * x77;
-    let x93 = d12 * pr5;
-    let pr37 = x75 * x77;
-    let x94 = d12 * pr37;
-    let pr386 = x78 * x91;
-    let x95 = x90 * pr20 - pr386;
-    let x96 = x83 * x90 + x91 * pr5;
-    let x97 = x84 * x90;
-    let x98 = x91 * pr37;
-    let x99 = x97 - x98;
-    let pr511 = x78 * x90;
-    let x100 = x91 * pr20 + pr511;
-    let x101 = x83 * x91 - x90 * pr5;
-    let x102 = x84 * x91;
-    let x103 = x90 * pr37;
-    let x104 = x102 + x103;
-    let x105 = x4 * pr20;
-    let x106 = x5 * x84;
-    let x107 = x105 + x106;
-    let x108 = x4 * x84;
-    let x109 = x5 * pr20;
-    let x110 = x108 - x109;
-    let x111 = x5 * x89;
-    let pr9 = x77 * x80;
-    let x112 = x4 * pr9;
-    let x113 = x111 - x112;
-    let x114 = x5 * pr9;
-    let x115 = x4 * x89;
-    let x116 = x114 + x115;
-    let pr615 = x4 * x78;
-    let x117 = pr615 + x5 * pr37;
-    let x118 = x4 * pr37;
-    let pr631 = x5 * x78;
-    let x119 = x118 - pr631;
-    let pr22 = u4 * x3;
-    let x120 = rr * pr22;
-    let pr7 = u5 * x4;
-    let x121 = d2 * pr7;
-    let pr417 = u7 * pr23;
-    let x122 = x4 * pr417;
-    let x123 = d12 * x27;
-    let pr690 = x27 * x40;
-    let x124 = x41 * pr137 - pr690;
-    let x125 = d12 * pr126;
-    let pr312 = x25 * x28;
-    let x126 = d12 * pr312;
-    let x127 = d12 * x77;
-    let pr708 = x77 * x90;
-    let x128 = x91 * pr138 - pr708;
-    let x129 = d12 * pr130;
-    let pr316 = x75 * x78;
-    let x130 = d12 * pr316;
-    let x131 = d1 + pr418 + x24;
-    let x132 = x5 * x131;
-    let x133 = d2 * pr72;
-    let x134 = d3 * x12;
-    let x135 = l1 * x4;
-    let x136 = l2 * x5;
-    let x137 = x135 + x136;
-    let x138 = l2 * x4;
-    let x139 = l1 * x5;
-    let x140 = x138 - x139;
-    let x141 = u3 * x137;
-    let x142 = rr - x138 + x139;
     let pr580 = x0 * x4;
     let pr14 = x1 * x3;
-    let x143 = pr580 - x5 * pr14;
+    let x25 = pr580 - x5 * pr14;
     let pr587 = x1 * x4;
     let pr13 = x0 * x3;
-    let x144 = pr587 + x5 * pr13;
+    let x26 = pr587 + x5 * pr13;
     let pr87 = x0 * x5;
     let pr12 = x3 * x4;
     let pr593 = x1 * pr12;
-    let x145 = pr87 + pr593;
+    let x27 = pr87 + pr593;
     let pr88 = x1 * x5;
     let pr586 = x0 * pr12;
-    let x146 = pr88 - pr586;
-    let x147 = x1 * x137;
-    let x148 = x0 * x137;
-    let x149 = x2 * x33;
-    let x150 = x3 * x65;
+    let x28 = pr88 - pr586;
+    let x29 = q9.cos();
+    let x30 = q9.sin();
+    let x31 = q10.cos();
+    let x32 = q10.sin();
+    let x33 = q11.cos();
+    let x34 = q11.sin();
+    let pr19 = x31 * x33;
+    let pr126 = x30 * x32;
+    let x35 = x33 * pr126;
+    let x36 = x29 * x34;
+    let x37 = x35 + x36;
+    let pr689 = x30 * x34;
+    let pr137 = x32 * x33;
+    let x38 = pr689 - x29 * pr137;
+    let x39 = x29 * x33;
+    let x40 = x34 * pr126;
+    let x41 = x39 - x40;
+    let pr163 = x32 * x34;
+    let x42 = x29 * pr163;
+    let pr489 = x30 * x33;
+    let x43 = x42 + pr489;
+    let x44 = q12.cos();
+    let x45 = q12.sin();
+    let x46 = d3 + d9;
+    let x47 = x6 * x46;
+    let x48 = x7 * d10;
+    let x49 = x7 * x46;
+    let x50 = x6 * d10;
+    let x51 = d12 * x32;
+    let pr4 = x30 * x31;
+    let x52 = d12 * pr4;
+    let pr36 = x29 * x31;
+    let x53 = d12 * pr36;
+    let pr381 = x32 * x45;
+    let x54 = x44 * pr19 - pr381;
+    let x55 = x37 * x44 + x45 * pr4;
+    let x56 = x38 * x44;
+    let x57 = x45 * pr36;
+    let x58 = x56 - x57;
+    let pr493 = x32 * x44;
+    let x59 = x45 * pr19 + pr493;
+    let x60 = x37 * x45 - x44 * pr4;
+    let x61 = x38 * x45;
+    let x62 = x44 * pr36;
+    let x63 = x61 + x62;
+    let x64 = x4 * pr19;
+    let x65 = x5 * x38;
+    let x66 = x64 + x65;
+    let x67 = x4 * x38;
+    let x68 = x5 * pr19;
+    let x69 = x67 - x68;
+    let x70 = x5 * x43;
+    let pr8 = x31 * x34;
+    let x71 = x4 * pr8;
+    let x72 = x70 - x71;
+    let x73 = x5 * pr8;
+    let x74 = x4 * x43;
+    let x75 = x73 + x74;
+    let pr613 = x4 * x32;
+    let x76 = pr613 + x5 * pr36;
+    let x77 = x4 * pr36;
+    let pr627 = x5 * x32;
+    let x78 = x77 - pr627;
+    let x79 = q13.cos();
+    let x80 = q13.sin();
+    let x81 = q14.cos();
+    let x82 = q14.sin();
+    let x83 = q15.cos();
+    let x84 = q15.sin();
+    let pr20 = x81 * x83;
+    let pr130 = x80 * x82;
+    let x85 = x83 * pr130;
+    let x86 = x79 * x84;
+    let x87 = x85 + x86;
+    let pr707 = x80 * x84;
+    let pr138 = x82 * x83;
+    let x88 = pr707 - x79 * pr138;
+    let x89 = x79 * x83;
+    let x90 = x84 * pr130;
+    let x91 = x89 - x90;
+    let pr166 = x82 * x84;
+    let x92 = x79 * pr166;
+    let pr507 = x80 * x83;
+    let x93 = x92 + pr507;
+    let x94 = q16.cos();
+    let x95 = q16.sin();
+    let x96 = d12 * x82;
+    let pr5 = x80 * x81;
+    let x97 = d12 * pr5;
+    let pr37 = x79 * x81;
+    let x98 = d12 * pr37;
+    let pr386 = x82 * x95;
+    let x99 = x94 * pr20 - pr386;
+    let x100 = x87 * x94 + x95 * pr5;
+    let x101 = x88 * x94;
+    let x102 = x95 * pr37;
+    let x103 = x101 - x102;
+    let pr511 = x82 * x94;
+    let x104 = x95 * pr20 + pr511;
+    let x105 = x87 * x95 - x94 * pr5;
+    let x106 = x88 * x95;
+    let x107 = x94 * pr37;
+    let x108 = x106 + x107;
+    let x109 = x4 * pr20;
+    let x110 = x5 * x88;
+    let x111 = x109 + x110;
+    let x112 = x4 * x88;
+    let x113 = x5 * pr20;
+    let x114 = x112 - x113;
+    let x115 = x5 * x93;
+    let pr9 = x81 * x84;
+    let x116 = x4 * pr9;
+    let x117 = x115 - x116;
+    let x118 = x5 * pr9;
+    let x119 = x4 * x93;
+    let x120 = x118 + x119;
+    let pr615 = x4 * x82;
+    let x121 = pr615 + x5 * pr37;
+    let x122 = x4 * pr37;
+    let pr631 = x5 * x82;
+    let x123 = x122 - pr631;
+    let pr22 = u4 * x3;
+    let x124 = rr * pr22;
+    let pr7 = u5 * x4;
+    let x125 = d2 * pr7;
+    let pr417 = u7 * pr23;
+    let x126 = x4 * pr417;
+    let x127 = d12 * x31;
+    let pr690 = x31 * x44;
+    let x128 = x45 * pr137 - pr690;
+    let x129 = d12 * pr126;
+    let pr312 = x29 * x32;
+    let x130 = d12 * pr312;
+    let x131 = d12 * x81;
+    let pr708 = x81 * x94;
+    let x132 = x95 * pr138 - pr708;
+    let x133 = d12 * pr130;
+    let pr316 = x79 * x82;
+    let x134 = d12 * pr316;
+    let x135 = d1 + pr418 + x24;
+    let x136 = x5 * x135;
+    let x137 = d2 * pr72;
+    let x138 = d3 * x12;
+    let x139 = l1 * x4;
+    let x140 = l2 * x5;
+    let x141 = x139 + x140;
+    let x142 = l2 * x4;
+    let x143 = l1 * x5;
+    let x144 = x142 - x143;
+    let x145 = u3 * x141;
+    let x146 = rr - x142 + x143;
+    let x147 = x1 * x141;
+    let x148 = x0 * x141;
+    let x149 = x2 * x37;
+    let x150 = x3 * x69;
     let x151 = x149 - x150;
-    let x152 = x3 * x33;
-    let x153 = x2 * x65;
+    let x152 = x3 * x37;
+    let x153 = x2 * x69;
     let x154 = x152 + x153;
-    let x155 = x2 * x37;
-    let x156 = x3 * x71;
+    let x155 = x2 * x41;
+    let x156 = x3 * x75;
     let x157 = x155 - x156;
-    let x158 = x3 * x37;
-    let x159 = x2 * x71;
+    let x158 = x3 * x41;
+    let x159 = x2 * x75;
     let x160 = x158 + x159;
     let x161 = x2 * pr4;
-    let x162 = x3 * x74;
+    let x162 = x3 * x78;
     let x163 = x161 + x162;
-    let x164 = x2 * x74 - x3 * pr4;
-    let x165 = x0 * x62 - x1 * x151;
-    let x166 = x1 * x62 + x0 * x151;
-    let x167 = x0 * x68 - x1 * x157;
-    let x168 = x1 * x68 + x0 * x157;
-    let x169 = x0 * x72 + x1 * x163;
-    let x170 = x1 * x72 - x0 * x163;
-    let x171 = x4 * x50;
-    let x172 = x5 * x54;
+    let x164 = x2 * x78 - x3 * pr4;
+    let x165 = x0 * x66 - x1 * x151;
+    let x166 = x1 * x66 + x0 * x151;
+    let x167 = x0 * x72 - x1 * x157;
+    let x168 = x1 * x72 + x0 * x157;
+    let x169 = x0 * x76 + x1 * x163;
+    let x170 = x1 * x76 - x0 * x163;
+    let x171 = x4 * x54;
+    let x172 = x5 * x58;
     let x173 = x171 + x172;
-    let x174 = x4 * x54;
-    let x175 = x5 * x50;
+    let x174 = x4 * x58;
+    let x175 = x5 * x54;
     let x176 = x174 - x175;
-    let x177 = x4 * x55 + x5 * x59;
-    let x178 = x4 * x59;
-    let x179 = x5 * x55;
+    let x177 = x4 * x59 + x5 * x63;
+    let x178 = x4 * x63;
+    let x179 = x5 * x59;
     let x180 = x178 - x179;
-    let x181 = x2 * x51;
+    let x181 = x2 * x55;
     let x182 = x3 * x176;
     let x183 = x181 - x182;
-    let x184 = x3 * x51 + x2 * x176;
-    let x185 = x2 * x56;
+    let x184 = x3 * x55 + x2 * x176;
+    let x185 = x2 * x60;
     let x186 = x3 * x180;
     let x187 = x185 - x186;
-    let x188 = x3 * x56 + x2 * x180;
+    let x188 = x3 * x60 + x2 * x180;
     let x189 = x0 * x173 - x1 * x183;
     let x190 = x1 * x173 + x0 * x183;
     let x191 = x0 * x177 - x1 * x187;
     let x192 = x1 * x177 + x0 * x187;
-    let x193 = x2 * x83;
-    let x194 = x3 * x110;
+    let x193 = x2 * x87;
+    let x194 = x3 * x114;
     let x195 = x193 - x194;
-    let x196 = x3 * x83;
-    let x197 = x2 * x110;
+    let x196 = x3 * x87;
+    let x197 = x2 * x114;
     let x198 = x196 + x197;
-    let x199 = x2 * x87;
-    let x200 = x3 * x116;
+    let x199 = x2 * x91;
+    let x200 = x3 * x120;
     let x201 = x199 - x200;
-    let x202 = x3 * x87;
-    let x203 = x2 * x116;
+    let x202 = x3 * x91;
+    let x203 = x2 * x120;
     let x204 = x202 + x203;
     let x205 = x2 * pr5;
-    let x206 = x3 * x119;
+    let x206 = x3 * x123;
     let x207 = x205 + x206;
-    let x208 = x2 * x119 - x3 * pr5;
-    let x209 = x0 * x107 - x1 * x195;
-    let x210 = x1 * x107 + x0 * x195;
-    let x211 = x0 * x113 - x1 * x201;
-    let x212 = x1 * x113 + x0 * x201;
-    let x213 = x0 * x117 + x1 * x207;
-    let x214 = x1 * x117 - x0 * x207;
-    let x215 = x4 * x95;
-    let x216 = x5 * x99;
+    let x208 = x2 * x123 - x3 * pr5;
+    let x209 = x0 * x111 - x1 * x195;
+    let x210 = x1 * x111 + x0 * x195;
+    let x211 = x0 * x117 - x1 * x201;
+    let x212 = x1 * x117 + x0 * x201;
+    let x213 = x0 * x121 + x1 * x207;
+    let x214 = x1 * x121 - x0 * x207;
+    let x215 = x4 * x99;
+    let x216 = x5 * x103;
     let x217 = x215 + x216;
-    let x218 = x4 * x99;
-    let x219 = x5 * x95;
+    let x218 = x4 * x103;
+    let x219 = x5 * x99;
     let x220 = x218 - x219;
-    let x221 = x4 * x100 + x5 * x104;
-    let x222 = x4 * x104;
-    let x223 = x5 * x100;
+    let x221 = x4 * x104 + x5 * x108;
+    let x222 = x4 * x108;
+    let x223 = x5 * x104;
     let x224 = x222 - x223;
-    let x225 = x2 * x96;
+    let x225 = x2 * x100;
     let x226 = x3 * x220;
     let x227 = x225 - x226;
-    let x228 = x3 * x96 + x2 * x220;
-    let x229 = x2 * x101;
+    let x228 = x3 * x100 + x2 * x220;
+    let x229 = x2 * x105;
     let x230 = x3 * x224;
     let x231 = x229 - x230;
-    let x232 = x3 * x101 + x2 * x224;
+    let x232 = x3 * x105 + x2 * x224;
     let x233 = x0 * x217 - x1 * x227;
     let x234 = x1 * x217 + x0 * x227;
     let x235 = x0 * x221 - x1 * x231;
     let x236 = x1 * x221 + x0 * x231;
-    let x237 = mc * (x0 * x140 - x137 * pr14);
-    let x238 = mc * (x1 * x140 + x137 * pr13);
+    let x237 = mc * (x0 * x144 - x141 * pr14);
+    let x238 = mc * (x1 * x144 + x141 * pr13);
     let pr16 = u4 * x2;
     let x239 = rr * pr16;
     let pr83 = x4 * x6;
@@ -7158,25 +7193,25 @@ pub fn dynamics_jacobian(
     let x273 = x4 * d8;
     let x274 = x5 * d6;
     let x275 = x273 - x274;
-    let pr156 = l5 * x72;
+    let pr156 = l5 * x76;
     let x276 = l5 * x163;
     let x277 = l5 * x164;
-    let pr2 = l5 * x27;
-    let pr115 = x26 * pr2;
-    let pr169 = l5 * x74;
-    let pr62 = l5 * x28;
-    let pr687 = x25 * pr2;
+    let pr2 = l5 * x31;
+    let pr115 = x30 * pr2;
+    let pr169 = l5 * x78;
+    let pr62 = l5 * x32;
+    let pr687 = x29 * pr2;
     let x278 = u4 * d7;
     let x279 = u9 * pr8;
-    let x280 = u10 * x29;
+    let x280 = u10 * x33;
     let x281 = x279 - x280;
     let x282 = u9 * pr19;
-    let pr686 = u10 * x30;
+    let pr686 = u10 * x34;
     let x283 = x282 + pr686;
     let x284 = u11 * pr686;
-    let pr26 = u9 * x28;
+    let pr26 = u9 * x32;
     let x285 = u11 + pr26;
-    let pr486 = u11 * x29;
+    let pr486 = u11 * x33;
     let x286 = u10 * pr486;
     let x287 = x268 + x269 + pr156;
     let x288 = rr - x273 + x274 - pr169;
@@ -7193,46 +7228,46 @@ pub fn dynamics_jacobian(
     let x298 = x5 * x290;
     let x299 = x4 * x291;
     let x300 = x298 + x299;
-    let x301 = d12 * x72;
+    let x301 = d12 * x76;
     let x302 = d12 * x163;
     let x303 = d12 * x164;
-    let x304 = d12 * x74;
+    let x304 = d12 * x78;
     let x305 = l6 * x177;
     let x306 = l6 * x187;
     let x307 = l6 * x188;
-    let x308 = l6 * x56;
+    let x308 = l6 * x60;
     let x309 = l6 * x180;
-    let pr266 = l6 * x55;
-    let x310 = l6 * x59;
+    let pr266 = l6 * x59;
+    let x310 = l6 * x63;
     let x311 = d12 * x281;
-    let pr176 = x40 * x281;
+    let pr176 = x44 * x281;
     let x312 = l6 * pr176;
     let x313 = x311 + x312;
     let x314 = d12 * x283;
-    let pr371 = l6 * x40;
+    let pr371 = l6 * x44;
     let x315 = x283 * pr371;
-    let pr0 = l6 * x41;
+    let pr0 = l6 * x45;
     let pr179 = x281 * pr0;
-    let x316 = x72 * pr179;
-    let x317 = x62 * x313;
+    let x316 = x76 * pr179;
+    let x317 = x66 * x313;
     let x318 = x151 * x313;
-    let x319 = x33 * x313;
+    let x319 = x37 * x313;
     let x320 = pr4 * pr179;
-    let x321 = x74 * pr179;
-    let x322 = x65 * x313;
-    let x323 = x28 * pr179;
+    let x321 = x78 * pr179;
+    let x322 = x69 * x313;
+    let x323 = x32 * pr179;
     let x324 = pr36 * pr179;
-    let x325 = x34 * x313;
-    let pr311 = u10 * x27;
+    let x325 = x38 * x313;
+    let pr311 = u10 * x31;
     let x326 = u9 * pr311;
     let x327 = x285 * x313;
     let x328 = x268 + x269 + x301 + x305;
     let x329 = rr - x273 + x274 - x304 - x309;
-    let x330 = d7 - x48 + x308;
-    let x331 = d8 + x49 + x310;
-    let x332 = d6 + x47 + pr266;
+    let x330 = d7 - x52 + x308;
+    let x331 = d8 + x53 + x310;
+    let x332 = d6 + x51 + pr266;
     let x333 = d12 * pr19;
-    let x334 = x28 * pr0;
+    let x334 = x32 * pr0;
     let x335 = x3 * x329 + x2 * x330;
     let pr197 = l6 * u12.powi(2);
     let x336 = x177 * pr197;
@@ -7243,49 +7278,49 @@ pub fn dynamics_jacobian(
     let x340 = x5 * x332;
     let x341 = x339 - x340;
     let pr532 = pr0 * pr8;
-    let x342 = x72 * pr532;
+    let x342 = x76 * pr532;
     let x343 = x163 * pr532;
-    let pr100 = x29 * x72;
+    let pr100 = x33 * x76;
     let x344 = pr0 * pr100;
-    let pr271 = x29 * pr0;
+    let pr271 = x33 * pr0;
     let x345 = x163 * pr271;
-    let x346 = x56 * pr197;
+    let x346 = x60 * pr197;
     let x347 = x180 * pr197;
     let x348 = x5 * x331;
     let x349 = x4 * x332;
     let x350 = x348 + x349;
-    let pr101 = x30 * pr0;
-    let pr214 = x26 * x27.powi(2);
+    let pr101 = x34 * pr0;
+    let pr214 = x30 * x31.powi(2);
     let x351 = pr101 * pr214;
-    let x352 = x74 * pr532;
+    let x352 = x78 * pr532;
     let x353 = pr4 * pr271;
-    let pr148 = x29 * x74;
+    let pr148 = x33 * x78;
     let x354 = pr0 * pr148;
-    let pr692 = x27.powi(2) * pr101;
-    let x355 = x25 * pr692;
+    let pr692 = x31.powi(2) * pr101;
+    let x355 = x29 * pr692;
     let x356 = pr0 * pr137;
     let pr325 = pr0 * pr19;
-    let x357 = x25 * pr325;
-    let x358 = l6 * x50;
-    let x359 = x56 * x329 + x180 * x330;
-    let pr157 = l5 * x117;
+    let x357 = x29 * pr325;
+    let x358 = l6 * x54;
+    let x359 = x60 * x329 + x180 * x330;
+    let pr157 = l5 * x121;
     let x360 = l5 * x207;
     let x361 = l5 * x208;
-    let pr3 = l5 * x77;
-    let pr118 = x76 * pr3;
-    let pr170 = l5 * x119;
-    let pr63 = l5 * x78;
-    let pr705 = x75 * pr3;
+    let pr3 = l5 * x81;
+    let pr118 = x80 * pr3;
+    let pr170 = l5 * x123;
+    let pr63 = l5 * x82;
+    let pr705 = x79 * pr3;
     let x362 = u13 * pr9;
-    let x363 = u14 * x79;
+    let x363 = u14 * x83;
     let x364 = x362 - x363;
     let x365 = u13 * pr20;
-    let pr704 = u14 * x80;
+    let pr704 = u14 * x84;
     let x366 = x365 + pr704;
     let x367 = u15 * pr704;
-    let pr27 = u13 * x78;
+    let pr27 = u13 * x82;
     let x368 = u15 + pr27;
-    let pr504 = u15 * x79;
+    let pr504 = u15 * x83;
     let x369 = u14 * pr504;
     let x370 = x268 + x269 + pr157;
     let x371 = rr - x273 + x274 - pr170;
@@ -7302,46 +7337,46 @@ pub fn dynamics_jacobian(
     let x381 = x5 * x373;
     let x382 = x4 * x374;
     let x383 = x381 + x382;
-    let x384 = d12 * x117;
+    let x384 = d12 * x121;
     let x385 = d12 * x207;
     let x386 = d12 * x208;
-    let x387 = d12 * x119;
+    let x387 = d12 * x123;
     let x388 = l6 * x221;
     let x389 = l6 * x231;
     let x390 = l6 * x232;
-    let x391 = l6 * x101;
+    let x391 = l6 * x105;
     let x392 = l6 * x224;
-    let pr267 = l6 * x100;
-    let x393 = l6 * x104;
+    let pr267 = l6 * x104;
+    let x393 = l6 * x108;
     let x394 = d12 * x364;
-    let pr178 = x90 * x364;
+    let pr178 = x94 * x364;
     let x395 = l6 * pr178;
     let x396 = x394 + x395;
     let x397 = d12 * x366;
-    let pr372 = l6 * x90;
+    let pr372 = l6 * x94;
     let x398 = x366 * pr372;
-    let pr1 = l6 * x91;
+    let pr1 = l6 * x95;
     let pr180 = x364 * pr1;
-    let x399 = x117 * pr180;
-    let x400 = x107 * x396;
+    let x399 = x121 * pr180;
+    let x400 = x111 * x396;
     let x401 = x195 * x396;
-    let x402 = x83 * x396;
+    let x402 = x87 * x396;
     let x403 = pr5 * pr180;
-    let x404 = x119 * pr180;
-    let x405 = x110 * x396;
-    let x406 = x78 * pr180;
+    let x404 = x123 * pr180;
+    let x405 = x114 * x396;
+    let x406 = x82 * pr180;
     let x407 = pr37 * pr180;
-    let x408 = x84 * x396;
-    let pr315 = u14 * x77;
+    let x408 = x88 * x396;
+    let pr315 = u14 * x81;
     let x409 = u13 * pr315;
     let x410 = x368 * x396;
     let x411 = x268 + x269 + x384 + x388;
     let x412 = rr - x273 + x274 - x387 - x392;
-    let x413 = d7 + x93 - x391;
-    let x414 = d8 + x94 + x393;
-    let x415 = d6 + x92 + pr267;
+    let x413 = d7 + x97 - x391;
+    let x414 = d8 + x98 + x393;
+    let x415 = d6 + x96 + pr267;
     let x416 = d12 * pr20;
-    let x417 = x78 * pr1;
+    let x417 = x82 * pr1;
     let x418 = x3 * x412 - x2 * x413;
     let pr198 = l6 * u16.powi(2);
     let x419 = x221 * pr198;
@@ -7352,31 +7387,31 @@ pub fn dynamics_jacobian(
     let x423 = x5 * x415;
     let x424 = x422 - x423;
     let pr533 = pr1 * pr9;
-    let x425 = x117 * pr533;
+    let x425 = x121 * pr533;
     let x426 = x207 * pr533;
-    let pr103 = x79 * x117;
+    let pr103 = x83 * x121;
     let x427 = pr1 * pr103;
-    let pr274 = x79 * pr1;
+    let pr274 = x83 * pr1;
     let x428 = x207 * pr274;
-    let x429 = x101 * pr198;
+    let x429 = x105 * pr198;
     let x430 = x224 * pr198;
     let x431 = x5 * x414;
     let x432 = x4 * x415;
     let x433 = x431 + x432;
-    let pr104 = x80 * pr1;
-    let pr217 = x76 * x77.powi(2);
+    let pr104 = x84 * pr1;
+    let pr217 = x80 * x81.powi(2);
     let x434 = pr104 * pr217;
-    let x435 = x119 * pr533;
+    let x435 = x123 * pr533;
     let x436 = pr5 * pr274;
-    let pr149 = x79 * x119;
+    let pr149 = x83 * x123;
     let x437 = pr1 * pr149;
-    let pr710 = x77.powi(2) * pr104;
-    let x438 = x75 * pr710;
+    let pr710 = x81.powi(2) * pr104;
+    let x438 = x79 * pr710;
     let x439 = pr1 * pr138;
     let pr326 = pr1 * pr20;
-    let x440 = x75 * pr326;
-    let x441 = l6 * x95;
-    let x442 = x101 * x412 - x224 * x413;
+    let x440 = x79 * pr326;
+    let x441 = l6 * x99;
+    let x442 = x105 * x412 - x224 * x413;
     let pr11 = u3 * x2;
     let x443 = x5 * pr11;
     let pr10 = u3 * x3;
@@ -7483,78 +7518,78 @@ pub fn dynamics_jacobian(
     let x527 = u3 * x154;
     let x528 = u3 * x160;
     let x529 = u3 * x164;
-    let x530 = u4 * x62;
-    let x531 = u4 * x68;
-    let x532 = u4 * x72;
-    let x533 = u5 * x33;
-    let x534 = u5 * x37;
+    let x530 = u4 * x66;
+    let x531 = u4 * x72;
+    let x532 = u4 * x76;
+    let x533 = u5 * x37;
+    let x534 = u5 * x41;
     let x535 = u5 * pr4;
     let x536 = x527 + x530 + x533;
     let x537 = x528 + x531 + x534;
     let x538 = x282 + pr686 + x527 + x530 + x533;
     let x539 = x279 - x280 - x528 - x531 - x534;
     let x540 = u11 + pr26 + x529 + x532 - x535;
-    let x541 = x62 * x538;
-    let x542 = x72 * x540;
-    let x543 = x68 * x539;
+    let x541 = x66 * x538;
+    let x542 = x76 * x540;
+    let x543 = x72 * x539;
     let x544 = x541 + x542 - x543;
     let x545 = x151 * x538 - x157 * x539 - x163 * x540;
-    let x546 = x33 * x538;
-    let x547 = x37 * x539;
+    let x546 = x37 * x538;
+    let x547 = x41 * x539;
     let x548 = x546 - x547 - x540 * pr4;
-    let x549 = x65 * x538;
-    let x550 = x74 * x540;
-    let x551 = x71 * x539;
+    let x549 = x69 * x538;
+    let x550 = x78 * x540;
+    let x551 = x75 * x539;
     let x552 = x549 + x550 - x551;
-    let x553 = x28 * x540;
-    let x554 = x34 * x538;
+    let x553 = x32 * x540;
+    let x554 = x38 * x538;
     let x555 = x540 * pr36;
-    let x556 = x39 * x539;
+    let x556 = x43 * x539;
     let x557 = x554 + x555 - x556;
     let x558 = x285 * x538;
     let pr376 = ig33 * x540;
     let x559 = x538 * pr376;
-    let pr96 = ig33 * x72;
+    let pr96 = ig33 * x76;
     let x560 = pr4 * pr96;
     let pr135 = ig33 * pr4;
     let x561 = u3 * x184;
     let x562 = u3 * x188;
     let x563 = u4 * x173;
     let x564 = u4 * x177;
-    let x565 = u5 * x51;
-    let x566 = u5 * x56;
-    let x567 = x40 * x283;
-    let x568 = x41 * x285;
-    let x569 = x41 * x283;
-    let x570 = x40 * x285;
+    let x565 = u5 * x55;
+    let x566 = u5 * x60;
+    let x567 = x44 * x283;
+    let x568 = x45 * x285;
+    let x569 = x45 * x283;
+    let x570 = x44 * x285;
     let x571 = x569 + x570;
     let x572 = x561 + x563 + x565 + x567 - x568;
     let x573 = x562 + x564 + x566 + x569 + x570;
     let x574 = u12 - x279 + x280 + x528 + x531 + x534;
     let x575 = x173 * x572;
-    let x576 = x68 * x574;
+    let x576 = x72 * x574;
     let x577 = x177 * x573;
     let x578 = x575 + x576 + x577;
     let x579 = x183 * x572 + x157 * x574 + x187 * x573;
-    let x580 = x51 * x572;
-    let x581 = x37 * x574;
-    let x582 = x56 * x573;
+    let x580 = x55 * x572;
+    let x581 = x41 * x574;
+    let x582 = x60 * x573;
     let x583 = x580 + x581 + x582;
     let x584 = x176 * x572;
-    let x585 = x71 * x574;
+    let x585 = x75 * x574;
     let x586 = x180 * x573;
     let x587 = x584 + x585 + x586;
     let pr743 = x574 * pr8;
-    let x588 = x50 * x572 + x55 * x573 - pr743;
-    let x589 = x54 * x572;
-    let x590 = x39 * x574;
-    let x591 = x59 * x573;
+    let x588 = x54 * x572 + x59 * x573 - pr743;
+    let x589 = x58 * x572;
+    let x590 = x43 * x574;
+    let x591 = x63 * x573;
     let x592 = x589 + x590 + x591;
-    let pr698 = x40 * x572;
-    let x593 = x41 * x573;
+    let pr698 = x44 * x572;
+    let x593 = x45 * x573;
     let x594 = pr698 + x593;
-    let x595 = x40 * x573;
-    let x596 = x41 * x572;
+    let x595 = x44 * x573;
+    let x596 = x45 * x572;
     let x597 = x595 - x596;
     let x598 = x281 * x597;
     let x599 = x283 * x597;
@@ -7562,83 +7597,83 @@ pub fn dynamics_jacobian(
     let x600 = x574 * pr479;
     let x601 = x572 * pr479;
     let pr79 = ih33 * x177;
-    let x602 = x56 * pr79;
-    let x603 = ih11 * x37;
+    let x602 = x60 * pr79;
+    let x603 = ih11 * x41;
     let x604 = u3 * x198;
     let x605 = u3 * x204;
     let x606 = u3 * x208;
-    let x607 = u4 * x107;
-    let x608 = u4 * x113;
-    let x609 = u4 * x117;
-    let x610 = u5 * x83;
-    let x611 = u5 * x87;
+    let x607 = u4 * x111;
+    let x608 = u4 * x117;
+    let x609 = u4 * x121;
+    let x610 = u5 * x87;
+    let x611 = u5 * x91;
     let x612 = u5 * pr5;
     let x613 = x604 + x607 + x610;
     let x614 = x605 + x608 + x611;
     let x615 = x365 + pr704 + x604 + x607 + x610;
     let x616 = x362 - x363 - x605 - x608 - x611;
     let x617 = u15 + pr27 + x606 + x609 - x612;
-    let x618 = x107 * x615;
-    let x619 = x117 * x617;
-    let x620 = x113 * x616;
+    let x618 = x111 * x615;
+    let x619 = x121 * x617;
+    let x620 = x117 * x616;
     let x621 = x618 + x619 - x620;
     let x622 = x195 * x615 - x201 * x616 - x207 * x617;
-    let x623 = x83 * x615;
-    let x624 = x87 * x616;
+    let x623 = x87 * x615;
+    let x624 = x91 * x616;
     let x625 = x623 - x624 - x617 * pr5;
-    let x626 = x110 * x615;
-    let x627 = x119 * x617;
-    let x628 = x116 * x616;
+    let x626 = x114 * x615;
+    let x627 = x123 * x617;
+    let x628 = x120 * x616;
     let x629 = x626 + x627 - x628;
-    let x630 = x78 * x617;
-    let x631 = x84 * x615;
+    let x630 = x82 * x617;
+    let x631 = x88 * x615;
     let x632 = x617 * pr37;
-    let x633 = x89 * x616;
+    let x633 = x93 * x616;
     let x634 = x631 + x632 - x633;
     let x635 = x368 * x615;
     let pr378 = ii33 * x617;
     let x636 = x615 * pr378;
-    let pr98 = ii33 * x117;
+    let pr98 = ii33 * x121;
     let x637 = pr5 * pr98;
     let pr136 = ii33 * pr5;
     let x638 = u3 * x228;
     let x639 = u3 * x232;
     let x640 = u4 * x217;
     let x641 = u4 * x221;
-    let x642 = u5 * x96;
-    let x643 = u5 * x101;
-    let x644 = x90 * x366;
-    let x645 = x91 * x368;
-    let x646 = x91 * x366;
-    let x647 = x90 * x368;
+    let x642 = u5 * x100;
+    let x643 = u5 * x105;
+    let x644 = x94 * x366;
+    let x645 = x95 * x368;
+    let x646 = x95 * x366;
+    let x647 = x94 * x368;
     let x648 = x646 + x647;
     let x649 = x638 + x640 + x642 + x644 - x645;
     let x650 = x639 + x641 + x643 + x646 + x647;
     let x651 = u16 - x362 + x363 + x605 + x608 + x611;
     let x652 = x217 * x649;
-    let x653 = x113 * x651;
+    let x653 = x117 * x651;
     let x654 = x221 * x650;
     let x655 = x652 + x653 + x654;
     let x656 = x227 * x649 + x201 * x651 + x231 * x650;
-    let x657 = x96 * x649;
-    let x658 = x87 * x651;
-    let x659 = x101 * x650;
+    let x657 = x100 * x649;
+    let x658 = x91 * x651;
+    let x659 = x105 * x650;
     let x660 = x657 + x658 + x659;
     let x661 = x220 * x649;
-    let x662 = x116 * x651;
+    let x662 = x120 * x651;
     let x663 = x224 * x650;
     let x664 = x661 + x662 + x663;
     let pr745 = x651 * pr9;
-    let x665 = x95 * x649 + x100 * x650 - pr745;
-    let x666 = x99 * x649;
-    let x667 = x89 * x651;
-    let x668 = x104 * x650;
+    let x665 = x99 * x649 + x104 * x650 - pr745;
+    let x666 = x103 * x649;
+    let x667 = x93 * x651;
+    let x668 = x108 * x650;
     let x669 = x666 + x667 + x668;
-    let pr716 = x90 * x649;
-    let x670 = x91 * x650;
+    let pr716 = x94 * x649;
+    let x670 = x95 * x650;
     let x671 = pr716 + x670;
-    let x672 = x90 * x650;
-    let x673 = x91 * x649;
+    let x672 = x94 * x650;
+    let x673 = x95 * x649;
     let x674 = x672 - x673;
     let x675 = x364 * x674;
     let x676 = x366 * x674;
@@ -7646,13 +7681,13 @@ pub fn dynamics_jacobian(
     let x677 = x651 * pr482;
     let x678 = x649 * pr482;
     let pr80 = ij33 * x221;
-    let x679 = x101 * pr80;
-    let x680 = ij11 * x87;
+    let x679 = x105 * pr80;
+    let x680 = ij11 * x91;
     let x681 = x4 * d4 + x5 * d5;
     let x682 = x4 * d5;
     let x683 = x5 * d4;
     let x684 = rr - x682 + x683;
-    let x685 = mc * x137;
+    let x685 = mc * x141;
     let pr134 = x3 * x265;
     let pr39 = x6 * x253;
     let pr434 = x2 * pr39;
@@ -7676,7 +7711,7 @@ pub fn dynamics_jacobian(
     let x703 = x271 + x360 - x700;
     let x704 = x271 + x385 - x389 - x700;
     let pr168 = rr * md;
-    let x705 = pr13 * pr168 + mc * (x147 + x142 * pr13) + me * (x0 * x690 + x694)
+    let x705 = pr13 * pr168 + mc * (x147 + x146 * pr13) + me * (x0 * x690 + x694)
         + mf * (x0 * x697 + x698) + mg * (x1 * x287 + x0 * x701)
         + mh * (x1 * x328 + x0 * x702) + mi * (x1 * x370 - x0 * x703)
         + mj * (x1 * x411 - x0 * x704);
@@ -7688,7 +7723,7 @@ pub fn dynamics_jacobian(
     let x709 = rr - x23 + x261;
     let pr599 = x2 * x709;
     let x710 = pr441 - pr599;
-    let pr181 = mc * x142;
+    let pr181 = mc * x146;
     let x711 = pr181 + pr168;
     let pr420 = me * x1;
     let pr422 = mf * x710;
@@ -7707,101 +7742,101 @@ pub fn dynamics_jacobian(
     let pr50 = d3 * mf;
     let x716 = (x0 * pr38 + x1 * x12) * pr50;
     let x717 = me * (x256 + x1 * x686) + x716;
-    let x718 = x29 * x37;
-    let x719 = x30 * x33 + x718;
-    let x720 = x29 * x68;
-    let x721 = x30 * x62 + x720;
-    let x722 = x29 * x71;
-    let x723 = x30 * x65 + x722;
+    let x718 = x33 * x41;
+    let x719 = x34 * x37 + x718;
+    let x720 = x33 * x72;
+    let x721 = x34 * x66 + x720;
+    let x722 = x33 * x75;
+    let x723 = x34 * x69 + x722;
     let pr34 = x719 * pr2;
     let pr70 = x723 * pr2;
     let x724 = x2 * pr34 - x3 * pr70;
     let x725 = d12 + pr371;
     let x726 = x333 + x358;
     let pr139 = x725 * pr8;
-    let x727 = x62 * pr139;
-    let x728 = x68 * x726;
+    let x727 = x66 * pr139;
+    let x728 = x72 * x726;
     let x729 = x342 - x727 - x728;
-    let x730 = x33 * pr139;
-    let x731 = x37 * x726;
+    let x730 = x37 * pr139;
+    let x731 = x41 * x726;
     let x732 = x351 + x730 + x731;
-    let x733 = x65 * pr139;
-    let x734 = x71 * x726;
+    let x733 = x69 * pr139;
+    let x734 = x75 * x726;
     let x735 = x352 - x733 - x734;
     let x736 = x2 * x732 + x3 * x735;
     let pr57 = x721 * pr2;
     let x737 = mg * (x1 * x724 - x0 * pr57) + mh * (x1 * x736 + x0 * x729);
-    let x738 = x29 * x62 - x30 * x68;
-    let x739 = x29 * x65 - x30 * x71;
-    let x740 = x29 * x33;
-    let x741 = x30 * x37;
+    let x738 = x33 * x66 - x34 * x72;
+    let x739 = x33 * x69 - x34 * x75;
+    let x740 = x33 * x37;
+    let x741 = x34 * x41;
     let x742 = x740 - x741;
     let pr73 = l5 * x739;
     let pr30 = l5 * x742;
     let x743 = x3 * pr73 - x2 * pr30;
-    let pr175 = x29 * x725;
-    let x744 = x62 * pr175;
-    let pr54 = x30 * x725;
-    let x745 = x68 * pr54;
+    let pr175 = x33 * x725;
+    let x744 = x66 * pr175;
+    let pr54 = x34 * x725;
+    let x745 = x72 * pr54;
     let x746 = x344 - x744 + x745;
-    let x747 = x65 * pr175;
-    let x748 = x71 * pr54;
+    let x747 = x69 * pr175;
+    let x748 = x75 * pr54;
     let x749 = x354 - x747 + x748;
-    let x750 = x33 * pr175;
-    let x751 = x37 * pr54;
+    let x750 = x37 * pr175;
+    let x751 = x41 * pr54;
     let x752 = x353 + x750 - x751;
     let x753 = x2 * x752 + x3 * x749;
     let pr51 = l5 * x738;
     let x754 = mg * (x1 * x743 + x0 * pr51) - mh * (x0 * x746 + x1 * x753);
-    let x755 = x79 * x87;
-    let x756 = x80 * x83 + x755;
-    let x757 = x79 * x113;
-    let x758 = x80 * x107 + x757;
-    let x759 = x79 * x116;
-    let x760 = x80 * x110 + x759;
+    let x755 = x83 * x91;
+    let x756 = x84 * x87 + x755;
+    let x757 = x83 * x117;
+    let x758 = x84 * x111 + x757;
+    let x759 = x83 * x120;
+    let x760 = x84 * x114 + x759;
     let pr35 = x756 * pr3;
     let pr71 = x760 * pr3;
     let x761 = x2 * pr35 - x3 * pr71;
     let x762 = d12 + pr372;
     let x763 = x416 + x441;
     let pr140 = x762 * pr9;
-    let x764 = x107 * pr140;
-    let x765 = x113 * x763;
+    let x764 = x111 * pr140;
+    let x765 = x117 * x763;
     let x766 = x425 - x764 - x765;
-    let x767 = x83 * pr140;
-    let x768 = x87 * x763;
+    let x767 = x87 * pr140;
+    let x768 = x91 * x763;
     let x769 = x434 + x767 + x768;
-    let x770 = x110 * pr140;
-    let x771 = x116 * x763;
+    let x770 = x114 * pr140;
+    let x771 = x120 * x763;
     let x772 = x435 - x770 - x771;
     let x773 = x2 * x769 + x3 * x772;
     let pr58 = x758 * pr3;
     let x774 = mi * (x1 * x761 - x0 * pr58) + mj * (x1 * x773 + x0 * x766);
-    let x775 = x79 * x107 - x80 * x113;
-    let x776 = x79 * x110 - x80 * x116;
-    let x777 = x79 * x83;
-    let x778 = x80 * x87;
+    let x775 = x83 * x111 - x84 * x117;
+    let x776 = x83 * x114 - x84 * x120;
+    let x777 = x83 * x87;
+    let x778 = x84 * x91;
     let x779 = x777 - x778;
     let pr74 = l5 * x776;
     let pr31 = l5 * x779;
     let x780 = x3 * pr74 - x2 * pr31;
-    let pr177 = x79 * x762;
-    let x781 = x107 * pr177;
-    let pr56 = x80 * x762;
-    let x782 = x113 * pr56;
+    let pr177 = x83 * x762;
+    let x781 = x111 * pr177;
+    let pr56 = x84 * x762;
+    let x782 = x117 * pr56;
     let x783 = x427 - x781 + x782;
-    let x784 = x110 * pr177;
-    let x785 = x116 * pr56;
+    let x784 = x114 * pr177;
+    let x785 = x120 * pr56;
     let x786 = x437 - x784 + x785;
-    let x787 = x83 * pr177;
-    let x788 = x87 * pr56;
+    let x787 = x87 * pr177;
+    let x788 = x91 * pr56;
     let x789 = x436 + x787 - x788;
     let x790 = x2 * x789 + x3 * x786;
     let pr52 = l5 * x775;
     let x791 = mi * (x1 * x780 + x0 * pr52) - mj * (x0 * x783 + x1 * x790);
     let x792 = x0 * x693;
     let x793 = x0 * x265;
-    let x794 = pr14 * pr168 - mc * (x148 - x142 * pr14) - me * (x792 - x1 * x690)
+    let x794 = pr14 * pr168 - mc * (x148 - x146 * pr14) - me * (x792 - x1 * x690)
         - mf * (x793 - x1 * x697) - mg * (x0 * x287 - x1 * x701)
         - mh * (x0 * x328 - x1 * x702) - mi * (x0 * x370 + x1 * x703)
         - mj * (x0 * x411 + x1 * x704);
@@ -7830,72 +7865,72 @@ pub fn dynamics_jacobian(
     let x806 = pr568 - pr566;
     let x807 = x2 * x806;
     let x808 = x6 * x10;
-    let x809 = x62 * x154;
-    let x810 = x68 * x160;
+    let x809 = x66 * x154;
+    let x810 = x72 * x160;
     let x811 = x173 * x184;
-    let x812 = x107 * x198;
-    let x813 = x113 * x204;
+    let x812 = x111 * x198;
+    let x813 = x117 * x204;
     let x814 = x217 * x228;
-    let x815 = x33 * x154;
-    let x816 = x37 * x160;
-    let x817 = x51 * x184;
-    let x818 = x83 * x198;
-    let x819 = x87 * x204;
-    let x820 = x96 * x228;
+    let x815 = x37 * x154;
+    let x816 = x41 * x160;
+    let x817 = x55 * x184;
+    let x818 = x87 * x198;
+    let x819 = x91 * x204;
+    let x820 = x100 * x228;
     let x821 = ie33 + if11;
-    let x822 = x29 * x154 - x30 * x160;
-    let x823 = x79 * x198 - x80 * x204;
-    let x824 = x62.powi(2);
-    let x825 = x68.powi(2);
+    let x822 = x33 * x154 - x34 * x160;
+    let x823 = x83 * x198 - x84 * x204;
+    let x824 = x66.powi(2);
+    let x825 = x72.powi(2);
     let x826 = x173.powi(2);
-    let x827 = x107.powi(2);
-    let x828 = x113.powi(2);
+    let x827 = x111.powi(2);
+    let x828 = x117.powi(2);
     let x829 = x217.powi(2);
     let x830 = ie22 - if11 + if22;
-    let x831 = x33 * x62;
-    let x832 = x37 * x68;
-    let x833 = x51 * x173;
-    let x834 = x83 * x107;
-    let x835 = x87 * x113;
-    let x836 = x96 * x217;
+    let x831 = x37 * x66;
+    let x832 = x41 * x72;
+    let x833 = x55 * x173;
+    let x834 = x87 * x111;
+    let x835 = x91 * x117;
+    let x836 = x100 * x217;
     let x837 = ig11 * x738;
-    let pr209 = ih11 * x30;
-    let x838 = x68 * pr209;
+    let pr209 = ih11 * x34;
+    let x838 = x72 * pr209;
     let x839 = ii11 * x775;
-    let pr211 = ij11 * x80;
-    let x840 = x113 * pr211;
-    let x841 = x33.powi(2);
-    let x842 = x37.powi(2);
-    let x843 = x51.powi(2);
-    let x844 = x83.powi(2);
-    let x845 = x87.powi(2);
-    let x846 = x96.powi(2);
+    let pr211 = ij11 * x84;
+    let x840 = x117 * pr211;
+    let x841 = x37.powi(2);
+    let x842 = x41.powi(2);
+    let x843 = x55.powi(2);
+    let x844 = x87.powi(2);
+    let x845 = x91.powi(2);
+    let x846 = x100.powi(2);
     let x847 = x5 * x265;
-    let pr89 = ig33 * x28;
-    let x848 = x26 * pr89;
-    let x849 = x37 * pr209;
-    let pr90 = ii33 * x78;
-    let x850 = x76 * pr90;
-    let x851 = x87 * pr211;
-    let pr697 = x40 * x50;
-    let x852 = x40.powi(2);
+    let pr89 = ig33 * x32;
+    let x848 = x30 * pr89;
+    let x849 = x41 * pr209;
+    let pr90 = ii33 * x82;
+    let x850 = x80 * pr90;
+    let x851 = x91 * pr211;
+    let pr697 = x44 * x54;
+    let x852 = x44.powi(2);
     let x853 = ih11 - ih33;
-    let pr715 = x90 * x95;
-    let x854 = x90.powi(2);
+    let pr715 = x94 * x99;
+    let x854 = x94.powi(2);
     let x855 = ij11 - ij33;
-    let x856 = x3 * x140;
-    let pr551 = u5 * x140;
+    let x856 = x3 * x144;
+    let pr551 = u5 * x144;
     let x857 = u3 * (x15 - x856) - 2.0 * pr551;
-    let x858 = u4.powi(2) * x142;
+    let x858 = u4.powi(2) * x146;
     let x859 = x857 * pr10;
-    let x860 = u5.powi(2) * x140;
+    let x860 = u5.powi(2) * x144;
     let x861 = x858 + x859 - x860;
     let pr284 = u4 * rr;
-    let x862 = pr284 + u4 * x142;
-    let x863 = u5.powi(2) * x137;
+    let x862 = pr284 + u4 * x146;
+    let x863 = u5.powi(2) * x141;
     let pr120 = u5 * x3;
-    let x864 = u3 * (x141 + 2.0 * (x137 * pr120) - x140 * pr16 + x2 * x862) + x863;
-    let pr413 = u4 * x137;
+    let x864 = u3 * (x145 + 2.0 * (x141 * pr120) - x144 * pr16 + x2 * x862) + x863;
+    let pr413 = u4 * x141;
     let x865 = u5 * pr413;
     let x866 = x857 * pr11;
     let x867 = 2.0 * x865 - x866;
@@ -7958,7 +7993,7 @@ pub fn dynamics_jacobian(
     let x918 = x3 * x889 + x2 * x917;
     let x919 = x260 * pr6;
     let pr396 = u3 * x697;
-    let x920 = x121 - 2.0 * x122 + x879 - pr396 - x919;
+    let x920 = x125 - 2.0 * x126 + x879 - pr396 - x919;
     let x921 = x249 - 2.0 * pr417;
     let x922 = u4 * (2.0 * x259 + u4 * x709);
     let x923 = u7.powi(2) * pr418 + u5.powi(2) * x260;
@@ -7984,20 +8019,20 @@ pub fn dynamics_jacobian(
     let x943 = x3 * x270;
     let x944 = x270 * pr120;
     let x945 = u4 * (x272 + x942);
-    let pr685 = u10 * x25;
+    let pr685 = u10 * x29;
     let x946 = u5 + pr685;
-    let x947 = x28 * x946;
+    let x947 = x32 * x946;
     let x948 = u9 * pr4;
     let x949 = x947 + x948;
     let x950 = x4 * x949;
-    let pr332 = u5 * x25;
+    let pr332 = u5 * x29;
     let x951 = u10 + pr332;
-    let pr626 = x5 * x27;
+    let pr626 = x5 * x31;
     let x952 = x951 * pr626;
     let x953 = x950 + x952;
     let x954 = u9 * pr36;
     let x955 = u10 * pr126;
-    let pr289 = u4 * x74;
+    let pr289 = u4 * x78;
     let x956 = x954 - x955 + pr289;
     let x957 = x2 * x956;
     let x958 = u4 * pr4;
@@ -8011,15 +8046,15 @@ pub fn dynamics_jacobian(
     let x966 = x964 + x965;
     let x967 = x151 * x281;
     let x968 = x157 * x283;
-    let x969 = x34 * x281;
-    let x970 = x39 * x283;
+    let x969 = x38 * x281;
+    let x970 = x43 * x283;
     let x971 = l5 * (x969 + x970);
     let x972 = u10 * pr312;
     let x973 = x948 + x972;
     let x974 = l5 * x973;
     let x975 = u5 * x291 + x971 + x974;
-    let x976 = x30 * x283;
-    let x977 = x29 * x281;
+    let x976 = x34 * x283;
+    let x977 = x33 * x281;
     let x978 = x976 - x977;
     let x979 = u5 * x290 + x978 * pr2 + u10 * pr2;
     let x980 = u11 * pr19;
@@ -8045,78 +8080,78 @@ pub fn dynamics_jacobian(
     let x997 = x975 * pr7;
     let x998 = x979 * pr6;
     let pr238 = l5 * x991;
-    let x999 = x68 * pr238;
+    let x999 = x72 * pr238;
     let x1000 = x994 * pr156;
     let pr237 = l5 * x984;
-    let x1001 = x62 * pr237;
+    let x1001 = x66 * pr237;
     let x1002 = x996 + x997 + x998 + x999 + x1000 + x1001;
     let x1003 = u5 * x270;
-    let x1004 = x65 * x281;
-    let x1005 = x71 * x283;
+    let x1004 = x69 * x281;
+    let x1005 = x75 * x283;
     let x1006 = l5 * (x1004 + x1005);
     let x1007 = u5 * x275;
-    let pr612 = x4 * x27;
+    let pr612 = x4 * x31;
     let x1008 = x951 * pr612;
     let x1009 = x5 * x949;
     let x1010 = x1008 - x1009;
     let x1011 = x3 * x275;
     let x1012 = x290 * pr7;
     let x1013 = x291 * pr6;
-    let x1014 = x62 * x281;
-    let x1015 = x68 * x283;
+    let x1014 = x66 * x281;
+    let x1015 = x72 * x283;
     let x1016 = x1014 + x1015;
     let x1017 = l5 * x1016;
     let x1018 = l5 * x1010;
     let x1019 = x1007 - u3 * (x15 + x271 - x276 - x1011) + x1012 - x1013 - x1017 + x1018;
     let x1020 = l5 * x953;
     let x1021 = x994 * pr115;
-    let x1022 = x37 * pr238;
+    let x1022 = x41 * pr238;
     let x1023 = x1019 * pr11;
-    let x1024 = x33 * pr237;
+    let x1024 = x37 * pr237;
     let x1025 = u4 * (x963 - x964 - x965 - x1003 - x1006 - x1020);
     let x1026 = x1021 - x1022 + x1023 - x1024 - x1025;
-    let x1027 = x33 * x281;
-    let x1028 = x37 * x283;
+    let x1027 = x37 * x281;
+    let x1028 = x41 * x283;
     let x1029 = x1027 + x1028;
     let pr469 = l5 * x1029;
     let x1030 = x954 - x955;
     let x1031 = l5 * x1030;
     let x1032 = x975 * pr6;
     let x1033 = x979 * pr7;
-    let x1034 = x71 * pr238;
+    let x1034 = x75 * pr238;
     let x1035 = x994 * pr169;
     let x1036 = x1019 * pr10;
-    let x1037 = x65 * pr237;
+    let x1037 = x69 * pr237;
     let x1038 = u4 * (x962 - pr469 - x1031);
     let x1039 = x1032 - x1033 - x1034 - x1035 - x1036 - x1037 + x1038;
     let x1040 = x2 * x1026 - x3 * x1039;
-    let x1041 = u9 + u11 * x28;
+    let x1041 = u9 + u11 * x32;
     let x1042 = u10 * pr19;
-    let x1043 = x30 * x1041;
+    let x1043 = x34 * x1041;
     let x1044 = x1042 - x1043;
-    let x1045 = x26 * x1044;
-    let pr487 = x25 * x285;
-    let x1046 = x29 * pr487;
+    let x1045 = x30 * x1044;
+    let pr487 = x29 * x285;
+    let x1046 = x33 * pr487;
     let x1047 = x1045 + x1046;
-    let x1048 = u12 * x33;
+    let x1048 = u12 * x37;
     let x1049 = x954 - x955 - x1048;
     let x1050 = u12 * pr4;
     let x1051 = x1045 + x1046 + x1050;
-    let x1052 = x41 * x1051;
-    let x1053 = x40 * x1049;
+    let x1052 = x45 * x1051;
+    let x1053 = x44 * x1049;
     let x1054 = x1052 - x1053;
     let x1055 = x285 * pr489;
-    let x1056 = x25 * x1044;
+    let x1056 = x29 * x1044;
     let x1057 = x1055 - x1056;
-    let x1058 = x948 + x972 - u12 * x34;
+    let x1058 = x948 + x972 - u12 * x38;
     let x1059 = x1055 - x1056 - u12 * pr36;
-    let x1060 = x41 * x1059;
-    let x1061 = x40 * x1058;
+    let x1060 = x45 * x1059;
+    let x1061 = x44 * x1058;
     let x1062 = x1060 - x1061;
-    let x1063 = u10 + u12 * x29;
-    let pr247 = x30 * x41;
-    let x1064 = x40 * x1063 - u11 * pr247;
-    let x1065 = x27 * x1064;
+    let x1063 = u10 + u12 * x33;
+    let pr247 = x34 * x45;
+    let x1064 = x44 * x1063 - u11 * pr247;
+    let x1065 = x31 * x1064;
     let x1066 = u12 + x280;
     let x1067 = x1066 * pr381;
     let x1068 = x1065 - x1067;
@@ -8135,29 +8170,29 @@ pub fn dynamics_jacobian(
     let x1081 = l6 * (x567 - x568);
     let x1082 = x314 + x1081;
     let x1083 = x157 * x1082;
-    let x1084 = x39 * x1082;
+    let x1084 = x43 * x1082;
     let x1085 = d12 * x973;
-    let x1086 = u12 * x54;
+    let x1086 = u12 * x58;
     let x1087 = l6 * (x1060 - x1061 + x1086);
     let x1088 = x324 - x325 - u5 * x332 - x1084 - x1085 + x1087;
-    let x1089 = x30 * x1082;
-    let x1090 = x29 * x313;
-    let x1091 = u12 * x50;
-    let x1092 = d12 * pr311 + x323 + u5 * x331 + x27 * (x1089 - x1090)
+    let x1089 = x34 * x1082;
+    let x1090 = x33 * x313;
+    let x1091 = u12 * x54;
+    let x1092 = d12 * pr311 + x323 + u5 * x331 + x31 * (x1089 - x1090)
         + l6 * (x1065 - x1067 + x1091);
     let x1093 = u12 * x281;
     let x1094 = x992 - 2.0 * x1093;
-    let x1095 = x40 * x983;
+    let x1095 = x44 * x983;
     let x1096 = d12 * x983;
-    let x1097 = l6 * (x1095 + x41 * x1094);
+    let x1097 = l6 * (x1095 + x45 * x1094);
     let x1098 = x285 * x1082 - x1096 - x1097;
     let x1099 = u12 * x283;
     let x1100 = x281 * x283;
     let x1101 = x326 + 2.0 * x1099 - x1100;
     let x1102 = u12 * x285;
     let x1103 = d12 * x989;
-    let x1104 = x327 - l6 * (x41 * x1101 - x40 * (x286 - x988 - 2.0 * x1102)) + x1103;
-    let x1105 = x41 * x983;
+    let x1104 = x327 - l6 * (x45 * x1101 - x44 * (x286 - x988 - 2.0 * x1102)) + x1103;
+    let x1105 = x45 * x983;
     let x1106 = x281 * x313 - l6 * (2.0 * (u12 * pr176) + x1105) + x283 * x1082;
     let x1107 = u12 * x183;
     let x1108 = d12 * x961;
@@ -8166,19 +8201,19 @@ pub fn dynamics_jacobian(
             - x330 * pr22 + x3 * x1080 - x1083 + l6 * (x1073 - x1074 - x1075 + x1107)
             - x1108);
     let x1110 = x1092 * pr6;
-    let x1111 = x62 * x1098;
+    let x1111 = x66 * x1098;
     let x1112 = x1088 * pr7;
-    let x1113 = x68 * x1104;
-    let x1114 = x72 * x1106;
+    let x1113 = x72 * x1104;
+    let x1114 = x76 * x1106;
     let x1115 = x336 + x1109 + x1110 - x1111 - x1112 + x1113 + x1114;
-    let x1116 = x71 * x1082;
+    let x1116 = x75 * x1082;
     let x1117 = u5 * x180;
     let x1118 = x4 * x1068;
     let x1119 = x5 * x1062;
     let x1120 = x1117 + x1118 + x1119;
     let x1121 = x331 * pr7;
     let x1122 = x332 * pr6;
-    let x1123 = x68 * x1082;
+    let x1123 = x72 * x1082;
     let x1124 = u12 * x173;
     let x1125 = d12 * x1010;
     let x1126 = l6 * (x1117 + x1118 + x1119 + x1124);
@@ -8187,42 +8222,42 @@ pub fn dynamics_jacobian(
     let x1128 = u12 * x176;
     let x1129 = d12 * x953;
     let x1130 = l6 * (x1069 - x1070 - x1071 + x1128);
-    let x1131 = x33 * x1098;
+    let x1131 = x37 * x1098;
     let x1132 = x1127 * pr11;
-    let x1133 = x37 * x1104;
+    let x1133 = x41 * x1104;
     let x1134 = x1106 * pr4;
     let x1135 = u4
         * (x321 - x322 - x1003 + x1077 - x1078 - x1079 - x1116 - x1129 + x1130);
     let x1136 = x346 - x1131 - x1132 + x1133 - x1134 + x1135;
-    let x1137 = x37 * x1082;
+    let x1137 = x41 * x1082;
     let x1138 = x319 + x320 + x1137;
     let x1139 = d12 * x1030;
-    let x1140 = u12 * x51;
+    let x1140 = u12 * x55;
     let x1141 = l6 * (x1052 - x1053 + x1140);
     let x1142 = u4 * (x319 + x320 - x1076 + x1137 + x1139 - x1141);
     let x1143 = x1092 * pr7;
-    let x1144 = x65 * x1098;
+    let x1144 = x69 * x1098;
     let x1145 = x1127 * pr10;
     let x1146 = x1088 * pr6;
-    let x1147 = x71 * x1104;
-    let x1148 = x74 * x1106;
+    let x1147 = x75 * x1104;
+    let x1148 = x78 * x1106;
     let x1149 = x347 + x1142 + x1143 - x1144 + x1145 + x1146 + x1147 + x1148;
     let x1150 = x3 * x1149 - x2 * x1136;
     let x1151 = u4 * (x272 - x942);
-    let pr703 = u14 * x75;
+    let pr703 = u14 * x79;
     let x1152 = u5 + pr703;
-    let x1153 = x78 * x1152;
+    let x1153 = x82 * x1152;
     let x1154 = u13 * pr5;
     let x1155 = x1153 + x1154;
     let x1156 = x4 * x1155;
-    let pr333 = u5 * x75;
+    let pr333 = u5 * x79;
     let x1157 = u14 + pr333;
-    let pr630 = x5 * x77;
+    let pr630 = x5 * x81;
     let x1158 = x1157 * pr630;
     let x1159 = x1156 + x1158;
     let x1160 = u13 * pr37;
     let x1161 = u14 * pr130;
-    let pr291 = u4 * x119;
+    let pr291 = u4 * x123;
     let x1162 = x1160 - x1161 + pr291;
     let x1163 = x2 * x1162;
     let x1164 = u4 * pr5;
@@ -8236,15 +8271,15 @@ pub fn dynamics_jacobian(
     let x1172 = x1170 + x1171;
     let x1173 = x195 * x364;
     let x1174 = x201 * x366;
-    let x1175 = x84 * x364;
-    let x1176 = x89 * x366;
+    let x1175 = x88 * x364;
+    let x1176 = x93 * x366;
     let x1177 = l5 * (x1175 + x1176);
     let x1178 = u14 * pr316;
     let x1179 = x1154 + x1178;
     let x1180 = l5 * x1179;
     let x1181 = u5 * x374 + x1177 + x1180;
-    let x1182 = x80 * x366;
-    let x1183 = x79 * x364;
+    let x1182 = x84 * x366;
+    let x1183 = x83 * x364;
     let x1184 = x1182 - x1183;
     let x1185 = u5 * x373 + x1184 * pr3 + u14 * pr3;
     let x1186 = u15 * pr20;
@@ -8270,22 +8305,22 @@ pub fn dynamics_jacobian(
     let x1203 = x1181 * pr7;
     let x1204 = x1185 * pr6;
     let pr240 = l5 * x1197;
-    let x1205 = x113 * pr240;
+    let x1205 = x117 * pr240;
     let x1206 = x1200 * pr157;
     let pr239 = l5 * x1190;
-    let x1207 = x107 * pr239;
+    let x1207 = x111 * pr239;
     let x1208 = x1202 + x1203 + x1204 + x1205 + x1206 + x1207;
-    let x1209 = x110 * x364;
-    let x1210 = x116 * x366;
+    let x1209 = x114 * x364;
+    let x1210 = x120 * x366;
     let x1211 = l5 * (x1209 + x1210);
-    let pr614 = x4 * x77;
+    let pr614 = x4 * x81;
     let x1212 = x1157 * pr614;
     let x1213 = x5 * x1155;
     let x1214 = x1212 - x1213;
     let x1215 = x373 * pr7;
     let x1216 = x374 * pr6;
-    let x1217 = x107 * x364;
-    let x1218 = x113 * x366;
+    let x1217 = x111 * x364;
+    let x1218 = x117 * x366;
     let x1219 = x1217 + x1218;
     let x1220 = l5 * x1219;
     let x1221 = l5 * x1214;
@@ -8293,52 +8328,52 @@ pub fn dynamics_jacobian(
     let x1223 = l5 * x1159;
     let x1224 = u4 * (x1003 + x1169 + x1170 + x1171 + x1211 + x1223);
     let x1225 = x1200 * pr118;
-    let x1226 = x87 * pr240;
+    let x1226 = x91 * pr240;
     let x1227 = x1222 * pr11;
-    let x1228 = x83 * pr239;
+    let x1228 = x87 * pr239;
     let x1229 = x1224 + x1225 - x1226 + x1227 - x1228;
-    let x1230 = x83 * x364;
-    let x1231 = x87 * x366;
+    let x1230 = x87 * x364;
+    let x1231 = x91 * x366;
     let x1232 = x1230 + x1231;
     let pr470 = l5 * x1232;
     let x1233 = x1160 - x1161;
     let x1234 = l5 * x1233;
     let x1235 = x1181 * pr6;
     let x1236 = x1185 * pr7;
-    let x1237 = x116 * pr240;
+    let x1237 = x120 * pr240;
     let x1238 = x1200 * pr170;
     let x1239 = x1222 * pr10;
-    let x1240 = x110 * pr239;
+    let x1240 = x114 * pr239;
     let x1241 = u4 * (x1168 - pr470 - x1234);
     let x1242 = x1235 - x1236 - x1237 - x1238 - x1239 - x1240 + x1241;
     let x1243 = x2 * x1229 - x3 * x1242;
-    let x1244 = u13 + u15 * x78;
+    let x1244 = u13 + u15 * x82;
     let x1245 = u14 * pr20;
-    let x1246 = x80 * x1244;
+    let x1246 = x84 * x1244;
     let x1247 = x1245 - x1246;
-    let x1248 = x76 * x1247;
-    let pr505 = x75 * x368;
-    let x1249 = x79 * pr505;
+    let x1248 = x80 * x1247;
+    let pr505 = x79 * x368;
+    let x1249 = x83 * pr505;
     let x1250 = x1248 + x1249;
-    let x1251 = u16 * x83;
+    let x1251 = u16 * x87;
     let x1252 = x1160 - x1161 - x1251;
     let x1253 = u16 * pr5;
     let x1254 = x1248 + x1249 + x1253;
-    let x1255 = x91 * x1254;
-    let x1256 = x90 * x1252;
+    let x1255 = x95 * x1254;
+    let x1256 = x94 * x1252;
     let x1257 = x1255 - x1256;
     let x1258 = x368 * pr507;
-    let x1259 = x75 * x1247;
+    let x1259 = x79 * x1247;
     let x1260 = x1258 - x1259;
-    let x1261 = x1154 + x1178 - u16 * x84;
+    let x1261 = x1154 + x1178 - u16 * x88;
     let x1262 = x1258 - x1259 - u16 * pr37;
-    let x1263 = x91 * x1262;
-    let x1264 = x90 * x1261;
+    let x1263 = x95 * x1262;
+    let x1264 = x94 * x1261;
     let x1265 = x1263 - x1264;
-    let x1266 = u14 + u16 * x79;
-    let pr250 = x80 * x91;
-    let x1267 = x90 * x1266 - u15 * pr250;
-    let x1268 = x77 * x1267;
+    let x1266 = u14 + u16 * x83;
+    let pr250 = x84 * x95;
+    let x1267 = x94 * x1266 - u15 * pr250;
+    let x1268 = x81 * x1267;
     let x1269 = u16 + x363;
     let x1270 = x1269 * pr386;
     let x1271 = x1268 - x1270;
@@ -8357,29 +8392,29 @@ pub fn dynamics_jacobian(
     let x1284 = l6 * (x644 - x645);
     let x1285 = x397 + x1284;
     let x1286 = x201 * x1285;
-    let x1287 = x89 * x1285;
+    let x1287 = x93 * x1285;
     let x1288 = d12 * x1179;
-    let x1289 = u16 * x99;
+    let x1289 = u16 * x103;
     let x1290 = l6 * (x1263 - x1264 + x1289);
     let x1291 = x407 - x408 - u5 * x415 - x1287 - x1288 + x1290;
-    let x1292 = x80 * x1285;
-    let x1293 = x79 * x396;
-    let x1294 = u16 * x95;
-    let x1295 = d12 * pr315 + x406 + u5 * x414 + x77 * (x1292 - x1293)
+    let x1292 = x84 * x1285;
+    let x1293 = x83 * x396;
+    let x1294 = u16 * x99;
+    let x1295 = d12 * pr315 + x406 + u5 * x414 + x81 * (x1292 - x1293)
         + l6 * (x1268 - x1270 + x1294);
     let x1296 = u16 * x364;
     let x1297 = x1198 - 2.0 * x1296;
-    let x1298 = x90 * x1189;
+    let x1298 = x94 * x1189;
     let x1299 = d12 * x1189;
-    let x1300 = l6 * (x1298 + x91 * x1297);
+    let x1300 = l6 * (x1298 + x95 * x1297);
     let x1301 = x368 * x1285 - x1299 - x1300;
     let x1302 = u16 * x366;
     let x1303 = x364 * x366;
     let x1304 = x409 + 2.0 * x1302 - x1303;
     let x1305 = u16 * x368;
     let x1306 = d12 * x1195;
-    let x1307 = x410 - l6 * (x91 * x1304 - x90 * (x369 - x1194 - 2.0 * x1305)) + x1306;
-    let x1308 = x91 * x1189;
+    let x1307 = x410 - l6 * (x95 * x1304 - x94 * (x369 - x1194 - 2.0 * x1305)) + x1306;
+    let x1308 = x95 * x1189;
     let x1309 = x364 * x396 - l6 * (2.0 * (u16 * pr178) + x1308) + x366 * x1285;
     let x1310 = u16 * x227;
     let x1311 = d12 * x1167;
@@ -8388,19 +8423,19 @@ pub fn dynamics_jacobian(
             + x413 * pr22 + x3 * x1283 - x1286 + l6 * (x1276 - x1277 - x1278 + x1310)
             - x1311);
     let x1313 = x1295 * pr6;
-    let x1314 = x107 * x1301;
+    let x1314 = x111 * x1301;
     let x1315 = x1291 * pr7;
-    let x1316 = x113 * x1307;
-    let x1317 = x117 * x1309;
+    let x1316 = x117 * x1307;
+    let x1317 = x121 * x1309;
     let x1318 = x419 + x1312 + x1313 - x1314 - x1315 + x1316 + x1317;
-    let x1319 = x116 * x1285;
+    let x1319 = x120 * x1285;
     let x1320 = u5 * x224;
     let x1321 = x4 * x1271;
     let x1322 = x5 * x1265;
     let x1323 = x1320 + x1321 + x1322;
     let x1324 = x414 * pr7;
     let x1325 = x415 * pr6;
-    let x1326 = x113 * x1285;
+    let x1326 = x117 * x1285;
     let x1327 = u16 * x217;
     let x1328 = d12 * x1214;
     let x1329 = l6 * (x1320 + x1321 + x1322 + x1327);
@@ -8409,25 +8444,25 @@ pub fn dynamics_jacobian(
     let x1331 = u16 * x220;
     let x1332 = d12 * x1159;
     let x1333 = l6 * (x1272 - x1273 - x1274 + x1331);
-    let x1334 = x83 * x1301;
+    let x1334 = x87 * x1301;
     let x1335 = x1330 * pr11;
-    let x1336 = x87 * x1307;
+    let x1336 = x91 * x1307;
     let x1337 = x1309 * pr5;
     let x1338 = u4
         * (x404 - x405 - x1003 - x1280 - x1281 - x1282 - x1319 - x1332 + x1333);
     let x1339 = x429 - x1334 - x1335 + x1336 - x1337 + x1338;
-    let x1340 = x87 * x1285;
+    let x1340 = x91 * x1285;
     let x1341 = x402 + x403 + x1340;
     let x1342 = d12 * x1233;
-    let x1343 = u16 * x96;
+    let x1343 = u16 * x100;
     let x1344 = l6 * (x1255 - x1256 + x1343);
     let x1345 = u4 * (x402 + x403 - x1279 + x1340 + x1342 - x1344);
     let x1346 = x1295 * pr7;
-    let x1347 = x110 * x1301;
+    let x1347 = x114 * x1301;
     let x1348 = x1330 * pr10;
     let x1349 = x1291 * pr6;
-    let x1350 = x116 * x1307;
-    let x1351 = x119 * x1309;
+    let x1350 = x120 * x1307;
+    let x1351 = x123 * x1309;
     let x1352 = x430 + x1345 + x1346 - x1347 + x1348 + x1349 + x1350 + x1351;
     let x1353 = x3 * x1352 - x2 * x1339;
     let x1354 = x3 * x453;
@@ -8505,20 +8540,20 @@ pub fn dynamics_jacobian(
     let x1419 = x3 * x956;
     let x1420 = x2 * x959;
     let x1421 = x1419 + x1420;
-    let x1422 = x29 * x538;
-    let x1423 = x30 * x539;
-    let x1424 = x27 * (x1422 + x1423);
+    let x1422 = x33 * x538;
+    let x1423 = x34 * x539;
+    let x1424 = x31 * (x1422 + x1423);
     let x1425 = x553 + x1424;
     let x1426 = u9 + x553 + x1424;
-    let x1427 = u10 * x26;
-    let x1428 = x72 * x545;
+    let x1427 = u10 * x30;
+    let x1428 = x76 * x545;
     let x1429 = x163 * x544;
-    let x1430 = x74 * x548;
+    let x1430 = x78 * x548;
     let x1431 = x326 - x283 * x539 + x281 * x538
-        + u5 * (x28 * (x554 + x555 - x556 + x1427) - x1426 * pr36)
+        + u5 * (x32 * (x554 + x555 - x556 + x1427) - x1426 * pr36)
         + u4 * (x1008 - x1009 + x552 * pr4 + x1430)
         - u3 * (x1419 + x1420 + x1428 + x1429);
-    let x1432 = u5 * x34;
+    let x1432 = u5 * x38;
     let x1433 = x985 + x986 - x1432;
     let x1434 = x5 * x1433;
     let x1435 = x1055 - x1056 - u5 * pr19;
@@ -8530,26 +8565,26 @@ pub fn dynamics_jacobian(
     let x1441 = x4 * x1433;
     let x1442 = x5 * x1435;
     let x1443 = x151 * x544;
-    let x1444 = x62 * x545;
-    let x1445 = x65 * x548;
-    let x1446 = x33 * x552;
-    let x1447 = x34 * x1425;
+    let x1444 = x66 * x545;
+    let x1445 = x69 * x548;
+    let x1446 = x37 * x552;
+    let x1447 = x38 * x1425;
     let x1448 = x539 * pr376
         - ig11
             * (x286 - x281 * x540 + x285 * x539 - x988
                 - u4 * (x1441 - x1442 - x1445 + x1446)
                 + u5 * (x1045 + x1046 + x557 * pr19 - x1447)
                 + u3 * (x1438 + x1439 + x1440 + x1443 - x1444) + x539 * x540);
-    let x1449 = x29 * x1041;
+    let x1449 = x33 * x1041;
     let x1450 = u10 * pr8;
     let x1451 = x1449 + x1450;
-    let x1452 = x26 * x1451;
-    let x1453 = x30 * pr487;
+    let x1452 = x30 * x1451;
+    let x1453 = x34 * pr487;
     let x1454 = x1452 + x1453;
-    let x1455 = x25 * x1451;
+    let x1455 = x29 * x1451;
     let x1456 = x285 * pr689;
     let x1457 = x1455 - x1456;
-    let pr292 = u5 * x39;
+    let pr292 = u5 * x43;
     let x1458 = x980 - pr485 - pr292;
     let x1459 = x5 * x1458;
     let x1460 = x1455 - x1456 + u5 * pr8;
@@ -8561,23 +8596,23 @@ pub fn dynamics_jacobian(
     let x1466 = x5 * x1460;
     let x1467 = x4 * x1458;
     let x1468 = x157 * x544;
-    let x1469 = x68 * x545;
-    let x1470 = x71 * x548;
-    let x1471 = x37 * x552;
-    let x1472 = x39 * x1425;
+    let x1469 = x72 * x545;
+    let x1470 = x75 * x548;
+    let x1471 = x41 * x552;
+    let x1472 = x43 * x1425;
     let x1473 = ig11
         * (x284 - x558 + x283 * x540 + x982 + u5 * (x1452 + x1453 + x557 * pr8 + x1472)
             - u4 * (x1466 - x1467 + x1470 - x1471)
             - u3 * (x1463 - x1464 + x1465 + x1468 - x1469) - x538 * x540);
     let x1474 = x559 + x1473;
-    let x1475 = x41 * x1049;
-    let x1476 = x40 * x1051;
+    let x1475 = x45 * x1049;
+    let x1476 = x44 * x1051;
     let x1477 = x1475 + x1476;
-    let x1478 = x41 * x1058;
-    let x1479 = x40 * x1059;
+    let x1478 = x45 * x1058;
+    let x1479 = x44 * x1059;
     let x1480 = x1478 + x1479;
-    let x1481 = x41 * x1063 + u11 * x30 * x40;
-    let x1482 = x27 * x1481;
+    let x1481 = x45 * x1063 + u11 * x34 * x44;
+    let x1482 = x31 * x1481;
     let x1483 = x1066 * pr493;
     let x1484 = x1482 + x1483;
     let x1485 = x4 * x1480;
@@ -8593,15 +8628,15 @@ pub fn dynamics_jacobian(
     let x1495 = x173 * x579;
     let x1496 = u3 * (u4 * x183 + x1489 + x1490 + x1494 - x1495);
     let x1497 = x176 * x583;
-    let x1498 = x51 * x587;
-    let x1499 = x50 * x592;
-    let x1500 = x54 * x588;
+    let x1498 = x55 * x587;
+    let x1499 = x54 * x592;
+    let x1500 = x58 * x588;
     let x1501 = u5 * (x1475 + x1476 + x1499 - x1500);
     let x1502 = u12 * (x562 + x564 + x566);
     let x1503 = x286 - x285 * x574 - x598 - x988;
-    let x1504 = x40 * x1503;
+    let x1504 = x44 * x1503;
     let x1505 = x326 + x283 * x574 + x281 * x594;
-    let x1506 = x41 * x1505;
+    let x1506 = x45 * x1505;
     let x1507 = u4 * (x1491 - x1492 - x1493 - x1497 + x1498);
     let x1508 = x1496 + x1501 + x1502 + x1504 - x1506 - x1507;
     let x1509 = ih11 * (x1496 + x1501 + x1502 + x1504 - x1506 - x1507 - x573 * x574);
@@ -8613,21 +8648,21 @@ pub fn dynamics_jacobian(
     let x1515 = x177 * x579;
     let x1516 = u3 * (x1511 + x1512 + x1513 + x1514 - x1515);
     let x1517 = x180 * x583;
-    let x1518 = x56 * x587;
+    let x1518 = x60 * x587;
     let x1519 = u4 * (x1117 + x1118 + x1119 + x1517 - x1518);
-    let x1520 = x55 * x592;
-    let x1521 = x59 * x588;
+    let x1520 = x59 * x592;
+    let x1521 = x63 * x588;
     let x1522 = u5 * (x1052 - x1053 + x1520 - x1521);
-    let x1523 = x40 * x1505;
-    let x1524 = x41 * x1503;
+    let x1523 = x44 * x1505;
+    let x1524 = x45 * x1503;
     let x1525 = u12 * (x561 + x563 + x565);
     let x1526 = x1516 + x1519 + x1522 + x1523 + x1524 - x1525;
     let x1527 = x157 * x578;
-    let x1528 = x68 * x579;
-    let x1529 = x71 * x583;
-    let x1530 = x37 * x587;
+    let x1528 = x72 * x579;
+    let x1529 = x75 * x583;
+    let x1530 = x41 * x587;
     let x1531 = x592 * pr8;
-    let x1532 = x39 * x588;
+    let x1532 = x43 * x588;
     let x1533 = ih11
         * (x284 - x285 * x594 + x599 + x982 + u5 * (x1452 + x1453 + x1531 + x1532)
             - u4 * (x1466 - x1467 + x1529 - x1530)
@@ -8636,20 +8671,20 @@ pub fn dynamics_jacobian(
     let x1535 = x3 * x1162;
     let x1536 = x2 * x1165;
     let x1537 = x1535 + x1536;
-    let x1538 = x79 * x615;
-    let x1539 = x80 * x616;
-    let x1540 = x77 * (x1538 + x1539);
+    let x1538 = x83 * x615;
+    let x1539 = x84 * x616;
+    let x1540 = x81 * (x1538 + x1539);
     let x1541 = x630 + x1540;
     let x1542 = u13 + x630 + x1540;
-    let x1543 = u14 * x76;
-    let x1544 = x117 * x622;
+    let x1543 = u14 * x80;
+    let x1544 = x121 * x622;
     let x1545 = x207 * x621;
-    let x1546 = x119 * x625;
+    let x1546 = x123 * x625;
     let x1547 = x409 - x366 * x616 + x364 * x615
-        + u5 * (x78 * (x631 + x632 - x633 + x1543) - x1542 * pr37)
+        + u5 * (x82 * (x631 + x632 - x633 + x1543) - x1542 * pr37)
         + u4 * (x1212 - x1213 + x629 * pr5 + x1546)
         - u3 * (x1535 + x1536 + x1544 + x1545);
-    let x1548 = u5 * x84;
+    let x1548 = u5 * x88;
     let x1549 = x1191 + x1192 - x1548;
     let x1550 = x5 * x1549;
     let x1551 = x1258 - x1259 - u5 * pr20;
@@ -8661,26 +8696,26 @@ pub fn dynamics_jacobian(
     let x1557 = x4 * x1549;
     let x1558 = x5 * x1551;
     let x1559 = x195 * x621;
-    let x1560 = x107 * x622;
-    let x1561 = x110 * x625;
-    let x1562 = x83 * x629;
-    let x1563 = x84 * x1541;
+    let x1560 = x111 * x622;
+    let x1561 = x114 * x625;
+    let x1562 = x87 * x629;
+    let x1563 = x88 * x1541;
     let x1564 = x616 * pr378
         - ii11
             * (x369 - x364 * x617 + x368 * x616 - x1194
                 - u4 * (x1557 - x1558 - x1561 + x1562)
                 + u5 * (x1248 + x1249 + x634 * pr20 - x1563)
                 + u3 * (x1554 + x1555 + x1556 + x1559 - x1560) + x616 * x617);
-    let x1565 = x79 * x1244;
+    let x1565 = x83 * x1244;
     let x1566 = u14 * pr9;
     let x1567 = x1565 + x1566;
-    let x1568 = x76 * x1567;
-    let x1569 = x80 * pr505;
+    let x1568 = x80 * x1567;
+    let x1569 = x84 * pr505;
     let x1570 = x1568 + x1569;
-    let x1571 = x75 * x1567;
+    let x1571 = x79 * x1567;
     let x1572 = x368 * pr707;
     let x1573 = x1571 - x1572;
-    let pr293 = u5 * x89;
+    let pr293 = u5 * x93;
     let x1574 = x1186 - pr503 - pr293;
     let x1575 = x5 * x1574;
     let x1576 = x1571 - x1572 + u5 * pr9;
@@ -8692,23 +8727,23 @@ pub fn dynamics_jacobian(
     let x1582 = x5 * x1576;
     let x1583 = x4 * x1574;
     let x1584 = x201 * x621;
-    let x1585 = x113 * x622;
-    let x1586 = x116 * x625;
-    let x1587 = x87 * x629;
-    let x1588 = x89 * x1541;
+    let x1585 = x117 * x622;
+    let x1586 = x120 * x625;
+    let x1587 = x91 * x629;
+    let x1588 = x93 * x1541;
     let x1589 = ii11
         * (x367 - x635 + x366 * x617 + x1188 + u5 * (x1568 + x1569 + x634 * pr9 + x1588)
             - u4 * (x1582 - x1583 + x1586 - x1587)
             - u3 * (x1579 - x1580 + x1581 + x1584 - x1585) - x615 * x617);
     let x1590 = x636 + x1589;
-    let x1591 = x91 * x1252;
-    let x1592 = x90 * x1254;
+    let x1591 = x95 * x1252;
+    let x1592 = x94 * x1254;
     let x1593 = x1591 + x1592;
-    let x1594 = x91 * x1261;
-    let x1595 = x90 * x1262;
+    let x1594 = x95 * x1261;
+    let x1595 = x94 * x1262;
     let x1596 = x1594 + x1595;
-    let x1597 = x91 * x1266 + u15 * x80 * x90;
-    let x1598 = x77 * x1597;
+    let x1597 = x95 * x1266 + u15 * x84 * x94;
+    let x1598 = x81 * x1597;
     let x1599 = x1269 * pr511;
     let x1600 = x1598 + x1599;
     let x1601 = x4 * x1596;
@@ -8724,15 +8759,15 @@ pub fn dynamics_jacobian(
     let x1611 = x217 * x656;
     let x1612 = u3 * (u4 * x227 + x1605 + x1606 + x1610 - x1611);
     let x1613 = x220 * x660;
-    let x1614 = x96 * x664;
-    let x1615 = x95 * x669;
-    let x1616 = x99 * x665;
+    let x1614 = x100 * x664;
+    let x1615 = x99 * x669;
+    let x1616 = x103 * x665;
     let x1617 = u5 * (x1591 + x1592 + x1615 - x1616);
     let x1618 = u16 * (x639 + x641 + x643);
     let x1619 = x369 - x368 * x651 - x675 - x1194;
-    let x1620 = x90 * x1619;
+    let x1620 = x94 * x1619;
     let x1621 = x409 + x366 * x651 + x364 * x671;
-    let x1622 = x91 * x1621;
+    let x1622 = x95 * x1621;
     let x1623 = u4 * (x1607 - x1608 - x1609 - x1613 + x1614);
     let x1624 = x1612 + x1617 + x1618 + x1620 - x1622 - x1623;
     let x1625 = ij11 * (x1612 + x1617 + x1618 + x1620 - x1622 - x1623 - x650 * x651);
@@ -8744,21 +8779,21 @@ pub fn dynamics_jacobian(
     let x1631 = x221 * x656;
     let x1632 = u3 * (x1627 + x1628 + x1629 + x1630 - x1631);
     let x1633 = x224 * x660;
-    let x1634 = x101 * x664;
+    let x1634 = x105 * x664;
     let x1635 = u4 * (x1320 + x1321 + x1322 + x1633 - x1634);
-    let x1636 = x100 * x669;
-    let x1637 = x104 * x665;
+    let x1636 = x104 * x669;
+    let x1637 = x108 * x665;
     let x1638 = u5 * (x1255 - x1256 + x1636 - x1637);
-    let x1639 = x90 * x1621;
-    let x1640 = x91 * x1619;
+    let x1639 = x94 * x1621;
+    let x1640 = x95 * x1619;
     let x1641 = u16 * (x638 + x640 + x642);
     let x1642 = x1632 + x1635 + x1638 + x1639 + x1640 - x1641;
     let x1643 = x201 * x655;
-    let x1644 = x113 * x656;
-    let x1645 = x116 * x660;
-    let x1646 = x87 * x664;
+    let x1644 = x117 * x656;
+    let x1645 = x120 * x660;
+    let x1646 = x91 * x664;
     let x1647 = x669 * pr9;
-    let x1648 = x89 * x665;
+    let x1648 = x93 * x665;
     let x1649 = ij11
         * (x367 - x368 * x671 + x676 + x1188 + u5 * (x1568 + x1569 + x1647 + x1648)
             - u4 * (x1582 - x1583 + x1645 - x1646)
@@ -8767,9 +8802,9 @@ pub fn dynamics_jacobian(
     let x1651 = x2 * pr15;
     let x1652 = x3 * x707 + x1651;
     let x1653 = x2 * pr23 + x3 * x709;
-    let x1654 = x29 * x160;
+    let x1654 = x33 * x160;
     let x1655 = x559 + x601 + x1473 + x1533;
-    let x1656 = x79 * x204;
+    let x1656 = x83 * x204;
     let x1657 = x636 + x678 + x1589 + x1649;
     let x1658 = x13 * ir0;
     let x1659 = x13 * ir0.powi(3) - x13.powi(3) * ir0.powi(3) - 2.0 * x1658;
@@ -8780,21 +8815,21 @@ pub fn dynamics_jacobian(
     let x1662 = pr643 * ir0;
     let x1663 = u7 * x10;
     let x1664 = u7 * x13;
-    let x1665 = u12 * x55;
+    let x1665 = u12 * x59;
     let x1666 = u11 * pr137;
-    let x1667 = u16 * x100;
+    let x1667 = u16 * x104;
     let x1668 = u15 * pr138;
     let x1669 = x3 * x1392;
     let x1670 = x894 * pr183;
     let x1671 = x1669 + x1670;
-    let pr164 = x71 * pr0;
-    let pr102 = x68 * pr0;
+    let pr164 = x75 * pr0;
+    let pr102 = x72 * pr0;
     let x1672 = x0 * pr164 - pr14 * pr102;
     let pr144 = l6 * x176;
     let pr110 = l6 * x173;
     let x1673 = x0 * pr144 - pr14 * pr110;
-    let pr167 = x116 * pr1;
-    let pr105 = x113 * pr1;
+    let pr167 = x120 * pr1;
+    let pr105 = x117 * pr1;
     let x1674 = x0 * pr167 - pr14 * pr105;
     let pr145 = l6 * x220;
     let pr111 = l6 * x217;
@@ -8806,86 +8841,86 @@ pub fn dynamics_jacobian(
     let x1680 = x273 - x274 + pr170;
     let x1681 = x273 - x274 + x387 + x392;
     let x1682 = l3 * x12;
-    let x1683 = x134 + x1682;
+    let x1683 = x138 + x1682;
     let x1684 = pr4 * pr6;
-    let x1685 = x2 * x34 + x33 * pr12;
-    let x1686 = x2 * x39 + x37 * pr12;
-    let pr152 = x5 * x37;
+    let x1685 = x2 * x38 + x37 * pr12;
+    let x1686 = x2 * x43 + x41 * pr12;
+    let pr152 = x5 * x41;
     let x1687 = pr4 * pr7;
-    let x1688 = x56 * pr6;
-    let x1689 = x2 * x54 + x51 * pr12;
-    let x1690 = x56 * pr7;
-    let x1691 = x2 * x59 + x56 * pr12;
-    let x1692 = x49 + x310;
-    let x1693 = x48 - x308;
+    let x1688 = x60 * pr6;
+    let x1689 = x2 * x58 + x55 * pr12;
+    let x1690 = x60 * pr7;
+    let x1691 = x2 * x63 + x60 * pr12;
+    let x1692 = x53 + x310;
+    let x1693 = x52 - x308;
     let x1694 = l6 * x1691;
     let x1695 = x4 * pr312 + pr626;
     let x1696 = x5 * pr312;
     let x1697 = pr612 - x1696;
-    let pr483 = u9 * x27;
+    let pr483 = u9 * x31;
     let x1698 = x2 * pr126 + x3 * x1695;
-    let pr684 = u9 * x25;
+    let pr684 = u9 * x29;
     let x1699 = pr19 * pr684;
-    let pr488 = x25 * pr26;
-    let x1700 = x40 * pr488;
-    let pr314 = x29 * pr4;
+    let pr488 = x29 * pr26;
+    let x1700 = x44 * pr488;
+    let pr314 = x33 * pr4;
     let x1701 = u9 * pr314;
-    let pr490 = x26 * pr26;
-    let x1702 = x40 * pr490;
-    let x1703 = x4 * x124;
-    let pr380 = x27 * x41;
-    let x1704 = x40 * pr137 + pr380;
+    let pr490 = x30 * pr26;
+    let x1702 = x44 * pr490;
+    let x1703 = x4 * x128;
+    let pr380 = x31 * x45;
+    let x1704 = x44 * pr137 + pr380;
     let x1705 = x4 * x1704;
     let x1706 = d12 * x1695;
-    let x1707 = l6 * x124;
-    let x1708 = x123 - x1707;
+    let x1707 = l6 * x128;
+    let x1708 = x127 - x1707;
     let x1709 = d12 * x1698;
     let x1710 = d12 * x1697;
-    let pr91 = x37 * x40;
+    let pr91 = x41 * x44;
     let x1711 = u12 * pr91;
-    let pr245 = u12 * x40;
-    let x1712 = x39 * pr245;
-    let x1713 = x41 * pr485;
+    let pr245 = u12 * x44;
+    let x1712 = x43 * pr245;
+    let x1713 = x45 * pr485;
     let x1714 = x314 + x315;
     let x1715 = pr5 * pr6;
-    let x1716 = x2 * x84 + x83 * pr12;
-    let x1717 = x2 * x89 + x87 * pr12;
-    let pr153 = x5 * x87;
+    let x1716 = x2 * x88 + x87 * pr12;
+    let x1717 = x2 * x93 + x91 * pr12;
+    let pr153 = x5 * x91;
     let x1718 = pr5 * pr7;
-    let x1719 = x101 * pr6;
-    let x1720 = x2 * x99 + x96 * pr12;
-    let x1721 = x101 * pr7;
-    let x1722 = x2 * x104 + x101 * pr12;
-    let x1723 = x94 + x393;
-    let x1724 = x93 - x391;
+    let x1719 = x105 * pr6;
+    let x1720 = x2 * x103 + x100 * pr12;
+    let x1721 = x105 * pr7;
+    let x1722 = x2 * x108 + x105 * pr12;
+    let x1723 = x98 + x393;
+    let x1724 = x97 - x391;
     let x1725 = l6 * x1722;
     let x1726 = x4 * pr316 + pr630;
     let x1727 = x5 * pr316;
     let x1728 = pr614 - x1727;
-    let pr501 = u13 * x77;
+    let pr501 = u13 * x81;
     let x1729 = x2 * pr130 + x3 * x1726;
-    let pr702 = u13 * x75;
+    let pr702 = u13 * x79;
     let x1730 = pr20 * pr702;
-    let pr506 = x75 * pr27;
-    let x1731 = x90 * pr506;
-    let pr318 = x79 * pr5;
+    let pr506 = x79 * pr27;
+    let x1731 = x94 * pr506;
+    let pr318 = x83 * pr5;
     let x1732 = u13 * pr318;
-    let pr508 = x76 * pr27;
-    let x1733 = x90 * pr508;
-    let x1734 = x4 * x128;
-    let pr385 = x77 * x91;
-    let x1735 = x90 * pr138 + pr385;
+    let pr508 = x80 * pr27;
+    let x1733 = x94 * pr508;
+    let x1734 = x4 * x132;
+    let pr385 = x81 * x95;
+    let x1735 = x94 * pr138 + pr385;
     let x1736 = x4 * x1735;
     let x1737 = d12 * x1726;
-    let x1738 = l6 * x128;
-    let x1739 = x127 - x1738;
+    let x1738 = l6 * x132;
+    let x1739 = x131 - x1738;
     let x1740 = d12 * x1729;
     let x1741 = d12 * x1728;
-    let pr93 = x87 * x90;
+    let pr93 = x91 * x94;
     let x1742 = u16 * pr93;
-    let pr248 = u16 * x90;
-    let x1743 = x89 * pr248;
-    let x1744 = x91 * pr503;
+    let pr248 = u16 * x94;
+    let x1743 = x93 * pr248;
+    let x1744 = x95 * pr503;
     let x1745 = x397 + x398;
     let x1746 = x1 * pr164 + pr13 * pr102;
     let x1747 = x1 * pr144 + pr13 * pr110;
@@ -8914,65 +8949,65 @@ pub fn dynamics_jacobian(
     let x1768 = pr12 * pr286;
     let x1769 = pr12 * pr287;
     let x1770 = x445 * x495;
-    let pr594 = x2 * x68;
-    let x1771 = u4 * x71;
-    let x1772 = x68 * pr11 - x1771;
+    let pr594 = x2 * x72;
+    let x1771 = u4 * x75;
+    let x1772 = x72 * pr11 - x1771;
     let x1773 = x283 * x1772;
-    let x1774 = x62 * pr11 - u4 * x65;
+    let x1774 = x66 * pr11 - u4 * x69;
     let x1775 = x157 * x1772;
-    let x1776 = pr289 - x72 * pr11;
-    let x1777 = x68 * x1772;
-    let x1778 = x549 + x550 - x551 - x62 * x1774 + x72 * x1776 - x1777;
-    let x1779 = x71 * x1772;
-    let x1780 = x541 + x542 - x543 + x65 * x1774 - x74 * x1776 + x1779;
-    let x1781 = x37 * x1772;
-    let x1782 = x33 * x1774 + x1781 + x1776 * pr4;
-    let x1783 = x39 * x1772;
-    let x1784 = x34 * x1774 - x1776 * pr36 + x1783;
+    let x1776 = pr289 - x76 * pr11;
+    let x1777 = x72 * x1772;
+    let x1778 = x549 + x550 - x551 - x66 * x1774 + x76 * x1776 - x1777;
+    let x1779 = x75 * x1772;
+    let x1780 = x541 + x542 - x543 + x69 * x1774 - x78 * x1776 + x1779;
+    let x1781 = x41 * x1772;
+    let x1782 = x37 * x1774 + x1781 + x1776 * pr4;
+    let x1783 = x43 * x1772;
+    let x1784 = x38 * x1774 - x1776 * pr36 + x1783;
     let x1785 = x285 * x1772;
-    let x1786 = x68 * pr22;
+    let x1786 = x72 * pr22;
     let x1787 = x177 * pr11 - u4 * x180;
     let x1788 = x173 * pr11;
     let x1789 = u4 * x176;
     let x1790 = x1788 - x1789;
     let x1791 = x584 + x585 + x586 - x1777 - x173 * x1790 - x177 * x1787;
-    let x1792 = x1781 + x51 * x1790 + x56 * x1787;
+    let x1792 = x1781 + x55 * x1790 + x60 * x1787;
     let x1793 = x575 + x576 + x577 + x1779 + x176 * x1790 + x180 * x1787;
-    let x1794 = x1783 + x54 * x1790 + x59 * x1787;
-    let x1795 = x1772 * pr8 - x50 * x1790 - x55 * x1787;
-    let x1796 = x40 * x1787 - x41 * x1790;
+    let x1794 = x1783 + x58 * x1790 + x63 * x1787;
+    let x1795 = x1772 * pr8 - x54 * x1790 - x59 * x1787;
+    let x1796 = x44 * x1787 - x45 * x1790;
     let x1797 = x1785 + x281 * x1796;
-    let x1798 = x40 * x1790 + x41 * x1787;
+    let x1798 = x44 * x1790 + x45 * x1787;
     let x1799 = x1773 + x281 * x1798;
-    let pr595 = x2 * x113;
-    let x1800 = u4 * x116;
-    let x1801 = x113 * pr11 - x1800;
+    let pr595 = x2 * x117;
+    let x1800 = u4 * x120;
+    let x1801 = x117 * pr11 - x1800;
     let x1802 = x366 * x1801;
-    let x1803 = x107 * pr11 - u4 * x110;
+    let x1803 = x111 * pr11 - u4 * x114;
     let x1804 = x201 * x1801;
-    let x1805 = pr291 - x117 * pr11;
-    let x1806 = x113 * x1801;
-    let x1807 = x626 + x627 - x628 - x107 * x1803 + x117 * x1805 - x1806;
-    let x1808 = x116 * x1801;
-    let x1809 = x618 + x619 - x620 + x110 * x1803 - x119 * x1805 + x1808;
-    let x1810 = x87 * x1801;
-    let x1811 = x83 * x1803 + x1810 + x1805 * pr5;
-    let x1812 = x89 * x1801;
-    let x1813 = x84 * x1803 - x1805 * pr37 + x1812;
+    let x1805 = pr291 - x121 * pr11;
+    let x1806 = x117 * x1801;
+    let x1807 = x626 + x627 - x628 - x111 * x1803 + x121 * x1805 - x1806;
+    let x1808 = x120 * x1801;
+    let x1809 = x618 + x619 - x620 + x114 * x1803 - x123 * x1805 + x1808;
+    let x1810 = x91 * x1801;
+    let x1811 = x87 * x1803 + x1810 + x1805 * pr5;
+    let x1812 = x93 * x1801;
+    let x1813 = x88 * x1803 - x1805 * pr37 + x1812;
     let x1814 = x368 * x1801;
-    let x1815 = x113 * pr22;
+    let x1815 = x117 * pr22;
     let x1816 = x221 * pr11 - u4 * x224;
     let x1817 = x217 * pr11;
     let x1818 = u4 * x220;
     let x1819 = x1817 - x1818;
     let x1820 = x661 + x662 + x663 - x1806 - x217 * x1819 - x221 * x1816;
-    let x1821 = x1810 + x96 * x1819 + x101 * x1816;
+    let x1821 = x1810 + x100 * x1819 + x105 * x1816;
     let x1822 = x652 + x653 + x654 + x1808 + x220 * x1819 + x224 * x1816;
-    let x1823 = x1812 + x99 * x1819 + x104 * x1816;
-    let x1824 = x1801 * pr9 - x95 * x1819 - x100 * x1816;
-    let x1825 = x90 * x1816 - x91 * x1819;
+    let x1823 = x1812 + x103 * x1819 + x108 * x1816;
+    let x1824 = x1801 * pr9 - x99 * x1819 - x104 * x1816;
+    let x1825 = x94 * x1816 - x95 * x1819;
     let x1826 = x1814 + x364 * x1825;
-    let x1827 = x90 * x1819 + x91 * x1816;
+    let x1827 = x94 * x1819 + x95 * x1816;
     let x1828 = x1802 + x364 * x1827;
     let x1829 = x12 * x473;
     let x1830 = x9 * x474;
@@ -8988,47 +9023,47 @@ pub fn dynamics_jacobian(
     let x1839 = x1830 - x1837;
     let x1840 = x473 * pr340;
     let x1841 = x484 - x519;
-    let x1842 = x3 * x39;
-    let x1843 = x37 * pr21;
+    let x1842 = x3 * x43;
+    let x1843 = x41 * pr21;
     let x1844 = x1842 - x1843;
-    let x1845 = pr292 + u3 * x1844 - x37 * pr59;
+    let x1845 = pr292 + u3 * x1844 - x41 * pr59;
     let x1846 = x283 * x1845;
-    let x1847 = x3 * x34;
-    let x1848 = x33 * pr21;
+    let x1847 = x3 * x38;
+    let x1848 = x37 * pr21;
     let x1849 = x1847 - x1848;
-    let x1850 = x1432 + u3 * x1849 - x33 * pr59;
+    let x1850 = x1432 + u3 * x1849 - x37 * pr59;
     let x1851 = x157 * x1845;
-    let x1852 = x68 * x1845;
-    let x1853 = x65 * x1850;
-    let x1854 = x71 * x1845;
-    let x1855 = x37 * x1845;
-    let x1856 = x34 * x1850;
-    let x1857 = x39 * x1845;
+    let x1852 = x72 * x1845;
+    let x1853 = x69 * x1850;
+    let x1854 = x75 * x1845;
+    let x1855 = x41 * x1845;
+    let x1856 = x38 * x1850;
+    let x1857 = x43 * x1845;
     let x1858 = x285 * x1845;
-    let x1859 = x37 * pr7;
-    let x1860 = x3 * x54;
-    let x1861 = x51 * pr21;
+    let x1859 = x41 * pr7;
+    let x1860 = x3 * x58;
+    let x1861 = x55 * pr21;
     let x1862 = x1860 - x1861;
-    let x1863 = x3 * x59;
-    let x1864 = x56 * pr21;
+    let x1863 = x3 * x63;
+    let x1864 = x60 * pr21;
     let x1865 = x1863 - x1864;
-    let x1866 = u3 * x1865 - x56 * pr59 + u5 * x59;
-    let x1867 = u5 * x54;
-    let x1868 = u3 * x1862 - x51 * pr59 + x1867;
+    let x1866 = u3 * x1865 - x60 * pr59 + u5 * x63;
+    let x1867 = u5 * x58;
+    let x1868 = u3 * x1862 - x55 * pr59 + x1867;
     let x1869 = x1851 + x572 * x1689 + x183 * x1868 + x574 * x1686 + x573 * x1691
         + x187 * x1866;
-    let x1870 = x589 + x590 + x591 + x1855 + x51 * x1868 + x56 * x1866;
-    let x1871 = x580 + x581 + x582 - x1857 - x54 * x1868 - x59 * x1866;
-    let x1872 = x1845 * pr8 - x50 * x1868 - x55 * x1866;
-    let x1873 = x40 * x1866 - x41 * x1868;
+    let x1870 = x589 + x590 + x591 + x1855 + x55 * x1868 + x60 * x1866;
+    let x1871 = x580 + x581 + x582 - x1857 - x58 * x1868 - x63 * x1866;
+    let x1872 = x1845 * pr8 - x54 * x1868 - x59 * x1866;
+    let x1873 = x44 * x1866 - x45 * x1868;
     let x1874 = x1858 + x281 * x1873;
-    let x1875 = x40 * x1868 + x41 * x1866;
+    let x1875 = x44 * x1868 + x45 * x1866;
     let x1876 = x1846 + x281 * x1875;
     let x1877 = ih11 * x1844;
     let x1878 = x2 * x1695;
     let x1879 = x3 * pr126;
     let x1880 = x1878 - x1879;
-    let pr116 = x30 * pr4;
+    let pr116 = x34 * pr4;
     let x1881 = x3 * pr116;
     let x1882 = x3 * pr314;
     let x1883 = u3 * x1880;
@@ -9036,64 +9071,64 @@ pub fn dynamics_jacobian(
     let x1885 = u5 * pr126;
     let x1886 = pr483 - x1883 + x1884 + x1885;
     let x1887 = pr8 * pr684;
-    let x1888 = x41 * pr488;
-    let x1889 = x25 * pr743;
+    let x1888 = x45 * pr488;
+    let x1889 = x29 * pr743;
     let x1890 = ig33 * x1880;
     let x1891 = x3 * pr91;
-    let pr92 = x37 * x41;
+    let pr92 = x41 * x45;
     let x1892 = u12 * pr92;
     let x1893 = x3 * pr92;
     let x1894 = x177 * x572;
     let x1895 = x173 * x573;
     let x1896 = x187 * x572 + x183 * x573;
-    let x1897 = x56 * x572;
-    let x1898 = x51 * x573;
-    let x1899 = x55 * x572;
-    let x1900 = x50 * x573;
+    let x1897 = x60 * x572;
+    let x1898 = x55 * x573;
+    let x1899 = x59 * x572;
+    let x1900 = x54 * x573;
     let x1901 = x595 + x596;
     let pr742 = x572 * x574;
     let x1902 = ih33 * pr742;
-    let x1903 = x3 * x89;
-    let x1904 = x87 * pr21;
+    let x1903 = x3 * x93;
+    let x1904 = x91 * pr21;
     let x1905 = x1903 - x1904;
-    let x1906 = pr293 + u3 * x1905 - x87 * pr59;
+    let x1906 = pr293 + u3 * x1905 - x91 * pr59;
     let x1907 = x366 * x1906;
-    let x1908 = x3 * x84;
-    let x1909 = x83 * pr21;
+    let x1908 = x3 * x88;
+    let x1909 = x87 * pr21;
     let x1910 = x1908 - x1909;
-    let x1911 = x1548 + u3 * x1910 - x83 * pr59;
+    let x1911 = x1548 + u3 * x1910 - x87 * pr59;
     let x1912 = x201 * x1906;
-    let x1913 = x113 * x1906;
-    let x1914 = x110 * x1911;
-    let x1915 = x116 * x1906;
-    let x1916 = x87 * x1906;
-    let x1917 = x84 * x1911;
-    let x1918 = x89 * x1906;
+    let x1913 = x117 * x1906;
+    let x1914 = x114 * x1911;
+    let x1915 = x120 * x1906;
+    let x1916 = x91 * x1906;
+    let x1917 = x88 * x1911;
+    let x1918 = x93 * x1906;
     let x1919 = x368 * x1906;
-    let x1920 = x87 * pr7;
-    let x1921 = x3 * x99;
-    let x1922 = x96 * pr21;
+    let x1920 = x91 * pr7;
+    let x1921 = x3 * x103;
+    let x1922 = x100 * pr21;
     let x1923 = x1921 - x1922;
-    let x1924 = x3 * x104;
-    let x1925 = x101 * pr21;
+    let x1924 = x3 * x108;
+    let x1925 = x105 * pr21;
     let x1926 = x1924 - x1925;
-    let x1927 = u3 * x1926 - x101 * pr59 + u5 * x104;
-    let x1928 = u5 * x99;
-    let x1929 = u3 * x1923 - x96 * pr59 + x1928;
+    let x1927 = u3 * x1926 - x105 * pr59 + u5 * x108;
+    let x1928 = u5 * x103;
+    let x1929 = u3 * x1923 - x100 * pr59 + x1928;
     let x1930 = x1912 + x649 * x1720 + x227 * x1929 + x651 * x1717 + x650 * x1722
         + x231 * x1927;
-    let x1931 = x666 + x667 + x668 + x1916 + x96 * x1929 + x101 * x1927;
-    let x1932 = x657 + x658 + x659 - x1918 - x99 * x1929 - x104 * x1927;
-    let x1933 = x1906 * pr9 - x95 * x1929 - x100 * x1927;
-    let x1934 = x90 * x1927 - x91 * x1929;
+    let x1931 = x666 + x667 + x668 + x1916 + x100 * x1929 + x105 * x1927;
+    let x1932 = x657 + x658 + x659 - x1918 - x103 * x1929 - x108 * x1927;
+    let x1933 = x1906 * pr9 - x99 * x1929 - x104 * x1927;
+    let x1934 = x94 * x1927 - x95 * x1929;
     let x1935 = x1919 + x364 * x1934;
-    let x1936 = x90 * x1929 + x91 * x1927;
+    let x1936 = x94 * x1929 + x95 * x1927;
     let x1937 = x1907 + x364 * x1936;
     let x1938 = ij11 * x1905;
     let x1939 = x2 * x1726;
     let x1940 = x3 * pr130;
     let x1941 = x1939 - x1940;
-    let pr119 = x80 * pr5;
+    let pr119 = x84 * pr5;
     let x1942 = x3 * pr119;
     let x1943 = x3 * pr318;
     let x1944 = u3 * x1941;
@@ -9101,20 +9136,20 @@ pub fn dynamics_jacobian(
     let x1946 = u5 * pr130;
     let x1947 = pr501 - x1944 + x1945 + x1946;
     let x1948 = pr9 * pr702;
-    let x1949 = x91 * pr506;
-    let x1950 = x75 * pr745;
+    let x1949 = x95 * pr506;
+    let x1950 = x79 * pr745;
     let x1951 = ii33 * x1941;
     let x1952 = x3 * pr93;
-    let pr94 = x87 * x91;
+    let pr94 = x91 * x95;
     let x1953 = u16 * pr94;
     let x1954 = x3 * pr94;
     let x1955 = x221 * x649;
     let x1956 = x217 * x650;
     let x1957 = x231 * x649 + x227 * x650;
-    let x1958 = x101 * x649;
-    let x1959 = x96 * x650;
-    let x1960 = x100 * x649;
-    let x1961 = x95 * x650;
+    let x1958 = x105 * x649;
+    let x1959 = x100 * x650;
+    let x1960 = x104 * x649;
+    let x1961 = x99 * x650;
     let x1962 = x672 + x673;
     let pr744 = x649 * x651;
     let x1963 = ij33 * pr744;
@@ -9124,29 +9159,29 @@ pub fn dynamics_jacobian(
     let x1966 = ie11 * pr142;
     let x1967 = ie31 * x4;
     let x1968 = ie31 * pr142;
-    let x1969 = ih11 * x71;
-    let x1970 = ij11 * x116;
+    let x1969 = ih11 * x75;
+    let x1970 = ij11 * x120;
     let x1971 = ig33 * x1697;
     let x1972 = ii33 * x1728;
     let x1973 = x350 * pr102;
     let x1974 = x350 * pr110;
     let x1975 = x433 * pr105;
     let x1976 = x433 * pr111;
-    let x1977 = x71 * lam_5;
-    let x1978 = x116 * lam_9;
+    let x1977 = x75 * lam_5;
+    let x1978 = x120 * lam_9;
     let pr60 = x5 * x1693;
     let x1979 = x350 * pr60;
-    let x1980 = ih11 * x39;
-    let x1981 = x62 * lam_5;
+    let x1980 = ih11 * x43;
+    let x1981 = x66 * lam_5;
     let pr61 = x5 * x1724;
     let x1982 = x433 * pr61;
-    let x1983 = ij11 * x89;
-    let x1984 = x107 * lam_9;
+    let x1983 = ij11 * x93;
+    let x1984 = x111 * lam_9;
     let pr442 = x4 * lam_5;
-    let x1985 = x33 * pr442;
+    let x1985 = x37 * pr442;
     let pr443 = x4 * lam_9;
-    let x1986 = x83 * pr443;
-    let x1987 = 2.0 * pr413 + 2.0 * (x140 * pr11);
+    let x1986 = x87 * pr443;
+    let x1987 = 2.0 * pr413 + 2.0 * (x144 * pr11);
     let x1988 = 2.0 * x249 - 2.0 * pr417;
     let x1989 = x4 * pr294;
     let x1990 = x450 * pr72;
@@ -9169,33 +9204,33 @@ pub fn dynamics_jacobian(
     let x2006 = x151 * x154;
     let x2007 = x157 * x160;
     let x2008 = x2006 + x2007 - x163 * x164;
-    let x2009 = x809 + x810 + x72 * x164;
-    let x2010 = x65 * x154;
-    let x2011 = x74 * x164;
-    let x2012 = x71 * x160;
+    let x2009 = x809 + x810 + x76 * x164;
+    let x2010 = x69 * x154;
+    let x2011 = x78 * x164;
+    let x2012 = x75 * x160;
     let x2013 = x2010 + x2011 + x2012;
     let x2014 = x815 + x816 - x164 * pr4;
-    let x2015 = x34 * x154;
-    let x2016 = x39 * x160;
+    let x2015 = x38 * x154;
+    let x2016 = x43 * x160;
     let x2017 = x2015 + x164 * pr36 + x2016;
-    let x2018 = x28 * x164;
+    let x2018 = x32 * x164;
     let x2019 = x160 * x285;
     let x2020 = x810 + x811 + x177 * x188;
     let x2021 = x183 * x184;
     let x2022 = x2007 + x2021 + x187 * x188;
-    let x2023 = x816 + x817 + x56 * x188;
+    let x2023 = x816 + x817 + x60 * x188;
     let x2024 = x176 * x184;
     let x2025 = x2012 + x2024 + x180 * x188;
-    let x2026 = x54 * x184;
-    let x2027 = x59 * x188;
+    let x2026 = x58 * x184;
+    let x2027 = x63 * x188;
     let x2028 = x2016 + x2026 + x2027;
-    let x2029 = x160 * pr8 - x50 * x184 - x55 * x188;
-    let x2030 = x40 * x188;
-    let x2031 = x41 * x184;
+    let x2029 = x160 * pr8 - x54 * x184 - x59 * x188;
+    let x2030 = x44 * x188;
+    let x2031 = x45 * x184;
     let x2032 = x2030 - x2031;
     let x2033 = x2019 + x281 * x2032;
-    let x2034 = x40 * x184;
-    let x2035 = x41 * x188;
+    let x2034 = x44 * x184;
+    let x2035 = x45 * x188;
     let x2036 = x2034 + x2035;
     let x2037 = x2004 + x281 * x2036;
     let x2038 = u12 * x184;
@@ -9204,33 +9239,33 @@ pub fn dynamics_jacobian(
     let x2041 = x195 * x198;
     let x2042 = x201 * x204;
     let x2043 = x2041 + x2042 - x207 * x208;
-    let x2044 = x812 + x813 + x117 * x208;
-    let x2045 = x110 * x198;
-    let x2046 = x119 * x208;
-    let x2047 = x116 * x204;
+    let x2044 = x812 + x813 + x121 * x208;
+    let x2045 = x114 * x198;
+    let x2046 = x123 * x208;
+    let x2047 = x120 * x204;
     let x2048 = x2045 + x2046 + x2047;
     let x2049 = x818 + x819 - x208 * pr5;
-    let x2050 = x84 * x198;
-    let x2051 = x89 * x204;
+    let x2050 = x88 * x198;
+    let x2051 = x93 * x204;
     let x2052 = x2050 + x208 * pr37 + x2051;
-    let x2053 = x78 * x208;
+    let x2053 = x82 * x208;
     let x2054 = x204 * x368;
     let x2055 = x813 + x814 + x221 * x232;
     let x2056 = x227 * x228;
     let x2057 = x2042 + x2056 + x231 * x232;
-    let x2058 = x819 + x820 + x101 * x232;
+    let x2058 = x819 + x820 + x105 * x232;
     let x2059 = x220 * x228;
     let x2060 = x2047 + x2059 + x224 * x232;
-    let x2061 = x99 * x228;
-    let x2062 = x104 * x232;
+    let x2061 = x103 * x228;
+    let x2062 = x108 * x232;
     let x2063 = x2051 + x2061 + x2062;
-    let x2064 = x204 * pr9 - x95 * x228 - x100 * x232;
-    let x2065 = x90 * x232;
-    let x2066 = x91 * x228;
+    let x2064 = x204 * pr9 - x99 * x228 - x104 * x232;
+    let x2065 = x94 * x232;
+    let x2066 = x95 * x228;
     let x2067 = x2065 - x2066;
     let x2068 = x2054 + x364 * x2067;
-    let x2069 = x90 * x228;
-    let x2070 = x91 * x232;
+    let x2069 = x94 * x228;
+    let x2070 = x95 * x232;
     let x2071 = x2069 + x2070;
     let x2072 = x2039 + x364 * x2071;
     let x2073 = u16 * x228;
@@ -9254,70 +9289,70 @@ pub fn dynamics_jacobian(
     let x2089 = x497 * pr83;
     let x2090 = x473 * x514;
     let x2091 = x474 * x511;
-    let x2092 = x62 * x151;
-    let x2093 = x68 * x157;
-    let x2094 = x2092 + x2093 - x72 * x163;
-    let x2095 = x824 + x825 + x72.powi(2);
-    let x2096 = x62 * x65;
-    let x2097 = x68 * x71;
-    let x2098 = x2096 + x72 * x74 + x2097;
-    let x2099 = x831 + x832 - x72 * pr4;
-    let x2100 = x34 * x62;
-    let x2101 = x39 * x68;
-    let x2102 = x28 * x72;
-    let x2103 = x68 * x285;
-    let x2104 = x62 * x285;
-    let x2105 = x72 * x283;
+    let x2092 = x66 * x151;
+    let x2093 = x72 * x157;
+    let x2094 = x2092 + x2093 - x76 * x163;
+    let x2095 = x824 + x825 + x76.powi(2);
+    let x2096 = x66 * x69;
+    let x2097 = x72 * x75;
+    let x2098 = x2096 + x76 * x78 + x2097;
+    let x2099 = x831 + x832 - x76 * pr4;
+    let x2100 = x38 * x66;
+    let x2101 = x43 * x72;
+    let x2102 = x32 * x76;
+    let x2103 = x72 * x285;
+    let x2104 = x66 * x285;
+    let x2105 = x76 * x283;
     let x2106 = u12 * x177;
     let x2107 = x825 + x826 + x177.powi(2);
     let x2108 = x173 * x183;
     let x2109 = x2093 + x2108 + x177 * x187;
-    let x2110 = x832 + x833 + x56 * x177;
+    let x2110 = x832 + x833 + x60 * x177;
     let x2111 = x173 * x176;
     let x2112 = x2097 + x2111 + x177 * x180;
-    let x2113 = x54 * x173;
-    let x2114 = x59 * x177;
+    let x2113 = x58 * x173;
+    let x2114 = x63 * x177;
     let x2115 = x2101 + x2113 + x2114;
-    let x2116 = x68 * pr8 - x50 * x173 - x55 * x177;
-    let x2117 = x40 * x177;
-    let x2118 = x41 * x173;
+    let x2116 = x72 * pr8 - x54 * x173 - x59 * x177;
+    let x2117 = x44 * x177;
+    let x2118 = x45 * x173;
     let x2119 = x2117 - x2118;
     let x2120 = x2103 + x281 * x2119;
-    let x2121 = x40 * x173;
-    let x2122 = x41 * x177;
+    let x2121 = x44 * x173;
+    let x2122 = x45 * x177;
     let x2123 = x2121 + x2122;
     let x2124 = x1015 + x281 * x2123;
-    let x2125 = x107 * x195;
-    let x2126 = x113 * x201;
-    let x2127 = x2125 + x2126 - x117 * x207;
-    let x2128 = x827 + x828 + x117.powi(2);
-    let x2129 = x107 * x110;
-    let x2130 = x113 * x116;
-    let x2131 = x2129 + x117 * x119 + x2130;
-    let x2132 = x834 + x835 - x117 * pr5;
-    let x2133 = x84 * x107;
-    let x2134 = x89 * x113;
-    let x2135 = x78 * x117;
-    let x2136 = x113 * x368;
-    let x2137 = x107 * x368;
-    let x2138 = x117 * x366;
+    let x2125 = x111 * x195;
+    let x2126 = x117 * x201;
+    let x2127 = x2125 + x2126 - x121 * x207;
+    let x2128 = x827 + x828 + x121.powi(2);
+    let x2129 = x111 * x114;
+    let x2130 = x117 * x120;
+    let x2131 = x2129 + x121 * x123 + x2130;
+    let x2132 = x834 + x835 - x121 * pr5;
+    let x2133 = x88 * x111;
+    let x2134 = x93 * x117;
+    let x2135 = x82 * x121;
+    let x2136 = x117 * x368;
+    let x2137 = x111 * x368;
+    let x2138 = x121 * x366;
     let x2139 = u16 * x221;
     let x2140 = x828 + x829 + x221.powi(2);
     let x2141 = x217 * x227;
     let x2142 = x2126 + x2141 + x221 * x231;
-    let x2143 = x835 + x836 + x101 * x221;
+    let x2143 = x835 + x836 + x105 * x221;
     let x2144 = x217 * x220;
     let x2145 = x2130 + x2144 + x221 * x224;
-    let x2146 = x99 * x217;
-    let x2147 = x104 * x221;
+    let x2146 = x103 * x217;
+    let x2147 = x108 * x221;
     let x2148 = x2134 + x2146 + x2147;
-    let x2149 = x113 * pr9 - x95 * x217 - x100 * x221;
-    let x2150 = x90 * x221;
-    let x2151 = x91 * x217;
+    let x2149 = x117 * pr9 - x99 * x217 - x104 * x221;
+    let x2150 = x94 * x221;
+    let x2151 = x95 * x217;
     let x2152 = x2150 - x2151;
     let x2153 = x2136 + x364 * x2152;
-    let x2154 = x90 * x217;
-    let x2155 = x91 * x221;
+    let x2154 = x94 * x217;
+    let x2155 = x95 * x221;
     let x2156 = x2154 + x2155;
     let x2157 = x1218 + x364 * x2156;
     let x2158 = ic22 * x446;
@@ -9327,117 +9362,117 @@ pub fn dynamics_jacobian(
     let x2162 = x2160 + x2161;
     let x2163 = x6.powi(2);
     let x2164 = x6 * pr340;
-    let x2165 = x33 * x151;
-    let x2166 = x37 * x157;
+    let x2165 = x37 * x151;
+    let x2166 = x41 * x157;
     let x2167 = x2165 + x2166 + x163 * pr4;
-    let x2168 = x33 * x65;
-    let x2169 = x37 * x71;
-    let x2170 = x2168 - x74 * pr4 + x2169;
-    let x2171 = x841 + x842 + x26.powi(2) * x27.powi(2);
-    let x2172 = x33 * x34;
-    let x2173 = x37 * x39;
-    let x2174 = x37 * x285;
-    let x2175 = x33 * x285;
-    let x2176 = u12 * x56;
-    let x2177 = x51 * x183;
-    let x2178 = x2166 + x2177 + x56 * x187;
-    let x2179 = x842 + x843 + x56.powi(2);
-    let x2180 = x51 * x176;
-    let x2181 = x2169 + x2180 + x56 * x180;
-    let x2182 = x51 * x54;
-    let x2183 = x2173 + x2182 + x56 * x59;
-    let x2184 = x37 * pr8 - x50 * x51 - x55 * x56;
-    let x2185 = x40 * x56;
-    let x2186 = x41 * x51;
+    let x2168 = x37 * x69;
+    let x2169 = x41 * x75;
+    let x2170 = x2168 - x78 * pr4 + x2169;
+    let x2171 = x841 + x842 + x30.powi(2) * x31.powi(2);
+    let x2172 = x37 * x38;
+    let x2173 = x41 * x43;
+    let x2174 = x41 * x285;
+    let x2175 = x37 * x285;
+    let x2176 = u12 * x60;
+    let x2177 = x55 * x183;
+    let x2178 = x2166 + x2177 + x60 * x187;
+    let x2179 = x842 + x843 + x60.powi(2);
+    let x2180 = x55 * x176;
+    let x2181 = x2169 + x2180 + x60 * x180;
+    let x2182 = x55 * x58;
+    let x2183 = x2173 + x2182 + x60 * x63;
+    let x2184 = x41 * pr8 - x54 * x55 - x59 * x60;
+    let x2185 = x44 * x60;
+    let x2186 = x45 * x55;
     let x2187 = x2185 - x2186;
-    let x2188 = x40 * x51;
-    let x2189 = x41 * x56;
+    let x2188 = x44 * x55;
+    let x2189 = x45 * x60;
     let x2190 = x2188 + x2189;
-    let x2191 = x83 * x195;
-    let x2192 = x87 * x201;
+    let x2191 = x87 * x195;
+    let x2192 = x91 * x201;
     let x2193 = x2191 + x2192 + x207 * pr5;
-    let x2194 = x83 * x110;
-    let x2195 = x87 * x116;
-    let x2196 = x2194 - x119 * pr5 + x2195;
-    let x2197 = x844 + x845 + x76.powi(2) * x77.powi(2);
-    let x2198 = x83 * x84;
-    let x2199 = x87 * x89;
-    let x2200 = x87 * x368;
-    let x2201 = x83 * x368;
-    let x2202 = u16 * x101;
-    let x2203 = x96 * x227;
-    let x2204 = x2192 + x2203 + x101 * x231;
-    let x2205 = x845 + x846 + x101.powi(2);
-    let x2206 = x96 * x220;
-    let x2207 = x2195 + x2206 + x101 * x224;
-    let x2208 = x96 * x99;
-    let x2209 = x2199 + x2208 + x101 * x104;
-    let x2210 = x87 * pr9 - x95 * x96 - x100 * x101;
-    let x2211 = x90 * x101;
-    let x2212 = x91 * x96;
+    let x2194 = x87 * x114;
+    let x2195 = x91 * x120;
+    let x2196 = x2194 - x123 * pr5 + x2195;
+    let x2197 = x844 + x845 + x80.powi(2) * x81.powi(2);
+    let x2198 = x87 * x88;
+    let x2199 = x91 * x93;
+    let x2200 = x91 * x368;
+    let x2201 = x87 * x368;
+    let x2202 = u16 * x105;
+    let x2203 = x100 * x227;
+    let x2204 = x2192 + x2203 + x105 * x231;
+    let x2205 = x845 + x846 + x105.powi(2);
+    let x2206 = x100 * x220;
+    let x2207 = x2195 + x2206 + x105 * x224;
+    let x2208 = x100 * x103;
+    let x2209 = x2199 + x2208 + x105 * x108;
+    let x2210 = x91 * pr9 - x99 * x100 - x104 * x105;
+    let x2211 = x94 * x105;
+    let x2212 = x95 * x100;
     let x2213 = x2211 - x2212;
-    let x2214 = x90 * x96;
-    let x2215 = x91 * x101;
+    let x2214 = x94 * x100;
+    let x2215 = x95 * x105;
     let x2216 = x2214 + x2215;
     let x2217 = ie33 * x474;
     let x2218 = ie33 * x473;
     let x2219 = if11 * x515;
-    let x2220 = x28 * x74;
+    let x2220 = x32 * x78;
     let x2221 = x540 * pr8;
-    let x2222 = x28 * x539;
-    let x2223 = x28 * x538;
+    let x2222 = x32 * x539;
+    let x2223 = x32 * x538;
     let x2224 = x540 * pr19;
-    let x2225 = x157 * pr8 - x50 * x183 - x55 * x187;
-    let x2226 = x71 * pr8 - x50 * x176 - x55 * x180;
-    let x2227 = x39 * pr8 - x50 * x54 - x55 * x59;
-    let x2228 = x50.powi(2) + x27.powi(2) * x30.powi(2) + x55.powi(2);
-    let x2229 = x28 * x574;
-    let x2230 = x40 * x55;
-    let x2231 = x41 * x50;
+    let x2225 = x157 * pr8 - x54 * x183 - x59 * x187;
+    let x2226 = x75 * pr8 - x54 * x176 - x59 * x180;
+    let x2227 = x43 * pr8 - x54 * x58 - x59 * x63;
+    let x2228 = x54.powi(2) + x31.powi(2) * x34.powi(2) + x59.powi(2);
+    let x2229 = x32 * x574;
+    let x2230 = x44 * x59;
+    let x2231 = x45 * x54;
     let x2232 = x2230 - x2231;
-    let x2233 = x41 * x55;
+    let x2233 = x45 * x59;
     let x2234 = pr697 + x2233;
-    let x2235 = x29 * x283;
-    let x2236 = x29 * x157;
-    let x2237 = x30 * x151 + x2236;
-    let x2238 = x30 * x34;
-    let x2239 = x29 * x39;
+    let x2235 = x33 * x283;
+    let x2236 = x33 * x157;
+    let x2237 = x34 * x151 + x2236;
+    let x2238 = x34 * x38;
+    let x2239 = x33 * x43;
     let x2240 = x2238 + x2239;
-    let x2241 = x29 * pr376;
-    let x2242 = x30 * pr376;
+    let x2241 = x33 * pr376;
+    let x2242 = x34 * pr376;
     let x2243 = ig33 * x539;
     let x2244 = ig33 * x538;
-    let x2245 = x41 * x183 - x40 * x187;
-    let x2246 = x41 * x176 - x40 * x180;
-    let x2247 = x41 * x54 - x40 * x59;
-    let x2248 = x78 * x119;
+    let x2245 = x45 * x183 - x44 * x187;
+    let x2246 = x45 * x176 - x44 * x180;
+    let x2247 = x45 * x58 - x44 * x63;
+    let x2248 = x82 * x123;
     let x2249 = x617 * pr9;
-    let x2250 = x78 * x616;
-    let x2251 = x78 * x615;
+    let x2250 = x82 * x616;
+    let x2251 = x82 * x615;
     let x2252 = x617 * pr20;
-    let x2253 = x201 * pr9 - x95 * x227 - x100 * x231;
-    let x2254 = x116 * pr9 - x95 * x220 - x100 * x224;
-    let x2255 = x89 * pr9 - x95 * x99 - x100 * x104;
-    let x2256 = x95.powi(2) + x77.powi(2) * x80.powi(2) + x100.powi(2);
-    let x2257 = x78 * x651;
-    let x2258 = x90 * x100;
-    let x2259 = x91 * x95;
+    let x2253 = x201 * pr9 - x99 * x227 - x104 * x231;
+    let x2254 = x120 * pr9 - x99 * x220 - x104 * x224;
+    let x2255 = x93 * pr9 - x99 * x103 - x104 * x108;
+    let x2256 = x99.powi(2) + x81.powi(2) * x84.powi(2) + x104.powi(2);
+    let x2257 = x82 * x651;
+    let x2258 = x94 * x104;
+    let x2259 = x95 * x99;
     let x2260 = x2258 - x2259;
-    let x2261 = x91 * x100;
+    let x2261 = x95 * x104;
     let x2262 = pr715 + x2261;
-    let x2263 = x79 * x366;
-    let x2264 = x79 * x201;
-    let x2265 = x80 * x195 + x2264;
-    let x2266 = x80 * x84;
-    let x2267 = x79 * x89;
+    let x2263 = x83 * x366;
+    let x2264 = x83 * x201;
+    let x2265 = x84 * x195 + x2264;
+    let x2266 = x84 * x88;
+    let x2267 = x83 * x93;
     let x2268 = x2266 + x2267;
-    let x2269 = x79 * pr378;
-    let x2270 = x80 * pr378;
+    let x2269 = x83 * pr378;
+    let x2270 = x84 * pr378;
     let x2271 = ii33 * x616;
     let x2272 = ii33 * x615;
-    let x2273 = x91 * x227 - x90 * x231;
-    let x2274 = x91 * x220 - x90 * x224;
-    let x2275 = x91 * x99 - x90 * x104;
+    let x2273 = x95 * x227 - x94 * x231;
+    let x2274 = x95 * x220 - x94 * x224;
+    let x2275 = x95 * x103 - x94 * x108;
     let pr570 = id22 * x450;
     let x2276 = x2 * pr570;
     let pr571 = id22 * x2076;
@@ -9445,7 +9480,7 @@ pub fn dynamics_jacobian(
     let x2278 = u14 * pr5;
     let x2279 = u12 * x180;
     let x2280 = u16 * x224;
-    let pr430 = x2 * x140;
+    let pr430 = x2 * x144;
     let x2281 = x16 - pr430;
     let x2282 = x16 - x272 - x277 - x942;
     let x2283 = x16 - x272 - x303 - x307 - x942;
@@ -9456,8 +9491,8 @@ pub fn dynamics_jacobian(
     let x2288 = lam_10 + lam_12;
     let pr222 = u3.powi(2) * x3;
     let x2289 = x2281 * pr222;
-    let pr730 = x137 * pr256;
-    let x2290 = x140 * pr22 + 2.0 * pr730 - x3 * x862;
+    let pr730 = x141 * pr256;
+    let x2290 = x144 * pr22 + 2.0 * pr730 - x3 * x862;
     let pr221 = u3.powi(2) * x2;
     let x2291 = x2281 * pr221;
     let x2292 = x859 - x2291;
@@ -9482,7 +9517,7 @@ pub fn dynamics_jacobian(
     let x2309 = x2 * (x922 + x924 - x926 - x2307) - x3 * (x263 - x938 + x2304);
     let x2310 = u4 * (x271 - x1011);
     let x2311 = x270 * pr256;
-    let x2312 = x120 + x2310 - x2311 + x288 * pr22 + x289 * pr16 - x2 * x966
+    let x2312 = x124 + x2310 - x2311 + x288 * pr22 + x289 * pr16 - x2 * x966
         - l5 * (x2004 + x2005) - l5 * x1421;
     let x2313 = x2282 * pr221;
     let x2314 = x1036 + x2313;
@@ -9490,7 +9525,7 @@ pub fn dynamics_jacobian(
     let x2316 = x1023 - x2315;
     let x2317 = x2 * (x1032 - x1033 - x1034 - x1035 - x1037 + x1038 + x2313)
         + x3 * (x1021 - x1022 - x1024 - x1025 + x2315);
-    let x2318 = x120 + x164 * pr179 - x154 * x313 + x2310 - x2311 + x329 * pr22
+    let x2318 = x124 + x164 * pr179 - x154 * x313 + x2310 - x2311 + x329 * pr22
         + x330 * pr16 - x2 * x1080 - x160 * x1082 + l6 * (x1511 + x1512 + x1513 + x2038)
         - d12 * x1421;
     let x2319 = x2283 * pr221;
@@ -9500,7 +9535,7 @@ pub fn dynamics_jacobian(
     let x2323 = x2 * (x347 + x1142 + x1143 - x1144 + x1146 + x1147 + x1148 - x2319)
         + x3 * (x346 - x1131 + x1133 - x1134 + x1135 - x2321);
     let x2324 = u4 * (x271 + x1011);
-    let x2325 = x120 - x2311 - x2324 + x371 * pr22 - x372 * pr16 - x2 * x1172
+    let x2325 = x124 - x2311 - x2324 + x371 * pr22 - x372 * pr16 - x2 * x1172
         - l5 * (x2039 + x2040) - l5 * x1537;
     let x2326 = x2284 * pr221;
     let x2327 = x1239 + x2326;
@@ -9508,7 +9543,7 @@ pub fn dynamics_jacobian(
     let x2329 = x1227 - x2328;
     let x2330 = x2 * (x1235 - x1236 - x1237 - x1238 - x1240 + x1241 + x2326)
         + x3 * (x1224 + x1225 - x1226 - x1228 + x2328);
-    let x2331 = x120 + x208 * pr180 - x198 * x396 - x2311 - x2324 + x412 * pr22
+    let x2331 = x124 + x208 * pr180 - x198 * x396 - x2311 - x2324 + x412 * pr22
         - x413 * pr16 - x2 * x1283 - x204 * x1285 + l6 * (x1627 + x1628 + x1629 + x2073)
         - d12 * x1537;
     let x2332 = x2285 * pr221;
@@ -9553,11 +9588,11 @@ pub fn dynamics_jacobian(
     let pr672 = mg * x2355;
     let pr675 = mh * x2356;
     let x2359 = x2 * pr181 + x2 * pr168 + pr679 + pr682 - pr562 - pr565 - pr672 - pr675;
-    let x2360 = x137 * pr10;
-    let x2361 = 2.0 * (u5 * x137) + x2360;
-    let x2362 = x863 + u4.powi(2) * x137 + x2361 * pr10;
-    let pr394 = u3 * x140;
-    let x2363 = x860 + u3 * (pr394 + 2.0 * (x137 * pr16) + 2.0 * (x140 * pr120));
+    let x2360 = x141 * pr10;
+    let x2361 = 2.0 * (u5 * x141) + x2360;
+    let x2362 = x863 + u4.powi(2) * x141 + x2361 * pr10;
+    let pr394 = u3 * x144;
+    let x2363 = x860 + u3 * (pr394 + 2.0 * (x141 * pr16) + 2.0 * (x144 * pr120));
     let x2364 = 2.0 * (u4 * pr551) - x2361 * pr11;
     let x2365 = x3 * x2362 - x2 * x2364;
     let x2366 = x3 * x242;
@@ -9582,14 +9617,14 @@ pub fn dynamics_jacobian(
     let x2381 = x933 + x934 + x2379 + x2380;
     let pr395 = u3 * x262;
     let x2382 = u3
-        * (pr395 + x2373 + x3 * (x121 - x919) - x3 * (x122 + x2372)
+        * (pr395 + x2373 + x3 * (x125 - x919) - x3 * (x126 + x2372)
             + x2 * (u4 * x265 + x2371));
     let x2383 = x924 - x926 - x2382;
-    let x2384 = x2378 * pr11 - u4 * (x121 - 2.0 * x122 + x879 - x919);
+    let x2384 = x2378 * pr11 - u4 * (x125 - 2.0 * x126 + x879 - x919);
     let x2385 = x3 * x2381 + x2 * x2384;
     let x2386 = x270 * pr16;
     let x2387 = x275 * pr120;
-    let x2388 = x72 * pr16 + x3 * x1010;
+    let x2388 = x76 * pr16 + x3 * x1010;
     let pr606 = x3 * l5;
     let x2389 = u3
         * (x2386 + x2387 + u3 * x1677 + x3 * (x1012 - x1013) - x1016 * pr606 + l5 * x2388
@@ -9615,7 +9650,7 @@ pub fn dynamics_jacobian(
     let x2403 = x2400 * pr10;
     let x2404 = x336 + x1110 - x1111 - x1112 + x1113 + x1114 + x2402 - x2403;
     let x2405 = x3 * x2404 - x2 * x2401;
-    let x2406 = x117 * pr16 + x3 * x1214;
+    let x2406 = x121 * pr16 + x3 * x1214;
     let x2407 = u3
         * (x2386 + x2387 + u3 * x1680 + x3 * (x1215 - x1216) - x1219 * pr606 + l5 * x2406
             + x370 * pr16);
@@ -9645,21 +9680,21 @@ pub fn dynamics_jacobian(
     let pr677 = mi * x370;
     let pr680 = mj * x411;
     let x2424 = x685 + pr670 + pr673 + pr677 + pr680 + pr421 + pr563;
-    let x2425 = mc * (x148 + x140 * pr14) + mf * (x793 + x262 * pr14)
+    let x2425 = mc * (x148 + x144 * pr14) + mf * (x793 + x262 * pr14)
         + mg * (x0 * x300 + x297 * pr14) + mh * (x0 * x350 + x341 * pr14)
         + mi * (x0 * x383 + x380 * pr14) + mj * (x0 * x433 + x424 * pr14)
         + me * (x792 + x713 * pr14);
     let pr296 = mf * pr23;
-    let x2426 = x145 * pr296;
+    let x2426 = x27 * pr296;
     let pr561 = me * x7;
     let x2427 = (x253 * pr593 + x253 * pr87) * pr561 + x2426;
     let x2428 = mg * (x0 * pr70 - pr14 * pr57) - mh * (x0 * x735 - x729 * pr14);
     let x2429 = mg * (x0 * pr73 - pr14 * pr51) - mh * (x0 * x749 - x746 * pr14);
-    let x2430 = x0 * x71 - x68 * pr14;
+    let x2430 = x0 * x75 - x72 * pr14;
     let x2431 = x0 * x176 - x173 * pr14;
     let x2432 = mi * (x0 * pr71 - pr14 * pr58) - mj * (x0 * x772 - x766 * pr14);
     let x2433 = mi * (x0 * pr74 - pr14 * pr52) - mj * (x0 * x786 - x783 * pr14);
-    let x2434 = x0 * x116 - x113 * pr14;
+    let x2434 = x0 * x120 - x117 * pr14;
     let x2435 = x0 * x220 - x217 * pr14;
     let x2436 = x238 + x267 + x796 + mg * (x1 * x1677 + x287 * pr13)
         + mh * (x1 * x1678 + x328 * pr13) + mi * (x1 * x1680 + x370 * pr13)
@@ -9697,7 +9732,7 @@ pub fn dynamics_jacobian(
     let x2456 = x2454 + x2455;
     let x2457 = x3 * x2450 - x2 * x2456;
     let pr337 = me * pr15;
-    let x2458 = x2426 + x145 * pr337;
+    let x2458 = x2426 + x27 * pr337;
     let x2459 = x1651 + pr39 * pr72;
     let x2460 = me * (pr39 * pr580 - x1 * x2459) + (x0 * pr83 - x1 * x9) * pr50;
     let x2461 = x798 - me * (x257 - x0 * x1683);
@@ -9705,18 +9740,18 @@ pub fn dynamics_jacobian(
     let x2463 = x972 + (u9 + pr285) * pr4;
     let x2464 = x1684 - x2462 - u4 * pr36;
     let x2465 = x2 * x2463 - x3 * x2464;
-    let x2466 = x26 * pr21 + x3 * x25;
+    let x2466 = x30 * pr21 + x3 * x29;
     let x2467 = pr469 + x1031;
     let x2468 = l5 * (x2447 + u3 * x2451);
     let x2469 = x5 * (x1022 + x1024 - (x995 + x2468) * pr4)
         + u3 * (u4 * x2466 * pr2 + l5 * (x281 * x1685 + x283 * x1686) + l5 * x2465)
         + x2467 * pr7;
     let x2470 = x5 * x1030;
-    let x2471 = x2 * x25 - x26 * pr12;
-    let pr162 = x27 * x2471;
+    let x2471 = x2 * x29 - x30 * pr12;
+    let pr162 = x31 * x2471;
     let x2472 = x5 * pr469 + l5 * (2.0 * x1687 + x2470 - u3 * pr162);
-    let x2473 = x39 * pr238 + x994 * pr687 - x2472 * pr11 + x34 * pr237
-        + u4 * (x4 * pr469 - l5 * (x1684 - x2462 - x27 * (u4 * x25 - x26 * pr6)));
+    let x2473 = x43 * pr238 + x994 * pr687 - x2472 * pr11 + x38 * pr237
+        + u4 * (x4 * pr469 - l5 * (x1684 - x2462 - x31 * (u4 * x29 - x30 * pr6)));
     let x2474 = l5 * (x869 + x2447);
     let x2475 = u4 * (x971 + x974) + x2472 * pr10 + x2467 * pr6
         - x4 * (x1022 + x1024 - (x995 + x2474) * pr4);
@@ -9734,11 +9769,11 @@ pub fn dynamics_jacobian(
     let x2482 = x5 * x1054;
     let x2483 = d12 * pr162;
     let x2484 = x1694 + x2483;
-    let pr192 = x5 * x51;
+    let pr192 = x5 * x55;
     let x2485 = u3 * x2484 - x5 * x1138 - d12 * (x1687 + x2470) - x1693 * pr7
         + l6 * (x1690 + x2482 + u12 * pr192);
-    let pr185 = x4 * x51;
-    let x2486 = x59 * pr197 - x34 * x1098 + x39 * x1104 + x1106 * pr36 + x2485 * pr11
+    let pr185 = x4 * x55;
+    let x2486 = x63 * pr197 - x38 * x1098 + x43 * x1104 + x1106 * pr36 + x2485 * pr11
         + u4
             * (u4 * x1692 + x4 * x1138 - d12 * (x1684 - x2462) - x1693 * pr6
                 + l6 * (x1688 - x2477 - u12 * pr185));
@@ -9750,29 +9785,29 @@ pub fn dynamics_jacobian(
     let pr751 = x2466 * pr268;
     let x2490 = x1 * pr751 + x2489 * pr261;
     let pr375 = mg * pr115;
-    let x2491 = mh * (x0 * pr84 - pr14 * pr60) + x143 * pr375;
+    let x2491 = mh * (x0 * pr84 - pr14 * pr60) + x25 * pr375;
     let pr323 = x2240 * pr2;
     let x2492 = x2 * pr323 + pr12 * pr34;
-    let x2493 = x34 * pr139;
-    let x2494 = x39 * x726;
+    let x2493 = x38 * pr139;
+    let x2494 = x43 * x726;
     let x2495 = x355 - x2493 - x2494;
     let x2496 = x2 * x2495 - x732 * pr12;
     let x2497 = mg * (x1 * x2492 + pr34 * pr87) + mh * (x732 * pr87 - x1 * x2496);
-    let x2498 = x29 * x34;
-    let x2499 = x30 * x39;
+    let x2498 = x33 * x38;
+    let x2499 = x34 * x43;
     let x2500 = x2498 - x2499;
     let pr307 = l5 * x2500;
     let x2501 = pr12 * pr30 + x2 * pr307;
-    let x2502 = x34 * pr175;
-    let x2503 = x39 * pr54;
+    let x2502 = x38 * pr175;
+    let x2503 = x43 * pr54;
     let x2504 = x357 - x2502 + x2503;
     let x2505 = x752 * pr12 - x2 * x2504;
     let x2506 = mg * (x1 * x2501 + pr30 * pr87) + mh * (x1 * x2505 + x752 * pr87);
-    let x2507 = x1 * x1686 + x37 * pr87;
-    let x2508 = x1 * x1689 + x51 * pr87;
+    let x2507 = x1 * x1686 + x41 * pr87;
+    let x2508 = x1 * x1689 + x55 * pr87;
     let pr77 = l5 * mg;
     let x2509 = (x0 * pr162 + pr4 * pr88) * pr77 + mh * (x0 * x2484 + x1 * pr60);
-    let x2510 = pr490 - x27 * x946;
+    let x2510 = pr490 - x31 * x946;
     let x2511 = x4 * x2510;
     let x2512 = x951 * pr627;
     let x2513 = x2511 + x2512;
@@ -9781,26 +9816,26 @@ pub fn dynamics_jacobian(
     let x2516 = x2511 + x2512 + u4 * pr126;
     let x2517 = x3 * x2516;
     let x2518 = x2 * pr314 + x3 * pr148;
-    let pr68 = x30 * x74;
+    let pr68 = x34 * x78;
     let x2519 = x2 * pr116 + x3 * pr68;
     let x2520 = l5 * (x2240 * pr26 - x978 * pr36) + l5 * x2510;
     let x2521 = x978 * pr62 + x951 * pr62;
     let x2522 = x1450 + x1666;
-    let x2523 = x27 * x283;
+    let x2523 = x31 * x283;
     let pr379 = u9 * x2522;
     let x2524 = pr379 + u9 * (x2523 - x285 * pr137);
-    let pr32 = x30 * x72;
+    let pr32 = x34 * x76;
     let x2525 = u11 * pr163;
     let x2526 = x1042 - x2525;
     let pr484 = u9 * x2526;
-    let x2527 = x27 * x281;
+    let x2527 = x31 * x281;
     let x2528 = pr484 - u9 * (x2527 - x285 * pr163);
-    let x2529 = 2.0 * x2235 + 2.0 * (x30 * x281);
+    let x2529 = 2.0 * x2235 + 2.0 * (x34 * x281);
     let pr547 = u4 * l5;
     let pr171 = l5 * x1697;
-    let pr459 = l5 * x62;
+    let pr459 = l5 * x66;
     let pr527 = x2529 * pr26;
-    let pr461 = l5 * x68;
+    let pr461 = l5 * x72;
     let x2530 = u3
         * (x1880 * pr547 + pr120 * pr171
             - l5 * (x281 * x2518 - x283 * x2519 - x2237 * pr26)
@@ -9813,34 +9848,34 @@ pub fn dynamics_jacobian(
     let x2533 = u5 * pr195 - l5 * (x721 * pr26 + x281 * pr100 - x283 * pr32)
         + l5 * (x2531 - x2532 + u3 * x1698);
     let x2534 = u4.powi(2) * l5;
-    let pr457 = l5 * x33;
-    let pr458 = l5 * x37;
-    let x2535 = x26
-        * (x27 * (l5 * pr527 - x30 * pr238 + x29 * pr237) + x28 * (x995 + x2534))
+    let pr457 = l5 * x37;
+    let pr458 = l5 * x41;
+    let x2535 = x30
+        * (x31 * (l5 * pr527 - x34 * pr238 + x33 * pr237) + x32 * (x995 + x2534))
         + x2533 * pr11 - x2524 * pr457 - x2528 * pr458
         - u4
             * (u5 * pr171 - l5 * (x723 * pr26 + x281 * pr148 - x283 * pr68)
                 - l5 * x2513);
-    let pr460 = l5 * x65;
-    let pr462 = l5 * x71;
+    let pr460 = l5 * x69;
+    let pr462 = l5 * x75;
     let x2536 = u4 * (l5 * (x719 * pr26 + x978 * pr4) + l5 * x2514) + x2533 * pr10
         - x2520 * pr6 + x2521 * pr7 + x2524 * pr460 + x994 * pr195 + pr169 * pr527
         + pr148 * pr237 + x2528 * pr462 - pr68 * pr238;
     let x2537 = x2 * x2535 + x3 * x2536;
-    let x2538 = x26 * x987;
+    let x2538 = x30 * x987;
     let x2539 = x1699 - x2538;
-    let x2540 = x40 * pr311 + x1091;
-    let x2541 = x26 * x2540;
-    let x2542 = x41 * x2539;
+    let x2540 = x44 * pr311 + x1091;
+    let x2541 = x30 * x2540;
+    let x2542 = x45 * x2539;
     let x2543 = x1700 + x2541 + x2542;
-    let pr313 = x25 * x55;
-    let x2544 = x5 * x124 - x4 * pr313;
-    let x2545 = x25 * x987;
+    let pr313 = x29 * x59;
+    let x2544 = x5 * x128 - x4 * pr313;
+    let x2545 = x29 * x987;
     let x2546 = x1701 + x2545;
-    let x2547 = x41 * x2546;
-    let x2548 = x25 * x2540;
+    let x2547 = x45 * x2546;
+    let x2548 = x29 * x2540;
     let x2549 = x1702 + x2547 - x2548;
-    let x2550 = x28 * x1064;
+    let x2550 = x32 * x1064;
     let x2551 = x1066 * pr380;
     let x2552 = x2550 + x2551;
     let x2553 = x5 * pr313;
@@ -9849,7 +9884,7 @@ pub fn dynamics_jacobian(
     let x2556 = x4 * x2549;
     let x2557 = x5 * x2552;
     let x2558 = x2555 + x2556 + x2557;
-    let pr114 = x26 * x55;
+    let pr114 = x30 * x59;
     let x2559 = x3 * pr114;
     let x2560 = x2 * x2544;
     let x2561 = x2559 + x2560;
@@ -9858,35 +9893,35 @@ pub fn dynamics_jacobian(
     let x2564 = l6 * x2544;
     let x2565 = x1706 - x2564;
     let x2566 = l6 * pr114;
-    let x2567 = x125 + x2566;
-    let x2568 = x25 * pr266;
-    let x2569 = x126 + x2568;
+    let x2567 = x129 + x2566;
+    let x2568 = x29 * pr266;
+    let x2569 = x130 + x2568;
     let x2570 = x2569 * pr6;
     let x2571 = x1708 * pr7;
     let x2572 = d12 * pr137 + l6 * x1704;
-    let pr270 = x25 * x50;
+    let pr270 = x29 * x54;
     let x2573 = x5 * x1704 - x4 * pr270;
-    let pr53 = x26 * x50;
+    let pr53 = x30 * x54;
     let x2574 = x2 * pr53 - x3 * x2573;
-    let x2575 = x1090 - x30 * (x314 + x1081 + pr0 * pr26);
-    let x2576 = x323 - x27 * x2575;
+    let x2575 = x1090 - x34 * (x314 + x1081 + pr0 * pr26);
+    let x2576 = x323 - x31 * x2575;
     let pr219 = pr26 * pr54;
     let pr213 = u9 * x2572;
-    let x2577 = u5 * x1708 + x25 * x2576 - x34 * pr219 - x39 * pr213
+    let x2577 = u5 * x1708 + x29 * x2576 - x38 * pr219 - x43 * pr213
         - d12 * (pr490 - u10 * pr36) - l6 * (x1702 + x2547 - x2548 - u12 * pr270);
     let x2578 = u12 * x1704;
     let pr651 = d12 * u10;
-    let x2579 = x28 * pr651 + u5 * x2569 - x27 * (pr179 - x30 * pr213 + x29 * pr219)
-        - x28 * x2575 + l6 * (x2550 + x2551 + x2578);
+    let x2579 = x32 * pr651 + u5 * x2569 - x31 * (pr179 - x34 * pr213 + x33 * pr219)
+        - x32 * x2575 + l6 * (x2550 + x2551 + x2578);
     let x2580 = 2.0 * u12 - 2.0 * x279 + 2.0 * x280;
-    let x2581 = l6 * (x2580 * pr26 * pr247 - x40 * pr379) - x1082 * pr483 + x285 * pr213
+    let x2581 = l6 * (x2580 * pr26 * pr247 - x44 * pr379) - x1082 * pr483 + x285 * pr213
         - d12 * pr379;
     let x2582 = 2.0 * u12 - x279 + x280;
-    let x2583 = u10 - x976 + x29 * x2582;
+    let x2583 = u10 - x976 + x33 * x2582;
     let x2584 = x313 * pr483
-        - l6 * (u9 * (2.0 * (x27 * pr245) - x2583 * pr381) + x40 * pr484) - x285 * pr219
+        - l6 * (u9 * (2.0 * (x31 * pr245) - x2583 * pr381) + x44 * pr484) - x285 * pr219
         - d12 * pr484;
-    let x2585 = x29 * x1082 + x30 * (x311 + x312 - 2.0 * (l6 * pr245));
+    let x2585 = x33 * x1082 + x34 * (x311 + x312 - 2.0 * (l6 * pr245));
     let x2586 = x281 * pr219;
     let x2587 = x283 * pr213;
     let x2588 = pr0 * pr379;
@@ -9895,11 +9930,11 @@ pub fn dynamics_jacobian(
     let x2591 = u3
         * (u3 * x2563 + x2565 * pr16 - x2567 * pr22 - x3 * (x2570 - x2571) - x313 * x2518
             + x151 * pr219 + x1082 * x2519 + x157 * pr213
-            + (x281 * x1698 + x30 * x163 * pr26) * pr0
+            + (x281 * x1698 + x34 * x163 * pr26) * pr0
             + l6 * (x2 * x2543 - x3 * x2558 - u4 * x2561 + u12 * x2574)
-            + d12 * (x2515 - x2517)) - x2579 * pr6 + x1098 * pr100 + x62 * x2581
-        - x2554 * pr197 + x2577 * pr7 + x1104 * pr32 + x68 * x2584 + x1106 * x1697
-        - x72 * x2590;
+            + d12 * (x2515 - x2517)) - x2579 * pr6 + x1098 * pr100 + x66 * x2581
+        - x2554 * pr197 + x2577 * pr7 + x1104 * pr32 + x72 * x2584 + x1106 * x1697
+        - x76 * x2590;
     let x2592 = x4 * x2552;
     let x2593 = x5 * x2549;
     let x2594 = u5 * x2544;
@@ -9909,22 +9944,22 @@ pub fn dynamics_jacobian(
     let x2598 = x5 * pr270;
     let x2599 = x1705 + x2598;
     let x2600 = u3 * x2597 + x2569 * pr7 + x1708 * pr6
-        - (x281 * x1697 - pr26 * pr32) * pr0 - x313 * pr100 - x62 * pr219 + x1082 * pr32
-        - x68 * pr213 + l6 * (x2592 - x2593 - x2594 + u12 * x2599)
+        - (x281 * x1697 - pr26 * pr32) * pr0 - x313 * pr100 - x66 * pr219 + x1082 * pr32
+        - x72 * pr213 + l6 * (x2592 - x2593 - x2594 + u12 * x2599)
         + d12 * (x2531 - x2532);
     let x2601 = u4
         * (u4 * x2567 + x2570 - x2571 - (x281 * x1695 + pr26 * pr68) * pr0 + x313 * pr148
-            + x65 * pr219 + x71 * pr213 - x1082 * pr68
+            + x69 * pr219 + x75 * pr213 - x1082 * pr68
             + l6 * (x2555 + x2556 + x2557 + u12 * x2573) + d12 * x2513)
-        + x26
-            * (x27 * (x2586 + x2587 - x2588 + x2589 - x29 * x1098 - x30 * x1104)
-                + x28 * x1106) + x2600 * pr11 + x33 * x2581 + pr114 * pr197
-        + x37 * x2584;
+        + x30
+            * (x31 * (x2586 + x2587 - x2588 + x2589 - x33 * x1098 - x34 * x1104)
+                + x32 * x1106) + x2600 * pr11 + x37 * x2581 + pr114 * pr197
+        + x41 * x2584;
     let x2602 = u4
-        * (u4 * x2565 + x33 * pr219 + x37 * pr213 + x26 * x2576 + d12 * (pr488 + x2277)
+        * (u4 * x2565 + x37 * pr219 + x41 * pr213 + x30 * x2576 + d12 * (pr488 + x2277)
             + l6 * (x1700 + x2541 + x2542 + u12 * pr53)) + x2600 * pr10 + x2579 * pr7
-        - x1098 * pr148 - x65 * x2581 - x1104 * pr68 + x2577 * pr6 - x71 * x2584
-        + x1106 * x1695 + x74 * x2590 - x2544 * pr197;
+        - x1098 * pr148 - x69 * x2581 - x1104 * pr68 + x2577 * pr6 - x75 * x2584
+        + x1106 * x1695 + x78 * x2590 - x2544 * pr197;
     let x2603 = x2 * x2601 + x3 * x2602;
     let x2604 = x3 * x2567 - x2 * x2565;
     let pr748 = x1880 * pr77;
@@ -9935,84 +9970,84 @@ pub fn dynamics_jacobian(
     let pr389 = x719 * pr62;
     let pr320 = x723 * pr62;
     let x2609 = x2 * pr389 - x3 * pr320;
-    let pr382 = x28 * pr54;
-    let x2610 = pr100 * pr139 + x62 * pr382 - x726 * pr32 + x68 * x2572
-        - (x2102 - x27 * x1697) * pr101;
-    let x2611 = x29 * pr139;
-    let x2612 = (x2611 - x30 * (x333 + 2.0 * x334 + x358)) * pr4 - x33 * pr382
-        - x37 * x2572;
-    let x2613 = (x2220 + x27 * x1695) * pr101 - pr139 * pr148 - x65 * pr382 - x71 * x2572
+    let pr382 = x32 * pr54;
+    let x2610 = pr100 * pr139 + x66 * pr382 - x726 * pr32 + x72 * x2572
+        - (x2102 - x31 * x1697) * pr101;
+    let x2611 = x33 * pr139;
+    let x2612 = (x2611 - x34 * (x333 + 2.0 * x334 + x358)) * pr4 - x37 * pr382
+        - x41 * x2572;
+    let x2613 = (x2220 + x31 * x1695) * pr101 - pr139 * pr148 - x69 * pr382 - x75 * x2572
         + x726 * pr68;
     let x2614 = x2 * x2612 - x3 * x2613;
     let pr319 = x721 * pr62;
     let x2615 = mg * (x1 * x2609 - x0 * pr319) - mh * (x1 * x2614 + x0 * x2610);
     let x2616 = x3 * pr169 + x2 * pr115;
-    let x2617 = x1697 * pr271 + x72 * x725;
-    let x2618 = x1695 * pr271 - x74 * x725;
-    let x2619 = x27 * x725;
+    let x2617 = x1697 * pr271 + x76 * x725;
+    let x2618 = x1695 * pr271 - x78 * x725;
+    let x2619 = x31 * x725;
     let x2620 = x356 - x2619;
-    let pr215 = x26 * x2620;
+    let pr215 = x30 * x2620;
     let x2621 = x3 * x2618 + x2 * pr215;
     let x2622 = mg * (x1 * x2616 + x0 * pr156) + mh * (x0 * x2617 - x1 * x2621);
     let x2623 = x1 * x2519 + x0 * pr32;
     let x2624 = x1 * x2574 + x0 * x2599;
     let x2625 = (x0 * x1698 + x1 * x1697) * pr77 + mh * (x0 * x2597 + x1 * x2563);
-    let x2626 = x41 * x1454;
+    let x2626 = x45 * x1454;
     let x2627 = x1711 - x2626;
-    let x2628 = x41 * x1457;
+    let x2628 = x45 * x1457;
     let x2629 = x1712 + x2628;
-    let x2630 = x27 * (x30 * pr245 + x41 * pr486);
+    let x2630 = x31 * (x34 * pr245 + x45 * pr486);
     let x2631 = x1713 - x2630;
     let x2632 = x4 * x2629;
     let x2633 = x5 * x2631;
-    let pr48 = x41 * x68;
+    let pr48 = x45 * x72;
     let x2634 = u5 * pr48;
     let x2635 = x2632 - x2633 - x2634;
-    let pr128 = x41 * x71;
+    let pr128 = x45 * x75;
     let x2636 = x2 * pr128;
     let x2637 = x1893 + x2636;
-    let pr127 = x40 * x71;
+    let pr127 = x44 * x75;
     let x2638 = x2 * pr91 - x3 * pr127;
     let pr280 = x283 * pr0;
-    let pr383 = x41 * pr8;
-    let x2639 = pr36 * pr280 - x34 * x1714 + x34 * x1082
+    let pr383 = x45 * pr8;
+    let x2639 = pr36 * pr280 - x38 * x1714 + x38 * x1082
         + l6 * (2.0 * x1712 + x2628 + u5 * pr383);
-    let x2640 = x28 * pr280 - (x315 - x1081) * pr19
-        - l6 * (pr8 * pr245 - x1713 + x2630 - x41 * pr292);
-    let x2641 = x327 + x1103 - l6 * (x41 * (2.0 * x1099 - 2.0 * x1100) - x40 * x989);
-    let x2642 = x1096 - x285 * x1714 + l6 * (x1095 + x41 * (x992 - x993 - 2.0 * x1093));
-    let x2643 = x281 * x1714 - l6 * (2.0 * (x283 * pr245) + x41 * x989) - x281 * x1082;
+    let x2640 = x32 * pr280 - (x315 - x1081) * pr19
+        - l6 * (pr8 * pr245 - x1713 + x2630 - x45 * pr292);
+    let x2641 = x327 + x1103 - l6 * (x45 * (2.0 * x1099 - 2.0 * x1100) - x44 * x989);
+    let x2642 = x1096 - x285 * x1714 + l6 * (x1095 + x45 * (x992 - x993 - 2.0 * x1093));
+    let x2643 = x281 * x1714 - l6 * (2.0 * (x283 * pr245) + x45 * x989) - x281 * x1082;
     let pr331 = u4 * l6;
     let x2644 = u3
         * (x151 * x1714 + x163 * pr280 + x2637 * pr331 - pr102 * pr120 - x151 * x1082
             + l6 * (u4 * x2637 + x3 * x2635 - x2 * x2627 - u12 * x2638 - u3 * pr48))
-        + x2639 * pr7 + x68 * x1098 - x2640 * pr6 - x62 * x2641 + x62 * x1104
-        + x68 * x2642 - x72 * x2643 - u12.powi(2) * pr102;
+        + x2639 * pr7 + x72 * x1098 - x2640 * pr6 - x66 * x2641 + x66 * x1104
+        + x72 * x2642 - x76 * x2643 - u12.powi(2) * pr102;
     let x2645 = x5 * x2629;
     let x2646 = x4 * x2631;
     let x2647 = u5 * pr128;
     let x2648 = x2 * pr92 - x3 * pr128;
     let x2649 = u3 * x2648;
-    let pr75 = x40 * x68;
+    let pr75 = x44 * x72;
     let x2650 = u12 * pr75;
-    let x2651 = x72 * pr280 - x62 * x1714 + u5 * pr164 + x62 * x1082
+    let x2651 = x76 * pr280 - x66 * x1714 + u5 * pr164 + x66 * x1082
         + l6 * (x2645 + x2646 + x2647 - x2649 + x2650);
     let x2652 = u12 * pr127;
-    let x2653 = u12.powi(2) * x37 * pr0
+    let x2653 = u12.powi(2) * x41 * pr0
         + u4
-            * (x74 * pr280 - x65 * x1714 - u5 * pr102 + x65 * x1082
-                + l6 * (x2632 - x2633 - x2634 + u4 * pr92 + x2652)) - x37 * x1098
-        - x2651 * pr11 + x33 * x2641 - x33 * x1104 - x37 * x2642 - x2643 * pr4;
+            * (x78 * pr280 - x69 * x1714 - u5 * pr102 + x69 * x1082
+                + l6 * (x2632 - x2633 - x2634 + u4 * pr92 + x2652)) - x41 * x1098
+        - x2651 * pr11 + x37 * x2641 - x37 * x1104 - x41 * x2642 - x2643 * pr4;
     let x2654 = u4 * pr128;
     let x2655 = u4
-        * (x33 * x1714 + pr4 * pr280 - x33 * x1082 - l6 * (2.0 * x1711 - x2626 - x2654))
-        + x2639 * pr6 - x71 * x1098 + u12.powi(2) * pr164 + x2651 * pr10 + x2640 * pr7
-        + x65 * x2641 - x65 * x1104 - x71 * x2642 + x74 * x2643;
+        * (x37 * x1714 + pr4 * pr280 - x37 * x1082 - l6 * (2.0 * x1711 - x2626 - x2654))
+        + x2639 * pr6 - x75 * x1098 + u12.powi(2) * pr164 + x2651 * pr10 + x2640 * pr7
+        + x69 * x2641 - x69 * x1104 - x75 * x2642 + x78 * x2643;
     let x2656 = x2 * x2653 - x3 * x2655;
     let pr390 = x725 * pr19;
-    let x2657 = x72 * pr325 - x62 * pr390 + x62 * x726;
-    let x2658 = pr214 * pr271 + x33 * pr390 - x33 * x726;
-    let x2659 = x74 * pr325 - x65 * pr390 + x65 * x726;
+    let x2657 = x76 * pr325 - x66 * pr390 + x66 * x726;
+    let x2658 = pr214 * pr271 + x37 * pr390 - x37 * x726;
+    let x2659 = x78 * pr325 - x69 * pr390 + x69 * x726;
     let x2660 = x2 * x2658 + x3 * x2659;
     let x2661 = x1 * x2660 + x0 * x2657;
     let x2662 = x1 * x2638 - x0 * pr75;
@@ -10020,54 +10055,54 @@ pub fn dynamics_jacobian(
     let x2664 = x2 * x1477;
     let x2665 = x3 * x1488;
     let x2666 = u4 * x184;
-    let pr129 = x41 * x281;
+    let pr129 = x45 * x281;
     let pr199 = l6 * x571;
-    let x2667 = l6 * (pr36 * pr176 + x34 * pr129) + x39 * pr199
-        + l6 * (x1478 + x1479 - u5 * x50 - u12 * x59);
-    let x2668 = pr8 * pr199 - l6 * (x28 * pr176 + pr19 * pr129)
+    let x2667 = l6 * (pr36 * pr176 + x38 * pr129) + x43 * pr199
+        + l6 * (x1478 + x1479 - u5 * x54 - u12 * x63);
+    let x2668 = pr8 * pr199 - l6 * (x32 * pr176 + pr19 * pr129)
         + l6 * (x1482 + x1483 + x1665 - x1867);
-    let x2669 = l6 * (x1105 - x40 * x1094) - x285 * pr199;
-    let x2670 = x40 * x1101 + x41 * (x286 - x988 + x990 - 2.0 * x1102);
+    let x2669 = l6 * (x1105 - x44 * x1094) - x285 * pr199;
+    let x2670 = x44 * x1101 + x45 * (x286 - x988 + x990 - 2.0 * x1102);
     let x2671 = x1097 + x283 * pr199;
     let x2672 = u12 * x187;
     let pr473 = l6 * x2670;
-    let x2673 = u12.powi(2) * pr110 - x2667 * pr7 - x2668 * pr6 - x62 * x2669
-        - x68 * pr473 - x72 * x2671
+    let x2673 = u12.powi(2) * pr110 - x2667 * pr7 - x2668 * pr6 - x66 * x2669
+        - x72 * pr473 - x76 * x2671
         - u3
             * (x184 * pr331 - pr110 * pr120 - l6 * (x151 * pr129 - x163 * pr176)
                 - x157 * pr199 - l6 * (u3 * x173 + x2664 - x2665 - x2666 - x2672));
-    let x2674 = x74 * pr176;
-    let x2675 = x65 * pr129;
-    let x2676 = x72 * pr176;
-    let x2677 = x62 * pr129;
-    let x2678 = u5 * pr144 + l6 * (x2676 + x2677) + x68 * pr199
+    let x2674 = x78 * pr176;
+    let x2675 = x69 * pr129;
+    let x2676 = x76 * pr176;
+    let x2677 = x66 * pr129;
+    let x2678 = u5 * pr144 + l6 * (x2676 + x2677) + x72 * pr199
         - l6 * (x1491 - x1492 - x1493 + pr537 + x2106);
-    let x2679 = u4 * x51;
-    let x2680 = x51 * pr197 - x33 * x2669 - x37 * pr473 - x2678 * pr11 + x2671 * pr4
+    let x2679 = u4 * x55;
+    let x2680 = x55 * pr197 - x37 * x2669 - x41 * pr473 - x2678 * pr11 + x2671 * pr4
         - u4
-            * (u5 * pr110 - l6 * (x2674 + x2675) - x71 * pr199
+            * (u5 * pr110 - l6 * (x2674 + x2675) - x75 * pr199
                 - l6 * (x1485 + x1486 - x1487 - x2279 + x2679));
-    let x2681 = x33 * pr129;
+    let x2681 = x37 * pr129;
     let x2682 = pr4 * pr176;
     let x2683 = u12.powi(2) * pr144
         - u4
-            * (l6 * (x2681 - x2682) + x37 * pr199 + l6 * (x1475 + x1476 - x1789 - x2176))
-        + x2667 * pr6 - x2668 * pr7 - x65 * x2669 - x71 * pr473 + x2678 * pr10
-        - x74 * x2671;
+            * (l6 * (x2681 - x2682) + x41 * pr199 + l6 * (x1475 + x1476 - x1789 - x2176))
+        + x2667 * pr6 - x2668 * pr7 - x69 * x2669 - x75 * pr473 + x2678 * pr10
+        - x78 * x2671;
     let x2684 = x2 * x2680 - x3 * x2683;
-    let x2685 = x40 * x72 + x41 * x62;
+    let x2685 = x44 * x76 + x45 * x66;
     let pr373 = l6 * pr8;
-    let x2686 = x2685 * pr373 + x68 * pr266;
-    let x2687 = x56 * pr373 + x37 * pr266;
-    let x2688 = x40 * x74 + x41 * x65;
-    let x2689 = x2688 * pr373 + x71 * pr266;
+    let x2686 = x2685 * pr373 + x72 * pr266;
+    let x2687 = x60 * pr373 + x41 * pr266;
+    let x2688 = x44 * x78 + x45 * x69;
+    let x2689 = x2688 * pr373 + x75 * pr266;
     let x2690 = x2 * x2687 - x3 * x2689;
     let x2691 = x0 * x2686 - x1 * x2690;
-    let x2692 = x30 * pr48;
-    let x2693 = x29 * x2685 - x2692;
-    let x2694 = x29 * x2688 - x30 * pr128;
-    let x2695 = x29 * x56;
-    let x2696 = x30 * pr92;
+    let x2692 = x34 * pr48;
+    let x2693 = x33 * x2685 - x2692;
+    let x2694 = x33 * x2688 - x34 * pr128;
+    let x2695 = x33 * x60;
+    let x2696 = x34 * pr92;
     let x2697 = x2695 - x2696;
     let pr202 = l6 * x2694;
     let pr203 = l6 * x2697;
@@ -10078,17 +10113,17 @@ pub fn dynamics_jacobian(
     let x2701 = x1178 + (u13 + pr285) * pr5;
     let x2702 = x1715 - x2700 - u4 * pr37;
     let x2703 = x2 * x2701 - x3 * x2702;
-    let x2704 = x76 * pr21 + x3 * x75;
+    let x2704 = x80 * pr21 + x3 * x79;
     let x2705 = pr470 + x1234;
     let x2706 = x5 * (x1226 + x1228 - (x1201 + x2468) * pr5)
         + u3 * (u4 * x2704 * pr3 + l5 * (x364 * x1716 + x366 * x1717) + l5 * x2703)
         + x2705 * pr7;
     let x2707 = x5 * x1233;
-    let x2708 = x2 * x75 - x76 * pr12;
-    let pr165 = x77 * x2708;
+    let x2708 = x2 * x79 - x80 * pr12;
+    let pr165 = x81 * x2708;
     let x2709 = x5 * pr470 + l5 * (2.0 * x1718 + x2707 - u3 * pr165);
-    let x2710 = x89 * pr240 + x1200 * pr705 - x2709 * pr11 + x84 * pr239
-        + u4 * (x4 * pr470 - l5 * (x1715 - x2700 - x77 * (u4 * x75 - x76 * pr6)));
+    let x2710 = x93 * pr240 + x1200 * pr705 - x2709 * pr11 + x88 * pr239
+        + u4 * (x4 * pr470 - l5 * (x1715 - x2700 - x81 * (u4 * x79 - x80 * pr6)));
     let x2711 = u4 * (x1177 + x1180) + x2709 * pr10 + x2705 * pr6
         - x4 * (x1226 + x1228 - (x1201 + x2474) * pr5);
     let x2712 = x3 * x2711 - x2 * x2710;
@@ -10105,11 +10140,11 @@ pub fn dynamics_jacobian(
     let x2718 = x5 * x1257;
     let x2719 = d12 * pr165;
     let x2720 = x1725 + x2719;
-    let pr193 = x5 * x96;
+    let pr193 = x5 * x100;
     let x2721 = u3 * x2720 - x5 * x1341 - d12 * (x1718 + x2707) - x1724 * pr7
         + l6 * (x1721 + x2718 + u16 * pr193);
-    let pr187 = x4 * x96;
-    let x2722 = x104 * pr198 - x84 * x1301 + x89 * x1307 + x1309 * pr37 + x2721 * pr11
+    let pr187 = x4 * x100;
+    let x2722 = x108 * pr198 - x88 * x1301 + x93 * x1307 + x1309 * pr37 + x2721 * pr11
         + u4
             * (u4 * x1723 + x4 * x1341 - d12 * (x1715 - x2700) - x1724 * pr6
                 + l6 * (x1719 - x2713 - u16 * pr187));
@@ -10121,29 +10156,29 @@ pub fn dynamics_jacobian(
     let pr754 = x2704 * pr269;
     let x2726 = x1 * pr754 + x2725 * pr262;
     let pr377 = mi * pr118;
-    let x2727 = mj * (x0 * pr85 - pr14 * pr61) + x143 * pr377;
+    let x2727 = mj * (x0 * pr85 - pr14 * pr61) + x25 * pr377;
     let pr324 = x2268 * pr3;
     let x2728 = x2 * pr324 + pr12 * pr35;
-    let x2729 = x84 * pr140;
-    let x2730 = x89 * x763;
+    let x2729 = x88 * pr140;
+    let x2730 = x93 * x763;
     let x2731 = x438 - x2729 - x2730;
     let x2732 = x2 * x2731 - x769 * pr12;
     let x2733 = mi * (x1 * x2728 + pr35 * pr87) + mj * (x769 * pr87 - x1 * x2732);
-    let x2734 = x79 * x84;
-    let x2735 = x80 * x89;
+    let x2734 = x83 * x88;
+    let x2735 = x84 * x93;
     let x2736 = x2734 - x2735;
     let pr308 = l5 * x2736;
     let x2737 = pr12 * pr31 + x2 * pr308;
-    let x2738 = x84 * pr177;
-    let x2739 = x89 * pr56;
+    let x2738 = x88 * pr177;
+    let x2739 = x93 * pr56;
     let x2740 = x440 - x2738 + x2739;
     let x2741 = x789 * pr12 - x2 * x2740;
     let x2742 = mi * (x1 * x2737 + pr31 * pr87) + mj * (x1 * x2741 + x789 * pr87);
-    let x2743 = x1 * x1717 + x87 * pr87;
-    let x2744 = x1 * x1720 + x96 * pr87;
+    let x2743 = x1 * x1717 + x91 * pr87;
+    let x2744 = x1 * x1720 + x100 * pr87;
     let pr78 = l5 * mi;
     let x2745 = (x0 * pr165 + pr5 * pr88) * pr78 + mj * (x0 * x2720 + x1 * pr61);
-    let x2746 = pr508 - x77 * x1152;
+    let x2746 = pr508 - x81 * x1152;
     let x2747 = x4 * x2746;
     let x2748 = x1157 * pr631;
     let x2749 = x2747 + x2748;
@@ -10152,25 +10187,25 @@ pub fn dynamics_jacobian(
     let x2752 = x2747 + x2748 + u4 * pr130;
     let x2753 = x3 * x2752;
     let x2754 = x2 * pr318 + x3 * pr149;
-    let pr69 = x80 * x119;
+    let pr69 = x84 * x123;
     let x2755 = x2 * pr119 + x3 * pr69;
     let x2756 = l5 * (x2268 * pr27 - x1184 * pr37) + l5 * x2746;
     let x2757 = x1184 * pr63 + x1157 * pr63;
     let x2758 = x1566 + x1668;
-    let x2759 = x77 * x366;
+    let x2759 = x81 * x366;
     let pr384 = u13 * x2758;
     let x2760 = pr384 + u13 * (x2759 - x368 * pr138);
-    let pr33 = x80 * x117;
+    let pr33 = x84 * x121;
     let x2761 = u15 * pr166;
     let x2762 = x1245 - x2761;
     let pr502 = u13 * x2762;
-    let x2763 = x77 * x364;
+    let x2763 = x81 * x364;
     let x2764 = pr502 - u13 * (x2763 - x368 * pr166);
-    let x2765 = 2.0 * x2263 + 2.0 * (x80 * x364);
+    let x2765 = 2.0 * x2263 + 2.0 * (x84 * x364);
     let pr172 = l5 * x1728;
-    let pr465 = l5 * x107;
+    let pr465 = l5 * x111;
     let pr528 = x2765 * pr27;
-    let pr467 = l5 * x113;
+    let pr467 = l5 * x117;
     let x2766 = u3
         * (x1941 * pr547 + pr120 * pr172
             - l5 * (x364 * x2754 - x366 * x2755 - x2265 * pr27)
@@ -10182,34 +10217,34 @@ pub fn dynamics_jacobian(
     let pr196 = l5 * x1726;
     let x2769 = u5 * pr196 - l5 * (x758 * pr27 + x364 * pr103 - x366 * pr33)
         + l5 * (x2767 - x2768 + u3 * x1729);
-    let pr463 = l5 * x83;
-    let pr464 = l5 * x87;
-    let x2770 = x76
-        * (x77 * (l5 * pr528 - x80 * pr240 + x79 * pr239) + x78 * (x1201 + x2534))
+    let pr463 = l5 * x87;
+    let pr464 = l5 * x91;
+    let x2770 = x80
+        * (x81 * (l5 * pr528 - x84 * pr240 + x83 * pr239) + x82 * (x1201 + x2534))
         + x2769 * pr11 - x2760 * pr463 - x2764 * pr464
         - u4
             * (u5 * pr172 - l5 * (x760 * pr27 + x364 * pr149 - x366 * pr69)
                 - l5 * x2749);
-    let pr466 = l5 * x110;
-    let pr468 = l5 * x116;
+    let pr466 = l5 * x114;
+    let pr468 = l5 * x120;
     let x2771 = u4 * (l5 * (x756 * pr27 + x1184 * pr5) + l5 * x2750) + x2769 * pr10
         - x2756 * pr6 + x2757 * pr7 + x2760 * pr466 + x1200 * pr196 + pr170 * pr528
         + pr149 * pr239 + x2764 * pr468 - pr69 * pr240;
     let x2772 = x2 * x2770 + x3 * x2771;
-    let x2773 = x76 * x1193;
+    let x2773 = x80 * x1193;
     let x2774 = x1730 - x2773;
-    let x2775 = x90 * pr315 + x1294;
-    let x2776 = x76 * x2775;
-    let x2777 = x91 * x2774;
+    let x2775 = x94 * pr315 + x1294;
+    let x2776 = x80 * x2775;
+    let x2777 = x95 * x2774;
     let x2778 = x1731 + x2776 + x2777;
-    let pr317 = x75 * x100;
-    let x2779 = x5 * x128 - x4 * pr317;
-    let x2780 = x75 * x1193;
+    let pr317 = x79 * x104;
+    let x2779 = x5 * x132 - x4 * pr317;
+    let x2780 = x79 * x1193;
     let x2781 = x1732 + x2780;
-    let x2782 = x91 * x2781;
-    let x2783 = x75 * x2775;
+    let x2782 = x95 * x2781;
+    let x2783 = x79 * x2775;
     let x2784 = x1733 + x2782 - x2783;
-    let x2785 = x78 * x1267;
+    let x2785 = x82 * x1267;
     let x2786 = x1269 * pr385;
     let x2787 = x2785 + x2786;
     let x2788 = x5 * pr317;
@@ -10218,7 +10253,7 @@ pub fn dynamics_jacobian(
     let x2791 = x4 * x2784;
     let x2792 = x5 * x2787;
     let x2793 = x2790 + x2791 + x2792;
-    let pr117 = x76 * x100;
+    let pr117 = x80 * x104;
     let x2794 = x3 * pr117;
     let x2795 = x2 * x2779;
     let x2796 = x2794 + x2795;
@@ -10227,35 +10262,35 @@ pub fn dynamics_jacobian(
     let x2799 = l6 * x2779;
     let x2800 = x1737 - x2799;
     let x2801 = l6 * pr117;
-    let x2802 = x129 + x2801;
-    let x2803 = x75 * pr267;
-    let x2804 = x130 + x2803;
+    let x2802 = x133 + x2801;
+    let x2803 = x79 * pr267;
+    let x2804 = x134 + x2803;
     let x2805 = x2804 * pr6;
     let x2806 = x1739 * pr7;
     let x2807 = d12 * pr138 + l6 * x1735;
-    let pr273 = x75 * x95;
+    let pr273 = x79 * x99;
     let x2808 = x5 * x1735 - x4 * pr273;
-    let pr55 = x76 * x95;
+    let pr55 = x80 * x99;
     let x2809 = x2 * pr55 - x3 * x2808;
-    let x2810 = x1293 - x80 * (x397 + x1284 + pr1 * pr27);
-    let x2811 = x406 - x77 * x2810;
+    let x2810 = x1293 - x84 * (x397 + x1284 + pr1 * pr27);
+    let x2811 = x406 - x81 * x2810;
     let pr220 = pr27 * pr56;
     let pr216 = u13 * x2807;
-    let x2812 = u5 * x1739 + x75 * x2811 - x84 * pr220 - x89 * pr216
+    let x2812 = u5 * x1739 + x79 * x2811 - x88 * pr220 - x93 * pr216
         - d12 * (pr508 - u14 * pr37) - l6 * (x1733 + x2782 - x2783 - u16 * pr273);
     let x2813 = u16 * x1735;
     let pr652 = d12 * u14;
-    let x2814 = x78 * pr652 + u5 * x2804 - x77 * (pr180 - x80 * pr216 + x79 * pr220)
-        - x78 * x2810 + l6 * (x2785 + x2786 + x2813);
+    let x2814 = x82 * pr652 + u5 * x2804 - x81 * (pr180 - x84 * pr216 + x83 * pr220)
+        - x82 * x2810 + l6 * (x2785 + x2786 + x2813);
     let x2815 = 2.0 * u16 - 2.0 * x362 + 2.0 * x363;
-    let x2816 = l6 * (x2815 * pr27 * pr250 - x90 * pr384) - x1285 * pr501 + x368 * pr216
+    let x2816 = l6 * (x2815 * pr27 * pr250 - x94 * pr384) - x1285 * pr501 + x368 * pr216
         - d12 * pr384;
     let x2817 = 2.0 * u16 - x362 + x363;
-    let x2818 = u14 - x1182 + x79 * x2817;
+    let x2818 = u14 - x1182 + x83 * x2817;
     let x2819 = x396 * pr501
-        - l6 * (u13 * (2.0 * (x77 * pr248) - x2818 * pr386) + x90 * pr502) - x368 * pr220
+        - l6 * (u13 * (2.0 * (x81 * pr248) - x2818 * pr386) + x94 * pr502) - x368 * pr220
         - d12 * pr502;
-    let x2820 = x79 * x1285 + x80 * (x394 + x395 - 2.0 * (l6 * pr248));
+    let x2820 = x83 * x1285 + x84 * (x394 + x395 - 2.0 * (l6 * pr248));
     let x2821 = x364 * pr220;
     let x2822 = x366 * pr216;
     let x2823 = pr1 * pr384;
@@ -10264,11 +10299,11 @@ pub fn dynamics_jacobian(
     let x2826 = u3
         * (u3 * x2798 + x2800 * pr16 - x2802 * pr22 - x3 * (x2805 - x2806) - x396 * x2754
             + x195 * pr220 + x1285 * x2755 + x201 * pr216
-            + (x364 * x1729 + x80 * x207 * pr27) * pr1
+            + (x364 * x1729 + x84 * x207 * pr27) * pr1
             + l6 * (x2 * x2778 - x3 * x2793 - u4 * x2796 + u16 * x2809)
-            + d12 * (x2751 - x2753)) - x2814 * pr6 + x1301 * pr103 + x107 * x2816
-        - x2789 * pr198 + x2812 * pr7 + x1307 * pr33 + x113 * x2819 + x1309 * x1728
-        - x117 * x2825;
+            + d12 * (x2751 - x2753)) - x2814 * pr6 + x1301 * pr103 + x111 * x2816
+        - x2789 * pr198 + x2812 * pr7 + x1307 * pr33 + x117 * x2819 + x1309 * x1728
+        - x121 * x2825;
     let x2827 = x4 * x2787;
     let x2828 = x5 * x2784;
     let x2829 = u5 * x2779;
@@ -10278,22 +10313,22 @@ pub fn dynamics_jacobian(
     let x2833 = x5 * pr273;
     let x2834 = x1736 + x2833;
     let x2835 = u3 * x2832 + x2804 * pr7 + x1739 * pr6
-        - (x364 * x1728 - pr27 * pr33) * pr1 - x396 * pr103 - x107 * pr220 + x1285 * pr33
-        - x113 * pr216 + l6 * (x2827 - x2828 - x2829 + u16 * x2834)
+        - (x364 * x1728 - pr27 * pr33) * pr1 - x396 * pr103 - x111 * pr220 + x1285 * pr33
+        - x117 * pr216 + l6 * (x2827 - x2828 - x2829 + u16 * x2834)
         + d12 * (x2767 - x2768);
     let x2836 = u4
         * (u4 * x2802 + x2805 - x2806 - (x364 * x1726 + pr27 * pr69) * pr1 + x396 * pr149
-            + x110 * pr220 + x116 * pr216 - x1285 * pr69
+            + x114 * pr220 + x120 * pr216 - x1285 * pr69
             + l6 * (x2790 + x2791 + x2792 + u16 * x2808) + d12 * x2749)
-        + x76
-            * (x77 * (x2821 + x2822 - x2823 + x2824 - x79 * x1301 - x80 * x1307)
-                + x78 * x1309) + x2835 * pr11 + x83 * x2816 + pr117 * pr198
-        + x87 * x2819;
+        + x80
+            * (x81 * (x2821 + x2822 - x2823 + x2824 - x83 * x1301 - x84 * x1307)
+                + x82 * x1309) + x2835 * pr11 + x87 * x2816 + pr117 * pr198
+        + x91 * x2819;
     let x2837 = u4
-        * (u4 * x2800 + x83 * pr220 + x87 * pr216 + x76 * x2811 + d12 * (pr506 + x2278)
+        * (u4 * x2800 + x87 * pr220 + x91 * pr216 + x80 * x2811 + d12 * (pr506 + x2278)
             + l6 * (x1731 + x2776 + x2777 + u16 * pr55)) + x2835 * pr10 + x2814 * pr7
-        - x1301 * pr149 - x110 * x2816 - x1307 * pr69 + x2812 * pr6 - x116 * x2819
-        + x1309 * x1726 + x119 * x2825 - x2779 * pr198;
+        - x1301 * pr149 - x114 * x2816 - x1307 * pr69 + x2812 * pr6 - x120 * x2819
+        + x1309 * x1726 + x123 * x2825 - x2779 * pr198;
     let x2838 = x2 * x2836 + x3 * x2837;
     let x2839 = x2 * x2800 - x3 * x2802;
     let pr749 = x1941 * pr78;
@@ -10304,84 +10339,84 @@ pub fn dynamics_jacobian(
     let pr391 = x756 * pr63;
     let pr322 = x760 * pr63;
     let x2844 = x2 * pr391 - x3 * pr322;
-    let pr387 = x78 * pr56;
-    let x2845 = pr103 * pr140 + x107 * pr387 - x763 * pr33 + x113 * x2807
-        - (x2135 - x77 * x1728) * pr104;
-    let x2846 = x79 * pr140;
-    let x2847 = (x2846 - x80 * (x416 + 2.0 * x417 + x441)) * pr5 - x83 * pr387
-        - x87 * x2807;
-    let x2848 = (x2248 + x77 * x1726) * pr104 - pr140 * pr149 - x110 * pr387
-        - x116 * x2807 + x763 * pr69;
+    let pr387 = x82 * pr56;
+    let x2845 = pr103 * pr140 + x111 * pr387 - x763 * pr33 + x117 * x2807
+        - (x2135 - x81 * x1728) * pr104;
+    let x2846 = x83 * pr140;
+    let x2847 = (x2846 - x84 * (x416 + 2.0 * x417 + x441)) * pr5 - x87 * pr387
+        - x91 * x2807;
+    let x2848 = (x2248 + x81 * x1726) * pr104 - pr140 * pr149 - x114 * pr387
+        - x120 * x2807 + x763 * pr69;
     let x2849 = x2 * x2847 - x3 * x2848;
     let pr321 = x758 * pr63;
     let x2850 = mi * (x1 * x2844 - x0 * pr321) - mj * (x1 * x2849 + x0 * x2845);
     let x2851 = x3 * pr170 + x2 * pr118;
-    let x2852 = x1728 * pr274 + x117 * x762;
-    let x2853 = x1726 * pr274 - x119 * x762;
-    let x2854 = x77 * x762;
+    let x2852 = x1728 * pr274 + x121 * x762;
+    let x2853 = x1726 * pr274 - x123 * x762;
+    let x2854 = x81 * x762;
     let x2855 = x439 - x2854;
-    let pr218 = x76 * x2855;
+    let pr218 = x80 * x2855;
     let x2856 = x3 * x2853 + x2 * pr218;
     let x2857 = mi * (x1 * x2851 + x0 * pr157) + mj * (x0 * x2852 - x1 * x2856);
     let x2858 = x1 * x2755 + x0 * pr33;
     let x2859 = x1 * x2809 + x0 * x2834;
     let x2860 = (x0 * x1729 + x1 * x1728) * pr78 + mj * (x0 * x2832 + x1 * x2798);
-    let x2861 = x91 * x1570;
+    let x2861 = x95 * x1570;
     let x2862 = x1742 - x2861;
-    let x2863 = x91 * x1573;
+    let x2863 = x95 * x1573;
     let x2864 = x1743 + x2863;
-    let x2865 = x77 * (x80 * pr248 + x91 * pr504);
+    let x2865 = x81 * (x84 * pr248 + x95 * pr504);
     let x2866 = x1744 - x2865;
     let x2867 = x4 * x2864;
     let x2868 = x5 * x2866;
-    let pr49 = x91 * x113;
+    let pr49 = x95 * x117;
     let x2869 = u5 * pr49;
     let x2870 = x2867 - x2868 - x2869;
-    let pr132 = x91 * x116;
+    let pr132 = x95 * x120;
     let x2871 = x2 * pr132;
     let x2872 = x1954 + x2871;
-    let pr131 = x90 * x116;
+    let pr131 = x94 * x120;
     let x2873 = x2 * pr93 - x3 * pr131;
     let pr281 = x366 * pr1;
-    let pr388 = x91 * pr9;
-    let x2874 = pr37 * pr281 - x84 * x1745 + x84 * x1285
+    let pr388 = x95 * pr9;
+    let x2874 = pr37 * pr281 - x88 * x1745 + x88 * x1285
         + l6 * (2.0 * x1743 + x2863 + u5 * pr388);
-    let x2875 = x78 * pr281 - (x398 - x1284) * pr20
-        - l6 * (pr9 * pr248 - x1744 + x2865 - x91 * pr293);
-    let x2876 = x410 + x1306 - l6 * (x91 * (2.0 * x1302 - 2.0 * x1303) - x90 * x1195);
+    let x2875 = x82 * pr281 - (x398 - x1284) * pr20
+        - l6 * (pr9 * pr248 - x1744 + x2865 - x95 * pr293);
+    let x2876 = x410 + x1306 - l6 * (x95 * (2.0 * x1302 - 2.0 * x1303) - x94 * x1195);
     let x2877 = x1299 - x368 * x1745
-        + l6 * (x1298 + x91 * (x1198 - x1199 - 2.0 * x1296));
-    let x2878 = x364 * x1745 - l6 * (2.0 * (x366 * pr248) + x91 * x1195) - x364 * x1285;
+        + l6 * (x1298 + x95 * (x1198 - x1199 - 2.0 * x1296));
+    let x2878 = x364 * x1745 - l6 * (2.0 * (x366 * pr248) + x95 * x1195) - x364 * x1285;
     let x2879 = u3
         * (x195 * x1745 + x207 * pr281 + x2872 * pr331 - pr105 * pr120 - x195 * x1285
             + l6 * (u4 * x2872 + x3 * x2870 - x2 * x2862 - u16 * x2873 - u3 * pr49))
-        + x2874 * pr7 + x113 * x1301 - x2875 * pr6 - x107 * x2876 + x107 * x1307
-        + x113 * x2877 - x117 * x2878 - u16.powi(2) * pr105;
+        + x2874 * pr7 + x117 * x1301 - x2875 * pr6 - x111 * x2876 + x111 * x1307
+        + x117 * x2877 - x121 * x2878 - u16.powi(2) * pr105;
     let x2880 = x5 * x2864;
     let x2881 = x4 * x2866;
     let x2882 = u5 * pr132;
     let x2883 = x2 * pr94 - x3 * pr132;
     let x2884 = u3 * x2883;
-    let pr76 = x90 * x113;
+    let pr76 = x94 * x117;
     let x2885 = u16 * pr76;
-    let x2886 = x117 * pr281 - x107 * x1745 + u5 * pr167 + x107 * x1285
+    let x2886 = x121 * pr281 - x111 * x1745 + u5 * pr167 + x111 * x1285
         + l6 * (x2880 + x2881 + x2882 - x2884 + x2885);
     let x2887 = u16 * pr131;
-    let x2888 = u16.powi(2) * x87 * pr1
+    let x2888 = u16.powi(2) * x91 * pr1
         + u4
-            * (x119 * pr281 - x110 * x1745 - u5 * pr105 + x110 * x1285
-                + l6 * (x2867 - x2868 - x2869 + u4 * pr94 + x2887)) - x87 * x1301
-        - x2886 * pr11 + x83 * x2876 - x83 * x1307 - x87 * x2877 - x2878 * pr5;
+            * (x123 * pr281 - x114 * x1745 - u5 * pr105 + x114 * x1285
+                + l6 * (x2867 - x2868 - x2869 + u4 * pr94 + x2887)) - x91 * x1301
+        - x2886 * pr11 + x87 * x2876 - x87 * x1307 - x91 * x2877 - x2878 * pr5;
     let x2889 = u4 * pr132;
     let x2890 = u4
-        * (x83 * x1745 + pr5 * pr281 - x83 * x1285 - l6 * (2.0 * x1742 - x2861 - x2889))
-        + x2874 * pr6 - x116 * x1301 + u16.powi(2) * pr167 + x2886 * pr10 + x2875 * pr7
-        + x110 * x2876 - x110 * x1307 - x116 * x2877 + x119 * x2878;
+        * (x87 * x1745 + pr5 * pr281 - x87 * x1285 - l6 * (2.0 * x1742 - x2861 - x2889))
+        + x2874 * pr6 - x120 * x1301 + u16.powi(2) * pr167 + x2886 * pr10 + x2875 * pr7
+        + x114 * x2876 - x114 * x1307 - x120 * x2877 + x123 * x2878;
     let x2891 = x2 * x2888 - x3 * x2890;
     let pr392 = x762 * pr20;
-    let x2892 = x117 * pr326 - x107 * pr392 + x107 * x763;
-    let x2893 = pr217 * pr274 + x83 * pr392 - x83 * x763;
-    let x2894 = x119 * pr326 - x110 * pr392 + x110 * x763;
+    let x2892 = x121 * pr326 - x111 * pr392 + x111 * x763;
+    let x2893 = pr217 * pr274 + x87 * pr392 - x87 * x763;
+    let x2894 = x123 * pr326 - x114 * pr392 + x114 * x763;
     let x2895 = x2 * x2893 + x3 * x2894;
     let x2896 = x1 * x2895 + x0 * x2892;
     let x2897 = x1 * x2873 - x0 * pr76;
@@ -10389,54 +10424,54 @@ pub fn dynamics_jacobian(
     let x2899 = x2 * x1593;
     let x2900 = x3 * x1604;
     let x2901 = u4 * x228;
-    let pr133 = x91 * x364;
+    let pr133 = x95 * x364;
     let pr200 = l6 * x648;
-    let x2902 = l6 * (pr37 * pr178 + x84 * pr133) + x89 * pr200
-        + l6 * (x1594 + x1595 - u5 * x95 - u16 * x104);
-    let x2903 = pr9 * pr200 - l6 * (x78 * pr178 + pr20 * pr133)
+    let x2902 = l6 * (pr37 * pr178 + x88 * pr133) + x93 * pr200
+        + l6 * (x1594 + x1595 - u5 * x99 - u16 * x108);
+    let x2903 = pr9 * pr200 - l6 * (x82 * pr178 + pr20 * pr133)
         + l6 * (x1598 + x1599 + x1667 - x1928);
-    let x2904 = l6 * (x1308 - x90 * x1297) - x368 * pr200;
-    let x2905 = x90 * x1304 + x91 * (x369 - x1194 + x1196 - 2.0 * x1305);
+    let x2904 = l6 * (x1308 - x94 * x1297) - x368 * pr200;
+    let x2905 = x94 * x1304 + x95 * (x369 - x1194 + x1196 - 2.0 * x1305);
     let x2906 = x1300 + x366 * pr200;
     let x2907 = u16 * x231;
     let pr474 = l6 * x2905;
-    let x2908 = u16.powi(2) * pr111 - x2902 * pr7 - x2903 * pr6 - x107 * x2904
-        - x113 * pr474 - x117 * x2906
+    let x2908 = u16.powi(2) * pr111 - x2902 * pr7 - x2903 * pr6 - x111 * x2904
+        - x117 * pr474 - x121 * x2906
         - u3
             * (x228 * pr331 - pr111 * pr120 - l6 * (x195 * pr133 - x207 * pr178)
                 - x201 * pr200 - l6 * (u3 * x217 + x2899 - x2900 - x2901 - x2907));
-    let x2909 = x119 * pr178;
-    let x2910 = x110 * pr133;
-    let x2911 = x117 * pr178;
-    let x2912 = x107 * pr133;
-    let x2913 = u5 * pr145 + l6 * (x2911 + x2912) + x113 * pr200
+    let x2909 = x123 * pr178;
+    let x2910 = x114 * pr133;
+    let x2911 = x121 * pr178;
+    let x2912 = x111 * pr133;
+    let x2913 = u5 * pr145 + l6 * (x2911 + x2912) + x117 * pr200
         - l6 * (x1607 - x1608 - x1609 + pr538 + x2139);
-    let x2914 = u4 * x96;
-    let x2915 = x96 * pr198 - x83 * x2904 - x87 * pr474 - x2913 * pr11 + x2906 * pr5
+    let x2914 = u4 * x100;
+    let x2915 = x100 * pr198 - x87 * x2904 - x91 * pr474 - x2913 * pr11 + x2906 * pr5
         - u4
-            * (u5 * pr111 - l6 * (x2909 + x2910) - x116 * pr200
+            * (u5 * pr111 - l6 * (x2909 + x2910) - x120 * pr200
                 - l6 * (x1601 + x1602 - x1603 - x2280 + x2914));
-    let x2916 = x83 * pr133;
+    let x2916 = x87 * pr133;
     let x2917 = pr5 * pr178;
     let x2918 = u16.powi(2) * pr145
         - u4
-            * (l6 * (x2916 - x2917) + x87 * pr200 + l6 * (x1591 + x1592 - x1818 - x2202))
-        + x2902 * pr6 - x2903 * pr7 - x110 * x2904 - x116 * pr474 + x2913 * pr10
-        - x119 * x2906;
+            * (l6 * (x2916 - x2917) + x91 * pr200 + l6 * (x1591 + x1592 - x1818 - x2202))
+        + x2902 * pr6 - x2903 * pr7 - x114 * x2904 - x120 * pr474 + x2913 * pr10
+        - x123 * x2906;
     let x2919 = x2 * x2915 - x3 * x2918;
-    let x2920 = x90 * x117 + x91 * x107;
+    let x2920 = x94 * x121 + x95 * x111;
     let pr374 = l6 * pr9;
-    let x2921 = x2920 * pr374 + x113 * pr267;
-    let x2922 = x101 * pr374 + x87 * pr267;
-    let x2923 = x90 * x119 + x91 * x110;
-    let x2924 = x2923 * pr374 + x116 * pr267;
+    let x2921 = x2920 * pr374 + x117 * pr267;
+    let x2922 = x105 * pr374 + x91 * pr267;
+    let x2923 = x94 * x123 + x95 * x114;
+    let x2924 = x2923 * pr374 + x120 * pr267;
     let x2925 = x2 * x2922 - x3 * x2924;
     let x2926 = x0 * x2921 - x1 * x2925;
-    let x2927 = x80 * pr49;
-    let x2928 = x79 * x2920 - x2927;
-    let x2929 = x79 * x2923 - x80 * pr132;
-    let x2930 = x79 * x101;
-    let x2931 = x80 * pr94;
+    let x2927 = x84 * pr49;
+    let x2928 = x83 * x2920 - x2927;
+    let x2929 = x83 * x2923 - x84 * pr132;
+    let x2930 = x83 * x105;
+    let x2931 = x84 * pr94;
     let x2932 = x2930 - x2931;
     let pr205 = l6 * x2929;
     let pr206 = l6 * x2932;
@@ -10453,30 +10488,30 @@ pub fn dynamics_jacobian(
     let x2941 = x237 + x266 + x714 + mg * (x0 * x1677 - x287 * pr14)
         + mh * (x0 * x1678 - x328 * pr14) + mi * (x0 * x1680 - x370 * pr14)
         + mj * (x0 * x1681 - x411 * pr14);
-    let x2942 = mc * (x147 - x140 * pr13) + mf * (x698 - x262 * pr13)
+    let x2942 = mc * (x147 - x144 * pr13) + mf * (x698 - x262 * pr13)
         + mg * (x1 * x300 - x297 * pr13) + mh * (x1 * x350 - x341 * pr13)
         + mi * (x1 * x383 - x380 * pr13) + mj * (x1 * x433 - x424 * pr13)
         + me * (x694 - x713 * pr13);
-    let x2943 = x146 * pr296;
+    let x2943 = x28 * pr296;
     let x2944 = (x253 * pr88 - x253 * pr586) * pr561 + x2943;
     let x2945 = mg * (pr13 * pr57 + x1 * pr70) - mh * (x1 * x735 + x729 * pr13);
     let x2946 = mg * (x1 * pr73 + pr13 * pr51) - mh * (x1 * x749 + x746 * pr13);
-    let x2947 = x1 * x71 + x68 * pr13;
+    let x2947 = x1 * x75 + x72 * pr13;
     let x2948 = x1 * x176 + x173 * pr13;
     let x2949 = mi * (pr13 * pr58 + x1 * pr71) - mj * (x1 * x772 + x766 * pr13);
     let x2950 = mi * (x1 * pr74 + pr13 * pr52) - mj * (x1 * x786 + x783 * pr13);
-    let x2951 = x1 * x116 + x113 * pr13;
+    let x2951 = x1 * x120 + x117 * pr13;
     let x2952 = x1 * x220 + x217 * pr13;
     let x2953 = x716 + me * (x256 + x1 * x1683);
-    let x2954 = x2943 + x146 * pr337;
+    let x2954 = x2943 + x28 * pr337;
     let x2955 = me * (pr39 * pr587 + x0 * x2459) + (x1 * pr83 + x0 * x9) * pr50;
     let x2956 = (pr4 * pr87 - x1 * pr162) * pr77 + mh * (x0 * pr60 - x1 * x2484);
     let x2957 = x0 * pr751 + x2489 * pr259;
-    let x2958 = mh * (x1 * pr84 + pr13 * pr60) + x144 * pr375;
+    let x2958 = mh * (x1 * pr84 + pr13 * pr60) + x26 * pr375;
     let x2959 = mg * (x0 * x2492 - pr34 * pr88) - mh * (x0 * x2496 + x732 * pr88);
     let x2960 = mg * (pr30 * pr88 - x0 * x2501) + mh * (x752 * pr88 - x0 * x2505);
-    let x2961 = x37 * pr88 - x0 * x1686;
-    let x2962 = x51 * pr88 - x0 * x1689;
+    let x2961 = x41 * pr88 - x0 * x1686;
+    let x2962 = x55 * pr88 - x0 * x1689;
     let x2963 = (x0 * x1697 - x1 * x1698) * pr77 + mh * (x0 * x2563 - x1 * x2597);
     let x2964 = x0 * pr748 - x2604 * pr259;
     let x2965 = mg * (x1 * pr195 - pr13 * pr171) + mh * (x1 * x2606 - x2607 * pr13);
@@ -10491,11 +10526,11 @@ pub fn dynamics_jacobian(
     let x2974 = x1 * pr201 - x0 * x2698;
     let x2975 = (pr5 * pr87 - x1 * pr165) * pr78 + mj * (x0 * pr61 - x1 * x2720);
     let x2976 = x0 * pr754 + x2725 * pr260;
-    let x2977 = mj * (x1 * pr85 + pr13 * pr61) + x144 * pr377;
+    let x2977 = mj * (x1 * pr85 + pr13 * pr61) + x26 * pr377;
     let x2978 = mi * (x0 * x2728 - pr35 * pr88) - mj * (x0 * x2732 + x769 * pr88);
     let x2979 = mi * (pr31 * pr88 - x0 * x2737) + mj * (x789 * pr88 - x0 * x2741);
-    let x2980 = x87 * pr88 - x0 * x1717;
-    let x2981 = x96 * pr88 - x0 * x1720;
+    let x2980 = x91 * pr88 - x0 * x1717;
+    let x2981 = x100 * pr88 - x0 * x1720;
     let x2982 = (x0 * x1728 - x1 * x1729) * pr78 + mj * (x0 * x2798 - x1 * x2832);
     let x2983 = x0 * pr749 + x2839 * pr260;
     let x2984 = mi * (x1 * pr196 - pr13 * pr172) + mj * (x1 * x2841 - x2842 * pr13);
@@ -10508,8 +10543,8 @@ pub fn dynamics_jacobian(
     let x2991 = x1 * pr76 + x0 * x2873;
     let x2992 = x0 * x2925 + x1 * x2921;
     let x2993 = x1 * pr204 - x0 * x2933;
-    let x2994 = x137 * x867;
-    let x2995 = x137 * (x866 + x2289);
+    let x2994 = x141 * x867;
+    let x2995 = x141 * (x866 + x2289);
     let x2996 = x693 * x2296;
     let x2997 = x693 * x917;
     let x2998 = x265 * x940;
@@ -10601,27 +10636,27 @@ pub fn dynamics_jacobian(
     let x3064 = x157.powi(2);
     let x3065 = x154 * x538 + x164 * x540 - x160 * x539
         - u3 * (x151.powi(2) + x3064 + x163.powi(2));
-    let x3066 = x71 * x157;
-    let x3067 = x65 * x151 - x74 * x163 + x3066;
-    let x3068 = x39 * x157;
-    let x3069 = x34 * x151 - x163 * pr36 + x3068;
-    let x3070 = x29 * x151 - x30 * x157;
-    let x3071 = x28 * x163 - x27 * x3070;
+    let x3066 = x75 * x157;
+    let x3067 = x69 * x151 - x78 * x163 + x3066;
+    let x3068 = x43 * x157;
+    let x3069 = x38 * x151 - x163 * pr36 + x3068;
+    let x3070 = x33 * x151 - x34 * x157;
+    let x3071 = x32 * x163 - x31 * x3070;
     let pr544 = u3 * x2094;
     let pr403 = u3 * x3067;
     let pr397 = u3 * x2167;
     let pr404 = u3 * x3069;
     let pr405 = u3 * x3071;
     let x3072 = u3
-        * (x957 - x960 - x967 - x968 - x72 * x3065 + x164 * x544 + x163 * pr544)
-        - u4 * (pr4 * pr403 + x74 * pr397) - u5 * (x28 * pr404 + pr36 * pr405);
+        * (x957 - x960 - x967 - x968 - x76 * x3065 + x164 * x544 + x163 * pr544)
+        - u4 * (pr4 * pr403 + x78 * pr397) - u5 * (x32 * pr404 + pr36 * pr405);
     let x3073 = x157 * x540 + x163 * x539;
     let x3074 = u3 * (ig11 * x3073 - ig33 * x3073);
     let x3075 = ig11
         * (u3
             * (u4 * x154 - x2 * x1047 + x3 * x1437 - x163 * x281 + x157 * x285
-                - x151 * pr544 + x154 * x544 - x62 * x3065)
-            - u4 * (x65 * pr397 - x33 * pr403) - u5 * (pr19 * pr404 + x34 * pr405));
+                - x151 * pr544 + x154 * x544 - x66 * x3065)
+            - u4 * (x69 * pr397 - x37 * pr403) - u5 * (pr19 * pr404 + x38 * pr405));
     let x3076 = x3074 + x3075;
     let x3077 = u4 * x160;
     let x3078 = x2 * x1454;
@@ -10632,16 +10667,16 @@ pub fn dynamics_jacobian(
     let x3082 = ig11
         * (u3
             * (x3077 + x3078 + x3079 - x151 * x285 - x163 * x283 - x2094 * pr282
-                + x160 * x544 - x68 * x3065) + u5 * (pr8 * pr404 - x39 * pr405)
-            - u4 * (x71 * pr397 - x37 * pr403));
+                + x160 * x544 - x72 * x3065) + u5 * (pr8 * pr404 - x43 * pr405)
+            - u4 * (x75 * pr397 - x41 * pr403));
     let x3083 = x3081 + x3082;
     let x3084 = x184 * x572 + x160 * x574 + x188 * x573
         - u3 * (x3064 + x183.powi(2) + x187.powi(2));
     let x3085 = x3066 + x176 * x183 + x180 * x187;
-    let x3086 = x3068 + x54 * x183 + x59 * x187;
+    let x3086 = x3068 + x58 * x183 + x63 * x187;
     let pr539 = u3 * x281;
     let x3087 = x285 * pr282 - x2245 * pr539;
-    let x3088 = x40 * x183 + x41 * x187;
+    let x3088 = x44 * x183 + x45 * x187;
     let x3089 = x283 * pr282 + x3088 * pr539;
     let x3090 = x187 * x574 + x157 * x573;
     let pr398 = u3 * x2178;
@@ -10652,42 +10687,42 @@ pub fn dynamics_jacobian(
         + ih11
             * (u3
                 * (x2664 - x2665 - x2666 + x2672 + x2109 * pr537 - x184 * x578
-                    + x173 * x3084) + u4 * (x176 * pr398 - x51 * pr406)
-                + u5 * (x50 * pr407 + x54 * pr401) - x40 * x3087 - x41 * x3089);
+                    + x173 * x3084) + u4 * (x176 * pr398 - x55 * pr406)
+                + u5 * (x54 * pr407 + x58 * pr401) - x44 * x3087 - x45 * x3089);
     let x3092 = u3
         * (x1073 - x1074 - x1075 - x1107 + u3 * x187 * x2109 - x188 * x578
-            + x177 * x3084) + u4 * (x180 * pr398 - x56 * pr406)
-        + u5 * (x55 * pr407 + x59 * pr401) + x40 * x3089 - x41 * x3087;
+            + x177 * x3084) + u4 * (x180 * pr398 - x60 * pr406)
+        + u5 * (x59 * pr407 + x63 * pr401) + x44 * x3089 - x45 * x3087;
     let x3093 = u3 * (ih33 * x1896 - ih11 * x1896);
     let x3094 = ih11
-        * (u3 * (x3077 + x3078 + x3079 - x2109 * pr282 + x160 * x578 - x68 * x3084)
-            + u5 * (pr8 * pr407 - x39 * pr401) - u3 * x285 * x3088 - u3 * x283 * x2245
-            - u4 * (x71 * pr398 - x37 * pr406));
+        * (u3 * (x3077 + x3078 + x3079 - x2109 * pr282 + x160 * x578 - x72 * x3084)
+            + u5 * (pr8 * pr407 - x43 * pr401) - u3 * x285 * x3088 - u3 * x283 * x2245
+            - u4 * (x75 * pr398 - x41 * pr406));
     let x3095 = x3093 + x3094;
     let x3096 = x201.powi(2);
     let x3097 = x198 * x615 + x208 * x617 - x204 * x616
         - u3 * (x195.powi(2) + x3096 + x207.powi(2));
-    let x3098 = x116 * x201;
-    let x3099 = x110 * x195 - x119 * x207 + x3098;
-    let x3100 = x89 * x201;
-    let x3101 = x84 * x195 - x207 * pr37 + x3100;
-    let x3102 = x79 * x195 - x80 * x201;
-    let x3103 = x78 * x207 - x77 * x3102;
+    let x3098 = x120 * x201;
+    let x3099 = x114 * x195 - x123 * x207 + x3098;
+    let x3100 = x93 * x201;
+    let x3101 = x88 * x195 - x207 * pr37 + x3100;
+    let x3102 = x83 * x195 - x84 * x201;
+    let x3103 = x82 * x207 - x81 * x3102;
     let pr545 = u3 * x2127;
     let pr408 = u3 * x3099;
     let pr399 = u3 * x2193;
     let pr409 = u3 * x3101;
     let pr410 = u3 * x3103;
     let x3104 = u3
-        * (x1163 - x1166 - x1173 - x1174 - x117 * x3097 + x208 * x621 + x207 * pr545)
-        - u4 * (pr5 * pr408 + x119 * pr399) - u5 * (x78 * pr409 + pr37 * pr410);
+        * (x1163 - x1166 - x1173 - x1174 - x121 * x3097 + x208 * x621 + x207 * pr545)
+        - u4 * (pr5 * pr408 + x123 * pr399) - u5 * (x82 * pr409 + pr37 * pr410);
     let x3105 = x201 * x617 + x207 * x616;
     let x3106 = u3 * (ii11 * x3105 - ii33 * x3105);
     let x3107 = ii11
         * (u3
             * (u4 * x198 - x2 * x1250 + x3 * x1553 - x207 * x364 + x201 * x368
-                - x195 * pr545 + x198 * x621 - x107 * x3097)
-            - u4 * (x110 * pr399 - x83 * pr408) - u5 * (pr20 * pr409 + x84 * pr410));
+                - x195 * pr545 + x198 * x621 - x111 * x3097)
+            - u4 * (x114 * pr399 - x87 * pr408) - u5 * (pr20 * pr409 + x88 * pr410));
     let x3108 = x3106 + x3107;
     let x3109 = u4 * x204;
     let x3110 = x2 * x1570;
@@ -10698,16 +10733,16 @@ pub fn dynamics_jacobian(
     let x3114 = ii11
         * (u3
             * (x3109 + x3110 + x3111 - x195 * x368 - x207 * x366 - x2127 * pr283
-                + x204 * x621 - x113 * x3097) + u5 * (pr9 * pr409 - x89 * pr410)
-            - u4 * (x116 * pr399 - x87 * pr408));
+                + x204 * x621 - x117 * x3097) + u5 * (pr9 * pr409 - x93 * pr410)
+            - u4 * (x120 * pr399 - x91 * pr408));
     let x3115 = x3113 + x3114;
     let x3116 = x228 * x649 + x204 * x651 + x232 * x650
         - u3 * (x3096 + x227.powi(2) + x231.powi(2));
     let x3117 = x3098 + x220 * x227 + x224 * x231;
-    let x3118 = x3100 + x99 * x227 + x104 * x231;
+    let x3118 = x3100 + x103 * x227 + x108 * x231;
     let pr540 = u3 * x364;
     let x3119 = x368 * pr283 - x2273 * pr540;
-    let x3120 = x90 * x227 + x91 * x231;
+    let x3120 = x94 * x227 + x95 * x231;
     let x3121 = x366 * pr283 + x3120 * pr540;
     let x3122 = x231 * x651 + x201 * x650;
     let pr400 = u3 * x2204;
@@ -10718,21 +10753,21 @@ pub fn dynamics_jacobian(
         + ij11
             * (u3
                 * (x2899 - x2900 - x2901 + x2907 + x2142 * pr538 - x228 * x655
-                    + x217 * x3116) + u4 * (x220 * pr400 - x96 * pr411)
-                + u5 * (x95 * pr412 + x99 * pr402) - x90 * x3119 - x91 * x3121);
+                    + x217 * x3116) + u4 * (x220 * pr400 - x100 * pr411)
+                + u5 * (x99 * pr412 + x103 * pr402) - x94 * x3119 - x95 * x3121);
     let x3124 = u3
         * (x1276 - x1277 - x1278 - x1310 + u3 * x231 * x2142 - x232 * x655
-            + x221 * x3116) + u4 * (x224 * pr400 - x101 * pr411)
-        + u5 * (x100 * pr412 + x104 * pr402) + x90 * x3121 - x91 * x3119;
+            + x221 * x3116) + u4 * (x224 * pr400 - x105 * pr411)
+        + u5 * (x104 * pr412 + x108 * pr402) + x94 * x3121 - x95 * x3119;
     let x3125 = u3 * (ij33 * x1957 - ij11 * x1957);
     let x3126 = ij11
-        * (u3 * (x3109 + x3110 + x3111 - x2142 * pr283 + x204 * x655 - x113 * x3116)
-            + u5 * (pr9 * pr412 - x89 * pr402) - u3 * x368 * x3120 - u3 * x366 * x2273
-            - u4 * (x116 * pr400 - x87 * pr411));
+        * (u3 * (x3109 + x3110 + x3111 - x2142 * pr283 + x204 * x655 - x117 * x3116)
+            + u5 * (pr9 * pr412 - x93 * pr402) - u3 * x368 * x3120 - u3 * x366 * x2273
+            - u4 * (x120 * pr400 - x91 * pr411));
     let x3127 = x3125 + x3126;
     let x3128 = x1754 - x1755 + x3 * x804;
     let x3129 = ie22 * x12 + if22 * x12;
-    let pr228 = x3 * x137;
+    let pr228 = x3 * x141;
     let pr81 = x3 * x287;
     let pr122 = x2 * x287;
     let pr28 = x3 * x328;
@@ -10752,12 +10787,12 @@ pub fn dynamics_jacobian(
         + me * (x707 * pr141 + pr15 * pr298) + mf * (x709 * pr134 + pr23 * pr297)
         - ij11 * (x2126 + x2141) - ii11 * (x2125 + x2126) - ih11 * (x2093 + x2108)
         - ig11 * (x2092 + x2093) - x5 * x3128;
-    let pr97 = ih33 * x56;
-    let pr99 = ij33 * x101;
+    let pr97 = ih33 * x60;
+    let pr99 = ij33 * x105;
     let x3131 = x163 * pr135 + x187 * pr97 + x207 * pr136 + x231 * pr99
         + x2 * (ic22 + id22) + x6 * x3129 + x7 * (x1751 - x1752 + if11 * x9)
         + ig11 * (x2165 + x2166) + ih11 * (x2166 + x2177) + ii11 * (x2191 + x2192)
-        + ij11 * (x2192 + x2203) + mc * (x2 * x137.powi(2) - x142 * pr430)
+        + ij11 * (x2192 + x2203) + mc * (x2 * x141.powi(2) - x146 * pr430)
         + me * (x2 * x693.powi(2) + x713 * x2353)
         + mf * (x2 * x265.powi(2) + x262 * x2303) + mg * (x300 * pr122 + x297 * x2355)
         + mh * (x350 * pr44 + x341 * x2356) + mi * (x383 * pr123 - x380 * x2357)
@@ -10767,42 +10802,42 @@ pub fn dynamics_jacobian(
     let pr151 = x4 * x253;
     let x3133 = x1754 - me * (pr39 * pr141 + x7 * (pr121 * pr519 + x2353 * pr151))
         - (x3132 + x7 * (x265 * pr121 + x4 * x2303)) * pr50 - x821 * pr12;
-    let pr210 = ih11 * x50;
-    let pr66 = ih33 * x55;
+    let pr210 = ih11 * x54;
+    let pr66 = ih33 * x59;
     let x3134 = x163 * pr89 - x183 * pr210 - x187 * pr66
-        - x27 * (ig11 * x3070 - x157 * pr209)
+        - x31 * (ig11 * x3070 - x157 * pr209)
         - mg * (pr70 * pr122 + pr34 * pr81 - x2355 * pr57)
         - mh * (x732 * pr28 - x735 * pr44 + x729 * x2356);
-    let pr173 = ih11 * x40;
-    let pr24 = ih33 * x41;
+    let pr173 = ih11 * x44;
+    let pr24 = ih33 * x45;
     let x3135 = mg * (pr30 * pr81 + pr73 * pr122 - x2355 * pr51)
-        + mh * (x752 * pr28 + x746 * x2356 - x749 * pr44) - x29 * (x1757 + ig11 * x157)
-        - x30 * (ig11 * x151 + x183 * pr173 + x187 * pr24);
-    let pr40 = ih33 * x40;
-    let pr146 = ih11 * x41;
+        + mh * (x752 * pr28 + x746 * x2356 - x749 * pr44) - x33 * (x1757 + ig11 * x157)
+        - x34 * (ig11 * x151 + x183 * pr173 + x187 * pr24);
+    let pr40 = ih33 * x44;
+    let pr146 = ih11 * x45;
     let pr42 = mh * pr0;
     let x3136 = ig33 * x163 - x187 * pr40 + x183 * pr146
-        + (x37 * pr28 + x71 * pr44 - x68 * x2356) * pr42;
+        + (x41 * pr28 + x75 * pr44 - x72 * x2356) * pr42;
     let pr17 = l6 * mh;
-    let x3137 = x1757 - (x51 * pr28 + x176 * pr44 - x173 * x2356) * pr17;
-    let pr212 = ij11 * x95;
-    let pr67 = ij33 * x100;
+    let x3137 = x1757 - (x55 * pr28 + x176 * pr44 - x173 * x2356) * pr17;
+    let pr212 = ij11 * x99;
+    let pr67 = ij33 * x104;
     let x3138 = x207 * pr90 - x227 * pr212 - x231 * pr67
-        - x77 * (ii11 * x3102 - x201 * pr211)
+        - x81 * (ii11 * x3102 - x201 * pr211)
         - mi * (x2357 * pr58 + pr71 * pr123 + pr35 * pr82)
         + mj * (x766 * x2358 - x769 * pr29 + x772 * pr45);
-    let pr174 = ij11 * x90;
-    let pr25 = ij33 * x91;
+    let pr174 = ij11 * x94;
+    let pr25 = ij33 * x95;
     let x3139 = mi * (pr31 * pr82 + x2357 * pr52 + pr74 * pr123)
-        + mj * (x789 * pr29 - x783 * x2358 - x786 * pr45) - x79 * (x1758 + ii11 * x201)
-        - x80 * (ii11 * x195 + x227 * pr174 + x231 * pr25);
-    let pr41 = ij33 * x90;
-    let pr147 = ij11 * x91;
+        + mj * (x789 * pr29 - x783 * x2358 - x786 * pr45) - x83 * (x1758 + ii11 * x201)
+        - x84 * (ii11 * x195 + x227 * pr174 + x231 * pr25);
+    let pr41 = ij33 * x94;
+    let pr147 = ij11 * x95;
     let pr43 = mj * pr1;
     let x3140 = ii33 * x207 - x231 * pr41 + x227 * pr147
-        + (x87 * pr29 + x113 * x2358 + x116 * pr45) * pr43;
+        + (x91 * pr29 + x117 * x2358 + x120 * pr45) * pr43;
     let pr18 = l6 * mj;
-    let x3141 = x1758 - (x96 * pr29 + x217 * x2358 + x220 * pr45) * pr18;
+    let x3141 = x1758 - (x100 * pr29 + x217 * x2358 + x220 * pr45) * pr18;
     let x3142 = x12.powi(2) * ir0;
     let pr646 = x12.powi(2) * x13.powi(2);
     let x3143 = pr646 * ir0.powi(3);
@@ -10817,8 +10852,8 @@ pub fn dynamics_jacobian(
     let pr335 = rr.powi(2) * md;
     let pr549 = u4 * pr335;
     let x3148 = pr570 + 2.0 * pr549;
-    let x3149 = x140 * x861;
-    let x3150 = x137 * x2362;
+    let x3149 = x144 * x861;
+    let x3150 = x141 * x2362;
     let x3151 = x713 * x889;
     let x3152 = x693 * x2368;
     let x3153 = x265 * x2381;
@@ -10883,31 +10918,31 @@ pub fn dynamics_jacobian(
     let x3201 = x515 * pr194;
     let pr358 = x3 * x544;
     let x3202 = x151 * x1774 + x1775 + x163 * x1776 - pr358;
-    let x3203 = x28 * x1776 - x27 * (x29 * x1774 - x30 * x1772);
+    let x3203 = x32 * x1776 - x31 * (x33 * x1774 - x34 * x1772);
     let x3204 = x1773 + x281 * x1774
         - u3
-            * (x72 * pr22 - x2 * x1010 - x74 * x545 - x163 * x1778 + x72 * pr358
-                + x72 * x3202) + u5 * (x28 * x1784 + x3203 * pr36)
-        + u4 * (x950 + x952 + x1780 * pr4 + x72 * x548 + x74 * x1782);
+            * (x76 * pr22 - x2 * x1010 - x78 * x545 - x163 * x1778 + x76 * pr358
+                + x76 * x3202) + u5 * (x32 * x1784 + x3203 * pr36)
+        + u4 * (x950 + x952 + x1780 * pr4 + x76 * x548 + x78 * x1782);
     let x3205 = x540 * x1772;
     let x3206 = x539 * x1776;
     let x3207 = ig11
         * (x281 * x1776 - x1785
             - u3
-                * (x62 * pr22 + x2 * (x1441 - x1442) + x62 * pr358 + x151 * x1778
-                    - x65 * x545 + x62 * x3202)
-            - u4 * (x1434 + x1436 - x62 * x548 - x65 * x1782 + x33 * x1780)
-            + u5 * (x1784 * pr19 + x34 * x3203) - x3205 - x3206);
+                * (x66 * pr22 + x2 * (x1441 - x1442) + x66 * pr358 + x151 * x1778
+                    - x69 * x545 + x66 * x3202)
+            - u4 * (x1434 + x1436 - x66 * x548 - x69 * x1782 + x37 * x1780)
+            + u5 * (x1784 * pr19 + x38 * x3203) - x3205 - x3206);
     let x3208 = ig33 * (x3205 + x3206);
     let x3209 = x3207 + x3208;
     let x3210 = x2 * (x1466 - x1467);
     let x3211 = x538 * x1776;
     let x3212 = x540 * x1774;
     let x3213 = ig11
-        * (x285 * x1774 + x283 * x1776 - u5 * (x1784 * pr8 - x39 * x3203)
-            - u4 * (x1459 + x1461 - x68 * x548 - x71 * x1782 + x37 * x1780)
+        * (x285 * x1774 + x283 * x1776 - u5 * (x1784 * pr8 - x43 * x3203)
+            - u4 * (x1459 + x1461 - x72 * x548 - x75 * x1782 + x41 * x1780)
             - u3
-                * (x1786 - x3210 + x68 * pr358 + x157 * x1778 - x71 * x545 + x68 * x3202)
+                * (x1786 - x3210 + x72 * pr358 + x157 * x1778 - x75 * x545 + x72 * x3202)
             - x3211 + x3212);
     let x3214 = ig33 * (x3211 - x3212);
     let x3215 = x3213 + x3214;
@@ -10916,56 +10951,56 @@ pub fn dynamics_jacobian(
     let x3217 = x574 * x1787;
     let x3218 = x573 * x1772;
     let x3219 = ih11
-        * (u12 * x1787 - x40 * x1797 - x41 * x1799
+        * (u12 * x1787 - x44 * x1797 - x45 * x1799
             - u3
                 * (x173 * pr22 + x2 * (x1491 - x1492 - x1493) + x578 * pr229
                     + x183 * x1791 - x176 * x579 + x173 * x3216)
-            - u4 * (x1485 + x1486 - x1487 - x173 * x583 - x176 * x1792 + x51 * x1793)
-            + u5 * (x50 * x1794 + x54 * x1795) - x3217 - x3218) + ih33 * (x3217 + x3218);
-    let x3220 = u12 * x1790 - x40 * x1799 + x41 * x1797
-        - u5 * (x55 * x1794 + x59 * x1795)
-        + u4 * (x1069 - x1070 - x1071 - x177 * x583 - x180 * x1792 + x56 * x1793)
+            - u4 * (x1485 + x1486 - x1487 - x173 * x583 - x176 * x1792 + x55 * x1793)
+            + u5 * (x54 * x1794 + x58 * x1795) - x3217 - x3218) + ih33 * (x3217 + x3218);
+    let x3220 = u12 * x1790 - x44 * x1799 + x45 * x1797
+        - u5 * (x59 * x1794 + x63 * x1795)
+        + u4 * (x1069 - x1070 - x1071 - x177 * x583 - x180 * x1792 + x60 * x1793)
         + u3
             * (x177 * pr22 - x2 * x1120 + x177 * pr437 + x187 * x1791 - x180 * x579
                 + x177 * x3216);
     let x3221 = x573 * x1790;
     let x3222 = x572 * x1787;
     let x3223 = ih11
-        * (x285 * x1798 - x283 * x1796 - u5 * (x1794 * pr8 - x39 * x1795)
-            - u4 * (x1459 + x1461 - x68 * x583 - x71 * x1792 + x37 * x1793)
+        * (x285 * x1798 - x283 * x1796 - u5 * (x1794 * pr8 - x43 * x1795)
+            - u4 * (x1459 + x1461 - x72 * x583 - x75 * x1792 + x41 * x1793)
             - u3
-                * (x1786 - x3210 + x68 * pr437 + x157 * x1791 - x71 * x579 + x68 * x3216)
+                * (x1786 - x3210 + x72 * pr437 + x157 * x1791 - x75 * x579 + x72 * x3216)
             + x3221 + x3222);
     let x3224 = ih33 * (x3221 + x3222);
     let x3225 = x3223 - x3224;
     let pr359 = x3 * x621;
     let x3226 = x195 * x1803 + x1804 + x207 * x1805 - pr359;
-    let x3227 = x78 * x1805 - x77 * (x79 * x1803 - x80 * x1801);
+    let x3227 = x82 * x1805 - x81 * (x83 * x1803 - x84 * x1801);
     let x3228 = x1802 + x364 * x1803
         - u3
-            * (x117 * pr22 - x2 * x1214 - x119 * x622 - x207 * x1807 + x117 * pr359
-                + x117 * x3226) + u5 * (x78 * x1813 + x3227 * pr37)
-        + u4 * (x1156 + x1158 + x1809 * pr5 + x117 * x625 + x119 * x1811);
+            * (x121 * pr22 - x2 * x1214 - x123 * x622 - x207 * x1807 + x121 * pr359
+                + x121 * x3226) + u5 * (x82 * x1813 + x3227 * pr37)
+        + u4 * (x1156 + x1158 + x1809 * pr5 + x121 * x625 + x123 * x1811);
     let x3229 = x617 * x1801;
     let x3230 = x616 * x1805;
     let x3231 = ii11
         * (x364 * x1805 - x1814
             - u3
-                * (x107 * pr22 + x2 * (x1557 - x1558) + x107 * pr359 + x195 * x1807
-                    - x110 * x622 + x107 * x3226)
-            - u4 * (x1550 + x1552 - x107 * x625 - x110 * x1811 + x83 * x1809)
-            + u5 * (x1813 * pr20 + x84 * x3227) - x3229 - x3230);
+                * (x111 * pr22 + x2 * (x1557 - x1558) + x111 * pr359 + x195 * x1807
+                    - x114 * x622 + x111 * x3226)
+            - u4 * (x1550 + x1552 - x111 * x625 - x114 * x1811 + x87 * x1809)
+            + u5 * (x1813 * pr20 + x88 * x3227) - x3229 - x3230);
     let x3232 = ii33 * (x3229 + x3230);
     let x3233 = x3231 + x3232;
     let x3234 = x2 * (x1582 - x1583);
     let x3235 = x615 * x1805;
     let x3236 = x617 * x1803;
     let x3237 = ii11
-        * (x368 * x1803 + x366 * x1805 - u5 * (x1813 * pr9 - x89 * x3227)
-            - u4 * (x1575 + x1577 - x113 * x625 - x116 * x1811 + x87 * x1809)
+        * (x368 * x1803 + x366 * x1805 - u5 * (x1813 * pr9 - x93 * x3227)
+            - u4 * (x1575 + x1577 - x117 * x625 - x120 * x1811 + x91 * x1809)
             - u3
-                * (x1815 - x3234 + x113 * pr359 + x201 * x1807 - x116 * x622
-                    + x113 * x3226) - x3235 + x3236);
+                * (x1815 - x3234 + x117 * pr359 + x201 * x1807 - x120 * x622
+                    + x117 * x3226) - x3235 + x3236);
     let x3238 = ii33 * (x3235 - x3236);
     let x3239 = x3237 + x3238;
     let pr438 = x3 * x655;
@@ -10973,26 +11008,27 @@ pub fn dynamics_jacobian(
     let x3241 = x651 * x1816;
     let x3242 = x650 * x1801;
     let x3243 = ij11
-        * (u16 * x1816 - x90 * x1826 - x91 * x1828
+        * (u16 * x1816 - x94 * x1826 - x95 * x1828
             - u3
                 * (x217 * pr22 + x2 * (x1607 - x1608 - x1609) + x655 * pr230
                     + x227 * x1820 - x220 * x656 + x217 * x3240)
-            - u4 * (x1601 + x1602 - x1603 - x217 * x660 - x220 * x1821 + x96 * x1822)
-            + u5 * (x95 * x1823 + x99 * x1824) - x3241 - x3242) + ij33 * (x3241 + x3242);
-    let x3244 = u16 * x1819 - x90 * x1828 + x91 * x1826
-        - u5 * (x100 * x1823 + x104 * x1824)
-        + u4 * (x1272 - x1273 - x1274 - x221 * x660 - x224 * x1821 + x101 * x1822)
+            - u4 * (x1601 + x1602 - x1603 - x217 * x660 - x220 * x1821 + x100 * x1822)
+            + u5 * (x99 * x1823 + x103 * x1824) - x3241 - x3242)
+        + ij33 * (x3241 + x3242);
+    let x3244 = u16 * x1819 - x94 * x1828 + x95 * x1826
+        - u5 * (x104 * x1823 + x108 * x1824)
+        + u4 * (x1272 - x1273 - x1274 - x221 * x660 - x224 * x1821 + x105 * x1822)
         + u3
             * (x221 * pr22 - x2 * x1323 + x221 * pr438 + x231 * x1820 - x224 * x656
                 + x221 * x3240);
     let x3245 = x650 * x1819;
     let x3246 = x649 * x1816;
     let x3247 = ij11
-        * (x368 * x1827 - x366 * x1825 - u5 * (x1823 * pr9 - x89 * x1824)
-            - u4 * (x1575 + x1577 - x113 * x660 - x116 * x1821 + x87 * x1822)
+        * (x368 * x1827 - x366 * x1825 - u5 * (x1823 * pr9 - x93 * x1824)
+            - u4 * (x1575 + x1577 - x117 * x660 - x120 * x1821 + x91 * x1822)
             - u3
-                * (x1815 - x3234 + x113 * pr438 + x201 * x1820 - x116 * x656
-                    + x113 * x3240) + x3245 + x3246);
+                * (x1815 - x3234 + x117 * pr438 + x201 * x1820 - x120 * x656
+                    + x117 * x3240) + x3245 + x3246);
     let x3248 = ij33 * (x3245 + x3246);
     let x3249 = x3247 - x3248;
     let x3250 = x2 * x468;
@@ -11002,7 +11038,7 @@ pub fn dynamics_jacobian(
     let pr112 = ih33 * x188;
     let pr161 = ii33 * x208;
     let pr113 = ij33 * x232;
-    let x3253 = x74 * pr160 + x180 * pr112 + x119 * pr161 + x224 * pr113
+    let x3253 = x78 * pr160 + x180 * pr112 + x123 * pr161 + x224 * pr113
         + x4 * (x507 + x508 - x805 - x3251 - x511 * pr263) + ig11 * (x2010 + x2012)
         + ih11 * (x2012 + x2024) + ii11 * (x2045 + x2047) + ij11 * (x2047 + x2059)
         + me * (x2 * (x693.powi(2) + x707 * x713) - x713 * pr361)
@@ -11013,15 +11049,15 @@ pub fn dynamics_jacobian(
         - mh * (x1678 * pr608 - x2 * (x328.powi(2) + x329 * x1678))
         - x5 * (x807 - x7 * (x506 + pr258) + x3250 + x3252 + x6 * (x504 + pr426 + x526))
         - x2
-            * (if11 * x5.powi(2) + ig33 * x72.powi(2) + ih33 * x177.powi(2)
-                + ii33 * x117.powi(2) + ij33 * x221.powi(2) + ig11 * (x824 + x825)
+            * (if11 * x5.powi(2) + ig33 * x76.powi(2) + ih33 * x177.powi(2)
+                + ii33 * x121.powi(2) + ij33 * x221.powi(2) + ig11 * (x824 + x825)
                 + ih11 * (x825 + x826) + ii11 * (x827 + x828) + ij11 * (x828 + x829)
-                - mc * (x137.powi(2) + x140 * x142)
+                - mc * (x141.powi(2) + x144 * x146)
                 + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x2163 - 1.0)));
     let x3254 = x2
         * (x560 - x602 + x637 - x679 - ig11 * (x831 + x832) - ih11 * (x832 + x833)
             - ii11 * (x834 + x835) - ij11 * (x835 + x836) + x6 * x830 * pr38)
-        + mc * (x140 * pr228 + x142 * pr228) + me * (x713 * pr141 + x690 * x693)
+        + mc * (x144 * pr228 + x146 * pr228) + me * (x713 * pr141 + x690 * x693)
         + mf * (x262 * pr134 + x265 * x697) - x511 * pr183
         - mg * (x297 * pr81 - x3 * (x300 * x1677 + x287 * x297) - x300 * x701)
         - mh * (x341 * pr28 - x3 * (x350 * x1678 + x328 * x341) - x350 * x702)
@@ -11043,20 +11079,20 @@ pub fn dynamics_jacobian(
         - mh
             * (x3 * (x735 * x1678 - x328 * x729) + x729 * pr28 + x702 * x735
                 + x732 * pr355)
-        - x2 * (x72 * pr89 + x173 * pr210 + x177 * pr66 + x27 * (x837 - x838));
+        - x2 * (x76 * pr89 + x173 * pr210 + x177 * pr66 + x31 * (x837 - x838));
     let x3260 = mg
         * (pr30 * pr600 - pr51 * pr81 - x701 * pr73 - x3 * (x1677 * pr73 - x287 * pr51))
         + mh
             * (x3 * (x749 * x1678 - x328 * x746) + x752 * pr355 + x746 * pr28
                 + x702 * x749)
         - x2
-            * (x30 * (ig11 * x62 + x173 * pr173 + x177 * pr24)
-                + x29 * (ig11 * x68 + ih11 * x68));
-    let x3261 = (x37 * pr355 - x71 * x702 - x68 * pr28 - x3 * (x71 * x1678 - x68 * x328))
+            * (x34 * (ig11 * x66 + x173 * pr173 + x177 * pr24)
+                + x33 * (ig11 * x72 + ih11 * x72));
+    let x3261 = (x41 * pr355 - x75 * x702 - x72 * pr28 - x3 * (x75 * x1678 - x72 * x328))
         * pr42 - x2 * (pr96 + x177 * pr40 - x173 * pr146);
     let x3262 = x173 * x328;
     let x3263 = ih11 * pr594
-        - (x51 * pr355 - x176 * x702 - x173 * pr28 - x3 * (x176 * x1678 - x3262)) * pr17;
+        - (x55 * pr355 - x176 * x702 - x173 * pr28 - x3 * (x176 * x1678 - x3262)) * pr17;
     let pr601 = x2 * x1680;
     let pr356 = x2 * x1681;
     let x3264 = mi
@@ -11064,21 +11100,22 @@ pub fn dynamics_jacobian(
         - mj
             * (x3 * (x772 * x1681 - x411 * x766) + x766 * pr29 + x769 * pr356
                 - x704 * x772)
-        - x2 * (x117 * pr90 + x217 * pr212 + x221 * pr67 + x77 * (x839 - x840));
+        - x2 * (x121 * pr90 + x217 * pr212 + x221 * pr67 + x81 * (x839 - x840));
     let x3265 = mi
         * (pr31 * pr601 - pr52 * pr82 + x703 * pr74 - x3 * (x1680 * pr74 - x370 * pr52))
         + mj
             * (x3 * (x786 * x1681 - x411 * x783) + x789 * pr356 - x704 * x786
                 + x783 * pr29)
         - x2
-            * (x80 * (ii11 * x107 + x217 * pr174 + x221 * pr25)
-                + x79 * (ii11 * x113 + ij11 * x113));
-    let x3266 = (x87 * pr356 - x113 * pr29 + x116 * x704
-        - x3 * (x116 * x1681 - x113 * x411)) * pr43
+            * (x84 * (ii11 * x111 + x217 * pr174 + x221 * pr25)
+                + x83 * (ii11 * x117 + ij11 * x117));
+    let x3266 = (x91 * pr356 - x117 * pr29 + x120 * x704
+        - x3 * (x120 * x1681 - x117 * x411)) * pr43
         - x2 * (pr98 + x221 * pr41 - x217 * pr147);
     let x3267 = x217 * x411;
     let x3268 = ij11 * pr595
-        - (x96 * pr356 - x217 * pr29 + x220 * x704 - x3 * (x220 * x1681 - x3267)) * pr18;
+        - (x100 * pr356 - x217 * pr29 + x220 * x704 - x3 * (x220 * x1681 - x3267))
+            * pr18;
     let x3269 = x3 * x260;
     let x3270 = x13.powi(2) * ir0.powi(3);
     let x3271 = ir0 + x3270;
@@ -11142,57 +11179,57 @@ pub fn dynamics_jacobian(
     let x3302 = pr23 - rf * (x1661 - x7 * x3301);
     let x3303 = x1835 - x1836 - x3278 - x3279 + x3287 - x3288;
     let x3304 = x1149 * pr60;
-    let pr246 = x27 * x2466;
-    let x3305 = x27 * (pr332 + x26 * pr59) + u3 * pr246;
+    let pr246 = x31 * x2466;
+    let x3305 = x31 * (pr332 + x30 * pr59) + u3 * pr246;
     let x3306 = x538 * x1685 + x151 * x1850 + x1851 - x539 * x1686 + x540 * pr162
         - x163 * x3305;
-    let x3307 = x62 * x1850 + x1852 - x5 * x548 + x72 * x3305;
-    let x3308 = x74 * x3305;
+    let x3307 = x66 * x1850 + x1852 - x5 * x548 + x76 * x3305;
+    let x3308 = x78 * x3305;
     let pr616 = x4 * x548;
     let x3309 = x1853 + x1854 - pr616 + x3308;
-    let x3310 = x554 - x556 + x33 * x1850 + x1855 + x27 * (x25 * x540 - x26 * x3305);
-    let x3311 = x27 * (x26 * x540 + x25 * x3305);
+    let x3310 = x554 - x556 + x37 * x1850 + x1855 + x31 * (x29 * x540 - x30 * x3305);
+    let x3311 = x31 * (x30 * x540 + x29 * x3305);
     let x3312 = x546 - x547 - x1856 - x1857 - x3311;
-    let x3313 = x27 * (x29 * x1850 - x30 * x1845) + x28 * x3305;
-    let pr415 = u5 * x28;
+    let x3313 = x31 * (x33 * x1850 - x34 * x1845) + x32 * x3305;
+    let pr415 = u5 * x32;
     let x3314 = x1846 + x281 * x1850
-        - x27
-            * (x26 * (u5 * x1426 + x545 * pr251 - u4 * (x1853 + x1854 + x3308))
-                + x25 * (u4 * x552 + u5 * x3313))
-        - u3 * (x3 * x2463 + x2 * x2464 + x72 * x3306 - x544 * pr162 + x163 * x3307)
+        - x31
+            * (x30 * (u5 * x1426 + x545 * pr251 - u4 * (x1853 + x1854 + x3308))
+                + x29 * (u4 * x552 + u5 * x3313))
+        - u3 * (x3 * x2463 + x2 * x2464 + x76 * x3306 - x544 * pr162 + x163 * x3307)
         - (x546 - x547 + pr685 - x1856 - x1857 - x3311) * pr415
-        + u4 * (x1687 + x2470 + x74 * x3310);
+        + u4 * (x1687 + x2470 + x78 * x3310);
     let x3315 = x540 * x1845;
     let x3316 = x539 * x3305;
     let x3317 = ig33 * (x3315 - x3316);
-    let pr628 = x5 * x33;
+    let pr628 = x5 * x37;
     let x3318 = ig11
         * (x1858
             - u3
-                * (u4 * x1685 + x3 * x1057 + x2 * (x33 * pr6 - x4 * x1047) + x544 * x1685
-                    + x545 * pr628 - x62 * x3306 + x151 * x3307)
-            - u5 * (x1055 - x1056 - x3312 * pr19 + x33 * x1425 - x34 * x3313)
+                * (u4 * x1685 + x3 * x1057 + x2 * (x37 * pr6 - x4 * x1047) + x544 * x1685
+                    + x545 * pr628 - x66 * x3306 + x151 * x3307)
+            - u5 * (x1055 - x1056 - x3312 * pr19 + x37 * x1425 - x38 * x3313)
             + x281 * x3305
             + u4
-                * (x33 * pr7 + x5 * x1047 + x33 * pr616 - x65 * x3310 + x34 * x552
-                    + x33 * x3309) + x3315 - x3316);
+                * (x37 * pr7 + x5 * x1047 + x37 * pr616 - x69 * x3310 + x38 * x552
+                    + x37 * x3309) + x3315 - x3316);
     let x3319 = x3317 - x3318;
     let x3320 = u4 * x1686;
     let x3321 = x3 * x1457;
-    let x3322 = x2 * (x37 * pr6 + x4 * x1454);
+    let x3322 = x2 * (x41 * pr6 + x4 * x1454);
     let x3323 = x5 * x1454;
     let x3324 = x540 * x1850;
     let x3325 = x538 * x3305;
-    let pr184 = x4 * x37;
+    let pr184 = x4 * x41;
     let x3326 = ig11
         * (x285 * x1850
             + u3
-                * (x3320 + x3321 + x3322 + x544 * x1686 + x545 * pr152 - x68 * x3306
+                * (x3320 + x3321 + x3322 + x544 * x1686 + x545 * pr152 - x72 * x3306
                     + x157 * x3307)
-            + u5 * (x1455 - x1456 + x3312 * pr8 + x37 * x1425 - x39 * x3313)
+            + u5 * (x1455 - x1456 + x3312 * pr8 + x41 * x1425 - x43 * x3313)
             - x283 * x3305
             - u4
-                * (x1859 - x3323 + x548 * pr184 - x71 * x3310 + x39 * x552 + x37 * x3309)
+                * (x1859 - x3323 + x548 * pr184 - x75 * x3310 + x43 * x552 + x41 * x3309)
             + x3324 + x3325);
     let x3327 = ig33 * (x3324 + x3325);
     let x3328 = x3326 - x3327;
@@ -11202,63 +11239,63 @@ pub fn dynamics_jacobian(
     let x3331 = x574 * x1866;
     let x3332 = x573 * x1845;
     let x3333 = ih11
-        * (u12 * x1866 - x40 * x1874 - x41 * x1876
+        * (u12 * x1866 - x44 * x1874 - x45 * x1876
             + u3
-                * (u4 * x1689 + x3 * x1480 + x2 * (x51 * pr6 - x4 * x1477) + x578 * x1689
+                * (u4 * x1689 + x3 * x1480 + x2 * (x55 * pr6 - x4 * x1477) + x578 * x1689
                     + x183 * x3329 + x579 * pr192 - x173 * x1869)
-            + u5 * (x1478 + x1479 - x50 * x1871 + x51 * x588 + x54 * x1872)
+            + u5 * (x1478 + x1479 - x54 * x1871 + x55 * x588 + x58 * x1872)
             - u4
-                * (x51 * pr7 + x5 * x1477 + x583 * pr185 - x176 * x1870 + x54 * x587
-                    + x51 * x3330) - x3331 - x3332);
+                * (x55 * pr7 + x5 * x1477 + x583 * pr185 - x176 * x1870 + x58 * x587
+                    + x55 * x3330) - x3331 - x3332);
     let x3334 = ih33 * (x3331 + x3332);
     let x3335 = x3333 + x3334;
-    let pr629 = x5 * x56;
-    let x3336 = u12 * x1868 - x40 * x1876 + x41 * x1874
+    let pr629 = x5 * x60;
+    let x3336 = u12 * x1868 - x44 * x1876 + x45 * x1874
         - u3
             * (u4 * x1691 + x3 * x1062 + x2 * x2478 + x578 * x1691 + x187 * x3329
                 + x579 * pr629 - x177 * x1869)
-        - u5 * (x1060 - x1061 - x55 * x1871 + x56 * x588 + x59 * x1872)
-        + u4 * (x1690 + x2482 + x56 * pr617 - x180 * x1870 + x59 * x587 + x56 * x3330);
+        - u5 * (x1060 - x1061 - x59 * x1871 + x60 * x588 + x63 * x1872)
+        + u4 * (x1690 + x2482 + x60 * pr617 - x180 * x1870 + x63 * x587 + x60 * x3330);
     let x3337 = x573 * x1868;
     let x3338 = x572 * x1866;
     let x3339 = ih11
         * (x285 * x1875 - x283 * x1873
             + u3
                 * (x3320 + x3321 + x3322 + x578 * x1686 + x157 * x3329 + x579 * pr152
-                    - x68 * x1869)
-            + u5 * (x1455 - x1456 + x1871 * pr8 + x37 * x588 + x39 * x1872)
+                    - x72 * x1869)
+            + u5 * (x1455 - x1456 + x1871 * pr8 + x41 * x588 + x43 * x1872)
             - u4
-                * (x1859 - x3323 + x583 * pr184 - x71 * x1870 + x39 * x587 + x37 * x3330)
+                * (x1859 - x3323 + x583 * pr184 - x75 * x1870 + x43 * x587 + x41 * x3330)
             + x3337 + x3338);
     let x3340 = ih33 * (x3337 + x3338);
     let x3341 = x3339 - x3340;
     let x3342 = x328 * pr60;
     let x3343 = x160 * x1844;
-    let x3344 = x68 * x1844;
+    let x3344 = x72 * x1844;
     let x3345 = x1865 * pr79
-        - (x26 * (x2 * (x4 * x287 - x5 * x288) + x289 * pr72) + x25 * pr81) * pr268
+        - (x30 * (x2 * (x4 * x287 - x5 * x288) + x289 * pr72) + x29 * pr81) * pr268
         - mh * (x2 * (x328 * pr84 - x329 * pr60) + x3 * (x330 * pr60 + x328 * x1692))
-        + pr96 * pr246 + ih11 * (x3344 + x173 * x1862) + ig11 * (x62 * x1849 + x3344)
+        + pr96 * pr246 + ih11 * (x3344 + x173 * x1862) + ig11 * (x66 * x1849 + x3344)
         + x5
             * (x164 * pr135 - x188 * pr97 - ig11 * (x815 + x816) - ih11 * (x816 + x817));
     let x3346 = x268 + x269 + pr156 + x298 + x299;
-    let x3347 = x37 * x1844;
-    let pr477 = ig33 * x27;
-    let x3348 = ig11 * (x2015 + x2016 + x33 * x1849 + x3347)
-        + ih11 * (x2016 + x2026 + x3347 + x51 * x1862)
-        + (x25 * x164 - x2466 * pr4) * pr477 + ih33 * (x2027 + x56 * x1865)
+    let x3347 = x41 * x1844;
+    let pr477 = ig33 * x31;
+    let x3348 = ig11 * (x2015 + x2016 + x37 * x1849 + x3347)
+        + ih11 * (x2016 + x2026 + x3347 + x55 * x1862)
+        + (x29 * x164 - x2466 * pr4) * pr477 + ih33 * (x2027 + x60 * x1865)
         + ((x3346 * pr72 - x4 * x701) * pr4 - x297 * pr162) * pr77
         + mh * (x3 * (x1979 + x3342) - x341 * x2484 - x702 * pr84);
     let x3349 = x735 * pr60;
-    let x3350 = x29 * x1849 - x30 * x1844;
+    let x3350 = x33 * x1849 - x34 * x1844;
     let pr362 = x5 * pr4;
     let pr452 = x5 * pr34;
     let pr737 = x287 * pr12;
     let pr188 = x4 * x732;
     let pr232 = x5 * x732;
-    let x3351 = x1862 * pr210 + x1865 * pr66 - x27 * (x1844 * pr209 - ig11 * x3350)
+    let x3351 = x1862 * pr210 + x1865 * pr66 - x31 * (x1844 * pr209 - ig11 * x3350)
         - mg
-            * (l5 * (x724 * pr362 - l5 * x27.powi(2) * x721 * x2471) + x701 * pr452
+            * (l5 * (x724 * pr362 - l5 * x31.powi(2) * x721 * x2471) + x701 * pr452
                 + pr34 * pr737 + pr122 * pr323) + pr89 * pr246
         - mh
             * (x3 * (x3349 + x328 * pr188) + x729 * x2484 + x702 * pr232
@@ -11268,8 +11305,8 @@ pub fn dynamics_jacobian(
     let pr752 = x2471 * pr2;
     let pr189 = x4 * x752;
     let pr233 = x5 * x752;
-    let x3353 = x30 * (ig11 * x1849 + x1862 * pr173 + x1865 * pr24)
-        + x29 * (x1877 + ig11 * x1844)
+    let x3353 = x34 * (ig11 * x1849 + x1862 * pr173 + x1865 * pr24)
+        + x33 * (x1877 + ig11 * x1844)
         + mg
             * (pr122 * pr307 + x701 * pr450 + pr30 * pr737
                 - l5 * (x738 * pr752 + x743 * pr362))
@@ -11277,68 +11314,68 @@ pub fn dynamics_jacobian(
             * (x2 * (x752 * pr60 - x328 * x2504) + x3 * (x328 * pr189 + x3352)
                 + x702 * pr233 + x746 * x2484);
     let x3354 = x1865 * pr40 - x1862 * pr146
-        + (x2 * (x39 * x328 + x37 * pr60) + x3 * (x328 * pr184 - x71 * pr60)
-            + x702 * pr152 - x68 * x2484) * pr42 + ig33 * pr246;
+        + (x2 * (x43 * x328 + x41 * pr60) + x3 * (x328 * pr184 - x75 * pr60)
+            + x702 * pr152 - x72 * x2484) * pr42 + ig33 * pr246;
     let x3355 = x1877
-        + (x2 * (x54 * x328 + x51 * pr60) + x3 * (x328 * pr185 - x176 * pr60)
+        + (x2 * (x58 * x328 + x55 * pr60) + x3 * (x328 * pr185 - x176 * pr60)
             + x702 * pr192 - x173 * x2484) * pr17;
     let x3356 = x2 * pr68;
     let x3357 = x1881 - x3356;
     let x3358 = pr26 - x535;
-    let x3359 = x30 * x3358 - u3 * x3357 + u4 * pr32;
+    let x3359 = x34 * x3358 - u3 * x3357 + u4 * pr32;
     let x3360 = x2 * pr148;
     let x3361 = x1882 - x3360;
-    let x3362 = x29 * x3358 - u3 * x3361 + u4 * pr100;
+    let x3362 = x33 * x3358 - u3 * x3361 + u4 * pr100;
     let x3363 = x157 * x3359;
     let x3364 = x163 * x1886 - x540 * x1698 - x538 * x2518 + x151 * x3362 - x539 * x2519
         - x3363;
-    let x3365 = x68 * x3359;
-    let x3366 = x540 * x1697 + x72 * x1886 - x538 * pr100 - x62 * x3362 - x539 * pr32
+    let x3365 = x72 * x3359;
+    let x3366 = x540 * x1697 + x76 * x1886 - x538 * pr100 - x66 * x3362 - x539 * pr32
         + x3365;
-    let x3367 = x71 * x3359;
-    let x3368 = x74 * x1886 - x540 * x1695 - x538 * pr148 - x65 * x3362 + x3367
+    let x3367 = x75 * x3359;
+    let x3368 = x78 * x1886 - x540 * x1695 - x538 * pr148 - x69 * x3362 + x3367
         - x539 * pr68;
     let x3369 = x1422 + x1423 - pr483 + x1883 - x1884 - x1885;
-    let x3370 = x553 + x27 * x3369;
-    let x3371 = x37 * x3359;
-    let x3372 = x26 * x3370 - x33 * x3362 + x3371;
-    let x3373 = x39 * x3359;
-    let x3374 = x28 * x3369
-        - x27 * (u11 + pr26 + x529 + x532 - x535 - x29 * x3362 - x30 * x3359);
-    let x3375 = x25 * x3370 + x34 * x3362 - x3373 - x25 * x1425;
+    let x3370 = x553 + x31 * x3369;
+    let x3371 = x41 * x3359;
+    let x3372 = x30 * x3370 - x37 * x3362 + x3371;
+    let x3373 = x43 * x3359;
+    let x3374 = x32 * x3369
+        - x31 * (u11 + pr26 + x529 + x532 - x535 - x33 * x3362 - x34 * x3359);
+    let x3375 = x29 * x3370 + x38 * x3362 - x3373 - x29 * x1425;
     let x3376 = x283 * x3359;
-    let pr288 = u4 * x26;
-    let pr223 = u5 * x27;
-    let x3377 = x28
-        * (u9 * (u10 - pr332 - x29 * x539 + x30 * x538) + u5 * x3375 + x552 * pr288)
-        + u4 * (x2531 - x2532 - x74 * x3372 + x548 * x1695 - x3368 * pr4) - x3376
-        + x281 * x3362 - (x554 + x555 - x556 + x1427 + x25 * x3374) * pr223
+    let pr288 = u4 * x30;
+    let pr223 = u5 * x31;
+    let x3377 = x32
+        * (u9 * (u10 - pr332 - x33 * x539 + x34 * x538) + u5 * x3375 + x552 * pr288)
+        + u4 * (x2531 - x2532 - x78 * x3372 + x548 * x1695 - x3368 * pr4) - x3376
+        + x281 * x3362 - (x554 + x555 - x556 + x1427 + x29 * x3374) * pr223
         - u3
-            * (x3 * x2514 + x2 * x2516 - x545 * x1697 + x544 * x1698 + x72 * x3364
+            * (x3 * x2514 + x2 * x2516 - x545 * x1697 + x544 * x1698 + x76 * x3364
                 - x163 * x3366);
     let x3378 = x2525 - x951 * pr19;
     let x3379 = x1701 + x2545 + u5 * pr137;
-    let x3380 = x28 * x557 + x27 * x3375;
+    let x3380 = x32 * x557 + x31 * x3375;
     let x3381 = 2.0 * u11 + pr26 + x529 + x532 - x535;
     let x3382 = x285 * x3359;
     let x3383 = x539 * x1886;
     let x3384 = x540 * x3359;
     let x3385 = ig11
         * (x281 * x1886 + x3382
-            - u9 * (x27 * (x279 - 2.0 * x280 - x528 - x531 - x534) + x3381 * pr163)
-            - u5 * (x1699 - x2538 - x29 * x3380 + x34 * x3374)
+            - u9 * (x31 * (x279 - 2.0 * x280 - x528 - x531 - x534) + x3381 * pr163)
+            - u5 * (x1699 - x2538 - x33 * x3380 + x38 * x3374)
             - u4
-                * (x4 * x3378 + x5 * x3379 + x65 * x3372 - x548 * pr148 - x552 * pr314
-                    - x33 * x3368)
+                * (x4 * x3378 + x5 * x3379 + x69 * x3372 - x548 * pr148 - x552 * pr314
+                    - x37 * x3368)
             - u3
                 * (u4 * x2518 + x3 * x2539 + x2 * (x4 * x3379 - x5 * x3378)
-                    + x544 * x2518 + x545 * pr100 + x151 * x3366 + x62 * x3364) - x3383
+                    + x544 * x2518 + x545 * pr100 + x151 * x3366 + x66 * x3364) - x3383
             + x3384);
     let x3386 = ig33 * (x3383 - x3384);
     let x3387 = x3385 + x3386;
-    let x3388 = x26 * x981;
+    let x3388 = x30 * x981;
     let x3389 = x1666 + x951 * pr8;
-    let x3390 = u9 * pr116 - x25 * x981 + u5 * pr163;
+    let x3390 = u9 * pr116 - x29 * x981 + u5 * pr163;
     let x3391 = u4 * x2519;
     let x3392 = x3 * (x1887 + x3388);
     let x3393 = x2 * (x5 * x3389 + x4 * x3390);
@@ -11349,45 +11386,45 @@ pub fn dynamics_jacobian(
     let x3398 = ig11
         * (x283 * x1886
             - u4
-                * (x3394 - x3395 + x71 * x3372 + x552 * pr116 + x548 * pr68
-                    - x37 * x3368)
-            - u9 * (x27 * (x282 + 2.0 * pr686 + x527 + x530 + x533) + x3381 * pr137)
-            + x285 * x3362 + u5 * (x1887 + x3388 - x30 * x3380 - x39 * x3374)
+                * (x3394 - x3395 + x75 * x3372 + x552 * pr116 + x548 * pr68
+                    - x41 * x3368)
+            - u9 * (x31 * (x282 + 2.0 * pr686 + x527 + x530 + x533) + x3381 * pr137)
+            + x285 * x3362 + u5 * (x1887 + x3388 - x34 * x3380 - x43 * x3374)
             + u3
                 * (x3391 + x3392 + x3393 + x544 * x2519 + x545 * pr32 - x157 * x3366
-                    - x68 * x3364) - x3396 + x3397);
+                    - x72 * x3364) - x3396 + x3397);
     let x3399 = ig33 * (x3396 - x3397);
     let x3400 = x3398 + x3399;
     let x3401 = x3 * pr53;
     let x3402 = x2 * x2573;
     let x3403 = x3401 + x3402;
-    let x3404 = x41 * pr311 + x1665;
-    let x3405 = x40 * x2539;
-    let x3406 = x26 * x3404;
-    let x3407 = x41 * pr490 - x25 * x3404 - x40 * x2546;
-    let x3408 = x1066 * pr690 - x28 * x1481;
-    let x3409 = u3 * x2561 - u4 * x2554 + u5 * pr114 - u9 * x124;
+    let x3404 = x45 * pr311 + x1665;
+    let x3405 = x44 * x2539;
+    let x3406 = x30 * x3404;
+    let x3407 = x45 * pr490 - x29 * x3404 - x44 * x2546;
+    let x3408 = x1066 * pr690 - x32 * x1481;
+    let x3409 = u3 * x2561 - u4 * x2554 + u5 * pr114 - u9 * x128;
     let x3410 = u3 * x3403 - u4 * x2599 + u5 * pr53 - u9 * x1704;
     let x3411 = x3365 + x173 * x3410 - x572 * x2599 + x574 * pr32 + x177 * x3409
         - x573 * x2554;
     let x3412 = x3363 + x572 * x2574 + x183 * x3410 - x574 * x2519 + x573 * x2595
         + x187 * x3409;
-    let x3413 = x574 * pr116 - x3371 - x572 * pr53 - x51 * x3410 - x573 * pr114
-        - x56 * x3409;
+    let x3413 = x574 * pr116 - x3371 - x572 * pr53 - x55 * x3410 - x573 * pr114
+        - x60 * x3409;
     let x3414 = x3367 + x176 * x3410 + x180 * x3409 + x572 * x2573 + x574 * pr68
         + x573 * x2544;
-    let x3415 = x54 * x3410;
+    let x3415 = x58 * x3410;
     let x3416 = x572 * pr270;
-    let x3417 = x59 * x3409;
+    let x3417 = x63 * x3409;
     let x3418 = x573 * pr313;
     let x3419 = x1889 + x3373 + x3415 - x3416 + x3417 - x3418;
-    let x3420 = x572 * x1704 + x124 * x573 - x50 * x3410 - x55 * x3409
-        - x30 * (x2229 - x27 * x3359);
-    let x3421 = x40 * x3409 - x41 * x3410;
-    let x3422 = x40 * x3410 + x41 * x3409;
-    let x3423 = x29 * x574;
-    let x3424 = x3376 + x281 * x3422 - (x3423 + x30 * x594) * pr26;
-    let x3425 = pr484 + x3382 + u9 * (x27 * x574 - x597 * pr163) + x281 * x3421;
+    let x3420 = x572 * x1704 + x128 * x573 - x54 * x3410 - x59 * x3409
+        - x34 * (x2229 - x31 * x3359);
+    let x3421 = x44 * x3409 - x45 * x3410;
+    let x3422 = x44 * x3410 + x45 * x3409;
+    let x3423 = x33 * x574;
+    let x3424 = x3376 + x281 * x3422 - (x3423 + x34 * x594) * pr26;
+    let x3425 = pr484 + x3382 + u9 * (x31 * x574 - x597 * pr163) + x281 * x3421;
     let x3426 = x574 * x3409;
     let x3427 = x573 * x3359;
     let x3428 = ih11
@@ -11396,67 +11433,67 @@ pub fn dynamics_jacobian(
                 - x3 * (x1888 - x3405 + x3406) + x578 * x2574 + x183 * x3411
                 - x173 * x3412 + x579 * x2599)
             + u4
-                * (u5 * x2573 - x4 * x3408 - x5 * x3407 - x587 * pr53 - x51 * x3414
-                    - x176 * x3413 + x583 * x2573) + u9 * (u10 * pr381 + u12 * x124)
-            + u12 * x3409 - x41 * x3424 - x40 * x3425
+                * (u5 * x2573 - x4 * x3408 - x5 * x3407 - x587 * pr53 - x55 * x3414
+                    - x176 * x3413 + x583 * x2573) + u9 * (u10 * pr381 + u12 * x128)
+            + u12 * x3409 - x45 * x3424 - x44 * x3425
             - u5
-                * (x1888 - x3405 + x3406 - x50 * x3419 + x592 * x1704 - x588 * pr270
-                    - x54 * x3420) - x3426 - x3427);
+                * (x1888 - x3405 + x3406 - x54 * x3419 + x592 * x1704 - x588 * pr270
+                    - x58 * x3420) - x3426 - x3427);
     let x3429 = ih33 * (x3426 + x3427);
     let x3430 = x3428 + x3429;
     let x3431 = u3
         * (u4 * x2595 + x3 * x2543 + x2 * x2558 + x578 * x2595 + x187 * x3411
             - x177 * x3412 + x579 * x2554)
         + u5
-            * (x1700 + x2541 + x2542 + x55 * x3419 - x124 * x592 + x588 * pr313
-                + x59 * x3420) - u12 * x3410 + x40 * x3424 - x41 * x3425
+            * (x1700 + x2541 + x2542 + x59 * x3419 - x128 * x592 + x588 * pr313
+                + x63 * x3420) - u12 * x3410 + x44 * x3424 - x45 * x3425
         - u9 * (u10 * pr493 + x2578)
         - u4
-            * (x2592 - x2593 - x2594 + x587 * pr114 + x56 * x3414 + x180 * x3413
+            * (x2592 - x2593 - x2594 + x587 * pr114 + x60 * x3414 + x180 * x3413
                 - x583 * x2544);
     let x3432 = pr686 + pr698 + x593;
     let x3433 = u11 + x595 - x596;
     let x3434 = x573 * x3410;
     let x3435 = x572 * x3409;
     let x3436 = ih11
-        * (u4 * (x3394 - x3395 - x37 * x3414 + x587 * pr116 - x71 * x3413 + x583 * pr68)
-            + u9 * (x27 * x3432 + x3433 * pr137) + x285 * x3422 - x283 * x3421
+        * (u4 * (x3394 - x3395 - x41 * x3414 + x587 * pr116 - x75 * x3413 + x583 * pr68)
+            + u9 * (x31 * x3432 + x3433 * pr137) + x285 * x3422 - x283 * x3421
             - u5
                 * (x1887 + x3388
-                    - x30
-                        * (x28 * x592
-                            - x27
+                    - x34
+                        * (x32 * x592
+                            - x31
                                 * (x1889 + x3373 + x3415 - x3416 + x3417 - x3418
-                                    + x25 * x588)) - x39 * x3420)
+                                    + x29 * x588)) - x43 * x3420)
             - u3
                 * (x3391 + x3392 + x3393 - x157 * x3411 + x578 * x2519 + x579 * pr32
-                    + x68 * x3412) + x3434 + x3435);
+                    + x72 * x3412) + x3434 + x3435);
     let x3437 = ih33 * (x3434 + x3435);
     let x3438 = x3436 - x3437;
     let x3439 = x160 * x3357;
     let x3440 = x160 * pr32;
-    let x3441 = x68 * x3357;
+    let x3441 = x72 * x3357;
     let pr738 = x289 * x1697;
-    let x3442 = ig11 * (x62 * x3361 - x154 * pr100 + x3440 - x3441)
+    let x3442 = ig11 * (x66 * x3361 - x154 * pr100 + x3440 - x3441)
         + ih11 * (x3440 - x3441 + x173 * x3403 - x184 * x2599)
-        + ig33 * (x164 * x1697 - x72 * x1880) + ih33 * (x177 * x2561 - x188 * x2554)
+        + ig33 * (x164 * x1697 - x76 * x1880) + ih33 * (x177 * x2561 - x188 * x2554)
         + (x2 * (x288 * x1697 + x287 * x1695) - x3 * (pr738 + x287 * pr126)) * pr77
         + mh * (x2 * (x329 * x2563 + x328 * x2565) - x3 * (x330 * x2563 + x328 * x2567));
     let x3443 = x300 * pr171;
-    let x3444 = x37 * x3357;
+    let x3444 = x41 * x3357;
     let pr661 = l5 * x1698;
-    let x3445 = x26 * (x164 * pr89 + x27 * (ig11 * x822 - x160 * pr209 + x1890))
-        + ih11 * (x184 * pr53 + x51 * x3403 - x3444)
-        + ih33 * (x188 * pr114 + x56 * x2561)
+    let x3445 = x30 * (x164 * pr89 + x31 * (ig11 * x822 - x160 * pr209 + x1890))
+        + ih11 * (x184 * pr53 + x55 * x3403 - x3444)
+        + ih33 * (x188 * pr114 + x60 * x2561)
         + mh * (x3 * (x350 * x2563 + x328 * x2607) - x341 * x2597 + x702 * x2606)
         - mg * (x297 * pr661 - x3 * (x287 * pr171 + x3443) - x701 * pr195)
-        - ig11 * (x3444 - x33 * x3361);
-    let x3446 = x29 * x3361 + x30 * x3357;
+        - ig11 * (x3444 - x37 * x3361);
+    let x3446 = x33 * x3361 + x34 * x3357;
     let pr439 = x3 * x1697;
     let pr432 = x2 * x1697;
-    let x3447 = ig11 * (x27 * x3446 - x28 * x822)
-        + ih11 * (x30 * (x28 * x160 + x27 * x3357) + x50 * x3403 - x184 * x1704)
-        + ig33 * (x27 * x164 - x28 * x1880) + ih33 * (x55 * x2561 - x124 * x188)
+    let x3447 = ig11 * (x31 * x3446 - x32 * x822)
+        + ih11 * (x34 * (x32 * x160 + x31 * x3357) + x54 * x3403 - x184 * x1704)
+        + ig33 * (x31 * x164 - x32 * x1880) + ih33 * (x59 * x2561 - x128 * x188)
         + mg
             * (l5 * (x1698 * pr57 + pr70 * pr439 - pr34 * pr432) - x701 * pr319
                 - pr81 * pr320 + pr122 * pr389)
@@ -11464,48 +11501,48 @@ pub fn dynamics_jacobian(
             * (x2 * (x732 * x2563 + x328 * x2612) + x3 * (x735 * x2563 - x328 * x2613)
                 + x729 * x2597 + x702 * x2610);
     let x3448 = ih11 * x3357;
-    let x3449 = x30 * (ig11 * x3361 + x3403 * pr173 + x2561 * pr24)
+    let x3449 = x34 * (ig11 * x3361 + x3403 * pr173 + x2561 * pr24)
         + mg
             * (l5 * (x2 * (x1697 * pr30 + x287 * pr4) - x1698 * pr51 - pr73 * pr439)
                 + x701 * pr156 + pr81 * pr169)
         + mh
             * (x2 * (x752 * x2563 - x328 * pr215) + x3 * (x749 * x2563 - x328 * x2618)
-                + x702 * x2617 + x746 * x2597) - x29 * (ig11 * x3357 + x3448);
+                + x702 * x2617 + x746 * x2597) - x33 * (ig11 * x3357 + x3448);
     let x3450 = x1890
-        - (x2 * (x37 * x2563 - x328 * pr116) - x702 * pr32 - x68 * x2597
-            - x3 * (x71 * x2563 + x328 * pr68)) * pr42 - x2561 * pr40 + x3403 * pr146;
+        - (x2 * (x41 * x2563 - x328 * pr116) - x702 * pr32 - x72 * x2597
+            - x3 * (x75 * x2563 + x328 * pr68)) * pr42 - x2561 * pr40 + x3403 * pr146;
     let x3451 = x3448
-        - (x2 * (x328 * pr53 + x51 * x2563) - x173 * x2597 + x702 * x2599
+        - (x2 * (x328 * pr53 + x55 * x2563) - x173 * x2597 + x702 * x2599
             - x3 * (x176 * x2563 + x328 * x2573)) * pr17;
     let x3452 = x2 * pr127;
     let x3453 = x1891 + x3452;
-    let x3454 = x40 * x1454;
-    let pr696 = x39 * x41;
-    let x3455 = u12 * pr696 - x40 * x1457;
-    let x3456 = x40 * pr485 + x27 * (u12 * pr247 - x40 * pr486);
+    let x3454 = x44 * x1454;
+    let pr696 = x43 * x45;
+    let x3455 = u12 * pr696 - x44 * x1457;
+    let x3456 = x44 * pr485 + x31 * (u12 * pr247 - x44 * pr486);
     let x3457 = x279 - x280 - x534;
     let x3458 = u3 * x2637;
     let x3459 = u4 * pr48;
-    let x3460 = x41 * x3457;
+    let x3460 = x45 * x3457;
     let x3461 = x3458 + x3459 - x3460;
     let x3462 = u3 * x3453;
     let x3463 = u4 * pr75;
-    let x3464 = x40 * x3457;
+    let x3464 = x44 * x3457;
     let x3465 = x3462 + x3463 - x3464;
-    let x3466 = x68 * x538 + x62 * x574 - x173 * x3465 - x177 * x3461 - x572 * pr75
+    let x3466 = x72 * x538 + x66 * x574 - x173 * x3465 - x177 * x3461 - x572 * pr75
         - x573 * pr48;
     let x3467 = x157 * x538 + x151 * x574 - x572 * x2638 - x183 * x3465 - x573 * x2648
         - x187 * x3461;
-    let x3468 = x37 * x538 - x572 * pr91 + x33 * x574 - x573 * pr92 - x51 * x3465
-        - x56 * x3461;
-    let x3469 = x71 * x538 + x65 * x574 - x572 * pr127 - x176 * x3465 - x573 * pr128
+    let x3468 = x41 * x538 - x572 * pr91 + x37 * x574 - x573 * pr92 - x55 * x3465
+        - x60 * x3461;
+    let x3469 = x75 * x538 + x69 * x574 - x572 * pr127 - x176 * x3465 - x573 * pr128
         - x180 * x3461;
-    let x3470 = x39 * x538 - x39 * pr698 + x34 * x574 - x573 * pr696 - x54 * x3465
-        - x59 * x3461;
-    let x3471 = x50 * x3465 + x55 * x3461
-        - x27 * (x3423 - x30 * (x282 + pr686 + x527 + x530 + x533 - pr698 - x593));
-    let x3472 = x40 * x3461 - x41 * x3465;
-    let x3473 = x40 * x3465 + x41 * x3461;
+    let x3470 = x43 * x538 - x43 * pr698 + x38 * x574 - x573 * pr696 - x58 * x3465
+        - x63 * x3461;
+    let x3471 = x54 * x3465 + x59 * x3461
+        - x31 * (x3423 - x34 * (x282 + pr686 + x527 + x530 + x533 - pr698 - x593));
+    let x3472 = x44 * x3461 - x45 * x3465;
+    let x3473 = x44 * x3465 + x45 * x3461;
     let x3474 = x283 * x538 + x281 * x574 - x283 * x594 - x281 * x3473;
     let x3475 = x1531 + x1532;
     let x3476 = x284 - x558 + x599 + x982 + x281 * x3472;
@@ -11518,17 +11555,17 @@ pub fn dynamics_jacobian(
                 - x183 * x3466 + x173 * x3467 - x579 * pr75)
             + u4
                 * (u5 * pr127 + x4 * x3456 - x5 * x3455 + x583 * pr127 - x176 * x3468
-                    - x587 * pr91 + x51 * x3469) + u12 * (pr129 + x3458 + x3459 - x3460)
-            + x41 * x3474 - x40 * x3476
-            - u5 * (x1892 + x3454 + x50 * x3470 + x54 * x3471 + x40 * x3475) - x3477
+                    - x587 * pr91 + x55 * x3469) + u12 * (pr129 + x3458 + x3459 - x3460)
+            + x45 * x3474 - x44 * x3476
+            - u5 * (x1892 + x3454 + x54 * x3470 + x58 * x3471 + x44 * x3475) - x3477
             + x3478);
     let x3480 = ih33 * (x3477 - x3478);
     let x3481 = x3479 + x3480;
-    let x3482 = u12 * (pr176 + x3462 + x3463 - x3464) + x41 * x3476 + x40 * x3474
-        - u5 * (x1711 - x2626 - x41 * x3475 - x55 * x3470 - x59 * x3471)
+    let x3482 = u12 * (pr176 + x3462 + x3463 - x3464) + x45 * x3476 + x44 * x3474
+        - u5 * (x1711 - x2626 - x45 * x3475 - x59 * x3470 - x63 * x3471)
         - u4
             * (x2645 + x2646 + x2647 + x583 * pr128 - x180 * x3468 - x587 * pr92
-                + x56 * x3469)
+                + x60 * x3469)
         - u3
             * (u4 * x2648 + x2 * x2635 + x3 * x2627 + x578 * x2648 - x187 * x3466
                 + x177 * x3467 - x579 * pr48);
@@ -11536,33 +11573,33 @@ pub fn dynamics_jacobian(
     let x3484 = x572 * x3461;
     let x3485 = ih11
         * (x286 - x598 - x988
-            - u4 * (x1441 - x1442 - x65 * x583 - x71 * x3468 + x33 * x587 + x37 * x3469)
+            - u4 * (x1441 - x1442 - x69 * x583 - x75 * x3468 + x37 * x587 + x41 * x3469)
             - x285 * x3473 + x283 * x3472
             + u5
-                * (x1045 + x1046 + x39 * x3471 - x34 * x588
-                    + x27 * (x29 * x592 - x30 * x3470))
+                * (x1045 + x1046 + x43 * x3471 - x38 * x588
+                    + x31 * (x33 * x592 - x34 * x3470))
             + u3
-                * (x1438 + x1439 + x1440 + x151 * x578 + x157 * x3466 - x62 * x579
-                    - x68 * x3467) - x3483 - x3484);
+                * (x1438 + x1439 + x1440 + x151 * x578 + x157 * x3466 - x66 * x579
+                    - x72 * x3467) - x3483 - x3484);
     let x3486 = ih33 * (x3483 + x3484);
     let x3487 = x3485 + x3486;
     let x3488 = (x2 * (x328 * pr128 - x329 * pr48) + x3 * (x328 * pr92 + x330 * pr48))
         * pr17 - ih33 * (x177 * x2637 + x188 * pr48)
-        - ih11 * (x173 * x3453 - x62 * x160 - x68 * x154 + x184 * pr75);
+        - ih11 * (x173 * x3453 - x66 * x160 - x72 * x154 + x184 * pr75);
     let pr668 = l6 * x341;
-    let x3489 = ih11 * (x184 * pr91 + x51 * x3453 - x33 * x160 - x37 * x154)
-        + ih33 * (x188 * pr92 + x56 * x2637)
+    let x3489 = ih11 * (x184 * pr91 + x55 * x3453 - x37 * x160 - x41 * x154)
+        + ih33 * (x188 * pr92 + x60 * x2637)
         + mh * (x3 * (x1973 + x328 * pr102) - x2648 * pr668 - x702 * pr164);
     let x3490 = x152 + x153 - x2034;
-    let x3491 = ih11 * (x50 * x3453 - x27 * (x1654 - x30 * x3490))
-        + ih33 * (x55 * x2637 - x188 * pr383)
+    let x3491 = ih11 * (x54 * x3453 - x31 * (x1654 - x34 * x3490))
+        + ih33 * (x59 * x2637 - x188 * pr383)
         - mh
             * (l6 * (x736 * pr48 + x729 * x2648) + x702 * x2657 + x2658 * pr44
                 + x2659 * pr28);
-    let x3492 = ih11 * (x29 * x3490 + x30 * (x158 + x159 - x40 * x3453))
-        + ((pr4 * pr44 + x72 * x702 + x74 * pr28) * pr247 - x746 * x2648 - x753 * pr48)
-            * pr17 - (x29 * x188 + x30 * x2637) * pr24;
-    let x3493 = (l6 * (x68 * x2648 - x157 * pr48) + x33 * pr44 - x62 * x702 - x65 * pr28)
+    let x3492 = ih11 * (x33 * x3490 + x34 * (x158 + x159 - x44 * x3453))
+        + ((pr4 * pr44 + x76 * x702 + x78 * pr28) * pr247 - x746 * x2648 - x753 * pr48)
+            * pr17 - (x33 * x188 + x34 * x2637) * pr24;
+    let x3493 = (l6 * (x72 * x2648 - x157 * pr48) + x37 * pr44 - x66 * x702 - x69 * pr28)
         * pr42 - x2637 * pr40 + x3453 * pr146;
     let x3494 = ih11 * x154
         - (l6 * (x183 * pr48 - x173 * x2648) + pr44 * pr91 - pr28 * pr127 - x702 * pr75)
@@ -11573,91 +11610,91 @@ pub fn dynamics_jacobian(
     let x3498 = ih11 * x3497;
     let x3499 = ih33 * x3497;
     let x3500 = x3498 - x3499;
-    let x3501 = x51 * x328;
+    let x3501 = x55 * x328;
     let x3502 = x173 * x330;
     let x3503 = x177 * x184 + x173 * x188;
     let x3504 = ih11 * x3503
         + (x2 * (x176 * x328 - x173 * x329) + x3 * (x3501 + x3502)) * pr17
         - ih33 * x3503;
-    let x3505 = x56 * x184 + x51 * x188;
+    let x3505 = x60 * x184 + x55 * x188;
     let x3506 = ih33 * x3505
         - mh * (x183 * pr668 - x3 * (x328 * pr110 + x1974) + x702 * pr144)
         - ih11 * x3505;
-    let x3507 = x55 * x184 + x50 * x188;
+    let x3507 = x59 * x184 + x54 * x188;
     let pr226 = x2 * x173;
     let x3508 = ih11 * x3507
         + mh
             * (l6 * (x183 * x729 + x732 * pr226 + x735 * pr229) + x702 * x2686
                 - x2687 * pr44 + x2689 * pr28) - ih33 * x3507;
     let x3509 = x2030 + x2031;
-    let x3510 = x30 * (ih33 * x3509 - ih11 * x3509)
+    let x3510 = x34 * (ih33 * x3509 - ih11 * x3509)
         + mh
             * (l6 * (x752 * pr226 + x183 * x746 + x749 * pr229) - pr44 * pr203
                 + x702 * pr201 + pr28 * pr202);
-    let x3511 = x68 * x183;
+    let x3511 = x72 * x183;
     let x3512 = x2034 - x2035;
     let x3513 = ih11 * x3512
-        - ((x37 * pr226 - x3511 - x71 * pr229) * pr0
-            + x40 * (x37 * pr44 - x68 * x702 - x71 * pr28)) * pr17 - ih33 * x3512;
-    let x3514 = x56 * pr44 - x177 * x702 - x180 * pr28
-        + l6 * (x2108 - x51 * pr226 + x176 * pr229);
+        - ((x41 * pr226 - x3511 - x75 * pr229) * pr0
+            + x44 * (x41 * pr44 - x72 * x702 - x75 * pr28)) * pr17 - ih33 * x3512;
+    let x3514 = x60 * pr44 - x177 * x702 - x180 * pr28
+        + l6 * (x2108 - x55 * pr226 + x176 * pr229);
     let pr65 = l6 * u2d;
     let x3515 = x189 * pr65;
     let pr64 = l6 * u1d;
     let x3516 = x190 * pr64;
     let x3517 = x1352 * pr61;
-    let pr249 = x77 * x2704;
-    let x3518 = x77 * (pr333 + x76 * pr59) + u3 * pr249;
+    let pr249 = x81 * x2704;
+    let x3518 = x81 * (pr333 + x80 * pr59) + u3 * pr249;
     let x3519 = x615 * x1716 + x195 * x1911 + x1912 - x616 * x1717 + x617 * pr165
         - x207 * x3518;
-    let x3520 = x107 * x1911 + x1913 - x5 * x625 + x117 * x3518;
-    let x3521 = x119 * x3518;
+    let x3520 = x111 * x1911 + x1913 - x5 * x625 + x121 * x3518;
+    let x3521 = x123 * x3518;
     let pr618 = x4 * x625;
     let x3522 = x1914 + x1915 - pr618 + x3521;
-    let x3523 = x631 - x633 + x83 * x1911 + x1916 + x77 * (x75 * x617 - x76 * x3518);
-    let x3524 = x77 * (x76 * x617 + x75 * x3518);
+    let x3523 = x631 - x633 + x87 * x1911 + x1916 + x81 * (x79 * x617 - x80 * x3518);
+    let x3524 = x81 * (x80 * x617 + x79 * x3518);
     let x3525 = x623 - x624 - x1917 - x1918 - x3524;
-    let x3526 = x77 * (x79 * x1911 - x80 * x1906) + x78 * x3518;
-    let pr416 = u5 * x78;
+    let x3526 = x81 * (x83 * x1911 - x84 * x1906) + x82 * x3518;
+    let pr416 = u5 * x82;
     let x3527 = x1907 + x364 * x1911
-        - x77
-            * (x76 * (u5 * x1542 + x622 * pr251 - u4 * (x1914 + x1915 + x3521))
-                + x75 * (u4 * x629 + u5 * x3526))
-        - u3 * (x3 * x2701 + x2 * x2702 + x117 * x3519 - x621 * pr165 + x207 * x3520)
+        - x81
+            * (x80 * (u5 * x1542 + x622 * pr251 - u4 * (x1914 + x1915 + x3521))
+                + x79 * (u4 * x629 + u5 * x3526))
+        - u3 * (x3 * x2701 + x2 * x2702 + x121 * x3519 - x621 * pr165 + x207 * x3520)
         - (x623 - x624 + pr703 - x1917 - x1918 - x3524) * pr416
-        + u4 * (x1718 + x2707 + x119 * x3523);
+        + u4 * (x1718 + x2707 + x123 * x3523);
     let x3528 = x617 * x1906;
     let x3529 = x616 * x3518;
     let x3530 = ii33 * (x3528 - x3529);
-    let pr632 = x5 * x83;
+    let pr632 = x5 * x87;
     let x3531 = ii11
         * (x1919
             - u3
-                * (u4 * x1716 + x3 * x1260 + x2 * (x83 * pr6 - x4 * x1250) + x621 * x1716
-                    + x622 * pr632 - x107 * x3519 + x195 * x3520)
-            - u5 * (x1258 - x1259 - x3525 * pr20 + x83 * x1541 - x84 * x3526)
+                * (u4 * x1716 + x3 * x1260 + x2 * (x87 * pr6 - x4 * x1250) + x621 * x1716
+                    + x622 * pr632 - x111 * x3519 + x195 * x3520)
+            - u5 * (x1258 - x1259 - x3525 * pr20 + x87 * x1541 - x88 * x3526)
             + x364 * x3518
             + u4
-                * (x83 * pr7 + x5 * x1250 + x83 * pr618 - x110 * x3523 + x84 * x629
-                    + x83 * x3522) + x3528 - x3529);
+                * (x87 * pr7 + x5 * x1250 + x87 * pr618 - x114 * x3523 + x88 * x629
+                    + x87 * x3522) + x3528 - x3529);
     let x3532 = x3530 - x3531;
     let x3533 = u4 * x1717;
     let x3534 = x3 * x1573;
-    let x3535 = x2 * (x87 * pr6 + x4 * x1570);
+    let x3535 = x2 * (x91 * pr6 + x4 * x1570);
     let x3536 = x5 * x1570;
     let x3537 = x617 * x1911;
     let x3538 = x615 * x3518;
-    let pr186 = x4 * x87;
+    let pr186 = x4 * x91;
     let x3539 = ii11
         * (x368 * x1911
             + u3
-                * (x3533 + x3534 + x3535 + x621 * x1717 + x622 * pr153 - x113 * x3519
+                * (x3533 + x3534 + x3535 + x621 * x1717 + x622 * pr153 - x117 * x3519
                     + x201 * x3520)
-            + u5 * (x1571 - x1572 + x3525 * pr9 + x87 * x1541 - x89 * x3526)
+            + u5 * (x1571 - x1572 + x3525 * pr9 + x91 * x1541 - x93 * x3526)
             - x366 * x3518
             - u4
-                * (x1920 - x3536 + x625 * pr186 - x116 * x3523 + x89 * x629
-                    + x87 * x3522) + x3537 + x3538);
+                * (x1920 - x3536 + x625 * pr186 - x120 * x3523 + x93 * x629
+                    + x91 * x3522) + x3537 + x3538);
     let x3540 = ii33 * (x3537 + x3538);
     let x3541 = x3539 - x3540;
     let x3542 = x1913 + x217 * x1929 + x221 * x1927 - x5 * x660;
@@ -11666,64 +11703,64 @@ pub fn dynamics_jacobian(
     let x3544 = x651 * x1927;
     let x3545 = x650 * x1906;
     let x3546 = ij11
-        * (u16 * x1927 - x90 * x1935 - x91 * x1937
+        * (u16 * x1927 - x94 * x1935 - x95 * x1937
             + u3
-                * (u4 * x1720 + x3 * x1596 + x2 * (x96 * pr6 - x4 * x1593) + x655 * x1720
-                    + x227 * x3542 + x656 * pr193 - x217 * x1930)
-            + u5 * (x1594 + x1595 - x95 * x1932 + x96 * x665 + x99 * x1933)
+                * (u4 * x1720 + x3 * x1596 + x2 * (x100 * pr6 - x4 * x1593)
+                    + x655 * x1720 + x227 * x3542 + x656 * pr193 - x217 * x1930)
+            + u5 * (x1594 + x1595 - x99 * x1932 + x100 * x665 + x103 * x1933)
             - u4
-                * (x96 * pr7 + x5 * x1593 + x660 * pr187 - x220 * x1931 + x99 * x664
-                    + x96 * x3543) - x3544 - x3545);
+                * (x100 * pr7 + x5 * x1593 + x660 * pr187 - x220 * x1931 + x103 * x664
+                    + x100 * x3543) - x3544 - x3545);
     let x3547 = ij33 * (x3544 + x3545);
     let x3548 = x3546 + x3547;
-    let pr633 = x5 * x101;
-    let x3549 = u16 * x1929 - x90 * x1937 + x91 * x1935
+    let pr633 = x5 * x105;
+    let x3549 = u16 * x1929 - x94 * x1937 + x95 * x1935
         - u3
             * (u4 * x1722 + x3 * x1265 + x2 * x2714 + x655 * x1722 + x231 * x3542
                 + x656 * pr633 - x221 * x1930)
-        - u5 * (x1263 - x1264 - x100 * x1932 + x101 * x665 + x104 * x1933)
+        - u5 * (x1263 - x1264 - x104 * x1932 + x105 * x665 + x108 * x1933)
         + u4
-            * (x1721 + x2718 + x101 * pr619 - x224 * x1931 + x104 * x664 + x101 * x3543);
+            * (x1721 + x2718 + x105 * pr619 - x224 * x1931 + x108 * x664 + x105 * x3543);
     let x3550 = x650 * x1929;
     let x3551 = x649 * x1927;
     let x3552 = ij11
         * (x368 * x1936 - x366 * x1934
             + u3
                 * (x3533 + x3534 + x3535 + x655 * x1717 + x201 * x3542 + x656 * pr153
-                    - x113 * x1930)
-            + u5 * (x1571 - x1572 + x1932 * pr9 + x87 * x665 + x89 * x1933)
+                    - x117 * x1930)
+            + u5 * (x1571 - x1572 + x1932 * pr9 + x91 * x665 + x93 * x1933)
             - u4
-                * (x1920 - x3536 + x660 * pr186 - x116 * x1931 + x89 * x664
-                    + x87 * x3543) + x3550 + x3551);
+                * (x1920 - x3536 + x660 * pr186 - x120 * x1931 + x93 * x664
+                    + x91 * x3543) + x3550 + x3551);
     let x3553 = ij33 * (x3550 + x3551);
     let x3554 = x3552 - x3553;
     let x3555 = x411 * pr61;
     let x3556 = x204 * x1905;
-    let x3557 = x113 * x1905;
+    let x3557 = x117 * x1905;
     let x3558 = x1926 * pr80
-        - (x76 * (x2 * (x4 * x370 - x5 * x371) - x372 * pr72) + x75 * pr82) * pr269
+        - (x80 * (x2 * (x4 * x370 - x5 * x371) - x372 * pr72) + x79 * pr82) * pr269
         - mj * (x2 * (x411 * pr85 - x412 * pr61) + x3 * (x411 * x1723 - x413 * pr61))
-        + pr98 * pr249 + ij11 * (x3557 + x217 * x1923) + ii11 * (x107 * x1910 + x3557)
+        + pr98 * pr249 + ij11 * (x3557 + x217 * x1923) + ii11 * (x111 * x1910 + x3557)
         + x5
             * (x208 * pr136 - x232 * pr99 - ii11 * (x818 + x819) - ij11 * (x819 + x820));
     let x3559 = x268 + x269 + pr157 + x381 + x382;
-    let x3560 = x87 * x1905;
-    let pr480 = ii33 * x77;
-    let x3561 = ii11 * (x2050 + x2051 + x83 * x1910 + x3560)
-        + ij11 * (x2051 + x2061 + x3560 + x96 * x1923)
-        + (x75 * x208 - x2704 * pr5) * pr480 + ij33 * (x2062 + x101 * x1926)
+    let x3560 = x91 * x1905;
+    let pr480 = ii33 * x81;
+    let x3561 = ii11 * (x2050 + x2051 + x87 * x1910 + x3560)
+        + ij11 * (x2051 + x2061 + x3560 + x100 * x1923)
+        + (x79 * x208 - x2704 * pr5) * pr480 + ij33 * (x2062 + x105 * x1926)
         + ((x3559 * pr72 + x4 * x703) * pr5 - x380 * pr165) * pr78
         + mj * (x3 * (x1982 + x3555) - x424 * x2720 + x704 * pr85);
     let x3562 = x772 * pr61;
-    let x3563 = x79 * x1910 - x80 * x1905;
+    let x3563 = x83 * x1910 - x84 * x1905;
     let pr363 = x5 * pr5;
     let pr739 = x370 * pr12;
     let pr453 = x5 * pr35;
     let pr190 = x4 * x769;
     let pr234 = x5 * x769;
-    let x3564 = x1923 * pr212 + x1926 * pr67 - x77 * (x1905 * pr211 - ii11 * x3563)
+    let x3564 = x1923 * pr212 + x1926 * pr67 - x81 * (x1905 * pr211 - ii11 * x3563)
         - mi
-            * (l5 * (x761 * pr363 - l5 * x77.powi(2) * x758 * x2708) + pr35 * pr739
+            * (l5 * (x761 * pr363 - l5 * x81.powi(2) * x758 * x2708) + pr35 * pr739
                 + pr123 * pr324 - x703 * pr453) + pr90 * pr249
         - mj
             * (x3 * (x3562 + x411 * pr190) + x766 * x2720 - x704 * pr234
@@ -11733,8 +11770,8 @@ pub fn dynamics_jacobian(
     let pr755 = x2708 * pr3;
     let pr191 = x4 * x789;
     let pr235 = x5 * x789;
-    let x3566 = x80 * (ii11 * x1910 + x1923 * pr174 + x1926 * pr25)
-        + x79 * (x1938 + ii11 * x1905)
+    let x3566 = x84 * (ii11 * x1910 + x1923 * pr174 + x1926 * pr25)
+        + x83 * (x1938 + ii11 * x1905)
         + mi
             * (pr123 * pr308 + pr31 * pr739 - x703 * pr451
                 - l5 * (x775 * pr755 + x780 * pr363))
@@ -11742,68 +11779,68 @@ pub fn dynamics_jacobian(
             * (x2 * (x789 * pr61 - x411 * x2740) + x3 * (x411 * pr191 + x3565)
                 - x704 * pr235 + x783 * x2720);
     let x3567 = x1926 * pr41 - x1923 * pr147
-        + (x2 * (x89 * x411 + x87 * pr61) + x3 * (x411 * pr186 - x116 * pr61)
-            - x113 * x2720 - x704 * pr153) * pr43 + ii33 * pr249;
+        + (x2 * (x93 * x411 + x91 * pr61) + x3 * (x411 * pr186 - x120 * pr61)
+            - x117 * x2720 - x704 * pr153) * pr43 + ii33 * pr249;
     let x3568 = x1938
-        + (x2 * (x99 * x411 + x96 * pr61) + x3 * (x411 * pr187 - x220 * pr61)
+        + (x2 * (x103 * x411 + x100 * pr61) + x3 * (x411 * pr187 - x220 * pr61)
             - x217 * x2720 - x704 * pr193) * pr18;
     let x3569 = x2 * pr69;
     let x3570 = x1942 - x3569;
     let x3571 = pr27 - x612;
-    let x3572 = x80 * x3571 - u3 * x3570 + u4 * pr33;
+    let x3572 = x84 * x3571 - u3 * x3570 + u4 * pr33;
     let x3573 = x2 * pr149;
     let x3574 = x1943 - x3573;
-    let x3575 = x79 * x3571 - u3 * x3574 + u4 * pr103;
+    let x3575 = x83 * x3571 - u3 * x3574 + u4 * pr103;
     let x3576 = x201 * x3572;
     let x3577 = x207 * x1947 - x617 * x1729 - x615 * x2754 + x195 * x3575 - x616 * x2755
         - x3576;
-    let x3578 = x113 * x3572;
-    let x3579 = x617 * x1728 + x117 * x1947 - x615 * pr103 - x107 * x3575 - x616 * pr33
+    let x3578 = x117 * x3572;
+    let x3579 = x617 * x1728 + x121 * x1947 - x615 * pr103 - x111 * x3575 - x616 * pr33
         + x3578;
-    let x3580 = x116 * x3572;
-    let x3581 = x119 * x1947 - x617 * x1726 - x615 * pr149 - x110 * x3575 + x3580
+    let x3580 = x120 * x3572;
+    let x3581 = x123 * x1947 - x617 * x1726 - x615 * pr149 - x114 * x3575 + x3580
         - x616 * pr69;
     let x3582 = x1538 + x1539 - pr501 + x1944 - x1945 - x1946;
-    let x3583 = x630 + x77 * x3582;
-    let x3584 = x87 * x3572;
-    let x3585 = x76 * x3583 - x83 * x3575 + x3584;
-    let x3586 = x89 * x3572;
-    let x3587 = x78 * x3582
-        - x77 * (u15 + pr27 + x606 + x609 - x612 - x79 * x3575 - x80 * x3572);
-    let x3588 = x75 * x3583 + x84 * x3575 - x3586 - x75 * x1541;
+    let x3583 = x630 + x81 * x3582;
+    let x3584 = x91 * x3572;
+    let x3585 = x80 * x3583 - x87 * x3575 + x3584;
+    let x3586 = x93 * x3572;
+    let x3587 = x82 * x3582
+        - x81 * (u15 + pr27 + x606 + x609 - x612 - x83 * x3575 - x84 * x3572);
+    let x3588 = x79 * x3583 + x88 * x3575 - x3586 - x79 * x1541;
     let x3589 = x366 * x3572;
-    let pr290 = u4 * x76;
-    let pr224 = u5 * x77;
-    let x3590 = x78
-        * (u13 * (u14 - pr333 - x79 * x616 + x80 * x615) + u5 * x3588 + x629 * pr290)
-        + u4 * (x2767 - x2768 - x119 * x3585 + x625 * x1726 - x3581 * pr5) - x3589
-        + x364 * x3575 - (x631 + x632 - x633 + x1543 + x75 * x3587) * pr224
+    let pr290 = u4 * x80;
+    let pr224 = u5 * x81;
+    let x3590 = x82
+        * (u13 * (u14 - pr333 - x83 * x616 + x84 * x615) + u5 * x3588 + x629 * pr290)
+        + u4 * (x2767 - x2768 - x123 * x3585 + x625 * x1726 - x3581 * pr5) - x3589
+        + x364 * x3575 - (x631 + x632 - x633 + x1543 + x79 * x3587) * pr224
         - u3
-            * (x3 * x2750 + x2 * x2752 - x622 * x1728 + x621 * x1729 + x117 * x3577
+            * (x3 * x2750 + x2 * x2752 - x622 * x1728 + x621 * x1729 + x121 * x3577
                 - x207 * x3579);
     let x3591 = x2761 - x1157 * pr20;
     let x3592 = x1732 + x2780 + u5 * pr138;
-    let x3593 = x78 * x634 + x77 * x3588;
+    let x3593 = x82 * x634 + x81 * x3588;
     let x3594 = 2.0 * u15 + pr27 + x606 + x609 - x612;
     let x3595 = x368 * x3572;
     let x3596 = x616 * x1947;
     let x3597 = x617 * x3572;
     let x3598 = ii11
         * (x364 * x1947 + x3595
-            - u13 * (x77 * (x362 - 2.0 * x363 - x605 - x608 - x611) + x3594 * pr166)
-            - u5 * (x1730 - x2773 - x79 * x3593 + x84 * x3587)
+            - u13 * (x81 * (x362 - 2.0 * x363 - x605 - x608 - x611) + x3594 * pr166)
+            - u5 * (x1730 - x2773 - x83 * x3593 + x88 * x3587)
             - u4
-                * (x4 * x3591 + x5 * x3592 + x110 * x3585 - x625 * pr149 - x629 * pr318
-                    - x83 * x3581)
+                * (x4 * x3591 + x5 * x3592 + x114 * x3585 - x625 * pr149 - x629 * pr318
+                    - x87 * x3581)
             - u3
                 * (u4 * x2754 + x3 * x2774 + x2 * (x4 * x3592 - x5 * x3591)
-                    + x621 * x2754 + x622 * pr103 + x195 * x3579 + x107 * x3577) - x3596
+                    + x621 * x2754 + x622 * pr103 + x195 * x3579 + x111 * x3577) - x3596
             + x3597);
     let x3599 = ii33 * (x3596 - x3597);
     let x3600 = x3598 + x3599;
-    let x3601 = x76 * x1187;
+    let x3601 = x80 * x1187;
     let x3602 = x1668 + x1157 * pr9;
-    let x3603 = u13 * pr119 - x75 * x1187 + u5 * pr166;
+    let x3603 = u13 * pr119 - x79 * x1187 + u5 * pr166;
     let x3604 = u4 * x2755;
     let x3605 = x3 * (x1948 + x3601);
     let x3606 = x2 * (x5 * x3602 + x4 * x3603);
@@ -11814,45 +11851,45 @@ pub fn dynamics_jacobian(
     let x3611 = ii11
         * (x366 * x1947
             - u4
-                * (x3607 - x3608 + x116 * x3585 + x629 * pr119 + x625 * pr69
-                    - x87 * x3581)
-            - u13 * (x77 * (x365 + 2.0 * pr704 + x604 + x607 + x610) + x3594 * pr138)
-            + x368 * x3575 + u5 * (x1948 + x3601 - x80 * x3593 - x89 * x3587)
+                * (x3607 - x3608 + x120 * x3585 + x629 * pr119 + x625 * pr69
+                    - x91 * x3581)
+            - u13 * (x81 * (x365 + 2.0 * pr704 + x604 + x607 + x610) + x3594 * pr138)
+            + x368 * x3575 + u5 * (x1948 + x3601 - x84 * x3593 - x93 * x3587)
             + u3
                 * (x3604 + x3605 + x3606 + x621 * x2755 + x622 * pr33 - x201 * x3579
-                    - x113 * x3577) - x3609 + x3610);
+                    - x117 * x3577) - x3609 + x3610);
     let x3612 = ii33 * (x3609 - x3610);
     let x3613 = x3611 + x3612;
     let x3614 = x3 * pr55;
     let x3615 = x2 * x2808;
     let x3616 = x3614 + x3615;
-    let x3617 = x91 * pr315 + x1667;
-    let x3618 = x90 * x2774;
-    let x3619 = x76 * x3617;
-    let x3620 = x91 * pr508 - x75 * x3617 - x90 * x2781;
-    let x3621 = x1269 * pr708 - x78 * x1597;
-    let x3622 = u3 * x2796 - u4 * x2789 + u5 * pr117 - u13 * x128;
+    let x3617 = x95 * pr315 + x1667;
+    let x3618 = x94 * x2774;
+    let x3619 = x80 * x3617;
+    let x3620 = x95 * pr508 - x79 * x3617 - x94 * x2781;
+    let x3621 = x1269 * pr708 - x82 * x1597;
+    let x3622 = u3 * x2796 - u4 * x2789 + u5 * pr117 - u13 * x132;
     let x3623 = u3 * x3616 - u4 * x2834 + u5 * pr55 - u13 * x1735;
     let x3624 = x3578 + x217 * x3623 - x649 * x2834 + x651 * pr33 + x221 * x3622
         - x650 * x2789;
     let x3625 = x3576 + x649 * x2809 + x227 * x3623 - x651 * x2755 + x650 * x2830
         + x231 * x3622;
-    let x3626 = x651 * pr119 - x3584 - x649 * pr55 - x96 * x3623 - x650 * pr117
-        - x101 * x3622;
+    let x3626 = x651 * pr119 - x3584 - x649 * pr55 - x100 * x3623 - x650 * pr117
+        - x105 * x3622;
     let x3627 = x3580 + x220 * x3623 + x224 * x3622 + x649 * x2808 + x651 * pr69
         + x650 * x2779;
-    let x3628 = x99 * x3623;
+    let x3628 = x103 * x3623;
     let x3629 = x649 * pr273;
-    let x3630 = x104 * x3622;
+    let x3630 = x108 * x3622;
     let x3631 = x650 * pr317;
     let x3632 = x1950 + x3586 + x3628 - x3629 + x3630 - x3631;
-    let x3633 = x649 * x1735 + x128 * x650 - x95 * x3623 - x100 * x3622
-        - x80 * (x2257 - x77 * x3572);
-    let x3634 = x90 * x3622 - x91 * x3623;
-    let x3635 = x90 * x3623 + x91 * x3622;
-    let x3636 = x79 * x651;
-    let x3637 = x3589 + x364 * x3635 - (x3636 + x80 * x671) * pr27;
-    let x3638 = pr502 + x3595 + u13 * (x77 * x651 - x674 * pr166) + x364 * x3634;
+    let x3633 = x649 * x1735 + x132 * x650 - x99 * x3623 - x104 * x3622
+        - x84 * (x2257 - x81 * x3572);
+    let x3634 = x94 * x3622 - x95 * x3623;
+    let x3635 = x94 * x3623 + x95 * x3622;
+    let x3636 = x83 * x651;
+    let x3637 = x3589 + x364 * x3635 - (x3636 + x84 * x671) * pr27;
+    let x3638 = pr502 + x3595 + u13 * (x81 * x651 - x674 * pr166) + x364 * x3634;
     let x3639 = x651 * x3622;
     let x3640 = x650 * x3572;
     let x3641 = ij11
@@ -11861,67 +11898,67 @@ pub fn dynamics_jacobian(
                 - x3 * (x1949 - x3618 + x3619) + x655 * x2809 + x227 * x3624
                 - x217 * x3625 + x656 * x2834)
             + u4
-                * (u5 * x2808 - x4 * x3621 - x5 * x3620 - x664 * pr55 - x96 * x3627
-                    - x220 * x3626 + x660 * x2808) + u13 * (u14 * pr386 + u16 * x128)
-            + u16 * x3622 - x91 * x3637 - x90 * x3638
+                * (u5 * x2808 - x4 * x3621 - x5 * x3620 - x664 * pr55 - x100 * x3627
+                    - x220 * x3626 + x660 * x2808) + u13 * (u14 * pr386 + u16 * x132)
+            + u16 * x3622 - x95 * x3637 - x94 * x3638
             - u5
-                * (x1949 - x3618 + x3619 - x95 * x3632 + x669 * x1735 - x665 * pr273
-                    - x99 * x3633) - x3639 - x3640);
+                * (x1949 - x3618 + x3619 - x99 * x3632 + x669 * x1735 - x665 * pr273
+                    - x103 * x3633) - x3639 - x3640);
     let x3642 = ij33 * (x3639 + x3640);
     let x3643 = x3641 + x3642;
     let x3644 = u3
         * (u4 * x2830 + x3 * x2778 + x2 * x2793 + x655 * x2830 + x231 * x3624
             - x221 * x3625 + x656 * x2789)
         + u5
-            * (x1731 + x2776 + x2777 + x100 * x3632 - x128 * x669 + x665 * pr317
-                + x104 * x3633) - u16 * x3623 + x90 * x3637 - x91 * x3638
+            * (x1731 + x2776 + x2777 + x104 * x3632 - x132 * x669 + x665 * pr317
+                + x108 * x3633) - u16 * x3623 + x94 * x3637 - x95 * x3638
         - u13 * (u14 * pr511 + x2813)
         - u4
-            * (x2827 - x2828 - x2829 + x664 * pr117 + x101 * x3627 + x224 * x3626
+            * (x2827 - x2828 - x2829 + x664 * pr117 + x105 * x3627 + x224 * x3626
                 - x660 * x2779);
     let x3645 = pr704 + pr716 + x670;
     let x3646 = u15 + x672 - x673;
     let x3647 = x650 * x3623;
     let x3648 = x649 * x3622;
     let x3649 = ij11
-        * (u4 * (x3607 - x3608 - x87 * x3627 + x664 * pr119 - x116 * x3626 + x660 * pr69)
-            + u13 * (x77 * x3645 + x3646 * pr138) + x368 * x3635 - x366 * x3634
+        * (u4 * (x3607 - x3608 - x91 * x3627 + x664 * pr119 - x120 * x3626 + x660 * pr69)
+            + u13 * (x81 * x3645 + x3646 * pr138) + x368 * x3635 - x366 * x3634
             - u5
                 * (x1948 + x3601
-                    - x80
-                        * (x78 * x669
-                            - x77
+                    - x84
+                        * (x82 * x669
+                            - x81
                                 * (x1950 + x3586 + x3628 - x3629 + x3630 - x3631
-                                    + x75 * x665)) - x89 * x3633)
+                                    + x79 * x665)) - x93 * x3633)
             - u3
                 * (x3604 + x3605 + x3606 - x201 * x3624 + x655 * x2755 + x656 * pr33
-                    + x113 * x3625) + x3647 + x3648);
+                    + x117 * x3625) + x3647 + x3648);
     let x3650 = ij33 * (x3647 + x3648);
     let x3651 = x3649 - x3650;
     let x3652 = x204 * x3570;
     let x3653 = x204 * pr33;
-    let x3654 = x113 * x3570;
+    let x3654 = x117 * x3570;
     let pr740 = x372 * x1728;
-    let x3655 = ii11 * (x107 * x3574 - x198 * pr103 + x3653 - x3654)
+    let x3655 = ii11 * (x111 * x3574 - x198 * pr103 + x3653 - x3654)
         + ij11 * (x3653 - x3654 + x217 * x3616 - x228 * x2834)
-        + ii33 * (x208 * x1728 - x117 * x1941) + ij33 * (x221 * x2796 - x232 * x2789)
+        + ii33 * (x208 * x1728 - x121 * x1941) + ij33 * (x221 * x2796 - x232 * x2789)
         + (x2 * (x371 * x1728 + x370 * x1726) + x3 * (pr740 - x370 * pr130)) * pr78
         + mj * (x2 * (x412 * x2798 + x411 * x2800) + x3 * (x413 * x2798 - x411 * x2802));
     let x3656 = x383 * pr172;
-    let x3657 = x87 * x3570;
+    let x3657 = x91 * x3570;
     let pr662 = l5 * x1729;
-    let x3658 = x76 * (x208 * pr90 + x77 * (ii11 * x823 - x204 * pr211 + x1951))
-        + ij11 * (x228 * pr55 + x96 * x3616 - x3657)
-        + ij33 * (x232 * pr117 + x101 * x2796)
+    let x3658 = x80 * (x208 * pr90 + x81 * (ii11 * x823 - x204 * pr211 + x1951))
+        + ij11 * (x228 * pr55 + x100 * x3616 - x3657)
+        + ij33 * (x232 * pr117 + x105 * x2796)
         + mj * (x3 * (x433 * x2798 + x411 * x2842) - x424 * x2832 - x704 * x2841)
         - mi * (x380 * pr662 - x3 * (x370 * pr172 + x3656) + x703 * pr196)
-        - ii11 * (x3657 - x83 * x3574);
-    let x3659 = x79 * x3574 + x80 * x3570;
+        - ii11 * (x3657 - x87 * x3574);
+    let x3659 = x83 * x3574 + x84 * x3570;
     let pr440 = x3 * x1728;
     let pr433 = x2 * x1728;
-    let x3660 = ii11 * (x77 * x3659 - x78 * x823)
-        + ij11 * (x80 * (x78 * x204 + x77 * x3570) + x95 * x3616 - x228 * x1735)
-        + ii33 * (x77 * x208 - x78 * x1941) + ij33 * (x100 * x2796 - x128 * x232)
+    let x3660 = ii11 * (x81 * x3659 - x82 * x823)
+        + ij11 * (x84 * (x82 * x204 + x81 * x3570) + x99 * x3616 - x228 * x1735)
+        + ii33 * (x81 * x208 - x82 * x1941) + ij33 * (x104 * x2796 - x132 * x232)
         + mi
             * (l5 * (x1729 * pr58 + pr71 * pr440 - pr35 * pr433) - pr82 * pr322
                 + pr123 * pr391 + x703 * pr321)
@@ -11929,48 +11966,48 @@ pub fn dynamics_jacobian(
             * (x2 * (x769 * x2798 + x411 * x2847) + x3 * (x772 * x2798 - x411 * x2848)
                 + x766 * x2832 - x704 * x2845);
     let x3661 = ij11 * x3570;
-    let x3662 = x80 * (ii11 * x3574 + x3616 * pr174 + x2796 * pr25)
+    let x3662 = x84 * (ii11 * x3574 + x3616 * pr174 + x2796 * pr25)
         + mi
             * (l5 * (x2 * (x1728 * pr31 + x370 * pr5) - x1729 * pr52 - pr74 * pr440)
                 + pr82 * pr170 - x703 * pr157)
         + mj
             * (x2 * (x789 * x2798 - x411 * pr218) + x3 * (x786 * x2798 - x411 * x2853)
-                + x783 * x2832 - x704 * x2852) - x79 * (ii11 * x3570 + x3661);
+                + x783 * x2832 - x704 * x2852) - x83 * (ii11 * x3570 + x3661);
     let x3663 = x1951
-        - (x2 * (x87 * x2798 - x411 * pr119) - x113 * x2832 + x704 * pr33
-            - x3 * (x116 * x2798 + x411 * pr69)) * pr43 - x2796 * pr41 + x3616 * pr147;
+        - (x2 * (x91 * x2798 - x411 * pr119) - x117 * x2832 + x704 * pr33
+            - x3 * (x120 * x2798 + x411 * pr69)) * pr43 - x2796 * pr41 + x3616 * pr147;
     let x3664 = x3661
-        - (x2 * (x411 * pr55 + x96 * x2798) - x217 * x2832 - x704 * x2834
+        - (x2 * (x411 * pr55 + x100 * x2798) - x217 * x2832 - x704 * x2834
             - x3 * (x220 * x2798 + x411 * x2808)) * pr18;
     let x3665 = x2 * pr131;
     let x3666 = x1952 + x3665;
-    let x3667 = x90 * x1570;
-    let pr714 = x89 * x91;
-    let x3668 = u16 * pr714 - x90 * x1573;
-    let x3669 = x90 * pr503 + x77 * (u16 * pr250 - x90 * pr504);
+    let x3667 = x94 * x1570;
+    let pr714 = x93 * x95;
+    let x3668 = u16 * pr714 - x94 * x1573;
+    let x3669 = x94 * pr503 + x81 * (u16 * pr250 - x94 * pr504);
     let x3670 = x362 - x363 - x611;
     let x3671 = u3 * x2872;
     let x3672 = u4 * pr49;
-    let x3673 = x91 * x3670;
+    let x3673 = x95 * x3670;
     let x3674 = x3671 + x3672 - x3673;
     let x3675 = u3 * x3666;
     let x3676 = u4 * pr76;
-    let x3677 = x90 * x3670;
+    let x3677 = x94 * x3670;
     let x3678 = x3675 + x3676 - x3677;
-    let x3679 = x113 * x615 + x107 * x651 - x217 * x3678 - x221 * x3674 - x649 * pr76
+    let x3679 = x117 * x615 + x111 * x651 - x217 * x3678 - x221 * x3674 - x649 * pr76
         - x650 * pr49;
     let x3680 = x201 * x615 + x195 * x651 - x649 * x2873 - x227 * x3678 - x650 * x2883
         - x231 * x3674;
-    let x3681 = x87 * x615 - x649 * pr93 + x83 * x651 - x650 * pr94 - x96 * x3678
-        - x101 * x3674;
-    let x3682 = x116 * x615 + x110 * x651 - x649 * pr131 - x220 * x3678 - x650 * pr132
+    let x3681 = x91 * x615 - x649 * pr93 + x87 * x651 - x650 * pr94 - x100 * x3678
+        - x105 * x3674;
+    let x3682 = x120 * x615 + x114 * x651 - x649 * pr131 - x220 * x3678 - x650 * pr132
         - x224 * x3674;
-    let x3683 = x89 * x615 - x89 * pr716 + x84 * x651 - x650 * pr714 - x99 * x3678
-        - x104 * x3674;
-    let x3684 = x95 * x3678 + x100 * x3674
-        - x77 * (x3636 - x80 * (x365 + pr704 + x604 + x607 + x610 - pr716 - x670));
-    let x3685 = x90 * x3674 - x91 * x3678;
-    let x3686 = x90 * x3678 + x91 * x3674;
+    let x3683 = x93 * x615 - x93 * pr716 + x88 * x651 - x650 * pr714 - x103 * x3678
+        - x108 * x3674;
+    let x3684 = x99 * x3678 + x104 * x3674
+        - x81 * (x3636 - x84 * (x365 + pr704 + x604 + x607 + x610 - pr716 - x670));
+    let x3685 = x94 * x3674 - x95 * x3678;
+    let x3686 = x94 * x3678 + x95 * x3674;
     let x3687 = x366 * x615 + x364 * x651 - x366 * x671 - x364 * x3686;
     let x3688 = x1647 + x1648;
     let x3689 = x367 - x635 + x676 + x1188 + x364 * x3685;
@@ -11983,17 +12020,17 @@ pub fn dynamics_jacobian(
                 - x227 * x3679 + x217 * x3680 - x656 * pr76)
             + u4
                 * (u5 * pr131 + x4 * x3669 - x5 * x3668 + x660 * pr131 - x220 * x3681
-                    - x664 * pr93 + x96 * x3682) + u16 * (pr133 + x3671 + x3672 - x3673)
-            + x91 * x3687 - x90 * x3689
-            - u5 * (x1953 + x3667 + x95 * x3683 + x99 * x3684 + x90 * x3688) - x3690
+                    - x664 * pr93 + x100 * x3682) + u16 * (pr133 + x3671 + x3672 - x3673)
+            + x95 * x3687 - x94 * x3689
+            - u5 * (x1953 + x3667 + x99 * x3683 + x103 * x3684 + x94 * x3688) - x3690
             + x3691);
     let x3693 = ij33 * (x3690 - x3691);
     let x3694 = x3692 + x3693;
-    let x3695 = u16 * (pr178 + x3675 + x3676 - x3677) + x91 * x3689 + x90 * x3687
-        - u5 * (x1742 - x2861 - x91 * x3688 - x100 * x3683 - x104 * x3684)
+    let x3695 = u16 * (pr178 + x3675 + x3676 - x3677) + x95 * x3689 + x94 * x3687
+        - u5 * (x1742 - x2861 - x95 * x3688 - x104 * x3683 - x108 * x3684)
         - u4
             * (x2880 + x2881 + x2882 + x660 * pr132 - x224 * x3681 - x664 * pr94
-                + x101 * x3682)
+                + x105 * x3682)
         - u3
             * (u4 * x2883 + x2 * x2870 + x3 * x2862 + x655 * x2883 - x231 * x3679
                 + x221 * x3680 - x656 * pr49);
@@ -12002,34 +12039,34 @@ pub fn dynamics_jacobian(
     let x3698 = ij11
         * (x369 - x675 - x1194
             - u4
-                * (x1557 - x1558 - x110 * x660 - x116 * x3681 + x83 * x664 + x87 * x3682)
+                * (x1557 - x1558 - x114 * x660 - x120 * x3681 + x87 * x664 + x91 * x3682)
             - x368 * x3686 + x366 * x3685
             + u5
-                * (x1248 + x1249 + x89 * x3684 - x84 * x665
-                    + x77 * (x79 * x669 - x80 * x3683))
+                * (x1248 + x1249 + x93 * x3684 - x88 * x665
+                    + x81 * (x83 * x669 - x84 * x3683))
             + u3
-                * (x1554 + x1555 + x1556 + x195 * x655 + x201 * x3679 - x107 * x656
-                    - x113 * x3680) - x3696 - x3697);
+                * (x1554 + x1555 + x1556 + x195 * x655 + x201 * x3679 - x111 * x656
+                    - x117 * x3680) - x3696 - x3697);
     let x3699 = ij33 * (x3696 + x3697);
     let x3700 = x3698 + x3699;
     let x3701 = (x2 * (x411 * pr132 - x412 * pr49) + x3 * (x411 * pr94 - x413 * pr49))
         * pr18 - ij33 * (x221 * x2872 + x232 * pr49)
-        - ij11 * (x217 * x3666 - x107 * x204 - x113 * x198 + x228 * pr76);
+        - ij11 * (x217 * x3666 - x111 * x204 - x117 * x198 + x228 * pr76);
     let pr669 = l6 * x424;
-    let x3702 = ij11 * (x228 * pr93 + x96 * x3666 - x83 * x204 - x87 * x198)
-        + ij33 * (x232 * pr94 + x101 * x2872)
+    let x3702 = ij11 * (x228 * pr93 + x100 * x3666 - x87 * x204 - x91 * x198)
+        + ij33 * (x232 * pr94 + x105 * x2872)
         + mj * (x3 * (x1975 + x411 * pr105) - x2883 * pr669 + x704 * pr167);
     let x3703 = x196 + x197 - x2069;
-    let x3704 = ij11 * (x95 * x3666 - x77 * (x1656 - x80 * x3703))
-        + ij33 * (x100 * x2872 - x232 * pr388)
+    let x3704 = ij11 * (x99 * x3666 - x81 * (x1656 - x84 * x3703))
+        + ij33 * (x104 * x2872 - x232 * pr388)
         - mj
             * (l6 * (x773 * pr49 + x766 * x2883) + x2893 * pr45 + x2894 * pr29
                 - x704 * x2892);
-    let x3705 = ij11 * (x79 * x3703 + x80 * (x202 + x203 - x90 * x3666))
-        + ((pr5 * pr45 + x119 * pr29 - x117 * x704) * pr250 - x783 * x2883 - x790 * pr49)
-            * pr18 - (x79 * x232 + x80 * x2872) * pr25;
-    let x3706 = (l6 * (x113 * x2883 - x201 * pr49) + x83 * pr45 - x110 * pr29
-        + x107 * x704) * pr43 - x2872 * pr41 + x3666 * pr147;
+    let x3705 = ij11 * (x83 * x3703 + x84 * (x202 + x203 - x94 * x3666))
+        + ((pr5 * pr45 + x123 * pr29 - x121 * x704) * pr250 - x783 * x2883 - x790 * pr49)
+            * pr18 - (x83 * x232 + x84 * x2872) * pr25;
+    let x3706 = (l6 * (x117 * x2883 - x201 * pr49) + x87 * pr45 - x114 * pr29
+        + x111 * x704) * pr43 - x2872 * pr41 + x3666 * pr147;
     let x3707 = ij11 * x198
         - (l6 * (x227 * pr49 - x217 * x2883) + pr45 * pr93 + x704 * pr76 - pr29 * pr131)
             * pr18;
@@ -12039,34 +12076,34 @@ pub fn dynamics_jacobian(
     let x3711 = ij11 * x3710;
     let x3712 = ij33 * x3710;
     let x3713 = x3711 - x3712;
-    let x3714 = x96 * x411;
+    let x3714 = x100 * x411;
     let x3715 = x217 * x413;
     let x3716 = x221 * x228 + x217 * x232;
     let x3717 = ij11 * x3716
         + (x2 * (x220 * x411 - x217 * x412) + x3 * (x3714 - x3715)) * pr18
         - ij33 * x3716;
-    let x3718 = x101 * x228 + x96 * x232;
+    let x3718 = x105 * x228 + x100 * x232;
     let x3719 = ij33 * x3718
         - mj * (x227 * pr669 - x3 * (x411 * pr111 + x1976) - x704 * pr145)
         - ij11 * x3718;
-    let x3720 = x100 * x228 + x95 * x232;
+    let x3720 = x104 * x228 + x99 * x232;
     let pr227 = x2 * x217;
     let x3721 = ij11 * x3720
         + mj
             * (l6 * (x227 * x766 + x769 * pr227 + x772 * pr230) - x2922 * pr45
                 + x2924 * pr29 - x704 * x2921) - ij33 * x3720;
     let x3722 = x2065 + x2066;
-    let x3723 = x80 * (ij33 * x3722 - ij11 * x3722)
+    let x3723 = x84 * (ij33 * x3722 - ij11 * x3722)
         + mj
             * (l6 * (x789 * pr227 + x227 * x783 + x786 * pr230) - pr45 * pr206
                 + pr29 * pr205 - x704 * pr204);
-    let x3724 = x113 * x227;
+    let x3724 = x117 * x227;
     let x3725 = x2069 - x2070;
     let x3726 = ij11 * x3725
-        - ((x87 * pr227 - x3724 - x116 * pr230) * pr1
-            + x90 * (x87 * pr45 - x116 * pr29 + x113 * x704)) * pr18 - ij33 * x3725;
-    let x3727 = x101 * pr45 - x224 * pr29 + x221 * x704
-        + l6 * (x2141 - x96 * pr227 + x220 * pr230);
+        - ((x91 * pr227 - x3724 - x120 * pr230) * pr1
+            + x94 * (x91 * pr45 - x120 * pr29 + x117 * x704)) * pr18 - ij33 * x3725;
+    let x3727 = x105 * pr45 - x224 * pr29 + x221 * x704
+        + l6 * (x2141 - x100 * pr227 + x220 * pr230);
     let x3728 = x233 * pr65;
     let x3729 = x234 * pr64;
     let x3730 = x13.powi(4) * ir0.powi(3);
@@ -12076,35 +12113,35 @@ pub fn dynamics_jacobian(
     let x3733 = x3046 + x3047 - x3048 + x3049 - if22 * x3060;
     let pr681 = mj * x413;
     let pr674 = mh * x330;
-    let x3734 = mi * x372 * x380 + x424 * pr681 - x74 * pr135 + x180 * pr97
-        - x119 * pr136 + x224 * pr99 - mg * x289 * x297 - x341 * pr674
+    let x3734 = mi * x372 * x380 + x424 * pr681 - x78 * pr135 + x180 * pr97
+        - x123 * pr136 + x224 * pr99 - mg * x289 * x297 - x341 * pr674
         + ig11 * (x2168 + x2169) + ih11 * (x2169 + x2180) + ii11 * (x2194 + x2195)
         + ij11 * (x2195 + x2206) - x713 * pr337
         - x7 * (x1966 - x1967 - x830 * pr142 + x262 * pr50);
     let x3735 = x4 * x821 - x1968 + me * (x3289 + x3290) + (pr636 + d3 * pr611) * pr50;
-    let x3736 = x74 * pr89 + x176 * pr210 + x180 * pr66
-        - x27 * (x71 * pr209 - ig11 * x739) - mh * (x330 * x729 + x328 * x732)
+    let x3736 = x78 * pr89 + x176 * pr210 + x180 * pr66
+        - x31 * (x75 * pr209 - ig11 * x739) - mh * (x330 * x729 + x328 * x732)
         - mg * (x287 * pr34 - x289 * pr57);
-    let x3737 = x30 * (x176 * pr173 + x180 * pr24 + ig11 * x65)
-        + x29 * (x1969 + ig11 * x71) + mg * (x287 * pr30 - x289 * pr51)
+    let x3737 = x34 * (x176 * pr173 + x180 * pr24 + ig11 * x69)
+        + x33 * (x1969 + ig11 * x75) + mg * (x287 * pr30 - x289 * pr51)
         + mh * (x328 * x752 + x330 * x746);
-    let x3738 = ig33 * x74 + x180 * pr40 - x176 * pr146
-        + (x37 * x328 - x68 * x330) * pr42;
+    let x3738 = ig33 * x78 + x180 * pr40 - x176 * pr146
+        + (x41 * x328 - x72 * x330) * pr42;
     let x3739 = x1969 + (x3501 - x3502) * pr17;
-    let x3740 = x119 * pr90 + x220 * pr212 + x224 * pr67
-        - x77 * (x116 * pr211 - ii11 * x776) - mi * (x372 * pr58 + x370 * pr35)
+    let x3740 = x123 * pr90 + x220 * pr212 + x224 * pr67
+        - x81 * (x120 * pr211 - ii11 * x776) - mi * (x372 * pr58 + x370 * pr35)
         - mj * (x411 * x769 - x413 * x766);
-    let x3741 = x80 * (x220 * pr174 + x224 * pr25 + ii11 * x110)
-        + x79 * (x1970 + ii11 * x116) + mi * (x370 * pr31 + x372 * pr52)
+    let x3741 = x84 * (x220 * pr174 + x224 * pr25 + ii11 * x114)
+        + x83 * (x1970 + ii11 * x120) + mi * (x370 * pr31 + x372 * pr52)
         + mj * (x411 * x789 - x413 * x783);
-    let x3742 = ii33 * x119 + x224 * pr41 - x220 * pr147
-        + (x87 * x411 + x113 * x413) * pr43;
+    let x3742 = ii33 * x123 + x224 * pr41 - x220 * pr147
+        + (x91 * x411 + x117 * x413) * pr43;
     let x3743 = x1970 + (x3714 + x3715) * pr18;
     let x3744 = x3173 + x3174 - x3175 + x3176 - x3177 - x3196 - x3197;
     let x3745 = if22 * x3198;
     let x3746 = x1770 + x3181 + x3182 - x3183 - x3184 + x3745;
     let x3747 = lam_1
-        * (x133
+        * (x137
             + x4
                 * (x3269
                     - (x2
@@ -12127,85 +12164,85 @@ pub fn dynamics_jacobian(
     let x3754 = u1d * x2340;
     let x3755 = u2d * x2936;
     let x3756 = lam_1
-        * (x134
+        * (x138
             + rf
                 * (2.0 * x1662 + 2.0 * x3297 + 5.0 * x3298 - pr643 * ir0.powi(3)
                     - pr306 * ir0.powi(3) - 3.0 * (pr649 * ir0.powi(5))
                     + x9 * x13.powi(3) * ir0.powi(3)
                     + 3.0 * (x13.powi(4) * pr306 * ir0.powi(5))));
     let x3757 = pr96 - x300 * pr77;
-    let x3758 = x59 * pr79 - x1692 * pr478
+    let x3758 = x63 * pr79 - x1692 * pr478
         - x5
-            * (ih33 * x56.powi(2) + ig11 * (x841 + x842) + ih11 * (x842 + x843)
+            * (ih33 * x60.powi(2) + ig11 * (x841 + x842) + ih11 * (x842 + x843)
                 + (pr135 + x289 * pr77) * pr4 + x1693 * pr674) + x3757 * pr36
         + ih11 * (x2101 + x2113) + ig11 * (x2100 + x2101);
-    let pr302 = x4 * x26;
+    let pr302 = x4 * x30;
     let pr447 = x4 * pr34;
-    let pr700 = x56 * pr66;
+    let pr700 = x60 * pr66;
     let x3759 = mh * (x735 * x1692 + x330 * pr188 + x732 * pr84 + x329 * x2495)
-        + mg * ((pr34 * pr302 - x25 * pr70) * pr2 - x288 * pr323 + x289 * pr447)
-        - x5 * (x51 * pr210 + pr700 + x27 * (ig11 * x742 - x848 - x849));
+        + mg * ((pr34 * pr302 - x29 * pr70) * pr2 - x288 * pr323 + x289 * pr447)
+        - x5 * (x55 * pr210 + pr700 + x31 * (ig11 * x742 - x848 - x849));
     let pr445 = x4 * pr30;
     let x3760 = x5
-        * (x30 * (ig11 * x33 + x51 * pr173 + x56 * pr24) + x29 * (ig11 * x37 + x603))
-        + mg * ((pr30 * pr302 - x25 * pr73) * pr2 - x288 * pr307 + x289 * pr445)
+        * (x34 * (ig11 * x37 + x55 * pr173 + x60 * pr24) + x33 * (ig11 * x41 + x603))
+        + mg * ((pr30 * pr302 - x29 * pr73) * pr2 - x288 * pr307 + x289 * pr445)
         + mh * (x752 * pr84 + x330 * pr189 + x329 * x2504 + x749 * x1692);
-    let x3761 = (x37 * pr84 - x39 * x329 + x330 * pr184 - x71 * x1692) * pr42
-        - x5 * (pr135 - x56 * pr40 + x51 * pr146);
+    let x3761 = (x41 * pr84 - x43 * x329 + x330 * pr184 - x75 * x1692) * pr42
+        - x5 * (pr135 - x60 * pr40 + x55 * pr146);
     let x3762 = ih11 * pr152
-        + (x51 * pr84 - x54 * x329 + x330 * pr185 - x176 * x1692) * pr17;
-    let x3763 = x68 * pr32;
+        + (x55 * pr84 - x58 * x329 + x330 * pr185 - x176 * x1692) * pr17;
+    let x3763 = x72 * pr32;
     let x3764 = x173 * x2599;
-    let x3765 = x37 * pr32;
-    let x3766 = x26 * (x27 * (x837 - x838 - x1971) + x28 * x3757)
-        + ih11 * (x173 * pr53 - x51 * x2599 + x3765) + ig11 * (x3765 - x33 * pr100)
-        + ih33 * (x177 * pr114 - x56 * x2554) - pr77 * pr738
+    let x3765 = x41 * pr32;
+    let x3766 = x30 * (x31 * (x837 - x838 - x1971) + x32 * x3757)
+        + ih11 * (x173 * pr53 - x55 * x2599 + x3765) + ig11 * (x3765 - x37 * pr100)
+        + ih33 * (x177 * pr114 - x60 * x2554) - pr77 * pr738
         - mh * (x350 * x2567 + x330 * x2607);
-    let x3767 = x27 * x72;
-    let x3768 = ig33 * (x3767 + x28 * x1697)
+    let x3767 = x31 * x76;
+    let x3768 = ig33 * (x3767 + x32 * x1697)
         + mh * (x735 * x2567 - x330 * x2613 - x732 * x2565 - x329 * x2612)
         - mg * (l5 * (x1695 * pr34 + pr70 * pr126) - x288 * pr389 - x289 * pr320)
-        - ih33 * (x124 * x177 + x55 * x2554)
-        - ih11 * (x173 * x1704 + x50 * x2599 + x30 * (x72 * pr8 - x28 * x68))
-        - ig11 * (x3767 + x28 * x738);
-    let x3769 = x29 * (ig11 + ih11) * pr32
-        + mg * (l5 * (x26 * (x27 * x288 + x739 * pr62) + x1695 * pr30) - x289 * pr169)
+        - ih33 * (x128 * x177 + x59 * x2554)
+        - ih11 * (x173 * x1704 + x54 * x2599 + x34 * (x76 * pr8 - x32 * x72))
+        - ig11 * (x3767 + x32 * x738);
+    let x3769 = x33 * (ig11 + ih11) * pr32
+        + mg * (l5 * (x30 * (x31 * x288 + x739 * pr62) + x1695 * pr30) - x289 * pr169)
         + mh * (x752 * x2565 - x329 * pr215 - x749 * x2567 + x330 * x2618)
-        - x30 * (ig11 * pr100 + x2599 * pr173 + x2554 * pr24);
-    let x3770 = x1971 + (x37 * x2565 - x329 * pr116 + x71 * x2567 + x330 * pr68) * pr42
+        - x34 * (ig11 * pr100 + x2599 * pr173 + x2554 * pr24);
+    let x3770 = x1971 + (x41 * x2565 - x329 * pr116 + x75 * x2567 + x330 * pr68) * pr42
         - x2554 * pr40 + x2599 * pr146;
-    let x3771 = (x329 * pr53 + x51 * x2565 + x176 * x2567 + x330 * x2573) * pr17
+    let x3771 = (x329 * pr53 + x55 * x2565 + x176 * x2567 + x330 * x2573) * pr17
         + ih11 * pr32;
-    let x3772 = x62 * x68;
+    let x3772 = x66 * x72;
     let x3773 = x173 * pr75;
-    let pr695 = x37 * x350;
-    let x3774 = ih11 * (x173 * pr91 - x33 * x68 - x37 * x62 + x51 * pr75)
-        + ih33 * (x177 * pr92 + x56 * pr48) - mh * (x330 * pr102 + pr0 * pr695);
-    let x3775 = x60 + x61 - x2121;
-    let x3776 = ih11 * (x50 * pr75 - x27 * (x720 - x30 * x3775))
+    let pr695 = x41 * x350;
+    let x3774 = ih11 * (x173 * pr91 - x37 * x72 - x41 * x66 + x55 * pr75)
+        + ih33 * (x177 * pr92 + x60 * pr48) - mh * (x330 * pr102 + pr0 * pr695);
+    let x3775 = x64 + x65 - x2121;
+    let x3776 = ih11 * (x54 * pr75 - x31 * (x720 - x34 * x3775))
         + mh * (l6 * (x735 * pr92 + x732 * pr128) + x330 * x2659 - x329 * x2658)
-        - ih33 * (x177 * pr383 - x55 * pr48);
-    let x3777 = ih11 * (x29 * x3775 + x30 * (x66 - x67 - x40.powi(2) * x68))
-        + (x41 * (x37 * x749 - x30 * (x74 * x330 - x329 * pr4)) + x752 * pr128) * pr17
-        - (x2692 + x29 * x177) * pr24;
-    let x3778 = (x33 * x329 + x65 * x330) * pr42 - pr24 * pr75 + pr48 * pr173;
-    let x3779 = ih11 * x62
-        - (x329 * pr91 + x330 * pr127 - l6 * (x51 * pr128 - x176 * pr92)) * pr17;
-    let x3780 = x56 * x173 + x51 * x177;
-    let pr699 = x51 * x350;
+        - ih33 * (x177 * pr383 - x59 * pr48);
+    let x3777 = ih11 * (x33 * x3775 + x34 * (x70 - x71 - x44.powi(2) * x72))
+        + (x45 * (x41 * x749 - x34 * (x78 * x330 - x329 * pr4)) + x752 * pr128) * pr17
+        - (x2692 + x33 * x177) * pr24;
+    let x3778 = (x37 * x329 + x69 * x330) * pr42 - pr24 * pr75 + pr48 * pr173;
+    let x3779 = ih11 * x66
+        - (x329 * pr91 + x330 * pr127 - l6 * (x55 * pr128 - x176 * pr92)) * pr17;
+    let x3780 = x60 * x173 + x55 * x177;
+    let pr699 = x55 * x350;
     let x3781 = mh * (x330 * pr110 + l6 * pr699) + ih11 * x3780 - ih33 * x3780;
-    let x3782 = x55 * x173 + x50 * x177;
+    let x3782 = x59 * x173 + x54 * x177;
     let x3783 = ih33 * x3782
-        + mh * (l6 * (x51 * x735 + x176 * x732) + x330 * x2689 + x329 * x2687)
+        + mh * (l6 * (x55 * x735 + x176 * x732) + x330 * x2689 + x329 * x2687)
         - ih11 * x3782;
     let x3784 = x2117 + x2118;
-    let x3785 = x30 * (ih11 * x3784 - ih33 * x3784)
-        + mh * (l6 * (x176 * x752 + x51 * x749) + x329 * pr203 + x330 * pr202);
-    let x3786 = x37 * x176;
-    let x3787 = x51 * x71;
+    let x3785 = x34 * (ih11 * x3784 - ih33 * x3784)
+        + mh * (l6 * (x176 * x752 + x55 * x749) + x329 * pr203 + x330 * pr202);
+    let x3786 = x41 * x176;
+    let x3787 = x55 * x75;
     let x3788 = x3786 - x3787;
     let x3789 = x2121 - x2122;
-    let x3790 = ih11 * x3789 - (x40 * (x37 * x329 + x71 * x330) - x3788 * pr0) * pr17
+    let x3790 = ih11 * x3789 - (x44 * (x41 * x329 + x75 * x330) - x3788 * pr0) * pr17
         - ih33 * x3789;
     let pr86 = g * l6;
     let x3791 = x183 * pr86;
@@ -12214,78 +12251,78 @@ pub fn dynamics_jacobian(
     let pr347 = x0 * pr65;
     let x3793 = x184 * pr347;
     let x3794 = pr98 - x383 * pr78;
-    let x3795 = x1723 * pr481 - x104 * pr80
+    let x3795 = x1723 * pr481 - x108 * pr80
         + x5
-            * (ij33 * x101.powi(2) + ii11 * (x844 + x845) + ij11 * (x845 + x846)
+            * (ij33 * x105.powi(2) + ii11 * (x844 + x845) + ij11 * (x845 + x846)
                 + (pr136 - x372 * pr78) * pr5 - x1724 * pr681) - x3794 * pr37
         - ij11 * (x2134 + x2146) - ii11 * (x2133 + x2134);
-    let pr718 = x101 * pr67;
-    let pr303 = x4 * x76;
+    let pr718 = x105 * pr67;
+    let pr303 = x4 * x80;
     let pr448 = x4 * pr35;
-    let x3796 = x5 * (x96 * pr212 + pr718 + x77 * (ii11 * x779 - x850 - x851))
-        + mi * ((x75 * pr71 - pr35 * pr303) * pr3 + x372 * pr448 + x371 * pr324)
+    let x3796 = x5 * (x100 * pr212 + pr718 + x81 * (ii11 * x779 - x850 - x851))
+        + mi * ((x79 * pr71 - pr35 * pr303) * pr3 + x372 * pr448 + x371 * pr324)
         - mj * (x769 * pr85 + x412 * x2731 + x772 * x1723 - x413 * pr190);
     let pr446 = x4 * pr31;
     let x3797 = x5
-        * (x80 * (ii11 * x83 + x96 * pr174 + x101 * pr25) + x79 * (ii11 * x87 + x680))
-        + mi * ((pr31 * pr303 - x75 * pr74) * pr3 - x371 * pr308 - x372 * pr446)
+        * (x84 * (ii11 * x87 + x100 * pr174 + x105 * pr25) + x83 * (ii11 * x91 + x680))
+        + mi * ((pr31 * pr303 - x79 * pr74) * pr3 - x371 * pr308 - x372 * pr446)
         + mj * (x789 * pr85 - x413 * pr191 + x412 * x2740 + x786 * x1723);
-    let x3798 = (x87 * pr85 - x89 * x412 - x413 * pr186 - x116 * x1723) * pr43
-        - x5 * (pr136 - x101 * pr41 + x96 * pr147);
+    let x3798 = (x91 * pr85 - x93 * x412 - x413 * pr186 - x120 * x1723) * pr43
+        - x5 * (pr136 - x105 * pr41 + x100 * pr147);
     let x3799 = ij11 * pr153
-        + (x96 * pr85 - x99 * x412 - x413 * pr187 - x220 * x1723) * pr18;
-    let x3800 = x113 * pr33;
+        + (x100 * pr85 - x103 * x412 - x413 * pr187 - x220 * x1723) * pr18;
+    let x3800 = x117 * pr33;
     let x3801 = x217 * x2834;
-    let x3802 = x87 * pr33;
+    let x3802 = x91 * pr33;
     let x3803 = mj * (x433 * x2802 - x413 * x2842) - pr78 * pr740
-        - ij33 * (x221 * pr117 - x101 * x2789) - ii11 * (x3802 - x83 * pr103)
-        - ij11 * (x217 * pr55 - x96 * x2834 + x3802)
-        - x76 * (x77 * (x839 - x840 - x1972) + x78 * x3794);
-    let x3804 = x77 * x117;
-    let x3805 = ii11 * (x3804 + x78 * x775)
-        + ij11 * (x80 * (x117 * pr9 - x78 * x113) + x217 * x1735 + x95 * x2834)
-        + ij33 * (x128 * x221 + x100 * x2789)
+        - ij33 * (x221 * pr117 - x105 * x2789) - ii11 * (x3802 - x87 * pr103)
+        - ij11 * (x217 * pr55 - x100 * x2834 + x3802)
+        - x80 * (x81 * (x839 - x840 - x1972) + x82 * x3794);
+    let x3804 = x81 * x121;
+    let x3805 = ii11 * (x3804 + x82 * x775)
+        + ij11 * (x84 * (x121 * pr9 - x82 * x117) + x217 * x1735 + x99 * x2834)
+        + ij33 * (x132 * x221 + x104 * x2789)
         + mi * (l5 * (pr71 * pr130 + x1726 * pr35) + x372 * pr322 - x371 * pr391)
         + mj * (x769 * x2800 + x412 * x2847 - x772 * x2802 - x413 * x2848)
-        - ii33 * (x3804 + x78 * x1728);
-    let x3806 = x79 * (ii11 + ij11) * pr33
-        + mi * (l5 * (x76 * (x77 * x371 + x776 * pr63) + x1726 * pr31) + x372 * pr170)
+        - ii33 * (x3804 + x82 * x1728);
+    let x3806 = x83 * (ii11 + ij11) * pr33
+        + mi * (l5 * (x80 * (x81 * x371 + x776 * pr63) + x1726 * pr31) + x372 * pr170)
         + mj * (x789 * x2800 - x412 * pr218 - x786 * x2802 - x413 * x2853)
-        - x80 * (ii11 * pr103 + x2834 * pr174 + x2789 * pr25);
-    let x3807 = x1972 + (x87 * x2800 - x412 * pr119 + x116 * x2802 - x413 * pr69) * pr43
+        - x84 * (ii11 * pr103 + x2834 * pr174 + x2789 * pr25);
+    let x3807 = x1972 + (x91 * x2800 - x412 * pr119 + x120 * x2802 - x413 * pr69) * pr43
         - x2789 * pr41 + x2834 * pr147;
-    let x3808 = (x412 * pr55 + x96 * x2800 + x220 * x2802 - x413 * x2808) * pr18
+    let x3808 = (x412 * pr55 + x100 * x2800 + x220 * x2802 - x413 * x2808) * pr18
         + ij11 * pr33;
-    let x3809 = x107 * x113;
+    let x3809 = x111 * x117;
     let x3810 = x217 * pr76;
-    let pr713 = x87 * x433;
-    let x3811 = ij11 * (x217 * pr93 - x83 * x113 - x87 * x107 + x96 * pr76)
-        + mj * (x413 * pr105 - pr1 * pr713) + ij33 * (x221 * pr94 + x101 * pr49);
-    let x3812 = x105 + x106 - x2154;
-    let x3813 = ij11 * (x77 * (x757 - x80 * x3812) - x95 * pr76)
-        + ij33 * (x221 * pr388 - x100 * pr49)
+    let pr713 = x91 * x433;
+    let x3811 = ij11 * (x217 * pr93 - x87 * x117 - x91 * x111 + x100 * pr76)
+        + mj * (x413 * pr105 - pr1 * pr713) + ij33 * (x221 * pr94 + x105 * pr49);
+    let x3812 = x109 + x110 - x2154;
+    let x3813 = ij11 * (x81 * (x757 - x84 * x3812) - x99 * pr76)
+        + ij33 * (x221 * pr388 - x104 * pr49)
         + mj * (x412 * x2893 + x413 * x2894 - l6 * (x769 * pr132 + x772 * pr94));
-    let x3814 = ij11 * (x79 * x3812 + x80 * (x111 - x112 - x90.powi(2) * x113))
-        + (x91 * (x80 * (x412 * pr5 + x119 * x413) + x87 * x786) + x789 * pr132) * pr18
-        - (x2927 + x79 * x221) * pr25;
-    let x3815 = (x83 * x412 - x110 * x413) * pr43 - pr25 * pr76 + pr49 * pr174;
-    let x3816 = ij11 * x107
-        - (x412 * pr93 - x413 * pr131 - l6 * (x96 * pr132 - x220 * pr94)) * pr18;
-    let x3817 = x101 * x217 + x96 * x221;
-    let pr717 = x96 * x433;
+    let x3814 = ij11 * (x83 * x3812 + x84 * (x115 - x116 - x94.powi(2) * x117))
+        + (x95 * (x84 * (x412 * pr5 + x123 * x413) + x91 * x786) + x789 * pr132) * pr18
+        - (x2927 + x83 * x221) * pr25;
+    let x3815 = (x87 * x412 - x114 * x413) * pr43 - pr25 * pr76 + pr49 * pr174;
+    let x3816 = ij11 * x111
+        - (x412 * pr93 - x413 * pr131 - l6 * (x100 * pr132 - x220 * pr94)) * pr18;
+    let x3817 = x105 * x217 + x100 * x221;
+    let pr717 = x100 * x433;
     let x3818 = mj * (x413 * pr111 - l6 * pr717) + ij33 * x3817 - ij11 * x3817;
-    let x3819 = x100 * x217 + x95 * x221;
+    let x3819 = x104 * x217 + x99 * x221;
     let x3820 = ij11 * x3819
-        - mj * (l6 * (x220 * x769 + x96 * x772) + x412 * x2922 - x413 * x2924)
+        - mj * (l6 * (x220 * x769 + x100 * x772) + x412 * x2922 - x413 * x2924)
         - ij33 * x3819;
     let x3821 = x2150 + x2151;
-    let x3822 = x80 * (ij11 * x3821 - ij33 * x3821)
-        + mj * (l6 * (x220 * x789 + x96 * x786) + x412 * pr206 - x413 * pr205);
-    let x3823 = x87 * x220;
-    let x3824 = x96 * x116;
+    let x3822 = x84 * (ij11 * x3821 - ij33 * x3821)
+        + mj * (l6 * (x220 * x789 + x100 * x786) + x412 * pr206 - x413 * pr205);
+    let x3823 = x91 * x220;
+    let x3824 = x100 * x120;
     let x3825 = x3823 - x3824;
     let x3826 = x2154 - x2155;
-    let x3827 = ij11 * x3826 - (x90 * (x87 * x412 - x116 * x413) - x3825 * pr1) * pr18
+    let x3827 = ij11 * x3826 - (x94 * (x91 * x412 - x120 * x413) - x3825 * pr1) * pr18
         - ij33 * x3826;
     let x3828 = x227 * pr86;
     let x3829 = x228 * pr351;
@@ -12303,122 +12340,122 @@ pub fn dynamics_jacobian(
                     * (2.0 * x3299 + 5.0 * x3300 - x10 * ir0.powi(3)
                         - 3.0 * (pr644 * ir0.powi(5))
                         + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x1659)) * pr21;
-    let x3836 = x54 * pr210 + x59 * pr66
+    let x3836 = x58 * pr210 + x63 * pr66
         - mg * (x300 * pr447 - x297 * pr452 - (x5 * pr70 - x4 * pr57) * pr115)
         - mh * (x3349 - x729 * pr84 - x341 * pr232 + x350 * pr188)
-        + x27 * (x25 * pr89 - x39 * pr209 + ig11 * x2500);
+        + x31 * (x29 * pr89 - x43 * pr209 + ig11 * x2500);
     let x3837 = mg * (x297 * pr450 - x300 * pr445 - (x4 * pr51 - x5 * pr73) * pr115)
         - mh * (x3352 - x341 * pr233 + x350 * pr189 - x746 * pr84)
-        - x29 * (x1980 + ig11 * x39) - x30 * (ig11 * x34 + x54 * pr173 + x59 * pr24);
-    let x3838 = ig33 * pr36 + x59 * pr40 - x54 * pr146
-        - (x5 * (x37 * x341 + x71 * x1693) - x4 * (x68 * x1693 + pr695)) * pr42;
+        - x33 * (x1980 + ig11 * x43) - x34 * (ig11 * x38 + x58 * pr173 + x63 * pr24);
+    let x3838 = ig33 * pr36 + x63 * pr40 - x58 * pr146
+        - (x5 * (x41 * x341 + x75 * x1693) - x4 * (x72 * x1693 + pr695)) * pr42;
     let x3839 = x1980
-        - (x5 * (x51 * x341 + x176 * x1693) - x4 * (x173 * x1693 + pr699)) * pr17;
-    let pr693 = x28 * x742;
-    let pr124 = l5.powi(2) * x27;
+        - (x5 * (x55 * x341 + x176 * x1693) - x4 * (x173 * x1693 + pr699)) * pr17;
+    let pr693 = x32 * x742;
+    let pr124 = l5.powi(2) * x31;
     let pr521 = x721 * pr124;
     let pr522 = x723 * pr124;
-    let x3840 = ig11 * (pr693 - pr214) + ig33 * x26 * (x27.powi(2) - x28.powi(2))
+    let x3840 = ig11 * (pr693 - pr214) + ig33 * x30 * (x31.powi(2) - x32.powi(2))
         + mg * (x300 * pr320 - x1695 * pr521 - x297 * pr319 - x1697 * pr522)
         - mh * (x341 * x2610 - x729 * x2606 + x350 * x2613 - x735 * x2607)
-        - ih33 * (x26 * x55.powi(2) - x56 * x124)
-        - ih11 * (x26 * x50.powi(2) - x51 * x1704 + x30 * (x28 * x37 + x30 * pr214));
+        - ih33 * (x30 * x59.powi(2) - x60 * x128)
+        - ih11 * (x30 * x54.powi(2) - x55 * x1704 + x34 * (x32 * x41 + x34 * pr214));
     let pr367 = l5.powi(2) * x738;
     let pr368 = l5.powi(2) * x739;
-    let x3841 = x30 * (ih11 * (pr314 - x40 * pr53) - pr24 * pr114)
+    let x3841 = x34 * (ih11 * (pr314 - x44 * pr53) - pr24 * pr114)
         + mg * (x1695 * pr367 + x297 * pr156 - x300 * pr169 + x1697 * pr368)
         + mh * (x341 * x2617 - x749 * x2607 - x746 * x2606 + x350 * x2618);
-    let x3842 = x848 + (x341 * pr32 - x68 * x2606 - x350 * pr68 - x71 * x2607) * pr42
+    let x3842 = x848 + (x341 * pr32 - x72 * x2606 - x350 * pr68 - x75 * x2607) * pr42
         + pr40 * pr114 - pr53 * pr146;
     let x3843 = ih11 * pr116
         + (x341 * x2599 + x173 * x2606 + x350 * x2573 + x176 * x2607) * pr17;
     let x3844 = ig33 * x3377;
-    let x3845 = x30 * x1655 - x29 * x1448 + x3844;
+    let x3845 = x34 * x1655 - x33 * x1448 + x3844;
     let x3846 = lam_5 * pr32;
-    let x3847 = x51 * pr91;
-    let x3848 = x33 * x37;
-    let x3849 = x31 + x32 - x2188;
-    let x3850 = ih11 * (x50 * pr91 - x27 * (x718 - x30 * x3849))
+    let x3847 = x55 * pr91;
+    let x3848 = x37 * x41;
+    let x3849 = x35 + x36 - x2188;
+    let x3850 = ih11 * (x54 * pr91 - x31 * (x718 - x34 * x3849))
         + mh * (x729 * pr164 + x341 * x2657 - x735 * pr102 - x350 * x2659)
-        - (x56 * pr8 - x37 * x55) * pr24;
-    let x3851 = ih11 * (x29 * x3849 + x30 * (x35 - x36 - x37 * x40.powi(2)))
-        - mh * ((x72 * x341 - x74 * x350) * pr101 - x746 * pr164 + x749 * pr102)
+        - (x60 * pr8 - x41 * x59) * pr24;
+    let x3851 = ih11 * (x33 * x3849 + x34 * (x39 - x40 - x41 * x44.powi(2)))
+        - mh * ((x76 * x341 - x78 * x350) * pr101 - x746 * pr164 + x749 * pr102)
         - (x2695 + x2696) * pr24;
-    let pr272 = x40 * x41;
-    let x3852 = (x62 * x341 - x65 * x350) * pr42 + (x603 - ih33 * x37) * pr272;
-    let x3853 = ih11 * x33
+    let pr272 = x44 * x45;
+    let x3852 = (x66 * x341 - x69 * x350) * pr42 + (x603 - ih33 * x41) * pr272;
+    let x3853 = ih11 * x37
         - (x173 * pr164 - x350 * pr127 - x176 * pr102 + x341 * pr75) * pr17;
     let pr341 = g * x2;
     let x3854 = pr102 * pr341;
-    let x3855 = x51 * x55 + x50 * x56;
+    let x3855 = x55 * x59 + x54 * x60;
     let x3856 = ih33 * x3855
         + mh * (x729 * pr144 + x341 * x2686 - x735 * pr110 - x350 * x2689)
         - ih11 * x3855;
     let x3857 = x2185 + x2186;
-    let x3858 = x30 * (ih33 * x3857 - ih11 * x3857)
+    let x3858 = x34 * (ih33 * x3857 - ih11 * x3857)
         - mh * (x341 * pr201 - x350 * pr202 + x746 * pr144 - x749 * pr110);
     let x3859 = x2188 - x2189;
     let x3860 = ih11 * x3859
-        - (x40 * (x68 * x341 - x71 * x350) + x41 * (x68 * pr144 - x71 * pr110)) * pr17
+        - (x44 * (x72 * x341 - x75 * x350) + x45 * (x72 * pr144 - x75 * pr110)) * pr17
         - ih33 * x3859;
     let x3861 = x177 * x341 - x180 * x350;
     let x3862 = pr86 * pr226;
-    let x3863 = x99 * pr212 + x104 * pr67
+    let x3863 = x103 * pr212 + x108 * pr67
         - mi * (x383 * pr448 - x380 * pr453 - (x5 * pr71 - x4 * pr58) * pr118)
         - mj * (x3562 - x766 * pr85 - x424 * pr234 + x433 * pr190)
-        + x77 * (x75 * pr90 - x89 * pr211 + ii11 * x2736);
+        + x81 * (x79 * pr90 - x93 * pr211 + ii11 * x2736);
     let x3864 = mi * (x380 * pr451 - x383 * pr446 - (x4 * pr52 - x5 * pr74) * pr118)
         - mj * (x3565 - x424 * pr235 + x433 * pr191 - x783 * pr85)
-        - x79 * (x1983 + ii11 * x89) - x80 * (ii11 * x84 + x99 * pr174 + x104 * pr25);
-    let x3865 = ii33 * pr37 + x104 * pr41 - x99 * pr147
-        - (x5 * (x87 * x424 + x116 * x1724) - x4 * (x113 * x1724 + pr713)) * pr43;
+        - x83 * (x1983 + ii11 * x93) - x84 * (ii11 * x88 + x103 * pr174 + x108 * pr25);
+    let x3865 = ii33 * pr37 + x108 * pr41 - x103 * pr147
+        - (x5 * (x91 * x424 + x120 * x1724) - x4 * (x117 * x1724 + pr713)) * pr43;
     let x3866 = x1983
-        - (x5 * (x96 * x424 + x220 * x1724) - x4 * (x217 * x1724 + pr717)) * pr18;
-    let pr711 = x78 * x779;
-    let pr125 = l5.powi(2) * x77;
+        - (x5 * (x100 * x424 + x220 * x1724) - x4 * (x217 * x1724 + pr717)) * pr18;
+    let pr711 = x82 * x779;
+    let pr125 = l5.powi(2) * x81;
     let pr524 = x758 * pr125;
     let pr525 = x760 * pr125;
-    let x3867 = ii11 * (pr711 - pr217) + ii33 * x76 * (x77.powi(2) - x78.powi(2))
+    let x3867 = ii11 * (pr711 - pr217) + ii33 * x80 * (x81.powi(2) - x82.powi(2))
         + mi * (x383 * pr322 - x1726 * pr524 - x380 * pr321 - x1728 * pr525)
         - mj * (x424 * x2845 - x766 * x2841 + x433 * x2848 - x772 * x2842)
-        - ij33 * (x76 * x100.powi(2) - x101 * x128)
-        - ij11 * (x76 * x95.powi(2) - x96 * x1735 + x80 * (x78 * x87 + x80 * pr217));
+        - ij33 * (x80 * x104.powi(2) - x105 * x132)
+        - ij11 * (x80 * x99.powi(2) - x100 * x1735 + x84 * (x82 * x91 + x84 * pr217));
     let pr369 = l5.powi(2) * x775;
     let pr370 = l5.powi(2) * x776;
-    let x3868 = x80 * (ij11 * (pr318 - x90 * pr55) - pr25 * pr117)
+    let x3868 = x84 * (ij11 * (pr318 - x94 * pr55) - pr25 * pr117)
         + mi * (x1726 * pr369 + x380 * pr157 - x383 * pr170 + x1728 * pr370)
         + mj * (x424 * x2852 - x786 * x2842 - x783 * x2841 + x433 * x2853);
-    let x3869 = x850 + (x424 * pr33 - x113 * x2841 - x433 * pr69 - x116 * x2842) * pr43
+    let x3869 = x850 + (x424 * pr33 - x117 * x2841 - x433 * pr69 - x120 * x2842) * pr43
         + pr41 * pr117 - pr55 * pr147;
     let x3870 = ij11 * pr119
         + (x424 * x2834 + x217 * x2841 + x433 * x2808 + x220 * x2842) * pr18;
     let x3871 = ii33 * x3590;
-    let x3872 = x80 * x1657 - x79 * x1564 + x3871;
+    let x3872 = x84 * x1657 - x83 * x1564 + x3871;
     let x3873 = lam_9 * pr33;
-    let x3874 = x96 * pr93;
-    let x3875 = x83 * x87;
-    let x3876 = x81 + x82 - x2214;
-    let x3877 = ij11 * (x95 * pr93 - x77 * (x755 - x80 * x3876))
+    let x3874 = x100 * pr93;
+    let x3875 = x87 * x91;
+    let x3876 = x85 + x86 - x2214;
+    let x3877 = ij11 * (x99 * pr93 - x81 * (x755 - x84 * x3876))
         + mj * (x766 * pr167 + x424 * x2892 - x772 * pr105 - x433 * x2894)
-        - (x101 * pr9 - x87 * x100) * pr25;
-    let x3878 = ij11 * (x79 * x3876 + x80 * (x85 - x86 - x87 * x90.powi(2)))
-        - mj * ((x117 * x424 - x119 * x433) * pr104 - x783 * pr167 + x786 * pr105)
+        - (x105 * pr9 - x91 * x104) * pr25;
+    let x3878 = ij11 * (x83 * x3876 + x84 * (x89 - x90 - x91 * x94.powi(2)))
+        - mj * ((x121 * x424 - x123 * x433) * pr104 - x783 * pr167 + x786 * pr105)
         - (x2930 + x2931) * pr25;
-    let pr275 = x90 * x91;
-    let x3879 = (x107 * x424 - x110 * x433) * pr43 + (x680 - ij33 * x87) * pr275;
-    let x3880 = ij11 * x83
+    let pr275 = x94 * x95;
+    let x3879 = (x111 * x424 - x114 * x433) * pr43 + (x680 - ij33 * x91) * pr275;
+    let x3880 = ij11 * x87
         - (x217 * pr167 - x433 * pr131 - x220 * pr105 + x424 * pr76) * pr18;
     let x3881 = pr105 * pr341;
-    let x3882 = x96 * x100 + x95 * x101;
+    let x3882 = x100 * x104 + x99 * x105;
     let x3883 = ij33 * x3882
         + mj * (x766 * pr145 + x424 * x2921 - x772 * pr111 - x433 * x2924)
         - ij11 * x3882;
     let x3884 = x2211 + x2212;
-    let x3885 = x80 * (ij33 * x3884 - ij11 * x3884)
+    let x3885 = x84 * (ij33 * x3884 - ij11 * x3884)
         - mj * (x424 * pr204 - x433 * pr205 + x783 * pr145 - x786 * pr111);
     let x3886 = x2214 - x2215;
     let x3887 = ij11 * x3886
-        - (x90 * (x113 * x424 - x116 * x433) + x91 * (x113 * pr145 - x116 * pr111))
+        - (x94 * (x117 * x424 - x120 * x433) + x95 * (x117 * pr145 - x120 * pr111))
             * pr18 - ij33 * x3886;
     let x3888 = x221 * x424 - x224 * x433;
     let x3889 = pr86 * pr227;
@@ -12440,89 +12477,89 @@ pub fn dynamics_jacobian(
         - mg
             * (x5 * x738 * pr520 + pr521 * pr634 - x742 * x2240 * pr124 - x2500 * pr520
                 + x4 * x739 * pr520 + pr522 * pr620);
-    let x3900 = x729 * pr152 - x68 * pr232 + x735 * pr184 - x71 * pr188 - x37 * x2495
-        + x39 * x732;
-    let x3901 = x729 * pr192 - x173 * pr232 + x735 * pr185 - x176 * pr188 - x51 * x2495
-        + x54 * x732;
+    let x3900 = x729 * pr152 - x72 * pr232 + x735 * pr184 - x75 * pr188 - x41 * x2495
+        + x43 * x732;
+    let x3901 = x729 * pr192 - x173 * pr232 + x735 * pr185 - x176 * pr188 - x55 * x2495
+        + x58 * x732;
     let x3902 = x3326 - x3327 + x3339 - x3340;
     let pr309 = l5.powi(2) * x719;
     let x3903 = mg
-        * (x28 * x721 * pr367 + x72 * pr521 - pr214 * pr309 + pr309 * pr693
-            + x28 * x723 * pr368 + x74 * pr522)
+        * (x32 * x721 * pr367 + x76 * pr521 - pr214 * pr309 + pr309 * pr693
+            + x32 * x723 * pr368 + x78 * pr522)
         - mh
             * (x729 * x2617 + x752 * x2612 + x746 * x2610 - x749 * x2613 - x735 * x2618
-                - x732 * pr215) - x30 * (x124 * pr24 + ih11 * (x40 * x1704 - pr137));
-    let x3904 = pr477 - x124 * pr40 + x1704 * pr146
-        + (x729 * pr32 + x68 * x2610 - x71 * x2613 - x37 * x2612 + x732 * pr116
+                - x732 * pr215) - x34 * (x128 * pr24 + ih11 * (x44 * x1704 - pr137));
+    let x3904 = pr477 - x128 * pr40 + x1704 * pr146
+        + (x729 * pr32 + x72 * x2610 - x75 * x2613 - x41 * x2612 + x732 * pr116
             + x735 * pr68) * pr42;
     let x3905 = ih11 * pr163
-        + (x173 * x2610 - x729 * x2599 - x176 * x2613 - x732 * pr53 - x51 * x2612
+        + (x173 * x2610 - x729 * x2599 - x176 * x2613 - x732 * pr53 - x55 * x2612
             + x735 * x2573) * pr17;
-    let x3906 = (x126 + d13 * pr313) * lam_3;
-    let x3907 = (x125 + d13 * pr114) * lam_4;
-    let x3908 = ih11 * (x29 * pr697 - x27 * (x29.powi(2) + x30.powi(2) * (x852 - 1.0)))
-        + (x29 * x55 - x30.powi(2) * pr380) * pr24
+    let x3906 = (x130 + d13 * pr313) * lam_3;
+    let x3907 = (x129 + d13 * pr114) * lam_4;
+    let x3908 = ih11 * (x33 * pr697 - x31 * (x33.powi(2) + x34.powi(2) * (x852 - 1.0)))
+        + (x33 * x59 - x34.powi(2) * pr380) * pr24
         + mh
-            * ((x732 * pr4 + x72 * x729 + x74 * x735) * pr101 - x752 * x2658
+            * ((x732 * pr4 + x76 * x729 + x78 * x735) * pr101 - x752 * x2658
                 - x746 * x2657 - x749 * x2659);
     let pr746 = x853 * pr272;
     let x3909 = pr8 * pr746
-        + (x68 * x2657 - x62 * x729 + x71 * x2659 - x65 * x735 - x37 * x2658
-            + x33 * x732) * pr42;
+        + (x72 * x2657 - x66 * x729 + x75 * x2659 - x69 * x735 - x41 * x2658
+            + x37 * x732) * pr42;
     let x3910 = ih11 * pr19
-        - (x173 * x2657 + x735 * pr127 + x176 * x2659 - x732 * pr91 - x51 * x2658
+        - (x173 * x2657 + x735 * pr127 + x176 * x2659 - x732 * pr91 - x55 * x2658
             + x729 * pr75) * pr17;
-    let x3911 = x40 * x1510 + x1526 * pr24 - x3485 - x3486;
-    let x3912 = x39 * lam_3 - x37 * lam_4;
-    let x3913 = x40 * x164 + x41 * x154;
+    let x3911 = x44 * x1510 + x1526 * pr24 - x3485 - x3486;
+    let x3912 = x43 * lam_3 - x41 * lam_4;
+    let x3913 = x44 * x164 + x45 * x154;
     let x3914 = x2230 + x2231;
-    let x3915 = x30 * (ih33 * x3914 - ih11 * x3914)
+    let x3915 = x34 * (ih33 * x3914 - ih11 * x3914)
         - mh
             * (x729 * pr201 + x735 * pr202 - x752 * x2687 - x732 * pr203 + x746 * x2686
                 + x749 * x2689);
     let x3916 = pr697 - x2233;
     let x3917 = ih11 * x3916
-        - (x40 * (x68 * x729 + x71 * x735 - x37 * x732)
-            + x41 * (x68 * x2686 + x71 * x2689 + x37 * x2687)) * pr17 - ih33 * x3916;
-    let x3918 = x173 * x2686 - x177 * x729 + x176 * x2689 - x180 * x735 + x56 * x732
-        + x51 * x2687;
-    let x3919 = d13 * (x54 * lam_3 - x51 * lam_4);
+        - (x44 * (x72 * x729 + x75 * x735 - x41 * x732)
+            + x45 * (x72 * x2686 + x75 * x2689 + x41 * x2687)) * pr17 - ih33 * x3916;
+    let x3918 = x173 * x2686 - x177 * x729 + x176 * x2689 - x180 * x735 + x60 * x732
+        + x55 * x2687;
+    let x3919 = d13 * (x58 * lam_3 - x55 * lam_4);
     let x3920 = x151 * pr175;
     let x3921 = x157 * pr54;
-    let x3922 = x68 * pr233 - x39 * x752 + x71 * pr189 - x746 * pr152 + x37 * x2504
+    let x3922 = x72 * pr233 - x43 * x752 + x75 * pr189 - x746 * pr152 + x41 * x2504
         - x749 * pr184;
-    let x3923 = x173 * pr233 - x54 * x752 + x176 * pr189 - x746 * pr192 + x51 * x2504
+    let x3923 = x173 * pr233 - x58 * x752 + x176 * pr189 - x746 * pr192 + x55 * x2504
         - x749 * pr185;
-    let x3924 = x68 * x2617 + x752 * pr116 + x749 * pr68 + x746 * pr32 + x37 * pr215
-        - x71 * x2618;
-    let x3925 = x173 * x2617 - x752 * pr53 + x749 * x2573 - x746 * x2599 + x51 * pr215
+    let x3924 = x72 * x2617 + x752 * pr116 + x749 * pr68 + x746 * pr32 + x41 * pr215
+        - x75 * x2618;
+    let x3925 = x173 * x2617 - x752 * pr53 + x749 * x2573 - x746 * x2599 + x55 * pr215
         - x176 * x2618;
-    let x3926 = ((x68 * x72 - x37 * pr4 + x71 * x74) * pr101 - x33 * x752 + x62 * x746
-        + x65 * x749) * pr42 - x29 * pr746;
+    let x3926 = ((x72 * x76 - x41 * pr4 + x75 * x78) * pr101 - x37 * x752 + x66 * x746
+        + x69 * x749) * pr42 - x33 * pr746;
     let x3927 = pr209
-        - ((x72 * x173 - x51 * pr4 + x74 * x176) * pr101 - x746 * pr75 + x752 * pr91
+        - ((x76 * x173 - x55 * pr4 + x78 * x176) * pr101 - x746 * pr75 + x752 * pr91
             - x749 * pr127) * pr17;
-    let x3928 = x28 * lam_2 - x27 * (x26 * lam_3 - x25 * lam_4);
+    let x3928 = x32 * lam_2 - x31 * (x30 * lam_3 - x29 * lam_4);
     let x3929 = lam_5 * pr148;
     let x3930 = 2.0 * ih11 - 2.0 * ih33;
-    let x3931 = x852 - x41.powi(2);
-    let x3932 = x30 * (ih33 * x3931 - ih11 * x3931)
-        + (x40 * (x37 * x752 - x68 * x746 - x71 * x749)
-            - x41 * (x68 * pr201 + x37 * pr203 + x71 * pr202)) * pr17;
-    let x3933 = x2693 * pr110 + x56 * x752 + x51 * pr203 + x2694 * pr144 - x177 * x746
+    let x3931 = x852 - x45.powi(2);
+    let x3932 = x34 * (ih33 * x3931 - ih11 * x3931)
+        + (x44 * (x41 * x752 - x72 * x746 - x75 * x749)
+            - x45 * (x72 * pr201 + x41 * pr203 + x75 * pr202)) * pr17;
+    let x3933 = x2693 * pr110 + x60 * x752 + x55 * pr203 + x2694 * pr144 - x177 * x746
         - x180 * x749;
     let x3934 = d13 * (lam_2 * x1704 - lam_3 * pr53 + lam_4 * pr270);
-    let x3935 = x4 * (x3786 + x3787) + x5 * (x37 * x173 + x51 * x68) - x39 * x51
-        - x37 * x54;
-    let x3936 = x51 * pr116 - x173 * pr32 + x68 * x2599 - x37 * pr53 - x176 * pr68
-        - x71 * x2573;
-    let x3937 = x62 * x173 - x37.powi(2) * x40 + x33 * x51 - x40 * x71.powi(2)
-        + x65 * x176 - x40 * x68.powi(2);
-    let pr701 = x68 * x177;
-    let pr694 = x37 * x56;
-    let x3938 = x40 * (x68 * x173 + x37 * x51 + x71 * x176)
-        - x41 * (pr701 + pr694 + x71 * x180);
-    let x3939 = lam_2 * pr8 - x37 * lam_3 - x39 * lam_4;
+    let x3935 = x4 * (x3786 + x3787) + x5 * (x41 * x173 + x55 * x72) - x43 * x55
+        - x41 * x58;
+    let x3936 = x55 * pr116 - x173 * pr32 + x72 * x2599 - x41 * pr53 - x176 * pr68
+        - x75 * x2573;
+    let x3937 = x66 * x173 - x41.powi(2) * x44 + x37 * x55 - x44 * x75.powi(2)
+        + x69 * x176 - x44 * x72.powi(2);
+    let pr701 = x72 * x177;
+    let pr694 = x41 * x60;
+    let x3938 = x44 * (x72 * x173 + x41 * x55 + x75 * x176)
+        - x45 * (pr701 + pr694 + x75 * x180);
+    let x3939 = lam_2 * pr8 - x41 * lam_3 - x43 * lam_4;
     let x3940 = x195 * pr140;
     let x3941 = x201 * x763;
     let x3942 = x3113 + x3114 + x3125 + x3126;
@@ -12538,100 +12575,100 @@ pub fn dynamics_jacobian(
         - mi
             * (x5 * x775 * pr523 + pr524 * pr635 - x779 * x2268 * pr125 - x2736 * pr523
                 + x4 * x776 * pr523 + pr525 * pr621);
-    let x3947 = x766 * pr153 - x113 * pr234 + x772 * pr186 - x116 * pr190 - x87 * x2731
-        + x89 * x769;
-    let x3948 = x766 * pr193 - x217 * pr234 + x772 * pr187 - x220 * pr190 - x96 * x2731
-        + x99 * x769;
+    let x3947 = x766 * pr153 - x117 * pr234 + x772 * pr186 - x120 * pr190 - x91 * x2731
+        + x93 * x769;
+    let x3948 = x766 * pr193 - x217 * pr234 + x772 * pr187 - x220 * pr190 - x100 * x2731
+        + x103 * x769;
     let x3949 = x3539 - x3540 + x3552 - x3553;
     let pr310 = l5.powi(2) * x756;
     let x3950 = mi
-        * (x78 * x758 * pr369 + x117 * pr524 - pr217 * pr310 + pr310 * pr711
-            + x78 * x760 * pr370 + x119 * pr525)
+        * (x82 * x758 * pr369 + x121 * pr524 - pr217 * pr310 + pr310 * pr711
+            + x82 * x760 * pr370 + x123 * pr525)
         - mj
             * (x766 * x2852 + x789 * x2847 + x783 * x2845 - x786 * x2848 - x772 * x2853
-                - x769 * pr218) - x80 * (x128 * pr25 + ij11 * (x90 * x1735 - pr138));
-    let x3951 = pr480 - x128 * pr41 + x1735 * pr147
-        + (x766 * pr33 + x113 * x2845 - x116 * x2848 - x87 * x2847 + x769 * pr119
+                - x769 * pr218) - x84 * (x132 * pr25 + ij11 * (x94 * x1735 - pr138));
+    let x3951 = pr480 - x132 * pr41 + x1735 * pr147
+        + (x766 * pr33 + x117 * x2845 - x120 * x2848 - x91 * x2847 + x769 * pr119
             + x772 * pr69) * pr43;
     let x3952 = ij11 * pr166
-        + (x217 * x2845 - x766 * x2834 - x220 * x2848 - x769 * pr55 - x96 * x2847
+        + (x217 * x2845 - x766 * x2834 - x220 * x2848 - x769 * pr55 - x100 * x2847
             + x772 * x2808) * pr18;
-    let x3953 = (x130 + d13 * pr317) * lam_7;
-    let x3954 = (x129 + d13 * pr117) * lam_8;
-    let x3955 = ij11 * (x79 * pr715 - x77 * (x79.powi(2) + x80.powi(2) * (x854 - 1.0)))
-        + (x79 * x100 - x80.powi(2) * pr385) * pr25
+    let x3953 = (x134 + d13 * pr317) * lam_7;
+    let x3954 = (x133 + d13 * pr117) * lam_8;
+    let x3955 = ij11 * (x83 * pr715 - x81 * (x83.powi(2) + x84.powi(2) * (x854 - 1.0)))
+        + (x83 * x104 - x84.powi(2) * pr385) * pr25
         + mj
-            * ((x769 * pr5 + x117 * x766 + x119 * x772) * pr104 - x789 * x2893
+            * ((x769 * pr5 + x121 * x766 + x123 * x772) * pr104 - x789 * x2893
                 - x783 * x2892 - x786 * x2894);
     let pr747 = x855 * pr275;
     let x3956 = pr9 * pr747
-        + (x113 * x2892 - x107 * x766 + x116 * x2894 - x110 * x772 - x87 * x2893
-            + x83 * x769) * pr43;
+        + (x117 * x2892 - x111 * x766 + x120 * x2894 - x114 * x772 - x91 * x2893
+            + x87 * x769) * pr43;
     let x3957 = ij11 * pr20
-        - (x217 * x2892 + x772 * pr131 + x220 * x2894 - x769 * pr93 - x96 * x2893
+        - (x217 * x2892 + x772 * pr131 + x220 * x2894 - x769 * pr93 - x100 * x2893
             + x766 * pr76) * pr18;
-    let x3958 = x90 * x1626 + x1642 * pr25 - x3698 - x3699;
-    let x3959 = x89 * lam_7 - x87 * lam_8;
-    let x3960 = x90 * x208 + x91 * x198;
+    let x3958 = x94 * x1626 + x1642 * pr25 - x3698 - x3699;
+    let x3959 = x93 * lam_7 - x91 * lam_8;
+    let x3960 = x94 * x208 + x95 * x198;
     let x3961 = x2258 + x2259;
-    let x3962 = x80 * (ij33 * x3961 - ij11 * x3961)
+    let x3962 = x84 * (ij33 * x3961 - ij11 * x3961)
         - mj
             * (x766 * pr204 + x772 * pr205 - x789 * x2922 - x769 * pr206 + x783 * x2921
                 + x786 * x2924);
     let x3963 = pr715 - x2261;
     let x3964 = ij11 * x3963
-        - (x90 * (x113 * x766 + x116 * x772 - x87 * x769)
-            + x91 * (x113 * x2921 + x116 * x2924 + x87 * x2922)) * pr18 - ij33 * x3963;
-    let x3965 = x217 * x2921 - x221 * x766 + x220 * x2924 - x224 * x772 + x101 * x769
-        + x96 * x2922;
-    let x3966 = d13 * (x99 * lam_7 - x96 * lam_8);
+        - (x94 * (x117 * x766 + x120 * x772 - x91 * x769)
+            + x95 * (x117 * x2921 + x120 * x2924 + x91 * x2922)) * pr18 - ij33 * x3963;
+    let x3965 = x217 * x2921 - x221 * x766 + x220 * x2924 - x224 * x772 + x105 * x769
+        + x100 * x2922;
+    let x3966 = d13 * (x103 * lam_7 - x100 * lam_8);
     let x3967 = x195 * pr177;
     let x3968 = x201 * pr56;
-    let x3969 = x113 * pr235 - x89 * x789 + x116 * pr191 - x783 * pr153 + x87 * x2740
+    let x3969 = x117 * pr235 - x93 * x789 + x120 * pr191 - x783 * pr153 + x91 * x2740
         - x786 * pr186;
-    let x3970 = x217 * pr235 - x99 * x789 + x220 * pr191 - x783 * pr193 + x96 * x2740
+    let x3970 = x217 * pr235 - x103 * x789 + x220 * pr191 - x783 * pr193 + x100 * x2740
         - x786 * pr187;
-    let x3971 = x113 * x2852 + x789 * pr119 + x786 * pr69 + x783 * pr33 + x87 * pr218
-        - x116 * x2853;
-    let x3972 = x217 * x2852 - x789 * pr55 + x786 * x2808 - x783 * x2834 + x96 * pr218
+    let x3971 = x117 * x2852 + x789 * pr119 + x786 * pr69 + x783 * pr33 + x91 * pr218
+        - x120 * x2853;
+    let x3972 = x217 * x2852 - x789 * pr55 + x786 * x2808 - x783 * x2834 + x100 * pr218
         - x220 * x2853;
-    let x3973 = ((x113 * x117 - x87 * pr5 + x116 * x119) * pr104 - x83 * x789
-        + x107 * x783 + x110 * x786) * pr43 - x79 * pr747;
+    let x3973 = ((x117 * x121 - x91 * pr5 + x120 * x123) * pr104 - x87 * x789
+        + x111 * x783 + x114 * x786) * pr43 - x83 * pr747;
     let x3974 = pr211
-        - ((x117 * x217 - x96 * pr5 + x119 * x220) * pr104 - x783 * pr76 + x789 * pr93
+        - ((x121 * x217 - x100 * pr5 + x123 * x220) * pr104 - x783 * pr76 + x789 * pr93
             - x786 * pr131) * pr18;
-    let x3975 = x78 * lam_6 - x77 * (x76 * lam_7 - x75 * lam_8);
+    let x3975 = x82 * lam_6 - x81 * (x80 * lam_7 - x79 * lam_8);
     let x3976 = lam_9 * pr149;
     let x3977 = 2.0 * ij11 - 2.0 * ij33;
-    let x3978 = x854 - x91.powi(2);
-    let x3979 = x80 * (ij33 * x3978 - ij11 * x3978)
-        + (x90 * (x87 * x789 - x113 * x783 - x116 * x786)
-            - x91 * (x113 * pr204 + x87 * pr206 + x116 * pr205)) * pr18;
-    let x3980 = x2928 * pr111 + x101 * x789 + x96 * pr206 + x2929 * pr145 - x221 * x783
+    let x3978 = x854 - x95.powi(2);
+    let x3979 = x84 * (ij33 * x3978 - ij11 * x3978)
+        + (x94 * (x91 * x789 - x117 * x783 - x120 * x786)
+            - x95 * (x117 * pr204 + x91 * pr206 + x120 * pr205)) * pr18;
+    let x3980 = x2928 * pr111 + x105 * x789 + x100 * pr206 + x2929 * pr145 - x221 * x783
         - x224 * x786;
     let x3981 = d13 * (lam_6 * x1735 - lam_7 * pr55 + lam_8 * pr273);
-    let x3982 = x4 * (x3823 + x3824) + x5 * (x87 * x217 + x96 * x113) - x89 * x96
-        - x87 * x99;
-    let x3983 = x96 * pr119 - x217 * pr33 + x113 * x2834 - x87 * pr55 - x220 * pr69
-        - x116 * x2808;
-    let x3984 = x107 * x217 - x87.powi(2) * x90 + x83 * x96 - x90 * x116.powi(2)
-        + x110 * x220 - x90 * x113.powi(2);
-    let pr719 = x113 * x221;
-    let pr712 = x87 * x101;
-    let x3985 = x90 * (x113 * x217 + x87 * x96 + x116 * x220)
-        - x91 * (pr719 + pr712 + x116 * x224);
-    let x3986 = lam_6 * pr9 - x87 * lam_7 - x89 * lam_8;
-    let x3987 = u5 * (2.0 * x138 - 2.0 * x139);
-    let pr357 = x3 * x142;
+    let x3982 = x4 * (x3823 + x3824) + x5 * (x91 * x217 + x100 * x117) - x93 * x100
+        - x91 * x103;
+    let x3983 = x100 * pr119 - x217 * pr33 + x117 * x2834 - x91 * pr55 - x220 * pr69
+        - x120 * x2808;
+    let x3984 = x111 * x217 - x91.powi(2) * x94 + x87 * x100 - x94 * x120.powi(2)
+        + x114 * x220 - x94 * x117.powi(2);
+    let pr719 = x117 * x221;
+    let pr712 = x91 * x105;
+    let x3985 = x94 * (x117 * x217 + x91 * x100 + x120 * x220)
+        - x95 * (pr719 + pr712 + x120 * x224);
+    let x3986 = lam_6 * pr9 - x91 * lam_7 - x93 * lam_8;
+    let x3987 = u5 * (2.0 * x142 - 2.0 * x143);
+    let pr357 = x3 * x146;
     let x3988 = u3 * (x15 + pr357 - x856) - x3987;
-    let x3989 = 2.0 * x135 + 2.0 * x136;
-    let x3990 = 2.0 * x141 + x3989 * pr120 + 2.0 * (x142 * pr16);
+    let x3989 = 2.0 * x139 + 2.0 * x140;
+    let x3990 = 2.0 * x145 + x3989 * pr120 + 2.0 * (x146 * pr16);
     let x3991 = 2.0 * x876 + u3 * (2.0 * x20 + 2.0 * x243 - x244 + x689 + x3 * x687)
         - x4 * (2.0 * x874 - 2.0 * x881 + d2 * pr10);
     let x3992 = x18 + x240 + x241 + x255 + x264 + x692;
     let x3993 = x897 + x906 + x907 + u3 * x3992 + x2 * (x872 + u4 * x688)
         - x3 * (x899 - x900 - x901 - u5 * (x17 + x255));
-    let x3994 = 2.0 * x122 + x919 + u3 * (2.0 * x20 + 2.0 * x696)
+    let x3994 = 2.0 * x126 + x919 + u3 * (2.0 * x20 + 2.0 * x696)
         - u5 * (2.0 * x23 - x261);
     let x3995 = 2.0 * x18 + x264;
     let x3996 = 2.0 * (d2 * pr360) + x928 + x932
@@ -12639,7 +12676,7 @@ pub fn dynamics_jacobian(
         - u4 * (pr441 - x2 * x687);
     let x3997 = u4 * x699;
     let x3998 = x2 * (x962 + x3997) + u3 * (2.0 * x268 + 2.0 * x269 + pr156)
-        - l5 * (x957 - x960 + x967 + x968 - u3 * x72)
+        - l5 * (x957 - x960 + x967 + x968 - u3 * x76)
         - x3 * (x278 + x963 - x964 - x965 - x1003);
     let x3999 = x1007 + x1012 - x1013
         - u3 * (x15 + 2.0 * x271 - 2.0 * x276 + x700 - x1011)
@@ -12650,10 +12687,10 @@ pub fn dynamics_jacobian(
         + x3 * (x278 - x1003 + x1077 - x1078 - x1079);
     let x4001 = x317 - x1007 - x1121 + x1122 + x1123 - x1125
         + u3 * (x15 + 2.0 * x271 - 2.0 * x302 + 2.0 * x306 + x700 - x1011)
-        - l6 * (x1117 + x1118 + x1119 + x1124 + x72 * pr129);
+        - l6 * (x1117 + x1118 + x1119 + x1124 + x76 * pr129);
     let x4002 = x3 * (x278 + x1003 + x1169 + x1170 + x1171) + x2 * (x1168 + x3997)
         + u3 * (2.0 * x268 + 2.0 * x269 + pr157)
-        - l5 * (x1163 - x1166 + x1173 + x1174 - u3 * x117);
+        - l5 * (x1163 - x1166 + x1173 + x1174 - u3 * x121);
     let x4003 = x1007 + x1215 - x1216
         - u3 * (x15 - 2.0 * x271 - 2.0 * x360 + x700 - x1011)
         + l5 * (x1212 - x1213 - x1217 - x1218);
@@ -12662,9 +12699,9 @@ pub fn dynamics_jacobian(
         - l6 * (x1276 - x1277 - x1278 + x1310 - x207 * pr133);
     let x4005 = x400 - x1007 - x1324 + x1325 + x1326 - x1328
         + u3 * (x15 - 2.0 * x271 - 2.0 * x385 + 2.0 * x389 + x700 - x1011)
-        - l6 * (x1320 + x1321 + x1322 + x1327 + x117 * pr133);
-    let x4006 = 2.0 * rr - 2.0 * x138 + 2.0 * x139;
-    let x4007 = pr430 - x2 * (2.0 * rr - x138 + x139);
+        - l6 * (x1320 + x1321 + x1322 + x1327 + x121 * pr133);
+    let x4006 = 2.0 * rr - 2.0 * x142 + 2.0 * x143;
+    let x4007 = pr430 - x2 * (2.0 * rr - x142 + x143);
     let pr761 = x4006 * pr22;
     let x4008 = pr761 - x3989 * pr256;
     let x4009 = 2.0 * pr294 + u4 * (2.0 * rr - x23 - x247 + x248 - x254 + x261 + x706);
@@ -12684,8 +12721,8 @@ pub fn dynamics_jacobian(
     let x4021 = x3 * x4020 - x2 * x4019;
     let x4022 = x16 - x272 - x303 - x307 + x337 - pr608 - x942;
     let x4023 = x322 + x1003 + x1078 + x1079 + x1116 + x1129
-        - u4 * (2.0 * d7 - 2.0 * x48 + 2.0 * x308)
-        - l6 * (x1069 - x1070 - x1071 + x1128 + x74 * pr129);
+        - u4 * (2.0 * d7 - 2.0 * x52 + 2.0 * x308)
+        - l6 * (x1069 - x1070 - x1071 + x1128 + x78 * pr129);
     let x4024 = x319 + x1137 + x1139 - l6 * (x1052 - x1053 + x1140 - pr4 * pr129)
         - u4 * (2.0 * rr - 2.0 * x273 + 2.0 * x274 - 2.0 * x304 - 2.0 * x309);
     let x4025 = x3 * x4024 + x2 * x4023;
@@ -12697,12 +12734,12 @@ pub fn dynamics_jacobian(
     let x4029 = x2 * x4027 - x3 * x4028;
     let x4030 = x16 + x272 - x386 - x390 + x420 + pr610 - x942;
     let x4031 = x405 + x1003 + x1281 + x1282 + x1319 + x1332
-        + u4 * (2.0 * d7 + 2.0 * x93 - 2.0 * x391)
-        - l6 * (x1272 - x1273 - x1274 + x1331 + x119 * pr133);
+        + u4 * (2.0 * d7 + 2.0 * x97 - 2.0 * x391)
+        - l6 * (x1272 - x1273 - x1274 + x1331 + x123 * pr133);
     let x4032 = x402 + x1340 + x1342 - l6 * (x1255 - x1256 + x1343 - pr5 * pr133)
         - u4 * (2.0 * rr - 2.0 * x273 + 2.0 * x274 - 2.0 * x387 - 2.0 * x392);
     let x4033 = x2 * x4031 + x3 * x4032;
-    let x4034 = 2.0 * (x140 * pr10) + x3987;
+    let x4034 = 2.0 * (x144 * pr10) + x3987;
     let pr552 = u5 * x3989;
     let x4035 = 2.0 * x2360 + pr552;
     let pr602 = x2 * x1987;
@@ -12726,10 +12763,10 @@ pub fn dynamics_jacobian(
     let x4052 = u4 * x3346 + x4051 * pr11;
     let x4053 = x4051 * pr10 - x5 * x4048 + x4 * x4049;
     let x4054 = x2 * x4052 + x3 * x4053;
-    let x4055 = x325 + x1084 + x1085 + u5 * (2.0 * d6 + 2.0 * x47 + 2.0 * pr266)
+    let x4055 = x325 + x1084 + x1085 + u5 * (2.0 * d6 + 2.0 * x51 + 2.0 * pr266)
         - l6 * (x1060 - x1061 + x1086 + pr36 * pr129);
-    let x4056 = u5 * (2.0 * d8 + 2.0 * x49 + 2.0 * x310)
-        + l6 * (x1065 - x1067 + x1091 + x28 * pr129) + x27 * (x1089 - x1090 + pr651);
+    let x4056 = u5 * (2.0 * d8 + 2.0 * x53 + 2.0 * x310)
+        + l6 * (x1065 - x1067 + x1091 + x32 * pr129) + x31 * (x1089 - x1090 + pr651);
     let x4057 = u3 * (x3 * x350 + x943 + x2399) + x4 * x4055 + x5 * x4056;
     let x4058 = x273 - x274 + x304 + x309 + x339 - x340;
     let x4059 = u4 * (x268 + x269 + x301 + x305 + x348 + x349) + x4058 * pr11;
@@ -12743,10 +12780,10 @@ pub fn dynamics_jacobian(
     let x4066 = u4 * x3559 + x4065 * pr11;
     let x4067 = x4065 * pr10 - x5 * x4062 + x4 * x4063;
     let x4068 = x2 * x4066 + x3 * x4067;
-    let x4069 = x408 + x1287 + x1288 + u5 * (2.0 * d6 + 2.0 * x92 + 2.0 * pr267)
+    let x4069 = x408 + x1287 + x1288 + u5 * (2.0 * d6 + 2.0 * x96 + 2.0 * pr267)
         - l6 * (x1263 - x1264 + x1289 + pr37 * pr133);
-    let x4070 = u5 * (2.0 * d8 + 2.0 * x94 + 2.0 * x393)
-        + l6 * (x1268 - x1270 + x1294 + x78 * pr133) + x77 * (x1292 - x1293 + pr652);
+    let x4070 = u5 * (2.0 * d8 + 2.0 * x98 + 2.0 * x393)
+        + l6 * (x1268 - x1270 + x1294 + x82 * pr133) + x81 * (x1292 - x1293 + pr652);
     let x4071 = u3 * (x3 * x433 + x943 + x2417) + x4 * x4069 + x5 * x4070;
     let x4072 = x273 - x274 + x387 + x392 + x422 - x423;
     let x4073 = u4 * (x268 + x269 + x384 + x388 + x431 + x432) + x4072 * pr11;
@@ -12756,7 +12793,7 @@ pub fn dynamics_jacobian(
     let pr762 = x4076 * pr38;
     let pr641 = x7 * x4076;
     let x4077 = x6 * (u4 * x4076 + 2.0 * (u7 * pr154)) + pr10 * pr762 + pr7 * pr641;
-    let x4078 = 2.0 * x1989 + u3 * (x134 + x12 * x253 + x1682) - pr6 * pr641;
+    let x4078 = 2.0 * x1989 + u3 * (x138 + x12 * x253 + x1682) - pr6 * pr641;
     let x4079 = x7 * (2.0 * pr334 + x4076 * pr59) + pr11 * pr762;
     let x4080 = x3 * x4077 + x2 * x4079;
     let x4081 = (2.0 * u5 + 2.0 * pr10) * pr38 + x6 * x4015;
@@ -12766,161 +12803,161 @@ pub fn dynamics_jacobian(
     let pr393 = x4083 * pr23;
     let x4084 = x3 * pr336 + x2 * pr393;
     let x4085 = pr115 + pr323;
-    let x4086 = x980 - pr485 - x285 * pr19 - x28 * x283;
-    let x4087 = x985 + x986 - x28 * x281 - x285 * pr8;
+    let x4086 = x980 - pr485 - x285 * pr19 - x32 * x283;
+    let x4087 = x985 + x986 - x32 * x281 - x285 * pr8;
     let pr753 = x2529 * pr2;
-    let x4088 = u3 * (pr752 + x2237 * pr2) - x4085 * pr7 - x72 * pr753 - x4086 * pr459
+    let x4088 = u3 * (pr752 + x2237 * pr2) - x4085 * pr7 - x76 * pr753 - x4086 * pr459
         + x4087 * pr461;
     let x4089 = pr57 + x5 * pr115;
     let x4090 = u4 * (pr70 + x4 * pr115) - x4089 * pr11 + l5 * x2529 * pr214
         - x4086 * pr457 + x4087 * pr458;
-    let x4091 = u4 * (pr687 + pr34) - x4089 * pr10 - x4085 * pr6 + x74 * pr753
+    let x4091 = u4 * (pr687 + pr34) - x4089 * pr10 - x4085 * pr6 + x78 * pr753
         + x4086 * pr460 - x4087 * pr462;
     let x4092 = x2 * x4090 + x3 * x4091;
-    let x4093 = x48 - x308 - x355 + x2493 + x2494;
-    let x4094 = x2611 - x30 * (x333 + x334 + x358);
-    let x4095 = d12 * x981 - l6 * (x2580 * pr383 - x40 * x981) - x28 * x1082
+    let x4093 = x52 - x308 - x355 + x2493 + x2494;
+    let x4094 = x2611 - x34 * (x333 + x334 + x358);
+    let x4095 = d12 * x981 - l6 * (x2580 * pr383 - x44 * x981) - x32 * x1082
         - x285 * x726;
-    let x4096 = x28 * x313 - d12 * x987 + x285 * pr139
-        - l6 * (x2583 * pr380 + x40 * (x985 + x986 + 2.0 * (u12 * x28)));
-    let x4097 = x981 * pr0 - x27 * x2585 - x281 * pr139 - x283 * x726;
-    let pr691 = x27 * x4094;
-    let x4098 = u3 * (x343 + x1694 + x2483 + x3893 + x3894) - x4093 * pr7 - x68 * x4096
-        + pr6 * pr691 - x62 * x4095 + x72 * x4097;
+    let x4096 = x32 * x313 - d12 * x987 + x285 * pr139
+        - l6 * (x2583 * pr380 + x44 * (x985 + x986 + 2.0 * (u12 * x32)));
+    let x4097 = x981 * pr0 - x31 * x2585 - x281 * pr139 - x283 * x726;
+    let pr691 = x31 * x4094;
+    let x4098 = u3 * (x343 + x1694 + x2483 + x3893 + x3894) - x4093 * pr7 - x72 * x4096
+        + pr6 * pr691 - x66 * x4095 + x76 * x4097;
     let x4099 = x342 - x727 - x728 - pr60;
-    let x4100 = x37 * x4096 - x4099 * pr11 + x33 * x4095 + x4097 * pr4
+    let x4100 = x41 * x4096 - x4099 * pr11 + x37 * x4095 + x4097 * pr4
         + u4 * (x352 - x733 - x734 - pr84);
-    let x4101 = u4 * (x49 + x310 + x351 + x730 + x731) - x4093 * pr6 + x71 * x4096
-        + x4099 * pr10 - pr7 * pr691 + x65 * x4095 - x74 * x4097;
+    let x4101 = u4 * (x53 + x310 + x351 + x730 + x731) - x4093 * pr6 + x75 * x4096
+        + x4099 * pr10 - pr7 * pr691 + x69 * x4095 - x78 * x4097;
     let x4102 = x3 * x4101 - x2 * x4100;
-    let x4103 = x25 * pr62 - pr307;
+    let x4103 = x29 * pr62 - pr307;
     let x4104 = u11 - pr26;
-    let pr496 = x30 * x4104;
-    let x4105 = x30 * x285 - pr496;
-    let pr495 = x29 * x4104;
-    let x4106 = x29 * x285 - pr495;
+    let pr496 = x34 * x4104;
+    let x4105 = x34 * x285 - pr496;
+    let pr495 = x33 * x4104;
+    let x4106 = x33 * x285 - pr495;
     let x4107 = 2.0 * x976 - 2.0 * x977;
     let x4108 = 2.0 * (pr2 * pr6) + u3 * (pr661 + l5 * x3070) + x4103 * pr7
         - x4105 * pr459 - x4106 * pr461 + x4107 * pr156;
     let x4109 = pr51 + pr171;
     let x4110 = x4109 * pr11 + x4105 * pr457 + x4106 * pr458 + x4107 * pr115
         - u4 * (pr73 - pr195);
-    let x4111 = 2.0 * (pr2 * pr7) - u4 * (pr30 + x26 * pr62) + x4109 * pr10 - x4103 * pr6
+    let x4111 = 2.0 * (pr2 * pr7) - u4 * (pr30 + x30 * pr62) + x4109 * pr10 - x4103 * pr6
         - x4105 * pr460 - x4106 * pr462 + x4107 * pr169;
     let x4112 = x2 * x4110 + x3 * x4111;
-    let x4113 = x126 + x357 - x2502 + x2503 + x2568;
-    let x4114 = x123 - x356 - x1707 + x2619;
-    let x4115 = l6 * (x29 * x41 * x2580 + x40 * pr496) - x285 * pr54 + d12 * pr496;
-    let x4116 = l6 * (x41 * (pr483 + x2235 + x30 * x2582) - x40 * pr495) + x285 * pr175
+    let x4113 = x130 + x357 - x2502 + x2503 + x2568;
+    let x4114 = x127 - x356 - x1707 + x2619;
+    let x4115 = l6 * (x33 * x45 * x2580 + x44 * pr496) - x285 * pr54 + d12 * pr496;
+    let x4116 = l6 * (x45 * (pr483 + x2235 + x34 * x2582) - x44 * pr495) + x285 * pr175
         - d12 * pr495;
     let x4117 = x1089 - x1090 - x281 * pr175 + x283 * pr54
-        + l6 * (2.0 * (x29 * pr245) - x4104 * pr247);
+        + l6 * (2.0 * (x33 * pr245) - x4104 * pr247);
     let x4118 = u3 * (x345 + x1709 + x2596 + x3920 - x3921) + x4113 * pr7 + x4114 * pr6
-        + x62 * x4115 - x68 * x4116 + x72 * x4117;
+        + x66 * x4115 - x72 * x4116 + x76 * x4117;
     let x4119 = x344 - x744 + x745 - x1710 + x2562;
-    let x4120 = u4 * (x354 - x747 + x748 + x1706 - x2564) - x33 * x4115 + x37 * x4116
+    let x4120 = u4 * (x354 - x747 + x748 + x1706 - x2564) - x37 * x4115 + x41 * x4116
         - x4119 * pr11 + x4117 * pr4;
-    let x4121 = u4 * (x125 + x353 + x750 - x751 + x2566) + x4113 * pr6 - x4114 * pr7
-        - x65 * x4115 + x71 * x4116 + x4119 * pr10 - x74 * x4117;
+    let x4121 = u4 * (x129 + x353 + x750 - x751 + x2566) + x4113 * pr6 - x4114 * pr7
+        - x69 * x4115 + x75 * x4116 + x4119 * pr10 - x78 * x4117;
     let x4122 = x2 * x4120 - x3 * x4121;
     let x4123 = x2649 - 2.0 * x2650
-        + x41 * (pr282 + 2.0 * x2104 - 2.0 * x2105 - u5 * (2.0 * x69 + 2.0 * x70));
+        + x45 * (pr282 + 2.0 * x2104 - 2.0 * x2105 - u5 * (2.0 * x73 + 2.0 * x74));
     let x4124 = 2.0 * (pr11 * pr102)
-        + l6 * (2.0 * x1711 - x2654 - x41 * (x1771 + 2.0 * x2175 + 2.0 * (x283 * pr4)));
+        + l6 * (2.0 * x1711 - x2654 - x45 * (x1771 + 2.0 * x2175 + 2.0 * (x283 * pr4)));
     let x4125 = l6
         * (2.0 * x2652
-            - x41
-                * (2.0 * (x65 * x285) - 2.0 * (x74 * x283) - 2.0 * (u4 * x37)
-                    + u5 * (2.0 * x66 - 2.0 * x67))) - 2.0 * (pr10 * pr102);
+            - x45
+                * (2.0 * (x69 * x285) - 2.0 * (x78 * x283) - 2.0 * (u4 * x41)
+                    + u5 * (2.0 * x70 - 2.0 * x71))) - 2.0 * (pr10 * pr102);
     let x4126 = x3 * x4125 - x2 * x4124;
     let x4127 = 2.0 * x569 + 2.0 * x570;
     let pr475 = l6 * x4127;
     let x4128 = l6
         * (2.0 * pr537 + 2.0 * x2106 - 2.0 * x2676 - 2.0 * x2677
-            - u5 * (2.0 * x174 - 2.0 * x175)) - x68 * pr475;
-    let x4129 = x37 * pr475
+            - u5 * (2.0 * x174 - 2.0 * x175)) - x72 * pr475;
+    let x4129 = x41 * pr475
         + l6 * (2.0 * x1788 - 2.0 * x1789 - 2.0 * x2176 + 2.0 * x2681 - 2.0 * x2682);
-    let x4130 = x71 * pr475
+    let x4130 = x75 * pr475
         - l6
             * (2.0 * x2279 - 2.0 * x2674 - 2.0 * x2675 - 2.0 * x2679
                 + 2.0 * (x173 * pr10) + u5 * (2.0 * x171 + 2.0 * x172));
     let x4131 = x3 * x4130 - x2 * x4129;
     let x4132 = pr118 + pr324;
-    let x4133 = x1186 - pr503 - x368 * pr20 - x78 * x366;
-    let x4134 = x1191 + x1192 - x78 * x364 - x368 * pr9;
+    let x4133 = x1186 - pr503 - x368 * pr20 - x82 * x366;
+    let x4134 = x1191 + x1192 - x82 * x364 - x368 * pr9;
     let pr756 = x2765 * pr3;
-    let x4135 = u3 * (pr755 + x2265 * pr3) - x4132 * pr7 - x117 * pr756 - x4133 * pr465
+    let x4135 = u3 * (pr755 + x2265 * pr3) - x4132 * pr7 - x121 * pr756 - x4133 * pr465
         + x4134 * pr467;
     let x4136 = pr58 + x5 * pr118;
     let x4137 = u4 * (pr71 + x4 * pr118) - x4136 * pr11 + l5 * x2765 * pr217
         - x4133 * pr463 + x4134 * pr464;
-    let x4138 = u4 * (pr705 + pr35) - x4136 * pr10 - x4132 * pr6 + x119 * pr756
+    let x4138 = u4 * (pr705 + pr35) - x4136 * pr10 - x4132 * pr6 + x123 * pr756
         + x4133 * pr466 - x4134 * pr468;
     let x4139 = x2 * x4137 + x3 * x4138;
-    let x4140 = x93 - x391 - x438 + x2729 + x2730;
-    let x4141 = x2846 - x80 * (x416 + x417 + x441);
-    let x4142 = d12 * x1187 - l6 * (x2815 * pr388 - x90 * x1187) - x78 * x1285
+    let x4140 = x97 - x391 - x438 + x2729 + x2730;
+    let x4141 = x2846 - x84 * (x416 + x417 + x441);
+    let x4142 = d12 * x1187 - l6 * (x2815 * pr388 - x94 * x1187) - x82 * x1285
         - x368 * x763;
-    let x4143 = x78 * x396 - d12 * x1193 + x368 * pr140
-        - l6 * (x2818 * pr385 + x90 * (x1191 + x1192 + 2.0 * (u16 * x78)));
-    let x4144 = x1187 * pr1 - x77 * x2820 - x364 * pr140 - x366 * x763;
-    let pr709 = x77 * x4141;
-    let x4145 = u3 * (x426 + x1725 + x2719 + x3940 + x3941) - x4140 * pr7 - x113 * x4143
-        + pr6 * pr709 - x107 * x4142 + x117 * x4144;
+    let x4143 = x82 * x396 - d12 * x1193 + x368 * pr140
+        - l6 * (x2818 * pr385 + x94 * (x1191 + x1192 + 2.0 * (u16 * x82)));
+    let x4144 = x1187 * pr1 - x81 * x2820 - x364 * pr140 - x366 * x763;
+    let pr709 = x81 * x4141;
+    let x4145 = u3 * (x426 + x1725 + x2719 + x3940 + x3941) - x4140 * pr7 - x117 * x4143
+        + pr6 * pr709 - x111 * x4142 + x121 * x4144;
     let x4146 = x425 - x764 - x765 - pr61;
-    let x4147 = x87 * x4143 - x4146 * pr11 + x83 * x4142 + x4144 * pr5
+    let x4147 = x91 * x4143 - x4146 * pr11 + x87 * x4142 + x4144 * pr5
         + u4 * (x435 - x770 - x771 - pr85);
-    let x4148 = u4 * (x94 + x393 + x434 + x767 + x768) - x4140 * pr6 + x116 * x4143
-        + x4146 * pr10 - pr7 * pr709 + x110 * x4142 - x119 * x4144;
+    let x4148 = u4 * (x98 + x393 + x434 + x767 + x768) - x4140 * pr6 + x120 * x4143
+        + x4146 * pr10 - pr7 * pr709 + x114 * x4142 - x123 * x4144;
     let x4149 = x3 * x4148 - x2 * x4147;
-    let x4150 = x75 * pr63 - pr308;
+    let x4150 = x79 * pr63 - pr308;
     let x4151 = u15 - pr27;
-    let pr514 = x80 * x4151;
-    let x4152 = x80 * x368 - pr514;
-    let pr513 = x79 * x4151;
-    let x4153 = x79 * x368 - pr513;
+    let pr514 = x84 * x4151;
+    let x4152 = x84 * x368 - pr514;
+    let pr513 = x83 * x4151;
+    let x4153 = x83 * x368 - pr513;
     let x4154 = 2.0 * x1182 - 2.0 * x1183;
     let x4155 = 2.0 * (pr3 * pr6) + u3 * (pr662 + l5 * x3102) + x4150 * pr7
         - x4152 * pr465 - x4153 * pr467 + x4154 * pr157;
     let x4156 = pr52 + pr172;
     let x4157 = x4156 * pr11 + x4152 * pr463 + x4153 * pr464 + x4154 * pr118
         - u4 * (pr74 - pr196);
-    let x4158 = 2.0 * (pr3 * pr7) - u4 * (pr31 + x76 * pr63) + x4156 * pr10 - x4150 * pr6
+    let x4158 = 2.0 * (pr3 * pr7) - u4 * (pr31 + x80 * pr63) + x4156 * pr10 - x4150 * pr6
         - x4152 * pr466 - x4153 * pr468 + x4154 * pr170;
     let x4159 = x2 * x4157 + x3 * x4158;
-    let x4160 = x130 + x440 - x2738 + x2739 + x2803;
-    let x4161 = x127 - x439 - x1738 + x2854;
-    let x4162 = l6 * (x79 * x91 * x2815 + x90 * pr514) - x368 * pr56 + d12 * pr514;
-    let x4163 = l6 * (x91 * (pr501 + x2263 + x80 * x2817) - x90 * pr513) + x368 * pr177
+    let x4160 = x134 + x440 - x2738 + x2739 + x2803;
+    let x4161 = x131 - x439 - x1738 + x2854;
+    let x4162 = l6 * (x83 * x95 * x2815 + x94 * pr514) - x368 * pr56 + d12 * pr514;
+    let x4163 = l6 * (x95 * (pr501 + x2263 + x84 * x2817) - x94 * pr513) + x368 * pr177
         - d12 * pr513;
     let x4164 = x1292 - x1293 - x364 * pr177 + x366 * pr56
-        + l6 * (2.0 * (x79 * pr248) - x4151 * pr250);
+        + l6 * (2.0 * (x83 * pr248) - x4151 * pr250);
     let x4165 = u3 * (x428 + x1740 + x2831 + x3967 - x3968) + x4160 * pr7 + x4161 * pr6
-        + x107 * x4162 - x113 * x4163 + x117 * x4164;
+        + x111 * x4162 - x117 * x4163 + x121 * x4164;
     let x4166 = x427 - x781 + x782 - x1741 + x2797;
-    let x4167 = u4 * (x437 - x784 + x785 + x1737 - x2799) - x83 * x4162 + x87 * x4163
+    let x4167 = u4 * (x437 - x784 + x785 + x1737 - x2799) - x87 * x4162 + x91 * x4163
         - x4166 * pr11 + x4164 * pr5;
-    let x4168 = u4 * (x129 + x436 + x787 - x788 + x2801) + x4160 * pr6 - x4161 * pr7
-        - x110 * x4162 + x116 * x4163 + x4166 * pr10 - x119 * x4164;
+    let x4168 = u4 * (x133 + x436 + x787 - x788 + x2801) + x4160 * pr6 - x4161 * pr7
+        - x114 * x4162 + x120 * x4163 + x4166 * pr10 - x123 * x4164;
     let x4169 = x2 * x4167 - x3 * x4168;
     let x4170 = x2884 - 2.0 * x2885
-        + x91 * (pr283 + 2.0 * x2137 - 2.0 * x2138 - u5 * (2.0 * x114 + 2.0 * x115));
+        + x95 * (pr283 + 2.0 * x2137 - 2.0 * x2138 - u5 * (2.0 * x118 + 2.0 * x119));
     let x4171 = 2.0 * (pr11 * pr105)
-        + l6 * (2.0 * x1742 - x2889 - x91 * (x1800 + 2.0 * x2201 + 2.0 * (x366 * pr5)));
+        + l6 * (2.0 * x1742 - x2889 - x95 * (x1800 + 2.0 * x2201 + 2.0 * (x366 * pr5)));
     let x4172 = l6
         * (2.0 * x2887
-            - x91
-                * (2.0 * (x110 * x368) - 2.0 * (x119 * x366) - 2.0 * (u4 * x87)
-                    + u5 * (2.0 * x111 - 2.0 * x112))) - 2.0 * (pr10 * pr105);
+            - x95
+                * (2.0 * (x114 * x368) - 2.0 * (x123 * x366) - 2.0 * (u4 * x91)
+                    + u5 * (2.0 * x115 - 2.0 * x116))) - 2.0 * (pr10 * pr105);
     let x4173 = x3 * x4172 - x2 * x4171;
     let x4174 = 2.0 * x646 + 2.0 * x647;
     let pr476 = l6 * x4174;
     let x4175 = l6
         * (2.0 * pr538 + 2.0 * x2139 - 2.0 * x2911 - 2.0 * x2912
-            - u5 * (2.0 * x218 - 2.0 * x219)) - x113 * pr476;
-    let x4176 = x87 * pr476
+            - u5 * (2.0 * x218 - 2.0 * x219)) - x117 * pr476;
+    let x4176 = x91 * pr476
         + l6 * (2.0 * x1817 - 2.0 * x1818 - 2.0 * x2202 + 2.0 * x2916 - 2.0 * x2917);
-    let x4177 = x116 * pr476
+    let x4177 = x120 * pr476
         - l6
             * (2.0 * x2280 - 2.0 * x2909 - 2.0 * x2910 - 2.0 * x2914
                 + 2.0 * (x217 * pr10) + u5 * (2.0 * x215 + 2.0 * x216));
@@ -12975,17 +13012,17 @@ pub fn dynamics_jacobian(
         * (x1995 + x4211 + x5 * (x477 - x479 + x516 + pr256 + x4195)
             - x4 * (x4202 - x3 * (u4 + x476 + x1401 + pr529)) + x4220);
     let x4222 = if22 * (x4211 + x4220);
-    let x4223 = x2018 + x27 * x822;
+    let x4223 = x2018 + x31 * x822;
     let x4224 = x1428 + x1429 - x2004 - x2005
-        + u4 * (x162 + (x2 - x2010 - x2011 - x2012) * pr4 - x74 * x2014)
-        + u3 * (x72 * x2008 + x163 * x2009) + x3 * x1030 + x2 * x953
-        - u5 * (x28 * x2017 - x4223 * pr36);
+        + u4 * (x162 + (x2 - x2010 - x2011 - x2012) * pr4 - x78 * x2014)
+        + u3 * (x76 * x2008 + x163 * x2009) + x3 * x1030 + x2 * x953
+        - u5 * (x32 * x2017 - x4223 * pr36);
     let x4225 = x164 * x539;
     let x4226 = x160 * x540;
     let x4227 = ig11
         * (x1439 + x1440 + x1443 - x1444 - x164 * x281 - x2019
-            + u4 * (x149 - x150 + x65 * x2014 - x33 * x2013)
-            + u3 * (x151 * x2009 - x62 * x2008) + u5 * (x2017 * pr19 - x34 * x4223)
+            + u4 * (x149 - x150 + x69 * x2014 - x37 * x2013)
+            + u3 * (x151 * x2009 - x66 * x2008) + u5 * (x2017 * pr19 - x38 * x4223)
             + x4225 - x4226);
     let x4228 = ig33 * (x4225 - x4226);
     let x4229 = x4227 - x4228;
@@ -12993,41 +13030,41 @@ pub fn dynamics_jacobian(
     let x4231 = x164 * x538;
     let x4232 = ig11
         * (x1464 - x1465 - x1468 + x1469 - x154 * x285 + x164 * x283
-            - u4 * (x155 - x156 + x71 * x2014 - x37 * x2013)
-            - u3 * (x157 * x2009 - x68 * x2008) + u5 * (x2017 * pr8 + x39 * x4223)
+            - u4 * (x155 - x156 + x75 * x2014 - x41 * x2013)
+            - u3 * (x157 * x2009 - x72 * x2008) + u5 * (x2017 * pr8 + x43 * x4223)
             - x4230 - x4231);
     let x4233 = ig33 * (x4230 + x4231);
     let x4234 = x4232 + x4233;
     let x4235 = x188 * x574;
     let x4236 = x160 * x573;
     let x4237 = ih11
-        * (x1489 + x1490 + x1494 - x1495 + u12 * x188 - x40 * x2033 - x41 * x2037
-            + u4 * (x181 - x182 + x176 * x2023 - x51 * x2025)
-            + u3 * (x183 * x2020 - x173 * x2022) + u5 * (x50 * x2028 + x54 * x2029)
+        * (x1489 + x1490 + x1494 - x1495 + u12 * x188 - x44 * x2033 - x45 * x2037
+            + u4 * (x181 - x182 + x176 * x2023 - x55 * x2025)
+            + u3 * (x183 * x2020 - x173 * x2022) + u5 * (x54 * x2028 + x58 * x2029)
             - x4235 - x4236) + ih33 * (x4235 + x4236);
-    let x4238 = x1512 + x1513 + x1514 - x1515 - x2038 + x40 * x2037 - x41 * x2033
-        + u4 * (x185 - x186 + x180 * x2023 - x56 * x2025)
-        + u3 * (x187 * x2020 - x177 * x2022) + u5 * (x55 * x2028 + x59 * x2029);
+    let x4238 = x1512 + x1513 + x1514 - x1515 - x2038 + x44 * x2037 - x45 * x2033
+        + u4 * (x185 - x186 + x180 * x2023 - x60 * x2025)
+        + u3 * (x187 * x2020 - x177 * x2022) + u5 * (x59 * x2028 + x63 * x2029);
     let x4239 = x184 * x573;
     let x4240 = x188 * x572;
     let x4241 = ih11
         * (x1464 - x1465 - x1527 + x1528 - x285 * x2036 + x283 * x2032
-            - u4 * (x155 - x156 + x71 * x2023 - x37 * x2025)
-            - u3 * (x157 * x2020 - x68 * x2022) + u5 * (x2028 * pr8 - x39 * x2029)
+            - u4 * (x155 - x156 + x75 * x2023 - x41 * x2025)
+            - u3 * (x157 * x2020 - x72 * x2022) + u5 * (x2028 * pr8 - x43 * x2029)
             - x4239 - x4240);
     let x4242 = ih33 * (x4239 + x4240);
     let x4243 = x4241 + x4242;
-    let x4244 = x2053 + x77 * x823;
+    let x4244 = x2053 + x81 * x823;
     let x4245 = x1544 + x1545 - x2039 - x2040
-        + u4 * (x206 + (x2 - x2045 - x2046 - x2047) * pr5 - x119 * x2049)
-        + u3 * (x117 * x2043 + x207 * x2044) + x3 * x1233 + x2 * x1159
-        - u5 * (x78 * x2052 - x4244 * pr37);
+        + u4 * (x206 + (x2 - x2045 - x2046 - x2047) * pr5 - x123 * x2049)
+        + u3 * (x121 * x2043 + x207 * x2044) + x3 * x1233 + x2 * x1159
+        - u5 * (x82 * x2052 - x4244 * pr37);
     let x4246 = x208 * x616;
     let x4247 = x204 * x617;
     let x4248 = ii11
         * (x1555 + x1556 + x1559 - x1560 - x208 * x364 - x2054
-            + u4 * (x193 - x194 + x110 * x2049 - x83 * x2048)
-            + u3 * (x195 * x2044 - x107 * x2043) + u5 * (x2052 * pr20 - x84 * x4244)
+            + u4 * (x193 - x194 + x114 * x2049 - x87 * x2048)
+            + u3 * (x195 * x2044 - x111 * x2043) + u5 * (x2052 * pr20 - x88 * x4244)
             + x4246 - x4247);
     let x4249 = ii33 * (x4246 - x4247);
     let x4250 = x4248 - x4249;
@@ -13035,27 +13072,27 @@ pub fn dynamics_jacobian(
     let x4252 = x208 * x615;
     let x4253 = ii11
         * (x1580 - x1581 - x1584 + x1585 - x198 * x368 + x208 * x366
-            - u4 * (x199 - x200 + x116 * x2049 - x87 * x2048)
-            - u3 * (x201 * x2044 - x113 * x2043) + u5 * (x2052 * pr9 + x89 * x4244)
+            - u4 * (x199 - x200 + x120 * x2049 - x91 * x2048)
+            - u3 * (x201 * x2044 - x117 * x2043) + u5 * (x2052 * pr9 + x93 * x4244)
             - x4251 - x4252);
     let x4254 = ii33 * (x4251 + x4252);
     let x4255 = x4253 + x4254;
     let x4256 = x232 * x651;
     let x4257 = x204 * x650;
     let x4258 = ij11
-        * (x1605 + x1606 + x1610 - x1611 + u16 * x232 - x90 * x2068 - x91 * x2072
-            + u4 * (x225 - x226 + x220 * x2058 - x96 * x2060)
-            + u3 * (x227 * x2055 - x217 * x2057) + u5 * (x95 * x2063 + x99 * x2064)
+        * (x1605 + x1606 + x1610 - x1611 + u16 * x232 - x94 * x2068 - x95 * x2072
+            + u4 * (x225 - x226 + x220 * x2058 - x100 * x2060)
+            + u3 * (x227 * x2055 - x217 * x2057) + u5 * (x99 * x2063 + x103 * x2064)
             - x4256 - x4257) + ij33 * (x4256 + x4257);
-    let x4259 = x1628 + x1629 + x1630 - x1631 - x2073 + x90 * x2072 - x91 * x2068
-        + u4 * (x229 - x230 + x224 * x2058 - x101 * x2060)
-        + u3 * (x231 * x2055 - x221 * x2057) + u5 * (x100 * x2063 + x104 * x2064);
+    let x4259 = x1628 + x1629 + x1630 - x1631 - x2073 + x94 * x2072 - x95 * x2068
+        + u4 * (x229 - x230 + x224 * x2058 - x105 * x2060)
+        + u3 * (x231 * x2055 - x221 * x2057) + u5 * (x104 * x2063 + x108 * x2064);
     let x4260 = x228 * x650;
     let x4261 = x232 * x649;
     let x4262 = ij11
         * (x1580 - x1581 - x1643 + x1644 - x368 * x2071 + x366 * x2067
-            - u4 * (x199 - x200 + x116 * x2058 - x87 * x2060)
-            - u3 * (x201 * x2055 - x113 * x2057) + u5 * (x2063 * pr9 - x89 * x2064)
+            - u4 * (x199 - x200 + x120 * x2058 - x91 * x2060)
+            - u3 * (x201 * x2055 - x117 * x2057) + u5 * (x2063 * pr9 - x93 * x2064)
             - x4260 - x4261);
     let x4263 = ij33 * (x4260 + x4261);
     let x4264 = x4262 + x4263;
@@ -13085,98 +13122,98 @@ pub fn dynamics_jacobian(
     let x4285 = if11 * (x520 * pr142 - x4271 + x4275 + x7 * x1404 - x4283);
     let x4286 = x520 * pr304 + x4279 - x6 * x1404;
     let x4287 = if11 * (x4 * x520 - x4273);
-    let x4288 = x27 * x738;
+    let x4288 = x31 * x738;
     let x4289 = x2102 + x4288;
-    let x4290 = x5 - x2100 - x72 * pr36 - x2101;
+    let x4290 = x5 - x2100 - x76 * pr36 - x2101;
     let x4291 = x1014 + x1015 + x1430 + x2099 * pr289
-        + x27
-            * (x26 * (x549 + x550 - x551 - x5 * u9 + u4 * x2098)
+        + x31
+            * (x30 * (x549 + x550 - x551 - x5 * u9 + u4 * x2098)
                 + (x4 - x2102 - x4288) * pr332 + x4 * u10)
-        - x28 * (x5 * pr685 + u5 * x4290)
-        - u3 * (x161 + x162 + x72 * x2094 + x163 * x2095);
-    let x4292 = x72 * x539;
-    let x4293 = x68 * x540;
+        - x32 * (x5 * pr685 + u5 * x4290)
+        - u3 * (x161 + x162 + x76 * x2094 + x163 * x2095);
+    let x4292 = x76 * x539;
+    let x4293 = x72 * x540;
     let x4294 = ig33 * (x4292 - x4293);
     let x4295 = ig11
-        * (x1445 - x1446 - x72 * x281 - x2103 - x4 * x987 + x5 * x1057
-            + u4 * (x65 * x2099 - x33 * x2098)
-            + u3 * (x149 - x150 + x151 * x2095 - x62 * x2094)
-            + u5 * (x63 - x4290 * pr19 - x34 * x4289) + x4292 - x4293);
+        * (x1445 - x1446 - x76 * x281 - x2103 - x4 * x987 + x5 * x1057
+            + u4 * (x69 * x2099 - x37 * x2098)
+            + u3 * (x149 - x150 + x151 * x2095 - x66 * x2094)
+            + u5 * (x67 - x4290 * pr19 - x38 * x4289) + x4292 - x4293);
     let x4296 = x4294 - x4295;
     let x4297 = x5 * x1457;
     let x4298 = x4 * x981;
-    let x4299 = x62 * x540;
-    let x4300 = x72 * x538;
+    let x4299 = x66 * x540;
+    let x4300 = x76 * x538;
     let x4301 = ig11
-        * (x1470 - x1471 + x2104 - x2105 + u5 * (x70 + x4290 * pr8 - x39 * x4289)
-            + u3 * (x155 - x156 + x157 * x2095 - x68 * x2094)
-            + u4 * (x71 * x2099 - x37 * x2098) + x4297 - x4298 + x4299 + x4300);
+        * (x1470 - x1471 + x2104 - x2105 + u5 * (x74 + x4290 * pr8 - x43 * x4289)
+            + u3 * (x155 - x156 + x157 * x2095 - x72 * x2094)
+            + u4 * (x75 * x2099 - x41 * x2098) + x4297 - x4298 + x4299 + x4300);
     let x4302 = ig33 * (x4299 + x4300);
     let x4303 = x4301 - x4302;
     let x4304 = x177 * x574;
-    let x4305 = x68 * x573;
+    let x4305 = x72 * x573;
     let x4306 = ih11
-        * (x1491 - x1492 - x1497 + x1498 - x2106 + x40 * x2120 + x41 * x2124
-            - u4 * (x176 * x2110 - x51 * x2112)
+        * (x1491 - x1492 - x1497 + x1498 - x2106 + x44 * x2120 + x45 * x2124
+            - u4 * (x176 * x2110 - x55 * x2112)
             - u3 * (x181 - x182 + x183 * x2107 - x173 * x2109)
-            - u5 * (x174 - x175 + x50 * x2115 + x54 * x2116) + x4304 + x4305)
+            - u5 * (x174 - x175 + x54 * x2115 + x58 * x2116) + x4304 + x4305)
         - ih33 * (x4304 + x4305);
-    let x4307 = x1118 + x1119 - x1124 + x1517 - x1518 + x40 * x2124 - x41 * x2120
-        + u5 * (x178 - x179 + x55 * x2115 + x59 * x2116)
+    let x4307 = x1118 + x1119 - x1124 + x1517 - x1518 + x44 * x2124 - x45 * x2120
+        + u5 * (x178 - x179 + x59 * x2115 + x63 * x2116)
         + u3 * (x185 - x186 + x187 * x2107 - x177 * x2109)
-        + u4 * (x180 * x2110 - x56 * x2112);
+        + u4 * (x180 * x2110 - x60 * x2112);
     let x4308 = ih11
         * (x1529 - x1530 + x1894 + x1895 + x285 * x2123 - x283 * x2119 + x4297 - x4298
-            + u5 * (x70 + (x5 - x2101 - x2113 - x2114) * pr8 + x39 * x2116)
-            + u3 * (x155 - x156 + x157 * x2107 - x68 * x2109)
-            + u4 * (x71 * x2110 - x37 * x2112));
+            + u5 * (x74 + (x5 - x2101 - x2113 - x2114) * pr8 + x43 * x2116)
+            + u3 * (x155 - x156 + x157 * x2107 - x72 * x2109)
+            + u4 * (x75 * x2110 - x41 * x2112));
     let x4309 = ih33 * (x1894 + x1895);
     let x4310 = x4308 - x4309;
-    let x4311 = x77 * x775;
+    let x4311 = x81 * x775;
     let x4312 = x2135 + x4311;
-    let x4313 = x5 - x2133 - x117 * pr37 - x2134;
+    let x4313 = x5 - x2133 - x121 * pr37 - x2134;
     let x4314 = x1217 + x1218 + x1546 + x2132 * pr291
-        + x77
-            * (x76 * (x626 + x627 - x628 - x5 * u13 + u4 * x2131)
+        + x81
+            * (x80 * (x626 + x627 - x628 - x5 * u13 + u4 * x2131)
                 + (x4 - x2135 - x4311) * pr333 + x4 * u14)
-        - x78 * (x5 * pr703 + u5 * x4313)
-        - u3 * (x205 + x206 + x117 * x2127 + x207 * x2128);
-    let x4315 = x117 * x616;
-    let x4316 = x113 * x617;
+        - x82 * (x5 * pr703 + u5 * x4313)
+        - u3 * (x205 + x206 + x121 * x2127 + x207 * x2128);
+    let x4315 = x121 * x616;
+    let x4316 = x117 * x617;
     let x4317 = ii33 * (x4315 - x4316);
     let x4318 = ii11
-        * (x1561 - x1562 - x117 * x364 - x2136 - x4 * x1193 + x5 * x1260
-            + u4 * (x110 * x2132 - x83 * x2131)
-            + u3 * (x193 - x194 + x195 * x2128 - x107 * x2127)
-            + u5 * (x108 - x4313 * pr20 - x84 * x4312) + x4315 - x4316);
+        * (x1561 - x1562 - x121 * x364 - x2136 - x4 * x1193 + x5 * x1260
+            + u4 * (x114 * x2132 - x87 * x2131)
+            + u3 * (x193 - x194 + x195 * x2128 - x111 * x2127)
+            + u5 * (x112 - x4313 * pr20 - x88 * x4312) + x4315 - x4316);
     let x4319 = x4317 - x4318;
     let x4320 = x5 * x1573;
     let x4321 = x4 * x1187;
-    let x4322 = x107 * x617;
-    let x4323 = x117 * x615;
+    let x4322 = x111 * x617;
+    let x4323 = x121 * x615;
     let x4324 = ii11
-        * (x1586 - x1587 + x2137 - x2138 + u5 * (x115 + x4313 * pr9 - x89 * x4312)
-            + u3 * (x199 - x200 + x201 * x2128 - x113 * x2127)
-            + u4 * (x116 * x2132 - x87 * x2131) + x4320 - x4321 + x4322 + x4323);
+        * (x1586 - x1587 + x2137 - x2138 + u5 * (x119 + x4313 * pr9 - x93 * x4312)
+            + u3 * (x199 - x200 + x201 * x2128 - x117 * x2127)
+            + u4 * (x120 * x2132 - x91 * x2131) + x4320 - x4321 + x4322 + x4323);
     let x4325 = ii33 * (x4322 + x4323);
     let x4326 = x4324 - x4325;
     let x4327 = x221 * x651;
-    let x4328 = x113 * x650;
+    let x4328 = x117 * x650;
     let x4329 = ij11
-        * (x1607 - x1608 - x1613 + x1614 - x2139 + x90 * x2153 + x91 * x2157
-            - u4 * (x220 * x2143 - x96 * x2145)
+        * (x1607 - x1608 - x1613 + x1614 - x2139 + x94 * x2153 + x95 * x2157
+            - u4 * (x220 * x2143 - x100 * x2145)
             - u3 * (x225 - x226 + x227 * x2140 - x217 * x2142)
-            - u5 * (x218 - x219 + x95 * x2148 + x99 * x2149) + x4327 + x4328)
+            - u5 * (x218 - x219 + x99 * x2148 + x103 * x2149) + x4327 + x4328)
         - ij33 * (x4327 + x4328);
-    let x4330 = x1321 + x1322 - x1327 + x1633 - x1634 + x90 * x2157 - x91 * x2153
-        + u5 * (x222 - x223 + x100 * x2148 + x104 * x2149)
+    let x4330 = x1321 + x1322 - x1327 + x1633 - x1634 + x94 * x2157 - x95 * x2153
+        + u5 * (x222 - x223 + x104 * x2148 + x108 * x2149)
         + u3 * (x229 - x230 + x231 * x2140 - x221 * x2142)
-        + u4 * (x224 * x2143 - x101 * x2145);
+        + u4 * (x224 * x2143 - x105 * x2145);
     let x4331 = ij11
         * (x1645 - x1646 + x1955 + x1956 + x368 * x2156 - x366 * x2152 + x4320 - x4321
-            + u5 * (x115 + (x5 - x2134 - x2146 - x2147) * pr9 + x89 * x2149)
-            + u3 * (x199 - x200 + x201 * x2140 - x113 * x2142)
-            + u4 * (x116 * x2143 - x87 * x2145));
+            + u5 * (x119 + (x5 - x2134 - x2146 - x2147) * pr9 + x93 * x2149)
+            + u3 * (x199 - x200 + x201 * x2140 - x117 * x2142)
+            + u4 * (x120 * x2143 - x91 * x2145));
     let x4332 = ij33 * (x1955 + x1956);
     let x4333 = x4331 - x4332;
     let x4334 = x447 * x466 - x4 * pr338 - x4 * pr339 + x2091 + x4266 * pr569
@@ -13198,92 +13235,92 @@ pub fn dynamics_jacobian(
     let x4345 = ie33 * (2.0 * pr285 - x488 + x489 - x4338);
     let x4346 = if11 * (x6 * x475 + pr455);
     let x4347 = pr126 - x740 + x741;
-    let pr688 = x25 * pr214;
+    let pr688 = x29 * pr214;
     let x4348 = x554 + x555 - x556 + x1427 + u5 * (x2172 - pr688 + x2173);
     let pr530 = x4347 * pr223;
-    let x4349 = x1027 + x1028 - x27 * (x25 * (u9 + x553 + x1424 - pr530) - x2170 * pr288)
-        - u3 * (x2 * x72 + x72 * x2167 + x163 * x2099) + u4 * (x73 - pr627 + x74 * x2171)
-        + x28 * x4348;
-    let x4350 = x27 * x4348 + pr487;
-    let x4351 = x37 * x540;
+    let x4349 = x1027 + x1028 - x31 * (x29 * (u9 + x553 + x1424 - pr530) - x2170 * pr288)
+        - u3 * (x2 * x76 + x76 * x2167 + x163 * x2099) + u4 * (x77 - pr627 + x78 * x2171)
+        + x32 * x4348;
+    let x4350 = x31 * x4348 + pr487;
+    let x4351 = x41 * x540;
     let x4352 = x539 * pr4;
     let x4353 = ig33 * (x4351 + x4352);
     let x4354 = ig11
-        * (x1447 + x2174 - x29 * x4350 - u4 * (x63 - x64 + x65 * x2171 - x33 * x2170)
-            - x34 * pr530 + x26 * (x1043 - x2527)
-            + u3 * (x2 * x62 - x151 * x2099 + x62 * x2167) + x4351 + x4352);
+        * (x1447 + x2174 - x33 * x4350 - u4 * (x67 - x68 + x69 * x2171 - x37 * x2170)
+            - x38 * pr530 + x30 * (x1043 - x2527)
+            + u3 * (x2 * x66 - x151 * x2099 + x66 * x2167) + x4351 + x4352);
     let x4355 = x4353 - x4354;
-    let x4356 = x33 * x540;
+    let x4356 = x37 * x540;
     let x4357 = x538 * pr4;
     let x4358 = ig11
-        * (x1472 - x2175 + x30 * x4350 + u3 * (pr594 - x157 * x2099 + x68 * x2167)
-            + x26 * (x1449 - x2523) - x39 * pr530
-            - u4 * (x69 + x70 + x71 * x2171 - x37 * x2170) - x4356 + x4357);
+        * (x1472 - x2175 + x34 * x4350 + u3 * (pr594 - x157 * x2099 + x72 * x2167)
+            + x30 * (x1449 - x2523) - x43 * pr530
+            - u4 * (x73 + x74 + x75 * x2171 - x41 * x2170) - x4356 + x4357);
     let x4359 = ig33 * (x4356 - x4357);
     let x4360 = x4358 + x4359;
     let x4361 = x954 - x955 - x1028 - x1048 - x281 * x2190;
     let x4362 = x1045 + x1046 + x1050 - x2174 - x281 * x2187;
-    let x4363 = x56 * x574;
-    let x4364 = x37 * x573;
+    let x4363 = x60 * x574;
+    let x4364 = x41 * x573;
     let x4365 = ih11
-        * (x1499 - x1500 + x2176 + x41 * x4361
-            + u4 * (x174 - x175 + x176 * x2179 - x51 * x2181) + x40 * x4362
-            + u5 * (x50 * x2183 + x54 * x2184)
+        * (x1499 - x1500 + x2176 + x45 * x4361
+            + u4 * (x174 - x175 + x176 * x2179 - x55 * x2181) + x44 * x4362
+            + u5 * (x54 * x2183 + x58 * x2184)
             - u3 * (pr226 - x183 * x2110 + x173 * x2178) - x4363 - x4364)
         + ih33 * (x4363 + x4364);
-    let x4366 = x1140 - x1520 + x1521 - u4 * (x178 - x179 + x180 * x2179 - x56 * x2181)
-        - x41 * x4362 - u5 * (x55 * x2183 + x59 * x2184)
-        + u3 * (x2 * x177 - x187 * x2110 + x177 * x2178) + x40 * x4361;
+    let x4366 = x1140 - x1520 + x1521 - u4 * (x178 - x179 + x180 * x2179 - x60 * x2181)
+        - x45 * x4362 - u5 * (x59 * x2183 + x63 * x2184)
+        + u3 * (x2 * x177 - x187 * x2110 + x177 * x2178) + x44 * x4361;
     let x4367 = ih11
         * (x1532 - x1897 - x1898 - x285 * x2190 + x283 * x2187 - x2184 * pr292
-            + x30 * (pr487 + x27 * (x589 + x590 + x591 + x1427 + u5 * x2183))
-            + u3 * (pr594 - x157 * x2110 + x68 * x2178) + x1041 * pr489
-            - u4 * (x69 + x70 + x71 * x2179 - x37 * x2181));
+            + x34 * (pr487 + x31 * (x589 + x590 + x591 + x1427 + u5 * x2183))
+            + u3 * (pr594 - x157 * x2110 + x72 * x2178) + x1041 * pr489
+            - u4 * (x73 + x74 + x75 * x2179 - x41 * x2181));
     let x4368 = ih33 * (x1897 + x1898);
     let x4369 = x4367 + x4368;
     let x4370 = pr130 - x777 + x778;
-    let pr706 = x75 * pr217;
+    let pr706 = x79 * pr217;
     let x4371 = x631 + x632 - x633 + x1543 + u5 * (x2198 - pr706 + x2199);
     let pr531 = x4370 * pr224;
     let x4372 = x1230 + x1231
-        - x77 * (x75 * (u13 + x630 + x1540 - pr531) - x2196 * pr290)
-        - u3 * (x2 * x117 + x117 * x2193 + x207 * x2132)
-        + u4 * (x118 - pr631 + x119 * x2197) + x78 * x4371;
-    let x4373 = x77 * x4371 + pr505;
-    let x4374 = x87 * x617;
+        - x81 * (x79 * (u13 + x630 + x1540 - pr531) - x2196 * pr290)
+        - u3 * (x2 * x121 + x121 * x2193 + x207 * x2132)
+        + u4 * (x122 - pr631 + x123 * x2197) + x82 * x4371;
+    let x4373 = x81 * x4371 + pr505;
+    let x4374 = x91 * x617;
     let x4375 = x616 * pr5;
     let x4376 = ii33 * (x4374 + x4375);
     let x4377 = ii11
-        * (x1563 + x2200 - x79 * x4373 - u4 * (x108 - x109 + x110 * x2197 - x83 * x2196)
-            - x84 * pr531 + x76 * (x1246 - x2763)
-            + u3 * (x2 * x107 - x195 * x2132 + x107 * x2193) + x4374 + x4375);
+        * (x1563 + x2200 - x83 * x4373 - u4 * (x112 - x113 + x114 * x2197 - x87 * x2196)
+            - x88 * pr531 + x80 * (x1246 - x2763)
+            + u3 * (x2 * x111 - x195 * x2132 + x111 * x2193) + x4374 + x4375);
     let x4378 = x4376 - x4377;
-    let x4379 = x83 * x617;
+    let x4379 = x87 * x617;
     let x4380 = x615 * pr5;
     let x4381 = ii11
-        * (x1588 - x2201 + x80 * x4373 + u3 * (pr595 - x201 * x2132 + x113 * x2193)
-            + x76 * (x1565 - x2759) - x89 * pr531
-            - u4 * (x114 + x115 + x116 * x2197 - x87 * x2196) - x4379 + x4380);
+        * (x1588 - x2201 + x84 * x4373 + u3 * (pr595 - x201 * x2132 + x117 * x2193)
+            + x80 * (x1565 - x2759) - x93 * pr531
+            - u4 * (x118 + x119 + x120 * x2197 - x91 * x2196) - x4379 + x4380);
     let x4382 = ii33 * (x4379 - x4380);
     let x4383 = x4381 + x4382;
     let x4384 = x1160 - x1161 - x1231 - x1251 - x364 * x2216;
     let x4385 = x1248 + x1249 + x1253 - x2200 - x364 * x2213;
-    let x4386 = x101 * x651;
-    let x4387 = x87 * x650;
+    let x4386 = x105 * x651;
+    let x4387 = x91 * x650;
     let x4388 = ij11
-        * (x1615 - x1616 + x2202 + x91 * x4384
-            + u4 * (x218 - x219 + x220 * x2205 - x96 * x2207) + x90 * x4385
-            + u5 * (x95 * x2209 + x99 * x2210)
+        * (x1615 - x1616 + x2202 + x95 * x4384
+            + u4 * (x218 - x219 + x220 * x2205 - x100 * x2207) + x94 * x4385
+            + u5 * (x99 * x2209 + x103 * x2210)
             - u3 * (pr227 - x227 * x2143 + x217 * x2204) - x4386 - x4387)
         + ij33 * (x4386 + x4387);
-    let x4389 = x1343 - x1636 + x1637 - u4 * (x222 - x223 + x224 * x2205 - x101 * x2207)
-        - x91 * x4385 - u5 * (x100 * x2209 + x104 * x2210)
-        + u3 * (x2 * x221 - x231 * x2143 + x221 * x2204) + x90 * x4384;
+    let x4389 = x1343 - x1636 + x1637 - u4 * (x222 - x223 + x224 * x2205 - x105 * x2207)
+        - x95 * x4385 - u5 * (x104 * x2209 + x108 * x2210)
+        + u3 * (x2 * x221 - x231 * x2143 + x221 * x2204) + x94 * x4384;
     let x4390 = ij11
         * (x1648 - x1958 - x1959 - x368 * x2216 + x366 * x2213 - x2210 * pr293
-            + x80 * (pr505 + x77 * (x666 + x667 + x668 + x1543 + u5 * x2209))
-            + u3 * (pr595 - x201 * x2143 + x113 * x2204) + x1244 * pr507
-            - u4 * (x114 + x115 + x116 * x2205 - x87 * x2207));
+            + x84 * (pr505 + x81 * (x666 + x667 + x668 + x1543 + u5 * x2209))
+            + u3 * (pr595 - x201 * x2143 + x117 * x2204) + x1244 * pr507
+            - u4 * (x118 + x119 + x120 * x2205 - x91 * x2207));
     let x4391 = ij33 * (x1958 + x1959);
     let x4392 = x4390 + x4391;
     let x4393 = 2.0 * x456 - x457 + x1759 + ic22 * x445 + id22 * x445 + x6 * x495
@@ -13298,240 +13335,240 @@ pub fn dynamics_jacobian(
     let x4400 = if11 * (pr536 - 2.0 * pr548 + 2.0 * pr414 + x4394);
     let x4401 = pr340 - if11 * (x444 - pr750);
     let x4402 = pr574 - if11 * (x471 - x4396);
-    let x4403 = x27 * x739;
+    let x4403 = x31 * x739;
     let x4404 = x2220 + x4403;
     let x4405 = pr312 + x2498 - x2499;
-    let pr491 = x27 * x4347;
-    let x4406 = u3 * (pr246 + x163 * x4289 - x72 * x3071) - x28 * x4405 * pr223
+    let pr491 = x31 * x4347;
+    let x4406 = u3 * (pr246 + x163 * x4289 - x76 * x3071) - x32 * x4405 * pr223
         + pr289 * pr491
-        - x27
-            * (u10 - 2.0 * pr332 - (x5 - x2220 - x4403) * pr288 + x30 * x536
-                + x29 * x537);
+        - x31
+            * (u10 - 2.0 * pr332 - (x5 - x2220 - x4403) * pr288 + x34 * x536
+                + x33 * x537);
     let x4407 = u11 + x529 + x532 - x535;
     let pr553 = u5 * x4405;
     let x4408 = ig11
-        * (2.0 * x1432 - x2221 - x2222 + x27 * (x30 * x4407 - pr19 * pr553)
-            + u3 * (x1847 - x1848 - x151 * x4289 - x62 * x3071)
-            + x28 * (x280 + x528 + x531 + x534)
-            - u4 * (pr628 - x33 * x4404 - x65 * pr491));
+        * (2.0 * x1432 - x2221 - x2222 + x31 * (x34 * x4407 - pr19 * pr553)
+            + u3 * (x1847 - x1848 - x151 * x4289 - x66 * x3071)
+            + x32 * (x280 + x528 + x531 + x534)
+            - u4 * (pr628 - x37 * x4404 - x69 * pr491));
     let x4409 = ig33 * (x2221 + x2222);
     let x4410 = x4408 + x4409;
     let x4411 = ig11
-        * (2.0 * pr292 - x2223 - x2224 + x27 * (x29 * x4407 + pr8 * pr553)
-            + u3 * (x1842 - x1843 - x157 * x4289 - x68 * x3071)
-            - x28 * (pr686 + x527 + x530 + x533)
-            - u4 * (pr152 - x37 * x4404 - x71 * pr491));
+        * (2.0 * pr292 - x2223 - x2224 + x31 * (x33 * x4407 + pr8 * pr553)
+            + u3 * (x1842 - x1843 - x157 * x4289 - x72 * x3071)
+            - x32 * (pr686 + x527 + x530 + x533)
+            - u4 * (pr152 - x41 * x4404 - x75 * pr491));
     let x4412 = ig33 * (x2223 + x2224);
     let x4413 = x4411 + x4412;
     let x4414 = u11 + pr26 - x595 + x596;
     let x4415 = x282 + pr686 - pr698 - x593;
     let x4416 = x985 + x986 + x2229 + x281 * x2232 - x4414 * pr8;
-    let x4417 = pr311 + x281 * x2234 + x27 * (x3423 - x30 * x4415);
-    let x4418 = x55 * x574;
+    let x4417 = pr311 + x281 * x2234 + x31 * (x3423 - x34 * x4415);
+    let x4418 = x59 * x574;
     let x4419 = x573 * pr8;
     let x4420 = ih11
         * (u3 * (x1860 - x1861 + x183 * x2116 - x173 * x2225)
-            + u5 * (x52 - x53 + x50 * x2227 + x54 * x2228) + x40 * x4416 + x41 * x4417
-            - u4 * (pr192 - x176 * x2184 + x51 * x2226) + x4418 - x4419)
+            + u5 * (x56 - x57 + x54 * x2227 + x58 * x2228) + x44 * x4416 + x45 * x4417
+            - u4 * (pr192 - x176 * x2184 + x55 * x2226) + x4418 - x4419)
         - ih33 * (x4418 - x4419);
-    let x4421 = u4 * (pr629 - x180 * x2184 + x56 * x2226) + x40 * x4417 - x41 * x4416
-        - u5 * (x57 + x58 + x55 * x2227 + x59 * x2228)
+    let x4421 = u4 * (pr629 - x180 * x2184 + x60 * x2226) + x44 * x4417 - x45 * x4416
+        - u5 * (x61 + x62 + x59 * x2227 + x63 * x2228)
         - u3 * (x1863 - x1864 + x187 * x2116 - x177 * x2225);
     let x4422 = ih33 * (x1899 + x1900);
     let x4423 = ih11
         * (x1899 + x1900 + x285 * x2234 - x283 * x2232
-            - u3 * (x1842 - x1843 + x157 * x2116 - x68 * x2225)
-            - u5 * (x38 + pr489 - x2227 * pr8 + x39 * x2228) - x3433 * pr19 + x28 * x3432
-            + u4 * (pr152 - x71 * x2184 + x37 * x2226));
+            - u3 * (x1842 - x1843 + x157 * x2116 - x72 * x2225)
+            - u5 * (x42 + pr489 - x2227 * pr8 + x43 * x2228) - x3433 * pr19 + x32 * x3432
+            + u4 * (pr152 - x75 * x2184 + x41 * x2226));
     let x4424 = x4422 - x4423;
-    let x4425 = x26 + x2238 + x2239;
-    let x4426 = pr483 - u3 * (x1878 - x1879 + x72 * x2237 + x163 * x721) - x29 * x536
-        + x30 * x537 + x4425 * pr415 + u4 * (pr612 - x1696 + x723 * pr4 + x74 * x719);
+    let x4425 = x30 + x2238 + x2239;
+    let x4426 = pr483 - u3 * (x1878 - x1879 + x76 * x2237 + x163 * x721) - x33 * x536
+        + x34 * x537 + x4425 * pr415 + u4 * (pr612 - x1696 + x723 * pr4 + x78 * x719);
     let x4427 = u11 - pr26 + x529 + x532 - x535 + x4425 * pr223;
     let x4428 = ig11
-        * (x29 * x540 + u4 * (pr100 - x65 * x719 + x33 * x723)
-            - u3 * (x1882 - x3360 + x151 * x721 - x62 * x2237) - x29 * x4427);
+        * (x33 * x540 + u4 * (pr100 - x69 * x719 + x37 * x723)
+            - u3 * (x1882 - x3360 + x151 * x721 - x66 * x2237) - x33 * x4427);
     let x4429 = x2241 - x4428;
     let x4430 = ig11
-        * (x30 * x540 + u4 * (pr32 + x71 * x719 - x37 * x723)
-            - u3 * (x1881 - x3356 - x157 * x721 + x68 * x2237) - x30 * x4427);
+        * (x34 * x540 + u4 * (pr32 + x75 * x719 - x41 * x723)
+            - u3 * (x1881 - x3356 - x157 * x721 + x72 * x2237) - x34 * x4427);
     let x4431 = x2242 - x4430;
-    let x4432 = x720 + x30 * x2123;
-    let x4433 = x2236 + x30 * x3088;
-    let x4434 = x718 + x30 * x2190;
-    let x4435 = x722 + x30 * (x40 * x176 + x41 * x180);
-    let x4436 = x30 * (x40 * x54 + x41 * x59);
+    let x4432 = x720 + x34 * x2123;
+    let x4433 = x2236 + x34 * x3088;
+    let x4434 = x718 + x34 * x2190;
+    let x4435 = x722 + x34 * (x44 * x176 + x45 * x180);
+    let x4436 = x34 * (x44 * x58 + x45 * x63);
     let x4437 = x2239 + x4436;
     let x4438 = pr19 - pr697 - x2233;
-    let x4439 = pr495 - x29 * x4414;
-    let x4440 = pr483 + x29 * x4415 + x30 * (u12 + x528 + x531 + x534);
+    let x4439 = pr495 - x33 * x4414;
+    let x4440 = pr483 + x33 * x4415 + x34 * (u12 + x528 + x531 + x534);
     let x4441 = x574 * pr247;
-    let x4442 = x29 * x573;
-    let pr497 = x30 * x4438;
+    let x4442 = x33 * x573;
+    let pr497 = x34 * x4438;
     let x4443 = ih11
         * (u3 * (x3401 + x3402 + x183 * x4432 - x173 * x4433)
-            + u5 * (pr53 + x50 * x4437 + x54 * pr497) + x40 * x4439 - x41 * x4440
-            - u4 * (x1705 + x2598 - x176 * x4434 + x51 * x4435) - x4441 - x4442)
+            + u5 * (pr53 + x54 * x4437 + x58 * pr497) + x44 * x4439 - x45 * x4440
+            - u4 * (x1705 + x2598 - x176 * x4434 + x55 * x4435) - x4441 - x4442)
         + ih33 * (x4441 + x4442);
     let x4444 = u3 * (x2559 + x2560 + x187 * x4432 - x177 * x4433)
-        + u5 * (pr114 + x55 * x4437 + x59 * pr497) + x40 * x4440 + x41 * x4439
-        - u4 * (x1703 + x2553 - x180 * x4434 + x56 * x4435);
-    let x4445 = x30 * (ih11 * x1901 - ih33 * x1901);
+        + u5 * (pr114 + x59 * x4437 + x63 * pr497) + x44 * x4440 + x45 * x4439
+        - u4 * (x1703 + x2553 - x180 * x4434 + x60 * x4435);
+    let x4445 = x34 * (ih11 * x1901 - ih33 * x1901);
     let x4446 = ih11
-        * (x30 * (2.0 * pr26 - x595 + x596 - (x26 + x2239 + x4436) * pr223)
-            + u4 * (pr32 + x71 * x4434 - x37 * x4435) + pr292 * pr497
-            - u3 * (x1881 - x3356 - x157 * x4432 + x68 * x4433));
+        * (x34 * (2.0 * pr26 - x595 + x596 - (x30 + x2239 + x4436) * pr223)
+            + u4 * (pr32 + x75 * x4434 - x41 * x4435) + pr292 * pr497
+            - u3 * (x1881 - x3356 - x157 * x4432 + x72 * x4433));
     let x4447 = x4445 + x4446;
     let x4448 = ig11
-        * (x279 - x528 - x531 - x534 - x33 * pr289 - x34 * pr415
-            - x27 * (u9 * x30 + x65 * pr288 - pr19 * pr332)
-            + u3 * (x72 * x151 + x62 * x163));
+        * (x279 - x528 - x531 - x534 - x37 * pr289 - x38 * pr415
+            - x31 * (u9 * x34 + x69 * pr288 - pr19 * pr332)
+            + u3 * (x76 * x151 + x66 * x163));
     let x4449 = x2243 - x4448;
     let x4450 = ig11
-        * (x282 + x527 + x530 + x533 - x37 * pr289 - x28 * pr292
-            - x27 * (u9 * x29 + x71 * pr288 + pr8 * pr332)
-            + u3 * (x72 * x157 + x68 * x163));
+        * (x282 + x527 + x530 + x533 - x41 * pr289 - x32 * pr292
+            - x31 * (u9 * x33 + x75 * pr288 + pr8 * pr332)
+            + u3 * (x76 * x157 + x72 * x163));
     let x4451 = x2244 - x4450;
     let x4452 = u12 + x279 - x280 + x528 + x531 + x534;
     let x4453 = x574 * pr40
         + ih11
             * (u3 * (x1891 + x3452 + x183 * x2119 + x173 * x2245)
-                + u4 * (pr75 + x176 * x2187 + x51 * x2246)
-                + u5 * (pr91 - x50 * x2247 - x54 * x2232) - x40 * x4452 - x40 * x574);
+                + u4 * (pr75 + x176 * x2187 + x55 * x2246)
+                + u5 * (pr91 - x54 * x2247 - x58 * x2232) - x44 * x4452 - x44 * x574);
     let x4454 = u3 * (x1893 + x2636 + x187 * x2119 + x177 * x2245)
-        + u4 * (pr48 + x180 * x2187 + x56 * x2246)
-        + u5 * (pr92 - x55 * x2247 - x59 * x2232) - x41 * x4452;
+        + u4 * (pr48 + x180 * x2187 + x60 * x2246)
+        + u5 * (pr92 - x59 * x2247 - x63 * x2232) - x45 * x4452;
     let x4455 = ih11
         * (2.0 * x282 + 2.0 * pr686 - 2.0 * pr698
-            + u3 * (x152 + x153 - x157 * x2119 - x68 * x2245)
-            + u4 * (x60 + x61 - x71 * x2187 - x37 * x2246)
-            + u5 * (x31 + x32 - x2247 * pr8 + x39 * x2232));
+            + u3 * (x152 + x153 - x157 * x2119 - x72 * x2245)
+            + u4 * (x64 + x65 - x75 * x2187 - x41 * x2246)
+            + u5 * (x35 + x36 - x2247 * pr8 + x43 * x2232));
     let x4456 = ih33 * (pr698 - x593);
     let x4457 = x4455 + x4456;
     let x4458 = pr479
         - ih11
             * (x562 + x564 + x566 + 2.0 * x569 + 2.0 * x570
-                - u5 * (x39 * x50 + x54 * pr8) - u4 * x3788
+                - u5 * (x43 * x54 + x58 * pr8) - u4 * x3788
                 - u3 * (x3511 - x157 * x173));
-    let x4459 = x567 - x568 + u3 * (x68 * x187 - x157 * x177)
-        + u4 * (x37 * x180 - x56 * x71) + u5 * (x39 * x55 + x59 * pr8);
-    let x4460 = x77 * x776;
+    let x4459 = x567 - x568 + u3 * (x72 * x187 - x157 * x177)
+        + u4 * (x41 * x180 - x60 * x75) + u5 * (x43 * x59 + x63 * pr8);
+    let x4460 = x81 * x776;
     let x4461 = x2248 + x4460;
     let x4462 = pr316 + x2734 - x2735;
-    let pr509 = x77 * x4370;
-    let x4463 = u3 * (pr249 + x207 * x4312 - x117 * x3103) - x78 * x4462 * pr224
+    let pr509 = x81 * x4370;
+    let x4463 = u3 * (pr249 + x207 * x4312 - x121 * x3103) - x82 * x4462 * pr224
         + pr291 * pr509
-        - x77
-            * (u14 - 2.0 * pr333 - (x5 - x2248 - x4460) * pr290 + x80 * x613
-                + x79 * x614);
+        - x81
+            * (u14 - 2.0 * pr333 - (x5 - x2248 - x4460) * pr290 + x84 * x613
+                + x83 * x614);
     let x4464 = u15 + x606 + x609 - x612;
     let pr554 = u5 * x4462;
     let x4465 = ii11
-        * (2.0 * x1548 - x2249 - x2250 + x77 * (x80 * x4464 - pr20 * pr554)
-            + u3 * (x1908 - x1909 - x195 * x4312 - x107 * x3103)
-            + x78 * (x363 + x605 + x608 + x611)
-            - u4 * (pr632 - x83 * x4461 - x110 * pr509));
+        * (2.0 * x1548 - x2249 - x2250 + x81 * (x84 * x4464 - pr20 * pr554)
+            + u3 * (x1908 - x1909 - x195 * x4312 - x111 * x3103)
+            + x82 * (x363 + x605 + x608 + x611)
+            - u4 * (pr632 - x87 * x4461 - x114 * pr509));
     let x4466 = ii33 * (x2249 + x2250);
     let x4467 = x4465 + x4466;
     let x4468 = ii11
-        * (2.0 * pr293 - x2251 - x2252 + x77 * (x79 * x4464 + pr9 * pr554)
-            + u3 * (x1903 - x1904 - x201 * x4312 - x113 * x3103)
-            - x78 * (pr704 + x604 + x607 + x610)
-            - u4 * (pr153 - x87 * x4461 - x116 * pr509));
+        * (2.0 * pr293 - x2251 - x2252 + x81 * (x83 * x4464 + pr9 * pr554)
+            + u3 * (x1903 - x1904 - x201 * x4312 - x117 * x3103)
+            - x82 * (pr704 + x604 + x607 + x610)
+            - u4 * (pr153 - x91 * x4461 - x120 * pr509));
     let x4469 = ii33 * (x2251 + x2252);
     let x4470 = x4468 + x4469;
     let x4471 = u15 + pr27 - x672 + x673;
     let x4472 = x365 + pr704 - pr716 - x670;
     let x4473 = x1191 + x1192 + x2257 + x364 * x2260 - x4471 * pr9;
-    let x4474 = pr315 + x364 * x2262 + x77 * (x3636 - x80 * x4472);
-    let x4475 = x100 * x651;
+    let x4474 = pr315 + x364 * x2262 + x81 * (x3636 - x84 * x4472);
+    let x4475 = x104 * x651;
     let x4476 = x650 * pr9;
     let x4477 = ij11
         * (u3 * (x1921 - x1922 + x227 * x2149 - x217 * x2253)
-            + u5 * (x97 - x98 + x95 * x2255 + x99 * x2256) + x90 * x4473 + x91 * x4474
-            - u4 * (pr193 - x220 * x2210 + x96 * x2254) + x4475 - x4476)
+            + u5 * (x101 - x102 + x99 * x2255 + x103 * x2256) + x94 * x4473 + x95 * x4474
+            - u4 * (pr193 - x220 * x2210 + x100 * x2254) + x4475 - x4476)
         - ij33 * (x4475 - x4476);
-    let x4478 = u4 * (pr633 - x224 * x2210 + x101 * x2254) + x90 * x4474 - x91 * x4473
-        - u5 * (x102 + x103 + x100 * x2255 + x104 * x2256)
+    let x4478 = u4 * (pr633 - x224 * x2210 + x105 * x2254) + x94 * x4474 - x95 * x4473
+        - u5 * (x106 + x107 + x104 * x2255 + x108 * x2256)
         - u3 * (x1924 - x1925 + x231 * x2149 - x221 * x2253);
     let x4479 = ij33 * (x1960 + x1961);
     let x4480 = ij11
         * (x1960 + x1961 + x368 * x2262 - x366 * x2260
-            - u3 * (x1903 - x1904 + x201 * x2149 - x113 * x2253)
-            - u5 * (x88 + pr507 - x2255 * pr9 + x89 * x2256) - x3646 * pr20 + x78 * x3645
-            + u4 * (pr153 - x116 * x2210 + x87 * x2254));
+            - u3 * (x1903 - x1904 + x201 * x2149 - x117 * x2253)
+            - u5 * (x92 + pr507 - x2255 * pr9 + x93 * x2256) - x3646 * pr20 + x82 * x3645
+            + u4 * (pr153 - x120 * x2210 + x91 * x2254));
     let x4481 = x4479 - x4480;
-    let x4482 = x76 + x2266 + x2267;
-    let x4483 = pr501 - u3 * (x1939 - x1940 + x117 * x2265 + x207 * x758) - x79 * x613
-        + x80 * x614 + x4482 * pr416 + u4 * (pr614 - x1727 + x760 * pr5 + x119 * x756);
+    let x4482 = x80 + x2266 + x2267;
+    let x4483 = pr501 - u3 * (x1939 - x1940 + x121 * x2265 + x207 * x758) - x83 * x613
+        + x84 * x614 + x4482 * pr416 + u4 * (pr614 - x1727 + x760 * pr5 + x123 * x756);
     let x4484 = u15 - pr27 + x606 + x609 - x612 + x4482 * pr224;
     let x4485 = ii11
-        * (x79 * x617 + u4 * (pr103 - x110 * x756 + x83 * x760)
-            - u3 * (x1943 - x3573 + x195 * x758 - x107 * x2265) - x79 * x4484);
+        * (x83 * x617 + u4 * (pr103 - x114 * x756 + x87 * x760)
+            - u3 * (x1943 - x3573 + x195 * x758 - x111 * x2265) - x83 * x4484);
     let x4486 = x2269 - x4485;
     let x4487 = ii11
-        * (x80 * x617 + u4 * (pr33 + x116 * x756 - x87 * x760)
-            - u3 * (x1942 - x3569 - x201 * x758 + x113 * x2265) - x80 * x4484);
+        * (x84 * x617 + u4 * (pr33 + x120 * x756 - x91 * x760)
+            - u3 * (x1942 - x3569 - x201 * x758 + x117 * x2265) - x84 * x4484);
     let x4488 = x2270 - x4487;
-    let x4489 = x757 + x80 * x2156;
-    let x4490 = x2264 + x80 * x3120;
-    let x4491 = x755 + x80 * x2216;
-    let x4492 = x759 + x80 * (x90 * x220 + x91 * x224);
-    let x4493 = x80 * (x90 * x99 + x91 * x104);
+    let x4489 = x757 + x84 * x2156;
+    let x4490 = x2264 + x84 * x3120;
+    let x4491 = x755 + x84 * x2216;
+    let x4492 = x759 + x84 * (x94 * x220 + x95 * x224);
+    let x4493 = x84 * (x94 * x103 + x95 * x108);
     let x4494 = x2267 + x4493;
     let x4495 = pr20 - pr715 - x2261;
-    let x4496 = pr513 - x79 * x4471;
-    let x4497 = pr501 + x79 * x4472 + x80 * (u16 + x605 + x608 + x611);
+    let x4496 = pr513 - x83 * x4471;
+    let x4497 = pr501 + x83 * x4472 + x84 * (u16 + x605 + x608 + x611);
     let x4498 = x651 * pr250;
-    let x4499 = x79 * x650;
-    let pr515 = x80 * x4495;
+    let x4499 = x83 * x650;
+    let pr515 = x84 * x4495;
     let x4500 = ij11
         * (u3 * (x3614 + x3615 + x227 * x4489 - x217 * x4490)
-            + u5 * (pr55 + x95 * x4494 + x99 * pr515) + x90 * x4496 - x91 * x4497
-            - u4 * (x1736 + x2833 - x220 * x4491 + x96 * x4492) - x4498 - x4499)
+            + u5 * (pr55 + x99 * x4494 + x103 * pr515) + x94 * x4496 - x95 * x4497
+            - u4 * (x1736 + x2833 - x220 * x4491 + x100 * x4492) - x4498 - x4499)
         + ij33 * (x4498 + x4499);
     let x4501 = u3 * (x2794 + x2795 + x231 * x4489 - x221 * x4490)
-        + u5 * (pr117 + x100 * x4494 + x104 * pr515) + x90 * x4497 + x91 * x4496
-        - u4 * (x1734 + x2788 - x224 * x4491 + x101 * x4492);
-    let x4502 = x80 * (ij11 * x1962 - ij33 * x1962);
+        + u5 * (pr117 + x104 * x4494 + x108 * pr515) + x94 * x4497 + x95 * x4496
+        - u4 * (x1734 + x2788 - x224 * x4491 + x105 * x4492);
+    let x4502 = x84 * (ij11 * x1962 - ij33 * x1962);
     let x4503 = ij11
-        * (x80 * (2.0 * pr27 - x672 + x673 - (x76 + x2267 + x4493) * pr224)
-            + u4 * (pr33 + x116 * x4491 - x87 * x4492) + pr293 * pr515
-            - u3 * (x1942 - x3569 - x201 * x4489 + x113 * x4490));
+        * (x84 * (2.0 * pr27 - x672 + x673 - (x80 + x2267 + x4493) * pr224)
+            + u4 * (pr33 + x120 * x4491 - x91 * x4492) + pr293 * pr515
+            - u3 * (x1942 - x3569 - x201 * x4489 + x117 * x4490));
     let x4504 = x4502 + x4503;
     let x4505 = ii11
-        * (x362 - x605 - x608 - x611 - x83 * pr291 - x84 * pr416
-            - x77 * (u13 * x80 + x110 * pr290 - pr20 * pr333)
-            + u3 * (x117 * x195 + x107 * x207));
+        * (x362 - x605 - x608 - x611 - x87 * pr291 - x88 * pr416
+            - x81 * (u13 * x84 + x114 * pr290 - pr20 * pr333)
+            + u3 * (x121 * x195 + x111 * x207));
     let x4506 = x2271 - x4505;
     let x4507 = ii11
-        * (x365 + x604 + x607 + x610 - x87 * pr291 - x78 * pr293
-            - x77 * (u13 * x79 + x116 * pr290 + pr9 * pr333)
-            + u3 * (x117 * x201 + x113 * x207));
+        * (x365 + x604 + x607 + x610 - x91 * pr291 - x82 * pr293
+            - x81 * (u13 * x83 + x120 * pr290 + pr9 * pr333)
+            + u3 * (x121 * x201 + x117 * x207));
     let x4508 = x2272 - x4507;
     let x4509 = u16 + x362 - x363 + x605 + x608 + x611;
     let x4510 = x651 * pr41
         + ij11
             * (u3 * (x1952 + x3665 + x227 * x2152 + x217 * x2273)
-                + u4 * (pr76 + x220 * x2213 + x96 * x2274)
-                + u5 * (pr93 - x95 * x2275 - x99 * x2260) - x90 * x4509 - x90 * x651);
+                + u4 * (pr76 + x220 * x2213 + x100 * x2274)
+                + u5 * (pr93 - x99 * x2275 - x103 * x2260) - x94 * x4509 - x94 * x651);
     let x4511 = u3 * (x1954 + x2871 + x231 * x2152 + x221 * x2273)
-        + u4 * (pr49 + x224 * x2213 + x101 * x2274)
-        + u5 * (pr94 - x100 * x2275 - x104 * x2260) - x91 * x4509;
+        + u4 * (pr49 + x224 * x2213 + x105 * x2274)
+        + u5 * (pr94 - x104 * x2275 - x108 * x2260) - x95 * x4509;
     let x4512 = ij11
         * (2.0 * x365 + 2.0 * pr704 - 2.0 * pr716
-            + u3 * (x196 + x197 - x201 * x2152 - x113 * x2273)
-            + u4 * (x105 + x106 - x116 * x2213 - x87 * x2274)
-            + u5 * (x81 + x82 - x2275 * pr9 + x89 * x2260));
+            + u3 * (x196 + x197 - x201 * x2152 - x117 * x2273)
+            + u4 * (x109 + x110 - x120 * x2213 - x91 * x2274)
+            + u5 * (x85 + x86 - x2275 * pr9 + x93 * x2260));
     let x4513 = ij33 * (pr716 - x670);
     let x4514 = x4512 + x4513;
     let x4515 = pr482
         - ij11
             * (x639 + x641 + x643 + 2.0 * x646 + 2.0 * x647
-                - u5 * (x89 * x95 + x99 * pr9) - u4 * x3825
+                - u5 * (x93 * x99 + x103 * pr9) - u4 * x3825
                 - u3 * (x3724 - x201 * x217));
-    let x4516 = x644 - x645 + u3 * (x113 * x231 - x201 * x221)
-        + u4 * (x87 * x224 - x101 * x116) + u5 * (x89 * x100 + x104 * pr9);
+    let x4516 = x644 - x645 + u3 * (x117 * x231 - x201 * x221)
+        + u4 * (x91 * x224 - x105 * x120) + u5 * (x93 * x104 + x108 * pr9);
     let x4517 = x1996 + x1997 + x4205 - x4206 - x4207 + x4217 - x4218;
     let x4518 = if22 * x4219;
     let x4519 = x1998 + x1999 - x2000 - x2001 + x4210 + x4518;
@@ -13705,7 +13742,7 @@ pub fn dynamics_jacobian(
             - u13d * x2992 + u14d * x2993 - x212 * pr729 + x236 * pr47));
     // dR/dq[2][2]
     dq[34] = fcl * (x1 * x681 + x684 * pr13) - u2d * x705 + u1d * x794;
-    let pr731 = x142 * pr10;
+    let pr731 = x146 * pr10;
     let pr252 = u3 * x2318;
     let pr328 = u3 * x2325;
     let pr253 = u3 * x2331;
@@ -13735,8 +13772,8 @@ pub fn dynamics_jacobian(
         + if22 * (x12 * x1414 + x12 * u8d + x13 * x3060)
         + ih33 * (x187 * x1526 + x188 * x3092) + ij33 * (x231 * x1642 + x232 * x3124)
         + mc
-            * (x2 * x142 * x864 + x2290 * pr731 - x3 * (x2994 + x2995)
-                - x2 * (x137 * x861 - x137 * x2292))
+            * (x2 * x146 * x864 + x2290 * pr731 - x3 * (x2994 + x2995)
+                - x2 * (x141 * x861 - x141 * x2292))
         + mf
             * (x3 * (x2998 + x2999) - x2306 * pr396 - x936 * x2303
                 - x2 * (x265 * x927 + x265 * x2308))
@@ -13766,7 +13803,7 @@ pub fn dynamics_jacobian(
                 + x3 * (x806 * pr121 - x4 * (x507 + x508 - x805))
                 + ig11 * (2.0 * x2006 + 2.0 * x2007) + ih11 * (2.0 * x2007 + 2.0 * x2021)
                 + ii11 * (2.0 * x2041 + 2.0 * x2042) + ij11 * (2.0 * x2042 + 2.0 * x2056)
-                + 2.0 * (mc * x2 * x3 * x142.powi(2)) - 2.0 * (x690 * pr562)
+                + 2.0 * (mc * x2 * x3 * x146.powi(2)) - 2.0 * (x690 * pr562)
                 - 2.0 * (x697 * pr565) - 2.0 * (x701 * pr672) - 2.0 * (x702 * pr675)
                 - 2.0 * (x703 * pr679) - 2.0 * (x704 * pr682)) - u4d * x3130
         + u5d * x3131 + u7d * x3133 - u10d * x3135 - u11d * x3136 - u14d * x3139
@@ -13786,7 +13823,7 @@ pub fn dynamics_jacobian(
     // dR/dq[2][4]
     dq[36] = -(x3 * (x1764 + x1765 - x1766 + x1767)
         - mc
-            * (x2 * (x140 * x867 + x137 * x2364) + x864 * pr228 + x2363 * pr357
+            * (x2 * (x144 * x867 + x141 * x2364) + x864 * pr228 + x2363 * pr357
                 - x3 * (x3149 + x3150))
         - me
             * (x910 * pr141 - x690 * x2374 - x3 * (x3151 + x3152)
@@ -13811,7 +13848,7 @@ pub fn dynamics_jacobian(
         + x160 * x3225 + x204 * x3239 + x204 * x3249
         + fcl * (x0 * (x682 - x683) - x681 * pr14) - u2d * x2941
         - u3d
-            * (mc * (2.0 * (x137 * x140) + 2.0 * (x3.powi(2) * x137 * x142))
+            * (mc * (2.0 * (x141 * x144) + 2.0 * (x3.powi(2) * x141 * x146))
                 + me * (2.0 * (x690 * pr141) + 2.0 * (x693 * x713))
                 + mf * (2.0 * (x262 * x265) + 2.0 * (x697 * pr134))
                 + mg * (2.0 * (x287 * x1677) + 2.0 * (x701 * pr81))
@@ -13831,15 +13868,15 @@ pub fn dynamics_jacobian(
                                 + if11 * (2.0 * pr121 + 2.0 * x808)))) - u4d * x3253
         - u5d * x3254 + u7d * x3258 - u9d * x3259 - u10d * x3260 - u11d * x3261
         - u13d * x3264 - u14d * x3265 - u15d * x3266
-        - lam_12 * (x133 + x4 * ((pr605 * ir0 - x2 * x3146) * pr150 + x3269))
+        - lam_12 * (x137 + x4 * ((pr605 * ir0 - x2 * x3146) * pr150 + x3269))
         + u1d * x2436 + x10 * (x3196 + x3197) + x3204 * pr160 + x154 * x3209
         + x184 * x3219 - x3220 * pr112 + x3228 * pr161 + x198 * x3233 + x228 * x3243
         - x3244 * pr113 + u12d * x3263 + u16d * x3268
         + lam_13 * (x23 - x261 - (pr625 * ir0 - x3271 * pr449) * pr150)
         + x2
-            * (x1431 * pr96 - x62 * x1448 - x68 * x1474 + x173 * x1510 + x1526 * pr79
-                - x68 * x1534 + x1547 * pr98 - x107 * x1564 - x113 * x1590 + x217 * x1626
-                + x1642 * pr80 - x113 * x1650
+            * (x1431 * pr96 - x66 * x1448 - x72 * x1474 + x173 * x1510 + x1526 * pr79
+                - x72 * x1534 + x1547 * pr98 - x111 * x1564 - x117 * x1590 + x217 * x1626
+                + x1642 * pr80 - x117 * x1650
                 - x5
                     * (x464 - x502 + x503 - x525 - 2.0 * x1366 - x1367 + x1399 + x1400
                         + x1418 + x1761 + x3155) + x4 * x3273));
@@ -13858,7 +13895,7 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr143) - 2.0 * (if22 * pr143)
                 + me * (2.0 * (x690 * x1683) - 2.0 * (x693 * pr231))
                 + (2.0 * (x12 * x697) - 2.0 * (x265 * pr38)) * pr50) + u5d * x3295
-        + u7d * x3296 + lam_12 * (x134 + rf * (x1662 + x3297 + x3298)) - u1d * x2461
+        + u7d * x3296 + lam_12 * (x138 + rf * (x1662 + x3297 + x3298)) - u1d * x2461
         - x13 * x1409 + x10 * (x1840 + x3281) + u4d * x3293 + x3302 * pr444
         - x3303 * pr21 - if22 * (x10 * x1414 + x10 * u8d - x13 * x3285);
     // dR/dq[2][8]
@@ -13981,12 +14018,12 @@ pub fn dynamics_jacobian(
         + x2292 * pr181
         + (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr257
             + x3.powi(2) * pr257) * pr168 + me * (x707 * x2301 + x2296 * pr15)
-        - x3072 * pr96 - x62 * x3076 - x68 * x3083 + x173 * x3091 + x3092 * pr79
-        - x68 * x3095 - x3104 * pr98 - x107 * x3108 - x113 * x3115 + x217 * x3123
-        + x3124 * pr80 - x113 * x3127 + u1d * x2337 - u2d * x2935 - u3d * x3130
+        - x3072 * pr96 - x66 * x3076 - x72 * x3083 + x173 * x3091 + x3092 * pr79
+        - x72 * x3095 - x3104 * pr98 - x111 * x3108 - x117 * x3115 + x217 * x3123
+        + x3124 * pr80 - x117 * x3127 + u1d * x2337 - u2d * x2935 - u3d * x3130
         + lam_13
             * (rf * pr155 * ir0.powi(3) + x2 * (pr23 - rf * pr364 * ir0 - x3731)
-                + x3 * (rr - x23 + x132 - x6 * pr557))
+                + x3 * (rr - x23 + x136 - x6 * pr557))
         - mf * (x709 * x2308 + x2305 * pr23) - mg * (x288 * x2314 + x289 * x2316)
         - mh * (x329 * x2320 + x330 * x2322) - mi * (x371 * x2327 - x372 * x2329)
         - mj * (x412 * x2333 - x413 * x2335)
@@ -14000,18 +14037,18 @@ pub fn dynamics_jacobian(
     let pr720 = u1d * pr225;
     let pr721 = u2d * pr182;
     // dR/dq[3][4]
-    dq[52] = -(x1965 - mc * (x2994 + x142 * x2364) - ig33 * (x74 * x1431 - x72 * x3204)
-        - ih33 * (x180 * x1526 + x177 * x3220) - ii33 * (x119 * x1547 - x117 * x3228)
+    dq[52] = -(x1965 - mc * (x2994 + x146 * x2364) - ig33 * (x78 * x1431 - x76 * x3204)
+        - ih33 * (x180 * x1526 + x177 * x3220) - ii33 * (x123 * x1547 - x121 * x3228)
         - ij33 * (x224 * x1642 + x221 * x3244)
         - mg * (x3000 - x288 * x2392 + x289 * x2395)
-        - mi * (x3002 - x371 * x2410 - x372 * x2413) + x65 * x1448 + x71 * x1474
-        + x68 * x3215 - x176 * x1510 + x71 * x1534 + x68 * x3225 + x110 * x1564
-        + x116 * x1590 + x113 * x3239 - x220 * x1626 + x116 * x1650 + x113 * x3249
+        - mi * (x3002 - x371 * x2410 - x372 * x2413) + x69 * x1448 + x75 * x1474
+        + x72 * x3215 - x176 * x1510 + x75 * x1534 + x72 * x3225 + x114 * x1564
+        + x120 * x1590 + x117 * x3239 - x220 * x1626 + x120 * x1650 + x117 * x3249
         + x2424 * pr720 - x2424 * pr721 - u3d * x3253
         - u4d
-            * (2.0 * (x137 * pr181) + 2.0 * (x288 * pr670) + 2.0 * (x329 * pr673)
-                + 2.0 * (x371 * pr677) + 2.0 * (x412 * pr680) + 2.0 * (x74 * pr96)
-                + 2.0 * (x180 * pr79) + 2.0 * (x119 * pr98) + 2.0 * (x224 * pr80)
+            * (2.0 * (x141 * pr181) + 2.0 * (x288 * pr670) + 2.0 * (x329 * pr673)
+                + 2.0 * (x371 * pr677) + 2.0 * (x412 * pr680) + 2.0 * (x78 * pr96)
+                + 2.0 * (x180 * pr79) + 2.0 * (x123 * pr98) + 2.0 * (x224 * pr80)
                 + x4
                     * (2.0 * pr568 + x467 + x512 + x513 - pr566 - x6 * (x1966 - x1967)
                         - x5
@@ -14026,8 +14063,8 @@ pub fn dynamics_jacobian(
         + me * (x2997 + x707 * x2375 - x2368 * pr15)
         + mf * (x2998 + x709 * x2384 - x2381 * pr23)
         + mh * (x3001 - x330 * x2404 - x329 * x2401)
-        + mj * (x3003 + x413 * x2422 - x412 * x2419) + x62 * x3209 + x173 * x3219
-        + x107 * x3233 + x217 * x3243 - u7d * x3735 - u9d * x3736 - u13d * x3740
+        + mj * (x3003 + x413 * x2422 - x412 * x2419) + x66 * x3209 + x173 * x3219
+        + x111 * x3233 + x217 * x3243 - u7d * x3735 - u9d * x3736 - u13d * x3740
         + lam_13
             * (x3271 * pr12 * pr150 * pr263
                 + x2
@@ -14056,11 +14093,11 @@ pub fn dynamics_jacobian(
         - u3d * x3293);
     // dR/dq[3][8]
     dq[56] = g * (x2471 * pr268 + mh * (x2 * x1692 - x1693 * pr12))
-        + mg * ((x1026 * pr302 - x25 * x1039) * pr2 + x289 * x2475 + x288 * x2473)
-        + mh * (x1149 * x1692 + x330 * x2487 - x1136 * pr84 + x329 * x2486) - x62 * x3319
-        - x68 * x3328 - x173 * x3335 - x68 * x3341 - u1d * x2490 + u2d * x2957
+        + mg * ((x1026 * pr302 - x29 * x1039) * pr2 + x289 * x2475 + x288 * x2473)
+        + mh * (x1149 * x1692 + x330 * x2487 - x1136 * pr84 + x329 * x2486) - x66 * x3319
+        - x72 * x3328 - x173 * x3335 - x72 * x3341 - u1d * x2490 + u2d * x2957
         + u4d
-            * ((2.0 * (x288 * pr302) - 2.0 * (x25 * x289)) * pr268
+            * ((2.0 * (x288 * pr302) - 2.0 * (x29 * x289)) * pr268
                 - mh * (2.0 * (x330 * x1692) - 2.0 * (x329 * pr84))
                 - x5
                     * (2.0 * x560 - 2.0 * x602 - ig11 * (2.0 * x831 + 2.0 * x832)
@@ -14068,50 +14105,50 @@ pub fn dynamics_jacobian(
         + u11d * x3761 + u12d * x3762 - x3314 * pr96 + x3336 * pr79 - u3d * x3345
         - u5d * x3758
         - x5
-            * (x33 * x1448 + x37 * x1474 + x1431 * pr135 - x51 * x1510 - x1526 * pr97
-                + x37 * x1534);
+            * (x37 * x1448 + x41 * x1474 + x1431 * pr135 - x55 * x1510 - x1526 * pr97
+                + x41 * x1534);
     // dR/dq[3][9]
-    dq[57] = ig33 * (x1431 * x1697 - x72 * x3377) + ih33 * (x177 * x3431 - x1526 * x2554)
+    dq[57] = ig33 * (x1431 * x1697 - x76 * x3377) + ih33 * (x177 * x3431 - x1526 * x2554)
         + mg * (l5 * (x1026 * x1695 + x1039 * pr126) - x288 * x2535 + x289 * x2536)
-        - x62 * x3387 + x1448 * pr100 + x173 * x3430 - x1510 * x2599 + x68 * x3438
+        - x66 * x3387 + x1448 * pr100 + x173 * x3430 - x1510 * x2599 + x72 * x3438
         + u1d * x2605 + u2d * x2964 + u3d * x3442
         + u4d
             * (2.0 * (x1697 * pr96) + ih11 * (2.0 * x3763 - 2.0 * x3764)
                 + (2.0 * (x288 * x1695) + 2.0 * (x289 * pr126)) * pr77
                 + mh * (2.0 * (x329 * x2565) + 2.0 * (x330 * x2567))
-                - 2.0 * (x2554 * pr79) - ig11 * (2.0 * (x62 * pr100) - 2.0 * x3763))
+                - 2.0 * (x2554 * pr79) - ig11 * (2.0 * (x66 * pr100) - 2.0 * x3763))
         + u5d * x3766 + u9d * x3768 + u10d * x3769 + u11d * x3770 + u12d * x3771
         - mh * (x329 * x2601 + x1149 * x2567 - x330 * x2602 + x1136 * x2565)
-        - x68 * x3400 - x1655 * pr32
+        - x72 * x3400 - x1655 * pr32
         - g * (x1698 * pr77 + mh * (x3 * x2565 + x2 * x2567));
     // dR/dq[3][10]
     dq[58] = -(mh
         * (l6 * (x1149 * pr92 - x1136 * pr128) + x329 * x2653 + x330 * x2655
             + x2648 * pr86 - x2637 * pr351 + x2637 * pr347)
-        + ih33 * (x177 * x3482 - x1526 * pr48) - x173 * x3481 - x62 * x1534 + u3d * x3488
+        + ih33 * (x177 * x3482 - x1526 * pr48) - x173 * x3481 - x66 * x1534 + u3d * x3488
         + u4d
             * (ih11 * (2.0 * x3772 - 2.0 * x3773)
                 + (2.0 * (x329 * pr128) - 2.0 * (x330 * pr92)) * pr17
                 - 2.0 * (pr24 * pr701)) - u5d * x3774 - u9d * x3776 + u10d * x3777
-        + u11d * x3778 - x1510 * pr75 + x68 * x3487 + u12d * x3779);
+        + u11d * x3778 - x1510 * pr75 + x72 * x3487 + u12d * x3779);
     let pr732 = x173 * x177;
     // dR/dq[3][11]
     dq[59] = -(mh
-        * (l6 * (x51 * x1149 - x176 * x1136) + x329 * x2680 + x330 * x2683 + x3791
-            - x3792 + x3793 + x359 * pr46) + x177 * x1510 - x68 * x3500 + u3d * x3504
+        * (l6 * (x55 * x1149 - x176 * x1136) + x329 * x2680 + x330 * x2683 + x3791
+            - x3792 + x3793 + x359 * pr46) + x177 * x1510 - x72 * x3500 + u3d * x3504
         + u4d
             * (2.0 * (ih11 * pr732) - 2.0 * (x173 * pr79)
-                + (2.0 * (x176 * x329) - 2.0 * (x51 * x330)) * pr17) + u5d * x3781
+                + (2.0 * (x176 * x329) - 2.0 * (x55 * x330)) * pr17) + u5d * x3781
         - u9d * x3783 + u10d * x3785 + u11d * x3790 - x173 * x3496
         - ih33 * (x173 * x1526 + x177 * x1508));
     // dR/dq[3][12]
     dq[60] = g * (x2708 * pr269 + mj * (x2 * x1723 - x1724 * pr12))
-        + mi * ((x1229 * pr303 - x75 * x1242) * pr3 - x372 * x2711 + x371 * x2710)
+        + mi * ((x1229 * pr303 - x79 * x1242) * pr3 - x372 * x2711 + x371 * x2710)
         + mj * (x1352 * x1723 - x413 * x2723 - x1339 * pr85 + x412 * x2722)
-        - x107 * x3532 - x113 * x3541 - x217 * x3548 - x113 * x3554 - u1d * x2726
+        - x111 * x3532 - x117 * x3541 - x217 * x3548 - x117 * x3554 - u1d * x2726
         + u2d * x2976
         + u4d
-            * ((2.0 * (x371 * pr303) + 2.0 * (x75 * x372)) * pr269
+            * ((2.0 * (x371 * pr303) + 2.0 * (x79 * x372)) * pr269
                 + mj * (2.0 * (x413 * x1723) + 2.0 * (x412 * pr85))
                 - x5
                     * (2.0 * x637 - 2.0 * x679 - ii11 * (2.0 * x834 + 2.0 * x835)
@@ -14119,56 +14156,56 @@ pub fn dynamics_jacobian(
         + u14d * x3797 + u15d * x3798 + u16d * x3799 - x3527 * pr98 + x3549 * pr80
         - u3d * x3558
         - x5
-            * (x83 * x1564 + x87 * x1590 + x1547 * pr136 - x96 * x1626 - x1642 * pr99
-                + x87 * x1650);
+            * (x87 * x1564 + x91 * x1590 + x1547 * pr136 - x100 * x1626 - x1642 * pr99
+                + x91 * x1650);
     // dR/dq[3][13]
-    dq[61] = ii33 * (x1547 * x1728 - x117 * x3590)
+    dq[61] = ii33 * (x1547 * x1728 - x121 * x3590)
         + ij33 * (x221 * x3644 - x1642 * x2789)
         + mi * (l5 * (x1229 * x1726 + x1242 * pr130) - x371 * x2770 - x372 * x2771)
-        - x107 * x3600 + x1564 * pr103 + x217 * x3643 - x1626 * x2834 + x113 * x3651
+        - x111 * x3600 + x1564 * pr103 + x217 * x3643 - x1626 * x2834 + x117 * x3651
         - u1d * x2840 + u2d * x2983 + u3d * x3655
         + u4d
             * (2.0 * (x1728 * pr98) + ij11 * (2.0 * x3800 - 2.0 * x3801)
                 + (2.0 * (x371 * x1726) - 2.0 * (x372 * pr130)) * pr78
                 + mj * (2.0 * (x412 * x2800) - 2.0 * (x413 * x2802))
-                - 2.0 * (x2789 * pr80) - ii11 * (2.0 * (x107 * pr103) - 2.0 * x3800))
+                - 2.0 * (x2789 * pr80) - ii11 * (2.0 * (x111 * pr103) - 2.0 * x3800))
         - u5d * x3803 - u13d * x3805 + u14d * x3806 + u15d * x3807 + u16d * x3808
         - mj * (x412 * x2836 + x1352 * x2802 + x413 * x2837 + x1339 * x2800)
-        - x113 * x3613 - x1657 * pr33
+        - x117 * x3613 - x1657 * pr33
         - g * (x1729 * pr78 + mj * (x3 * x2800 + x2 * x2802));
     // dR/dq[3][14]
     dq[62] = -(mj
         * (l6 * (x1352 * pr94 - x1339 * pr132) + x412 * x2888 - x413 * x2890
             + x2883 * pr86 - x2872 * pr351 + x2872 * pr347)
-        + ij33 * (x221 * x3695 - x1642 * pr49) - x217 * x3694 - x107 * x1650
+        + ij33 * (x221 * x3695 - x1642 * pr49) - x217 * x3694 - x111 * x1650
         + u3d * x3701
         + u4d
             * (ij11 * (2.0 * x3809 - 2.0 * x3810)
                 + (2.0 * (x412 * pr132) + 2.0 * (x413 * pr94)) * pr18
                 - 2.0 * (pr25 * pr719)) - u5d * x3811 + u13d * x3813 + u14d * x3814
-        + u15d * x3815 - x1626 * pr76 + x113 * x3700 + u16d * x3816);
+        + u15d * x3815 - x1626 * pr76 + x117 * x3700 + u16d * x3816);
     let pr734 = x217 * x221;
     // dR/dq[3][15]
     dq[63] = -(mj
-        * (l6 * (x96 * x1352 - x220 * x1339) + x412 * x2915 - x413 * x2918 + x3828
-            - x3829 + x3830 + x442 * pr47) + x221 * x1626 - x113 * x3713 + u3d * x3717
+        * (l6 * (x100 * x1352 - x220 * x1339) + x412 * x2915 - x413 * x2918 + x3828
+            - x3829 + x3830 + x442 * pr47) + x221 * x1626 - x117 * x3713 + u3d * x3717
         + u4d
             * (2.0 * (ij11 * pr734) - 2.0 * (x217 * pr80)
-                + (2.0 * (x220 * x412) + 2.0 * (x96 * x413)) * pr18) - u5d * x3818
+                + (2.0 * (x220 * x412) + 2.0 * (x100 * x413)) * pr18) - u5d * x3818
         + u13d * x3820 + u14d * x3822 + u15d * x3827 - x217 * x3709
         - ij33 * (x217 * x1642 + x221 * x1624));
     // dR/dq[4][2]
-    dq[66] = -(fcl * (d5 * x143 - d4 * x145) + u1d * x797 - u2d * x715);
+    dq[66] = -(fcl * (x25 * d5 - x27 * d4) + u1d * x797 - u2d * x715);
     let pr543 = u3 * x713;
     // dR/dq[4][3]
     dq[67] = -(x1965 + x3018 - x3019 + x3747
         + g
             * (mc * pr228 + mf * pr134 + mg * pr435 + x3 * pr478 + mi * pr436
                 + x3 * pr481 + me * pr141) + x3831 * pr10 + x6 * x3733
-        - mf * (x2999 + x2306 * pr395) + x33 * x3076 + x37 * x3083 - x3072 * pr135
-        - x51 * x3091 - x3092 * pr97 + x37 * x3095 + x83 * x3108 + x87 * x3115
-        - x3104 * pr136 - x96 * x3123 - x3124 * pr99 + x87 * x3127 + x2338 * pr720
-        - x2338 * pr721 - u3d * x3131 + lam_13 * (x2 * (x18 + x4 * x131) + pr12 * pr758)
+        - mf * (x2999 + x2306 * pr395) + x37 * x3076 + x41 * x3083 - x3072 * pr135
+        - x55 * x3091 - x3092 * pr97 + x41 * x3095 + x87 * x3108 + x91 * x3115
+        - x3104 * pr136 - x100 * x3123 - x3124 * pr99 + x91 * x3127 + x2338 * pr720
+        - x2338 * pr721 - u3d * x3131 + lam_13 * (x2 * (x18 + x4 * x135) + pr12 * pr758)
         + mc * (x2995 + x2290 * pr394) + me * (x2996 - x2299 * pr543)
         - mg * (x297 * pr327 + x300 * x2316) - mh * (x341 * pr252 + x350 * x2322)
         - mi * (x380 * pr328 + x383 * x2329) - mj * (x424 * pr253 + x433 * x2335)
@@ -14178,11 +14215,11 @@ pub fn dynamics_jacobian(
     let pr429 = x2 * mi;
     let pr354 = x2 * mj;
     // dR/dq[4][4]
-    dq[68] = -(x1764 + x1765 - x1766 + x1767 - fcl * (d5 * x146 + d4 * x144) - x1977
+    dq[68] = -(x1764 + x1765 - x1766 + x1767 - fcl * (x28 * d5 + x26 * d4) - x1977
         - x1978 + x6 * x3746
         - mh * (x341 * x1149 - x350 * x2404 + x350 * x1115 - x341 * x2398)
-        - mj * (x424 * x1352 - x433 * x2422 + x433 * x1318 - x424 * x2416) + x37 * x3215
-        + x37 * x3225 + x87 * x3239 + x87 * x3249 + u1d * x2425 + u2d * x2942
+        - mj * (x424 * x1352 - x433 * x2422 + x433 * x1318 - x424 * x2416) + x41 * x3215
+        + x41 * x3225 + x91 * x3239 + x91 * x3249 + u1d * x2425 + u2d * x2942
         - u3d * x3254 - u4d * x3734
         - x2 * lam_1
             * (x23 - x261
@@ -14191,13 +14228,13 @@ pub fn dynamics_jacobian(
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr449 + x5 * x1659) * pr150)
         - lam_12
             * (x4 * (d1 + pr418 + x24 - x2.powi(2) * pr648 * ir0.powi(3)) + x5 * x3832)
-        + mc * (x3149 + x3150 - x137 * x864 + x140 * x2363)
+        + mc * (x3149 + x3150 - x141 * x864 + x144 * x2363)
         + me * (x3151 + x3152 - x713 * x2374 - x693 * x910)
         + mf * (x3153 + x3154 - x262 * x2383 - x265 * x936)
         + mg * (x300 * x2395 - x297 * x2390 - x300 * x1002 + x297 * x1039)
-        + mi * (x383 * x2413 - x380 * x2408 - x383 * x1208 + x380 * x1242) + x33 * x3209
-        - x3204 * pr135 + x51 * x3219 - x3220 * pr97 + x83 * x3233 - x3228 * pr136
-        + x96 * x3243 - x3244 * pr99 - x3 * lam_13 * (x132 - x4 * x3832) - x7 * x3744
+        + mi * (x383 * x2413 - x380 * x2408 - x383 * x1208 + x380 * x1242) + x37 * x3209
+        - x3204 * pr135 + x55 * x3219 - x3220 * pr97 + x87 * x3233 - x3228 * pr136
+        + x100 * x3243 - x3244 * pr99 - x3 * lam_13 * (x136 - x4 * x3832) - x7 * x3744
         - g
             * (mc * pr430 + me * x2 * x713 + mf * x2 * x262 + x297 * pr428 + x341 * pr353
                 + x380 * pr429 + x424 * pr354));
@@ -14214,97 +14251,97 @@ pub fn dynamics_jacobian(
         - lam_12 * (x2 * pr558 * ir0.powi(3) - x5 * x3302) - lam_13 * x3302 * pr12
         - me * (x3274 - (x5 * x910 - x4 * x889) * pr15 + x713 * x2441 - x3834));
     // dR/dq[4][8]
-    dq[72] = -(x5 * ((pr375 + mh * x1693) * pr341 - x37 * lam_5)
-        + (x25 * x1431 - x26 * x3314) * pr477 + ih33 * (x59 * x1526 - x56 * x3336)
+    dq[72] = -(x5 * ((pr375 + mh * x1693) * pr341 - x41 * lam_5)
+        + (x29 * x1431 - x30 * x3314) * pr477 + ih33 * (x63 * x1526 - x60 * x3336)
         + mg * (x300 * x2475 + x297 * x2469 - (x4 * x1002 + x5 * x1039) * pr115)
-        + mh * (x3304 + x350 * x2487 + x341 * x2481 - x1115 * pr84) + x33 * x3319
-        - x34 * x1448 + x37 * x3328 - x39 * x1474 + x54 * x1510 + x51 * x3335
-        + x37 * x3341 - x39 * x1534 + u1d * x2491 + u2d * x2958 + u3d * x3348
+        + mh * (x3304 + x350 * x2487 + x341 * x2481 - x1115 * pr84) + x37 * x3319
+        - x38 * x1448 + x41 * x3328 - x43 * x1474 + x58 * x1510 + x55 * x3335
+        + x41 * x3341 - x43 * x1534 + u1d * x2491 + u2d * x2958 + u3d * x3348
         + u5d
             * (mh * (2.0 * (x341 * pr84) + 2.0 * x1979) - 2.0 * (ig33 * pr688)
-                + 2.0 * (x59 * pr97) + ig11 * (2.0 * x2172 + 2.0 * x2173)
+                + 2.0 * (x63 * pr97) + ig11 * (2.0 * x2172 + 2.0 * x2173)
                 + ih11 * (2.0 * x2173 + 2.0 * x2182)
                 + (2.0 * (x4 * x297) + 2.0 * (x5 * x300)) * pr375) - u10d * x3837
         + u4d * x3758 + u9d * x3836 + u11d * x3838 + u12d * x3839);
-    let pr676 = ih11 * x51;
+    let pr676 = ih11 * x55;
     // dR/dq[4][9]
     dq[73] = -(mg * (x300 * x2536 + x1039 * pr171 + x297 * x2530 - x1002 * pr195)
         + mh * (x350 * x2602 + x341 * x2591 - x1115 * x2606 - x1149 * x2607)
-        + x33 * x3387 - x1510 * pr53 - x51 * x3430 - x37 * x3438 + u1d * x2608
+        + x37 * x3387 - x1510 * pr53 - x55 * x3430 - x41 * x3438 + u1d * x2608
         + u2d * x2965 - u3d * x3445 - u4d * x3766
         + u5d
             * ((2.0 * x848 + 2.0 * x849 - ig11 * (2.0 * x740 - 2.0 * x741)) * pr4
                 + mh * (2.0 * (x341 * x2606) - 2.0 * (x350 * x2607))
-                - 2.0 * (pr53 * pr676) - 2.0 * (x26 * pr700)
+                - 2.0 * (pr53 * pr676) - 2.0 * (x30 * pr700)
                 - mg * (2.0 * x3443 - 2.0 * (x297 * pr195))) + u9d * x3840 + u10d * x3841
-        - u11d * x3842 + u12d * x3843 - x3846 + x37 * x3400
-        - ih33 * (x1526 * pr114 + x56 * x3431) - g * (pr77 * pr432 + x2607 * pr353)
-        - x26 * (x1431 * pr89 + x27 * x3845));
+        - u11d * x3842 + u12d * x3843 - x3846 + x41 * x3400
+        - ih33 * (x1526 * pr114 + x60 * x3431) - g * (pr77 * pr432 + x2607 * pr353)
+        - x30 * (x1431 * pr89 + x31 * x3845));
     // dR/dq[4][10]
     dq[74] = -(x1981
         - mh
             * (x350 * x2655 + x1149 * pr102 - x1115 * pr164 + x341 * x2644 + x3854
-                + u1d * x1672 + u2d * x1746) - ih33 * (x1526 * pr92 - x56 * x3482)
-        - x1510 * pr91 - x51 * x3481 - x33 * x1534 - u3d * x3489 - u4d * x3774
+                + u1d * x1672 + u2d * x1746) - ih33 * (x1526 * pr92 - x60 * x3482)
+        - x1510 * pr91 - x55 * x3481 - x37 * x1534 - u3d * x3489 - u4d * x3774
         - u5d
             * (2.0 * (pr24 * pr694) + ih11 * (2.0 * x3847 - 2.0 * x3848)
                 + mh * (2.0 * (x341 * pr164) + 2.0 * x1973)) - u9d * x3850 + u10d * x3851
-        + x37 * x3487 + u11d * x3852 + u12d * x3853);
+        + x41 * x3487 + u11d * x3852 + u12d * x3853);
     // dR/dq[4][11]
     dq[75] = mh
         * (x1149 * pr110 - x341 * x2673 - x1115 * pr144 + x350 * x2683 + x3862
             + u1d * x1673 + u2d * x1747 - x3861 * pr46)
-        + ih33 * (x51 * x1526 + x56 * x1508) - x56 * x1510 + x37 * x3500 + u3d * x3506
-        - u4d * x3781 + u9d * x3856 + u10d * x3858 - u11d * x3860 + x51 * x3496
+        + ih33 * (x55 * x1526 + x60 * x1508) - x60 * x1510 + x41 * x3500 + u3d * x3506
+        - u4d * x3781 + u9d * x3856 + u10d * x3858 - u11d * x3860 + x55 * x3496
         - u5d
-            * (2.0 * (x56 * pr676) - 2.0 * (x51 * pr97)
+            * (2.0 * (x60 * pr676) - 2.0 * (x55 * pr97)
                 - mh * (2.0 * (x341 * pr144) + 2.0 * x1974));
     // dR/dq[4][12]
-    dq[76] = -(x5 * ((pr377 + mj * x1724) * pr341 - x87 * lam_9)
-        + (x75 * x1547 - x76 * x3527) * pr480 + ij33 * (x104 * x1642 - x101 * x3549)
+    dq[76] = -(x5 * ((pr377 + mj * x1724) * pr341 - x91 * lam_9)
+        + (x79 * x1547 - x80 * x3527) * pr480 + ij33 * (x108 * x1642 - x105 * x3549)
         + mi * (x383 * x2711 + x380 * x2706 - (x4 * x1208 + x5 * x1242) * pr118)
-        + mj * (x3517 + x433 * x2723 + x424 * x2717 - x1318 * pr85) + x83 * x3532
-        - x84 * x1564 + x87 * x3541 - x89 * x1590 + x99 * x1626 + x96 * x3548
-        + x87 * x3554 - x89 * x1650 + u1d * x2727 + u2d * x2977 + u3d * x3561
+        + mj * (x3517 + x433 * x2723 + x424 * x2717 - x1318 * pr85) + x87 * x3532
+        - x88 * x1564 + x91 * x3541 - x93 * x1590 + x103 * x1626 + x100 * x3548
+        + x91 * x3554 - x93 * x1650 + u1d * x2727 + u2d * x2977 + u3d * x3561
         - u4d * x3795
         + u5d
             * (mj * (2.0 * (x424 * pr85) + 2.0 * x1982) - 2.0 * (ii33 * pr706)
-                + 2.0 * (x104 * pr99) + ii11 * (2.0 * x2198 + 2.0 * x2199)
+                + 2.0 * (x108 * pr99) + ii11 * (2.0 * x2198 + 2.0 * x2199)
                 + ij11 * (2.0 * x2199 + 2.0 * x2208)
                 + (2.0 * (x4 * x380) + 2.0 * (x5 * x383)) * pr377) - u14d * x3864
         + u13d * x3863 + u15d * x3865 + u16d * x3866);
-    let pr683 = ij11 * x96;
+    let pr683 = ij11 * x100;
     // dR/dq[4][13]
     dq[77] = -(mi * (x383 * x2771 + x1242 * pr172 + x380 * x2766 - x1208 * pr196)
         + mj * (x433 * x2837 + x424 * x2826 - x1318 * x2841 - x1352 * x2842)
-        + x83 * x3600 - x1626 * pr55 - x96 * x3643 - x87 * x3651 + u1d * x2843
+        + x87 * x3600 - x1626 * pr55 - x100 * x3643 - x91 * x3651 + u1d * x2843
         + u2d * x2984 - u3d * x3658 + u4d * x3803
         + u5d
             * ((2.0 * x850 + 2.0 * x851 - ii11 * (2.0 * x777 - 2.0 * x778)) * pr5
                 + mj * (2.0 * (x424 * x2841) - 2.0 * (x433 * x2842))
-                - 2.0 * (pr55 * pr683) - 2.0 * (x76 * pr718)
+                - 2.0 * (pr55 * pr683) - 2.0 * (x80 * pr718)
                 - mi * (2.0 * x3656 - 2.0 * (x380 * pr196))) + u13d * x3867
-        + u14d * x3868 - u15d * x3869 + u16d * x3870 - x3873 + x87 * x3613
-        - ij33 * (x1642 * pr117 + x101 * x3644) - g * (pr78 * pr433 + x2842 * pr354)
-        - x76 * (x1547 * pr90 + x77 * x3872));
+        + u14d * x3868 - u15d * x3869 + u16d * x3870 - x3873 + x91 * x3613
+        - ij33 * (x1642 * pr117 + x105 * x3644) - g * (pr78 * pr433 + x2842 * pr354)
+        - x80 * (x1547 * pr90 + x81 * x3872));
     // dR/dq[4][14]
     dq[78] = -(x1984
         - mj
             * (x433 * x2890 + x1352 * pr105 - x1318 * pr167 + x424 * x2879 + x3881
-                + u1d * x1674 + u2d * x1748) - ij33 * (x1642 * pr94 - x101 * x3695)
-        - x1626 * pr93 - x96 * x3694 - x83 * x1650 - u3d * x3702 - u4d * x3811
+                + u1d * x1674 + u2d * x1748) - ij33 * (x1642 * pr94 - x105 * x3695)
+        - x1626 * pr93 - x100 * x3694 - x87 * x1650 - u3d * x3702 - u4d * x3811
         - u5d
             * (2.0 * (pr25 * pr712) + ij11 * (2.0 * x3874 - 2.0 * x3875)
                 + mj * (2.0 * (x424 * pr167) + 2.0 * x1975)) - u13d * x3877
-        + u14d * x3878 + x87 * x3700 + u15d * x3879 + u16d * x3880);
+        + u14d * x3878 + x91 * x3700 + u15d * x3879 + u16d * x3880);
     // dR/dq[4][15]
     dq[79] = mj
         * (x1352 * pr111 - x424 * x2908 - x1318 * pr145 + x433 * x2918 + x3889
             + u1d * x1675 + u2d * x1749 - x3888 * pr47)
-        + ij33 * (x96 * x1642 + x101 * x1624) - x101 * x1626 + x87 * x3713 + u3d * x3719
-        + u4d * x3818 + u13d * x3883 + u14d * x3885 - u15d * x3887 + x96 * x3709
+        + ij33 * (x100 * x1642 + x105 * x1624) - x105 * x1626 + x91 * x3713 + u3d * x3719
+        + u4d * x3818 + u13d * x3883 + u14d * x3885 - u15d * x3887 + x100 * x3709
         - u5d
-            * (2.0 * (x101 * pr683) - 2.0 * (x96 * pr99)
+            * (2.0 * (x105 * pr683) - 2.0 * (x100 * pr99)
                 - mj * (2.0 * (x424 * pr145) + 2.0 * x1976));
     // dR/dq[5][3]
     dq[83] = -(id22 * (x450 * pr10 - x2 * u3d));
@@ -14350,8 +14387,8 @@ pub fn dynamics_jacobian(
         - x3892 * pr194 - x3891 * pr236;
     let pr645 = x10.powi(2) * x13.powi(2);
     // dR/dq[6][6]
-    dq[102] = -(x1835 - x1836 + (x43 - x44) * lam_2 + (x45 + x46) * lam_3
-        + (x43 + x44) * lam_6 + (x45 - x46) * lam_7 - x3278 - x3279 + x3287 - x3288
+    dq[102] = -(x1835 - x1836 + (x47 - x48) * lam_2 + (x49 + x50) * lam_3
+        + (x47 + x48) * lam_6 + (x49 - x50) * lam_7 - x3278 - x3279 + x3287 - x3288
         - me
             * (x6 * (x910 * pr151 + x889 * pr154 - x253 * x2444)
                 - x7 * (x2441 * pr151 + x2440 * pr154 - x253 * x917) + x10 * pr577)
@@ -14395,25 +14432,25 @@ pub fn dynamics_jacobian(
     // dR/dq[8][2]
     dq[130] = -(u1d * x800 - u2d * x737);
     // dR/dq[8][3]
-    dq[131] = -(x27 * (x29 * x3076 - x30 * x3895)
+    dq[131] = -(x31 * (x33 * x3076 - x34 * x3895)
         + mg * (pr57 * pr327 - x2316 * pr70 - x2314 * pr34)
-        - mh * (x729 * pr252 + x732 * x2320 - x735 * x2322) + x3072 * pr89 - x50 * x3091
+        - mh * (x729 * pr252 + x732 * x2320 - x735 * x2322) + x3072 * pr89 - x54 * x3091
         - x3092 * pr66 + u1d * x2343 - u2d * x2937 + u3d * x3134
         - g * (x2237 * pr268 + mh * (x343 + x3893 + x3894)));
     // dR/dq[8][4]
-    dq[132] = lam_5 * pr152 + x27 * (x30 * x3898 - x29 * x3209)
+    dq[132] = lam_5 * pr152 + x31 * (x34 * x3898 - x33 * x3209)
         + mg * (x3897 * pr70 + x2392 * pr34 - x3896 * pr57)
         - mh * (x735 * x1115 - x735 * x2404 - x729 * x1149 + x729 * x2398 + x732 * x2401)
-        - u1d * x2428 - u2d * x2945 + u3d * x3259 - x3204 * pr89 - x50 * x3219
+        - u1d * x2428 - u2d * x2945 + u3d * x3259 - x3204 * pr89 - x54 * x3219
         + x3220 * pr66 + u4d * x3736 - g * (pr57 * pr428 - x729 * pr353);
-    let pr492 = x27.powi(2) * pr309;
+    let pr492 = x31.powi(2) * pr309;
     // dR/dq[8][8]
-    dq[136] = -((x48 - d13 * x56) * lam_3 - (x49 + d13 * x59) * lam_4 - x39 * pr442
-        - x27 * (x30 * x3902 - x29 * x3319)
+    dq[136] = -((x52 - d13 * x60) * lam_3 - (x53 + d13 * x63) * lam_4 - x43 * pr442
+        - x31 * (x34 * x3902 - x33 * x3319)
         - mg
             * (x2469 * pr57 + x1002 * pr452 - x2475 * pr70 + x1026 * pr323
-                - x1039 * pr447 - x2473 * pr34 - g * (x30 * x1849 + x29 * x1844) * pr2)
-        + x50 * x3335 + u1d * x2497 - u2d * x2959 + u4d * x3759
+                - x1039 * pr447 - x2473 * pr34 - g * (x34 * x1849 + x33 * x1844) * pr2)
+        + x54 * x3335 + u1d * x2497 - u2d * x2959 + u4d * x3759
         - u9d
             * (mg
                 * (2.0 * (x5 * x721 * pr492) - 2.0 * (x2240 * pr492)
@@ -14427,74 +14464,74 @@ pub fn dynamics_jacobian(
                 - x1136 * x2495 + x732 * x2486
                 - g * (x2466 * pr692 - x1849 * pr139 - x726 * x1844) - x3900 * pr106
                 - x3901 * pr46));
-    let pr494 = x28 * pr124;
+    let pr494 = x32 * pr124;
     // dR/dq[8][9]
-    dq[137] = x27
-        * (ig33 * x1431 + x30 * (x3398 + x3399 - x3436 + x3437 + lam_5 * pr302)
-            - x29 * x3387)
+    dq[137] = x31
+        * (ig33 * x1431 + x34 * (x3398 + x3399 - x3436 + x3437 + lam_5 * pr302)
+            - x33 * x3387)
         + g
-            * ((x27 * (x30 * x3361 - x29 * x3357) - x28 * (x30 * x154 + x1654)) * pr77
+            * ((x31 * (x34 * x3361 - x33 * x3357) - x32 * (x34 * x154 + x1654)) * pr77
                 + mh
-                    * ((x2018 + x27 * x1880) * pr101 + x3361 * pr139 - x154 * pr382
+                    * ((x2018 + x31 * x1880) * pr101 + x3361 * pr139 - x154 * pr382
                         - x726 * x3357 - x160 * x2572))
-        + ih33 * (x55 * x3431 - x124 * x1526)
+        + ih33 * (x59 * x3431 - x128 * x1526)
         + mg
             * (x2530 * pr57 - x1002 * pr319 - x2536 * pr70 + x2535 * pr34 + x1026 * pr389
                 + x1039 * pr320)
         - mh
             * (x729 * x2591 + x1115 * x2610 - x732 * x2601 - x735 * x2602 - x1149 * x2613
-                - x1136 * x2612) + x50 * x3430 - x1510 * x1704 - u1d * x2615
+                - x1136 * x2612) + x54 * x3430 - x1510 * x1704 - u1d * x2615
         + u3d * x3447 + u4d * x3768 - u5d * x3840 + u10d * x3903 + u11d * x3904
         + u12d * x3905 - x3906 - x3907 + u2d * x2966
         - u9d
-            * (2.0 * (x1704 * pr210) + 2.0 * (x124 * pr66)
+            * (2.0 * (x1704 * pr210) + 2.0 * (x128 * pr66)
                 + mg
                     * (2.0 * (x721.powi(2) * pr494) + 2.0 * (x719.powi(2) * pr494)
                         + 2.0 * (x723.powi(2) * pr494))
                 - mh
                     * (2.0 * (x729 * x2610) + 2.0 * (x732 * x2612)
                         - 2.0 * (x735 * x2613))
-                + x27 * x28 * (2.0 * ig11 - 2.0 * ig33 + 2.0 * (ih11 * x30.powi(2))))
-        - x28 * x3845;
+                + x31 * x32 * (2.0 * ig11 - 2.0 * ig33 + 2.0 * (ih11 * x34.powi(2))))
+        - x32 * x3845;
     let pr655 = d13 * x3912;
     // dR/dq[8][10]
     dq[138] = x1985
         - mh
             * (x1115 * x2657 - x729 * x2644 - x732 * x2653 + x735 * x2655 + x1149 * x2659
                 - x1136 * x2658 + g * (x164 * pr325 - x154 * pr390 + x154 * x726)
-                - u1d * x2661 - u2d * x2971) - x27 * (x30 * x3911 - x29 * x1534)
-        + x50 * x3481 - x3482 * pr66 + u3d * x3491 + u4d * x3776 + u5d * x3850
+                - u1d * x2661 - u2d * x2971) - x31 * (x34 * x3911 - x33 * x1534)
+        + x54 * x3481 - x3482 * pr66 + u3d * x3491 + u4d * x3776 + u5d * x3850
         + u9d
             * (mh * (2.0 * (x729 * x2657) + 2.0 * (x732 * x2658) + 2.0 * (x735 * x2659))
-                - (2.0 * (x55 * pr24) - ih11 * (2.0 * pr19 - 2.0 * pr697)) * pr8)
-        + u10d * x3908 + u11d * x3909 - u12d * x3910 + x41 * pr655;
+                - (2.0 * (x59 * pr24) - ih11 * (2.0 * pr19 - 2.0 * pr697)) * pr8)
+        + u10d * x3908 + u11d * x3909 - u12d * x3910 + x45 * pr655;
     // dR/dq[8][11]
     dq[139] = -(mh
         * (x729 * x2673 + x1115 * x2686 - x732 * x2680 + x1149 * x2689 + x1136 * x2687
             + x735 * x2683 + g * (x3913 * pr373 + x160 * pr266) - u1d * x2691
-            - u2d * x2973 - x3918 * pr46) + x55 * x1510 + x3500 * pr8 + u3d * x3508
-        - u4d * x3783 - u5d * x3856 - u10d * x3915 + u11d * x3917 - x50 * x3496
+            - u2d * x2973 - x3918 * pr46) + x59 * x1510 + x3500 * pr8 + u3d * x3508
+        - u4d * x3783 - u5d * x3856 - u10d * x3915 + u11d * x3917 - x54 * x3496
         + u9d
-            * (2.0 * (x55 * pr210) - 2.0 * (x50 * pr66)
+            * (2.0 * (x59 * pr210) - 2.0 * (x54 * pr66)
                 - mh
                     * (2.0 * (x729 * x2686) - 2.0 * (x732 * x2687)
-                        + 2.0 * (x735 * x2689))) - ih33 * (x50 * x1526 + x55 * x1508)
+                        + 2.0 * (x735 * x2689))) - ih33 * (x54 * x1526 + x59 * x1508)
         - x3919);
     // dR/dq[9][2]
     dq[146] = -(u1d * x801 - u2d * x754);
     // dR/dq[9][3]
     dq[147] = mg * (pr51 * pr327 - x2314 * pr30 - x2316 * pr73)
         + mh * (x749 * x2322 - x752 * x2320 - x746 * pr252) + u1d * x2346 - u2d * x2938
-        - u3d * x3135 - x29 * x3895 - g * (x3070 * pr77 + mh * (x345 + x3920 - x3921))
-        - x30 * (x3074 + x3075 - x40 * x3091 - x3092 * pr24);
+        - u3d * x3135 - x33 * x3895 - g * (x3070 * pr77 + mh * (x345 + x3920 - x3921))
+        - x34 * (x3074 + x3075 - x44 * x3091 - x3092 * pr24);
     // dR/dq[9][4]
     dq[148] = x3846 + g * (pr51 * pr428 - x746 * pr353)
         - mg * (x3897 * pr73 + x2392 * pr30 - x3896 * pr51)
         - mh
             * (x746 * (x1142 + x1145 - x2397) - x752 * x2401
                 - x749 * (x1109 - x2402 + x2403)) + u1d * x2429 + u2d * x2946
-        + u3d * x3260 + u4d * x3737 - x29 * x3898
-        - x30 * (x3207 + x3208 + x40 * x3219 - x3220 * pr24);
+        + u3d * x3260 + u4d * x3737 - x33 * x3898
+        - x34 * (x3207 + x3208 + x44 * x3219 - x3220 * pr24);
     let pr342 = g * l5;
     let pr663 = l5.powi(2) * x742;
     // dR/dq[9][8]
@@ -14504,10 +14541,10 @@ pub fn dynamics_jacobian(
                 - x746 * x2481 + x749 * x2487
                 - g * (x1849 * pr175 - x1844 * pr54 - x2466 * pr325) - x3922 * pr106
                 - x3923 * pr46)
-        + x30 * (x3317 - x3318 - pr4 * pr442 + x40 * x3335 - x3336 * pr24)
+        + x34 * (x3317 - x3318 - pr4 * pr442 + x44 * x3335 - x3336 * pr24)
         + mg
             * (x1026 * pr307 + x2469 * pr51 + x1002 * pr450 - x2475 * pr73 - x2473 * pr30
-                - x1039 * pr445 - x3350 * pr342) + x29 * x3902 - u1d * x2506
+                - x1039 * pr445 - x3350 * pr342) + x33 * x3902 - u1d * x2506
         - u2d * x2960 + u3d * x3353 - u4d * x3760 - u5d * x3837 - u9d * x3899
         - u10d
             * (mg
@@ -14515,9 +14552,9 @@ pub fn dynamics_jacobian(
                 - mh
                     * (2.0 * (x746 * pr233) - 2.0 * (x752 * x2504)
                         + 2.0 * (x749 * pr189))));
-    let pr653 = d13 * x124;
+    let pr653 = d13 * x128;
     // dR/dq[9][9]
-    dq[153] = lam_2 * (x47 + d13 * x55)
+    dq[153] = lam_2 * (x51 + d13 * x59)
         + mh
             * (x1136 * pr215 - x752 * x2601 + x1115 * x2617 + x746 * x2591 - x749 * x2602
                 - x1149 * x2618 - g * (x1880 * pr271 + x3361 * pr175 + x3357 * pr54)
@@ -14527,38 +14564,38 @@ pub fn dynamics_jacobian(
                 - x1039 * pr169 - x3446 * pr342) - u1d * x2622 - u2d * x2967
         + u3d * x3449 + u4d * x3769 - u5d * x3841 + u9d * x3903
         - u10d
-            * (mg * (2.0 * (x72 * pr367) - 2.0 * (pr4 * pr663) + 2.0 * (x74 * pr368))
+            * (mg * (2.0 * (x76 * pr367) - 2.0 * (pr4 * pr663) + 2.0 * (x78 * pr368))
                 + mh
                     * (2.0 * (x749 * x2618) - 2.0 * (x746 * x2617)
-                        + 2.0 * (x752 * pr215))) - lam_3 * (x48 - x26 * pr653)
-        + lam_4 * (x49 - x25 * pr653) + x30 * lam_5 * x1695
-        - x29 * (x3398 + x3399 - x3436 + x3437)
-        - x30 * (x3385 + x3386 - x40 * x3430 - x3431 * pr24);
+                        + 2.0 * (x752 * pr215))) - lam_3 * (x52 - x30 * pr653)
+        + lam_4 * (x53 - x29 * pr653) + x34 * lam_5 * x1695
+        - x33 * (x3398 + x3399 - x3436 + x3437)
+        - x34 * (x3385 + x3386 - x44 * x3430 - x3431 * pr24);
     let pr656 = d13 * x3928;
     let pr578 = g * pr17;
     // dR/dq[9][10]
     dq[154] = -(mh
-        * ((x72 * x1115 + x74 * x1149 - x1136 * pr4) * pr101 + x752 * x2653
+        * ((x76 * x1115 + x78 * x1149 - x1136 * pr4) * pr101 + x752 * x2653
             + x746 * x2644 - x749 * x2655 - u1d * x169 * pr101 - u2d * x170 * pr101)
         + u3d * x3492 + u4d * x3777 + u5d * x3851 - u9d * x3908
         + u10d
-            * (x30 * (2.0 * (x752 * pr4) + 2.0 * (x72 * x746) + 2.0 * (x74 * x749))
+            * (x34 * (2.0 * (x752 * pr4) + 2.0 * (x76 * x746) + 2.0 * (x78 * x749))
                 * pr42
-                - x29 * x30 * (2.0 * (ih33 * x41.powi(2)) + ih11 * (2.0 * x852 - 2.0)))
-        - u11d * x3926 + x3929 + u12d * x3927 - x29 * x3911
-        - x30
-            * (x601 + x1533 - x41 * (pr656 + ih33 * x3482 + x164 * pr578)
-                + x40 * x3481));
+                - x33 * x34 * (2.0 * (ih33 * x45.powi(2)) + ih11 * (2.0 * x852 - 2.0)))
+        - u11d * x3926 + x3929 + u12d * x3927 - x33 * x3911
+        - x34
+            * (x601 + x1533 - x45 * (pr656 + ih33 * x3482 + x164 * pr578)
+                + x44 * x3481));
     let pr759 = x3930 * pr272;
     // dR/dq[9][11]
     dq[155] = -(mh
         * (x752 * x2680 - x1115 * pr201 - x749 * x2683 - x1149 * pr202 - x1136 * pr203
-            - x746 * x2673 - (x29 * x3913 - x160 * pr247) * pr86 + u1d * x2699
+            - x746 * x2673 - (x33 * x3913 - x160 * pr247) * pr86 + u1d * x2699
             + u2d * x2974 + x3933 * pr46)
-        + x30 * (x41 * x1510 - x40 * x3496 - ih33 * (x40 * x1526 + x41 * x1508))
-        - x29 * x3500 - u3d * x3510 + u4d * x3785 - u5d * x3858 - u9d * x3915
+        + x34 * (x45 * x1510 - x44 * x3496 - ih33 * (x44 * x1526 + x45 * x1508))
+        - x33 * x3500 - u3d * x3510 + u4d * x3785 - u5d * x3858 - u9d * x3915
         + u10d
-            * (x30.powi(2) * pr759
+            * (x34.powi(2) * pr759
                 + mh
                     * (2.0 * (x752 * pr203) - 2.0 * (x746 * pr201)
                         - 2.0 * (x749 * pr202))) - u11d * x3932 - x3934);
@@ -14569,81 +14606,81 @@ pub fn dynamics_jacobian(
     let pr343 = g * pr0;
     // dR/dq[10][3]
     dq[163] = mh
-        * ((x68 * pr252 - x37 * x2320 - x71 * x2322) * pr0 - x157 * pr343 + pr276 * pr588
-            - pr278 * pr581) - ig33 * x3072 + x3092 * pr40 - x41 * x3091 - u3d * x3136;
+        * ((x72 * pr252 - x41 * x2320 - x75 * x2322) * pr0 - x157 * pr343 + pr276 * pr588
+            - pr278 * pr581) - ig33 * x3072 + x3092 * pr40 - x45 * x3091 - u3d * x3136;
     // dR/dq[10][4]
     dq[164] = -(x1981 - u3d * x3261 - u4d * x3738 + ig33 * x3204 - x3220 * pr40
-        - x41 * x3219
+        - x45 * x3219
         - mh
             * (x3854
-                - (x71 * x1115 - x68 * x1149 - x71 * x2404 - x37 * x2401 + x68 * x2398)
+                - (x75 * x1115 - x72 * x1149 - x75 * x2404 - x41 * x2401 + x72 * x2398)
                     * pr0 + x2430 * pr276 + x2947 * pr278));
     let pr724 = u10d * pr0;
     let pr207 = l6.powi(2) * u12d;
-    let pr498 = x41 * pr207;
+    let pr498 = x45 * pr207;
     let pr243 = l6.powi(2) * u11d;
-    let pr500 = x41.powi(2) * pr243;
+    let pr500 = x45.powi(2) * pr243;
     // dR/dq[10][8]
-    dq[168] = x1985 + x41 * (x3333 + x3334 + pr655) - u3d * x3354 + u4d * x3761
+    dq[168] = x1985 + x45 * (x3333 + x3334 + pr655) - u3d * x3354 + u4d * x3761
         - ig33 * x3314 + x3336 * pr40 - u5d * x3838
         - mh
-            * ((x1115 * pr152 + x68 * x2481 + x1149 * pr184 - x71 * x2487 - x39 * x1136
-                - x37 * x2486) * pr0 - x1844 * pr343 - x2507 * pr276 - x2961 * pr278
+            * ((x1115 * pr152 + x72 * x2481 + x1149 * pr184 - x75 * x2487 - x43 * x1136
+                - x41 * x2486) * pr0 - x1844 * pr343 - x2507 * pr276 - x2961 * pr278
                 - u9d * x3900 * pr0 - x3922 * pr724 - x3935 * pr498
-                + (2.0 * x2173 - 2.0 * (x68 * pr152) - 2.0 * (x71 * pr184)) * pr500);
+                + (2.0 * x2173 - 2.0 * (x72 * pr152) - 2.0 * (x75 * pr184)) * pr500);
     // dR/dq[10][9]
     dq[169] = -(x3844 + x3929
         + mh
-            * ((x37 * x2601 + x1115 * pr32 + x68 * x2591 - x71 * x2602 - x1136 * pr116
+            * ((x41 * x2601 + x1115 * pr32 + x72 * x2591 - x75 * x2602 - x1136 * pr116
                 + x1149 * pr68) * pr0 - x3357 * pr343 - x2623 * pr276 - x2968 * pr278
                 + x3936 * pr498 + x3924 * pr724
-                - (2.0 * x3763 - 2.0 * (x37 * pr116) + 2.0 * (x71 * pr68)) * pr500)
-        + x41 * (x3428 + x3429 + x30 * pr656) - x3431 * pr40 - u4d * x3770 - u5d * x3842
+                - (2.0 * x3763 - 2.0 * (x41 * pr116) + 2.0 * (x75 * pr68)) * pr500)
+        + x45 * (x3428 + x3429 + x34 * pr656) - x3431 * pr40 - u4d * x3770 - u5d * x3842
         - u9d * x3904 + u3d * x3450);
     // dR/dq[10][10]
     dq[170] = x1977 - x3482 * pr40 - u3d * x3493 - u4d * x3778 + u9d * x3909
         + u10d * x3926 - u5d * x3852
-        - x41 * (x3479 + x3480 - d13 * (lam_2 * pr19 + x33 * lam_3 + x34 * lam_4))
+        - x45 * (x3479 + x3480 - d13 * (lam_2 * pr19 + x37 * lam_3 + x38 * lam_4))
         - mh
-            * ((x37 * x2653 - x62 * x1115 - x68 * x2644 + x71 * x2655 - x65 * x1149
-                - x33 * x1136) * pr0 - x154 * pr343 + x165 * pr276 + x166 * pr278
-                + (2.0 * x3772 + 2.0 * x3848 + 2.0 * (x65 * x71)) * pr500
+            * ((x41 * x2653 - x66 * x1115 - x72 * x2644 + x75 * x2655 - x69 * x1149
+                - x37 * x1136) * pr0 - x154 * pr343 + x165 * pr276 + x166 * pr278
+                + (2.0 * x3772 + 2.0 * x3848 + 2.0 * (x69 * x75)) * pr500
                 + x3937 * pr498);
     let pr657 = d13 * x3939;
     // dR/dq[10][11]
     dq[171] = -(u3d * x3513 + u4d * x3790 + u5d * x3860 + u9d * x3917 - u10d * x3932
         - u11d
             * (pr759
-                + l6.powi(2) * mh * (2.0 * x825 + 2.0 * x842 + 2.0 * x71.powi(2))
-                    * pr272) + x41 * (x1902 - x3495 + ih33 * x1526)
+                + l6.powi(2) * mh * (2.0 * x825 + 2.0 * x842 + 2.0 * x75.powi(2))
+                    * pr272) + x45 * (x1902 - x3495 + ih33 * x1526)
         + mh
             * (l6
-                * (x40 * (x68 * x1115 + x71 * x1149 + x37 * x1136)
-                    + x41 * (x37 * x2680 + x68 * x2673 + x71 * x2683))
-                - x40 * x168 * pr65 - x3938 * pr207 - x40 * x167 * pr64)
-        + x40 * (x600 + x1509 - pr657 - ih33 * x1508 + x160 * pr578));
+                * (x44 * (x72 * x1115 + x75 * x1149 + x41 * x1136)
+                    + x45 * (x41 * x2680 + x72 * x2673 + x75 * x2683))
+                - x44 * x168 * pr65 - x3938 * pr207 - x44 * x167 * pr64)
+        + x44 * (x600 + x1509 - pr657 - ih33 * x1508 + x160 * pr578));
     // dR/dq[11][2]
     dq[178] = mh * (x3515 - x3516);
     // dR/dq[11][3]
     dq[179] = -(x3093 + x3094
-        + mh * (x3791 - x3792 + x3793 - l6 * (x173 * pr252 - x51 * x2320 - x176 * x2322))
+        + mh * (x3791 - x3792 + x3793 - l6 * (x173 * pr252 - x55 * x2320 - x176 * x2322))
         - u3d * x3137);
     // dR/dq[11][4]
     dq[180] = -(x3223 - x3224 - u4d * x3739 + u3d * x3263
         - mh
             * (x3862
                 - l6
-                    * (x176 * x1115 - x173 * x1149 - x176 * x2404 - x51 * x2401
+                    * (x176 * x1115 - x173 * x1149 - x176 * x2404 - x55 * x2401
                         + x173 * x2398) + x2431 * pr64 + x2948 * pr65));
     let pr666 = l6 * u9d;
     let pr471 = l6 * u10d;
-    let pr499 = x41 * pr243;
+    let pr499 = x45 * pr243;
     // dR/dq[11][8]
     dq[184] = -(x3339 - x3340 - x3919
         + mh
             * (l6
                 * (x1115 * pr192 + x173 * x2481 + x1149 * pr185 - x176 * x2487
-                    - x54 * x1136 - x51 * x2486) - x1862 * pr86 - x2508 * pr64
+                    - x58 * x1136 - x55 * x2486) - x1862 * pr86 - x2508 * pr64
                 - x2962 * pr65 - x3901 * pr666 - x3923 * pr471 - x3935 * pr499
                 + (2.0 * x2182 - 2.0 * (x173 * pr192) - 2.0 * (x176 * pr185)) * pr207)
         + u3d * x3355 - u4d * x3762 + u5d * x3839);
@@ -14652,16 +14689,16 @@ pub fn dynamics_jacobian(
         - u3d * x3451
         - mh
             * (l6
-                * (x51 * x2601 + x173 * x2591 - x1115 * x2599 - x176 * x2602
+                * (x55 * x2601 + x173 * x2591 - x1115 * x2599 - x176 * x2602
                     + x1136 * pr53 + x1149 * x2573) + x3403 * pr86 + x2624 * pr64
                 + x2969 * pr65 + x3925 * pr471 + x3936 * pr499
-                + (2.0 * x3764 - 2.0 * (x51 * pr53) - 2.0 * (x176 * x2573)) * pr207);
+                + (2.0 * x3764 - 2.0 * (x55 * pr53) - 2.0 * (x176 * x2573)) * pr207);
     // dR/dq[11][10]
-    dq[186] = -(x3485 + x3486 - x40 * pr657 + u3d * x3494 + u4d * x3779 + u5d * x3853
+    dq[186] = -(x3485 + x3486 - x44 * pr657 + u3d * x3494 + u4d * x3779 + u5d * x3853
         + u9d * x3910 + u10d * x3927
         + mh
             * (l6
-                * (x51 * x2653 - x173 * x2644 + x1149 * pr127 + x176 * x2655
+                * (x55 * x2653 - x173 * x2644 + x1149 * pr127 + x176 * x2655
                     + x1136 * pr91 + x1115 * pr75) + x3453 * pr86 + x2662 * pr64
                 + x3937 * pr499
                 - (2.0 * x3773 + 2.0 * x3847 + 2.0 * (x176 * pr127)) * pr207
@@ -14672,34 +14709,34 @@ pub fn dynamics_jacobian(
         + mh
             * (x188 * pr86
                 - l6
-                    * (x51 * x2680 + x173 * x2673 - x177 * x1115 - x180 * x1149
-                        - x56 * x1136 + x176 * x2683) - x191 * pr64 - x192 * pr65
+                    * (x55 * x2680 + x173 * x2673 - x177 * x1115 - x180 * x1149
+                        - x60 * x1136 + x176 * x2683) - x191 * pr64 - x192 * pr65
                 - x359 * pr159 + x3918 * pr666 - x3933 * pr471 + x3938 * pr243
-                - (2.0 * pr732 + 2.0 * (x51 * x56) + 2.0 * (x176 * x180)) * pr207
+                - (2.0 * pr732 + 2.0 * (x55 * x60) + 2.0 * (x176 * x180)) * pr207
                 - x3514 * pr158 - x3861 * pr665)
-        + d13 * (x55 * lam_2 + x56 * lam_3 + x59 * lam_4);
+        + d13 * (x59 * lam_2 + x60 * lam_3 + x63 * lam_4);
     // dR/dq[12][2]
     dq[194] = -(u1d * x802 - u2d * x774);
     // dR/dq[12][3]
-    dq[195] = -(x77 * (x79 * x3108 - x80 * x3942)
+    dq[195] = -(x81 * (x83 * x3108 - x84 * x3942)
         + mi * (pr58 * pr328 - x2329 * pr71 - x2327 * pr35)
-        - mj * (x766 * pr253 + x769 * x2333 - x772 * x2335) + x3104 * pr90 - x95 * x3123
+        - mj * (x766 * pr253 + x769 * x2333 - x772 * x2335) + x3104 * pr90 - x99 * x3123
         - x3124 * pr67 + u1d * x2349 - u2d * x2939 + u3d * x3138
         - g * (x2265 * pr269 + mj * (x426 + x3940 + x3941)));
     // dR/dq[12][4]
-    dq[196] = lam_9 * pr153 + x77 * (x80 * x3945 - x79 * x3233)
+    dq[196] = lam_9 * pr153 + x81 * (x84 * x3945 - x83 * x3233)
         + mi * (x3944 * pr71 + x2410 * pr35 - x3943 * pr58)
         - mj * (x772 * x1318 - x772 * x2422 - x766 * x1352 + x766 * x2416 + x769 * x2419)
-        - u1d * x2432 - u2d * x2949 + u3d * x3264 - x3228 * pr90 - x95 * x3243
+        - u1d * x2432 - u2d * x2949 + u3d * x3264 - x3228 * pr90 - x99 * x3243
         + x3244 * pr67 + u4d * x3740 - g * (pr58 * pr429 - x766 * pr354);
-    let pr510 = x77.powi(2) * pr310;
+    let pr510 = x81.powi(2) * pr310;
     // dR/dq[12][12]
-    dq[204] = -((x93 - d13 * x101) * lam_7 - (x94 + d13 * x104) * lam_8 - x89 * pr443
-        - x77 * (x80 * x3949 - x79 * x3532)
+    dq[204] = -((x97 - d13 * x105) * lam_7 - (x98 + d13 * x108) * lam_8 - x93 * pr443
+        - x81 * (x84 * x3949 - x83 * x3532)
         - mi
             * (x2706 * pr58 + x1208 * pr453 - x2711 * pr71 + x1229 * pr324
-                - x1242 * pr448 - x2710 * pr35 - g * (x80 * x1910 + x79 * x1905) * pr3)
-        + x95 * x3548 + u1d * x2733 - u2d * x2978 - u4d * x3796
+                - x1242 * pr448 - x2710 * pr35 - g * (x84 * x1910 + x83 * x1905) * pr3)
+        + x99 * x3548 + u1d * x2733 - u2d * x2978 - u4d * x3796
         - u13d
             * (mi
                 * (2.0 * (x5 * x758 * pr510) - 2.0 * (x2268 * pr510)
@@ -14713,74 +14750,74 @@ pub fn dynamics_jacobian(
                 - x1339 * x2731 + x769 * x2722
                 - g * (x2704 * pr710 - x1910 * pr140 - x763 * x1905) - x3947 * pr107
                 - x3948 * pr47));
-    let pr512 = x78 * pr125;
+    let pr512 = x82 * pr125;
     // dR/dq[12][13]
-    dq[205] = x77
-        * (ii33 * x1547 + x80 * (x3611 + x3612 - x3649 + x3650 + lam_9 * pr303)
-            - x79 * x3600)
+    dq[205] = x81
+        * (ii33 * x1547 + x84 * (x3611 + x3612 - x3649 + x3650 + lam_9 * pr303)
+            - x83 * x3600)
         + g
-            * ((x77 * (x80 * x3574 - x79 * x3570) - x78 * (x80 * x198 + x1656)) * pr78
+            * ((x81 * (x84 * x3574 - x83 * x3570) - x82 * (x84 * x198 + x1656)) * pr78
                 + mj
-                    * ((x2053 + x77 * x1941) * pr104 + x3574 * pr140 - x198 * pr387
+                    * ((x2053 + x81 * x1941) * pr104 + x3574 * pr140 - x198 * pr387
                         - x763 * x3570 - x204 * x2807))
-        + ij33 * (x100 * x3644 - x128 * x1642)
+        + ij33 * (x104 * x3644 - x132 * x1642)
         + mi
             * (x2766 * pr58 - x1208 * pr321 - x2771 * pr71 + x2770 * pr35 + x1229 * pr391
                 + x1242 * pr322)
         - mj
             * (x766 * x2826 + x1318 * x2845 - x769 * x2836 - x772 * x2837 - x1352 * x2848
-                - x1339 * x2847) + x95 * x3643 - x1626 * x1735 - u1d * x2850
+                - x1339 * x2847) + x99 * x3643 - x1626 * x1735 - u1d * x2850
         + u3d * x3660 - u4d * x3805 - u5d * x3867 + u14d * x3950 + u15d * x3951
         + u16d * x3952 - x3953 - x3954 + u2d * x2985
         - u13d
-            * (2.0 * (x1735 * pr212) + 2.0 * (x128 * pr67)
+            * (2.0 * (x1735 * pr212) + 2.0 * (x132 * pr67)
                 + mi
                     * (2.0 * (x758.powi(2) * pr512) + 2.0 * (x756.powi(2) * pr512)
                         + 2.0 * (x760.powi(2) * pr512))
                 - mj
                     * (2.0 * (x766 * x2845) + 2.0 * (x769 * x2847)
                         - 2.0 * (x772 * x2848))
-                + x77 * x78 * (2.0 * ii11 - 2.0 * ii33 + 2.0 * (ij11 * x80.powi(2))))
-        - x78 * x3872;
+                + x81 * x82 * (2.0 * ii11 - 2.0 * ii33 + 2.0 * (ij11 * x84.powi(2))))
+        - x82 * x3872;
     let pr658 = d13 * x3959;
     // dR/dq[12][14]
     dq[206] = x1986
         - mj
             * (x1318 * x2892 - x766 * x2879 - x769 * x2888 + x772 * x2890 + x1352 * x2894
                 - x1339 * x2893 + g * (x208 * pr326 - x198 * pr392 + x198 * x763)
-                - u1d * x2896 - u2d * x2990) - x77 * (x80 * x3958 - x79 * x1650)
-        + x95 * x3694 - x3695 * pr67 + u3d * x3704 - u4d * x3813 + u5d * x3877
+                - u1d * x2896 - u2d * x2990) - x81 * (x84 * x3958 - x83 * x1650)
+        + x99 * x3694 - x3695 * pr67 + u3d * x3704 - u4d * x3813 + u5d * x3877
         + u13d
             * (mj * (2.0 * (x766 * x2892) + 2.0 * (x769 * x2893) + 2.0 * (x772 * x2894))
-                - (2.0 * (x100 * pr25) - ij11 * (2.0 * pr20 - 2.0 * pr715)) * pr9)
-        + u14d * x3955 + u15d * x3956 - u16d * x3957 + x91 * pr658;
+                - (2.0 * (x104 * pr25) - ij11 * (2.0 * pr20 - 2.0 * pr715)) * pr9)
+        + u14d * x3955 + u15d * x3956 - u16d * x3957 + x95 * pr658;
     // dR/dq[12][15]
     dq[207] = -(mj
         * (x766 * x2908 + x1318 * x2921 - x769 * x2915 + x1352 * x2924 + x1339 * x2922
             + x772 * x2918 + g * (x3960 * pr374 + x204 * pr267) - u1d * x2926
-            - u2d * x2992 - x3965 * pr47) + x100 * x1626 + x3713 * pr9 + u3d * x3721
-        + u4d * x3820 - u5d * x3883 - u14d * x3962 + u15d * x3964 - x95 * x3709
+            - u2d * x2992 - x3965 * pr47) + x104 * x1626 + x3713 * pr9 + u3d * x3721
+        + u4d * x3820 - u5d * x3883 - u14d * x3962 + u15d * x3964 - x99 * x3709
         + u13d
-            * (2.0 * (x100 * pr212) - 2.0 * (x95 * pr67)
+            * (2.0 * (x104 * pr212) - 2.0 * (x99 * pr67)
                 - mj
                     * (2.0 * (x766 * x2921) - 2.0 * (x769 * x2922)
-                        + 2.0 * (x772 * x2924))) - ij33 * (x95 * x1642 + x100 * x1624)
+                        + 2.0 * (x772 * x2924))) - ij33 * (x99 * x1642 + x104 * x1624)
         - x3966);
     // dR/dq[13][2]
     dq[210] = -(u1d * x803 - u2d * x791);
     // dR/dq[13][3]
     dq[211] = mi * (pr52 * pr328 - x2327 * pr31 - x2329 * pr74)
         + mj * (x786 * x2335 - x789 * x2333 - x783 * pr253) + u1d * x2352 - u2d * x2940
-        - u3d * x3139 - x79 * x3942 - g * (x3102 * pr78 + mj * (x428 + x3967 - x3968))
-        - x80 * (x3106 + x3107 - x90 * x3123 - x3124 * pr25);
+        - u3d * x3139 - x83 * x3942 - g * (x3102 * pr78 + mj * (x428 + x3967 - x3968))
+        - x84 * (x3106 + x3107 - x94 * x3123 - x3124 * pr25);
     // dR/dq[13][4]
     dq[212] = x3873 + g * (pr52 * pr429 - x783 * pr354)
         - mi * (x3944 * pr74 + x2410 * pr31 - x3943 * pr52)
         - mj
             * (x783 * (x1345 + x1348 - x2415) - x789 * x2419
                 - x786 * (x1312 - x2420 + x2421)) + u1d * x2433 + u2d * x2950
-        + u3d * x3265 + u4d * x3741 - x79 * x3945
-        - x80 * (x3231 + x3232 + x90 * x3243 - x3244 * pr25);
+        + u3d * x3265 + u4d * x3741 - x83 * x3945
+        - x84 * (x3231 + x3232 + x94 * x3243 - x3244 * pr25);
     let pr664 = l5.powi(2) * x779;
     // dR/dq[13][12]
     dq[220] = -(x3953 + x3954
@@ -14789,10 +14826,10 @@ pub fn dynamics_jacobian(
                 - x783 * x2717 + x786 * x2723
                 - g * (x1910 * pr177 - x1905 * pr56 - x2704 * pr326) - x3969 * pr107
                 - x3970 * pr47)
-        + x80 * (x3530 - x3531 - pr5 * pr443 + x90 * x3548 - x3549 * pr25)
+        + x84 * (x3530 - x3531 - pr5 * pr443 + x94 * x3548 - x3549 * pr25)
         + mi
             * (x1229 * pr308 + x2706 * pr52 + x1208 * pr451 - x2711 * pr74 - x2710 * pr31
-                - x1242 * pr446 - x3563 * pr342) + x79 * x3949 - u1d * x2742
+                - x1242 * pr446 - x3563 * pr342) + x83 * x3949 - u1d * x2742
         - u2d * x2979 + u3d * x3566 - u4d * x3797 - u5d * x3864 - u13d * x3946
         - u14d
             * (mi
@@ -14800,9 +14837,9 @@ pub fn dynamics_jacobian(
                 - mj
                     * (2.0 * (x783 * pr235) - 2.0 * (x789 * x2740)
                         + 2.0 * (x786 * pr191))));
-    let pr654 = d13 * x128;
+    let pr654 = d13 * x132;
     // dR/dq[13][13]
-    dq[221] = lam_6 * (x92 + d13 * x100)
+    dq[221] = lam_6 * (x96 + d13 * x104)
         + mj
             * (x1339 * pr218 - x789 * x2836 + x1318 * x2852 + x783 * x2826 - x786 * x2837
                 - x1352 * x2853 - g * (x1941 * pr274 + x3574 * pr177 + x3570 * pr56)
@@ -14812,38 +14849,38 @@ pub fn dynamics_jacobian(
                 - x1242 * pr170 - x3659 * pr342) - u1d * x2857 - u2d * x2986
         + u3d * x3662 + u4d * x3806 - u5d * x3868 + u13d * x3950
         - u14d
-            * (mi * (2.0 * (x117 * pr369) - 2.0 * (pr5 * pr664) + 2.0 * (x119 * pr370))
+            * (mi * (2.0 * (x121 * pr369) - 2.0 * (pr5 * pr664) + 2.0 * (x123 * pr370))
                 + mj
                     * (2.0 * (x786 * x2853) - 2.0 * (x783 * x2852)
-                        + 2.0 * (x789 * pr218))) - lam_7 * (x93 - x76 * pr654)
-        + lam_8 * (x94 - x75 * pr654) + x80 * lam_9 * x1726
-        - x79 * (x3611 + x3612 - x3649 + x3650)
-        - x80 * (x3598 + x3599 - x90 * x3643 - x3644 * pr25);
+                        + 2.0 * (x789 * pr218))) - lam_7 * (x97 - x80 * pr654)
+        + lam_8 * (x98 - x79 * pr654) + x84 * lam_9 * x1726
+        - x83 * (x3611 + x3612 - x3649 + x3650)
+        - x84 * (x3598 + x3599 - x94 * x3643 - x3644 * pr25);
     let pr659 = d13 * x3975;
     let pr579 = g * pr18;
     // dR/dq[13][14]
     dq[222] = -(mj
-        * ((x117 * x1318 + x119 * x1352 - x1339 * pr5) * pr104 + x789 * x2888
+        * ((x121 * x1318 + x123 * x1352 - x1339 * pr5) * pr104 + x789 * x2888
             + x783 * x2879 - x786 * x2890 - u1d * x213 * pr104 - u2d * x214 * pr104)
         + u3d * x3705 + u4d * x3814 + u5d * x3878 - u13d * x3955
         + u14d
-            * (x80 * (2.0 * (x789 * pr5) + 2.0 * (x117 * x783) + 2.0 * (x119 * x786))
+            * (x84 * (2.0 * (x789 * pr5) + 2.0 * (x121 * x783) + 2.0 * (x123 * x786))
                 * pr43
-                - x79 * x80 * (2.0 * (ij33 * x91.powi(2)) + ij11 * (2.0 * x854 - 2.0)))
-        - u15d * x3973 + x3976 + u16d * x3974 - x79 * x3958
-        - x80
-            * (x678 + x1649 - x91 * (pr659 + ij33 * x3695 + x208 * pr579)
-                + x90 * x3694));
+                - x83 * x84 * (2.0 * (ij33 * x95.powi(2)) + ij11 * (2.0 * x854 - 2.0)))
+        - u15d * x3973 + x3976 + u16d * x3974 - x83 * x3958
+        - x84
+            * (x678 + x1649 - x95 * (pr659 + ij33 * x3695 + x208 * pr579)
+                + x94 * x3694));
     let pr760 = x3977 * pr275;
     // dR/dq[13][15]
     dq[223] = -(mj
         * (x789 * x2915 - x1318 * pr204 - x786 * x2918 - x1352 * pr205 - x1339 * pr206
-            - x783 * x2908 - (x79 * x3960 - x204 * pr250) * pr86 + u1d * x2934
+            - x783 * x2908 - (x83 * x3960 - x204 * pr250) * pr86 + u1d * x2934
             + u2d * x2993 + x3980 * pr47)
-        + x80 * (x91 * x1626 - x90 * x3709 - ij33 * (x90 * x1642 + x91 * x1624))
-        - x79 * x3713 - u3d * x3723 + u4d * x3822 - u5d * x3885 - u13d * x3962
+        + x84 * (x95 * x1626 - x94 * x3709 - ij33 * (x94 * x1642 + x95 * x1624))
+        - x83 * x3713 - u3d * x3723 + u4d * x3822 - u5d * x3885 - u13d * x3962
         + u14d
-            * (x80.powi(2) * pr760
+            * (x84.powi(2) * pr760
                 + mj
                     * (2.0 * (x789 * pr206) - 2.0 * (x783 * pr204)
                         - 2.0 * (x786 * pr205))) - u15d * x3979 - x3981);
@@ -14854,82 +14891,83 @@ pub fn dynamics_jacobian(
     let pr344 = g * pr1;
     // dR/dq[14][3]
     dq[227] = mj
-        * ((x113 * pr253 - x87 * x2333 - x116 * x2335) * pr1 - x201 * pr344
-            + pr277 * pr589 - pr279 * pr582) - ii33 * x3104 + x3124 * pr41 - x91 * x3123
+        * ((x117 * pr253 - x91 * x2333 - x120 * x2335) * pr1 - x201 * pr344
+            + pr277 * pr589 - pr279 * pr582) - ii33 * x3104 + x3124 * pr41 - x95 * x3123
         - u3d * x3140;
     // dR/dq[14][4]
     dq[228] = -(x1984 - u3d * x3266 - u4d * x3742 + ii33 * x3228 - x3244 * pr41
-        - x91 * x3243
+        - x95 * x3243
         - mj
             * (x3881
-                - (x116 * x1318 - x113 * x1352 - x116 * x2422 - x87 * x2419
-                    + x113 * x2416) * pr1 + x2434 * pr277 + x2951 * pr279));
+                - (x120 * x1318 - x117 * x1352 - x120 * x2422 - x91 * x2419
+                    + x117 * x2416) * pr1 + x2434 * pr277 + x2951 * pr279));
     let pr727 = u14d * pr1;
     let pr208 = l6.powi(2) * u16d;
-    let pr516 = x91 * pr208;
+    let pr516 = x95 * pr208;
     let pr244 = l6.powi(2) * u15d;
-    let pr518 = x91.powi(2) * pr244;
+    let pr518 = x95.powi(2) * pr244;
     // dR/dq[14][12]
-    dq[236] = x1986 + x91 * (x3546 + x3547 + pr658) - u3d * x3567 + u4d * x3798
+    dq[236] = x1986 + x95 * (x3546 + x3547 + pr658) - u3d * x3567 + u4d * x3798
         - ii33 * x3527 + x3549 * pr41 - u5d * x3865
         - mj
-            * ((x1318 * pr153 + x113 * x2717 + x1352 * pr186 - x116 * x2723 - x89 * x1339
-                - x87 * x2722) * pr1 - x1905 * pr344 - x2743 * pr277 - x2980 * pr279
+            * ((x1318 * pr153 + x117 * x2717 + x1352 * pr186 - x120 * x2723 - x93 * x1339
+                - x91 * x2722) * pr1 - x1905 * pr344 - x2743 * pr277 - x2980 * pr279
                 - u13d * x3947 * pr1 - x3969 * pr727 - x3982 * pr516
-                + (2.0 * x2199 - 2.0 * (x113 * pr153) - 2.0 * (x116 * pr186)) * pr518);
+                + (2.0 * x2199 - 2.0 * (x117 * pr153) - 2.0 * (x120 * pr186)) * pr518);
     // dR/dq[14][13]
     dq[237] = -(x3871 + x3976
         + mj
-            * ((x87 * x2836 + x1318 * pr33 + x113 * x2826 - x116 * x2837 - x1339 * pr119
+            * ((x91 * x2836 + x1318 * pr33 + x117 * x2826 - x120 * x2837 - x1339 * pr119
                 + x1352 * pr69) * pr1 - x3570 * pr344 - x2858 * pr277 - x2987 * pr279
                 + x3983 * pr516 + x3971 * pr727
-                - (2.0 * x3800 - 2.0 * (x87 * pr119) + 2.0 * (x116 * pr69)) * pr518)
-        + x91 * (x3641 + x3642 + x80 * pr659) - x3644 * pr41 - u4d * x3807 - u5d * x3869
+                - (2.0 * x3800 - 2.0 * (x91 * pr119) + 2.0 * (x120 * pr69)) * pr518)
+        + x95 * (x3641 + x3642 + x84 * pr659) - x3644 * pr41 - u4d * x3807 - u5d * x3869
         - u13d * x3951 + u3d * x3663);
     // dR/dq[14][14]
     dq[238] = x1978 - x3695 * pr41 - u3d * x3706 - u4d * x3815 + u13d * x3956
         + u14d * x3973 - u5d * x3879
-        - x91 * (x3692 + x3693 - d13 * (lam_6 * pr20 + x83 * lam_7 + x84 * lam_8))
+        - x95 * (x3692 + x3693 - d13 * (lam_6 * pr20 + x87 * lam_7 + x88 * lam_8))
         - mj
-            * ((x87 * x2888 - x107 * x1318 - x113 * x2879 + x116 * x2890 - x110 * x1352
-                - x83 * x1339) * pr1 - x198 * pr344 + x209 * pr277 + x210 * pr279
-                + (2.0 * x3809 + 2.0 * x3875 + 2.0 * (x110 * x116)) * pr518
+            * ((x91 * x2888 - x111 * x1318 - x117 * x2879 + x120 * x2890 - x114 * x1352
+                - x87 * x1339) * pr1 - x198 * pr344 + x209 * pr277 + x210 * pr279
+                + (2.0 * x3809 + 2.0 * x3875 + 2.0 * (x114 * x120)) * pr518
                 + x3984 * pr516);
     let pr660 = d13 * x3986;
     // dR/dq[14][15]
     dq[239] = -(u3d * x3726 + u4d * x3827 + u5d * x3887 + u13d * x3964 - u14d * x3979
         - u15d
             * (pr760
-                + l6.powi(2) * mj * (2.0 * x828 + 2.0 * x845 + 2.0 * x116.powi(2))
-                    * pr275) + x91 * (x1963 - x3708 + ij33 * x1642)
+                + l6.powi(2) * mj * (2.0 * x828 + 2.0 * x845 + 2.0 * x120.powi(2))
+                    * pr275) + x95 * (x1963 - x3708 + ij33 * x1642)
         + mj
             * (l6
-                * (x90 * (x113 * x1318 + x116 * x1352 + x87 * x1339)
-                    + x91 * (x87 * x2915 + x113 * x2908 + x116 * x2918))
-                - x90 * x212 * pr65 - x3985 * pr208 - x90 * x211 * pr64)
-        + x90 * (x677 + x1625 - pr660 - ij33 * x1624 + x204 * pr579));
+                * (x94 * (x117 * x1318 + x120 * x1352 + x91 * x1339)
+                    + x95 * (x91 * x2915 + x117 * x2908 + x120 * x2918))
+                - x94 * x212 * pr65 - x3985 * pr208 - x94 * x211 * pr64)
+        + x94 * (x677 + x1625 - pr660 - ij33 * x1624 + x204 * pr579));
     // dR/dq[15][2]
     dq[242] = mj * (x3728 - x3729);
     // dR/dq[15][3]
     dq[243] = -(x3125 + x3126
-        + mj * (x3828 - x3829 + x3830 - l6 * (x217 * pr253 - x96 * x2333 - x220 * x2335))
+        + mj
+            * (x3828 - x3829 + x3830 - l6 * (x217 * pr253 - x100 * x2333 - x220 * x2335))
         - u3d * x3141);
     // dR/dq[15][4]
     dq[244] = -(x3247 - x3248 - u4d * x3743 + u3d * x3268
         - mj
             * (x3889
                 - l6
-                    * (x220 * x1318 - x217 * x1352 - x220 * x2422 - x96 * x2419
+                    * (x220 * x1318 - x217 * x1352 - x220 * x2422 - x100 * x2419
                         + x217 * x2416) + x2435 * pr64 + x2952 * pr65));
     let pr667 = l6 * u13d;
     let pr472 = l6 * u14d;
-    let pr517 = x91 * pr244;
+    let pr517 = x95 * pr244;
     // dR/dq[15][12]
     dq[252] = -(x3552 - x3553 - x3966
         + mj
             * (l6
                 * (x1318 * pr193 + x217 * x2717 + x1352 * pr187 - x220 * x2723
-                    - x99 * x1339 - x96 * x2722) - x1923 * pr86 - x2744 * pr64
+                    - x103 * x1339 - x100 * x2722) - x1923 * pr86 - x2744 * pr64
                 - x2981 * pr65 - x3948 * pr667 - x3970 * pr472 - x3982 * pr517
                 + (2.0 * x2208 - 2.0 * (x217 * pr193) - 2.0 * (x220 * pr187)) * pr208)
         + u3d * x3568 - u4d * x3799 + u5d * x3866);
@@ -14938,16 +14976,16 @@ pub fn dynamics_jacobian(
         - u3d * x3664
         - mj
             * (l6
-                * (x96 * x2836 + x217 * x2826 - x1318 * x2834 - x220 * x2837
+                * (x100 * x2836 + x217 * x2826 - x1318 * x2834 - x220 * x2837
                     + x1339 * pr55 + x1352 * x2808) + x3616 * pr86 + x2859 * pr64
                 + x2988 * pr65 + x3972 * pr472 + x3983 * pr517
-                + (2.0 * x3801 - 2.0 * (x96 * pr55) - 2.0 * (x220 * x2808)) * pr208);
+                + (2.0 * x3801 - 2.0 * (x100 * pr55) - 2.0 * (x220 * x2808)) * pr208);
     // dR/dq[15][14]
-    dq[254] = -(x3698 + x3699 - x90 * pr660 + u3d * x3707 + u4d * x3816 + u5d * x3880
+    dq[254] = -(x3698 + x3699 - x94 * pr660 + u3d * x3707 + u4d * x3816 + u5d * x3880
         + u13d * x3957 + u14d * x3974
         + mj
             * (l6
-                * (x96 * x2888 - x217 * x2879 + x1352 * pr131 + x220 * x2890
+                * (x100 * x2888 - x217 * x2879 + x1352 * pr131 + x220 * x2890
                     + x1339 * pr93 + x1318 * pr76) + x3666 * pr86 + x2897 * pr64
                 + x3984 * pr517
                 - (2.0 * x3810 + 2.0 * x3874 + 2.0 * (x220 * pr131)) * pr208
@@ -14957,12 +14995,12 @@ pub fn dynamics_jacobian(
         + mj
             * (x232 * pr86
                 - l6
-                    * (x96 * x2915 + x217 * x2908 - x221 * x1318 - x224 * x1352
-                        - x101 * x1339 + x220 * x2918) - x235 * pr64 - x236 * pr65
+                    * (x100 * x2915 + x217 * x2908 - x221 * x1318 - x224 * x1352
+                        - x105 * x1339 + x220 * x2918) - x235 * pr64 - x236 * pr65
                 - x442 * pr159 + x3965 * pr667 - x3980 * pr472 + x3985 * pr244
-                - (2.0 * pr734 + 2.0 * (x96 * x101) + 2.0 * (x220 * x224)) * pr208
+                - (2.0 * pr734 + 2.0 * (x100 * x105) + 2.0 * (x220 * x224)) * pr208
                 - x3727 * pr158 - x3888 * pr665)
-        + d13 * (x100 * lam_6 + x101 * lam_7 + x104 * lam_8);
+        + d13 * (x104 * lam_6 + x105 * lam_7 + x108 * lam_8);
     *du = [0.0; 256];
     // dR/du[0][2]
     du[2] = mc * (x1 * x3988 - x0 * x3990) - (2.0 * (x0 * pr16) - 2.0 * pr591) * pr168
@@ -15037,7 +15075,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][2]
     du[34] = x2
         * (x3 * x3148 - x5 * (x1992 + x4182 - x4183 - x4184 - x4185 + x4190 - x4191)
-            - x4 * x4265) + mc * (x3990 * pr357 - x137 * x3988)
+            - x4 * x4265) + mc * (x3990 * pr357 - x141 * x3988)
         + me * (x690 * x3993 - x693 * x3991) + mf * (x697 * x3996 - x265 * x3994)
         + mg * (x701 * x3998 + x287 * x3999) + mj * (x704 * x4004 - x411 * x4005)
         + x3 * (x2 * x3017 + x4186 - x4187)
@@ -15054,7 +15092,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][3]
     du[35] = x2
         * (2.0 * x4335 - x5 * (x2074 - x2075 - x2082 - x4267 + x4268 + x4270)
-            - x4 * x4334) + mc * (x3989 * pr730 - x137 * pr761 - x4007 * pr731)
+            - x4 * x4334) + mc * (x3989 * pr730 - x141 * pr761 - x4007 * pr731)
         + mg * (x701 * pr329 - x4020 * pr81 + x4019 * pr122)
         + mh * (x702 * pr254 + x4024 * pr28 + x4023 * pr44)
         + mi * (x4027 * pr123 - x4028 * pr82 - x703 * pr330)
@@ -15068,7 +15106,7 @@ pub fn dynamics_jacobian(
         - mf * (x4013 * pr134 + x4014 * pr396 - x4016 * pr297)
         - x3 * (x2077 - x2078 - x2079 - x2080 + x2081 + pr571);
     // dR/du[2][4]
-    du[36] = mc * (x137 * pr602 + x4035 * pr357 + x4034 * pr228)
+    du[36] = mc * (x141 * pr602 + x4035 * pr357 + x4034 * pr228)
         + me * (x690 * x4040 + x4041 * pr298 - x4039 * pr141)
         + mf * (x697 * x4045 + x4046 * pr297 - x4044 * pr134)
         + mg * (x701 * x4050 + x4052 * pr122 + x4053 * pr81)
@@ -15126,9 +15164,9 @@ pub fn dynamics_jacobian(
     du[50] = -(x5 * x4265 + x2 * (2.0 * x4335 + x3988 * pr181)
         + me * (x3991 * pr598 - x3991 * pr361) + mf * (x3994 * pr599 - x3994 * pr441)
         + mh * (x329 * pr299 - x330 * pr264) + mj * (x412 * pr300 + x413 * pr265)
-        + x4224 * pr96 - x62 * x4229 - x173 * x4237 - x4238 * pr79 + x4245 * pr98
-        - x107 * x4250 - x217 * x4258 - x4259 * pr80 - x3999 * pr671 - x4003 * pr678
-        + x68 * x4234 + x68 * x4243 + x113 * x4255 + x113 * x4264
+        + x4224 * pr96 - x66 * x4229 - x173 * x4237 - x4238 * pr79 + x4245 * pr98
+        - x111 * x4250 - x217 * x4258 - x4259 * pr80 - x3999 * pr671 - x4003 * pr678
+        + x72 * x4234 + x72 * x4243 + x117 * x4255 + x117 * x4264
         - x4
             * (x1992 + x4182 - x4183 - x4184 - x4185 + x4190 - x4191 - x7 * x4519
                 + x6 * x4517));
@@ -15137,9 +15175,9 @@ pub fn dynamics_jacobian(
         * (x2074 - x2075 - x2082 - x4267 + x4268 + x4270 + x6 * x4520 - x7 * x4522)
         + pr181 * pr552 - me * (x707 * x4011 - x4009 * pr15)
         - mh * (x330 * x4024 - x329 * x4023) + mi * (x371 * x4027 - x372 * x4028)
-        + mj * (x412 * x4031 + x413 * x4032) + x4291 * pr96 - x62 * x4296 + x68 * x4303
-        - x173 * x4306 + x4307 * pr79 + x68 * x4310 + x4314 * pr98 - x107 * x4319
-        + x113 * x4326 - x217 * x4329 + x4330 * pr80 + x113 * x4333
+        + mj * (x412 * x4031 + x413 * x4032) + x4291 * pr96 - x66 * x4296 + x72 * x4303
+        - x173 * x4306 + x4307 * pr79 + x72 * x4310 + x4314 * pr98 - x111 * x4319
+        + x117 * x4326 - x217 * x4329 + x4330 * pr80 + x117 * x4333
         + mf * (x4013 * pr23 + x709 * x4016) + mg * (x289 * x4020 + x288 * x4019)
         - x5 * x4334;
     // dR/du[3][4]
@@ -15148,8 +15186,8 @@ pub fn dynamics_jacobian(
         + me * (x707 * x4041 + x4039 * pr15) + mf * (x709 * x4046 + x4044 * pr23)
         + mg * (x288 * x4052 - x289 * x4053) + mh * (x329 * x4059 - x330 * x4060)
         + mi * (x371 * x4066 + x372 * x4067) + mj * (x412 * x4073 + x413 * x4074)
-        + x62 * x4355 - x68 * x4360 + x173 * x4365 - x68 * x4369 + x107 * x4378
-        - x113 * x4383 + x217 * x4388 - x113 * x4392 + x4349 * pr96 - x4366 * pr79
+        + x66 * x4355 - x72 * x4360 + x173 * x4365 - x72 * x4369 + x111 * x4378
+        - x117 * x4383 + x217 * x4388 - x117 * x4392 + x4349 * pr96 - x4366 * pr79
         + x4372 * pr98 - x4389 * pr80 - x5 * x4393;
     // dR/du[3][5]
     du[53] = -(id22 * x453);
@@ -15159,55 +15197,55 @@ pub fn dynamics_jacobian(
     // dR/du[3][7]
     du[55] = -(x4401 * pr83 - x5 * x4402);
     // dR/du[3][8]
-    du[56] = mg * (x288 * x4090 - x289 * x4091) - x4406 * pr96 - x62 * x4410
-        - x68 * x4413 - x173 * x4420 + x4421 * pr79 - x68 * x4424
+    du[56] = mg * (x288 * x4090 - x289 * x4091) - x4406 * pr96 - x66 * x4410
+        - x72 * x4413 - x173 * x4420 + x4421 * pr79 - x72 * x4424
         - mh * (x330 * x4101 + x329 * x4100);
     // dR/du[3][9]
     du[57] = mg * (x288 * x4110 - x289 * x4111) + mh * (x329 * x4120 + x330 * x4121)
-        + x173 * x4443 + x4444 * pr79 + x68 * x4447 + x4426 * pr96 + x62 * x4429
-        - x68 * x4431;
+        + x173 * x4443 + x4444 * pr79 + x72 * x4447 + x4426 * pr96 + x66 * x4429
+        - x72 * x4431;
     // dR/du[3][10]
-    du[58] = x173 * x4453 + x4454 * pr79 - x68 * x4457
-        + mh * (x330 * x4125 + x329 * x4124) - x62 * x4449 - x68 * x4451;
+    du[58] = x173 * x4453 + x4454 * pr79 - x72 * x4457
+        + mh * (x330 * x4125 + x329 * x4124) - x66 * x4449 - x72 * x4451;
     // dR/du[3][11]
     du[59] = x173 * x4458 + x4459 * pr79 + mh * (x330 * x4130 + x329 * x4129);
     // dR/du[3][12]
     du[60] = mi * (x371 * x4137 + x372 * x4138) + mj * (x413 * x4148 - x412 * x4147)
-        - x4463 * pr98 - x107 * x4467 - x113 * x4470 - x217 * x4477 + x4478 * pr80
-        - x113 * x4481;
+        - x4463 * pr98 - x111 * x4467 - x117 * x4470 - x217 * x4477 + x4478 * pr80
+        - x117 * x4481;
     // dR/du[3][13]
     du[61] = mi * (x371 * x4157 + x372 * x4158) + mj * (x412 * x4167 - x413 * x4168)
-        + x217 * x4500 + x4501 * pr80 + x113 * x4504 + x4483 * pr98 + x107 * x4486
-        - x113 * x4488;
+        + x217 * x4500 + x4501 * pr80 + x117 * x4504 + x4483 * pr98 + x111 * x4486
+        - x117 * x4488;
     // dR/du[3][14]
     du[62] = -(mj * (x413 * x4172 - x412 * x4171) - x217 * x4510 - x4511 * pr80
-        + x113 * x4514 + x107 * x4506 + x113 * x4508);
+        + x117 * x4514 + x111 * x4506 + x117 * x4508);
     // dR/du[3][15]
     du[63] = -(mj * (x413 * x4177 - x412 * x4176) - x217 * x4515 - x4516 * pr80);
     // dR/du[4][2]
     du[66] = x4186 - x4187 + x2 * x3831 + x6 * x4519 + x7 * x4517
-        - mc * (x140 * x3990 + x3988 * pr228) - me * (x713 * x3993 + x3991 * pr141)
+        - mc * (x144 * x3990 + x3988 * pr228) - me * (x713 * x3993 + x3991 * pr141)
         - mf * (x262 * x3996 + x3994 * pr134) - mg * (x297 * x3998 - x3999 * pr435)
         - mh * (x350 * pr264 - x341 * x4000) - mi * (x380 * x4002 - x4003 * pr436)
-        - mj * (x433 * pr265 - x424 * x4004) + x33 * x4229 + x4224 * pr135 + x51 * x4237
-        + x4238 * pr97 + x83 * x4250 + x4245 * pr136 + x96 * x4258 + x4259 * pr99
-        - x37 * x4234 - x37 * x4243 - x87 * x4255 - x87 * x4264;
+        - mj * (x433 * pr265 - x424 * x4004) + x37 * x4229 + x4224 * pr135 + x55 * x4237
+        + x4238 * pr97 + x87 * x4250 + x4245 * pr136 + x100 * x4258 + x4259 * pr99
+        - x41 * x4234 - x41 * x4243 - x91 * x4255 - x91 * x4264;
     // dR/du[4][3]
     du[67] = -(x2077 - x2078 - x2079 - x2080 + x2081 + pr571
         + mc * (x4006 * pr413 - x4007 * pr394) + me * (x693 * x4009 - x4010 * pr543)
         + mf * (x265 * x4013 - x4014 * pr395) + mg * (x300 * x4020 + x297 * pr329)
         - mh * (x350 * x4024 - x341 * pr254) + mi * (x383 * x4028 + x380 * pr330)
-        - mj * (x433 * x4032 - x424 * pr255) + x33 * x4296 - x37 * x4303 + x4291 * pr135
-        + x51 * x4306 - x4307 * pr97 - x37 * x4310 + x83 * x4319 - x87 * x4326
-        + x4314 * pr136 + x96 * x4329 - x4330 * pr99 - x87 * x4333 - x7 * x4520
+        - mj * (x433 * x4032 - x424 * pr255) + x37 * x4296 - x41 * x4303 + x4291 * pr135
+        + x55 * x4306 - x4307 * pr97 - x41 * x4310 + x87 * x4319 - x91 * x4326
+        + x4314 * pr136 + x100 * x4329 - x4330 * pr99 - x91 * x4333 - x7 * x4520
         - x6 * x4522);
     // dR/du[4][4]
-    du[68] = -(x6 * x4524 + x7 * x4523 + mc * (x140 * x4035 - x137 * x4034)
+    du[68] = -(x6 * x4524 + x7 * x4523 + mc * (x144 * x4035 - x141 * x4034)
         + me * (x713 * x4040 + x693 * x4039) + mf * (x262 * x4045 + x265 * x4044)
         - mg * (x300 * x4053 - x297 * x4050) - mh * (x350 * x4060 - x341 * x4057)
         - mi * (x383 * x4067 - x380 * x4064) - mj * (x433 * x4074 - x424 * x4071)
-        - x33 * x4355 + x37 * x4360 - x51 * x4365 + x37 * x4369 - x83 * x4378
-        + x87 * x4383 - x96 * x4388 + x87 * x4392 + x4349 * pr135 + x4366 * pr97
+        - x37 * x4355 + x41 * x4360 - x55 * x4365 + x41 * x4369 - x87 * x4378
+        + x91 * x4383 - x100 * x4388 + x91 * x4392 + x4349 * pr135 + x4366 * pr97
         + x4372 * pr136 + x4389 * pr99);
     // dR/du[4][6]
     du[70] = -(x7 * x4525 + me * (x713 * x4078 + x693 * x4077)
@@ -15216,30 +15254,30 @@ pub fn dynamics_jacobian(
     du[71] = -(x7 * x4401);
     // dR/du[4][8]
     du[72] = mg * (x300 * x4091 + x297 * x4088) + mh * (x350 * x4101 + x341 * x4098)
-        - x33 * x4410 - x37 * x4413 + x4406 * pr135 - x51 * x4420 + x4421 * pr97
-        - x37 * x4424;
+        - x37 * x4410 - x41 * x4413 + x4406 * pr135 - x55 * x4420 + x4421 * pr97
+        - x41 * x4424;
     // dR/du[4][9]
     du[73] = -(mg * (x297 * x4108 - x300 * x4111) + mh * (x350 * x4121 + x341 * x4118)
-        - x51 * x4443 - x4444 * pr97 - x37 * x4447 - x33 * x4429 + x37 * x4431
+        - x55 * x4443 - x4444 * pr97 - x41 * x4447 - x37 * x4429 + x41 * x4431
         + x4426 * pr135);
     // dR/du[4][10]
-    du[74] = -(mh * (x350 * x4125 + x341 * pr241) - x51 * x4453 - x4454 * pr97
-        + x37 * x4457 + x33 * x4449 + x37 * x4451);
+    du[74] = -(mh * (x350 * x4125 + x341 * pr241) - x55 * x4453 - x4454 * pr97
+        + x41 * x4457 + x37 * x4449 + x41 * x4451);
     // dR/du[4][11]
-    du[75] = -(mh * (x350 * x4130 + x341 * x4128) - x51 * x4458 - x4459 * pr97);
+    du[75] = -(mh * (x350 * x4130 + x341 * x4128) - x55 * x4458 - x4459 * pr97);
     // dR/du[4][12]
     du[76] = mi * (x383 * x4138 + x380 * x4135) + mj * (x433 * x4148 + x424 * x4145)
-        - x83 * x4467 - x87 * x4470 + x4463 * pr136 - x96 * x4477 + x4478 * pr99
-        - x87 * x4481;
+        - x87 * x4467 - x91 * x4470 + x4463 * pr136 - x100 * x4477 + x4478 * pr99
+        - x91 * x4481;
     // dR/du[4][13]
     du[77] = -(mi * (x380 * x4155 - x383 * x4158) + mj * (x433 * x4168 + x424 * x4165)
-        - x96 * x4500 - x4501 * pr99 - x87 * x4504 - x83 * x4486 + x87 * x4488
+        - x100 * x4500 - x4501 * pr99 - x91 * x4504 - x87 * x4486 + x91 * x4488
         + x4483 * pr136);
     // dR/du[4][14]
-    du[78] = -(mj * (x433 * x4172 + x424 * pr242) - x96 * x4510 - x4511 * pr99
-        + x87 * x4514 + x83 * x4506 + x87 * x4508);
+    du[78] = -(mj * (x433 * x4172 + x424 * pr242) - x100 * x4510 - x4511 * pr99
+        + x91 * x4514 + x87 * x4506 + x91 * x4508);
     // dR/du[4][15]
-    du[79] = -(mj * (x433 * x4177 + x424 * x4175) - x96 * x4515 - x4516 * pr99);
+    du[79] = -(mj * (x433 * x4177 + x424 * x4175) - x100 * x4515 - x4516 * pr99);
     // dR/du[5][2]
     du[82] = x2276;
     // dR/du[5][3]
@@ -15272,187 +15310,187 @@ pub fn dynamics_jacobian(
     // dR/du[7][6]
     du[118] = -pr575;
     // dR/du[8][2]
-    du[130] = x27 * (x30 * x4527 + x29 * x4229) + mg * (x3998 * pr57 - x724 * x3999)
-        - x4224 * pr89 + x50 * x4237 + x4238 * pr66
+    du[130] = x31 * (x34 * x4527 + x33 * x4229) + mg * (x3998 * pr57 - x724 * x3999)
+        - x4224 * pr89 + x54 * x4237 + x4238 * pr66
         + mh * (x732 * pr299 + x735 * pr264 + x729 * x4000);
     // dR/du[8][3]
     du[131] = mg * (pr57 * pr329 - x4020 * pr70 - x4019 * pr34)
-        - mh * (x729 * pr254 + x735 * x4024 + x732 * x4023) + x4291 * pr89 - x50 * x4306
-        + x4307 * pr66 - x27 * (x29 * x4296 + x30 * x4528);
+        - mh * (x729 * pr254 + x735 * x4024 + x732 * x4023) + x4291 * pr89 - x54 * x4306
+        + x4307 * pr66 - x31 * (x33 * x4296 + x34 * x4528);
     // dR/du[8][4]
-    du[132] = x27 * (x30 * x4529 + x29 * x4355)
+    du[132] = x31 * (x34 * x4529 + x33 * x4355)
         + mg * (x4050 * pr57 + x4053 * pr70 - x4052 * pr34)
-        - mh * (x729 * x4057 + x732 * x4059 + x735 * x4060) + x50 * x4365 + x4349 * pr89
+        - mh * (x729 * x4057 + x732 * x4059 + x735 * x4060) + x54 * x4365 + x4349 * pr89
         - x4366 * pr66;
     // dR/du[8][8]
-    du[136] = -(x27 * (x29 * x4410 - x30 * x4530)
+    du[136] = -(x31 * (x33 * x4410 - x34 * x4530)
         + mg * (x4088 * pr57 - x4091 * pr70 + x4090 * pr34)
-        - mh * (x729 * x4098 - x735 * x4101 + x732 * x4100) + x4406 * pr89 + x50 * x4420
+        - mh * (x729 * x4098 - x735 * x4101 + x732 * x4100) + x4406 * pr89 + x54 * x4420
         - x4421 * pr66);
     // dR/du[8][9]
-    du[137] = x27 * (x30 * x4531 + x29 * x4429)
+    du[137] = x31 * (x34 * x4531 + x33 * x4429)
         + mg * (x4108 * pr57 - x4110 * pr34 + x4111 * pr70)
-        - mh * (x729 * x4118 + x732 * x4120 - x735 * x4121) + x50 * x4443 + x4444 * pr66
+        - mh * (x729 * x4118 + x732 * x4120 - x735 * x4121) + x54 * x4443 + x4444 * pr66
         + x4426 * pr89;
     // dR/du[8][10]
-    du[138] = -(x27 * (x29 * x4449 - x30 * x4532)
-        + mh * (x729 * pr241 - x735 * x4125 + x732 * x4124) - x50 * x4453
+    du[138] = -(x31 * (x33 * x4449 - x34 * x4532)
+        + mh * (x729 * pr241 - x735 * x4125 + x732 * x4124) - x54 * x4453
         - x4454 * pr66);
     // dR/du[8][11]
-    du[139] = -(mh * (x729 * x4128 - x735 * x4130 + x732 * x4129) - x50 * x4458
+    du[139] = -(mh * (x729 * x4128 - x735 * x4130 + x732 * x4129) - x54 * x4458
         - x4459 * pr66);
     // dR/du[9][2]
-    du[146] = -(x29 * x4527 + mg * (x743 * x3999 + x3998 * pr51)
+    du[146] = -(x33 * x4527 + mg * (x743 * x3999 + x3998 * pr51)
         + mh * (x752 * pr299 + x746 * x4000 + x749 * pr264)
-        - x30 * (x4227 - x4228 + x40 * x4237 + x4238 * pr24));
+        - x34 * (x4227 - x4228 + x44 * x4237 + x4238 * pr24));
     // dR/du[9][3]
-    du[147] = -(x30 * (x4294 - x4295 + x40 * x4306 - x4307 * pr24)
+    du[147] = -(x34 * (x4294 - x4295 + x44 * x4306 - x4307 * pr24)
         + mg * (pr51 * pr329 - x4020 * pr73 - x4019 * pr30)
-        - mh * (x752 * x4023 + x746 * pr254 + x749 * x4024) - x29 * x4528);
+        - mh * (x752 * x4023 + x746 * pr254 + x749 * x4024) - x33 * x4528);
     // dR/du[9][4]
-    du[148] = x30 * (x4353 - x4354 + x40 * x4365 - x4366 * pr24)
+    du[148] = x34 * (x4353 - x4354 + x44 * x4365 - x4366 * pr24)
         + mg * (x4052 * pr30 - x4050 * pr51 - x4053 * pr73)
-        + mh * (x752 * x4059 + x746 * x4057 + x749 * x4060) - x29 * x4529;
+        + mh * (x752 * x4059 + x746 * x4057 + x749 * x4060) - x33 * x4529;
     // dR/du[9][8]
     du[152] = mg * (x4090 * pr30 + x4088 * pr51 - x4091 * pr73)
-        - mh * (x752 * x4100 + x746 * x4098 - x749 * x4101) - x29 * x4530
-        - x30 * (x4408 + x4409 + x40 * x4420 - x4421 * pr24);
+        - mh * (x752 * x4100 + x746 * x4098 - x749 * x4101) - x33 * x4530
+        - x34 * (x4408 + x4409 + x44 * x4420 - x4421 * pr24);
     // dR/du[9][9]
-    du[153] = x30 * (x2241 - x4428 + x40 * x4443 + x4444 * pr24)
+    du[153] = x34 * (x2241 - x4428 + x44 * x4443 + x4444 * pr24)
         + mg * (x4110 * pr30 - x4108 * pr51 - x4111 * pr73)
-        + mh * (x752 * x4120 + x746 * x4118 - x749 * x4121) - x29 * x4531;
+        + mh * (x752 * x4120 + x746 * x4118 - x749 * x4121) - x33 * x4531;
     // dR/du[9][10]
-    du[154] = -(x30 * (x2243 - x4448 - x40 * x4453 - x4454 * pr24) + x29 * x4532
+    du[154] = -(x34 * (x2243 - x4448 - x44 * x4453 - x4454 * pr24) + x33 * x4532
         - mh * (x752 * x4124 + x746 * pr241 - x749 * x4125));
     // dR/du[9][11]
     du[155] = mh * (x752 * x4129 + x746 * x4128 - x749 * x4130)
-        + x30 * (x40 * x4458 + x4459 * pr24);
+        + x34 * (x44 * x4458 + x4459 * pr24);
     // dR/du[10][2]
-    du[162] = -((x37 * pr299 - x71 * pr264 - x68 * x4000) * pr42 + ig33 * x4224
-        - x4238 * pr40 + x41 * x4237);
+    du[162] = -((x41 * pr299 - x75 * pr264 - x72 * x4000) * pr42 + ig33 * x4224
+        - x4238 * pr40 + x45 * x4237);
     // dR/du[10][3]
-    du[163] = -((x68 * pr254 + x71 * x4024 - x37 * x4023) * pr42 - ig33 * x4291
-        - x4307 * pr40 - x41 * x4306);
+    du[163] = -((x72 * pr254 + x75 * x4024 - x41 * x4023) * pr42 - ig33 * x4291
+        - x4307 * pr40 - x45 * x4306);
     // dR/du[10][4]
-    du[164] = (x37 * x4059 - x68 * x4057 - x71 * x4060) * pr42 - x41 * x4365
+    du[164] = (x41 * x4059 - x72 * x4057 - x75 * x4060) * pr42 - x45 * x4365
         + ig33 * x4349 - x4366 * pr40;
     // dR/du[10][8]
-    du[168] = (x68 * x4098 - x71 * x4101 - x37 * x4100) * pr42 - ig33 * x4406
-        + x4421 * pr40 + x41 * x4420;
+    du[168] = (x72 * x4098 - x75 * x4101 - x41 * x4100) * pr42 - ig33 * x4406
+        + x4421 * pr40 + x45 * x4420;
     // dR/du[10][9]
-    du[169] = (x37 * x4120 - x68 * x4118 + x71 * x4121) * pr42 + x4444 * pr40
-        - x41 * x4443 + ig33 * x4426;
+    du[169] = (x41 * x4120 - x72 * x4118 + x75 * x4121) * pr42 + x4444 * pr40
+        - x45 * x4443 + ig33 * x4426;
     // dR/du[10][10]
-    du[170] = -((x68 * pr241 - x71 * x4125 - x37 * x4124) * pr42 - x4454 * pr40
-        + x41 * x4453);
+    du[170] = -((x72 * pr241 - x75 * x4125 - x41 * x4124) * pr42 - x4454 * pr40
+        + x45 * x4453);
     // dR/du[10][11]
-    du[171] = -((x68 * x4128 - x71 * x4130 - x37 * x4129) * pr42 - x4459 * pr40
-        + x41 * x4458);
+    du[171] = -((x72 * x4128 - x75 * x4130 - x41 * x4129) * pr42 - x4459 * pr40
+        + x45 * x4458);
     // dR/du[11][2]
-    du[178] = -(x4241 + x4242 + (x51 * pr299 - x176 * pr264 - x173 * x4000) * pr17);
+    du[178] = -(x4241 + x4242 + (x55 * pr299 - x176 * pr264 - x173 * x4000) * pr17);
     // dR/du[11][3]
-    du[179] = x4308 - x4309 - (x173 * pr254 + x176 * x4024 - x51 * x4023) * pr17;
+    du[179] = x4308 - x4309 - (x173 * pr254 + x176 * x4024 - x55 * x4023) * pr17;
     // dR/du[11][4]
-    du[180] = -(x4367 + x4368 - (x51 * x4059 - x173 * x4057 - x176 * x4060) * pr17);
+    du[180] = -(x4367 + x4368 - (x55 * x4059 - x173 * x4057 - x176 * x4060) * pr17);
     // dR/du[11][8]
-    du[184] = -(x4422 - x4423 - (x173 * x4098 - x176 * x4101 - x51 * x4100) * pr17);
+    du[184] = -(x4422 - x4423 - (x173 * x4098 - x176 * x4101 - x55 * x4100) * pr17);
     // dR/du[11][9]
-    du[185] = x4445 + x4446 + (x51 * x4120 - x173 * x4118 + x176 * x4121) * pr17;
+    du[185] = x4445 + x4446 + (x55 * x4120 - x173 * x4118 + x176 * x4121) * pr17;
     // dR/du[11][10]
-    du[186] = -(x4455 + x4456 + (x4123 * pr110 - x176 * x4125 - x51 * x4124) * pr17);
+    du[186] = -(x4455 + x4456 + (x4123 * pr110 - x176 * x4125 - x55 * x4124) * pr17);
     // dR/du[11][11]
-    du[187] = -((x173 * x4128 - x176 * x4130 - x51 * x4129) * pr17);
+    du[187] = -((x173 * x4128 - x176 * x4130 - x55 * x4129) * pr17);
     // dR/du[12][2]
-    du[194] = x77 * (x80 * x4533 + x79 * x4250) + mi * (x4002 * pr58 - x761 * x4003)
-        - x4245 * pr90 + x95 * x4258 + x4259 * pr67
+    du[194] = x81 * (x84 * x4533 + x83 * x4250) + mi * (x4002 * pr58 - x761 * x4003)
+        - x4245 * pr90 + x99 * x4258 + x4259 * pr67
         + mj * (x769 * pr300 + x772 * pr265 + x766 * x4004);
     // dR/du[12][3]
     du[195] = mi * (pr58 * pr330 - x4028 * pr71 - x4027 * pr35)
-        - mj * (x766 * pr255 + x769 * x4031 + x772 * x4032) + x4314 * pr90 - x95 * x4329
-        + x4330 * pr67 - x77 * (x79 * x4319 + x80 * x4534);
+        - mj * (x766 * pr255 + x769 * x4031 + x772 * x4032) + x4314 * pr90 - x99 * x4329
+        + x4330 * pr67 - x81 * (x83 * x4319 + x84 * x4534);
     // dR/du[12][4]
-    du[196] = x77 * (x80 * x4535 + x79 * x4378)
+    du[196] = x81 * (x84 * x4535 + x83 * x4378)
         + mi * (x4064 * pr58 + x4067 * pr71 - x4066 * pr35)
-        - mj * (x766 * x4071 + x769 * x4073 + x772 * x4074) + x95 * x4388 + x4372 * pr90
+        - mj * (x766 * x4071 + x769 * x4073 + x772 * x4074) + x99 * x4388 + x4372 * pr90
         - x4389 * pr67;
     // dR/du[12][12]
-    du[204] = -(x77 * (x79 * x4467 - x80 * x4536)
+    du[204] = -(x81 * (x83 * x4467 - x84 * x4536)
         + mi * (x4135 * pr58 - x4138 * pr71 + x4137 * pr35)
-        - mj * (x766 * x4145 - x772 * x4148 + x769 * x4147) + x4463 * pr90 + x95 * x4477
+        - mj * (x766 * x4145 - x772 * x4148 + x769 * x4147) + x4463 * pr90 + x99 * x4477
         - x4478 * pr67);
     // dR/du[12][13]
-    du[205] = x77 * (x80 * x4537 + x79 * x4486)
+    du[205] = x81 * (x84 * x4537 + x83 * x4486)
         + mi * (x4155 * pr58 - x4157 * pr35 + x4158 * pr71)
-        - mj * (x766 * x4165 + x769 * x4167 - x772 * x4168) + x95 * x4500 + x4501 * pr67
+        - mj * (x766 * x4165 + x769 * x4167 - x772 * x4168) + x99 * x4500 + x4501 * pr67
         + x4483 * pr90;
     // dR/du[12][14]
-    du[206] = -(x77 * (x79 * x4506 - x80 * x4538)
-        + mj * (x766 * pr242 - x772 * x4172 + x769 * x4171) - x95 * x4510
+    du[206] = -(x81 * (x83 * x4506 - x84 * x4538)
+        + mj * (x766 * pr242 - x772 * x4172 + x769 * x4171) - x99 * x4510
         - x4511 * pr67);
     // dR/du[12][15]
-    du[207] = -(mj * (x766 * x4175 - x772 * x4177 + x769 * x4176) - x95 * x4515
+    du[207] = -(mj * (x766 * x4175 - x772 * x4177 + x769 * x4176) - x99 * x4515
         - x4516 * pr67);
     // dR/du[13][2]
-    du[210] = -(x79 * x4533 + mi * (x780 * x4003 + x4002 * pr52)
+    du[210] = -(x83 * x4533 + mi * (x780 * x4003 + x4002 * pr52)
         + mj * (x789 * pr300 + x783 * x4004 + x786 * pr265)
-        - x80 * (x4248 - x4249 + x90 * x4258 + x4259 * pr25));
+        - x84 * (x4248 - x4249 + x94 * x4258 + x4259 * pr25));
     // dR/du[13][3]
-    du[211] = x79 * x4534 + mi * (x4027 * pr31 - pr52 * pr330 + x4028 * pr74)
+    du[211] = x83 * x4534 + mi * (x4027 * pr31 - pr52 * pr330 + x4028 * pr74)
         + mj * (x789 * x4031 + x783 * pr255 + x786 * x4032)
-        - x80 * (x4317 - x4318 + x90 * x4329 - x4330 * pr25);
+        - x84 * (x4317 - x4318 + x94 * x4329 - x4330 * pr25);
     // dR/du[13][4]
-    du[212] = x80 * (x4376 - x4377 + x90 * x4388 - x4389 * pr25)
+    du[212] = x84 * (x4376 - x4377 + x94 * x4388 - x4389 * pr25)
         + mi * (x4066 * pr31 - x4064 * pr52 - x4067 * pr74)
-        + mj * (x789 * x4073 + x783 * x4071 + x786 * x4074) - x79 * x4535;
+        + mj * (x789 * x4073 + x783 * x4071 + x786 * x4074) - x83 * x4535;
     // dR/du[13][12]
     du[220] = mi * (x4137 * pr31 + x4135 * pr52 - x4138 * pr74)
-        - mj * (x789 * x4147 + x783 * x4145 - x786 * x4148) - x79 * x4536
-        - x80 * (x4465 + x4466 + x90 * x4477 - x4478 * pr25);
+        - mj * (x789 * x4147 + x783 * x4145 - x786 * x4148) - x83 * x4536
+        - x84 * (x4465 + x4466 + x94 * x4477 - x4478 * pr25);
     // dR/du[13][13]
-    du[221] = x80 * (x2269 - x4485 + x90 * x4500 + x4501 * pr25)
+    du[221] = x84 * (x2269 - x4485 + x94 * x4500 + x4501 * pr25)
         + mi * (x4157 * pr31 - x4155 * pr52 - x4158 * pr74)
-        + mj * (x789 * x4167 + x783 * x4165 - x786 * x4168) - x79 * x4537;
+        + mj * (x789 * x4167 + x783 * x4165 - x786 * x4168) - x83 * x4537;
     // dR/du[13][14]
-    du[222] = -(x80 * (x2271 - x4505 - x90 * x4510 - x4511 * pr25) + x79 * x4538
+    du[222] = -(x84 * (x2271 - x4505 - x94 * x4510 - x4511 * pr25) + x83 * x4538
         - mj * (x789 * x4171 + x783 * pr242 - x786 * x4172));
     // dR/du[13][15]
     du[223] = mj * (x789 * x4176 + x783 * x4175 - x786 * x4177)
-        + x80 * (x90 * x4515 + x4516 * pr25);
+        + x84 * (x94 * x4515 + x4516 * pr25);
     // dR/du[14][2]
-    du[226] = -((x87 * pr300 - x116 * pr265 - x113 * x4004) * pr43 + ii33 * x4245
-        - x4259 * pr41 + x91 * x4258);
+    du[226] = -((x91 * pr300 - x120 * pr265 - x117 * x4004) * pr43 + ii33 * x4245
+        - x4259 * pr41 + x95 * x4258);
     // dR/du[14][3]
-    du[227] = (x87 * x4031 - x113 * pr255 - x116 * x4032) * pr43 + ii33 * x4314
-        + x4330 * pr41 + x91 * x4329;
+    du[227] = (x91 * x4031 - x117 * pr255 - x120 * x4032) * pr43 + ii33 * x4314
+        + x4330 * pr41 + x95 * x4329;
     // dR/du[14][4]
-    du[228] = (x87 * x4073 - x113 * x4071 - x116 * x4074) * pr43 - x91 * x4388
+    du[228] = (x91 * x4073 - x117 * x4071 - x120 * x4074) * pr43 - x95 * x4388
         + ii33 * x4372 - x4389 * pr41;
     // dR/du[14][12]
-    du[236] = (x113 * x4145 - x116 * x4148 - x87 * x4147) * pr43 - ii33 * x4463
-        + x4478 * pr41 + x91 * x4477;
+    du[236] = (x117 * x4145 - x120 * x4148 - x91 * x4147) * pr43 - ii33 * x4463
+        + x4478 * pr41 + x95 * x4477;
     // dR/du[14][13]
-    du[237] = (x87 * x4167 - x113 * x4165 + x116 * x4168) * pr43 + x4501 * pr41
-        - x91 * x4500 + ii33 * x4483;
+    du[237] = (x91 * x4167 - x117 * x4165 + x120 * x4168) * pr43 + x4501 * pr41
+        - x95 * x4500 + ii33 * x4483;
     // dR/du[14][14]
-    du[238] = -((x113 * pr242 - x116 * x4172 - x87 * x4171) * pr43 - x4511 * pr41
-        + x91 * x4510);
+    du[238] = -((x117 * pr242 - x120 * x4172 - x91 * x4171) * pr43 - x4511 * pr41
+        + x95 * x4510);
     // dR/du[14][15]
-    du[239] = -((x113 * x4175 - x116 * x4177 - x87 * x4176) * pr43 - x4516 * pr41
-        + x91 * x4515);
+    du[239] = -((x117 * x4175 - x120 * x4177 - x91 * x4176) * pr43 - x4516 * pr41
+        + x95 * x4515);
     // dR/du[15][2]
-    du[242] = -(x4262 + x4263 + (x96 * pr300 - x220 * pr265 - x217 * x4004) * pr18);
+    du[242] = -(x4262 + x4263 + (x100 * pr300 - x220 * pr265 - x217 * x4004) * pr18);
     // dR/du[15][3]
-    du[243] = x4331 - x4332 + (x96 * x4031 - x217 * pr255 - x220 * x4032) * pr18;
+    du[243] = x4331 - x4332 + (x100 * x4031 - x217 * pr255 - x220 * x4032) * pr18;
     // dR/du[15][4]
-    du[244] = -(x4390 + x4391 - (x96 * x4073 - x217 * x4071 - x220 * x4074) * pr18);
+    du[244] = -(x4390 + x4391 - (x100 * x4073 - x217 * x4071 - x220 * x4074) * pr18);
     // dR/du[15][12]
-    du[252] = -(x4479 - x4480 - (x217 * x4145 - x220 * x4148 - x96 * x4147) * pr18);
+    du[252] = -(x4479 - x4480 - (x217 * x4145 - x220 * x4148 - x100 * x4147) * pr18);
     // dR/du[15][13]
-    du[253] = x4502 + x4503 + (x96 * x4167 - x217 * x4165 + x220 * x4168) * pr18;
+    du[253] = x4502 + x4503 + (x100 * x4167 - x217 * x4165 + x220 * x4168) * pr18;
     // dR/du[15][14]
-    du[254] = -(x4512 + x4513 + (x4170 * pr111 - x220 * x4172 - x96 * x4171) * pr18);
+    du[254] = -(x4512 + x4513 + (x4170 * pr111 - x220 * x4172 - x100 * x4171) * pr18);
     // dR/du[15][15]
-    du[255] = -((x217 * x4175 - x220 * x4177 - x96 * x4176) * pr18);
+    du[255] = -((x217 * x4175 - x220 * x4177 - x100 * x4176) * pr18);
     *dr = [0.0; 64];
     // dR/dr[1][3]
     dr[7] = -1.0;
@@ -15463,7 +15501,7 @@ pub fn dynamics_jacobian(
     // dR/dr[3][3]
     dr[15] = -(x684 * pr182);
     // dR/dr[4][3]
-    dr[19] = -(d5 * x144 - d4 * x146);
+    dr[19] = -(x26 * d5 - x28 * d4);
     // dR/dr[5][1]
     dr[21] = -1.0;
     // dR/dr[6][2]
@@ -17144,6 +17182,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x429 + pr6 * pr47);
     // d(Ba+b)/du[12][7]
     du[199] = rf * (x4 * (pr20 * ir0 + x7 * pr22 * ir0.powi(3)) - pr127 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 32],
+    du: &mut [f64; 32],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 32];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[18] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[19] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[20] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[22] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 32];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 22278 operations.
 #[inline(never)]
@@ -25437,7 +25553,7 @@ pub fn state_accelerations(
     let pr184 = ig33 * x684;
     let pr192 = ii33 * x718;
     let f_4_ = -(x219 + x220
-        - fcl * (d5 * (pr159 + x6 * pr13) - d4 * (x1 * x6 - x5 * pr13)) - x408 * x652
+        - fcl * ((pr159 + x6 * pr13) * d5 - (x1 * x6 - x5 * pr13) * d4) - x408 * x652
         - mc * (x93 * x427 + x90 * x426) - me * (x363 * x451 + x348 * x437)
         - mf * (x138 * x460 + x140 * x458) + mh * (x178 * x553 - x177 * x547)
         + mj * (x207 * x639 - x206 * x633) - x26 * x688 - x28 * x705 - pr4 * pr184
@@ -28999,6 +29115,26 @@ impl Model for LateralArms {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral+flexible_rider",
@@ -627,7 +627,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -636,12 +651,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 3119),
-        ("outputs", 1230),
+        ("outputs", 1276),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 13153),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 2774),
         ("upright_holonomic", 12),
         ("state_accelerations", 3825),
@@ -649,7 +665,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "lateral", "flexible_rider"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -2353,7 +2376,7 @@ pub fn forcing(
         + x336 * pr11 + x337 * pr8 + x169 * x361
         - x4 * (x85 - x86 - x90 + x288 + x289 + x293 - x7 * x370 + x6 * x369);
     f[4] = -(x87 + x88
-        - fcl * (d5_lateral * (x1 * x4 + x0 * pr29) - d4_lateral * (x1 * x5 - x0 * pr18))
+        - fcl * ((x1 * x4 + x0 * pr29) * d5_lateral - (x1 * x5 - x0 * pr18) * d4_lateral)
         - (ic22 + id22) * x290 - mc * (x47 * x179 + x44 * x178)
         - me * ((x58 - x149) * x201 + x145 * x189) - mf * (x62 * x210 + x64 * x208)
         - mh * ((x4 * x157 - x5 * x158) * x222 - x159 * x231)
@@ -3657,7 +3680,7 @@ pub fn state_terms(
         - x28 * x458 - x179 * x478 - x33 * x490 + x460 * pr4 + x461 * pr3 + x235 * x485
         - x5 * (x104 - x105 - x111 + x409 + x410 + x414 - x8 * x494 + x7 * x493);
     f[4] = -(x106 + x107
-        - fcl * (d5_lateral * (pr97 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
+        - fcl * ((pr97 + x6 * pr12) * d5_lateral - (x1 * x6 - x5 * pr12) * d4_lateral)
         - x262 * x411 - mc * (x60 * x297 + x57 * x296) - me * (x209 * x321 + x191 * x307)
         - mf * (x79 * x330 + x81 * x328) - mh * (x213 * x343 - x214 * x352)
         - mj * (x220 * x387 + x221 * x398) + x22 * x460 - x23 * x461 + x478 * pr6
@@ -3777,10 +3800,11 @@ pub fn state_terms(
                 - u5 * (x52 - x54 * pr2)) + x502 * pr51
         - x3 * (u4 * (x508 + x6 * (x70 - x76 + x504)) + u4 * (x74 + x508 - u4 * x56)));
 }
-/// The named outputs of `INFO.outputs` at a state. 1230 operations.
+/// The named outputs of `INFO.outputs` at a state. 1276 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -3792,6 +3816,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -3853,363 +3878,373 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr26 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr26;
+    let pr27 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr27;
     let pr5 = x3 * x7;
     let pr12 = x2 * x6;
     let x9 = pr5 - x5 * pr12;
-    let pr51 = x5 * pr5;
-    let x10 = pr12 - pr51;
-    let pr24 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr24;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = lam_.cos();
-    let x17 = lam_.sin();
-    let x18 = q9.cos();
-    let x19 = q9.sin();
-    let x20 = q10.cos();
-    let x21 = q10.sin();
-    let x22 = q11.cos();
-    let x23 = q11.sin();
-    let pr45 = x4 * x16;
-    let pr50 = x5 * x17;
-    let x24 = pr45 + pr50;
-    let pr46 = x4 * x17;
-    let pr49 = x5 * x16;
-    let x25 = pr46 - pr49;
-    let x26 = d4_flexible_rider * x25;
-    let x27 = d4_flexible_rider * x24;
-    let x28 = x18 * x21 + x19 * x20;
-    let x29 = x18 * x20 - x19 * x21;
-    let x30 = x29 * pr49 - x29 * pr46;
-    let x31 = x29 * pr50 + x29 * pr45;
-    let x32 = x2 * x31 - x3 * x28;
-    let pr15 = l7 * x23;
-    let x33 = x20 * pr15 - l8 * x21;
-    let x34 = l5 * x25;
-    let x35 = d5_flexible_rider - l6;
-    let x36 = l1 * x4 + l2 * x5;
-    let x37 = l2 * x4;
-    let x38 = l1 * x5;
-    let x39 = x37 - x38;
-    let x40 = rr - x37 + x38;
-    let x41 = x36.powi(2);
-    let x42 = rr.powi(2) * md;
-    let x43 = d2 + l4;
-    let x44 = d3 + l3;
-    let x45 = x4 * x43;
-    let x46 = d1 + d3 * x6;
-    let x47 = x5 * x46;
-    let x48 = x15 - x47;
-    let x49 = d2 * x5 + x4 * x46;
-    let x50 = x49.powi(2);
-    let x51 = d5_flexible_rider + x21 * pr15 + l8 * x20;
-    let x52 = x18 * x51 + x19 * x33;
-    let x53 = l8 * x29;
-    let pr30 = bfr01 * x35;
-    let x54 = x18 * pr30 + x53 + x28 * pr15;
-    let x55 = ic31 * x5;
-    let x56 = ic31 * x4;
-    let x57 = ie11 * x9;
+    let pr52 = x5 * pr5;
+    let x10 = pr12 - pr52;
+    let pr25 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr25;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr15 = x4 * x7;
+    let pr38 = x0 * pr15;
+    let x17 = pr38 + x1 * x10;
+    let pr39 = x1 * pr15;
+    let x18 = x0 * x10 - pr39;
+    let x19 = lam_.cos();
+    let x20 = lam_.sin();
+    let x21 = q9.cos();
+    let x22 = q9.sin();
+    let x23 = q10.cos();
+    let x24 = q10.sin();
+    let x25 = q11.cos();
+    let x26 = q11.sin();
+    let pr46 = x4 * x19;
+    let pr51 = x5 * x20;
+    let x27 = pr46 + pr51;
+    let pr47 = x4 * x20;
+    let pr50 = x5 * x19;
+    let x28 = pr47 - pr50;
+    let x29 = d4_flexible_rider * x28;
+    let x30 = d4_flexible_rider * x27;
+    let x31 = x21 * x24 + x22 * x23;
+    let x32 = x21 * x23 - x22 * x24;
+    let x33 = x32 * pr50 - x32 * pr47;
+    let x34 = x32 * pr51 + x32 * pr46;
+    let x35 = x2 * x34 - x3 * x31;
+    let pr16 = l7 * x26;
+    let x36 = x23 * pr16 - l8 * x24;
+    let x37 = l5 * x28;
+    let x38 = d5_flexible_rider - l6;
+    let x39 = l1 * x4 + l2 * x5;
+    let x40 = l2 * x4;
+    let x41 = l1 * x5;
+    let x42 = x40 - x41;
+    let x43 = rr - x40 + x41;
+    let x44 = x39.powi(2);
+    let x45 = rr.powi(2) * md;
+    let x46 = d2 + l4;
+    let x47 = d3 + l3;
+    let x48 = x4 * x46;
+    let x49 = d1 + d3 * x6;
+    let x50 = x5 * x49;
+    let x51 = x16 - x50;
+    let x52 = d2 * x5 + x4 * x49;
+    let x53 = x52.powi(2);
+    let x54 = d5_flexible_rider + x24 * pr16 + l8 * x23;
+    let x55 = x21 * x54 + x22 * x36;
+    let x56 = l8 * x32;
+    let pr30 = bfr01 * x38;
+    let x57 = x21 * pr30 + x56 + x31 * pr16;
+    let x58 = ic31 * x5;
+    let x59 = ic31 * x4;
+    let x60 = ie11 * x9;
     let pr11 = x2 * x4;
-    let x58 = ie31 * pr11;
-    let x59 = x57 + x58;
-    let x60 = ie31 * x9;
-    let x61 = ie33 * pr11;
-    let pr28 = x4 * x6;
-    let x62 = ie11 * pr28;
-    let x63 = ie31 * x5;
-    let x64 = ie31 * pr28;
-    let pr25 = x2 * x25;
-    let x65 = ih11 * pr25;
-    let x66 = ih11 * x24;
-    let x67 = ih31 * x24;
-    let x68 = ij33 * x32;
-    let x69 = ij33 * x30;
-    let x70 = ij33 * x28;
-    let x71 = ij31 * x22;
-    let x72 = ij11 * x22.powi(2);
-    let x73 = ij22 * x23.powi(2);
-    let x74 = mc + md + me + mf + mh + mj;
-    let x75 = x44 * pr12 - x44 * pr51;
-    let pr1 = x18 * x25;
-    let x76 = x26 - l5 * x24 + l6 * pr1;
-    let pr17 = x18 * x24;
-    let x77 = x2 * x19 + x3 * pr17;
-    let x78 = l6 * x77;
-    let x79 = x3 * (rr - x27 - x34) - x78;
-    let pr22 = x17 * x28;
-    let x80 = x16 * x22 - x23 * pr22;
-    let pr21 = x16 * x28;
-    let x81 = x17 * x22 + x23 * pr21;
-    let x82 = x4 * x80 + x5 * x81;
-    let x83 = x26 - l8 * x30 + d5_flexible_rider * pr1 - l7 * x82;
-    let x84 = x4 * x81 - x5 * x80;
-    let x85 = d5_flexible_rider * x77;
-    let x86 = rr - x27;
-    let pr2 = x23 * x29;
-    let x87 = l8 * (x2 * x28 + x3 * x31) + x85 - x3 * x86 - l7 * (x2 * pr2 - x3 * x84)
-        + bfr01 * (x78 - x85 + x35 * x77);
-    let x88 = x13 + l3 * x8 + x3 * (rr + x14 - x45);
-    let pr52 = x6 * x44;
-    let x89 = d1 + pr52;
-    let x90 = x5 * x43 + x4 * x89;
-    let x91 = x13 + x3 * (rr + x14 - x15);
-    let x92 = x5 * x89;
-    let x93 = rr - x45 + x92;
-    let pr40 = x2 * x93;
-    let x94 = x44 * pr5 - pr40;
-    let x95 = rr - x15 + x47;
-    let pr32 = d3 * pr5;
-    let pr41 = x2 * x95;
-    let x96 = pr32 - pr41;
-    let x97 = rr - x27 - x34 - l6 * pr17;
-    let pr27 = x3 * x19;
-    let pr54 = l6 * pr27;
-    let pr42 = x2 * x97;
-    let x98 = pr54 + pr42;
-    let x99 = rr - x27 - l8 * x31 - d5_flexible_rider * pr17 - l7 * x84;
-    let x100 = d5_flexible_rider * x19 + l8 * x28 - l7 * pr2;
-    let x101 = x2 * x99 + x3 * x100;
-    let pr33 = mc * x40;
-    let pr19 = rr * md;
-    let x102 = pr33 + pr19;
-    let x103 = x45 - x92;
-    let x104 = d4_flexible_rider + l6 * x18;
-    let x105 = l5 * x17 + x16 * x104;
-    let x106 = l5 * x16 - x17 * x104;
-    let x107 = x4 * x105 - x5 * x106;
-    let x108 = x5 * x105 + x4 * x106;
-    let x109 = d4_flexible_rider + d5_flexible_rider * x18 + x53;
-    let x110 = x16 * x109 + l7 * x81;
-    let x111 = x17 * x109 - l7 * x80;
-    let x112 = x4 * x110 + x5 * x111;
-    let x113 = x4 * x111 - x5 * x110;
-    let pr39 = x2 * x18;
-    let pr10 = x19 * x24;
-    let x114 = pr39 - x3 * pr10;
-    let pr7 = x19 * x25;
-    let x115 = x33 * pr1 - x51 * pr7;
-    let x116 = x33 * pr17 - x51 * pr10;
-    let x117 = x2 * x52 + x3 * x116;
-    let x118 = x30 * pr15 - l8 * (x5 * pr21 - x4 * pr22) + pr7 * pr30;
-    let x119 = x31 * pr15 - l8 * (x5 * pr22 + x4 * pr21) - pr10 * pr30;
-    let x120 = x2 * x54 + x3 * x119;
-    let x121 = x17 * x23 - x22 * pr21;
-    let x122 = x16 * x23 + x22 * pr22;
-    let x123 = x4 * x122 + x5 * x121;
-    let x124 = bfr01 - 1.0;
-    let x125 = x5 * x122 - x4 * x121;
-    let pr0 = x22 * x29;
-    let x126 = x3 * x125 - x2 * pr0;
-    let x127 = x90.powi(2);
-    let x128 = x2 * (x55 - ic33 * x4);
-    let x129 = x56 - ic11 * x5;
-    let x130 = pr27 - x2 * pr17;
-    let x131 = ih31 * x130;
-    let x132 = x65 - x131;
-    let x133 = x3 * x18 + x2 * pr10;
-    let x134 = ih31 * pr25 - ih33 * x130;
-    let x135 = x3 * pr2 + x2 * x84;
-    let x136 = ij31 * x32 + ij11 * x135;
-    let x137 = x3 * pr0 + x2 * x125;
-    let x138 = ij31 * x135;
-    let x139 = x68 + x138;
-    let x140 = ie22 * x11 + if22 * x11;
-    let x141 = ie33 + if11;
-    let x142 = x22 * x136;
-    let pr29 = ij22 * x23;
-    let x143 = x137 * pr29;
-    let x144 = ih31 * pr1;
-    let x145 = ih33 * pr1;
-    let x146 = ij31 * x30 + ij11 * x82;
-    let x147 = ij31 * x82;
-    let x148 = x69 + x147;
-    let x149 = ie22 + if22;
-    let x150 = x22 * x146;
-    let x151 = x123 * pr29;
-    let x152 = ij31 * x28 - ij11 * pr2;
-    let x153 = ij31 * pr2;
-    let x154 = pr0 * pr29;
-    let x155 = x22 * x152;
-    let x156 = x2 * x86;
-    let x157 = x2 * (x14 - x15);
+    let x61 = ie31 * pr11;
+    let x62 = x60 + x61;
+    let x63 = ie31 * x9;
+    let x64 = ie33 * pr11;
+    let pr14 = x4 * x6;
+    let x65 = ie11 * pr14;
+    let x66 = ie31 * x5;
+    let x67 = ie31 * pr14;
+    let pr26 = x2 * x28;
+    let x68 = ih11 * pr26;
+    let x69 = ih11 * x27;
+    let x70 = ih31 * x27;
+    let x71 = ij33 * x35;
+    let x72 = ij33 * x33;
+    let x73 = ij33 * x31;
+    let x74 = ij31 * x25;
+    let x75 = ij11 * x25.powi(2);
+    let x76 = ij22 * x26.powi(2);
+    let x77 = mc + md + me + mf + mh + mj;
+    let x78 = x47 * pr12 - x47 * pr52;
+    let pr3 = x21 * x28;
+    let x79 = x29 - l5 * x27 + l6 * pr3;
+    let pr18 = x21 * x27;
+    let x80 = x2 * x22 + x3 * pr18;
+    let x81 = l6 * x80;
+    let x82 = x3 * (rr - x30 - x37) - x81;
+    let pr23 = x20 * x31;
+    let x83 = x19 * x25 - x26 * pr23;
+    let pr22 = x19 * x31;
+    let x84 = x20 * x25 + x26 * pr22;
+    let x85 = x4 * x83 + x5 * x84;
+    let x86 = x29 - l8 * x33 + d5_flexible_rider * pr3 - l7 * x85;
+    let x87 = x4 * x84 - x5 * x83;
+    let x88 = d5_flexible_rider * x80;
+    let x89 = rr - x30;
+    let pr4 = x26 * x32;
+    let x90 = l8 * (x2 * x31 + x3 * x34) + x88 - x3 * x89 - l7 * (x2 * pr4 - x3 * x87)
+        + bfr01 * (x81 - x88 + x38 * x80);
+    let x91 = x14 + l3 * x8 + x3 * (rr + x15 - x48);
+    let pr53 = x6 * x47;
+    let x92 = d1 + pr53;
+    let x93 = x5 * x46 + x4 * x92;
+    let x94 = x14 + x3 * (rr + x15 - x16);
+    let x95 = x5 * x92;
+    let x96 = rr - x48 + x95;
+    let pr41 = x2 * x96;
+    let x97 = x47 * pr5 - pr41;
+    let x98 = rr - x16 + x50;
+    let pr33 = d3 * pr5;
+    let pr42 = x2 * x98;
+    let x99 = pr33 - pr42;
+    let x100 = rr - x30 - x37 - l6 * pr18;
+    let pr28 = x3 * x22;
+    let pr55 = l6 * pr28;
+    let pr43 = x2 * x100;
+    let x101 = pr55 + pr43;
+    let x102 = rr - x30 - l8 * x34 - d5_flexible_rider * pr18 - l7 * x87;
+    let x103 = d5_flexible_rider * x22 + l8 * x31 - l7 * pr4;
+    let x104 = x2 * x102 + x3 * x103;
+    let pr34 = mc * x43;
+    let pr20 = rr * md;
+    let x105 = pr34 + pr20;
+    let x106 = x48 - x95;
+    let x107 = d4_flexible_rider + l6 * x21;
+    let x108 = l5 * x20 + x19 * x107;
+    let x109 = l5 * x19 - x20 * x107;
+    let x110 = x4 * x108 - x5 * x109;
+    let x111 = x5 * x108 + x4 * x109;
+    let x112 = d4_flexible_rider + d5_flexible_rider * x21 + x56;
+    let x113 = x19 * x112 + l7 * x84;
+    let x114 = x20 * x112 - l7 * x83;
+    let x115 = x4 * x113 + x5 * x114;
+    let x116 = x4 * x114 - x5 * x113;
+    let pr40 = x2 * x21;
+    let pr10 = x22 * x27;
+    let x117 = pr40 - x3 * pr10;
+    let pr7 = x22 * x28;
+    let x118 = x36 * pr3 - x54 * pr7;
+    let x119 = x36 * pr18 - x54 * pr10;
+    let x120 = x2 * x55 + x3 * x119;
+    let x121 = x33 * pr16 - l8 * (x5 * pr22 - x4 * pr23) + pr7 * pr30;
+    let x122 = x34 * pr16 - l8 * (x5 * pr23 + x4 * pr22) - pr10 * pr30;
+    let x123 = x2 * x57 + x3 * x122;
+    let x124 = x20 * x26 - x25 * pr22;
+    let x125 = x19 * x26 + x25 * pr23;
+    let x126 = x4 * x125 + x5 * x124;
+    let x127 = bfr01 - 1.0;
+    let x128 = x5 * x125 - x4 * x124;
+    let pr2 = x25 * x32;
+    let x129 = x3 * x128 - x2 * pr2;
+    let x130 = x93.powi(2);
+    let x131 = x2 * (x58 - ic33 * x4);
+    let x132 = x59 - ic11 * x5;
+    let x133 = pr28 - x2 * pr18;
+    let x134 = ih31 * x133;
+    let x135 = x68 - x134;
+    let x136 = x3 * x21 + x2 * pr10;
+    let x137 = ih31 * pr26 - ih33 * x133;
+    let x138 = x3 * pr4 + x2 * x87;
+    let x139 = ij31 * x35 + ij11 * x138;
+    let x140 = x3 * pr2 + x2 * x128;
+    let x141 = ij31 * x138;
+    let x142 = x71 + x141;
+    let x143 = ie22 * x11 + if22 * x11;
+    let x144 = ie33 + if11;
+    let x145 = x25 * x139;
+    let pr29 = ij22 * x26;
+    let x146 = x140 * pr29;
+    let x147 = ih31 * pr3;
+    let x148 = ih33 * pr3;
+    let x149 = ij31 * x33 + ij11 * x85;
+    let x150 = ij31 * x85;
+    let x151 = x72 + x150;
+    let x152 = ie22 + if22;
+    let x153 = x25 * x149;
+    let x154 = x126 * pr29;
+    let x155 = ij31 * x31 - ij11 * pr4;
+    let x156 = ij31 * pr4;
+    let x157 = pr2 * pr29;
+    let x158 = x25 * x155;
+    let x159 = x2 * x89;
+    let x160 = x2 * (x15 - x16);
     let pr31 = u6 * id22;
-    let pr23 = u8 * if22;
-    let pr18 = x44 * x90;
-    let pr20 = x2 * x83;
-    let pr13 = x3 * x83;
-    let pr57 = ih22 * x133;
-    let pr58 = ij22 * x123;
-    let pr44 = x3 * x76;
-    let pr47 = x4 * x44;
+    let pr24 = u8 * if22;
+    let pr19 = x47 * x93;
+    let pr21 = x2 * x86;
+    let pr13 = x3 * x86;
+    let pr58 = ih22 * x136;
+    let pr59 = ij22 * x126;
+    let pr45 = x3 * x79;
+    let pr48 = x4 * x47;
     let pr8 = d3 * mf;
     let pr9 = l6 * mh;
-    let pr6 = l7 * x124;
-    let pr16 = mj * pr6;
-    let pr3 = x0 * x3;
-    let pr4 = x1 * x3;
-    let pr34 = me * x7;
-    let pr60 = x22.powi(2) * x29.powi(2);
-    let pr35 = me * x94;
-    let pr36 = mf * x96;
-    let pr55 = mh * x98;
-    let pr56 = mj * x101;
-    let pr43 = x2 * x102;
-    let pr59 = x19.powi(2) * x25.powi(2);
-    let pr48 = x5 * x7.powi(2);
-    let pr14 = x4 * x7;
-    let pr53 = u11 * pr6;
-    let pr37 = x0 * pr14;
-    let pr38 = x1 * pr14;
+    let pr6 = l7 * x127;
+    let pr17 = mj * pr6;
+    let pr0 = x0 * x3;
+    let pr1 = x1 * x3;
+    let pr35 = me * x7;
+    let pr61 = x25.powi(2) * x32.powi(2);
+    let pr36 = me * x97;
+    let pr37 = mf * x99;
+    let pr56 = mh * x101;
+    let pr57 = mj * x104;
+    let pr44 = x2 * x105;
+    let pr60 = x22.powi(2) * x28.powi(2);
+    let pr49 = x5 * x7.powi(2);
+    let pr54 = u11 * pr6;
     out[0] = 0.5 * (u6.powi(2) * id22)
-        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x44.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x47.powi(2) + d3.powi(2) * mf))
         + 0.5 * (u8.powi(2) * if22)
         + u3
-            * (x3 * pr31 + x11 * pr23
+            * (x3 * pr31 + x11 * pr24
                 + 0.5
                     * (u3
-                        * (x9 * x59 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * x62 + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x60 + x61 + if11 * pr11 - x128) - x129 * pr24
-                                    + id11 * x2 + x25 * x132) + x3.powi(2) * (ic22 + id22 + x42)
-                            + mc * (x41 + x3.powi(2) * x40.powi(2))
-                            + me * (x88.powi(2) + x127) + mf * (x50 + x91.powi(2))
-                            + mh * (x79.powi(2) + x76.powi(2))
-                            + mj * (x87.powi(2) + x83.powi(2)) + ih22 * x133.powi(2)
-                            + x135 * x136 + ij22 * x137.powi(2) + x32 * x139
-                            - x130 * x134))
+                                * (x4 * (x63 + x64 + if11 * pr11 - x131) - x132 * pr25
+                                    + id11 * x2 + x28 * x135) + x3.powi(2) * (ic22 + id22 + x45)
+                            + mc * (x44 + x3.powi(2) * x43.powi(2))
+                            + me * (x91.powi(2) + x130) + mf * (x53 + x94.powi(2))
+                            + mh * (x82.powi(2) + x79.powi(2))
+                            + mj * (x90.powi(2) + x86.powi(2)) + ih22 * x136.powi(2)
+                            + x138 * x139 + ij22 * x140.powi(2) + x35 * x142
+                            - x133 * x137))
                 + u4
-                    * (x2 * x36 * pr33
+                    * (x2 * x39 * pr34
                         + x4
-                            * (x2 * x129 + if11 * (pr24 + x6 * x9) + x6 * x59
-                                - x7 * x140) + x5 * (x60 + x61 - x128)
-                        + me * (x90 * pr40 - pr5 * pr18) + mf * (x49 * pr41 - x49 * pr32)
-                        + x24 * x132 + x82 * x136 + x30 * x139
-                        - mh * (x76 * pr42 + x76 * pr54)
-                        - mj * (x99 * pr20 + x100 * pr13) - pr7 * pr57 - x134 * pr1
-                        - x137 * pr58)
+                            * (x2 * x132 + if11 * (pr25 + x6 * x9) + x6 * x62
+                                - x7 * x143) + x5 * (x63 + x64 - x131)
+                        + me * (x93 * pr41 - pr5 * pr19) + mf * (x52 * pr42 - x52 * pr33)
+                        + x27 * x135 + x85 * x139 + x33 * x142
+                        - mh * (x79 * pr43 + x79 * pr55)
+                        - mj * (x102 * pr21 + x103 * pr13) - pr7 * pr58 - x137 * pr3
+                        - x140 * pr59)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x140 + x7 * (x57 + x58 + if11 * x9)
-                        + mc * (x3 * x36.powi(2) - x3 * x39 * x40)
-                        + me * (x3 * x90.powi(2) - x88 * x103)
-                        + mf * (x3 * x49.powi(2) - x48 * x91)
-                        + mj * (x113 * pr13 + x87 * x112) + x18 * pr57 - x19 * x134
-                        + x136 * pr2 + ij22 * x137 * pr0 - x28 * x139
-                        - mh * (x79 * x107 + x108 * pr44))
+                    * (x3 * (ic22 + id22) + x6 * x143 + x7 * (x60 + x61 + if11 * x9)
+                        + mc * (x3 * x39.powi(2) - x3 * x42 * x43)
+                        + me * (x3 * x93.powi(2) - x91 * x106)
+                        + mf * (x3 * x52.powi(2) - x51 * x94)
+                        + mj * (x116 * pr13 + x90 * x115) + x21 * pr58 - x22 * x137
+                        + x139 * pr4 + ij22 * x140 * pr2 - x31 * x142
+                        - mh * (x82 * x110 + x111 * pr45))
                 + u7
-                    * (x60 + x141 * pr11
-                        + me * (x7 * (x88 * pr47 - pr18 * pr26) + pr12 * pr18)
-                        + (x7 * (x4 * x91 - x49 * pr26) + x49 * pr12) * pr8)
+                    * (x63 + x144 * pr11
+                        + me * (x7 * (x91 * pr48 - pr19 * pr27) + pr12 * pr19)
+                        + (x7 * (x4 * x94 - x52 * pr27) + x52 * pr12) * pr8)
                 + u9
-                    * (x65 - x131 + (x76 * pr39 - pr10 * pr44 - x79 * pr7) * pr9
-                        + mj * (x52 * pr20 + x116 * pr13 - x87 * x115) + x142 - x143)
-                + u10 * (x142 - x143 + mj * (x87 * x118 + x54 * pr20 + x119 * pr13))
-                + u11 * (x68 + x138 - (x125 * pr13 - x87 * x123 - pr0 * pr20) * pr16)
+                    * (x68 - x134 + (x79 * pr40 - pr10 * pr45 - x82 * pr7) * pr9
+                        + mj * (x55 * pr21 + x119 * pr13 - x90 * x118) + x145 - x146)
+                + u10 * (x145 - x146 + mj * (x90 * x121 + x57 * pr21 + x122 * pr13))
+                + u11 * (x71 + x141 - (x128 * pr13 - x90 * x126 - pr2 * pr21) * pr17)
                 - u1
-                    * (pr3 * pr19 - mh * (x1 * x76 - x0 * x79)
-                        - mj * (x1 * x83 + x0 * x87) + mc * (x1 * x36 + x40 * pr3)
-                        + me * (x0 * x88 + x1 * x90) + mf * (x0 * x91 + x1 * x49))
+                    * (pr0 * pr20 - mh * (x1 * x79 - x0 * x82)
+                        - mj * (x1 * x86 + x0 * x90) + mc * (x1 * x39 + x43 * pr0)
+                        + me * (x0 * x91 + x1 * x93) + mf * (x0 * x94 + x1 * x52))
                 - u2
-                    * (pr4 * pr19 - mc * (x0 * x36 - x40 * pr4)
-                        - me * (x0 * x90 - x1 * x88) - mf * (x0 * x49 - x1 * x91)
-                        + mh * (x1 * x79 + x0 * x76) + mj * (x0 * x83 - x1 * x87)))
+                    * (pr1 * pr20 - mc * (x0 * x39 - x43 * pr1)
+                        - me * (x0 * x93 - x1 * x91) - mf * (x0 * x52 - x1 * x94)
+                        + mh * (x1 * x82 + x0 * x79) + mj * (x0 * x86 - x1 * x90)))
         + u5
-            * (pr31 + x6 * pr23
+            * (pr31 + x6 * pr24
                 + u1
-                    * (mc * (x0 * x39 - x36 * pr4) + mf * (x0 * x48 - x49 * pr4)
-                        + me * (x0 * x103 - x90 * pr4) + mh * (x0 * x107 - x108 * pr4)
-                        + mj * (x0 * x112 + x113 * pr4))
+                    * (mc * (x0 * x42 - x39 * pr1) + mf * (x0 * x51 - x52 * pr1)
+                        + me * (x0 * x106 - x93 * pr1) + mh * (x0 * x110 - x111 * pr1)
+                        + mj * (x0 * x115 + x116 * pr1))
                 + u2
-                    * (mc * (x1 * x39 + x36 * pr3) + mf * (x1 * x48 + x49 * pr3)
-                        + me * (x1 * x103 + x90 * pr3) + mh * (x1 * x107 + x108 * pr3)
-                        + mj * (x1 * x112 - x113 * pr3))
+                    * (mc * (x1 * x42 + x39 * pr0) + mf * (x1 * x51 + x52 * pr0)
+                        + me * (x1 * x106 + x93 * pr0) + mh * (x1 * x110 + x111 * pr0)
+                        + mj * (x1 * x115 - x116 * pr0))
                 + u4
-                    * (x7 * (x62 + x63 - x49 * pr8 - (ie22 - if11 + if22) * pr28)
-                        + x146 * pr2 - x28 * x148 - pr18 * pr34 - mj * x100 * x113
-                        - ih22 * x19 * pr1 - pr0 * pr58
-                        - x19 * (x67 - x145 - x108 * pr9))
+                    * (x7 * (x65 + x66 - x52 * pr8 - (ie22 - if11 + if22) * pr14)
+                        + x149 * pr4 - x31 * x151 - pr19 * pr35 - mj * x103 * x116
+                        - ih22 * x22 * pr3 - pr2 * pr59
+                        - x22 * (x70 - x148 - x111 * pr9))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x41 + x39.powi(2))
-                            + mf * (x48.powi(2) + x50) + ih22 * x18.powi(2)
-                            + ih33 * x19.powi(2) + x6.powi(2) * x149
-                            + x7.powi(2) * (ie11 + if11) + me * (x127 + x103.powi(2))
-                            + mh * (x107.powi(2) + x108.powi(2))
-                            + mj * (x112.powi(2) + x113.powi(2)) + ij22 * pr60
-                            - x152 * pr2 + x28 * (x70 - x153)))
+                        * (ic22 + id22 + mc * (x44 + x42.powi(2))
+                            + mf * (x51.powi(2) + x53) + ih22 * x21.powi(2)
+                            + ih33 * x22.powi(2) + x6.powi(2) * x152
+                            + x7.powi(2) * (ie11 + if11) + me * (x130 + x106.powi(2))
+                            + mh * (x110.powi(2) + x111.powi(2))
+                            + mj * (x115.powi(2) + x116.powi(2)) + ij22 * pr61
+                            - x155 * pr4 + x31 * (x73 - x156)))
                 + u7
-                    * (ie31 * x7 - (x103 * pr47 + x5 * pr18) * pr34
-                        - x7 * (x4 * x48 + x5 * x49) * pr8)
+                    * (ie31 * x7 - (x106 * pr48 + x5 * pr19) * pr35
+                        - x7 * (x4 * x51 + x5 * x52) * pr8)
                 - u9
-                    * (ih31 * x19 - mj * (x113 * x116 - x112 * x115) + x154 + x155
-                        - (x107 * pr7 + x108 * pr10) * pr9)
-                - u10 * (x154 + x155 - mj * (x112 * x118 + x113 * x119))
-                - u11 * (x70 - x153 + (x113 * x125 - x112 * x123) * pr16))
+                    * (ih31 * x22 - mj * (x116 * x119 - x115 * x118) + x157 + x158
+                        - (x110 * pr7 + x111 * pr10) * pr9)
+                - u10 * (x157 + x158 - mj * (x115 * x121 + x116 * x122))
+                - u11 * (x73 - x156 + (x116 * x128 - x115 * x126) * pr17))
         + u4
-            * (u1 * (x1 * pr35 + x1 * pr36 - x1 * pr55 - x1 * pr56 - x1 * pr43)
-                + u2 * (x0 * pr43 + x0 * pr55 + x0 * pr56 - x0 * pr35 - x0 * pr36)
+            * (u1 * (x1 * pr36 + x1 * pr37 - x1 * pr56 - x1 * pr57 - x1 * pr44)
+                + u2 * (x0 * pr44 + x0 * pr56 + x0 * pr57 - x0 * pr36 - x0 * pr37)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x40.powi(2) + x42
+                        * (id11 + mc * x43.powi(2) + x45
                             + x4
-                                * (ic11 * x4 + x55
-                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x149)
-                                    + x6 * (x62 + x63))
-                            + x5 * (x56 + ic33 * x5 + x64 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2) * x44.powi(2) + x93.powi(2))
-                            + mf * (d3.powi(2) * x7.powi(2) + x95.powi(2))
-                            + mh * (l6.powi(2) * x19.powi(2) + x97.powi(2))
-                            + mj * (x99.powi(2) + x100.powi(2)) + x24 * (x66 - x144)
-                            + ih22 * pr59 + x82 * x146 + ij22 * x123.powi(2) + x30 * x148
-                            - (x67 - x145) * pr1))
+                                * (ic11 * x4 + x58
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x152)
+                                    + x6 * (x65 + x66))
+                            + x5 * (x59 + ic33 * x5 + x67 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2) * x47.powi(2) + x96.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x98.powi(2))
+                            + mh * (l6.powi(2) * x22.powi(2) + x100.powi(2))
+                            + mj * (x102.powi(2) + x103.powi(2)) + x27 * (x69 - x147)
+                            + ih22 * pr60 + x85 * x149 + ij22 * x126.powi(2) + x33 * x151
+                            - (x70 - x148) * pr3))
                 + u7
-                    * (x64 + x5 * x141 + me * (x93 * pr52 + x44.powi(2) * pr48)
-                        + (d3 * pr48 + x6 * x95) * pr8)
+                    * (x67 + x5 * x144 + me * (x96 * pr53 + x47.powi(2) * pr49)
+                        + (d3 * pr49 + x6 * x98) * pr8)
                 + u9
-                    * (x66 - x144 + (l6 * x19.powi(2) * x24 - x18 * x97) * pr9 + x150
-                        - mj * (x52 * x99 + x100 * x116) + x151)
-                + u10 * (x150 + x151 - mj * (x54 * x99 + x100 * x119))
-                + u11 * (x69 + x147 - (x99 * pr0 - x100 * x125) * pr16) - pr14 * pr23)
+                    * (x69 - x147 + (l6 * x22.powi(2) * x27 - x21 * x100) * pr9 + x153
+                        - mj * (x55 * x102 + x103 * x119) + x154)
+                + u10 * (x153 + x154 - mj * (x57 * x102 + x103 * x122))
+                + u11 * (x72 + x150 - (x102 * pr2 - x103 * x128) * pr17) - pr15 * pr24)
         + u1
-            * (0.5 * (u1 * x74)
-                + mj * (u10 * (x1 * x120 + x0 * x118) - (x1 * x126 - x0 * x123) * pr53)
-                + u9 * ((x1 * x114 + x0 * pr7) * pr9 + mj * (x1 * x117 - x0 * x115))
-                - u7 * (me * (x44 * pr37 + x1 * x75) + (pr37 + x1 * x10) * pr8))
+            * (0.5 * (u1 * x77)
+                + mj * (u10 * (x1 * x123 + x0 * x121) - (x1 * x129 - x0 * x126) * pr54)
+                + u9 * ((x1 * x117 + x0 * pr7) * pr9 + mj * (x1 * x120 - x0 * x118))
+                - u7 * (me * (x47 * pr38 + x1 * x78) + x17 * pr8))
         + u2
-            * (0.5 * (u2 * x74)
-                + mj * (u10 * (x1 * x118 - x0 * x120) + (x1 * x123 + x0 * x126) * pr53)
-                + u7 * ((x0 * x10 - pr38) * pr8 - me * (x44 * pr38 - x0 * x75))
-                + u9 * ((x1 * pr7 - x0 * x114) * pr9 - mj * (x1 * x115 + x0 * x117)))
+            * (0.5 * (u2 * x77)
+                + mj * (u10 * (x1 * x121 - x0 * x123) + (x1 * x126 + x0 * x129) * pr54)
+                + u7 * (x18 * pr8 - me * (x47 * pr39 - x0 * x78))
+                + u9 * ((x1 * pr7 - x0 * x117) * pr9 - mj * (x1 * x118 + x0 * x120)))
         + u9
             * (0.5
                 * (u9
-                    * (ih11 + x72 + x73
+                    * (ih11 + x75 + x76
                         + l6.powi(2) * mh
-                            * (x18.powi(2) + pr59 + x19.powi(2) * x24.powi(2))
-                        + mj * (x52.powi(2) + x115.powi(2) + x116.powi(2))))
-                + u10 * (x72 + x73 + mj * (x52 * x54 - x115 * x118 + x116 * x119))
-                + u11 * (x71 - (x115 * x123 + x116 * x125 - x52 * pr0) * pr16))
+                            * (x21.powi(2) + pr60 + x22.powi(2) * x27.powi(2))
+                        + mj * (x55.powi(2) + x118.powi(2) + x119.powi(2))))
+                + u10 * (x75 + x76 + mj * (x55 * x57 - x118 * x121 + x119 * x122))
+                + u11 * (x74 - (x118 * x126 + x119 * x128 - x55 * pr2) * pr17))
         + u10
             * (0.5
-                * (u10 * (x72 + x73 + mj * (x54.powi(2) + x118.powi(2) + x119.powi(2))))
-                + u11 * (x71 + (x118 * x123 + x54 * pr0 - x119 * x125) * pr16))
+                * (u10 * (x75 + x76 + mj * (x57.powi(2) + x121.powi(2) + x122.powi(2))))
+                + u11 * (x74 + (x121 * x126 + x57 * pr2 - x122 * x128) * pr17))
         + 0.5
             * (u11.powi(2)
                 * (ij33
-                    + l7.powi(2) * mj * x124.powi(2)
-                        * (x123.powi(2) + pr60 + x125.powi(2))));
-    out[1] = g * x2 * pr19
+                    + l7.powi(2) * mj * x127.powi(2)
+                        * (x126.powi(2) + pr61 + x128.powi(2))));
+    out[1] = g * x2 * pr20
         + stiffness_factor
-            * (0.5 * (d5_flexible_rider.powi(2) * k9 * x19.powi(2))
+            * (0.5 * (d5_flexible_rider.powi(2) * k9 * x22.powi(2))
                 + 0.5 * (q10.powi(2) * k10) + 0.5 * (q11.powi(2) * k11))
-        + mc * g * (x12 - x2 * x39) + me * g * (x12 - l4 * pr11 - x9 * x44 + x157)
-        + mf * g * (x12 - d3 * x9 + x157) - g * mh * (l5 * pr25 - x156 - l6 * x130)
-        - g * mj * (l8 * x32 - x156 + l7 * x135 - d5_flexible_rider * x130);
+        + mc * g * (x13 - x2 * x42) + me * g * (x13 - l4 * pr11 - x9 * x47 + x160)
+        + mf * g * (x13 - d3 * x9 + x160) - g * mh * (l5 * pr26 - x159 - l6 * x133)
+        - g * mj * (l8 * x35 - x159 + l7 * x138 - d5_flexible_rider * x133);
+    let pr32 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr14 + x0 * x8) - x18 * pr32 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr14 - x1 * x8) - x17 * pr32 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -4415,103 +4450,103 @@ pub fn dynamics_jacobian(
     let pr69 = rf * x7;
     let pr322 = x13 * pr69;
     let x24 = pr322 * ir0;
-    let x25 = lam_.cos();
-    let x26 = lam_.sin();
-    let x27 = q9.cos();
-    let x28 = q9.sin();
-    let x29 = q10.cos();
-    let x30 = q10.sin();
-    let x31 = q11.cos();
-    let x32 = q11.sin();
-    let pr74 = x4 * x25;
-    let pr77 = x5 * x26;
-    let x33 = pr74 + pr77;
-    let pr75 = x4 * x26;
-    let pr76 = x5 * x25;
-    let x34 = pr75 - pr76;
-    let pr337 = d4_flexible_rider * x34;
-    let x35 = d4_flexible_rider * x33;
-    let x36 = d4_flexible_rider * x26;
-    let x37 = d4_flexible_rider * x25;
-    let pr290 = x2 * x27;
-    let x38 = x2 * x28;
-    let pr146 = d5_flexible_rider * x28;
-    let x39 = x27 * x30 + x28 * x29;
-    let x40 = x27 * x29;
-    let x41 = x28 * x30;
-    let x42 = x40 - x41;
-    let pr31 = x25 * x42;
-    let pr32 = x26 * x42;
-    let x43 = x5 * pr31 - x4 * pr32;
-    let x44 = x5 * pr32;
-    let x45 = x4 * pr31;
-    let x46 = x44 + x45;
-    let x47 = x2 * x39;
-    let x48 = x3 * x46;
-    let x49 = x47 + x48;
-    let x50 = x2 * x46 - x3 * x39;
-    let x51 = l8 * x43;
-    let x52 = l8 * x49;
-    let x53 = l8 * x50;
-    let x54 = l8 * x39;
-    let x55 = l8 * x46;
-    let x56 = l8 * pr32;
-    let x57 = l8 * pr31;
-    let pr24 = l7 * x32;
-    let x58 = x29 * pr24 - l8 * x30;
-    let x59 = x30 * pr24;
-    let x60 = l8 * x29;
-    let x61 = x59 + x60;
-    let x62 = l5 * x33;
-    let pr58 = x3 * x34;
-    let x63 = l5 * pr58;
-    let pr35 = x2 * x34;
-    let x64 = l5 * pr35;
-    let x65 = l5 * x34;
-    let x66 = l5 * x25;
-    let pr114 = l6 * x27;
-    let x67 = x26 * pr114;
-    let x68 = l5 * x26;
-    let x69 = x25 * pr114;
-    let x70 = d5_flexible_rider - l6;
-    let pr145 = d5_flexible_rider * x27;
-    let pr12 = u5 * x4;
-    let x71 = d2 * pr12;
-    let pr6 = x4 * x7;
-    let pr170 = u7 * d3;
-    let x72 = pr6 * pr170;
-    let x73 = d1 + x23 + x24;
-    let x74 = x5 * x73;
-    let x75 = d2 * pr34;
-    let x76 = d3 * x12;
-    let x77 = l1 * x4;
-    let x78 = l2 * x5;
-    let x79 = x77 + x78;
-    let x80 = l2 * x4;
-    let x81 = l1 * x5;
-    let x82 = x80 - x81;
-    let x83 = u3 * x79;
-    let x84 = rr - x80 + x81;
     let pr284 = x1 * x4;
     let pr14 = x0 * x3;
-    let x85 = pr284 + x5 * pr14;
+    let x25 = pr284 + x5 * pr14;
     let pr15 = x1 * x3;
-    let x86 = x0 * x5 + x4 * pr15;
-    let x87 = x1 * x5 - x4 * pr14;
-    let x88 = x1 * x79;
-    let x89 = x0 * x79;
-    let x90 = x39 * pr76;
-    let x91 = x39 * pr75;
+    let x26 = x0 * x5 + x4 * pr15;
+    let x27 = x1 * x5 - x4 * pr14;
+    let x28 = lam_.cos();
+    let x29 = lam_.sin();
+    let x30 = q9.cos();
+    let x31 = q9.sin();
+    let x32 = q10.cos();
+    let x33 = q10.sin();
+    let x34 = q11.cos();
+    let x35 = q11.sin();
+    let pr74 = x4 * x28;
+    let pr77 = x5 * x29;
+    let x36 = pr74 + pr77;
+    let pr75 = x4 * x29;
+    let pr76 = x5 * x28;
+    let x37 = pr75 - pr76;
+    let pr337 = d4_flexible_rider * x37;
+    let x38 = d4_flexible_rider * x36;
+    let x39 = d4_flexible_rider * x29;
+    let x40 = d4_flexible_rider * x28;
+    let pr290 = x2 * x30;
+    let x41 = x2 * x31;
+    let pr146 = d5_flexible_rider * x31;
+    let x42 = x30 * x33 + x31 * x32;
+    let x43 = x30 * x32;
+    let x44 = x31 * x33;
+    let x45 = x43 - x44;
+    let pr31 = x28 * x45;
+    let pr32 = x29 * x45;
+    let x46 = x5 * pr31 - x4 * pr32;
+    let x47 = x5 * pr32;
+    let x48 = x4 * pr31;
+    let x49 = x47 + x48;
+    let x50 = x2 * x42;
+    let x51 = x3 * x49;
+    let x52 = x50 + x51;
+    let x53 = x2 * x49 - x3 * x42;
+    let x54 = l8 * x46;
+    let x55 = l8 * x52;
+    let x56 = l8 * x53;
+    let x57 = l8 * x42;
+    let x58 = l8 * x49;
+    let x59 = l8 * pr32;
+    let x60 = l8 * pr31;
+    let pr24 = l7 * x35;
+    let x61 = x32 * pr24 - l8 * x33;
+    let x62 = x33 * pr24;
+    let x63 = l8 * x32;
+    let x64 = x62 + x63;
+    let x65 = l5 * x36;
+    let pr58 = x3 * x37;
+    let x66 = l5 * pr58;
+    let pr35 = x2 * x37;
+    let x67 = l5 * pr35;
+    let x68 = l5 * x37;
+    let x69 = l5 * x28;
+    let pr114 = l6 * x30;
+    let x70 = x29 * pr114;
+    let x71 = l5 * x29;
+    let x72 = x28 * pr114;
+    let x73 = d5_flexible_rider - l6;
+    let pr145 = d5_flexible_rider * x30;
+    let pr12 = u5 * x4;
+    let x74 = d2 * pr12;
+    let pr6 = x4 * x7;
+    let pr170 = u7 * d3;
+    let x75 = pr6 * pr170;
+    let x76 = d1 + x23 + x24;
+    let x77 = x5 * x76;
+    let x78 = d2 * pr34;
+    let x79 = d3 * x12;
+    let x80 = l1 * x4;
+    let x81 = l2 * x5;
+    let x82 = x80 + x81;
+    let x83 = l2 * x4;
+    let x84 = l1 * x5;
+    let x85 = x83 - x84;
+    let x86 = u3 * x82;
+    let x87 = rr - x83 + x84;
+    let x88 = x1 * x82;
+    let x89 = x0 * x82;
+    let x90 = x42 * pr76;
+    let x91 = x42 * pr75;
     let x92 = x90 - x91;
-    let x93 = x39 * pr77 + x39 * pr74;
-    let x94 = x2 * x42 - x3 * x93;
-    let x95 = x3 * x42;
+    let x93 = x42 * pr77 + x42 * pr74;
+    let x94 = x2 * x45 - x3 * x93;
+    let x95 = x3 * x45;
     let x96 = x2 * x93;
     let x97 = x95 + x96;
-    let x98 = x0 * x43 + x1 * x49;
-    let x99 = x1 * x43 - x0 * x49;
-    let x100 = mc * (x0 * x82 - x79 * pr15);
-    let x101 = mc * (x1 * x82 + x79 * pr14);
+    let x98 = x0 * x46 + x1 * x52;
+    let x99 = x1 * x46 - x0 * x52;
+    let x100 = mc * (x0 * x85 - x82 * pr15);
+    let x101 = mc * (x1 * x85 + x82 * pr14);
     let pr29 = x4 * x6;
     let x102 = l3 * pr29;
     let x103 = l4 * x5;
@@ -4550,52 +4585,52 @@ pub fn dynamics_jacobian(
     let x127 = x17 + x126;
     let x128 = mf * (x0 * x124 - x127 * pr15);
     let x129 = mf * (x1 * x124 + x127 * pr14);
-    let pr42 = u9 * x27;
+    let pr42 = u9 * x30;
     let x130 = l6 * pr42;
-    let pr36 = u9 * x28;
+    let pr36 = u9 * x31;
     let pr342 = l6 * pr36;
-    let x131 = x26 * pr342;
-    let x132 = x25 * pr342;
+    let x131 = x29 * pr342;
+    let x132 = x28 * pr342;
     let x133 = x2 * pr42;
-    let x134 = x37 + x68 + x69;
-    let x135 = x36 - x66 + x67;
-    let pr43 = l6 * x28;
+    let x134 = x40 + x71 + x72;
+    let x135 = x39 - x69 + x70;
+    let pr43 = l6 * x31;
     let pr302 = x3 * pr43;
     let x136 = u9.powi(2) * pr43;
-    let pr79 = u9 * x58;
-    let x137 = x58 * pr36;
-    let pr8 = l7 * x31;
+    let pr79 = u9 * x61;
+    let x137 = x61 * pr36;
+    let pr8 = l7 * x34;
     let pr336 = u11 * pr8;
-    let x138 = x29 * pr336;
-    let x139 = d5_flexible_rider + x59 + x60;
+    let x138 = x32 * pr336;
+    let x139 = d5_flexible_rider + x62 + x63;
     let pr113 = u10.powi(2) * pr24;
     let x140 = x92 * pr113;
-    let x141 = x43 * pr24;
+    let x141 = x46 * pr24;
     let x142 = l8 * x92;
     let x143 = x141 - x142;
     let x144 = l8 * x94;
-    let x145 = x49 * pr24;
-    let pr3 = x32 * x42;
+    let x145 = x52 * pr24;
+    let pr3 = x35 * x45;
     let pr206 = l7 * pr3;
     let x146 = u10.powi(2) * pr206;
     let x147 = x93 * pr113;
-    let x148 = x27 * x139;
-    let x149 = x28 * x58;
+    let x148 = x30 * x139;
+    let x149 = x31 * x61;
     let x150 = x148 + x149;
-    let pr44 = bfr01 * x70;
-    let x151 = x27 * pr44;
-    let x152 = l8 * x42;
-    let x153 = x39 * pr24;
+    let pr44 = bfr01 * x73;
+    let x151 = x30 * pr44;
+    let x152 = l8 * x45;
+    let x153 = x42 * pr24;
     let x154 = x152 + x153;
-    let x155 = x46 * pr24;
+    let x155 = x49 * pr24;
     let x156 = l8 * x93;
     let x157 = x151 + x152 + x153;
-    let x158 = x39 * pr113;
-    let x159 = x27 * x58;
-    let x160 = x159 - x28 * x139;
-    let x161 = x54 - pr206;
-    let pr215 = x28 * pr44;
-    let x162 = x54 + pr215 - pr206;
+    let x158 = x42 * pr113;
+    let x159 = x30 * x61;
+    let x160 = x159 - x31 * x139;
+    let x161 = x57 - pr206;
+    let pr215 = x31 * pr44;
+    let x162 = x57 + pr215 - pr206;
     let pr10 = u3 * x2;
     let x163 = x5 * pr10;
     let pr7 = u3 * x3;
@@ -4699,61 +4734,61 @@ pub fn dynamics_jacobian(
     let x245 = x235 * pr273;
     let x246 = if11 * x10;
     let pr90 = if22 * x13;
-    let x247 = u4 * x33;
-    let pr101 = u5 * x27;
-    let pr61 = u5 * x28;
-    let x248 = u9 + x34 * pr10 + x247;
-    let x249 = x33 * x248;
-    let x250 = x34 * x248;
+    let x247 = u4 * x36;
+    let pr101 = u5 * x30;
+    let pr61 = u5 * x31;
+    let x248 = u9 + x37 * pr10 + x247;
+    let x249 = x36 * x248;
+    let x250 = x37 * x248;
     let x251 = x3 * pr42;
     let x252 = ih11 * x248;
     let x253 = ih31 * x248;
-    let x254 = ih11 * x33;
-    let pr211 = ih31 * x33;
-    let x255 = u3 * x50;
-    let x256 = u4 * x43;
-    let x257 = u5 * x39;
+    let x254 = ih11 * x36;
+    let pr211 = ih31 * x36;
+    let x255 = u3 * x53;
+    let x256 = u4 * x46;
+    let x257 = u5 * x42;
     let x258 = u11 + x255 + x256 - x257;
-    let x259 = x43 * x258;
-    let x260 = x39 * x258;
-    let x261 = x46 * x258;
-    let x262 = x30 * x258;
-    let x263 = x29 * x258;
-    let pr335 = u11 * x31;
-    let x264 = x25 * pr335;
-    let x265 = x26 * pr335;
+    let x259 = x46 * x258;
+    let x260 = x42 * x258;
+    let x261 = x49 * x258;
+    let x262 = x33 * x258;
+    let x263 = x32 * x258;
+    let pr335 = u11 * x34;
+    let x264 = x28 * pr335;
+    let x265 = x29 * pr335;
     let x266 = ij31 * x258;
     let x267 = ij33 * x258;
-    let x268 = ij31 * x43;
-    let x269 = ij31 * x39;
+    let x268 = ij31 * x46;
+    let x269 = ij31 * x42;
     let x270 = x4 * d4_lateral + x5 * d5_lateral;
     let x271 = x4 * d5_lateral;
     let x272 = x5 * d4_lateral;
     let x273 = rr - x271 + x272;
-    let pr4 = x27 * x34;
+    let pr4 = x30 * x37;
     let pr338 = d5_flexible_rider * pr4;
-    let pr9 = x27 * x33;
+    let pr9 = x30 * x36;
     let x274 = d5_flexible_rider * pr9;
-    let x275 = mc * x79;
+    let x275 = mc * x82;
     let pr47 = x3 * x127;
     let pr19 = x6 * x115;
     let pr187 = x2 * pr19;
     let pr13 = x7 * x115;
     let x276 = pr187 - pr13 * pr34;
     let x277 = l6 * pr4;
-    let x278 = pr337 - x62 + x277;
+    let x278 = pr337 - x65 + x277;
     let x279 = x3 * pr9;
-    let x280 = x38 + x279;
-    let x281 = rr - x35 - x65;
+    let x280 = x41 + x279;
+    let x281 = rr - x38 - x68;
     let x282 = x3 * x281;
     let x283 = l6 * x280;
     let x284 = x282 - x283;
-    let pr33 = x32 * x39;
-    let x285 = x25 * x31 - x26 * pr33;
-    let x286 = x26 * x31 + x25 * pr33;
+    let pr33 = x35 * x42;
+    let x285 = x28 * x34 - x29 * pr33;
+    let x286 = x29 * x34 + x28 * pr33;
     let x287 = x4 * x285 + x5 * x286;
     let x288 = l7 * x287;
-    let x289 = pr337 - x51 + pr338 - x288;
+    let x289 = pr337 - x54 + pr338 - x288;
     let x290 = x4 * x286;
     let x291 = x5 * x285;
     let x292 = x290 - x291;
@@ -4761,12 +4796,12 @@ pub fn dynamics_jacobian(
     let x294 = x3 * x292;
     let x295 = x293 - x294;
     let x296 = d5_flexible_rider * x280;
-    let x297 = x283 - x296 + x70 * x280;
-    let x298 = rr - x35;
+    let x297 = x283 - x296 + x73 * x280;
+    let x298 = rr - x38;
     let x299 = x3 * x298;
     let x300 = l7 * x295;
     let x301 = bfr01 * x297;
-    let x302 = x52 + x296 - x299 - x300 + x301;
+    let x302 = x55 + x296 - x299 - x300 + x301;
     let x303 = rr + x21;
     let x304 = rr + x21 - x116;
     let x305 = x3 * x304;
@@ -4781,7 +4816,7 @@ pub fn dynamics_jacobian(
     let x314 = x1 * x127;
     let pr62 = rr * md;
     let x315 = pr14 * pr62 - mh * (x1 * x278 - x0 * x284) - mj * (x1 * x289 + x0 * x302)
-        + mc * (x88 + x84 * pr14) + me * (x0 * x306 + x310) + mf * (x0 * x313 + x314);
+        + mc * (x88 + x87 * pr14) + me * (x0 * x306 + x310) + mf * (x0 * x313 + x314);
     let x316 = x5 * x307;
     let x317 = rr - x116 + x316;
     let pr191 = x3 * pr13;
@@ -4791,16 +4826,16 @@ pub fn dynamics_jacobian(
     let pr295 = x2 * x319;
     let x320 = pr192 - pr295;
     let x321 = l6 * pr9;
-    let x322 = rr - x35 - x65 - x321;
+    let x322 = rr - x38 - x68 - x321;
     let x323 = x2 * x322;
     let x324 = pr302 + x323;
     let x325 = l7 * x292;
-    let x326 = rr - x35 - x55 - x274 - x325;
-    let x327 = pr146 + x54 - pr206;
+    let x326 = rr - x38 - x58 - x274 - x325;
+    let x327 = pr146 + x57 - pr206;
     let x328 = x2 * x326;
     let pr301 = x3 * x327;
     let x329 = x328 + pr301;
-    let pr70 = mc * x84;
+    let pr70 = mc * x87;
     let x330 = pr70 + pr62;
     let pr172 = me * x1;
     let pr174 = mf * x320;
@@ -4810,10 +4845,10 @@ pub fn dynamics_jacobian(
     let x331 = x318 * pr172 + x1 * pr174 - x1 * pr148 - x329 * pr135 - x330 * pr82;
     let x332 = x116 - x316;
     let x333 = d4_flexible_rider + pr114;
-    let x334 = x25 * x333;
-    let x335 = x68 + x334;
-    let x336 = x26 * x333;
-    let x337 = x66 - x336;
+    let x334 = x28 * x333;
+    let x335 = x71 + x334;
+    let x336 = x29 * x333;
+    let x337 = x69 - x336;
     let x338 = x4 * x335;
     let x339 = x5 * x337;
     let x340 = x338 - x339;
@@ -4821,10 +4856,10 @@ pub fn dynamics_jacobian(
     let x342 = x4 * x337;
     let x343 = x341 + x342;
     let x344 = d4_flexible_rider + pr145 + x152;
-    let x345 = x25 * x344;
+    let x345 = x28 * x344;
     let x346 = l7 * x286;
     let x347 = x345 + x346;
-    let x348 = x26 * x344;
+    let x348 = x29 * x344;
     let x349 = l7 * x285;
     let x350 = x348 - x349;
     let x351 = x4 * x347;
@@ -4839,14 +4874,14 @@ pub fn dynamics_jacobian(
     let pr22 = d3 * mf;
     let x359 = (x0 * pr6 + x1 * x12) * pr22;
     let x360 = me * (x118 + x1 * x276) + x359;
-    let pr5 = x28 * x33;
+    let pr5 = x31 * x36;
     let x361 = x3 * pr5;
     let x362 = pr290 - x361;
-    let x363 = x58 * pr4;
-    let pr2 = x28 * x34;
+    let x363 = x61 * pr4;
+    let pr2 = x31 * x37;
     let x364 = x139 * pr2;
     let x365 = x363 - x364;
-    let x366 = x58 * pr9;
+    let x366 = x61 * pr9;
     let x367 = x139 * pr5;
     let x368 = x366 - x367;
     let x369 = x2 * x150 + x3 * x368;
@@ -4859,21 +4894,21 @@ pub fn dynamics_jacobian(
     let x375 = x155 - x156 - x374;
     let x376 = x2 * x157 + x3 * x375;
     let x377 = x1 * x376 + x0 * x373;
-    let pr23 = x31 * x39;
-    let x378 = x26 * x32 - x25 * pr23;
-    let x379 = x25 * x32 + x26 * pr23;
+    let pr23 = x34 * x42;
+    let x378 = x29 * x35 - x28 * pr23;
+    let x379 = x28 * x35 + x29 * pr23;
     let x380 = x4 * x379 + x5 * x378;
     let x381 = bfr01 - 1.0;
     let x382 = x5 * x379;
     let x383 = x4 * x378;
     let x384 = x382 - x383;
     let x385 = x3 * x384;
-    let pr0 = x31 * x42;
+    let pr0 = x34 * x45;
     let x386 = x385 - x2 * pr0;
     let x387 = x1 * x386 - x0 * x380;
     let x388 = x0 * x309;
     let x389 = x0 * x127;
-    let x390 = pr15 * pr62 - mc * (x89 - x84 * pr15) - me * (x388 - x1 * x306)
+    let x390 = pr15 * pr62 - mc * (x89 - x87 * pr15) - me * (x388 - x1 * x306)
         - mf * (x389 - x1 * x313) + mh * (x1 * x284 + x0 * x278)
         + mj * (x0 * x289 - x1 * x302);
     let pr71 = x0 * x2;
@@ -4895,16 +4930,16 @@ pub fn dynamics_jacobian(
     let pr265 = ic11 * x5;
     let x402 = pr267 - pr265;
     let x403 = x2 * x402;
-    let x404 = x3 * x28 - x2 * pr9;
+    let x404 = x3 * x31 - x2 * pr9;
     let x405 = ih11 * pr35 - ih31 * x404;
-    let x406 = x3 * x27 + x2 * pr5;
+    let x406 = x3 * x30 + x2 * pr5;
     let pr212 = ih31 * pr35;
     let x407 = pr212 - ih33 * x404;
     let x408 = x3 * pr3 + x2 * x292;
-    let x409 = ij31 * x50 + ij11 * x408;
+    let x409 = ij31 * x53 + ij11 * x408;
     let x410 = x3 * pr0 + x2 * x384;
-    let x411 = ij33 * x50 + ij31 * x408;
-    let x412 = x34 * x405;
+    let x411 = ij33 * x53 + ij31 * x408;
+    let x412 = x37 * x405;
     let x413 = x6 * x10;
     let x414 = ie33 + if11;
     let x415 = ih31 * pr4;
@@ -4913,27 +4948,27 @@ pub fn dynamics_jacobian(
     let x418 = pr211 - x417;
     let x419 = ij11 * x287;
     let x420 = x268 + x419;
-    let x421 = ij33 * x43 + ij31 * x287;
+    let x421 = ij33 * x46 + ij31 * x287;
     let x422 = ie22 - if11 + if22;
     let x423 = ij11 * pr3;
     let x424 = x269 - x423;
-    let x425 = ij33 * x39 - ij31 * pr3;
+    let x425 = ij33 * x42 - ij31 * pr3;
     let x426 = x5 * x127;
     let x427 = x380.powi(2);
-    let x428 = x3 * x82;
-    let pr248 = u5 * x82;
+    let x428 = x3 * x85;
+    let pr248 = u5 * x85;
     let x429 = u3 * (x15 - x428) - 2.0 * pr248;
-    let x430 = u4.powi(2) * x84;
+    let x430 = u4.powi(2) * x87;
     let x431 = x429 * pr7;
-    let x432 = u5.powi(2) * x82;
+    let x432 = u5.powi(2) * x85;
     let x433 = x430 + x431 - x432;
     let pr98 = u4 * rr;
-    let x434 = pr98 + u4 * x84;
-    let x435 = u5.powi(2) * x79;
+    let x434 = pr98 + u4 * x87;
+    let x435 = u5.powi(2) * x82;
     let pr46 = u5 * x3;
     let pr18 = u4 * x2;
-    let x436 = u3 * (x83 + 2.0 * (x79 * pr46) - x82 * pr18 + x2 * x434) + x435;
-    let pr167 = u4 * x79;
+    let x436 = u3 * (x86 + 2.0 * (x82 * pr46) - x85 * pr18 + x2 * x434) + x435;
+    let pr167 = u4 * x82;
     let x437 = u5 * pr167;
     let x438 = x429 * pr10;
     let x439 = 2.0 * x437 - x438;
@@ -4996,7 +5031,7 @@ pub fn dynamics_jacobian(
     let x489 = x3 * x461 + x2 * x488;
     let x490 = x122 * pr11;
     let pr159 = u3 * x313;
-    let x491 = x71 - 2.0 * x72 + x451 - pr159 - x490;
+    let x491 = x74 - 2.0 * x75 + x451 - pr159 - x490;
     let x492 = x111 - 2.0 * x121;
     let x493 = u4 * (2.0 * x120 + u4 * x319);
     let pr253 = u7.powi(2) * x6;
@@ -5019,7 +5054,7 @@ pub fn dynamics_jacobian(
     let x510 = x491 * pr10;
     let x511 = x125 - x509 - x510;
     let x512 = x3 * x498 + x2 * x511;
-    let x513 = u5 * x33;
+    let x513 = u5 * x36;
     let x514 = u5 * pr4;
     let pr94 = u9 * pr5;
     let x515 = x514 - pr94;
@@ -5038,7 +5073,7 @@ pub fn dynamics_jacobian(
     let x528 = pr46 * pr337;
     let pr202 = l6 * x362;
     let x529 = u3
-        * (pr21 * pr43 - l5 * (x34 * pr18 - x33 * pr46) - x519 - u3 * x278 + x322 * pr18
+        * (pr21 * pr43 - l5 * (x37 * pr18 - x36 * pr46) - x519 - u3 * x278 + x322 * pr18
             + x3 * x523 + x527 - u9 * pr202 - x528);
     let x530 = x524 * pr12;
     let x531 = x525 * pr11;
@@ -5046,22 +5081,22 @@ pub fn dynamics_jacobian(
     let x532 = pr4 * pr330;
     let x533 = x529 + x530 + x531 - x532;
     let pr246 = u5 * l5;
-    let x534 = x33 * pr246;
+    let x534 = x36 * pr246;
     let x535 = l6 * x515;
     let x536 = u5 * pr9;
     let pr92 = u9 * pr2;
     let x537 = x536 + pr92;
     let x538 = l6 * x537;
-    let x539 = x34 * pr246;
+    let x539 = x37 * pr246;
     let x540 = x134 * pr12;
     let x541 = x135 * pr11;
     let pr169 = u5 * d4_flexible_rider;
-    let x542 = x33 * pr169;
+    let x542 = x36 * pr169;
     let pr60 = l6 * pr2;
     let x543 = u9 * pr60;
-    let x544 = x538 + x539 + u3 * (x63 + x283 - x299) + x540 + x541 + x542 + x543;
-    let x545 = u4 * x28;
-    let x546 = x34 * pr169;
+    let x544 = x538 + x539 + u3 * (x66 + x283 - x299) + x540 + x541 + x542 + x543;
+    let x545 = u4 * x31;
+    let x546 = x37 * pr169;
     let x547 = u4 * (x521 - x522 + x534 - x535 + l6 * (pr94 + x545) - x546);
     let x548 = x544 * pr10;
     let x549 = x136 + x547 + x548;
@@ -5072,21 +5107,21 @@ pub fn dynamics_jacobian(
     let x554 = pr9 * pr330;
     let x555 = x550 + x551 - x552 + x553 + x554;
     let x556 = x2 * x549 + x3 * x555;
-    let x557 = u9 * x39;
-    let x558 = u10 * x39;
+    let x557 = u9 * x42;
+    let x558 = u10 * x42;
     let x559 = x557 + x558;
     let x560 = u11 * pr0;
-    let x561 = x32 * x559;
+    let x561 = x35 * x559;
     let x562 = x560 - x561;
-    let x563 = u9 * x42;
-    let x564 = u10 * x42;
+    let x563 = u9 * x45;
+    let x564 = u10 * x45;
     let x565 = x563 + x564;
-    let x566 = x32 * x565;
+    let x566 = x35 * x565;
     let x567 = u11 * pr23;
     let x568 = x566 + x567;
-    let pr144 = u11 * x32;
-    let x569 = x26 * pr144 - x25 * x568;
-    let x570 = x25 * pr144 + x26 * x568;
+    let pr144 = u11 * x35;
+    let x569 = x29 * pr144 - x28 * x568;
+    let x570 = x28 * pr144 + x29 * x568;
     let x571 = u5 * x287;
     let x572 = x4 * x569;
     let x573 = x5 * x570;
@@ -5096,31 +5131,31 @@ pub fn dynamics_jacobian(
     let x577 = u4 * x408;
     let x578 = x559 * pr77;
     let x579 = x559 * pr74;
-    let x580 = u5 * x43;
+    let x580 = u5 * x46;
     let x581 = x578 + x579 + x580;
-    let x582 = u4 * x50;
+    let x582 = u4 * x53;
     let x583 = x2 * x565;
     let x584 = x3 * x581;
     let x585 = l7 * (x575 + x576 - x577);
     let x586 = l8 * (x582 + x583 - x584);
-    let x587 = x70 * pr4;
+    let x587 = x73 * pr4;
     let x588 = pr338 - x277 - x587;
-    let x589 = x274 - x321 - x70 * pr9;
+    let x589 = x274 - x321 - x73 * pr9;
     let x590 = u4 * x326;
     let pr100 = u4 * bfr01;
     let x591 = x589 * pr100;
     let x592 = x590 + x591;
     let x593 = u4 * x327;
     let x594 = d4_flexible_rider + pr145;
-    let x595 = x25 * x594;
-    let x596 = u5 * (x57 + x346 + x595);
-    let pr363 = x27 * x70;
+    let x595 = x28 * x594;
+    let x596 = u5 * (x60 + x346 + x595);
+    let pr363 = x30 * x73;
     let pr247 = u5 * bfr01;
-    let x597 = (x25 * pr145 - x69 - x25 * pr363) * pr247;
+    let x597 = (x28 * pr145 - x72 - x28 * pr363) * pr247;
     let x598 = x596 - x597;
-    let x599 = x26 * x594;
-    let x600 = u5 * (x56 - x349 + x599);
-    let x601 = (x26 * pr145 - x67 - x26 * pr363) * pr247;
+    let x599 = x29 * x594;
+    let x600 = u5 * (x59 - x349 + x599);
+    let x601 = (x29 * pr145 - x70 - x29 * pr363) * pr247;
     let x602 = x600 - x601;
     let x603 = x5 * x598;
     let x604 = x4 * x602;
@@ -5131,34 +5166,34 @@ pub fn dynamics_jacobian(
     let x609 = x362 * x608;
     let x610 = x280 * pr79;
     let x611 = u10 * (x144 + x145);
-    let x612 = x70 * x518;
+    let x612 = x73 * x518;
     let x613 = d5_flexible_rider * x518;
     let x614 = l7 * x569;
-    let x615 = x58 * pr42;
-    let x616 = x28 * x608;
+    let x615 = x61 * pr42;
+    let x616 = x31 * x608;
     let x617 = x615 - x616;
     let pr1 = l7 * x381;
     let pr20 = u11 * pr1;
     let x618 = x378 * pr20;
     let pr207 = l8 * x559;
-    let pr198 = u10 * x25;
+    let pr198 = u10 * x28;
     let pr201 = d5_flexible_rider * pr36;
-    let x619 = x600 - x601 - x614 - x25 * pr207 + x25 * x617 - x161 * pr198 - x25 * pr201
+    let x619 = x600 - x601 - x614 - x28 * pr207 + x28 * x617 - x161 * pr198 - x28 * pr201
         + x618;
     let x620 = l7 * x570;
-    let x621 = x26 * x161;
+    let x621 = x29 * x161;
     let x622 = x379 * pr20;
-    let pr199 = u10 * x26;
-    let x623 = x596 - x597 - x620 + x26 * pr207 - x26 * x617 + x161 * pr199 + x26 * pr201
+    let pr199 = u10 * x29;
+    let x623 = x596 - x597 - x620 + x29 * pr207 - x29 * x617 + x161 * pr199 + x29 * pr201
         + x622;
-    let pr366 = x30 * pr20;
-    let x624 = pr79 + x30 * pr336 + 2.0 * (u10 * x58) - x31 * pr366;
-    let x625 = u10 * x61;
-    let pr365 = x29 * pr20;
-    let x626 = x31 * pr365;
+    let pr366 = x33 * pr20;
+    let x624 = pr79 + x33 * pr336 + 2.0 * (u10 * x61) - x34 * pr366;
+    let x625 = u10 * x64;
+    let pr365 = x32 * pr20;
+    let x626 = x34 * pr365;
     let x627 = x138 - x606 - x607 - 2.0 * x625 - x626;
     let x628 = u11 * l7 - pr20;
-    let x629 = x31 * x628;
+    let x629 = x34 * x628;
     let x630 = u10 * l8;
     let x631 = x629 - x630;
     let x632 = x386 * pr20;
@@ -5171,7 +5206,7 @@ pub fn dynamics_jacobian(
     let pr93 = u9 * pr4;
     let x636 = x627 * pr93;
     let pr96 = u10 * x631;
-    let x637 = x43 * pr96;
+    let x637 = x46 * pr96;
     let x638 = x619 * pr12;
     let x639 = x624 * pr92;
     let pr63 = u11.powi(2) * pr1;
@@ -5183,12 +5218,12 @@ pub fn dynamics_jacobian(
     let x645 = x608 * pr5;
     let x646 = u10 * (x155 - x156);
     let x647 = d5_flexible_rider * x515;
-    let x648 = x535 + x70 * x515 - x647;
+    let x648 = x535 + x73 * x515 - x647;
     let x649 = x4 * x570;
     let x650 = x5 * x569;
     let x651 = u5 * x292;
     let x652 = x649 + x650 - x651;
-    let x653 = u5 * x46;
+    let x653 = u5 * x49;
     let x654 = x559 * pr76;
     let x655 = x559 * pr75;
     let x656 = x653 - x654 + x655;
@@ -5199,17 +5234,17 @@ pub fn dynamics_jacobian(
     let x661 = pr4 * pr79;
     let x662 = x608 * pr2;
     let pr332 = u10 * x143;
-    let x663 = x70 * x537;
+    let x663 = x73 * x537;
     let x664 = d5_flexible_rider * x537;
     let x665 = x538 + x663 - x664;
     let x666 = x380 * pr20;
     let x667 = u3
-        * (x542 - x657 + x658 + x297 * pr40 + u3 * (x52 + x296 - x299 - x300) + x659
+        * (x542 - x657 + x658 + x297 * pr40 + u3 * (x55 + x296 - x299 - x300) + x659
             + x660 - x661 + x662 + pr332 + x664 + x666) + x665 * pr40;
     let x668 = x384 * pr20;
     let x669 = x2 * x667;
     let x670 = x624 * pr42;
-    let x671 = x39 * pr96;
+    let x671 = x42 * pr96;
     let x672 = x648 * pr100;
     let x673 = x627 * pr36;
     let x674 = pr3 * pr63;
@@ -5219,7 +5254,7 @@ pub fn dynamics_jacobian(
     let x677 = l7 * x562;
     let x678 = l8 * x565;
     let x679 = x677 - x678;
-    let x680 = x27 * x608;
+    let x680 = x30 * x608;
     let x681 = x137 + x680;
     let x682 = u10 * x154;
     let x683 = d5_flexible_rider * pr42;
@@ -5228,7 +5263,7 @@ pub fn dynamics_jacobian(
     let x685 = x3 * x667;
     let x686 = x623 * pr12;
     let x687 = x624 * pr94;
-    let x688 = x46 * pr96;
+    let x688 = x49 * pr96;
     let x689 = x619 * pr11;
     let pr95 = u9 * pr9;
     let x690 = x627 * pr95;
@@ -5322,29 +5357,29 @@ pub fn dynamics_jacobian(
     let x771 = x764 * pr5;
     let x772 = x766 * pr9;
     let x773 = x250 + x771 - x772;
-    let x774 = x27 * x764 + x28 * x766;
-    let pr364 = x28 * x764;
-    let x775 = x27 * x766;
+    let x774 = x30 * x764 + x31 * x766;
+    let pr364 = x31 * x764;
+    let x775 = x30 * x766;
     let x776 = pr364 - x775;
-    let x777 = x26 * x248 + x25 * x776;
-    let x778 = x25 * x248 - x26 * x776;
+    let x777 = x29 * x248 + x28 * x776;
+    let x778 = x28 * x248 - x29 * x776;
     let x779 = x767 * pr4;
     let x780 = x280 * x770;
     let x781 = x774 * pr9;
-    let x782 = x26 * x777;
-    let x783 = x25 * x778;
+    let x782 = x29 * x777;
+    let x783 = x28 * x778;
     let x784 = u9 + x782 + x783;
-    let x785 = u4 * (x536 + pr92 + x28 * x773 + x781) + u9 * x764 - x784 * pr101
+    let x785 = u4 * (x536 + pr92 + x31 * x773 + x781) + u9 * x764 - x784 * pr101
         - u3 * (x251 - x759 + x760 + x779 + x780);
-    let pr125 = u4 * x34;
-    let x786 = x34 * x770;
+    let pr125 = u4 * x37;
+    let x786 = x37 * x770;
     let x787 = pr125 + x786;
-    let x788 = x33 * pr88;
-    let x789 = x33 * x767;
-    let x790 = x34 * x774;
-    let x791 = x25 * x777;
-    let x792 = x26 * x778;
-    let x793 = u3 * (x3 * x787 + x788 - x789) - u4 * (u5 * x34 + x790)
+    let x788 = x36 * pr88;
+    let x789 = x36 * x767;
+    let x790 = x37 * x774;
+    let x791 = x28 * x777;
+    let x792 = x29 * x778;
+    let x793 = u3 * (x3 * x787 + x788 - x789) - u4 * (u5 * x37 + x790)
         - u5 * (x791 - x792);
     let x794 = x253 - ih33 * x766;
     let pr209 = ih22 * x764;
@@ -5357,7 +5392,7 @@ pub fn dynamics_jacobian(
     let x801 = x362 * x770;
     let x802 = x767 * pr2;
     let x803 = x774 * pr5;
-    let x804 = u4 * (x799 - pr93 + x803 - x27 * x773) + u9 * x766 - x784 * pr61
+    let x804 = u4 * (x799 - pr93 + x803 - x30 * x773) + u9 * x766 - x784 * pr61
         - u3 * (x3 * pr36 - u4 * x362 - x798 - x801 + x802);
     let pr356 = ih31 * x766;
     let x805 = x252 - pr356;
@@ -5377,14 +5412,14 @@ pub fn dynamics_jacobian(
     let x819 = u3 * x410;
     let x820 = u5 * pr0;
     let x821 = u4 * x380;
-    let x822 = x32 * x818;
+    let x822 = x35 * x818;
     let x823 = x819 + x820 - x821 - x822;
-    let x824 = x31 * x818;
+    let x824 = x34 * x818;
     let x825 = x824 + u3 * x408 + u4 * x287 + u5 * pr3;
     let x826 = x287 * x825;
     let x827 = x380 * x823;
     let x828 = x259 + x826 - x827;
-    let x829 = x49 * x258 - x295 * x825 + x386 * x823;
+    let x829 = x52 * x258 - x295 * x825 + x386 * x823;
     let x830 = x825 * pr3;
     let x831 = x823 * pr0;
     let x832 = x260 - x830 - x831;
@@ -5393,15 +5428,15 @@ pub fn dynamics_jacobian(
     let x835 = x261 + x833 + x834;
     let x836 = x258 * pr31 + x286 * x825 - x378 * x823;
     let x837 = x258 * pr32 - x285 * x825 + x379 * x823;
-    let x838 = x32 * x825;
-    let x839 = x31 * x823;
+    let x838 = x35 * x825;
+    let x839 = x34 * x823;
     let x840 = x838 + x839;
-    let x841 = x29 * x840;
+    let x841 = x32 * x840;
     let x842 = x262 - x841;
-    let x843 = x30 * x840;
+    let x843 = x33 * x840;
     let x844 = x263 + x843;
-    let x845 = x29 * x844;
-    let x846 = x30 * x842;
+    let x845 = x32 * x844;
+    let x846 = x33 * x842;
     let x847 = u9 * (u11 + x845 + x846) + u10 * (2.0 * u11 + x255 + x256 - x257);
     let x848 = x295 * x828;
     let x849 = x287 * x829;
@@ -5410,18 +5445,18 @@ pub fn dynamics_jacobian(
     let x852 = x285 * x836;
     let x853 = x286 * x837;
     let x854 = u3 * (x815 + x816 - x817 + x848 + x849) + u5 * (x560 - x561 + x852 + x853)
-        - u11 * x823 - u4 * (x649 + x650 - x651 + x850 + x851) - x32 * x847;
+        - u11 * x823 - u4 * (x649 + x650 - x651 + x850 + x851) - x35 * x847;
     let x855 = x3 * x565;
     let x856 = x2 * x581;
-    let x857 = u4 * x49;
-    let x858 = x49 * x828;
-    let x859 = x43 * x829;
-    let x860 = x39 * x835;
-    let x861 = x46 * x832;
+    let x857 = u4 * x52;
+    let x858 = x52 * x828;
+    let x859 = x46 * x829;
+    let x860 = x42 * x835;
+    let x861 = x49 * x832;
     let x862 = x836 * pr32;
     let x863 = x837 * pr31;
-    let x864 = x30 * x844;
-    let x865 = x29 * x842;
+    let x864 = x33 * x844;
+    let x865 = x32 * x842;
     let x866 = u4 * (x653 - x654 + x655 + x860 - x861) + u9 * (x864 - x865) + u10 * x840
         - u5 * (x563 + x564 + x862 - x863) - u3 * (x855 + x856 + x857 + x858 - x859);
     let pr361 = ij31 * x825;
@@ -5432,15 +5467,15 @@ pub fn dynamics_jacobian(
     let pr213 = ij22 * x258;
     let x871 = x823 * pr213;
     let x872 = x868 + x869 + x870 - x871;
-    let x873 = x31 * x559;
+    let x873 = x34 * x559;
     let x874 = u11 * pr3;
     let x875 = x873 + x874;
-    let x876 = x31 * x565;
+    let x876 = x34 * x565;
     let x877 = u11 * pr33;
     let x878 = x876 - x877;
-    let x879 = x26 * x878;
+    let x879 = x29 * x878;
     let x880 = x264 + x879;
-    let x881 = x25 * x878;
+    let x881 = x28 * x878;
     let x882 = x265 - x881;
     let x883 = u5 * x380;
     let x884 = x5 * x880;
@@ -5459,7 +5494,7 @@ pub fn dynamics_jacobian(
     let x897 = x378 * x837;
     let x898 = u4 * (x889 - x890 - x891 - x894 - x895) + u11 * x825
         - u5 * (x873 + x874 + x896 + x897) - u3 * (x887 - x888 + u4 * x386 + x892 + x893)
-        - x31 * x847;
+        - x34 * x847;
     let x899 = ij11 * x825;
     let x900 = x266 + x899;
     let x901 = ij22 * x898;
@@ -5468,7 +5503,7 @@ pub fn dynamics_jacobian(
     let x904 = x901 + x902 - x903;
     let pr359 = ij22 * x823;
     let x905 = ij31 * x854 + ij33 * x866 + x825 * pr359 - x823 * x900;
-    let x906 = x34 * x795;
+    let x906 = x37 * x795;
     let x907 = x2 * pr13;
     let x908 = x3 * x317 + x907;
     let x909 = x2 * pr16 + x3 * x319;
@@ -5489,17 +5524,17 @@ pub fn dynamics_jacobian(
     let x922 = d4_flexible_rider * pr125;
     let x923 = d4_flexible_rider * pr58;
     let x924 = l3 * x12;
-    let x925 = x76 + x924;
+    let x925 = x79 + x924;
     let x926 = x2 * pr36;
-    let x927 = x43 * pr113;
-    let x928 = x46 * pr113;
-    let x929 = x25 * pr146;
-    let x930 = x26 * pr146;
+    let x927 = x46 * pr113;
+    let x928 = x49 * pr113;
+    let x929 = x28 * pr146;
+    let x930 = x29 * pr146;
     let x931 = x92 * pr24;
     let x932 = x93 * pr24;
-    let x933 = x159 - x28 * x61;
-    let x934 = x51 + x931;
-    let x935 = x55 + x932;
+    let x933 = x159 - x31 * x64;
+    let x934 = x54 + x931;
+    let x935 = x58 + x932;
     let x936 = u3 * x12;
     let x937 = ie11 * x9;
     let x938 = ie31 * pr26;
@@ -5508,7 +5543,7 @@ pub fn dynamics_jacobian(
     let x941 = ie33 * pr26;
     let x942 = x940 - x941;
     let x943 = ih11 * pr58;
-    let x944 = ij33 * x49;
+    let x944 = ij33 * x52;
     let x945 = ic33 * x165;
     let x946 = x176 + x945;
     let x947 = x167 * x946;
@@ -5521,10 +5556,10 @@ pub fn dynamics_jacobian(
     let x954 = pr21 * pr29;
     let x955 = pr6 * pr21;
     let x956 = x165 * x215;
-    let x957 = pr125 - x33 * pr10;
-    let x958 = x34 * x957;
-    let x959 = x43 * pr10 - u4 * x46;
-    let x960 = x49 * x959;
+    let x957 = pr125 - x36 * pr10;
+    let x958 = x37 * x957;
+    let x959 = x46 * pr10 - u4 * x49;
+    let x960 = x52 * x959;
     let x961 = x12 * x193;
     let x962 = x9 * x194;
     let x963 = ie31 * x194.powi(2);
@@ -5541,7 +5576,7 @@ pub fn dynamics_jacobian(
     let x973 = x204 - x239;
     let x974 = u3 * x97;
     let x975 = u4 * x92;
-    let x976 = u5 * x42;
+    let x976 = u5 * x45;
     let x977 = x974 + x975 + x976;
     let x978 = d5_flexible_rider * pr2;
     let x979 = ij33 * x97;
@@ -5551,15 +5586,15 @@ pub fn dynamics_jacobian(
     let x982 = ie11 * pr54;
     let x983 = ie31 * x4;
     let x984 = ie31 * pr54;
-    let x985 = ih11 * x34;
-    let x986 = ih31 * x34;
-    let x987 = ij33 * x46;
+    let x985 = ih11 * x37;
+    let x986 = ih31 * x37;
+    let x987 = ij33 * x49;
     let x988 = d5_flexible_rider * pr5;
     let x989 = ij33 * x92;
-    let x990 = ij33 * x42;
-    let x991 = ij31 * x32;
+    let x990 = ij33 * x45;
+    let x991 = ij31 * x35;
     let x992 = x97 * pr24;
-    let x993 = 2.0 * pr167 + 2.0 * (x82 * pr10);
+    let x993 = 2.0 * pr167 + 2.0 * (x85 * pr10);
     let x994 = 2.0 * x111 - 2.0 * x121;
     let x995 = x4 * pr102;
     let x996 = x170 * pr34;
@@ -5577,7 +5612,7 @@ pub fn dynamics_jacobian(
     let x1007 = x193 * x229;
     let x1008 = x13 * x215;
     let x1009 = x194 * x225;
-    let x1010 = x46 * x50;
+    let x1010 = x49 * x53;
     let x1011 = x167 * x188;
     let pr131 = ic22 * x167;
     let x1012 = x5 * pr131;
@@ -5598,8 +5633,8 @@ pub fn dynamics_jacobian(
     let x1025 = x217 * pr29;
     let x1026 = x193 * x234;
     let x1027 = x194 * x231;
-    let x1028 = x43.powi(2);
-    let x1029 = x43 * pr32;
+    let x1028 = x46.powi(2);
+    let x1029 = x46 * pr32;
     let x1030 = ic22 * x166;
     let x1031 = id22 * x166;
     let x1032 = x7 * x9;
@@ -5607,28 +5642,28 @@ pub fn dynamics_jacobian(
     let x1034 = x1032 + x1033;
     let x1035 = x6.powi(2);
     let x1036 = x6 * pr133;
-    let x1037 = x39 * x49;
+    let x1037 = x42 * x52;
     let x1038 = ie33 * x194;
     let x1039 = ie33 * x193;
     let x1040 = if11 * x235;
     let pr269 = id22 * x170;
     let x1041 = x2 * pr269;
     let pr270 = id22 * x1013;
-    let x1042 = x34.powi(2) + x33.powi(2);
-    let pr183 = x2 * x82;
+    let x1042 = x37.powi(2) + x36.powi(2);
+    let pr183 = x2 * x85;
     let x1043 = rr * x2 - pr183;
     let pr339 = l6 * x404;
-    let x1044 = x64 - x526 - pr339;
+    let x1044 = x67 - x526 - pr339;
     let x1045 = l7 * x408;
     let x1046 = d5_flexible_rider * x404;
-    let x1047 = x53 - x526 + x1045 - x1046;
+    let x1047 = x56 - x526 + x1045 - x1046;
     let x1048 = x13.powi(2) * ir0;
     let x1049 = lam_3 + lam_5;
     let x1050 = lam_2 + lam_4;
     let pr122 = u3.powi(2) * x3;
     let x1051 = x1043 * pr122;
-    let pr376 = x79 * pr88;
-    let x1052 = x82 * pr21 + 2.0 * pr376 - x3 * x434;
+    let pr376 = x82 * pr88;
+    let x1052 = x85 * pr21 + 2.0 * pr376 - x3 * x434;
     let pr121 = u3.powi(2) * x2;
     let x1053 = x1043 * pr121;
     let x1054 = x431 - x1053;
@@ -5655,7 +5690,7 @@ pub fn dynamics_jacobian(
     let x1073 = x298 * pr21;
     let x1074 = pr35 * pr169;
     let pr329 = u9 * x406;
-    let x1075 = pr18 * pr43 + l5 * (x788 + x34 * pr21) + x1072 - x322 * pr21 + x2 * x523
+    let x1075 = pr18 * pr43 + l5 * (x788 + x37 * pr21) + x1072 - x322 * pr21 + x2 * x523
         - x1073 + l6 * pr329 - x1074;
     let x1076 = x1044 * pr121;
     let x1077 = x551 - x1076;
@@ -5666,9 +5701,9 @@ pub fn dynamics_jacobian(
     let x1082 = u3
         * (x1073 + x1074 + l7 * (x815 + x816 - x817) - l8 * (x855 + x856 + x857)
             + x3 * x592 - x327 * pr18 - x2 * x605 - x406 * x608 - x404 * pr79
-            + u10 * (x50 * pr24 - l8 * x97) - x1081 - x410 * pr20)
-        - (x1072 + x70 * x761 - x1081) * pr40;
-    let x1083 = (pr339 - x1046 + x70 * x404) * pr40;
+            + u10 * (x53 * pr24 - l8 * x97) - x1081 - x410 * pr20)
+        - (x1072 + x73 * x761 - x1081) * pr40;
+    let x1083 = (pr339 - x1046 + x73 * x404) * pr40;
     let x1084 = x1083 - u3 * x1047;
     let x1085 = x1084 * pr10;
     let x1086 = x685 + x1085;
@@ -5697,11 +5732,11 @@ pub fn dynamics_jacobian(
     let x1098 = x1 * pr386;
     let x1099 = x1098 + x1097 * pr135;
     let x1100 = x3 * x157 - x2 * x375;
-    let x1101 = x79 * pr7;
-    let x1102 = 2.0 * (u5 * x79) + x1101;
-    let x1103 = x435 + u4.powi(2) * x79 + x1102 * pr7;
-    let pr157 = u3 * x82;
-    let x1104 = x432 + u3 * (pr157 + 2.0 * (x79 * pr18) + 2.0 * (x82 * pr46));
+    let x1101 = x82 * pr7;
+    let x1102 = 2.0 * (u5 * x82) + x1101;
+    let x1103 = x435 + u4.powi(2) * x82 + x1102 * pr7;
+    let pr157 = u3 * x85;
+    let x1104 = x432 + u3 * (pr157 + 2.0 * (x82 * pr18) + 2.0 * (x85 * pr46));
     let x1105 = 2.0 * (u4 * pr248) - x1102 * pr10;
     let x1106 = x3 * x1103 - x2 * x1105;
     let x1107 = x3 * x104;
@@ -5726,19 +5761,19 @@ pub fn dynamics_jacobian(
     let x1122 = x504 + x505 + x1120 + x1121;
     let pr158 = u3 * x124;
     let x1123 = u3
-        * (pr158 + x1114 + x3 * (x71 - x490) - x3 * (x72 + x1113)
+        * (pr158 + x1114 + x3 * (x74 - x490) - x3 * (x75 + x1113)
             + x2 * (u4 * x127 + x1112));
     let x1124 = x495 - x497 - x1123;
-    let x1125 = x1119 * pr10 - u4 * (x71 - 2.0 * x72 + x451 - x490);
+    let x1125 = x1119 * pr10 - u4 * (x74 - 2.0 * x75 + x451 - x490);
     let x1126 = x3 * x1122 + x2 * x1125;
     let x1127 = x3 * x537 - pr4 * pr18;
     let x1128 = l6 * x1127;
-    let x1129 = x35 + x65 + x321;
+    let x1129 = x38 + x68 + x321;
     let x1130 = u3
-        * (l5 * (x33 * pr18 + x34 * pr46) + x1128 + u3 * x1129 + x3 * (x540 + x541)
+        * (l5 * (x36 * pr18 + x37 * pr46) + x1128 + u3 * x1129 + x3 * (x540 + x541)
             - x2 * (x922 + u4 * x278) + x3 * (x542 + x543));
     let x1131 = x552 - x553 - x554 - x1130;
-    let x1132 = x3 * (x62 - x277);
+    let x1132 = x3 * (x65 - x277);
     let pr80 = l6 * pr5;
     let x1133 = x521 - x522 + x534 - x535 - x546 - u3 * (x923 - x1132) + u9 * pr80;
     let x1134 = u4 * (x538 + x539 + x540 + x541 + x542 + x543) - x1133 * pr10;
@@ -5746,20 +5781,20 @@ pub fn dynamics_jacobian(
     let x1136 = x1133 * pr7;
     let x1137 = x530 + x531 - x532 - x1135 + x1136;
     let x1138 = x2 * x1134 - x3 * x1137;
-    let x1139 = x35 + x55 + x274 + x325;
+    let x1139 = x38 + x58 + x274 + x325;
     let x1140 = x589 * pr40;
     let x1141 = u4 * x289;
     let x1142 = x588 * pr100;
     let x1143 = d5_flexible_rider * x1127;
-    let x1144 = (x1128 + x70 * x1127 - x1143) * pr40;
+    let x1144 = (x1128 + x73 * x1127 - x1143) * pr40;
     let x1145 = u3
-        * (l7 * (x287 * pr18 - x3 * x652) + l8 * (x43 * pr18 + x3 * x656) + u3 * x1139
+        * (l7 * (x287 * pr18 - x3 * x652) + l8 * (x46 * pr18 + x3 * x656) + u3 * x1139
             - x1140 + x3 * (x659 + x660) - x3 * (x661 - x662) + x3 * pr332 + x1143
             - x2 * (x922 + x1141 - x1142) + x3 * (x542 + x666));
     let x1146 = x147 + x686 + x687 - x688 + x689 - x690 - x691 + x1144 + x1145;
-    let x1147 = x3 * (x51 + x288);
+    let x1147 = x3 * (x54 + x288);
     let x1148 = x3 * (pr337 + pr338);
-    let x1149 = (x1132 - x3 * (x62 + x587) + x3 * pr338) * pr40;
+    let x1149 = (x1132 - x3 * (x65 + x587) + x3 * pr338) * pr40;
     let x1150 = x648 * pr40
         + u3
             * (x546 - x603 + x604 - x642 - x643 + x644 - x645 + x646 + x647 - x668
@@ -5776,11 +5811,11 @@ pub fn dynamics_jacobian(
     let pr347 = mh * x278;
     let pr350 = mj * x289;
     let x1157 = x275 + pr173 + pr262 - pr347 - pr350;
-    let x1158 = mc * (x89 + x82 * pr15) + mf * (x389 + x124 * pr15)
+    let x1158 = mc * (x89 + x85 * pr15) + mf * (x389 + x124 * pr15)
         + me * (x388 + x332 * pr15) - mj * (x0 * x356 - x353 * pr15)
         + mh * (x340 * pr15 + x0 * x343);
     let pr104 = mf * pr16;
-    let x1159 = x86 * pr104;
+    let x1159 = x26 * pr104;
     let pr49 = x4 * x115;
     let pr50 = x5 * x115;
     let pr260 = me * x7;
@@ -5820,15 +5855,15 @@ pub fn dynamics_jacobian(
     let x1182 = x3 * x1176 - x2 * x1181;
     let x1183 = x394 - me * (x119 - x0 * x925);
     let pr130 = me * pr13;
-    let x1184 = x1159 + x86 * pr130;
+    let x1184 = x1159 + x26 * pr130;
     let x1185 = x907 + pr19 * pr34;
     let pr278 = x0 * x4;
     let x1186 = me * (pr19 * pr278 - x1 * x1185) + (x0 * pr29 - x1 * x9) * pr22;
     let pr241 = u4 * x406;
     let x1187 = x3 * x797;
     let x1188 = x926 + pr241 + x1187;
-    let x1189 = 2.0 * (x25 * pr42) + x26 * pr61;
-    let x1190 = 2.0 * (x26 * pr42) - x25 * pr61;
+    let x1189 = 2.0 * (x28 * pr42) + x29 * pr61;
+    let x1190 = 2.0 * (x29 * pr42) - x28 * pr61;
     let x1191 = u9 * x280;
     let pr120 = u3 * pr2;
     let pr340 = l6 * x1189;
@@ -5838,17 +5873,17 @@ pub fn dynamics_jacobian(
         + pr12 * pr340 + pr11 * pr341 + u9.powi(2) * pr60;
     let x1193 = u3 * x362;
     let x1194 = u5 * pr80 + l6 * (x799 - 2.0 * pr93 - x1193);
-    let x1195 = u4 * x27;
+    let x1195 = u4 * x30;
     let x1196 = u9.powi(2) * pr114 + u4 * (u5 * pr60 + l6 * (x796 + 2.0 * pr95 + x1195))
         - x1194 * pr10;
     let x1197 = u4 * pr5;
     let x1198 = l6 * (u4 * (2.0 * pr36 + x1197) + u9.powi(2) * pr5) + x1194 * pr7
         + pr11 * pr340 - pr12 * pr341;
     let x1199 = x2 * x1196 - x3 * x1198;
-    let pr51 = x34 * pr3;
+    let pr51 = x37 * pr3;
     let x1200 = x562 * pr74 + x562 * pr77 + u5 * pr51;
     let x1201 = x3 * pr33;
-    let pr86 = x33 * pr3;
+    let pr86 = x36 * pr3;
     let x1202 = x2 * pr86;
     let x1203 = x1201 - x1202;
     let x1204 = x565 * pr77 + x565 * pr74 - u5 * x92;
@@ -5861,27 +5896,27 @@ pub fn dynamics_jacobian(
     let x1211 = x156 - x1210;
     let x1212 = x156 + x988 - x1210;
     let x1213 = pr145 + x152 + x153;
-    let x1214 = x25 * x161;
+    let x1214 = x28 * x161;
     let x1215 = x929 + x1214;
     let x1216 = x621 + x930;
     let x1217 = x1215 * pr11;
     let x1218 = x1216 * pr12;
-    let x1219 = u10 * (x52 - x94 * pr24);
-    let pr45 = x33 * pr0;
+    let x1219 = u10 * (x55 - x94 * pr24);
+    let pr45 = x36 * pr0;
     let x1220 = x2 * pr23 + x3 * pr45;
     let x1221 = d5_flexible_rider * x1188;
-    let x1222 = x25 * x679;
+    let x1222 = x28 * x679;
     let x1223 = x154 * pr198;
     let x1224 = x683 + pr222;
-    let x1225 = u5 * x1216 - x1222 + x25 * x681 + x1223 + x25 * x1224;
-    let x1226 = x26 * x679;
+    let x1225 = u5 * x1216 - x1222 + x28 * x681 + x1223 + x28 * x1224;
+    let x1226 = x29 * x679;
     let x1227 = x154 * pr199;
-    let x1228 = u5 * x1215 + x1226 - x26 * x681 - x1227 - x26 * x1224;
+    let x1228 = u5 * x1215 + x1226 - x29 * x681 - x1227 - x29 * x1224;
     let x1229 = x1220 * pr20;
     let x1230 = x92 * pr96;
     let x1231 = x624 * pr93;
     let x1232 = pr51 * pr63;
-    let x1233 = x927 + (l6 * x1188 - x1221 + x70 * x1188) * pr40 + x1225 * pr12
+    let x1233 = x927 + (l6 * x1188 - x1221 + x73 * x1188) * pr40 + x1225 * pr12
         - x627 * pr92 + x1230 - x1228 * pr11 - x1231 + x1232
         - u3
             * (x1205 - x1206 + u3 * x1209 - x1212 * pr18 - x1213 * pr21
@@ -5904,26 +5939,26 @@ pub fn dynamics_jacobian(
     let x1248 = l7 * x1247;
     let x1249 = x144 + x1248;
     let x1250 = d5_flexible_rider * x362;
-    let x1251 = pr202 - x1250 + x70 * x362;
+    let x1251 = pr202 - x1250 + x73 * x362;
     let x1252 = x1251 * pr40;
     let x1253 = pr2 * pr79;
     let x1254 = u10 * x934;
     let x1255 = d5_flexible_rider * x800;
-    let pr30 = x34 * pr0;
+    let pr30 = x37 * pr0;
     let x1256 = pr20 * pr30;
-    let x1257 = (l6 * x800 - x1255 + x70 * x800) * pr40
+    let x1257 = (l6 * x800 - x1255 + x73 * x800) * pr40
         - u3
             * (x1245 - x1246 + u3 * (x144 + x1248 + x1250) + x1252 - x1215 * pr12
                 - x1216 * pr11 + x1253 + x608 * pr4 - x1254 - x1255 + x1256);
     let x1258 = pr20 * pr45;
     let x1259 = x624 * pr36;
-    let x1260 = x42 * pr96;
+    let x1260 = x45 * pr96;
     let x1261 = pr33 * pr63;
     let x1262 = x158
         + u4
             * (u4 * x1213 - x1217 + x1218 + x1234 - x1235 + x1236 + x608 * pr9 + x1237
                 + x1238 + x1258) + x1259 - x1260
-        + (l6 * x797 - x1238 + x70 * x797) * pr100 - x2 * x1257 - x627 * pr42 - x1261;
+        + (l6 * x797 - x1238 + x73 * x797) * pr100 - x2 * x1257 - x627 * pr42 - x1261;
     let x1263 = l7 * x568;
     let x1264 = u10 * x161;
     let x1265 = pr20 * pr23;
@@ -5941,14 +5976,14 @@ pub fn dynamics_jacobian(
     let x1275 = x327 * pr74 + x327 * pr77;
     let x1276 = x327 * pr75 - x327 * pr76;
     let x1277 = mh * (x0 * pr80 + pr15 * pr60) + mj * (x0 * x1275 + x1276 * pr15);
-    let x1278 = x58 * pr2;
+    let x1278 = x61 * pr2;
     let x1279 = x1278 + x139 * pr4;
-    let x1280 = x58 * pr5;
+    let x1280 = x61 * pr5;
     let x1281 = x1280 + x139 * pr9;
     let x1282 = x2 * x160 - x3 * x1281;
     let x1283 = (x1 * x280 - x0 * pr4) * pr17 - mj * (x0 * x1279 + x1 * x1282);
-    let x1284 = x51 + x931 - pr4 * pr44;
-    let x1285 = x55 + x932 + pr9 * pr44;
+    let x1284 = x54 + x931 - pr4 * pr44;
+    let x1285 = x58 + x932 + pr9 * pr44;
     let x1286 = x2 * x162 + x3 * x1285;
     let x1287 = x1 * x1286 + x0 * x1284;
     let x1288 = x1 * x1220 - x0 * pr30;
@@ -5956,21 +5991,21 @@ pub fn dynamics_jacobian(
     let x1289 = x1288 * pr39;
     let x1290 = x2 * x1211 + x3 * x154;
     let x1291 = x161 * pr76 - x161 * pr75;
-    let x1292 = x149 + x27 * x61;
-    let pr325 = u9 * x25;
+    let x1292 = x149 + x30 * x64;
+    let pr325 = u9 * x28;
     let pr249 = u5 * x161;
-    let x1293 = x1222 - x1223 - x1292 * pr325 - x26 * pr249 - x25 * pr222;
-    let pr326 = u9 * x26;
-    let x1294 = x1226 - x1227 - x1292 * pr326 + x25 * pr249 - x26 * pr222;
-    let x1295 = u9 * x61 - x138 + 2.0 * x625 + x626;
+    let x1293 = x1222 - x1223 - x1292 * pr325 - x29 * pr249 - x28 * pr222;
+    let pr326 = u9 * x29;
+    let x1294 = x1226 - x1227 - x1292 * pr326 + x28 * pr249 - x29 * pr222;
+    let x1295 = u9 * x64 - x138 + 2.0 * x625 + x626;
     let x1296 = x927 + x1230 - x1231 + x1232
         - u3
             * (x1205 - x1206 - x1219 - x1229 - u4 * x1290 + x1291 * pr46
-                + u9 * (x58 * x362 - x61 * x280) + u3 * x1208) - x1293 * pr12
+                + u9 * (x61 * x362 - x64 * x280) + u3 * x1208) - x1293 * pr12
         - x1294 * pr11 + x1295 * pr92;
-    let x1297 = x1280 + x61 * pr9;
+    let x1297 = x1280 + x64 * pr9;
     let x1298 = x161 * pr74 + x161 * pr77;
-    let x1299 = x1278 + x61 * pr4;
+    let x1299 = x1278 + x64 * pr4;
     let x1300 = x1245 - x1246 - x1254 + x1256 - u5 * x1298 + u9 * x1299 + u3 * x1249;
     let x1301 = x158 + x1259 - x1260 - x1261
         + u4 * (u4 * x154 + x1234 - x1235 + x1237 + x1258 - u5 * x1291 + u9 * x1297)
@@ -5993,45 +6028,45 @@ pub fn dynamics_jacobian(
         - l7 * (x265 - x881 - u5 * x379 - pr0 * pr198);
     let x1314 = pr205 * pr326 + l7 * (x264 + x879 + pr0 * pr199 + u5 * x378)
         - x285 * pr20;
-    let pr112 = u10 * x31;
+    let pr112 = u10 * x34;
     let pr388 = x818 * pr8;
-    let x1315 = l7 * (x29 * pr112 - x30 * pr144) + x29 * pr388 + x32 * pr366;
-    let x1316 = l7 * (x30 * pr112 + x29 * pr144) + x30 * pr388 - x32 * pr365;
-    let x1317 = x49 * pr112;
+    let x1315 = l7 * (x32 * pr112 - x33 * pr144) + x32 * pr388 + x35 * pr366;
+    let x1316 = l7 * (x33 * pr112 + x32 * pr144) + x33 * pr388 - x35 * pr365;
+    let x1317 = x52 * pr112;
     let pr334 = u10.powi(2) * pr8;
     let pr115 = l7 * x410;
     let pr56 = l7 * x380;
-    let pr200 = u10 * x32;
+    let pr200 = u10 * x35;
     let pr387 = x628 * pr200;
     let x1318 = x92 * pr334
         - u3
-            * (u4 * pr115 + pr46 * pr56 + u9 * (x30 * x362 + x29 * x280) * pr8
+            * (u4 * pr115 + pr46 * pr56 + u9 * (x33 * x362 + x32 * x280) * pr8
                 + l7 * (x1310 + x1311 + x1312 + x1317 + u3 * x380) - x295 * pr20)
-        - x1313 * pr12 - x1314 * pr11 + x43 * pr387 + x380 * pr63 - x1315 * pr92
+        - x1313 * pr12 - x1314 * pr11 + x46 * pr387 + x380 * pr63 - x1315 * pr92
         - x1316 * pr93;
-    let x1319 = x29 * pr9 - x30 * pr5;
-    let x1320 = x29 * pr4 - x30 * pr2;
+    let x1319 = x32 * pr9 - x33 * pr5;
+    let x1320 = x32 * pr4 - x33 * pr2;
     let x1321 = x287 * pr20;
     let pr64 = l7 * x384;
     let pr66 = x1320 * pr8;
     let pr160 = u3 * x386;
-    let x1322 = u5 * pr64 - u9 * pr66 + l7 * (x889 - x890 - x891 + x43 * pr112 + pr160)
+    let x1322 = u5 * pr64 - u9 * pr66 + l7 * (x889 - x890 - x891 + x46 * pr112 + pr160)
         + x1321;
     let x1323 = x292 * pr20;
     let pr65 = x1319 * pr8;
     let pr242 = u4 * pr0;
     let x1324 = u10.powi(2) * pr205
         + u4
-            * (u5 * pr56 + u9 * pr65 + l7 * (x883 + x884 - x885 + pr242 + x46 * pr112)
+            * (u5 * pr56 + u9 * pr65 + l7 * (x883 + x884 - x885 + pr242 + x49 * pr112)
                 + x1323) - x1322 * pr10 - x1316 * pr36 + x1315 * pr42 - u10 * x628 * pr33
         - pr0 * pr63;
     let x1325 = u4 * x384;
     let x1326 = pr3 * pr20;
-    let pr87 = x39 * pr8;
+    let pr87 = x42 * pr8;
     let pr333 = u10 * pr23;
     let x1327 = x93 * pr334
         + u4 * (u9 * pr87 + l7 * (x873 + x874 + pr333 + x1325) - x1326) + x1322 * pr7
-        + x1313 * pr11 - x1314 * pr12 + x1315 * pr94 + x1316 * pr95 + x46 * pr387
+        + x1313 * pr11 - x1314 * pr12 + x1315 * pr94 + x1316 * pr95 + x49 * pr387
         - x384 * pr63;
     let x1328 = x2 * x1324 - x3 * x1327;
     let x1329 = x0 * pr64 + pr15 * pr56;
@@ -6044,16 +6079,16 @@ pub fn dynamics_jacobian(
     let x1336 = x1335 + x1097 * pr134;
     let x1337 = x100 + x128 + x357 + mh * (x0 * x1129 + x278 * pr15)
         + mj * (x0 * x1139 + x289 * pr15);
-    let x1338 = mc * (x88 - x82 * pr14) + mf * (x314 - x124 * pr14)
+    let x1338 = mc * (x88 - x85 * pr14) + mf * (x314 - x124 * pr14)
         + me * (x310 - x332 * pr14) - mh * (x340 * pr14 - x1 * x343)
         - mj * (x1 * x356 + x353 * pr14);
-    let x1339 = x87 * pr104;
+    let x1339 = x27 * pr104;
     let x1340 = (x1 * pr50 - pr14 * pr49) * pr260 + x1339;
     let x1341 = (x1 * pr5 - pr2 * pr14) * pr17 - mj * (x1 * x368 - x365 * pr14);
     let x1342 = x373 * pr14 + x1 * x375;
     let x1343 = x1 * x384 - x380 * pr14;
     let x1344 = x359 + me * (x118 + x1 * x925);
-    let x1345 = x1339 + x87 * pr130;
+    let x1345 = x1339 + x27 * pr130;
     let x1346 = me * (pr19 * pr284 + x0 * x1185) + (x1 * pr29 + x0 * x9) * pr22;
     let x1347 = x370 + mj * (x1 * x1271 - x0 * x1209);
     let x1348 = x1335 + x1273 * pr134;
@@ -6069,8 +6104,8 @@ pub fn dynamics_jacobian(
     let x1358 = x1 * pr64 - pr14 * pr56;
     let x1359 = x1 * pr66 + x0 * x1330;
     let x1360 = x0 * x295 + x1 * x287;
-    let x1361 = x79 * x439;
-    let x1362 = x79 * (x438 + x1051);
+    let x1361 = x82 * x439;
+    let x1362 = x82 * (x438 + x1051);
     let x1363 = x309 * x1058;
     let x1364 = x309 * x488;
     let x1365 = x127 * x511;
@@ -6157,28 +6192,28 @@ pub fn dynamics_jacobian(
             + u3
                 * (x4 * (x1400 - x2 * x755) + x5 * (x201 + x203 + x238 + pr46 - x1393)));
     let x1429 = x248 * pr35 + x406 * x764 + x404 * x766
-        - u3 * (x362.powi(2) + x3.powi(2) * x34.powi(2) + x280.powi(2));
+        - u3 * (x362.powi(2) + x3.powi(2) * x37.powi(2) + x280.powi(2));
     let pr381 = x362 * pr2;
-    let x1430 = x33 * pr58 + pr381 - x280 * pr4;
-    let pr138 = x3 * x34.powi(2);
+    let x1430 = x36 * pr58 + pr381 - x280 * pr4;
+    let pr138 = x3 * x37.powi(2);
     let x1431 = pr138 - x362 * pr5 + x280 * pr9;
-    let x1432 = x27 * x362;
-    let x1433 = x28 * x280;
+    let x1432 = x30 * x362;
+    let x1433 = x31 * x280;
     let x1434 = x1432 + x1433;
-    let x1435 = x28 * x362 - x27 * x280;
-    let x1436 = x26 * pr58 - x25 * x1435;
-    let x1437 = x26 * x1435 + x25 * pr58;
+    let x1435 = x31 * x362 - x30 * x280;
+    let x1436 = x29 * pr58 - x28 * x1435;
+    let x1437 = x29 * x1435 + x28 * pr58;
     let x1438 = u9 * x362;
-    let pr227 = u3 * x26;
-    let pr226 = u3 * x25;
+    let pr227 = u3 * x29;
+    let pr226 = u3 * x28;
     let x1439 = x1436 * pr227 + x1437 * pr226;
     let pr161 = u3 * x1430;
     let pr239 = u3 * x1431;
     let pr162 = u3 * x1434;
     let x1440 = u3
         * (x133 + x516 - x517 - x1438 - x280 * pr161 + x1429 * pr4 - x404 * x770)
-        + u4 * (x28 * pr239 - pr9 * pr162) - x1439 * pr101;
-    let x1441 = u3 * (x2 * x787 - x33 * x1429 - x3 * (x513 + x34 * pr161))
+        + u4 * (x31 * pr239 - pr9 * pr162) - x1439 * pr101;
+    let x1441 = u3 * (x2 * x787 - x36 * x1429 - x3 * (x513 + x37 * pr161))
         + u5 * (x1436 * pr226 - x1437 * pr227) - pr125 * pr162;
     let x1442 = ih31 * pr58 + ih33 * x280;
     let x1443 = ih31 * x1440;
@@ -6193,46 +6228,46 @@ pub fn dynamics_jacobian(
         + ih22
             * (u3
                 * (x926 + pr241 + x1187 - x1191 + x406 * x770 + x362 * pr161
-                    + x1429 * pr2) - u4 * (pr5 * pr162 + x27 * pr239) - x1439 * pr61)
+                    + x1429 * pr2) - u4 * (pr5 * pr162 + x30 * pr239) - x1439 * pr61)
         - u3 * x248 * x1442 - u3 * x766 * x1449;
     let x1451 = u3 * (x362 * x805 - ih22 * (x248 * x362 - x764 * pr58)) + ih33 * x1440
         + ih31 * x1441 - x1449 * pr235;
-    let x1452 = x43 * x49 - x287 * x295 - x380 * x386;
-    let x1453 = x50 * x258 + x408 * x825 + x410 * x823
-        - u3 * (x295.powi(2) + x386.powi(2) + x49.powi(2));
+    let x1452 = x46 * x52 - x287 * x295 - x380 * x386;
+    let x1453 = x53 * x258 + x408 * x825 + x410 * x823
+        - u3 * (x295.powi(2) + x386.powi(2) + x52.powi(2));
     let x1454 = x295 * pr3;
     let x1455 = x386 * pr0;
     let x1456 = x1037 + x1454 - x1455;
-    let x1457 = x292 * x295 - x46 * x49 - x384 * x386;
-    let x1458 = x286 * x295 + x378 * x386 - x49 * pr31;
-    let x1459 = x285 * x295 + x49 * pr32 + x379 * x386;
-    let x1460 = x32 * x295 - x31 * x386;
-    let x1461 = x29 * x1460 + x30 * x49;
-    let x1462 = x30 * x1460 - x29 * x49;
-    let pr229 = u3 * x30;
-    let pr228 = u3 * x29;
+    let x1457 = x292 * x295 - x49 * x52 - x384 * x386;
+    let x1458 = x286 * x295 + x378 * x386 - x52 * pr31;
+    let x1459 = x285 * x295 + x52 * pr32 + x379 * x386;
+    let x1460 = x35 * x295 - x34 * x386;
+    let x1461 = x32 * x1460 + x33 * x52;
+    let x1462 = x33 * x1460 - x32 * x52;
+    let pr229 = u3 * x33;
+    let pr228 = u3 * x32;
     let x1463 = x1461 * pr229 - x1462 * pr228;
     let pr240 = u3 * x1452;
     let pr163 = u3 * x1456;
     let pr164 = u3 * x1457;
     let pr165 = u3 * x1458;
     let pr166 = u3 * x1459;
-    let pr328 = u9 * x32;
+    let pr328 = u9 * x35;
     let x1464 = u3
-        * (x575 + x576 - x577 - x408 * x828 + x287 * x1453 + x49 * pr200 + u11 * x386
+        * (x575 + x576 - x577 - x408 * x828 + x287 * x1453 + x52 * pr200 + u11 * x386
             - x295 * pr240) + u4 * (x292 * pr163 - pr3 * pr164)
         + u5 * (x285 * pr165 - x286 * pr166) + x1463 * pr328;
-    let x1465 = u4 * (x39 * pr164 + x46 * pr163) + u9 * (x1462 * pr229 + x1461 * pr228)
+    let x1465 = u4 * (x42 * pr164 + x49 * pr163) + u9 * (x1462 * pr229 + x1461 * pr228)
         + u3 * u10 * x1460 - u5 * (pr32 * pr165 + pr31 * pr166)
-        - u3 * (x582 + x583 - x584 - x43 * x1453 + x50 * x828 - x49 * pr240);
+        - u3 * (x582 + x583 - x584 - x46 * x1453 + x53 * x828 - x52 * pr240);
     let x1466 = ij31 * x295;
     let x1467 = x944 - x1466;
     let pr236 = u3 * x823;
-    let x1468 = u3 * (ij22 * (x49 * x823 + x258 * x386) - x386 * x867) + ij11 * x1464
+    let x1468 = u3 * (ij22 * (x52 * x823 + x258 * x386) - x386 * x867) + ij11 * x1464
         + ij31 * x1465 - x1467 * pr236;
-    let x1469 = ij31 * x49 - ij11 * x295;
-    let pr327 = u9 * x31;
-    let x1470 = u3 * (x49 * x900 + x295 * x867)
+    let x1469 = ij31 * x52 - ij11 * x295;
+    let pr327 = u9 * x34;
+    let x1470 = u3 * (x52 * x900 + x295 * x867)
         + ij22
             * (u3
                 * (x1310 + x1311 + x1312 - x1317 - u11 * x295 - x1452 * pr160
@@ -6246,7 +6281,7 @@ pub fn dynamics_jacobian(
     let x1475 = x1471 + x1472 + x1473 + x1474;
     let x1476 = x940 - x941 + x3 * x400;
     let x1477 = ie22 * x12 + if22 * x12;
-    let pr83 = x3 * x79;
+    let pr83 = x3 * x82;
     let pr48 = x3 * x309;
     let pr107 = x2 * x309;
     let pr106 = x2 * x127;
@@ -6258,25 +6293,25 @@ pub fn dynamics_jacobian(
     let x1478 = pr70 * pr83
         + x4 * (x3 * x402 + if11 * (pr34 - x1390) + x7 * x1477 - x6 * x939)
         + me * (x317 * pr48 + pr13 * pr107) + mf * (x319 * pr47 + pr16 * pr106)
-        + x33 * x1449 - x386 * pr116 - mh * (x322 * pr53 - pr43 * pr73)
+        + x36 * x1449 - x386 * pr116 - mh * (x322 * pr53 - pr43 * pr73)
         - mj * (x326 * pr27 - x327 * pr38) + ih22 * pr381 - x1442 * pr4 + x287 * x1469
-        + x43 * x1467 - x5 * x1476;
-    let pr208 = ih22 * x27;
+        + x46 * x1467 - x5 * x1476;
+    let pr208 = ih22 * x30;
     let pr360 = ij22 * pr0;
     let x1479 = x2 * (ic22 + id22) + x6 * x1477 + x7 * (x937 - x938 + if11 * x9)
-        + mc * (x2 * x79.powi(2) - x84 * pr183) + me * (x2 * x309.powi(2) + x332 * x1091)
+        + mc * (x2 * x82.powi(2) - x87 * pr183) + me * (x2 * x309.powi(2) + x332 * x1091)
         + mf * (x2 * x127.powi(2) + x124 * x1065) + mj * (x356 * pr38 + x353 * x1047)
-        + x362 * pr208 + x28 * x1442 - mh * (x340 * x1090 + x343 * pr73) - x1469 * pr3
-        - x386 * pr360 + x39 * x1467;
+        + x362 * pr208 + x31 * x1442 - mh * (x340 * x1090 + x343 * pr73) - x1469 * pr3
+        - x386 * pr360 + x42 * x1467;
     let x1480 = x6 * pr47;
     let pr219 = x115 * x309;
     let x1481 = x940 - me * (pr19 * pr48 + x7 * (pr41 * pr219 + x1091 * pr49))
         - (x1480 + x7 * (x127 * pr41 + x4 * x1065)) * pr22 - x414 * pr26;
-    let x1482 = x31 * x1469;
-    let pr85 = ij22 * x32;
+    let x1482 = x34 * x1469;
+    let pr85 = ij22 * x35;
     let x1483 = x386 * pr85;
     let x1484 = x943 + x1448 + mj * (x150 * pr27 - x368 * pr38 + x365 * x1047)
-        + (x27 * pr53 + pr5 * pr73 + x1090 * pr2) * pr17 + x1482 - x1483;
+        + (x30 * pr53 + pr5 * pr73 + x1090 * pr2) * pr17 + x1482 - x1483;
     let x1485 = x1482 - x1483 - mj * (x373 * x1047 - x157 * pr27 + x375 * pr38);
     let pr25 = mj * pr1;
     let x1486 = x944 - x1466 + (x384 * pr38 - x380 * x1047 + pr0 * pr27) * pr25;
@@ -6294,8 +6329,8 @@ pub fn dynamics_jacobian(
         - u3 * (x2 * x178 + ic22 * (pr292 - x167 * pr34))
         - u3 * (id22 * x1389 - id11 * x1389) - (x1373 + x5 * x1385) * pr224
         + u3 * (x1415 - x1416) + x1417 - x1418 - x1419 - u3 * (x1426 - x1427) + x1428;
-    let x1494 = x82 * x433;
-    let x1495 = x79 * x1103;
+    let x1494 = x85 * x433;
+    let x1495 = x82 * x1103;
     let x1496 = x332 * x461;
     let x1497 = x309 * x1109;
     let x1498 = x127 * x1122;
@@ -6365,21 +6400,21 @@ pub fn dynamics_jacobian(
     let x1551 = x3 * (x249 + x768 - x769 - x958);
     let x1552 = x362 * x1548;
     let x1553 = x280 * x1550;
-    let x1554 = x250 + x771 - x772 + x33 * x957 - x1548 * pr2 - x1550 * pr4;
+    let x1554 = x250 + x771 - x772 + x36 * x957 - x1548 * pr2 - x1550 * pr4;
     let x1555 = x249 + x768 - x769 - x958 - x1548 * pr5 - x1550 * pr9;
-    let x1556 = x27 * x1548 - x28 * x1550;
-    let x1557 = x28 * x1548 + x27 * x1550;
-    let x1558 = x26 * x957 + x25 * x1557;
-    let x1559 = x25 * x957 - x26 * x1557;
+    let x1556 = x30 * x1548 - x31 * x1550;
+    let x1557 = x31 * x1548 + x30 * x1550;
+    let x1558 = x29 * x957 + x28 * x1557;
+    let x1559 = x28 * x957 - x29 * x1557;
     let x1560 = x1551 + x1552 - x1553 - x3 * x770;
-    let x1561 = x26 * x1558 + x25 * x1559;
+    let x1561 = x29 * x1558 + x28 * x1559;
     let x1562 = u3 * (x2 * x537 + pr4 * pr21 + x280 * x1554 - x767 * pr9 - x1560 * pr4)
         + x1561 * pr101 - u9 * x1548
-        - u4 * (x514 - pr94 - x28 * x1555 + x774 * pr4 + x1556 * pr9);
+        - u4 * (x514 - pr94 - x31 * x1555 + x774 * pr4 + x1556 * pr9);
     let x1563 = u3
-        * (x3 * (x247 - x34 * x1554 + x33 * x770) - x33 * (x1551 + x1552 - x1553)
-            - u5 * pr35 + x34 * x767) + u5 * (x25 * x1558 - x26 * x1559)
-        - u4 * (x513 + x33 * x774 - x34 * x1556);
+        * (x3 * (x247 - x37 * x1554 + x36 * x770) - x36 * (x1551 + x1552 - x1553)
+            - u5 * pr35 + x37 * x767) + u5 * (x28 * x1558 - x29 * x1559)
+        - u4 * (x513 + x36 * x774 - x37 * x1556);
     let x1564 = ih31 * x957 + ih33 * x1550;
     let x1565 = ih31 * x1562;
     let x1566 = ih11 * x1563;
@@ -6391,36 +6426,36 @@ pub fn dynamics_jacobian(
     let x1572 = ih22
         * (u3 * (x2 * x800 + pr2 * pr21 - x362 * x1554 - x767 * pr5 - x1560 * pr2)
             + x1561 * pr61 + u9 * x1550
-            - u4 * (x796 + pr95 + x27 * x1555 + x774 * pr2 + x1556 * pr5)) + x794 * x957
+            - u4 * (x796 + pr95 + x30 * x1555 + x774 * pr2 + x1556 * pr5)) + x794 * x957
         + x248 * x1564 + x766 * x1571 - x805 * x1550;
     let x1573 = ih33 * x1562 - ih31 * x1563 + x764 * x1571 + x805 * x1548
         - ih22 * (x764 * x957 + x248 * x1548);
     let x1574 = x1325 + x380 * pr10;
     let x1575 = x287 * pr10 - u4 * x292;
-    let x1576 = x261 + x833 + x834 - x43 * x959 - x287 * x1575 - x380 * x1574;
+    let x1576 = x261 + x833 + x834 - x46 * x959 - x287 * x1575 - x380 * x1574;
     let x1577 = x295 * x1575;
     let x1578 = x386 * x1574;
     let pr190 = x3 * x828;
     let x1579 = x960 + pr190 - x1577 - x1578;
-    let x1580 = x39 * x959 - x1575 * pr3 + x1574 * pr0;
-    let x1581 = x259 + x826 - x827 + x46 * x959 + x292 * x1575 - x384 * x1574;
+    let x1580 = x42 * x959 - x1575 * pr3 + x1574 * pr0;
+    let x1581 = x259 + x826 - x827 + x49 * x959 + x292 * x1575 - x384 * x1574;
     let x1582 = x959 * pr31 + x286 * x1575 + x378 * x1574;
     let x1583 = x959 * pr32 - x285 * x1575 - x379 * x1574;
-    let x1584 = x32 * x1575 - x31 * x1574;
-    let x1585 = x30 * x959 - x29 * x1584;
-    let x1586 = x29 * x959 + x30 * x1584;
-    let x1587 = u9 * (x29 * x1586 + x30 * x1585) + u10 * x959;
+    let x1584 = x35 * x1575 - x34 * x1574;
+    let x1585 = x33 * x959 - x32 * x1584;
+    let x1586 = x32 * x959 + x33 * x1584;
+    let x1587 = u9 * (x32 * x1586 + x33 * x1585) + u10 * x959;
     let x1588 = u3
         * (x287 * pr21 + x2 * x652 + x287 * pr190 + x295 * x1576 - x287 * x1579
-            + x292 * x829) + x32 * x1587 - u11 * x1574
+            + x292 * x829) + x35 * x1587 - u11 * x1574
         - u5 * (x285 * x1582 + x286 * x1583)
         - u4 * (x571 + x572 - x573 - x1581 * pr3 - x287 * x832 - x292 * x1580);
-    let x1589 = u4 * (x578 + x579 + x580 + x39 * x1581 - x43 * x832 - x46 * x1580)
-        + u9 * (x30 * x1586 - x29 * x1585) + u10 * x1584
+    let x1589 = u4 * (x578 + x579 + x580 + x42 * x1581 - x46 * x832 - x49 * x1580)
+        + u9 * (x33 * x1586 - x32 * x1585) + u10 * x1584
         - u5 * (x1582 * pr32 - x1583 * pr31)
         - u3
-            * (x43 * pr21 - x2 * x656 - x43 * x1579 - x49 * x1576 + x43 * pr190
-                + x46 * x829);
+            * (x46 * pr21 - x2 * x656 - x46 * x1579 - x52 * x1576 + x46 * pr190
+                + x49 * x829);
     let x1590 = ij33 * x959 + ij31 * x1575;
     let x1591 = ij22 * (x823 * x959 - x258 * x1574) + ij11 * x1588 - ij31 * x1589
         - x823 * x1590 + x867 * x1574;
@@ -6429,7 +6464,7 @@ pub fn dynamics_jacobian(
         * (u3
             * (x2 * (x889 - x890 - x891) + x380 * pr21 + x386 * x1576 - x384 * x829
                 - x380 * (x960 - x1577 - x1578)) + u11 * x1575
-            - u5 * (x379 * x1582 + x378 * x1583) - x31 * x1587
+            - u5 * (x379 * x1582 + x378 * x1583) - x34 * x1587
             - u4 * (x883 + x884 - x885 - x380 * x832 + x1581 * pr0 + x384 * x1580))
         + x900 * x959 + x258 * x1592 - x867 * x1575 - x825 * x1590;
     let x1594 = ij31 * x1588;
@@ -6441,31 +6476,31 @@ pub fn dynamics_jacobian(
     let x1600 = x2 * x188;
     let x1601 = x2 * x186;
     let x1602 = x2 * x234;
-    let pr291 = x2 * x33;
+    let pr291 = x2 * x36;
     let pr149 = ih22 * x406;
     let pr136 = x2 * x420;
     let pr151 = ij22 * x410;
     let pr137 = x2 * x421;
     let pr185 = x2 * x418;
-    let pr354 = ih22 * x28.powi(2);
+    let pr354 = ih22 * x31.powi(2);
     let x1603 = x412 + x4 * (x227 + x228 - x401 - x1601 - x231 * pr91)
         + me * (x2 * (x309.powi(2) + x317 * x332) - x332 * pr191)
         + mf * (x2 * (x127.powi(2) + x124 * x319) - x124 * pr192) - x416 * pr291
         + pr5 * pr149 + x407 * pr9 + x292 * x409 - x287 * pr136 + x384 * pr151
-        + x46 * x411 - x43 * pr137
+        + x49 * x411 - x46 * pr137
         + mh * (x2 * (x278.powi(2) + x322 * x1129) + x1129 * pr302)
         + mj * (x2 * (x289.powi(2) + x326 * x1139) + x1139 * pr301) + pr4 * pr185
         - x5 * (x403 - x7 * (x226 + pr90) + x1600 + x1602 + x6 * (x224 + pr178 + x246))
         - x2
-            * (if11 * x5.powi(2) + x34.powi(2) * pr354 + ij22 * x380.powi(2)
-                - mc * (x79.powi(2) + x82 * x84)
+            * (if11 * x5.powi(2) + x37.powi(2) * pr354 + ij22 * x380.powi(2)
+                - mc * (x82.powi(2) + x85 * x87)
                 + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x1035 - 1.0)));
     let x1604 = x2 * (pr2 * pr208 + pr0 * pr116 + x6 * x422 * pr6)
-        + mc * (x82 * pr83 + x84 * pr83) + me * (x332 * pr48 + x306 * x309)
+        + mc * (x85 * pr83 + x87 * pr83) + me * (x332 * pr48 + x306 * x309)
         + mf * (x124 * pr47 + x127 * x313)
         - mh * (x3 * (x278 * x340 - x343 * x1129) - x340 * pr53 - x284 * x343)
         - mj * (x3 * (x356 * x1139 + x289 * x353) - x353 * pr27 - x302 * x356)
-        - x231 * pr72 + x28 * pr185 - pr3 * pr136 + x39 * pr137;
+        - x231 * pr72 + x31 * pr185 - pr3 * pr136 + x42 * pr137;
     let x1605 = x4 * x127;
     let x1606 = x5 * x124;
     let x1607 = x5 * x313;
@@ -6475,7 +6510,7 @@ pub fn dynamics_jacobian(
                 + x332 * pr187)
         - (x7 * (x127 * pr26 - x1607 - x3 * (x1605 + x1606)) + x124 * pr91) * pr22;
     let x1609 = x278 * pr2;
-    let x1610 = x31 * pr136;
+    let x1610 = x34 * pr136;
     let pr384 = x380 * pr85;
     let pr186 = x2 * x1139;
     let x1611 = x2 * (x254 - x415 + pr384)
@@ -6566,44 +6601,44 @@ pub fn dynamics_jacobian(
     let x1661 = x1659 - x1660;
     let x1662 = u3 * x1661 + u5 * pr23 + u4 * pr30;
     let x1663 = u3 * x1203 + u4 * pr51 + u5 * pr33;
-    let x1664 = x92 * x258 + x43 * x977 + x825 * pr51 + x287 * x1663 + x823 * pr30
+    let x1664 = x92 * x258 + x46 * x977 + x825 * pr51 + x287 * x1663 + x823 * pr30
         - x380 * x1662;
-    let x1665 = x94 * x258 - x49 * x977 + x825 * x1247 + x295 * x1663 + x823 * x1220
+    let x1665 = x94 * x258 - x52 * x977 + x825 * x1247 + x295 * x1663 + x823 * x1220
         - x386 * x1662;
-    let x1666 = x42 * x258 - x39 * x977 + x825 * pr33 + x1663 * pr3 + x823 * pr23
+    let x1666 = x45 * x258 - x42 * x977 + x825 * pr33 + x1663 * pr3 + x823 * pr23
         + x1662 * pr0;
-    let x1667 = x93 * x258 + x46 * x977 - x825 * pr86 + x292 * x1663 - x823 * pr45
+    let x1667 = x93 * x258 + x49 * x977 - x825 * pr86 + x292 * x1663 - x823 * pr45
         + x384 * x1662;
-    let x1668 = x260 - x830 - x831 + x42 * x977;
-    let x1669 = x286 * x1663 - x378 * x1662 + x25 * x1668;
-    let x1670 = x285 * x1663 - x379 * x1662 - x26 * x1668;
-    let x1671 = x32 * x1663;
-    let x1672 = x31 * x1662;
+    let x1668 = x260 - x830 - x831 + x45 * x977;
+    let x1669 = x286 * x1663 - x378 * x1662 + x28 * x1668;
+    let x1670 = x285 * x1663 - x379 * x1662 - x29 * x1668;
+    let x1671 = x35 * x1663;
+    let x1672 = x34 * x1662;
     let x1673 = x1671 + x1672;
-    let x1674 = x30 * x977 - x29 * x1673;
-    let x1675 = x29 * x977 + x30 * x1673;
+    let x1674 = x33 * x977 - x32 * x1673;
+    let x1675 = x32 * x977 + x33 * x1673;
     let x1676 = u3
         * (u4 * x1247 + x3 * x568 - x2 * x1200 + x828 * x1247 + x295 * x1664
             - x287 * x1665 + x829 * pr51);
-    let x1677 = x26 * x836 - x25 * x837;
+    let x1677 = x29 * x836 - x28 * x837;
     let x1678 = u5 * (x566 + x567 + x1677 * pr3 - x286 * x1670 + x285 * x1669);
     let x1679 = u10 * x977;
-    let x1680 = x1679 + u9 * (x29 * x1675 + x30 * x1674);
+    let x1680 = x1679 + u9 * (x32 * x1675 + x33 * x1674);
     let x1681 = u11 * x1662;
     let x1682 = u4
         * (x1239 - x1240 + x1241 - x292 * x1666 + x835 * pr33 - x832 * pr86
             + x1667 * pr3);
-    let x1683 = x1676 + x1678 - x1681 - x32 * x1680 - x1682;
+    let x1683 = x1676 + x1678 - x1681 - x35 * x1680 - x1682;
     let x1684 = u3
-        * (u4 * x94 + x2 * x1204 - x3 * x559 - x43 * x1665 + x94 * x828 - x49 * x1664
+        * (u4 * x94 + x2 * x1204 - x3 * x559 - x46 * x1665 + x94 * x828 - x52 * x1664
             + x92 * x829);
     let x1685 = u4
-        * (x1242 + x1243 - x1244 - x42 * x835 + x46 * x1666 + x39 * x1667 - x93 * x832);
+        * (x1242 + x1243 - x1244 - x45 * x835 + x49 * x1666 + x42 * x1667 - x93 * x832);
     let x1686 = u10 * x1673;
     let x1687 = u5
-        * (x557 + x558 + x26 * (x39 * x836 + x42 * x1669)
-            + x25 * (x42 * x1670 - x39 * x837));
-    let x1688 = x1684 + x1685 + u9 * (x30 * x1675 - x29 * x1674) + x1686 - x1687;
+        * (x557 + x558 + x29 * (x42 * x836 + x45 * x1669)
+            + x28 * (x45 * x1670 - x42 * x837));
+    let x1688 = x1684 + x1685 + u9 * (x33 * x1675 - x32 * x1674) + x1686 - x1687;
     let x1689 = ij33 * x977 + ij31 * x1663;
     let x1690 = x867 * x1662;
     let x1691 = x823 * x1689;
@@ -6622,7 +6657,7 @@ pub fn dynamics_jacobian(
     let x1700 = x258 * x1698;
     let x1701 = x867 * x1663;
     let x1702 = x825 * x1689;
-    let x1703 = ij22 * (x1694 + x1695 + x1696 - x31 * x1680 - x1697) + x1699 + x1700
+    let x1703 = ij22 * (x1694 + x1695 + x1696 - x34 * x1680 - x1697) + x1699 + x1700
         - x1701 - x1702;
     let x1704 = ij22 * (x823 * x1663 + x825 * x1662);
     let x1705 = ij31 * x1683;
@@ -6637,34 +6672,34 @@ pub fn dynamics_jacobian(
     let x1714 = x408 * x1710;
     let x1715 = x1661 * pr151;
     let x1716 = x97 * x411;
-    let x1717 = x50 * x1712;
-    let x1718 = x27 * x278;
-    let x1719 = l6 * x28.powi(2) * x34;
+    let x1717 = x53 * x1712;
+    let x1718 = x30 * x278;
+    let x1719 = l6 * x31.powi(2) * x37;
     let x1720 = ij22 * (x410 * pr30 - x380 * x1661);
     let x1721 = x409 * pr51;
     let x1722 = x287 * x1710;
     let x1723 = x92 * x411;
-    let x1724 = x43 * x1712;
+    let x1724 = x46 * x1712;
     let pr210 = ih33 * x406;
     let x1725 = x1720 + x406 * pr211 + x1721 + x1722 + x1723 + x1724
         + (x2 * (x278 * pr5 - x322 * pr2) + x3 * (x1718 - x1719)) * pr17
         + mj * (x2 * (x326 * x1209 + x289 * x1212) + x3 * (x327 * x1209 + x289 * x1213))
         - x407 * pr2 - pr4 * pr210 - ih22 * (x404 * pr2 - x406 * pr4);
     let x1726 = x343 * pr60;
-    let x1727 = x28 * x406;
-    let x1728 = x27 * x404;
+    let x1727 = x31 * x406;
+    let x1728 = x30 * x404;
     let x1729 = x409 * pr33;
     let x1730 = x1710 * pr3;
-    let x1731 = x42 * x411;
-    let x1732 = x39 * x1712;
+    let x1731 = x45 * x411;
+    let x1732 = x42 * x1712;
     let x1733 = ij22 * (x410 * pr23 + x1661 * pr0);
     let x1734 = mh * (x3 * (x1726 - x278 * pr60) + x340 * pr202 + x284 * pr80)
         + mj * (x3 * (x356 * x1209 - x289 * x1276) + x353 * x1271 - x302 * x1275)
-        - x27 * x407 + x28 * pr210 - x1729 - x1730 - x1731 + x1732 - x1733
+        - x30 * x407 + x31 * pr210 - x1729 - x1730 - x1731 + x1732 - x1733
         - ih22 * (x1727 + x1728);
-    let x1735 = x31 * x1710;
+    let x1735 = x34 * x1710;
     let x1736 = x1661 * pr85;
-    let x1737 = ih31 * x406 + (x28 * pr73 + pr9 * pr53 + x284 * pr4) * pr17
+    let x1737 = ih31 * x406 + (x31 * pr73 + pr9 * pr53 + x284 * pr4) * pr17
         - mj
             * (x2 * (x150 * x1209 + x160 * x289) + x3 * (x368 * x1209 - x289 * x1281)
                 + x302 * x1279 - x365 * x1271) + x1735 - x1736;
@@ -6684,14 +6719,14 @@ pub fn dynamics_jacobian(
     let x1746 = x97 * x905;
     let x1747 = u11 + x255 + x256 - x257 + x1671 + x1672;
     let x1748 = x838 + x839 - x974 - x975 - x976;
-    let x1749 = x262 - x841 + x29 * x1748 - x30 * x1747;
-    let x1750 = x263 + x843 - x29 * x1747 - x30 * x1748;
-    let x1751 = x1679 - u9 * (x29 * x1749 - x30 * x1750);
-    let x1752 = x1676 + x1678 - x1681 - x1682 - x32 * x1751;
-    let x1753 = x1684 + x1685 + x1686 - x1687 - u9 * (x29 * x1750 + x30 * x1749);
+    let x1749 = x262 - x841 + x32 * x1748 - x33 * x1747;
+    let x1750 = x263 + x843 - x32 * x1747 - x33 * x1748;
+    let x1751 = x1679 - u9 * (x32 * x1749 - x33 * x1750);
+    let x1752 = x1676 + x1678 - x1681 - x1682 - x35 * x1751;
+    let x1753 = x1684 + x1685 + x1686 - x1687 - u9 * (x32 * x1750 + x33 * x1749);
     let x1754 = x1690 + x1691 - x1692 + ij11 * x1752 + ij31 * x1753;
     let x1755 = x1699 + x1700 - x1701 - x1702
-        + ij22 * (x1694 + x1695 + x1696 - x1697 - x31 * x1751);
+        + ij22 * (x1694 + x1695 + x1696 - x1697 - x34 * x1751);
     let x1756 = ij31 * x1752;
     let x1757 = ij33 * x1753;
     let x1758 = x1704 - x1707 - x1708 + x1756 + x1757;
@@ -6728,23 +6763,23 @@ pub fn dynamics_jacobian(
     let pr150 = ij11 * x410;
     let pr152 = ij31 * x410;
     let pr97 = l7 * mj;
-    let x1778 = x287 * pr150 + x43 * pr152
+    let x1778 = x287 * pr150 + x46 * pr152
         + (x2 * (x289 * x384 - x326 * x380) + x3 * (x1776 - x1777)) * pr97 - x380 * x409
         - ij22 * (x287 * x410 - x380 * x408);
     let x1779 = x356 * pr56;
     let pr345 = l7 * x386;
     let x1780 = mj * (x3 * (x289 * pr56 + x1779) + x353 * pr345 + x302 * pr64)
-        + x409 * pr0 + pr3 * pr150 - x39 * pr152 - ij22 * (x410 * pr3 + x408 * pr0);
-    let x1781 = x31 * x410;
-    let x1782 = x32 * x408;
-    let x1783 = x31 * pr150;
-    let x1784 = x32 * x409;
+        + x409 * pr0 + pr3 * pr150 - x42 * pr152 - ij22 * (x410 * pr3 + x408 * pr0);
+    let x1781 = x34 * x410;
+    let x1782 = x35 * x408;
+    let x1783 = x34 * pr150;
+    let x1784 = x35 * x409;
     let x1785 = ij22 * (x1781 - x1782);
     let x1786 = mj
         * (l7 * (x369 * x380 - x365 * x386) + pr38 * pr87 + pr27 * pr65 - x302 * pr66)
         + x1783 - x1784 - x1785;
     let x1787 = x1783 - x1784 - x1785
-        + (x31 * (x39 * pr38 + x46 * pr27 + x43 * x302) + x376 * x380 + x373 * x386)
+        + (x34 * (x42 * pr38 + x49 * pr27 + x46 * x302) + x376 * x380 + x373 * x386)
             * pr97;
     let x1788 = pr152 + (x292 * pr27 - pr3 * pr38 + x287 * x302) * pr25;
     let x1789 = x13.powi(4) * ir0.powi(3);
@@ -6753,15 +6788,15 @@ pub fn dynamics_jacobian(
     let x1792 = x1411 + x1412 - x1413 + x1414 - if22 * x1425;
     let x1793 = ih31 * pr9;
     let x1794 = ih33 * pr9;
-    let x1795 = ij31 * x46 + ij11 * x292;
+    let x1795 = ij31 * x49 + ij11 * x292;
     let x1796 = ij31 * x292;
     let x1797 = x987 + x1796;
     let pr351 = mj * x327;
     let x1798 = x7 * (x982 - x983 + x124 * pr22 - x422 * pr54)
-        + x28 * (x986 + x1794 - x340 * pr17) - pr5 * pr208 - x1795 * pr3 - x384 * pr360
-        + x39 * x1797 + x332 * pr130 - x353 * pr351;
+        + x31 * (x986 + x1794 - x340 * pr17) - pr5 * pr208 - x1795 * pr3 - x384 * pr360
+        + x42 * x1797 + x332 * pr130 - x353 * pr351;
     let x1799 = x4 * x414 - x984 + me * (x1635 + x1636) + (pr309 + d3 * pr304) * pr22;
-    let x1800 = x31 * x1795;
+    let x1800 = x34 * x1795;
     let x1801 = x384 * pr85;
     let x1802 = x985 + x1793 + x1800 - x1801 + mj * (x150 * x289 - x327 * x365)
         + (x1718 + x1719) * pr17;
@@ -6771,7 +6806,7 @@ pub fn dynamics_jacobian(
     let x1806 = if22 * x1543;
     let x1807 = x956 + x1526 + x1527 - x1528 - x1529 + x1806;
     let x1808 = lam_1
-        * (x75
+        * (x78
             + x4
                 * (x1615
                     - (x2
@@ -6793,7 +6828,7 @@ pub fn dynamics_jacobian(
     let x1815 = u1d * x1096;
     let x1816 = u2d * x1334;
     let x1817 = lam_1
-        * (x76
+        * (x79
             + rf
                 * (2.0 * x916 + 2.0 * x1643 + 5.0 * x1644 - pr317 * ir0.powi(3)
                     - pr111 * ir0.powi(3) - 3.0 * (pr323 * ir0.powi(5))
@@ -6806,19 +6841,19 @@ pub fn dynamics_jacobian(
     let x1822 = x287 * x1818;
     let x1823 = pr30 * pr116;
     let x1824 = x92 * x421;
-    let x1825 = x43 * x1820;
+    let x1825 = x46 * x1820;
     let x1826 = x420 * pr33;
     let x1827 = x1818 * pr3;
-    let x1828 = x42 * x421;
-    let x1829 = x39 * x1820;
-    let x1830 = ij22 * (x31.powi(2) * x34 * x42.powi(2) - x380 * pr23);
+    let x1828 = x45 * x421;
+    let x1829 = x42 * x1820;
+    let x1830 = ij22 * (x34.powi(2) * x37 * x45.powi(2) - x380 * pr23);
     let pr343 = l6.powi(2) * mh;
-    let x1831 = x28 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1826 - x1827 - x1828 + x1829
+    let x1831 = x31 * ((ih22 - ih33) * pr2 + pr2 * pr343) - x1826 - x1827 - x1828 + x1829
         - x1830 - mj * (x356 * x1213 - x327 * x1276)
-        - x27 * (pr211 - x417 - x343 * pr17 + ih22 * pr4);
-    let x1832 = x31 * x1818;
+        - x30 * (pr211 - x417 - x343 * pr17 + ih22 * pr4);
+    let x1832 = x34 * x1818;
     let x1833 = pr30 * pr85;
-    let x1834 = x28 * x281 * pr17 - x1832
+    let x1834 = x31 * x281 * pr17 - x1832
         - mj * (x150 * x1212 + x160 * x326 + x368 * x1213 - x327 * x1281) + ih31 * pr2
         + x1833;
     let x1835 = x1832 - x1833
@@ -6841,16 +6876,16 @@ pub fn dynamics_jacobian(
     let x1848 = ij22 * x287;
     let x1849 = x380 * (x269 - (ij11 - ij22) * pr3)
         + (x268 + x419 - x1848 + x356 * pr97) * pr0 - pr56 * pr351;
-    let x1850 = x32 * x287;
-    let x1851 = x31 * x380;
+    let x1850 = x35 * x287;
+    let x1851 = x34 * x380;
     let x1852 = ij22 * (x1850 + x1851);
-    let x1853 = x32 * x420;
-    let pr357 = ij11 * x31;
+    let x1853 = x35 * x420;
+    let pr357 = ij11 * x34;
     let x1854 = x380 * pr357;
     let x1855 = x1852 - x1853
         - mj * (x326 * pr87 + x327 * pr65 - l7 * (x150 * x384 + x368 * pr0)) - x1854;
     let x1856 = x1852 - x1853 - x1854
-        - (x31 * (x46 * x327 + x39 * x326) - x157 * x384 - x375 * pr0) * pr97;
+        - (x34 * (x49 * x327 + x42 * x326) - x157 * x384 - x375 * pr0) * pr97;
     let x1857 = ij31 * x380 - (x326 * pr3 - x292 * x327) * pr25;
     let x1858 = x868 + x869 - x871 - x1768 + x1769 - x1770;
     let x1859 = x1379 + x1380 + x1381 + pr269;
@@ -6867,18 +6902,18 @@ pub fn dynamics_jacobian(
                     * (2.0 * x1645 + 5.0 * x1646 - x10 * ir0.powi(3)
                         - 3.0 * (pr318 * ir0.powi(5))
                         + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x913)) * pr28;
-    let x1865 = ij31 * x42 + ij11 * pr33;
+    let x1865 = ij31 * x45 + ij11 * pr33;
     let x1866 = ij31 * pr33;
     let x1867 = x1865 * pr3;
-    let pr117 = x31.powi(2) * x42;
-    let pr218 = x39 * pr117;
+    let pr117 = x34.powi(2) * x45;
+    let pr218 = x42 * pr117;
     let x1868 = ij22 * pr218;
-    let x1869 = x39 * (x990 + x1866);
+    let x1869 = x42 * (x990 + x1866);
     let x1870 = x424 * pr33;
-    let x1871 = x42 * x425;
-    let x1872 = x31 * x1865;
+    let x1871 = x45 * x425;
+    let x1872 = x34 * x1865;
     let x1873 = pr23 * pr85;
-    let x1874 = ih31 * x27
+    let x1874 = ih31 * x30
         + mj * (x368 * x1276 + x356 * x1281 - x365 * x1275 - x353 * x1279) + x1872
         - x1873 - (x340 * pr4 + x343 * pr9) * pr17;
     let x1875 = x1872 - x1873
@@ -6890,56 +6925,56 @@ pub fn dynamics_jacobian(
     let x1879 = pr17 * pr297;
     let x1880 = x872 * pr33;
     let x1881 = x904 * pr23;
-    let x1882 = x42 * x905;
+    let x1882 = x45 * x905;
     let x1883 = x1872 - x1873
         + mj * (x356 * x1297 - x365 * x1298 - x353 * x1299 - x368 * x1291);
     let x1884 = x1872 - x1873
         + mj * (x353 * x934 + x356 * x935 - x375 * x1291 + x373 * x1298);
     let x1885 = x990 + x1866 + (x1876 - x1877 + x380 * x1298 + x384 * x1291) * pr25;
     let x1886 = ij11 * pr117;
-    let x1887 = x32 * x424;
-    let x1888 = ij22 * (pr117 - x32.powi(2) * x42);
+    let x1887 = x35 * x424;
+    let x1888 = ij22 * (pr117 - x35.powi(2) * x45);
     let x1889 = mj * (x368 * pr56 + x356 * pr65 - x365 * pr64 - x353 * pr66) + x1886
         + x1887 - x1888;
     let x1890 = x1886 + x1887 - x1888
-        + mj * (x373 * pr64 + x375 * pr56 + (x43 * x353 + x46 * x356) * pr8);
+        + mj * (x373 * pr64 + x375 * pr56 + (x46 * x353 + x49 * x356) * pr8);
     let x1891 = ij31 * pr0 + (x287 * x353 + x292 * x356) * pr25;
     let x1892 = x901 + x902 - x1764 - x1765 - x1766;
     let x1893 = x9 * ir0;
     let x1894 = x213 + x214 + if11 * x193 - pr273 - pr176;
     let x1895 = pr271 + x243 - x1040;
     let x1896 = x139 * x362;
-    let x1897 = x58 * x280;
-    let x1898 = x31 * x1468;
-    let x1899 = x32 * x1470;
+    let x1897 = x61 * x280;
+    let x1898 = x34 * x1468;
+    let x1899 = x35 * x1470;
     let x1900 = x684 + x685 - x1144 - x1145;
-    let x1901 = x31 * x1591;
-    let x1902 = x32 * x1593;
-    let x1903 = x58 * x406;
+    let x1901 = x34 * x1591;
+    let x1902 = x35 * x1593;
+    let x1903 = x61 * x406;
     let x1904 = x157 * x160 - x150 * x162 + x373 * x1279 - x368 * x1285 + x365 * x1284
         - x375 * x1281;
     let x1905 = x365 * pr30;
     let x1906 = x368 * pr45;
     let x1907 = x150 * pr23;
     let x1908 = x1905 - x380 * x1279 + x1906 - x384 * x1281 - x160 * pr0 + x1907;
-    let x1909 = x31 * x1693;
-    let x1910 = x32 * x1703;
+    let x1909 = x34 * x1693;
+    let x1910 = x35 * x1703;
     let x1911 = x157 * x933 - x150 * x161 + x373 * x1299 - x368 * x935 + x365 * x934
         - x375 * x1297;
     let x1912 = x1905 + x1906 + x1907 - x380 * x1299 - x384 * x1297 - x933 * pr0;
-    let x1913 = x31 * x1754;
-    let x1914 = x32 * x1755;
-    let pr367 = x31 * x32;
+    let x1913 = x34 * x1754;
+    let x1914 = x35 * x1755;
+    let pr367 = x34 * x35;
     let x1915 = (2.0 * ij11 - 2.0 * ij22) * pr367;
     let x1916 = x1915
         - mj
-            * (x157 * pr87 + (x39 * x150 + x46 * x368 - x43 * x365) * pr8 - x373 * pr66
+            * (x157 * pr87 + (x42 * x150 + x49 * x368 - x46 * x365) * pr8 - x373 * pr66
                 + x375 * pr65);
     let x1917 = x991
         + (x380 * pr66 + x384 * pr65 - x292 * x368 - l7 * pr218 + x150 * pr3
             + x287 * x365) * pr25;
-    let x1918 = x31 * x1892;
-    let x1919 = x32 * x1858;
+    let x1918 = x34 * x1892;
+    let x1919 = x35 * x1858;
     let x1920 = x362 * pr44;
     let x1921 = x373 * pr30;
     let x1922 = x157 * pr23;
@@ -6948,7 +6983,7 @@ pub fn dynamics_jacobian(
     let x1925 = x1921 - x1922 - x1923 - x161 * pr0 + x384 * x935 - x380 * x934;
     let x1926 = x991
         + (x157 * pr3 - x287 * x373 - x292 * x375
-            - (x39 * pr0 - x46 * x384 + x43 * x380) * pr8) * pr25;
+            - (x42 * pr0 - x49 * x384 + x46 * x380) * pr8) * pr25;
     let x1927 = x692 * pr45;
     let x1928 = x676 * pr23;
     let x1929 = x641 * pr30;
@@ -6961,36 +6996,36 @@ pub fn dynamics_jacobian(
     let x1932 = x1661 * pr179;
     let pr118 = u1d * pr1;
     let x1933 = x1288 * pr118;
-    let x1934 = u5 * (2.0 * x80 - 2.0 * x81);
-    let pr139 = x3 * x84;
+    let x1934 = u5 * (2.0 * x83 - 2.0 * x84);
+    let pr139 = x3 * x87;
     let x1935 = u3 * (x15 + pr139 - x428) - x1934;
-    let x1936 = 2.0 * x77 + 2.0 * x78;
-    let x1937 = 2.0 * x83 + x1936 * pr46 + 2.0 * (x84 * pr18);
+    let x1936 = 2.0 * x80 + 2.0 * x81;
+    let x1937 = 2.0 * x86 + x1936 * pr46 + 2.0 * (x87 * pr18);
     let x1938 = 2.0 * x448 + u3 * (2.0 * x19 + 2.0 * x105 - x106 + x305 + x3 * x303)
         - x4 * (2.0 * x446 - 2.0 * x453 + d2 * pr7);
     let x1939 = x17 + x102 + x103 + x117 + x126 + x308;
     let x1940 = x468 + x477 + x478 + u3 * x1939 + x2 * (x444 + u4 * x304)
         - x3 * (x470 - x471 - x472 - u5 * (x16 + x117));
-    let x1941 = 2.0 * x72 + x490 + u3 * (2.0 * x19 + 2.0 * x312)
+    let x1941 = 2.0 * x75 + x490 + u3 * (2.0 * x19 + 2.0 * x312)
         - u5 * (2.0 * x22 - x123);
     let x1942 = 2.0 * x17 + x126;
     let x1943 = 2.0 * (x3 * pr256) + x499 + x503
         + x4 * (u3 * x122 + x3 * (u5 * d1 + u5 * x122) - d2 * pr18) + u3 * x1942
         - u4 * (pr192 - x2 * x303);
     let x1944 = x3 * (u4 * pr43 + x521 - x522 + x534 - x546) + x2 * (x520 + u4 * x281)
-        - u3 * (2.0 * pr337 - 2.0 * x62 + 2.0 * x277)
+        - u3 * (2.0 * pr337 - 2.0 * x65 + 2.0 * x277)
         - l6 * (x133 + x516 - x517 + x1438);
     let x1945 = x539 + x540 + x541 + x542 + l6 * (x536 + 2.0 * pr92)
-        + u3 * (x63 - x282 + 2.0 * x283 - x299);
+        + u3 * (x66 - x282 + 2.0 * x283 - x299);
     let x1946 = x585 - x586 - x609 - x610 - x611 - x613 + x632
         + x2 * (x590 + x591 + u4 * x298) - bfr01 * (x519 - u3 * x588 + x612 - x613)
         - x3 * (x546 - x593 - x603 + x604)
-        - u3 * (2.0 * pr337 - 2.0 * x51 + 2.0 * pr338 - 2.0 * x288);
+        - u3 * (2.0 * pr337 - 2.0 * x54 + 2.0 * pr338 - 2.0 * x288);
     let x1947 = x542 - x657 + x658 + x659 + x660 - x661 + x662 + pr332 + x664 + x666
         + bfr01 * (x538 + u3 * x297 + x663 - x664)
-        + u3 * (2.0 * x52 + 2.0 * x296 - 2.0 * x299 - 2.0 * x300 + x301);
-    let x1948 = 2.0 * rr - 2.0 * x80 + 2.0 * x81;
-    let x1949 = pr183 - x2 * (2.0 * rr - x80 + x81);
+        + u3 * (2.0 * x55 + 2.0 * x296 - 2.0 * x299 - 2.0 * x300 + x301);
+    let x1948 = 2.0 * rr - 2.0 * x83 + 2.0 * x84;
+    let x1949 = pr183 - x2 * (2.0 * rr - x83 + x84);
     let pr392 = x1948 * pr21;
     let x1950 = pr392 - x1936 * pr88;
     let x1951 = 2.0 * pr102 + u4 * (2.0 * rr - x22 - x109 + x110 - x116 + x123 + x316);
@@ -7002,18 +7037,18 @@ pub fn dynamics_jacobian(
     let x1957 = 2.0 * u4 + 2.0 * pr252;
     let x1958 = x500 - x1957 * pr16 + u5 * x1942;
     let x1959 = x3 * x1955 - x2 * x1958;
-    let x1960 = x64 - pr302 - x323 - x526 - pr339;
+    let x1960 = x67 - pr302 - x323 - x526 - pr339;
     let x1961 = x521 - x522 + x534 - x546 - l6 * (x514 - 2.0 * pr94 - 2.0 * x545);
-    let x1962 = 2.0 * x130 - u4 * (2.0 * rr - 2.0 * x35 - 2.0 * x65 - 2.0 * x321);
+    let x1962 = 2.0 * x130 - u4 * (2.0 * rr - 2.0 * x38 - 2.0 * x68 - 2.0 * x321);
     let x1963 = x2 * x1961 + x3 * x1962;
-    let x1964 = x1083 - u3 * (x53 - x328 - pr301 - x526 + x1045 - x1046);
+    let x1964 = x1083 - u3 * (x56 - x328 - pr301 - x526 + x1045 - x1046);
     let x1965 = x546 - x603 + x604 - x642 - x643 + x644 - x645 + x646 + x647 - x668
-        - u4 * (2.0 * pr146 + 2.0 * x54 - 2.0 * pr206) + bfr01 * x648;
+        - u4 * (2.0 * pr146 + 2.0 * x57 - 2.0 * pr206) + bfr01 * x648;
     let x1966 = x591 + x677 - x678 - x680 - x682 - pr222
-        + u4 * (2.0 * rr - 2.0 * x35 - 2.0 * x55 - 2.0 * x274 - 2.0 * x325)
+        + u4 * (2.0 * rr - 2.0 * x38 - 2.0 * x58 - 2.0 * x274 - 2.0 * x325)
         - u9 * (pr145 + x149);
     let x1967 = x3 * x1966 + x2 * x1965;
-    let x1968 = 2.0 * (x82 * pr7) + x1934;
+    let x1968 = 2.0 * (x85 * pr7) + x1934;
     let pr250 = u5 * x1936;
     let x1969 = 2.0 * x1101 + pr250;
     let pr296 = x2 * x993;
@@ -7029,27 +7064,27 @@ pub fn dynamics_jacobian(
     let x1979 = 2.0 * x500 + x5 * x994 + 2.0 * x1118;
     let x1980 = u4 * x1640 + x1977 * pr10;
     let x1981 = x3 * x1978 - x2 * x1980;
-    let x1982 = 2.0 * x132 - u5 * (x36 - 2.0 * x66 + x67 + x336);
-    let x1983 = 2.0 * x131 + u5 * (x37 + 2.0 * x68 + x69 + x334);
+    let x1982 = 2.0 * x132 - u5 * (x39 - 2.0 * x69 + x70 + x336);
+    let x1983 = 2.0 * x131 + u5 * (x40 + 2.0 * x71 + x72 + x334);
     let pr188 = x3 * x343;
     let x1984 = u3 * (x923 - x1132 - pr188) - x5 * x1983 - x4 * x1982;
-    let x1985 = x35 + x65 + x321 + x338 - x339;
-    let x1986 = u4 * (pr337 - x62 + x277 - x341 - x342) - x1985 * pr10;
+    let x1985 = x38 + x68 + x321 + x338 - x339;
+    let x1986 = u4 * (pr337 - x65 + x277 - x341 - x342) - x1985 * pr10;
     let x1987 = x1985 * pr7 + x4 * x1983 - x5 * x1982;
     let x1988 = x2 * x1986 - x3 * x1987;
     let x1989 = x616 + pr207 + x1264 + u9 * (pr146 - x159);
-    let x1990 = x601 + x614 - x618 - u5 * (x56 + x348 - 2.0 * x349 + x599) + x25 * x1989;
-    let x1991 = x597 + x620 - x622 - x26 * x1989 - u5 * (x57 + x345 + 2.0 * x346 + x595);
+    let x1990 = x601 + x614 - x618 - u5 * (x59 + x348 - 2.0 * x349 + x599) + x28 * x1989;
+    let x1991 = x597 + x620 - x622 - x29 * x1989 - u5 * (x60 + x345 + 2.0 * x346 + x595);
     let pr189 = x3 * x356;
     let x1992 = x1149 + x4 * x1990 - x5 * x1991 + u3 * (x1147 - x1148 - pr189);
-    let x1993 = x1140 - u3 * (x35 + x55 + x274 + x325 + x351 + x352);
-    let x1994 = x1142 - u4 * (pr337 - x51 + pr338 - x288 + x354 - x355) - x2 * x1993;
+    let x1993 = x1140 - u3 * (x38 + x58 + x274 + x325 + x351 + x352);
+    let x1994 = x1142 - u4 * (pr337 - x54 + pr338 - x288 + x354 - x355) - x2 * x1993;
     let x1995 = x3 * x1993 + x5 * x1990 + x4 * x1991;
     let x1996 = x2 * x1994 - x3 * x1995;
     let x1997 = 2.0 * d3 + 2.0 * l3;
     let pr220 = x1997 * pr6;
     let x1998 = x6 * (u4 * x1997 + 2.0 * (u7 * pr50)) + pr7 * pr220 + u5 * pr220;
-    let x1999 = 2.0 * x995 + u3 * (x76 + x12 * x115 + x924) - x1997 * pr314;
+    let x1999 = 2.0 * x995 + u3 * (x79 + x12 * x115 + x924) - x1997 * pr314;
     let x2000 = x7 * (2.0 * pr126 + x1997 * pr57) + pr10 * pr220;
     let x2001 = x3 * x1998 + x2 * x2000;
     let x2002 = (2.0 * u5 + 2.0 * pr7) * pr6 + x6 * x1957;
@@ -7065,48 +7100,48 @@ pub fn dynamics_jacobian(
     let pr203 = l6 * x2007;
     let pr204 = l6 * x2008;
     let x2009 = x2 * pr203 + x3 * pr204;
-    let x2010 = x929 + x1214 - x25 * x160;
-    let x2011 = x621 + x930 - x26 * x160;
+    let x2010 = x929 + x1214 - x28 * x160;
+    let x2011 = x621 + x930 - x29 * x160;
     let x2012 = x629 - 2.0 * x630;
     let pr143 = u10 * pr24;
-    let x2013 = 2.0 * pr79 + 2.0 * (x29 * pr143) + x30 * x2012;
-    let x2014 = 2.0 * (x30 * pr143) + x607
-        + u9 * (2.0 * d5_flexible_rider + 2.0 * x59 + 2.0 * x60) - x29 * x2012;
+    let x2013 = 2.0 * pr79 + 2.0 * (x32 * pr143) + x33 * x2012;
+    let x2014 = 2.0 * (x33 * pr143) + x607
+        + u9 * (2.0 * d5_flexible_rider + 2.0 * x62 + 2.0 * x63) - x32 * x2012;
     let x2015 = x1252 + u3 * (x144 + x1248 + x1250 + x1896 + x1897) - x2010 * pr12
         - x2011 * pr11 + x2013 * pr2 + x2014 * pr4;
     let x2016 = x142 + x363 - x364 - x978 + x1207;
-    let x2017 = u4 * (x156 - x366 + x367 + x988 - x1210) - x2016 * pr10 + x28 * x2014
-        - x27 * x2013;
+    let x2017 = u4 * (x156 - x366 + x367 + x988 - x1210) - x2016 * pr10 + x31 * x2014
+        - x30 * x2013;
     let x2018 = u4 * (pr145 + x148 + x149 + x152 + x153) - x2016 * pr7 - x2010 * pr11
         + x2011 * pr12 + x2013 * pr5 + x2014 * pr9;
     let x2019 = x2 * x2017 + x3 * x2018;
-    let x2020 = x25 * pr215 + 2.0 * x1214;
-    let x2021 = x26 * pr215 + 2.0 * x621;
-    let x2022 = 2.0 * x59 + 2.0 * x60 + pr44;
+    let x2020 = x28 * pr215 + 2.0 * x1214;
+    let x2021 = x29 * pr215 + 2.0 * x621;
+    let x2022 = 2.0 * x62 + 2.0 * x63 + pr44;
     let x2023 = 2.0 * (x92 * pr143) - 2.0 * x1253
         - u3 * (2.0 * x144 + x145 + x1248 + x1920) + x2020 * pr12 + x2021 * pr11
-        - x43 * x2012 - x2022 * pr93;
+        - x46 * x2012 - x2022 * pr93;
     let x2024 = x141 - 2.0 * x142 + x372 - x1207;
     let x2025 = 2.0 * x615 + 2.0 * (u10 * pr206)
-        + u4 * (x155 - 2.0 * x156 - x374 + x1210) - x2022 * pr36 + x39 * x2012
+        + u4 * (x155 - 2.0 * x156 - x374 + x1210) - x2022 * pr36 + x42 * x2012
         - x2024 * pr10;
     let x2026 = 2.0 * (x93 * pr143) + 2.0 * x1236 + u4 * (x151 + 2.0 * x152 + 2.0 * x153)
-        - x2020 * pr11 + x2021 * pr12 + x2022 * pr95 - x46 * x2012 + x2024 * pr7;
+        - x2020 * pr11 + x2021 * pr12 + x2022 * pr95 - x49 * x2012 + x2024 * pr7;
     let x2027 = x2 * x2025 - x3 * x2026;
     let x2028 = l7 - pr1;
     let x2029 = l7 * x379 - x379 * pr1;
-    let pr81 = x31 * x2028;
-    let pr331 = u10 * x43;
+    let pr81 = x34 * x2028;
+    let pr331 = u10 * x46;
     let pr382 = x378 * x2028;
-    let pr217 = x30 * pr81;
-    let pr216 = x29 * pr81;
+    let pr217 = x33 * pr81;
+    let pr216 = x32 * pr81;
     let x2030 = 2.0 * x1321 + x2029 * pr11 + pr81 * pr331 - pr12 * pr382 + pr92 * pr217
         - pr93 * pr216 + x2028 * pr160;
     let pr383 = x380 * x2028;
     let x2031 = 2.0 * x1326 - u4 * (pr64 - x384 * pr1) - pr36 * pr216 - pr42 * pr217
         - x2028 * pr333 - pr10 * pr383;
     let x2032 = 2.0 * x1323 + x2028 * pr242 + x2029 * pr12 - pr94 * pr217 + pr95 * pr216
-        + u10 * x46 * pr81 + pr7 * pr383 + pr11 * pr382;
+        + u10 * x49 * pr81 + pr7 * pr383 + pr11 * pr382;
     let x2033 = x3 * x2032 - x2 * x2031;
     let x2034 = x996 - x4 * x695;
     let x2035 = x997 + x5 * x695;
@@ -7159,19 +7194,19 @@ pub fn dynamics_jacobian(
             - x4 * (x2057 - x3 * (u4 + x196 + x741 + pr221)) + x2075);
     let x2077 = if22 * (x2066 + x2075);
     let x2078 = x2 * pr138 - x362 * x406 - x280 * x404;
-    let x2079 = x33 * pr35 + x404 * pr4 - x406 * pr2;
-    let x2080 = x27 * x406;
-    let x2081 = x28 * x404;
+    let x2079 = x36 * pr35 + x404 * pr4 - x406 * pr2;
+    let x2080 = x30 * x406;
+    let x2081 = x31 * x404;
     let x2082 = x1727 - x1728;
-    let x2083 = x26 * pr35 + x25 * x2082;
-    let x2084 = x25 * pr35 - x26 * x2082;
-    let x2085 = x2 - x2 * x34.powi(2) - x406 * pr5 + x404 * pr9;
+    let x2083 = x29 * pr35 + x28 * x2082;
+    let x2084 = x28 * pr35 - x29 * x2082;
+    let x2085 = x2 - x2 * x37.powi(2) - x406 * pr5 + x404 * pr9;
     let x2086 = x3 - x2080 - x2081;
-    let x2087 = x3 * u9 + u5 * (x26 * x2083 + x25 * x2084);
+    let x2087 = x3 * u9 + u5 * (x29 * x2083 + x28 * x2084);
     let x2088 = x759 - x779 - x780 + pr329 - u3 * (x2078 * pr4 + x280 * x2079)
-        - x27 * x2087 - u4 * (x28 * x2085 + x2086 * pr9);
-    let x2089 = x788 - x789 + x3 * (pr125 + x786 + u3 * x34 * x2079)
-        - (x2080 + x2081) * pr125 - u3 * x33 * x2078 - u5 * (x25 * x2083 - x26 * x2084);
+        - x30 * x2087 - u4 * (x31 * x2085 + x2086 * pr9);
+    let x2089 = x788 - x789 + x3 * (pr125 + x786 + u3 * x37 * x2079)
+        - (x2080 + x2081) * pr125 - u3 * x36 * x2078 - u5 * (x28 * x2083 - x29 * x2084);
     let x2090 = ih22 * (x406 * x766 + x404 * x764);
     let x2091 = ih31 * x2088;
     let x2092 = ih11 * x2089;
@@ -7179,37 +7214,37 @@ pub fn dynamics_jacobian(
     let x2094 = x407 * x764;
     let x2095 = x2090 + x2091 - x2092 + x2093 + x2094;
     let x2096 = ih22
-        * (x798 + x801 - x802 + u4 * (x27 * x2085 - x2086 * pr5)
-            + u3 * (x362 * x2079 - x2078 * pr2) + u9 * x404 - x28 * x2087) - x794 * pr35
+        * (x798 + x801 - x802 + u4 * (x30 * x2085 - x2086 * pr5)
+            + u3 * (x362 * x2079 - x2078 * pr2) + u9 * x404 - x31 * x2087) - x794 * pr35
         - x248 * x407 - x404 * x805 - x405 * x766;
     let x2097 = ih22 * (x248 * x406 + x764 * pr35) + ih33 * x2088 - ih31 * x2089
         - x406 * x805 - x405 * x764;
-    let x2098 = x43 * x50 + x287 * x408 - x380 * x410;
-    let x2099 = x49 * x50 - x295 * x408 + x386 * x410;
-    let x2100 = x39 * x50 - x408 * pr3 - x410 * pr0;
+    let x2098 = x46 * x53 + x287 * x408 - x380 * x410;
+    let x2099 = x52 * x53 - x295 * x408 + x386 * x410;
+    let x2100 = x42 * x53 - x408 * pr3 - x410 * pr0;
     let x2101 = x292 * x408;
     let x2102 = x384 * x410;
-    let x2103 = x50 * pr31 + x286 * x408 - x378 * x410;
-    let x2104 = x50 * pr32 - x285 * x408 + x379 * x410;
+    let x2103 = x53 * pr31 + x286 * x408 - x378 * x410;
+    let x2104 = x53 * pr32 - x285 * x408 + x379 * x410;
     let x2105 = x1781 + x1782;
-    let x2106 = x30 * x50 - x29 * x2105;
-    let x2107 = x29 * x50 + x30 * x2105;
+    let x2106 = x33 * x53 - x32 * x2105;
+    let x2107 = x32 * x53 + x33 * x2105;
     let x2108 = x2 - x1010 - x2101 - x2102;
-    let x2109 = u10 * x50 + u9 * (x29 * x2107 + x30 * x2106);
+    let x2109 = u10 * x53 + u9 * (x32 * x2107 + x33 * x2106);
     let x2110 = x816 - x817 + x848 + x849 + u3 * (x295 * x2098 + x287 * x2099)
-        + u5 * (x285 * x2103 + x286 * x2104) - u11 * x410 - x32 * x2109
+        + u5 * (x285 * x2103 + x286 * x2104) - u11 * x410 - x35 * x2109
         - u4 * (x294 - x2108 * pr3 + x292 * x2100);
-    let x2111 = x855 + x856 + x858 - x859 - u9 * (x30 * x2107 - x29 * x2106)
+    let x2111 = x855 + x856 + x858 - x859 - u9 * (x33 * x2107 - x32 * x2106)
         - u10 * x2105 + u5 * (x2103 * pr32 - x2104 * pr31)
-        + u3 * (x49 * x2098 - x43 * x2099)
-        + u4 * (x47 + x48 - x39 * (x1010 + x2101 + x2102) + x46 * x2100);
+        + u3 * (x52 * x2098 - x46 * x2099)
+        + u4 * (x50 + x51 - x42 * (x1010 + x2101 + x2102) + x49 * x2100);
     let x2112 = ij11 * x2110 + x410 * x867 + x411 * x823 - ij31 * x2111
-        - ij22 * (x258 * x410 + x50 * x823);
-    let x2113 = x50 * x900 + x258 * x409 - x408 * x867 - x411 * x825
+        - ij22 * (x258 * x410 + x53 * x823);
+    let x2113 = x53 * x900 + x258 * x409 - x408 * x867 - x411 * x825
         - ij22
             * (x887 - x888 + x892 + x893 - u11 * x408
                 + u5 * (x379 * x2103 + x378 * x2104) + u3 * (x380 * x2099 + x386 * x2098)
-                + x31 * x2109 + u4 * (x385 - x2108 * pr0 + x384 * x2100));
+                + x34 * x2109 + u4 * (x385 - x2108 * pr0 + x384 * x2100));
     let x2114 = ij22 * (x408 * x823 + x410 * x825);
     let x2115 = ij31 * x2110;
     let x2116 = x410 * x900;
@@ -7242,14 +7277,14 @@ pub fn dynamics_jacobian(
     let x2140 = if11 * (x240 * pr54 - x2126 + x2130 + x7 * x744 - x2138);
     let x2141 = x240 * pr109 + x2134 - x6 * x744;
     let x2142 = if11 * (x4 * x240 - x2128);
-    let x2143 = x4 - x25 * x33 - x26 * x34;
-    let x2144 = x5 - x26 * x33 + x25 * x34;
-    let x2145 = x25 * x2143 + x26 * x2144;
-    let x2146 = x250 + x771 - x772 + u9 * x34;
-    let x2147 = pr92 - x781 - x2145 * pr101 - x28 * x2146
-        + u3 * (x38 + x279 + x1430 * pr4 + x280 * x1042);
-    let x2148 = x790 - u5 * (x25 * x2144 - x26 * x2143)
-        - u3 * (x3 * (pr75 - pr76 + x34 * x1042) - x33 * x1430);
+    let x2143 = x4 - x28 * x36 - x29 * x37;
+    let x2144 = x5 - x29 * x36 + x28 * x37;
+    let x2145 = x28 * x2143 + x29 * x2144;
+    let x2146 = x250 + x771 - x772 + u9 * x37;
+    let x2147 = pr92 - x781 - x2145 * pr101 - x31 * x2146
+        + u3 * (x41 + x279 + x1430 * pr4 + x280 * x1042);
+    let x2148 = x790 - u5 * (x28 * x2144 - x29 * x2143)
+        - u3 * (x3 * (pr75 - pr76 + x37 * x1042) - x36 * x1430);
     let x2149 = x418 * x764;
     let x2150 = ih31 * x2147;
     let x2151 = ih11 * x2148;
@@ -7258,36 +7293,36 @@ pub fn dynamics_jacobian(
     let x2154 = x2149 - x2150 + x2151 - x2152 - x2153;
     let x2155 = ih22
         * (pr93 + x803 + x2145 * pr61 + u3 * (pr290 - x361 + x362 * x1042 - x1430 * pr2)
-            - x27 * x2146) - x33 * x794 - x248 * x418 - x805 * pr4 - x416 * x766;
-    let x2156 = ih22 * (x33 * x764 - x248 * pr2) - x416 * x764 - ih33 * x2147
+            - x30 * x2146) - x36 * x794 - x248 * x418 - x805 * pr4 - x416 * x766;
+    let x2156 = ih22 * (x36 * x764 - x248 * pr2) - x416 * x764 - ih33 * x2147
         + ih31 * x2148 + x805 * pr2;
     let x2157 = x287.powi(2);
     let x2158 = x427 + x1028 + x2157;
-    let x2159 = x39 * x43 - x287 * pr3 + x380 * pr0;
-    let x2160 = x43 * x46 + x287 * x292 - x380 * x384;
-    let x2161 = x43 * pr31 + x286 * x287 + x378 * x380;
+    let x2159 = x42 * x46 - x287 * pr3 + x380 * pr0;
+    let x2160 = x46 * x49 + x287 * x292 - x380 * x384;
+    let x2161 = x46 * pr31 + x286 * x287 + x378 * x380;
     let x2162 = x285 * x287;
     let x2163 = x379 * x380;
     let x2164 = x1029 - x2162 - x2163;
     let x2165 = x1850 - x1851;
-    let x2166 = x30 * x43 - x29 * x2165;
-    let x2167 = x29 * x43 + x30 * x2165;
-    let x2168 = u9 * (x29 * x2167 + x30 * x2166) + pr331;
-    let x2169 = x649 + x650 + x850 + x851 + x32 * x2168
+    let x2166 = x33 * x46 - x32 * x2165;
+    let x2167 = x32 * x46 + x33 * x2165;
+    let x2168 = u9 * (x32 * x2167 + x33 * x2166) + pr331;
+    let x2169 = x649 + x650 + x850 + x851 + x35 * x2168
         + u4 * (x2160 * pr3 + x292 * x2159) - u11 * x380
         - u3 * (x293 - x294 + x295 * x2158 + x287 * x1452)
         - u5 * (x290 - x291 + x285 * x2161 + x286 * x2164);
     let x2170 = x654 - x655 - x860 + x861
-        - u5 * (x25 * (x4 * x42 + x42 * x2164) + x26 * (x5 * x42 - x42 * x2161))
-        - u4 * (x39 * x2160 - x46 * x2159) - u9 * (x30 * x2167 - x29 * x2166)
-        - u10 * x2165 + u3 * (x47 + x48 + x49 * x2158 - x43 * x1452);
-    let x2171 = ij22 * (x43 * x823 - x258 * x380) + ij11 * x2169 - x421 * x823
+        - u5 * (x28 * (x4 * x45 + x45 * x2164) + x29 * (x5 * x45 - x45 * x2161))
+        - u4 * (x42 * x2160 - x49 * x2159) - u9 * (x33 * x2167 - x32 * x2166)
+        - u10 * x2165 + u3 * (x50 + x51 + x52 * x2158 - x46 * x1452);
+    let x2171 = ij22 * (x46 * x823 - x258 * x380) + ij11 * x2169 - x421 * x823
         + ij31 * x2170 + x380 * x867;
-    let x2172 = x43 * x900 + x258 * x420 - x287 * x867 - x421 * x825
+    let x2172 = x46 * x900 + x258 * x420 - x287 * x867 - x421 * x825
         - ij22
             * (x890 + x891 + x894 + x895
                 - u5 * (x382 - x379 * x2161 - x378 * (x4 + x1029 - x2162 - x2163))
-                - u11 * x287 + u4 * (x2160 * pr0 + x384 * x2159) + x31 * x2168
+                - u11 * x287 + u4 * (x2160 * pr0 + x384 * x2159) + x34 * x2168
                 + u3 * (x380 * x1452 + x386 * (1.0 + x427 + x1028 + x2157)));
     let x2173 = ij31 * x2169;
     let x2174 = x420 * x823;
@@ -7315,38 +7350,38 @@ pub fn dynamics_jacobian(
     let x2191 = if11 * (x6 * x195 + pr196);
     let x2192 = x2 + x1432 + x1433;
     let x2193 = x782 + x783;
-    let x2194 = 2.0 * x1549 - x27 * x2193 + u3 * x2192 * pr4;
-    let x2195 = u3 * (pr291 + x33 * x1434);
+    let x2194 = 2.0 * x1549 - x30 * x2193 + u3 * x2192 * pr4;
+    let x2195 = u3 * (pr291 + x36 * x1434);
     let x2196 = ih11 * (2.0 * pr125 + x791 - x792 - x2195);
-    let x2197 = x27 * x794;
+    let x2197 = x30 * x794;
     let x2198 = ih33 * pr364;
     let x2199 = ih31 * x2194;
     let x2200 = ih22 * (pr364 + x775);
     let x2201 = x2196 + x2197 - x2198 + x2199 + x2200;
-    let x2202 = x28 * (x252 - 2.0 * pr356 - pr355)
-        - ih22 * (2.0 * x1197 - x28 * x2193 + x2192 * pr120);
-    let x2203 = x27 * x1658 - ih33 * x2194
+    let x2202 = x31 * (x252 - 2.0 * pr356 - pr355)
+        - ih22 * (2.0 * x1197 - x31 * x2193 + x2192 * pr120);
+    let x2203 = x30 * x1658 - ih33 * x2194
         - ih31 * (pr364 + 2.0 * pr125 + x791 - x792 - x2195);
-    let x2204 = x39.powi(2) + x42.powi(2);
-    let x2205 = x39 * x46 - x292 * pr3 - x384 * pr0;
-    let x2206 = x39 * pr31 - x286 * pr3 + x378 * pr0;
-    let x2207 = x39 * pr32 + x285 * pr3 - x379 * pr0;
-    let x2208 = x28 - x29 * x39 + x30 * x42;
-    let x2209 = x27 - x30 * x39 - x29 * x42;
-    let x2210 = x29 * x2208 + x30 * x2209;
+    let x2204 = x42.powi(2) + x45.powi(2);
+    let x2205 = x42 * x49 - x292 * pr3 - x384 * pr0;
+    let x2206 = x42 * pr31 - x286 * pr3 + x378 * pr0;
+    let x2207 = x42 * pr32 + x285 * pr3 - x379 * pr0;
+    let x2208 = x31 - x32 * x42 + x33 * x45;
+    let x2209 = x30 - x33 * x42 - x32 * x45;
+    let x2210 = x32 * x2208 + x33 * x2209;
     let x2211 = x852 + x853 + u4 * (x290 - x291 + x292 * x2204 + x2205 * pr3)
         - u5 * (x286 * x2207 + x285 * x2206)
         - u3 * (x2 * x287 + x287 * x1456 + x295 * x2159) - x2210 * pr328;
-    let x2212 = x862 - x863 + u9 * (x29 * x2209 - x30 * x2208)
-        + u3 * (x2 * x43 + x43 * x1456 - x49 * x2159)
+    let x2212 = x862 - x863 + u9 * (x32 * x2209 - x33 * x2208)
+        + u3 * (x2 * x46 + x46 * x1456 - x52 * x2159)
         + u5 * (x2207 * pr31 - x2206 * pr32)
-        - u4 * (x44 + x45 + x46 * x2204 - x39 * x2205);
+        - u4 * (x47 + x48 + x49 * x2204 - x42 * x2205);
     let x2213 = ij11 * x2211 - ij31 * x2212 + x867 * pr0 - x425 * x823
-        - ij22 * (x258 * pr0 - x39 * x823);
+        - ij22 * (x258 * pr0 - x42 * x823);
     let x2214 = ij22
         * (x896 + x897 + x2210 * pr327 - u5 * (x379 * x2206 + x378 * x2207)
             - u4 * (x382 - x383 + x384 * x2204 + x2205 * pr0)
-            - u3 * (x386 * x2159 + x380 * (x2 + x1037 + x1454 - x1455))) + x39 * x900
+            - u3 * (x386 * x2159 + x380 * (x2 + x1037 + x1454 - x1455))) + x42 * x900
         + x867 * pr3 + x258 * x424 - x425 * x825;
     let x2215 = ij22 * (x823 * pr3 + x825 * pr0);
     let x2216 = ij31 * x2211;
@@ -7366,52 +7401,52 @@ pub fn dynamics_jacobian(
     let x2228 = if11 * (pr225 - 2.0 * pr243 + 2.0 * pr168 + x2222);
     let x2229 = pr133 - if11 * (x164 - pr390);
     let x2230 = pr273 - if11 * (x191 - x2224);
-    let x2231 = u3 * (x33 * x280 + x27 * pr138);
+    let x2231 = u3 * (x36 * x280 + x30 * pr138);
     let x2232 = x762 - x2231;
     let x2233 = 2.0 * x253 + x766 * (ih11 - ih33)
-        + ih22 * (pr61 + x765 - u3 * (x33 * x362 - x28 * pr138));
+        + ih22 * (pr61 + x765 - u3 * (x36 * x362 - x31 * pr138));
     let x2234 = pr209 - ih33 * (pr101 - x763 + x2231) - ih11 * x764;
-    let x2235 = x31 * x287 + x32 * x380;
-    let x2236 = x31 * x295 + x32 * x386;
-    let x2237 = x31 * x292 - x32 * x384;
-    let x2238 = x31 * x286 + x32 * x378;
-    let x2239 = x31 * x285 + x32 * x379;
+    let x2235 = x34 * x287 + x35 * x380;
+    let x2236 = x34 * x295 + x35 * x386;
+    let x2237 = x34 * x292 - x35 * x384;
+    let x2238 = x34 * x286 + x35 * x378;
+    let x2239 = x34 * x285 + x35 * x379;
     let x2240 = u3 * (x1201 - x1202 - x295 * x2235 + x287 * x2236);
     let x2241 = u4 * (pr51 + x2237 * pr3);
     let x2242 = u5 * (pr33 - x285 * x2238 + x286 * x2239);
     let x2243 = x845 + x846;
-    let x2244 = x2240 + x2241 + x2242 + x32 * x2243;
-    let x2245 = u3 * (x95 + x96 + x43 * x2236 + x49 * x2235);
-    let x2246 = u4 * (x90 - x91 - x39 * x2237);
-    let x2247 = u5 * (x40 - x41 + x2238 * pr32 + x2239 * pr31);
-    let x2248 = x32 * (x267 + pr361 - pr213);
+    let x2244 = x2240 + x2241 + x2242 + x35 * x2243;
+    let x2245 = u3 * (x95 + x96 + x46 * x2236 + x52 * x2235);
+    let x2246 = u4 * (x90 - x91 - x42 * x2237);
+    let x2247 = u5 * (x43 - x44 + x2238 * pr32 + x2239 * pr31);
+    let x2248 = x35 * (x267 + pr361 - pr213);
     let x2249 = x2248 + ij11 * x2244
         - ij31 * (x839 + x864 - x865 - x2245 - x2246 - x2247);
     let x2250 = u3 * (x1659 - x1660 + x386 * x2235 - x380 * x2236);
     let x2251 = u4 * (pr30 + x2237 * pr0);
     let x2252 = u5 * (pr23 + x379 * x2238 - x378 * x2239);
-    let x2253 = x31 * (x267 + 2.0 * pr361 - pr358);
-    let x2254 = x2253 + ij22 * (x2250 + x2251 + x2252 + x31 * x2243);
+    let x2253 = x34 * (x267 + 2.0 * pr361 - pr358);
+    let x2254 = x2253 + ij22 * (x2250 + x2251 + x2252 + x34 * x2243);
     let x2255 = ij22 * (x838 - x839);
     let x2256 = ij31 * x2244;
     let x2257 = x823 * pr357;
-    let x2258 = x32 * x900;
+    let x2258 = x35 * x900;
     let x2259 = ij33 * (x864 - x865 - x2245 - x2246 - x2247);
     let x2260 = x2255 + x2256 + x2257 - x2258 - x2259;
-    let x2261 = x32 * x258 + x2240 + x2241 + x2242;
+    let x2261 = x35 * x258 + x2240 + x2241 + x2242;
     let x2262 = x2248 - ij31 * (x838 + 2.0 * x839 - x2245 - x2246 - x2247)
         + ij11 * x2261;
-    let x2263 = x2253 + ij22 * (x31 * x258 + x2250 + x2251 + x2252);
+    let x2263 = x2253 + ij22 * (x34 * x258 + x2250 + x2251 + x2252);
     let x2264 = ij31 * x2261;
     let x2265 = ij33 * (x838 + x839 - x2245 - x2246 - x2247);
     let x2266 = x2255 + x2257 - x2258 + x2264 - x2265;
-    let x2267 = u4 * (x39 * x292 + x46 * pr3);
+    let x2267 = u4 * (x42 * x292 + x49 * pr3);
     let x2268 = u5 * (x285 * pr31 + x286 * pr32);
-    let x2269 = u3 * (x43 * x295 + x49 * x287);
+    let x2269 = u3 * (x46 * x295 + x52 * x287);
     let x2270 = pr359 + ij11 * (x822 + x2267 - x2268 - x2269) - ij33 * x823;
     let x2271 = 2.0 * x266 + x899
         - ij22
-            * (x824 + u3 * (x43 * x386 + x49 * x380) + u4 * (x39 * x384 + x46 * pr0)
+            * (x824 + u3 * (x46 * x386 + x52 * x380) + u4 * (x42 * x384 + x49 * pr0)
                 + u5 * (x379 * pr31 + x378 * pr32)) - ij33 * x825;
     let x2272 = x819 + x820 - x821 + x2267 - x2268 - x2269;
     let x2273 = x1002 + x1003 + x2060 - x2061 - x2062 + x2072 - x2073;
@@ -7426,18 +7461,18 @@ pub fn dynamics_jacobian(
     let x2281 = pr271 + x243 - x1038 + x2223 - x2228;
     let pr274 = if22 * x2225;
     let x2282 = x213 + 2.0 * x214 - x1039 - x2226 - pr274;
-    let x2283 = x31 * x2112;
-    let x2284 = x32 * x2113;
-    let x2285 = x31 * x2171;
-    let x2286 = x32 * x2172;
-    let x2287 = x31 * x2213;
-    let x2288 = x32 * x2214;
-    let x2289 = x31 * x2249;
-    let x2290 = x32 * x2254;
-    let x2291 = x31 * x2262;
-    let x2292 = x32 * x2263;
-    let x2293 = x31 * x2270;
-    let x2294 = x32 * x2271;
+    let x2283 = x34 * x2112;
+    let x2284 = x35 * x2113;
+    let x2285 = x34 * x2171;
+    let x2286 = x35 * x2172;
+    let x2287 = x34 * x2213;
+    let x2288 = x35 * x2214;
+    let x2289 = x34 * x2249;
+    let x2290 = x35 * x2254;
+    let x2291 = x34 * x2262;
+    let x2292 = x35 * x2263;
+    let x2293 = x34 * x2270;
+    let x2294 = x35 * x2271;
     *dq = [0.0; 121];
     let pr289 = x1 * pr10;
     let pr89 = rr * x442;
@@ -7523,7 +7558,7 @@ pub fn dynamics_jacobian(
             + u9d * x1359 - x99 * pr375 - x1360 * pr39));
     // dR/dq[2][2]
     dq[24] = fcl * (x1 * x270 + x273 * pr14) + u1d * x390 - u2d * x315;
-    let pr377 = x84 * pr7;
+    let pr377 = x87 * pr7;
     let pr231 = u3 * x284;
     let pr127 = rf * pr6;
     let pr232 = u3 * x306;
@@ -7531,12 +7566,12 @@ pub fn dynamics_jacobian(
     dq[25] = x980
         + x2
             * (x166 * x178 + x165 * x181 - ic22 * (x182 - x705) + x4 * x1493
-                + id22 * (u6d - x182 + x705) - x34 * x1447 + 2.0 * (pr10 * pr244)
+                + id22 * (u6d - x182 + x705) - x37 * x1447 + 2.0 * (pr10 * pr244)
                 - x5 * (x1375 + x1376 - x1377 + x1378 + x1387 + x1388))
         + if22 * (x12 * x754 + x12 * u8d + x13 * x1425)
         + mc
-            * (x2 * x84 * x436 + x1052 * pr377 - x3 * (x1361 + x1362)
-                - x2 * (x79 * x433 - x79 * x1054))
+            * (x2 * x87 * x436 + x1052 * pr377 - x3 * (x1361 + x1362)
+                - x2 * (x82 * x433 - x82 * x1054))
         + mf
             * (x3 * (x1365 + x1366) - x1068 * pr159 - x507 * x1065
                 - x2 * (x127 * x498 + x127 * x1070))
@@ -7549,7 +7584,7 @@ pub fn dynamics_jacobian(
         + x10 * (x1405 + x1406 - x1407 + x1408) + x12 * x738
         - x13 * (x1411 + x1412 - x1413 + x1414) + x10 * (x1422 + x1423) + x362 * x809
         - x406 * x1450 - x280 * x814 + x295 * x872 + x408 * x1468 - x410 * x1470
-        + x50 * x1475 - x49 * x905 - u1d * pr281 - u2d * pr287
+        + x53 * x1475 - x52 * x905 - u1d * pr281 - u2d * pr287
         + u3d
             * (x9 * x225 + x10 * x939 + 2.0 * (ie22 * pr59) + 2.0 * (if11 * pr142)
                 + 2.0 * (if22 * pr59)
@@ -7557,12 +7592,12 @@ pub fn dynamics_jacobian(
                     * (x3
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr128
                             - 2.0 * (if11 * x4.powi(2))) + x4 * x1476 + x402 * pr34
-                        - x34 * x1449)
+                        - x37 * x1449)
                 + x3 * (x402 * pr41 - x412 - x4 * (x227 + x228 - x401))
-                + 2.0 * (mc * x2 * x3 * x84.powi(2)) + 2.0 * (x284 * pr349)
+                + 2.0 * (mc * x2 * x3 * x87.powi(2)) + 2.0 * (x284 * pr349)
                 + 2.0 * (x302 * pr353) + 2.0 * (x362 * pr149) - x280 * x407 + x295 * x409
-                - x49 * x411 - 2.0 * (x306 * pr261) - 2.0 * (x313 * pr264) + x404 * x1442
-                - x408 * x1469 - 2.0 * (x386 * pr151) - x50 * x1467) - u4d * x1478
+                - x52 * x411 - 2.0 * (x306 * pr261) - 2.0 * (x313 * pr264) + x404 * x1442
+                - x408 * x1469 - 2.0 * (x386 * pr151) - x53 * x1467) - u4d * x1478
         + u5d * x1479 + u7d * x1481 - u9d * x1484 - lam_5 * x1491 * pr127
         - me
             * (x1061 * pr232 + x481 * x1091 + x3 * (x1363 - x1364)
@@ -7589,7 +7624,7 @@ pub fn dynamics_jacobian(
     // dR/dq[2][4]
     dq[26] = -(x3 * (x950 + x951 - x952 + x953)
         - mc
-            * (x2 * (x82 * x439 + x79 * x1105) + x436 * pr83 + x1104 * pr139
+            * (x2 * (x85 * x439 + x82 * x1105) + x436 * pr83 + x1104 * pr139
                 - x3 * (x1494 + x1495))
         - me
             * (x481 * pr48 - x306 * x1115 - x3 * (x1496 + x1497)
@@ -7605,17 +7640,17 @@ pub fn dynamics_jacobian(
                 - x2 * (x289 * x1151 + x676 * x1139))
         - x10 * (x1518 + x1519 - x1520 + x1521 - x1522)
         + x13 * (x956 + x1526 + x1527 - x1528 - x1529) + x1543 * pr90 + x406 * x1572
-        - x408 * x1591 + x410 * x1593 - x50 * x1599
+        - x408 * x1591 + x410 * x1593 - x53 * x1599
         + fcl * (x0 * (x271 - x272) - x270 * pr15) + u1d * x1156 - u2d * x1337
         - u3d
-            * (mc * (2.0 * (x79 * x82) + 2.0 * (x3.powi(2) * x79 * x84))
+            * (mc * (2.0 * (x82 * x85) + 2.0 * (x3.powi(2) * x82 * x87))
                 + me * (2.0 * (x306 * pr48) + 2.0 * (x309 * x332))
                 + mf * (2.0 * (x124 * x127) + 2.0 * (x313 * pr47))
                 + mj * (2.0 * (x302 * pr27) - 2.0 * (x289 * x1139)) - x2 * x10 * x231
-                - x408 * pr136 - x50 * pr137
+                - x408 * pr136 - x53 * pr137
                 - mh * (2.0 * (x278 * x1129) + 2.0 * (x284 * pr53)) + x404 * pr185
                 - x2
-                    * (x33 * x405 + x287 * x409 + x43 * x411 - 2.0 * (pr2 * pr149)
+                    * (x36 * x405 + x287 * x409 + x46 * x411 - 2.0 * (pr2 * pr149)
                         - x407 * pr4 - 2.0 * (x410 * pr116) + x416 * pr35
                         + x5 * (x227 + x228 - x401 - x1601)
                         + x4
@@ -7623,15 +7658,15 @@ pub fn dynamics_jacobian(
                                 - x7 * (2.0 * x226 + 2.0 * pr90)
                                 + if11 * (2.0 * pr41 + 2.0 * x413)))) - u4d * x1603
         - u5d * x1604 + u7d * x1608 + u9d * x1611 + u10d * x1612 + u11d * x1614
-        - lam_4 * (x75 + x4 * ((pr300 * ir0 - x2 * x1491) * pr69 + x1615))
+        - lam_4 * (x78 + x4 * ((pr300 * ir0 - x2 * x1491) * pr69 + x1615))
         + x10 * (x1541 + x1542) - x404 * x1573
         + lam_5 * (x22 - x123 - (pr308 * ir0 - x1617 * pr194) * pr69)
         + x2
-            * (x33 * x795 + x287 * x872 + x43 * x905 - x809 * pr2 - x814 * pr4
+            * (x36 * x795 + x287 * x872 + x46 * x905 - x809 * pr2 - x814 * pr4
                 - x380 * x904
                 - x5
                     * (x184 - x222 + x223 - x245 - 2.0 * x706 - x707 + x739 + x740 + x758
-                        + x947 + x1500) + x34 * x1570 + x4 * x1619));
+                        + x947 + x1500) + x37 * x1570 + x4 * x1619));
     let pr55 = x10 * x13;
     let pr193 = x4 * lam_5;
     // dR/dq[2][6]
@@ -7647,14 +7682,14 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr55) - 2.0 * (if22 * pr55)
                 + me * (2.0 * (x306 * x925) - 2.0 * (x309 * pr52))
                 + (2.0 * (x12 * x313) - 2.0 * (x127 * pr6)) * pr22) + u5d * x1641
-        + u7d * x1642 + lam_4 * (x76 + rf * (x916 + x1643 + x1644)) - x13 * x749
+        + u7d * x1642 + lam_4 * (x79 + rf * (x916 + x1643 + x1644)) - x13 * x749
         + x10 * (x972 + x1627) + u4d * x1639 + x1648 * pr193 - x1649 * pr28
         - if22 * (x10 * x754 + x10 * u8d - x13 * x1631);
     // dR/dq[2][8]
     dq[30] = mh
         * (l6 * (x556 * pr2 - x362 * x533) + x284 * x1192 - x1196 * pr73 + x1198 * pr53)
         - x406 * (x813 - x1655 - x1656 - x1657) - x406 * x814 - x1744 - x408 * x1693
-        - x1745 - x410 * x1703 - x1746 - x50 * x1709
+        - x1745 - x410 * x1703 - x1746 - x53 * x1709
         - u3d
             * (x404 * (2.0 * pr149 - pr210) + (2.0 * x1609 + 2.0 * (x284 * x362)) * pr17
                 + x406 * pr212 + x406 * x407 + x1713 + x1714 + 2.0 * x1715 + x1716
@@ -7669,17 +7704,17 @@ pub fn dynamics_jacobian(
         + mj
             * (x2 * (x289 * x1301 - x676 * x1208) + x3 * (x692 * x1208 + x289 * x1302)
                 + x641 * x1249 + x302 * x1296 - u1d * x1304 - u2d * x1354) + x408 * x1754
-        + x410 * x1755 + x50 * x1758
+        + x410 * x1755 + x53 * x1758
         + u3d
             * (x1713 + x1714 + 2.0 * x1715 + x1716 + x1717
                 - mj * (2.0 * (x289 * x1208) + 2.0 * (x302 * x1249))) + u4d * x1759
         + u5d * x1760 + u9d * x1761 + u10d * x1762 + u11d * x1763);
     // dR/dq[2][10]
     dq[32] = x410 * x872 - x408 * x1767 - x408 * x904
-        - x410 * (x870 + x1768 - x1769 + x1770) + x50 * x1775
+        - x410 * (x870 + x1768 - x1769 + x1770) + x53 * x1775
         + u3d
             * ((2.0 * x1613 + 2.0 * (x302 * x386)) * pr97 + x409 * x410 + x408 * pr150
-                - 2.0 * (x408 * pr151) + x50 * pr152) + u4d * x1778 + u5d * x1780
+                - 2.0 * (x408 * pr151) + x53 * pr152) + u4d * x1778 + u5d * x1780
         + u9d * x1786 + u10d * x1787 + u11d * x1788
         - mj
             * (x302 * x1318 - x1324 * pr38 + x1327 * pr27
@@ -7694,11 +7729,11 @@ pub fn dynamics_jacobian(
         + (u4.powi(2) * rr * (x2.powi(2) - x3.powi(2)) - x2.powi(2) * pr89
             + x3.powi(2) * pr89) * pr62 + me * (x317 * x1063 + x1058 * pr13)
         - mh * (x322 * x1077 - x1079 * pr43) - mj * (x326 * x1086 - x327 * x1088)
-        - x33 * x1447 + x287 * x1468 + x43 * x1475 + u1d * x1093 - u2d * x1333
+        - x36 * x1447 + x287 * x1468 + x46 * x1475 + u1d * x1093 - u2d * x1333
         - u3d * x1478
         + lam_5
             * (rf * pr59 * ir0.powi(3) + x2 * (pr16 - rf * pr140 * ir0 - x1790)
-                + x3 * (rr - x22 + x74 - rf * pr310))
+                + x3 * (rr - x22 + x77 - rf * pr310))
         - mf * (x319 * x1070 + x1067 * pr16) + x1450 * pr2 + x1451 * pr4 + x380 * x1470
         + lam_1
             * (x20 - x474
@@ -7711,21 +7746,21 @@ pub fn dynamics_jacobian(
     let pr369 = u2d * pr71;
     let pr303 = x3 * pr127;
     // dR/dq[3][4]
-    dq[37] = x906 - x981 + mc * (x1361 + x84 * x1105)
-        + mj * (x1368 + x326 * x1151 - x327 * x1154) - x33 * x1570 + x809 * pr5
-        + x814 * pr9 + x292 * x872 + x287 * x1591 + x384 * x904 + x46 * x905
-        + x43 * x1599 - x1157 * pr368 + x1157 * pr369 + u3d * x1603
+    dq[37] = x906 - x981 + mc * (x1361 + x87 * x1105)
+        + mj * (x1368 + x326 * x1151 - x327 * x1154) - x36 * x1570 + x809 * pr5
+        + x814 * pr9 + x292 * x872 + x287 * x1591 + x384 * x904 + x49 * x905
+        + x46 * x1599 - x1157 * pr368 + x1157 * pr369 + u3d * x1603
         + u4d
-            * (2.0 * (x79 * pr70)
+            * (2.0 * (x82 * pr70)
                 + x4
                     * (2.0 * pr267 + x187 + x232 + x233 - pr265 - x6 * (x982 - x983)
                         - x5
                             * (if11 * (2.0 * x1035 - 2.0)
                                 + x7.powi(2) * (2.0 * ie22 + 2.0 * if22)))
                 + 2.0 * (x317 * pr173) + 2.0 * (x319 * pr262) - 2.0 * (x322 * pr347)
-                - 2.0 * (x326 * pr350) + x34 * x416 + x33 * (x985 + x1793) + x418 * pr9
-                + x292 * x420 + x287 * x1795 + x46 * x421 + x43 * x1797
-                - 2.0 * (x33 * x34 * pr354) - (x986 + x1794) * pr4 - 2.0 * (x384 * pr116)
+                - 2.0 * (x326 * pr350) + x37 * x416 + x36 * (x985 + x1793) + x418 * pr9
+                + x292 * x420 + x287 * x1795 + x49 * x421 + x46 * x1797
+                - 2.0 * (x36 * x37 * pr354) - (x986 + x1794) * pr4 - 2.0 * (x384 * pr116)
                 - x5 * (x185 + 2.0 * pr268 - pr266 + x6 * x231 + x984 - ie33 * x4))
         - u5d * x1798 + u9d * x1802 + u10d * x1803 + u11d * x1804 - x1808
         - me * (x1364 + x317 * x1116 - x1109 * pr13)
@@ -7759,13 +7794,13 @@ pub fn dynamics_jacobian(
         - u3d * x1639);
     // dR/dq[3][8]
     dq[41] = x1840 * pr2
-        + mh * (l6 * (x549 * pr5 + x27 * x555 - x28 * x1198) + x322 * x1196)
-        + mj * (x326 * x1262 + x692 * x1213 - x676 * x1212 + x327 * x1269) - x33 * x1654
-        - x1841 - x287 * x1693 - x1842 - x43 * x1709 - u1d * x1274 + u2d * x1348
+        + mh * (l6 * (x549 * pr5 + x30 * x555 - x31 * x1198) + x322 * x1196)
+        + mj * (x326 * x1262 + x692 * x1213 - x676 * x1212 + x327 * x1269) - x36 * x1654
+        - x1841 - x287 * x1693 - x1842 - x46 * x1709 - u1d * x1274 + u2d * x1348
         - u3d * x1725
         + u4d
             * ((2.0 * pr211 - x417 + (2.0 * ih22 - ih33) * pr4) * pr2
-                + (2.0 * (x322 * pr5) + 2.0 * (x27 * pr43)) * pr17
+                + (2.0 * (x322 * pr5) + 2.0 * (x30 * pr43)) * pr17
                 + mj * (2.0 * (x326 * x1212) + 2.0 * (x327 * x1213)) - x1821 - x1822
                 + 2.0 * x1823 - x1824 - x1825) + u5d * x1831 - u10d * x1835
         - u11d * x1838 - x1843 + x380 * x1703 + u9d * x1834 - x1743 * pr4
@@ -7773,7 +7808,7 @@ pub fn dynamics_jacobian(
     let pr181 = x1 * u1d;
     let pr180 = x0 * u2d;
     // dR/dq[3][9]
-    dq[42] = -(x1841 + x1842 + x1843 + x287 * x1754 + x43 * x1758 + u3d * x1759
+    dq[42] = -(x1841 + x1842 + x1843 + x287 * x1754 + x46 * x1758 + u3d * x1759
         + u4d
             * (x1821 + x1822 - 2.0 * x1823 + x1824 + x1825
                 - mj * (2.0 * (x326 * x1211) + 2.0 * (x154 * x327))) + u5d * x1844
@@ -7785,13 +7820,13 @@ pub fn dynamics_jacobian(
     dq[43] = -(mj
         * (l7 * (x692 * pr0 - x384 * x676) + x326 * x1324 - x327 * x1327 - g * pr345
             - pr115 * pr181 + pr115 * pr180) + x380 * x1858 + x287 * x1767 + x287 * x904
-        - x43 * x1775 - u3d * x1778
+        - x46 * x1775 - u3d * x1778
         + u4d
             * (x380 * (2.0 * x268 + 2.0 * x419 - 2.0 * x1848)
                 + (2.0 * (x326 * x384) + 2.0 * (x327 * pr0)) * pr97) - u5d * x1849
         - u9d * x1855 - u10d * x1856 + u11d * x1857);
     // dR/dq[4][2]
-    dq[46] = -(fcl * (d5_lateral * (pr278 - x5 * pr15) - d4_lateral * x86) + u1d * x393
+    dq[46] = -(fcl * ((pr278 - x5 * pr15) * d5_lateral - x26 * d4_lateral) + u1d * x393
         - u2d * x358);
     let pr233 = u3 * x332;
     let pr234 = u3 * x340;
@@ -7799,16 +7834,16 @@ pub fn dynamics_jacobian(
     dq[47] = -(x981 + x1383 - x1384 + x1808
         + g * (mc * pr83 + mf * pr47 + me * pr48 + mh * pr188 - mj * pr189) + x1859 * pr7
         + x6 * x1792 - mf * (x1366 + x1068 * pr158) - mj * (x353 * x1082 - x356 * x1088)
-        + x27 * x1450 - x28 * x1451 - x1468 * pr3 + x1470 * pr0 + x39 * x1475
+        + x30 * x1450 - x31 * x1451 - x1468 * pr3 + x1470 * pr0 + x42 * x1475
         + x1094 * pr368 - x1094 * pr369 - u3d * x1479
-        + lam_5 * (x2 * (x17 + x4 * x73) + x1491 * pr303) + mc * (x1362 + x1052 * pr157)
+        + lam_5 * (x2 * (x17 + x4 * x76) + x1491 * pr303) + mc * (x1362 + x1052 * pr157)
         + me * (x1363 - x1061 * pr233) + mh * (x1075 * pr234 - x343 * x1079)
         - lam_4 * (x1790 + rf * (x914 - x2 * pr59 * ir0.powi(3))) - x7 * x1791);
     let pr182 = x2 * mj;
     // dR/dq[4][4]
-    dq[48] = -(x950 + x951 - x952 + x953 - fcl * (d5_lateral * x87 + d4_lateral * x85)
+    dq[48] = -(x950 + x951 - x952 + x953 - fcl * (x27 * d5_lateral + x25 * d4_lateral)
         + x6 * x1807 + mj * (x356 * x641 - x356 * x1154 - x353 * x692 + x353 * x1146)
-        + x27 * x1572 - x28 * x1573 - x1591 * pr3 + x1593 * pr0 + x39 * x1599
+        + x30 * x1572 - x31 * x1573 - x1591 * pr3 + x1593 * pr0 + x42 * x1599
         + u1d * x1158 + u2d * x1338 - u3d * x1604 + u4d * x1798
         - x2 * lam_1
             * (x22 - x123
@@ -7816,11 +7851,11 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr194 + x5 * x913) * pr69)
         - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr322 * ir0.powi(3)) + x5 * x1861)
-        + mc * (x1494 + x1495 - x79 * x436 + x82 * x1104)
+        + mc * (x1494 + x1495 - x82 * x436 + x85 * x1104)
         + me * (x1496 + x1497 - x332 * x1115 - x309 * x481)
         + mf * (x1498 + x1499 - x124 * x1124 - x127 * x507)
         - mh * (x340 * x1131 + x340 * x555 + x343 * x1860)
-        - x3 * lam_5 * (x74 - x4 * x1861) - x7 * x1805
+        - x3 * lam_5 * (x77 - x4 * x1861) - x7 * x1805
         - g
             * (mc * pr183 + me * x2 * x332 + mf * x2 * x124 + x2 * mh * x340
                 + x353 * pr182));
@@ -7836,12 +7871,12 @@ pub fn dynamics_jacobian(
                 - (2.0 * x1605 - 2.0 * x1606) * pr104) - u7d * x1862 + x1864
         - lam_4 * (x2 * pr255 * ir0.powi(3) - x5 * x1648) - lam_5 * x1648 * pr26
         - me * (x1620 - (x5 * x481 - x4 * x461) * pr13 + x332 * x1168 - x1863));
-    let pr154 = x27 * x28;
+    let pr154 = x30 * x31;
     // dR/dq[4][8]
-    dq[52] = -(x27 * x1840 + x28 * x1743
+    dq[52] = -(x30 * x1840 + x31 * x1743
         + mh * (x340 * x1192 - x533 * pr80 - x555 * pr60 + x343 * x1198)
         + mj * (x353 * x1233 - x641 * x1275 - x692 * x1276 + x356 * x1269) + x1880
-        + x1693 * pr3 + x1881 + x1703 * pr0 + x1882 - x39 * x1709 + u1d * x1277
+        + x1693 * pr3 + x1881 + x1703 * pr0 + x1882 - x42 * x1709 + u1d * x1277
         + u2d * x1349 - u3d * x1734 - u4d * x1831
         + u5d
             * ((2.0 * ih22 - 2.0 * ih33) * pr154
@@ -7850,7 +7885,7 @@ pub fn dynamics_jacobian(
                 - x1871) + u9d * x1874 + u10d * x1875 + u11d * x1878
         - g * (x1879 + x1276 * pr182));
     // dR/dq[4][9]
-    dq[53] = -(x1880 + x1881 + x1882 + x1754 * pr3 + x1755 * pr0 - x39 * x1758
+    dq[53] = -(x1880 + x1881 + x1882 + x1754 * pr3 + x1755 * pr0 - x42 * x1758
         + u3d * x1760 + u4d * x1844
         + u5d
             * (x1867 + 2.0 * x1868 - x1869 - x1870 - x1871
@@ -7862,7 +7897,7 @@ pub fn dynamics_jacobian(
     // dR/dq[4][10]
     dq[54] = -(mj
         * (x641 * pr64 + x356 * x1327 + x692 * pr56 + x353 * x1318 + pr56 * pr105
-            - u1d * x1329 - u2d * x1358) + x1892 * pr3 + x39 * x1775 - u3d * x1780
+            - u1d * x1329 - u2d * x1358) + x1892 * pr3 + x42 * x1775 - u3d * x1780
         - u4d * x1849
         - u5d
             * (mj * (2.0 * x1779 + 2.0 * (x353 * pr64))
@@ -7955,12 +7990,12 @@ pub fn dynamics_jacobian(
     dq[90] = -(u1d * x397 - u2d * x371);
     // dR/dq[8][3]
     dq[91] = -(x1443 + x1444 + x1445 - x1446
-        + (x1075 * pr120 - x1079 * pr5 - x27 * x1077) * pr17
+        + (x1075 * pr120 - x1079 * pr5 - x30 * x1077) * pr17
         - mj * (x150 * x1086 - x368 * x1088 - x365 * x1082) - x1898 - x1899 + u1d * x1099
         - u2d * x1336 + u3d * x1484 - g * (x1839 + mj * (x1896 + x1897)));
     // dR/dq[8][4]
     dq[92] = -(x1565 - x1566 - x1567 - x1568 - x1569
-        - ((x550 + x551 - x1130) * pr2 + x1860 * pr5 - x27 * x1134) * pr17
+        - ((x550 + x551 - x1130) * pr2 + x1860 * pr5 - x30 * x1134) * pr17
         + mj * (x365 * x1900 + x368 * x641 + x150 * x1151 - x368 * x1154) - x1901 - x1902
         + u1d * x1161 + u2d * x1341 + u3d * x1611 - u4d * x1802
         - g * (x1879 - x365 * pr182));
@@ -7973,22 +8008,22 @@ pub fn dynamics_jacobian(
                 + x368 * x1269 - g * (x1903 - x139 * x404) - u10d * x1904 + x1908 * pr39)
         + x1909 - x1910 + u1d * x1283 - u2d * x1350 + u3d * x1737 + u5d * x1874
         + u9d
-            * ((2.0 * pr154 - 2.0 * (x34.powi(2) * pr154) - 2.0 * (x33.powi(2) * pr154))
+            * ((2.0 * pr154 - 2.0 * (x37.powi(2) * pr154) - 2.0 * (x36.powi(2) * pr154))
                 * pr343
                 - mj
                     * (2.0 * (x150 * x160) - 2.0 * (x365 * x1279)
                         - 2.0 * (x368 * x1281))) - u4d * x1834
         - mh
             * (l6
-                * (x555 * pr9 - x1198 * pr5 - x27 * x1196 + x28 * x549 - x533 * pr4
+                * (x555 * pr9 - x1198 * pr5 - x30 * x1196 + x31 * x549 - x533 * pr4
                     - x1192 * pr2) - g * pr339)
         - d5_flexible_rider
-            * ((x27 * pr362 - pr36 * pr214) * pr145
-                - (x28 * pr362 + pr42 * pr214) * pr146));
+            * ((x30 * pr362 - pr36 * pr214) * pr145
+                - (x31 * pr362 + pr42 * pr214) * pr146));
     // dR/dq[8][9]
     dq[97] = mj
         * (x365 * x1296 - x150 * x1301 - x368 * x1302 + x692 * x1297 - x641 * x1299
-            + x676 * x933 + g * (x1903 - x61 * x404) - u2d * x1356 + u10d * x1911
+            + x676 * x933 + g * (x1903 - x64 * x404) - u2d * x1356 + u10d * x1911
             + u1d * x1307
             + u9d * (2.0 * (x150 * x933) - 2.0 * (x365 * x1299) - 2.0 * (x368 * x1297))
             - x1912 * pr39) - x1913 + x1914 - u3d * x1761 - u4d * x1845 - u5d * x1883;
@@ -8000,7 +8035,7 @@ pub fn dynamics_jacobian(
                 - x1915) + u10d * x1916 + u11d * x1917
         - mj
             * (x365 * x1318 + x150 * x1324 - x368 * x1327 - x692 * pr65 + x641 * pr66
-                + x676 * pr87 + u1d * x1331 + (x30 * x406 + x29 * x404) * pr277
+                + x676 * pr87 + u1d * x1331 + (x33 * x406 + x32 * x404) * pr277
                 - u2d * x1359));
     // dR/dq[9][2]
     dq[101] = -(mj * (u1d * x398 - u2d * x377));
@@ -8022,12 +8057,12 @@ pub fn dynamics_jacobian(
                 - x162 * x676 - u1d * x1287 + u2d * x1351 + u9d * x1904
                 - u10d
                     * (2.0 * (x157 * x162) + 2.0 * (x373 * x1284) + 2.0 * (x375 * x1285))
-                + x1924 * pr39 + g * (x53 + x992 - x404 * pr44)));
+                + x1924 * pr39 + g * (x56 + x992 - x404 * pr44)));
     // dR/dq[9][9]
     dq[108] = k10 * stiffness_factor - x1913 + x1914
         + mj
             * (x641 * x934 - x373 * x1296 + x692 * x935 - x157 * x1301 - x375 * x1302
-                - x161 * x676 + g * (x53 + x992) - u1d * x1309 + u9d * x1911
+                - x161 * x676 + g * (x56 + x992) - u1d * x1309 + u9d * x1911
                 - u2d * x1357
                 - u10d
                     * (2.0 * (x157 * x161) + 2.0 * (x373 * x934) + 2.0 * (x375 * x935))
@@ -8035,12 +8070,12 @@ pub fn dynamics_jacobian(
     // dR/dq[9][10]
     dq[109] = -(x1918 + x1919
         + mj
-            * ((x43 * x641 + x46 * x692 - x39 * x676) * pr8 + x373 * x1318 - x157 * x1324
-                + x375 * x1327 + x50 * pr277 - u1d * x98 * pr8 - u2d * x99 * pr8)
+            * ((x46 * x641 + x49 * x692 - x42 * x676) * pr8 + x373 * x1318 - x157 * x1324
+                + x375 * x1327 + x53 * pr277 - u1d * x98 * pr8 - u2d * x99 * pr8)
         - u3d * x1787 - u4d * x1856 - u5d * x1890 + u9d * x1916
         + u10d
             * (x1915
-                - mj * (2.0 * (x39 * x157) + 2.0 * (x43 * x373) + 2.0 * (x46 * x375))
+                - mj * (2.0 * (x42 * x157) + 2.0 * (x46 * x373) + 2.0 * (x49 * x375))
                     * pr8) + u11d * x1926);
     // dR/dq[10][2]
     dq[112] = -(mj * (x399 * pr118 + x387 * pr119));
@@ -8074,7 +8109,7 @@ pub fn dynamics_jacobian(
         + mj
             * ((x1324 * pr0 - x287 * x641 - x380 * x1318 + x384 * x1327 - x292 * x692
                 - x676 * pr3) * pr1
-                - (2.0 * (x42.powi(2) * pr367) + 2.0 * (x292 * x384)
+                - (2.0 * (x45.powi(2) * pr367) + 2.0 * (x292 * x384)
                     - 2.0 * (x287 * x380)) * pr385 - x408 * pr179 + x1332 * pr118
                 + x1360 * pr119) + u3d * x1788 + u5d * x1891 - u10d * x1926 - u4d * x1857
         - u9d * x1917;
@@ -8123,37 +8158,37 @@ pub fn dynamics_jacobian(
     du[21] = -(mj * (x0 * x2033 - x1 * x2030));
     // dR/du[2][2]
     du[24] = x2
-        * (x3 * x1492 + x34 * x2095
+        * (x3 * x1492 + x37 * x2095
             - x5 * (x998 + x2037 - x2038 - x2039 - x2040 + x2045 - x2046) - x4 * x2120)
-        + mc * (x1937 * pr139 - x79 * x1935) + me * (x306 * x1940 - x309 * x1938)
+        + mc * (x1937 * pr139 - x82 * x1935) + me * (x306 * x1940 - x309 * x1938)
         + mf * (x313 * x1943 - x127 * x1941) + mh * (x284 * x1944 - x278 * x1945)
         + x3 * (x2 * x1382 + x2041 - x2042)
         + x10 * (x1002 + x1003 + x2060 - x2061 - x2062)
         + x13 * (x1004 + x1005 - x1006 - x1007 + x2065) + x10 * (x2072 - x2073)
-        + x2074 * pr90 + x406 * x2096 + x408 * x2112 + x410 * x2113 + x50 * x2119
+        + x2074 * pr90 + x406 * x2096 + x408 * x2112 + x410 * x2113 + x53 * x2119
         - mj * (x302 * x1946 + x289 * x1947) - x404 * x2097;
     // dR/du[2][3]
     du[25] = x2
-        * (x34 * x2154 + 2.0 * x2180
+        * (x37 * x2154 + 2.0 * x2180
             - x5 * (x1011 - x1012 - x1019 - x2122 + x2123 + x2125) - x4 * x2179)
-        + mc * (x1936 * pr376 - x79 * pr392 - x1949 * pr377)
+        + mc * (x1936 * pr376 - x82 * pr392 - x1949 * pr377)
         + mj * (x1966 * pr27 - x302 * x1964 + x1965 * pr38)
         + x10 * (x1020 - x1021 - x2131 + x2132 - x2133)
         + x13 * (x1023 + x1024 - x1025 - x1026 + x2135) + x10 * (x2139 - x2140)
-        + x2141 * pr90 + x406 * x2155 - x408 * x2171 + x410 * x2172 - x50 * x2178
+        + x2141 * pr90 + x406 * x2155 - x408 * x2171 + x410 * x2172 - x53 * x2178
         - me * (x1953 * pr107 + x1951 * pr48 + x1952 * pr232)
         - mf * (x1955 * pr47 + x1956 * pr159 - x1958 * pr106)
         - mh * (x1960 * pr231 + x1961 * pr73 + x1962 * pr53) - x404 * x2156
         - x3 * (x1014 - x1015 - x1016 - x1017 + x1018 + pr270);
     // dR/du[2][4]
     du[26] = x2
-        * (x34 * x2201 - x5 * (x179 - 2.0 * x180 - x948 - x1030 - x1031) - x4 * x2221)
-        + mc * (x79 * pr296 + x1969 * pr139 + x1968 * pr83)
+        * (x37 * x2201 - x5 * (x179 - 2.0 * x180 - x948 - x1030 - x1031) - x4 * x2221)
+        + mc * (x82 * pr296 + x1969 * pr139 + x1968 * pr83)
         + me * (x306 * x1974 + x1975 * pr107 - x1973 * pr48)
         + mf * (x313 * x1979 + x1980 * pr106 - x1978 * pr47)
         - mh * (x284 * x1984 - x1986 * pr73 + x1987 * pr53)
         - mj * (x302 * x1992 + x1994 * pr38 - x1995 * pr27) - x10 * (x1036 - x2191)
-        - x406 * x2202 + x408 * x2213 - x410 * x2214 + x50 * x2220
+        - x406 * x2202 + x408 * x2213 - x410 * x2214 + x53 * x2220
         + x10 * (x2184 + x2185 + x2186) - x13 * (x2187 + x2188) - pr90 * pr141
         + x404 * x2203;
     // dR/du[2][5]
@@ -8168,18 +8203,18 @@ pub fn dynamics_jacobian(
     // dR/du[2][8]
     du[30] = -(mh * (x284 * pr147 + pr73 * pr203 + pr53 * pr204)
         + mj * (x2017 * pr38 + x2018 * pr27 - x302 * x2015) + x406 * x2233 + x408 * x2249
-        + x410 * x2254 + x50 * x2260 + x404 * x2234 - x2232 * pr212);
+        + x410 * x2254 + x53 * x2260 + x404 * x2234 - x2232 * pr212);
     // dR/du[2][9]
     du[31] = -(mj * (x302 * x2023 - x2025 * pr38 + x2026 * pr27) + x408 * x2262
-        + x410 * x2263 + x50 * x2266);
+        + x410 * x2263 + x53 * x2266);
     let pr153 = ij31 * x2272;
     // dR/du[2][10]
     du[32] = mj * (x302 * x2030 + x2032 * pr27 - x2031 * pr38) - x408 * x2270
-        + x410 * x2271 - x50 * pr153;
+        + x410 * x2271 - x53 * pr153;
     // dR/du[3][2]
     du[35] = -(x5 * x2120 + x2 * (2.0 * x2180 + x1935 * pr70)
         + me * (x1938 * pr294 - x1938 * pr191) + mf * (x1941 * pr295 - x1941 * pr192)
-        - x33 * x2095 - x287 * x2112 - x43 * x2119 - x1945 * pr148 - x1947 * pr352
+        - x36 * x2095 - x287 * x2112 - x46 * x2119 - x1945 * pr148 - x1947 * pr352
         + x2096 * pr2 + x2097 * pr4 + x380 * x2113
         - x4
             * (x998 + x2037 - x2038 - x2039 - x2040 + x2045 - x2046 - x7 * x2275
@@ -8187,16 +8222,16 @@ pub fn dynamics_jacobian(
     // dR/du[3][3]
     du[36] = x4
         * (x1011 - x1012 - x1019 - x2122 + x2123 + x2125 + x6 * x2276 - x7 * x2278)
-        + pr70 * pr250 - me * (x317 * x1953 - x1951 * pr13) + x33 * x2154 - x287 * x2171
-        - x43 * x2178 + mf * (x1955 * pr16 + x319 * x1958)
+        + pr70 * pr250 - me * (x317 * x1953 - x1951 * pr13) + x36 * x2154 - x287 * x2171
+        - x46 * x2178 + mf * (x1955 * pr16 + x319 * x1958)
         + mh * (x322 * x1961 + x1962 * pr43) - mj * (x327 * x1966 + x326 * x1965)
         - x2155 * pr2 - x2156 * pr4 - x380 * x2172 - x5 * x2179;
     // dR/du[3][4]
     du[37] = x993 * pr70
         + x4 * (x179 - 2.0 * x180 - x948 - x1030 - x1031 + x7 * x2280 - x6 * x2279)
         + me * (x317 * x1975 + x1973 * pr13) + mf * (x319 * x1980 + x1978 * pr16)
-        - mh * (x322 * x1986 - x1987 * pr43) + x287 * x2213 + x43 * x2220
-        + mj * (x326 * x1994 - x327 * x1995) + x33 * x2201 + x2202 * pr2 + x2203 * pr4
+        - mh * (x322 * x1986 - x1987 * pr43) + x287 * x2213 + x46 * x2220
+        + mj * (x326 * x1994 - x327 * x1995) + x36 * x2201 + x2202 * pr2 + x2203 * pr4
         + x380 * x2214 - x5 * x2221;
     // dR/du[3][5]
     du[38] = -(id22 * x173);
@@ -8206,32 +8241,32 @@ pub fn dynamics_jacobian(
     // dR/du[3][7]
     du[40] = -(x2229 * pr29 - x5 * x2230);
     // dR/du[3][8]
-    du[41] = mh * (x322 * pr203 + l6.powi(2) * x28 * x2008)
-        + mj * (x326 * x2017 + x327 * x2018) + x2232 * pr211 - x287 * x2249 - x43 * x2260
+    du[41] = mh * (x322 * pr203 + l6.powi(2) * x31 * x2008)
+        + mj * (x326 * x2017 + x327 * x2018) + x2232 * pr211 - x287 * x2249 - x46 * x2260
         + x2233 * pr2 - x2234 * pr4 + x380 * x2254;
     // dR/du[3][9]
     du[42] = -(mj * (x326 * x2025 - x327 * x2026) - x380 * x2263 + x287 * x2262
-        + x43 * x2266);
+        + x46 * x2266);
     // dR/du[3][10]
-    du[43] = -(mj * (x327 * x2032 - x326 * x2031) + x287 * x2270 + x43 * pr153
+    du[43] = -(mj * (x327 * x2032 - x326 * x2031) + x287 * x2270 + x46 * pr153
         + x380 * x2271);
     // dR/du[4][2]
     du[46] = x2041 - x2042 + x2 * x1859 + x6 * x2275 + x7 * x2273
-        - mc * (x82 * x1937 + x1935 * pr83) - me * (x332 * x1940 + x1938 * pr48)
+        - mc * (x85 * x1937 + x1935 * pr83) - me * (x332 * x1940 + x1938 * pr48)
         - mf * (x124 * x1943 + x1941 * pr47) - mh * (x340 * x1944 - x1945 * pr188)
-        - mj * (x353 * x1946 + x1947 * pr189) + x27 * x2096 - x28 * x2097 + x2112 * pr3
-        + x2113 * pr0 - x39 * x2119;
+        - mj * (x353 * x1946 + x1947 * pr189) + x30 * x2096 - x31 * x2097 + x2112 * pr3
+        + x2113 * pr0 - x42 * x2119;
     // dR/du[4][3]
     du[47] = -(x1014 - x1015 - x1016 - x1017 + x1018 + pr270
         + mc * (x1948 * pr167 - x1949 * pr157) + me * (x309 * x1951 - x1952 * pr233)
         + mf * (x127 * x1955 - x1956 * pr158) + mj * (x353 * x1964 - x356 * x1966)
-        - x27 * x2155 + x28 * x2156 + x2171 * pr3 - x2172 * pr0 - x39 * x2178
+        - x30 * x2155 + x31 * x2156 + x2171 * pr3 - x2172 * pr0 - x42 * x2178
         - mh * (x343 * x1962 + x1960 * pr234) - x7 * x2276 - x6 * x2278);
     // dR/du[4][4]
-    du[48] = -(x6 * x2280 + x7 * x2279 + mc * (x82 * x1969 - x79 * x1968)
+    du[48] = -(x6 * x2280 + x7 * x2279 + mc * (x85 * x1969 - x82 * x1968)
         + me * (x332 * x1974 + x309 * x1973) + mf * (x124 * x1979 + x127 * x1978)
-        - mh * (x340 * x1984 + x343 * x1987) + x27 * x2202 - x28 * x2203 - x2213 * pr3
-        + x2214 * pr0 + x39 * x2220 + mj * (x353 * x1992 - x356 * x1995));
+        - mh * (x340 * x1984 + x343 * x1987) + x30 * x2202 - x31 * x2203 - x2213 * pr3
+        + x2214 * pr0 + x42 * x2220 + mj * (x353 * x1992 - x356 * x1995));
     // dR/du[4][6]
     du[50] = -(x7 * x2281 + me * (x332 * x1999 + x309 * x1998)
         + mf * (x124 * pr103 + x127 * pr129) - x6 * x2282);
@@ -8239,12 +8274,12 @@ pub fn dynamics_jacobian(
     du[51] = -(x7 * x2229);
     // dR/du[4][8]
     du[52] = mh * (x340 * pr147 + x343 * pr204) + mj * (x353 * x2015 - x356 * x2018)
-        - x27 * x2233 - x28 * x2234 - x2249 * pr3 - x2254 * pr0 + x39 * x2260;
+        - x30 * x2233 - x31 * x2234 - x2249 * pr3 - x2254 * pr0 + x42 * x2260;
     // dR/du[4][9]
     du[53] = -(mj * (x356 * x2026 + x353 * x2023) + x2262 * pr3 + x2263 * pr0
-        - x39 * x2266);
+        - x42 * x2266);
     // dR/du[4][10]
-    du[54] = -(x2270 * pr3 - x2271 * pr0 - x39 * pr153
+    du[54] = -(x2270 * pr3 - x2271 * pr0 - x42 * pr153
         - mj * (x356 * x2032 + x353 * x2030));
     // dR/du[5][2]
     du[57] = x1041;
@@ -8282,14 +8317,14 @@ pub fn dynamics_jacobian(
         + x2283 - x2284 - (x1944 * pr2 + x362 * x1945) * pr17;
     // dR/du[8][3]
     du[91] = x2149 - x2150 + x2151 - x2152 - x2153
-        + (x1960 * pr120 + x1962 * pr5 - x27 * x1961) * pr17 - x2285 - x2286
+        + (x1960 * pr120 + x1962 * pr5 - x30 * x1961) * pr17 - x2285 - x2286
         + mj * (x368 * x1966 + x365 * x1964 + x150 * x1965);
     // dR/du[8][4]
     du[92] = x2196 + x2197 - x2198 + x2199 + x2200
         + mj * (x365 * x1992 - x150 * x1994 + x368 * x1995) + x2287 + x2288
-        + (x1987 * pr5 + x27 * x1986 + x1984 * pr2) * pr17;
+        + (x1987 * pr5 + x30 * x1986 + x1984 * pr2) * pr17;
     // dR/du[8][8]
-    du[96] = d5_flexible_rider.powi(2) * x27.powi(2) * pr214 + ih31 * x2232 - x2289
+    du[96] = d5_flexible_rider.powi(2) * x30.powi(2) * pr214 + ih31 * x2232 - x2289
         + x2290 + (x2008 * pr80 - x2007 * pr114 + x2006 * pr60) * pr17
         - mj * (x150 * x2017 + x368 * x2018 + x365 * x2015);
     // dR/du[8][9]
@@ -8337,7 +8372,7 @@ pub fn dynamics_jacobian(
     // dR/dr[3][3]
     dr[24] = -(x273 * pr71);
     // dR/dr[4][3]
-    dr[31] = -(d5_lateral * x85 - d4_lateral * x87);
+    dr[31] = -(x25 * d5_lateral - x27 * d4_lateral);
     // dR/dr[5][1]
     dr[36] = -1.0;
     // dR/dr[6][2]
@@ -9202,6 +9237,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[51] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 22],
+    du: &mut [f64; 22],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 22];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[13] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[14] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[15] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[17] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 22];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 2774 operations.
 #[inline(never)]
@@ -11311,7 +11424,7 @@ pub fn state_accelerations(
         - x28 * x423 - x176 * x443 - x33 * x455 + x425 * pr4 + x426 * pr3 + x226 * x450
         - x5 * (x104 - x105 - x111 + x374 + x375 + x379 - x8 * x459 + x7 * x458);
     let f_4_ = -(x106 + x107
-        - fcl * (d5_lateral * (pr100 + x6 * pr12) - d4_lateral * (x1 * x6 - x5 * pr12))
+        - fcl * ((pr100 + x6 * pr12) * d5_lateral - (x1 * x6 - x5 * pr12) * d4_lateral)
         - x244 * x376 - mc * (x60 * x262 + x57 * x261) - me * (x204 * x286 + x188 * x272)
         - mf * (x79 * x295 + x81 * x293) - mh * (x208 * x308 - x209 * x317)
         - mj * (x215 * x352 + x216 * x363) + x22 * x425 - x23 * x426 + x443 * pr6
@@ -12539,6 +12652,26 @@ impl Model for LateralFlexibleRider {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral+gyro",
@@ -424,7 +424,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -433,12 +448,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 1648),
-        ("outputs", 567),
+        ("outputs", 613),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 5751),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 1317),
         ("upright_holonomic", 12),
         ("state_accelerations", 2175),
@@ -446,7 +462,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "lateral", "gyro"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -1430,7 +1453,7 @@ pub fn forcing(
         + x5 * x179 - x99 * pr27 - x2 * (u4.powi(2) * pr9 - pr21) * pr25
         - me * (x108 * pr7 - x93 * x122) - mf * x181 - mg * x181
         - x4 * (x44 - x45 - x49 + x143 + x144 + x148 - x7 * x184 + x6 * x183);
-    f[4] = -(x46 + x47 - fcl * (d5 * (x1 * x4 + x0 * pr11) - d4 * (x1 * x5 - x0 * pr5))
+    f[4] = -(x46 + x47 - fcl * ((x1 * x4 + x0 * pr11) * d5 - (x1 * x5 - x0 * pr5) * d4)
         - (ic22 + id22) * x145 - mc * (x19 * x98 + x16 * x97)
         - me * ((x28 - x92) * x120 + x88 * x108) - mf * x185 - mg * x185 + x7 * x183
         + x6 * x184 + g * (mc * pr33 + me * pr35 + x95 * pr34));
@@ -2249,7 +2272,7 @@ pub fn state_terms(
         + x6 * x257 - x171 * pr32 - x3 * (u4.powi(2) * pr31 - x173 * pr31) * pr21
         - me * (x180 * pr4 - x132 * x196) - mf * x259 - mg * x259
         - x5 * (x65 - x66 - x72 + x217 + x218 + x222 - x8 * x264 + x7 * x261);
-    f[4] = -(x67 + x68 - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8))
+    f[4] = -(x67 + x68 - fcl * ((x1 * x5 + x6 * pr8) * d5 - (x1 * x6 - x5 * pr8) * d4)
         - x157 * x219 - mc * (x32 * x170 + x29 * x169) - me * (x139 * x194 + x125 * x180)
         - mf * x265 - mg * x265 + x8 * x261 + x7 * x264
         + g * (mc * pr33 + me * pr35 + x137 * pr34));
@@ -2356,10 +2379,11 @@ pub fn state_terms(
                 - u5 * (x24 - x26 * pr1)) + x271 * pr20
         - x3 * (u4 * (x277 + x6 * (x40 - x46 + x273)) + u4 * (x44 + x277 - u4 * x28)));
 }
-/// The named outputs of `INFO.outputs` at a state. 567 operations.
+/// The named outputs of `INFO.outputs` at a state. 613 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -2371,6 +2395,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -2408,177 +2433,187 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr12 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr12;
-    let pr0 = x3 * x7;
+    let pr13 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr13;
+    let pr2 = x3 * x7;
     let pr6 = x2 * x6;
-    let x9 = pr0 - x5 * pr6;
-    let pr26 = x5 * pr0;
-    let x10 = pr6 - pr26;
-    let pr11 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr11;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = l1 * x4 + l2 * x5;
-    let x17 = l2 * x4;
-    let x18 = l1 * x5;
-    let x19 = x17 - x18;
-    let x20 = rr - x17 + x18;
-    let x21 = x16.powi(2);
-    let x22 = rr.powi(2) * md;
-    let x23 = d2 + l4;
-    let x24 = d3 + l3;
-    let x25 = x4 * x23;
-    let x26 = d1 + d3 * x6;
-    let x27 = x5 * x26;
-    let x28 = x15 - x27;
-    let x29 = d2 * x5 + x4 * x26;
-    let pr4 = x1 * x3;
-    let x30 = x0 * x28 - x29 * pr4;
-    let pr3 = x0 * x3;
-    let x31 = x1 * x28 + x29 * pr3;
-    let x32 = x29.powi(2);
-    let x33 = x28.powi(2) + x32;
-    let x34 = ic31 * x5;
-    let x35 = ic31 * x4;
-    let x36 = ie11 * x9;
+    let x9 = pr2 - x5 * pr6;
+    let pr27 = x5 * pr2;
+    let x10 = pr6 - pr27;
+    let pr12 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr12;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr3 = x4 * x7;
+    let pr20 = x0 * pr3;
+    let x17 = pr20 + x1 * x10;
+    let pr21 = x1 * pr3;
+    let x18 = x0 * x10 - pr21;
+    let x19 = l1 * x4 + l2 * x5;
+    let x20 = l2 * x4;
+    let x21 = l1 * x5;
+    let x22 = x20 - x21;
+    let x23 = rr - x20 + x21;
+    let x24 = x19.powi(2);
+    let x25 = rr.powi(2) * md;
+    let x26 = d2 + l4;
+    let x27 = d3 + l3;
+    let x28 = x4 * x26;
+    let x29 = d1 + d3 * x6;
+    let x30 = x5 * x29;
+    let x31 = x16 - x30;
+    let x32 = d2 * x5 + x4 * x29;
+    let pr1 = x1 * x3;
+    let x33 = x0 * x31 - x32 * pr1;
+    let pr0 = x0 * x3;
+    let x34 = x1 * x31 + x32 * pr0;
+    let x35 = x32.powi(2);
+    let x36 = x31.powi(2) + x35;
+    let x37 = ic31 * x5;
+    let x38 = ic31 * x4;
+    let x39 = ie11 * x9;
     let pr5 = x2 * x4;
-    let x37 = ie31 * pr5;
-    let x38 = ie31 * x9;
-    let x39 = ie33 * pr5;
-    let pr13 = x4 * x6;
-    let x40 = ie11 * pr13;
-    let x41 = ie31 * x5;
-    let x42 = ie31 * pr13;
-    let x43 = if22 * x11;
-    let x44 = x11 * ig22;
-    let x45 = mc + md + me + mf + mg;
-    let x46 = if22 + ig22;
-    let x47 = x24 * pr6 - x24 * pr26;
-    let x48 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
-    let pr27 = x6 * x24;
-    let x49 = d1 + pr27;
-    let x50 = x5 * x23 + x4 * x49;
-    let x51 = x13 + x3 * (rr + x14 - x15);
-    let x52 = x0 * x51 + x1 * x29;
-    let x53 = x5 * x49;
-    let x54 = rr - x25 + x53;
-    let pr21 = x2 * x54;
-    let x55 = x24 * pr0 - pr21;
-    let x56 = rr - x15 + x27;
-    let pr15 = d3 * pr0;
-    let pr22 = x2 * x56;
-    let x57 = pr15 - pr22;
-    let pr16 = mc * x20;
-    let pr8 = rr * md;
-    let x58 = pr16 + pr8;
-    let x59 = mf + mg;
-    let x60 = x25 - x53;
-    let x61 = x0 * x29 - x1 * x51;
-    let x62 = x50.powi(2);
-    let x63 = x32 + x51.powi(2);
-    let x64 = x2 * (x34 - ic33 * x4);
-    let x65 = x35 - ic11 * x5;
-    let x66 = if11 + ig11;
-    let x67 = x29 * pr22 - x29 * pr15;
-    let x68 = x36 + x37 + if11 * x9 + x9 * ig11;
-    let x69 = ie22 * x11 + x43 + x44;
-    let x70 = x3 * x29.powi(2) - x28 * x51;
-    let x71 = ie33 + if11 + ig11;
-    let x72 = d3.powi(2) * x7.powi(2) + x56.powi(2);
-    let x73 = ie22 + if22 + ig22;
-    let x74 = x2 * (x14 - x15);
+    let x40 = ie31 * pr5;
+    let x41 = ie31 * x9;
+    let x42 = ie33 * pr5;
+    let pr7 = x4 * x6;
+    let x43 = ie11 * pr7;
+    let x44 = ie31 * x5;
+    let x45 = ie31 * pr7;
+    let x46 = if22 * x11;
+    let x47 = x11 * ig22;
+    let x48 = mc + md + me + mf + mg;
+    let x49 = if22 + ig22;
+    let x50 = x27 * pr6 - x27 * pr27;
+    let x51 = x14 + l3 * x8 + x3 * (rr + x15 - x28);
+    let pr28 = x6 * x27;
+    let x52 = d1 + pr28;
+    let x53 = x5 * x26 + x4 * x52;
+    let x54 = x14 + x3 * (rr + x15 - x16);
+    let x55 = x0 * x54 + x1 * x32;
+    let x56 = x5 * x52;
+    let x57 = rr - x28 + x56;
+    let pr22 = x2 * x57;
+    let x58 = x27 * pr2 - pr22;
+    let x59 = rr - x16 + x30;
+    let pr16 = d3 * pr2;
+    let pr23 = x2 * x59;
+    let x60 = pr16 - pr23;
+    let pr17 = mc * x23;
+    let pr9 = rr * md;
+    let x61 = pr17 + pr9;
+    let x62 = mf + mg;
+    let x63 = x28 - x56;
+    let x64 = x0 * x32 - x1 * x54;
+    let x65 = x53.powi(2);
+    let x66 = x35 + x54.powi(2);
+    let x67 = x2 * (x37 - ic33 * x4);
+    let x68 = x38 - ic11 * x5;
+    let x69 = if11 + ig11;
+    let x70 = x32 * pr23 - x32 * pr16;
+    let x71 = x39 + x40 + if11 * x9 + x9 * ig11;
+    let x72 = ie22 * x11 + x46 + x47;
+    let x73 = x3 * x32.powi(2) - x31 * x54;
+    let x74 = ie33 + if11 + ig11;
+    let x75 = d3.powi(2) * x7.powi(2) + x59.powi(2);
+    let x76 = ie22 + if22 + ig22;
+    let x77 = x2 * (x15 - x16);
     let pr14 = u6 * id22;
-    let pr9 = u9 * ig22;
-    let pr7 = x24 * x50;
-    let pr2 = d3 * x59;
-    let pr24 = x4 * x24;
-    let pr17 = me * x7;
-    let pr10 = u8 * x46;
-    let pr28 = x57 * x59;
-    let pr18 = me * x55;
-    let pr23 = x2 * x58;
-    let pr25 = x5 * x7.powi(2);
-    let pr1 = x4 * x7;
-    let pr20 = x1 * pr1;
-    let pr19 = x0 * pr1;
-    out[0] = 0.5 * (u1.powi(2) * x45) + 0.5 * (u2.powi(2) * x45)
+    let pr10 = u9 * ig22;
+    let pr8 = x27 * x53;
+    let pr4 = d3 * x62;
+    let pr25 = x4 * x27;
+    let pr18 = me * x7;
+    let pr11 = u8 * x49;
+    let pr29 = x60 * x62;
+    let pr19 = me * x58;
+    let pr24 = x2 * x61;
+    let pr26 = x5 * x7.powi(2);
+    out[0] = 0.5 * (u1.powi(2) * x48) + 0.5 * (u2.powi(2) * x48)
         + 0.5 * (u6.powi(2) * id22) + 0.5 * (u9.powi(2) * ig22)
         + u3
-            * (x3 * pr14 + u8 * (x43 + x44) + x11 * pr9
+            * (x3 * pr14 + u8 * (x46 + x47) + x11 * pr10
                 + 0.5
                     * (u3
-                        * (x9 * (x36 + x37) + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * (x39 + x40) + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2) + x9.powi(2) * ig11 + x11.powi(2) * ig22
                             + x2
-                                * (x4 * (x38 + x39 - x64 + x66 * pr5) - x65 * pr11
-                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x22)
-                            + mc * (x21 + x3.powi(2) * x20.powi(2))
-                            + me * (x48.powi(2) + x62) + mf * x63 + mg * x63))
+                                * (x4 * (x41 + x42 - x67 + x69 * pr5) - x68 * pr12
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x25)
+                            + mc * (x24 + x3.powi(2) * x23.powi(2))
+                            + me * (x51.powi(2) + x65) + mf * x66 + mg * x66))
                 + u4
-                    * (x2 * x16 * pr16
-                        + x4 * (x2 * x65 + x6 * x68 + x66 * pr11 - x7 * x69)
-                        + x5 * (x38 + x39 - x64) + me * (x50 * pr21 - pr0 * pr7)
-                        + mf * x67 + mg * x67)
+                    * (x2 * x19 * pr17
+                        + x4 * (x2 * x68 + x6 * x71 + x69 * pr12 - x7 * x72)
+                        + x5 * (x41 + x42 - x67) + me * (x53 * pr22 - pr2 * pr8)
+                        + mf * x70 + mg * x70)
                 + u5
-                    * (x6 * x69 + x7 * x68 + x3 * (ic22 + id22)
-                        + mc * (x3 * x16.powi(2) - x3 * x19 * x20)
-                        + me * (x3 * x50.powi(2) - x48 * x60) + mf * x70 + mg * x70)
+                    * (x6 * x72 + x7 * x71 + x3 * (ic22 + id22)
+                        + mc * (x3 * x19.powi(2) - x3 * x22 * x23)
+                        + me * (x3 * x53.powi(2) - x51 * x63) + mf * x73 + mg * x73)
                 + u7
-                    * (x38 + x71 * pr5 + (x7 * (x4 * x51 - x29 * pr12) + x29 * pr6) * pr2
-                        + me * (x7 * (x48 * pr24 - pr7 * pr12) + pr6 * pr7))
+                    * (x41 + x74 * pr5 + (x7 * (x4 * x54 - x32 * pr13) + x32 * pr6) * pr4
+                        + me * (x7 * (x51 * pr25 - pr8 * pr13) + pr6 * pr8))
                 - u1
-                    * (pr3 * pr8 + mc * (x1 * x16 + x20 * pr3)
-                        + me * (x0 * x48 + x1 * x50) + mf * x52 + mg * x52)
+                    * (pr0 * pr9 + mc * (x1 * x19 + x23 * pr0)
+                        + me * (x0 * x51 + x1 * x53) + mf * x55 + mg * x55)
                 - u2
-                    * (pr4 * pr8 - mc * (x0 * x16 - x20 * pr4)
-                        - me * (x0 * x50 - x1 * x48) - mf * x61 - mg * x61))
+                    * (pr1 * pr9 - mc * (x0 * x19 - x23 * pr1)
+                        - me * (x0 * x53 - x1 * x51) - mf * x64 - mg * x64))
         + u5
-            * (pr14 + x6 * pr9
+            * (pr14 + x6 * pr10
                 + u1
-                    * (mc * (x0 * x19 - x16 * pr4) + mf * x30 + mg * x30
-                        + me * (x0 * x60 - x50 * pr4))
+                    * (mc * (x0 * x22 - x19 * pr1) + mf * x33 + mg * x33
+                        + me * (x0 * x63 - x53 * pr1))
                 + u2
-                    * (mc * (x1 * x19 + x16 * pr3) + mf * x31 + mg * x31
-                        + me * (x1 * x60 + x50 * pr3))
+                    * (mc * (x1 * x22 + x19 * pr0) + mf * x34 + mg * x34
+                        + me * (x1 * x63 + x53 * pr0))
                 + u4
                     * (x7
-                        * (x40 + x41 - d3 * (mf * x29 + mg * x29)
-                            - (ie22 - if11 + if22 - ig11 + ig22) * pr13) - pr7 * pr17)
+                        * (x43 + x44 - d3 * (mf * x32 + mg * x32)
+                            - (ie22 - if11 + if22 - ig11 + ig22) * pr7) - pr8 * pr18)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x21 + x19.powi(2)) + mf * x33 + mg * x33
-                            + x6.powi(2) * x73 + x7.powi(2) * (ie11 + if11 + ig11)
-                            + me * (x62 + x60.powi(2))))
+                        * (ic22 + id22 + mc * (x24 + x22.powi(2)) + mf * x36 + mg * x36
+                            + x6.powi(2) * x76 + x7.powi(2) * (ie11 + if11 + ig11)
+                            + me * (x65 + x63.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x60 * pr24 + x5 * pr7) * pr17
-                        - x7 * (x4 * x28 + x5 * x29) * pr2) + x6 * pr10)
+                    * (ie31 * x7 - (x63 * pr25 + x5 * pr8) * pr18
+                        - x7 * (x4 * x31 + x5 * x32) * pr4) + x6 * pr11)
         + u4
-            * (u1 * (x1 * pr28 + x1 * pr18 - x1 * pr23)
-                + u2 * (x0 * pr23 - x0 * pr18 - x0 * pr28)
+            * (u1 * (x1 * pr29 + x1 * pr19 - x1 * pr24)
+                + u2 * (x0 * pr24 - x0 * pr19 - x0 * pr29)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x20.powi(2) + x22
+                        * (id11 + mc * x23.powi(2) + x25
                             + x4
-                                * (ic11 * x4 + x34
-                                    + x4 * (x7.powi(2) * x73 + x6.powi(2) * x66)
-                                    + x6 * (x40 + x41))
-                            + x5 * (x35 + ic33 * x5 + x42 + ie33 * x5 + x5 * x66)
-                            + me * (x7.powi(2) * x24.powi(2) + x54.powi(2)) + mf * x72
-                            + mg * x72))
+                                * (ic11 * x4 + x37
+                                    + x4 * (x7.powi(2) * x76 + x6.powi(2) * x69)
+                                    + x6 * (x43 + x44))
+                            + x5 * (x38 + ic33 * x5 + x45 + ie33 * x5 + x5 * x69)
+                            + me * (x7.powi(2) * x27.powi(2) + x57.powi(2)) + mf * x75
+                            + mg * x75))
                 + u7
-                    * (x42 + x5 * x71 + (d3 * pr25 + x6 * x56) * pr2
-                        + me * (x54 * pr27 + x24.powi(2) * pr25)) - pr1 * pr10
-                - pr1 * pr9)
+                    * (x45 + x5 * x74 + (d3 * pr26 + x6 * x59) * pr4
+                        + me * (x57 * pr28 + x27.powi(2) * pr26)) - pr3 * pr11
+                - pr3 * pr10)
         + u7
-            * (u2 * ((x0 * x10 - pr20) * pr2 - me * (x24 * pr20 - x0 * x47))
-                + 0.5 * (u7 * (ie33 + if11 + ig11 + me * x24.powi(2) + d3.powi(2) * x59))
-                - u1 * (me * (x24 * pr19 + x1 * x47) + (pr19 + x1 * x10) * pr2))
-        + u8 * (0.5 * pr10 + pr9);
-    out[1] = g * x2 * pr8 + g * x59 * (x12 - d3 * x9 + x74) + mc * g * (x12 - x2 * x19)
-        + me * g * (x12 - l4 * pr5 - x9 * x24 + x74);
+            * (u2 * (x18 * pr4 - me * (x27 * pr21 - x0 * x50))
+                + 0.5 * (u7 * (ie33 + if11 + ig11 + me * x27.powi(2) + d3.powi(2) * x62))
+                - u1 * (me * (x27 * pr20 + x1 * x50) + x17 * pr4))
+        + u8 * (0.5 * pr11 + pr10);
+    out[1] = g * x2 * pr9 + g * x62 * (x13 - d3 * x9 + x77) + mc * g * (x13 - x2 * x22)
+        + me * g * (x13 - l4 * pr5 - x9 * x27 + x77);
+    let pr15 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr7 + x0 * x8) - x18 * pr15 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr7 - x1 * x8) - x17 * pr15 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -2754,31 +2789,31 @@ pub fn dynamics_jacobian(
     let pr30 = rf * x7;
     let pr180 = x13 * pr30;
     let x24 = pr180 * ir0;
+    let x25 = x1 * x4 + x0 * pr8;
+    let pr5 = x3 * x4;
+    let x26 = x0 * x5 + x1 * pr5;
+    let x27 = x1 * x5 - x0 * pr5;
     let pr42 = u5 * x4;
-    let x25 = d2 * pr42;
+    let x28 = d2 * pr42;
     let pr0 = x4 * x7;
     let pr84 = u7 * d3;
-    let x26 = pr0 * pr84;
-    let x27 = d1 + x23 + x24;
-    let x28 = x5 * x27;
-    let x29 = d2 * pr8;
-    let x30 = d3 * x12;
-    let x31 = l1 * x4;
-    let x32 = l2 * x5;
-    let x33 = x31 + x32;
-    let x34 = l2 * x4;
-    let x35 = l1 * x5;
-    let x36 = x34 - x35;
-    let x37 = u3 * x33;
-    let x38 = rr - x34 + x35;
-    let x39 = x1 * x4 + x0 * pr8;
-    let pr5 = x3 * x4;
-    let x40 = x0 * x5 + x1 * pr5;
-    let x41 = x1 * x5 - x0 * pr5;
-    let x42 = x1 * x33;
-    let x43 = x0 * x33;
+    let x29 = pr0 * pr84;
+    let x30 = d1 + x23 + x24;
+    let x31 = x5 * x30;
+    let x32 = d2 * pr8;
+    let x33 = d3 * x12;
+    let x34 = l1 * x4;
+    let x35 = l2 * x5;
+    let x36 = x34 + x35;
+    let x37 = l2 * x4;
+    let x38 = l1 * x5;
+    let x39 = x37 - x38;
+    let x40 = u3 * x36;
+    let x41 = rr - x37 + x38;
+    let x42 = x1 * x36;
+    let x43 = x0 * x36;
     let pr25 = x1 * x3;
-    let x44 = mc * (x0 * x36 - x33 * pr25);
+    let x44 = mc * (x0 * x39 - x36 * pr25);
     let pr3 = x4 * x6;
     let x45 = l3 * pr3;
     let x46 = l4 * x5;
@@ -2960,7 +2995,7 @@ pub fn dynamics_jacobian(
     let x188 = x0 * x186 + x187;
     let pr24 = x0 * x3;
     let pr27 = rr * md;
-    let x189 = pr24 * pr27 + mc * (x42 + x38 * pr24) + me * (x0 * x179 + x183)
+    let x189 = pr24 * pr27 + mc * (x42 + x41 * pr24) + me * (x0 * x179 + x183)
         + mf * x188 + mg * x188;
     let x190 = x5 * x180;
     let x191 = rr - x58 + x190;
@@ -2970,7 +3005,7 @@ pub fn dynamics_jacobian(
     let x193 = rr - x22 + x66;
     let pr159 = x2 * x193;
     let x194 = pr99 - pr159;
-    let pr31 = mc * x38;
+    let pr31 = mc * x41;
     let x195 = pr31 + pr27;
     let x196 = mf + mg;
     let pr107 = x194 * x196;
@@ -2987,12 +3022,12 @@ pub fn dynamics_jacobian(
     let x203 = x0 * x182;
     let x204 = x0 * x70;
     let x205 = x204 - x1 * x186;
-    let x206 = pr25 * pr27 - mc * (x43 - x38 * pr25) - me * (x203 - x1 * x179)
+    let x206 = pr25 * pr27 - mc * (x43 - x41 * pr25) - me * (x203 - x1 * x179)
         - mf * x205 - mg * x205;
     let pr33 = x0 * x2;
     let pr86 = me * x0;
     let x207 = x195 * pr33 - x192 * pr86 - x0 * pr107;
-    let x208 = mc * (x1 * x36 + x33 * pr24) + mf * x72 + mg * x72
+    let x208 = mc * (x1 * x39 + x36 * pr24) + mf * x72 + mg * x72
         + me * (x1 * x198 + x0 * pr14);
     let x209 = (x0 * x12 - x1 * pr0) * pr4;
     let x210 = x209 - me * (x61 - x0 * x175);
@@ -3008,20 +3043,20 @@ pub fn dynamics_jacobian(
     let pr137 = mf * x70;
     let pr183 = mg * x70;
     let x218 = x5 * x70;
-    let x219 = x3 * x36;
-    let pr125 = u5 * x36;
+    let x219 = x3 * x39;
+    let pr125 = u5 * x39;
     let x220 = u3 * (x15 - x219) - 2.0 * pr125;
-    let x221 = u4.powi(2) * x38;
+    let x221 = u4.powi(2) * x41;
     let x222 = x220 * pr1;
-    let x223 = u5.powi(2) * x36;
+    let x223 = u5.powi(2) * x39;
     let x224 = x221 + x222 - x223;
     let pr46 = u4 * rr;
-    let x225 = pr46 + u4 * x38;
-    let x226 = u5.powi(2) * x33;
-    let pr32 = x3 * x33;
+    let x225 = pr46 + u4 * x41;
+    let x226 = u5.powi(2) * x36;
+    let pr32 = x3 * x36;
     let pr18 = u4 * x2;
-    let x227 = u3 * (x37 + 2.0 * (u5 * pr32) - x36 * pr18 + x2 * x225) + x226;
-    let pr81 = u4 * x33;
+    let x227 = u3 * (x40 + 2.0 * (u5 * pr32) - x39 * pr18 + x2 * x225) + x226;
+    let pr81 = u4 * x36;
     let x228 = u5 * pr81;
     let x229 = x220 * pr10;
     let x230 = 2.0 * x228 - x229;
@@ -3085,7 +3120,7 @@ pub fn dynamics_jacobian(
     let x279 = x3 * x252 + x2 * x278;
     let x280 = x65 * pr29;
     let pr78 = u3 * x186;
-    let x281 = x25 - 2.0 * x26 + x242 - pr78 - x280;
+    let x281 = x28 - 2.0 * x29 + x242 - pr78 - x280;
     let x282 = pr123 - 2.0 * x64;
     let x283 = u4 * (2.0 * x63 + u4 * x193);
     let pr130 = u7.powi(2) * x6;
@@ -3217,7 +3252,7 @@ pub fn dynamics_jacobian(
     let x397 = x395 + x396;
     let x398 = x204 + x67 * pr25;
     let x399 = l3 * x12;
-    let x400 = x30 + x399;
+    let x400 = x33 + x399;
     let x401 = x187 - x67 * pr24;
     let x402 = u3 * x12;
     let x403 = ie11 * x9;
@@ -3268,7 +3303,7 @@ pub fn dynamics_jacobian(
     let x446 = ie11 * pr15;
     let x447 = ie31 * x4;
     let x448 = ie31 * pr15;
-    let x449 = 2.0 * pr81 + 2.0 * (x36 * pr10);
+    let x449 = 2.0 * pr81 + 2.0 * (x39 * pr10);
     let x450 = 2.0 * pr123 - 2.0 * x64;
     let x451 = pr3 * pr43;
     let x452 = x80 * pr8;
@@ -3322,15 +3357,15 @@ pub fn dynamics_jacobian(
     let x495 = x2 * pr142;
     let pr143 = id22 * x469;
     let x496 = u8 + u9;
-    let pr94 = x2 * x36;
+    let pr94 = x2 * x39;
     let x497 = rr * x2 - pr94;
     let x498 = x13.powi(2) * ir0;
     let x499 = lam_3 + lam_5;
     let x500 = lam_2 + lam_4;
     let pr80 = u3.powi(2) * x3;
     let x501 = x497 * pr80;
-    let pr187 = x33 * pr47;
-    let x502 = x36 * pr16 + 2.0 * pr187 - x3 * x225;
+    let pr187 = x36 * pr47;
+    let x502 = x39 * pr16 + 2.0 * pr187 - x3 * x225;
     let pr79 = u3.powi(2) * x2;
     let x503 = x497 * pr79;
     let x504 = x222 - x503;
@@ -3358,18 +3393,18 @@ pub fn dynamics_jacobian(
     let pr192 = x196 * x386;
     let x523 = x195 * pr25 + x1 * pr192 + x385 * pr87;
     let pr89 = me * x182;
-    let x524 = mc * x33 + pr137 + pr183 + pr89;
+    let x524 = mc * x36 + pr137 + pr183 + pr89;
     let x525 = pr2 * pr11 + x3 * pr9;
     let pr179 = x13 * pr4;
     let x526 = x1 * pr179 + x525 * pr87;
     let x527 = x20 + x50 - x2 * x177;
     let pr136 = me * x527;
     let x528 = x2 * pr31 + x2 * pr27 - pr136 - x196 * x515;
-    let x529 = x33 * pr1;
-    let x530 = 2.0 * (u5 * x33) + x529;
-    let x531 = x226 + u4.powi(2) * x33 + x530 * pr1;
-    let pr76 = u3 * x36;
-    let x532 = x223 + u3 * (pr76 + 2.0 * (x33 * pr18) + 2.0 * (x36 * pr48));
+    let x529 = x36 * pr1;
+    let x530 = 2.0 * (u5 * x36) + x529;
+    let x531 = x226 + u4.powi(2) * x36 + x530 * pr1;
+    let pr76 = u3 * x39;
+    let x532 = x223 + u3 * (pr76 + 2.0 * (x36 * pr18) + 2.0 * (x39 * pr48));
     let x533 = 2.0 * (u4 * pr125) - x530 * pr10;
     let x534 = x3 * x531 - x2 * x533;
     let x535 = x3 * x47;
@@ -3394,15 +3429,15 @@ pub fn dynamics_jacobian(
     let x550 = x294 + x295 + x548 + x549;
     let pr77 = u3 * x67;
     let x551 = u3
-        * (pr77 + x542 + x3 * (x25 - x280) - x3 * (x26 + x541) + x2 * (u4 * x70 + x540));
+        * (pr77 + x542 + x3 * (x28 - x280) - x3 * (x29 + x541) + x2 * (u4 * x70 + x540));
     let x552 = x285 - x287 - x551;
-    let x553 = x547 * pr10 - u4 * (x25 - 2.0 * x26 + x242 - x280);
+    let x553 = x547 * pr10 - u4 * (x28 - 2.0 * x29 + x242 - x280);
     let x554 = x3 * x550 + x2 * x553;
     let x555 = x1 * x554 + x0 * x552;
-    let x556 = mc * (x43 + x36 * pr25) + mf * x398 + mg * x398
+    let x556 = mc * (x43 + x39 * pr25) + mf * x398 + mg * x398
         + me * (x203 + x198 * pr25);
     let pr56 = x7 * pr4;
-    let x557 = x40 * pr56;
+    let x557 = x26 * pr56;
     let pr151 = x1 * x57;
     let pr20 = x5 * x57;
     let pr135 = me * x7;
@@ -3437,7 +3472,7 @@ pub fn dynamics_jacobian(
     let x577 = x3 * x571 - x2 * x576;
     let x578 = x1 * x577 - x0 * x573;
     let pr65 = me * pr2;
-    let x579 = x557 + x40 * pr65;
+    let x579 = x557 + x26 * pr65;
     let x580 = x384 + pr8 * pr9;
     let pr147 = x0 * x57;
     let x581 = me * (pr3 * pr147 - x1 * x580) + (x0 * pr3 - x1 * x9) * pr4;
@@ -3448,15 +3483,15 @@ pub fn dynamics_jacobian(
     let x585 = x0 * pr179 + x525 * pr86;
     let x586 = x0 * x554 - x1 * x552;
     let x587 = x44 + x199 + x71 * x196;
-    let x588 = mc * (x42 - x36 * pr24) + mf * x401 + mg * x401
+    let x588 = mc * (x42 - x39 * pr24) + mf * x401 + mg * x401
         + me * (x183 - x198 * pr24);
-    let x589 = x41 * pr56;
+    let x589 = x27 * pr56;
     let x590 = x589 + (x1 * pr20 - pr5 * pr147) * pr135;
     let x591 = x201 + me * (x60 + x1 * x400);
-    let x592 = x589 + x41 * pr65;
+    let x592 = x589 + x27 * pr65;
     let x593 = (x1 * pr3 + x0 * x9) * pr4 + me * (pr3 * pr151 + x0 * x580);
-    let x594 = x33 * x230;
-    let x595 = x33 * (x229 + x501);
+    let x594 = x36 * x230;
+    let x595 = x36 * (x229 + x501);
     let x596 = x182 * x508;
     let x597 = x182 * x278;
     let x598 = x70 * x301;
@@ -3562,7 +3597,7 @@ pub fn dynamics_jacobian(
         + me * (x191 * pr14 + pr2 * pr53) + mf * x670 + mg * x670 - x5 * x669;
     let x674 = x2 * x70.powi(2) + x67 * x515;
     let x675 = x6 * x672 + x7 * x671 + x2 * (ic22 + id22)
-        + mc * (x2 * x33.powi(2) - x38 * pr94) + me * (x2 * x182.powi(2) + x198 * x527)
+        + mc * (x2 * x36.powi(2) - x41 * pr94) + me * (x2 * x182.powi(2) + x198 * x527)
         + mf * x674 + mg * x674;
     let x676 = x6 * pr13;
     let pr106 = x57 * x182;
@@ -3583,8 +3618,8 @@ pub fn dynamics_jacobian(
     let pr63 = rr.powi(2) * md;
     let pr122 = u4 * pr63;
     let x684 = pr142 + 2.0 * pr122;
-    let x685 = x36 * x224;
-    let x686 = x33 * x531;
+    let x685 = x39 * x224;
+    let x686 = x36 * x531;
     let x687 = x198 * x252;
     let x688 = x182 * x537;
     let x689 = x70 * x550;
@@ -3675,7 +3710,7 @@ pub fn dynamics_jacobian(
     let x759 = x2 * (x70.powi(2) + x67 * x193) - x67 * pr99;
     let x760 = x489 - 1.0;
     let x761 = x2
-        * (mc * (x33.powi(2) + x36 * x38) - x5.powi(2) * x215
+        * (mc * (x36.powi(2) + x39 * x41) - x5.powi(2) * x215
             - x4.powi(2)
                 * (x7.powi(2) * (ie22 + if22 + ig22) + if11 * x760 + ig11 * x760))
         + x4 * (x137 + x138 - x212 - x757 - x141 * pr51)
@@ -3685,7 +3720,7 @@ pub fn dynamics_jacobian(
                 + x758);
     let x762 = x67 * pr13 + x70 * x186;
     let pr157 = x2 * x141;
-    let x763 = mc * (x36 * pr32 + x38 * pr32) + me * (x198 * pr14 + x179 * x182)
+    let x763 = mc * (x39 * pr32 + x41 * pr32) + me * (x198 * pr14 + x179 * x182)
         + mf * x762 + mg * x762 - x7 * (pr157 - x2 * x217 * pr3);
     let x764 = x4 * x70;
     let x765 = x5 * x67;
@@ -3794,7 +3829,7 @@ pub fn dynamics_jacobian(
     let pr109 = x524 * pr33;
     let x826 = u2d * pr109;
     let x827 = lam_1
-        * (x29
+        * (x32
             + x4
                 * (x768
                     - (x2
@@ -3818,7 +3853,7 @@ pub fn dynamics_jacobian(
     let x836 = u1d * x526;
     let x837 = u2d * x585;
     let x838 = lam_1
-        * (x30
+        * (x33
             + rf
                 * (2.0 * x392 + 2.0 * x805 + 5.0 * x806 - pr174 * ir0.powi(3)
                     - pr58 * ir0.powi(3) - 3.0 * (pr181 * ir0.powi(5))
@@ -3841,24 +3876,24 @@ pub fn dynamics_jacobian(
     let x845 = x9 * ir0;
     let x846 = x123 + x124 + if11 * x103 + x165 - pr146 - pr184 - pr91;
     let x847 = pr144 + x153 + x166 - x493 - x494;
-    let x848 = u5 * (2.0 * x34 - 2.0 * x35);
-    let pr69 = x3 * x38;
+    let x848 = u5 * (2.0 * x37 - 2.0 * x38);
+    let pr69 = x3 * x41;
     let x849 = u3 * (x15 + pr69 - x219) - x848;
-    let x850 = 2.0 * x31 + 2.0 * x32;
-    let x851 = 2.0 * x37 + x850 * pr48 + 2.0 * (x38 * pr18);
+    let x850 = 2.0 * x34 + 2.0 * x35;
+    let x851 = 2.0 * x40 + x850 * pr48 + 2.0 * (x41 * pr18);
     let x852 = 2.0 * x239 + u3 * (2.0 * x19 + 2.0 * x48 - x49 + x178 + x3 * x176)
         - x4 * (2.0 * x237 - 2.0 * x244 + d2 * pr1);
     let x853 = x17 + x45 + x46 + x59 + x69 + x181;
     let x854 = x259 + x267 + x268 + u3 * x853 + x2 * (x235 + u4 * x177)
         - x3 * (pr121 - x261 - x262 - u5 * (x16 + x59));
-    let x855 = 2.0 * x26 + x280 + u3 * (2.0 * x19 + 2.0 * x185) - u5 * (2.0 * x22 - x66);
+    let x855 = 2.0 * x29 + x280 + u3 * (2.0 * x19 + 2.0 * x185) - u5 * (2.0 * x22 - x66);
     let x856 = 2.0 * x17 + x69;
     let x857 = 2.0 * (pr8 * pr123) + x289 + x293
         + x4 * (u3 * x65 + x3 * (u5 * d1 + u5 * x65) - d2 * pr18) + u3 * x856
         - u4 * (pr99 - x2 * x176);
     let x858 = x1 * x855 - x0 * x857;
-    let x859 = 2.0 * rr - 2.0 * x34 + 2.0 * x35;
-    let x860 = pr94 - x2 * (2.0 * rr - x34 + x35);
+    let x859 = 2.0 * rr - 2.0 * x37 + 2.0 * x38;
+    let x860 = pr94 - x2 * (2.0 * rr - x37 + x38);
     let pr196 = x859 * pr16;
     let x861 = pr196 - x850 * pr47;
     let x862 = 2.0 * pr129 + u4 * (2.0 * rr - x22 - x52 + x53 - x58 + x66 + x190);
@@ -3871,7 +3906,7 @@ pub fn dynamics_jacobian(
     let x869 = x290 - x868 * pr6 + u5 * x856;
     let x870 = x3 * x866 - x2 * x869;
     let x871 = x1 * x870 + x867 * pr37;
-    let x872 = 2.0 * (x36 * pr1) + x848;
+    let x872 = 2.0 * (x39 * pr1) + x848;
     let pr126 = u5 * x850;
     let x873 = 2.0 * x529 + pr126;
     let pr160 = x2 * x449;
@@ -3891,7 +3926,7 @@ pub fn dynamics_jacobian(
     let x887 = 2.0 * d3 + 2.0 * l3;
     let pr111 = x887 * pr0;
     let x888 = x6 * (u4 * x887 + 2.0 * (u7 * pr20)) + pr1 * pr111 + u5 * pr111;
-    let x889 = 2.0 * x451 + u3 * (x30 + x12 * x57 + x399) - x887 * pr127;
+    let x889 = 2.0 * x451 + u3 * (x33 + x12 * x57 + x399) - x887 * pr127;
     let x890 = x7 * (2.0 * pr43 + x887 * pr19) + pr10 * pr111;
     let x891 = x3 * x888 + x2 * x890;
     let x892 = (2.0 * u5 + 2.0 * pr1) * pr0 + x6 * x868;
@@ -4102,7 +4137,7 @@ pub fn dynamics_jacobian(
         - me * (x1 * x563 + x0 * x567) - x196 * (x1 * x573 + x0 * x577));
     // dR/dq[2][2]
     dq[20] = fcl * (x1 * x170 + x173 * pr24) - u2d * x189 + u1d * x206;
-    let pr188 = x38 * pr1;
+    let pr188 = x41 * pr1;
     let pr108 = lam_5 * pr0;
     let pr117 = u3 * x179;
     // dR/dq[2][3]
@@ -4124,8 +4159,8 @@ pub fn dynamics_jacobian(
                 - x684 * pr1) + ig22 * (x12 * x379 + x12 * u9d + x13 * x664)
         + if22 * (x12 * x361 + x13 * x655)
         + mc
-            * (x2 * x38 * x227 + x502 * pr188 - x3 * (x594 + x595)
-                - x2 * (x33 * x224 - x33 * x504)) + mf * x600 + mg * x600 + x9 * x340
+            * (x2 * x41 * x227 + x502 * pr188 - x3 * (x594 + x595)
+                - x2 * (x36 * x224 - x36 * x504)) + mf * x600 + mg * x600 + x9 * x340
         + x10 * (x636 + x637 - x638 + x639) + x12 * x348
         - x13 * (x642 + x643 - x644 + x645) + x10 * (x653 + x654) + x10 * (x661 + x662)
         - u2d * pr152
@@ -4137,7 +4172,7 @@ pub fn dynamics_jacobian(
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr63
                             - x4.powi(2) * x668) + x4 * x669 + x213 * pr8)
                 + x3 * (x213 * pr11 - x4 * (x137 + x138 - x212))
-                + 2.0 * (mc * x2 * x3 * x38.powi(2)) - 2.0 * (x179 * pr136)
+                + 2.0 * (mc * x2 * x3 * x41.powi(2)) - 2.0 * (x179 * pr136)
                 - x515 * (2.0 * (mf * x186) + 2.0 * (mg * x186))) - u4d * x673
         + u5d * x675 + u7d * x677 - pr62 * pr108 - u1d * pr148
         - me
@@ -4155,7 +4190,7 @@ pub fn dynamics_jacobian(
                 * (x94 - x132 + x133 - x155 - x168 - 2.0 * x316 - x317 + x349 + x350
                     + x365 + x383 + x414 + x692) - x4 * x772)
         - mc
-            * (x2 * (x36 * x230 + x33 * x533) + x227 * pr32 + x532 * pr69
+            * (x2 * (x39 * x230 + x36 * x533) + x227 * pr32 + x532 * pr69
                 - x3 * (x685 + x686))
         - me
             * (x271 * pr14 - x179 * x543 - x3 * (x687 + x688)
@@ -4164,7 +4199,7 @@ pub fn dynamics_jacobian(
         + x13 * (x423 + x718 + x719 - x720 - x721) + x735 * pr50 + x751 * pr59
         + fcl * (x0 * (x171 - x172) - x170 * pr25) - u2d * x587
         - u3d
-            * (mc * (2.0 * (x33 * x36) + 2.0 * (x3.powi(2) * x33 * x38))
+            * (mc * (2.0 * (x36 * x39) + 2.0 * (x3.powi(2) * x36 * x41))
                 + me * (2.0 * (x179 * pr14) + 2.0 * (x182 * x198)) + mf * x755
                 + mg * x755 - x10 * pr157
                 - x2
@@ -4174,7 +4209,7 @@ pub fn dynamics_jacobian(
                             + x6 * (x134 + pr93 + 2.0 * x156 + 2.0 * x169))
                         + x5 * (x137 + x138 - x212 - x757))) - u4d * x761 - u5d * x763
         + u7d * x767 - pr54 * pr74
-        - lam_4 * (x29 + x4 * ((pr162 * ir0 - x2 * x682) * pr30 + x768)) + x773
+        - lam_4 * (x32 + x4 * ((pr162 * ir0 - x2 * x682) * pr30 + x768)) + x773
         + x10 * (x733 + x734) + x10 * (x746 + x747)
         + lam_5 * (x22 - x66 - (pr169 * ir0 - x770 * pr101) * pr30));
     let pr17 = x10 * x13;
@@ -4191,7 +4226,7 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr17) - 2.0 * (if22 * pr17) + 2.0 * (ig11 * pr17)
                 - 2.0 * (ig22 * pr17) + (2.0 * (x12 * x186) - 2.0 * (x70 * pr0)) * pr4
                 + me * (2.0 * (x179 * x400) - 2.0 * (x182 * pr21))) + u5d * x803
-        - u7d * x804 - lam_4 * (x30 + rf * (x392 + x805 + x806)) + u1d * x582
+        - u7d * x804 - lam_4 * (x33 + rf * (x392 + x805 + x806)) + u1d * x582
         + x13 * x359 - x10 * (x435 + x784) + x13 * x374 - x10 * (x440 + x790)
         - u4d * x801 - x810 * pr100 + if22 * (x10 * x361 - x13 * x786)
         + ig22 * (x10 * x379 + x10 * u9d - x13 * x793) + x811 * pr7);
@@ -4205,7 +4240,7 @@ pub fn dynamics_jacobian(
         - u2d * x584 - u3d * x673
         + lam_5
             * (rf * pr23 * ir0.powi(3) + x2 * (pr6 - rf * pr103 * ir0 - x813)
-                + x3 * (rr - x22 + x28 - x6 * pr62))
+                + x3 * (rr - x22 + x31 - x6 * pr62))
         + lam_1
             * (x20 - x264
                 - rf
@@ -4214,9 +4249,9 @@ pub fn dynamics_jacobian(
                         - 3.0 * (x12.powi(2) * x13.powi(4) * ir0.powi(5)))) + x5 * x683
         + x4 * (x607 + x608 - x609 + x610 + x619 + x620 + x7 * x817 + x6 * x814);
     // dR/dq[3][4]
-    dq[31] = -(x445 - mc * (x594 + x38 * x533) + x825 - x826 - u3d * x761
+    dq[31] = -(x445 - mc * (x594 + x41 * x533) + x825 - x826 - u3d * x761
         - u4d
-            * (2.0 * (x33 * pr31)
+            * (2.0 * (x36 * pr31)
                 + x4
                     * (2.0 * pr140 + x97 + x142 + x143 - pr138 - x6 * (x446 - x447)
                         - x5
@@ -4253,16 +4288,16 @@ pub fn dynamics_jacobian(
         + lam_5 * (pr133 * ir0.powi(3) - x810 * pr11 - x3 * (x23 + rf * (x831 + x832)))
         + pr3 * pr74 - u3d * x801);
     // dR/dq[4][2]
-    dq[38] = -(fcl * (d5 * (x0 * x4 - x1 * pr8) - d4 * x40) + x773 - u2d * x200);
+    dq[38] = -(fcl * ((x0 * x4 - x1 * pr8) * d5 - x26 * d4) + x773 - u2d * x200);
     let pr118 = u3 * x198;
     // dR/dq[4][3]
     dq[39] = -(x445 + x615 - x616 + x825 - x826 + x827 + x840 * pr1
         + g * (mc * pr32 + x196 * pr13 + me * pr14) + x6 * x817 - mf * x839 - mg * x839
-        - u3d * x675 + lam_5 * (x2 * (x17 + x4 * x27) + pr62 * pr163)
+        - u3d * x675 + lam_5 * (x2 * (x17 + x4 * x30) + pr62 * pr163)
         + mc * (x595 + x502 * pr76) + me * (x596 - x511 * pr118)
         - lam_4 * (x813 + rf * (x390 - x2 * pr23 * ir0.powi(3))) - x7 * x814);
     // dR/dq[4][4]
-    dq[40] = -(x417 + x418 - x419 + x420 - fcl * (d5 * x41 + d4 * x39) + x6 * x824
+    dq[40] = -(x417 + x418 - x419 + x420 - fcl * (x27 * d5 + x25 * d4) + x6 * x824
         + x196 * (x689 + x690 - x67 * x552 - x70 * x297) + u1d * x556 + u2d * x588
         - u3d * x763 + u4d * x819
         - x2 * lam_1
@@ -4271,8 +4306,8 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr101 + x5 * x389) * pr30)
         - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr180 * ir0.powi(3)) + x5 * x841)
-        + mc * (x685 + x686 - x33 * x227 + x36 * x532)
-        + me * (x687 + x688 - x198 * x543 - x182 * x271) - x3 * lam_5 * (x28 - x4 * x841)
+        + mc * (x685 + x686 - x36 * x227 + x39 * x532)
+        + me * (x687 + x688 - x198 * x543 - x182 * x271) - x3 * lam_5 * (x31 - x4 * x841)
         - x7 * x821 - g * (mc * pr94 + me * x2 * x198 + x2 * x67 * x196));
     // dR/dq[4][6]
     dq[42] = -(x7
@@ -4394,7 +4429,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][2]
     du[20] = x2
         * (x3 * x684 - x5 * (x454 + x904 - x905 - x906 - x907 + x912 - x913) - x4 * x953)
-        + mc * (x851 * pr69 - x33 * x849) + me * (x179 * x854 - x182 * x852) + mf * x900
+        + mc * (x851 * pr69 - x36 * x849) + me * (x179 * x854 - x182 * x852) + mf * x900
         + mg * x900 + x3 * (x2 * x614 + x908 - x909)
         + x10 * (x459 + x460 + x927 - x928 - x929)
         + x13 * (x461 + x462 - x463 - x464 + x932) + x10 * (x939 - x940) + x941 * pr50
@@ -4402,7 +4437,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][3]
     du[21] = x2
         * (2.0 * x982 - x5 * (x467 - x468 - x475 - x955 + x956 + x958) - x4 * x981)
-        + mc * (x850 * pr187 - x33 * pr196 - x860 * pr188)
+        + mc * (x850 * pr187 - x36 * pr196 - x860 * pr188)
         + x10 * (x476 - x477 - x964 + x965 - x966)
         + x13 * (x479 + x480 - x481 - x482 + x968) + x10 * (x972 - x973) + x974 * pr50
         + x10 * (x977 - x978) + x979 * pr59
@@ -4410,7 +4445,7 @@ pub fn dynamics_jacobian(
         - x196 * (x866 * pr13 + x867 * pr78 - x869 * pr52)
         - x3 * (x470 - x471 - x472 - x473 + x474 + pr143);
     // dR/du[2][4]
-    du[22] = mc * (x33 * pr160 + x873 * pr69 + x872 * pr32)
+    du[22] = mc * (x36 * pr160 + x873 * pr69 + x872 * pr32)
         + me * (x179 * x878 + x879 * pr53 - x877 * pr14) + mf * x983 + mg * x983
         - x10 * (x490 - x994) + x10 * (x987 + x988 + x989) - x13 * (x990 + x991)
         + x10 * (x996 + x997) - (pr50 + pr59) * pr55
@@ -4451,14 +4486,14 @@ pub fn dynamics_jacobian(
     du[35] = -(x1013 * pr3 - x5 * x1015);
     // dR/du[4][2]
     du[38] = x908 - x909 + x2 * x840 + x6 * x1022 + x7 * x1019
-        - mc * (x36 * x851 + x849 * pr32) - me * (x198 * x854 + x852 * pr14) - mf * x1035
+        - mc * (x39 * x851 + x849 * pr32) - me * (x198 * x854 + x852 * pr14) - mf * x1035
         - mg * x1035;
     // dR/du[4][3]
     du[39] = -(x470 - x471 - x472 - x473 + x474 + pr143
         + mc * (x859 * pr81 - x860 * pr76) + me * (x182 * x862 - x863 * pr118)
         + mf * x1036 + mg * x1036 - x7 * x1023 - x6 * x1026);
     // dR/du[4][4]
-    du[40] = -(x6 * x1029 + x7 * x1028 + mc * (x36 * x873 - x33 * x872)
+    du[40] = -(x6 * x1029 + x7 * x1028 + mc * (x39 * x873 - x36 * x872)
         + me * (x198 * x878 + x182 * x877) + mf * x1037 + mg * x1037);
     // dR/du[4][6]
     du[42] = -(x7 * x1031 + me * (x198 * x889 + x182 * x888) + mf * x1038 + mg * x1038
@@ -4519,7 +4554,7 @@ pub fn dynamics_jacobian(
     // dR/dr[3][3]
     dr[18] = -(x173 * pr33);
     // dR/dr[4][3]
-    dr[23] = -(d5 * x39 - d4 * x41);
+    dr[23] = -(x25 * d5 - x27 * d4);
     // dR/dr[5][1]
     dr[26] = -1.0;
     // dR/dr[6][2]
@@ -5380,6 +5415,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[43] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 18],
+    du: &mut [f64; 18],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 18];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[11] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[12] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[13] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[15] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 18];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1317 operations.
 #[inline(never)]
@@ -6534,7 +6647,7 @@ pub fn state_accelerations(
         - me * (x160 * pr4 - x127 * x176) - mf * x239 - mg * x239
         - x5 * (x65 - x66 - x72 + x197 + x198 + x202 - x8 * x244 + x7 * x241);
     let f_4_ = -(x67 + x68
-        - fcl * (d5 * (x1 * x5 + x6 * pr8) - d4 * (x1 * x6 - x5 * pr8)) - x144 * x199
+        - fcl * ((x1 * x5 + x6 * pr8) * d5 - (x1 * x6 - x5 * pr8) * d4) - x144 * x199
         - mc * (x32 * x150 + x29 * x149) - me * (x133 * x174 + x121 * x160) - mf * x245
         - mg * x245 + x8 * x241 + x7 * x244 + g * (mc * pr33 + me * pr35 + x132 * pr34));
     let f_5_ = t6 + x238;
@@ -7256,6 +7369,26 @@ impl Model for LateralGyro {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

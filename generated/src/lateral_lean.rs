@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lateral+lean",
@@ -480,7 +480,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -489,12 +504,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 2051),
-        ("outputs", 749),
+        ("outputs", 795),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 7255),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 1775),
         ("upright_holonomic", 12),
         ("state_accelerations", 2586),
@@ -502,7 +518,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "lateral", "lean"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -1676,7 +1699,7 @@ pub fn forcing(
         - mg * (x159 * pr12 + x104 * x155) - x25 * x216 + x218 * pr5 + x219 * pr14
         - x4 * (x55 - x56 - x60 + x170 + x171 + x175 - x7 * x223 + x6 * x222);
     f[4] = -(x57 + x58
-        - fcl * (d5 * (x1 * x4 + x0 * pr18) - d4_lateral * (x1 * x5 - x0 * pr10))
+        - fcl * ((x1 * x4 + x0 * pr18) * d5 - (x1 * x5 - x0 * pr10) * d4_lateral)
         - (ic22 + id22) * x172 - mc * (x23 * x114 + x20 * x113)
         - me * ((x34 - x101) * x136 + x94 * x124) - mf * (x38 * x145 + x40 * x143)
         - mg * ((x4 * x106 - x5 * x107) * x158 - x108 * x159) + x18 * x218 - x19 * x219
@@ -2603,7 +2626,7 @@ pub fn state_terms(
         + x299 * pr2 + x300 * pr5
         - x5 * (x73 - x74 - x80 + x248 + x249 + x253 - x8 * x304 + x7 * x303);
     f[4] = -(x75 + x76
-        - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
+        - fcl * ((pr70 + x6 * pr7) * d5 - (x1 * x6 - x5 * pr7) * d4_lateral)
         - x174 * x250 - mc * (x36 * x189 + x33 * x188) - me * (x149 * x213 + x131 * x199)
         - mf * (x55 * x222 + x57 * x220) - mg * (x153 * x236 - x154 * x237) + x22 * x299
         - x23 * x300 + x8 * x303 + x7 * x304
@@ -2712,10 +2735,11 @@ pub fn state_terms(
                 - u5 * (x28 - x30 * pr1)) + x310 * pr34
         - x3 * (u4 * (x316 + x6 * (x46 - x52 + x312)) + u4 * (x50 + x316 - u4 * x32)));
 }
-/// The named outputs of `INFO.outputs` at a state. 749 operations.
+/// The named outputs of `INFO.outputs` at a state. 795 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -2727,6 +2751,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -2772,229 +2797,238 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr17 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr17;
-    let pr0 = x3 * x7;
+    let pr18 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr18;
+    let pr2 = x3 * x7;
     let pr7 = x2 * x6;
-    let x9 = pr0 - x5 * pr7;
-    let pr35 = x5 * pr0;
-    let x10 = pr7 - pr35;
-    let pr14 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr14;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = lam_.cos();
-    let x17 = lam_.sin();
-    let x18 = q9.cos();
-    let x19 = q9.sin();
-    let x20 = l1 * x4 + l2 * x5;
-    let x21 = l2 * x4;
-    let x22 = l1 * x5;
-    let x23 = x21 - x22;
-    let x24 = rr - x21 + x22;
-    let x25 = x4 * x16 + x5 * x17;
-    let x26 = x4 * x17 - x5 * x16;
-    let x27 = x20.powi(2);
-    let x28 = rr.powi(2) * md;
-    let x29 = d2 + l4;
-    let x30 = d3 + l3;
-    let x31 = x4 * x29;
-    let x32 = d1 + d3 * x6;
-    let x33 = x5 * x32;
-    let x34 = x15 - x33;
-    let x35 = d2 * x5 + x4 * x32;
-    let x36 = x35.powi(2);
-    let x37 = l5 * x26;
-    let x38 = ic31 * x5;
-    let x39 = ic31 * x4;
-    let x40 = ie11 * x9;
+    let x9 = pr2 - x5 * pr7;
+    let pr36 = x5 * pr2;
+    let x10 = pr7 - pr36;
+    let pr15 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr15;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr10 = x4 * x7;
+    let pr26 = x0 * pr10;
+    let x17 = pr26 + x1 * x10;
+    let pr27 = x1 * pr10;
+    let x18 = x0 * x10 - pr27;
+    let x19 = lam_.cos();
+    let x20 = lam_.sin();
+    let x21 = q9.cos();
+    let x22 = q9.sin();
+    let x23 = l1 * x4 + l2 * x5;
+    let x24 = l2 * x4;
+    let x25 = l1 * x5;
+    let x26 = x24 - x25;
+    let x27 = rr - x24 + x25;
+    let x28 = x4 * x19 + x5 * x20;
+    let x29 = x4 * x20 - x5 * x19;
+    let x30 = x23.powi(2);
+    let x31 = rr.powi(2) * md;
+    let x32 = d2 + l4;
+    let x33 = d3 + l3;
+    let x34 = x4 * x32;
+    let x35 = d1 + d3 * x6;
+    let x36 = x5 * x35;
+    let x37 = x16 - x36;
+    let x38 = d2 * x5 + x4 * x35;
+    let x39 = x38.powi(2);
+    let x40 = l5 * x29;
+    let x41 = ic31 * x5;
+    let x42 = ic31 * x4;
+    let x43 = ie11 * x9;
     let pr6 = x2 * x4;
-    let x41 = ie31 * pr6;
-    let x42 = x40 + x41;
-    let x43 = ie31 * x9;
-    let x44 = ie33 * pr6;
-    let pr18 = x4 * x6;
-    let x45 = ie11 * pr18;
-    let x46 = ie31 * x5;
-    let x47 = ie31 * pr18;
-    let pr16 = x2 * x26;
-    let x48 = ig11 * pr16;
-    let x49 = ig11 * x25;
-    let x50 = ig31 * x25;
-    let x51 = mc + md + me + mf + mg;
-    let x52 = x30 * pr7 - x30 * pr35;
-    let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
-    let pr36 = x6 * x30;
-    let x54 = d1 + pr36;
-    let x55 = x5 * x29 + x4 * x54;
-    let x56 = x13 + x3 * (rr + x14 - x15);
-    let pr38 = d4_lean * x25;
-    let pr27 = x2 * x19;
-    let pr32 = x3 * x18;
-    let x57 = x3 * (rr - x37 - pr38) - l6 * (pr27 + x25 * pr32);
-    let pr5 = x18 * x26;
-    let x58 = l5 * x25 - l6 * pr5 - d4_lean * x26;
-    let x59 = x5 * x54;
-    let x60 = rr - x31 + x59;
-    let pr28 = x2 * x60;
-    let x61 = x30 * pr0 - pr28;
-    let x62 = rr - x15 + x33;
-    let pr20 = d3 * pr0;
-    let pr29 = x2 * x62;
-    let x63 = pr20 - pr29;
-    let pr39 = l6 * x18;
-    let x64 = rr - x37 - pr38 - x25 * pr39;
-    let pr8 = x3 * x19;
-    let pr40 = l6 * pr8;
-    let pr30 = x2 * x64;
-    let x65 = pr40 + pr30;
-    let pr21 = mc * x24;
-    let pr12 = rr * md;
-    let x66 = pr21 + pr12;
-    let x67 = x31 - x59;
-    let x68 = d4_lean + pr39;
-    let x69 = l5 * x17 + x16 * x68;
-    let x70 = l5 * x16 - x17 * x68;
-    let x71 = x4 * x69 - x5 * x70;
-    let x72 = x5 * x69 + x4 * x70;
-    let pr15 = x2 * x18;
-    let pr44 = x25 * pr8;
-    let x73 = pr15 - pr44;
-    let x74 = x55.powi(2);
-    let x75 = x2 * (x38 - ic33 * x4);
-    let x76 = x39 - ic11 * x5;
-    let x77 = pr8 - x25 * pr15;
-    let x78 = ig31 * x77;
-    let x79 = x48 - x78;
-    let x80 = pr32 + x25 * pr27;
-    let x81 = ig31 * pr16 - ig33 * x77;
-    let x82 = ie22 * x11 + if22 * x11;
-    let x83 = ie33 + if11;
-    let x84 = ig31 * pr5;
-    let x85 = ig33 * pr5;
-    let x86 = ie22 + if22;
-    let x87 = x2 * (x14 - x15);
+    let x44 = ie31 * pr6;
+    let x45 = x43 + x44;
+    let x46 = ie31 * x9;
+    let x47 = ie33 * pr6;
+    let pr9 = x4 * x6;
+    let x48 = ie11 * pr9;
+    let x49 = ie31 * x5;
+    let x50 = ie31 * pr9;
+    let pr17 = x2 * x29;
+    let x51 = ig11 * pr17;
+    let x52 = ig11 * x28;
+    let x53 = ig31 * x28;
+    let x54 = mc + md + me + mf + mg;
+    let x55 = x33 * pr7 - x33 * pr36;
+    let x56 = x14 + l3 * x8 + x3 * (rr + x15 - x34);
+    let pr37 = x6 * x33;
+    let x57 = d1 + pr37;
+    let x58 = x5 * x32 + x4 * x57;
+    let x59 = x14 + x3 * (rr + x15 - x16);
+    let pr39 = d4_lean * x28;
+    let pr28 = x2 * x22;
+    let pr33 = x3 * x21;
+    let x60 = x3 * (rr - x40 - pr39) - l6 * (pr28 + x28 * pr33);
+    let pr5 = x21 * x29;
+    let x61 = l5 * x28 - l6 * pr5 - d4_lean * x29;
+    let x62 = x5 * x57;
+    let x63 = rr - x34 + x62;
+    let pr29 = x2 * x63;
+    let x64 = x33 * pr2 - pr29;
+    let x65 = rr - x16 + x36;
+    let pr21 = d3 * pr2;
+    let pr30 = x2 * x65;
+    let x66 = pr21 - pr30;
+    let pr40 = l6 * x21;
+    let x67 = rr - x40 - pr39 - x28 * pr40;
+    let pr8 = x3 * x22;
+    let pr41 = l6 * pr8;
+    let pr31 = x2 * x67;
+    let x68 = pr41 + pr31;
+    let pr22 = mc * x27;
+    let pr13 = rr * md;
+    let x69 = pr22 + pr13;
+    let x70 = x34 - x62;
+    let x71 = d4_lean + pr40;
+    let x72 = l5 * x20 + x19 * x71;
+    let x73 = l5 * x19 - x20 * x71;
+    let x74 = x4 * x72 - x5 * x73;
+    let x75 = x5 * x72 + x4 * x73;
+    let pr16 = x2 * x21;
+    let pr45 = x28 * pr8;
+    let x76 = pr16 - pr45;
+    let x77 = x58.powi(2);
+    let x78 = x2 * (x41 - ic33 * x4);
+    let x79 = x42 - ic11 * x5;
+    let x80 = pr8 - x28 * pr16;
+    let x81 = ig31 * x80;
+    let x82 = x51 - x81;
+    let x83 = pr33 + x28 * pr28;
+    let x84 = ig31 * pr17 - ig33 * x80;
+    let x85 = ie22 * x11 + if22 * x11;
+    let x86 = ie33 + if11;
+    let x87 = ig31 * pr5;
+    let x88 = ig33 * pr5;
+    let x89 = ie22 + if22;
+    let x90 = x2 * (x15 - x16);
     let pr19 = u6 * id22;
-    let pr13 = u8 * if22;
-    let pr11 = x30 * x55;
-    let pr10 = x19 * x26;
-    let pr42 = ig22 * x80;
-    let pr33 = x4 * x30;
-    let pr1 = d3 * mf;
+    let pr14 = u8 * if22;
+    let pr12 = x33 * x58;
+    let pr11 = x22 * x29;
+    let pr43 = ig22 * x83;
+    let pr34 = x4 * x33;
+    let pr3 = d3 * mf;
     let pr4 = l6 * mg;
-    let pr2 = x0 * x3;
-    let pr3 = x1 * x3;
-    let pr22 = me * x7;
-    let pr23 = me * x61;
-    let pr24 = mf * x63;
-    let pr41 = mg * x65;
-    let pr31 = x2 * x66;
-    let pr43 = x19.powi(2) * x26.powi(2);
-    let pr34 = x5 * x7.powi(2);
-    let pr9 = x4 * x7;
-    let pr37 = u9 * pr4;
-    let pr25 = x0 * pr9;
-    let pr26 = x1 * pr9;
+    let pr0 = x0 * x3;
+    let pr1 = x1 * x3;
+    let pr23 = me * x7;
+    let pr24 = me * x64;
+    let pr25 = mf * x66;
+    let pr42 = mg * x68;
+    let pr32 = x2 * x69;
+    let pr44 = x22.powi(2) * x29.powi(2);
+    let pr35 = x5 * x7.powi(2);
+    let pr38 = u9 * pr4;
     out[0] = 0.5 * (u6.powi(2) * id22)
-        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x30.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x33.powi(2) + d3.powi(2) * mf))
         + 0.5 * (u8.powi(2) * if22)
         + u3
-            * (x3 * pr19 + x11 * pr13
+            * (x3 * pr19 + x11 * pr14
                 + 0.5
                     * (u3
-                        * (x9 * x42 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * x45 + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x43 + x44 + if11 * pr6 - x75) - x76 * pr14
-                                    + id11 * x2 + x26 * x79) + x3.powi(2) * (ic22 + id22 + x28)
-                            + mc * (x27 + x3.powi(2) * x24.powi(2))
-                            + me * (x53.powi(2) + x74) + mf * (x36 + x56.powi(2))
-                            + mg * (x57.powi(2) + x58.powi(2)) + ig22 * x80.powi(2)
-                            - x77 * x81))
+                                * (x4 * (x46 + x47 + if11 * pr6 - x78) - x79 * pr15
+                                    + id11 * x2 + x29 * x82) + x3.powi(2) * (ic22 + id22 + x31)
+                            + mc * (x30 + x3.powi(2) * x27.powi(2))
+                            + me * (x56.powi(2) + x77) + mf * (x39 + x59.powi(2))
+                            + mg * (x60.powi(2) + x61.powi(2)) + ig22 * x83.powi(2)
+                            - x80 * x84))
                 + u4
-                    * (x2 * x20 * pr21
-                        + x4 * (x2 * x76 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x82)
-                        + x5 * (x43 + x44 - x75) + me * (x55 * pr28 - pr0 * pr11)
-                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x58 * pr30 + x58 * pr40)
-                        + x25 * x79 - pr10 * pr42 - x81 * pr5)
+                    * (x2 * x23 * pr22
+                        + x4 * (x2 * x79 + if11 * (pr15 + x6 * x9) + x6 * x45 - x7 * x85)
+                        + x5 * (x46 + x47 - x78) + me * (x58 * pr29 - pr2 * pr12)
+                        + mf * (x38 * pr30 - x38 * pr21) + mg * (x61 * pr31 + x61 * pr41)
+                        + x28 * x82 - pr11 * pr43 - x84 * pr5)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x82 + x7 * (x40 + x41 + if11 * x9)
-                        + mc * (x3 * x20.powi(2) - x3 * x23 * x24)
-                        + me * (x3 * x55.powi(2) - x53 * x67)
-                        + mf * (x3 * x35.powi(2) - x34 * x56) + x18 * pr42 - x19 * x81
-                        - mg * (x57 * x71 - x3 * x58 * x72))
+                    * (x3 * (ic22 + id22) + x6 * x85 + x7 * (x43 + x44 + if11 * x9)
+                        + mc * (x3 * x23.powi(2) - x3 * x26 * x27)
+                        + me * (x3 * x58.powi(2) - x56 * x70)
+                        + mf * (x3 * x38.powi(2) - x37 * x59) + x21 * pr43 - x22 * x84
+                        - mg * (x60 * x74 - x3 * x61 * x75))
                 + u7
-                    * (x43 + x83 * pr6
-                        + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
-                        + (x7 * (x4 * x56 - x35 * pr17) + x35 * pr7) * pr1)
-                + u9 * (x48 - x78 + (x58 * pr44 - x58 * pr15 - x57 * pr10) * pr4)
+                    * (x46 + x86 * pr6
+                        + me * (x7 * (x56 * pr34 - pr12 * pr18) + pr7 * pr12)
+                        + (x7 * (x4 * x59 - x38 * pr18) + x38 * pr7) * pr3)
+                + u9 * (x51 - x81 + (x61 * pr45 - x61 * pr16 - x60 * pr11) * pr4)
                 - u1
-                    * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
-                        + me * (x0 * x53 + x1 * x55) + mf * (x0 * x56 + x1 * x35)
-                        + mg * (x0 * x57 + x1 * x58))
+                    * (pr0 * pr13 + mc * (x1 * x23 + x27 * pr0)
+                        + me * (x0 * x56 + x1 * x58) + mf * (x0 * x59 + x1 * x38)
+                        + mg * (x0 * x60 + x1 * x61))
                 - u2
-                    * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
-                        - me * (x0 * x55 - x1 * x53) - mf * (x0 * x35 - x1 * x56)
-                        - mg * (x0 * x58 - x1 * x57)))
+                    * (pr1 * pr13 - mc * (x0 * x23 - x27 * pr1)
+                        - me * (x0 * x58 - x1 * x56) - mf * (x0 * x38 - x1 * x59)
+                        - mg * (x0 * x61 - x1 * x60)))
         + u5
-            * (pr19 + x6 * pr13
+            * (pr19 + x6 * pr14
                 + u1
-                    * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
-                        + me * (x0 * x67 - x55 * pr3) + mg * (x0 * x71 - x72 * pr3))
+                    * (mc * (x0 * x26 - x23 * pr1) + mf * (x0 * x37 - x38 * pr1)
+                        + me * (x0 * x70 - x58 * pr1) + mg * (x0 * x74 - x75 * pr1))
                 + u2
-                    * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
-                        + me * (x1 * x67 + x55 * pr2) + mg * (x1 * x71 + x72 * pr2))
+                    * (mc * (x1 * x26 + x23 * pr0) + mf * (x1 * x37 + x38 * pr0)
+                        + me * (x1 * x70 + x58 * pr0) + mg * (x1 * x74 + x75 * pr0))
                 + u4
-                    * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
-                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x85 - x72 * pr4))
+                    * (x7 * (x48 + x49 - x38 * pr3 - (ie22 - if11 + if22) * pr9)
+                        - pr12 * pr23 - ig22 * x22 * pr5 - x22 * (x53 - x88 - x75 * pr4))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x27 + x23.powi(2))
-                            + mf * (x34.powi(2) + x36) + ig22 * x18.powi(2)
-                            + ig33 * x19.powi(2) + x6.powi(2) * x86
-                            + x7.powi(2) * (ie11 + if11) + me * (x74 + x67.powi(2))
-                            + mg * (x71.powi(2) + x72.powi(2))))
+                        * (ic22 + id22 + mc * (x30 + x26.powi(2))
+                            + mf * (x37.powi(2) + x39) + ig22 * x21.powi(2)
+                            + ig33 * x22.powi(2) + x6.powi(2) * x89
+                            + x7.powi(2) * (ie11 + if11) + me * (x77 + x70.powi(2))
+                            + mg * (x74.powi(2) + x75.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x67 * pr33 + x5 * pr11) * pr22
-                        - x7 * (x4 * x34 + x5 * x35) * pr1)
-                - u9 * (ig31 * x19 - (x71 * pr10 + x19 * x25 * x72) * pr4))
+                    * (ie31 * x7 - (x70 * pr34 + x5 * pr12) * pr23
+                        - x7 * (x4 * x37 + x5 * x38) * pr3)
+                - u9 * (ig31 * x22 - (x74 * pr11 + x22 * x28 * x75) * pr4))
         + u4
-            * (u1 * (x1 * pr23 + x1 * pr24 - x1 * pr41 - x1 * pr31)
-                + u2 * (x0 * pr31 + x0 * pr41 - x0 * pr23 - x0 * pr24)
+            * (u1 * (x1 * pr24 + x1 * pr25 - x1 * pr42 - x1 * pr32)
+                + u2 * (x0 * pr32 + x0 * pr42 - x0 * pr24 - x0 * pr25)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x24.powi(2) + x28
+                        * (id11 + mc * x27.powi(2) + x31
                             + x4
-                                * (ic11 * x4 + x38
-                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x86)
-                                    + x6 * (x45 + x46))
-                            + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2) * x30.powi(2) + x60.powi(2))
-                            + mf * (d3.powi(2) * x7.powi(2) + x62.powi(2))
-                            + mg * (l6.powi(2) * x19.powi(2) + x64.powi(2))
-                            + x25 * (x49 - x84) + ig22 * pr43 - (x50 - x85) * pr5))
+                                * (ic11 * x4 + x41
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x89)
+                                    + x6 * (x48 + x49))
+                            + x5 * (x42 + ic33 * x5 + x50 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2) * x33.powi(2) + x63.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x65.powi(2))
+                            + mg * (l6.powi(2) * x22.powi(2) + x67.powi(2))
+                            + x28 * (x52 - x87) + ig22 * pr44 - (x53 - x88) * pr5))
                 + u7
-                    * (x47 + x5 * x83 + me * (x60 * pr36 + x30.powi(2) * pr34)
-                        + (d3 * pr34 + x6 * x62) * pr1)
-                + u9 * (x49 - x84 + (l6 * x19.powi(2) * x25 - x18 * x64) * pr4)
-                - pr9 * pr13)
+                    * (x50 + x5 * x86 + me * (x63 * pr37 + x33.powi(2) * pr35)
+                        + (d3 * pr35 + x6 * x65) * pr3)
+                + u9 * (x52 - x87 + (l6 * x22.powi(2) * x28 - x21 * x67) * pr4)
+                - pr10 * pr14)
         + u1
-            * (0.5 * (u1 * x51) + (x1 * x73 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 + x1 * x52) + (pr25 + x1 * x10) * pr1))
+            * (0.5 * (u1 * x54) + (x1 * x76 + x0 * pr11) * pr38
+                - u7 * (me * (x33 * pr26 + x1 * x55) + x17 * pr3))
         + u2
-            * (0.5 * (u2 * x51)
-                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 - x0 * x52))
-                + (x1 * pr10 - x0 * x73) * pr37)
+            * (0.5 * (u2 * x54) + u7 * (x18 * pr3 - me * (x33 * pr27 - x0 * x55))
+                + (x1 * pr11 - x0 * x76) * pr38)
         + 0.5
             * (u9.powi(2)
                 * (ig11
                     + l6.powi(2) * mg
-                        * (x18.powi(2) + pr43 + x19.powi(2) * x25.powi(2))));
-    out[1] = g * x2 * pr12 + 0.5 * (q9.powi(2) * k9) + mc * g * (x12 - x2 * x23)
-        + me * g * (x12 - l4 * pr6 - x9 * x30 + x87) + mf * g * (x12 - d3 * x9 + x87)
-        + g * mg * (x12 - l5 * pr16 - x2 * pr38 + l6 * x77);
+                        * (x21.powi(2) + pr44 + x22.powi(2) * x28.powi(2))));
+    out[1] = g * x2 * pr13 + 0.5 * (q9.powi(2) * k9) + mc * g * (x13 - x2 * x26)
+        + me * g * (x13 - l4 * pr6 - x9 * x33 + x90) + mf * g * (x13 - d3 * x9 + x90)
+        + g * mg * (x13 - l5 * pr17 - x2 * pr39 + l6 * x80);
+    let pr20 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr9 + x0 * x8) - x18 * pr20 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr9 - x1 * x8) - x17 * pr20 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -3180,50 +3214,50 @@ pub fn dynamics_jacobian(
     let pr43 = rf * x7;
     let pr232 = x13 * pr43;
     let x25 = pr232 * ir0;
-    let x26 = lam_.cos();
-    let x27 = lam_.sin();
-    let x28 = q9.cos();
-    let x29 = q9.sin();
-    let x30 = d4_lean * x27;
-    let x31 = d4_lean * x26;
-    let pr24 = u5 * x4;
-    let x32 = d2 * pr24;
-    let pr1 = x4 * x7;
-    let pr105 = u7 * d3;
-    let x33 = pr1 * pr105;
-    let x34 = d1 + x24 + x25;
-    let x35 = x5 * x34;
-    let x36 = d2 * pr19;
-    let x37 = d3 * x12;
-    let x38 = l1 * x4;
-    let x39 = l2 * x5;
-    let x40 = x38 + x39;
-    let x41 = l2 * x4;
-    let x42 = l1 * x5;
-    let x43 = x41 - x42;
-    let x44 = u3 * x40;
-    let x45 = rr - x41 + x42;
     let pr196 = x1 * x4;
     let pr16 = x0 * x3;
-    let x46 = pr196 + x5 * pr16;
+    let x26 = pr196 + x5 * pr16;
     let pr8 = x3 * x4;
     let pr200 = x1 * pr8;
-    let x47 = x0 * x5 + pr200;
+    let x27 = x0 * x5 + pr200;
     let pr194 = x0 * pr8;
-    let x48 = x1 * x5 - pr194;
-    let x49 = x1 * x40;
-    let x50 = x0 * x40;
-    let x51 = x4 * x26;
-    let x52 = x5 * x27;
+    let x28 = x1 * x5 - pr194;
+    let x29 = lam_.cos();
+    let x30 = lam_.sin();
+    let x31 = q9.cos();
+    let x32 = q9.sin();
+    let x33 = d4_lean * x30;
+    let x34 = d4_lean * x29;
+    let pr24 = u5 * x4;
+    let x35 = d2 * pr24;
+    let pr1 = x4 * x7;
+    let pr105 = u7 * d3;
+    let x36 = pr1 * pr105;
+    let x37 = d1 + x24 + x25;
+    let x38 = x5 * x37;
+    let x39 = d2 * pr19;
+    let x40 = d3 * x12;
+    let x41 = l1 * x4;
+    let x42 = l2 * x5;
+    let x43 = x41 + x42;
+    let x44 = l2 * x4;
+    let x45 = l1 * x5;
+    let x46 = x44 - x45;
+    let x47 = u3 * x43;
+    let x48 = rr - x44 + x45;
+    let x49 = x1 * x43;
+    let x50 = x0 * x43;
+    let x51 = x4 * x29;
+    let x52 = x5 * x30;
     let x53 = x51 + x52;
-    let x54 = x4 * x27;
-    let x55 = x5 * x26;
+    let x54 = x4 * x30;
+    let x55 = x5 * x29;
     let x56 = x54 - x55;
-    let pr115 = x2 * x28;
-    let pr116 = x2 * x29;
+    let pr115 = x2 * x31;
+    let pr116 = x2 * x32;
     let pr17 = x1 * x3;
-    let x57 = mc * (x0 * x43 - x40 * pr17);
-    let x58 = mc * (x1 * x43 + x40 * pr16);
+    let x57 = mc * (x0 * x46 - x43 * pr17);
+    let x58 = mc * (x1 * x46 + x43 * pr16);
     let pr15 = x4 * x6;
     let x59 = l3 * pr15;
     let x60 = l4 * x5;
@@ -3267,20 +3301,20 @@ pub fn dynamics_jacobian(
     let pr22 = x2 * x56;
     let x89 = l5 * pr22;
     let x90 = l5 * x56;
-    let x91 = l5 * x26;
-    let pr58 = l6 * x28;
-    let x92 = x27 * pr58;
-    let x93 = l5 * x27;
-    let x94 = x26 * pr58;
+    let x91 = l5 * x29;
+    let pr58 = l6 * x31;
+    let x92 = x30 * pr58;
+    let x93 = l5 * x30;
+    let x94 = x29 * pr58;
     let x95 = u9 * pr58;
-    let pr20 = l6 * x29;
-    let pr236 = u9 * x27;
+    let pr20 = l6 * x32;
+    let pr236 = u9 * x30;
     let x96 = pr20 * pr236;
-    let pr235 = u9 * x26;
+    let pr235 = u9 * x29;
     let x97 = pr20 * pr235;
     let x98 = u9 * pr115;
-    let x99 = x31 + x93 + x94;
-    let x100 = x30 - x91 + x92;
+    let x99 = x34 + x93 + x94;
+    let x100 = x33 - x91 + x92;
     let pr213 = x3 * pr20;
     let x101 = u9.powi(2) * pr20;
     let pr6 = u3 * x2;
@@ -3387,13 +3421,13 @@ pub fn dynamics_jacobian(
     let x185 = if11 * x10;
     let pr56 = if22 * x13;
     let x186 = u4 * x53;
-    let pr63 = u5 * x28;
-    let pr38 = u5 * x29;
+    let pr63 = u5 * x31;
+    let pr38 = u5 * x32;
     let x187 = u9 + x56 * pr6 + x186;
     let x188 = x53 * x187;
     let x189 = x56 * x187;
     let pr85 = x3 * u9;
-    let x190 = x28 * pr85;
+    let x190 = x31 * pr85;
     let x191 = ig11 * x187;
     let x192 = ig31 * x187;
     let pr136 = ig31 * x53;
@@ -3401,7 +3435,7 @@ pub fn dynamics_jacobian(
     let x194 = x4 * d5;
     let x195 = x5 * d4_lateral;
     let x196 = rr - x194 + x195;
-    let x197 = mc * x40;
+    let x197 = mc * x43;
     let pr26 = x3 * x84;
     let pr9 = x6 * x72;
     let pr119 = x2 * pr9;
@@ -3419,7 +3453,7 @@ pub fn dynamics_jacobian(
     let x208 = x3 * x207;
     let x209 = x20 + x208;
     let x210 = x1 * x84;
-    let pr10 = x28 * x53;
+    let pr10 = x31 * x53;
     let x211 = x3 * pr10;
     let x212 = pr116 + x211;
     let pr91 = d4_lean * x53;
@@ -3427,12 +3461,12 @@ pub fn dynamics_jacobian(
     let x214 = x3 * x213;
     let x215 = l6 * x212;
     let x216 = x214 - x215;
-    let pr2 = x28 * x56;
+    let pr2 = x31 * x56;
     let x217 = l6 * pr2;
     let x218 = d4_lean * x56;
     let x219 = x87 - x217 - x218;
     let pr39 = rr * md;
-    let x220 = pr16 * pr39 + mc * (x49 + x45 * pr16) + me * (x0 * x202 + x206)
+    let x220 = pr16 * pr39 + mc * (x49 + x48 * pr16) + me * (x0 * x202 + x206)
         + mf * (x0 * x209 + x210) + mg * (x0 * x216 + x1 * x219);
     let x221 = x5 * x203;
     let x222 = rr - x73 + x221;
@@ -3446,7 +3480,7 @@ pub fn dynamics_jacobian(
     let x227 = rr - x90 - pr91 - x226;
     let x228 = x2 * x227;
     let x229 = pr213 + x228;
-    let pr44 = mc * x45;
+    let pr44 = mc * x48;
     let x230 = pr44 + pr39;
     let pr108 = me * x1;
     let pr110 = mf * x225;
@@ -3455,9 +3489,9 @@ pub fn dynamics_jacobian(
     let x231 = x223 * pr108 + x1 * pr110 - x1 * pr93 - x230 * pr51;
     let x232 = x73 - x221;
     let x233 = d4_lean + pr58;
-    let x234 = x26 * x233;
+    let x234 = x29 * x233;
     let x235 = x93 + x234;
-    let x236 = x27 * x233;
+    let x236 = x30 * x233;
     let x237 = x91 - x236;
     let x238 = x4 * x235;
     let x239 = x5 * x237;
@@ -3470,14 +3504,14 @@ pub fn dynamics_jacobian(
     let pr12 = d3 * mf;
     let x246 = (x0 * pr1 + x1 * x12) * pr12;
     let x247 = me * (x75 + x1 * x198) + x246;
-    let pr3 = x29 * x53;
+    let pr3 = x32 * x53;
     let x248 = x3 * pr3;
     let x249 = pr115 - x248;
-    let pr0 = x29 * x56;
+    let pr0 = x32 * x56;
     let x250 = x1 * x249 + x0 * pr0;
     let x251 = x0 * x205;
     let x252 = x0 * x84;
-    let x253 = pr17 * pr39 - mc * (x50 - x45 * pr17) - me * (x251 - x1 * x202)
+    let x253 = pr17 * pr39 - mc * (x50 - x48 * pr17) - me * (x251 - x1 * x202)
         - mf * (x252 - x1 * x209) - mg * (x0 * x219 - x1 * x216);
     let pr45 = x0 * x2;
     let pr107 = me * x0;
@@ -3493,9 +3527,9 @@ pub fn dynamics_jacobian(
     let pr177 = ic11 * x5;
     let x262 = pr179 - pr177;
     let x263 = x2 * x262;
-    let x264 = x3 * x29 - x2 * pr10;
+    let x264 = x3 * x32 - x2 * pr10;
     let x265 = ig11 * pr22 - ig31 * x264;
-    let x266 = x3 * x28 + x2 * pr3;
+    let x266 = x3 * x31 + x2 * pr3;
     let pr137 = ig31 * pr22;
     let x267 = pr137 - ig33 * x264;
     let x268 = x56 * x265;
@@ -3506,20 +3540,20 @@ pub fn dynamics_jacobian(
     let x273 = pr136 - x272;
     let x274 = ie22 - if11 + if22;
     let x275 = x5 * x84;
-    let x276 = x3 * x43;
-    let pr161 = u5 * x43;
+    let x276 = x3 * x46;
+    let pr161 = u5 * x46;
     let x277 = u3 * (x15 - x276) - 2.0 * pr161;
-    let x278 = u4.powi(2) * x45;
+    let x278 = u4.powi(2) * x48;
     let x279 = x277 * pr4;
-    let x280 = u5.powi(2) * x43;
+    let x280 = u5.powi(2) * x46;
     let x281 = x278 + x279 - x280;
     let pr60 = u4 * rr;
-    let x282 = pr60 + u4 * x45;
-    let x283 = u5.powi(2) * x40;
+    let x282 = pr60 + u4 * x48;
+    let x283 = u5.powi(2) * x43;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x284 = u3 * (x44 + 2.0 * (x40 * pr42) - x43 * pr11 + x2 * x282) + x283;
-    let pr102 = u4 * x40;
+    let x284 = u3 * (x47 + 2.0 * (x43 * pr42) - x46 * pr11 + x2 * x282) + x283;
+    let pr102 = u4 * x43;
     let x285 = u5 * pr102;
     let x286 = x277 * pr6;
     let x287 = 2.0 * x285 - x286;
@@ -3582,7 +3616,7 @@ pub fn dynamics_jacobian(
     let x337 = x3 * x309 + x2 * x336;
     let x338 = x79 * pr13;
     let pr101 = u3 * x209;
-    let x339 = x32 - 2.0 * x33 + x299 - pr101 - x338;
+    let x339 = x35 - 2.0 * x36 + x299 - pr101 - x338;
     let x340 = x68 - 2.0 * x78;
     let x341 = u4 * (2.0 * x77 + u4 * x224);
     let pr167 = u7.powi(2) * x6;
@@ -3628,7 +3662,7 @@ pub fn dynamics_jacobian(
     let pr29 = l6 * pr0;
     let x379 = u9 * pr29;
     let x380 = x370 + x374 + x375 - u3 * (x15 - x88 - x215 - x376) + x377 + x378 + x379;
-    let x381 = u4 * x29;
+    let x381 = u4 * x32;
     let x382 = u4 * (x361 - x365 + x366 + x367 - x368 - l6 * (x363 + x381));
     let x383 = x380 * pr6;
     let x384 = x101 - x382 + x383;
@@ -3742,19 +3776,19 @@ pub fn dynamics_jacobian(
     let x480 = x473 * pr3;
     let x481 = x475 * pr10;
     let x482 = x189 + x480 - x481;
-    let x483 = x28 * x473 + x29 * x475;
-    let pr248 = x29 * x473;
-    let x484 = x28 * x475;
+    let x483 = x31 * x473 + x32 * x475;
+    let pr248 = x32 * x473;
+    let x484 = x31 * x475;
     let x485 = pr248 - x484;
-    let x486 = x27 * x187 + x26 * x485;
-    let x487 = x26 * x187 - x27 * x485;
+    let x486 = x30 * x187 + x29 * x485;
+    let x487 = x29 * x187 - x30 * x485;
     let x488 = x476 * pr2;
     let x489 = x212 * x479;
     let x490 = x483 * pr10;
-    let x491 = x27 * x486;
-    let x492 = x26 * x487;
+    let x491 = x30 * x486;
+    let x492 = x29 * x487;
     let x493 = u9 + x491 + x492;
-    let x494 = u4 * (x371 + x372 + x29 * x482 + x490) + u9 * x473 - x493 * pr63
+    let x494 = u4 * (x371 + x372 + x32 * x482 + x490) + u9 * x473 - x493 * pr63
         - u3 * (x190 - x469 + x470 + x488 + x489);
     let pr157 = u4 * x56;
     let x495 = x56 * x479;
@@ -3762,8 +3796,8 @@ pub fn dynamics_jacobian(
     let x497 = x53 * pr54;
     let x498 = x53 * x476;
     let x499 = x56 * x483;
-    let x500 = x26 * x486;
-    let x501 = x27 * x487;
+    let x500 = x29 * x486;
+    let x501 = x30 * x487;
     let x502 = u3 * (x3 * x496 + x497 - x498) - u4 * (pr104 + x499) - u5 * (x500 - x501);
     let x503 = x192 - ig33 * x475;
     let pr134 = ig22 * x473;
@@ -3777,8 +3811,8 @@ pub fn dynamics_jacobian(
     let x511 = x249 * x479;
     let x512 = x476 * pr0;
     let x513 = x483 * pr3;
-    let x514 = u4 * (x509 - x510 + x513 - x28 * x482) + u9 * x475 - x493 * pr38
-        - u3 * (x29 * pr85 - u4 * x249 - x508 - x511 + x512);
+    let x514 = u4 * (x509 - x510 + x513 - x31 * x482) + u9 * x475 - x493 * pr38
+        - u3 * (x32 * pr85 - u4 * x249 - x508 - x511 + x512);
     let pr247 = ig31 * x475;
     let x515 = x191 - pr247;
     let x516 = ig22 * x514;
@@ -3808,7 +3842,7 @@ pub fn dynamics_jacobian(
     let x538 = x313 * pr46;
     let x539 = x537 + x538;
     let x540 = l3 * x12;
-    let x541 = x37 + x540;
+    let x541 = x40 + x540;
     let x542 = u9 * pr116;
     let x543 = u3 * x12;
     let x544 = ie11 * x9;
@@ -3854,7 +3888,7 @@ pub fn dynamics_jacobian(
     let x582 = ie31 * pr33;
     let x583 = ig11 * x56;
     let x584 = ig31 * x56;
-    let x585 = 2.0 * pr102 + 2.0 * (x43 * pr6);
+    let x585 = 2.0 * pr102 + 2.0 * (x46 * pr6);
     let x586 = 2.0 * x68 - 2.0 * x78;
     let x587 = x4 * pr64;
     let x588 = x109 * pr19;
@@ -3899,7 +3933,7 @@ pub fn dynamics_jacobian(
     let x623 = x621 + x622;
     let x624 = x6.powi(2);
     let x625 = x6 * pr84;
-    let x626 = u9 * x29;
+    let x626 = u9 * x32;
     let x627 = ie33 * x133;
     let x628 = ie33 * x132;
     let x629 = if11 * x174;
@@ -3907,7 +3941,7 @@ pub fn dynamics_jacobian(
     let x630 = x2 * pr181;
     let pr182 = id22 * x604;
     let x631 = x56.powi(2) + x53.powi(2);
-    let pr117 = x2 * x43;
+    let pr117 = x2 * x46;
     let x632 = x16 - pr117;
     let x633 = x2 * pr91;
     let pr239 = l6 * x264;
@@ -3917,8 +3951,8 @@ pub fn dynamics_jacobian(
     let x637 = lam_2 + lam_4;
     let pr75 = u3.powi(2) * x3;
     let x638 = x632 * pr75;
-    let pr253 = x40 * pr54;
-    let x639 = x43 * pr14 + 2.0 * pr253 - x3 * x282;
+    let pr253 = x43 * pr54;
+    let x639 = x46 * pr14 + 2.0 * pr253 - x3 * x282;
     let pr74 = u3.powi(2) * x2;
     let x640 = x632 * pr74;
     let x641 = x279 - x640;
@@ -3966,11 +4000,11 @@ pub fn dynamics_jacobian(
     let pr173 = me * x670;
     let pr176 = mf * x652;
     let x672 = x2 * pr44 + x2 * pr39 + pr244 - pr173 - pr176;
-    let x673 = x40 * pr4;
-    let x674 = 2.0 * (u5 * x40) + x673;
-    let x675 = x283 + u4.powi(2) * x40 + x674 * pr4;
-    let pr98 = u3 * x43;
-    let x676 = x280 + u3 * (pr98 + 2.0 * (x40 * pr11) + 2.0 * (x43 * pr42));
+    let x673 = x43 * pr4;
+    let x674 = 2.0 * (u5 * x43) + x673;
+    let x675 = x283 + u4.powi(2) * x43 + x674 * pr4;
+    let pr98 = u3 * x46;
+    let x676 = x280 + u3 * (pr98 + 2.0 * (x43 * pr11) + 2.0 * (x46 * pr42));
     let x677 = 2.0 * (u4 * pr161) - x674 * pr6;
     let x678 = x3 * x675 - x2 * x677;
     let x679 = x3 * x61;
@@ -3995,10 +4029,10 @@ pub fn dynamics_jacobian(
     let x694 = x352 + x353 + x692 + x693;
     let pr100 = u3 * x81;
     let x695 = u3
-        * (pr100 + x686 + x3 * (x32 - x338) - x3 * (x33 + x685)
+        * (pr100 + x686 + x3 * (x35 - x338) - x3 * (x36 + x685)
             + x2 * (u4 * x84 + x684));
     let x696 = x343 - x345 - x695;
-    let x697 = x691 * pr6 - u4 * (x32 - 2.0 * x33 + x299 - x338);
+    let x697 = x691 * pr6 - u4 * (x35 - 2.0 * x36 + x299 - x338);
     let x698 = x3 * x694 + x2 * x697;
     let x699 = d4_lean * pr31;
     let x700 = x3 * (x87 - x217);
@@ -4016,10 +4050,10 @@ pub fn dynamics_jacobian(
     let x709 = x2 * x702 - x3 * x708;
     let pr242 = mg * x219;
     let x710 = x197 + pr109 + pr174 + pr242;
-    let x711 = mc * (x50 + x43 * pr17) + mf * (x252 + x81 * pr17)
+    let x711 = mc * (x50 + x46 * pr17) + mf * (x252 + x81 * pr17)
         + me * (x251 + x232 * pr17) + mg * (x240 * pr17 + x0 * x243);
     let pr66 = mf * pr7;
-    let x712 = x47 * pr66;
+    let x712 = x27 * pr66;
     let pr28 = x5 * x72;
     let pr172 = me * x7;
     let x713 = (x72 * pr200 + x0 * pr28) * pr172 + x712;
@@ -4055,20 +4089,20 @@ pub fn dynamics_jacobian(
     let x733 = x731 + x732;
     let x734 = x3 * x728 - x2 * x733;
     let pr81 = me * pr5;
-    let x735 = x712 + x47 * pr81;
+    let x735 = x712 + x27 * pr81;
     let x736 = x526 + pr9 * pr19;
     let pr190 = x0 * x4;
     let x737 = me * (pr9 * pr190 - x1 * x736) + (x0 * pr15 - x1 * x9) * pr12;
     let x738 = x257 - me * (x76 - x0 * x541);
     let pr151 = u3 * x249;
     let x739 = u5 * pr50 + l6 * (x509 - 2.0 * x510 - pr151);
-    let x740 = u4 * x28;
+    let x740 = u4 * x31;
     let x741 = u9.powi(2) * pr58 + u4 * (u5 * pr29 + l6 * (x505 + 2.0 * x506 + x740))
         - x739 * pr6;
     let x742 = u4 * x266;
     let x743 = x3 * x507;
-    let x744 = 2.0 * (x28 * pr235) + x27 * pr38;
-    let x745 = 2.0 * (x28 * pr236) - x26 * pr38;
+    let x744 = 2.0 * (x31 * pr235) + x30 * pr38;
+    let x745 = 2.0 * (x31 * pr236) - x29 * pr38;
     let x746 = u9 * x212;
     let pr73 = u3 * pr0;
     let pr240 = l6 * x744;
@@ -4084,18 +4118,18 @@ pub fn dynamics_jacobian(
     let x753 = x230 * pr16 + x527 * pr107 + x0 * pr175 - x0 * pr243;
     let x754 = x668 * pr107 + x0 * pr231;
     let x755 = x57 + x85 + x244 + mg * (x0 * x703 - x219 * pr17);
-    let x756 = mc * (x49 - x43 * pr16) + mf * (x210 - x81 * pr16)
+    let x756 = mc * (x49 - x46 * pr16) + mf * (x210 - x81 * pr16)
         + me * (x206 - x232 * pr16) - mg * (x240 * pr16 - x1 * x243);
-    let x757 = x48 * pr66;
+    let x757 = x28 * pr66;
     let x758 = (x1 * pr28 - x72 * pr194) * pr172 + x757;
     let x759 = x1 * pr3 - pr0 * pr16;
     let x760 = x246 + me * (x75 + x1 * x541);
-    let x761 = x757 + x48 * pr81;
+    let x761 = x757 + x28 * pr81;
     let x762 = me * (pr9 * pr196 + x0 * x736) + (x1 * pr15 + x0 * x9) * pr12;
     let x763 = x1 * pr50 - pr16 * pr29;
     let x764 = x0 * x212 + x1 * pr2;
-    let x765 = x40 * x287;
-    let x766 = x40 * (x286 + x638);
+    let x765 = x43 * x287;
+    let x766 = x43 * (x286 + x638);
     let x767 = x205 * x645;
     let x768 = x205 * x336;
     let x769 = x84 * x359;
@@ -4184,21 +4218,21 @@ pub fn dynamics_jacobian(
     let x833 = x53 * pr31 + pr257 - x212 * pr2;
     let pr87 = x3 * x56.powi(2);
     let x834 = pr87 - x249 * pr3 + x212 * pr10;
-    let x835 = x28 * x249;
-    let x836 = x29 * x212;
+    let x835 = x31 * x249;
+    let x836 = x32 * x212;
     let x837 = x835 + x836;
-    let x838 = x29 * x249 - x28 * x212;
-    let x839 = x27 * pr31 - x26 * x838;
-    let x840 = x27 * x838 + x26 * pr31;
+    let x838 = x32 * x249 - x31 * x212;
+    let x839 = x30 * pr31 - x29 * x838;
+    let x840 = x30 * x838 + x29 * pr31;
     let x841 = u9 * x249;
-    let pr145 = u3 * x27;
-    let pr144 = u3 * x26;
+    let pr145 = u3 * x30;
+    let pr144 = u3 * x29;
     let x842 = x839 * pr145 + x840 * pr144;
     let pr155 = u3 * x834;
     let pr156 = u3 * x837;
     let x843 = u3
         * (x98 + x386 - x387 - x841 - u3 * x212 * x833 + x832 * pr2 - x264 * x479)
-        + u4 * (x29 * pr155 - pr10 * pr156) - x842 * pr63;
+        + u4 * (x32 * pr155 - pr10 * pr156) - x842 * pr63;
     let pr99 = u3 * x56;
     let x844 = u3 * (x2 * x496 - x53 * x832 - x3 * (pr162 + x833 * pr99))
         + u5 * (x839 * pr144 - x840 * pr145) - u4 * x837 * pr99;
@@ -4214,13 +4248,13 @@ pub fn dynamics_jacobian(
     let x853 = u3 * (x212 * x515 - x503 * pr31)
         + ig22
             * (u3 * (x542 + x742 + x743 - x746 + x266 * x479 + x833 * pr151 + x832 * pr0)
-                - u4 * (pr3 * pr156 + x28 * pr155) - x842 * pr38) - u3 * x187 * x845
+                - u4 * (pr3 * pr156 + x31 * pr155) - x842 * pr38) - u3 * x187 * x845
         - u3 * x475 * x852;
     let x854 = u3 * (x249 * x515 - ig22 * (x187 * x249 - x473 * pr31)) + ig33 * x843
         + ig31 * x844 - x852 * pr152;
     let x855 = x547 - x548 + x3 * x260;
     let x856 = ie22 * x12 + if22 * x12;
-    let pr52 = x3 * x40;
+    let pr52 = x3 * x43;
     let pr27 = x3 * x205;
     let pr68 = x2 * x205;
     let pr67 = x2 * x84;
@@ -4231,10 +4265,10 @@ pub fn dynamics_jacobian(
         + me * (x222 * pr27 + pr5 * pr68) + mf * (x224 * pr26 + pr7 * pr67)
         + mg * (x227 * pr32 - pr20 * pr47) + x53 * x852 + ig22 * pr257 - x845 * pr2
         - x5 * x855;
-    let pr133 = ig22 * x28;
+    let pr133 = ig22 * x31;
     let x858 = x2 * (ic22 + id22) + x6 * x856 + x7 * (x544 - x545 + if11 * x9)
-        + mc * (x2 * x40.powi(2) - x45 * pr117) + me * (x2 * x205.powi(2) + x232 * x670)
-        + mf * (x2 * x84.powi(2) + x81 * x652) + x249 * pr133 + x29 * x845
+        + mc * (x2 * x43.powi(2) - x48 * pr117) + me * (x2 * x205.powi(2) + x232 * x670)
+        + mf * (x2 * x84.powi(2) + x81 * x652) + x249 * pr133 + x32 * x845
         - mg * (x240 * x671 - x243 * pr47);
     let x859 = x6 * pr26;
     let pr138 = x72 * x205;
@@ -4242,7 +4276,7 @@ pub fn dynamics_jacobian(
     let x860 = x547 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x670 * pr36))
         - (x859 + x7 * (x84 * pr25 + x4 * x652)) * pr12 - x270 * pr8;
     let pr23 = l6 * mg;
-    let x861 = x550 + x851 - (pr3 * pr47 + x28 * pr32 - x671 * pr0) * pr23;
+    let x861 = x550 + x851 - (pr3 * pr47 + x31 * pr32 - x671 * pr0) * pr23;
     let x862 = x12.powi(2) * ir0;
     let pr230 = x12.powi(2) * x13.powi(2);
     let x863 = pr230 * ir0.powi(3);
@@ -4257,8 +4291,8 @@ pub fn dynamics_jacobian(
     let pr79 = rr.powi(2) * md;
     let pr159 = u4 * pr79;
     let x868 = pr181 + 2.0 * pr159;
-    let x869 = x43 * x281;
-    let x870 = x40 * x675;
+    let x869 = x46 * x281;
+    let x870 = x43 * x675;
     let x871 = x232 * x309;
     let x872 = x205 * x681;
     let x873 = x84 * x694;
@@ -4329,16 +4363,16 @@ pub fn dynamics_jacobian(
     let x928 = x212 * x925;
     let x929 = x189 + x480 - x481 + x53 * x563 - x923 * pr0 - x925 * pr2;
     let x930 = x188 + x477 - x478 - x564 - x923 * pr3 - x925 * pr10;
-    let x931 = x28 * x923 - x29 * x925;
-    let x932 = x29 * x923 + x28 * x925;
-    let x933 = x27 * x563 + x26 * x932;
-    let x934 = x26 * x563 - x27 * x932;
+    let x931 = x31 * x923 - x32 * x925;
+    let x932 = x32 * x923 + x31 * x925;
+    let x933 = x30 * x563 + x29 * x932;
+    let x934 = x29 * x563 - x30 * x932;
     let x935 = x926 + x927 - x928 - x3 * x479;
-    let x936 = x27 * x933 + x26 * x934;
+    let x936 = x30 * x933 + x29 * x934;
     let x937 = u3 * (x2 * x373 + pr2 * pr14 + x212 * x929 - x476 * pr10 - x935 * pr2)
         + x936 * pr63 - u9 * x923
-        - u4 * (x362 - x363 - x29 * x930 + x483 * pr2 + x931 * pr10);
-    let x938 = u5 * (x26 * x933 - x27 * x934) - u4 * (pr162 + x53 * x483 - x56 * x931)
+        - u4 * (x362 - x363 - x32 * x930 + x483 * pr2 + x931 * pr10);
+    let x938 = u5 * (x29 * x933 - x30 * x934) - u4 * (pr162 + x53 * x483 - x56 * x931)
         - u3
             * (x661 - x3 * (x186 - x56 * x929 + x53 * x479) + x53 * (x926 + x927 - x928)
                 - x56 * x476);
@@ -4353,7 +4387,7 @@ pub fn dynamics_jacobian(
     let x947 = ig22
         * (u3 * (x2 * (x509 - x510) + pr0 * pr14 - x249 * x929 - x476 * pr3 - x935 * pr0)
             + x936 * pr38 + u9 * x925
-            - u4 * (x505 + x506 + x28 * x930 + x483 * pr0 + x931 * pr3)) + x503 * x563
+            - u4 * (x505 + x506 + x31 * x930 + x483 * pr0 + x931 * pr3)) + x503 * x563
         + x187 * x939 + x475 * x946 - x515 * x925;
     let x948 = ig33 * x937 - ig31 * x938 + x473 * x946 + x515 * x923
         - ig22 * (x473 * x563 + x187 * x923);
@@ -4363,7 +4397,7 @@ pub fn dynamics_jacobian(
     let pr202 = x2 * x53;
     let pr94 = ig22 * x266;
     let pr207 = x2 * x273;
-    let pr245 = ig22 * x29.powi(2);
+    let pr245 = ig22 * x32.powi(2);
     let x952 = x268 + x4 * (x166 + x167 - x261 - x950 - x170 * pr57)
         + me * (x2 * (x205.powi(2) + x222 * x232) - x232 * pr121)
         + mf * (x2 * (x84.powi(2) + x81 * x224) - x81 * pr122)
@@ -4371,9 +4405,9 @@ pub fn dynamics_jacobian(
         + pr3 * pr94 + x267 * pr10 + pr2 * pr207
         - x5 * (x263 - x7 * (x165 + pr56) + x949 + x951 + x6 * (x163 + pr114 + x185))
         - x2
-            * (if11 * x5.powi(2) + x56.powi(2) * pr245 - mc * (x40.powi(2) + x43 * x45)
+            * (if11 * x5.powi(2) + x56.powi(2) * pr245 - mc * (x43.powi(2) + x46 * x48)
                 + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x624 - 1.0)));
-    let x953 = x2 * (pr0 * pr133 + x6 * x274 * pr1) + mc * (x43 * pr52 + x45 * pr52)
+    let x953 = x2 * (pr0 * pr133 + x6 * x274 * pr1) + mc * (x46 * pr52 + x48 * pr52)
         + me * (x232 * pr27 + x202 * x205) + mf * (x81 * pr26 + x84 * x209) - x170 * pr46
         + x273 * pr116
         + mg * (x216 * x243 - x240 * pr32 + x3 * (x219 * x240 + x243 * x703));
@@ -4458,19 +4492,19 @@ pub fn dynamics_jacobian(
     let x1001 = x473 * pr246;
     let x1002 = x473 * pr247;
     let x1003 = x191 - pr247 - ig22 * x187;
-    let x1004 = x28 * x219;
-    let x1005 = l6 * x29.powi(2) * x56;
+    let x1004 = x31 * x219;
+    let x1005 = l6 * x32.powi(2) * x56;
     let pr135 = ig33 * x266;
     let x1006 = ig22 * (x264 * pr0 - x266 * pr2)
         + (x2 * (x219 * pr3 + x227 * pr0) + x3 * (x1004 + x1005)) * pr23 - x266 * pr136
         + x267 * pr0 + pr2 * pr135;
     let x1007 = x243 * pr29;
-    let x1008 = x29 * x266;
-    let x1009 = x28 * x264;
-    let x1010 = x28 * x267 - x29 * pr135
+    let x1008 = x32 * x266;
+    let x1009 = x31 * x264;
+    let x1010 = x31 * x267 - x32 * pr135
         - mg * (x3 * (x1007 + x219 * pr29) + x240 * pr130 + x216 * pr50)
         + ig22 * (x1008 + x1009);
-    let x1011 = ig31 * x266 - (x29 * pr47 + pr10 * pr32 - x216 * pr2) * pr23;
+    let x1011 = ig31 * x266 - (x32 * pr47 + pr10 * pr32 - x216 * pr2) * pr23;
     let pr129 = l6 * u2d;
     let x1012 = x250 * pr129;
     let pr128 = l6 * u1d;
@@ -4483,14 +4517,14 @@ pub fn dynamics_jacobian(
     let x1019 = ig31 * pr10;
     let x1020 = ig33 * pr10;
     let x1021 = x7 * (x580 - x581 + x81 * pr12 - x274 * pr33)
-        + x29 * (x584 + x1020 - x240 * pr23) - pr3 * pr133 + x232 * pr81;
+        + x32 * (x584 + x1020 - x240 * pr23) - pr3 * pr133 + x232 * pr81;
     let x1022 = x4 * x270 - x582 + me * (x980 + x981) + (pr220 + d3 * pr215) * pr12;
     let x1023 = x583 + x1019 - (x1004 - x1005) * pr23;
     let x1024 = x893 + x894 - x895 + x896 - x897 - x916 - x917;
     let x1025 = if22 * x918;
     let x1026 = x562 + x901 + x902 - x903 - x904 + x1025;
     let x1027 = lam_1
-        * (x36
+        * (x39
             + x4
                 * (x960
                     - (x2
@@ -4512,14 +4546,14 @@ pub fn dynamics_jacobian(
     let x1034 = u1d * x669;
     let x1035 = u2d * x754;
     let x1036 = lam_1
-        * (x37
+        * (x40
             + rf
                 * (2.0 * x534 + 2.0 * x988 + 5.0 * x989 - pr227 * ir0.powi(3)
                     - pr72 * ir0.powi(3) - 3.0 * (pr233 * ir0.powi(5))
                     + x9 * x13.powi(3) * ir0.powi(3)
                     + 3.0 * (x13.powi(4) * pr72 * ir0.powi(5))));
-    let x1037 = x29 * ((ig22 - ig33) * pr0 + l6.powi(2) * mg * pr0)
-        - x28 * (pr136 - x272 - x243 * pr23 + ig22 * pr2);
+    let x1037 = x32 * ((ig22 - ig33) * pr0 + l6.powi(2) * mg * pr0)
+        - x31 * (pr136 - x272 - x243 * pr23 + ig22 * pr2);
     let x1038 = mg * x213 * pr20 + ig31 * pr0;
     let pr201 = x1 * pr59;
     let x1039 = u1d * pr201;
@@ -4541,22 +4575,22 @@ pub fn dynamics_jacobian(
                     * (2.0 * x990 + 5.0 * x991 - x10 * ir0.powi(3)
                         - 3.0 * (pr228 * ir0.powi(5))
                         + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x531)) * pr18;
-    let x1049 = ig31 * x28 - (x240 * pr2 + x243 * pr10) * pr23;
+    let x1049 = ig31 * x31 - (x240 * pr2 + x243 * pr10) * pr23;
     let x1050 = pr29 * pr188;
     let x1051 = x9 * ir0;
     let x1052 = x152 + x153 + if11 * x132 - pr185 - pr112;
     let x1053 = pr183 + x182 - x629;
-    let x1054 = u5 * (2.0 * x41 - 2.0 * x42);
-    let pr86 = x3 * x45;
+    let x1054 = u5 * (2.0 * x44 - 2.0 * x45);
+    let pr86 = x3 * x48;
     let x1055 = u3 * (x15 + pr86 - x276) - x1054;
-    let x1056 = 2.0 * x38 + 2.0 * x39;
-    let x1057 = 2.0 * x44 + x1056 * pr42 + 2.0 * (x45 * pr11);
+    let x1056 = 2.0 * x41 + 2.0 * x42;
+    let x1057 = 2.0 * x47 + x1056 * pr42 + 2.0 * (x48 * pr11);
     let x1058 = 2.0 * x296 + u3 * (2.0 * x20 + 2.0 * x62 - x63 + x201 + x3 * x199)
         - x4 * (2.0 * x294 - 2.0 * x301 + d2 * pr4);
     let x1059 = x18 + x59 + x60 + x74 + x83 + x204;
     let x1060 = x316 + x325 + x326 + u3 * x1059 + x2 * (x292 + u4 * x200)
         - x3 * (x318 - x319 - x320 - u5 * (x17 + x74));
-    let x1061 = 2.0 * x33 + x338 + u3 * (2.0 * x20 + 2.0 * x208)
+    let x1061 = 2.0 * x36 + x338 + u3 * (2.0 * x20 + 2.0 * x208)
         - u5 * (2.0 * x23 - x80);
     let x1062 = 2.0 * x18 + x83;
     let x1063 = 2.0 * (x3 * pr170) + x347 + x351
@@ -4566,8 +4600,8 @@ pub fn dynamics_jacobian(
         - l6 * (x98 + x386 - x387 + x841) - x3 * (x361 - x365 + x367 - x368 - u4 * pr20);
     let x1065 = x370 + x375 + x377 + x378 - u3 * (x15 - x88 + x214 - 2.0 * x215 - x376)
         + l6 * (x371 + 2.0 * x372);
-    let x1066 = 2.0 * rr - 2.0 * x41 + 2.0 * x42;
-    let x1067 = pr117 - x2 * (2.0 * rr - x41 + x42);
+    let x1066 = 2.0 * rr - 2.0 * x44 + 2.0 * x45;
+    let x1067 = pr117 - x2 * (2.0 * rr - x44 + x45);
     let pr262 = x1066 * pr14;
     let x1068 = pr262 - x1056 * pr54;
     let x1069 = 2.0 * pr64 + u4 * (2.0 * rr - x23 - x66 + x67 - x73 + x80 + x221);
@@ -4583,7 +4617,7 @@ pub fn dynamics_jacobian(
     let x1079 = x16 - x89 + pr213 + x228 - x633 + pr239;
     let x1080 = 2.0 * x95 - u4 * (2.0 * rr - 2.0 * x90 - 2.0 * pr91 - 2.0 * x226);
     let x1081 = x2 * x1078 - x3 * x1080;
-    let x1082 = 2.0 * (x43 * pr4) + x1054;
+    let x1082 = 2.0 * (x46 * pr4) + x1054;
     let pr163 = u5 * x1056;
     let x1083 = 2.0 * x673 + pr163;
     let pr208 = x2 * x585;
@@ -4601,8 +4635,8 @@ pub fn dynamics_jacobian(
     let x1095 = x3 * x1092 - x2 * x1094;
     let x1096 = x90 + pr91 + x226 + x238 - x239;
     let x1097 = u4 * (x87 - x217 - x218 + x241 + x242) + x1096 * pr6;
-    let x1098 = 2.0 * x97 - u5 * (x30 - 2.0 * x91 + x92 + x236);
-    let x1099 = 2.0 * x96 + u5 * (x31 + 2.0 * x93 + x94 + x234);
+    let x1098 = 2.0 * x97 - u5 * (x33 - 2.0 * x91 + x92 + x236);
+    let x1099 = 2.0 * x96 + u5 * (x34 + 2.0 * x93 + x94 + x234);
     let pr120 = x3 * x243;
     let x1100 = u3 * (x699 - x700 - pr120) - x5 * x1099 - x4 * x1098;
     let x1101 = x1096 * pr4 + x4 * x1099 - x5 * x1098;
@@ -4610,7 +4644,7 @@ pub fn dynamics_jacobian(
     let x1103 = 2.0 * d3 + 2.0 * l3;
     let pr139 = x1103 * pr1;
     let x1104 = x6 * (u4 * x1103 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1105 = 2.0 * x587 + u3 * (x37 + x12 * x72 + x540) - x1103 * pr224;
+    let x1105 = 2.0 * x587 + u3 * (x40 + x12 * x72 + x540) - x1103 * pr224;
     let x1106 = x7 * (2.0 * pr77 + x1103 * pr35) + pr6 * pr139;
     let x1107 = x3 * x1104 + x2 * x1106;
     let x1108 = (2.0 * u5 + 2.0 * pr4) * pr1 + x6 * x1075;
@@ -4678,18 +4712,18 @@ pub fn dynamics_jacobian(
     let x1159 = if22 * (x1148 + x1157);
     let x1160 = x2 * pr87 - x249 * x266 - x212 * x264;
     let x1161 = x53 * pr22 + x264 * pr2 - x266 * pr0;
-    let x1162 = x28 * x266;
-    let x1163 = x29 * x264;
+    let x1162 = x31 * x266;
+    let x1163 = x32 * x264;
     let x1164 = x1008 - x1009;
-    let x1165 = x27 * pr22 + x26 * x1164;
-    let x1166 = x26 * pr22 - x27 * x1164;
+    let x1165 = x30 * pr22 + x29 * x1164;
+    let x1166 = x29 * pr22 - x30 * x1164;
     let x1167 = x2 - x2 * x56.powi(2) - x266 * pr3 + x264 * pr10;
     let x1168 = x3 - x1162 - x1163;
-    let x1169 = pr85 + u5 * (x27 * x1165 + x26 * x1166);
+    let x1169 = pr85 + u5 * (x30 * x1165 + x29 * x1166);
     let x1170 = x469 - x488 - x489 + u9 * x266 - u3 * (x1160 * pr2 + x212 * x1161)
-        - x28 * x1169 - u4 * (x29 * x1167 + x1168 * pr10);
+        - x31 * x1169 - u4 * (x32 * x1167 + x1168 * pr10);
     let x1171 = x497 - x498 + x3 * (pr157 + x495 + x1161 * pr99)
-        - (x1162 + x1163) * pr157 - u3 * x53 * x1160 - u5 * (x26 * x1165 - x27 * x1166);
+        - (x1162 + x1163) * pr157 - u3 * x53 * x1160 - u5 * (x29 * x1165 - x30 * x1166);
     let x1172 = ig22 * (x266 * x475 + x264 * x473);
     let x1173 = ig31 * x1170;
     let x1174 = ig11 * x1171;
@@ -4697,8 +4731,8 @@ pub fn dynamics_jacobian(
     let x1176 = x267 * x473;
     let x1177 = x1172 + x1173 - x1174 + x1175 + x1176;
     let x1178 = ig22
-        * (x508 + x511 - x512 + u4 * (x28 * x1167 - x1168 * pr3)
-            + u3 * (x249 * x1161 - x1160 * pr0) + u9 * x264 - x29 * x1169) - x503 * pr22
+        * (x508 + x511 - x512 + u4 * (x31 * x1167 - x1168 * pr3)
+            + u3 * (x249 * x1161 - x1160 * pr0) + u9 * x264 - x32 * x1169) - x503 * pr22
         - x187 * x267 - x264 * x515 - x265 * x475;
     let x1179 = ig22 * (x187 * x266 + x473 * pr22) + ig33 * x1170 - ig31 * x1171
         - x266 * x515 - x265 * x473;
@@ -4728,13 +4762,13 @@ pub fn dynamics_jacobian(
     let x1200 = if11 * (x179 * pr33 - x1186 + x1190 + x7 * x454 - x1198);
     let x1201 = x179 * pr70 + x1194 - x6 * x454;
     let x1202 = if11 * (x4 * x179 - x1188);
-    let x1203 = x4 - x26 * x53 - x27 * x56;
-    let x1204 = x5 - x27 * x53 + x26 * x56;
-    let x1205 = x26 * x1203 + x27 * x1204;
+    let x1203 = x4 - x29 * x53 - x30 * x56;
+    let x1204 = x5 - x30 * x53 + x29 * x56;
+    let x1205 = x29 * x1203 + x30 * x1204;
     let x1206 = x189 + x480 - x481 + u9 * x56;
-    let x1207 = x372 - x490 - x1205 * pr63 - x29 * x1206
+    let x1207 = x372 - x490 - x1205 * pr63 - x32 * x1206
         + u3 * (pr116 + x211 + x833 * pr2 + x212 * x631);
-    let x1208 = x499 - u5 * (x26 * x1204 - x27 * x1203)
+    let x1208 = x499 - u5 * (x29 * x1204 - x30 * x1203)
         - u3 * (x3 * (x54 - x55 + x56 * x631) - x53 * x833);
     let x1209 = x273 * x473;
     let x1210 = ig31 * x1207;
@@ -4744,7 +4778,7 @@ pub fn dynamics_jacobian(
     let x1214 = x1209 - x1210 + x1211 - x1212 - x1213;
     let x1215 = ig22
         * (x510 + x513 + x1205 * pr38 + u3 * (pr115 - x248 + x249 * x631 - x833 * pr0)
-            - x28 * x1206) - x53 * x503 - x187 * x273 - x515 * pr2 - x271 * x475;
+            - x31 * x1206) - x53 * x503 - x187 * x273 - x515 * pr2 - x271 * x475;
     let x1216 = ig22 * (x53 * x473 - x187 * pr0) - x271 * x473 - ig33 * x1207
         + ig31 * x1208 + x515 * pr0;
     let x1217 = x106 * x125 - x4 * pr82 - x4 * pr83 + x618 + x1181 * pr180
@@ -4767,17 +4801,17 @@ pub fn dynamics_jacobian(
     let x1229 = if11 * (x6 * x134 + pr126);
     let x1230 = x2 + x835 + x836;
     let x1231 = x491 + x492;
-    let x1232 = 2.0 * x924 - x28 * x1231 + u3 * x1230 * pr2;
+    let x1232 = 2.0 * x924 - x31 * x1231 + u3 * x1230 * pr2;
     let x1233 = u3 * (pr202 + x53 * x837);
     let x1234 = ig11 * (2.0 * pr157 + x500 - x501 - x1233);
-    let x1235 = x28 * x503;
+    let x1235 = x31 * x503;
     let x1236 = ig33 * pr248;
     let x1237 = ig31 * x1232;
     let x1238 = ig22 * (pr248 + x484);
     let x1239 = x1234 + x1235 - x1236 + x1237 + x1238;
-    let x1240 = x29 * (x191 - 2.0 * pr247 - pr246)
-        - ig22 * (2.0 * x748 - x29 * x1231 + x1230 * pr73);
-    let x1241 = x28 * x1003 - ig33 * x1232
+    let x1240 = x32 * (x191 - 2.0 * pr247 - pr246)
+        - ig22 * (2.0 * x748 - x32 * x1231 + x1230 * pr73);
+    let x1241 = x31 * x1003 - ig33 * x1232
         - ig31 * (pr248 + 2.0 * pr157 + x500 - x501 - x1233);
     let x1242 = 2.0 * x115 - x116 + x551 + ic22 * x104 + id22 * x104 + x6 * x154
         + x7 * pr111 - x1227 - x1228 - ie22 * (x147 + x148)
@@ -4791,10 +4825,10 @@ pub fn dynamics_jacobian(
     let x1249 = if11 * (pr143 - 2.0 * pr158 + 2.0 * pr103 + x1243);
     let x1250 = pr84 - if11 * (x103 - pr260);
     let x1251 = pr185 - if11 * (x130 - x1245);
-    let x1252 = u3 * (x53 * x212 + x28 * pr87);
+    let x1252 = u3 * (x53 * x212 + x31 * pr87);
     let x1253 = x471 - x1252;
     let x1254 = 2.0 * x192 + x475 * (ig11 - ig33)
-        + ig22 * (pr38 + x474 - u3 * (x53 * x249 - x29 * pr87));
+        + ig22 * (pr38 + x474 - u3 * (x53 * x249 - x32 * pr87));
     let x1255 = pr134 - ig33 * (pr63 - x472 + x1252) - ig11 * x473;
     let x1256 = x594 + x595 + x1142 - x1143 - x1144 + x1154 - x1155;
     let x1257 = if22 * x1156;
@@ -4867,7 +4901,7 @@ pub fn dynamics_jacobian(
             - x250 * pr238));
     // dR/dq[2][2]
     dq[20] = fcl * (x1 * x193 + x196 * pr16) - u2d * x220 + u1d * x253;
-    let pr254 = x45 * pr4;
+    let pr254 = x48 * pr4;
     let pr148 = u3 * x216;
     let pr78 = rf * pr1;
     let pr147 = u3 * x202;
@@ -4879,8 +4913,8 @@ pub fn dynamics_jacobian(
                 - x5 * (x778 + x779 - x780 + x781 + x790 + x791))
         + if22 * (x12 * x464 + x12 * u8d + x13 * x828)
         + mc
-            * (x2 * x45 * x284 + x639 * pr254 - x3 * (x765 + x766)
-                - x2 * (x40 * x281 - x40 * x641))
+            * (x2 * x48 * x284 + x639 * pr254 - x3 * (x765 + x766)
+                - x2 * (x43 * x281 - x43 * x641))
         + mf
             * (x3 * (x769 + x770) - x655 * pr101 - x355 * x652
                 - x2 * (x84 * x346 + x84 * x657))
@@ -4898,7 +4932,7 @@ pub fn dynamics_jacobian(
                             - 2.0 * (if11 * x4.powi(2))) + x4 * x855 + x262 * pr19
                         - x56 * x852)
                 + x3 * (x262 * pr25 - x268 - x4 * (x166 + x167 - x261))
-                + 2.0 * (mc * x2 * x3 * x45.powi(2)) + 2.0 * (x216 * pr244)
+                + 2.0 * (mc * x2 * x3 * x48.powi(2)) + 2.0 * (x216 * pr244)
                 + 2.0 * (x249 * pr94) - x212 * x267 - 2.0 * (x202 * pr173)
                 - 2.0 * (x209 * pr176) + x264 * x845) - u4d * x857 + u5d * x858
         + u7d * x860 - u9d * x861 - lam_5 * x866 * pr78 - u1d * pr191
@@ -4926,7 +4960,7 @@ pub fn dynamics_jacobian(
     // dR/dq[2][4]
     dq[22] = -(x3 * (x556 + x557 - x558 + x559)
         - mc
-            * (x2 * (x43 * x287 + x40 * x677) + x284 * pr52 + x676 * pr86
+            * (x2 * (x46 * x287 + x43 * x677) + x284 * pr52 + x676 * pr86
                 - x3 * (x869 + x870))
         - me
             * (x329 * pr27 - x202 * x687 - x3 * (x871 + x872)
@@ -4941,7 +4975,7 @@ pub fn dynamics_jacobian(
         + x13 * (x562 + x901 + x902 - x903 - x904) + x918 * pr56 + x266 * x947
         + fcl * (x0 * (x194 - x195) - x193 * pr17) - u2d * x755
         - u3d
-            * (mc * (2.0 * (x40 * x43) + 2.0 * (x3.powi(2) * x40 * x45))
+            * (mc * (2.0 * (x43 * x46) + 2.0 * (x3.powi(2) * x43 * x48))
                 + me * (2.0 * (x202 * pr27) + 2.0 * (x205 * x232))
                 + mf * (2.0 * (x81 * x84) + 2.0 * (x209 * pr26)) - x2 * x10 * x170
                 + mg * (2.0 * (x219 * x703) + 2.0 * (x216 * pr32)) + x264 * pr207
@@ -4953,7 +4987,7 @@ pub fn dynamics_jacobian(
                                 - x7 * (2.0 * x165 + 2.0 * pr56)
                                 + if11 * (2.0 * pr25 + 2.0 * x269)))) - u4d * x952
         - u5d * x953 + u7d * x957 + u9d * x959
-        - lam_4 * (x36 + x4 * ((pr212 * ir0 - x2 * x866) * pr43 + x960)) + u1d * x715
+        - lam_4 * (x39 + x4 * ((pr212 * ir0 - x2 * x866) * pr43 + x960)) + u1d * x715
         + x10 * (x916 + x917) - x264 * x948
         + lam_5 * (x23 - x80 - (pr219 * ir0 - x962 * pr124) * pr43)
         + x2
@@ -4975,7 +5009,7 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
                 + me * (2.0 * (x202 * x541) - 2.0 * (x205 * pr30))
                 + (2.0 * (x12 * x209) - 2.0 * (x84 * pr1)) * pr12) + u5d * x986
-        + u7d * x987 + lam_4 * (x37 + rf * (x534 + x988 + x989)) - u1d * x738
+        + u7d * x987 + lam_4 * (x40 + rf * (x534 + x988 + x989)) - u1d * x738
         - x13 * x459 + x10 * (x576 + x972) + u4d * x984 + x993 * pr123 - x994 * pr18
         - if22 * (x10 * x464 + x10 * u8d - x13 * x976);
     // dR/dq[2][8]
@@ -4998,7 +5032,7 @@ pub fn dynamics_jacobian(
         - u3d * x857
         + lam_5
             * (rf * pr37 * ir0.powi(3) + x2 * (pr7 - rf * pr88 * ir0 - x1016)
-                + x3 * (rr - x23 + x35 - rf * pr221)) - mf * (x224 * x657 + x654 * pr7)
+                + x3 * (rr - x23 + x38 - rf * pr221)) - mf * (x224 * x657 + x654 * pr7)
         + x853 * pr0 + x854 * pr2
         + lam_1
             * (x21 - x322
@@ -5011,10 +5045,10 @@ pub fn dynamics_jacobian(
     let pr250 = u2d * pr45;
     let pr214 = x3 * pr78;
     // dR/dq[3][4]
-    dq[31] = x525 - x579 + mc * (x765 + x45 * x677) - x53 * x945 + x519 * pr3
+    dq[31] = x525 - x579 + mc * (x765 + x48 * x677) - x53 * x945 + x519 * pr3
         + x524 * pr10 - x710 * pr249 + x710 * pr250 + u3d * x952
         + u4d
-            * (2.0 * (x40 * pr44)
+            * (2.0 * (x43 * pr44)
                 + x4
                     * (2.0 * pr179 + x126 + x171 + x172 - pr177 - x6 * (x580 - x581)
                         - x5
@@ -5052,28 +5086,28 @@ pub fn dynamics_jacobian(
         - u3d * x984);
     // dR/dq[3][8]
     dq[35] = mg
-        * (l6 * (x28 * x402 - x29 * x749 + x384 * pr3) + x227 * x741 - x1039 + x1040
+        * (l6 * (x31 * x402 - x32 * x749 + x384 * pr3) + x227 * x741 - x1039 + x1040
             + x1041) + x1042 * pr0 - x53 * x999 + u3d * x1006
         + u4d
             * ((2.0 * pr136 - x272 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x227 * pr3) + 2.0 * (x28 * pr20)) * pr23) + u5d * x1037
+                + (2.0 * (x227 * pr3) + 2.0 * (x31 * pr20)) * pr23) + u5d * x1037
         + u9d * x1038 - x1014 * pr2;
     // dR/dq[4][2]
-    dq[38] = -(fcl * (d5 * (pr190 - x5 * pr17) - d4_lateral * x47) + u1d * x256
+    dq[38] = -(fcl * ((pr190 - x5 * pr17) * d5 - x27 * d4_lateral) + u1d * x256
         - u2d * x245);
     let pr150 = u3 * x240;
     let pr149 = u3 * x232;
     // dR/dq[4][3]
     dq[39] = -(x579 + x786 - x787 + x1027 + x1043 * pr4
         + g * (mc * pr52 + mf * pr26 + me * pr27 + mg * pr120) + x6 * x1018
-        - mf * (x770 + x655 * pr100) - mg * (x662 * pr150 + x243 * x664) + x28 * x853
-        - x29 * x854 + x667 * pr249 - x667 * pr250 - u3d * x858
-        + lam_5 * (x2 * (x18 + x4 * x34) + x866 * pr214) + mc * (x766 + x639 * pr98)
+        - mf * (x770 + x655 * pr100) - mg * (x662 * pr150 + x243 * x664) + x31 * x853
+        - x32 * x854 + x667 * pr249 - x667 * pr250 - u3d * x858
+        + lam_5 * (x2 * (x18 + x4 * x37) + x866 * pr214) + mc * (x766 + x639 * pr98)
         + me * (x767 - x648 * pr149)
         - lam_4 * (x1016 + rf * (x532 - x2 * pr37 * ir0.powi(3))) - x7 * x1017);
     // dR/dq[4][4]
-    dq[40] = -(x556 + x557 - x558 + x559 - fcl * (d5 * x48 + d4_lateral * x46)
-        + x6 * x1026 + x28 * x947 - x29 * x948 + u1d * x711 + u2d * x756 - u3d * x953
+    dq[40] = -(x556 + x557 - x558 + x559 - fcl * (x28 * d5 + x26 * d4_lateral)
+        + x6 * x1026 + x31 * x947 - x32 * x948 + u1d * x711 + u2d * x756 - u3d * x953
         + u4d * x1021
         - x2 * lam_1
             * (x23 - x80
@@ -5081,11 +5115,11 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr124 + x5 * x531) * pr43)
         - lam_4 * (x4 * (d1 + x24 + x25 - x2.powi(2) * pr232 * ir0.powi(3)) + x5 * x1045)
-        + mc * (x869 + x870 - x40 * x284 + x43 * x676)
+        + mc * (x869 + x870 - x43 * x284 + x46 * x676)
         + me * (x871 + x872 - x232 * x687 - x205 * x329)
         + mf * (x873 + x874 - x81 * x696 - x84 * x355)
         - mg * (x240 * x705 + x240 * x402 + x243 * x1044)
-        - x3 * lam_5 * (x35 - x4 * x1045) - x7 * x1024
+        - x3 * lam_5 * (x38 - x4 * x1045) - x7 * x1024
         - g * (mc * pr117 + me * x2 * x232 + mf * x2 * x81 + x2 * mg * x240));
     // dR/dq[4][6]
     dq[42] = -(x7
@@ -5098,11 +5132,11 @@ pub fn dynamics_jacobian(
                 - (2.0 * x954 - 2.0 * x955) * pr66) - u7d * x1046 + x1048
         - lam_4 * (x2 * pr169 * ir0.powi(3) - x5 * x993) - lam_5 * x993 * pr8
         - me * (x965 - (x5 * x329 - x4 * x309) * pr5 + x232 * x720 - x1047));
-    let pr95 = x28 * x29;
+    let pr95 = x31 * x32;
     // dR/dq[4][8]
     dq[44] = -(mg
         * (x240 * x747 - x396 * pr50 - x402 * pr29 + x243 * x749 - x1050 + u1d * x751
-            + u2d * x763) + x28 * x1042 + x29 * x1014 - u4d * x1037
+            + u2d * x763) + x31 * x1042 + x32 * x1014 - u4d * x1037
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
                 - mg * (2.0 * x1007 - 2.0 * (x240 * pr50))) + u9d * x1049 + u3d * x1010);
@@ -5191,19 +5225,19 @@ pub fn dynamics_jacobian(
     dq[74] = mg * (x1012 - x1013);
     // dR/dq[8][3]
     dq[75] = -(x846 + x847 + x848 - x849
-        + mg * (x1039 - x1040 - x1041 - l6 * (x28 * x660 + x664 * pr3 + x662 * pr73))
+        + mg * (x1039 - x1040 - x1041 - l6 * (x31 * x660 + x664 * pr3 + x662 * pr73))
         + u3d * x861);
     // dR/dq[8][4]
     dq[76] = -(x940 - x941 - x942 - x943 - x944 + u3d * x959 - u4d * x1023
         - mg
-            * (x1050 + l6 * ((x397 + x398 + x704) * pr0 + x1044 * pr3 - x28 * x702)
+            * (x1050 + l6 * ((x397 + x398 + x704) * pr0 + x1044 * pr3 - x31 * x702)
                 - x714 * pr128 - x759 * pr129));
     // dR/dq[8][8]
     dq[80] = k9 - x995 - x996 - x997 - x998 - u3d * x1011 - u5d * x1049 + u4d * x1038
         - mg
             * (l6
-                * (x28 * x741 - x402 * pr10 + x749 * pr3 + x396 * pr2 + x747 * pr0
-                    - x29 * x384) + x752 * pr128 - x764 * pr129
+                * (x31 * x741 - x402 * pr10 + x749 * pr3 + x396 * pr2 + x747 * pr0
+                    - x32 * x384) + x752 * pr128 - x764 * pr129
                 + l6.powi(2) * u9d
                     * (2.0 * pr95 - 2.0 * (x56.powi(2) * pr95)
                         - 2.0 * (x53.powi(2) * pr95)) + g * pr239);
@@ -5244,7 +5278,7 @@ pub fn dynamics_jacobian(
     du[20] = x2
         * (x3 * x868 + x56 * x1177
             - x5 * (x590 + x1119 - x1120 - x1121 - x1122 + x1127 - x1128) - x4 * x1180)
-        + mc * (x1057 * pr86 - x40 * x1055) + me * (x202 * x1060 - x205 * x1058)
+        + mc * (x1057 * pr86 - x43 * x1055) + me * (x202 * x1060 - x205 * x1058)
         + mf * (x209 * x1063 - x84 * x1061) + mg * (x216 * x1064 + x219 * x1065)
         + x3 * (x2 * x785 + x1123 - x1124) + x10 * (x594 + x595 + x1142 - x1143 - x1144)
         + x13 * (x596 + x597 - x598 - x599 + x1147) + x10 * (x1154 - x1155)
@@ -5252,7 +5286,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][3]
     du[21] = x2
         * (x56 * x1214 + 2.0 * x1218 - x5 * (x602 - x603 - x610 - x1182 + x1183 + x1185)
-            - x4 * x1217) + mc * (x1056 * pr253 - x40 * pr262 - x1067 * pr254)
+            - x4 * x1217) + mc * (x1056 * pr253 - x43 * pr262 - x1067 * pr254)
         + mg * (x1079 * pr148 - x1078 * pr47 + x1080 * pr32)
         + x10 * (x611 - x612 - x1191 + x1192 - x1193)
         + x13 * (x614 + x615 - x616 - x617 + x1195) + x10 * (x1199 - x1200)
@@ -5263,7 +5297,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][4]
     du[22] = x2
         * (x56 * x1239 - x5 * (x118 - 2.0 * x119 - x554 - x619 - x620) - x4 * x1242)
-        + mc * (x40 * pr208 + x1083 * pr86 + x1082 * pr52)
+        + mc * (x43 * pr208 + x1083 * pr86 + x1082 * pr52)
         + me * (x202 * x1088 + x1089 * pr68 - x1087 * pr27)
         + mf * (x209 * x1093 + x1094 * pr67 - x1092 * pr26)
         - mg * (x216 * x1100 - x1101 * pr32 - x1097 * pr47) - x10 * (x625 - x1229)
@@ -5307,29 +5341,29 @@ pub fn dynamics_jacobian(
     // dR/du[3][7]
     du[34] = -(x1250 * pr15 - x5 * x1251);
     // dR/du[3][8]
-    du[35] = mg * (l6.powi(2) * x29 * x1114 + x227 * pr131) + x1253 * pr136 + x1254 * pr0
+    du[35] = mg * (l6.powi(2) * x32 * x1114 + x227 * pr131) + x1253 * pr136 + x1254 * pr0
         - x1255 * pr2;
     // dR/du[4][2]
     du[38] = x1123 - x1124 + x2 * x1043 + x6 * x1258 + x7 * x1256
-        - mc * (x43 * x1057 + x1055 * pr52) - me * (x232 * x1060 + x1058 * pr27)
+        - mc * (x46 * x1057 + x1055 * pr52) - me * (x232 * x1060 + x1058 * pr27)
         - mf * (x81 * x1063 + x1061 * pr26) - mg * (x240 * x1064 - x1065 * pr120)
-        + x28 * x1178 - x29 * x1179;
+        + x31 * x1178 - x32 * x1179;
     // dR/du[4][3]
     du[39] = -(x605 - x606 - x607 - x608 + x609 + pr182
         + mc * (x1066 * pr102 - x1067 * pr98) + me * (x205 * x1069 - x1070 * pr149)
         + mf * (x84 * x1073 - x1074 * pr100) + mg * (x1079 * pr150 - x243 * x1080)
-        - x28 * x1215 + x29 * x1216 - x7 * x1259 - x6 * x1261);
+        - x31 * x1215 + x32 * x1216 - x7 * x1259 - x6 * x1261);
     // dR/du[4][4]
-    du[40] = -(x6 * x1263 + x7 * x1262 + mc * (x43 * x1083 - x40 * x1082)
+    du[40] = -(x6 * x1263 + x7 * x1262 + mc * (x46 * x1083 - x43 * x1082)
         + me * (x232 * x1088 + x205 * x1087) + mf * (x81 * x1093 + x84 * x1092)
-        - mg * (x240 * x1100 + x243 * x1101) + x28 * x1240 - x29 * x1241);
+        - mg * (x240 * x1100 + x243 * x1101) + x31 * x1240 - x32 * x1241);
     // dR/du[4][6]
     du[42] = -(x7 * x1264 + me * (x232 * x1105 + x205 * x1104)
         + mf * (x81 * pr65 + x84 * pr80) - x6 * x1265);
     // dR/du[4][7]
     du[43] = -(x7 * x1250);
     // dR/du[4][8]
-    du[44] = mg * (x240 * pr92 + x243 * pr132) - x28 * x1254 - x29 * x1255;
+    du[44] = mg * (x240 * pr92 + x243 * pr132) - x31 * x1254 - x32 * x1255;
     // dR/du[5][2]
     du[47] = x630;
     // dR/du[5][3]
@@ -5364,10 +5398,10 @@ pub fn dynamics_jacobian(
     du[74] = x1172 + x1173 - x1174 + x1175 + x1176 - (x1064 * pr0 + x249 * x1065) * pr23;
     // dR/du[8][3]
     du[75] = x1209 - x1210 + x1211 - x1212 - x1213
-        + (x28 * x1078 - x1079 * pr73 + x1080 * pr3) * pr23;
+        + (x31 * x1078 - x1079 * pr73 + x1080 * pr3) * pr23;
     // dR/du[8][4]
     du[76] = x1234 + x1235 - x1236 + x1237 + x1238
-        - (x28 * x1097 - x1101 * pr3 - x1100 * pr0) * pr23;
+        - (x31 * x1097 - x1101 * pr3 - x1100 * pr0) * pr23;
     // dR/du[8][8]
     du[80] = c9 + ig31 * x1253 - (x1112 * pr58 - x1114 * pr50 - x1113 * pr29) * pr23;
     *dr = [0.0; 45];
@@ -5380,7 +5414,7 @@ pub fn dynamics_jacobian(
     // dR/dr[3][3]
     dr[18] = -(x196 * pr45);
     // dR/dr[4][3]
-    dr[23] = -(d5 * x46 - d4_lateral * x48);
+    dr[23] = -(x26 * d5 - x28 * d4_lateral);
     // dR/dr[5][1]
     dr[26] = -1.0;
     // dR/dr[6][2]
@@ -6241,6 +6275,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[43] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 18],
+    du: &mut [f64; 18],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 18];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[11] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[12] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[13] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[15] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 18];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1775 operations.
 #[inline(never)]
@@ -7676,7 +7788,7 @@ pub fn state_accelerations(
         + x277 * pr2 + x278 * pr5
         - x5 * (x73 - x74 - x80 + x226 + x227 + x231 - x8 * x282 + x7 * x281);
     let f_4_ = -(x75 + x76
-        - fcl * (d5 * (pr70 + x6 * pr7) - d4_lateral * (x1 * x6 - x5 * pr7))
+        - fcl * ((pr70 + x6 * pr7) * d5 - (x1 * x6 - x5 * pr7) * d4_lateral)
         - x160 * x228 - mc * (x36 * x167 + x33 * x166) - me * (x144 * x191 + x128 * x177)
         - mf * (x55 * x200 + x57 * x198) - mg * (x148 * x214 - x149 * x215) + x22 * x277
         - x23 * x278 + x8 * x281 + x7 * x282
@@ -8488,6 +8600,26 @@ impl Model for LateralLean {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "lean",
@@ -459,7 +459,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -468,12 +483,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 2023),
-        ("outputs", 749),
+        ("outputs", 795),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 7206),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 1756),
         ("upright_holonomic", 12),
         ("state_accelerations", 2284),
@@ -481,7 +497,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple", "lean"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -2646,10 +2669,11 @@ pub fn state_terms(
                 - u5 * (x28 - x30 * pr1))
         - x3 * (u4 * (x305 + x6 * (x46 - x52 + x301)) + u4 * (x50 + x305 - u4 * x32)));
 }
-/// The named outputs of `INFO.outputs` at a state. 749 operations.
+/// The named outputs of `INFO.outputs` at a state. 795 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -2661,6 +2685,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -2706,229 +2731,238 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr17 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr17;
-    let pr0 = x3 * x7;
+    let pr18 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr18;
+    let pr2 = x3 * x7;
     let pr7 = x2 * x6;
-    let x9 = pr0 - x5 * pr7;
-    let pr35 = x5 * pr0;
-    let x10 = pr7 - pr35;
-    let pr14 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr14;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = lam_.cos();
-    let x17 = lam_.sin();
-    let x18 = q9.cos();
-    let x19 = q9.sin();
-    let x20 = l1 * x4 + l2 * x5;
-    let x21 = l2 * x4;
-    let x22 = l1 * x5;
-    let x23 = x21 - x22;
-    let x24 = rr - x21 + x22;
-    let x25 = x4 * x16 + x5 * x17;
-    let x26 = x4 * x17 - x5 * x16;
-    let x27 = x20.powi(2);
-    let x28 = rr.powi(2) * md;
-    let x29 = d2 + l4;
-    let x30 = d3 + l3;
-    let x31 = x4 * x29;
-    let x32 = d1 + d3 * x6;
-    let x33 = x5 * x32;
-    let x34 = x15 - x33;
-    let x35 = d2 * x5 + x4 * x32;
-    let x36 = x35.powi(2);
-    let x37 = l5 * x26;
-    let x38 = ic31 * x5;
-    let x39 = ic31 * x4;
-    let x40 = ie11 * x9;
+    let x9 = pr2 - x5 * pr7;
+    let pr36 = x5 * pr2;
+    let x10 = pr7 - pr36;
+    let pr15 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr15;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr10 = x4 * x7;
+    let pr26 = x0 * pr10;
+    let x17 = pr26 + x1 * x10;
+    let pr27 = x1 * pr10;
+    let x18 = x0 * x10 - pr27;
+    let x19 = lam_.cos();
+    let x20 = lam_.sin();
+    let x21 = q9.cos();
+    let x22 = q9.sin();
+    let x23 = l1 * x4 + l2 * x5;
+    let x24 = l2 * x4;
+    let x25 = l1 * x5;
+    let x26 = x24 - x25;
+    let x27 = rr - x24 + x25;
+    let x28 = x4 * x19 + x5 * x20;
+    let x29 = x4 * x20 - x5 * x19;
+    let x30 = x23.powi(2);
+    let x31 = rr.powi(2) * md;
+    let x32 = d2 + l4;
+    let x33 = d3 + l3;
+    let x34 = x4 * x32;
+    let x35 = d1 + d3 * x6;
+    let x36 = x5 * x35;
+    let x37 = x16 - x36;
+    let x38 = d2 * x5 + x4 * x35;
+    let x39 = x38.powi(2);
+    let x40 = l5 * x29;
+    let x41 = ic31 * x5;
+    let x42 = ic31 * x4;
+    let x43 = ie11 * x9;
     let pr6 = x2 * x4;
-    let x41 = ie31 * pr6;
-    let x42 = x40 + x41;
-    let x43 = ie31 * x9;
-    let x44 = ie33 * pr6;
-    let pr18 = x4 * x6;
-    let x45 = ie11 * pr18;
-    let x46 = ie31 * x5;
-    let x47 = ie31 * pr18;
-    let pr16 = x2 * x26;
-    let x48 = ig11 * pr16;
-    let x49 = ig11 * x25;
-    let x50 = ig31 * x25;
-    let x51 = mc + md + me + mf + mg;
-    let x52 = x30 * pr7 - x30 * pr35;
-    let x53 = x13 + l3 * x8 + x3 * (rr + x14 - x31);
-    let x54 = x13 + x3 * (rr + x14 - x15);
-    let pr38 = d4 * x25;
-    let pr27 = x2 * x19;
-    let pr32 = x3 * x18;
-    let x55 = x3 * (rr - x37 - pr38) - l6 * (pr27 + x25 * pr32);
-    let pr36 = x6 * x30;
-    let x56 = d1 + pr36;
-    let x57 = x5 * x56;
-    let x58 = x31 - x57;
-    let pr39 = l6 * x18;
-    let x59 = d4 + pr39;
-    let x60 = l5 * x17 + x16 * x59;
-    let x61 = l5 * x16 - x17 * x59;
-    let x62 = x4 * x60 - x5 * x61;
-    let x63 = x5 * x29 + x4 * x56;
-    let pr5 = x18 * x26;
-    let x64 = l5 * x25 - l6 * pr5 - d4 * x26;
-    let x65 = rr - x31 + x57;
-    let pr28 = x2 * x65;
-    let x66 = pr28 - x30 * pr0;
-    let x67 = rr - x15 + x33;
-    let pr20 = d3 * pr0;
-    let pr29 = x2 * x67;
-    let x68 = pr20 - pr29;
-    let x69 = rr - x37 - pr38 - x25 * pr39;
-    let pr8 = x3 * x19;
-    let pr40 = l6 * pr8;
-    let pr30 = x2 * x69;
-    let x70 = pr40 + pr30;
-    let pr21 = mc * x24;
-    let pr12 = rr * md;
-    let x71 = pr21 + pr12;
-    let x72 = x5 * x60 + x4 * x61;
-    let pr15 = x2 * x18;
-    let pr44 = x25 * pr8;
-    let x73 = pr15 - pr44;
-    let x74 = x63.powi(2);
-    let x75 = x2 * (x38 - ic33 * x4);
-    let x76 = x39 - ic11 * x5;
-    let x77 = pr8 - x25 * pr15;
-    let x78 = ig31 * x77;
-    let x79 = x48 - x78;
-    let x80 = pr32 + x25 * pr27;
-    let x81 = ig31 * pr16 - ig33 * x77;
-    let x82 = ie22 * x11 + if22 * x11;
-    let x83 = ie33 + if11;
-    let x84 = ig31 * pr5;
-    let x85 = ig33 * pr5;
-    let x86 = ie22 + if22;
-    let x87 = x2 * (x14 - x15);
+    let x44 = ie31 * pr6;
+    let x45 = x43 + x44;
+    let x46 = ie31 * x9;
+    let x47 = ie33 * pr6;
+    let pr9 = x4 * x6;
+    let x48 = ie11 * pr9;
+    let x49 = ie31 * x5;
+    let x50 = ie31 * pr9;
+    let pr17 = x2 * x29;
+    let x51 = ig11 * pr17;
+    let x52 = ig11 * x28;
+    let x53 = ig31 * x28;
+    let x54 = mc + md + me + mf + mg;
+    let x55 = x33 * pr7 - x33 * pr36;
+    let x56 = x14 + l3 * x8 + x3 * (rr + x15 - x34);
+    let x57 = x14 + x3 * (rr + x15 - x16);
+    let pr39 = d4 * x28;
+    let pr28 = x2 * x22;
+    let pr33 = x3 * x21;
+    let x58 = x3 * (rr - x40 - pr39) - l6 * (pr28 + x28 * pr33);
+    let pr37 = x6 * x33;
+    let x59 = d1 + pr37;
+    let x60 = x5 * x59;
+    let x61 = x34 - x60;
+    let pr40 = l6 * x21;
+    let x62 = d4 + pr40;
+    let x63 = l5 * x20 + x19 * x62;
+    let x64 = l5 * x19 - x20 * x62;
+    let x65 = x4 * x63 - x5 * x64;
+    let x66 = x5 * x32 + x4 * x59;
+    let pr5 = x21 * x29;
+    let x67 = l5 * x28 - l6 * pr5 - d4 * x29;
+    let x68 = rr - x34 + x60;
+    let pr29 = x2 * x68;
+    let x69 = pr29 - x33 * pr2;
+    let x70 = rr - x16 + x36;
+    let pr21 = d3 * pr2;
+    let pr30 = x2 * x70;
+    let x71 = pr21 - pr30;
+    let x72 = rr - x40 - pr39 - x28 * pr40;
+    let pr8 = x3 * x22;
+    let pr41 = l6 * pr8;
+    let pr31 = x2 * x72;
+    let x73 = pr41 + pr31;
+    let pr22 = mc * x27;
+    let pr13 = rr * md;
+    let x74 = pr22 + pr13;
+    let x75 = x5 * x63 + x4 * x64;
+    let pr16 = x2 * x21;
+    let pr45 = x28 * pr8;
+    let x76 = pr16 - pr45;
+    let x77 = x66.powi(2);
+    let x78 = x2 * (x41 - ic33 * x4);
+    let x79 = x42 - ic11 * x5;
+    let x80 = pr8 - x28 * pr16;
+    let x81 = ig31 * x80;
+    let x82 = x51 - x81;
+    let x83 = pr33 + x28 * pr28;
+    let x84 = ig31 * pr17 - ig33 * x80;
+    let x85 = ie22 * x11 + if22 * x11;
+    let x86 = ie33 + if11;
+    let x87 = ig31 * pr5;
+    let x88 = ig33 * pr5;
+    let x89 = ie22 + if22;
+    let x90 = x2 * (x15 - x16);
     let pr19 = u6 * id22;
-    let pr13 = u8 * if22;
-    let pr11 = x30 * x63;
-    let pr10 = x19 * x26;
-    let pr42 = ig22 * x80;
-    let pr33 = x4 * x30;
-    let pr1 = d3 * mf;
+    let pr14 = u8 * if22;
+    let pr12 = x33 * x66;
+    let pr11 = x22 * x29;
+    let pr43 = ig22 * x83;
+    let pr34 = x4 * x33;
+    let pr3 = d3 * mf;
     let pr4 = l6 * mg;
-    let pr2 = x0 * x3;
-    let pr3 = x1 * x3;
-    let pr22 = me * x7;
-    let pr24 = mf * x68;
-    let pr41 = mg * x70;
-    let pr23 = me * x66;
-    let pr31 = x2 * x71;
-    let pr43 = x19.powi(2) * x26.powi(2);
-    let pr34 = x5 * x7.powi(2);
-    let pr9 = x4 * x7;
-    let pr37 = u9 * pr4;
-    let pr25 = x0 * pr9;
-    let pr26 = x1 * pr9;
+    let pr0 = x0 * x3;
+    let pr1 = x1 * x3;
+    let pr23 = me * x7;
+    let pr25 = mf * x71;
+    let pr42 = mg * x73;
+    let pr24 = me * x69;
+    let pr32 = x2 * x74;
+    let pr44 = x22.powi(2) * x29.powi(2);
+    let pr35 = x5 * x7.powi(2);
+    let pr38 = u9 * pr4;
     out[0] = 0.5 * (u6.powi(2) * id22)
-        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x30.powi(2) + d3.powi(2) * mf))
+        + 0.5 * (u7.powi(2) * (ie33 + if11 + me * x33.powi(2) + d3.powi(2) * mf))
         + 0.5 * (u8.powi(2) * if22)
         + u3
-            * (x3 * pr19 + x11 * pr13
+            * (x3 * pr19 + x11 * pr14
                 + 0.5
                     * (u3
-                        * (x9 * x42 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * x45 + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x43 + x44 + if11 * pr6 - x75) - x76 * pr14
-                                    + id11 * x2 + x26 * x79) + x3.powi(2) * (ic22 + id22 + x28)
-                            + mc * (x27 + x3.powi(2) * x24.powi(2))
-                            + me * (x53.powi(2) + x74) + mf * (x36 + x54.powi(2))
-                            + mg * (x55.powi(2) + x64.powi(2)) + ig22 * x80.powi(2)
-                            - x77 * x81))
+                                * (x4 * (x46 + x47 + if11 * pr6 - x78) - x79 * pr15
+                                    + id11 * x2 + x29 * x82) + x3.powi(2) * (ic22 + id22 + x31)
+                            + mc * (x30 + x3.powi(2) * x27.powi(2))
+                            + me * (x56.powi(2) + x77) + mf * (x39 + x57.powi(2))
+                            + mg * (x58.powi(2) + x67.powi(2)) + ig22 * x83.powi(2)
+                            - x80 * x84))
                 + u4
-                    * (x2 * x20 * pr21
-                        + x4 * (x2 * x76 + if11 * (pr14 + x6 * x9) + x6 * x42 - x7 * x82)
-                        + x5 * (x43 + x44 - x75) + me * (x63 * pr28 - pr0 * pr11)
-                        + mf * (x35 * pr29 - x35 * pr20) + mg * (x64 * pr30 + x64 * pr40)
-                        + x25 * x79 - pr10 * pr42 - x81 * pr5)
+                    * (x2 * x23 * pr22
+                        + x4 * (x2 * x79 + if11 * (pr15 + x6 * x9) + x6 * x45 - x7 * x85)
+                        + x5 * (x46 + x47 - x78) + me * (x66 * pr29 - pr2 * pr12)
+                        + mf * (x38 * pr30 - x38 * pr21) + mg * (x67 * pr31 + x67 * pr41)
+                        + x28 * x82 - pr11 * pr43 - x84 * pr5)
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x82 + x7 * (x40 + x41 + if11 * x9)
-                        + mc * (x3 * x20.powi(2) - x3 * x23 * x24)
-                        + me * (x3 * x63.powi(2) - x53 * x58)
-                        + mf * (x3 * x35.powi(2) - x34 * x54) + x18 * pr42 - x19 * x81
-                        - mg * (x55 * x62 - x3 * x64 * x72))
+                    * (x3 * (ic22 + id22) + x6 * x85 + x7 * (x43 + x44 + if11 * x9)
+                        + mc * (x3 * x23.powi(2) - x3 * x26 * x27)
+                        + me * (x3 * x66.powi(2) - x56 * x61)
+                        + mf * (x3 * x38.powi(2) - x37 * x57) + x21 * pr43 - x22 * x84
+                        - mg * (x58 * x65 - x3 * x67 * x75))
                 + u7
-                    * (x43 + x83 * pr6
-                        + me * (x7 * (x53 * pr33 - pr11 * pr17) + pr7 * pr11)
-                        + (x7 * (x4 * x54 - x35 * pr17) + x35 * pr7) * pr1)
-                + u9 * (x48 - x78 + (x64 * pr44 - x64 * pr15 - x55 * pr10) * pr4)
+                    * (x46 + x86 * pr6
+                        + me * (x7 * (x56 * pr34 - pr12 * pr18) + pr7 * pr12)
+                        + (x7 * (x4 * x57 - x38 * pr18) + x38 * pr7) * pr3)
+                + u9 * (x51 - x81 + (x67 * pr45 - x67 * pr16 - x58 * pr11) * pr4)
                 - u1
-                    * (pr2 * pr12 + mc * (x1 * x20 + x24 * pr2)
-                        + me * (x0 * x53 + x1 * x63) + mf * (x1 * x35 + x0 * x54)
-                        + mg * (x0 * x55 + x1 * x64))
+                    * (pr0 * pr13 + mc * (x1 * x23 + x27 * pr0)
+                        + me * (x0 * x56 + x1 * x66) + mf * (x1 * x38 + x0 * x57)
+                        + mg * (x0 * x58 + x1 * x67))
                 - u2
-                    * (pr3 * pr12 - mc * (x0 * x20 - x24 * pr3)
-                        - me * (x0 * x63 - x1 * x53) - mf * (x0 * x35 - x1 * x54)
-                        - mg * (x0 * x64 - x1 * x55)))
+                    * (pr1 * pr13 - mc * (x0 * x23 - x27 * pr1)
+                        - me * (x0 * x66 - x1 * x56) - mf * (x0 * x38 - x1 * x57)
+                        - mg * (x0 * x67 - x1 * x58)))
         + u5
-            * (pr19 + x6 * pr13
+            * (pr19 + x6 * pr14
                 + u1
-                    * (mc * (x0 * x23 - x20 * pr3) + mf * (x0 * x34 - x35 * pr3)
-                        + me * (x0 * x58 - x63 * pr3) + mg * (x0 * x62 - x72 * pr3))
+                    * (mc * (x0 * x26 - x23 * pr1) + mf * (x0 * x37 - x38 * pr1)
+                        + me * (x0 * x61 - x66 * pr1) + mg * (x0 * x65 - x75 * pr1))
                 + u2
-                    * (mc * (x1 * x23 + x20 * pr2) + mf * (x1 * x34 + x35 * pr2)
-                        + me * (x1 * x58 + x63 * pr2) + mg * (x1 * x62 + x72 * pr2))
+                    * (mc * (x1 * x26 + x23 * pr0) + mf * (x1 * x37 + x38 * pr0)
+                        + me * (x1 * x61 + x66 * pr0) + mg * (x1 * x65 + x75 * pr0))
                 + u4
-                    * (x7 * (x45 + x46 - x35 * pr1 - (ie22 - if11 + if22) * pr18)
-                        - pr11 * pr22 - ig22 * x19 * pr5 - x19 * (x50 - x85 - x72 * pr4))
+                    * (x7 * (x48 + x49 - x38 * pr3 - (ie22 - if11 + if22) * pr9)
+                        - pr12 * pr23 - ig22 * x22 * pr5 - x22 * (x53 - x88 - x75 * pr4))
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x27 + x23.powi(2))
-                            + mf * (x34.powi(2) + x36) + ig22 * x18.powi(2)
-                            + ig33 * x19.powi(2) + x6.powi(2) * x86
-                            + x7.powi(2) * (ie11 + if11) + me * (x74 + x58.powi(2))
-                            + mg * (x62.powi(2) + x72.powi(2))))
+                        * (ic22 + id22 + mc * (x30 + x26.powi(2))
+                            + mf * (x37.powi(2) + x39) + ig22 * x21.powi(2)
+                            + ig33 * x22.powi(2) + x6.powi(2) * x89
+                            + x7.powi(2) * (ie11 + if11) + me * (x77 + x61.powi(2))
+                            + mg * (x65.powi(2) + x75.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x58 * pr33 + x5 * pr11) * pr22
-                        - x7 * (x4 * x34 + x5 * x35) * pr1)
-                - u9 * (ig31 * x19 - (x62 * pr10 + x19 * x25 * x72) * pr4))
+                    * (ie31 * x7 - (x61 * pr34 + x5 * pr12) * pr23
+                        - x7 * (x4 * x37 + x5 * x38) * pr3)
+                - u9 * (ig31 * x22 - (x65 * pr11 + x22 * x28 * x75) * pr4))
         + u4
-            * (u1 * (x1 * pr24 - x1 * pr41 - x1 * pr23 - x1 * pr31)
-                + u2 * (x0 * pr31 + x0 * pr23 + x0 * pr41 - x0 * pr24)
+            * (u1 * (x1 * pr25 - x1 * pr42 - x1 * pr24 - x1 * pr32)
+                + u2 * (x0 * pr32 + x0 * pr24 + x0 * pr42 - x0 * pr25)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x24.powi(2) + x28
+                        * (id11 + mc * x27.powi(2) + x31
                             + x4
-                                * (ic11 * x4 + x38
-                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x86)
-                                    + x6 * (x45 + x46))
-                            + x5 * (x39 + ic33 * x5 + x47 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2) * x30.powi(2) + x65.powi(2))
-                            + mf * (d3.powi(2) * x7.powi(2) + x67.powi(2))
-                            + mg * (l6.powi(2) * x19.powi(2) + x69.powi(2))
-                            + x25 * (x49 - x84) + ig22 * pr43 - (x50 - x85) * pr5))
+                                * (ic11 * x4 + x41
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x89)
+                                    + x6 * (x48 + x49))
+                            + x5 * (x42 + ic33 * x5 + x50 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2) * x33.powi(2) + x68.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x70.powi(2))
+                            + mg * (l6.powi(2) * x22.powi(2) + x72.powi(2))
+                            + x28 * (x52 - x87) + ig22 * pr44 - (x53 - x88) * pr5))
                 + u7
-                    * (x47 + x5 * x83 + me * (x65 * pr36 + x30.powi(2) * pr34)
-                        + (d3 * pr34 + x6 * x67) * pr1)
-                + u9 * (x49 - x84 + (l6 * x19.powi(2) * x25 - x18 * x69) * pr4)
-                - pr9 * pr13)
+                    * (x50 + x5 * x86 + me * (x68 * pr37 + x33.powi(2) * pr35)
+                        + (d3 * pr35 + x6 * x70) * pr3)
+                + u9 * (x52 - x87 + (l6 * x22.powi(2) * x28 - x21 * x72) * pr4)
+                - pr10 * pr14)
         + u1
-            * (0.5 * (u1 * x51) + (x1 * x73 + x0 * pr10) * pr37
-                - u7 * (me * (x30 * pr25 + x1 * x52) + (pr25 + x1 * x10) * pr1))
+            * (0.5 * (u1 * x54) + (x1 * x76 + x0 * pr11) * pr38
+                - u7 * (me * (x33 * pr26 + x1 * x55) + x17 * pr3))
         + u2
-            * (0.5 * (u2 * x51)
-                + u7 * ((x0 * x10 - pr26) * pr1 - me * (x30 * pr26 - x0 * x52))
-                + (x1 * pr10 - x0 * x73) * pr37)
+            * (0.5 * (u2 * x54) + u7 * (x18 * pr3 - me * (x33 * pr27 - x0 * x55))
+                + (x1 * pr11 - x0 * x76) * pr38)
         + 0.5
             * (u9.powi(2)
                 * (ig11
                     + l6.powi(2) * mg
-                        * (x18.powi(2) + pr43 + x19.powi(2) * x25.powi(2))));
-    out[1] = g * x2 * pr12 + 0.5 * (q9.powi(2) * k9) + mc * g * (x12 - x2 * x23)
-        + me * g * (x12 - l4 * pr6 - x9 * x30 + x87) + mf * g * (x12 - d3 * x9 + x87)
-        + g * mg * (x12 - l5 * pr16 - x2 * pr38 + l6 * x77);
+                        * (x21.powi(2) + pr44 + x22.powi(2) * x28.powi(2))));
+    out[1] = g * x2 * pr13 + 0.5 * (q9.powi(2) * k9) + mc * g * (x13 - x2 * x26)
+        + me * g * (x13 - l4 * pr6 - x9 * x33 + x90) + mf * g * (x13 - d3 * x9 + x90)
+        + g * mg * (x13 - l5 * pr17 - x2 * pr39 + l6 * x80);
+    let pr20 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr9 + x0 * x8) - x18 * pr20 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr9 - x1 * x8) - x17 * pr20 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -3111,48 +3145,48 @@ pub fn dynamics_jacobian(
     let pr43 = rf * x7;
     let pr231 = x13 * pr43;
     let x25 = pr231 * ir0;
-    let x26 = lam_.cos();
-    let x27 = lam_.sin();
-    let x28 = q9.cos();
-    let x29 = q9.sin();
-    let x30 = d4 * x27;
-    let x31 = d4 * x26;
-    let pr24 = u5 * x4;
-    let x32 = d2 * pr24;
-    let pr1 = x4 * x7;
-    let pr105 = u7 * d3;
-    let x33 = pr1 * pr105;
-    let x34 = d1 + x24 + x25;
-    let x35 = x5 * x34;
-    let x36 = d2 * pr17;
-    let x37 = d3 * x12;
-    let x38 = l1 * x4;
-    let x39 = l2 * x5;
-    let x40 = x38 + x39;
-    let x41 = l2 * x4;
-    let x42 = l1 * x5;
-    let x43 = x41 - x42;
-    let x44 = u3 * x40;
-    let x45 = rr - x41 + x42;
     let pr8 = x3 * x4;
     let pr198 = x1 * pr8;
-    let x46 = x0 * x5 + pr198;
+    let x26 = x0 * x5 + pr198;
     let pr193 = x0 * pr8;
-    let x47 = x1 * x5 - pr193;
-    let x48 = x1 * x40;
-    let x49 = x0 * x40;
-    let x50 = x4 * x26;
-    let x51 = x5 * x27;
+    let x27 = x1 * x5 - pr193;
+    let x28 = lam_.cos();
+    let x29 = lam_.sin();
+    let x30 = q9.cos();
+    let x31 = q9.sin();
+    let x32 = d4 * x29;
+    let x33 = d4 * x28;
+    let pr24 = u5 * x4;
+    let x34 = d2 * pr24;
+    let pr1 = x4 * x7;
+    let pr105 = u7 * d3;
+    let x35 = pr1 * pr105;
+    let x36 = d1 + x24 + x25;
+    let x37 = x5 * x36;
+    let x38 = d2 * pr17;
+    let x39 = d3 * x12;
+    let x40 = l1 * x4;
+    let x41 = l2 * x5;
+    let x42 = x40 + x41;
+    let x43 = l2 * x4;
+    let x44 = l1 * x5;
+    let x45 = x43 - x44;
+    let x46 = u3 * x42;
+    let x47 = rr - x43 + x44;
+    let x48 = x1 * x42;
+    let x49 = x0 * x42;
+    let x50 = x4 * x28;
+    let x51 = x5 * x29;
     let x52 = x50 + x51;
-    let x53 = x4 * x27;
-    let x54 = x5 * x26;
+    let x53 = x4 * x29;
+    let x54 = x5 * x28;
     let x55 = x53 - x54;
-    let pr115 = x2 * x28;
-    let pr116 = x2 * x29;
+    let pr115 = x2 * x30;
+    let pr116 = x2 * x31;
     let pr20 = x1 * x3;
-    let x56 = mc * (x0 * x43 - x40 * pr20);
+    let x56 = mc * (x0 * x45 - x42 * pr20);
     let pr19 = x0 * x3;
-    let x57 = mc * (x1 * x43 + x40 * pr19);
+    let x57 = mc * (x1 * x45 + x42 * pr19);
     let pr15 = x4 * x6;
     let x58 = l3 * pr15;
     let x59 = l4 * x5;
@@ -3196,20 +3230,20 @@ pub fn dynamics_jacobian(
     let pr22 = x2 * x55;
     let x88 = l5 * pr22;
     let x89 = l5 * x55;
-    let x90 = l5 * x26;
-    let pr58 = l6 * x28;
-    let x91 = x27 * pr58;
-    let x92 = l5 * x27;
-    let x93 = x26 * pr58;
+    let x90 = l5 * x28;
+    let pr58 = l6 * x30;
+    let x91 = x29 * pr58;
+    let x92 = l5 * x29;
+    let x93 = x28 * pr58;
     let x94 = u9 * pr58;
-    let pr18 = l6 * x29;
-    let pr234 = u9 * x27;
+    let pr18 = l6 * x31;
+    let pr234 = u9 * x29;
     let x95 = pr18 * pr234;
-    let pr233 = u9 * x26;
+    let pr233 = u9 * x28;
     let x96 = pr18 * pr233;
     let x97 = u9 * pr115;
-    let x98 = x31 + x92 + x93;
-    let x99 = x30 - x90 + x91;
+    let x98 = x33 + x92 + x93;
+    let x99 = x32 - x90 + x91;
     let pr211 = x3 * pr18;
     let x100 = u9.powi(2) * pr18;
     let pr6 = u3 * x2;
@@ -3316,17 +3350,17 @@ pub fn dynamics_jacobian(
     let x184 = if11 * x10;
     let pr54 = if22 * x13;
     let x185 = u4 * x52;
-    let pr63 = u5 * x28;
-    let pr38 = u5 * x29;
+    let pr63 = u5 * x30;
+    let pr38 = u5 * x31;
     let x186 = u9 + x55 * pr6 + x185;
     let x187 = x52 * x186;
     let x188 = x55 * x186;
     let pr85 = x3 * u9;
-    let x189 = x28 * pr85;
+    let x189 = x30 * pr85;
     let x190 = ig11 * x186;
     let x191 = ig31 * x186;
     let pr136 = ig31 * x52;
-    let x192 = mc * x40;
+    let x192 = mc * x42;
     let pr26 = x3 * x83;
     let pr9 = x6 * x71;
     let pr119 = x2 * pr9;
@@ -3339,7 +3373,7 @@ pub fn dynamics_jacobian(
     let x198 = rr + x22 - x23;
     let x199 = x3 * x198;
     let x200 = x20 + x199;
-    let pr10 = x28 * x52;
+    let pr10 = x30 * x52;
     let x201 = x3 * pr10;
     let x202 = pr116 + x201;
     let pr91 = d4 * x52;
@@ -3351,16 +3385,16 @@ pub fn dynamics_jacobian(
     let x208 = x5 * x207;
     let x209 = x72 - x208;
     let x210 = d4 + pr58;
-    let x211 = x26 * x210;
+    let x211 = x28 * x210;
     let x212 = x92 + x211;
-    let x213 = x27 * x210;
+    let x213 = x29 * x210;
     let x214 = x90 - x213;
     let x215 = x4 * x212;
     let x216 = x5 * x214;
     let x217 = x215 - x216;
     let x218 = x4 * x207;
     let x219 = x73 + x218;
-    let pr2 = x28 * x55;
+    let pr2 = x30 * x55;
     let x220 = l6 * pr2;
     let x221 = d4 * x55;
     let x222 = x86 - x220 - x221;
@@ -3379,14 +3413,14 @@ pub fn dynamics_jacobian(
     let x229 = rr - x89 - pr91 - x228;
     let x230 = x2 * x229;
     let x231 = pr211 + x230;
-    let pr44 = mc * x45;
+    let pr44 = mc * x47;
     let pr39 = rr * md;
     let x232 = pr44 + pr39;
     let x233 = x5 * x212;
     let x234 = x4 * x214;
     let x235 = x233 + x234;
     let x236 = x192 + pr109 + pr174 + mg * x235;
-    let pr3 = x29 * x52;
+    let pr3 = x31 * x52;
     let x237 = x3 * pr3;
     let x238 = pr115 - x237;
     let pr178 = ic33 * x4;
@@ -3395,9 +3429,9 @@ pub fn dynamics_jacobian(
     let pr177 = ic11 * x5;
     let x241 = pr179 - pr177;
     let x242 = x2 * x241;
-    let x243 = x3 * x29 - x2 * pr10;
+    let x243 = x3 * x31 - x2 * pr10;
     let x244 = ig11 * pr22 - ig31 * x243;
-    let x245 = x3 * x28 + x2 * pr3;
+    let x245 = x3 * x30 + x2 * pr3;
     let pr137 = ig31 * pr22;
     let x246 = pr137 - ig33 * x243;
     let x247 = x55 * x244;
@@ -3409,11 +3443,11 @@ pub fn dynamics_jacobian(
     let x253 = ie22 - if11 + if22;
     let x254 = x5 * x83;
     let pr60 = u4 * rr;
-    let x255 = pr60 + u4 * x45;
-    let x256 = u5.powi(2) * x40;
+    let x255 = pr60 + u4 * x47;
+    let x256 = u5.powi(2) * x42;
     let pr42 = u5 * x3;
     let pr11 = u4 * x2;
-    let x257 = u3 * (x44 + 2.0 * (x40 * pr42) - x43 * pr11 + x2 * x255) + x256;
+    let x257 = u3 * (x46 + 2.0 * (x42 * pr42) - x45 * pr11 + x2 * x255) + x256;
     let pr166 = u7 * x5;
     let x258 = u4 + pr166;
     let pr164 = u5 * pr15;
@@ -3482,16 +3516,16 @@ pub fn dynamics_jacobian(
     let pr235 = u9.powi(2) * l6;
     let x312 = pr2 * pr235;
     let x313 = x309 + x310 + x311 - x312;
-    let x314 = x3 * x43;
-    let pr161 = u5 * x43;
+    let x314 = x3 * x45;
+    let pr161 = u5 * x45;
     let x315 = u3 * (x15 - x314) - 2.0 * pr161;
-    let pr102 = u4 * x40;
+    let pr102 = u4 * x42;
     let x316 = u5 * pr102;
     let x317 = x315 * pr6;
     let x318 = 2.0 * x316 - x317;
-    let x319 = u4.powi(2) * x45;
+    let x319 = u4.powi(2) * x47;
     let x320 = x315 * pr4;
-    let x321 = u5.powi(2) * x43;
+    let x321 = u5.powi(2) * x45;
     let x322 = x319 + x320 - x321;
     let x323 = x2 * x318 - x3 * x322;
     let x324 = u4.powi(2);
@@ -3519,7 +3553,7 @@ pub fn dynamics_jacobian(
     let x345 = x3 * x344 + x2 * x339;
     let x346 = x78 * pr13;
     let pr101 = u3 * x200;
-    let x347 = x32 - 2.0 * x33 + x332 - pr101 - x346;
+    let x347 = x34 - 2.0 * x35 + x332 - pr101 - x346;
     let x348 = u4 + 2.0 * pr166;
     let x349 = u4 * (pr170 + x286 + x334 - x348 * pr7);
     let x350 = x347 * pr6;
@@ -3532,7 +3566,7 @@ pub fn dynamics_jacobian(
     let x357 = x3 * x356 + x2 * x351;
     let x358 = u5 * pr91;
     let x359 = u5 * pr10;
-    let pr0 = x29 * x55;
+    let pr0 = x31 * x55;
     let x360 = u9 * pr0;
     let x361 = x359 + x360;
     let x362 = l6 * x361;
@@ -3553,7 +3587,7 @@ pub fn dynamics_jacobian(
     let x375 = d4 * pr104;
     let x376 = l5 * pr162;
     let x377 = l6 * x299;
-    let x378 = u4 * x29;
+    let x378 = u4 * x31;
     let x379 = x368 * pr6;
     let x380 = u4 * (x304 - x305 - x375 + x376 - x377 + l6 * (x298 + x378));
     let x381 = x100 + x379 + x380;
@@ -3644,19 +3678,19 @@ pub fn dynamics_jacobian(
     let x459 = x452 * pr3;
     let x460 = x454 * pr10;
     let x461 = x188 + x459 - x460;
-    let x462 = x28 * x452 + x29 * x454;
-    let pr246 = x29 * x452;
-    let x463 = x28 * x454;
+    let x462 = x30 * x452 + x31 * x454;
+    let pr246 = x31 * x452;
+    let x463 = x30 * x454;
     let x464 = pr246 - x463;
-    let x465 = x27 * x186 + x26 * x464;
-    let x466 = x26 * x186 - x27 * x464;
+    let x465 = x29 * x186 + x28 * x464;
+    let x466 = x28 * x186 - x29 * x464;
     let x467 = x455 * pr2;
     let x468 = x202 * x458;
     let x469 = x462 * pr10;
-    let x470 = x27 * x465;
-    let x471 = x26 * x466;
+    let x470 = x29 * x465;
+    let x471 = x28 * x466;
     let x472 = u9 + x470 + x471;
-    let x473 = u4 * (x359 + x360 + x29 * x461 + x469) + u9 * x452 - x472 * pr63
+    let x473 = u4 * (x359 + x360 + x31 * x461 + x469) + u9 * x452 - x472 * pr63
         - u3 * (x189 - x448 + x449 + x467 + x468);
     let pr157 = u4 * x55;
     let x474 = x55 * x458;
@@ -3664,8 +3698,8 @@ pub fn dynamics_jacobian(
     let x476 = x52 * pr52;
     let x477 = x52 * x455;
     let x478 = x55 * x462;
-    let x479 = x26 * x465;
-    let x480 = x27 * x466;
+    let x479 = x28 * x465;
+    let x480 = x29 * x466;
     let x481 = u3 * (x3 * x475 + x476 - x477) - u4 * (pr104 + x478) - u5 * (x479 - x480);
     let x482 = x191 - ig33 * x454;
     let pr134 = ig22 * x452;
@@ -3679,8 +3713,8 @@ pub fn dynamics_jacobian(
     let x490 = x238 * x458;
     let x491 = x455 * pr0;
     let x492 = x462 * pr3;
-    let x493 = u4 * (x488 - x489 + x492 - x28 * x461) + u9 * x454 - x472 * pr38
-        - u3 * (x29 * pr85 - u4 * x238 - x487 - x490 + x491);
+    let x493 = u4 * (x488 - x489 + x492 - x30 * x461) + u9 * x454 - x472 * pr38
+        - u3 * (x31 * pr85 - u4 * x238 - x487 - x490 + x491);
     let pr245 = ig31 * x454;
     let x494 = x190 - pr245;
     let x495 = ig22 * x493;
@@ -3711,7 +3745,7 @@ pub fn dynamics_jacobian(
     let x518 = x516 + x517;
     let x519 = x0 * x83;
     let x520 = l3 * x12;
-    let x521 = x37 + x520;
+    let x521 = x39 + x520;
     let x522 = u9 * pr116;
     let x523 = x1 * x83;
     let x524 = u3 * x12;
@@ -3755,7 +3789,7 @@ pub fn dynamics_jacobian(
     let x561 = ie31 * pr33;
     let x562 = ig11 * x55;
     let x563 = ig31 * x55;
-    let x564 = 2.0 * pr102 + 2.0 * (x43 * pr6);
+    let x564 = 2.0 * pr102 + 2.0 * (x45 * pr6);
     let x565 = 2.0 * x67 - 2.0 * x77;
     let x566 = x4 * pr64;
     let x567 = x108 * pr17;
@@ -3800,7 +3834,7 @@ pub fn dynamics_jacobian(
     let x602 = x600 + x601;
     let x603 = x6.powi(2);
     let x604 = x6 * pr84;
-    let x605 = u9 * x29;
+    let x605 = u9 * x31;
     let x606 = ie33 * x132;
     let x607 = ie33 * x131;
     let x608 = if11 * x173;
@@ -3809,7 +3843,7 @@ pub fn dynamics_jacobian(
     let pr182 = id22 * x583;
     let x610 = x55.powi(2) + x52.powi(2);
     let x611 = x1 * x219;
-    let x612 = pr19 * pr39 + mc * (x48 + x45 * pr19) + me * (x0 * x197 + x611)
+    let x612 = pr19 * pr39 + mc * (x48 + x47 * pr19) + me * (x0 * x197 + x611)
         + mf * (x523 + x0 * x200) + mg * (x0 * x206 + x1 * x222);
     let pr110 = mf * x227;
     let pr93 = mg * x231;
@@ -3823,7 +3857,7 @@ pub fn dynamics_jacobian(
     let x617 = me * (x74 + x1 * x193) + x616;
     let x618 = x1 * x238 + x0 * pr0;
     let x619 = x0 * x219;
-    let x620 = pr20 * pr39 - mc * (x49 - x45 * pr20) - me * (x619 - x1 * x197)
+    let x620 = pr20 * pr39 - mc * (x49 - x47 * pr20) - me * (x619 - x1 * x197)
         - mf * (x519 - x1 * x200) - mg * (x0 * x222 - x1 * x206);
     let pr55 = x0 * x2;
     let pr107 = me * x0;
@@ -3833,7 +3867,7 @@ pub fn dynamics_jacobian(
     let x624 = (x0 * x12 - x1 * pr1) * pr12;
     let x625 = x624 - me * (x75 - x0 * x193);
     let x626 = x1 * pr0 - x0 * x238;
-    let pr117 = x2 * x43;
+    let pr117 = x2 * x45;
     let x627 = x16 - pr117;
     let x628 = x2 * pr91;
     let pr237 = l6 * x243;
@@ -3843,8 +3877,8 @@ pub fn dynamics_jacobian(
     let x632 = lam_2 + lam_4;
     let pr75 = u3.powi(2) * x3;
     let x633 = x627 * pr75;
-    let pr251 = x40 * pr52;
-    let x634 = x43 * pr14 + 2.0 * pr251 - x3 * x255;
+    let pr251 = x42 * pr52;
+    let x634 = x45 * pr14 + 2.0 * pr251 - x3 * x255;
     let pr74 = u3.powi(2) * x2;
     let x635 = x627 * pr74;
     let x636 = x320 - x635;
@@ -3889,11 +3923,11 @@ pub fn dynamics_jacobian(
     let pr173 = me * x664;
     let pr176 = mf * x647;
     let x666 = x2 * pr44 + x2 * pr39 + pr242 - pr173 - pr176;
-    let x667 = x40 * pr4;
-    let x668 = 2.0 * (u5 * x40) + x667;
-    let x669 = x256 + u4.powi(2) * x40 + x668 * pr4;
-    let pr98 = u3 * x43;
-    let x670 = x321 + u3 * (pr98 + 2.0 * (x40 * pr11) + 2.0 * (x43 * pr42));
+    let x667 = x42 * pr4;
+    let x668 = 2.0 * (u5 * x42) + x667;
+    let x669 = x256 + u4.powi(2) * x42 + x668 * pr4;
+    let pr98 = u3 * x45;
+    let x670 = x321 + u3 * (pr98 + 2.0 * (x42 * pr11) + 2.0 * (x45 * pr42));
     let x671 = 2.0 * (u4 * pr161) - x668 * pr6;
     let x672 = x3 * x669 - x2 * x671;
     let x673 = x3 * x60;
@@ -3918,10 +3952,10 @@ pub fn dynamics_jacobian(
     let x688 = x292 + x293 + x686 + x687;
     let pr100 = u3 * x80;
     let x689 = u3
-        * (pr100 + x680 + x3 * (x32 - x346) - x3 * (x33 + x679)
+        * (pr100 + x680 + x3 * (x34 - x346) - x3 * (x35 + x679)
             + x2 * (u4 * x83 + x678));
     let x690 = x353 - x355 - x689;
-    let x691 = x685 * pr6 - u4 * (x32 - 2.0 * x33 + x332 - x346);
+    let x691 = x685 * pr6 - u4 * (x34 - 2.0 * x35 + x332 - x346);
     let x692 = x3 * x688 + x2 * x691;
     let x693 = d4 * pr31;
     let x694 = x3 * (x86 - x220);
@@ -3937,10 +3971,10 @@ pub fn dynamics_jacobian(
     let x701 = x695 * pr4;
     let x702 = x310 + x311 - x312 + x700 + x701;
     let x703 = x2 * x696 - x3 * x702;
-    let x704 = mc * (x49 + x43 * pr20) + mf * (x519 + x80 * pr20)
+    let x704 = mc * (x49 + x45 * pr20) + mf * (x519 + x80 * pr20)
         + me * (x619 + x209 * pr20) + mg * (x217 * pr20 + x0 * x235);
     let pr66 = mf * pr7;
-    let x705 = x46 * pr66;
+    let x705 = x26 * pr66;
     let pr28 = x5 * x71;
     let pr172 = me * x7;
     let x706 = (x71 * pr198 + x0 * pr28) * pr172 + x705;
@@ -3976,20 +4010,20 @@ pub fn dynamics_jacobian(
     let x726 = x724 + x725;
     let x727 = x3 * x721 - x2 * x726;
     let pr81 = me * pr5;
-    let x728 = x705 + x46 * pr81;
+    let x728 = x705 + x26 * pr81;
     let x729 = x505 + pr9 * pr17;
     let pr216 = x4 * pr9;
     let x730 = me * (x0 * pr216 - x1 * x729) + (x0 * pr15 - x1 * x9) * pr12;
     let x731 = x624 - me * (x75 - x0 * x521);
     let pr151 = u3 * x238;
     let x732 = u5 * pr49 + l6 * (x488 - 2.0 * x489 - pr151);
-    let x733 = u4 * x28;
+    let x733 = u4 * x30;
     let x734 = u9.powi(2) * pr58 + u4 * (u5 * pr29 + l6 * (x484 + 2.0 * x485 + x733))
         - x732 * pr6;
     let x735 = u4 * x245;
     let x736 = x3 * x486;
-    let x737 = 2.0 * (x28 * pr233) + x27 * pr38;
-    let x738 = 2.0 * (x28 * pr234) - x26 * pr38;
+    let x737 = 2.0 * (x30 * pr233) + x29 * pr38;
+    let x738 = 2.0 * (x30 * pr234) - x28 * pr38;
     let x739 = u9 * x202;
     let pr73 = u3 * pr0;
     let pr238 = l6 * x737;
@@ -4005,18 +4039,18 @@ pub fn dynamics_jacobian(
     let x746 = x232 * pr19 + x506 * pr107 + x0 * pr175 - x0 * pr241;
     let x747 = x662 * pr107 + x0 * pr230;
     let x748 = x56 + x84 + x614 + mg * (x0 * x697 - x222 * pr20);
-    let x749 = mc * (x48 - x43 * pr19) + mf * (x523 - x80 * pr19)
+    let x749 = mc * (x48 - x45 * pr19) + mf * (x523 - x80 * pr19)
         + me * (x611 - x209 * pr19) - mg * (x217 * pr19 - x1 * x235);
-    let x750 = x47 * pr66;
+    let x750 = x27 * pr66;
     let x751 = (x1 * pr28 - x71 * pr193) * pr172 + x750;
     let x752 = x1 * pr3 - pr0 * pr19;
     let x753 = x616 + me * (x74 + x1 * x521);
-    let x754 = x750 + x47 * pr81;
+    let x754 = x750 + x27 * pr81;
     let x755 = me * (x1 * pr216 + x0 * x729) + (x1 * pr15 + x0 * x9) * pr12;
     let x756 = x1 * pr49 - pr19 * pr29;
     let x757 = x0 * x202 + x1 * pr2;
-    let x758 = x40 * x318;
-    let x759 = x40 * (x317 + x633);
+    let x758 = x42 * x318;
+    let x759 = x42 * (x317 + x633);
     let x760 = x219 * x640;
     let x761 = x219 * x339;
     let x762 = x83 * x351;
@@ -4105,21 +4139,21 @@ pub fn dynamics_jacobian(
     let x826 = x52 * pr31 + pr255 - x202 * pr2;
     let pr87 = x3 * x55.powi(2);
     let x827 = pr87 - x238 * pr3 + x202 * pr10;
-    let x828 = x28 * x238;
-    let x829 = x29 * x202;
+    let x828 = x30 * x238;
+    let x829 = x31 * x202;
     let x830 = x828 + x829;
-    let x831 = x29 * x238 - x28 * x202;
-    let x832 = x27 * pr31 - x26 * x831;
-    let x833 = x27 * x831 + x26 * pr31;
+    let x831 = x31 * x238 - x30 * x202;
+    let x832 = x29 * pr31 - x28 * x831;
+    let x833 = x29 * x831 + x28 * pr31;
     let x834 = u9 * x238;
-    let pr145 = u3 * x27;
-    let pr144 = u3 * x26;
+    let pr145 = u3 * x29;
+    let pr144 = u3 * x28;
     let x835 = x832 * pr145 + x833 * pr144;
     let pr155 = u3 * x827;
     let pr156 = u3 * x830;
     let x836 = u3
         * (x97 + x300 - x301 - x834 - u3 * x202 * x826 + x825 * pr2 - x243 * x458)
-        + u4 * (x29 * pr155 - pr10 * pr156) - x835 * pr63;
+        + u4 * (x31 * pr155 - pr10 * pr156) - x835 * pr63;
     let pr99 = u3 * x55;
     let x837 = u3 * (x2 * x475 - x52 * x825 - x3 * (pr162 + x826 * pr99))
         + u5 * (x832 * pr144 - x833 * pr145) - u4 * x830 * pr99;
@@ -4135,13 +4169,13 @@ pub fn dynamics_jacobian(
     let x846 = u3 * (x202 * x494 - x482 * pr31)
         + ig22
             * (u3 * (x522 + x735 + x736 - x739 + x245 * x458 + x826 * pr151 + x825 * pr0)
-                - u4 * (pr3 * pr156 + x28 * pr155) - x835 * pr38) - u3 * x186 * x838
+                - u4 * (pr3 * pr156 + x30 * pr155) - x835 * pr38) - u3 * x186 * x838
         - u3 * x454 * x845;
     let x847 = u3 * (x238 * x494 - ig22 * (x186 * x238 - x452 * pr31)) + ig33 * x836
         + ig31 * x837 - x845 * pr152;
     let x848 = x528 - x529 + x3 * x239;
     let x849 = ie22 * x12 + if22 * x12;
-    let pr50 = x3 * x40;
+    let pr50 = x3 * x42;
     let pr27 = x3 * x219;
     let pr68 = x2 * x219;
     let pr67 = x2 * x83;
@@ -4152,10 +4186,10 @@ pub fn dynamics_jacobian(
         + me * (x224 * pr27 + pr5 * pr68) + mf * (x226 * pr26 + pr7 * pr67)
         + mg * (x229 * pr32 - pr18 * pr46) + x52 * x845 + ig22 * pr255 - x838 * pr2
         - x5 * x848;
-    let pr133 = ig22 * x28;
+    let pr133 = ig22 * x30;
     let x851 = x2 * (ic22 + id22) + x6 * x849 + x7 * (x525 - x526 + if11 * x9)
-        + mc * (x2 * x40.powi(2) - x45 * pr117) + me * (x2 * x219.powi(2) + x209 * x664)
-        + mf * (x2 * x83.powi(2) + x80 * x647) + x238 * pr133 + x29 * x838
+        + mc * (x2 * x42.powi(2) - x47 * pr117) + me * (x2 * x219.powi(2) + x209 * x664)
+        + mf * (x2 * x83.powi(2) + x80 * x647) + x238 * pr133 + x31 * x838
         - mg * (x217 * x665 - x235 * pr46);
     let x852 = x6 * pr26;
     let pr138 = x71 * x219;
@@ -4163,7 +4197,7 @@ pub fn dynamics_jacobian(
     let x853 = x528 - me * (pr9 * pr27 + x7 * (pr25 * pr138 + x664 * pr36))
         - (x852 + x7 * (x83 * pr25 + x4 * x647)) * pr12 - x249 * pr8;
     let pr23 = l6 * mg;
-    let x854 = x531 + x844 - (pr3 * pr46 + x28 * pr32 - x665 * pr0) * pr23;
+    let x854 = x531 + x844 - (pr3 * pr46 + x30 * pr32 - x665 * pr0) * pr23;
     let x855 = x12.powi(2) * ir0;
     let pr229 = x12.powi(2) * x13.powi(2);
     let x856 = pr229 * ir0.powi(3);
@@ -4178,8 +4212,8 @@ pub fn dynamics_jacobian(
     let pr79 = rr.powi(2) * md;
     let pr159 = u4 * pr79;
     let x861 = pr181 + 2.0 * pr159;
-    let x862 = x43 * x322;
-    let x863 = x40 * x669;
+    let x862 = x45 * x322;
+    let x863 = x42 * x669;
     let x864 = x209 * x344;
     let x865 = x219 * x675;
     let x866 = x83 * x688;
@@ -4250,16 +4284,16 @@ pub fn dynamics_jacobian(
     let x921 = x202 * x918;
     let x922 = x188 + x459 - x460 + x52 * x544 - x916 * pr0 - x918 * pr2;
     let x923 = x187 + x456 - x457 - x545 - x916 * pr3 - x918 * pr10;
-    let x924 = x28 * x916 - x29 * x918;
-    let x925 = x29 * x916 + x28 * x918;
-    let x926 = x27 * x544 + x26 * x925;
-    let x927 = x26 * x544 - x27 * x925;
+    let x924 = x30 * x916 - x31 * x918;
+    let x925 = x31 * x916 + x30 * x918;
+    let x926 = x29 * x544 + x28 * x925;
+    let x927 = x28 * x544 - x29 * x925;
     let x928 = x919 + x920 - x921 - x3 * x458;
-    let x929 = x27 * x926 + x26 * x927;
+    let x929 = x29 * x926 + x28 * x927;
     let x930 = u3 * (x2 * x361 + pr2 * pr14 + x202 * x922 - x455 * pr10 - x928 * pr2)
         + x929 * pr63 - u9 * x916
-        - u4 * (x297 - x298 - x29 * x923 + x462 * pr2 + x924 * pr10);
-    let x931 = u5 * (x26 * x926 - x27 * x927) - u4 * (pr162 + x52 * x462 - x55 * x924)
+        - u4 * (x297 - x298 - x31 * x923 + x462 * pr2 + x924 * pr10);
+    let x931 = u5 * (x28 * x926 - x29 * x927) - u4 * (pr162 + x52 * x462 - x55 * x924)
         - u3
             * (x656 - x3 * (x185 - x55 * x922 + x52 * x458) + x52 * (x919 + x920 - x921)
                 - x55 * x455);
@@ -4274,7 +4308,7 @@ pub fn dynamics_jacobian(
     let x940 = ig22
         * (u3 * (x2 * (x488 - x489) + pr0 * pr14 - x238 * x922 - x455 * pr3 - x928 * pr0)
             + x929 * pr38 + u9 * x918
-            - u4 * (x484 + x485 + x28 * x923 + x462 * pr0 + x924 * pr3)) + x482 * x544
+            - u4 * (x484 + x485 + x30 * x923 + x462 * pr0 + x924 * pr3)) + x482 * x544
         + x186 * x932 + x454 * x939 - x494 * x918;
     let x941 = ig33 * x930 - ig31 * x931 + x452 * x939 + x494 * x916
         - ig22 * (x452 * x544 + x186 * x916);
@@ -4284,7 +4318,7 @@ pub fn dynamics_jacobian(
     let pr200 = x2 * x52;
     let pr94 = ig22 * x245;
     let pr205 = x2 * x252;
-    let pr243 = ig22 * x29.powi(2);
+    let pr243 = ig22 * x31.powi(2);
     let x945 = x247 + x4 * (x165 + x166 - x240 - x943 - x169 * pr57)
         + me * (x2 * (x219.powi(2) + x209 * x224) - x209 * pr121)
         + mf * (x2 * (x83.powi(2) + x80 * x226) - x80 * pr122)
@@ -4292,9 +4326,9 @@ pub fn dynamics_jacobian(
         + pr3 * pr94 + x246 * pr10 + pr2 * pr205
         - x5 * (x242 - x7 * (x164 + pr54) + x942 + x944 + x6 * (x162 + pr114 + x184))
         - x2
-            * (if11 * x5.powi(2) + x55.powi(2) * pr243 - mc * (x40.powi(2) + x43 * x45)
+            * (if11 * x5.powi(2) + x55.powi(2) * pr243 - mc * (x42.powi(2) + x45 * x47)
                 + x4.powi(2) * (x7.powi(2) * (ie22 + if22) + if11 * (x603 - 1.0)));
-    let x946 = x2 * (pr0 * pr133 + x6 * x253 * pr1) + mc * (x43 * pr50 + x45 * pr50)
+    let x946 = x2 * (pr0 * pr133 + x6 * x253 * pr1) + mc * (x45 * pr50 + x47 * pr50)
         + me * (x209 * pr27 + x197 * x219) + mf * (x80 * pr26 + x83 * x200) - x169 * pr45
         + x252 * pr116
         + mg * (x206 * x235 - x217 * pr32 + x3 * (x217 * x222 + x235 * x697));
@@ -4379,19 +4413,19 @@ pub fn dynamics_jacobian(
     let x994 = x452 * pr244;
     let x995 = x452 * pr245;
     let x996 = x190 - pr245 - ig22 * x186;
-    let x997 = x28 * x222;
-    let x998 = l6 * x29.powi(2) * x55;
+    let x997 = x30 * x222;
+    let x998 = l6 * x31.powi(2) * x55;
     let pr135 = ig33 * x245;
     let x999 = ig22 * (x243 * pr0 - x245 * pr2)
         + (x2 * (x222 * pr3 + x229 * pr0) + x3 * (x997 + x998)) * pr23 - x245 * pr136
         + x246 * pr0 + pr2 * pr135;
     let x1000 = x235 * pr29;
-    let x1001 = x29 * x245;
-    let x1002 = x28 * x243;
-    let x1003 = x28 * x246 - x29 * pr135
+    let x1001 = x31 * x245;
+    let x1002 = x30 * x243;
+    let x1003 = x30 * x246 - x31 * pr135
         - mg * (x3 * (x1000 + x222 * pr29) + x217 * pr130 + x206 * pr49)
         + ig22 * (x1001 + x1002);
-    let x1004 = ig31 * x245 - (x29 * pr46 + pr10 * pr32 - x206 * pr2) * pr23;
+    let x1004 = ig31 * x245 - (x31 * pr46 + pr10 * pr32 - x206 * pr2) * pr23;
     let pr129 = l6 * u2d;
     let x1005 = x618 * pr129;
     let pr128 = l6 * u1d;
@@ -4404,14 +4438,14 @@ pub fn dynamics_jacobian(
     let x1012 = ig31 * pr10;
     let x1013 = ig33 * pr10;
     let x1014 = x7 * (x559 - x560 + x80 * pr12 - x253 * pr33)
-        + x29 * (x563 + x1013 - x217 * pr23) - pr3 * pr133 + x209 * pr81;
+        + x31 * (x563 + x1013 - x217 * pr23) - pr3 * pr133 + x209 * pr81;
     let x1015 = x4 * x249 - x561 + me * (x973 + x974) + (pr219 + d3 * pr213) * pr12;
     let x1016 = x562 + x1012 - (x997 - x998) * pr23;
     let x1017 = x886 + x887 - x888 + x889 - x890 - x909 - x910;
     let x1018 = if22 * x911;
     let x1019 = x543 + x894 + x895 - x896 - x897 + x1018;
     let x1020 = lam_1
-        * (x36
+        * (x38
             + x4
                 * (x953
                     - (x2
@@ -4433,14 +4467,14 @@ pub fn dynamics_jacobian(
     let x1027 = u1d * x663;
     let x1028 = u2d * x747;
     let x1029 = lam_1
-        * (x37
+        * (x39
             + rf
                 * (2.0 * x513 + 2.0 * x981 + 5.0 * x982 - pr226 * ir0.powi(3)
                     - pr72 * ir0.powi(3) - 3.0 * (pr232 * ir0.powi(5))
                     + x9 * x13.powi(3) * ir0.powi(3)
                     + 3.0 * (x13.powi(4) * pr72 * ir0.powi(5))));
-    let x1030 = x29 * ((ig22 - ig33) * pr0 + l6.powi(2) * mg * pr0)
-        - x28 * (pr136 - x251 - x235 * pr23 + ig22 * pr2);
+    let x1030 = x31 * ((ig22 - ig33) * pr0 + l6.powi(2) * mg * pr0)
+        - x30 * (pr136 - x251 - x235 * pr23 + ig22 * pr2);
     let x1031 = mg * x203 * pr18 + ig31 * pr0;
     let pr199 = x1 * pr59;
     let x1032 = u1d * pr199;
@@ -4462,22 +4496,22 @@ pub fn dynamics_jacobian(
                     * (2.0 * x983 + 5.0 * x984 - x10 * ir0.powi(3)
                         - 3.0 * (pr227 * ir0.powi(5))
                         + 3.0 * (x10 * x13.powi(4) * ir0.powi(5))) + x6 * x510)) * pr16;
-    let x1042 = ig31 * x28 - (x217 * pr2 + x235 * pr10) * pr23;
+    let x1042 = ig31 * x30 - (x217 * pr2 + x235 * pr10) * pr23;
     let x1043 = pr29 * pr188;
     let x1044 = x9 * ir0;
     let x1045 = x151 + x152 + if11 * x131 - pr185 - pr112;
     let x1046 = pr183 + x181 - x608;
-    let x1047 = u5 * (2.0 * x41 - 2.0 * x42);
-    let pr86 = x3 * x45;
+    let x1047 = u5 * (2.0 * x43 - 2.0 * x44);
+    let pr86 = x3 * x47;
     let x1048 = u3 * (x15 + pr86 - x314) - x1047;
-    let x1049 = 2.0 * x38 + 2.0 * x39;
-    let x1050 = 2.0 * x44 + x1049 * pr42 + 2.0 * (x45 * pr11);
+    let x1049 = 2.0 * x40 + 2.0 * x41;
+    let x1050 = 2.0 * x46 + x1049 * pr42 + 2.0 * (x47 * pr11);
     let x1051 = 2.0 * x329 + u3 * (2.0 * x20 + 2.0 * x61 - x62 + x196 + x3 * x194)
         - x4 * (2.0 * x269 - 2.0 * x273 + d2 * pr4);
     let x1052 = x18 + x58 + x59 + x73 + x82 + x218;
     let x1053 = x264 + x278 + x279 + u3 * x1052 + x2 * (x267 + u4 * x195)
         - x3 * (x268 - x270 - x271 - u5 * (x17 + x73));
-    let x1054 = 2.0 * x33 + x346 + u3 * (2.0 * x20 + 2.0 * x199)
+    let x1054 = 2.0 * x35 + x346 + u3 * (2.0 * x20 + 2.0 * x199)
         - u5 * (2.0 * x23 - x79);
     let x1055 = 2.0 * x18 + x82;
     let x1056 = 2.0 * (x3 * pr170) + x285 + x290
@@ -4487,8 +4521,8 @@ pub fn dynamics_jacobian(
         + u3 * (2.0 * x86 - 2.0 * x220 - 2.0 * x221) - l6 * (x97 + x300 - x301 + x834);
     let x1058 = x358 + x363 + x365 + x366 - u3 * (x15 - x87 + x204 - 2.0 * x205 - x364)
         + l6 * (x359 + 2.0 * x360);
-    let x1059 = 2.0 * rr - 2.0 * x41 + 2.0 * x42;
-    let x1060 = pr117 - x2 * (2.0 * rr - x41 + x42);
+    let x1059 = 2.0 * rr - 2.0 * x43 + 2.0 * x44;
+    let x1060 = pr117 - x2 * (2.0 * rr - x43 + x44);
     let pr260 = x1059 * pr14;
     let x1061 = pr260 - x1049 * pr52;
     let x1062 = 2.0 * pr64 + u4 * (2.0 * rr - x23 - x65 + x66 - x72 + x79 + x208);
@@ -4504,7 +4538,7 @@ pub fn dynamics_jacobian(
     let x1072 = x16 - x88 + pr211 + x230 - x628 + pr237;
     let x1073 = 2.0 * x94 - u4 * (2.0 * rr - 2.0 * x89 - 2.0 * pr91 - 2.0 * x228);
     let x1074 = x2 * x1071 + x3 * x1073;
-    let x1075 = 2.0 * (x43 * pr4) + x1047;
+    let x1075 = 2.0 * (x45 * pr4) + x1047;
     let pr163 = u5 * x1049;
     let x1076 = 2.0 * x667 + pr163;
     let pr206 = x2 * x564;
@@ -4522,8 +4556,8 @@ pub fn dynamics_jacobian(
     let x1088 = x3 * x1085 - x2 * x1087;
     let x1089 = x89 + pr91 + x215 - x216 + x228;
     let x1090 = u4 * (x86 - x220 - x221 + x233 + x234) + x1089 * pr6;
-    let x1091 = 2.0 * x96 - u5 * (x30 - 2.0 * x90 + x91 + x213);
-    let x1092 = 2.0 * x95 + u5 * (x31 + 2.0 * x92 + x93 + x211);
+    let x1091 = 2.0 * x96 - u5 * (x32 - 2.0 * x90 + x91 + x213);
+    let x1092 = 2.0 * x95 + u5 * (x33 + 2.0 * x92 + x93 + x211);
     let pr120 = x3 * x235;
     let x1093 = u3 * (x693 - x694 - pr120) - x5 * x1092 - x4 * x1091;
     let x1094 = x1089 * pr4 + x4 * x1092 - x5 * x1091;
@@ -4531,7 +4565,7 @@ pub fn dynamics_jacobian(
     let x1096 = 2.0 * d3 + 2.0 * l3;
     let pr139 = x1096 * pr1;
     let x1097 = x6 * (u4 * x1096 + 2.0 * (u7 * pr28)) + pr4 * pr139 + u5 * pr139;
-    let x1098 = 2.0 * x566 + u3 * (x37 + x12 * x71 + x520) - x1096 * pr223;
+    let x1098 = 2.0 * x566 + u3 * (x39 + x12 * x71 + x520) - x1096 * pr223;
     let x1099 = x7 * (2.0 * pr77 + x1096 * pr35) + pr6 * pr139;
     let x1100 = x3 * x1097 + x2 * x1099;
     let x1101 = (2.0 * u5 + 2.0 * pr4) * pr1 + x6 * x1068;
@@ -4599,18 +4633,18 @@ pub fn dynamics_jacobian(
     let x1152 = if22 * (x1141 + x1150);
     let x1153 = x2 * pr87 - x238 * x245 - x202 * x243;
     let x1154 = x52 * pr22 + x243 * pr2 - x245 * pr0;
-    let x1155 = x28 * x245;
-    let x1156 = x29 * x243;
+    let x1155 = x30 * x245;
+    let x1156 = x31 * x243;
     let x1157 = x1001 - x1002;
-    let x1158 = x27 * pr22 + x26 * x1157;
-    let x1159 = x26 * pr22 - x27 * x1157;
+    let x1158 = x29 * pr22 + x28 * x1157;
+    let x1159 = x28 * pr22 - x29 * x1157;
     let x1160 = x2 - x2 * x55.powi(2) - x245 * pr3 + x243 * pr10;
     let x1161 = x3 - x1155 - x1156;
-    let x1162 = pr85 + u5 * (x27 * x1158 + x26 * x1159);
+    let x1162 = pr85 + u5 * (x29 * x1158 + x28 * x1159);
     let x1163 = x448 - x467 - x468 + u9 * x245 - u3 * (x1153 * pr2 + x202 * x1154)
-        - x28 * x1162 - u4 * (x29 * x1160 + x1161 * pr10);
+        - x30 * x1162 - u4 * (x31 * x1160 + x1161 * pr10);
     let x1164 = x476 - x477 + x3 * (pr157 + x474 + x1154 * pr99)
-        - (x1155 + x1156) * pr157 - u3 * x52 * x1153 - u5 * (x26 * x1158 - x27 * x1159);
+        - (x1155 + x1156) * pr157 - u3 * x52 * x1153 - u5 * (x28 * x1158 - x29 * x1159);
     let x1165 = ig22 * (x245 * x454 + x243 * x452);
     let x1166 = ig31 * x1163;
     let x1167 = ig11 * x1164;
@@ -4618,8 +4652,8 @@ pub fn dynamics_jacobian(
     let x1169 = x246 * x452;
     let x1170 = x1165 + x1166 - x1167 + x1168 + x1169;
     let x1171 = ig22
-        * (x487 + x490 - x491 + u4 * (x28 * x1160 - x1161 * pr3)
-            + u3 * (x238 * x1154 - x1153 * pr0) + u9 * x243 - x29 * x1162) - x482 * pr22
+        * (x487 + x490 - x491 + u4 * (x30 * x1160 - x1161 * pr3)
+            + u3 * (x238 * x1154 - x1153 * pr0) + u9 * x243 - x31 * x1162) - x482 * pr22
         - x186 * x246 - x243 * x494 - x244 * x454;
     let x1172 = ig22 * (x186 * x245 + x452 * pr22) + ig33 * x1163 - ig31 * x1164
         - x245 * x494 - x244 * x452;
@@ -4649,13 +4683,13 @@ pub fn dynamics_jacobian(
     let x1193 = if11 * (x178 * pr33 - x1179 + x1183 + x7 * x433 - x1191);
     let x1194 = x178 * pr70 + x1187 - x6 * x433;
     let x1195 = if11 * (x4 * x178 - x1181);
-    let x1196 = x4 - x26 * x52 - x27 * x55;
-    let x1197 = x5 - x27 * x52 + x26 * x55;
-    let x1198 = x26 * x1196 + x27 * x1197;
+    let x1196 = x4 - x28 * x52 - x29 * x55;
+    let x1197 = x5 - x29 * x52 + x28 * x55;
+    let x1198 = x28 * x1196 + x29 * x1197;
     let x1199 = x188 + x459 - x460 + u9 * x55;
-    let x1200 = x360 - x469 - x1198 * pr63 - x29 * x1199
+    let x1200 = x360 - x469 - x1198 * pr63 - x31 * x1199
         + u3 * (pr116 + x201 + x826 * pr2 + x202 * x610);
-    let x1201 = x478 - u5 * (x26 * x1197 - x27 * x1196)
+    let x1201 = x478 - u5 * (x28 * x1197 - x29 * x1196)
         - u3 * (x3 * (x53 - x54 + x55 * x610) - x52 * x826);
     let x1202 = x252 * x452;
     let x1203 = ig31 * x1200;
@@ -4665,7 +4699,7 @@ pub fn dynamics_jacobian(
     let x1207 = x1202 - x1203 + x1204 - x1205 - x1206;
     let x1208 = ig22
         * (x489 + x492 + x1198 * pr38 + u3 * (pr115 - x237 + x238 * x610 - x826 * pr0)
-            - x28 * x1199) - x52 * x482 - x186 * x252 - x494 * pr2 - x250 * x454;
+            - x30 * x1199) - x52 * x482 - x186 * x252 - x494 * pr2 - x250 * x454;
     let x1209 = ig22 * (x52 * x452 - x186 * pr0) - x250 * x452 - ig33 * x1200
         + ig31 * x1201 + x494 * pr0;
     let x1210 = x105 * x124 - x4 * pr82 - x4 * pr83 + x597 + x1174 * pr180
@@ -4688,17 +4722,17 @@ pub fn dynamics_jacobian(
     let x1222 = if11 * (x6 * x133 + pr126);
     let x1223 = x2 + x828 + x829;
     let x1224 = x470 + x471;
-    let x1225 = 2.0 * x917 - x28 * x1224 + u3 * x1223 * pr2;
+    let x1225 = 2.0 * x917 - x30 * x1224 + u3 * x1223 * pr2;
     let x1226 = u3 * (pr200 + x52 * x830);
     let x1227 = ig11 * (2.0 * pr157 + x479 - x480 - x1226);
-    let x1228 = x28 * x482;
+    let x1228 = x30 * x482;
     let x1229 = ig33 * pr246;
     let x1230 = ig31 * x1225;
     let x1231 = ig22 * (pr246 + x463);
     let x1232 = x1227 + x1228 - x1229 + x1230 + x1231;
-    let x1233 = x29 * (x190 - 2.0 * pr245 - pr244)
-        - ig22 * (2.0 * x741 - x29 * x1224 + x1223 * pr73);
-    let x1234 = x28 * x996 - ig33 * x1225
+    let x1233 = x31 * (x190 - 2.0 * pr245 - pr244)
+        - ig22 * (2.0 * x741 - x31 * x1224 + x1223 * pr73);
+    let x1234 = x30 * x996 - ig33 * x1225
         - ig31 * (pr246 + 2.0 * pr157 + x479 - x480 - x1226);
     let x1235 = 2.0 * x114 - x115 + x532 + ic22 * x103 + id22 * x103 + x6 * x153
         + x7 * pr111 - x1220 - x1221 - ie22 * (x146 + x147)
@@ -4712,10 +4746,10 @@ pub fn dynamics_jacobian(
     let x1242 = if11 * (pr143 - 2.0 * pr158 + 2.0 * pr103 + x1236);
     let x1243 = pr84 - if11 * (x102 - pr258);
     let x1244 = pr185 - if11 * (x129 - x1238);
-    let x1245 = u3 * (x52 * x202 + x28 * pr87);
+    let x1245 = u3 * (x52 * x202 + x30 * pr87);
     let x1246 = x450 - x1245;
     let x1247 = 2.0 * x191 + x454 * (ig11 - ig33)
-        + ig22 * (pr38 + x453 - u3 * (x52 * x238 - x29 * pr87));
+        + ig22 * (pr38 + x453 - u3 * (x52 * x238 - x31 * pr87));
     let x1248 = pr134 - ig33 * (pr63 - x451 + x1245) - ig11 * x452;
     let x1249 = x573 + x574 + x1135 - x1136 - x1137 + x1147 - x1148;
     let x1250 = if22 * x1149;
@@ -4788,7 +4822,7 @@ pub fn dynamics_jacobian(
             - x618 * pr236));
     // dR/dq[2][2]
     dq[20] = -(u2d * x612 - u1d * x620);
-    let pr252 = x45 * pr4;
+    let pr252 = x47 * pr4;
     let pr148 = u3 * x206;
     let pr78 = rf * pr1;
     let pr147 = u3 * x197;
@@ -4799,8 +4833,8 @@ pub fn dynamics_jacobian(
             - x5 * (x771 + x772 - x773 + x774 + x783 + x784))
         + if22 * (x12 * x443 + x12 * u8d + x13 * x821)
         + mc
-            * (x2 * x45 * x257 + x634 * pr252 - x3 * (x758 + x759)
-                - x2 * (x40 * x322 - x40 * x636))
+            * (x2 * x47 * x257 + x634 * pr252 - x3 * (x758 + x759)
+                - x2 * (x42 * x322 - x42 * x636))
         + mf
             * (x3 * (x762 + x763) - x650 * pr101 - x295 * x647
                 - x2 * (x83 * x356 + x83 * x652))
@@ -4818,7 +4852,7 @@ pub fn dynamics_jacobian(
                             - 2.0 * (if11 * x4.powi(2))) + x4 * x848 + x241 * pr17
                         - x55 * x845)
                 + x3 * (x241 * pr25 - x247 - x4 * (x165 + x166 - x240))
-                + 2.0 * (mc * x2 * x3 * x45.powi(2)) + 2.0 * (x206 * pr242)
+                + 2.0 * (mc * x2 * x3 * x47.powi(2)) + 2.0 * (x206 * pr242)
                 + 2.0 * (x238 * pr94) - x202 * x246 - 2.0 * (x197 * pr173)
                 - 2.0 * (x200 * pr176) + x243 * x838) - u4d * x850 + u5d * x851
         + u7d * x853 - u9d * x854 - lam_5 * x859 * pr78 - u1d * pr190
@@ -4846,7 +4880,7 @@ pub fn dynamics_jacobian(
     // dR/dq[2][4]
     dq[22] = -(x3 * (x537 + x538 - x539 + x540)
         - mc
-            * (x2 * (x43 * x318 + x40 * x671) + x257 * pr50 + x670 * pr86
+            * (x2 * (x45 * x318 + x42 * x671) + x257 * pr50 + x670 * pr86
                 - x3 * (x862 + x863))
         - me
             * (x284 * pr27 - x197 * x681 - x3 * (x864 + x865)
@@ -4861,7 +4895,7 @@ pub fn dynamics_jacobian(
         + x13 * (x543 + x894 + x895 - x896 - x897) + x911 * pr54 + x245 * x940
         - u2d * x748
         - u3d
-            * (mc * (2.0 * (x40 * x43) + 2.0 * (x3.powi(2) * x40 * x45))
+            * (mc * (2.0 * (x42 * x45) + 2.0 * (x3.powi(2) * x42 * x47))
                 + me * (2.0 * (x197 * pr27) + 2.0 * (x209 * x219))
                 + mf * (2.0 * (x80 * x83) + 2.0 * (x200 * pr26)) - x2 * x10 * x169
                 + mg * (2.0 * (x222 * x697) + 2.0 * (x206 * pr32)) + x243 * pr205
@@ -4873,7 +4907,7 @@ pub fn dynamics_jacobian(
                                 - x7 * (2.0 * x164 + 2.0 * pr54)
                                 + if11 * (2.0 * pr25 + 2.0 * x248)))) - u4d * x945
         - u5d * x946 + u7d * x950 + u9d * x952
-        - lam_4 * (x36 + x4 * ((pr210 * ir0 - x2 * x859) * pr43 + x953)) + u1d * x708
+        - lam_4 * (x38 + x4 * ((pr210 * ir0 - x2 * x859) * pr43 + x953)) + u1d * x708
         + x10 * (x909 + x910) - x243 * x941
         + lam_5 * (x23 - x79 - (pr218 * ir0 - x955 * pr124) * pr43)
         + x2
@@ -4895,7 +4929,7 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr34) - 2.0 * (if22 * pr34)
                 + me * (2.0 * (x197 * x521) - 2.0 * (x219 * pr30))
                 + (2.0 * (x12 * x200) - 2.0 * (x83 * pr1)) * pr12) + u5d * x979
-        + u7d * x980 + lam_4 * (x37 + rf * (x513 + x981 + x982)) - u1d * x731
+        + u7d * x980 + lam_4 * (x39 + rf * (x513 + x981 + x982)) - u1d * x731
         - x13 * x438 + x10 * (x557 + x965) + u4d * x977 + x986 * pr123 - x987 * pr16
         - if22 * (x10 * x443 + x10 * u8d - x13 * x969);
     // dR/dq[2][8]
@@ -4918,7 +4952,7 @@ pub fn dynamics_jacobian(
         + u3d * x850
         - lam_5
             * (rf * pr37 * ir0.powi(3) + x2 * (pr7 - rf * pr88 * ir0 - x1009)
-                + x3 * (rr - x23 + x35 - rf * pr220)) + mf * (x226 * x652 + x649 * pr7)
+                + x3 * (rr - x23 + x37 - rf * pr220)) + mf * (x226 * x652 + x649 * pr7)
         - x846 * pr0 - x847 * pr2
         - lam_1
             * (x21 - x275
@@ -4931,10 +4965,10 @@ pub fn dynamics_jacobian(
     let pr248 = u2d * pr55;
     let pr212 = x3 * pr78;
     // dR/dq[3][4]
-    dq[31] = x504 + mc * (x758 + x45 * x671) - x52 * x938 + x498 * pr3 + x503 * pr10
+    dq[31] = x504 + mc * (x758 + x47 * x671) - x52 * x938 + x498 * pr3 + x503 * pr10
         - x223 * pr247 + x223 * pr248 + u3d * x945
         + u4d
-            * (2.0 * (x40 * pr44)
+            * (2.0 * (x42 * pr44)
                 + x4
                     * (2.0 * pr179 + x125 + x170 + x171 - pr177 - x6 * (x559 - x560)
                         - x5
@@ -4972,11 +5006,11 @@ pub fn dynamics_jacobian(
         - u3d * x977);
     // dR/dq[3][8]
     dq[35] = mg
-        * (l6 * (x28 * x374 - x29 * x742 + x381 * pr3) + x229 * x734 - x1032 + x1033
+        * (l6 * (x30 * x374 - x31 * x742 + x381 * pr3) + x229 * x734 - x1032 + x1033
             + x1034) + x1035 * pr0 - x52 * x992 + u3d * x999
         + u4d
             * ((2.0 * pr136 - x251 + (2.0 * ig22 - ig33) * pr2) * pr0
-                + (2.0 * (x229 * pr3) + 2.0 * (x28 * pr18)) * pr23) + u5d * x1030
+                + (2.0 * (x229 * pr3) + 2.0 * (x30 * pr18)) * pr23) + u5d * x1030
         + u9d * x1031 - x1007 * pr2;
     // dR/dq[4][2]
     dq[38] = -(u1d * x623 - u2d * x615);
@@ -4985,13 +5019,13 @@ pub fn dynamics_jacobian(
     // dR/dq[4][3]
     dq[39] = -(x779 - x780 + x1020 + x1036 * pr4
         + g * (mc * pr50 + mf * pr26 + me * pr27 + mg * pr120) + x6 * x1011
-        - mf * (x763 + x650 * pr100) - mg * (x657 * pr150 + x235 * x659) + x28 * x846
-        - x29 * x847 + x236 * pr247 - x236 * pr248 - u3d * x851
-        + lam_5 * (x2 * (x18 + x4 * x34) + x859 * pr212) + mc * (x759 + x634 * pr98)
+        - mf * (x763 + x650 * pr100) - mg * (x657 * pr150 + x235 * x659) + x30 * x846
+        - x31 * x847 + x236 * pr247 - x236 * pr248 - u3d * x851
+        + lam_5 * (x2 * (x18 + x4 * x36) + x859 * pr212) + mc * (x759 + x634 * pr98)
         + me * (x760 - x643 * pr149)
         - lam_4 * (x1009 + rf * (x511 - x2 * pr37 * ir0.powi(3))) - x7 * x1010);
     // dR/dq[4][4]
-    dq[40] = -(x537 + x538 - x539 + x540 + x6 * x1019 + x28 * x940 - x29 * x941
+    dq[40] = -(x537 + x538 - x539 + x540 + x6 * x1019 + x30 * x940 - x31 * x941
         + u1d * x704 + u2d * x749 - u3d * x946 + u4d * x1014
         - x2 * lam_1
             * (x23 - x79
@@ -4999,11 +5033,11 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr124 + x5 * x510) * pr43)
         - lam_4 * (x4 * (d1 + x24 + x25 - x2.powi(2) * pr231 * ir0.powi(3)) + x5 * x1038)
-        + mc * (x862 + x863 - x40 * x257 + x43 * x670)
+        + mc * (x862 + x863 - x42 * x257 + x45 * x670)
         + me * (x864 + x865 - x209 * x681 - x219 * x284)
         + mf * (x866 + x867 - x80 * x690 - x83 * x295)
         - mg * (x217 * x699 + x217 * x374 + x235 * x1037)
-        - x3 * lam_5 * (x35 - x4 * x1038) - x7 * x1017
+        - x3 * lam_5 * (x37 - x4 * x1038) - x7 * x1017
         - g * (mc * pr117 + me * x2 * x209 + mf * x2 * x80 + x2 * mg * x217));
     // dR/dq[4][6]
     dq[42] = -(x7
@@ -5016,11 +5050,11 @@ pub fn dynamics_jacobian(
                 - (2.0 * x947 - 2.0 * x948) * pr66) - u7d * x1039 + x1041
         - lam_4 * (x2 * pr169 * ir0.powi(3) - x5 * x986) - lam_5 * x986 * pr8
         - me * (x958 - (x5 * x284 - x4 * x344) * pr5 + x209 * x713 - x1040));
-    let pr95 = x28 * x29;
+    let pr95 = x30 * x31;
     // dR/dq[4][8]
     dq[44] = -(mg
         * (x217 * x740 - x313 * pr49 - x374 * pr29 + x235 * x742 - x1043 + u1d * x744
-            + u2d * x756) + x28 * x1035 + x29 * x1007 - u4d * x1030
+            + u2d * x756) + x30 * x1035 + x31 * x1007 - u4d * x1030
         + u5d
             * ((2.0 * ig22 - 2.0 * ig33) * pr95
                 - mg * (2.0 * x1000 - 2.0 * (x217 * pr49))) + u9d * x1042 + u3d * x1003);
@@ -5109,19 +5143,19 @@ pub fn dynamics_jacobian(
     dq[74] = mg * (x1005 - x1006);
     // dR/dq[8][3]
     dq[75] = -(x839 + x840 + x841 - x842
-        + mg * (x1032 - x1033 - x1034 - l6 * (x28 * x655 + x659 * pr3 + x657 * pr73))
+        + mg * (x1032 - x1033 - x1034 - l6 * (x30 * x655 + x659 * pr3 + x657 * pr73))
         + u3d * x854);
     // dR/dq[8][4]
     dq[76] = -(x933 - x934 - x935 - x936 - x937 + u3d * x952 - u4d * x1016
         - mg
-            * (x1043 + l6 * ((x369 + x370 + x698) * pr0 + x1037 * pr3 - x28 * x696)
+            * (x1043 + l6 * ((x369 + x370 + x698) * pr0 + x1037 * pr3 - x30 * x696)
                 - x707 * pr128 - x752 * pr129));
     // dR/dq[8][8]
     dq[80] = k9 - x988 - x989 - x990 - x991 - u3d * x1004 - u5d * x1042 + u4d * x1031
         - mg
             * (l6
-                * (x28 * x734 - x374 * pr10 + x742 * pr3 + x313 * pr2 + x740 * pr0
-                    - x29 * x381) + x745 * pr128 - x757 * pr129
+                * (x30 * x734 - x374 * pr10 + x742 * pr3 + x313 * pr2 + x740 * pr0
+                    - x31 * x381) + x745 * pr128 - x757 * pr129
                 + l6.powi(2) * u9d
                     * (2.0 * pr95 - 2.0 * (x55.powi(2) * pr95)
                         - 2.0 * (x52.powi(2) * pr95)) + g * pr237);
@@ -5162,7 +5196,7 @@ pub fn dynamics_jacobian(
     du[20] = x2
         * (x3 * x861 + x55 * x1170
             - x5 * (x569 + x1112 - x1113 - x1114 - x1115 + x1120 - x1121) - x4 * x1173)
-        + mc * (x1050 * pr86 - x40 * x1048) + me * (x197 * x1053 - x219 * x1051)
+        + mc * (x1050 * pr86 - x42 * x1048) + me * (x197 * x1053 - x219 * x1051)
         + mf * (x200 * x1056 - x83 * x1054) + mg * (x206 * x1057 + x222 * x1058)
         + x3 * (x2 * x778 + x1116 - x1117) + x10 * (x573 + x574 + x1135 - x1136 - x1137)
         + x13 * (x575 + x576 - x577 - x578 + x1140) + x10 * (x1147 - x1148)
@@ -5170,7 +5204,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][3]
     du[21] = x2
         * (x55 * x1207 + 2.0 * x1211 - x5 * (x581 - x582 - x589 - x1175 + x1176 + x1178)
-            - x4 * x1210) + mc * (x1049 * pr251 - x40 * pr260 - x1060 * pr252)
+            - x4 * x1210) + mc * (x1049 * pr251 - x42 * pr260 - x1060 * pr252)
         + mg * (x1072 * pr148 + x1073 * pr32 + x1071 * pr46)
         + x10 * (x590 - x591 - x1184 + x1185 - x1186)
         + x13 * (x593 + x594 - x595 - x596 + x1188) + x10 * (x1192 - x1193)
@@ -5181,7 +5215,7 @@ pub fn dynamics_jacobian(
     // dR/du[2][4]
     du[22] = x2
         * (x55 * x1232 - x5 * (x117 - 2.0 * x118 - x535 - x598 - x599) - x4 * x1235)
-        + mc * (x40 * pr206 + x1076 * pr86 + x1075 * pr50)
+        + mc * (x42 * pr206 + x1076 * pr86 + x1075 * pr50)
         + me * (x197 * x1081 + x1082 * pr68 - x1080 * pr27)
         + mf * (x200 * x1086 + x1087 * pr67 - x1085 * pr26)
         - mg * (x206 * x1093 - x1094 * pr32 - x1090 * pr46) - x10 * (x604 - x1222)
@@ -5225,29 +5259,29 @@ pub fn dynamics_jacobian(
     // dR/du[3][7]
     du[34] = -(x1243 * pr15 - x5 * x1244);
     // dR/du[3][8]
-    du[35] = mg * (l6.powi(2) * x29 * x1107 + x229 * pr131) + x1246 * pr136 + x1247 * pr0
+    du[35] = mg * (l6.powi(2) * x31 * x1107 + x229 * pr131) + x1246 * pr136 + x1247 * pr0
         - x1248 * pr2;
     // dR/du[4][2]
     du[38] = x1116 - x1117 + x2 * x1036 + x6 * x1251 + x7 * x1249
-        - mc * (x43 * x1050 + x1048 * pr50) - me * (x209 * x1053 + x1051 * pr27)
+        - mc * (x45 * x1050 + x1048 * pr50) - me * (x209 * x1053 + x1051 * pr27)
         - mf * (x80 * x1056 + x1054 * pr26) - mg * (x217 * x1057 - x1058 * pr120)
-        + x28 * x1171 - x29 * x1172;
+        + x30 * x1171 - x31 * x1172;
     // dR/du[4][3]
     du[39] = -(x584 - x585 - x586 - x587 + x588 + pr182
         + mc * (x1059 * pr102 - x1060 * pr98) + me * (x219 * x1062 - x1063 * pr149)
         + mf * (x83 * x1066 - x1067 * pr100) + mg * (x1072 * pr150 - x235 * x1073)
-        - x28 * x1208 + x29 * x1209 - x7 * x1252 - x6 * x1254);
+        - x30 * x1208 + x31 * x1209 - x7 * x1252 - x6 * x1254);
     // dR/du[4][4]
-    du[40] = -(x6 * x1256 + x7 * x1255 + mc * (x43 * x1076 - x40 * x1075)
+    du[40] = -(x6 * x1256 + x7 * x1255 + mc * (x45 * x1076 - x42 * x1075)
         + me * (x209 * x1081 + x219 * x1080) + mf * (x80 * x1086 + x83 * x1085)
-        - mg * (x217 * x1093 + x235 * x1094) + x28 * x1233 - x29 * x1234);
+        - mg * (x217 * x1093 + x235 * x1094) + x30 * x1233 - x31 * x1234);
     // dR/du[4][6]
     du[42] = -(x7 * x1257 + me * (x209 * x1098 + x219 * x1097)
         + mf * (x80 * pr65 + x83 * pr80) - x6 * x1258);
     // dR/du[4][7]
     du[43] = -(x7 * x1243);
     // dR/du[4][8]
-    du[44] = mg * (x217 * pr92 + x235 * pr132) - x28 * x1247 - x29 * x1248;
+    du[44] = mg * (x217 * pr92 + x235 * pr132) - x30 * x1247 - x31 * x1248;
     // dR/du[5][2]
     du[47] = x609;
     // dR/du[5][3]
@@ -5282,10 +5316,10 @@ pub fn dynamics_jacobian(
     du[74] = x1165 + x1166 - x1167 + x1168 + x1169 - (x1057 * pr0 + x238 * x1058) * pr23;
     // dR/du[8][3]
     du[75] = x1202 - x1203 + x1204 - x1205 - x1206
-        - (x1072 * pr73 + x28 * x1071 - x1073 * pr3) * pr23;
+        - (x1072 * pr73 + x30 * x1071 - x1073 * pr3) * pr23;
     // dR/du[8][4]
     du[76] = x1227 + x1228 - x1229 + x1230 + x1231
-        - (x28 * x1090 - x1094 * pr3 - x1093 * pr0) * pr23;
+        - (x30 * x1090 - x1094 * pr3 - x1093 * pr0) * pr23;
     // dR/du[8][8]
     du[80] = c9 + ig31 * x1246 - (x1105 * pr58 - x1107 * pr49 - x1106 * pr29) * pr23;
     *dr = [0.0; 36];
@@ -6151,6 +6185,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[43] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 18],
+    du: &mut [f64; 18],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 18];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[11] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[12] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[13] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[15] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 18];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1756 operations.
 #[inline(never)]
@@ -8277,6 +8389,26 @@ impl Model for Lean {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

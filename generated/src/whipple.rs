@@ -16,7 +16,7 @@ pub const NC: usize = 5;
 /// Number of holonomic constraints.
 pub const NH: usize = 1;
 /// Number of named outputs.
-pub const NO: usize = 2;
+pub const NO: usize = 4;
 /// Names, documentation and sizes of the model.
 pub static INFO: ModelInfo = ModelInfo {
     name: "whipple",
@@ -361,7 +361,22 @@ pub static INFO: ModelInfo = ModelInfo {
             component: "",
             local: "potential_energy",
         },
+        Var {
+            name: "front_contact_n2",
+            doc: "front contact point along n2",
+            unit: "m",
+            component: "",
+            local: "front_contact_n2",
+        },
+        Var {
+            name: "front_ahead",
+            doc: "front contact point ahead of the rear contact along n1",
+            unit: "m",
+            component: "",
+            local: "front_ahead",
+        },
     ],
+    linear_outputs: &[2, 3],
     operation_counts: &[
         ("kinematics", 0),
         ("kinematics_jacobian", 0),
@@ -370,12 +385,13 @@ pub static INFO: ModelInfo = ModelInfo {
         ("constraint_matrix", 129),
         ("constraint_bias", 333),
         ("state_terms", 1487),
-        ("outputs", 516),
+        ("outputs", 562),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
         ("dynamics_jacobian", 5035),
         ("velocity_constraint_jacobian", 536),
         ("acceleration_constraint_jacobian", 2038),
+        ("output_jacobian", 166),
         ("upright_jacobians", 1176),
         ("upright_holonomic", 12),
         ("state_accelerations", 1722),
@@ -383,7 +399,14 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     components: &["whipple"],
     roles: Roles {
-        coordinates: &[("roll", 3), ("pitch", 4), ("steer", 6)],
+        coordinates: &[
+            ("lateral", 1),
+            ("yaw", 2),
+            ("roll", 3),
+            ("pitch", 4),
+            ("steer", 6),
+        ],
+        outputs: &[("front_lateral", 2), ("front_ahead", 3)],
         parameters: &[("gravity", 25)],
         forward_speed: Some(ForwardSpeed {
             speed: 5,
@@ -2091,10 +2114,11 @@ pub fn state_terms(
                 - u5 * (x24 - x26 * pr1))
         - x3 * (u4 * (x234 + x6 * (x40 - x46 + x230)) + u4 * (x44 + x234 - u4 * x28)));
 }
-/// The named outputs of `INFO.outputs` at a state. 516 operations.
+/// The named outputs of `INFO.outputs` at a state. 562 operations.
 #[inline(never)]
-pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) {
+pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 4]) {
     let u1 = u[0];
+    let q2 = q[1];
     let u2 = u[1];
     let q3 = q[2];
     let u3 = u[2];
@@ -2106,6 +2130,7 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let q7 = q[6];
     let u7 = u[6];
     let u8 = u[7];
+    let rf = p[0];
     let rr = p[1];
     let d1 = p[2];
     let d2 = p[3];
@@ -2139,161 +2164,171 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 2]) 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr11 = x3 * x5;
-    let x8 = x2 * x7 + x6 * pr11;
-    let pr0 = x3 * x7;
+    let pr12 = x3 * x5;
+    let x8 = x2 * x7 + x6 * pr12;
+    let pr2 = x3 * x7;
     let pr5 = x2 * x6;
-    let x9 = pr0 - x5 * pr5;
-    let pr26 = x5 * pr0;
-    let x10 = pr5 - pr26;
-    let pr10 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr10;
-    let x12 = rr * x2;
-    let x13 = d3 * x8;
-    let x14 = d1 * x5;
-    let x15 = d2 * x4;
-    let x16 = l1 * x4 + l2 * x5;
-    let x17 = l2 * x4;
-    let x18 = l1 * x5;
-    let x19 = x17 - x18;
-    let x20 = rr - x17 + x18;
-    let x21 = x16.powi(2);
-    let x22 = rr.powi(2) * md;
-    let x23 = d2 + l4;
-    let x24 = d3 + l3;
-    let x25 = x4 * x23;
-    let x26 = d1 + d3 * x6;
-    let x27 = x5 * x26;
-    let x28 = x15 - x27;
-    let x29 = d2 * x5 + x4 * x26;
-    let x30 = x29.powi(2);
-    let x31 = ic31 * x5;
-    let x32 = ic31 * x4;
-    let x33 = ie11 * x9;
+    let x9 = pr2 - x5 * pr5;
+    let pr27 = x5 * pr2;
+    let x10 = pr5 - pr27;
+    let pr11 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr11;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let x13 = rr * x2;
+    let x14 = d3 * x8;
+    let x15 = d1 * x5;
+    let x16 = d2 * x4;
+    let pr7 = x4 * x7;
+    let pr20 = x0 * pr7;
+    let x17 = pr20 + x1 * x10;
+    let pr21 = x1 * pr7;
+    let x18 = x0 * x10 - pr21;
+    let x19 = l1 * x4 + l2 * x5;
+    let x20 = l2 * x4;
+    let x21 = l1 * x5;
+    let x22 = x20 - x21;
+    let x23 = rr - x20 + x21;
+    let x24 = x19.powi(2);
+    let x25 = rr.powi(2) * md;
+    let x26 = d2 + l4;
+    let x27 = d3 + l3;
+    let x28 = x4 * x26;
+    let x29 = d1 + d3 * x6;
+    let x30 = x5 * x29;
+    let x31 = x16 - x30;
+    let x32 = d2 * x5 + x4 * x29;
+    let x33 = x32.powi(2);
+    let x34 = ic31 * x5;
+    let x35 = ic31 * x4;
+    let x36 = ie11 * x9;
     let pr4 = x2 * x4;
-    let x34 = ie31 * pr4;
-    let x35 = x33 + x34;
-    let x36 = ie31 * x9;
-    let x37 = ie33 * pr4;
-    let pr12 = x4 * x6;
-    let x38 = ie11 * pr12;
-    let x39 = ie31 * x5;
-    let x40 = ie31 * pr12;
-    let x41 = mc + md + me + mf;
-    let x42 = x24 * pr5 - x24 * pr26;
-    let x43 = x13 + l3 * x8 + x3 * (rr + x14 - x25);
-    let x44 = x13 + x3 * (rr + x14 - x15);
-    let pr27 = x6 * x24;
-    let x45 = d1 + pr27;
-    let x46 = x5 * x45;
-    let x47 = x25 - x46;
-    let x48 = x5 * x23 + x4 * x45;
-    let x49 = rr - x25 + x46;
-    let pr21 = x2 * x49;
-    let x50 = pr21 - x24 * pr0;
-    let x51 = rr - x15 + x27;
-    let pr14 = d3 * pr0;
-    let pr22 = x2 * x51;
-    let x52 = pr14 - pr22;
-    let pr15 = mc * x20;
-    let pr8 = rr * md;
-    let x53 = pr15 + pr8;
-    let x54 = x48.powi(2);
-    let x55 = x2 * (x31 - ic33 * x4);
-    let x56 = x32 - ic11 * x5;
-    let x57 = ie22 * x11 + if22 * x11;
-    let x58 = ie33 + if11;
-    let x59 = ie22 + if22;
-    let x60 = x2 * (x14 - x15);
+    let x37 = ie31 * pr4;
+    let x38 = x36 + x37;
+    let x39 = ie31 * x9;
+    let x40 = ie33 * pr4;
+    let pr6 = x4 * x6;
+    let x41 = ie11 * pr6;
+    let x42 = ie31 * x5;
+    let x43 = ie31 * pr6;
+    let x44 = mc + md + me + mf;
+    let x45 = x27 * pr5 - x27 * pr27;
+    let x46 = x14 + l3 * x8 + x3 * (rr + x15 - x28);
+    let x47 = x14 + x3 * (rr + x15 - x16);
+    let pr28 = x6 * x27;
+    let x48 = d1 + pr28;
+    let x49 = x5 * x48;
+    let x50 = x28 - x49;
+    let x51 = x5 * x26 + x4 * x48;
+    let x52 = rr - x28 + x49;
+    let pr22 = x2 * x52;
+    let x53 = pr22 - x27 * pr2;
+    let x54 = rr - x16 + x30;
+    let pr15 = d3 * pr2;
+    let pr23 = x2 * x54;
+    let x55 = pr15 - pr23;
+    let pr16 = mc * x23;
+    let pr9 = rr * md;
+    let x56 = pr16 + pr9;
+    let x57 = x51.powi(2);
+    let x58 = x2 * (x34 - ic33 * x4);
+    let x59 = x35 - ic11 * x5;
+    let x60 = ie22 * x11 + if22 * x11;
+    let x61 = ie33 + if11;
+    let x62 = ie22 + if22;
+    let x63 = x2 * (x15 - x16);
     let pr13 = u6 * id22;
-    let pr9 = u8 * if22;
-    let pr7 = x24 * x48;
-    let pr24 = x4 * x24;
-    let pr1 = d3 * mf;
-    let pr2 = x0 * x3;
-    let pr3 = x1 * x3;
-    let pr16 = me * x7;
-    let pr18 = mf * x52;
-    let pr17 = me * x50;
-    let pr23 = x2 * x53;
-    let pr25 = x5 * x7.powi(2);
-    let pr6 = x4 * x7;
-    let pr20 = x1 * pr6;
-    let pr19 = x0 * pr6;
-    out[0] = 0.5 * (u1.powi(2) * x41) + 0.5 * (u2.powi(2) * x41)
+    let pr10 = u8 * if22;
+    let pr8 = x27 * x51;
+    let pr25 = x4 * x27;
+    let pr3 = d3 * mf;
+    let pr0 = x0 * x3;
+    let pr1 = x1 * x3;
+    let pr17 = me * x7;
+    let pr19 = mf * x55;
+    let pr18 = me * x53;
+    let pr24 = x2 * x56;
+    let pr26 = x5 * x7.powi(2);
+    out[0] = 0.5 * (u1.powi(2) * x44) + 0.5 * (u2.powi(2) * x44)
         + 0.5 * (u6.powi(2) * id22) + 0.5 * (u8.powi(2) * if22)
         + u3
-            * (x3 * pr13 + x11 * pr9
+            * (x3 * pr13 + x11 * pr10
                 + 0.5
                     * (u3
-                        * (x9 * x35 + ie22 * x11.powi(2) + if11 * x9.powi(2)
+                        * (x9 * x38 + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x36 + x37 + if11 * pr4 - x55) - x56 * pr10
-                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x22)
-                            + mc * (x21 + x3.powi(2) * x20.powi(2))
-                            + me * (x43.powi(2) + x54) + mf * (x30 + x44.powi(2))))
+                                * (x4 * (x39 + x40 + if11 * pr4 - x58) - x59 * pr11
+                                    + id11 * x2) + x3.powi(2) * (ic22 + id22 + x25)
+                            + mc * (x24 + x3.powi(2) * x23.powi(2))
+                            + me * (x46.powi(2) + x57) + mf * (x33 + x47.powi(2))))
                 + u4
-                    * (x2 * x16 * pr15
-                        + x4 * (x2 * x56 + if11 * (pr10 + x6 * x9) + x6 * x35 - x7 * x57)
-                        + x5 * (x36 + x37 - x55) + me * (x48 * pr21 - pr0 * pr7)
-                        + mf * (x29 * pr22 - x29 * pr14))
+                    * (x2 * x19 * pr16
+                        + x4 * (x2 * x59 + if11 * (pr11 + x6 * x9) + x6 * x38 - x7 * x60)
+                        + x5 * (x39 + x40 - x58) + me * (x51 * pr22 - pr2 * pr8)
+                        + mf * (x32 * pr23 - x32 * pr15))
                 + u5
-                    * (x3 * (ic22 + id22) + x6 * x57 + x7 * (x33 + x34 + if11 * x9)
-                        + mc * (x3 * x16.powi(2) - x3 * x19 * x20)
-                        + me * (x3 * x48.powi(2) - x43 * x47)
-                        + mf * (x3 * x29.powi(2) - x28 * x44))
+                    * (x3 * (ic22 + id22) + x6 * x60 + x7 * (x36 + x37 + if11 * x9)
+                        + mc * (x3 * x19.powi(2) - x3 * x22 * x23)
+                        + me * (x3 * x51.powi(2) - x46 * x50)
+                        + mf * (x3 * x32.powi(2) - x31 * x47))
                 + u7
-                    * (x36 + x58 * pr4
-                        + me * (x7 * (x43 * pr24 - pr7 * pr11) + pr5 * pr7)
-                        + (x7 * (x4 * x44 - x29 * pr11) + x29 * pr5) * pr1)
+                    * (x39 + x61 * pr4
+                        + me * (x7 * (x46 * pr25 - pr8 * pr12) + pr5 * pr8)
+                        + (x7 * (x4 * x47 - x32 * pr12) + x32 * pr5) * pr3)
                 - u1
-                    * (pr2 * pr8 + mc * (x1 * x16 + x20 * pr2)
-                        + me * (x0 * x43 + x1 * x48) + mf * (x1 * x29 + x0 * x44))
+                    * (pr0 * pr9 + mc * (x1 * x19 + x23 * pr0)
+                        + me * (x0 * x46 + x1 * x51) + mf * (x1 * x32 + x0 * x47))
                 - u2
-                    * (pr3 * pr8 - mc * (x0 * x16 - x20 * pr3)
-                        - me * (x0 * x48 - x1 * x43) - mf * (x0 * x29 - x1 * x44)))
+                    * (pr1 * pr9 - mc * (x0 * x19 - x23 * pr1)
+                        - me * (x0 * x51 - x1 * x46) - mf * (x0 * x32 - x1 * x47)))
         + u5
-            * (pr13 + x6 * pr9
+            * (pr13 + x6 * pr10
                 + u1
-                    * (mc * (x0 * x19 - x16 * pr3) + mf * (x0 * x28 - x29 * pr3)
-                        + me * (x0 * x47 - x48 * pr3))
+                    * (mc * (x0 * x22 - x19 * pr1) + mf * (x0 * x31 - x32 * pr1)
+                        + me * (x0 * x50 - x51 * pr1))
                 + u2
-                    * (mc * (x1 * x19 + x16 * pr2) + mf * (x1 * x28 + x29 * pr2)
-                        + me * (x1 * x47 + x48 * pr2))
+                    * (mc * (x1 * x22 + x19 * pr0) + mf * (x1 * x31 + x32 * pr0)
+                        + me * (x1 * x50 + x51 * pr0))
                 + u4
-                    * (x7 * (x38 + x39 - x29 * pr1 - (ie22 - if11 + if22) * pr12)
-                        - pr7 * pr16)
+                    * (x7 * (x41 + x42 - x32 * pr3 - (ie22 - if11 + if22) * pr6)
+                        - pr8 * pr17)
                 + 0.5
                     * (u5
-                        * (ic22 + id22 + mc * (x21 + x19.powi(2))
-                            + mf * (x28.powi(2) + x30) + x6.powi(2) * x59
-                            + x7.powi(2) * (ie11 + if11) + me * (x54 + x47.powi(2))))
+                        * (ic22 + id22 + mc * (x24 + x22.powi(2))
+                            + mf * (x31.powi(2) + x33) + x6.powi(2) * x62
+                            + x7.powi(2) * (ie11 + if11) + me * (x57 + x50.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x47 * pr24 + x5 * pr7) * pr16
-                        - x7 * (x4 * x28 + x5 * x29) * pr1))
+                    * (ie31 * x7 - (x50 * pr25 + x5 * pr8) * pr17
+                        - x7 * (x4 * x31 + x5 * x32) * pr3))
         + u4
-            * (u1 * (x1 * pr18 - x1 * pr17 - x1 * pr23)
-                + u2 * (x0 * pr23 + x0 * pr17 - x0 * pr18)
+            * (u1 * (x1 * pr19 - x1 * pr18 - x1 * pr24)
+                + u2 * (x0 * pr24 + x0 * pr18 - x0 * pr19)
                 + 0.5
                     * (u4
-                        * (id11 + mc * x20.powi(2) + x22
+                        * (id11 + mc * x23.powi(2) + x25
                             + x4
-                                * (ic11 * x4 + x31
-                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x59)
-                                    + x6 * (x38 + x39))
-                            + x5 * (x32 + ic33 * x5 + x40 + ie33 * x5 + if11 * x5)
-                            + me * (x7.powi(2) * x24.powi(2) + x49.powi(2))
-                            + mf * (d3.powi(2) * x7.powi(2) + x51.powi(2))))
+                                * (ic11 * x4 + x34
+                                    + x4 * (if11 * x6.powi(2) + x7.powi(2) * x62)
+                                    + x6 * (x41 + x42))
+                            + x5 * (x35 + ic33 * x5 + x43 + ie33 * x5 + if11 * x5)
+                            + me * (x7.powi(2) * x27.powi(2) + x52.powi(2))
+                            + mf * (d3.powi(2) * x7.powi(2) + x54.powi(2))))
                 + u7
-                    * (x40 + x5 * x58 + me * (x49 * pr27 + x24.powi(2) * pr25)
-                        + (d3 * pr25 + x6 * x51) * pr1) - pr6 * pr9)
+                    * (x43 + x5 * x61 + me * (x52 * pr28 + x27.powi(2) * pr26)
+                        + (d3 * pr26 + x6 * x54) * pr3) - pr7 * pr10)
         + u7
-            * (0.5 * (u7 * (ie33 + if11 + me * x24.powi(2) + d3.powi(2) * mf))
-                + u2 * ((x0 * x10 - pr20) * pr1 - me * (x24 * pr20 - x0 * x42))
-                - u1 * (me * (x24 * pr19 + x1 * x42) + (pr19 + x1 * x10) * pr1));
-    out[1] = g * x2 * pr8 + mc * g * (x12 - x2 * x19)
-        + me * g * (x12 - l4 * pr4 - x9 * x24 + x60) + mf * g * (x12 - d3 * x9 + x60);
+            * (0.5 * (u7 * (ie33 + if11 + me * x27.powi(2) + d3.powi(2) * mf))
+                + u2 * (x18 * pr3 - me * (x27 * pr21 - x0 * x45))
+                - u1 * (me * (x27 * pr20 + x1 * x45) + x17 * pr3));
+    out[1] = g * x2 * pr9 + mc * g * (x13 - x2 * x22)
+        + me * g * (x13 - l4 * pr4 - x9 * x27 + x63) + mf * g * (x13 - d3 * x9 + x63);
+    let pr14 = rf * x11;
+    out[2] = q2 + rr * pr0 + d1 * (x1 * x4 + x5 * pr0) + d2 * (x1 * x5 - x4 * pr0)
+        + d3 * (x1 * pr6 + x0 * x8) - x18 * pr14 * ir0;
+    out[3] = -(rr * pr1 - d1 * (x0 * x4 - x5 * pr1) - d2 * (x0 * x5 + x4 * pr1)
+        - d3 * (x0 * pr6 - x1 * x8) - x17 * pr14 * ir0);
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -2461,30 +2496,30 @@ pub fn dynamics_jacobian(
     let pr27 = rf * x7;
     let pr181 = x13 * pr27;
     let x24 = pr181 * ir0;
-    let pr30 = u5 * x4;
-    let x25 = d2 * pr30;
-    let pr0 = x4 * x7;
-    let pr77 = u7 * d3;
-    let x26 = pr0 * pr77;
-    let x27 = d1 + x23 + x24;
-    let x28 = x5 * x27;
-    let x29 = d2 * pr9;
-    let x30 = d3 * x12;
-    let x31 = l1 * x4;
-    let x32 = l2 * x5;
-    let x33 = x31 + x32;
-    let x34 = l2 * x4;
-    let x35 = l1 * x5;
-    let x36 = x34 - x35;
-    let x37 = u3 * x33;
-    let x38 = rr - x34 + x35;
     let pr4 = x3 * x4;
     let pr148 = x1 * pr4;
-    let x39 = x0 * x5 + pr148;
+    let x25 = x0 * x5 + pr148;
     let pr144 = x0 * pr4;
-    let x40 = x1 * x5 - pr144;
-    let x41 = x1 * x33;
-    let x42 = x0 * x33;
+    let x26 = x1 * x5 - pr144;
+    let pr30 = u5 * x4;
+    let x27 = d2 * pr30;
+    let pr0 = x4 * x7;
+    let pr77 = u7 * d3;
+    let x28 = pr0 * pr77;
+    let x29 = d1 + x23 + x24;
+    let x30 = x5 * x29;
+    let x31 = d2 * pr9;
+    let x32 = d3 * x12;
+    let x33 = l1 * x4;
+    let x34 = l2 * x5;
+    let x35 = x33 + x34;
+    let x36 = l2 * x4;
+    let x37 = l1 * x5;
+    let x38 = x36 - x37;
+    let x39 = u3 * x35;
+    let x40 = rr - x36 + x37;
+    let x41 = x1 * x35;
+    let x42 = x0 * x35;
     let pr10 = x4 * x6;
     let x43 = l3 * pr10;
     let x44 = l4 * x5;
@@ -2641,7 +2676,7 @@ pub fn dynamics_jacobian(
     let x164 = x57 + x163;
     let pr82 = me * x164;
     let pr127 = mf * x68;
-    let x165 = mc * x33 + pr82 + pr127;
+    let x165 = mc * x35 + pr82 + pr127;
     let x166 = rr - x56 + x161;
     let pr154 = x2 * x166;
     let pr93 = x3 * pr2;
@@ -2649,7 +2684,7 @@ pub fn dynamics_jacobian(
     let x168 = rr - x22 + x64;
     let pr155 = x2 * x168;
     let x169 = pr94 - pr155;
-    let pr28 = mc * x38;
+    let pr28 = mc * x40;
     let pr26 = rr * md;
     let x170 = pr28 + pr26;
     let pr131 = ic33 * x4;
@@ -2664,11 +2699,11 @@ pub fn dynamics_jacobian(
     let x178 = ie22 - if11 + if22;
     let x179 = x5 * x68;
     let pr42 = u4 * rr;
-    let x180 = pr42 + u4 * x38;
-    let x181 = u5.powi(2) * x33;
-    let pr20 = x3 * x33;
+    let x180 = pr42 + u4 * x40;
+    let x181 = u5.powi(2) * x35;
+    let pr20 = x3 * x35;
     let pr19 = u4 * x2;
-    let x182 = u3 * (x37 + 2.0 * (u5 * pr20) - x36 * pr19 + x2 * x180) + x181;
+    let x182 = u3 * (x39 + 2.0 * (u5 * pr20) - x38 * pr19 + x2 * x180) + x181;
     let pr120 = u7 * x5;
     let x183 = u4 + pr120;
     let pr118 = u5 * pr10;
@@ -2715,16 +2750,16 @@ pub fn dynamics_jacobian(
     let x217 = x212 * pr23;
     let x218 = u3 * (pr3 * pr15 - x200 - x201 - u3 * x68 - x209 - x3 * x211 - x214);
     let x219 = x216 + x217 - x218;
-    let x220 = x3 * x36;
-    let pr116 = u5 * x36;
+    let x220 = x3 * x38;
+    let pr116 = u5 * x38;
     let x221 = u3 * (x15 - x220) - 2.0 * pr116;
-    let pr75 = u4 * x33;
+    let pr75 = u4 * x35;
     let x222 = u5 * pr75;
     let x223 = x221 * pr8;
     let x224 = 2.0 * x222 - x223;
-    let x225 = u4.powi(2) * x38;
+    let x225 = u4.powi(2) * x40;
     let x226 = x221 * pr1;
-    let x227 = u5.powi(2) * x36;
+    let x227 = u5.powi(2) * x38;
     let x228 = x225 + x226 - x227;
     let x229 = x2 * x224 - x3 * x228;
     let x230 = u4.powi(2);
@@ -2752,7 +2787,7 @@ pub fn dynamics_jacobian(
     let x251 = x3 * x250 + x2 * x245;
     let x252 = x63 * pr23;
     let pr72 = u3 * x159;
-    let x253 = x25 - 2.0 * x26 + x238 - pr72 - x252;
+    let x253 = x27 - 2.0 * x28 + x238 - pr72 - x252;
     let x254 = u4 + 2.0 * pr120;
     let x255 = u4 * (x60 + x210 + x240 - x254 * pr3);
     let x256 = x253 * pr8;
@@ -2852,7 +2887,7 @@ pub fn dynamics_jacobian(
     let x341 = x339 + x340;
     let x342 = x0 * x68;
     let x343 = l3 * x12;
-    let x344 = x30 + x343;
+    let x344 = x32 + x343;
     let x345 = x1 * x68;
     let x346 = u3 * x12;
     let x347 = ie11 * x9;
@@ -2890,7 +2925,7 @@ pub fn dynamics_jacobian(
     let x378 = ie11 * pr16;
     let x379 = ie31 * x4;
     let x380 = ie31 * pr16;
-    let x381 = 2.0 * pr75 + 2.0 * (x36 * pr8);
+    let x381 = 2.0 * pr75 + 2.0 * (x38 * pr8);
     let x382 = 2.0 * pr114 - 2.0 * x62;
     let x383 = x4 * pr46;
     let x384 = x76 * pr9;
@@ -2943,37 +2978,37 @@ pub fn dynamics_jacobian(
     let pr135 = id22 * x400;
     let x426 = x1 * x164;
     let pr31 = x0 * x3;
-    let x427 = pr26 * pr31 + mc * (x41 + x38 * pr31) + me * (x0 * x156 + x426)
+    let x427 = pr26 * pr31 + mc * (x41 + x40 * pr31) + me * (x0 * x156 + x426)
         + mf * (x345 + x0 * x159);
     let pr83 = mf * x169;
     let pr81 = me * x1;
     let pr91 = x2 * x170;
     let x428 = x1 * pr83 - x167 * pr81 - x1 * pr91;
     let pr13 = x3 * x164;
-    let x429 = mc * (x0 * x36 - x1 * pr20) + mf * (x0 * x65 - x1 * pr12)
+    let x429 = mc * (x0 * x38 - x1 * pr20) + mf * (x0 * x65 - x1 * pr12)
         + me * (x0 * x162 - x1 * pr13);
     let pr7 = d3 * mf;
     let x430 = (x0 * pr0 + x1 * x12) * pr7;
     let x431 = me * (x58 + x1 * x152) + x430;
     let x432 = x0 * x164;
     let pr32 = x1 * x3;
-    let x433 = pr26 * pr32 - mc * (x42 - x38 * pr32) - me * (x432 - x1 * x156)
+    let x433 = pr26 * pr32 - mc * (x42 - x40 * pr32) - me * (x432 - x1 * x156)
         - mf * (x342 - x1 * x159);
     let pr80 = me * x0;
     let x434 = x0 * pr91 + x167 * pr80 - x0 * pr83;
-    let x435 = mc * (x1 * x36 + x0 * pr20) + mf * (x1 * x65 + x0 * pr12)
+    let x435 = mc * (x1 * x38 + x0 * pr20) + mf * (x1 * x65 + x0 * pr12)
         + me * (x1 * x162 + x0 * pr13);
     let x436 = (x0 * x12 - x1 * pr0) * pr7;
     let x437 = x436 - me * (x59 - x0 * x152);
-    let pr150 = x2 * x36;
+    let pr150 = x2 * x38;
     let x438 = rr * x2 - pr150;
     let x439 = x13.powi(2) * ir0;
     let x440 = lam_3 + lam_5;
     let x441 = lam_2 + lam_4;
     let pr74 = u3.powi(2) * x3;
     let x442 = x438 * pr74;
-    let pr183 = x33 * pr44;
-    let x443 = x36 * pr15 + 2.0 * pr183 - x3 * x180;
+    let pr183 = x35 * pr44;
+    let x443 = x38 * pr15 + 2.0 * pr183 - x3 * x180;
     let pr73 = u3.powi(2) * x2;
     let x444 = x438 * pr73;
     let x445 = x226 - x444;
@@ -3005,11 +3040,11 @@ pub fn dynamics_jacobian(
     let pr126 = me * x466;
     let pr129 = mf * x456;
     let x467 = x2 * pr28 + x2 * pr26 - pr126 - pr129;
-    let x468 = x33 * pr1;
-    let x469 = 2.0 * (u5 * x33) + x468;
-    let x470 = x181 + u4.powi(2) * x33 + x469 * pr1;
-    let pr70 = u3 * x36;
-    let x471 = x227 + u3 * (pr70 + 2.0 * (x33 * pr19) + 2.0 * (x36 * pr45));
+    let x468 = x35 * pr1;
+    let x469 = 2.0 * (u5 * x35) + x468;
+    let x470 = x181 + u4.powi(2) * x35 + x469 * pr1;
+    let pr70 = u3 * x38;
+    let x471 = x227 + u3 * (pr70 + 2.0 * (x35 * pr19) + 2.0 * (x38 * pr45));
     let x472 = 2.0 * (u4 * pr116) - x469 * pr8;
     let x473 = x3 * x470 - x2 * x472;
     let x474 = x3 * x45;
@@ -3034,14 +3069,14 @@ pub fn dynamics_jacobian(
     let x489 = x216 + x217 + x487 + x488;
     let pr71 = u3 * x65;
     let x490 = u3
-        * (pr71 + x481 + x3 * (x25 - x252) - x3 * (x26 + x480) + x2 * (u4 * x68 + x479));
+        * (pr71 + x481 + x3 * (x27 - x252) - x3 * (x28 + x480) + x2 * (u4 * x68 + x479));
     let x491 = x259 - x261 - x490;
-    let x492 = x486 * pr8 - u4 * (x25 - 2.0 * x26 + x238 - x252);
+    let x492 = x486 * pr8 - u4 * (x27 - 2.0 * x28 + x238 - x252);
     let x493 = x3 * x489 + x2 * x492;
-    let x494 = mc * (x42 + x36 * pr32) + mf * (x342 + x65 * pr32)
+    let x494 = mc * (x42 + x38 * pr32) + mf * (x342 + x65 * pr32)
         + me * (x432 + x162 * pr32);
     let pr48 = mf * pr3;
-    let x495 = x39 * pr48;
+    let x495 = x25 * pr48;
     let pr17 = x5 * x55;
     let pr125 = me * x7;
     let x496 = (x55 * pr148 + x0 * pr17) * pr125 + x495;
@@ -3074,22 +3109,22 @@ pub fn dynamics_jacobian(
     let x514 = x512 + x513;
     let x515 = x3 * x509 - x2 * x514;
     let pr59 = me * pr2;
-    let x516 = x495 + x39 * pr59;
+    let x516 = x495 + x25 * pr59;
     let x517 = x329 + pr5 * pr9;
     let pr166 = x4 * pr5;
     let x518 = me * (x0 * pr166 - x1 * x517) + (x0 * pr10 - x1 * x9) * pr7;
     let x519 = x436 - me * (x59 - x0 * x344);
     let x520 = x170 * pr31 + x330 * pr80 + x0 * pr128;
     let x521 = x464 * pr80 + x0 * pr180;
-    let x522 = mc * (x41 - x36 * pr31) + mf * (x345 - x65 * pr31)
+    let x522 = mc * (x41 - x38 * pr31) + mf * (x345 - x65 * pr31)
         + me * (x426 - x162 * pr31);
-    let x523 = x40 * pr48;
+    let x523 = x26 * pr48;
     let x524 = (x1 * pr17 - x55 * pr144) * pr125 + x523;
     let x525 = x430 + me * (x58 + x1 * x344);
-    let x526 = x523 + x40 * pr59;
+    let x526 = x523 + x26 * pr59;
     let x527 = me * (x1 * pr166 + x0 * x517) + (x1 * pr10 + x0 * x9) * pr7;
-    let x528 = x33 * x224;
-    let x529 = x33 * (x223 + x442);
+    let x528 = x35 * x224;
+    let x529 = x35 * (x223 + x442);
     let x530 = x164 * x449;
     let x531 = x164 * x245;
     let x532 = x68 * x257;
@@ -3179,7 +3214,7 @@ pub fn dynamics_jacobian(
         + x4 * (x3 * x173 + if11 * (pr9 - x555) + x7 * x595 - x6 * x349)
         + me * (x166 * pr13 + pr2 * pr50) + mf * (x168 * pr12 + pr3 * pr49) - x5 * x594;
     let x597 = x2 * (ic22 + id22) + x6 * x595 + x7 * (x347 - x348 + if11 * x9)
-        + mc * (x2 * x33.powi(2) - x38 * pr150) + me * (x2 * x164.powi(2) + x162 * x466)
+        + mc * (x2 * x35.powi(2) - x40 * pr150) + me * (x2 * x164.powi(2) + x162 * x466)
         + mf * (x2 * x68.powi(2) + x65 * x456);
     let x598 = x6 * pr12;
     let pr100 = x55 * x164;
@@ -3200,8 +3235,8 @@ pub fn dynamics_jacobian(
     let pr57 = rr.powi(2) * md;
     let pr113 = u4 * pr57;
     let x606 = pr134 + 2.0 * pr113;
-    let x607 = x36 * x228;
-    let x608 = x33 * x470;
+    let x607 = x38 * x228;
+    let x608 = x35 * x470;
     let x609 = x162 * x250;
     let x610 = x164 * x476;
     let x611 = x68 * x489;
@@ -3270,12 +3305,12 @@ pub fn dynamics_jacobian(
     let x663 = x4
         * (x133 + x134 - x172 - x661 - x137 * pr40
             - (x7.powi(2) * (ie22 + if22) + if11 * (x420 - 1.0)) * pr6)
-        + (x33.powi(2) + x36 * x38) * pr79
+        + (x35.powi(2) + x38 * x40) * pr79
         + me * (x2 * (x164.powi(2) + x162 * x166) - x162 * pr93)
         + mf * (x2 * (x68.powi(2) + x65 * x168) - x65 * pr94)
         - x5 * (x174 + if11 * (pr11 + x175) + x176 - x7 * (x132 + pr39) + x660 + x662);
     let pr153 = x2 * x137;
-    let x664 = mc * (x36 * pr20 + x38 * pr20) + me * (x162 * pr13 + x156 * x164)
+    let x664 = mc * (x38 * pr20 + x40 * pr20) + me * (x162 * pr13 + x156 * x164)
         + mf * (x65 * pr12 + x68 * x159) - x7 * (pr153 - x6 * x178 * pr6);
     let x665 = x4 * x68;
     let x666 = x5 * x65;
@@ -3363,7 +3398,7 @@ pub fn dynamics_jacobian(
     let pr88 = x0 * pr41;
     let x716 = u2d * pr88;
     let x717 = lam_1
-        * (x29
+        * (x31
             + x4
                 * (x669
                     - (x2
@@ -3385,7 +3420,7 @@ pub fn dynamics_jacobian(
     let x724 = u1d * x465;
     let x725 = u2d * x521;
     let x726 = lam_1
-        * (x30
+        * (x32
             + rf
                 * (2.0 * x336 + 2.0 * x699 + 5.0 * x700 - pr176 * ir0.powi(3)
                     - pr53 * ir0.powi(3) - 3.0 * (pr182 * ir0.powi(5))
@@ -3406,23 +3441,23 @@ pub fn dynamics_jacobian(
     let x732 = x9 * ir0;
     let x733 = x119 + x120 + if11 * x99 - pr138 - pr85;
     let x734 = pr136 + x149 - x424;
-    let x735 = u5 * (2.0 * x34 - 2.0 * x35);
-    let pr63 = x3 * x38;
+    let x735 = u5 * (2.0 * x36 - 2.0 * x37);
+    let pr63 = x3 * x40;
     let x736 = u3 * (x15 + pr63 - x220) - x735;
-    let x737 = 2.0 * x31 + 2.0 * x32;
-    let x738 = 2.0 * x37 + x737 * pr45 + 2.0 * (x38 * pr19);
+    let x737 = 2.0 * x33 + 2.0 * x34;
+    let x738 = 2.0 * x39 + x737 * pr45 + 2.0 * (x40 * pr19);
     let x739 = 2.0 * x235 + u3 * (2.0 * x19 + 2.0 * x46 - x47 + x155 + x3 * x153)
         - x4 * (2.0 * x193 - 2.0 * x197 + d2 * pr1);
     let x740 = x17 + x43 + x44 + x57 + x67 + x163;
     let x741 = x189 + x202 + x203 + u3 * x740 + x2 * (x192 + u4 * x154)
         - x3 * (pr112 - x194 - x195 - u5 * (x16 + x57));
-    let x742 = 2.0 * x26 + x252 + u3 * (2.0 * x19 + 2.0 * x158) - u5 * (2.0 * x22 - x64);
+    let x742 = 2.0 * x28 + x252 + u3 * (2.0 * x19 + 2.0 * x158) - u5 * (2.0 * x22 - x64);
     let x743 = 2.0 * x17 + x67;
     let x744 = 2.0 * (pr9 * pr114) + x209 + x214
         + x4 * (u3 * x63 - d2 * pr19 + x3 * (u5 * d1 + u5 * x63)) + u3 * x743
         - u4 * (pr94 - x2 * x153);
-    let x745 = 2.0 * rr - 2.0 * x34 + 2.0 * x35;
-    let x746 = pr150 - x2 * (2.0 * rr - x34 + x35);
+    let x745 = 2.0 * rr - 2.0 * x36 + 2.0 * x37;
+    let x746 = pr150 - x2 * (2.0 * rr - x36 + x37);
     let pr190 = x745 * pr15;
     let x747 = pr190 - x737 * pr44;
     let x748 = 2.0 * pr46 + u4 * (2.0 * rr - x22 - x50 + x51 - x56 + x64 + x161);
@@ -3434,7 +3469,7 @@ pub fn dynamics_jacobian(
     let x754 = 2.0 * u4 + 2.0 * pr120;
     let x755 = x210 - x754 * pr3 + u5 * x743;
     let x756 = x3 * x752 - x2 * x755;
-    let x757 = 2.0 * (x36 * pr1) + x735;
+    let x757 = 2.0 * (x38 * pr1) + x735;
     let pr117 = u5 * x737;
     let x758 = 2.0 * x468 + pr117;
     let pr156 = x2 * x381;
@@ -3453,7 +3488,7 @@ pub fn dynamics_jacobian(
     let x771 = 2.0 * d3 + 2.0 * l3;
     let pr101 = x771 * pr0;
     let x772 = x6 * (u4 * x771 + 2.0 * (u7 * pr17)) + pr1 * pr101 + u5 * pr101;
-    let x773 = 2.0 * x383 + u3 * (x30 + x12 * x55 + x343) - x771 * pr175;
+    let x773 = 2.0 * x383 + u3 * (x32 + x12 * x55 + x343) - x771 * pr175;
     let x774 = x7 * (2.0 * pr55 + x771 * pr22) + pr8 * pr101;
     let x775 = x3 * x772 + x2 * x774;
     let x776 = (2.0 * u5 + 2.0 * pr1) * pr0 + x6 * x754;
@@ -3620,7 +3655,7 @@ pub fn dynamics_jacobian(
         - me * (x1 * x501 + x0 * x505) - mf * (x1 * x511 + x0 * x515));
     // dR/dq[2][2]
     dq[18] = -(u2d * x427 - u1d * x433);
-    let pr184 = x38 * pr1;
+    let pr184 = x40 * pr1;
     let pr56 = rf * pr0;
     let pr107 = u3 * x156;
     // dR/dq[2][3]
@@ -3639,8 +3674,8 @@ pub fn dynamics_jacobian(
                         + x309 + x310 + x328) - x547 * pr1 - x548 + x549 - x606 * pr1)
         + if22 * (x12 * x324 + x12 * u8d + x13 * x590)
         + mc
-            * (x2 * x38 * x182 + x443 * pr184 - x3 * (x528 + x529)
-                - x2 * (x33 * x228 - x33 * x445))
+            * (x2 * x40 * x182 + x443 * pr184 - x3 * (x528 + x529)
+                - x2 * (x35 * x228 - x35 * x445))
         + mf
             * (x3 * (x532 + x533) - x459 * pr72 - x219 * x456
                 - x2 * (x68 * x262 + x68 * x461)) + x9 * x300
@@ -3654,7 +3689,7 @@ pub fn dynamics_jacobian(
                         * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr57
                             - 2.0 * (if11 * x4.powi(2))) + x4 * x594 + x173 * pr9)
                 + x3 * (x173 * pr11 - x4 * (x133 + x134 - x172))
-                + 2.0 * (x3 * x38.powi(2) * pr79) - 2.0 * (x156 * pr126)
+                + 2.0 * (x3 * x40.powi(2) * pr79) - 2.0 * (x156 * pr126)
                 - 2.0 * (x159 * pr129)) - u4d * x596 + u5d * x597 + u7d * x599
         - lam_5 * x604 * pr56 - u1d * pr142
         - me
@@ -3671,7 +3706,7 @@ pub fn dynamics_jacobian(
                 * (x90 - x128 + x129 - x151 - 2.0 * x276 - x277 + x309 + x310 + x328
                     + x355 + x613) - x4 * x673)
         - mc
-            * (x2 * (x36 * x224 + x33 * x472) + x182 * pr20 + x471 * pr63
+            * (x2 * (x38 * x224 + x35 * x472) + x182 * pr20 + x471 * pr63
                 - x3 * (x607 + x608))
         - me
             * (x208 * pr13 - x156 * x482 - x3 * (x609 + x610)
@@ -3682,7 +3717,7 @@ pub fn dynamics_jacobian(
         - x10 * (x631 + x632 - x633 + x634 - x635)
         + x13 * (x364 + x639 + x640 - x641 - x642) + x656 * pr39 - x674
         - u3d
-            * (mc * (2.0 * (x33 * x36) + 2.0 * (x3.powi(2) * x33 * x38))
+            * (mc * (2.0 * (x35 * x38) + 2.0 * (x3.powi(2) * x35 * x40))
                 + me * (2.0 * (x156 * pr13) + 2.0 * (x162 * x164))
                 + mf * (2.0 * (x65 * x68) + 2.0 * (x159 * pr12)) - x10 * pr153
                 - x2
@@ -3690,7 +3725,7 @@ pub fn dynamics_jacobian(
                         * (x174 + x176 + x660 + x662 - x7 * (2.0 * x132 + 2.0 * pr39)
                             + if11 * (2.0 * pr11 + 2.0 * x175))
                         + x5 * (x133 + x134 - x172 - x661))) - u4d * x663 - u5d * x664
-        + u7d * x668 - lam_4 * (x29 + x4 * ((pr161 * ir0 - x2 * x604) * pr27 + x669))
+        + u7d * x668 - lam_4 * (x31 + x4 * ((pr161 * ir0 - x2 * x604) * pr27 + x669))
         + x675 + x10 * (x654 + x655)
         + lam_5 * (x22 - x64 - (pr168 * ir0 - x671 * pr96) * pr27));
     let pr21 = x10 * x13;
@@ -3707,7 +3742,7 @@ pub fn dynamics_jacobian(
                 + 2.0 * (if11 * pr21) - 2.0 * (if22 * pr21)
                 + me * (2.0 * (x156 * x344) - 2.0 * (x164 * pr18))
                 + (2.0 * (x12 * x159) - 2.0 * (x68 * pr0)) * pr7) + u5d * x697
-        + u7d * x698 + lam_4 * (x30 + rf * (x336 + x699 + x700)) - u1d * x519
+        + u7d * x698 + lam_4 * (x32 + rf * (x336 + x699 + x700)) - u1d * x519
         - x13 * x319 + x10 * (x376 + x683) + u4d * x695 + x704 * pr95 - x705 * pr6
         - if22 * (x10 * x324 + x10 * u8d - x13 * x687);
     // dR/dq[3][2]
@@ -3720,7 +3755,7 @@ pub fn dynamics_jacobian(
         + u2d * x520 + u3d * x596
         - lam_5
             * (rf * pr25 * ir0.powi(3) + x2 * (pr3 - rf * pr65 * ir0 - x707)
-                + x3 * (rr - x22 + x28 - rf * pr170)) + mf * (x168 * x461 + x458 * pr3)
+                + x3 * (rr - x22 + x30 - rf * pr170)) + mf * (x168 * x461 + x458 * pr3)
         - lam_1
             * (x20 - x199
                 - rf
@@ -3730,9 +3765,9 @@ pub fn dynamics_jacobian(
         - x4 * (x540 + x541 - x542 + x543 + x552 + x553 + x7 * x709 + x6 * x708));
     let pr162 = x3 * pr56;
     // dR/dq[3][4]
-    dq[28] = mc * (x528 + x38 * x472 - g * pr20) - x715 + x716 + u3d * x663
+    dq[28] = mc * (x528 + x40 * x472 - g * pr20) - x715 + x716 + u3d * x663
         + u4d
-            * (2.0 * (x33 * pr28)
+            * (2.0 * (x35 * pr28)
                 + x4
                     * (2.0 * pr132 + x93 + x138 + x139 - pr130 - x6 * (x378 - x379)
                         - x5
@@ -3771,7 +3806,7 @@ pub fn dynamics_jacobian(
     // dR/dq[4][3]
     dq[35] = -(x548 - x549 + x715 - x716 + x717 + x727 * pr1
         + g * (mc * pr20 + mf * pr12 + me * pr13) + x6 * x709 - mf * (x533 + x459 * pr71)
-        - u3d * x597 + lam_5 * (x2 * (x17 + x4 * x27) + x604 * pr162)
+        - u3d * x597 + lam_5 * (x2 * (x17 + x4 * x29) + x604 * pr162)
         + mc * (x529 + x443 * pr70) + me * (x530 - x452 * pr108)
         - lam_4 * (x707 + rf * (x334 - x2 * pr25 * ir0.powi(3))) - x7 * x708);
     // dR/dq[4][4]
@@ -3783,10 +3818,10 @@ pub fn dynamics_jacobian(
                     - 3.0 * (x13.powi(2) * ir0.powi(5))
                     + 3.0 * (x13.powi(4) * ir0.powi(5))) * pr96 + x5 * x333) * pr27)
         - lam_4 * (x4 * (d1 + x23 + x24 - x2.powi(2) * pr181 * ir0.powi(3)) + x5 * x728)
-        + mc * (x607 + x608 - x33 * x182 + x36 * x471)
+        + mc * (x607 + x608 - x35 * x182 + x38 * x471)
         + me * (x609 + x610 - x162 * x482 - x164 * x208)
-        + mf * (x611 + x612 - x65 * x491 - x68 * x219) - x3 * lam_5 * (x28 - x4 * x728)
-        - x7 * x712 - g * (x36 * pr79 + me * x2 * x162 + mf * x2 * x65));
+        + mf * (x611 + x612 - x65 * x491 - x68 * x219) - x3 * lam_5 * (x30 - x4 * x728)
+        - x7 * x712 - g * (x38 * pr79 + me * x2 * x162 + mf * x2 * x65));
     // dR/dq[4][6]
     dq[38] = -(x7
         * (x126 + x307 - x367 - x368 - x376 + x672 - x677 - x683 + g * pr6 * pr7)
@@ -3906,21 +3941,21 @@ pub fn dynamics_jacobian(
     // dR/du[2][2]
     du[18] = x2
         * (x3 * x606 - x5 * (x386 + x783 - x784 - x785 - x786 + x791 - x792) - x4 * x824)
-        + mc * (x738 * pr63 - x33 * x736) + me * (x156 * x741 - x164 * x739)
+        + mc * (x738 * pr63 - x35 * x736) + me * (x156 * x741 - x164 * x739)
         + mf * (x159 * x744 - x68 * x742) + x3 * (x2 * x547 + x787 - x788)
         + x10 * (x390 + x391 + x806 - x807 - x808)
         + x13 * (x392 + x393 - x394 - x395 + x811) + x10 * (x818 - x819) + x820 * pr39;
     // dR/du[2][3]
     du[19] = x2
         * (2.0 * x848 - x5 * (x398 - x399 - x406 - x826 + x827 + x829) - x4 * x847)
-        + mc * (x737 * pr183 - x33 * pr190 - x746 * pr184)
+        + mc * (x737 * pr183 - x35 * pr190 - x746 * pr184)
         + x10 * (x407 - x408 - x835 + x836 - x837)
         + x13 * (x410 + x411 - x412 - x413 + x839) + x10 * (x843 - x844) + x845 * pr39
         - me * (x750 * pr50 + x748 * pr13 + x749 * pr107)
         - mf * (x752 * pr12 + x753 * pr72 - x755 * pr49)
         - x3 * (x401 - x402 - x403 - x404 + x405 + pr135);
     // dR/du[2][4]
-    du[20] = mc * (x33 * pr156 + x758 * pr63 + x757 * pr20)
+    du[20] = mc * (x35 * pr156 + x758 * pr63 + x757 * pr20)
         + me * (x156 * x763 + x764 * pr50 - x762 * pr13)
         + mf * (x159 * x768 + x769 * pr49 - x767 * pr12) - x10 * (x421 - x859)
         + x10 * (x852 + x853 + x854) - x13 * (x855 + x856) - pr39 * pr66
@@ -3955,14 +3990,14 @@ pub fn dynamics_jacobian(
     du[31] = -(x868 * pr10 - x5 * x869);
     // dR/du[4][2]
     du[34] = x787 - x788 + x2 * x727 + x6 * x872 + x7 * x870
-        - mc * (x36 * x738 + x736 * pr20) - me * (x162 * x741 + x739 * pr13)
+        - mc * (x38 * x738 + x736 * pr20) - me * (x162 * x741 + x739 * pr13)
         - mf * (x65 * x744 + x742 * pr12);
     // dR/du[4][3]
     du[35] = -(x401 - x402 - x403 - x404 + x405 + pr135
         + mc * (x745 * pr75 - x746 * pr70) + me * (x164 * x748 - x749 * pr108)
         + mf * (x68 * x752 - x753 * pr71) - x7 * x873 - x6 * x875);
     // dR/du[4][4]
-    du[36] = -(x6 * x877 + x7 * x876 + mc * (x36 * x758 - x33 * x757)
+    du[36] = -(x6 * x877 + x7 * x876 + mc * (x38 * x758 - x35 * x757)
         + me * (x162 * x763 + x164 * x762) + mf * (x65 * x768 + x68 * x767));
     // dR/du[4][6]
     du[38] = -(x7 * x878 + me * (x162 * x773 + x164 * x772)
@@ -4860,6 +4895,84 @@ pub fn acceleration_constraint_jacobian(
         + x3 * x210 + pr4 * pr29);
     // d(Ba+b)/du[4][7]
     du[39] = rf * (x4 * (pr12 * ir0 + x7 * pr14 * ir0.powi(3)) - pr69 * ir0);
+}
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 166 operations.
+#[inline(never)]
+pub fn output_jacobian(
+    q: &[f64; NQ],
+    u: &[f64; NU],
+    p: &[f64; NP],
+    dq: &mut [f64; 16],
+    du: &mut [f64; 16],
+) {
+    let q3 = q[2];
+    let q4 = q[3];
+    let q5 = q[4];
+    let q7 = q[6];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q3.cos();
+    let x1 = q3.sin();
+    let x2 = q4.cos();
+    let x3 = q4.sin();
+    let x4 = q5.cos();
+    let x5 = q5.sin();
+    let x6 = q7.cos();
+    let x7 = q7.sin();
+    let pr2 = x2 * x7;
+    let pr3 = x3 * x5;
+    let x8 = pr2 + x6 * pr3;
+    let pr9 = x2 * x6;
+    let x9 = x3 * x7 - x5 * pr9;
+    let x10 = pr9 - x7 * pr3;
+    let x11 = x3 * x6 + x5 * pr2;
+    let x12 = -(x11.powi(2) - 1.0);
+    let r0 = x12.sqrt();
+    let ir0 = 1.0 / r0;
+    let pr0 = x0 * x4;
+    let x13 = pr0 - x1 * pr3;
+    let pr1 = x1 * x4;
+    let x14 = pr1 + x0 * pr3;
+    let x15 = x0 * x5 + x3 * pr1;
+    let x16 = x1 * x5 - x3 * pr0;
+    let x17 = x6 * pr0 - x1 * x8;
+    let x18 = x6 * pr1 + x0 * x8;
+    let x19 = x7 * pr0 + x1 * x10;
+    let x20 = x0 * x10 - x7 * pr1;
+    let x21 = d3 * x9 - rf * x11.powi(2) * ir0 - x2 * (rr + d1 * x5 - d2 * x4);
+    *dq = [0.0; 16];
+    // dy/dq[0][1]
+    dq[1] = 1.0;
+    let pr7 = rr * x3;
+    let pr6 = rf * x11;
+    // dy/dq[0][2]
+    dq[2] = -(x1 * pr7 - d1 * x13 - d2 * x15 - d3 * x17 - x19 * pr6 * ir0);
+    let pr5 = x11.powi(2) * x20;
+    // dy/dq[0][3]
+    dq[3] = -(x0 * x21 + rf * (x10 * x20 * ir0 + x10 * pr5 * ir0.powi(3)));
+    let pr8 = d3 * x6;
+    let pr11 = x7 * x11;
+    let pr10 = x4 * pr2;
+    // dy/dq[0][4]
+    dq[4] = d2 * x14 - d1 * x16 - x16 * pr8
+        - rf * (x16 * pr11 * ir0 + (x20 * ir0 + pr5 * ir0.powi(3)) * pr10);
+    // dy/dq[0][6]
+    dq[6] = d3 * x20 + rf * (x9 * x20 * ir0 + x9 * pr5 * ir0.powi(3) + x11 * x18 * ir0);
+    // dy/dq[1][2]
+    dq[10] = -(x0 * pr7 + d1 * x14 + d2 * x16 + d3 * x18 - x20 * pr6 * ir0);
+    let pr4 = x11.powi(2) * x19;
+    // dy/dq[1][3]
+    dq[11] = x1 * x21 + rf * (x10 * x19 * ir0 + x10 * pr4 * ir0.powi(3));
+    // dy/dq[1][4]
+    dq[12] = d2 * x13 - d1 * x15
+        + rf * ((x19 * ir0 + pr4 * ir0.powi(3)) * pr10 - x15 * pr11 * ir0) - x15 * pr8;
+    // dy/dq[1][6]
+    dq[14] = -(d3 * x19
+        - rf * (x11 * x17 * ir0 - x9 * x19 * ir0 - x9 * pr4 * ir0.powi(3)));
+    *du = [0.0; 16];
 }
 /// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 1176 operations.
 #[inline(never)]
@@ -6479,6 +6592,26 @@ impl Model for Whipple {
             q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
             u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             a.try_into().expect(concat!("`", stringify!(a), "` has the model's length")),
+            p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
+            dq
+                .try_into()
+                .expect(concat!("`", stringify!(dq), "` has the model's length")),
+            du
+                .try_into()
+                .expect(concat!("`", stringify!(du), "` has the model's length")),
+        )
+    }
+    fn output_jacobian(
+        &self,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+        dq: &mut [f64],
+        du: &mut [f64],
+    ) {
+        output_jacobian(
+            q.try_into().expect(concat!("`", stringify!(q), "` has the model's length")),
+            u.try_into().expect(concat!("`", stringify!(u), "` has the model's length")),
             p.try_into().expect(concat!("`", stringify!(p), "` has the model's length")),
             dq
                 .try_into()

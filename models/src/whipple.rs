@@ -222,6 +222,16 @@ impl Bicycle {
         sys.add_element(Element::Torque { torque: t6, axis: c.y(), on: d, from: c });
         sys.add_element(Element::Torque { torque: t7, axis: c.z(), on: e, from: c });
 
+        // Where the front wheel touches the ground, across the direction of travel: what a rider
+        // steering along a path feeds back (the lateral loop of the manual control model).
+        let front_lateral = front_contact.pos_from(origin)?.dot(&n.y())?;
+        sys.add_output("front_contact_n2", "front contact point along n2", "m", front_lateral);
+        sys.set_output_role("front_lateral", "front_contact_n2");
+        let ahead = front_contact.pos_from(rear_contact)?.dot(&n.x())?;
+        sys.add_output("front_ahead", "front contact point ahead of the rear contact along n1", "m", ahead);
+        sys.set_output_role("front_ahead", "front_ahead");
+        sys.set_coordinate_role("lateral", q[1]);
+        sys.set_coordinate_role("yaw", q[2]);
         sys.set_coordinate_role("roll", q[3]);
         sys.set_coordinate_role("pitch", q[4]);
         sys.set_coordinate_role("steer", q[6]);

@@ -142,7 +142,7 @@ pub fn simulate_with(
         let mut y = x.clone();
         project(model, &mut y, p, &mut ws)?;
         model.outputs(&y[..nq], &y[nq..], p, &mut out);
-        sim.energy.push(out.iter().sum());
+        sim.energy.push(model.info().energy(&out));
         sim.q.push(y[..nq].to_vec());
         sim.u.push(y[nq..].to_vec());
     }

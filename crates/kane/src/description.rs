@@ -33,6 +33,9 @@ pub struct Output {
     pub unit: String,
     /// The expression.
     pub expr: Expr,
+    /// Whether it is linearised: `output_jacobian` generated for it and `ModelInfo::linear_outputs`
+    /// listing it (the outputs a model declares; not the energies).
+    pub linear: bool,
 }
 
 /// What some variables mean, for analyses that should not match names (see `kane_runtime::Roles`).
@@ -55,6 +58,9 @@ pub struct Roles {
     /// The heading angle about the ground's vertical and the ground-plane speeds it turns (along
     /// `n1`, `n2`), for the heading symmetry (see [`crate::heading`]).
     pub heading: Option<(Expr, Expr, Expr)>,
+    /// Outputs with a role (`front_lateral`: the front contact's position along `n2`), as (role,
+    /// output name).
+    pub outputs: Vec<(String, String)>,
 }
 
 /// What a parameter's value must be (see `kane_runtime::Rule`).
@@ -180,6 +186,15 @@ impl ModelDescription {
         }
         for &u in &self.roles.nominal_rates {
             check("nominal rate", u, &eqs.speeds, "a speed")?;
+        }
+        for (role, name) in &self.roles.outputs {
+            if !self.outputs.iter().any(|o| o.linear && &o.name == name) {
+                return Err(MechanicsError::BadRole {
+                    role: role.clone(),
+                    name: name.clone(),
+                    expected: "an output the model declares",
+                });
+            }
         }
         for &q in &self.roles.reduced_coordinates {
             check("reduced coordinate", q, &eqs.coordinates, "a coordinate")?;

@@ -834,6 +834,19 @@ fn functions(
             vec![mat("dq", "d(Ba+b)/dq", &cq), mat("du", "d(Ba+b)/du", &cu)],
         ),
     ];
+    // The declared outputs' Jacobians, for the output matrix `C` of a linear model.
+    let linear: Vec<Expr> = outputs.iter().filter(|o| o.linear).map(|o| o.expr).collect();
+    if !linear.is_empty() {
+        let jacobian = |x: &[Expr]| -> ExprMatrix {
+            linear.iter().map(|y| x.iter().map(|&xj| y.diff(xj)).collect()).collect()
+        };
+        functions.push(f(
+            "output_jacobian",
+            "`dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major.",
+            vec![Q, U, P],
+            vec![mat("dq", "dy/dq", &jacobian(&eqs.coordinates)), mat("du", "dy/du", &jacobian(&eqs.speeds))],
+        ));
+    }
     // The same Jacobians at the upright motion, sharing their subexpressions.
     let mut at = Substitution::new(&crate::upright::upright_zeros(eqs, roles));
     let mut up = |o: Output| Output { values: o.values.into_iter().map(|e| at.apply(e)).collect(), ..o };
@@ -1051,6 +1064,8 @@ fn emit_info(plan: &ModelPlan) -> TokenStream {
     let dep_q = index_list(&eqs.dependent_coordinates);
     let dep_u = index_list(&eqs.dependent_speeds);
     let output_vars = model.outputs.iter().map(|o| var_tokens(&o.name, &o.doc, &o.unit, "", &o.name));
+    let linear: Vec<usize> = (0..model.outputs.len()).filter(|&i| model.outputs[i].linear).collect();
+    let linear_outputs = index_list(&linear);
     let counts = plan.functions.iter().map(|f| {
         let (name, ops) = (f.name, int(f.ops()));
         quote!((#name, #ops))
@@ -1070,6 +1085,7 @@ fn emit_info(plan: &ModelPlan) -> TokenStream {
             dependent_coordinates: #dep_q,
             dependent_speeds: #dep_u,
             outputs: &[#(#output_vars),*],
+            linear_outputs: #linear_outputs,
             operation_counts: &[#(#counts),*],
             components: &[#(#components),*],
             roles: #roles,
@@ -1417,8 +1433,13 @@ fn roles_tokens(model: &ModelDescription) -> TokenStream {
         let (i, x) = (int(index(&eqs.coordinates, q)), float_lit(x));
         quote!((#i, #x))
     });
+    let outputs = model.roles.outputs.iter().map(|(role, name)| {
+        let i = int(model.outputs.iter().position(|o| &o.name == name).expect("roles are validated"));
+        quote!((#role, #i))
+    });
     quote!(Roles {
         coordinates: &[#(#coordinates),*],
+        outputs: &[#(#outputs),*],
         parameters: &[#(#parameters),*],
         forward_speed: #forward,
         nominal_rates: &[#(#rates),*],

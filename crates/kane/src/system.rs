@@ -302,10 +302,16 @@ impl System {
         self.nonholonomic.push(c);
     }
 
-    /// A named output of the state (besides the energies, which every model has).
+    /// A named output of the state (besides the energies, which every model has), linearised: its
+    /// Jacobians are generated, so a linear model has it as a row of `C`.
     pub fn add_output(&mut self, name: &str, doc: &str, unit: &str, expr: Expr) {
-        let output = Output { name: name.to_string(), doc: doc.to_string(), unit: unit.to_string(), expr };
-        self.outputs.push(output);
+        let (name, doc, unit) = (name.to_string(), doc.to_string(), unit.to_string());
+        self.outputs.push(Output { name, doc, unit, expr, linear: true });
+    }
+
+    /// Give the output named `name` the role `role` (`front_lateral`).
+    pub fn set_output_role(&mut self, role: &str, name: &str) {
+        self.roles.outputs.push((role.to_string(), name.to_string()));
     }
 
     /// Give the coordinate `q` the role `role` (`roll`, `steer`).
@@ -424,12 +430,14 @@ impl System {
                 doc: "kinetic energy of all bodies".into(),
                 unit: "J".into(),
                 expr: equations.kinetic_energy(),
+                linear: false,
             },
             Output {
                 name: "potential_energy".into(),
                 doc: "potential energy: gravity, and springs".into(),
                 unit: "J".into(),
                 expr: self.potential_energy()?,
+                linear: false,
             },
         ];
         outputs.extend(self.outputs.iter().cloned());

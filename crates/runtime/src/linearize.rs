@@ -217,6 +217,29 @@ impl Linearizer {
         }
     }
 
+    /// `C` of the latest linearisation: the model's linear outputs (`ModelInfo::linear_outputs`)
+    /// over the independent states, `nl x nx`, from `output_jacobian` at `(q, u, p)`, which must be
+    /// the operating point of that linearisation.
+    pub fn output_matrix<M: Model + ?Sized>(
+        &self,
+        model: &M,
+        q: &[f64],
+        u: &[f64],
+        p: &[f64],
+    ) -> DMatrix<f64> {
+        let info = self.info;
+        let (nq, nu, nl, nx) = (info.nq(), info.nu(), info.linear_outputs.len(), self.states());
+        let (mut yq, mut yu) = (vec![0.0; nl * nq], vec![0.0; nl * nu]);
+        model.output_jacobian(q, u, p, &mut yq, &mut yu);
+        let (qd, ud) = (info.dependent_coordinates, info.dependent_speeds);
+        let basis = Basis { qi: &self.qi, ui: &self.ui, qd, ud, pq: &self.pq, d: &self.d };
+        let mut c = vec![0.0; nl * nx];
+        for i in 0..nl {
+            basis.apply(&yq[i * nq..(i + 1) * nq], &yu[i * nu..(i + 1) * nu], &mut c[i * nx..(i + 1) * nx]);
+        }
+        DMatrix::from_row_slice(nl, nx, &c)
+    }
+
     /// The rows and columns `states` of `A` and the rows `states` and columns `inputs` of `B`
     /// (indices into the states and inputs), written into `a` and `b`, after checking as
     /// [`LinearSystem::select`] does that no dropped state feeds a kept one.
@@ -564,6 +587,12 @@ impl Linearizer {
         saddle.solve_columns(&mut rhs_x);
         saddle.solve_columns(&mut rhs_r);
 
+        // The dependent rows of du, as the elimination's path leaves them, for `output_matrix`.
+        for (k, &dep) in ud.iter().enumerate() {
+            for col in 0..nx {
+                self.d[k * nx + col] = du_x[(dep, col)];
+            }
+        }
         let qdot_x = &kq * &dq_x + &ku * &du_x;
         self.b.fill(0.0);
         for (row, &i) in qi.iter().enumerate() {

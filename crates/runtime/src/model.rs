@@ -49,8 +49,11 @@ pub struct ForwardSpeed {
 /// What some variables mean, declared by the model so analyses need not match names.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Roles {
-    /// Coordinates with a role (`roll`, `steer`), as (role, index into `coordinates`).
+    /// Coordinates with a role (`roll`, `steer`, `yaw`), as (role, index into `coordinates`).
     pub coordinates: &'static [(&'static str, usize)],
+    /// Outputs with a role (`front_lateral`: the front contact's position along `n2`), as (role,
+    /// index into `outputs`).
+    pub outputs: &'static [(&'static str, usize)],
     /// Parameters with a role (`gravity`), as (role, index into `parameters`).
     pub parameters: &'static [(&'static str, usize)],
     /// How a forward speed maps to a speed of the model, for vehicles.
@@ -73,6 +76,7 @@ impl Roles {
     /// No roles.
     pub const NONE: Roles = Roles {
         coordinates: &[],
+        outputs: &[],
         parameters: &[],
         forward_speed: None,
         nominal_rates: &[],
@@ -84,6 +88,11 @@ impl Roles {
     /// The coordinate with role `role`, if the model declares one.
     pub fn coordinate(&self, role: &str) -> Option<usize> {
         self.coordinates.iter().find(|c| c.0 == role).map(|c| c.1)
+    }
+
+    /// The output with role `role` (an index into `ModelInfo::outputs`), if the model declares one.
+    pub fn output(&self, role: &str) -> Option<usize> {
+        self.outputs.iter().find(|c| c.0 == role).map(|c| c.1)
     }
 
     /// The parameter with role `role`, if the model declares one.
@@ -206,6 +215,8 @@ pub struct ModelInfo {
     pub dependent_speeds: &'static [usize],
     /// Named scalar outputs of the state (energies, positions), as computed by [`Model::outputs`].
     pub outputs: &'static [Var],
+    /// The linearised outputs (indices into `outputs`): the rows of [`Model::output_jacobian`].
+    pub linear_outputs: &'static [usize],
     /// Operation counts of the generated functions, by function name.
     pub operation_counts: &'static [(&'static str, usize)],
     /// The components the model is made of, in order (`["whipple", "gyro", "lean"]`).
@@ -217,6 +228,16 @@ pub struct ModelInfo {
 }
 
 impl ModelInfo {
+    /// The total energy, kinetic plus potential, from the values of [`Model::outputs`] (every
+    /// generated model's `kinetic_energy` and `potential_energy`; zero for a model without them).
+    pub fn energy(&self, outputs: &[f64]) -> f64 {
+        ["kinetic_energy", "potential_energy"]
+            .iter()
+            .filter_map(|name| self.output(name))
+            .map(|i| outputs[i])
+            .sum()
+    }
+
     /// Number of coordinates.
     pub fn nq(&self) -> usize {
         self.coordinates.len()
@@ -348,6 +369,12 @@ pub trait Model: Sync {
     /// The named outputs of `ModelInfo::outputs` at a state (nothing for a model without outputs).
     fn outputs(&self, q: &[f64], u: &[f64], p: &[f64], out: &mut [f64]) {
         let _ = (q, u, p, out);
+    }
+
+    /// `dy/dq` (`nl x nq`) and `dy/du` (`nl x nu`) of the linear outputs `y`
+    /// (`ModelInfo::linear_outputs`, `nl` of them); nothing for a model without any.
+    fn output_jacobian(&self, q: &[f64], u: &[f64], p: &[f64], dq: &mut [f64], du: &mut [f64]) {
+        let _ = (q, u, p, dq, du);
     }
 
     /// Holonomic constraint residuals `f_h(q)`, length `nh`.

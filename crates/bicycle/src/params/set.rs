@@ -246,6 +246,7 @@ mod tests {
             dependent_coordinates: &[],
             dependent_speeds: &[],
             outputs: &[],
+            linear_outputs: &[],
             operation_counts: &[],
             components: &["whipple", "lean"],
             roles: Roles::NONE,

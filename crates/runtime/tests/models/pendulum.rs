@@ -28,6 +28,7 @@ static INFO: ModelInfo = ModelInfo {
     dependent_coordinates: &[1],
     dependent_speeds: &[1],
     outputs: &[],
+    linear_outputs: &[],
     operation_counts: &[],
     components: &[],
     roles: Roles::NONE,

@@ -38,6 +38,7 @@ static INFO: ModelInfo = ModelInfo {
     dependent_coordinates: &[],
     dependent_speeds: &[2],
     outputs: &[],
+    linear_outputs: &[],
     operation_counts: &[],
     components: &[],
     roles: Roles::NONE,
