@@ -210,6 +210,16 @@ pub enum Problem {
         /// The rule it breaks, e.g. "a mass must be positive".
         rule: std::borrow::Cow<'static, str>,
     },
+    /// A value that the file's other values determine, given otherwise.
+    #[error("`{name} = {}` disagrees with the file's other values: {why}", crate::number::number(*.value))]
+    Disagrees {
+        /// Parameter name.
+        name: String,
+        /// The value.
+        value: f64,
+        /// What the other values give.
+        why: String,
+    },
     /// A front frame value that its parts in the same file (fork and handlebar) contradict.
     #[error(
         "`{name} = {}` is not the front frame that the file's fork (G) and handlebar (S) make, which \

@@ -8,6 +8,12 @@
 //! BicycleParameters measures separately on some bicycles (the Davis Rigid's fork `G` and handlebar
 //! `S`: `mG, xG, zG, IGxx, IGyy, IGzz, IGxz` and the same for `S`), all or none, which must add up to
 //! the front frame `H` the file gives.
+//!
+//! HumanControl's parameter files (`parameters/<Bike>Par.txt`, read there by MATLAB's `str2num`) are
+//! the same form: their values may be products and quotients of numbers and `pi` (`lam=pi/10`), and
+//! they also write `v` (a speed, which analyses take from the command line instead), read and
+//! ignored, and `d1`, `d3` (Moore-form distances, rounded, that the benchmark values determine),
+//! checked against them to 1%.
 
 use super::benchmark::{check_benchmark_value, Benchmark, BENCHMARK_NAMES};
 use super::error::{did_you_mean, ParamError, Problem};
@@ -30,6 +36,10 @@ const FRONT_FRAME: [&str; 7] = ["mH", "xH", "zH", "IHxx", "IHyy", "IHzz", "IHxz"
 const RAW_NAMES: [&str; 13] =
     ["dF", "dR", "nF", "nR", "lP", "dP", "lst", "lsp", "lamst", "hbb", "lcs", "whb", "LhbF"];
 
+/// Names HumanControl's parameter files write that the benchmark values determine (checked) or the
+/// model does not take (ignored).
+const HUMANCONTROL_NAMES: [&str; 3] = ["v", "d1", "d3"];
+
 /// The rear body's names: all that BicycleParameters' rider files (`<Rider><Bike>Benchmark.txt`) hold.
 const RIDER_NAMES: [&str; 8] = ["mB", "xB", "yB", "zB", "IBxx", "IByy", "IBzz", "IBxz"];
 
@@ -51,6 +61,7 @@ pub(crate) struct Entry<'a> {
 pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamError> {
     let at = |line, problem| ParamError::AtLine { file: file.to_string(), line, problem };
     let mut entries: Vec<Entry> = Vec::new();
+    let mut extras: Vec<Entry> = Vec::new();
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     for (index, raw) in text.lines().enumerate() {
         let line = index + 1;
@@ -85,9 +96,15 @@ pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamEr
                 Err(_) => return Err(bad("it is not a finite number")),
             }
         }
-        entries.push(Entry { name, value, line });
+        if HUMANCONTROL_NAMES.contains(&name) {
+            extras.push(Entry { name, value, line });
+        } else {
+            entries.push(Entry { name, value, line });
+        }
     }
-    benchmark_from_entries(&entries, file)
+    let bicycle = benchmark_from_entries(&entries, file)?;
+    humancontrol_distances(&bicycle, &extras).map_err(|(line, problem)| at(line, problem))?;
+    Ok(bicycle)
 }
 
 /// Checks that the front frame's parts, if the file gives them, add up to its front frame: masses
@@ -139,14 +156,55 @@ fn front_frame_parts(entries: &[Entry], file: &str) -> Result<(), ParamError> {
     Ok(())
 }
 
+/// HumanControl's `d1`, `d3` must be Moore's distances of the bicycle (to 1%: they are written
+/// rounded); `v` is not checked. A disagreeing value is an error at its line.
+fn humancontrol_distances(bicycle: &Benchmark, extras: &[Entry]) -> Result<(), (usize, Problem)> {
+    let moore = super::benchmark::benchmark_to_moore(bicycle);
+    for e in extras.iter().filter(|e| e.name != "v") {
+        let expected = moore.get(e.name).expect("d1 and d3 are Moore parameters");
+        if (e.value - expected).abs() > 0.01 * expected.abs() {
+            let why = format!(
+                "they give Moore's `{}` = {} (HumanControl's files write it rounded, within 1%)",
+                e.name,
+                crate::number::number(expected)
+            );
+            return Err((e.line, Problem::Disagrees { name: e.name.to_string(), value: e.value, why }));
+        }
+    }
+    Ok(())
+}
+
 /// The finite number `text` is, or why not (for the value of `name`).
 fn finite(name: &str, text: &str) -> Result<f64, Problem> {
-    let value: f64 =
-        text.parse().map_err(|_| Problem::NotANumber { name: name.to_string(), text: clip(text) })?;
+    let value =
+        product(text).ok_or_else(|| Problem::NotANumber { name: name.to_string(), text: clip(text) })?;
     if !value.is_finite() {
         return Err(Problem::NotFinite { name: name.to_string(), text: clip(text) });
     }
     Ok(value)
+}
+
+/// A number, or a product and quotient of numbers and `pi` (`pi/10`, `-3*pi/20`), as HumanControl's
+/// files write angles.
+fn product(text: &str) -> Option<f64> {
+    let factor = |t: &str| match t.trim() {
+        "pi" => Some(std::f64::consts::PI),
+        "-pi" => Some(-std::f64::consts::PI),
+        t => t.parse().ok(),
+    };
+    let mut value = 1.0;
+    let mut rest = text;
+    let mut divide = false;
+    loop {
+        let end = rest.find(['*', '/']).unwrap_or(rest.len());
+        let x = factor(&rest[..end])?;
+        value = if divide { value / x } else { value * x };
+        if end == rest.len() {
+            return Some(value);
+        }
+        divide = rest.as_bytes()[end] == b'/';
+        rest = &rest[end + 1..];
+    }
 }
 
 /// A benchmark bicycle from named values (of a text file or a TOML `[benchmark]` table): every
@@ -259,6 +317,22 @@ mod tests {
     }
 
     #[test]
+    fn humancontrol_files_load_with_their_rounded_distances_checked() {
+        // HumanControl's BrowserPar.txt writes d1 = 0.963149263488, d3 = 0.0705 beside the
+        // benchmark values, and BenchmarkPar.txt `lam=pi/10`.
+        let text = BENCHMARK_TXT.replace("lam = 0.314159265358979323846+/-0.0", "lam=pi/10");
+        let b = parse_benchmark_text(&format!("{text}\nv=1\nd1 = 0.9534\nd3=0.0321"), "bike.txt").unwrap();
+        assert_eq!(b.lam, std::f64::consts::PI / 10.0);
+        check(
+            &format!("{text}\nd1 = 0.9"),
+            "bike.txt line 28: `d1 = 0.9` disagrees with the file's other values: they give Moore's `d1` = \
+             0.9534570696121849 (HumanControl's files write it rounded, within 1%)",
+        );
+        assert_eq!(product("-3*pi/20"), Some(-3.0 * std::f64::consts::PI / 20.0));
+        assert_eq!(product("pi/"), None);
+    }
+
+    #[test]
     fn malformed_lines() {
         check_edit("mR", "mR 2.0", "bike.txt line 6: `mR 2.0` is not of the form `Name = value`");
         check_edit("mR", "= 2.0", "bike.txt line 6: `= 2.0` is not of the form `Name = value`");
@@ -277,7 +351,7 @@ mod tests {
     #[test]
     fn unknown_and_repeated_names() {
         check_edit("mB", "mb = 85.0", "bike.txt line 11: unknown parameter `mb` (did you mean `mB`?)");
-        check_edit("mB", "d1 = 0.9", "bike.txt line 11: unknown parameter `d1`");
+        check_edit("mB", "q1 = 0.9", "bike.txt line 11: unknown parameter `q1`");
         check_edit("mB", "stiffness = 1", "bike.txt line 11: unknown parameter `stiffness`");
         check(
             &format!("{BENCHMARK_TXT}\n# again\nc = 0.09\n"),
