@@ -115,7 +115,7 @@ struct Runs {
 
 /// The measurements in table order: (key, label); ratios to the model's state derivative follow the
 /// numeric ones.
-const MEASURES: [(&str, &str); 8] = [
+const MEASURES: [(&str, &str); 11] = [
     ("derive", "derive (Kane's method)"),
     ("generate", "generate (derive + emit)"),
     ("baseline_pendulum", "  baseline: derive pendulum"),
@@ -123,11 +123,21 @@ const MEASURES: [(&str, &str); 8] = [
     ("linearize_eigenvalues", "linearise + eigenvalues"),
     ("sweep_1000", "sweep, 1,000 speeds"),
     ("simulate_10s", "simulate 10 s, 1e-8"),
+    ("control_one_speed", "rider: gains, loops, HQM"),
+    ("control_100_speeds", "rider: HQM at 100 speeds"),
+    ("optimise", "rider: optimise 4 par."),
     ("baseline_lu_13", "  baseline: LU 13 x 13"),
 ];
 
 /// Figures also given in state derivatives of the same model, measured in the same rounds.
-const IN_STATE_DERIVATIVES: [&str; 3] = ["linearize_eigenvalues", "sweep_1000", "simulate_10s"];
+const IN_STATE_DERIVATIVES: [&str; 6] = [
+    "linearize_eigenvalues",
+    "sweep_1000",
+    "simulate_10s",
+    "control_one_speed",
+    "control_100_speeds",
+    "optimise",
+];
 
 impl Runs {
     fn parse(&mut self, text: &str) {

@@ -1,9 +1,11 @@
 //! The numeric figures of every catalogue model, for `cargo xtask bench`, which runs this
 //! (`cargo bench -p bicycle --bench catalogue -- [MODEL...]`) beside `models/benches/catalogue.rs` and
 //! tabulates both: one state derivative (upright at 4 m/s), one linearisation with eigenvalues (at
-//! 5 m/s), a 1,000-speed sweep (0 to 10 m/s, modes tracked and named) and a 10 s simulation at rtol =
+//! 5 m/s), a 1,000-speed sweep (0 to 10 m/s, modes tracked and named), a 10 s simulation at rtol =
 //! atol = 1e-8 (from the upright motion at 5 m/s, or at the model's most stable speed if it is
-//! unstable there, with a roll rate of 0.5 rad/s), each model with a parameter set that fits it.
+//! unstable there, with a roll rate of 0.5 rad/s), and the rider in the loop (a controller at 5 m/s,
+//! at 100 speeds, and for the Whipple bicycle an optimisation), each model with a parameter set that
+//! fits it.
 //!
 //! Timed with `Instant`; the output is one line per measurement, `time <TAB> model <TAB> what <TAB>
 //! calls per sample <TAB> seconds per call of each sample`, plus `ops` and `note` lines. Each model's
@@ -14,6 +16,7 @@
 mod sampling;
 
 use bicycle::linear::upright;
+use bicycle::{commands, control};
 // Each model is measured with the chapter's set for it; a model not listed, with the first
 // built-in set that fits it.
 use bicycle::modes::{eigenvalues_at, linspace, speed_sweep, Vectors};
@@ -114,6 +117,37 @@ fn measure_model(s: &System) {
             runs.push(Run::new("simulate_10s", Duration::ZERO, Box::new(sim)));
         }
         Err(e) => println!("note\t{name}\tsimulation fails: {e}"),
+    }
+    // The rider in the loop (Hess, Moore and Hubbard's manual controller): the gains by the
+    // published rules with every loop, the stability and the metric at 5 m/s; the metric at 100
+    // speeds from 3 to 10 m/s; and, for the Whipple bicycle, HumanControl's optimisation of trail,
+    // wheelbase, steer axis tilt and front wheel radius (600 evaluations).
+    let options = control::Options::default();
+    match control::design(s, 5.0, &options) {
+        Ok(Ok(_)) => {
+            let one = move || {
+                black_box(control::design(s, black_box(5.0), &options).expect("a controller at 5 m/s").ok());
+            };
+            runs.push(Run::new("control_one_speed", FILL, Box::new(one)));
+            let at = commands::At::Speeds(linspace(3.0, 10.0, 100));
+            let hundred = move || {
+                black_box(commands::control(s, &options, black_box(&at)).expect("controllers at 100 speeds"));
+            };
+            runs.push(Run::new("control_100_speeds", Duration::ZERO, Box::new(hundred)));
+        }
+        Ok(Err(f)) => println!("note\t{name}\tno controller at 5 m/s: {f}"),
+        Err(e) => println!("note\t{name}\tcontrol fails: {e}"),
+    }
+    if name == "whipple" {
+        let variables: Vec<_> = ["c=0:0.3", "w=0.5:2", "lam=0:1.2", "rF=0.1:0.6"]
+            .iter()
+            .map(|v| commands::parse_bounds(v).expect("bounds"))
+            .collect();
+        let optimise = move || {
+            let budget = control::optimise::Budget::default();
+            black_box(commands::optimise(s, 5.0, &options, &variables, budget).expect("an optimum"));
+        };
+        runs.push(Run::new("optimise", Duration::ZERO, Box::new(optimise)));
     }
     // Round-robin samples, so a change in the machine's speed affects every figure alike.
     for _ in 0..ROUNDS {

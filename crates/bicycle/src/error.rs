@@ -202,6 +202,20 @@ pub enum BicycleError {
         /// Why, and what to give instead.
         why: &'static str,
     },
+    /// A gain the manual control model does not have.
+    #[error("the manual control model has no gain `{name}` (its gains: kDelta, kPhiDot, kPhi, kPsi, kY)")]
+    UnknownGain {
+        /// The name given.
+        name: String,
+    },
+    /// The manual control model's rules give no stable controller at a speed.
+    #[error("no rider controls the bicycle at {speed} m/s: {why}")]
+    NoController {
+        /// The speed (m/s).
+        speed: f64,
+        /// Why (the rule that failed, or the unstable eigenvalue).
+        why: String,
+    },
     /// A figure could not be drawn.
     #[error("figure {number}: {source}")]
     Figure {

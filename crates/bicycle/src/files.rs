@@ -1,11 +1,12 @@
 //! The files the library writes, and the one place it writes them: a chart in the image format its
-//! name asks for, and a drawn set of figures with their data and index; each file atomically (a
+//! name asks for, a drawn set of figures with their data and index, and a parameter set as TOML; each file atomically (a
 //! temporary file beside it, renamed over it), so a reader never sees half a file.
 
 use crate::chart::{Chart, ImageFormat, RenderError};
 use crate::commands::FiguresReport;
 use crate::error::BicycleError;
 use crate::figures::{self, INDEX};
+use crate::params::ParameterSet;
 use crate::report::csv;
 use std::path::Path;
 
@@ -41,6 +42,25 @@ pub fn write_figures(report: &FiguresReport) -> Result<(), BicycleError> {
         write_atomic(&dir.join(data_file), data.as_bytes())?;
     }
     write_atomic(&dir.join(INDEX), figures::index(report.format).as_bytes())
+}
+
+/// Write `set` to `path` as a Moore-form TOML parameter set (`bicycle optimise --out`), which
+/// `--params` reads back.
+pub fn write_parameter_set(set: &ParameterSet, path: &Path) -> Result<(), BicycleError> {
+    check_parameter_set_path(path)?;
+    write_atomic(path, set.to_toml().as_bytes())
+}
+
+/// A parameter set is written only to a `.toml` file (checked before a long search that ends in
+/// writing one).
+pub fn check_parameter_set_path(path: &Path) -> Result<(), BicycleError> {
+    if path.extension().and_then(|e| e.to_str()) != Some("toml") {
+        return Err(BicycleError::Io {
+            path: path.display().to_string(),
+            reason: "a parameter set is written as TOML: give a file name ending in .toml".into(),
+        });
+    }
+    Ok(())
 }
 
 /// Write `bytes` to `path` atomically: into a temporary file in the same directory, then renamed

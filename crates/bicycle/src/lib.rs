@@ -11,6 +11,7 @@ pub mod chart;
 pub mod checks;
 pub mod commands;
 pub mod components;
+pub mod control;
 pub mod data;
 pub mod error;
 pub mod evaluate;

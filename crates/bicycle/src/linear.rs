@@ -214,6 +214,19 @@ pub fn linearize_full(system: &System, v: f64) -> Result<LinearSystem, BicycleEr
     })
 }
 
+/// [`linearize_full`] with the output matrix `C` of the model's linear outputs over the same states
+/// (a row per `ModelInfo::linear_outputs`: the front contact's lateral position, for example).
+pub fn linearize_full_with_outputs(
+    system: &System,
+    v: f64,
+) -> Result<(LinearSystem, DMatrix<f64>), BicycleError> {
+    with_scratch(system.model(), |s| {
+        linearize_into(system, v, s)?;
+        let c = s.lin.output_matrix(system.model(), &s.q, &s.u, system.p());
+        Ok((s.lin.system(), c))
+    })
+}
+
 /// An error naming the first non-finite entry of the linear model, and the parameter of largest
 /// magnitude, the likely culprit (the entries are finite for any physical, moderate parameters).
 fn check_finite(system: &System, v: f64, lin: &LinearSystem) -> Result<(), BicycleError> {

@@ -96,19 +96,28 @@ pub fn bode(
     let magnitude_db = h.iter().map(|hk| hk.iter().map(|z| 20.0 * z.norm().log10()).collect()).collect();
     let mut phase_deg: Vec<Vec<f64>> =
         h.iter().map(|hk| hk.iter().map(|z| z.arg().to_degrees()).collect()).collect();
-    // Unwrap: no jump larger than 180 degrees between neighbouring frequencies.
     for s in 0..n {
-        for k in 1..phase_deg.len() {
-            let previous = phase_deg[k - 1][s];
-            let mut p = phase_deg[k][s];
-            while p - previous > 180.0 {
-                p -= 360.0;
-            }
-            while p - previous < -180.0 {
-                p += 360.0;
-            }
-            phase_deg[k][s] = p;
+        let mut column: Vec<f64> = phase_deg.iter().map(|p| p[s]).collect();
+        unwrap_degrees(&mut column);
+        for (p, x) in phase_deg.iter_mut().zip(column) {
+            p[s] = x;
         }
     }
     Ok(FrequencyResponse { frequencies: frequencies.to_vec(), states: lin.states, magnitude_db, phase_deg })
+}
+
+/// Phases (degrees) at increasing frequencies unwrapped: no jump larger than 180 degrees between
+/// neighbours.
+pub fn unwrap_degrees(phases: &mut [f64]) {
+    for k in 1..phases.len() {
+        let previous = phases[k - 1];
+        let mut p = phases[k];
+        while p - previous > 180.0 {
+            p -= 360.0;
+        }
+        while p - previous < -180.0 {
+            p += 360.0;
+        }
+        phases[k] = p;
+    }
 }

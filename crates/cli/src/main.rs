@@ -10,7 +10,7 @@ use bicycle::commands::{self, FiguresRequest, ResponseKind, ResponseRequest, Vec
 use bicycle::params::ParamSpec;
 use bicycle::report::Format;
 use bicycle::simulate::SimulationConfig;
-use bicycle::{modes, params, parse_assignments, response, System};
+use bicycle::{control, modes, params, parse_assignments, response, System};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use output::{emit, emit_figures, emit_plotted, Bar};
 use std::path::PathBuf;
@@ -322,6 +322,69 @@ enum Command {
         #[arg(long, value_enum, default_value_t)]
         format: OutputFormat,
     },
+    /// The bicycle with a rider in the loop (Hess, Moore and Hubbard's manual control model):
+    /// gains, crossovers, closed-loop eigenvalues and the handling quality metric; or, with
+    /// `lane-change`, the tracking of a lane change.
+    Control {
+        /// `lane-change` to simulate the tracking task instead.
+        #[arg(value_enum)]
+        task: Option<ControlTask>,
+        #[command(flatten)]
+        common: Common,
+        /// Forward speed (m/s).
+        #[arg(long, allow_hyphen_values = true, required_unless_present = "speeds")]
+        speed: Option<f64>,
+        /// Speeds START:STOP:COUNT (COUNT values, both ends included).
+        #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["speed", "vary"])]
+        speeds: Option<String>,
+        /// A parameter NAME=START:STOP:COUNT to vary at --speed.
+        #[arg(long, allow_hyphen_values = true)]
+        vary: Option<String>,
+        /// The rider's torque.
+        #[arg(long, value_enum, default_value_t)]
+        input: ControlInput,
+        /// The inner loops' gain rule.
+        #[arg(long, value_enum, default_value_t)]
+        rule: ControlRule,
+        /// Give a loop's gain instead of its rule, NAME=VALUE (kDelta, kPhiDot, kPhi, kPsi, kY;
+        /// repeatable).
+        #[arg(long = "gain", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+        gains: Vec<String>,
+        /// The lane change of `lane-change`.
+        #[arg(long, value_enum, default_value_t)]
+        lane: LaneKind,
+        /// Also draw the loops and the metric (or the lane change) into this file (.svg or .png).
+        #[arg(long, value_name = "FILE.svg|FILE.png")]
+        plot: Option<PathBuf>,
+    },
+    /// The bicycle with the lowest handling quality metric at a speed: CMA-ES over chosen
+    /// parameters within bounds (HumanControl's optimal_bicycle.m), printed and saved as a set.
+    Optimise {
+        #[command(flatten)]
+        common: Common,
+        /// Forward speed (m/s).
+        #[arg(long, allow_hyphen_values = true)]
+        speed: f64,
+        /// A variable NAME=LOWER:UPPER: a model parameter (if22) or a benchmark quantity (w, c,
+        /// lam, rF, ...), repeatable.
+        #[arg(long, allow_hyphen_values = true, required = true)]
+        vary: Vec<String>,
+        /// The rider's torque.
+        #[arg(long, value_enum, default_value_t)]
+        input: ControlInput,
+        /// The inner loops' gain rule.
+        #[arg(long, value_enum, default_value_t)]
+        rule: ControlRule,
+        /// Most objective evaluations.
+        #[arg(long, default_value_t = 600)]
+        max_evaluations: usize,
+        /// Random seed of the search (the same seed, the same result).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Save the optimal bicycle's parameter set to this TOML file.
+        #[arg(long, value_name = "FILE.toml")]
+        out: Option<PathBuf>,
+    },
     /// Bifurcation, weave and capsize speeds.
     CriticalSpeeds {
         #[command(flatten)]
@@ -330,6 +393,61 @@ enum Command {
         #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
         max_speed: f64,
     },
+}
+
+/// What `control` does besides designing the controller.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum ControlTask {
+    /// Track a lane change.
+    LaneChange,
+}
+
+/// The rider's torque.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+enum ControlInput {
+    /// Steer torque (all five loops).
+    #[default]
+    Steer,
+    /// Roll torque (the steer loop is not fed back).
+    Roll,
+}
+
+/// The inner loops' gain rule.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+enum ControlRule {
+    /// A 10 dB resonant peak of the steer and roll-rate closed loops (the 2012 paper, every
+    /// HumanControl gains file).
+    #[default]
+    Published,
+    /// Damping ratios 0.1289 and 0.0855 of their closed loops' resonant poles (HumanControl since 2016).
+    PolePlacement,
+}
+
+/// The lane change.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+enum LaneKind {
+    /// Into the next lane and back.
+    #[default]
+    Double,
+    /// Into the next lane.
+    Single,
+}
+
+/// The controller's options from the command line's.
+fn control_options(input: ControlInput, rule: ControlRule, gains: &[String]) -> Result<control::Options> {
+    let input = match input {
+        ControlInput::Steer => control::Input::Steer,
+        ControlInput::Roll => control::Input::Roll,
+    };
+    let rule = match rule {
+        ControlRule::Published => control::Rule::Published,
+        ControlRule::PolePlacement => control::Rule::PolePlacement,
+    };
+    let mut options = control::Options { input, rule, ..Default::default() };
+    for (name, value) in gains.iter().map(|g| params::parse_override(g)).collect::<Result<Vec<_>, _>>()? {
+        options.fixed[control::Loop::by_gain(&name)?.index()] = Some(value);
+    }
+    Ok(options)
 }
 
 /// A count of output times: a whole number of at least two (the library bounds it above).
@@ -407,6 +525,42 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
         Command::Rider { rider, cfg, densities, seat_on, format } => {
             let report = commands::rider(&rider, cfg.as_deref(), densities.into(), seat_on.as_deref())?;
             emit(&report, format.into())
+        }
+        Command::Control { task, common, speed, speeds, vary, input, rule, gains, lane, plot } => {
+            let options = control_options(input, rule, &gains)?;
+            let system = common.system()?;
+            if task == Some(ControlTask::LaneChange) {
+                let speed = speed.ok_or_else(|| anyhow::anyhow!("control lane-change needs --speed"))?;
+                let lane = match lane {
+                    LaneKind::Double => control::Lane::Double,
+                    LaneKind::Single => control::Lane::Single,
+                };
+                let report = commands::lane_change_run(&system, &options, speed, lane)?;
+                return emit_plotted(&report, plot.as_deref(), common.format.into());
+            }
+            let at = match (speed, speeds, vary) {
+                (_, Some(speeds), _) => commands::At::Speeds(modes::parse_range(&speeds)?),
+                (Some(speed), None, Some(vary)) => {
+                    let (name, values) = modes::parse_vary(&vary)?;
+                    commands::At::Vary { name, values, speed }
+                }
+                (Some(speed), None, None) => commands::At::Speed(speed),
+                (None, None, _) => unreachable!("clap requires --speed or --speeds"),
+            };
+            emit_plotted(&commands::control(&system, &options, &at)?, plot.as_deref(), common.format.into())
+        }
+        Command::Optimise { common, speed, vary, input, rule, max_evaluations, seed, out } => {
+            let options = control_options(input, rule, &[])?;
+            if let Some(out) = &out {
+                bicycle::files::check_parameter_set_path(out)?;
+            }
+            let variables = vary.iter().map(|v| commands::parse_bounds(v)).collect::<Result<Vec<_>, _>>()?;
+            let budget = control::optimise::Budget { evaluations: max_evaluations, seed };
+            let report = commands::optimise(&common.system()?, speed, &options, &variables, budget)?;
+            if let Some(out) = out {
+                bicycle::files::write_parameter_set(&report.set, &out)?;
+            }
+            emit(&report, common.format.into())
         }
         Command::CriticalSpeeds { common, max_speed } => {
             emit(&commands::critical_speeds(&common.system()?, max_speed, bar)?, common.format.into())

@@ -164,6 +164,23 @@ fn every_command_on_every_model_and_set() {
         check_no_null(&sim, "simulate", &["simulate.fell"]);
         check_csv(&args);
 
+        // The rider in the loop: gains or the reason there are none, never a non-finite number.
+        let control = json(&with(&["control", "--speed", "5"], &common));
+        let point = &control["points"][0];
+        if point["failure"].is_null() {
+            check_no_null(
+                &control,
+                "control",
+                &["control.points[].failure", "control.points[].crossovers.PhiDot"],
+            );
+            assert_eq!(point["gains"].as_object().unwrap().len(), 5, "{model} {set}");
+            let lane = json(&with(&["control", "lane-change", "--speed", "5"], &common));
+            check_no_null(&lane, "lane-change", &[]);
+            assert_eq!(len(&lane["time"]), len(&lane["front"]));
+        } else {
+            assert!(point["gains"].is_null() && point["hqm_peak"].is_null(), "{model} {set}: {point}");
+        }
+
         if BUILTIN_NAMES.contains(&set.as_str()) {
             let params = json(&["params", set, "--model", model]);
             check_no_null(&params, "params", &[]);

@@ -412,3 +412,23 @@ fn measured_bicycles_slightly_outside_the_triangle_inequality_load_with_a_warnin
     assert!(err.starts_with("warning: the inertia of the rear frame"), "{err}");
     assert!(err.contains("by 2.3%"), "{err}");
 }
+
+// ---- The rider in the loop
+
+#[test]
+fn the_controller_refuses_bad_options_and_reports_where_the_rules_fail() {
+    refused(&["control", "--speed", "5", "--gain", "kTheta=1"], &["no gain `kTheta`", "kDelta, kPhiDot"]);
+    refused(&["control", "--speed", "1e200"], &["1e200", "at most"]);
+    refused(
+        &["control", "lane-change", "--speed", "2"],
+        &["no rider controls the bicycle at 2 m/s", "kPhiDot"],
+    );
+    refused(&["optimise", "--speed", "5", "--vary", "c=0.2:0.1"], &["c=0.2:0.1", "lower below the upper"]);
+    refused(&["optimise", "--speed", "5", "--vary", "c=0.1:0.3"], &["0.08"]);
+    refused(&["optimise", "--speed", "5", "--vary", "trail=0:1"], &["`trail`", "w, c, lam"]);
+    refused(&["optimise", "--speed", "5", "--vary", "c=0:0.3", "--out", "x.txt"], &["x.txt", ".toml"]);
+    // A speed where the rules give no controller is a result, not an error: said, with no numbers.
+    let v = json(&["control", "--speed", "2", "--format", "json"]);
+    assert!(v["points"][0]["gains"].is_null(), "{v}");
+    assert!(v["points"][0]["failure"].as_str().unwrap().contains("10 dB"), "{v}");
+}

@@ -563,6 +563,160 @@ impl System {
         Ok(d)
     }
 
+    /// The bicycle with a rider in the loop, Hess, Moore and Hubbard's manual control model
+    /// (`bicycle control`): the gains by the rules, each loop's crossover, the whole closed loop's
+    /// eigenvalues, the handling quality metric, and the loops' transfer functions.
+    ///
+    /// Parameters
+    /// ----------
+    /// speed : float
+    ///     Forward speed [m/s].
+    /// input : str
+    ///     `steer` (steer torque, the default) or `roll` (roll torque: the steer loop not fed back).
+    /// rule : str
+    ///     The inner loops' rule: `published` (a 10 dB resonant peak, the 2012 paper's and every
+    ///     HumanControl gains file's) or `pole-placement` (HumanControl's code since 2016).
+    /// gains : dict, optional
+    ///     Gains given instead of found, e.g. `{"kDelta": 44.6, "kPhiDot": -0.053}`.
+    /// frequencies : array_like, optional
+    ///     Angular frequencies [rad/s] of the transfer functions (default: 301 from 0.1 to 100).
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     `{"speed", "gains": {name: k}, "crossovers": {loop: rad/s or None}, "eigenvalues"
+    ///     (complex array), "hqm_peak", "hqm_frequency", "frequencies", "open": {loop: complex
+    ///     array}, "closed": {loop: complex array}, "hqm": complex array, "failure": None}`; where the
+    ///     rules give no stable controller, `"failure"` says why and the rest is `None`.
+    #[pyo3(signature = (speed, input = "steer", rule = "published", gains = None, frequencies = None))]
+    fn control<'py>(
+        &self,
+        py: Python<'py>,
+        speed: f64,
+        input: &str,
+        rule: &str,
+        gains: Option<&Bound<'py, PyAny>>,
+        frequencies: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let options = control_options(input, rule, gains)?;
+        let frequencies = match frequencies {
+            Some(f) => values(f, "frequencies")?.0,
+            None => response::parse_log_range("0.1:100:301").map_err(bad)?,
+        };
+        let outcome = detached(py, || {
+            let d = bicycle::control::design(self.system(), speed, &options).map_err(sentence)?;
+            Ok(d.map(|d| {
+                let r = d.responses(&frequencies);
+                (d, r)
+            }))
+        })?;
+        let d = PyDict::new(py);
+        d.set_item("speed", speed)?;
+        let keys =
+            ["gains", "crossovers", "eigenvalues", "hqm_peak", "hqm_frequency", "open", "closed", "hqm"];
+        match outcome {
+            Err(failure) => {
+                for key in keys {
+                    d.set_item(key, py.None())?;
+                }
+                d.set_item("frequencies", vector(py, &frequencies))?;
+                d.set_item("failure", failure.to_string())?;
+            }
+            Ok((design, r)) => {
+                let gains: Vec<(String, f64)> = bicycle::control::Loop::ALL
+                    .iter()
+                    .map(|l| (l.gain().to_string(), design.operator.gains[l.index()]))
+                    .collect();
+                d.set_item("gains", named(py, &gains)?)?;
+                let crossovers = PyDict::new(py);
+                for l in &design.loops {
+                    crossovers.set_item(l.lp.name(), l.crossover)?;
+                }
+                d.set_item("crossovers", crossovers)?;
+                d.set_item("eigenvalues", PyArray1::from_slice(py, &design.eigenvalues))?;
+                d.set_item("hqm_peak", design.hqm_peak.0)?;
+                d.set_item("hqm_frequency", design.hqm_peak.1)?;
+                d.set_item("frequencies", vector(py, &frequencies))?;
+                for (key, loops) in [("open", &r.open), ("closed", &r.closed)] {
+                    let m = PyDict::new(py);
+                    for (l, h) in loops {
+                        m.set_item(l.name(), PyArray1::from_slice(py, h))?;
+                    }
+                    d.set_item(key, m)?;
+                }
+                d.set_item("hqm", PyArray1::from_slice(py, &r.hqm))?;
+                d.set_item("failure", py.None())?;
+            }
+        }
+        Ok(d)
+    }
+
+    /// A lane change tracked by the bicycle with a rider in the loop (`bicycle control
+    /// lane-change`): HumanControl's path (straight for 35 m, a 2 m change at slope 0.2, and for the
+    /// double lane change back after 60 m), previewed 2.75 s ahead (3.5 s for a roll torque),
+    /// tracked by the linear closed loop.
+    ///
+    /// Parameters
+    /// ----------
+    /// speed : float
+    ///     Forward speed [m/s].
+    /// lane : str
+    ///     `double` (the default) or `single`.
+    /// input, rule, gains
+    ///     As `control`.
+    ///
+    /// Returns
+    /// -------
+    /// dict
+    ///     `{"gains", "time", "distance", "front_ahead", "road", "command", "front", "rear", "yaw",
+    ///     "roll", "steer", "torque"}`: arrays against time [s]: the front contact's distance [m],
+    ///     the road under it and the previewed, filtered command [m], both contacts' lateral positions
+    ///     [m], yaw, roll and steer [rad], the rider's torque [N m].
+    ///
+    /// Raises
+    /// ------
+    /// BicycleError
+    ///     Where the rules give no stable controller at this speed.
+    #[pyo3(signature = (speed, lane = "double", input = "steer", rule = "published", gains = None))]
+    fn lane_change<'py>(
+        &self,
+        py: Python<'py>,
+        speed: f64,
+        lane: &str,
+        input: &str,
+        rule: &str,
+        gains: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let options = control_options(input, rule, gains)?;
+        let lane = match lane {
+            "double" => bicycle::control::Lane::Double,
+            "single" => bicycle::control::Lane::Single,
+            other => return Err(bad(format!("`{other}` is not a lane change: use double or single"))),
+        };
+        let report = detached(py, || {
+            bicycle::commands::lane_change_run(self.system(), &options, speed, lane).map_err(sentence)
+        })?;
+        let r = &report.run;
+        let d = PyDict::new(py);
+        d.set_item("gains", named(py, &report.gains.0)?)?;
+        d.set_item("front_ahead", r.front_ahead)?;
+        for (key, series) in [
+            ("time", &r.time),
+            ("distance", &r.distance),
+            ("road", &r.road),
+            ("command", &r.command),
+            ("front", &r.front),
+            ("rear", &r.rear),
+            ("yaw", &r.yaw),
+            ("roll", &r.roll),
+            ("steer", &r.steer),
+            ("torque", &r.torque),
+        ] {
+            d.set_item(key, vector(py, series))?;
+        }
+        Ok(d)
+    }
+
     /// Impulse, step or frequency response of the reduced linear model to one input (`bicycle
     /// response`).
     ///
@@ -690,4 +844,25 @@ impl System {
         d.set_item("lateral", sim.lateral.clone())?;
         Ok(d)
     }
+}
+
+/// The controller's options from Python's arguments.
+fn control_options(
+    input: &str,
+    rule: &str,
+    gains: Option<&Bound<'_, PyAny>>,
+) -> PyResult<bicycle::control::Options> {
+    use bicycle::control::{Input, Loop, Options, Rule};
+    let input = match input {
+        "steer" => Input::Steer,
+        "roll" => Input::Roll,
+        other => return Err(bad(format!("`{other}` is not a rider's input: use steer or roll"))),
+    };
+    let rule = Rule::parse(rule)
+        .ok_or_else(|| bad(format!("`{rule}` is not a gain rule: use published or pole-placement")))?;
+    let mut options = Options { input, rule, ..Options::default() };
+    for (name, value) in assignments(gains, "gains")? {
+        options.fixed[Loop::by_gain(&name).map_err(|e| bad(e.to_string()))?.index()] = Some(value);
+    }
+    Ok(options)
 }

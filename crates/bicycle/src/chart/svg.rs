@@ -269,7 +269,7 @@ fn axes(w: &mut String, panel: &Panel, area: &Area) {
         area.bottom() + 36.0,
         escape(&panel.x.label)
     );
-    let (lx, ly) = (18.0, top + height / 2.0);
+    let (lx, ly) = (left - (LEFT - 18.0), top + height / 2.0);
     let _ = writeln!(
         w,
         r#"<text x="{lx}" y="{ly:.2}" text-anchor="middle" transform="rotate(-90 {lx} {ly:.2})">{}</text>"#,

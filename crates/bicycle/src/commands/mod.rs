@@ -4,24 +4,30 @@
 //! file: a report that draws as a chart implements [`Plot`](crate::plots::Plot), and `files`
 //! writes charts and figures. A new command is one file here and one report type.
 
+mod control;
 mod critical_speeds;
 mod eig;
 mod eval;
 mod figures;
 mod linearize;
 mod models;
+mod optimise;
 mod params;
 mod response;
 mod rider;
 mod simulate;
 mod sweep;
 
+pub use control::{
+    control, lane_change_run, At, ControlPoint, ControlReport, Curve, LaneChangeReport, LoopCurves,
+};
 pub use critical_speeds::{critical_speeds, CriticalSpeedsReport};
 pub use eig::eig;
 pub use eval::{eval, EvalReport};
 pub use figures::{figures, FiguresReport, FiguresRequest};
 pub use linearize::{canonical, linearize, CanonicalReport, LinearizeReport};
 pub use models::{models, ModelEntry, ModelsReport, VarEntry};
+pub use optimise::{optimise, parse_bounds, OptimiseReport, OptimisedVariable};
 pub use params::{params, ParamsReport};
 pub use response::{
     response, FrequencyResponseReport, ResponseKind, ResponseReport, ResponseRequest, TimeResponseReport,

@@ -4,9 +4,11 @@
 //!
 //! The builders, by what they draw: `eigenvalues` (against speed or the flywheel's rate, root
 //! loci), `phasors` (eigenvectors as polar plots), `lateral` (responses to a lateral force),
-//! `gyro` (the GyroBike run). Nothing here writes a file: `files` writes a drawn set, replacing
+//! `gyro` (the GyroBike run), and beyond the chapter `control` (the leaning rider with a rider in the
+//! loop). Nothing here writes a file: `files` writes a drawn set, replacing
 //! only files this index says are its own (see [`may_replace`]).
 
+mod control;
 mod eigenvalues;
 mod gyro;
 mod lateral;
@@ -16,6 +18,7 @@ use crate::chart::{Chart, ImageFormat};
 use crate::error::BicycleError;
 use crate::report::{Cell, Table};
 use crate::system::System;
+use control::leaning_rider_control;
 use eigenvalues::{flywheel_figure, real_parts_figure, root_locus, speed_figure};
 use gyro::gyro_simulation;
 use lateral::{lateral_bode, lateral_impulse};
@@ -79,8 +82,8 @@ pub const INDEX: &str = "README.md";
 /// Eigenvalue axis of the GyroBike figures, as the chapter's.
 const GYRO_RANGE: Option<(f64, f64)> = Some((-10.0, 10.0));
 
-/// Every drawable figure, in the chapter's order.
-pub const FIGURES: [FigureSpec; 19] = [
+/// Every drawable figure, in the chapter's order, then those beyond it (numbered `R.1`, ...).
+pub const FIGURES: [FigureSpec; 20] = [
     FigureSpec {
         number: "4.1",
         name: "fig-4-01-lateral-impulse",
@@ -234,6 +237,14 @@ pub const FIGURES: [FigureSpec; 19] = [
         // The bicycle's modes, which the stiff rider brings back, within the Whipple range; the
         // stiff rider's own modes (to -900 1/s) lie off the axis.
         draw: || real_parts_figure(&stiff_rider()?, Some((-10.0, 10.0))),
+    },
+    FigureSpec {
+        number: "R.1",
+        name: "fig-r-1-leaning-rider-control",
+        caption: "Figure R.1 (beyond the chapter): leaning rider under the manual controller, largest closed-loop real part and HQM peak against speed",
+        model: "lean, `bicycle control`",
+        params: "browser-jason-lean with k9 = c9 = 0 (the rider's lean root stays unstable) and with --set k9=128 --set c9=50 (stable from 2.25 m/s), 2-10 m/s, published gain rules",
+        draw: leaning_rider_control,
     },
 ];
 

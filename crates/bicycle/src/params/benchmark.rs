@@ -289,6 +289,42 @@ pub fn benchmark_to_moore(b: &Benchmark) -> ParameterSet {
     set
 }
 
+/// The benchmark bicycle of a set's Moore-form Whipple parameters: [`benchmark_to_moore`] undone,
+/// the steer axis tilt from `d2 cos(lam) - (d1 + d3) sin(lam) = rr - rf` (the root between the
+/// steer axis and the vertical), the mass centres and inertias turned back out of the pitched
+/// frames. `None` when a Moore parameter is missing. A set's lateral-force point is not converted
+/// (`xcl`, `zcl` are `None`).
+pub fn moore_to_benchmark(set: &ParameterSet) -> Option<Benchmark> {
+    let v = |name: &str| set.get(name);
+    let (rf, rr, d1, d2, d3) = (v("rf")?, v("rr")?, v("d1")?, v("d2")?, v("d3")?);
+    let (l1, l2, l3, l4) = (v("l1")?, v("l2")?, v("l3")?, v("l4")?);
+    // A cos(lam) - B sin(lam) = C, i.e. R cos(lam + phi) = C.
+    let (a, b, c) = (d2, d1 + d3, rr - rf);
+    let lam = (c / a.hypot(b)).acos() - b.atan2(a);
+    let (sin, cos, tan) = (lam.sin(), lam.cos(), lam.tan());
+    let trail = -d3 / cos + rf * tan;
+    let w = d1 / cos + rr * tan - trail;
+    let (x, z) = (l1 + rr * sin, l2 - rr * cos);
+    let (xb, zb) = (x * cos + z * sin, -x * sin + z * cos);
+    let ahead = l3 * cos + l4 * sin;
+    let (xh, zh) = (ahead + w, (l4 - ahead * sin) / cos - rf);
+    let r = Matrix3::new(cos, 0.0, -sin, 0.0, 1.0, 0.0, sin, 0.0, cos);
+    let unrotate = |xx: f64, yy: f64, zz: f64, zx: f64| {
+        r.transpose() * Matrix3::new(xx, 0.0, zx, 0.0, yy, 0.0, zx, 0.0, zz) * r
+    };
+    let ib = unrotate(v("ic11")?, v("ic22")?, v("ic33")?, v("ic31")?);
+    let ih = unrotate(v("ie11")?, v("ie22")?, v("ie33")?, v("ie31")?);
+    let mut b = Benchmark::from_values([0.0; 26]);
+    (b.w, b.c, b.lam, b.g, b.rR, b.mR, b.IRxx, b.IRyy) =
+        (w, trail, lam, v("g")?, rr, v("md")?, v("id11")?, v("id22")?);
+    (b.xB, b.zB, b.mB) = (xb, zb, v("mc")?);
+    (b.IBxx, b.IByy, b.IBzz, b.IBxz) = (ib[(0, 0)], ib[(1, 1)], ib[(2, 2)], ib[(2, 0)]);
+    (b.xH, b.zH, b.mH) = (xh, zh, v("me")?);
+    (b.IHxx, b.IHyy, b.IHzz, b.IHxz) = (ih[(0, 0)], ih[(1, 1)], ih[(2, 2)], ih[(2, 0)]);
+    (b.rF, b.mF, b.IFxx, b.IFyy) = (rf, v("mf")?, v("if11")?, v("if22")?);
+    Some(b)
+}
+
 /// A point of the rear frame given in the benchmark frame, `(x, z)` from the rear contact point
 /// (x forward, z down), as its `(c1, c3)` coordinates from the rear wheel centre, the rear frame
 /// pitched by `pitch` (the steer axis tilt) on a rear wheel of radius `rr`.
@@ -419,6 +455,17 @@ mod tests {
         let set = benchmark_to_moore(&Benchmark { zcl: None, ..rigid_jason() });
         assert!(!set.contains("lateral.d4") && !set.contains("lateral.d5"));
         assert_eq!(set.len(), MOORE_NAMES.len());
+    }
+
+    #[test]
+    fn moore_form_converts_back_to_the_benchmark() {
+        for b in [Benchmark::meijaard2007(), rigid_jason()] {
+            let back = moore_to_benchmark(&benchmark_to_moore(&b)).unwrap();
+            for ((name, x), y) in BENCHMARK_NAMES.iter().zip(b.values()).zip(back.values()) {
+                assert!((x - y).abs() <= 1e-12 * x.abs().max(1.0), "{name}: {x} came back as {y}");
+            }
+        }
+        assert_eq!(moore_to_benchmark(&ParameterSet::new("empty", "")), None);
     }
 
     #[test]

@@ -34,7 +34,8 @@ use std::path::Path;
 
 pub(crate) use benchmark::check_benchmark;
 pub use benchmark::{
-    benchmark_to_moore, rear_frame_point, Benchmark, BENCHMARK_NAMES, CONVERSION, MOORE_NAMES,
+    benchmark_to_moore, moore_to_benchmark, rear_frame_point, Benchmark, BENCHMARK_NAMES, CONVERSION,
+    MOORE_NAMES,
 };
 pub use builtin::{benchmark_point_keys, builtin, known_keys, point_keys, BUILTIN_NAMES};
 pub use error::{ParamError, Problem};

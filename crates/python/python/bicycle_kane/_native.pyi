@@ -197,6 +197,27 @@ class System:
     ) -> Tuple[NDArray[np.complex128], NDArray[np.complex128]]: ...
     def critical_speeds(self, max_speed: float = 10.0) -> _CriticalSpeeds:
         """Weave, capsize and bifurcation speeds [m/s] on ``[0, max_speed]``, ``None`` where none."""
+    def control(
+        self,
+        speed: float,
+        input: Literal["steer", "roll"] = "steer",
+        rule: Literal["published", "pole-placement"] = "published",
+        gains: Optional[Mapping[str, float]] = None,
+        frequencies: Optional[ArrayLike] = None,
+    ) -> dict[str, Any]:
+        """The bicycle with a rider in the loop (Hess, Moore and Hubbard's manual control model):
+        gains, crossovers, closed-loop eigenvalues, the handling quality metric and the loops'
+        transfer functions (complex arrays at ``frequencies``); ``"failure"`` says why where the
+        rules give no stable controller (the numbers are then ``None``)."""
+    def lane_change(
+        self,
+        speed: float,
+        lane: Literal["double", "single"] = "double",
+        input: Literal["steer", "roll"] = "steer",
+        rule: Literal["published", "pole-placement"] = "published",
+        gains: Optional[Mapping[str, float]] = None,
+    ) -> dict[str, Any]:
+        """HumanControl's lane change tracked by the controlled bicycle: arrays against time."""
     def response(
         self,
         kind: Literal["impulse", "step", "frequency"],
