@@ -209,8 +209,10 @@ pub fn design_plant(plant: Plant, v: f64, options: &Options) -> Result<Design, F
             return Err(Failure::Unstable { eigenvalue: worst, gains: operator.gains });
         }
     }
+    let open: Vec<[Complex<f64>; 5]> =
+        freqs.iter().zip(&p).map(|(&w, &pw)| operator.open_loops(pw, w)).collect();
     for design in &mut loops {
-        design.crossover = crossover(&operator, &mut responses, &freqs, &p, design.lp);
+        design.crossover = crossover(&operator, &mut responses, &freqs, &open, design.lp);
     }
     let hqm = Hqm { operator: hqm_operator(&operator, &mut responses) };
     let hqm_peak = peak(&hqm, &mut responses, &freqs, &p);
@@ -257,16 +259,16 @@ fn hqm_operator(operator: &Operator, responses: &mut Responses) -> Operator {
     op
 }
 
-/// The highest frequency on `grid` (where the plant's responses are `p`) at which loop `lp`'s
+/// The highest frequency on `grid` (where the loops' open loops are `open`) at which loop `lp`'s
 /// open-loop magnitude falls through 1, refined by bisection.
 fn crossover(
     op: &Operator,
     responses: &mut Responses,
     grid: &[f64],
-    p: &[[Complex<f64>; 5]],
+    open: &[[Complex<f64>; 5]],
     lp: Loop,
 ) -> Option<f64> {
-    let values: Vec<f64> = grid.iter().zip(p).map(|(&w, &pw)| op.open_loop(pw, w, lp).norm() - 1.0).collect();
+    let values: Vec<f64> = open.iter().map(|l| l[lp.index()].norm() - 1.0).collect();
     let mut excess = |w: f64| op.open_loop(responses.at(w), w, lp).norm() - 1.0;
     let i = (1..grid.len()).rev().find(|&i| values[i - 1] >= 0.0 && values[i] < 0.0)?;
     let (mut lo, mut hi) = (grid[i - 1], grid[i]);

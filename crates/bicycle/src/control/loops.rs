@@ -54,6 +54,25 @@ impl Operator {
         h
     }
 
+    /// Every loop's open-loop transfer function at `w` in one pass (in [`Loop::ALL`]'s order; a
+    /// loop the input does not close has none: zero).
+    pub fn open_loops(&self, p: [Complex<f64>; 5], w: f64) -> [Complex<f64>; 5] {
+        let nm = second_order(Complex::new(0.0, w), self.neuromuscular);
+        let mut h = p.map(|x| x * nm);
+        let mut open = [Complex::new(0.0, 0.0); 5];
+        for j in Loop::ALL {
+            let k = self.gains[j.index()];
+            let l = h[j.index()] * k;
+            let fed = self.input.loops().contains(&j);
+            if fed {
+                open[j.index()] = l;
+            }
+            let scale = if fed { k / (1.0 + l) } else { Complex::new(k, 0.0) };
+            h = h.map(|x| x * scale);
+        }
+        open
+    }
+
     /// The open-loop transfer function of loop `lp` at `w` (its gain included).
     pub fn open_loop(&self, p: [Complex<f64>; 5], w: f64, lp: Loop) -> Complex<f64> {
         self.responses(p, w, lp, false)[lp.index()]

@@ -131,7 +131,8 @@ impl Responses {
         // neighbours (partial pivoting), then substitute back.
         let m = &mut self.work;
         for i in 0..n {
-            for j in 0..n {
+            // Only the band of an upper Hessenberg matrix: `j >= i - 1`.
+            for j in i.saturating_sub(1)..n {
                 let diagonal = if i == j { s } else { Complex::new(0.0, 0.0) };
                 m[i * n + j] = diagonal - self.h[(i, j)];
             }

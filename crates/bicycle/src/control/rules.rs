@@ -69,30 +69,23 @@ pub fn logspace(a: f64, b: f64, n: usize) -> Vec<f64> {
 /// the steepest descent, for the roll-rate loop the magnitude nearest 3 rad/s. `None` where the
 /// detection finds no valley (the peak at the grid's start).
 pub fn peak_to_valley(mag: &[f64], freqs: &[f64], lp: Loop) -> Option<f64> {
-    let first_max = |x: &[f64]| (0..x.len()).fold(0, |m, i| if x[i] > x[m] { i } else { m });
-    let first_min = |x: &[f64]| (0..x.len()).fold(0, |m, i| if x[i] < x[m] { i } else { m });
-    let top = first_max(mag);
-    let below = &mag[..=top];
-    let mut d = vec![0.0; below.len()];
-    for i in 1..below.len() {
-        d[i] = below[i] - below[i - 1];
-    }
-    let mut dd = vec![0.0; below.len()];
-    for i in 1..below.len() {
-        dd[i] = d[i] - d[i - 1];
-    }
-    let top_dd = first_max(&dd);
+    let top = (0..mag.len()).fold(0, |m, i| if mag[i] > mag[m] { i } else { m });
+    // HumanControl's first and second differences of the magnitudes up to the peak, `dmag` and
+    // `ddmag`, each starting with a zero.
+    let d = |i: usize| if i == 0 { 0.0 } else { mag[i] - mag[i - 1] };
+    let dd = |i: usize| if i == 0 { 0.0 } else { d(i) - d(i - 1) };
+    let top_dd = (0..=top).fold(0, |m, i| if dd(i) > dd(m) { i } else { m });
     // MATLAB's `for i = indMaxDD:-1:2` (one-based) never runs when the maximum is the first entry.
     if top_dd < 1 {
         return None;
     }
-    let crossing = (1..=top_dd).rev().find(|&i| dd[i - 1] < 0.0 && dd[i] > 0.0);
+    let crossing = (1..=top_dd).rev().find(|&i| dd(i - 1) < 0.0 && dd(i) > 0.0);
     let valley = match crossing {
         Some(i) => i,
-        None if lp == Loop::Delta => first_min(&d),
-        None => first_min(&freqs[..=top].iter().map(|w| (3.0 - w).abs()).collect::<Vec<_>>()),
+        None if lp == Loop::Delta => (0..=top).fold(0, |m, i| if d(i) < d(m) { i } else { m }),
+        None => (0..=top).fold(0, |m, i| if (3.0 - freqs[i]).abs() < (3.0 - freqs[m]).abs() { i } else { m }),
     };
-    Some(mag[top] / below[valley])
+    Some(mag[top] / mag[valley])
 }
 
 /// Why a rule found no gain.
@@ -141,64 +134,96 @@ fn resonance(
     op: &Operator,
     plant: &Plant,
     lp: Loop,
-    g: &[Complex<f64>],
+    g: &OpenLoop,
     freqs: &[f64],
     k: f64,
 ) -> Option<(Vec<f64>, Complex<f64>)> {
-    if lp == Loop::Delta && g.iter().all(|gi| (gi * k).norm() < 1.0) {
-        return None;
-    }
-    let mag: Vec<f64> = g.iter().map(|&gi| (gi * k / (1.0 + gi * k)).norm()).collect();
-    let top = (0..mag.len()).fold(0, |m, i| if mag[i] > mag[m] { i } else { m });
-    if top == 0 || top + 1 == mag.len() {
-        return None;
-    }
+    let (mag, top) = closed_magnitudes(lp, g, k)?;
     let pole = pole_near(op, plant, lp, k, freqs[top])?;
     (pole.re < 0.0 && pole.im > 0.0).then_some((mag, pole))
 }
 
+/// A loop's open loop with unit gain on the grid, kept in the parts the closed loop's magnitude
+/// `|k g| / |1 + k g|` needs for any gain `k`.
+struct OpenLoop {
+    re: Vec<f64>,
+    im: Vec<f64>,
+    norm: Vec<f64>,
+    largest: f64,
+}
+
+impl OpenLoop {
+    fn new(g: &[Complex<f64>]) -> OpenLoop {
+        let norm: Vec<f64> = g.iter().map(|z| z.norm()).collect();
+        let largest = norm.iter().copied().fold(0.0, f64::max);
+        OpenLoop { re: g.iter().map(|z| z.re).collect(), im: g.iter().map(|z| z.im).collect(), norm, largest }
+    }
+}
+
+/// The closed loop's magnitudes with gain `k` and where the largest is: `None` where it is at
+/// either end of the grid, or, for the steer loop, where the open loop's magnitude never reaches
+/// one (see [`resonance`]).
+fn closed_magnitudes(lp: Loop, g: &OpenLoop, k: f64) -> Option<(Vec<f64>, usize)> {
+    if lp == Loop::Delta && (k * g.largest).abs() < 1.0 {
+        return None;
+    }
+    let mag: Vec<f64> = (0..g.norm.len())
+        .map(|i| (k * g.norm[i]).abs() / ((1.0 + k * g.re[i]).powi(2) + (k * g.im[i]).powi(2)).sqrt())
+        .collect();
+    let top = (0..mag.len()).fold(0, |m, i| if mag[i] > mag[m] { i } else { m });
+    (top != 0 && top + 1 != mag.len()).then_some((mag, top))
+}
+
 /// The first gain, in magnitude (of the loop's [`signs`]), at which `measure` of the closed loop's
-/// resonance rises through zero as the gain grows: [`search_grid`] is scanned on each side and the
-/// first rise bisected. The steer loop's gain makes the resonance sharper as it grows, so the
-/// condition has a rising root and, at larger gains, a falling one: the published gains are the
-/// rising roots.
+/// resonance rises through zero as the gain grows: [`search_grid`] is scanned on both sides at once,
+/// smallest magnitudes first, and the first rise refined. The steer loop's gain makes the resonance
+/// sharper as it grows, so the condition has a rising root and, at larger gains, a falling one: the
+/// published gains are the rising roots. `cheap` is the condition without the check of the
+/// resonance's pole, which `full` adds: only a bracket's ends need it, as a step whose pole fails
+/// the check is no bracket's end.
 fn first_rise(
-    op: &Operator,
-    plant: &Plant,
+    cheap: &impl Fn(f64) -> Option<f64>,
+    full: &impl Fn(f64) -> Option<f64>,
     lp: Loop,
-    g: &[Complex<f64>],
-    freqs: &[f64],
     guess: Option<f64>,
-    measure: impl Fn(&[f64], Complex<f64>) -> Option<f64>,
+    g: &OpenLoop,
 ) -> Result<f64, NoGain> {
-    let f = |k: f64| resonance(op, plant, lp, g, freqs, k).and_then(|(mag, pole)| measure(&mag, pole));
     if let Some(guess) = guess.filter(|g| *g != 0.0 && g.is_finite()) {
         let range = (guess.abs() / 1e4, guess.abs() * 1e4);
-        return nearest_rise(&f, guess).ok_or(NoGain::NoRoot { range });
+        return nearest_rise(full, guess).ok_or(NoGain::NoRoot { range });
     }
     let grid = search_grid();
-    let mut best: Option<f64> = None;
-    for &sign in signs(lp) {
-        let mut previous: Option<(f64, f64)> = None;
-        for &m in &grid {
-            if best.is_some_and(|b: f64| m >= b.abs()) {
-                break;
-            }
+    let signs = signs(lp);
+    let mut previous: Vec<Option<(f64, f64)>> = vec![None; signs.len()];
+    // Below a thousandth of the gain that makes the open loop's magnitude one, the closed loop is
+    // the open loop scaled and the condition does not change: no root starts there.
+    let negligible = 1e-3 / g.largest;
+    for &m in grid.iter().filter(|&&m| m >= negligible) {
+        let mut best: Option<f64> = None;
+        for (side, &sign) in signs.iter().enumerate() {
             let k = sign * m;
-            let value = f(k);
-            if let (Some((k0, f0)), Some(f1)) = (previous, value) {
+            let mut value = cheap(k);
+            if let (Some((k0, f0)), Some(f1)) = (previous[side], value) {
                 if f0 < 0.0 && f1 >= 0.0 {
-                    let root = bisect(&f, k0, f0, k);
-                    if best.is_none_or(|b| root.abs() < b.abs()) {
-                        best = Some(root);
+                    // The bracket's ends with the whole condition (the resonance's pole checked).
+                    match (full(k0), full(k)) {
+                        (Some(f0), Some(f1)) if f0 < 0.0 && f1 >= 0.0 => {
+                            let root = refine(full, (k0, f0), (k, f1));
+                            if best.is_none_or(|b| root.abs() < b.abs()) {
+                                best = Some(root);
+                            }
+                        }
+                        (_, end) => value = end,
                     }
-                    break;
                 }
             }
-            previous = value.map(|v| (k, v));
+            previous[side] = value.map(|v| (k, v));
+        }
+        if let Some(root) = best {
+            return Ok(root);
         }
     }
-    best.ok_or(NoGain::NoRoot { range: (grid[0], grid[grid.len() - 1]) })
+    Err(NoGain::NoRoot { range: (grid[0], grid[grid.len() - 1]) })
 }
 
 /// The rising root nearest `guess` in ratio, searched outward from it both ways in steps of
@@ -213,7 +238,7 @@ fn nearest_rise(f: &impl Fn(f64) -> Option<f64>, guess: f64) -> Option<f64> {
         let fk = f(k);
         if let (Some(f0), Some(f1)) = (up.1, fk) {
             if f0 < 0.0 && f1 >= 0.0 {
-                return Some(bisect(f, up.0, f0, k));
+                return Some(refine(f, (up.0, f0), (k, f1)));
             }
         }
         up = (k, fk);
@@ -221,7 +246,7 @@ fn nearest_rise(f: &impl Fn(f64) -> Option<f64>, guess: f64) -> Option<f64> {
         let fk = f(k);
         if let (Some(f0), Some(f1)) = (fk, down.1) {
             if f0 < 0.0 && f1 >= 0.0 {
-                return Some(bisect(f, k, f0, down.0));
+                return Some(refine(f, (k, f0), (down.0, f1)));
             }
         }
         down = (k, fk);
@@ -229,20 +254,42 @@ fn nearest_rise(f: &impl Fn(f64) -> Option<f64>, guess: f64) -> Option<f64> {
     None
 }
 
-/// Bisection of `f` on `[a, b]` with `f(a) = fa < 0` and `f(b) >= 0`, to the last bit; where `f` is
-/// undefined the bracket closes from `b`'s side.
-fn bisect(f: &impl Fn(f64) -> Option<f64>, mut a: f64, mut fa: f64, mut b: f64) -> f64 {
+/// The root of `f` in the bracket `a` (where `f < 0`) to `b` (where `f >= 0`), to 1e-13 of its
+/// magnitude, by false position with the Illinois modification (superlinear on the smooth stretches,
+/// and the bracket always held); a step where `f` is undefined closes the bracket from `b`'s side
+/// and the rest is bisection.
+fn refine(f: &impl Fn(f64) -> Option<f64>, a: (f64, f64), b: (f64, f64)) -> f64 {
+    let ((mut a, mut fa), (mut b, mut fb)) = (a, b);
+    let mut bisecting = false;
+    let mut last_side = 0i8;
     for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m == a || m == b {
+        if (b - a).abs() <= 1e-13 * a.abs().max(b.abs()) {
             break;
         }
+        let secant = b - fb * (b - a) / (fb - fa);
+        let inside = secant.is_finite() && (secant - a) * (secant - b) < 0.0;
+        let m = if bisecting || !inside { 0.5 * (a + b) } else { secant };
         match f(m) {
-            Some(fm) if fm < 0.0 => (a, fa) = (m, fm),
-            _ => b = m,
+            Some(fm) if fm < 0.0 => {
+                (a, fa) = (m, fm);
+                if last_side == -1 {
+                    fb *= 0.5;
+                }
+                last_side = -1;
+            }
+            Some(fm) => {
+                (b, fb) = (m, fm);
+                if last_side == 1 {
+                    fa *= 0.5;
+                }
+                last_side = 1;
+            }
+            None => {
+                b = m;
+                bisecting = true;
+            }
         }
     }
-    let _ = fa;
     0.5 * (a + b)
 }
 
@@ -257,9 +304,11 @@ pub fn published_gain(
     freqs: &[f64],
     guess: Option<f64>,
 ) -> Result<f64, NoGain> {
-    first_rise(operator, plant, lp, g, freqs, guess, |mag, _| {
-        peak_to_valley(mag, freqs, lp).map(|r| r - PEAK_RATIO)
-    })
+    let g = &OpenLoop::new(g);
+    let ratio = |mag: &[f64]| peak_to_valley(mag, freqs, lp).map(|r| r - PEAK_RATIO);
+    let cheap = |k: f64| closed_magnitudes(lp, g, k).and_then(|(mag, _)| ratio(&mag));
+    let full = |k: f64| resonance(operator, plant, lp, g, freqs, k).and_then(|(mag, _)| ratio(&mag));
+    first_rise(&cheap, &full, lp, guess, g)
 }
 
 /// The pole-placement rule's gain for inner loop `lp`: the pole of the closed loop's resonance has
@@ -273,7 +322,10 @@ pub fn pole_placement_gain(
     damping: f64,
     guess: Option<f64>,
 ) -> Result<f64, NoGain> {
-    first_rise(operator, plant, lp, g, freqs, guess, |_, pole| Some(damping + pole.re / pole.norm()))
+    let g = &OpenLoop::new(g);
+    let full =
+        |k: f64| resonance(operator, plant, lp, g, freqs, k).map(|(_, pole)| damping + pole.re / pole.norm());
+    first_rise(&full, &full, lp, guess, g)
 }
 
 /// The outer-loop rule: the gain `1 / |L1(j w_c)|` that puts the crossover of a loop whose open
