@@ -101,6 +101,11 @@ pub enum Failure {
         /// The frequency asked for (rad/s).
         frequency: f64,
     },
+    /// The whole closed loop's eigenvalues could not be computed (the QR iteration did not converge).
+    NoEigenvalues {
+        /// The gains.
+        gains: Gains,
+    },
     /// The whole closed loop has an eigenvalue with a real part that is not negative.
     Unstable {
         /// The eigenvalue of largest real part.
@@ -133,6 +138,11 @@ impl fmt::Display for Failure {
             Failure::NoCrossoverGain { lp, frequency } => {
                 write!(f, "the {} loop's open loop vanishes at its crossover frequency {frequency} rad/s", lp.signal())
             }
+            Failure::NoEigenvalues { gains } => write!(
+                f,
+                "the closed loop's eigenvalues did not converge with the rules' gains {}",
+                gains.map(crate::number::number).join(", ")
+            ),
             Failure::Unstable { eigenvalue, gains } => write!(
                 f,
                 "the closed loop is unstable with the rules' gains (kDelta {}, kPhiDot {}, kPhi {}, kPsi {}, kY {}): \
@@ -200,8 +210,7 @@ pub fn design_plant(plant: Plant, v: f64, options: &Options) -> Result<Design, F
         loops.push(LoopDesign { lp, gain, how, crossover: None });
     }
     let (a, _) = operator.state_space(&plant, Loop::Y);
-    let values = eigenvalues(&a)
-        .map_err(|_| Failure::Unstable { eigenvalue: Complex::new(f64::NAN, 0.0), gains: operator.gains })?;
+    let values = eigenvalues(&a).map_err(|_| Failure::NoEigenvalues { gains: operator.gains })?;
     let scale = values.iter().map(|l| l.norm()).fold(0.0, f64::max);
     if let Some(&worst) = values.iter().max_by(|x, y| x.re.total_cmp(&y.re)) {
         let stable = worst.re < -1e-9 * scale;
