@@ -4,8 +4,8 @@ use crate::components;
 use crate::error::BicycleError;
 use crate::models;
 use crate::params::{
-    self, benchmark_to_moore, check_physical, key, ParamError, ParamSpec, ParameterSet, BUILTIN_NAMES,
-    CONVERSION,
+    self, benchmark_to_moore, check_physical, key, moore_to_benchmark, Benchmark, ParamError, ParamSpec,
+    ParameterSet, BENCHMARK_NAMES, BUILTIN_NAMES, CONVERSION, MOORE_NAMES,
 };
 use crate::rider;
 use kane_runtime::{solve_configuration, Derivation, Model, ModelInfo, Workspace};
@@ -67,6 +67,51 @@ impl System {
             other => other,
         })?;
         Ok(System { model: m, set, p, nominal: Vec::new() })
+    }
+
+    /// A parameter's value, or a benchmark quantity of the bicycle (`w`, `c`, `lam`, `rF`, any of
+    /// the benchmark names), from its Whipple parameters in benchmark form.
+    pub fn value(&self, name: &str) -> Result<f64, BicycleError> {
+        if let Some(i) = BENCHMARK_NAMES.iter().position(|n| *n == name) {
+            let b =
+                moore_to_benchmark(&self.set).ok_or(BicycleError::NoRole { role: "benchmark bicycle" })?;
+            return Ok(b.values()[i]);
+        }
+        let info = self.info();
+        let i = info.parameter(name).ok_or_else(|| BicycleError::UnknownVariable {
+            model: info.name.to_string(),
+            kind: "parameter or benchmark quantity",
+            name: crate::limits::clip(name),
+            known: format!(
+                "{}, {}",
+                info.parameters.iter().map(|v| v.name).collect::<Vec<_>>().join(", "),
+                BENCHMARK_NAMES.join(", ")
+            ),
+        })?;
+        Ok(self.p[i])
+    }
+
+    /// The same system with `values` set, checked as a loaded set is: a model parameter directly,
+    /// a benchmark quantity (`w`, `c`, `lam`, ...) by turning the set's Whipple parameters into the
+    /// benchmark form, changing it there with every other benchmark value held (the mass centres
+    /// stay where they are on the ground), and turning them back.
+    pub fn with_values(&self, values: &[(String, f64)]) -> Result<System, BicycleError> {
+        let mut set = self.set.clone();
+        let (benchmark, parameters): (Vec<_>, Vec<_>) =
+            values.iter().cloned().partition(|(name, _)| BENCHMARK_NAMES.contains(&name.as_str()));
+        if !benchmark.is_empty() {
+            let b = moore_to_benchmark(&set).ok_or(BicycleError::NoRole { role: "benchmark bicycle" })?;
+            let mut all = b.values();
+            for (name, x) in &benchmark {
+                all[BENCHMARK_NAMES.iter().position(|n| n == name).expect("a benchmark name")] = *x;
+            }
+            let changed = Benchmark { xcl: b.xcl, zcl: b.zcl, ..Benchmark::from_values(all) };
+            let moore = benchmark_to_moore(&changed);
+            for name in MOORE_NAMES {
+                set.set(name, moore.get(name).expect("a Moore parameter"));
+            }
+        }
+        Ok(System::from_set(self.info().name, set, &parameters)?.with_nominal(&self.nominal))
     }
 
     /// The same system with these nominal speeds in the operating point (`u9 = -100`, ...); each
@@ -410,6 +455,25 @@ pub static CHAPTER_SETS: LazyLock<Vec<(&'static str, String)>> = LazyLock::new(|
 #[cfg(test)]
 mod catalogue_tests {
     use super::*;
+
+    #[test]
+    fn a_benchmark_quantity_changes_alone_through_the_benchmark_form() {
+        let system = System::new("whipple", "benchmark", &[]).unwrap();
+        let before = moore_to_benchmark(system.set()).unwrap().values();
+        let trail = system.with_values(&[("c".to_string(), 0.1), ("if22".to_string(), 0.3)]).unwrap();
+        assert_eq!(trail.value("if22").unwrap(), 0.3);
+        let after = moore_to_benchmark(trail.set()).unwrap().values();
+        for ((name, x), y) in BENCHMARK_NAMES.iter().zip(before).zip(after) {
+            let expected = match *name {
+                "c" => 0.1,
+                "IFyy" => 0.3,
+                _ => x,
+            };
+            assert!((y - expected).abs() <= 1e-12 * expected.abs().max(1.0), "{name}: {y}, not {expected}");
+        }
+        let err = system.value("trail").unwrap_err().to_string();
+        assert!(err.contains("no parameter or benchmark quantity `trail`"), "{err}");
+    }
 
     #[test]
     fn a_combination_the_catalogue_lacks_says_how_to_add_it() {

@@ -22,9 +22,9 @@ pub enum At {
     Speed(f64),
     /// At each speed (m/s).
     Speeds(Vec<f64>),
-    /// At one speed (m/s) for each value of a parameter.
+    /// At one speed (m/s) for each value of a parameter or a benchmark quantity (`c`, `w`, ...).
     Vary {
-        /// The parameter.
+        /// The parameter or benchmark quantity.
         name: String,
         /// Its values.
         values: Vec<f64>,
@@ -128,7 +128,7 @@ pub fn control(system: &System, options: &Options, at: &At) -> Result<ControlRep
             let points = values
                 .par_iter()
                 .map(|&x| {
-                    let varied = system.with_parameter(name, x)?;
+                    let varied = system.with_values(&[(name.clone(), x)])?;
                     Ok(point(*speed, Some(x), &design(&varied, *speed, options)?))
                 })
                 .collect::<Result<Vec<_>, BicycleError>>()?;
@@ -346,7 +346,7 @@ impl Plot for ControlReport {
             .enumerate()
             .map(|(k, l)| Series {
                 label: l.gain().into(),
-                points: along(&|p| p.gains.as_ref().map(|g| g.0[l.index()].1)),
+                points: along(&|p| p.gains.as_ref().map(|g| g.0[l.index()].1.abs())),
                 color: k,
                 ..Series::default()
             })
@@ -360,7 +360,12 @@ impl Plot for ControlReport {
                     series: vec![hqm],
                     ..Panel::default()
                 },
-                Panel { x: Axis::new(&x_label), y: Axis::new("gain"), series: gains, ..Panel::default() },
+                Panel {
+                    x: Axis::new(&x_label),
+                    y: Axis { label: "gain magnitude".into(), log: true, range: None },
+                    series: gains,
+                    ..Panel::default()
+                },
             ],
             columns: 0,
         }

@@ -4,10 +4,8 @@
 //!
 //! A variable is a parameter of the model (`if22`, the front wheel's spin inertia) or a benchmark
 //! quantity of the bicycle (`w` wheelbase, `c` trail, `lam` steer axis tilt, `rF` front wheel
-//! radius, any of the benchmark names): the set's Whipple parameters are turned into the benchmark
-//! form, the variable changed there with every other benchmark value held (mass centres stay where
-//! they are on the ground), and turned back. Each candidate goes through the checked door of
-//! [`System::from_set`]; one that it refuses, or where the rules give no stable controller, scores
+//! radius, any of the benchmark names; see [`System::with_values`]). Each candidate goes through
+//! the checked door of [`System::from_set`]; one that it refuses, or where the rules give no stable controller, scores
 //! as HumanControl's `objective.m` scores an unstable one, worse than any stable bicycle. The inner
 //! gains continue the starting bicycle's (the rules' roots nearest them) and must stay within
 //! [`GAIN_BAND`] of them.
@@ -18,9 +16,6 @@ use serde::Serialize;
 use super::design::{design, Options};
 use super::Failure;
 use crate::error::BicycleError;
-use crate::params::{
-    benchmark_to_moore, moore_to_benchmark, Benchmark, ParameterSet, BENCHMARK_NAMES, MOORE_NAMES,
-};
 use crate::system::System;
 
 /// A variable of the search and its bounds.
@@ -72,40 +67,6 @@ fn unstable_score(failure: &Failure) -> f64 {
     }
 }
 
-/// The system with the variables at `values`: benchmark names through the benchmark form.
-fn with_values(system: &System, variables: &[Variable], values: &[f64]) -> Result<System, BicycleError> {
-    let mut set: ParameterSet = system.set().clone();
-    let geometric: Vec<(&str, f64)> = variables
-        .iter()
-        .zip(values)
-        .filter(|(v, _)| BENCHMARK_NAMES.contains(&v.name.as_str()))
-        .map(|(v, &x)| (v.name.as_str(), x))
-        .collect();
-    if !geometric.is_empty() {
-        let mut b = moore_to_benchmark(&set).ok_or(BicycleError::NoRole { role: "benchmark bicycle" })?;
-        let mut all = b.values();
-        for (name, x) in geometric {
-            let i = BENCHMARK_NAMES.iter().position(|n| *n == name).expect("a benchmark name");
-            all[i] = x;
-        }
-        let (xcl, zcl) = (b.xcl, b.zcl);
-        b = Benchmark::from_values(all);
-        (b.xcl, b.zcl) = (xcl, zcl);
-        let moore = benchmark_to_moore(&b);
-        for name in MOORE_NAMES {
-            set.set(name, moore.get(name).expect("a Moore parameter"));
-        }
-    }
-    let model = system.info().name;
-    let overrides: Vec<(String, f64)> = variables
-        .iter()
-        .zip(values)
-        .filter(|(v, _)| !BENCHMARK_NAMES.contains(&v.name.as_str()))
-        .map(|(v, &x)| (v.name.clone(), x))
-        .collect();
-    Ok(System::from_set(model, set, &overrides)?.with_nominal(system.nominal()))
-}
-
 /// How far (a factor either way) a candidate's inner gains may be from the starting bicycle's. The
 /// rules have other roots: a roll-rate gain near zero with a huge roll gain meets them for some
 /// bicycles, and the metric, divided by the roll gain, is then small without the bicycle handling
@@ -134,24 +95,9 @@ fn score(system: &System, v: f64, options: &Options, start: &[f64; 5]) -> f64 {
     }
 }
 
-/// The current value of a variable in `system`: its benchmark value or its parameter's.
-fn current(system: &System, name: &str) -> Result<f64, BicycleError> {
-    if let Some(i) = BENCHMARK_NAMES.iter().position(|n| *n == name) {
-        let b = moore_to_benchmark(system.set()).ok_or(BicycleError::NoRole { role: "benchmark bicycle" })?;
-        return Ok(b.values()[i]);
-    }
-    let info = system.info();
-    let i = info.parameter(name).ok_or_else(|| BicycleError::UnknownVariable {
-        model: info.name.to_string(),
-        kind: "parameter or benchmark quantity",
-        name: crate::limits::clip(name),
-        known: format!(
-            "{}, {}",
-            info.parameters.iter().map(|v| v.name).collect::<Vec<_>>().join(", "),
-            BENCHMARK_NAMES.join(", ")
-        ),
-    })?;
-    Ok(system.p()[i])
+/// The variables' names with `values`.
+fn named(variables: &[Variable], values: &[f64]) -> Vec<(String, f64)> {
+    variables.iter().zip(values).map(|(v, &x)| (v.name.clone(), x)).collect()
 }
 
 /// Minimise the handling quality metric's peak at speed `v` over `variables`, from `system`'s
@@ -165,7 +111,7 @@ pub fn optimise(
 ) -> Result<Optimum, BicycleError> {
     let mut start = Vec::new();
     for var in variables {
-        let x = current(system, &var.name)?;
+        let x = system.value(&var.name)?;
         let ordered = var.lower < var.upper;
         if !ordered || !(var.lower..=var.upper).contains(&x) {
             return Err(BicycleError::BadRange {
@@ -203,7 +149,7 @@ pub fn optimise(
     };
     let objective = |y: &DVector<f64>| -> f64 {
         let (x, outside) = scale(y);
-        let candidate = with_values(system, variables, &x);
+        let candidate = system.with_values(&named(variables, &x));
         candidate.map_or(1e5, |s| score(&s, v, options, &start_gains)) + 1e4 * outside
     };
     let y0: Vec<f64> =
@@ -225,7 +171,7 @@ pub fn optimise(
         _ => (y0, start_score),
     };
     let (best_x, _) = scale(&DVector::from_vec(best_y));
-    let best_system = with_values(system, variables, &best_x)?;
+    let best_system = system.with_values(&named(variables, &best_x))?;
     Ok(Optimum {
         variables: variables.iter().cloned().zip(start).zip(best_x).map(|((v, a), b)| (v, a, b)).collect(),
         start: start_score,
