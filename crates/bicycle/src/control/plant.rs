@@ -102,11 +102,12 @@ impl Plant {
 /// The plant's frequency responses from its input to the five signals, at many frequencies: the
 /// state matrix reduced once to Hessenberg form, so each frequency costs one `O(n^2)` solve.
 pub struct Responses {
-    h: DMatrix<f64>,
+    /// The Hessenberg form `H`, row-major.
+    h: Vec<f64>,
     /// `Q^T b`.
     qb: Vec<f64>,
-    /// The signals' rows times `Q`.
-    rq: DMatrix<f64>,
+    /// The signals' rows times `Q`, row-major (5 x n).
+    rq: Vec<f64>,
     work: Vec<Complex<f64>>,
     z: Vec<Complex<f64>>,
 }
@@ -120,7 +121,15 @@ impl Responses {
         let h = hess.h();
         let qb = (q.transpose() * &plant.b).iter().copied().collect();
         let rq = &plant.signals * &q;
-        Responses { h, qb, rq, work: vec![Complex::new(0.0, 0.0); n * n], z: vec![Complex::new(0.0, 0.0); n] }
+        let row_major =
+            |m: &DMatrix<f64>| (0..m.nrows()).flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)])).collect();
+        Responses {
+            h: row_major(&h),
+            qb,
+            rq: row_major(&rq),
+            work: vec![Complex::new(0.0, 0.0); n * n],
+            z: vec![Complex::new(0.0, 0.0); n],
+        }
     }
 
     /// The five signals' responses to the input at `s = j w`.
@@ -134,7 +143,7 @@ impl Responses {
             // Only the band of an upper Hessenberg matrix: `j >= i - 1`.
             for j in i.saturating_sub(1)..n {
                 let diagonal = if i == j { s } else { Complex::new(0.0, 0.0) };
-                m[i * n + j] = diagonal - self.h[(i, j)];
+                m[i * n + j] = diagonal - self.h[i * n + j];
             }
         }
         let z = &mut self.z;
@@ -169,6 +178,6 @@ impl Responses {
             }
             z[k] = sum / m[k * n + k];
         }
-        std::array::from_fn(|r| (0..n).map(|j| z[j] * self.rq[(r, j)]).sum())
+        std::array::from_fn(|r| (0..n).map(|j| z[j] * self.rq[r * n + j]).sum())
     }
 }
