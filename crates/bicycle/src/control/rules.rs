@@ -195,9 +195,9 @@ fn first_rise(
     let grid = search_grid();
     let signs = signs(lp);
     let mut previous: Vec<Option<(f64, f64)>> = vec![None; signs.len()];
-    // Below a thousandth of the gain that makes the open loop's magnitude one, the closed loop is
+    // Below a hundredth of the gain that makes the open loop's magnitude one, the closed loop is
     // the open loop scaled and the condition does not change: no root starts there.
-    let negligible = 1e-3 / g.largest;
+    let negligible = 1e-2 / g.largest;
     for &m in grid.iter().filter(|&&m| m >= negligible) {
         let mut best: Option<f64> = None;
         for (side, &sign) in signs.iter().enumerate() {
