@@ -8,11 +8,12 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 /// Files that may name variables, relative to `src/`, and why.
-const EXEMPT: [(&str, &str); 4] = [
+const EXEMPT: [(&str, &str); 5] = [
     ("components/", "each component's own knowledge"),
     ("figures", "the chapter's figures, as the commands that draw them"),
     ("params/benchmark.rs", "the base bicycle's benchmark <-> Moore conversion"),
     ("params/text.rs", "BicycleParameters' benchmark file format"),
+    ("params/measured/", "BicycleParameters' raw measurement format (its `d1`..`d6` are table measurements)"),
 ];
 
 /// Every name a catalogue model's variables go by: model names, component-local names, set keys.

@@ -192,6 +192,17 @@ pub enum Problem {
         /// The first raw name.
         name: String,
     },
+    /// A body of a raw measurement file hung as a pendulum in too few orientations.
+    #[error(
+        "part `{part}` hung in {found} orientation(s) (`alpha{part}1`, `alpha{part}2`, ...), and its mass \
+         centre and in-plane inertia need at least 3"
+    )]
+    TooFewOrientations {
+        /// The part's letter (`B`, `H`, `S`, `G`).
+        part: String,
+        /// How many orientations the file gives.
+        found: usize,
+    },
     /// One of a pair of parameters that only make sense together is absent.
     #[error("`{given}` is given without `{missing}`, and the one needs the other")]
     Unpaired {

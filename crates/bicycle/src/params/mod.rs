@@ -24,6 +24,7 @@
 mod benchmark;
 mod builtin;
 mod error;
+pub mod measured;
 mod moore_toml;
 mod physical;
 mod set;
@@ -39,6 +40,7 @@ pub use benchmark::{
 };
 pub use builtin::{benchmark_point_keys, builtin, known_keys, point_keys, BUILTIN_NAMES};
 pub use error::{ParamError, Problem};
+pub use measured::{benchmark_from_measured, MeasuredBenchmark, Uncertain};
 pub use moore_toml::{parse_moore_toml, write_moore_toml, TomlContext};
 pub use physical::{check as check_physical, warnings as physical_warnings, TRIANGLE_TOLERANCE};
 pub use set::{key, parse_override, ParameterSet};

@@ -1,0 +1,333 @@
+//! Benchmark parameters from BicycleParameters' raw measurement files (`params::measured`) against
+//! BicycleParameters' own results.
+//!
+//! The raw files are `data/bicycles/<Bike>/RawData/<Bike>Measured.txt` of
+//! moorepants/BicycleParameters@e061bc9 (copied verbatim into `data/bicycleparameters/raw/`); for
+//! this computation e061bc9 is BicycleParameters 1.5.2 (the research brief,
+//! `docs/research/bicycleparameters-raw-measurements.md`, section 0.1). References:
+//!
+//! - the shipped `Parameters/<Bike>Benchmark.txt` files (`data/bicycleparameters/`), which 1.5.2
+//!   reproduces from the raw files to their 12 significant digits (brief, section 4): Browser,
+//!   Browserins, Crescendo, Fisher, Pista, Yellow, Yellowrev, Rigid, and Balanceassistv1, whose
+//!   file is rounded by the `uncertainties` package's `str` (the uncertainty to one or two
+//!   significant digits, the value to its last digit);
+//! - for the bicycles without such a file (Gyro, Rigidcl, Stratos) and for Balanceassistv1 at full
+//!   precision, the values BicycleParameters 1.5.2 (uncertainties 3.2.3, numpy 2.4.6) computes from
+//!   the same raw files, as the brief's appendix records them: nominal values to 12 significant
+//!   digits, standard deviations to 6;
+//! - correlations and covariances between results that 1.5.2 computes (`uncertainties`'
+//!   `correlation_matrix`, `covariance_matrix`), brief section 3.9: correlations to 6 decimals,
+//!   covariances to 7 significant digits.
+
+use std::path::PathBuf;
+
+use bicycle::params::{benchmark_from_measured, MeasuredBenchmark};
+
+fn data(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/bicycleparameters").join(name)
+}
+
+fn computed(bike: &str) -> MeasuredBenchmark {
+    let path = data(&format!("raw/{bike}Measured.txt"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    benchmark_from_measured(&text, path.to_str().unwrap()).unwrap()
+}
+
+/// A reference value: its name, nominal value and standard deviation as written.
+struct Reference {
+    name: String,
+    value: String,
+    std: String,
+}
+
+fn number(text: &str) -> f64 {
+    text.trim().parse().unwrap_or_else(|_| panic!("`{text}` is not a number"))
+}
+
+/// `name = value+/-std` lines of a shipped benchmark file.
+fn shipped(bike: &str) -> Vec<Reference> {
+    let text = std::fs::read_to_string(data(&format!("{bike}Benchmark.txt"))).unwrap();
+    text.lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|line| {
+            let (name, rest) = line.split_once('=').unwrap();
+            // Balanceassistv1's exact `g` has no uncertainty written.
+            let (value, std) = rest.split_once("+/-").unwrap_or((rest, "0"));
+            Reference { name: name.trim().into(), value: value.trim().into(), std: std.trim().into() }
+        })
+        .collect()
+}
+
+/// Relative difference, against the reference's magnitude.
+fn relative(ours: f64, reference: f64) -> f64 {
+    if reference == 0.0 {
+        ours.abs()
+    } else {
+        ((ours - reference) / reference).abs()
+    }
+}
+
+/// Checks every shipped value to `tolerance` relative, nominal and standard deviation, and that the
+/// computation gives no value the file lacks but those in `extra`; returns the largest differences.
+fn check_exact(bike: &str, extra: &[&str], tolerance: f64) -> (f64, f64) {
+    let ours = computed(bike);
+    let references = shipped(bike);
+    let (mut worst_value, mut worst_std) = (0.0f64, 0.0f64);
+    for r in &references {
+        let x = ours.get(&r.name).unwrap_or_else(|| panic!("{bike}: no `{}` computed", r.name));
+        let (dv, ds) = (relative(x.value(), number(&r.value)), relative(x.std_dev(), number(&r.std)));
+        assert!(dv <= tolerance, "{bike} {}: {} vs {} ({dv:e})", r.name, x.value(), r.value);
+        assert!(ds <= tolerance, "{bike} {} std: {} vs {} ({ds:e})", r.name, x.std_dev(), r.std);
+        worst_value = worst_value.max(dv);
+        worst_std = worst_std.max(ds);
+    }
+    for (name, _) in &ours.values {
+        assert!(
+            references.iter().any(|r| r.name == *name) || extra.contains(name),
+            "{bike}: `{name}` is computed but not in the shipped file"
+        );
+    }
+    (worst_value, worst_std)
+}
+
+/// The 12 significant digits of Python 2's `str`, which the 2011 files carry, round to 5e-12
+/// relative; 1e-9 is the issue's tolerance.
+const TOLERANCE: f64 = 1e-9;
+
+#[test]
+fn delft_bicycles_reproduce_their_shipped_files() {
+    for bike in ["Browser", "Browserins", "Crescendo", "Fisher", "Pista", "Yellow", "Yellowrev"] {
+        let (value, std) = check_exact(bike, &[], TOLERANCE);
+        eprintln!("{bike}: largest relative difference {value:.1e} (nominal), {std:.1e} (std)");
+    }
+}
+
+#[test]
+fn the_rigid_reproduces_its_shipped_file_with_fork_and_handlebar() {
+    // The code has written the lateral-force point since 2011-11-17, after the file was made.
+    let (value, std) = check_exact("Rigid", &["xcl", "zcl"], TOLERANCE);
+    eprintln!("Rigid: largest relative difference {value:.1e} (nominal), {std:.1e} (std)");
+    let rigid = computed("Rigid");
+    assert_eq!(rigid.get("xcl").unwrap().value(), 0.1984375);
+    assert_eq!(rigid.get("zcl").unwrap().std_dev(), 0.0);
+}
+
+/// Half a unit in the last decimal written in `text` (`-0.038` gives 0.0005), plus round-off.
+fn half_last_digit(text: &str) -> f64 {
+    let mantissa = text.split(['e', 'E']).next().unwrap();
+    let exponent: i32 = text.split(['e', 'E']).nth(1).map_or(0, |e| e.parse().unwrap());
+    let decimals = mantissa.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+    0.5 * 10f64.powi(exponent - decimals) * (1.0 + 1e-9)
+}
+
+#[test]
+fn balanceassistv1_reproduces_its_rounded_shipped_file() {
+    // Written in 2024 by `uncertainties`' `str`: the standard deviation rounded to one or two
+    // significant digits and the value to the same decimal, so each must agree to half a unit in
+    // the last digit written (7e-3 relative for IHxz = -0.038+/-0.007, the worst).
+    let ours = computed("Balanceassistv1");
+    for r in shipped("Balanceassistv1") {
+        let x = ours.get(&r.name).unwrap();
+        let (value, std) = (number(&r.value), number(&r.std));
+        assert!(
+            (x.value() - value).abs() <= half_last_digit(&r.value),
+            "{}: {} vs {}",
+            r.name,
+            x.value(),
+            r.value
+        );
+        assert!(
+            (x.std_dev() - std).abs() <= half_last_digit(&r.std),
+            "{} std: {} vs {}",
+            r.name,
+            x.std_dev(),
+            r.std
+        );
+    }
+    // Its `g` is written without an uncertainty: exact.
+    assert_eq!(ours.get("g").unwrap().std_dev(), 0.0);
+}
+
+/// BicycleParameters 1.5.2's results for the bicycles without an exact shipped file (brief,
+/// appendix): `value+/-std`, `value (exact)` or `-` (not computed for that bicycle).
+const APPENDIX: &str = "
+| w | 1.11327222006+/-0.00774927 | 0.546054581447+/-8.10773e-05 | 1.06378677685+/-0.000166142 | 1.037+/-0.002 |
+| c | 0.0417548259602+/-0.0103226 | 0.044452118763+/-0.000164392 | 0.0599399125715+/-0.000144359 | 0.0562699871181+/-0.00162711 |
+| lam | 0.25453392723+/-0.0262774 | 0.293199775947+/-0.00102318 | 0.317489078499+/-0.000324569 | 0.294960643587+/-0.00349066 |
+| g | 9.80665 (exact) | 9.81+/-0.01 | 9.81+/-0.01 | 9.81+/-0.01 |
+| rR | 0.348947212729+/-0.000140674 | 0.150067927608+/-4.89302e-06 | 0.332528026978+/-9.18881e-06 | 0.338477091116+/-0.000113682 |
+| rF | 0.352309360902+/-0.000140674 | 0.147240789156+/-4.89302e-06 | 0.335572561302+/-9.18881e-06 | 0.340003929196+/-0.000122427 |
+| mR | 4.085+/-0.01 | 1.54221406+/-0.01 | 4.9+/-0.01 | 3.96+/-0.02 |
+| mF | 2.235+/-0.01 | 1.40613635+/-0.01 | 1.55+/-0.01 | 3.334+/-0.02 |
+| mB | 22.5+/-0.01 | 3.03906888+/-0.01 | 22.9971332+/-0.01 | 7.22+/-0.02 |
+| mH | 4.3+/-0.01 | 1.36077711+/-0.01 | 5.4+/-0.0141421 | 3.04+/-0.02 |
+| mD | - | 2.4493988+/-0.0141421 | - | - |
+| mG | - | - | 3.35+/-0.01 | - |
+| mS | - | - | 2.05+/-0.01 | - |
+| xB | 0.519196483028+/-0.0117472 | 0.228682040084+/-0.0013296 | 0.31852606233+/-0.00237736 | 0.326315037945+/-0.00325389 |
+| zB | -0.521257317305+/-0.0151126 | -0.269318099079+/-0.000816122 | -0.731136384247+/-0.00152523 | -0.482639582892+/-0.00263768 |
+| xH | 0.920825003667+/-0.0159948 | 0.475651007531+/-0.000913907 | 0.818396445062+/-0.00132894 | 0.910657326708+/-0.00373884 |
+| zH | -0.8600415662+/-0.00572662 | -0.447127036677+/-0.00120064 | -0.98585673135+/-0.00164933 | -0.730281215876+/-0.00242847 |
+| xG | - | - | 0.773175453165+/-0.00204579 | - |
+| zG | - | - | -1.14064934606+/-0.00231837 | - |
+| xS | - | - | 0.892294163528+/-0.000835323 | - |
+| zS | - | - | -0.732902946335+/-0.0015531 | - |
+| xcl | - | - | 0.20955 (exact) | - |
+| zcl | - | - | -0.9017 (exact) | - |
+| IRxx | 0.102274020631+/-0.0005568 | 0.0072443572173+/-1.5645e-05 | 0.0700963804567+/-0.000225451 | 0.0938710999287+/-0.000382034 |
+| IRyy | 0.188650224204+/-0.000730228 | 0.0102105250726+/-7.74374e-05 | 0.12934189355+/-0.000591787 | 0.154226448025+/-0.00113872 |
+| IFxx | 0.0995328970436+/-0.00054187 | 0.00852488210998+/-1.84094e-05 | 0.0524475128396+/-0.000168691 | 0.0915638223728+/-0.000372644 |
+| IFyy | 0.19015638763+/-0.000851203 | 0.013452246536+/-9.97663e-05 | 0.0983720589324+/-0.00067808 | 0.156784455007+/-0.00114436 |
+| IDxx | - | 0.00534374597494+/-1.15551e-05 | - | - |
+| IDyy | - | 0.00859468021442+/-0.000117341 | - | - |
+| IBxx | 1.11982940731+/-0.0178197 | 0.0384769984983+/-8.61412e-05 | 2.37074487724+/-0.00817468 | 0.372877578357+/-0.0015667 |
+| IBxz | 0.0467794629336+/-0.0283135 | 0.00620150732432+/-3.02219e-05 | 0.530583025834+/-0.00185131 | -0.0383476167481+/-0.000411989 |
+| IByy | 3.16057153588+/-0.0784157 | 0.0661150239028+/-0.000719748 | 4.17307057545+/-0.0117686 | 0.717173648297+/-0.00313464 |
+| IBzz | 2.11901356663+/-0.0298571 | 0.0412005770312+/-9.67874e-05 | 1.90068912308+/-0.00957598 | 0.454729455765+/-0.00188651 |
+| IHxx | 0.298449129844+/-0.00312415 | 0.0484365700398+/-0.000176573 | 0.343873849682+/-0.00300081 | 0.176841419499+/-0.000824736 |
+| IHxz | -0.0382645474257+/-0.00662039 | -0.0101357414422+/-8.2389e-05 | -0.0918999164196+/-0.00137845 | -0.0273319802526+/-0.000575667 |
+| IHyy | 0.256625846195+/-0.00562575 | 0.0439003453284+/-0.000479509 | 0.339925043172+/-0.00401224 | 0.143620515828+/-0.00248162 |
+| IHzz | 0.0565633176261+/-0.00328677 | 0.0146854353763+/-5.0934e-05 | 0.10310836332+/-0.000713163 | 0.0446323582314+/-0.000309081 |
+| IGxx | - | - | 0.0497187764522+/-0.000174455 | - |
+| IGxz | - | - | 0.00493851583989+/-2.83091e-05 | - |
+| IGyy | - | - | 0.0174089850654+/-0.000197222 | - |
+| IGzz | - | - | 0.0621995279809+/-0.000224153 | - |
+| ISxx | - | - | 0.0827160331984+/-0.000291498 | - |
+| ISxz | - | - | -0.0350687985221+/-0.000126243 | - |
+| ISyy | - | - | 0.0930316861848+/-0.00108856 | - |
+| ISzz | - | - | 0.0228635034478+/-0.000125326 | - |
+";
+
+#[test]
+fn the_other_bicycles_reproduce_bicycleparameters() {
+    let bikes = ["Balanceassistv1", "Gyro", "Rigidcl", "Stratos"];
+    let ours: Vec<MeasuredBenchmark> = bikes.iter().map(|b| computed(b)).collect();
+    let mut worst = [(0.0f64, 0.0f64); 4];
+    let mut names = 0;
+    for row in APPENDIX.lines().filter(|l| l.starts_with('|')) {
+        let cells: Vec<&str> = row.trim_matches('|').split('|').map(str::trim).collect();
+        let name = cells[0];
+        names += 1;
+        for (i, cell) in cells[1..].iter().enumerate() {
+            let computed = ours[i].get(name);
+            if *cell == "-" {
+                assert!(
+                    computed.is_none(),
+                    "{}: `{name}` is computed but BicycleParameters has none",
+                    bikes[i]
+                );
+                continue;
+            }
+            let x = computed.unwrap_or_else(|| panic!("{}: no `{name}` computed", bikes[i]));
+            let (value, std) = match cell.split_once("+/-") {
+                Some((v, s)) => (number(v), number(s)),
+                None => (number(cell.trim_end_matches("(exact)")), 0.0),
+            };
+            // Nominal values have 12 significant digits (or are exact as written); standard
+            // deviations 6, which round to 5e-6 relative.
+            let dv = relative(x.value(), value);
+            let ds = relative(x.std_dev(), std);
+            assert!(dv <= TOLERANCE, "{} {name}: {} vs {value} ({dv:e})", bikes[i], x.value());
+            assert!(ds <= 5.000001e-6, "{} {name} std: {} vs {std} ({ds:e})", bikes[i], x.std_dev());
+            worst[i] = (worst[i].0.max(dv), worst[i].1.max(ds));
+        }
+    }
+    assert_eq!(names, 45);
+    for (bike, (value, std)) in bikes.iter().zip(worst) {
+        eprintln!(
+            "{bike}: largest relative difference {value:.1e} (nominal), {std:.1e} (std, reference 6 digits)"
+        );
+    }
+    // Every value computed is in the table.
+    for (bike, ours) in bikes.iter().zip(&ours) {
+        for (name, _) in &ours.values {
+            assert!(APPENDIX.contains(&format!("| {name} |")), "{bike}: `{name}` is not in the appendix");
+        }
+    }
+}
+
+/// Correlations and covariances from BicycleParameters 1.5.2 (brief, section 3.9).
+const CORRELATIONS: &str = "
+| Browser | xB, zB | -0.063951 | -5.250313e-07 |
+| Browser | IBxx, IBxz | -0.796985 | -2.264603e-06 |
+| Browser | IBxx, IBzz | 0.636118 | 5.202757e-06 |
+| Browser | IBxx, IByy | -0.012266 | -1.216954e-07 |
+| Browser | lam, c | 0.767283 | 4.538794e-06 |
+| Browser | rF, c | 0.030517 | 6.331323e-09 |
+| Browser | xH, zH | -0.291413 | -2.950890e-06 |
+| Browser | IHxx, IHzz | 0.109776 | 1.027024e-07 |
+| Browser | IFxx, IRxx | 0.999999 | 1.323519e-07 |
+| Browser | IFyy, IRyy | 0.081516 | 1.407525e-07 |
+| Browser | mB, IByy | 0.666253 | 5.340349e-05 |
+| Rigid | lam, w | -0.005948 | -3.207260e-10 |
+| Rigid | lam, rF | 0 | 0 |
+| Rigid | lam, c | 0.798766 | 3.742577e-08 |
+| Rigid | w, c | -0.539386 | -1.293672e-08 |
+| Rigid | rF, rR | 0 | 0 |
+| Rigid | xB, zB | 0.981355 | 3.227661e-05 |
+| Rigid | IBxx, IBzz | -0.360160 | -7.790172e-05 |
+| Rigid | xH, xG | 0.963618 | 2.619826e-06 |
+| Rigid | IHxx, IGxx | 0.158874 | 8.317161e-08 |
+| Rigid | mH, mG | 0.707107 | 1.000000e-04 |
+| Gyro | xH, zH | -0.351658 | -3.858659e-07 |
+| Gyro | IHxx, IHzz | -0.153399 | -1.379598e-09 |
+| Gyro | IHxx, IHxz | 0.512445 | 7.454863e-09 |
+| Balanceassistv1 | lam, w | -0.011401 | -2.321567e-06 |
+| Balanceassistv1 | xB, zB | 0.026868 | 4.769937e-06 |
+| Balanceassistv1 | IBxx, IBzz | -0.652955 | -3.474021e-04 |
+| Balanceassistv1 | IFyy, IRyy | 0 (g exact) | 0 |
+";
+
+#[test]
+fn correlations_are_kept_as_uncertainties_keeps_them() {
+    for row in CORRELATIONS.lines().filter(|l| l.starts_with('|')) {
+        let cells: Vec<&str> = row.trim_matches('|').split('|').map(str::trim).collect();
+        let bike = computed(cells[0]);
+        let (a, b) = cells[1].split_once(", ").unwrap();
+        let (x, y) = (bike.get(a).unwrap(), bike.get(b).unwrap());
+        let correlation: f64 = number(cells[2].trim_end_matches(" (g exact)"));
+        let covariance = number(cells[3]);
+        let (ours_corr, ours_cov) = (x.correlation(y), x.covariance(y));
+        // Correlations are written to 6 decimals, covariances to 7 significant digits.
+        assert!((ours_corr - correlation).abs() <= 5.000001e-7, "{row}: correlation {ours_corr}");
+        assert!(
+            (ours_cov - covariance).abs() <= 5.000001e-7 * covariance.abs(),
+            "{row}: covariance {ours_cov:e}"
+        );
+    }
+}
+
+#[test]
+fn bad_measurements_are_one_sentence_naming_file_and_line() {
+    let path = data("raw/BrowserMeasured.txt");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let file = "BrowserMeasured.txt";
+
+    let without_period: String =
+        text.lines().filter(|l| !l.starts_with("TcH1")).map(|l| format!("{l}\n")).collect();
+    let err = benchmark_from_measured(&without_period, file).unwrap_err();
+    assert_eq!(err.to_string(), "BrowserMeasured.txt: required parameter `TcH1` is missing");
+
+    let malformed = text.replace("mB = 9.86+/-0.02", "mB 9.86+/-0.02");
+    let line = text.lines().position(|l| l.starts_with("mB =")).unwrap() + 1;
+    let err = benchmark_from_measured(&malformed, file).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        format!("BrowserMeasured.txt line {line}: `mB 9.86+/-0.02` is not of the form `Name = value`")
+    );
+
+    let negative = text.replace("mB = 9.86+/-0.02", "mB = -9.86+/-0.02");
+    let err = benchmark_from_measured(&negative, file).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        format!("BrowserMeasured.txt line {line}: `mB = -9.86` is not physical: a mass must be positive")
+    );
+
+    let two: String = text.lines().filter(|l| !l.starts_with("alphaB3")).map(|l| format!("{l}\n")).collect();
+    let err = benchmark_from_measured(&two, file).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "BrowserMeasured.txt: part `B` hung in 2 orientation(s) (`alphaB1`, `alphaB2`, ...), and its \
+         mass centre and in-plane inertia need at least 3"
+    );
+}
