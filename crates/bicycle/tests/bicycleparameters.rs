@@ -78,7 +78,7 @@ fn edited_rigid(name: &str, edit: impl Fn(&str) -> String) -> String {
 
 #[test]
 fn the_front_frame_parts_of_the_rigid_are_read_and_checked() {
-    // The Rigid lists its front frame's fork G and handlebar S beside the front frame H they make:
+    // The Rigid lists its front frame's fork S and handlebar G beside the front frame H they make:
     // read and used (no value of the file goes unused), and H must be what they make.
     let rigid = ParameterSet::load(&file("RigidBenchmark.txt")).unwrap();
     let without_parts = edited_rigid("RigidNoParts.txt", |text| {
@@ -87,13 +87,13 @@ fn the_front_frame_parts_of_the_rigid_are_read_and_checked() {
     let plain = ParameterSet::load(&without_parts).unwrap();
     assert_eq!(rigid.iter().collect::<Vec<_>>(), plain.iter().collect::<Vec<_>>());
 
-    let wrong = edited_rigid("RigidWrongFork.txt", |text| text.replace("mG = 3.35", "mG = 3.45"));
+    let wrong = edited_rigid("RigidWrongHandlebar.txt", |text| text.replace("mG = 3.35", "mG = 3.45"));
     let err = ParameterSet::load(&wrong).unwrap_err().to_string();
     assert_eq!(
         err,
         format!(
-            "{wrong} line 27: `mH = 5.4` is not the front frame that the file's fork (G) and handlebar \
-             (S) make, which have 5.5"
+            "{wrong} line 27: `mH = 5.4` is not the front frame that the file's fork (S) and handlebar \
+             (G) make, which have 5.5"
         )
     );
     let wrong = edited_rigid("RigidWrongInertia.txt", |text| text.replace("IGxx = 0.0497", "IGxx = 0.0597"));

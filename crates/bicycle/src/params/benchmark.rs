@@ -176,7 +176,7 @@ impl Benchmark {
 /// frames' mass centres above the ground (`z` points down), the steer axis tilt strictly within
 /// a right angle of vertical. Names without a rule (trail, products of inertia, `x` coordinates)
 /// may have any value. The parts of a front frame that a BicycleParameters file may list (fork
-/// `G`, handlebar `S`) follow the same rules.
+/// `S`, handlebar `G`) follow the same rules.
 pub(crate) fn check_benchmark_value(name: &str, value: f64) -> Result<(), Cow<'static, str>> {
     let broken = match name {
         "mR" | "mB" | "mH" | "mF" | "mG" | "mS" if value <= 0.0 => "a mass must be positive",

@@ -233,7 +233,7 @@ pub enum Problem {
     },
     /// A front frame value that its parts in the same file (fork and handlebar) contradict.
     #[error(
-        "`{name} = {}` is not the front frame that the file's fork (G) and handlebar (S) make, which \
+        "`{name} = {}` is not the front frame that the file's fork (S) and handlebar (G) make, which \
          have {}",
         crate::number::number(*.value),
         crate::number::number(*.expected)

@@ -5,8 +5,8 @@
 //! (both or neither), the names BicycleParameters writes that the benchmark fixes: `yB`, `yH`
 //! (must be zero, up to measurement noise: the model is laterally symmetric) and `IRzz`, `IFzz` (must
 //! equal `IRxx`, `IFxx`: the wheels are axisymmetric), and the two parts of the front frame that
-//! BicycleParameters measures separately on some bicycles (the Davis Rigid's fork `G` and handlebar
-//! `S`: `mG, xG, zG, IGxx, IGyy, IGzz, IGxz` and the same for `S`), all or none, which must add up to
+//! BicycleParameters measures separately on some bicycles (the Davis Rigid's fork `S` and handlebar
+//! `G`: `mS, xS, zS, ISxx, ISyy, ISzz, ISxz` and the same for `G`), all or none, which must add up to
 //! the front frame `H` the file gives.
 //!
 //! HumanControl's parameter files (`parameters/<Bike>Par.txt`, read there by MATLAB's `str2num`) are
