@@ -1,7 +1,7 @@
 //! Reference frames, DCMs, angular velocities and point kinematics, checked numerically at random
 //! angles against rotation matrices and derivatives written by hand in plain `f64`.
 
-mod common;
+use crate::common;
 
 use approx::{assert_relative_eq, relative_eq};
 use common::{eval, Rng};

@@ -1,8 +1,8 @@
 //! Kane's method on textbook systems, checked at random states against closed forms derived by hand
 //! (Newton-Euler or Lagrange on paper, written out below in plain `f64`), never against the engine.
 
-mod common;
-mod systems;
+use crate::common;
+use crate::systems;
 
 use approx::{assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use common::{rows, Numeric, Rng};

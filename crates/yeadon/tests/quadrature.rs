@@ -17,7 +17,7 @@
 //! error far below round-off (`doubling_the_rule_changes_nothing` checks). What remains is the
 //! rounding of a few thousand terms: the tolerances are 1e-13 relative.
 
-mod common;
+use crate::common;
 use approx::{abs_diff_eq, assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use common::crazy;
 use std::f64::consts::PI;

@@ -3,7 +3,7 @@
 //! reproduced with [`Emulation::Yeadon11To201`], and what this crate's exact model gives instead.
 #![allow(clippy::excessive_precision)] // the package's numbers, digit for digit as published
 
-mod common;
+use crate::common;
 use approx::assert_abs_diff_eq;
 use common::crazy;
 use nalgebra::{Matrix3, Vector3};
