@@ -8,3 +8,4 @@ mod architecture;
 mod bicycleparameters;
 mod components;
 mod fuzz;
+mod measured;
