@@ -27,8 +27,14 @@ fn a_seated_rider_is_lumped_into_the_whipple_rear_frame() {
     // The bicycle alone is a set too, and the lateral-force point comes with the Rigid bicycle.
     let bare = System::new("whipple", "rigid", &[]).unwrap();
     assert_eq!(bare.parameter("mc"), Some(22.9));
-    let lateral = System::new("lateral", "rigid+jason", &[]).unwrap();
+    // moore2012_parameter_sets.json's lateral_force_points.recomputed_RigidJason_moore came from
+    // the shipped RigidBenchmark.txt (12 digits), which the TOML bicycle holds; the built-in Rigid,
+    // computed from the raw file, is within 4e-12 of it (d4 within 2e-14).
+    let toml = concat!(env!("CARGO_MANIFEST_DIR"), "/../crates/bicycle/tests/data/bicycles/rigid.toml");
+    let lateral = System::new("lateral", &format!("{toml}+jason"), &[]).unwrap();
     assert_abs_diff_eq!(lateral.parameter("d4").unwrap(), 0.37909067323015344, epsilon = 1e-14);
+    let builtin = System::new("lateral", "rigid+jason", &[]).unwrap();
+    assert_abs_diff_eq!(builtin.parameter("d4").unwrap(), 0.37909067323015344, epsilon = 1e-13);
 }
 
 #[test]
@@ -73,7 +79,10 @@ fn models_that_do_not_take_a_rider_say_so() {
     let err = System::new("flexible_rider", "rigid+jason", &[]).unwrap_err();
     assert_eq!(
         err.to_string(),
-        "a seated rider does not give the `flexible_rider` component's parameters (give a parameter set for it instead)"
+        "a seated rider does not give the `flexible_rider` component's parameters: its lower and upper \
+         bodies are de Lorenzo's (a seat spring, a lumbar joint with lean and twist), which do not map onto \
+         Yeadon's segments without joint stiffnesses and damping that Yeadon measurements do not give (give \
+         a parameter set for it instead)"
     );
     let err = System::new("whipple", "jason", &[]).unwrap_err();
     assert!(err.to_string().starts_with("rider `jason` needs a bicycle to sit on"), "{err}");

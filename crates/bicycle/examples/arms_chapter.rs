@@ -6,7 +6,7 @@
 use bicycle::components::seated_set_with;
 use bicycle::modes::eigenvalues_at;
 use bicycle::params::ParameterSet;
-use bicycle::rider::Seating;
+use bicycle::rider::{BicycleGeometry, Rider, Seating};
 use bicycle::System;
 
 /// The chapter's eigenvalues: speed, then the real modes and the oscillatory pair (re, im).
@@ -41,7 +41,9 @@ fn main() {
     for (label, seating) in
         [("today", Seating::bicycleparameters()), ("2011", Seating::bicycleparameters_2011())]
     {
-        let set = seated_set_with("rigid", "jason", components, &seating).expect("Jason seats on Rigid");
+        let (rigid, jason) = (BicycleGeometry::builtin("rigid").unwrap(), Rider::builtin("jason").unwrap());
+        let set = seated_set_with(&rigid, &jason, components, &seating, "rigid+jason")
+            .expect("Jason seats on Rigid");
         let s = system(&set, &[]);
         println!("== Jason on Rigid, seating rules of {label}");
         for (v, real, pair) in CHAPTER {

@@ -1,9 +1,23 @@
 //! The names of the built-in bicycles and riders (their files are in `crates/bicycle/data/`), on
 //! their own so that the parameter-set grammar (`params::ParamSpec`) tells them from set names
-//! without the rider module that reads them.
+//! without the modules that read them.
 
-/// The built-in bicycles, each with the seat and handlebar geometry a rider needs.
-pub const BUILTIN_BICYCLES: [&str; 4] = ["rigid", "rigidcl", "gyro", "browser"];
+/// The built-in bicycles: BicycleParameters' measured bicycles, by its names in lower case.
+pub const BUILTIN_BICYCLES: [&str; 13] = [
+    "balanceassistv1",
+    "browser",
+    "browserins",
+    "crescendo",
+    "fisher",
+    "gyro",
+    "pista",
+    "rigid",
+    "rigidcl",
+    "silver",
+    "stratos",
+    "yellow",
+    "yellowrev",
+];
 
-/// The built-in riders (Yeadon measurements).
-pub const BUILTIN_RIDERS: [&str; 3] = ["jason", "charlie", "child"];
+/// The built-in riders (Yeadon measurements): BicycleParameters' riders, in lower case.
+pub const BUILTIN_RIDERS: [&str; 7] = ["aurelia", "charlie", "child", "chris", "jason", "luke", "mont"];

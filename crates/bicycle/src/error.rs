@@ -47,6 +47,21 @@ pub enum BicycleError {
         /// The built-in bicycles.
         bicycles: String,
     },
+    /// A set without the Whipple bicycle's parameters, asked for in the benchmark form.
+    #[error("parameter set `{set}` has no whole Whipple bicycle to show in the benchmark form")]
+    NoBicycle {
+        /// The set.
+        set: String,
+    },
+    /// A rider's configuration file named in `--params` without a rider before it.
+    #[error(
+        "`{file}` is a rider's Yeadon configuration: it follows the rider it poses, as \
+         BICYCLE+RIDER+CONFIGURATION"
+    )]
+    ConfigurationWithoutRider {
+        /// The file.
+        file: String,
+    },
     /// Seating a rider failed.
     #[error(transparent)]
     Rider(#[from] crate::rider::RiderError),

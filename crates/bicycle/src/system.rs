@@ -5,7 +5,7 @@ use crate::error::BicycleError;
 use crate::models;
 use crate::params::{
     self, benchmark_to_moore, check_physical, key, moore_to_benchmark, Benchmark, ParamError, ParamSpec,
-    ParameterSet, BENCHMARK_NAMES, BUILTIN_NAMES, CONVERSION, MOORE_NAMES,
+    ParameterSet, BENCHMARK_NAMES, BUILTIN_NAMES, MOORE_NAMES,
 };
 use crate::rider;
 use kane_runtime::{solve_configuration, Derivation, Model, ModelInfo, Workspace};
@@ -156,12 +156,14 @@ impl System {
         self.set.iter().map(|(k, _)| k).filter(|k| !keys.iter().any(|x| x == k)).map(String::from).collect()
     }
 
-    /// What the user should know that does not stop an analysis, one sentence each: an inertia
+    /// What the user should know that does not stop an analysis, one sentence each: the set's own
+    /// (a rider seated on default seating measurements), an inertia
     /// outside the triangle inequality by as much as a measurement can be (see
     /// [`params::physical_warnings`]), and values of the set that the model does not use (they are
     /// ignored).
     pub fn warnings(&self) -> Vec<String> {
-        let mut warnings = params::physical_warnings(self.info(), &self.p);
+        let mut warnings = self.set.warnings().to_vec();
+        warnings.extend(params::physical_warnings(self.info(), &self.p));
         let unused = self.unused_parameters();
         if !unused.is_empty() {
             let shown: Vec<&str> = unused.iter().take(12).map(String::as_str).collect();
@@ -247,15 +249,14 @@ fn missing(set: &ParameterSet, name: String, info: &'static ModelInfo) -> Bicycl
         let v = &info.parameters[i];
         format!("{}: {}", v.name, v.doc)
     });
-    let seated = rider::BUILTIN_BICYCLES
-        .iter()
-        .flat_map(|b| rider::BUILTIN_RIDERS.iter().map(move |r| format!("{b}+{r}")));
-    let fitting: Vec<String> = BUILTIN_NAMES
-        .iter()
-        .map(|s| s.to_string())
-        .chain(seated)
-        .filter(|s| load_parameters(s, Some(info)).is_ok_and(|set| parameter_vector(&set, info).is_ok()))
-        .collect();
+    let fits_model =
+        |s: &str| load_parameters(s, Some(info)).is_ok_and(|set| parameter_vector(&set, info).is_ok());
+    let mut fitting: Vec<String> =
+        BUILTIN_NAMES.iter().filter(|s| fits_model(s)).map(|s| s.to_string()).collect();
+    // A rider seats on every built-in bicycle the same way: one pair stands for all of them.
+    if fits_model("rigid+jason") {
+        fitting.push("BICYCLE+RIDER (any built-in bicycle and rider, e.g. rigid+jason)".to_string());
+    }
     let fits = match fitting.as_slice() {
         [] => "none of the built-in sets and bicycle+rider pairs has them all".to_string(),
         many => format!("the built-in sets and bicycle+rider pairs that have them all: {}", many.join(", ")),
@@ -302,32 +303,34 @@ pub fn load_parameters(spec: &str, model: Option<&ModelInfo>) -> Result<Paramete
 }
 
 /// The parameter set `spec` names for a model (any model's Whipple bicycle when `None`): built-in
-/// sets, files and sets in memory as `params` loads them; a built-in bicycle's geometry (`rigid`);
-/// a built-in rider seated on a built-in bicycle as the model's components take a rider (see
-/// [`components::seated_set`]); parts combined in order.
+/// sets, files and sets in memory as `params` loads them; a bicycle's parameters (`rigid`, with
+/// their uncertainties where measured); a rider seated on a bicycle as the model's components take
+/// a rider (see [`components::seated_set_with`]); parts combined in order.
 pub fn load_spec(spec: &ParamSpec, model: Option<&ModelInfo>) -> Result<ParameterSet, BicycleError> {
     let components: Vec<&str> = model.map_or_else(|| vec!["whipple"], |m| m.components.to_vec());
     match spec {
-        ParamSpec::Seated { bicycle, rider, rules } => {
+        ParamSpec::Seated { bicycle, rider, cfg, rules } => {
+            let geometry = params::BicycleGeometry::load(bicycle)?;
+            let mut rider = rider::Rider::load(rider, cfg.as_deref(), Some(&geometry.name))?;
             let seating = match rules.as_deref() {
                 Some("2011") => rider::Seating::bicycleparameters_2011(),
                 _ => rider::Seating::bicycleparameters(),
             };
-            Ok(components::seated_set_with(bicycle, rider, &components, &seating)?)
+            if rules.as_deref() == Some("bicycleparameters") {
+                // Today's BicycleParameters seats riders built by yeadon 2.0.1, with its slips.
+                let emulation = yeadon::Emulation::Yeadon11To201;
+                rider = rider.clone().with_options(yeadon::Options { emulation, ..rider.options });
+            }
+            Ok(components::seated_set_with(&geometry, &rider, &components, &seating, &spec.name())?)
         }
-        ParamSpec::Bicycle(name) => {
-            let bicycle = rider::BicycleGeometry::builtin(name)?;
-            let mut set = benchmark_to_moore(&bicycle.benchmark);
-            set.name = name.to_string();
-            set.source = format!(
-                "bicycle geometry {name} without a rider (crates/bicycle/data/bicycles); {CONVERSION}"
-            );
-            Ok(set)
-        }
+        ParamSpec::Bicycle(name) => Ok(params::BicycleGeometry::builtin(name)?.moore_set()),
         ParamSpec::Rider(name) => Err(BicycleError::RiderWithoutBicycle {
             rider: name.to_string(),
             bicycles: rider::BUILTIN_BICYCLES.join(", "),
         }),
+        ParamSpec::Configuration(name) => {
+            Err(BicycleError::ConfigurationWithoutRider { file: name.to_string() })
+        }
         ParamSpec::Combination { name, parts } => {
             let sets: Vec<ParameterSet> =
                 parts.iter().map(|p| load_spec(p, model)).collect::<Result<_, _>>()?;

@@ -142,15 +142,13 @@ fn an_inertia_far_outside_the_triangle_inequality_is_refused() {
 }
 
 #[test]
-fn a_riders_file_and_a_raw_measurement_file_say_what_they_are() {
+fn a_riders_file_says_what_it_is_and_a_raw_measurement_file_is_its_bicycle() {
     let err = whipple("JasonRigidBenchmark.txt").unwrap_err();
     assert!(
         err.starts_with(&format!("{}: it holds only a rider's body", file("JasonRigidBenchmark.txt"))),
         "{err}"
     );
-    let err = whipple("RigidMeasured.txt").unwrap_err();
-    assert!(
-        err.starts_with(&format!("{} line 1: `dF` is a raw measurement", file("RigidMeasured.txt"))),
-        "{err}"
-    );
+    let raw = format!("{}/data/bicycles/RigidMeasured.txt", env!("CARGO_MANIFEST_DIR"));
+    let (from_file, _) = (System::new("whipple", &raw, &[]).unwrap(), ());
+    assert_eq!(from_file.p(), System::new("whipple", "rigid", &[]).unwrap().p());
 }

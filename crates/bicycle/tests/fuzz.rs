@@ -1,16 +1,18 @@
 //! Fuzzing, bounded in time (a few hundred cases each): the parameter-file parsers (benchmark text,
-//! Moore TOML), the measurement and configuration parsers (Yeadon), the value parsers the command
+//! Moore TOML, raw measurements), the measurement and configuration parsers (Yeadon), the value parsers the command
 //! line uses, and the whole analysis on random parameter perturbations. Nothing may panic; whatever
 //! parses must hold only finite numbers, and whatever analysis succeeds must give finite results of
 //! the model's shape. Errors must be one line.
 
 use bicycle::modes::{eigenvalues_at, parse_range};
-use bicycle::params::{parse_benchmark_text, parse_override, ParameterSet};
+use bicycle::params::{parse_benchmark_text, parse_override, BicycleGeometry, ParameterSet};
 use bicycle::response::parse_log_range;
 use bicycle::{parse_assignments, System};
 use proptest::prelude::*;
 
 const BENCHMARK_TXT: &str = include_str!("data/bicycleparameters/BenchmarkBenchmark.txt");
+
+const RAW: &str = include_str!("../data/bicycles/RigidMeasured.txt");
 
 const MEASUREMENTS: &str = include_str!("../data/riders/JasonYeadonMeas.txt");
 const CONFIGURATION: &str = include_str!("../data/riders/JasonBrowserYeadonCFG.txt");
@@ -114,6 +116,21 @@ proptest! {
             match ParameterSet::from_toml(&input, "fuzz.toml") {
                 Ok(set) => {
                     prop_assert!(set.iter().all(|(_, v)| v.is_finite()));
+                    analyse(set);
+                }
+                Err(e) => one_line(&e.to_string()),
+            }
+        }
+    }
+
+    #[test]
+    fn raw_measurement_parser(text in "[ -~\n]{0,200}", edits in edits()) {
+        for input in [text, mutate(RAW, &edits)] {
+            match BicycleGeometry::from_measured_text(&input, "fuzz.txt", "fuzz", "fuzz") {
+                Ok(bicycle) => {
+                    let set = bicycle.moore_set();
+                    prop_assert!(set.iter().all(|(_, v)| v.is_finite()));
+                    prop_assert!(set.std_devs().all(|(_, s)| s.is_finite() && s >= 0.0));
                     analyse(set);
                 }
                 Err(e) => one_line(&e.to_string()),

@@ -9,3 +9,4 @@ mod bicycleparameters;
 mod components;
 mod fuzz;
 mod measured;
+mod seated;

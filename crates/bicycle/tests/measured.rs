@@ -2,7 +2,8 @@
 //! BicycleParameters' own results.
 //!
 //! The raw files are `data/bicycles/<Bike>/RawData/<Bike>Measured.txt` of
-//! moorepants/BicycleParameters@e061bc9 (copied verbatim into `data/bicycleparameters/raw/`); for
+//! moorepants/BicycleParameters@e061bc9 (copied verbatim into the crate's `data/bicycles/`, where
+//! they are the built-in bicycles, which these tests check); for
 //! this computation e061bc9 is BicycleParameters 1.5.2 (the research brief,
 //! `docs/research/bicycleparameters-raw-measurements.md`, section 0.1). References:
 //!
@@ -21,16 +22,20 @@
 
 use std::path::PathBuf;
 
-use bicycle::params::{benchmark_from_measured, MeasuredBenchmark};
+use bicycle::params::{benchmark_from_measured, BicycleGeometry, MeasuredBenchmark};
 
 fn data(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/bicycleparameters").join(name)
 }
 
+fn raw(bike: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("data/bicycles/{bike}Measured.txt"))
+}
+
+/// The built-in bicycle `bike` (BicycleParameters' name), as computed from its raw file.
 fn computed(bike: &str) -> MeasuredBenchmark {
-    let path = data(&format!("raw/{bike}Measured.txt"));
-    let text = std::fs::read_to_string(&path).unwrap();
-    benchmark_from_measured(&text, path.to_str().unwrap()).unwrap()
+    let builtin = BicycleGeometry::builtin(&bike.to_lowercase()).unwrap();
+    builtin.measured.expect("a built-in computed from raw measurements")
 }
 
 /// A reference value: its name, nominal value and standard deviation as written.
@@ -299,7 +304,7 @@ fn correlations_are_kept_as_uncertainties_keeps_them() {
 
 #[test]
 fn bad_measurements_are_one_sentence_naming_file_and_line() {
-    let path = data("raw/BrowserMeasured.txt");
+    let path = raw("Browser");
     let text = std::fs::read_to_string(&path).unwrap();
     let file = "BrowserMeasured.txt";
 
@@ -325,9 +330,51 @@ fn bad_measurements_are_one_sentence_naming_file_and_line() {
 
     let two: String = text.lines().filter(|l| !l.starts_with("alphaB3")).map(|l| format!("{l}\n")).collect();
     let err = benchmark_from_measured(&two, file).unwrap_err();
+    let alpha = text.lines().position(|l| l.starts_with("alphaB1")).unwrap() + 1;
     assert_eq!(
         err.to_string(),
-        "BrowserMeasured.txt: part `B` hung in 2 orientation(s) (`alphaB1`, `alphaB2`, ...), and its \
-         mass centre and in-plane inertia need at least 3"
+        format!(
+            "BrowserMeasured.txt line {alpha}: part `B` hung in 2 orientation(s) (`alphaB1`, `alphaB2`, ...), \
+             and its mass centre and in-plane inertia need at least 3"
+        )
+    );
+
+    let line_of = |name: &str| text.lines().position(|l| l.starts_with(name)).unwrap() + 1;
+    for period in ["TtB2 = 0+/-0.01", "TcB1 = -1.7+/-0.01"] {
+        let name = period.split(' ').next().unwrap();
+        let original = text.lines().find(|l| l.starts_with(name)).unwrap();
+        let err = benchmark_from_measured(&text.replace(original, period), file).unwrap_err().to_string();
+        let value = period.split(' ').nth(2).unwrap().split("+/-").next().unwrap();
+        assert_eq!(
+            err,
+            format!(
+                "BrowserMeasured.txt line {}: `{name} = {value}` is not physical: a pendulum's period must be positive",
+                line_of(name)
+            )
+        );
+    }
+
+    // A torsional period far too long for the frame's other two: no inertia tensor fits them.
+    let long = text.replace("TtB2 = 2.37671750273", "TtB2 = 9.0");
+    let err = benchmark_from_measured(&long, file).unwrap_err().to_string();
+    assert!(
+        err.starts_with(&format!(
+            "BrowserMeasured.txt line {}: part `B`'s inertia tensor from its pendulum periods",
+            line_of("TtB1")
+        )) && err.contains("is not positive definite (Ixx = ")
+            && err.ends_with("a period or an angle is wrong"),
+        "{err}"
+    );
+
+    // Pendulum arms whose lines meet 0.2 m under the ground (0.3 m ahead of the rear contact).
+    let low = text.replace("aB1 = 0.098", "aB1 = -0.6101").replace("aB2 = 0.169", "aB2 = 0.5055");
+    let low = low.replace("aB3 = -0.294", "aB3 = 0.3467");
+    let err = benchmark_from_measured(&low, file).unwrap_err().to_string();
+    assert!(
+        err.starts_with(&format!(
+            "BrowserMeasured.txt line {}: `zB` computed from `alphaB1`",
+            line_of("alphaB1")
+        )) && err.ends_with("part `B`'s mass centre must be above the ground, where z (down) is negative"),
+        "{err}"
     );
 }

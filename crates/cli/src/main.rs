@@ -73,7 +73,9 @@ struct Common {
     /// Model from the catalogue (`bicycle models`).
     #[arg(long, default_value = "whipple")]
     model: String,
-    /// Built-in parameter set (`benchmark`) or a file (Moore TOML, or BicycleParameters text).
+    /// Built-in parameter set (`benchmark`), built-in bicycle (`fisher`), or a file (Moore TOML,
+    /// BicycleParameters benchmark text or raw measurements); BICYCLE+RIDER seats a rider
+    /// (`rigid+jason`, `bike.txt+me.txt+me-cfg.txt`); parts join with `+`.
     #[arg(long, default_value = "benchmark")]
     params: String,
     /// Override a parameter, NAME=VALUE (repeatable).
@@ -179,6 +181,10 @@ enum Command {
         /// Print the set as a Moore-form TOML file (edit it and pass it back with --params FILE.toml).
         #[arg(long)]
         toml: bool,
+        /// Show the bicycle in the benchmark form (Meijaard et al. 2007), as BicycleParameters prints
+        /// it: a measured bicycle with every value it computes and its uncertainty.
+        #[arg(long, conflicts_with_all = ["toml", "model"])]
+        benchmark: bool,
         /// Output format.
         #[arg(long, value_enum, default_value_t)]
         format: OutputFormat,
@@ -307,7 +313,8 @@ enum Command {
     },
     /// A rider's body from Yeadon's inertia model: whole body and segments, or seated on a bicycle.
     Rider {
-        /// A built-in rider (jason, charlie, child) or a Yeadon measurement file.
+        /// A built-in rider (aurelia, charlie, child, chris, jason, luke, mont) or a Yeadon
+        /// measurement file.
         rider: String,
         /// A Yeadon configuration file (joint angles; its somersault is the hunch when seated).
         #[arg(long, value_name = "FILE")]
@@ -315,8 +322,10 @@ enum Command {
         /// Segment densities.
         #[arg(long, value_enum, default_value_t)]
         densities: Densities,
-        /// Seat the rider on this built-in bicycle (rigid, rigidcl, gyro, browser).
-        #[arg(long, value_name = "BICYCLE")]
+        /// Seat the rider on this bicycle: a built-in one (balanceassistv1, browser, browserins,
+        /// crescendo, gyro, rigid, rigidcl, silver, stratos, yellow, yellowrev) or a file (raw
+        /// measurements, or a TOML bicycle with its seating measurements).
+        #[arg(long, value_name = "BICYCLE|FILE")]
         seat_on: Option<String>,
         /// Output format.
         #[arg(long, value_enum, default_value_t)]
@@ -474,10 +483,11 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
     match cli.command {
         Command::Models { format } => emit(&commands::models(), format.into()),
         Command::Params { set, model, toml: true, .. } => {
-            output::write(&commands::params(&set, model.as_deref())?.toml())
+            output::write(&commands::params(&set, model.as_deref(), commands::Form::Moore)?.toml())
         }
-        Command::Params { set, model, format, .. } => {
-            emit(&commands::params(&set, model.as_deref())?, format.into())
+        Command::Params { set, model, benchmark, format, .. } => {
+            let form = if benchmark { commands::Form::Benchmark } else { commands::Form::Moore };
+            emit(&commands::params(&set, model.as_deref(), form)?, format.into())
         }
         Command::Eval { common, q, u, r } => {
             let [q, u, r] = [q, u, r].map(|s| parse_assignments(&s));

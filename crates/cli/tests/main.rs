@@ -9,3 +9,4 @@ mod cli;
 mod every_command;
 mod fuzz;
 mod hostile;
+mod measured;

@@ -81,9 +81,11 @@ pub(crate) fn info_dict<'py>(py: Python<'py>, i: &'static ModelInfo) -> PyResult
 
 /// The names of the built-in parameter sets (`benchmark`, `rigid-jason`, `gyrobike`, ...).
 ///
-/// Besides these, `params` takes a file (Moore-form TOML or a BicycleParameters benchmark text
-/// file), a built-in bicycle with a built-in rider seated on it (`rigid+jason`, `gyro+child`), parts
-/// joined by `+` (`browser-jason-lean+gyrobike-flywheel`), a dict, or a list of these.
+/// Besides these, `params` takes a file (Moore-form TOML, a BicycleParameters benchmark text file or
+/// raw measurement file), a bicycle (:func:`bicycles`, or a file) with a rider (:func:`riders`, or a
+/// Yeadon measurement file, optionally followed by its configuration file) seated on it
+/// (`rigid+jason`, `FisherMeasured.txt+chris`), parts joined by `+`
+/// (`browser-jason-lean+gyrobike-flywheel`), a dict, or a list of these.
 #[pyfunction]
 pub fn parameter_sets() -> Vec<&'static str> {
     BUILTIN_NAMES.to_vec()
@@ -132,18 +134,59 @@ pub fn parameter_set<'py>(
     })
 }
 
+/// The standard deviations of a parameter set's values that carry one, as `bicycle params SET`
+/// shows them beside the values: a bicycle computed from raw measurements (built in, or a raw
+/// measurement file), with the rider seated on it (the rider adds none).
+///
+/// Parameters
+/// ----------
+/// params : str, path, dict or list
+///     As for :func:`parameter_set`.
+///
+/// Returns
+/// -------
+/// dict
+///     `{name: standard deviation}` in SI units, keyed as :func:`parameter_set` keys the values;
+///     empty where no value carries one.
+#[pyfunction]
+pub fn parameter_std<'py>(py: Python<'py>, params: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
+    attached(|| {
+        let parts = parameter_parts(params)?;
+        let std: Vec<(String, f64)> = detached(py, move || {
+            let set = load_set(&parts, None)?;
+            Ok(set.std_devs().map(|(n, s)| (n.to_string(), s)).collect())
+        })?;
+        crate::convert::named(py, &std)
+    })
+}
+
+/// The names of the built-in bicycles (BicycleParameters' measured bicycles, computed from their
+/// raw measurements), which `params` takes alone or with a rider (`fisher+chris`).
+#[pyfunction]
+pub fn bicycles() -> Vec<&'static str> {
+    bicycle::rider::BUILTIN_BICYCLES.to_vec()
+}
+
+/// The names of the built-in riders (BicycleParameters' Yeadon measurements).
+#[pyfunction]
+pub fn riders() -> Vec<&'static str> {
+    bicycle::rider::BUILTIN_RIDERS.to_vec()
+}
+
 /// A rider's body from Yeadon's (1990) inertia model, alone or seated on a bicycle, as `bicycle
 /// rider --format json` gives it.
 ///
 /// Parameters
 /// ----------
 /// name_or_file : str
-///     A built-in rider (`jason`, `charlie`, `child`) or a Yeadon measurement file.
+///     A built-in rider (:func:`riders`) or a Yeadon measurement file.
 /// cfg : str, optional
 ///     A Yeadon configuration file (joint angles; when seated, its somersault is the hunch).
 /// seat_on : str, optional
-///     Seat the rider on this built-in bicycle (`rigid`, `rigidcl`, `gyro`, `browser`) as
-///     BicycleParameters does.
+///     Seat the rider on this bicycle as BicycleParameters does: a built-in one (:func:`bicycles`)
+///     or a file (raw measurements, or a TOML bicycle). Without `cfg` a built-in rider takes its
+///     configuration file for that bicycle where it has one, and otherwise the default hunch (the
+///     elbows bent 20 degrees with the hands on the grips).
 /// densities : str
 ///     Segment densities: `dempster` (default), `chandler` or `clauser`.
 ///
@@ -177,17 +220,18 @@ pub fn rider<'py>(
         let (name, cfg, seat_on) =
             (name_or_file.to_string(), cfg.map(str::to_string), seat_on.map(str::to_string));
         let body = detached(py, move || {
-            let rider = Rider::load(&name, cfg.as_deref(), seat_on.as_deref()).map_err(sentence)?;
+            let geometry = seat_on.as_deref().map(BicycleGeometry::load).transpose().map_err(sentence)?;
+            let bicycle = geometry.as_ref().map(|g| g.name.as_str());
+            let rider = Rider::load(&name, cfg.as_deref(), bicycle).map_err(sentence)?;
             let options = yeadon::Options { density, ..rider.options };
             let rider = rider.with_options(options);
-            match seat_on {
+            match geometry {
                 None => {
                     let human = yeadon::Human::new(&rider.measurements, &rider.configuration, &rider.options)
                         .map_err(sentence)?;
                     Ok(Body::Alone(Box::new(human)))
                 }
-                Some(bicycle) => {
-                    let geometry = BicycleGeometry::builtin(&bicycle).map_err(sentence)?;
+                Some(geometry) => {
                     let seated = seat(&rider, &geometry).map_err(sentence)?;
                     Ok(Body::Seated(Box::new((seated, geometry))))
                 }

@@ -25,6 +25,9 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(functions::model_info, m)?)?;
     m.add_function(wrap_pyfunction!(functions::parameter_sets, m)?)?;
     m.add_function(wrap_pyfunction!(functions::parameter_set, m)?)?;
+    m.add_function(wrap_pyfunction!(functions::parameter_std, m)?)?;
+    m.add_function(wrap_pyfunction!(functions::bicycles, m)?)?;
+    m.add_function(wrap_pyfunction!(functions::riders, m)?)?;
     m.add_function(wrap_pyfunction!(functions::rider, m)?)?;
     m.add_function(wrap_pyfunction!(functions::internal_error_for_tests, m)?)?;
     m.add_class::<system::System>()?;

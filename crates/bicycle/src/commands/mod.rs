@@ -28,7 +28,7 @@ pub use figures::{figures, FiguresReport, FiguresRequest};
 pub use linearize::{canonical, linearize, CanonicalReport, LinearizeReport};
 pub use models::{models, ModelEntry, ModelsReport, VarEntry};
 pub use optimise::{optimise, parse_bounds, OptimiseReport, OptimisedVariable};
-pub use params::{params, ParamsReport};
+pub use params::{params, Form, ParamsReport};
 pub use response::{
     response, FrequencyResponseReport, ResponseKind, ResponseReport, ResponseRequest, TimeResponseReport,
 };

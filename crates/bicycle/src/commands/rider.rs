@@ -70,10 +70,11 @@ pub fn rider(
     density: yeadon::DensitySet,
     seat_on: Option<&str>,
 ) -> Result<RiderReport, BicycleError> {
-    let rider = crate::rider::Rider::load(rider, cfg, seat_on)?;
+    let geometry = seat_on.map(params::BicycleGeometry::load).transpose()?;
+    let rider = crate::rider::Rider::load(rider, cfg, geometry.as_ref().map(|g| g.name.as_str()))?;
     let options = yeadon::Options { density, ..rider.options };
     let rider = rider.with_options(options);
-    let Some(bicycle) = seat_on else {
+    let Some(geometry) = geometry else {
         let human = yeadon::Human::new(&rider.measurements, &rider.configuration, &rider.options)
             .map_err(crate::rider::RiderError::from)?;
         let segments =
@@ -85,14 +86,13 @@ pub fn rider(
             warnings: human.warnings().iter().map(|w| w.to_string()).collect(),
         });
     };
-    let geometry = crate::rider::BicycleGeometry::builtin(bicycle)?;
     let seated = crate::rider::seat(&rider, &geometry)?;
     let mut warnings: Vec<String> = seated.warnings.iter().map(|w| w.to_string()).collect();
     warnings.extend(seated.human.warnings().iter().map(|w| w.to_string()));
     let object =
         |pairs: Vec<(&str, f64)>| Named(pairs.into_iter().map(|(n, x)| (n.to_string(), x)).collect());
     Ok(RiderReport::Seated {
-        name: format!("{} seated on {bicycle}", rider.name),
+        name: format!("{} seated on {}", rider.name, geometry.name),
         configuration: object(seated.configuration.iter().collect()),
         rider: object(seated.rider.named().to_vec()),
         combined: object(params::BENCHMARK_NAMES.iter().copied().zip(seated.combined.values()).collect()),

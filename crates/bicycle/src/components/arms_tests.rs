@@ -7,8 +7,12 @@ use yeadon::MassProperties;
 use crate::params::benchmark_to_moore;
 use crate::rider::{rear_frame, seat, seat_with, BicycleGeometry, HandPoint, Rider, Seated, Seating};
 
+/// Jason on the Rigid as BicycleParameters' shipped RigidBenchmark.txt gives it (12 significant
+/// digits; the built-in Rigid is computed from the raw measurements, within 4e-12 of it), the input
+/// the expected values below were computed from.
 fn jason_on_rigid(seating: &Seating) -> (Seated, BicycleGeometry) {
-    let rigid = BicycleGeometry::builtin("rigid").unwrap();
+    let text = include_str!("../../tests/data/bicycles/rigid.toml");
+    let rigid = BicycleGeometry::from_toml(text, "rigid.toml").unwrap();
     (seat_with(&Rider::builtin("jason").unwrap(), &rigid, seating).unwrap(), rigid)
 }
 

@@ -15,6 +15,10 @@ impl Component for FlexibleRider {
         "delorenzo"
     }
     fn rider(&self) -> RiderPart {
-        RiderPart::Unsupported
+        RiderPart::Unsupported(
+            "its lower and upper bodies are de Lorenzo's (a seat spring, a lumbar joint with lean and \
+             twist), which do not map onto Yeadon's segments without joint stiffnesses and damping that \
+             Yeadon measurements do not give",
+        )
     }
 }

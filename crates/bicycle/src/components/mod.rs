@@ -13,7 +13,9 @@ mod lean;
 mod whipple;
 
 use crate::params::{ParamError, ParameterSet, CONVERSION};
-use crate::rider::{seat_with, BicycleGeometry, Rider, RiderError, Seated, Seating};
+use crate::rider::{
+    seat_with, BicycleGeometry, Hunch, Rider, RiderError, Seated, Seating, DEFAULT_ELBOW_FLEXION,
+};
 
 pub use arms::arms_parameters;
 pub use whipple::{check_geometry, set_rear_frame_point};
@@ -64,8 +66,8 @@ pub enum RiderPart {
         /// What becomes of the rider's segments, as a phrase.
         how: &'static str,
     },
-    /// Its rider cannot be made from Yeadon measurements.
-    Unsupported,
+    /// Its rider cannot be made from Yeadon measurements, because (a clause).
+    Unsupported(&'static str),
 }
 
 /// Every component: the base first.
@@ -89,37 +91,62 @@ pub fn of(components: &[&str]) -> Vec<&'static dyn Component> {
     components.iter().filter_map(|c| find(c)).collect()
 }
 
-/// The built-in rider `rider` seated on the built-in bicycle `bicycle`, as the parameters of a model
-/// with `components` (the first is the base, the Whipple bicycle).
+/// The built-in rider `rider` seated on the built-in bicycle `bicycle` by today's rules, as the
+/// parameters of a model with `components` (the first is the base, the Whipple bicycle).
 pub fn seated_set(bicycle: &str, rider: &str, components: &[&str]) -> Result<ParameterSet, RiderError> {
-    seated_set_with(bicycle, rider, components, &Seating::default())
+    let geometry = BicycleGeometry::builtin(bicycle)?;
+    let rider = Rider::builtin_for(rider, Some(bicycle))?;
+    seated_set_with(&geometry, &rider, components, &Seating::default(), &format!("{bicycle}+{}", rider.name))
 }
 
-/// [`seated_set`] with other seating rules (the 2011 ones behind the dissertation's numbers). The
-/// last component that makes something of a rider says what (the base lumps it).
+/// `rider` seated on `bicycle` with `seating`, as the parameters (named `name`) of a model with
+/// `components`. The last component that makes something of a rider says what (the base lumps it).
+/// The bicycle's uncertainties stay on the parameters the rider leaves as they were (the rider has
+/// none, and the rear frame it is lumped into keeps none).
 pub fn seated_set_with(
-    bicycle: &str,
-    rider: &str,
+    bicycle: &BicycleGeometry,
+    rider: &Rider,
     components: &[&str],
     seating: &Seating,
+    name: &str,
 ) -> Result<ParameterSet, RiderError> {
-    let geometry = BicycleGeometry::builtin(bicycle)?;
-    let seated = seat_with(&Rider::builtin(rider)?, &geometry, seating)?;
     let parts = of(components);
     let part = parts.iter().rev().find_map(|c| match c.rider() {
         RiderPart::None => None,
-        RiderPart::Unsupported => Some(Err(RiderError::NotForModel { component: c.name() })),
+        RiderPart::Unsupported(why) => Some(Err(RiderError::NotForModel { component: c.name(), why })),
         RiderPart::Seats { set, how } => Some(Ok((set, how))),
     });
     let base = parts.first().map_or("", |c| c.name());
-    let (make, how) = part.unwrap_or(Err(RiderError::NotForModel { component: base }))?;
-    let mut set = make(&seated, &geometry);
-    let rules = if *seating == Seating::bicycleparameters_2011() { "@2011" } else { "" };
-    set.name = format!("{bicycle}+{rider}{rules}");
+    let not_for_base = RiderError::NotForModel { component: base, why: "it takes no rider" };
+    let (make, how) = part.unwrap_or(Err(not_for_base))?;
+    let seated = seat_with(rider, bicycle, seating)?;
+    let mut set = make(&seated, bicycle);
+    let alone = bicycle.moore_set();
+    for (key, value) in alone.iter() {
+        if let (Some(u), Some(seated)) = (alone.uncertainty(key), set.get(key)) {
+            if seated == value {
+                set.set_uncertain(key, u.clone());
+            }
+        }
+    }
+    let hunch = match &rider.hunch {
+        Hunch::Configured(file) => format!("configuration {file}"),
+        Hunch::Default => format!(
+            "the default hunch (somersault {:.4} rad, elbows bent {:.0} degrees)",
+            seated.configuration.get("somersault").unwrap_or(0.0),
+            DEFAULT_ELBOW_FLEXION.to_degrees()
+        ),
+    };
+    for warning in &seated.warnings {
+        set.warn(warning.clone());
+    }
+    set.name = name.to_string();
     set.source = format!(
-        "rider {rider} (Yeadon measurements) seated on bicycle {bicycle} by bicycle::rider as \
-         BicycleParameters does, {how}; the sources are in crates/bicycle/data/riders and \
-         data/bicycles; {CONVERSION}"
+        "rider {} (Yeadon measurements, {hunch}) seated on bicycle {} by bicycle::rider as \
+         BicycleParameters does, {how}; the bicycle: {}; {CONVERSION}",
+        rider.name,
+        bicycle.name,
+        bicycle.source_of("benchmark").unwrap_or("")
     );
     Ok(set)
 }

@@ -4,6 +4,7 @@
 //! pitched by the steer axis tilt `lam`, so the rear frame's `c3` axis is the steer axis.
 
 use std::borrow::Cow;
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use nalgebra::Matrix3;
 
@@ -228,65 +229,30 @@ pub(crate) fn check_benchmark(b: &Benchmark) -> Result<(), (&'static str, f64, C
 ///
 /// The set is named `converted`; callers rename it and put the numbers' origin before [`CONVERSION`].
 pub fn benchmark_to_moore(b: &Benchmark) -> ParameterSet {
-    let (sin, cos, tan) = (b.lam.sin(), b.lam.cos(), b.lam.tan());
-
-    let d1 = cos * (b.c + b.w - b.rR * tan);
-    let d3 = -cos * (b.c - b.rF * tan);
-    let d2 = (b.rR + d1 * sin - b.rF + d3 * sin) / cos;
-
-    let l1 = b.xB * cos - b.zB * sin - b.rR * sin;
-    let l2 = b.xB * sin + b.zB * cos + b.rR * cos;
-    let l4 = (b.zH + b.rF) * cos + (b.xH - b.w) * sin;
-    let l3 = (b.xH - b.w - l4 * sin) / cos;
-
-    // dtk.inertia.y_rot(lam).
-    let r = Matrix3::new(cos, 0.0, -sin, 0.0, 1.0, 0.0, sin, 0.0, cos);
-    let rotate = |xx: f64, yy: f64, zz: f64, xz: f64| {
-        let inertia = Matrix3::new(xx, 0.0, xz, 0.0, yy, 0.0, xz, 0.0, zz);
-        r * inertia * r.transpose()
+    let values = b.values();
+    let get = |name: &str| match name {
+        "xcl" => b.xcl,
+        "zcl" => b.zcl,
+        _ => BENCHMARK_NAMES.iter().position(|n| *n == name).map(|i| values[i]),
     };
-    let ic = rotate(b.IBxx, b.IByy, b.IBzz, b.IBxz);
-    let ie = rotate(b.IHxx, b.IHyy, b.IHzz, b.IHxz);
-
-    let pairs = [
-        ("rf", b.rF),
-        ("rr", b.rR),
-        ("d1", d1),
-        ("d2", d2),
-        ("d3", d3),
-        ("l1", l1),
-        ("l2", l2),
-        ("l3", l3),
-        ("l4", l4),
-        ("mc", b.mB),
-        ("md", b.mR),
-        ("me", b.mH),
-        ("mf", b.mF),
-        ("ic11", ic[(0, 0)]),
-        ("ic22", ic[(1, 1)]),
-        ("ic33", ic[(2, 2)]),
-        ("ic31", ic[(2, 0)]),
-        ("id11", b.IRxx),
-        ("id22", b.IRyy),
-        ("ie11", ie[(0, 0)]),
-        ("ie22", ie[(1, 1)]),
-        ("ie33", ie[(2, 2)]),
-        ("ie31", ie[(2, 0)]),
-        ("if11", b.IFxx),
-        ("if22", b.IFyy),
-        ("g", b.g),
-    ];
     let mut set = ParameterSet::new("converted", CONVERSION);
-    for (name, value) in pairs {
-        set.set(name, value);
+    convert(get, |name, value| set.set(name, value));
+    set
+}
+
+/// [`benchmark_to_moore`] in any [`Real`] arithmetic: the values of the benchmark bicycle `b` gives
+/// by name (the lateral-force point `xcl`, `zcl` where it has one) go to `put` in Moore form.
+pub(crate) fn convert<T: Real>(b: impl Fn(&str) -> Option<T>, mut put: impl FnMut(&str, T)) {
+    let value = |name: &str| b(name).unwrap_or_else(|| panic!("the benchmark value `{name}`"));
+    for (name, v) in moore_values(value) {
+        put(name, v);
     }
-    if let (Some(xcl), Some(zcl)) = (b.xcl, b.zcl) {
-        let point = rear_frame_point(b.rR, b.lam, xcl, zcl);
+    if let (Some(xcl), Some(zcl)) = (b("xcl"), b("zcl")) {
+        let point = rear_frame_point(value("rR"), value("lam"), xcl, zcl);
         for (key, axis) in super::builtin::benchmark_point_keys("xcl", "zcl") {
-            set.set(&key, if axis == 1 { point[0] } else { point[1] });
+            put(&key, point[if axis == 1 { 0 } else { 1 }].clone());
         }
     }
-    set
 }
 
 /// The benchmark bicycle of a set's Moore-form Whipple parameters: [`benchmark_to_moore`] undone,
@@ -328,9 +294,108 @@ pub fn moore_to_benchmark(set: &ParameterSet) -> Option<Benchmark> {
 /// A point of the rear frame given in the benchmark frame, `(x, z)` from the rear contact point
 /// (x forward, z down), as its `(c1, c3)` coordinates from the rear wheel centre, the rear frame
 /// pitched by `pitch` (the steer axis tilt) on a rear wheel of radius `rr`.
-pub fn rear_frame_point(rr: f64, pitch: f64, x: f64, z: f64) -> [f64; 2] {
-    let (sin, cos) = pitch.sin_cos();
-    [x * cos - z * sin - rr * sin, x * sin + z * cos + rr * cos]
+pub fn rear_frame_point<T: Real>(rr: T, pitch: T, x: T, z: T) -> [T; 2] {
+    let (sin, cos) = (pitch.sin(), pitch.cos());
+    [
+        x.clone() * cos.clone() - z.clone() * sin.clone() - rr.clone() * sin.clone(),
+        x * sin + z * cos.clone() + rr * cos,
+    ]
+}
+
+/// The arithmetic the conversion to Moore form needs: plain numbers, and numbers with their
+/// uncertainties (`Uncertain`), so both go through the same formulas.
+pub trait Real:
+    Clone
+    + From<f64>
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// The sine (of radians).
+    fn sin(&self) -> Self;
+    /// The cosine (of radians).
+    fn cos(&self) -> Self;
+    /// The tangent (of radians).
+    fn tan(&self) -> Self;
+}
+
+impl Real for f64 {
+    fn sin(&self) -> f64 {
+        f64::sin(*self)
+    }
+    fn cos(&self) -> f64 {
+        f64::cos(*self)
+    }
+    fn tan(&self) -> f64 {
+        f64::tan(*self)
+    }
+}
+
+/// The Whipple model's Moore-form parameters ([`MOORE_NAMES`], in that order) of the benchmark
+/// bicycle whose values `b` gives by name: DynamicistToolKit's `benchmark_to_moore`, in any
+/// [`Real`] arithmetic.
+pub fn moore_values<T: Real>(b: impl Fn(&str) -> T) -> [(&'static str, T); 26] {
+    let lam = b("lam");
+    let (sin, cos, tan) = (lam.sin(), lam.cos(), lam.tan());
+    let (c, w, rr, rf) = (b("c"), b("w"), b("rR"), b("rF"));
+    let d1 = cos.clone() * (c.clone() + w.clone() - rr.clone() * tan.clone());
+    let d3 = -cos.clone() * (c - rf.clone() * tan);
+    let d2 = (rr.clone() + d1.clone() * sin.clone() - rf.clone() + d3.clone() * sin.clone()) / cos.clone();
+
+    let (xb, zb, xh, zh) = (b("xB"), b("zB"), b("xH"), b("zH"));
+    let l1 = xb.clone() * cos.clone() - zb.clone() * sin.clone() - rr.clone() * sin.clone();
+    let l2 = xb * sin.clone() + zb * cos.clone() + rr.clone() * cos.clone();
+    let l4 = (zh + rf.clone()) * cos.clone() + (xh.clone() - w.clone()) * sin.clone();
+    let l3 = (xh - w - l4.clone() * sin.clone()) / cos.clone();
+
+    // R I R^T with R = dtk.inertia.y_rot(lam) = [[c, 0, -s], [0, 1, 0], [s, 0, c]], in the order of
+    // the matrix products (R I first), so plain numbers come out as nalgebra's products did.
+    let rotate = |xx: T, yy: T, zz: T, xz: T| -> [T; 4] {
+        let (c, s) = (cos.clone(), sin.clone());
+        let (r00, r02) = (
+            c.clone() * xx.clone() - s.clone() * xz.clone(),
+            c.clone() * xz.clone() - s.clone() * zz.clone(),
+        );
+        let (r20, r22) = (s.clone() * xx + c.clone() * xz.clone(), s.clone() * xz + c.clone() * zz);
+        [
+            r00.clone() * c.clone() - r02.clone() * s.clone(),
+            yy,
+            r20.clone() * s.clone() + r22.clone() * c.clone(),
+            r20 * c - r22 * s,
+        ]
+    };
+    let [ic11, ic22, ic33, ic31] = rotate(b("IBxx"), b("IByy"), b("IBzz"), b("IBxz"));
+    let [ie11, ie22, ie33, ie31] = rotate(b("IHxx"), b("IHyy"), b("IHzz"), b("IHxz"));
+    [
+        ("rf", rf),
+        ("rr", rr),
+        ("d1", d1),
+        ("d2", d2),
+        ("d3", d3),
+        ("l1", l1),
+        ("l2", l2),
+        ("l3", l3),
+        ("l4", l4),
+        ("mc", b("mB")),
+        ("md", b("mR")),
+        ("me", b("mH")),
+        ("mf", b("mF")),
+        ("ic11", ic11),
+        ("ic22", ic22),
+        ("ic33", ic33),
+        ("ic31", ic31),
+        ("id11", b("IRxx")),
+        ("id22", b("IRyy")),
+        ("ie11", ie11),
+        ("ie22", ie22),
+        ("ie33", ie33),
+        ("ie31", ie31),
+        ("if11", b("IFxx")),
+        ("if22", b("IFyy")),
+        ("g", b("g")),
+    ]
 }
 
 #[cfg(test)]

@@ -39,6 +39,14 @@ pub enum ParamError {
         /// The built-in set names, comma separated.
         builtins: String,
     },
+    /// Neither a built-in bicycle nor an existing file.
+    #[error("there is no built-in bicycle or bicycle file `{name}` (the built-in bicycles are: {known})")]
+    UnknownBicycle {
+        /// What the user asked for.
+        name: String,
+        /// The built-in bicycle names, comma separated.
+        known: String,
+    },
     /// A chain of `base` files that comes back to a file already in it.
     #[error("parameter files that start from each other in a circle cannot be read: {chain}")]
     BaseCycle {
@@ -185,13 +193,70 @@ pub enum Problem {
     RiderOnly,
     /// A name of BicycleParameters' raw measurement form in a benchmark file.
     #[error(
-        "`{name}` is a raw measurement (BicycleParameters' RawData/<Bike>Measured.txt form), which \
-         cannot be read yet: give the bicycle's Parameters/<Bike>Benchmark.txt"
+        "`{name}` is a raw measurement (BicycleParameters' RawData/<Bike>Measured.txt form) in a file \
+         of benchmark parameters: a raw measurement file also gives the pendulum periods (`TcB1`, \
+         `TtB1`, ...), and a TOML bicycle keeps its seating measurements in `[measured]`"
     )]
     RawMeasurements {
         /// The first raw name.
         name: String,
     },
+    /// A value computed from raw measurements that breaks a benchmark rule.
+    #[error("`{name}` computed from `{from}` and the measurements with it is {}, which is not physical: {rule}", crate::number::number(*.value))]
+    ComputedUnphysical {
+        /// The computed value's name.
+        name: String,
+        /// The value.
+        value: f64,
+        /// The measurement it chiefly comes from (whose line is named).
+        from: String,
+        /// The rule broken.
+        rule: std::borrow::Cow<'static, str>,
+    },
+    /// A part's inertia tensor from its pendulum periods that is not positive definite.
+    #[error(
+        "part `{part}`'s inertia tensor from its pendulum periods (`Tc{part}1`, `Tt{part}1`, `Tt{part}2`, \
+         ...) and hanging angles is not positive definite (Ixx = {}, Iyy = {}, Izz = {}, Ixz = {}): a period or \
+         an angle is wrong", crate::number::number(*.xx), crate::number::number(*.yy), crate::number::number(*.zz), crate::number::number(*.xz)
+    )]
+    NotPositiveDefinite {
+        /// The part (`B`, `H`, `S`, `G`).
+        part: String,
+        /// `Ixx`.
+        xx: f64,
+        /// `Iyy`.
+        yy: f64,
+        /// `Izz`.
+        zz: f64,
+        /// `Ixz`.
+        xz: f64,
+    },
+    /// A raw measurement file with the seating measurements and nothing else.
+    #[error(
+        "it holds only seating measurements (`lst`, `lsp`, ...): the bicycle's benchmark parameters \
+         need its raw measurements too (wheels, masses, pendulum periods), or a `[benchmark]` table \
+         in a TOML bicycle"
+    )]
+    OnlySeating,
+    /// Some of the seating measurements without the others.
+    #[error(
+        "it gives the seating measurement `{given}` but not `{missing}`: a rider is seated by all of \
+         lst, lsp, lamst, hbb, lcs, whb, LhbR and LhbF"
+    )]
+    SeatIncomplete {
+        /// The first one given.
+        given: String,
+        /// The first one missing.
+        missing: String,
+    },
+    /// A TOML file with raw measurements and a `[benchmark]` table.
+    #[error(
+        "it gives the bicycle twice, as raw measurements in `[measured]` and as `[benchmark]`: keep one"
+    )]
+    BenchmarkTwice,
+    /// A TOML bicycle that is not one, in one clause.
+    #[error("{0}")]
+    Bicycle(String),
     /// A body of a raw measurement file hung as a pendulum in too few orientations.
     #[error(
         "part `{part}` hung in {found} orientation(s) (`alpha{part}1`, `alpha{part}2`, ...), and its mass \
@@ -257,7 +322,9 @@ pub enum Problem {
         expected: &'static str,
     },
     /// A TOML table that is neither `benchmark` nor a component.
-    #[error("`[{name}]` is not a component (the components are: {known}; and `[benchmark]`){hint}")]
+    #[error(
+        "`[{name}]` is not a component (the components are: {known}; and `[benchmark]`, `[measured]`){hint}"
+    )]
     UnknownTable {
         /// The table name.
         name: String,

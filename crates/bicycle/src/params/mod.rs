@@ -22,6 +22,7 @@
 //! ```
 
 mod benchmark;
+mod bicycle;
 mod builtin;
 mod error;
 pub mod measured;
@@ -33,11 +34,11 @@ mod text;
 
 use std::path::Path;
 
-pub(crate) use benchmark::check_benchmark;
 pub use benchmark::{
     benchmark_to_moore, moore_to_benchmark, rear_frame_point, Benchmark, BENCHMARK_NAMES, CONVERSION,
     MOORE_NAMES,
 };
+pub use bicycle::{BicycleGeometry, SeatGeometry, MEASURED_NAMES};
 pub use builtin::{benchmark_point_keys, builtin, known_keys, point_keys, BUILTIN_NAMES};
 pub use error::{ParamError, Problem};
 pub use measured::{benchmark_from_measured, MeasuredBenchmark, Uncertain};
@@ -78,9 +79,10 @@ impl ParameterSet {
                     parts.iter().map(|p| Self::from_spec_within(p, chain)).collect::<Result<_, _>>()?;
                 Ok(ParameterSet::combine(name, &parts))
             }
-            ParamSpec::Bicycle(name) | ParamSpec::Rider(name) | ParamSpec::Seated { bicycle: name, .. } => {
-                Err(builtin::not_found(name))
-            }
+            ParamSpec::Bicycle(name)
+            | ParamSpec::Rider(name)
+            | ParamSpec::Configuration(name)
+            | ParamSpec::Seated { bicycle: name, .. } => Err(builtin::not_found(name)),
         }
     }
 
@@ -111,6 +113,13 @@ impl ParameterSet {
         if is_toml {
             let chain = BaseLink::extend(chain, name_or_path)?;
             Self::from_toml_within(&text, name_or_path, &chain)
+        } else if measured::is_raw_measurement_text(&text) {
+            let stem = path
+                .file_stem()
+                .map_or_else(|| name_or_path.to_string(), |s| s.to_string_lossy().into_owned());
+            let name = stem.strip_suffix("Measured").unwrap_or(&stem);
+            let bicycle = BicycleGeometry::from_measured_text(&text, name_or_path, name, name_or_path)?;
+            Ok(bicycle.moore_set())
         } else {
             Self::from_benchmark_text(&text, name_or_path)
         }

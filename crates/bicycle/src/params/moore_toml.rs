@@ -21,6 +21,7 @@ use toml::{Spanned, Value};
 
 use super::benchmark::benchmark_to_moore;
 use super::error::{did_you_mean, ParamError, Problem};
+use super::measured::{Measurement, Measurements};
 use super::set::ParameterSet;
 use super::text::{benchmark_from_entries, Entry};
 
@@ -35,6 +36,95 @@ fn moore_rule(name: &str) -> Option<(bool, &'static str)> {
     }
     let moment = base.physics.bodies.iter().any(|b| b.inertia[..3].contains(&Some(i)));
     moment.then_some((false, "a moment of inertia must not be negative"))
+}
+
+/// A TOML table's entries in file order, each key and value with its span.
+type Rows = Vec<(Spanned<String>, Spanned<Item>)>;
+
+/// The top-level entries of a TOML document, or its syntax error at its line.
+fn parse_root(text: &str, file: &str) -> Result<Rows, ParamError> {
+    let root = toml::from_str::<Item>(text).map_err(|e| {
+        let message = e.message().trim().replace('\n', "; ");
+        let problem = Problem::Toml { message };
+        match e.span() {
+            Some(span) => {
+                ParamError::AtLine { file: file.to_string(), line: line_of(text, span.start), problem }
+            }
+            None => ParamError::InFile { file: file.to_string(), problem },
+        }
+    })?;
+    let Item::Table(entries) = root else { unreachable!("a TOML document is a table") };
+    Ok(entries)
+}
+
+/// The `[measured]` table of a TOML file as raw measurements (see [`measurements`]), if it has
+/// one; raw measurements beside a `[benchmark]` table are refused (they would give the bicycle twice).
+pub(crate) fn measured_table(text: &str, file: &str) -> Result<Option<Measurements>, ParamError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let entries = parse_root(text, file)?;
+    let has_benchmark = entries.iter().any(|(k, _)| k.get_ref() == "benchmark");
+    for (key, item) in entries {
+        let line = line_of(text, key.span().start);
+        if let ("measured", Item::Table(rows)) = (key.get_ref().as_str(), item.into_inner()) {
+            let m = measurements(rows, text, file)?;
+            if has_benchmark && super::bicycle::measured_set(&m)?.is_some() {
+                return Err(ParamError::AtLine {
+                    file: file.to_string(),
+                    line,
+                    problem: Problem::BenchmarkTwice,
+                });
+            }
+            return Ok(Some(m));
+        }
+    }
+    Ok(None)
+}
+
+/// A `[measured]` table's rows as raw measurements, each read as a line of BicycleParameters'
+/// `Measured.txt` form: a number is exact, a string is that form's value (`"0.52 +/- 0.01"`), an
+/// array is its items averaged (`[0.52, 0.53]`, `["0.52 +/- 0.01", "0.53 +/- 0.01"]`). `source`
+/// (a string) is skipped.
+fn measurements(rows: Rows, text: &str, file: &str) -> Result<Measurements, ParamError> {
+    let mut entries = Vec::new();
+    for (key, item) in rows {
+        let line = line_of(text, key.span().start);
+        let at = |problem| ParamError::AtLine { file: file.to_string(), line, problem };
+        let (name, item) = (key.into_inner(), item.into_inner());
+        let found = item.type_str();
+        if name == "source" {
+            if let Item::Value(Value::String(_)) = item {
+                continue;
+            }
+            return Err(at(Problem::WrongType { key: name, found, expected: "`source` is a string" }));
+        }
+        if !super::measured::is_known(&name) {
+            let hint = did_you_mean(&name, super::measured::NAMES.iter().copied());
+            return Err(at(Problem::UnknownName { name, hint }));
+        }
+        let written = |v: &Value| match v {
+            Value::Float(x) => Some(toml_float(*x)),
+            Value::Integer(i) => Some(i.to_string()),
+            Value::String(s) => Some(s.clone()),
+            _ => None,
+        };
+        let items = match &item {
+            Item::Value(Value::Array(values)) if !values.is_empty() => values.iter().map(written).collect(),
+            Item::Value(Value::Array(_)) | Item::Table(_) => None,
+            Item::Value(value) => written(value).map(|one| vec![one]),
+        };
+        let Some(items) = items else {
+            let expected = "a measurement is a number, a string `\"value +/- std\"`, or an array of them";
+            return Err(at(Problem::WrongType { key: name, found, expected }));
+        };
+        let parsed =
+            Measurements::parse(&format!("{name} = {}", items.join(", ")), file).map_err(|e| match e {
+                ParamError::AtLine { problem, .. } => at(problem),
+                other => other,
+            })?;
+        let value = parsed.entries.into_iter().next().expect("one line parsed").value;
+        entries.push(Measurement { name, value, line });
+    }
+    Ok(Measurements { file: file.to_string(), entries })
 }
 
 /// A TOML value, with tables kept as their entries in file order (so every key has its span).
@@ -139,17 +229,8 @@ impl TomlContext<'_> {
 /// gives no `name` or `source`, supplies them (its stem, and "file `file`").
 pub fn parse_moore_toml(text: &str, file: &str, context: &TomlContext) -> Result<ParameterSet, ParamError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let root = toml::from_str::<Item>(text).map_err(|e| {
-        let message = e.message().trim().replace('\n', "; ");
-        let problem = Problem::Toml { message };
-        match e.span() {
-            Some(span) => {
-                ParamError::AtLine { file: file.to_string(), line: line_of(text, span.start), problem }
-            }
-            None => ParamError::InFile { file: file.to_string(), problem },
-        }
-    })?;
-    let Item::Table(entries) = root else { unreachable!("a TOML document is a table") };
+    let entries = parse_root(text, file)?;
+    let has_benchmark = entries.iter().any(|(k, _)| k.get_ref() == "benchmark");
 
     let stem = std::path::Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned());
     let mut set = ParameterSet::new(stem.unwrap_or_else(|| file.to_string()), format!("file {file}"));
@@ -198,6 +279,14 @@ pub fn parse_moore_toml(text: &str, file: &str, context: &TomlContext) -> Result
                     Problem::WrongType { key, found, expected: "`name`, `source` and `base` are strings" };
                 return Err(at(problem));
             }
+            ("measured", Item::Table(rows)) => {
+                if let Some(bicycle) = super::bicycle::measured_set(&measurements(rows, text, file)?)? {
+                    if has_benchmark {
+                        return Err(at(Problem::BenchmarkTwice));
+                    }
+                    values.merge(&bicycle);
+                }
+            }
             ("benchmark", Item::Table(rows)) => {
                 let mut numbers = Vec::new();
                 for (k, v) in rows {
@@ -214,7 +303,8 @@ pub fn parse_moore_toml(text: &str, file: &str, context: &TomlContext) -> Result
             (table, Item::Table(rows)) => {
                 let components = context.components();
                 if !components.contains(&table) {
-                    let hint = did_you_mean(table, components.iter().copied().chain(["benchmark"]));
+                    let hint =
+                        did_you_mean(table, components.iter().copied().chain(["benchmark", "measured"]));
                     let known = components.join(", ");
                     return Err(at(Problem::UnknownTable { name: table.to_string(), known, hint }));
                 }
@@ -364,7 +454,7 @@ mod tests {
     fn unknown_tables_and_keys_are_refused() {
         check(
             "rf = 0.35\n[leen]\nmc = 3\n",
-            "bike.toml line 2: `[leen]` is not a component (the components are: lateral, gyro, lean; and `[benchmark]`) (did you mean `lean`?)",
+            "bike.toml line 2: `[leen]` is not a component (the components are: lateral, gyro, lean; and `[benchmark]`, `[measured]`) (did you mean `lean`?)",
         );
         check("rf = 0.35\nrrr = 0.3\n", "bike.toml line 2: unknown parameter `rrr` (did you mean `rr`?)");
         check("k9 = 128\n", "bike.toml line 1: unknown parameter `k9`");

@@ -3,12 +3,15 @@
 use kane_runtime::ModelInfo;
 
 use super::error::{did_you_mean, ParamError};
+use super::measured::Uncertain;
 
 /// An ordered list of `(name, value)` pairs in Moore (2012) form, SI units, with the set's name and
 /// where its numbers come from.
 ///
 /// Names are unique; the order is the order of insertion (for converted sets, Moore's canonical order;
-/// for files, the file's order), so printing a set is deterministic.
+/// for files, the file's order), so printing a set is deterministic. A value computed from
+/// measurements with uncertainties keeps its [`Uncertain`] (its nominal value is the set's value, its
+/// gradient over the measured inputs keeps the correlations); setting a value plainly drops it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParameterSet {
     /// Short name (`benchmark`, or a file's stem).
@@ -16,12 +19,50 @@ pub struct ParameterSet {
     /// Where the numbers come from: paper, repository@commit:path, or the file read.
     pub source: String,
     values: Vec<(String, f64)>,
+    uncertain: Vec<(String, Uncertain)>,
+    warnings: Vec<String>,
 }
 
 impl ParameterSet {
     /// An empty set.
     pub fn new(name: impl Into<String>, source: impl Into<String>) -> Self {
-        ParameterSet { name: name.into(), source: source.into(), values: Vec::new() }
+        ParameterSet {
+            name: name.into(),
+            source: source.into(),
+            values: Vec::new(),
+            uncertain: Vec::new(),
+            warnings: Vec::new(),
+        }
+    }
+
+    /// Adds a warning about where the set's numbers come from (one sentence; shown with the
+    /// analyses' warnings, see `System::warnings`).
+    pub fn warn(&mut self, warning: impl Into<String>) {
+        let warning = warning.into();
+        if !self.warnings.contains(&warning) {
+            self.warnings.push(warning);
+        }
+    }
+
+    /// The warnings about where the set's numbers come from.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// Sets `name` to the nominal value of `value` and keeps its uncertainty.
+    pub fn set_uncertain(&mut self, name: &str, value: Uncertain) {
+        self.set(name, value.value());
+        self.uncertain.push((name.to_string(), value));
+    }
+
+    /// The uncertainty of `name`'s value, where it has one.
+    pub fn uncertainty(&self, name: &str) -> Option<&Uncertain> {
+        self.uncertain.iter().find(|(n, _)| n == name).map(|(_, u)| u)
+    }
+
+    /// The standard deviations of the values that have one, in the set's order.
+    pub fn std_devs(&self) -> impl Iterator<Item = (&str, f64)> + '_ {
+        self.names().filter_map(|n| Some((n, self.uncertainty(n)?.std_dev())))
     }
 
     /// The value of `name`, if the set has it.
@@ -29,8 +70,10 @@ impl ParameterSet {
         self.values.iter().find(|(n, _)| n == name).map(|&(_, v)| v)
     }
 
-    /// Sets `name` to `value`: replaced in place if present, appended otherwise.
+    /// Sets `name` to `value`, an exact number: replaced in place if present (its uncertainty, if
+    /// it had one, dropped), appended otherwise.
     pub fn set(&mut self, name: &str, value: f64) {
+        self.uncertain.retain(|(n, _)| n != name);
         match self.values.iter_mut().find(|(n, _)| n == name) {
             Some(entry) => entry.1 = value,
             None => self.values.push((name.to_string(), value)),
@@ -100,14 +143,25 @@ impl ParameterSet {
             }
             let Some(at) = self.values.iter().position(|(n, _)| n == name) else { continue };
             let (_, value) = self.values.remove(at);
-            self.set(&k, value);
+            let uncertain =
+                self.uncertain.iter().position(|(n, _)| n == name).map(|i| self.uncertain.remove(i).1);
+            match uncertain {
+                Some(u) => self.set_uncertain(&k, u),
+                None => self.set(&k, value),
+            }
         }
     }
 
-    /// Adds `other`'s values to this set; where both have a value, `other`'s wins.
+    /// Adds `other`'s values (and warnings) to this set; where both have a value, `other`'s wins.
     pub fn merge(&mut self, other: &ParameterSet) {
+        for warning in &other.warnings {
+            self.warn(warning.clone());
+        }
         for (name, value) in other.iter() {
-            self.set(name, value);
+            match other.uncertainty(name) {
+                Some(u) => self.set_uncertain(name, u.clone()),
+                None => self.set(name, value),
+            }
         }
     }
 

@@ -371,7 +371,9 @@ mod tests {
         check(
             "dF = 21.0780313+/-0.001, 21.0859688+/-0.001\n",
             "bike.txt line 1: `dF` is a raw measurement (BicycleParameters' RawData/<Bike>Measured.txt \
-             form), which cannot be read yet: give the bicycle's Parameters/<Bike>Benchmark.txt",
+             form) in a file of benchmark parameters: a raw measurement file also gives the pendulum \
+             periods (`TcB1`, `TtB1`, ...), and a TOML bicycle keeps its seating measurements in \
+             `[measured]`",
         );
         check("", "bike.txt: required parameter `w` is missing");
     }

@@ -37,6 +37,9 @@ pub enum Cell {
     Text(String),
     /// A number, shown in its shortest exact form.
     Number(f64),
+    /// A number with its standard deviation: `x +- s` in text, and in CSV the column's value with
+    /// the deviation in a column of its own beside it (`value`, `value_std`).
+    Uncertain(f64, f64),
     /// No value (`none`).
     None,
 }
@@ -177,6 +180,13 @@ pub use crate::number::number;
 /// Named values serialised as a JSON object in their order (`{"q4": 0.1, "q7": 0.05}`).
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct Named<T>(pub Vec<(String, T)>);
+
+impl<T> Named<T> {
+    /// Whether it has no values (a field left out of JSON then: `skip_serializing_if`).
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
 
 impl<T: Serialize> Serialize for Named<T> {
     fn serialize<S: ser::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {

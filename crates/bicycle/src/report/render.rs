@@ -47,7 +47,10 @@ fn cell_text(
         Cell::Text(s) => Ok(s.clone()),
         Cell::None => Ok("none".to_string()),
         Cell::Number(x) if x.is_finite() => Ok(number(*x)),
-        Cell::Number(_) => {
+        Cell::Uncertain(x, s) if x.is_finite() && s.is_finite() => {
+            Ok(format!("{} +- {}", number(*x), number(*s)))
+        }
+        Cell::Number(_) | Cell::Uncertain(..) => {
             let first = match table.rows[row].first() {
                 Some(Cell::Text(s)) => s.clone(),
                 Some(Cell::Number(x)) if x.is_finite() => number(*x),
@@ -98,11 +101,34 @@ pub fn text_table(command: &'static str, table: &Table) -> Result<String, Bicycl
 /// or a line break quoted with quotes doubled.
 pub fn csv(command: &'static str, table: &Table) -> Result<String, BicycleError> {
     let mut out = String::new();
-    for r in cells(command, table)? {
+    for r in cells(command, &split_uncertain(table))? {
         let fields: Vec<String> = r.iter().map(|c| csv_field(c)).collect();
         let _ = writeln!(out, "{}", fields.join(","));
     }
     Ok(out)
+}
+
+/// `table` with each column that holds a number with its deviation split in two: the value, and
+/// the deviation in a column `<title>_std` beside it (empty where a row has no deviation).
+fn split_uncertain(table: &Table) -> Table {
+    let uncertain = |c: usize| table.rows.iter().any(|r| matches!(r.get(c), Some(Cell::Uncertain(..))));
+    let mut split =
+        Table { title: table.title.clone(), header: Vec::new(), rows: vec![Vec::new(); table.rows.len()] };
+    for (c, title) in table.header.iter().enumerate() {
+        split.header.push(title.clone());
+        let two = uncertain(c);
+        if two {
+            split.header.push(format!("{title}_std"));
+        }
+        for (row, out) in table.rows.iter().zip(&mut split.rows) {
+            match (&row[c], two) {
+                (Cell::Uncertain(x, s), _) => out.extend([Cell::Number(*x), Cell::Number(*s)]),
+                (cell, true) => out.extend([cell.clone(), Cell::Text(String::new())]),
+                (cell, false) => out.push(cell.clone()),
+            }
+        }
+    }
+    split
 }
 
 fn csv_field(cell: &str) -> String {

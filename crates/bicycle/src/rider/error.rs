@@ -2,6 +2,8 @@
 
 use yeadon::YeadonError;
 
+use crate::params::ParamError;
+
 /// Anything that can go wrong loading a rider or a bicycle's geometry, or seating one on the other.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum RiderError {
@@ -17,10 +19,15 @@ pub enum RiderError {
         problem: String,
     },
     /// A model component that a seated rider cannot parameterise.
-    #[error("a seated rider does not give the `{component}` component's parameters (give a parameter set for it instead)")]
+    #[error(
+        "a seated rider does not give the `{component}` component's parameters: {why} (give a parameter \
+         set for it instead)"
+    )]
     NotForModel {
         /// The component.
         component: &'static str,
+        /// Why, in a clause.
+        why: &'static str,
     },
     /// No built-in rider of that name.
     #[error("there is no built-in rider or measurement file `{name}` (the built-in riders are: {known})")]
@@ -30,14 +37,9 @@ pub enum RiderError {
         /// The built-in names, comma separated.
         known: String,
     },
-    /// No built-in bicycle of that name.
-    #[error("there is no built-in bicycle geometry `{name}` (the built-in bicycles are: {known})")]
-    UnknownBicycle {
-        /// The name asked for.
-        name: String,
-        /// The built-in names, comma separated.
-        known: String,
-    },
+    /// A bicycle that cannot be loaded (an unknown name, a bad file).
+    #[error(transparent)]
+    Params(#[from] ParamError),
     /// A limb is too short for the bicycle (or the grips do not exist).
     #[error("rider `{rider}` cannot reach {target} of bicycle `{bicycle}`: {detail}")]
     Unreachable {
@@ -65,6 +67,20 @@ pub enum RiderError {
         low: f64,
         /// Upper bound.
         high: f64,
+    },
+    /// No default hunch bends the elbows as far as the default.
+    #[error(
+        "seating rider `{rider}` on bicycle `{bicycle}`: no hunch up to 75 degrees bends the elbows by \
+         the default 20 degrees with the hands on the grips (at most {:.1} degrees): give a \
+         configuration file with the hunch", .flexion.to_degrees()
+    )]
+    NoDefaultHunch {
+        /// The rider.
+        rider: String,
+        /// The bicycle.
+        bicycle: String,
+        /// The elbow flexion at the largest hunch \[rad\].
+        flexion: f64,
     },
     /// Newton's method did not place a limb.
     #[error("seating rider `{rider}` on bicycle `{bicycle}`: the {limb} did not converge (residual {residual:e} m after {iterations} iterations)")]

@@ -9,8 +9,8 @@
 use nalgebra::{Matrix3, Vector3};
 use yeadon::MassProperties;
 
-use super::geometry::BicycleGeometry;
 use crate::params::Benchmark;
+use crate::params::BicycleGeometry;
 
 /// The rotation from Yeadon axes to benchmark axes (`v_benchmark = R v_yeadon`; its own inverse).
 pub fn yeadon_to_benchmark() -> Matrix3<f64> {
@@ -39,7 +39,7 @@ impl Contacts {
     /// up the seat tube; each grip at half the grip width to the side, where the circles of radius
     /// `sqrt(Lhb^2 - (whb/2)^2)` about the two hubs meet above the line between the hubs.
     pub fn of(bicycle: &BicycleGeometry) -> Result<Contacts, NoGrips> {
-        let (m, b) = (&bicycle.measured, &bicycle.benchmark);
+        let (m, b) = (&bicycle.seat_or_default().0, &bicycle.benchmark);
         let bb_x = (m.lcs * m.lcs - (b.rR - m.hbb).powi(2)).sqrt();
         if bb_x.is_nan() {
             return Err(NoGrips(format!(

@@ -14,23 +14,26 @@
 //! assert!((seated.combined.mB - (83.5 + 22.9)).abs() < 1e-9);
 //! ```
 //!
-//! Built-in data (`data/riders`, `data/bicycles`, each file naming its sources): riders `jason`,
-//! `charlie`, `child` with their configurations for `rigid`, `rigidcl`, `gyro`; bicycles `rigid`,
-//! `rigidcl`, `gyro`, `browser`.
+//! Built-in data (`data/riders`, `data/bicycles`, each directory's README naming the sources): the
+//! riders of BicycleParameters ([`BUILTIN_RIDERS`]) with their configuration files for particular
+//! bicycles, and its measured bicycles ([`BUILTIN_BICYCLES`], computed from their raw measurements by
+//! `crate::params`).
 
 mod arms;
 mod error;
 mod frames;
-mod geometry;
 mod riders;
 mod seat;
 
+pub use crate::data::BUILTIN_BICYCLES;
+pub use crate::params::{BicycleGeometry, SeatGeometry, MEASURED_NAMES};
 pub use arms::{y_rot, ArmSegment, ArmsParameters};
 pub use error::RiderError;
 pub use frames::{lump_into_rear_frame, rear_frame, with_rear_frame, yeadon_to_benchmark, Contacts};
-pub use geometry::{BicycleGeometry, SeatGeometry, BUILTIN_BICYCLES, MEASURED_NAMES};
-pub use riders::{Rider, BUILTIN_RIDERS};
-pub use seat::{seat, seat_with, ArmTwist, FootPoint, HandPoint, RiderInertia, Seated, Seating};
+pub use riders::{Hunch, Rider, BUILTIN_RIDERS};
+pub use seat::{
+    seat, seat_with, ArmTwist, FootPoint, HandPoint, RiderInertia, Seated, Seating, DEFAULT_ELBOW_FLEXION,
+};
 
 #[cfg(test)]
 mod tests;

@@ -22,9 +22,9 @@ use yeadon::{Body, Configuration, Human, Landmark, MassProperties, Pose, Segment
 use super::arms::ArmsParameters;
 use super::error::RiderError;
 use super::frames::{lump_into_rear_frame, yeadon_to_benchmark, Contacts};
-use super::geometry::BicycleGeometry;
-use super::riders::Rider;
+use super::riders::{Hunch, Rider};
 use crate::params::Benchmark;
+use crate::params::BicycleGeometry;
 
 /// The hand level put on the grip.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -197,7 +197,17 @@ pub fn seat(rider: &Rider, bicycle: &BicycleGeometry) -> Result<Seated, RiderErr
     seat_with(rider, bicycle, &Seating::default())
 }
 
-/// Seats `rider` on `bicycle` with the given seating rules.
+/// The elbow flexion \[rad\] (20 degrees) that the default hunch gives a rider with no
+/// configuration file for the bicycle: about what BicycleParameters' configurations give adult riders
+/// on upright bicycles (Jason on the Browser 0.25 rad, on the Balance Assist 0.45 rad).
+pub const DEFAULT_ELBOW_FLEXION: f64 = std::f64::consts::PI / 9.0;
+
+/// The largest default hunch \[rad\] (the somersault; 75 degrees forward of upright).
+const MAX_DEFAULT_HUNCH: f64 = 75.0 * std::f64::consts::PI / 180.0;
+
+/// Seats `rider` on `bicycle` with the given seating rules: with the rider's configuration's hunch,
+/// or, for [`Hunch::Default`], with the smallest hunch (somersault, from upright) that bends the
+/// elbows by [`DEFAULT_ELBOW_FLEXION`] (upright where even that bends them more).
 pub fn seat_with(rider: &Rider, bicycle: &BicycleGeometry, seating: &Seating) -> Result<Seated, RiderError> {
     let body = Body::new(&rider.measurements, &rider.options)?;
     let contacts = Contacts::of(bicycle).map_err(|e| RiderError::Unreachable {
@@ -208,39 +218,11 @@ pub fn seat_with(rider: &Rider, bicycle: &BicycleGeometry, seating: &Seating) ->
     })?;
     let solver =
         Solver { body: &body, contacts: &contacts, rider: &rider.name, bicycle: &bicycle.name, seating };
-    let mut cfg = rider.configuration.clone();
-    let mut warnings = Vec::new();
-    let cfg0 = cfg.clone();
-    let angle = |name| cfg0.get(name).expect("angle");
-    // A left-right symmetric body in a symmetric torso pose: the right side mirrors the left exactly
-    // (as BicycleParameters sets it); otherwise the right side is solved too.
-    let mirror =
-        body.measurements().iter().all(|(name, value)| match yeadon::measurements::mirror_name(name) {
-            Some(other) => body.measurements().get(&other) == Some(value),
-            None => true,
-        }) && ["tilt", "twist", "PTbending", "TCspinalTorsion"].iter().all(|n| angle(n) == 0.0)
-            && angle("PK1abduction") == -angle("PJ1adduction");
-    for side in [Side::Left, Side::Right] {
-        if side == Side::Right && mirror {
-            for (right, left, sign) in MIRROR {
-                let value = sign * cfg.get(left).expect("angle");
-                solver.set(&mut cfg, right, value)?;
-            }
-            break;
-        }
-        solver.leg(&mut cfg, side)?;
-        let miss = solver.arm(&mut cfg, side)?;
-        if miss > 1e-9 {
-            let hand = if side == Side::Left { "left" } else { "right" };
-            warnings.push(format!(
-                "the {hand} hand misses its grip by {:.1} mm: with no shoulder rotation (the 2011 rule) the grip is out of reach",
-                miss * 1e3
-            ));
-            if mirror {
-                warnings.push(warnings[0].replace("left", "right"));
-            }
-        }
-    }
+    let (cfg, mut warnings) = match rider.hunch {
+        Hunch::Configured(_) => solver.pose(rider.configuration.clone())?,
+        Hunch::Default => solver.default_hunch(&rider.configuration)?,
+    };
+    warnings.extend(bicycle.seat_or_default().1);
     let human = Human::posed(body, cfg.clone());
     let rider_mass = contacts.mass_to_benchmark(human.mass_properties());
     let combined = lump_into_rear_frame(&bicycle.benchmark, &rider_mass);
@@ -279,6 +261,97 @@ struct Solver<'a> {
 }
 
 impl Solver<'_> {
+    /// The configuration `cfg` with its limbs placed (its torso kept), and what did not fit.
+    fn pose(&self, mut cfg: Configuration) -> Result<(Configuration, Vec<String>), RiderError> {
+        let body = self.body;
+        let mut warnings = Vec::new();
+        let cfg0 = cfg.clone();
+        let angle = |name| cfg0.get(name).expect("angle");
+        // A left-right symmetric body in a symmetric torso pose: the right side mirrors the left
+        // exactly (as BicycleParameters sets it); otherwise the right side is solved too.
+        let mirror =
+            body.measurements().iter().all(|(name, value)| match yeadon::measurements::mirror_name(name) {
+                Some(other) => body.measurements().get(&other) == Some(value),
+                None => true,
+            }) && ["tilt", "twist", "PTbending", "TCspinalTorsion"].iter().all(|n| angle(n) == 0.0)
+                && angle("PK1abduction") == -angle("PJ1adduction");
+        for side in [Side::Left, Side::Right] {
+            if side == Side::Right && mirror {
+                for (right, left, sign) in MIRROR {
+                    let value = sign * cfg.get(left).expect("angle");
+                    self.set(&mut cfg, right, value)?;
+                }
+                break;
+            }
+            self.leg(&mut cfg, side)?;
+            let miss = self.arm(&mut cfg, side)?;
+            if miss > 1e-9 {
+                let hand = if side == Side::Left { "left" } else { "right" };
+                warnings.push(format!(
+                    "the {hand} hand misses its grip by {:.1} mm: with no shoulder rotation (the 2011 rule) the grip is out of reach",
+                    miss * 1e3
+                ));
+                if mirror {
+                    warnings.push(warnings[0].replace("left", "right"));
+                }
+            }
+        }
+        Ok((cfg, warnings))
+    }
+
+    /// [`pose`](Self::pose) with the smallest somersault (from upright, 0, to
+    /// [`MAX_DEFAULT_HUNCH`]) at which the left elbow bends by [`DEFAULT_ELBOW_FLEXION`]: a scan in
+    /// steps of 0.05 rad for the first hunch that bends it that far, then bisection to 1e-12 rad.
+    /// A hunch at which the hands cannot reach the grips counts as too little.
+    fn default_hunch(&self, base: &Configuration) -> Result<(Configuration, Vec<String>), RiderError> {
+        let at = |hunch: f64| {
+            let mut cfg = base.clone();
+            cfg.set_unchecked("somersault", hunch);
+            self.pose(cfg)
+        };
+        let bent = |posed: &(Configuration, Vec<String>)| {
+            -posed.0.get("A1A2extension").expect("angle") >= DEFAULT_ELBOW_FLEXION
+        };
+        let steps = (MAX_DEFAULT_HUNCH / 0.05).ceil() as usize;
+        let (mut low, mut high, mut found) = (0.0, 0.0, None);
+        let mut last = None;
+        for k in 0..=steps {
+            let hunch = (k as f64 * 0.05).min(MAX_DEFAULT_HUNCH);
+            match at(hunch) {
+                Ok(posed) if bent(&posed) => {
+                    (high, found) = (hunch, Some(posed));
+                    break;
+                }
+                result => {
+                    low = hunch;
+                    last = Some(result);
+                }
+            }
+        }
+        let Some(mut best) = found else {
+            return Err(match last {
+                Some(Ok((cfg, _))) => RiderError::NoDefaultHunch {
+                    rider: self.rider.into(),
+                    bicycle: self.bicycle.into(),
+                    flexion: -cfg.get("A1A2extension").expect("angle"),
+                },
+                Some(Err(e)) => e,
+                None => unreachable!("the scan tries at least one hunch"),
+            });
+        };
+        if high == 0.0 {
+            return Ok(best);
+        }
+        while high - low > 1e-12 {
+            let mid = 0.5 * (low + high);
+            match at(mid) {
+                Ok(posed) if bent(&posed) => (high, best) = (mid, posed),
+                _ => low = mid,
+            }
+        }
+        Ok(best)
+    }
+
     /// Sets angle `name`, checking its range.
     fn set(&self, cfg: &mut Configuration, name: &'static str, value: f64) -> Result<(), RiderError> {
         let (low, high) = range(name).expect("known angle");

@@ -11,8 +11,11 @@ them with numpy arrays in and out, as the ``bicycle`` command line does.
 >>> round(speeds["weave"], 6), round(speeds["capsize"], 6)
 (4.292383, 6.024262)
 
-Parameter sets (``params``) are built-in names (``parameter_sets()``), files, ``BICYCLE+RIDER``
-(``rigid+jason``), dicts in Moore form or in BicycleParameters' benchmark form, or lists of these.
+Parameter sets (``params``) are built-in names (``parameter_sets()``), bicycles (``bicycles()``),
+files (Moore TOML, BicycleParameters benchmark or raw measurement files), ``BICYCLE+RIDER``
+(``rigid+jason``, ``FisherMeasured.txt+chris``; riders: ``riders()``), dicts in Moore form or in
+BicycleParameters' benchmark form, or lists of these. A bicycle computed from raw measurements keeps
+their uncertainties (``parameter_std``).
 Bad input raises ``BicycleError`` (a ``ValueError``) with the command line's one-sentence message.
 Long computations release the GIL, so other Python threads keep running.
 """
@@ -21,20 +24,26 @@ from ._native import (
     BicycleError,
     System,
     __version__,
+    bicycles,
     model_info,
     models,
     parameter_set,
     parameter_sets,
+    parameter_std,
     rider,
+    riders,
 )
 
 __all__ = [
     "BicycleError",
     "System",
     "__version__",
+    "bicycles",
     "model_info",
     "models",
     "parameter_set",
     "parameter_sets",
+    "parameter_std",
     "rider",
+    "riders",
 ]

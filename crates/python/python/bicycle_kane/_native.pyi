@@ -92,6 +92,15 @@ def parameter_sets() -> list[str]:
 def parameter_set(params: _Params, model: Optional[str] = None) -> dict[str, float]:
     """A parameter set in Moore form as a dict, as ``bicycle params SET`` shows it."""
 
+def parameter_std(params: _Params) -> dict[str, float]:
+    """The standard deviations of a parameter set's values that carry one (measured bicycles)."""
+
+def bicycles() -> list[str]:
+    """The names of the built-in bicycles (BicycleParameters' measured bicycles)."""
+
+def riders() -> list[str]:
+    """The names of the built-in riders (BicycleParameters' Yeadon measurements)."""
+
 def rider(
     name_or_file: str,
     cfg: Optional[str] = None,

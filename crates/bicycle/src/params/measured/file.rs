@@ -92,6 +92,36 @@ impl Measurements {
     }
 }
 
+/// The quantities of BicycleParameters' raw measurement form that are not numbered per orientation:
+/// wheels, geometry (two routes), masses, the calibration rod, pendulum arms, gravity, the seating
+/// measurements, the lateral-force point and the accelerometer location (`ds1`, `ds3`, unused).
+pub const NAMES: [&str; 44] = [
+    "dF", "dR", "nF", "nR", "w", "gamma", "f", "h1", "h2", "h3", "h4", "h5", "h6", "h7", "d", "d1", "d2",
+    "d3", "d4", "d5", "d6", "l", "g", "mB", "mF", "mR", "mH", "mG", "mS", "mD", "mP", "lP", "dP", "lF", "lR",
+    "lcs", "hbb", "lsp", "lst", "lamst", "whb", "LhbF", "LhbR", "xcl",
+];
+
+/// Whether `name` is a quantity of the raw measurement form: one of [`NAMES`], `zcl`, `ds1`, `ds3`,
+/// or a numbered one: a hanging angle and pendulum arm `alpha<X><n>`, `a<X><n>` (frames `B`, `H`,
+/// fork `S`, handlebar `G`), a period `Tc<X><n>`, `Tt<X><n>` (also the wheels `F`, `R`, flywheel
+/// `D` and rod `P`).
+pub fn is_known(name: &str) -> bool {
+    let numbered = |prefix: &str, parts: &str| {
+        name.strip_prefix(prefix).is_some_and(|rest| {
+            let mut chars = rest.chars();
+            chars.next().is_some_and(|c| parts.contains(c))
+                && !chars.as_str().is_empty()
+                && chars.as_str().chars().all(|c| c.is_ascii_digit())
+        })
+    };
+    NAMES.contains(&name)
+        || ["zcl", "ds1", "ds3"].contains(&name)
+        || numbered("alpha", "BHSG")
+        || numbered("a", "BHSG")
+        || numbered("Tc", "BHSGFRDP")
+        || numbered("Tt", "BHSGFRDP")
+}
+
 /// One comma-separated item of `name`'s value: `value+/-std` if `uncertain`, else a plain number.
 fn parse_item(name: &str, item: &str, uncertain: bool) -> Result<Uncertain, Problem> {
     let number = |text: &str| -> Result<f64, Problem> {

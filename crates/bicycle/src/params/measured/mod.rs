@@ -15,7 +15,7 @@
 //! ```
 //! use bicycle::params::benchmark_from_measured;
 //!
-//! let text = std::fs::read_to_string("tests/data/bicycleparameters/raw/BrowserMeasured.txt").unwrap();
+//! let text = std::fs::read_to_string("data/bicycles/BrowserMeasured.txt").unwrap();
 //! let bike = benchmark_from_measured(&text, "BrowserMeasured.txt").unwrap();
 //! let lam = bike.get("lam").unwrap();
 //! assert!((lam.value() - 0.399680398707).abs() < 1e-11);
@@ -29,17 +29,18 @@ mod geometry;
 mod inertia;
 mod uncertain;
 
-pub use file::{Measurement, Measurements};
+pub use file::{is_known, Measurement, Measurements, NAMES};
 pub use uncertain::Uncertain;
 
 use com::{com_line, mass_centre, Line};
 use inertia::{compound_pendulum, in_plane_tensor, parallel_axis, rod_stiffness, torsional};
 
-use super::benchmark::{check_benchmark_value, Benchmark, BENCHMARK_NAMES};
+use super::benchmark::{check_benchmark_value, Benchmark, BENCHMARK_NAMES, CONVERSION};
 use super::error::{ParamError, Problem};
+use super::set::ParameterSet;
 
 /// The benchmark parameters computed from a raw measurement file, each with its uncertainty.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct MeasuredBenchmark {
     /// `(name, value)` in BicycleParameters' order: the 26 benchmark parameters, the lateral-force
     /// point `xcl, zcl` if the file gives it, a flywheel's `mD, IDxx, IDyy`, and a split front
@@ -51,6 +52,21 @@ impl MeasuredBenchmark {
     /// The value named `name`, if computed.
     pub fn get(&self, name: &str) -> Option<&Uncertain> {
         self.values.iter().find(|(n, _)| *n == name).map(|(_, v)| v)
+    }
+
+    /// The Whipple model's parameters in Moore form (and the lateral-force point's, where the file
+    /// gives it), each with its uncertainty: [`benchmark_to_moore`](super::benchmark_to_moore) in
+    /// [`Uncertain`] arithmetic, so the correlations between them are kept.
+    pub fn moore(&self) -> ParameterSet {
+        let mut set = ParameterSet::new("converted", CONVERSION);
+        super::benchmark::convert(
+            |name| self.get(name).cloned(),
+            |name, value| match value.is_exact() {
+                true => set.set(name, value.value()),
+                false => set.set_uncertain(name, value),
+            },
+        );
+        set
     }
 
     /// The nominal values as a [`Benchmark`] (with the lateral-force point, if given).
@@ -74,6 +90,16 @@ pub fn benchmark_from_measured(text: &str, file: &str) -> Result<MeasuredBenchma
 /// benchmark file's rules ([`check_benchmark_value`]) are errors naming the file.
 #[allow(non_snake_case)]
 pub fn from_measurements(m: &Measurements) -> Result<MeasuredBenchmark, ParamError> {
+    // The measurements themselves first: a period, and a mass or a wheelbase as measured.
+    for e in &m.entries {
+        let (name, value) = (e.name.clone(), e.value.value());
+        let rule = match check_benchmark_value(&name, value) {
+            Err(rule) => rule,
+            Ok(()) if is_period(&name) && value <= 0.0 => "a pendulum's period must be positive".into(),
+            Ok(()) => continue,
+        };
+        return Err(m.error(&e.name, Problem::Unphysical { name, value, rule }));
+    }
     let g = m.get("g")?;
     let geo = geometry::geometry(m)?;
     let mut out: Vec<(&'static str, Uncertain)> = Vec::new();
@@ -124,13 +150,91 @@ pub fn from_measurements(m: &Measurements) -> Result<MeasuredBenchmark, ParamErr
         body('H', &front_axle.0, &front_axle.1)?.put('H', &mut put);
     }
 
-    for (name, value) in &out {
+    let measured = MeasuredBenchmark { values: out };
+    // The mass centres (from the hanging angles and arms alone), then the inertia tensors (which
+    // also rest on them), then every value by the benchmark's rules.
+    for part in ['B', 'H', 'S', 'G'] {
+        let name = format!("z{part}");
+        let Some(z) = measured.get(&name).map(Uncertain::value) else { continue };
+        if z >= 0.0 {
+            let from = format!("alpha{part}1");
+            let rule =
+                format!("part `{part}`'s mass centre must be above the ground, where z (down) is negative");
+            let problem =
+                Problem::ComputedUnphysical { name, value: z, from: from.clone(), rule: rule.into() };
+            return Err(m.error(&from, problem));
+        }
+    }
+    for part in ['B', 'H', 'S', 'G'] {
+        let get = |what: &str| measured.get(&format!("I{part}{what}")).map(Uncertain::value);
+        let (Some(xx), Some(yy), Some(zz), Some(xz)) = (get("xx"), get("yy"), get("zz"), get("xz")) else {
+            continue;
+        };
+        if !(xx > 0.0 && zz > 0.0 && xx * zz - xz * xz > 0.0 && yy > 0.0) {
+            let periods = format!("Tt{part}1");
+            return Err(
+                m.error(&periods, Problem::NotPositiveDefinite { part: part.to_string(), xx, yy, zz, xz })
+            );
+        }
+    }
+    for (name, value) in &measured.values {
         check_benchmark_value(name, value.value()).map_err(|rule| {
-            let problem = Problem::Unphysical { name: name.to_string(), value: value.value(), rule };
-            m.error(name, problem)
+            let (name, value) = (name.to_string(), value.value());
+            match origin(name.as_str()) {
+                Some(from) if !m.has(&name) => {
+                    m.error(from, Problem::ComputedUnphysical { name, value, from: from.to_string(), rule })
+                }
+                _ => m.error(&name.clone(), Problem::Unphysical { name, value, rule }),
+            }
         })?;
     }
-    Ok(MeasuredBenchmark { values: out })
+    Ok(measured)
+}
+
+/// Whether `text` is a raw measurement file rather than a benchmark file: it gives a quantity only
+/// raw measurements have (a pendulum period, a rolled wheel distance, the calibration rod).
+pub fn is_raw_measurement_text(text: &str) -> bool {
+    text.lines().any(|line| {
+        let name = line.split('#').next().unwrap_or("").split('=').next().unwrap_or("").trim();
+        let period = (name.starts_with("Tc") || name.starts_with("Tt")) && name.len() > 2;
+        period || ["dF", "dR", "nF", "nR", "mP", "lP", "dP"].contains(&name)
+    })
+}
+
+/// Whether `name` is a pendulum period: `Tc` (compound) or `Tt` (torsional), a part letter, an
+/// orientation number (`TcB1`, `TtP1`).
+fn is_period(name: &str) -> bool {
+    let rest = name.strip_prefix("Tc").or_else(|| name.strip_prefix("Tt"));
+    rest.is_some_and(|r| r.len() >= 2 && r.starts_with(|c: char| c.is_ascii_uppercase()))
+}
+
+/// The measurement a computed value chiefly comes from, whose line a message about it names.
+fn origin(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "rR" => "dR",
+        "rF" => "dF",
+        "IRxx" => "TtR1",
+        "IRyy" => "TcR1",
+        "IFxx" => "TtF1",
+        "IFyy" => "TcF1",
+        "IDxx" => "TtD1",
+        "IDyy" => "TcD1",
+        "xB" | "zB" => "alphaB1",
+        "xH" | "zH" => "alphaH1",
+        "xS" | "zS" => "alphaS1",
+        "xG" | "zG" => "alphaG1",
+        "IByy" => "TcB1",
+        "IHyy" => "TcH1",
+        "ISyy" => "TcS1",
+        "IGyy" => "TcG1",
+        "IBxx" | "IBzz" | "IBxz" => "TtB1",
+        "IHxx" | "IHzz" | "IHxz" => "TtH1",
+        "ISxx" | "ISzz" | "ISxz" => "TtS1",
+        "IGxx" | "IGzz" | "IGxz" => "TtG1",
+        "lam" | "w" | "c" => "gamma",
+        "mD" => "mD",
+        _ => return None,
+    })
 }
 
 /// Whether the front frame was measured as two parts, fork `S` and handlebar `G`: BicycleParameters'
@@ -172,7 +276,7 @@ impl Body {
         orientations.sort_unstable();
         if orientations.len() < 3 {
             let problem = Problem::TooFewOrientations { part: part.to_string(), found: orientations.len() };
-            return Err(ParamError::InFile { file: crate::limits::clip(&m.file), problem });
+            return Err(m.error(&format!("alpha{part}1"), problem));
         }
         let mut lines: Vec<Line> = Vec::new();
         let mut moments = Vec::new();

@@ -40,6 +40,11 @@ impl Uncertain {
         self.value
     }
 
+    /// Whether it depends on no uncertain input.
+    pub fn is_exact(&self) -> bool {
+        self.terms.is_empty()
+    }
+
     /// The standard deviation, to first order.
     pub fn std_dev(&self) -> f64 {
         self.terms.iter().map(|(_, s)| s * s).sum::<f64>().sqrt()
@@ -141,6 +146,18 @@ impl Uncertain {
     pub fn mean(items: &[Uncertain]) -> Uncertain {
         let sum = items.iter().skip(1).fold(items[0].clone(), |sum, x| &sum + x);
         sum / items.len() as f64
+    }
+}
+
+impl crate::params::benchmark::Real for Uncertain {
+    fn sin(&self) -> Self {
+        Uncertain::sin(self)
+    }
+    fn cos(&self) -> Self {
+        Uncertain::cos(self)
+    }
+    fn tan(&self) -> Self {
+        Uncertain::tan(self)
     }
 }
 

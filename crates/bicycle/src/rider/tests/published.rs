@@ -217,7 +217,7 @@ fn the_leaning_riders_hinge_is_jasons_seat_on_the_browser() {
     // and 1.2830 m high, for a 72 kg Jason) came from Moore's earlier inertia model of Jason, not
     // Yeadon: Yeadon's Jason scaled to 72 kg and seated on the Browser puts 42.1 kg above the seat,
     // 0.262 m ahead and 1.329 m high.
-    let mut jason = Rider::jason_on_browser().unwrap();
+    let mut jason = Rider::builtin_for("jason", Some("browser")).unwrap();
     jason.measurements.total_mass = Some(72.0);
     let s = seat(&jason, &browser).unwrap();
     use yeadon::SegmentId::*;

@@ -103,7 +103,7 @@ fn the_rider_is_the_yeadon_body_moved_to_the_seat() {
     );
     assert!((s.rider.inertia - r * h.inertia() * r.transpose()).abs().max() < 1e-14);
     // BicycleParameters' seat: behind and above the bottom bracket along the seat tube.
-    let m = BicycleGeometry::builtin("rigid").unwrap().measured;
+    let m = BicycleGeometry::builtin("rigid").unwrap().seat.unwrap();
     let tube = s.contacts.seat - s.contacts.bottom_bracket;
     assert!((tube.norm() - (m.lst + m.lsp)).abs() < 1e-15 && (tube.z / tube.x - m.lamst.tan()).abs() < 1e-12);
     // The combined rear frame is the parallel-axis sum.
@@ -115,7 +115,7 @@ fn the_rider_is_the_yeadon_body_moved_to_the_seat() {
 #[test]
 fn the_grips_are_where_the_hub_distances_meet() {
     let rigid = BicycleGeometry::builtin("rigid").unwrap();
-    let (m, b) = (rigid.measured, rigid.benchmark);
+    let (m, b) = (rigid.seat.unwrap(), rigid.benchmark);
     let c = Contacts::of(&rigid).unwrap();
     let rear = Vector3::new(0.0, 0.0, -b.rR);
     let front = Vector3::new(b.w, 0.0, -b.rF);
@@ -129,22 +129,30 @@ fn the_grips_are_where_the_hub_distances_meet() {
 
 #[test]
 fn bad_geometry_is_one_sentence() {
-    let text = include_str!("../../../data/bicycles/rigid.toml");
+    let text = include_str!("../../../tests/data/bicycles/rigid.toml");
+    let from_toml = BicycleGeometry::from_toml(text, "mine.toml").unwrap();
+    let rigid = BicycleGeometry::builtin("rigid").unwrap();
+    assert_eq!(from_toml.seat, rigid.seat);
     let err = |t: &str| BicycleGeometry::from_toml(t, "mine.toml").unwrap_err().to_string();
-    assert_eq!(err(&text.replace("lsp = 0.2032\n", "")), "mine.toml: `[measured] lsp` is missing");
+    assert_eq!(
+        err(&text.replace("lsp = 0.2032\n", "")),
+        "mine.toml line 8: it gives the seating measurement `lst` but not `lsp`: a rider is seated by all \
+         of lst, lsp, lamst, hbb, lcs, whb, LhbR and LhbF"
+    );
     assert_eq!(
         err(&text.replace("lsp = 0.2032", "lsp = \"long\"")),
-        "mine.toml: `[measured] lsp` must be a number"
+        "mine.toml line 9: `lsp = long` is not a number"
     );
     assert_eq!(
         err(&text.replace("lsp = 0.2032", "lsp = 0.2\nlsq = 1")),
-        "mine.toml: `[measured] lsq` is not a measured value"
+        "mine.toml line 10: unknown parameter `lsq` (did you mean `lsp`?)"
     );
     assert_eq!(
         BicycleGeometry::builtin("bmx").unwrap_err().to_string(),
-        "there is no built-in bicycle geometry `bmx` (the built-in bicycles are: rigid, rigidcl, gyro, browser)"
+        "there is no built-in bicycle or bicycle file `bmx` (the built-in bicycles are: balanceassistv1, \
+         browser, browserins, crescendo, fisher, gyro, pista, rigid, rigidcl, silver, stratos, yellow, yellowrev)"
     );
-    assert!(err("[measured").starts_with("mine.toml: not valid TOML ("));
+    assert!(err("[measured").starts_with("mine.toml: not valid TOML ("), "{}", err("[measured"));
     // The benchmark table is checked in its own terms, as a benchmark file is.
     assert_eq!(
         err(&text.replace("w = 1.06378677685", "w = 0.0")),
@@ -155,8 +163,9 @@ fn bad_geometry_is_one_sentence() {
 #[test]
 fn a_bicycle_too_big_for_the_rider_is_one_sentence() {
     let mut far = BicycleGeometry::builtin("rigid").unwrap();
-    far.measured.LhbF += 0.5;
-    far.measured.LhbR += 0.5;
+    let geometry = far.seat.as_mut().unwrap();
+    geometry.LhbF += 0.5;
+    geometry.LhbR += 0.5;
     let err = seat(&Rider::builtin("child").unwrap(), &far).unwrap_err();
     assert!(matches!(err, RiderError::Unreachable { .. }));
     let text = err.to_string();
@@ -165,7 +174,7 @@ fn a_bicycle_too_big_for_the_rider_is_one_sentence() {
         "{text}"
     );
     let mut no_grips = BicycleGeometry::builtin("rigid").unwrap();
-    no_grips.measured.LhbF = 0.2;
+    no_grips.seat.as_mut().unwrap().LhbF = 0.2;
     assert!(seat(&Rider::builtin("jason").unwrap(), &no_grips)
         .unwrap_err()
         .to_string()

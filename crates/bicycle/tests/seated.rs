@@ -1,0 +1,295 @@
+//! Riders seated on measured bicycles: against BicycleParameters' `add_rider` (today's rules, with
+//! `@bicycleparameters`), with the default hunch where BicycleParameters has no configuration, on
+//! bicycles from raw files and TOML, and the sentences for what cannot be seated.
+//!
+//! The references were computed with BicycleParameters 1.5.2 and yeadon 2.0.1 from PyPI (numpy
+//! 2.4.6, scipy 1.17.1, uncertainties 3.2.3) on the data of moorepants/BicycleParameters@e061bc9
+//! (`data/`, the same files as `data/bicycles` and `data/riders` here):
+//! `b = Bicycle(bike, pathToData=data, forceRawCalc=True); b.add_rider(rider, reCalc=True)`, then
+//! `b.riderPar['Benchmark']` (the rider) and `b.parameters['Benchmark']` (the bicycle with the rider
+//! lumped into its rear frame), printed by `repr`. Its seating solve
+//! (`scipy.optimize.fsolve`) ended with a largest residual of 6e-12 to 1.8e-10 m for the seven
+//! pairs; for Jason on Stratos it did not converge (`ier = 4`, "not making good progress",
+//! residual 8.1e-3 m) and left the elbows at A1A2extension = +0.0067 rad, outside yeadon's range
+//! [-pi, 0] (it warns and goes on).
+
+use bicycle::params::BicycleGeometry;
+use bicycle::rider::{seat_with, Hunch, Rider, RiderError, Seated, Seating, DEFAULT_ELBOW_FLEXION};
+use bicycle::system::load_parameters;
+use yeadon::{Emulation, Options};
+
+/// `(bicycle, rider, rider alone, bicycle with rider)`, each `[mB, xB, zB, IBxx, IBxz, IByy, IBzz]`.
+type Pair = (&'static str, &'static str, [f64; 7], [f64; 7]);
+
+/// BicycleParameters 1.5.2's `add_rider` for every pair it has a configuration file for.
+const BICYCLEPARAMETERS: [Pair; 7] = [
+    (
+        "balanceassistv1",
+        "jason",
+        [
+            83.50000000000001,
+            0.3352609184222891,
+            -1.1408922158792676,
+            11.738504483083279,
+            -1.5443190146856494,
+            12.110105514155189,
+            2.2823416202457913,
+        ],
+        [
+            106.00000000000001,
+            0.37430384487162016,
+            -1.009365940238417,
+            19.663439474356068,
+            -3.5176015925879804,
+            22.67542809114369,
+            5.001000644019923,
+        ],
+    ),
+    (
+        "browser",
+        "jason",
+        [
+            83.5,
+            0.3157679154071398,
+            -1.0989885659819265,
+            10.985244511152874,
+            -1.7021081054954874,
+            11.257100519570441,
+            2.2692214245607594,
+        ],
+        [
+            93.36,
+            0.31156277434955376,
+            -1.0397244169145115,
+            14.291736774539476,
+            -1.6213588736205755,
+            15.364340673706618,
+            3.03998910442455,
+        ],
+    ),
+    (
+        "browserins",
+        "jason",
+        [
+            83.5,
+            0.31592307033375155,
+            -1.0990432105275159,
+            10.98882532860677,
+            -1.700088507053379,
+            11.26086093369326,
+            2.2726122471564465,
+        ],
+        [
+            98.21000000000001,
+            0.30113542265213705,
+            -1.0276381383431992,
+            14.876324404879822,
+            -1.224014014532134,
+            16.628209733447697,
+            4.24461182441851,
+        ],
+    ),
+    (
+        "rigid",
+        "jason",
+        [
+            83.5,
+            0.35113899458248465,
+            -1.0895117284410751,
+            10.705160030851657,
+            -0.9395771300409074,
+            10.892835142035437,
+            2.0357880658489735,
+        ],
+        [
+            106.4,
+            0.3476319976804061,
+            -1.0133469899952239,
+            15.593290705956207,
+            -0.18239688477766425,
+            17.425016284189727,
+            3.9833381713079943,
+        ],
+    ),
+    (
+        "gyro",
+        "child",
+        [
+            18.960000000000004,
+            0.2135401312060688,
+            -0.5536981796289044,
+            0.6496332532626644,
+            -0.10153741215746141,
+            0.6503383694063374,
+            0.1753248831922859,
+        ],
+        [
+            21.999068880000003,
+            0.21563191537688317,
+            -0.5144123963257243,
+            0.8999331581764558,
+            -0.10661448363189999,
+            0.9288768312812912,
+            0.21712599178012795,
+        ],
+    ),
+    (
+        "rigidcl",
+        "charlie",
+        [
+            78.74500000000002,
+            0.32805759129649736,
+            -1.0880070542871572,
+            10.799494409993812,
+            -1.274561284617202,
+            10.815398229423378,
+            2.0472911318071083,
+        ],
+        [
+            101.74213320000001,
+            0.3259031461876219,
+            -1.007342318096222,
+            15.43706203101575,
+            -0.6834345143464785,
+            17.256908589516925,
+            3.9495972957407512,
+        ],
+    ),
+    (
+        "rigidcl",
+        "luke",
+        [
+            84.27300000000001,
+            0.3270612608869286,
+            -1.0706675620238693,
+            10.168165605035782,
+            -1.0904396393462013,
+            10.220649057211702,
+            2.094736168215415,
+        ],
+        [
+            107.2701332,
+            0.32523144029993195,
+            -0.997877089149899,
+            14.621686916431877,
+            -0.5074993880837813,
+            16.477812232595795,
+            3.9967414570654496,
+        ],
+    ),
+];
+
+const NAMES: [&str; 7] = ["mB", "xB", "zB", "IBxx", "IBxz", "IByy", "IBzz"];
+
+/// A rider as today's BicycleParameters builds it: yeadon 2.0.1's arithmetic.
+fn as_bicycleparameters(rider: Rider) -> Rider {
+    let options = Options { emulation: Emulation::Yeadon11To201, ..rider.options };
+    rider.with_options(options)
+}
+
+fn seated(bicycle: &str, rider: &str, emulate: bool) -> Result<Seated, RiderError> {
+    let geometry = BicycleGeometry::builtin(bicycle).unwrap();
+    let mut rider = Rider::builtin_for(rider, Some(bicycle)).unwrap();
+    if emulate {
+        rider = as_bicycleparameters(rider);
+    }
+    seat_with(&rider, &geometry, &Seating::bicycleparameters())
+}
+
+fn values(s: &Seated) -> ([f64; 7], [f64; 7]) {
+    let (r, c) = (&s.rider, &s.combined);
+    ([r.mB, r.xB, r.zB, r.IBxx, r.IBxz, r.IByy, r.IBzz], [c.mB, c.xB, c.zB, c.IBxx, c.IBxz, c.IByy, c.IBzz])
+}
+
+/// The largest relative difference (absolute below 1) of `ours` from `theirs`.
+fn worst(ours: &[f64; 7], theirs: &[f64; 7]) -> (f64, &'static str) {
+    let mut worst = (0.0, "");
+    for ((a, b), name) in ours.iter().zip(theirs).zip(NAMES) {
+        let e = (a - b).abs() / b.abs().max(1.0);
+        if e > worst.0 {
+            worst = (e, name);
+        }
+    }
+    worst
+}
+
+#[test]
+fn with_its_arithmetic_every_pair_bicycleparameters_seats_is_its_add_rider() {
+    for (bicycle, rider, alone, together) in BICYCLEPARAMETERS {
+        let s = seated(bicycle, rider, true).unwrap();
+        assert!(matches!(Rider::builtin_for(rider, Some(bicycle)).unwrap().hunch, Hunch::Configured(_)));
+        let (ours_alone, ours_together) = values(&s);
+        for (ours, theirs, what) in [(&ours_alone, &alone, "rider"), (&ours_together, &together, "combined")]
+        {
+            let (e, name) = worst(ours, theirs);
+            assert!(e < 1e-9, "{rider} on {bicycle}, {what} {name}: relative difference {e:.1e}");
+        }
+    }
+}
+
+#[test]
+fn the_exact_model_differs_from_bicycleparameters_by_yeadons_slips() {
+    // Today's rules with the exact Yeadon model: the rider's inertia moves by up to a few percent,
+    // the slips of yeadon 2.0.1 (the x moment, the acromion level, the stadium solids).
+    let mut largest: f64 = 0.0;
+    for (bicycle, rider, alone, _) in BICYCLEPARAMETERS {
+        let (ours, _) = values(&seated(bicycle, rider, false).unwrap());
+        assert!((ours[0] - alone[0]).abs() < 1e-12 * alone[0], "the mass is the measured mass");
+        for i in [3, 5, 6] {
+            largest = largest.max(((ours[i] - alone[i]) / alone[i]).abs());
+        }
+    }
+    assert!(largest > 1e-3 && largest < 0.05, "largest relative difference {largest}");
+}
+
+#[test]
+fn the_parameter_grammar_names_bicycleparameters_arithmetic() {
+    let (_, together) = values(&seated("rigid", "jason", true).unwrap());
+    let set = load_parameters("rigid+jason@bicycleparameters", None).unwrap();
+    let combined = bicycle::params::moore_to_benchmark(&set).unwrap();
+    let theirs =
+        [combined.mB, combined.xB, combined.zB, combined.IBxx, combined.IBxz, combined.IByy, combined.IBzz];
+    let (e, name) = worst(&theirs, &together);
+    assert!(e < 1e-12, "{name}: {e:e}");
+    assert!(set.source.contains("JasonRigidYeadonCFG.txt"), "{}", set.source);
+}
+
+#[test]
+fn jason_on_stratos_cannot_reach_the_grips() {
+    // BicycleParameters' solve does not converge here (see the top: it stretches the elbow past
+    // straight); ours says why: with the Stratos file's hunch the grips are 26 mm beyond his reach.
+    for emulate in [true, false] {
+        let err = seated("stratos", "jason", emulate).unwrap_err().to_string();
+        assert_eq!(
+            err,
+            "rider `jason` cannot reach the grips of bicycle `stratos`: it is 0.6388 m away and the arm \
+             reaches 0.6130 m"
+        );
+    }
+}
+
+#[test]
+fn without_a_configuration_file_the_hunch_bends_the_elbows_by_the_default() {
+    for (bicycle, rider) in
+        [("crescendo", "jason"), ("browser", "mont"), ("yellow", "aurelia"), ("rigid", "chris")]
+    {
+        assert_eq!(Rider::builtin_for(rider, Some(bicycle)).unwrap().hunch, Hunch::Default);
+        let s = seated(bicycle, rider, false).unwrap();
+        let flexion = -s.configuration.get("A1A2extension").unwrap();
+        let hunch = s.configuration.get("somersault").unwrap();
+        assert!((flexion - DEFAULT_ELBOW_FLEXION).abs() < 1e-9, "{rider} on {bicycle}: elbow {flexion}");
+        assert!(hunch > 0.0 && hunch < 1.3, "{rider} on {bicycle}: hunch {hunch}");
+    }
+}
+
+#[test]
+fn a_bicycle_without_seating_measurements_gets_the_default_ones_with_a_warning() {
+    let s = seated("fisher", "chris", false).unwrap();
+    assert!(
+        s.warnings.iter().any(|w| w.contains("`fisher` has no seating measurements")),
+        "{:?}",
+        s.warnings
+    );
+    let set = load_parameters("fisher+chris", None).unwrap();
+    assert!(set.warnings().iter().any(|w| w.contains("default ones")), "{:?}", set.warnings());
+}
