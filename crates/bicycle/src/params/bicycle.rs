@@ -26,7 +26,7 @@
 //! ```
 //!
 //! - a BicycleParameters benchmark text file (`Parameters/<Bike>Benchmark.txt`), which has no
-//!   seating measurements, so no rider can be seated on it.
+//!   seating measurements (a rider sits on the default ones, [`default_seat`]).
 
 use std::path::Path;
 use std::sync::LazyLock;
@@ -41,10 +41,10 @@ use super::set::ParameterSet;
 use super::text::parse_benchmark_text;
 use crate::limits::clip;
 
+use crate::data::BUILTIN_BICYCLES;
+
 /// Names of the seating measurements, in [`SeatGeometry`] field order.
 pub const MEASURED_NAMES: [&str; 8] = ["lst", "lsp", "lamst", "hbb", "lcs", "whb", "LhbR", "LhbF"];
-
-use crate::data::BUILTIN_BICYCLES;
 
 /// The commit of moorepants/BicycleParameters the built-in bicycles' files are copied from.
 const COMMIT: &str = "moorepants/BicycleParameters@e061bc9c827787b32602144e2a3d7b841eeae734";
@@ -92,7 +92,7 @@ pub struct SeatGeometry {
 pub struct BicycleGeometry {
     /// Short name, e.g. `rigid`.
     pub name: String,
-    /// The seating measurements, if the bicycle has them (a rider can be seated only then).
+    /// The seating measurements, if the bicycle has them (else a rider sits on the default ones).
     pub seat: Option<SeatGeometry>,
     /// The bicycle without a rider, benchmark form (nominal values).
     pub benchmark: Benchmark,

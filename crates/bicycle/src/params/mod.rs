@@ -114,12 +114,7 @@ impl ParameterSet {
             let chain = BaseLink::extend(chain, name_or_path)?;
             Self::from_toml_within(&text, name_or_path, &chain)
         } else if measured::is_raw_measurement_text(&text) {
-            let stem = path
-                .file_stem()
-                .map_or_else(|| name_or_path.to_string(), |s| s.to_string_lossy().into_owned());
-            let name = stem.strip_suffix("Measured").unwrap_or(&stem);
-            let bicycle = BicycleGeometry::from_measured_text(&text, name_or_path, name, name_or_path)?;
-            Ok(bicycle.moore_set())
+            Ok(BicycleGeometry::load(name_or_path)?.moore_set())
         } else {
             Self::from_benchmark_text(&text, name_or_path)
         }
