@@ -8,18 +8,16 @@ fn workspace() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("tests/ lives in the workspace")
 }
 
+/// The checked-in files are what generation gives (fresh), and generating again in the same process
+/// gives the same bytes (generation is a pure function of the model descriptions).
 #[test]
-fn generated_code_is_fresh() {
-    for (file, text) in models::generate_all().expect("the catalogue generates") {
-        let path = workspace().join("generated").join(&file);
-        let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(on_disk == text, "generated/{file} is out of date: run `cargo xtask generate`");
-    }
-}
-
-#[test]
-fn generating_twice_gives_identical_bytes() {
+fn generated_code_is_fresh_and_generating_twice_gives_identical_bytes() {
     let first = models::generate_all().expect("the catalogue generates");
+    for (file, text) in &first {
+        let path = workspace().join("generated").join(file);
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(on_disk == *text, "generated/{file} is out of date: run `cargo xtask generate`");
+    }
     let second = models::generate_all().expect("the catalogue generates");
     assert_eq!(first, second);
 }

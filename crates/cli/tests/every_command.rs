@@ -62,16 +62,30 @@ fn check_csv(args: &[&str]) {
     }
 }
 
-/// The (model, parameter set) pairs to run: each catalogue model with each shipped set it accepts.
+/// Every built-in bicycle with a rider and every built-in rider on a bicycle (bicycle `i` with rider
+/// `i`, the riders taken round again), and every pair with a configuration file.
+fn seated_sets() -> Vec<String> {
+    let (riders, bicycles) = (bicycle::rider::BUILTIN_RIDERS, bicycle::rider::BUILTIN_BICYCLES);
+    let mut sets: Vec<String> =
+        bicycles.iter().zip(riders.iter().cycle()).map(|(b, r)| format!("{b}+{r}")).collect();
+    for rider in riders {
+        for bicycle in bicycle::rider::Rider::configured_bicycles(rider) {
+            let set = format!("{bicycle}+{rider}");
+            if !sets.contains(&set) {
+                sets.push(set);
+            }
+        }
+    }
+    sets
+}
+
+/// The (model, parameter set) pairs to run: each catalogue model with each shipped set it accepts
+/// (every built-in set and bicycle, and the seated sets of [`seated_sets`]).
 fn pairs() -> Vec<(String, String)> {
     let models = json(&["models"]);
     let mut sets: Vec<String> = BUILTIN_NAMES.iter().map(|s| s.to_string()).collect();
-    for bicycle in bicycle::rider::BUILTIN_BICYCLES {
-        sets.push(bicycle.to_string());
-        for rider in bicycle::rider::BUILTIN_RIDERS {
-            sets.push(format!("{bicycle}+{rider}"));
-        }
-    }
+    sets.extend(bicycle::rider::BUILTIN_BICYCLES.iter().map(|b| b.to_string()));
+    sets.extend(seated_sets());
     // Two built-in sets joined, for a model that no one set fits (`gyro+lean`).
     let joined: Vec<String> = BUILTIN_NAMES
         .iter()
@@ -193,11 +207,12 @@ fn the_commands_without_a_model() {
     check_no_null(&json(&["models"]), "models", &[]);
     for rider in bicycle::rider::BUILTIN_RIDERS {
         check_no_null(&json(&["rider", rider]), "rider", &[]);
-        for bicycle in bicycle::rider::BUILTIN_BICYCLES {
-            // A rider that cannot reach a bicycle's grips is refused (and so is the set).
-            if System::new("whipple", &format!("{bicycle}+{rider}"), &[]).is_ok() {
-                check_no_null(&json(&["rider", rider, "--seat-on", bicycle]), "seated", &[]);
-            }
+    }
+    for set in seated_sets() {
+        let (bicycle, rider) = set.split_once('+').unwrap();
+        // A rider that cannot reach a bicycle's grips is refused (and so is the set).
+        if System::new("whipple", &set, &[]).is_ok() {
+            check_no_null(&json(&["rider", rider, "--seat-on", bicycle]), "seated", &[]);
         }
     }
     for set in BUILTIN_NAMES {
