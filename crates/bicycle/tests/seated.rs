@@ -293,3 +293,54 @@ fn a_bicycle_without_seating_measurements_gets_the_default_ones_with_a_warning()
     let set = load_parameters("fisher+chris", None).unwrap();
     assert!(set.warnings().iter().any(|w| w.contains("default ones")), "{:?}", set.warnings());
 }
+
+#[test]
+fn every_model_that_takes_a_rider_takes_one_on_a_measured_bicycle_from_files() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/data");
+    let (bike, meas, cfg) = (
+        format!("{dir}/bicycles/RigidMeasured.txt"),
+        format!("{dir}/riders/JasonYeadonMeas.txt"),
+        format!("{dir}/riders/JasonRigidYeadonCFG.txt"),
+    );
+    for model in ["whipple", "lean", "arms", "lateral+lean"] {
+        // From the files, the rider's configuration named: the built-in pair, to round-off.
+        let files = bicycle::System::new(model, &format!("{bike}+{meas}+{cfg}"), &[]).unwrap();
+        let builtin = bicycle::System::new(model, "rigid+jason", &[]).unwrap();
+        for (a, b) in files.p().iter().zip(builtin.p()) {
+            assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{model}: {a} vs {b}");
+        }
+    }
+    // Without the configuration file the rider's file takes the default hunch.
+    let set = load_parameters(&format!("{bike}+{meas}"), None).unwrap();
+    assert!(set.source.contains("the default hunch"), "{}", set.source);
+}
+
+#[test]
+fn what_a_raw_file_gives_and_nothing_uses_is_named_in_a_warning() {
+    let text = include_str!("../data/bicycles/GyroMeasured.txt");
+    let gyro = BicycleGeometry::from_measured_text(text, "GyroMeasured.txt", "gyro", "a test").unwrap();
+    let line = text.lines().position(|l| l.starts_with("aB4")).unwrap() + 1;
+    let typo =
+        BicycleGeometry::from_measured_text(&format!("{text}TcB2 = 1.0\nmassB = 3\n"), "mine.txt", "x", "x")
+            .unwrap();
+    assert_eq!(
+        gyro.moore_set().warnings(),
+        [format!(
+            "GyroMeasured.txt line {line}: `aB4` is ignored: there is no hanging angle `alphaB4` beside it"
+        )]
+    );
+    let n = text.lines().count();
+    assert_eq!(
+        typo.moore_set().warnings()[1..],
+        [
+            format!(
+                "mine.txt line {}: `TcB2` is ignored: the compound pendulum's period is `TcB1`, of the first \
+                 orientation (`2` is not)",
+                n + 1
+            ),
+            format!("mine.txt line {}: `massB` is not one of BicycleParameters' raw measurements", n + 2),
+        ]
+    );
+    // The built-in Gyro is the same numbers, without the warning (its README says so).
+    assert!(BicycleGeometry::builtin("gyro").unwrap().moore_set().warnings().is_empty());
+}

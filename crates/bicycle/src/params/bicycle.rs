@@ -229,7 +229,11 @@ impl BicycleGeometry {
     /// was computed from raw measurements; named after the bicycle, its source said.
     pub fn moore_set(&self) -> ParameterSet {
         let mut set = match &self.measured {
-            Some(measured) => measured.moore(),
+            Some(measured) => {
+                let mut set = measured.moore();
+                measured.warnings.iter().for_each(|w| set.warn(w.clone()));
+                set
+            }
             None => benchmark_to_moore(&self.benchmark),
         };
         set.name = self.name.clone();
@@ -339,8 +343,14 @@ fn build_builtin(name: &str) -> BicycleGeometry {
         RAW_FILES.iter().find(|(bike, _)| bike.to_lowercase() == name).expect("every built-in has a file");
     let file = format!("{bike}Measured.txt");
     let source = format!("{COMMIT}:data/bicycles/{bike}/RawData/{file}");
-    BicycleGeometry::from_measured_text(text, &file, name, &source)
-        .unwrap_or_else(|e| panic!("built-in bicycle {name}: {e}"))
+    let mut bicycle = BicycleGeometry::from_measured_text(text, &file, name, &source)
+        .unwrap_or_else(|e| panic!("built-in bicycle {name}: {e}"));
+    // What the built-in files give and nothing uses is known (the Gyro's `aB4`, whose orientation
+    // was deleted in 2011; see data/bicycles/README.md): no warning on every use.
+    if let Some(measured) = bicycle.measured.as_mut() {
+        measured.warnings.clear();
+    }
+    bicycle
 }
 
 /// Whether `m` holds raw measurements besides the seating ones.

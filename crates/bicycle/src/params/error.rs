@@ -201,6 +201,15 @@ pub enum Problem {
         /// The first raw name.
         name: String,
     },
+    /// A value computed from raw measurements that is not finite, or whose uncertainty is not.
+    #[error(
+        "`{name}` computed from the measurements is not a finite number, or its uncertainty is not: a \
+         measurement is far out of its range"
+    )]
+    NotFiniteResult {
+        /// The computed value's name.
+        name: String,
+    },
     /// A value computed from raw measurements that breaks a benchmark rule.
     #[error("`{name}` computed from `{from}` and the measurements with it is {}, which is not physical: {rule}", crate::number::number(*.value))]
     ComputedUnphysical {

@@ -155,7 +155,7 @@ fn file_kind(name: &str) -> Option<Kind> {
         if yeadon::measurements::MEASUREMENT_NAMES.contains(&key) {
             return Some(Kind::Measurements);
         }
-        if yeadon::configuration::current_name(key).is_some() {
+        if yeadon::ANGLE_NAMES.contains(&key) || yeadon::configuration::current_name(key).is_some() {
             return Some(Kind::Configuration);
         }
     }
@@ -218,6 +218,28 @@ mod tests {
             combination("jason+rigid", vec![Rider("jason".into()), Bicycle("rigid".into())])
         );
         assert_eq!(ParamSpec::parse("jason@2012"), File("jason@2012".into()));
+    }
+
+    #[test]
+    fn yeadon_files_are_told_apart_by_what_they_hold() {
+        let dir = std::env::temp_dir().join(format!("bicycle-spec-yeadon-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let (meas, cfg) = (dir.join("me.txt"), dir.join("me-cfg.txt"));
+        std::fs::write(&meas, "measurementconversionfactor: 0.01\nLs1L: 12.0\n").unwrap();
+        std::fs::write(&cfg, "# old name\nsomersalt: 0.2\n").unwrap();
+        let (meas, cfg) = (meas.to_str().unwrap(), cfg.to_str().unwrap());
+        let seated = |cfg: Option<&str>, rules: Option<&str>| Seated {
+            bicycle: "rigid".into(),
+            rider: meas.into(),
+            cfg: cfg.map(String::from),
+            rules: rules.map(String::from),
+        };
+        assert_eq!(ParamSpec::parse(&format!("rigid+{meas}")), seated(None, None));
+        assert_eq!(ParamSpec::parse(&format!("rigid+{meas}+{cfg}")), seated(Some(cfg), None));
+        assert_eq!(ParamSpec::parse(&format!("rigid+{meas}@2011+{cfg}")), seated(Some(cfg), Some("2011")));
+        assert_eq!(ParamSpec::parse(meas), Rider(meas.into()));
+        assert_eq!(ParamSpec::parse(cfg), Configuration(cfg.into()));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -46,6 +46,9 @@ pub struct MeasuredBenchmark {
     /// point `xcl, zcl` if the file gives it, a flywheel's `mD, IDxx, IDyy`, and a split front
     /// frame's fork `S` and handlebar `G` (`mS, xS, zS, ISxx, ISyy, ISzz, ISxz`, the same for `G`).
     pub values: Vec<(&'static str, Uncertain)>,
+    /// What the file gives that the computation does not use, one sentence each (BicycleParameters
+    /// ignores the same silently).
+    pub warnings: Vec<String>,
 }
 
 impl MeasuredBenchmark {
@@ -150,9 +153,16 @@ pub fn from_measurements(m: &Measurements) -> Result<MeasuredBenchmark, ParamErr
         body('H', &front_axle.0, &front_axle.1)?.put('H', &mut put);
     }
 
-    let measured = MeasuredBenchmark { values: out };
-    // The mass centres (from the hanging angles and arms alone), then the inertia tensors (which
-    // also rest on them), then every value by the benchmark's rules.
+    let measured = MeasuredBenchmark { values: out, warnings: ignored(m) };
+    // Every value and its uncertainty finite; the mass centres (from the hanging angles and arms
+    // alone), then the inertia tensors (which also rest on them), then every value by the
+    // benchmark's rules.
+    if let Some((name, _)) =
+        measured.values.iter().find(|(_, u)| !(u.value().is_finite() && u.std_dev().is_finite()))
+    {
+        let problem = Problem::NotFiniteResult { name: name.to_string() };
+        return Err(ParamError::InFile { file: crate::limits::clip(&m.file), problem });
+    }
     for part in ['B', 'H', 'S', 'G'] {
         let name = format!("z{part}");
         let Some(z) = measured.get(&name).map(Uncertain::value) else { continue };
@@ -199,6 +209,38 @@ pub fn is_raw_measurement_text(text: &str) -> bool {
         let period = (name.starts_with("Tc") || name.starts_with("Tt")) && name.len() > 2;
         period || ["dF", "dR", "nF", "nR", "mP", "lP", "dP"].contains(&name)
     })
+}
+
+/// The quantities of `m` that the computation does not read: names that are not raw measurements,
+/// and numbered ones with no hanging angle of that number (`aB4` without `alphaB4`) or a compound
+/// period of another orientation than the first (`TcB2`). The accelerometer location (`ds1`,
+/// `ds3`), which raw files carry and nothing uses, is not named.
+fn ignored(m: &Measurements) -> Vec<String> {
+    let mut warnings = Vec::new();
+    for e in &m.entries {
+        let name = e.name.as_str();
+        let numbered = ["alpha", "a", "Tt", "Tc"].iter().find_map(|prefix| {
+            let rest = name.strip_prefix(prefix)?;
+            let part = rest.chars().next()?;
+            let n = &rest[part.len_utf8()..];
+            (!n.is_empty() && n.chars().all(|c| c.is_ascii_digit())).then_some((*prefix, part, n))
+        });
+        let why = if !is_known(name) {
+            "is not one of BicycleParameters' raw measurements".to_string()
+        } else if let Some(("Tc", part, n)) = numbered.filter(|&(_, _, n)| n != "1") {
+            format!("is ignored: the compound pendulum's period is `Tc{part}1`, of the first orientation (`{n}` is not)")
+        } else if let Some((_, part, n)) = numbered.filter(|&(p, part, _)| p != "Tc" && "BHSG".contains(part))
+        {
+            if m.has(&format!("alpha{part}{n}")) {
+                continue;
+            }
+            format!("is ignored: there is no hanging angle `alpha{part}{n}` beside it")
+        } else {
+            continue;
+        };
+        warnings.push(format!("{} line {}: `{name}` {why}", crate::limits::clip(&m.file), e.line));
+    }
+    warnings
 }
 
 /// Whether `name` is a pendulum period: `Tc` (compound) or `Tt` (torsional), a part letter, an
