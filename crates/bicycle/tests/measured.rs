@@ -14,8 +14,8 @@
 //!   significant digits, the value to its last digit);
 //! - for the bicycles without such a file (Gyro, Rigidcl, Stratos) and for Balanceassistv1 at full
 //!   precision, the values BicycleParameters 1.5.2 (uncertainties 3.2.3, numpy 2.4.6) computes from
-//!   the same raw files, as the brief's appendix records them: nominal values to 12 significant
-//!   digits, standard deviations to 6;
+//!   the same raw files, at full precision (`data/bicycleparameters/computed-1.5.2.txt`: values and
+//!   standard deviations as Python's `repr` prints them);
 //! - correlations and covariances between results that 1.5.2 computes (`uncertainties`'
 //!   `correlation_matrix`, `covariance_matrix`), brief section 3.9: correlations to 6 decimals,
 //!   covariances to 7 significant digits.
@@ -153,102 +153,36 @@ fn balanceassistv1_reproduces_its_rounded_shipped_file() {
     assert_eq!(ours.get("g").unwrap().std_dev(), 0.0);
 }
 
-/// BicycleParameters 1.5.2's results for the bicycles without an exact shipped file (brief,
-/// appendix): `value+/-std`, `value (exact)` or `-` (not computed for that bicycle).
-const APPENDIX: &str = "
-| w | 1.11327222006+/-0.00774927 | 0.546054581447+/-8.10773e-05 | 1.06378677685+/-0.000166142 | 1.037+/-0.002 |
-| c | 0.0417548259602+/-0.0103226 | 0.044452118763+/-0.000164392 | 0.0599399125715+/-0.000144359 | 0.0562699871181+/-0.00162711 |
-| lam | 0.25453392723+/-0.0262774 | 0.293199775947+/-0.00102318 | 0.317489078499+/-0.000324569 | 0.294960643587+/-0.00349066 |
-| g | 9.80665 (exact) | 9.81+/-0.01 | 9.81+/-0.01 | 9.81+/-0.01 |
-| rR | 0.348947212729+/-0.000140674 | 0.150067927608+/-4.89302e-06 | 0.332528026978+/-9.18881e-06 | 0.338477091116+/-0.000113682 |
-| rF | 0.352309360902+/-0.000140674 | 0.147240789156+/-4.89302e-06 | 0.335572561302+/-9.18881e-06 | 0.340003929196+/-0.000122427 |
-| mR | 4.085+/-0.01 | 1.54221406+/-0.01 | 4.9+/-0.01 | 3.96+/-0.02 |
-| mF | 2.235+/-0.01 | 1.40613635+/-0.01 | 1.55+/-0.01 | 3.334+/-0.02 |
-| mB | 22.5+/-0.01 | 3.03906888+/-0.01 | 22.9971332+/-0.01 | 7.22+/-0.02 |
-| mH | 4.3+/-0.01 | 1.36077711+/-0.01 | 5.4+/-0.0141421 | 3.04+/-0.02 |
-| mD | - | 2.4493988+/-0.0141421 | - | - |
-| mG | - | - | 3.35+/-0.01 | - |
-| mS | - | - | 2.05+/-0.01 | - |
-| xB | 0.519196483028+/-0.0117472 | 0.228682040084+/-0.0013296 | 0.31852606233+/-0.00237736 | 0.326315037945+/-0.00325389 |
-| zB | -0.521257317305+/-0.0151126 | -0.269318099079+/-0.000816122 | -0.731136384247+/-0.00152523 | -0.482639582892+/-0.00263768 |
-| xH | 0.920825003667+/-0.0159948 | 0.475651007531+/-0.000913907 | 0.818396445062+/-0.00132894 | 0.910657326708+/-0.00373884 |
-| zH | -0.8600415662+/-0.00572662 | -0.447127036677+/-0.00120064 | -0.98585673135+/-0.00164933 | -0.730281215876+/-0.00242847 |
-| xG | - | - | 0.773175453165+/-0.00204579 | - |
-| zG | - | - | -1.14064934606+/-0.00231837 | - |
-| xS | - | - | 0.892294163528+/-0.000835323 | - |
-| zS | - | - | -0.732902946335+/-0.0015531 | - |
-| xcl | - | - | 0.20955 (exact) | - |
-| zcl | - | - | -0.9017 (exact) | - |
-| IRxx | 0.102274020631+/-0.0005568 | 0.0072443572173+/-1.5645e-05 | 0.0700963804567+/-0.000225451 | 0.0938710999287+/-0.000382034 |
-| IRyy | 0.188650224204+/-0.000730228 | 0.0102105250726+/-7.74374e-05 | 0.12934189355+/-0.000591787 | 0.154226448025+/-0.00113872 |
-| IFxx | 0.0995328970436+/-0.00054187 | 0.00852488210998+/-1.84094e-05 | 0.0524475128396+/-0.000168691 | 0.0915638223728+/-0.000372644 |
-| IFyy | 0.19015638763+/-0.000851203 | 0.013452246536+/-9.97663e-05 | 0.0983720589324+/-0.00067808 | 0.156784455007+/-0.00114436 |
-| IDxx | - | 0.00534374597494+/-1.15551e-05 | - | - |
-| IDyy | - | 0.00859468021442+/-0.000117341 | - | - |
-| IBxx | 1.11982940731+/-0.0178197 | 0.0384769984983+/-8.61412e-05 | 2.37074487724+/-0.00817468 | 0.372877578357+/-0.0015667 |
-| IBxz | 0.0467794629336+/-0.0283135 | 0.00620150732432+/-3.02219e-05 | 0.530583025834+/-0.00185131 | -0.0383476167481+/-0.000411989 |
-| IByy | 3.16057153588+/-0.0784157 | 0.0661150239028+/-0.000719748 | 4.17307057545+/-0.0117686 | 0.717173648297+/-0.00313464 |
-| IBzz | 2.11901356663+/-0.0298571 | 0.0412005770312+/-9.67874e-05 | 1.90068912308+/-0.00957598 | 0.454729455765+/-0.00188651 |
-| IHxx | 0.298449129844+/-0.00312415 | 0.0484365700398+/-0.000176573 | 0.343873849682+/-0.00300081 | 0.176841419499+/-0.000824736 |
-| IHxz | -0.0382645474257+/-0.00662039 | -0.0101357414422+/-8.2389e-05 | -0.0918999164196+/-0.00137845 | -0.0273319802526+/-0.000575667 |
-| IHyy | 0.256625846195+/-0.00562575 | 0.0439003453284+/-0.000479509 | 0.339925043172+/-0.00401224 | 0.143620515828+/-0.00248162 |
-| IHzz | 0.0565633176261+/-0.00328677 | 0.0146854353763+/-5.0934e-05 | 0.10310836332+/-0.000713163 | 0.0446323582314+/-0.000309081 |
-| IGxx | - | - | 0.0497187764522+/-0.000174455 | - |
-| IGxz | - | - | 0.00493851583989+/-2.83091e-05 | - |
-| IGyy | - | - | 0.0174089850654+/-0.000197222 | - |
-| IGzz | - | - | 0.0621995279809+/-0.000224153 | - |
-| ISxx | - | - | 0.0827160331984+/-0.000291498 | - |
-| ISxz | - | - | -0.0350687985221+/-0.000126243 | - |
-| ISyy | - | - | 0.0930316861848+/-0.00108856 | - |
-| ISzz | - | - | 0.0228635034478+/-0.000125326 | - |
-";
+/// BicycleParameters 1.5.2's own results at full precision for the bicycles whose shipped files are
+/// missing or rounded (`data/bicycleparameters/computed-1.5.2.txt`, which says how they were made).
+const COMPUTED: &str = include_str!("data/bicycleparameters/computed-1.5.2.txt");
 
 #[test]
-fn the_other_bicycles_reproduce_bicycleparameters() {
-    let bikes = ["Balanceassistv1", "Gyro", "Rigidcl", "Stratos"];
-    let ours: Vec<MeasuredBenchmark> = bikes.iter().map(|b| computed(b)).collect();
-    let mut worst = [(0.0f64, 0.0f64); 4];
-    let mut names = 0;
-    for row in APPENDIX.lines().filter(|l| l.starts_with('|')) {
-        let cells: Vec<&str> = row.trim_matches('|').split('|').map(str::trim).collect();
-        let name = cells[0];
-        names += 1;
-        for (i, cell) in cells[1..].iter().enumerate() {
-            let computed = ours[i].get(name);
-            if *cell == "-" {
-                assert!(
-                    computed.is_none(),
-                    "{}: `{name}` is computed but BicycleParameters has none",
-                    bikes[i]
-                );
-                continue;
-            }
-            let x = computed.unwrap_or_else(|| panic!("{}: no `{name}` computed", bikes[i]));
-            let (value, std) = match cell.split_once("+/-") {
-                Some((v, s)) => (number(v), number(s)),
-                None => (number(cell.trim_end_matches("(exact)")), 0.0),
-            };
-            // Nominal values have 12 significant digits (or are exact as written); standard
-            // deviations 6, which round to 5e-6 relative.
-            let dv = relative(x.value(), value);
-            let ds = relative(x.std_dev(), std);
-            assert!(dv <= TOLERANCE, "{} {name}: {} vs {value} ({dv:e})", bikes[i], x.value());
-            assert!(ds <= 5.000001e-6, "{} {name} std: {} vs {std} ({ds:e})", bikes[i], x.std_dev());
-            worst[i] = (worst[i].0.max(dv), worst[i].1.max(ds));
+fn the_other_bicycles_reproduce_bicycleparameters_to_full_precision() {
+    let mut bikes = 0;
+    for line in COMPUTED.lines().filter(|l| !l.starts_with('#')) {
+        let (bike, values) = line.split_once(' ').unwrap();
+        let ours = computed(bike);
+        let mut names: Vec<&str> = Vec::new();
+        let (mut worst_value, mut worst_std) = (0.0f64, 0.0f64);
+        for item in values.split(' ') {
+            let (name, rest) = item.split_once('=').unwrap();
+            let (value, std) = rest.split_once('/').unwrap();
+            let x = ours.get(name).unwrap_or_else(|| panic!("{bike}: no `{name}` computed"));
+            let (dv, ds) = (relative(x.value(), number(value)), relative(x.std_dev(), number(std)));
+            assert!(dv <= TOLERANCE, "{bike} {name}: {} vs {value} ({dv:e})", x.value());
+            assert!(ds <= TOLERANCE, "{bike} {name} std: {} vs {std} ({ds:e})", x.std_dev());
+            (worst_value, worst_std) = (worst_value.max(dv), worst_std.max(ds));
+            names.push(name);
         }
+        let mut ours_names: Vec<&str> = ours.values.iter().map(|(n, _)| *n).collect();
+        ours_names.sort_unstable();
+        names.sort_unstable();
+        assert_eq!(ours_names, names, "{bike}: the same quantities");
+        eprintln!("{bike}: largest relative difference {worst_value:.1e} (nominal), {worst_std:.1e} (std)");
+        bikes += 1;
     }
-    assert_eq!(names, 45);
-    for (bike, (value, std)) in bikes.iter().zip(worst) {
-        eprintln!(
-            "{bike}: largest relative difference {value:.1e} (nominal), {std:.1e} (std, reference 6 digits)"
-        );
-    }
-    // Every value computed is in the table.
-    for (bike, ours) in bikes.iter().zip(&ours) {
-        for (name, _) in &ours.values {
-            assert!(APPENDIX.contains(&format!("| {name} |")), "{bike}: `{name}` is not in the appendix");
-        }
-    }
+    assert_eq!(bikes, 4);
 }
 
 /// Correlations and covariances from BicycleParameters 1.5.2 (brief, section 3.9).

@@ -223,6 +223,7 @@ fn with_its_arithmetic_every_pair_bicycleparameters_seats_is_its_add_rider() {
         {
             let (e, name) = worst(ours, theirs);
             assert!(e < 1e-9, "{rider} on {bicycle}, {what} {name}: relative difference {e:.1e}");
+            eprintln!("{rider} on {bicycle}, {what}: largest relative difference {e:.1e} ({name})");
         }
     }
 }
@@ -240,6 +241,7 @@ fn the_exact_model_differs_from_bicycleparameters_by_yeadons_slips() {
         }
     }
     assert!(largest > 1e-3 && largest < 0.05, "largest relative difference {largest}");
+    eprintln!("exact model against yeadon 2.0.1's arithmetic: largest relative difference {largest:.2e}");
 }
 
 #[test]
