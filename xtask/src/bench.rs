@@ -115,13 +115,15 @@ struct Runs {
 
 /// The measurements in table order: (key, label); ratios to the model's state derivative follow the
 /// numeric ones.
-const MEASURES: [(&str, &str); 11] = [
+const MEASURES: [(&str, &str); 13] = [
     ("derive", "derive (Kane's method)"),
     ("generate", "generate (derive + emit)"),
     ("baseline_pendulum", "  baseline: derive pendulum"),
     ("state_derivative", "state derivative"),
     ("linearize_eigenvalues", "linearise + eigenvalues"),
     ("sweep_1000", "sweep, 1,000 speeds"),
+    ("critical_speeds", "critical speeds"),
+    ("critical_speeds_scan", "  the same, scanned"),
     ("simulate_10s", "simulate 10 s, 1e-8"),
     ("control_one_speed", "rider: gains, loops, HQM"),
     ("control_100_speeds", "rider: HQM at 100 speeds"),
@@ -130,9 +132,11 @@ const MEASURES: [(&str, &str); 11] = [
 ];
 
 /// Figures also given in state derivatives of the same model, measured in the same rounds.
-const IN_STATE_DERIVATIVES: [&str; 6] = [
+const IN_STATE_DERIVATIVES: [&str; 8] = [
     "linearize_eigenvalues",
     "sweep_1000",
+    "critical_speeds",
+    "critical_speeds_scan",
     "simulate_10s",
     "control_one_speed",
     "control_100_speeds",

@@ -19,7 +19,9 @@ use bicycle::linear::upright;
 use bicycle::{commands, control};
 // Each model is measured with the chapter's set for it; a model not listed, with the first
 // built-in set that fits it.
-use bicycle::modes::{eigenvalues_at, linspace, speed_sweep, Vectors};
+use bicycle::modes::{
+    critical_speeds, critical_speeds_scanned, eigenvalues_at, linspace, speed_sweep, Vectors,
+};
 use bicycle::simulate::{simulate, SimulationConfig};
 use bicycle::system::CHAPTER_SETS as PARAMETERS;
 use bicycle::System;
@@ -82,11 +84,21 @@ fn measure_model(s: &System) {
     let sweep_once = || {
         black_box(speed_sweep(s, black_box(&speeds), Vectors::None).expect("a sweep from 0 to 10 m/s"));
     };
+    // The critical speeds up to 10 m/s: solved on the characteristic polynomial where the model
+    // has four states, else scanned (then the two rows are the same work); and the scan itself.
+    let critical = || {
+        black_box(critical_speeds(s, black_box(10.0)).expect("critical speeds"));
+    };
+    let critical_scan = || {
+        black_box(critical_speeds_scanned(s, black_box(10.0)).expect("critical speeds"));
+    };
     let mut runs: Vec<Run> = vec![
         Run::new("baseline_lu_13", FILL, lu_13()),
         Run::new("state_derivative", FILL, Box::new(one)),
         Run::new("linearize_eigenvalues", FILL, Box::new(eig)),
         Run::new("sweep_1000", Duration::ZERO, Box::new(sweep_once)),
+        Run::new("critical_speeds", FILL, Box::new(critical)),
+        Run::new("critical_speeds_scan", Duration::ZERO, Box::new(critical_scan)),
     ];
 
     // 5 m/s, or where the model is most stable if it is unstable there (a fall ends the run early).

@@ -377,6 +377,13 @@ impl SpeedPolynomial {
         Ok(fits.then_some(fitted))
     }
 
+    /// `A(v) = A0 + v A1 + v^2 A2`: the matrices `[A0, A1, A2]`.
+    pub fn monomial(&self) -> [DMatrix<f64>; 3] {
+        let [v0, v1, _] = self.nodes;
+        let [d0, d1, d2] = &self.differences;
+        [d0 - d1 * v0 + d2 * (v0 * v1), d1 - d2 * (v0 + v1), d2.clone()]
+    }
+
     /// `A(v)`, in Newton's form (stable for `v` between the nodes).
     pub fn at(&self, v: f64) -> DMatrix<f64> {
         let mut a = DMatrix::zeros(0, 0);

@@ -7,6 +7,7 @@
 mod architecture;
 mod bicycleparameters;
 mod components;
+mod critical;
 mod fuzz;
 mod measured;
 mod seated;

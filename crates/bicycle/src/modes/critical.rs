@@ -63,13 +63,13 @@ fn first_crossing(
 }
 
 /// Largest real part among oscillatory (`complex`) or real eigenvalues; `None` if there are none.
-fn largest_real_part(eigs: &[Complex<f64>], complex: bool) -> Option<f64> {
+pub(super) fn largest_real_part(eigs: &[Complex<f64>], complex: bool) -> Option<f64> {
     eigs.iter().filter(|z| (z.im != 0.0) == complex).map(|z| z.re).reduce(f64::max)
 }
 
 /// Positive once the unstable roots include an oscillatory pair (its frequency), negative (minus half
 /// the smallest gap) while the unstable roots are two or more real ones that have not met.
-fn unstable_pair_split(eigs: &[Complex<f64>]) -> Option<f64> {
+pub(super) fn unstable_pair_split(eigs: &[Complex<f64>]) -> Option<f64> {
     let frequency = eigs.iter().filter(|z| z.re > 0.0 && z.im != 0.0).map(|z| z.im.abs()).reduce(f64::max);
     if frequency.is_some() {
         return frequency;
@@ -79,13 +79,16 @@ fn unstable_pair_split(eigs: &[Complex<f64>]) -> Option<f64> {
     real.windows(2).map(|w| w[1] - w[0]).reduce(f64::min).map(|gap| -gap / 2.0)
 }
 
-/// Bifurcation, weave and capsize speeds, searched on `[0, max]` (bracketed on a 0.05 m/s grid, then
-/// bisected to machine precision), defined for any number of modes:
+/// Bifurcation, weave and capsize speeds on `[0, max]`, defined for any number of modes:
 /// - weave: the first speed where an oscillatory mode becomes stable (the largest real part of the
 ///   complex eigenvalues falls through zero);
 /// - bifurcation: below it, where the unstable real roots meet and become an oscillatory pair;
 /// - capsize: above the weave speed, where a real root becomes unstable (the largest real
 ///   eigenvalue rises through zero).
+///
+/// A four-state model whose `A` is quadratic in the speed (the Whipple bicycle) has them solved on
+/// its characteristic polynomial ([`super::hurwitz`]); any other is scanned
+/// ([`critical_speeds_scanned`]).
 pub fn critical_speeds(system: &System, max: f64) -> Result<CriticalSpeeds, BicycleError> {
     critical_speeds_with(system, max, &Silent)
 }
@@ -96,6 +99,24 @@ pub fn critical_speeds_with(
     max: f64,
     progress: &dyn Progress,
 ) -> Result<CriticalSpeeds, BicycleError> {
+    check_max(max)?;
+    if let Some(speeds) = super::hurwitz::critical_speeds(system, max)? {
+        progress.update("critical speeds", 3, 3);
+        return Ok(speeds);
+    }
+    scanned(system, max, progress)
+}
+
+/// The critical speeds by scanning the eigenvalues (bracketed on a 0.05 m/s grid, then bisected to
+/// machine precision), for any model: what [`critical_speeds`] does where the polynomial does not
+/// apply, and its check where it does.
+pub fn critical_speeds_scanned(system: &System, max: f64) -> Result<CriticalSpeeds, BicycleError> {
+    check_max(max)?;
+    scanned(system, max, &Silent)
+}
+
+/// The highest speed searched must be positive and within the speed limit.
+fn check_max(max: f64) -> Result<(), BicycleError> {
     if !max.is_finite() || max <= 0.0 {
         return Err(BicycleError::Limit {
             what: format!("the highest speed searched, {} m/s,", crate::report::number(max)),
@@ -108,6 +129,11 @@ pub fn critical_speeds_with(
             limit: format!("must be at most {} m/s", crate::limits::MAX_SPEED),
         });
     }
+    Ok(())
+}
+
+/// The scan of [`critical_speeds_scanned`], telling `progress`.
+fn scanned(system: &System, max: f64, progress: &dyn Progress) -> Result<CriticalSpeeds, BicycleError> {
     let grid = linspace(0.0, max, ((max / 0.05).ceil() as usize).max(1) + 1);
     let eigs = |v: f64| eigenvalues_at(system, v);
     progress.update("critical speeds", 0, 3);

@@ -6,11 +6,12 @@
 
 mod critical;
 mod grid;
+mod hurwitz;
 mod names;
 mod scheduler;
 mod sweep;
 
-pub use critical::{critical_speeds, critical_speeds_with, CriticalSpeeds};
+pub use critical::{critical_speeds, critical_speeds_scanned, critical_speeds_with, CriticalSpeeds};
 pub use grid::{linspace, parse_range, parse_vary};
 pub(crate) use names::short_doc;
 pub use names::{mode_names, whipple_modes, WhippleModes};
