@@ -318,8 +318,9 @@ pub fn load_spec(spec: &ParamSpec, model: Option<&ModelInfo>) -> Result<Paramete
             };
             if rules.as_deref() == Some("bicycleparameters") {
                 // Today's BicycleParameters seats riders built by yeadon 2.0.1, with its slips.
-                let emulation = yeadon::Emulation::Yeadon11To201;
-                rider = rider.clone().with_options(yeadon::Options { emulation, ..rider.options });
+                let options =
+                    yeadon::Options { emulation: yeadon::Emulation::Yeadon11To201, ..rider.options };
+                rider = rider.with_options(options);
             }
             Ok(components::seated_set_with(&geometry, &rider, &components, &seating, &spec.name())?)
         }

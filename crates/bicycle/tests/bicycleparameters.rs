@@ -149,6 +149,10 @@ fn a_riders_file_says_what_it_is_and_a_raw_measurement_file_is_its_bicycle() {
         "{err}"
     );
     let raw = format!("{}/data/bicycles/RigidMeasured.txt", env!("CARGO_MANIFEST_DIR"));
-    let (from_file, _) = (System::new("whipple", &raw, &[]).unwrap(), ());
+    let from_file = System::new("whipple", &raw, &[]).unwrap();
     assert_eq!(from_file.p(), System::new("whipple", "rigid", &[]).unwrap().p());
+    // Silver's raw file holds only its seating measurements: no bicycle, and the sentence says why.
+    let silver = format!("{}/data/bicycles/SilverMeasured.txt", env!("CARGO_MANIFEST_DIR"));
+    let err = System::new("whipple", &silver, &[]).unwrap_err().to_string();
+    assert!(err.starts_with(&format!("{silver}: it holds only seating measurements")), "{err}");
 }

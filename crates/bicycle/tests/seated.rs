@@ -240,7 +240,8 @@ fn the_exact_model_differs_from_bicycleparameters_by_yeadons_slips() {
             largest = largest.max(((ours[i] - alone[i]) / alone[i]).abs());
         }
     }
-    assert!(largest > 1e-3 && largest < 0.05, "largest relative difference {largest}");
+    // 2.05% (IBxx of Jason on the Balance Assist, as README's 2.0% for the Rigid).
+    assert!((largest - 0.0205).abs() < 5e-4, "largest relative difference {largest}");
     eprintln!("exact model against yeadon 2.0.1's arithmetic: largest relative difference {largest:.2e}");
 }
 
@@ -305,12 +306,10 @@ fn every_model_that_takes_a_rider_takes_one_on_a_measured_bicycle_from_files() {
         format!("{dir}/riders/JasonRigidYeadonCFG.txt"),
     );
     for model in ["whipple", "lean", "arms", "lateral+lean"] {
-        // From the files, the rider's configuration named: the built-in pair, to round-off.
+        // From the files, the rider's configuration named: the built-in pair, to the last bit.
         let files = bicycle::System::new(model, &format!("{bike}+{meas}+{cfg}"), &[]).unwrap();
         let builtin = bicycle::System::new(model, "rigid+jason", &[]).unwrap();
-        for (a, b) in files.p().iter().zip(builtin.p()) {
-            assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{model}: {a} vs {b}");
-        }
+        assert_eq!(files.p(), builtin.p(), "{model}");
     }
     // Without the configuration file the rider's file takes the default hunch.
     let set = load_parameters(&format!("{bike}+{meas}"), None).unwrap();

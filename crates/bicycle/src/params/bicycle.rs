@@ -35,10 +35,10 @@ use toml::{Table, Value};
 
 use super::benchmark::{benchmark_to_moore, check_benchmark, Benchmark, BENCHMARK_NAMES, CONVERSION};
 use super::error::{ParamError, Problem};
-use super::measured::{from_measurements, is_raw_measurement_text, MeasuredBenchmark, Measurements};
+use super::measured::{from_measurements, MeasuredBenchmark, Measurements};
 use super::moore_toml::measured_table;
 use super::set::ParameterSet;
-use super::text::parse_benchmark_text;
+use super::text::{is_raw_measurement_text, parse_benchmark_text};
 use crate::limits::clip;
 
 use crate::data::BUILTIN_BICYCLES;

@@ -113,7 +113,7 @@ impl ParameterSet {
         if is_toml {
             let chain = BaseLink::extend(chain, name_or_path)?;
             Self::from_toml_within(&text, name_or_path, &chain)
-        } else if measured::is_raw_measurement_text(&text) {
+        } else if text::is_raw_measurement_text(&text) {
             Ok(BicycleGeometry::load(name_or_path)?.moore_set())
         } else {
             Self::from_benchmark_text(&text, name_or_path)

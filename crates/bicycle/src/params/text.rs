@@ -31,11 +31,6 @@ const OPTIONAL_NAMES: [&str; 20] = [
 /// The front frame's values, in the order a part's follow (`mG, xG, zG, IGxx, IGyy, IGzz, IGxz`).
 const FRONT_FRAME: [&str; 7] = ["mH", "xH", "zH", "IHxx", "IHyy", "IHzz", "IHxz"];
 
-/// Names of BicycleParameters' raw measurement form (`RawData/<Bike>Measured.txt`) that no benchmark
-/// file has: rolled wheel distances and rotations, the pendulum rod, the seating geometry.
-const RAW_NAMES: [&str; 13] =
-    ["dF", "dR", "nF", "nR", "lP", "dP", "lst", "lsp", "lamst", "hbb", "lcs", "whb", "LhbF"];
-
 /// Names HumanControl's parameter files write that the benchmark values determine (checked) or the
 /// model does not take (ignored).
 const HUMANCONTROL_NAMES: [&str; 3] = ["v", "d1", "d3"];
@@ -46,6 +41,43 @@ const RIDER_NAMES: [&str; 8] = ["mB", "xB", "yB", "zB", "IBxx", "IByy", "IBzz", 
 /// Largest relative difference accepted between the front frame a file gives and the one its
 /// parts make: BicycleParameters writes twelve digits, which its own sums meet to 5e-12.
 const PARTS_TOLERANCE: f64 = 1e-9;
+
+/// Whether `name` belongs to BicycleParameters' raw measurement form (`RawData/<Bike>Measured.txt`)
+/// and to no benchmark file: rolled wheel distances, periods, hanging angles, the pendulum rod, the
+/// table measurements, the seating geometry.
+fn raw_only(name: &str) -> bool {
+    super::measured::is_known(name)
+        && !BENCHMARK_NAMES.contains(&name)
+        && !OPTIONAL_NAMES.contains(&name)
+        && !HUMANCONTROL_NAMES.contains(&name)
+}
+
+/// Whether `text` is a raw measurement file rather than a benchmark file: it gives a quantity only
+/// raw measurement files have (see [`raw_only`]).
+pub(crate) fn is_raw_measurement_text(text: &str) -> bool {
+    assignments(text).any(|a| a.is_ok_and(|(_, name, _)| raw_only(name)))
+}
+
+/// The `Name = value` lines of BicycleParameters' text forms (benchmark and raw measurement files),
+/// as `(line, name, value)`, blank lines and `#` comments skipped; a line that is not an assignment
+/// is `(line, problem)`.
+pub(crate) fn assignments(text: &str) -> impl Iterator<Item = Result<(usize, &str, &str), (usize, Problem)>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    text.lines().enumerate().filter_map(|(index, raw)| {
+        let line = index + 1;
+        let content = raw.split('#').next().unwrap_or("").trim();
+        if content.is_empty() {
+            return None;
+        }
+        let not_assignment = (line, Problem::NotAnAssignment { text: clip(content) });
+        let Some((name, value)) = content.split_once('=') else { return Some(Err(not_assignment)) };
+        let name = name.trim();
+        if name.is_empty() || name.contains(char::is_whitespace) {
+            return Some(Err(not_assignment));
+        }
+        Some(Ok((line, name, value)))
+    })
+}
 
 /// One `Name = value` entry of a benchmark file, with its line.
 pub(crate) struct Entry<'a> {
@@ -62,20 +94,9 @@ pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamEr
     let at = |line, problem| ParamError::AtLine { file: file.to_string(), line, problem };
     let mut entries: Vec<Entry> = Vec::new();
     let mut extras: Vec<Entry> = Vec::new();
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    for (index, raw) in text.lines().enumerate() {
-        let line = index + 1;
-        let content = raw.split('#').next().unwrap_or("").trim();
-        if content.is_empty() {
-            continue;
-        }
-        let not_assignment = || at(line, Problem::NotAnAssignment { text: clip(content) });
-        let (name, value) = content.split_once('=').ok_or_else(not_assignment)?;
-        let name = name.trim();
-        if name.is_empty() || name.contains(char::is_whitespace) {
-            return Err(not_assignment());
-        }
-        if RAW_NAMES.contains(&name) {
+    for assignment in assignments(text) {
+        let (line, name, value) = assignment.map_err(|(line, problem)| at(line, problem))?;
+        if raw_only(name) {
             let problem = Problem::RawMeasurements { name: name.to_string() };
             return Err(ParamError::AtLine { file: file.to_string(), line, problem });
         }

@@ -12,6 +12,7 @@
 use super::uncertain::Uncertain;
 use crate::limits::clip;
 use crate::params::error::{ParamError, Problem};
+use crate::params::text::assignments;
 
 /// One measured quantity: its name, value (averaged) and the line it is on.
 #[derive(Clone, Debug)]
@@ -38,19 +39,8 @@ impl Measurements {
     pub fn parse(text: &str, file: &str) -> Result<Measurements, ParamError> {
         let at = |line, problem| ParamError::AtLine { file: clip(file), line, problem };
         let mut entries: Vec<Measurement> = Vec::new();
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        for (index, raw) in text.lines().enumerate() {
-            let line = index + 1;
-            let content = raw.split('#').next().unwrap_or("").trim();
-            if content.is_empty() {
-                continue;
-            }
-            let not_assignment = || at(line, Problem::NotAnAssignment { text: clip(content) });
-            let (name, value) = content.split_once('=').ok_or_else(not_assignment)?;
-            let name = name.trim();
-            if name.is_empty() || name.contains(char::is_whitespace) {
-                return Err(not_assignment());
-            }
+        for assignment in assignments(text) {
+            let (line, name, value) = assignment.map_err(|(line, problem)| at(line, problem))?;
             if let Some(first) = entries.iter().find(|e| e.name == name) {
                 return Err(at(line, Problem::Duplicate { name: name.to_string(), first: first.line }));
             }

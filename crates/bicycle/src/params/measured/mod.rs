@@ -201,16 +201,6 @@ pub fn from_measurements(m: &Measurements) -> Result<MeasuredBenchmark, ParamErr
     Ok(measured)
 }
 
-/// Whether `text` is a raw measurement file rather than a benchmark file: it gives a quantity only
-/// raw measurements have (a pendulum period, a rolled wheel distance, the calibration rod).
-pub fn is_raw_measurement_text(text: &str) -> bool {
-    text.lines().any(|line| {
-        let name = line.split('#').next().unwrap_or("").split('=').next().unwrap_or("").trim();
-        let period = (name.starts_with("Tc") || name.starts_with("Tt")) && name.len() > 2;
-        period || ["dF", "dR", "nF", "nR", "mP", "lP", "dP"].contains(&name)
-    })
-}
-
 /// The quantities of `m` that the computation does not read: names that are not raw measurements,
 /// and numbered ones with no hanging angle of that number (`aB4` without `alphaB4`) or a compound
 /// period of another orientation than the first (`TcB2`). The accelerometer location (`ds1`,
