@@ -154,5 +154,6 @@ fn a_riders_file_says_what_it_is_and_a_raw_measurement_file_is_its_bicycle() {
     // Silver's raw file holds only its seating measurements: no bicycle, and the sentence says why.
     let silver = format!("{}/data/bicycles/SilverMeasured.txt", env!("CARGO_MANIFEST_DIR"));
     let err = System::new("whipple", &silver, &[]).unwrap_err().to_string();
-    assert!(err.starts_with(&format!("{silver}: it holds only seating measurements")), "{err}");
+    // (A long path is clipped in the message, so only its sentence is compared.)
+    assert!(err.contains(": it holds only seating measurements"), "{err}");
 }
