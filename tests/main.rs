@@ -17,6 +17,7 @@ mod nominal;
 mod reductions;
 mod responses;
 mod riders;
+mod sensitivity;
 mod simulate;
 
 use std::path::{Path, PathBuf};

@@ -12232,6 +12232,671 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 11],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 11];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 1213 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 100],
+    b_r: &mut [kane_runtime::Dual; 50],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let lam_ = p[26];
+    let d4 = p[27];
+    let d5 = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let l7 = p[31];
+    let l8 = p[32];
+    let mh = p[33];
+    let mj = p[34];
+    let ih11 = p[35];
+    let ih33 = p[37];
+    let ih31 = p[38];
+    let ij11 = p[39];
+    let ij33 = p[41];
+    let ij31 = p[42];
+    let k9 = p[43];
+    let c9 = p[44];
+    let k10 = p[45];
+    let c10 = p[46];
+    let k11 = p[47];
+    let c11 = p[48];
+    let stiffness_factor = p[49];
+    let damping_factor = p[50];
+    let bfr01 = p[51];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = x0 * x4 + x1 * x5;
+    let x7 = x0 * x5 - x1 * x4;
+    let x8 = d4 * x7;
+    let x9 = d4 * x6;
+    let x10 = d5 - l6;
+    let x11 = l1 * x0 + l2 * x1;
+    let x12 = rr - l2 * x0 + l1 * x1;
+    let x13 = d2 + l4;
+    let x14 = d3 + l3;
+    let x15 = d3 * x1;
+    let x16 = ic31 * x1;
+    let x17 = ic31 * x0;
+    let x18 = ie31 * x1;
+    let x19 = ih11 * x6;
+    let x20 = ih31 * x6;
+    let pr14 = mc * x11;
+    let pr5 = me * x14;
+    let pr4 = d3 * mf;
+    let x21 = pr5 + pr4;
+    let x22 = bfr01 - 1.0;
+    let x23 = ic33 * x0;
+    let x24 = ic11 * x1;
+    let x25 = ie33 + if11;
+    let x26 = ie31 * x0;
+    let x27 = ie33 * x0;
+    let x28 = ih11 * x7;
+    let x29 = ih31 * x7;
+    let x30 = if11 * x0;
+    let x31 = l8 * x6;
+    let x32 = x8 - l5 * x6 + l6 * x7;
+    let x33 = rr - x9 - l5 * x7 - l6 * x6;
+    let x34 = d1 + d3 + l3;
+    let x35 = x1 * x13 + x0 * x34;
+    let x36 = d1 + d3;
+    let x37 = x1 * x36;
+    let x38 = x2 + x0 * x36;
+    let x39 = d5 + l8;
+    let pr8 = l6 * mh;
+    let pr3 = mj * x39;
+    let x40 = pr8 + pr3;
+    let pr22 = bfr01 * x10;
+    let x41 = l8 + pr22;
+    let pr15 = me * x35;
+    let pr16 = mf * x38;
+    let x42 = ie11 * x1;
+    let x43 = x20 + x28;
+    let x44 = x29 + ih33 * x6;
+    let x45 = ij11 * x7;
+    let x46 = ij31 * x6;
+    let x47 = x45 + x46;
+    let x48 = ij31 * x7;
+    let x49 = ij33 * x6;
+    let x50 = x48 + x49;
+    let x51 = ij11 * x6;
+    let x52 = ij33 * x7;
+    let x53 = d3 - rf * x1;
+    let pr0 = g * mj;
+    let pr10 = x6 * pr0;
+    let x54 = l7 * pr10;
+    let x55 = rr - x0 * x13 + x1 * x34;
+    let x56 = rr - x3 + x37;
+    let x57 = d4 + l6;
+    let x58 = d4 + d5 + l8;
+    let x59 = x8 - l7 * x6 + l8 * x7 + d5 * x7;
+    let x60 = rr - x9 - l7 * x7 - x31 - d5 * x6;
+    let x61 = -(g * x40);
+    let upright_1 = mc + md + me + mf + mh + mj;
+    let upright_3 = id11 + if11 * x1.powi(2) + mc * x11.powi(2) - x1 * (x17 - x24)
+        - x1 * (x26 - x42) + x7 * x43 + x6 * x44 + x7 * x47 + x6 * x50
+        - x0 * (x16 + x18 - x23 - x27 - x30) + me * x35.powi(2) + mf * x38.powi(2)
+        + mh * x32.powi(2) + mj * x59.powi(2);
+    let pr20 = mh * x32;
+    let pr11 = mj * x59;
+    let upright_4 = x12 * pr14 + x6 * x43 + x6 * x47 - x7 * x44 - x7 * x50 - x33 * pr20
+        + x55 * pr15 + x56 * pr16 + x0 * (x17 - x24 + x26 - x42)
+        - x1 * (x16 + x18 - x23 - x27) - x60 * pr11;
+    let upright_5 = id11 + mc * x12.powi(2) + rr.powi(2) * md + x6 * (x19 - x29)
+        - x7 * (x20 - ih33 * x7) - x6 * (x48 - x51) - x7 * (x46 - x52)
+        + x0 * (ic11 * x0 + x16 + x18 + x30 + ie11 * x0)
+        + x1 * (x17 + ic33 * x1 + ie33 * x1 + if11 * x1 + x26) + me * x55.powi(2)
+        + mf * x56.powi(2) + mh * x33.powi(2) + mj * x60.powi(2);
+    let upright_7 = -(rf - rr + x3 - x37);
+    let upright_8 = -x38;
+    let upright_10 = -upright_7;
+    let upright_12 = rf + x3 - x37;
+    let x62 = 1.0 / rf;
+    let upright_16 = 1.0 / x38;
+    let upright_17 = upright_10 * upright_16;
+    let upright_19 = 1.0 / upright_8;
+    let x63 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x63;
+    let i0 = 1.0 / upright_20;
+    let upright_21 = rr * x62;
+    let upright_22 = -rr;
+    let upright_24 = -(x18 - x0 * x25 - x35 * pr5 - x38 * pr4);
+    let upright_25 = x1 * x25 + x26 + x55 * pr5 + x56 * pr4;
+    let upright_27 = -x53;
+    let upright_28 = upright_16 * upright_27;
+    let x64 = upright_24 + upright_3 * upright_28;
+    let upright_29 = i0 * (upright_25 + upright_4 * upright_28 + upright_17 * x64);
+    let upright_30 = x20 + x28 + x45 + x46 + x32 * pr8 + x59 * pr3;
+    let upright_31 = x19 - x29 - x48 + x51 - x60 * pr3 - x33 * pr8;
+    let upright_32 = i0 * (upright_31 + upright_17 * upright_30);
+    let pr9 = mj * x41;
+    let upright_33 = x45 + x46 + x59 * pr9;
+    let upright_34 = -(x48 - x51 + x60 * pr9);
+    let upright_35 = i0 * (upright_34 + upright_17 * upright_33);
+    let pr1 = l7 * x22;
+    let upright_36 = x48 + x49 + pr1 * pr11;
+    let pr21 = mj * x60;
+    let upright_37 = x46 - x52 - pr1 * pr21;
+    let upright_38 = i0 * (upright_37 + upright_17 * upright_36);
+    let upright_39 = pr14 - pr20 + pr15 + pr16 - pr11;
+    let x65 = mc * x12 + rr * md + mh * x33 + me * x55 + mf * x56 + pr21;
+    let upright_41 = u6 * upright_21;
+    let upright_42 = -(g
+        * (pr14 + pr15 + pr16
+            + mh * (x1 * (l5 * x5 + x4 * x57) + x0 * (l5 * x4 - x5 * x57))
+            + mj * (x1 * (l7 * x5 + x4 * x58) + x0 * (l7 * x4 - x5 * x58))));
+    let upright_43 = u6 * upright_22;
+    let upright_44 = ij33 + l7.powi(2) * mj * x22.powi(2);
+    let upright_45 = id22 + upright_1 * upright_22.powi(2) + if22 * upright_21.powi(2);
+    let upright_47 = ie33 + if11 + me * x14.powi(2) + d3.powi(2) * mf;
+    let upright_48 = upright_47 + upright_24 * upright_28 + upright_28 * x64;
+    let upright_49 = upright_48 - upright_20 * upright_29.powi(2);
+    let i1 = 1.0 / upright_49;
+    let pr12 = upright_20 * upright_29;
+    let upright_51 = i1 * (upright_28 * upright_36 - upright_38 * pr12);
+    let upright_52 = ih11 + ij11 + l6.powi(2) * mh + mj * x39.powi(2);
+    let upright_53 = i1 * (upright_28 * upright_30 - upright_32 * pr12);
+    let upright_54 = upright_52 - upright_20 * upright_32.powi(2)
+        - upright_49 * upright_53.powi(2);
+    let i2 = 1.0 / upright_54;
+    let upright_55 = ij31 + pr1 * pr3;
+    let pr23 = upright_20 * upright_32;
+    let pr25 = upright_49 * upright_51;
+    let upright_57 = i2 * (upright_55 - upright_38 * pr23 - upright_53 * pr25);
+    let upright_58 = ij11 + mj * x41.powi(2);
+    let upright_59 = i1 * (upright_28 * upright_33 - upright_35 * pr12);
+    let upright_60 = ij11 + x41 * pr3;
+    let upright_61 = i2
+        * (upright_60 - upright_35 * pr23 - upright_49 * upright_53 * upright_59);
+    let upright_62 = upright_58 - upright_20 * upright_35.powi(2)
+        - upright_49 * upright_59.powi(2) - upright_54 * upright_61.powi(2);
+    let i3 = 1.0 / upright_62;
+    let upright_63 = ij31 + pr1 * pr9;
+    let upright_65 = i3
+        * (upright_63 - upright_20 * upright_35 * upright_38 - upright_59 * pr25
+            - upright_54 * upright_57 * upright_61);
+    let upright_66 = upright_44 - upright_20 * upright_38.powi(2)
+        - upright_49 * upright_51.powi(2) - upright_54 * upright_57.powi(2)
+        - upright_62 * upright_65.powi(2);
+    let i4 = 1.0 / upright_66;
+    let upright_67 = -(mj * pr1);
+    let upright_69 = -x40;
+    let upright_70 = -pr9;
+    let upright_73 = -(rf - rr - d1 * x1 + x3 - x15);
+    let upright_81 = -(upright_19 * upright_73);
+    let upright_88 = -(upright_19 * x53);
+    let upright_90 = g * x65;
+    let upright_91 = upright_90 + upright_42 * upright_81;
+    let pr26 = pr0 * pr1;
+    let upright_96 = -pr26;
+    let upright_97 = g * pr4 + g * pr5;
+    let upright_98 = upright_97 + upright_42 * upright_88 - upright_29 * upright_91;
+    let upright_100 = x61 - upright_32 * upright_91 - upright_53 * upright_98;
+    let upright_101 = -(x41 * pr0);
+    let upright_102 = upright_101 - upright_35 * upright_91 - upright_59 * upright_98
+        - upright_61 * upright_100;
+    let upright_103 = upright_96 - upright_38 * upright_91 - upright_51 * upright_98
+        - upright_57 * upright_100 - upright_65 * upright_102;
+    let upright_104 = upright_103 * i4;
+    let upright_105 = upright_102 * i3 - upright_65 * upright_104;
+    let upright_106 = upright_100 * i2 - upright_57 * upright_104
+        - upright_61 * upright_105;
+    let upright_107 = upright_98 * i1 - upright_51 * upright_104
+        - upright_59 * upright_105 - upright_53 * upright_106;
+    let upright_108 = upright_91 * i0 - upright_38 * upright_104
+        - upright_35 * upright_105 - upright_32 * upright_106 - upright_29 * upright_107;
+    let pr13 = rf * x0;
+    let upright_119 = x62 * pr13;
+    let upright_122 = -(upright_19 * x53);
+    let upright_123 = -(rr * upright_119);
+    let upright_124 = upright_16 * upright_123;
+    let upright_128 = x15 - rf * x1.powi(2);
+    let upright_134 = -(upright_19 * upright_128);
+    let upright_135 = u6 * upright_124;
+    let pr2 = if22 * upright_41;
+    let pr6 = x1 * pr2;
+    let pr7 = u6 * id22;
+    let x66 = x1 * pr7 + pr6;
+    let x67 = x0 * x66;
+    let x68 = x0 * pr2;
+    let pr18 = x0 * pr7;
+    let x69 = x67 - x1 * pr18 - x0 * pr6;
+    let upright_136 = upright_135 * x69;
+    let x70 = pr18 + x68;
+    let x71 = x0 * x70;
+    let x72 = x1 * x66 + x71;
+    let upright_137 = g * x21 + upright_135 * x72;
+    let x73 = -(upright_43 * upright_135);
+    let upright_140 = -x73;
+    let upright_141 = x73 + upright_140;
+    let upright_142 = upright_16 * upright_141;
+    let upright_143 = -x73;
+    let x74 = x65 + upright_17 * upright_39;
+    let upright_144 = upright_17 * upright_136 + upright_137 + upright_42 * upright_122
+        - x63 * upright_142 - upright_143 * x74;
+    let pr17 = g * x1;
+    let upright_149 = pr5 * pr17 + pr4 * pr17 + upright_135 * pr6;
+    let x75 = x21 + upright_28 * upright_39;
+    let upright_150 = upright_28 * upright_136 + upright_149 + upright_42 * upright_134
+        - x64 * upright_142 - upright_143 * x75 - upright_29 * upright_144;
+    let upright_151 = -(upright_30 * upright_142 + upright_69 * upright_143
+        + upright_32 * upright_144 + upright_53 * upright_150);
+    let upright_152 = -(upright_33 * upright_142 + upright_70 * upright_143
+        + upright_35 * upright_144 + upright_59 * upright_150
+        + upright_61 * upright_151);
+    let upright_153 = -(upright_36 * upright_142 + upright_67 * upright_143
+        + upright_38 * upright_144 + upright_51 * upright_150 + upright_57 * upright_151
+        + upright_65 * upright_152);
+    let upright_154 = upright_153 * i4;
+    let upright_155 = upright_152 * i3 - upright_65 * upright_154;
+    let upright_156 = upright_151 * i2 - upright_57 * upright_154
+        - upright_61 * upright_155;
+    let upright_157 = upright_150 * i1 - upright_51 * upright_154
+        - upright_59 * upright_155 - upright_53 * upright_156;
+    let upright_158 = upright_144 * i0 - upright_38 * upright_154
+        - upright_35 * upright_155 - upright_32 * upright_156 - upright_29 * upright_157;
+    let x76 = -(pr1 * pr10);
+    let upright_175 = -(upright_29 * x61);
+    let upright_176 = -(d5.powi(2) * k9 * stiffness_factor + g * (x6 * pr8 + x6 * pr3));
+    let upright_177 = upright_176 - upright_32 * x61 - upright_53 * upright_175;
+    let upright_178 = -((x31 + x6 * pr22) * pr0);
+    let upright_179 = upright_178 - upright_35 * x61 - upright_59 * upright_175
+        - upright_61 * upright_177;
+    let upright_180 = x76 - upright_38 * x61 - upright_51 * upright_175
+        - upright_57 * upright_177 - upright_65 * upright_179;
+    let upright_181 = upright_180 * i4;
+    let upright_182 = upright_179 * i3 - upright_65 * upright_181;
+    let upright_183 = upright_177 * i2 - upright_57 * upright_181
+        - upright_61 * upright_182;
+    let upright_184 = upright_175 * i1 - upright_51 * upright_181
+        - upright_59 * upright_182 - upright_53 * upright_183;
+    let upright_185 = x61 * i0 - upright_38 * upright_181 - upright_35 * upright_182
+        - upright_32 * upright_183 - upright_29 * upright_184;
+    let upright_196 = -(l8 * pr0);
+    let upright_202 = -(upright_29 * upright_196);
+    let pr19 = l8 * pr10;
+    let upright_203 = -pr19;
+    let upright_204 = upright_203 - upright_32 * upright_196 - upright_53 * upright_202;
+    let upright_205 = -(k10 * stiffness_factor + pr19);
+    let upright_206 = upright_205 - upright_35 * upright_196 - upright_59 * upright_202
+        - upright_61 * upright_204;
+    let upright_207 = x76 - upright_38 * upright_196 - upright_51 * upright_202
+        - upright_57 * upright_204 - upright_65 * upright_206;
+    let upright_208 = upright_207 * i4;
+    let upright_209 = upright_206 * i3 - upright_65 * upright_208;
+    let upright_210 = upright_204 * i2 - upright_57 * upright_208
+        - upright_61 * upright_209;
+    let upright_211 = upright_202 * i1 - upright_51 * upright_208
+        - upright_59 * upright_209 - upright_53 * upright_210;
+    let upright_212 = upright_196 * i0 - upright_38 * upright_208
+        - upright_35 * upright_209 - upright_32 * upright_210 - upright_29 * upright_211;
+    let upright_223 = l7 * pr0;
+    let upright_228 = -(k11 * stiffness_factor - x7 * pr26);
+    let upright_229 = -(upright_29 * upright_223);
+    let upright_231 = x54 - upright_32 * upright_223 - upright_53 * upright_229;
+    let upright_233 = x54 - upright_35 * upright_223 - upright_59 * upright_229
+        - upright_61 * upright_231;
+    let upright_234 = upright_228 - upright_38 * upright_223 - upright_51 * upright_229
+        - upright_57 * upright_231 - upright_65 * upright_233;
+    let upright_235 = upright_234 * i4;
+    let upright_236 = upright_233 * i3 - upright_65 * upright_235;
+    let upright_237 = upright_231 * i2 - upright_57 * upright_235
+        - upright_61 * upright_236;
+    let upright_238 = upright_229 * i1 - upright_51 * upright_235
+        - upright_59 * upright_236 - upright_53 * upright_237;
+    let upright_239 = upright_223 * i0 - upright_38 * upright_235
+        - upright_35 * upright_236 - upright_32 * upright_237 - upright_29 * upright_238;
+    let upright_240 = -(x71 - upright_17 * x69 + x1.powi(2) * pr7 + x1.powi(2) * pr2);
+    let upright_241 = x67 + upright_17 * x72 - x1 * x70;
+    let x77 = -(upright_17 * upright_43);
+    let upright_244 = -x77;
+    let upright_245 = x77 + upright_244;
+    let upright_246 = upright_16 * upright_245;
+    let upright_247 = -x77;
+    let upright_248 = upright_17 * upright_240 + upright_241 - x63 * upright_246
+        - x74 * upright_247;
+    let upright_249 = -(x68 - upright_17 * pr6);
+    let upright_250 = upright_28 * upright_240 + upright_249 - x64 * upright_246
+        - x75 * upright_247 - upright_29 * upright_248;
+    let upright_251 = -(upright_30 * upright_246 + upright_69 * upright_247
+        + upright_32 * upright_248 + upright_53 * upright_250);
+    let upright_252 = -(upright_33 * upright_246 + upright_70 * upright_247
+        + upright_35 * upright_248 + upright_59 * upright_250
+        + upright_61 * upright_251);
+    let upright_253 = -(upright_36 * upright_246 + upright_67 * upright_247
+        + upright_38 * upright_248 + upright_51 * upright_250 + upright_57 * upright_251
+        + upright_65 * upright_252);
+    let upright_254 = upright_253 * i4;
+    let upright_255 = upright_252 * i3 - upright_65 * upright_254;
+    let upright_256 = upright_251 * i2 - upright_57 * upright_254
+        - upright_61 * upright_255;
+    let upright_257 = upright_250 * i1 - upright_51 * upright_254
+        - upright_59 * upright_255 - upright_53 * upright_256;
+    let upright_258 = upright_248 * i0 - upright_38 * upright_254
+        - upright_35 * upright_255 - upright_32 * upright_256 - upright_29 * upright_257;
+    let upright_259 = -(pr6 - upright_28 * x69);
+    let upright_260 = x68 + upright_28 * x72;
+    let pr24 = upright_28 * upright_43;
+    let upright_261 = -pr24;
+    let upright_262 = -(pr24 - upright_41 * pr13);
+    let upright_263 = -upright_262;
+    let upright_264 = upright_261 + upright_263;
+    let upright_265 = upright_16 * upright_264;
+    let upright_266 = -upright_261;
+    let upright_267 = upright_17 * upright_259 + upright_260 - x63 * upright_265
+        - x74 * upright_266;
+    let upright_268 = upright_28 * pr6;
+    let upright_269 = upright_28 * upright_259 + upright_268 - x64 * upright_265
+        - x75 * upright_266 - upright_29 * upright_267;
+    let upright_270 = -(upright_30 * upright_265 + upright_69 * upright_266
+        + upright_32 * upright_267 + upright_53 * upright_269);
+    let upright_271 = -(upright_33 * upright_265 + upright_70 * upright_266
+        + upright_35 * upright_267 + upright_59 * upright_269
+        + upright_61 * upright_270);
+    let upright_272 = -(upright_36 * upright_265 + upright_67 * upright_266
+        + upright_38 * upright_267 + upright_51 * upright_269 + upright_57 * upright_270
+        + upright_65 * upright_271);
+    let upright_273 = upright_272 * i4;
+    let upright_274 = upright_271 * i3 - upright_65 * upright_273;
+    let upright_275 = upright_270 * i2 - upright_57 * upright_273
+        - upright_61 * upright_274;
+    let upright_276 = upright_269 * i1 - upright_51 * upright_273
+        - upright_59 * upright_274 - upright_53 * upright_275;
+    let upright_277 = upright_267 * i0 - upright_38 * upright_273
+        - upright_35 * upright_274 - upright_32 * upright_275 - upright_29 * upright_276;
+    let upright_278 = -(d5.powi(2) * c9 * damping_factor);
+    let upright_279 = -(upright_61 * upright_278);
+    let upright_280 = -(upright_57 * upright_278 + upright_65 * upright_279);
+    let upright_281 = upright_280 * i4;
+    let upright_282 = upright_279 * i3 - upright_65 * upright_281;
+    let upright_283 = upright_278 * i2 - upright_57 * upright_281
+        - upright_61 * upright_282;
+    let upright_284 = -(upright_51 * upright_281 + upright_59 * upright_282
+        + upright_53 * upright_283);
+    let upright_285 = -(upright_38 * upright_281 + upright_35 * upright_282
+        + upright_32 * upright_283 + upright_29 * upright_284);
+    let upright_286 = -(c10 * damping_factor);
+    let upright_287 = -(upright_65 * upright_286);
+    let upright_288 = upright_287 * i4;
+    let upright_289 = upright_286 * i3 - upright_65 * upright_288;
+    let upright_290 = -(upright_57 * upright_288 + upright_61 * upright_289);
+    let upright_291 = -(upright_51 * upright_288 + upright_59 * upright_289
+        + upright_53 * upright_290);
+    let upright_292 = -(upright_38 * upright_288 + upright_35 * upright_289
+        + upright_32 * upright_290 + upright_29 * upright_291);
+    let upright_293 = -(c11 * damping_factor);
+    let upright_294 = upright_293 * i4;
+    let upright_295 = -(upright_65 * upright_294);
+    let upright_296 = -(upright_57 * upright_294 + upright_61 * upright_295);
+    let upright_297 = -(upright_51 * upright_294 + upright_59 * upright_295
+        + upright_53 * upright_296);
+    let upright_298 = -(upright_38 * upright_294 + upright_35 * upright_295
+        + upright_32 * upright_296 + upright_29 * upright_297);
+    let upright_299 = -upright_29;
+    let upright_300 = -(upright_32 + upright_53 * upright_299);
+    let upright_301 = -(upright_35 + upright_59 * upright_299
+        + upright_61 * upright_300);
+    let upright_302 = -(upright_38 + upright_51 * upright_299 + upright_57 * upright_300
+        + upright_65 * upright_301);
+    let upright_303 = upright_302 * i4;
+    let upright_304 = upright_301 * i3 - upright_65 * upright_303;
+    let upright_305 = upright_300 * i2 - upright_57 * upright_303
+        - upright_61 * upright_304;
+    let upright_306 = upright_299 * i1 - upright_51 * upright_303
+        - upright_59 * upright_304 - upright_53 * upright_305;
+    let upright_307 = i0 - upright_38 * upright_303 - upright_35 * upright_304
+        - upright_32 * upright_305 - upright_29 * upright_306;
+    let upright_308 = -upright_53;
+    let upright_309 = -(upright_59 + upright_61 * upright_308);
+    let upright_310 = -(upright_51 + upright_57 * upright_308
+        + upright_65 * upright_309);
+    let upright_311 = upright_310 * i4;
+    let upright_312 = upright_309 * i3 - upright_65 * upright_311;
+    let upright_313 = upright_308 * i2 - upright_57 * upright_311
+        - upright_61 * upright_312;
+    let upright_314 = i1 - upright_51 * upright_311 - upright_59 * upright_312
+        - upright_53 * upright_313;
+    let upright_315 = -(upright_38 * upright_311 + upright_35 * upright_312
+        + upright_32 * upright_313 + upright_29 * upright_314);
+    let upright_316 = -upright_61;
+    let upright_317 = -(upright_57 + upright_65 * upright_316);
+    let upright_318 = upright_317 * i4;
+    let upright_319 = upright_316 * i3 - upright_65 * upright_318;
+    let upright_320 = i2 - upright_57 * upright_318 - upright_61 * upright_319;
+    let upright_321 = -(upright_51 * upright_318 + upright_59 * upright_319
+        + upright_53 * upright_320);
+    let upright_322 = -(upright_38 * upright_318 + upright_35 * upright_319
+        + upright_32 * upright_320 + upright_29 * upright_321);
+    let upright_323 = -upright_65;
+    let upright_324 = upright_323 * i4;
+    let upright_325 = i3 - upright_65 * upright_324;
+    let upright_326 = -(upright_57 * upright_324 + upright_61 * upright_325);
+    let upright_327 = -(upright_51 * upright_324 + upright_59 * upright_325
+        + upright_53 * upright_326);
+    let upright_328 = -(upright_38 * upright_324 + upright_35 * upright_325
+        + upright_32 * upright_326 + upright_29 * upright_327);
+    let upright_330 = -(upright_65 * i4);
+    let upright_331 = -(upright_57 * i4 + upright_61 * upright_330);
+    let upright_332 = -(upright_51 * i4 + upright_59 * upright_330
+        + upright_53 * upright_331);
+    let upright_333 = -(upright_38 * i4 + upright_35 * upright_330
+        + upright_32 * upright_331 + upright_29 * upright_332);
+    *a_r = [kane_runtime::Dual::ZERO; 100];
+    // A[0][5]
+    a_r[5] = kane_runtime::Dual::constant(1.0);
+    // A[1][6]
+    a_r[16] = kane_runtime::Dual::constant(1.0);
+    // A[2][7]
+    a_r[27] = kane_runtime::Dual::constant(1.0);
+    // A[3][8]
+    a_r[38] = kane_runtime::Dual::constant(1.0);
+    // A[4][9]
+    a_r[49] = kane_runtime::Dual::constant(1.0);
+    // A[5][0]
+    a_r[50] = upright_108;
+    // A[5][1]
+    a_r[51] = upright_158;
+    // A[5][2]
+    a_r[52] = upright_185;
+    // A[5][3]
+    a_r[53] = upright_212;
+    // A[5][4]
+    a_r[54] = upright_239;
+    // A[5][5]
+    a_r[55] = upright_258;
+    // A[5][6]
+    a_r[56] = upright_277;
+    // A[5][7]
+    a_r[57] = upright_285;
+    // A[5][8]
+    a_r[58] = upright_292;
+    // A[5][9]
+    a_r[59] = upright_298;
+    // A[6][0]
+    a_r[60] = upright_107;
+    // A[6][1]
+    a_r[61] = upright_157;
+    // A[6][2]
+    a_r[62] = upright_184;
+    // A[6][3]
+    a_r[63] = upright_211;
+    // A[6][4]
+    a_r[64] = upright_238;
+    // A[6][5]
+    a_r[65] = upright_257;
+    // A[6][6]
+    a_r[66] = upright_276;
+    // A[6][7]
+    a_r[67] = upright_284;
+    // A[6][8]
+    a_r[68] = upright_291;
+    // A[6][9]
+    a_r[69] = upright_297;
+    // A[7][0]
+    a_r[70] = upright_106;
+    // A[7][1]
+    a_r[71] = upright_156;
+    // A[7][2]
+    a_r[72] = upright_183;
+    // A[7][3]
+    a_r[73] = upright_210;
+    // A[7][4]
+    a_r[74] = upright_237;
+    // A[7][5]
+    a_r[75] = upright_256;
+    // A[7][6]
+    a_r[76] = upright_275;
+    // A[7][7]
+    a_r[77] = upright_283;
+    // A[7][8]
+    a_r[78] = upright_290;
+    // A[7][9]
+    a_r[79] = upright_296;
+    // A[8][0]
+    a_r[80] = upright_105;
+    // A[8][1]
+    a_r[81] = upright_155;
+    // A[8][2]
+    a_r[82] = upright_182;
+    // A[8][3]
+    a_r[83] = upright_209;
+    // A[8][4]
+    a_r[84] = upright_236;
+    // A[8][5]
+    a_r[85] = upright_255;
+    // A[8][6]
+    a_r[86] = upright_274;
+    // A[8][7]
+    a_r[87] = upright_282;
+    // A[8][8]
+    a_r[88] = upright_289;
+    // A[8][9]
+    a_r[89] = upright_295;
+    // A[9][0]
+    a_r[90] = upright_104;
+    // A[9][1]
+    a_r[91] = upright_154;
+    // A[9][2]
+    a_r[92] = upright_181;
+    // A[9][3]
+    a_r[93] = upright_208;
+    // A[9][4]
+    a_r[94] = upright_235;
+    // A[9][5]
+    a_r[95] = upright_254;
+    // A[9][6]
+    a_r[96] = upright_273;
+    // A[9][7]
+    a_r[97] = upright_281;
+    // A[9][8]
+    a_r[98] = upright_288;
+    // A[9][9]
+    a_r[99] = upright_294;
+    *b_r = [kane_runtime::Dual::ZERO; 50];
+    // B[5][0]
+    b_r[25] = upright_307;
+    // B[5][1]
+    b_r[26] = upright_315;
+    // B[5][2]
+    b_r[27] = upright_322;
+    // B[5][3]
+    b_r[28] = upright_328;
+    // B[5][4]
+    b_r[29] = upright_333;
+    // B[6][0]
+    b_r[30] = upright_306;
+    // B[6][1]
+    b_r[31] = upright_314;
+    // B[6][2]
+    b_r[32] = upright_321;
+    // B[6][3]
+    b_r[33] = upright_327;
+    // B[6][4]
+    b_r[34] = upright_332;
+    // B[7][0]
+    b_r[35] = upright_305;
+    // B[7][1]
+    b_r[36] = upright_313;
+    // B[7][2]
+    b_r[37] = upright_320;
+    // B[7][3]
+    b_r[38] = upright_326;
+    // B[7][4]
+    b_r[39] = upright_331;
+    // B[8][0]
+    b_r[40] = upright_304;
+    // B[8][1]
+    b_r[41] = upright_312;
+    // B[8][2]
+    b_r[42] = upright_319;
+    // B[8][3]
+    b_r[43] = upright_325;
+    // B[8][4]
+    b_r[44] = upright_330;
+    // B[9][0]
+    b_r[45] = upright_303;
+    // B[9][1]
+    b_r[46] = upright_311;
+    // B[9][2]
+    b_r[47] = upright_318;
+    // B[9][3]
+    b_r[48] = upright_324;
+    // B[9][4]
+    b_r[49] = i4;
+}
 /// The `flexible_rider` model: The Whipple bicycle with the de Lorenzo flexible rider: lower body leaning on a foot pivot with a lateral seat spring, upper body leaning and twisting at the hip (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct FlexibleRider;
@@ -12515,6 +13180,24 @@ impl Model for FlexibleRider {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -12536,5 +13219,29 @@ impl Model for FlexibleRider {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (
+            a_r,
+            b_r,
+        ): (&mut [kane_runtime::Dual; 100], &mut [kane_runtime::Dual; 50]) = (a_r, b_r);
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

@@ -6992,6 +6992,267 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 9],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 9];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 430 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 16],
+    b_r: &mut [kane_runtime::Dual; 8],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg = p[26];
+    let ig11 = p[27];
+    let ig22 = p[28];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = rr - l2 * x0 + l1 * x1;
+    let x6 = d2 + l4;
+    let x7 = d3 + l3;
+    let x8 = d3 * x1;
+    let x9 = ic31 * x1;
+    let x10 = ic31 * x0;
+    let x11 = ie31 * x1;
+    let pr7 = mc * x4;
+    let x12 = mf + mg;
+    let pr3 = me * x7;
+    let pr4 = d3 * x12;
+    let x13 = pr4 + pr3;
+    let x14 = mc * x5;
+    let x15 = rr * md;
+    let x16 = ic33 * x0;
+    let x17 = ic11 * x1;
+    let x18 = if11 + ig11;
+    let x19 = x0 * x18;
+    let x20 = x1 * x18;
+    let x21 = ie33 + if11 + ig11;
+    let x22 = ie31 * x0;
+    let x23 = ie33 * x0;
+    let x24 = d1 + d3 + l3;
+    let x25 = x1 * x6 + x0 * x24;
+    let x26 = d1 + d3;
+    let x27 = x1 * x26;
+    let x28 = x2 + x0 * x26;
+    let pr8 = me * x25;
+    let x29 = ie11 * x1;
+    let x30 = d3 - rf * x1;
+    let x31 = rr - x0 * x6 + x1 * x24;
+    let x32 = rr - x3 + x27;
+    let x33 = me * x31;
+    let upright_1 = mc + md + me + mf + mg;
+    let upright_3 = id11 + if11 * x1.powi(2) + x1.powi(2) * ig11 + mc * x4.powi(2)
+        - x1 * (x10 - x17) - x1 * (x22 - x29) - x0 * (x9 + x11 - x16 - x19 - x23)
+        + me * x25.powi(2) + mf * x28.powi(2) + mg * x28.powi(2);
+    let pr9 = mf * x28;
+    let pr10 = mg * x28;
+    let upright_4 = x5 * pr7 + x31 * pr8 + x32 * pr9 + x32 * pr10
+        - x1 * (x9 + x11 - x16 - x23)
+        + x0 * (x10 - if11 * x1 - x1 * ig11 - x17 + x20 + x22 - x29);
+    let upright_5 = id11 + mc * x5.powi(2) + rr.powi(2) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x19 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + x20 + x22) + me * x31.powi(2)
+        + mf * x32.powi(2) + mg * x32.powi(2);
+    let upright_8 = if22 + ig22;
+    let upright_9 = -(rf - rr + x3 - x27);
+    let upright_10 = -x28;
+    let upright_12 = -upright_9;
+    let upright_14 = rf + x3 - x27;
+    let x34 = 1.0 / rf;
+    let upright_18 = 1.0 / x28;
+    let upright_19 = upright_12 * upright_18;
+    let upright_21 = 1.0 / upright_10;
+    let x35 = upright_4 + upright_3 * upright_19;
+    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x35;
+    let i0 = 1.0 / upright_22;
+    let upright_23 = rr * x34;
+    let upright_24 = -rr;
+    let upright_26 = -(x11 - x0 * x21 - x25 * pr3 - x28 * pr4);
+    let upright_27 = x1 * x21 + x22 + x32 * pr4 + x31 * pr3;
+    let upright_29 = -x30;
+    let upright_30 = upright_18 * upright_29;
+    let x36 = upright_26 + upright_3 * upright_30;
+    let upright_31 = i0 * (upright_27 + upright_4 * upright_30 + upright_19 * x36);
+    let upright_32 = pr7 + pr8 + pr9 + pr10;
+    let upright_33 = x14 + x15 + x33 + x12 * x32;
+    let upright_34 = u6 * upright_23;
+    let x37 = u9 + upright_34;
+    let upright_35 = -(g * (pr7 + pr8 + x12 * x28));
+    let upright_36 = u6 * upright_24;
+    let upright_37 = id22 + upright_1 * upright_24.powi(2)
+        + upright_8 * upright_23.powi(2);
+    let upright_38 = 1.0 / upright_37;
+    let upright_39 = ig22 * upright_23 * upright_38;
+    let upright_40 = ie33 + if11 + ig11 + me * x7.powi(2) + d3.powi(2) * x12;
+    let upright_41 = upright_40 + upright_26 * upright_30 + upright_30 * x36;
+    let upright_42 = upright_41 - upright_22 * upright_31.powi(2);
+    let i1 = 1.0 / upright_42;
+    let upright_44 = ig22 - upright_37 * upright_39.powi(2);
+    let upright_49 = -(rf - rr - d1 * x1 + x3 - x8);
+    let upright_57 = -(upright_21 * upright_49);
+    let upright_64 = -(upright_21 * x30);
+    let upright_67 = g * (x14 + x15 + x33 + mf * x32 + mg * x32);
+    let upright_68 = upright_67 + upright_35 * upright_57;
+    let upright_71 = g * x13;
+    let upright_72 = upright_71 + upright_35 * upright_64 - upright_31 * upright_68;
+    let upright_73 = upright_72 * i1;
+    let upright_74 = upright_68 * i0 - upright_31 * upright_73;
+    let pr6 = rf * x0;
+    let upright_85 = x34 * pr6;
+    let upright_88 = -(upright_21 * x30);
+    let upright_89 = -(rr * upright_85);
+    let upright_90 = upright_18 * upright_89;
+    let upright_94 = x8 - rf * x1.powi(2);
+    let upright_100 = -(upright_21 * upright_94);
+    let upright_104 = u6 * upright_90;
+    let pr0 = if22 * upright_34;
+    let x38 = x1 * pr0;
+    let pr1 = ig22 * x37;
+    let x39 = x1 * pr1;
+    let pr2 = u6 * id22;
+    let x40 = x1 * pr2 + x38 + x39;
+    let x41 = x0 * x40;
+    let x42 = x0 * pr0;
+    let x43 = x0 * pr1;
+    let pr5 = x0 * x1;
+    let x44 = x41 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_105 = upright_104 * x44;
+    let x45 = x0 * pr2 + x42 + x43;
+    let x46 = x0 * x45;
+    let x47 = x1 * x40 + x46;
+    let upright_106 = upright_104 * x47 + g * (pr3 + d3 * mf + d3 * mg);
+    let x48 = -(upright_36 * upright_104);
+    let upright_109 = -x48;
+    let upright_110 = x48 + upright_109;
+    let upright_111 = upright_18 * upright_110;
+    let upright_112 = -x48;
+    let x49 = upright_33 + upright_19 * upright_32;
+    let upright_113 = upright_19 * upright_105 + upright_106 + upright_35 * upright_88
+        - x35 * upright_111 - upright_112 * x49;
+    let x50 = x38 + x39;
+    let upright_116 = upright_104 * x50 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+    let x51 = x13 + upright_30 * upright_32;
+    let upright_117 = upright_30 * upright_105 + upright_116 + upright_35 * upright_100
+        - x36 * upright_111 - upright_112 * x51 - upright_31 * upright_113;
+    let upright_118 = upright_117 * i1;
+    let upright_119 = upright_113 * i0 - upright_31 * upright_118;
+    let upright_120 = -(x46 - upright_19 * x44 + x1.powi(2) * pr2 + x1.powi(2) * pr0
+        + x1.powi(2) * pr1);
+    let upright_121 = x41 + upright_19 * x47 - x1 * x45;
+    let x52 = -(upright_19 * upright_36);
+    let upright_124 = -x52;
+    let upright_125 = x52 + upright_124;
+    let upright_126 = upright_18 * upright_125;
+    let upright_127 = -x52;
+    let upright_128 = upright_19 * upright_120 + upright_121 - x35 * upright_126
+        - x49 * upright_127;
+    let upright_129 = -(x42 + x43 - upright_19 * x50);
+    let upright_130 = upright_30 * upright_120 + upright_129 - x36 * upright_126
+        - x51 * upright_127 - upright_31 * upright_128;
+    let upright_131 = upright_130 * i1;
+    let upright_132 = upright_128 * i0 - upright_31 * upright_131;
+    let upright_133 = -(x38 + x39 - upright_30 * x44);
+    let upright_134 = upright_30 * x47 + x0 * (pr0 + pr1);
+    let pr11 = upright_30 * upright_36;
+    let upright_135 = -pr11;
+    let upright_136 = -(pr11 - upright_34 * pr6);
+    let upright_137 = -upright_136;
+    let upright_138 = upright_135 + upright_137;
+    let upright_139 = upright_18 * upright_138;
+    let upright_140 = -upright_135;
+    let upright_141 = upright_19 * upright_133 + upright_134 - x35 * upright_139
+        - x49 * upright_140;
+    let upright_142 = upright_30 * x50;
+    let upright_143 = upright_30 * upright_133 + upright_142 - x36 * upright_139
+        - x51 * upright_140 - upright_31 * upright_141;
+    let upright_144 = upright_143 * i1;
+    let upright_145 = upright_141 * i0 - upright_31 * upright_144;
+    let upright_146 = -upright_31;
+    let upright_147 = upright_146 * i1;
+    let upright_148 = i0 - upright_31 * upright_147;
+    let upright_150 = -(upright_31 * i1);
+    *a_r = [kane_runtime::Dual::ZERO; 16];
+    // A[0][2]
+    a_r[2] = kane_runtime::Dual::constant(1.0);
+    // A[1][3]
+    a_r[7] = kane_runtime::Dual::constant(1.0);
+    // A[2][0]
+    a_r[8] = upright_74;
+    // A[2][1]
+    a_r[9] = upright_119;
+    // A[2][2]
+    a_r[10] = upright_132;
+    // A[2][3]
+    a_r[11] = upright_145;
+    // A[3][0]
+    a_r[12] = upright_73;
+    // A[3][1]
+    a_r[13] = upright_118;
+    // A[3][2]
+    a_r[14] = upright_131;
+    // A[3][3]
+    a_r[15] = upright_144;
+    *b_r = [kane_runtime::Dual::ZERO; 8];
+    // B[2][0]
+    b_r[4] = upright_148;
+    // B[2][1]
+    b_r[5] = upright_150;
+    // B[3][0]
+    b_r[6] = upright_147;
+    // B[3][1]
+    b_r[7] = i1;
+}
 /// The `gyro` model: The Whipple bicycle with a flywheel spinning in the front wheel, the GyroBike (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Gyro;
@@ -7275,6 +7536,24 @@ impl Model for Gyro {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -7296,5 +7575,29 @@ impl Model for Gyro {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (a_r, b_r): (&mut [kane_runtime::Dual; 16], &mut [kane_runtime::Dual; 8]) = (
+            a_r,
+            b_r,
+        );
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

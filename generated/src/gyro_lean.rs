@@ -8817,6 +8817,371 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 10],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 10];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 619 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 36],
+    b_r: &mut [kane_runtime::Dual; 18],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let u9 = u[8];
+    let mg_gyro = p[26];
+    let ig11_gyro = p[27];
+    let ig22_gyro = p[28];
+    let d4 = p[29];
+    let l5 = p[30];
+    let l6 = p[31];
+    let lam_ = p[32];
+    let mg_lean = p[33];
+    let ig11_lean = p[34];
+    let ig33 = p[36];
+    let ig31 = p[37];
+    let k9 = p[38];
+    let c9 = p[39];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = l1 * x0 + l2 * x1;
+    let x7 = rr - l2 * x0 + l1 * x1;
+    let x8 = x0 * x4 + x1 * x5;
+    let x9 = x0 * x5 - x1 * x4;
+    let x10 = d2 + l4;
+    let x11 = d3 + l3;
+    let x12 = d3 * x1;
+    let x13 = ic31 * x1;
+    let x14 = ic31 * x0;
+    let x15 = ie31 * x1;
+    let x16 = ig11_lean * x8;
+    let x17 = ig31 * x8;
+    let pr8 = mc * x6;
+    let x18 = mf + mg_gyro;
+    let pr4 = me * x11;
+    let pr5 = d3 * x18;
+    let x19 = pr5 + pr4;
+    let x20 = mc * x7;
+    let x21 = rr * md;
+    let x22 = ic33 * x0;
+    let x23 = ic11 * x1;
+    let x24 = if11 + ig11_gyro;
+    let x25 = x0 * x24;
+    let x26 = x1 * x24;
+    let x27 = ie33 + if11 + ig11_gyro;
+    let x28 = ie31 * x0;
+    let x29 = ie33 * x0;
+    let x30 = ig11_lean * x9;
+    let x31 = ig31 * x9;
+    let x32 = d1 + d3 + l3;
+    let x33 = x1 * x10 + x0 * x32;
+    let x34 = d1 + d3;
+    let x35 = x1 * x34;
+    let x36 = x2 + x0 * x34;
+    let pr9 = me * x33;
+    let x37 = ie11 * x1;
+    let x38 = x17 + x30;
+    let x39 = x31 + ig33 * x8;
+    let x40 = d3 - rf * x1;
+    let pr2 = l6 * mg_lean;
+    let pr11 = g * pr2;
+    let x41 = -pr11;
+    let x42 = l5 * x8 - d4 * x9 - l6 * x9;
+    let x43 = rr - x0 * x10 + x1 * x32;
+    let x44 = rr - x3 + x35;
+    let x45 = rr - l5 * x9 - d4 * x8 - l6 * x8;
+    let x46 = me * x43;
+    let x47 = mg_lean * x45;
+    let x48 = d4 + l6;
+    let upright_1 = mc + md + me + mf + mg_gyro + mg_lean;
+    let upright_3 = id11 + if11 * x1.powi(2) + x1.powi(2) * ig11_gyro + mc * x6.powi(2)
+        - x1 * (x14 - x23) - x1 * (x28 - x37) + x9 * x38 + x8 * x39
+        - x0 * (x13 + x15 - x22 - x25 - x29) + me * x33.powi(2) + mf * x36.powi(2)
+        + mg_gyro * x36.powi(2) + mg_lean * x42.powi(2);
+    let pr10 = mf * x36;
+    let pr12 = mg_gyro * x36;
+    let pr13 = mg_lean * x42;
+    let upright_4 = x7 * pr8 + x8 * x38 - x9 * x39 + x43 * pr9 + x44 * pr10 + x44 * pr12
+        + x45 * pr13 - x1 * (x13 + x15 - x22 - x29)
+        + x0 * (x14 - if11 * x1 - x1 * ig11_gyro - x23 + x26 + x28 - x37);
+    let upright_5 = id11 + mc * x7.powi(2) + rr.powi(2) * md + x8 * (x16 - x31)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x25 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + x26 + x28) + me * x43.powi(2)
+        + mf * x44.powi(2) + mg_gyro * x44.powi(2) + mg_lean * x45.powi(2);
+    let upright_8 = if22 + ig22_gyro;
+    let upright_9 = -(rf - rr + x3 - x35);
+    let upright_10 = -x36;
+    let upright_12 = -upright_9;
+    let upright_14 = rf + x3 - x35;
+    let x49 = 1.0 / rf;
+    let upright_18 = 1.0 / x36;
+    let upright_19 = upright_12 * upright_18;
+    let upright_21 = 1.0 / upright_10;
+    let x50 = upright_4 + upright_3 * upright_19;
+    let upright_22 = upright_5 + upright_4 * upright_19 + upright_19 * x50;
+    let i0 = 1.0 / upright_22;
+    let upright_23 = rr * x49;
+    let upright_24 = -rr;
+    let upright_26 = -(x15 - x0 * x27 - x33 * pr4 - x36 * pr5);
+    let upright_27 = x1 * x27 + x28 + x44 * pr5 + x43 * pr4;
+    let upright_29 = -x40;
+    let upright_30 = upright_18 * upright_29;
+    let x51 = upright_26 + upright_3 * upright_30;
+    let upright_31 = i0 * (upright_27 + upright_4 * upright_30 + upright_19 * x51);
+    let upright_32 = x17 + x30 - x42 * pr2;
+    let upright_33 = x16 - x31 - x45 * pr2;
+    let upright_34 = i0 * (upright_33 + upright_19 * upright_32);
+    let upright_35 = pr8 + pr9 + pr10 + pr12 + pr13;
+    let upright_36 = x20 + x21 + x46 + x47 + x18 * x44;
+    let upright_37 = u6 * upright_23;
+    let x52 = u9 + upright_37;
+    let upright_38 = -(g
+        * (pr8 + pr9 + mg_lean * (x1 * (l5 * x5 + x4 * x48) + x0 * (l5 * x4 - x5 * x48))
+            + x18 * x36));
+    let upright_39 = u6 * upright_24;
+    let upright_40 = ig11_lean + l6.powi(2) * mg_lean;
+    let upright_41 = id22 + upright_1 * upright_24.powi(2)
+        + upright_8 * upright_23.powi(2);
+    let upright_42 = 1.0 / upright_41;
+    let upright_43 = ie33 + if11 + ig11_gyro + me * x11.powi(2) + d3.powi(2) * x18;
+    let upright_44 = upright_43 + upright_26 * upright_30 + upright_30 * x51;
+    let upright_45 = upright_44 - upright_22 * upright_31.powi(2);
+    let i1 = 1.0 / upright_45;
+    let upright_47 = i1
+        * (upright_30 * upright_32 - upright_22 * upright_31 * upright_34);
+    let upright_48 = ig22_gyro * upright_23 * upright_42;
+    let upright_49 = ig22_gyro - upright_41 * upright_48.powi(2);
+    let upright_51 = upright_40 - upright_22 * upright_34.powi(2)
+        - upright_45 * upright_47.powi(2);
+    let i2 = 1.0 / upright_51;
+    let upright_52 = -pr2;
+    let upright_57 = -(rf - rr - d1 * x1 + x3 - x12);
+    let upright_65 = -(upright_21 * upright_57);
+    let upright_72 = -(upright_21 * x40);
+    let upright_75 = g * (x20 + x21 + x46 + mf * x44 + mg_gyro * x44 + x47);
+    let upright_76 = upright_75 + upright_38 * upright_65;
+    let upright_82 = g * x19;
+    let upright_83 = upright_82 + upright_38 * upright_72 - upright_31 * upright_76;
+    let upright_84 = x41 - upright_34 * upright_76 - upright_47 * upright_83;
+    let upright_85 = upright_84 * i2;
+    let upright_86 = upright_83 * i1 - upright_47 * upright_85;
+    let upright_87 = upright_76 * i0 - upright_34 * upright_85 - upright_31 * upright_86;
+    let pr7 = rf * x0;
+    let upright_98 = x49 * pr7;
+    let upright_101 = -(upright_21 * x40);
+    let upright_102 = -(rr * upright_98);
+    let upright_103 = upright_18 * upright_102;
+    let upright_107 = x12 - rf * x1.powi(2);
+    let upright_113 = -(upright_21 * upright_107);
+    let upright_117 = u6 * upright_103;
+    let pr0 = if22 * upright_37;
+    let x53 = x1 * pr0;
+    let pr1 = ig22_gyro * x52;
+    let x54 = x1 * pr1;
+    let pr3 = u6 * id22;
+    let x55 = x1 * pr3 + x53 + x54;
+    let x56 = x0 * x55;
+    let x57 = x0 * pr0;
+    let x58 = x0 * pr1;
+    let pr6 = x0 * x1;
+    let x59 = x56 - pr3 * pr6 - pr0 * pr6 - pr1 * pr6;
+    let upright_118 = upright_117 * x59;
+    let x60 = x0 * pr3 + x57 + x58;
+    let x61 = x0 * x60;
+    let x62 = x1 * x55 + x61;
+    let upright_119 = upright_117 * x62 + g * (pr4 + d3 * mf + d3 * mg_gyro);
+    let x63 = -(upright_39 * upright_117);
+    let upright_122 = -x63;
+    let upright_123 = x63 + upright_122;
+    let upright_124 = upright_18 * upright_123;
+    let upright_125 = -x63;
+    let x64 = upright_36 + upright_19 * upright_35;
+    let upright_126 = upright_19 * upright_118 + upright_119 + upright_38 * upright_101
+        - x50 * upright_124 - upright_125 * x64;
+    let x65 = x53 + x54;
+    let upright_131 = upright_117 * x65 + g * (d3 * (mf * x1 + x1 * mg_gyro) + x1 * pr4);
+    let x66 = x19 + upright_30 * upright_35;
+    let upright_132 = upright_30 * upright_118 + upright_131 + upright_38 * upright_113
+        - x51 * upright_124 - upright_125 * x66 - upright_31 * upright_126;
+    let upright_133 = -(upright_32 * upright_124 + upright_52 * upright_125
+        + upright_34 * upright_126 + upright_47 * upright_132);
+    let upright_134 = upright_133 * i2;
+    let upright_135 = upright_132 * i1 - upright_47 * upright_134;
+    let upright_136 = upright_126 * i0 - upright_34 * upright_134
+        - upright_31 * upright_135;
+    let upright_148 = -(k9 + x8 * pr11);
+    let upright_149 = -(upright_31 * x41);
+    let upright_150 = upright_148 - upright_34 * x41 - upright_47 * upright_149;
+    let upright_151 = upright_150 * i2;
+    let upright_152 = upright_149 * i1 - upright_47 * upright_151;
+    let upright_153 = x41 * i0 - upright_34 * upright_151 - upright_31 * upright_152;
+    let upright_154 = -(x61 - upright_19 * x59 + x1.powi(2) * pr3 + x1.powi(2) * pr0
+        + x1.powi(2) * pr1);
+    let upright_155 = x56 + upright_19 * x62 - x1 * x60;
+    let x67 = -(upright_19 * upright_39);
+    let upright_158 = -x67;
+    let upright_159 = x67 + upright_158;
+    let upright_160 = upright_18 * upright_159;
+    let upright_161 = -x67;
+    let upright_162 = upright_19 * upright_154 + upright_155 - x50 * upright_160
+        - x64 * upright_161;
+    let upright_163 = -(x57 + x58 - upright_19 * x65);
+    let upright_164 = upright_30 * upright_154 + upright_163 - x51 * upright_160
+        - x66 * upright_161 - upright_31 * upright_162;
+    let upright_165 = -(upright_32 * upright_160 + upright_52 * upright_161
+        + upright_34 * upright_162 + upright_47 * upright_164);
+    let upright_166 = upright_165 * i2;
+    let upright_167 = upright_164 * i1 - upright_47 * upright_166;
+    let upright_168 = upright_162 * i0 - upright_34 * upright_166
+        - upright_31 * upright_167;
+    let upright_169 = -(x53 + x54 - upright_30 * x59);
+    let upright_170 = upright_30 * x62 + x0 * (pr0 + pr1);
+    let pr14 = upright_30 * upright_39;
+    let upright_171 = -pr14;
+    let upright_172 = -(pr14 - upright_37 * pr7);
+    let upright_173 = -upright_172;
+    let upright_174 = upright_171 + upright_173;
+    let upright_175 = upright_18 * upright_174;
+    let upright_176 = -upright_171;
+    let upright_177 = upright_19 * upright_169 + upright_170 - x50 * upright_175
+        - x64 * upright_176;
+    let upright_178 = upright_30 * x65;
+    let upright_179 = upright_30 * upright_169 + upright_178 - x51 * upright_175
+        - x66 * upright_176 - upright_31 * upright_177;
+    let upright_180 = -(upright_32 * upright_175 + upright_52 * upright_176
+        + upright_34 * upright_177 + upright_47 * upright_179);
+    let upright_181 = upright_180 * i2;
+    let upright_182 = upright_179 * i1 - upright_47 * upright_181;
+    let upright_183 = upright_177 * i0 - upright_34 * upright_181
+        - upright_31 * upright_182;
+    let upright_184 = -c9;
+    let upright_185 = upright_184 * i2;
+    let upright_186 = -(upright_47 * upright_185);
+    let upright_187 = -(upright_34 * upright_185 + upright_31 * upright_186);
+    let upright_188 = -upright_31;
+    let upright_189 = -(upright_34 + upright_47 * upright_188);
+    let upright_190 = upright_189 * i2;
+    let upright_191 = upright_188 * i1 - upright_47 * upright_190;
+    let upright_192 = i0 - upright_34 * upright_190 - upright_31 * upright_191;
+    let upright_193 = -upright_47;
+    let upright_194 = upright_193 * i2;
+    let upright_195 = i1 - upright_47 * upright_194;
+    let upright_196 = -(upright_34 * upright_194 + upright_31 * upright_195);
+    let upright_198 = -(upright_47 * i2);
+    let upright_199 = -(upright_34 * i2 + upright_31 * upright_198);
+    *a_r = [kane_runtime::Dual::ZERO; 36];
+    // A[0][3]
+    a_r[3] = kane_runtime::Dual::constant(1.0);
+    // A[1][4]
+    a_r[10] = kane_runtime::Dual::constant(1.0);
+    // A[2][5]
+    a_r[17] = kane_runtime::Dual::constant(1.0);
+    // A[3][0]
+    a_r[18] = upright_87;
+    // A[3][1]
+    a_r[19] = upright_136;
+    // A[3][2]
+    a_r[20] = upright_153;
+    // A[3][3]
+    a_r[21] = upright_168;
+    // A[3][4]
+    a_r[22] = upright_183;
+    // A[3][5]
+    a_r[23] = upright_187;
+    // A[4][0]
+    a_r[24] = upright_86;
+    // A[4][1]
+    a_r[25] = upright_135;
+    // A[4][2]
+    a_r[26] = upright_152;
+    // A[4][3]
+    a_r[27] = upright_167;
+    // A[4][4]
+    a_r[28] = upright_182;
+    // A[4][5]
+    a_r[29] = upright_186;
+    // A[5][0]
+    a_r[30] = upright_85;
+    // A[5][1]
+    a_r[31] = upright_134;
+    // A[5][2]
+    a_r[32] = upright_151;
+    // A[5][3]
+    a_r[33] = upright_166;
+    // A[5][4]
+    a_r[34] = upright_181;
+    // A[5][5]
+    a_r[35] = upright_185;
+    *b_r = [kane_runtime::Dual::ZERO; 18];
+    // B[3][0]
+    b_r[9] = upright_192;
+    // B[3][1]
+    b_r[10] = upright_196;
+    // B[3][2]
+    b_r[11] = upright_199;
+    // B[4][0]
+    b_r[12] = upright_191;
+    // B[4][1]
+    b_r[13] = upright_195;
+    // B[4][2]
+    b_r[14] = upright_198;
+    // B[5][0]
+    b_r[15] = upright_190;
+    // B[5][1]
+    b_r[16] = upright_194;
+    // B[5][2]
+    b_r[17] = i2;
+}
 /// The `gyro+lean` model: The Whipple bicycle with a flywheel spinning in the front wheel, the GyroBike; and the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct GyroLean;
@@ -9100,6 +9465,24 @@ impl Model for GyroLean {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -9121,5 +9504,29 @@ impl Model for GyroLean {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (a_r, b_r): (&mut [kane_runtime::Dual; 36], &mut [kane_runtime::Dual; 18]) = (
+            a_r,
+            b_r,
+        );
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

@@ -6598,6 +6598,257 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 8],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 8];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 388 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 16],
+    b_r: &mut [kane_runtime::Dual; 12],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = rr - l2 * x0 + l1 * x1;
+    let x6 = d2 + l4;
+    let x7 = d3 + l3;
+    let x8 = d3 * x1;
+    let x9 = ic31 * x1;
+    let x10 = ic31 * x0;
+    let x11 = ie31 * x1;
+    let x12 = ic33 * x0;
+    let x13 = ic11 * x1;
+    let x14 = ie33 + if11;
+    let x15 = ie31 * x0;
+    let x16 = ie33 * x0;
+    let x17 = if11 * x0;
+    let x18 = d1 + d3 + l3;
+    let x19 = x1 * x6 + x0 * x18;
+    let x20 = d1 + d3;
+    let x21 = x1 * x20;
+    let x22 = x2 + x0 * x20;
+    let pr2 = me * x7;
+    let pr1 = d3 * mf;
+    let x23 = pr2 + pr1;
+    let pr6 = mc * x4;
+    let pr7 = me * x19;
+    let pr8 = mf * x22;
+    let x24 = pr6 + pr7 + pr8;
+    let x25 = ie11 * x1;
+    let x26 = d3 - rf * x1;
+    let x27 = rr - x0 * x6 + x1 * x18;
+    let x28 = rr - x3 + x21;
+    let x29 = mc * x5 + rr * md + me * x27 + mf * x28;
+    let upright_1 = mc + md + me + mf;
+    let upright_6 = id11 + if11 * x1.powi(2) + mc * x4.powi(2) - x1 * (x10 - x13)
+        - x1 * (x15 - x25) - x0 * (x9 + x11 - x12 - x16 - x17) + me * x19.powi(2)
+        + mf * x22.powi(2);
+    let upright_7 = x5 * pr6 + x27 * pr7 + x28 * pr8 + x0 * (x10 - x13 + x15 - x25)
+        - x1 * (x9 + x11 - x12 - x16);
+    let upright_8 = id11 + mc * x5.powi(2) + rr.powi(2) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x17 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + if11 * x1 + x15) + me * x27.powi(2)
+        + mf * x28.powi(2);
+    let upright_10 = -x22;
+    let upright_13 = rf + x3 - x21;
+    let upright_15 = -(rf - rr + x3 - x21);
+    let upright_16 = -upright_15;
+    let x30 = 1.0 / rf;
+    let upright_19 = 1.0 / x22;
+    let upright_20 = upright_16 * upright_19;
+    let upright_22 = 1.0 / upright_10;
+    let x31 = x29 + x24 * upright_20;
+    let x32 = upright_7 + upright_6 * upright_20;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x32;
+    let i0 = 1.0 / upright_23;
+    let upright_24 = rr * x30;
+    let upright_25 = -rr;
+    let upright_28 = -(x11 - x0 * x14 - x19 * pr2 - x22 * pr1);
+    let upright_29 = x1 * x14 + x15 + x27 * pr2 + x28 * pr1;
+    let upright_31 = -x26;
+    let upright_32 = upright_19 * upright_31;
+    let x33 = x23 + x24 * upright_32;
+    let x34 = upright_28 + upright_6 * upright_32;
+    let upright_33 = i0 * (upright_29 + upright_7 * upright_32 + upright_20 * x34);
+    let upright_34 = u6 * upright_24;
+    let upright_35 = -(g * x24);
+    let upright_36 = u6 * upright_25;
+    let upright_37 = ie33 + if11 + me * x7.powi(2) + d3.powi(2) * mf;
+    let upright_38 = upright_37 + upright_28 * upright_32 + upright_32 * x34;
+    let upright_39 = id22 + upright_1 * upright_25.powi(2) + if22 * upright_24.powi(2);
+    let upright_41 = upright_38 - upright_23 * upright_33.powi(2);
+    let i1 = 1.0 / upright_41;
+    let upright_45 = -(rf - rr - d1 * x1 + x3 - x8);
+    let upright_53 = -(upright_22 * upright_45);
+    let upright_60 = -(upright_22 * x26);
+    let upright_61 = g * x29;
+    let upright_62 = upright_61 + upright_35 * upright_53;
+    let upright_64 = g * pr1 + g * pr2;
+    let upright_65 = upright_64 + upright_35 * upright_60 - upright_33 * upright_62;
+    let upright_66 = upright_65 * i1;
+    let upright_67 = upright_62 * i0 - upright_33 * upright_66;
+    let pr5 = rf * x0;
+    let upright_78 = x30 * pr5;
+    let upright_81 = -(upright_22 * x26);
+    let upright_82 = -(rr * upright_78);
+    let upright_83 = upright_19 * upright_82;
+    let upright_87 = x8 - rf * x1.powi(2);
+    let upright_93 = -(upright_22 * upright_87);
+    let upright_94 = u6 * upright_83;
+    let pr0 = if22 * upright_34;
+    let pr3 = x1 * pr0;
+    let pr4 = u6 * id22;
+    let x35 = x1 * pr4 + pr3;
+    let x36 = x0 * x35;
+    let x37 = x0 * pr0;
+    let pr10 = x0 * pr4;
+    let x38 = x36 - x1 * pr10 - x0 * pr3;
+    let upright_95 = upright_94 * x38;
+    let x39 = pr10 + x37;
+    let x40 = x0 * x39;
+    let x41 = x1 * x35 + x40;
+    let upright_96 = g * x23 + upright_94 * x41;
+    let x42 = -(upright_36 * upright_94);
+    let upright_98 = -x42;
+    let upright_100 = -x42;
+    let upright_101 = -(upright_98 - upright_100);
+    let upright_102 = upright_19 * upright_101;
+    let upright_103 = upright_20 * upright_95 + upright_96 + upright_35 * upright_81
+        - x32 * upright_102 - x31 * upright_98;
+    let pr9 = g * x1;
+    let upright_105 = pr2 * pr9 + pr1 * pr9 + upright_94 * pr3;
+    let upright_106 = upright_32 * upright_95 + upright_105 + upright_35 * upright_93
+        - x34 * upright_102 - x33 * upright_98 - upright_33 * upright_103;
+    let upright_107 = upright_106 * i1;
+    let upright_108 = upright_103 * i0 - upright_33 * upright_107;
+    let upright_109 = -(x40 - upright_20 * x38 + x1.powi(2) * pr4 + x1.powi(2) * pr0);
+    let upright_110 = x36 + upright_20 * x41 - x1 * x39;
+    let x43 = -(upright_20 * upright_36);
+    let upright_112 = -x43;
+    let upright_114 = -x43;
+    let upright_115 = -(upright_112 - upright_114);
+    let upright_116 = upright_19 * upright_115;
+    let upright_117 = upright_20 * upright_109 + upright_110 - x32 * upright_116
+        - x31 * upright_112;
+    let upright_118 = -(x37 - upright_20 * pr3);
+    let upright_119 = upright_32 * upright_109 + upright_118 - x34 * upright_116
+        - x33 * upright_112 - upright_33 * upright_117;
+    let upright_120 = upright_119 * i1;
+    let upright_121 = upright_117 * i0 - upright_33 * upright_120;
+    let upright_122 = -(pr3 - upright_32 * x38);
+    let upright_123 = x37 + upright_32 * x41;
+    let pr11 = upright_32 * upright_36;
+    let upright_124 = -pr11;
+    let upright_125 = -upright_124;
+    let upright_126 = -(pr11 - upright_34 * pr5);
+    let upright_127 = -upright_126;
+    let upright_128 = -(upright_125 - upright_127);
+    let upright_129 = upright_19 * upright_128;
+    let upright_130 = upright_20 * upright_122 + upright_123 - x32 * upright_129
+        - x31 * upright_125;
+    let upright_131 = upright_32 * pr3;
+    let upright_132 = upright_32 * upright_122 + upright_131 - x34 * upright_129
+        - x33 * upright_125 - upright_33 * upright_130;
+    let upright_133 = upright_132 * i1;
+    let upright_134 = upright_130 * i0 - upright_33 * upright_133;
+    let upright_135 = -upright_33;
+    let upright_136 = upright_135 * i1;
+    let upright_137 = i0 - upright_33 * upright_136;
+    let upright_139 = -(upright_33 * i1);
+    let upright_140 = x0 * d4 + x1 * d5;
+    let upright_141 = rr - x0 * d5 + x1 * d4;
+    let upright_142 = upright_20 * upright_140 + upright_141;
+    let upright_143 = upright_32 * upright_140 - upright_33 * upright_142;
+    let upright_144 = upright_143 * i1;
+    let upright_145 = upright_142 * i0 - upright_33 * upright_144;
+    *a_r = [kane_runtime::Dual::ZERO; 16];
+    // A[0][2]
+    a_r[2] = kane_runtime::Dual::constant(1.0);
+    // A[1][3]
+    a_r[7] = kane_runtime::Dual::constant(1.0);
+    // A[2][0]
+    a_r[8] = upright_67;
+    // A[2][1]
+    a_r[9] = upright_108;
+    // A[2][2]
+    a_r[10] = upright_121;
+    // A[2][3]
+    a_r[11] = upright_134;
+    // A[3][0]
+    a_r[12] = upright_66;
+    // A[3][1]
+    a_r[13] = upright_107;
+    // A[3][2]
+    a_r[14] = upright_120;
+    // A[3][3]
+    a_r[15] = upright_133;
+    *b_r = [kane_runtime::Dual::ZERO; 12];
+    // B[2][0]
+    b_r[6] = upright_137;
+    // B[2][1]
+    b_r[7] = upright_139;
+    // B[2][2]
+    b_r[8] = upright_145;
+    // B[3][0]
+    b_r[9] = upright_136;
+    // B[3][1]
+    b_r[10] = i1;
+    // B[3][2]
+    b_r[11] = upright_144;
+}
 /// The `lateral` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Lateral;
@@ -6881,6 +7132,24 @@ impl Model for Lateral {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -6902,5 +7171,29 @@ impl Model for Lateral {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (a_r, b_r): (&mut [kane_runtime::Dual; 16], &mut [kane_runtime::Dual; 12]) = (
+            a_r,
+            b_r,
+        );
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

@@ -28932,6 +28932,2714 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 224 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 9],
+    jac: &mut [kane_runtime::Dual; 144],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let d6 = p[28];
+    let d7 = p[29];
+    let d8 = p[30];
+    let d9 = p[31];
+    let d10 = p[32];
+    let d11 = p[33];
+    let d12 = p[34];
+    let d13 = p[35];
+    let q9 = q[8];
+    let q10 = q[9];
+    let q11 = q[10];
+    let q12 = q[11];
+    let q13 = q[12];
+    let q14 = q[13];
+    let q15 = q[14];
+    let q16 = q[15];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = q9.cos();
+    let x3 = q9.sin();
+    let x4 = q10.cos();
+    let x5 = q10.sin();
+    let x6 = q11.cos();
+    let x7 = q11.sin();
+    let pr11 = x5 * x6;
+    let pr16 = x2 * x7;
+    let x8 = x3 * pr11 + pr16;
+    let pr17 = x3 * x7;
+    let x9 = pr17 - x2 * pr11;
+    let x10 = x2 * x6 - x5 * pr17;
+    let x11 = x5 * pr16 + x3 * x6;
+    let x12 = q12.cos();
+    let x13 = q12.sin();
+    let x14 = -(d3 + d9);
+    let pr8 = x3 * x4;
+    let x15 = d12 * pr8;
+    let pr0 = x2 * x4;
+    let x16 = d12 * pr0;
+    let pr9 = x4 * x6;
+    let x17 = x13 * pr9 + x5 * x12;
+    let x18 = d13 * (x8 * x13 - x12 * pr8);
+    let x19 = d13 * (x9 * x13 + x12 * pr0);
+    let x20 = q13.cos();
+    let x21 = q13.sin();
+    let x22 = q14.cos();
+    let x23 = q14.sin();
+    let x24 = q15.cos();
+    let x25 = q15.sin();
+    let pr15 = x23 * x24;
+    let pr18 = x20 * x25;
+    let x26 = x21 * pr15 + pr18;
+    let pr19 = x21 * x25;
+    let x27 = pr19 - x20 * pr15;
+    let x28 = x20 * x24 - x23 * pr19;
+    let x29 = x23 * pr18 + x21 * x24;
+    let x30 = q16.cos();
+    let x31 = q16.sin();
+    let pr12 = x21 * x22;
+    let x32 = d12 * pr12;
+    let pr1 = x20 * x22;
+    let x33 = d12 * pr1;
+    let pr13 = x22 * x24;
+    let x34 = x31 * pr13 + x23 * x30;
+    let x35 = d13 * (x26 * x31 - x30 * pr12);
+    let x36 = d13 * (x27 * x31 + x30 * pr1);
+    let x37 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x37;
+    let pr2 = d12 * x5;
+    let pr5 = d13 * x17;
+    fh[1] = -(d1 + d3 - d6 + d9 - pr2 - pr5);
+    fh[2] = d7 - d10 - x15 + x18;
+    fh[3] = -(d2 - d8 + d11 - x16 - x19);
+    let pr10 = x4 * x7;
+    fh[4] = x1 * pr10 + x0 * x11;
+    let pr3 = d12 * x23;
+    let pr7 = d13 * x34;
+    fh[5] = -(d1 + d3 - d6 + d9 - pr3 - pr7);
+    fh[6] = -(d7 - d10 + x32 - x35);
+    fh[7] = -(d2 - d8 + d11 - x33 - x36);
+    let pr14 = x22 * x25;
+    fh[8] = x1 * pr14 + x0 * x29;
+    *jac = [kane_runtime::Dual::ZERO; 144];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x37);
+    // df_h/dq[1][6]
+    jac[22] = d10;
+    // df_h/dq[1][9]
+    jac[25] = d12 * x4 - d13 * (x13 * pr11 - x4 * x12);
+    let pr4 = d13 * x13;
+    // df_h/dq[1][10]
+    jac[26] = -(pr4 * pr10);
+    // df_h/dq[1][11]
+    jac[27] = d13 * (x12 * pr9 - x5 * x13);
+    // df_h/dq[2][6]
+    jac[38] = x14;
+    // df_h/dq[2][8]
+    jac[40] = -(x16 + x19);
+    // df_h/dq[2][9]
+    jac[41] = x3 * pr2 + x3 * pr5;
+    // df_h/dq[2][10]
+    jac[42] = x10 * pr4;
+    // df_h/dq[2][11]
+    jac[43] = d13 * (x8 * x12 + x13 * pr8);
+    // df_h/dq[3][8]
+    jac[56] = -(x15 - x18);
+    // df_h/dq[3][9]
+    jac[57] = -(x2 * pr2 + x2 * pr5);
+    // df_h/dq[3][10]
+    jac[58] = x11 * pr4;
+    // df_h/dq[3][11]
+    jac[59] = d13 * (x9 * x12 - x13 * pr0);
+    // df_h/dq[4][4]
+    jac[68] = -(x1 * x11 - x0 * pr10);
+    // df_h/dq[4][8]
+    jac[72] = x0 * x10;
+    // df_h/dq[4][9]
+    jac[73] = x7 * (x0 * pr0 - x1 * x5);
+    // df_h/dq[4][10]
+    jac[74] = -(x0 * x9 - x1 * pr9);
+    // df_h/dq[5][6]
+    jac[86] = -d10;
+    // df_h/dq[5][13]
+    jac[93] = d12 * x22 - d13 * (x31 * pr15 - x22 * x30);
+    let pr6 = d13 * x31;
+    // df_h/dq[5][14]
+    jac[94] = -(pr6 * pr14);
+    // df_h/dq[5][15]
+    jac[95] = d13 * (x30 * pr13 - x23 * x31);
+    // df_h/dq[6][6]
+    jac[102] = x14;
+    // df_h/dq[6][12]
+    jac[108] = -(x33 + x36);
+    // df_h/dq[6][13]
+    jac[109] = x21 * pr3 + x21 * pr7;
+    // df_h/dq[6][14]
+    jac[110] = x28 * pr6;
+    // df_h/dq[6][15]
+    jac[111] = d13 * (x26 * x30 + x31 * pr12);
+    // df_h/dq[7][12]
+    jac[124] = -(x32 - x35);
+    // df_h/dq[7][13]
+    jac[125] = -(x20 * pr3 + x20 * pr7);
+    // df_h/dq[7][14]
+    jac[126] = x29 * pr6;
+    // df_h/dq[7][15]
+    jac[127] = d13 * (x27 * x30 - x31 * pr1);
+    // df_h/dq[8][4]
+    jac[132] = -(x1 * x29 - x0 * pr14);
+    // df_h/dq[8][12]
+    jac[140] = x0 * x28;
+    // df_h/dq[8][13]
+    jac[141] = x25 * (x0 * pr1 - x1 * x23);
+    // df_h/dq[8][14]
+    jac[142] = -(x0 * x27 - x1 * pr13);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 8211 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 16],
+    b_r: &mut [kane_runtime::Dual; 12],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let d6 = p[28];
+    let d7 = p[29];
+    let d8 = p[30];
+    let d9 = p[31];
+    let d10 = p[32];
+    let d12 = p[34];
+    let d13 = p[35];
+    let l5 = p[36];
+    let l6 = p[37];
+    let mg = p[38];
+    let ig11 = p[39];
+    let ig33 = p[40];
+    let mh = p[41];
+    let ih11 = p[42];
+    let ih33 = p[43];
+    let mi = p[44];
+    let ii11 = p[45];
+    let ii33 = p[46];
+    let mj = p[47];
+    let ij11 = p[48];
+    let ij33 = p[49];
+    let q9 = q[8];
+    let q10 = q[9];
+    let q11 = q[10];
+    let q12 = q[11];
+    let q13 = q[12];
+    let q14 = q[13];
+    let q15 = q[14];
+    let q16 = q[15];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = -rr;
+    let x3 = d2 * x1;
+    let x4 = d1 * x1;
+    let x5 = d2 * x0;
+    let x6 = q9.cos();
+    let x7 = q9.sin();
+    let x8 = q10.cos();
+    let x9 = q10.sin();
+    let x10 = q11.cos();
+    let x11 = q11.sin();
+    let pr59 = x7 * x9;
+    let x12 = x10 * pr59 + x6 * x11;
+    let pr100 = x6 * x9;
+    let x13 = x7 * x11 - x10 * pr100;
+    let x14 = x6 * x10 - x11 * pr59;
+    let x15 = x11 * pr100 + x7 * x10;
+    let x16 = q12.cos();
+    let x17 = q12.sin();
+    let x18 = d3 + d9;
+    let x19 = -x18;
+    let x20 = -d10;
+    let x21 = d12 * x9;
+    let pr9 = x7 * x8;
+    let x22 = d12 * pr9;
+    let pr146 = x6 * x8;
+    let x23 = d12 * pr146;
+    let pr24 = x8 * x10;
+    let x24 = x16 * pr24 - x9 * x17;
+    let x25 = x12 * x16 + x17 * pr9;
+    let x26 = x13 * x16 - x17 * pr146;
+    let x27 = x17 * pr24 + x9 * x16;
+    let x28 = x12 * x17 - x16 * pr9;
+    let x29 = x13 * x17 + x16 * pr146;
+    let x30 = x0 * pr24 + x1 * x13;
+    let x31 = x0 * x13;
+    let x32 = x1 * pr24;
+    let x33 = x31 - x32;
+    let pr206 = x1 * x15;
+    let pr2 = x8 * x11;
+    let x34 = pr206 - x0 * pr2;
+    let pr152 = x0 * x15;
+    let x35 = x1 * pr2 + pr152;
+    let x36 = x0 * x9 + x1 * pr146;
+    let x37 = x0 * pr146 - x1 * x9;
+    let x38 = q13.cos();
+    let x39 = q13.sin();
+    let x40 = q14.cos();
+    let x41 = q14.sin();
+    let x42 = q15.cos();
+    let x43 = q15.sin();
+    let pr60 = x39 * x41;
+    let x44 = x42 * pr60 + x38 * x43;
+    let pr102 = x38 * x41;
+    let x45 = x39 * x43 - x42 * pr102;
+    let x46 = x38 * x42 - x43 * pr60;
+    let x47 = x43 * pr102 + x39 * x42;
+    let x48 = q16.cos();
+    let x49 = q16.sin();
+    let x50 = d12 * x41;
+    let pr10 = x39 * x40;
+    let x51 = d12 * pr10;
+    let pr148 = x38 * x40;
+    let x52 = d12 * pr148;
+    let pr26 = x40 * x42;
+    let x53 = x48 * pr26 - x41 * x49;
+    let x54 = x44 * x48 + x49 * pr10;
+    let x55 = x45 * x48 - x49 * pr148;
+    let x56 = x49 * pr26 + x41 * x48;
+    let x57 = x44 * x49 - x48 * pr10;
+    let x58 = x45 * x49 + x48 * pr148;
+    let x59 = x0 * pr26 + x1 * x45;
+    let x60 = x0 * x45;
+    let x61 = x1 * pr26;
+    let x62 = x60 - x61;
+    let pr207 = x1 * x47;
+    let pr3 = x40 * x43;
+    let x63 = pr207 - x0 * pr3;
+    let pr153 = x0 * x47;
+    let x64 = x1 * pr3 + pr153;
+    let x65 = x0 * x41 + x1 * pr148;
+    let x66 = x0 * pr148 - x1 * x41;
+    let pr118 = x9 * x10;
+    let x67 = x17 * pr118 - x8 * x16;
+    let pr210 = d13 * x67;
+    let x68 = d12 * x8 - pr210;
+    let pr27 = d13 * x17;
+    let pr422 = pr2 * pr27;
+    let x69 = -pr422;
+    let pr285 = d13 * x24;
+    let x70 = x23 + d13 * x29;
+    let x71 = -x70;
+    let x72 = d12 * pr59;
+    let pr236 = x10 * pr9;
+    let x73 = x17 * pr236 + x16 * pr59;
+    let x74 = x72 + d13 * x73;
+    let pr303 = x14 * pr27;
+    let pr286 = d13 * x25;
+    let x75 = x22 - d13 * x28;
+    let x76 = -x75;
+    let x77 = d12 * pr100;
+    let pr147 = x6 * pr24;
+    let x78 = x17 * pr147 + x16 * pr100;
+    let x79 = x77 + d13 * x78;
+    let pr305 = x15 * pr27;
+    let pr287 = d13 * x26;
+    let x80 = -x34;
+    let pr21 = x0 * x14;
+    let pr173 = x9 * x11;
+    let pr172 = x6 * pr2;
+    let x81 = x1 * pr173 - x0 * pr172;
+    let x82 = -x33;
+    let pr123 = x41 * x42;
+    let x83 = x49 * pr123 - x40 * x48;
+    let pr211 = d13 * x83;
+    let x84 = d12 * x40 - pr211;
+    let pr28 = d13 * x49;
+    let pr423 = pr3 * pr28;
+    let x85 = -pr423;
+    let pr288 = d13 * x53;
+    let x86 = x52 + d13 * x58;
+    let x87 = -x86;
+    let x88 = d12 * pr60;
+    let pr244 = x42 * pr10;
+    let x89 = x49 * pr244 + x48 * pr60;
+    let x90 = x88 + d13 * x89;
+    let pr315 = x46 * pr28;
+    let pr289 = d13 * x54;
+    let x91 = x51 - d13 * x57;
+    let x92 = -x91;
+    let x93 = d12 * pr102;
+    let pr149 = x38 * pr26;
+    let x94 = x49 * pr149 + x48 * pr102;
+    let x95 = x93 + d13 * x94;
+    let pr317 = x47 * pr28;
+    let pr290 = d13 * x55;
+    let x96 = -x63;
+    let pr22 = x0 * x46;
+    let pr178 = x41 * x43;
+    let pr177 = x38 * pr3;
+    let x97 = x1 * pr178 - x0 * pr177;
+    let x98 = -x62;
+    let x99 = l1 * x0 + l2 * x1;
+    let x100 = l2 * x0;
+    let x101 = l1 * x1;
+    let x102 = rr - x100 + x101;
+    let x103 = x0 * x24 + x1 * x26;
+    let x104 = x0 * x26 - x1 * x24;
+    let x105 = x0 * x27 + x1 * x29;
+    let x106 = x0 * x29 - x1 * x27;
+    let x107 = x0 * x53 + x1 * x55;
+    let x108 = x0 * x55 - x1 * x53;
+    let x109 = x0 * x56 + x1 * x58;
+    let x110 = x0 * x58 - x1 * x56;
+    let x111 = d2 + l4;
+    let x112 = d3 + l3;
+    let x113 = x0 * x111;
+    let x114 = d3 * x1;
+    let x115 = x0 * d6;
+    let x116 = x1 * d8;
+    let x117 = x0 * d8;
+    let x118 = x1 * d6;
+    let x119 = x115 + x116 + l5 * x36;
+    let x120 = rr - x117 + x118 - l5 * x37;
+    let x121 = d7 - l5 * pr9;
+    let pr12 = l5 * x8;
+    let x122 = d8 + x6 * pr12;
+    let pr291 = l5 * x9;
+    let x123 = d6 + pr291;
+    let x124 = x0 * x122 - x1 * x123;
+    let x125 = x1 * x122 + x0 * x123;
+    let x126 = x121.powi(2);
+    let x127 = l6 * x29;
+    let x128 = x115 + x116 + d12 * x36 + l6 * x105;
+    let x129 = rr - x117 + x118 - d12 * x37 - l6 * x106;
+    let x130 = d7 - x22 + l6 * x28;
+    let x131 = d8 + x23 + x127;
+    let pr220 = l6 * x27;
+    let x132 = d6 + x21 + pr220;
+    let pr83 = x16 * pr2;
+    let pr222 = l6 * pr83;
+    let x133 = d12 * pr2 + pr222;
+    let x134 = x0 * x131 - x1 * x132;
+    let x135 = x1 * x131 + x0 * x132;
+    let x136 = x14 * x129 + x35 * x130;
+    let x137 = x130.powi(2);
+    let x138 = x115 + x116 + l5 * x65;
+    let x139 = rr - x117 + x118 - l5 * x66;
+    let x140 = d7 + l5 * pr10;
+    let pr13 = l5 * x40;
+    let x141 = d8 + x38 * pr13;
+    let pr292 = l5 * x41;
+    let x142 = d6 + pr292;
+    let x143 = x0 * x141 - x1 * x142;
+    let x144 = x1 * x141 + x0 * x142;
+    let x145 = x140.powi(2);
+    let x146 = l6 * x58;
+    let x147 = x115 + x116 + d12 * x65 + l6 * x109;
+    let x148 = rr - x117 + x118 - d12 * x66 - l6 * x110;
+    let x149 = d7 + x51 - l6 * x57;
+    let x150 = d8 + x52 + x146;
+    let pr221 = l6 * x56;
+    let x151 = d6 + x50 + pr221;
+    let pr84 = x48 * pr3;
+    let pr223 = l6 * pr84;
+    let x152 = d12 * pr3 + pr223;
+    let x153 = x0 * x150 - x1 * x151;
+    let x154 = x1 * x150 + x0 * x151;
+    let x155 = x46 * x148 - x64 * x149;
+    let x156 = x149.powi(2);
+    let x157 = ic31 * x1;
+    let x158 = ic31 * x0;
+    let x159 = ie31 * x1;
+    let x160 = ig11 * x30;
+    let x161 = ig11 * x34;
+    let pr43 = ig33 * pr9;
+    let x162 = x36 * pr43;
+    let x163 = ih11 * x34;
+    let pr45 = ih33 * x105;
+    let x164 = x28 * pr45;
+    let pr36 = ih33 * x16;
+    let x165 = x105 * pr36;
+    let pr35 = ih11 * x17;
+    let x166 = x103 * pr35;
+    let x167 = ih11 * x14;
+    let pr44 = ih11 * x24;
+    let x168 = x25 * pr44;
+    let pr41 = ih33 * x27;
+    let x169 = x28 * pr41;
+    let x170 = x28 * pr36;
+    let x171 = x25 * pr35;
+    let x172 = x27 * pr36;
+    let x173 = ii11 * x59;
+    let x174 = ii11 * x63;
+    let pr46 = ii33 * pr10;
+    let x175 = x65 * pr46;
+    let x176 = ij11 * x63;
+    let pr48 = ij33 * x109;
+    let x177 = x57 * pr48;
+    let pr38 = ij33 * x48;
+    let x178 = x109 * pr38;
+    let pr37 = ij11 * x49;
+    let x179 = x107 * pr37;
+    let x180 = ij11 * x46;
+    let pr47 = ij11 * x53;
+    let x181 = x54 * pr47;
+    let pr42 = ij33 * x56;
+    let x182 = x57 * pr42;
+    let x183 = x57 * pr38;
+    let x184 = x54 * pr37;
+    let x185 = x56 * pr38;
+    let pr276 = mc * x99;
+    let x186 = mc * x102;
+    let x187 = rr * md;
+    let x188 = x11 * x12 + x10 * x14;
+    let x189 = x11 * x30 + x10 * x34;
+    let x190 = x11 * x33 + x10 * x35;
+    let pr137 = l6 * x16;
+    let x191 = d12 + pr137;
+    let x192 = d12 * pr24 + l6 * x24;
+    let pr0 = l6 * x17;
+    let pr106 = pr0 * pr2;
+    let pr61 = x191 * pr2;
+    let x193 = x36 * pr106 - x30 * pr61 - x34 * x192;
+    let pr18 = x11 * pr0;
+    let pr117 = x7 * x8.powi(2);
+    let pr273 = pr18 * pr117;
+    let x194 = pr273 + x12 * pr61 + x14 * x192;
+    let x195 = x37 * pr106 - x33 * pr61 - x35 * x192;
+    let x196 = x10 * x30 - x11 * x34;
+    let x197 = x10 * x33 - x11 * x35;
+    let x198 = x10 * x12 - x11 * x14;
+    let pr49 = x10 * pr0;
+    let pr87 = x10 * x191;
+    let pr50 = x11 * x191;
+    let x199 = x36 * pr49 - x30 * pr87 + x34 * pr50;
+    let x200 = x37 * pr49 - x33 * pr87 + x35 * pr50;
+    let x201 = pr9 * pr49 + x12 * pr87 - x14 * pr50;
+    let x202 = x43 * x44 + x42 * x46;
+    let x203 = x43 * x59 + x42 * x63;
+    let x204 = x43 * x62 + x42 * x64;
+    let pr139 = l6 * x48;
+    let x205 = d12 + pr139;
+    let x206 = d12 * pr26 + l6 * x53;
+    let pr1 = l6 * x49;
+    let pr107 = pr1 * pr3;
+    let pr62 = x205 * pr3;
+    let x207 = x65 * pr107 - x59 * pr62 - x63 * x206;
+    let pr19 = x43 * pr1;
+    let pr122 = x39 * x40.powi(2);
+    let pr274 = pr19 * pr122;
+    let x208 = pr274 + x44 * pr62 + x46 * x206;
+    let x209 = x66 * pr107 - x62 * pr62 - x64 * x206;
+    let x210 = x42 * x59 - x43 * x63;
+    let x211 = x42 * x62 - x43 * x64;
+    let x212 = x42 * x44 - x43 * x46;
+    let pr51 = x42 * pr1;
+    let pr88 = x42 * x205;
+    let pr52 = x43 * x205;
+    let x213 = x65 * pr51 - x59 * pr88 + x63 * pr52;
+    let x214 = x66 * pr51 - x62 * pr88 + x64 * pr52;
+    let x215 = pr10 * pr51 + x44 * pr88 - x46 * pr52;
+    let x216 = ic33 * x0;
+    let x217 = ic11 * x1;
+    let x218 = ie33 + if11;
+    let x219 = x34.powi(2);
+    let x220 = x103.powi(2);
+    let x221 = x63.powi(2);
+    let x222 = x107.powi(2);
+    let x223 = x14 * x34;
+    let x224 = ig11 * (x12 * x30 + x223);
+    let x225 = ih11 * (x223 + x25 * x103);
+    let x226 = x46 * x63;
+    let x227 = ii11 * (x44 * x59 + x226);
+    let x228 = ij11 * (x226 + x54 * x107);
+    let pr55 = ih11 * x11;
+    let x229 = ig11 * x196 - x34 * pr55;
+    let pr29 = ih11 * x16;
+    let pr323 = x103 * pr29;
+    let pr16 = ih33 * x17;
+    let x230 = x105 * pr16;
+    let x231 = x160 + pr323 + x230;
+    let x232 = x161 + x163;
+    let pr57 = ij11 * x43;
+    let x233 = ii11 * x210 - x63 * pr57;
+    let pr30 = ij11 * x48;
+    let pr325 = x107 * pr30;
+    let pr17 = ij33 * x49;
+    let x234 = x109 * pr17;
+    let x235 = x173 + pr325 + x234;
+    let x236 = x174 + x176;
+    let x237 = ig11 * x198;
+    let x238 = x14 * pr55;
+    let x239 = x11 * (ig11 * x12 + x25 * pr29 + x28 * pr16);
+    let x240 = x10 * (ig11 * x14 + x167);
+    let x241 = ii11 * x212;
+    let x242 = x46 * pr57;
+    let x243 = x43 * (ii11 * x44 + x54 * pr30 + x57 * pr17);
+    let x244 = x42 * (ii11 * x46 + x180);
+    let x245 = x27 * pr16;
+    let x246 = x245 - ih11 * (pr24 - x16 * x24);
+    let x247 = x34 * x193 + x35 * x195 - x14 * x194;
+    let x248 = x14 * x201 - x34 * x199 - x35 * x200;
+    let x249 = ih11 - ih33;
+    let x250 = x35.powi(2);
+    let x251 = x219 + x14.powi(2) + x250;
+    let x252 = x34 * x103 + x14 * x25 + x35 * x104;
+    let x253 = x104.powi(2);
+    let x254 = x56 * pr17;
+    let x255 = x254 - ij11 * (pr26 - x48 * x53);
+    let x256 = x63 * x207 + x64 * x209 - x46 * x208;
+    let x257 = x46 * x215 - x63 * x213 - x64 * x214;
+    let x258 = ij11 - ij33;
+    let x259 = x64.powi(2);
+    let x260 = x221 + x46.powi(2) + x259;
+    let x261 = x63 * x107 + x46 * x54 + x64 * x108;
+    let x262 = x108.powi(2);
+    let pr208 = d13 * x27;
+    let x263 = x72 + x7 * pr208;
+    let x264 = x77 + x6 * pr208;
+    let pr209 = d13 * x56;
+    let x265 = x88 + x39 * pr209;
+    let x266 = x93 + x38 * pr209;
+    let x267 = x23 + x127;
+    let pr132 = x0 * pr9;
+    let pr110 = x0 * x28;
+    let x268 = d12 * pr132 - l6 * pr110;
+    let pr134 = x1 * pr9;
+    let pr112 = x1 * x28;
+    let x269 = d12 * pr134 - l6 * pr112;
+    let x270 = x0 * pr100 + x1 * x8;
+    let x271 = x0 * x8 - x1 * pr100;
+    let x272 = x0 * pr147 - x1 * pr118;
+    let x273 = x0 * pr118 + x1 * pr147;
+    let x274 = x1 * pr172 + x0 * pr173;
+    let x275 = x0 * x78 - x1 * x67;
+    let x276 = x0 * x67 + x1 * x78;
+    let x277 = x16 * pr236 - x17 * pr59;
+    let x278 = x16 * pr147 - x17 * pr100;
+    let x279 = x16 * pr118 + x8 * x17;
+    let x280 = x0 * x278 - x1 * x279;
+    let x281 = x0 * x279 + x1 * x278;
+    let x282 = x72 + l6 * x73;
+    let x283 = d12 * x270 + l6 * x275;
+    let x284 = d12 * x271 - l6 * x276;
+    let pr239 = x17 * pr2;
+    let x285 = x17 * pr152 + x1 * pr239;
+    let x286 = x0 * pr239 - x17 * pr206;
+    let x287 = x16 * pr152 + x1 * pr83;
+    let x288 = x0 * pr83 - x16 * pr206;
+    let x289 = x30 * pr49 - x34 * pr18 + x10 * x36 * pr137;
+    let pr301 = x10 * x37;
+    let x290 = x33 * pr49 - x35 * pr18 + pr137 * pr301;
+    let x291 = x12 * pr49 - pr137 * pr236 - x14 * pr18;
+    let pr133 = x0 * pr10;
+    let pr111 = x0 * x57;
+    let x292 = d12 * pr133 - l6 * pr111;
+    let x293 = x52 + x146;
+    let pr135 = x1 * pr10;
+    let pr113 = x1 * x57;
+    let x294 = d12 * pr135 - l6 * pr113;
+    let x295 = x0 * pr102 + x1 * x40;
+    let x296 = x0 * x40 - x1 * pr102;
+    let x297 = x0 * pr149 - x1 * pr123;
+    let x298 = x0 * pr123 + x1 * pr149;
+    let x299 = x1 * pr177 + x0 * pr178;
+    let x300 = x0 * x94 - x1 * x83;
+    let x301 = x0 * x83 + x1 * x94;
+    let x302 = x48 * pr244 - x49 * pr60;
+    let x303 = x48 * pr149 - x49 * pr102;
+    let x304 = x48 * pr123 + x40 * x49;
+    let x305 = x0 * x303 - x1 * x304;
+    let x306 = x0 * x304 + x1 * x303;
+    let x307 = d12 * x295 + l6 * x300;
+    let x308 = x88 + l6 * x89;
+    let x309 = d12 * x296 - l6 * x301;
+    let pr247 = x49 * pr3;
+    let x310 = x49 * pr153 + x1 * pr247;
+    let x311 = x0 * pr247 - x49 * pr207;
+    let x312 = x48 * pr153 + x1 * pr84;
+    let x313 = x0 * pr84 - x48 * pr207;
+    let x314 = x59 * pr51 - x63 * pr19 + x42 * x65 * pr139;
+    let pr313 = x42 * x66;
+    let x315 = x62 * pr51 - x64 * pr19 + pr139 * pr313;
+    let x316 = x44 * pr51 - pr139 * pr244 - x46 * pr19;
+    let x317 = ie31 * x0;
+    let x318 = ie33 * x0;
+    let x319 = x37 * pr43;
+    let pr56 = ih33 * x106;
+    let x320 = x28 * pr56;
+    let x321 = x66 * pr46;
+    let pr58 = ij33 * x110;
+    let x322 = x57 * pr58;
+    let x323 = if11 * x0;
+    let x324 = x106 * pr36;
+    let x325 = x104 * pr35;
+    let x326 = ih11 * x35;
+    let x327 = x110 * pr38;
+    let x328 = x108 * pr37;
+    let x329 = ij11 * x64;
+    let pr104 = x121 * pr12;
+    let x330 = x6 * pr104;
+    let x331 = x130 * x267;
+    let pr33 = x1 * x14;
+    let x332 = ih11 * pr33;
+    let pr77 = l5 * x121;
+    let x333 = pr59 * pr77;
+    let x334 = x130 * x282;
+    let x335 = ih11 * x274;
+    let pr67 = x14 * pr0;
+    let x336 = x130 * pr67;
+    let x337 = ih11 * x30;
+    let pr81 = l6 * x25;
+    let x338 = x130 * pr81;
+    let pr105 = x140 * pr13;
+    let x339 = x38 * pr105;
+    let x340 = x149 * x293;
+    let pr34 = x1 * x46;
+    let x341 = ij11 * pr34;
+    let pr80 = l5 * x140;
+    let x342 = pr60 * pr80;
+    let x343 = x149 * x308;
+    let x344 = ij11 * x299;
+    let pr68 = x46 * pr1;
+    let x345 = x149 * pr68;
+    let x346 = ij11 * x59;
+    let pr82 = l6 * x54;
+    let x347 = x149 * pr82;
+    let x348 = x34 * x35;
+    let x349 = x63 * x64;
+    let x350 = x12 * x33;
+    let x351 = x14 * x35;
+    let x352 = x25 * x104;
+    let x353 = x44 * x62;
+    let x354 = x46 * x64;
+    let x355 = x54 * x108;
+    let x356 = x11 * x13 + x10 * x15;
+    let x357 = x43 * x45 + x42 * x47;
+    let x358 = mg * x120;
+    let x359 = mh * x129;
+    let x360 = mi * x139;
+    let x361 = mj * x148;
+    let x362 = d1 + d3 + l3;
+    let x363 = x1 * x362;
+    let x364 = x1 * x111 + x0 * x362;
+    let x365 = d1 + d3;
+    let x366 = x1 * x365;
+    let x367 = x3 + x0 * x365;
+    let pr109 = me * x112;
+    let pr108 = d3 * mf;
+    let x368 = pr109 + pr108;
+    let pr277 = me * x364;
+    let pr278 = mf * x367;
+    let pr98 = mg * pr12;
+    let x369 = x6 * pr98 + mh * x267;
+    let pr73 = l5 * mg;
+    let x370 = pr59 * pr73 + mh * x282;
+    let pr99 = mi * pr13;
+    let x371 = x38 * pr99 + mj * x293;
+    let pr74 = l5 * mi;
+    let x372 = pr60 * pr74 + mj * x308;
+    let pr140 = mg * x121;
+    let pr142 = mh * x130;
+    let pr143 = mi * x140;
+    let pr145 = mj * x149;
+    let x373 = pr140 + pr142 - pr143 - pr145;
+    let x374 = ie11 * x1;
+    let x375 = rf - rr - x4 + x5 - x114;
+    let x376 = d3 - rf * x1;
+    let x377 = ih11 * pr21;
+    let x378 = ih11 * x81;
+    let x379 = ih11 * x33;
+    let pr324 = x104 * pr29;
+    let x380 = x106 * pr16;
+    let x381 = ij11 * pr22;
+    let x382 = ij11 * x97;
+    let x383 = ij11 * x62;
+    let pr326 = x108 * pr30;
+    let x384 = x110 * pr17;
+    let x385 = x6 * x8.powi(2) * pr18 - x13 * pr61 - x15 * x192;
+    let x386 = x10 * x13 - x11 * x15;
+    let x387 = pr0 * pr147 - x13 * pr87 + x15 * pr50;
+    let x388 = d12 * pr118 + l6 * x279;
+    let x389 = x38 * x40.powi(2) * pr19 - x45 * pr62 - x47 * x206;
+    let x390 = x42 * x45 - x43 * x47;
+    let x391 = pr1 * pr149 - x45 * pr88 + x47 * pr52;
+    let x392 = d12 * pr123 + l6 * x304;
+    let x393 = x35 * pr55 - ig11 * x197;
+    let x394 = ig11 * x33;
+    let x395 = pr324 + x380 + x394;
+    let x396 = ig11 * x35;
+    let x397 = x326 + x396;
+    let x398 = x14 * x128 - x34 * x130;
+    let x399 = x64 * pr57 - ii11 * x211;
+    let x400 = ii11 * x62;
+    let x401 = pr326 + x384 + x400;
+    let x402 = ii11 * x64;
+    let x403 = x329 + x402;
+    let x404 = x46 * x147 + x63 * x149;
+    let x405 = x30 * x34;
+    let x406 = x59 * x63;
+    let x407 = x34 * pr33;
+    let x408 = x35 * pr21;
+    let x409 = x33 * x35;
+    let pr65 = x1 * x25;
+    let x410 = x103 * pr65;
+    let pr63 = x0 * x25;
+    let x411 = x104 * pr63;
+    let x412 = x63 * pr34;
+    let x413 = x64 * pr22;
+    let x414 = x62 * x64;
+    let pr66 = x1 * x54;
+    let x415 = x107 * pr66;
+    let pr64 = x0 * x54;
+    let x416 = x108 * pr64;
+    let pr293 = mg * x119;
+    let pr294 = mh * x128;
+    let pr296 = mi * x138;
+    let pr297 = mj * x147;
+    let x417 = pr276 + pr293 + pr294 + pr296 + pr297 + pr277 + pr278;
+    let x418 = rr - x113 + x363;
+    let x419 = rr - x5 + x366;
+    let x420 = x186 + x187 + x358 + x359 + x360 + x361 + me * x418 + mf * x419;
+    let x421 = x198 * pr73 + mh * x201;
+    let x422 = x212 * pr74 + mj * x215;
+    let x423 = x188 * pr98 + mh * x194;
+    let x424 = x202 * pr99 + mj * x208;
+    let upright_1 = 1.0 / x68;
+    let upright_2 = -(upright_1 * pr422);
+    let upright_3 = upright_1 * pr285;
+    let upright_4 = -(d10 * upright_1);
+    let upright_5 = pr303 - x74 * upright_2;
+    let upright_6 = pr286 - x74 * upright_3;
+    let upright_7 = d3 + d9 - x74 * upright_4;
+    let upright_8 = pr305 + x79 * upright_2;
+    let upright_9 = pr287 + x79 * upright_3;
+    let upright_10 = x79 * upright_4;
+    let upright_11 = -(x31 - x32 - x81 * upright_2);
+    let upright_12 = x81 * upright_3;
+    let upright_13 = x81 * upright_4;
+    let upright_14 = -(1.0 / x70);
+    let upright_15 = upright_5 * upright_14;
+    let upright_16 = upright_6 * upright_14;
+    let upright_17 = upright_7 * upright_14;
+    let upright_18 = upright_8 + x75 * upright_15;
+    let upright_19 = upright_9 + x75 * upright_16;
+    let upright_20 = upright_10 + x75 * upright_17;
+    let upright_21 = upright_11 - upright_15 * pr21;
+    let upright_22 = upright_12 - upright_16 * pr21;
+    let upright_23 = upright_13 - upright_17 * pr21;
+    let upright_24 = 1.0 / upright_19;
+    let upright_25 = upright_18 * upright_24;
+    let upright_26 = upright_20 * upright_24;
+    let upright_27 = upright_2 - upright_3 * upright_25;
+    let upright_28 = upright_4 - upright_3 * upright_26;
+    let upright_29 = upright_15 - upright_16 * upright_25;
+    let upright_30 = upright_17 - upright_16 * upright_26;
+    let upright_31 = upright_21 - upright_22 * upright_25;
+    let upright_32 = upright_23 - upright_22 * upright_26;
+    let upright_33 = 1.0 / upright_31;
+    let upright_34 = upright_32 * upright_33;
+    let upright_35 = upright_28 - upright_27 * upright_34;
+    let upright_36 = upright_30 - upright_29 * upright_34;
+    let upright_37 = upright_26 - upright_25 * upright_34;
+    let upright_38 = 1.0 / x84;
+    let upright_39 = -(upright_38 * pr423);
+    let upright_40 = upright_38 * pr288;
+    let upright_41 = d10 * upright_38;
+    let upright_42 = pr315 - x90 * upright_39;
+    let upright_43 = pr289 - x90 * upright_40;
+    let upright_44 = d3 + d9 - x90 * upright_41;
+    let upright_45 = pr317 + x95 * upright_39;
+    let upright_46 = pr290 + x95 * upright_40;
+    let upright_47 = x95 * upright_41;
+    let upright_48 = -(x60 - x61 - x97 * upright_39);
+    let upright_49 = x97 * upright_40;
+    let upright_50 = x97 * upright_41;
+    let upright_51 = -(1.0 / x86);
+    let upright_52 = upright_42 * upright_51;
+    let upright_53 = upright_43 * upright_51;
+    let upright_54 = upright_44 * upright_51;
+    let upright_55 = upright_45 + x91 * upright_52;
+    let upright_56 = upright_46 + x91 * upright_53;
+    let upright_57 = upright_47 + x91 * upright_54;
+    let upright_58 = upright_48 - upright_52 * pr22;
+    let upright_59 = upright_49 - upright_53 * pr22;
+    let upright_60 = upright_50 - upright_54 * pr22;
+    let upright_61 = 1.0 / upright_56;
+    let upright_62 = upright_55 * upright_61;
+    let upright_63 = upright_57 * upright_61;
+    let upright_64 = upright_39 - upright_40 * upright_62;
+    let upright_65 = upright_41 - upright_40 * upright_63;
+    let upright_66 = upright_52 - upright_53 * upright_62;
+    let upright_67 = upright_54 - upright_53 * upright_63;
+    let upright_68 = upright_58 - upright_59 * upright_62;
+    let upright_69 = upright_60 - upright_59 * upright_63;
+    let upright_70 = 1.0 / upright_68;
+    let upright_71 = upright_69 * upright_70;
+    let upright_72 = upright_65 - upright_64 * upright_71;
+    let upright_73 = upright_67 - upright_66 * upright_71;
+    let upright_74 = upright_63 - upright_62 * upright_71;
+    let upright_75 = mc + md + me + mf + mg + mh + mi + mj;
+    let upright_76 = -x373;
+    let upright_77 = mc * (x100 - x101) + mg * x124 + mh * x134 + mi * x143 + mj * x153
+        + me * (x113 - x363) + mf * (x5 - x366);
+    let upright_78 = mh * x193 - x189 * pr98;
+    let upright_79 = x196 * pr73 - mh * x199;
+    let pr7 = mh * pr0;
+    let upright_80 = x34 * pr7;
+    let pr4 = l6 * mh;
+    let upright_81 = x103 * pr4;
+    let upright_82 = mj * x207 - x203 * pr99;
+    let upright_83 = x210 * pr74 - mj * x213;
+    let pr8 = mj * pr1;
+    let upright_84 = x63 * pr8;
+    let pr5 = l6 * mj;
+    let upright_85 = x107 * pr5;
+    let upright_89 = -x423;
+    let pr238 = x14 * pr7;
+    let pr310 = x25 * pr4;
+    let upright_93 = -x424;
+    let pr246 = x46 * pr8;
+    let pr322 = x54 * pr5;
+    let upright_97 = id11 + if11 * x1.powi(2) + mc * x99.powi(2) - x1 * (x158 - x217)
+        - x1 * (x317 - x374) + ig33 * x37.powi(2) + ih33 * x106.powi(2)
+        + ii33 * x66.powi(2) + ij33 * x110.powi(2)
+        - x0 * (x157 + x159 - x216 - x318 - x323) + ig11 * (x250 + x33.powi(2))
+        + ih11 * (x250 + x253) + ii11 * (x259 + x62.powi(2)) + ij11 * (x259 + x262)
+        + me * x364.powi(2) + mf * x367.powi(2) + mg * (x119.powi(2) + x126)
+        + mh * (x128.powi(2) + x137) + mi * (x138.powi(2) + x145)
+        + mj * (x147.powi(2) + x156);
+    let pr141 = ig33 * x36;
+    let pr144 = ii33 * x65;
+    let upright_98 = x102 * pr276 + x120 * pr293 + x129 * pr294 + x139 * pr296
+        + x148 * pr297 + x37 * pr141 + x106 * pr45 + x66 * pr144 + x110 * pr48
+        + x418 * pr277 + x419 * pr278 + x0 * (x158 - x217 + x317 - x374)
+        - x1 * (x157 + x159 - x216 - x318) + ig11 * (x30 * x33 + x348)
+        + ih11 * (x348 + x103 * x104) + ii11 * (x59 * x62 + x349)
+        + ij11 * (x349 + x107 * x108);
+    let upright_99 = x143 * pr143 + x153 * pr145 - x319 + x320 - x321 + x322
+        - x124 * pr140 - x134 * pr142 + ig11 * (x350 + x351) + ih11 * (x351 + x352)
+        + ii11 * (x353 + x354) + ij11 * (x354 + x355);
+    let pr115 = ig33 * x9;
+    let pr248 = x119 * pr12;
+    let upright_100 = x37 * pr115 + x104 * pr44 + x106 * pr41 - x8 * x393
+        - mh * (x130 * x193 + x128 * x194) - mg * (x188 * pr248 - x189 * pr104);
+    let pr75 = l5 * x119;
+    let upright_101 = x11 * x395 + x10 * x397 + mg * (x198 * pr75 - x196 * pr77)
+        + mh * (x128 * x201 + x130 * x199);
+    let pr168 = ig33 * x37;
+    let upright_102 = pr168 + x324 - x325 + x398 * pr7;
+    let upright_103 = x326 + (x25 * x128 - x103 * x130) * pr4;
+    let pr116 = ii33 * x41;
+    let pr250 = x138 * pr13;
+    let upright_104 = x66 * pr116 + x108 * pr47 + x110 * pr42 - x40 * x399
+        - mi * (x203 * pr105 + x202 * pr250) - mj * (x147 * x208 - x149 * x207);
+    let pr78 = l5 * x138;
+    let upright_105 = x43 * x401 + x42 * x403 + mi * (x212 * pr78 + x210 * pr80)
+        + mj * (x147 * x215 - x149 * x213);
+    let pr170 = ii33 * x66;
+    let upright_106 = pr170 + x327 - x328 + x404 * pr8;
+    let upright_107 = x329 + (x54 * x147 + x107 * x149) * pr5;
+    let upright_108 = id11 + mc * x102.powi(2) + rr.powi(2) * md
+        + mg * (x120.powi(2) + x126) + mh * (x129.powi(2) + x137)
+        + mi * (x139.powi(2) + x145) + mj * (x148.powi(2) + x156) + ig33 * x36.powi(2)
+        + ih33 * x105.powi(2) + ii33 * x65.powi(2) + ij33 * x109.powi(2)
+        + ig11 * (x30.powi(2) + x219) + ih11 * (x219 + x220)
+        + ii11 * (x59.powi(2) + x221) + ij11 * (x221 + x222)
+        + x0 * (ic11 * x0 + x157 + x159 + x323 + ie11 * x0)
+        + x1 * (x158 + ic33 * x1 + ie33 * x1 + if11 * x1 + x317) + me * x418.powi(2)
+        + mf * x419.powi(2);
+    let upright_109 = x144 * pr143 + x154 * pr145 - x162 + x164 - x175 + x177
+        - x125 * pr140 - x135 * pr142 + x224 + x225 + x227 + x228;
+    let pr249 = x120 * pr12;
+    let upright_110 = x36 * pr115 + x103 * pr44 + x105 * pr41 + x8 * x229
+        + mh * (x130 * x195 - x129 * x194) - mg * (x188 * pr249 + x190 * pr104);
+    let pr76 = l5 * x120;
+    let upright_111 = x11 * x231 + x10 * x232 + mg * (x198 * pr76 + x197 * pr77)
+        + mh * (x129 * x201 - x130 * x200);
+    let upright_112 = pr141 + x165 - x166 + x136 * pr7;
+    let upright_113 = x163 + (x25 * x129 + x104 * x130) * pr4;
+    let pr251 = x139 * pr13;
+    let upright_114 = x65 * pr116 + x107 * pr47 + x109 * pr42 + x40 * x233
+        + mi * (x204 * pr105 - x202 * pr251) - mj * (x148 * x208 + x149 * x209);
+    let pr79 = l5 * x139;
+    let upright_115 = x43 * x235 + x42 * x236 + mi * (x212 * pr79 - x211 * pr80)
+        + mj * (x148 * x215 + x149 * x214);
+    let upright_116 = pr144 + x178 - x179 + x155 * pr8;
+    let upright_117 = x176 + (x54 * x148 - x108 * x149) * pr5;
+    let upright_119 = x168 + x169 + x8 * (x237 - ig33 * pr59 - x238)
+        + mg * (x125 * x190 * pr12 - x124 * x189 * pr12)
+        + mh * (x134 * x193 - x135 * x195);
+    let upright_120 = x239 + x240 + mg * (l5 * x124 * x196 - l5 * x125 * x197)
+        - mh * (x134 * x199 - x135 * x200);
+    let upright_121 = -(pr43 - x170 + x171 - (x34 * x134 - x35 * x135) * pr7);
+    let upright_122 = x167 + (x103 * x134 - x104 * x135) * pr4;
+    let upright_123 = x181 + x182 + x40 * (x241 - ii33 * pr60 - x242)
+        + mi * (x144 * x204 * pr13 - x143 * x203 * pr13)
+        + mj * (x153 * x207 - x154 * x209);
+    let upright_124 = x243 + x244 + mi * (l5 * x143 * x210 - l5 * x144 * x211)
+        - mj * (x153 * x213 - x154 * x214);
+    let upright_125 = -(pr46 - x183 + x184 - (x63 * x153 - x64 * x154) * pr8);
+    let upright_126 = x180 + (x107 * x153 - x108 * x154) * pr5;
+    let pr39 = l5.powi(2) * x8.powi(2);
+    let upright_127 = ig33 * x9.powi(2) + ig11 * x8.powi(2) + ih33 * x27.powi(2)
+        + ih11 * (x24.powi(2) + x8.powi(2) * x11.powi(2))
+        + mg * (x189.powi(2) * pr39 + x188.powi(2) * pr39 + x190.powi(2) * pr39)
+        + mh * (x193.powi(2) + x194.powi(2) + x195.powi(2));
+    let pr14 = l5.powi(2) * x8;
+    let pr184 = x196 * pr14;
+    let pr182 = x188 * pr14;
+    let pr185 = x197 * pr14;
+    let upright_128 = x11 * x246 - mg * (x189 * pr184 + x198 * pr182 + x190 * pr185)
+        - mh * (x194 * x201 + x193 * x199 + x195 * x200);
+    let upright_129 = pr115 + x172 - x24 * pr35 + x247 * pr7;
+    let upright_130 = -(ih11 * pr2 - (x103 * x193 + x104 * x195 - x25 * x194) * pr4);
+    let pr227 = ih33 * x17.powi(2);
+    let upright_131 = ig11 + x11.powi(2) * pr227
+        + ih11 * (x11.powi(2) * x16.powi(2) + x10.powi(2))
+        + mg
+            * (l5.powi(2) * x196.powi(2) + l5.powi(2) * x198.powi(2)
+                + l5.powi(2) * x197.powi(2))
+        + mh * (x199.powi(2) + x201.powi(2) + x200.powi(2));
+    let pr237 = x11 * x249;
+    let pr306 = x16 * x17;
+    let upright_132 = x248 * pr7 - pr237 * pr306;
+    let pr224 = ih11 * x10;
+    let upright_133 = pr224 + (x25 * x201 - x103 * x199 - x104 * x200) * pr4;
+    let pr31 = l6.powi(2) * mh;
+    let pr176 = x17.powi(2) * pr31;
+    let upright_134 = ig33 + ih11 * x17.powi(2) + ih33 * x16.powi(2) + x251 * pr176;
+    let pr119 = x17 * pr31;
+    let upright_135 = x252 * pr119;
+    let upright_136 = ih11 + (x220 + x25.powi(2) + x253) * pr31;
+    let pr40 = l5.powi(2) * x40.powi(2);
+    let upright_137 = ii33 * x41.powi(2) + ii11 * x40.powi(2) + ij33 * x56.powi(2)
+        + ij11 * (x53.powi(2) + x40.powi(2) * x43.powi(2))
+        + mi * (x203.powi(2) * pr40 + x202.powi(2) * pr40 + x204.powi(2) * pr40)
+        + mj * (x207.powi(2) + x208.powi(2) + x209.powi(2));
+    let pr15 = l5.powi(2) * x40;
+    let pr188 = x210 * pr15;
+    let pr186 = x202 * pr15;
+    let pr189 = x211 * pr15;
+    let upright_138 = x43 * x255 - mi * (x203 * pr188 + x212 * pr186 + x204 * pr189)
+        - mj * (x208 * x215 + x207 * x213 + x209 * x214);
+    let upright_139 = pr116 + x185 - x53 * pr37 + x256 * pr8;
+    let upright_140 = -(ij11 * pr3 - (x107 * x207 + x108 * x209 - x54 * x208) * pr5);
+    let pr231 = ij33 * x49.powi(2);
+    let upright_141 = ii11 + x43.powi(2) * pr231
+        + ij11 * (x43.powi(2) * x48.powi(2) + x42.powi(2))
+        + mi
+            * (l5.powi(2) * x210.powi(2) + l5.powi(2) * x212.powi(2)
+                + l5.powi(2) * x211.powi(2))
+        + mj * (x213.powi(2) + x215.powi(2) + x214.powi(2));
+    let pr245 = x43 * x258;
+    let pr318 = x48 * x49;
+    let upright_142 = x257 * pr8 - pr245 * pr318;
+    let pr228 = ij11 * x42;
+    let upright_143 = pr228 + (x54 * x215 - x107 * x213 - x108 * x214) * pr5;
+    let pr32 = l6.powi(2) * mj;
+    let pr181 = x49.powi(2) * pr32;
+    let upright_144 = ii33 + ij11 * x49.powi(2) + ij33 * x48.powi(2) + x260 * pr181;
+    let pr124 = x49 * pr32;
+    let upright_145 = x261 * pr124;
+    let upright_146 = ij11 + (x222 + x54.powi(2) + x262) * pr32;
+    let upright_148 = -x367;
+    let x425 = 1.0 / upright_148;
+    let upright_150 = x96 * x425;
+    let i0 = 1.0 / x84;
+    let upright_156 = x265 * i0;
+    let upright_157 = pr315 - x85 * upright_156;
+    let upright_159 = -x266;
+    let upright_160 = i0 * upright_159;
+    let upright_161 = pr317 - x85 * upright_160;
+    let i1 = 1.0 / x87;
+    let upright_165 = x92 * i1;
+    let upright_166 = upright_161 - upright_157 * upright_165;
+    let pr314 = x43 * x66;
+    let upright_169 = i0 * pr314;
+    let upright_170 = x98 - x85 * upright_169;
+    let upright_172 = i1 * pr22;
+    let upright_173 = upright_170 - upright_157 * upright_172;
+    let upright_176 = pr289 - upright_156 * pr288;
+    let upright_177 = -(upright_169 * pr288);
+    let upright_178 = upright_177 - upright_172 * upright_176;
+    let upright_180 = pr290 - upright_160 * pr288;
+    let upright_181 = upright_180 - upright_165 * upright_176;
+    let i2 = 1.0 / upright_181;
+    let upright_183 = upright_178 * i2;
+    let upright_184 = upright_173 - upright_166 * upright_183;
+    let i3 = 1.0 / upright_184;
+    let upright_188 = x425 * x80;
+    let i4 = 1.0 / x68;
+    let upright_194 = x263 * i4;
+    let upright_195 = pr303 - x69 * upright_194;
+    let upright_197 = -x264;
+    let upright_198 = i4 * upright_197;
+    let upright_199 = pr305 - x69 * upright_198;
+    let i5 = 1.0 / x71;
+    let upright_203 = x76 * i5;
+    let upright_204 = upright_199 - upright_195 * upright_203;
+    let pr302 = x11 * x37;
+    let upright_207 = i4 * pr302;
+    let upright_208 = x82 - x69 * upright_207;
+    let upright_210 = i5 * pr21;
+    let upright_211 = upright_208 - upright_195 * upright_210;
+    let upright_214 = pr286 - upright_194 * pr285;
+    let upright_215 = -(upright_207 * pr285);
+    let upright_216 = upright_215 - upright_210 * upright_214;
+    let upright_218 = pr287 - upright_198 * pr285;
+    let upright_219 = upright_218 - upright_203 * upright_214;
+    let i6 = 1.0 / upright_219;
+    let upright_221 = upright_216 * i6;
+    let upright_222 = upright_211 - upright_204 * upright_221;
+    let i7 = 1.0 / upright_222;
+    let upright_225 = rr * x425;
+    let upright_226 = rf + x5 - x366;
+    let upright_227 = x425 * upright_226;
+    let upright_228 = -(rf - rr + x5 - x366);
+    let upright_229 = -upright_228;
+    let x426 = 1.0 / rf;
+    let upright_232 = 1.0 / x367;
+    let upright_233 = upright_229 * upright_232;
+    let x427 = x420 + x417 * upright_233;
+    let x428 = upright_98 + upright_97 * upright_233;
+    let x429 = upright_99 * upright_233;
+    let x430 = upright_109 + x429;
+    let x431 = upright_100 * upright_233;
+    let x432 = upright_110 + x431;
+    let x433 = upright_101 * upright_233;
+    let x434 = upright_111 + x433;
+    let x435 = upright_102 * upright_233;
+    let x436 = upright_112 + x435;
+    let x437 = upright_103 * upright_233;
+    let x438 = upright_113 + x437;
+    let x439 = upright_104 * upright_233;
+    let x440 = upright_114 + x439;
+    let x441 = upright_105 * upright_233;
+    let x442 = upright_115 + x441;
+    let x443 = upright_106 * upright_233;
+    let x444 = upright_116 + x443;
+    let x445 = upright_107 * upright_233;
+    let x446 = upright_117 + x445;
+    let upright_240 = upright_108 + upright_98 * upright_233 + upright_233 * x428;
+    let i8 = 1.0 / upright_240;
+    let upright_241 = rr * x426;
+    let pr91 = if22 * upright_241;
+    let x447 = id22 + upright_77 * x2 + pr91;
+    let pr11 = upright_233 * i8;
+    let pr85 = upright_76 * x2;
+    let upright_244 = pr11 * pr85;
+    let upright_246 = -(x159 - x0 * x218 - x364 * pr109 - x367 * pr108);
+    let upright_247 = x1 * x218 + x317 + x418 * pr109 + x419 * pr108;
+    let upright_250 = -(x19 - upright_156 * x20);
+    let upright_251 = upright_160 * x20;
+    let upright_252 = upright_251 - upright_165 * upright_250;
+    let upright_253 = upright_169 * x20;
+    let upright_254 = upright_253 - upright_172 * upright_250;
+    let upright_255 = upright_254 - upright_183 * upright_252;
+    let upright_256 = i3 * upright_255;
+    let x448 = upright_252 - upright_166 * upright_256;
+    let upright_257 = i2 * x448;
+    let upright_260 = -(x19 - upright_194 * d10);
+    let upright_261 = upright_198 * d10;
+    let upright_262 = upright_261 - upright_203 * upright_260;
+    let upright_263 = upright_207 * d10;
+    let upright_264 = upright_263 - upright_210 * upright_260;
+    let upright_265 = upright_264 - upright_221 * upright_262;
+    let upright_266 = i7 * upright_265;
+    let x449 = upright_262 - upright_204 * upright_266;
+    let upright_267 = i6 * x449;
+    let upright_269 = -x376;
+    let upright_270 = upright_232 * upright_269;
+    let x450 = upright_250 - upright_176 * upright_257 - upright_157 * upright_256;
+    let upright_271 = i1 * x450;
+    let x451 = x20 + pr288 * upright_257 + x85 * upright_256;
+    let upright_272 = -(i0 * x451);
+    let x452 = upright_260 - upright_214 * upright_267 - upright_195 * upright_266;
+    let upright_273 = i5 * x452;
+    let x453 = d10 + pr285 * upright_267 + x69 * upright_266;
+    let upright_274 = -(i4 * x453);
+    let x454 = upright_76 * upright_270;
+    let x455 = upright_78 * upright_273;
+    let x456 = upright_79 * upright_274;
+    let x457 = upright_80 * upright_266;
+    let x458 = upright_81 * upright_267;
+    let x459 = upright_82 * upright_271;
+    let x460 = upright_83 * upright_272;
+    let x461 = upright_84 * upright_256;
+    let x462 = upright_85 * upright_257;
+    let x463 = x454 + x455 + x456 + x457 + x458 + x459 + x460 + x461 + x462;
+    let x464 = x368 + x417 * upright_270 + upright_89 * upright_273 + x421 * upright_274
+        + pr238 * upright_266 + pr310 * upright_267 + upright_93 * upright_271
+        + x422 * upright_272 + pr246 * upright_256 + pr322 * upright_257;
+    let x465 = upright_246 + upright_97 * upright_270 + upright_100 * upright_273
+        + upright_101 * upright_274 + upright_102 * upright_266
+        + upright_103 * upright_267 + upright_104 * upright_271
+        + upright_105 * upright_272 + upright_106 * upright_256
+        + upright_107 * upright_257;
+    let x466 = upright_99 * upright_270;
+    let x467 = upright_119 * upright_273;
+    let x468 = upright_120 * upright_274;
+    let x469 = upright_121 * upright_266;
+    let x470 = upright_122 * upright_267;
+    let x471 = upright_123 * upright_271;
+    let x472 = upright_124 * upright_272;
+    let x473 = upright_125 * upright_256;
+    let x474 = upright_126 * upright_257;
+    let x475 = x466 + x467 + x468 + x469 + x470 + x471 + x472 + x473 + x474;
+    let x476 = upright_100 * upright_270;
+    let x477 = upright_127 * upright_273;
+    let x478 = upright_128 * upright_274;
+    let x479 = upright_129 * upright_266;
+    let x480 = upright_130 * upright_267;
+    let x481 = x476 + x477 + x478 + x479 + x480;
+    let x482 = upright_101 * upright_270;
+    let x483 = upright_128 * upright_273;
+    let x484 = upright_131 * upright_274;
+    let x485 = upright_132 * upright_266;
+    let x486 = upright_133 * upright_267;
+    let x487 = x482 + x483 + x484 + x485 + x486;
+    let x488 = upright_102 * upright_270;
+    let x489 = upright_129 * upright_273;
+    let x490 = upright_132 * upright_274;
+    let x491 = upright_134 * upright_266;
+    let x492 = upright_135 * upright_267;
+    let x493 = x488 + x489 + x490 + x491 + x492;
+    let x494 = upright_103 * upright_270;
+    let x495 = upright_130 * upright_273;
+    let x496 = upright_133 * upright_274;
+    let x497 = upright_135 * upright_266;
+    let x498 = upright_136 * upright_267;
+    let x499 = x494 + x495 + x496 + x497 + x498;
+    let x500 = upright_104 * upright_270;
+    let x501 = upright_137 * upright_271;
+    let x502 = upright_138 * upright_272;
+    let x503 = upright_139 * upright_256;
+    let x504 = upright_140 * upright_257;
+    let x505 = x500 + x501 + x502 + x503 + x504;
+    let x506 = upright_105 * upright_270;
+    let x507 = upright_138 * upright_271;
+    let x508 = upright_141 * upright_272;
+    let x509 = upright_142 * upright_256;
+    let x510 = upright_143 * upright_257;
+    let x511 = x506 + x507 + x508 + x509 + x510;
+    let x512 = upright_106 * upright_270;
+    let x513 = upright_139 * upright_271;
+    let x514 = upright_142 * upright_272;
+    let x515 = upright_144 * upright_256;
+    let x516 = upright_145 * upright_257;
+    let x517 = x512 + x513 + x514 + x515 + x516;
+    let x518 = upright_107 * upright_270;
+    let x519 = upright_140 * upright_271;
+    let x520 = upright_143 * upright_272;
+    let x521 = upright_145 * upright_256;
+    let x522 = upright_146 * upright_257;
+    let x523 = x518 + x519 + x520 + x521 + x522;
+    let x524 = upright_247 + upright_98 * upright_270 + upright_110 * upright_273
+        + upright_111 * upright_274 + upright_112 * upright_266
+        + upright_113 * upright_267 + upright_114 * upright_271
+        + upright_115 * upright_272 + upright_116 * upright_256
+        + upright_117 * upright_257 + upright_233 * x465;
+    let upright_275 = i8 * x524;
+    let upright_276 = u6 * upright_241;
+    let upright_277 = g * x373;
+    let upright_278 = -(g
+        * (pr276 + pr277 + pr278 + mg * x125 + mh * x135 + mi * x144 + mj * x154));
+    let upright_279 = -(g * (x190 * pr98 - mh * x195));
+    let upright_280 = g * (x197 * pr73 - mh * x200);
+    let pr92 = g * pr7;
+    let upright_281 = x35 * pr92;
+    let pr130 = g * pr4;
+    let upright_282 = x104 * pr130;
+    let upright_283 = -(g * (x204 * pr99 - mj * x209));
+    let upright_284 = g * (x211 * pr74 - mj * x214);
+    let pr93 = g * pr8;
+    let upright_285 = x64 * pr93;
+    let pr131 = g * pr5;
+    let upright_286 = x108 * pr131;
+    let upright_287 = u6 * x2;
+    let upright_288 = ie33 + if11 + me * x112.powi(2) + d3.powi(2) * mf;
+    let upright_289 = upright_288 + upright_246 * upright_270 + upright_270 * x465
+        + upright_273 * x481 + upright_274 * x487 + upright_266 * x493
+        + upright_267 * x499 + upright_271 * x505 + upright_272 * x511
+        + upright_256 * x517 + upright_257 * x523;
+    let upright_290 = id22 + upright_75 * x2.powi(2) + if22 * upright_241.powi(2);
+    let upright_291 = upright_290 - upright_240 * upright_244.powi(2);
+    let i9 = 1.0 / upright_291;
+    let pr127 = upright_240 * upright_244;
+    let x525 = x2 * x463 - upright_275 * pr127;
+    let upright_293 = i9 * x525;
+    let upright_294 = upright_289 - upright_240 * upright_275.powi(2)
+        - upright_291 * upright_293.powi(2);
+    let i10 = 1.0 / upright_294;
+    let upright_295 = -(upright_244 * upright_277);
+    let upright_296 = upright_273 * upright_279 + upright_274 * upright_280
+        + upright_266 * upright_281 + upright_267 * upright_282
+        + upright_271 * upright_283 + upright_272 * upright_284
+        + upright_256 * upright_285 + upright_257 * upright_286
+        - upright_275 * upright_277 - upright_293 * upright_295;
+    let upright_297 = upright_296 * i10;
+    let upright_298 = upright_295 * i9 - upright_293 * upright_297;
+    let upright_300 = -(x186 + x187 + mf * (rr + x4 - x5 + x114) + x358 + x359 + x360
+        + x361 + me * (rr + x4 - x113 + x114 + l3 * x1));
+    let upright_311 = -(2.0 * x319 - 2.0 * x320 + 2.0 * x321 - 2.0 * x322
+        - 2.0 * (x120 * pr140) - 2.0 * (x129 * pr142) + 2.0 * (x139 * pr143)
+        + 2.0 * (x148 * pr145) - ig11 * (2.0 * x350 + 2.0 * x351)
+        - ih11 * (2.0 * x351 + 2.0 * x352) - ii11 * (2.0 * x353 + 2.0 * x354)
+        - ij11 * (2.0 * x354 + 2.0 * x355));
+    let upright_312 = -(x162 - x164 + x175 - x177 - x224 - x225 - x227 - x228
+        + x119 * pr140 + x128 * pr142 - x138 * pr143 - x147 * pr145);
+    let upright_314 = -(x9 * pr43 - x168 - x169 - mg * (x189 * pr249 + x190 * pr248)
+        + mh * (x129 * x193 + x128 * x195) - x8 * (x237 - x238));
+    let upright_315 = x239 + x240 - mg * (x196 * pr76 + x197 * pr75)
+        + mh * (x129 * x199 + x128 * x200);
+    let upright_316 = -(pr43 - x170 + x171 + (x34 * x129 + x35 * x128) * pr7);
+    let upright_317 = x167 - (x104 * x128 + x103 * x129) * pr4;
+    let upright_318 = -(x41 * pr46 - x181 - x182 - mi * (x203 * pr251 + x204 * pr250)
+        + mj * (x148 * x207 + x147 * x209) - x40 * (x241 - x242));
+    let upright_319 = x243 + x244 - mi * (x210 * pr79 + x211 * pr78)
+        + mj * (x148 * x213 + x147 * x214);
+    let upright_320 = -(pr46 - x183 + x184 + (x63 * x148 + x64 * x147) * pr8);
+    let upright_321 = x180 - (x108 * x147 + x107 * x148) * pr5;
+    let upright_322 = -x375;
+    let upright_323 = upright_150 * upright_322;
+    let upright_324 = i3 * upright_323;
+    let x526 = 2.0 * upright_116 + 2.0 * x443;
+    let pr192 = upright_166 * i2;
+    let upright_325 = -(upright_324 * pr192);
+    let x527 = 2.0 * upright_117 + 2.0 * x445;
+    let upright_326 = upright_188 * upright_322;
+    let upright_327 = i7 * upright_326;
+    let x528 = 2.0 * upright_112 + 2.0 * x435;
+    let pr197 = upright_204 * i6;
+    let upright_328 = -(upright_327 * pr197);
+    let x529 = 2.0 * upright_113 + 2.0 * x437;
+    let upright_329 = upright_225 * upright_322;
+    let upright_330 = upright_227 * upright_322;
+    let upright_331 = -(upright_329 - upright_330);
+    let pr361 = upright_233 * x426;
+    let upright_335 = x426 * upright_331 - x375 * pr361;
+    let pr191 = upright_157 * i1;
+    let pr194 = upright_176 * i1;
+    let upright_336 = -(upright_324 * pr191 + upright_325 * pr194);
+    let x530 = 2.0 * upright_114 + 2.0 * x439;
+    let pr190 = x85 * i0;
+    let pr193 = pr288 * i0;
+    let upright_337 = -(upright_324 * pr190 + upright_325 * pr193);
+    let x531 = 2.0 * upright_115 + 2.0 * x441;
+    let pr196 = upright_195 * i5;
+    let pr199 = upright_214 * i5;
+    let upright_338 = -(upright_327 * pr196 + upright_328 * pr199);
+    let x532 = 2.0 * upright_110 + 2.0 * x431;
+    let pr195 = x69 * i4;
+    let pr198 = pr285 * i4;
+    let upright_339 = -(upright_327 * pr195 + upright_328 * pr198);
+    let x533 = 2.0 * upright_111 + 2.0 * x433;
+    let upright_340 = -(x425 * upright_322);
+    let x534 = 2.0 * upright_109 + 2.0 * x429;
+    let pr343 = upright_76 * upright_233;
+    let upright_341 = upright_233.powi(2) * upright_311 + upright_324 * x526
+        + upright_325 * x527 + upright_327 * x528 + upright_328 * x529
+        + upright_336 * x530 + upright_337 * x531 + upright_338 * x532
+        + upright_339 * x533 + upright_340 * x534 + 2.0 * (upright_233 * upright_312)
+        + 2.0 * (upright_329 * pr343);
+    let upright_342 = -(upright_341 * i8.powi(2));
+    let pr266 = x2 * pr11;
+    let pr20 = x2 * i8;
+    let pr358 = upright_84 * pr20;
+    let pr360 = upright_85 * pr20;
+    let pr350 = upright_80 * pr20;
+    let pr352 = upright_81 * pr20;
+    let pr387 = i8 * pr91;
+    let pr342 = upright_75 * pr20;
+    let pr354 = upright_82 * pr20;
+    let pr356 = upright_83 * pr20;
+    let pr346 = upright_78 * pr20;
+    let pr348 = upright_79 * pr20;
+    let pr375 = i8 * x447;
+    let pr362 = upright_233 * pr85;
+    let upright_343 = upright_300 * pr266 + id22 * pr11 + pr11 * pr91
+        + upright_324 * pr358 + upright_325 * pr360 + upright_327 * pr350
+        + upright_328 * pr352 + upright_335 * pr387 + upright_329 * pr342
+        + upright_336 * pr354 + upright_337 * pr356 + upright_338 * pr346
+        + upright_339 * pr348 + upright_340 * pr375 + upright_342 * pr362;
+    let upright_345 = upright_150 * x376;
+    let upright_346 = i3 * upright_345;
+    let upright_347 = -(upright_346 * pr192);
+    let upright_348 = upright_188 * x376;
+    let upright_349 = i7 * upright_348;
+    let upright_350 = -(upright_349 * pr197);
+    let upright_351 = upright_225 * x376;
+    let upright_352 = upright_227 * x376;
+    let upright_353 = -(upright_351 - upright_352);
+    let pr363 = x426 * upright_270;
+    let upright_354 = x426 * upright_353 - x375 * pr363;
+    let upright_355 = -(upright_346 * pr191 + upright_347 * pr194);
+    let upright_356 = -(upright_346 * pr190 + upright_347 * pr193);
+    let upright_357 = -(upright_349 * pr196 + upright_350 * pr199);
+    let upright_358 = -(upright_349 * pr195 + upright_350 * pr198);
+    let upright_359 = -(x425 * x376);
+    let pr407 = upright_270 * pr11;
+    let pr376 = i8 * upright_270;
+    let pr413 = upright_273 * pr11;
+    let pr415 = upright_274 * pr11;
+    let pr398 = upright_266 * pr11;
+    let pr401 = upright_267 * pr11;
+    let pr409 = upright_271 * pr11;
+    let pr411 = upright_272 * pr11;
+    let pr392 = upright_256 * pr11;
+    let pr395 = upright_257 * pr11;
+    let pr385 = i8 * x517;
+    let pr372 = x444 * i8;
+    let pr386 = i8 * x523;
+    let pr373 = x446 * i8;
+    let pr381 = i8 * x493;
+    let pr368 = x436 * i8;
+    let pr382 = i8 * x499;
+    let pr369 = x438 * i8;
+    let pr377 = i8 * x463;
+    let pr344 = upright_76 * pr11;
+    let pr383 = i8 * x505;
+    let pr370 = x440 * i8;
+    let pr384 = i8 * x511;
+    let pr371 = x442 * i8;
+    let pr379 = i8 * x481;
+    let pr366 = x432 * i8;
+    let pr380 = i8 * x487;
+    let pr367 = x434 * i8;
+    let pr378 = i8 * x475;
+    let pr365 = x430 * i8;
+    let upright_360 = upright_311 * pr407 + upright_312 * pr376 + upright_314 * pr413
+        + upright_315 * pr415 + upright_316 * pr398 + upright_317 * pr401
+        + upright_318 * pr409 + upright_319 * pr411 + upright_320 * pr392
+        + upright_321 * pr395 + upright_324 * pr385 + upright_346 * pr372
+        + upright_325 * pr386 + upright_347 * pr373 + upright_327 * pr381
+        + upright_349 * pr368 + upright_328 * pr382 + upright_350 * pr369
+        + upright_329 * pr377 + upright_351 * pr344 + upright_336 * pr383
+        + upright_355 * pr370 + upright_337 * pr384 + upright_356 * pr371
+        + upright_338 * pr379 + upright_357 * pr366 + upright_339 * pr380
+        + upright_358 * pr367 + upright_340 * pr378 + upright_359 * pr365
+        + x524 * upright_342;
+    let upright_361 = g * x420;
+    let upright_362 = -(g * x423);
+    let upright_363 = g * x421;
+    let upright_364 = x14 * pr92;
+    let upright_365 = x25 * pr130;
+    let upright_366 = -(g * x424);
+    let upright_367 = g * x422;
+    let upright_368 = x46 * pr93;
+    let upright_369 = x54 * pr131;
+    let upright_370 = upright_361 + upright_285 * upright_324 + upright_286 * upright_325
+        + upright_281 * upright_327 + upright_282 * upright_328
+        + upright_283 * upright_336 + upright_284 * upright_337
+        + upright_279 * upright_338 + upright_280 * upright_339
+        + upright_278 * upright_340;
+    let x535 = 2.0 * x512 + 2.0 * x513 + 2.0 * x514 + 2.0 * x515 + 2.0 * x516;
+    let x536 = 2.0 * x518 + 2.0 * x519 + 2.0 * x520 + 2.0 * x521 + 2.0 * x522;
+    let x537 = 2.0 * x488 + 2.0 * x489 + 2.0 * x490 + 2.0 * x491 + 2.0 * x492;
+    let x538 = 2.0 * x494 + 2.0 * x495 + 2.0 * x496 + 2.0 * x497 + 2.0 * x498;
+    let x539 = 2.0 * x454 + 2.0 * x455 + 2.0 * x456 + 2.0 * x457 + 2.0 * x458
+        + 2.0 * x459 + 2.0 * x460 + 2.0 * x461 + 2.0 * x462;
+    let x540 = 2.0 * x500 + 2.0 * x501 + 2.0 * x502 + 2.0 * x503 + 2.0 * x504;
+    let x541 = 2.0 * x506 + 2.0 * x507 + 2.0 * x508 + 2.0 * x509 + 2.0 * x510;
+    let x542 = 2.0 * x476 + 2.0 * x477 + 2.0 * x478 + 2.0 * x479 + 2.0 * x480;
+    let x543 = 2.0 * x482 + 2.0 * x483 + 2.0 * x484 + 2.0 * x485 + 2.0 * x486;
+    let x544 = 2.0 * x466 + 2.0 * x467 + 2.0 * x468 + 2.0 * x469 + 2.0 * x470
+        + 2.0 * x471 + 2.0 * x472 + 2.0 * x473 + 2.0 * x474;
+    let pr404 = upright_270 * upright_273;
+    let pr405 = upright_270 * upright_274;
+    let pr396 = upright_266 * upright_270;
+    let pr399 = upright_267 * upright_270;
+    let pr402 = upright_270 * upright_271;
+    let pr403 = upright_270 * upright_272;
+    let pr390 = upright_256 * upright_270;
+    let pr393 = upright_257 * upright_270;
+    let upright_371 = upright_270.powi(2) * upright_311 + upright_346 * x535
+        + upright_347 * x536 + upright_349 * x537 + upright_350 * x538
+        + upright_351 * x539 + upright_355 * x540 + upright_356 * x541
+        + upright_357 * x542 + upright_358 * x543 + upright_359 * x544
+        + 2.0 * (upright_314 * pr404) + 2.0 * (upright_315 * pr405)
+        + 2.0 * (upright_316 * pr396) + 2.0 * (upright_317 * pr399)
+        + 2.0 * (upright_318 * pr402) + 2.0 * (upright_319 * pr403)
+        + 2.0 * (upright_320 * pr390) + 2.0 * (upright_321 * pr393);
+    let upright_372 = -(upright_244.powi(2) * upright_341 + 2.0 * (upright_343 * pr127));
+    let upright_373 = -(upright_372 * i9.powi(2));
+    let pr6 = x2 * i9;
+    let pr268 = upright_270 * pr6;
+    let pr267 = upright_270 * i9;
+    let pr357 = upright_84 * pr6;
+    let pr359 = upright_85 * pr6;
+    let pr349 = upright_80 * pr6;
+    let pr351 = upright_81 * pr6;
+    let pr417 = i9 * pr91;
+    let pr341 = upright_75 * pr6;
+    let pr353 = upright_82 * pr6;
+    let pr355 = upright_83 * pr6;
+    let pr345 = upright_78 * pr6;
+    let pr347 = upright_79 * pr6;
+    let pr388 = x447 * i9;
+    let pr389 = upright_244 * upright_275;
+    let pr419 = i9 * pr389;
+    let pr150 = upright_240 * upright_275;
+    let pr270 = i9 * pr150;
+    let pr418 = i9 * pr127;
+    let upright_374 = upright_300 * pr268 + id22 * pr267 + pr91 * pr267
+        + upright_346 * pr357 + upright_347 * pr359 + upright_349 * pr349
+        + upright_350 * pr351 + upright_354 * pr417 + upright_351 * pr341
+        + upright_355 * pr353 + upright_356 * pr355 + upright_357 * pr345
+        + upright_358 * pr347 + upright_359 * pr388 + x525 * upright_373
+        - upright_341 * pr419 - upright_343 * pr270 - upright_360 * pr418;
+    let pr269 = upright_291 * upright_293;
+    let upright_375 = upright_371 - upright_275.powi(2) * upright_341
+        - 2.0 * (upright_360 * pr150) - upright_293.powi(2) * upright_372
+        - 2.0 * (upright_374 * pr269);
+    let upright_376 = g * pr108 + g * pr109;
+    let upright_377 = -(upright_277 * upright_343 + upright_244 * upright_370);
+    let upright_378 = upright_376 + upright_273 * upright_362 + upright_274 * upright_363
+        + upright_266 * upright_364 + upright_267 * upright_365
+        + upright_271 * upright_366 + upright_272 * upright_367
+        + upright_256 * upright_368 + upright_257 * upright_369
+        + upright_285 * upright_346 + upright_286 * upright_347
+        + upright_281 * upright_349 + upright_282 * upright_350
+        + upright_283 * upright_355 + upright_284 * upright_356
+        + upright_279 * upright_357 + upright_280 * upright_358
+        + upright_278 * upright_359 - upright_277 * upright_360
+        - upright_295 * upright_374 - upright_275 * upright_370
+        - upright_293 * upright_377;
+    let upright_379 = upright_378 * i10 - upright_296 * upright_375 * i10.powi(2);
+    let upright_380 = upright_377 * i9 - upright_295 * upright_372 * i9.powi(2)
+        - upright_297 * upright_374 - upright_293 * upright_379;
+    let upright_381 = upright_370 * i8 - upright_277 * upright_341 * i8.powi(2)
+        - upright_298 * upright_343 - upright_297 * upright_360
+        - upright_275 * upright_379 - upright_244 * upright_380;
+    let pr69 = upright_37 * pr4;
+    let pr70 = upright_74 * pr5;
+    let upright_382 = -(pr109 + pr108 - x369 * upright_36 - x371 * upright_73
+        + x370 * upright_35 + upright_34 * pr238 + x25 * pr69 + x372 * upright_72
+        + upright_71 * pr246 + x54 * pr70);
+    let pr71 = x0 * x12;
+    let x545 = x11 * pr71 + x10 * pr21;
+    let pr94 = x1 * x12;
+    let x546 = x11 * pr94 + x10 * pr33;
+    let x547 = x0 * pr273 + pr61 * pr71 + x192 * pr21;
+    let x548 = x1 * pr273 + pr61 * pr94 + x192 * pr33;
+    let x549 = x11 * x272 + x10 * x81;
+    let x550 = x11 * x273 - x10 * x274;
+    let pr23 = x7 * pr2;
+    let pr128 = pr0 * pr23;
+    let pr235 = x9 * pr50;
+    let x551 = 2.0 * (x9 * pr128) + x12 * pr235 + x14 * x388 - x10 * pr50 * pr117
+        + x192 * pr23;
+    let pr121 = x37 * pr18;
+    let x552 = x9 * pr121 + x270 * pr106 - x33 * pr235 - x35 * x388 - x272 * pr61
+        - x81 * x192;
+    let pr120 = x36 * pr18;
+    let x553 = x271 * pr106 - x9 * pr120 + x30 * pr235 + x34 * x388 + x273 * pr61
+        - x192 * x274;
+    let pr254 = x191 * pr24;
+    let x554 = x14 * x133 - pr49 * pr117 - x12 * pr254 + x12 * x192 - x14 * pr61;
+    let pr420 = pr0 * pr24;
+    let x555 = x37 * pr420 + x35 * x133 - x33 * pr254 + x33 * x192 - x35 * pr61;
+    let x556 = x36 * pr420 + x34 * x133 - x30 * pr254 + x30 * x192 - x34 * pr61;
+    let pr136 = l6 * x14;
+    let x557 = x12 * pr106 - x11 * pr117 * pr137 + x27 * pr136;
+    let x558 = x37 * pr222 + x33 * pr106 + x35 * pr220;
+    let x559 = x36 * pr222 + x30 * pr106 + x34 * pr220;
+    let pr295 = mh * upright_34;
+    let pr169 = mh * upright_37;
+    let upright_384 = upright_35 * (mg * (x189 * pr291 + x550 * pr12) + mh * x553)
+        + x556 * pr295 + x559 * pr169 - upright_36 * (x546 * pr98 + mh * x548);
+    let x560 = x10 * pr71 - x11 * pr21;
+    let x561 = x10 * pr94 - x11 * pr33;
+    let x562 = pr49 * pr134 + pr87 * pr94 - pr33 * pr50;
+    let x563 = pr49 * pr132 + pr71 * pr87 - pr21 * pr50;
+    let x564 = x10 * x272 - x11 * x81;
+    let x565 = x10 * x273 + x11 * x274;
+    let x566 = x271 * pr49 + x273 * pr87 + x274 * pr50;
+    let x567 = pr49 * pr59 - x191 * pr9;
+    let x568 = x270 * pr49 - x272 * pr87 + x81 * pr50;
+    let pr335 = upright_34 * pr7;
+    let upright_385 = upright_36 * (x561 * pr73 + mh * x562) + x11 * x36 * pr335
+        - upright_35 * (x565 * pr73 + mh * x566) - x289 * pr169;
+    let pr261 = upright_36 * pr7;
+    let pr337 = upright_35 * pr7;
+    let upright_386 = pr33 * pr261 + x274 * pr337 + x16 * x34 * pr69 - x30 * pr335;
+    let pr260 = upright_36 * pr4;
+    let pr336 = upright_35 * pr4;
+    let upright_387 = pr65 * pr260 - x281 * pr336 - x288 * upright_34 * pr4
+        - x105 * pr69;
+    let pr72 = x0 * x44;
+    let x569 = x43 * pr72 + x42 * pr22;
+    let pr95 = x1 * x44;
+    let x570 = x43 * pr95 + x42 * pr34;
+    let x571 = x0 * pr274 + pr62 * pr72 + x206 * pr22;
+    let x572 = x1 * pr274 + pr62 * pr95 + x206 * pr34;
+    let x573 = x43 * x297 + x42 * x97;
+    let x574 = x43 * x298 - x42 * x299;
+    let pr25 = x39 * pr3;
+    let pr129 = pr1 * pr25;
+    let pr243 = x41 * pr52;
+    let x575 = 2.0 * (x41 * pr129) + x44 * pr243 + x46 * x392 - x42 * pr52 * pr122
+        + x206 * pr25;
+    let pr126 = x66 * pr19;
+    let x576 = x41 * pr126 + x295 * pr107 - x62 * pr243 - x64 * x392 - x297 * pr62
+        - x97 * x206;
+    let pr125 = x65 * pr19;
+    let x577 = x296 * pr107 - x41 * pr125 + x59 * pr243 + x63 * x392 + x298 * pr62
+        - x206 * x299;
+    let pr257 = x205 * pr26;
+    let x578 = x46 * x152 - pr51 * pr122 - x44 * pr257 + x44 * x206 - x46 * pr62;
+    let pr421 = pr1 * pr26;
+    let x579 = x66 * pr421 + x64 * x152 - x62 * pr257 + x62 * x206 - x64 * pr62;
+    let x580 = x65 * pr421 + x63 * x152 - x59 * pr257 + x59 * x206 - x63 * pr62;
+    let pr138 = l6 * x46;
+    let x581 = x44 * pr107 - x43 * pr122 * pr139 + x56 * pr138;
+    let x582 = x66 * pr223 + x62 * pr107 + x64 * pr221;
+    let x583 = x65 * pr223 + x59 * pr107 + x63 * pr221;
+    let pr298 = mj * upright_71;
+    let pr171 = mj * upright_74;
+    let upright_388 = upright_72 * (mi * (x203 * pr292 + x574 * pr13) + mj * x577)
+        + x580 * pr298 + x583 * pr171 - upright_73 * (x570 * pr99 + mj * x572);
+    let x584 = x42 * pr72 - x43 * pr22;
+    let x585 = x42 * pr95 - x43 * pr34;
+    let x586 = pr51 * pr135 + pr88 * pr95 - pr34 * pr52;
+    let x587 = pr51 * pr133 + pr72 * pr88 - pr22 * pr52;
+    let x588 = x42 * x297 - x43 * x97;
+    let x589 = x42 * x298 + x43 * x299;
+    let x590 = x296 * pr51 + x298 * pr88 + x299 * pr52;
+    let x591 = pr51 * pr60 - x205 * pr10;
+    let x592 = x295 * pr51 - x297 * pr88 + x97 * pr52;
+    let pr338 = upright_71 * pr8;
+    let upright_389 = upright_73 * (x585 * pr74 + mj * x586) + x43 * x65 * pr338
+        - upright_72 * (x589 * pr74 + mj * x590) - x314 * pr171;
+    let pr265 = upright_73 * pr8;
+    let pr340 = upright_72 * pr8;
+    let upright_390 = pr34 * pr265 + x299 * pr340 + x48 * x63 * pr70 - x59 * pr338;
+    let pr264 = upright_73 * pr5;
+    let pr339 = upright_72 * pr5;
+    let upright_391 = pr66 * pr264 - x306 * pr339 - x313 * upright_71 * pr5
+        - x109 * pr70;
+    let x593 = x35 * x81;
+    let x594 = x104 * x280;
+    let x595 = x104 * x287;
+    let x596 = x64 * x97;
+    let x597 = x108 * x305;
+    let x598 = x108 * x312;
+    let pr165 = l6 * x286;
+    let pr160 = l6 * x103;
+    let pr226 = ih11 * x104;
+    let pr167 = l6 * x311;
+    let pr162 = l6 * x107;
+    let pr230 = ij11 * x108;
+    let pr154 = x0 * pr43;
+    let pr155 = x0 * pr46;
+    let upright_402 = upright_35
+        * (mg * (2.0 * (x271 * pr75) + 2.0 * x333)
+            + mh * (2.0 * (x128 * x284) + 2.0 * x334) - 2.0 * (x270 * pr168)
+            - 2.0 * (x275 * pr56) - ih11 * (2.0 * x593 + 2.0 * x594)
+            - ig11 * (2.0 * x593 + 2.0 * (x33 * x272)))
+        + upright_34
+            * (2.0 * (x285 * pr56) - mh * (2.0 * (x128 * pr165) - 2.0 * x336)
+                - ih11 * (2.0 * x409 - 2.0 * x595))
+        + (mh * (2.0 * (x128 * pr160) + 2.0 * x338) - 2.0 * (x106 * pr226)
+            + 2.0 * (x104 * pr56)) * upright_37
+        + upright_72
+            * (mi * (2.0 * (x296 * pr78) - 2.0 * x342)
+                + mj * (2.0 * (x147 * x309) - 2.0 * x343) - 2.0 * (x295 * pr170)
+                - 2.0 * (x300 * pr58) - ij11 * (2.0 * x596 + 2.0 * x597)
+                - ii11 * (2.0 * x596 + 2.0 * (x62 * x297)))
+        + upright_71
+            * (2.0 * (x310 * pr58) - mj * (2.0 * (x147 * pr167) + 2.0 * x345)
+                - ij11 * (2.0 * x414 - 2.0 * x598))
+        + (mj * (2.0 * (x147 * pr162) - 2.0 * x347) - 2.0 * (x110 * pr230)
+            + 2.0 * (x108 * pr58)) * upright_74
+        - upright_36
+            * (mg * (2.0 * (pr75 * pr134) + 2.0 * x330)
+                + mh * (2.0 * (x128 * x269) + 2.0 * x331) + 2.0 * (x37 * pr154)
+                - 2.0 * (pr56 * pr110) - ig11 * (2.0 * x408 + 2.0 * (x33 * pr71))
+                - ih11 * (2.0 * x408 + 2.0 * x411))
+        - upright_73
+            * (mi * (2.0 * (pr78 * pr135) - 2.0 * x339)
+                + mj * (2.0 * (x147 * x294) - 2.0 * x340) + 2.0 * (x66 * pr155)
+                - 2.0 * (pr58 * pr111) - ii11 * (2.0 * x413 + 2.0 * (x62 * pr72))
+                - ij11 * (2.0 * x413 + 2.0 * x416));
+    let x599 = x35 * pr33;
+    let x600 = x34 * pr21;
+    let x601 = x35 * x274;
+    let x602 = x34 * x81;
+    let x603 = x64 * pr34;
+    let x604 = x63 * pr22;
+    let x605 = x64 * x299;
+    let x606 = x63 * x97;
+    let pr156 = x1 * pr43;
+    let pr161 = l6 * x104;
+    let pr157 = x1 * pr46;
+    let pr163 = l6 * x108;
+    let pr164 = l6 * x285;
+    let pr166 = l6 * x310;
+    let upright_403 = upright_36
+        * (mg * (pr75 * pr132 - pr76 * pr134) + mh * (x128 * x268 - x129 * x269)
+            - x37 * pr156 - x36 * pr154 + pr56 * pr112 + pr45 * pr110
+            + ig11 * (x33 * pr94 + x599 + x30 * pr71 + x600)
+            + ih11 * (x599 + x600 + x104 * pr65 + x103 * pr63))
+        + upright_35
+            * (mg * (x271 * pr76 + x270 * pr75) + mh * (x129 * x284 + x128 * x283)
+                + x271 * pr168 - x270 * pr141 - x276 * pr56 - x275 * pr45
+                + ih11 * (x601 - x602 - x104 * x281 - x103 * x280)
+                - ig11 * (x33 * x273 - x601 + x602 + x30 * x272))
+        + upright_37
+            * (x103 * pr56 + x104 * pr45 + mh * (x129 * pr160 - x128 * pr161)
+                - ih11 * (x104 * x105 + x103 * x106))
+        + upright_73
+            * (mi * (pr78 * pr133 - pr79 * pr135) + mj * (x147 * x292 - x148 * x294)
+                - x66 * pr157 - x65 * pr155 + pr58 * pr113 + pr48 * pr111
+                + ii11 * (x62 * pr95 + x603 + x59 * pr72 + x604)
+                + ij11 * (x603 + x604 + x108 * pr66 + x107 * pr64))
+        + upright_72
+            * (mi * (x296 * pr79 + x295 * pr78) + mj * (x148 * x309 + x147 * x307)
+                + x296 * pr170 - x295 * pr144 - x301 * pr58 - x300 * pr48
+                + ij11 * (x605 - x606 - x108 * x306 - x107 * x305)
+                - ii11 * (x62 * x298 - x605 + x606 + x59 * x297))
+        + upright_74
+            * (x107 * pr58 + x108 * pr48 + mj * (x148 * pr162 - x147 * pr163)
+                - ij11 * (x108 * x109 + x107 * x110))
+        - upright_34
+            * (mh * (x129 * pr165 + x128 * pr164) - x285 * pr45 + x286 * pr56
+                + ih11 * (x30 * x35 + x33 * x34 - x103 * x287 + x104 * x288))
+        - upright_71
+            * (mj * (x148 * pr167 + x147 * pr166) - x310 * pr48 + x311 * pr58
+                + ij11 * (x59 * x64 + x62 * x63 - x107 * x312 + x108 * x313));
+    let upright_405 = if22 * x1;
+    let pr233 = x9 * x188;
+    let pr158 = l5.powi(2) * x9;
+    let pr328 = x189 * pr158;
+    let pr271 = pr2 * pr16;
+    let pr252 = x189 * pr39;
+    let pr183 = x188 * pr39;
+    let pr232 = x7 * pr183;
+    let upright_406 = upright_35
+        * (x8 * pr168 - x270 * pr115 - x279 * pr226 - x67 * pr56 - x280 * pr44
+            - x275 * pr41 + x8 * (x81 * pr55 - ig11 * x564)
+            - mg
+                * (x9 * x189 * pr77 - pr75 * pr233 - pr9 * pr328 + x550 * pr104
+                    + x271 * pr182)
+            - mh * (x193 * x282 + x130 * x553 + x194 * x284 - x128 * x551) + x9 * x393)
+        + upright_34
+            * (x287 * pr44 - pr2 * pr324 + x285 * pr41 - x106 * pr271
+                - x8 * (x35 * pr224 - x33 * pr55)
+                - mh * (x193 * pr67 + x130 * x556 - x194 * pr165 - x128 * x554))
+        - upright_36
+            * (x9 * pr154 - pr44 * pr63 - pr41 * pr110
+                - mg * (x356 * pr248 + x546 * pr104 - x6 * pr252 + x1 * pr232)
+                + x8 * (pr21 * pr55 - ig11 * x560)
+                + mh * (x128 * x385 - x193 * x267 - x130 * x548 - x194 * x269))
+        - upright_37
+            * (x27 * pr226 + x106 * pr44 - x24 * pr56 - x104 * pr41
+                + mh * (x193 * pr81 + x130 * x559 + x194 * pr160 - x128 * x557));
+    let pr96 = l5.powi(2) * x198;
+    let pr216 = l5.powi(2) * x196;
+    let upright_407 = upright_34
+        * (x10 * x395 + x11 * (x396 + x287 * pr29 + x285 * pr16) - x11 * x397
+            - x10 * (x379 + x394)
+            - mh * (x128 * pr128 + x130 * pr120 + x201 * pr165 - x199 * pr67))
+        + upright_37
+            * (x11 * (x324 - x325 - x106 * pr29 + x104 * pr16)
+                - mh * (x128 * x291 - x130 * x289 - x201 * pr160 - x199 * pr81))
+        - upright_36
+            * (mg * (x386 * pr75 + pr96 * pr134 + x561 * pr77 - x6 * pr184)
+                - mh * (x128 * x387 - x199 * x267 - x201 * x269 - x130 * x562)
+                - x11 * (ig11 * pr71 + pr29 * pr63 + pr16 * pr110)
+                - x10 * (x377 + ig11 * pr21))
+        - upright_35
+            * (x10 * (x378 + ig11 * x81)
+                - mg * (pr9 * pr75 + x271 * pr96 - pr59 * pr216 + x565 * pr77)
+                - mh * (x201 * x284 - x128 * x567 + x199 * x282 + x130 * x566)
+                + x11 * (ig11 * x272 + x280 * pr29 + x275 * pr16));
+    let pr175 = x16 * pr4;
+    let upright_408 = upright_34
+        * (x285 * pr36 - x287 * pr35
+            - (x12 * x128 - x30 * x130 + x286 * pr136 + x34 * pr67) * pr7)
+        - upright_36
+            * (pr154 - pr36 * pr110 + pr35 * pr63
+                + (x15 * x128 + x130 * pr33 - x34 * x267 + x14 * x269) * pr7)
+        - upright_35
+            * (ig33 * x270 + x275 * pr36 - x280 * pr35
+                + (x128 * pr23 - x14 * x284 + x130 * x274 + x34 * x282) * pr7)
+        - upright_37
+            * (pr324 + x380 - x104 * pr36 - x106 * pr35 - x398 * pr175
+                - (x103 * pr136 - x34 * pr81) * pr7);
+    let pr101 = x14 * x16;
+    let upright_409 = upright_36
+        * (x377 - (x26 * x128 + x130 * pr65 - x103 * x267 + x25 * x269) * pr4)
+        - upright_35
+            * (x378 - (x128 * x277 + x25 * x284 - x103 * x282 + x130 * x281) * pr4)
+        - upright_34
+            * (x379 - (x128 * pr101 - x286 * pr81 - x103 * pr67 + x130 * x288) * pr4)
+        - (x28 * x128 - x105 * x130) * pr69;
+    let pr241 = x41 * x202;
+    let pr159 = l5.powi(2) * x41;
+    let pr332 = x203 * pr159;
+    let pr272 = pr3 * pr17;
+    let pr187 = x202 * pr40;
+    let pr240 = x39 * pr187;
+    let pr255 = x203 * pr40;
+    let upright_410 = upright_72
+        * (x40 * pr170 - x295 * pr116 - x304 * pr230 - x83 * pr58 - x305 * pr47
+            - x300 * pr42 + x40 * (x97 * pr57 - ii11 * x588)
+            - mj * (x208 * x309 - x147 * x575 - x149 * x577 + x207 * x308) + x41 * x399
+            + mi
+                * (pr78 * pr241 + x41 * x203 * pr80 - x296 * pr186 + pr10 * pr332
+                    + x574 * pr105))
+        + upright_71
+            * (x312 * pr47 - pr3 * pr326 + x310 * pr42 - x110 * pr272
+                - x40 * (x64 * pr228 - x62 * pr57)
+                + mj * (x208 * pr167 + x147 * x578 + x149 * x580 - x207 * pr68))
+        - upright_73
+            * (x41 * pr155 - pr47 * pr64 - pr42 * pr111
+                - mi * (x357 * pr250 + x1 * pr240 - x38 * pr255 - x570 * pr105)
+                + mj * (x147 * x389 - x207 * x293 - x208 * x294 + x149 * x572)
+                + x40 * (pr22 * pr57 - ii11 * x584))
+        - upright_74
+            * (x56 * pr230 + x110 * pr47 - x53 * pr58 - x108 * pr42
+                + mj * (x208 * pr162 - x147 * x581 - x149 * x583 + x207 * pr82));
+    let pr97 = l5.powi(2) * x212;
+    let pr218 = l5.powi(2) * x210;
+    let upright_411 = upright_71
+        * (x42 * x401 + x43 * (x402 + x312 * pr30 + x310 * pr17) - x43 * x403
+            - x42 * (x383 + x400)
+            - mj * (x147 * pr129 - x149 * pr125 + x215 * pr167 - x213 * pr68))
+        + upright_74
+            * (x43 * (x327 - x328 - x110 * pr30 + x108 * pr17)
+                - mj * (x147 * x316 + x149 * x314 - x215 * pr162 - x213 * pr82))
+        - upright_73
+            * (mi * (x390 * pr78 + pr97 * pr135 - x38 * pr188 - x585 * pr80)
+                - mj * (x147 * x391 - x213 * x293 - x215 * x294 + x149 * x586)
+                - x43 * (ii11 * pr72 + pr30 * pr64 + pr17 * pr111)
+                - x42 * (x381 + ii11 * pr22))
+        - upright_72
+            * (x42 * (x382 + ii11 * x97)
+                - mi * (pr10 * pr78 + x296 * pr97 - pr60 * pr218 - x589 * pr80)
+                - mj * (x215 * x309 - x147 * x591 - x149 * x590 + x213 * x308)
+                + x43 * (ii11 * x297 + x305 * pr30 + x300 * pr17));
+    let pr180 = x48 * pr5;
+    let upright_412 = upright_71
+        * (x310 * pr38 - x312 * pr37
+            - (x44 * x147 + x59 * x149 + x311 * pr138 + x63 * pr68) * pr8)
+        - upright_73
+            * (pr155 - pr38 * pr111 + pr37 * pr64
+                + (x47 * x147 - x63 * x293 - x149 * pr34 + x46 * x294) * pr8)
+        - upright_72
+            * (ii33 * x295 + x300 * pr38 - x305 * pr37
+                + (x147 * pr25 - x46 * x309 - x149 * x299 + x63 * x308) * pr8)
+        - upright_74
+            * (pr326 + x384 - x108 * pr38 - x110 * pr37 - x404 * pr180
+                - (x107 * pr138 - x63 * pr82) * pr8);
+    let pr103 = x46 * x48;
+    let upright_413 = upright_73
+        * (x381 - (x55 * x147 - x107 * x293 - x149 * pr66 + x54 * x294) * pr5)
+        - upright_72
+            * (x382 - (x147 * x302 + x54 * x309 - x149 * x306 - x107 * x308) * pr5)
+        - upright_71
+            * (x383 - (x147 * pr103 - x311 * pr82 - x149 * x313 - x107 * pr68) * pr5)
+        - (x57 * x147 + x109 * x149) * pr70;
+    let x607 = x34 * x274;
+    let x608 = x103 * x281;
+    let x609 = x103 * x288;
+    let x610 = x63 * x299;
+    let x611 = x107 * x306;
+    let x612 = x107 * x313;
+    let pr225 = ih11 * x103;
+    let pr229 = ij11 * x107;
+    let upright_414 = upright_36
+        * (mg * (2.0 * (pr76 * pr132) - 2.0 * x330)
+            + mh * (2.0 * (x129 * x268) - 2.0 * x331) - 2.0 * (x36 * pr156)
+            + 2.0 * (pr45 * pr112) + ig11 * (2.0 * x407 + 2.0 * (x30 * pr94))
+            + ih11 * (2.0 * x407 + 2.0 * x410))
+        + upright_35
+            * (mg * (2.0 * (x270 * pr76) + 2.0 * x333)
+                + mh * (2.0 * (x129 * x283) + 2.0 * x334) + 2.0 * (x271 * pr141)
+                - 2.0 * (x276 * pr45) - ig11 * (2.0 * (x30 * x273) - 2.0 * x607)
+                + ih11 * (2.0 * x607 - 2.0 * x608))
+        + upright_73
+            * (mi * (2.0 * (pr79 * pr133) + 2.0 * x339)
+                + mj * (2.0 * (x148 * x292) + 2.0 * x340) - 2.0 * (x65 * pr157)
+                + 2.0 * (pr48 * pr113) + ii11 * (2.0 * x412 + 2.0 * (x59 * pr95))
+                + ij11 * (2.0 * x412 + 2.0 * x415))
+        + upright_72
+            * (mi * (2.0 * (x295 * pr79) - 2.0 * x342)
+                + mj * (2.0 * (x148 * x307) - 2.0 * x343) + 2.0 * (x296 * pr144)
+                - 2.0 * (x301 * pr48) - ii11 * (2.0 * (x59 * x298) - 2.0 * x610)
+                + ij11 * (2.0 * x610 - 2.0 * x611))
+        - upright_34
+            * (mh * (2.0 * (x129 * pr164) - 2.0 * x336) + 2.0 * (x286 * pr45)
+                + ih11 * (2.0 * x405 + 2.0 * x609))
+        - (mh * (2.0 * (x129 * pr161) - 2.0 * x338) + 2.0 * (x105 * pr225)
+            - 2.0 * (x103 * pr45)) * upright_37
+        - upright_71
+            * (mj * (2.0 * (x148 * pr166) + 2.0 * x345) + 2.0 * (x311 * pr48)
+                + ij11 * (2.0 * x406 + 2.0 * x612))
+        - (mj * (2.0 * (x148 * pr163) + 2.0 * x347) + 2.0 * (x109 * pr229)
+            - 2.0 * (x107 * pr48)) * upright_74;
+    let upright_416 = -(if22 * x0);
+    let pr300 = x9 * x190;
+    let pr330 = x190 * pr158;
+    let pr253 = x190 * pr39;
+    let upright_417 = upright_35
+        * (x8 * pr141 + x271 * pr115 - x279 * pr225 - x281 * pr44 - x67 * pr45
+            - x276 * pr41 - x9 * x229 - x8 * (ig11 * x565 + x274 * pr55)
+            + mh * (x195 * x282 - x130 * x552 - x194 * x283 + x129 * x551)
+            + mg
+                * (pr76 * pr233 + pr77 * pr300 - x270 * pr182 - pr9 * pr330
+                    + x549 * pr104))
+        - upright_36
+            * (x9 * pr156 - pr44 * pr65 - pr41 * pr112 - x8 * (ig11 * x561 - pr33 * pr55)
+                + mh * (x195 * x267 + x129 * x385 + x130 * x547 + x194 * x268)
+                - mg * (x356 * pr249 - x0 * pr232 - x545 * pr104 + x6 * pr253))
+        - upright_34
+            * (pr2 * pr323 + x288 * pr44 + x105 * pr271 + x286 * pr41
+                + x8 * (x34 * pr224 - x30 * pr55)
+                - mh * (x195 * pr67 + x130 * x555 + x194 * pr164 + x129 * x554))
+        - upright_37
+            * (x27 * pr225 + x105 * pr44 - x24 * pr45 - x103 * pr41
+                - mh * (x195 * pr81 + x130 * x558 + x194 * pr161 + x129 * x557));
+    let pr217 = l5.powi(2) * x197;
+    let upright_418 = upright_36
+        * (x11 * (ig11 * pr94 + pr29 * pr65 + pr16 * pr112) + x10 * (x332 + ig11 * pr33)
+            - mg * (x386 * pr76 - pr96 * pr132 - x560 * pr77 + x6 * pr185)
+            + mh * (x129 * x387 + x200 * x267 + x201 * x268 + x130 * x563))
+        + upright_34
+            * (x10 * x231 + x11 * (x161 - x288 * pr29 - x286 * pr16) - x11 * x232
+                - x10 * (x160 + x337)
+                - mh * (x129 * pr128 - x130 * pr121 + x201 * pr164 + x200 * pr67))
+        + upright_37
+            * (x11 * (x165 - x166 - x105 * pr29 + x103 * pr16)
+                - mh * (x129 * x291 + x130 * x290 + x201 * pr161 + x200 * pr81))
+        - upright_35
+            * (x11 * (ig11 * x273 + x281 * pr29 + x276 * pr16)
+                - x10 * (x335 + ig11 * x274)
+                - mg * (pr9 * pr76 + x270 * pr96 + pr59 * pr217 - x564 * pr77)
+                - mh * (x201 * x283 - x129 * x567 - x200 * x282 + x130 * x568));
+    let upright_419 = upright_35
+        * (ig33 * x271 - x276 * pr36 + x281 * pr35
+            - (x129 * pr23 - x14 * x283 - x35 * x282 + x81 * x130) * pr7)
+        - upright_36
+            * (pr156 - pr36 * pr112 + pr35 * pr65
+                + (x15 * x129 - x130 * pr21 + x35 * x267 - x14 * x268) * pr7)
+        - upright_34
+            * (x286 * pr36 - x288 * pr35
+                + (x12 * x129 + x33 * x130 + x285 * pr136 - x35 * pr67) * pr7)
+        - upright_37
+            * (pr323 + x230 - x103 * pr36 - x105 * pr35 - x136 * pr175
+                + (x104 * pr136 - x35 * pr81) * pr7);
+    let upright_420 = upright_36
+        * (x332 - (x26 * x129 - x130 * pr63 + x104 * x267 - x25 * x268) * pr4)
+        + upright_35
+            * (x335 + (x129 * x277 + x25 * x283 + x104 * x282 - x130 * x280) * pr4)
+        - upright_34
+            * (x337 - (x129 * pr101 - x285 * pr81 + x130 * x287 + x104 * pr67) * pr4)
+        - (x28 * x129 + x106 * x130) * pr69;
+    let pr312 = x41 * x204;
+    let pr334 = x204 * pr159;
+    let pr256 = x204 * pr40;
+    let upright_421 = upright_72
+        * (x40 * pr144 + x296 * pr116 - x304 * pr229 - x306 * pr47 - x83 * pr48
+            - x301 * pr42 - x41 * x233 - x40 * (ii11 * x589 + x299 * pr57)
+            - mi
+                * (pr80 * pr312 - pr79 * pr241 + pr10 * pr334 + x573 * pr105
+                    + x295 * pr186)
+            - mj * (x208 * x307 - x148 * x575 - x209 * x308 - x149 * x576))
+        - upright_73
+            * (x41 * pr157 - pr47 * pr66 - pr42 * pr113
+                - x40 * (ii11 * x585 - pr34 * pr57)
+                - mi * (x357 * pr251 + x38 * pr256 + x569 * pr105 - x0 * pr240)
+                + mj * (x148 * x389 + x209 * x293 + x208 * x292 - x149 * x571))
+        - upright_71
+            * (pr3 * pr325 + x313 * pr47 + x109 * pr272 + x311 * pr42
+                + x40 * (x63 * pr228 - x59 * pr57)
+                - mj * (x208 * pr166 + x148 * x578 - x149 * x579 + x209 * pr68))
+        - upright_74
+            * (x56 * pr229 + x109 * pr47 - x53 * pr48 - x107 * pr42
+                - mj * (x208 * pr163 + x148 * x581 - x149 * x582 + x209 * pr82));
+    let pr219 = l5.powi(2) * x211;
+    let upright_422 = upright_73
+        * (x43 * (ii11 * pr95 + pr30 * pr66 + pr17 * pr113) + x42 * (x341 + ii11 * pr34)
+            - mi * (x390 * pr79 - pr97 * pr133 + x38 * pr189 + x584 * pr80)
+            + mj * (x148 * x391 + x214 * x293 + x215 * x292 - x149 * x587))
+        + upright_71
+            * (x42 * x235 + x43 * (x174 - x313 * pr30 - x311 * pr17) - x43 * x236
+                - x42 * (x173 + x346)
+                - mj * (x148 * pr129 + x149 * pr126 + x215 * pr166 + x214 * pr68))
+        + upright_74
+            * (x43 * (x178 - x179 - x109 * pr30 + x107 * pr17)
+                - mj * (x148 * x316 - x149 * x315 + x215 * pr163 + x214 * pr82))
+        - upright_72
+            * (x43 * (ii11 * x298 + x306 * pr30 + x301 * pr17)
+                - x42 * (x344 + ii11 * x299)
+                - mi * (pr10 * pr79 + x295 * pr97 + pr60 * pr219 + x588 * pr80)
+                - mj * (x215 * x307 - x148 * x591 - x214 * x308 - x149 * x592));
+    let upright_423 = upright_72
+        * (ii33 * x296 - x301 * pr38 + x306 * pr37
+            - (x148 * pr25 - x46 * x307 - x97 * x149 - x64 * x308) * pr8)
+        - upright_73
+            * (pr157 - pr38 * pr113 + pr37 * pr66
+                + (x47 * x148 + x149 * pr22 + x64 * x293 - x46 * x292) * pr8)
+        - upright_71
+            * (x311 * pr38 - x313 * pr37
+                + (x44 * x148 - x62 * x149 + x310 * pr138 - x64 * pr68) * pr8)
+        - upright_74
+            * (pr325 + x234 - x107 * pr38 - x109 * pr37 - x155 * pr180
+                + (x108 * pr138 - x64 * pr82) * pr8);
+    let upright_424 = upright_73
+        * (x341 - (x55 * x148 + x149 * pr64 + x108 * x293 - x54 * x292) * pr5)
+        + upright_72
+            * (x344 + (x148 * x302 + x54 * x307 + x149 * x305 + x108 * x308) * pr5)
+        - upright_71
+            * (x346 - (x148 * pr103 - x310 * pr82 - x149 * x312 + x108 * pr68) * pr5)
+        - (x57 * x148 - x110 * x149) * pr70;
+    let pr299 = x8 * x9;
+    let pr234 = x9 * pr14;
+    let pr174 = x10 * x11;
+    let upright_434 = upright_35
+        * (2.0 * (x8 * pr115) - 2.0 * (ig11 * pr299) - 2.0 * (x67 * pr41)
+            - ih11 * (2.0 * (x24 * x279) + 2.0 * (x11.powi(2) * pr299))
+            - mg
+                * (2.0 * (x189.powi(2) * pr234) + 2.0 * (x188.powi(2) * pr234)
+                    + 2.0 * (x190.powi(2) * pr234) + 2.0 * (x550 * pr252)
+                    + 2.0 * (x549 * pr253))
+            + mh * (2.0 * (x193 * x553) - 2.0 * (x194 * x551) - 2.0 * (x195 * x552)))
+        - upright_36
+            * (mg * (2.0 * (x356 * pr183) - 2.0 * (x546 * pr252) - 2.0 * (x545 * pr253))
+                - mh * (2.0 * (x194 * x385) - 2.0 * (x193 * x548) - 2.0 * (x195 * x547)))
+        - upright_34
+            * (2.0 * (x27 * pr271)
+                + ih11 * (2.0 * (x24 * pr83) - 2.0 * (x8.powi(2) * pr174))
+                - mh * (2.0 * (x193 * x556) - 2.0 * (x194 * x554) + 2.0 * (x195 * x555)))
+        - upright_37
+            * (2.0 * (x27 * pr44) - 2.0 * (x24 * pr41)
+                - mh
+                    * (2.0 * (x193 * x559) - 2.0 * (x194 * x557) + 2.0 * (x195 * x558)));
+    let pr327 = x189 * pr14;
+    let pr329 = x190 * pr14;
+    let upright_435 = upright_36
+        * (mg
+            * (x198 * x356 * pr14 + x386 * pr182 - x546 * pr184 - x561 * pr327
+                - x545 * pr185 - x560 * pr329)
+            - mh
+                * (x201 * x385 + x194 * x387 - x199 * x548 - x193 * x562 - x200 * x547
+                    - x195 * x563))
+        + upright_34
+            * (x10 * x246 - x11 * (pr2 * pr227 - ih11 * (pr2 - x16.powi(2) * pr2))
+                + mh
+                    * (x201 * x554 + x194 * pr128 - x199 * x556 + x193 * pr120
+                        - x200 * x555 + x195 * pr121))
+        + upright_37
+            * (x11 * (x172 - ih11 * (x16 * x27 + x17 * x24) + x24 * pr16)
+                + mh
+                    * (x201 * x557 + x194 * x291 - x199 * x559 - x193 * x289
+                        - x200 * x558 - x195 * x290))
+        - upright_35
+            * (x11 * (x67 * pr16 + ih11 * (x16 * x279 - pr118))
+                - mg
+                    * (x196 * pr328 - pr232 + pr96 * pr233 + x197 * pr330 + x550 * pr184
+                        + x565 * pr327 + x549 * pr185 + x564 * pr329)
+                - mh
+                    * (x201 * x551 + x194 * x567 - x199 * x553 - x193 * x566
+                        + x200 * x552 + x195 * x568));
+    let upright_436 = (x193 * pr33 + x195 * pr21 - x14 * x385 + x15 * x194 - x34 * x548
+        - x35 * x547) * pr261
+        + upright_35
+            * (ig33 * x8 - x67 * pr36 + x279 * pr35
+                + (x194 * pr23 + x193 * x274 + x34 * x553 - x81 * x195 - x35 * x552
+                    + x14 * x551) * pr7)
+        - upright_34
+            * (pr16 * pr83 - pr29 * pr239
+                + (x30 * x193 + x33 * x195 - x12 * x194 - x34 * x556 - x35 * x555
+                    - x14 * x554) * pr7)
+        - upright_37
+            * (x245 - x24 * pr36 + x24 * pr29 - x27 * pr35 - x247 * pr175
+                - (x34 * x559 + x35 * x558 + x14 * x557) * pr7);
+    let upright_437 = (x193 * pr65 + x195 * pr63 - x25 * x385 + x26 * x194 - x103 * x548
+        - x104 * x547) * pr260
+        + upright_35
+            * (x9 * pr55
+                + (x103 * x553 - x193 * x281 - x195 * x280 - x104 * x552 - x194 * x277
+                    + x25 * x551) * pr4)
+        - upright_34
+            * (ih11 * pr24
+                + (x194 * pr101 - x103 * x556 + x193 * x288 - x195 * x287 - x104 * x555
+                    - x25 * x554) * pr4)
+        - (x105 * x193 + x106 * x195 - x28 * x194 - x103 * x559 - x104 * x558
+            - x25 * x557) * pr69;
+    let pr308 = x17 * pr29;
+    let pr307 = x16 * pr16;
+    let upright_438 = upright_35
+        * (mg * (2.0 * (pr9 * pr96) - 2.0 * (x565 * pr216) - 2.0 * (x564 * pr217))
+            + mh * (2.0 * (x199 * x566) - 2.0 * (x201 * x567) - 2.0 * (x200 * x568)))
+        + upright_34
+            * (2.0 * (pr174 * pr227) + ih11 * (2.0 * (x16.powi(2) * pr174) - 2.0 * pr174)
+                - mh
+                    * (2.0 * (x199 * pr120) + 2.0 * (x201 * pr128)
+                        + 2.0 * (x200 * pr121)))
+        - upright_36
+            * (mg * (2.0 * (x386 * pr96) - 2.0 * (x561 * pr216) - 2.0 * (x560 * pr217))
+                - mh * (2.0 * (x201 * x387) - 2.0 * (x199 * x562) - 2.0 * (x200 * x563)))
+        - upright_37
+            * (2.0 * (x11.powi(2) * pr308) - 2.0 * (x11.powi(2) * pr307)
+                - mh
+                    * (2.0 * (x199 * x289) - 2.0 * (x201 * x291) + 2.0 * (x200 * x290)));
+    let upright_439 = upright_37
+        * (x248 * pr175 - (x14 * x291 + x34 * x289 + x35 * x290) * pr7
+            - x16.powi(2) * pr237 + x17.powi(2) * pr237)
+        - (x15 * x201 + x199 * pr33 - x14 * x387 + x200 * pr21 - x34 * x562 - x35 * x563)
+            * pr261
+        - (x201 * pr23 + x14 * x567 + x199 * x274 + x34 * x566 - x81 * x200 - x35 * x568)
+            * pr337
+        - upright_34
+            * (x10 * x249 * pr306
+                + (x12 * x201 - x30 * x199 - x33 * x200 + pr23 * pr67 - x34 * pr120
+                    - x35 * pr121) * pr7);
+    let upright_440 = (x201 * x277 - x25 * x567 - x103 * x566 + x199 * x281 + x200 * x280
+        + x104 * x568) * pr336
+        - (x26 * x201 + x199 * pr65 - x25 * x387 + x200 * pr63 - x103 * x562
+            - x104 * x563) * pr260
+        - upright_34
+            * (pr55
+                - (x201 * pr101 - x25 * pr128 + x199 * x288 + x103 * pr120 - x200 * x287
+                    + x104 * pr121) * pr4)
+        - (x28 * x201 - x105 * x199 - x106 * x200 + x25 * x291 + x103 * x289
+            + x104 * x290) * pr69;
+    let upright_441 = upright_37
+        * (2.0 * pr308 - 2.0 * pr307 + 2.0 * (x16 * x251 * pr119))
+        - (2.0 * (x14 * x15) - 2.0 * x407 - 2.0 * x408) * upright_36 * pr176
+        - upright_35 * (2.0 * (x14 * pr23) + 2.0 * x593 - 2.0 * x607) * pr176
+        - (2.0 * x405 + 2.0 * (x12 * x14) + 2.0 * x409) * upright_34 * pr176;
+    let upright_442 = upright_37
+        * (x16 * x252 * pr31 - (x34 * x105 + x14 * x28 + x35 * x106) * pr119)
+        - upright_36
+            * (x15 * x25 + x14 * x26 - x103 * pr33 - x34 * pr65 - x104 * pr21
+                - x35 * pr63) * pr119
+        - upright_35
+            * (x25 * pr23 - x103 * x274 + x34 * x281 - x14 * x277 + x81 * x104
+                + x35 * x280) * pr119
+        - upright_34
+            * (x30 * x103 - x14.powi(2) * x16 + x12 * x25 + x33 * x104 + x34 * x288
+                - x35 * x287) * pr119;
+    let upright_443 = upright_34 * (2.0 * (x25 * pr101) + 2.0 * x595 - 2.0 * x609) * pr31
+        - (2.0 * (x25 * x26) - 2.0 * x410 - 2.0 * x411) * upright_36 * pr31
+        - upright_35 * (2.0 * x594 + 2.0 * x608 - 2.0 * (x25 * x277)) * pr31
+        - (2.0 * (x103 * x105) + 2.0 * (x25 * x28) + 2.0 * (x104 * x106)) * upright_37
+            * pr31;
+    let pr311 = x40 * x41;
+    let pr242 = x41 * pr15;
+    let pr179 = x42 * x43;
+    let upright_444 = upright_72
+        * (2.0 * (x40 * pr116) - 2.0 * (ii11 * pr311) - 2.0 * (x83 * pr42)
+            - ij11 * (2.0 * (x53 * x304) + 2.0 * (x43.powi(2) * pr311))
+            - mi
+                * (2.0 * (x203.powi(2) * pr242) + 2.0 * (x202.powi(2) * pr242)
+                    + 2.0 * (x204.powi(2) * pr242) + 2.0 * (x574 * pr255)
+                    + 2.0 * (x573 * pr256))
+            + mj * (2.0 * (x207 * x577) - 2.0 * (x208 * x575) - 2.0 * (x209 * x576)))
+        - upright_73
+            * (mi * (2.0 * (x357 * pr187) - 2.0 * (x570 * pr255) - 2.0 * (x569 * pr256))
+                - mj * (2.0 * (x208 * x389) - 2.0 * (x207 * x572) - 2.0 * (x209 * x571)))
+        - upright_71
+            * (2.0 * (x56 * pr272)
+                + ij11 * (2.0 * (x53 * pr84) - 2.0 * (x40.powi(2) * pr179))
+                - mj * (2.0 * (x207 * x580) - 2.0 * (x208 * x578) + 2.0 * (x209 * x579)))
+        - upright_74
+            * (2.0 * (x56 * pr47) - 2.0 * (x53 * pr42)
+                - mj
+                    * (2.0 * (x207 * x583) - 2.0 * (x208 * x581) + 2.0 * (x209 * x582)));
+    let pr331 = x203 * pr15;
+    let pr333 = x204 * pr15;
+    let upright_445 = upright_73
+        * (mi
+            * (x212 * x357 * pr15 + x390 * pr186 - x570 * pr188 - x585 * pr331
+                - x569 * pr189 - x584 * pr333)
+            - mj
+                * (x215 * x389 + x208 * x391 - x213 * x572 - x207 * x586 - x214 * x571
+                    - x209 * x587))
+        + upright_71
+            * (x42 * x255 - x43 * (pr3 * pr231 - ij11 * (pr3 - x48.powi(2) * pr3))
+                + mj
+                    * (x215 * x578 + x208 * pr129 - x213 * x580 + x207 * pr125
+                        - x214 * x579 + x209 * pr126))
+        + upright_74
+            * (x43 * (x185 - ij11 * (x48 * x56 + x49 * x53) + x53 * pr17)
+                + mj
+                    * (x215 * x581 + x208 * x316 - x213 * x583 - x207 * x314
+                        - x214 * x582 - x209 * x315))
+        - upright_72
+            * (x43 * (x83 * pr17 + ij11 * (x48 * x304 - pr123))
+                - mi
+                    * (x210 * pr332 - pr240 + pr97 * pr241 + x211 * pr334 + x574 * pr188
+                        + x589 * pr331 + x573 * pr189 + x588 * pr333)
+                - mj
+                    * (x215 * x575 + x208 * x591 - x213 * x577 - x207 * x590
+                        + x214 * x576 + x209 * x592));
+    let upright_446 = (x207 * pr34 + x209 * pr22 - x46 * x389 + x47 * x208 - x63 * x572
+        - x64 * x571) * pr265
+        + upright_72
+            * (ii33 * x40 - x83 * pr38 + x304 * pr37
+                + (x208 * pr25 + x207 * x299 + x63 * x577 - x97 * x209 - x64 * x576
+                    + x46 * x575) * pr8)
+        - upright_71
+            * (pr17 * pr84 - pr30 * pr247
+                + (x59 * x207 + x62 * x209 - x44 * x208 - x63 * x580 - x64 * x579
+                    - x46 * x578) * pr8)
+        - upright_74
+            * (x254 - x53 * pr38 + x53 * pr30 - x56 * pr37 - x256 * pr180
+                - (x63 * x583 + x64 * x582 + x46 * x581) * pr8);
+    let upright_447 = (x207 * pr66 + x209 * pr64 - x54 * x389 + x55 * x208 - x107 * x572
+        - x108 * x571) * pr264
+        + upright_72
+            * (x41 * pr57
+                + (x107 * x577 - x207 * x306 - x209 * x305 - x108 * x576 - x208 * x302
+                    + x54 * x575) * pr5)
+        - upright_71
+            * (ij11 * pr26
+                + (x208 * pr103 - x107 * x580 + x207 * x313 - x209 * x312 - x108 * x579
+                    - x54 * x578) * pr5)
+        - (x109 * x207 + x110 * x209 - x57 * x208 - x107 * x583 - x108 * x582
+            - x54 * x581) * pr70;
+    let pr320 = x49 * pr30;
+    let pr319 = x48 * pr17;
+    let upright_448 = upright_72
+        * (mi * (2.0 * (pr10 * pr97) - 2.0 * (x589 * pr218) - 2.0 * (x588 * pr219))
+            + mj * (2.0 * (x213 * x590) - 2.0 * (x215 * x591) - 2.0 * (x214 * x592)))
+        + upright_71
+            * (2.0 * (pr179 * pr231) + ij11 * (2.0 * (x48.powi(2) * pr179) - 2.0 * pr179)
+                - mj
+                    * (2.0 * (x213 * pr125) + 2.0 * (x215 * pr129)
+                        + 2.0 * (x214 * pr126)))
+        - upright_73
+            * (mi * (2.0 * (x390 * pr97) - 2.0 * (x585 * pr218) - 2.0 * (x584 * pr219))
+                - mj * (2.0 * (x215 * x391) - 2.0 * (x213 * x586) - 2.0 * (x214 * x587)))
+        - upright_74
+            * (2.0 * (x43.powi(2) * pr320) - 2.0 * (x43.powi(2) * pr319)
+                - mj
+                    * (2.0 * (x213 * x314) - 2.0 * (x215 * x316) + 2.0 * (x214 * x315)));
+    let upright_449 = upright_74
+        * (x257 * pr180 - (x46 * x316 + x63 * x314 + x64 * x315) * pr8
+            - x48.powi(2) * pr245 + x49.powi(2) * pr245)
+        - (x47 * x215 + x213 * pr34 - x46 * x391 + x214 * pr22 - x63 * x586 - x64 * x587)
+            * pr265
+        - (x215 * pr25 + x46 * x591 + x213 * x299 + x63 * x590 - x97 * x214 - x64 * x592)
+            * pr340
+        - upright_71
+            * (x42 * x258 * pr318
+                + (x44 * x215 - x59 * x213 - x62 * x214 + pr25 * pr68 - x63 * pr125
+                    - x64 * pr126) * pr8);
+    let upright_450 = (x215 * x302 - x54 * x591 - x107 * x590 + x213 * x306 + x214 * x305
+        + x108 * x592) * pr339
+        - (x55 * x215 + x213 * pr66 - x54 * x391 + x214 * pr64 - x107 * x586
+            - x108 * x587) * pr264
+        - upright_71
+            * (pr57
+                - (x215 * pr103 - x54 * pr129 + x213 * x313 + x107 * pr125 - x214 * x312
+                    + x108 * pr126) * pr5)
+        - (x57 * x215 - x109 * x213 - x110 * x214 + x54 * x316 + x107 * x314
+            + x108 * x315) * pr70;
+    let upright_451 = upright_74
+        * (2.0 * pr320 - 2.0 * pr319 + 2.0 * (x48 * x260 * pr124))
+        - (2.0 * (x46 * x47) - 2.0 * x412 - 2.0 * x413) * upright_73 * pr181
+        - upright_72 * (2.0 * (x46 * pr25) + 2.0 * x596 - 2.0 * x610) * pr181
+        - (2.0 * x406 + 2.0 * (x44 * x46) + 2.0 * x414) * upright_71 * pr181;
+    let upright_452 = upright_74
+        * (x48 * x261 * pr32 - (x63 * x109 + x46 * x57 + x64 * x110) * pr124)
+        - upright_73
+            * (x47 * x54 + x46 * x55 - x107 * pr34 - x63 * pr66 - x108 * pr22
+                - x64 * pr64) * pr124
+        - upright_72
+            * (x54 * pr25 - x107 * x299 + x63 * x306 - x46 * x302 + x97 * x108
+                + x64 * x305) * pr124
+        - upright_71
+            * (x59 * x107 - x46.powi(2) * x48 + x44 * x54 + x62 * x108 + x63 * x313
+                - x64 * x312) * pr124;
+    let upright_453 = upright_71 * (2.0 * (x54 * pr103) + 2.0 * x598 - 2.0 * x612) * pr32
+        - (2.0 * (x54 * x55) - 2.0 * x415 - 2.0 * x416) * upright_73 * pr32
+        - upright_72 * (2.0 * x597 + 2.0 * x611 - 2.0 * (x54 * x302)) * pr32
+        - (2.0 * (x107 * x109) + 2.0 * (x54 * x57) + 2.0 * (x108 * x110)) * upright_74
+            * pr32;
+    let upright_457 = upright_150 * x376;
+    let pr263 = upright_72 * pr28;
+    let pr90 = upright_71 * pr28;
+    let pr54 = d13 * upright_74;
+    let upright_458 = pr178 * pr263 - pr26 * pr90 - pr54 * pr84;
+    let upright_459 = pr54 * pr103 - upright_73 * pr317 - pr25 * pr263 - x44 * pr90;
+    let pr321 = x53 * pr54;
+    let upright_460 = x266 * upright_73 + (x51 - x39 * pr211) * upright_72 + x39 * pr321
+        - pr25 * pr90;
+    let upright_461 = pr90 * pr178 - (x50 + pr209) * upright_72 - x304 * pr54;
+    let x613 = -(upright_461 * i0.powi(2));
+    let upright_463 = i0 * upright_460 + x265 * x613;
+    let upright_464 = upright_459 - upright_156 * upright_458 - x85 * upright_463;
+    let pr316 = x47 * x48;
+    let upright_465 = upright_73 * pr315 + pr177 * pr263 + pr54 * pr316 - x45 * pr90;
+    let upright_466 = x265 * upright_73 + pr90 * pr177 - (x52 - x38 * pr211) * upright_72
+        - x38 * pr321;
+    let upright_467 = i0 * upright_466 + upright_159 * x613;
+    let upright_468 = upright_465 - upright_160 * upright_458 - x85 * upright_467;
+    let upright_469 = x90 * upright_72 + x46 * pr90 + x54 * pr54 - x86 * upright_73;
+    let upright_470 = x91 * upright_73 + x95 * upright_72 - x47 * pr90 - x55 * pr54;
+    let x614 = -(upright_470 * i1.powi(2));
+    let upright_472 = i1 * upright_469 + x92 * x614;
+    let upright_473 = upright_468 - upright_165 * upright_464
+        - upright_157 * upright_472;
+    let upright_474 = x297 * upright_72 - upright_73 * pr72 - x64 * upright_71;
+    let pr283 = x0 * pr25;
+    let upright_475 = upright_71 * pr313 - upright_73 * pr283 - x43 * x295 * upright_72;
+    let upright_476 = i0 * upright_475 + pr314 * x613;
+    let upright_477 = upright_474 - upright_169 * upright_458 - x85 * upright_476;
+    let upright_478 = -(upright_73 * pr153 + upright_72 * pr283 + upright_71 * pr72);
+    let upright_479 = i1 * upright_478 + pr22 * x614;
+    let upright_480 = upright_477 - upright_172 * upright_464
+        - upright_157 * upright_479;
+    let pr215 = d13 * upright_72;
+    let pr214 = d13 * upright_71;
+    let upright_481 = -(x304 * pr215 + pr84 * pr214 + x56 * pr54);
+    let upright_482 = x302 * pr215 + pr103 * pr214 - upright_73 * pr290 - x57 * pr54;
+    let upright_483 = upright_482 - upright_156 * upright_481 - pr288 * upright_463;
+    let upright_484 = -(upright_169 * upright_481 + pr288 * upright_476);
+    let upright_485 = upright_484 - upright_172 * upright_483
+        - upright_176 * upright_479;
+    let upright_486 = upright_73 * pr289 + pr214 * pr316 - x303 * pr215 - x58 * pr54;
+    let upright_487 = upright_486 - upright_160 * upright_481 - pr288 * upright_467;
+    let upright_488 = upright_487 - upright_165 * upright_483
+        - upright_176 * upright_472;
+    let x615 = -(upright_488 * i2.powi(2));
+    let upright_490 = i2 * upright_485 + upright_178 * x615;
+    let upright_491 = upright_480 - upright_183 * upright_473
+        - upright_166 * upright_490;
+    let upright_492 = -(upright_491 * i3.powi(2));
+    let upright_493 = i3 * upright_457;
+    let upright_495 = -(upright_493 * pr192);
+    let upright_498 = upright_188 * x376;
+    let pr259 = upright_35 * pr27;
+    let pr89 = upright_34 * pr27;
+    let pr53 = d13 * upright_37;
+    let upright_499 = pr173 * pr259 - pr24 * pr89 - pr53 * pr83;
+    let upright_500 = pr53 * pr101 - upright_36 * pr305 - pr23 * pr259 - x12 * pr89;
+    let pr309 = x24 * pr53;
+    let upright_501 = x264 * upright_36 + (x22 - x7 * pr210) * upright_35 + x7 * pr309
+        - pr23 * pr89;
+    let upright_502 = pr89 * pr173 - (x21 + pr208) * upright_35 - x279 * pr53;
+    let x616 = -(upright_502 * i4.powi(2));
+    let upright_504 = i4 * upright_501 + x263 * x616;
+    let upright_505 = upright_500 - upright_194 * upright_499 - x69 * upright_504;
+    let pr304 = x15 * x16;
+    let upright_506 = upright_36 * pr303 + pr172 * pr259 + pr53 * pr304 - x13 * pr89;
+    let upright_507 = x263 * upright_36 + pr89 * pr172 - (x23 - x6 * pr210) * upright_35
+        - x6 * pr309;
+    let upright_508 = i4 * upright_507 + upright_197 * x616;
+    let upright_509 = upright_506 - upright_198 * upright_499 - x69 * upright_508;
+    let upright_510 = x74 * upright_35 + x14 * pr89 + x25 * pr53 - x70 * upright_36;
+    let upright_511 = x75 * upright_36 + x79 * upright_35 - x15 * pr89 - x26 * pr53;
+    let x617 = -(upright_511 * i5.powi(2));
+    let upright_513 = i5 * upright_510 + x76 * x617;
+    let upright_514 = upright_509 - upright_203 * upright_505
+        - upright_195 * upright_513;
+    let upright_515 = x272 * upright_35 - upright_36 * pr71 - x35 * upright_34;
+    let pr282 = x0 * pr23;
+    let upright_516 = upright_34 * pr301 - upright_36 * pr282 - x11 * x270 * upright_35;
+    let upright_517 = i4 * upright_516 + pr302 * x616;
+    let upright_518 = upright_515 - upright_207 * upright_499 - x69 * upright_517;
+    let upright_519 = -(upright_36 * pr152 + upright_35 * pr282 + upright_34 * pr71);
+    let upright_520 = i5 * upright_519 + pr21 * x617;
+    let upright_521 = upright_518 - upright_210 * upright_505
+        - upright_195 * upright_520;
+    let pr213 = d13 * upright_35;
+    let pr212 = d13 * upright_34;
+    let upright_522 = -(x279 * pr213 + pr83 * pr212 + x27 * pr53);
+    let upright_523 = x277 * pr213 + pr101 * pr212 - upright_36 * pr287 - x28 * pr53;
+    let upright_524 = upright_523 - upright_194 * upright_522 - pr285 * upright_504;
+    let upright_525 = -(upright_207 * upright_522 + pr285 * upright_517);
+    let upright_526 = upright_525 - upright_210 * upright_524
+        - upright_214 * upright_520;
+    let upright_527 = upright_36 * pr286 + pr212 * pr304 - x278 * pr213 - x29 * pr53;
+    let upright_528 = upright_527 - upright_198 * upright_522 - pr285 * upright_508;
+    let upright_529 = upright_528 - upright_203 * upright_524
+        - upright_214 * upright_513;
+    let x618 = -(upright_529 * i6.powi(2));
+    let upright_531 = i6 * upright_526 + upright_216 * x618;
+    let upright_532 = upright_521 - upright_221 * upright_514
+        - upright_204 * upright_531;
+    let upright_533 = -(upright_532 * i7.powi(2));
+    let upright_534 = i7 * upright_498;
+    let upright_536 = -(upright_534 * pr197);
+    let upright_537 = upright_225 * x376;
+    let upright_538 = upright_227 * x376;
+    let upright_539 = -(upright_537 - upright_538);
+    let pr275 = rf * x0;
+    let upright_541 = x426 * pr275;
+    let upright_542 = -x376;
+    let upright_543 = x426 * upright_539 - upright_542 * pr361;
+    let upright_545 = -(upright_493 * pr191 + upright_495 * pr194);
+    let upright_547 = -(upright_493 * pr190 + upright_495 * pr193);
+    let upright_549 = -(upright_534 * pr196 + upright_536 * pr199);
+    let upright_551 = -(upright_534 * pr195 + upright_536 * pr198);
+    let upright_552 = -(x425 * x376);
+    let upright_553 = upright_233.powi(2) * upright_402 + upright_414
+        + x526 * upright_493 + x527 * upright_495 + x528 * upright_534
+        + x529 * upright_536 + x530 * upright_545 + x531 * upright_547
+        + x532 * upright_549 + x533 * upright_551 + x534 * upright_552
+        + 2.0 * (upright_233 * upright_403) + 2.0 * (upright_537 * pr343);
+    let upright_554 = -(rr * upright_541);
+    let upright_555 = upright_232 * upright_554;
+    let upright_556 = -(upright_553 * i8.powi(2));
+    let pr374 = upright_241 * upright_405;
+    let pr364 = x428 * i8;
+    let upright_557 = upright_382 * pr266 + pr11 * pr374 + upright_241 * i8 * upright_416
+        + upright_493 * pr358 + upright_495 * pr360 + upright_534 * pr350
+        + upright_536 * pr352 + upright_555 * pr364 + upright_543 * pr387
+        + upright_537 * pr342 + upright_545 * pr354 + upright_547 * pr356
+        + upright_549 * pr346 + upright_551 * pr348 + upright_552 * pr375
+        + upright_556 * pr362;
+    let upright_558 = -(x0 * pr109 + x0 * pr108);
+    let upright_562 = upright_156 * x18 - x20 + x20 * upright_463;
+    let upright_563 = upright_160 * x18 + x20 * upright_467;
+    let upright_564 = upright_563 - upright_165 * upright_562
+        - upright_250 * upright_472;
+    let upright_565 = x114 - rf * x1.powi(2);
+    let upright_566 = upright_150 * upright_565;
+    let upright_567 = upright_169 * x18 + upright_566 + x20 * upright_476;
+    let upright_568 = upright_567 - upright_172 * upright_562
+        - upright_250 * upright_479;
+    let upright_569 = upright_568 - upright_183 * upright_564
+        - upright_252 * upright_490;
+    let upright_570 = i3 * upright_569 + upright_255 * upright_492;
+    let upright_571 = i2 * upright_564 + x448 * x615 - i2 * upright_256 * upright_473
+        - upright_570 * pr192;
+    let upright_574 = upright_194 * x18 - d10 + d10 * upright_504;
+    let upright_575 = upright_198 * x18 + d10 * upright_508;
+    let upright_576 = upright_575 - upright_203 * upright_574
+        - upright_260 * upright_513;
+    let upright_577 = upright_188 * upright_565;
+    let upright_578 = upright_207 * x18 + upright_577 + d10 * upright_517;
+    let upright_579 = upright_578 - upright_210 * upright_574
+        - upright_260 * upright_520;
+    let upright_580 = upright_579 - upright_221 * upright_576
+        - upright_262 * upright_531;
+    let upright_581 = i7 * upright_580 + upright_265 * upright_533;
+    let upright_582 = i6 * upright_576 + x449 * x618 - i6 * upright_266 * upright_514
+        - upright_581 * pr197;
+    let upright_583 = upright_225 * upright_565;
+    let upright_584 = -(x0 * x376);
+    let upright_585 = upright_227 * upright_565 - upright_584;
+    let upright_586 = -(upright_583 - upright_585);
+    let upright_587 = x426 * upright_586 - upright_542 * pr363;
+    let upright_588 = i1 * upright_562 + x450 * x614 - i1 * upright_256 * upright_464
+        - i1 * upright_257 * upright_483 - upright_570 * pr191 - upright_571 * pr194;
+    let upright_589 = -(i0 * x18 + i0 * upright_256 * upright_458
+        + i0 * upright_257 * upright_481 + upright_570 * pr190 + upright_571 * pr193
+        + x451 * x613);
+    let upright_590 = i5 * upright_574 + x452 * x617 - i5 * upright_266 * upright_505
+        - i5 * upright_267 * upright_524 - upright_581 * pr196 - upright_582 * pr199;
+    let upright_591 = -(i4 * x18 + i4 * upright_266 * upright_499
+        + i4 * upright_267 * upright_522 + upright_581 * pr195 + upright_582 * pr198
+        + x453 * x616);
+    let upright_592 = -(x425 * upright_565);
+    let upright_593 = upright_402 * pr407 + upright_403 * pr376 + upright_406 * pr413
+        + upright_407 * pr415 + upright_408 * pr398 + upright_409 * pr401
+        + upright_410 * pr409 + upright_411 * pr411 + upright_412 * pr392
+        + upright_413 * pr395 + i8 * upright_273 * upright_417
+        + i8 * upright_274 * upright_418 + i8 * upright_266 * upright_419
+        + i8 * upright_267 * upright_420 + i8 * upright_271 * upright_421
+        + i8 * upright_272 * upright_422 + i8 * upright_256 * upright_423
+        + i8 * upright_257 * upright_424 + upright_493 * pr385 + upright_570 * pr372
+        + upright_495 * pr386 + upright_571 * pr373 + upright_534 * pr381
+        + upright_581 * pr368 + upright_536 * pr382 + upright_582 * pr369
+        + upright_537 * pr377 + upright_583 * pr344 + upright_545 * pr383
+        + upright_588 * pr370 + upright_547 * pr384 + upright_589 * pr371
+        + upright_549 * pr379 + upright_590 * pr366 + upright_551 * pr380
+        + upright_591 * pr367 + upright_552 * pr378 + upright_592 * pr365
+        + x524 * upright_556;
+    let upright_594 = u6 * upright_555;
+    let pr86 = if22 * upright_276;
+    let pr114 = x1 * pr86;
+    let pr151 = u6 * id22;
+    let x619 = x1 * pr151 + pr114;
+    let x620 = x0 * x619;
+    let x621 = x0 * pr86;
+    let pr284 = x0 * pr151;
+    let x622 = x620 - x1 * pr284 - x0 * pr114;
+    let upright_595 = upright_594 * x622;
+    let x623 = pr284 + x621;
+    let x624 = x0 * x623;
+    let x625 = x1 * x619 + x624;
+    let pr200 = g * upright_35;
+    let pr258 = upright_34 * pr92;
+    let pr204 = g * pr69;
+    let pr202 = g * upright_72;
+    let pr262 = upright_71 * pr93;
+    let pr205 = g * pr70;
+    let pr201 = g * upright_36;
+    let pr203 = g * upright_73;
+    let upright_596 = g * x368 + upright_594 * x625 + x370 * pr200 + x14 * pr258
+        + x25 * pr204 + x372 * pr202 + x46 * pr262 + x54 * pr205 - x369 * pr201
+        - x371 * pr203;
+    let pr280 = g * pr169;
+    let upright_598 = (pr73 * pr300 - mh * x552 + x549 * pr98) * pr200 + g * x555 * pr295
+        + x558 * pr280 - (mh * x547 + x545 * pr98) * pr201;
+    let upright_599 = (mh * x563 + x560 * pr73) * pr201
+        + (mh * x568 - x564 * pr73) * pr200 + pr258 * pr302 - x290 * pr280;
+    let upright_600 = upright_36 * pr21 * pr92 + x16 * x35 * pr204
+        - x81 * upright_35 * pr92 - x33 * pr258;
+    let upright_601 = upright_36 * pr63 * pr130 + x287 * upright_34 * pr130
+        - x280 * upright_35 * pr130 - x106 * pr204;
+    let pr281 = g * pr171;
+    let upright_602 = (pr74 * pr312 - mj * x576 + x573 * pr99) * pr202 + g * x579 * pr298
+        + x582 * pr281 - (mj * x571 + x569 * pr99) * pr203;
+    let upright_603 = (mj * x587 + x584 * pr74) * pr203
+        + (mj * x592 - x588 * pr74) * pr202 + pr262 * pr314 - x315 * pr281;
+    let upright_604 = upright_73 * pr22 * pr93 + x48 * x64 * pr205
+        - x97 * upright_72 * pr93 - x62 * pr262;
+    let upright_605 = upright_73 * pr64 * pr131 + x312 * upright_71 * pr131
+        - x305 * upright_72 * pr131 - x110 * pr205;
+    let x626 = -(upright_287 * upright_594);
+    let upright_607 = -x626;
+    let upright_609 = -x626;
+    let upright_610 = -(upright_607 - upright_609);
+    let upright_611 = upright_232 * upright_610;
+    let upright_612 = upright_233 * upright_595 + upright_596 + upright_285 * upright_493
+        + upright_286 * upright_495 + upright_281 * upright_534
+        + upright_282 * upright_536 + upright_283 * upright_545
+        + upright_284 * upright_547 + upright_279 * upright_549
+        + upright_280 * upright_551 + upright_278 * upright_552 - x428 * upright_611
+        - x427 * upright_607;
+    let upright_613 = upright_270.powi(2) * upright_402
+        + upright_273.powi(2) * upright_434 + upright_274.powi(2) * upright_438
+        + upright_266.powi(2) * upright_441 + upright_267.powi(2) * upright_443
+        + upright_271.powi(2) * upright_444 + upright_272.powi(2) * upright_448
+        + upright_256.powi(2) * upright_451 + upright_257.powi(2) * upright_453
+        + x535 * upright_570 + x536 * upright_571 + x537 * upright_581
+        + x538 * upright_582 + x539 * upright_583 + x540 * upright_588
+        + x541 * upright_589 + x542 * upright_590 + x543 * upright_591
+        + x544 * upright_592 + 2.0 * (upright_406 * pr404) + 2.0 * (upright_407 * pr405)
+        + 2.0 * (upright_408 * pr396) + 2.0 * (upright_409 * pr399)
+        + 2.0 * (upright_410 * pr402) + 2.0 * (upright_411 * pr403)
+        + 2.0 * (upright_412 * pr390) + 2.0 * (upright_413 * pr393)
+        + 2.0 * (upright_273 * upright_274 * upright_435)
+        + 2.0 * (upright_266 * upright_273 * upright_436)
+        + 2.0 * (upright_267 * upright_273 * upright_437)
+        + 2.0 * (upright_266 * upright_274 * upright_439)
+        + 2.0 * (upright_267 * upright_274 * upright_440)
+        + 2.0 * (upright_266 * upright_267 * upright_442)
+        + 2.0 * (upright_271 * upright_272 * upright_445)
+        + 2.0 * (upright_256 * upright_271 * upright_446)
+        + 2.0 * (upright_257 * upright_271 * upright_447)
+        + 2.0 * (upright_256 * upright_272 * upright_449)
+        + 2.0 * (upright_257 * upright_272 * upright_450)
+        + 2.0 * (upright_256 * upright_257 * upright_452);
+    let upright_614 = 2.0 * upright_555 * pr85;
+    let upright_615 = upright_614 - upright_244.powi(2) * upright_553
+        - 2.0 * (upright_557 * pr127);
+    let upright_616 = -(upright_615 * i9.powi(2));
+    let pr412 = upright_273 * pr6;
+    let pr414 = upright_274 * pr6;
+    let pr397 = upright_266 * pr6;
+    let pr400 = upright_267 * pr6;
+    let pr408 = upright_271 * pr6;
+    let pr410 = upright_272 * pr6;
+    let pr391 = upright_256 * pr6;
+    let pr394 = upright_257 * pr6;
+    let pr416 = x465 * i9;
+    let upright_617 = upright_382 * pr268 + upright_558 * pr6 + upright_384 * pr412
+        + upright_385 * pr414 + upright_386 * pr397 + upright_387 * pr400
+        + upright_388 * pr408 + upright_389 * pr410 + upright_390 * pr391
+        + upright_391 * pr394 + pr267 * pr374 + upright_570 * pr357 + upright_571 * pr359
+        + upright_581 * pr349 + upright_582 * pr351 + upright_555 * pr416
+        + upright_587 * pr417 + upright_583 * pr341 + upright_588 * pr353
+        + upright_589 * pr355 + upright_590 * pr345 + upright_591 * pr347
+        + upright_592 * pr388 + x525 * upright_616 - upright_553 * pr419
+        - upright_557 * pr270 - upright_593 * pr418;
+    let upright_618 = upright_613 - upright_275.powi(2) * upright_553
+        - 2.0 * (upright_593 * pr150) - upright_293.powi(2) * upright_615
+        - 2.0 * (upright_617 * pr269);
+    let pr279 = g * x1;
+    let upright_619 = pr109 * pr279 + pr108 * pr279 + upright_594 * pr114;
+    let upright_620 = -(upright_611 * pr85 + upright_277 * upright_557
+        + upright_244 * upright_612);
+    let upright_621 = upright_270 * upright_595 + upright_619 + upright_273 * upright_598
+        + upright_274 * upright_599 + upright_266 * upright_600
+        + upright_267 * upright_601 + upright_271 * upright_602
+        + upright_272 * upright_603 + upright_256 * upright_604
+        + upright_257 * upright_605 + upright_285 * upright_570
+        + upright_286 * upright_571 + upright_281 * upright_581
+        + upright_282 * upright_582 + upright_283 * upright_588
+        + upright_284 * upright_589 + upright_279 * upright_590
+        + upright_280 * upright_591 + upright_278 * upright_592 - x465 * upright_611
+        - x464 * upright_607 - upright_277 * upright_593 - upright_295 * upright_617
+        - upright_275 * upright_612 - upright_293 * upright_620;
+    let upright_622 = upright_621 * i10 - upright_296 * upright_618 * i10.powi(2);
+    let upright_623 = upright_620 * i9 - upright_295 * upright_615 * i9.powi(2)
+        - upright_297 * upright_617 - upright_293 * upright_622;
+    let upright_624 = upright_612 * i8 - upright_277 * upright_553 * i8.powi(2)
+        - upright_298 * upright_557 - upright_297 * upright_593
+        - upright_275 * upright_622 - upright_244 * upright_623;
+    let upright_625 = -(x624 - upright_233 * x622 + x1.powi(2) * pr151
+        + x1.powi(2) * pr86);
+    let upright_626 = x620 + upright_233 * x625 - x1 * x623;
+    let x627 = -(upright_233 * upright_287);
+    let upright_628 = -x627;
+    let upright_630 = -x627;
+    let upright_631 = -(upright_628 - upright_630);
+    let upright_632 = upright_232 * upright_631;
+    let upright_633 = upright_233 * upright_625 + upright_626 - x428 * upright_632
+        - x427 * upright_628;
+    let upright_634 = -(x621 - upright_233 * pr114);
+    let upright_635 = -(upright_632 * pr85 + upright_244 * upright_633);
+    let upright_636 = upright_270 * upright_625 + upright_634 - x465 * upright_632
+        - x464 * upright_628 - upright_275 * upright_633 - upright_293 * upright_635;
+    let upright_637 = upright_636 * i10;
+    let upright_638 = upright_635 * i9 - upright_293 * upright_637;
+    let upright_639 = upright_633 * i8 - upright_275 * upright_637
+        - upright_244 * upright_638;
+    let upright_640 = -(pr114 - upright_270 * x622);
+    let upright_641 = x621 + upright_270 * x625;
+    let pr406 = upright_270 * upright_287;
+    let upright_642 = -pr406;
+    let upright_643 = -upright_642;
+    let upright_644 = -(pr406 - upright_276 * pr275);
+    let upright_645 = -upright_644;
+    let upright_646 = -(upright_643 - upright_645);
+    let upright_647 = upright_232 * upright_646;
+    let upright_648 = upright_233 * upright_640 + upright_641 - x428 * upright_647
+        - x427 * upright_643;
+    let upright_649 = upright_270 * pr114;
+    let upright_650 = -(upright_647 * pr85 + upright_244 * upright_648);
+    let upright_651 = upright_270 * upright_640 + upright_649 - x465 * upright_647
+        - x464 * upright_643 - upright_275 * upright_648 - upright_293 * upright_650;
+    let upright_652 = upright_651 * i10;
+    let upright_653 = upright_650 * i9 - upright_293 * upright_652;
+    let upright_654 = upright_648 * i8 - upright_275 * upright_652
+        - upright_244 * upright_653;
+    let upright_655 = -upright_244;
+    let upright_656 = -(upright_275 + upright_293 * upright_655);
+    let upright_657 = upright_656 * i10;
+    let upright_658 = upright_655 * i9 - upright_293 * upright_657;
+    let upright_659 = i8 - upright_275 * upright_657 - upright_244 * upright_658;
+    let upright_661 = -(upright_293 * i10);
+    let upright_662 = -(upright_275 * i10 + upright_244 * upright_661);
+    let upright_663 = x0 * d4 + x1 * d5;
+    let upright_664 = rr - x0 * d5 + x1 * d4;
+    let upright_665 = upright_233 * upright_663 + upright_664;
+    let upright_666 = -(upright_244 * upright_665);
+    let upright_667 = upright_270 * upright_663 - upright_275 * upright_665
+        - upright_293 * upright_666;
+    let upright_668 = upright_667 * i10;
+    let upright_669 = upright_666 * i9 - upright_293 * upright_668;
+    let upright_670 = upright_665 * i8 - upright_275 * upright_668
+        - upright_244 * upright_669;
+    let upright_671 = -x417;
+    let upright_672 = -x420;
+    let upright_674 = -x421;
+    let upright_675 = -pr238;
+    let upright_676 = -pr310;
+    let upright_678 = -x422;
+    let upright_679 = -pr246;
+    let upright_680 = -pr322;
+    let upright_693 = -(x2 - x2);
+    let upright_694 = upright_232 * upright_693;
+    let upright_695 = upright_671 * pr266 + upright_672 * pr20 + upright_694 * pr364
+        + x427 * i8 * x2;
+    let upright_696 = -x368;
+    let upright_697 = u6 * upright_694;
+    let upright_698 = x622 * upright_697;
+    let upright_699 = x625 * upright_697;
+    let x628 = -(upright_287 * upright_697);
+    let upright_702 = -x628;
+    let upright_704 = -x628;
+    let upright_705 = -(upright_702 - upright_704);
+    let upright_706 = upright_232 * upright_705;
+    let upright_707 = upright_233 * upright_698 + upright_699 - x428 * upright_706
+        - x427 * upright_702;
+    let upright_708 = 2.0 * upright_694 * pr85;
+    let upright_709 = upright_708 - 2.0 * (upright_695 * pr127);
+    let upright_710 = -(upright_709 * i9.powi(2));
+    let upright_711 = upright_671 * pr268 + upright_696 * pr6 + x423 * pr412
+        + upright_674 * pr414 + upright_675 * pr397 + upright_676 * pr400 + x424 * pr408
+        + upright_678 * pr410 + upright_679 * pr391 + upright_680 * pr394
+        + upright_694 * pr416 + x464 * i9 * x2 + x525 * upright_710
+        - upright_695 * pr270;
+    let upright_712 = -(upright_293.powi(2) * upright_709 + 2.0 * (upright_711 * pr269));
+    let upright_713 = upright_697 * pr114;
+    let upright_714 = -(upright_706 * pr85 + upright_277 * upright_695
+        + upright_244 * upright_707);
+    let upright_715 = upright_270 * upright_698 + upright_713 - x465 * upright_706
+        - x464 * upright_702 - upright_295 * upright_711 - upright_275 * upright_707
+        - upright_293 * upright_714;
+    let upright_716 = upright_715 * i10 - upright_296 * upright_712 * i10.powi(2);
+    let upright_717 = upright_714 * i9 - upright_295 * upright_709 * i9.powi(2)
+        - upright_297 * upright_711 - upright_293 * upright_716;
+    let upright_718 = upright_707 * i8 - upright_298 * upright_695
+        - upright_275 * upright_716 - upright_244 * upright_717;
+    *a_r = [kane_runtime::Dual::ZERO; 16];
+    // A[0][2]
+    a_r[2] = kane_runtime::Dual::constant(1.0);
+    // A[1][3]
+    a_r[7] = kane_runtime::Dual::constant(1.0);
+    // A[2][0]
+    a_r[8] = upright_381;
+    // A[2][1]
+    a_r[9] = upright_624;
+    // A[2][2]
+    a_r[10] = upright_639;
+    // A[2][3]
+    a_r[11] = upright_654;
+    // A[3][0]
+    a_r[12] = upright_379;
+    // A[3][1]
+    a_r[13] = upright_622;
+    // A[3][2]
+    a_r[14] = upright_637;
+    // A[3][3]
+    a_r[15] = upright_652;
+    *b_r = [kane_runtime::Dual::ZERO; 12];
+    // B[2][0]
+    b_r[6] = upright_659;
+    // B[2][1]
+    b_r[7] = upright_662;
+    // B[2][2]
+    b_r[8] = upright_670;
+    // B[3][0]
+    b_r[9] = upright_657;
+    // B[3][1]
+    b_r[10] = i10;
+    // B[3][2]
+    b_r[11] = upright_668;
+}
 /// The `lateral+arms` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the rider's arms from the shoulders to the handlebar grips (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LateralArms;
@@ -29215,6 +31923,24 @@ impl Model for LateralArms {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -29236,5 +31962,29 @@ impl Model for LateralArms {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (a_r, b_r): (&mut [kane_runtime::Dual; 16], &mut [kane_runtime::Dual; 12]) = (
+            a_r,
+            b_r,
+        );
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

@@ -12469,6 +12469,701 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 11],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 11];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 1271 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 100],
+    b_r: &mut [kane_runtime::Dual; 60],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5_lateral = p[27];
+    let lam_ = p[28];
+    let d4_flexible_rider = p[29];
+    let d5_flexible_rider = p[30];
+    let l5 = p[31];
+    let l6 = p[32];
+    let l7 = p[33];
+    let l8 = p[34];
+    let mh = p[35];
+    let mj = p[36];
+    let ih11 = p[37];
+    let ih33 = p[39];
+    let ih31 = p[40];
+    let ij11 = p[41];
+    let ij33 = p[43];
+    let ij31 = p[44];
+    let k9 = p[45];
+    let c9 = p[46];
+    let k10 = p[47];
+    let c10 = p[48];
+    let k11 = p[49];
+    let c11 = p[50];
+    let stiffness_factor = p[51];
+    let damping_factor = p[52];
+    let bfr01 = p[53];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = x0 * x4 + x1 * x5;
+    let x7 = x0 * x5 - x1 * x4;
+    let x8 = d4_flexible_rider * x7;
+    let x9 = d4_flexible_rider * x6;
+    let x10 = d5_flexible_rider - l6;
+    let x11 = l1 * x0 + l2 * x1;
+    let x12 = rr - l2 * x0 + l1 * x1;
+    let x13 = d2 + l4;
+    let x14 = d3 + l3;
+    let x15 = d3 * x1;
+    let x16 = ic31 * x1;
+    let x17 = ic31 * x0;
+    let x18 = ie31 * x1;
+    let x19 = ih11 * x6;
+    let x20 = ih31 * x6;
+    let pr14 = mc * x11;
+    let x21 = bfr01 - 1.0;
+    let x22 = ic33 * x0;
+    let x23 = ic11 * x1;
+    let x24 = ie33 + if11;
+    let x25 = ie31 * x0;
+    let x26 = ie33 * x0;
+    let x27 = ih11 * x7;
+    let x28 = ih31 * x7;
+    let x29 = if11 * x0;
+    let x30 = l8 * x6;
+    let x31 = x8 - l5 * x6 + l6 * x7;
+    let x32 = rr - x9 - l5 * x7 - l6 * x6;
+    let x33 = d1 + d3 + l3;
+    let x34 = x1 * x13 + x0 * x33;
+    let x35 = d1 + d3;
+    let x36 = x1 * x35;
+    let x37 = x2 + x0 * x35;
+    let pr5 = me * x14;
+    let pr4 = d3 * mf;
+    let x38 = pr5 + pr4;
+    let x39 = d5_flexible_rider + l8;
+    let pr8 = l6 * mh;
+    let pr3 = mj * x39;
+    let x40 = pr8 + pr3;
+    let pr22 = bfr01 * x10;
+    let x41 = l8 + pr22;
+    let pr15 = me * x34;
+    let pr16 = mf * x37;
+    let x42 = ie11 * x1;
+    let x43 = x20 + x27;
+    let x44 = x28 + ih33 * x6;
+    let x45 = ij11 * x7;
+    let x46 = ij31 * x6;
+    let x47 = x45 + x46;
+    let x48 = ij31 * x7;
+    let x49 = ij33 * x6;
+    let x50 = x48 + x49;
+    let x51 = ij11 * x6;
+    let x52 = ij33 * x7;
+    let x53 = d3 - rf * x1;
+    let pr0 = g * mj;
+    let pr10 = x6 * pr0;
+    let x54 = l7 * pr10;
+    let x55 = rr - x0 * x13 + x1 * x33;
+    let x56 = rr - x3 + x36;
+    let x57 = d4_flexible_rider + l6;
+    let x58 = d4_flexible_rider + d5_flexible_rider + l8;
+    let x59 = x8 - l7 * x6 + l8 * x7 + d5_flexible_rider * x7;
+    let x60 = rr - x9 - l7 * x7 - x30 - d5_flexible_rider * x6;
+    let x61 = -(g * x40);
+    let upright_1 = mc + md + me + mf + mh + mj;
+    let pr20 = mh * x31;
+    let pr11 = mj * x59;
+    let upright_4 = pr14 - pr20 + pr15 + pr16 - pr11;
+    let pr21 = mj * x60;
+    let x62 = mc * x12 + rr * md + mh * x32 + me * x55 + mf * x56 + pr21;
+    let upright_6 = id11 + if11 * x1.powi(2) + mc * x11.powi(2) - x1 * (x17 - x23)
+        - x1 * (x25 - x42) + x7 * x43 + x6 * x44 + x7 * x47 + x6 * x50
+        - x0 * (x16 + x18 - x22 - x26 - x29) + me * x34.powi(2) + mf * x37.powi(2)
+        + mh * x31.powi(2) + mj * x59.powi(2);
+    let upright_7 = x12 * pr14 + x6 * x43 + x6 * x47 - x7 * x44 - x7 * x50 - x32 * pr20
+        + x55 * pr15 + x56 * pr16 + x0 * (x17 - x23 + x25 - x42)
+        - x1 * (x16 + x18 - x22 - x26) - x60 * pr11;
+    let upright_8 = id11 + mc * x12.powi(2) + rr.powi(2) * md + x6 * (x19 - x28)
+        - x7 * (x20 - ih33 * x7) - x6 * (x48 - x51) - x7 * (x46 - x52)
+        + x0 * (ic11 * x0 + x16 + x18 + x29 + ie11 * x0)
+        + x1 * (x17 + ic33 * x1 + ie33 * x1 + if11 * x1 + x25) + me * x55.powi(2)
+        + mf * x56.powi(2) + mh * x32.powi(2) + mj * x60.powi(2);
+    let upright_10 = -x37;
+    let upright_13 = rf + x3 - x36;
+    let upright_15 = -(rf - rr + x3 - x36);
+    let upright_16 = -upright_15;
+    let x63 = 1.0 / rf;
+    let upright_19 = 1.0 / x37;
+    let upright_20 = upright_16 * upright_19;
+    let upright_22 = 1.0 / upright_10;
+    let x64 = x62 + upright_4 * upright_20;
+    let x65 = upright_7 + upright_6 * upright_20;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x65;
+    let i0 = 1.0 / upright_23;
+    let upright_24 = rr * x63;
+    let upright_25 = -rr;
+    let upright_28 = -(x18 - x0 * x24 - x34 * pr5 - x37 * pr4);
+    let upright_29 = x1 * x24 + x25 + x55 * pr5 + x56 * pr4;
+    let upright_31 = -x53;
+    let upright_32 = upright_19 * upright_31;
+    let x66 = x38 + upright_4 * upright_32;
+    let x67 = upright_28 + upright_6 * upright_32;
+    let upright_33 = i0 * (upright_29 + upright_7 * upright_32 + upright_20 * x67);
+    let upright_34 = -x40;
+    let upright_35 = x20 + x27 + x45 + x46 + x31 * pr8 + x59 * pr3;
+    let upright_36 = x19 - x28 - x48 + x51 - x60 * pr3 - x32 * pr8;
+    let upright_37 = i0 * (upright_36 + upright_20 * upright_35);
+    let pr9 = mj * x41;
+    let upright_38 = -pr9;
+    let upright_39 = x45 + x46 + x59 * pr9;
+    let upright_40 = -(x48 - x51 + x60 * pr9);
+    let upright_41 = i0 * (upright_40 + upright_20 * upright_39);
+    let pr1 = l7 * x21;
+    let upright_42 = -(mj * pr1);
+    let upright_43 = x48 + x49 + pr1 * pr11;
+    let upright_44 = x46 - x52 - pr1 * pr21;
+    let upright_45 = i0 * (upright_44 + upright_20 * upright_43);
+    let upright_46 = u6 * upright_24;
+    let upright_47 = -(g
+        * (pr14 + pr15 + pr16
+            + mh * (x1 * (l5 * x5 + x4 * x57) + x0 * (l5 * x4 - x5 * x57))
+            + mj * (x1 * (l7 * x5 + x4 * x58) + x0 * (l7 * x4 - x5 * x58))));
+    let upright_48 = u6 * upright_25;
+    let upright_49 = ij33 + l7.powi(2) * mj * x21.powi(2);
+    let upright_50 = id22 + upright_1 * upright_25.powi(2) + if22 * upright_24.powi(2);
+    let upright_52 = ie33 + if11 + me * x14.powi(2) + d3.powi(2) * mf;
+    let upright_53 = upright_52 + upright_28 * upright_32 + upright_32 * x67;
+    let upright_54 = upright_53 - upright_23 * upright_33.powi(2);
+    let i1 = 1.0 / upright_54;
+    let pr12 = upright_23 * upright_33;
+    let upright_56 = i1 * (upright_32 * upright_43 - upright_45 * pr12);
+    let upright_57 = ih11 + ij11 + l6.powi(2) * mh + mj * x39.powi(2);
+    let upright_58 = i1 * (upright_32 * upright_35 - upright_37 * pr12);
+    let upright_59 = upright_57 - upright_23 * upright_37.powi(2)
+        - upright_54 * upright_58.powi(2);
+    let i2 = 1.0 / upright_59;
+    let upright_60 = ij31 + pr1 * pr3;
+    let pr23 = upright_23 * upright_37;
+    let pr25 = upright_54 * upright_56;
+    let upright_62 = i2 * (upright_60 - upright_45 * pr23 - upright_58 * pr25);
+    let upright_63 = ij11 + mj * x41.powi(2);
+    let upright_64 = i1 * (upright_32 * upright_39 - upright_41 * pr12);
+    let upright_65 = ij11 + x41 * pr3;
+    let upright_66 = i2
+        * (upright_65 - upright_41 * pr23 - upright_54 * upright_58 * upright_64);
+    let upright_67 = upright_63 - upright_23 * upright_41.powi(2)
+        - upright_54 * upright_64.powi(2) - upright_59 * upright_66.powi(2);
+    let i3 = 1.0 / upright_67;
+    let upright_68 = ij31 + pr1 * pr9;
+    let upright_70 = i3
+        * (upright_68 - upright_23 * upright_41 * upright_45 - upright_64 * pr25
+            - upright_59 * upright_62 * upright_66);
+    let upright_71 = upright_49 - upright_23 * upright_45.powi(2)
+        - upright_54 * upright_56.powi(2) - upright_59 * upright_62.powi(2)
+        - upright_67 * upright_70.powi(2);
+    let i4 = 1.0 / upright_71;
+    let upright_75 = -(rf - rr - d1 * x1 + x3 - x15);
+    let upright_83 = -(upright_22 * upright_75);
+    let upright_90 = -(upright_22 * x53);
+    let upright_91 = g * x62;
+    let upright_92 = upright_91 + upright_47 * upright_83;
+    let pr26 = pr0 * pr1;
+    let upright_97 = -pr26;
+    let upright_98 = g * pr4 + g * pr5;
+    let upright_99 = upright_98 + upright_47 * upright_90 - upright_33 * upright_92;
+    let upright_101 = x61 - upright_37 * upright_92 - upright_58 * upright_99;
+    let upright_102 = -(x41 * pr0);
+    let upright_103 = upright_102 - upright_41 * upright_92 - upright_64 * upright_99
+        - upright_66 * upright_101;
+    let upright_104 = upright_97 - upright_45 * upright_92 - upright_56 * upright_99
+        - upright_62 * upright_101 - upright_70 * upright_103;
+    let upright_105 = upright_104 * i4;
+    let upright_106 = upright_103 * i3 - upright_70 * upright_105;
+    let upright_107 = upright_101 * i2 - upright_62 * upright_105
+        - upright_66 * upright_106;
+    let upright_108 = upright_99 * i1 - upright_56 * upright_105
+        - upright_64 * upright_106 - upright_58 * upright_107;
+    let upright_109 = upright_92 * i0 - upright_45 * upright_105
+        - upright_41 * upright_106 - upright_37 * upright_107 - upright_33 * upright_108;
+    let pr13 = rf * x0;
+    let upright_120 = x63 * pr13;
+    let upright_123 = -(upright_22 * x53);
+    let upright_124 = -(rr * upright_120);
+    let upright_125 = upright_19 * upright_124;
+    let upright_129 = x15 - rf * x1.powi(2);
+    let upright_135 = -(upright_22 * upright_129);
+    let upright_136 = u6 * upright_125;
+    let pr2 = if22 * upright_46;
+    let pr6 = x1 * pr2;
+    let pr7 = u6 * id22;
+    let x68 = x1 * pr7 + pr6;
+    let x69 = x0 * x68;
+    let x70 = x0 * pr2;
+    let pr18 = x0 * pr7;
+    let x71 = x69 - x1 * pr18 - x0 * pr6;
+    let upright_137 = upright_136 * x71;
+    let x72 = pr18 + x70;
+    let x73 = x0 * x72;
+    let x74 = x1 * x68 + x73;
+    let upright_138 = g * x38 + upright_136 * x74;
+    let x75 = -(upright_48 * upright_136);
+    let upright_140 = -x75;
+    let upright_142 = -x75;
+    let upright_143 = -(upright_140 - upright_142);
+    let upright_144 = upright_19 * upright_143;
+    let upright_145 = upright_20 * upright_137 + upright_138 + upright_47 * upright_123
+        - x65 * upright_144 - x64 * upright_140;
+    let pr17 = g * x1;
+    let upright_150 = pr5 * pr17 + pr4 * pr17 + upright_136 * pr6;
+    let upright_151 = upright_32 * upright_137 + upright_150 + upright_47 * upright_135
+        - x67 * upright_144 - x66 * upright_140 - upright_33 * upright_145;
+    let upright_152 = -(upright_35 * upright_144 + upright_34 * upright_140
+        + upright_37 * upright_145 + upright_58 * upright_151);
+    let upright_153 = -(upright_39 * upright_144 + upright_38 * upright_140
+        + upright_41 * upright_145 + upright_64 * upright_151
+        + upright_66 * upright_152);
+    let upright_154 = -(upright_43 * upright_144 + upright_42 * upright_140
+        + upright_45 * upright_145 + upright_56 * upright_151 + upright_62 * upright_152
+        + upright_70 * upright_153);
+    let upright_155 = upright_154 * i4;
+    let upright_156 = upright_153 * i3 - upright_70 * upright_155;
+    let upright_157 = upright_152 * i2 - upright_62 * upright_155
+        - upright_66 * upright_156;
+    let upright_158 = upright_151 * i1 - upright_56 * upright_155
+        - upright_64 * upright_156 - upright_58 * upright_157;
+    let upright_159 = upright_145 * i0 - upright_45 * upright_155
+        - upright_41 * upright_156 - upright_37 * upright_157 - upright_33 * upright_158;
+    let x76 = -(pr1 * pr10);
+    let upright_176 = -(upright_33 * x61);
+    let upright_177 = -(d5_flexible_rider.powi(2) * k9 * stiffness_factor
+        + g * (x6 * pr8 + x6 * pr3));
+    let upright_178 = upright_177 - upright_37 * x61 - upright_58 * upright_176;
+    let upright_179 = -((x30 + x6 * pr22) * pr0);
+    let upright_180 = upright_179 - upright_41 * x61 - upright_64 * upright_176
+        - upright_66 * upright_178;
+    let upright_181 = x76 - upright_45 * x61 - upright_56 * upright_176
+        - upright_62 * upright_178 - upright_70 * upright_180;
+    let upright_182 = upright_181 * i4;
+    let upright_183 = upright_180 * i3 - upright_70 * upright_182;
+    let upright_184 = upright_178 * i2 - upright_62 * upright_182
+        - upright_66 * upright_183;
+    let upright_185 = upright_176 * i1 - upright_56 * upright_182
+        - upright_64 * upright_183 - upright_58 * upright_184;
+    let upright_186 = x61 * i0 - upright_45 * upright_182 - upright_41 * upright_183
+        - upright_37 * upright_184 - upright_33 * upright_185;
+    let upright_197 = -(l8 * pr0);
+    let upright_203 = -(upright_33 * upright_197);
+    let pr19 = l8 * pr10;
+    let upright_204 = -pr19;
+    let upright_205 = upright_204 - upright_37 * upright_197 - upright_58 * upright_203;
+    let upright_206 = -(k10 * stiffness_factor + pr19);
+    let upright_207 = upright_206 - upright_41 * upright_197 - upright_64 * upright_203
+        - upright_66 * upright_205;
+    let upright_208 = x76 - upright_45 * upright_197 - upright_56 * upright_203
+        - upright_62 * upright_205 - upright_70 * upright_207;
+    let upright_209 = upright_208 * i4;
+    let upright_210 = upright_207 * i3 - upright_70 * upright_209;
+    let upright_211 = upright_205 * i2 - upright_62 * upright_209
+        - upright_66 * upright_210;
+    let upright_212 = upright_203 * i1 - upright_56 * upright_209
+        - upright_64 * upright_210 - upright_58 * upright_211;
+    let upright_213 = upright_197 * i0 - upright_45 * upright_209
+        - upright_41 * upright_210 - upright_37 * upright_211 - upright_33 * upright_212;
+    let upright_224 = l7 * pr0;
+    let upright_229 = -(k11 * stiffness_factor - x7 * pr26);
+    let upright_230 = -(upright_33 * upright_224);
+    let upright_232 = x54 - upright_37 * upright_224 - upright_58 * upright_230;
+    let upright_234 = x54 - upright_41 * upright_224 - upright_64 * upright_230
+        - upright_66 * upright_232;
+    let upright_235 = upright_229 - upright_45 * upright_224 - upright_56 * upright_230
+        - upright_62 * upright_232 - upright_70 * upright_234;
+    let upright_236 = upright_235 * i4;
+    let upright_237 = upright_234 * i3 - upright_70 * upright_236;
+    let upright_238 = upright_232 * i2 - upright_62 * upright_236
+        - upright_66 * upright_237;
+    let upright_239 = upright_230 * i1 - upright_56 * upright_236
+        - upright_64 * upright_237 - upright_58 * upright_238;
+    let upright_240 = upright_224 * i0 - upright_45 * upright_236
+        - upright_41 * upright_237 - upright_37 * upright_238 - upright_33 * upright_239;
+    let upright_241 = -(x73 - upright_20 * x71 + x1.powi(2) * pr7 + x1.powi(2) * pr2);
+    let upright_242 = x69 + upright_20 * x74 - x1 * x72;
+    let x77 = -(upright_20 * upright_48);
+    let upright_244 = -x77;
+    let upright_246 = -x77;
+    let upright_247 = -(upright_244 - upright_246);
+    let upright_248 = upright_19 * upright_247;
+    let upright_249 = upright_20 * upright_241 + upright_242 - x65 * upright_248
+        - x64 * upright_244;
+    let upright_250 = -(x70 - upright_20 * pr6);
+    let upright_251 = upright_32 * upright_241 + upright_250 - x67 * upright_248
+        - x66 * upright_244 - upright_33 * upright_249;
+    let upright_252 = -(upright_35 * upright_248 + upright_34 * upright_244
+        + upright_37 * upright_249 + upright_58 * upright_251);
+    let upright_253 = -(upright_39 * upright_248 + upright_38 * upright_244
+        + upright_41 * upright_249 + upright_64 * upright_251
+        + upright_66 * upright_252);
+    let upright_254 = -(upright_43 * upright_248 + upright_42 * upright_244
+        + upright_45 * upright_249 + upright_56 * upright_251 + upright_62 * upright_252
+        + upright_70 * upright_253);
+    let upright_255 = upright_254 * i4;
+    let upright_256 = upright_253 * i3 - upright_70 * upright_255;
+    let upright_257 = upright_252 * i2 - upright_62 * upright_255
+        - upright_66 * upright_256;
+    let upright_258 = upright_251 * i1 - upright_56 * upright_255
+        - upright_64 * upright_256 - upright_58 * upright_257;
+    let upright_259 = upright_249 * i0 - upright_45 * upright_255
+        - upright_41 * upright_256 - upright_37 * upright_257 - upright_33 * upright_258;
+    let upright_260 = -(pr6 - upright_32 * x71);
+    let upright_261 = x70 + upright_32 * x74;
+    let pr24 = upright_32 * upright_48;
+    let upright_262 = -pr24;
+    let upright_263 = -upright_262;
+    let upright_264 = -(pr24 - upright_46 * pr13);
+    let upright_265 = -upright_264;
+    let upright_266 = -(upright_263 - upright_265);
+    let upright_267 = upright_19 * upright_266;
+    let upright_268 = upright_20 * upright_260 + upright_261 - x65 * upright_267
+        - x64 * upright_263;
+    let upright_269 = upright_32 * pr6;
+    let upright_270 = upright_32 * upright_260 + upright_269 - x67 * upright_267
+        - x66 * upright_263 - upright_33 * upright_268;
+    let upright_271 = -(upright_35 * upright_267 + upright_34 * upright_263
+        + upright_37 * upright_268 + upright_58 * upright_270);
+    let upright_272 = -(upright_39 * upright_267 + upright_38 * upright_263
+        + upright_41 * upright_268 + upright_64 * upright_270
+        + upright_66 * upright_271);
+    let upright_273 = -(upright_43 * upright_267 + upright_42 * upright_263
+        + upright_45 * upright_268 + upright_56 * upright_270 + upright_62 * upright_271
+        + upright_70 * upright_272);
+    let upright_274 = upright_273 * i4;
+    let upright_275 = upright_272 * i3 - upright_70 * upright_274;
+    let upright_276 = upright_271 * i2 - upright_62 * upright_274
+        - upright_66 * upright_275;
+    let upright_277 = upright_270 * i1 - upright_56 * upright_274
+        - upright_64 * upright_275 - upright_58 * upright_276;
+    let upright_278 = upright_268 * i0 - upright_45 * upright_274
+        - upright_41 * upright_275 - upright_37 * upright_276 - upright_33 * upright_277;
+    let upright_279 = -(d5_flexible_rider.powi(2) * c9 * damping_factor);
+    let upright_280 = -(upright_66 * upright_279);
+    let upright_281 = -(upright_62 * upright_279 + upright_70 * upright_280);
+    let upright_282 = upright_281 * i4;
+    let upright_283 = upright_280 * i3 - upright_70 * upright_282;
+    let upright_284 = upright_279 * i2 - upright_62 * upright_282
+        - upright_66 * upright_283;
+    let upright_285 = -(upright_56 * upright_282 + upright_64 * upright_283
+        + upright_58 * upright_284);
+    let upright_286 = -(upright_45 * upright_282 + upright_41 * upright_283
+        + upright_37 * upright_284 + upright_33 * upright_285);
+    let upright_287 = -(c10 * damping_factor);
+    let upright_288 = -(upright_70 * upright_287);
+    let upright_289 = upright_288 * i4;
+    let upright_290 = upright_287 * i3 - upright_70 * upright_289;
+    let upright_291 = -(upright_62 * upright_289 + upright_66 * upright_290);
+    let upright_292 = -(upright_56 * upright_289 + upright_64 * upright_290
+        + upright_58 * upright_291);
+    let upright_293 = -(upright_45 * upright_289 + upright_41 * upright_290
+        + upright_37 * upright_291 + upright_33 * upright_292);
+    let upright_294 = -(c11 * damping_factor);
+    let upright_295 = upright_294 * i4;
+    let upright_296 = -(upright_70 * upright_295);
+    let upright_297 = -(upright_62 * upright_295 + upright_66 * upright_296);
+    let upright_298 = -(upright_56 * upright_295 + upright_64 * upright_296
+        + upright_58 * upright_297);
+    let upright_299 = -(upright_45 * upright_295 + upright_41 * upright_296
+        + upright_37 * upright_297 + upright_33 * upright_298);
+    let upright_300 = -upright_33;
+    let upright_301 = -(upright_37 + upright_58 * upright_300);
+    let upright_302 = -(upright_41 + upright_64 * upright_300
+        + upright_66 * upright_301);
+    let upright_303 = -(upright_45 + upright_56 * upright_300 + upright_62 * upright_301
+        + upright_70 * upright_302);
+    let upright_304 = upright_303 * i4;
+    let upright_305 = upright_302 * i3 - upright_70 * upright_304;
+    let upright_306 = upright_301 * i2 - upright_62 * upright_304
+        - upright_66 * upright_305;
+    let upright_307 = upright_300 * i1 - upright_56 * upright_304
+        - upright_64 * upright_305 - upright_58 * upright_306;
+    let upright_308 = i0 - upright_45 * upright_304 - upright_41 * upright_305
+        - upright_37 * upright_306 - upright_33 * upright_307;
+    let upright_309 = -upright_58;
+    let upright_310 = -(upright_64 + upright_66 * upright_309);
+    let upright_311 = -(upright_56 + upright_62 * upright_309
+        + upright_70 * upright_310);
+    let upright_312 = upright_311 * i4;
+    let upright_313 = upright_310 * i3 - upright_70 * upright_312;
+    let upright_314 = upright_309 * i2 - upright_62 * upright_312
+        - upright_66 * upright_313;
+    let upright_315 = i1 - upright_56 * upright_312 - upright_64 * upright_313
+        - upright_58 * upright_314;
+    let upright_316 = -(upright_45 * upright_312 + upright_41 * upright_313
+        + upright_37 * upright_314 + upright_33 * upright_315);
+    let upright_317 = x0 * d4_lateral + x1 * d5_lateral;
+    let upright_318 = rr - x0 * d5_lateral + x1 * d4_lateral;
+    let upright_319 = upright_20 * upright_317 + upright_318;
+    let upright_320 = upright_32 * upright_317 - upright_33 * upright_319;
+    let upright_321 = -(upright_37 * upright_319 + upright_58 * upright_320);
+    let upright_322 = -(upright_41 * upright_319 + upright_64 * upright_320
+        + upright_66 * upright_321);
+    let upright_323 = -(upright_45 * upright_319 + upright_56 * upright_320
+        + upright_62 * upright_321 + upright_70 * upright_322);
+    let upright_324 = upright_323 * i4;
+    let upright_325 = upright_322 * i3 - upright_70 * upright_324;
+    let upright_326 = upright_321 * i2 - upright_62 * upright_324
+        - upright_66 * upright_325;
+    let upright_327 = upright_320 * i1 - upright_56 * upright_324
+        - upright_64 * upright_325 - upright_58 * upright_326;
+    let upright_328 = upright_319 * i0 - upright_45 * upright_324
+        - upright_41 * upright_325 - upright_37 * upright_326 - upright_33 * upright_327;
+    let upright_329 = -upright_66;
+    let upright_330 = -(upright_62 + upright_70 * upright_329);
+    let upright_331 = upright_330 * i4;
+    let upright_332 = upright_329 * i3 - upright_70 * upright_331;
+    let upright_333 = i2 - upright_62 * upright_331 - upright_66 * upright_332;
+    let upright_334 = -(upright_56 * upright_331 + upright_64 * upright_332
+        + upright_58 * upright_333);
+    let upright_335 = -(upright_45 * upright_331 + upright_41 * upright_332
+        + upright_37 * upright_333 + upright_33 * upright_334);
+    let upright_336 = -upright_70;
+    let upright_337 = upright_336 * i4;
+    let upright_338 = i3 - upright_70 * upright_337;
+    let upright_339 = -(upright_62 * upright_337 + upright_66 * upright_338);
+    let upright_340 = -(upright_56 * upright_337 + upright_64 * upright_338
+        + upright_58 * upright_339);
+    let upright_341 = -(upright_45 * upright_337 + upright_41 * upright_338
+        + upright_37 * upright_339 + upright_33 * upright_340);
+    let upright_343 = -(upright_70 * i4);
+    let upright_344 = -(upright_62 * i4 + upright_66 * upright_343);
+    let upright_345 = -(upright_56 * i4 + upright_64 * upright_343
+        + upright_58 * upright_344);
+    let upright_346 = -(upright_45 * i4 + upright_41 * upright_343
+        + upright_37 * upright_344 + upright_33 * upright_345);
+    *a_r = [kane_runtime::Dual::ZERO; 100];
+    // A[0][5]
+    a_r[5] = kane_runtime::Dual::constant(1.0);
+    // A[1][6]
+    a_r[16] = kane_runtime::Dual::constant(1.0);
+    // A[2][7]
+    a_r[27] = kane_runtime::Dual::constant(1.0);
+    // A[3][8]
+    a_r[38] = kane_runtime::Dual::constant(1.0);
+    // A[4][9]
+    a_r[49] = kane_runtime::Dual::constant(1.0);
+    // A[5][0]
+    a_r[50] = upright_109;
+    // A[5][1]
+    a_r[51] = upright_159;
+    // A[5][2]
+    a_r[52] = upright_186;
+    // A[5][3]
+    a_r[53] = upright_213;
+    // A[5][4]
+    a_r[54] = upright_240;
+    // A[5][5]
+    a_r[55] = upright_259;
+    // A[5][6]
+    a_r[56] = upright_278;
+    // A[5][7]
+    a_r[57] = upright_286;
+    // A[5][8]
+    a_r[58] = upright_293;
+    // A[5][9]
+    a_r[59] = upright_299;
+    // A[6][0]
+    a_r[60] = upright_108;
+    // A[6][1]
+    a_r[61] = upright_158;
+    // A[6][2]
+    a_r[62] = upright_185;
+    // A[6][3]
+    a_r[63] = upright_212;
+    // A[6][4]
+    a_r[64] = upright_239;
+    // A[6][5]
+    a_r[65] = upright_258;
+    // A[6][6]
+    a_r[66] = upright_277;
+    // A[6][7]
+    a_r[67] = upright_285;
+    // A[6][8]
+    a_r[68] = upright_292;
+    // A[6][9]
+    a_r[69] = upright_298;
+    // A[7][0]
+    a_r[70] = upright_107;
+    // A[7][1]
+    a_r[71] = upright_157;
+    // A[7][2]
+    a_r[72] = upright_184;
+    // A[7][3]
+    a_r[73] = upright_211;
+    // A[7][4]
+    a_r[74] = upright_238;
+    // A[7][5]
+    a_r[75] = upright_257;
+    // A[7][6]
+    a_r[76] = upright_276;
+    // A[7][7]
+    a_r[77] = upright_284;
+    // A[7][8]
+    a_r[78] = upright_291;
+    // A[7][9]
+    a_r[79] = upright_297;
+    // A[8][0]
+    a_r[80] = upright_106;
+    // A[8][1]
+    a_r[81] = upright_156;
+    // A[8][2]
+    a_r[82] = upright_183;
+    // A[8][3]
+    a_r[83] = upright_210;
+    // A[8][4]
+    a_r[84] = upright_237;
+    // A[8][5]
+    a_r[85] = upright_256;
+    // A[8][6]
+    a_r[86] = upright_275;
+    // A[8][7]
+    a_r[87] = upright_283;
+    // A[8][8]
+    a_r[88] = upright_290;
+    // A[8][9]
+    a_r[89] = upright_296;
+    // A[9][0]
+    a_r[90] = upright_105;
+    // A[9][1]
+    a_r[91] = upright_155;
+    // A[9][2]
+    a_r[92] = upright_182;
+    // A[9][3]
+    a_r[93] = upright_209;
+    // A[9][4]
+    a_r[94] = upright_236;
+    // A[9][5]
+    a_r[95] = upright_255;
+    // A[9][6]
+    a_r[96] = upright_274;
+    // A[9][7]
+    a_r[97] = upright_282;
+    // A[9][8]
+    a_r[98] = upright_289;
+    // A[9][9]
+    a_r[99] = upright_295;
+    *b_r = [kane_runtime::Dual::ZERO; 60];
+    // B[5][0]
+    b_r[30] = upright_308;
+    // B[5][1]
+    b_r[31] = upright_316;
+    // B[5][2]
+    b_r[32] = upright_328;
+    // B[5][3]
+    b_r[33] = upright_335;
+    // B[5][4]
+    b_r[34] = upright_341;
+    // B[5][5]
+    b_r[35] = upright_346;
+    // B[6][0]
+    b_r[36] = upright_307;
+    // B[6][1]
+    b_r[37] = upright_315;
+    // B[6][2]
+    b_r[38] = upright_327;
+    // B[6][3]
+    b_r[39] = upright_334;
+    // B[6][4]
+    b_r[40] = upright_340;
+    // B[6][5]
+    b_r[41] = upright_345;
+    // B[7][0]
+    b_r[42] = upright_306;
+    // B[7][1]
+    b_r[43] = upright_314;
+    // B[7][2]
+    b_r[44] = upright_326;
+    // B[7][3]
+    b_r[45] = upright_333;
+    // B[7][4]
+    b_r[46] = upright_339;
+    // B[7][5]
+    b_r[47] = upright_344;
+    // B[8][0]
+    b_r[48] = upright_305;
+    // B[8][1]
+    b_r[49] = upright_313;
+    // B[8][2]
+    b_r[50] = upright_325;
+    // B[8][3]
+    b_r[51] = upright_332;
+    // B[8][4]
+    b_r[52] = upright_338;
+    // B[8][5]
+    b_r[53] = upright_343;
+    // B[9][0]
+    b_r[54] = upright_304;
+    // B[9][1]
+    b_r[55] = upright_312;
+    // B[9][2]
+    b_r[56] = upright_324;
+    // B[9][3]
+    b_r[57] = upright_331;
+    // B[9][4]
+    b_r[58] = upright_337;
+    // B[9][5]
+    b_r[59] = i4;
+}
 /// The `lateral+flexible_rider` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the de Lorenzo flexible rider: lower body leaning on a foot pivot with a lateral seat spring, upper body leaning and twisting at the hip (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LateralFlexibleRider;
@@ -12752,6 +13447,24 @@ impl Model for LateralFlexibleRider {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -12773,5 +13486,29 @@ impl Model for LateralFlexibleRider {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (
+            a_r,
+            b_r,
+        ): (&mut [kane_runtime::Dual; 100], &mut [kane_runtime::Dual; 60]) = (a_r, b_r);
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

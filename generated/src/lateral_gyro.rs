@@ -7186,6 +7186,279 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 9],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 9];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 449 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 16],
+    b_r: &mut [kane_runtime::Dual; 12],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let d5 = p[27];
+    let u9 = u[8];
+    let mg = p[28];
+    let ig11 = p[29];
+    let ig22 = p[30];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = rr - l2 * x0 + l1 * x1;
+    let x6 = d2 + l4;
+    let x7 = d3 + l3;
+    let x8 = d3 * x1;
+    let x9 = ic31 * x1;
+    let x10 = ic31 * x0;
+    let x11 = ie31 * x1;
+    let pr7 = mc * x4;
+    let x12 = mc * x5;
+    let x13 = rr * md;
+    let x14 = mf + mg;
+    let x15 = ic33 * x0;
+    let x16 = ic11 * x1;
+    let x17 = if11 + ig11;
+    let x18 = x0 * x17;
+    let x19 = x1 * x17;
+    let x20 = ie33 + if11 + ig11;
+    let x21 = ie31 * x0;
+    let x22 = ie33 * x0;
+    let x23 = d1 + d3 + l3;
+    let x24 = x1 * x6 + x0 * x23;
+    let x25 = d1 + d3;
+    let x26 = x1 * x25;
+    let x27 = x2 + x0 * x25;
+    let pr3 = me * x7;
+    let pr8 = me * x24;
+    let x28 = ie11 * x1;
+    let x29 = d3 - rf * x1;
+    let pr4 = d3 * x14;
+    let x30 = pr4 + pr3;
+    let x31 = rr - x0 * x6 + x1 * x23;
+    let x32 = rr - x3 + x26;
+    let x33 = me * x31;
+    let upright_1 = mc + md + me + mf + mg;
+    let pr9 = mf * x27;
+    let pr10 = mg * x27;
+    let upright_4 = pr7 + pr8 + pr9 + pr10;
+    let upright_5 = x12 + x13 + x33 + x14 * x32;
+    let upright_6 = id11 + if11 * x1.powi(2) + x1.powi(2) * ig11 + mc * x4.powi(2)
+        - x1 * (x10 - x16) - x1 * (x21 - x28) - x0 * (x9 + x11 - x15 - x18 - x22)
+        + me * x24.powi(2) + mf * x27.powi(2) + mg * x27.powi(2);
+    let upright_7 = x5 * pr7 + x31 * pr8 + x32 * pr9 + x32 * pr10
+        - x1 * (x9 + x11 - x15 - x22)
+        + x0 * (x10 - if11 * x1 - x1 * ig11 - x16 + x19 + x21 - x28);
+    let upright_8 = id11 + mc * x5.powi(2) + rr.powi(2) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x18 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + x19 + x21) + me * x31.powi(2)
+        + mf * x32.powi(2) + mg * x32.powi(2);
+    let upright_11 = if22 + ig22;
+    let upright_12 = -x27;
+    let upright_15 = rf + x3 - x26;
+    let upright_17 = -(rf - rr + x3 - x26);
+    let upright_18 = -upright_17;
+    let x34 = 1.0 / rf;
+    let upright_21 = 1.0 / x27;
+    let upright_22 = upright_18 * upright_21;
+    let upright_24 = 1.0 / upright_12;
+    let x35 = upright_5 + upright_4 * upright_22;
+    let x36 = upright_7 + upright_6 * upright_22;
+    let upright_25 = upright_8 + upright_7 * upright_22 + upright_22 * x36;
+    let i0 = 1.0 / upright_25;
+    let upright_26 = rr * x34;
+    let upright_27 = -rr;
+    let upright_30 = -(x11 - x0 * x20 - x24 * pr3 - x27 * pr4);
+    let upright_31 = x1 * x20 + x21 + x32 * pr4 + x31 * pr3;
+    let upright_33 = -x29;
+    let upright_34 = upright_21 * upright_33;
+    let x37 = x30 + upright_4 * upright_34;
+    let x38 = upright_30 + upright_6 * upright_34;
+    let upright_35 = i0 * (upright_31 + upright_7 * upright_34 + upright_22 * x38);
+    let upright_36 = u6 * upright_26;
+    let x39 = u9 + upright_36;
+    let upright_37 = -(g * (pr7 + pr8 + x14 * x27));
+    let upright_38 = u6 * upright_27;
+    let upright_39 = id22 + upright_1 * upright_27.powi(2)
+        + upright_11 * upright_26.powi(2);
+    let upright_40 = 1.0 / upright_39;
+    let upright_41 = ig22 * upright_26 * upright_40;
+    let upright_42 = ie33 + if11 + ig11 + me * x7.powi(2) + d3.powi(2) * x14;
+    let upright_43 = upright_42 + upright_30 * upright_34 + upright_34 * x38;
+    let upright_44 = upright_43 - upright_25 * upright_35.powi(2);
+    let i1 = 1.0 / upright_44;
+    let upright_46 = ig22 - upright_39 * upright_41.powi(2);
+    let upright_51 = -(rf - rr - d1 * x1 + x3 - x8);
+    let upright_59 = -(upright_24 * upright_51);
+    let upright_66 = -(upright_24 * x29);
+    let upright_68 = g * (x12 + x13 + x33 + mf * x32 + mg * x32);
+    let upright_69 = upright_68 + upright_37 * upright_59;
+    let upright_72 = g * x30;
+    let upright_73 = upright_72 + upright_37 * upright_66 - upright_35 * upright_69;
+    let upright_74 = upright_73 * i1;
+    let upright_75 = upright_69 * i0 - upright_35 * upright_74;
+    let pr6 = rf * x0;
+    let upright_86 = x34 * pr6;
+    let upright_89 = -(upright_24 * x29);
+    let upright_90 = -(rr * upright_86);
+    let upright_91 = upright_21 * upright_90;
+    let upright_95 = x8 - rf * x1.powi(2);
+    let upright_101 = -(upright_24 * upright_95);
+    let upright_105 = u6 * upright_91;
+    let pr0 = if22 * upright_36;
+    let x40 = x1 * pr0;
+    let pr1 = ig22 * x39;
+    let x41 = x1 * pr1;
+    let pr2 = u6 * id22;
+    let x42 = x1 * pr2 + x40 + x41;
+    let x43 = x0 * x42;
+    let x44 = x0 * pr0;
+    let x45 = x0 * pr1;
+    let pr5 = x0 * x1;
+    let x46 = x43 - pr2 * pr5 - pr0 * pr5 - pr1 * pr5;
+    let upright_106 = upright_105 * x46;
+    let x47 = x0 * pr2 + x44 + x45;
+    let x48 = x0 * x47;
+    let x49 = x1 * x42 + x48;
+    let upright_107 = upright_105 * x49 + g * (pr3 + d3 * mf + d3 * mg);
+    let x50 = -(upright_38 * upright_105);
+    let upright_109 = -x50;
+    let upright_111 = -x50;
+    let upright_112 = -(upright_109 - upright_111);
+    let upright_113 = upright_21 * upright_112;
+    let upright_114 = upright_22 * upright_106 + upright_107 + upright_37 * upright_89
+        - x36 * upright_113 - x35 * upright_109;
+    let x51 = x40 + x41;
+    let upright_117 = upright_105 * x51 + g * (d3 * (mf * x1 + x1 * mg) + x1 * pr3);
+    let upright_118 = upright_34 * upright_106 + upright_117 + upright_37 * upright_101
+        - x38 * upright_113 - x37 * upright_109 - upright_35 * upright_114;
+    let upright_119 = upright_118 * i1;
+    let upright_120 = upright_114 * i0 - upright_35 * upright_119;
+    let upright_121 = -(x48 - upright_22 * x46 + x1.powi(2) * pr2 + x1.powi(2) * pr0
+        + x1.powi(2) * pr1);
+    let upright_122 = x43 + upright_22 * x49 - x1 * x47;
+    let x52 = -(upright_22 * upright_38);
+    let upright_124 = -x52;
+    let upright_126 = -x52;
+    let upright_127 = -(upright_124 - upright_126);
+    let upright_128 = upright_21 * upright_127;
+    let upright_129 = upright_22 * upright_121 + upright_122 - x36 * upright_128
+        - x35 * upright_124;
+    let upright_130 = -(x44 + x45 - upright_22 * x51);
+    let upright_131 = upright_34 * upright_121 + upright_130 - x38 * upright_128
+        - x37 * upright_124 - upright_35 * upright_129;
+    let upright_132 = upright_131 * i1;
+    let upright_133 = upright_129 * i0 - upright_35 * upright_132;
+    let upright_134 = -(x40 + x41 - upright_34 * x46);
+    let upright_135 = upright_34 * x49 + x0 * (pr0 + pr1);
+    let pr11 = upright_34 * upright_38;
+    let upright_136 = -pr11;
+    let upright_137 = -upright_136;
+    let upright_138 = -(pr11 - upright_36 * pr6);
+    let upright_139 = -upright_138;
+    let upright_140 = -(upright_137 - upright_139);
+    let upright_141 = upright_21 * upright_140;
+    let upright_142 = upright_22 * upright_134 + upright_135 - x36 * upright_141
+        - x35 * upright_137;
+    let upright_143 = upright_34 * x51;
+    let upright_144 = upright_34 * upright_134 + upright_143 - x38 * upright_141
+        - x37 * upright_137 - upright_35 * upright_142;
+    let upright_145 = upright_144 * i1;
+    let upright_146 = upright_142 * i0 - upright_35 * upright_145;
+    let upright_147 = -upright_35;
+    let upright_148 = upright_147 * i1;
+    let upright_149 = i0 - upright_35 * upright_148;
+    let upright_151 = -(upright_35 * i1);
+    let upright_152 = x0 * d4 + x1 * d5;
+    let upright_153 = rr - x0 * d5 + x1 * d4;
+    let upright_154 = upright_22 * upright_152 + upright_153;
+    let upright_155 = upright_34 * upright_152 - upright_35 * upright_154;
+    let upright_156 = upright_155 * i1;
+    let upright_157 = upright_154 * i0 - upright_35 * upright_156;
+    *a_r = [kane_runtime::Dual::ZERO; 16];
+    // A[0][2]
+    a_r[2] = kane_runtime::Dual::constant(1.0);
+    // A[1][3]
+    a_r[7] = kane_runtime::Dual::constant(1.0);
+    // A[2][0]
+    a_r[8] = upright_75;
+    // A[2][1]
+    a_r[9] = upright_120;
+    // A[2][2]
+    a_r[10] = upright_133;
+    // A[2][3]
+    a_r[11] = upright_146;
+    // A[3][0]
+    a_r[12] = upright_74;
+    // A[3][1]
+    a_r[13] = upright_119;
+    // A[3][2]
+    a_r[14] = upright_132;
+    // A[3][3]
+    a_r[15] = upright_145;
+    *b_r = [kane_runtime::Dual::ZERO; 12];
+    // B[2][0]
+    b_r[6] = upright_149;
+    // B[2][1]
+    b_r[7] = upright_151;
+    // B[2][2]
+    b_r[8] = upright_157;
+    // B[3][0]
+    b_r[9] = upright_148;
+    // B[3][1]
+    b_r[10] = i1;
+    // B[3][2]
+    b_r[11] = upright_156;
+}
 /// The `lateral+gyro` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and a flywheel spinning in the front wheel, the GyroBike (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LateralGyro;
@@ -7469,6 +7742,24 @@ impl Model for LateralGyro {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -7490,5 +7781,29 @@ impl Model for LateralGyro {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (a_r, b_r): (&mut [kane_runtime::Dual; 16], &mut [kane_runtime::Dual; 12]) = (
+            a_r,
+            b_r,
+        );
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

@@ -8417,6 +8417,364 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 9],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 9];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 587 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 36],
+    b_r: &mut [kane_runtime::Dual; 24],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4_lateral = p[26];
+    let d5 = p[27];
+    let d4_lean = p[28];
+    let l5 = p[29];
+    let l6 = p[30];
+    let lam_ = p[31];
+    let mg = p[32];
+    let ig11 = p[33];
+    let ig33 = p[35];
+    let ig31 = p[36];
+    let k9 = p[37];
+    let c9 = p[38];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = l1 * x0 + l2 * x1;
+    let x7 = rr - l2 * x0 + l1 * x1;
+    let x8 = x0 * x4 + x1 * x5;
+    let x9 = x0 * x5 - x1 * x4;
+    let x10 = d2 + l4;
+    let x11 = d3 + l3;
+    let x12 = d3 * x1;
+    let x13 = ic31 * x1;
+    let x14 = ic31 * x0;
+    let x15 = ie31 * x1;
+    let x16 = ig11 * x8;
+    let x17 = ig31 * x8;
+    let pr7 = mc * x6;
+    let x18 = ic33 * x0;
+    let x19 = ic11 * x1;
+    let x20 = ie33 + if11;
+    let x21 = ie31 * x0;
+    let x22 = ie33 * x0;
+    let x23 = ig11 * x9;
+    let x24 = ig31 * x9;
+    let x25 = if11 * x0;
+    let x26 = d1 + d3 + l3;
+    let x27 = x1 * x10 + x0 * x26;
+    let x28 = d1 + d3;
+    let x29 = x1 * x28;
+    let x30 = x2 + x0 * x28;
+    let pr2 = me * x11;
+    let pr1 = d3 * mf;
+    let x31 = pr2 + pr1;
+    let pr8 = me * x27;
+    let pr9 = mf * x30;
+    let x32 = ie11 * x1;
+    let x33 = x17 + x23;
+    let x34 = x24 + ig33 * x8;
+    let x35 = d3 - rf * x1;
+    let pr4 = l6 * mg;
+    let pr11 = g * pr4;
+    let x36 = -pr11;
+    let x37 = l5 * x8 - d4_lean * x9 - l6 * x9;
+    let x38 = rr - x0 * x10 + x1 * x26;
+    let x39 = rr - x3 + x29;
+    let x40 = rr - l5 * x9 - d4_lean * x8 - l6 * x8;
+    let x41 = mc * x7 + rr * md + me * x38 + mf * x39 + mg * x40;
+    let x42 = d4_lean + l6;
+    let upright_1 = mc + md + me + mf + mg;
+    let pr13 = mg * x37;
+    let upright_4 = pr7 + pr8 + pr9 + pr13;
+    let upright_6 = id11 + if11 * x1.powi(2) + mc * x6.powi(2) - x1 * (x14 - x19)
+        - x1 * (x21 - x32) + x9 * x33 + x8 * x34 - x0 * (x13 + x15 - x18 - x22 - x25)
+        + me * x27.powi(2) + mf * x30.powi(2) + mg * x37.powi(2);
+    let upright_7 = x7 * pr7 + x8 * x33 - x9 * x34 + x38 * pr8 + x39 * pr9 + x40 * pr13
+        + x0 * (x14 - x19 + x21 - x32) - x1 * (x13 + x15 - x18 - x22);
+    let upright_8 = id11 + mc * x7.powi(2) + rr.powi(2) * md + x8 * (x16 - x24)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x25 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + if11 * x1 + x21) + me * x38.powi(2)
+        + mf * x39.powi(2) + mg * x40.powi(2);
+    let upright_10 = -x30;
+    let upright_13 = rf + x3 - x29;
+    let upright_15 = -(rf - rr + x3 - x29);
+    let upright_16 = -upright_15;
+    let x43 = 1.0 / rf;
+    let upright_19 = 1.0 / x30;
+    let upright_20 = upright_16 * upright_19;
+    let upright_22 = 1.0 / upright_10;
+    let x44 = x41 + upright_4 * upright_20;
+    let x45 = upright_7 + upright_6 * upright_20;
+    let upright_23 = upright_8 + upright_7 * upright_20 + upright_20 * x45;
+    let i0 = 1.0 / upright_23;
+    let upright_24 = rr * x43;
+    let upright_25 = -rr;
+    let upright_28 = -(x15 - x0 * x20 - x27 * pr2 - x30 * pr1);
+    let upright_29 = x1 * x20 + x21 + x38 * pr2 + x39 * pr1;
+    let upright_31 = -x35;
+    let upright_32 = upright_19 * upright_31;
+    let x46 = x31 + upright_4 * upright_32;
+    let x47 = upright_28 + upright_6 * upright_32;
+    let upright_33 = i0 * (upright_29 + upright_7 * upright_32 + upright_20 * x47);
+    let upright_34 = -pr4;
+    let upright_35 = x17 + x23 - x37 * pr4;
+    let upright_36 = x16 - x24 - x40 * pr4;
+    let upright_37 = i0 * (upright_36 + upright_20 * upright_35);
+    let upright_38 = u6 * upright_24;
+    let upright_39 = -(g
+        * (pr7 + pr8 + pr9
+            + mg * (x1 * (l5 * x5 + x4 * x42) + x0 * (l5 * x4 - x5 * x42))));
+    let upright_40 = u6 * upright_25;
+    let upright_41 = ig11 + l6.powi(2) * mg;
+    let upright_42 = id22 + upright_1 * upright_25.powi(2) + if22 * upright_24.powi(2);
+    let upright_44 = ie33 + if11 + me * x11.powi(2) + d3.powi(2) * mf;
+    let upright_45 = upright_44 + upright_28 * upright_32 + upright_32 * x47;
+    let upright_46 = upright_45 - upright_23 * upright_33.powi(2);
+    let i1 = 1.0 / upright_46;
+    let upright_48 = i1
+        * (upright_32 * upright_35 - upright_23 * upright_33 * upright_37);
+    let upright_49 = upright_41 - upright_23 * upright_37.powi(2)
+        - upright_46 * upright_48.powi(2);
+    let i2 = 1.0 / upright_49;
+    let upright_53 = -(rf - rr - d1 * x1 + x3 - x12);
+    let upright_61 = -(upright_22 * upright_53);
+    let upright_68 = -(upright_22 * x35);
+    let upright_69 = g * x41;
+    let upright_70 = upright_69 + upright_39 * upright_61;
+    let upright_74 = g * pr1 + g * pr2;
+    let upright_75 = upright_74 + upright_39 * upright_68 - upright_33 * upright_70;
+    let upright_76 = x36 - upright_37 * upright_70 - upright_48 * upright_75;
+    let upright_77 = upright_76 * i2;
+    let upright_78 = upright_75 * i1 - upright_48 * upright_77;
+    let upright_79 = upright_70 * i0 - upright_37 * upright_77 - upright_33 * upright_78;
+    let pr6 = rf * x0;
+    let upright_90 = x43 * pr6;
+    let upright_93 = -(upright_22 * x35);
+    let upright_94 = -(rr * upright_90);
+    let upright_95 = upright_19 * upright_94;
+    let upright_99 = x12 - rf * x1.powi(2);
+    let upright_105 = -(upright_22 * upright_99);
+    let upright_106 = u6 * upright_95;
+    let pr0 = if22 * upright_38;
+    let pr3 = x1 * pr0;
+    let pr5 = u6 * id22;
+    let x48 = x1 * pr5 + pr3;
+    let x49 = x0 * x48;
+    let x50 = x0 * pr0;
+    let pr12 = x0 * pr5;
+    let x51 = x49 - x1 * pr12 - x0 * pr3;
+    let upright_107 = upright_106 * x51;
+    let x52 = pr12 + x50;
+    let x53 = x0 * x52;
+    let x54 = x1 * x48 + x53;
+    let upright_108 = g * x31 + upright_106 * x54;
+    let x55 = -(upright_40 * upright_106);
+    let upright_110 = -x55;
+    let upright_112 = -x55;
+    let upright_113 = -(upright_110 - upright_112);
+    let upright_114 = upright_19 * upright_113;
+    let upright_115 = upright_20 * upright_107 + upright_108 + upright_39 * upright_93
+        - x45 * upright_114 - x44 * upright_110;
+    let pr10 = g * x1;
+    let upright_118 = pr2 * pr10 + pr1 * pr10 + upright_106 * pr3;
+    let upright_119 = upright_32 * upright_107 + upright_118 + upright_39 * upright_105
+        - x47 * upright_114 - x46 * upright_110 - upright_33 * upright_115;
+    let upright_120 = -(upright_35 * upright_114 + upright_34 * upright_110
+        + upright_37 * upright_115 + upright_48 * upright_119);
+    let upright_121 = upright_120 * i2;
+    let upright_122 = upright_119 * i1 - upright_48 * upright_121;
+    let upright_123 = upright_115 * i0 - upright_37 * upright_121
+        - upright_33 * upright_122;
+    let upright_133 = -(k9 + x8 * pr11);
+    let upright_134 = -(upright_33 * x36);
+    let upright_135 = upright_133 - upright_37 * x36 - upright_48 * upright_134;
+    let upright_136 = upright_135 * i2;
+    let upright_137 = upright_134 * i1 - upright_48 * upright_136;
+    let upright_138 = x36 * i0 - upright_37 * upright_136 - upright_33 * upright_137;
+    let upright_139 = -(x53 - upright_20 * x51 + x1.powi(2) * pr5 + x1.powi(2) * pr0);
+    let upright_140 = x49 + upright_20 * x54 - x1 * x52;
+    let x56 = -(upright_20 * upright_40);
+    let upright_142 = -x56;
+    let upright_144 = -x56;
+    let upright_145 = -(upright_142 - upright_144);
+    let upright_146 = upright_19 * upright_145;
+    let upright_147 = upright_20 * upright_139 + upright_140 - x45 * upright_146
+        - x44 * upright_142;
+    let upright_148 = -(x50 - upright_20 * pr3);
+    let upright_149 = upright_32 * upright_139 + upright_148 - x47 * upright_146
+        - x46 * upright_142 - upright_33 * upright_147;
+    let upright_150 = -(upright_35 * upright_146 + upright_34 * upright_142
+        + upright_37 * upright_147 + upright_48 * upright_149);
+    let upright_151 = upright_150 * i2;
+    let upright_152 = upright_149 * i1 - upright_48 * upright_151;
+    let upright_153 = upright_147 * i0 - upright_37 * upright_151
+        - upright_33 * upright_152;
+    let upright_154 = -(pr3 - upright_32 * x51);
+    let upright_155 = x50 + upright_32 * x54;
+    let pr14 = upright_32 * upright_40;
+    let upright_156 = -pr14;
+    let upright_157 = -upright_156;
+    let upright_158 = -(pr14 - upright_38 * pr6);
+    let upright_159 = -upright_158;
+    let upright_160 = -(upright_157 - upright_159);
+    let upright_161 = upright_19 * upright_160;
+    let upright_162 = upright_20 * upright_154 + upright_155 - x45 * upright_161
+        - x44 * upright_157;
+    let upright_163 = upright_32 * pr3;
+    let upright_164 = upright_32 * upright_154 + upright_163 - x47 * upright_161
+        - x46 * upright_157 - upright_33 * upright_162;
+    let upright_165 = -(upright_35 * upright_161 + upright_34 * upright_157
+        + upright_37 * upright_162 + upright_48 * upright_164);
+    let upright_166 = upright_165 * i2;
+    let upright_167 = upright_164 * i1 - upright_48 * upright_166;
+    let upright_168 = upright_162 * i0 - upright_37 * upright_166
+        - upright_33 * upright_167;
+    let upright_169 = -c9;
+    let upright_170 = upright_169 * i2;
+    let upright_171 = -(upright_48 * upright_170);
+    let upright_172 = -(upright_37 * upright_170 + upright_33 * upright_171);
+    let upright_173 = -upright_33;
+    let upright_174 = -(upright_37 + upright_48 * upright_173);
+    let upright_175 = upright_174 * i2;
+    let upright_176 = upright_173 * i1 - upright_48 * upright_175;
+    let upright_177 = i0 - upright_37 * upright_175 - upright_33 * upright_176;
+    let upright_178 = -upright_48;
+    let upright_179 = upright_178 * i2;
+    let upright_180 = i1 - upright_48 * upright_179;
+    let upright_181 = -(upright_37 * upright_179 + upright_33 * upright_180);
+    let upright_182 = x0 * d4_lateral + x1 * d5;
+    let upright_183 = rr - x0 * d5 + x1 * d4_lateral;
+    let upright_184 = upright_20 * upright_182 + upright_183;
+    let upright_185 = upright_32 * upright_182 - upright_33 * upright_184;
+    let upright_186 = -(upright_37 * upright_184 + upright_48 * upright_185);
+    let upright_187 = upright_186 * i2;
+    let upright_188 = upright_185 * i1 - upright_48 * upright_187;
+    let upright_189 = upright_184 * i0 - upright_37 * upright_187
+        - upright_33 * upright_188;
+    let upright_191 = -(upright_48 * i2);
+    let upright_192 = -(upright_37 * i2 + upright_33 * upright_191);
+    *a_r = [kane_runtime::Dual::ZERO; 36];
+    // A[0][3]
+    a_r[3] = kane_runtime::Dual::constant(1.0);
+    // A[1][4]
+    a_r[10] = kane_runtime::Dual::constant(1.0);
+    // A[2][5]
+    a_r[17] = kane_runtime::Dual::constant(1.0);
+    // A[3][0]
+    a_r[18] = upright_79;
+    // A[3][1]
+    a_r[19] = upright_123;
+    // A[3][2]
+    a_r[20] = upright_138;
+    // A[3][3]
+    a_r[21] = upright_153;
+    // A[3][4]
+    a_r[22] = upright_168;
+    // A[3][5]
+    a_r[23] = upright_172;
+    // A[4][0]
+    a_r[24] = upright_78;
+    // A[4][1]
+    a_r[25] = upright_122;
+    // A[4][2]
+    a_r[26] = upright_137;
+    // A[4][3]
+    a_r[27] = upright_152;
+    // A[4][4]
+    a_r[28] = upright_167;
+    // A[4][5]
+    a_r[29] = upright_171;
+    // A[5][0]
+    a_r[30] = upright_77;
+    // A[5][1]
+    a_r[31] = upright_121;
+    // A[5][2]
+    a_r[32] = upright_136;
+    // A[5][3]
+    a_r[33] = upright_151;
+    // A[5][4]
+    a_r[34] = upright_166;
+    // A[5][5]
+    a_r[35] = upright_170;
+    *b_r = [kane_runtime::Dual::ZERO; 24];
+    // B[3][0]
+    b_r[12] = upright_177;
+    // B[3][1]
+    b_r[13] = upright_181;
+    // B[3][2]
+    b_r[14] = upright_189;
+    // B[3][3]
+    b_r[15] = upright_192;
+    // B[4][0]
+    b_r[16] = upright_176;
+    // B[4][1]
+    b_r[17] = upright_180;
+    // B[4][2]
+    b_r[18] = upright_188;
+    // B[4][3]
+    b_r[19] = upright_191;
+    // B[5][0]
+    b_r[20] = upright_175;
+    // B[5][1]
+    b_r[21] = upright_179;
+    // B[5][2]
+    b_r[22] = upright_187;
+    // B[5][3]
+    b_r[23] = i2;
+}
 /// The `lateral+lean` model: The Whipple bicycle with a lateral force Fcl along n2 at a point c_l of the rear frame; and the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LateralLean;
@@ -8700,6 +9058,24 @@ impl Model for LateralLean {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -8721,5 +9097,29 @@ impl Model for LateralLean {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (a_r, b_r): (&mut [kane_runtime::Dual; 36], &mut [kane_runtime::Dual; 24]) = (
+            a_r,
+            b_r,
+        );
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

@@ -8206,6 +8206,347 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 9],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 9];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 559 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 36],
+    b_r: &mut [kane_runtime::Dual; 18],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let d4 = p[26];
+    let l5 = p[27];
+    let l6 = p[28];
+    let lam_ = p[29];
+    let mg = p[30];
+    let ig11 = p[31];
+    let ig33 = p[33];
+    let ig31 = p[34];
+    let k9 = p[35];
+    let c9 = p[36];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = lam_.cos();
+    let x5 = lam_.sin();
+    let x6 = l1 * x0 + l2 * x1;
+    let x7 = rr - l2 * x0 + l1 * x1;
+    let x8 = x0 * x4 + x1 * x5;
+    let x9 = x0 * x5 - x1 * x4;
+    let x10 = d2 + l4;
+    let x11 = d3 + l3;
+    let x12 = d3 * x1;
+    let x13 = ic31 * x1;
+    let x14 = ic31 * x0;
+    let x15 = ie31 * x1;
+    let x16 = ig11 * x8;
+    let x17 = ig31 * x8;
+    let pr7 = mc * x6;
+    let pr2 = me * x11;
+    let pr1 = d3 * mf;
+    let x18 = pr2 + pr1;
+    let x19 = ic33 * x0;
+    let x20 = ic11 * x1;
+    let x21 = ie33 + if11;
+    let x22 = ie31 * x0;
+    let x23 = ie33 * x0;
+    let x24 = ig11 * x9;
+    let x25 = ig31 * x9;
+    let x26 = if11 * x0;
+    let x27 = d1 + d3 + l3;
+    let x28 = x1 * x10 + x0 * x27;
+    let x29 = d1 + d3;
+    let x30 = x1 * x29;
+    let x31 = x2 + x0 * x29;
+    let pr8 = me * x28;
+    let pr9 = mf * x31;
+    let x32 = ie11 * x1;
+    let x33 = x17 + x24;
+    let x34 = x25 + ig33 * x8;
+    let x35 = d3 - rf * x1;
+    let pr4 = l6 * mg;
+    let pr11 = g * pr4;
+    let x36 = -pr11;
+    let x37 = l5 * x8 - d4 * x9 - l6 * x9;
+    let x38 = rr - x0 * x10 + x1 * x27;
+    let x39 = rr - x3 + x30;
+    let x40 = rr - l5 * x9 - d4 * x8 - l6 * x8;
+    let x41 = mc * x7 + rr * md + me * x38 + mf * x39 + mg * x40;
+    let x42 = d4 + l6;
+    let upright_1 = mc + md + me + mf + mg;
+    let upright_3 = id11 + if11 * x1.powi(2) + mc * x6.powi(2) - x1 * (x14 - x20)
+        - x1 * (x22 - x32) + x9 * x33 + x8 * x34 - x0 * (x13 + x15 - x19 - x23 - x26)
+        + me * x28.powi(2) + mf * x31.powi(2) + mg * x37.powi(2);
+    let pr13 = mg * x37;
+    let upright_4 = x7 * pr7 + x8 * x33 - x9 * x34 + x38 * pr8 + x39 * pr9 + x40 * pr13
+        + x0 * (x14 - x20 + x22 - x32) - x1 * (x13 + x15 - x19 - x23);
+    let upright_5 = id11 + mc * x7.powi(2) + rr.powi(2) * md + x8 * (x16 - x25)
+        - x9 * (x17 - ig33 * x9) + x0 * (ic11 * x0 + x13 + x15 + x26 + ie11 * x0)
+        + x1 * (x14 + ic33 * x1 + ie33 * x1 + if11 * x1 + x22) + me * x38.powi(2)
+        + mf * x39.powi(2) + mg * x40.powi(2);
+    let upright_7 = -(rf - rr + x3 - x30);
+    let upright_8 = -x31;
+    let upright_10 = -upright_7;
+    let upright_12 = rf + x3 - x30;
+    let x43 = 1.0 / rf;
+    let upright_16 = 1.0 / x31;
+    let upright_17 = upright_10 * upright_16;
+    let upright_19 = 1.0 / upright_8;
+    let x44 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x44;
+    let i0 = 1.0 / upright_20;
+    let upright_21 = rr * x43;
+    let upright_22 = -rr;
+    let upright_24 = -(x15 - x0 * x21 - x28 * pr2 - x31 * pr1);
+    let upright_25 = x1 * x21 + x22 + x38 * pr2 + x39 * pr1;
+    let upright_27 = -x35;
+    let upright_28 = upright_16 * upright_27;
+    let x45 = upright_24 + upright_3 * upright_28;
+    let upright_29 = i0 * (upright_25 + upright_4 * upright_28 + upright_17 * x45);
+    let upright_30 = x17 + x24 - x37 * pr4;
+    let upright_31 = x16 - x25 - x40 * pr4;
+    let upright_32 = i0 * (upright_31 + upright_17 * upright_30);
+    let upright_33 = pr7 + pr8 + pr9 + pr13;
+    let upright_35 = u6 * upright_21;
+    let upright_36 = -(g
+        * (pr7 + pr8 + pr9
+            + mg * (x1 * (l5 * x5 + x4 * x42) + x0 * (l5 * x4 - x5 * x42))));
+    let upright_37 = u6 * upright_22;
+    let upright_38 = ig11 + l6.powi(2) * mg;
+    let upright_39 = id22 + upright_1 * upright_22.powi(2) + if22 * upright_21.powi(2);
+    let upright_41 = ie33 + if11 + me * x11.powi(2) + d3.powi(2) * mf;
+    let upright_42 = upright_41 + upright_24 * upright_28 + upright_28 * x45;
+    let upright_43 = upright_42 - upright_20 * upright_29.powi(2);
+    let i1 = 1.0 / upright_43;
+    let upright_45 = i1
+        * (upright_28 * upright_30 - upright_20 * upright_29 * upright_32);
+    let upright_46 = upright_38 - upright_20 * upright_32.powi(2)
+        - upright_43 * upright_45.powi(2);
+    let i2 = 1.0 / upright_46;
+    let upright_47 = -pr4;
+    let upright_51 = -(rf - rr - d1 * x1 + x3 - x12);
+    let upright_59 = -(upright_19 * upright_51);
+    let upright_66 = -(upright_19 * x35);
+    let upright_68 = g * x41;
+    let upright_69 = upright_68 + upright_36 * upright_59;
+    let upright_73 = g * pr1 + g * pr2;
+    let upright_74 = upright_73 + upright_36 * upright_66 - upright_29 * upright_69;
+    let upright_75 = x36 - upright_32 * upright_69 - upright_45 * upright_74;
+    let upright_76 = upright_75 * i2;
+    let upright_77 = upright_74 * i1 - upright_45 * upright_76;
+    let upright_78 = upright_69 * i0 - upright_32 * upright_76 - upright_29 * upright_77;
+    let pr6 = rf * x0;
+    let upright_89 = x43 * pr6;
+    let upright_92 = -(upright_19 * x35);
+    let upright_93 = -(rr * upright_89);
+    let upright_94 = upright_16 * upright_93;
+    let upright_98 = x12 - rf * x1.powi(2);
+    let upright_104 = -(upright_19 * upright_98);
+    let upright_105 = u6 * upright_94;
+    let pr0 = if22 * upright_35;
+    let pr3 = x1 * pr0;
+    let pr5 = u6 * id22;
+    let x46 = x1 * pr5 + pr3;
+    let x47 = x0 * x46;
+    let x48 = x0 * pr0;
+    let pr12 = x0 * pr5;
+    let x49 = x47 - x1 * pr12 - x0 * pr3;
+    let upright_106 = upright_105 * x49;
+    let x50 = pr12 + x48;
+    let x51 = x0 * x50;
+    let x52 = x1 * x46 + x51;
+    let upright_107 = g * x18 + upright_105 * x52;
+    let x53 = -(upright_37 * upright_105);
+    let upright_110 = -x53;
+    let upright_111 = x53 + upright_110;
+    let upright_112 = upright_16 * upright_111;
+    let upright_113 = -x53;
+    let x54 = x41 + upright_17 * upright_33;
+    let upright_114 = upright_17 * upright_106 + upright_107 + upright_36 * upright_92
+        - x44 * upright_112 - upright_113 * x54;
+    let pr10 = g * x1;
+    let upright_117 = pr2 * pr10 + pr1 * pr10 + upright_105 * pr3;
+    let x55 = x18 + upright_28 * upright_33;
+    let upright_118 = upright_28 * upright_106 + upright_117 + upright_36 * upright_104
+        - x45 * upright_112 - upright_113 * x55 - upright_29 * upright_114;
+    let upright_119 = -(upright_30 * upright_112 + upright_47 * upright_113
+        + upright_32 * upright_114 + upright_45 * upright_118);
+    let upright_120 = upright_119 * i2;
+    let upright_121 = upright_118 * i1 - upright_45 * upright_120;
+    let upright_122 = upright_114 * i0 - upright_32 * upright_120
+        - upright_29 * upright_121;
+    let upright_132 = -(k9 + x8 * pr11);
+    let upright_133 = -(upright_29 * x36);
+    let upright_134 = upright_132 - upright_32 * x36 - upright_45 * upright_133;
+    let upright_135 = upright_134 * i2;
+    let upright_136 = upright_133 * i1 - upright_45 * upright_135;
+    let upright_137 = x36 * i0 - upright_32 * upright_135 - upright_29 * upright_136;
+    let upright_138 = -(x51 - upright_17 * x49 + x1.powi(2) * pr5 + x1.powi(2) * pr0);
+    let upright_139 = x47 + upright_17 * x52 - x1 * x50;
+    let x56 = -(upright_17 * upright_37);
+    let upright_142 = -x56;
+    let upright_143 = x56 + upright_142;
+    let upright_144 = upright_16 * upright_143;
+    let upright_145 = -x56;
+    let upright_146 = upright_17 * upright_138 + upright_139 - x44 * upright_144
+        - x54 * upright_145;
+    let upright_147 = -(x48 - upright_17 * pr3);
+    let upright_148 = upright_28 * upright_138 + upright_147 - x45 * upright_144
+        - x55 * upright_145 - upright_29 * upright_146;
+    let upright_149 = -(upright_30 * upright_144 + upright_47 * upright_145
+        + upright_32 * upright_146 + upright_45 * upright_148);
+    let upright_150 = upright_149 * i2;
+    let upright_151 = upright_148 * i1 - upright_45 * upright_150;
+    let upright_152 = upright_146 * i0 - upright_32 * upright_150
+        - upright_29 * upright_151;
+    let upright_153 = -(pr3 - upright_28 * x49);
+    let upright_154 = x48 + upright_28 * x52;
+    let pr14 = upright_28 * upright_37;
+    let upright_155 = -pr14;
+    let upright_156 = -(pr14 - upright_35 * pr6);
+    let upright_157 = -upright_156;
+    let upright_158 = upright_155 + upright_157;
+    let upright_159 = upright_16 * upright_158;
+    let upright_160 = -upright_155;
+    let upright_161 = upright_17 * upright_153 + upright_154 - x44 * upright_159
+        - x54 * upright_160;
+    let upright_162 = upright_28 * pr3;
+    let upright_163 = upright_28 * upright_153 + upright_162 - x45 * upright_159
+        - x55 * upright_160 - upright_29 * upright_161;
+    let upright_164 = -(upright_30 * upright_159 + upright_47 * upright_160
+        + upright_32 * upright_161 + upright_45 * upright_163);
+    let upright_165 = upright_164 * i2;
+    let upright_166 = upright_163 * i1 - upright_45 * upright_165;
+    let upright_167 = upright_161 * i0 - upright_32 * upright_165
+        - upright_29 * upright_166;
+    let upright_168 = -c9;
+    let upright_169 = upright_168 * i2;
+    let upright_170 = -(upright_45 * upright_169);
+    let upright_171 = -(upright_32 * upright_169 + upright_29 * upright_170);
+    let upright_172 = -upright_29;
+    let upright_173 = -(upright_32 + upright_45 * upright_172);
+    let upright_174 = upright_173 * i2;
+    let upright_175 = upright_172 * i1 - upright_45 * upright_174;
+    let upright_176 = i0 - upright_32 * upright_174 - upright_29 * upright_175;
+    let upright_177 = -upright_45;
+    let upright_178 = upright_177 * i2;
+    let upright_179 = i1 - upright_45 * upright_178;
+    let upright_180 = -(upright_32 * upright_178 + upright_29 * upright_179);
+    let upright_182 = -(upright_45 * i2);
+    let upright_183 = -(upright_32 * i2 + upright_29 * upright_182);
+    *a_r = [kane_runtime::Dual::ZERO; 36];
+    // A[0][3]
+    a_r[3] = kane_runtime::Dual::constant(1.0);
+    // A[1][4]
+    a_r[10] = kane_runtime::Dual::constant(1.0);
+    // A[2][5]
+    a_r[17] = kane_runtime::Dual::constant(1.0);
+    // A[3][0]
+    a_r[18] = upright_78;
+    // A[3][1]
+    a_r[19] = upright_122;
+    // A[3][2]
+    a_r[20] = upright_137;
+    // A[3][3]
+    a_r[21] = upright_152;
+    // A[3][4]
+    a_r[22] = upright_167;
+    // A[3][5]
+    a_r[23] = upright_171;
+    // A[4][0]
+    a_r[24] = upright_77;
+    // A[4][1]
+    a_r[25] = upright_121;
+    // A[4][2]
+    a_r[26] = upright_136;
+    // A[4][3]
+    a_r[27] = upright_151;
+    // A[4][4]
+    a_r[28] = upright_166;
+    // A[4][5]
+    a_r[29] = upright_170;
+    // A[5][0]
+    a_r[30] = upright_76;
+    // A[5][1]
+    a_r[31] = upright_120;
+    // A[5][2]
+    a_r[32] = upright_135;
+    // A[5][3]
+    a_r[33] = upright_150;
+    // A[5][4]
+    a_r[34] = upright_165;
+    // A[5][5]
+    a_r[35] = upright_169;
+    *b_r = [kane_runtime::Dual::ZERO; 18];
+    // B[3][0]
+    b_r[9] = upright_176;
+    // B[3][1]
+    b_r[10] = upright_180;
+    // B[3][2]
+    b_r[11] = upright_183;
+    // B[4][0]
+    b_r[12] = upright_175;
+    // B[4][1]
+    b_r[13] = upright_179;
+    // B[4][2]
+    b_r[14] = upright_182;
+    // B[5][0]
+    b_r[15] = upright_174;
+    // B[5][1]
+    b_r[16] = upright_178;
+    // B[5][2]
+    b_r[17] = i2;
+}
 /// The `lean` model: The Whipple bicycle with the rider's upper body leaning on a hinge with a passive spring-damper (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Lean;
@@ -8489,6 +8830,24 @@ impl Model for Lean {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -8510,5 +8869,29 @@ impl Model for Lean {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (a_r, b_r): (&mut [kane_runtime::Dual; 36], &mut [kane_runtime::Dual; 18]) = (
+            a_r,
+            b_r,
+        );
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

@@ -6409,6 +6409,245 @@ pub fn upright_linear(
         ),
     ])
 }
+/// `upright_holonomic` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_holonomic` returned `true`. 12 operations.
+#[inline(never)]
+pub fn upright_holonomic_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    p: &[kane_runtime::Dual; NP],
+    fh: &mut [kane_runtime::Dual; 1],
+    jac: &mut [kane_runtime::Dual; 8],
+) {
+    let q5 = q[4];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d1 + d3;
+    fh[0] = rf - rr + d2 * x0 - x1 * x2;
+    *jac = [kane_runtime::Dual::ZERO; 8];
+    // df_h/dq[0][4]
+    jac[4] = -(d2 * x1 + x0 * x2);
+}
+/// `upright_linear` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `upright_linear` returned `true`. 369 operations.
+#[inline(never)]
+pub fn upright_linear_tangent(
+    q: &[kane_runtime::Dual; NQ],
+    u: &[kane_runtime::Dual; NU],
+    p: &[kane_runtime::Dual; NP],
+    a_r: &mut [kane_runtime::Dual; 16],
+    b_r: &mut [kane_runtime::Dual; 8],
+) {
+    let q5 = q[4];
+    let u6 = u[5];
+    let rf = p[0];
+    let rr = p[1];
+    let d1 = p[2];
+    let d2 = p[3];
+    let d3 = p[4];
+    let l1 = p[5];
+    let l2 = p[6];
+    let l3 = p[7];
+    let l4 = p[8];
+    let mc = p[9];
+    let md = p[10];
+    let me = p[11];
+    let mf = p[12];
+    let ic11 = p[13];
+    let ic33 = p[15];
+    let ic31 = p[16];
+    let id11 = p[17];
+    let id22 = p[18];
+    let ie11 = p[19];
+    let ie33 = p[21];
+    let ie31 = p[22];
+    let if11 = p[23];
+    let if22 = p[24];
+    let g = p[25];
+    let x0 = q5.cos();
+    let x1 = q5.sin();
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = rr - l2 * x0 + l1 * x1;
+    let x6 = d2 + l4;
+    let x7 = d3 + l3;
+    let x8 = d3 * x1;
+    let x9 = ic31 * x1;
+    let x10 = ic31 * x0;
+    let x11 = ie31 * x1;
+    let pr2 = me * x7;
+    let pr1 = d3 * mf;
+    let x12 = pr2 + pr1;
+    let x13 = ic33 * x0;
+    let x14 = ic11 * x1;
+    let x15 = ie33 + if11;
+    let x16 = ie31 * x0;
+    let x17 = ie33 * x0;
+    let x18 = if11 * x0;
+    let x19 = d1 + d3 + l3;
+    let x20 = x1 * x6 + x0 * x19;
+    let x21 = d1 + d3;
+    let x22 = x1 * x21;
+    let x23 = x2 + x0 * x21;
+    let pr6 = mc * x4;
+    let pr7 = me * x20;
+    let pr8 = mf * x23;
+    let x24 = pr6 + pr7 + pr8;
+    let x25 = ie11 * x1;
+    let x26 = d3 - rf * x1;
+    let x27 = rr - x0 * x6 + x1 * x19;
+    let x28 = rr - x3 + x22;
+    let x29 = mc * x5 + rr * md + me * x27 + mf * x28;
+    let upright_1 = mc + md + me + mf;
+    let upright_3 = id11 + if11 * x1.powi(2) + mc * x4.powi(2) - x1 * (x10 - x14)
+        - x1 * (x16 - x25) - x0 * (x9 + x11 - x13 - x17 - x18) + me * x20.powi(2)
+        + mf * x23.powi(2);
+    let upright_4 = x5 * pr6 + x27 * pr7 + x28 * pr8 + x0 * (x10 - x14 + x16 - x25)
+        - x1 * (x9 + x11 - x13 - x17);
+    let upright_5 = id11 + mc * x5.powi(2) + rr.powi(2) * md
+        + x0 * (ic11 * x0 + x9 + x11 + x18 + ie11 * x0)
+        + x1 * (x10 + ic33 * x1 + ie33 * x1 + if11 * x1 + x16) + me * x27.powi(2)
+        + mf * x28.powi(2);
+    let upright_7 = -(rf - rr + x3 - x22);
+    let upright_8 = -x23;
+    let upright_10 = -upright_7;
+    let upright_12 = rf + x3 - x22;
+    let x30 = 1.0 / rf;
+    let upright_16 = 1.0 / x23;
+    let upright_17 = upright_10 * upright_16;
+    let upright_19 = 1.0 / upright_8;
+    let x31 = upright_4 + upright_3 * upright_17;
+    let upright_20 = upright_5 + upright_4 * upright_17 + upright_17 * x31;
+    let i0 = 1.0 / upright_20;
+    let upright_21 = rr * x30;
+    let upright_22 = -rr;
+    let upright_24 = -(x11 - x0 * x15 - x20 * pr2 - x23 * pr1);
+    let upright_25 = x1 * x15 + x16 + x27 * pr2 + x28 * pr1;
+    let upright_27 = -x26;
+    let upright_28 = upright_16 * upright_27;
+    let x32 = upright_24 + upright_3 * upright_28;
+    let upright_29 = i0 * (upright_25 + upright_4 * upright_28 + upright_17 * x32);
+    let upright_32 = u6 * upright_21;
+    let upright_33 = -(g * x24);
+    let upright_34 = u6 * upright_22;
+    let upright_35 = ie33 + if11 + me * x7.powi(2) + d3.powi(2) * mf;
+    let upright_36 = upright_35 + upright_24 * upright_28 + upright_28 * x32;
+    let upright_37 = id22 + upright_1 * upright_22.powi(2) + if22 * upright_21.powi(2);
+    let upright_39 = upright_36 - upright_20 * upright_29.powi(2);
+    let i1 = 1.0 / upright_39;
+    let upright_43 = -(rf - rr - d1 * x1 + x3 - x8);
+    let upright_51 = -(upright_19 * upright_43);
+    let upright_58 = -(upright_19 * x26);
+    let upright_60 = g * x29;
+    let upright_61 = upright_60 + upright_33 * upright_51;
+    let upright_63 = g * pr1 + g * pr2;
+    let upright_64 = upright_63 + upright_33 * upright_58 - upright_29 * upright_61;
+    let upright_65 = upright_64 * i1;
+    let upright_66 = upright_61 * i0 - upright_29 * upright_65;
+    let pr5 = rf * x0;
+    let upright_77 = x30 * pr5;
+    let upright_80 = -(upright_19 * x26);
+    let upright_81 = -(rr * upright_77);
+    let upright_82 = upright_16 * upright_81;
+    let upright_86 = x8 - rf * x1.powi(2);
+    let upright_92 = -(upright_19 * upright_86);
+    let upright_93 = u6 * upright_82;
+    let pr0 = if22 * upright_32;
+    let pr3 = x1 * pr0;
+    let pr4 = u6 * id22;
+    let x33 = x1 * pr4 + pr3;
+    let x34 = x0 * x33;
+    let x35 = x0 * pr0;
+    let pr10 = x0 * pr4;
+    let x36 = x34 - x1 * pr10 - x0 * pr3;
+    let upright_94 = upright_93 * x36;
+    let x37 = pr10 + x35;
+    let x38 = x0 * x37;
+    let x39 = x1 * x33 + x38;
+    let upright_95 = g * x12 + upright_93 * x39;
+    let x40 = -(upright_34 * upright_93);
+    let upright_98 = -x40;
+    let upright_99 = x40 + upright_98;
+    let upright_100 = upright_16 * upright_99;
+    let upright_101 = -x40;
+    let x41 = x29 + upright_17 * x24;
+    let upright_102 = upright_17 * upright_94 + upright_95 + upright_33 * upright_80
+        - x31 * upright_100 - upright_101 * x41;
+    let pr9 = g * x1;
+    let upright_104 = pr2 * pr9 + pr1 * pr9 + upright_93 * pr3;
+    let x42 = x12 + upright_28 * x24;
+    let upright_105 = upright_28 * upright_94 + upright_104 + upright_33 * upright_92
+        - x32 * upright_100 - upright_101 * x42 - upright_29 * upright_102;
+    let upright_106 = upright_105 * i1;
+    let upright_107 = upright_102 * i0 - upright_29 * upright_106;
+    let upright_108 = -(x38 - upright_17 * x36 + x1.powi(2) * pr4 + x1.powi(2) * pr0);
+    let upright_109 = x34 + upright_17 * x39 - x1 * x37;
+    let x43 = -(upright_17 * upright_34);
+    let upright_112 = -x43;
+    let upright_113 = x43 + upright_112;
+    let upright_114 = upright_16 * upright_113;
+    let upright_115 = -x43;
+    let upright_116 = upright_17 * upright_108 + upright_109 - x31 * upright_114
+        - x41 * upright_115;
+    let upright_117 = -(x35 - upright_17 * pr3);
+    let upright_118 = upright_28 * upright_108 + upright_117 - x32 * upright_114
+        - x42 * upright_115 - upright_29 * upright_116;
+    let upright_119 = upright_118 * i1;
+    let upright_120 = upright_116 * i0 - upright_29 * upright_119;
+    let upright_121 = -(pr3 - upright_28 * x36);
+    let upright_122 = x35 + upright_28 * x39;
+    let pr11 = upright_28 * upright_34;
+    let upright_123 = -pr11;
+    let upright_124 = -(pr11 - upright_32 * pr5);
+    let upright_125 = -upright_124;
+    let upright_126 = upright_123 + upright_125;
+    let upright_127 = upright_16 * upright_126;
+    let upright_128 = -upright_123;
+    let upright_129 = upright_17 * upright_121 + upright_122 - x31 * upright_127
+        - x41 * upright_128;
+    let upright_130 = upright_28 * pr3;
+    let upright_131 = upright_28 * upright_121 + upright_130 - x32 * upright_127
+        - x42 * upright_128 - upright_29 * upright_129;
+    let upright_132 = upright_131 * i1;
+    let upright_133 = upright_129 * i0 - upright_29 * upright_132;
+    let upright_134 = -upright_29;
+    let upright_135 = upright_134 * i1;
+    let upright_136 = i0 - upright_29 * upright_135;
+    let upright_138 = -(upright_29 * i1);
+    *a_r = [kane_runtime::Dual::ZERO; 16];
+    // A[0][2]
+    a_r[2] = kane_runtime::Dual::constant(1.0);
+    // A[1][3]
+    a_r[7] = kane_runtime::Dual::constant(1.0);
+    // A[2][0]
+    a_r[8] = upright_66;
+    // A[2][1]
+    a_r[9] = upright_107;
+    // A[2][2]
+    a_r[10] = upright_120;
+    // A[2][3]
+    a_r[11] = upright_133;
+    // A[3][0]
+    a_r[12] = upright_65;
+    // A[3][1]
+    a_r[13] = upright_106;
+    // A[3][2]
+    a_r[14] = upright_119;
+    // A[3][3]
+    a_r[15] = upright_132;
+    *b_r = [kane_runtime::Dual::ZERO; 8];
+    // B[2][0]
+    b_r[4] = upright_136;
+    // B[2][1]
+    b_r[5] = upright_138;
+    // B[3][0]
+    b_r[6] = upright_135;
+    // B[3][1]
+    b_r[7] = i1;
+}
 /// The `whipple` model: The Carvallo-Whipple bicycle in Moore's (2012) formulation: four rigid bodies, knife-edge wheels rolling without slip.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Whipple;
@@ -6692,6 +6931,24 @@ impl Model for Whipple {
         upright_holonomic(q, p, fh, jac);
         true
     }
+    fn upright_holonomic_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        fh: &mut [kane_runtime::Dual],
+        jac: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (
+            q.try_into(),
+            p.try_into(),
+            fh.try_into(),
+            jac.try_into(),
+        ) else {
+            return false;
+        };
+        upright_holonomic_tangent(q, p, fh, jac);
+        true
+    }
     fn upright_linear(
         &self,
         q: &[f64],
@@ -6713,5 +6970,29 @@ impl Model for Whipple {
                 b_r,
             ),
         )
+    }
+    fn upright_linear_tangent(
+        &self,
+        q: &[kane_runtime::Dual],
+        u: &[kane_runtime::Dual],
+        p: &[kane_runtime::Dual],
+        a: &mut [kane_runtime::Dual],
+        b: &mut [kane_runtime::Dual],
+    ) -> bool {
+        let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (
+            q.try_into(),
+            u.try_into(),
+            p.try_into(),
+            a.try_into(),
+            b.try_into(),
+        ) else {
+            return false;
+        };
+        let (a_r, b_r): (&mut [kane_runtime::Dual; 16], &mut [kane_runtime::Dual; 8]) = (
+            a_r,
+            b_r,
+        );
+        upright_linear_tangent(q, u, p, a_r, b_r);
+        true
     }
 }

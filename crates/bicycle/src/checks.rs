@@ -1,7 +1,7 @@
 //! The analyses' inputs checked against the [`limits`](crate::limits), each refusal one sentence.
 
 use crate::error::BicycleError;
-use crate::limits::{MAX_DURATION, MAX_OUTPUTS, MAX_SPEED};
+use crate::limits::{MAX_DURATION, MAX_OUTPUTS, MAX_SAMPLES, MAX_SPEED};
 use crate::number::number;
 
 /// A forward speed the analyses accept: finite, at most [`MAX_SPEED`] in magnitude.
@@ -47,6 +47,17 @@ pub fn check_outputs(n: usize) -> Result<(), BicycleError> {
         return Err(BicycleError::Limit {
             what: format!("{n} output times"),
             limit: format!("must be at most {MAX_OUTPUTS}"),
+        });
+    }
+    Ok(())
+}
+
+/// A number of samples: at least two (a standard deviation needs them), at most [`MAX_SAMPLES`].
+pub fn check_samples(n: usize) -> Result<(), BicycleError> {
+    if !(2..=MAX_SAMPLES).contains(&n) {
+        return Err(BicycleError::Limit {
+            what: format!("{n} samples"),
+            limit: format!("must be from 2 to {MAX_SAMPLES}"),
         });
     }
     Ok(())

@@ -191,6 +191,25 @@ pub enum BicycleError {
         /// The file.
         path: String,
     },
+    /// Samples were asked of a set whose values are all exact.
+    #[error(
+        "parameter set `{set}` carries no uncertainties, so --samples has nothing to sample (give a \
+         BicycleParameters file with `+/-` values or a raw measurement file)"
+    )]
+    NothingToSample {
+        /// The set's name.
+        set: String,
+    },
+    /// Derivatives with respect to the parameters are not available where asked.
+    #[error("no derivatives with respect to the parameters for model `{model}` at {speed} m/s: {why}")]
+    NoDerivatives {
+        /// The model.
+        model: String,
+        /// The speed, as written.
+        speed: String,
+        /// Why not.
+        why: String,
+    },
     /// A report holds a number that is not finite: it is an error, never printed.
     #[error("{command}: {quantity} is not finite")]
     NotFiniteResult {

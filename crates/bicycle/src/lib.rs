@@ -25,9 +25,11 @@ pub mod number;
 pub mod params;
 pub mod plots;
 pub mod progress;
+pub mod random;
 pub mod report;
 pub mod response;
 pub mod rider;
+pub mod sensitivity;
 pub mod simulate;
 pub mod system;
 

@@ -17,6 +17,9 @@ pub const MAX_DECADES: f64 = 30.0;
 pub const MAX_FILE_BYTES: u64 = 1 << 20;
 /// Most parameter files in one chain of `base` references (a file starting from a file ...).
 pub const MAX_BASE_DEPTH: usize = 16;
+/// Most samples of a Monte Carlo run or a study (`--samples`): ten million, ten times the
+/// million-sample study the speed goal names.
+pub const MAX_SAMPLES: usize = 10_000_000;
 /// Most characters of a user's text echoed in a message.
 pub const MAX_ECHO: usize = 60;
 

@@ -34,7 +34,7 @@ fn upright_into(
 
 /// The independent speeds of the upright motion at forward speed `v` into `u`: the forward rate
 /// and the system's nominal rates, every other speed zero (the dependent ones are not solved).
-fn operating_speeds(system: &System, v: f64, u: &mut [f64]) -> Result<(), BicycleError> {
+pub(crate) fn operating_speeds(system: &System, v: f64, u: &mut [f64]) -> Result<(), BicycleError> {
     crate::checks::check_speed(v)?;
     let info = system.info();
     u.fill(0.0);
@@ -47,7 +47,11 @@ fn operating_speeds(system: &System, v: f64, u: &mut [f64]) -> Result<(), Bicycl
 
 /// The upright configuration into `q`: independent coordinates zero, the dependent ones solved
 /// from the model's guesses. It depends on the parameters only, not on the speed.
-fn upright_configuration(system: &System, ws: &mut Workspace, q: &mut [f64]) -> Result<(), BicycleError> {
+pub(crate) fn upright_configuration(
+    system: &System,
+    ws: &mut Workspace,
+    q: &mut [f64],
+) -> Result<(), BicycleError> {
     q.fill(0.0);
     for &(i, x) in system.info().roles.guesses {
         q[i] = x;

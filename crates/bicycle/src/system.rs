@@ -114,6 +114,13 @@ impl System {
         Ok(System::from_set(self.info().name, set, &parameters)?.with_nominal(&self.nominal))
     }
 
+    /// The same system with model parameters (by name, `mg_gyro`, or key, `gyro.mg`) set to
+    /// `values`, checked as a loaded set is; unlike [`System::with_values`], a name is never a
+    /// benchmark quantity (the lean model's own `lam` is its parameter).
+    pub fn with_parameters(&self, values: &[(String, f64)]) -> Result<System, BicycleError> {
+        Ok(System::from_set(self.info().name, self.set.clone(), values)?.with_nominal(&self.nominal))
+    }
+
     /// The same system with these nominal speeds in the operating point (`u9 = -100`, ...); each
     /// must be a speed of the model (checked when an operating point is built).
     pub fn with_nominal(mut self, nominal: &[(String, f64)]) -> System {

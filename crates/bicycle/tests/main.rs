@@ -11,3 +11,4 @@ mod critical;
 mod fuzz;
 mod measured;
 mod seated;
+mod uncertainty;

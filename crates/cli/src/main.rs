@@ -90,6 +90,24 @@ struct Common {
     format: OutputFormat,
 }
 
+/// Monte Carlo over the parameters' uncertainties, on request.
+#[derive(Args)]
+struct Sampling {
+    /// Also sample the parameters' uncertainties this many times (Monte Carlo, all cores) and report
+    /// each result's mean and standard deviation beside the first-order ones.
+    #[arg(long, value_name = "N")]
+    samples: Option<usize>,
+    /// Seed of the samples (the same seed, the same samples on any number of cores).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+impl Sampling {
+    fn get(&self) -> Option<bicycle::sensitivity::Samples> {
+        self.samples.map(|count| bicycle::sensitivity::Samples { count, seed: self.seed })
+    }
+}
+
 impl Common {
     /// The system the options name, built once; its warnings go to stderr.
     fn system(&self) -> Result<System> {
@@ -394,10 +412,12 @@ enum Command {
         #[arg(long, value_name = "FILE.toml")]
         out: Option<PathBuf>,
     },
-    /// Bifurcation, weave and capsize speeds.
+    /// Bifurcation, weave and capsize speeds (with their uncertainties where the parameters have them).
     CriticalSpeeds {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        samples: Sampling,
         /// Highest speed searched (m/s).
         #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
         max_speed: f64,
@@ -572,9 +592,10 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
             }
             emit(&report, common.format.into())
         }
-        Command::CriticalSpeeds { common, max_speed } => {
-            emit(&commands::critical_speeds(&common.system()?, max_speed, bar)?, common.format.into())
-        }
+        Command::CriticalSpeeds { common, max_speed, samples } => emit(
+            &commands::critical_speeds(&common.system()?, max_speed, samples.get(), bar)?,
+            common.format.into(),
+        ),
     }
 }
 

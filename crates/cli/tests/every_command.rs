@@ -154,7 +154,16 @@ fn every_command_on_every_model_and_set() {
         assert!(sweep["eigenvalues"].as_array().unwrap().iter().all(|e| len(e) == n));
 
         let critical = json(&with(&["critical-speeds"], &common));
-        check_no_null(&critical, "critical", &["critical.weave", "critical.capsize", "critical.bifurcation"]);
+        let speeds = ["weave", "capsize", "bifurcation"];
+        let nulls: Vec<String> =
+            speeds.iter().flat_map(|s| [format!("critical.{s}"), format!("critical.std.{s}")]).collect();
+        check_no_null(&critical, "critical", &nulls.iter().map(String::as_str).collect::<Vec<_>>());
+        // A speed has a deviation exactly where it exists (the set's uncertainties: a measured bicycle's).
+        if let Some(std) = critical.get("std") {
+            for s in speeds {
+                assert_eq!(critical[s].is_null(), std[s].is_null(), "{common:?}: {s} and its std");
+            }
+        }
 
         let input = lin["inputs"][0].as_str().unwrap().to_string();
         for kind in ["impulse", "step"] {

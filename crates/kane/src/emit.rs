@@ -151,13 +151,18 @@ struct FunctionPlan {
 impl FunctionPlan {
     /// The operations the body executes, counted on the statements as they are written.
     fn ops(&self) -> usize {
+        let checks =
+            self.checks.iter().flatten().map(|c| c.codes().into_iter().map(Code::ops).sum::<usize>());
+        self.body_ops() + checks.sum::<usize>()
+    }
+
+    /// The operations of the statements alone, without the pivot checks.
+    fn body_ops(&self) -> usize {
         let stmts = self.body.iter().map(|s| match s {
             Stmt::Let { value, .. } | Stmt::Store { value, .. } => value.ops(),
             Stmt::Load { .. } | Stmt::ZeroFill { .. } => 0,
         });
-        let checks =
-            self.checks.iter().flatten().map(|c| c.codes().into_iter().map(Code::ops).sum::<usize>());
-        stmts.sum::<usize>() + checks.sum::<usize>()
+        stmts.sum()
     }
 }
 
@@ -1005,7 +1010,9 @@ fn emit_plan(plan: &ModelPlan) -> String {
     .map(int);
     let info = emit_info(plan);
     let parameters = parameters_struct(eqs, &variable_docs(model), &plan.table);
-    let functions = plan.functions.iter().map(function_item);
+    // The functions whose derivatives along the parameters a sensitivity needs, also over duals.
+    let tangents = plan.functions.iter().filter(|f| TANGENTS.contains(&f.name)).map(tangent_item);
+    let functions = plan.functions.iter().map(function_item).chain(tangents);
     let model_impl = model_impl(plan);
     let file = quote! {
         use kane_runtime::{ForwardSpeed, Model, ModelInfo, Roles, Var};
@@ -1111,7 +1118,7 @@ fn function_item(f: &FunctionPlan) -> TokenStream {
         let (id, size) = (format_ident!("{}", o.name), int(o.len));
         quote!(#id: &mut [f64; #size])
     });
-    let body = f.body.iter().map(stmt_tokens);
+    let body = f.body.iter().map(|s| stmt_tokens(s, false));
     let (ret, result) = match &f.checks {
         Some(checks) => (quote!(-> bool), checks_tokens(checks)),
         None => (TokenStream::new(), TokenStream::new()),
@@ -1122,6 +1129,36 @@ fn function_item(f: &FunctionPlan) -> TokenStream {
         pub fn #name(#(#inputs,)* #(#outputs),*) #ret { #(#body)* #result }
     }
 }
+
+/// The same function over `kane_runtime::Dual` (named `<name>_tangent`): every input and output a
+/// dual number, so one call also gives the derivative of every output along the inputs' `eps`. It
+/// returns nothing: the pivots are the `f64` function's to check.
+fn tangent_item(f: &FunctionPlan) -> TokenStream {
+    let name = format_ident!("{}_tangent", f.name);
+    let doc = format!(
+        " `{}` over dual numbers: the derivative of each output along the inputs' `eps` beside its value (see `kane_runtime::Dual`); call it where `{}` returned `true`. {} operations.",
+        f.name,
+        f.name,
+        f.body_ops()
+    );
+    let inputs = f.args.iter().map(|&arg| {
+        let (id, size) = (arg.ident(), arg_size(arg));
+        quote!(#id: &[kane_runtime::Dual; #size])
+    });
+    let outputs = f.outputs.iter().map(|o| {
+        let (id, size) = (format_ident!("{}", o.name), int(o.len));
+        quote!(#id: &mut [kane_runtime::Dual; #size])
+    });
+    let body = f.body.iter().map(|s| stmt_tokens(s, true));
+    quote! {
+        #[doc = #doc]
+        #[inline(never)]
+        pub fn #name(#(#inputs,)* #(#outputs),*) { #(#body)* }
+    }
+}
+
+/// The functions also emitted over dual numbers ([`tangent_item`]).
+const TANGENTS: [&str; 2] = ["upright_linear", "upright_holonomic"];
 
 /// The `Model` implementation: the trait's functions on slices, checked into arrays.
 fn model_impl(plan: &ModelPlan) -> TokenStream {
@@ -1168,6 +1205,21 @@ fn model_impl(plan: &ModelPlan) -> TokenStream {
                     let (a_r, b_r): (&mut [f64; #na], &mut [f64; #nb]) = (a.try_into().ok()?, b.try_into().ok()?);
                     Some(upright_linear(q.try_into().ok()?, u.try_into().ok()?, p.try_into().ok()?, a_r, b_r))
                 }
+                fn upright_linear_tangent(
+                    &self,
+                    q: &[kane_runtime::Dual],
+                    u: &[kane_runtime::Dual],
+                    p: &[kane_runtime::Dual],
+                    a: &mut [kane_runtime::Dual],
+                    b: &mut [kane_runtime::Dual],
+                ) -> bool {
+                    let (Ok(q), Ok(u), Ok(p), Ok(a_r), Ok(b_r)) = (q.try_into(), u.try_into(), p.try_into(), a.try_into(), b.try_into()) else {
+                        return false;
+                    };
+                    let (a_r, b_r): (&mut [kane_runtime::Dual; #na], &mut [kane_runtime::Dual; #nb]) = (a_r, b_r);
+                    upright_linear_tangent(q, u, p, a_r, b_r);
+                    true
+                }
             }
         }
         None => TokenStream::new(),
@@ -1181,6 +1233,19 @@ fn model_impl(plan: &ModelPlan) -> TokenStream {
                     return false;
                 };
                 upright_holonomic(q, p, fh, jac);
+                true
+            }
+            fn upright_holonomic_tangent(
+                &self,
+                q: &[kane_runtime::Dual],
+                p: &[kane_runtime::Dual],
+                fh: &mut [kane_runtime::Dual],
+                jac: &mut [kane_runtime::Dual],
+            ) -> bool {
+                let (Ok(q), Ok(p), Ok(fh), Ok(jac)) = (q.try_into(), p.try_into(), fh.try_into(), jac.try_into()) else {
+                    return false;
+                };
+                upright_holonomic_tangent(q, p, fh, jac);
                 true
             }
         }
@@ -1230,8 +1295,8 @@ fn model_impl(plan: &ModelPlan) -> TokenStream {
 /// The macro a comment is written as until formatting is done (`prettyplease` drops comments).
 const COMMENT: &str = "__comment";
 
-/// A statement as tokens.
-fn stmt_tokens(s: &Stmt) -> TokenStream {
+/// A statement as tokens; `dual` for a [`tangent_item`]'s, whose outputs are dual numbers.
+fn stmt_tokens(s: &Stmt, dual: bool) -> TokenStream {
     match s {
         Stmt::Load { name, arg, index } => {
             let (name, arr, index) = (format_ident!("{}", &**name), arg.ident(), int(*index));
@@ -1243,10 +1308,18 @@ fn stmt_tokens(s: &Stmt) -> TokenStream {
         }
         Stmt::ZeroFill { output, len } => {
             let (output, len) = (format_ident!("{}", output), int(*len));
-            quote!(*#output = [0.0; #len];)
+            let zero = if dual { quote!(kane_runtime::Dual::ZERO) } else { quote!(0.0) };
+            quote!(*#output = [#zero; #len];)
         }
         Stmt::Store { output, index, entry, value } => {
-            let (output, index, value) = (format_ident!("{}", output), int(*index), code_tokens(value, 0));
+            let (output, index) = (format_ident!("{}", output), int(*index));
+            let value = match value.constant() {
+                Some(_) if dual => {
+                    let value = code_tokens(value, 0);
+                    quote!(kane_runtime::Dual::constant(#value))
+                }
+                _ => code_tokens(value, 0),
+            };
             let comment = entry.iter().map(|text| {
                 let mac = format_ident!("{}", COMMENT);
                 quote!(#mac!(#text);)

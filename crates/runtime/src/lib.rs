@@ -36,6 +36,7 @@
 #![warn(missing_docs)]
 
 mod configuration;
+mod dual;
 mod dynamics;
 mod eigen;
 mod error;
@@ -50,6 +51,7 @@ mod tracking;
 mod workspace;
 
 pub use configuration::{solve_configuration, ConfigurationReport, NewtonOptions};
+pub use dual::Dual;
 pub use dynamics::{accelerations, dependent_speeds, project, projected_state_derivative, state_derivative};
 pub use eigen::{eigensystem, eigenvalues, eigenvectors, Eigensystem, EigenvalueSolver, Phase};
 pub use error::RuntimeError;

@@ -12,6 +12,8 @@
 //! symbolic elimination (and no division by a possibly vanishing pivot) happens in generated code.
 //! The Jacobians are those needed for exact linearisation.
 
+use crate::Dual;
+
 /// Name, meaning and unit of one coordinate, speed, input, parameter or output.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Var {
@@ -447,6 +449,30 @@ pub trait Model: Sync {
     fn upright_linear(&self, q: &[f64], u: &[f64], p: &[f64], a: &mut [f64], b: &mut [f64]) -> Option<bool> {
         let _ = (q, u, p, a, b);
         None
+    }
+
+    /// [`Model::upright_linear`] over dual numbers: the derivatives of `A` and `B` along the direction
+    /// the inputs' `eps` give (a parameter, the speed, with the dependent coordinates' derivatives
+    /// along it), exact to rounding. The pivots are not checked: call it where `upright_linear`
+    /// returned `Some(true)`. `false`, and nothing written, for a model without the function.
+    fn upright_linear_tangent(
+        &self,
+        q: &[Dual],
+        u: &[Dual],
+        p: &[Dual],
+        a: &mut [Dual],
+        b: &mut [Dual],
+    ) -> bool {
+        let _ = (q, u, p, a, b);
+        false
+    }
+
+    /// [`Model::upright_holonomic`] over dual numbers (the residual's derivative along a direction of
+    /// the parameters gives the dependent coordinates' by the implicit function theorem): `false`,
+    /// and nothing written, for a model without the function.
+    fn upright_holonomic_tangent(&self, q: &[Dual], p: &[Dual], fh: &mut [Dual], jac: &mut [Dual]) -> bool {
+        let _ = (q, p, fh, jac);
+        false
     }
 }
 

@@ -1,10 +1,13 @@
 //! `eig`: eigenvalues against speed, modes named and tracked (a [`SweepReport`] of the speed).
 
+use super::sweep::EigenvalueStd;
 use super::{SweepReport, VectorRequest};
 use crate::error::BicycleError;
-use crate::modes;
+use crate::modes::{self, Sweep};
 use crate::progress::Progress;
+use crate::sensitivity;
 use crate::system::System;
+use kane_runtime::Complex;
 
 /// `eig`: eigenvalues against speed, modes named and tracked.
 pub fn eig(
@@ -16,5 +19,31 @@ pub fn eig(
     let choice = vectors.choice(system, speeds.first().copied().unwrap_or(0.0))?;
     let sweep = modes::speed_sweep_with(system, speeds, choice, progress)?;
     let title = format!("{} eigenvalues ({})", system.info().name, system.set().name);
-    Ok(SweepReport::new("eig", system, sweep, "m/s", title))
+    let std = eigenvalue_std(system, &sweep)?;
+    Ok(SweepReport { std, ..SweepReport::new("eig", system, sweep, "m/s", title) })
+}
+
+/// Each tracked eigenvalue's first-order `[re, im]` deviations at each speed, where the parameters
+/// carry uncertainties: the derivatives of the eigenvalue nearest it at that speed.
+fn eigenvalue_std(system: &System, sweep: &Sweep) -> Result<Option<EigenvalueStd>, BicycleError> {
+    let uncertain = sensitivity::uncertainties(system);
+    if uncertain.iter().all(Option::is_none) {
+        return Ok(None);
+    }
+    let mut out = Vec::with_capacity(sweep.values.len());
+    for (&v, step) in sweep.values.iter().zip(&sweep.eigenvalues) {
+        let d = sensitivity::eigenvalue_derivatives(&sensitivity::linear_derivatives(system, v)?)?;
+        let row = step.iter().map(|z| {
+            let nearest = (0..d.values.len())
+                .min_by(|&i, &j| (d.values[i] - z).norm().total_cmp(&(d.values[j] - z).norm()))?;
+            let gradient = d.d_dp[nearest].as_ref()?;
+            let part = |f: fn(&Complex<f64>) -> f64| {
+                let g: Vec<f64> = gradient.iter().map(f).collect();
+                sensitivity::propagate(&uncertain, 0.0, &g).std_dev()
+            };
+            Some([part(|c| c.re), part(|c| c.im)])
+        });
+        out.push(row.collect());
+    }
+    Ok(Some(out))
 }

@@ -22,16 +22,69 @@ pub struct LinearizeReport {
     pub b: Vec<Vec<f64>>,
     /// The speed of the operating point.
     pub speed: f64,
+    /// Each entry's standard deviation to first order, where the parameters carry uncertainties
+    /// (the reduced model only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub std: Option<MatrixStd>,
 }
 
-/// `linearize`: the linear model at speed `speed`, reduced or with every independent state.
+/// The standard deviations of `A` and `B`, row-major.
+#[derive(Clone, Debug, Serialize)]
+pub struct MatrixStd {
+    /// Of `A`.
+    #[serde(rename = "A")]
+    pub a: Vec<Vec<f64>>,
+    /// Of `B`.
+    #[serde(rename = "B")]
+    pub b: Vec<Vec<f64>>,
+}
+
+/// `linearize`: the linear model at speed `speed`, reduced or with every independent state; the
+/// reduced one with its entries' first-order deviations where the parameters carry uncertainties.
 pub fn linearize(system: &System, speed: f64, full: bool) -> Result<LinearizeReport, BicycleError> {
     let lin = if full {
         crate::linear::linearize_full(system, speed)?
     } else {
         crate::linear::linearize_reduced(system, speed)?
     };
-    Ok(LinearizeReport { a: rows(&lin.a), b: rows(&lin.b), states: lin.states, inputs: lin.inputs, speed })
+    let uncertain = crate::sensitivity::uncertainties(system);
+    let std = if !full && uncertain.iter().any(Option::is_some) {
+        let d = crate::sensitivity::linear_derivatives(system, speed)?;
+        let std = |m: &kane_runtime::DMatrix<f64>, dm: &[kane_runtime::DMatrix<f64>]| {
+            (0..m.nrows())
+                .map(|i| {
+                    (0..m.ncols())
+                        .map(|j| {
+                            let gradient: Vec<f64> = dm.iter().map(|d| d[(i, j)]).collect();
+                            crate::sensitivity::propagate(&uncertain, m[(i, j)], &gradient).std_dev()
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        Some(MatrixStd { a: std(&d.a, &d.da_dp), b: std(&d.b, &d.db_dp) })
+    } else {
+        None
+    };
+    Ok(LinearizeReport {
+        a: rows(&lin.a),
+        b: rows(&lin.b),
+        states: lin.states,
+        inputs: lin.inputs,
+        speed,
+        std,
+    })
+}
+
+impl LinearizeReport {
+    /// Entry `(i, j)` of matrix `name` (`x`), with its deviation where it has one.
+    fn cell(&self, name: &str, i: usize, j: usize, x: f64) -> Cell {
+        let std = self.std.as_ref().map(|s| if name == "A" { &s.a } else { &s.b });
+        match std.and_then(|m| m.get(i)?.get(j).copied()) {
+            Some(s) => Cell::Uncertain(x, s),
+            None => Cell::Number(x),
+        }
+    }
 }
 
 impl Report for LinearizeReport {
@@ -49,7 +102,7 @@ impl Report for LinearizeReport {
                         name.into(),
                         self.states[i].as_str().into(),
                         columns[j].as_str().into(),
-                        (*x).into(),
+                        self.cell(name, i, j, *x),
                     ]);
                 }
             }
@@ -67,7 +120,7 @@ impl Report for LinearizeReport {
             t.title = Some(format!("{name}:"));
             for (i, row) in m.iter().enumerate() {
                 let mut cells = vec![Cell::from(self.states[i].as_str())];
-                cells.extend(row.iter().map(|&x| Cell::Number(x)));
+                cells.extend(row.iter().enumerate().map(|(j, &x)| self.cell(name, i, j, x)));
                 t.row(cells);
             }
             blocks.push(Block::Table(t));

@@ -47,6 +47,9 @@ pub struct SweepReport {
     pub sweep: Sweep,
     /// The run, as a chart's title names it (`whipple eigenvalues (benchmark)`).
     pub title: String,
+    /// `std[step][mode]`: each eigenvalue's `[re, im]` standard deviations to first order, where
+    /// the parameters carry uncertainties (`None` for a repeated eigenvalue, which has no derivative).
+    pub std: Option<EigenvalueStd>,
 }
 
 impl SweepReport {
@@ -58,7 +61,14 @@ impl SweepReport {
         unit: &str,
         title: String,
     ) -> Self {
-        SweepReport { command, model: system.info().name.to_string(), unit: unit.to_string(), sweep, title }
+        SweepReport {
+            command,
+            model: system.info().name.to_string(),
+            unit: unit.to_string(),
+            sweep,
+            title,
+            std: None,
+        }
     }
 
     fn at(&self, step: usize) -> String {
@@ -69,6 +79,9 @@ impl SweepReport {
             .map_or_else(String::new, |x| format!(" at {} {}{unit}", self.sweep.variable, number(*x)))
     }
 }
+
+/// `[step][mode]`: an eigenvalue's `[re, im]` standard deviations, `None` where it has none.
+pub type EigenvalueStd = Vec<Vec<Option<[f64; 2]>>>;
 
 /// A sequence serialised from the iterator a closure makes.
 struct Seq<F>(F);
@@ -111,6 +124,13 @@ impl Serialize for SweepReport {
             });
             map.serialize_entry("eigenvectors", &vectors)?;
         }
+        if let Some(std) = &self.std {
+            #[derive(Serialize)]
+            struct Std<'a> {
+                eigenvalues: &'a [Vec<Option<[f64; 2]>>],
+            }
+            map.serialize_entry("std", &Std { eigenvalues: std })?;
+        }
         map.end()
     }
 }
@@ -125,7 +145,17 @@ impl Report for SweepReport {
     fn table(&self) -> Table {
         let sweep = &self.sweep;
         if sweep.eigenvectors.is_empty() {
-            return sweep.table(&sweep.variable);
+            let mut t = sweep.table(&sweep.variable);
+            for (row, std) in t.rows.iter_mut().zip(self.std.iter().flatten()) {
+                for (k, s) in std.iter().enumerate() {
+                    for (part, s) in s.iter().flatten().enumerate() {
+                        if let Some(Cell::Number(x)) = row.get(1 + 2 * k + part).cloned() {
+                            row[1 + 2 * k + part] = Cell::Uncertain(x, *s);
+                        }
+                    }
+                }
+            }
+            return t;
         }
         let mut header = vec![sweep.variable.clone(), "mode".into(), "name".into(), "re".into(), "im".into()];
         for s in &sweep.states {
@@ -218,6 +248,7 @@ mod tests {
     fn a_non_finite_eigenvalue_is_an_error_naming_the_mode_and_speed() {
         let z = Complex::new;
         let report = SweepReport {
+            std: None,
             command: "eig",
             model: "whipple".into(),
             unit: "m/s".into(),

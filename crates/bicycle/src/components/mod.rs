@@ -18,7 +18,7 @@ use crate::rider::{
 };
 
 pub use arms::arms_parameters;
-pub use whipple::{check_geometry, set_rear_frame_point};
+pub use whipple::{check_geometry, rear_wheel_radius, set_rear_frame_point};
 
 /// A model component as the analyses see it (the equations' side is `models/src/<name>.rs`).
 pub trait Component: Sync {

@@ -29,6 +29,12 @@ fn lumped(seated: &Seated, _: &BicycleGeometry) -> ParameterSet {
     benchmark_to_moore(&seated.combined)
 }
 
+/// The index of the rear wheel radius among `info`'s parameters: with the pitch, what a rear-frame
+/// point given in the benchmark frame ([`rear_frame_point`]) moves with.
+pub fn rear_wheel_radius(info: &kane_runtime::ModelInfo) -> Option<usize> {
+    info.parameter("rr")
+}
+
 /// [`rear_frame_point`] with the rear wheel radius of `set`.
 pub fn set_rear_frame_point(set: &ParameterSet, pitch: f64, x: f64, z: f64) -> Result<[f64; 2], ParamError> {
     let rr = set.get("rr").ok_or(ParamError::Missing { set: set.name.clone(), name: "rr".into() })?;

@@ -321,6 +321,18 @@ pub trait Real:
     fn tan(&self) -> Self;
 }
 
+impl Real for kane_runtime::Dual {
+    fn sin(&self) -> Self {
+        kane_runtime::Dual::sin(*self)
+    }
+    fn cos(&self) -> Self {
+        kane_runtime::Dual::cos(*self)
+    }
+    fn tan(&self) -> Self {
+        kane_runtime::Dual::tan(*self)
+    }
+}
+
 impl Real for f64 {
     fn sin(&self) -> f64 {
         f64::sin(*self)

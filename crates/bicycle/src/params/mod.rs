@@ -143,6 +143,30 @@ impl ParameterSet {
     pub fn from_benchmark_text(text: &str, file: &str) -> Result<ParameterSet, ParamError> {
         let bicycle = parse_benchmark_text(text, file)?;
         let mut set = benchmark_to_moore(&bicycle);
+        // Each `+/-` an independent variable, carried to the Moore parameters in `Uncertain`
+        // arithmetic (the same formulas, so the nominal values are the same bits).
+        let std_devs = text::benchmark_text_std_devs(text);
+        if !std_devs.is_empty() {
+            let values = bicycle.values();
+            let nominal = |name: &str| match name {
+                "xcl" => bicycle.xcl,
+                "zcl" => bicycle.zcl,
+                _ => BENCHMARK_NAMES.iter().position(|n| *n == name).map(|i| values[i]),
+            };
+            let variables: Vec<(&str, Uncertain)> = std_devs
+                .iter()
+                .filter_map(|&(name, std)| Some((name, Uncertain::variable(nominal(name)?, std))))
+                .collect();
+            let get = |name: &str| {
+                let known = variables.iter().find(|(n, _)| *n == name).map(|(_, u)| u.clone());
+                known.or_else(|| nominal(name).map(Uncertain::exact))
+            };
+            benchmark::convert(get, |name, value| {
+                if !value.is_exact() {
+                    set.set_uncertain(name, value);
+                }
+            });
+        }
         let stem = Path::new(file).file_stem().map(|s| s.to_string_lossy().into_owned());
         set.name = stem.unwrap_or_else(|| file.to_string());
         set.source = format!("BicycleParameters benchmark file {file}; {CONVERSION}");

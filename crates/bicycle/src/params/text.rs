@@ -89,6 +89,15 @@ pub(crate) struct Entry<'a> {
     pub line: usize,
 }
 
+/// The standard deviations a benchmark text file gives (`Name = value+/-std`), by name, for a text
+/// [`parse_benchmark_text`] has accepted.
+pub(crate) fn benchmark_text_std_devs(text: &str) -> Vec<(&str, f64)> {
+    assignments(text)
+        .filter_map(Result::ok)
+        .filter_map(|(_, name, value)| Some((name, value.split_once("+/-")?.1.trim().parse().ok()?)))
+        .collect()
+}
+
 /// Parses the benchmark text form. `file` names the file in error messages.
 pub fn parse_benchmark_text(text: &str, file: &str) -> Result<Benchmark, ParamError> {
     let at = |line, problem| ParamError::AtLine { file: file.to_string(), line, problem };

@@ -40,6 +40,12 @@ impl Uncertain {
         self.value
     }
 
+    /// Its first-order terms: `(variable, d value / d variable * that variable's standard
+    /// deviation)`, sorted by variable.
+    pub fn terms(&self) -> &[(u64, f64)] {
+        &self.terms
+    }
+
     /// Whether it depends on no uncertain input.
     pub fn is_exact(&self) -> bool {
         self.terms.is_empty()
@@ -47,7 +53,8 @@ impl Uncertain {
 
     /// The standard deviation, to first order.
     pub fn std_dev(&self) -> f64 {
-        self.terms.iter().map(|(_, s)| s * s).sum::<f64>().sqrt()
+        // `abs`: an empty sum of floats is -0.0.
+        self.terms.iter().map(|(_, s)| s * s).sum::<f64>().sqrt().abs()
     }
 
     /// The covariance of `self` and `other`, to first order.

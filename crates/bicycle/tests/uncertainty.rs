@@ -1,0 +1,79 @@
+//! Uncertainties carried to the answers (issue 26): first order against Monte Carlo, and the
+//! correlations of a raw measurement file kept.
+
+use bicycle::commands::critical_speeds;
+use bicycle::progress::Silent;
+use bicycle::sensitivity::Samples;
+use bicycle::System;
+
+/// The Rigid bicycle from its raw measurements: the first-order deviations of its three critical
+/// speeds agree with 8000 samples' to within the sampling error (a sample standard deviation of
+/// 8000 is good to about 0.8%, so 5% is six of those), and the means with the nominal speeds.
+#[test]
+fn first_order_agrees_with_monte_carlo_on_a_measured_bicycle() {
+    let system = System::new("whipple", "rigid", &[]).expect("the built-in Rigid");
+    let report =
+        critical_speeds(&system, 10.0, Some(Samples { count: 8000, seed: 7 }), &Silent).expect("speeds");
+    let (std, mc) = (report.std.expect("first order"), report.monte_carlo.expect("Monte Carlo"));
+    assert_eq!(mc.failed, 0);
+    for (name, nominal, first, mean, sampled) in [
+        ("weave", report.weave, std.weave, mc.mean.weave, mc.std.weave),
+        ("capsize", report.capsize, std.capsize, mc.mean.capsize, mc.std.capsize),
+        ("bifurcation", report.bifurcation, std.bifurcation, mc.mean.bifurcation, mc.std.bifurcation),
+    ] {
+        let (nominal, first, mean, sampled) =
+            (nominal.unwrap(), first.unwrap(), mean.unwrap(), sampled.unwrap());
+        assert!((first / sampled - 1.0).abs() < 0.05, "{name}: first order {first}, sampled {sampled}");
+        // The mean within four standard errors of the nominal value (plus the curvature's bias,
+        // second order in the deviation).
+        assert!(
+            (mean - nominal).abs() < 4.0 * sampled / 8000f64.sqrt() + sampled * sampled,
+            "{name}: {mean} vs {nominal}"
+        );
+        println!("{name}: {nominal:.6} +- {first:.6} (first order), {mean:.6} +- {sampled:.6} (Monte Carlo)");
+    }
+}
+
+/// The same samples on one core as on many: the statistics are accumulated in sample order.
+#[test]
+fn monte_carlo_is_the_same_whatever_the_number_of_cores() {
+    let system = System::new("whipple", "rigid", &[]).expect("the built-in Rigid");
+    let run = || {
+        critical_speeds(&system, 10.0, Some(Samples { count: 200, seed: 3 }), &Silent).unwrap().monte_carlo
+    };
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(run);
+    let three = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap().install(run);
+    assert_eq!(one, three);
+}
+
+/// A raw file's parameters are correlated through the measurements they share; a benchmark file's
+/// `+/-` values are independent, so the same bicycle's deviations differ: the raw file's weave speed
+/// deviation is what its correlations give, not the independent sum.
+#[test]
+fn correlations_of_raw_measurements_are_kept() {
+    let raw = System::new("whipple", "rigid", &[]).unwrap();
+    let report = critical_speeds(&raw, 10.0, None, &Silent).unwrap();
+    let independent = {
+        let mut set = raw.set().clone();
+        let names: Vec<String> = set.std_devs().map(|(n, _)| n.to_string()).collect();
+        for n in names {
+            let u = set.uncertainty(&n).unwrap().clone();
+            set.set_uncertain(&n, bicycle::params::Uncertain::variable(u.value(), u.std_dev()));
+        }
+        System::from_set("whipple", set, &[]).unwrap()
+    };
+    let decorrelated = critical_speeds(&independent, 10.0, None, &Silent).unwrap();
+    let (kept, dropped) = (report.std.unwrap().weave.unwrap(), decorrelated.std.unwrap().weave.unwrap());
+    assert!((kept / dropped - 1.0).abs() > 0.05, "correlations changed nothing: {kept} vs {dropped}");
+    assert_eq!(report.weave, decorrelated.weave);
+}
+
+/// A set without uncertainties has nothing to sample: one sentence, not a run of identical samples.
+#[test]
+fn samples_of_an_exact_set_are_refused() {
+    let system = System::new("whipple", "benchmark", &[]).unwrap();
+    let report = critical_speeds(&system, 10.0, None, &Silent).unwrap();
+    assert!(report.std.is_none());
+    let err = critical_speeds(&system, 10.0, Some(Samples { count: 10, seed: 1 }), &Silent).unwrap_err();
+    assert!(err.to_string().starts_with("parameter set `benchmark` carries no uncertainties"), "{err}");
+}
