@@ -31,6 +31,7 @@ pub mod response;
 pub mod rider;
 pub mod sensitivity;
 pub mod simulate;
+pub mod study;
 pub mod system;
 
 pub use error::BicycleError;

@@ -11,4 +11,6 @@ mod critical;
 mod fuzz;
 mod measured;
 mod seated;
+mod sensitivity;
+mod study;
 mod uncertainty;

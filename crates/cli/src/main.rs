@@ -412,6 +412,56 @@ enum Command {
         #[arg(long, value_name = "FILE.toml")]
         out: Option<PathBuf>,
     },
+    /// Many parameter sets, each analysed the same way, into one table (CSV or Parquet), on all
+    /// cores, resumable: a grid (--vary, repeatable), samples (--samples of the set's uncertainties,
+    /// --sample NAME=normal:MEAN:STD|uniform:LOW:HIGH), or a list of sets (--sets).
+    Study {
+        #[command(flatten)]
+        common: Common,
+        /// NAME=START:STOP:COUNT, repeatable: every combination (the last varying fastest).
+        #[arg(long, allow_hyphen_values = true)]
+        vary: Vec<String>,
+        /// Samples of the set's uncertainties (and of each --sample distribution).
+        #[arg(long, value_name = "N")]
+        samples: Option<usize>,
+        /// Seed of the samples (row i draws from its own stream of it).
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// NAME=normal:MEAN:STD or NAME=uniform:LOW:HIGH, drawn in each sample (repeatable).
+        #[arg(long, allow_hyphen_values = true)]
+        sample: Vec<String>,
+        /// Parameter sets joined by commas (`rigid+jason,fisher+chris`), or `builtin-pairs`: every
+        /// built-in rider on every built-in bicycle.
+        #[arg(long)]
+        sets: Option<String>,
+        /// What each row computes: critical-speeds, eig@SPEED, hqm@SPEED, joined by commas.
+        #[arg(long, default_value = "critical-speeds")]
+        results: String,
+        /// Highest speed searched for critical speeds (m/s).
+        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+        max_speed: f64,
+        /// The table's file: .csv or .parquet.
+        #[arg(long, value_name = "FILE.csv|FILE.parquet")]
+        out: PathBuf,
+        /// Carry on after the rows an earlier run of the same study wrote.
+        #[arg(long)]
+        resume: bool,
+    },
+    /// Derivatives and elasticities of the critical speeds (or of the eigenvalues at --speed) with
+    /// respect to every parameter, ranked, with a tornado plot.
+    Sensitivity {
+        #[command(flatten)]
+        common: Common,
+        /// The eigenvalues at this speed (m/s) instead of the critical speeds.
+        #[arg(long, allow_hyphen_values = true)]
+        speed: Option<f64>,
+        /// Highest speed searched for critical speeds (m/s).
+        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+        max_speed: f64,
+        /// Also draw the elasticities as tornado plots into this file (.svg or .png).
+        #[arg(long, value_name = "FILE.svg|FILE.png")]
+        plot: Option<PathBuf>,
+    },
     /// Bifurcation, weave and capsize speeds (with their uncertainties where the parameters have them).
     CriticalSpeeds {
         #[command(flatten)]
@@ -591,6 +641,24 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
                 bicycle::files::write_parameter_set(&report.set, &out)?;
             }
             emit(&report, common.format.into())
+        }
+        Command::Study { common, vary, samples, seed, sample, sets, results, max_speed, out, resume } => {
+            let design =
+                bicycle::study::design_from(&vary, samples.map(|n| (n, seed)), &sample, sets.as_deref())?;
+            let spec = bicycle::study::StudySpec {
+                model: common.model.clone(),
+                params: common.params.clone(),
+                set: common.set.iter().map(|s| params::parse_override(s)).collect::<Result<Vec<_>, _>>()?,
+                design,
+                results: bicycle::study::parse_results(&results)?,
+                max_speed,
+            };
+            let study = bicycle::study::Study::new(spec)?;
+            emit(&bicycle::study::run(&study, &out, resume, bar)?, common.format.into())
+        }
+        Command::Sensitivity { common, speed, max_speed, plot } => {
+            let report = commands::sensitivity(&common.system()?, speed, max_speed)?;
+            emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::CriticalSpeeds { common, max_speed, samples } => emit(
             &commands::critical_speeds(&common.system()?, max_speed, samples.get(), bar)?,

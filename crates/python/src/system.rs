@@ -549,18 +549,99 @@ impl System {
     /// The speeds where the bicycle's stability changes, searched on `[0, max_speed]` and refined to
     /// machine precision (`bicycle critical-speeds`).
     ///
+    /// Parameters
+    /// ----------
+    /// max_speed : float
+    ///     Highest speed searched [m/s].
+    /// samples : int, optional
+    ///     Also sample the parameters' uncertainties this many times (Monte Carlo, all cores).
+    /// seed : int
+    ///     Seed of the samples (the same seed, the same samples on any number of cores).
+    ///
     /// Returns
     /// -------
     /// dict
-    ///     `{"weave": v, "capsize": v, "bifurcation": v}` [m/s], `None` where there is none.
-    #[pyo3(signature = (max_speed = 10.0))]
-    fn critical_speeds<'py>(&self, py: Python<'py>, max_speed: f64) -> PyResult<Bound<'py, PyDict>> {
-        let c = detached(py, || modes::critical_speeds(self.system(), max_speed).map_err(sentence))?;
-        let d = PyDict::new(py);
-        d.set_item("weave", c.weave)?;
-        d.set_item("capsize", c.capsize)?;
-        d.set_item("bifurcation", c.bifurcation)?;
+    ///     `{"weave": v, "capsize": v, "bifurcation": v}` [m/s], `None` where there is none; where
+    ///     the parameters carry uncertainties, `"std"` with each speed's first-order standard
+    ///     deviation, and with `samples` `"monte_carlo"`: `{"samples", "seed", "failed", "mean",
+    ///     "std", "count"}`, each of the last three a dict by speed.
+    #[pyo3(signature = (max_speed = 10.0, samples = None, seed = 1))]
+    fn critical_speeds<'py>(
+        &self,
+        py: Python<'py>,
+        max_speed: f64,
+        samples: Option<usize>,
+        seed: u64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let samples = samples.map(|count| bicycle::sensitivity::Samples { count, seed });
+        let c = detached(py, || {
+            bicycle::commands::critical_speeds(self.system(), max_speed, samples, &bicycle::progress::Silent)
+                .map_err(sentence)
+        })?;
+        let speeds = |s: &bicycle::commands::Speeds| -> PyResult<Bound<'py, PyDict>> {
+            let d = PyDict::new(py);
+            d.set_item("weave", s.weave)?;
+            d.set_item("capsize", s.capsize)?;
+            d.set_item("bifurcation", s.bifurcation)?;
+            Ok(d)
+        };
+        let d = speeds(&bicycle::commands::Speeds {
+            weave: c.weave,
+            capsize: c.capsize,
+            bifurcation: c.bifurcation,
+        })?;
+        if let Some(std) = &c.std {
+            d.set_item("std", speeds(std)?)?;
+        }
+        if let Some(mc) = &c.monte_carlo {
+            let m = PyDict::new(py);
+            m.set_item("samples", mc.samples)?;
+            m.set_item("seed", mc.seed)?;
+            m.set_item("failed", mc.failed)?;
+            m.set_item("mean", speeds(&mc.mean)?)?;
+            m.set_item("std", speeds(&mc.std)?)?;
+            m.set_item("count", speeds(&mc.count)?)?;
+            d.set_item("monte_carlo", m)?;
+        }
         Ok(d)
+    }
+
+    /// How the critical speeds (or, with `speed`, every eigenvalue at that speed) move with each
+    /// parameter (`bicycle sensitivity`): exact derivatives and elasticities `(p / y) dy/dp`.
+    ///
+    /// Returns
+    /// -------
+    /// list of dict
+    ///     One per free parameter, most influential (largest elasticity) first: `{"name", "value",
+    ///     "unit", "derivative": {quantity: dy/dp}, "elasticity": {quantity: e}}`, the quantities
+    ///     named `weave speed`, `capsize speed`, `bifurcation speed`, or `re weave (3)`, `im weave
+    ///     (3)`, ... (an elasticity `None` where the quantity is zero).
+    #[pyo3(signature = (speed = None, max_speed = 10.0))]
+    fn sensitivity<'py>(
+        &self,
+        py: Python<'py>,
+        speed: Option<f64>,
+        max_speed: f64,
+    ) -> PyResult<Bound<'py, pyo3::types::PyList>> {
+        let report = detached(py, || {
+            bicycle::commands::sensitivity(self.system(), speed, max_speed).map_err(sentence)
+        })?;
+        let rows = pyo3::types::PyList::empty(py);
+        for p in &report.parameters {
+            let row = PyDict::new(py);
+            row.set_item("name", &p.name)?;
+            row.set_item("value", p.value)?;
+            row.set_item("unit", &p.unit)?;
+            let (derivative, elasticity) = (PyDict::new(py), PyDict::new(py));
+            for ((q, d), e) in report.quantities.iter().zip(&p.derivative).zip(&p.elasticity) {
+                derivative.set_item(&q.name, d)?;
+                elasticity.set_item(&q.name, e)?;
+            }
+            row.set_item("derivative", derivative)?;
+            row.set_item("elasticity", elasticity)?;
+            rows.append(row)?;
+        }
+        Ok(rows)
     }
 
     /// The bicycle with a rider in the loop, Hess, Moore and Hubbard's manual control model

@@ -5,6 +5,7 @@
 //! What a chart shows comes from its callers (`plots`, `figures`); the files it goes to, from
 //! `files`.
 
+mod bars;
 mod png;
 mod polar;
 mod scale;
@@ -70,6 +71,9 @@ pub enum PanelKind {
     /// degrees, the angle counter-clockwise from the right (a phasor plot); the axes and bands are
     /// not drawn, and the legend stands right of the disc.
     Polar,
+    /// A horizontal bar per series, from zero to its first point's `x`, labelled on the left with
+    /// the series' label, top to bottom in order (a tornado plot); only the horizontal axis is read.
+    Bars,
 }
 
 /// One panel: axes, bands and series.

@@ -62,6 +62,11 @@ impl Chart {
             cell_width = cell_width.max(super::polar::width(p).max(title));
             cell_height = cell_height.max(super::polar::height() + GAP);
         }
+        for p in self.panels.iter().filter(|p| p.kind == PanelKind::Bars) {
+            let title = CHAR * p.title.chars().count() as f64 + 12.0;
+            cell_width = cell_width.max(super::bars::width(p).max(title));
+            cell_height = cell_height.max(super::bars::height(p) + GAP);
+        }
         let title_width = LEFT + CHAR * 1.25 * self.title.chars().count() as f64;
         let width = (columns as f64 * cell_width).max(title_width).ceil();
         // Room for a title above the first panel.
@@ -87,6 +92,7 @@ impl Chart {
             match panel.kind {
                 PanelKind::Cartesian => draw_panel(w, panel, k, x0, top, panel_height),
                 PanelKind::Polar => super::polar::draw(w, panel, k, x0, top),
+                PanelKind::Bars => super::bars::draw(w, panel, x0, top),
             }
         }
         let _ = writeln!(w, "</svg>");

@@ -15,13 +15,14 @@ mod optimise;
 mod params;
 mod response;
 mod rider;
+mod sensitivity;
 mod simulate;
 mod sweep;
 
 pub use control::{
     control, lane_change_run, At, ControlPoint, ControlReport, Curve, LaneChangeReport, LoopCurves,
 };
-pub use critical_speeds::{critical_speeds, CriticalSpeedsReport};
+pub use critical_speeds::{critical_speeds, CriticalSpeedsReport, MonteCarloSpeeds, Speeds};
 pub use eig::eig;
 pub use eval::{eval, EvalReport};
 pub use figures::{figures, FiguresReport, FiguresRequest};
@@ -33,6 +34,7 @@ pub use response::{
     response, FrequencyResponseReport, ResponseKind, ResponseReport, ResponseRequest, TimeResponseReport,
 };
 pub use rider::{rider, MassReport, RiderReport};
+pub use sensitivity::{sensitivity, ParameterSensitivity, Quantity, SensitivityReport};
 pub use simulate::{simulate, SimulationReport};
 pub use sweep::{sweep, SweepReport, VectorRequest};
 

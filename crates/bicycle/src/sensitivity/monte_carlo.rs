@@ -63,7 +63,16 @@ impl Sampler {
 
     /// The parameter values of sample `index` under `seed`.
     pub fn draw(&self, seed: u64, index: u64) -> Vec<(String, f64)> {
-        let mut stream = Stream::new(seed, index);
+        self.draw_from(&mut Stream::new(seed, index))
+    }
+
+    /// The names of the parameters it draws, in the order of each draw.
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.parameters.iter().map(|p| p.0.as_str())
+    }
+
+    /// The parameter values of one sample, its errors the next deviates of `stream`.
+    pub fn draw_from(&self, stream: &mut Stream) -> Vec<(String, f64)> {
         let z: Vec<f64> = (0..self.errors).map(|_| stream.normal()).collect();
         self.parameters
             .iter()

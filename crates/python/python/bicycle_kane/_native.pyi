@@ -60,10 +60,32 @@ class _ModelInfo(TypedDict):
     reduced_inputs: list[str]
     operation_counts: dict[str, int]
 
-class _CriticalSpeeds(TypedDict):
+class _Speeds(TypedDict):
     weave: Optional[float]
     capsize: Optional[float]
     bifurcation: Optional[float]
+
+class _MonteCarloSpeeds(TypedDict):
+    samples: int
+    seed: int
+    failed: int
+    mean: _Speeds
+    std: _Speeds
+    count: _Speeds
+
+class _CriticalSpeeds(TypedDict, total=False):
+    weave: Optional[float]
+    capsize: Optional[float]
+    bifurcation: Optional[float]
+    std: _Speeds
+    monte_carlo: _MonteCarloSpeeds
+
+class _Sensitivity(TypedDict):
+    name: str
+    value: float
+    unit: str
+    derivative: dict[str, float]
+    elasticity: dict[str, Optional[float]]
 
 class _Evaluation(TypedDict):
     q: dict[str, float]
@@ -204,8 +226,14 @@ class System:
         vectors: Literal[True],
         phase: Optional[str] = None,
     ) -> Tuple[NDArray[np.complex128], NDArray[np.complex128]]: ...
-    def critical_speeds(self, max_speed: float = 10.0) -> _CriticalSpeeds:
-        """Weave, capsize and bifurcation speeds [m/s] on ``[0, max_speed]``, ``None`` where none."""
+    def critical_speeds(
+        self, max_speed: float = 10.0, samples: Optional[int] = None, seed: int = 1
+    ) -> _CriticalSpeeds:
+        """Weave, capsize and bifurcation speeds [m/s] on ``[0, max_speed]``, ``None`` where none;
+        ``std`` where the parameters carry uncertainties, ``monte_carlo`` with ``samples``."""
+    def sensitivity(self, speed: Optional[float] = None, max_speed: float = 10.0) -> list[_Sensitivity]:
+        """Each free parameter's derivatives and elasticities of the critical speeds (or of the
+        eigenvalues at ``speed``), most influential first."""
     def control(
         self,
         speed: float,
