@@ -12,6 +12,7 @@ use pyo3::prelude::*;
 mod convert;
 mod error;
 mod functions;
+mod study;
 mod system;
 
 /// Bicycle-rider equations of motion in Moore's (2012) formulation, evaluated, linearised and
@@ -30,6 +31,9 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(functions::riders, m)?)?;
     m.add_function(wrap_pyfunction!(functions::rider, m)?)?;
     m.add_function(wrap_pyfunction!(functions::internal_error_for_tests, m)?)?;
+    m.add_function(wrap_pyfunction!(study::study_spec, m)?)?;
+    m.add_function(wrap_pyfunction!(study::study_shape, m)?)?;
+    m.add_function(wrap_pyfunction!(study::study_rows, m)?)?;
     m.add_class::<system::System>()?;
     Ok(())
 }

@@ -48,6 +48,9 @@ pub struct System {
     system: bicycle::System,
     /// A workspace kept for the next call (one call at a time uses it; others make their own).
     workspace: Mutex<Option<Workspace>>,
+    /// The constructor's arguments `(model, params, set, nominal)`, so a system pickles (to go to
+    /// a Dask worker) as the call that rebuilds it.
+    args: Py<pyo3::types::PyTuple>,
 }
 
 impl System {
@@ -226,6 +229,7 @@ impl System {
         nominal: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<System> {
         attached(|| {
+            let args = (model, params, set, nominal).into_pyobject(py)?.unbind();
             let m = crate::functions::find(model)?;
             let parts = match params {
                 Some(p) => parameter_parts(p)?,
@@ -255,8 +259,16 @@ impl System {
                 let message = std::ffi::CString::new(warning).unwrap_or_default();
                 PyErr::warn(py, &py.get_type::<pyo3::exceptions::PyUserWarning>(), &message, 1)?;
             }
-            Ok(System { system, workspace: Mutex::new(None) })
+            Ok(System { system, workspace: Mutex::new(None), args })
         })
+    }
+
+    /// Pickling: the constructor and its arguments (a system is rebuilt, its files read again,
+    /// where it is unpickled).
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+        Ok((slf.get_type().into_any(), slf.get().args.bind(slf.py()).clone()))
     }
 
     fn __repr__(&self) -> String {

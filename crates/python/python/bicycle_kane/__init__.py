@@ -16,6 +16,8 @@ files (Moore TOML, BicycleParameters benchmark or raw measurement files), ``BICY
 (``rigid+jason``, ``FisherMeasured.txt+chris``; riders: ``riders()``), dicts in Moore form or in
 BicycleParameters' benchmark form, or lists of these. A bicycle computed from raw measurements keeps
 their uncertainties (``parameter_std``).
+Studies of many sets (``study``: grids, samples, lists of sets) run on Dask, on this machine's
+cores or a cluster's.
 Bad input raises ``BicycleError`` (a ``ValueError``) with the command line's one-sentence message.
 Long computations release the GIL, so other Python threads keep running.
 """
@@ -33,6 +35,7 @@ from ._native import (
     rider,
     riders,
 )
+from .study import study
 
 __all__ = [
     "BicycleError",
@@ -46,4 +49,5 @@ __all__ = [
     "parameter_std",
     "rider",
     "riders",
+    "study",
 ]

@@ -276,3 +276,22 @@ class System:
         atol: float = 1e-12,
     ) -> _Simulation:
         """Nonlinear simulation from the upright motion at ``speed``, stopping if the bicycle falls."""
+
+def study_spec(
+    model: str,
+    params: str,
+    set: Optional[Mapping[str, float]],
+    vary: list[str],
+    samples: Optional[int],
+    seed: int,
+    sample: list[str],
+    sets: Optional[str],
+    results: str,
+    max_speed: float,
+) -> str:
+    """A study's spec as JSON, from ``bicycle study``'s options."""
+def study_shape(spec: str) -> tuple[int, list[str]]:
+    """The study's number of rows and its columns."""
+def study_rows(spec: str, start: int, stop: int, parallel: bool = True) -> dict[str, Any]:
+    """Rows ``start..stop`` of the study as columns by name (numpy arrays; lists of ``str`` for
+    ``set`` and ``error``)."""
