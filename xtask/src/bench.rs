@@ -115,7 +115,7 @@ struct Runs {
 
 /// The measurements in table order: (key, label); ratios to the model's state derivative follow the
 /// numeric ones.
-const MEASURES: [(&str, &str); 13] = [
+const MEASURES: [(&str, &str); 16] = [
     ("derive", "derive (Kane's method)"),
     ("generate", "generate (derive + emit)"),
     ("baseline_pendulum", "  baseline: derive pendulum"),
@@ -124,6 +124,9 @@ const MEASURES: [(&str, &str); 13] = [
     ("sweep_1000", "sweep, 1,000 speeds"),
     ("critical_speeds", "critical speeds"),
     ("critical_speeds_scan", "  the same, scanned"),
+    ("parameter_derivatives", "dA/dp, dB/dp, dA/dv"),
+    ("critical_speed_derivatives", "critical speeds' dv/dp"),
+    ("study_row", "study: one sampled row"),
     ("simulate_10s", "simulate 10 s, 1e-8"),
     ("control_one_speed", "rider: gains, loops, HQM"),
     ("control_100_speeds", "rider: HQM at 100 speeds"),
@@ -132,11 +135,14 @@ const MEASURES: [(&str, &str); 13] = [
 ];
 
 /// Figures also given in state derivatives of the same model, measured in the same rounds.
-const IN_STATE_DERIVATIVES: [&str; 8] = [
+const IN_STATE_DERIVATIVES: [&str; 11] = [
     "linearize_eigenvalues",
     "sweep_1000",
     "critical_speeds",
     "critical_speeds_scan",
+    "parameter_derivatives",
+    "critical_speed_derivatives",
+    "study_row",
     "simulate_10s",
     "control_one_speed",
     "control_100_speeds",

@@ -22,7 +22,9 @@ use bicycle::{commands, control};
 use bicycle::modes::{
     critical_speeds, critical_speeds_scanned, eigenvalues_at, linspace, speed_sweep, Vectors,
 };
+use bicycle::sensitivity::{critical_speed_derivatives, linear_derivatives};
 use bicycle::simulate::{simulate, SimulationConfig};
+use bicycle::study::{Design, Quantity, Study, StudySpec};
 use bicycle::system::CHAPTER_SETS as PARAMETERS;
 use bicycle::System;
 use kane_runtime::{state_derivative, DMatrix, DVector, Workspace};
@@ -92,14 +94,45 @@ fn measure_model(s: &System) {
     let critical_scan = || {
         black_box(critical_speeds_scanned(s, black_box(10.0)).expect("critical speeds"));
     };
+    // Issue 26: the derivatives of the reduced model along every parameter and the speed (through
+    // the generated code over dual numbers), the critical speeds' derivatives, and one row of a
+    // study (a set drawn, checked and built, then its critical speeds).
+    let derivatives = || {
+        black_box(linear_derivatives(s, black_box(5.0)).expect("derivatives at 5 m/s"));
+    };
+    let speeds_now = critical_speeds(s, 10.0).expect("critical speeds");
+    let critical_derivatives = move || {
+        black_box(critical_speed_derivatives(s, black_box(&speeds_now)).expect("their derivatives"));
+    };
+    let row = Study::new(StudySpec {
+        model: name.to_string(),
+        params: "rigid".into(),
+        set: Vec::new(),
+        design: Design::Samples { count: 1_000_000, seed: 1, distributions: Vec::new() },
+        results: vec![Quantity::CriticalSpeeds],
+        max_speed: 10.0,
+    })
+    .ok();
     let mut runs: Vec<Run> = vec![
         Run::new("baseline_lu_13", FILL, lu_13()),
+        Run::new("parameter_derivatives", FILL, Box::new(derivatives)),
+        Run::new("critical_speed_derivatives", Duration::ZERO, Box::new(critical_derivatives)),
         Run::new("state_derivative", FILL, Box::new(one)),
         Run::new("linearize_eigenvalues", FILL, Box::new(eig)),
         Run::new("sweep_1000", Duration::ZERO, Box::new(sweep_once)),
         Run::new("critical_speeds", FILL, Box::new(critical)),
         Run::new("critical_speeds_scan", Duration::ZERO, Box::new(critical_scan)),
     ];
+    // A row of a million-sample study of the measured Rigid's uncertainties (where the model takes
+    // the Rigid alone: the Whipple bicycle and its lateral-force extension).
+    if let Some(study) = row {
+        let mut i = 0usize;
+        let one_row = move || {
+            i = (i + 1) % study.len();
+            black_box(study.row(black_box(i)));
+        };
+        runs.push(Run::new("study_row", FILL, Box::new(one_row)));
+    }
 
     // 5 m/s, or where the model is most stable if it is unstable there (a fall ends the run early).
     let roll = s.role("roll").expect("a roll coordinate");

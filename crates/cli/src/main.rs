@@ -234,11 +234,15 @@ enum Command {
         /// Print the benchmark canonical matrices M, C1, K0, K2 instead (two-degree-of-freedom models).
         #[arg(long)]
         canonical: bool,
+        #[command(flatten)]
+        samples: Sampling,
     },
     /// Eigenvalues of the linear model against speed, modes named.
     Eig {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        samples: Sampling,
         /// Speeds START:STOP:COUNT (COUNT values, both ends included).
         #[arg(long, allow_hyphen_values = true)]
         speeds: String,
@@ -566,13 +570,13 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
         Command::Linearize { common, canonical: true, .. } => {
             emit(&commands::canonical(&common.system()?)?, common.format.into())
         }
-        Command::Linearize { common, speed, full, .. } => {
+        Command::Linearize { common, speed, full, samples, .. } => {
             let speed = speed.expect("clap requires --speed unless --canonical is given");
-            emit(&commands::linearize(&common.system()?, speed, full)?, common.format.into())
+            emit(&commands::linearize(&common.system()?, speed, full, samples.get())?, common.format.into())
         }
-        Command::Eig { common, speeds, vectors, plot } => {
+        Command::Eig { common, speeds, vectors, plot, samples } => {
             let speeds = modes::parse_range(&speeds)?;
-            let report = commands::eig(&common.system()?, &speeds, &vectors.request(), bar)?;
+            let report = commands::eig(&common.system()?, &speeds, &vectors.request(), samples.get(), bar)?;
             emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::Sweep { common, speed, vary, vectors, plot } => {

@@ -10,3 +10,4 @@ mod every_command;
 mod fuzz;
 mod hostile;
 mod measured;
+mod uncertainty;

@@ -1,6 +1,6 @@
 //! `eig`: eigenvalues against speed, modes named and tracked (a [`SweepReport`] of the speed).
 
-use super::sweep::EigenvalueStd;
+use super::sweep::{EigenvalueStd, MonteCarloEigenvalues};
 use super::{SweepReport, VectorRequest};
 use crate::error::BicycleError;
 use crate::modes::{self, Sweep};
@@ -9,18 +9,53 @@ use crate::sensitivity;
 use crate::system::System;
 use kane_runtime::Complex;
 
-/// `eig`: eigenvalues against speed, modes named and tracked.
+/// `eig`: eigenvalues against speed, modes named and tracked; with their first-order deviations
+/// where the parameters carry uncertainties, and over `samples` of them.
 pub fn eig(
     system: &System,
     speeds: &[f64],
     vectors: &VectorRequest,
+    samples: Option<sensitivity::Samples>,
     progress: &dyn Progress,
 ) -> Result<SweepReport, BicycleError> {
     let choice = vectors.choice(system, speeds.first().copied().unwrap_or(0.0))?;
     let sweep = modes::speed_sweep_with(system, speeds, choice, progress)?;
     let title = format!("{} eigenvalues ({})", system.info().name, system.set().name);
     let std = eigenvalue_std(system, &sweep)?;
-    Ok(SweepReport { std, ..SweepReport::new("eig", system, sweep, "m/s", title) })
+    let monte_carlo = samples.map(|s| eigenvalue_monte_carlo(system, &sweep, s)).transpose()?;
+    Ok(SweepReport { std, monte_carlo, ..SweepReport::new("eig", system, sweep, "m/s", title) })
+}
+
+/// The eigenvalues at each speed over `samples` of the parameters, each sample's put in the
+/// nominal modes' order (the assignment nearest them).
+fn eigenvalue_monte_carlo(
+    system: &System,
+    sweep: &Sweep,
+    samples: sensitivity::Samples,
+) -> Result<MonteCarloEigenvalues, BicycleError> {
+    sensitivity::require_uncertainties(system)?;
+    let run = sensitivity::monte_carlo(system, samples, |s| {
+        let mut out = Vec::new();
+        for (&v, nominal) in sweep.values.iter().zip(&sweep.eigenvalues) {
+            let tracked = kane_runtime::track_modes(&[nominal.clone(), modes::eigenvalues_at(s, v)?])?;
+            out.extend(tracked[1].iter().flat_map(|z| [Some(z.re), Some(z.im)]));
+        }
+        Ok(out)
+    })?;
+    let n = sweep.eigenvalues.first().map_or(0, Vec::len);
+    let pick = |f: fn(&sensitivity::Statistic) -> f64| -> Vec<Vec<[f64; 2]>> {
+        run.statistics
+            .chunks(2 * n.max(1))
+            .map(|step| step.chunks(2).map(|z| [f(&z[0]), f(&z[1])]).collect())
+            .collect()
+    };
+    Ok(MonteCarloEigenvalues {
+        samples: samples.count,
+        seed: samples.seed,
+        failed: run.failed,
+        mean: pick(|s| s.mean),
+        std: pick(|s| s.std),
+    })
 }
 
 /// Each tracked eigenvalue's first-order `[re, im]` deviations at each speed, where the parameters

@@ -26,6 +26,24 @@ pub struct LinearizeReport {
     /// (the reduced model only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub std: Option<MatrixStd>,
+    /// The entries over Monte Carlo samples of the parameters, on request (the reduced model).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub monte_carlo: Option<MonteCarloMatrices>,
+}
+
+/// The entries of `A` and `B` over samples of the parameters.
+#[derive(Clone, Debug, Serialize)]
+pub struct MonteCarloMatrices {
+    /// Samples drawn.
+    pub samples: usize,
+    /// Their seed.
+    pub seed: u64,
+    /// Samples the model refused or whose linearisation failed.
+    pub failed: usize,
+    /// The entries' means.
+    pub mean: MatrixStd,
+    /// Their sample standard deviations.
+    pub std: MatrixStd,
 }
 
 /// The standard deviations of `A` and `B`, row-major.
@@ -41,7 +59,12 @@ pub struct MatrixStd {
 
 /// `linearize`: the linear model at speed `speed`, reduced or with every independent state; the
 /// reduced one with its entries' first-order deviations where the parameters carry uncertainties.
-pub fn linearize(system: &System, speed: f64, full: bool) -> Result<LinearizeReport, BicycleError> {
+pub fn linearize(
+    system: &System,
+    speed: f64,
+    full: bool,
+    samples: Option<crate::sensitivity::Samples>,
+) -> Result<LinearizeReport, BicycleError> {
     let lin = if full {
         crate::linear::linearize_full(system, speed)?
     } else {
@@ -66,6 +89,16 @@ pub fn linearize(system: &System, speed: f64, full: bool) -> Result<LinearizeRep
     } else {
         None
     };
+    let monte_carlo = match samples {
+        Some(_) if full => {
+            return Err(BicycleError::BadRange {
+                input: "--samples with --full".into(),
+                reason: "Monte Carlo runs over the reduced model only".into(),
+            })
+        }
+        Some(s) => Some(matrix_monte_carlo(system, speed, s, (lin.a.shape(), lin.b.shape()))?),
+        None => None,
+    };
     Ok(LinearizeReport {
         a: rows(&lin.a),
         b: rows(&lin.b),
@@ -73,6 +106,36 @@ pub fn linearize(system: &System, speed: f64, full: bool) -> Result<LinearizeRep
         inputs: lin.inputs,
         speed,
         std,
+        monte_carlo,
+    })
+}
+
+/// The reduced model's entries over `samples` of the parameters.
+fn matrix_monte_carlo(
+    system: &System,
+    speed: f64,
+    samples: crate::sensitivity::Samples,
+    (a, b): ((usize, usize), (usize, usize)),
+) -> Result<MonteCarloMatrices, BicycleError> {
+    crate::sensitivity::require_uncertainties(system)?;
+    let run = crate::sensitivity::monte_carlo(system, samples, |s| {
+        let lin = crate::linear::linearize_reduced(s, speed)?;
+        let row_major =
+            |m: &kane_runtime::DMatrix<f64>| rows(m).into_iter().flatten().map(Some).collect::<Vec<_>>();
+        Ok([row_major(&lin.a), row_major(&lin.b)].concat())
+    })?;
+    let matrices = |f: fn(&crate::sensitivity::Statistic) -> f64| {
+        let values: Vec<f64> = run.statistics.iter().map(f).collect();
+        let (va, vb) = values.split_at((a.0 * a.1).min(values.len()));
+        let shape = |v: &[f64], columns: usize| v.chunks(columns.max(1)).map(<[f64]>::to_vec).collect();
+        MatrixStd { a: shape(va, a.1), b: shape(vb, b.1) }
+    };
+    Ok(MonteCarloMatrices {
+        samples: samples.count,
+        seed: samples.seed,
+        failed: run.failed,
+        mean: matrices(|s| s.mean),
+        std: matrices(|s| s.std),
     })
 }
 
@@ -94,16 +157,25 @@ impl Report for LinearizeReport {
 
     /// Both matrices in one table, an entry a row: `matrix,row,column,value`.
     fn table(&self) -> Table {
-        let mut t = Table::new(&["matrix", "row", "column", "value"]);
+        let mut header = vec!["matrix".to_string(), "row".into(), "column".into(), "value".into()];
+        if let Some(mc) = &self.monte_carlo {
+            header.push(format!("Monte Carlo ({} samples, seed {})", mc.samples, mc.seed));
+        }
+        let mut t = Table::new(&header);
         for (name, m, columns) in [("A", &self.a, &self.states), ("B", &self.b, &self.inputs)] {
             for (i, row) in m.iter().enumerate() {
                 for (j, x) in row.iter().enumerate() {
-                    t.row(vec![
+                    let mut row = vec![
                         name.into(),
                         self.states[i].as_str().into(),
                         columns[j].as_str().into(),
                         self.cell(name, i, j, *x),
-                    ]);
+                    ];
+                    if let Some(mc) = &self.monte_carlo {
+                        let pick = |m: &MatrixStd| if name == "A" { m.a[i][j] } else { m.b[i][j] };
+                        row.push(Cell::Uncertain(pick(&mc.mean), pick(&mc.std)));
+                    }
+                    t.row(row);
                 }
             }
         }
@@ -124,6 +196,22 @@ impl Report for LinearizeReport {
                 t.row(cells);
             }
             blocks.push(Block::Table(t));
+        }
+        if let Some(mc) = &self.monte_carlo {
+            for (name, mean, std, columns) in
+                [("A", &mc.mean.a, &mc.std.a, &self.states), ("B", &mc.mean.b, &mc.std.b, &self.inputs)]
+            {
+                let mut header = vec![name.to_string()];
+                header.extend(columns.iter().cloned());
+                let mut t = Table::new(&header);
+                t.title = Some(format!("{name} over {} samples (seed {}):", mc.samples, mc.seed));
+                for (i, (m, s)) in mean.iter().zip(std).enumerate() {
+                    let mut cells = vec![Cell::from(self.states[i].as_str())];
+                    cells.extend(m.iter().zip(s).map(|(m, s)| Cell::Uncertain(*m, *s)));
+                    t.row(cells);
+                }
+                blocks.push(Block::Table(t));
+            }
         }
         blocks
     }

@@ -50,6 +50,23 @@ pub struct SweepReport {
     /// `std[step][mode]`: each eigenvalue's `[re, im]` standard deviations to first order, where
     /// the parameters carry uncertainties (`None` for a repeated eigenvalue, which has no derivative).
     pub std: Option<EigenvalueStd>,
+    /// The eigenvalues over Monte Carlo samples of the parameters, on request.
+    pub monte_carlo: Option<MonteCarloEigenvalues>,
+}
+
+/// The eigenvalues at each step over samples of the parameters.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MonteCarloEigenvalues {
+    /// Samples drawn.
+    pub samples: usize,
+    /// Their seed.
+    pub seed: u64,
+    /// Samples the model refused or whose analysis failed.
+    pub failed: usize,
+    /// `mean[step][mode]`: `[re, im]`.
+    pub mean: Vec<Vec<[f64; 2]>>,
+    /// `std[step][mode]`: `[re, im]`, the sample standard deviations.
+    pub std: Vec<Vec<[f64; 2]>>,
 }
 
 impl SweepReport {
@@ -68,6 +85,7 @@ impl SweepReport {
             sweep,
             title,
             std: None,
+            monte_carlo: None,
         }
     }
 
@@ -131,6 +149,9 @@ impl Serialize for SweepReport {
             }
             map.serialize_entry("std", &Std { eigenvalues: std })?;
         }
+        if let Some(mc) = &self.monte_carlo {
+            map.serialize_entry("monte_carlo", mc)?;
+        }
         map.end()
     }
 }
@@ -152,6 +173,17 @@ impl Report for SweepReport {
                         if let Some(Cell::Number(x)) = row.get(1 + 2 * k + part).cloned() {
                             row[1 + 2 * k + part] = Cell::Uncertain(x, *s);
                         }
+                    }
+                }
+            }
+            if let Some(mc) = &self.monte_carlo {
+                for (k, name) in sweep.names.iter().enumerate() {
+                    t.header.push(format!("re{} {name} (Monte Carlo, {} samples)", k + 1, mc.samples));
+                    t.header.push(format!("im{} {name} (Monte Carlo, {} samples)", k + 1, mc.samples));
+                }
+                for ((row, mean), std) in t.rows.iter_mut().zip(&mc.mean).zip(&mc.std) {
+                    for (m, s) in mean.iter().zip(std) {
+                        row.extend([Cell::Uncertain(m[0], s[0]), Cell::Uncertain(m[1], s[1])]);
                     }
                 }
             }
@@ -249,6 +281,7 @@ mod tests {
         let z = Complex::new;
         let report = SweepReport {
             std: None,
+            monte_carlo: None,
             command: "eig",
             model: "whipple".into(),
             unit: "m/s".into(),
