@@ -345,3 +345,47 @@ fn what_a_raw_file_gives_and_nothing_uses_is_named_in_a_warning() {
     // The built-in Gyro is the same numbers, without the warning (its README says so).
     assert!(BicycleGeometry::builtin("gyro").unwrap().moore_set().warnings().is_empty());
 }
+
+/// The lumped rear frame's uncertainties are BicycleParameters' (1.5.2, `add_rider(reCalc=True)` on
+/// the raw Rigid with Jason, `forceRawCalc=True`, printed with `repr`): the rider exact, the
+/// bicycle frame's deviations carried through the parallel-axis sums. To 1e-6 of each deviation
+/// (the nominal values differ by up to 1.6e-10, which moves the deviations by about as much).
+#[test]
+fn the_lumped_rear_frame_keeps_bicycleparameters_uncertainties() {
+    let bp = [
+        ("mB", 0.01),
+        ("xB", 0.0014854657966601587),
+        ("zB", 0.0010259531395554174),
+        ("IBxx", 0.0634411991068685),
+        ("IByy", 0.05538365967871407),
+        ("IBzz", 0.02101113824792293),
+        ("IBxz", 0.04216483359476312),
+    ];
+    let s = seated("rigid", "jason", true).unwrap();
+    let geometry = BicycleGeometry::builtin("rigid").unwrap();
+    let measured = geometry.measured.as_ref().unwrap();
+    let rear = bicycle::rider::REAR_FRAME.map(|n| measured.get(n).unwrap().clone());
+    let part = s.contacts.mass_to_benchmark(s.human.mass_properties());
+    let lumped = bicycle::rider::lump_uncertain(&rear, &part);
+    for ((name, want), got) in bp.iter().zip(&lumped) {
+        let nominal = match *name {
+            "mB" => s.combined.mB,
+            "xB" => s.combined.xB,
+            "zB" => s.combined.zB,
+            "IBxx" => s.combined.IBxx,
+            "IByy" => s.combined.IByy,
+            "IBzz" => s.combined.IBzz,
+            _ => s.combined.IBxz,
+        };
+        assert!(
+            (got.value() - nominal).abs() < 1e-12 * nominal.abs().max(1.0),
+            "{name}: {} vs {nominal}",
+            got.value()
+        );
+        assert!(
+            (got.std_dev() / want - 1.0).abs() < 1e-6,
+            "{name}: {} vs BicycleParameters' {want}",
+            got.std_dev()
+        );
+    }
+}

@@ -77,3 +77,21 @@ fn samples_of_an_exact_set_are_refused() {
     let err = critical_speeds(&system, 10.0, Some(Samples { count: 10, seed: 1 }), &Silent).unwrap_err();
     assert!(err.to_string().starts_with("parameter set `benchmark` carries no uncertainties"), "{err}");
 }
+
+/// A rider lumped into a measured bicycle's rear frame (the Whipple model) leaves the frame's
+/// uncertainties on it, as BicycleParameters' `add_rider` does: the rider is exact, so the lumped
+/// mass has exactly the bicycle frame's deviation, and the moments theirs and the mass centre's.
+#[test]
+fn a_seated_rider_keeps_the_rear_frames_uncertainties() {
+    let alone = System::new("whipple", "rigid", &[]).unwrap();
+    let seated = System::new("whipple", "rigid+jason", &[]).unwrap();
+    let std = |s: &System, name: &str| s.set().uncertainty(name).map(|u| u.std_dev());
+    let (m_alone, m_seated) = (std(&alone, "mc").unwrap(), std(&seated, "mc").unwrap());
+    assert!((m_seated / m_alone - 1.0).abs() < 1e-12, "{m_seated} vs {m_alone}");
+    for name in ["l1", "l2", "ic11", "ic22", "ic33", "ic31"] {
+        assert!(std(&seated, name).is_some_and(|s| s > 0.0), "{name} lost its uncertainty");
+    }
+    // The speeds then carry them too.
+    let report = critical_speeds(&seated, 10.0, None, &Silent).unwrap();
+    assert!(report.std.unwrap().weave.unwrap() > 0.0);
+}

@@ -12,7 +12,7 @@ mod lateral;
 mod lean;
 mod whipple;
 
-use crate::params::{ParamError, ParameterSet, CONVERSION};
+use crate::params::{ParamError, ParameterSet, Uncertain, CONVERSION};
 use crate::rider::{
     seat_with, BicycleGeometry, Hunch, Rider, RiderError, Seated, Seating, DEFAULT_ELBOW_FLEXION,
 };
@@ -126,6 +126,30 @@ pub fn seated_set_with(
         if let (Some(u), Some(seated)) = (alone.uncertainty(key), set.get(key)) {
             if seated == value {
                 set.set_uncertain(key, u.clone());
+            }
+        }
+    }
+    // What the rider changed by lumping itself into the rear frame keeps the bicycle's
+    // uncertainties: the same lumping and conversion in `Uncertain` arithmetic, about the values set.
+    if let Some(measured) = &bicycle.measured {
+        let part = seated.contacts.mass_to_benchmark(seated.human.mass_properties());
+        let rear =
+            crate::rider::REAR_FRAME.map(|n| measured.get(n).cloned().unwrap_or(Uncertain::exact(0.0)));
+        let lumped = crate::rider::lump_uncertain(&rear, &part);
+        let mut moore = Vec::new();
+        crate::params::convert(
+            |name| match crate::rider::REAR_FRAME.iter().position(|n| *n == name) {
+                Some(i) => Some(lumped[i].clone()),
+                None => measured.get(name).cloned(),
+            },
+            |name, value| moore.push((name.to_string(), value)),
+        );
+        for (key, u) in moore {
+            let close = |x: f64| (x - u.value()).abs() <= 1e-12 * x.abs().max(1e-9);
+            if let Some(x) = set.get(&key).filter(|&x| close(x) && set.uncertainty(&key).is_none()) {
+                if !u.is_exact() {
+                    set.set_uncertain(&key, u.at(x));
+                }
             }
         }
     }

@@ -34,6 +34,7 @@ mod text;
 
 use std::path::Path;
 
+pub(crate) use benchmark::convert;
 pub use benchmark::{
     benchmark_to_moore, moore_to_benchmark, rear_frame_point, Benchmark, BENCHMARK_NAMES, CONVERSION,
     MOORE_NAMES,

@@ -9,8 +9,8 @@
 use nalgebra::{Matrix3, Vector3};
 use yeadon::MassProperties;
 
-use crate::params::Benchmark;
 use crate::params::BicycleGeometry;
+use crate::params::{Benchmark, Uncertain};
 
 /// The rotation from Yeadon axes to benchmark axes (`v_benchmark = R v_yeadon`; its own inverse).
 pub fn yeadon_to_benchmark() -> Matrix3<f64> {
@@ -104,6 +104,34 @@ pub fn rear_frame(bicycle: &Benchmark) -> MassProperties {
 pub fn lump_into_rear_frame(bicycle: &Benchmark, part: &MassProperties) -> Benchmark {
     let total = MassProperties::combine([&rear_frame(bicycle), part]);
     with_rear_frame(bicycle, &total)
+}
+
+/// The names of the rear frame's values in the benchmark form, in [`lump_uncertain`]'s order.
+pub const REAR_FRAME: [&str; 7] = ["mB", "xB", "zB", "IBxx", "IByy", "IBzz", "IBxz"];
+
+/// [`lump_into_rear_frame`]'s rear frame in [`Uncertain`] arithmetic: the bicycle's measured rear
+/// frame ([`REAR_FRAME`], with its uncertainties) and `part` exact, as BicycleParameters combines a
+/// measured bicycle with its rider, so the lumped frame keeps the bicycle's uncertainties.
+pub fn lump_uncertain(rear: &[Uncertain; 7], part: &MassProperties) -> [Uncertain; 7] {
+    let [mb, xb, zb, ixx, iyy, izz, ixz] = rear;
+    let (mr, c, i) = (part.mass, part.center, part.inertia);
+    let m = mb + mr;
+    let x = (mb * xb + mr * c.x) / &m;
+    let y = (&m * 0.0 + mr * c.y) / &m;
+    let z = (mb * zb + mr * c.z) / &m;
+    // Each body's centre from the whole's (the bicycle's rear frame lies in the plane, y = 0).
+    let (bx, by, bz) = (xb - &x, -&y, zb - &z);
+    let (rx, ry, rz) = (-&x + c.x, -&y + c.y, -&z + c.z);
+    let sq = |a: &Uncertain| a * a;
+    [
+        m.clone(),
+        x.clone(),
+        z.clone(),
+        ixx + &(mb * &(sq(&by) + sq(&bz))) + i[(0, 0)] + mr * (sq(&ry) + sq(&rz)),
+        iyy + &(mb * &(sq(&bx) + sq(&bz))) + i[(1, 1)] + mr * (sq(&rx) + sq(&rz)),
+        izz + &(mb * &(sq(&bx) + sq(&by))) + i[(2, 2)] + mr * (sq(&rx) + sq(&ry)),
+        ixz - &(mb * &(&bx * &bz)) + i[(2, 0)] - mr * (&rx * &rz),
+    ]
 }
 
 /// `bicycle` with its rear frame replaced by `rear` (benchmark frame; lateral terms dropped).

@@ -29,7 +29,10 @@ pub use crate::data::BUILTIN_BICYCLES;
 pub use crate::params::{BicycleGeometry, SeatGeometry, MEASURED_NAMES};
 pub use arms::{y_rot, ArmSegment, ArmsParameters};
 pub use error::RiderError;
-pub use frames::{lump_into_rear_frame, rear_frame, with_rear_frame, yeadon_to_benchmark, Contacts};
+pub use frames::{
+    lump_into_rear_frame, lump_uncertain, rear_frame, with_rear_frame, yeadon_to_benchmark, Contacts,
+    REAR_FRAME,
+};
 pub use riders::{Hunch, Rider, BUILTIN_RIDERS};
 pub use seat::{
     seat, seat_with, ArmTwist, FootPoint, HandPoint, RiderInertia, Seated, Seating, DEFAULT_ELBOW_FLEXION,

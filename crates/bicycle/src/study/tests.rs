@@ -23,8 +23,10 @@ fn a_grid_varies_the_last_name_fastest() {
     assert_eq!(study.columns()[..3], ["row", "rf", "g"]);
     let rows = study.rows(0..6, &Silent);
     assert_eq!(rows[4][1..3], [Value::Number(0.35), Value::Number(9.5)]);
-    // Each row is the system with those values: its weave speed is that system's.
-    let system = System::new("whipple", "rigid", &[("rf".into(), 0.35), ("g".into(), 9.5)]).unwrap();
+    // Each row is the system with those values, as `sweep --vary` sets them (`g` is also a
+    // benchmark quantity): its weave speed is that system's.
+    let base = System::new("whipple", "rigid", &[]).unwrap();
+    let system = base.with_values(&[("rf".into(), 0.35), ("g".into(), 9.5)]).unwrap();
     let weave = modes::critical_speeds(&system, 10.0).unwrap().weave.unwrap();
     assert_eq!(rows[4][3], Value::Number(weave));
     assert_eq!(rows[4].last(), Some(&Value::Missing));

@@ -46,6 +46,11 @@ impl Uncertain {
         &self.terms
     }
 
+    /// The same first-order terms about another nominal value (one a bit-exact `f64` path computed).
+    pub fn at(&self, value: f64) -> Uncertain {
+        Uncertain { value, terms: self.terms.clone() }
+    }
+
     /// Whether it depends on no uncertain input.
     pub fn is_exact(&self) -> bool {
         self.terms.is_empty()
