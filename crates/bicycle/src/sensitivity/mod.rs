@@ -74,42 +74,7 @@ pub fn linear_derivatives(system: &System, v: f64) -> Result<LinearDerivatives, 
     }
     let forward = roles.forward_speed.ok_or(BicycleError::NoRole { role: "forward speed" })?;
     let dq = coordinate_derivatives(system, &q)?;
-    // A parameter that is the nominal pitch moves as the pitch does.
-    let pitch =
-        roles.coordinate("pitch").and_then(|c| info.dependent_coordinates.iter().position(|&d| d == c));
-    let derived: Vec<usize> = info
-        .physics
-        .derived
-        .iter()
-        .filter(|d| d.derivation == kane_runtime::Derivation::NominalPitch)
-        .map(|d| d.parameter)
-        .collect();
-    // A rear-frame point the set gives in the benchmark frame moves with the pitch and `rr`.
-    let rr = crate::components::rear_wheel_radius(info);
-    let points: Vec<(usize, f64, f64, usize)> = info
-        .physics
-        .derived
-        .iter()
-        .filter(|d| matches!(d.derivation, kane_runtime::Derivation::BenchmarkPoint { .. }))
-        .filter(|d| system.set().get(&crate::params::key(info, d.parameter)).is_none())
-        .filter_map(|d| {
-            let (kx, kz, axis) = crate::params::point_keys(info, d.parameter)?;
-            Some((d.parameter, system.set().get(&kx)?, system.set().get(&kz)?, axis))
-        })
-        .collect();
-    let switches = info.physics.rules.iter().filter(|r| matches!(r.rule, kane_runtime::Rule::OneOf(_)));
-    let fixed: Vec<usize> = derived
-        .iter()
-        .copied()
-        .chain(points.iter().map(|pt| pt.0))
-        .chain(switches.map(|r| r.parameter))
-        .collect();
-    if !points.is_empty() && (rr.is_none() || pitch.is_none()) {
-        return Err(unavailable("a point is given in the benchmark frame, but the model has no pitch or rr"));
-    }
-    if !derived.is_empty() && pitch.is_none() {
-        return Err(unavailable("a parameter is the nominal pitch, which is not a dependent coordinate"));
-    }
+    let derived = Derived::of(system).map_err(|why| unavailable(why))?;
     let (mut qd, mut ud, mut pd) = (duals(&q), duals(&u), duals(p));
     let (mut ad, mut bd) = (vec![Dual::ZERO; n * n], vec![Dual::ZERO; n * nr]);
     let mut along = |direction: Direction| -> Result<(DMatrix<f64>, DMatrix<f64>), BicycleError> {
@@ -128,18 +93,7 @@ pub fn linear_derivatives(system: &System, v: f64) -> Result<LinearDerivatives, 
                 for (&i, d) in info.dependent_coordinates.iter().zip(&dq[k]) {
                     qd[i].eps = *d;
                 }
-                let dpitch = pitch.map_or(0.0, |i| dq[k][i]);
-                for &j in &derived {
-                    pd[j].eps = dpitch;
-                }
-                if let Some(rr) = rr.filter(|_| !points.is_empty()) {
-                    let pitch = Dual::new(q[info.dependent_coordinates[pitch.expect("checked")]], dpitch);
-                    let rr = Dual::new(p[rr], if k == rr { 1.0 } else { 0.0 });
-                    for &(j, x, z, axis) in &points {
-                        let point = crate::params::rear_frame_point(rr, pitch, x.into(), z.into());
-                        pd[j].eps = point[if axis == 1 { 0 } else { 1 }].eps;
-                    }
-                }
+                derived.move_with(k, &q, p, &dq[k], &mut pd);
                 // The forward rate is v / (c p): at a fixed speed it moves with its parameter.
                 if k == forward.parameter {
                     ud[forward.speed].eps = -u[forward.speed] / p[k];
@@ -156,7 +110,7 @@ pub fn linear_derivatives(system: &System, v: f64) -> Result<LinearDerivatives, 
     };
     let (mut da_dp, mut db_dp) = (Vec::with_capacity(info.np()), Vec::with_capacity(info.np()));
     for k in 0..info.np() {
-        if fixed.contains(&k) {
+        if derived.fixed.contains(&k) {
             da_dp.push(DMatrix::zeros(n, n));
             db_dp.push(DMatrix::zeros(n, nr));
             continue;
@@ -167,7 +121,86 @@ pub fn linear_derivatives(system: &System, v: f64) -> Result<LinearDerivatives, 
     }
     let (da_dv, _) = along(Direction::Speed)?;
     let matrix = |x: &[f64], rows, columns| DMatrix::from_row_slice(rows, columns, x);
-    Ok(LinearDerivatives { speed: v, a: matrix(&a, n, n), b: matrix(&b, n, nr), da_dp, db_dp, da_dv, fixed })
+    Ok(LinearDerivatives {
+        speed: v,
+        a: matrix(&a, n, n),
+        b: matrix(&b, n, nr),
+        da_dp,
+        db_dp,
+        da_dv,
+        fixed: derived.fixed,
+    })
+}
+
+/// The parameters that are not free: those a set derives from others, which move with them, and
+/// the switches.
+struct Derived {
+    /// The pitch's index among the coordinates and among the dependent ones.
+    pitch: Option<(usize, usize)>,
+    /// The parameters that are the nominal pitch (a rider's `lam`).
+    pitch_parameters: Vec<usize>,
+    /// The rear wheel radius's index.
+    rr: Option<usize>,
+    /// Rear-frame points the set gives in the benchmark frame: `(parameter, x, z, axis)`.
+    points: Vec<(usize, f64, f64, usize)>,
+    /// All of them and the switches (`bfr01`), whose own derivatives are left zero.
+    fixed: Vec<usize>,
+}
+
+impl Derived {
+    fn of(system: &System) -> Result<Derived, &'static str> {
+        let info = system.info();
+        let pitch = info
+            .roles
+            .coordinate("pitch")
+            .and_then(|c| Some((c, info.dependent_coordinates.iter().position(|&d| d == c)?)));
+        let derived = info.physics.derived.iter();
+        let pitch_parameters: Vec<usize> = derived
+            .clone()
+            .filter(|d| d.derivation == kane_runtime::Derivation::NominalPitch)
+            .map(|d| d.parameter)
+            .collect();
+        let points: Vec<(usize, f64, f64, usize)> = derived
+            .filter(|d| matches!(d.derivation, kane_runtime::Derivation::BenchmarkPoint { .. }))
+            .filter(|d| system.set().get(&crate::params::key(info, d.parameter)).is_none())
+            .filter_map(|d| {
+                let (kx, kz, axis) = crate::params::point_keys(info, d.parameter)?;
+                Some((d.parameter, system.set().get(&kx)?, system.set().get(&kz)?, axis))
+            })
+            .collect();
+        let rr = crate::components::rear_wheel_radius(info);
+        if pitch.is_none() && !(pitch_parameters.is_empty() && points.is_empty()) {
+            return Err("a parameter moves with the nominal pitch, which is not a dependent coordinate");
+        }
+        if rr.is_none() && !points.is_empty() {
+            return Err("a point is given in the benchmark frame, but the model has no rear wheel radius");
+        }
+        let switches = info.physics.rules.iter().filter(|r| matches!(r.rule, kane_runtime::Rule::OneOf(_)));
+        let fixed = pitch_parameters
+            .iter()
+            .copied()
+            .chain(points.iter().map(|pt| pt.0))
+            .chain(switches.map(|r| r.parameter))
+            .collect();
+        Ok(Derived { pitch, pitch_parameters, rr, points, fixed })
+    }
+
+    /// Seeds the derived parameters' derivatives along parameter `k` (`dq`: the dependent
+    /// coordinates' along it), at the configuration `q` and parameters `p`.
+    fn move_with(&self, k: usize, q: &[f64], p: &[f64], dq: &[f64], pd: &mut [Dual]) {
+        let Some((c, i)) = self.pitch else { return };
+        for &j in &self.pitch_parameters {
+            pd[j].eps = dq[i];
+        }
+        if let Some(rr) = self.rr.filter(|_| !self.points.is_empty()) {
+            let pitch = Dual::new(q[c], dq[i]);
+            let rr = Dual::new(p[rr], if k == rr { 1.0 } else { 0.0 });
+            for &(j, x, z, axis) in &self.points {
+                let point = crate::params::rear_frame_point(rr, pitch, x.into(), z.into());
+                pd[j].eps = point[if axis == 1 { 0 } else { 1 }].eps;
+            }
+        }
+    }
 }
 
 /// Constant dual numbers of `x`.
