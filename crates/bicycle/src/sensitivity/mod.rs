@@ -74,7 +74,7 @@ pub fn linear_derivatives(system: &System, v: f64) -> Result<LinearDerivatives, 
     }
     let forward = roles.forward_speed.ok_or(BicycleError::NoRole { role: "forward speed" })?;
     let dq = coordinate_derivatives(system, &q)?;
-    let derived = Derived::of(system).map_err(|why| unavailable(why))?;
+    let derived = Derived::of(system).map_err(&unavailable)?;
     let (mut qd, mut ud, mut pd) = (duals(&q), duals(&u), duals(p));
     let (mut ad, mut bd) = (vec![Dual::ZERO; n * n], vec![Dual::ZERO; n * nr]);
     let mut along = |direction: Direction| -> Result<(DMatrix<f64>, DMatrix<f64>), BicycleError> {
