@@ -91,5 +91,15 @@ fn parquet_holds_the_same_numbers_as_csv() {
         count += 1;
     }
     assert_eq!(count, 50);
+    // A Parquet run stopped after 20 rows resumes from its partial CSV: the same rows.
+    let lines: Vec<&str> = csv.lines().take(21).collect();
+    std::fs::write(dir.join("r.parquet.partial.csv"), lines.join("\n") + "\n").unwrap();
+    let report = run(&study, &dir.join("r.parquet"), true, &Silent).unwrap();
+    assert_eq!(report.resumed, 20);
+    let rows = |file: &str| -> Vec<String> {
+        let reader = SerializedFileReader::new(std::fs::File::open(dir.join(file)).unwrap()).unwrap();
+        reader.get_row_iter(None).unwrap().map(|r| r.unwrap().to_string()).collect()
+    };
+    assert_eq!(rows("r.parquet"), rows("t.parquet"));
     std::fs::remove_dir_all(dir).unwrap();
 }

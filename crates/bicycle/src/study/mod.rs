@@ -10,7 +10,7 @@ mod run;
 mod table;
 
 pub use run::{run, StudyRun};
-pub use table::{parse_csv_row, read_csv_rows, write_parquet, CsvWriter};
+pub use table::{parse_csv_row, read_csv_rows, CsvWriter, ParquetWriter};
 
 use crate::control;
 use crate::error::BicycleError;

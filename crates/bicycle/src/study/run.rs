@@ -1,8 +1,8 @@
 //! Running a study into a file, in chunks, so a run that stops loses at most the chunk in flight
 //! and `resume` carries on after the last row written.
 
-use super::table::{parse_csv_row, write_parquet, CsvWriter};
-use super::Study;
+use super::table::{parse_csv_row, CsvWriter, ParquetWriter};
+use super::{Study, Value};
 use crate::error::BicycleError;
 use crate::progress::Progress;
 use serde::Serialize;
@@ -26,8 +26,9 @@ pub struct StudyRun {
     pub columns: Vec<String>,
 }
 
-/// Runs `study` into `out` (`.csv`, or `.parquet` through a CSV of the finished rows beside it,
-/// `<out>.partial.csv`, removed when done); with `resume`, after the rows already there.
+/// Runs `study` into `out` (`.csv`, or `.parquet` with a CSV of the finished rows beside it,
+/// `<out>.partial.csv`, to resume from, removed when done); with `resume`, after the rows already
+/// there. The next chunk is computed while the last is written.
 pub fn run(
     study: &Study,
     out: &Path,
@@ -48,19 +49,50 @@ pub fn run(
     if resumed > study.len() {
         return Err(io(&csv, &format!("it holds {resumed} rows, more than the study's {}", study.len())));
     }
-    let mut start = resumed;
-    while start < study.len() {
-        let end = (start + CHUNK).min(study.len());
-        let rows = study.rows(start..end, &Offset { inner: progress, start, total: study.len() });
-        writer.append(&rows).map_err(|e| io(&csv, &e))?;
-        start = end;
+    let failed_in =
+        |rows: &[Vec<Value>]| rows.iter().filter(|r| !matches!(r.last(), Some(Value::Missing))).count();
+    let mut failed = 0;
+    let mut table = if parquet {
+        Some(ParquetWriter::create(out, study.columns()).map_err(|e| io(out, &e))?)
+    } else {
+        None
+    };
+    if resumed > 0 {
+        // The rows an earlier run wrote: their failures, and for Parquet the rows themselves.
+        let text = std::fs::read_to_string(&csv).map_err(|e| io(&csv, &e))?;
+        let lines: Vec<&str> = text.lines().skip(1).collect();
+        for chunk in lines.chunks(CHUNK) {
+            let rows: Vec<Vec<Value>> = chunk.iter().map(|l| parse_csv_row(l)).collect();
+            failed += failed_in(&rows);
+            if let Some(t) = table.as_mut() {
+                t.append(&rows).map_err(|e| io(out, &e))?;
+            }
+        }
     }
+    let starts: Vec<usize> = (resumed..study.len()).step_by(CHUNK).collect();
+    std::thread::scope(|scope| -> Result<(), BicycleError> {
+        let (send, receive) = std::sync::mpsc::sync_channel::<Vec<Vec<Value>>>(1);
+        scope.spawn(move || {
+            for &start in &starts {
+                let end = (start + CHUNK).min(study.len());
+                let rows = study.rows(start..end, &Offset { inner: progress, start, total: study.len() });
+                if send.send(rows).is_err() {
+                    break;
+                }
+            }
+        });
+        for rows in receive {
+            writer.append(&rows).map_err(|e| io(&csv, &e))?;
+            failed += failed_in(&rows);
+            if let Some(t) = table.as_mut() {
+                t.append(&rows).map_err(|e| io(out, &e))?;
+            }
+        }
+        Ok(())
+    })?;
     drop(writer);
-    let text = std::fs::read_to_string(&csv).map_err(|e| io(&csv, &e))?;
-    let rows: Vec<_> = text.lines().skip(1).map(parse_csv_row).collect();
-    let failed = rows.iter().filter(|r| !matches!(r.last(), Some(super::Value::Missing))).count();
-    if parquet {
-        write_parquet(out, study.columns(), &rows).map_err(|e| io(out, &e))?;
+    if let Some(t) = table {
+        t.finish().map_err(|e| io(out, &e))?;
         std::fs::remove_file(&csv).map_err(|e| io(&csv, &e))?;
     }
     Ok(StudyRun {

@@ -67,63 +67,87 @@ pub fn read_csv_rows(path: &Path, header: &str) -> std::io::Result<usize> {
     Ok(lines.count())
 }
 
-/// Writes `rows` under `columns` as a Parquet file: `row` an int64, `set` and `error` strings,
-/// every other column an optional double (a missing value a null).
-pub fn write_parquet(path: &Path, columns: &[String], rows: &[Vec<Value>]) -> Result<(), String> {
-    use parquet::basic::{LogicalType, Repetition, Type as Physical};
-    use parquet::data_type::{ByteArray, ByteArrayType, DoubleType, Int64Type};
-    use parquet::file::properties::WriterProperties;
-    use parquet::file::writer::SerializedFileWriter;
-    use parquet::schema::types::Type;
-    let text = |name: &str| name == "set" || name == "error";
-    let fields = columns
-        .iter()
-        .map(|name| {
-            let builder =
-                match name.as_str() {
+/// A Parquet file written a row group at a time: `row` an int64, `set` and `error` strings, every
+/// other column an optional double (a missing value a null).
+pub struct ParquetWriter {
+    writer: parquet::file::writer::SerializedFileWriter<std::fs::File>,
+    columns: Vec<String>,
+}
+
+impl ParquetWriter {
+    /// A new file at `path` with these columns.
+    pub fn create(path: &Path, columns: &[String]) -> Result<ParquetWriter, String> {
+        use parquet::basic::{LogicalType, Repetition, Type as Physical};
+        use parquet::file::properties::WriterProperties;
+        use parquet::schema::types::Type;
+        let fields = columns
+            .iter()
+            .map(|name| {
+                let builder = match name.as_str() {
                     "row" => Type::primitive_type_builder(name, Physical::INT64)
                         .with_repetition(Repetition::REQUIRED),
-                    n if text(n) => Type::primitive_type_builder(name, Physical::BYTE_ARRAY)
+                    n if is_text(n) => Type::primitive_type_builder(name, Physical::BYTE_ARRAY)
                         .with_repetition(Repetition::OPTIONAL)
                         .with_logical_type(Some(LogicalType::String)),
                     _ => Type::primitive_type_builder(name, Physical::DOUBLE)
                         .with_repetition(Repetition::OPTIONAL),
                 };
-            builder.build().map(Arc::new)
-        })
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| e.to_string())?;
-    let schema = Type::group_type_builder("study").with_fields(fields).build().map_err(|e| e.to_string())?;
-    let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
-    let props = Arc::new(WriterProperties::builder().build());
-    let mut writer = SerializedFileWriter::new(file, Arc::new(schema), props).map_err(|e| e.to_string())?;
-    let mut group = writer.next_row_group().map_err(|e| e.to_string())?;
-    let mut index = 0;
-    while let Some(mut column) = group.next_column().map_err(|e| e.to_string())? {
-        let name = &columns[index];
-        let cells = rows.iter().map(|r| &r[index]);
-        let levels: Vec<i16> = cells.clone().map(|v| i16::from(!matches!(v, Value::Missing))).collect();
-        let result = if name == "row" {
-            let values: Vec<i64> =
-                cells.map(|v| if let Value::Number(x) = v { *x as i64 } else { 0 }).collect();
-            column.typed::<Int64Type>().write_batch(&values, None, None)
-        } else if text(name) {
-            let values: Vec<ByteArray> = cells
-                .filter_map(|v| if let Value::Text(t) = v { Some(t.as_str().into()) } else { None })
-                .collect();
-            column.typed::<ByteArrayType>().write_batch(&values, Some(&levels), None)
-        } else {
-            let values: Vec<f64> =
-                cells.filter_map(|v| if let Value::Number(x) = v { Some(*x) } else { None }).collect();
-            column.typed::<DoubleType>().write_batch(&values, Some(&levels), None)
-        };
-        result.map_err(|e| e.to_string())?;
-        column.close().map_err(|e| e.to_string())?;
-        index += 1;
+                builder.build().map(Arc::new)
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| e.to_string())?;
+        let schema =
+            Type::group_type_builder("study").with_fields(fields).build().map_err(|e| e.to_string())?;
+        let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
+        let props = Arc::new(WriterProperties::builder().build());
+        let writer = parquet::file::writer::SerializedFileWriter::new(file, Arc::new(schema), props)
+            .map_err(|e| e.to_string())?;
+        Ok(ParquetWriter { writer, columns: columns.to_vec() })
     }
-    group.close().map_err(|e| e.to_string())?;
-    writer.close().map_err(|e| e.to_string())?;
-    Ok(())
+
+    /// Writes `rows` as one row group.
+    pub fn append(&mut self, rows: &[Vec<Value>]) -> Result<(), String> {
+        use parquet::data_type::{ByteArray, ByteArrayType, DoubleType, Int64Type};
+        if rows.is_empty() {
+            return Ok(());
+        }
+        let mut group = self.writer.next_row_group().map_err(|e| e.to_string())?;
+        let mut index = 0;
+        while let Some(mut column) = group.next_column().map_err(|e| e.to_string())? {
+            let name = &self.columns[index];
+            let cells = rows.iter().map(|r| &r[index]);
+            let levels: Vec<i16> = cells.clone().map(|v| i16::from(!matches!(v, Value::Missing))).collect();
+            let result = if name == "row" {
+                let values: Vec<i64> =
+                    cells.map(|v| if let Value::Number(x) = v { *x as i64 } else { 0 }).collect();
+                column.typed::<Int64Type>().write_batch(&values, None, None)
+            } else if is_text(name) {
+                let values: Vec<ByteArray> = cells
+                    .filter_map(|v| if let Value::Text(t) = v { Some(t.as_str().into()) } else { None })
+                    .collect();
+                column.typed::<ByteArrayType>().write_batch(&values, Some(&levels), None)
+            } else {
+                let values: Vec<f64> =
+                    cells.filter_map(|v| if let Value::Number(x) = v { Some(*x) } else { None }).collect();
+                column.typed::<DoubleType>().write_batch(&values, Some(&levels), None)
+            };
+            result.map_err(|e| e.to_string())?;
+            column.close().map_err(|e| e.to_string())?;
+            index += 1;
+        }
+        group.close().map_err(|e| e.to_string())?;
+        Ok(())
+    }
+
+    /// Writes the footer.
+    pub fn finish(self) -> Result<(), String> {
+        self.writer.close().map(|_| ()).map_err(|e| e.to_string())
+    }
+}
+
+/// The columns written as strings.
+fn is_text(name: &str) -> bool {
+    name == "set" || name == "error"
 }
 
 /// One line of a study's CSV back as cells (the inverse of the writer: a quoted cell is text, an
