@@ -165,6 +165,12 @@ fn every_command_on_every_model_and_set() {
             }
         }
 
+        // Every eigenvalue's sensitivities at a speed: each free parameter once, ranked.
+        let sensitivity = json(&with(&["sensitivity", "--speed", "4"], &common));
+        check_no_null(&sensitivity, "sensitivity", &["sensitivity.parameters[].elasticity[]"]);
+        assert!(len(&sensitivity["quantities"]) >= n / 2, "{model} {set}");
+        assert!(len(&sensitivity["parameters"]) <= info.np(), "{model} {set}");
+
         let input = lin["inputs"][0].as_str().unwrap().to_string();
         for kind in ["impulse", "step"] {
             let args = with(
