@@ -462,6 +462,9 @@ enum Command {
         /// Highest speed searched for critical speeds (m/s).
         #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
         max_speed: f64,
+        /// The bicycle's parameters in benchmark form (w, c, lam, rF, mB, ...), not Moore's.
+        #[arg(long)]
+        benchmark: bool,
         /// Also draw the elasticities as tornado plots into this file (.svg or .png).
         #[arg(long, value_name = "FILE.svg|FILE.png")]
         plot: Option<PathBuf>,
@@ -660,8 +663,8 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
             let study = bicycle::study::Study::new(spec)?;
             emit(&bicycle::study::run(&study, &out, resume, bar)?, common.format.into())
         }
-        Command::Sensitivity { common, speed, max_speed, plot } => {
-            let report = commands::sensitivity(&common.system()?, speed, max_speed)?;
+        Command::Sensitivity { common, speed, max_speed, benchmark, plot } => {
+            let report = commands::sensitivity(&common.system()?, speed, max_speed, benchmark)?;
             emit_plotted(&report, plot.as_deref(), common.format.into())
         }
         Command::CriticalSpeeds { common, max_speed, samples } => emit(

@@ -627,16 +627,18 @@ impl System {
     ///     One per free parameter, most influential (largest elasticity) first: `{"name", "value",
     ///     "unit", "derivative": {quantity: dy/dp}, "elasticity": {quantity: e}}`, the quantities
     ///     named `weave speed`, `capsize speed`, `bifurcation speed`, or `re weave (3)`, `im weave
-    ///     (3)`, ... (an elasticity `None` where the quantity is zero).
-    #[pyo3(signature = (speed = None, max_speed = 10.0))]
+    ///     (3)`, ... (an elasticity `None` where the quantity is zero). With `benchmark`, the bicycle's
+    ///     parameters in benchmark form (`w`, `c`, `lam`, `rF`, ...).
+    #[pyo3(signature = (speed = None, max_speed = 10.0, benchmark = false))]
     fn sensitivity<'py>(
         &self,
         py: Python<'py>,
         speed: Option<f64>,
         max_speed: f64,
+        benchmark: bool,
     ) -> PyResult<Bound<'py, pyo3::types::PyList>> {
         let report = detached(py, || {
-            bicycle::commands::sensitivity(self.system(), speed, max_speed).map_err(sentence)
+            bicycle::commands::sensitivity(self.system(), speed, max_speed, benchmark).map_err(sentence)
         })?;
         let rows = pyo3::types::PyList::empty(py);
         for p in &report.parameters {

@@ -57,34 +57,46 @@ pub struct SensitivityReport {
 /// `sensitivity`: of the critical speeds up to `max_speed` (`speed` `None`), or of every eigenvalue
 /// at `speed` (the real part, and the imaginary part of an oscillatory one, modes named as `eig`
 /// names them).
+///
+/// With `benchmark`, the bicycle's parameters are the benchmark ones (`w`, `c`, `lam`, `rF`, ...:
+/// the derivatives carried through the exact Jacobian of the conversion to Moore form), the model's
+/// others as they are.
 pub fn sensitivity(
     system: &System,
     speed: Option<f64>,
     max_speed: f64,
+    benchmark: bool,
 ) -> Result<SensitivityReport, BicycleError> {
     let (quantities, gradients, fixed) = match speed {
         None => critical(system, max_speed)?,
         Some(v) => eigenvalues(system, v)?,
     };
     let info = system.info();
-    let mut parameters: Vec<ParameterSensitivity> = (0..info.np())
+    // Each parameter: name, value, unit, and its gradient per quantity.
+    let mut free: Vec<Gradient> = (0..info.np())
         .filter(|k| !fixed.contains(k))
         .map(|k| {
-            let p = system.p()[k];
-            let derivative: Vec<f64> = gradients.iter().map(|g| g[k]).collect();
+            let var = &info.parameters[k];
+            (
+                var.name.to_string(),
+                system.p()[k],
+                var.unit.to_string(),
+                gradients.iter().map(|g| g[k]).collect(),
+            )
+        })
+        .collect();
+    if benchmark {
+        free = in_benchmark_form(system, free)?;
+    }
+    let mut parameters: Vec<ParameterSensitivity> = free
+        .into_iter()
+        .map(|(name, p, unit, derivative)| {
             let elasticity = derivative
                 .iter()
                 .zip(&quantities)
                 .map(|(d, q)| (q.value != 0.0).then(|| p * d / q.value))
                 .collect();
-            let var = &info.parameters[k];
-            ParameterSensitivity {
-                name: var.name.into(),
-                value: p,
-                unit: var.unit.into(),
-                derivative,
-                elasticity,
-            }
+            ParameterSensitivity { name, value: p, unit, derivative, elasticity }
         })
         .collect();
     let largest =
@@ -98,6 +110,62 @@ pub fn sensitivity(
         quantities,
         parameters,
     })
+}
+
+/// A parameter's name, value and unit, and its gradient per quantity.
+type Gradient = (String, f64, String, Vec<f64>);
+
+/// The unit of a benchmark quantity.
+fn benchmark_unit(name: &str) -> &'static str {
+    match name {
+        "lam" => "rad",
+        "g" => "m/s^2",
+        n if n.starts_with('I') => "kg m^2",
+        n if n.starts_with('m') => "kg",
+        _ => "m",
+    }
+}
+
+/// `free`'s Whipple (Moore) parameters replaced by the benchmark ones: `dy/db_j = sum_k dy/dp_k
+/// dp_k/db_j`, the conversion's Jacobian `dp_k/db_j` exact (the conversion in `Uncertain`
+/// arithmetic from a unit variable per benchmark value).
+fn in_benchmark_form(system: &System, free: Vec<Gradient>) -> Result<Vec<Gradient>, BicycleError> {
+    use crate::params::{Uncertain, BENCHMARK_NAMES, MOORE_NAMES};
+    let b = crate::params::moore_to_benchmark(system.set())
+        .ok_or(BicycleError::NoRole { role: "benchmark bicycle" })?;
+    let variables: Vec<Uncertain> = b.values().iter().map(|&x| Uncertain::variable(x, 1.0)).collect();
+    let ids: Vec<u64> = variables.iter().map(|u| u.terms()[0].0).collect();
+    let mut moore = Vec::new();
+    crate::params::convert(
+        |name| BENCHMARK_NAMES.iter().position(|n| *n == name).map(|i| variables[i].clone()),
+        |name, value| moore.push((name.to_string(), value)),
+    );
+    let width = free.first().map_or(0, |f| f.3.len());
+    let mut benchmark: Vec<Vec<f64>> = vec![vec![0.0; width]; BENCHMARK_NAMES.len()];
+    let mut others = Vec::new();
+    for (name, value, unit, gradient) in free {
+        let converted = moore.iter().find(|(m, _)| *m == name && MOORE_NAMES.contains(&m.as_str()));
+        let Some((_, u)) = converted else {
+            others.push((name, value, unit, gradient));
+            continue;
+        };
+        for &(id, dp_db) in u.terms() {
+            let j = ids.iter().position(|&i| i == id).expect("a benchmark variable");
+            for (out, g) in benchmark[j].iter_mut().zip(&gradient) {
+                *out += g * dp_db;
+            }
+        }
+    }
+    let mut out: Vec<Gradient> = BENCHMARK_NAMES
+        .iter()
+        .zip(b.values())
+        .zip(benchmark)
+        .map(|((name, value), gradient)| {
+            (name.to_string(), value, benchmark_unit(name).to_string(), gradient)
+        })
+        .collect();
+    out.extend(others);
+    Ok(out)
 }
 
 /// The results, their gradients over the model parameters, and the parameters that are not free.

@@ -231,7 +231,9 @@ class System:
     ) -> _CriticalSpeeds:
         """Weave, capsize and bifurcation speeds [m/s] on ``[0, max_speed]``, ``None`` where none;
         ``std`` where the parameters carry uncertainties, ``monte_carlo`` with ``samples``."""
-    def sensitivity(self, speed: Optional[float] = None, max_speed: float = 10.0) -> list[_Sensitivity]:
+    def sensitivity(
+        self, speed: Optional[float] = None, max_speed: float = 10.0, benchmark: bool = False
+    ) -> list[_Sensitivity]:
         """Each free parameter's derivatives and elasticities of the critical speeds (or of the
         eigenvalues at ``speed``), most influential first."""
     def control(
