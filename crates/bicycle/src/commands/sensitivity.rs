@@ -115,17 +115,6 @@ pub fn sensitivity(
 /// A parameter's name, value and unit, and its gradient per quantity.
 type Gradient = (String, f64, String, Vec<f64>);
 
-/// The unit of a benchmark quantity.
-fn benchmark_unit(name: &str) -> &'static str {
-    match name {
-        "lam" => "rad",
-        "g" => "m/s^2",
-        n if n.starts_with('I') => "kg m^2",
-        n if n.starts_with('m') => "kg",
-        _ => "m",
-    }
-}
-
 /// `free`'s Whipple (Moore) parameters replaced by the benchmark ones: `dy/db_j = sum_k dy/dp_k
 /// dp_k/db_j`, the conversion's Jacobian `dp_k/db_j` exact (the conversion in `Uncertain`
 /// arithmetic from a unit variable per benchmark value).
@@ -161,7 +150,7 @@ fn in_benchmark_form(system: &System, free: Vec<Gradient>) -> Result<Vec<Gradien
         .zip(b.values())
         .zip(benchmark)
         .map(|((name, value), gradient)| {
-            (name.to_string(), value, benchmark_unit(name).to_string(), gradient)
+            (name.to_string(), value, crate::params::benchmark_unit(name).to_string(), gradient)
         })
         .collect();
     out.extend(others);

@@ -302,6 +302,17 @@ pub fn rear_frame_point<T: Real>(rr: T, pitch: T, x: T, z: T) -> [T; 2] {
     ]
 }
 
+/// The unit of a benchmark quantity (one of [`BENCHMARK_NAMES`]).
+pub fn benchmark_unit(name: &str) -> &'static str {
+    match name {
+        "lam" => "rad",
+        "g" => "m/s^2",
+        n if n.starts_with('I') => "kg m^2",
+        n if n.starts_with('m') => "kg",
+        _ => "m",
+    }
+}
+
 /// The arithmetic the conversion to Moore form needs: plain numbers, and numbers with their
 /// uncertainties (`Uncertain`), so both go through the same formulas.
 pub trait Real:
