@@ -30,9 +30,12 @@ def test_measured_values_carry_their_uncertainties():
     # BicycleParameters 1.5.2: rR = 0.340958858855+/-0.000122426879301 (BrowserBenchmark.txt).
     assert math.isclose(std["rr"], 0.000122426879301, rel_tol=1e-9)
     assert bk.parameter_std("benchmark") == {}
-    # A seated rider adds none; the front frame keeps the bicycle's.
-    seated = bk.parameter_std("browser+jason")
-    assert seated["rf"] == bk.parameter_std("browser")["rf"] and "mc" not in seated
+    # A seated rider adds none: the front frame keeps the bicycle's deviations, and the rear frame,
+    # the exact rider lumped into it, the bicycle frame's (its mass's deviation is the frame's).
+    seated, alone = bk.parameter_std("browser+jason"), bk.parameter_std("browser")
+    assert seated["rf"] == alone["rf"]
+    assert math.isclose(seated["mc"], alone["mc"], rel_tol=1e-12)
+    assert seated["ic11"] > 0
 
 
 def test_a_rider_file_seats_on_a_bicycle_file():
