@@ -416,6 +416,15 @@ enum Command {
         #[arg(long, value_name = "FILE.toml")]
         out: Option<PathBuf>,
     },
+    /// The web explorer: every model, bicycle and rider in the browser (prints its address).
+    Serve {
+        /// The port.
+        #[arg(long, default_value_t = 8000)]
+        port: u16,
+        /// The address to listen on (127.0.0.1, this machine only, unless told otherwise).
+        #[arg(long, default_value = "127.0.0.1")]
+        host: std::net::IpAddr,
+    },
     /// Many parameter sets, each analysed the same way, into one table (CSV or Parquet), on all
     /// cores, resumable: a grid (--vary, repeatable), samples (--samples of the set's uncertainties,
     /// --sample NAME=normal:MEAN:STD|uniform:LOW:HIGH), or a list of sets (--sets).
@@ -648,6 +657,11 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
                 bicycle::files::write_parameter_set(&report.set, &out)?;
             }
             emit(&report, common.format.into())
+        }
+        Command::Serve { port, host } => {
+            bicycle_serve::run(std::net::SocketAddr::new(host, port))
+                .map_err(|e| anyhow::anyhow!("the explorer cannot serve on {host}:{port}: {e}"))?;
+            Ok(())
         }
         Command::Study { common, vary, samples, seed, sample, sets, results, max_speed, out, resume } => {
             let design =

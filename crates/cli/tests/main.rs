@@ -10,4 +10,5 @@ mod every_command;
 mod fuzz;
 mod hostile;
 mod measured;
+mod serve;
 mod uncertainty;

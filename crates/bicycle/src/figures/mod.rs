@@ -14,6 +14,8 @@ mod gyro;
 mod lateral;
 mod phasors;
 
+pub use phasors::mode_shapes;
+
 use crate::chart::{Chart, ImageFormat};
 use crate::error::BicycleError;
 use crate::report::{Cell, Table};
@@ -43,9 +45,11 @@ pub struct FigureSpec {
 }
 
 /// A figure's chart and data.
-struct Drawn {
-    chart: Chart,
-    data: Table,
+pub struct Drawn {
+    /// The chart.
+    pub chart: Chart,
+    /// Its numbers, as a table.
+    pub data: Table,
 }
 
 /// One drawn figure.

@@ -141,7 +141,26 @@ const PHASOR_HEADER: [&str; 9] = [
 /// its components on the coordinates of the reduced model, phase fixed on the roll angle and
 /// scaled so the largest has length 1, the mode named as in every other plot.
 pub(super) fn phasor_figure(system: &System, v: f64) -> Result<Drawn, BicycleError> {
-    let sweep = sweep_at(system, v)?;
+    phasors_of(system, &sweep_at(system, v)?)
+}
+
+/// [`phasor_figure`] at any speed `v` (the explorer's slider): the modes named along a sweep from
+/// 0 to 10 m/s (or to `v`, if faster) with `v` among its speeds.
+pub fn mode_shapes(system: &System, v: f64) -> Result<Drawn, BicycleError> {
+    crate::checks::check_speed(v)?;
+    let mut values = linspace(0.0, v.abs().max(10.0), 101);
+    if !values.iter().any(|&s| (s - v).abs() < 1e-12) {
+        values.push(v);
+        values.sort_by(f64::total_cmp);
+    }
+    let k = state_index(system, 1.0, system.info().coordinates[system.role("roll")?].name)?;
+    let sweep = speed_sweep(system, &values, Vectors::Phase(Some(k)))?;
+    phasors_of(system, &one_step(sweep, v)?)
+}
+
+/// The phasor panels and table of a one-step sweep with eigenvectors.
+fn phasors_of(system: &System, sweep: &Sweep) -> Result<Drawn, BicycleError> {
+    let sweep = sweep.clone();
     let mut panels = Vec::new();
     let mut data = Table::new(&PHASOR_HEADER);
     for (mode, z) in sweep.eigenvalues[0].iter().enumerate() {

@@ -121,18 +121,23 @@ impl BicycleGeometry {
         }
         let text = crate::limits::read_file(Path::new(name_or_file))
             .map_err(|e| ParamError::Read { file: clip(name_or_file), reason: e.to_string() })?;
-        let path = Path::new(name_or_file);
-        let stem =
-            path.file_stem().map_or_else(|| name_or_file.to_string(), |s| s.to_string_lossy().into_owned());
+        BicycleGeometry::from_text(&text, name_or_file)
+    }
+
+    /// A bicycle from a file's text, `file` its name (in errors, and its stem the bicycle's name):
+    /// TOML by a `.toml` name, else a raw measurement file or a benchmark file by what it holds.
+    /// Nothing is read from the file system (the explorer's uploads come this way).
+    pub fn from_text(text: &str, file: &str) -> Result<BicycleGeometry, ParamError> {
+        let path = Path::new(file);
+        let stem = path.file_stem().map_or_else(|| file.to_string(), |s| s.to_string_lossy().into_owned());
         if path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("toml")) {
-            BicycleGeometry::from_toml(&text, name_or_file)
-        } else if is_raw_measurement_text(&text) {
+            BicycleGeometry::from_toml(text, file)
+        } else if is_raw_measurement_text(text) {
             let name = stem.strip_suffix("Measured").unwrap_or(&stem).to_string();
-            BicycleGeometry::from_measured_text(&text, name_or_file, &name, name_or_file)
+            BicycleGeometry::from_measured_text(text, file, &name, file)
         } else {
-            let benchmark = parse_benchmark_text(&text, name_or_file)?;
-            let sources =
-                vec![("benchmark".to_string(), format!("BicycleParameters benchmark file {name_or_file}"))];
+            let benchmark = parse_benchmark_text(text, file)?;
+            let sources = vec![("benchmark".to_string(), format!("BicycleParameters benchmark file {file}"))];
             Ok(BicycleGeometry { name: stem, seat: None, benchmark, measured: None, sources })
         }
     }

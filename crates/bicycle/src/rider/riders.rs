@@ -153,6 +153,18 @@ impl Rider {
         })
     }
 
+    /// A rider from the text of a measurement file alone (`file` names it, and its stem the rider),
+    /// seated with the default hunch. Nothing is read from the file system.
+    pub fn from_measurement_text(text: &str, file: &str) -> Result<Rider, RiderError> {
+        Ok(Rider {
+            name: stem(Path::new(file)),
+            measurements: Measurements::parse(text, file)?,
+            configuration: Configuration::zero(),
+            hunch: Hunch::Default,
+            options: Options::default(),
+        })
+    }
+
     /// A rider from a measurement file and a configuration file, named after the measurement file.
     pub fn from_files(
         measurements: impl AsRef<Path>,

@@ -1,0 +1,368 @@
+//! What the page asks for and what it is shown: a request names a model, a parameter set (built in
+//! or uploaded), a rider, edits and the speeds; the view holds the parameters, the critical speeds,
+//! the eigenvalues and every plot, computed by the same library and checks as the command line.
+
+use bicycle::chart::{Chart, ImageFormat};
+use bicycle::commands;
+use bicycle::modes::{self, Vectors};
+use bicycle::params::{BicycleGeometry, ParameterSet, BUILTIN_NAMES};
+use bicycle::rider::{Rider, Seating, BUILTIN_BICYCLES, BUILTIN_RIDERS};
+use bicycle::System;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// The largest upload (a parameter, measurement or rider file): 1 MiB, as the command line reads.
+pub const MAX_UPLOAD: usize = 1 << 20;
+/// Most speeds in the eigenvalue sweep.
+pub const MAX_SPEEDS: usize = 2001;
+
+/// A file the page uploaded: its name (for messages and the bicycle's name) and its text.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+pub struct Upload {
+    /// The file's name.
+    pub name: String,
+    /// Its text.
+    pub text: String,
+}
+
+/// What the page shows, as it asks for it.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(default)]
+pub struct Request {
+    /// The catalogue model.
+    pub model: String,
+    /// A built-in set, bicycle or `BICYCLE+RIDER` pair (never a file of the server's).
+    pub params: String,
+    /// An uploaded parameter or measurement file, used instead of `params`.
+    pub bicycle_file: Option<Upload>,
+    /// A built-in rider seated on the bicycle.
+    pub rider: Option<String>,
+    /// An uploaded Yeadon measurement file, seated on the bicycle (instead of `rider`).
+    pub rider_file: Option<Upload>,
+    /// Parameter edits by name (the model's or the set's keys).
+    pub set: BTreeMap<String, f64>,
+    /// The eigenvalue sweep: first speed, last speed, how many [m/s].
+    pub speeds: (f64, f64, usize),
+    /// The speed of the mode shapes [m/s].
+    pub speed: f64,
+    /// The eigenvalue plot's vertical range, where fixed.
+    pub y_range: Option<(f64, f64)>,
+}
+
+impl Default for Request {
+    fn default() -> Request {
+        Request {
+            model: "whipple".into(),
+            params: "benchmark".into(),
+            bicycle_file: None,
+            rider: None,
+            rider_file: None,
+            set: BTreeMap::new(),
+            speeds: (0.0, 10.0, 201),
+            speed: 5.0,
+            y_range: None,
+        }
+    }
+}
+
+/// A bad request: the sentence, and the field it is about (so the page shows it there).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Refusal {
+    /// The one sentence, as the command line prints it.
+    pub error: String,
+    /// `model`, `params`, `bicycle_file`, `rider`, `rider_file`, `set.NAME`, `speeds`, `speed`.
+    pub field: String,
+}
+
+fn refuse(field: &str, error: impl std::fmt::Display) -> Refusal {
+    Refusal { error: error.to_string(), field: field.to_string() }
+}
+
+/// One parameter as the page edits it.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Parameter {
+    /// The model's name (`rf`, `mg_gyro`).
+    pub name: String,
+    /// Its value, at full precision.
+    pub value: f64,
+    /// Its unit.
+    pub unit: String,
+    /// What it is.
+    pub doc: String,
+    /// The body it belongs to (its mass or inertia), or its component's geometry.
+    pub group: String,
+    /// Its standard deviation, where the set has one.
+    pub std: Option<f64>,
+}
+
+/// Everything the page draws.
+#[derive(Clone, Debug, Serialize)]
+pub struct View {
+    /// The model.
+    pub model: String,
+    /// The set's name.
+    pub set: String,
+    /// The parameters, grouped by body.
+    pub parameters: Vec<Parameter>,
+    /// The critical speeds (with their uncertainties where the set has them).
+    pub critical: commands::CriticalSpeedsReport,
+    /// The sweep's speeds.
+    pub speeds: Vec<f64>,
+    /// The modes' names.
+    pub modes: Vec<String>,
+    /// `eigenvalues[step][mode]` as `[re, im]`.
+    pub eigenvalues: Vec<Vec<[f64; 2]>>,
+    /// The plots as SVG: `eig`, `locus`, `modes`, `side`.
+    pub plots: BTreeMap<String, String>,
+    /// What is odd about the set, one sentence each.
+    pub warnings: Vec<String>,
+}
+
+/// The plots a view draws.
+pub const PLOTS: [&str; 4] = ["eig", "locus", "modes", "side"];
+
+/// The system a request names, checked as the command line checks it; uploads never touch the file
+/// system, and `params` may only name built-in sets, bicycles and riders.
+pub fn system(r: &Request) -> Result<System, Refusal> {
+    bicycle::system::lookup(&r.model).map_err(|e| refuse("model", e))?;
+    for upload in [&r.bicycle_file, &r.rider_file].into_iter().flatten() {
+        if upload.text.len() > MAX_UPLOAD {
+            let field = if r.rider_file.as_ref() == Some(upload) { "rider_file" } else { "bicycle_file" };
+            return Err(refuse(
+                field,
+                format!("file `{}` is larger than 1 MiB", bicycle::limits::clip(&upload.name)),
+            ));
+        }
+    }
+    let overrides: Vec<(String, f64)> = r.set.iter().map(|(k, v)| (k.clone(), *v)).collect();
+    let rider = match (&r.rider_file, &r.rider) {
+        (Some(file), _) => Some(RiderChoice::Uploaded(Box::new(
+            Rider::from_measurement_text(&file.text, &file.name).map_err(|e| refuse("rider_file", e))?,
+        ))),
+        (None, Some(name)) if !name.is_empty() => {
+            if !BUILTIN_RIDERS.contains(&name.as_str()) {
+                let known = BUILTIN_RIDERS.join(", ");
+                return Err(refuse(
+                    "rider",
+                    format!("`{}` is not a built-in rider ({known})", bicycle::limits::clip(name)),
+                ));
+            }
+            Some(RiderChoice::Builtin(name.clone()))
+        }
+        _ => None,
+    };
+    let set = match (&r.bicycle_file, rider) {
+        (Some(file), rider) => uploaded_set(r, file, rider)?,
+        (None, Some(rider)) => {
+            let bicycle = r.params.as_str();
+            if !BUILTIN_BICYCLES.contains(&bicycle) {
+                return Err(refuse(
+                    "rider",
+                    format!(
+                        "a rider sits on a bicycle: `{}` is not one of the built-in bicycles ({})",
+                        bicycle::limits::clip(bicycle),
+                        BUILTIN_BICYCLES.join(", ")
+                    ),
+                ));
+            }
+            let geometry = BicycleGeometry::builtin(bicycle).map_err(|e| refuse("params", e))?;
+            seated(r, &geometry, rider)?
+        }
+        (None, None) => {
+            check_builtin(&r.params)?;
+            let model = bicycle::system::lookup(&r.model).map_err(|e| refuse("model", e))?;
+            bicycle::system::load_parameters(&r.params, Some(model.info()))
+                .map_err(|e| refuse("params", e))?
+        }
+    };
+    System::from_set(&r.model, set, &overrides).map_err(|e| {
+        let text = e.to_string();
+        // An edit's problem is shown beside that edit.
+        let named = |k: &String| text.contains(&format!("`{k}`")) || text.contains(&format!("`{k} "));
+        let field = r.set.keys().find(|k| named(k)).map_or("params".to_string(), |k| format!("set.{k}"));
+        Refusal { error: text, field }
+    })
+}
+
+/// A rider as the request gives it: built in (found with its configuration for the bicycle) or
+/// uploaded.
+enum RiderChoice {
+    Builtin(String),
+    Uploaded(Box<Rider>),
+}
+
+/// `params` must name built-in things only (a file name would read the server's files).
+fn check_builtin(params: &str) -> Result<(), Refusal> {
+    for part in params.split('+') {
+        let name = part.split('@').next().unwrap_or_default();
+        let known = BUILTIN_NAMES.contains(&name)
+            || BUILTIN_BICYCLES.contains(&name)
+            || BUILTIN_RIDERS.contains(&name);
+        if !known {
+            return Err(refuse(
+                "params",
+                format!(
+                    "`{}` is not a built-in set, bicycle or rider (upload a file instead): the sets are {}; the bicycles {}",
+                    bicycle::limits::clip(name),
+                    BUILTIN_NAMES.join(", "),
+                    BUILTIN_BICYCLES.join(", ")
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The set of an uploaded file: a Moore TOML set as it is, else a bicycle (raw measurements, a
+/// benchmark file, a TOML bicycle), with the rider seated on it where one is chosen.
+fn uploaded_set(r: &Request, file: &Upload, rider: Option<RiderChoice>) -> Result<ParameterSet, Refusal> {
+    let toml = file.name.to_ascii_lowercase().ends_with(".toml");
+    if toml && rider.is_none() {
+        if let Ok(set) = ParameterSet::from_toml(&file.text, &file.name) {
+            return Ok(set);
+        }
+    }
+    let geometry =
+        BicycleGeometry::from_text(&file.text, &file.name).map_err(|e| refuse("bicycle_file", e))?;
+    match rider {
+        Some(rider) => seated(r, &geometry, rider),
+        None => Ok(geometry.moore_set()),
+    }
+}
+
+/// `rider` seated on `geometry` for the request's model.
+fn seated(r: &Request, geometry: &BicycleGeometry, rider: RiderChoice) -> Result<ParameterSet, Refusal> {
+    let model = bicycle::system::lookup(&r.model).map_err(|e| refuse("model", e))?;
+    let (rider, field) = match rider {
+        RiderChoice::Builtin(name) => {
+            (Rider::builtin_for(&name, Some(&geometry.name)).map_err(|e| refuse("rider", e))?, "rider")
+        }
+        RiderChoice::Uploaded(rider) => (*rider, "rider_file"),
+    };
+    let name = format!("{}+{}", geometry.name, rider.name);
+    bicycle::components::seated_set_with(
+        geometry,
+        &rider,
+        model.info().components,
+        &Seating::default(),
+        &name,
+    )
+    .map_err(|e| refuse(field, e))
+}
+
+/// The view of a request: everything the page draws.
+pub fn view(r: &Request) -> Result<View, Refusal> {
+    let system = system(r)?;
+    let speeds = sweep_speeds(r)?;
+    let sweep = modes::speed_sweep(&system, &speeds, Vectors::None).map_err(|e| refuse("speeds", e))?;
+    let max = speeds.iter().fold(10.0f64, |m, v| m.max(v.abs()));
+    let critical = commands::critical_speeds(
+        &system,
+        max.min(bicycle::limits::MAX_SPEED),
+        None,
+        &bicycle::progress::Silent,
+    )
+    .map_err(|e| refuse("params", e))?;
+    let mut plots = BTreeMap::new();
+    for kind in PLOTS {
+        plots.insert(kind.to_string(), chart(&system, &sweep, r, kind)?.to_svg());
+    }
+    let warnings = system.warnings();
+    Ok(View {
+        model: system.info().name.to_string(),
+        set: system.set().name.clone(),
+        parameters: parameters(&system),
+        critical,
+        speeds: sweep.values.clone(),
+        modes: sweep.names.clone(),
+        eigenvalues: sweep.eigenvalues.iter().map(|s| s.iter().map(|z| [z.re, z.im]).collect()).collect(),
+        plots,
+        warnings,
+    })
+}
+
+/// The sweep's speeds, within their limits.
+fn sweep_speeds(r: &Request) -> Result<Vec<f64>, Refusal> {
+    let (a, b, n) = r.speeds;
+    if !(2..=MAX_SPEEDS).contains(&n) {
+        return Err(refuse("speeds", format!("{n} speeds: a sweep has from 2 to {MAX_SPEEDS}")));
+    }
+    for v in [a, b] {
+        bicycle::checks::check_speed(v).map_err(|e| refuse("speeds", e))?;
+    }
+    if a >= b {
+        return Err(refuse("speeds", "the first speed must be below the last"));
+    }
+    Ok(modes::linspace(a, b, n))
+}
+
+/// One plot of the view as a chart: `eig` (eigenvalues against speed), `locus` (the root locus),
+/// `modes` (phasors at the request's speed), `side` (the bicycle from the side).
+pub fn chart(system: &System, sweep: &modes::Sweep, r: &Request, kind: &str) -> Result<Chart, Refusal> {
+    let title = format!("{} ({})", system.info().name, system.set().name);
+    Ok(match kind {
+        "eig" => {
+            bicycle::plots::sweep(sweep, &title, bicycle::chart::Axis::new("speed [m/s]"), r.y_range, "m/s")
+        }
+        "locus" => crate::side::root_locus(sweep, &title),
+        "modes" => bicycle::figures::mode_shapes(system, r.speed).map_err(|e| refuse("speed", e))?.chart,
+        "side" => crate::side::side_view(system).map_err(|e| refuse("params", e))?,
+        other => {
+            return Err(refuse(
+                "plot",
+                format!("there is no plot `{}` (plots: {})", bicycle::limits::clip(other), PLOTS.join(", ")),
+            ))
+        }
+    })
+}
+
+/// One plot of a request as an image file's bytes.
+pub fn image(r: &Request, kind: &str, format: ImageFormat) -> Result<Vec<u8>, Refusal> {
+    let system = system(r)?;
+    let sweep =
+        modes::speed_sweep(&system, &sweep_speeds(r)?, Vectors::None).map_err(|e| refuse("speeds", e))?;
+    chart(&system, &sweep, r, kind)?.image(format).map_err(|e| refuse("plot", e.0))
+}
+
+/// The edited set as Moore-form TOML.
+pub fn toml(r: &Request) -> Result<String, Refusal> {
+    let system = system(r)?;
+    let mut set = system.set().clone();
+    let info = system.info();
+    for k in 0..info.np() {
+        set.set(&bicycle::params::key(info, k), system.p()[k]);
+    }
+    Ok(set.to_toml())
+}
+
+/// Each model parameter with its unit, doc and body.
+fn parameters(system: &System) -> Vec<Parameter> {
+    let info = system.info();
+    let body = |k: usize| {
+        info.physics
+            .bodies
+            .iter()
+            .find(|b| b.mass == k || b.inertia.contains(&Some(k)))
+            .map(|b| b.name.to_string())
+    };
+    (0..info.np())
+        .map(|k| {
+            let v = &info.parameters[k];
+            let group = body(k).unwrap_or_else(|| {
+                if v.component.is_empty() {
+                    "geometry".to_string()
+                } else {
+                    format!("{} geometry", v.component)
+                }
+            });
+            Parameter {
+                name: v.name.to_string(),
+                value: system.p()[k],
+                unit: v.unit.to_string(),
+                doc: v.doc.to_string(),
+                group,
+                std: system.set().uncertainty(&bicycle::params::key(info, k)).map(|u| u.std_dev()),
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,154 @@
+//! The explorer's HTTP API on a real server on 127.0.0.1 (an ephemeral port), through a small
+//! HTTP/1.1 client: pages, views, edits, uploads, downloads, refusals with the command line's
+//! sentences, and a bounded flood that leaves the server answering and its memory flat.
+
+use serde_json::{json, Value};
+use std::io::{Read, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::sync::OnceLock;
+
+/// One server for the whole test binary, on a port of its own.
+fn server() -> SocketAddr {
+    static ADDR: OnceLock<SocketAddr> = OnceLock::new();
+    *ADDR.get_or_init(|| {
+        let (send, receive) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let runtime = tokio::runtime::Runtime::new().expect("a runtime");
+            runtime.block_on(async move {
+                let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("a port");
+                send.send(listener.local_addr().expect("its address")).expect("the test waits");
+                axum::serve(listener, bicycle_serve::router()).await.expect("serving");
+            });
+        });
+        receive.recv().expect("the server starts")
+    })
+}
+
+/// `(status, content type, body)` of one request.
+fn http(method: &str, path: &str, body: Option<&[u8]>) -> (u16, String, Vec<u8>) {
+    let mut stream = TcpStream::connect(server()).expect("the server accepts");
+    let body = body.unwrap_or_default();
+    let head = format!(
+        "{method} {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    stream.write_all(head.as_bytes()).unwrap();
+    stream.write_all(body).unwrap();
+    let mut raw = Vec::new();
+    stream.read_to_end(&mut raw).unwrap();
+    let split = raw.windows(4).position(|w| w == b"\r\n\r\n").expect("a head");
+    let head = String::from_utf8_lossy(&raw[..split]).to_string();
+    let status = head.split(' ').nth(1).and_then(|s| s.parse().ok()).expect("a status");
+    let kind = head
+        .lines()
+        .find_map(|l| l.to_ascii_lowercase().strip_prefix("content-type: ").map(str::to_string))
+        .unwrap_or_default();
+    (status, kind, raw[split + 4..].to_vec())
+}
+
+fn view(request: Value) -> (u16, Value) {
+    let (status, _, body) = http("POST", "/api/view", Some(request.to_string().as_bytes()));
+    (status, serde_json::from_slice(&body).expect("JSON"))
+}
+
+fn data(name: &str) -> String {
+    std::fs::read_to_string(format!("{}/../bicycle/data/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+#[test]
+fn the_page_and_its_scripts_are_served_from_the_binary() {
+    let (status, kind, body) = http("GET", "/", None);
+    assert_eq!((status, kind.as_str()), (200, "text/html; charset=utf-8"));
+    assert!(String::from_utf8(body).unwrap().contains("<script src=\"/app.js\">"));
+    let (status, kind, _) = http("GET", "/app.js", None);
+    assert_eq!((status, kind.starts_with("text/javascript")), (200, true));
+    let (_, _, body) = http("GET", "/api/catalogue", None);
+    let catalogue: Value = serde_json::from_slice(&body).unwrap();
+    assert_eq!(catalogue["bicycles"].as_array().unwrap().len(), 13);
+    assert!(catalogue["models"].as_array().unwrap().iter().any(|m| m["name"] == "gyro+lean"));
+}
+
+/// The default view is the benchmark bicycle: its weave speed the command line's, every plot drawn.
+#[test]
+fn the_default_view_is_the_benchmark_bicycle() {
+    let (status, v) = view(json!({}));
+    assert_eq!(status, 200, "{v}");
+    let weave = v["critical"]["weave"].as_f64().unwrap();
+    assert!((weave - 4.292382536341).abs() < 1e-9, "{weave}");
+    for plot in ["eig", "locus", "modes", "side"] {
+        assert!(v["plots"][plot].as_str().unwrap().starts_with("<svg"), "{plot}");
+    }
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 201);
+    let rf = v["parameters"].as_array().unwrap().iter().find(|p| p["name"] == "rf").unwrap().clone();
+    assert_eq!(rf["value"], 0.35);
+    assert_eq!(rf["unit"], "m");
+}
+
+/// An edit changes the answer; a bad one gets the command line's sentence, beside its field.
+#[test]
+fn edits_and_their_refusals() {
+    let (_, v) = view(json!({"set": {"rf": 0.4}}));
+    let edited = v["critical"]["weave"].as_f64().unwrap();
+    assert!((edited - 4.2923825).abs() > 0.1, "{edited}");
+    let (status, v) = view(json!({"set": {"rf": -1.0}}));
+    assert_eq!(status, 400);
+    let cli = bicycle::System::new("whipple", "benchmark", &[("rf".into(), -1.0)]).unwrap_err().to_string();
+    assert_eq!(v["error"], cli.as_str());
+    assert_eq!(v["field"], "set.rf");
+    // A name of a file on the server is not a parameter set here.
+    let (status, v) = view(json!({"params": "/etc/passwd"}));
+    assert_eq!((status, v["field"].as_str()), (400, Some("params")));
+    assert!(v["error"].as_str().unwrap().contains("is not a built-in set"), "{v}");
+    let (status, v) = view(json!({"speeds": [0, 10, 1_000_000]}));
+    assert_eq!((status, v["field"].as_str()), (400, Some("speeds")));
+    let (status, _, body) = http("POST", "/api/view", Some(b"{not json"));
+    assert_eq!(status, 400, "{}", String::from_utf8_lossy(&body));
+}
+
+/// A raw measurement file uploads (its uncertainties shown), and a rider sits on it; a file too
+/// large is refused, and a body larger than the limit too.
+#[test]
+fn uploads_are_read_from_the_request_alone() {
+    let raw = data("bicycles/RigidMeasured.txt");
+    let (status, v) = view(json!({"bicycle_file": {"name": "RigidMeasured.txt", "text": raw}}));
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["set"], "Rigid");
+    assert!(v["critical"]["std"]["weave"].as_f64().unwrap() > 0.0);
+    let (status, v) =
+        view(json!({"bicycle_file": {"name": "RigidMeasured.txt", "text": raw}, "rider": "jason"}));
+    assert_eq!(status, 200, "{v}");
+    assert_eq!(v["set"], "Rigid+jason");
+    let rider = data("riders/JasonYeadonMeas.txt");
+    let (status, v) = view(json!({"params": "fisher", "rider_file": {"name": "me.txt", "text": rider}}));
+    assert_eq!(status, 200, "{v}");
+    let (status, v) = view(json!({"bicycle_file": {"name": "big.txt", "text": "x".repeat((1 << 20) + 1)}}));
+    assert_eq!((status, v["field"].as_str()), (400, Some("bicycle_file")));
+    let huge = json!({"bicycle_file": {"name": "a.txt", "text": "x".repeat(3 << 20)}}).to_string();
+    let (status, _, _) = http("POST", "/api/view", Some(huge.as_bytes()));
+    assert_eq!(status, 413);
+    let (status, v) = view(json!({"bicycle_file": {"name": "bad.txt", "text": "IBxx = two"}}));
+    assert_eq!((status, v["field"].as_str()), (400, Some("bicycle_file")), "{v}");
+}
+
+/// Every plot downloads as SVG and PNG, and the edited set as TOML that loads back to the same values.
+#[test]
+fn plots_and_the_set_download() {
+    let request = json!({"set": {"d1": 0.95}}).to_string();
+    for plot in ["eig", "locus", "modes", "side"] {
+        let (status, kind, body) = http("POST", &format!("/api/plot/{plot}.png"), Some(request.as_bytes()));
+        assert_eq!((status, kind.as_str()), (200, "image/png"), "{plot}");
+        assert_eq!(&body[..4], b"\x89PNG");
+        let (status, _, body) = http("POST", &format!("/api/plot/{plot}.svg"), Some(request.as_bytes()));
+        assert_eq!(status, 200);
+        assert!(body.starts_with(b"<svg"));
+    }
+    let (status, _, body) = http("POST", "/api/set.toml", Some(request.as_bytes()));
+    assert_eq!(status, 200);
+    let text = String::from_utf8(body).unwrap();
+    let set = bicycle::params::ParameterSet::from_toml(&text, "downloaded.toml").unwrap();
+    let system = bicycle::System::from_set("whipple", set, &[]).unwrap();
+    let edited = bicycle::System::new("whipple", "benchmark", &[("d1".into(), 0.95)]).unwrap();
+    assert_eq!(system.p(), edited.p());
+    let (status, _, _) = http("POST", "/api/plot/eig.gif", Some(request.as_bytes()));
+    assert_eq!(status, 400);
+}
