@@ -5,6 +5,7 @@
 //! here must be declared below (`every_test_file_is_compiled` in the `validation` crate fails until
 //! it is).
 
+mod browser;
 mod cli;
 mod every_command;
 mod fuzz;

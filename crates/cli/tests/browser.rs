@@ -1,0 +1,223 @@
+//! The explorer in a real browser: headless Chromium driven through WebDriver (`chromedriver`, the
+//! W3C protocol over HTTP on the loopback address). It opens the page, reads the benchmark bicycle's
+//! weave speed, edits a parameter and sees the speed change, uploads a raw measurement file, moves
+//! the mode-shape slider and downloads the eigenvalues as CSV.
+//!
+//! Without Chromium and its driver the test says so and passes, so `cargo test` needs nothing but
+//! Rust; `.ci/run` installs them and sets `BICYCLE_BROWSER_TEST=required`, and then a missing
+//! browser fails it.
+
+use serde_json::{json, Value};
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// A child process killed when dropped.
+struct Killed(Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// One HTTP/1.1 request with a JSON body, its JSON answer (read to its `Content-Length`: the
+/// driver keeps connections open).
+fn request(addr: &str, method: &str, path: &str, body: Option<&Value>) -> Value {
+    let mut stream = TcpStream::connect(addr).expect("the driver accepts");
+    stream.set_read_timeout(Some(Duration::from_secs(60))).unwrap();
+    let body = body.map(Value::to_string).unwrap_or_default();
+    let head = format!(
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    stream.write_all(head.as_bytes()).unwrap();
+    stream.write_all(body.as_bytes()).unwrap();
+    let mut reader = BufReader::new(stream);
+    let mut length = 0usize;
+    loop {
+        let mut line = String::new();
+        reader.read_line(&mut line).unwrap();
+        let line = line.trim_end();
+        if line.is_empty() {
+            break;
+        }
+        if let Some(n) = line.to_ascii_lowercase().strip_prefix("content-length:") {
+            length = n.trim().parse().unwrap_or(0);
+        }
+    }
+    let mut payload = vec![0; length];
+    reader.read_exact(&mut payload).unwrap();
+    serde_json::from_slice(&payload).unwrap_or(Value::Null)
+}
+
+/// A WebDriver session.
+struct Browser {
+    driver: String,
+    session: String,
+}
+
+impl Browser {
+    fn call(&self, method: &str, path: &str, body: Option<Value>) -> Value {
+        let path = format!("/session/{}{path}", self.session);
+        let answer = request(&self.driver, method, &path, body.as_ref());
+        assert!(answer["value"].get("error").is_none(), "{method} {path}: {answer}");
+        answer["value"].clone()
+    }
+
+    /// The first element matching the CSS selector.
+    fn element(&self, css: &str) -> String {
+        let found = self.call("POST", "/element", Some(json!({"using": "css selector", "value": css})));
+        found
+            .as_object()
+            .and_then(|o| o.values().next())
+            .and_then(Value::as_str)
+            .expect("an element")
+            .to_string()
+    }
+
+    fn text(&self, css: &str) -> String {
+        let id = self.element(css);
+        self.call("GET", &format!("/element/{id}/text"), None).as_str().unwrap_or_default().to_string()
+    }
+
+    fn script(&self, script: &str) -> Value {
+        self.call("POST", "/execute/sync", Some(json!({"script": script, "args": []})))
+    }
+
+    /// Waits (up to 20 s) until `css`'s text satisfies `ok`, and returns it.
+    fn wait_text(&self, css: &str, ok: impl Fn(&str) -> bool) -> String {
+        let start = Instant::now();
+        loop {
+            let text = self.script(&format!(
+                "const e = document.querySelector({css:?}); return e ? e.textContent : '';"
+            ));
+            let text = text.as_str().unwrap_or_default().to_string();
+            if ok(&text) {
+                return text;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(20),
+                "`{css}` never became what was expected: {text:?}"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+}
+
+/// A port free on the loopback address (bound, then released for the child to take).
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+}
+
+#[test]
+fn the_explorer_works_in_a_real_browser() {
+    let required = std::env::var("BICYCLE_BROWSER_TEST").is_ok_and(|v| v == "required");
+    let found =
+        ["/usr/bin/chromium", "/usr/bin/chromedriver"].iter().all(|p| std::path::Path::new(p).exists());
+    if !found {
+        assert!(
+            !required,
+            "BICYCLE_BROWSER_TEST=required, but /usr/bin/chromium or /usr/bin/chromedriver is missing"
+        );
+        eprintln!("the browser test needs Debian's chromium and chromium-driver; skipped");
+        return;
+    }
+    // The explorer, on a port of its own.
+    let mut server = Command::new(env!("CARGO_BIN_EXE_bicycle"))
+        .args(["serve", "--port", "0"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    BufReader::new(server.stdout.take().unwrap()).read_line(&mut line).unwrap();
+    let _server = Killed(server);
+    let page = line.trim().strip_prefix("bicycle explorer: ").expect("the address").to_string();
+    // The driver.
+    let port = free_port();
+    let driver = Killed(
+        Command::new("/usr/bin/chromedriver")
+            .arg(format!("--port={port}"))
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap(),
+    );
+    let addr = format!("127.0.0.1:{port}");
+    let start = Instant::now();
+    while TcpStream::connect(&addr).is_err() {
+        assert!(start.elapsed() < Duration::from_secs(20), "chromedriver does not start");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let downloads = std::env::temp_dir().join(format!("bicycle-browser-{}", std::process::id()));
+    std::fs::create_dir_all(&downloads).unwrap();
+    let capabilities = json!({"capabilities": {"alwaysMatch": {"browserName": "chrome", "goog:chromeOptions": {
+        "binary": "/usr/bin/chromium",
+        "args": ["--headless=new", "--no-sandbox", "--disable-gpu", "--window-size=1400,1900"],
+        "prefs": {"download.default_directory": downloads.to_str().unwrap(), "download.prompt_for_download": false}
+    }}}});
+    let session = request(&addr, "POST", "/session", Some(&capabilities));
+    let id =
+        session["value"]["sessionId"].as_str().unwrap_or_else(|| panic!("a session: {session}")).to_string();
+    let browser = Browser { driver: addr.clone(), session: id };
+
+    // Open: the benchmark bicycle, its weave speed shown.
+    browser.call("POST", "/url", Some(json!({"url": page})));
+    let weave = browser.wait_text("#critical-weave", |t| !t.is_empty());
+    assert!(weave.starts_with("4.292"), "{weave}");
+    assert!(browser.text("#plot-eig").contains("weave"), "the eigenvalue plot names the weave");
+
+    // Pick the benchmark bicycle from the list (it is the default: pick another and come back).
+    browser.script("const s = document.getElementById('params'); s.value = 'rigid'; s.dispatchEvent(new Event('change'));");
+    browser.wait_text("#critical-weave", |t| !t.starts_with("4.292") && !t.is_empty());
+    browser.script("const s = document.getElementById('params'); s.value = 'benchmark'; s.dispatchEvent(new Event('change'));");
+    browser.wait_text("#critical-weave", |t| t.starts_with("4.292"));
+
+    // Edit the front wheel radius: the weave speed changes.
+    let rf = browser.element("#parameters input[data-name='rf']");
+    browser.call("POST", &format!("/element/{rf}/clear"), Some(json!({})));
+    browser.call("POST", &format!("/element/{rf}/value"), Some(json!({"text": "0.4\u{E007}"})));
+    let edited = browser.wait_text("#critical-weave", |t| !t.starts_with("4.292") && !t.is_empty());
+    let ms = browser.script("return document.getElementById('status').dataset.ms;");
+    eprintln!("edit to redrawn plots: {} ms (weave {edited})", ms.as_str().unwrap_or("?"));
+    assert!(browser.wait_text("#critical-weave", |t| !t.is_empty()).parse::<f64>().is_ok());
+
+    // Upload a raw measurement file: its uncertainty is shown.
+    let raw = format!("{}/../bicycle/data/bicycles/RigidMeasured.txt", env!("CARGO_MANIFEST_DIR"));
+    let raw = std::fs::canonicalize(raw).unwrap();
+    let input = browser.element("#bicycle_file");
+    browser.call("POST", &format!("/element/{input}/value"), Some(json!({"text": raw.to_str().unwrap()})));
+    let measured = browser.wait_text("#critical-weave", |t| t.contains('±'));
+    assert!(measured.starts_with("5.00"), "{measured}");
+
+    // Move the mode-shape slider: the phasors are redrawn at the new speed.
+    let before = browser.text("#plot-modes");
+    browser.script(
+        "const s = document.getElementById('speed'); s.value = '3'; s.dispatchEvent(new Event('input'));",
+    );
+    browser.wait_text("#speed-value", |t| t == "3");
+    let start = Instant::now();
+    while browser.text("#plot-modes") == before {
+        assert!(start.elapsed() < Duration::from_secs(20), "the mode shapes were not redrawn");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+
+    // Download the eigenvalues as CSV.
+    let csv = browser.element("#download-csv");
+    browser.call("POST", &format!("/element/{csv}/click"), Some(json!({})));
+    let file = downloads.join("eigenvalues.csv");
+    let start = Instant::now();
+    while !file.exists() {
+        assert!(start.elapsed() < Duration::from_secs(20), "no CSV downloaded into {}", downloads.display());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    std::thread::sleep(Duration::from_millis(200));
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.starts_with("speed,re1 "), "{text}");
+    assert_eq!(text.lines().count(), 202, "a header and 201 speeds");
+    browser.call("DELETE", "", None);
+    drop(driver);
+    std::fs::remove_dir_all(downloads).unwrap();
+}
