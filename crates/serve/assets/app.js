@@ -6,7 +6,7 @@
 const $ = (id) => document.getElementById(id);
 let state = {
   model: "whipple", params: "benchmark", rider: "", set: {},
-  speeds: [0, 10, 201], speed: 5, y_range: null,
+  speeds: [0, 10, 201], speed: 5, y_range: null, form: "moore",
 };
 let uploads = { bicycle_file: null, rider_file: null };
 let last = null;
@@ -19,6 +19,7 @@ function fromHash() {
   if (h.has("speeds")) state.speeds = h.get("speeds").split(":").map(Number);
   if (h.has("speed")) state.speed = Number(h.get("speed"));
   if (h.has("y")) state.y_range = h.get("y").split(":").map(Number);
+  if (h.has("form")) state.form = h.get("form");
   state.set = {};
   for (const [k, v] of h.entries()) if (k.startsWith("set.")) state.set[k.slice(4)] = Number(v);
 }
@@ -31,6 +32,7 @@ function toHash() {
   h.set("speeds", state.speeds.join(":"));
   h.set("speed", String(state.speed));
   if (state.y_range) h.set("y", state.y_range.join(":"));
+  if (state.form !== "moore") h.set("form", state.form);
   for (const [k, v] of Object.entries(state.set)) h.set("set." + k, String(v));
   history.replaceState(null, "", "#" + h.toString());
 }
@@ -39,7 +41,7 @@ function request() {
   return {
     model: state.model, params: state.params, rider: state.rider || null,
     bicycle_file: uploads.bicycle_file, rider_file: uploads.rider_file,
-    set: state.set, speeds: state.speeds, speed: state.speed, y_range: state.y_range,
+    set: state.set, speeds: state.speeds, speed: state.speed, y_range: state.y_range, form: state.form,
   };
 }
 
@@ -177,6 +179,8 @@ async function start() {
     clearTimeout(timer); timer = setTimeout(refresh, 30);
   });
   $("reset").addEventListener("click", () => { state.set = {}; refresh(); });
+  $("form").checked = state.form === "benchmark";
+  $("form").addEventListener("change", () => { state.form = $("form").checked ? "benchmark" : "moore"; state.set = {}; refresh(); });
   for (const b of document.querySelectorAll("button[data-plot]")) b.addEventListener("click", () => downloadPlot(b.dataset.plot, b.dataset.ext));
   $("download-csv").addEventListener("click", () => last && save(new Blob([eigenvalueCsv(last)], { type: "text/csv" }), "eigenvalues.csv"));
   $("download-json").addEventListener("click", () => {

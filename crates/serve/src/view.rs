@@ -47,6 +47,9 @@ pub struct Request {
     pub speed: f64,
     /// The eigenvalue plot's vertical range, where fixed.
     pub y_range: Option<(f64, f64)>,
+    /// `benchmark` to list and edit the bicycle in benchmark form (w, c, lam, rF, ...), as
+    /// BicycleParameters' app does; the model's Moore parameters otherwise.
+    pub form: String,
 }
 
 impl Default for Request {
@@ -61,6 +64,7 @@ impl Default for Request {
             speeds: (0.0, 10.0, 201),
             speed: 5.0,
             y_range: None,
+            form: "moore".into(),
         }
     }
 }
@@ -175,7 +179,14 @@ pub fn system(r: &Request) -> Result<System, Refusal> {
                 .map_err(|e| refuse("params", e))?
         }
     };
-    System::from_set(&r.model, set, &overrides).map_err(|e| {
+    let benchmark = r.form == "benchmark";
+    let system = if benchmark {
+        System::from_set(&r.model, set, &[])
+    } else {
+        System::from_set(&r.model, set, &overrides)
+    };
+    let system = if benchmark { system.and_then(|s| s.with_values(&overrides)) } else { system };
+    system.map_err(|e| {
         let text = e.to_string();
         // An edit's problem is shown beside that edit.
         let named = |k: &String| text.contains(&format!("`{k}`")) || text.contains(&format!("`{k} "));
@@ -271,7 +282,7 @@ pub fn view(r: &Request) -> Result<View, Refusal> {
     Ok(View {
         model: system.info().name.to_string(),
         set: system.set().name.clone(),
-        parameters: parameters(&system),
+        parameters: if r.form == "benchmark" { benchmark_parameters(&system) } else { parameters(&system) },
         critical,
         speeds: sweep.values.clone(),
         modes: sweep.names.clone(),
@@ -365,4 +376,27 @@ fn parameters(system: &System) -> Vec<Parameter> {
             }
         })
         .collect()
+}
+
+/// The bicycle's parameters in benchmark form (Meijaard et al. 2007) and the model's others.
+fn benchmark_parameters(system: &System) -> Vec<Parameter> {
+    use bicycle::params::{benchmark_doc, benchmark_unit, moore_to_benchmark, BENCHMARK_NAMES, MOORE_NAMES};
+    let Some(b) = moore_to_benchmark(system.set()) else { return parameters(system) };
+    let mut out: Vec<Parameter> = BENCHMARK_NAMES
+        .iter()
+        .zip(b.values())
+        .map(|(name, value)| {
+            let (doc, group) = benchmark_doc(name);
+            Parameter {
+                name: name.to_string(),
+                value,
+                unit: benchmark_unit(name).into(),
+                doc: doc.into(),
+                group: group.into(),
+                std: None,
+            }
+        })
+        .collect();
+    out.extend(parameters(system).into_iter().filter(|p| !MOORE_NAMES.contains(&p.name.as_str())));
+    out
 }

@@ -105,6 +105,25 @@ fn edits_and_their_refusals() {
     assert_eq!(status, 400, "{}", String::from_utf8_lossy(&body));
 }
 
+/// In benchmark form the bicycle is listed and edited as BicycleParameters' app shows it: the steer
+/// axis tilt at full precision, an edit of the trail the command line's `with_values` of it.
+#[test]
+fn the_benchmark_form_lists_and_edits_benchmark_quantities() {
+    let (status, v) = view(json!({"form": "benchmark", "set": {"c": 0.09}}));
+    assert_eq!(status, 200, "{v}");
+    let names: Vec<&str> =
+        v["parameters"].as_array().unwrap().iter().map(|p| p["name"].as_str().unwrap()).collect();
+    assert_eq!(names[..4], ["w", "c", "lam", "g"]);
+    let lam = v["parameters"][2]["value"].as_f64().unwrap();
+    assert!((lam - std::f64::consts::PI / 10.0).abs() < 1e-15, "{lam}");
+    let expected = bicycle::System::new("whipple", "benchmark", &[])
+        .unwrap()
+        .with_values(&[("c".into(), 0.09)])
+        .unwrap();
+    let weave = bicycle::modes::critical_speeds(&expected, 10.0).unwrap().weave.unwrap();
+    assert_eq!(v["critical"]["weave"].as_f64().unwrap(), weave);
+}
+
 /// A raw measurement file uploads (its uncertainties shown), and a rider sits on it; a file too
 /// large is refused, and a body larger than the limit too.
 #[test]

@@ -302,6 +302,33 @@ pub fn rear_frame_point<T: Real>(rr: T, pitch: T, x: T, z: T) -> [T; 2] {
     ]
 }
 
+/// What a benchmark quantity is, and the body it belongs to (Meijaard et al. 2007, table 1).
+pub fn benchmark_doc(name: &str) -> (&'static str, &'static str) {
+    match name {
+        "w" => ("wheelbase", "geometry"),
+        "c" => ("trail", "geometry"),
+        "lam" => ("steer axis tilt from vertical", "geometry"),
+        "g" => ("gravity", "geometry"),
+        "rR" => ("rear wheel radius", "rear wheel R"),
+        "mR" => ("rear wheel mass", "rear wheel R"),
+        "IRxx" => ("rear wheel moment of inertia about a diameter", "rear wheel R"),
+        "IRyy" => ("rear wheel moment of inertia about its axle", "rear wheel R"),
+        "xB" => ("rear frame mass centre, forward of the rear contact", "rear frame B"),
+        "zB" => ("rear frame mass centre, below the ground (negative up)", "rear frame B"),
+        "mB" => ("rear frame mass (with a lumped rider)", "rear frame B"),
+        "IBxx" | "IByy" | "IBzz" | "IBxz" => ("rear frame inertia about its mass centre", "rear frame B"),
+        "xH" => ("front frame mass centre, forward of the rear contact", "front frame H"),
+        "zH" => ("front frame mass centre, below the ground (negative up)", "front frame H"),
+        "mH" => ("front frame mass (fork and handlebar)", "front frame H"),
+        "IHxx" | "IHyy" | "IHzz" | "IHxz" => ("front frame inertia about its mass centre", "front frame H"),
+        "rF" => ("front wheel radius", "front wheel F"),
+        "mF" => ("front wheel mass", "front wheel F"),
+        "IFxx" => ("front wheel moment of inertia about a diameter", "front wheel F"),
+        "IFyy" => ("front wheel moment of inertia about its axle", "front wheel F"),
+        _ => ("", ""),
+    }
+}
+
 /// The unit of a benchmark quantity (one of [`BENCHMARK_NAMES`]).
 pub fn benchmark_unit(name: &str) -> &'static str {
     match name {
