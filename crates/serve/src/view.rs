@@ -179,13 +179,12 @@ pub fn system(r: &Request) -> Result<System, Refusal> {
                 .map_err(|e| refuse("params", e))?
         }
     };
-    let benchmark = r.form == "benchmark";
-    let system = if benchmark {
-        System::from_set(&r.model, set, &[])
+    // In benchmark form an edit changes that quantity with the other benchmark values held.
+    let system = if r.form == "benchmark" {
+        System::from_set(&r.model, set, &[]).and_then(|s| s.with_values(&overrides))
     } else {
         System::from_set(&r.model, set, &overrides)
     };
-    let system = if benchmark { system.and_then(|s| s.with_values(&overrides)) } else { system };
     system.map_err(|e| {
         let text = e.to_string();
         // An edit's problem is shown beside that edit.
