@@ -80,7 +80,7 @@ async function refresh() {
 function number(x) { return x === null || x === undefined ? "none" : String(x); }
 
 function draw(v) {
-  for (const kind of ["eig", "locus", "modes", "side"]) $("plot-" + kind).innerHTML = v.plots[kind];
+  for (const kind of ["eig", "locus", "modes", "response", "side"]) $("plot-" + kind).innerHTML = v.plots[kind];
   const c = v.critical, s = c.std || {};
   const row = (name) => `<tr><td>${name}</td><td id="critical-${name}">${number(c[name])}${s[name] ? " ± " + s[name].toPrecision(3) : ""}</td><td>m/s</td></tr>`;
   $("critical").innerHTML = `<table>${row("weave")}${row("capsize")}${row("bifurcation")}</table>`;

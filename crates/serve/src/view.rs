@@ -116,14 +116,14 @@ pub struct View {
     pub modes: Vec<String>,
     /// `eigenvalues[step][mode]` as `[re, im]`.
     pub eigenvalues: Vec<Vec<[f64; 2]>>,
-    /// The plots as SVG: `eig`, `locus`, `modes`, `side`.
+    /// The plots as SVG: `eig`, `locus`, `modes`, `response`, `side`.
     pub plots: BTreeMap<String, String>,
     /// What is odd about the set, one sentence each.
     pub warnings: Vec<String>,
 }
 
 /// The plots a view draws.
-pub const PLOTS: [&str; 4] = ["eig", "locus", "modes", "side"];
+pub const PLOTS: [&str; 5] = ["eig", "locus", "modes", "response", "side"];
 
 /// The system a request names, checked as the command line checks it; uploads never touch the file
 /// system, and `params` may only name built-in sets, bicycles and riders.
@@ -307,7 +307,8 @@ fn sweep_speeds(r: &Request) -> Result<Vec<f64>, Refusal> {
 }
 
 /// One plot of the view as a chart: `eig` (eigenvalues against speed), `locus` (the root locus),
-/// `modes` (phasors at the request's speed), `side` (the bicycle from the side).
+/// `modes` (phasors at the request's speed), `response` (the impulse response there), `side` (the
+/// bicycle from the side).
 pub fn chart(system: &System, sweep: &modes::Sweep, r: &Request, kind: &str) -> Result<Chart, Refusal> {
     let title = format!("{} ({})", system.info().name, system.set().name);
     Ok(match kind {
@@ -317,6 +318,7 @@ pub fn chart(system: &System, sweep: &modes::Sweep, r: &Request, kind: &str) -> 
         "locus" => crate::side::root_locus(sweep, &title),
         "modes" => bicycle::figures::mode_shapes(system, r.speed).map_err(|e| refuse("speed", e))?.chart,
         "side" => crate::side::side_view(system).map_err(|e| refuse("params", e))?,
+        "response" => response(system, r.speed)?,
         other => {
             return Err(refuse(
                 "plot",
@@ -324,6 +326,25 @@ pub fn chart(system: &System, sweep: &modes::Sweep, r: &Request, kind: &str) -> 
             ))
         }
     })
+}
+
+/// The linear model's impulse response at speed `v` to its first input (the Whipple bicycle's roll
+/// torque; each model's reduced inputs in its own order), every state over 5 s.
+fn response(system: &System, v: f64) -> Result<Chart, Refusal> {
+    use bicycle::commands::{ResponseKind, ResponseRequest};
+    use bicycle::plots::Plot;
+    let info = system.info();
+    let input = info.roles.reduced_inputs.first().map(|&i| info.inputs[i].name.to_string());
+    let input = input.ok_or_else(|| refuse("speed", "the model has no input to respond to"))?;
+    let request = ResponseRequest {
+        kind: ResponseKind::Impulse,
+        speed: v,
+        input,
+        t_end: 5.0,
+        outputs: 201,
+        frequencies: Vec::new(),
+    };
+    Ok(commands::response(system, &request).map_err(|e| refuse("speed", e))?.chart())
 }
 
 /// One plot of a request as an image file's bytes.

@@ -75,7 +75,7 @@ fn the_default_view_is_the_benchmark_bicycle() {
     assert_eq!(status, 200, "{v}");
     let weave = v["critical"]["weave"].as_f64().unwrap();
     assert!((weave - 4.292382536341).abs() < 1e-9, "{weave}");
-    for plot in ["eig", "locus", "modes", "side"] {
+    for plot in ["eig", "locus", "modes", "response", "side"] {
         assert!(v["plots"][plot].as_str().unwrap().starts_with("<svg"), "{plot}");
     }
     assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 201);
@@ -153,7 +153,7 @@ fn uploads_are_read_from_the_request_alone() {
 #[test]
 fn plots_and_the_set_download() {
     let request = json!({"set": {"d1": 0.95}}).to_string();
-    for plot in ["eig", "locus", "modes", "side"] {
+    for plot in ["eig", "locus", "modes", "response", "side"] {
         let (status, kind, body) = http("POST", &format!("/api/plot/{plot}.png"), Some(request.as_bytes()));
         assert_eq!((status, kind.as_str()), (200, "image/png"), "{plot}");
         assert_eq!(&body[..4], b"\x89PNG");
