@@ -8,7 +8,7 @@
 //! browser fails it.
 
 use serde_json::{json, Value};
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{BufRead, BufReader};
 use std::net::TcpStream;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -23,34 +23,10 @@ impl Drop for Killed {
     }
 }
 
-/// One HTTP/1.1 request with a JSON body, its JSON answer (read to its `Content-Length`: the
-/// driver keeps connections open).
+/// One WebDriver request, its JSON answer.
 fn request(addr: &str, method: &str, path: &str, body: Option<&Value>) -> Value {
-    let mut stream = TcpStream::connect(addr).expect("the driver accepts");
-    stream.set_read_timeout(Some(Duration::from_secs(60))).unwrap();
     let body = body.map(Value::to_string).unwrap_or_default();
-    let head = format!(
-        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
-        body.len()
-    );
-    stream.write_all(head.as_bytes()).unwrap();
-    stream.write_all(body.as_bytes()).unwrap();
-    let mut reader = BufReader::new(stream);
-    let mut length = 0usize;
-    loop {
-        let mut line = String::new();
-        reader.read_line(&mut line).unwrap();
-        let line = line.trim_end();
-        if line.is_empty() {
-            break;
-        }
-        if let Some(n) = line.to_ascii_lowercase().strip_prefix("content-length:") {
-            length = n.trim().parse().unwrap_or(0);
-        }
-    }
-    let mut payload = vec![0; length];
-    reader.read_exact(&mut payload).unwrap();
-    serde_json::from_slice(&payload).unwrap_or(Value::Null)
+    serde_json::from_slice(&crate::http::http(addr, method, path, &body).1).unwrap_or(Value::Null)
 }
 
 /// A WebDriver session.

@@ -10,6 +10,7 @@ mod cli;
 mod every_command;
 mod fuzz;
 mod hostile;
+mod http;
 mod measured;
 mod serve;
 mod uncertainty;

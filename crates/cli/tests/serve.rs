@@ -2,8 +2,7 @@
 //! a flood of requests (hundreds at once, twice, in a bounded loop on the loopback address) leaves
 //! it answering and its memory flat.
 
-use std::io::{BufRead, BufReader, Read, Write};
-use std::net::TcpStream;
+use std::io::{BufRead, BufReader};
 use std::process::{Child, Command, Stdio};
 
 /// The explorer on an ephemeral port, and its address as it printed it.
@@ -29,16 +28,7 @@ impl Server {
 
     /// The status of a `POST /api/view` with `body`.
     fn view(&self, body: &str) -> u16 {
-        let mut stream = TcpStream::connect(&self.addr).unwrap();
-        let head = format!(
-            "POST /api/view HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
-            body.len()
-        );
-        stream.write_all(head.as_bytes()).unwrap();
-        stream.write_all(body.as_bytes()).unwrap();
-        let mut raw = String::new();
-        stream.read_to_string(&mut raw).unwrap();
-        raw.split(' ').nth(1).and_then(|s| s.parse().ok()).unwrap_or(0)
+        crate::http::http(&self.addr, "POST", "/api/view", body).0
     }
 
     /// Its resident memory, kB.
