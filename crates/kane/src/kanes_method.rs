@@ -208,7 +208,9 @@ impl KanesMethod {
         Ok((dependent_coordinates, dependent_speeds))
     }
 
-    /// The kinematic differential equations' right-hand sides, one per coordinate in its order.
+    /// The kinematic differential equations' right-hand sides, one per coordinate in its order. A
+    /// right-hand side may use other coordinates' rates (a tyre's relaxed slip, the velocity of its
+    /// contact point): they are replaced by theirs, once.
     fn kinematics_in_coordinate_order(&self) -> Result<Vec<Expr>, MechanicsError> {
         let mut kinematics = Vec::with_capacity(self.coordinates.len());
         for &q in &self.coordinates {
@@ -217,7 +219,9 @@ impl KanesMethod {
                 None => return Err(MechanicsError::MissingKinematics(name_of(q))),
             }
         }
-        Ok(kinematics)
+        let rates: Vec<(Expr, Expr)> =
+            self.coordinates.iter().map(|q| q.dt()).zip(kinematics.iter().copied()).collect();
+        Ok(kinematics.iter().map(|k| k.subs(&rates)).collect())
     }
 
     /// The substitutions of `q'` by the kinematic differential equations and of every `u'` by zero

@@ -378,6 +378,12 @@ impl System {
         self.roles.heading = Some((q, ux, uy));
     }
 
+    /// Take back the heading symmetry (a model whose ground-plane speeds are in the turning frame:
+    /// its equations do not depend on the heading at all).
+    pub fn clear_heading(&mut self) {
+        self.roles.heading = None;
+    }
+
     /// The speed `u` may be nonzero at a steady operating point (a flywheel's spin rate).
     pub fn add_nominal_rate(&mut self, u: Expr) {
         self.roles.nominal_rates.push(u);
@@ -413,13 +419,19 @@ impl System {
         self.declared.iter().filter(|d| d.kind == kind).map(|d| d.expr).collect()
     }
 
+    /// Every mass as declared so far, bodies then particles: (mass centre, mass). A contact's
+    /// static normal load sums them.
+    pub fn masses(&self) -> Vec<(Point, Expr)> {
+        let bodies = self.bodies.iter().map(|b| (b.mass_center, b.mass));
+        bodies.chain(self.particles.iter().map(|p| (p.point, p.mass))).collect()
+    }
+
     /// Potential energy: gravity (`-m g . r` for each mass centre `r` from the origin) and the
     /// elements' springs.
     pub fn potential_energy(&self) -> Result<Expr, MechanicsError> {
         let mut terms = Vec::new();
         if let Some(g) = &self.gravity {
-            let masses = self.bodies.iter().map(|b| (b.mass_center, b.mass));
-            for (point, mass) in masses.chain(self.particles.iter().map(|p| (p.point, p.mass))) {
+            for (point, mass) in self.masses() {
                 terms.push(-(mass * point.pos_from(self.origin)?.dot(g)?));
             }
         }
@@ -459,8 +471,7 @@ impl System {
             km.particle(particle.clone());
         }
         if let Some(g) = &self.gravity {
-            let masses = self.bodies.iter().map(|b| (b.mass_center, b.mass));
-            for (point, mass) in masses.chain(self.particles.iter().map(|p| (p.point, p.mass))) {
+            for (point, mass) in self.masses() {
                 km.load(Load::Force(point, g.clone() * mass));
             }
         }
@@ -496,7 +507,11 @@ impl System {
                 linear: false,
             },
         ];
-        outputs.extend(self.outputs.iter().cloned());
+        // An output may be written with coordinates' rates (a wheel's angular velocity): they are
+        // replaced by the kinematics, as in the equations.
+        let rates: Vec<(Expr, Expr)> =
+            equations.coordinates.iter().map(|q| q.dt()).zip(equations.kinematics.iter().copied()).collect();
+        outputs.extend(self.outputs.iter().map(|o| Output { expr: o.expr.subs(&rates), ..o.clone() }));
         let description = ModelDescription {
             name: name.to_string(),
             doc: doc.to_string(),
