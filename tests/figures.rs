@@ -34,7 +34,7 @@ fn figures_are_written_with_their_data_and_an_index() {
     let numbers: Vec<&str> = names.iter().map(|n| &n[4..8]).collect();
     let expected = [
         "4-01", "4-02", "4-04", "4-05", "4-06", "4-07", "4-08", "4-09", "4-10", "4-11", "4-12", "4-13",
-        "4-14", "4-15", "4-16", "4-18", "4-19", "4-20", "4-21", "r-1-",
+        "4-14", "4-15", "4-16", "4-18", "4-19", "4-20", "4-21", "r-1-", "t-1-", "t-2-",
     ];
     assert_eq!(numbers, expected);
     for name in &names {

@@ -348,7 +348,8 @@ fn generated_eliminations_equal_the_general_solve() {
 }
 
 /// The heading symmetry (`kane::heading`) is used wherever it holds and only there: every catalogue
-/// model but those with the lateral force, which acts along the ground's `n2`.
+/// model but those with the lateral force, which acts along the ground's `n2`, and those on tyres,
+/// whose speeds are the yaw frame's (their equations do not depend on the heading at all).
 #[test]
 fn state_accelerations_are_at_zero_heading_where_no_force_is_fixed_in_the_ground() {
     for (file, text) in models::generate_all().expect("the catalogue generates") {
@@ -356,7 +357,7 @@ fn state_accelerations_are_at_zero_heading_where_no_force_is_fixed_in_the_ground
         else {
             continue;
         };
-        let lateral = file.starts_with("src/lateral");
-        assert_eq!(doc.contains("at zero heading"), !lateral, "{file}: {doc}");
+        let without = file.starts_with("src/lateral") || file.contains("tyres");
+        assert_eq!(doc.contains("at zero heading"), !without, "{file}: {doc}");
     }
 }

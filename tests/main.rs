@@ -19,6 +19,7 @@ mod responses;
 mod riders;
 mod sensitivity;
 mod simulate;
+mod tyres;
 
 use std::path::{Path, PathBuf};
 

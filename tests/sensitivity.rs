@@ -18,6 +18,11 @@ fn system_for(model: &str) -> System {
         "rigid+jason+gyrobike-flywheel",
         "delorenzo",
         "lateral-1m+delorenzo",
+        "benchmark+schwalbe-400kpa",
+        "browser-jason-lean+schwalbe-400kpa",
+        "delorenzo+schwalbe-400kpa",
+        "rigid+jason+schwalbe-400kpa",
+        "kickplate-balanceassistv1-gabriele+kickplate-linear",
     ]);
     let mut found = candidates.filter_map(|set| System::new(model, set, &[]).ok());
     found.next().unwrap_or_else(|| panic!("no shipped set fits {model}"))

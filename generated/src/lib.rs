@@ -21,6 +21,16 @@ pub mod lateral_gyro;
 pub mod lateral_flexible_rider;
 #[rustfmt::skip]
 pub mod lateral_arms;
+#[rustfmt::skip]
+pub mod whipple_tyres;
+#[rustfmt::skip]
+pub mod lean_tyres;
+#[rustfmt::skip]
+pub mod flexible_rider_tyres;
+#[rustfmt::skip]
+pub mod lateral_arms_tyres;
+#[rustfmt::skip]
+pub mod whipple_kickplate_tyres;
 /// Every generated model, in catalogue order.
 #[rustfmt::skip]
 pub static CATALOGUE: &[&dyn kane_runtime::Model] = &[
@@ -34,4 +44,9 @@ pub static CATALOGUE: &[&dyn kane_runtime::Model] = &[
     &lateral_gyro::LateralGyro,
     &lateral_flexible_rider::LateralFlexibleRider,
     &lateral_arms::LateralArms,
+    &whipple_tyres::WhippleTyres,
+    &lean_tyres::LeanTyres,
+    &flexible_rider_tyres::FlexibleRiderTyres,
+    &lateral_arms_tyres::LateralArmsTyres,
+    &whipple_kickplate_tyres::WhippleKickplateTyres,
 ];

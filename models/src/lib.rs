@@ -14,6 +14,7 @@ pub mod flexible_rider;
 pub mod gyro;
 pub mod lateral;
 pub mod lean;
+pub mod tyres;
 pub mod whipple;
 
 use kane::MechanicsError;
@@ -34,12 +35,19 @@ pub struct Component {
 }
 
 /// Every component.
-pub const COMPONENTS: [Component; 5] =
-    [lateral::COMPONENT, gyro::COMPONENT, lean::COMPONENT, flexible_rider::COMPONENT, arms::COMPONENT];
+pub const COMPONENTS: [Component; 7] = [
+    lateral::COMPONENT,
+    gyro::COMPONENT,
+    lean::COMPONENT,
+    flexible_rider::COMPONENT,
+    arms::COMPONENT,
+    tyres::COMPONENT,
+    tyres::KICKPLATE_COMPONENT,
+];
 
 /// The models that ship, by name: `whipple` alone, or components joined by `+` in the order they are
 /// added. Adding a combination is one line here and `cargo xtask generate`.
-pub const CATALOGUE: [&str; 10] = [
+pub const CATALOGUE: [&str; 15] = [
     "whipple",
     "lateral",
     "gyro",
@@ -50,6 +58,11 @@ pub const CATALOGUE: [&str; 10] = [
     "lateral+gyro",
     "lateral+flexible_rider",
     "lateral+arms",
+    "whipple+tyres",
+    "lean+tyres",
+    "flexible_rider+tyres",
+    "lateral+arms+tyres",
+    "whipple+kickplate_tyres",
 ];
 
 /// What can be wrong with a model name.
@@ -64,6 +77,14 @@ pub enum ModelError {
         part: String,
         /// The component names, comma separated.
         known: String,
+    },
+    /// A component that must come last does not.
+    #[error("model `{model}`: `{part}` must come last (its normal loads count the masses of the components before it)")]
+    NotLast {
+        /// The model name.
+        model: String,
+        /// The component.
+        part: &'static str,
     },
     /// Deriving the model failed.
     #[error("model `{model}`: {source}")]
@@ -80,7 +101,10 @@ pub fn components(model: &str) -> Result<Vec<Component>, ModelError> {
     if model == "whipple" {
         return Ok(Vec::new());
     }
-    model
+    // The base may be named (`whipple+tyres`, as `tyres`).
+    let parts: Vec<Component> = model
+        .strip_prefix("whipple+")
+        .unwrap_or(model)
         .split('+')
         .map(|part| {
             COMPONENTS.iter().copied().find(|c| c.name == part).ok_or_else(|| ModelError::UnknownComponent {
@@ -89,7 +113,15 @@ pub fn components(model: &str) -> Result<Vec<Component>, ModelError> {
                 known: COMPONENTS.map(|c| c.name).join(", "),
             })
         })
-        .collect()
+        .collect::<Result<_, _>>()?;
+    // The tyres' normal loads count the masses declared before them.
+    let contacts = [tyres::COMPONENT.name, tyres::KICKPLATE_COMPONENT.name];
+    if let Some(at) = parts.iter().position(|c| contacts.contains(&c.name)) {
+        if at + 1 != parts.len() {
+            return Err(ModelError::NotLast { model: model.to_string(), part: parts[at].name });
+        }
+    }
+    Ok(parts)
 }
 
 /// Derive the model `model` (any name of components joined by `+`, in or out of the catalogue).

@@ -23,6 +23,13 @@ pub struct Bicycle {
     pub frames: Frames,
     /// Named points.
     pub points: Points,
+    /// The coordinates `q1..q8` and speeds `u1..u8`, in order.
+    pub coordinates: [Expr; 8],
+    /// See [`Bicycle::coordinates`].
+    pub speeds: [Expr; 8],
+    /// The knife edges' lateral no-slip constraints, rear and front (the contact velocity of each
+    /// wheel along `a2`), for a tyre contact to take back.
+    pub lateral_no_slip: [Expr; 2],
 }
 
 /// The Whipple model's reference frames.
@@ -178,9 +185,13 @@ impl Bicycle {
         let rear_wheel_contact_vel = rear_wheel_center.vel(n)? + d.ang_vel_in(n)?.cross(&(rr * b.z()))?;
         let front_wheel_contact_vel =
             front_wheel_center.vel(n)? + f.ang_vel_in(n)?.cross(&(rf * down_in_wheel_plane))?;
-        for v in [rear_wheel_contact_vel, front_wheel_contact_vel] {
+        let mut lateral_no_slip = [z; 2];
+        for (v, lateral) in
+            [rear_wheel_contact_vel, front_wheel_contact_vel].into_iter().zip(&mut lateral_no_slip)
+        {
             sys.add_nonholonomic_constraint(v.dot(&a.x())?);
-            sys.add_nonholonomic_constraint(v.dot(&a.y())?);
+            *lateral = v.dot(&a.y())?;
+            sys.add_nonholonomic_constraint(*lateral);
         }
 
         sys.set_gravity(s("g") * a.z());
@@ -244,6 +255,9 @@ impl Bicycle {
         Ok(Bicycle {
             system: sys,
             frames: Frames { n, a, b, c, d, e, f },
+            lateral_no_slip,
+            coordinates: q.clone().try_into().expect("eight coordinates"),
+            speeds: u.clone().try_into().expect("eight speeds"),
             points: Points {
                 origin,
                 rear_contact,

@@ -216,6 +216,22 @@ pub enum BicycleError {
         /// Why not.
         why: String,
     },
+    /// A `--pulse` that is not one.
+    #[error("pulse `{text}`: {why}")]
+    BadPulse {
+        /// The text given.
+        text: String,
+        /// What is wrong.
+        why: String,
+    },
+    /// A wheel of a model with tyres carries no weight, so its tyre's slopes cannot be taken.
+    #[error("the static normal loads are {rear} N (rear) and {front} N (front): a tyre needs a wheel that carries weight (check the masses and the mass centres' positions along the wheelbase)")]
+    NoTyreLoad {
+        /// Rear load [N], as printed.
+        rear: String,
+        /// Front load [N], as printed.
+        front: String,
+    },
     /// A report holds a number that is not finite: it is an error, never printed.
     #[error("{command}: {quantity} is not finite")]
     NotFiniteResult {

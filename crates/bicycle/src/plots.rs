@@ -21,6 +21,18 @@ type Columns = [(String, Vec<f64>)];
 /// shaded, the vertical axis limited to `y_range` when given; a line that lies wholly outside
 /// that range is neither drawn nor in the legend.
 pub fn sweep(sweep: &Sweep, title: &str, x: Axis, y_range: Option<(f64, f64)>, unit: &str) -> Chart {
+    Chart::single(title, sweep_panel(sweep, x, y_range, unit, &mut Vec::new()))
+}
+
+/// The panel of [`sweep`], a mode's colour its name's place in `colors` (names added as met), so
+/// panels drawn with one list colour a mode alike.
+fn sweep_panel(
+    sweep: &Sweep,
+    x: Axis,
+    y_range: Option<(f64, f64)>,
+    unit: &str,
+    colors: &mut Vec<String>,
+) -> Panel {
     // Every line first: a real part per mode, and of a complex pair the positive imaginary part;
     // each as (mode name, points, dashed).
     type Line<'a> = (&'a str, Vec<(f64, f64)>, bool);
@@ -39,13 +51,12 @@ pub fn sweep(sweep: &Sweep, title: &str, x: Axis, y_range: Option<(f64, f64)>, u
     // Only the lines that show within the vertical range are drawn, and only they are in the legend
     // and take colours.
     lines.retain(|(_, points, _)| shows_within(points, y_range, x.range));
-    let mut colors: Vec<&str> = Vec::new();
     let mut series: Vec<Series> = Vec::new();
     for (label, points, dashed) in lines {
-        let color = match colors.iter().position(|c| *c == label) {
+        let color = match colors.iter().position(|c| c == label) {
             Some(c) => c,
             None => {
-                colors.push(label);
+                colors.push(label.to_string());
                 colors.len() - 1
             }
         };
@@ -56,15 +67,30 @@ pub fn sweep(sweep: &Sweep, title: &str, x: Axis, y_range: Option<(f64, f64)>, u
         series.push(Series { label, points, dashed, color, ..Series::default() });
     }
     let bands = stable_bands(&sweep.values, &sweep.eigenvalues);
-    let panel = Panel {
+    Panel {
         x,
         y: Axis { label: "eigenvalue [1/s]".into(), log: false, range: y_range },
         band_label: band_label(&bands, unit),
         bands,
         series,
         ..Panel::default()
-    };
-    Chart::single(title, panel)
+    }
+}
+
+/// Sweeps side by side, each titled, on one vertical range (the eigenvalues of all of them): the
+/// knife-edge bicycle beside the same bicycle on tyres that slip.
+pub fn sweeps_beside(sweeps: &[(&Sweep, String)], title: &str, x: Axis, unit: &str) -> Chart {
+    let parts =
+        sweeps.iter().flat_map(|(s, _)| s.eigenvalues.iter().flatten()).flat_map(|z| [z.re, z.im.max(0.0)]);
+    let (lo, hi) = parts.fold((0.0f64, 0.0f64), |(lo, hi), y| (lo.min(y), hi.max(y)));
+    let margin = 0.05 * (hi - lo).max(1.0);
+    let range = Some((lo - margin, hi + margin));
+    let mut colors = Vec::new();
+    let panels: Vec<Panel> = sweeps
+        .iter()
+        .map(|(s, name)| Panel { title: name.clone(), ..sweep_panel(s, x.clone(), range, unit, &mut colors) })
+        .collect();
+    Chart { title: title.to_string(), columns: panels.len(), panels }
 }
 
 /// The intervals of `values` where every eigenvalue has a negative real part (the ends found by

@@ -27,6 +27,44 @@ pub struct SimulationConfig {
     /// The bicycle has fallen when the roll angle `q4` reaches this magnitude \[rad\] (default 60
     /// degrees; near 90 degrees the knife-edge contact geometry degenerates).
     pub fall_angle: f64,
+    /// Inputs held at a value over an interval (the kick plate's push on the rear tyre: `Fyr`);
+    /// every other input is zero.
+    pub pulses: Vec<Pulse>,
+    /// On a model with tyres whose set names them (`benchmark+schwalbe-400kpa`), use the linear
+    /// law the model carries instead of each tyre's full law (the Magic Formula).
+    pub linear_tyres: bool,
+}
+
+/// An input held at `value` from `start` to `end` \[s\].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pulse {
+    /// The input's name (`Fyr`, `T7`).
+    pub input: String,
+    /// Its value while on.
+    pub value: f64,
+    /// When it starts \[s\].
+    pub start: f64,
+    /// When it ends \[s\].
+    pub end: f64,
+}
+
+impl Pulse {
+    /// A pulse from its text, `INPUT=VALUE:START:END` (`Fyr=50:0.5:0.6`).
+    pub fn parse(text: &str) -> Result<Pulse, BicycleError> {
+        let bad =
+            |why: &str| BicycleError::BadPulse { text: crate::limits::clip(text), why: why.to_string() };
+        let (input, rest) = text.split_once('=').ok_or_else(|| bad("write it as INPUT=VALUE:START:END"))?;
+        let numbers: Vec<f64> = rest
+            .split(':')
+            .map(|x| x.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+            .collect::<Option<_>>()
+            .ok_or_else(|| bad("the value, start and end must be finite numbers"))?;
+        let [value, start, end] = numbers[..] else { return Err(bad("write it as INPUT=VALUE:START:END")) };
+        if !(start >= 0.0 && end > start) {
+            return Err(bad("it must start at 0 s or later and end after it starts"));
+        }
+        Ok(Pulse { input: input.trim().to_string(), value, start, end })
+    }
 }
 
 impl Default for SimulationConfig {
@@ -38,6 +76,60 @@ impl Default for SimulationConfig {
             initial: Vec::new(),
             tolerance: (1e-10, 1e-12),
             fall_angle: std::f64::consts::FRAC_PI_3,
+            pulses: Vec::new(),
+            linear_tyres: false,
+        }
+    }
+}
+
+/// The inputs of a simulation at each time and state: its pulses, and where the set mounts tyres
+/// with full laws (and the linear law is not asked for), each law's force and moment less the
+/// linear law's the model carries, given to the contact's inputs (`components::tyre_wheels`).
+struct Inputs<'a> {
+    system: &'a System,
+    pulses: Vec<(usize, &'a Pulse)>,
+    tyres: Vec<crate::components::Wheel<'a>>,
+}
+
+impl<'a> Inputs<'a> {
+    fn new(system: &'a System, config: &'a SimulationConfig) -> Result<Inputs<'a>, BicycleError> {
+        let info = system.info();
+        let mut pulses = Vec::new();
+        for pulse in &config.pulses {
+            let i = info.inputs.iter().position(|v| v.name == pulse.input).ok_or_else(|| {
+                BicycleError::UnknownVariable {
+                    model: info.name.to_string(),
+                    kind: "input",
+                    name: crate::limits::clip(&pulse.input),
+                    known: info.inputs.iter().map(|v| v.name).collect::<Vec<_>>().join(", "),
+                }
+            })?;
+            pulses.push((i, pulse));
+        }
+        let tyres =
+            if config.linear_tyres { Vec::new() } else { crate::components::tyre_wheels(info, system.set()) };
+        Ok(Inputs { system, pulses, tyres })
+    }
+
+    /// The inputs `r` at time `t` and state `x` (`out` is scratch for the outputs).
+    fn at(&self, t: f64, x: &[f64], r: &mut [f64], out: &mut [f64]) {
+        r.fill(0.0);
+        for (i, pulse) in &self.pulses {
+            if t >= pulse.start && t < pulse.end {
+                r[*i] += pulse.value;
+            }
+        }
+        if self.tyres.is_empty() {
+            return;
+        }
+        let nq = self.system.info().nq();
+        self.system.model().outputs(&x[..nq], &x[nq..], self.system.p(), out);
+        for tyre in &self.tyres {
+            let [camber, load, force, moment] = tyre.outputs.map(|k| out[k]);
+            // The relaxed slip is the tangent of the slip angle in steady running.
+            let full = tyre.law.forces(x[tyre.slip].atan(), camber, load);
+            r[tyre.inputs[0]] += full.fy - force;
+            r[tyre.inputs[1]] += full.mz - moment;
         }
     }
 }
@@ -96,7 +188,9 @@ pub fn simulate_with(
     crate::evaluate::check_branch(system, &x0[..nq])?;
 
     let roll = system.role("roll")?;
-    let r = vec![0.0; info.nr()];
+    let inputs = Inputs::new(system, config)?;
+    let mut r = vec![0.0; info.nr()];
+    let mut out = vec![0.0; info.outputs.len()];
     let times = linspace(0.0, config.t_end, config.outputs.max(2));
     let options = OdeOptions { rtol: config.tolerance.0, atol: config.tolerance.1, ..OdeOptions::default() };
     let reported = std::cell::Cell::new(0);
@@ -106,6 +200,7 @@ pub fn simulate_with(
             reported.set(done);
             progress.update("simulation", done, 1000);
         }
+        inputs.at(t, x, &mut r, &mut out);
         projected_state_derivative(model, x, &r, p, &mut ws, dx)
     };
     let mut fall = |_t: f64, x: &[f64]| x[roll].abs() - config.fall_angle;

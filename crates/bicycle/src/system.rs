@@ -80,6 +80,7 @@ impl System {
     ) -> Result<System, BicycleError> {
         let m = lookup(model)?;
         set.normalize(m.info());
+        fit_tyres(&mut set, m)?;
         set.apply_overrides(overrides, Some(m.info()))?;
         let p = parameter_vector(&set, m.info()).map_err(|e| match e {
             BicycleError::Params(ParamError::Missing { set: name, .. }) => missing(&set, name, m.info()),
@@ -288,6 +289,14 @@ fn missing(set: &ParameterSet, name: String, info: &'static ModelInfo) -> Bicycl
     if fits_model("rigid+jason") {
         fitting.push("BICYCLE+RIDER (any built-in bicycle and rider, e.g. rigid+jason)".to_string());
     }
+    // A model on tyres takes a tyre as a part of its set: its default names one.
+    if components::of(info.components).iter().any(|c| c.contact()) {
+        fitting.push(format!(
+            "SET+TYRE (a built-in tyre, {}, or a tyre file; e.g. {})",
+            crate::tyre::BUILTIN_TYRES.join(", "),
+            chapter_set(info.components)
+        ));
+    }
     let fits = match fitting.as_slice() {
         [] => "none of the built-in sets and bicycle+rider pairs has them all".to_string(),
         many => format!("the built-in sets and bicycle+rider pairs that have them all: {}", many.join(", ")),
@@ -370,6 +379,44 @@ pub fn load_spec(spec: &ParamSpec, model: Option<&ModelInfo>) -> Result<Paramete
         }
         ParamSpec::Builtin(_) | ParamSpec::File(_) | ParamSpec::Set(_) => Ok(ParameterSet::from_spec(spec)?),
     }
+}
+
+/// The load \[N\] the tyres' slopes are taken at to solve the configuration for the static loads
+/// (which do not depend on them).
+const PROVISIONAL_LOAD: f64 = 500.0;
+
+/// The slopes of the set's tyres at the model's static loads, the first time a system is built
+/// from it (see [`crate::tyre::Mounted`]): the loads are the model's own outputs at the upright
+/// configuration, which do not depend on the tyre parameters.
+fn fit_tyres(set: &mut ParameterSet, model: &'static dyn Model) -> Result<(), BicycleError> {
+    let info = model.info();
+    let Some(mounted) = set.tyres().filter(|t| t.loads.is_none()).cloned() else { return Ok(()) };
+    let slopes_at = |set: &mut ParameterSet, loads: [f64; 2]| {
+        for (name, value) in components::tyre_parameters(&mounted, loads, info) {
+            set.set(&name, value);
+        }
+        set.normalize(info);
+    };
+    // Every tyre parameter of the model at the provisional load, to solve the configuration with.
+    slopes_at(set, [PROVISIONAL_LOAD; 2]);
+    let p = parameter_vector(set, info)?;
+    // The upright configuration, as `linear::upright_configuration` solves it.
+    let mut q = vec![0.0; info.nq()];
+    for &(i, x) in info.roles.guesses {
+        q[i] = x;
+    }
+    solve_configuration(model, &mut q, &p, &mut Workspace::new(model))?;
+    let mut out = vec![0.0; info.outputs.len()];
+    model.outputs(&q, &vec![0.0; info.nu()], &p, &mut out);
+    let Some(loads) = components::tyre_static_loads(info, &out) else { return Ok(()) };
+    if !loads.iter().all(|l| l.is_finite() && *l > 0.0) {
+        let [rear, front] = loads.map(crate::number::number);
+        return Err(BicycleError::NoTyreLoad { rear, front });
+    }
+    slopes_at(set, loads);
+    set.source = format!("{} (here {:.1} N rear and {:.1} N front)", set.source, loads[0], loads[1]);
+    set.set_tyres(crate::tyre::Mounted { loads: Some(loads), ..mounted });
+    Ok(())
 }
 
 /// The model's parameter vector from `set`, with the parameters the set may leave out derived from
@@ -466,7 +513,19 @@ fn nominal_pitch(set: &ParameterSet, info: &ModelInfo) -> Result<f64, BicycleErr
 /// chapter set, joined with the own set of each other component whose values that set lacks
 /// (`gyro+lean`: the leaning rider's set and the flywheel's).
 pub fn chapter_set(components: &[&str]) -> String {
-    let parts = components::of(components);
+    // A contact component (tyres) joins its own set to the set of the rest.
+    let (contacts, parts): (Vec<_>, Vec<_>) =
+        components::of(components).into_iter().partition(|c| c.contact());
+    if let ([_base], [contact]) = (parts.as_slice(), contacts.as_slice()) {
+        // On the bare bicycle, the contact's own choice (the kick-plate model's bicycle).
+        return contact.chapter_set().to_string();
+    }
+    let spec = chapter_set_of(&parts);
+    contacts.iter().filter_map(|c| c.own_set()).fold(spec, |spec, own| format!("{spec}+{own}"))
+}
+
+/// [`chapter_set`] of components without a contact.
+fn chapter_set_of(parts: &[&'static dyn components::Component]) -> String {
     let Some(last) = parts.last() else { return String::new() };
     let mut spec = last.chapter_set().to_string();
     for part in &parts[..parts.len() - 1] {
@@ -535,6 +594,11 @@ mod catalogue_tests {
             ("lateral+gyro", "gyrobike+lateral-1m"),
             ("lateral+flexible_rider", "delorenzo+lateral-1m"),
             ("lateral+arms", "rigid+jason"),
+            ("whipple+tyres", "benchmark+schwalbe-400kpa"),
+            ("lean+tyres", "browser-jason-lean+schwalbe-400kpa"),
+            ("flexible_rider+tyres", "delorenzo+schwalbe-400kpa"),
+            ("lateral+arms+tyres", "rigid+jason+schwalbe-400kpa"),
+            ("whipple+kickplate_tyres", "kickplate-balanceassistv1-gabriele+kickplate-as-published"),
         ];
         let got: Vec<(&str, &str)> = CHAPTER_SETS.iter().map(|(m, s)| (*m, s.as_str())).collect();
         assert_eq!(got, want);

@@ -75,9 +75,11 @@ struct Common {
     model: String,
     /// Built-in parameter set (`benchmark`), built-in bicycle (`fisher`), or a file (Moore TOML,
     /// BicycleParameters benchmark text or raw measurements); BICYCLE+RIDER seats a rider
-    /// (`rigid+jason`, `bike.txt+me.txt+me-cfg.txt`); parts join with `+`.
-    #[arg(long, default_value = "benchmark")]
-    params: String,
+    /// (`rigid+jason`, `bike.txt+me.txt+me-cfg.txt`); parts join with `+`, a built-in tyre or tyre
+    /// file among them (`benchmark+schwalbe-400kpa`). Default: the set the chapter analyses the
+    /// model with (`benchmark` for the Whipple bicycle; `bicycle models` lists each).
+    #[arg(long)]
+    params: Option<String>,
     /// Override a parameter, NAME=VALUE (repeatable).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
@@ -109,12 +111,20 @@ impl Sampling {
 }
 
 impl Common {
+    /// `--params`, or the model's chapter set.
+    fn params(&self) -> Result<String> {
+        match &self.params {
+            Some(params) => Ok(params.clone()),
+            None => Ok(bicycle::system::chapter_set(bicycle::system::lookup(&self.model)?.info().components)),
+        }
+    }
+
     /// The system the options name, built once; its warnings go to stderr.
     fn system(&self) -> Result<System> {
         let set = self.set.iter().map(|s| params::parse_override(s)).collect::<Result<Vec<_>, _>>()?;
         let nominal = parse_assignments(&self.nominal)?;
         let system =
-            System::from_spec(&self.model, &ParamSpec::parse(&self.params), &set)?.with_nominal(&nominal);
+            System::from_spec(&self.model, &ParamSpec::parse(&self.params()?), &set)?.with_nominal(&nominal);
         for warning in system.warnings() {
             eprintln!("warning: {warning}");
         }
@@ -313,6 +323,14 @@ enum Command {
         /// Stop when the roll angle reaches this magnitude (rad).
         #[arg(long, default_value_t = std::f64::consts::FRAC_PI_3, allow_hyphen_values = true)]
         fall_angle: f64,
+        /// Hold an input at a value over an interval, INPUT=VALUE:START:END (repeatable): the kick
+        /// plate's lateral push on the rear tyre is Fyr=50:0.5:0.6 (N, s).
+        #[arg(long = "pulse", value_name = "INPUT=VALUE:START:END", allow_hyphen_values = true)]
+        pulses: Vec<String>,
+        /// With tyres named in the parameters, use the model's linear tyre law instead of each
+        /// tyre's full law (the Magic Formula).
+        #[arg(long)]
+        linear_tyres: bool,
         /// Also draw the lateral coordinates against time into this file (.svg or .png).
         #[arg(long, value_name = "FILE.svg|FILE.png")]
         plot: Option<PathBuf>,
@@ -607,10 +625,20 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
             let report = commands::response(&common.system()?, &request)?;
             emit_plotted(&report, plot.as_deref(), common.format.into())
         }
-        Command::Simulate { common, speed, t_end, init, outputs, fall_angle, plot } => {
+        Command::Simulate { common, speed, t_end, init, outputs, fall_angle, pulses, linear_tyres, plot } => {
             let initial = parse_assignments(&init)?;
-            let config =
-                SimulationConfig { speed, t_end, outputs, initial, fall_angle, ..Default::default() };
+            let pulses =
+                pulses.iter().map(|p| bicycle::simulate::Pulse::parse(p)).collect::<Result<_, _>>()?;
+            let config = SimulationConfig {
+                speed,
+                t_end,
+                outputs,
+                initial,
+                fall_angle,
+                pulses,
+                linear_tyres,
+                ..Default::default()
+            };
             let report = commands::simulate(&common.system()?, &config, bar)?;
             emit_plotted(&report, plot.as_deref(), common.format.into())
         }
@@ -668,7 +696,7 @@ fn run(cli: Cli, bar: &Bar) -> Result<()> {
                 bicycle::study::design_from(&vary, samples.map(|n| (n, seed)), &sample, sets.as_deref())?;
             let spec = bicycle::study::StudySpec {
                 model: common.model.clone(),
-                params: common.params.clone(),
+                params: common.params()?,
                 set: common.set.iter().map(|s| params::parse_override(s)).collect::<Result<Vec<_>, _>>()?,
                 design,
                 results: bicycle::study::parse_results(&results)?,

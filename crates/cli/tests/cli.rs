@@ -124,7 +124,19 @@ fn bad_input_is_one_sentence_and_status_2() {
     // An impossible geometry: a front wheel far too large to touch the ground with the rear one.
     check_error(&["eval", "--set", "rf=50"], "q5");
     // A model whose parameters the set lacks: name the parameter and the sets that fit.
-    check_error(&["eval", "--model", "gyro"], "gyrobike");
+    check_error(&["eval", "--model", "gyro", "--params", "benchmark"], "gyrobike");
+    check_error(
+        &["eig", "--model", "whipple+tyres", "--params", "benchmark", "--speeds", "5:5:1"],
+        "schwalbe-400kpa",
+    );
+    check_error(
+        &["simulate", "--model", "whipple+tyres", "--speed", "5", "--t-end", "1", "--pulse", "Fyr=1:2"],
+        "pulse `Fyr=1:2`",
+    );
+    check_error(
+        &["simulate", "--model", "whipple+tyres", "--speed", "5", "--t-end", "1", "--pulse", "Fzz=1:0:1"],
+        "Fzz",
+    );
 }
 
 #[test]

@@ -99,6 +99,11 @@ fn pairs() -> Vec<(String, String)> {
         if found.is_empty() {
             found.extend(joined.iter().filter(fits).take(1));
         }
+        // A model on tyres: its default, a bicycle's set with a built-in tyre.
+        let chapter = bicycle::system::chapter_set(bicycle::system::lookup(name).unwrap().info().components);
+        if found.is_empty() && fits(&&chapter) {
+            found.push(sets.iter().find(|s| **s == chapter).unwrap_or(&chapter));
+        }
         pairs.extend(found.into_iter().map(|set| (name.to_string(), set.clone())));
     }
     pairs

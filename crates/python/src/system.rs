@@ -26,12 +26,14 @@ use crate::functions::info_dict;
 ///     A catalogue model (`bicycle_kane.models()`): `whipple` (default), `lateral`, `gyro`, `lean`,
 ///     `gyro+lean`, ...
 /// params : str, path, dict or list
-///     The parameter set: a built-in name (`benchmark`, the default), a file (Moore-form TOML or a
+///     The parameter set: a built-in name (`benchmark`), a file (Moore-form TOML or a
 ///     BicycleParameters benchmark text file), `BICYCLE+RIDER` (`rigid+jason`), parts joined by
 ///     `+`; a dict in Moore form (`{"rf": 0.35, ...}`, as `parameter_set` returns) or in
 ///     BicycleParameters' benchmark form (`{"w": 1.02, "c": 0.08, "lam": ..., "rR": ...}`, values
 ///     floats or `uncertainties` numbers, converted to Moore form); a BicycleParameters
-///     `Meijaard2007ParameterSet` or `Bicycle`; or a list of these, combined in order.
+///     `Meijaard2007ParameterSet` or `Bicycle`; or a list of these, combined in order. A built-in
+///     tyre or tyre file is a part too (`benchmark+schwalbe-400kpa`). Default: the set the model
+///     is analysed with (`benchmark` for `whipple`).
 /// set : dict, optional
 ///     Parameter overrides `{name: value}` (the command line's `--set`), e.g. `{"k9": 128}`.
 /// nominal : dict, optional
@@ -233,7 +235,9 @@ impl System {
             let m = crate::functions::find(model)?;
             let parts = match params {
                 Some(p) => parameter_parts(p)?,
-                None => vec![bicycle::params::ParamSpec::Builtin("benchmark".to_string())],
+                None => vec![bicycle::params::ParamSpec::parse(&bicycle::system::chapter_set(
+                    m.info().components,
+                ))],
             };
             let overrides = assignments(set, "set")?;
             let nominal = assignments(nominal, "nominal")?;
@@ -923,6 +927,12 @@ impl System {
     ///     Stop when the roll angle reaches this magnitude [rad] (default pi/3, 60 degrees).
     /// rtol, atol : float
     ///     The integrator's relative and absolute tolerances.
+    /// pulses : list of str, optional
+    ///     Inputs held over intervals, `"INPUT=VALUE:START:END"` (`"Fyr=50:0.5:0.6"`: the kick
+    ///     plate's 50 N push on the rear tyre from 0.5 to 0.6 s).
+    /// linear_tyres : bool
+    ///     With tyres named in the parameters, use the model's linear law instead of each tyre's
+    ///     full law (the Magic Formula).
     ///
     /// Returns
     /// -------
@@ -930,7 +940,7 @@ impl System {
     ///     `{"t", "q": {name: array}, "u": {name: array}, "energy", "residual", "fell", "lateral"}`:
     ///     times (up to a fall), every coordinate and speed, the total energy [J], the largest
     ///     constraint residual, the time of the fall or `None`, and the lateral coordinates' names.
-    #[pyo3(signature = (speed, t_end, init = None, outputs = 101, fall_angle = 1.0471975511965976, rtol = 1e-10, atol = 1e-12))]
+    #[pyo3(signature = (speed, t_end, init = None, outputs = 101, fall_angle = 1.0471975511965976, rtol = 1e-10, atol = 1e-12, pulses = None, linear_tyres = false))]
     #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
@@ -942,7 +952,10 @@ impl System {
         fall_angle: f64,
         rtol: f64,
         atol: f64,
+        pulses: Option<Vec<String>>,
+        linear_tyres: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let pulses = pulses.unwrap_or_default().into_iter().map(|p| simulate::Pulse::parse(&p).map_err(bad));
         let config = SimulationConfig {
             speed,
             t_end,
@@ -950,6 +963,8 @@ impl System {
             initial: assignments(init, "init")?,
             tolerance: (rtol, atol),
             fall_angle,
+            pulses: pulses.collect::<PyResult<_>>()?,
+            linear_tyres,
         };
         let sim = detached(py, || simulate::simulate(self.system(), &config).map_err(sentence))?;
         let info = self.metadata();

@@ -47,6 +47,22 @@ def test_simulation_conserves_energy(benchmark):
     assert abs(slow["q"]["q4"][-1]) <= math.pi / 3 + 1e-9
 
 
+def test_tyres_that_slip():
+    # The default parameters of a model on tyres: its bicycle's set with the Schwalbe tyre at 400 kPa.
+    tyres = bk.System("whipple+tyres")
+    assert tyres.set_name == "benchmark+schwalbe-400kpa"
+    assert {"alpha_r", "alpha_f"} <= set(tyres.coordinates)
+    eigs = tyres.eig(0.0)
+    assert eigs.shape == (8,) and np.all(np.isfinite(eigs))
+    # The kick plate's push on the rear tyre, with the tyre's Magic Formula and with its linear law.
+    full = tyres.simulate(4.3, 2.0, outputs=201, pulses=["Fyr=100:0.5:0.6"])
+    linear = tyres.simulate(4.3, 2.0, outputs=201, pulses=["Fyr=100:0.5:0.6"], linear_tyres=True)
+    assert abs(full["q"]["q4"][:50]).max() < 1e-12 < abs(full["q"]["q4"][100])
+    assert abs(full["q"]["q4"] - linear["q"]["q4"]).max() < 0.05 * abs(linear["q"]["q4"]).max()
+    with pytest.raises(bk.BicycleError, match="pulse `Fyr=1`"):
+        tyres.simulate(4.3, 1.0, pulses=["Fyr=1"])
+
+
 def test_parameter_sweep(benchmark):
     # A wheel's spin inertia is at most twice its diametral one (if11 = 0.1405).
     values = np.linspace(0.1, 0.28, 5)

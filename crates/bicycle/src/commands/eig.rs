@@ -23,7 +23,22 @@ pub fn eig(
     let title = format!("{} eigenvalues ({})", system.info().name, system.set().name);
     let std = eigenvalue_std(system, &sweep)?;
     let monte_carlo = samples.map(|s| eigenvalue_monte_carlo(system, &sweep, s)).transpose()?;
-    Ok(SweepReport { std, monte_carlo, ..SweepReport::new("eig", system, sweep, "m/s", title) })
+    let knife_edge = knife_edge_sweep(system, speeds, progress)?;
+    Ok(SweepReport { std, monte_carlo, knife_edge, ..SweepReport::new("eig", system, sweep, "m/s", title) })
+}
+
+/// For a model with tyres that slip, the eigenvalues of its knife-edge model at the same speeds
+/// with the same parameters (what the tyres change); `None` for any other model.
+fn knife_edge_sweep(
+    system: &System,
+    speeds: &[f64],
+    progress: &dyn Progress,
+) -> Result<Option<(String, Sweep)>, BicycleError> {
+    let Some(model) = crate::components::knife_edge(system.info()) else { return Ok(None) };
+    let name = model.info().name;
+    let knife_edge = System::from_set(name, system.set().clone(), &[])?.with_nominal(system.nominal());
+    let sweep = modes::speed_sweep_with(&knife_edge, speeds, modes::Vectors::None, progress)?;
+    Ok(Some((name.to_string(), sweep)))
 }
 
 /// The eigenvalues at each speed over `samples` of the parameters, each sample's put in the

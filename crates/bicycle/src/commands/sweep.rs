@@ -52,6 +52,9 @@ pub struct SweepReport {
     pub std: Option<EigenvalueStd>,
     /// The eigenvalues over Monte Carlo samples of the parameters, on request.
     pub monte_carlo: Option<MonteCarloEigenvalues>,
+    /// For a model with tyres that slip, the same sweep of the knife-edge model (the same
+    /// components and parameters without the tyres), drawn beside it: (its model's name, sweep).
+    pub knife_edge: Option<(String, Sweep)>,
 }
 
 /// The eigenvalues at each step over samples of the parameters.
@@ -86,6 +89,7 @@ impl SweepReport {
             title,
             std: None,
             monte_carlo: None,
+            knife_edge: None,
         }
     }
 
@@ -244,7 +248,16 @@ impl Plot for SweepReport {
         let variable = &self.sweep.variable;
         let label =
             if self.unit.is_empty() { variable.clone() } else { format!("{variable} [{}]", self.unit) };
-        plots::sweep(&self.sweep, &self.title, Axis::new(label), None, &self.unit)
+        match &self.knife_edge {
+            None => plots::sweep(&self.sweep, &self.title, Axis::new(label), None, &self.unit),
+            Some((model, knife_edge)) => {
+                let panels = [
+                    (knife_edge, format!("knife edge ({model})")),
+                    (&self.sweep, format!("tyres that slip ({})", self.model)),
+                ];
+                plots::sweeps_beside(&panels, &self.title, Axis::new(label), &self.unit)
+            }
+        }
     }
 }
 
@@ -282,6 +295,7 @@ mod tests {
         let report = SweepReport {
             std: None,
             monte_carlo: None,
+            knife_edge: None,
             command: "eig",
             model: "whipple".into(),
             unit: "m/s".into(),

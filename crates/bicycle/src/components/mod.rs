@@ -10,6 +10,7 @@ mod flexible_rider;
 mod gyro;
 mod lateral;
 mod lean;
+mod tyres;
 mod whipple;
 
 use crate::params::{ParamError, ParameterSet, Uncertain, CONVERSION};
@@ -18,6 +19,9 @@ use crate::rider::{
 };
 
 pub use arms::arms_parameters;
+pub(crate) use tyres::{
+    parameters as tyre_parameters, static_loads as tyre_static_loads, wheels as tyre_wheels, Wheel,
+};
 pub use whipple::{check_geometry, rear_wheel_radius, set_rear_frame_point};
 
 /// A model component as the analyses see it (the equations' side is `models/src/<name>.rs`).
@@ -34,6 +38,12 @@ pub trait Component: Sync {
     /// on (a rider's).
     fn own_set(&self) -> Option<&'static str> {
         None
+    }
+
+    /// Whether it is a wheel contact (tyres): its own set joins the chapter set of the others
+    /// (`browser-jason-lean+schwalbe-400kpa` for `lean+tyres`), whatever the bicycle and rider.
+    fn contact(&self) -> bool {
+        false
     }
 
     /// How a Yeadon rider seated on a bicycle becomes this component's parameters.
@@ -71,13 +81,15 @@ pub enum RiderPart {
 }
 
 /// Every component: the base first.
-pub static ALL: [&dyn Component; 6] = [
+pub static ALL: [&dyn Component; 8] = [
     &whipple::Whipple,
     &lateral::Lateral,
     &gyro::Gyro,
     &lean::Lean,
     &flexible_rider::FlexibleRider,
     &arms::Arms,
+    &tyres::Tyres,
+    &tyres::KickplateTyres,
 ];
 
 /// The component called `name`.
@@ -89,6 +101,17 @@ pub fn find(name: &str) -> Option<&'static dyn Component> {
 /// test below).
 pub fn of(components: &[&str]) -> Vec<&'static dyn Component> {
     components.iter().filter_map(|c| find(c)).collect()
+}
+
+/// The knife-edge model of a model with a contact component (tyres that slip): the catalogue model
+/// of its other components (`whipple` for `whipple+tyres`); `None` for a model without one.
+pub fn knife_edge(info: &kane_runtime::ModelInfo) -> Option<&'static dyn kane_runtime::Model> {
+    let parts = of(info.components);
+    if !parts.iter().any(|c| c.contact()) {
+        return None;
+    }
+    let wanted: Vec<&str> = parts.iter().filter(|c| !c.contact()).map(|c| c.name()).collect();
+    crate::models::catalogue().iter().copied().find(|m| m.info().components == wanted.as_slice())
 }
 
 /// The built-in rider `rider` seated on the built-in bicycle `bicycle` by today's rules, as the

@@ -13,6 +13,7 @@ mod eigenvalues;
 mod gyro;
 mod lateral;
 mod phasors;
+mod tyres;
 
 pub use phasors::mode_shapes;
 
@@ -27,6 +28,7 @@ use lateral::{lateral_bode, lateral_impulse};
 use phasors::{phasor_figure, weave_vectors_figure};
 use std::fmt::Write;
 use std::path::Path;
+use tyres::{kick_plate, knife_edge_beside_tyres};
 
 /// What a figure shows and where it comes from.
 #[derive(Clone, Copy, Debug)]
@@ -87,7 +89,7 @@ pub const INDEX: &str = "README.md";
 const GYRO_RANGE: Option<(f64, f64)> = Some((-10.0, 10.0));
 
 /// Every drawable figure, in the chapter's order, then those beyond it (numbered `R.1`, ...).
-pub const FIGURES: [FigureSpec; 20] = [
+pub const FIGURES: [FigureSpec; 22] = [
     FigureSpec {
         number: "4.1",
         name: "fig-4-01-lateral-impulse",
@@ -249,6 +251,22 @@ pub const FIGURES: [FigureSpec; 20] = [
         model: "lean, `bicycle control`",
         params: "browser-jason-lean with k9 = c9 = 0 (the rider's lean root stays unstable) and with --set k9=128 --set c9=50 (stable from 2.25 m/s), 2-10 m/s, published gain rules",
         draw: leaning_rider_control,
+    },
+    FigureSpec {
+        number: "T.1",
+        name: "fig-t-1-tyres-beside-knife-edge",
+        caption: "Figure T.1 (beyond the chapter): the benchmark bicycle's eigenvalues against speed on knife edges and on tyres that slip (Schwalbe 28 x 1.75 at 400 kPa, its Magic Formula's slopes at the static loads)",
+        model: "whipple, whipple+tyres",
+        params: "benchmark, benchmark+schwalbe-400kpa, 0-10 m/s",
+        draw: knife_edge_beside_tyres,
+    },
+    FigureSpec {
+        number: "T.2",
+        name: "fig-t-2-kick-plate",
+        caption: "Figure T.2 (beyond the chapter): the kick plate's push on the rear tyre (100 N for 0.1 s) at 4.3 m/s, with the tyre's Magic Formula and its linear law",
+        model: "whipple+tyres",
+        params: "benchmark+schwalbe-400kpa, --pulse Fyr=100:0.5:0.6, with and without --linear-tyres",
+        draw: kick_plate,
     },
 ];
 

@@ -63,8 +63,13 @@ fn first_crossing(
 }
 
 /// Largest real part among oscillatory (`complex`) or real eigenvalues; `None` if there are none.
+/// A real part within round-off of zero (relative to the largest eigenvalue) is zero: a mode that
+/// is exactly marginal (a tyre's lateral spring at standstill, undamped) neither gains nor loses
+/// stability by the sign of its round-off.
 pub(super) fn largest_real_part(eigs: &[Complex<f64>], complex: bool) -> Option<f64> {
-    eigs.iter().filter(|z| (z.im != 0.0) == complex).map(|z| z.re).reduce(f64::max)
+    let scale = eigs.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let settled = |re: f64| if re.abs() <= 64.0 * f64::EPSILON * scale { 0.0 } else { re };
+    eigs.iter().filter(|z| (z.im != 0.0) == complex).map(|z| settled(z.re)).reduce(f64::max)
 }
 
 /// Positive once the unstable roots include an oscillatory pair (its frequency), negative (minus half

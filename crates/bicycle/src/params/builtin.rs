@@ -11,7 +11,7 @@ use std::sync::LazyLock;
 
 /// The built-in sets: name and TOML text. Each component names the ones it is analysed with
 /// (`crate::components`).
-const BUILTINS: [(&str, &str); 10] = [
+const BUILTINS: [(&str, &str); 11] = [
     ("benchmark", include_str!("../../data/params/benchmark.toml")),
     ("rigid-jason", include_str!("../../data/params/rigid-jason.toml")),
     ("gyrobike", include_str!("../../data/params/gyrobike.toml")),
@@ -22,6 +22,10 @@ const BUILTINS: [(&str, &str); 10] = [
     ("lateral-1m", include_str!("../../data/params/lateral-1m.toml")),
     ("delorenzo", include_str!("../../data/params/delorenzo.toml")),
     ("delorenzo-2007", include_str!("../../data/params/delorenzo-2007.toml")),
+    (
+        "kickplate-balanceassistv1-gabriele",
+        include_str!("../../data/params/kickplate-balanceassistv1-gabriele.toml"),
+    ),
 ];
 
 /// Names of the built-in sets, as `--params` takes them.
@@ -81,9 +85,12 @@ pub fn benchmark_point_keys(x: &str, z: &str) -> Vec<(String, usize)> {
     keys
 }
 
-/// The built-in set called `name`, if there is one.
+/// The built-in set called `name`, if there is one: a set of `data/params/`, or a built-in tyre's
+/// parameters for the `tyres` component (`ParameterSet::of_tyre`).
 pub fn builtin(name: &str) -> Option<ParameterSet> {
-    let text = BUILTINS.iter().find(|b| b.0 == name)?.1;
+    let Some(&(_, text)) = BUILTINS.iter().find(|b| b.0 == name) else {
+        return crate::tyre::Tyre::builtin(name).ok().map(ParameterSet::of_tyre);
+    };
     let base = |base: &str| builtin_or_combination(base);
     let context = TomlContext { base: &base, keys: known_keys() };
     let file = format!("crates/bicycle/data/params/{name}.toml");
@@ -110,7 +117,12 @@ fn builtin_or_combination(name: &str) -> Result<ParameterSet, ParamError> {
 
 /// The error for a set that is neither built in nor a file, listing the built-in sets.
 pub(super) fn not_found(name: &str) -> ParamError {
-    ParamError::NotFound { name: crate::limits::clip(name), builtins: BUILTIN_NAMES.join(", ") }
+    let builtins = format!(
+        "{}; the built-in tyres: {}",
+        BUILTIN_NAMES.join(", "),
+        crate::tyre::BUILTIN_TYRES.join(", ")
+    );
+    ParamError::NotFound { name: crate::limits::clip(name), builtins }
 }
 
 #[cfg(test)]

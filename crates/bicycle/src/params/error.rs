@@ -32,12 +32,18 @@ pub enum ParamError {
         reason: String,
     },
     /// Neither a built-in set nor an existing file.
-    #[error("no built-in parameter set or file named `{name}` (the built-in sets are: {builtins})")]
+    #[error("no built-in parameter set, tyre or file named `{name}` (the built-in sets are: {builtins})")]
     NotFound {
         /// What the user asked for.
         name: String,
         /// The built-in set names, comma separated.
         builtins: String,
+    },
+    /// A tyre file that is not one (the reason names the file and the culprit).
+    #[error("{reason}")]
+    Tyre {
+        /// What is wrong, naming the file.
+        reason: String,
     },
     /// Neither a built-in bicycle nor an existing file.
     #[error("there is no built-in bicycle or bicycle file `{name}` (the built-in bicycles are: {known})")]

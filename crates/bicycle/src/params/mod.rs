@@ -111,7 +111,11 @@ impl ParameterSet {
             }
         })?;
         let is_toml = path.extension().is_some_and(|ext| ext.eq_ignore_ascii_case("toml"));
-        if is_toml {
+        if is_toml && crate::tyre::is_tyre_file(&text) {
+            let tyre = crate::tyre::Tyre::from_toml(&text, name_or_path)
+                .map_err(|reason| ParamError::Tyre { reason: crate::limits::clip(&reason) })?;
+            Ok(ParameterSet::of_tyre(tyre))
+        } else if is_toml {
             let chain = BaseLink::extend(chain, name_or_path)?;
             Self::from_toml_within(&text, name_or_path, &chain)
         } else if text::is_raw_measurement_text(&text) {
@@ -245,7 +249,7 @@ mod tests {
         let err = ParameterSet::load("no-such-bike.toml").unwrap_err();
         assert_eq!(
             err.to_string(),
-            "no built-in parameter set or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, gyrobike, gyrobike-child, browser-jason-lean, gyrobike-frame, gyrobike-flywheel, lateral-1m, delorenzo, delorenzo-2007)"
+            "no built-in parameter set, tyre or file named `no-such-bike.toml` (the built-in sets are: benchmark, rigid-jason, gyrobike, gyrobike-child, browser-jason-lean, gyrobike-frame, gyrobike-flywheel, lateral-1m, delorenzo, delorenzo-2007, kickplate-balanceassistv1-gabriele; the built-in tyres: schwalbe-300kpa, schwalbe-400kpa, schwalbe-500kpa, kickplate-linear, kickplate-as-published)"
         );
     }
 

@@ -446,7 +446,7 @@ mod tests {
         );
         check(
             "base = \"nothing\"\n",
-            "bike.toml line 1: base set `nothing` cannot be used: no built-in parameter set or file named `nothing` (the built-in sets are: benchmark)",
+            "bike.toml line 1: base set `nothing` cannot be used: no built-in parameter set, tyre or file named `nothing` (the built-in sets are: benchmark)",
         );
     }
 

@@ -21,6 +21,7 @@ pub struct ParameterSet {
     values: Vec<(String, f64)>,
     uncertain: Vec<(String, Uncertain)>,
     warnings: Vec<String>,
+    tyres: Option<Box<crate::tyre::Mounted>>,
 }
 
 impl ParameterSet {
@@ -32,7 +33,31 @@ impl ParameterSet {
             values: Vec::new(),
             uncertain: Vec::new(),
             warnings: Vec::new(),
+            tyres: None,
         }
+    }
+
+    /// The tyres the set's tyre parameters come from, if it names them (a built-in tyre or a tyre
+    /// file as a part: `benchmark+schwalbe-400kpa`).
+    pub fn tyres(&self) -> Option<&crate::tyre::Mounted> {
+        self.tyres.as_deref()
+    }
+
+    /// Mount `tyres` (see [`ParameterSet::tyres`]).
+    pub fn set_tyres(&mut self, tyres: crate::tyre::Mounted) {
+        self.tyres = Some(Box::new(tyres));
+    }
+
+    /// A set of `tyre` on both wheels: its values are the model's tyre parameters, the tyre's slopes
+    /// at the bicycle's static loads, set when a system is built from it (`System::from_set`).
+    pub fn of_tyre(tyre: crate::tyre::Tyre) -> ParameterSet {
+        let source = format!(
+            "{}; on both wheels, its slopes at zero slip and camber at the static loads of the bicycle it is on",
+            tyre.source
+        );
+        let mut set = ParameterSet::new(tyre.name.clone(), source);
+        set.set_tyres(crate::tyre::Mounted::both(tyre));
+        set
     }
 
     /// Adds a warning about where the set's numbers come from (one sentence; shown with the
@@ -154,6 +179,9 @@ impl ParameterSet {
 
     /// Adds `other`'s values (and warnings) to this set; where both have a value, `other`'s wins.
     pub fn merge(&mut self, other: &ParameterSet) {
+        if other.tyres.is_some() {
+            self.tyres = other.tyres.clone();
+        }
         for warning in &other.warnings {
             self.warn(warning.clone());
         }

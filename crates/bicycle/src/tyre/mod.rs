@@ -94,8 +94,8 @@ pub struct Tyre {
 }
 
 /// The built-in tyres, each from `data/tyres/NAME.toml`.
-pub const BUILTIN_TYRES: [&str; 4] =
-    ["schwalbe-300kpa", "schwalbe-400kpa", "schwalbe-500kpa", "kickplate-linear"];
+pub const BUILTIN_TYRES: [&str; 5] =
+    ["schwalbe-300kpa", "schwalbe-400kpa", "schwalbe-500kpa", "kickplate-linear", "kickplate-as-published"];
 
 /// A tyre file's text: a name, a source, a relaxation length and one law table.
 #[derive(Deserialize)]
@@ -116,6 +116,7 @@ impl Tyre {
             "schwalbe-400kpa" => include_str!("../../data/tyres/schwalbe-400kpa.toml"),
             "schwalbe-500kpa" => include_str!("../../data/tyres/schwalbe-500kpa.toml"),
             "kickplate-linear" => include_str!("../../data/tyres/kickplate-linear.toml"),
+            "kickplate-as-published" => include_str!("../../data/tyres/kickplate-as-published.toml"),
             other => {
                 return Err(format!(
                     "`{}` is not a built-in tyre ({})",
@@ -143,6 +144,33 @@ impl Tyre {
             ));
         }
         Ok(Tyre { name: f.name, source: f.source, law, relaxation_length: f.relaxation_length })
+    }
+}
+
+/// Whether a TOML text is a tyre file (it gives a relaxation length) rather than a parameter set.
+pub fn is_tyre_file(text: &str) -> bool {
+    toml::from_str::<toml::Table>(text).is_ok_and(|t| t.contains_key("relaxation_length"))
+}
+
+/// The tyres of a parameter set, rear and front, for the `tyres` component: its linear law's
+/// parameters are each tyre's slopes at zero slip and camber per unit load, taken at the wheel's
+/// static load (`loads`, found when a system is first built from the set; an edit of the masses
+/// afterwards keeps the slopes per unit load, and the forces still scale with the load). A
+/// simulation may use the full law instead ([`crate::simulate`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mounted {
+    /// The rear tyre.
+    pub rear: Tyre,
+    /// The front tyre.
+    pub front: Tyre,
+    /// The static loads \[N\] the slopes were taken at, rear and front; `None` before.
+    pub loads: Option<[f64; 2]>,
+}
+
+impl Mounted {
+    /// `tyre` on both wheels, its slopes not yet taken.
+    pub fn both(tyre: Tyre) -> Mounted {
+        Mounted { rear: tyre.clone(), front: tyre, loads: None }
     }
 }
 

@@ -42,7 +42,7 @@ fn the_magic_formula_is_the_fits_formula() {
 /// camber is small and of either sign (it changes with pressure), so only its size is bounded.
 #[test]
 fn every_built_in_tyre_pushes_the_right_way() {
-    for name in BUILTIN_TYRES {
+    for name in BUILTIN_TYRES.into_iter().filter(|n| *n != "kickplate-as-published") {
         let tyre = Tyre::builtin(name).unwrap();
         for fz in [300.0, 500.0, 700.0] {
             let l = tyre.law.linearised(fz);
@@ -58,6 +58,25 @@ fn every_built_in_tyre_pushes_the_right_way() {
         }
         assert!(tyre.relaxation_length > 0.0 && tyre.source.contains("kickplate-model"), "{name}");
     }
+}
+
+/// The kick-plate model's tyre as it applies it is the physical one with the camber terms turned
+/// round: its camber thrust points away from the lean.
+#[test]
+fn the_kick_plate_tyre_as_published_pushes_away_from_the_lean() {
+    let [physical, published] =
+        ["kickplate-linear", "kickplate-as-published"].map(|n| Tyre::builtin(n).unwrap());
+    for (alpha, gamma) in [(0.01, 0.0), (0.0, 0.05), (0.02, -0.03)] {
+        let (p, q) = (physical.law.forces(alpha, gamma, 500.0), published.law.forces(alpha, gamma, 500.0));
+        let (p_slip, q_slip) =
+            (physical.law.forces(alpha, 0.0, 500.0), published.law.forces(alpha, 0.0, 500.0));
+        assert_eq!(p_slip, q_slip);
+        assert!(
+            (p.fy - p_slip.fy + (q.fy - q_slip.fy)).abs() < 1e-12
+                && (p.mz - p_slip.mz + (q.mz - q_slip.mz)).abs() < 1e-12
+        );
+    }
+    assert!(published.law.forces(0.0, 0.05, 500.0).fy < 0.0);
 }
 
 /// The slopes are the formula's: against central differences of the forces. In camber the

@@ -145,7 +145,8 @@ def _internal_error_for_tests() -> None:
 class System:
     """A model of the catalogue with its parameter values: the object every analysis starts from.
 
-    ``params`` defaults to the built-in set ``benchmark``."""
+    ``params`` defaults to the set the model is analysed with (``benchmark`` for ``whipple``; a
+    model with tyres adds the Schwalbe tyre at 400 kPa)."""
 
     def __new__(
         cls,
@@ -286,8 +287,12 @@ class System:
         fall_angle: float = 1.0471975511965976,
         rtol: float = 1e-10,
         atol: float = 1e-12,
+        pulses: Optional[Sequence[str]] = None,
+        linear_tyres: bool = False,
     ) -> _Simulation:
-        """Nonlinear simulation from the upright motion at ``speed``, stopping if the bicycle falls."""
+        """Nonlinear simulation from the upright motion at ``speed``, stopping if the bicycle falls;
+        ``pulses`` hold inputs over intervals (``"Fyr=50:0.5:0.6"``, the kick plate's push), and on
+        tyres named in the parameters each tyre's full law applies unless ``linear_tyres``."""
 
 def study_spec(
     model: str,
