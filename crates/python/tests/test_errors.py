@@ -35,7 +35,7 @@ CASES = [
     (lambda: bk.System("tricycle"), ["eval", "--model", "tricycle"]),
     (lambda: bk.System("whipple", "no/such/file.txt"), ["eval", "--params", "no/such/file.txt"]),
     (lambda: bk.System(set={"wheelbase": 1}), ["eval", "--set", "wheelbase=1"]),
-    (lambda: bk.System("gyro"), ["eval", "--model", "gyro"]),
+    (lambda: bk.System("gyro", "benchmark"), ["eval", "--model", "gyro", "--params", "benchmark"]),
     (lambda: bk.System("whipple", "jason"), ["eig", "--params", "jason", "--speeds", "0:1:2"]),
     (lambda: bk.System().evaluate(q={"q99": 1}), ["eval", "--q", "q99=1"]),
     (lambda: bk.System(set={"rf": 50}).evaluate(), ["eval", "--set", "rf=50"]),
@@ -63,7 +63,7 @@ def test_bad_input_raises_the_command_lines_sentence(call, args):
 def test_messages_name_the_culprit():
     with pytest.raises(bk.BicycleError, match=r"^there is no model `tricycle` \(the models are: whipple, "):
         bk.System("tricycle")
-    with pytest.raises(bk.BicycleError, match="no built-in parameter set or file named `nope`"):
+    with pytest.raises(bk.BicycleError, match="no built-in parameter set, tyre or file named `nope`"):
         bk.parameter_set("nope")
     with pytest.raises(bk.BicycleError, match=r"^model `whipple` has no speed `u9`"):
         bk.System(nominal={"u9": 1.0})
