@@ -5,14 +5,14 @@
 
 const $ = (id) => document.getElementById(id);
 let state = {
-  model: "whipple", params: "benchmark", rider: "", set: {},
+  model: "whipple", params: "benchmark", rider: "", tyre: "", set: {},
   speeds: [0, 10, 201], speed: 5, y_range: null, form: "moore",
   response: "impulse", input: "", centres: true, ellipses: true, stable_band: true,
   control_input: "steer", control_rule: "published",
 };
 const DEFAULTS = { ...state };
 // The hash's key of each plain field of the state.
-const KEYS = ["model", "params", "rider", "form", "response", "input", "control_input", "control_rule"];
+const KEYS = ["model", "params", "rider", "tyre", "form", "response", "input", "control_input", "control_rule"];
 const FLAGS = ["centres", "ellipses", "stable_band"];
 let uploads = { bicycle_file: null, rider_file: null };
 let last = null;
@@ -81,7 +81,7 @@ function toHash() {
 function request() {
   const upload = (f) => (f ? { name: f.name, text: f.text } : null);
   return {
-    model: state.model, params: state.params, rider: state.rider || null,
+    model: state.model, params: state.params, rider: state.rider || null, tyre: state.tyre || null,
     bicycle_file: upload(uploads.bicycle_file), rider_file: upload(uploads.rider_file),
     set: state.set, speeds: state.speeds, speed: state.speed, y_range: state.y_range, form: state.form,
     response: state.response, input: state.input || null, centres: state.centres, ellipses: state.ellipses,
@@ -286,11 +286,20 @@ async function start() {
   for (const s of catalogue.sets) option($("params"), s, `${s} (set)`);
   for (const b of catalogue.bicycles) option($("params"), b, `${b} (bicycle)`);
   for (const r of catalogue.riders) option($("rider"), r);
-  for (const k of ["model", "params", "rider", "response", "control_input", "control_rule"]) $(k).value = state[k];
+  for (const t of catalogue.tyres) option($("tyre"), t);
+  const onTyres = new Set(catalogue.models.filter((m) => m.tyres).map((m) => m.name));
+  const showTyre = () => { $("tyre_field").hidden = !onTyres.has(state.model); };
+  showTyre();
+  for (const k of ["model", "params", "rider", "tyre", "response", "control_input", "control_rule"]) $(k).value = state[k];
   for (const k of FLAGS) $(k).checked = state[k];
   [$("speed_from").value, $("speed_to").value, $("speed_count").value] = state.speeds.map(String);
   if (state.y_range) [$("y_min").value, $("y_max").value] = state.y_range.map(String);
-  $("model").addEventListener("change", () => { state.model = $("model").value; state.set = {}; state.input = ""; refresh(); });
+  $("model").addEventListener("change", () => {
+    state.model = $("model").value; state.set = {}; state.input = "";
+    if (!onTyres.has(state.model)) { state.tyre = ""; $("tyre").value = ""; }
+    showTyre(); refresh();
+  });
+  $("tyre").addEventListener("change", () => { state.tyre = $("tyre").value; state.set = {}; refresh(); });
   $("params").addEventListener("change", () => { state.params = $("params").value; uploads.bicycle_file = null; $("bicycle_file").value = ""; state.set = {}; refresh(); });
   $("rider").addEventListener("change", () => { state.rider = $("rider").value; uploads.rider_file = null; $("rider_file").value = ""; refresh(); });
   for (const id of ["response", "input", "control_input", "control_rule"]) {

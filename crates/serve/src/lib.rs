@@ -73,23 +73,31 @@ struct Catalogue {
     sets: Vec<&'static str>,
     bicycles: Vec<&'static str>,
     riders: Vec<&'static str>,
+    tyres: Vec<&'static str>,
 }
 
 #[derive(Serialize)]
 struct ModelEntry {
     name: &'static str,
     doc: &'static str,
+    /// Whether it rolls on tyres that slip (the page then offers a tyre).
+    tyres: bool,
 }
 
 fn catalogue() -> Catalogue {
     Catalogue {
         models: bicycle::models::catalogue()
             .iter()
-            .map(|m| ModelEntry { name: m.info().name, doc: m.info().doc })
+            .map(|m| ModelEntry {
+                name: m.info().name,
+                doc: m.info().doc,
+                tyres: bicycle::components::knife_edge(m.info()).is_some(),
+            })
             .collect(),
         sets: bicycle::params::BUILTIN_NAMES.to_vec(),
         bicycles: bicycle::rider::BUILTIN_BICYCLES.to_vec(),
         riders: bicycle::rider::BUILTIN_RIDERS.to_vec(),
+        tyres: bicycle::tyre::BUILTIN_TYRES.to_vec(),
     }
 }
 

@@ -8,6 +8,7 @@ use bicycle::modes::{self, Vectors};
 use bicycle::params::{BicycleGeometry, ParameterSet, BUILTIN_NAMES};
 use bicycle::plots::Plot;
 use bicycle::rider::{Rider, RiderInertia, Seating, BUILTIN_BICYCLES, BUILTIN_RIDERS};
+use bicycle::tyre::BUILTIN_TYRES;
 use bicycle::System;
 use kane_runtime::ModelInfo;
 use rayon::prelude::*;
@@ -42,6 +43,9 @@ pub struct Request {
     pub rider: Option<String>,
     /// An uploaded Yeadon measurement file, seated on the bicycle (instead of `rider`).
     pub rider_file: Option<Upload>,
+    /// A built-in tyre on both wheels of a model with tyres that slip (its own when `None`); no
+    /// other model takes one.
+    pub tyre: Option<String>,
     /// Parameter edits by name (the model's or the set's keys).
     pub set: BTreeMap<String, f64>,
     /// The eigenvalue sweep: first speed, last speed, how many [m/s].
@@ -77,6 +81,7 @@ impl Default for Request {
             bicycle_file: None,
             rider: None,
             rider_file: None,
+            tyre: None,
             set: BTreeMap::new(),
             speeds: (0.0, 10.0, 201),
             speed: 5.0,
@@ -98,7 +103,7 @@ impl Default for Request {
 pub struct Refusal {
     /// The one sentence, as the command line prints it.
     pub error: String,
-    /// `model`, `params`, `bicycle_file`, `rider`, `rider_file`, `set.NAME`, `speeds`, `speed`,
+    /// `model`, `params`, `bicycle_file`, `rider`, `rider_file`, `tyre`, `set.NAME`, `speeds`, `speed`,
     /// `response`, `input`, `control`, `control_input`, `control_rule`, `plot`.
     pub field: String,
 }
@@ -219,6 +224,7 @@ pub fn load(r: &Request) -> Result<Loaded, Refusal> {
             (set, None)
         }
     };
+    let set = with_tyre(model, set, r.tyre.as_deref())?;
     // In benchmark form an edit changes that quantity with the other benchmark values held.
     let system = if r.form == "benchmark" {
         System::from_set(&r.model, set, &[]).and_then(|s| s.with_values(&overrides))
@@ -233,6 +239,28 @@ pub fn load(r: &Request) -> Result<Loaded, Refusal> {
         Refusal { error: text, field }
     })?;
     Ok(Loaded { system, rider: seated })
+}
+
+/// `set` with the tyre a model with tyres that slip stands on: `tyre`, or the model's own (the
+/// set's, where it mounts one); a tyre for any other model is refused.
+fn with_tyre(model: &ModelInfo, mut set: ParameterSet, tyre: Option<&str>) -> Result<ParameterSet, Refusal> {
+    let contact = bicycle::components::of(model.components).into_iter().find(|c| c.contact());
+    let name = match (contact, tyre.filter(|t| !t.is_empty())) {
+        (None, None) => return Ok(set),
+        (None, Some(_)) => {
+            return Err(refuse(
+                "tyre",
+                format!("model `{}` rolls on knife edges: it takes no tyre", model.name),
+            ))
+        }
+        (Some(_), Some(name)) => name,
+        (Some(_), None) if set.tyres().is_some() => return Ok(set),
+        (Some(c), None) => c.own_set().unwrap_or_default(),
+    };
+    let tyre = bicycle::tyre::Tyre::builtin(name).map_err(|e| refuse("tyre", e))?;
+    set.merge(&ParameterSet::of_tyre(tyre));
+    set.name = format!("{}+{name}", set.name);
+    Ok(set)
 }
 
 /// The system a request names ([`load`] without the rider).
@@ -253,15 +281,17 @@ fn check_builtin(params: &str) -> Result<(), Refusal> {
         let name = part.split('@').next().unwrap_or_default();
         let known = BUILTIN_NAMES.contains(&name)
             || BUILTIN_BICYCLES.contains(&name)
-            || BUILTIN_RIDERS.contains(&name);
+            || BUILTIN_RIDERS.contains(&name)
+            || BUILTIN_TYRES.contains(&name);
         if !known {
             return Err(refuse(
                 "params",
                 format!(
-                    "`{}` is not a built-in set, bicycle or rider (upload a file instead): the sets are {}; the bicycles {}",
+                    "`{}` is not a built-in set, bicycle, rider or tyre (upload a file instead): the sets are {}; the bicycles {}; the tyres {}",
                     bicycle::limits::clip(name),
                     BUILTIN_NAMES.join(", "),
-                    BUILTIN_BICYCLES.join(", ")
+                    BUILTIN_BICYCLES.join(", "),
+                    BUILTIN_TYRES.join(", ")
                 ),
             ));
         }

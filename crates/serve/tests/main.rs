@@ -117,6 +117,29 @@ fn edits_and_their_refusals() {
     assert_eq!(status, 400, "{}", String::from_utf8_lossy(&body));
 }
 
+/// A model on tyres stands on its own tyre, or the one asked for; a model on knife edges takes none.
+#[test]
+fn a_model_on_tyres_takes_a_tyre() {
+    let critical = |request: Value| {
+        let (status, v) = view(request);
+        assert_eq!(status, 200, "{v}");
+        v["critical"]["capsize"].as_f64().unwrap()
+    };
+    let cli = |params: &str| {
+        let system = bicycle::System::new("whipple+tyres", params, &[]).unwrap();
+        bicycle::modes::critical_speeds(&system, 10.0).unwrap().capsize.unwrap()
+    };
+    let own = critical(json!({"model": "whipple+tyres", "params": "benchmark"}));
+    assert_eq!(own, cli("benchmark+schwalbe-400kpa"));
+    let soft = critical(json!({"model": "whipple+tyres", "params": "benchmark", "tyre": "schwalbe-300kpa"}));
+    assert_eq!(soft, cli("benchmark+schwalbe-300kpa"));
+    let (status, v) = view(json!({"model": "whipple", "tyre": "schwalbe-300kpa"}));
+    assert_eq!((status, v["field"].as_str()), (400, Some("tyre")), "{v}");
+    let (status, v) = view(json!({"model": "whipple+tyres", "tyre": "slick"}));
+    assert_eq!((status, v["field"].as_str()), (400, Some("tyre")), "{v}");
+    assert!(v["error"].as_str().unwrap().contains("schwalbe-400kpa"), "{v}");
+}
+
 /// In benchmark form the bicycle is listed and edited as BicycleParameters' app shows it: the steer
 /// axis tilt at full precision, an edit of the trail the command line's `with_values` of it.
 #[test]
