@@ -77,20 +77,31 @@ fn sweep_panel(
     }
 }
 
-/// Sweeps side by side, each titled, on one vertical range (the eigenvalues of all of them): the
-/// knife-edge bicycle beside the same bicycle on tyres that slip.
-pub fn sweeps_beside(sweeps: &[(&Sweep, String)], title: &str, x: Axis, unit: &str) -> Chart {
+/// Sweeps side by side, each titled, on one vertical range (the eigenvalues of all of them), and
+/// below them the same within `zoom` (the modes near zero, which the tyres' fast modes would
+/// squeeze): the knife-edge bicycle beside the same bicycle on tyres that slip.
+pub fn sweeps_beside(
+    sweeps: &[(&Sweep, String)],
+    title: &str,
+    x: Axis,
+    unit: &str,
+    zoom: (f64, f64),
+) -> Chart {
     let parts =
         sweeps.iter().flat_map(|(s, _)| s.eigenvalues.iter().flatten()).flat_map(|z| [z.re, z.im.max(0.0)]);
     let (lo, hi) = parts.fold((0.0f64, 0.0f64), |(lo, hi), y| (lo.min(y), hi.max(y)));
     let margin = 0.05 * (hi - lo).max(1.0);
-    let range = Some((lo - margin, hi + margin));
     let mut colors = Vec::new();
-    let panels: Vec<Panel> = sweeps
-        .iter()
-        .map(|(s, name)| Panel { title: name.clone(), ..sweep_panel(s, x.clone(), range, unit, &mut colors) })
-        .collect();
-    Chart { title: title.to_string(), columns: panels.len(), panels }
+    let mut panels = Vec::new();
+    for (range, what) in
+        [((lo - margin, hi + margin), String::new()), (zoom, format!(", within {} to {}", zoom.0, zoom.1))]
+    {
+        for (s, name) in sweeps {
+            let panel = sweep_panel(s, x.clone(), Some(range), unit, &mut colors);
+            panels.push(Panel { title: format!("{name}{what}"), ..panel });
+        }
+    }
+    Chart { title: title.to_string(), columns: sweeps.len(), panels }
 }
 
 /// The intervals of `values` where every eigenvalue has a negative real part (the ends found by

@@ -255,7 +255,7 @@ impl Plot for SweepReport {
                     (knife_edge, format!("knife edge ({model})")),
                     (&self.sweep, format!("tyres that slip ({})", self.model)),
                 ];
-                plots::sweeps_beside(&panels, &self.title, Axis::new(label), &self.unit)
+                plots::sweeps_beside(&panels, &self.title, Axis::new(label), &self.unit, (-10.0, 10.0))
             }
         }
     }

@@ -24,7 +24,7 @@ pub(super) fn knife_edge_beside_tyres() -> Result<Drawn, BicycleError> {
         (&knife, "knife edge (whipple)".to_string()),
         (&tyres, "tyres that slip (whipple+tyres)".to_string()),
     ];
-    let chart = plots::sweeps_beside(&panels, "", Axis::new("speed [m/s]"), "m/s");
+    let chart = plots::sweeps_beside(&panels, "", Axis::new("speed [m/s]"), "m/s", (-10.0, 10.0));
     let (mut data, more) = (knife.table("speed"), tyres.table("speed"));
     for name in data.header.iter_mut().skip(1) {
         *name = format!("knife edge {name}");
