@@ -248,3 +248,25 @@ fn the_capsize_is_stabilised_by_the_twisting_torque() {
     let ratio = forces_only.capsize.unwrap() / knife.capsize.unwrap();
     assert!((0.97..1.0).contains(&ratio), "{forces_only:?} against {knife:?}");
 }
+
+/// A tyre of one's own, as a file among the parts of a set; a file that is not one is refused in one
+/// sentence naming it.
+#[test]
+fn a_tyre_file_is_a_part_of_a_set() {
+    let dir = std::env::temp_dir().join(format!("tyre-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("my-tyre.toml");
+    let text = "name = \"mine\"\nsource = \"a test\"\nrelaxation_length = 0.2\n\n[linear]\ncornering = 12.0\ncamber = 0.8\naligning = 0.25\ncamber_moment = 0.004\n";
+    std::fs::write(&file, text).unwrap();
+    let params = format!("benchmark+{}", file.display());
+    let system = System::new("whipple+tyres", &params, &[]).unwrap();
+    assert_eq!((system.value("ca_f").unwrap(), system.value("sigma_r").unwrap()), (12.0, 0.2));
+    assert!(system.warnings().is_empty(), "{:?}", system.warnings());
+    std::fs::write(&file, text.replace("relaxation_length = 0.2", "relaxation_length = -1")).unwrap();
+    let err = System::new("whipple+tyres", &params, &[]).unwrap_err().to_string();
+    assert!(
+        err.contains("my-tyre.toml") && err.contains("relaxation_length") && !err.contains('\n'),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
