@@ -72,17 +72,15 @@ pub(crate) fn wheels<'a>(info: &ModelInfo, set: &'a ParameterSet) -> Vec<Wheel<'
     for (tyre, wheel) in [(&mounted.rear, "r"), (&mounted.front, "f")] {
         let output = |what: &str| info.output(&format!("{what}_{wheel}"));
         let input = |what: &str| info.inputs.iter().position(|v| v.name == format!("{what}{wheel}"));
-        let outputs = [output("camber"), output("load"), output("force"), output("moment")];
-        let (Some(slip), Some(outputs), Some(fy), Some(mz)) = (
-            info.coordinate(&format!("alpha_{wheel}")),
-            outputs.into_iter().collect::<Option<Vec<usize>>>(),
-            input("Fy"),
-            input("Mz"),
-        ) else {
-            continue;
+        let found = || {
+            Some(Wheel {
+                law: &tyre.law,
+                slip: info.coordinate(&format!("alpha_{wheel}"))?,
+                outputs: [output("camber")?, output("load")?, output("force")?, output("moment")?],
+                inputs: [input("Fy")?, input("Mz")?],
+            })
         };
-        let outputs = [outputs[0], outputs[1], outputs[2], outputs[3]];
-        wheels.push(Wheel { law: &tyre.law, slip, outputs, inputs: [fy, mz] });
+        wheels.extend(found());
     }
     wheels
 }
