@@ -340,3 +340,31 @@ fn a_state_without_a_speed_has_its_own_rate() {
         assert!(refused.contains("`f` has no kinematic differential equation"), "{refused}");
     })
 }
+
+/// A state's rate and an output may be written with other coordinates' rates (a tyre's relaxed
+/// slip with its contact point's velocity): a damper's lagging force `f' = (c x' - f) / tau` on a
+/// cart whose position rate is its speed, and its power `f x'` as an output; both come out in the
+/// speeds.
+#[test]
+fn rates_in_a_states_kinematics_and_an_output_are_the_speeds() {
+    kane::with_new_arena(|| {
+        let n = ReferenceFrame::new("N");
+        let mut sys = System::new("cart", n, Point::new("O"));
+        let (x, u) = sys.add_coordinate("x", "position", "m").unwrap();
+        let f = sys.add_state("f", "the damper's force, lagging", "N").unwrap();
+        let m = sys.add_parameter("m", "mass", "kg").unwrap();
+        let c = sys.add_parameter("c", "damping", "N s/m").unwrap();
+        let tau = sys.add_parameter("tau", "time constant", "s").unwrap();
+        sys.set_kinematics(f, (c * x.dt() - f) / tau).unwrap();
+        let cart = sys.origin().locate_new("P", x * n.x());
+        sys.add_particle(Particle::new("cart", cart, m));
+        sys.add_element(Element::Force { force: -(f * n.x()), on: cart, from: sys.origin() });
+        let power = -(f * cart.vel(n).unwrap().dot(&n.x()).unwrap());
+        sys.add_output("power", "the damper's power on the cart", "W", power);
+        let model = sys.describe("cart", "a cart with a lagging damper", "test").unwrap();
+        assert_eq!(model.equations.kinematics, [u, (c * u - f) / tau]);
+        let output = model.outputs.iter().find(|o| o.name == "power").unwrap();
+        let at = output.expr.eval(&[(u, 0.7), (f, 3.0), (x, 0.2)]);
+        assert!((at + 3.0 * 0.7).abs() < 1e-15, "{}", output.expr);
+    })
+}
