@@ -79,32 +79,32 @@ pub static INFO: ModelInfo = ModelInfo {
             local: "q8",
         },
         Var {
-            name: "F_r",
-            doc: "rear tyre lateral force, relaxed",
-            unit: "N",
+            name: "f_r",
+            doc: "rear tyre lateral force per unit load, relaxed",
+            unit: "1",
             component: "kickplate_tyres",
-            local: "F_r",
+            local: "f_r",
         },
         Var {
-            name: "M_r",
-            doc: "rear tyre moment, relaxed",
-            unit: "N m",
+            name: "m_r",
+            doc: "rear tyre moment per unit load, relaxed",
+            unit: "m",
             component: "kickplate_tyres",
-            local: "M_r",
+            local: "m_r",
         },
         Var {
-            name: "F_f",
-            doc: "front tyre lateral force, relaxed",
-            unit: "N",
+            name: "f_f",
+            doc: "front tyre lateral force per unit load, relaxed",
+            unit: "1",
             component: "kickplate_tyres",
-            local: "F_f",
+            local: "f_f",
         },
         Var {
-            name: "M_f",
-            doc: "front tyre moment, relaxed",
-            unit: "N m",
+            name: "m_f",
+            doc: "front tyre moment per unit load, relaxed",
+            unit: "m",
             component: "kickplate_tyres",
-            local: "M_f",
+            local: "m_f",
         },
     ],
     speeds: &[
@@ -616,23 +616,23 @@ pub static INFO: ModelInfo = ModelInfo {
     ],
     linear_outputs: &[2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17],
     operation_counts: &[
-        ("kinematics", 217),
-        ("kinematics_jacobian", 1177),
+        ("kinematics", 183),
+        ("kinematics_jacobian", 989),
         ("mass_matrix", 362),
-        ("forcing", 927),
+        ("forcing", 945),
         ("constraint_matrix", 103),
         ("constraint_bias", 246),
-        ("state_terms", 1449),
-        ("outputs", 639),
+        ("state_terms", 1465),
+        ("outputs", 645),
         ("holonomic", 30),
         ("holonomic_jacobian", 78),
-        ("dynamics_jacobian", 5312),
+        ("dynamics_jacobian", 5595),
         ("velocity_constraint_jacobian", 375),
         ("acceleration_constraint_jacobian", 1422),
-        ("output_jacobian", 1021),
-        ("upright_jacobians", 686),
+        ("output_jacobian", 1054),
+        ("upright_jacobians", 682),
         ("upright_holonomic", 12),
-        ("state_accelerations", 1760),
+        ("state_accelerations", 1776),
         ("upright_linear", 647),
         ("body_poses", 118),
     ],
@@ -1012,7 +1012,7 @@ impl Parameters {
         true
     }
 }
-/// Kinematic differential equations `q' = k(q, u)`. 217 operations.
+/// Kinematic differential equations `q' = k(q, u)`. 183 operations.
 #[inline(never)]
 pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 12]) {
     let u1 = u[0];
@@ -1032,15 +1032,6 @@ pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 
     let d1 = p[2];
     let d2 = p[3];
     let d3 = p[4];
-    let l1 = p[5];
-    let l2 = p[6];
-    let l3 = p[7];
-    let l4 = p[8];
-    let mc = p[9];
-    let md = p[10];
-    let me = p[11];
-    let mf = p[12];
-    let g = p[25];
     let ca_r = p[26];
     let cg_r = p[27];
     let cma_r = p[28];
@@ -1065,67 +1056,58 @@ pub fn kinematics(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], qdot: &mut [f64; 
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr9 = x2 * x7;
-    let pr10 = x3 * x5;
-    let x8 = pr9 + x6 * pr10;
-    let x9 = x2 * x6 - x7 * pr10;
-    let x10 = x3 * x6 + x5 * pr9;
+    let pr6 = x2 * x7;
+    let pr7 = x3 * x5;
+    let x8 = pr6 + x6 * pr7;
+    let x9 = x2 * x6 - x7 * pr7;
+    let x10 = x3 * x6 + x5 * pr6;
     let x11 = -(x10.powi(2) - 1.0);
     let r0 = x11.sqrt();
     let ir0 = 1.0 / r0;
-    let x12 = d2 * x5;
-    let x13 = d2 * x4;
-    let x14 = d3 * x6;
-    let x15 = u1 * x0 - u2 * x1;
-    let x16 = u1 * x1 + u2 * x0;
+    let x12 = d2 * x4;
+    let x13 = u1 * x0 - u2 * x1;
+    let x14 = u1 * x1 + u2 * x0;
     let pr1 = x4 * x7;
-    let x17 = x0 * x9 * ir0 - x1 * pr1 * ir0;
-    let x18 = x1 * x9 * ir0 + x0 * pr1 * ir0;
-    let x19 = x10.asin();
+    let x15 = x0 * x9 * ir0 - x1 * pr1 * ir0;
+    let x16 = x1 * x9 * ir0 + x0 * pr1 * ir0;
+    let x17 = x10.asin();
     let pr0 = rf * x10;
-    let x20 = d1 + x14 + x7 * pr0 * ir0;
-    let x21 = mc * (l1 * x4 + l2 * x5) + mf * (x12 + x4 * (d1 + x14))
-        + me * (x5 * (d2 + l4) + x4 * (d1 + x6 * (d3 + l3)));
-    let x22 = x2 * (x6 * (u4 + u7 * x5) + u5 * pr1) - x3 * x7 * (u7 + u4 * x5);
-    let x23 = d3 * x8 - x9 * pr0 * ir0 + x3 * (rr + d1 * x5 - x13);
-    let x24 = x12 + x4 * x20;
-    let i0 = 1.0 / x24;
-    let x25 = mc + md + me + mf - x21 * i0;
-    let x26 = u4 * x2 * (rr - x13 + x5 * x20) - u4 * x3 * (d3 * x7 - x6 * pr0 * ir0);
-    let pr4 = u5 * d2;
-    let pr5 = u5 * x20;
-    let x27 = x4 * pr4 - x5 * pr5;
-    let x28 = x5 * pr4 + x4 * pr5;
-    let x29 = u7 * d3 - rf * (x22 * ir0 + x10.powi(2) * x22 * ir0.powi(3));
-    let pr6 = u7 * pr0;
-    let x30 = x6 * pr6 * ir0 - x7 * x29;
-    let x31 = x8 * pr6 * ir0 + x9 * x29;
-    let pr11 = x3 * x28;
-    let pr3 = u3 * x9;
-    let pr12 = x4 * x30;
-    let x32 = x15 * x17 + x16 * x18
-        + (u3 * x24 * ir0 + x26 * ir0 + pr11 * ir0 + x31 * ir0) * pr1 - x23 * pr3 * ir0
-        + x9 * x27 * ir0 + x9 * pr12 * ir0;
-    let x33 = x16 * x17 - x15 * x18 + (u3 * x23 * ir0 - x27 * ir0 - pr12 * ir0) * pr1
-        + x24 * pr3 * ir0 + x9 * x26 * ir0 + x9 * pr11 * ir0 + x9 * x31 * ir0;
-    qdot[0] = x15;
-    qdot[1] = x16;
+    let x18 = d1 + d3 * x6 + x7 * pr0 * ir0;
+    let x19 = d2 * x5 + x4 * x18;
+    let x20 = x2 * (x6 * (u4 + u7 * x5) + u5 * pr1) - x3 * x7 * (u7 + u4 * x5);
+    let x21 = d3 * x8 - x9 * pr0 * ir0 + x3 * (rr + d1 * x5 - x12);
+    let x22 = u4 * x2 * (rr - x12 + x5 * x18) - u4 * x3 * (d3 * x7 - x6 * pr0 * ir0);
+    let pr3 = u5 * d2;
+    let pr4 = u5 * x18;
+    let x23 = x4 * pr3 - x5 * pr4;
+    let x24 = x5 * pr3 + x4 * pr4;
+    let x25 = u7 * d3 - rf * (x20 * ir0 + x10.powi(2) * x20 * ir0.powi(3));
+    let pr5 = u7 * pr0;
+    let x26 = x6 * pr5 * ir0 - x7 * x25;
+    let x27 = x8 * pr5 * ir0 + x9 * x25;
+    let pr8 = x3 * x24;
+    let pr2 = u3 * x9;
+    let pr9 = x4 * x26;
+    let x28 = x13 * x15 + x14 * x16
+        + (u3 * x19 * ir0 + x22 * ir0 + pr8 * ir0 + x27 * ir0) * pr1 - x21 * pr2 * ir0
+        + x9 * x23 * ir0 + x9 * pr9 * ir0;
+    let x29 = x14 * x15 - x13 * x16 + (u3 * x21 * ir0 - x23 * ir0 - pr9 * ir0) * pr1
+        + x19 * pr2 * ir0 + x9 * x22 * ir0 + x9 * pr8 * ir0 + x9 * x27 * ir0;
+    qdot[0] = x13;
+    qdot[1] = x14;
     qdot[2] = u3;
     qdot[3] = u4;
     qdot[4] = u5;
     qdot[5] = u6;
     qdot[6] = u7;
     qdot[7] = u8;
-    let pr2 = u1 * q4;
-    let pr8 = g * x25;
-    qdot[8] = -((u1 * f_r - (cg_r * pr2 - u2 * ca_r) * pr8) / sigma_r);
-    qdot[9] = -((u1 * m_r - (u2 * cma_r + cmg_r * pr2) * pr8) / sigmaz_r);
-    let pr13 = x19 * x32;
-    let pr7 = g * x21;
-    qdot[10] = ((cg_f * pr13 - ca_f * x33) * pr7 * i0 - f_f * x32) / sigma_f;
-    qdot[11] = ((cma_f * x33 + cmg_f * pr13) * pr7 * i0 - m_f * x32) / sigmaz_f;
+    qdot[8] = -((u2 * ca_r + u1 * (f_r - q4 * cg_r)) / sigma_r);
+    qdot[9] = (u2 * cma_r - u1 * (m_r - q4 * cmg_r)) / sigmaz_r;
+    let pr10 = x17 * x28;
+    qdot[10] = (cg_f * pr10 - ca_f * x29 - f_f * x28) / sigma_f;
+    qdot[11] = (cma_f * x29 + cmg_f * pr10 - m_f * x28) / sigmaz_f;
 }
-/// `dk/dq` and `dk/du` of the kinematic differential equations. 1177 operations.
+/// `dk/dq` and `dk/du` of the kinematic differential equations. 989 operations.
 #[inline(never)]
 pub fn kinematics_jacobian(
     q: &[f64; NQ],
@@ -1149,15 +1131,6 @@ pub fn kinematics_jacobian(
     let d1 = p[2];
     let d2 = p[3];
     let d3 = p[4];
-    let l1 = p[5];
-    let l2 = p[6];
-    let l3 = p[7];
-    let l4 = p[8];
-    let mc = p[9];
-    let md = p[10];
-    let me = p[11];
-    let mf = p[12];
-    let g = p[25];
     let ca_r = p[26];
     let cg_r = p[27];
     let cma_r = p[28];
@@ -1186,296 +1159,244 @@ pub fn kinematics_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr22 = x2 * x7;
-    let pr19 = x3 * x6;
-    let x8 = pr22 + x5 * pr19;
-    let pr24 = x3 * x7;
-    let pr51 = x2 * x6;
-    let x9 = pr24 - x5 * pr51;
-    let x10 = pr51 - x5 * pr24;
-    let x11 = pr19 + x5 * pr22;
+    let pr18 = x2 * x7;
+    let pr16 = x3 * x6;
+    let x8 = pr18 + x5 * pr16;
+    let pr20 = x3 * x7;
+    let pr38 = x2 * x6;
+    let x9 = pr20 - x5 * pr38;
+    let x10 = pr38 - x5 * pr20;
+    let x11 = pr16 + x5 * pr18;
     let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
-    let pr46 = d2 * x5;
+    let pr35 = d2 * x5;
     let x13 = d2 * x4;
     let x14 = d3 * x7;
     let x15 = d3 * x6;
-    let pr25 = x6 * x11;
-    let x16 = rf * pr25 * ir0;
+    let pr21 = x6 * x11;
+    let x16 = rf * pr21 * ir0;
     let x17 = u1 * x0 - u2 * x1;
     let x18 = u1 * x1 + u2 * x0;
-    let x19 = d3 + l3;
     let pr0 = x4 * x7;
-    let pr50 = x1 * pr0;
-    let x20 = x0 * x10 * ir0 - pr50 * ir0;
-    let pr49 = x0 * pr0;
-    let x21 = x1 * x10 * ir0 + pr49 * ir0;
-    let x22 = x11.asin();
-    let pr41 = u1 * q4;
-    let x23 = cg_r * pr41 - u2 * ca_r;
-    let x24 = u2 * cma_r + cmg_r * pr41;
-    let pr16 = rf * x7;
-    let x25 = d1 + x15 + x11 * pr16 * ir0;
-    let x26 = x5 * x25;
-    let x27 = d2 + l4;
-    let x28 = d1 + x15;
-    let x29 = x5 * x28;
-    let x30 = x14 - x16;
-    let x31 = x13 - x26;
-    let x32 = rr + d1 * x5 - x13;
-    let x33 = d1 + x6 * x19;
-    let x34 = mc * (l2 * x4 - l1 * x5) + mf * (x13 - x29) + me * (x4 * x27 - x5 * x33);
-    let x35 = me * x19 + d3 * mf;
-    let x36 = mc * (l1 * x4 + l2 * x5) + mf * (pr46 + x4 * x28)
-        + me * (x5 * x27 + x4 * x33);
-    let x37 = u4 + u7 * x5;
-    let pr44 = u4 * x5;
-    let x38 = u7 + pr44;
-    let pr20 = u5 * x4;
-    let x39 = x38 * pr19 - x2 * (x6 * pr20 - x7 * x37);
-    let x40 = x6 * x37 + u5 * pr0;
-    let x41 = x2 * x40 - x38 * pr24;
+    let pr37 = x1 * pr0;
+    let x19 = x0 * x10 * ir0 - pr37 * ir0;
+    let pr36 = x0 * pr0;
+    let x20 = x1 * x10 * ir0 + pr36 * ir0;
+    let x21 = x11.asin();
+    let pr4 = rf * x7;
+    let x22 = d1 + x15 + x11 * pr4 * ir0;
+    let x23 = x5 * x22;
+    let x24 = d1 + x15;
+    let x25 = x14 - x16;
+    let x26 = x13 - x23;
+    let x27 = rr + d1 * x5 - x13;
+    let x28 = u4 + u7 * x5;
+    let pr34 = u4 * x5;
+    let x29 = u7 + pr34;
+    let x30 = pr35 + x4 * x22;
+    let pr14 = u5 * x4;
+    let x31 = x29 * pr16 - x2 * (x6 * pr14 - x7 * x28);
+    let x32 = x6 * x28 + u5 * pr0;
+    let x33 = x2 * x32 - x29 * pr20;
     let pr1 = x10 * x11;
-    let x42 = d3 * x8 - rf * pr1 * ir0 + x3 * x32;
-    let x43 = pr46 + x4 * x25;
-    let i4 = 1.0 / x43;
-    let x44 = rr - x13 + x26;
-    let x45 = x3 * x30 - x2 * x44;
-    let x46 = x10 * ir0 + x10 * x11.powi(2) * ir0.powi(3);
-    let x47 = ir0 + x11.powi(2) * ir0.powi(3);
-    let x48 = x9 * ir0 + x9 * x11.powi(2) * ir0.powi(3);
-    let x49 = d3 + rf * x48;
-    let pr35 = x8 * x11;
-    let x50 = rf * pr35 * ir0 + x10 * x49;
-    let x51 = x16 - x7 * x49;
-    let x52 = x11 * ir0;
-    let x53 = x3 * x40 + x38 * pr22;
-    let x54 = x25 * pr20;
-    let x55 = x0 * x20 + x1 * x21;
-    let x56 = x1 * x20 - x0 * x21;
-    let x57 = mc + md + me + mf - x36 * i4;
-    let pr29 = u4 * x2;
-    let pr30 = u4 * x3;
-    let x58 = x44 * pr29 - x30 * pr30;
-    let pr7 = u5 * x5;
-    let x59 = x25 * pr7;
-    let x60 = d2 * pr20 - x59;
-    let x61 = d2 * pr7 + x54;
-    let x62 = u7 * d3 - rf * (x41 * ir0 + x11.powi(2) * x41 * ir0.powi(3));
-    let pr6 = u7 * rf;
-    let pr67 = pr6 * pr25;
-    let x63 = pr67 * ir0 - x7 * x62;
-    let x64 = pr6 * pr35 * ir0 + x10 * x62;
-    let pr15 = u3 * x43;
-    let pr9 = x3 * x61;
-    let x65 = pr15 * ir0 + x58 * ir0 + pr9 * ir0 + x64 * ir0;
+    let x34 = d3 * x8 - rf * pr1 * ir0 + x3 * x27;
+    let x35 = rr - x13 + x23;
+    let x36 = x3 * x25 - x2 * x35;
+    let x37 = x10 * ir0 + x10 * x11.powi(2) * ir0.powi(3);
+    let x38 = ir0 + x11.powi(2) * ir0.powi(3);
+    let x39 = x9 * ir0 + x9 * x11.powi(2) * ir0.powi(3);
+    let x40 = d3 + rf * x39;
+    let pr29 = x8 * x11;
+    let x41 = rf * pr29 * ir0 + x10 * x40;
+    let x42 = x16 - x7 * x40;
+    let x43 = x11 * ir0;
+    let x44 = x3 * x32 + x29 * pr18;
+    let x45 = x22 * pr14;
+    let x46 = x0 * x19 + x1 * x20;
+    let x47 = x1 * x19 - x0 * x20;
+    let pr24 = u4 * x2;
+    let pr25 = u4 * x3;
+    let x48 = x35 * pr24 - x25 * pr25;
+    let pr6 = u5 * x5;
+    let x49 = x22 * pr6;
+    let x50 = d2 * pr14 - x49;
+    let x51 = d2 * pr6 + x45;
+    let x52 = u7 * d3 - rf * (x33 * ir0 + x11.powi(2) * x33 * ir0.powi(3));
+    let pr3 = u7 * rf;
+    let pr55 = pr3 * pr21;
+    let x53 = pr55 * ir0 - x7 * x52;
+    let x54 = pr3 * pr29 * ir0 + x10 * x52;
+    let pr9 = u3 * x30;
+    let pr11 = x3 * x51;
+    let x55 = pr9 * ir0 + x48 * ir0 + pr11 * ir0 + x54 * ir0;
     let pr5 = u3 * x10;
-    let pr10 = x4 * x63;
-    let x66 = x17 * x20 + x18 * x21 + x65 * pr0 - x42 * pr5 * ir0 + x10 * x60 * ir0
-        + x10 * pr10 * ir0;
-    let pr14 = u3 * x42;
-    let x67 = pr14 * ir0 - x60 * ir0 - pr10 * ir0;
-    let x68 = x18 * x20 - x17 * x21 + x67 * pr0 + x43 * pr5 * ir0 + x10 * x58 * ir0
-        + x10 * pr9 * ir0 + x10 * x64 * ir0;
-    let pr11 = x22 * cg_f;
-    let x69 = x66 * pr11 - ca_f * x68;
-    let pr12 = x22 * cmg_f;
-    let x70 = cma_f * x68 + x66 * pr12;
-    let pr8 = x2 * x47;
-    let pr54 = x4.powi(2) * x7;
-    let x71 = x13 - x29 - (x5 * x11 * ir0 - pr8 * pr54) * pr16;
-    let x72 = x34 * i4 - x36 * x71 * i4.powi(2);
-    let x73 = x14 - rf * (pr25 * ir0 - x7 * x48);
-    let pr38 = x35 * pr0;
-    let pr18 = x4 * x73;
-    let x74 = pr38 * i4 - x36 * pr18 * i4.powi(2);
-    let pr27 = x10.powi(2) * x11;
-    let x75 = x52 - pr27 * ir0.powi(3);
-    let x76 = pr1 * pr50 * ir0.powi(3) + x0 * x75;
-    let x77 = pr1 * pr49 * ir0.powi(3) - x1 * x75;
-    let x78 = x10.powi(2) * ir0;
-    let x79 = d3 * x9 - x2 * x32
-        + rf * (x78 + x10.powi(2) * x11.powi(2) * ir0.powi(3) - x11.powi(2) * ir0);
-    let pr3 = rf * x46;
-    let pr34 = x7 * pr3;
-    let x80 = x2 * (u4 * x30 - pr34 * pr44) + x3 * (u4 * x44 - u4 * x6 * pr3);
-    let pr13 = pr0 * pr3;
-    let pr31 = u5 * x3;
-    let x81 = x2 * x61 + pr13 * pr31;
-    let pr37 = x11.powi(3) * x41;
-    let x82 = 3.0 * (x41 * pr1 * ir0.powi(3)) - x53 * ir0
-        + 3.0 * (x10 * pr37 * ir0.powi(5)) - x11.powi(2) * x53 * ir0.powi(3);
-    let pr45 = u7 * x6;
-    let x83 = pr3 * pr45 + x82 * pr16;
-    let pr32 = rf * x10;
-    let pr4 = x9 * x11;
-    let pr36 = x8 * x11.powi(2);
-    let x84 = x11 * x62 + x82 * pr32
-        + (pr4 * ir0 - x8 * x10 * ir0 - x10 * pr36 * ir0.powi(3)) * pr6;
-    let x85 = pr1 * pr15 * ir0.powi(3);
-    let x86 = x58 * pr1 * ir0.powi(3);
-    let x87 = pr1 * pr9 * ir0.powi(3);
-    let x88 = x64 * pr1 * ir0.powi(3);
-    let pr61 = x11 * x60;
-    let pr68 = pr7 * pr34;
-    let pr33 = x4 * x10;
-    let x89 = (x85 + u3 * pr13 * ir0 + x86 + x87 + x81 * ir0 + x88 - x80 * ir0
-        - x84 * ir0) * pr0 + x75 * pr14 + x18 * x77 + x60 * pr27 * ir0.powi(3)
-        - pr61 * ir0 - x10 * pr68 * ir0 + x83 * pr33 * ir0 - x17 * x76 + x79 * pr5 * ir0
-        - x75 * pr10;
-    let x90 = pr1 * pr14 * ir0.powi(3);
-    let x91 = x60 * pr1 * ir0.powi(3);
-    let x92 = pr1 * pr10 * ir0.powi(3);
-    let pr60 = x11 * x58;
-    let pr62 = x11 * x64;
-    let x93 = (x90 - x91 + pr68 * ir0 - x92 - x4 * x83 * ir0 - u3 * x79 * ir0) * pr0
-        - x17 * x77 + pr5 * pr13 * ir0 + x58 * pr27 * ir0.powi(3) - pr60 * ir0
-        + x10 * x81 * ir0 + x64 * pr27 * ir0.powi(3) - pr62 * ir0 - x18 * x76
-        - x10 * x80 * ir0 - x10 * x84 * ir0 - x75 * pr9 - x75 * pr15;
-    let x94 = x10 * x66 * ir0 + x22 * x89;
-    let x95 = x3 * ir0 - x2 * pr1 * ir0.powi(3);
-    let pr23 = x2 * pr0;
-    let pr63 = x11 * pr23;
-    let x96 = x1 * x5 * ir0 - x4 * (x1 * pr63 * ir0.powi(3) + x0 * x95);
-    let x97 = x4 * (x0 * pr63 * ir0.powi(3) - x1 * x95) - x0 * x5 * ir0;
-    let x98 = x3 * pr46 + x4 * ((x3 * x11 * ir0 - x2 * x46) * pr16 + x3 * x28);
-    let pr21 = rf * pr8;
-    let pr65 = pr0 * pr21;
-    let x99 = (pr46 + x4 * (d1 + x15 + (x52 + x5 * x7 * pr8) * pr16)) * pr29
-        + u4 * pr19 * pr65;
-    let x100 = u5 * d2 + x7.powi(2) * pr20 * pr21;
-    let x101 = x54 + x5 * x100;
-    let x102 = x59 - x4 * x100;
-    let x103 = pr0 * pr30 - x2 * (x4 * pr45 - x7 * pr7);
-    let x104 = (3.0 * (x11 * x41 * ir0.powi(3)) + 3.0 * (pr37 * ir0.powi(5))) * pr23
-        - x103 * ir0 - x11.powi(2) * x103 * ir0.powi(3);
-    let x105 = x5 * pr67 * ir0
-        - x7 * (x4 * (rf * x104 + x4 * x6 * pr6 * pr8) + x5 * x62);
-    let x106 = x8 * ir0;
-    let x107 = x4
-        * (((x106 + pr36 * ir0.powi(3)) * pr22 + x11 * pr19 * ir0) * pr6 - x62 * pr24)
-        - x104 * pr32;
-    let pr56 = x7 * x17;
-    let pr57 = x7 * x18;
-    let x108 = x7
+    let pr8 = x4 * x53;
+    let x56 = x17 * x19 + x18 * x20 + x55 * pr0 - x34 * pr5 * ir0 + x10 * x50 * ir0
+        + x10 * pr8 * ir0;
+    let pr10 = u3 * x34;
+    let x57 = pr10 * ir0 - x50 * ir0 - pr8 * ir0;
+    let pr23 = x10.powi(2) * x11;
+    let x58 = x43 - pr23 * ir0.powi(3);
+    let x59 = pr1 * pr37 * ir0.powi(3) + x0 * x58;
+    let x60 = pr1 * pr36 * ir0.powi(3) - x1 * x58;
+    let x61 = x10.powi(2) * ir0;
+    let x62 = d3 * x9 - x2 * x27
+        + rf * (x61 + x10.powi(2) * x11.powi(2) * ir0.powi(3) - x11.powi(2) * ir0);
+    let pr32 = x37 * pr4;
+    let pr15 = rf * x37;
+    let x63 = x2 * (u4 * x25 - pr32 * pr34) + x3 * (u4 * x35 - u4 * x6 * pr15);
+    let pr33 = pr0 * pr15;
+    let x64 = x2 * x51 + u5 * x3 * pr33;
+    let pr31 = x11.powi(3) * x33;
+    let x65 = 3.0 * (x33 * pr1 * ir0.powi(3)) - x44 * ir0
+        + 3.0 * (x10 * pr31 * ir0.powi(5)) - x11.powi(2) * x44 * ir0.powi(3);
+    let x66 = x6 * x37 * pr3 + x65 * pr4;
+    let pr26 = rf * x10;
+    let pr2 = x9 * x11;
+    let pr30 = x8 * x11.powi(2);
+    let x67 = x11 * x52 + x65 * pr26
+        + (pr2 * ir0 - x8 * x10 * ir0 - x10 * pr30 * ir0.powi(3)) * pr3;
+    let x68 = pr1 * pr9 * ir0.powi(3);
+    let x69 = x48 * pr1 * ir0.powi(3);
+    let x70 = pr1 * pr11 * ir0.powi(3);
+    let x71 = x54 * pr1 * ir0.powi(3);
+    let pr49 = x11 * x50;
+    let pr47 = x10 * pr6;
+    let pr28 = x4 * x10;
+    let x72 = (x68 + u3 * pr33 * ir0 + x69 + x70 + x64 * ir0 + x71 - x63 * ir0
+        - x67 * ir0) * pr0 + x58 * pr10 + x18 * x60 + x50 * pr23 * ir0.powi(3)
+        - pr49 * ir0 - pr32 * pr47 * ir0 + x66 * pr28 * ir0 - x17 * x59 + x62 * pr5 * ir0
+        - x58 * pr8;
+    let x73 = pr1 * pr10 * ir0.powi(3);
+    let x74 = x50 * pr1 * ir0.powi(3);
+    let x75 = pr1 * pr8 * ir0.powi(3);
+    let pr48 = x11 * x48;
+    let pr50 = x11 * x54;
+    let x76 = (x73 - x74 + pr6 * pr32 * ir0 - x75 - x4 * x66 * ir0 - u3 * x62 * ir0)
+        * pr0 - x17 * x60 + pr5 * pr33 * ir0 + x48 * pr23 * ir0.powi(3) - pr48 * ir0
+        + x10 * x64 * ir0 + x54 * pr23 * ir0.powi(3) - pr50 * ir0 - x18 * x59
+        - x10 * x63 * ir0 - x10 * x67 * ir0 - x58 * pr11 - x58 * pr9;
+    let x77 = x10 * x56 * ir0 + x21 * x72;
+    let x78 = x3 * ir0 - x2 * pr1 * ir0.powi(3);
+    let pr19 = x2 * pr0;
+    let pr51 = x11 * pr19;
+    let x79 = x1 * x5 * ir0 - x4 * (x1 * pr51 * ir0.powi(3) + x0 * x78);
+    let x80 = x4 * (x0 * pr51 * ir0.powi(3) - x1 * x78) - x0 * x5 * ir0;
+    let pr7 = x2 * x38;
+    let pr42 = x4.powi(2) * x7;
+    let x81 = x13 - x5 * x24 - (x5 * x11 * ir0 - pr7 * pr42) * pr4;
+    let x82 = x3 * pr35 + x4 * ((x3 * x11 * ir0 - x2 * x37) * pr4 + x3 * x24);
+    let pr17 = rf * pr7;
+    let pr54 = pr0 * pr17;
+    let x83 = (pr35 + x4 * (d1 + x15 + (x43 + x5 * x7 * pr7) * pr4)) * pr24
+        + u4 * pr16 * pr54;
+    let x84 = u5 * d2 + x7.powi(2) * pr14 * pr17;
+    let x85 = x45 + x5 * x84;
+    let x86 = x49 - x4 * x84;
+    let pr39 = x4 * x6;
+    let x87 = pr0 * pr25 - x2 * (u7 * pr39 - x7 * pr6);
+    let x88 = (3.0 * (x11 * x33 * ir0.powi(3)) + 3.0 * (pr31 * ir0.powi(5))) * pr19
+        - x87 * ir0 - x11.powi(2) * x87 * ir0.powi(3);
+    let x89 = x5 * pr55 * ir0 - x7 * (x4 * (rf * x88 + pr3 * pr7 * pr39) + x5 * x52);
+    let x90 = x8 * ir0;
+    let x91 = x4
+        * (((x90 + pr30 * ir0.powi(3)) * pr18 + x11 * pr16 * ir0) * pr3 - x52 * pr20)
+        - x88 * pr26;
+    let pr44 = x7 * x17;
+    let pr45 = x7 * x18;
+    let x92 = x7
         * (x4
-            * (x3 * x67 + x99 * ir0 + x107 * ir0 + u3 * x71 * ir0 - x3 * x102 * ir0
+            * (x3 * x57 + x83 * ir0 + x91 * ir0 + u3 * x81 * ir0 - x3 * x86 * ir0
                 - x2
-                    * (x90 - x91 - x92
-                        - (x11 * pr15 * ir0.powi(3) + pr60 * ir0.powi(3)
-                            + x11 * pr9 * ir0.powi(3) + pr62 * ir0.powi(3)) * pr0))
-            - x5 * x65) + x96 * pr56 + x97 * pr57 - x98 * pr5 * ir0 - x10 * x101 * ir0
-        - x10 * x105 * ir0;
-    let pr52 = x3 * x10;
-    let x109 = x7
+                    * (x73 - x74 - x75
+                        - (x11 * pr9 * ir0.powi(3) + pr48 * ir0.powi(3)
+                            + x11 * pr11 * ir0.powi(3) + pr50 * ir0.powi(3)) * pr0))
+            - x5 * x55) + x79 * pr44 + x80 * pr45 - x82 * pr5 * ir0 - x10 * x85 * ir0
+        - x10 * x89 * ir0;
+    let pr27 = x3 * x10;
+    let x93 = x7
         * (x4
             * (x2
-                * (x85 + x86 + x87 + x88
-                    + (x11 * pr14 * ir0.powi(3) - pr61 * ir0.powi(3)
-                        - x11 * pr10 * ir0.powi(3)) * pr0) + u3 * x98 * ir0 + x101 * ir0
-                + x105 * ir0 - x3 * x65) - x5 * x67) + x96 * pr57 - x97 * pr56
-        + x10 * x99 * ir0 + x10 * x107 * ir0 + x71 * pr5 * ir0 - x102 * pr52 * ir0;
-    let x110 = x66 * pr23 * ir0 + x22 * x108;
-    let pr26 = x9 * pr1;
-    let x111 = x106 + pr26 * ir0.powi(3);
-    let x112 = x6 * ir0 - x7 * pr4 * ir0.powi(3);
-    let pr53 = x4 * x112;
-    let x113 = x0 * x111 + x1 * pr53;
-    let x114 = x1 * x111 - x0 * pr53;
-    let pr58 = x9 * x10;
-    let x115 = d3 * x10
-        + rf * (pr35 * ir0 + pr58 * ir0 + x11.powi(2) * pr58 * ir0.powi(3));
-    let x116 = x6 * x48 + x7 * x11 * ir0;
-    let x117 = x5 * x73 * pr29 + (x15 + rf * x116) * pr30;
-    let x118 = 3.0 * (x41 * pr4 * ir0.powi(3)) + x39 * ir0
-        + 3.0 * (x9 * pr37 * ir0.powi(5)) + x11.powi(2) * x39 * ir0.powi(3);
-    let x119 = x116 * pr6 + x6 * x62 + x118 * pr16;
-    let x120 = (pr1 * ir0 - x8 * x9 * ir0 - x9 * pr36 * ir0.powi(3)) * pr6 + x118 * pr32
-        - x8 * x62;
-    let pr59 = x10 * x73;
-    let x121 = x4
+                * (x68 + x69 + x70 + x71
+                    + (x11 * pr10 * ir0.powi(3) - pr49 * ir0.powi(3)
+                        - x11 * pr8 * ir0.powi(3)) * pr0) + u3 * x82 * ir0 + x85 * ir0
+                + x89 * ir0 - x3 * x55) - x5 * x57) + x79 * pr45 - x80 * pr44
+        + x10 * x83 * ir0 + x10 * x91 * ir0 + x81 * pr5 * ir0 - x86 * pr27 * ir0;
+    let x94 = x56 * pr19 * ir0 + x21 * x92;
+    let pr22 = x9 * pr1;
+    let x95 = x90 + pr22 * ir0.powi(3);
+    let x96 = x6 * ir0 - x7 * pr2 * ir0.powi(3);
+    let pr40 = x4 * x96;
+    let x97 = x0 * x95 + x1 * pr40;
+    let x98 = x1 * x95 - x0 * pr40;
+    let x99 = x14 - rf * (pr21 * ir0 - x7 * x39);
+    let pr46 = x9 * x10;
+    let x100 = d3 * x10
+        + rf * (pr29 * ir0 + pr46 * ir0 + x11.powi(2) * pr46 * ir0.powi(3));
+    let x101 = x6 * x39 + x7 * x11 * ir0;
+    let x102 = x5 * x99 * pr24 + (x15 + rf * x101) * pr25;
+    let x103 = 3.0 * (x33 * pr2 * ir0.powi(3)) + x31 * ir0
+        + 3.0 * (x9 * pr31 * ir0.powi(5)) + x11.powi(2) * x31 * ir0.powi(3);
+    let x104 = x101 * pr3 + x6 * x52 + x103 * pr4;
+    let x105 = (pr1 * ir0 - x8 * x9 * ir0 - x9 * pr30 * ir0.powi(3)) * pr3 + x103 * pr26
+        - x8 * x52;
+    let pr41 = x4 * x99;
+    let x106 = x4
         * (x7
-            * (pr4 * pr15 * ir0.powi(3) + u3 * pr18 * ir0 + x58 * pr4 * ir0.powi(3)
-                + x117 * ir0 + pr4 * pr9 * ir0.powi(3) + pr18 * pr31 * ir0 - x120 * ir0
-                + x64 * pr4 * ir0.powi(3)) - x6 * x65) + x111 * pr10 + x17 * x113
-        + x18 * x114 + x115 * pr5 * ir0 - pr7 * pr59 * ir0 + x8 * x60 * ir0
-        + x60 * pr26 * ir0.powi(3) + x119 * pr33 * ir0 - x111 * pr14;
-    let x122 = x4
-        * (pr31 * pr59 * ir0 - x6 * x67
+            * (pr2 * pr9 * ir0.powi(3) + u3 * pr41 * ir0 + x48 * pr2 * ir0.powi(3)
+                + x102 * ir0 + pr2 * pr11 * ir0.powi(3) + x3 * x99 * pr14 * ir0
+                - x105 * ir0 + x54 * pr2 * ir0.powi(3)) - x6 * x55) + x95 * pr8
+        + x17 * x97 + x18 * x98 + x100 * pr5 * ir0 - x99 * pr47 * ir0 + x8 * x50 * ir0
+        + x50 * pr22 * ir0.powi(3) + x104 * pr28 * ir0 - x95 * pr10;
+    let x107 = x4
+        * (u5 * x99 * pr27 * ir0 - x6 * x57
             - x7
-                * (u3 * x115 * ir0 - pr4 * pr14 * ir0.powi(3) - x73 * pr7 * ir0
-                    + x60 * pr4 * ir0.powi(3) + pr4 * pr10 * ir0.powi(3)
-                    + x4 * x119 * ir0)) + x111 * pr15 + x111 * pr9 + x18 * x113
-        - x17 * x114 + pr5 * pr18 * ir0 + x8 * x58 * ir0 + x58 * pr26 * ir0.powi(3)
-        + x10 * x117 * ir0 - x10 * x120 * ir0 + x8 * x64 * ir0
-        + x64 * pr26 * ir0.powi(3);
-    let x123 = x9 * x66 * ir0 + x22 * x121;
-    let pr64 = x43 * pr0;
-    let x124 = pr64 * ir0 - x10 * x42 * ir0;
-    let x125 = x42 * pr0 * ir0 + x10 * x43 * ir0;
-    let pr55 = x4.powi(2) * x7.powi(2);
-    let x126 = x10 * x45 * ir0 + (x78 + pr55 * ir0) * pr3;
-    let x127 = x10 * x31 * ir0 + x3 * pr64 * ir0;
-    let x128 = x43 * pr52 * ir0 - x10.powi(2) * pr65 * ir0
-        - (x31 * ir0 + pr21 * pr55 * ir0) * pr0;
-    let x129 = x51 * pr33 * ir0 + x50 * pr0 * ir0;
-    let x130 = x10 * x50 * ir0 - x51 * pr54 * ir0;
+                * (u3 * x100 * ir0 - pr2 * pr10 * ir0.powi(3) - x99 * pr6 * ir0
+                    + x50 * pr2 * ir0.powi(3) + pr2 * pr8 * ir0.powi(3)
+                    + x4 * x104 * ir0)) + x95 * pr9 + x95 * pr11 + x18 * x97 - x17 * x98
+        + pr5 * pr41 * ir0 + x8 * x48 * ir0 + x48 * pr22 * ir0.powi(3) + x10 * x102 * ir0
+        - x10 * x105 * ir0 + x8 * x54 * ir0 + x54 * pr22 * ir0.powi(3);
+    let x108 = x9 * x56 * ir0 + x21 * x106;
+    let pr52 = x30 * pr0;
+    let x109 = pr52 * ir0 - x10 * x34 * ir0;
+    let x110 = x34 * pr0 * ir0 + x10 * x30 * ir0;
+    let pr43 = x4.powi(2) * x7.powi(2);
+    let x111 = x10 * x36 * ir0 + (x61 + pr43 * ir0) * pr15;
+    let x112 = x10 * x26 * ir0 + x3 * pr52 * ir0;
+    let x113 = x30 * pr27 * ir0 - x10.powi(2) * pr54 * ir0
+        - (x26 * ir0 + pr17 * pr43 * ir0) * pr0;
+    let x114 = x42 * pr28 * ir0 + x41 * pr0 * ir0;
+    let x115 = x10 * x41 * ir0 - x42 * pr42 * ir0;
     *dq = [0.0; 144];
     // dk/dq[0][2]
     dq[2] = -x18;
     // dk/dq[1][2]
     dq[14] = x17;
-    let pr2 = g * x36;
-    let pr66 = pr2 * pr13;
-    let pr17 = g * x57;
-    let pr42 = u1 * pr17;
     // dk/dq[8][3]
-    dq[99] = (x23 * pr66 * i4.powi(2) + cg_r * pr42) * i0;
-    let pr47 = g * x23;
-    // dk/dq[8][4]
-    dq[100] = -(x72 * pr47 * i0);
-    // dk/dq[8][6]
-    dq[102] = x74 * pr47 * i0;
+    dq[99] = u1 * cg_r * i0;
     // dk/dq[8][8]
     dq[104] = -(u1 * i0);
     // dk/dq[9][3]
-    dq[111] = (x24 * pr66 * i4.powi(2) + cmg_r * pr42) * i1;
-    let pr48 = g * x24;
-    // dk/dq[9][4]
-    dq[112] = -(x72 * pr48 * i1);
-    // dk/dq[9][6]
-    dq[114] = x74 * pr48 * i1;
+    dq[111] = u1 * cmg_r * i1;
     // dk/dq[9][9]
     dq[117] = -(u1 * i1);
-    let pr39 = x36 * x69;
     // dk/dq[10][3]
-    dq[123] = (g * (x36 * (cg_f * x94 - ca_f * x93) * i4 - pr13 * pr39 * i4.powi(2))
-        - f_f * x89) * i2;
+    dq[123] = (cg_f * x77 - ca_f * x76 - f_f * x72) * i2;
     // dk/dq[10][4]
-    dq[124] = (g
-        * (x34 * x69 * i4 + x36 * (cg_f * x110 - ca_f * x109) * i4
-            - x71 * pr39 * i4.powi(2)) - f_f * x108) * i2;
+    dq[124] = (cg_f * x94 - ca_f * x93 - f_f * x92) * i2;
     // dk/dq[10][6]
-    dq[126] = -((g
-        * (x69 * pr38 * i4 + x36 * (cg_f * x123 - ca_f * x122) * i4
-            - pr18 * pr39 * i4.powi(2)) - f_f * x121) * i2);
+    dq[126] = -((cg_f * x108 - ca_f * x107 - f_f * x106) * i2);
     // dk/dq[10][10]
-    dq[130] = -(x66 * i2);
-    let pr40 = x36 * x70;
+    dq[130] = -(x56 * i2);
     // dk/dq[11][3]
-    dq[135] = (g * (x36 * (cmg_f * x94 + cma_f * x93) * i4 - pr13 * pr40 * i4.powi(2))
-        - m_f * x89) * i3;
+    dq[135] = (cmg_f * x77 + cma_f * x76 - m_f * x72) * i3;
     // dk/dq[11][4]
-    dq[136] = (g
-        * (x34 * x70 * i4 + x36 * (cmg_f * x110 + cma_f * x109) * i4
-            - x71 * pr40 * i4.powi(2)) - m_f * x108) * i3;
+    dq[136] = (cmg_f * x94 + cma_f * x93 - m_f * x92) * i3;
     // dk/dq[11][6]
-    dq[138] = -((g
-        * (x70 * pr38 * i4 + x36 * (cmg_f * x123 + cma_f * x122) * i4
-            - pr18 * pr40 * i4.powi(2)) - m_f * x121) * i3);
+    dq[138] = -((cmg_f * x108 + cma_f * x107 - m_f * x106) * i3);
     // dk/dq[11][11]
-    dq[143] = -(x66 * i3);
+    dq[143] = -(x56 * i3);
     *du = [0.0; 96];
     // dk/du[0][0]
     du[0] = x0;
@@ -1497,40 +1418,41 @@ pub fn kinematics_jacobian(
     du[54] = 1.0;
     // dk/du[7][7]
     du[63] = 1.0;
-    let pr43 = q4 * pr17;
     // dk/du[8][0]
-    du[64] = -((f_r - cg_r * pr43) * i0);
+    du[64] = -((f_r - q4 * cg_r) * i0);
     // dk/du[8][1]
-    du[65] = -(ca_r * pr17 * i0);
+    du[65] = -(ca_r * i0);
     // dk/du[9][0]
-    du[72] = -((m_r - cmg_r * pr43) * i1);
+    du[72] = -((m_r - q4 * cmg_r) * i1);
     // dk/du[9][1]
-    du[73] = cma_r * pr17 * i1;
+    du[73] = cma_r * i1;
+    let pr12 = x21 * cg_f;
     // dk/du[10][0]
-    du[80] = -((f_f * x55 - (x55 * pr11 - ca_f * x56) * pr2 * i4) * i2);
+    du[80] = (x46 * pr12 - ca_f * x47 - f_f * x46) * i2;
     // dk/du[10][1]
-    du[81] = (f_f * x56 - (x56 * pr11 + ca_f * x55) * pr2 * i4) * i2;
+    du[81] = -((x47 * pr12 + ca_f * x46 - f_f * x47) * i2);
     // dk/du[10][2]
-    du[82] = ((x124 * pr11 - ca_f * x125) * pr2 * i4 - f_f * x124) * i2;
-    let pr28 = x45 * pr0;
+    du[82] = (x109 * pr12 - ca_f * x110 - f_f * x109) * i2;
+    let pr53 = x36 * pr0;
     // dk/du[10][3]
-    du[83] = -(((pr11 * pr28 * ir0 - ca_f * x126) * pr2 * i4 - f_f * pr28 * ir0) * i2);
+    du[83] = (ca_f * x111 - (pr12 * ir0 - f_f * ir0) * pr53) * i2;
     // dk/du[10][4]
-    du[84] = ((x127 * pr11 - ca_f * x128) * pr2 * i4 - f_f * x127) * i2;
+    du[84] = (x112 * pr12 - ca_f * x113 - f_f * x112) * i2;
     // dk/du[10][6]
-    du[86] = ((x129 * pr11 - ca_f * x130) * pr2 * i4 - f_f * x129) * i2;
+    du[86] = (x114 * pr12 - ca_f * x115 - f_f * x114) * i2;
+    let pr13 = x21 * cmg_f;
     // dk/du[11][0]
-    du[88] = -((m_f * x55 - (cma_f * x56 + x55 * pr12) * pr2 * i4) * i3);
+    du[88] = (cma_f * x47 + x46 * pr13 - m_f * x46) * i3;
     // dk/du[11][1]
-    du[89] = (m_f * x56 + (cma_f * x55 - x56 * pr12) * pr2 * i4) * i3;
+    du[89] = (cma_f * x46 - x47 * pr13 + m_f * x47) * i3;
     // dk/du[11][2]
-    du[90] = ((cma_f * x125 + x124 * pr12) * pr2 * i4 - m_f * x124) * i3;
+    du[90] = (cma_f * x110 + x109 * pr13 - m_f * x109) * i3;
     // dk/du[11][3]
-    du[91] = -(((cma_f * x126 + pr12 * pr28 * ir0) * pr2 * i4 - m_f * pr28 * ir0) * i3);
+    du[91] = -((cma_f * x111 + (pr13 * ir0 - m_f * ir0) * pr53) * i3);
     // dk/du[11][4]
-    du[92] = ((cma_f * x128 + x127 * pr12) * pr2 * i4 - m_f * x127) * i3;
+    du[92] = (cma_f * x113 + x112 * pr13 - m_f * x112) * i3;
     // dk/du[11][6]
-    du[94] = ((cma_f * x130 + x129 * pr12) * pr2 * i4 - m_f * x129) * i3;
+    du[94] = (cma_f * x115 + x114 * pr13 - m_f * x114) * i3;
 }
 /// Mass matrix `M(q)` over all speeds, row-major. 362 operations.
 #[inline(never)]
@@ -1758,7 +1680,7 @@ pub fn mass_matrix(q: &[f64; NQ], p: &[f64; NP], m: &mut [f64; 64]) {
     // M[7][7]
     m[63] = if22;
 }
-/// Forcing `F(q, u, r)` with `M u' = F`. 927 operations.
+/// Forcing `F(q, u, r)` with `M u' = F`. 945 operations.
 #[inline(never)]
 pub fn forcing(
     q: &[f64; NQ],
@@ -1826,9 +1748,9 @@ pub fn forcing(
     let x7 = q7.sin();
     let pr19 = x3 * x6;
     let x8 = x2 * x7 + x5 * pr19;
-    let pr43 = x3 * x7;
+    let pr48 = x3 * x7;
     let pr18 = x2 * x6;
-    let x9 = pr43 - x5 * pr18;
+    let x9 = pr48 - x5 * pr18;
     let pr12 = x5 * x7;
     let x10 = pr18 - x3 * pr12;
     let x11 = pr19 + x2 * pr12;
@@ -1847,272 +1769,281 @@ pub fn forcing(
     let x20 = l1 * x4 + l2 * x5;
     let x21 = d3 + l3;
     let x22 = l4 * x5;
-    let x23 = fyf + f_f;
-    let x24 = mzf + m_f;
     let pr21 = u3 * x1;
-    let x25 = x18 * pr21;
+    let x23 = x18 * pr21;
     let pr20 = u3 * x0;
-    let x26 = x19 * pr20;
-    let x27 = d1 + pr31 + x7 * pr11 * ir0;
-    let x28 = x5 * x27;
-    let x29 = l2 * x4;
-    let x30 = l1 * x5;
-    let x31 = x29 - x30;
-    let x32 = rr - x29 + x30;
+    let x24 = x19 * pr20;
+    let x25 = d1 + pr31 + x7 * pr11 * ir0;
+    let x26 = x5 * x25;
+    let x27 = l2 * x4;
+    let x28 = l1 * x5;
+    let x29 = x27 - x28;
+    let x30 = rr - x27 + x28;
     let pr32 = l3 * x6;
-    let x33 = x4 * pr32;
-    let x34 = l3 * x8;
-    let x35 = l4 * x4;
-    let x36 = x5 * pr32;
-    let x37 = d2 + l4;
-    let x38 = x4 * x37;
+    let x31 = x4 * pr32;
+    let x32 = l3 * x8;
+    let x33 = l4 * x4;
+    let x34 = x5 * pr32;
+    let x35 = d2 + l4;
+    let x36 = x4 * x35;
     let pr3 = u5 * x5;
-    let x39 = d2 * pr3;
-    let x40 = d1 + pr31;
-    let x41 = x5 * x40;
-    let x42 = x16 - x41;
-    let x43 = x4 * x40;
-    let x44 = x13 + x43;
-    let x45 = u3 * x3;
+    let x37 = d2 * pr3;
+    let x38 = d1 + pr31;
+    let x39 = x5 * x38;
+    let x40 = x16 - x39;
+    let x41 = x4 * x38;
+    let x42 = x13 + x41;
+    let x43 = u3 * x3;
     let pr14 = u3 * x2;
-    let x46 = x4 * pr14;
+    let x44 = x4 * pr14;
     let pr9 = u4 * x5;
     let pr1 = u4 * x4;
-    let x47 = x5 * pr14 - pr1;
-    let x48 = x46 + pr9;
-    let x49 = u5 + x45;
-    let x50 = x5 * x47 + x4 * x48;
-    let x51 = u5 * x48;
-    let x52 = u5 * x47;
-    let x53 = ic31 * x48 - ic11 * x47;
-    let x54 = ic33 * x48 - ic31 * x47;
-    let x55 = x49 * x54;
-    let pr34 = ic22 * x49;
-    let x56 = x48 * pr34;
-    let x57 = x48 * x53;
-    let x58 = x47 * x54;
-    let x59 = u5 + u6 + x45;
-    let pr35 = id22 * x59;
-    let x60 = x48 * pr35;
-    let x61 = u3 * x11;
+    let x45 = x5 * pr14 - pr1;
+    let x46 = x44 + pr9;
+    let x47 = u5 + x43;
+    let x48 = x5 * x45 + x4 * x46;
+    let x49 = u5 * x46;
+    let x50 = u5 * x45;
+    let x51 = ic31 * x46 - ic11 * x45;
+    let x52 = ic33 * x46 - ic31 * x45;
+    let x53 = x47 * x52;
+    let pr37 = ic22 * x47;
+    let x54 = x46 * pr37;
+    let x55 = x46 * x51;
+    let x56 = x45 * x52;
+    let x57 = u5 + u6 + x43;
+    let pr38 = id22 * x57;
+    let x58 = x46 * pr38;
+    let x59 = u3 * x11;
     let pr0 = x4 * x7;
-    let x62 = u4 * pr0;
-    let x63 = u5 * x6;
-    let x64 = u3 * x9 + x6 * pr1 + u5 * x7;
-    let x65 = x61 - x62 + x63;
-    let x66 = u7 + x46 + pr9;
-    let x67 = x5 * x66;
-    let x68 = x8 * x64;
-    let x69 = x10 * x65;
+    let x60 = u4 * pr0;
+    let x61 = u5 * x6;
+    let x62 = u3 * x9 + x6 * pr1 + u5 * x7;
+    let x63 = x59 - x60 + x61;
+    let x64 = u7 + x44 + pr9;
+    let x65 = x5 * x64;
+    let x66 = x8 * x62;
+    let x67 = x10 * x63;
     let pr10 = x3 * x4;
-    let x70 = x66 * pr10;
-    let x71 = x7 * x64;
-    let x72 = x6 * x65;
-    let x73 = x4 * x66;
-    let x74 = x6 * x64;
-    let x75 = x74 - x7 * x65;
-    let x76 = u7 * x64;
-    let x77 = ie11 * x64 + ie31 * x66;
-    let x78 = ie31 * x64 + ie33 * x66;
-    let x79 = x65 * x78;
-    let pr36 = ie22 * x65;
-    let x80 = x66 * pr36;
-    let x81 = x66 * x77;
-    let x82 = x64 * x78;
-    let x83 = x64 * pr36;
-    let x84 = x65 * x77;
-    let x85 = u8 + x61 - x62 + x63;
-    let x86 = x10 * x85;
-    let x87 = x6 * x85;
-    let x88 = x74 - x7 * x85;
-    let pr37 = if22 * x85;
-    let x89 = x66 * pr37;
-    let x90 = x64 * pr37;
-    let pr7 = x23 * pr0;
-    let pr6 = x10 * x23;
-    let x91 = x0 * pr7 * ir0 + x1 * pr6 * ir0;
-    let x92 = x0 * pr6 * ir0 - x1 * pr7 * ir0;
-    let x93 = rr + x15 - x16;
-    let x94 = x3 * x93;
-    let x95 = x14 + x94;
+    let x68 = x64 * pr10;
+    let x69 = x7 * x62;
+    let x70 = x6 * x63;
+    let x71 = x4 * x64;
+    let x72 = x6 * x62;
+    let x73 = x72 - x7 * x63;
+    let x74 = u7 * x62;
+    let x75 = ie11 * x62 + ie31 * x64;
+    let x76 = ie31 * x62 + ie33 * x64;
+    let x77 = x63 * x76;
+    let pr39 = ie22 * x63;
+    let x78 = x64 * pr39;
+    let x79 = x64 * x75;
+    let x80 = x62 * x76;
+    let x81 = x62 * pr39;
+    let x82 = x63 * x75;
+    let x83 = u8 + x59 - x60 + x61;
+    let x84 = x10 * x83;
+    let x85 = x6 * x83;
+    let x86 = x72 - x7 * x83;
+    let pr40 = if22 * x83;
+    let x87 = x64 * pr40;
+    let x88 = x62 * pr40;
+    let x89 = rr + x15 - x16;
+    let x90 = x3 * x89;
+    let x91 = x14 + x90;
     let pr13 = x6 * x21;
-    let x96 = d1 + pr13;
-    let x97 = x5 * x96;
-    let x98 = x5 * x37 + x4 * x96;
-    let x99 = rr - x38 + x97;
-    let x100 = rr - x16 + x41;
+    let x92 = d1 + pr13;
+    let x93 = x5 * x92;
+    let x94 = x5 * x35 + x4 * x92;
+    let pr33 = mc * x20;
+    let pr36 = mf * x42;
+    let pr35 = me * x94;
+    let x95 = pr33 + pr36 + pr35;
+    let x96 = rr - x36 + x93;
+    let x97 = rr - x16 + x39;
     let pr26 = u5 * x3;
     let pr8 = u4 * x2;
-    let x101 = x25 - x26 - u5.powi(2) * x20
-        - u3 * (u3 * x20 + 2.0 * (x20 * pr26) - x31 * pr8 + x2 * (u4 * rr + u4 * x32));
-    let x102 = x25 - x26 - 2.0 * (u3 * rr * pr8);
-    let x103 = u7 * x5;
-    let x104 = u4 + x103;
+    let x98 = x23 - x24 - u5.powi(2) * x20
+        - u3 * (u3 * x20 + 2.0 * (x20 * pr26) - x29 * pr8 + x2 * (u4 * rr + u4 * x30));
+    let x99 = x23 - x24 - 2.0 * (u3 * rr * pr8);
+    let x100 = u7 * x5;
+    let x101 = u4 + x100;
     let pr2 = u5 * x4;
-    let x105 = x6 * pr2 - x7 * x104;
-    let x106 = x3 * x105;
-    let x107 = u7 + pr9;
-    let x108 = x107 * pr18;
-    let x109 = x106 + x108;
-    let x110 = rr - x16 - x35 + x36 + x41;
-    let x111 = x37 * pr3;
-    let x112 = x96 * pr2;
+    let x102 = x6 * pr2 - x7 * x101;
+    let x103 = x3 * x102;
+    let x104 = u7 + pr9;
+    let x105 = x104 * pr18;
+    let x106 = x103 + x105;
+    let x107 = rr - x16 - x33 + x34 + x39;
+    let x108 = x35 * pr3;
+    let x109 = x92 * pr2;
     let pr5 = x7 * x21;
-    let x113 = u5 * x37 - 2.0 * (u7 * pr5);
-    let x114 = (d1 * x4 + x13) * pr26;
-    let x115 = x93 * pr8;
-    let x116 = u5.powi(2) * x96 + u7.powi(2) * pr13;
+    let x110 = u5 * x35 - 2.0 * (u7 * pr5);
+    let x111 = (d1 * x4 + x13) * pr26;
+    let x112 = x89 * pr8;
+    let x113 = u5.powi(2) * x92 + u7.powi(2) * pr13;
     let pr23 = u4 * x3;
     let pr28 = u7 * x10;
-    let x117 = x25 - x26
+    let x114 = x23 - x24
         + u3
-            * (l4 * (x2 * pr1 - x3 * pr3) - l3 * x109 - u3 * (x13 + x22 + x33 + x43)
-                - x110 * pr8 + pr5 * pr23 - x3 * (x111 + x112) - d3 * x109 - x21 * pr28
-                - x114 - x115) - x113 * pr3 - x4 * x116;
-    let x118 = x40 * pr2;
+            * (l4 * (x2 * pr1 - x3 * pr3) - l3 * x106 - u3 * (x13 + x22 + x31 + x41)
+                - x107 * pr8 + pr5 * pr23 - x3 * (x108 + x109) - d3 * x106 - x21 * pr28
+                - x111 - x112) - x110 * pr3 - x4 * x113;
+    let x115 = x38 * pr2;
     let pr4 = d3 * x7;
-    let x119 = u5 * d2 - 2.0 * (u7 * pr4);
-    let x120 = u7.powi(2) * pr31 + u5.powi(2) * x40;
-    let x121 = x25 - x26
+    let x116 = u5 * d2 - 2.0 * (u7 * pr4);
+    let x117 = u7.powi(2) * pr31 + u5.powi(2) * x38;
+    let x118 = x23 - x24
         + u3
-            * (pr4 * pr23 - x114 - x115 - u3 * x44 - x100 * pr8 - x3 * (x39 + x118)
-                - d3 * (x106 + x108 + pr28)) - x119 * pr3 - x4 * x120;
-    let x122 = x19 * pr21;
-    let x123 = x18 * pr20;
+            * (pr4 * pr23 - x111 - x112 - u3 * x42 - x97 * pr8 - x3 * (x37 + x115)
+                - d3 * (x103 + x105 + pr28)) - x116 * pr3 - x4 * x117;
+    let x119 = x13 + x4 * x25;
+    let i0 = 1.0 / x119;
+    let pr43 = g * x95;
+    let x120 = fyf + f_f * pr43 * i0;
+    let pr6 = x10 * x120;
+    let pr7 = x120 * pr0;
+    let x121 = x0 * pr6 * ir0 - x1 * pr7 * ir0;
+    let x122 = x0 * pr7 * ir0 + x1 * pr6 * ir0;
+    let x123 = mc + md + me + mf - x95 * i0;
+    let x124 = x19 * pr21;
+    let x125 = x18 * pr20;
     let pr17 = rr * x3;
-    let x124 = u3 * (u3 * (pr17 - x3 * x31) - 2.0 * (u5 * x31)) - x122 - x123;
-    let x125 = 2.0 * (u4 * u5 * x20) - x2 * x124;
-    let x126 = x3 * x124 + u4.powi(2) * x32 - u5.powi(2) * x31;
-    let x127 = (u3.powi(2) + u4.powi(2)) * pr17;
+    let x126 = u3 * (u3 * (pr17 - x3 * x29) - 2.0 * (u5 * x29)) - x124 - x125;
+    let x127 = 2.0 * (u4 * u5 * x20) - x2 * x126;
+    let x128 = x3 * x126 + u4.powi(2) * x30 - u5.powi(2) * x29;
+    let x129 = (u3.powi(2) + u4.powi(2)) * pr17;
     let pr15 = u7 * d3;
-    let x128 = pr15 + u7 * x21;
-    let x129 = u5 * x42;
-    let x130 = u5 * x44;
+    let x130 = pr15 + u7 * x21;
+    let x131 = u5 * x40;
+    let x132 = u5 * x42;
     let pr27 = u7 * l3;
-    let x131 = x122 + x123
+    let x133 = x124 + x125
         - u3
-            * (pr0 * pr27 - u5 * (x35 - x36) + u3 * (x14 - l4 * pr10 + x34 + x94)
-                - x37 * pr2 + x96 * pr3 + x128 * pr0 - x129);
-    let x132 = x2 * x131 - u7.powi(2) * pr5
+            * (pr0 * pr27 - u5 * (x33 - x34) + u3 * (x14 - l4 * pr10 + x32 + x90)
+                - x35 * pr2 + x92 * pr3 + x130 * pr0 - x131);
+    let x134 = x2 * x133 - u7.powi(2) * pr5
         - u4
-            * (pr12 * pr27 + u4 * pr5 - x111 - x112 - u5 * (x22 + x33) - x130
-                + x128 * pr12);
-    let x133 = x3 * x131 + x113 * pr2 - x5 * x116 - u4 * (u4 * x110 + 2.0 * (u7 * pr13));
-    let x134 = x122 + x123
-        + u3 * (d2 * pr2 - 2.0 * (pr0 * pr15) + x129 - u3 * x95 - x40 * pr3);
-    let x135 = u7.powi(2) * pr4 - u4 * (x39 + x118 + x130 - (u4 + 2.0 * x103) * pr4)
-        - x2 * x134;
-    let x136 = x3 * x134 + x119 * pr2 - x5 * x120 - u4 * (2.0 * (x6 * pr15) + u4 * x100);
-    let x137 = x3 * x50;
-    let x138 = u4 + x5 * x48 - x4 * x47;
-    let x139 = u5 * x2;
-    let x140 = x2 * x49 - x137 + x139;
-    let x141 = x3 * x5 * x138;
-    let x142 = 2.0 * u5 + x45;
-    let x143 = x51 - u3 * (x4 * x140 - x141) - x142 * pr9;
-    let x144 = x138 * pr10;
-    let x145 = x52 - u3 * (x144 + x5 * x140) + x142 * pr1;
-    let x146 = ic11 * x143;
-    let x147 = ic31 * x145;
-    let x148 = u4 * x50 - x138 * pr14;
-    let x149 = x2 * x59 - x137 + x139;
-    let x150 = 2.0 * u5 + u6 + x45;
-    let x151 = id11 * (x51 - x150 * pr9 + u3 * (x141 - x4 * x149) + x48 * x59);
-    let x152 = x107 * pr19;
-    let x153 = x2 * x105;
-    let x154 = x4 * x75;
-    let x155 = x67 + x154;
-    let x156 = u5 * (2.0 * u7 + x46);
+            * (pr12 * pr27 + u4 * pr5 - x108 - x109 - u5 * (x22 + x31) - x132
+                + x130 * pr12);
+    let x135 = x3 * x133 + x110 * pr2 - x5 * x113 - u4 * (u4 * x107 + 2.0 * (u7 * pr13));
+    let x136 = x124 + x125
+        + u3 * (d2 * pr2 - 2.0 * (pr0 * pr15) + x131 - u3 * x91 - x38 * pr3);
+    let x137 = u7.powi(2) * pr4 - u4 * (x37 + x115 + x132 - (u4 + 2.0 * x100) * pr4)
+        - x2 * x136;
+    let x138 = x3 * x136 + x116 * pr2 - x5 * x117 - u4 * (2.0 * (x6 * pr15) + u4 * x97);
+    let x139 = x3 * x48;
+    let x140 = u4 + x5 * x46 - x4 * x45;
+    let x141 = u5 * x2;
+    let x142 = x2 * x47 - x139 + x141;
+    let x143 = x3 * x5 * x140;
+    let x144 = 2.0 * u5 + x43;
+    let x145 = x49 - u3 * (x4 * x142 - x143) - x144 * pr9;
+    let x146 = x140 * pr10;
+    let x147 = x50 - u3 * (x146 + x5 * x142) + x144 * pr1;
+    let x148 = ic11 * x145;
+    let x149 = ic31 * x147;
+    let x150 = u4 * x48 - x140 * pr14;
+    let x151 = x2 * x57 - x139 + x141;
+    let x152 = 2.0 * u5 + u6 + x43;
+    let x153 = id11 * (x49 - x152 * pr9 + u3 * (x143 - x4 * x151) + x46 * x57);
+    let x154 = x104 * pr19;
+    let x155 = x2 * x102;
+    let x156 = x4 * x73;
+    let x157 = x65 + x156;
+    let x158 = u5 * (2.0 * u7 + x44);
     let pr22 = u3 * x4;
-    let x157 = x156 - (x68 + x69 - x70) * pr22 - (x71 + x72) * pr9;
-    let x158 = u7 * x4;
-    let x159 = x73 - x5 * x75 + x158;
+    let x159 = x158 - (x66 + x67 - x68) * pr22 - (x69 + x70) * pr9;
+    let x160 = u7 * x4;
+    let x161 = x71 - x5 * x73 + x160;
     let pr25 = u4 * x7;
-    let x160 = u7 * x65 - x6 * x157 - u3 * (x152 - x153 + x8 * x155) + x159 * pr25;
-    let x161 = u5 * x75 + u3 * ((u4 + x67 + x154) * pr10 + x5 * (x68 + x69 - x70 + x139))
-        - (u5 + x71 + x72) * pr1;
-    let x162 = ie31 * x161;
-    let x163 = ie11 * x160;
-    let x164 = x2 * (x6 * x104 + u5 * pr0);
-    let x165 = x107 * pr43;
+    let x162 = u7 * x63 - x6 * x159 - u3 * (x154 - x155 + x8 * x157) + x161 * pr25;
+    let x163 = u5 * x73 + u3 * ((u4 + x65 + x156) * pr10 + x5 * (x66 + x67 - x68 + x141))
+        - (u5 + x69 + x70) * pr1;
+    let x164 = ie31 * x163;
+    let x165 = ie11 * x162;
+    let x166 = x2 * (x6 * x101 + u5 * pr0);
+    let x167 = x104 * pr48;
     let pr24 = u4 * x6;
-    let x166 = ie22 * (x76 + u3 * (x164 - x165 + x10 * x155) - x159 * pr24 - x7 * x157);
-    let x167 = ie33 * x161;
-    let x168 = ie31 * x160;
-    let x169 = x4 * x88;
-    let x170 = x67 + x169;
-    let x171 = x156 - (x68 - x70 + x86) * pr22 - (x71 + x87) * pr9;
-    let x172 = x73 + x158 - x5 * x88;
-    let x173 = if11
-        * (u7 * x85 - x6 * x171 - u3 * (x152 - x153 + x8 * x170) + x172 * pr25
-            - x66 * x85);
-    let x174 = x76 + u3 * (x164 - x165 + x10 * x170) - x172 * pr24 - x7 * x171;
+    let x168 = ie22 * (x74 + u3 * (x166 - x167 + x10 * x157) - x161 * pr24 - x7 * x159);
+    let x169 = ie33 * x163;
+    let x170 = ie31 * x162;
+    let x171 = x4 * x86;
+    let x172 = x65 + x171;
+    let x173 = x158 - (x66 - x68 + x84) * pr22 - (x69 + x85) * pr9;
+    let x174 = x71 + x160 - x5 * x86;
     let x175 = if11
-        * (u5 * x88 + u3 * ((u4 + x67 + x169) * pr10 + x5 * (x68 - x70 + x86 + x139))
-            - (u5 + x71 + x87) * pr1 + x64 * x85);
-    let x176 = x13 + x4 * x27;
-    let x177 = x49 * x53 + x47 * pr34 + x47 * pr35 - x83 + x84 - x90 - ic31 * x143
-        - ic33 * x145 - id11 * (x52 - u3 * (x144 + x5 * x149) + x150 * pr1 + x47 * x59)
-        + x167 + x168 + x175;
-    let x178 = id22 * x148;
-    let x179 = x10 * ir0 + x10 * x11.powi(2) * ir0.powi(3);
-    let pr38 = if22 * x174;
-    let x180 = ir0 + x11.powi(2) * ir0.powi(3);
-    let x181 = d3 + rf * (x9 * ir0 + x9 * x11.powi(2) * ir0.powi(3));
-    f[0] = x1 * x92 - x0 * x91 - mc * x101 - md * x102 - me * x117 - mf * x121;
-    let pr44 = x3 * x126;
-    let pr45 = x3 * x133;
-    let pr46 = x3 * x136;
-    f[1] = fyr + f_r + x1 * x91 + x0 * x92 - mc * (x2 * x125 - pr44)
-        - md * (x122 + x123 - x127) - me * (x2 * x132 + pr45) - mf * (pr46 - x2 * x135);
-    let pr40 = x2 * x20;
-    let pr42 = x2 * x98;
-    let pr41 = x2 * x44;
-    let pr47 = x176 * pr6;
+        * (u7 * x83 - x6 * x173 - u3 * (x154 - x155 + x8 * x172) + x174 * pr25
+            - x64 * x83);
+    let x176 = x74 + u3 * (x166 - x167 + x10 * x172) - x174 * pr24 - x7 * x173;
+    let x177 = if11
+        * (u5 * x86 + u3 * ((u4 + x65 + x171) * pr10 + x5 * (x66 - x68 + x84 + x141))
+            - (u5 + x69 + x85) * pr1 + x62 * x83);
+    let x178 = x47 * x51 + x45 * pr37 + x45 * pr38 - x81 + x82 - x88 - ic31 * x145
+        - ic33 * x147 - id11 * (x50 - u3 * (x146 + x5 * x151) + x152 * pr1 + x45 * x57)
+        + x169 + x170 + x177;
+    let x179 = id22 * x150;
+    let x180 = m_f * pr43 * i0;
+    let pr44 = g * x123;
+    let x181 = m_r * pr44;
+    let x182 = x10 * ir0 + x10 * x11.powi(2) * ir0.powi(3);
+    let pr41 = if22 * x176;
+    let x183 = ir0 + x11.powi(2) * ir0.powi(3);
+    let x184 = mzf + x180;
+    let x185 = d3 + rf * (x9 * ir0 + x9 * x11.powi(2) * ir0.powi(3));
+    f[0] = -(mc * x98 + md * x99 + me * x114 + mf * x118 - x1 * x121 + x0 * x122);
+    let pr45 = x2 * x127;
+    let pr49 = x3 * x128;
+    let pr46 = x2 * x134;
+    let pr50 = x3 * x135;
+    let pr51 = x3 * x138;
+    let pr47 = x2 * x137;
+    f[1] = fyr - mc * (pr45 - pr49) - md * (x124 + x125 - x129) - me * (pr46 + pr50)
+        - mf * (pr51 - pr47) + x1 * x122 + x0 * x121 + f_r * pr44;
+    let pr52 = x119 * pr6;
     let pr16 = rr * md;
-    f[2] = mzr + m_r + mzf + m_f
-        + x2 * (x4 * x177 + x5 * (x55 - x56 - x60 + x146 + x147 + x151))
-        - mc * (x125 * pr40 - x3 * x32 * x101 - x20 * pr44)
-        - me * (x132 * pr42 + x98 * pr45 - (x14 + x34 + x3 * (rr + x15 - x38)) * x117)
-        - mf * (x44 * pr46 - x95 * x121 - x135 * pr41) - x9 * (x79 - x80 - x162 - x163)
-        - x11 * (x81 - x82 + x166) - x11 * pr38
-        + (x14 - x10 * pr11 * ir0 + x94) * pr7 * ir0 + pr47 * ir0 + x9 * (x89 + x173)
-        - x3 * (x57 + x58 - ic22 * x148 - x102 * pr16 - x178);
-    let pr33 = mc * x32;
-    let pr30 = rf * x179;
+    f[2] = mzr + mzf + x2 * (x4 * x178 + x5 * (x53 - x54 - x58 + x148 + x149 + x153))
+        + x180 - mc * (x20 * pr45 - x3 * x30 * x98 - x20 * pr49)
+        - me * (x94 * pr46 + x94 * pr50 - (x14 + x32 + x3 * (rr + x15 - x36)) * x114)
+        - mf * (x42 * pr51 - x91 * x118 - x42 * pr47) - x9 * (x77 - x78 - x164 - x165)
+        - x11 * (x79 - x80 + x168) - x11 * pr41
+        + (x14 - x10 * pr11 * ir0 + x90) * pr7 * ir0 + pr52 * ir0 + x181
+        + x9 * (x87 + x175) - x3 * (x55 + x56 - ic22 * x150 - x99 * pr16 - x179);
+    let pr34 = mc * x30;
+    let pr30 = rf * x182;
     f[3] = t4
         + g
-            * (x3 * (pr33 + pr16) + me * (x3 * x99 + x2 * pr5)
-                + mf * (x2 * pr4 + x3 * x100)) + x5 * x177 - x125 * pr33
-        - x2 * (u4.powi(2) * pr17 + x122 + x123 - x127) * pr16
-        - me * (x99 * x132 - x133 * pr5) - x10.powi(2) * x23 * pr30 * ir0
-        + mf * (x136 * pr4 + x100 * x135)
-        - (x3 * (pr4 - x17) - x2 * (rr - x16 + x28)) * pr6 * ir0
+            * (x3 * (pr34 + pr16) + me * (x3 * x96 + x2 * pr5)
+                + mf * (x2 * pr4 + x3 * x97)) + x5 * x178 - x127 * pr34
+        - x2 * (u4.powi(2) * pr17 + x124 + x125 - x129) * pr16
+        - me * (x96 * x134 - x135 * pr5) - x10.powi(2) * x120 * pr30 * ir0
+        + mf * (x138 * pr4 + x97 * x137)
+        - (x3 * (pr4 - x17) - x2 * (rr - x16 + x26)) * pr6 * ir0
         - x4
-            * (x55 - x56 - x60 + x146 + x147 + x151
-                - x7 * (x81 - x82 + x166 + pr38 - pr7 * pr30 * ir0)
-                + x6 * (x79 - x80 - x89 - x162 - x163 - x173));
+            * (x53 - x54 - x58 + x148 + x149 + x153
+                - x7 * (x79 - x80 + x168 + pr41 - pr7 * pr30 * ir0)
+                + x6 * (x77 - x78 - x87 - x164 - x165 - x175));
     let pr29 = rf * x2;
-    let pr48 = x180 * pr29;
-    f[4] = -(x57 + x58
+    let pr53 = x183 * pr29;
+    f[4] = -(x55 + x56
         + x7
-            * (x79 - x80 - x89 - x162 - x163 - x173
+            * (x77 - x78 - x87 - x164 - x165 - x175
                 + x4
-                    * (x23 * (x16 - x28) * ir0
-                        + x4.powi(2) * x7.powi(2) * x23 * pr48 * ir0))
-        + g * (mc * pr40 + me * pr42 + mf * pr41) + x6 * (x81 - x82 + x166 + pr38)
-        + mc * (x31 * x101 - x20 * x126) + me * ((x38 - x97) * x117 + x98 * x133)
-        + mf * (x42 * x121 + x44 * x136) - x3 * pr47 * ir0
-        + x10.powi(2) * pr7 * pr48 * ir0 - (ic22 + id22) * x148
-        - x3 * (mzr + m_r + mzf + m_f));
-    f[5] = t6 + x3 * (mzr + m_r) + x178;
-    let pr39 = g * x11;
-    f[6] = t7 - x83 + x84 - x90 + x167 + x168 + x175
-        + mf * (d3 * (x6 * x135 + x7 * (x4 * x121 + x5 * x136)) + d3 * pr39)
-        + (x8 * pr11 * ir0 + x10 * x181) * pr6 * ir0
-        - x4 * ((x17 - x7 * x181) * pr7 * ir0 - x2 * x24)
-        - me * (x132 * pr13 - x7 * (x4 * x21 * x117 + x5 * x21 * x133) - x21 * pr39);
-    f[7] = x11 * x24 - pr38;
+                    * ((x16 - x26) * x120 * ir0
+                        + x4.powi(2) * x7.powi(2) * x120 * pr53 * ir0))
+        + g * (x2 * pr33 + x2 * pr35 + x2 * pr36) + x6 * (x79 - x80 + x168 + pr41)
+        + mc * (x29 * x98 - x20 * x128) + me * ((x36 - x93) * x114 + x94 * x135)
+        + mf * (x40 * x118 + x42 * x138) - x3 * pr52 * ir0
+        + x10.powi(2) * pr7 * pr53 * ir0 - (ic22 + id22) * x150
+        - x3 * (mzr + mzf + x180 + x181));
+    f[5] = t6 + x179 + x3 * (mzr + x181);
+    let pr42 = g * x11;
+    f[6] = t7 - x81 + x82 - x88 + x169 + x170 + x177
+        + mf * (d3 * (x6 * x137 + x7 * (x4 * x118 + x5 * x138)) + d3 * pr42)
+        + (x8 * pr11 * ir0 + x10 * x185) * pr6 * ir0
+        - x4 * ((x17 - x7 * x185) * pr7 * ir0 - x2 * x184)
+        - me * (x134 * pr13 - x7 * (x4 * x21 * x114 + x5 * x21 * x135) - x21 * pr42);
+    f[7] = -(pr41 - x11 * x184);
 }
 /// Velocity constraint matrix `B(q)` with `B u = 0`, row-major. 103 operations.
 #[inline(never)]
@@ -2279,7 +2210,7 @@ pub fn constraint_bias(
         - u5 * (x5 * (u5 * d2 - x19) + (d1 + pr10 + rf * x7 * x9 * ir0) * pr1)
         + (x19 - rf * (x6 * pr3 * ir0 + x7 * x33)) * pr8;
 }
-/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1449 operations.
+/// Everything one state derivative needs, sharing subexpressions: `M`, `F`, `B` and `b`. 1465 operations.
 #[inline(never)]
 pub fn state_terms(
     q: &[f64; NQ],
@@ -2351,15 +2282,15 @@ pub fn state_terms(
     let pr28 = x2 * x7;
     let pr8 = x3 * x5;
     let x8 = pr28 + x6 * pr8;
-    let pr52 = x3 * x7;
+    let pr54 = x3 * x7;
     let pr5 = x2 * x6;
-    let pr59 = x5 * pr5;
-    let x9 = pr52 - pr59;
+    let pr61 = x5 * pr5;
+    let x9 = pr54 - pr61;
     let x10 = pr5 - x7 * pr8;
-    let pr51 = x3 * x6;
+    let pr53 = x3 * x6;
     let pr14 = x2 * x5;
-    let pr60 = x7 * pr14;
-    let x11 = pr51 + pr60;
+    let pr62 = x7 * pr14;
+    let x11 = pr53 + pr62;
     let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
@@ -2378,446 +2309,451 @@ pub fn state_terms(
     let x23 = d3 + l3;
     let x24 = l4 * x5;
     let x25 = mc + md + me + mf;
-    let x26 = fyf + f_f;
-    let x27 = mzf + m_f;
     let pr35 = u3 * x1;
-    let x28 = x20 * pr35;
+    let x26 = x20 * pr35;
     let pr34 = u3 * x0;
-    let x29 = x21 * pr34;
-    let x30 = d1 + x18 + x7 * pr18 * ir0;
-    let x31 = x5 * x30;
-    let x32 = l2 * x4;
-    let x33 = l1 * x5;
-    let x34 = x32 - x33;
-    let x35 = rr - x32 + x33;
-    let x36 = x22.powi(2);
-    let x37 = rr.powi(2) * md;
+    let x27 = x21 * pr34;
+    let x28 = d1 + x18 + x7 * pr18 * ir0;
+    let x29 = x5 * x28;
+    let x30 = l2 * x4;
+    let x31 = l1 * x5;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x22.powi(2);
+    let x35 = rr.powi(2) * md;
     let pr16 = x4 * x6;
-    let x38 = l3 * pr16;
-    let x39 = l3 * x8;
-    let x40 = l4 * x4;
-    let x41 = l3 * x5 * x6;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = x4 * x43;
+    let x36 = l3 * pr16;
+    let x37 = l3 * x8;
+    let x38 = l4 * x4;
+    let x39 = l3 * x5 * x6;
+    let x40 = u5 * d2;
+    let x41 = d2 + l4;
+    let x42 = x4 * x41;
     let pr4 = u5 * x5;
-    let x45 = d2 * pr4;
-    let x46 = u7 * pr1;
-    let x47 = d1 + x18;
-    let x48 = x5 * x47;
-    let x49 = x17 - x48;
-    let x50 = x4 * x47;
-    let x51 = x14 + x50;
-    let x52 = x51.powi(2);
-    let x53 = u3 * x3;
+    let x43 = d2 * pr4;
+    let x44 = u7 * pr1;
+    let x45 = d1 + x18;
+    let x46 = x5 * x45;
+    let x47 = x17 - x46;
+    let x48 = x4 * x45;
+    let x49 = x14 + x48;
+    let x50 = x49.powi(2);
+    let x51 = u3 * x3;
     let pr13 = x2 * x4;
-    let x54 = u3 * pr13;
+    let x52 = u3 * pr13;
     let pr11 = u4 * x5;
     let pr7 = u4 * x4;
-    let x55 = u3 * pr14 - pr7;
-    let x56 = x54 + pr11;
-    let x57 = u5 + x53;
-    let x58 = x5 * x55 + x4 * x56;
-    let x59 = u5 * x56;
-    let x60 = u5 * x55;
-    let x61 = ic31 * x56 - ic11 * x55;
-    let x62 = ic33 * x56 - ic31 * x55;
-    let x63 = x57 * x62;
-    let pr45 = ic22 * x57;
-    let x64 = x56 * pr45;
-    let x65 = x56 * x61;
-    let x66 = x55 * x62;
-    let x67 = ic31 * x5;
-    let x68 = ic31 * x4;
-    let x69 = u5 + u6 + x53;
-    let pr46 = id22 * x69;
-    let x70 = x56 * pr46;
-    let x71 = id22 * x3;
-    let x72 = u3 * x11;
+    let x53 = u3 * pr14 - pr7;
+    let x54 = x52 + pr11;
+    let x55 = u5 + x51;
+    let x56 = x5 * x53 + x4 * x54;
+    let x57 = u5 * x54;
+    let x58 = u5 * x53;
+    let x59 = ic31 * x54 - ic11 * x53;
+    let x60 = ic33 * x54 - ic31 * x53;
+    let x61 = x55 * x60;
+    let pr45 = ic22 * x55;
+    let x62 = x54 * pr45;
+    let x63 = x54 * x59;
+    let x64 = x53 * x60;
+    let x65 = ic31 * x5;
+    let x66 = ic31 * x4;
+    let x67 = u5 + u6 + x51;
+    let pr46 = id22 * x67;
+    let x68 = x54 * pr46;
+    let x69 = id22 * x3;
+    let x70 = u3 * x11;
     let pr0 = x4 * x7;
-    let x73 = u4 * pr0;
-    let x74 = u5 * x6;
-    let x75 = u3 * x9 + x6 * pr7 + u5 * x7;
-    let x76 = x72 - x73 + x74;
-    let x77 = u7 + x54 + pr11;
-    let x78 = x5 * x77;
-    let x79 = x8 * x75;
-    let x80 = x10 * x76;
+    let x71 = u4 * pr0;
+    let x72 = u5 * x6;
+    let x73 = u3 * x9 + x6 * pr7 + u5 * x7;
+    let x74 = x70 - x71 + x72;
+    let x75 = u7 + x52 + pr11;
+    let x76 = x5 * x75;
+    let x77 = x8 * x73;
+    let x78 = x10 * x74;
     let pr15 = x3 * x4;
-    let x81 = x77 * pr15;
-    let x82 = x7 * x75;
-    let x83 = x6 * x76;
-    let x84 = x4 * x77;
-    let x85 = x6 * x75;
-    let x86 = x85 - x7 * x76;
-    let x87 = u7 * x75;
-    let x88 = ie11 * x75 + ie31 * x77;
-    let x89 = ie31 * x75 + ie33 * x77;
-    let x90 = x76 * x89;
-    let pr47 = ie22 * x76;
-    let x91 = x77 * pr47;
-    let x92 = x77 * x88;
-    let x93 = x75 * x89;
-    let x94 = x75 * pr47;
-    let x95 = x76 * x88;
-    let x96 = ie11 * x9;
-    let x97 = ie31 * pr13;
-    let x98 = x96 + x97;
-    let x99 = ie31 * x9;
-    let x100 = ie33 * pr13;
-    let x101 = ie11 * pr16;
-    let x102 = ie31 * x5;
-    let x103 = ie31 * pr16;
-    let x104 = u8 + x72 - x73 + x74;
-    let x105 = x10 * x104;
-    let x106 = x6 * x104;
-    let x107 = x85 - x7 * x104;
-    let pr49 = if22 * x104;
-    let x108 = x77 * pr49;
-    let x109 = x75 * pr49;
+    let x79 = x75 * pr15;
+    let x80 = x7 * x73;
+    let x81 = x6 * x74;
+    let x82 = x4 * x75;
+    let x83 = x6 * x73;
+    let x84 = x83 - x7 * x74;
+    let x85 = u7 * x73;
+    let x86 = ie11 * x73 + ie31 * x75;
+    let x87 = ie31 * x73 + ie33 * x75;
+    let x88 = x74 * x87;
+    let pr47 = ie22 * x74;
+    let x89 = x75 * pr47;
+    let x90 = x75 * x86;
+    let x91 = x73 * x87;
+    let x92 = x73 * pr47;
+    let x93 = x74 * x86;
+    let x94 = ie11 * x9;
+    let x95 = ie31 * pr13;
+    let x96 = x94 + x95;
+    let x97 = ie31 * x9;
+    let x98 = ie33 * pr13;
+    let x99 = ie11 * pr16;
+    let x100 = ie31 * x5;
+    let x101 = ie31 * pr16;
+    let x102 = u8 + x70 - x71 + x72;
+    let x103 = x10 * x102;
+    let x104 = x6 * x102;
+    let x105 = x83 - x7 * x102;
+    let pr49 = if22 * x102;
+    let x106 = x75 * pr49;
+    let x107 = x73 * pr49;
     let pr48 = if22 * x11;
-    let x110 = -(if22 * pr0);
-    let x111 = if22 * x6;
-    let pr10 = x26 * pr0;
-    let pr9 = x10 * x26;
-    let x112 = x0 * pr10 * ir0 + x1 * pr9 * ir0;
-    let x113 = x0 * pr9 * ir0 - x1 * pr10 * ir0;
-    let x114 = x15 + x39 + x3 * (rr + x16 - x44);
-    let x115 = rr + x16 - x17;
-    let x116 = x3 * x115;
-    let x117 = x15 + x116;
+    let x108 = -(if22 * pr0);
+    let x109 = if22 * x6;
+    let x110 = x15 + x37 + x3 * (rr + x16 - x42);
+    let x111 = rr + x16 - x17;
+    let x112 = x3 * x111;
+    let x113 = x15 + x112;
     let pr19 = rr * md;
-    let pr20 = mc * x35;
-    let x118 = -(x3 * pr19 + x3 * pr20 + me * x114 + mf * x117);
+    let pr20 = mc * x33;
+    let x114 = -(x3 * pr19 + x3 * pr20 + me * x110 + mf * x113);
     let pr17 = x6 * x23;
-    let x119 = d1 + pr17;
-    let x120 = x5 * x119;
-    let x121 = x44 - x120;
-    let x122 = mc * x34 + mf * x49 + me * x121;
+    let x115 = d1 + pr17;
+    let x116 = x5 * x115;
+    let x117 = x42 - x116;
+    let x118 = mc * x32 + mf * x47 + me * x117;
     let pr12 = d3 * mf;
-    let x123 = -((me * x23 + pr12) * pr0);
-    let x124 = x5 * x43 + x4 * x119;
-    let pr27 = me * x124;
-    let x125 = mc * x22 + mf * x51 + pr27;
-    let x126 = rr - x44 + x120;
-    let x127 = rr - x17 + x48;
-    let x128 = pr20 + pr19;
+    let x119 = -((me * x23 + pr12) * pr0);
+    let x120 = x5 * x41 + x4 * x115;
+    let pr27 = me * x120;
+    let x121 = mc * x22 + mf * x49 + pr27;
+    let x122 = rr - x42 + x116;
+    let x123 = rr - x17 + x46;
+    let x124 = pr20 + pr19;
     let pr2 = x7 * x23;
-    let x129 = x2 * x128 + me * (x2 * x126 - x3 * pr2) - mf * (x3 * pr1 - x2 * x127);
-    let x130 = x3 * x125;
-    let x131 = me * (x23 * pr5 - pr2 * pr8) + x10 * pr12;
-    let x132 = x124.powi(2);
-    let x133 = x2 * (x67 - ic33 * x4);
-    let x134 = x68 - ic11 * x5;
-    let x135 = ie22 * x11 + pr48;
+    let x125 = x2 * x124 + me * (x2 * x122 - x3 * pr2) - mf * (x3 * pr1 - x2 * x123);
+    let x126 = x3 * x121;
+    let x127 = me * (x23 * pr5 - pr2 * pr8) + x10 * pr12;
+    let x128 = x120.powi(2);
+    let x129 = x2 * (x65 - ic33 * x4);
+    let x130 = x66 - ic11 * x5;
+    let x131 = ie22 * x11 + pr48;
     let pr29 = x2 * x22;
-    let pr50 = x2 * x124;
-    let pr55 = x3 * x124;
-    let pr30 = x2 * x51;
-    let pr54 = x3 * x51;
-    let x136 = pr20 * pr29
-        + x4 * (x2 * x134 + if11 * (pr14 + x6 * x9) + x6 * x98 - x7 * x135)
-        + x5 * (x99 + x100 - x133) + me * (x126 * pr50 - pr2 * pr55)
-        + mf * (x127 * pr30 - pr1 * pr54);
-    let x137 = ic22 + id22;
-    let pr53 = x3 * x34;
-    let x138 = x3 * x137 + x6 * x135 + x7 * (x96 + x97 + if11 * x9)
-        + mc * (x3 * x22.powi(2) - x35 * pr53) + me * (x3 * x124.powi(2) - x114 * x121)
-        + mf * (x3 * x51.powi(2) - x49 * x117);
-    let x139 = ie33 + if11;
+    let pr52 = x2 * x120;
+    let pr57 = x3 * x120;
+    let pr30 = x2 * x49;
+    let pr56 = x3 * x49;
+    let x132 = pr20 * pr29
+        + x4 * (x2 * x130 + if11 * (pr14 + x6 * x9) + x6 * x96 - x7 * x131)
+        + x5 * (x97 + x98 - x129) + me * (x122 * pr52 - pr2 * pr57)
+        + mf * (x123 * pr30 - pr1 * pr56);
+    let x133 = ic22 + id22;
+    let pr55 = x3 * x32;
+    let x134 = x3 * x133 + x6 * x131 + x7 * (x94 + x95 + if11 * x9)
+        + mc * (x3 * x22.powi(2) - x33 * pr55) + me * (x3 * x120.powi(2) - x110 * x117)
+        + mf * (x3 * x49.powi(2) - x47 * x113);
+    let x135 = ie33 + if11;
     let pr31 = x4 * x23;
-    let pr33 = x23 * x124;
-    let x140 = x99 + x139 * pr13 + me * (x7 * (x114 * pr31 - pr8 * pr33) + pr5 * pr33)
-        + (x7 * (x4 * x117 - x51 * pr8) + x51 * pr5) * pr12;
-    let x141 = ie22 + if22;
-    let x142 = x7 * (x101 + x102 - x51 * pr12 - (ie22 - if11 + if22) * pr16)
-        - pr2 * pr27;
-    let pr58 = x5 * x7.powi(2);
-    let x143 = x103 + x5 * x139 + me * (x126 * pr17 + x23.powi(2) * pr58)
-        + (d3 * pr58 + x6 * x127) * pr12;
-    let x144 = ie31 * x7 - me * x7 * (x121 * pr31 + x5 * pr33)
-        - mf * (x4 * x49 + x5 * x51) * pr1;
+    let pr33 = x23 * x120;
+    let x136 = x97 + x135 * pr13 + me * (x7 * (x110 * pr31 - pr8 * pr33) + pr5 * pr33)
+        + (x7 * (x4 * x113 - x49 * pr8) + x49 * pr5) * pr12;
+    let x137 = ie22 + if22;
+    let x138 = x7 * (x99 + x100 - x49 * pr12 - (ie22 - if11 + if22) * pr16) - pr2 * pr27;
+    let pr60 = x5 * x7.powi(2);
+    let x139 = x101 + x5 * x135 + me * (x122 * pr17 + x23.powi(2) * pr60)
+        + (d3 * pr60 + x6 * x123) * pr12;
+    let x140 = ie31 * x7 - me * x7 * (x117 * pr31 + x5 * pr33)
+        - mf * (x4 * x47 + x5 * x49) * pr1;
     let pr22 = u5 * x3;
     let pr6 = u4 * x2;
-    let x145 = x28 - x29 - u5.powi(2) * x22
-        - u3 * (u3 * x22 + 2.0 * (x22 * pr22) - x34 * pr6 + x2 * (u4 * rr + u4 * x35));
-    let x146 = x28 - x29 - 2.0 * (u3 * rr * pr6);
-    let x147 = u7 * x5;
-    let x148 = u4 + x147;
+    let x141 = x26 - x27 - u5.powi(2) * x22
+        - u3 * (u3 * x22 + 2.0 * (x22 * pr22) - x32 * pr6 + x2 * (u4 * rr + u4 * x33));
+    let x142 = x26 - x27 - 2.0 * (u3 * rr * pr6);
+    let x143 = u7 * x5;
+    let x144 = u4 + x143;
     let pr3 = u5 * x4;
-    let x149 = x6 * pr3;
-    let x150 = x149 - x7 * x148;
-    let x151 = x3 * x150;
-    let x152 = u7 + pr11;
-    let x153 = x152 * pr5;
-    let x154 = x151 + x153;
-    let x155 = rr - x17 - x40 + x41 + x48;
-    let x156 = x43 * pr4;
-    let x157 = x119 * pr3;
-    let x158 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x159 = d3 * x154;
-    let x160 = (x13 + x14) * pr22;
-    let x161 = x115 * pr6;
-    let x162 = u5.powi(2) * x119 + u7.powi(2) * pr17;
+    let x145 = x6 * pr3;
+    let x146 = x145 - x7 * x144;
+    let x147 = x3 * x146;
+    let x148 = u7 + pr11;
+    let x149 = x148 * pr5;
+    let x150 = x147 + x149;
+    let x151 = rr - x17 - x38 + x39 + x46;
+    let x152 = x41 * pr4;
+    let x153 = x115 * pr3;
+    let x154 = u5 * x41 - 2.0 * (u7 * pr2);
+    let x155 = d3 * x150;
+    let x156 = (x13 + x14) * pr22;
+    let x157 = x111 * pr6;
+    let x158 = u5.powi(2) * x115 + u7.powi(2) * pr17;
     let pr21 = u4 * x3;
     let pr41 = u7 * x10;
-    let x163 = x28 - x29
+    let x159 = x26 - x27
         + u3
-            * (l4 * (x4 * pr6 - x3 * pr4) - l3 * x154 - u3 * (x14 + x24 + x38 + x50)
-                - x155 * pr6 + pr2 * pr21 - x3 * (x156 + x157) - x159 - x23 * pr41 - x160
-                - x161) - x158 * pr4 - x4 * x162;
-    let x164 = x47 * pr3;
-    let x165 = x42 - 2.0 * x46;
+            * (l4 * (x4 * pr6 - x3 * pr4) - l3 * x150 - u3 * (x14 + x24 + x36 + x48)
+                - x151 * pr6 + pr2 * pr21 - x3 * (x152 + x153) - x155 - x23 * pr41 - x156
+                - x157) - x154 * pr4 - x4 * x158;
+    let x160 = x45 * pr3;
+    let x161 = x40 - 2.0 * x44;
     let pr42 = u7.powi(2) * d3;
-    let x166 = x6 * pr42 + u5.powi(2) * x47;
-    let x167 = x28 - x29
+    let x162 = x6 * pr42 + u5.powi(2) * x45;
+    let x163 = x26 - x27
         + u3
-            * (pr1 * pr21 - x160 - x161 - u3 * x51 - x127 * pr6 - x3 * (x45 + x164)
-                - d3 * (x151 + x153 + pr41)) - x165 * pr4 - x4 * x166;
-    let x168 = x21 * pr35;
-    let x169 = x20 * pr34;
+            * (pr1 * pr21 - x156 - x157 - u3 * x49 - x123 * pr6 - x3 * (x43 + x160)
+                - d3 * (x147 + x149 + pr41)) - x161 * pr4 - x4 * x162;
+    let x164 = x14 + x4 * x28;
+    let i0 = 1.0 / x164;
+    let pr50 = g * x121;
+    let x165 = fyf + f_f * pr50 * i0;
+    let pr9 = x10 * x165;
+    let pr10 = x165 * pr0;
+    let x166 = x0 * pr9 * ir0 - x1 * pr10 * ir0;
+    let x167 = x0 * pr10 * ir0 + x1 * pr9 * ir0;
+    let x168 = mc + md + me + mf - x121 * i0;
+    let x169 = x21 * pr35;
+    let x170 = x20 * pr34;
     let pr26 = rr * x3;
-    let x170 = u3 * (u3 * (pr26 - pr53) - 2.0 * (u5 * x34)) - x168 - x169;
-    let x171 = 2.0 * (u4 * u5 * x22) - x2 * x170;
-    let x172 = x3 * x170 + u4.powi(2) * x35 - u5.powi(2) * x34;
-    let x173 = (u3.powi(2) + u4.powi(2)) * pr26;
+    let x171 = u3 * (u3 * (pr26 - pr55) - 2.0 * (u5 * x32)) - x169 - x170;
+    let x172 = 2.0 * (u4 * u5 * x22) - x2 * x171;
+    let x173 = x3 * x171 + u4.powi(2) * x33 - u5.powi(2) * x32;
+    let x174 = (u3.powi(2) + u4.powi(2)) * pr26;
     let pr23 = u7 * d3;
-    let x174 = pr23 + u7 * x23;
-    let x175 = u5 * x49;
-    let x176 = u5 * x51;
+    let x175 = pr23 + u7 * x23;
+    let x176 = u5 * x47;
+    let x177 = u5 * x49;
     let pr40 = u7 * l3;
-    let x177 = x168 + x169
+    let x178 = x169 + x170
         - u3
-            * (pr0 * pr40 - u5 * (x40 - x41) + u3 * (x15 - l4 * pr15 + x39 + x116)
-                - x43 * pr3 + x119 * pr4 + x174 * pr0 - x175);
-    let pr57 = x5 * x7;
-    let x178 = x2 * x177 - u7.powi(2) * pr2
+            * (pr0 * pr40 - u5 * (x38 - x39) + u3 * (x15 - l4 * pr15 + x37 + x112)
+                - x41 * pr3 + x115 * pr4 + x175 * pr0 - x176);
+    let pr59 = x5 * x7;
+    let x179 = x2 * x178 - u7.powi(2) * pr2
         - u4
-            * (pr40 * pr57 + u4 * pr2 - x156 - x157 - u5 * (x24 + x38) - x176
-                + x174 * pr57);
-    let x179 = x3 * x177 + x158 * pr3 - x5 * x162 - u4 * (u4 * x155 + 2.0 * (u7 * pr17));
-    let x180 = u4 + 2.0 * x147;
-    let x181 = x168 + x169
-        + u3 * (d2 * pr3 - 2.0 * (pr0 * pr23) + x175 - u3 * x117 - x47 * pr4);
-    let x182 = u7.powi(2) * pr1 - u4 * (x45 + x164 + x176 - x180 * pr1) - x2 * x181;
-    let x183 = x3 * x181 + x165 * pr3 - x5 * x166 - u4 * (2.0 * (x6 * pr23) + u4 * x127);
-    let x184 = x3 * x58;
-    let x185 = u4 + x5 * x56 - x4 * x55;
+            * (pr40 * pr59 + u4 * pr2 - x152 - x153 - u5 * (x24 + x36) - x177
+                + x175 * pr59);
+    let x180 = x3 * x178 + x154 * pr3 - x5 * x158 - u4 * (u4 * x151 + 2.0 * (u7 * pr17));
+    let x181 = u4 + 2.0 * x143;
+    let x182 = x169 + x170
+        + u3 * (d2 * pr3 - 2.0 * (pr0 * pr23) + x176 - u3 * x113 - x45 * pr4);
+    let x183 = u7.powi(2) * pr1 - u4 * (x43 + x160 + x177 - x181 * pr1) - x2 * x182;
+    let x184 = x3 * x182 + x161 * pr3 - x5 * x162 - u4 * (2.0 * (x6 * pr23) + u4 * x123);
+    let x185 = x3 * x56;
+    let x186 = u4 + x5 * x54 - x4 * x53;
     let pr39 = u5 * x2;
-    let x186 = x2 * x57 - x184 + pr39;
-    let x187 = x185 * pr8;
-    let x188 = 2.0 * u5 + x53;
-    let x189 = x59 - u3 * (x4 * x186 - x187) - x188 * pr11;
-    let x190 = x185 * pr15;
-    let x191 = x60 - u3 * (x190 + x5 * x186) + x188 * pr7;
-    let x192 = ic11 * x189;
-    let x193 = ic31 * x191;
-    let x194 = u4 * x58 - u3 * x2 * x185;
-    let x195 = x2 * x69 - x184 + pr39;
-    let x196 = 2.0 * u5 + u6 + x53;
-    let x197 = id11 * (x59 - x196 * pr11 + u3 * (x187 - x4 * x195) + x56 * x69);
-    let x198 = x152 * pr51;
-    let x199 = x2 * x150;
-    let x200 = x4 * x86;
-    let x201 = x78 + x200;
-    let x202 = u5 * (2.0 * u7 + x54);
+    let x187 = x2 * x55 - x185 + pr39;
+    let x188 = x186 * pr8;
+    let x189 = 2.0 * u5 + x51;
+    let x190 = x57 - u3 * (x4 * x187 - x188) - x189 * pr11;
+    let x191 = x186 * pr15;
+    let x192 = x58 - u3 * (x191 + x5 * x187) + x189 * pr7;
+    let x193 = ic11 * x190;
+    let x194 = ic31 * x192;
+    let x195 = u4 * x56 - u3 * x2 * x186;
+    let x196 = x2 * x67 - x185 + pr39;
+    let x197 = 2.0 * u5 + u6 + x51;
+    let x198 = id11 * (x57 - x197 * pr11 + u3 * (x188 - x4 * x196) + x54 * x67);
+    let x199 = x148 * pr53;
+    let x200 = x2 * x146;
+    let x201 = x4 * x84;
+    let x202 = x76 + x201;
+    let x203 = u5 * (2.0 * u7 + x52);
     let pr36 = u3 * x4;
-    let x203 = x202 - (x79 + x80 - x81) * pr36 - (x82 + x83) * pr11;
-    let x204 = u7 * x4;
-    let x205 = x84 - x5 * x86 + x204;
+    let x204 = x203 - (x77 + x78 - x79) * pr36 - (x80 + x81) * pr11;
+    let x205 = u7 * x4;
+    let x206 = x82 - x5 * x84 + x205;
     let pr38 = u4 * x7;
-    let x206 = u7 * x76 - x6 * x203 - u3 * (x198 - x199 + x8 * x201) + x205 * pr38;
-    let x207 = u5 * x86 + u3 * ((u4 + x78 + x200) * pr15 + x5 * (x79 + x80 - x81 + pr39))
-        - (u5 + x82 + x83) * pr7;
-    let x208 = ie31 * x207;
-    let x209 = ie11 * x206;
-    let x210 = u5 * pr0;
-    let x211 = x6 * x148 + x210;
-    let x212 = x2 * x211;
-    let x213 = x152 * pr52;
-    let x214 = x212 - x213;
+    let x207 = u7 * x74 - x6 * x204 - u3 * (x199 - x200 + x8 * x202) + x206 * pr38;
+    let x208 = u5 * x84 + u3 * ((u4 + x76 + x201) * pr15 + x5 * (x77 + x78 - x79 + pr39))
+        - (u5 + x80 + x81) * pr7;
+    let x209 = ie31 * x208;
+    let x210 = ie11 * x207;
+    let x211 = u5 * pr0;
+    let x212 = x6 * x144 + x211;
+    let x213 = x2 * x212;
+    let x214 = x148 * pr54;
+    let x215 = x213 - x214;
     let pr37 = u4 * x6;
-    let x215 = ie22 * (x87 + u3 * (x212 - x213 + x10 * x201) - x205 * pr37 - x7 * x203);
-    let x216 = ie33 * x207;
-    let x217 = ie31 * x206;
-    let x218 = x4 * x107;
-    let x219 = x78 + x218;
-    let x220 = x202 - (x79 - x81 + x105) * pr36 - (x82 + x106) * pr11;
-    let x221 = x84 + x204 - x5 * x107;
-    let x222 = if11
-        * (u7 * x104 - x6 * x220 - u3 * (x198 - x199 + x8 * x219) + x221 * pr38
-            - x77 * x104);
-    let x223 = x87 + u3 * (x212 - x213 + x10 * x219) - x221 * pr37 - x7 * x220;
-    let x224 = if11
-        * (u5 * x107 + u3 * ((u4 + x78 + x218) * pr15 + x5 * (x79 - x81 + x105 + pr39))
-            - (u5 + x82 + x106) * pr7 + x75 * x104);
-    let x225 = x15 - x10 * pr18 * ir0 + x116;
-    let x226 = x14 + x4 * x30;
-    let x227 = x57 * x61 + x55 * pr45 + x55 * pr46 - x94 + x95 - x109 - ic31 * x189
-        - ic33 * x191 - id11 * (x60 - u3 * (x190 + x5 * x195) + x196 * pr7 + x55 * x69)
-        + x216 + x217 + x224;
-    let x228 = id22 * x194;
-    let pr62 = x10 * x11.powi(2);
-    let x229 = x10 * ir0 + pr62 * ir0.powi(3);
-    let x230 = if22 * x223;
-    let x231 = ir0 + x11.powi(2) * ir0.powi(3);
-    let x232 = d3 + rf * (x9 * ir0 + x9 * x11.powi(2) * ir0.powi(3));
-    let x233 = x6 * x11 * ir0 - x3 * ir0;
-    let x234 = 2.0 * u7 + pr11;
+    let x216 = ie22 * (x85 + u3 * (x213 - x214 + x10 * x202) - x206 * pr37 - x7 * x204);
+    let x217 = ie33 * x208;
+    let x218 = ie31 * x207;
+    let x219 = x4 * x105;
+    let x220 = x76 + x219;
+    let x221 = x203 - (x77 - x79 + x103) * pr36 - (x80 + x104) * pr11;
+    let x222 = x82 + x205 - x5 * x105;
+    let x223 = if11
+        * (u7 * x102 - x6 * x221 - u3 * (x199 - x200 + x8 * x220) + x222 * pr38
+            - x75 * x102);
+    let x224 = x85 + u3 * (x213 - x214 + x10 * x220) - x222 * pr37 - x7 * x221;
+    let x225 = if11
+        * (u5 * x105 + u3 * ((u4 + x76 + x219) * pr15 + x5 * (x77 - x79 + x103 + pr39))
+            - (u5 + x80 + x104) * pr7 + x73 * x102);
+    let x226 = x15 - x10 * pr18 * ir0 + x112;
+    let x227 = x55 * x59 + x53 * pr45 + x53 * pr46 - x92 + x93 - x107 - ic31 * x190
+        - ic33 * x192 - id11 * (x58 - u3 * (x191 + x5 * x196) + x197 * pr7 + x53 * x67)
+        + x217 + x218 + x225;
+    let x228 = id22 * x195;
+    let x229 = m_f * pr50 * i0;
+    let pr51 = g * x168;
+    let x230 = m_r * pr51;
+    let pr64 = x10 * x11.powi(2);
+    let x231 = x10 * ir0 + pr64 * ir0.powi(3);
+    let x232 = if22 * x224;
+    let x233 = ir0 + x11.powi(2) * ir0.powi(3);
+    let x234 = mzf + x229;
+    let x235 = d3 + rf * (x9 * ir0 + x9 * x11.powi(2) * ir0.powi(3));
+    let x236 = x6 * x11 * ir0 - x3 * ir0;
+    let x237 = 2.0 * u7 + pr11;
     let pr24 = u7 * x11;
-    let x235 = u5.powi(2) * pr60 + u4 * (x3 * (2.0 * x210 + x6 * x180) + x234 * pr28)
+    let x238 = u5.powi(2) * pr62 + u4 * (x3 * (2.0 * x211 + x6 * x181) + x237 * pr28)
         - u7 * (2.0 * (pr3 * pr5) - pr24);
-    let x236 = x1 * x20;
-    let x237 = x0 * x21;
-    let x238 = x3 * x211 + x152 * pr28;
-    let x239 = x214 * ir0 + x11.powi(2) * x214 * ir0.powi(3);
+    let x239 = x1 * x20;
+    let x240 = x0 * x21;
+    let x241 = x3 * x212 + x148 * pr28;
+    let x242 = x215 * ir0 + x11.powi(2) * x215 * ir0.powi(3);
     *m = [0.0; 64];
     // M[0][0]
     m[0] = x25;
     // M[0][2]
-    m[2] = x118;
+    m[2] = x114;
     // M[0][4]
-    m[4] = x122;
+    m[4] = x118;
     // M[0][6]
-    m[6] = x123;
+    m[6] = x119;
     // M[1][1]
     m[9] = x25;
     // M[1][2]
-    m[10] = x125;
+    m[10] = x121;
     // M[1][3]
-    m[11] = x129;
+    m[11] = x125;
     // M[1][4]
-    m[12] = x130;
+    m[12] = x126;
     // M[1][6]
-    m[14] = x131;
+    m[14] = x127;
     // M[2][0]
-    m[16] = x118;
+    m[16] = x114;
     // M[2][1]
-    m[17] = x125;
+    m[17] = x121;
     // M[2][2]
-    m[18] = x9 * x98 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
-        + x2 * (x4 * (x99 + x100 + if11 * pr13 - x133) - x134 * pr14 + id11 * x2)
-        + x3.powi(2) * (ic22 + id22 + x37) + mc * (x36 + x3.powi(2) * x35.powi(2))
-        + me * (x114.powi(2) + x132) + mf * (x52 + x117.powi(2));
+    m[18] = x9 * x96 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
+        + x2 * (x4 * (x97 + x98 + if11 * pr13 - x129) - x130 * pr14 + id11 * x2)
+        + x3.powi(2) * (ic22 + id22 + x35) + mc * (x34 + x3.powi(2) * x33.powi(2))
+        + me * (x110.powi(2) + x128) + mf * (x50 + x113.powi(2));
     // M[2][3]
-    m[19] = x136;
+    m[19] = x132;
     // M[2][4]
-    m[20] = x138;
+    m[20] = x134;
     // M[2][5]
-    m[21] = x71;
+    m[21] = x69;
     // M[2][6]
-    m[22] = x140;
+    m[22] = x136;
     // M[2][7]
     m[23] = pr48;
     // M[3][1]
-    m[25] = x129;
+    m[25] = x125;
     // M[3][2]
-    m[26] = x136;
+    m[26] = x132;
     // M[3][3]
-    m[27] = id11 + mc * x35.powi(2) + x37
+    m[27] = id11 + mc * x33.powi(2) + x35
         + x4
-            * (ic11 * x4 + x67 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x141)
-                + x6 * (x101 + x102))
-        + x5 * (x68 + ic33 * x5 + x103 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2) * x23.powi(2) + x126.powi(2))
-        + mf * (d3.powi(2) * x7.powi(2) + x127.powi(2));
+            * (ic11 * x4 + x65 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x137)
+                + x6 * (x99 + x100))
+        + x5 * (x66 + ic33 * x5 + x101 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2) * x23.powi(2) + x122.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x123.powi(2));
     // M[3][4]
-    m[28] = x142;
+    m[28] = x138;
     // M[3][6]
-    m[30] = x143;
+    m[30] = x139;
     // M[3][7]
-    m[31] = x110;
+    m[31] = x108;
     // M[4][0]
-    m[32] = x122;
+    m[32] = x118;
     // M[4][1]
-    m[33] = x130;
+    m[33] = x126;
     // M[4][2]
-    m[34] = x138;
+    m[34] = x134;
     // M[4][3]
-    m[35] = x142;
+    m[35] = x138;
     // M[4][4]
-    m[36] = ic22 + id22 + mc * (x36 + x34.powi(2)) + mf * (x49.powi(2) + x52)
-        + x6.powi(2) * x141 + x7.powi(2) * (ie11 + if11) + me * (x132 + x121.powi(2));
+    m[36] = ic22 + id22 + mc * (x34 + x32.powi(2)) + mf * (x47.powi(2) + x50)
+        + x6.powi(2) * x137 + x7.powi(2) * (ie11 + if11) + me * (x128 + x117.powi(2));
     // M[4][5]
     m[37] = id22;
     // M[4][6]
-    m[38] = x144;
+    m[38] = x140;
     // M[4][7]
-    m[39] = x111;
+    m[39] = x109;
     // M[5][2]
-    m[42] = x71;
+    m[42] = x69;
     // M[5][4]
     m[44] = id22;
     // M[5][5]
     m[45] = id22;
     // M[6][0]
-    m[48] = x123;
+    m[48] = x119;
     // M[6][1]
-    m[49] = x131;
+    m[49] = x127;
     // M[6][2]
-    m[50] = x140;
+    m[50] = x136;
     // M[6][3]
-    m[51] = x143;
+    m[51] = x139;
     // M[6][4]
-    m[52] = x144;
+    m[52] = x140;
     // M[6][6]
     m[54] = ie33 + if11 + me * x23.powi(2) + d3.powi(2) * mf;
     // M[7][2]
     m[58] = pr48;
     // M[7][3]
-    m[59] = x110;
+    m[59] = x108;
     // M[7][4]
-    m[60] = x111;
+    m[60] = x109;
     // M[7][7]
     m[63] = if22;
-    f[0] = x1 * x113 - x0 * x112 - mc * x145 - md * x146 - me * x163 - mf * x167;
-    let pr56 = x3 * x172;
-    f[1] = fyr + f_r + x1 * x112 + x0 * x113 - mc * (x2 * x171 - pr56)
-        - md * (x168 + x169 - x173) - me * (x2 * x178 + x3 * x179)
-        - mf * (x3 * x183 - x2 * x182);
-    let pr66 = x226 * pr9;
-    f[2] = mzr + m_r + mzf + m_f
-        + x2 * (x4 * x227 + x5 * (x63 - x64 - x70 + x192 + x193 + x197))
-        - mc * (x171 * pr29 - x3 * x35 * x145 - x22 * pr56)
-        - me * (x178 * pr50 + x179 * pr55 - x114 * x163)
-        - mf * (x183 * pr54 - x117 * x167 - x182 * pr30) - x9 * (x90 - x91 - x208 - x209)
-        - x11 * (x92 - x93 + x215) - x223 * pr48 + x225 * pr10 * ir0 + pr66 * ir0
-        + x9 * (x108 + x222) - x3 * (x65 + x66 - ic22 * x194 - x146 * pr19 - x228);
-    let pr43 = rf * x229;
+    f[0] = -(mc * x141 + md * x142 + me * x159 + mf * x163 - x1 * x166 + x0 * x167);
+    let pr58 = x3 * x173;
+    f[1] = fyr - mc * (x2 * x172 - pr58) - md * (x169 + x170 - x174)
+        - me * (x2 * x179 + x3 * x180) - mf * (x3 * x184 - x2 * x183) + x1 * x167
+        + x0 * x166 + f_r * pr51;
+    let pr68 = x164 * pr9;
+    f[2] = mzr + mzf + x2 * (x4 * x227 + x5 * (x61 - x62 - x68 + x193 + x194 + x198))
+        + x229 - mc * (x172 * pr29 - x3 * x33 * x141 - x22 * pr58)
+        - me * (x179 * pr52 + x180 * pr57 - x110 * x159)
+        - mf * (x184 * pr56 - x113 * x163 - x183 * pr30) - x9 * (x88 - x89 - x209 - x210)
+        - x11 * (x90 - x91 + x216) - x224 * pr48 + x226 * pr10 * ir0 + pr68 * ir0 + x230
+        + x9 * (x106 + x223) - x3 * (x63 + x64 - ic22 * x195 - x142 * pr19 - x228);
+    let pr43 = rf * x231;
     f[3] = t4
-        + g * (x3 * x128 + me * (x3 * x126 + x2 * pr2) + mf * (x2 * pr1 + x3 * x127))
-        + x5 * x227 - x171 * pr20 - x2 * (u4.powi(2) * pr26 + x168 + x169 - x173) * pr19
-        - me * (x126 * x178 - x179 * pr2) - x10.powi(2) * x26 * pr43 * ir0
-        + mf * (x183 * pr1 + x127 * x182)
-        - (x3 * (pr1 - x19) - x2 * (rr - x17 + x31)) * pr9 * ir0
+        + g * (x3 * x124 + me * (x3 * x122 + x2 * pr2) + mf * (x2 * pr1 + x3 * x123))
+        + x5 * x227 - x172 * pr20 - x2 * (u4.powi(2) * pr26 + x169 + x170 - x174) * pr19
+        - me * (x122 * x179 - x180 * pr2) - x10.powi(2) * x165 * pr43 * ir0
+        + mf * (x184 * pr1 + x123 * x183)
+        - (x3 * (pr1 - x19) - x2 * (rr - x17 + x29)) * pr9 * ir0
         - x4
-            * (x63 - x64 - x70 + x192 + x193 + x197
-                - x7 * (x92 - x93 + x215 + x230 - pr10 * pr43 * ir0)
-                + x6 * (x90 - x91 - x108 - x208 - x209 - x222));
+            * (x61 - x62 - x68 + x193 + x194 + x198
+                - x7 * (x90 - x91 + x216 + x232 - pr10 * pr43 * ir0)
+                + x6 * (x88 - x89 - x106 - x209 - x210 - x223));
     let pr25 = rf * x2;
-    let pr67 = x231 * pr25;
-    f[4] = -(x65 + x66
+    let pr69 = x233 * pr25;
+    f[4] = -(x63 + x64
         + x7
-            * (x90 - x91 - x108 - x208 - x209 - x222
+            * (x88 - x89 - x106 - x209 - x210 - x223
                 + x4
-                    * (x26 * (x17 - x31) * ir0
-                        + x4.powi(2) * x7.powi(2) * x26 * pr67 * ir0))
-        + g * (mc * pr29 + x2 * pr27 + mf * pr30) + x6 * (x92 - x93 + x215 + x230)
-        + mc * (x34 * x145 - x22 * x172) + me * (x121 * x163 + x124 * x179)
-        + mf * (x49 * x167 + x51 * x183) - x3 * pr66 * ir0
-        + x10.powi(2) * pr10 * pr67 * ir0 - x137 * x194 - x3 * (mzr + m_r + mzf + m_f));
-    f[5] = t6 + x3 * (mzr + m_r) + x228;
+                    * ((x17 - x29) * x165 * ir0
+                        + x4.powi(2) * x7.powi(2) * x165 * pr69 * ir0))
+        + g * (mc * pr29 + x2 * pr27 + mf * pr30) + x6 * (x90 - x91 + x216 + x232)
+        + mc * (x32 * x141 - x22 * x173) + me * (x117 * x159 + x120 * x180)
+        + mf * (x47 * x163 + x49 * x184) - x3 * pr68 * ir0
+        + x10.powi(2) * pr10 * pr69 * ir0 - x133 * x195
+        - x3 * (mzr + mzf + x229 + x230));
+    f[5] = t6 + x228 + x3 * (mzr + x230);
     let pr44 = d3 * x11;
-    f[6] = t7 - x94 + x95 - x109 + x216 + x217 + x224
-        + mf * (d3 * (x6 * x182 + x7 * (x4 * x167 + x5 * x183)) + g * pr44)
-        + (x8 * pr18 * ir0 + x10 * x232) * pr9 * ir0
-        - x4 * ((x19 - x7 * x232) * pr10 * ir0 - x2 * x27)
-        - me * (x178 * pr17 - x7 * (x163 * pr31 + x5 * x23 * x179) - g * x11 * x23);
-    f[7] = x11 * x27 - x230;
+    f[6] = t7 - x92 + x93 - x107 + x217 + x218 + x225
+        + mf * (d3 * (x6 * x183 + x7 * (x4 * x163 + x5 * x184)) + g * pr44)
+        + (x8 * pr18 * ir0 + x10 * x235) * pr9 * ir0
+        - x4 * ((x19 - x7 * x235) * pr10 * ir0 - x2 * x234)
+        - me * (x179 * pr17 - x7 * (x159 * pr31 + x5 * x23 * x180) - g * x11 * x23);
+    f[7] = -(x232 - x11 * x234);
     *b = [0.0; 24];
     let pr32 = x10 * x11;
     // B[0][3]
-    b[3] = x15 + x116
+    b[3] = x15 + x112
         - rf
             * (2.0 * (pr32 * ir0) - pr32 * ir0.powi(3)
                 + x10 * x11.powi(3) * ir0.powi(3));
@@ -2829,11 +2765,11 @@ pub fn state_terms(
                     - rf * x7
                         * (x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3)
                             - 2.0 * (x11 * ir0)))));
-    let pr61 = x9 * x11;
+    let pr63 = x9 * x11;
     // B[0][6]
     b[6] = pr44
         - rf
-            * (pr61 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3) - 2.0 * (pr61 * ir0));
+            * (pr63 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3) - 2.0 * (pr63 * ir0));
     // B[1][0]
     b[8] = 1.0;
     // B[1][4]
@@ -2843,39 +2779,39 @@ pub fn state_terms(
     // B[2][0]
     b[16] = 1.0;
     // B[2][2]
-    b[18] = -x225;
+    b[18] = -x226;
     // B[2][4]
-    b[20] = x17 - x31 + pr25 * ir0;
+    b[20] = x17 - x29 + pr25 * ir0;
     // B[2][6]
-    b[22] = -(x4 * (pr1 - rf * x233));
+    b[22] = -(x4 * (pr1 - rf * x236));
     // B[2][7]
     b[23] = rf * x10 * ir0;
-    let pr65 = x11.powi(2) * x214.powi(2);
-    let pr64 = x11 * x235;
+    let pr67 = x11.powi(2) * x215.powi(2);
+    let pr66 = x11 * x238;
     bias[0] = d3
-        * (u5.powi(2) * pr59 + u4 * (x3 * (2.0 * x149 - x7 * x180) + x234 * pr5)
+        * (u5.powi(2) * pr61 + u4 * (x3 * (2.0 * x145 - x7 * x181) + x237 * pr5)
             + u7 * (2.0 * (pr0 * pr39) - u7 * x9)) + u5.powi(2) * x2 * (x16 - x17)
-        + u4 * (x161 + (2.0 * x13 + 2.0 * x14) * pr22)
+        + u4 * (x157 + (2.0 * x13 + 2.0 * x14) * pr22)
         + rf
-            * (x214.powi(2) * ir0.powi(3) + 3.0 * (pr65 * ir0.powi(5))
-                - 5.0 * (pr65 * ir0.powi(3))
-                - 3.0 * (x11.powi(4) * x214.powi(2) * ir0.powi(5))
-                - 2.0 * (x214.powi(2) * ir0) - pr64 * ir0.powi(3)
-                + x11.powi(3) * x235 * ir0.powi(3) + 2.0 * (pr64 * ir0));
-    bias[1] = x28 - x29 - u3 * (x236 - x237);
-    let pr63 = x11 * x214;
-    bias[2] = x28 - x29 - pr16 * pr42
+            * (x215.powi(2) * ir0.powi(3) + 3.0 * (pr67 * ir0.powi(5))
+                - 5.0 * (pr67 * ir0.powi(3))
+                - 3.0 * (x11.powi(4) * x215.powi(2) * ir0.powi(5))
+                - 2.0 * (x215.powi(2) * ir0) - pr66 * ir0.powi(3)
+                + x11.powi(3) * x238 * ir0.powi(3) + 2.0 * (pr66 * ir0));
+    bias[1] = x26 - x27 - u3 * (x239 - x240);
+    let pr65 = x11 * x215;
+    bias[2] = x26 - x27 - pr16 * pr42
         - rf
             * (u7
                 * (x4
-                    * (x7 * pr24 * ir0 + pr6 * ir0 + x3 * pr63 * ir0.powi(3) - x6 * x239)
-                    + x233 * pr4) - u5 * (x2 * pr63 * ir0.powi(3) - pr21 * ir0)
-                - u8 * (x214 * pr32 * ir0.powi(3) - x238 * ir0)
-                - u3 * (x10 * x214 * ir0 + x214 * pr62 * ir0.powi(3) - x11 * x238 * ir0))
-        - u3 * (x159 + x160 + x161 + x236 - x237) - u5 * (x5 * (x42 - x46) + x30 * pr3)
-        + (x46 - rf * (x6 * pr24 * ir0 + x7 * x239)) * pr4;
+                    * (x7 * pr24 * ir0 + pr6 * ir0 + x3 * pr65 * ir0.powi(3) - x6 * x242)
+                    + x236 * pr4) - u5 * (x2 * pr65 * ir0.powi(3) - pr21 * ir0)
+                - u8 * (x215 * pr32 * ir0.powi(3) - x241 * ir0)
+                - u3 * (x10 * x215 * ir0 + x215 * pr64 * ir0.powi(3) - x11 * x241 * ir0))
+        - u3 * (x155 + x156 + x157 + x239 - x240) - u5 * (x5 * (x40 - x44) + x28 * pr3)
+        + (x44 - rf * (x6 * pr24 * ir0 + x7 * x242)) * pr4;
 }
-/// The named outputs of `INFO.outputs` at a state. 639 operations.
+/// The named outputs of `INFO.outputs` at a state. 645 operations.
 #[inline(never)]
 pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 18]) {
     let u1 = u[0];
@@ -2934,10 +2870,10 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 18])
     let pr1 = x3 * x7;
     let pr5 = x2 * x6;
     let x9 = pr1 - x5 * pr5;
-    let pr34 = x5 * pr1;
-    let x10 = pr5 - pr34;
-    let pr12 = x2 * x5;
-    let x11 = x3 * x6 + x7 * pr12;
+    let pr36 = x5 * pr1;
+    let x10 = pr5 - pr36;
+    let pr14 = x2 * x5;
+    let x11 = x3 * x6 + x7 * pr14;
     let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
@@ -2952,13 +2888,13 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 18])
     let x21 = l1 * x4 + l2 * x5;
     let x22 = d3 + l3;
     let x23 = mc + md + me + mf;
-    let pr23 = x0 * x10;
+    let pr25 = x0 * x10;
     let pr0 = x4 * x7;
-    let pr27 = x1 * pr0;
-    let x24 = pr23 * ir0 - pr27 * ir0;
-    let pr26 = x1 * x10;
-    let pr24 = x0 * pr0;
-    let x25 = pr26 * ir0 + pr24 * ir0;
+    let pr29 = x1 * pr0;
+    let x24 = pr25 * ir0 - pr29 * ir0;
+    let pr28 = x1 * x10;
+    let pr26 = x0 * pr0;
+    let x25 = pr28 * ir0 + pr26 * ir0;
     let pr2 = rf * x11;
     let x26 = d1 + x18 + x7 * pr2 * ir0;
     let x27 = l2 * x4;
@@ -2989,8 +2925,8 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 18])
     let x50 = x15 + l3 * x8 + x3 * (rr + x16 - x34);
     let x51 = x3 * (rr + x16 - x17);
     let x52 = x15 + x51;
-    let pr35 = x6 * x22;
-    let x53 = d1 + pr35;
+    let pr37 = x6 * x22;
+    let x53 = d1 + pr37;
     let x54 = x5 * x53;
     let x55 = x34 - x54;
     let x56 = x5 * x33 + x4 * x53;
@@ -3003,75 +2939,76 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 18])
     let x63 = ie22 * x11 + if22 * x11;
     let x64 = ie33 + if11;
     let x65 = ie22 + if22;
-    let x66 = x2 * (x6 * (u4 + u7 * x5) + u5 * pr0) - (u7 + u4 * x5) * pr1;
-    let x67 = x15 - x10 * pr2 * ir0 + x51;
-    let x68 = x14 + x4 * x26;
-    let i0 = 1.0 / x68;
-    let x69 = u4 * x2 * (rr - x17 + x5 * x26) - u4 * x3 * (d3 * x7 - x6 * pr2 * ir0);
-    let pr15 = u5 * d2;
-    let pr16 = u5 * x26;
-    let x70 = x4 * pr15 - x5 * pr16;
-    let x71 = x5 * pr15 + x4 * pr16;
-    let x72 = u7 * d3 - rf * (x66 * ir0 + x11.powi(2) * x66 * ir0.powi(3));
-    let pr18 = u7 * pr2;
-    let x73 = x6 * pr18 * ir0 - x7 * x72;
-    let x74 = x8 * pr18 * ir0 + x10 * x72;
-    let x75 = x2 * (x16 - x17);
-    let pr17 = u6 * id22;
+    let x66 = x14 + x4 * x26;
+    let i0 = 1.0 / x66;
+    let x67 = mc + md + me + mf - x57 * i0;
+    let x68 = x2 * (x6 * (u4 + u7 * x5) + u5 * pr0) - (u7 + u4 * x5) * pr1;
+    let x69 = x15 - x10 * pr2 * ir0 + x51;
+    let x70 = u4 * x2 * (rr - x17 + x5 * x26) - u4 * x3 * (d3 * x7 - x6 * pr2 * ir0);
+    let pr17 = u5 * d2;
+    let pr18 = u5 * x26;
+    let x71 = x4 * pr17 - x5 * pr18;
+    let x72 = x5 * pr17 + x4 * pr18;
+    let x73 = u7 * d3 - rf * (x68 * ir0 + x11.powi(2) * x68 * ir0.powi(3));
+    let pr20 = u7 * pr2;
+    let x74 = x6 * pr20 * ir0 - x7 * x73;
+    let x75 = x8 * pr20 * ir0 + x10 * x73;
+    let x76 = x2 * (x16 - x17);
+    let pr19 = u6 * id22;
     let pr9 = u8 * if22;
-    let pr13 = u2 * x57;
+    let pr15 = u2 * x57;
     let pr11 = mc * x30;
-    let pr28 = x2 * x58;
+    let pr30 = x2 * x58;
     let pr8 = x22 * x56;
-    let pr29 = x2 * x59;
-    let pr20 = d3 * pr1;
-    let pr31 = x4 * x22;
+    let pr31 = x2 * x59;
+    let pr22 = d3 * pr1;
+    let pr33 = x4 * x22;
     let pr3 = d3 * mf;
     let pr10 = rr * md;
-    let pr21 = me * x7;
-    let pr33 = x5 * x7.powi(2);
+    let pr23 = me * x7;
+    let pr35 = x5 * x7.powi(2);
     out[0] = 0.5 * (u1.powi(2) * x23) + 0.5 * (u2.powi(2) * x23)
         + 0.5 * (u6.powi(2) * id22) + 0.5 * (u8.powi(2) * if22)
         + u3
-            * (x3 * pr17 + x11 * pr9 + pr13
+            * (x3 * pr19 + x11 * pr9 + pr15
                 + 0.5
                     * (u3
                         * (x9 * x44 + ie22 * x11.powi(2) + if11 * x9.powi(2)
                             + if22 * x11.powi(2)
                             + x2
-                                * (x4 * (x45 + x46 + if11 * pr4 - x61) - x62 * pr12
+                                * (x4 * (x45 + x46 + if11 * pr4 - x61) - x62 * pr14
                                     + id11 * x2) + x3.powi(2) * (ic22 + id22 + x32)
                             + mc * (x31 + x3.powi(2) * x30.powi(2))
                             + me * (x50.powi(2) + x60) + mf * (x39 + x52.powi(2))))
                 + u4
                     * (x2 * x21 * pr11
-                        + x4 * (x2 * x62 + if11 * (pr12 + x6 * x9) + x6 * x44 - x7 * x63)
-                        + x5 * (x45 + x46 - x61) + me * (x56 * pr28 - pr1 * pr8)
-                        + mf * (x38 * pr29 - x38 * pr20))
+                        + x4 * (x2 * x62 + if11 * (pr14 + x6 * x9) + x6 * x44 - x7 * x63)
+                        + x5 * (x45 + x46 - x61) + me * (x56 * pr30 - pr1 * pr8)
+                        + mf * (x38 * pr31 - x38 * pr22))
                 + u5
                     * (x3 * (ic22 + id22) + x6 * x63 + x7 * (x42 + x43 + if11 * x9)
                         + mc * (x3 * x21.powi(2) - x3 * x29 * x30)
                         + me * (x3 * x56.powi(2) - x50 * x55)
                         + mf * (x3 * x38.powi(2) - x37 * x52))
                 + u7
-                    * (x45 + x64 * pr4 + me * (x7 * (x50 * pr31 - pr6 * pr8) + pr5 * pr8)
+                    * (x45 + x64 * pr4 + me * (x7 * (x50 * pr33 - pr6 * pr8) + pr5 * pr8)
                         + (x7 * (x4 * x52 - x38 * pr6) + x38 * pr5) * pr3)
                 - u1 * (x3 * pr10 + x3 * pr11 + me * x50 + mf * x52))
         + u5
-            * (pr17 + x6 * pr9 + u1 * (mc * x29 + mf * x37 + me * x55) + x3 * pr13
+            * (pr19 + x6 * pr9 + u1 * (mc * x29 + mf * x37 + me * x55) + x3 * pr15
                 + u4
                     * (x7 * (x47 + x48 - x38 * pr3 - (ie22 - if11 + if22) * pr7)
-                        - pr8 * pr21)
+                        - pr8 * pr23)
                 + 0.5
                     * (u5
                         * (ic22 + id22 + mc * (x31 + x29.powi(2))
                             + mf * (x37.powi(2) + x39) + x6.powi(2) * x65
                             + x7.powi(2) * (ie11 + if11) + me * (x60 + x55.powi(2))))
                 + u7
-                    * (ie31 * x7 - (x55 * pr31 + x5 * pr8) * pr21
+                    * (ie31 * x7 - (x55 * pr33 + x5 * pr8) * pr23
                         - x7 * (x4 * x37 + x5 * x38) * pr3))
         + u4
-            * (u2 * (x2 * (pr11 + pr10) + me * (pr28 - x22 * pr1) - mf * (pr20 - pr29))
+            * (u2 * (x2 * (pr11 + pr10) + me * (pr30 - x22 * pr1) - mf * (pr22 - pr31))
                 + 0.5
                     * (u4
                         * (id11 + mc * x30.powi(2) + x32
@@ -3083,41 +3020,43 @@ pub fn outputs(q: &[f64; NQ], u: &[f64; NU], p: &[f64; NP], out: &mut [f64; 18])
                             + me * (x7.powi(2) * x22.powi(2) + x58.powi(2))
                             + mf * (d3.powi(2) * x7.powi(2) + x59.powi(2))))
                 + u7
-                    * (x49 + x5 * x64 + me * (x58 * pr35 + x22.powi(2) * pr33)
-                        + (d3 * pr33 + x6 * x59) * pr3) - pr0 * pr9)
+                    * (x49 + x5 * x64 + me * (x58 * pr37 + x22.powi(2) * pr35)
+                        + (d3 * pr35 + x6 * x59) * pr3) - pr0 * pr9)
         + u7
             * (0.5 * (u7 * (ie33 + if11 + me * x22.powi(2) + d3.powi(2) * mf))
-                + u2 * (me * (x22 * pr5 - x22 * pr34) + x10 * pr3)
+                + u2 * (me * (x22 * pr5 - x22 * pr36) + x10 * pr3)
                 - u1 * (me * x22 + pr3) * pr0);
     out[1] = g * x2 * pr10 + mc * g * (x13 - x2 * x29)
-        + me * g * (x13 - x9 * x22 - l4 * pr4 + x75) + mf * g * (x13 - d3 * x9 + x75);
-    let pr19 = rr * x3;
-    let pr25 = x1 * x4;
-    let pr22 = x0 * x4;
-    out[2] = q2 + x0 * pr19 + d1 * (pr25 + x0 * pr6) + d2 * (x1 * x5 - x3 * pr22)
-        + d3 * (x1 * pr7 + x0 * x8) - (pr23 - pr27) * pr2 * ir0;
-    out[3] = -(x1 * pr19 - d1 * (pr22 - x1 * pr6) - d2 * (x0 * x5 + x3 * pr25)
-        - d3 * (x0 * pr7 - x1 * x8) - (pr24 + pr26) * pr2 * ir0);
-    out[4] = g * (mc + md + me + mf - x57 * i0);
+        + me * g * (x13 - x9 * x22 - l4 * pr4 + x76) + mf * g * (x13 - d3 * x9 + x76);
+    let pr21 = rr * x3;
+    let pr27 = x1 * x4;
+    let pr24 = x0 * x4;
+    out[2] = q2 + x0 * pr21 + d1 * (pr27 + x0 * pr6) + d2 * (x1 * x5 - x3 * pr24)
+        + d3 * (x1 * pr7 + x0 * x8) - (pr25 - pr29) * pr2 * ir0;
+    out[3] = -(x1 * pr21 - d1 * (pr24 - x1 * pr6) - d2 * (x0 * x5 + x3 * pr27)
+        - d3 * (x0 * pr7 - x1 * x8) - (pr26 + pr28) * pr2 * ir0);
+    let pr13 = g * x67;
+    out[4] = pr13;
     out[5] = q4;
     out[6] = u2;
     out[7] = u1;
     out[8] = u3 + x3 * (u5 + u6);
-    out[9] = f_r;
-    out[10] = m_r;
-    out[11] = g * x57 * i0;
+    out[9] = f_r * pr13;
+    out[10] = m_r * pr13;
+    let pr12 = g * x57;
+    out[11] = pr12 * i0;
     out[12] = x11.asin();
-    let pr32 = x4 * x73;
-    let pr14 = u3 * x10;
-    let pr30 = x3 * x71;
-    out[13] = x20 * x24 - x19 * x25 + (u3 * x67 * ir0 - x70 * ir0 - pr32 * ir0) * pr0
-        + x68 * pr14 * ir0 + x10 * x69 * ir0 + x10 * pr30 * ir0 + x10 * x74 * ir0;
+    let pr34 = x4 * x74;
+    let pr16 = u3 * x10;
+    let pr32 = x3 * x72;
+    out[13] = x20 * x24 - x19 * x25 + (u3 * x69 * ir0 - x71 * ir0 - pr34 * ir0) * pr0
+        + x66 * pr16 * ir0 + x10 * x70 * ir0 + x10 * pr32 * ir0 + x10 * x75 * ir0;
     out[14] = x19 * x24 + x20 * x25
-        + (u3 * x68 * ir0 + x69 * ir0 + pr30 * ir0 + x74 * ir0) * pr0 - x67 * pr14 * ir0
-        + x10 * x70 * ir0 + x10 * pr32 * ir0;
+        + (u3 * x66 * ir0 + x70 * ir0 + pr32 * ir0 + x75 * ir0) * pr0 - x69 * pr16 * ir0
+        + x10 * x71 * ir0 + x10 * pr34 * ir0;
     out[15] = u3 + u5 * x3 + u7 * pr4 + u8 * x11;
-    out[16] = f_f;
-    out[17] = m_f;
+    out[16] = f_f * pr12 * i0;
+    out[17] = m_f * pr12 * i0;
 }
 /// Holonomic constraint residuals `f_h(q)`. 30 operations.
 #[inline(never)]
@@ -3186,7 +3125,7 @@ pub fn holonomic_jacobian(q: &[f64; NQ], p: &[f64; NP], jac: &mut [f64; 12]) {
     jac[6] = d3 * x8
         - rf * (pr2 * ir0.powi(3) - x6 * x8.powi(3) * ir0.powi(3) - 2.0 * (pr2 * ir0));
 }
-/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5312 operations.
+/// Jacobians of `R = M(q) a - F(q, u, r) - B(q)^T lam` with respect to `q`, `u` and `r`. 5595 operations.
 #[inline(never)]
 pub fn dynamics_jacobian(
     q: &[f64; NQ],
@@ -3238,6 +3177,7 @@ pub fn dynamics_jacobian(
     let if22 = p[24];
     let g = p[25];
     let mzr = r[4];
+    let f_r = q[8];
     let m_r = q[9];
     let fyf = r[5];
     let mzf = r[6];
@@ -3262,1715 +3202,1799 @@ pub fn dynamics_jacobian(
     let x6 = q5.sin();
     let x7 = q7.cos();
     let x8 = q7.sin();
-    let pr34 = x2 * x8;
-    let pr11 = x3 * x6;
-    let x9 = x7 * pr11;
-    let x10 = pr34 + x9;
-    let pr66 = x3 * x8;
-    let pr9 = x2 * x6;
-    let x11 = pr66 - x7 * pr9;
-    let pr53 = x2 * x7;
-    let x12 = x8 * pr11;
-    let x13 = pr53 - x12;
-    let pr45 = x3 * x7;
-    let pr192 = x8 * pr9;
-    let x14 = pr45 + pr192;
-    let x15 = -x14;
-    let x16 = -(x14.powi(2) - 1.0);
-    let r0 = x16.sqrt();
+    let pr110 = x2 * x8;
+    let pr13 = x3 * x6;
+    let x9 = x7 * pr13;
+    let x10 = pr110 + x9;
+    let pr115 = x3 * x8;
+    let pr14 = x2 * x6;
+    let x11 = pr115 - x7 * pr14;
+    let pr63 = x2 * x7;
+    let x12 = x8 * pr13;
+    let x13 = pr63 - x12;
+    let pr54 = x3 * x7;
+    let x14 = pr54 + x8 * pr14;
+    let x15 = -(x14.powi(2) - 1.0);
+    let r0 = x15.sqrt();
     let ir0 = 1.0 / r0;
-    let pr145 = rr * x3;
-    let x17 = d1 * x5;
-    let x18 = d2 * x6;
-    let x19 = x17 + x18;
-    let x20 = d3 * x10;
-    let x21 = d3 * x11;
-    let x22 = d1 * x6;
-    let x23 = d2 * x5;
+    let pr161 = rr * x3;
+    let x16 = d1 * x5;
+    let x17 = d2 * x6;
+    let x18 = x16 + x17;
+    let x19 = d3 * x10;
+    let x20 = d3 * x11;
+    let x21 = d1 * x6;
+    let x22 = d2 * x5;
     let pr7 = d3 * x8;
-    let x24 = d3 * x7;
-    let pr88 = rf * x14;
-    let x25 = x7 * pr88 * ir0;
-    let pr31 = rf * x8;
-    let pr197 = x14 * pr31;
-    let x26 = pr197 * ir0;
-    let x27 = u1 * x0 - u2 * x1;
-    let x28 = u1 * x1 + u2 * x0;
-    let x29 = l1 * x5;
-    let x30 = l2 * x6;
-    let x31 = x29 + x30;
-    let x32 = d3 + l3;
-    let x33 = l4 * x6;
-    let pr6 = x3 * x5;
-    let x34 = l4 * pr6;
+    let x23 = d3 * x7;
+    let pr99 = rf * x14;
+    let x24 = x7 * pr99 * ir0;
+    let pr25 = rf * x8;
+    let pr219 = x14 * pr25;
+    let x25 = pr219 * ir0;
+    let x26 = u1 * x0 - u2 * x1;
+    let x27 = u1 * x1 + u2 * x0;
+    let x28 = l1 * x5;
+    let x29 = l2 * x6;
+    let x30 = x28 + x29;
+    let x31 = d3 + l3;
+    let x32 = l4 * x6;
+    let pr8 = x3 * x5;
+    let x33 = l4 * pr8;
     let pr5 = x2 * x5;
-    let x35 = l4 * pr5;
-    let x36 = mc + md + me + mf;
-    let x37 = x13 * ir0;
+    let x34 = l4 * pr5;
+    let x35 = mc + md + me + mf;
+    let x36 = x13 * ir0;
     let pr0 = x5 * x8;
-    let pr166 = x1 * pr0;
-    let x38 = x0 * x13 * ir0 - pr166 * ir0;
-    let pr164 = x0 * pr0;
-    let x39 = x1 * x13 * ir0 + pr164 * ir0;
-    let x40 = fyf + f_f;
-    let x41 = mzf + m_f;
-    let pr39 = u5 * x5;
-    let x42 = d2 * pr39;
-    let x43 = x0 * x27;
-    let x44 = x1 * x28;
-    let pr86 = u7 * d3;
-    let x45 = pr0 * pr86;
-    let pr123 = u3 * x1;
-    let x46 = x27 * pr123;
-    let pr122 = u3 * x0;
-    let x47 = x28 * pr122;
-    let x48 = d1 + x24 + x26;
-    let x49 = x6 * x48;
-    let x50 = l2 * x5;
-    let x51 = l1 * x6;
-    let x52 = x50 - x51;
-    let x53 = u3 * x31;
-    let x54 = rr - x50 + x51;
-    let pr10 = x5 * x7;
-    let x55 = l3 * pr10;
-    let x56 = x33 + x55;
-    let x57 = l3 * x10;
-    let x58 = l3 * x11;
-    let x59 = l4 * x5;
-    let pr24 = x6 * x7;
-    let x60 = l3 * pr24;
-    let pr135 = u5 * d2;
-    let pr141 = u7 * l3;
-    let x61 = pr0 * pr141;
-    let pr16 = x6 * x8;
-    let x62 = pr16 * pr141;
-    let x63 = d2 + l4;
-    let x64 = x5 * x63;
-    let x65 = x6 * x63;
-    let pr8 = x7 * x32;
-    let pr102 = x2 * pr8;
-    let pr2 = x8 * x32;
-    let x66 = pr102 - pr2 * pr11;
-    let pr36 = u5 * x6;
-    let x67 = d2 * pr36;
-    let x68 = x7 * pr86;
-    let x69 = u7 * pr7;
-    let x70 = d1 + x24;
-    let pr105 = x3 * pr7;
-    let x71 = x6 * x70;
-    let x72 = x23 - x71;
-    let x73 = d2 * pr11;
-    let x74 = d3 * x13;
-    let x75 = u7.powi(2) * pr7;
-    let x76 = x5 * x70;
-    let x77 = x18 + x76;
-    let pr18 = x3 * x77;
-    let x78 = u3 * pr9;
+    let pr186 = x1 * pr0;
+    let x37 = x0 * x13 * ir0 - pr186 * ir0;
+    let pr185 = x0 * pr0;
+    let x38 = x1 * x13 * ir0 + pr185 * ir0;
+    let pr44 = u5 * x5;
+    let x39 = d2 * pr44;
+    let x40 = x0 * x26;
+    let x41 = x1 * x27;
+    let pr98 = u7 * d3;
+    let x42 = pr0 * pr98;
+    let pr138 = u3 * x1;
+    let x43 = x26 * pr138;
+    let pr137 = u3 * x0;
+    let x44 = x27 * pr137;
+    let x45 = d1 + x23 + x25;
+    let x46 = x6 * x45;
+    let x47 = l2 * x5;
+    let x48 = l1 * x6;
+    let x49 = x47 - x48;
+    let x50 = u3 * x30;
+    let x51 = rr - x47 + x48;
+    let pr38 = x3 * x30;
+    let x52 = mc * pr38;
+    let pr12 = x5 * x7;
+    let x53 = l3 * pr12;
+    let x54 = x32 + x53;
+    let x55 = l3 * x10;
+    let x56 = l3 * x11;
+    let x57 = l4 * x5;
+    let pr27 = x6 * x7;
+    let x58 = l3 * pr27;
+    let pr150 = u5 * d2;
+    let pr156 = u7 * l3;
+    let x59 = pr0 * pr156;
+    let pr17 = x6 * x8;
+    let x60 = pr17 * pr156;
+    let x61 = d2 + l4;
+    let x62 = x5 * x61;
+    let x63 = x6 * x61;
+    let pr9 = x7 * x31;
+    let pr112 = x2 * pr9;
+    let pr1 = x8 * x31;
+    let x64 = pr112 - pr1 * pr13;
+    let pr40 = u5 * x6;
+    let x65 = d2 * pr40;
+    let x66 = x7 * pr98;
+    let x67 = u7 * pr7;
+    let x68 = d1 + x23;
+    let pr117 = x3 * pr7;
+    let x69 = x6 * x68;
+    let x70 = x22 - x69;
+    let x71 = d2 * pr13;
+    let x72 = d3 * x13;
+    let x73 = u7.powi(2) * pr7;
+    let x74 = x5 * x68;
+    let x75 = x17 + x74;
+    let pr20 = x3 * x75;
+    let x76 = mf * pr20;
+    let x77 = u3 * pr14;
     let pr3 = u3 * x3;
-    let x79 = u3 * pr5;
-    let pr48 = u4 * x5;
-    let pr26 = u4 * x6;
-    let x80 = x78 - pr48;
-    let x81 = x79 + pr26;
-    let x82 = u5 + pr3;
-    let x83 = x6 * x81;
-    let x84 = x5 * x80;
-    let x85 = x83 - x84;
-    let pr100 = x2 * x82;
-    let x86 = x6 * x80;
-    let x87 = x5 * x81;
-    let x88 = x86 + x87;
-    let x89 = u5 * x81;
-    let x90 = u5 * x80;
-    let x91 = ic31 * x81;
-    let x92 = ic11 * x80;
-    let x93 = x91 - x92;
-    let x94 = ic33 * x81;
-    let x95 = ic31 * x80;
-    let x96 = x94 - x95;
-    let x97 = u4 * x88;
-    let x98 = x82 * x96;
-    let x99 = x82 * x93;
-    let x100 = ic11 * x5;
-    let pr156 = ic31 * x6;
-    let x101 = x100 + pr156;
-    let pr155 = ic31 * x5;
-    let x102 = ic33 * x6;
-    let x103 = pr155 + x102;
-    let x104 = u5 + u6 + pr3;
-    let x105 = x2 * x104;
-    let x106 = u3 * x11;
-    let pr125 = u3 * x14;
-    let x107 = u4 * pr10;
-    let pr133 = u4 * pr0;
-    let pr136 = u5 * x8;
-    let pr85 = u5 * x7;
-    let x108 = x106 + x107 + pr136;
-    let x109 = pr125 - pr133 + pr85;
-    let x110 = u7 + x79 + pr26;
-    let x111 = x6 * x110;
-    let x112 = x10 * x108;
-    let x113 = x13 * x109;
-    let x114 = x110 * pr6;
-    let x115 = x112 + x113 - x114;
-    let x116 = x11 * x108;
-    let x117 = x14 * x109;
-    let x118 = x110 * pr5;
-    let x119 = x8 * x108;
-    let x120 = x7 * x109;
-    let x121 = x119 + x120;
-    let x122 = x5 * x110;
-    let x123 = x7 * x108;
-    let x124 = x8 * x109;
-    let x125 = x123 - x124;
-    let x126 = u7 * x109;
-    let x127 = u7 * x108;
-    let x128 = ie11 * x108;
-    let x129 = ie31 * x110;
-    let x130 = x128 + x129;
-    let pr158 = ie22 * x109;
-    let pr159 = ie31 * x108;
-    let x131 = ie33 * x110;
-    let x132 = pr159 + x131;
-    let x133 = x109 * x132;
-    let x134 = x110 * pr158;
-    let x135 = x110 * x130;
-    let x136 = x108 * x132;
-    let pr96 = ie22 * x108;
-    let x137 = x109 * pr96;
-    let x138 = x109 * x130;
-    let x139 = ie11 * x11;
-    let pr98 = ie31 * pr5;
-    let x140 = x139 + pr98;
-    let x141 = ie22 * x14;
-    let x142 = ie31 * x11;
-    let x143 = ie33 * pr5;
-    let x144 = x142 + x143;
-    let x145 = ie11 * pr10;
-    let pr97 = ie31 * x6;
-    let x146 = x145 + pr97;
-    let x147 = ie31 * pr10;
-    let x148 = ie33 * x6;
-    let x149 = x147 + x148;
-    let x150 = u8 + pr125 - pr133 + pr85;
-    let x151 = x13 * x150;
-    let x152 = x112 - x114 + x151;
-    let x153 = x14 * x150;
-    let x154 = x7 * x150;
-    let x155 = x119 + x154;
-    let x156 = x8 * x150;
-    let x157 = x123 - x156;
-    let x158 = if22 * x150;
-    let pr65 = if22 * x110;
-    let x159 = x150 * pr65;
-    let pr160 = if22 * x108;
-    let x160 = x150 * pr160;
-    let pr44 = if22 * x14;
-    let x161 = x23 - x49;
-    let pr30 = x32 * pr0;
+    let x78 = u3 * pr5;
+    let pr57 = u4 * x5;
+    let pr33 = u4 * x6;
+    let x79 = x77 - pr57;
+    let x80 = x78 + pr33;
+    let x81 = u5 + pr3;
+    let x82 = x6 * x80;
+    let x83 = x5 * x79;
+    let x84 = x82 - x83;
+    let pr111 = x2 * x81;
+    let x85 = x6 * x79;
+    let x86 = x5 * x80;
+    let x87 = x85 + x86;
+    let x88 = u5 * x80;
+    let x89 = u5 * x79;
+    let x90 = ic31 * x80;
+    let x91 = ic11 * x79;
+    let x92 = x90 - x91;
+    let x93 = ic33 * x80;
+    let x94 = ic31 * x79;
+    let x95 = x93 - x94;
+    let x96 = u4 * x87;
+    let x97 = x81 * x95;
+    let x98 = x81 * x92;
+    let x99 = ic11 * x5;
+    let pr173 = ic31 * x6;
+    let x100 = x99 + pr173;
+    let pr172 = ic31 * x5;
+    let x101 = ic33 * x6;
+    let x102 = pr172 + x101;
+    let x103 = u5 + u6 + pr3;
+    let x104 = x2 * x103;
+    let x105 = u3 * x11;
+    let pr140 = u3 * x14;
+    let x106 = u4 * pr12;
+    let pr148 = u4 * pr0;
+    let pr151 = u5 * x8;
+    let pr97 = u5 * x7;
+    let x107 = x105 + x106 + pr151;
+    let x108 = pr140 - pr148 + pr97;
+    let x109 = u7 + x78 + pr33;
+    let x110 = x6 * x109;
+    let x111 = x10 * x107;
+    let x112 = x13 * x108;
+    let x113 = x109 * pr8;
+    let x114 = x111 + x112 - x113;
+    let x115 = x11 * x107;
+    let x116 = x14 * x108;
+    let x117 = x109 * pr5;
+    let x118 = x8 * x107;
+    let x119 = x7 * x108;
+    let x120 = x118 + x119;
+    let x121 = x5 * x109;
+    let x122 = x7 * x107;
+    let x123 = x8 * x108;
+    let x124 = x122 - x123;
+    let x125 = u7 * x108;
+    let x126 = u7 * x107;
+    let x127 = ie11 * x107;
+    let x128 = ie31 * x109;
+    let x129 = x127 + x128;
+    let pr175 = ie22 * x108;
+    let pr176 = ie31 * x107;
+    let x130 = ie33 * x109;
+    let x131 = pr176 + x130;
+    let x132 = x108 * x131;
+    let x133 = x109 * pr175;
+    let x134 = x109 * x129;
+    let x135 = x107 * x131;
+    let pr107 = ie22 * x107;
+    let x136 = x108 * pr107;
+    let x137 = x108 * x129;
+    let x138 = ie11 * x11;
+    let pr109 = ie31 * pr5;
+    let x139 = x138 + pr109;
+    let x140 = ie22 * x14;
+    let x141 = ie31 * x11;
+    let x142 = ie33 * pr5;
+    let x143 = x141 + x142;
+    let x144 = ie11 * pr12;
+    let pr108 = ie31 * x6;
+    let x145 = x144 + pr108;
+    let x146 = ie31 * pr12;
+    let x147 = ie33 * x6;
+    let x148 = x146 + x147;
+    let x149 = u8 + pr140 - pr148 + pr97;
+    let x150 = x13 * x149;
+    let x151 = x111 - x113 + x150;
+    let x152 = x14 * x149;
+    let x153 = x7 * x149;
+    let x154 = x118 + x153;
+    let x155 = x8 * x149;
+    let x156 = x122 - x155;
+    let x157 = if22 * x149;
+    let pr74 = if22 * x109;
+    let x158 = x149 * pr74;
+    let pr177 = if22 * x107;
+    let x159 = x149 * pr177;
+    let pr51 = if22 * x14;
+    let x160 = x22 - x46;
+    let pr29 = x31 * pr0;
     let pr4 = d3 * mf;
-    let x162 = me * pr30 + pr0 * pr4;
-    let pr50 = u5 * x3;
-    let x163 = rr + x22;
-    let x164 = rr + x22 - x64;
-    let x165 = x3 * x164;
-    let x166 = x20 + x57 + x165;
-    let x167 = rr + x22 - x23;
-    let x168 = x3 * x167;
-    let x169 = x20 + x168;
-    let x170 = d1 + pr8;
-    let x171 = x6 * x170;
-    let x172 = x64 - x171;
-    let pr150 = mf * x72;
-    let pr92 = me * x172;
-    let x173 = mc * x52 + pr150 + pr92;
-    let x174 = me * x32 + pr4;
-    let x175 = x5 * x170;
-    let x176 = x65 + x175;
-    let pr151 = mf * x77;
-    let pr93 = me * x176;
-    let x177 = mc * x31 + pr151 + pr93;
-    let x178 = rr - x64 + x171;
-    let pr172 = x2 * x178;
-    let pr104 = x3 * pr2;
-    let x179 = pr172 - pr104;
-    let x180 = rr - x23 + x71;
-    let pr173 = x2 * x180;
-    let x181 = pr105 - pr173;
-    let pr33 = mc * x54;
-    let pr23 = rr * md;
-    let x182 = pr33 + pr23;
-    let pr154 = ic33 * x5;
-    let x183 = pr156 - pr154;
+    let x161 = me * pr29 + pr0 * pr4;
+    let pr59 = u5 * x3;
+    let x162 = rr + x21;
+    let x163 = rr + x21 - x62;
+    let x164 = x3 * x163;
+    let x165 = x19 + x55 + x164;
+    let x166 = rr + x21 - x22;
+    let x167 = x3 * x166;
+    let x168 = x19 + x167;
+    let x169 = d1 + pr9;
+    let x170 = x6 * x169;
+    let x171 = x62 - x170;
+    let pr167 = mf * x70;
+    let pr103 = me * x171;
+    let x172 = mc * x49 + pr167 + pr103;
+    let pr164 = me * x31;
+    let x173 = pr164 + pr4;
+    let x174 = x5 * x169;
+    let x175 = x63 + x174;
+    let pr168 = mf * x75;
+    let pr104 = me * x175;
+    let x176 = mc * x30 + pr168 + pr104;
+    let x177 = rr - x62 + x170;
+    let pr192 = x2 * x177;
+    let pr116 = x3 * pr1;
+    let x178 = pr192 - pr116;
+    let x179 = rr - x22 + x69;
+    let pr193 = x2 * x179;
+    let x180 = pr117 - pr193;
+    let pr37 = mc * x51;
+    let pr26 = rr * md;
+    let x181 = pr37 + pr26;
+    let x182 = x13 * pr4;
+    let pr171 = ic33 * x5;
+    let x183 = pr173 - pr171;
     let x184 = x2 * x183;
-    let pr153 = ic11 * x6;
-    let x185 = pr155 - pr153;
+    let pr170 = ic11 * x6;
+    let x185 = pr172 - pr170;
     let x186 = x2 * x185;
     let x187 = x7 * x11;
-    let x188 = x7 * x140;
+    let x188 = x7 * x139;
     let x189 = ie33 + if11;
     let x190 = ie22 - if11 + if22;
-    let x191 = x6 * x77;
-    let pr132 = u4 * rr;
-    let x192 = pr132 + u4 * x54;
-    let x193 = u5.powi(2) * x31;
-    let pr35 = x3 * x31;
-    let pr25 = u4 * x2;
-    let x194 = x46 - x47 - x193
-        - u3 * (x53 + 2.0 * (u5 * pr35) - x52 * pr25 + x2 * x192);
-    let pr142 = u7 * x6;
-    let x195 = u4 + pr142;
-    let pr140 = u5 * pr10;
-    let x196 = pr140 - x8 * x195;
+    let x191 = x6 * x75;
+    let pr147 = u4 * rr;
+    let x192 = pr147 + u4 * x51;
+    let x193 = u5.powi(2) * x30;
+    let pr32 = u4 * x2;
+    let x194 = x43 - x44 - x193
+        - u3 * (x50 + 2.0 * (u5 * pr38) - x49 * pr32 + x2 * x192);
+    let pr157 = u7 * x6;
+    let x195 = u4 + pr157;
+    let pr154 = u5 * pr12;
+    let x196 = pr154 - x8 * x195;
     let x197 = x3 * x196;
-    let x198 = u7 + pr26;
-    let x199 = x198 * pr53;
+    let x198 = u7 + pr33;
+    let x199 = x198 * pr63;
     let x200 = x197 + x199;
     let x201 = l3 * x200;
-    let x202 = x18 + x33 + x55 + x76;
-    let x203 = rr - x23 - x59 + x60 + x71;
+    let x202 = x17 + x32 + x53 + x74;
+    let x203 = rr - x22 - x57 + x58 + x69;
     let x204 = u4 * x203;
-    let pr134 = u4 * pr2;
-    let x205 = u5 * x63;
-    let x206 = x63 * pr36;
-    let x207 = x170 * pr39;
+    let pr149 = u4 * pr1;
+    let x205 = u5 * x61;
+    let x206 = x61 * pr40;
+    let x207 = x169 * pr44;
     let x208 = x206 + x207;
-    let pr61 = u7 * x32;
-    let x209 = u7 * pr2;
+    let pr68 = u7 * x31;
+    let x209 = u7 * pr1;
     let x210 = x205 - 2.0 * x209;
     let x211 = d3 * x200;
-    let x212 = x13 * pr61;
-    let x213 = x19 * pr50;
-    let x214 = x167 * pr25;
-    let x215 = u7.powi(2) * pr8;
-    let x216 = u5.powi(2) * x170 + x215;
-    let x217 = x210 * pr36;
+    let x212 = x13 * pr68;
+    let x213 = x18 * pr59;
+    let x214 = x166 * pr32;
+    let x215 = u7.powi(2) * pr9;
+    let x216 = u5.powi(2) * x169 + x215;
+    let x217 = x210 * pr40;
     let x218 = x5 * x216;
-    let pr21 = u4 * x3;
-    let x219 = x46 - x47
+    let pr24 = u4 * x3;
+    let x219 = x43 - x44
         + u3
-            * (l4 * (u4 * pr5 - u5 * pr11) - x201 - u3 * x202 - x203 * pr25 + pr2 * pr21
+            * (l4 * (u4 * pr5 - u5 * pr13) - x201 - u3 * x202 - x203 * pr32 + pr1 * pr24
                 - x3 * x208 - x211 - x212 - x213 - x214) - x217 - x218;
-    let x220 = x180 * pr25;
-    let x221 = x70 * pr39;
-    let x222 = x67 + x221;
-    let x223 = pr135 - 2.0 * x69;
+    let x220 = x179 * pr32;
+    let x221 = x68 * pr44;
+    let x222 = x65 + x221;
+    let x223 = pr150 - 2.0 * x67;
     let x224 = u7 * x13;
     let x225 = d3 * (x197 + x199 + x224);
-    let x226 = u3 * (pr7 * pr21 - x213 - x214 - u3 * x77 - x220 - x3 * x222 - x225);
-    let pr143 = u7.powi(2) * x7;
-    let x227 = d3 * pr143 + u5.powi(2) * x70;
-    let x228 = x223 * pr36;
+    let x226 = u3 * (pr7 * pr24 - x213 - x214 - u3 * x75 - x220 - x3 * x222 - x225);
+    let pr158 = u7.powi(2) * x7;
+    let x227 = d3 * pr158 + u5.powi(2) * x68;
+    let x228 = x223 * pr40;
     let x229 = x5 * x227;
-    let x230 = x46 - x47 + x226 - x228 - x229;
-    let x231 = x3 * x52;
-    let x232 = x28 * pr123;
-    let x233 = x27 * pr122;
-    let pr137 = u5 * x52;
-    let x234 = u3 * (u3 * (pr145 - x231) - 2.0 * pr137) - x232 - x233;
-    let pr84 = u4 * x31;
-    let x235 = u5 * pr84;
-    let x236 = x2 * x234;
-    let x237 = 2.0 * x235 - x236;
-    let x238 = x3 * x234;
-    let x239 = u4.powi(2) * x54;
-    let x240 = u5.powi(2) * x52;
-    let x241 = x238 + x239 - x240;
-    let x242 = u4.powi(2);
-    let x243 = u3.powi(2) + x242;
-    let x244 = u5 * x56;
-    let x245 = u5 * (x59 - x60);
-    let x246 = x63 * pr39;
-    let x247 = x170 * pr36;
-    let x248 = pr86 + pr61;
-    let x249 = x248 * pr0;
-    let x250 = u5 * x72;
-    let x251 = u5 * x77;
-    let x252 = x248 * pr16;
-    let x253 = x232 + x233
-        - u3 * (x61 - x245 + u3 * (x20 - x34 + x57 + x168) - x246 + x247 + x249 - x250);
-    let x254 = x2 * x253;
-    let x255 = u7.powi(2) * pr2;
-    let x256 = u4 * (x62 + pr134 - x206 - x207 - x244 - x251 + x252);
-    let x257 = x254 - x255 - x256;
-    let pr51 = u7 * pr8;
-    let x258 = x3 * x253;
-    let x259 = x210 * pr39;
-    let x260 = x6 * x216;
-    let x261 = u4 * (x204 + 2.0 * pr51);
-    let x262 = x258 + x259 - x260 - x261;
-    let x263 = x70 * pr36;
-    let x264 = u4 + 2.0 * pr142;
-    let x265 = u4 * (x67 + x221 + x251 - x264 * pr7);
-    let pr81 = u3 * x169;
-    let x266 = x232 + x233 + u3 * (x42 - 2.0 * x45 + x250 - pr81 - x263);
-    let x267 = x2 * x266;
-    let x268 = x75 - x265 - x267;
-    let x269 = x3 * x266;
-    let x270 = x223 * pr39;
-    let x271 = x6 * x227;
-    let x272 = u4 * (2.0 * x68 + u4 * x180);
-    let x273 = x269 + x270 - x271 - x272;
-    let x274 = x3 * x88;
-    let x275 = pr100 - x274;
-    let x276 = u4 + x83 - x84;
-    let pr49 = u5 * x2;
-    let x277 = pr100 - x274 + pr49;
-    let x278 = x276 * pr11;
-    let x279 = 2.0 * u5 + pr3;
-    let x280 = x89 - u3 * (x5 * x277 - x278) - x279 * pr26;
-    let x281 = x276 * pr6;
-    let x282 = x90 - u3 * (x281 + x6 * x277) + x279 * pr48;
-    let x283 = ic11 * x280;
-    let x284 = ic31 * x282;
-    let pr17 = u3 * x2;
-    let x285 = x276 * pr17;
-    let x286 = ic31 * x280;
-    let x287 = ic33 * x282;
-    let x288 = x105 - x274;
-    let x289 = x105 - x274 + pr49;
-    let x290 = 2.0 * u5 + u6 + pr3;
-    let x291 = x198 * pr45;
-    let x292 = x2 * x196;
-    let x293 = x291 - x292;
-    let x294 = x5 * x125;
-    let x295 = x111 + x294;
-    let x296 = x6 * x125;
-    let x297 = x122 - x296;
-    let x298 = u5 * (2.0 * u7 + x79);
-    let pr15 = u3 * x5;
-    let x299 = x298 - x115 * pr15 - x121 * pr26;
-    let x300 = x10 * x295;
-    let x301 = u7 * x5;
-    let x302 = x122 - x296 + x301;
-    let pr60 = u4 * x8;
-    let x303 = x126 - x7 * x299 - u3 * (x291 - x292 + x300) + x302 * pr60;
-    let x304 = u4 + x111 + x294;
-    let x305 = x112 + x113 - x114 + pr49;
-    let x306 = u5 + x119 + x120;
-    let x307 = u5 * x125 + u3 * (x304 * pr6 + x6 * x305) - x306 * pr48;
-    let x308 = ie31 * x307;
-    let x309 = ie11 * x303;
-    let x310 = x133 - x134 - x308 - x309;
-    let x311 = u5 * pr0;
-    let x312 = x7 * x195 + x311;
-    let x313 = x2 * x312;
-    let x314 = x198 * pr66;
-    let x315 = x13 * x295;
-    let pr43 = u4 * x7;
-    let x316 = x127 + u3 * (x313 - x314 + x315) - x302 * pr43 - x8 * x299;
-    let x317 = ie22 * x316;
-    let x318 = x135 - x136 + x317;
-    let x319 = ie33 * x307;
-    let x320 = ie31 * x303;
-    let x321 = x5 * x157;
-    let x322 = x111 + x321;
-    let x323 = x6 * x157;
-    let x324 = x122 - x323;
-    let x325 = x298 - x152 * pr15 - x155 * pr26;
-    let x326 = x10 * x322;
-    let x327 = x122 + x301 - x323;
-    let x328 = if11
-        * (u7 * x150 - x7 * x325 - u3 * (x291 - x292 + x326) + x327 * pr60
-            - x110 * x150);
-    let x329 = x159 + x328;
-    let x330 = x13 * x322;
-    let x331 = u3 * (x313 - x314 + x330);
-    let x332 = x327 * pr43;
-    let x333 = x8 * x325;
-    let x334 = x127 + x331 - x332 - x333;
-    let x335 = u4 + x111 + x321;
-    let x336 = x112 - x114 + x151 + pr49;
-    let x337 = u5 + x119 + x154;
-    let x338 = if11
-        * (u5 * x157 + u3 * (x335 * pr6 + x6 * x336) - x337 * pr48 + x108 * x150);
-    let pr29 = x13 * x14;
-    let x339 = x20 - rf * pr29 * ir0 + x168;
-    let x340 = x5 * x48;
-    let x341 = x18 + x340;
-    let x342 = x2 * pr2;
-    let x343 = x3 * (pr7 - x25) - x2 * (rr - x23 + x49);
-    let pr113 = x13 * x14.powi(2);
-    let x344 = pr113 * ir0.powi(3);
-    let x345 = x37 + x344;
-    let x346 = x7 * (x133 - x134 - x159 - x308 - x309 - x328);
-    let x347 = x3 * x182 + me * (x3 * x178 + x342) + mf * (x2 * pr7 + x3 * x180);
-    let x348 = x14.powi(2) * ir0.powi(3);
-    let x349 = ir0 + x348;
-    let x350 = x11 * ir0;
-    let pr194 = x11 * x14.powi(2);
-    let x351 = pr194 * ir0.powi(3);
-    let x352 = x350 + x351;
-    let x353 = d3 + rf * x352;
-    let x354 = x10 * pr88 * ir0 + x13 * x353;
-    let x355 = x25 - x8 * x353;
-    let x356 = x14 * ir0.powi(3);
-    let x357 = x14.powi(3) * ir0.powi(3);
-    let x358 = x14 * ir0;
-    let x359 = x356 - x357 - 2.0 * x358;
-    let pr186 = x7 * x14;
-    let x360 = pr186 * ir0;
-    let x361 = x3 * ir0;
-    let x362 = u7 * x11;
-    let x363 = u7 * x14;
-    let x364 = x1 * x27;
-    let x365 = x0 * x28;
-    let x366 = x3 * x312;
-    let x367 = x198 * pr34;
-    let x368 = x366 + x367;
-    let x369 = x2 * x167;
-    let x370 = pr0 * pr21;
-    let x371 = -(x1 * x38 - x0 * x39);
-    let x372 = l3 * x13;
-    let x373 = x74 + x372;
-    let x374 = x13 * pr4 + me * x373;
-    let x375 = -(x0 * x38 + x1 * x39);
-    let pr124 = u3 * x13;
-    let x376 = ie11 * x10;
-    let x377 = ie31 * pr6;
-    let x378 = x376 - x377;
-    let x379 = ie31 * x10;
-    let x380 = ie33 * pr6;
-    let x381 = x379 - x380;
-    let x382 = ic33 * x80;
-    let x383 = x91 + x382;
-    let x384 = x82 * x383;
-    let x385 = ic11 * x81;
-    let x386 = x95 + x385;
-    let x387 = x80 * x93;
-    let x388 = x81 * x386;
-    let x389 = x81 * x96;
-    let x390 = x80 * x383;
-    let x391 = x82 * x386;
-    let x392 = pr6 * pr43;
-    let x393 = x80 * x130;
-    let x394 = x13 * x108;
-    let x395 = x10 * x109;
-    let x396 = ie31 * x109.powi(2);
-    let x397 = x110 * pr96;
-    let pr95 = ie11 * x109;
-    let x398 = x110 * pr95;
-    let x399 = x109 * pr159;
-    let x400 = ie11 * x109.powi(2);
-    let x401 = x108 * x130;
-    let x402 = x10 * x150;
-    let x403 = x394 + x402;
-    let x404 = x395 - x402;
-    let x405 = x108 * pr65;
-    let x406 = x119 - x154;
-    let x407 = ie11 * pr24;
-    let x408 = ie31 * x5;
-    let x409 = ie31 * pr24;
-    let x410 = -pr5;
-    let x411 = 2.0 * (rr * pr25) - x364 + x365;
-    let x412 = 2.0 * pr135 - 2.0 * x69;
-    let x413 = x5 * pr51;
-    let x414 = 2.0 * (rr * pr3) - x43 - x44;
-    let x415 = 2.0 * pr84 + 2.0 * (x52 * pr17);
-    let x416 = x85 * pr11;
-    let x417 = x85 * pr6;
-    let x418 = x3 * x96;
-    let x419 = x8 * x11;
-    let pr191 = x8 * x14;
-    let x420 = x187 - pr191;
-    let x421 = u5 * x420;
-    let x422 = x14 * x132;
-    let x423 = x109 * x144;
-    let x424 = x130 * pr5;
-    let x425 = x110 * x140;
-    let x426 = x11 * x132;
-    let x427 = x108 * x144;
-    let x428 = x14 * x130;
-    let x429 = x109 * x140;
-    let x430 = x82 * x103;
-    let pr63 = ic22 * x82;
-    let x431 = x6 * pr63;
-    let x432 = x86 + x87 - 2.0 * pr17;
-    let x433 = ic22 * x432;
-    let x434 = x6 * x93;
-    let x435 = x81 * x101;
-    let x436 = x80 * x103;
-    let x437 = x5 * x96;
-    let pr64 = id22 * x104;
-    let x438 = x6 * pr64;
-    let x439 = x109 * x149;
-    let x440 = x132 * pr0;
-    let x441 = u7 * pr10;
-    let x442 = u5 * pr16;
-    let x443 = x6 * x130;
-    let x444 = x110 * x146;
-    let x445 = x132 * pr10;
-    let x446 = x108 * x149;
-    let x447 = x109 * x146;
-    let x448 = ic22 * x81;
-    let x449 = id22 * x81;
-    let x450 = x8 * x10;
-    let x451 = x7 * x13;
-    let x452 = x450 + x451;
-    let x453 = x7.powi(2);
-    let x454 = x7 * pr65;
-    let x455 = ie33 * x109;
-    let x456 = ie33 * x108;
-    let x457 = if11 * x150;
-    let x458 = x31 * pr3;
-    let x459 = x77 * pr3;
-    let pr94 = id22 * x85;
-    let x460 = x2 * pr94;
-    let pr157 = id22 * x432;
-    let x461 = pr7 - rf * (x360 - x8 * x352);
-    let x462 = x13.powi(2) * x14 * ir0.powi(3);
-    let x463 = x13.powi(2) * ir0;
-    let pr196 = x13.powi(2) * x14.powi(2);
-    let x464 = pr196 * ir0.powi(3);
-    let x465 = x14.powi(2) * ir0;
-    let x466 = x21 - x369;
-    let x467 = x21 - x369 + rf * (x463 + x464 - x465);
-    let pr32 = rf * x345;
-    let x468 = pr16 * pr32;
-    let x469 = x7 * pr32;
-    let x470 = x3 * x70;
-    let pr177 = x3 * x14;
-    let x471 = x73 + x5 * ((pr177 * ir0 - x2 * x345) * pr31 + x470);
-    let x472 = x441 - x442;
-    let x473 = x2 * x472;
-    let x474 = x7 * x349;
+    let x230 = x43 - x44 + x226 - x228 - x229;
+    let x231 = x5 * x45;
+    let x232 = x17 + x231;
+    let i0 = 1.0 / x232;
+    let pr10 = g * f_f;
+    let x233 = fyf + x176 * pr10 * i0;
+    let x234 = mc + md + me + mf - x176 * i0;
+    let pr184 = g * x234;
+    let x235 = -pr184;
+    let x236 = x3 * x49;
+    let x237 = x27 * pr138;
+    let x238 = x26 * pr137;
+    let pr152 = u5 * x49;
+    let x239 = u3 * (u3 * (pr161 - x236) - 2.0 * pr152) - x237 - x238;
+    let pr96 = u4 * x30;
+    let x240 = u5 * pr96;
+    let x241 = x2 * x239;
+    let x242 = 2.0 * x240 - x241;
+    let x243 = x3 * x239;
+    let x244 = u4.powi(2) * x51;
+    let x245 = u5.powi(2) * x49;
+    let x246 = x243 + x244 - x245;
+    let x247 = u4.powi(2);
+    let x248 = u3.powi(2) + x247;
+    let x249 = u5 * x54;
+    let x250 = u5 * (x57 - x58);
+    let x251 = x61 * pr44;
+    let x252 = x169 * pr40;
+    let x253 = pr98 + pr68;
+    let x254 = x253 * pr0;
+    let x255 = u5 * x70;
+    let x256 = u5 * x75;
+    let x257 = x253 * pr17;
+    let x258 = x237 + x238
+        - u3 * (x59 - x250 + u3 * (x19 - x33 + x55 + x167) - x251 + x252 + x254 - x255);
+    let x259 = x2 * x258;
+    let x260 = u7.powi(2) * pr1;
+    let x261 = u4 * (x60 + pr149 - x206 - x207 - x249 - x256 + x257);
+    let x262 = x259 - x260 - x261;
+    let pr60 = u7 * pr9;
+    let x263 = x3 * x258;
+    let x264 = x210 * pr44;
+    let x265 = x6 * x216;
+    let x266 = u4 * (x204 + 2.0 * pr60);
+    let x267 = x263 + x264 - x265 - x266;
+    let x268 = x68 * pr40;
+    let x269 = u4 + 2.0 * pr157;
+    let x270 = u4 * (x65 + x221 + x256 - x269 * pr7);
+    let pr93 = u3 * x168;
+    let x271 = x237 + x238 + u3 * (x39 - 2.0 * x42 + x255 - pr93 - x268);
+    let x272 = x2 * x271;
+    let x273 = x73 - x270 - x272;
+    let x274 = x3 * x271;
+    let x275 = x223 * pr44;
+    let x276 = x6 * x227;
+    let x277 = u4 * (2.0 * x66 + u4 * x179);
+    let x278 = x274 + x275 - x276 - x277;
+    let x279 = x3 * x87;
+    let x280 = pr111 - x279;
+    let x281 = u4 + x82 - x83;
+    let pr58 = u5 * x2;
+    let x282 = pr111 - x279 + pr58;
+    let x283 = x281 * pr13;
+    let x284 = 2.0 * u5 + pr3;
+    let x285 = x88 - u3 * (x5 * x282 - x283) - x284 * pr33;
+    let x286 = x281 * pr8;
+    let x287 = x89 - u3 * (x286 + x6 * x282) + x284 * pr57;
+    let x288 = ic11 * x285;
+    let x289 = ic31 * x287;
+    let pr15 = u3 * x2;
+    let x290 = x281 * pr15;
+    let x291 = ic31 * x285;
+    let x292 = ic33 * x287;
+    let x293 = x104 - x279;
+    let x294 = x104 - x279 + pr58;
+    let x295 = 2.0 * u5 + u6 + pr3;
+    let x296 = x198 * pr54;
+    let x297 = x2 * x196;
+    let x298 = x296 - x297;
+    let x299 = x5 * x124;
+    let x300 = x110 + x299;
+    let x301 = x6 * x124;
+    let x302 = x121 - x301;
+    let x303 = u5 * (2.0 * u7 + x78);
+    let pr16 = u3 * x5;
+    let x304 = x303 - x114 * pr16 - x120 * pr33;
+    let x305 = x10 * x300;
+    let x306 = u7 * x5;
+    let x307 = x121 - x301 + x306;
+    let pr67 = u4 * x8;
+    let x308 = x125 - x7 * x304 - u3 * (x296 - x297 + x305) + x307 * pr67;
+    let x309 = u4 + x110 + x299;
+    let x310 = x111 + x112 - x113 + pr58;
+    let x311 = u5 + x118 + x119;
+    let x312 = u5 * x124 + u3 * (x309 * pr8 + x6 * x310) - x311 * pr57;
+    let x313 = ie31 * x312;
+    let x314 = ie11 * x308;
+    let x315 = x132 - x133 - x313 - x314;
+    let x316 = u5 * pr0;
+    let x317 = x7 * x195 + x316;
+    let x318 = x2 * x317;
+    let x319 = x198 * pr115;
+    let x320 = x13 * x300;
+    let pr50 = u4 * x7;
+    let x321 = x126 + u3 * (x318 - x319 + x320) - x307 * pr50 - x8 * x304;
+    let x322 = ie22 * x321;
+    let x323 = x134 - x135 + x322;
+    let x324 = ie33 * x312;
+    let x325 = ie31 * x308;
+    let x326 = x5 * x156;
+    let x327 = x110 + x326;
+    let x328 = x6 * x156;
+    let x329 = x121 - x328;
+    let x330 = x303 - x151 * pr16 - x154 * pr33;
+    let x331 = x10 * x327;
+    let x332 = x121 + x306 - x328;
+    let x333 = if11
+        * (u7 * x149 - x7 * x330 - u3 * (x296 - x297 + x331) + x332 * pr67
+            - x109 * x149);
+    let x334 = x158 + x333;
+    let x335 = x13 * x327;
+    let x336 = u3 * (x318 - x319 + x335);
+    let x337 = x332 * pr50;
+    let x338 = x8 * x330;
+    let x339 = x126 + x336 - x337 - x338;
+    let x340 = u4 + x110 + x326;
+    let x341 = x111 - x113 + x150 + pr58;
+    let x342 = u5 + x118 + x153;
+    let x343 = if11
+        * (u5 * x156 + u3 * (x340 * pr8 + x6 * x341) - x342 * pr57 + x107 * x149);
+    let pr36 = x13 * x14;
+    let x344 = x19 - rf * pr36 * ir0 + x167;
+    let pr41 = g * m_f;
+    let x345 = x176 * pr41 * i0;
+    let pr52 = g * m_r;
+    let x346 = x234 * pr52;
+    let x347 = x2 * pr1;
+    let x348 = x3 * (pr7 - x24) - x2 * (rr - x22 + x46);
+    let pr126 = x13 * x14.powi(2);
+    let x349 = pr126 * ir0.powi(3);
+    let x350 = x36 + x349;
+    let x351 = x7 * (x132 - x133 - x158 - x313 - x314 - x333);
+    let x352 = x3 * x181 + me * (x3 * x177 + x347) + mf * (x2 * pr7 + x3 * x179);
+    let x353 = x14.powi(2) * ir0.powi(3);
+    let x354 = ir0 + x353;
+    let x355 = mzf + x345;
+    let x356 = x11 * ir0;
+    let pr216 = x11 * x14.powi(2);
+    let x357 = pr216 * ir0.powi(3);
+    let x358 = x356 + x357;
+    let x359 = d3 + rf * x358;
+    let x360 = x10 * pr99 * ir0 + x13 * x359;
+    let x361 = x24 - x8 * x359;
+    let x362 = x14 * ir0.powi(3);
+    let x363 = x14.powi(3) * ir0.powi(3);
+    let x364 = x14 * ir0;
+    let x365 = x362 - x363 - 2.0 * x364;
+    let pr210 = x7 * x14;
+    let x366 = pr210 * ir0;
+    let x367 = x3 * ir0;
+    let x368 = u7 * x11;
+    let x369 = u7 * x14;
+    let x370 = x1 * x26;
+    let x371 = x0 * x27;
+    let x372 = x3 * x317;
+    let x373 = x198 * pr110;
+    let x374 = x372 + x373;
+    let x375 = x2 * x166;
+    let x376 = pr0 * pr24;
+    let x377 = l3 * x13;
+    let x378 = x72 + x377;
+    let x379 = x182 + me * x378;
+    let pr139 = u3 * x13;
+    let x380 = ie11 * x10;
+    let x381 = ie31 * pr8;
+    let x382 = x380 - x381;
+    let x383 = ie31 * x10;
+    let x384 = ie33 * pr8;
+    let x385 = x383 - x384;
+    let x386 = ic33 * x79;
+    let x387 = x90 + x386;
+    let x388 = x81 * x387;
+    let x389 = ic11 * x80;
+    let x390 = x94 + x389;
+    let x391 = x79 * x92;
+    let x392 = x80 * x390;
+    let x393 = x80 * x95;
+    let x394 = x79 * x387;
+    let x395 = x81 * x390;
+    let x396 = pr8 * pr50;
+    let x397 = x79 * x129;
+    let x398 = x13 * x107;
+    let x399 = x10 * x108;
+    let x400 = ie31 * x108.powi(2);
+    let x401 = x109 * pr107;
+    let pr106 = ie11 * x108;
+    let x402 = x109 * pr106;
+    let x403 = x108 * pr176;
+    let x404 = ie11 * x108.powi(2);
+    let x405 = x107 * x129;
+    let x406 = x10 * x149;
+    let x407 = x398 + x406;
+    let x408 = x399 - x406;
+    let x409 = x107 * pr74;
+    let x410 = x118 - x153;
+    let x411 = ie11 * pr27;
+    let x412 = ie31 * x5;
+    let x413 = ie31 * pr27;
+    let x414 = 2.0 * (rr * pr32) - x370 + x371;
+    let x415 = 2.0 * pr150 - 2.0 * x67;
+    let x416 = x5 * pr60;
+    let x417 = 2.0 * (rr * pr3) - x40 - x41;
+    let x418 = 2.0 * pr96 + 2.0 * (x49 * pr15);
+    let x419 = x84 * pr13;
+    let x420 = x84 * pr8;
+    let x421 = x3 * x95;
+    let x422 = x8 * x11;
+    let pr214 = x8 * x14;
+    let x423 = x187 - pr214;
+    let x424 = u5 * x423;
+    let x425 = x14 * x131;
+    let x426 = x108 * x143;
+    let x427 = x129 * pr5;
+    let x428 = x109 * x139;
+    let x429 = x11 * x131;
+    let x430 = x107 * x143;
+    let x431 = x14 * x129;
+    let x432 = x108 * x139;
+    let x433 = x81 * x102;
+    let pr72 = ic22 * x81;
+    let x434 = x6 * pr72;
+    let x435 = x85 + x86 - 2.0 * pr15;
+    let x436 = ic22 * x435;
+    let x437 = x6 * x92;
+    let x438 = x80 * x100;
+    let x439 = x79 * x102;
+    let x440 = x5 * x95;
+    let pr73 = id22 * x103;
+    let x441 = x6 * pr73;
+    let x442 = x108 * x148;
+    let x443 = x131 * pr0;
+    let x444 = u7 * pr12;
+    let pr155 = u5 * pr17;
+    let x445 = x6 * x129;
+    let x446 = x109 * x145;
+    let x447 = x131 * pr12;
+    let x448 = x107 * x148;
+    let x449 = x108 * x145;
+    let x450 = ic22 * x80;
+    let x451 = id22 * x80;
+    let x452 = x8 * x10;
+    let x453 = x7 * x13;
+    let x454 = x452 + x453;
+    let x455 = x7.powi(2);
+    let x456 = x7 * pr74;
+    let x457 = ie33 * x108;
+    let x458 = ie33 * x107;
+    let x459 = if11 * x149;
+    let x460 = x30 * pr3;
+    let x461 = x75 * pr3;
+    let pr105 = id22 * x84;
+    let x462 = x2 * pr105;
+    let pr174 = id22 * x435;
+    let x463 = x13.powi(2) * x14 * ir0.powi(3);
+    let x464 = x13.powi(2) * ir0;
+    let pr218 = x13.powi(2) * x14.powi(2);
+    let x465 = pr218 * ir0.powi(3);
+    let x466 = x14.powi(2) * ir0;
+    let x467 = x20 - x375;
+    let x468 = x20 - x375 + rf * (x464 + x465 - x466);
+    let pr19 = rf * x350;
+    let pr243 = pr17 * pr19;
+    let x469 = x7 * pr19;
+    let pr11 = x2 * x354;
+    let pr39 = x5.powi(2) * x8;
+    let x470 = x22 - x69 - (x6 * x14 * ir0 - pr11 * pr39) * pr25;
+    let x471 = x3 * x68;
+    let pr199 = x3 * x14;
+    let x472 = x71 + x5 * ((pr199 * ir0 - x2 * x350) * pr25 + x471);
+    let x473 = x444 - pr155;
+    let x474 = x2 * x473;
+    let pr212 = x7 * x354;
     let x475 = x10 * ir0;
     let x476 = x10 * x14.powi(2) * ir0.powi(3);
-    let x477 = x11 * pr29 * ir0.powi(3);
-    let pr193 = x10 * x14;
-    let x478 = pr193 * ir0;
-    let pr47 = x11 * x13;
-    let x479 = pr47 * ir0;
-    let pr198 = x14.powi(2) * pr47;
-    let x480 = pr198 * ir0.powi(3);
-    let x481 = x74 + rf * (x478 + x479 + x480);
-    let x482 = x7 * x352;
-    let x483 = pr191 * ir0;
-    let x484 = rf * (x482 + x483);
-    let pr57 = x5.powi(2) * x8.powi(2);
-    let x485 = x13 * x343 * ir0 + (x463 + pr57 * ir0) * pr32;
-    let pr168 = x2 * x52;
-    let x486 = rr * x2 - pr168;
-    let pr199 = x31 * pr49;
-    let x487 = x52 * pr21 + 2.0 * pr199 - x3 * x192;
-    let x488 = x167 * pr21;
-    let x489 = x19 * pr49;
-    let x490 = l4 * (u4 * pr6 + u5 * pr9) - l3 * x293 - x203 * pr21 - pr2 * pr25
-        + x2 * x208 - x488 - d3 * x293 - x14 * pr61 + x489;
-    let x491 = pr7 * pr25 + x488 - x489 + x180 * pr21 - x2 * x222
-        + d3 * (x291 - x292 + x363);
-    let pr1 = x14 * x40;
-    let pr74 = x13.powi(2) * pr1;
-    let x492 = pr74 * ir0.powi(3);
-    let x493 = x492 - pr1 * ir0;
-    let pr14 = x13 * pr1;
-    let x494 = pr14 * pr166 * ir0.powi(3) - x0 * x493;
-    let x495 = pr14 * pr164 * ir0.powi(3) + x1 * x493;
-    let x496 = x21 + x58 - x2 * x164;
-    let pr176 = x2 * pr33;
-    let pr103 = x2 * pr23;
-    let x497 = pr176 + pr103 - me * x496 - mf * x466;
-    let pr79 = u3 * x52;
-    let x498 = x240 + u3 * (pr79 + 2.0 * (x31 * pr25) + 2.0 * (x52 * pr50));
-    let x499 = u5 * pr24 + u7 * pr0;
-    let x500 = pr5 * pr43 - x3 * x499;
-    let x501 = u4 * x19;
-    let x502 = u5 * (x22 - x23);
-    let x503 = d3 * x500;
-    let x504 = x259 - x260
+    let x477 = x11 * pr36 * ir0.powi(3);
+    let x478 = pr7 - rf * (x366 - x8 * x358);
+    let pr215 = x10 * x14;
+    let x479 = pr215 * ir0;
+    let pr55 = x11 * x13;
+    let x480 = pr55 * ir0;
+    let pr220 = x14.powi(2) * pr55;
+    let x481 = pr220 * ir0.powi(3);
+    let x482 = x72 + rf * (x479 + x480 + x481);
+    let x483 = x7 * x358;
+    let x484 = pr214 * ir0;
+    let x485 = rf * (x483 + x484);
+    let x486 = x13 * x348 * ir0;
+    let pr65 = x3 * x232;
+    let x487 = x13 * pr65 * ir0;
+    let pr6 = rf * pr0;
+    let pr23 = pr6 * pr11;
+    let x488 = x13.powi(2) * pr23 * ir0;
+    let pr188 = x2 * x49;
+    let x489 = rr * x2 - pr188;
+    let pr221 = x30 * pr58;
+    let x490 = x49 * pr24 + 2.0 * pr221 - x3 * x192;
+    let x491 = x166 * pr24;
+    let x492 = x18 * pr58;
+    let x493 = l4 * (u4 * pr8 + u5 * pr14) - l3 * x298 - x203 * pr24 - pr1 * pr32
+        + x2 * x208 - x491 - d3 * x298 - x14 * pr68 + x492;
+    let x494 = pr7 * pr32 + x491 - x492 + x179 * pr24 - x2 * x222
+        + d3 * (x296 - x297 + x369);
+    let pr2 = x14 * x233;
+    let pr56 = x13.powi(2) * pr2;
+    let x495 = pr56 * ir0.powi(3);
+    let x496 = pr2 * ir0;
+    let pr28 = x13 * x176;
+    let pr30 = x350 * pr6;
+    let x497 = x495 - x496 - pr10 * pr28 * pr30 * (ir0 * i0.powi(2));
+    let pr22 = x13 * pr2;
+    let pr86 = x176 * pr30;
+    let pr242 = pr10 * pr86;
+    let x498 = pr22 * ir0.powi(3) - pr242 * (ir0 * i0.powi(2));
+    let x499 = x0 * x497 - x498 * pr186;
+    let x500 = x1 * x497 + x498 * pr185;
+    let x501 = x20 + x56 - x2 * x163;
+    let pr197 = x2 * pr37;
+    let pr113 = x2 * pr26;
+    let x502 = pr197 + pr113 - me * x501 - mf * x467;
+    let pr91 = u3 * x49;
+    let x503 = x245 + u3 * (pr91 + 2.0 * (x30 * pr32) + 2.0 * (x49 * pr59));
+    let x504 = u5 * pr27 + u7 * pr0;
+    let x505 = pr5 * pr50 - x3 * x504;
+    let x506 = u4 * x18;
+    let x507 = u5 * (x21 - x22);
+    let x508 = d3 * x505;
+    let x509 = x264 - x265
         + u3
-            * (l4 * (u4 * pr9 + u5 * pr6) + l3 * x500 + u3 * (x23 + x59 - x60 - x71)
-                + x3 * (x246 - x247) - x3 * (x502 + u7 * pr30) + x503
-                + x2 * (u4 * x202 + x501));
-    let pr80 = u3 * x72;
-    let x505 = u3
-        * (pr80 + x503 + x3 * (x42 - x263) - x3 * (x45 + x502) + x2 * (u4 * x77 + x501));
-    let x506 = x270 - x271 + x505;
-    let pr178 = x3 * x40;
-    let x507 = x2 * pr14 * ir0.powi(3) - pr178 * ir0;
-    let pr13 = x2 * pr0;
-    let pr212 = pr1 * pr13;
-    let pr46 = x6 * x40;
-    let x508 = x5 * (x0 * x507 - x1 * pr212 * ir0.powi(3)) + x1 * pr46 * ir0;
-    let x509 = x5 * (x1 * x507 + x0 * pr212 * ir0.powi(3)) - x0 * pr46 * ir0;
-    let pr19 = x3 * x176;
-    let x510 = mc * pr35 + mf * pr18 + me * pr19;
-    let x511 = x255 + u5.powi(2) * pr2;
-    let x512 = u3
-        * (u3 * pr30 + pr9 * pr134 + pr8 * pr21 + d3 * x368 + l3 * x368 + pr30 * pr50
-            + x10 * pr61) + x5 * x511 + 2.0 * (pr36 * pr51);
-    let x513 = u7 * x10;
-    let x514 = u7 * pr24;
-    let x515 = d3
-        * (u3 * (x366 + x367 + (u3 + pr50) * pr0 + x513) + u5 * (x311 + 2.0 * x514)
-            + u7.powi(2) * pr0) + u4 * d3 * pr125;
-    let pr111 = x10 * x40;
-    let pr112 = x11 * pr14;
-    let x516 = pr111 * ir0 + pr112 * ir0.powi(3);
-    let pr187 = x7 * x40;
-    let pr41 = x11 * pr1;
-    let x517 = pr187 * ir0 - x8 * pr41 * ir0.powi(3);
-    let pr182 = x5 * x517;
-    let x518 = x0 * x516 + x1 * pr182;
-    let x519 = x0 * pr182 - x1 * x516;
-    let pr72 = x8 * pr4;
-    let pr149 = me * pr2;
-    let x520 = pr72 + pr149;
-    let pr82 = u3.powi(2) * x2;
-    let x521 = x486 * pr82;
-    let x522 = x238 - x521;
-    let pr83 = u3.powi(2) * x3;
-    let x523 = x486 * pr83;
-    let x524 = x21 + x35 + x58 - x369;
-    let x525 = x524 * pr82;
-    let x526 = x258 - x525;
-    let x527 = x524 * pr83;
-    let x528 = x254 + x527;
-    let x529 = x466 * pr82;
-    let x530 = x269 - x529;
-    let x531 = x466 * pr83;
-    let x532 = x267 + x531;
-    let x533 = me * (x3 * pr8 + pr2 * pr9) + x14 * pr4;
-    let x534 = 2.0 * (u5 * x31) + x458;
-    let x535 = 2.0 * (u4 * pr137) - x534 * pr17;
-    let x536 = x193 + u4.powi(2) * x31 + x534 * pr3;
-    let x537 = x3 * x56;
-    let x538 = x62 - x206 - x207 - x244 - x251 + x252 - u3 * (pr18 + x537);
-    let x539 = u4 * (x61 - x245 - x246 + x247 + x249 - x250) - x538 * pr17;
-    let x540 = x217 + x218 + u4.powi(2) * x202 - x538 * pr3;
-    let x541 = x67 - 2.0 * (pr7 * pr142) + x221 + x251 + x459;
-    let x542 = x541 * pr17 - u4 * (x42 - 2.0 * x45 + x250 - x263);
-    let x543 = u4.powi(2) * x77;
-    let x544 = x541 * pr3;
-    let x545 = x228 + x229 + x543 + x544;
-    let x546 = x311 + x514;
-    let x547 = x413 + l3 * x472 + u3 * x373 - pr2 * pr36 + d3 * x472;
-    let x548 = x215 + u4 * (u4 * pr8 + x6 * pr51 + l3 * x546 + d3 * x546 + u5 * pr30)
-        + x547 * pr17;
-    let x549 = u4 * (2.0 * x209 + pr2 * pr26) + x6 * x511 - x547 * pr3
-        - 2.0 * (pr39 * pr51);
-    let x550 = pr124 + 2.0 * x441 - 2.0 * x442;
-    let x551 = d3 * (u4 * (2.0 * x311 + x7 * x264) + pr143);
-    let pr147 = d3 * x550;
-    let x552 = pr17 * pr147;
-    let x553 = x551 + x552;
-    let x554 = d3
-        * (x8 * (x6 * (x242 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
-            - 2.0 * (u7 * pr140));
-    let x555 = pr3 * pr147;
-    let x556 = x554 - x555;
-    let x557 = me * (x342 + pr8 * pr11) + x10 * pr4;
-    let x558 = x31 * x237;
-    let x559 = x31 * (x236 + x523);
-    let x560 = x176 * x257;
-    let x561 = x176 * x528;
-    let x562 = x77 * x532;
-    let x563 = x77 * x268;
-    let x564 = x2 * x88;
-    let x565 = u3 - x3 * x82 - x564;
-    let x566 = x85 * pr9;
-    let x567 = x566 - x5 * x565;
-    let x568 = x85 * pr5;
-    let x569 = x6 * x565 + x568;
-    let pr170 = x2 * x81;
-    let x570 = u3 * (x2 * x96 - ic22 * (pr170 - x82 * pr6));
-    let x571 = u3 * ic11 * x567;
-    let pr120 = u3 * ic31;
-    let x572 = x569 * pr120;
-    let pr203 = x82 * pr3;
-    let x573 = x183 * pr203;
-    let x574 = ic22 * x85;
-    let x575 = x5 * x93;
-    let x576 = x6 * x96;
-    let x577 = x574 + x575 + x576;
-    let x578 = x81 * x185 * pr3;
-    let x579 = x80 * x183 * pr3;
-    let pr169 = x2 * x80;
-    let x580 = u3 - x3 * x104 - x564;
-    let x581 = pr170 - x104 * pr6;
-    let x582 = u3 * (id11 * x581 - id22 * x581);
-    let pr121 = u3 * id11;
-    let x583 = (x566 - x5 * x580) * pr121;
-    let x584 = pr169 - x104 * pr11;
-    let x585 = x7 * x10;
-    let x586 = x8 * x13;
-    let x587 = pr11 - x585 + x586;
-    let x588 = u3 * (x3.powi(2) * x5.powi(2) + x10.powi(2) + x13.powi(2));
-    let x589 = x585 - x586;
-    let x590 = x6 * x589 + x3 * x5.powi(2);
-    let x591 = x116 + x117 + x118 - pr50 - x588;
-    let pr209 = x587 * pr15;
-    let x592 = x10 * pr209;
-    let pr131 = u3 * x590;
-    let pr130 = u3 * x452;
-    let x593 = u4 * (x8 * pr131 - pr24 * pr130);
-    let x594 = u3 * (x197 + x199 - x224 + x591 * pr10 - x11 * x295 - x592) + x593;
-    let pr183 = x5 * x587;
-    let x595 = pr3 * pr183;
-    let pr206 = x452 * pr15;
-    let x596 = u4 * pr206;
-    let x597 = u3 * u5 * x589;
-    let x598 = u3 * (x5 * (x2 * x304 - x595) - x6 * (x116 + x117 + x118 + pr50 - x588))
-        - x596 + x597;
-    let x599 = x13 * x110;
-    let x600 = u3 * (x13 * x132 - ie22 * (x599 - x109 * pr6));
-    let x601 = ie11 * x594;
-    let x602 = ie31 * x598;
-    let pr127 = u3 * x109;
-    let x603 = x381 * pr127;
-    let x604 = x13 * pr209;
-    let x605 = u4 * (pr16 * pr130 + x7 * pr131);
-    let x606 = u3 * (x130 * pr6 + x10 * x132);
-    let x607 = ie22
-        * (u3 * (x366 + x367 - x513 + x591 * pr0 + x14 * x295 + x604) - x605);
-    let x608 = u3 * x110 * x378;
-    let x609 = u3 * x108 * x381;
-    let x610 = ie22 * (x394 + x395);
-    let x611 = x13 * x130;
-    let x612 = ie31 * x594;
-    let x613 = ie33 * x598;
-    let x614 = x378 * pr127;
-    let x615 = x116 + x118 + x153 - pr50 - x588;
-    let x616 = x599 - x150 * pr6;
-    let x617 = u3 * (if11 * x616 - if22 * x616);
-    let x618 = if11
-        * (x593 + u3 * (x197 + x199 - x224 - x592 + x615 * pr10 - x11 * x322));
-    let x619 = u3 * (x366 + x367 - x513 + x604 + x615 * pr0 + x14 * x322);
-    let x620 = x605 - x619;
-    let x621 = if11 * x403;
-    let x622 = if22 * x403;
-    let x623 = if11
-        * (x596 - x597
-            + u3 * (x5 * (x595 - x2 * x335) + x6 * (x116 + x118 + x153 + pr50 - x588)));
-    let x624 = x379 - x380 + x3 * x183;
-    let x625 = ie22 * x13 + if22 * x13;
-    let pr55 = x2 * x176;
-    let pr54 = x2 * x77;
-    let x626 = pr33 * pr35
-        + x5 * (x3 * x185 + if11 * (pr11 - x585) + x8 * x625 - x7 * x378)
-        + me * (x178 * pr19 + pr2 * pr55) + mf * (x180 * pr18 + pr7 * pr54) - x6 * x624;
-    let x627 = x2 * (ic22 + id22) + x7 * x625 + x8 * (x376 - x377 + if11 * x10)
-        + mc * (x2 * x31.powi(2) - x54 * pr168) + me * (x2 * x176.powi(2) + x172 * x496)
-        + mf * (x2 * x77.powi(2) + x72 * x466);
-    let x628 = x7 * pr18;
-    let pr114 = x32 * x176;
-    let pr27 = x5 * x32;
-    let x629 = x379 - me * (pr8 * pr19 + x8 * (pr9 * pr114 + x496 * pr27))
-        - (x628 + x8 * (x77 * pr9 + x5 * x466)) * pr4 - x189 * pr6;
-    let x630 = x567 * pr120 - u3 * ic33 * x569 + x185 * pr203
-        - u3 * (x2 * x93 + ic22 * (pr169 - x82 * pr11))
-        - u3 * (id22 * x584 - id11 * x584) - (x568 + x6 * x580) * pr121
-        + u3 * (x610 - x611) + x612 - x613 - x614 - u3 * (x621 - x622) + x623;
-    let x631 = x52 * x241;
-    let x632 = x31 * x536;
-    let x633 = x176 * x540;
-    let x634 = x172 * x262;
-    let x635 = x77 * x545;
-    let x636 = x72 * x273;
-    let x637 = ic11 * x282;
-    let x638 = ic33 * x280;
-    let x639 = x2 * x499;
-    let x640 = u7 + x79 + pr26 - x81;
-    let x641 = x78 - pr48 + x123 - x124;
-    let x642 = x5 * x640;
-    let x643 = x6 * x641 - x642;
-    let x644 = x5 * x641;
-    let x645 = x3 * (x111 + x644);
-    let pr37 = x7 * x81;
-    let x646 = x10 * pr37;
-    let pr40 = x8 * x81;
-    let x647 = x13 * pr40;
-    let x648 = x6 * x640;
-    let pr78 = u3 * x6;
-    let x649 = x90 - x115 * pr78
-        + x5 * (u3 * (x645 - x646 + x647 - x3 * x295) + u4 * x306);
-    let x650 = pr142 + x644 + x648;
-    let x651 = u7 * pr40;
-    let x652 = u3 * (x392 + x639 - x10 * x643) + x650 * pr60 - x651 - x7 * x649;
-    let x653 = x89
-        - u3 * (x5 * x305 + x6 * (x645 - x646 + x647) - x3 * (x5 * x643 + x6 * x304))
-        - x306 * pr26;
-    let x654 = ie33 * x80 + ie31 * pr37;
-    let x655 = x110 * pr40;
-    let x656 = ie11 * x652;
-    let x657 = x132 * pr40;
-    let x658 = x109 * x654;
-    let x659 = ie31 * x653;
-    let x660 = ie22 * (x655 - x80 * x109);
-    let x661 = u7 * pr37;
-    let x662 = ie31 * x80 + ie11 * pr37;
-    let x663 = ie22 * (u3 * (x370 - x473 + x13 * x643) + x661 - x650 * pr43 - x8 * x649);
-    let x664 = x110 * x662;
-    let x665 = x132 * pr37;
-    let x666 = x108 * x654;
-    let x667 = x108 * pr40;
-    let x668 = ie22 * (x667 - x109 * pr37);
-    let x669 = ie31 * x652;
-    let x670 = x130 * pr40;
-    let x671 = x109 * x662;
-    let x672 = ie33 * x653;
-    let x673 = x78 - pr48 + x123 - x156;
-    let x674 = x642 - x6 * x673;
-    let x675 = x5 * x673;
-    let x676 = x3 * (x111 + x675);
-    let x677 = x90 - x152 * pr78
-        - x5 * (u3 * (x646 - x647 - x676 + x3 * x322) - u4 * x337);
-    let x678 = pr142 + x648 + x675;
-    let x679 = x80 * x150;
-    let x680 = if11
-        * (x651 - x655 - u3 * (x392 + x639 + x10 * x674) - x678 * pr60 + x7 * x677
-            + x679);
-    let x681 = if22 * (x655 - x679);
-    let x682 = x661 + u3 * (x370 - x473 - x13 * x674) - x678 * pr43 - x8 * x677;
-    let x683 = u3
-        * (x3 * (x5 * x674 - x6 * x335) + x5 * x336 - x6 * (x646 - x647 - x676));
-    let x684 = x337 * pr26;
-    let x685 = x150 * pr37;
-    let x686 = if11 * (x89 - x667 - x683 - x684 + x685);
-    let x687 = if22 * (x667 - x685);
-    let x688 = x2 * x103;
-    let x689 = x2 * x101;
-    let x690 = x2 * x149;
-    let pr91 = mc * x2;
-    let x691 = x5
-        * (x142 + x143 - x184 - x689 - x146 * pr53
-            - (x8.powi(2) * (ie22 + if22) + if11 * (x453 - 1.0)) * pr5)
-        + (x31.powi(2) + x52 * x54) * pr91
-        + me * (x2 * (x176.powi(2) + x172 * x178) - x172 * pr104)
-        + mf * (x2 * (x77.powi(2) + x72 * x180) - x72 * pr105)
-        - x6 * (x186 + if11 * (pr9 + x187) + x188 - x8 * (x141 + pr44) + x688 + x690);
-    let pr171 = x2 * x146;
-    let pr189 = x7 * pr5;
-    let x692 = mc * (x52 * pr35 + x54 * pr35) + me * (x172 * pr19 + x166 * x176)
-        + mf * (x72 * pr18 + x77 * x169) - x8 * (pr171 - x190 * pr189);
-    let x693 = x5 * x77;
-    let x694 = x6 * x72;
-    let x695 = x6 * x169;
-    let pr28 = x6 * x32;
-    let x696 = x2 * (x147 + x6 * x189)
+            * (l4 * (u4 * pr14 + u5 * pr8) + l3 * x505 + u3 * (x22 + x57 - x58 - x69)
+                + x3 * (x251 - x252) - x3 * (x507 + u7 * pr29) + x508
+                + x2 * (u4 * x202 + x506));
+    let pr92 = u3 * x70;
+    let x510 = u3
+        * (pr92 + x508 + x3 * (x39 - x268) - x3 * (x42 + x507) + x2 * (u4 * x75 + x506));
+    let x511 = x275 - x276 + x510;
+    let x512 = x172 * i0 - x176 * x470 * i0.powi(2);
+    let pr201 = x3 * x233;
+    let x513 = x2 * pr22 * ir0.powi(3) - pr201 * ir0;
+    let pr196 = x2 * pr0;
+    let pr31 = x512 * pr10;
+    let x514 = pr2 * pr196 * ir0.powi(3) + pr31 * ir0;
+    let pr47 = x6 * x233;
+    let pr82 = x13 * pr31;
+    let x515 = x8 * (x5 * (x0 * x513 - x1 * x514) + x1 * pr47 * ir0) + x0 * pr82 * ir0;
+    let x516 = x8 * (x5 * (x0 * x514 + x1 * x513) - x0 * pr47 * ir0) + x1 * pr82 * ir0;
+    let pr21 = x3 * x175;
+    let x517 = me * pr21;
+    let x518 = x52 + x76 + x517;
+    let x519 = x260 + u5.powi(2) * pr1;
+    let x520 = u3
+        * (u3 * pr29 + pr14 * pr149 + pr9 * pr24 + d3 * x374 + l3 * x374 + pr29 * pr59
+            + x10 * pr68) + x5 * x519 + 2.0 * (pr40 * pr60);
+    let x521 = u7 * x10;
+    let x522 = u7 * pr27;
+    let x523 = d3
+        * (u3 * (x372 + x373 + (u3 + pr59) * pr0 + x521) + u5 * (x316 + 2.0 * x522)
+            + u7.powi(2) * pr0) + u4 * d3 * pr140;
+    let pr84 = x173 * pr0;
+    let pr205 = x5 * x478;
+    let x524 = pr84 * i0 - x176 * pr205 * i0.powi(2);
+    let pr123 = x10 * x233;
+    let pr125 = x11 * pr22;
+    let pr49 = x524 * pr10;
+    let pr127 = x13 * pr49;
+    let x525 = pr123 * ir0 + pr125 * ir0.powi(3) + pr127 * ir0;
+    let pr124 = x11 * pr2;
+    let x526 = pr124 * ir0.powi(3) + pr49 * ir0;
+    let pr78 = x7 * x233;
+    let x527 = pr78 * ir0 - x8 * x526;
+    let pr206 = x5 * x527;
+    let x528 = x0 * x525 + x1 * pr206;
+    let x529 = x0 * pr206 - x1 * x525;
+    let pr80 = x8 * pr4;
+    let pr166 = me * pr1;
+    let x530 = pr80 + pr166;
+    let pr85 = x176 * pr0;
+    let x531 = x0 * pr28 * (ir0 * i0) - x1 * pr85 * (ir0 * i0);
+    let x532 = x0 * pr85 * (ir0 * i0) + x1 * pr28 * (ir0 * i0);
+    let pr94 = u3.powi(2) * x2;
+    let x533 = x489 * pr94;
+    let x534 = x243 - x533;
+    let pr95 = u3.powi(2) * x3;
+    let x535 = x489 * pr95;
+    let x536 = x20 + x34 + x56 - x375;
+    let x537 = x536 * pr94;
+    let x538 = x263 - x537;
+    let x539 = x536 * pr95;
+    let x540 = x259 + x539;
+    let x541 = x467 * pr94;
+    let x542 = x274 - x541;
+    let x543 = x467 * pr95;
+    let x544 = x272 + x543;
+    let x545 = me * (x3 * pr9 + pr1 * pr14) + x14 * pr4;
+    let x546 = 2.0 * (u5 * x30) + x460;
+    let x547 = 2.0 * (u4 * pr152) - x546 * pr15;
+    let x548 = x193 + u4.powi(2) * x30 + x546 * pr3;
+    let x549 = x3 * x54;
+    let x550 = x60 - x206 - x207 - x249 - x256 + x257 - u3 * (pr20 + x549);
+    let x551 = u4 * (x59 - x250 - x251 + x252 + x254 - x255) - x550 * pr15;
+    let x552 = x217 + x218 + u4.powi(2) * x202 - x550 * pr3;
+    let x553 = x65 - 2.0 * (pr7 * pr157) + x221 + x256 + x461;
+    let x554 = x553 * pr15 - u4 * (x39 - 2.0 * x42 + x255 - x268);
+    let x555 = u4.powi(2) * x75;
+    let x556 = x553 * pr3;
+    let x557 = x228 + x229 + x555 + x556;
+    let x558 = x316 + x522;
+    let x559 = x416 + l3 * x473 + u3 * x378 - pr1 * pr40 + d3 * x473;
+    let x560 = x215 + u4 * (u4 * pr9 + x6 * pr60 + l3 * x558 + d3 * x558 + u5 * pr29)
+        + x559 * pr15;
+    let x561 = u4 * (2.0 * x209 + pr1 * pr33) + x6 * x519 - x559 * pr3
+        - 2.0 * (pr44 * pr60);
+    let x562 = pr139 + 2.0 * x444 - 2.0 * pr155;
+    let x563 = d3 * (u4 * (2.0 * x316 + x7 * x269) + pr158);
+    let pr163 = d3 * x562;
+    let x564 = pr15 * pr163;
+    let x565 = x563 + x564;
+    let x566 = d3
+        * (x8 * (x6 * (x247 + u5.powi(2) + u7.powi(2)) + 2.0 * (u4 * u7))
+            - 2.0 * (u7 * pr154));
+    let x567 = pr3 * pr163;
+    let x568 = x566 - x567;
+    let x569 = me * (x347 + pr9 * pr13) + x10 * pr4;
+    let x570 = x30 * x242;
+    let x571 = x30 * (x241 + x535);
+    let x572 = x175 * x262;
+    let x573 = x175 * x540;
+    let x574 = x75 * x544;
+    let x575 = x75 * x273;
+    let x576 = x2 * x87;
+    let x577 = u3 - x3 * x81 - x576;
+    let x578 = x84 * pr14;
+    let x579 = x578 - x5 * x577;
+    let x580 = x84 * pr5;
+    let x581 = x6 * x577 + x580;
+    let pr190 = x2 * x80;
+    let x582 = u3 * (x2 * x95 - ic22 * (pr190 - x81 * pr8));
+    let x583 = u3 * ic11 * x579;
+    let pr135 = u3 * ic31;
+    let x584 = x581 * pr135;
+    let pr227 = x81 * pr3;
+    let x585 = x183 * pr227;
+    let x586 = ic22 * x84;
+    let x587 = x5 * x92;
+    let x588 = x6 * x95;
+    let x589 = x586 + x587 + x588;
+    let x590 = x80 * x185 * pr3;
+    let x591 = x79 * x183 * pr3;
+    let pr189 = x2 * x79;
+    let x592 = u3 - x3 * x103 - x576;
+    let x593 = pr190 - x103 * pr8;
+    let x594 = u3 * (id11 * x593 - id22 * x593);
+    let pr136 = u3 * id11;
+    let x595 = (x578 - x5 * x592) * pr136;
+    let x596 = pr189 - x103 * pr13;
+    let x597 = x7 * x10;
+    let x598 = x8 * x13;
+    let x599 = pr13 - x597 + x598;
+    let x600 = u3 * (x3.powi(2) * x5.powi(2) + x10.powi(2) + x13.powi(2));
+    let x601 = x597 - x598;
+    let x602 = x6 * x601 + x3 * x5.powi(2);
+    let x603 = x115 + x116 + x117 - pr59 - x600;
+    let pr236 = x599 * pr16;
+    let x604 = x10 * pr236;
+    let pr146 = u3 * x602;
+    let pr145 = u3 * x454;
+    let x605 = u4 * (x8 * pr146 - pr27 * pr145);
+    let x606 = u3 * (x197 + x199 - x224 + x603 * pr12 - x11 * x300 - x604) + x605;
+    let pr207 = x5 * x599;
+    let x607 = pr3 * pr207;
+    let pr234 = x454 * pr16;
+    let x608 = u4 * pr234;
+    let x609 = u3 * u5 * x601;
+    let x610 = u3 * (x5 * (x2 * x309 - x607) - x6 * (x115 + x116 + x117 + pr59 - x600))
+        - x608 + x609;
+    let x611 = x13 * x109;
+    let x612 = u3 * (x13 * x131 - ie22 * (x611 - x108 * pr8));
+    let x613 = ie11 * x606;
+    let x614 = ie31 * x610;
+    let pr142 = u3 * x108;
+    let x615 = x385 * pr142;
+    let x616 = x13 * pr236;
+    let x617 = u4 * (pr17 * pr145 + x7 * pr146);
+    let x618 = u3 * (x129 * pr8 + x10 * x131);
+    let x619 = ie22
+        * (u3 * (x372 + x373 - x521 + x603 * pr0 + x14 * x300 + x616) - x617);
+    let x620 = u3 * x109 * x382;
+    let x621 = u3 * x107 * x385;
+    let x622 = ie22 * (x398 + x399);
+    let x623 = x13 * x129;
+    let x624 = ie31 * x606;
+    let x625 = ie33 * x610;
+    let x626 = x382 * pr142;
+    let x627 = x115 + x117 + x152 - pr59 - x600;
+    let x628 = x611 - x149 * pr8;
+    let x629 = u3 * (if11 * x628 - if22 * x628);
+    let x630 = if11
+        * (x605 + u3 * (x197 + x199 - x224 - x604 + x627 * pr12 - x11 * x327));
+    let x631 = u3 * (x372 + x373 - x521 + x616 + x627 * pr0 + x14 * x327);
+    let x632 = x617 - x631;
+    let x633 = if11 * x407;
+    let x634 = if22 * x407;
+    let x635 = if11
+        * (x608 - x609
+            + u3 * (x5 * (x607 - x2 * x340) + x6 * (x115 + x117 + x152 + pr59 - x600)));
+    let x636 = x383 - x384 + x3 * x183;
+    let x637 = ie22 * x13 + if22 * x13;
+    let pr64 = x2 * x175;
+    let pr53 = x2 * x75;
+    let x638 = pr37 * pr38
+        + x5 * (x3 * x185 + if11 * (pr13 - x597) + x8 * x637 - x7 * x382)
+        + me * (x177 * pr21 + pr1 * pr64) + mf * (x179 * pr20 + pr7 * pr53) - x6 * x636;
+    let x639 = x2 * (ic22 + id22) + x7 * x637 + x8 * (x380 - x381 + if11 * x10)
+        + mc * (x2 * x30.powi(2) - x51 * pr188) + me * (x2 * x175.powi(2) + x171 * x501)
+        + mf * (x2 * x75.powi(2) + x70 * x467);
+    let x640 = x7 * pr20;
+    let pr130 = x31 * x175;
+    let pr34 = x5 * x31;
+    let x641 = x383 - me * (pr9 * pr21 + x8 * (pr14 * pr130 + x501 * pr34))
+        - (x640 + x8 * (x75 * pr14 + x5 * x467)) * pr4 - x189 * pr8;
+    let x642 = x579 * pr135 - u3 * ic33 * x581 + x185 * pr227
+        - u3 * (x2 * x92 + ic22 * (pr189 - x81 * pr13))
+        - u3 * (id22 * x596 - id11 * x596) - (x580 + x6 * x592) * pr136
+        + u3 * (x622 - x623) + x624 - x625 - x626 - u3 * (x633 - x634) + x635;
+    let x643 = m_r * x176 * i0.powi(2);
+    let x644 = m_f * x176 * i0.powi(2);
+    let x645 = x49 * x246;
+    let x646 = x30 * x548;
+    let x647 = x175 * x552;
+    let x648 = x171 * x267;
+    let x649 = x75 * x557;
+    let x650 = x70 * x278;
+    let x651 = ic11 * x287;
+    let x652 = ic33 * x285;
+    let x653 = x2 * x504;
+    let x654 = u7 + x78 + pr33 - x80;
+    let x655 = x77 - pr57 + x122 - x123;
+    let x656 = x5 * x654;
+    let x657 = x6 * x655 - x656;
+    let x658 = x5 * x655;
+    let x659 = x3 * (x110 + x658);
+    let pr42 = x7 * x80;
+    let x660 = x10 * pr42;
+    let pr48 = x8 * x80;
+    let x661 = x13 * pr48;
+    let x662 = x6 * x654;
+    let pr90 = u3 * x6;
+    let x663 = x89 - x114 * pr90
+        + x5 * (u3 * (x659 - x660 + x661 - x3 * x300) + u4 * x311);
+    let x664 = pr157 + x658 + x662;
+    let x665 = u7 * pr48;
+    let x666 = u3 * (x396 + x653 - x10 * x657) + x664 * pr67 - x665 - x7 * x663;
+    let x667 = x88
+        - u3 * (x5 * x310 + x6 * (x659 - x660 + x661) - x3 * (x5 * x657 + x6 * x309))
+        - x311 * pr33;
+    let x668 = ie33 * x79 + ie31 * pr42;
+    let x669 = x109 * pr48;
+    let x670 = ie11 * x666;
+    let x671 = x131 * pr48;
+    let x672 = x108 * x668;
+    let x673 = ie31 * x667;
+    let x674 = ie22 * (x669 - x79 * x108);
+    let x675 = u7 * pr42;
+    let x676 = ie31 * x79 + ie11 * pr42;
+    let x677 = ie22 * (u3 * (x376 - x474 + x13 * x657) + x675 - x664 * pr50 - x8 * x663);
+    let x678 = x109 * x676;
+    let x679 = x131 * pr42;
+    let x680 = x107 * x668;
+    let x681 = x107 * pr48;
+    let x682 = ie22 * (x681 - x108 * pr42);
+    let x683 = ie31 * x666;
+    let x684 = x129 * pr48;
+    let x685 = x108 * x676;
+    let x686 = ie33 * x667;
+    let x687 = x77 - pr57 + x122 - x155;
+    let x688 = x656 - x6 * x687;
+    let x689 = x5 * x687;
+    let x690 = x3 * (x110 + x689);
+    let x691 = x89 - x151 * pr90
+        - x5 * (u3 * (x660 - x661 - x690 + x3 * x327) - u4 * x342);
+    let x692 = pr157 + x662 + x689;
+    let x693 = x79 * x149;
+    let x694 = if11
+        * (x665 - x669 - u3 * (x396 + x653 + x10 * x688) - x692 * pr67 + x7 * x691
+            + x693);
+    let x695 = if22 * (x669 - x693);
+    let x696 = x675 + u3 * (x376 - x474 - x13 * x688) - x692 * pr50 - x8 * x691;
+    let x697 = u3
+        * (x3 * (x5 * x688 - x6 * x340) + x5 * x341 - x6 * (x660 - x661 - x690));
+    let x698 = x342 * pr33;
+    let x699 = x149 * pr42;
+    let x700 = if11 * (x88 - x681 - x697 - x698 + x699);
+    let x701 = if22 * (x681 - x699);
+    let x702 = x2 * x102;
+    let x703 = x2 * x100;
+    let x704 = x2 * x148;
+    let pr102 = mc * x2;
+    let x705 = x5
+        * (x141 + x142 - x184 - x703 - x145 * pr63
+            - (x8.powi(2) * (ie22 + if22) + if11 * (x455 - 1.0)) * pr5)
+        + (x30.powi(2) + x49 * x51) * pr102
+        + me * (x2 * (x175.powi(2) + x171 * x177) - x171 * pr116)
+        + mf * (x2 * (x75.powi(2) + x70 * x179) - x70 * pr117)
+        - x6 * (x186 + if11 * (pr14 + x187) + x188 - x8 * (x140 + pr51) + x702 + x704);
+    let pr191 = x2 * x145;
+    let x706 = mc * (x49 * pr38 + x51 * pr38) + me * (x171 * pr21 + x165 * x175)
+        + mf * (x70 * pr20 + x75 * x168) - x8 * (pr191 - x7 * x190 * pr5);
+    let x707 = x5 * x75;
+    let x708 = x6 * x70;
+    let x709 = x6 * x168;
+    let pr35 = x6 * x31;
+    let x710 = x2 * (x146 + x6 * x189)
         - me
-            * (x8 * (pr6 * pr114 - x166 * pr28 - x3 * (x176 * pr27 + x172 * pr28))
-                + x172 * pr102)
-        - (x8 * (x77 * pr6 - x695 - x3 * (x693 + x694)) + x72 * pr53) * pr4;
-    let x697 = if22 * (u8d + x127 + x331 - x332 - x333);
-    let pr56 = x3 * x341;
-    let x698 = x40 * pr56 * ir0;
-    let x699 = x176 * x549;
-    let x700 = ie11 * x316;
-    let x701 = ie22 * x303;
-    let x702 = x108.powi(2);
-    let x703 = ie22 * (x109.powi(2) - x702);
-    let x704 = ie31 * x316;
-    let x705 = 2.0 * u7 + x79 + pr26;
-    let pr109 = x7 * x8;
-    let pr190 = x7 * pr16;
-    let pr144 = u8 * pr10;
-    let x706 = if11
-        * (x127 + u4 * (x6 * (x8 * x337 + u8 * pr109) - u8 * pr190 - x7 * x327)
-            + u3 * (x313 - x314 + x330 + x5 * (x8 * x152 - x7 * x404) - x10 * pr144)
-            - x705 * pr136 - x108 * x110);
-    let x707 = u4
-        * (x6 * (u8 * x8.powi(2) - x7 * x337) + u8 * x6 * x7.powi(2) - x8 * x327);
-    let x708 = u3 * (x291 - x292 + x326 + x13 * pr144 - x5 * (x7 * x152 + x8 * x404));
-    let x709 = x705 * pr85;
-    let x710 = x126 - x707 - x708 - x709;
-    let x711 = x109 * x150;
-    let x712 = if22 * (x702 - x711);
-    let pr184 = x5.powi(2) * pr45;
-    let x713 = if11
-        * (x702 - u3 * (x6 * x404 - u8 * pr184) - u8 * pr133 + u8 * pr85 - x711);
-    let x714 = x176 * pr8;
-    let pr181 = x5 * x8.powi(2);
-    let x715 = x32.powi(2) * pr181;
-    let x716 = x141 + pr44 - ie11 * x14 - if11 * x14;
-    let x717 = x139 + pr98 + if11 * x11 - ie22 * x11 - if22 * x11;
-    let pr70 = x6 * pr2;
-    let pr68 = x3 * pr0;
-    let x718 = x14 * pr97 - x5 * (x7 * x716 + x8 * x717)
-        - me * (x2 * (x178 * pr30 + x176 * pr70) + x3 * (x714 - x715))
-        - (x628 - x8 * (d3 * pr68 - x2 * (x191 + x5 * x180))) * pr4;
-    let x719 = 2.0 * x18 + 2.0 * x76;
-    let x720 = x7 * x717 - me * (x172 * x373 + x166 * pr70 + 2.0 * (pr19 * pr30))
-        - (x8 * (x695 + x719 * pr6) + x13 * x72) * pr4 - x8 * x716;
-    let pr188 = x7 * x77;
-    let x721 = ie31 * x14
+            * (x8 * (pr8 * pr130 - x165 * pr35 - x3 * (x175 * pr34 + x171 * pr35))
+                + x171 * pr112)
+        - (x8 * (x75 * pr8 - x709 - x3 * (x707 + x708)) + x70 * pr63) * pr4;
+    let x711 = if22 * (u8d + x126 + x336 - x337 - x338);
+    let x712 = x233 * pr65 * ir0;
+    let x713 = x512 * pr52;
+    let x714 = x512 * pr41;
+    let x715 = x175 * x561;
+    let x716 = ie11 * x321;
+    let x717 = ie22 * x308;
+    let x718 = x107.powi(2);
+    let x719 = ie22 * (x108.powi(2) - x718);
+    let x720 = ie31 * x321;
+    let x721 = 2.0 * u7 + x78 + pr33;
+    let pr121 = x7 * x8;
+    let pr213 = x7 * pr17;
+    let pr159 = u8 * pr12;
+    let x722 = if11
+        * (x126 + u4 * (x6 * (x8 * x342 + u8 * pr121) - u8 * pr213 - x7 * x332)
+            + u3 * (x318 - x319 + x335 + x5 * (x8 * x151 - x7 * x408) - x10 * pr159)
+            - x721 * pr151 - x107 * x109);
+    let x723 = u4
+        * (x6 * (u8 * x8.powi(2) - x7 * x342) + u8 * x6 * x7.powi(2) - x8 * x332);
+    let x724 = u3 * (x296 - x297 + x331 + x13 * pr159 - x5 * (x7 * x151 + x8 * x408));
+    let x725 = x721 * pr97;
+    let x726 = x125 - x723 - x724 - x725;
+    let x727 = x108 * x149;
+    let x728 = if22 * (x718 - x727);
+    let pr208 = x5.powi(2) * pr54;
+    let x729 = if11
+        * (x718 - u3 * (x6 * x408 - u8 * pr208) - u8 * pr148 + u8 * pr97 - x727);
+    let x730 = x175 * pr9;
+    let pr204 = x5 * x8.powi(2);
+    let x731 = x31.powi(2) * pr204;
+    let x732 = x140 + pr51 - ie11 * x14 - if11 * x14;
+    let x733 = x138 + pr109 + if11 * x11 - ie22 * x11 - if22 * x11;
+    let pr77 = x6 * pr1;
+    let x734 = x14 * pr108 - x5 * (x7 * x732 + x8 * x733)
+        - me * (x2 * (x177 * pr29 + x175 * pr77) + x3 * (x730 - x731))
+        - (x640 - x8 * (d3 * x3 * pr0 - x2 * (x191 + x5 * x179))) * pr4;
+    let x735 = 2.0 * x17 + 2.0 * x74;
+    let x736 = x7 * x733 - me * (x171 * x378 + x165 * pr77 + 2.0 * (pr21 * pr29))
+        - (x8 * (x709 + x735 * pr8) + x13 * x70) * pr4 - x8 * x732;
+    let pr211 = x7 * x75;
+    let x737 = ie31 * x14
         + me
-            * (x7 * (x166 * pr27 - pr11 * pr114 - x32.powi(2) * pr13)
-                + x8 * (x373 * pr27 - x32 * pr55 + x32.powi(2) * pr0 * pr11))
-        - (x77 * pr34 + pr11 * pr188 - x169 * pr10) * pr4;
-    let x722 = x400 - x401 - x703 - x704 + x712 - x713;
-    let pr204 = x339 * pr0;
-    let x723 = -(pr204 * ir0 + x13 * x341 * ir0);
-    let x724 = x357 + x358 - 3.0 * x462
+            * (x7 * (x165 * pr34 - pr13 * pr130 - x31.powi(2) * pr196)
+                + x8 * (x378 * pr34 - x31 * pr64 + x31.powi(2) * pr0 * pr13))
+        - (x8 * pr53 + pr13 * pr211 - x168 * pr12) * pr4;
+    let x738 = x404 - x405 - x719 - x720 + x728 - x729;
+    let x739 = x524 * pr52;
+    let pr18 = x13 * x233;
+    let x740 = pr18 * pr205 * ir0;
+    let x741 = x524 * pr41;
+    let x742 = x363 + x364 - 3.0 * x463
         - 3.0 * (x13.powi(2) * x14.powi(3) * ir0.powi(5));
-    let x725 = x14.powi(4) * ir0.powi(3);
-    let x726 = if22 * x620;
-    let x727 = x13.powi(3) * pr1 * ir0.powi(3) - 2.0 * (pr14 * ir0);
-    let x728 = x2
-        * (3.0 * (pr29 * ir0.powi(3)) + 3.0 * (x13 * x14.powi(3) * ir0.powi(5)))
-        - x3 * x349;
-    let x729 = x8 * (x407 - x408 + x72 * pr4 - x190 * pr24) + pr2 * pr92;
-    let x730 = x5 * x189 - x409 + me * (x714 + x715) + (pr188 + d3 * pr181) * pr4;
-    let x731 = if22 * x682;
-    let pr12 = rf * x40;
-    let pr58 = x13.powi(2) * pr12;
-    let pr210 = x728 * pr0;
-    let x732 = pr58 * pr210 * ir0;
-    let pr101 = x2 * x177;
-    let x733 = u2d * pr101;
-    let x734 = lam_1
-        * (x73
+    let x743 = x14.powi(4) * ir0.powi(3);
+    let x744 = if22 * x632;
+    let x745 = x495 - x496;
+    let x746 = x13.powi(3) * pr2 * ir0.powi(3) - 2.0 * (pr22 * ir0);
+    let x747 = x2
+        * (3.0 * (pr36 * ir0.powi(3)) + 3.0 * (x13 * x14.powi(3) * ir0.powi(5)))
+        - x3 * x354;
+    let x748 = x8 * (x411 - x412 + x70 * pr4 - x190 * pr27) + pr1 * pr103;
+    let x749 = x5 * x189 - x413 + me * (x730 + x731) + (pr211 + d3 * pr204) * pr4;
+    let x750 = if22 * x696;
+    let pr231 = x233 * x747;
+    let pr241 = pr6 * pr231;
+    let x751 = x13.powi(2) * pr241 * ir0;
+    let pr75 = x2 * x176;
+    let x752 = u2d * pr75;
+    let x753 = lam_1
+        * (x71
             + x5
-                * (x470
+                * (x471
                     - (x2
-                        * (2.0 * x37 + 5.0 * x344 - x13 * ir0.powi(3)
-                            - 3.0 * (pr113 * ir0.powi(5))
-                            + 3.0 * (x13 * x14.powi(4) * ir0.powi(5))) + x3 * x359)
-                        * pr31));
-    let x735 = x475 + x476 + 3.0 * x477 + 3.0 * (x14.powi(3) * pr47 * ir0.powi(5));
-    let x736 = x5
-        * (me * x8.powi(2) * x32.powi(2) - x7.powi(2) * x190
+                        * (2.0 * x36 + 5.0 * x349 - x13 * ir0.powi(3)
+                            - 3.0 * (pr126 * ir0.powi(5))
+                            + 3.0 * (x13 * x14.powi(4) * ir0.powi(5))) + x3 * x365)
+                        * pr25));
+    let x754 = x475 + x476 + 3.0 * x477 + 3.0 * (x14.powi(3) * pr55 * ir0.powi(5));
+    let x755 = x5
+        * (me * x8.powi(2) * x31.powi(2) - x7.powi(2) * x190
             - x8.powi(2) * (ie11 - ie22 + if11 - if22 - d3.powi(2) * mf))
-        + x7 * (x145 + pr97 - x77 * pr4) - pr8 * pr93;
-    let x737 = ie31 * pr0 + me * (x178 * pr2 - x32.powi(2) * pr190)
-        + (rr - x23 - d3 * pr24 + x71) * pr72;
-    let x738 = if22 * x710;
-    let pr146 = d3 * g;
-    let x739 = x13 * pr146;
-    let pr20 = x13 * x40;
-    let x740 = 2.0 * (x10 * pr20 * ir0) + x13.powi(2) * pr41 * ir0.powi(3);
-    let x741 = u2d * x533;
-    let x742 = lam_1
-        * (x74
+        + x7 * (x144 + pr108 - x75 * pr4) - pr9 * pr104;
+    let x756 = ie31 * pr0 + me * (x177 * pr1 - x31.powi(2) * pr213)
+        + (rr - x22 - d3 * pr27 + x69) * pr80;
+    let x757 = if22 * x726;
+    let x758 = 2.0 * (x10 * pr18 * ir0) + x11 * pr56 * ir0.powi(3)
+        + x13.powi(2) * pr49 * ir0;
+    let x759 = u2d * x545;
+    let x760 = lam_1
+        * (x72
             + rf
-                * (2.0 * x478 + 2.0 * x479 + 5.0 * x480 - pr193 * ir0.powi(3)
-                    - pr47 * ir0.powi(3) - 3.0 * (pr198 * ir0.powi(5))
+                * (2.0 * x479 + 2.0 * x480 + 5.0 * x481 - pr215 * ir0.powi(3)
+                    - pr55 * ir0.powi(3) - 3.0 * (pr220 * ir0.powi(5))
                     + x10 * x14.powi(3) * ir0.powi(3)
-                    + 3.0 * (x14.powi(4) * pr47 * ir0.powi(5))));
-    let x743 = x574 + x575 + x576 + pr94;
-    let pr22 = rf * x349;
-    let x744 = d2 + x8.powi(2) * pr5 * pr22;
-    let x745 = x6 * x744;
-    let pr69 = x5.powi(2) * pr34;
-    let x746 = (3.0 * x356 + 3.0 * (x14.powi(3) * ir0.powi(5))) * pr69 - x6 * x349;
-    let pr38 = x11 * x14;
-    let x747 = x474
-        - x8 * (3.0 * (pr38 * ir0.powi(3)) + 3.0 * (x11 * x14.powi(3) * ir0.powi(5)));
-    let x748 = ie31 * x7 - me * x7 * (x172 * pr27 + x176 * pr28)
-        - x7 * (x5 * x72 + x191) * pr4;
-    let x749 = lam_1
+                    + 3.0 * (x14.powi(4) * pr55 * ir0.powi(5))));
+    let x761 = x586 + x587 + x588 + pr105;
+    let pr69 = rf * pr5;
+    let x762 = d2 + x8.powi(2) * x354 * pr69;
+    let x763 = x6 * x762;
+    let pr114 = x2 * pr39;
+    let x764 = (3.0 * x362 + 3.0 * (x14.powi(3) * ir0.powi(5))) * pr114 - x6 * x354;
+    let pr43 = x11 * x14;
+    let x765 = pr212
+        - x8 * (3.0 * (pr43 * ir0.powi(3)) + 3.0 * (x11 * x14.powi(3) * ir0.powi(5)));
+    let x766 = ie31 * x7 - me * x7 * (x171 * pr34 + x175 * pr35)
+        - x7 * (x5 * x70 + x191) * pr4;
+    let x767 = lam_1
         * (pr7
             + rf
                 * (x8
-                    * (2.0 * x350 + 5.0 * x351 - x11 * ir0.powi(3)
-                        - 3.0 * (pr194 * ir0.powi(5))
-                        + 3.0 * (x11 * x14.powi(4) * ir0.powi(5))) + x7 * x359)) * pr5;
-    let pr42 = pr13 * pr22;
-    let pr175 = x2 * pr22;
-    let x750 = -(x13 * pr56 * ir0 - x13.powi(2) * pr42 * ir0
-        - (x161 * ir0 + pr57 * pr175 * ir0) * pr0);
-    let x751 = x128 + x129 + if11 * x108 - pr160 - pr96;
-    let x752 = pr158 + x158 - x457;
-    let x753 = x357 + x358 - 3.0 * (x11.powi(2) * x14 * ir0.powi(3))
+                    * (2.0 * x356 + 5.0 * x357 - x11 * ir0.powi(3)
+                        - 3.0 * (pr216 * ir0.powi(5))
+                        + 3.0 * (x11 * x14.powi(4) * ir0.powi(5))) + x7 * x365)) * pr5;
+    let x768 = -(x3 * pr184);
+    let x769 = x127 + x128 + if11 * x107 - pr177 - pr107;
+    let x770 = pr175 + x157 - x459;
+    let x771 = x363 + x364 - 3.0 * (x11.powi(2) * x14 * ir0.powi(3))
         - 3.0 * (x11.powi(2) * x14.powi(3) * ir0.powi(5));
-    let pr108 = x5.powi(2) * x8;
-    let pr205 = x355 * pr108;
-    let x754 = -(x13 * x354 * ir0 - pr205 * ir0);
-    let x755 = 2.0 * x29 + 2.0 * x30;
-    let x756 = 2.0 * x53 - x364 + x365 + x755 * pr50 + 2.0 * (x54 * pr25);
-    let x757 = x18 + x33 + x55 + x65 + x76 + x175;
-    let x758 = x201 + x211 + x212 - x364 + x365 + u3 * x757 + x2 * (x204 + u4 * x164)
-        - x3 * (pr134 - x206 - x207 - u5 * (x17 + x65));
-    let x759 = 2.0 * x18 + x76;
-    let x760 = 2.0 * (pr11 * pr135) + x220 + x225 - x364 + x365
-        + x5 * (u3 * x70 + x3 * (u5 * d1 + u5 * x70) - d2 * pr25) + u3 * x759
-        - u4 * (pr105 - x2 * x163);
-    let x761 = pr168 - x2 * (2.0 * rr - x50 + x51);
-    let x762 = x21 + x35 + x58 - pr172 + pr104 - x369;
-    let x763 = x21 + pr105 - pr173 - x369;
-    let pr138 = u5 * x755;
-    let x764 = 2.0 * x458 + pr138;
-    let x765 = 2.0 * x209 - u5 * (2.0 * d2 + 2.0 * l4);
-    let x766 = 2.0 * x207 + u3 * (pr18 + pr19 + x537) - x6 * x765;
-    let x767 = 2.0 * x221 + x6 * x412 + 2.0 * x459;
-    let x768 = 2.0 * d3 + 2.0 * l3;
-    let pr139 = u5 * x768;
-    let x769 = 2.0 * x413 + u3 * (x13 * x32 + x74 + x372) - pr16 * pr139;
-    let x770 = 2.0 * pr124 + 2.0 * x441 - 2.0 * x442;
-    let x771 = u5 * (2.0 * x50 - 2.0 * x51);
-    let pr67 = x3 * x54;
-    let x772 = x43 + x44 - u3 * (pr145 + pr67 - x231) + x771;
-    let x773 = x43 + x44 - 2.0 * x247
-        - u3 * (2.0 * x20 - x34 + 2.0 * x57 + x165 + x3 * x163)
+    let x772 = 2.0 * x28 + 2.0 * x29;
+    let x773 = 2.0 * x50 - x370 + x371 + x772 * pr59 + 2.0 * (x51 * pr32);
+    let x774 = x17 + x32 + x53 + x63 + x74 + x174;
+    let x775 = x201 + x211 + x212 - x370 + x371 + u3 * x774 + x2 * (x204 + u4 * x163)
+        - x3 * (pr149 - x206 - x207 - u5 * (x16 + x63));
+    let x776 = 2.0 * x17 + x74;
+    let x777 = 2.0 * (pr13 * pr150) + x220 + x225 - x370 + x371
+        + x5 * (u3 * x68 + x3 * (u5 * d1 + u5 * x68) - d2 * pr32) + u3 * x776
+        - u4 * (pr117 - x2 * x162);
+    let x778 = pr188 - x2 * (2.0 * rr - x47 + x48);
+    let x779 = x20 + x34 + x56 - pr192 + pr116 - x375;
+    let x780 = x20 + pr117 - pr193 - x375;
+    let pr153 = u5 * x772;
+    let x781 = 2.0 * x460 + pr153;
+    let x782 = 2.0 * x209 - u5 * (2.0 * d2 + 2.0 * l4);
+    let x783 = 2.0 * x207 + u3 * (pr20 + pr21 + x549) - x6 * x782;
+    let x784 = 2.0 * x221 + x6 * x415 + 2.0 * x461;
+    let x785 = 2.0 * d3 + 2.0 * l3;
+    let x786 = 2.0 * x416 + u3 * (x13 * x31 + x72 + x377) - x785 * pr155;
+    let x787 = 2.0 * pr139 + 2.0 * x444 - 2.0 * pr155;
+    let x788 = u5 * (2.0 * x47 - 2.0 * x48);
+    let pr76 = x3 * x51;
+    let x789 = x40 + x41 - u3 * (pr161 + pr76 - x236) + x788;
+    let x790 = x40 + x41 - 2.0 * x252
+        - u3 * (2.0 * x19 - x33 + 2.0 * x55 + x164 + x3 * x162)
         + x5 * (2.0 * x205 - 2.0 * x209 + d2 * pr3);
-    let x774 = x43 + x44 - 2.0 * x45 - x263 - u3 * (2.0 * x20 + 2.0 * x168)
-        + u5 * (2.0 * x23 - x71);
-    let x775 = 2.0 * rr - 2.0 * x50 + 2.0 * x51;
-    let x776 = 2.0 * pr134 - 2.0 * x207 - x6 * (2.0 * x205 - 2.0 * x209);
-    let x777 = 2.0 * pr51 + u4 * (2.0 * rr - x23 - x59 + x60 - x64 + x71 + x171);
-    let x778 = 2.0 * u4 + 2.0 * pr142;
-    let x779 = x221 - x778 * pr7 + u5 * x759;
-    let x780 = 2.0 * x68 + u4 * (2.0 * rr - 2.0 * x23 + 2.0 * x71);
-    let x781 = 2.0 * (x52 * pr3) + x771;
-    let x782 = x23 + x59 - x60 + x64 - x71 - x171;
-    let x783 = u4 * x757 + x782 * pr17;
-    let x784 = 2.0 * x247 - x782 * pr3 + x5 * x765;
-    let x785 = 2.0 * x23 - 2.0 * x71;
-    let x786 = u4 * x719 + x785 * pr17;
-    let x787 = 2.0 * x263 - x5 * x412 - x785 * pr3;
-    let x788 = x8 * (2.0 * pr61 + x768 * pr26) + u3 * x768 * pr13;
-    let x789 = x7 * (u4 * x768 + 2.0 * (u7 * pr28)) + x768 * pr0 * pr3 + pr0 * pr139;
-    let x790 = 2.0 * u7 + 2.0 * x79 + 2.0 * pr26;
-    let x791 = (2.0 * u5 + 2.0 * pr3) * pr0 + x7 * x778;
-    let x792 = x416 - x5 * x275;
-    let x793 = x417 + x6 * x275;
-    let x794 = x3 * x81;
-    let x795 = ic11 * x792;
-    let x796 = ic31 * x793;
-    let x797 = x183 * pr100;
-    let x798 = ic22 * (x82 * pr5 + x794);
-    let x799 = x185 * pr170;
-    let x800 = x183 * pr169;
-    let x801 = x3 * x80;
-    let x802 = x104 * pr5;
-    let x803 = id11 * (x416 + x794 - x5 * x288 + x802);
-    let x804 = id22 * (x794 + x802);
-    let x805 = x104 * pr9;
-    let x806 = pr9 + x187 - pr191;
-    let x807 = (x3 - x419 - pr186) * pr26;
-    let pr167 = x2 * x5.powi(2);
-    let pr73 = x10 * x11;
-    let x808 = u3 * (pr29 - x3 * pr167 + pr73);
-    let x809 = u7 * x3;
-    let x810 = x807 + x809 - x5 * (x112 + x113 - x114 + x808);
-    let x811 = u7 * pr9 + u4 * (x2 - pr167 + x6 * x420);
-    let x812 = x8 * x811;
-    let pr118 = x806 * pr15;
-    let x813 = x10 * pr118;
-    let x814 = x300 - x363 + x7 * x810 + x812 + x813;
-    let x815 = u4 * (x419 + pr186);
-    let x816 = x421 + x5 * (x3 * (u4 + x111 + x294 + pr118) - x815)
-        + x6 * (x112 + x113 - x114 + pr49 + x808);
-    let x817 = x14 * x110;
-    let x818 = ie11 * x814;
-    let x819 = ie31 * x816;
-    let x820 = ie22 * (x817 + x109 * pr5);
-    let x821 = x7 * x811;
-    let x822 = x13 * pr118;
-    let x823 = ie22 * (x315 + x362 + x821 + x822 - x8 * x810);
-    let x824 = x14 * x108;
-    let x825 = ie22 * (x11 * x109 + x824);
-    let x826 = ie31 * x814;
-    let x827 = ie33 * x816;
-    let x828 = x807 + x809 - x5 * (x112 - x114 + x151 + x808);
-    let x829 = x150 * pr5;
-    let x830 = if11 * (x326 - x363 + x812 + x813 + x817 + x7 * x828 + x829);
-    let x831 = if22 * (x817 + x829);
-    let x832 = x330 + x362 + x821 + x822 - x8 * x828;
-    let x833 = x11 * x150;
-    let x834 = if11
-        * (x421 + x824 + x6 * (x112 - x114 + x151 + pr49 + x808)
-            - x5 * (x815 - x3 * (u4 + x111 + x321 + pr118)) + x833);
-    let x835 = if22 * (x824 + x833);
-    let x836 = x3 * x93 + x428 + x429 - ic31 * x792 + ic33 * x793 + x185 * pr100
-        + ic22 * (x82 * pr9 + x801) + id11 * (x417 - x801 + x6 * x288 - x805)
-        + id22 * (x801 + x805) - x825 - x826 + x827 + x834 - x835;
-    let x837 = u5 - pr3;
-    let x838 = x837 * pr153;
-    let x839 = x837 * pr155;
-    let x840 = u5 + u6 - pr3;
-    let x841 = id11 * (x6 * x104 - x6 * x840);
-    let x842 = u3 * (2.0 * pr34 + 2.0 * x9 + x5.powi(2) * x7 * x587);
-    let x843 = x121 * pr24 - x842 + x8 * x297;
-    let x844 = u3 * (2.0 * pr6 - x6 * pr183);
-    let x845 = x5 * x121 - x844;
-    let x846 = x110 * pr0;
-    let x847 = ie11 * x843;
-    let x848 = ie31 * x845;
-    let x849 = ie22 * (x6 * x109 - x846);
-    let x850 = u3 * (2.0 * pr53 - 2.0 * x12 - x587 * pr108);
-    let x851 = ie22 * (x121 * pr16 + x850 - x7 * x297);
-    let x852 = ie31 * x843;
-    let x853 = ie33 * x845;
-    let x854 = x6 * x150;
-    let x855 = if22 * (x846 - x854);
-    let x856 = if11 * (x155 * pr24 - x842 + x846 + x8 * x324 - x854);
-    let x857 = x155 * pr16 + x850 - x7 * x324;
-    let x858 = if11 * (x5 * x155 - x844);
-    let x859 = x82 * x101 - x5 * pr63 - x5 * pr64 + x447 + x837 * pr156 - x837 * pr154
-        + id11 * (x5 * x104 - x5 * x840) - x5 * (x8 * x130 - ie22 * (x119 - x120)) + x852
-        - x853 + x5 * (if22 * x406 - if11 * x406) - x858;
-    let x860 = x2 + x450 + x451;
-    let x861 = u7 + x79 - pr26 - x860 * pr15;
-    let x862 = x860 * pr78;
-    let pr110 = x7 * x861;
-    let x863 = ie11 * pr110;
-    let x864 = x7 * (pr159 + x131 - ie22 * x110);
-    let x865 = ie31 * (2.0 * pr48 - x123 + 2.0 * x124 - x862);
-    let pr71 = x8 * x861;
-    let x866 = ie22 * pr71;
-    let x867 = x8 * (2.0 * pr159 + x131 - ie11 * x110);
-    let x868 = ie31 * pr110;
-    let x869 = ie33 * (2.0 * pr48 - x123 + x124 - x862);
-    let x870 = if11 * (x7 * x110 + pr110);
-    let x871 = 2.0 * x91 - x92 + x382 + ic22 * x80 + id22 * x80 + x7 * x130 + x8 * pr95
-        - x868 - x869 - ie22 * (x123 + x124) - if11 * (2.0 * pr48 - 2.0 * x123 - x862)
-        - if22 * (x123 + x156);
-    let x872 = u3 * (x6 * x10 + pr184);
-    let x873 = ie11 * (pr133 - pr85 - x872);
-    let x874 = u3 * (x5.powi(2) * pr66 - x6 * x13);
-    let x875 = x107 + pr136 + x874;
-    let x876 = ie22 * x875;
-    let x877 = pr125 - x872;
-    let x878 = if11 * (pr125 - 2.0 * pr133 + 2.0 * pr85 + x872);
-    let x879 = pr65 - if11 * (x79 - pr206);
-    let x880 = pr160 - if11 * (x106 - x874);
-    let x881 = x422 + x423 + x818 - x819 - x820 + x830 - x831;
-    let x882 = if22 * x832;
-    let x883 = x424 + x425 - x426 - x427 + x823 + x882;
-    let x884 = x439 - x440 - x847 + x848 - x849 + x855 - x856;
-    let x885 = if22 * x857;
-    let x886 = x443 + x444 - x445 - x446 + x851 + x885;
-    let x887 = x454 - x863 - x864 - x865 - x870;
-    let pr162 = if22 * pr71;
-    let x888 = x866 + x867 + pr162;
-    let x889 = pr158 + x158 - x455 + x873 - x878;
-    let pr161 = if22 * x875;
-    let x890 = x128 + 2.0 * x129 - x456 - x876 - pr161;
+    let x791 = x40 + x41 - 2.0 * x42 - x268 - u3 * (2.0 * x19 + 2.0 * x167)
+        + u5 * (2.0 * x22 - x69);
+    let x792 = 2.0 * rr - 2.0 * x47 + 2.0 * x48;
+    let x793 = 2.0 * pr149 - 2.0 * x207 - x6 * (2.0 * x205 - 2.0 * x209);
+    let x794 = 2.0 * pr60 + u4 * (2.0 * rr - x22 - x57 + x58 - x62 + x69 + x170);
+    let x795 = 2.0 * u4 + 2.0 * pr157;
+    let x796 = x221 - x795 * pr7 + u5 * x776;
+    let x797 = 2.0 * x66 + u4 * (2.0 * rr - 2.0 * x22 + 2.0 * x69);
+    let x798 = 2.0 * (x49 * pr3) + x788;
+    let x799 = x22 + x57 - x58 + x62 - x69 - x170;
+    let x800 = u4 * x774 + x799 * pr15;
+    let x801 = 2.0 * x252 - x799 * pr3 + x5 * x782;
+    let x802 = 2.0 * x22 - 2.0 * x69;
+    let x803 = u4 * x735 + x802 * pr15;
+    let x804 = 2.0 * x268 - x5 * x415 - x802 * pr3;
+    let pr132 = x785 * pr0;
+    let x805 = x8 * (2.0 * pr68 + x785 * pr33) + pr15 * pr132;
+    let x806 = x7 * (u4 * x785 + 2.0 * (u7 * pr35)) + pr3 * pr132 + u5 * pr132;
+    let x807 = 2.0 * u7 + 2.0 * x78 + 2.0 * pr33;
+    let x808 = (2.0 * u5 + 2.0 * pr3) * pr0 + x7 * x795;
+    let x809 = x419 - x5 * x280;
+    let x810 = x420 + x6 * x280;
+    let x811 = x3 * x80;
+    let x812 = ic11 * x809;
+    let x813 = ic31 * x810;
+    let x814 = x183 * pr111;
+    let x815 = ic22 * (x81 * pr5 + x811);
+    let x816 = x185 * pr190;
+    let x817 = x183 * pr189;
+    let x818 = x3 * x79;
+    let x819 = x103 * pr5;
+    let x820 = id11 * (x419 + x811 - x5 * x293 + x819);
+    let x821 = id22 * (x811 + x819);
+    let x822 = x103 * pr14;
+    let x823 = pr14 + x187 - pr214;
+    let x824 = (x3 - x422 - pr210) * pr33;
+    let pr187 = x2 * x5.powi(2);
+    let pr81 = x10 * x11;
+    let x825 = u3 * (pr36 - x3 * pr187 + pr81);
+    let x826 = u7 * x3;
+    let x827 = x824 + x826 - x5 * (x111 + x112 - x113 + x825);
+    let x828 = u7 * pr14 + u4 * (x2 - pr187 + x6 * x423);
+    let x829 = x8 * x828;
+    let pr133 = x823 * pr16;
+    let x830 = x10 * pr133;
+    let x831 = x305 - x369 + x7 * x827 + x829 + x830;
+    let x832 = u4 * (x422 + pr210);
+    let x833 = x424 + x5 * (x3 * (u4 + x110 + x299 + pr133) - x832)
+        + x6 * (x111 + x112 - x113 + pr58 + x825);
+    let x834 = x14 * x109;
+    let x835 = ie11 * x831;
+    let x836 = ie31 * x833;
+    let x837 = ie22 * (x834 + x108 * pr5);
+    let x838 = x7 * x828;
+    let x839 = x13 * pr133;
+    let x840 = ie22 * (x320 + x368 + x838 + x839 - x8 * x827);
+    let x841 = x14 * x107;
+    let x842 = ie22 * (x11 * x108 + x841);
+    let x843 = ie31 * x831;
+    let x844 = ie33 * x833;
+    let x845 = x824 + x826 - x5 * (x111 - x113 + x150 + x825);
+    let x846 = x149 * pr5;
+    let x847 = if11 * (x331 - x369 + x829 + x830 + x834 + x7 * x845 + x846);
+    let x848 = if22 * (x834 + x846);
+    let x849 = x335 + x368 + x838 + x839 - x8 * x845;
+    let x850 = x11 * x149;
+    let x851 = if11
+        * (x424 + x841 + x6 * (x111 - x113 + x150 + pr58 + x825)
+            - x5 * (x832 - x3 * (u4 + x110 + x326 + pr133)) + x850);
+    let x852 = if22 * (x841 + x850);
+    let x853 = x3 * x92 + x431 + x432 - ic31 * x809 + ic33 * x810 + x185 * pr111
+        + ic22 * (x81 * pr14 + x818) + id11 * (x420 - x818 + x6 * x293 - x822)
+        + id22 * (x818 + x822) - x842 - x843 + x844 + x851 - x852;
+    let x854 = u5 - pr3;
+    let x855 = x854 * pr170;
+    let x856 = x854 * pr172;
+    let x857 = u5 + u6 - pr3;
+    let x858 = id11 * (x6 * x103 - x6 * x857);
+    let x859 = u3 * (2.0 * pr110 + 2.0 * x9 + x5.powi(2) * x7 * x599);
+    let x860 = x120 * pr27 - x859 + x8 * x302;
+    let x861 = u3 * (2.0 * pr8 - x6 * pr207);
+    let x862 = x5 * x120 - x861;
+    let x863 = x109 * pr0;
+    let x864 = ie11 * x860;
+    let x865 = ie31 * x862;
+    let x866 = ie22 * (x6 * x108 - x863);
+    let x867 = u3 * (2.0 * pr63 - 2.0 * x12 - x599 * pr39);
+    let x868 = ie22 * (x120 * pr17 + x867 - x7 * x302);
+    let x869 = ie31 * x860;
+    let x870 = ie33 * x862;
+    let x871 = x6 * x149;
+    let x872 = if22 * (x863 - x871);
+    let x873 = if11 * (x154 * pr27 - x859 + x863 + x8 * x329 - x871);
+    let x874 = x154 * pr17 + x867 - x7 * x329;
+    let x875 = if11 * (x5 * x154 - x861);
+    let x876 = x81 * x100 - x5 * pr72 - x5 * pr73 + x449 + x854 * pr173 - x854 * pr171
+        + id11 * (x5 * x103 - x5 * x857) - x5 * (x8 * x129 - ie22 * (x118 - x119)) + x869
+        - x870 + x5 * (if22 * x410 - if11 * x410) - x875;
+    let x877 = x2 + x452 + x453;
+    let x878 = u7 + x78 - pr33 - x877 * pr16;
+    let x879 = x877 * pr90;
+    let pr122 = x7 * x878;
+    let x880 = ie11 * pr122;
+    let x881 = x7 * (pr176 + x130 - ie22 * x109);
+    let x882 = ie31 * (2.0 * pr57 - x122 + 2.0 * x123 - x879);
+    let pr79 = x8 * x878;
+    let x883 = ie22 * pr79;
+    let x884 = x8 * (2.0 * pr176 + x130 - ie11 * x109);
+    let x885 = ie31 * pr122;
+    let x886 = ie33 * (2.0 * pr57 - x122 + x123 - x879);
+    let x887 = if11 * (x7 * x109 + pr122);
+    let x888 = 2.0 * x90 - x91 + x386 + ic22 * x79 + id22 * x79 + x7 * x129 + x8 * pr106
+        - x885 - x886 - ie22 * (x122 + x123) - if11 * (2.0 * pr57 - 2.0 * x122 - x879)
+        - if22 * (x122 + x155);
+    let x889 = u3 * (x6 * x10 + pr208);
+    let x890 = ie11 * (pr148 - pr97 - x889);
+    let x891 = u3 * (x3 * pr39 - x6 * x13);
+    let x892 = x106 + pr151 + x891;
+    let x893 = ie22 * x892;
+    let x894 = pr140 - x889;
+    let x895 = if11 * (pr140 - 2.0 * pr148 + 2.0 * pr97 + x889);
+    let x896 = pr74 - if11 * (x78 - pr234);
+    let x897 = pr177 - if11 * (x105 - x891);
+    let x898 = x425 + x426 + x835 - x836 - x837 + x847 - x848;
+    let x899 = if22 * x849;
+    let x900 = x427 + x428 - x429 - x430 + x840 + x899;
+    let x901 = x442 - x443 - x864 + x865 - x866 + x872 - x873;
+    let x902 = if22 * x874;
+    let x903 = x445 + x446 - x447 - x448 + x868 + x902;
+    let x904 = x456 - x880 - x881 - x882 - x887;
+    let pr179 = if22 * pr79;
+    let x905 = x883 + x884 + pr179;
+    let x906 = pr175 + x157 - x457 + x890 - x895;
+    let pr178 = if22 * x892;
+    let x907 = x127 + 2.0 * x128 - x458 - x893 - pr178;
     *dq = [0.0; 96];
-    let pr77 = u3 * mf;
-    let pr119 = u3 * mc;
-    let pr59 = u3 * me;
+    let pr89 = u3 * mf;
+    let pr134 = u3 * mc;
+    let pr66 = u3 * me;
     // dR/dq[0][3]
-    dq[3] = 2.0 * (u4 * pr3 * pr23) + x491 * pr77 + x0 * x495 - u3d * x497 - x487 * pr119
-        - x490 * pr59 + x1 * x494;
-    let pr165 = x1 * x8;
-    let pr163 = x0 * x8;
-    let pr115 = u7d * x174;
+    dq[3] = 2.0 * (u4 * pr3 * pr26) + x494 * pr89 - x1 * x499 + x0 * x500 - u3d * x502
+        - x490 * pr134 - x493 * pr66;
+    let pr225 = u7d * x173;
     // dR/dq[0][4]
-    dq[4] = -(x508 * pr165 - x509 * pr163 + u5d * x177 + u3d * x510 - pr16 * pr115
-        + mc * x498 + me * x504 + mf * x506);
-    let pr185 = x6 * x520;
+    dq[4] = -(x1 * x515 - x0 * x516 + u5d * x176 + u3d * x518 - pr17 * pr225 + mc * x503
+        + me * x509 + mf * x511);
+    let pr209 = x6 * x530;
     // dR/dq[0][6]
-    dq[6] = -(u3d * x374 - me * x512 - mf * x515 - x1 * x518 - x0 * x519 - u5d * pr185
-        + pr10 * pr115);
+    dq[6] = -(u3d * x379 - me * x520 - mf * x523 - x1 * x528 - x0 * x529 - u5d * pr209
+        + pr12 * pr225);
+    let pr181 = g * x1;
+    let pr180 = g * x0;
     // dR/dq[0][10]
-    dq[10] = x371;
+    dq[10] = -(x531 * pr181 - x532 * pr180);
+    let pr62 = g * x176;
     // dR/dq[1][3]
-    dq[15] = -(mc * (x2 * (x239 - x240 + x521) + x3 * (2.0 * x235 + x523)) + x243 * pr103
-        + x1 * x495 + u4d * x347 - u5d * pr101 + u7d * x533
-        - me * (x2 * (x259 - x260 - x261 + x525) + x3 * (x255 + x256 + x527))
-        - mf * (x2 * (x270 - x271 - x272 + x529) + x3 * (x75 - x265 + x531))
-        - x0 * x494);
-    let pr179 = x3 * x173;
+    dq[15] = -(f_r * pr30 * pr62 * i0.powi(2)
+        + mc * (x2 * (x244 - x245 + x533) + x3 * (2.0 * x240 + x535)) + x248 * pr113
+        + x1 * x500 + x0 * x499 + u4d * x352 - u5d * pr75 + u7d * x545
+        - me * (x2 * (x264 - x265 - x266 + x537) + x3 * (x260 + x261 + x539))
+        - mf * (x2 * (x275 - x276 - x277 + x541) + x3 * (x73 - x270 + x543)));
+    let pr183 = g * f_r;
     // dR/dq[1][4]
-    dq[16] = mc * (x2 * x535 - x3 * x536) - me * (x2 * x539 + x3 * x540)
-        - mf * (x2 * x542 + x3 * x545) - x509 * pr165 - x508 * pr163 + u3d * x173
-        + u4d * pr101 + u5d * pr179 - pr68 * pr115;
-    let pr208 = x520 * pr6;
+    dq[16] = x512 * pr183 + mc * (x2 * x547 - x3 * x548) - me * (x2 * x551 + x3 * x552)
+        - mf * (x2 * x554 + x3 * x557) - x1 * x516 - x0 * x515 + u3d * x172 + u4d * pr75
+        + x3 * u5d * x172 - x3 * u7d * pr84;
+    let pr235 = x530 * pr8;
     // dR/dq[1][6]
-    dq[18] = -(me * (x2 * x548 - x3 * x549) + mf * (x2 * x553 - x3 * x556) + x1 * x519
-        - x0 * x518 + u3d * x162 + u4d * x533 + u5d * pr208 + u7d * x557);
+    dq[18] = -(x524 * pr183 + me * (x2 * x560 - x3 * x561) + mf * (x2 * x565 - x3 * x568)
+        + x1 * x529 - x0 * x528 + u3d * x161 + u4d * x545 + u5d * pr235 + u7d * x569);
     // dR/dq[1][8]
-    dq[20] = -1.0;
+    dq[20] = x235;
     // dR/dq[1][10]
-    dq[22] = x375;
-    let pr202 = x54 * pr3;
-    let pr128 = u3 * x166;
-    let pr116 = x345 * pr12;
-    let pr89 = rr.powi(2) * md;
-    let pr148 = me * x166;
-    let pr152 = mf * x169;
+    dq[22] = -(x532 * pr181 + x531 * pr180);
+    let pr223 = f_f * pr28;
+    let pr226 = x51 * pr3;
+    let pr143 = u3 * x165;
+    let pr100 = rr.powi(2) * md;
+    let pr165 = me * x165;
+    let pr169 = mf * x168;
     // dR/dq[2][3]
-    dq[27] = -((x339 * pr14 * ir0.powi(3) - x40 * x467 * ir0) * pr0
+    dq[27] = -(x5
+        * (x8
+            * (x344 * pr22 * ir0.powi(3) - x344 * pr242 * (ir0 * i0.powi(2))
+                - x233 * x468 * ir0)
+            - x3
+                * (x98 + x79 * pr72 + x79 * pr73 - x136 + x137 - x159 - x291 - x292
+                    - id11 * (x89 - u3 * (x286 + x6 * x294) + x295 * pr57 + x79 * x103)
+                    + x324 + x325 + x343) - x2 * x642)
+        + (g * (x643 - x644 - pr223 * (ir0 * i0)) + pr18 * ir0) * pr30
         + mc
-            * (x2 * (x31 * x241 - x31 * x522) + x3 * (x558 + x559) + x2 * x54 * x194
-                - x487 * pr202)
+            * (x2 * (x30 * x246 - x30 * x534) + x3 * (x570 + x571) + x2 * x51 * x194
+                - x490 * pr226)
         + me
-            * (x3 * (x560 - x561) - x219 * x496 - x490 * pr128
-                - x2 * (x176 * x262 - x176 * x526))
+            * (x3 * (x572 - x573) - x219 * x501 - x493 * pr143
+                - x2 * (x175 * x267 - x175 * x538))
         + mf
-            * (x491 * pr81 - x230 * x466 - x3 * (x562 + x563)
-                - x2 * (x77 * x273 - x77 * x530)) - x10 * x310
-        - x11 * (x600 + x601 - x602 + x603) - x13 * x318
-        + x14 * (x606 + x607 - x608 + x609) - x11 * (x617 + x618)
-        + x341 * pr74 * ir0.powi(3) + x13 * pr0 * pr116 * ir0 - x341 * pr1 * ir0
+            * (x494 * pr93 - x230 * x467 - x3 * (x574 + x575)
+                - x2 * (x75 * x278 - x75 * x542)) - x10 * x315
+        - x11 * (x612 + x613 - x614 + x615) - x13 * x323
+        + x14 * (x618 + x619 - x620 + x621) - x11 * (x629 + x630)
+        + x232 * pr56 * ir0.powi(3) - x232 * pr2 * ir0
         - u3d
-            * (x10 * x140 + x11 * x378 + 2.0 * (ie22 * pr29) + 2.0 * (if11 * pr73)
-                + 2.0 * (if22 * pr29)
+            * (x10 * x139 + x11 * x382 + 2.0 * (ie22 * pr36) + 2.0 * (if11 * pr81)
+                + 2.0 * (if22 * pr36)
                 + x2
                     * (x3
-                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr89
-                            - 2.0 * (if11 * x5.powi(2))) + x5 * x624 + x185 * pr11)
-                + x3 * (x185 * pr9 - x5 * (x142 + x143 - x184))
-                + 2.0 * (x3 * x54.powi(2) * pr91) - 2.0 * (x496 * pr148)
-                - 2.0 * (x466 * pr152)) + u4d * x626 - u5d * x627 - u7d * x629
-        + u1d * x497 + x10 * x329 + lam_3 * x467
-        - if22 * (x13 * x334 + x13 * u8d + x14 * x620)
+                        * (2.0 * ic22 - 2.0 * id11 + 2.0 * id22 + 2.0 * pr100
+                            - 2.0 * (if11 * x5.powi(2))) + x5 * x636 + x185 * pr13)
+                + x3 * (x185 * pr14 - x5 * (x141 + x142 - x184))
+                + 2.0 * (x3 * x51.powi(2) * pr102) - 2.0 * (x501 * pr165)
+                - 2.0 * (x467 * pr169)) + u4d * x638 - u5d * x639 - u7d * x641
+        + u1d * x502 + x10 * x334 + lam_3 * x468
+        - if22 * (x13 * x339 + x13 * u8d + x14 * x632)
         - x3
-            * (x5
-                * (x99 + x80 * pr63 + x80 * pr64 - x137 + x138 - x160 - x286 - x287
-                    - id11 * (x90 - u3 * (x281 + x6 * x289) + x290 * pr48 + x80 * x104)
-                    + x319 + x320 + x338)
-                + x6
-                    * (x98 - x81 * pr63 - x81 * pr64 + x283 + x284
-                        + id11
-                            * (x89 - x290 * pr26 + u3 * (x278 - x5 * x289) + x81 * x104))
-                - x577 * pr3 - x578 + x579 - (2.0 * (u4 * pr89) + pr94) * pr3)
+            * (x6
+                * (x97 - x80 * pr72 - x80 * pr73 + x288 + x289
+                    + id11 * (x88 - x295 * pr33 + u3 * (x283 - x5 * x294) + x80 * x103))
+                - x589 * pr3 - x590 + x591 - (2.0 * (u4 * pr100) + pr105) * pr3)
         - x2
-            * (x81 * x93 + x80 * x96 - ic22 * (x97 - x285)
-                - (x46 - x47 - 2.0 * (pr17 * pr132)) * pr23
-                - x6 * (x570 + x571 - x572 + x573 + x582 + x583)
-                + id22 * (u6d - x97 + x285) + x5 * x630));
+            * (x80 * x92 + x79 * x95 - ic22 * (x96 - x290)
+                - (x43 - x44 - 2.0 * (pr15 * pr147)) * pr26
+                - x6 * (x582 + x583 - x584 + x585 + x594 + x595)
+                + id22 * (u6d - x96 + x290)));
+    let pr232 = x344 * pr0;
     // dR/dq[2][4]
-    dq[28] = -(x3 * (x387 + x388 - x389 + x390)
+    dq[28] = -(x3 * (x391 + x392 - x393 + x394)
         - x2
             * (x6
-                * (x99 - x137 + x138 - x160 - 2.0 * x286 - x287 + x319 + x320 + x338
-                    + x384 + x637)
+                * (x98 - x136 + x137 - x159 - 2.0 * x291 - x292 + x324 + x325 + x343
+                    + x388 + x651)
                 - x5
-                    * (x98 + x283 + 2.0 * x284 + x346 - x391 - x638 - x668 - x669 + x670
-                        - x671 - x672 - x686 - x687
+                    * (x97 + x288 + 2.0 * x289 + x351 - x395 - x652 - x682 - x683 + x684
+                        - x685 - x686 - x700 - x701
                         - x8
-                            * (x135 - x136 + x317 + x697 - pr1 * pr204 * ir0.powi(3)
-                                - x341 * pr14 * ir0.powi(3))))
-        - x8 * (x339 * pr46 * ir0 - x5 * (x40 * x471 * ir0 - x698))
+                            * (x134 - x135 + x322 + x711 - pr2 * pr232 * ir0.powi(3)
+                                - x232 * pr22 * ir0.powi(3))))
+        - x8 * (x344 * pr47 * ir0 - x5 * (x344 * pr31 * ir0 + x233 * x472 * ir0 - x712))
+        - x713
         - mc
-            * (x2 * (x52 * x237 + x31 * x535) - x194 * pr35 + x498 * pr67
-                - x3 * (x631 + x632))
+            * (x2 * (x49 * x242 + x30 * x547) - x194 * pr38 + x503 * pr76
+                - x3 * (x645 + x646))
         + me
-            * (x2 * (x176 * x539 - x172 * x257) + x3 * (x633 - x634) + x219 * pr19
-                - x166 * x504)
+            * (x2 * (x175 * x551 - x171 * x262) + x3 * (x647 - x648) + x219 * pr21
+                - x165 * x509)
         + mf
-            * (x2 * (x72 * x268 + x77 * x542) + x3 * (x635 - x636) + x230 * pr18
-                - x169 * x506) - x11 * (x656 + x657 - x658 + x659 - x660)
-        + x14 * (x393 + x663 + x664 - x665 - x666) + x682 * pr44 - u2d * x173
+            * (x2 * (x70 * x273 + x75 * x554) + x3 * (x649 - x650) + x230 * pr20
+                - x168 * x511) - x11 * (x670 + x671 - x672 + x673 - x674)
+        + x14 * (x397 + x677 + x678 - x679 - x680) + x696 * pr51 + x232 * pr82 * ir0
+        - u2d * x172
         - u3d
-            * (mc * (2.0 * (x31 * x52) + 2.0 * (x3.powi(2) * x31 * x54))
-                + me * (2.0 * (x166 * pr19) + 2.0 * (x172 * x176))
-                + mf * (2.0 * (x72 * x77) + 2.0 * (x169 * pr18)) - x11 * pr171
+            * (mc * (2.0 * (x30 * x49) + 2.0 * (x3.powi(2) * x30 * x51))
+                + me * (2.0 * (x165 * pr21) + 2.0 * (x171 * x175))
+                + mf * (2.0 * (x70 * x75) + 2.0 * (x168 * pr20)) - x11 * pr191
                 - x2
                     * (x5
-                        * (x186 + x188 + x688 + x690 - x8 * (2.0 * x141 + 2.0 * pr44)
-                            + if11 * (2.0 * pr9 + 2.0 * x187))
-                        + x6 * (x142 + x143 - x184 - x689))) - u4d * x691 - u5d * x692
-        + u7d * x696 - lam_3 * x471 + u1d * x510 + x11 * (x680 + x681)
-        + (x23 - x71 - (x6 * x14 * ir0 - x349 * pr69) * pr31) * pr20 * ir0);
-    let pr207 = x461 * pr20;
+                        * (x186 + x188 + x702 + x704 - x8 * (2.0 * x140 + 2.0 * pr51)
+                            + if11 * (2.0 * pr14 + 2.0 * x187))
+                        + x6 * (x141 + x142 - x184 - x703))) - u4d * x705 - u5d * x706
+        + u7d * x710 - lam_3 * x472 + u1d * x518 + x11 * (x694 + x695)
+        + x470 * pr18 * ir0 + x714);
     // dR/dq[2][6]
-    dq[30] = -(u1d * x374
+    dq[30] = -(u1d * x379
         + x5
-            * (x2 * x722 + x8 * (x40 * x481 * ir0 - x339 * pr41 * ir0.powi(3))
-                + x339 * pr187 * ir0) + if22 * (x11 * x334 + x11 * u8d - x14 * x710)
+            * (x8 * (x233 * x482 * ir0 - x344 * pr124 * ir0.powi(3) - x344 * pr49 * ir0)
+                + x2 * x738 + x344 * pr78 * ir0)
+        + if22 * (x11 * x339 + x11 * u8d - x14 * x726) + x739
         + me
-            * (x2 * (x257 * pr30 + x176 * x548) + x219 * x373 + x166 * x512
-                - x3 * (x699 - x262 * pr30))
+            * (x2 * (x262 * pr29 + x175 * x560) + x219 * x378 + x165 * x520
+                - x3 * (x715 - x267 * pr29))
         + mf
-            * (d3 * ((x3 * x273 - x2 * x268) * pr0 + x13 * x230) + x553 * pr54
-                - x556 * pr18 + x169 * x515) - x14 * x310
-        + x11 * (x136 - x396 - x397 - x700) + x11 * x318
-        + x14 * (x133 - x398 + x399 - x701) - x341 * pr111 * ir0
-        - x341 * pr112 * ir0.powi(3) + u2d * x162
+            * (d3 * ((x3 * x278 - x2 * x273) * pr0 + x13 * x230) + x565 * pr53
+                - x568 * pr20 + x168 * x523) - x14 * x315
+        + x11 * (x135 - x400 - x401 - x716) + x11 * x323
+        + x14 * (x132 - x402 + x403 - x717) - x232 * pr123 * ir0
+        - x232 * pr125 * ir0.powi(3) - x232 * pr127 * ir0 + u2d * x161
         - u3d
-            * (x14 * x140 + ie11 * pr38 - 2.0 * (ie22 * pr38) + x14 * pr98
-                + 2.0 * (if11 * pr38) - 2.0 * (if22 * pr38)
-                + me * (2.0 * (x166 * x373) - 2.0 * (x176 * pr30))
-                + (2.0 * (x13 * x169) - 2.0 * (x77 * pr0)) * pr4) - u5d * x720
-        - u7d * x721 - lam_3 * x481 + x14 * x329 - x11 * (x405 + x706) - x5 * pr207 * ir0
-        - u4d * x718);
+            * (x14 * x139 + ie11 * pr43 - 2.0 * (ie22 * pr43) + x14 * pr109
+                + 2.0 * (if11 * pr43) - 2.0 * (if22 * pr43)
+                + me * (2.0 * (x165 * x378) - 2.0 * (x175 * pr29))
+                + (2.0 * (x13 * x168) - 2.0 * (x75 * pr0)) * pr4) - u5d * x736
+        - u7d * x737 - lam_3 * x482 + x14 * x334 - x11 * (x409 + x722) - x740
+        - u4d * x734 - x741);
     // dR/dq[2][9]
-    dq[33] = -1.0;
+    dq[33] = x235;
     // dR/dq[2][10]
-    dq[34] = x723;
+    dq[34] = -(g * (x344 * pr85 * (ir0 * i0) + pr28 * ir0));
     // dR/dq[2][11]
-    dq[35] = -1.0;
+    dq[35] = -(pr62 * i0);
+    let pr83 = x13.powi(2) * x176;
+    let pr233 = x348 * pr28;
+    let pr45 = rf * x233;
+    let pr128 = x13.powi(2) * pr45;
     // dR/dq[3][3]
-    dq[39] = -(g * (x2 * x182 + me * x179 - mf * x181)
-        + (x3 * (x232 + x233 - x243 * pr145) + rr * x2.powi(2) * x243
-            - u4.powi(2) * rr * (x2.powi(2) - x3.powi(2))) * pr23
-        + me * (x178 * x526 + x528 * pr2) + mf * (x180 * x530 + x532 * pr7)
-        - (x2 * (pr7 - x25 - x468) + x3 * (rr - x23 + x49 - x469)) * pr20 * ir0
-        + x724 * pr58 * ir0 + u2d * x347 + u3d * x626 - x522 * pr33
+    dq[39] = -(g
+        * (x2 * x181 + me * x178 - mf * x180
+            + f_f * (pr19 * pr83 * (ir0 * i0.powi(2)) + pr233 * (ir0 * i0.powi(2)))
+                * pr30)
+        + (x3 * (x237 + x238 - x248 * pr161) + rr * x2.powi(2) * x248
+            - u4.powi(2) * rr * (x2.powi(2) - x3.powi(2))) * pr26
+        + me * (x177 * x538 + x540 * pr1) + mf * (x179 * x542 + x544 * pr7)
+        - (x2 * (pr7 - x24 - pr243) + x3 * (rr - x22 + x46 - x469)) * pr18 * ir0
+        + x742 * pr128 * ir0 + u2d * x352 + u3d * x638 - x534 * pr37
         - lam_1
-            * (x21 - x369
+            * (x20 - x375
                 + rf
-                    * (x348 + 2.0 * x463 + 5.0 * x464 - 2.0 * x465
-                        - x13.powi(2) * ir0.powi(3) - 3.0 * (pr196 * ir0.powi(5)) - x725
-                        + 3.0 * (x13.powi(2) * x14.powi(4) * ir0.powi(5)))) - x727 * pr32
-        - x343 * x493 - x6 * x630
+                    * (x353 + 2.0 * x464 + 5.0 * x465 - 2.0 * x466
+                        - x13.powi(2) * ir0.powi(3) - 3.0 * (pr218 * ir0.powi(5)) - x743
+                        + 3.0 * (x13.powi(2) * x14.powi(4) * ir0.powi(5)))) - x746 * pr19
+        - x348 * x745 - x6 * x642
         - x5
-            * (x570 + x571 - x572 + x573 + x582 + x583
-                + x7 * (x600 + x601 - x602 + x603 + x617 + x618)
+            * (x582 + x583 - x584 + x585 + x594 + x595
+                + x7 * (x612 + x613 - x614 + x615 + x629 + x630)
                 + x8
-                    * (x606 + x607 - x608 + x609 - x726
-                        + (pr14 * pr32 * ir0.powi(3) - x724 * pr12 * ir0) * pr0)));
-    let pr213 = pr1 * pr57;
-    let pr180 = x3 * pr20;
+                    * (x618 + x619 - x620 + x621
+                        - (x742 * pr45 * ir0 - x498 * pr19) * pr0 - x744)));
+    let pr202 = x3 * pr18;
+    let pr46 = x5.powi(2) * x8.powi(2);
     // dR/dq[3][4]
-    dq[40] = mc * (x558 + x54 * x535 - g * pr35)
-        + me * (x560 - x178 * x539 + x540 * pr2 - g * pr19)
-        - (x2 * (x18 + x5 * (d1 + x24 + (x358 + x349 * pr192) * pr31)) + pr42 * pr45)
-            * pr20 * ir0 + x732 + x733 + u3d * x691
+    dq[40] = mc * (x570 + x51 * x547 - g * pr38)
+        + me * (x572 - x177 * x551 + x552 * pr1 - g * pr21)
+        + (x486 + x13.powi(2) * pr19 * ir0) * pr31
+        - (x2 * (x17 + x5 * (d1 + x23 + (x364 + pr11 * pr17) * pr25)) + pr23 * pr54)
+            * pr18 * ir0 + x751 + x752 + u3d * x705
         + u4d
-            * (2.0 * (x31 * pr33)
+            * (2.0 * (x30 * pr37)
                 + x5
-                    * (2.0 * pr155 + x102 + x147 + x148 - pr153 - x7 * (x407 - x408)
+                    * (2.0 * pr172 + x101 + x146 + x147 - pr170 - x7 * (x411 - x412)
                         - x6
-                            * (if11 * (2.0 * x453 - 2.0)
+                            * (if11 * (2.0 * x455 - 2.0)
                                 + x8.powi(2) * (2.0 * ie22 + 2.0 * if22)))
-                + 2.0 * (x178 * pr93) + 2.0 * (x180 * pr151)
-                - x6 * (x100 + 2.0 * pr156 - pr154 + x7 * x146 + x409 - ie33 * x5))
-        - u5d * x729 - x734 + u7d * x730
-        - mf * (x563 + x180 * x542 - x545 * pr7 + g * pr18)
+                + 2.0 * (x177 * pr104) + 2.0 * (x179 * pr168)
+                - x6 * (x99 + 2.0 * pr173 - pr171 + x7 * x145 + x413 - ie33 * x5))
+        - u5d * x748 - x753 + u7d * x749
+        - mf * (x575 + x179 * x554 - x557 * pr7 + g * pr20)
         - x6
-            * (x98 + x283 + 2.0 * x284 + x346 - x391 - x638 - x668 - x669 + x670 - x671
-                - x672 - x686 - x687 - x8 * (x135 - x136 + x317 + x697))
+            * (x97 + x288 + 2.0 * x289 + x351 - x395 - x652 - x682 - x683 + x684 - x685
+                - x686 - x700 - x701 - x8 * (x134 - x135 + x322 + x711))
         - x5
-            * (x99 - x137 + x138 - x160 - 2.0 * x286 - x287 + x319 + x320 + x338 + x384
-                + x637
+            * (x98 - x136 + x137 - x159 - 2.0 * x291 - x292 + x324 + x325 + x343 + x388
+                + x651
                 - x8
-                    * (x393 + x663 + x664 - x665 - x666
-                        + (x2 * (x492 + pr213 * ir0.powi(3)) - 2.0 * (x40 * pr16 * ir0)
-                            - 2.0 * (pr180 * ir0)) * pr32 + x343 * x507 + x731
-                        + x728 * pr12 * pr57 * ir0)
-                - x7 * (x656 + x657 - x658 + x659 - x660 - x680 - x681));
+                    * (x397 + x677 + x678 - x679 - x680
+                        + (x8 * (x5 * x514 - 2.0 * (pr47 * ir0))
+                            + x2 * pr56 * ir0.powi(3) - 2.0 * (pr202 * ir0)) * pr19
+                        + x348 * x513 + x750 + x747 * pr45 * pr46 * ir0)
+                - x7 * (x670 + x671 - x672 + x673 - x674 - x694 - x695));
+    let pr162 = d3 * g;
     // dR/dq[3][6]
     dq[42] = -(x5
-        * (x7 * (x135 + x317 - x396 - x397 - x405 + x697 - x700 - x706)
+        * (x7 * (x134 + x322 - x400 - x401 - x409 + x711 - x716 - x722)
             - x8
-                * (x134 + x159 + x308 + x309 + x328 - x398 + x399 - x701
+                * (x133 + x158 + x313 + x314 + x333 - x402 + x403 - x717
                     - x5
-                        * (x8 * (pr32 * pr41 * ir0.powi(3) + x735 * pr12 * ir0)
-                            - 2.0 * (x7 * pr116 * ir0)) - x738))
-        + me * (x257 * pr70 + x178 * x548 + x262 * pr8 + x549 * pr2 + g * x66)
-        + mf * (d3 * (x8 * (x554 - x555 - x6 * x268) + x7 * x273) + x180 * x553 + x739)
-        + x6 * x722 + x343 * x516 + x740 * pr32
-        - (x461 * pr9 + x3 * (x24 + x484)) * pr20 * ir0 + x735 * pr58 * ir0 + x741
+                        * (x8 * (x526 * pr19 + x754 * pr45 * ir0)
+                            - 2.0 * (pr19 * pr78 * ir0)) - x757)) + x348 * x525
+        + x758 * pr19
+        + me * (x262 * pr77 + x177 * x560 + x267 * pr9 + x561 * pr1 + g * x64)
+        + mf
+            * (d3 * (x8 * (x566 - x567 - x6 * x273) + x7 * x278) + x179 * x565
+                + x13 * pr162) + x6 * x738
+        - (x478 * pr14 + x3 * (x23 + x485)) * pr18 * ir0 + x754 * pr128 * ir0 + x759
         + u4d
-            * ((x145 + 2.0 * pr97 + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr10)
-                * pr0 + me * (2.0 * (x178 * pr70) - 2.0 * (x32.powi(2) * pr109))
-                - (2.0 * x24 - 2.0 * (x6 * x180)) * pr72) - u5d * x736 + u7d * x737
-        + x742 - u3d * x718);
+            * ((x144 + 2.0 * pr108
+                + (ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr12) * pr0
+                + me * (2.0 * (x177 * pr77) - 2.0 * (x31.powi(2) * pr121))
+                - (2.0 * x23 - 2.0 * (x6 * x179)) * pr80) - u5d * x755 + u7d * x756
+        + x760 - u3d * x734);
     // dR/dq[3][10]
-    dq[46] = x485;
-    let pr129 = u3 * x172;
+    dq[46] = g
+        * (pr233 * (ir0 * i0) + (x176 * pr46 * (ir0 * i0) + pr83 * (ir0 * i0)) * pr19);
+    let pr228 = x160 * x176;
+    let pr70 = rf * pr11;
+    let pr88 = pr46 * pr70;
+    let pr229 = x176 * pr88;
+    let pr203 = x3 * pr28;
+    let pr244 = pr23 * pr83;
+    let pr144 = u3 * x171;
     // dR/dq[4][3]
-    dq[51] = -(x578 - x579 - x732 - x733 + x734 + x743 * pr3 + g * x510
-        + x2 * (mzr + m_r + mzf + m_f) + x7 * (x606 + x607 - x608 + x609 - x726)
-        + x493 * pr56 - me * (x561 - x490 * pr129) - mf * (x562 + x491 * pr80)
-        + (x2 * x341 + pr32 * pr68) * pr20 * ir0 - u3d * x627
-        - lam_3 * (x468 + rf * (x361 - x2 * pr29 * ir0.powi(3)))
-        + mc * (x559 + x487 * pr79) - x727 * pr42
+    dq[51] = -(x590 - x591 - x751 - x752 + x753
+        + g
+            * (x52 + x76 + x517
+                + (f_f
+                    * ((pr228 * (ir0 * i0.powi(2)) + pr229 * (ir0 * i0.powi(2))) * pr0
+                        - pr203 * (ir0 * i0) + pr244 * (ir0 * i0.powi(2)))
+                    + x3 * (x643 - x644)) * pr30) + x761 * pr3
+        + x2 * (mzr + mzf + x345 + x346) + x7 * (x618 + x619 - x620 + x621 - x744)
+        + x745 * pr65 - me * (x573 - x493 * pr144) - mf * (x574 + x494 * pr92)
+        + (x2 * x232 + x3 * pr30) * pr18 * ir0 - u3d * x639
+        - lam_3 * (pr243 + rf * (x367 - x2 * pr36 * ir0.powi(3)))
+        + mc * (x571 + x490 * pr91) - x746 * pr23
         - x8
-            * (x600 + x601 - x602 + x603 + x617 + x618
+            * (x612 + x613 - x614 + x615 + x629 + x630
                 + x5
-                    * (x161 * pr14 * ir0.powi(3) - pr16 * pr116 * ir0
-                        + (pr12 * pr210 * ir0 + pr14 * pr42 * ir0.powi(3)) * pr0)));
-    let pr117 = x349 * pr12;
-    let pr214 = pr13 * pr117;
+                    * (x160 * pr22 * ir0.powi(3) - x233 * pr243 * ir0
+                        + (pr241 * ir0 + pr22 * pr23 * ir0.powi(3)) * pr0)));
+    let pr194 = x2 * x233;
+    let pr237 = x764 * pr25;
+    let pr245 = pr194 * pr237;
+    let pr200 = x3 * u2d;
     // dR/dq[4][4]
-    dq[52] = -(x387 + x388 - x389 + x390 + x7 * (x393 + x663 + x664 - x665 - x666 + x731)
-        - x746 * pr34 * pr58 * ir0 + u1d * x177 - u2d * pr179 - u3d * x692 + u4d * x729
+    dq[52] = -(x391 + x392 - x393 + x394 + x7 * (x397 + x677 + x678 - x679 - x680 + x750)
+        + (x487 - x488) * pr31 - x13.powi(2) * pr245 * ir0 + u1d * x176 - x172 * pr200
+        - u3d * x706 + u4d * x748
         - x2 * lam_1
-            * (x23 - x71
-                + ((2.0 * ir0 + 5.0 * x348 - ir0.powi(3)
+            * (x22 - x69
+                + ((2.0 * ir0 + 5.0 * x353 - ir0.powi(3)
                     - 3.0 * (x14.powi(2) * ir0.powi(5))
-                    + 3.0 * (x14.powi(4) * ir0.powi(5))) * pr69 + x6 * x359) * pr31)
-        - lam_3 * (x745 + x5 * (d1 + x24 + x26 - x2.powi(2) * pr197 * ir0.powi(3)))
-        + mc * (x631 + x632 + x31 * x194 + x52 * x498)
-        + me * (x633 - x634 + x176 * x219 + x172 * x504)
-        + mf * (x635 - x636 + x77 * x230 + x72 * x506) - (x49 - x5 * x744) * pr180 * ir0
-        - g * (x52 * pr91 + x2 * pr92 + x2 * pr150)
+                    + 3.0 * (x14.powi(4) * ir0.powi(5))) * pr114 + x6 * x365) * pr25)
+        - lam_3 * (x763 + x5 * (d1 + x23 + x25 - x2.powi(2) * pr219 * ir0.powi(3)))
+        + mc * (x645 + x646 + x30 * x194 + x49 * x503)
+        + me * (x647 - x648 + x175 * x219 + x171 * x509)
+        + mf * (x649 - x650 + x75 * x230 + x70 * x511) - (x46 - x5 * x762) * pr202 * ir0
+        - x3 * (x713 - x714) - g * (x49 * pr102 + x2 * pr103 + x2 * pr167)
         - x8
-            * (x656 + x657 - x658 + x659 - x660 - x680 - x681
+            * (x670 + x671 - x672 + x673 - x674 - x694 - x695
                 - x5
-                    * (x2
-                        * (pr14 * pr56 * ir0.powi(3) - pr42 * pr74 * ir0.powi(3)
-                            - (x161 * pr1 * ir0.powi(3) + pr175 * pr213 * ir0.powi(3))
-                                * pr0) + x40 * (x340 + x745) * ir0
-                        - x8
-                            * (x746 * pr12 * pr13 * ir0
-                                - 2.0 * (pr0 * pr9 * pr117 * ir0))
-                        - x3 * (x698 - 2.0 * (x13 * pr214 * ir0))) - x161 * pr46 * ir0));
-    let pr99 = g * x32;
-    let pr75 = x747 * pr5;
-    let pr106 = x5 * x40;
+                    * (x8
+                        * (2.0 * (pr23 * pr47 * ir0)
+                            - x5
+                                * (pr23 * pr31 * ir0 + pr245 * ir0
+                                    + x2
+                                        * (x160 * pr2 * ir0.powi(3) + pr2 * pr88 * ir0.powi(3))))
+                        + x2 * (pr22 * pr65 * ir0.powi(3) - pr23 * pr56 * ir0.powi(3))
+                        - x160 * pr31 * ir0 + x233 * (x231 + x763) * ir0
+                        - x3 * (x712 - 2.0 * (pr18 * pr23 * ir0))) - x160 * pr47 * ir0));
+    let pr182 = g * x2;
+    let pr238 = x765 * pr5;
+    let pr119 = x5 * x233;
     // dR/dq[4][6]
-    dq[54] = me * (x699 + (x6 * x219 - x5 * x262) * pr2 + x172 * x512 - pr13 * pr99)
-        + x516 * pr56 + mf * ((x6 * x230 - x5 * x273) * pr7 + x72 * x515 + x77 * x556)
-        + pr6 * pr207 * ir0 + pr58 * pr75 * ir0 + u1d * pr185 - u2d * pr208 + u3d * x720
-        + u4d * x736
+    dq[54] = x525 * pr65
+        + me * (x715 + (x6 * x219 - x5 * x267) * pr1 + x171 * x520 - pr29 * pr182)
+        + mf * ((x6 * x230 - x5 * x278) * pr7 + x70 * x523 + x75 * x568)
+        + pr128 * pr238 * ir0 + u1d * pr209 - u2d * pr235 + u3d * x736 + u4d * x755
         + u5d
-            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr109
-                + (2.0 * (x6 * x172) - 2.0 * (x5 * x176)) * pr149
-                - (2.0 * x693 - 2.0 * x694) * pr72) + u7d * x748 - x749
-        + lam_3 * (rf * x2 * pr38 * ir0.powi(3) - x6 * x461) - x740 * pr42
+            * ((2.0 * ie11 - 2.0 * ie22 + 2.0 * if11 - 2.0 * if22) * pr121
+                + (2.0 * (x6 * x171) - 2.0 * (x5 * x175)) * pr166
+                - (2.0 * x707 - 2.0 * x708) * pr80) + u7d * x766 - x767
+        + lam_3 * (rf * x2 * pr43 * ir0.powi(3) - x6 * x478) - x758 * pr23
+        - x3 * (x739 - x740 - x741)
         - x7
-            * (x134 + x159 + x308 + x309 + x328 - x398 + x399 - x701 - x738
-                - x161 * pr106 * ir0)
+            * (x133 + x158 + x313 + x314 + x333 - x402 + x403 - x717 - x757
+                - x160 * pr119 * ir0)
         - x8
-            * (x135 + x317 - x396 - x397 - x405 + x697 - x700 - x706
+            * (x134 + x322 - x400 - x401 - x409 + x711 - x716 - x722
                 - x5
                     * (x5
-                        * (x8 * (pr12 * pr75 * ir0 - pr41 * pr42 * ir0.powi(3))
-                            + 2.0 * (x7 * pr214 * ir0)) - g * x2 * pr4
-                        + x461 * pr46 * ir0 - x161 * pr41 * ir0.powi(3)));
+                        * (x8 * (pr45 * pr238 * ir0 - x526 * pr23)
+                            + 2.0 * (pr23 * pr78 * ir0)) - pr4 * pr182
+                        + x478 * pr47 * ir0 - x160 * pr124 * ir0.powi(3)
+                        - x160 * pr49 * ir0));
     // dR/dq[4][9]
-    dq[57] = x4;
+    dq[57] = x768;
     // dR/dq[4][10]
-    dq[58] = x750;
+    dq[58] = -(g
+        * (pr203 * ir0 - pr244 * (ir0 * i0)
+            - (pr228 * (ir0 * i0) + pr229 * (ir0 * i0)) * pr0));
     // dR/dq[4][11]
-    dq[59] = x4;
+    dq[59] = -(x3 * pr62 * i0);
+    let pr118 = x3 * pr52;
     // dR/dq[5][3]
-    dq[63] = -(x2 * (mzr + m_r) + id22 * (x85 * pr3 - x2 * u3d));
+    dq[63] = -(id22 * (x84 * pr3 - x2 * u3d) + x2 * (mzr + x346)
+        + pr86 * pr118 * i0.powi(2));
+    // dR/dq[5][4]
+    dq[64] = x512 * pr118;
+    // dR/dq[5][6]
+    dq[66] = -(x524 * pr118);
     // dR/dq[5][9]
-    dq[69] = x4;
-    let pr107 = x5 * x355;
-    let pr87 = rf * x13;
-    let pr52 = rf * lam_3;
-    let pr200 = x32 * pr15;
+    dq[69] = x768;
+    let pr120 = x5 * x361;
+    let pr222 = x31 * pr16;
+    let pr160 = rf * x13;
+    let pr61 = rf * lam_3;
     // dR/dq[6][3]
-    dq[75] = x612 - x613 - x614 + x623 - x741 - x742 + u3 * (x610 - x611 - x621 + x622)
+    dq[75] = x624 - x625 - x626 + x635 - x759 - x760 + u3 * (x622 - x623 - x633 + x634)
         + x5
-            * (x3 * x41
-                + x8 * (pr14 * pr107 * ir0.powi(3) + (x469 - x735 * pr31) * pr106 * ir0))
-        - x354 * pr74 * ir0.powi(3) + x354 * pr1 * ir0
-        + (rf * (pr38 * ir0 - x10 * x13 * ir0 - x10 * pr113 * ir0.powi(3)) + x14 * x353
-            - x735 * pr87) * pr20 * ir0 + u3d * x629
-        - x5 * (x7 * x345 - x2 * ir0 - x3 * pr29 * ir0.powi(3)) * pr52
-        - mf * (x739 + d3 * (x8 * (x491 * pr15 + x6 * x532) + x7 * x530))
-        - me * (x8 * (x528 * pr28 - x490 * pr200) + x526 * pr8 + x13 * pr99);
-    let pr201 = u1d * x174;
+            * (x8 * (pr22 * pr120 * ir0.powi(3) + (x469 - x754 * pr25) * pr119 * ir0)
+                + x3 * x355) - me * (x8 * (x540 * pr35 - x493 * pr222) + x538 * pr9)
+        - (x8 * (x494 * pr16 + x6 * x544) + x7 * x542) * pr4 - x360 * pr56 * ir0.powi(3)
+        + x360 * pr2 * ir0
+        + (rf * (pr43 * ir0 - x10 * x13 * ir0 - x10 * pr126 * ir0.powi(3)) + x14 * x359
+            - x754 * pr160) * pr18 * ir0 + u3d * x641
+        - x5 * (x7 * x350 - x2 * ir0 - x3 * pr36 * ir0.powi(3)) * pr61
+        - g
+            * (x182
+                - (x360 * pr223 * (ir0 * i0.powi(2))
+                    - x5
+                        * (f_f * x361 * pr85 * (ir0 * i0.powi(2))
+                            - m_f * pr75 * i0.powi(2))) * pr30 + x13 * pr164);
+    let pr239 = x765 * pr69;
+    let pr131 = x361 * pr39;
+    let pr198 = x2 * pr41;
+    let pr224 = u1d * x173;
+    let pr230 = x233 * x361;
     // dR/dq[6][4]
-    dq[76] = x41 * pr9 + x669 + x671 + x672 - x749
-        + x8
-            * (x5
-                * (x354 * pr178 * ir0
-                    - x40
-                        * (pr24 * pr88 * ir0
-                            - x8 * (x6 * x353 + x5 * (pr22 * pr189 + rf * pr75))) * ir0
+    dq[76] = x683 + x685 + x686 - x767
+        + x5
+            * (x8
+                * (x360 * pr201 * ir0 + pr31 * pr120 * ir0
+                    - x233
+                        * (pr27 * pr99 * ir0
+                            - x8 * (x6 * x359 + x5 * (pr69 * pr212 + pr239))) * ir0
                     - x2
-                        * (x354 * pr14 * ir0.powi(3) - pr1 * pr205 * ir0.powi(3)
-                            + g * x174)) - pr46 * pr107 * ir0)
+                        * (x360 * pr22 * ir0.powi(3) - pr2 * pr131 * ir0.powi(3)
+                            + g * x173)) - x512 * pr198)
         - me
-            * (x8 * (x5 * (x32 * x262 - x32 * x504) - x6 * (x32 * x219 + x32 * x540))
-                + x539 * pr8)
-        + (x8 * (x6 * (x46 - x47 + x226 + x543 + x544) - x5 * (x269 - x272 - x505))
-            - x7 * x542) * pr4
-        - (x5 * (rf * ((x475 + x476) * pr34 + x14 * pr45 * ir0) - x353 * pr66)
-            - pr75 * pr87) * pr20 * ir0 - u2d * x174 * pr68 - u3d * x696
+            * (x8 * (x5 * (x31 * x267 - x31 * x509) - x6 * (x31 * x219 + x31 * x552))
+                + x551 * pr9)
+        + (x8 * (x6 * (x43 - x44 + x226 + x555 + x556) - x5 * (x274 - x277 - x510))
+            - x7 * x554) * pr4 - x360 * pr82 * ir0
+        - (x5 * (rf * ((x475 + x476) * pr110 + x14 * pr54 * ir0) - x359 * pr115)
+            - x13 * pr239) * pr18 * ir0 - pr84 * pr200 - u3d * x710
         - lam_3
             * (x6 * pr7
-                - rf * (x6 * (x360 - x361) - (x474 - pr177 * ir0.powi(3)) * pr69))
-        + pr16 * pr201 + if11 * (x89 - x683 - x684) + u4d * x730 - x752 * pr37
-        - x751 * pr40;
-    let pr195 = x11.powi(2) * x14.powi(2);
+                - rf * (x6 * (x366 - x367) - (pr212 - pr199 * ir0.powi(3)) * pr114))
+        + pr17 * pr224 + if11 * (x88 - x697 - x698) + u4d * x749
+        - x6 * (pr0 * pr230 * ir0 - x2 * x355) - x770 * pr42 - x769 * pr48;
+    let pr217 = x11.powi(2) * x14.powi(2);
     // dR/dq[6][6]
-    dq[78] = -(x400 - x401 - x703 - x704 + x712 - x713
+    dq[78] = -(x404 - x405 - x719 - x720 + x728 - x729
         - x5
-            * (x40 * x355 * pr10 * ir0
-                - x8
-                    * (pr41 * pr107 * ir0.powi(3)
-                        + (x484 + x7 * x353 + x753 * pr31) * pr106 * ir0))
+            * (pr12 * pr230 * ir0 + x524 * pr198
+                - x8 * ((x485 + x7 * x359 + x771 * pr25) * pr119 * ir0 + x526 * pr120))
         - mf
-            * (x11 * pr146
+            * (x11 * pr162
                 - d3
-                    * (x7 * (x5 * x230 + x6 * x273 + x551 + x552)
-                        - x8 * (x75 - x265 - x267 - x5 * x515 - x6 * x556)))
-        + (rf * (pr29 * ir0 - pr73 * ir0 - x14.powi(2) * pr73 * ir0.powi(3))
-            + x753 * pr87 - x10 * x353) * pr20 * ir0 - x354 * pr111 * ir0
-        - x354 * pr112 * ir0.powi(3) + u2d * x557 - u3d * x721 + u4d * x737 - u5d * x748
+                    * (x7 * (x5 * x230 + x6 * x278 + x563 + x564)
+                        - x8 * (x73 - x270 - x272 - x5 * x523 - x6 * x568)))
+        + (rf * (pr36 * ir0 - pr81 * ir0 - x14.powi(2) * pr81 * ir0.powi(3))
+            + x771 * pr160 - x10 * x359) * pr18 * ir0 - x360 * pr123 * ir0
+        - x360 * pr125 * ir0.powi(3) - x360 * pr127 * ir0 + u2d * x569 - u3d * x737
+        + u4d * x756 - u5d * x766
         - lam_1
-            * (x21
+            * (x20
                 + rf
-                    * (x348 - 2.0 * x465 - x725 - x11.powi(2) * ir0.powi(3)
-                        - 3.0 * (pr195 * ir0.powi(5)) + 5.0 * (pr195 * ir0.powi(3))
+                    * (x353 - 2.0 * x466 - x743 - x11.powi(2) * ir0.powi(3)
+                        - 3.0 * (pr217 * ir0.powi(5)) + 5.0 * (pr217 * ir0.powi(3))
                         + 3.0 * (x11.powi(2) * x14.powi(4) * ir0.powi(5))
                         + 2.0 * (x11.powi(2) * ir0)))
-        - x5 * lam_3 * (x24 + rf * (x482 + x483 - x3 * pr38 * ir0.powi(3)))
-        + pr10 * pr201
+        - x5 * lam_3 * (x23 + rf * (x483 + x484 - x3 * pr43 * ir0.powi(3)))
+        + pr12 * pr224
         + me
-            * (x7 * (x219 * pr27 + x262 * pr28 + x32 * x548)
-                + x8 * (x32 * x257 + x512 * pr27 + x549 * pr28) - x11 * pr99));
+            * (x7 * (x219 * pr34 + x267 * pr35 + x31 * x560)
+                + x8 * (x31 * x262 + x520 * pr34 + x561 * pr35) - g * x11 * x31));
     // dR/dq[6][10]
-    dq[82] = x754;
+    dq[82] = -(g * (x360 * pr28 * (ir0 * i0) - x176 * pr131 * (ir0 * i0)));
     // dR/dq[6][11]
-    dq[83] = x410;
+    dq[83] = -(pr5 * pr62 * i0);
+    let pr129 = x14 * pr41;
     // dR/dq[7][3]
-    dq[87] = -(x13 * x41 - if22 * (x605 - x619 + x13 * u3d) - (x358 - x462) * pr52);
+    dq[87] = -(x13 * x355 - pr86 * pr129 * i0.powi(2) - if22 * (x617 - x631 + x13 * u3d)
+        - (x364 - x463) * pr61);
     // dR/dq[7][4]
-    dq[88] = -(x731
+    dq[88] = -(x750
         + x8
             * (x5
-                * (x2 * (mzf + m_f - if22 * u3d + pr29 * pr52 * ir0.powi(3))
-                    - x3 * pr52 * ir0) - if22 * x6 * u4d));
+                * (x2 * (mzf + x345 - if22 * u3d + pr36 * pr61 * ir0.powi(3))
+                    - x3 * pr61 * ir0) - if22 * x6 * u4d) + x512 * pr129);
     // dR/dq[7][6]
-    dq[90] = x11 * x41
-        - if22 * (x11 * u3d + u4d * pr10 + x8 * u5d - x126 + x707 + x708 + x709)
-        + (x475 + x477) * pr52;
+    dq[90] = -(if22 * (x11 * u3d + u4d * pr12 + x8 * u5d - x125 + x723 + x724 + x725)
+        - x11 * x355 - x524 * pr129 - (x475 + x477) * pr61);
     // dR/dq[7][11]
-    dq[95] = x15;
+    dq[95] = -(x14 * pr62 * i0);
     *du = [0.0; 64];
-    let pr126 = u3 * x36;
+    let pr141 = u3 * x35;
     // dR/du[0][1]
-    du[1] = -pr126;
+    du[1] = -pr141;
     // dR/du[0][2]
-    du[2] = -(md * x411 + mc * x756 + me * x758 + mf * x760);
+    du[2] = -(md * x414 + mc * x773 + me * x775 + mf * x777);
     // dR/du[0][3]
-    du[3] = -(2.0 * (pr17 * pr23) - x761 * pr119 - x762 * pr59 - x763 * pr77);
+    du[3] = -(2.0 * (pr15 * pr26) - x778 * pr134 - x779 * pr66 - x780 * pr89);
     // dR/du[0][4]
-    du[4] = -(mc * x764 + me * x766 + mf * x767);
+    du[4] = -(mc * x781 + me * x783 + mf * x784);
     // dR/du[0][6]
-    du[6] = -(me * x769 + x770 * pr4);
+    du[6] = -(me * x786 + x787 * pr4);
     // dR/du[1][0]
-    du[8] = pr126;
+    du[8] = pr141;
     // dR/du[1][2]
-    du[10] = -(md * x414 - mc * x772 - me * x773 - mf * x774);
-    let pr211 = x775 * pr21;
+    du[10] = -(md * x417 - mc * x789 - me * x790 - mf * x791);
+    let pr240 = x792 * pr24;
     // dR/du[1][3]
-    du[11] = -(2.0 * (pr21 * pr23) - mc * (x755 * pr49 - pr211)
-        + me * (x2 * x776 + x3 * x777) + mf * (x3 * x780 - x2 * x779));
-    let pr174 = x2 * x415;
+    du[11] = -(2.0 * (pr24 * pr26) - mc * (x772 * pr58 - pr240)
+        + me * (x2 * x793 + x3 * x794) + mf * (x3 * x797 - x2 * x796));
+    let pr195 = x2 * x418;
     // dR/du[1][4]
-    du[12] = mc * (pr174 + x3 * x781) + me * (x2 * x783 - x3 * x784)
-        + mf * (x2 * x786 - x3 * x787);
-    let pr76 = x790 * pr7;
-    let pr62 = d3 * x791;
+    du[12] = mc * (pr195 + x3 * x798) + me * (x2 * x800 - x3 * x801)
+        + mf * (x2 * x803 - x3 * x804);
+    let pr87 = x807 * pr7;
+    let pr71 = d3 * x808;
     // dR/du[1][6]
-    du[14] = -(me * (x2 * x788 + x3 * x789) + mf * (x2 * pr76 + x3 * pr62));
+    du[14] = -(me * (x2 * x805 + x3 * x806) + mf * (x2 * pr87 + x3 * pr71));
     // dR/du[2][0]
-    du[16] = u3 * x177;
+    du[16] = u3 * x176;
     // dR/du[2][1]
-    du[17] = u3 * (x3 * pr23 + x3 * pr33 + pr148 + pr152);
+    du[17] = u3 * (x3 * pr26 + x3 * pr37 + pr165 + pr169);
     // dR/du[2][2]
     du[18] = x2
-        * (x3 * pr94 - x6 * (x418 + x795 - x796 - x797 - x798 + x803 - x804) - x5 * x836)
-        + x3 * (x2 * x577 + x799 - x800 + x411 * pr23) + mc * (x756 * pr67 + x31 * x772)
-        + me * (x166 * x758 + x176 * x773) + mf * (x169 * x760 + x77 * x774)
-        + x11 * (x422 + x423 + x818 - x819 - x820)
-        + x14 * (x424 + x425 - x426 - x427 + x823) + x11 * (x830 - x831) + x832 * pr44;
+        * (x3 * pr105 - x6 * (x421 + x812 - x813 - x814 - x815 + x820 - x821)
+            - x5 * x853) + x3 * (x2 * x589 + x816 - x817 + x414 * pr26)
+        + mc * (x773 * pr76 + x30 * x789) + me * (x165 * x775 + x175 * x790)
+        + mf * (x168 * x777 + x75 * x791) + x11 * (x425 + x426 + x835 - x836 - x837)
+        + x14 * (x427 + x428 - x429 - x430 + x840) + x11 * (x847 - x848) + x849 * pr51;
     // dR/du[2][3]
     du[19] = x2
-        * (2.0 * (pr3 * pr89) - x6 * (x430 - x431 - x438 - x838 + x839 + x841)
-            - x5 * x859) + mc * (x755 * pr199 - x31 * pr211 - x761 * pr202)
-        - me * (x776 * pr55 + x777 * pr19 + x762 * pr128)
-        - mf * (x780 * pr18 - x779 * pr54 + x763 * pr81)
-        + x11 * (x439 - x440 - x847 + x848 - x849)
-        + x14 * (x443 + x444 - x445 - x446 + x851) + x11 * (x855 - x856) + x857 * pr44
-        - x3 * (x433 - x434 - x435 - x436 + x437 + pr157);
+        * (2.0 * (pr3 * pr100) - x6 * (x433 - x434 - x441 - x855 + x856 + x858)
+            - x5 * x876) + mc * (x772 * pr221 - x30 * pr240 - x778 * pr226)
+        - me * (x793 * pr64 + x794 * pr21 + x779 * pr143)
+        - mf * (x797 * pr20 - x796 * pr53 + x780 * pr93)
+        + x11 * (x442 - x443 - x864 + x865 - x866)
+        + x14 * (x445 + x446 - x447 - x448 + x868) + x11 * (x872 - x873) + x874 * pr51
+        - x3 * (x436 - x437 - x438 - x439 + x440 + pr174);
     // dR/du[2][4]
-    du[20] = mc * (x31 * pr174 + x764 * pr67 + x781 * pr35)
-        + me * (x783 * pr55 - x784 * pr19 + x166 * x766)
-        + mf * (x786 * pr54 - x787 * pr18 + x169 * x767) - x11 * (x454 - x870)
-        + x11 * (x863 + x864 + x865) - x14 * (x866 + x867) - pr44 * pr71
-        - x2 * (x5 * x871 + x6 * (x94 - 2.0 * x95 - x385 - x448 - x449));
+    du[20] = mc * (x30 * pr195 + x781 * pr76 + x798 * pr38)
+        + me * (x800 * pr64 - x801 * pr21 + x165 * x783)
+        + mf * (x803 * pr53 - x804 * pr20 + x168 * x784) - x11 * (x456 - x887)
+        + x11 * (x880 + x881 + x882) - x14 * (x883 + x884) - pr51 * pr79
+        - x2 * (x5 * x888 + x6 * (x93 - 2.0 * x94 - x389 - x450 - x451));
     // dR/du[2][5]
-    du[21] = x460;
-    let pr90 = d3 * x770;
+    du[21] = x462;
+    let pr101 = d3 * x787;
     // dR/du[2][6]
-    du[22] = -(me * (x788 * pr55 + x789 * pr19 - x166 * x769)
-        + mf * (pr54 * pr76 + pr18 * pr62 - x169 * pr90) + x11 * (pr158 - x455 + x873)
-        - x14 * (x128 + 2.0 * x129 - x456 - x876) + x877 * pr98 + x11 * (x158 - x878)
-        + x875 * pr44);
+    du[22] = -(me * (x805 * pr64 + x806 * pr21 - x165 * x786)
+        + mf * (pr53 * pr87 + pr20 * pr71 - x168 * pr101) + x11 * (pr175 - x457 + x890)
+        - x14 * (x127 + 2.0 * x128 - x458 - x893) + x894 * pr109 + x11 * (x157 - x895)
+        + x892 * pr51);
     // dR/du[2][7]
-    du[23] = -(x11 * x879 - x880 * pr5);
+    du[23] = -(x11 * x896 - x897 * pr5);
     // dR/du[3][0]
-    du[24] = x182 * pr17 + x179 * pr59 - x181 * pr77;
+    du[24] = x181 * pr15 + x178 * pr66 - x180 * pr89;
     // dR/du[3][2]
-    du[26] = -(x414 * pr103
-        - x5 * (x418 + x795 - x796 - x797 - x798 + x803 - x804 + x7 * x881 - x8 * x883)
-        - x772 * pr176 - me * (x773 * pr172 - x773 * pr104)
-        - mf * (x774 * pr173 - x774 * pr105) + x6 * x836);
+    du[26] = -(x417 * pr113
+        - x5 * (x421 + x812 - x813 - x814 - x815 + x820 - x821 + x7 * x898 - x8 * x900)
+        - x789 * pr197 - me * (x790 * pr192 - x790 * pr116)
+        - mf * (x791 * pr193 - x791 * pr117) + x6 * x853);
     // dR/du[3][3]
-    du[27] = x5 * (x430 - x431 - x438 - x838 + x839 + x841 + x7 * x884 - x8 * x886)
-        + pr33 * pr138 - me * (x178 * x776 - x777 * pr2)
-        + mf * (x780 * pr7 + x180 * x779) - x6 * x859;
+    du[27] = x5 * (x433 - x434 - x441 - x855 + x856 + x858 + x7 * x901 - x8 * x903)
+        + pr37 * pr153 - me * (x177 * x793 - x794 * pr1)
+        + mf * (x797 * pr7 + x179 * x796) - x6 * x876;
     // dR/du[3][4]
-    du[28] = x415 * pr33
-        + x5 * (x94 - 2.0 * x95 - x385 - x448 - x449 + x8 * x888 - x7 * x887)
-        + me * (x178 * x783 + x784 * pr2) + mf * (x180 * x786 + x787 * pr7) - x6 * x871;
+    du[28] = x418 * pr37
+        + x5 * (x93 - 2.0 * x94 - x389 - x450 - x451 + x8 * x905 - x7 * x904)
+        + me * (x177 * x800 + x801 * pr1) + mf * (x179 * x803 + x804 * pr7) - x6 * x888;
     // dR/du[3][5]
-    du[29] = -(id22 * x88);
+    du[29] = -(id22 * x87);
     // dR/du[3][6]
-    du[30] = -(x5 * (x7 * x889 + x8 * x890) + me * (x178 * x788 - x789 * pr2)
-        + mf * (x180 * pr76 - d3.powi(2) * x8 * x791) + x877 * pr97);
+    du[30] = -(x5 * (x7 * x906 + x8 * x907) + me * (x177 * x805 - x806 * pr1)
+        + mf * (x179 * pr87 - d3.powi(2) * x8 * x808) + x894 * pr108);
     // dR/du[3][7]
-    du[31] = -(x879 * pr10 - x6 * x880);
+    du[31] = -(x896 * pr12 - x6 * x897);
     // dR/du[4][0]
-    du[32] = x177 * pr3;
+    du[32] = x176 * pr3;
     // dR/du[4][1]
-    du[33] = -(u3 * x173);
+    du[33] = -(u3 * x172);
     // dR/du[4][2]
-    du[34] = x799 - x800 + x2 * x743 + x7 * x883 + x8 * x881
-        - mc * (x52 * x756 - x772 * pr35) - me * (x172 * x758 - x773 * pr19)
-        - mf * (x72 * x760 - x774 * pr18);
+    du[34] = x816 - x817 + x2 * x761 + x7 * x900 + x8 * x898
+        - mc * (x49 * x773 - x789 * pr38) - me * (x171 * x775 - x790 * pr21)
+        - mf * (x70 * x777 - x791 * pr20);
     // dR/du[4][3]
-    du[35] = -(x433 - x434 - x435 - x436 + x437 + pr157
-        + mc * (x775 * pr84 - x761 * pr79) + me * (x176 * x777 - x762 * pr129)
-        + mf * (x77 * x780 - x763 * pr80) - x8 * x884 - x7 * x886);
+    du[35] = -(x436 - x437 - x438 - x439 + x440 + pr174
+        + mc * (x792 * pr96 - x778 * pr91) + me * (x175 * x794 - x779 * pr144)
+        + mf * (x75 * x797 - x780 * pr92) - x8 * x901 - x7 * x903);
     // dR/du[4][4]
-    du[36] = -(x7 * x888 + x8 * x887 + mc * (x52 * x764 - x31 * x781)
-        + me * (x172 * x766 + x176 * x784) + mf * (x72 * x767 + x77 * x787));
+    du[36] = -(x7 * x905 + x8 * x904 + mc * (x49 * x781 - x30 * x798)
+        + me * (x171 * x783 + x175 * x801) + mf * (x70 * x784 + x75 * x804));
     // dR/du[4][6]
-    du[38] = -(x8 * x889 + me * (x172 * x769 + x176 * x789)
-        + mf * (x72 * pr90 + x77 * pr62) - x7 * x890);
+    du[38] = -(x8 * x906 + me * (x171 * x786 + x175 * x806)
+        + mf * (x70 * pr101 + x75 * pr71) - x7 * x907);
     // dR/du[4][7]
-    du[39] = -(x8 * x879);
+    du[39] = -(x8 * x896);
     // dR/du[5][2]
-    du[42] = x460;
+    du[42] = x462;
     // dR/du[5][3]
-    du[43] = -pr157;
+    du[43] = -pr174;
     // dR/du[6][0]
-    du[48] = x66 * pr59 + pr4 * pr124;
+    du[48] = x64 * pr66 + pr4 * pr139;
     // dR/du[6][1]
-    du[49] = u3 * x174 * pr0;
+    du[49] = u3 * pr84;
     // dR/du[6][2]
-    du[50] = -(x428 + x429 - x825 - x826 + x827 + x834 - x835
-        - me * (x8 * (x758 * pr27 - x32 * x773 * pr11) + x773 * pr102)
-        - (x8 * (x5 * x760 - x774 * pr11) + x774 * pr53) * pr4);
+    du[50] = -(x431 + x432 - x842 - x843 + x844 + x851 - x852
+        - me * (x8 * (x775 * pr34 - x31 * x790 * pr13) + x790 * pr112)
+        - (x8 * (x5 * x777 - x791 * pr13) + x791 * pr63) * pr4);
     // dR/du[6][3]
-    du[51] = -(x447 + x852 - x853 - x858 - x5 * (x8 * x751 + x7 * x752)
-        + me * (x776 * pr8 - x8 * (x777 * pr28 - x762 * pr200))
-        - (x7 * x779 + x8 * (x6 * x780 - x763 * pr15)) * pr4);
+    du[51] = -(x449 + x869 - x870 - x875 - x5 * (x8 * x769 + x7 * x770)
+        + me * (x793 * pr9 - x8 * (x794 * pr35 - x779 * pr222))
+        - (x7 * x796 + x8 * (x6 * x797 - x780 * pr16)) * pr4);
     // dR/du[6][4]
-    du[52] = x868 + x869 - x7 * x751
-        + me * (x8 * (x766 * pr27 + x784 * pr28) + x783 * pr8)
-        + (x8 * (x5 * x767 + x6 * x787) + x7 * x786) * pr4
-        + if11 * (2.0 * pr48 - x123 + x156 - x862) + x8 * (pr158 + x158 - pr95 - x457);
+    du[52] = x885 + x886 - x7 * x769
+        + me * (x8 * (x783 * pr34 + x801 * pr35) + x800 * pr9)
+        + (x8 * (x5 * x784 + x6 * x804) + x7 * x803) * pr4
+        + if11 * (2.0 * pr57 - x122 + x155 - x879) + x8 * (pr175 + x157 - pr106 - x459);
     // dR/du[6][6]
-    du[54] = -(ie31 * x877 + me * (x788 * pr8 - x8 * (x769 * pr27 + x789 * pr28))
-        + (x7 * pr76 - x8 * (x5 * pr90 + x6 * pr62)) * pr4);
+    du[54] = -(ie31 * x894 + me * (x805 * pr9 - x8 * (x786 * pr34 + x806 * pr35))
+        + (x7 * pr87 - x8 * (x5 * pr101 + x6 * pr71)) * pr4);
     // dR/du[6][7]
-    du[55] = x880;
+    du[55] = x897;
     // dR/du[7][2]
-    du[58] = x882;
+    du[58] = x899;
     // dR/du[7][3]
-    du[59] = x885;
+    du[59] = x902;
     // dR/du[7][4]
-    du[60] = -pr162;
+    du[60] = -pr179;
     // dR/du[7][6]
-    du[62] = -pr161;
+    du[62] = -pr178;
     *dr = [0.0; 56];
     // dR/dr[0][5]
-    dr[5] = x371;
+    dr[5] = -(x1 * x37 - x0 * x38);
     // dR/dr[1][3]
     dr[10] = -1.0;
     // dR/dr[1][5]
-    dr[12] = x375;
+    dr[12] = -(x0 * x37 + x1 * x38);
     // dR/dr[2][4]
     dr[18] = -1.0;
     // dR/dr[2][5]
-    dr[19] = x723;
+    dr[19] = -(pr232 * ir0 + x13 * x232 * ir0);
     // dR/dr[2][6]
     dr[20] = -1.0;
     // dR/dr[3][0]
     dr[21] = -1.0;
     // dR/dr[3][5]
-    dr[26] = x485;
+    dr[26] = x486 + (x464 + pr46 * ir0) * pr19;
     // dR/dr[4][4]
     dr[32] = x4;
     // dR/dr[4][5]
-    dr[33] = x750;
+    dr[33] = -(x487 - x488 - (x160 * ir0 + pr88 * ir0) * pr0);
     // dR/dr[4][6]
     dr[34] = x4;
     // dR/dr[5][1]
@@ -4980,11 +5004,11 @@ pub fn dynamics_jacobian(
     // dR/dr[6][2]
     dr[44] = -1.0;
     // dR/dr[6][5]
-    dr[47] = x754;
+    dr[47] = -(x13 * x360 * ir0 - pr131 * ir0);
     // dR/dr[6][6]
-    dr[48] = x410;
+    dr[48] = -pr5;
     // dR/dr[7][6]
-    dr[55] = x15;
+    dr[55] = -x14;
 }
 /// `d(B u)/dq`, row-major. 375 operations.
 #[inline(never)]
@@ -5257,25 +5281,25 @@ pub fn acceleration_constraint_jacobian(
     let x69 = x2 * pr16;
     let x70 = x2 * pr15;
     let x71 = x5 * pr3;
-    let x72 = pr40 - rf * (x43 - x5 * x40);
-    let x73 = x41 - x8.powi(2) * x9 * ir0.powi(3);
-    let x74 = x8.powi(2) * ir0;
+    let x72 = x41 - x8.powi(2) * x9 * ir0.powi(3);
+    let x73 = x8.powi(2) * ir0;
     let pr55 = x8.powi(2) * x9.powi(2);
-    let x75 = pr55 * ir0.powi(3);
-    let x76 = x9.powi(2) * ir0;
-    let x77 = x74 + x75 - x76;
+    let x74 = pr55 * ir0.powi(3);
+    let x75 = x9.powi(2) * ir0;
+    let x76 = x73 + x74 - x75;
     let pr24 = x9.powi(3) * x33;
-    let x78 = 3.0 * x64 - x65 + 3.0 * (x8 * pr24 * ir0.powi(5))
+    let x77 = 3.0 * x64 - x65 + 3.0 * (x8 * pr24 * ir0.powi(5))
         - x9.powi(2) * x52 * ir0.powi(3);
-    let x79 = x44 - x0 * pr2 * ir0.powi(3);
-    let x80 = x1 * x19;
-    let x81 = x70 - x71;
-    let x82 = x67 - x0 * x81;
-    let x83 = pr13 * ir0.powi(3);
-    let x84 = 3.0 * x83 + 3.0 * (pr24 * ir0.powi(5));
-    let x85 = x82 * ir0;
-    let x86 = x9.powi(2) * x82 * ir0.powi(3);
-    let x87 = x6 * ir0 + x7 * pr2 * ir0.powi(3);
+    let x78 = x44 - x0 * pr2 * ir0.powi(3);
+    let x79 = x1 * x19;
+    let x80 = x70 - x71;
+    let x81 = x67 - x0 * x80;
+    let x82 = pr13 * ir0.powi(3);
+    let x83 = 3.0 * x82 + 3.0 * (pr24 * ir0.powi(5));
+    let x84 = x81 * ir0;
+    let x85 = x9.powi(2) * x81 * ir0.powi(3);
+    let x86 = x6 * ir0 + x7 * pr2 * ir0.powi(3);
+    let x87 = pr40 - rf * (x43 - x5 * x40);
     let pr46 = x6 * x9;
     let x88 = pr46 * ir0;
     let pr23 = x7 * x8;
@@ -5291,7 +5315,7 @@ pub fn acceleration_constraint_jacobian(
     let x97 = x9.powi(4) * ir0.powi(3);
     let x98 = x20
         + x2
-            * (x80
+            * (x79
                 - (x0
                     * (2.0 * x17 + 5.0 * x34 - x8 * ir0.powi(3)
                         - 3.0 * (pr8 * ir0.powi(5))
@@ -5324,9 +5348,9 @@ pub fn acceleration_constraint_jacobian(
     let pr58 = x9 * x52;
     let x113 = pr58 * ir0.powi(3);
     let x114 = u4 * ir0 - x111 - 3.0 * x112 + x113;
-    let x115 = x83 + u4 * pr2 * ir0.powi(3);
+    let x115 = x82 + u4 * pr2 * ir0.powi(3);
     let pr29 = x2 * pr1;
-    let x116 = u4 * pr29 + x1 * x81;
+    let x116 = u4 * pr29 + x1 * x80;
     let x117 = x33 * ir0.powi(3);
     let x118 = pr0 * ir0.powi(5);
     let x119 = x117 + 3.0 * x118;
@@ -5364,7 +5388,7 @@ pub fn acceleration_constraint_jacobian(
         + u4d
             * (x13 - x66
                 + rf
-                    * (x36 + 2.0 * x74 + 5.0 * x75 - 2.0 * x76 - x8.powi(2) * ir0.powi(3)
+                    * (x36 + 2.0 * x73 + 5.0 * x74 - 2.0 * x75 - x8.powi(2) * ir0.powi(3)
                         - 3.0 * (pr55 * ir0.powi(5)) - x97
                         + 3.0 * (x8.powi(2) * x9.powi(4) * ir0.powi(5))))
         - rf
@@ -5381,8 +5405,8 @@ pub fn acceleration_constraint_jacobian(
                         - u7 * (2.0 * (pr5 * pr10) + u7 * x8))));
     let pr56 = x9 * x33.powi(2);
     let pr65 = x9.powi(2) * x50;
-    let pr69 = x33 * x82;
-    let pr75 = x82 * pr0;
+    let pr69 = x33 * x81;
+    let pr75 = x81 * pr0;
     let pr60 = x9 * x108;
     let pr26 = u5 * x1;
     let pr42 = x2 * x4;
@@ -5397,7 +5421,7 @@ pub fn acceleration_constraint_jacobian(
             - 3.0 * (pr65 * ir0.powi(5)) + 5.0 * (pr65 * ir0.powi(3))
             + 3.0 * (x9.powi(4) * x50 * ir0.powi(5)) + 2.0 * (x50 * ir0)) * pr29
             - 2.0 * (pr69 * ir0.powi(3)) - 6.0 * (pr75 * ir0.powi(5))
-            + 10.0 * (pr75 * ir0.powi(3)) + 6.0 * (x82 * pr20 * ir0.powi(5))
+            + 10.0 * (pr75 * ir0.powi(3)) + 6.0 * (x81 * pr20 * ir0.powi(5))
             + 4.0 * (pr69 * ir0) - pr60 * ir0.powi(3) + x9.powi(3) * x108 * ir0.powi(3)
             + 2.0 * (pr60 * ir0)) + u4 * (x109 - x110 * pr26) + u5.powi(2) * x0 * x12
         - d3 * (x0 * (2.0 * (pr3 * pr16) - x96 * pr42) + x106 * pr4) + u4d * x98
@@ -5429,7 +5453,7 @@ pub fn acceleration_constraint_jacobian(
         + u7d
             * (x13
                 + rf
-                    * (x36 - 2.0 * x76 - x97 - x7.powi(2) * ir0.powi(3)
+                    * (x36 - 2.0 * x75 - x97 - x7.powi(2) * ir0.powi(3)
                         - 3.0 * (pr50 * ir0.powi(5)) + 5.0 * (pr50 * ir0.powi(3))
                         + 3.0 * (x7.powi(2) * x9.powi(4) * ir0.powi(5))
                         + 2.0 * (x7.powi(2) * ir0))));
@@ -5438,7 +5462,7 @@ pub fn acceleration_constraint_jacobian(
     let pr43 = x2 * u7d;
     // d(Ba+b)/dq[2][3]
     dq[27] = rf
-        * (u7 * (x2 * (x1 * x114 + x4 * x78 - x35 * pr16 - x0 * x115) - x101 * pr3)
+        * (u7 * (x2 * (x1 * x114 + x4 * x77 - x35 * pr16 - x0 * x115) - x101 * pr3)
             + u3
                 * (3.0 * (x8.powi(2) * pr13 * ir0.powi(3)) - 2.0 * (pr13 * ir0)
                     - 2.0 * (x8 * x52 * ir0) - pr24 * ir0.powi(3)
@@ -5447,11 +5471,11 @@ pub fn acceleration_constraint_jacobian(
             - u8
                 * (x54 + x55 - x8.powi(2) * x33 * ir0.powi(3)
                     - 3.0 * (x8.powi(2) * pr0 * ir0.powi(5))
-                    + 2.0 * (x52 * pr2 * ir0.powi(3))) - u8d * x73
+                    + 2.0 * (x52 * pr2 * ir0.powi(3))) - u8d * x72
             - u5 * (x0 * x114 + x1 * x115)) + u3 * (x94 + d3 * x30 - x12 * pr18)
-        - pr33 * pr34 - rf * (x5 * x78 + x35 * pr15) * pr3 - u5d * (x3 * pr33 + rf * x79)
-        + rf * x101 * pr43 + u3d * (x13 - x66 + rf * x77);
-    let pr59 = x9 * x82;
+        - pr33 * pr34 - rf * (x5 * x77 + x35 * pr15) * pr3 - u5d * (x3 * pr33 + rf * x78)
+        + rf * x101 * pr43 + u3d * (x13 - x66 + rf * x76);
+    let pr59 = x9 * x81;
     let pr37 = rf * x0;
     let pr45 = x5.powi(2) * x37;
     // d(Ba+b)/dq[2][4]
@@ -5461,36 +5485,36 @@ pub fn acceleration_constraint_jacobian(
                 * (x0
                     * (u7
                         * (x2
-                            * (x4 * x84 - x9 * pr14 * ir0.powi(3) - x1 * x119
-                                - x37 * pr16) - x102 * pr3) + u3 * x78
+                            * (x4 * x83 - x9 * pr14 * ir0.powi(3) - x1 * x119
+                                - x37 * pr16) - x102 * pr3) + u3 * x77
                         + u5 * (x0 * x119 - x9 * pr4 * ir0.powi(3))
                         + u8 * (x111 + 3.0 * x112 - x113) + u8d * pr2 * ir0.powi(3))
                     - x1 * (u8d * ir0 + u8 * pr13 * ir0.powi(3) + u3 * x56))
                 + u7
                     * (x1 * (pr59 * ir0.powi(3) + u5 * ir0)
-                        - x4 * (x85 + x86 + u5 * x9 * ir0)))
+                        - x4 * (x84 + x85 + u5 * x9 * ir0)))
             + (x9 * pr16 * ir0 + x58 + x59 - x60) * pr27 - pr18 * pr59 * ir0.powi(3)
-            - u8 * (x82 * pr2 * ir0.powi(3) + x116 * ir0)
-            - u3 * (x8 * x82 * ir0 + x82 * pr8 * ir0.powi(3) + x9 * x116 * ir0))
+            - u8 * (x81 * pr2 * ir0.powi(3) + x116 * ir0)
+            - u3 * (x8 * x81 * ir0 + x81 * pr8 * ir0.powi(3) + x9 * x116 * ir0))
         + u5
             * (x2 * (x18 - pr5 * pr37 * pr45 - d2 * (u5 + pr25))
                 + x3 * (x53 + d1 * pr25))
         + x3
             * (u7.powi(2) * pr39
-                + u5 * (x85 + x86 - (x5 * x84 + x37 * pr15) * pr22) * pr6)
+                + u5 * (x84 + x85 - (x5 * x83 + x37 * pr15) * pr22) * pr6)
         + (x18 - rf * (x57 + x5 * x56)) * pr5
         - u5d
             * (x3 * (d2 + rf * pr22 * pr45)
                 + x2 * (d1 + pr39 + x16 - x0.powi(2) * pr64 * ir0.powi(3)))
         + u7d * (x3 * pr40 - rf * (x61 - x102 * pr44))
-        - u3d * (x20 + x2 * ((pr41 * ir0 - x0 * x35) * pr6 + x80))
+        - u3d * (x20 + x2 * ((pr41 * ir0 - x0 * x35) * pr6 + x79))
         - u3 * (d3 * (u4 * x2 * pr9 - x1 * x95) + x109);
     let pr53 = x8 * pr12;
     // d(Ba+b)/dq[2][6]
     dq[30] = rf
         * (u7
             * (x2 * (x1 * x124 + pr7 * pr14 * ir0.powi(3) - x5 * x121 - x4 * x120)
-                + x104 * pr3) + u5 * (pr4 * pr7 * ir0.powi(3) - x0 * x124) - u8d * x87
+                + x104 * pr3) + u5 * (pr4 * pr7 * ir0.powi(3) - x0 * x124) - u8d * x86
             - u8
                 * (x6 * pr13 * ir0.powi(3) + pr53 * ir0.powi(3)
                     + 3.0 * (pr0 * pr23 * ir0.powi(5)) + x30 * pr2 * ir0.powi(3)
@@ -5500,9 +5524,9 @@ pub fn acceleration_constraint_jacobian(
                     + x6 * pr0 * ir0.powi(3) + 3.0 * (x9.powi(3) * pr53 * ir0.powi(5))
                     + x30 * pr8 * ir0.powi(3) + x9 * x28 * ir0 - x7 * x52 * ir0
                     - x52 * pr19 * ir0.powi(3))) + d3 * (u7 * x95 + u3 * x52)
-        + x72 * pr34 + (d3 * pr15 + rf * (x5 * x120 - x4 * x121)) * pr3
+        + x87 * pr34 + (d3 * pr15 + rf * (x5 * x120 - x4 * x121)) * pr3
         - (pr39 + rf * x104) * pr43 - u3d * (x21 + rf * x91)
-        - u5d * (pr7 * pr37 * ir0.powi(3) - x3 * x72);
+        - u5d * (pr7 * pr37 * ir0.powi(3) - x3 * x87);
     *du = [0.0; 24];
     let pr61 = x9 * x128;
     // d(Ba+b)/du[0][3]
@@ -5530,7 +5554,7 @@ pub fn acceleration_constraint_jacobian(
     du[18] = -(d3 * x28 + x12 * pr26 + x23 * pr14 - rf * (x62 + x63 - pr58 * ir0));
     let pr35 = u7 * x2;
     // d(Ba+b)/du[2][3]
-    du[19] = u3 * (x13 - x66) - rf * (u5 * x79 + u8 * x73 - u3 * x77 - x101 * pr35)
+    du[19] = u3 * (x13 - x66) - rf * (u5 * x78 + u8 * x72 - u3 * x76 - x101 * pr35)
         - pr3 * pr33;
     // d(Ba+b)/du[2][4]
     du[20] = -(x2 * (2.0 * x53 + x19 * pr25)
@@ -5546,12 +5570,12 @@ pub fn acceleration_constraint_jacobian(
     // d(Ba+b)/du[2][6]
     du[22] = -(rf
         * (x2 * (x58 + x59 - x60 + u7 * (x92 + 2.0 * x93 - x103)) + u3 * x91
-            + u5 * (x61 + x0 * pr7 * ir0.powi(3)) + u8 * x87)
-        + d3 * (u3 * x8 + 2.0 * x70 - x71) - x72 * pr3);
+            + u5 * (x61 + x0 * pr7 * ir0.powi(3)) + u8 * x86)
+        + d3 * (u3 * x8 + 2.0 * x70 - x71) - x87 * pr3);
     // d(Ba+b)/du[2][7]
     du[23] = rf * (x64 - x65);
 }
-/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 1021 operations.
+/// `dy/dq` and `dy/du` of the linear outputs `y` (`INFO.linear_outputs`), row-major. 1054 operations.
 #[inline(never)]
 pub fn output_jacobian(
     q: &[f64; NQ],
@@ -5582,9 +5606,14 @@ pub fn output_jacobian(
     let l3 = p[7];
     let l4 = p[8];
     let mc = p[9];
+    let md = p[10];
     let me = p[11];
     let mf = p[12];
     let g = p[25];
+    let f_r = q[8];
+    let m_r = q[9];
+    let f_f = q[10];
+    let m_f = q[11];
     let x0 = q3.cos();
     let x1 = q3.sin();
     let x2 = q4.cos();
@@ -5593,16 +5622,16 @@ pub fn output_jacobian(
     let x5 = q5.sin();
     let x6 = q7.cos();
     let x7 = q7.sin();
-    let pr11 = x2 * x7;
-    let pr15 = x3 * x5;
-    let x8 = pr11 + x6 * pr15;
-    let pr33 = x3 * x7;
-    let pr32 = x2 * x6;
-    let x9 = pr33 - x5 * pr32;
-    let x10 = pr32 - x7 * pr15;
-    let pr51 = x3 * x6;
-    let pr52 = x5 * pr11;
-    let x11 = pr51 + pr52;
+    let pr15 = x2 * x7;
+    let pr20 = x3 * x5;
+    let x8 = pr15 + x6 * pr20;
+    let pr37 = x3 * x7;
+    let pr36 = x2 * x6;
+    let x9 = pr37 - x5 * pr36;
+    let x10 = pr36 - x7 * pr20;
+    let pr52 = x3 * x6;
+    let pr53 = x5 * pr15;
+    let x11 = pr52 + pr53;
     let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
@@ -5610,37 +5639,37 @@ pub fn output_jacobian(
     let x14 = d3 * x9;
     let x15 = d2 * x4;
     let x16 = d3 * x7;
-    let pr29 = d3 * x6;
-    let pr16 = x6 * x11;
-    let x17 = rf * pr16 * ir0;
-    let pr21 = x0 * x4;
-    let x18 = pr21 - x1 * pr15;
-    let pr22 = x1 * x4;
-    let x19 = pr22 + x0 * pr15;
-    let pr46 = x0 * x5;
-    let x20 = pr46 + x3 * pr22;
-    let pr48 = x1 * x5;
-    let x21 = pr48 - x3 * pr21;
-    let x22 = x6 * pr21 - x1 * x8;
-    let x23 = x6 * pr22 + x0 * x8;
+    let pr33 = d3 * x6;
+    let pr21 = x6 * x11;
+    let x17 = rf * pr21 * ir0;
+    let pr25 = x0 * x4;
+    let x18 = pr25 - x1 * pr20;
+    let pr26 = x1 * x4;
+    let x19 = pr26 + x0 * pr20;
+    let pr47 = x0 * x5;
+    let x20 = pr47 + x3 * pr26;
+    let pr49 = x1 * x5;
+    let x21 = pr49 - x3 * pr25;
+    let x22 = x6 * pr25 - x1 * x8;
+    let x23 = x6 * pr26 + x0 * x8;
     let pr0 = x4 * x7;
-    let pr30 = x0 * pr0;
-    let pr49 = x1 * x10;
-    let x24 = pr30 + pr49;
-    let pr47 = x0 * x10;
-    let pr31 = x1 * pr0;
-    let x25 = pr47 - pr31;
+    let pr34 = x0 * pr0;
+    let pr50 = x1 * x10;
+    let x24 = pr34 + pr50;
+    let pr48 = x0 * x10;
+    let pr35 = x1 * pr0;
+    let x25 = pr48 - pr35;
     let x26 = u1 * x0 - u2 * x1;
     let x27 = u1 * x1 + u2 * x0;
     let x28 = d3 + l3;
     let x29 = x10 * ir0;
-    let x30 = pr47 * ir0 - pr31 * ir0;
-    let x31 = pr49 * ir0 + pr30 * ir0;
-    let pr10 = rf * x7;
-    let x32 = d1 + pr29 + x11 * pr10 * ir0;
+    let x30 = pr48 * ir0 - pr35 * ir0;
+    let x31 = pr50 * ir0 + pr34 * ir0;
+    let pr12 = rf * x7;
+    let x32 = d1 + pr33 + x11 * pr12 * ir0;
     let x33 = x5 * x32;
     let x34 = d2 + l4;
-    let x35 = d1 + pr29;
+    let x35 = d1 + pr33;
     let x36 = x5 * x35;
     let x37 = x16 - x17;
     let x38 = x15 - x33;
@@ -5650,247 +5679,273 @@ pub fn output_jacobian(
         + me * (x5 * x34 + x4 * x40);
     let x42 = u7 * x5;
     let x43 = u4 + x42;
-    let pr40 = u4 * x5;
-    let x44 = u7 + pr40;
-    let pr14 = u5 * x4;
-    let x45 = x44 * pr51 - x2 * (x6 * pr14 - x7 * x43);
-    let x46 = x6 * x43 + u5 * pr0;
-    let x47 = x2 * x46 - x44 * pr33;
+    let pr44 = u4 * x5;
+    let x44 = u7 + pr44;
+    let x45 = x13 + x4 * x32;
+    let i0 = 1.0 / x45;
+    let x46 = g * (mc + md + me + mf - x41 * i0);
+    let pr19 = u5 * x4;
+    let x47 = x44 * pr52 - x2 * (x6 * pr19 - x7 * x43);
+    let x48 = x6 * x43 + u5 * pr0;
+    let x49 = x2 * x48 - x44 * pr37;
     let pr1 = x10 * x11;
-    let x48 = d3 * x8 - rf * pr1 * ir0 + x3 * x39;
-    let x49 = x13 + x4 * x32;
-    let i0 = 1.0 / x49;
-    let x50 = rr - x15 + x33;
-    let x51 = x3 * x37 - x2 * x50;
-    let pr24 = x10 * x11.powi(2);
-    let x52 = x29 + pr24 * ir0.powi(3);
-    let x53 = ir0 + x11.powi(2) * ir0.powi(3);
-    let pr17 = x9 * x11.powi(2);
-    let x54 = x9 * ir0 + pr17 * ir0.powi(3);
-    let x55 = d3 + rf * x54;
-    let pr28 = rf * x11;
-    let x56 = x8 * pr28 * ir0 + x10 * x55;
-    let x57 = x17 - x7 * x55;
-    let x58 = x11 * ir0;
-    let x59 = x3 * x46 + x44 * pr11;
-    let x60 = x2 * x39;
-    let x61 = x32 * pr14;
-    let x62 = x0 * x30 + x1 * x31;
-    let x63 = x1 * x30 - x0 * x31;
-    let pr26 = u4 * x2;
-    let pr19 = u4 * x3;
-    let x64 = x50 * pr26 - x37 * pr19;
-    let pr6 = u5 * x5;
-    let x65 = x32 * pr6;
-    let x66 = d2 * pr14 - x65;
-    let x67 = d2 * pr6 + x61;
-    let x68 = u7 * d3 - rf * (x47 * ir0 + x11.powi(2) * x47 * ir0.powi(3));
-    let pr4 = u7 * rf;
-    let pr63 = pr4 * pr16;
-    let x69 = pr63 * ir0 - x7 * x68;
-    let pr56 = x8 * x11;
-    let x70 = pr4 * pr56 * ir0 + x10 * x68;
-    let pr9 = u3 * x49;
-    let pr12 = x3 * x67;
-    let x71 = pr9 * ir0 + x64 * ir0 + pr12 * ir0 + x70 * ir0;
-    let pr8 = u3 * x48;
-    let pr13 = x4 * x69;
-    let x72 = pr8 * ir0 - x66 * ir0 - pr13 * ir0;
-    let x73 = x15 - x36 - (x5 * x11 * ir0 - x4.powi(2) * x53 * pr11) * pr10;
-    let x74 = (mc * (l2 * x4 - l1 * x5) + mf * (x15 - x36) + me * (x4 * x34 - x5 * x40))
-        * i0 - x41 * x73 * i0.powi(2);
-    let x75 = x16 - rf * (pr16 * ir0 - x7 * x54);
-    let pr36 = x4 * x75;
-    let x76 = (me * x28 + d3 * mf) * pr0 * i0 - x41 * pr36 * i0.powi(2);
-    let pr25 = x10.powi(2) * x11;
-    let x77 = x58 - pr25 * ir0.powi(3);
-    let x78 = pr1 * pr31 * ir0.powi(3) + x0 * x77;
-    let x79 = pr1 * pr30 * ir0.powi(3) - x1 * x77;
-    let x80 = x10.powi(2) * ir0;
-    let x81 = x14 - x60
-        + rf * (x80 + x10.powi(2) * x11.powi(2) * ir0.powi(3) - x11.powi(2) * ir0);
-    let pr2 = rf * x52;
-    let pr38 = x7 * pr2;
-    let pr53 = x6 * pr2;
-    let x82 = x2 * (u4 * x37 - pr38 * pr40) + x3 * (u4 * x50 - u4 * pr53);
-    let pr18 = pr0 * pr2;
-    let x83 = x2 * x67 + u5 * x3 * pr18;
-    let pr39 = x11.powi(3) * x47;
-    let x84 = 3.0 * (x47 * pr1 * ir0.powi(3)) - x59 * ir0
-        + 3.0 * (x10 * pr39 * ir0.powi(5)) - x11.powi(2) * x59 * ir0.powi(3);
-    let x85 = u7 * pr53 + x84 * pr10;
-    let pr27 = rf * x10;
+    let x50 = d3 * x8 - rf * pr1 * ir0 + x3 * x39;
+    let x51 = rr - x15 + x33;
+    let x52 = x3 * x37 - x2 * x51;
+    let pr28 = x10 * x11.powi(2);
+    let x53 = x29 + pr28 * ir0.powi(3);
+    let x54 = ir0 + x11.powi(2) * ir0.powi(3);
+    let pr22 = x9 * x11.powi(2);
+    let x55 = x9 * ir0 + pr22 * ir0.powi(3);
+    let x56 = d3 + rf * x55;
+    let pr32 = rf * x11;
+    let x57 = x8 * pr32 * ir0 + x10 * x56;
+    let x58 = x17 - x7 * x56;
+    let x59 = x11 * ir0;
+    let x60 = x3 * x48 + x44 * pr15;
+    let x61 = x2 * x39;
+    let x62 = x32 * pr19;
+    let x63 = x0 * x30 + x1 * x31;
+    let x64 = x1 * x30 - x0 * x31;
+    let pr30 = u4 * x2;
+    let pr23 = u4 * x3;
+    let x65 = x51 * pr30 - x37 * pr23;
+    let pr7 = u5 * x5;
+    let x66 = x32 * pr7;
+    let x67 = d2 * pr19 - x66;
+    let x68 = d2 * pr7 + x62;
+    let x69 = u7 * d3 - rf * (x49 * ir0 + x11.powi(2) * x49 * ir0.powi(3));
+    let pr5 = u7 * rf;
+    let pr64 = pr5 * pr21;
+    let x70 = pr64 * ir0 - x7 * x69;
+    let pr57 = x8 * x11;
+    let x71 = pr5 * pr57 * ir0 + x10 * x69;
+    let pr10 = u3 * x45;
+    let pr16 = x3 * x68;
+    let x72 = pr10 * ir0 + x65 * ir0 + pr16 * ir0 + x71 * ir0;
+    let pr11 = u3 * x50;
+    let pr17 = x4 * x70;
+    let x73 = pr11 * ir0 - x67 * ir0 - pr17 * ir0;
+    let pr29 = x10.powi(2) * x11;
+    let x74 = x59 - pr29 * ir0.powi(3);
+    let x75 = pr1 * pr35 * ir0.powi(3) + x0 * x74;
+    let x76 = pr1 * pr34 * ir0.powi(3) - x1 * x74;
+    let x77 = x10.powi(2) * ir0;
+    let x78 = x14 - x61
+        + rf * (x77 + x10.powi(2) * x11.powi(2) * ir0.powi(3) - x11.powi(2) * ir0);
+    let pr2 = rf * x53;
+    let pr42 = x7 * pr2;
+    let pr54 = x6 * pr2;
+    let x79 = x2 * (u4 * x37 - pr42 * pr44) + x3 * (u4 * x51 - u4 * pr54);
+    let pr4 = pr0 * pr2;
+    let x80 = x2 * x68 + u5 * x3 * pr4;
+    let pr43 = x11.powi(3) * x49;
+    let x81 = 3.0 * (x49 * pr1 * ir0.powi(3)) - x60 * ir0
+        + 3.0 * (x10 * pr43 * ir0.powi(5)) - x11.powi(2) * x60 * ir0.powi(3);
+    let x82 = u7 * pr54 + x81 * pr12;
+    let pr31 = rf * x10;
     let pr3 = x9 * x11;
-    let x86 = x11 * x68 + x84 * pr27
-        + (pr3 * ir0 - x8 * x10 * ir0 - x8 * pr24 * ir0.powi(3)) * pr4;
-    let x87 = pr1 * pr9 * ir0.powi(3);
-    let x88 = x64 * pr1 * ir0.powi(3);
-    let x89 = pr1 * pr12 * ir0.powi(3);
-    let x90 = x70 * pr1 * ir0.powi(3);
-    let x91 = pr1 * pr8 * ir0.powi(3);
-    let x92 = x66 * pr1 * ir0.powi(3);
-    let x93 = pr1 * pr13 * ir0.powi(3);
-    let x94 = x3 * ir0 - x2 * pr1 * ir0.powi(3);
-    let pr5 = x2 * pr0;
-    let pr61 = x11 * pr5;
-    let x95 = pr48 * ir0 - x4 * (x1 * pr61 * ir0.powi(3) + x0 * x94);
-    let x96 = x4 * (x0 * pr61 * ir0.powi(3) - x1 * x94) - pr46 * ir0;
-    let x97 = d2 * pr15 + x4 * ((x3 * x11 * ir0 - x2 * x52) * pr10 + x3 * x35);
-    let pr20 = rf * x53;
-    let pr64 = pr5 * pr20;
-    let x98 = (x13 + x4 * (d1 + pr29 + (x58 + x53 * pr52) * pr10)) * pr26
-        + x6 * pr19 * pr64;
-    let pr50 = x2 * x7.powi(2);
-    let pr66 = pr20 * pr50;
-    let x99 = u5 * d2 + pr14 * pr66;
-    let x100 = x61 + x5 * x99;
-    let x101 = x65 - x4 * x99;
-    let pr41 = u7 * x4;
-    let x102 = pr0 * pr19 - x2 * (x6 * pr41 - x7 * pr6);
-    let x103 = (3.0 * (x11 * x47 * ir0.powi(3)) + 3.0 * (pr39 * ir0.powi(5))) * pr5
-        - x102 * ir0 - x11.powi(2) * x102 * ir0.powi(3);
-    let x104 = x5 * pr63 * ir0
-        - x7 * (x4 * (rf * x103 + x4 * x53 * pr4 * pr32) + x5 * x68);
-    let x105 = x8 * ir0;
-    let x106 = x4
-        * (((x105 + x8 * x11.powi(2) * ir0.powi(3)) * pr11 + x3 * pr16 * ir0) * pr4
-            - x68 * pr33) - x103 * pr27;
-    let pr23 = x9 * pr1;
-    let x107 = x105 + pr23 * ir0.powi(3);
-    let x108 = x6 * ir0 - x7 * pr3 * ir0.powi(3);
-    let x109 = x0 * x107 + x108 * pr22;
-    let x110 = x1 * x107 - x108 * pr21;
-    let x111 = d3 * x10 + rf * (pr56 * ir0 + x9 * x10 * ir0 + x10 * pr17 * ir0.powi(3));
-    let pr37 = x7 * x11;
-    let x112 = x6 * x54 + pr37 * ir0;
-    let x113 = x5 * x75 * pr26 + (pr29 + rf * x112) * pr19;
-    let x114 = 3.0 * (x47 * pr3 * ir0.powi(3)) + x45 * ir0
-        + 3.0 * (x9 * pr39 * ir0.powi(5)) + x11.powi(2) * x45 * ir0.powi(3);
-    let x115 = x112 * pr4 + x6 * x68 + x114 * pr10;
-    let x116 = (pr1 * ir0 - x8 * x9 * ir0 - x8 * pr17 * ir0.powi(3)) * pr4 + x114 * pr27
-        - x8 * x68;
-    let x117 = x14 - rf * x11.powi(2) * ir0 - x60;
+    let x83 = x11 * x69 + x81 * pr31
+        + (pr3 * ir0 - x8 * x10 * ir0 - x8 * pr28 * ir0.powi(3)) * pr5;
+    let x84 = pr1 * pr10 * ir0.powi(3);
+    let x85 = x65 * pr1 * ir0.powi(3);
+    let x86 = pr1 * pr16 * ir0.powi(3);
+    let x87 = x71 * pr1 * ir0.powi(3);
+    let x88 = pr1 * pr11 * ir0.powi(3);
+    let x89 = x67 * pr1 * ir0.powi(3);
+    let x90 = pr1 * pr17 * ir0.powi(3);
+    let x91 = x3 * ir0 - x2 * pr1 * ir0.powi(3);
+    let pr6 = x2 * pr0;
+    let pr62 = x11 * pr6;
+    let x92 = pr49 * ir0 - x4 * (x1 * pr62 * ir0.powi(3) + x0 * x91);
+    let x93 = x4 * (x0 * pr62 * ir0.powi(3) - x1 * x91) - pr47 * ir0;
+    let x94 = x15 - x36 - (x5 * x11 * ir0 - x4.powi(2) * x54 * pr15) * pr12;
+    let x95 = d2 * pr20 + x4 * ((x3 * x11 * ir0 - x2 * x53) * pr12 + x3 * x35);
+    let pr24 = rf * x54;
+    let pr65 = pr6 * pr24;
+    let x96 = (x13 + x4 * (d1 + pr33 + (x59 + x54 * pr53) * pr12)) * pr30
+        + x6 * pr23 * pr65;
+    let pr51 = x2 * x7.powi(2);
+    let pr66 = pr24 * pr51;
+    let x97 = u5 * d2 + pr19 * pr66;
+    let x98 = x62 + x5 * x97;
+    let x99 = x66 - x4 * x97;
+    let pr45 = u7 * x4;
+    let x100 = pr0 * pr23 - x2 * (x6 * pr45 - x7 * pr7);
+    let x101 = (3.0 * (x11 * x49 * ir0.powi(3)) + 3.0 * (pr43 * ir0.powi(5))) * pr6
+        - x100 * ir0 - x11.powi(2) * x100 * ir0.powi(3);
+    let x102 = x5 * pr64 * ir0
+        - x7 * (x4 * (rf * x101 + x4 * x54 * pr5 * pr36) + x5 * x69);
+    let x103 = x8 * ir0;
+    let x104 = x4
+        * (((x103 + x8 * x11.powi(2) * ir0.powi(3)) * pr15 + x3 * pr21 * ir0) * pr5
+            - x69 * pr37) - x101 * pr31;
+    let pr27 = x9 * pr1;
+    let x105 = x103 + pr27 * ir0.powi(3);
+    let x106 = x6 * ir0 - x7 * pr3 * ir0.powi(3);
+    let x107 = x0 * x105 + x106 * pr26;
+    let x108 = x1 * x105 - x106 * pr25;
+    let x109 = x16 - rf * (pr21 * ir0 - x7 * x55);
+    let x110 = d3 * x10 + rf * (pr57 * ir0 + x9 * x10 * ir0 + x10 * pr22 * ir0.powi(3));
+    let pr41 = x7 * x11;
+    let x111 = x6 * x55 + pr41 * ir0;
+    let x112 = x5 * x109 * pr30 + (pr33 + rf * x111) * pr23;
+    let x113 = 3.0 * (x49 * pr3 * ir0.powi(3)) + x47 * ir0
+        + 3.0 * (x9 * pr43 * ir0.powi(5)) + x11.powi(2) * x47 * ir0.powi(3);
+    let x114 = x111 * pr5 + x6 * x69 + x113 * pr12;
+    let x115 = (pr1 * ir0 - x8 * x9 * ir0 - x8 * pr22 * ir0.powi(3)) * pr5 + x113 * pr31
+        - x8 * x69;
+    let pr8 = g * x41;
+    let x116 = pr8 * i0;
+    let x117 = (mc * (l2 * x4 - l1 * x5) + mf * (x15 - x36) + me * (x4 * x34 - x5 * x40))
+        * i0 - x41 * x94 * i0.powi(2);
+    let pr40 = x4 * x109;
+    let x118 = (me * x28 + d3 * mf) * pr0 * i0 - x41 * pr40 * i0.powi(2);
+    let x119 = x14 - rf * x11.powi(2) * ir0 - x61;
     *dq = [0.0; 192];
     // dy/dq[0][1]
     dq[1] = 1.0;
-    let pr42 = rr * x3;
+    let pr46 = rr * x3;
     // dy/dq[0][2]
-    dq[2] = -(x1 * pr42 - d1 * x18 - d2 * x20 - d3 * x22 - x24 * pr28 * ir0);
+    dq[2] = -(x1 * pr46 - d1 * x18 - d2 * x20 - d3 * x22 - x24 * pr32 * ir0);
     // dy/dq[0][3]
-    dq[3] = -(x0 * x117 + rf * (x10 * x25 * ir0 + x25 * pr24 * ir0.powi(3)));
+    dq[3] = -(x0 * x119 + rf * (x10 * x25 * ir0 + x25 * pr28 * ir0.powi(3)));
     // dy/dq[0][4]
-    dq[4] = d2 * x19 - d1 * x21 - x21 * pr29
-        - rf * (x21 * pr37 * ir0 + (x25 * ir0 + x11.powi(2) * x25 * ir0.powi(3)) * pr5);
+    dq[4] = d2 * x19 - d1 * x21 - x21 * pr33
+        - rf * (x21 * pr41 * ir0 + (x25 * ir0 + x11.powi(2) * x25 * ir0.powi(3)) * pr6);
     // dy/dq[0][6]
     dq[6] = d3 * x25
-        + rf * (x9 * x25 * ir0 + x25 * pr17 * ir0.powi(3) + x11 * x23 * ir0);
+        + rf * (x9 * x25 * ir0 + x25 * pr22 * ir0.powi(3) + x11 * x23 * ir0);
     // dy/dq[1][2]
-    dq[14] = -(x0 * pr42 + d1 * x19 + d2 * x21 + d3 * x23 - x25 * pr28 * ir0);
+    dq[14] = -(x0 * pr46 + d1 * x19 + d2 * x21 + d3 * x23 - x25 * pr32 * ir0);
     // dy/dq[1][3]
-    dq[15] = x1 * x117 + rf * (x10 * x24 * ir0 + x24 * pr24 * ir0.powi(3));
+    dq[15] = x1 * x119 + rf * (x10 * x24 * ir0 + x24 * pr28 * ir0.powi(3));
     // dy/dq[1][4]
     dq[16] = d2 * x18 - d1 * x20
-        + rf * ((x24 * ir0 + x11.powi(2) * x24 * ir0.powi(3)) * pr5 - x20 * pr37 * ir0)
-        - x20 * pr29;
+        + rf * ((x24 * ir0 + x11.powi(2) * x24 * ir0.powi(3)) * pr6 - x20 * pr41 * ir0)
+        - x20 * pr33;
     // dy/dq[1][6]
     dq[18] = -(d3 * x24
-        - rf * (x11 * x22 * ir0 - x9 * x24 * ir0 - x24 * pr17 * ir0.powi(3)));
-    let pr43 = g * x41;
-    let pr65 = pr18 * pr43;
+        - rf * (x11 * x22 * ir0 - x9 * x24 * ir0 - x24 * pr22 * ir0.powi(3)));
+    let pr18 = pr4 * pr8;
     // dy/dq[2][3]
-    dq[27] = pr65 * i0.powi(2);
-    let pr44 = g * x74;
+    dq[27] = pr18 * i0.powi(2);
+    let pr13 = g * x117;
     // dy/dq[2][4]
-    dq[28] = -pr44;
-    let pr45 = g * x76;
+    dq[28] = -pr13;
+    let pr14 = g * x118;
     // dy/dq[2][6]
-    dq[30] = pr45;
+    dq[30] = pr14;
     // dy/dq[3][3]
     dq[39] = 1.0;
     // dy/dq[6][3]
     dq[75] = x2 * (u5 + u6);
+    // dy/dq[7][3]
+    dq[87] = f_r * pr18 * i0.powi(2);
+    // dy/dq[7][4]
+    dq[88] = -(f_r * pr13);
+    // dy/dq[7][6]
+    dq[90] = f_r * pr14;
     // dy/dq[7][8]
-    dq[92] = 1.0;
+    dq[92] = x46;
+    // dy/dq[8][3]
+    dq[99] = m_r * pr18 * i0.powi(2);
+    // dy/dq[8][4]
+    dq[100] = -(m_r * pr13);
+    // dy/dq[8][6]
+    dq[102] = m_r * pr14;
     // dy/dq[8][9]
-    dq[105] = 1.0;
+    dq[105] = x46;
     // dy/dq[9][3]
-    dq[111] = -(pr65 * i0.powi(2));
+    dq[111] = -(pr18 * i0.powi(2));
     // dy/dq[9][4]
-    dq[112] = pr44;
+    dq[112] = pr13;
     // dy/dq[9][6]
-    dq[114] = -pr45;
+    dq[114] = -pr14;
     // dy/dq[10][3]
     dq[123] = x29;
     // dy/dq[10][4]
-    dq[124] = pr5 * ir0;
+    dq[124] = pr6 * ir0;
     // dy/dq[10][6]
     dq[126] = -(x9 * ir0);
-    let pr7 = u3 * x10;
-    let pr58 = x11 * x64;
-    let pr60 = x11 * x70;
+    let pr9 = u3 * x10;
+    let pr59 = x11 * x65;
+    let pr61 = x11 * x71;
     // dy/dq[11][3]
-    dq[135] = (x91 - x92 + pr6 * pr38 * ir0 - x93 - x4 * x85 * ir0 - u3 * x81 * ir0)
-        * pr0 - x26 * x79 + pr7 * pr18 * ir0 + x64 * pr25 * ir0.powi(3) - pr58 * ir0
-        + x10 * x83 * ir0 + x70 * pr25 * ir0.powi(3) - pr60 * ir0 - x27 * x78
-        - x10 * x82 * ir0 - x10 * x86 * ir0 - x77 * pr12 - x77 * pr9;
-    let pr59 = x11 * x66;
-    let pr55 = x7 * x27;
-    let pr54 = x7 * x26;
-    let pr34 = x3 * x10;
+    dq[135] = (x88 - x89 + pr7 * pr42 * ir0 - x90 - x4 * x82 * ir0 - u3 * x78 * ir0)
+        * pr0 - x26 * x76 + pr4 * pr9 * ir0 + x65 * pr29 * ir0.powi(3) - pr59 * ir0
+        + x10 * x80 * ir0 + x71 * pr29 * ir0.powi(3) - pr61 * ir0 - x27 * x75
+        - x10 * x79 * ir0 - x10 * x83 * ir0 - x74 * pr16 - x74 * pr10;
+    let pr60 = x11 * x67;
+    let pr56 = x7 * x27;
+    let pr55 = x7 * x26;
+    let pr38 = x3 * x10;
     // dy/dq[11][4]
     dq[136] = x7
         * (x4
             * (x2
-                * (x87 + x88 + x89 + x90
-                    + (x11 * pr8 * ir0.powi(3) - pr59 * ir0.powi(3)
-                        - x11 * pr13 * ir0.powi(3)) * pr0) + u3 * x97 * ir0 + x100 * ir0
-                + x104 * ir0 - x3 * x71) - x5 * x72) + x95 * pr55 - x96 * pr54
-        + x10 * x98 * ir0 + x10 * x106 * ir0 + x73 * pr7 * ir0 - x101 * pr34 * ir0;
+                * (x84 + x85 + x86 + x87
+                    + (x11 * pr11 * ir0.powi(3) - pr60 * ir0.powi(3)
+                        - x11 * pr17 * ir0.powi(3)) * pr0) + u3 * x95 * ir0 + x98 * ir0
+                + x102 * ir0 - x3 * x72) - x5 * x73) + x92 * pr56 - x93 * pr55
+        + x10 * x96 * ir0 + x10 * x104 * ir0 + x94 * pr9 * ir0 - x99 * pr38 * ir0;
     // dy/dq[11][6]
     dq[138] = -(x4
-        * (u5 * x75 * pr34 * ir0 - x6 * x72
+        * (u5 * x109 * pr38 * ir0 - x6 * x73
             - x7
-                * (u3 * x111 * ir0 - pr3 * pr8 * ir0.powi(3) - x75 * pr6 * ir0
-                    + x66 * pr3 * ir0.powi(3) + pr3 * pr13 * ir0.powi(3)
-                    + x4 * x115 * ir0)) + x107 * pr9 + x107 * pr12 + x27 * x109
-        - x26 * x110 + pr7 * pr36 * ir0 + x8 * x64 * ir0 + x64 * pr23 * ir0.powi(3)
-        + x10 * x113 * ir0 - x10 * x116 * ir0 + x8 * x70 * ir0
-        + x70 * pr23 * ir0.powi(3));
-    let pr57 = x10 * pr6;
-    let pr35 = x4 * x10;
+                * (u3 * x110 * ir0 - pr3 * pr11 * ir0.powi(3) - x109 * pr7 * ir0
+                    + x67 * pr3 * ir0.powi(3) + pr3 * pr17 * ir0.powi(3)
+                    + x4 * x114 * ir0)) + x105 * pr10 + x105 * pr16 + x27 * x107
+        - x26 * x108 + pr9 * pr40 * ir0 + x8 * x65 * ir0 + x65 * pr27 * ir0.powi(3)
+        + x10 * x112 * ir0 - x10 * x115 * ir0 + x8 * x71 * ir0
+        + x71 * pr27 * ir0.powi(3));
+    let pr58 = x10 * pr7;
+    let pr39 = x4 * x10;
     // dy/dq[12][3]
-    dq[147] = (x87 + u3 * pr18 * ir0 + x88 + x89 + x83 * ir0 + x90 - x82 * ir0
-        - x86 * ir0) * pr0 + x77 * pr8 + x27 * x79 + x66 * pr25 * ir0.powi(3)
-        - pr59 * ir0 - pr38 * pr57 * ir0 + x85 * pr35 * ir0 - x26 * x78 + x81 * pr7 * ir0
-        - x77 * pr13;
+    dq[147] = (x84 + u3 * pr4 * ir0 + x85 + x86 + x80 * ir0 + x87 - x79 * ir0
+        - x83 * ir0) * pr0 + x74 * pr11 + x27 * x76 + x67 * pr29 * ir0.powi(3)
+        - pr60 * ir0 - pr42 * pr58 * ir0 + x82 * pr39 * ir0 - x26 * x75 + x78 * pr9 * ir0
+        - x74 * pr17;
     // dy/dq[12][4]
     dq[148] = x7
         * (x4
-            * (x3 * x72 + x98 * ir0 + x106 * ir0 + u3 * x73 * ir0 - x3 * x101 * ir0
+            * (x3 * x73 + x96 * ir0 + x104 * ir0 + u3 * x94 * ir0 - x3 * x99 * ir0
                 - x2
-                    * (x91 - x92 - x93
-                        - (x11 * pr9 * ir0.powi(3) + pr58 * ir0.powi(3)
-                            + x11 * pr12 * ir0.powi(3) + pr60 * ir0.powi(3)) * pr0))
-            - x5 * x71) + x95 * pr54 + x96 * pr55 - x97 * pr7 * ir0 - x10 * x100 * ir0
-        - x10 * x104 * ir0;
+                    * (x88 - x89 - x90
+                        - (x11 * pr10 * ir0.powi(3) + pr59 * ir0.powi(3)
+                            + x11 * pr16 * ir0.powi(3) + pr61 * ir0.powi(3)) * pr0))
+            - x5 * x72) + x92 * pr55 + x93 * pr56 - x95 * pr9 * ir0 - x10 * x98 * ir0
+        - x10 * x102 * ir0;
     // dy/dq[12][6]
     dq[150] = -(x4
         * (x7
-            * (pr3 * pr9 * ir0.powi(3) + u3 * pr36 * ir0 + x64 * pr3 * ir0.powi(3)
-                + x113 * ir0 + pr3 * pr12 * ir0.powi(3) + x3 * x75 * pr14 * ir0
-                - x116 * ir0 + x70 * pr3 * ir0.powi(3)) - x6 * x71) + x107 * pr13
-        + x26 * x109 + x27 * x110 + x111 * pr7 * ir0 - x75 * pr57 * ir0 + x8 * x66 * ir0
-        + x66 * pr23 * ir0.powi(3) + x115 * pr35 * ir0 - x107 * pr8);
+            * (pr3 * pr10 * ir0.powi(3) + u3 * pr40 * ir0 + x65 * pr3 * ir0.powi(3)
+                + x112 * ir0 + pr3 * pr16 * ir0.powi(3) + x3 * x109 * pr19 * ir0
+                - x115 * ir0 + x71 * pr3 * ir0.powi(3)) - x6 * x72) + x105 * pr17
+        + x26 * x107 + x27 * x108 + x110 * pr9 * ir0 - x109 * pr58 * ir0 + x8 * x67 * ir0
+        + x67 * pr27 * ir0.powi(3) + x114 * pr39 * ir0 - x105 * pr11);
     // dy/dq[13][3]
-    dq[159] = u5 * x2 - x3 * pr41 + u8 * x10;
+    dq[159] = u5 * x2 - x3 * pr45 + u8 * x10;
     // dy/dq[13][4]
     dq[160] = -(x2 * (x42 - u8 * pr0));
     // dy/dq[13][6]
     dq[162] = -(u8 * x9);
+    // dy/dq[14][3]
+    dq[171] = -(f_f * pr18 * i0.powi(2));
+    // dy/dq[14][4]
+    dq[172] = f_f * pr13;
+    // dy/dq[14][6]
+    dq[174] = -(f_f * pr14);
     // dy/dq[14][10]
-    dq[178] = 1.0;
+    dq[178] = x116;
+    // dy/dq[15][3]
+    dq[183] = -(m_f * pr18 * i0.powi(2));
+    // dy/dq[15][4]
+    dq[184] = m_f * pr13;
+    // dy/dq[15][6]
+    dq[186] = -(m_f * pr14);
     // dy/dq[15][11]
-    dq[191] = 1.0;
+    dq[191] = x116;
     *du = [0.0; 128];
     // dy/du[4][1]
     du[33] = 1.0;
@@ -5903,31 +5958,31 @@ pub fn output_jacobian(
     // dy/du[6][5]
     du[53] = x3;
     // dy/du[11][0]
-    du[88] = x63;
+    du[88] = x64;
     // dy/du[11][1]
-    du[89] = x62;
+    du[89] = x63;
     // dy/du[11][2]
-    du[90] = x48 * pr0 * ir0 + x10 * x49 * ir0;
+    du[90] = x50 * pr0 * ir0 + x10 * x45 * ir0;
     // dy/du[11][3]
-    du[91] = -(x10 * x51 * ir0 + (x80 + x4.powi(2) * x7.powi(2) * ir0) * pr2);
+    du[91] = -(x10 * x52 * ir0 + (x77 + x4.powi(2) * x7.powi(2) * ir0) * pr2);
     // dy/du[11][4]
-    du[92] = x49 * pr34 * ir0 - x10.powi(2) * pr64 * ir0
+    du[92] = x45 * pr38 * ir0 - x10.powi(2) * pr65 * ir0
         - (x38 * ir0 + x4.powi(2) * pr66 * ir0) * pr0;
     // dy/du[11][6]
-    du[94] = x10 * x56 * ir0 - x4.powi(2) * x7 * x57 * ir0;
+    du[94] = x10 * x57 * ir0 - x4.powi(2) * x7 * x58 * ir0;
     // dy/du[12][0]
-    du[96] = x62;
+    du[96] = x63;
     // dy/du[12][1]
-    du[97] = -x63;
-    let pr62 = x49 * pr0;
+    du[97] = -x64;
+    let pr63 = x45 * pr0;
     // dy/du[12][2]
-    du[98] = pr62 * ir0 - x10 * x48 * ir0;
+    du[98] = pr63 * ir0 - x10 * x50 * ir0;
     // dy/du[12][3]
-    du[99] = -(x51 * pr0 * ir0);
+    du[99] = -(x52 * pr0 * ir0);
     // dy/du[12][4]
-    du[100] = x10 * x38 * ir0 + x3 * pr62 * ir0;
+    du[100] = x10 * x38 * ir0 + x3 * pr63 * ir0;
     // dy/du[12][6]
-    du[102] = x57 * pr35 * ir0 + x56 * pr0 * ir0;
+    du[102] = x58 * pr39 * ir0 + x57 * pr0 * ir0;
     // dy/du[13][2]
     du[106] = 1.0;
     // dy/du[13][4]
@@ -5937,7 +5992,7 @@ pub fn output_jacobian(
     // dy/du[13][7]
     du[111] = x11;
 }
-/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 686 operations.
+/// The Jacobians a linearisation reads besides `holonomic_jacobian` (`kinematics_jacobian`, `dynamics_jacobian`, `velocity_constraint_jacobian`, `acceleration_constraint_jacobian`) at an upright motion: every independent coordinate zero, and every independent speed but the forward speed and the nominal rates zero (see `ModelInfo::roles`). Elsewhere its values are not the Jacobians. 682 operations.
 #[inline(never)]
 pub fn upright_jacobians(
     q: &[f64; NQ],
@@ -6022,8 +6077,8 @@ pub fn upright_jacobians(
     let x5 = l2 * x1;
     let x6 = x4 + x5;
     let x7 = d3 + l3;
-    let pr2 = u5 * x0;
-    let x8 = d2 * pr2;
+    let pr1 = u5 * x0;
+    let x8 = d2 * pr1;
     let x9 = l2 * x0;
     let x10 = l1 * x1;
     let x11 = x9 - x10;
@@ -6031,154 +6086,150 @@ pub fn upright_jacobians(
     let x13 = x6.powi(2);
     let x14 = d2 + l4;
     let x15 = x0 * x14;
-    let x16 = -x0;
-    let x17 = ic11 * x0;
-    let x18 = ic31 * x1;
-    let x19 = ic31 * x0;
-    let x20 = ic33 * x1;
-    let x21 = ie31 * x1;
-    let x22 = ie33 * x1;
-    let pr4 = me * x7;
-    let pr1 = d3 * mf;
-    let x23 = pr4 + pr1;
-    let x24 = ic33 * x0;
-    let x25 = ic11 * x1;
-    let x26 = ie33 + if11;
-    let pr3 = u5 * x1;
-    let x27 = x14 * pr3;
-    let x28 = x14 * pr2;
-    let x29 = if22 * u8d;
-    let x30 = ie31 * x0;
-    let x31 = ie33 * x0;
-    let x32 = ie11 * x0;
-    let x33 = d1 + d3;
-    let x34 = x1 * x33;
-    let x35 = x3 - x34;
-    let x36 = d3 - rf * x1;
-    let x37 = x0 * x33;
-    let x38 = x2 + x37;
-    let i4 = 1.0 / x38;
-    let x39 = d1 + d3 + l3;
-    let x40 = x1 * x14 + x0 * x39;
-    let pr5 = mc * x6;
-    let pr7 = mf * x38;
-    let pr6 = me * x40;
-    let x41 = pr5 + pr7 + pr6;
-    let x42 = x1 * x39;
-    let x43 = x15 - x42;
-    let x44 = u5 + u8;
-    let x45 = ie11 * x1;
-    let x46 = x11 * x12;
-    let x47 = x43 * pr4;
-    let x48 = x35 * pr1;
-    let x49 = x40 * pr4;
-    let x50 = x38 * pr1;
-    let pr31 = lam_1 * x36;
-    let x51 = fyf * x38;
-    let x52 = u2d * x41;
-    let x53 = x1 * mzf;
-    let x54 = -x36;
-    let x55 = x39 * pr2;
-    let x56 = x33 * pr2;
-    let x57 = x39 * pr3;
-    let x58 = x33 * pr3;
-    let pr17 = if22 * x44;
-    let x59 = id22 * (u5 + u6);
-    let x60 = 2.0 * x4 + 2.0 * x5;
-    let x61 = 2.0 * d2 + 2.0 * l4;
-    let x62 = 2.0 * x9 - 2.0 * x10;
-    let x63 = mc + md + me + mf - x41 * i4;
-    let x64 = u1 + x8 - x58;
-    let x65 = d2 * pr3 + x56;
-    let x66 = x8 - x58;
-    let x67 = u1 + x8 - x58 + u5 * rf;
-    let x68 = rf - rr + x3 - x34;
-    let x69 = rr - x15 + x42;
-    let x70 = rr - x3 + x34;
-    let pr14 = mc * x12;
-    let pr15 = me * x69;
-    let pr16 = mf * x70;
-    let x71 = pr14 + rr * md + pr15 + pr16;
-    let x72 = x28 - x57;
-    let pr12 = u5 * x66;
-    let pr26 = mc * x11;
-    let pr13 = u5 * x72;
-    let x73 = u5d * x41 + mf * pr12 + u5.powi(2) * pr26 + me * pr13;
-    let x74 = pr26 + mf * x35 + me * x43;
-    let x75 = x27 + x55;
-    let x76 = x40.powi(2);
-    let x77 = x43 * x69;
-    let x78 = x38.powi(2);
-    let x79 = x35 * x70;
-    let x80 = ic22 + id22 + ie22 + if22 + mc * (x13 - x46) + me * (x76 - x77)
-        + mf * (x78 - x79);
-    let x81 = x1 * x26 + x30 - x47 - x48;
-    let x82 = 2.0 * x19 + x20 + x22 - x25 + 2.0 * x30 - x45;
-    let x83 = x0 * x82;
-    let x84 = x17 + 2.0 * x18 + 2.0 * x21 - x24 - x31 + x32;
-    let x85 = x1 * x84;
-    let x86 = x0 * x84 + x1 * x82 - me * (x76 + x77) - mf * (x78 + x79)
-        - mc * (x13 + x46);
-    let x87 = ie11 - ie22;
-    let x88 = u5 * if11;
-    let x89 = ie11 - ie22 + if11 - if22;
-    let x90 = x30 - x47 - x48 - x1 * x89;
-    let x91 = u5.powi(2) * x87 - u5 * (pr17 - x88);
-    let x92 = x29 - u5.powi(2) * ie31;
-    let x93 = -x38;
-    let x94 = x21 - x0 * x26 - x49 - x50;
-    let x95 = x21 - x49 - x50 + x0 * x89;
-    let x96 = ie31 - me * (x0 * x7 * x43 + x1 * x7 * x40) - (x0 * x35 + x1 * x38) * pr1;
-    let x97 = 2.0 * x55 + x61 * pr3;
-    let x98 = x56 + u5 * (2.0 * x2 + x37);
-    let pr8 = u5 * x60;
-    let x99 = mc * pr8;
-    let x100 = mf * x98;
-    let pr22 = u5 * x62;
-    let x101 = u1 + pr22;
-    let x102 = u1 + x28 - x57 + u5 * x43;
-    let x103 = u5 * (2.0 * x3 - x34);
-    let x104 = u1 - x58 + x103;
-    let x105 = x27 + x55 + u5 * x40;
-    let x106 = ie11 + ie22;
-    let x107 = ic11 + ic22;
-    let x108 = ic22 + ic33;
-    let x109 = ie22 + ie33;
-    let x110 = u5 * (2.0 * x30 - x45 + x1 * x109);
-    let x111 = u5 * (2.0 * x19 - x25 + x1 * x108) + x110;
-    let x112 = u5 * (2.0 * x21 - x31 + x0 * x106) + u5 * (2.0 * x18 - x24 + x0 * x107);
-    let x113 = u5 * (2.0 * x21 + x32 - x0 * x109);
-    let x114 = u5 * (x17 + 2.0 * x18 - x0 * x108) + x113;
-    let x115 = u5 * (2.0 * x19 + x20 - x1 * x107) + u5 * (x22 + 2.0 * x30 - x1 * x106);
-    let x116 = pr17 - 2.0 * x88 - u5 * (ie11 - ie22 + ie33);
+    let x16 = ic11 * x0;
+    let x17 = ic31 * x1;
+    let x18 = ic31 * x0;
+    let x19 = ic33 * x1;
+    let x20 = ie31 * x1;
+    let x21 = ie33 * x1;
+    let pr3 = me * x7;
+    let pr0 = d3 * mf;
+    let x22 = pr3 + pr0;
+    let x23 = ic33 * x0;
+    let x24 = ic11 * x1;
+    let x25 = ie33 + if11;
+    let pr2 = u5 * x1;
+    let x26 = x14 * pr2;
+    let x27 = x14 * pr1;
+    let x28 = if22 * u8d;
+    let x29 = ie31 * x0;
+    let x30 = ie33 * x0;
+    let x31 = ie11 * x0;
+    let x32 = d1 + d3;
+    let x33 = x1 * x32;
+    let x34 = x3 - x33;
+    let x35 = d3 - rf * x1;
+    let x36 = x0 * x32;
+    let x37 = x2 + x36;
+    let i4 = 1.0 / x37;
+    let x38 = d1 + d3 + l3;
+    let x39 = x1 * x14 + x0 * x38;
+    let pr4 = mc * x6;
+    let pr6 = mf * x37;
+    let pr5 = me * x39;
+    let x40 = pr4 + pr6 + pr5;
+    let x41 = x1 * x38;
+    let x42 = x15 - x41;
+    let x43 = u5 + u8;
+    let x44 = ie11 * x1;
+    let x45 = x11 * x12;
+    let x46 = x42 * pr3;
+    let x47 = x34 * pr0;
+    let x48 = x39 * pr3;
+    let x49 = x37 * pr0;
+    let pr27 = lam_1 * x35;
+    let x50 = fyf * x37;
+    let x51 = u2d * x40;
+    let x52 = x1 * mzf;
+    let x53 = x38 * pr1;
+    let x54 = x32 * pr1;
+    let x55 = x38 * pr2;
+    let x56 = x32 * pr2;
+    let pr14 = if22 * x43;
+    let x57 = id22 * (u5 + u6);
+    let x58 = 2.0 * x4 + 2.0 * x5;
+    let x59 = 2.0 * d2 + 2.0 * l4;
+    let x60 = 2.0 * x9 - 2.0 * x10;
+    let x61 = u1 + x8 - x56;
+    let x62 = d2 * pr2 + x54;
+    let x63 = x8 - x56;
+    let x64 = u1 + x8 - x56 + u5 * rf;
+    let x65 = rf - rr + x3 - x33;
+    let x66 = rr - x15 + x41;
+    let x67 = rr - x3 + x33;
+    let pr11 = mc * x12;
+    let pr12 = me * x66;
+    let pr13 = mf * x67;
+    let x68 = pr11 + rr * md + pr12 + pr13;
+    let x69 = x27 - x55;
+    let pr9 = u5 * x63;
+    let pr22 = mc * x11;
+    let pr10 = u5 * x69;
+    let x70 = u5d * x40 + mf * pr9 + u5.powi(2) * pr22 + me * pr10;
+    let x71 = pr22 + mf * x34 + me * x42;
+    let x72 = -(g * (mc + md + me + mf - x40 * i4));
+    let pr8 = g * x40;
+    let x73 = -(pr8 * i4);
+    let x74 = x26 + x53;
+    let x75 = x39.powi(2);
+    let x76 = x42 * x66;
+    let x77 = x37.powi(2);
+    let x78 = x34 * x67;
+    let x79 = ic22 + id22 + ie22 + if22 + mc * (x13 - x45) + me * (x75 - x76)
+        + mf * (x77 - x78);
+    let x80 = x1 * x25 + x29 - x46 - x47;
+    let x81 = 2.0 * x18 + x19 + x21 - x24 + 2.0 * x29 - x44;
+    let x82 = x0 * x81;
+    let x83 = x16 + 2.0 * x17 + 2.0 * x20 - x23 - x30 + x31;
+    let x84 = x1 * x83;
+    let x85 = x0 * x83 + x1 * x81 - me * (x75 + x76) - mf * (x77 + x78)
+        - mc * (x13 + x45);
+    let x86 = ie11 - ie22;
+    let x87 = u5 * if11;
+    let x88 = ie11 - ie22 + if11 - if22;
+    let x89 = x29 - x46 - x47 - x1 * x88;
+    let x90 = u5.powi(2) * x86 - u5 * (pr14 - x87);
+    let x91 = x28 - u5.powi(2) * ie31;
+    let x92 = x20 - x0 * x25 - x48 - x49;
+    let x93 = x20 - x48 - x49 + x0 * x88;
+    let x94 = ie31 - me * (x0 * x7 * x42 + x1 * x7 * x39) - (x0 * x34 + x1 * x37) * pr0;
+    let x95 = 2.0 * x53 + x59 * pr2;
+    let x96 = x54 + u5 * (2.0 * x2 + x36);
+    let pr7 = u5 * x58;
+    let x97 = mc * pr7;
+    let x98 = mf * x96;
+    let pr18 = u5 * x60;
+    let x99 = u1 + pr18;
+    let x100 = u1 + x27 - x55 + u5 * x42;
+    let x101 = u5 * (2.0 * x3 - x33);
+    let x102 = u1 - x56 + x101;
+    let x103 = x26 + x53 + u5 * x39;
+    let x104 = ie11 + ie22;
+    let x105 = ic11 + ic22;
+    let x106 = ic22 + ic33;
+    let x107 = ie22 + ie33;
+    let x108 = u5 * (2.0 * x29 - x44 + x1 * x107);
+    let x109 = u5 * (2.0 * x18 - x24 + x1 * x106) + x108;
+    let x110 = u5 * (2.0 * x20 - x30 + x0 * x104) + u5 * (2.0 * x17 - x23 + x0 * x105);
+    let x111 = u5 * (2.0 * x20 + x31 - x0 * x107);
+    let x112 = u5 * (x16 + 2.0 * x17 - x0 * x106) + x111;
+    let x113 = u5 * (2.0 * x18 + x19 - x1 * x105) + u5 * (x21 + 2.0 * x29 - x1 * x104);
+    let x114 = pr14 - 2.0 * x87 - u5 * (ie11 - ie22 + ie33);
     *k_q = [0.0; 144];
     // dk/dq[1][2]
     k_q[14] = u1;
-    let pr9 = g * x63;
-    let pr21 = u1 * pr9;
     // dk/dq[8][3]
-    k_q[99] = cg_r * pr21 * i0;
+    k_q[99] = u1 * cg_r * i0;
     // dk/dq[8][8]
     k_q[104] = -(u1 * i0);
     // dk/dq[9][3]
-    k_q[111] = cmg_r * pr21 * i1;
+    k_q[111] = u1 * cmg_r * i1;
     // dk/dq[9][9]
     k_q[117] = -(u1 * i1);
-    let pr0 = g * x41;
     // dk/dq[10][3]
-    k_q[123] = (cg_f * x64 - ca_f * x65) * pr0 * (i2 * i4);
-    let pr29 = x0 * x67;
-    let pr30 = x1 * x64;
+    k_q[123] = (cg_f * x61 - ca_f * x62) * i2;
+    let pr25 = x0 * x64;
+    let pr26 = x1 * x61;
     // dk/dq[10][6]
-    k_q[126] = (ca_f * pr29 + cg_f * pr30) * pr0 * (i2 * i4);
+    k_q[126] = (ca_f * pr25 + cg_f * pr26) * i2;
     // dk/dq[10][10]
-    k_q[130] = -(x64 * i2);
+    k_q[130] = -(x61 * i2);
     // dk/dq[11][3]
-    k_q[135] = (cma_f * x65 + cmg_f * x64) * pr0 * (i3 * i4);
+    k_q[135] = (cma_f * x62 + cmg_f * x61) * i3;
     // dk/dq[11][6]
-    k_q[138] = -((cma_f * pr29 - cmg_f * pr30) * pr0 * (i3 * i4));
+    k_q[138] = -((cma_f * pr25 - cmg_f * pr26) * i3);
     // dk/dq[11][11]
-    k_q[143] = -(x64 * i3);
+    k_q[143] = -(x61 * i3);
     *k_u = [0.0; 96];
     // dk/du[0][0]
     k_u[0] = 1.0;
@@ -6197,128 +6248,126 @@ pub fn upright_jacobians(
     // dk/du[7][7]
     k_u[63] = 1.0;
     // dk/du[8][1]
-    k_u[65] = -(ca_r * pr9 * i0);
+    k_u[65] = -(ca_r * i0);
     // dk/du[9][1]
-    k_u[73] = cma_r * pr9 * i1;
-    let pr10 = ca_f * pr0;
+    k_u[73] = cma_r * i1;
     // dk/du[10][1]
-    k_u[81] = -(pr10 * (i2 * i4));
+    k_u[81] = -(ca_f * i2);
     // dk/du[10][2]
-    k_u[82] = -(pr10 * i2);
+    k_u[82] = -(ca_f * x37 * i2);
     // dk/du[10][3]
-    k_u[83] = x68 * pr10 * (i2 * i4);
+    k_u[83] = ca_f * x65 * i2;
     // dk/du[10][6]
-    k_u[86] = -(x36 * pr10 * (i2 * i4));
-    let pr11 = cma_f * pr0;
+    k_u[86] = -(ca_f * x35 * i2);
     // dk/du[11][1]
-    k_u[89] = pr11 * (i3 * i4);
+    k_u[89] = cma_f * i3;
     // dk/du[11][2]
-    k_u[90] = pr11 * i3;
+    k_u[90] = cma_f * x37 * i3;
     // dk/du[11][3]
-    k_u[91] = -(x68 * pr11 * (i3 * i4));
+    k_u[91] = -(cma_f * x65 * i3);
     // dk/du[11][6]
-    k_u[94] = x36 * pr11 * (i3 * i4);
+    k_u[94] = cma_f * x35 * i3;
     *r_q = [0.0; 96];
     // dR/dq[0][3]
-    r_q[3] = -(u3d * x71);
+    r_q[3] = -(u3d * x68);
     // dR/dq[0][4]
-    r_q[4] = -x73;
-    let pr18 = x0 * fyf;
-    let pr28 = x0 * x23;
+    r_q[4] = -x70;
+    let pr15 = x0 * fyf;
+    let pr24 = x0 * x22;
     // dR/dq[0][6]
-    r_q[6] = pr18 - u3d * x23 - u7d * pr28;
+    r_q[6] = pr15 - u3d * x22 - u7d * pr24;
     // dR/dq[1][3]
-    r_q[15] = x73;
+    r_q[15] = x70;
     // dR/dq[1][4]
-    r_q[16] = u3d * x74 + u4d * x41;
+    r_q[16] = u3d * x71 + u4d * x40;
     // dR/dq[1][8]
-    r_q[20] = -1.0;
+    r_q[20] = x72;
     // dR/dq[1][10]
-    r_q[22] = -1.0;
-    let pr23 = u5 * x65;
-    let pr25 = u5.powi(2) * x6;
-    let pr24 = u5 * x75;
+    r_q[22] = x73;
+    let pr19 = u5 * x62;
+    let pr21 = u5.powi(2) * x6;
+    let pr20 = u5 * x74;
     // dR/dq[2][3]
-    r_q[27] = id22 * u6d + x29 + u5d * x80 - u1d * x71 + mf * (x38 * pr12 + x70 * pr23)
-        - lam_3 * x68 + mc * (x12 * pr25 + x11 * pr25) + me * (x69 * pr24 + x40 * pr13);
+    r_q[27] = id22 * u6d + x28 + u5d * x79 - u1d * x68 + mf * (x37 * pr9 + x67 * pr19)
+        - lam_3 * x65 + mc * (x12 * pr21 + x11 * pr21) + me * (x66 * pr20 + x39 * pr10);
     // dR/dq[2][4]
-    r_q[28] = u2d * x74 - u7d * x81 - u4d * x86 - fyf * x35
-        + u3d * (2.0 * (x11 * pr5) - x83 + 2.0 * (x43 * pr6) + 2.0 * (x35 * pr7) + x85);
-    let pr32 = lam_3 * x36;
+    r_q[28] = u2d * x71 - u7d * x80 - u4d * x85 - fyf * x34
+        + u3d * (2.0 * (x11 * pr4) - x82 + 2.0 * (x42 * pr5) + 2.0 * (x34 * pr6) + x84);
+    let pr28 = lam_3 * x35;
     // dR/dq[2][6]
-    r_q[30] = pr32 - u1d * x23 - x0 * x91 + pr4 * pr24 + pr1 * pr23 + u5d * x90
-        + x1 * x92;
+    r_q[30] = pr28 - u1d * x22 - x0 * x90 + pr3 * pr20 + pr0 * pr19 + u5d * x89
+        + x1 * x91;
     // dR/dq[2][9]
-    r_q[33] = -1.0;
+    r_q[33] = x72;
     // dR/dq[2][10]
-    r_q[34] = x93;
+    r_q[34] = -pr8;
     // dR/dq[2][11]
-    r_q[35] = -1.0;
+    r_q[35] = x73;
     // dR/dq[3][3]
-    r_q[39] = -(g * x71 - lam_1 * x68);
+    r_q[39] = -(g * x68 - lam_1 * x65);
     // dR/dq[3][4]
-    r_q[40] = -(x51 - x52
-        - u4d * (2.0 * (x12 * pr5) + x83 - x85 + 2.0 * (x69 * pr6) + 2.0 * (x70 * pr7))
-        + u7d * x94 + u3d * x86);
+    r_q[40] = -(x50 - x51
+        - u4d * (2.0 * (x12 * pr4) + x82 - x84 + 2.0 * (x66 * pr5) + 2.0 * (x67 * pr6))
+        + u7d * x92 + u3d * x85);
     // dR/dq[3][6]
-    r_q[42] = -(pr31 + (g + pr12) * pr1 + me * (g * x7 + x7 * pr13) + x0 * x92 + x1 * x91
-        - u5d * x95);
+    r_q[42] = -(pr27 + (g + pr9) * pr0 + me * (g * x7 + x7 * pr10) + x0 * x91 + x1 * x90
+        - u5d * x93);
     // dR/dq[3][10]
-    r_q[46] = x68;
+    r_q[46] = -(g * (x40 * x67 * i4 - rf * x40 * i4));
     // dR/dq[4][3]
-    r_q[51] = -(mzr + mzf + x51 - x52 - u3d * x80);
+    r_q[51] = -(mzr + mzf + x50 - x51 - u3d * x79);
     // dR/dq[4][4]
-    r_q[52] = -(u1d * x41 - lam_3 * x38 - g * x74 - lam_1 * x35);
+    r_q[52] = -(u1d * x40 - lam_3 * x37 - g * x71 - lam_1 * x34);
     // dR/dq[4][6]
-    r_q[54] = (rf + x3 - x34) * pr18 + u4d * x95 + u7d * x96 + u3d * x90;
+    r_q[54] = (rf + x3 - x33) * pr15 + u4d * x93 + u7d * x94 + u3d * x89;
     // dR/dq[5][3]
     r_q[63] = -(mzr - id22 * u3d);
     // dR/dq[6][3]
-    r_q[75] = -(pr31 + g * x23);
+    r_q[75] = -(pr27 + g * x22);
     // dR/dq[6][4]
-    r_q[76] = rf * pr18 + x53 - u3d * x81 - u4d * x94;
-    let pr27 = g * x1;
+    r_q[76] = rf * pr15 + x52 - u3d * x80 - u4d * x92;
+    let pr23 = g * x1;
     // dR/dq[6][6]
-    r_q[78] = u5 * (pr17 - x88 - u5 * x87)
-        + me * (x7 * x75 * pr2 - x7 * x72 * pr3 - x7 * pr27) + u5d * x96 + x0 * pr32
-        - u1d * pr28 - x1 * pr31 - mf * (d3 * (x66 * pr3 - x65 * pr2) + d3 * pr27);
+    r_q[78] = u5 * (pr14 - x87 - u5 * x86)
+        + me * (x7 * x74 * pr1 - x7 * x69 * pr2 - x7 * pr23) + u5d * x94 + x0 * pr28
+        - u1d * pr24 - x1 * pr27 - mf * (d3 * (x63 * pr2 - x62 * pr1) + d3 * pr23);
     // dR/dq[6][10]
-    r_q[82] = x54;
+    r_q[82] = -(x35 * pr8 * i4);
     // dR/dq[6][11]
-    r_q[83] = x16;
+    r_q[83] = -(x0 * pr8 * i4);
     // dR/dq[7][3]
     r_q[87] = -(mzf - if22 * u3d);
     // dR/dq[7][6]
-    r_q[90] = -(x53 + if22 * (x0 * u4d - x1 * u3d));
+    r_q[90] = -(x52 + if22 * (x0 * u4d - x1 * u3d));
     *r_u = [0.0; 64];
     // dR/du[0][4]
-    r_u[4] = -(x99 + me * x97 + x100);
-    let pr20 = u1 * md;
+    r_u[4] = -(x97 + me * x95 + x98);
+    let pr17 = u1 * md;
     // dR/du[1][2]
-    r_u[10] = pr20 + mc * x101 + me * x102 + mf * x104;
+    r_u[10] = pr17 + mc * x99 + me * x100 + mf * x102;
     // dR/du[1][3]
-    r_u[11] = x99 + x100 + me * x105;
+    r_u[11] = x97 + x98 + me * x103;
     // dR/du[2][2]
-    r_u[18] = x1 * x112 + x101 * pr5 + x102 * pr6 + x104 * pr7 - x0 * x111;
+    r_u[18] = x1 * x110 + x99 * pr4 + x100 * pr5 + x102 * pr6 - x0 * x109;
     // dR/du[2][3]
-    r_u[19] = pr17 + x59 + pr5 * pr8 + x105 * pr6 + x98 * pr7 - x1 * x115 - x0 * x114;
+    r_u[19] = pr14 + x57 + pr4 * pr7 + x103 * pr5 + x96 * pr6 - x1 * x113 - x0 * x112;
     // dR/du[2][6]
-    r_u[22] = x1 * x116;
+    r_u[22] = x1 * x114;
     // dR/du[3][2]
-    r_u[26] = -(pr17 + x59 - rr * pr20 + x0 * x112 + x1 * x111 - x101 * pr14
-        - x102 * pr15 - x104 * pr16);
+    r_u[26] = -(pr14 + x57 - rr * pr17 + x0 * x110 + x1 * x109 - x99 * pr11 - x100 * pr12
+        - x102 * pr13);
     // dR/du[3][3]
-    r_u[27] = pr8 * pr14 + x0 * x115 + x105 * pr15 + x98 * pr16 - x1 * x114;
+    r_u[27] = pr7 * pr11 + x0 * x113 + x103 * pr12 + x96 * pr13 - x1 * x112;
     // dR/du[3][6]
-    r_u[30] = -(x0 * x116);
+    r_u[30] = -(x0 * x114);
     // dR/du[4][4]
-    r_u[36] = -(mc * (x11 * pr8 - x6 * pr22)
-        + me * (x43 * x97 + x40 * (2.0 * x57 - x61 * pr2))
-        + mf * (x35 * x98 + x38 * (x58 - x103)));
+    r_u[36] = -(mc * (x11 * pr7 - x6 * pr18)
+        + me * (x42 * x95 + x39 * (2.0 * x55 - x59 * pr1))
+        + mf * (x34 * x96 + x37 * (x56 - x101)));
     // dR/du[6][2]
-    r_u[50] = -(x1 * pr17 + x110 - x102 * pr4 - x104 * pr1);
+    r_u[50] = -(x1 * pr14 + x108 - x100 * pr3 - x102 * pr0);
     // dR/du[6][3]
-    r_u[51] = x0 * pr17 - x113 + x105 * pr4 + x98 * pr1;
+    r_u[51] = x0 * pr14 - x111 + x103 * pr3 + x96 * pr0;
     *r_r = [0.0; 56];
     // dR/dr[1][3]
     r_r[10] = -1.0;
@@ -6327,45 +6376,45 @@ pub fn upright_jacobians(
     // dR/dr[2][4]
     r_r[18] = -1.0;
     // dR/dr[2][5]
-    r_r[19] = x93;
+    r_r[19] = -x37;
     // dR/dr[2][6]
     r_r[20] = -1.0;
     // dR/dr[3][0]
     r_r[21] = -1.0;
     // dR/dr[3][5]
-    r_r[26] = x68;
+    r_r[26] = x65;
     // dR/dr[5][1]
     r_r[36] = -1.0;
     // dR/dr[6][2]
     r_r[44] = -1.0;
     // dR/dr[6][5]
-    r_r[47] = x54;
+    r_r[47] = -x35;
     // dR/dr[6][6]
-    r_r[48] = x16;
+    r_r[48] = -x0;
     *g_q = [0.0; 36];
     // d(Bu)/dq[0][4]
-    g_q[4] = -(u5 * x35);
+    g_q[4] = -(u5 * x34);
     // d(Bu)/dq[2][4]
-    g_q[28] = -(u5 * x38);
+    g_q[28] = -(u5 * x37);
     *c_q = [0.0; 36];
-    let pr19 = u7d * x36;
+    let pr16 = u7d * x35;
     // d(Ba+b)/dq[0][3]
-    c_q[3] = pr19 - u4d * x68;
+    c_q[3] = pr16 - u4d * x65;
     // d(Ba+b)/dq[0][4]
-    c_q[4] = u5.powi(2) * x38 - u5d * x35;
+    c_q[4] = u5.powi(2) * x37 - u5d * x34;
     // d(Ba+b)/dq[0][6]
-    c_q[6] = u4d * x36 + x1 * pr19;
+    c_q[6] = u4d * x35 + x1 * pr16;
     // d(Ba+b)/dq[2][3]
-    c_q[27] = u3d * x68;
+    c_q[27] = u3d * x65;
     // d(Ba+b)/dq[2][4]
-    c_q[28] = -(u5d * x38 + pr12);
+    c_q[28] = -(u5d * x37 + pr9);
     // d(Ba+b)/dq[2][6]
-    c_q[30] = -(u3d * x36 + x0 * pr19);
+    c_q[30] = -(u3d * x35 + x0 * pr16);
     *c_u = [0.0; 24];
     // d(Ba+b)/du[0][4]
     c_u[4] = -(u5 * (2.0 * x3 - x1 * (2.0 * d1 + 2.0 * d3)));
     // d(Ba+b)/du[2][4]
-    c_u[20] = -x98;
+    c_u[20] = -x96;
 }
 /// `holonomic` and `holonomic_jacobian` in one call where every independent coordinate is zero (an upright configuration, solved by Newton's method on the dependent ones); elsewhere its values are not theirs. 12 operations.
 #[inline(never)]
@@ -6389,7 +6438,7 @@ pub fn upright_holonomic(
     // df_h/dq[0][4]
     jac[4] = -(d2 * x1 + x0 * x2);
 }
-/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 1760 operations.
+/// The constrained accelerations at a state by the elimination fixed at generation, and whether its pivots are safe (those of `B_d` against their rows of `B`, then the `D` of the reduced mass matrix against its diagonal): the accelerations are valid only when it returns `true`. 1776 operations.
 #[inline(never)]
 pub fn state_accelerations(
     q: &[f64; NQ],
@@ -6458,15 +6507,15 @@ pub fn state_accelerations(
     let pr28 = x2 * x7;
     let pr8 = x3 * x5;
     let x8 = pr28 + x6 * pr8;
-    let pr52 = x3 * x7;
+    let pr54 = x3 * x7;
     let pr5 = x2 * x6;
-    let pr59 = x5 * pr5;
-    let x9 = pr52 - pr59;
+    let pr61 = x5 * pr5;
+    let x9 = pr54 - pr61;
     let x10 = pr5 - x7 * pr8;
-    let pr51 = x3 * x6;
+    let pr53 = x3 * x6;
     let pr14 = x2 * x5;
-    let pr60 = x7 * pr14;
-    let x11 = pr51 + pr60;
+    let pr62 = x7 * pr14;
+    let x11 = pr53 + pr62;
     let x12 = -(x11.powi(2) - 1.0);
     let r0 = x12.sqrt();
     let ir0 = 1.0 / r0;
@@ -6485,360 +6534,366 @@ pub fn state_accelerations(
     let x23 = d3 + l3;
     let x24 = l4 * x5;
     let x25 = mc + md + me + mf;
-    let x26 = fyf + f_f;
-    let x27 = mzf + m_f;
     let pr35 = u3 * x1;
-    let x28 = x20 * pr35;
+    let x26 = x20 * pr35;
     let pr34 = u3 * x0;
-    let x29 = x21 * pr34;
-    let x30 = d1 + x18 + x7 * pr18 * ir0;
-    let x31 = x5 * x30;
-    let x32 = l2 * x4;
-    let x33 = l1 * x5;
-    let x34 = x32 - x33;
-    let x35 = rr - x32 + x33;
-    let x36 = x22.powi(2);
-    let x37 = rr.powi(2) * md;
+    let x27 = x21 * pr34;
+    let x28 = d1 + x18 + x7 * pr18 * ir0;
+    let x29 = x5 * x28;
+    let x30 = l2 * x4;
+    let x31 = l1 * x5;
+    let x32 = x30 - x31;
+    let x33 = rr - x30 + x31;
+    let x34 = x22.powi(2);
+    let x35 = rr.powi(2) * md;
     let pr16 = x4 * x6;
-    let x38 = l3 * pr16;
-    let x39 = l3 * x8;
-    let x40 = l4 * x4;
-    let x41 = l3 * x5 * x6;
-    let x42 = u5 * d2;
-    let x43 = d2 + l4;
-    let x44 = x4 * x43;
+    let x36 = l3 * pr16;
+    let x37 = l3 * x8;
+    let x38 = l4 * x4;
+    let x39 = l3 * x5 * x6;
+    let x40 = u5 * d2;
+    let x41 = d2 + l4;
+    let x42 = x4 * x41;
     let pr4 = u5 * x5;
-    let x45 = d2 * pr4;
-    let x46 = u7 * pr1;
-    let x47 = d1 + x18;
-    let x48 = x5 * x47;
-    let x49 = x17 - x48;
-    let x50 = x4 * x47;
-    let x51 = x14 + x50;
-    let x52 = x51.powi(2);
-    let x53 = u3 * x3;
+    let x43 = d2 * pr4;
+    let x44 = u7 * pr1;
+    let x45 = d1 + x18;
+    let x46 = x5 * x45;
+    let x47 = x17 - x46;
+    let x48 = x4 * x45;
+    let x49 = x14 + x48;
+    let x50 = x49.powi(2);
+    let x51 = u3 * x3;
     let pr13 = x2 * x4;
-    let x54 = u3 * pr13;
+    let x52 = u3 * pr13;
     let pr11 = u4 * x5;
     let pr7 = u4 * x4;
-    let x55 = u3 * pr14 - pr7;
-    let x56 = x54 + pr11;
-    let x57 = u5 + x53;
-    let x58 = x5 * x55 + x4 * x56;
-    let x59 = u5 * x56;
-    let x60 = u5 * x55;
-    let x61 = ic31 * x56 - ic11 * x55;
-    let x62 = ic33 * x56 - ic31 * x55;
-    let x63 = x57 * x62;
-    let pr45 = ic22 * x57;
-    let x64 = x56 * pr45;
-    let x65 = x56 * x61;
-    let x66 = x55 * x62;
-    let x67 = ic31 * x5;
-    let x68 = ic31 * x4;
-    let x69 = u5 + u6 + x53;
-    let pr46 = id22 * x69;
-    let x70 = x56 * pr46;
-    let x71 = u3 * x11;
+    let x53 = u3 * pr14 - pr7;
+    let x54 = x52 + pr11;
+    let x55 = u5 + x51;
+    let x56 = x5 * x53 + x4 * x54;
+    let x57 = u5 * x54;
+    let x58 = u5 * x53;
+    let x59 = ic31 * x54 - ic11 * x53;
+    let x60 = ic33 * x54 - ic31 * x53;
+    let x61 = x55 * x60;
+    let pr45 = ic22 * x55;
+    let x62 = x54 * pr45;
+    let x63 = x54 * x59;
+    let x64 = x53 * x60;
+    let x65 = ic31 * x5;
+    let x66 = ic31 * x4;
+    let x67 = u5 + u6 + x51;
+    let pr46 = id22 * x67;
+    let x68 = x54 * pr46;
+    let x69 = u3 * x11;
     let pr0 = x4 * x7;
-    let x72 = u4 * pr0;
-    let x73 = u5 * x6;
-    let x74 = u3 * x9 + x6 * pr7 + u5 * x7;
-    let x75 = x71 - x72 + x73;
-    let x76 = u7 + x54 + pr11;
-    let x77 = x5 * x76;
-    let x78 = x8 * x74;
-    let x79 = x10 * x75;
+    let x70 = u4 * pr0;
+    let x71 = u5 * x6;
+    let x72 = u3 * x9 + x6 * pr7 + u5 * x7;
+    let x73 = x69 - x70 + x71;
+    let x74 = u7 + x52 + pr11;
+    let x75 = x5 * x74;
+    let x76 = x8 * x72;
+    let x77 = x10 * x73;
     let pr15 = x3 * x4;
-    let x80 = x76 * pr15;
-    let x81 = x7 * x74;
-    let x82 = x6 * x75;
-    let x83 = x4 * x76;
-    let x84 = x6 * x74;
-    let x85 = x84 - x7 * x75;
-    let x86 = u7 * x74;
-    let x87 = ie11 * x74 + ie31 * x76;
-    let x88 = ie31 * x74 + ie33 * x76;
-    let x89 = x75 * x88;
-    let pr47 = ie22 * x75;
-    let x90 = x76 * pr47;
-    let x91 = x76 * x87;
-    let x92 = x74 * x88;
-    let x93 = x74 * pr47;
-    let x94 = x75 * x87;
-    let x95 = ie11 * x9;
-    let x96 = ie31 * pr13;
-    let x97 = x95 + x96;
-    let x98 = ie31 * x9;
-    let x99 = ie33 * pr13;
-    let x100 = ie11 * pr16;
-    let x101 = ie31 * x5;
-    let x102 = ie31 * pr16;
-    let x103 = u8 + x71 - x72 + x73;
-    let x104 = x10 * x103;
-    let x105 = x6 * x103;
-    let x106 = x84 - x7 * x103;
-    let pr49 = if22 * x103;
-    let x107 = x76 * pr49;
-    let x108 = x74 * pr49;
+    let x78 = x74 * pr15;
+    let x79 = x7 * x72;
+    let x80 = x6 * x73;
+    let x81 = x4 * x74;
+    let x82 = x6 * x72;
+    let x83 = x82 - x7 * x73;
+    let x84 = u7 * x72;
+    let x85 = ie11 * x72 + ie31 * x74;
+    let x86 = ie31 * x72 + ie33 * x74;
+    let x87 = x73 * x86;
+    let pr47 = ie22 * x73;
+    let x88 = x74 * pr47;
+    let x89 = x74 * x85;
+    let x90 = x72 * x86;
+    let x91 = x72 * pr47;
+    let x92 = x73 * x85;
+    let x93 = ie11 * x9;
+    let x94 = ie31 * pr13;
+    let x95 = x93 + x94;
+    let x96 = ie31 * x9;
+    let x97 = ie33 * pr13;
+    let x98 = ie11 * pr16;
+    let x99 = ie31 * x5;
+    let x100 = ie31 * pr16;
+    let x101 = u8 + x69 - x70 + x71;
+    let x102 = x10 * x101;
+    let x103 = x6 * x101;
+    let x104 = x82 - x7 * x101;
+    let pr49 = if22 * x101;
+    let x105 = x74 * pr49;
+    let x106 = x72 * pr49;
     let pr48 = if22 * x11;
-    let pr10 = x26 * pr0;
-    let pr9 = x10 * x26;
-    let x109 = x0 * pr10 * ir0 + x1 * pr9 * ir0;
-    let x110 = x0 * pr9 * ir0 - x1 * pr10 * ir0;
-    let x111 = x15 + x39 + x3 * (rr + x16 - x44);
-    let x112 = rr + x16 - x17;
-    let x113 = x3 * x112;
-    let x114 = x15 + x113;
+    let x107 = x15 + x37 + x3 * (rr + x16 - x42);
+    let x108 = rr + x16 - x17;
+    let x109 = x3 * x108;
+    let x110 = x15 + x109;
     let pr17 = x6 * x23;
-    let x115 = d1 + pr17;
-    let x116 = x5 * x115;
-    let x117 = x44 - x116;
-    let x118 = x5 * x43 + x4 * x115;
-    let pr27 = me * x118;
-    let x119 = mc * x22 + mf * x51 + pr27;
-    let x120 = rr - x44 + x116;
-    let x121 = rr - x17 + x48;
-    let pr20 = mc * x35;
+    let x111 = d1 + pr17;
+    let x112 = x5 * x111;
+    let x113 = x42 - x112;
+    let x114 = x5 * x41 + x4 * x111;
+    let pr27 = me * x114;
+    let x115 = mc * x22 + mf * x49 + pr27;
+    let x116 = rr - x42 + x112;
+    let x117 = rr - x17 + x46;
+    let pr20 = mc * x33;
     let pr19 = rr * md;
-    let x122 = pr20 + pr19;
-    let x123 = x118.powi(2);
-    let x124 = x2 * (x67 - ic33 * x4);
-    let x125 = x68 - ic11 * x5;
-    let x126 = ie22 * x11 + pr48;
-    let x127 = ic22 + id22;
-    let x128 = ie33 + if11;
-    let x129 = ie22 + if22;
+    let x118 = pr20 + pr19;
+    let x119 = x114.powi(2);
+    let x120 = x2 * (x65 - ic33 * x4);
+    let x121 = x66 - ic11 * x5;
+    let x122 = ie22 * x11 + pr48;
+    let x123 = ic22 + id22;
+    let x124 = ie33 + if11;
+    let x125 = ie22 + if22;
     let pr22 = u5 * x3;
     let pr6 = u4 * x2;
-    let x130 = x28 - x29 - u5.powi(2) * x22
-        - u3 * (u3 * x22 + 2.0 * (x22 * pr22) - x34 * pr6 + x2 * (u4 * rr + u4 * x35));
-    let x131 = x28 - x29 - 2.0 * (u3 * rr * pr6);
-    let x132 = u7 * x5;
-    let x133 = u4 + x132;
+    let x126 = x26 - x27 - u5.powi(2) * x22
+        - u3 * (u3 * x22 + 2.0 * (x22 * pr22) - x32 * pr6 + x2 * (u4 * rr + u4 * x33));
+    let x127 = x26 - x27 - 2.0 * (u3 * rr * pr6);
+    let x128 = u7 * x5;
+    let x129 = u4 + x128;
     let pr3 = u5 * x4;
-    let x134 = x6 * pr3;
-    let x135 = x134 - x7 * x133;
-    let x136 = x3 * x135;
-    let x137 = u7 + pr11;
-    let x138 = x137 * pr5;
-    let x139 = x136 + x138;
-    let x140 = rr - x17 - x40 + x41 + x48;
-    let x141 = x43 * pr4;
-    let x142 = x115 * pr3;
+    let x130 = x6 * pr3;
+    let x131 = x130 - x7 * x129;
+    let x132 = x3 * x131;
+    let x133 = u7 + pr11;
+    let x134 = x133 * pr5;
+    let x135 = x132 + x134;
+    let x136 = rr - x17 - x38 + x39 + x46;
+    let x137 = x41 * pr4;
+    let x138 = x111 * pr3;
     let pr2 = x7 * x23;
-    let x143 = u5 * x43 - 2.0 * (u7 * pr2);
-    let x144 = d3 * x139;
-    let x145 = (x13 + x14) * pr22;
-    let x146 = x112 * pr6;
-    let x147 = u5.powi(2) * x115 + u7.powi(2) * pr17;
+    let x139 = u5 * x41 - 2.0 * (u7 * pr2);
+    let x140 = d3 * x135;
+    let x141 = (x13 + x14) * pr22;
+    let x142 = x108 * pr6;
+    let x143 = u5.powi(2) * x111 + u7.powi(2) * pr17;
     let pr21 = u4 * x3;
     let pr41 = u7 * x10;
-    let x148 = x28 - x29
+    let x144 = x26 - x27
         + u3
-            * (l4 * (x4 * pr6 - x3 * pr4) - l3 * x139 - u3 * (x14 + x24 + x38 + x50)
-                - x140 * pr6 + pr2 * pr21 - x3 * (x141 + x142) - x144 - x23 * pr41 - x145
-                - x146) - x143 * pr4 - x4 * x147;
-    let x149 = x47 * pr3;
-    let x150 = x42 - 2.0 * x46;
+            * (l4 * (x4 * pr6 - x3 * pr4) - l3 * x135 - u3 * (x14 + x24 + x36 + x48)
+                - x136 * pr6 + pr2 * pr21 - x3 * (x137 + x138) - x140 - x23 * pr41 - x141
+                - x142) - x139 * pr4 - x4 * x143;
+    let x145 = x45 * pr3;
+    let x146 = x40 - 2.0 * x44;
     let pr42 = u7.powi(2) * d3;
-    let x151 = x6 * pr42 + u5.powi(2) * x47;
-    let x152 = x28 - x29
+    let x147 = x6 * pr42 + u5.powi(2) * x45;
+    let x148 = x26 - x27
         + u3
-            * (pr1 * pr21 - x145 - x146 - u3 * x51 - x121 * pr6 - x3 * (x45 + x149)
-                - d3 * (x136 + x138 + pr41)) - x150 * pr4 - x4 * x151;
-    let x153 = x21 * pr35;
-    let x154 = x20 * pr34;
+            * (pr1 * pr21 - x141 - x142 - u3 * x49 - x117 * pr6 - x3 * (x43 + x145)
+                - d3 * (x132 + x134 + pr41)) - x146 * pr4 - x4 * x147;
+    let x149 = x14 + x4 * x28;
+    let i0 = 1.0 / x149;
+    let pr50 = g * x115;
+    let x150 = fyf + f_f * pr50 * i0;
+    let pr9 = x10 * x150;
+    let pr10 = x150 * pr0;
+    let x151 = x0 * pr9 * ir0 - x1 * pr10 * ir0;
+    let x152 = x0 * pr10 * ir0 + x1 * pr9 * ir0;
+    let x153 = mc + md + me + mf - x115 * i0;
+    let x154 = x21 * pr35;
+    let x155 = x20 * pr34;
     let pr26 = rr * x3;
-    let pr53 = x3 * x34;
-    let x155 = u3 * (u3 * (pr26 - pr53) - 2.0 * (u5 * x34)) - x153 - x154;
-    let x156 = 2.0 * (u4 * u5 * x22) - x2 * x155;
-    let x157 = x3 * x155 + u4.powi(2) * x35 - u5.powi(2) * x34;
-    let x158 = (u3.powi(2) + u4.powi(2)) * pr26;
+    let pr55 = x3 * x32;
+    let x156 = u3 * (u3 * (pr26 - pr55) - 2.0 * (u5 * x32)) - x154 - x155;
+    let x157 = 2.0 * (u4 * u5 * x22) - x2 * x156;
+    let x158 = x3 * x156 + u4.powi(2) * x33 - u5.powi(2) * x32;
+    let x159 = (u3.powi(2) + u4.powi(2)) * pr26;
     let pr23 = u7 * d3;
-    let x159 = pr23 + u7 * x23;
-    let x160 = u5 * x49;
-    let x161 = u5 * x51;
+    let x160 = pr23 + u7 * x23;
+    let x161 = u5 * x47;
+    let x162 = u5 * x49;
     let pr40 = u7 * l3;
-    let x162 = x153 + x154
+    let x163 = x154 + x155
         - u3
-            * (pr0 * pr40 - u5 * (x40 - x41) + u3 * (x15 - l4 * pr15 + x39 + x113)
-                - x43 * pr3 + x115 * pr4 + x159 * pr0 - x160);
-    let pr57 = x5 * x7;
-    let x163 = x2 * x162 - u7.powi(2) * pr2
+            * (pr0 * pr40 - u5 * (x38 - x39) + u3 * (x15 - l4 * pr15 + x37 + x109)
+                - x41 * pr3 + x111 * pr4 + x160 * pr0 - x161);
+    let pr59 = x5 * x7;
+    let x164 = x2 * x163 - u7.powi(2) * pr2
         - u4
-            * (pr40 * pr57 + u4 * pr2 - x141 - x142 - u5 * (x24 + x38) - x161
-                + x159 * pr57);
-    let x164 = x3 * x162 + x143 * pr3 - x5 * x147 - u4 * (u4 * x140 + 2.0 * (u7 * pr17));
-    let x165 = u4 + 2.0 * x132;
-    let x166 = x153 + x154
-        + u3 * (d2 * pr3 - 2.0 * (pr0 * pr23) + x160 - u3 * x114 - x47 * pr4);
-    let x167 = u7.powi(2) * pr1 - u4 * (x45 + x149 + x161 - x165 * pr1) - x2 * x166;
-    let x168 = x3 * x166 + x150 * pr3 - x5 * x151 - u4 * (2.0 * (x6 * pr23) + u4 * x121);
-    let x169 = x3 * x58;
-    let x170 = u4 + x5 * x56 - x4 * x55;
+            * (pr40 * pr59 + u4 * pr2 - x137 - x138 - u5 * (x24 + x36) - x162
+                + x160 * pr59);
+    let x165 = x3 * x163 + x139 * pr3 - x5 * x143 - u4 * (u4 * x136 + 2.0 * (u7 * pr17));
+    let x166 = u4 + 2.0 * x128;
+    let x167 = x154 + x155
+        + u3 * (d2 * pr3 - 2.0 * (pr0 * pr23) + x161 - u3 * x110 - x45 * pr4);
+    let x168 = u7.powi(2) * pr1 - u4 * (x43 + x145 + x162 - x166 * pr1) - x2 * x167;
+    let x169 = x3 * x167 + x146 * pr3 - x5 * x147 - u4 * (2.0 * (x6 * pr23) + u4 * x117);
+    let x170 = x3 * x56;
+    let x171 = u4 + x5 * x54 - x4 * x53;
     let pr39 = u5 * x2;
-    let x171 = x2 * x57 - x169 + pr39;
-    let x172 = x170 * pr8;
-    let x173 = 2.0 * u5 + x53;
-    let x174 = x59 - u3 * (x4 * x171 - x172) - x173 * pr11;
-    let x175 = x170 * pr15;
-    let x176 = x60 - u3 * (x175 + x5 * x171) + x173 * pr7;
-    let x177 = ic11 * x174;
-    let x178 = ic31 * x176;
-    let x179 = u4 * x58 - u3 * x2 * x170;
-    let x180 = x2 * x69 - x169 + pr39;
-    let x181 = 2.0 * u5 + u6 + x53;
-    let x182 = id11 * (x59 - x181 * pr11 + u3 * (x172 - x4 * x180) + x56 * x69);
-    let x183 = x137 * pr51;
-    let x184 = x2 * x135;
-    let x185 = x4 * x85;
-    let x186 = x77 + x185;
-    let x187 = u5 * (2.0 * u7 + x54);
+    let x172 = x2 * x55 - x170 + pr39;
+    let x173 = x171 * pr8;
+    let x174 = 2.0 * u5 + x51;
+    let x175 = x57 - u3 * (x4 * x172 - x173) - x174 * pr11;
+    let x176 = x171 * pr15;
+    let x177 = x58 - u3 * (x176 + x5 * x172) + x174 * pr7;
+    let x178 = ic11 * x175;
+    let x179 = ic31 * x177;
+    let x180 = u4 * x56 - u3 * x2 * x171;
+    let x181 = x2 * x67 - x170 + pr39;
+    let x182 = 2.0 * u5 + u6 + x51;
+    let x183 = id11 * (x57 - x182 * pr11 + u3 * (x173 - x4 * x181) + x54 * x67);
+    let x184 = x133 * pr53;
+    let x185 = x2 * x131;
+    let x186 = x4 * x83;
+    let x187 = x75 + x186;
+    let x188 = u5 * (2.0 * u7 + x52);
     let pr36 = u3 * x4;
-    let x188 = x187 - (x78 + x79 - x80) * pr36 - (x81 + x82) * pr11;
-    let x189 = u7 * x4;
-    let x190 = x83 - x5 * x85 + x189;
+    let x189 = x188 - (x76 + x77 - x78) * pr36 - (x79 + x80) * pr11;
+    let x190 = u7 * x4;
+    let x191 = x81 - x5 * x83 + x190;
     let pr38 = u4 * x7;
-    let x191 = u7 * x75 - x6 * x188 - u3 * (x183 - x184 + x8 * x186) + x190 * pr38;
-    let x192 = u5 * x85 + u3 * ((u4 + x77 + x185) * pr15 + x5 * (x78 + x79 - x80 + pr39))
-        - (u5 + x81 + x82) * pr7;
-    let x193 = ie31 * x192;
-    let x194 = ie11 * x191;
-    let x195 = u5 * pr0;
-    let x196 = x6 * x133 + x195;
-    let x197 = x2 * x196;
-    let x198 = x137 * pr52;
-    let x199 = x197 - x198;
+    let x192 = u7 * x73 - x6 * x189 - u3 * (x184 - x185 + x8 * x187) + x191 * pr38;
+    let x193 = u5 * x83 + u3 * ((u4 + x75 + x186) * pr15 + x5 * (x76 + x77 - x78 + pr39))
+        - (u5 + x79 + x80) * pr7;
+    let x194 = ie31 * x193;
+    let x195 = ie11 * x192;
+    let x196 = u5 * pr0;
+    let x197 = x6 * x129 + x196;
+    let x198 = x2 * x197;
+    let x199 = x133 * pr54;
+    let x200 = x198 - x199;
     let pr37 = u4 * x6;
-    let x200 = ie22 * (x86 + u3 * (x197 - x198 + x10 * x186) - x190 * pr37 - x7 * x188);
-    let x201 = ie33 * x192;
-    let x202 = ie31 * x191;
-    let x203 = x4 * x106;
-    let x204 = x77 + x203;
-    let x205 = x187 - (x78 - x80 + x104) * pr36 - (x81 + x105) * pr11;
-    let x206 = x83 + x189 - x5 * x106;
-    let x207 = if11
-        * (u7 * x103 - x6 * x205 - u3 * (x183 - x184 + x8 * x204) + x206 * pr38
-            - x76 * x103);
-    let x208 = x86 + u3 * (x197 - x198 + x10 * x204) - x206 * pr37 - x7 * x205;
-    let x209 = if11
-        * (u5 * x106 + u3 * ((u4 + x77 + x203) * pr15 + x5 * (x78 - x80 + x104 + pr39))
-            - (u5 + x81 + x105) * pr7 + x74 * x103);
-    let x210 = x15 - x10 * pr18 * ir0 + x113;
-    let x211 = x14 + x4 * x30;
-    let x212 = x57 * x61 + x55 * pr45 + x55 * pr46 - x93 + x94 - x108 - ic31 * x174
-        - ic33 * x176 - id11 * (x60 - u3 * (x175 + x5 * x180) + x181 * pr7 + x55 * x69)
-        + x201 + x202 + x209;
-    let x213 = id22 * x179;
-    let pr62 = x10 * x11.powi(2);
-    let x214 = x10 * ir0 + pr62 * ir0.powi(3);
-    let x215 = if22 * x208;
-    let x216 = ir0 + x11.powi(2) * ir0.powi(3);
-    let x217 = d3 + rf * (x9 * ir0 + x9 * x11.powi(2) * ir0.powi(3));
-    let x218 = x6 * x11 * ir0 - x3 * ir0;
-    let x219 = 2.0 * u7 + pr11;
+    let x201 = ie22 * (x84 + u3 * (x198 - x199 + x10 * x187) - x191 * pr37 - x7 * x189);
+    let x202 = ie33 * x193;
+    let x203 = ie31 * x192;
+    let x204 = x4 * x104;
+    let x205 = x75 + x204;
+    let x206 = x188 - (x76 - x78 + x102) * pr36 - (x79 + x103) * pr11;
+    let x207 = x81 + x190 - x5 * x104;
+    let x208 = if11
+        * (u7 * x101 - x6 * x206 - u3 * (x184 - x185 + x8 * x205) + x207 * pr38
+            - x74 * x101);
+    let x209 = x84 + u3 * (x198 - x199 + x10 * x205) - x207 * pr37 - x7 * x206;
+    let x210 = if11
+        * (u5 * x104 + u3 * ((u4 + x75 + x204) * pr15 + x5 * (x76 - x78 + x102 + pr39))
+            - (u5 + x79 + x103) * pr7 + x72 * x101);
+    let x211 = x15 - x10 * pr18 * ir0 + x109;
+    let x212 = x55 * x59 + x53 * pr45 + x53 * pr46 - x91 + x92 - x106 - ic31 * x175
+        - ic33 * x177 - id11 * (x58 - u3 * (x176 + x5 * x181) + x182 * pr7 + x53 * x67)
+        + x202 + x203 + x210;
+    let x213 = id22 * x180;
+    let x214 = m_f * pr50 * i0;
+    let pr51 = g * x153;
+    let x215 = m_r * pr51;
+    let pr64 = x10 * x11.powi(2);
+    let x216 = x10 * ir0 + pr64 * ir0.powi(3);
+    let x217 = if22 * x209;
+    let x218 = ir0 + x11.powi(2) * ir0.powi(3);
+    let x219 = mzf + x214;
+    let x220 = d3 + rf * (x9 * ir0 + x9 * x11.powi(2) * ir0.powi(3));
+    let x221 = x6 * x11 * ir0 - x3 * ir0;
+    let x222 = 2.0 * u7 + pr11;
     let pr24 = u7 * x11;
-    let x220 = u5.powi(2) * pr60 + u4 * (x3 * (2.0 * x195 + x6 * x165) + x219 * pr28)
+    let x223 = u5.powi(2) * pr62 + u4 * (x3 * (2.0 * x196 + x6 * x166) + x222 * pr28)
         - u7 * (2.0 * (pr3 * pr5) - pr24);
-    let x221 = x1 * x20;
-    let x222 = x0 * x21;
-    let x223 = x3 * x196 + x137 * pr28;
-    let x224 = x199 * ir0 + x11.powi(2) * x199 * ir0.powi(3);
-    let m_0_2_ = -(x3 * pr19 + x3 * pr20 + me * x111 + mf * x114);
-    let m_0_4_ = mc * x34 + mf * x49 + me * x117;
+    let x224 = x1 * x20;
+    let x225 = x0 * x21;
+    let x226 = x3 * x197 + x133 * pr28;
+    let x227 = x200 * ir0 + x11.powi(2) * x200 * ir0.powi(3);
+    let m_0_2_ = -(x3 * pr19 + x3 * pr20 + me * x107 + mf * x110);
+    let m_0_4_ = mc * x32 + mf * x47 + me * x113;
     let pr12 = d3 * mf;
     let m_0_6_ = -((me * x23 + pr12) * pr0);
-    let i0 = 1.0 / x25;
-    let m_1_3_ = x2 * x122 + me * (x2 * x120 - x3 * pr2) - mf * (x3 * pr1 - x2 * x121);
-    let m_1_4_ = x3 * x119;
+    let i1 = 1.0 / x25;
+    let m_1_3_ = x2 * x118 + me * (x2 * x116 - x3 * pr2) - mf * (x3 * pr1 - x2 * x117);
+    let m_1_4_ = x3 * x115;
     let m_1_6_ = me * (x23 * pr5 - pr2 * pr8) + x10 * pr12;
-    let m_2_2_ = x9 * x97 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
-        + x2 * (x4 * (x98 + x99 + if11 * pr13 - x124) - x125 * pr14 + id11 * x2)
-        + x3.powi(2) * (ic22 + id22 + x37) + mc * (x36 + x3.powi(2) * x35.powi(2))
-        + me * (x111.powi(2) + x123) + mf * (x52 + x114.powi(2));
+    let m_2_2_ = x9 * x95 + ie22 * x11.powi(2) + if11 * x9.powi(2) + if22 * x11.powi(2)
+        + x2 * (x4 * (x96 + x97 + if11 * pr13 - x120) - x121 * pr14 + id11 * x2)
+        + x3.powi(2) * (ic22 + id22 + x35) + mc * (x34 + x3.powi(2) * x33.powi(2))
+        + me * (x107.powi(2) + x119) + mf * (x50 + x110.powi(2));
     let pr29 = x2 * x22;
-    let pr50 = x2 * x118;
-    let pr55 = x3 * x118;
-    let pr30 = x2 * x51;
-    let pr54 = x3 * x51;
+    let pr52 = x2 * x114;
+    let pr57 = x3 * x114;
+    let pr30 = x2 * x49;
+    let pr56 = x3 * x49;
     let m_2_3_ = pr20 * pr29
-        + x4 * (x2 * x125 + if11 * (pr14 + x6 * x9) + x6 * x97 - x7 * x126)
-        + x5 * (x98 + x99 - x124) + me * (x120 * pr50 - pr2 * pr55)
-        + mf * (x121 * pr30 - pr1 * pr54);
-    let m_2_4_ = x3 * x127 + x6 * x126 + x7 * (x95 + x96 + if11 * x9)
-        + mc * (x3 * x22.powi(2) - x35 * pr53) + me * (x3 * x118.powi(2) - x111 * x117)
-        + mf * (x3 * x51.powi(2) - x49 * x114);
+        + x4 * (x2 * x121 + if11 * (pr14 + x6 * x9) + x6 * x95 - x7 * x122)
+        + x5 * (x96 + x97 - x120) + me * (x116 * pr52 - pr2 * pr57)
+        + mf * (x117 * pr30 - pr1 * pr56);
+    let m_2_4_ = x3 * x123 + x6 * x122 + x7 * (x93 + x94 + if11 * x9)
+        + mc * (x3 * x22.powi(2) - x33 * pr55) + me * (x3 * x114.powi(2) - x107 * x113)
+        + mf * (x3 * x49.powi(2) - x47 * x110);
     let m_2_5_ = id22 * x3;
     let pr31 = x4 * x23;
-    let pr33 = x23 * x118;
-    let m_2_6_ = x98 + x128 * pr13 + me * (x7 * (x111 * pr31 - pr8 * pr33) + pr5 * pr33)
-        + (x7 * (x4 * x114 - x51 * pr8) + x51 * pr5) * pr12;
-    let m_3_3_ = id11 + mc * x35.powi(2) + x37
+    let pr33 = x23 * x114;
+    let m_2_6_ = x96 + x124 * pr13 + me * (x7 * (x107 * pr31 - pr8 * pr33) + pr5 * pr33)
+        + (x7 * (x4 * x110 - x49 * pr8) + x49 * pr5) * pr12;
+    let m_3_3_ = id11 + mc * x33.powi(2) + x35
         + x4
-            * (ic11 * x4 + x67 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x129)
-                + x6 * (x100 + x101))
-        + x5 * (x68 + ic33 * x5 + x102 + ie33 * x5 + if11 * x5)
-        + me * (x7.powi(2) * x23.powi(2) + x120.powi(2))
-        + mf * (d3.powi(2) * x7.powi(2) + x121.powi(2));
-    let m_3_4_ = x7 * (x100 + x101 - x51 * pr12 - (ie22 - if11 + if22) * pr16)
+            * (ic11 * x4 + x65 + x4 * (if11 * x6.powi(2) + x7.powi(2) * x125)
+                + x6 * (x98 + x99))
+        + x5 * (x66 + ic33 * x5 + x100 + ie33 * x5 + if11 * x5)
+        + me * (x7.powi(2) * x23.powi(2) + x116.powi(2))
+        + mf * (d3.powi(2) * x7.powi(2) + x117.powi(2));
+    let m_3_4_ = x7 * (x98 + x99 - x49 * pr12 - (ie22 - if11 + if22) * pr16)
         - pr2 * pr27;
-    let pr58 = x5 * x7.powi(2);
-    let m_3_6_ = x102 + x5 * x128 + me * (x120 * pr17 + x23.powi(2) * pr58)
-        + (d3 * pr58 + x6 * x121) * pr12;
+    let pr60 = x5 * x7.powi(2);
+    let m_3_6_ = x100 + x5 * x124 + me * (x116 * pr17 + x23.powi(2) * pr60)
+        + (d3 * pr60 + x6 * x117) * pr12;
     let m_3_7_ = -(if22 * pr0);
-    let m_4_4_ = ic22 + id22 + mc * (x36 + x34.powi(2)) + mf * (x49.powi(2) + x52)
-        + x6.powi(2) * x129 + x7.powi(2) * (ie11 + if11) + me * (x123 + x117.powi(2));
-    let m_4_6_ = ie31 * x7 - me * x7 * (x117 * pr31 + x5 * pr33)
-        - mf * (x4 * x49 + x5 * x51) * pr1;
+    let m_4_4_ = ic22 + id22 + mc * (x34 + x32.powi(2)) + mf * (x47.powi(2) + x50)
+        + x6.powi(2) * x125 + x7.powi(2) * (ie11 + if11) + me * (x119 + x113.powi(2));
+    let m_4_6_ = ie31 * x7 - me * x7 * (x113 * pr31 + x5 * pr33)
+        - mf * (x4 * x47 + x5 * x49) * pr1;
     let m_4_7_ = if22 * x6;
     let m_6_6_ = ie33 + if11 + me * x23.powi(2) + d3.powi(2) * mf;
-    let f_0_ = x1 * x110 - x0 * x109 - mc * x130 - md * x131 - me * x148 - mf * x152;
-    let pr56 = x3 * x157;
-    let f_1_ = fyr + f_r + x1 * x109 + x0 * x110 - mc * (x2 * x156 - pr56)
-        - md * (x153 + x154 - x158) - me * (x2 * x163 + x3 * x164)
-        - mf * (x3 * x168 - x2 * x167);
-    let pr66 = x211 * pr9;
-    let f_2_ = mzr + m_r + mzf + m_f
-        + x2 * (x4 * x212 + x5 * (x63 - x64 - x70 + x177 + x178 + x182))
-        - mc * (x156 * pr29 - x3 * x35 * x130 - x22 * pr56)
-        - me * (x163 * pr50 + x164 * pr55 - x111 * x148)
-        - mf * (x168 * pr54 - x114 * x152 - x167 * pr30) - x9 * (x89 - x90 - x193 - x194)
-        - x11 * (x91 - x92 + x200) - x208 * pr48 + x210 * pr10 * ir0 + pr66 * ir0
-        + x9 * (x107 + x207) - x3 * (x65 + x66 - ic22 * x179 - x131 * pr19 - x213);
-    let pr43 = rf * x214;
+    let f_0_ = -(mc * x126 + md * x127 + me * x144 + mf * x148 - x1 * x151 + x0 * x152);
+    let pr58 = x3 * x158;
+    let f_1_ = fyr - mc * (x2 * x157 - pr58) - md * (x154 + x155 - x159)
+        - me * (x2 * x164 + x3 * x165) - mf * (x3 * x169 - x2 * x168) + x1 * x152
+        + x0 * x151 + f_r * pr51;
+    let pr68 = x149 * pr9;
+    let f_2_ = mzr + mzf + x2 * (x4 * x212 + x5 * (x61 - x62 - x68 + x178 + x179 + x183))
+        + x214 - mc * (x157 * pr29 - x3 * x33 * x126 - x22 * pr58)
+        - me * (x164 * pr52 + x165 * pr57 - x107 * x144)
+        - mf * (x169 * pr56 - x110 * x148 - x168 * pr30) - x9 * (x87 - x88 - x194 - x195)
+        - x11 * (x89 - x90 + x201) - x209 * pr48 + x211 * pr10 * ir0 + pr68 * ir0 + x215
+        + x9 * (x105 + x208) - x3 * (x63 + x64 - ic22 * x180 - x127 * pr19 - x213);
+    let pr43 = rf * x216;
     let f_3_ = t4
-        + g * (x3 * x122 + me * (x3 * x120 + x2 * pr2) + mf * (x2 * pr1 + x3 * x121))
-        + x5 * x212 - x156 * pr20 - x2 * (u4.powi(2) * pr26 + x153 + x154 - x158) * pr19
-        - me * (x120 * x163 - x164 * pr2) - x10.powi(2) * x26 * pr43 * ir0
-        + mf * (x168 * pr1 + x121 * x167)
-        - (x3 * (pr1 - x19) - x2 * (rr - x17 + x31)) * pr9 * ir0
+        + g * (x3 * x118 + me * (x3 * x116 + x2 * pr2) + mf * (x2 * pr1 + x3 * x117))
+        + x5 * x212 - x157 * pr20 - x2 * (u4.powi(2) * pr26 + x154 + x155 - x159) * pr19
+        - me * (x116 * x164 - x165 * pr2) - x10.powi(2) * x150 * pr43 * ir0
+        + mf * (x169 * pr1 + x117 * x168)
+        - (x3 * (pr1 - x19) - x2 * (rr - x17 + x29)) * pr9 * ir0
         - x4
-            * (x63 - x64 - x70 + x177 + x178 + x182
-                - x7 * (x91 - x92 + x200 + x215 - pr10 * pr43 * ir0)
-                + x6 * (x89 - x90 - x107 - x193 - x194 - x207));
+            * (x61 - x62 - x68 + x178 + x179 + x183
+                - x7 * (x89 - x90 + x201 + x217 - pr10 * pr43 * ir0)
+                + x6 * (x87 - x88 - x105 - x194 - x195 - x208));
     let pr25 = rf * x2;
-    let pr67 = x216 * pr25;
-    let f_4_ = -(x65 + x66
+    let pr69 = x218 * pr25;
+    let f_4_ = -(x63 + x64
         + x7
-            * (x89 - x90 - x107 - x193 - x194 - x207
+            * (x87 - x88 - x105 - x194 - x195 - x208
                 + x4
-                    * (x26 * (x17 - x31) * ir0
-                        + x4.powi(2) * x7.powi(2) * x26 * pr67 * ir0))
-        + g * (mc * pr29 + x2 * pr27 + mf * pr30) + x6 * (x91 - x92 + x200 + x215)
-        + mc * (x34 * x130 - x22 * x157) + me * (x117 * x148 + x118 * x164)
-        + mf * (x49 * x152 + x51 * x168) - x3 * pr66 * ir0
-        + x10.powi(2) * pr10 * pr67 * ir0 - x127 * x179 - x3 * (mzr + m_r + mzf + m_f));
-    let f_5_ = t6 + x3 * (mzr + m_r) + x213;
+                    * ((x17 - x29) * x150 * ir0
+                        + x4.powi(2) * x7.powi(2) * x150 * pr69 * ir0))
+        + g * (mc * pr29 + x2 * pr27 + mf * pr30) + x6 * (x89 - x90 + x201 + x217)
+        + mc * (x32 * x126 - x22 * x158) + me * (x113 * x144 + x114 * x165)
+        + mf * (x47 * x148 + x49 * x169) - x3 * pr68 * ir0
+        + x10.powi(2) * pr10 * pr69 * ir0 - x123 * x180
+        - x3 * (mzr + mzf + x214 + x215));
+    let f_5_ = t6 + x213 + x3 * (mzr + x215);
     let pr44 = d3 * x11;
-    let f_6_ = t7 - x93 + x94 - x108 + x201 + x202 + x209
-        + mf * (d3 * (x6 * x167 + x7 * (x4 * x152 + x5 * x168)) + g * pr44)
-        + (x8 * pr18 * ir0 + x10 * x217) * pr9 * ir0
-        - x4 * ((x19 - x7 * x217) * pr10 * ir0 - x2 * x27)
-        - me * (x163 * pr17 - x7 * (x148 * pr31 + x5 * x23 * x164) - g * x11 * x23);
-    let f_7_ = x11 * x27 - x215;
+    let f_6_ = t7 - x91 + x92 - x106 + x202 + x203 + x210
+        + mf * (d3 * (x6 * x168 + x7 * (x4 * x148 + x5 * x169)) + g * pr44)
+        + (x8 * pr18 * ir0 + x10 * x220) * pr9 * ir0
+        - x4 * ((x19 - x7 * x220) * pr10 * ir0 - x2 * x219)
+        - me * (x164 * pr17 - x7 * (x144 * pr31 + x5 * x23 * x165) - g * x11 * x23);
+    let f_7_ = -(x217 - x11 * x219);
     let pr32 = x10 * x11;
-    let b_0_3_ = x15 + x113
+    let b_0_3_ = x15 + x109
         - rf
             * (2.0 * (pr32 * ir0) - pr32 * ir0.powi(3)
                 + x10 * x11.powi(3) * ir0.powi(3));
@@ -6849,141 +6904,141 @@ pub fn state_accelerations(
                     - rf * x7
                         * (x11 * ir0.powi(3) - x11.powi(3) * ir0.powi(3)
                             - 2.0 * (x11 * ir0)))));
-    let pr61 = x9 * x11;
+    let pr63 = x9 * x11;
     let b_0_6_ = pr44
         - rf
-            * (pr61 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3) - 2.0 * (pr61 * ir0));
-    let b_2_2_ = -x210;
-    let b_2_4_ = x17 - x31 + pr25 * ir0;
-    let b_2_6_ = -(x4 * (pr1 - rf * x218));
+            * (pr63 * ir0.powi(3) - x9 * x11.powi(3) * ir0.powi(3) - 2.0 * (pr63 * ir0));
+    let b_2_2_ = -x211;
+    let b_2_4_ = x17 - x29 + pr25 * ir0;
+    let b_2_6_ = -(x4 * (pr1 - rf * x221));
     let b_2_7_ = rf * x10 * ir0;
-    let pr65 = x11.powi(2) * x199.powi(2);
-    let pr64 = x11 * x220;
+    let pr67 = x11.powi(2) * x200.powi(2);
+    let pr66 = x11 * x223;
     let b_0_ = d3
-        * (u5.powi(2) * pr59 + u4 * (x3 * (2.0 * x134 - x7 * x165) + x219 * pr5)
+        * (u5.powi(2) * pr61 + u4 * (x3 * (2.0 * x130 - x7 * x166) + x222 * pr5)
             + u7 * (2.0 * (pr0 * pr39) - u7 * x9)) + u5.powi(2) * x2 * (x16 - x17)
-        + u4 * (x146 + (2.0 * x13 + 2.0 * x14) * pr22)
+        + u4 * (x142 + (2.0 * x13 + 2.0 * x14) * pr22)
         + rf
-            * (x199.powi(2) * ir0.powi(3) + 3.0 * (pr65 * ir0.powi(5))
-                - 5.0 * (pr65 * ir0.powi(3))
-                - 3.0 * (x11.powi(4) * x199.powi(2) * ir0.powi(5))
-                - 2.0 * (x199.powi(2) * ir0) - pr64 * ir0.powi(3)
-                + x11.powi(3) * x220 * ir0.powi(3) + 2.0 * (pr64 * ir0));
-    let b_1_ = x28 - x29 - u3 * (x221 - x222);
-    let pr63 = x11 * x199;
-    let b_2_ = x28 - x29 - pr16 * pr42
+            * (x200.powi(2) * ir0.powi(3) + 3.0 * (pr67 * ir0.powi(5))
+                - 5.0 * (pr67 * ir0.powi(3))
+                - 3.0 * (x11.powi(4) * x200.powi(2) * ir0.powi(5))
+                - 2.0 * (x200.powi(2) * ir0) - pr66 * ir0.powi(3)
+                + x11.powi(3) * x223 * ir0.powi(3) + 2.0 * (pr66 * ir0));
+    let b_1_ = x26 - x27 - u3 * (x224 - x225);
+    let pr65 = x11 * x200;
+    let b_2_ = x26 - x27 - pr16 * pr42
         - rf
             * (u7
                 * (x4
-                    * (x7 * pr24 * ir0 + pr6 * ir0 + x3 * pr63 * ir0.powi(3) - x6 * x224)
-                    + x218 * pr4) - u5 * (x2 * pr63 * ir0.powi(3) - pr21 * ir0)
-                - u8 * (x199 * pr32 * ir0.powi(3) - x223 * ir0)
-                - u3 * (x10 * x199 * ir0 + x199 * pr62 * ir0.powi(3) - x11 * x223 * ir0))
-        - u3 * (x144 + x145 + x146 + x221 - x222) - u5 * (x5 * (x42 - x46) + x30 * pr3)
-        + (x46 - rf * (x6 * pr24 * ir0 + x7 * x224)) * pr4;
-    let x225 = 1.0 / b_0_4_;
-    let elimination_1 = rr * x225;
+                    * (x7 * pr24 * ir0 + pr6 * ir0 + x3 * pr65 * ir0.powi(3) - x6 * x227)
+                    + x221 * pr4) - u5 * (x2 * pr65 * ir0.powi(3) - pr21 * ir0)
+                - u8 * (x200 * pr32 * ir0.powi(3) - x226 * ir0)
+                - u3 * (x10 * x200 * ir0 + x200 * pr64 * ir0.powi(3) - x11 * x226 * ir0))
+        - u3 * (x140 + x141 + x142 + x224 - x225) - u5 * (x5 * (x40 - x44) + x28 * pr3)
+        + (x44 - rf * (x6 * pr24 * ir0 + x7 * x227)) * pr4;
+    let x228 = 1.0 / b_0_4_;
+    let elimination_1 = rr * x228;
     let elimination_2 = b_0_3_ * elimination_1;
     let elimination_3 = b_0_6_ * elimination_1;
     let elimination_4 = -(b_1_ - b_0_ * elimination_1);
-    let elimination_5 = b_2_4_ * x225;
+    let elimination_5 = b_2_4_ * x228;
     let elimination_6 = b_0_3_ * elimination_5;
     let elimination_7 = -(b_2_6_ - b_0_6_ * elimination_5);
     let elimination_8 = -(b_2_ - b_0_ * elimination_5);
     let elimination_11 = elimination_6 - elimination_2;
     let elimination_13 = elimination_7 - elimination_3;
     let elimination_14 = elimination_8 - elimination_4;
-    let x226 = 1.0 / b_2_7_;
-    let elimination_17 = -(b_2_2_ * x226);
-    let elimination_18 = elimination_11 * x226;
-    let elimination_19 = rr * x226;
-    let elimination_20 = elimination_13 * x226;
-    let elimination_21 = elimination_14 * x226;
+    let x229 = 1.0 / b_2_7_;
+    let elimination_17 = -(b_2_2_ * x229);
+    let elimination_18 = elimination_11 * x229;
+    let elimination_19 = rr * x229;
+    let elimination_20 = elimination_13 * x229;
+    let elimination_21 = elimination_14 * x229;
     let elimination_24 = -rr;
-    let elimination_28 = -(b_0_3_ * x225);
-    let elimination_29 = -(b_0_6_ * x225);
-    let elimination_30 = -(b_0_ * x225);
-    let x227 = m_0_6_ + x25 * elimination_3 + m_0_4_ * elimination_29;
-    let x228 = m_4_6_ + m_0_4_ * elimination_3 + m_4_4_ * elimination_29
+    let elimination_28 = -(b_0_3_ * x228);
+    let elimination_29 = -(b_0_6_ * x228);
+    let elimination_30 = -(b_0_ * x228);
+    let x230 = m_0_6_ + x25 * elimination_3 + m_0_4_ * elimination_29;
+    let x231 = m_4_6_ + m_0_4_ * elimination_3 + m_4_4_ * elimination_29
         + m_4_7_ * elimination_20;
-    let pr71 = if22 * elimination_18;
-    let x229 = m_3_7_ + m_4_7_ * elimination_28 + pr71;
-    let x230 = m_4_7_ * elimination_29 + if22 * elimination_20;
-    let x231 = f_0_ - x25 * elimination_4 - m_0_4_ * elimination_30;
-    let x232 = f_4_ - m_0_4_ * elimination_4 - m_4_4_ * elimination_30
+    let pr73 = if22 * elimination_18;
+    let x232 = m_3_7_ + m_4_7_ * elimination_28 + pr73;
+    let x233 = m_4_7_ * elimination_29 + if22 * elimination_20;
+    let x234 = f_0_ - x25 * elimination_4 - m_0_4_ * elimination_30;
+    let x235 = f_4_ - m_0_4_ * elimination_4 - m_4_4_ * elimination_30
         - m_4_7_ * elimination_21;
-    let x233 = f_7_ - m_4_7_ * elimination_30 - if22 * elimination_21;
-    let pr70 = if22 * elimination_17;
-    let elimination_31 = m_2_2_ + pr48 * elimination_17 + elimination_17 * (pr48 + pr70);
-    let pr68 = x25 * elimination_2;
+    let x236 = f_7_ - m_4_7_ * elimination_30 - if22 * elimination_21;
+    let pr72 = if22 * elimination_17;
+    let elimination_31 = m_2_2_ + pr48 * elimination_17 + elimination_17 * (pr48 + pr72);
+    let pr70 = x25 * elimination_2;
     let elimination_32 = m_3_3_ + m_3_4_ * elimination_28 + m_3_7_ * elimination_18
-        + elimination_2 * (pr68 + m_0_4_ * elimination_28)
+        + elimination_2 * (pr70 + m_0_4_ * elimination_28)
         + elimination_28
             * (m_3_4_ + m_0_4_ * elimination_2 + m_4_4_ * elimination_28
-                + m_4_7_ * elimination_18) + elimination_18 * x229;
+                + m_4_7_ * elimination_18) + elimination_18 * x232;
     let elimination_33 = id22 + x25 * elimination_24.powi(2)
         + if22 * elimination_19.powi(2);
     let elimination_34 = m_6_6_ + m_0_6_ * elimination_3 + m_4_6_ * elimination_29
-        + elimination_3 * x227 + elimination_29 * x228 + elimination_20 * x230;
-    let elimination_36 = x119 * i0;
-    let elimination_37 = (m_1_3_ + m_1_4_ * elimination_28) * i0;
-    let elimination_38 = (m_1_6_ + m_1_4_ * elimination_29) * i0;
+        + elimination_3 * x230 + elimination_29 * x231 + elimination_20 * x233;
+    let elimination_36 = x115 * i1;
+    let elimination_37 = (m_1_3_ + m_1_4_ * elimination_28) * i1;
+    let elimination_38 = (m_1_6_ + m_1_4_ * elimination_29) * i1;
     let elimination_39 = elimination_31 - x25 * elimination_36.powi(2);
-    let i1 = 1.0 / elimination_39;
-    let pr69 = x25 * elimination_36;
-    let elimination_41 = i1
+    let i2 = 1.0 / elimination_39;
+    let pr71 = x25 * elimination_36;
+    let elimination_41 = i2
         * (m_2_3_ + m_0_2_ * elimination_2 + m_2_4_ * elimination_28
-            + pr48 * elimination_18 + elimination_17 * x229 - elimination_37 * pr69);
+            + pr48 * elimination_18 + elimination_17 * x232 - elimination_37 * pr71);
     let elimination_42 = (m_2_5_ + m_0_2_ * elimination_24 + pr48 * elimination_19
-        + elimination_19 * pr70) * i1;
-    let elimination_43 = i1
+        + elimination_19 * pr72) * i2;
+    let elimination_43 = i2
         * (m_2_6_ + m_0_2_ * elimination_3 + m_2_4_ * elimination_29
-            + pr48 * elimination_20 + elimination_17 * x230 - elimination_38 * pr69);
+            + pr48 * elimination_20 + elimination_17 * x233 - elimination_38 * pr71);
     let elimination_44 = elimination_32 - x25 * elimination_37.powi(2)
         - elimination_39 * elimination_41.powi(2);
-    let i2 = 1.0 / elimination_44;
-    let pr72 = elimination_39 * elimination_41;
-    let elimination_46 = i2
-        * (m_3_7_ * elimination_19 + elimination_24 * pr68
+    let i3 = 1.0 / elimination_44;
+    let pr74 = elimination_39 * elimination_41;
+    let elimination_46 = i3
+        * (m_3_7_ * elimination_19 + elimination_24 * pr70
             + elimination_28 * (id22 + m_0_4_ * elimination_24 + m_4_7_ * elimination_19)
-            + elimination_19 * pr71 - elimination_42 * pr72);
-    let elimination_47 = i2
+            + elimination_19 * pr73 - elimination_42 * pr74);
+    let elimination_47 = i3
         * (m_3_6_ + m_3_4_ * elimination_29 + m_3_7_ * elimination_20
-            + elimination_2 * x227 + elimination_28 * x228 + elimination_18 * x230
-            - x25 * elimination_37 * elimination_38 - elimination_43 * pr72);
+            + elimination_2 * x230 + elimination_28 * x231 + elimination_18 * x233
+            - x25 * elimination_37 * elimination_38 - elimination_43 * pr74);
     let elimination_48 = elimination_33 - elimination_39 * elimination_42.powi(2)
         - elimination_44 * elimination_46.powi(2);
-    let i3 = 1.0 / elimination_48;
-    let elimination_50 = i3
-        * (id22 * elimination_29 + elimination_24 * x227 + elimination_19 * x230
+    let i4 = 1.0 / elimination_48;
+    let elimination_50 = i4
+        * (id22 * elimination_29 + elimination_24 * x230 + elimination_19 * x233
             - elimination_39 * elimination_42 * elimination_43
             - elimination_44 * elimination_46 * elimination_47);
     let elimination_51 = elimination_34 - x25 * elimination_38.powi(2)
         - elimination_39 * elimination_43.powi(2)
         - elimination_44 * elimination_47.powi(2)
         - elimination_48 * elimination_50.powi(2);
-    let i4 = 1.0 / elimination_51;
+    let i5 = 1.0 / elimination_51;
     let elimination_53 = f_1_ - m_1_4_ * elimination_30;
     let elimination_54 = f_2_ - m_0_2_ * elimination_4 - m_2_4_ * elimination_30
-        - pr48 * elimination_21 + elimination_17 * x233
+        - pr48 * elimination_21 + elimination_17 * x236
         - elimination_36 * elimination_53;
     let elimination_55 = f_3_ - m_3_4_ * elimination_30 - m_3_7_ * elimination_21
-        + elimination_2 * x231 + elimination_28 * x232 + elimination_18 * x233
+        + elimination_2 * x234 + elimination_28 * x235 + elimination_18 * x236
         - elimination_37 * elimination_53 - elimination_41 * elimination_54;
-    let elimination_56 = f_5_ - id22 * elimination_30 + elimination_24 * x231
-        + elimination_19 * x233 - elimination_42 * elimination_54
+    let elimination_56 = f_5_ - id22 * elimination_30 + elimination_24 * x234
+        + elimination_19 * x236 - elimination_42 * elimination_54
         - elimination_46 * elimination_55;
     let elimination_57 = f_6_ - m_0_6_ * elimination_4 - m_4_6_ * elimination_30
-        + elimination_3 * x231 + elimination_29 * x232 + elimination_20 * x233
+        + elimination_3 * x234 + elimination_29 * x235 + elimination_20 * x236
         - elimination_38 * elimination_53 - elimination_43 * elimination_54
         - elimination_47 * elimination_55 - elimination_50 * elimination_56;
-    let elimination_58 = elimination_57 * i4;
-    let elimination_59 = elimination_56 * i3 - elimination_50 * elimination_58;
-    let elimination_60 = elimination_55 * i2 - elimination_46 * elimination_59
+    let elimination_58 = elimination_57 * i5;
+    let elimination_59 = elimination_56 * i4 - elimination_50 * elimination_58;
+    let elimination_60 = elimination_55 * i3 - elimination_46 * elimination_59
         - elimination_47 * elimination_58;
-    let elimination_61 = elimination_54 * i1 - elimination_41 * elimination_60
+    let elimination_61 = elimination_54 * i2 - elimination_41 * elimination_60
         - elimination_42 * elimination_59 - elimination_43 * elimination_58;
-    let elimination_62 = elimination_53 * i0 - elimination_36 * elimination_61
+    let elimination_62 = elimination_53 * i1 - elimination_36 * elimination_61
         - elimination_37 * elimination_60 - elimination_38 * elimination_58;
     acc[0] = elimination_4 + elimination_2 * elimination_60
         + elimination_24 * elimination_59 + elimination_3 * elimination_58;
@@ -7063,384 +7118,388 @@ pub fn upright_linear(
     let i3 = 1.0 / sigmaz_f;
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d1 * x0;
-    let x3 = d2 * x1;
-    let x4 = d2 * x0;
-    let x5 = l1 * x0 + l2 * x1;
-    let pr7 = mc * x5;
-    let x6 = d3 + l3;
-    let x7 = mc + md + me + mf;
-    let x8 = rr - l2 * x0 + l1 * x1;
-    let x9 = d2 + l4;
-    let x10 = d3 * x1;
-    let x11 = ic31 * x1;
-    let x12 = ic31 * x0;
-    let x13 = ie31 * x1;
-    let pr2 = me * x6;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = d3 + l3;
+    let x6 = mc + md + me + mf;
+    let x7 = rr - l2 * x0 + l1 * x1;
+    let x8 = d2 + l4;
+    let x9 = d3 * x1;
+    let x10 = ic31 * x1;
+    let x11 = ic31 * x0;
+    let x12 = ie31 * x1;
+    let pr2 = me * x5;
     let pr1 = d3 * mf;
-    let x14 = pr2 + pr1;
-    let x15 = ic33 * x0;
-    let x16 = ic11 * x1;
-    let x17 = ie33 + if11;
-    let x18 = ie31 * x0;
-    let x19 = ie33 * x0;
-    let x20 = if11 * x0;
-    let x21 = x2 + x3 + d3 * x0;
-    let i4 = 1.0 / x21;
-    let x22 = pr7 + me * (x2 + x3 + l4 * x1 + x0 * x6) + mf * x21;
-    let pr0 = g * x22;
-    let x23 = g * x7 - pr0 * i4;
-    let x24 = rf - rr - d1 * x1 + x4 - x10;
-    let x25 = d1 + d3;
-    let x26 = x1 * x25;
-    let x27 = d3 - rf * x1;
-    let x28 = x3 + x0 * x25;
-    let x29 = d1 + d3 + l3;
-    let x30 = x1 * x9 + x0 * x29;
-    let pr9 = mf * x28;
-    let pr8 = me * x30;
-    let x31 = pr7 + pr9 + pr8;
-    let x32 = ie11 * x1;
-    let x33 = rr - x0 * x9 + x1 * x29;
-    let x34 = rr - x4 + x26;
-    let pr12 = mc * x8;
-    let pr11 = rr * md;
-    let pr13 = me * x33;
-    let pr14 = mf * x34;
-    let x35 = pr12 + pr11 + pr13 + pr14;
-    let upright_1 = -x28;
+    let x13 = pr2 + pr1;
+    let x14 = ic33 * x0;
+    let x15 = ic11 * x1;
+    let x16 = ie33 + if11;
+    let x17 = ie31 * x0;
+    let x18 = ie33 * x0;
+    let x19 = if11 * x0;
+    let x20 = d1 * x0 + x2 + d3 * x0;
+    let x21 = rf - rr - d1 * x1 + x3 - x9;
+    let x22 = d1 + d3;
+    let x23 = x1 * x22;
+    let x24 = d3 - rf * x1;
+    let x25 = x2 + x0 * x22;
+    let i4 = 1.0 / x25;
+    let x26 = d1 + d3 + l3;
+    let x27 = x1 * x8 + x0 * x26;
+    let pr5 = mc * x4;
+    let pr7 = mf * x25;
+    let pr6 = me * x27;
+    let x28 = pr5 + pr7 + pr6;
+    let x29 = ie11 * x1;
+    let x30 = rr - x0 * x8 + x1 * x26;
+    let x31 = rr - x3 + x23;
+    let pr10 = mc * x7;
+    let pr9 = rr * md;
+    let pr11 = me * x30;
+    let pr12 = mf * x31;
+    let x32 = pr10 + pr9 + pr11 + pr12;
+    let x33 = g * (mc + md + me + mf - x28 * i4);
+    let upright_1 = -x25;
     let upright_4 = -rr;
     let upright_5 = u6 * upright_4;
-    let upright_6 = -x24;
-    let upright_12 = x10 - rf * x1.powi(2);
+    let upright_6 = -x21;
+    let upright_12 = x9 - rf * x1.powi(2);
     let upright_14 = 1.0 / upright_1;
     let upright_15 = -(upright_6 * upright_14);
-    let upright_16 = -(x27 * upright_14);
-    let upright_17 = -(x27 * upright_14);
+    let upright_16 = -(x24 * upright_14);
+    let upright_17 = -(x24 * upright_14);
     let upright_18 = -(upright_12 * upright_14);
-    let i5 = 1.0 / x7;
-    let upright_22 = id11 + mc * x8.powi(2) + rr.powi(2) * md
-        + x0 * (ic11 * x0 + x11 + x13 + x20 + ie11 * x0)
-        + x1 * (x12 + ic33 * x1 + ie33 * x1 + if11 * x1 + x18) + me * x33.powi(2)
-        + mf * x34.powi(2);
-    let upright_24 = rf + x4 - x26;
+    let i5 = 1.0 / x6;
+    let upright_22 = id11 + mc * x7.powi(2) + rr.powi(2) * md
+        + x0 * (ic11 * x0 + x10 + x12 + x19 + ie11 * x0)
+        + x1 * (x11 + ic33 * x1 + ie33 * x1 + if11 * x1 + x17) + me * x30.powi(2)
+        + mf * x31.powi(2);
+    let upright_24 = rf + x3 - x23;
     let upright_26 = 1.0 / rf;
-    let upright_29 = x35 * i5;
-    let upright_30 = id11 + if11 * x1.powi(2) + mc * x5.powi(2) - x1 * (x12 - x16)
-        - x1 * (x18 - x32) - x0 * (x11 + x13 - x15 - x19 - x20) + me * x30.powi(2)
-        + mf * x28.powi(2);
-    let upright_32 = i5 * x31;
-    let upright_33 = upright_30 - x7 * upright_32.powi(2);
+    let upright_29 = x32 * i5;
+    let upright_30 = id11 + if11 * x1.powi(2) + mc * x4.powi(2) - x1 * (x11 - x15)
+        - x1 * (x17 - x29) - x0 * (x10 + x12 - x14 - x18 - x19) + me * x27.powi(2)
+        + mf * x25.powi(2);
+    let upright_32 = i5 * x28;
+    let upright_33 = upright_30 - x6 * upright_32.powi(2);
     let i6 = 1.0 / upright_33;
-    let upright_34 = x8 * pr7 + x33 * pr8 + x34 * pr9 + x0 * (x12 - x16 + x18 - x32)
-        - x1 * (x11 + x13 - x15 - x19);
-    let pr22 = x7 * upright_29;
-    let upright_36 = i6 * (upright_34 - upright_32 * pr22);
-    let upright_37 = upright_22 - x7 * upright_29.powi(2)
+    let upright_34 = x7 * pr5 + x30 * pr6 + x31 * pr7 + x0 * (x11 - x15 + x17 - x29)
+        - x1 * (x10 + x12 - x14 - x18);
+    let pr18 = x6 * upright_29;
+    let upright_36 = i6 * (upright_34 - upright_32 * pr18);
+    let upright_37 = upright_22 - x6 * upright_29.powi(2)
         - upright_33 * upright_36.powi(2);
     let i7 = 1.0 / upright_37;
     let upright_38 = rr * upright_26;
-    let upright_40 = x1 * x17 + x18 + x33 * pr2 + x34 * pr1;
-    let upright_42 = i5 * x14;
-    let upright_43 = -(x13 - x0 * x17 - x30 * pr2 - x28 * pr1);
-    let upright_44 = i6 * (upright_43 - x7 * upright_32 * upright_42);
+    let upright_40 = x1 * x16 + x17 + x30 * pr2 + x31 * pr1;
+    let upright_42 = i5 * x13;
+    let upright_43 = -(x12 - x0 * x16 - x27 * pr2 - x25 * pr1);
+    let upright_44 = i6 * (upright_43 - x6 * upright_32 * upright_42);
     let upright_45 = i7
-        * (upright_40 - upright_42 * pr22 - upright_33 * upright_36 * upright_44);
+        * (upright_40 - upright_42 * pr18 - upright_33 * upright_36 * upright_44);
     let upright_46 = u6 * upright_38;
-    let upright_47 = -(g * x31);
-    let upright_48 = ie33 + if11 + me * x6.powi(2) + d3.powi(2) * mf;
-    let upright_49 = id22 + upright_4.powi(2) * x7 + if22 * upright_38.powi(2);
-    let upright_51 = upright_48 - x7 * upright_42.powi(2)
+    let pr0 = g * x28;
+    let upright_47 = -pr0;
+    let upright_48 = ie33 + if11 + me * x5.powi(2) + d3.powi(2) * mf;
+    let upright_49 = id22 + upright_4.powi(2) * x6 + if22 * upright_38.powi(2);
+    let upright_51 = upright_48 - x6 * upright_42.powi(2)
         - upright_33 * upright_44.powi(2) - upright_37 * upright_45.powi(2);
     let i8 = 1.0 / upright_51;
-    let upright_65 = g * x35;
+    let upright_65 = g * x32;
     let upright_66 = upright_65 + upright_15 * upright_47;
     let upright_68 = g * pr1 + g * pr2;
     let upright_69 = upright_68 + upright_16 * upright_47 - upright_45 * upright_66;
     let upright_70 = upright_69 * i8;
     let upright_71 = upright_66 * i7 - upright_45 * upright_70;
-    let upright_90 = g * x14;
+    let upright_90 = g * x13;
     let upright_91 = upright_90 + upright_17 * upright_47;
-    let pr15 = g * x1;
-    let upright_93 = pr2 * pr15 + pr1 * pr15;
+    let pr13 = g * x1;
+    let upright_93 = pr2 * pr13 + pr1 * pr13;
     let upright_94 = upright_93 + upright_18 * upright_47 - upright_45 * upright_91;
     let upright_95 = upright_94 * i8;
     let upright_96 = upright_91 * i7 - upright_45 * upright_95;
-    let x36 = -upright_32;
-    let x37 = -upright_36;
-    let upright_98 = -(upright_29 + upright_36 * x36);
-    let upright_99 = -(upright_42 + upright_44 * x36 + upright_45 * upright_98);
-    let upright_100 = upright_99 * i8;
-    let upright_101 = upright_98 * i7 - upright_45 * upright_100;
-    let upright_103 = -(upright_44 + upright_45 * x37);
-    let upright_104 = upright_103 * i8;
-    let upright_105 = x37 * i7 - upright_45 * upright_104;
-    let x38 = -(rf - rr + x4 - x26);
-    let upright_108 = -(upright_32 - x28);
-    let upright_109 = -(upright_29 - x38 + upright_36 * upright_108);
-    let upright_111 = -(upright_42 - x27 + upright_44 * upright_108
-        + upright_45 * upright_109);
-    let upright_112 = upright_111 * i8;
-    let upright_113 = upright_109 * i7 - upright_45 * upright_112;
-    let upright_116 = -(upright_44 - x0 + upright_45 * x37);
-    let upright_117 = upright_116 * i8;
-    let upright_118 = x37 * i7 - upright_45 * upright_117;
+    let upright_98 = -(upright_32 * x33);
+    let upright_99 = -(upright_29 * x33 + upright_36 * upright_98);
+    let upright_100 = -(upright_42 * x33 + upright_44 * upright_98
+        + upright_45 * upright_99);
+    let upright_101 = upright_100 * i8;
+    let upright_102 = upright_99 * i7 - upright_45 * upright_101;
+    let upright_104 = -(upright_36 * x33);
+    let upright_105 = -(upright_44 * x33 + upright_45 * upright_104);
+    let upright_106 = upright_105 * i8;
+    let upright_107 = upright_104 * i7 - upright_45 * upright_106;
+    let x34 = pr0 * i4;
+    let upright_108 = -(rf * pr0 * i4 - x31 * pr0 * i4);
+    let upright_111 = pr0 - upright_32 * x34;
+    let upright_112 = upright_108 - upright_29 * x34 - upright_36 * upright_111;
+    let upright_113 = x24 * pr0 * i4;
+    let upright_114 = upright_113 - upright_42 * x34 - upright_44 * upright_111
+        - upright_45 * upright_112;
+    let upright_115 = upright_114 * i8;
+    let upright_116 = upright_112 * i7 - upright_45 * upright_115;
+    let upright_118 = -(upright_36 * x34);
+    let upright_119 = x0 * pr0 * i4;
+    let upright_120 = upright_119 - upright_44 * x34 - upright_45 * upright_118;
+    let upright_121 = upright_120 * i8;
+    let upright_122 = upright_118 * i7 - upright_45 * upright_121;
     let pr3 = if22 * upright_46;
-    let pr10 = x0 * pr3;
+    let pr8 = x0 * pr3;
     let pr4 = u6 * id22;
-    let pr17 = x0 * pr4;
-    let x39 = pr17 + pr10;
-    let pr19 = x1 * pr3;
-    let x40 = x1 * pr4 + pr19;
-    let x41 = x0 * x40;
-    let upright_119 = -(x1 * x39 - x41);
-    let x42 = x0 * x39;
-    let upright_120 = -(x42 + x1.powi(2) * pr4 + x1.powi(2) * pr3);
-    let upright_121 = upright_119 - upright_36 * upright_120;
-    let upright_122 = -pr10;
-    let upright_123 = upright_122 - upright_44 * upright_120 - upright_45 * upright_121;
-    let upright_124 = upright_123 * i8;
-    let upright_125 = upright_121 * i7 - upright_45 * upright_124;
-    let upright_127 = -pr19;
-    let upright_128 = pr10 - upright_36 * upright_127;
-    let upright_129 = -(upright_44 * upright_127 + upright_45 * upright_128);
-    let upright_130 = upright_129 * i8;
-    let upright_131 = upright_128 * i7 - upright_45 * upright_130;
-    let upright_132 = x42 + x1 * x40 - upright_5 * pr12 - upright_5 * pr13
-        - upright_5 * pr11 - upright_5 * pr14;
-    let upright_133 = -(mc * upright_5 + me * upright_5 + mf * upright_5
+    let pr15 = x0 * pr4;
+    let x35 = pr15 + pr8;
+    let pr17 = x1 * pr3;
+    let x36 = x1 * pr4 + pr17;
+    let x37 = x0 * x36;
+    let upright_123 = -(x1 * x35 - x37);
+    let x38 = x0 * x35;
+    let upright_124 = -(x38 + x1.powi(2) * pr4 + x1.powi(2) * pr3);
+    let upright_125 = upright_123 - upright_36 * upright_124;
+    let upright_126 = -pr8;
+    let upright_127 = upright_126 - upright_44 * upright_124 - upright_45 * upright_125;
+    let upright_128 = upright_127 * i8;
+    let upright_129 = upright_125 * i7 - upright_45 * upright_128;
+    let upright_131 = -pr17;
+    let upright_132 = pr8 - upright_36 * upright_131;
+    let upright_133 = -(upright_44 * upright_131 + upright_45 * upright_132);
+    let upright_134 = upright_133 * i8;
+    let upright_135 = upright_132 * i7 - upright_45 * upright_134;
+    let upright_136 = x38 + x1 * x36 - upright_5 * pr10 - upright_5 * pr11
+        - upright_5 * pr9 - upright_5 * pr12;
+    let upright_137 = -(mc * upright_5 + me * upright_5 + mf * upright_5
         + md * upright_5);
-    let upright_134 = x41 - x1 * pr17 - upright_5 * pr7 - upright_5 * pr8
-        - upright_5 * pr9 - x1 * pr10;
-    let upright_135 = upright_134 - upright_32 * upright_133;
-    let upright_136 = upright_132 - upright_29 * upright_133 - upright_36 * upright_135;
-    let upright_137 = pr19 - upright_5 * pr1 - upright_5 * pr2;
-    let upright_138 = upright_137 - upright_42 * upright_133 - upright_44 * upright_135
-        - upright_45 * upright_136;
-    let upright_139 = upright_138 * i8;
-    let upright_140 = upright_136 * i7 - upright_45 * upright_139;
-    let upright_141 = -upright_45;
-    let upright_142 = upright_141 * i8;
-    let upright_143 = i7 - upright_45 * upright_142;
-    let upright_145 = -(upright_45 * i8);
-    let upright_147 = -(upright_29 + upright_36 * x36);
-    let upright_148 = -(upright_42 + upright_44 * x36 + upright_45 * upright_147);
-    let upright_149 = upright_148 * i8;
-    let upright_150 = upright_147 * i7 - upright_45 * upright_149;
-    let upright_153 = -(upright_32 - x28);
-    let upright_154 = -(upright_29 - x38 + upright_36 * upright_153);
-    let upright_156 = -(upright_42 - x27 + upright_44 * upright_153
-        + upright_45 * upright_154);
-    let upright_157 = upright_156 * i8;
-    let upright_158 = upright_154 * i7 - upright_45 * upright_157;
-    let upright_159 = -(upright_44 * upright_70 + upright_36 * upright_71);
-    let upright_160 = -(upright_42 * upright_70 + upright_29 * upright_71
-        + upright_32 * upright_159);
-    let upright_161 = -(upright_44 * upright_95 + upright_36 * upright_96);
-    let upright_162 = -(upright_42 * upright_95 + upright_29 * upright_96
-        + upright_32 * upright_161);
-    let upright_163 = x36 * i6 - upright_44 * upright_100 - upright_36 * upright_101;
-    let upright_164 = i5 - upright_42 * upright_100 - upright_29 * upright_101
-        - upright_32 * upright_163;
-    let upright_165 = i6 - upright_44 * upright_104 - upright_36 * upright_105;
-    let upright_166 = -(upright_42 * upright_104 + upright_29 * upright_105
+    let upright_138 = x37 - x1 * pr15 - upright_5 * pr5 - upright_5 * pr6
+        - upright_5 * pr7 - x1 * pr8;
+    let upright_139 = upright_138 - upright_32 * upright_137;
+    let upright_140 = upright_136 - upright_29 * upright_137 - upright_36 * upright_139;
+    let upright_141 = pr17 - upright_5 * pr1 - upright_5 * pr2;
+    let upright_142 = upright_141 - upright_42 * upright_137 - upright_44 * upright_139
+        - upright_45 * upright_140;
+    let upright_143 = upright_142 * i8;
+    let upright_144 = upright_140 * i7 - upright_45 * upright_143;
+    let upright_145 = -upright_45;
+    let upright_146 = upright_145 * i8;
+    let upright_147 = i7 - upright_45 * upright_146;
+    let upright_149 = -(upright_45 * i8);
+    let upright_150 = -upright_32;
+    let upright_151 = -(upright_29 + upright_36 * upright_150);
+    let upright_152 = -(upright_42 + upright_44 * upright_150
+        + upright_45 * upright_151);
+    let upright_153 = upright_152 * i8;
+    let upright_154 = upright_151 * i7 - upright_45 * upright_153;
+    let upright_155 = -(rf - rr + x3 - x23);
+    let upright_157 = -(upright_32 - x25);
+    let upright_158 = -(upright_29 - upright_155 + upright_36 * upright_157);
+    let upright_160 = -(upright_42 - x24 + upright_44 * upright_157
+        + upright_45 * upright_158);
+    let upright_161 = upright_160 * i8;
+    let upright_162 = upright_158 * i7 - upright_45 * upright_161;
+    let upright_163 = -(upright_44 * upright_70 + upright_36 * upright_71);
+    let upright_164 = -(upright_42 * upright_70 + upright_29 * upright_71
+        + upright_32 * upright_163);
+    let upright_165 = -(upright_44 * upright_95 + upright_36 * upright_96);
+    let upright_166 = -(upright_42 * upright_95 + upright_29 * upright_96
         + upright_32 * upright_165);
-    let upright_167 = upright_108 * i6 - upright_44 * upright_112
-        - upright_36 * upright_113;
-    let upright_168 = i5 - upright_42 * upright_112 - upright_29 * upright_113
+    let upright_167 = upright_98 * i6 - upright_44 * upright_101
+        - upright_36 * upright_102;
+    let upright_168 = x33 * i5 - upright_42 * upright_101 - upright_29 * upright_102
         - upright_32 * upright_167;
-    let upright_169 = i6 - upright_44 * upright_117 - upright_36 * upright_118;
-    let upright_170 = -(upright_42 * upright_117 + upright_29 * upright_118
+    let upright_169 = x33 * i6 - upright_44 * upright_106 - upright_36 * upright_107;
+    let upright_170 = -(upright_42 * upright_106 + upright_29 * upright_107
         + upright_32 * upright_169);
-    let upright_171 = upright_120 * i6 - upright_44 * upright_124
-        - upright_36 * upright_125;
-    let upright_172 = -(upright_42 * upright_124 + upright_29 * upright_125
-        + upright_32 * upright_171);
-    let upright_173 = upright_127 * i6 - upright_44 * upright_130
-        - upright_36 * upright_131;
-    let upright_174 = -(upright_42 * upright_130 + upright_29 * upright_131
+    let upright_171 = upright_111 * i6 - upright_44 * upright_115
+        - upright_36 * upright_116;
+    let upright_172 = x34 * i5 - upright_42 * upright_115 - upright_29 * upright_116
+        - upright_32 * upright_171;
+    let upright_173 = x34 * i6 - upright_44 * upright_121 - upright_36 * upright_122;
+    let upright_174 = -(upright_42 * upright_121 + upright_29 * upright_122
         + upright_32 * upright_173);
-    let upright_175 = upright_135 * i6 - upright_44 * upright_139
-        - upright_36 * upright_140;
-    let upright_176 = upright_133 * i5 - upright_42 * upright_139
-        - upright_29 * upright_140 - upright_32 * upright_175;
-    let upright_177 = -(upright_44 * upright_142 + upright_36 * upright_143);
-    let upright_178 = -(upright_42 * upright_142 + upright_29 * upright_143
+    let upright_175 = upright_124 * i6 - upright_44 * upright_128
+        - upright_36 * upright_129;
+    let upright_176 = -(upright_42 * upright_128 + upright_29 * upright_129
+        + upright_32 * upright_175);
+    let upright_177 = upright_131 * i6 - upright_44 * upright_134
+        - upright_36 * upright_135;
+    let upright_178 = -(upright_42 * upright_134 + upright_29 * upright_135
         + upright_32 * upright_177);
-    let upright_179 = -(upright_44 * i8 + upright_36 * upright_145);
-    let upright_180 = -(upright_42 * i8 + upright_29 * upright_145
-        + upright_32 * upright_179);
-    let upright_181 = x36 * i6 - upright_44 * upright_149 - upright_36 * upright_150;
-    let upright_182 = i5 - upright_42 * upright_149 - upright_29 * upright_150
-        - upright_32 * upright_181;
-    let upright_183 = upright_153 * i6 - upright_44 * upright_157
-        - upright_36 * upright_158;
-    let upright_184 = i5 - upright_42 * upright_157 - upright_29 * upright_158
-        - upright_32 * upright_183;
+    let upright_179 = upright_139 * i6 - upright_44 * upright_143
+        - upright_36 * upright_144;
+    let upright_180 = upright_137 * i5 - upright_42 * upright_143
+        - upright_29 * upright_144 - upright_32 * upright_179;
+    let upright_181 = -(upright_44 * upright_146 + upright_36 * upright_147);
+    let upright_182 = -(upright_42 * upright_146 + upright_29 * upright_147
+        + upright_32 * upright_181);
+    let upright_183 = -(upright_44 * i8 + upright_36 * upright_149);
+    let upright_184 = -(upright_42 * i8 + upright_29 * upright_149
+        + upright_32 * upright_183);
+    let upright_185 = upright_150 * i6 - upright_44 * upright_153
+        - upright_36 * upright_154;
+    let upright_186 = i5 - upright_42 * upright_153 - upright_29 * upright_154
+        - upright_32 * upright_185;
+    let upright_187 = upright_157 * i6 - upright_44 * upright_161
+        - upright_36 * upright_162;
+    let upright_188 = i5 - upright_42 * upright_161 - upright_29 * upright_162
+        - upright_32 * upright_187;
     *a_r = [0.0; 100];
     // A[0][6]
     a_r[6] = 1.0;
     // A[1][7]
     a_r[17] = 1.0;
-    let pr20 = x23 * upright_5;
     // A[2][0]
-    a_r[20] = cg_r * pr20 * i0;
+    a_r[20] = cg_r * upright_5 * i0;
     // A[2][2]
     a_r[22] = -(upright_5 * i0);
     // A[2][8]
-    a_r[28] = -(ca_r * x23 * i0);
+    a_r[28] = -(ca_r * i0);
     // A[3][0]
-    a_r[30] = cmg_r * pr20 * i1;
+    a_r[30] = cmg_r * upright_5 * i1;
     // A[3][3]
     a_r[33] = -(upright_5 * i1);
     // A[3][8]
-    a_r[38] = cma_r * x23 * i1;
-    let pr21 = upright_5 * pr0;
+    a_r[38] = cma_r * i1;
     // A[4][0]
-    a_r[40] = cg_f * pr21 * (i2 * i4);
-    let pr16 = x0 * upright_5;
-    let pr18 = x1 * upright_5;
+    a_r[40] = cg_f * upright_5 * i2;
+    let pr14 = x0 * upright_5;
+    let pr16 = x1 * upright_5;
     // A[4][1]
-    a_r[41] = (ca_f * pr16 + cg_f * pr18) * pr0 * (i2 * i4);
+    a_r[41] = (ca_f * pr14 + cg_f * pr16) * i2;
     // A[4][4]
     a_r[44] = -(upright_5 * i2);
-    let pr5 = ca_f * pr0;
     // A[4][6]
-    a_r[46] = x24 * pr5 * (i2 * i4);
+    a_r[46] = ca_f * x21 * i2;
     // A[4][7]
-    a_r[47] = -(x27 * pr5 * (i2 * i4));
+    a_r[47] = -(ca_f * x24 * i2);
     // A[4][8]
-    a_r[48] = -(pr5 * (i2 * i4));
+    a_r[48] = -(ca_f * i2);
     // A[4][9]
-    a_r[49] = -(pr5 * i2);
+    a_r[49] = -(ca_f * x20 * i2);
     // A[5][0]
-    a_r[50] = cmg_f * pr21 * (i3 * i4);
+    a_r[50] = cmg_f * upright_5 * i3;
     // A[5][1]
-    a_r[51] = -((cma_f * pr16 - cmg_f * pr18) * pr0 * (i3 * i4));
+    a_r[51] = -((cma_f * pr14 - cmg_f * pr16) * i3);
     // A[5][5]
     a_r[55] = -(upright_5 * i3);
-    let pr6 = cma_f * pr0;
     // A[5][6]
-    a_r[56] = -(x24 * pr6 * (i3 * i4));
+    a_r[56] = -(cma_f * x21 * i3);
     // A[5][7]
-    a_r[57] = x27 * pr6 * (i3 * i4);
+    a_r[57] = cma_f * x24 * i3;
     // A[5][8]
-    a_r[58] = pr6 * (i3 * i4);
+    a_r[58] = cma_f * i3;
     // A[5][9]
-    a_r[59] = pr6 * i3;
+    a_r[59] = cma_f * x20 * i3;
     // A[6][0]
     a_r[60] = upright_71;
     // A[6][1]
     a_r[61] = upright_96;
     // A[6][2]
-    a_r[62] = upright_101;
+    a_r[62] = upright_102;
     // A[6][3]
-    a_r[63] = upright_105;
+    a_r[63] = upright_107;
     // A[6][4]
-    a_r[64] = upright_113;
+    a_r[64] = upright_116;
     // A[6][5]
-    a_r[65] = upright_118;
+    a_r[65] = upright_122;
     // A[6][6]
-    a_r[66] = upright_125;
+    a_r[66] = upright_129;
     // A[6][7]
-    a_r[67] = upright_131;
+    a_r[67] = upright_135;
     // A[6][9]
-    a_r[69] = upright_140;
+    a_r[69] = upright_144;
     // A[7][0]
     a_r[70] = upright_70;
     // A[7][1]
     a_r[71] = upright_95;
     // A[7][2]
-    a_r[72] = upright_100;
+    a_r[72] = upright_101;
     // A[7][3]
-    a_r[73] = upright_104;
+    a_r[73] = upright_106;
     // A[7][4]
-    a_r[74] = upright_112;
+    a_r[74] = upright_115;
     // A[7][5]
-    a_r[75] = upright_117;
+    a_r[75] = upright_121;
     // A[7][6]
-    a_r[76] = upright_124;
+    a_r[76] = upright_128;
     // A[7][7]
-    a_r[77] = upright_130;
+    a_r[77] = upright_134;
     // A[7][9]
-    a_r[79] = upright_139;
+    a_r[79] = upright_143;
     // A[8][0]
-    a_r[80] = upright_160;
+    a_r[80] = upright_164;
     // A[8][1]
-    a_r[81] = upright_162;
+    a_r[81] = upright_166;
     // A[8][2]
-    a_r[82] = upright_164;
+    a_r[82] = upright_168;
     // A[8][3]
-    a_r[83] = upright_166;
+    a_r[83] = upright_170;
     // A[8][4]
-    a_r[84] = upright_168;
+    a_r[84] = upright_172;
     // A[8][5]
-    a_r[85] = upright_170;
+    a_r[85] = upright_174;
     // A[8][6]
-    a_r[86] = upright_172;
+    a_r[86] = upright_176;
     // A[8][7]
-    a_r[87] = upright_174;
+    a_r[87] = upright_178;
     // A[8][9]
-    a_r[89] = upright_176;
+    a_r[89] = upright_180;
     // A[9][0]
-    a_r[90] = upright_159;
+    a_r[90] = upright_163;
     // A[9][1]
-    a_r[91] = upright_161;
+    a_r[91] = upright_165;
     // A[9][2]
-    a_r[92] = upright_163;
+    a_r[92] = upright_167;
     // A[9][3]
-    a_r[93] = upright_165;
+    a_r[93] = upright_169;
     // A[9][4]
-    a_r[94] = upright_167;
+    a_r[94] = upright_171;
     // A[9][5]
-    a_r[95] = upright_169;
+    a_r[95] = upright_173;
     // A[9][6]
-    a_r[96] = upright_171;
+    a_r[96] = upright_175;
     // A[9][7]
-    a_r[97] = upright_173;
+    a_r[97] = upright_177;
     // A[9][9]
-    a_r[99] = upright_175;
+    a_r[99] = upright_179;
     *b_r = [0.0; 40];
     // B[6][0]
-    b_r[24] = upright_143;
+    b_r[24] = upright_147;
     // B[6][1]
-    b_r[25] = upright_145;
+    b_r[25] = upright_149;
     // B[6][2]
-    b_r[26] = upright_150;
+    b_r[26] = upright_154;
     // B[6][3]
-    b_r[27] = upright_158;
+    b_r[27] = upright_162;
     // B[7][0]
-    b_r[28] = upright_142;
+    b_r[28] = upright_146;
     // B[7][1]
     b_r[29] = i8;
     // B[7][2]
-    b_r[30] = upright_149;
+    b_r[30] = upright_153;
     // B[7][3]
-    b_r[31] = upright_157;
+    b_r[31] = upright_161;
     // B[8][0]
-    b_r[32] = upright_178;
+    b_r[32] = upright_182;
     // B[8][1]
-    b_r[33] = upright_180;
+    b_r[33] = upright_184;
     // B[8][2]
-    b_r[34] = upright_182;
+    b_r[34] = upright_186;
     // B[8][3]
-    b_r[35] = upright_184;
+    b_r[35] = upright_188;
     // B[9][0]
-    b_r[36] = upright_177;
+    b_r[36] = upright_181;
     // B[9][1]
-    b_r[37] = upright_179;
+    b_r[37] = upright_183;
     // B[9][2]
-    b_r[38] = upright_181;
+    b_r[38] = upright_185;
     // B[9][3]
-    b_r[39] = upright_183;
+    b_r[39] = upright_187;
     kane_runtime::fixed::all([
         kane_runtime::fixed::constraint_pivot_is_safe(upright_1, []),
         kane_runtime::fixed::constraint_pivot_is_safe(1.0, [rr, rr]),
         kane_runtime::fixed::constraint_pivot_is_safe(rf, [1.0, upright_24]),
-        kane_runtime::fixed::constraint_pivot_is_safe(-x21, []),
+        kane_runtime::fixed::constraint_pivot_is_safe(-x20, []),
         kane_runtime::fixed::mass_pivots_are_safe(
-            [x7, upright_33, upright_37, upright_49, upright_51],
-            [x7, upright_30, upright_22, upright_49, upright_48],
+            [x6, upright_33, upright_37, upright_49, upright_51],
+            [x6, upright_30, upright_22, upright_49, upright_48],
         ),
     ])
 }
@@ -7670,376 +7729,380 @@ pub fn upright_linear_tangent(
     let i3 = 1.0 / sigmaz_f;
     let x0 = q5.cos();
     let x1 = q5.sin();
-    let x2 = d1 * x0;
-    let x3 = d2 * x1;
-    let x4 = d2 * x0;
-    let x5 = l1 * x0 + l2 * x1;
-    let pr7 = mc * x5;
-    let x6 = d3 + l3;
-    let x7 = mc + md + me + mf;
-    let x8 = rr - l2 * x0 + l1 * x1;
-    let x9 = d2 + l4;
-    let x10 = d3 * x1;
-    let x11 = ic31 * x1;
-    let x12 = ic31 * x0;
-    let x13 = ie31 * x1;
-    let pr2 = me * x6;
+    let x2 = d2 * x1;
+    let x3 = d2 * x0;
+    let x4 = l1 * x0 + l2 * x1;
+    let x5 = d3 + l3;
+    let x6 = mc + md + me + mf;
+    let x7 = rr - l2 * x0 + l1 * x1;
+    let x8 = d2 + l4;
+    let x9 = d3 * x1;
+    let x10 = ic31 * x1;
+    let x11 = ic31 * x0;
+    let x12 = ie31 * x1;
+    let pr2 = me * x5;
     let pr1 = d3 * mf;
-    let x14 = pr2 + pr1;
-    let x15 = ic33 * x0;
-    let x16 = ic11 * x1;
-    let x17 = ie33 + if11;
-    let x18 = ie31 * x0;
-    let x19 = ie33 * x0;
-    let x20 = if11 * x0;
-    let x21 = x2 + x3 + d3 * x0;
-    let i4 = 1.0 / x21;
-    let x22 = pr7 + me * (x2 + x3 + l4 * x1 + x0 * x6) + mf * x21;
-    let pr0 = g * x22;
-    let x23 = g * x7 - pr0 * i4;
-    let x24 = rf - rr - d1 * x1 + x4 - x10;
-    let x25 = d1 + d3;
-    let x26 = x1 * x25;
-    let x27 = d3 - rf * x1;
-    let x28 = x3 + x0 * x25;
-    let x29 = d1 + d3 + l3;
-    let x30 = x1 * x9 + x0 * x29;
-    let pr9 = mf * x28;
-    let pr8 = me * x30;
-    let x31 = pr7 + pr9 + pr8;
-    let x32 = ie11 * x1;
-    let x33 = rr - x0 * x9 + x1 * x29;
-    let x34 = rr - x4 + x26;
-    let pr12 = mc * x8;
-    let pr11 = rr * md;
-    let pr13 = me * x33;
-    let pr14 = mf * x34;
-    let x35 = pr12 + pr11 + pr13 + pr14;
-    let upright_1 = -x28;
+    let x13 = pr2 + pr1;
+    let x14 = ic33 * x0;
+    let x15 = ic11 * x1;
+    let x16 = ie33 + if11;
+    let x17 = ie31 * x0;
+    let x18 = ie33 * x0;
+    let x19 = if11 * x0;
+    let x20 = d1 * x0 + x2 + d3 * x0;
+    let x21 = rf - rr - d1 * x1 + x3 - x9;
+    let x22 = d1 + d3;
+    let x23 = x1 * x22;
+    let x24 = d3 - rf * x1;
+    let x25 = x2 + x0 * x22;
+    let i4 = 1.0 / x25;
+    let x26 = d1 + d3 + l3;
+    let x27 = x1 * x8 + x0 * x26;
+    let pr5 = mc * x4;
+    let pr7 = mf * x25;
+    let pr6 = me * x27;
+    let x28 = pr5 + pr7 + pr6;
+    let x29 = ie11 * x1;
+    let x30 = rr - x0 * x8 + x1 * x26;
+    let x31 = rr - x3 + x23;
+    let pr10 = mc * x7;
+    let pr9 = rr * md;
+    let pr11 = me * x30;
+    let pr12 = mf * x31;
+    let x32 = pr10 + pr9 + pr11 + pr12;
+    let x33 = g * (mc + md + me + mf - x28 * i4);
+    let upright_1 = -x25;
     let upright_4 = -rr;
     let upright_5 = u6 * upright_4;
-    let upright_6 = -x24;
-    let upright_12 = x10 - rf * x1.powi(2);
+    let upright_6 = -x21;
+    let upright_12 = x9 - rf * x1.powi(2);
     let upright_14 = 1.0 / upright_1;
     let upright_15 = -(upright_6 * upright_14);
-    let upright_16 = -(x27 * upright_14);
-    let upright_17 = -(x27 * upright_14);
+    let upright_16 = -(x24 * upright_14);
+    let upright_17 = -(x24 * upright_14);
     let upright_18 = -(upright_12 * upright_14);
-    let i5 = 1.0 / x7;
-    let upright_22 = id11 + mc * x8.powi(2) + rr.powi(2) * md
-        + x0 * (ic11 * x0 + x11 + x13 + x20 + ie11 * x0)
-        + x1 * (x12 + ic33 * x1 + ie33 * x1 + if11 * x1 + x18) + me * x33.powi(2)
-        + mf * x34.powi(2);
-    let upright_24 = rf + x4 - x26;
+    let i5 = 1.0 / x6;
+    let upright_22 = id11 + mc * x7.powi(2) + rr.powi(2) * md
+        + x0 * (ic11 * x0 + x10 + x12 + x19 + ie11 * x0)
+        + x1 * (x11 + ic33 * x1 + ie33 * x1 + if11 * x1 + x17) + me * x30.powi(2)
+        + mf * x31.powi(2);
+    let upright_24 = rf + x3 - x23;
     let upright_26 = 1.0 / rf;
-    let upright_29 = x35 * i5;
-    let upright_30 = id11 + if11 * x1.powi(2) + mc * x5.powi(2) - x1 * (x12 - x16)
-        - x1 * (x18 - x32) - x0 * (x11 + x13 - x15 - x19 - x20) + me * x30.powi(2)
-        + mf * x28.powi(2);
-    let upright_32 = i5 * x31;
-    let upright_33 = upright_30 - x7 * upright_32.powi(2);
+    let upright_29 = x32 * i5;
+    let upright_30 = id11 + if11 * x1.powi(2) + mc * x4.powi(2) - x1 * (x11 - x15)
+        - x1 * (x17 - x29) - x0 * (x10 + x12 - x14 - x18 - x19) + me * x27.powi(2)
+        + mf * x25.powi(2);
+    let upright_32 = i5 * x28;
+    let upright_33 = upright_30 - x6 * upright_32.powi(2);
     let i6 = 1.0 / upright_33;
-    let upright_34 = x8 * pr7 + x33 * pr8 + x34 * pr9 + x0 * (x12 - x16 + x18 - x32)
-        - x1 * (x11 + x13 - x15 - x19);
-    let pr22 = x7 * upright_29;
-    let upright_36 = i6 * (upright_34 - upright_32 * pr22);
-    let upright_37 = upright_22 - x7 * upright_29.powi(2)
+    let upright_34 = x7 * pr5 + x30 * pr6 + x31 * pr7 + x0 * (x11 - x15 + x17 - x29)
+        - x1 * (x10 + x12 - x14 - x18);
+    let pr18 = x6 * upright_29;
+    let upright_36 = i6 * (upright_34 - upright_32 * pr18);
+    let upright_37 = upright_22 - x6 * upright_29.powi(2)
         - upright_33 * upright_36.powi(2);
     let i7 = 1.0 / upright_37;
     let upright_38 = rr * upright_26;
-    let upright_40 = x1 * x17 + x18 + x33 * pr2 + x34 * pr1;
-    let upright_42 = i5 * x14;
-    let upright_43 = -(x13 - x0 * x17 - x30 * pr2 - x28 * pr1);
-    let upright_44 = i6 * (upright_43 - x7 * upright_32 * upright_42);
+    let upright_40 = x1 * x16 + x17 + x30 * pr2 + x31 * pr1;
+    let upright_42 = i5 * x13;
+    let upright_43 = -(x12 - x0 * x16 - x27 * pr2 - x25 * pr1);
+    let upright_44 = i6 * (upright_43 - x6 * upright_32 * upright_42);
     let upright_45 = i7
-        * (upright_40 - upright_42 * pr22 - upright_33 * upright_36 * upright_44);
+        * (upright_40 - upright_42 * pr18 - upright_33 * upright_36 * upright_44);
     let upright_46 = u6 * upright_38;
-    let upright_47 = -(g * x31);
-    let upright_48 = ie33 + if11 + me * x6.powi(2) + d3.powi(2) * mf;
-    let upright_49 = id22 + upright_4.powi(2) * x7 + if22 * upright_38.powi(2);
-    let upright_51 = upright_48 - x7 * upright_42.powi(2)
+    let pr0 = g * x28;
+    let upright_47 = -pr0;
+    let upright_48 = ie33 + if11 + me * x5.powi(2) + d3.powi(2) * mf;
+    let upright_49 = id22 + upright_4.powi(2) * x6 + if22 * upright_38.powi(2);
+    let upright_51 = upright_48 - x6 * upright_42.powi(2)
         - upright_33 * upright_44.powi(2) - upright_37 * upright_45.powi(2);
     let i8 = 1.0 / upright_51;
-    let upright_65 = g * x35;
+    let upright_65 = g * x32;
     let upright_66 = upright_65 + upright_15 * upright_47;
     let upright_68 = g * pr1 + g * pr2;
     let upright_69 = upright_68 + upright_16 * upright_47 - upright_45 * upright_66;
     let upright_70 = upright_69 * i8;
     let upright_71 = upright_66 * i7 - upright_45 * upright_70;
-    let upright_90 = g * x14;
+    let upright_90 = g * x13;
     let upright_91 = upright_90 + upright_17 * upright_47;
-    let pr15 = g * x1;
-    let upright_93 = pr2 * pr15 + pr1 * pr15;
+    let pr13 = g * x1;
+    let upright_93 = pr2 * pr13 + pr1 * pr13;
     let upright_94 = upright_93 + upright_18 * upright_47 - upright_45 * upright_91;
     let upright_95 = upright_94 * i8;
     let upright_96 = upright_91 * i7 - upright_45 * upright_95;
-    let x36 = -upright_32;
-    let x37 = -upright_36;
-    let upright_98 = -(upright_29 + upright_36 * x36);
-    let upright_99 = -(upright_42 + upright_44 * x36 + upright_45 * upright_98);
-    let upright_100 = upright_99 * i8;
-    let upright_101 = upright_98 * i7 - upright_45 * upright_100;
-    let upright_103 = -(upright_44 + upright_45 * x37);
-    let upright_104 = upright_103 * i8;
-    let upright_105 = x37 * i7 - upright_45 * upright_104;
-    let x38 = -(rf - rr + x4 - x26);
-    let upright_108 = -(upright_32 - x28);
-    let upright_109 = -(upright_29 - x38 + upright_36 * upright_108);
-    let upright_111 = -(upright_42 - x27 + upright_44 * upright_108
-        + upright_45 * upright_109);
-    let upright_112 = upright_111 * i8;
-    let upright_113 = upright_109 * i7 - upright_45 * upright_112;
-    let upright_116 = -(upright_44 - x0 + upright_45 * x37);
-    let upright_117 = upright_116 * i8;
-    let upright_118 = x37 * i7 - upright_45 * upright_117;
+    let upright_98 = -(upright_32 * x33);
+    let upright_99 = -(upright_29 * x33 + upright_36 * upright_98);
+    let upright_100 = -(upright_42 * x33 + upright_44 * upright_98
+        + upright_45 * upright_99);
+    let upright_101 = upright_100 * i8;
+    let upright_102 = upright_99 * i7 - upright_45 * upright_101;
+    let upright_104 = -(upright_36 * x33);
+    let upright_105 = -(upright_44 * x33 + upright_45 * upright_104);
+    let upright_106 = upright_105 * i8;
+    let upright_107 = upright_104 * i7 - upright_45 * upright_106;
+    let x34 = pr0 * i4;
+    let upright_108 = -(rf * pr0 * i4 - x31 * pr0 * i4);
+    let upright_111 = pr0 - upright_32 * x34;
+    let upright_112 = upright_108 - upright_29 * x34 - upright_36 * upright_111;
+    let upright_113 = x24 * pr0 * i4;
+    let upright_114 = upright_113 - upright_42 * x34 - upright_44 * upright_111
+        - upright_45 * upright_112;
+    let upright_115 = upright_114 * i8;
+    let upright_116 = upright_112 * i7 - upright_45 * upright_115;
+    let upright_118 = -(upright_36 * x34);
+    let upright_119 = x0 * pr0 * i4;
+    let upright_120 = upright_119 - upright_44 * x34 - upright_45 * upright_118;
+    let upright_121 = upright_120 * i8;
+    let upright_122 = upright_118 * i7 - upright_45 * upright_121;
     let pr3 = if22 * upright_46;
-    let pr10 = x0 * pr3;
+    let pr8 = x0 * pr3;
     let pr4 = u6 * id22;
-    let pr17 = x0 * pr4;
-    let x39 = pr17 + pr10;
-    let pr19 = x1 * pr3;
-    let x40 = x1 * pr4 + pr19;
-    let x41 = x0 * x40;
-    let upright_119 = -(x1 * x39 - x41);
-    let x42 = x0 * x39;
-    let upright_120 = -(x42 + x1.powi(2) * pr4 + x1.powi(2) * pr3);
-    let upright_121 = upright_119 - upright_36 * upright_120;
-    let upright_122 = -pr10;
-    let upright_123 = upright_122 - upright_44 * upright_120 - upright_45 * upright_121;
-    let upright_124 = upright_123 * i8;
-    let upright_125 = upright_121 * i7 - upright_45 * upright_124;
-    let upright_127 = -pr19;
-    let upright_128 = pr10 - upright_36 * upright_127;
-    let upright_129 = -(upright_44 * upright_127 + upright_45 * upright_128);
-    let upright_130 = upright_129 * i8;
-    let upright_131 = upright_128 * i7 - upright_45 * upright_130;
-    let upright_132 = x42 + x1 * x40 - upright_5 * pr12 - upright_5 * pr13
-        - upright_5 * pr11 - upright_5 * pr14;
-    let upright_133 = -(mc * upright_5 + me * upright_5 + mf * upright_5
+    let pr15 = x0 * pr4;
+    let x35 = pr15 + pr8;
+    let pr17 = x1 * pr3;
+    let x36 = x1 * pr4 + pr17;
+    let x37 = x0 * x36;
+    let upright_123 = -(x1 * x35 - x37);
+    let x38 = x0 * x35;
+    let upright_124 = -(x38 + x1.powi(2) * pr4 + x1.powi(2) * pr3);
+    let upright_125 = upright_123 - upright_36 * upright_124;
+    let upright_126 = -pr8;
+    let upright_127 = upright_126 - upright_44 * upright_124 - upright_45 * upright_125;
+    let upright_128 = upright_127 * i8;
+    let upright_129 = upright_125 * i7 - upright_45 * upright_128;
+    let upright_131 = -pr17;
+    let upright_132 = pr8 - upright_36 * upright_131;
+    let upright_133 = -(upright_44 * upright_131 + upright_45 * upright_132);
+    let upright_134 = upright_133 * i8;
+    let upright_135 = upright_132 * i7 - upright_45 * upright_134;
+    let upright_136 = x38 + x1 * x36 - upright_5 * pr10 - upright_5 * pr11
+        - upright_5 * pr9 - upright_5 * pr12;
+    let upright_137 = -(mc * upright_5 + me * upright_5 + mf * upright_5
         + md * upright_5);
-    let upright_134 = x41 - x1 * pr17 - upright_5 * pr7 - upright_5 * pr8
-        - upright_5 * pr9 - x1 * pr10;
-    let upright_135 = upright_134 - upright_32 * upright_133;
-    let upright_136 = upright_132 - upright_29 * upright_133 - upright_36 * upright_135;
-    let upright_137 = pr19 - upright_5 * pr1 - upright_5 * pr2;
-    let upright_138 = upright_137 - upright_42 * upright_133 - upright_44 * upright_135
-        - upright_45 * upright_136;
-    let upright_139 = upright_138 * i8;
-    let upright_140 = upright_136 * i7 - upright_45 * upright_139;
-    let upright_141 = -upright_45;
-    let upright_142 = upright_141 * i8;
-    let upright_143 = i7 - upright_45 * upright_142;
-    let upright_145 = -(upright_45 * i8);
-    let upright_147 = -(upright_29 + upright_36 * x36);
-    let upright_148 = -(upright_42 + upright_44 * x36 + upright_45 * upright_147);
-    let upright_149 = upright_148 * i8;
-    let upright_150 = upright_147 * i7 - upright_45 * upright_149;
-    let upright_153 = -(upright_32 - x28);
-    let upright_154 = -(upright_29 - x38 + upright_36 * upright_153);
-    let upright_156 = -(upright_42 - x27 + upright_44 * upright_153
-        + upright_45 * upright_154);
-    let upright_157 = upright_156 * i8;
-    let upright_158 = upright_154 * i7 - upright_45 * upright_157;
-    let upright_159 = -(upright_44 * upright_70 + upright_36 * upright_71);
-    let upright_160 = -(upright_42 * upright_70 + upright_29 * upright_71
-        + upright_32 * upright_159);
-    let upright_161 = -(upright_44 * upright_95 + upright_36 * upright_96);
-    let upright_162 = -(upright_42 * upright_95 + upright_29 * upright_96
-        + upright_32 * upright_161);
-    let upright_163 = x36 * i6 - upright_44 * upright_100 - upright_36 * upright_101;
-    let upright_164 = i5 - upright_42 * upright_100 - upright_29 * upright_101
-        - upright_32 * upright_163;
-    let upright_165 = i6 - upright_44 * upright_104 - upright_36 * upright_105;
-    let upright_166 = -(upright_42 * upright_104 + upright_29 * upright_105
+    let upright_138 = x37 - x1 * pr15 - upright_5 * pr5 - upright_5 * pr6
+        - upright_5 * pr7 - x1 * pr8;
+    let upright_139 = upright_138 - upright_32 * upright_137;
+    let upright_140 = upright_136 - upright_29 * upright_137 - upright_36 * upright_139;
+    let upright_141 = pr17 - upright_5 * pr1 - upright_5 * pr2;
+    let upright_142 = upright_141 - upright_42 * upright_137 - upright_44 * upright_139
+        - upright_45 * upright_140;
+    let upright_143 = upright_142 * i8;
+    let upright_144 = upright_140 * i7 - upright_45 * upright_143;
+    let upright_145 = -upright_45;
+    let upright_146 = upright_145 * i8;
+    let upright_147 = i7 - upright_45 * upright_146;
+    let upright_149 = -(upright_45 * i8);
+    let upright_150 = -upright_32;
+    let upright_151 = -(upright_29 + upright_36 * upright_150);
+    let upright_152 = -(upright_42 + upright_44 * upright_150
+        + upright_45 * upright_151);
+    let upright_153 = upright_152 * i8;
+    let upright_154 = upright_151 * i7 - upright_45 * upright_153;
+    let upright_155 = -(rf - rr + x3 - x23);
+    let upright_157 = -(upright_32 - x25);
+    let upright_158 = -(upright_29 - upright_155 + upright_36 * upright_157);
+    let upright_160 = -(upright_42 - x24 + upright_44 * upright_157
+        + upright_45 * upright_158);
+    let upright_161 = upright_160 * i8;
+    let upright_162 = upright_158 * i7 - upright_45 * upright_161;
+    let upright_163 = -(upright_44 * upright_70 + upright_36 * upright_71);
+    let upright_164 = -(upright_42 * upright_70 + upright_29 * upright_71
+        + upright_32 * upright_163);
+    let upright_165 = -(upright_44 * upright_95 + upright_36 * upright_96);
+    let upright_166 = -(upright_42 * upright_95 + upright_29 * upright_96
         + upright_32 * upright_165);
-    let upright_167 = upright_108 * i6 - upright_44 * upright_112
-        - upright_36 * upright_113;
-    let upright_168 = i5 - upright_42 * upright_112 - upright_29 * upright_113
+    let upright_167 = upright_98 * i6 - upright_44 * upright_101
+        - upright_36 * upright_102;
+    let upright_168 = x33 * i5 - upright_42 * upright_101 - upright_29 * upright_102
         - upright_32 * upright_167;
-    let upright_169 = i6 - upright_44 * upright_117 - upright_36 * upright_118;
-    let upright_170 = -(upright_42 * upright_117 + upright_29 * upright_118
+    let upright_169 = x33 * i6 - upright_44 * upright_106 - upright_36 * upright_107;
+    let upright_170 = -(upright_42 * upright_106 + upright_29 * upright_107
         + upright_32 * upright_169);
-    let upright_171 = upright_120 * i6 - upright_44 * upright_124
-        - upright_36 * upright_125;
-    let upright_172 = -(upright_42 * upright_124 + upright_29 * upright_125
-        + upright_32 * upright_171);
-    let upright_173 = upright_127 * i6 - upright_44 * upright_130
-        - upright_36 * upright_131;
-    let upright_174 = -(upright_42 * upright_130 + upright_29 * upright_131
+    let upright_171 = upright_111 * i6 - upright_44 * upright_115
+        - upright_36 * upright_116;
+    let upright_172 = x34 * i5 - upright_42 * upright_115 - upright_29 * upright_116
+        - upright_32 * upright_171;
+    let upright_173 = x34 * i6 - upright_44 * upright_121 - upright_36 * upright_122;
+    let upright_174 = -(upright_42 * upright_121 + upright_29 * upright_122
         + upright_32 * upright_173);
-    let upright_175 = upright_135 * i6 - upright_44 * upright_139
-        - upright_36 * upright_140;
-    let upright_176 = upright_133 * i5 - upright_42 * upright_139
-        - upright_29 * upright_140 - upright_32 * upright_175;
-    let upright_177 = -(upright_44 * upright_142 + upright_36 * upright_143);
-    let upright_178 = -(upright_42 * upright_142 + upright_29 * upright_143
+    let upright_175 = upright_124 * i6 - upright_44 * upright_128
+        - upright_36 * upright_129;
+    let upright_176 = -(upright_42 * upright_128 + upright_29 * upright_129
+        + upright_32 * upright_175);
+    let upright_177 = upright_131 * i6 - upright_44 * upright_134
+        - upright_36 * upright_135;
+    let upright_178 = -(upright_42 * upright_134 + upright_29 * upright_135
         + upright_32 * upright_177);
-    let upright_179 = -(upright_44 * i8 + upright_36 * upright_145);
-    let upright_180 = -(upright_42 * i8 + upright_29 * upright_145
-        + upright_32 * upright_179);
-    let upright_181 = x36 * i6 - upright_44 * upright_149 - upright_36 * upright_150;
-    let upright_182 = i5 - upright_42 * upright_149 - upright_29 * upright_150
-        - upright_32 * upright_181;
-    let upright_183 = upright_153 * i6 - upright_44 * upright_157
-        - upright_36 * upright_158;
-    let upright_184 = i5 - upright_42 * upright_157 - upright_29 * upright_158
-        - upright_32 * upright_183;
+    let upright_179 = upright_139 * i6 - upright_44 * upright_143
+        - upright_36 * upright_144;
+    let upright_180 = upright_137 * i5 - upright_42 * upright_143
+        - upright_29 * upright_144 - upright_32 * upright_179;
+    let upright_181 = -(upright_44 * upright_146 + upright_36 * upright_147);
+    let upright_182 = -(upright_42 * upright_146 + upright_29 * upright_147
+        + upright_32 * upright_181);
+    let upright_183 = -(upright_44 * i8 + upright_36 * upright_149);
+    let upright_184 = -(upright_42 * i8 + upright_29 * upright_149
+        + upright_32 * upright_183);
+    let upright_185 = upright_150 * i6 - upright_44 * upright_153
+        - upright_36 * upright_154;
+    let upright_186 = i5 - upright_42 * upright_153 - upright_29 * upright_154
+        - upright_32 * upright_185;
+    let upright_187 = upright_157 * i6 - upright_44 * upright_161
+        - upright_36 * upright_162;
+    let upright_188 = i5 - upright_42 * upright_161 - upright_29 * upright_162
+        - upright_32 * upright_187;
     *a_r = [kane_runtime::Dual::ZERO; 100];
     // A[0][6]
     a_r[6] = kane_runtime::Dual::constant(1.0);
     // A[1][7]
     a_r[17] = kane_runtime::Dual::constant(1.0);
-    let pr20 = x23 * upright_5;
     // A[2][0]
-    a_r[20] = cg_r * pr20 * i0;
+    a_r[20] = cg_r * upright_5 * i0;
     // A[2][2]
     a_r[22] = -(upright_5 * i0);
     // A[2][8]
-    a_r[28] = -(ca_r * x23 * i0);
+    a_r[28] = -(ca_r * i0);
     // A[3][0]
-    a_r[30] = cmg_r * pr20 * i1;
+    a_r[30] = cmg_r * upright_5 * i1;
     // A[3][3]
     a_r[33] = -(upright_5 * i1);
     // A[3][8]
-    a_r[38] = cma_r * x23 * i1;
-    let pr21 = upright_5 * pr0;
+    a_r[38] = cma_r * i1;
     // A[4][0]
-    a_r[40] = cg_f * pr21 * (i2 * i4);
-    let pr16 = x0 * upright_5;
-    let pr18 = x1 * upright_5;
+    a_r[40] = cg_f * upright_5 * i2;
+    let pr14 = x0 * upright_5;
+    let pr16 = x1 * upright_5;
     // A[4][1]
-    a_r[41] = (ca_f * pr16 + cg_f * pr18) * pr0 * (i2 * i4);
+    a_r[41] = (ca_f * pr14 + cg_f * pr16) * i2;
     // A[4][4]
     a_r[44] = -(upright_5 * i2);
-    let pr5 = ca_f * pr0;
     // A[4][6]
-    a_r[46] = x24 * pr5 * (i2 * i4);
+    a_r[46] = ca_f * x21 * i2;
     // A[4][7]
-    a_r[47] = -(x27 * pr5 * (i2 * i4));
+    a_r[47] = -(ca_f * x24 * i2);
     // A[4][8]
-    a_r[48] = -(pr5 * (i2 * i4));
+    a_r[48] = -(ca_f * i2);
     // A[4][9]
-    a_r[49] = -(pr5 * i2);
+    a_r[49] = -(ca_f * x20 * i2);
     // A[5][0]
-    a_r[50] = cmg_f * pr21 * (i3 * i4);
+    a_r[50] = cmg_f * upright_5 * i3;
     // A[5][1]
-    a_r[51] = -((cma_f * pr16 - cmg_f * pr18) * pr0 * (i3 * i4));
+    a_r[51] = -((cma_f * pr14 - cmg_f * pr16) * i3);
     // A[5][5]
     a_r[55] = -(upright_5 * i3);
-    let pr6 = cma_f * pr0;
     // A[5][6]
-    a_r[56] = -(x24 * pr6 * (i3 * i4));
+    a_r[56] = -(cma_f * x21 * i3);
     // A[5][7]
-    a_r[57] = x27 * pr6 * (i3 * i4);
+    a_r[57] = cma_f * x24 * i3;
     // A[5][8]
-    a_r[58] = pr6 * (i3 * i4);
+    a_r[58] = cma_f * i3;
     // A[5][9]
-    a_r[59] = pr6 * i3;
+    a_r[59] = cma_f * x20 * i3;
     // A[6][0]
     a_r[60] = upright_71;
     // A[6][1]
     a_r[61] = upright_96;
     // A[6][2]
-    a_r[62] = upright_101;
+    a_r[62] = upright_102;
     // A[6][3]
-    a_r[63] = upright_105;
+    a_r[63] = upright_107;
     // A[6][4]
-    a_r[64] = upright_113;
+    a_r[64] = upright_116;
     // A[6][5]
-    a_r[65] = upright_118;
+    a_r[65] = upright_122;
     // A[6][6]
-    a_r[66] = upright_125;
+    a_r[66] = upright_129;
     // A[6][7]
-    a_r[67] = upright_131;
+    a_r[67] = upright_135;
     // A[6][9]
-    a_r[69] = upright_140;
+    a_r[69] = upright_144;
     // A[7][0]
     a_r[70] = upright_70;
     // A[7][1]
     a_r[71] = upright_95;
     // A[7][2]
-    a_r[72] = upright_100;
+    a_r[72] = upright_101;
     // A[7][3]
-    a_r[73] = upright_104;
+    a_r[73] = upright_106;
     // A[7][4]
-    a_r[74] = upright_112;
+    a_r[74] = upright_115;
     // A[7][5]
-    a_r[75] = upright_117;
+    a_r[75] = upright_121;
     // A[7][6]
-    a_r[76] = upright_124;
+    a_r[76] = upright_128;
     // A[7][7]
-    a_r[77] = upright_130;
+    a_r[77] = upright_134;
     // A[7][9]
-    a_r[79] = upright_139;
+    a_r[79] = upright_143;
     // A[8][0]
-    a_r[80] = upright_160;
+    a_r[80] = upright_164;
     // A[8][1]
-    a_r[81] = upright_162;
+    a_r[81] = upright_166;
     // A[8][2]
-    a_r[82] = upright_164;
+    a_r[82] = upright_168;
     // A[8][3]
-    a_r[83] = upright_166;
+    a_r[83] = upright_170;
     // A[8][4]
-    a_r[84] = upright_168;
+    a_r[84] = upright_172;
     // A[8][5]
-    a_r[85] = upright_170;
+    a_r[85] = upright_174;
     // A[8][6]
-    a_r[86] = upright_172;
+    a_r[86] = upright_176;
     // A[8][7]
-    a_r[87] = upright_174;
+    a_r[87] = upright_178;
     // A[8][9]
-    a_r[89] = upright_176;
+    a_r[89] = upright_180;
     // A[9][0]
-    a_r[90] = upright_159;
+    a_r[90] = upright_163;
     // A[9][1]
-    a_r[91] = upright_161;
+    a_r[91] = upright_165;
     // A[9][2]
-    a_r[92] = upright_163;
+    a_r[92] = upright_167;
     // A[9][3]
-    a_r[93] = upright_165;
+    a_r[93] = upright_169;
     // A[9][4]
-    a_r[94] = upright_167;
+    a_r[94] = upright_171;
     // A[9][5]
-    a_r[95] = upright_169;
+    a_r[95] = upright_173;
     // A[9][6]
-    a_r[96] = upright_171;
+    a_r[96] = upright_175;
     // A[9][7]
-    a_r[97] = upright_173;
+    a_r[97] = upright_177;
     // A[9][9]
-    a_r[99] = upright_175;
+    a_r[99] = upright_179;
     *b_r = [kane_runtime::Dual::ZERO; 40];
     // B[6][0]
-    b_r[24] = upright_143;
+    b_r[24] = upright_147;
     // B[6][1]
-    b_r[25] = upright_145;
+    b_r[25] = upright_149;
     // B[6][2]
-    b_r[26] = upright_150;
+    b_r[26] = upright_154;
     // B[6][3]
-    b_r[27] = upright_158;
+    b_r[27] = upright_162;
     // B[7][0]
-    b_r[28] = upright_142;
+    b_r[28] = upright_146;
     // B[7][1]
     b_r[29] = i8;
     // B[7][2]
-    b_r[30] = upright_149;
+    b_r[30] = upright_153;
     // B[7][3]
-    b_r[31] = upright_157;
+    b_r[31] = upright_161;
     // B[8][0]
-    b_r[32] = upright_178;
+    b_r[32] = upright_182;
     // B[8][1]
-    b_r[33] = upright_180;
+    b_r[33] = upright_184;
     // B[8][2]
-    b_r[34] = upright_182;
+    b_r[34] = upright_186;
     // B[8][3]
-    b_r[35] = upright_184;
+    b_r[35] = upright_188;
     // B[9][0]
-    b_r[36] = upright_177;
+    b_r[36] = upright_181;
     // B[9][1]
-    b_r[37] = upright_179;
+    b_r[37] = upright_183;
     // B[9][2]
-    b_r[38] = upright_181;
+    b_r[38] = upright_185;
     // B[9][3]
-    b_r[39] = upright_183;
+    b_r[39] = upright_187;
 }
 /// The `whipple+kickplate_tyres` model: The Whipple bicycle with tyres that slip with the force and moment relaxed as the kick-plate model relaxes them (Moore 2012).
 #[derive(Clone, Copy, Debug, Default)]

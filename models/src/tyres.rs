@@ -62,10 +62,12 @@ pub const KICKPLATE_COMPONENT: Component = Component {
 enum Relaxation {
     /// The relaxed slip is the state (Pacejka's transient slip); camber acts at once.
     Slip,
-    /// The force and the moment are the states, each lagging its steady value
-    /// `Fz (-ca v_y / v_x + cg gamma)`, `Fz (cma v_y / v_x + cmg gamma)` over its relaxation
-    /// length, `(sigma / v_x) F' + F = F_ss` (the kick-plate model's form, camber lagging too),
-    /// multiplied through by `v_x` so it is regular at standstill.
+    /// The force and the moment per unit load are the states, each lagging its steady value
+    /// `-ca v_y / v_x + cg gamma`, `cma v_y / v_x + cmg gamma` over its relaxation length,
+    /// `(sigma / v_x) f' + f = f_ss` (the kick-plate model's form, camber lagging too), multiplied
+    /// through by `v_x` so it is regular at standstill. That model relaxes the force itself at its
+    /// tyres' dynamic load; at the upright motion, where the load is constant, the two are one
+    /// linear model.
     Forces,
 }
 
@@ -156,14 +158,16 @@ fn add_with(bike: &mut Bicycle, relaxation: Relaxation) -> Result<(), MechanicsE
                     "m",
                 )?;
                 sys.add_rule(sigma_z, Rule::Positive, "a relaxation length must be positive");
-                let doc = |what: &str| format!("{name} tyre {what}, relaxed");
-                let force = sys.add_state(&format!("F_{wheel}"), &doc("lateral force"), "N")?;
-                let twist = sys.add_state(&format!("M_{wheel}"), &doc("moment"), "N m")?;
-                let steady_force = load * (cg * vx * camber - ca * vy);
-                let steady_twist = load * (cma * vy + cmg * vx * camber);
+                // Per unit load, so the states are of the size of angles (as the mode names compare
+                // them); with the load constant at the upright motion the linear model is the same.
+                let doc = |what: &str| format!("{name} tyre {what} per unit load, relaxed");
+                let force = sys.add_state(&format!("f_{wheel}"), &doc("lateral force"), "1")?;
+                let twist = sys.add_state(&format!("m_{wheel}"), &doc("moment"), "m")?;
+                let steady_force = cg * vx * camber - ca * vy;
+                let steady_twist = cma * vy + cmg * vx * camber;
                 sys.set_kinematics(force, (steady_force - vx * force) * sigma.recip())?;
                 sys.set_kinematics(twist, (steady_twist - vx * twist) * sigma_z.recip())?;
-                (force, twist, vec![force, twist])
+                (load * force, load * twist, vec![force, twist])
             }
         };
         sys.add_element(Element::Force {
