@@ -91,9 +91,9 @@ fn tyre_power(system: &System, q: &[f64], u: &[f64], full: bool) -> f64 {
     let mut out = vec![0.0; info.outputs.len()];
     system.model().outputs(q, u, system.p(), &mut out);
     let o = |name: &str| out[info.output(name).unwrap()];
-    let mounted = system.set().tyres().unwrap();
+    let tyres = system.set().tyres().unwrap().pair().unwrap();
     let mut power = 0.0;
-    for (tyre, w) in [(&mounted.rear, "r"), (&mounted.front, "f")] {
+    for (tyre, w) in tyres.into_iter().zip(["r", "f"]) {
         let (fy, mz) = if full {
             let slip = q[info.coordinate(&format!("alpha_{w}")).unwrap()].atan();
             let f = tyre.law.forces(slip, o(&format!("camber_{w}")), o(&format!("load_{w}")));
@@ -269,4 +269,22 @@ fn a_tyre_file_is_a_part_of_a_set() {
         "{err}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A tyre for each wheel (`rear:NAME`, `front:NAME`; a later part wins for its wheel), each wheel's
+/// slopes at its own load; a wheel left without one is named.
+#[test]
+fn each_wheel_may_have_its_own_tyre() {
+    let system = System::new("whipple+tyres", "benchmark+schwalbe-300kpa+rear:schwalbe-500kpa", &[]).unwrap();
+    let loads = system.set().tyres().unwrap().loads.unwrap();
+    let slope =
+        |name: &str, load: f64| bicycle::tyre::Tyre::builtin(name).unwrap().law.linearised(load).cornering;
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12 * b;
+    assert!(close(system.value("ca_r").unwrap(), slope("schwalbe-500kpa", loads[0])));
+    assert!(close(system.value("ca_f").unwrap(), slope("schwalbe-300kpa", loads[1])));
+    let err = System::new("whipple+tyres", "benchmark+front:schwalbe-300kpa", &[]).unwrap_err().to_string();
+    assert!(err.starts_with("the rear wheel has no tyre: name one for it (`rear:schwalbe-400kpa`"), "{err}");
+    let apart =
+        System::new("whipple+tyres", "benchmark+front:schwalbe-300kpa+rear:schwalbe-500kpa", &[]).unwrap();
+    assert_eq!(apart.p(), system.p());
 }

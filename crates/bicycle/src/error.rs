@@ -224,6 +224,12 @@ pub enum BicycleError {
         /// What is wrong.
         why: String,
     },
+    /// A set names a tyre for one wheel of a model with tyres and none for the other.
+    #[error("the {wheel} wheel has no tyre: name one for it (`{wheel}:schwalbe-400kpa`, or a tyre file `{wheel}:my-tyre.toml`) or one for both wheels (`schwalbe-400kpa`)")]
+    NoTyre {
+        /// `rear` or `front`.
+        wheel: &'static str,
+    },
     /// A wheel of a model with tyres carries no weight, so its tyre's slopes cannot be taken.
     #[error("the static normal loads are {rear} N (rear) and {front} N (front): a tyre needs a wheel that carries weight (check the masses and the mass centres' positions along the wheelbase)")]
     NoTyreLoad {

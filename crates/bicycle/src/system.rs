@@ -290,7 +290,7 @@ fn missing(set: &ParameterSet, name: String, info: &'static ModelInfo) -> Bicycl
         fitting.push("BICYCLE+RIDER (any built-in bicycle and rider, e.g. rigid+jason)".to_string());
     }
     // A model on tyres takes a tyre as a part of its set: its default names one.
-    if components::of(info.components).iter().any(|c| c.contact()) {
+    if components::contact(info).is_some() {
         fitting.push(format!(
             "SET+TYRE (a built-in tyre, {}, or a tyre file; e.g. {})",
             crate::tyre::BUILTIN_TYRES.join(", "),
@@ -391,8 +391,12 @@ const PROVISIONAL_LOAD: f64 = 500.0;
 fn fit_tyres(set: &mut ParameterSet, model: &'static dyn Model) -> Result<(), BicycleError> {
     let info = model.info();
     let Some(mounted) = set.tyres().filter(|t| t.loads.is_none()).cloned() else { return Ok(()) };
+    if components::contact(info).is_none() {
+        return Ok(()); // a model on knife edges: the tyres are not its
+    }
+    let tyres = mounted.pair().map_err(|wheel| BicycleError::NoTyre { wheel })?;
     let slopes_at = |set: &mut ParameterSet, loads: [f64; 2]| {
-        for (name, value) in components::tyre_parameters(&mounted, loads, info) {
+        for (name, value) in components::tyre_parameters(tyres, loads, info) {
             set.set(&name, value);
         }
         set.normalize(info);
@@ -408,14 +412,15 @@ fn fit_tyres(set: &mut ParameterSet, model: &'static dyn Model) -> Result<(), Bi
     solve_configuration(model, &mut q, &p, &mut Workspace::new(model))?;
     let mut out = vec![0.0; info.outputs.len()];
     model.outputs(&q, &vec![0.0; info.nu()], &p, &mut out);
-    let Some(loads) = components::tyre_static_loads(info, &out) else { return Ok(()) };
+    let loads =
+        components::tyre_static_loads(info, &out).ok_or(BicycleError::NoRole { role: "static loads" })?;
     if !loads.iter().all(|l| l.is_finite() && *l > 0.0) {
         let [rear, front] = loads.map(crate::number::number);
         return Err(BicycleError::NoTyreLoad { rear, front });
     }
     slopes_at(set, loads);
     set.source = format!("{} (here {:.1} N rear and {:.1} N front)", set.source, loads[0], loads[1]);
-    set.set_tyres(crate::tyre::Mounted { loads: Some(loads), ..mounted });
+    set.set_tyres(crate::tyre::Mounted { loads: Some(loads), ..mounted.clone() });
     Ok(())
 }
 

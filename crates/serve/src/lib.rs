@@ -91,7 +91,7 @@ fn catalogue() -> Catalogue {
             .map(|m| ModelEntry {
                 name: m.info().name,
                 doc: m.info().doc,
-                tyres: bicycle::components::knife_edge(m.info()).is_some(),
+                tyres: bicycle::components::contact(m.info()).is_some(),
             })
             .collect(),
         sets: bicycle::params::BUILTIN_NAMES.to_vec(),

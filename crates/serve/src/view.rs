@@ -244,7 +244,7 @@ pub fn load(r: &Request) -> Result<Loaded, Refusal> {
 /// `set` with the tyre a model with tyres that slip stands on: `tyre`, or the model's own (the
 /// set's, where it mounts one); a tyre for any other model is refused.
 fn with_tyre(model: &ModelInfo, mut set: ParameterSet, tyre: Option<&str>) -> Result<ParameterSet, Refusal> {
-    let contact = bicycle::components::of(model.components).into_iter().find(|c| c.contact());
+    let contact = bicycle::components::contact(model);
     let name = match (contact, tyre.filter(|t| !t.is_empty())) {
         (None, None) => return Ok(set),
         (None, Some(_)) => {
@@ -282,7 +282,7 @@ fn check_builtin(params: &str) -> Result<(), Refusal> {
         let known = BUILTIN_NAMES.contains(&name)
             || BUILTIN_BICYCLES.contains(&name)
             || BUILTIN_RIDERS.contains(&name)
-            || BUILTIN_TYRES.contains(&name);
+            || BUILTIN_TYRES.contains(&bicycle::tyre::wheel_part(name).map_or(name, |(_, tyre)| tyre));
         if !known {
             return Err(refuse(
                 "params",

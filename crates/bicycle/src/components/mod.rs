@@ -103,13 +103,16 @@ pub fn of(components: &[&str]) -> Vec<&'static dyn Component> {
     components.iter().filter_map(|c| find(c)).collect()
 }
 
+/// The contact component (tyres that slip) of a model, if it has one.
+pub fn contact(info: &kane_runtime::ModelInfo) -> Option<&'static dyn Component> {
+    of(info.components).into_iter().find(|c| c.contact())
+}
+
 /// The knife-edge model of a model with a contact component (tyres that slip): the catalogue model
 /// of its other components (`whipple` for `whipple+tyres`); `None` for a model without one.
 pub fn knife_edge(info: &kane_runtime::ModelInfo) -> Option<&'static dyn kane_runtime::Model> {
     let parts = of(info.components);
-    if !parts.iter().any(|c| c.contact()) {
-        return None;
-    }
+    contact(info)?;
     let wanted: Vec<&str> = parts.iter().filter(|c| !c.contact()).map(|c| c.name()).collect();
     crate::models::catalogue().iter().copied().find(|m| m.info().components == wanted.as_slice())
 }

@@ -4,7 +4,7 @@
 
 use super::Component;
 use crate::params::ParameterSet;
-use crate::tyre::{Mounted, TyreLaw};
+use crate::tyre::{Mounted, Tyre, TyreLaw};
 use kane_runtime::ModelInfo;
 
 /// The `tyres` component.
@@ -25,12 +25,12 @@ impl Component for Tyres {
     }
 }
 
-/// The tyre parameters of `info` (by name: `ca_r`, ...) for `mounted` at the static loads `loads`
+/// The tyre parameters of `info` (by name: `ca_r`, ...) for `tyres` (rear, front) at the static loads `loads`
 /// \[N\], rear and front: each tyre's slopes at zero slip and camber and its relaxation length (of
 /// the force, and `sigmaz` of the moment where the model relaxes it apart).
-pub(crate) fn parameters(mounted: &Mounted, loads: [f64; 2], info: &ModelInfo) -> Vec<(String, f64)> {
+pub(crate) fn parameters(tyres: [&Tyre; 2], loads: [f64; 2], info: &ModelInfo) -> Vec<(String, f64)> {
     let mut values = Vec::new();
-    for ((tyre, wheel), load) in [(&mounted.rear, "r"), (&mounted.front, "f")].into_iter().zip(loads) {
+    for ((tyre, wheel), load) in tyres.into_iter().zip(["r", "f"]).zip(loads) {
         let l = tyre.law.linearised(load);
         let sigma = tyre.relaxation_length;
         let numbers = [l.cornering, l.camber, l.aligning, l.camber_moment, sigma, sigma];
@@ -67,9 +67,9 @@ pub(crate) struct Wheel<'a> {
 /// The wheels of a model (`info`) whose set mounts tyres with full laws (empty for a model without
 /// tyres or a set that gives only the linear law's numbers).
 pub(crate) fn wheels<'a>(info: &ModelInfo, set: &'a ParameterSet) -> Vec<Wheel<'a>> {
-    let Some(mounted) = set.tyres() else { return Vec::new() };
+    let Some(Ok(tyres)) = set.tyres().map(Mounted::pair) else { return Vec::new() };
     let mut wheels = Vec::new();
-    for (tyre, wheel) in [(&mounted.rear, "r"), (&mounted.front, "f")] {
+    for (tyre, wheel) in tyres.into_iter().zip(["r", "f"]) {
         let output = |what: &str| info.output(&format!("{what}_{wheel}"));
         let input = |what: &str| info.inputs.iter().position(|v| v.name == format!("{what}{wheel}"));
         let found = || {

@@ -85,11 +85,13 @@ pub fn benchmark_point_keys(x: &str, z: &str) -> Vec<(String, usize)> {
     keys
 }
 
-/// The built-in set called `name`, if there is one: a set of `data/params/`, or a built-in tyre's
-/// parameters for the `tyres` component (`ParameterSet::of_tyre`).
+/// The built-in set called `name`, if there is one: a set of `data/params/`, or a built-in tyre
+/// on both wheels or on one (`rear:schwalbe-500kpa`) for the `tyres` component
+/// (`ParameterSet::of_tyre_on`).
 pub fn builtin(name: &str) -> Option<ParameterSet> {
     let Some(&(_, text)) = BUILTINS.iter().find(|b| b.0 == name) else {
-        return crate::tyre::Tyre::builtin(name).ok().map(ParameterSet::of_tyre);
+        let (wheel, tyre) = crate::tyre::wheel_part(name).map_or((None, name), |(w, t)| (Some(w), t));
+        return crate::tyre::Tyre::builtin(tyre).ok().map(|t| ParameterSet::of_tyre_on(wheel, t));
     };
     let base = |base: &str| builtin_or_combination(base);
     let context = TomlContext { base: &base, keys: known_keys() };

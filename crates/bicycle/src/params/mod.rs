@@ -102,6 +102,14 @@ impl ParameterSet {
     }
 
     fn load_file(name_or_path: &str, chain: &[BaseLink]) -> Result<ParameterSet, ParamError> {
+        // A tyre file for one wheel: `rear:my-tyre.toml`.
+        if let Some((wheel, file)) = crate::tyre::wheel_part(name_or_path) {
+            let text = crate::limits::read_file(Path::new(file))
+                .map_err(|e| ParamError::Read { file: crate::limits::clip(file), reason: e.to_string() })?;
+            let tyre = crate::tyre::Tyre::from_toml(&text, file)
+                .map_err(|reason| ParamError::Tyre { reason: crate::limits::clip(&reason) })?;
+            return Ok(ParameterSet::of_tyre_on(Some(wheel), tyre));
+        }
         let path = Path::new(name_or_path);
         let text = crate::limits::read_file(path).map_err(|e| {
             if e.kind() == std::io::ErrorKind::NotFound {

@@ -51,12 +51,23 @@ impl ParameterSet {
     /// A set of `tyre` on both wheels: its values are the model's tyre parameters, the tyre's slopes
     /// at the bicycle's static loads, set when a system is built from it (`System::from_set`).
     pub fn of_tyre(tyre: crate::tyre::Tyre) -> ParameterSet {
+        ParameterSet::of_tyre_on(None, tyre)
+    }
+
+    /// [`ParameterSet::of_tyre`] on one wheel (`rear`, `front`), or on both for `None`.
+    pub fn of_tyre_on(wheel: Option<&str>, tyre: crate::tyre::Tyre) -> ParameterSet {
+        let on = wheel.map_or("both wheels".to_string(), |w| format!("the {w} wheel"));
         let source = format!(
-            "{}; on both wheels, its slopes at zero slip and camber at the static loads of the bicycle it is on",
+            "{}; on {on}, its slopes at zero slip and camber at the static loads of the bicycle it is on",
             tyre.source
         );
-        let mut set = ParameterSet::new(tyre.name.clone(), source);
-        set.set_tyres(crate::tyre::Mounted::both(tyre));
+        let name = wheel.map_or(tyre.name.clone(), |w| format!("{w}:{}", tyre.name));
+        let mut set = ParameterSet::new(name, source);
+        let mounted = match wheel {
+            Some(w) => crate::tyre::Mounted::on(w, tyre),
+            None => crate::tyre::Mounted::both(tyre),
+        };
+        set.set_tyres(mounted);
         set
     }
 
@@ -179,8 +190,9 @@ impl ParameterSet {
 
     /// Adds `other`'s values (and warnings) to this set; where both have a value, `other`'s wins.
     pub fn merge(&mut self, other: &ParameterSet) {
-        if other.tyres.is_some() {
-            self.tyres = other.tyres.clone();
+        if let Some(later) = &other.tyres {
+            let joined = self.tyres.as_ref().map_or_else(|| (**later).clone(), |t| t.joined(later));
+            self.tyres = Some(Box::new(joined));
         }
         for warning in &other.warnings {
             self.warn(warning.clone());

@@ -152,26 +152,57 @@ pub fn is_tyre_file(text: &str) -> bool {
     toml::from_str::<toml::Table>(text).is_ok_and(|t| t.contains_key("relaxation_length"))
 }
 
-/// The tyres of a parameter set, rear and front, for the `tyres` component: its linear law's
-/// parameters are each tyre's slopes at zero slip and camber per unit load, taken at the wheel's
-/// static load (`loads`, found when a system is first built from the set; an edit of the masses
-/// afterwards keeps the slopes per unit load, and the forces still scale with the load). A
-/// simulation may use the full law instead ([`crate::simulate`]).
+/// The tyres of a parameter set, rear and front (a part names both, `schwalbe-400kpa`, or one,
+/// `rear:schwalbe-500kpa`; a later part wins for its wheels), for the `tyres` component: its
+/// linear law's parameters are each tyre's slopes at zero slip and camber per unit load, taken at
+/// the wheel's static load (`loads`, found when a system is first built from the set; an edit of
+/// the masses afterwards keeps the slopes per unit load, and the forces still scale with the
+/// load). A simulation may use the full law instead ([`crate::simulate`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mounted {
-    /// The rear tyre.
-    pub rear: Tyre,
-    /// The front tyre.
-    pub front: Tyre,
+    /// The rear tyre, if named.
+    pub rear: Option<Tyre>,
+    /// The front tyre, if named.
+    pub front: Option<Tyre>,
     /// The static loads \[N\] the slopes were taken at, rear and front; `None` before.
     pub loads: Option<[f64; 2]>,
 }
 
+/// The wheels a set part may name a tyre for alone: `rear:NAME`, `front:NAME`.
+pub const WHEELS: [&str; 2] = ["rear", "front"];
+
 impl Mounted {
     /// `tyre` on both wheels, its slopes not yet taken.
     pub fn both(tyre: Tyre) -> Mounted {
-        Mounted { rear: tyre.clone(), front: tyre, loads: None }
+        Mounted { rear: Some(tyre.clone()), front: Some(tyre), loads: None }
     }
+
+    /// `tyre` on the wheel `wheel` (`rear` or `front`) alone.
+    pub fn on(wheel: &str, tyre: Tyre) -> Mounted {
+        let (rear, front) = if wheel == WHEELS[0] { (Some(tyre), None) } else { (None, Some(tyre)) };
+        Mounted { rear, front, loads: None }
+    }
+
+    /// These tyres with `later`'s on the wheels it names, the slopes not yet taken.
+    pub fn joined(&self, later: &Mounted) -> Mounted {
+        let pick = |a: &Option<Tyre>, b: &Option<Tyre>| b.clone().or_else(|| a.clone());
+        Mounted { rear: pick(&self.rear, &later.rear), front: pick(&self.front, &later.front), loads: None }
+    }
+
+    /// The rear and front tyres, or the wheel that has none.
+    pub fn pair(&self) -> Result<[&Tyre; 2], &'static str> {
+        match (&self.rear, &self.front) {
+            (Some(rear), Some(front)) => Ok([rear, front]),
+            (None, _) => Err(WHEELS[0]),
+            (_, None) => Err(WHEELS[1]),
+        }
+    }
+}
+
+/// A set part that names a tyre for one wheel (`rear:schwalbe-500kpa`): the wheel and the rest.
+pub fn wheel_part(part: &str) -> Option<(&'static str, &str)> {
+    let (wheel, rest) = part.split_once(':')?;
+    WHEELS.iter().find(|w| **w == wheel).map(|w| (*w, rest))
 }
 
 #[cfg(test)]
