@@ -22,8 +22,8 @@
 //! and `w` the front contact's. At the upright motion that is the exact static load; the load
 //! transfer of braking and of a steady turn is left out (second order in roll at the upright).
 //!
-//! `kickplate_tyres` is the same contact with the force and the moment themselves the states, as
-//! mechmotum/bicycle-kickplate-model relaxes them (camber lagging too, the moment over its own
+//! `kickplate_tyres` is the same contact with the force and the moment (per unit load) the states,
+//! as mechmotum/bicycle-kickplate-model relaxes them (camber lagging too, the moment over its own
 //! length `sigmaz`): for comparing with that model by name.
 
 use crate::whipple::Bicycle;
