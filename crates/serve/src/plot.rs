@@ -16,7 +16,10 @@ use serde::ser::{Serialize, SerializeMap, SerializeSeq, Serializer};
 /// The plots, in the page's order: eigenvalues against speed, root locus, mode shapes, response,
 /// side view, and the rider in the loop (loops and metric at the slider's speed, the metric and
 /// gains against speed, the lane change).
-pub const PLOTS: [&str; 8] = ["eig", "locus", "modes", "response", "side", "control", "hqm", "lane"];
+pub const PLOTS: [&str; 9] = ["eig", "knife", "locus", "modes", "response", "side", "control", "hqm", "lane"];
+
+/// The plots of a model on tyres that slip alone: the knife-edge model beside it.
+pub const TYRE_PLOTS: [&str; 1] = ["knife"];
 
 /// The plots of the rider in the loop: absent where the rules give no controller.
 pub const CONTROL_PLOTS: [&str; 3] = ["control", "hqm", "lane"];
@@ -27,8 +30,8 @@ pub const CONTROL_PLOTS: [&str; 3] = ["control", "hqm", "lane"];
 pub const DEFERRED: [&str; 1] = ["hqm"];
 
 /// What may be downloaded as numbers: every plot's, and the critical speeds.
-pub const DATA: [&str; 9] =
-    ["eig", "locus", "modes", "response", "side", "control", "hqm", "lane", "critical"];
+pub const DATA: [&str; 10] =
+    ["eig", "knife", "locus", "modes", "response", "side", "control", "hqm", "lane", "critical"];
 
 /// Speeds of the metric-against-speed plot.
 const HQM_SPEEDS: usize = 41;
@@ -50,6 +53,11 @@ pub fn chart(loaded: &Loaded, sweep: &Sweep, r: &Request, kind: &str) -> Result<
             }
             chart
         }
+        // The command line's chart of `eig` on a model with tyres: the knife edge beside.
+        "knife" => {
+            knife_edge(system)?;
+            eig(system, r)?.chart()
+        }
         "locus" => crate::side::root_locus(sweep, &title),
         "modes" => bicycle::figures::mode_shapes(system, r.speed).map_err(|e| refuse("speed", e))?.chart,
         "side" => {
@@ -67,12 +75,9 @@ pub fn chart(loaded: &Loaded, sweep: &Sweep, r: &Request, kind: &str) -> Result<
 pub fn data(loaded: &Loaded, r: &Request, kind: &str, format: Format) -> Result<String, Refusal> {
     let (system, rider) = (&loaded.system, loaded.rider.as_ref());
     let rendered = match kind {
-        "eig" | "locus" => {
-            let vectors = commands::VectorRequest { vectors: false, phase: None };
-            let report = commands::eig(system, &crate::view::sweep_speeds(r)?, &vectors, None, &Silent)
-                .map_err(|e| refuse("speeds", e))?;
-            report::render(&report, format)
-        }
+        "eig" | "locus" => report::render(&eig(system, r)?, format),
+        // The knife-edge model's own eigenvalues (the tyres' are `eig`'s).
+        "knife" => report::render(&eig(&knife_edge(system)?, r)?, format),
         "critical" => {
             let report = commands::critical_speeds(system, crate::view::top_speed(r), None, &Silent)
                 .map_err(|e| refuse("params", e))?;
@@ -93,6 +98,27 @@ pub fn data(loaded: &Loaded, r: &Request, kind: &str, format: Format) -> Result<
         other => return Err(unknown(other, &DATA)),
     };
     rendered.map_err(|e| refuse("plot", e))
+}
+
+/// `eig` over the request's speeds, as the command line reports it.
+fn eig(system: &System, r: &Request) -> Result<commands::SweepReport, Refusal> {
+    let vectors = commands::VectorRequest { vectors: false, phase: None };
+    commands::eig(system, &crate::view::sweep_speeds(r)?, &vectors, None, &Silent)
+        .map_err(|e| refuse("speeds", e))
+}
+
+/// The knife-edge model of a model on tyres that slip, with the same parameters; refused for a
+/// model on knife edges.
+fn knife_edge(system: &System) -> Result<System, Refusal> {
+    let info = system.info();
+    let model = bicycle::components::knife_edge(info).ok_or_else(|| {
+        let why =
+            format!("model `{}` rolls on knife edges: there is no knife edge to draw beside it", info.name);
+        refuse("plot", why)
+    })?;
+    let knife =
+        System::from_set(model.info().name, system.set().clone(), &[]).map_err(|e| refuse("params", e))?;
+    Ok(knife.with_nominal(system.nominal()))
 }
 
 fn unknown(kind: &str, known: &[&str]) -> Refusal {

@@ -361,10 +361,12 @@ pub fn view(r: &Request) -> Result<View, Refusal> {
         Err(refusal) if refusal.field == "control" => (None, Some(refusal.error)),
         Err(refusal) => return Err(refusal),
     };
+    let on_tyres = bicycle::components::contact(system.info()).is_some();
     let kinds: Vec<&str> = crate::plot::PLOTS
         .into_iter()
         .filter(|kind| !crate::plot::DEFERRED.contains(kind))
         .filter(|kind| control.is_some() || !crate::plot::CONTROL_PLOTS.contains(kind))
+        .filter(|kind| on_tyres || !crate::plot::TYRE_PLOTS.contains(kind))
         .collect();
     let plots = kinds
         .into_par_iter()

@@ -77,9 +77,12 @@ fn the_default_view_is_the_benchmark_bicycle() {
     assert!((weave - 4.292382536341).abs() < 1e-9, "{weave}");
     for plot in bicycle_serve::plot::PLOTS {
         let drawn = v["plots"].get(plot).and_then(Value::as_str);
-        match bicycle_serve::plot::DEFERRED.contains(&plot) {
-            true => assert!(drawn.is_none(), "{plot} is asked for on its own"),
-            false => assert!(drawn.unwrap().starts_with("<svg"), "{plot}"),
+        if bicycle_serve::plot::DEFERRED.contains(&plot) {
+            assert!(drawn.is_none(), "{plot} is asked for on its own");
+        } else if bicycle_serve::plot::TYRE_PLOTS.contains(&plot) {
+            assert!(drawn.is_none(), "{plot} is for a model on tyres");
+        } else {
+            assert!(drawn.unwrap().starts_with("<svg"), "{plot}");
         }
     }
     assert_eq!(v["inputs"], json!(["T4", "T7"]));
@@ -133,6 +136,20 @@ fn a_model_on_tyres_takes_a_tyre() {
     assert_eq!(own, cli("benchmark+schwalbe-400kpa"));
     let soft = critical(json!({"model": "whipple+tyres", "params": "benchmark", "tyre": "schwalbe-300kpa"}));
     assert_eq!(soft, cli("benchmark+schwalbe-300kpa"));
+    // The knife edge beside, drawn and downloaded as the command line's; not for a knife edge.
+    let (_, v) = view(json!({"model": "whipple+tyres"}));
+    assert!(v["plots"]["knife"].as_str().unwrap().contains("knife edge (whipple)"));
+    let request = json!({"model": "whipple+tyres", "speeds": [0, 10, 21]}).to_string();
+    let (status, _, body) = http("POST", "/api/plot/knife.csv", Some(request.as_bytes()));
+    let system = bicycle::System::new("whipple", "benchmark", &[]).unwrap();
+    let speeds: Vec<f64> = (0..21).map(|k| k as f64 * 0.5).collect();
+    let report =
+        bicycle::commands::eig(&system, &speeds, &Default::default(), None, &bicycle::progress::Silent)
+            .unwrap();
+    let cli = bicycle::report::render(&report, bicycle::report::Format::Csv).unwrap();
+    assert_eq!((status, String::from_utf8(body).unwrap()), (200, cli));
+    let (status, _, body) = http("POST", "/api/plot/knife.svg", Some(json!({}).to_string().as_bytes()));
+    assert_eq!(status, 400, "{}", String::from_utf8_lossy(&body));
     let (status, v) = view(json!({"model": "whipple", "tyre": "schwalbe-300kpa"}));
     assert_eq!((status, v["field"].as_str()), (400, Some("tyre")), "{v}");
     let (status, v) = view(json!({"model": "whipple+tyres", "tyre": "slick"}));
@@ -195,7 +212,9 @@ fn uploads_are_read_from_the_request_alone() {
 #[test]
 fn plots_and_the_set_download() {
     let request = json!({"set": {"d1": 0.95}}).to_string();
-    for plot in bicycle_serve::plot::PLOTS {
+    for plot in
+        bicycle_serve::plot::PLOTS.into_iter().filter(|p| !bicycle_serve::plot::TYRE_PLOTS.contains(p))
+    {
         let (status, kind, body) = http("POST", &format!("/api/plot/{plot}.png"), Some(request.as_bytes()));
         assert_eq!((status, kind.as_str()), (200, "image/png"), "{plot}");
         assert_eq!(&body[..4], b"\x89PNG");
@@ -219,7 +238,8 @@ fn plots_and_the_set_download() {
 #[test]
 fn every_plot_downloads_its_numbers() {
     let request = json!({"speeds": [0, 10, 21], "speed": 4.5}).to_string();
-    for kind in bicycle_serve::plot::DATA {
+    for kind in bicycle_serve::plot::DATA.into_iter().filter(|p| !bicycle_serve::plot::TYRE_PLOTS.contains(p))
+    {
         let (status, mime, body) = http("POST", &format!("/api/plot/{kind}.csv"), Some(request.as_bytes()));
         assert_eq!((status, mime.as_str()), (200, "text/csv; charset=utf-8"), "{kind}");
         let csv = String::from_utf8(body).unwrap();
