@@ -35,8 +35,12 @@ fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
 }
 
 /// A number as a chart labels it: up to six decimals without trailing zeros (`2.5`, `0`), the
-/// shortest exact form when smaller than that shows.
+/// shortest exact form when smaller than that shows or a million or more (`4e12`).
 pub fn tick_label(x: f64) -> String {
+    if x.abs() >= 1e6 {
+        // Wider than a panel's margin in full: the shortest exact form (`-4e12`).
+        return format!("{x:e}");
+    }
     let s = format!("{:.6}", x);
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" {
@@ -137,6 +141,10 @@ mod tests {
         assert_eq!(labels(-24.6, 11.0), ["-20", "-10", "0", "10"]);
         assert_eq!(tick_label(-0.0), "0");
         assert_eq!(tick_label(2.5), "2.5");
+        assert_eq!(
+            (tick_label(-4e12), tick_label(999_999.0), tick_label(1e6)),
+            ("-4e12".into(), "999999".into(), "1e6".into())
+        );
     }
 
     #[test]
