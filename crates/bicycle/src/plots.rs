@@ -104,6 +104,22 @@ pub fn sweeps_beside(
     Chart { title: title.to_string(), columns: sweeps.len(), panels }
 }
 
+/// `eig`'s chart of a model on tyres (`model`, its `sweep`) beside its knife-edge model's
+/// (`knife_edge`): [`sweeps_beside`], zoomed to -10..10 1/s below.
+pub fn beside_knife_edge(
+    knife_edge: (&str, &Sweep),
+    model: (&str, &Sweep),
+    title: &str,
+    x: Axis,
+    unit: &str,
+) -> Chart {
+    let panels = [
+        (knife_edge.1, format!("knife edge ({})", knife_edge.0)),
+        (model.1, format!("tyres that slip ({})", model.0)),
+    ];
+    sweeps_beside(&panels, title, x, unit, (-10.0, 10.0))
+}
+
 /// The intervals of `values` where every eigenvalue has a negative real part (the ends found by
 /// linear interpolation of the largest real part between neighbouring values).
 pub fn stable_bands(values: &[f64], eigenvalues: &[Vec<Complex<f64>>]) -> Vec<Band> {

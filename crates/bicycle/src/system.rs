@@ -146,6 +146,15 @@ impl System {
         Ok(System::from_set(self.info().name, self.set.clone(), values)?.with_nominal(&self.nominal))
     }
 
+    /// The same bicycle on knife edges: the model's knife-edge model (its components without the
+    /// contact, `whipple` for `whipple+tyres`) with these parameters and nominal speeds; `None` for
+    /// a model on knife edges.
+    pub fn on_knife_edges(&self) -> Result<Option<System>, BicycleError> {
+        let Some(model) = components::knife_edge(self.info()) else { return Ok(None) };
+        let knife = System::from_set(model.info().name, self.set.clone(), &[])?;
+        Ok(Some(knife.with_nominal(&self.nominal)))
+    }
+
     /// The same system with these nominal speeds in the operating point (`u9 = -100`, ...); each
     /// must be a speed of the model (checked when an operating point is built).
     pub fn with_nominal(mut self, nominal: &[(String, f64)]) -> System {

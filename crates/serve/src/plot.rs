@@ -55,8 +55,18 @@ pub fn chart(loaded: &Loaded, sweep: &Sweep, r: &Request, kind: &str) -> Result<
         }
         // The command line's chart of `eig` on a model with tyres: the knife edge beside.
         "knife" => {
-            knife_edge(system)?;
-            eig(system, r)?.chart()
+            let knife = knife_edge(system)?;
+            let knife_sweep = modes::speed_sweep(&knife, &sweep.values, modes::Vectors::None)
+                .map_err(|e| refuse("speeds", e))?;
+            let (x, info) = (Axis::new("speed [m/s]"), system.info());
+            let title = format!("{} eigenvalues ({})", info.name, system.set().name);
+            bicycle::plots::beside_knife_edge(
+                (knife.info().name, &knife_sweep),
+                (info.name, sweep),
+                &title,
+                x,
+                "m/s",
+            )
         }
         "locus" => crate::side::root_locus(sweep, &title),
         "modes" => bicycle::figures::mode_shapes(system, r.speed).map_err(|e| refuse("speed", e))?.chart,
@@ -110,15 +120,14 @@ fn eig(system: &System, r: &Request) -> Result<commands::SweepReport, Refusal> {
 /// The knife-edge model of a model on tyres that slip, with the same parameters; refused for a
 /// model on knife edges.
 fn knife_edge(system: &System) -> Result<System, Refusal> {
-    let info = system.info();
-    let model = bicycle::components::knife_edge(info).ok_or_else(|| {
-        let why =
-            format!("model `{}` rolls on knife edges: there is no knife edge to draw beside it", info.name);
+    let none = || {
+        let why = format!(
+            "model `{}` rolls on knife edges: there is no knife edge to draw beside it",
+            system.info().name
+        );
         refuse("plot", why)
-    })?;
-    let knife =
-        System::from_set(model.info().name, system.set().clone(), &[]).map_err(|e| refuse("params", e))?;
-    Ok(knife.with_nominal(system.nominal()))
+    };
+    system.on_knife_edges().map_err(|e| refuse("params", e))?.ok_or_else(none)
 }
 
 fn unknown(kind: &str, known: &[&str]) -> Refusal {

@@ -34,11 +34,9 @@ fn knife_edge_sweep(
     speeds: &[f64],
     progress: &dyn Progress,
 ) -> Result<Option<(String, Sweep)>, BicycleError> {
-    let Some(model) = crate::components::knife_edge(system.info()) else { return Ok(None) };
-    let name = model.info().name;
-    let knife_edge = System::from_set(name, system.set().clone(), &[])?.with_nominal(system.nominal());
+    let Some(knife_edge) = system.on_knife_edges()? else { return Ok(None) };
     let sweep = modes::speed_sweep_with(&knife_edge, speeds, modes::Vectors::None, progress)?;
-    Ok(Some((name.to_string(), sweep)))
+    Ok(Some((knife_edge.info().name.to_string(), sweep)))
 }
 
 /// The eigenvalues at each speed over `samples` of the parameters, each sample's put in the

@@ -250,13 +250,13 @@ impl Plot for SweepReport {
             if self.unit.is_empty() { variable.clone() } else { format!("{variable} [{}]", self.unit) };
         match &self.knife_edge {
             None => plots::sweep(&self.sweep, &self.title, Axis::new(label), None, &self.unit),
-            Some((model, knife_edge)) => {
-                let panels = [
-                    (knife_edge, format!("knife edge ({model})")),
-                    (&self.sweep, format!("tyres that slip ({})", self.model)),
-                ];
-                plots::sweeps_beside(&panels, &self.title, Axis::new(label), &self.unit, (-10.0, 10.0))
-            }
+            Some((knife, knife_sweep)) => plots::beside_knife_edge(
+                (knife, knife_sweep),
+                (&self.model, &self.sweep),
+                &self.title,
+                Axis::new(label),
+                &self.unit,
+            ),
         }
     }
 }
