@@ -18,13 +18,12 @@ fn on_tyres() -> Result<System, BicycleError> {
 /// Eigenvalues against speed, 0 to 10 m/s, knife edge and tyres side by side on one scale.
 pub(super) fn knife_edge_beside_tyres() -> Result<Drawn, BicycleError> {
     let speeds = linspace(0.0, 10.0, 101);
-    let knife = speed_sweep(&System::new("whipple", "benchmark", &[])?, &speeds, Vectors::None)?;
-    let tyres = speed_sweep(&on_tyres()?, &speeds, Vectors::None)?;
-    let panels = [
-        (&knife, "knife edge (whipple)".to_string()),
-        (&tyres, "tyres that slip (whipple+tyres)".to_string()),
-    ];
-    let chart = plots::sweeps_beside(&panels, "", Axis::new("speed [m/s]"), "m/s", (-10.0, 10.0));
+    let system = on_tyres()?;
+    let knife_edge = system.on_knife_edges()?.ok_or(BicycleError::NoRole { role: "knife-edge model" })?;
+    let knife = speed_sweep(&knife_edge, &speeds, Vectors::None)?;
+    let tyres = speed_sweep(&system, &speeds, Vectors::None)?;
+    let (names, x) = ((knife_edge.info().name, system.info().name), Axis::new("speed [m/s]"));
+    let chart = plots::beside_knife_edge((names.0, &knife), (names.1, &tyres), "", x, "m/s");
     let (mut data, more) = (knife.table("speed"), tyres.table("speed"));
     for name in data.header.iter_mut().skip(1) {
         *name = format!("knife edge {name}");
