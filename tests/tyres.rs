@@ -130,7 +130,8 @@ fn the_tyres_power_is_the_energy_the_bicycle_loses() {
         }
         let lost = sim.energy.last().unwrap() - sim.energy[0];
         assert!(lost < -0.5, "{params}: the tyres dissipate ({lost} J)");
-        assert!((work - lost).abs() < 1e-6 * lost.abs(), "{params}: work {work} J, energy change {lost} J");
+        // 5e-10 and 4e-9 of it measured (the integrator's 1e-10 and Simpson's rule).
+        assert!((work - lost).abs() < 5e-8 * lost.abs(), "{params}: work {work} J, energy change {lost} J");
         assert!(sim.residual.iter().all(|r| *r < 1e-10));
     }
 }
